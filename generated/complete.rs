@@ -3,17 +3,24 @@
 //! Rocket launcher: the paper model completed, ramp of 1 shape function (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 4;
 /// Number of time-varying inputs.
 pub const NU: usize = 4;
 /// Number of parameters.
-pub const NP: usize = 29;
+pub const NP: usize = 30;
 /// Number of named outputs.
 pub const NO: usize = 6;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -162,6 +169,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -391,6 +408,47 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -534,7 +592,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1245 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1331 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -560,6 +618,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///rocket-ramp friction coefficient [-].
     pub friction: T,
     ///elevation angle of the ramp [deg].
@@ -642,6 +702,8 @@ pub struct Prepared<T> {
     pub k_05f2150dfd: T,
     pub k_0607320e6c: T,
     pub k_060ead1f6b: T,
+    pub k_0643902347: T,
+    pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
     pub k_070b5fa684: T,
     pub k_071ec94b82: T,
@@ -672,6 +734,8 @@ pub struct Prepared<T> {
     pub k_0a592c8108: T,
     pub k_0a5be5937a: T,
     pub k_0a743eb88c: T,
+    pub k_0aa4a87167: T,
+    pub k_0aaae8fcf8: T,
     pub k_0acf563111: T,
     pub k_0b59f6af95: T,
     pub k_0ba4498729: T,
@@ -679,9 +743,12 @@ pub struct Prepared<T> {
     pub k_0c258457c0: T,
     pub k_0c26eb8f9a: T,
     pub k_0c2cd937be: T,
+    pub k_0c8f3d63a9: T,
+    pub k_0cc1480529: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
     pub k_0d073149cd: T,
+    pub k_0d44b098ff: T,
     pub k_0d5232f899: T,
     pub k_0d62f03501: T,
     pub k_0dc3157015: T,
@@ -690,6 +757,7 @@ pub struct Prepared<T> {
     pub k_0e0196e318: T,
     pub k_0eb6799831: T,
     pub k_0ec8d59847: T,
+    pub k_0f088dee7d: T,
     pub k_0f1ec55fc3: T,
     pub k_0f801711b1: T,
     pub k_0fc4ac8521: T,
@@ -728,6 +796,7 @@ pub struct Prepared<T> {
     pub k_152656c4a9: T,
     pub k_155c5aa52c: T,
     pub k_155cf9c2b5: T,
+    pub k_15fcaa0c13: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_16362a0947: T,
@@ -750,6 +819,7 @@ pub struct Prepared<T> {
     pub k_1a19dc0084: T,
     pub k_1a49ed3523: T,
     pub k_1a7e25d6e5: T,
+    pub k_1a90aecf12: T,
     pub k_1aa2d3b250: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
@@ -765,6 +835,7 @@ pub struct Prepared<T> {
     pub k_1c4046d2c4: T,
     pub k_1c4170b354: T,
     pub k_1c92327cd8: T,
+    pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
     pub k_1d0010ed76: T,
     pub k_1d8483f946: T,
@@ -772,8 +843,11 @@ pub struct Prepared<T> {
     pub k_1da995942e: T,
     pub k_1e2fe1d0b6: T,
     pub k_1e36a14036: T,
+    pub k_1e5dff9f40: T,
+    pub k_1eec231cb0: T,
     pub k_1ef4c630d1: T,
     pub k_1f0ee98f34: T,
+    pub k_1f4c2ab43d: T,
     pub k_1f596b4fcd: T,
     pub k_20166b1629: T,
     pub k_201a4ef488: T,
@@ -795,6 +869,7 @@ pub struct Prepared<T> {
     pub k_225aa0637c: T,
     pub k_22ca6de105: T,
     pub k_23476a01ce: T,
+    pub k_2366015b23: T,
     pub k_2390c21c74: T,
     pub k_23a47b5aaf: T,
     pub k_240e212f54: T,
@@ -809,14 +884,17 @@ pub struct Prepared<T> {
     pub k_25ed17cc3b: T,
     pub k_25ed18cc3b: T,
     pub k_25f00f4a42: T,
+    pub k_25fe795489: T,
     pub k_26035bd29a: T,
     pub k_263907c8af: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
+    pub k_2782e972b6: T,
     pub k_27a0a2f1c4: T,
     pub k_2809d02891: T,
     pub k_280af17eb8: T,
+    pub k_282e0b39c0: T,
     pub k_28ca603269: T,
     pub k_28ecc33d88: T,
     pub k_290990e999: T,
@@ -846,6 +924,7 @@ pub struct Prepared<T> {
     pub k_2f93934ed3: T,
     pub k_3042464f80: T,
     pub k_30d9bc18fc: T,
+    pub k_3104709fac: T,
     pub k_315a308706: T,
     pub k_316277ccee: T,
     pub k_31778998b7: T,
@@ -854,6 +933,7 @@ pub struct Prepared<T> {
     pub k_32701ad5c4: T,
     pub k_3273eeedf4: T,
     pub k_328873d9ea: T,
+    pub k_32c6b88b36: T,
     pub k_33259c21d6: T,
     pub k_333bfd77eb: T,
     pub k_3341ff912e: T,
@@ -871,6 +951,8 @@ pub struct Prepared<T> {
     pub k_349ab16417: T,
     pub k_34a5f8cbaf: T,
     pub k_34c75cdfd6: T,
+    pub k_34cfeafecf: T,
+    pub k_3533d19351: T,
     pub k_35a787b21e: T,
     pub k_36530a99fc: T,
     pub k_366f1cbeae: T,
@@ -890,6 +972,7 @@ pub struct Prepared<T> {
     pub k_39fc34877b: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
+    pub k_3a3f893f54: T,
     pub k_3a5085de2f: T,
     pub k_3a85fcf407: T,
     pub k_3a9a0dbf42: T,
@@ -920,10 +1003,13 @@ pub struct Prepared<T> {
     pub k_3feb833930: T,
     pub k_3ffbdbf94c: T,
     pub k_40507d1059: T,
+    pub k_40bd7814d1: T,
+    pub k_410e6e735c: T,
     pub k_411519a67e: T,
     pub k_41872cfa58: T,
     pub k_420a789b31: T,
     pub k_421c9a74da: T,
+    pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
     pub k_42a6eb8b78: T,
     pub k_42e18926ea: T,
@@ -945,6 +1031,7 @@ pub struct Prepared<T> {
     pub k_4609025da6: T,
     pub k_4611f1527b: T,
     pub k_4637c3ad6b: T,
+    pub k_4637e05466: T,
     pub k_46393eabee: T,
     pub k_46810f59c0: T,
     pub k_468429211c: T,
@@ -988,6 +1075,7 @@ pub struct Prepared<T> {
     pub k_4dcaed4fc1: T,
     pub k_4de39f6dfb: T,
     pub k_4de704b7aa: T,
+    pub k_4df8850817: T,
     pub k_4e0802f7cd: T,
     pub k_4e10a6b380: T,
     pub k_4e2cd504cf: T,
@@ -1025,6 +1113,7 @@ pub struct Prepared<T> {
     pub k_51deb77c3b: T,
     pub k_532ca8ebcf: T,
     pub k_5330672101: T,
+    pub k_53af721c0f: T,
     pub k_53cfebd969: T,
     pub k_53efa68c35: T,
     pub k_543a5709f6: T,
@@ -1050,6 +1139,7 @@ pub struct Prepared<T> {
     pub k_5702408fe1: T,
     pub k_571b4f93d3: T,
     pub k_5735f342f9: T,
+    pub k_575cece652: T,
     pub k_579e22fcdc: T,
     pub k_57c56a38a2: T,
     pub k_58491316af: T,
@@ -1062,12 +1152,14 @@ pub struct Prepared<T> {
     pub k_5a1e5410cc: T,
     pub k_5a355819eb: T,
     pub k_5a449d7d1f: T,
+    pub k_5a4caae0f8: T,
     pub k_5a80e1380f: T,
     pub k_5a80e4380f: T,
     pub k_5a8a309796: T,
     pub k_5a9b5f3856: T,
     pub k_5aaf9be3ef: T,
     pub k_5ac37c3d00: T,
+    pub k_5ad8f6d92c: T,
     pub k_5ae6e86557: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
@@ -1076,6 +1168,7 @@ pub struct Prepared<T> {
     pub k_5b841c04a6: T,
     pub k_5b9a5e363e: T,
     pub k_5be02cf540: T,
+    pub k_5c111de8e9: T,
     pub k_5c3ad8745b: T,
     pub k_5c4792aca9: T,
     pub k_5c6bc200a7: T,
@@ -1083,6 +1176,7 @@ pub struct Prepared<T> {
     pub k_5cd3e4b617: T,
     pub k_5cd3f6998c: T,
     pub k_5d38c995c2: T,
+    pub k_5d4218d49e: T,
     pub k_5d716373a6: T,
     pub k_5dcaf13574: T,
     pub k_5de0c2a633: T,
@@ -1095,9 +1189,11 @@ pub struct Prepared<T> {
     pub k_5ef280ec5c: T,
     pub k_5f373a5cb0: T,
     pub k_5f3bd96891: T,
+    pub k_5f4aa876e5: T,
     pub k_5f5a889a86: T,
     pub k_5f68f87ad4: T,
     pub k_5fed8347fd: T,
+    pub k_600198aad7: T,
     pub k_604cf55790: T,
     pub k_6079034c78: T,
     pub k_60d42db0e5: T,
@@ -1124,10 +1220,13 @@ pub struct Prepared<T> {
     pub k_648bc8cf2c: T,
     pub k_64b181511c: T,
     pub k_64db83b73c: T,
+    pub k_64ded50da2: T,
     pub k_650c1e7e6d: T,
     pub k_6516e4e643: T,
+    pub k_6533460638: T,
     pub k_655b6214b4: T,
     pub k_65840a01ef: T,
+    pub k_659fd91b53: T,
     pub k_65a0dd5a56: T,
     pub k_65aaffecdd: T,
     pub k_65bae96618: T,
@@ -1135,6 +1234,7 @@ pub struct Prepared<T> {
     pub k_67100fb6ea: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
+    pub k_6736d69731: T,
     pub k_679065762a: T,
     pub k_6795ad9df9: T,
     pub k_67c373c40b: T,
@@ -1144,6 +1244,7 @@ pub struct Prepared<T> {
     pub k_68b91417ff: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
+    pub k_68fa952416: T,
     pub k_6900000370: T,
     pub k_69084496f0: T,
     pub k_690a8531f9: T,
@@ -1151,6 +1252,7 @@ pub struct Prepared<T> {
     pub k_699eb9280e: T,
     pub k_69c3d7dab4: T,
     pub k_6a325ff932: T,
+    pub k_6a5c34ec19: T,
     pub k_6ab423dceb: T,
     pub k_6ad68f5eb8: T,
     pub k_6adc632f4e: T,
@@ -1174,10 +1276,13 @@ pub struct Prepared<T> {
     pub k_6df68b5eb4: T,
     pub k_6e053c874c: T,
     pub k_6e20c9869a: T,
+    pub k_6e341a79a9: T,
     pub k_6e3b2da709: T,
     pub k_6e6828019d: T,
     pub k_6e9060818a: T,
     pub k_6ec4627d78: T,
+    pub k_6edd484365: T,
+    pub k_6edd494365: T,
     pub k_6ee2bf789c: T,
     pub k_6f13454894: T,
     pub k_6f37169f8c: T,
@@ -1192,6 +1297,7 @@ pub struct Prepared<T> {
     pub k_710bdd553b: T,
     pub k_715e29891b: T,
     pub k_715f672e7e: T,
+    pub k_71d45ef691: T,
     pub k_71d823114c: T,
     pub k_7248152905: T,
     pub k_726c3dafea: T,
@@ -1219,9 +1325,11 @@ pub struct Prepared<T> {
     pub k_7653d36ab4: T,
     pub k_775d134138: T,
     pub k_777493ba3b: T,
+    pub k_779b6e5cf6: T,
     pub k_77f7679b02: T,
     pub k_783e3818f8: T,
     pub k_78cc22e555: T,
+    pub k_78ec0ac5dd: T,
     pub k_796870e5a7: T,
     pub k_79a2058e6f: T,
     pub k_79ac8fede4: T,
@@ -1301,10 +1409,13 @@ pub struct Prepared<T> {
     pub k_888f90afa3: T,
     pub k_88a9f0a3e0: T,
     pub k_88e67c5112: T,
+    pub k_88e9e1c57c: T,
     pub k_893b29d0ba: T,
     pub k_8980c69e7b: T,
     pub k_89ef25d351: T,
+    pub k_8a3ed96f2b: T,
     pub k_8ad48da548: T,
+    pub k_8ad85435e5: T,
     pub k_8b0c54fb19: T,
     pub k_8b27276ba3: T,
     pub k_8b272a6ba3: T,
@@ -1314,6 +1425,7 @@ pub struct Prepared<T> {
     pub k_8b84ca3749: T,
     pub k_8ba39c7d52: T,
     pub k_8c0661c9a1: T,
+    pub k_8c156f7270: T,
     pub k_8c8f6f1cbb: T,
     pub k_8ca4d5c52c: T,
     pub k_8d07713bc2: T,
@@ -1336,6 +1448,7 @@ pub struct Prepared<T> {
     pub k_90f85703b1: T,
     pub k_9178336308: T,
     pub k_919bd6bd5d: T,
+    pub k_927f9ed8d6: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
     pub k_92a3bd3a48: T,
@@ -1356,6 +1469,8 @@ pub struct Prepared<T> {
     pub k_9659f6859d: T,
     pub k_968ecb677c: T,
     pub k_96a68e2110: T,
+    pub k_972420b7c3: T,
+    pub k_974465025b: T,
     pub k_97b6bf7afc: T,
     pub k_97d9b2c0bd: T,
     pub k_97f8acaf6e: T,
@@ -1390,6 +1505,7 @@ pub struct Prepared<T> {
     pub k_9c58f905ed: T,
     pub k_9c96366a29: T,
     pub k_9cac8777e5: T,
+    pub k_9ce1d18d55: T,
     pub k_9d3b9e45f0: T,
     pub k_9d500bbf2b: T,
     pub k_9d58266edb: T,
@@ -1416,11 +1532,13 @@ pub struct Prepared<T> {
     pub k_a344ea744d: T,
     pub k_a3a34a006f: T,
     pub k_a3decc96cb: T,
+    pub k_a3e7a06b13: T,
     pub k_a476e073a0: T,
     pub k_a4b5e5727a: T,
     pub k_a544fc8b6a: T,
     pub k_a54c2fa192: T,
     pub k_a55a52bd5f: T,
+    pub k_a57a481143: T,
     pub k_a59551a9ec: T,
     pub k_a651fc757f: T,
     pub k_a6e9e3c42c: T,
@@ -1435,6 +1553,7 @@ pub struct Prepared<T> {
     pub k_a90a3b2457: T,
     pub k_a9cb45574e: T,
     pub k_a9ea892cc9: T,
+    pub k_a9f53044fc: T,
     pub k_aa3f85393a: T,
     pub k_aa6b42f245: T,
     pub k_aa759ab3cd: T,
@@ -1448,6 +1567,8 @@ pub struct Prepared<T> {
     pub k_ab60cfeb1f: T,
     pub k_ab790062cf: T,
     pub k_ab7970653b: T,
+    pub k_ab7ba30d1c: T,
+    pub k_ac44f88863: T,
     pub k_aca010a2fc: T,
     pub k_acc4b8ed38: T,
     pub k_ad17d30c7e: T,
@@ -1459,6 +1580,7 @@ pub struct Prepared<T> {
     pub k_ada9c26f93: T,
     pub k_adc8cf0794: T,
     pub k_adc8d00794: T,
+    pub k_addcb2737e: T,
     pub k_ae0f881cf2: T,
     pub k_ae4a09c340: T,
     pub k_ae6a82fd63: T,
@@ -1473,6 +1595,7 @@ pub struct Prepared<T> {
     pub k_afef644ab1: T,
     pub k_b035ce70bd: T,
     pub k_b0a3d612cb: T,
+    pub k_b1189d3b26: T,
     pub k_b14340b226: T,
     pub k_b15b82f186: T,
     pub k_b1f52362d2: T,
@@ -1516,6 +1639,7 @@ pub struct Prepared<T> {
     pub k_b9f6876817: T,
     pub k_ba0979ae78: T,
     pub k_ba234264db: T,
+    pub k_ba53cbb857: T,
     pub k_ba6099f212: T,
     pub k_ba75ef5f76: T,
     pub k_ba76185ddc: T,
@@ -1527,6 +1651,7 @@ pub struct Prepared<T> {
     pub k_bc1a008d48: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
+    pub k_bc5612552c: T,
     pub k_bc977770f4: T,
     pub k_bc999acd42: T,
     pub k_bcbcb8dbe1: T,
@@ -1541,15 +1666,18 @@ pub struct Prepared<T> {
     pub k_bda7e391fd: T,
     pub k_bdd509cf08: T,
     pub k_be3bf107be: T,
+    pub k_be9c746199: T,
     pub k_bea01259cc: T,
     pub k_bea5afea2a: T,
     pub k_beb9af18ed: T,
     pub k_bed8831e1b: T,
+    pub k_bf4b77373c: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
     pub k_bf6e2368cd: T,
     pub k_bf6e2468cd: T,
     pub k_bf6f5e0e10: T,
+    pub k_bf96d479d8: T,
     pub k_bfcc80a37c: T,
     pub k_bfccfa65a9: T,
     pub k_c00c21955f: T,
@@ -1596,12 +1724,14 @@ pub struct Prepared<T> {
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
+    pub k_c84544ec11: T,
     pub k_c864c5bdd1: T,
     pub k_c8fdae96ab: T,
     pub k_c96edd14e0: T,
     pub k_c977c8052f: T,
     pub k_c9818de63b: T,
     pub k_c981b1acdf: T,
+    pub k_ca48a0bf4f: T,
     pub k_ca4ef266d6: T,
     pub k_ca8b00e2bd: T,
     pub k_caa6095e52: T,
@@ -1632,6 +1762,7 @@ pub struct Prepared<T> {
     pub k_ced685bf52: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
+    pub k_cf11409ca0: T,
     pub k_cf8edf42e4: T,
     pub k_cfa2dd89f9: T,
     pub k_cfb6379493: T,
@@ -1644,11 +1775,13 @@ pub struct Prepared<T> {
     pub k_d22d0bf9ef: T,
     pub k_d22e313add: T,
     pub k_d24480db43: T,
+    pub k_d26a3ef2e6: T,
     pub k_d26d899153: T,
     pub k_d276797b97: T,
     pub k_d288527815: T,
     pub k_d2cbba1fe4: T,
     pub k_d2cfab1501: T,
+    pub k_d368dca297: T,
     pub k_d369aea374: T,
     pub k_d38371205f: T,
     pub k_d4ba4f1c86: T,
@@ -1656,6 +1789,7 @@ pub struct Prepared<T> {
     pub k_d53285e119: T,
     pub k_d570195e72: T,
     pub k_d57859f14e: T,
+    pub k_d5fd27f1af: T,
     pub k_d676156c0b: T,
     pub k_d6e79dcf08: T,
     pub k_d71e211644: T,
@@ -1743,23 +1877,29 @@ pub struct Prepared<T> {
     pub k_e6de8be0db: T,
     pub k_e73df69bca: T,
     pub k_e748e630f6: T,
+    pub k_e79fb363f2: T,
+    pub k_e79fb463f2: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_e7d62a6cf3: T,
     pub k_e7f40bd470: T,
     pub k_e80e5fa598: T,
+    pub k_e8f1d893bd: T,
     pub k_e91bccc471: T,
     pub k_e9c22e5aff: T,
     pub k_e9c933af67: T,
     pub k_e9e77ca19f: T,
     pub k_ea2626b44b: T,
     pub k_ea45958062: T,
+    pub k_ea53504dcc: T,
     pub k_ea80a59228: T,
     pub k_eab03e89c5: T,
     pub k_eab03f89c5: T,
+    pub k_eb69de3ec0: T,
     pub k_eba0208398: T,
     pub k_ec3b1cb028: T,
     pub k_ec72075ab6: T,
+    pub k_ecc58672f7: T,
     pub k_ed0984a74e: T,
     pub k_ed17c00778: T,
     pub k_ed3426c91d: T,
@@ -1779,7 +1919,9 @@ pub struct Prepared<T> {
     pub k_f025c14170: T,
     pub k_f0d2b85be1: T,
     pub k_f0ec9c1c57: T,
+    pub k_f12d728d91: T,
     pub k_f1334615f7: T,
+    pub k_f1ab2ce7c8: T,
     pub k_f1bf398ecd: T,
     pub k_f1ddaf6670: T,
     pub k_f21c74fcf0: T,
@@ -1791,8 +1933,10 @@ pub struct Prepared<T> {
     pub k_f45f27a751: T,
     pub k_f462dc8db5: T,
     pub k_f4789d183d: T,
+    pub k_f4f0ad158e: T,
     pub k_f52e0ab92d: T,
     pub k_f5b4fc9703: T,
+    pub k_f697b3ee5e: T,
     pub k_f70e3de31a: T,
     pub k_f72814c9b8: T,
     pub k_f759ba06a1: T,
@@ -1814,6 +1958,7 @@ pub struct Prepared<T> {
     pub k_fa2f8fc506: T,
     pub k_fa5a40e4c3: T,
     pub k_fa64295840: T,
+    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_faa54098a7: T,
     pub k_fab6348500: T,
@@ -1832,6 +1977,7 @@ pub struct Prepared<T> {
     pub k_fe28700303: T,
     pub k_fe4d9b69f3: T,
     pub k_fe52e33fb0: T,
+    pub k_fe87189fed: T,
     pub k_fecb119054: T,
     pub k_ff2909e3f6: T,
     pub k_ff950adfe3: T,
@@ -1848,7 +1994,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1274)
+        write!(f, "Prepared {{ {} values }}", 1361)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1866,23 +2012,24 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[9];
         let ramp_modulus = p[10];
         let ramp_area_moment = p[11];
-        let friction = p[12];
-        let elevation_deg = p[13];
-        let pivot_x = p[14];
-        let pivot_z = p[15];
-        let turret_x = p[16];
-        let turret_z = p[17];
-        let carriage_z = p[18];
-        let support_a = p[19];
-        let support_d = p[20];
-        let cm_height = p[21];
-        let ramp_support = p[22];
-        let ramp_length = p[23];
-        let chassis_pitch_inertia = p[24];
-        let ground_damping = p[25];
-        let girder_damping = p[26];
-        let ramp_damping = p[27];
-        let riding_mass = p[28];
+        let ramp_section_modulus = p[12];
+        let friction = p[13];
+        let elevation_deg = p[14];
+        let pivot_x = p[15];
+        let pivot_z = p[16];
+        let turret_x = p[17];
+        let turret_z = p[18];
+        let carriage_z = p[19];
+        let support_a = p[20];
+        let support_d = p[21];
+        let cm_height = p[22];
+        let ramp_support = p[23];
+        let ramp_length = p[24];
+        let chassis_pitch_inertia = p[25];
+        let ground_damping = p[26];
+        let girder_damping = p[27];
+        let ramp_damping = p[28];
+        let riding_mass = p[29];
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
@@ -2053,6 +2200,11 @@ impl<T: Real> Prepared<T> {
         let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
         let k_0607320e6c = h_4f6e71a2e4;
         let k_060ead1f6b = rocket_mass;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_667959e847 = h_6d10f20001 * h_c0a22ca4b2;
+        let k_06bd8b5fa6 = h_667959e847;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
@@ -2124,6 +2276,8 @@ impl<T: Real> Prepared<T> {
         let h_82818e4610 = h_bf42b846d7 * pivot_x;
         let k_0a5be5937a = h_82818e4610;
         let k_0a743eb88c = support_d;
+        let k_0aa4a87167 = girder_damping;
+        let k_0aaae8fcf8 = h_667959e847;
         let k_0acf563111 = h_9525088a27;
         let k_0b59f6af95 = h_0e81779363;
         let k_0ba4498729 = h_bf42b846d7;
@@ -2138,11 +2292,19 @@ impl<T: Real> Prepared<T> {
         let k_0c26eb8f9a = h_700148e033;
         let h_6d697374a3 = h_68e780515a * pivot_x;
         let k_0c2cd937be = h_6d697374a3;
+        let k_0c8f3d63a9 = h_667959e847;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
+        let h_ed762bd11e = h_445ac66ced * h_ba7a1a7754;
+        let k_0cc1480529 = h_ed762bd11e;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
         let k_0d073149cd = h_fc69cb6b99;
+        let k_0d44b098ff = support_d;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
         let k_0d62f03501 = h_14bd3e67c9;
@@ -2154,6 +2316,8 @@ impl<T: Real> Prepared<T> {
         let k_0e0196e318 = h_4f6e71a2e4;
         let k_0eb6799831 = h_07988d776a;
         let k_0ec8d59847 = h_1fe9c8964e;
+        let h_027e423eda = h_445ac66ced * h_667959e847;
+        let k_0f088dee7d = h_027e423eda;
         let h_6d6fef74a3 = h_68e780515a * pivot_z;
         let k_0f1ec55fc3 = h_6d6fef74a3;
         let h_967e269873 = -(support_a);
@@ -2219,10 +2383,10 @@ impl<T: Real> Prepared<T> {
         let h_ab1b26070f = h_8cf89c6b89 + h_cdd4a034f8;
         let h_e4ecaac46a = T::c(-2.0) * h_ab1b26070f;
         let k_139b7cbc77 = h_e4ecaac46a;
-        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
-        let h_e41728780e = h_69ca79d154 + rocket_mass;
-        let h_80b6c37a07 = -(h_e41728780e);
-        let k_139b7dbc77 = h_80b6c37a07;
+        let h_245f147e9a = h_1fee1cc90a + rocket_mass;
+        let h_6f4ee9cd6b = h_245f147e9a + riding_mass;
+        let h_39ca0342b0 = -(h_6f4ee9cd6b);
+        let k_139b7dbc77 = h_39ca0342b0;
         let k_13f04bf771 = h_38915d8dc2;
         let k_1413006073 = h_0d65d033a4;
         let h_079fa9776a = h_6116794c7e * pivot_x;
@@ -2239,6 +2403,7 @@ impl<T: Real> Prepared<T> {
         let k_152656c4a9 = h_002ca46d64;
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
+        let k_15fcaa0c13 = h_667959e847;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
         let h_ed4a788427 = -(gravity);
@@ -2261,9 +2426,10 @@ impl<T: Real> Prepared<T> {
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_7aa874955a;
         let k_18c1570563 = rocket_mass;
-        let h_045057aaa8 = T::c(-4.0) * ramp_area_moment;
-        let h_6926bdac70 = h_045057aaa8 * h_c2258727ec;
-        let k_1975ece2f7 = h_6926bdac70;
+        let h_b9cda87c02 = T::c(-4.0) * h_10abb4c9a9;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
+        let k_1975ece2f7 = h_e82a107114;
         let k_19ec1b4775 = h_bcaa8d1793;
         let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
         let k_19ece3fdb3 = h_a103bf06df;
@@ -2271,6 +2437,7 @@ impl<T: Real> Prepared<T> {
         let k_1a19dc0084 = h_1fe9c8964e;
         let k_1a49ed3523 = h_0e81779363;
         let k_1a7e25d6e5 = h_1fe9c8964e;
+        let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1aa2d3b250 = h_1fe9c8964e;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
@@ -2291,10 +2458,11 @@ impl<T: Real> Prepared<T> {
         let h_ea9e0ac2ac = h_4d2ab8ae1e * h_a4c113b7e6;
         let h_a4310bd253 = T::c(-0.3333333333333333) * h_ea9e0ac2ac;
         let k_1be577c05e = h_a4310bd253;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
         let k_1c27dc12a5 = h_1fe9c8964e;
         let k_1c4046d2c4 = h_0e81779363;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -2304,6 +2472,12 @@ impl<T: Real> Prepared<T> {
         let h_0cf30d6157 = T::c(3.141592653589793) * pivot_x;
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
         let k_1c92327cd8 = h_77aa65beb1;
+        let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
+        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
+        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
+        let h_08de5c7ef7 = T::c(-2.0) * h_f255ca5ab8;
+        let h_ec55c4115e = h_08de5c7ef7 * h_eda61e6660;
+        let k_1c9ecd1ce8 = h_ec55c4115e;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
         let k_1d0010ed76 = ground_damping;
@@ -2318,13 +2492,15 @@ impl<T: Real> Prepared<T> {
         let h_3b8338b74e = h_9a80fa65e5 * h_f05fbbf7fd;
         let k_1e2fe1d0b6 = h_3b8338b74e;
         let k_1e36a14036 = h_68e780515a;
+        let k_1e5dff9f40 = h_ba7a1a7754;
+        let k_1eec231cb0 = h_667959e847;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f0ee98f34 = h_1fe9c8964e;
+        let k_1f4c2ab43d = h_c66ccfd1ff;
         let k_1f596b4fcd = h_7aa874955a;
         let k_20166b1629 = h_2301d60e2f;
         let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
         let k_201a4ef488 = h_fa5a6f9328;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
         let h_7a2c43c0b8 = h_e4e1dfedef * ramp_damping;
@@ -2358,6 +2534,7 @@ impl<T: Real> Prepared<T> {
         let k_225aa0637c = h_1fe9c8964e;
         let k_22ca6de105 = h_30681fcf3b;
         let k_23476a01ce = h_0e81779363;
+        let k_2366015b23 = h_fed14a3e65;
         let k_2390c21c74 = h_1fe9c8964e;
         let k_23a47b5aaf = rocket_mass;
         let h_45ad47cda4 = T::c(2.0) * pivot_z;
@@ -2388,16 +2565,19 @@ impl<T: Real> Prepared<T> {
         let k_25ed17cc3b = h_e14fd72b95;
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
+        let k_25fe795489 = h_667959e847;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
         let k_263907c8af = pivot_x;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
+        let k_2782e972b6 = h_667959e847;
         let k_27a0a2f1c4 = h_36b281030b;
         let h_c6dfa486a3 = -(turret_x);
         let k_2809d02891 = h_c6dfa486a3;
         let k_280af17eb8 = h_0ab7e72840;
+        let k_282e0b39c0 = h_667959e847;
         let k_28ca603269 = h_fed14a3e65;
         let k_28ecc33d88 = h_fcc68df7f1;
         let k_290990e999 = h_6116794c7e;
@@ -2435,9 +2615,10 @@ impl<T: Real> Prepared<T> {
         let k_2f93934ed3 = h_fc69cb6b99;
         let k_3042464f80 = h_14bd3e67c9;
         let k_30d9bc18fc = h_122088ad34;
-        let h_d671d07669 = h_c2258727ec * ramp_damping;
-        let h_e89a2122ba = h_045057aaa8 * h_d671d07669;
-        let k_315a308706 = h_e89a2122ba;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let k_3104709fac = h_0ae4fcfdac;
+        let h_68f59ab76e = h_e82a107114 * ramp_damping;
+        let k_315a308706 = h_68f59ab76e;
         let k_316277ccee = h_0e81779363;
         let k_31778998b7 = h_c1d6640ec3;
         let h_d632ecebbf = h_22be2febf0 * h_5caebc85fb;
@@ -2446,10 +2627,10 @@ impl<T: Real> Prepared<T> {
         let k_32701ad5c4 = h_fc69cb6b99;
         let k_3273eeedf4 = h_1fe9c8964e;
         let k_328873d9ea = h_49694d9b9c;
+        let k_32c6b88b36 = h_e4e1dfedef;
         let k_33259c21d6 = h_14bd3e67c9;
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
         let k_3341ff912e = h_36b281030b;
@@ -2473,6 +2654,12 @@ impl<T: Real> Prepared<T> {
         let h_06ce18c71f = h_6116794c7e * h_a78c525189;
         let k_34a5f8cbaf = h_06ce18c71f;
         let k_34c75cdfd6 = h_2d778736f7;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_f7f201b864 = T::c(-2.0) * h_50ff316469 * h_c0a22ca4b2 * h_e3d49f066c;
+        let k_3533d19351 = h_f7f201b864;
         let k_35a787b21e = h_9f6c29308b;
         let k_36530a99fc = rocket_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
@@ -2488,9 +2675,9 @@ impl<T: Real> Prepared<T> {
         let k_37dd80258d = h_ca4231b082;
         let k_37e5c1d372 = h_30681fcf3b;
         let k_3847a33c15 = h_f0ab53e620;
-        let h_273a18ecdb = T::c(-4.0) * ramp_modulus;
-        let h_fb59460e9b = h_273a18ecdb * h_d671d07669;
-        let k_395bf6b5cb = h_fb59460e9b;
+        let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
+        let h_b008508fae = h_3e2429f370 * ramp_damping;
+        let k_395bf6b5cb = h_b008508fae;
         let k_396fb08904 = h_1fe9c8964e;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
         let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
@@ -2504,6 +2691,7 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
+        let k_3a3f893f54 = h_0b606b693e;
         let h_6e328098a7 = friction * h_ed4a788427;
         let k_3a5085de2f = h_6e328098a7;
         let k_3a85fcf407 = h_f9c32c44b4;
@@ -2549,12 +2737,15 @@ impl<T: Real> Prepared<T> {
         let k_3feb833930 = h_ed8e1d393f;
         let k_3ffbdbf94c = rocket_mass;
         let k_40507d1059 = h_68e780515a;
+        let k_40bd7814d1 = h_5361d08556;
+        let k_410e6e735c = h_fed14a3e65;
         let h_76544d33c9 = h_22be2febf0 * h_5868c035ed;
         let k_411519a67e = h_76544d33c9;
         let k_41872cfa58 = h_a7932e5189;
         let k_420a789b31 = h_1fe9c8964e;
         let h_8fea680598 = gravity * h_149cd765e5;
         let k_421c9a74da = h_8fea680598;
+        let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42a6eb8b78 = h_bcaa8d1793;
@@ -2589,6 +2780,7 @@ impl<T: Real> Prepared<T> {
         let k_4609025da6 = h_14bd3e67c9;
         let k_4611f1527b = rocket_mass;
         let k_4637c3ad6b = h_7aa874955a;
+        let k_4637e05466 = support_d;
         let k_46393eabee = h_36b281030b;
         let h_9f4085c9c1 = T::c(-0.08333333333333333) * h_a4c113b7e6;
         let h_3b88f7e595 = h_9f4085c9c1 * h_f3f1a0162a;
@@ -2659,6 +2851,7 @@ impl<T: Real> Prepared<T> {
         let k_4dcaed4fc1 = h_c1d6640ec3;
         let k_4de39f6dfb = h_827b024610;
         let k_4de704b7aa = h_320757b3ce;
+        let k_4df8850817 = h_4d007922bb;
         let k_4e0802f7cd = h_07915b0ca8;
         let k_4e10a6b380 = h_8485c6d702;
         let k_4e2cd504cf = h_30681fcf3b;
@@ -2701,20 +2894,22 @@ impl<T: Real> Prepared<T> {
         let h_cc6fa2e73c = gravity * h_58f74e0e2c;
         let h_4a2c720e93 = h_80f4b1769f + h_8bf1641a10 + h_cc6fa2e73c;
         let k_5183c758dd = h_4a2c720e93;
-        let h_9ce77a9969 = h_2d68f0464a + h_bcaa8d1793;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
-        let h_556fc126fb = h_5014c7988d + riding_mass;
-        let h_b9b9bf9313 = gravity * h_556fc126fb;
-        let h_2cbc6cbeb4 = h_9ce77a9969 + h_b9b9bf9313;
-        let k_5183c858dd = h_2cbc6cbeb4;
+        let h_45f6bfaaf1 = chassis_mass + turret_mass;
+        let h_9da521caa3 = carriage_mass + riding_mass;
+        let h_3ee640e167 = h_45f6bfaaf1 + h_9da521caa3;
+        let h_db2b5993b1 = h_15baeaf1c7 + h_3ee640e167;
+        let h_03bd009e8e = gravity * h_db2b5993b1;
+        let h_9ce77a9969 = h_2d68f0464a + h_bcaa8d1793;
+        let h_03277dbdea = h_03bd009e8e + h_9ce77a9969;
+        let k_5183c858dd = h_03277dbdea;
         let k_5195d895df = h_fc69cb6b99;
         let k_51b13ec9ed = h_9525088a27;
         let k_51ce0931c4 = h_1fe9c8964e;
         let k_51deb77c3b = h_0e81779363;
         let k_532ca8ebcf = rocket_mass;
         let k_5330672101 = h_bf42b846d7;
+        let k_53af721c0f = h_5361d08556;
         let k_53cfebd969 = h_8cf89c6b89;
         let k_53efa68c35 = h_9525088a27;
         let k_543a5709f6 = h_1fe9c8964e;
@@ -2768,6 +2963,8 @@ impl<T: Real> Prepared<T> {
         let k_5702408fe1 = rocket_mass;
         let k_571b4f93d3 = h_6e328098a7;
         let k_5735f342f9 = rocket_mass;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let k_575cece652 = h_f91dbb0a8f;
         let k_579e22fcdc = rocket_mass;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
@@ -2786,6 +2983,7 @@ impl<T: Real> Prepared<T> {
         let k_5a1e5410cc = h_6d6fef74a3;
         let k_5a355819eb = h_a78c525189;
         let k_5a449d7d1f = h_07915b0ca8;
+        let k_5a4caae0f8 = h_4d007922bb;
         let h_513145bb64 = -(h_77c7027acc);
         let k_5a80e1380f = h_513145bb64;
         let h_9bbe20fdc1 = -(h_757b781cd7);
@@ -2794,7 +2992,9 @@ impl<T: Real> Prepared<T> {
         let k_5a9b5f3856 = h_30681fcf3b;
         let k_5aaf9be3ef = h_1fe9c8964e;
         let k_5ac37c3d00 = h_7c57e923e4;
+        let k_5ad8f6d92c = h_ba7a1a7754;
         let k_5ae6e86557 = h_76544d33c9;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_0b22b51638 = gravity * turret_x;
         let h_4d93eeefdb = carriage_mass * h_0b22b51638;
@@ -2805,6 +3005,7 @@ impl<T: Real> Prepared<T> {
         let h_e09904d166 = h_00d6abf96c * h_07988d776a;
         let k_5b9a5e363e = h_e09904d166;
         let k_5be02cf540 = rocket_mass;
+        let k_5c111de8e9 = h_0b606b693e;
         let k_5c3ad8745b = h_14bd3e67c9;
         let k_5c4792aca9 = h_0e81779363;
         let k_5c6bc200a7 = h_1fe9c8964e;
@@ -2814,6 +3015,7 @@ impl<T: Real> Prepared<T> {
         let k_5cd3f6998c = h_192ecaf778;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
+        let k_5d4218d49e = h_667959e847;
         let h_2af9a8ddbd = h_ad72cd9084 * h_ee12c7eebc;
         let h_16c5dcc0aa = T::c(-0.002777777777777778) * h_2af9a8ddbd;
         let k_5d716373a6 = h_16c5dcc0aa;
@@ -2833,9 +3035,11 @@ impl<T: Real> Prepared<T> {
         let k_5ef280ec5c = h_7aa874955a;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f3bd96891 = h_e7c0b8a717;
+        let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f5a889a86 = h_1fe9c8964e;
         let k_5f68f87ad4 = h_4f6e71a2e4;
         let k_5fed8347fd = h_0e81779363;
+        let k_600198aad7 = girder_arm;
         let k_604cf55790 = h_f32cd54148;
         let k_6079034c78 = h_761aaae765;
         let k_60d42db0e5 = h_07988d776a;
@@ -2856,10 +3060,10 @@ impl<T: Real> Prepared<T> {
         let h_5674751183 = h_ed4a788427 * pivot_x;
         let k_62fa71db5f = h_5674751183;
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_1dcbdce02b = chassis_mass + h_77872a87cf + h_e41728780e;
-        let h_6735c3c890 = -(h_1dcbdce02b);
-        let h_ccd5d68ec4 = h_42d3ff96dd + h_6735c3c890;
-        let k_63007344cc = h_ccd5d68ec4;
+        let h_7551a30ae3 = h_245f147e9a + h_3ee640e167;
+        let h_d4047ab83d = -(h_7551a30ae3);
+        let h_0a2fce4617 = h_42d3ff96dd + h_d4047ab83d;
+        let k_63007344cc = h_0a2fce4617;
         let k_6355159a8c = h_fc69cb6b99;
         let k_6359dcd9f7 = h_6a509fe0a2;
         let k_63a169ad25 = h_2d778736f7;
@@ -2871,10 +3075,13 @@ impl<T: Real> Prepared<T> {
         let k_648bc8cf2c = h_fc69cb6b99;
         let k_64b181511c = h_5249c27cc6;
         let k_64db83b73c = h_36b281030b;
+        let k_64ded50da2 = h_667959e847;
         let k_650c1e7e6d = rocket_mass;
         let k_6516e4e643 = h_2d778736f7;
+        let k_6533460638 = h_967e269873;
         let k_655b6214b4 = rocket_mass;
         let k_65840a01ef = h_e7c0b8a717;
+        let k_659fd91b53 = h_ec55c4115e;
         let k_65a0dd5a56 = h_48de10cdb7;
         let k_65aaffecdd = h_50ff316469;
         let k_65bae96618 = h_1fe9c8964e;
@@ -2883,6 +3090,7 @@ impl<T: Real> Prepared<T> {
         let k_672b28d3ba = h_02fd34d3b9;
         let h_bbc8d1d173 = h_16bb0c2146 * h_9ffefc4aa0 * h_a272403f70;
         let k_6733ea8ba6 = h_bbc8d1d173;
+        let k_6736d69731 = h_667959e847;
         let k_679065762a = h_e7c0b8a717;
         let k_6795ad9df9 = h_0e81779363;
         let k_67c373c40b = h_9f6c29308b;
@@ -2893,6 +3101,8 @@ impl<T: Real> Prepared<T> {
         let k_68b91417ff = h_14bd3e67c9;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
+        let h_7b81e1831f = h_445ac66ced * h_e4e1dfedef;
+        let k_68fa952416 = h_7b81e1831f;
         let h_6b3c032769 = T::c(0.06666666666666667) * h_ce5a79d32c;
         let k_6900000370 = h_6b3c032769;
         let k_69084496f0 = h_1fe9c8964e;
@@ -2907,6 +3117,7 @@ impl<T: Real> Prepared<T> {
         let h_dcab1e5d67 = h_23c00a2b54 + h_6aa64b5f4a;
         let h_e86060a0da = T::c(-2.0) * h_dcab1e5d67;
         let k_6a325ff932 = h_e86060a0da;
+        let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6ab423dceb = h_0e81779363;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
@@ -2940,10 +3151,13 @@ impl<T: Real> Prepared<T> {
         let k_6df68b5eb4 = rocket_mass;
         let k_6e053c874c = h_0d65d033a4;
         let k_6e20c9869a = pivot_z;
+        let k_6e341a79a9 = ground_stiffness;
         let k_6e3b2da709 = h_4f6e71a2e4;
         let k_6e6828019d = h_43bde59b47;
         let k_6e9060818a = pivot_z;
         let k_6ec4627d78 = h_7878ce3508;
+        let k_6edd484365 = h_5361d08556;
+        let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
         let k_6f13454894 = h_e7c0b8a717;
         let k_6f37169f8c = h_c02b9b7745;
@@ -2955,13 +3169,13 @@ impl<T: Real> Prepared<T> {
         let k_709ff636ba = pivot_x;
         let k_70b9437a3e = h_2d778736f7;
         let k_70c6ce0a64 = rocket_mass;
-        let h_3ef694a06a = h_273a18ecdb * h_c2258727ec;
-        let k_70cfd4c719 = h_3ef694a06a;
-        let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
-        let k_710bdd553b = h_f3c8361ba7;
+        let k_70cfd4c719 = h_3e2429f370;
+        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
+        let k_710bdd553b = h_3d7cf63044;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let k_715e29891b = h_607b696390;
         let k_715f672e7e = h_36b281030b;
+        let k_71d45ef691 = h_667959e847;
         let k_71d823114c = h_1fe9c8964e;
         let k_7248152905 = h_d8c73dde41;
         let k_726c3dafea = h_a3a3ed8668;
@@ -2981,7 +3195,7 @@ impl<T: Real> Prepared<T> {
         let k_748434298a = h_e8a528315a;
         let k_74d9406e2c = h_ce04c7e55e;
         let k_74d9416e2c = h_5361d08556;
-        let k_75808391e9 = h_80b6c37a07;
+        let k_75808391e9 = h_39ca0342b0;
         let k_75ceaccb3f = rocket_mass;
         let k_75d5bfdfbf = h_9f6c29308b;
         let k_75dba71b5a = h_e7c0b8a717;
@@ -2992,10 +3206,12 @@ impl<T: Real> Prepared<T> {
         let k_7653d36ab4 = h_827b024610;
         let k_775d134138 = h_fcc68df7f1;
         let k_777493ba3b = h_0e81779363;
+        let k_779b6e5cf6 = h_667959e847;
         let h_3125f8b96b = T::c(-0.08333333333333333) * h_ea9e0ac2ac;
         let k_77f7679b02 = h_3125f8b96b;
         let k_783e3818f8 = h_36b281030b;
         let k_78cc22e555 = h_1fe9c8964e;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let k_796870e5a7 = h_5978a12f0a;
         let k_79a2058e6f = h_4f6e71a2e4;
         let k_79ac8fede4 = h_8f469a9529;
@@ -3044,7 +3260,6 @@ impl<T: Real> Prepared<T> {
         let k_7f8482e8ac = h_351efbea5e;
         let k_7f8c2cd7b2 = h_9f6c29308b;
         let k_7fb6244dea = h_761aaae765;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802b29b762 = h_c7ed5ae061;
@@ -3091,10 +3306,13 @@ impl<T: Real> Prepared<T> {
         let k_888f90afa3 = h_0d65d033a4;
         let k_88a9f0a3e0 = rocket_mass;
         let k_88e67c5112 = h_48de10cdb7;
+        let k_88e9e1c57c = h_967e269873;
         let k_893b29d0ba = h_1fe9c8964e;
         let k_8980c69e7b = h_9f6c29308b;
         let k_89ef25d351 = h_c51b06fcd5;
+        let k_8a3ed96f2b = h_667959e847;
         let k_8ad48da548 = h_bcaa8d1793;
+        let k_8ad85435e5 = h_f490559b3d;
         let h_57fce834e1 = T::c(4.0) * h_8848f41800 * h_c0a22ca4b2 * h_de87160fef;
         let k_8b0c54fb19 = h_57fce834e1;
         let k_8b27276ba3 = h_c66ccfd1ff;
@@ -3107,6 +3325,7 @@ impl<T: Real> Prepared<T> {
         let k_8b84ca3749 = pivot_x;
         let k_8ba39c7d52 = h_a7932e5189;
         let k_8c0661c9a1 = h_07539831b3;
+        let k_8c156f7270 = h_667959e847;
         let k_8c8f6f1cbb = h_0e81779363;
         let k_8ca4d5c52c = h_fc69cb6b99;
         let k_8d07713bc2 = h_30681fcf3b;
@@ -3123,8 +3342,8 @@ impl<T: Real> Prepared<T> {
         let k_8f34df3157 = h_fc69cb6b99;
         let k_8f4ea1dac8 = h_315f810e81;
         let k_8f5fbf74fd = h_55eebc20fd;
-        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
-        let k_8f8d6f1dec = h_442a4a8258;
+        let h_1ede72f701 = h_15baeaf1c7 + h_7551a30ae3;
+        let k_8f8d6f1dec = h_1ede72f701;
         let k_8fac629698 = h_6a509fe0a2;
         let k_8fd497c83c = h_5b33205e20;
         let k_9087c47036 = h_fc69cb6b99;
@@ -3132,6 +3351,7 @@ impl<T: Real> Prepared<T> {
         let k_90f85703b1 = h_ec0a077e3d;
         let k_9178336308 = h_8db51cdd4f;
         let k_919bd6bd5d = h_e7c0b8a717;
+        let k_927f9ed8d6 = h_667959e847;
         let k_928dec0cf9 = h_5978a12f0a;
         let k_928f4ea967 = h_18acbfeee6;
         let k_92a3bd3a48 = h_5043f15532;
@@ -3157,6 +3377,8 @@ impl<T: Real> Prepared<T> {
         let k_9659f6859d = h_a78c525189;
         let k_968ecb677c = h_30681fcf3b;
         let k_96a68e2110 = h_4f6e71a2e4;
+        let k_972420b7c3 = h_fed14a3e65;
+        let k_974465025b = h_027e423eda;
         let k_97b6bf7afc = h_01c87a494a;
         let k_97d9b2c0bd = h_fc69cb6b99;
         let k_97f8acaf6e = h_1fe9c8964e;
@@ -3201,6 +3423,7 @@ impl<T: Real> Prepared<T> {
         let k_9c58f905ed = h_3fe9cc5d38;
         let k_9c96366a29 = h_fc69cb6b99;
         let k_9cac8777e5 = h_36b281030b;
+        let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d3b9e45f0 = ground_stiffness;
         let k_9d500bbf2b = h_700148e033;
         let k_9d58266edb = h_0e81779363;
@@ -3235,11 +3458,13 @@ impl<T: Real> Prepared<T> {
         let k_a344ea744d = h_36b281030b;
         let k_a3a34a006f = h_c62ee47af7;
         let k_a3decc96cb = h_bcaa8d1793;
+        let k_a3e7a06b13 = h_667959e847;
         let k_a476e073a0 = h_95cebf10d5;
         let k_a4b5e5727a = h_2d778736f7;
         let k_a544fc8b6a = h_680523816a;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a55a52bd5f = h_b61587713f;
+        let k_a57a481143 = h_c66ccfd1ff;
         let k_a59551a9ec = h_fa5a6f9328;
         let k_a651fc757f = h_0e81779363;
         let k_a6e9e3c42c = h_5969861719;
@@ -3258,6 +3483,7 @@ impl<T: Real> Prepared<T> {
         let h_3bc1b596f4 = h_5831cbe380 * h_988058fb41;
         let k_a9cb45574e = h_3bc1b596f4;
         let k_a9ea892cc9 = h_761aaae765;
+        let k_a9f53044fc = h_667959e847;
         let k_aa3f85393a = h_1fe9c8964e;
         let k_aa6b42f245 = h_07915b0ca8;
         let k_aa759ab3cd = rocket_mass;
@@ -3273,6 +3499,8 @@ impl<T: Real> Prepared<T> {
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let k_ab7970653b = h_700148e033;
+        let k_ab7ba30d1c = h_667959e847;
+        let k_ac44f88863 = h_667959e847;
         let k_aca010a2fc = rocket_mass;
         let k_acc4b8ed38 = h_fc69cb6b99;
         let h_2b7c360f8f = h_07988d776a * h_22be2febf0;
@@ -3286,6 +3514,7 @@ impl<T: Real> Prepared<T> {
         let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
+        let k_addcb2737e = h_667959e847;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_ae4a09c340 = h_4f6e71a2e4;
         let k_ae6a82fd63 = h_2d778736f7;
@@ -3300,6 +3529,7 @@ impl<T: Real> Prepared<T> {
         let k_afef644ab1 = ground_stiffness;
         let k_b035ce70bd = h_761aaae765;
         let k_b0a3d612cb = h_0e81779363;
+        let k_b1189d3b26 = girder_arm;
         let k_b14340b226 = h_0d65d033a4;
         let k_b15b82f186 = rocket_mass;
         let h_0797f68aef = h_5971121d5f * riding_mass;
@@ -3363,10 +3593,11 @@ impl<T: Real> Prepared<T> {
         let h_bad35299de = h_9a80fa65e5 * h_f57905530d;
         let k_b94b4a7120 = h_bad35299de;
         let k_b9a8fc355c = h_e7c0b8a717;
-        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
-        let k_b9f6876817 = h_6d0a480813;
+        let h_c290ab93ed = T::c(0.5) * h_1ede72f701;
+        let k_b9f6876817 = h_c290ab93ed;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba234264db = h_1fe9c8964e;
+        let k_ba53cbb857 = h_667959e847;
         let k_ba6099f212 = h_0e81779363;
         let k_ba75ef5f76 = h_7e2b8bbce4;
         let k_ba76185ddc = h_f9853fca37;
@@ -3386,6 +3617,7 @@ impl<T: Real> Prepared<T> {
         let k_bc461886ba = h_8dd5fe9310;
         let h_4edf1a2272 = T::c(-2.6666666666666665) * h_02e55d5bc1 * h_e283b5818b;
         let k_bc461986ba = h_4edf1a2272;
+        let k_bc5612552c = ground_damping;
         let k_bc977770f4 = rocket_mass;
         let k_bc999acd42 = h_1f4dd85d9e;
         let k_bcbcb8dbe1 = h_ca4231b082;
@@ -3403,15 +3635,18 @@ impl<T: Real> Prepared<T> {
         let k_bdd509cf08 = h_5249c27cc6;
         let h_54692445dc = T::c(-0.005555555555555556) * h_0cec116157;
         let k_be3bf107be = h_54692445dc;
+        let k_be9c746199 = h_f490559b3d;
         let k_bea01259cc = h_1fe9c8964e;
         let k_bea5afea2a = h_e7c0b8a717;
         let k_beb9af18ed = h_1fe9c8964e;
         let k_bed8831e1b = h_36b281030b;
+        let k_bf4b77373c = h_667959e847;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf6e2368cd = h_aa62610c86;
         let k_bf6e2468cd = h_f490559b3d;
         let k_bf6f5e0e10 = h_225734decc;
+        let k_bf96d479d8 = h_e14fd72b95;
         let k_bfcc80a37c = h_1fee1cc90a;
         let k_bfccfa65a9 = h_0e81779363;
         let k_c00c21955f = h_c6164e632f;
@@ -3460,12 +3695,14 @@ impl<T: Real> Prepared<T> {
         let k_c83a573deb = h_c66ccfd1ff;
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
+        let k_c84544ec11 = h_f91dbb0a8f;
         let k_c864c5bdd1 = h_967e269873;
         let k_c8fdae96ab = h_fc69cb6b99;
         let k_c96edd14e0 = h_1b203681d0;
         let k_c977c8052f = h_fa5a6f9328;
         let k_c9818de63b = h_1fe9c8964e;
         let k_c981b1acdf = rocket_mass;
+        let k_ca48a0bf4f = h_fed14a3e65;
         let k_ca4ef266d6 = rocket_mass;
         let h_e86751510a = T::c(-0.5) * h_bcaa8d1793;
         let k_ca8b00e2bd = h_e86751510a;
@@ -3508,6 +3745,8 @@ impl<T: Real> Prepared<T> {
         let k_ced685bf52 = rocket_mass;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
+        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
+        let k_cf11409ca0 = h_f86299734c;
         let k_cf8edf42e4 = rocket_mass;
         let k_cfa2dd89f9 = stabilizer_mass;
         let h_884585b5e5 = T::c(0.000925925925925926) * h_3a3329e95e;
@@ -3521,12 +3760,14 @@ impl<T: Real> Prepared<T> {
         let k_d22d0bf9ef = h_5cddc9aadd;
         let k_d22e313add = h_7e2b8bbce4;
         let k_d24480db43 = h_2d778736f7;
+        let k_d26a3ef2e6 = h_667959e847;
         let h_0772c48a25 = h_260156174b * h_9cf355f44e;
         let k_d26d899153 = h_0772c48a25;
         let k_d276797b97 = h_e7c0b8a717;
         let k_d288527815 = h_761aaae765;
         let k_d2cbba1fe4 = h_0e81779363;
         let k_d2cfab1501 = support_d;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
         let k_d38371205f = h_c6dfa486a3;
         let k_d4ba4f1c86 = h_a3a3ed8668;
@@ -3534,6 +3775,7 @@ impl<T: Real> Prepared<T> {
         let k_d53285e119 = h_64aa0f8809;
         let k_d570195e72 = h_3e90b964c2;
         let k_d57859f14e = h_1fe9c8964e;
+        let k_d5fd27f1af = h_0b606b693e;
         let k_d676156c0b = h_f32cd54148;
         let h_9f9fb13c17 = ground_damping * h_2be58a67af;
         let k_d6e79dcf08 = h_9f9fb13c17;
@@ -3548,7 +3790,6 @@ impl<T: Real> Prepared<T> {
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7df7353a9 = h_f490559b3d;
         let k_d7df7653a9 = h_0b606b693e;
-        let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_39b9c42210 = h_522de4af53 * h_c0a22ca4b2;
         let h_dff45be8e1 = h_2d151e832d + h_39b9c42210;
         let h_16cf3db1da = h_dff45be8e1 * h_f5a50bb395;
@@ -3643,26 +3884,32 @@ impl<T: Real> Prepared<T> {
         let k_e6de8be0db = h_29df389ef4;
         let k_e73df69bca = h_0e81779363;
         let k_e748e630f6 = h_1fe9c8964e;
+        let k_e79fb363f2 = h_e14fd72b95;
+        let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
         let h_dd647669c2 = T::c(0.5) * h_615a93b381;
         let k_e7d62a6cf3 = h_dd647669c2;
         let k_e7f40bd470 = rocket_mass;
         let k_e80e5fa598 = h_7e2b8bbce4;
+        let k_e8f1d893bd = girder_stiffness;
         let k_e91bccc471 = h_e0b5535004;
         let k_e9c22e5aff = h_14bd3e67c9;
         let k_e9c933af67 = h_36b281030b;
         let k_e9e77ca19f = h_1fe9c8964e;
         let k_ea2626b44b = rocket_mass;
         let k_ea45958062 = h_5043f15532;
+        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea80a59228 = h_0e81779363;
         let k_eab03e89c5 = h_fed14a3e65;
         let k_eab03f89c5 = h_f490559b3d;
+        let k_eb69de3ec0 = h_027e423eda;
         let k_eba0208398 = h_fa5a6f9328;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_edab4337ca = gravity * h_8e6450c4d8;
-        let k_ec3b1cb028 = h_edab4337ca;
+        let h_f2339c9cdb = cm_height * h_8f21f83c47;
+        let k_ec3b1cb028 = h_f2339c9cdb;
         let k_ec72075ab6 = h_07915b0ca8;
+        let h_3972cf04f9 = h_445ac66ced * h_ec55c4115e;
+        let k_ecc58672f7 = h_3972cf04f9;
         let k_ed0984a74e = h_1b203681d0;
         let k_ed17c00778 = h_e86751510a;
         let h_218001fbea = ground_stiffness * h_2be58a67af;
@@ -3685,7 +3932,9 @@ impl<T: Real> Prepared<T> {
         let k_f025c14170 = h_a4c113b7e6;
         let k_f0d2b85be1 = h_ed4a788427;
         let k_f0ec9c1c57 = h_45b443cda4;
+        let k_f12d728d91 = h_667959e847;
         let k_f1334615f7 = pivot_z;
+        let k_f1ab2ce7c8 = h_667959e847;
         let k_f1bf398ecd = h_1fe9c8964e;
         let k_f1ddaf6670 = h_e440db9e8a;
         let k_f21c74fcf0 = h_967e269873;
@@ -3704,9 +3953,11 @@ impl<T: Real> Prepared<T> {
         let k_f462dc8db5 = h_36b281030b;
         let h_6f544dba58 = h_0cec116157 * h_5831cbe380;
         let k_f4789d183d = h_6f544dba58;
+        let k_f4f0ad158e = h_e14fd72b95;
         let k_f52e0ab92d = h_0e81779363;
         let h_2b3e18ea8a = T::c(0.03333333333333333) * h_bf9b8d6531;
         let k_f5b4fc9703 = h_2b3e18ea8a;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f70e3de31a = h_5249c27cc6;
         let k_f72814c9b8 = h_0e81779363;
         let k_f759ba06a1 = h_fa5a6f9328;
@@ -3724,19 +3975,21 @@ impl<T: Real> Prepared<T> {
         let k_f95b2a3a96 = h_14bd3e67c9;
         let k_f99af24148 = h_079fa9776a;
         let k_f9d7c0f3e0 = h_0e81779363;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
-            + h_a1b083d044;
-        let h_3311ad1c93 = gravity * h_31928e0e60;
-        let h_5515aa9781 = h_3311ad1c93 + h_986b306633 + h_a8095d87f3;
-        let k_f9d9faa03c = h_5515aa9781;
+        let h_8522633156 = chassis_mass + h_9da521caa3;
+        let h_e1928410b8 = cm_height * h_8522633156;
+        let h_b725d7936b = h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3 + h_a8f5659d33
+            + h_e1928410b8;
+        let h_f6852906b7 = gravity * h_b725d7936b;
+        let h_23ccea8156 = h_986b306633 + h_a8095d87f3 + h_f6852906b7;
+        let k_f9d9faa03c = h_23ccea8156;
         let k_f9f086f221 = h_0d65d033a4;
         let k_fa2a67c523 = h_700148e033;
         let k_fa2f8fc506 = h_4f6e71a2e4;
         let k_fa5a40e4c3 = h_0e81779363;
         let k_fa64295840 = h_4f6e71a2e4;
+        let k_fa83c012d4 = h_667959e847;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_faa54098a7 = h_122088ad34;
@@ -3747,8 +4000,8 @@ impl<T: Real> Prepared<T> {
         let k_fb1e14e2db = h_f333e14148;
         let k_fb42f8e13a = h_30681fcf3b;
         let k_fb51c6c610 = h_7aa874955a;
-        let h_765cdb4bcc = -(h_2cbc6cbeb4);
-        let k_fbef89d92a = h_765cdb4bcc;
+        let h_07815dd48b = -(h_03277dbdea);
+        let k_fbef89d92a = h_07815dd48b;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fce9a3caf5 = rocket_mass;
         let k_fd84ac5df1 = h_c51b06fcd5;
@@ -3759,6 +4012,7 @@ impl<T: Real> Prepared<T> {
         let k_fe4d9b69f3 = h_36b281030b;
         let h_6171d31be9 = T::c(-0.3333333333333333) * h_2e6fd97cfd;
         let k_fe52e33fb0 = h_6171d31be9;
+        let k_fe87189fed = h_667959e847;
         let k_fecb119054 = h_0e81779363;
         let k_ff2909e3f6 = h_6d10f20001;
         let k_ff950adfe3 = h_ed4a788427;
@@ -3782,6 +4036,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             friction,
             elevation_deg,
             pivot_x,
@@ -3847,6 +4102,8 @@ impl<T: Real> Prepared<T> {
             k_05f2150dfd,
             k_0607320e6c,
             k_060ead1f6b,
+            k_0643902347,
+            k_06bd8b5fa6,
             k_06c38d7605,
             k_070b5fa684,
             k_071ec94b82,
@@ -3877,6 +4134,8 @@ impl<T: Real> Prepared<T> {
             k_0a592c8108,
             k_0a5be5937a,
             k_0a743eb88c,
+            k_0aa4a87167,
+            k_0aaae8fcf8,
             k_0acf563111,
             k_0b59f6af95,
             k_0ba4498729,
@@ -3884,9 +4143,12 @@ impl<T: Real> Prepared<T> {
             k_0c258457c0,
             k_0c26eb8f9a,
             k_0c2cd937be,
+            k_0c8f3d63a9,
+            k_0cc1480529,
             k_0cdea79358,
             k_0cdeaa9358,
             k_0d073149cd,
+            k_0d44b098ff,
             k_0d5232f899,
             k_0d62f03501,
             k_0dc3157015,
@@ -3895,6 +4157,7 @@ impl<T: Real> Prepared<T> {
             k_0e0196e318,
             k_0eb6799831,
             k_0ec8d59847,
+            k_0f088dee7d,
             k_0f1ec55fc3,
             k_0f801711b1,
             k_0fc4ac8521,
@@ -3933,6 +4196,7 @@ impl<T: Real> Prepared<T> {
             k_152656c4a9,
             k_155c5aa52c,
             k_155cf9c2b5,
+            k_15fcaa0c13,
             k_16257770e1,
             k_16257c70e1,
             k_16362a0947,
@@ -3955,6 +4219,7 @@ impl<T: Real> Prepared<T> {
             k_1a19dc0084,
             k_1a49ed3523,
             k_1a7e25d6e5,
+            k_1a90aecf12,
             k_1aa2d3b250,
             k_1b2fc87421,
             k_1b2fcd7421,
@@ -3970,6 +4235,7 @@ impl<T: Real> Prepared<T> {
             k_1c4046d2c4,
             k_1c4170b354,
             k_1c92327cd8,
+            k_1c9ecd1ce8,
             k_1c9f112294,
             k_1d0010ed76,
             k_1d8483f946,
@@ -3977,8 +4243,11 @@ impl<T: Real> Prepared<T> {
             k_1da995942e,
             k_1e2fe1d0b6,
             k_1e36a14036,
+            k_1e5dff9f40,
+            k_1eec231cb0,
             k_1ef4c630d1,
             k_1f0ee98f34,
+            k_1f4c2ab43d,
             k_1f596b4fcd,
             k_20166b1629,
             k_201a4ef488,
@@ -4000,6 +4269,7 @@ impl<T: Real> Prepared<T> {
             k_225aa0637c,
             k_22ca6de105,
             k_23476a01ce,
+            k_2366015b23,
             k_2390c21c74,
             k_23a47b5aaf,
             k_240e212f54,
@@ -4014,14 +4284,17 @@ impl<T: Real> Prepared<T> {
             k_25ed17cc3b,
             k_25ed18cc3b,
             k_25f00f4a42,
+            k_25fe795489,
             k_26035bd29a,
             k_263907c8af,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
+            k_2782e972b6,
             k_27a0a2f1c4,
             k_2809d02891,
             k_280af17eb8,
+            k_282e0b39c0,
             k_28ca603269,
             k_28ecc33d88,
             k_290990e999,
@@ -4051,6 +4324,7 @@ impl<T: Real> Prepared<T> {
             k_2f93934ed3,
             k_3042464f80,
             k_30d9bc18fc,
+            k_3104709fac,
             k_315a308706,
             k_316277ccee,
             k_31778998b7,
@@ -4059,6 +4333,7 @@ impl<T: Real> Prepared<T> {
             k_32701ad5c4,
             k_3273eeedf4,
             k_328873d9ea,
+            k_32c6b88b36,
             k_33259c21d6,
             k_333bfd77eb,
             k_3341ff912e,
@@ -4076,6 +4351,8 @@ impl<T: Real> Prepared<T> {
             k_349ab16417,
             k_34a5f8cbaf,
             k_34c75cdfd6,
+            k_34cfeafecf,
+            k_3533d19351,
             k_35a787b21e,
             k_36530a99fc,
             k_366f1cbeae,
@@ -4095,6 +4372,7 @@ impl<T: Real> Prepared<T> {
             k_39fc34877b,
             k_3a207400d8,
             k_3a207900d8,
+            k_3a3f893f54,
             k_3a5085de2f,
             k_3a85fcf407,
             k_3a9a0dbf42,
@@ -4125,10 +4403,13 @@ impl<T: Real> Prepared<T> {
             k_3feb833930,
             k_3ffbdbf94c,
             k_40507d1059,
+            k_40bd7814d1,
+            k_410e6e735c,
             k_411519a67e,
             k_41872cfa58,
             k_420a789b31,
             k_421c9a74da,
+            k_4283d603a8,
             k_42a4ad89b5,
             k_42a6eb8b78,
             k_42e18926ea,
@@ -4150,6 +4431,7 @@ impl<T: Real> Prepared<T> {
             k_4609025da6,
             k_4611f1527b,
             k_4637c3ad6b,
+            k_4637e05466,
             k_46393eabee,
             k_46810f59c0,
             k_468429211c,
@@ -4193,6 +4475,7 @@ impl<T: Real> Prepared<T> {
             k_4dcaed4fc1,
             k_4de39f6dfb,
             k_4de704b7aa,
+            k_4df8850817,
             k_4e0802f7cd,
             k_4e10a6b380,
             k_4e2cd504cf,
@@ -4230,6 +4513,7 @@ impl<T: Real> Prepared<T> {
             k_51deb77c3b,
             k_532ca8ebcf,
             k_5330672101,
+            k_53af721c0f,
             k_53cfebd969,
             k_53efa68c35,
             k_543a5709f6,
@@ -4255,6 +4539,7 @@ impl<T: Real> Prepared<T> {
             k_5702408fe1,
             k_571b4f93d3,
             k_5735f342f9,
+            k_575cece652,
             k_579e22fcdc,
             k_57c56a38a2,
             k_58491316af,
@@ -4267,12 +4552,14 @@ impl<T: Real> Prepared<T> {
             k_5a1e5410cc,
             k_5a355819eb,
             k_5a449d7d1f,
+            k_5a4caae0f8,
             k_5a80e1380f,
             k_5a80e4380f,
             k_5a8a309796,
             k_5a9b5f3856,
             k_5aaf9be3ef,
             k_5ac37c3d00,
+            k_5ad8f6d92c,
             k_5ae6e86557,
             k_5b05b96a2c,
             k_5b05ba6a2c,
@@ -4281,6 +4568,7 @@ impl<T: Real> Prepared<T> {
             k_5b841c04a6,
             k_5b9a5e363e,
             k_5be02cf540,
+            k_5c111de8e9,
             k_5c3ad8745b,
             k_5c4792aca9,
             k_5c6bc200a7,
@@ -4288,6 +4576,7 @@ impl<T: Real> Prepared<T> {
             k_5cd3e4b617,
             k_5cd3f6998c,
             k_5d38c995c2,
+            k_5d4218d49e,
             k_5d716373a6,
             k_5dcaf13574,
             k_5de0c2a633,
@@ -4300,9 +4589,11 @@ impl<T: Real> Prepared<T> {
             k_5ef280ec5c,
             k_5f373a5cb0,
             k_5f3bd96891,
+            k_5f4aa876e5,
             k_5f5a889a86,
             k_5f68f87ad4,
             k_5fed8347fd,
+            k_600198aad7,
             k_604cf55790,
             k_6079034c78,
             k_60d42db0e5,
@@ -4329,10 +4620,13 @@ impl<T: Real> Prepared<T> {
             k_648bc8cf2c,
             k_64b181511c,
             k_64db83b73c,
+            k_64ded50da2,
             k_650c1e7e6d,
             k_6516e4e643,
+            k_6533460638,
             k_655b6214b4,
             k_65840a01ef,
+            k_659fd91b53,
             k_65a0dd5a56,
             k_65aaffecdd,
             k_65bae96618,
@@ -4340,6 +4634,7 @@ impl<T: Real> Prepared<T> {
             k_67100fb6ea,
             k_672b28d3ba,
             k_6733ea8ba6,
+            k_6736d69731,
             k_679065762a,
             k_6795ad9df9,
             k_67c373c40b,
@@ -4349,6 +4644,7 @@ impl<T: Real> Prepared<T> {
             k_68b91417ff,
             k_68c5530fcd,
             k_68c5560fcd,
+            k_68fa952416,
             k_6900000370,
             k_69084496f0,
             k_690a8531f9,
@@ -4356,6 +4652,7 @@ impl<T: Real> Prepared<T> {
             k_699eb9280e,
             k_69c3d7dab4,
             k_6a325ff932,
+            k_6a5c34ec19,
             k_6ab423dceb,
             k_6ad68f5eb8,
             k_6adc632f4e,
@@ -4379,10 +4676,13 @@ impl<T: Real> Prepared<T> {
             k_6df68b5eb4,
             k_6e053c874c,
             k_6e20c9869a,
+            k_6e341a79a9,
             k_6e3b2da709,
             k_6e6828019d,
             k_6e9060818a,
             k_6ec4627d78,
+            k_6edd484365,
+            k_6edd494365,
             k_6ee2bf789c,
             k_6f13454894,
             k_6f37169f8c,
@@ -4397,6 +4697,7 @@ impl<T: Real> Prepared<T> {
             k_710bdd553b,
             k_715e29891b,
             k_715f672e7e,
+            k_71d45ef691,
             k_71d823114c,
             k_7248152905,
             k_726c3dafea,
@@ -4424,9 +4725,11 @@ impl<T: Real> Prepared<T> {
             k_7653d36ab4,
             k_775d134138,
             k_777493ba3b,
+            k_779b6e5cf6,
             k_77f7679b02,
             k_783e3818f8,
             k_78cc22e555,
+            k_78ec0ac5dd,
             k_796870e5a7,
             k_79a2058e6f,
             k_79ac8fede4,
@@ -4506,10 +4809,13 @@ impl<T: Real> Prepared<T> {
             k_888f90afa3,
             k_88a9f0a3e0,
             k_88e67c5112,
+            k_88e9e1c57c,
             k_893b29d0ba,
             k_8980c69e7b,
             k_89ef25d351,
+            k_8a3ed96f2b,
             k_8ad48da548,
+            k_8ad85435e5,
             k_8b0c54fb19,
             k_8b27276ba3,
             k_8b272a6ba3,
@@ -4519,6 +4825,7 @@ impl<T: Real> Prepared<T> {
             k_8b84ca3749,
             k_8ba39c7d52,
             k_8c0661c9a1,
+            k_8c156f7270,
             k_8c8f6f1cbb,
             k_8ca4d5c52c,
             k_8d07713bc2,
@@ -4541,6 +4848,7 @@ impl<T: Real> Prepared<T> {
             k_90f85703b1,
             k_9178336308,
             k_919bd6bd5d,
+            k_927f9ed8d6,
             k_928dec0cf9,
             k_928f4ea967,
             k_92a3bd3a48,
@@ -4561,6 +4869,8 @@ impl<T: Real> Prepared<T> {
             k_9659f6859d,
             k_968ecb677c,
             k_96a68e2110,
+            k_972420b7c3,
+            k_974465025b,
             k_97b6bf7afc,
             k_97d9b2c0bd,
             k_97f8acaf6e,
@@ -4595,6 +4905,7 @@ impl<T: Real> Prepared<T> {
             k_9c58f905ed,
             k_9c96366a29,
             k_9cac8777e5,
+            k_9ce1d18d55,
             k_9d3b9e45f0,
             k_9d500bbf2b,
             k_9d58266edb,
@@ -4621,11 +4932,13 @@ impl<T: Real> Prepared<T> {
             k_a344ea744d,
             k_a3a34a006f,
             k_a3decc96cb,
+            k_a3e7a06b13,
             k_a476e073a0,
             k_a4b5e5727a,
             k_a544fc8b6a,
             k_a54c2fa192,
             k_a55a52bd5f,
+            k_a57a481143,
             k_a59551a9ec,
             k_a651fc757f,
             k_a6e9e3c42c,
@@ -4640,6 +4953,7 @@ impl<T: Real> Prepared<T> {
             k_a90a3b2457,
             k_a9cb45574e,
             k_a9ea892cc9,
+            k_a9f53044fc,
             k_aa3f85393a,
             k_aa6b42f245,
             k_aa759ab3cd,
@@ -4653,6 +4967,8 @@ impl<T: Real> Prepared<T> {
             k_ab60cfeb1f,
             k_ab790062cf,
             k_ab7970653b,
+            k_ab7ba30d1c,
+            k_ac44f88863,
             k_aca010a2fc,
             k_acc4b8ed38,
             k_ad17d30c7e,
@@ -4664,6 +4980,7 @@ impl<T: Real> Prepared<T> {
             k_ada9c26f93,
             k_adc8cf0794,
             k_adc8d00794,
+            k_addcb2737e,
             k_ae0f881cf2,
             k_ae4a09c340,
             k_ae6a82fd63,
@@ -4678,6 +4995,7 @@ impl<T: Real> Prepared<T> {
             k_afef644ab1,
             k_b035ce70bd,
             k_b0a3d612cb,
+            k_b1189d3b26,
             k_b14340b226,
             k_b15b82f186,
             k_b1f52362d2,
@@ -4721,6 +5039,7 @@ impl<T: Real> Prepared<T> {
             k_b9f6876817,
             k_ba0979ae78,
             k_ba234264db,
+            k_ba53cbb857,
             k_ba6099f212,
             k_ba75ef5f76,
             k_ba76185ddc,
@@ -4732,6 +5051,7 @@ impl<T: Real> Prepared<T> {
             k_bc1a008d48,
             k_bc461886ba,
             k_bc461986ba,
+            k_bc5612552c,
             k_bc977770f4,
             k_bc999acd42,
             k_bcbcb8dbe1,
@@ -4746,15 +5066,18 @@ impl<T: Real> Prepared<T> {
             k_bda7e391fd,
             k_bdd509cf08,
             k_be3bf107be,
+            k_be9c746199,
             k_bea01259cc,
             k_bea5afea2a,
             k_beb9af18ed,
             k_bed8831e1b,
+            k_bf4b77373c,
             k_bf5f7d9282,
             k_bf661a5b37,
             k_bf6e2368cd,
             k_bf6e2468cd,
             k_bf6f5e0e10,
+            k_bf96d479d8,
             k_bfcc80a37c,
             k_bfccfa65a9,
             k_c00c21955f,
@@ -4801,12 +5124,14 @@ impl<T: Real> Prepared<T> {
             k_c83a573deb,
             k_c83a583deb,
             k_c83e02c913,
+            k_c84544ec11,
             k_c864c5bdd1,
             k_c8fdae96ab,
             k_c96edd14e0,
             k_c977c8052f,
             k_c9818de63b,
             k_c981b1acdf,
+            k_ca48a0bf4f,
             k_ca4ef266d6,
             k_ca8b00e2bd,
             k_caa6095e52,
@@ -4837,6 +5162,7 @@ impl<T: Real> Prepared<T> {
             k_ced685bf52,
             k_cee3c361fb,
             k_cef7ffb517,
+            k_cf11409ca0,
             k_cf8edf42e4,
             k_cfa2dd89f9,
             k_cfb6379493,
@@ -4849,11 +5175,13 @@ impl<T: Real> Prepared<T> {
             k_d22d0bf9ef,
             k_d22e313add,
             k_d24480db43,
+            k_d26a3ef2e6,
             k_d26d899153,
             k_d276797b97,
             k_d288527815,
             k_d2cbba1fe4,
             k_d2cfab1501,
+            k_d368dca297,
             k_d369aea374,
             k_d38371205f,
             k_d4ba4f1c86,
@@ -4861,6 +5189,7 @@ impl<T: Real> Prepared<T> {
             k_d53285e119,
             k_d570195e72,
             k_d57859f14e,
+            k_d5fd27f1af,
             k_d676156c0b,
             k_d6e79dcf08,
             k_d71e211644,
@@ -4948,23 +5277,29 @@ impl<T: Real> Prepared<T> {
             k_e6de8be0db,
             k_e73df69bca,
             k_e748e630f6,
+            k_e79fb363f2,
+            k_e79fb463f2,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_e7d62a6cf3,
             k_e7f40bd470,
             k_e80e5fa598,
+            k_e8f1d893bd,
             k_e91bccc471,
             k_e9c22e5aff,
             k_e9c933af67,
             k_e9e77ca19f,
             k_ea2626b44b,
             k_ea45958062,
+            k_ea53504dcc,
             k_ea80a59228,
             k_eab03e89c5,
             k_eab03f89c5,
+            k_eb69de3ec0,
             k_eba0208398,
             k_ec3b1cb028,
             k_ec72075ab6,
+            k_ecc58672f7,
             k_ed0984a74e,
             k_ed17c00778,
             k_ed3426c91d,
@@ -4984,7 +5319,9 @@ impl<T: Real> Prepared<T> {
             k_f025c14170,
             k_f0d2b85be1,
             k_f0ec9c1c57,
+            k_f12d728d91,
             k_f1334615f7,
+            k_f1ab2ce7c8,
             k_f1bf398ecd,
             k_f1ddaf6670,
             k_f21c74fcf0,
@@ -4996,8 +5333,10 @@ impl<T: Real> Prepared<T> {
             k_f45f27a751,
             k_f462dc8db5,
             k_f4789d183d,
+            k_f4f0ad158e,
             k_f52e0ab92d,
             k_f5b4fc9703,
+            k_f697b3ee5e,
             k_f70e3de31a,
             k_f72814c9b8,
             k_f759ba06a1,
@@ -5019,6 +5358,7 @@ impl<T: Real> Prepared<T> {
             k_fa2f8fc506,
             k_fa5a40e4c3,
             k_fa64295840,
+            k_fa83c012d4,
             k_fa8c33ea3d,
             k_faa54098a7,
             k_fab6348500,
@@ -5037,6 +5377,7 @@ impl<T: Real> Prepared<T> {
             k_fe28700303,
             k_fe4d9b69f3,
             k_fe52e33fb0,
+            k_fe87189fed,
             k_fecb119054,
             k_ff2909e3f6,
             k_ff950adfe3,
@@ -5065,7 +5406,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi2)
 ///- `13`: f[3] (equation of xi3)
 ///
-///Total ops: 316 per call (197 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
+///Total ops: 316 per call (198 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5346,7 +5687,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 174 per call (202 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
+///Total ops: 174 per call (201 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5523,7 +5864,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 242 per call (193 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+///Total ops: 242 per call (194 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6034,6 +6375,258 @@ pub fn outputs<T: Real>(
         t_8441aa1077,
         t_3f67e867e9,
         t_d254133ea4,
+    ]
+}
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///
+///Total ops: 22 per call (18 hoisted to `Prepared::new`; 66 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 6] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_182e6509fe = pre.k_78ec0ac5dd * xi0;
+    let t_1c5ba4d2e9 = dxi0 * pre.k_1a90aecf12;
+    let t_3c8c4144b8 = pre.k_0643902347 * xi1;
+    let t_d6000ec042 = dxi1 * pre.k_40bd7814d1;
+    let t_8aa8adf1e9 = t_182e6509fe + t_1c5ba4d2e9 + t_3c8c4144b8 + t_d6000ec042;
+    let t_7cd5f6177a = contact_a * t_8aa8adf1e9;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_953dabd85f = dxi0 * pre.k_6a5c34ec19;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_db88035b16 = dxi1 * pre.k_bf96d479d8;
+    let t_b36a58760f = t_2e68d3eec3 + t_953dabd85f + t_bb6126351b + t_db88035b16;
+    let t_688193caa1 = contact_d * t_b36a58760f;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    [t_7cd5f6177a, t_688193caa1, t_1b92fdf2a4, t_fa6cbe8c47, t_f1020ff8b8, t_fc7620161a]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///
+///Total ops: 22 per call (18 hoisted to `Prepared::new`; 66 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 6] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[3];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let a0 = a[0];
+    let a1 = a[1];
+    let t_1a3318d8be = dxi0 * pre.k_d368dca297;
+    let t_3026796a7a = a0 * pre.k_6edd494365;
+    let t_823aab4e42 = dxi1 * pre.k_be9c746199;
+    let t_d850486fc3 = a1 * pre.k_6edd484365;
+    let t_5356640638 = t_1a3318d8be + t_3026796a7a + t_823aab4e42 + t_d850486fc3;
+    let t_0edc3e2003 = contact_a * t_5356640638;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_42b1683962 = a1 * pre.k_e79fb363f2;
+    let t_7fa50495af = a0 * pre.k_e79fb463f2;
+    let t_7a976db992 = t_0edc2e8166 + t_41a068838a + t_42b1683962 + t_7fa50495af;
+    let t_acef1afb4d = contact_d * t_7a976db992;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    [t_0edc3e2003, t_acef1afb4d, t_dded330566, t_36382557f6, t_a4d3470e40, t_4c94ff2e1c]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 22 per call (8 hoisted to `Prepared::new`; 198 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[3];
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    [
+        t_d519c4bc8d,
+        t_1e6c678dd5,
+        t_e844a24b05,
+        t_20c78c1e0c,
+        t_abffb0b85d,
+        t_89cf42c479,
+        t_0d5e288f57,
+        t_dbee9a58ad,
+        t_aa5e637b41,
+        t_2948086b4b,
+        t_84a277091c,
+        t_159228a50b,
+        t_51fac20eef,
+        t_d55c126845,
+        t_9cd064e7ef,
+        t_296c29fc89,
+        t_33e13e10b8,
+        t_175803d8e8,
+        t_d6509ff84c,
+        t_ad6c3fa8b3,
+        t_6d2432e40a,
+        t_db12fbac09,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[23];
+    let ramp_length = p[24];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
@@ -6836,119 +7429,123 @@ pub fn input_jacobian<T: Real>(
 ///- `9`: dr[0]/dgirder_arm
 ///- `10`: dr[0]/dramp_modulus
 ///- `11`: dr[0]/dramp_area_moment
-///- `12`: dr[0]/dfriction
-///- `13`: dr[0]/delevation_deg
-///- `14`: dr[0]/dpivot_x
-///- `15`: dr[0]/dpivot_z
-///- `16`: dr[0]/dturret_x
-///- `17`: dr[0]/dturret_z
-///- `18`: dr[0]/dcarriage_z
-///- `19`: dr[0]/dsupport_a
-///- `20`: dr[0]/dsupport_d
-///- `21`: dr[0]/dcm_height
-///- `22`: dr[0]/dramp_support
-///- `23`: dr[0]/dramp_length
-///- `24`: dr[0]/dchassis_pitch_inertia
-///- `25`: dr[0]/dground_damping
-///- `26`: dr[0]/dgirder_damping
-///- `27`: dr[0]/dramp_damping
-///- `28`: dr[0]/driding_mass
-///- `29`: dr[1]/dgravity
-///- `30`: dr[1]/dchassis_mass
-///- `31`: dr[1]/dstabilizer_mass
-///- `32`: dr[1]/dturret_mass
-///- `33`: dr[1]/dcarriage_mass
-///- `34`: dr[1]/dramp_mass_per_length
-///- `35`: dr[1]/drocket_mass
-///- `36`: dr[1]/dground_stiffness
-///- `37`: dr[1]/dgirder_stiffness
-///- `38`: dr[1]/dgirder_arm
-///- `39`: dr[1]/dramp_modulus
-///- `40`: dr[1]/dramp_area_moment
-///- `41`: dr[1]/dfriction
-///- `42`: dr[1]/delevation_deg
-///- `43`: dr[1]/dpivot_x
-///- `44`: dr[1]/dpivot_z
-///- `45`: dr[1]/dturret_x
-///- `46`: dr[1]/dturret_z
-///- `47`: dr[1]/dcarriage_z
-///- `48`: dr[1]/dsupport_a
-///- `49`: dr[1]/dsupport_d
-///- `50`: dr[1]/dcm_height
-///- `51`: dr[1]/dramp_support
-///- `52`: dr[1]/dramp_length
-///- `53`: dr[1]/dchassis_pitch_inertia
-///- `54`: dr[1]/dground_damping
-///- `55`: dr[1]/dgirder_damping
-///- `56`: dr[1]/dramp_damping
-///- `57`: dr[1]/driding_mass
-///- `58`: dr[2]/dgravity
-///- `59`: dr[2]/dchassis_mass
-///- `60`: dr[2]/dstabilizer_mass
-///- `61`: dr[2]/dturret_mass
-///- `62`: dr[2]/dcarriage_mass
-///- `63`: dr[2]/dramp_mass_per_length
-///- `64`: dr[2]/drocket_mass
-///- `65`: dr[2]/dground_stiffness
-///- `66`: dr[2]/dgirder_stiffness
-///- `67`: dr[2]/dgirder_arm
-///- `68`: dr[2]/dramp_modulus
-///- `69`: dr[2]/dramp_area_moment
-///- `70`: dr[2]/dfriction
-///- `71`: dr[2]/delevation_deg
-///- `72`: dr[2]/dpivot_x
-///- `73`: dr[2]/dpivot_z
-///- `74`: dr[2]/dturret_x
-///- `75`: dr[2]/dturret_z
-///- `76`: dr[2]/dcarriage_z
-///- `77`: dr[2]/dsupport_a
-///- `78`: dr[2]/dsupport_d
-///- `79`: dr[2]/dcm_height
-///- `80`: dr[2]/dramp_support
-///- `81`: dr[2]/dramp_length
-///- `82`: dr[2]/dchassis_pitch_inertia
-///- `83`: dr[2]/dground_damping
-///- `84`: dr[2]/dgirder_damping
-///- `85`: dr[2]/dramp_damping
-///- `86`: dr[2]/driding_mass
-///- `87`: dr[3]/dgravity
-///- `88`: dr[3]/dchassis_mass
-///- `89`: dr[3]/dstabilizer_mass
-///- `90`: dr[3]/dturret_mass
-///- `91`: dr[3]/dcarriage_mass
-///- `92`: dr[3]/dramp_mass_per_length
-///- `93`: dr[3]/drocket_mass
-///- `94`: dr[3]/dground_stiffness
-///- `95`: dr[3]/dgirder_stiffness
-///- `96`: dr[3]/dgirder_arm
-///- `97`: dr[3]/dramp_modulus
-///- `98`: dr[3]/dramp_area_moment
-///- `99`: dr[3]/dfriction
-///- `100`: dr[3]/delevation_deg
-///- `101`: dr[3]/dpivot_x
-///- `102`: dr[3]/dpivot_z
-///- `103`: dr[3]/dturret_x
-///- `104`: dr[3]/dturret_z
-///- `105`: dr[3]/dcarriage_z
-///- `106`: dr[3]/dsupport_a
-///- `107`: dr[3]/dsupport_d
-///- `108`: dr[3]/dcm_height
-///- `109`: dr[3]/dramp_support
-///- `110`: dr[3]/dramp_length
-///- `111`: dr[3]/dchassis_pitch_inertia
-///- `112`: dr[3]/dground_damping
-///- `113`: dr[3]/dgirder_damping
-///- `114`: dr[3]/dramp_damping
-///- `115`: dr[3]/driding_mass
+///- `12`: dr[0]/dramp_section_modulus
+///- `13`: dr[0]/dfriction
+///- `14`: dr[0]/delevation_deg
+///- `15`: dr[0]/dpivot_x
+///- `16`: dr[0]/dpivot_z
+///- `17`: dr[0]/dturret_x
+///- `18`: dr[0]/dturret_z
+///- `19`: dr[0]/dcarriage_z
+///- `20`: dr[0]/dsupport_a
+///- `21`: dr[0]/dsupport_d
+///- `22`: dr[0]/dcm_height
+///- `23`: dr[0]/dramp_support
+///- `24`: dr[0]/dramp_length
+///- `25`: dr[0]/dchassis_pitch_inertia
+///- `26`: dr[0]/dground_damping
+///- `27`: dr[0]/dgirder_damping
+///- `28`: dr[0]/dramp_damping
+///- `29`: dr[0]/driding_mass
+///- `30`: dr[1]/dgravity
+///- `31`: dr[1]/dchassis_mass
+///- `32`: dr[1]/dstabilizer_mass
+///- `33`: dr[1]/dturret_mass
+///- `34`: dr[1]/dcarriage_mass
+///- `35`: dr[1]/dramp_mass_per_length
+///- `36`: dr[1]/drocket_mass
+///- `37`: dr[1]/dground_stiffness
+///- `38`: dr[1]/dgirder_stiffness
+///- `39`: dr[1]/dgirder_arm
+///- `40`: dr[1]/dramp_modulus
+///- `41`: dr[1]/dramp_area_moment
+///- `42`: dr[1]/dramp_section_modulus
+///- `43`: dr[1]/dfriction
+///- `44`: dr[1]/delevation_deg
+///- `45`: dr[1]/dpivot_x
+///- `46`: dr[1]/dpivot_z
+///- `47`: dr[1]/dturret_x
+///- `48`: dr[1]/dturret_z
+///- `49`: dr[1]/dcarriage_z
+///- `50`: dr[1]/dsupport_a
+///- `51`: dr[1]/dsupport_d
+///- `52`: dr[1]/dcm_height
+///- `53`: dr[1]/dramp_support
+///- `54`: dr[1]/dramp_length
+///- `55`: dr[1]/dchassis_pitch_inertia
+///- `56`: dr[1]/dground_damping
+///- `57`: dr[1]/dgirder_damping
+///- `58`: dr[1]/dramp_damping
+///- `59`: dr[1]/driding_mass
+///- `60`: dr[2]/dgravity
+///- `61`: dr[2]/dchassis_mass
+///- `62`: dr[2]/dstabilizer_mass
+///- `63`: dr[2]/dturret_mass
+///- `64`: dr[2]/dcarriage_mass
+///- `65`: dr[2]/dramp_mass_per_length
+///- `66`: dr[2]/drocket_mass
+///- `67`: dr[2]/dground_stiffness
+///- `68`: dr[2]/dgirder_stiffness
+///- `69`: dr[2]/dgirder_arm
+///- `70`: dr[2]/dramp_modulus
+///- `71`: dr[2]/dramp_area_moment
+///- `72`: dr[2]/dramp_section_modulus
+///- `73`: dr[2]/dfriction
+///- `74`: dr[2]/delevation_deg
+///- `75`: dr[2]/dpivot_x
+///- `76`: dr[2]/dpivot_z
+///- `77`: dr[2]/dturret_x
+///- `78`: dr[2]/dturret_z
+///- `79`: dr[2]/dcarriage_z
+///- `80`: dr[2]/dsupport_a
+///- `81`: dr[2]/dsupport_d
+///- `82`: dr[2]/dcm_height
+///- `83`: dr[2]/dramp_support
+///- `84`: dr[2]/dramp_length
+///- `85`: dr[2]/dchassis_pitch_inertia
+///- `86`: dr[2]/dground_damping
+///- `87`: dr[2]/dgirder_damping
+///- `88`: dr[2]/dramp_damping
+///- `89`: dr[2]/driding_mass
+///- `90`: dr[3]/dgravity
+///- `91`: dr[3]/dchassis_mass
+///- `92`: dr[3]/dstabilizer_mass
+///- `93`: dr[3]/dturret_mass
+///- `94`: dr[3]/dcarriage_mass
+///- `95`: dr[3]/dramp_mass_per_length
+///- `96`: dr[3]/drocket_mass
+///- `97`: dr[3]/dground_stiffness
+///- `98`: dr[3]/dgirder_stiffness
+///- `99`: dr[3]/dgirder_arm
+///- `100`: dr[3]/dramp_modulus
+///- `101`: dr[3]/dramp_area_moment
+///- `102`: dr[3]/dramp_section_modulus
+///- `103`: dr[3]/dfriction
+///- `104`: dr[3]/delevation_deg
+///- `105`: dr[3]/dpivot_x
+///- `106`: dr[3]/dpivot_z
+///- `107`: dr[3]/dturret_x
+///- `108`: dr[3]/dturret_z
+///- `109`: dr[3]/dcarriage_z
+///- `110`: dr[3]/dsupport_a
+///- `111`: dr[3]/dsupport_d
+///- `112`: dr[3]/dcm_height
+///- `113`: dr[3]/dramp_support
+///- `114`: dr[3]/dramp_length
+///- `115`: dr[3]/dchassis_pitch_inertia
+///- `116`: dr[3]/dground_damping
+///- `117`: dr[3]/dgirder_damping
+///- `118`: dr[3]/dramp_damping
+///- `119`: dr[3]/driding_mass
 ///
-///Total ops: 1310 per call (472 hoisted to `Prepared::new`; 9592 in the expression trees before elimination).
+///Total ops: 1310 per call (474 hoisted to `Prepared::new`; 9592 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 116] {
+) -> [T; 120] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi2 = q[2];
@@ -8013,6 +8610,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_29a1c7d1f4,
         t_66eb86146f,
         T::c(0.0),
@@ -8041,6 +8639,7 @@ pub fn parameter_jacobian<T: Real>(
         t_91518b3bdb,
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_219f0f759d,
         t_e8d75e6691,
         t_d5802391a0,
@@ -8065,6 +8664,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_f5c66e5968,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -8099,6 +8699,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_85c564e438,
         t_db085145a0,
+        T::c(0.0),
         t_1bb4e457f2,
         t_83f7b59226,
         t_b58d7a33bb,
@@ -8401,342 +9002,354 @@ pub fn output_jacobian<T: Real>(
 ///- `9`: d(ground_compression_a)/dgirder_arm
 ///- `10`: d(ground_compression_a)/dramp_modulus
 ///- `11`: d(ground_compression_a)/dramp_area_moment
-///- `12`: d(ground_compression_a)/dfriction
-///- `13`: d(ground_compression_a)/delevation_deg
-///- `14`: d(ground_compression_a)/dpivot_x
-///- `15`: d(ground_compression_a)/dpivot_z
-///- `16`: d(ground_compression_a)/dturret_x
-///- `17`: d(ground_compression_a)/dturret_z
-///- `18`: d(ground_compression_a)/dcarriage_z
-///- `19`: d(ground_compression_a)/dsupport_a
-///- `20`: d(ground_compression_a)/dsupport_d
-///- `21`: d(ground_compression_a)/dcm_height
-///- `22`: d(ground_compression_a)/dramp_support
-///- `23`: d(ground_compression_a)/dramp_length
-///- `24`: d(ground_compression_a)/dchassis_pitch_inertia
-///- `25`: d(ground_compression_a)/dground_damping
-///- `26`: d(ground_compression_a)/dgirder_damping
-///- `27`: d(ground_compression_a)/dramp_damping
-///- `28`: d(ground_compression_a)/driding_mass
-///- `29`: d(ground_compression_d)/dgravity
-///- `30`: d(ground_compression_d)/dchassis_mass
-///- `31`: d(ground_compression_d)/dstabilizer_mass
-///- `32`: d(ground_compression_d)/dturret_mass
-///- `33`: d(ground_compression_d)/dcarriage_mass
-///- `34`: d(ground_compression_d)/dramp_mass_per_length
-///- `35`: d(ground_compression_d)/drocket_mass
-///- `36`: d(ground_compression_d)/dground_stiffness
-///- `37`: d(ground_compression_d)/dgirder_stiffness
-///- `38`: d(ground_compression_d)/dgirder_arm
-///- `39`: d(ground_compression_d)/dramp_modulus
-///- `40`: d(ground_compression_d)/dramp_area_moment
-///- `41`: d(ground_compression_d)/dfriction
-///- `42`: d(ground_compression_d)/delevation_deg
-///- `43`: d(ground_compression_d)/dpivot_x
-///- `44`: d(ground_compression_d)/dpivot_z
-///- `45`: d(ground_compression_d)/dturret_x
-///- `46`: d(ground_compression_d)/dturret_z
-///- `47`: d(ground_compression_d)/dcarriage_z
-///- `48`: d(ground_compression_d)/dsupport_a
-///- `49`: d(ground_compression_d)/dsupport_d
-///- `50`: d(ground_compression_d)/dcm_height
-///- `51`: d(ground_compression_d)/dramp_support
-///- `52`: d(ground_compression_d)/dramp_length
-///- `53`: d(ground_compression_d)/dchassis_pitch_inertia
-///- `54`: d(ground_compression_d)/dground_damping
-///- `55`: d(ground_compression_d)/dgirder_damping
-///- `56`: d(ground_compression_d)/dramp_damping
-///- `57`: d(ground_compression_d)/driding_mass
-///- `58`: d(tip_deflection)/dgravity
-///- `59`: d(tip_deflection)/dchassis_mass
-///- `60`: d(tip_deflection)/dstabilizer_mass
-///- `61`: d(tip_deflection)/dturret_mass
-///- `62`: d(tip_deflection)/dcarriage_mass
-///- `63`: d(tip_deflection)/dramp_mass_per_length
-///- `64`: d(tip_deflection)/drocket_mass
-///- `65`: d(tip_deflection)/dground_stiffness
-///- `66`: d(tip_deflection)/dgirder_stiffness
-///- `67`: d(tip_deflection)/dgirder_arm
-///- `68`: d(tip_deflection)/dramp_modulus
-///- `69`: d(tip_deflection)/dramp_area_moment
-///- `70`: d(tip_deflection)/dfriction
-///- `71`: d(tip_deflection)/delevation_deg
-///- `72`: d(tip_deflection)/dpivot_x
-///- `73`: d(tip_deflection)/dpivot_z
-///- `74`: d(tip_deflection)/dturret_x
-///- `75`: d(tip_deflection)/dturret_z
-///- `76`: d(tip_deflection)/dcarriage_z
-///- `77`: d(tip_deflection)/dsupport_a
-///- `78`: d(tip_deflection)/dsupport_d
-///- `79`: d(tip_deflection)/dcm_height
-///- `80`: d(tip_deflection)/dramp_support
-///- `81`: d(tip_deflection)/dramp_length
-///- `82`: d(tip_deflection)/dchassis_pitch_inertia
-///- `83`: d(tip_deflection)/dground_damping
-///- `84`: d(tip_deflection)/dgirder_damping
-///- `85`: d(tip_deflection)/dramp_damping
-///- `86`: d(tip_deflection)/driding_mass
-///- `87`: d(tip_direction)/dgravity
-///- `88`: d(tip_direction)/dchassis_mass
-///- `89`: d(tip_direction)/dstabilizer_mass
-///- `90`: d(tip_direction)/dturret_mass
-///- `91`: d(tip_direction)/dcarriage_mass
-///- `92`: d(tip_direction)/dramp_mass_per_length
-///- `93`: d(tip_direction)/drocket_mass
-///- `94`: d(tip_direction)/dground_stiffness
-///- `95`: d(tip_direction)/dgirder_stiffness
-///- `96`: d(tip_direction)/dgirder_arm
-///- `97`: d(tip_direction)/dramp_modulus
-///- `98`: d(tip_direction)/dramp_area_moment
-///- `99`: d(tip_direction)/dfriction
-///- `100`: d(tip_direction)/delevation_deg
-///- `101`: d(tip_direction)/dpivot_x
-///- `102`: d(tip_direction)/dpivot_z
-///- `103`: d(tip_direction)/dturret_x
-///- `104`: d(tip_direction)/dturret_z
-///- `105`: d(tip_direction)/dcarriage_z
-///- `106`: d(tip_direction)/dsupport_a
-///- `107`: d(tip_direction)/dsupport_d
-///- `108`: d(tip_direction)/dcm_height
-///- `109`: d(tip_direction)/dramp_support
-///- `110`: d(tip_direction)/dramp_length
-///- `111`: d(tip_direction)/dchassis_pitch_inertia
-///- `112`: d(tip_direction)/dground_damping
-///- `113`: d(tip_direction)/dgirder_damping
-///- `114`: d(tip_direction)/dramp_damping
-///- `115`: d(tip_direction)/driding_mass
-///- `116`: d(rocket_x)/dgravity
-///- `117`: d(rocket_x)/dchassis_mass
-///- `118`: d(rocket_x)/dstabilizer_mass
-///- `119`: d(rocket_x)/dturret_mass
-///- `120`: d(rocket_x)/dcarriage_mass
-///- `121`: d(rocket_x)/dramp_mass_per_length
-///- `122`: d(rocket_x)/drocket_mass
-///- `123`: d(rocket_x)/dground_stiffness
-///- `124`: d(rocket_x)/dgirder_stiffness
-///- `125`: d(rocket_x)/dgirder_arm
-///- `126`: d(rocket_x)/dramp_modulus
-///- `127`: d(rocket_x)/dramp_area_moment
-///- `128`: d(rocket_x)/dfriction
-///- `129`: d(rocket_x)/delevation_deg
-///- `130`: d(rocket_x)/dpivot_x
-///- `131`: d(rocket_x)/dpivot_z
-///- `132`: d(rocket_x)/dturret_x
-///- `133`: d(rocket_x)/dturret_z
-///- `134`: d(rocket_x)/dcarriage_z
-///- `135`: d(rocket_x)/dsupport_a
-///- `136`: d(rocket_x)/dsupport_d
-///- `137`: d(rocket_x)/dcm_height
-///- `138`: d(rocket_x)/dramp_support
-///- `139`: d(rocket_x)/dramp_length
-///- `140`: d(rocket_x)/dchassis_pitch_inertia
-///- `141`: d(rocket_x)/dground_damping
-///- `142`: d(rocket_x)/dgirder_damping
-///- `143`: d(rocket_x)/dramp_damping
-///- `144`: d(rocket_x)/driding_mass
-///- `145`: d(rocket_z)/dgravity
-///- `146`: d(rocket_z)/dchassis_mass
-///- `147`: d(rocket_z)/dstabilizer_mass
-///- `148`: d(rocket_z)/dturret_mass
-///- `149`: d(rocket_z)/dcarriage_mass
-///- `150`: d(rocket_z)/dramp_mass_per_length
-///- `151`: d(rocket_z)/drocket_mass
-///- `152`: d(rocket_z)/dground_stiffness
-///- `153`: d(rocket_z)/dgirder_stiffness
-///- `154`: d(rocket_z)/dgirder_arm
-///- `155`: d(rocket_z)/dramp_modulus
-///- `156`: d(rocket_z)/dramp_area_moment
-///- `157`: d(rocket_z)/dfriction
-///- `158`: d(rocket_z)/delevation_deg
-///- `159`: d(rocket_z)/dpivot_x
-///- `160`: d(rocket_z)/dpivot_z
-///- `161`: d(rocket_z)/dturret_x
-///- `162`: d(rocket_z)/dturret_z
-///- `163`: d(rocket_z)/dcarriage_z
-///- `164`: d(rocket_z)/dsupport_a
-///- `165`: d(rocket_z)/dsupport_d
-///- `166`: d(rocket_z)/dcm_height
-///- `167`: d(rocket_z)/dramp_support
-///- `168`: d(rocket_z)/dramp_length
-///- `169`: d(rocket_z)/dchassis_pitch_inertia
-///- `170`: d(rocket_z)/dground_damping
-///- `171`: d(rocket_z)/dgirder_damping
-///- `172`: d(rocket_z)/dramp_damping
-///- `173`: d(rocket_z)/driding_mass
-///- `174`: d(d/dt ground_compression_a)/dgravity
-///- `175`: d(d/dt ground_compression_a)/dchassis_mass
-///- `176`: d(d/dt ground_compression_a)/dstabilizer_mass
-///- `177`: d(d/dt ground_compression_a)/dturret_mass
-///- `178`: d(d/dt ground_compression_a)/dcarriage_mass
-///- `179`: d(d/dt ground_compression_a)/dramp_mass_per_length
-///- `180`: d(d/dt ground_compression_a)/drocket_mass
-///- `181`: d(d/dt ground_compression_a)/dground_stiffness
-///- `182`: d(d/dt ground_compression_a)/dgirder_stiffness
-///- `183`: d(d/dt ground_compression_a)/dgirder_arm
-///- `184`: d(d/dt ground_compression_a)/dramp_modulus
-///- `185`: d(d/dt ground_compression_a)/dramp_area_moment
-///- `186`: d(d/dt ground_compression_a)/dfriction
-///- `187`: d(d/dt ground_compression_a)/delevation_deg
-///- `188`: d(d/dt ground_compression_a)/dpivot_x
-///- `189`: d(d/dt ground_compression_a)/dpivot_z
-///- `190`: d(d/dt ground_compression_a)/dturret_x
-///- `191`: d(d/dt ground_compression_a)/dturret_z
-///- `192`: d(d/dt ground_compression_a)/dcarriage_z
-///- `193`: d(d/dt ground_compression_a)/dsupport_a
-///- `194`: d(d/dt ground_compression_a)/dsupport_d
-///- `195`: d(d/dt ground_compression_a)/dcm_height
-///- `196`: d(d/dt ground_compression_a)/dramp_support
-///- `197`: d(d/dt ground_compression_a)/dramp_length
-///- `198`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
-///- `199`: d(d/dt ground_compression_a)/dground_damping
-///- `200`: d(d/dt ground_compression_a)/dgirder_damping
-///- `201`: d(d/dt ground_compression_a)/dramp_damping
-///- `202`: d(d/dt ground_compression_a)/driding_mass
-///- `203`: d(d/dt ground_compression_d)/dgravity
-///- `204`: d(d/dt ground_compression_d)/dchassis_mass
-///- `205`: d(d/dt ground_compression_d)/dstabilizer_mass
-///- `206`: d(d/dt ground_compression_d)/dturret_mass
-///- `207`: d(d/dt ground_compression_d)/dcarriage_mass
-///- `208`: d(d/dt ground_compression_d)/dramp_mass_per_length
-///- `209`: d(d/dt ground_compression_d)/drocket_mass
-///- `210`: d(d/dt ground_compression_d)/dground_stiffness
-///- `211`: d(d/dt ground_compression_d)/dgirder_stiffness
-///- `212`: d(d/dt ground_compression_d)/dgirder_arm
-///- `213`: d(d/dt ground_compression_d)/dramp_modulus
-///- `214`: d(d/dt ground_compression_d)/dramp_area_moment
-///- `215`: d(d/dt ground_compression_d)/dfriction
-///- `216`: d(d/dt ground_compression_d)/delevation_deg
-///- `217`: d(d/dt ground_compression_d)/dpivot_x
-///- `218`: d(d/dt ground_compression_d)/dpivot_z
-///- `219`: d(d/dt ground_compression_d)/dturret_x
-///- `220`: d(d/dt ground_compression_d)/dturret_z
-///- `221`: d(d/dt ground_compression_d)/dcarriage_z
-///- `222`: d(d/dt ground_compression_d)/dsupport_a
-///- `223`: d(d/dt ground_compression_d)/dsupport_d
-///- `224`: d(d/dt ground_compression_d)/dcm_height
-///- `225`: d(d/dt ground_compression_d)/dramp_support
-///- `226`: d(d/dt ground_compression_d)/dramp_length
-///- `227`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
-///- `228`: d(d/dt ground_compression_d)/dground_damping
-///- `229`: d(d/dt ground_compression_d)/dgirder_damping
-///- `230`: d(d/dt ground_compression_d)/dramp_damping
-///- `231`: d(d/dt ground_compression_d)/driding_mass
-///- `232`: d(d/dt tip_deflection)/dgravity
-///- `233`: d(d/dt tip_deflection)/dchassis_mass
-///- `234`: d(d/dt tip_deflection)/dstabilizer_mass
-///- `235`: d(d/dt tip_deflection)/dturret_mass
-///- `236`: d(d/dt tip_deflection)/dcarriage_mass
-///- `237`: d(d/dt tip_deflection)/dramp_mass_per_length
-///- `238`: d(d/dt tip_deflection)/drocket_mass
-///- `239`: d(d/dt tip_deflection)/dground_stiffness
-///- `240`: d(d/dt tip_deflection)/dgirder_stiffness
-///- `241`: d(d/dt tip_deflection)/dgirder_arm
-///- `242`: d(d/dt tip_deflection)/dramp_modulus
-///- `243`: d(d/dt tip_deflection)/dramp_area_moment
-///- `244`: d(d/dt tip_deflection)/dfriction
-///- `245`: d(d/dt tip_deflection)/delevation_deg
-///- `246`: d(d/dt tip_deflection)/dpivot_x
-///- `247`: d(d/dt tip_deflection)/dpivot_z
-///- `248`: d(d/dt tip_deflection)/dturret_x
-///- `249`: d(d/dt tip_deflection)/dturret_z
-///- `250`: d(d/dt tip_deflection)/dcarriage_z
-///- `251`: d(d/dt tip_deflection)/dsupport_a
-///- `252`: d(d/dt tip_deflection)/dsupport_d
-///- `253`: d(d/dt tip_deflection)/dcm_height
-///- `254`: d(d/dt tip_deflection)/dramp_support
-///- `255`: d(d/dt tip_deflection)/dramp_length
-///- `256`: d(d/dt tip_deflection)/dchassis_pitch_inertia
-///- `257`: d(d/dt tip_deflection)/dground_damping
-///- `258`: d(d/dt tip_deflection)/dgirder_damping
-///- `259`: d(d/dt tip_deflection)/dramp_damping
-///- `260`: d(d/dt tip_deflection)/driding_mass
-///- `261`: d(d/dt tip_direction)/dgravity
-///- `262`: d(d/dt tip_direction)/dchassis_mass
-///- `263`: d(d/dt tip_direction)/dstabilizer_mass
-///- `264`: d(d/dt tip_direction)/dturret_mass
-///- `265`: d(d/dt tip_direction)/dcarriage_mass
-///- `266`: d(d/dt tip_direction)/dramp_mass_per_length
-///- `267`: d(d/dt tip_direction)/drocket_mass
-///- `268`: d(d/dt tip_direction)/dground_stiffness
-///- `269`: d(d/dt tip_direction)/dgirder_stiffness
-///- `270`: d(d/dt tip_direction)/dgirder_arm
-///- `271`: d(d/dt tip_direction)/dramp_modulus
-///- `272`: d(d/dt tip_direction)/dramp_area_moment
-///- `273`: d(d/dt tip_direction)/dfriction
-///- `274`: d(d/dt tip_direction)/delevation_deg
-///- `275`: d(d/dt tip_direction)/dpivot_x
-///- `276`: d(d/dt tip_direction)/dpivot_z
-///- `277`: d(d/dt tip_direction)/dturret_x
-///- `278`: d(d/dt tip_direction)/dturret_z
-///- `279`: d(d/dt tip_direction)/dcarriage_z
-///- `280`: d(d/dt tip_direction)/dsupport_a
-///- `281`: d(d/dt tip_direction)/dsupport_d
-///- `282`: d(d/dt tip_direction)/dcm_height
-///- `283`: d(d/dt tip_direction)/dramp_support
-///- `284`: d(d/dt tip_direction)/dramp_length
-///- `285`: d(d/dt tip_direction)/dchassis_pitch_inertia
-///- `286`: d(d/dt tip_direction)/dground_damping
-///- `287`: d(d/dt tip_direction)/dgirder_damping
-///- `288`: d(d/dt tip_direction)/dramp_damping
-///- `289`: d(d/dt tip_direction)/driding_mass
-///- `290`: d(d/dt rocket_x)/dgravity
-///- `291`: d(d/dt rocket_x)/dchassis_mass
-///- `292`: d(d/dt rocket_x)/dstabilizer_mass
-///- `293`: d(d/dt rocket_x)/dturret_mass
-///- `294`: d(d/dt rocket_x)/dcarriage_mass
-///- `295`: d(d/dt rocket_x)/dramp_mass_per_length
-///- `296`: d(d/dt rocket_x)/drocket_mass
-///- `297`: d(d/dt rocket_x)/dground_stiffness
-///- `298`: d(d/dt rocket_x)/dgirder_stiffness
-///- `299`: d(d/dt rocket_x)/dgirder_arm
-///- `300`: d(d/dt rocket_x)/dramp_modulus
-///- `301`: d(d/dt rocket_x)/dramp_area_moment
-///- `302`: d(d/dt rocket_x)/dfriction
-///- `303`: d(d/dt rocket_x)/delevation_deg
-///- `304`: d(d/dt rocket_x)/dpivot_x
-///- `305`: d(d/dt rocket_x)/dpivot_z
-///- `306`: d(d/dt rocket_x)/dturret_x
-///- `307`: d(d/dt rocket_x)/dturret_z
-///- `308`: d(d/dt rocket_x)/dcarriage_z
-///- `309`: d(d/dt rocket_x)/dsupport_a
-///- `310`: d(d/dt rocket_x)/dsupport_d
-///- `311`: d(d/dt rocket_x)/dcm_height
-///- `312`: d(d/dt rocket_x)/dramp_support
-///- `313`: d(d/dt rocket_x)/dramp_length
-///- `314`: d(d/dt rocket_x)/dchassis_pitch_inertia
-///- `315`: d(d/dt rocket_x)/dground_damping
-///- `316`: d(d/dt rocket_x)/dgirder_damping
-///- `317`: d(d/dt rocket_x)/dramp_damping
-///- `318`: d(d/dt rocket_x)/driding_mass
-///- `319`: d(d/dt rocket_z)/dgravity
-///- `320`: d(d/dt rocket_z)/dchassis_mass
-///- `321`: d(d/dt rocket_z)/dstabilizer_mass
-///- `322`: d(d/dt rocket_z)/dturret_mass
-///- `323`: d(d/dt rocket_z)/dcarriage_mass
-///- `324`: d(d/dt rocket_z)/dramp_mass_per_length
-///- `325`: d(d/dt rocket_z)/drocket_mass
-///- `326`: d(d/dt rocket_z)/dground_stiffness
-///- `327`: d(d/dt rocket_z)/dgirder_stiffness
-///- `328`: d(d/dt rocket_z)/dgirder_arm
-///- `329`: d(d/dt rocket_z)/dramp_modulus
-///- `330`: d(d/dt rocket_z)/dramp_area_moment
-///- `331`: d(d/dt rocket_z)/dfriction
-///- `332`: d(d/dt rocket_z)/delevation_deg
-///- `333`: d(d/dt rocket_z)/dpivot_x
-///- `334`: d(d/dt rocket_z)/dpivot_z
-///- `335`: d(d/dt rocket_z)/dturret_x
-///- `336`: d(d/dt rocket_z)/dturret_z
-///- `337`: d(d/dt rocket_z)/dcarriage_z
-///- `338`: d(d/dt rocket_z)/dsupport_a
-///- `339`: d(d/dt rocket_z)/dsupport_d
-///- `340`: d(d/dt rocket_z)/dcm_height
-///- `341`: d(d/dt rocket_z)/dramp_support
-///- `342`: d(d/dt rocket_z)/dramp_length
-///- `343`: d(d/dt rocket_z)/dchassis_pitch_inertia
-///- `344`: d(d/dt rocket_z)/dground_damping
-///- `345`: d(d/dt rocket_z)/dgirder_damping
-///- `346`: d(d/dt rocket_z)/dramp_damping
-///- `347`: d(d/dt rocket_z)/driding_mass
+///- `12`: d(ground_compression_a)/dramp_section_modulus
+///- `13`: d(ground_compression_a)/dfriction
+///- `14`: d(ground_compression_a)/delevation_deg
+///- `15`: d(ground_compression_a)/dpivot_x
+///- `16`: d(ground_compression_a)/dpivot_z
+///- `17`: d(ground_compression_a)/dturret_x
+///- `18`: d(ground_compression_a)/dturret_z
+///- `19`: d(ground_compression_a)/dcarriage_z
+///- `20`: d(ground_compression_a)/dsupport_a
+///- `21`: d(ground_compression_a)/dsupport_d
+///- `22`: d(ground_compression_a)/dcm_height
+///- `23`: d(ground_compression_a)/dramp_support
+///- `24`: d(ground_compression_a)/dramp_length
+///- `25`: d(ground_compression_a)/dchassis_pitch_inertia
+///- `26`: d(ground_compression_a)/dground_damping
+///- `27`: d(ground_compression_a)/dgirder_damping
+///- `28`: d(ground_compression_a)/dramp_damping
+///- `29`: d(ground_compression_a)/driding_mass
+///- `30`: d(ground_compression_d)/dgravity
+///- `31`: d(ground_compression_d)/dchassis_mass
+///- `32`: d(ground_compression_d)/dstabilizer_mass
+///- `33`: d(ground_compression_d)/dturret_mass
+///- `34`: d(ground_compression_d)/dcarriage_mass
+///- `35`: d(ground_compression_d)/dramp_mass_per_length
+///- `36`: d(ground_compression_d)/drocket_mass
+///- `37`: d(ground_compression_d)/dground_stiffness
+///- `38`: d(ground_compression_d)/dgirder_stiffness
+///- `39`: d(ground_compression_d)/dgirder_arm
+///- `40`: d(ground_compression_d)/dramp_modulus
+///- `41`: d(ground_compression_d)/dramp_area_moment
+///- `42`: d(ground_compression_d)/dramp_section_modulus
+///- `43`: d(ground_compression_d)/dfriction
+///- `44`: d(ground_compression_d)/delevation_deg
+///- `45`: d(ground_compression_d)/dpivot_x
+///- `46`: d(ground_compression_d)/dpivot_z
+///- `47`: d(ground_compression_d)/dturret_x
+///- `48`: d(ground_compression_d)/dturret_z
+///- `49`: d(ground_compression_d)/dcarriage_z
+///- `50`: d(ground_compression_d)/dsupport_a
+///- `51`: d(ground_compression_d)/dsupport_d
+///- `52`: d(ground_compression_d)/dcm_height
+///- `53`: d(ground_compression_d)/dramp_support
+///- `54`: d(ground_compression_d)/dramp_length
+///- `55`: d(ground_compression_d)/dchassis_pitch_inertia
+///- `56`: d(ground_compression_d)/dground_damping
+///- `57`: d(ground_compression_d)/dgirder_damping
+///- `58`: d(ground_compression_d)/dramp_damping
+///- `59`: d(ground_compression_d)/driding_mass
+///- `60`: d(tip_deflection)/dgravity
+///- `61`: d(tip_deflection)/dchassis_mass
+///- `62`: d(tip_deflection)/dstabilizer_mass
+///- `63`: d(tip_deflection)/dturret_mass
+///- `64`: d(tip_deflection)/dcarriage_mass
+///- `65`: d(tip_deflection)/dramp_mass_per_length
+///- `66`: d(tip_deflection)/drocket_mass
+///- `67`: d(tip_deflection)/dground_stiffness
+///- `68`: d(tip_deflection)/dgirder_stiffness
+///- `69`: d(tip_deflection)/dgirder_arm
+///- `70`: d(tip_deflection)/dramp_modulus
+///- `71`: d(tip_deflection)/dramp_area_moment
+///- `72`: d(tip_deflection)/dramp_section_modulus
+///- `73`: d(tip_deflection)/dfriction
+///- `74`: d(tip_deflection)/delevation_deg
+///- `75`: d(tip_deflection)/dpivot_x
+///- `76`: d(tip_deflection)/dpivot_z
+///- `77`: d(tip_deflection)/dturret_x
+///- `78`: d(tip_deflection)/dturret_z
+///- `79`: d(tip_deflection)/dcarriage_z
+///- `80`: d(tip_deflection)/dsupport_a
+///- `81`: d(tip_deflection)/dsupport_d
+///- `82`: d(tip_deflection)/dcm_height
+///- `83`: d(tip_deflection)/dramp_support
+///- `84`: d(tip_deflection)/dramp_length
+///- `85`: d(tip_deflection)/dchassis_pitch_inertia
+///- `86`: d(tip_deflection)/dground_damping
+///- `87`: d(tip_deflection)/dgirder_damping
+///- `88`: d(tip_deflection)/dramp_damping
+///- `89`: d(tip_deflection)/driding_mass
+///- `90`: d(tip_direction)/dgravity
+///- `91`: d(tip_direction)/dchassis_mass
+///- `92`: d(tip_direction)/dstabilizer_mass
+///- `93`: d(tip_direction)/dturret_mass
+///- `94`: d(tip_direction)/dcarriage_mass
+///- `95`: d(tip_direction)/dramp_mass_per_length
+///- `96`: d(tip_direction)/drocket_mass
+///- `97`: d(tip_direction)/dground_stiffness
+///- `98`: d(tip_direction)/dgirder_stiffness
+///- `99`: d(tip_direction)/dgirder_arm
+///- `100`: d(tip_direction)/dramp_modulus
+///- `101`: d(tip_direction)/dramp_area_moment
+///- `102`: d(tip_direction)/dramp_section_modulus
+///- `103`: d(tip_direction)/dfriction
+///- `104`: d(tip_direction)/delevation_deg
+///- `105`: d(tip_direction)/dpivot_x
+///- `106`: d(tip_direction)/dpivot_z
+///- `107`: d(tip_direction)/dturret_x
+///- `108`: d(tip_direction)/dturret_z
+///- `109`: d(tip_direction)/dcarriage_z
+///- `110`: d(tip_direction)/dsupport_a
+///- `111`: d(tip_direction)/dsupport_d
+///- `112`: d(tip_direction)/dcm_height
+///- `113`: d(tip_direction)/dramp_support
+///- `114`: d(tip_direction)/dramp_length
+///- `115`: d(tip_direction)/dchassis_pitch_inertia
+///- `116`: d(tip_direction)/dground_damping
+///- `117`: d(tip_direction)/dgirder_damping
+///- `118`: d(tip_direction)/dramp_damping
+///- `119`: d(tip_direction)/driding_mass
+///- `120`: d(rocket_x)/dgravity
+///- `121`: d(rocket_x)/dchassis_mass
+///- `122`: d(rocket_x)/dstabilizer_mass
+///- `123`: d(rocket_x)/dturret_mass
+///- `124`: d(rocket_x)/dcarriage_mass
+///- `125`: d(rocket_x)/dramp_mass_per_length
+///- `126`: d(rocket_x)/drocket_mass
+///- `127`: d(rocket_x)/dground_stiffness
+///- `128`: d(rocket_x)/dgirder_stiffness
+///- `129`: d(rocket_x)/dgirder_arm
+///- `130`: d(rocket_x)/dramp_modulus
+///- `131`: d(rocket_x)/dramp_area_moment
+///- `132`: d(rocket_x)/dramp_section_modulus
+///- `133`: d(rocket_x)/dfriction
+///- `134`: d(rocket_x)/delevation_deg
+///- `135`: d(rocket_x)/dpivot_x
+///- `136`: d(rocket_x)/dpivot_z
+///- `137`: d(rocket_x)/dturret_x
+///- `138`: d(rocket_x)/dturret_z
+///- `139`: d(rocket_x)/dcarriage_z
+///- `140`: d(rocket_x)/dsupport_a
+///- `141`: d(rocket_x)/dsupport_d
+///- `142`: d(rocket_x)/dcm_height
+///- `143`: d(rocket_x)/dramp_support
+///- `144`: d(rocket_x)/dramp_length
+///- `145`: d(rocket_x)/dchassis_pitch_inertia
+///- `146`: d(rocket_x)/dground_damping
+///- `147`: d(rocket_x)/dgirder_damping
+///- `148`: d(rocket_x)/dramp_damping
+///- `149`: d(rocket_x)/driding_mass
+///- `150`: d(rocket_z)/dgravity
+///- `151`: d(rocket_z)/dchassis_mass
+///- `152`: d(rocket_z)/dstabilizer_mass
+///- `153`: d(rocket_z)/dturret_mass
+///- `154`: d(rocket_z)/dcarriage_mass
+///- `155`: d(rocket_z)/dramp_mass_per_length
+///- `156`: d(rocket_z)/drocket_mass
+///- `157`: d(rocket_z)/dground_stiffness
+///- `158`: d(rocket_z)/dgirder_stiffness
+///- `159`: d(rocket_z)/dgirder_arm
+///- `160`: d(rocket_z)/dramp_modulus
+///- `161`: d(rocket_z)/dramp_area_moment
+///- `162`: d(rocket_z)/dramp_section_modulus
+///- `163`: d(rocket_z)/dfriction
+///- `164`: d(rocket_z)/delevation_deg
+///- `165`: d(rocket_z)/dpivot_x
+///- `166`: d(rocket_z)/dpivot_z
+///- `167`: d(rocket_z)/dturret_x
+///- `168`: d(rocket_z)/dturret_z
+///- `169`: d(rocket_z)/dcarriage_z
+///- `170`: d(rocket_z)/dsupport_a
+///- `171`: d(rocket_z)/dsupport_d
+///- `172`: d(rocket_z)/dcm_height
+///- `173`: d(rocket_z)/dramp_support
+///- `174`: d(rocket_z)/dramp_length
+///- `175`: d(rocket_z)/dchassis_pitch_inertia
+///- `176`: d(rocket_z)/dground_damping
+///- `177`: d(rocket_z)/dgirder_damping
+///- `178`: d(rocket_z)/dramp_damping
+///- `179`: d(rocket_z)/driding_mass
+///- `180`: d(d/dt ground_compression_a)/dgravity
+///- `181`: d(d/dt ground_compression_a)/dchassis_mass
+///- `182`: d(d/dt ground_compression_a)/dstabilizer_mass
+///- `183`: d(d/dt ground_compression_a)/dturret_mass
+///- `184`: d(d/dt ground_compression_a)/dcarriage_mass
+///- `185`: d(d/dt ground_compression_a)/dramp_mass_per_length
+///- `186`: d(d/dt ground_compression_a)/drocket_mass
+///- `187`: d(d/dt ground_compression_a)/dground_stiffness
+///- `188`: d(d/dt ground_compression_a)/dgirder_stiffness
+///- `189`: d(d/dt ground_compression_a)/dgirder_arm
+///- `190`: d(d/dt ground_compression_a)/dramp_modulus
+///- `191`: d(d/dt ground_compression_a)/dramp_area_moment
+///- `192`: d(d/dt ground_compression_a)/dramp_section_modulus
+///- `193`: d(d/dt ground_compression_a)/dfriction
+///- `194`: d(d/dt ground_compression_a)/delevation_deg
+///- `195`: d(d/dt ground_compression_a)/dpivot_x
+///- `196`: d(d/dt ground_compression_a)/dpivot_z
+///- `197`: d(d/dt ground_compression_a)/dturret_x
+///- `198`: d(d/dt ground_compression_a)/dturret_z
+///- `199`: d(d/dt ground_compression_a)/dcarriage_z
+///- `200`: d(d/dt ground_compression_a)/dsupport_a
+///- `201`: d(d/dt ground_compression_a)/dsupport_d
+///- `202`: d(d/dt ground_compression_a)/dcm_height
+///- `203`: d(d/dt ground_compression_a)/dramp_support
+///- `204`: d(d/dt ground_compression_a)/dramp_length
+///- `205`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
+///- `206`: d(d/dt ground_compression_a)/dground_damping
+///- `207`: d(d/dt ground_compression_a)/dgirder_damping
+///- `208`: d(d/dt ground_compression_a)/dramp_damping
+///- `209`: d(d/dt ground_compression_a)/driding_mass
+///- `210`: d(d/dt ground_compression_d)/dgravity
+///- `211`: d(d/dt ground_compression_d)/dchassis_mass
+///- `212`: d(d/dt ground_compression_d)/dstabilizer_mass
+///- `213`: d(d/dt ground_compression_d)/dturret_mass
+///- `214`: d(d/dt ground_compression_d)/dcarriage_mass
+///- `215`: d(d/dt ground_compression_d)/dramp_mass_per_length
+///- `216`: d(d/dt ground_compression_d)/drocket_mass
+///- `217`: d(d/dt ground_compression_d)/dground_stiffness
+///- `218`: d(d/dt ground_compression_d)/dgirder_stiffness
+///- `219`: d(d/dt ground_compression_d)/dgirder_arm
+///- `220`: d(d/dt ground_compression_d)/dramp_modulus
+///- `221`: d(d/dt ground_compression_d)/dramp_area_moment
+///- `222`: d(d/dt ground_compression_d)/dramp_section_modulus
+///- `223`: d(d/dt ground_compression_d)/dfriction
+///- `224`: d(d/dt ground_compression_d)/delevation_deg
+///- `225`: d(d/dt ground_compression_d)/dpivot_x
+///- `226`: d(d/dt ground_compression_d)/dpivot_z
+///- `227`: d(d/dt ground_compression_d)/dturret_x
+///- `228`: d(d/dt ground_compression_d)/dturret_z
+///- `229`: d(d/dt ground_compression_d)/dcarriage_z
+///- `230`: d(d/dt ground_compression_d)/dsupport_a
+///- `231`: d(d/dt ground_compression_d)/dsupport_d
+///- `232`: d(d/dt ground_compression_d)/dcm_height
+///- `233`: d(d/dt ground_compression_d)/dramp_support
+///- `234`: d(d/dt ground_compression_d)/dramp_length
+///- `235`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
+///- `236`: d(d/dt ground_compression_d)/dground_damping
+///- `237`: d(d/dt ground_compression_d)/dgirder_damping
+///- `238`: d(d/dt ground_compression_d)/dramp_damping
+///- `239`: d(d/dt ground_compression_d)/driding_mass
+///- `240`: d(d/dt tip_deflection)/dgravity
+///- `241`: d(d/dt tip_deflection)/dchassis_mass
+///- `242`: d(d/dt tip_deflection)/dstabilizer_mass
+///- `243`: d(d/dt tip_deflection)/dturret_mass
+///- `244`: d(d/dt tip_deflection)/dcarriage_mass
+///- `245`: d(d/dt tip_deflection)/dramp_mass_per_length
+///- `246`: d(d/dt tip_deflection)/drocket_mass
+///- `247`: d(d/dt tip_deflection)/dground_stiffness
+///- `248`: d(d/dt tip_deflection)/dgirder_stiffness
+///- `249`: d(d/dt tip_deflection)/dgirder_arm
+///- `250`: d(d/dt tip_deflection)/dramp_modulus
+///- `251`: d(d/dt tip_deflection)/dramp_area_moment
+///- `252`: d(d/dt tip_deflection)/dramp_section_modulus
+///- `253`: d(d/dt tip_deflection)/dfriction
+///- `254`: d(d/dt tip_deflection)/delevation_deg
+///- `255`: d(d/dt tip_deflection)/dpivot_x
+///- `256`: d(d/dt tip_deflection)/dpivot_z
+///- `257`: d(d/dt tip_deflection)/dturret_x
+///- `258`: d(d/dt tip_deflection)/dturret_z
+///- `259`: d(d/dt tip_deflection)/dcarriage_z
+///- `260`: d(d/dt tip_deflection)/dsupport_a
+///- `261`: d(d/dt tip_deflection)/dsupport_d
+///- `262`: d(d/dt tip_deflection)/dcm_height
+///- `263`: d(d/dt tip_deflection)/dramp_support
+///- `264`: d(d/dt tip_deflection)/dramp_length
+///- `265`: d(d/dt tip_deflection)/dchassis_pitch_inertia
+///- `266`: d(d/dt tip_deflection)/dground_damping
+///- `267`: d(d/dt tip_deflection)/dgirder_damping
+///- `268`: d(d/dt tip_deflection)/dramp_damping
+///- `269`: d(d/dt tip_deflection)/driding_mass
+///- `270`: d(d/dt tip_direction)/dgravity
+///- `271`: d(d/dt tip_direction)/dchassis_mass
+///- `272`: d(d/dt tip_direction)/dstabilizer_mass
+///- `273`: d(d/dt tip_direction)/dturret_mass
+///- `274`: d(d/dt tip_direction)/dcarriage_mass
+///- `275`: d(d/dt tip_direction)/dramp_mass_per_length
+///- `276`: d(d/dt tip_direction)/drocket_mass
+///- `277`: d(d/dt tip_direction)/dground_stiffness
+///- `278`: d(d/dt tip_direction)/dgirder_stiffness
+///- `279`: d(d/dt tip_direction)/dgirder_arm
+///- `280`: d(d/dt tip_direction)/dramp_modulus
+///- `281`: d(d/dt tip_direction)/dramp_area_moment
+///- `282`: d(d/dt tip_direction)/dramp_section_modulus
+///- `283`: d(d/dt tip_direction)/dfriction
+///- `284`: d(d/dt tip_direction)/delevation_deg
+///- `285`: d(d/dt tip_direction)/dpivot_x
+///- `286`: d(d/dt tip_direction)/dpivot_z
+///- `287`: d(d/dt tip_direction)/dturret_x
+///- `288`: d(d/dt tip_direction)/dturret_z
+///- `289`: d(d/dt tip_direction)/dcarriage_z
+///- `290`: d(d/dt tip_direction)/dsupport_a
+///- `291`: d(d/dt tip_direction)/dsupport_d
+///- `292`: d(d/dt tip_direction)/dcm_height
+///- `293`: d(d/dt tip_direction)/dramp_support
+///- `294`: d(d/dt tip_direction)/dramp_length
+///- `295`: d(d/dt tip_direction)/dchassis_pitch_inertia
+///- `296`: d(d/dt tip_direction)/dground_damping
+///- `297`: d(d/dt tip_direction)/dgirder_damping
+///- `298`: d(d/dt tip_direction)/dramp_damping
+///- `299`: d(d/dt tip_direction)/driding_mass
+///- `300`: d(d/dt rocket_x)/dgravity
+///- `301`: d(d/dt rocket_x)/dchassis_mass
+///- `302`: d(d/dt rocket_x)/dstabilizer_mass
+///- `303`: d(d/dt rocket_x)/dturret_mass
+///- `304`: d(d/dt rocket_x)/dcarriage_mass
+///- `305`: d(d/dt rocket_x)/dramp_mass_per_length
+///- `306`: d(d/dt rocket_x)/drocket_mass
+///- `307`: d(d/dt rocket_x)/dground_stiffness
+///- `308`: d(d/dt rocket_x)/dgirder_stiffness
+///- `309`: d(d/dt rocket_x)/dgirder_arm
+///- `310`: d(d/dt rocket_x)/dramp_modulus
+///- `311`: d(d/dt rocket_x)/dramp_area_moment
+///- `312`: d(d/dt rocket_x)/dramp_section_modulus
+///- `313`: d(d/dt rocket_x)/dfriction
+///- `314`: d(d/dt rocket_x)/delevation_deg
+///- `315`: d(d/dt rocket_x)/dpivot_x
+///- `316`: d(d/dt rocket_x)/dpivot_z
+///- `317`: d(d/dt rocket_x)/dturret_x
+///- `318`: d(d/dt rocket_x)/dturret_z
+///- `319`: d(d/dt rocket_x)/dcarriage_z
+///- `320`: d(d/dt rocket_x)/dsupport_a
+///- `321`: d(d/dt rocket_x)/dsupport_d
+///- `322`: d(d/dt rocket_x)/dcm_height
+///- `323`: d(d/dt rocket_x)/dramp_support
+///- `324`: d(d/dt rocket_x)/dramp_length
+///- `325`: d(d/dt rocket_x)/dchassis_pitch_inertia
+///- `326`: d(d/dt rocket_x)/dground_damping
+///- `327`: d(d/dt rocket_x)/dgirder_damping
+///- `328`: d(d/dt rocket_x)/dramp_damping
+///- `329`: d(d/dt rocket_x)/driding_mass
+///- `330`: d(d/dt rocket_z)/dgravity
+///- `331`: d(d/dt rocket_z)/dchassis_mass
+///- `332`: d(d/dt rocket_z)/dstabilizer_mass
+///- `333`: d(d/dt rocket_z)/dturret_mass
+///- `334`: d(d/dt rocket_z)/dcarriage_mass
+///- `335`: d(d/dt rocket_z)/dramp_mass_per_length
+///- `336`: d(d/dt rocket_z)/drocket_mass
+///- `337`: d(d/dt rocket_z)/dground_stiffness
+///- `338`: d(d/dt rocket_z)/dgirder_stiffness
+///- `339`: d(d/dt rocket_z)/dgirder_arm
+///- `340`: d(d/dt rocket_z)/dramp_modulus
+///- `341`: d(d/dt rocket_z)/dramp_area_moment
+///- `342`: d(d/dt rocket_z)/dramp_section_modulus
+///- `343`: d(d/dt rocket_z)/dfriction
+///- `344`: d(d/dt rocket_z)/delevation_deg
+///- `345`: d(d/dt rocket_z)/dpivot_x
+///- `346`: d(d/dt rocket_z)/dpivot_z
+///- `347`: d(d/dt rocket_z)/dturret_x
+///- `348`: d(d/dt rocket_z)/dturret_z
+///- `349`: d(d/dt rocket_z)/dcarriage_z
+///- `350`: d(d/dt rocket_z)/dsupport_a
+///- `351`: d(d/dt rocket_z)/dsupport_d
+///- `352`: d(d/dt rocket_z)/dcm_height
+///- `353`: d(d/dt rocket_z)/dramp_support
+///- `354`: d(d/dt rocket_z)/dramp_length
+///- `355`: d(d/dt rocket_z)/dchassis_pitch_inertia
+///- `356`: d(d/dt rocket_z)/dground_damping
+///- `357`: d(d/dt rocket_z)/dgirder_damping
+///- `358`: d(d/dt rocket_z)/dramp_damping
+///- `359`: d(d/dt rocket_z)/driding_mass
 ///
 ///Total ops: 96 per call (43 hoisted to `Prepared::new`; 381 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
@@ -8744,7 +9357,7 @@ pub fn output_parameter_jacobian<T: Real>(
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 348] {
+) -> [T; 360] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -8856,6 +9469,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         (-xi1),
         T::c(0.0),
         T::c(0.0),
@@ -8886,7 +9500,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         xi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -8966,6 +9583,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_2aaacaf0d8,
         T::c(1.0),
         (-xi1),
@@ -8995,6 +9613,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_e1fc019f5f,
         xi1,
         T::c(1.0),
@@ -9006,6 +9625,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(1.0),
         t_90afe76bd5,
         t_f3fa108b41,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -9060,7 +9680,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         dxi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -9140,6 +9763,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_acf853c5c3,
         T::c(0.0),
         (-dxi1),
@@ -9151,6 +9775,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_df7fba915b,
         t_cd9c8f07e7,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -9187,6 +9812,545 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
     ]
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi2
+///- `3`: d(support_force_a)/dxi3
+///- `4`: d(support_force_a)/ddxi0
+///- `5`: d(support_force_a)/ddxi1
+///- `6`: d(support_force_a)/ddxi2
+///- `7`: d(support_force_a)/ddxi3
+///- `8`: d(support_force_d)/dxi0
+///- `9`: d(support_force_d)/dxi1
+///- `10`: d(support_force_d)/dxi2
+///- `11`: d(support_force_d)/dxi3
+///- `12`: d(support_force_d)/ddxi0
+///- `13`: d(support_force_d)/ddxi1
+///- `14`: d(support_force_d)/ddxi2
+///- `15`: d(support_force_d)/ddxi3
+///- `16`: d(girder_force)/dxi0
+///- `17`: d(girder_force)/dxi1
+///- `18`: d(girder_force)/dxi2
+///- `19`: d(girder_force)/dxi3
+///- `20`: d(girder_force)/ddxi0
+///- `21`: d(girder_force)/ddxi1
+///- `22`: d(girder_force)/ddxi2
+///- `23`: d(girder_force)/ddxi3
+///- `24`: d(ramp_bending_moment_at_support)/dxi0
+///- `25`: d(ramp_bending_moment_at_support)/dxi1
+///- `26`: d(ramp_bending_moment_at_support)/dxi2
+///- `27`: d(ramp_bending_moment_at_support)/dxi3
+///- `28`: d(ramp_bending_moment_at_support)/ddxi0
+///- `29`: d(ramp_bending_moment_at_support)/ddxi1
+///- `30`: d(ramp_bending_moment_at_support)/ddxi2
+///- `31`: d(ramp_bending_moment_at_support)/ddxi3
+///- `32`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `33`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `34`: d(ramp_bending_moment_at_pivot)/dxi2
+///- `35`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `36`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `37`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `38`: d(ramp_bending_moment_at_pivot)/ddxi2
+///- `39`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `40`: d(ramp_bending_stress_at_support)/dxi0
+///- `41`: d(ramp_bending_stress_at_support)/dxi1
+///- `42`: d(ramp_bending_stress_at_support)/dxi2
+///- `43`: d(ramp_bending_stress_at_support)/dxi3
+///- `44`: d(ramp_bending_stress_at_support)/ddxi0
+///- `45`: d(ramp_bending_stress_at_support)/ddxi1
+///- `46`: d(ramp_bending_stress_at_support)/ddxi2
+///- `47`: d(ramp_bending_stress_at_support)/ddxi3
+///
+///Total ops: 8 per call (18 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 48] {
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_ee8a9ad851 = contact_a * pre.k_a57a481143;
+    let t_09b9c0a103 = contact_a * pre.k_53af721c0f;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    let t_b32b880e5a = contact_d * pre.k_9ce1d18d55;
+    let t_bac0008166 = contact_d * pre.k_f4f0ad158e;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        T::c(0.0),
+        t_ee8a9ad851,
+        t_09b9c0a103,
+        T::c(0.0),
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        T::c(0.0),
+        t_b32b880e5a,
+        t_bac0008166,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dgravity
+///- `1`: d(support_force_a)/dchassis_mass
+///- `2`: d(support_force_a)/dstabilizer_mass
+///- `3`: d(support_force_a)/dturret_mass
+///- `4`: d(support_force_a)/dcarriage_mass
+///- `5`: d(support_force_a)/dramp_mass_per_length
+///- `6`: d(support_force_a)/drocket_mass
+///- `7`: d(support_force_a)/dground_stiffness
+///- `8`: d(support_force_a)/dgirder_stiffness
+///- `9`: d(support_force_a)/dgirder_arm
+///- `10`: d(support_force_a)/dramp_modulus
+///- `11`: d(support_force_a)/dramp_area_moment
+///- `12`: d(support_force_a)/dramp_section_modulus
+///- `13`: d(support_force_a)/dfriction
+///- `14`: d(support_force_a)/delevation_deg
+///- `15`: d(support_force_a)/dpivot_x
+///- `16`: d(support_force_a)/dpivot_z
+///- `17`: d(support_force_a)/dturret_x
+///- `18`: d(support_force_a)/dturret_z
+///- `19`: d(support_force_a)/dcarriage_z
+///- `20`: d(support_force_a)/dsupport_a
+///- `21`: d(support_force_a)/dsupport_d
+///- `22`: d(support_force_a)/dcm_height
+///- `23`: d(support_force_a)/dramp_support
+///- `24`: d(support_force_a)/dramp_length
+///- `25`: d(support_force_a)/dchassis_pitch_inertia
+///- `26`: d(support_force_a)/dground_damping
+///- `27`: d(support_force_a)/dgirder_damping
+///- `28`: d(support_force_a)/dramp_damping
+///- `29`: d(support_force_a)/driding_mass
+///- `30`: d(support_force_d)/dgravity
+///- `31`: d(support_force_d)/dchassis_mass
+///- `32`: d(support_force_d)/dstabilizer_mass
+///- `33`: d(support_force_d)/dturret_mass
+///- `34`: d(support_force_d)/dcarriage_mass
+///- `35`: d(support_force_d)/dramp_mass_per_length
+///- `36`: d(support_force_d)/drocket_mass
+///- `37`: d(support_force_d)/dground_stiffness
+///- `38`: d(support_force_d)/dgirder_stiffness
+///- `39`: d(support_force_d)/dgirder_arm
+///- `40`: d(support_force_d)/dramp_modulus
+///- `41`: d(support_force_d)/dramp_area_moment
+///- `42`: d(support_force_d)/dramp_section_modulus
+///- `43`: d(support_force_d)/dfriction
+///- `44`: d(support_force_d)/delevation_deg
+///- `45`: d(support_force_d)/dpivot_x
+///- `46`: d(support_force_d)/dpivot_z
+///- `47`: d(support_force_d)/dturret_x
+///- `48`: d(support_force_d)/dturret_z
+///- `49`: d(support_force_d)/dcarriage_z
+///- `50`: d(support_force_d)/dsupport_a
+///- `51`: d(support_force_d)/dsupport_d
+///- `52`: d(support_force_d)/dcm_height
+///- `53`: d(support_force_d)/dramp_support
+///- `54`: d(support_force_d)/dramp_length
+///- `55`: d(support_force_d)/dchassis_pitch_inertia
+///- `56`: d(support_force_d)/dground_damping
+///- `57`: d(support_force_d)/dgirder_damping
+///- `58`: d(support_force_d)/dramp_damping
+///- `59`: d(support_force_d)/driding_mass
+///- `60`: d(girder_force)/dgravity
+///- `61`: d(girder_force)/dchassis_mass
+///- `62`: d(girder_force)/dstabilizer_mass
+///- `63`: d(girder_force)/dturret_mass
+///- `64`: d(girder_force)/dcarriage_mass
+///- `65`: d(girder_force)/dramp_mass_per_length
+///- `66`: d(girder_force)/drocket_mass
+///- `67`: d(girder_force)/dground_stiffness
+///- `68`: d(girder_force)/dgirder_stiffness
+///- `69`: d(girder_force)/dgirder_arm
+///- `70`: d(girder_force)/dramp_modulus
+///- `71`: d(girder_force)/dramp_area_moment
+///- `72`: d(girder_force)/dramp_section_modulus
+///- `73`: d(girder_force)/dfriction
+///- `74`: d(girder_force)/delevation_deg
+///- `75`: d(girder_force)/dpivot_x
+///- `76`: d(girder_force)/dpivot_z
+///- `77`: d(girder_force)/dturret_x
+///- `78`: d(girder_force)/dturret_z
+///- `79`: d(girder_force)/dcarriage_z
+///- `80`: d(girder_force)/dsupport_a
+///- `81`: d(girder_force)/dsupport_d
+///- `82`: d(girder_force)/dcm_height
+///- `83`: d(girder_force)/dramp_support
+///- `84`: d(girder_force)/dramp_length
+///- `85`: d(girder_force)/dchassis_pitch_inertia
+///- `86`: d(girder_force)/dground_damping
+///- `87`: d(girder_force)/dgirder_damping
+///- `88`: d(girder_force)/dramp_damping
+///- `89`: d(girder_force)/driding_mass
+///- `90`: d(ramp_bending_moment_at_support)/dgravity
+///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
+///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
+///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_moment_at_support)/dfriction
+///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
+///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
+///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
+///- `107`: d(ramp_bending_moment_at_support)/dturret_x
+///- `108`: d(ramp_bending_moment_at_support)/dturret_z
+///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
+///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
+///- `112`: d(ramp_bending_moment_at_support)/dcm_height
+///- `113`: d(ramp_bending_moment_at_support)/dramp_support
+///- `114`: d(ramp_bending_moment_at_support)/dramp_length
+///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_moment_at_support)/dground_damping
+///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
+///- `119`: d(ramp_bending_moment_at_support)/driding_mass
+///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
+///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
+///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
+///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
+///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
+///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
+///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
+///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
+///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
+///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
+///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
+///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
+///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
+///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
+///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
+///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
+///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
+///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
+///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
+///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
+///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
+///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
+///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
+///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
+///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
+///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
+///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
+///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
+///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
+///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
+///- `150`: d(ramp_bending_stress_at_support)/dgravity
+///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
+///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
+///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
+///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
+///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
+///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
+///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
+///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
+///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
+///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
+///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
+///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
+///- `163`: d(ramp_bending_stress_at_support)/dfriction
+///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
+///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
+///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
+///- `167`: d(ramp_bending_stress_at_support)/dturret_x
+///- `168`: d(ramp_bending_stress_at_support)/dturret_z
+///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
+///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
+///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
+///- `172`: d(ramp_bending_stress_at_support)/dcm_height
+///- `173`: d(ramp_bending_stress_at_support)/dramp_support
+///- `174`: d(ramp_bending_stress_at_support)/dramp_length
+///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
+///- `176`: d(ramp_bending_stress_at_support)/dground_damping
+///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
+///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
+///- `179`: d(ramp_bending_stress_at_support)/driding_mass
+///
+///Total ops: 38 per call (38 hoisted to `Prepared::new`; 213 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 180] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_82ba6c5292 = pre.k_88e9e1c57c * xi1;
+    let t_81efaa5f43 = t_82ba6c5292 - xi0;
+    let t_171295470f = contact_a * t_81efaa5f43;
+    let t_0635ae0143 = dxi1 * pre.k_1f4c2ab43d;
+    let t_d9282810df = pre.k_972420b7c3 * xi1;
+    let t_c39556e66d = t_0635ae0143 + t_d9282810df;
+    let t_97a59db0c1 = contact_a * t_c39556e66d;
+    let t_dc98bd6dd3 = dxi1 * pre.k_6533460638;
+    let t_d7b3a39ff2 = t_dc98bd6dd3 - dxi0;
+    let t_15b2aad65a = contact_a * t_d7b3a39ff2;
+    let t_145b9d4b8a = pre.k_4637e05466 * xi1;
+    let t_cc07707256 = t_145b9d4b8a - xi0;
+    let t_8ab3320385 = contact_d * t_cc07707256;
+    let t_570e649b07 = dxi1 * pre.k_bc5612552c;
+    let t_74cbcfebcd = pre.k_6e341a79a9 * xi1;
+    let t_c178dd2fd4 = t_570e649b07 + t_74cbcfebcd;
+    let t_70a9b462ef = contact_d * t_c178dd2fd4;
+    let t_13f4de363a = dxi1 * pre.k_0d44b098ff;
+    let t_0956c7d396 = t_13f4de363a - dxi0;
+    let t_53c85a34fc = contact_d * t_0956c7d396;
+    let t_e62b6dead6 = pre.k_b1189d3b26 * xi1;
+    let t_b747957562 = dxi1 * pre.k_0aa4a87167;
+    let t_c922609473 = pre.k_e8f1d893bd * xi1;
+    let t_010cff5519 = t_b747957562 + t_c922609473;
+    let t_335758c0b1 = dxi1 * pre.k_600198aad7;
+    let t_592bfe514a = pre.k_575cece652 * xi3;
+    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
+    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
+    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
+    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
+    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
+    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
+    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
+    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
+    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
+    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
+    let t_1cbc395460 = pre.k_68fa952416 * xi3;
+    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
+    [
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_171295470f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_97a59db0c1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_15b2aad65a,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_8ab3320385,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_70a9b462ef,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_53c85a34fc,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e62b6dead6,
+        t_010cff5519,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_335758c0b1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_592bfe514a,
+        t_089c7fa6dd,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f55e359ac4,
+        t_1b29ac9ad1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2cc09d8298,
+        t_97b8d5e420,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_0dd08b080e,
+        t_5b12a0c56c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4fcc95680f,
+        t_b1f18c7b09,
+        t_6e5c739b95,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_1cbc395460,
+        t_da1ad010fd,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -9195,8 +10359,8 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 8.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -9222,29 +10386,30 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `9`: dchassis_pitch_inertia/dgirder_arm
 ///- `10`: dchassis_pitch_inertia/dramp_modulus
 ///- `11`: dchassis_pitch_inertia/dramp_area_moment
-///- `12`: dchassis_pitch_inertia/dfriction
-///- `13`: dchassis_pitch_inertia/delevation_deg
-///- `14`: dchassis_pitch_inertia/dpivot_x
-///- `15`: dchassis_pitch_inertia/dpivot_z
-///- `16`: dchassis_pitch_inertia/dturret_x
-///- `17`: dchassis_pitch_inertia/dturret_z
-///- `18`: dchassis_pitch_inertia/dcarriage_z
-///- `19`: dchassis_pitch_inertia/dsupport_a
-///- `20`: dchassis_pitch_inertia/dsupport_d
-///- `21`: dchassis_pitch_inertia/dcm_height
-///- `22`: dchassis_pitch_inertia/dramp_support
-///- `23`: dchassis_pitch_inertia/dramp_length
-///- `24`: dchassis_pitch_inertia/dchassis_pitch_inertia
-///- `25`: dchassis_pitch_inertia/dground_damping
-///- `26`: dchassis_pitch_inertia/dgirder_damping
-///- `27`: dchassis_pitch_inertia/dramp_damping
-///- `28`: dchassis_pitch_inertia/driding_mass
+///- `12`: dchassis_pitch_inertia/dramp_section_modulus
+///- `13`: dchassis_pitch_inertia/dfriction
+///- `14`: dchassis_pitch_inertia/delevation_deg
+///- `15`: dchassis_pitch_inertia/dpivot_x
+///- `16`: dchassis_pitch_inertia/dpivot_z
+///- `17`: dchassis_pitch_inertia/dturret_x
+///- `18`: dchassis_pitch_inertia/dturret_z
+///- `19`: dchassis_pitch_inertia/dcarriage_z
+///- `20`: dchassis_pitch_inertia/dsupport_a
+///- `21`: dchassis_pitch_inertia/dsupport_d
+///- `22`: dchassis_pitch_inertia/dcm_height
+///- `23`: dchassis_pitch_inertia/dramp_support
+///- `24`: dchassis_pitch_inertia/dramp_length
+///- `25`: dchassis_pitch_inertia/dchassis_pitch_inertia
+///- `26`: dchassis_pitch_inertia/dground_damping
+///- `27`: dchassis_pitch_inertia/dgirder_damping
+///- `28`: dchassis_pitch_inertia/dramp_damping
+///- `29`: dchassis_pitch_inertia/driding_mass
 ///
 ///Total ops: 10.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 30] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -9257,6 +10422,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
     [
         (0.0),
         h_79f02f8d45,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -9296,8 +10462,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 4] {
-    let cm_height = p[21];
-    let ramp_length = p[23];
+    let cm_height = p[22];
+    let ramp_length = p[24];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [h_dc136cf0d5, (0.05), (-1.0), h_ba4829b6a3]
@@ -9396,6 +10562,52 @@ impl crate::model::Model<4> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -9464,8 +10676,18 @@ impl crate::model::Model<4> for Equations {
         let o = output_parameter_jacobian(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed_parameter_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_parameter_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [24];
+        const DERIVED: [usize; 1] = [25];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

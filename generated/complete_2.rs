@@ -3,17 +3,24 @@
 //! Rocket launcher: the paper model completed, ramp of 2 shape functions (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 5;
 /// Number of time-varying inputs.
 pub const NU: usize = 4;
 /// Number of parameters.
-pub const NP: usize = 29;
+pub const NP: usize = 30;
 /// Number of named outputs.
 pub const NO: usize = 6;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -167,6 +174,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -396,6 +413,67 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "cylinder_force",
+            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            unit: "N",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -539,7 +617,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 2454 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 2598 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -565,6 +643,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///rocket-ramp friction coefficient [-].
     pub friction: T,
     ///elevation angle of the ramp [deg].
@@ -714,11 +794,14 @@ pub struct Prepared<T> {
     pub k_0607320e6c: T,
     pub k_060ead1f6b: T,
     pub k_063ecac384: T,
+    pub k_0643902347: T,
     pub k_067a317406: T,
     pub k_068a4faf9e: T,
     pub k_069f9c4f71: T,
     pub k_06a339b8f7: T,
     pub k_06aedbb2ab: T,
+    pub k_06bd8b5fa6: T,
+    pub k_06bd905fa6: T,
     pub k_06c38d7605: T,
     pub k_07014ced3e: T,
     pub k_070b5fa684: T,
@@ -769,7 +852,10 @@ pub struct Prepared<T> {
     pub k_0a592c8108: T,
     pub k_0a5be5937a: T,
     pub k_0a743eb88c: T,
+    pub k_0aa4a87167: T,
     pub k_0aa760376e: T,
+    pub k_0aaae8fcf8: T,
+    pub k_0aaaeffcf8: T,
     pub k_0acf563111: T,
     pub k_0ad65466bc: T,
     pub k_0ad65b66bc: T,
@@ -780,6 +866,7 @@ pub struct Prepared<T> {
     pub k_0b9bda0c4c: T,
     pub k_0ba4498729: T,
     pub k_0bc77d145a: T,
+    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c258457c0: T,
     pub k_0c26ea8f9a: T,
@@ -788,13 +875,18 @@ pub struct Prepared<T> {
     pub k_0c3d0259b3: T,
     pub k_0c3d0359b3: T,
     pub k_0c3d0459b3: T,
+    pub k_0c8f3663a8: T,
+    pub k_0c8f3d63a9: T,
     pub k_0cb0ac5000: T,
     pub k_0cb1d67f5f: T,
     pub k_0cbd440269: T,
+    pub k_0cc1480529: T,
+    pub k_0cc14b0529: T,
     pub k_0cd03d855c: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
     pub k_0d073149cd: T,
+    pub k_0d44b098ff: T,
     pub k_0d5232f899: T,
     pub k_0d62f03501: T,
     pub k_0da862b44f: T,
@@ -808,6 +900,8 @@ pub struct Prepared<T> {
     pub k_0eb6799831: T,
     pub k_0ec8d59847: T,
     pub k_0f08144c4a: T,
+    pub k_0f088dee7d: T,
+    pub k_0f0894ee7d: T,
     pub k_0f1ec55fc3: T,
     pub k_0f6a3c3c6a: T,
     pub k_0f6a413c6a: T,
@@ -843,6 +937,7 @@ pub struct Prepared<T> {
     pub k_11c8dfe53e: T,
     pub k_11e2e6bb05: T,
     pub k_11f0c4f9bd: T,
+    pub k_121730c028: T,
     pub k_1217365f8e: T,
     pub k_121776011a: T,
     pub k_121d1862ff: T,
@@ -881,6 +976,8 @@ pub struct Prepared<T> {
     pub k_155cf9c2b5: T,
     pub k_156e5de194: T,
     pub k_1590ba15fe: T,
+    pub k_15fca30c13: T,
+    pub k_15fcaa0c13: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_16362a0947: T,
@@ -921,6 +1018,7 @@ pub struct Prepared<T> {
     pub k_1a6162effa: T,
     pub k_1a6bc1197b: T,
     pub k_1a7e25d6e5: T,
+    pub k_1a90aecf12: T,
     pub k_1a92bb7e81: T,
     pub k_1a95f027f3: T,
     pub k_1aa2d3b250: T,
@@ -948,6 +1046,8 @@ pub struct Prepared<T> {
     pub k_1c4170b354: T,
     pub k_1c5102aa7d: T,
     pub k_1c92327cd8: T,
+    pub k_1c9eca1ce8: T,
+    pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
     pub k_1cba38dd21: T,
     pub k_1d0010ed76: T,
@@ -960,12 +1060,16 @@ pub struct Prepared<T> {
     pub k_1e2ca07e11: T,
     pub k_1e2fe1d0b6: T,
     pub k_1e36a14036: T,
+    pub k_1e5dfc9f40: T,
+    pub k_1e5dff9f40: T,
     pub k_1e70b09540: T,
     pub k_1eb478e84d: T,
     pub k_1ee6a44710: T,
+    pub k_1eec231cb0: T,
     pub k_1ef4c630d1: T,
     pub k_1f0ee98f34: T,
     pub k_1f3efaba4a: T,
+    pub k_1f4c2ab43d: T,
     pub k_1f596b4fcd: T,
     pub k_1f5cc71c0c: T,
     pub k_1f758b21ac: T,
@@ -1009,6 +1113,7 @@ pub struct Prepared<T> {
     pub k_22cc107304: T,
     pub k_22f858ecbc: T,
     pub k_23476a01ce: T,
+    pub k_2366015b23: T,
     pub k_2390c21c74: T,
     pub k_23a47b5aaf: T,
     pub k_240e212f54: T,
@@ -1033,8 +1138,11 @@ pub struct Prepared<T> {
     pub k_25ed17cc3b: T,
     pub k_25ed18cc3b: T,
     pub k_25f00f4a42: T,
+    pub k_25fe795489: T,
+    pub k_25fe7a5489: T,
     pub k_26008cda10: T,
     pub k_26035bd29a: T,
+    pub k_2633d01cb4: T,
     pub k_263907c8af: T,
     pub k_267c625571: T,
     pub k_267de82732: T,
@@ -1046,6 +1154,8 @@ pub struct Prepared<T> {
     pub k_271701366f: T,
     pub k_2722b244a3: T,
     pub k_2766ef319f: T,
+    pub k_2782e672b6: T,
+    pub k_2782e972b6: T,
     pub k_27a0a2f1c4: T,
     pub k_27a207a768: T,
     pub k_27d0941cac: T,
@@ -1053,6 +1163,8 @@ pub struct Prepared<T> {
     pub k_2809d02891: T,
     pub k_280af17eb8: T,
     pub k_282a5c8aab: T,
+    pub k_282e0b39c0: T,
+    pub k_282e0c39c0: T,
     pub k_28414f30d1: T,
     pub k_28415030d1: T,
     pub k_28ca603269: T,
@@ -1119,6 +1231,7 @@ pub struct Prepared<T> {
     pub k_305bb10919: T,
     pub k_30865bdc33: T,
     pub k_30d9bc18fc: T,
+    pub k_3104709fac: T,
     pub k_31554978b8: T,
     pub k_315a308706: T,
     pub k_315a358706: T,
@@ -1131,6 +1244,8 @@ pub struct Prepared<T> {
     pub k_32701ad5c4: T,
     pub k_3273eeedf4: T,
     pub k_328873d9ea: T,
+    pub k_32c6b38b36: T,
+    pub k_32c6b88b36: T,
     pub k_32ec025ff8: T,
     pub k_32ff832450: T,
     pub k_33259c21d6: T,
@@ -1157,7 +1272,10 @@ pub struct Prepared<T> {
     pub k_34c11ee3e2: T,
     pub k_34c59f96a1: T,
     pub k_34c75cdfd6: T,
+    pub k_34cfeafecf: T,
     pub k_34e7c329db: T,
+    pub k_3533ca9351: T,
+    pub k_3533d19351: T,
     pub k_353604766c: T,
     pub k_3561d0bd0f: T,
     pub k_3561d5bd0f: T,
@@ -1196,6 +1314,7 @@ pub struct Prepared<T> {
     pub k_39fc34877b: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
+    pub k_3a3f893f54: T,
     pub k_3a5085de2f: T,
     pub k_3a50f593c0: T,
     pub k_3a7213fa5e: T,
@@ -1254,9 +1373,12 @@ pub struct Prepared<T> {
     pub k_3ffbdbf94c: T,
     pub k_40507d1059: T,
     pub k_409629a5e8: T,
+    pub k_409dc8dd46: T,
     pub k_40b9b0d3a1: T,
+    pub k_40bd7814d1: T,
     pub k_40fcb65553: T,
     pub k_4105ca6987: T,
+    pub k_410e6e735c: T,
     pub k_411519a67e: T,
     pub k_41275cc5db: T,
     pub k_415df3f155: T,
@@ -1272,6 +1394,7 @@ pub struct Prepared<T> {
     pub k_421af73b33: T,
     pub k_421c9a74da: T,
     pub k_4243d2b60c: T,
+    pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
     pub k_42b969de7f: T,
     pub k_42da32782c: T,
@@ -1305,6 +1428,7 @@ pub struct Prepared<T> {
     pub k_4609025da6: T,
     pub k_4611f1527b: T,
     pub k_4637c3ad6b: T,
+    pub k_4637e05466: T,
     pub k_46393eabee: T,
     pub k_46555bde1a: T,
     pub k_46792cad53: T,
@@ -1379,6 +1503,7 @@ pub struct Prepared<T> {
     pub k_4dcaed4fc1: T,
     pub k_4de39f6dfb: T,
     pub k_4de704b7aa: T,
+    pub k_4df8850817: T,
     pub k_4e0802f7cd: T,
     pub k_4e10a6b380: T,
     pub k_4e2cd504cf: T,
@@ -1439,11 +1564,13 @@ pub struct Prepared<T> {
     pub k_5229b6b3ed: T,
     pub k_52795b376f: T,
     pub k_5298dc76bb: T,
+    pub k_5304431e89: T,
     pub k_53048928b5: T,
     pub k_5327328cda: T,
     pub k_532ca8ebcf: T,
     pub k_5330672101: T,
     pub k_5340ab7ac3: T,
+    pub k_53af721c0f: T,
     pub k_53b47fd103: T,
     pub k_53cfebd969: T,
     pub k_53ea2baed4: T,
@@ -1495,6 +1622,8 @@ pub struct Prepared<T> {
     pub k_571b4f93d3: T,
     pub k_5735f342f9: T,
     pub k_574c9580cb: T,
+    pub k_575ce5e652: T,
+    pub k_575cece652: T,
     pub k_579e22fcdc: T,
     pub k_57c546ffbe: T,
     pub k_57c56a38a2: T,
@@ -1526,12 +1655,15 @@ pub struct Prepared<T> {
     pub k_5a28f315e9: T,
     pub k_5a355819eb: T,
     pub k_5a449d7d1f: T,
+    pub k_5a4caae0f8: T,
     pub k_5a80e1380f: T,
     pub k_5a80e4380f: T,
     pub k_5a8a309796: T,
     pub k_5a9b5f3856: T,
     pub k_5a9c457388: T,
     pub k_5ac37c3d00: T,
+    pub k_5ad8f6d92c: T,
+    pub k_5ad8f9d92c: T,
     pub k_5ae6e86557: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
@@ -1545,6 +1677,7 @@ pub struct Prepared<T> {
     pub k_5be02cf540: T,
     pub k_5be0e50aa6: T,
     pub k_5c101be8c2: T,
+    pub k_5c111de8e9: T,
     pub k_5c37527d04: T,
     pub k_5c3ad8745b: T,
     pub k_5c4792aca9: T,
@@ -1559,6 +1692,8 @@ pub struct Prepared<T> {
     pub k_5cd3f6998c: T,
     pub k_5d35e26df4: T,
     pub k_5d38c995c2: T,
+    pub k_5d4218d49e: T,
+    pub k_5d421dd49e: T,
     pub k_5d61629a6f: T,
     pub k_5d716373a6: T,
     pub k_5d8690a0e5: T,
@@ -1578,6 +1713,7 @@ pub struct Prepared<T> {
     pub k_5f2274b1b5: T,
     pub k_5f373a5cb0: T,
     pub k_5f3bd96891: T,
+    pub k_5f4aa876e5: T,
     pub k_5f5a889a86: T,
     pub k_5f5e8ebaa1: T,
     pub k_5f650b569e: T,
@@ -1585,6 +1721,7 @@ pub struct Prepared<T> {
     pub k_5f8bcf3eb5: T,
     pub k_5f8efd8a90: T,
     pub k_5fed8347fd: T,
+    pub k_600198aad7: T,
     pub k_60090b80b5: T,
     pub k_6028825eb1: T,
     pub k_604cf55790: T,
@@ -1624,6 +1761,7 @@ pub struct Prepared<T> {
     pub k_63a6059774: T,
     pub k_63a903dd21: T,
     pub k_63ac459b54: T,
+    pub k_63e509ca0c: T,
     pub k_640ebbeea6: T,
     pub k_640eccf023: T,
     pub k_6428064f87: T,
@@ -1637,15 +1775,20 @@ pub struct Prepared<T> {
     pub k_64b181511c: T,
     pub k_64c05ae2bb: T,
     pub k_64db83b73c: T,
+    pub k_64ded40da2: T,
+    pub k_64ded50da2: T,
     pub k_64e4cdd727: T,
     pub k_650c1e7e6d: T,
     pub k_6516e4e643: T,
     pub k_6517f9d77b: T,
     pub k_652fb87bd5: T,
+    pub k_6533460638: T,
     pub k_6540907dce: T,
     pub k_6552b1ade0: T,
     pub k_655b6214b4: T,
     pub k_65840a01ef: T,
+    pub k_659fd91b53: T,
+    pub k_659fe01b53: T,
     pub k_65a0dd5a56: T,
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
@@ -1660,6 +1803,8 @@ pub struct Prepared<T> {
     pub k_67100fb6ea: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
+    pub k_6736d69731: T,
+    pub k_6736d79731: T,
     pub k_675f477a7b: T,
     pub k_678d0954a5: T,
     pub k_679065762a: T,
@@ -1677,6 +1822,8 @@ pub struct Prepared<T> {
     pub k_68c5560fcd: T,
     pub k_68d0619562: T,
     pub k_68e9e089ca: T,
+    pub k_68fa922416: T,
+    pub k_68fa952416: T,
     pub k_68ffff0370: T,
     pub k_6900000370: T,
     pub k_69084496f0: T,
@@ -1687,6 +1834,7 @@ pub struct Prepared<T> {
     pub k_699eb9280e: T,
     pub k_69c3d7dab4: T,
     pub k_6a325ff932: T,
+    pub k_6a5c34ec19: T,
     pub k_6a71aacf42: T,
     pub k_6a7e32629b: T,
     pub k_6a9ee3329b: T,
@@ -1696,6 +1844,7 @@ pub struct Prepared<T> {
     pub k_6ad68f5eb8: T,
     pub k_6adc632f4e: T,
     pub k_6aeef0126d: T,
+    pub k_6b01cee5fc: T,
     pub k_6b1d860206: T,
     pub k_6b20bb0152: T,
     pub k_6b7e57c305: T,
@@ -1706,6 +1855,7 @@ pub struct Prepared<T> {
     pub k_6c150237ae: T,
     pub k_6c1df52d74: T,
     pub k_6c33cc031e: T,
+    pub k_6c3e37b6f5: T,
     pub k_6c77e94c7f: T,
     pub k_6c814fb728: T,
     pub k_6c8153b728: T,
@@ -1725,6 +1875,7 @@ pub struct Prepared<T> {
     pub k_6e053c874c: T,
     pub k_6e20c9869a: T,
     pub k_6e2b64f99b: T,
+    pub k_6e341a79a9: T,
     pub k_6e3b2da709: T,
     pub k_6e55723739: T,
     pub k_6e63b7da21: T,
@@ -1735,6 +1886,8 @@ pub struct Prepared<T> {
     pub k_6e93a3c0bf: T,
     pub k_6ec4627d78: T,
     pub k_6ed44fe8eb: T,
+    pub k_6edd484365: T,
+    pub k_6edd494365: T,
     pub k_6ee2bf789c: T,
     pub k_6ee492f50a: T,
     pub k_6eea2d76ad: T,
@@ -1764,6 +1917,8 @@ pub struct Prepared<T> {
     pub k_713ca937c2: T,
     pub k_715e29891b: T,
     pub k_715f672e7e: T,
+    pub k_71d459f691: T,
+    pub k_71d45ef691: T,
     pub k_71d823114c: T,
     pub k_7217da1f72: T,
     pub k_721e0cdbcc: T,
@@ -1811,6 +1966,8 @@ pub struct Prepared<T> {
     pub k_775d134138: T,
     pub k_777493ba3b: T,
     pub k_778fe532e9: T,
+    pub k_779b6e5cf6: T,
+    pub k_779b755cf6: T,
     pub k_77d20f8ce2: T,
     pub k_77f2e9b05d: T,
     pub k_77f7679b02: T,
@@ -1821,6 +1978,7 @@ pub struct Prepared<T> {
     pub k_78d92c65a4: T,
     pub k_78d92e65a4: T,
     pub k_78d93165a4: T,
+    pub k_78ec0ac5dd: T,
     pub k_79478fc3a0: T,
     pub k_794da9b6b7: T,
     pub k_796870e5a7: T,
@@ -1979,6 +2137,7 @@ pub struct Prepared<T> {
     pub k_88a9f0a3e0: T,
     pub k_88d3e3da30: T,
     pub k_88e67c5112: T,
+    pub k_88e9e1c57c: T,
     pub k_891f82bdba: T,
     pub k_893b29d0ba: T,
     pub k_89530e7ebc: T,
@@ -1989,9 +2148,12 @@ pub struct Prepared<T> {
     pub k_89ef25d351: T,
     pub k_89f93464f4: T,
     pub k_8a0ec0f2de: T,
+    pub k_8a3ed26f2b: T,
+    pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a98266eaf: T,
     pub k_8ad48da548: T,
+    pub k_8ad85435e5: T,
     pub k_8aff880474: T,
     pub k_8b0c54fb19: T,
     pub k_8b1e4a538e: T,
@@ -2005,6 +2167,8 @@ pub struct Prepared<T> {
     pub k_8c02ec74ae: T,
     pub k_8c05de0e1a: T,
     pub k_8c0661c9a1: T,
+    pub k_8c156f7270: T,
+    pub k_8c15727270: T,
     pub k_8c2028f00f: T,
     pub k_8c34c88e4a: T,
     pub k_8c50c13c9e: T,
@@ -2044,6 +2208,7 @@ pub struct Prepared<T> {
     pub k_8fac629698: T,
     pub k_8fd497c83c: T,
     pub k_9087c47036: T,
+    pub k_90ed428cd7: T,
     pub k_90f85703b1: T,
     pub k_9101dcce3d: T,
     pub k_915e2ae0ef: T,
@@ -2052,6 +2217,8 @@ pub struct Prepared<T> {
     pub k_91a68c8062: T,
     pub k_91bb5a3eb9: T,
     pub k_91e645e5d9: T,
+    pub k_927f9dd8d6: T,
+    pub k_927f9ed8d6: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
     pub k_92a3bd3a48: T,
@@ -2093,6 +2260,9 @@ pub struct Prepared<T> {
     pub k_96b2aed6ad: T,
     pub k_96c8eb6803: T,
     pub k_96cbf56993: T,
+    pub k_972420b7c3: T,
+    pub k_974465025b: T,
+    pub k_97446a025b: T,
     pub k_9751aed636: T,
     pub k_9757e6d817: T,
     pub k_97b6bf7afc: T,
@@ -2140,6 +2310,7 @@ pub struct Prepared<T> {
     pub k_9ca62317d2: T,
     pub k_9cac8777e5: T,
     pub k_9cb78e4c62: T,
+    pub k_9ce1d18d55: T,
     pub k_9d0d029147: T,
     pub k_9d3b9e45f0: T,
     pub k_9d500bbf2b: T,
@@ -2198,6 +2369,8 @@ pub struct Prepared<T> {
     pub k_a3a34a006f: T,
     pub k_a3bd8a6a3f: T,
     pub k_a3decc96cb: T,
+    pub k_a3e79f6b13: T,
+    pub k_a3e7a06b13: T,
     pub k_a3f51f8265: T,
     pub k_a3ff2d8f89: T,
     pub k_a40beeab74: T,
@@ -2211,6 +2384,7 @@ pub struct Prepared<T> {
     pub k_a54c2fa192: T,
     pub k_a54f3bba28: T,
     pub k_a55a52bd5f: T,
+    pub k_a57a481143: T,
     pub k_a57efde10c: T,
     pub k_a5938d97f0: T,
     pub k_a59551a9ec: T,
@@ -2243,6 +2417,8 @@ pub struct Prepared<T> {
     pub k_a9ad5181a8: T,
     pub k_a9cb45574e: T,
     pub k_a9ea892cc9: T,
+    pub k_a9f52f44fc: T,
+    pub k_a9f53044fc: T,
     pub k_aa0dd07922: T,
     pub k_aa3f85393a: T,
     pub k_aa424611b7: T,
@@ -2264,6 +2440,8 @@ pub struct Prepared<T> {
     pub k_ab790062cf: T,
     pub k_ab7970653b: T,
     pub k_ab7977653b: T,
+    pub k_ab7b9e0d1c: T,
+    pub k_ab7ba30d1c: T,
     pub k_aba31e26d0: T,
     pub k_aba8daf191: T,
     pub k_abcb06e416: T,
@@ -2273,6 +2451,9 @@ pub struct Prepared<T> {
     pub k_ac1e7cb866: T,
     pub k_ac1e7db866: T,
     pub k_ac2f72ebed: T,
+    pub k_ac44f88863: T,
+    pub k_ac44fb8863: T,
+    pub k_ac9e9a7777: T,
     pub k_aca010a2fc: T,
     pub k_acc4b8ed38: T,
     pub k_acc842125c: T,
@@ -2288,6 +2469,8 @@ pub struct Prepared<T> {
     pub k_adb7d457ce: T,
     pub k_adc8cf0794: T,
     pub k_adc8d00794: T,
+    pub k_addcb2737e: T,
+    pub k_addcb9737e: T,
     pub k_ae0f881cf2: T,
     pub k_ae13c8e49f: T,
     pub k_ae4a09c340: T,
@@ -2316,6 +2499,7 @@ pub struct Prepared<T> {
     pub k_b0a3d612cb: T,
     pub k_b0a6a2b435: T,
     pub k_b0c0c37cc4: T,
+    pub k_b1189d3b26: T,
     pub k_b118d79969: T,
     pub k_b14340b226: T,
     pub k_b14b717b67: T,
@@ -2349,6 +2533,7 @@ pub struct Prepared<T> {
     pub k_b3c33b4719: T,
     pub k_b3dff248c8: T,
     pub k_b4005776e8: T,
+    pub k_b411686d12: T,
     pub k_b44784086f: T,
     pub k_b477aa98a0: T,
     pub k_b48dfd027d: T,
@@ -2407,6 +2592,8 @@ pub struct Prepared<T> {
     pub k_ba0979ae78: T,
     pub k_ba1d8bbcc9: T,
     pub k_ba234264db: T,
+    pub k_ba53cab857: T,
+    pub k_ba53cbb857: T,
     pub k_ba56a25ebd: T,
     pub k_ba6099f212: T,
     pub k_ba75ef5f76: T,
@@ -2423,6 +2610,7 @@ pub struct Prepared<T> {
     pub k_bc29563ea3: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
+    pub k_bc5612552c: T,
     pub k_bc8252beea: T,
     pub k_bc999acd42: T,
     pub k_bcbcb8dbe1: T,
@@ -2453,17 +2641,21 @@ pub struct Prepared<T> {
     pub k_be5f4cf5cf: T,
     pub k_be6e527083: T,
     pub k_be88c0a73c: T,
+    pub k_be9c746199: T,
     pub k_bea5afea2a: T,
     pub k_beb1f3b439: T,
     pub k_beb9af18ed: T,
     pub k_bed8831e1b: T,
     pub k_bf32bd6b4f: T,
     pub k_bf3ecbe881: T,
+    pub k_bf4b77373c: T,
+    pub k_bf4b7e373c: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
     pub k_bf6e2368cd: T,
     pub k_bf6e2468cd: T,
     pub k_bf6f5e0e10: T,
+    pub k_bf96d479d8: T,
     pub k_bfcc80a37c: T,
     pub k_bfccfa65a9: T,
     pub k_c00c21955f: T,
@@ -2491,6 +2683,7 @@ pub struct Prepared<T> {
     pub k_c1ba39a735: T,
     pub k_c1be1e3a4f: T,
     pub k_c1c3c18969: T,
+    pub k_c1c5c6caf5: T,
     pub k_c1d139ebd1: T,
     pub k_c1d3a97da1: T,
     pub k_c1e1cf37fd: T,
@@ -2555,6 +2748,8 @@ pub struct Prepared<T> {
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
+    pub k_c84543ec11: T,
+    pub k_c84544ec11: T,
     pub k_c861257805: T,
     pub k_c864c5bdd1: T,
     pub k_c8fdae96ab: T,
@@ -2566,6 +2761,7 @@ pub struct Prepared<T> {
     pub k_c9e4418fde: T,
     pub k_c9e7d2f2f3: T,
     pub k_ca23e955af: T,
+    pub k_ca48a0bf4f: T,
     pub k_ca4d613a4b: T,
     pub k_ca4ef266d6: T,
     pub k_ca68ec3f3e: T,
@@ -2615,6 +2811,7 @@ pub struct Prepared<T> {
     pub k_cdc582cd45: T,
     pub k_cdf34a7588: T,
     pub k_ce01f6ceae: T,
+    pub k_ce06ebf7bd: T,
     pub k_ce14e2a217: T,
     pub k_ce2e030122: T,
     pub k_ce3e22bf59: T,
@@ -2624,8 +2821,11 @@ pub struct Prepared<T> {
     pub k_ced685bf52: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
+    pub k_cf11399ca0: T,
+    pub k_cf11409ca0: T,
     pub k_cf1a7206bc: T,
     pub k_cf2862ad59: T,
+    pub k_cf33f712bc: T,
     pub k_cf4feac765: T,
     pub k_cf8edf42e4: T,
     pub k_cfa2dd89f9: T,
@@ -2642,6 +2842,7 @@ pub struct Prepared<T> {
     pub k_d101954a8a: T,
     pub k_d163bf99ba: T,
     pub k_d1b39a560e: T,
+    pub k_d1be257e0f: T,
     pub k_d1c27f0282: T,
     pub k_d1e155618f: T,
     pub k_d1ed0a2b6a: T,
@@ -2649,6 +2850,8 @@ pub struct Prepared<T> {
     pub k_d22d0bf9ef: T,
     pub k_d22e313add: T,
     pub k_d24480db43: T,
+    pub k_d26a3ef2e6: T,
+    pub k_d26a43f2e6: T,
     pub k_d26d899153: T,
     pub k_d276797b97: T,
     pub k_d2864a8dc0: T,
@@ -2658,6 +2861,7 @@ pub struct Prepared<T> {
     pub k_d2cfab1501: T,
     pub k_d2db3fe0f2: T,
     pub k_d357e34cbf: T,
+    pub k_d368dca297: T,
     pub k_d369aea374: T,
     pub k_d38371205f: T,
     pub k_d395e8e459: T,
@@ -2685,6 +2889,7 @@ pub struct Prepared<T> {
     pub k_d5a7b45c0b: T,
     pub k_d5ec1792b9: T,
     pub k_d5f6a91a70: T,
+    pub k_d5fd27f1af: T,
     pub k_d6177b1277: T,
     pub k_d6300533bd: T,
     pub k_d676156c0b: T,
@@ -2841,6 +3046,8 @@ pub struct Prepared<T> {
     pub k_e6fdc902ee: T,
     pub k_e73df69bca: T,
     pub k_e748e630f6: T,
+    pub k_e79fb363f2: T,
+    pub k_e79fb463f2: T,
     pub k_e7a66c54e1: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
@@ -2850,6 +3057,7 @@ pub struct Prepared<T> {
     pub k_e80e5fa598: T,
     pub k_e884b2daf9: T,
     pub k_e8adafc70a: T,
+    pub k_e8f1d893bd: T,
     pub k_e91bccc471: T,
     pub k_e94f56549f: T,
     pub k_e97ab564ec: T,
@@ -2859,6 +3067,8 @@ pub struct Prepared<T> {
     pub k_e9e77ca19f: T,
     pub k_ea2626b44b: T,
     pub k_ea45958062: T,
+    pub k_ea534d4dcc: T,
+    pub k_ea53504dcc: T,
     pub k_ea7379b339: T,
     pub k_ea80a59228: T,
     pub k_eaa8786209: T,
@@ -2866,6 +3076,7 @@ pub struct Prepared<T> {
     pub k_eab03f89c5: T,
     pub k_eab0b97970: T,
     pub k_eacfc2738a: T,
+    pub k_eb69de3ec0: T,
     pub k_eb9305c829: T,
     pub k_eba0208398: T,
     pub k_ebc20cb9eb: T,
@@ -2880,6 +3091,8 @@ pub struct Prepared<T> {
     pub k_ec74b136a5: T,
     pub k_ec8601cdfa: T,
     pub k_ecbcc6884d: T,
+    pub k_ecc58672f7: T,
+    pub k_ecc58d72f7: T,
     pub k_ecd77f1e09: T,
     pub k_ecf9208f83: T,
     pub k_ed0984a74e: T,
@@ -2920,8 +3133,12 @@ pub struct Prepared<T> {
     pub k_f0d2b85be1: T,
     pub k_f0d8299a92: T,
     pub k_f0ec9c1c57: T,
+    pub k_f12d6f8d91: T,
+    pub k_f12d728d91: T,
     pub k_f1334615f7: T,
     pub k_f163d2ea91: T,
+    pub k_f1ab2ce7c8: T,
+    pub k_f1ab2de7c8: T,
     pub k_f1bf398ecd: T,
     pub k_f1cd1bdf1e: T,
     pub k_f1ddaf6670: T,
@@ -2933,6 +3150,7 @@ pub struct Prepared<T> {
     pub k_f256e709e3: T,
     pub k_f29ef41453: T,
     pub k_f2accf0b2a: T,
+    pub k_f2b1eb3ec4: T,
     pub k_f2d5fb9113: T,
     pub k_f2ded64376: T,
     pub k_f32fac1cbe: T,
@@ -2950,6 +3168,7 @@ pub struct Prepared<T> {
     pub k_f481f16c4c: T,
     pub k_f48d5cbf71: T,
     pub k_f4d9b47510: T,
+    pub k_f4f0ad158e: T,
     pub k_f51b9fc17d: T,
     pub k_f52e0ab92d: T,
     pub k_f5501562dc: T,
@@ -2958,7 +3177,9 @@ pub struct Prepared<T> {
     pub k_f5beb7a170: T,
     pub k_f5f82dd17b: T,
     pub k_f615dd67d4: T,
+    pub k_f65623323c: T,
     pub k_f691c09c70: T,
+    pub k_f697b3ee5e: T,
     pub k_f69c05683b: T,
     pub k_f6acb112eb: T,
     pub k_f6fadc8113: T,
@@ -3003,6 +3224,7 @@ pub struct Prepared<T> {
     pub k_fa64295840: T,
     pub k_fa6d4c7a5e: T,
     pub k_fa71d956a7: T,
+    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa9cfebb16: T,
     pub k_faa54098a7: T,
@@ -3042,6 +3264,8 @@ pub struct Prepared<T> {
     pub k_fe4d9b69f3: T,
     pub k_fe52e33fb0: T,
     pub k_fe7d219df6: T,
+    pub k_fe87119fed: T,
+    pub k_fe87189fed: T,
     pub k_febcb53f18: T,
     pub k_fecb119054: T,
     pub k_fef00d7018: T,
@@ -3062,7 +3286,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 2483)
+        write!(f, "Prepared {{ {} values }}", 2628)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -3080,23 +3304,24 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[9];
         let ramp_modulus = p[10];
         let ramp_area_moment = p[11];
-        let friction = p[12];
-        let elevation_deg = p[13];
-        let pivot_x = p[14];
-        let pivot_z = p[15];
-        let turret_x = p[16];
-        let turret_z = p[17];
-        let carriage_z = p[18];
-        let support_a = p[19];
-        let support_d = p[20];
-        let cm_height = p[21];
-        let ramp_support = p[22];
-        let ramp_length = p[23];
-        let chassis_pitch_inertia = p[24];
-        let ground_damping = p[25];
-        let girder_damping = p[26];
-        let ramp_damping = p[27];
-        let riding_mass = p[28];
+        let ramp_section_modulus = p[12];
+        let friction = p[13];
+        let elevation_deg = p[14];
+        let pivot_x = p[15];
+        let pivot_z = p[16];
+        let turret_x = p[17];
+        let turret_z = p[18];
+        let carriage_z = p[19];
+        let support_a = p[20];
+        let support_d = p[21];
+        let cm_height = p[22];
+        let ramp_support = p[23];
+        let ramp_length = p[24];
+        let chassis_pitch_inertia = p[25];
+        let ground_damping = p[26];
+        let girder_damping = p[27];
+        let ramp_damping = p[28];
+        let riding_mass = p[29];
         let h_1fe9c8964e = -(rocket_mass);
         let k_5f7e8bc761 = h_1fe9c8964e;
         let h_3d4163b9a1 = -(ramp_support);
@@ -3121,9 +3346,9 @@ impl<T: Real> Prepared<T> {
         let h_0a189be19c = T::c(0.0) * k_5aaf9be3ef;
         let k_dbfe47e711 = h_1fe9c8964e;
         let h_0ddc44d2fd = k_6a325ff932 * k_dbfe47e711;
-        let h_cbbe44997f = T::c(2.0) * h_9ffefc4aa0;
-        let h_6d10f20001 = h_6a512a8187 * h_cbbe44997f;
-        let k_435fa33984 = h_6d10f20001;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
+        let k_435fa33984 = h_e1ac83d9e3;
         let k_affbb91de4 = h_1fe9c8964e;
         let h_0f0f88ee2f = k_435fa33984 * k_affbb91de4;
         let k_7bacfed138 = h_1fe9c8964e;
@@ -3146,6 +3371,7 @@ impl<T: Real> Prepared<T> {
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_cbbe44997f = T::c(2.0) * h_9ffefc4aa0;
         let h_f8cda963ac = h_8848f41800 * h_cbbe44997f;
         let k_57c56a38a2 = h_f8cda963ac;
         let k_643b3a7a77 = h_1fe9c8964e;
@@ -3293,11 +3519,11 @@ impl<T: Real> Prepared<T> {
         let h_4e1aaf22ac = h_5865910d60 + h_96cc426318;
         let h_18acbfeee6 = h_178f1a196c * h_4e1aaf22ac;
         let k_0265fcda91 = h_18acbfeee6;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
-        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
-        let h_cac313a8bc = T::c(2.0) * h_adce86f527;
-        let k_026ac83283 = h_cac313a8bc;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
+        let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
+        let k_026ac83283 = h_557d1a4f1d;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_9aacbe9dbb = h_128f8d949c * h_9dcd04426b;
@@ -3368,14 +3594,14 @@ impl<T: Real> Prepared<T> {
         let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
         let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_ca1388b654 = h_77872a87cf * turret_x;
+        let h_ea5cbe66c0 = h_8cf89c6b89 + h_ca1388b654;
+        let h_58f74e0e2c = h_114e6d5141 + h_ea5cbe66c0;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
-        let k_03cd25e58a = h_8690316cae;
+        let h_cdd4a034f8 = h_30681fcf3b + h_64a3138809;
+        let h_02fd34d3b9 = h_58f74e0e2c + h_cdd4a034f8;
+        let k_03cd25e58a = h_02fd34d3b9;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
@@ -3445,6 +3671,8 @@ impl<T: Real> Prepared<T> {
         let k_0607320e6c = h_4f6e71a2e4;
         let k_060ead1f6b = rocket_mass;
         let k_063ecac384 = h_4f6e71a2e4;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_067a317406 = h_aa8d9a0527;
@@ -3478,6 +3706,18 @@ impl<T: Real> Prepared<T> {
         let h_844f0b4991 = h_3133b7405f * h_baadce3333;
         let h_4f78e992d4 = T::c(-0.016666666666666666) * h_844f0b4991;
         let k_06aedbb2ab = h_4f78e992d4;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
+        let k_06bd8b5fa6 = h_0755ca5e96;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_a09ea164a6 = T::c(2.0) * ramp_support;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
+        let k_06bd905fa6 = h_aed081fe1b;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
@@ -3497,7 +3737,6 @@ impl<T: Real> Prepared<T> {
         let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
         let h_75373af58b = h_5cdbed7605 * h_e816f7b1e2;
         let k_07b03028b3 = h_75373af58b;
-        let h_a09ea164a6 = T::c(2.0) * ramp_support;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_0398dacfca = h_a09ea164a6 * h_f8cff2ec95;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
@@ -3547,9 +3786,6 @@ impl<T: Real> Prepared<T> {
         let h_71adf42749 = h_a8ce57a91a * h_bb9fa26f7c * h_fd98ba20ee;
         let k_086ac614e7 = h_71adf42749;
         let h_9924183727 = T::c(4.0) * h_3133b7405f;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
         let h_dbd4cb59a8 = h_9924183727 * h_9de90c5b16;
         let k_088347a968 = h_dbd4cb59a8;
         let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
@@ -3602,8 +3838,7 @@ impl<T: Real> Prepared<T> {
         let h_82818e4610 = h_bf42b846d7 * pivot_x;
         let k_0a5be5937a = h_82818e4610;
         let k_0a743eb88c = support_d;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let k_0aa4a87167 = girder_damping;
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
         let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
@@ -3611,20 +3846,23 @@ impl<T: Real> Prepared<T> {
         let h_40eafb9ad7 = h_10abb4c9a9 * h_4d7ffe83cc;
         let h_0f18f7e555 = T::c(0.16666666666666666) * h_40eafb9ad7;
         let k_0aa760376e = h_0f18f7e555;
+        let k_0aaae8fcf8 = h_0755ca5e96;
+        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
+        let k_0aaaeffcf8 = h_265848e8ff;
         let k_0acf563111 = h_9525088a27;
-        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
-        let h_57ad489c7a = T::c(2.0) * h_edcf68b115;
-        let h_493788f951 = T::c(-8.0) * h_c0a22ca4b2 * ramp_support;
+        let h_597a6f0d51 = h_77c8e3be9f * h_e48946fd32;
         let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
-        let h_32f13b11dd = h_493788f951 + h_81a992e89a;
-        let h_c35a5e608a = h_32f13b11dd * ramp_length;
-        let h_6da32f6abb = h_57ad489c7a + h_c35a5e608a;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
+        let h_e69958d170 = T::c(-8.0) * h_2b062210a1;
+        let h_3e915b9ba7 = h_81a992e89a + h_e69958d170;
+        let h_9d1d8bb204 = h_3e915b9ba7 * ramp_length;
+        let h_5fec6c68f9 = h_597a6f0d51 + h_9d1d8bb204;
         let h_4e2ddbc141 = h_17e0a4b661 * h_17e0a4b661;
         let h_8d11b9362b = h_4e2ddbc141.recip();
         let h_6d027c7fbb = T::c(-4.0) * h_8d11b9362b;
         let h_c51166ccb2 = h_6d027c7fbb * h_adf94cd3c4;
-        let h_cbfa2939e0 = h_6da32f6abb * h_c51166ccb2;
-        let k_0ad65466bc = h_cbfa2939e0;
+        let h_083c1b1dcc = h_5fec6c68f9 * h_c51166ccb2;
+        let k_0ad65466bc = h_083c1b1dcc;
         let h_45dd09e73e = h_1b305fcb6e * h_af65d6e2f2;
         let h_5b5b6c174c = h_45dd09e73e.recip();
         let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
@@ -3648,6 +3886,16 @@ impl<T: Real> Prepared<T> {
         let k_0b9bda0c4c = h_21e4471d26;
         let k_0ba4498729 = h_bf42b846d7;
         let k_0bc77d145a = h_30681fcf3b;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_3309fef3f7 = T::c(-6.0) * h_c0a22ca4b2 * h_da8628fa83;
+        let k_0c14d04b3b = h_3309fef3f7;
         let h_13a64ae49a = h_139461169d * h_7a402b5b5c;
         let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
         let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
@@ -3685,15 +3933,33 @@ impl<T: Real> Prepared<T> {
         let k_0c3d0359b3 = h_12c4afb89f;
         let h_4771ed1b8c = T::c(-6.0) * h_9ffefc4aa0 * h_ac02f939ff;
         let k_0c3d0459b3 = h_4771ed1b8c;
+        let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
+        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
+        let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
+        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
+        let h_fe9ec3fe21 = h_1d74382263 * h_6e7ee1f299;
+        let k_0c8f3663a8 = h_fe9ec3fe21;
+        let k_0c8f3d63a9 = h_0755ca5e96;
         let k_0cb0ac5000 = h_c57e2a933e;
         let k_0cb1d67f5f = h_1fe9c8964e;
         let k_0cbd440269 = h_36b281030b;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
+        let h_ed762bd11e = h_445ac66ced * h_ba7a1a7754;
+        let k_0cc1480529 = h_ed762bd11e;
+        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
+        let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
+        let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
+        let k_0cc14b0529 = h_d4e41629bf;
         let k_0cd03d855c = h_0e81779363;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
         let k_0d073149cd = h_fc69cb6b99;
+        let k_0d44b098ff = support_d;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
         let k_0d62f03501 = h_14bd3e67c9;
@@ -3715,6 +3981,12 @@ impl<T: Real> Prepared<T> {
         let k_0eb6799831 = h_07988d776a;
         let k_0ec8d59847 = h_1fe9c8964e;
         let k_0f08144c4a = rocket_mass;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
+        let k_0f088dee7d = h_42160b0de1;
+        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
+        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
+        let k_0f0894ee7d = h_dbe7390e2b;
         let h_6d6fef74a3 = h_68e780515a * pivot_z;
         let k_0f1ec55fc3 = h_6d6fef74a3;
         let h_f61daaaa98 = h_1b305fcb6e * h_1b305fcb6e;
@@ -3737,10 +4009,11 @@ impl<T: Real> Prepared<T> {
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
         let k_0fdc8e5768 = h_0e81779363;
-        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
         let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
-        let h_6d69309f8e = h_87ba1a3b3e * h_adf94cd3c4 * h_e7cfdfc78c;
-        let k_0fe2f9fe82 = h_6d69309f8e;
+        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
+        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
+        let h_5bd34ec29d = T::c(-2.0) * h_7a47dcd8bb;
+        let k_0fe2f9fe82 = h_5bd34ec29d;
         let h_827b024610 = h_bf42b846d7 * pivot_z;
         let k_0ff7f05493 = h_827b024610;
         let k_0ffb159d5a = h_0e81779363;
@@ -3774,7 +4047,6 @@ impl<T: Real> Prepared<T> {
         let h_49ff8a82f2 = h_bd8a9891a5 + h_e740014ceb;
         let h_0337a62245 = h_00d6abf96c * h_49ff8a82f2;
         let k_118313e598 = h_0337a62245;
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_2faa928368 = T::c(2.0) * h_c2258727ec;
         let k_119bc7c4e3 = h_2faa928368;
         let k_11c8dfe53e = h_a7932e5189;
@@ -3782,6 +4054,9 @@ impl<T: Real> Prepared<T> {
         let h_22be2febf0 = T::c(0.16666666666666666) * h_a4c113b7e6;
         let h_149cd765e5 = h_22be2febf0 * h_6116794c7e;
         let k_11f0c4f9bd = h_149cd765e5;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
+        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
+        let k_121730c028 = h_9f34d173f1;
         let k_1217365f8e = h_0e81779363;
         let k_121776011a = h_e7c0b8a717;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
@@ -3816,10 +4091,12 @@ impl<T: Real> Prepared<T> {
         let k_13056e5873 = h_7b40b2fdf4;
         let k_136b398ee7 = h_0e81779363;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
         let h_6f434fb280 = h_4474594de3 * h_adce86f527;
         let k_137c953399 = h_6f434fb280;
-        let h_bd74cc9561 = T::c(-2.0) * h_243bfbaaed;
-        let k_139b7cbc77 = h_bd74cc9561;
+        let h_ab1b26070f = h_8cf89c6b89 + h_cdd4a034f8;
+        let h_e4ecaac46a = T::c(-2.0) * h_ab1b26070f;
+        let k_139b7cbc77 = h_e4ecaac46a;
         let h_69ca79d154 = h_1fee1cc90a + riding_mass;
         let h_e41728780e = h_69ca79d154 + rocket_mass;
         let h_80b6c37a07 = -(h_e41728780e);
@@ -3882,6 +4159,8 @@ impl<T: Real> Prepared<T> {
         let h_ebec85abef = h_457aa56d0c * h_9b2d60f1ed;
         let k_156e5de194 = h_ebec85abef;
         let k_1590ba15fe = h_0e81779363;
+        let k_15fca30c13 = h_265848e8ff;
+        let k_15fcaa0c13 = h_0755ca5e96;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
         let h_485af2e952 = h_ed4a788427 * ramp_length;
@@ -3927,6 +4206,7 @@ impl<T: Real> Prepared<T> {
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
         let k_1975ece2f7 = h_e82a107114;
+        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
         let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
         let k_1975ede2f7 = h_d4f37f5c2b;
         let k_19ec1b4775 = h_bcaa8d1793;
@@ -3943,6 +4223,7 @@ impl<T: Real> Prepared<T> {
         let k_1a6162effa = h_680523816a;
         let k_1a6bc1197b = h_30681fcf3b;
         let k_1a7e25d6e5 = h_1fe9c8964e;
+        let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1a92bb7e81 = h_1fe9c8964e;
         let k_1a95f027f3 = h_0e81779363;
         let k_1aa2d3b250 = h_1fe9c8964e;
@@ -3968,10 +4249,11 @@ impl<T: Real> Prepared<T> {
         let h_5f9339fb0f = h_432148da56 + h_e7ab46a361;
         let h_31a50c0c20 = h_05217b6b53 * h_5f9339fb0f;
         let k_1be577c05e = h_31a50c0c20;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
         let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
         let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
         let h_7e3b695fcd = h_2410d47faf * ramp_length;
@@ -3991,6 +4273,13 @@ impl<T: Real> Prepared<T> {
         let k_1c5102aa7d = h_9f6c29308b;
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
         let k_1c92327cd8 = h_77aa65beb1;
+        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
+        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
+        let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
+        let h_f92a875391 = T::c(2.0) * h_2b1907e7ee;
+        let k_1c9eca1ce8 = h_f92a875391;
+        let h_99df8dd0e0 = T::c(-2.0) * h_2b1907e7ee;
+        let k_1c9ecd1ce8 = h_99df8dd0e0;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
         let k_1cba38dd21 = h_1fe9c8964e;
@@ -4011,25 +4300,29 @@ impl<T: Real> Prepared<T> {
         let h_0bce4a7056 = h_9a80fa65e5 * h_e6d4910e75;
         let k_1e2fe1d0b6 = h_0bce4a7056;
         let k_1e36a14036 = h_68e780515a;
+        let k_1e5dfc9f40 = h_f703b2a959;
+        let k_1e5dff9f40 = h_ba7a1a7754;
         let k_1e70b09540 = h_f01ea38d07;
         let k_1eb478e84d = h_827b024610;
         let k_1ee6a44710 = h_0e81779363;
+        let k_1eec231cb0 = h_0755ca5e96;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f0ee98f34 = h_1fe9c8964e;
         let k_1f3efaba4a = h_0e81779363;
+        let k_1f4c2ab43d = h_c66ccfd1ff;
         let k_1f596b4fcd = h_21e4471d26;
         let k_1f5cc71c0c = h_0e81779363;
         let k_1f758b21ac = h_36b281030b;
-        let h_68e6079ac1 = h_4474594de3 * h_edcf68b115;
         let h_ccbd12e321 = ramp_damping * ramp_support;
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_862b2017b9 = T::c(-8.0) * h_6470360c92;
         let h_e739aa12fa = T::c(-3.0) * h_5a70fe5dde;
         let h_c995046c58 = h_862b2017b9 + h_e739aa12fa;
         let h_c2d54adbad = h_c995046c58 * ramp_length;
-        let h_fcc54977ce = h_68e6079ac1 + h_c2d54adbad;
-        let h_eececac930 = h_c51166ccb2 * h_fcc54977ce;
-        let k_1fdd9aa469 = h_eececac930;
+        let h_ca510abac8 = h_4474594de3 * h_77c8e3be9f * h_c0a22ca4b2;
+        let h_07e4012d13 = h_c2d54adbad + h_ca510abac8;
+        let h_f4e1ef7f80 = h_07e4012d13 * h_c51166ccb2;
+        let k_1fdd9aa469 = h_f4e1ef7f80;
         let h_4f436f5481 = T::c(3.0) * h_5a70fe5dde;
         let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
         let h_a6859c06a5 = h_4f436f5481 + h_8cce935f8e;
@@ -4096,7 +4389,6 @@ impl<T: Real> Prepared<T> {
         let h_bca413e0ea = T::c(0.016666666666666666) * h_d073bc77ec;
         let k_21c2bdaf8b = h_bca413e0ea;
         let k_21e2a01ad8 = h_82818e4610;
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
         let k_21e436151c = h_056388997e;
         let h_21ec125b0d = ramp_length * ramp_modulus;
@@ -4131,6 +4423,7 @@ impl<T: Real> Prepared<T> {
         let k_22cc107304 = h_4f6e71a2e4;
         let k_22f858ecbc = h_92255d1201;
         let k_23476a01ce = h_0e81779363;
+        let k_2366015b23 = h_fed14a3e65;
         let k_2390c21c74 = h_1fe9c8964e;
         let k_23a47b5aaf = rocket_mass;
         let h_45ad47cda4 = T::c(2.0) * pivot_z;
@@ -4174,9 +4467,16 @@ impl<T: Real> Prepared<T> {
         let k_25ed17cc3b = h_e14fd72b95;
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
+        let k_25fe795489 = h_0755ca5e96;
+        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
+        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
+        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
+        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
+        let k_25fe7a5489 = h_884025fead;
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
+        let k_2633d01cb4 = h_265848e8ff;
         let k_263907c8af = pivot_x;
         let k_267c625571 = h_36b281030b;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
@@ -4191,6 +4491,11 @@ impl<T: Real> Prepared<T> {
         let k_271701366f = support_d;
         let k_2722b244a3 = h_0e81779363;
         let k_2766ef319f = h_827b024610;
+        let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
+        let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
+        let h_ad79642a9b = h_86e3980e17 * h_ef10ba6d03;
+        let k_2782e672b6 = h_ad79642a9b;
+        let k_2782e972b6 = h_0755ca5e96;
         let k_27a0a2f1c4 = h_36b281030b;
         let k_27a207a768 = h_aa8d9a0527;
         let h_a5b7fcef49 = T::c(-11.0) * h_5259e7fcd5;
@@ -4208,6 +4513,8 @@ impl<T: Real> Prepared<T> {
         let k_280af17eb8 = h_0ab7e72840;
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
+        let k_282e0b39c0 = h_0755ca5e96;
+        let k_282e0c39c0 = h_265848e8ff;
         let h_c68b0623ff = T::c(3.0) * h_8d11b9362b;
         let k_28414f30d1 = h_c68b0623ff;
         let h_f207451ffe = T::c(3.0) * h_16bb0c2146;
@@ -4307,14 +4614,13 @@ impl<T: Real> Prepared<T> {
         let k_305bb10919 = h_14bd3e67c9;
         let k_30865bdc33 = h_14bd3e67c9;
         let k_30d9bc18fc = h_0337a62245;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let k_3104709fac = h_0ae4fcfdac;
         let k_31554978b8 = h_0e81779363;
-        let h_2194cd03a3 = T::c(-4.0) * h_c2258727ec;
-        let h_6fa570b832 = ramp_area_moment * ramp_damping;
-        let h_b9fdeea63a = h_2194cd03a3 * h_6fa570b832;
-        let k_315a308706 = h_b9fdeea63a;
-        let h_e3a5ff66aa = T::c(-2.0) * h_c2258727ec;
-        let h_6be5516bf1 = h_6fa570b832 * h_e3a5ff66aa;
-        let k_315a358706 = h_6be5516bf1;
+        let h_68f59ab76e = h_e82a107114 * ramp_damping;
+        let k_315a308706 = h_68f59ab76e;
+        let h_dea139e9ad = h_d4f37f5c2b * ramp_damping;
+        let k_315a358706 = h_dea139e9ad;
         let k_316277ccee = h_0e81779363;
         let k_31778998b7 = h_c1d6640ec3;
         let h_5fff6fb697 = h_22be2febf0 * h_d4a00af49a;
@@ -4325,16 +4631,17 @@ impl<T: Real> Prepared<T> {
         let k_32701ad5c4 = h_fc69cb6b99;
         let k_3273eeedf4 = h_1fe9c8964e;
         let k_328873d9ea = h_49694d9b9c;
+        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
+        let k_32c6b38b36 = h_a5d0dc9a0a;
+        let k_32c6b88b36 = h_e4e1dfedef;
         let k_32ec025ff8 = h_1fe9c8964e;
         let h_60480b58e3 = T::c(-0.03333333333333333) * h_95a2a4291a;
         let k_32ff832450 = h_60480b58e3;
         let k_33259c21d6 = h_14bd3e67c9;
         let k_33320f74e0 = h_0e81779363;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_0735ab71db = h_3211f27028 * h_6a512a8187;
-        let h_f608c9f72c = -(h_0735ab71db);
-        let h_5ce262391a = h_e5dce690ee + h_f608c9f72c;
-        let k_333bfd77eb = h_5ce262391a;
+        let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
+        let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
+        let k_333bfd77eb = h_dfefcad078;
         let k_3341ff912e = h_36b281030b;
         let k_335317a7fd = h_0e81779363;
         let k_3356e0aafd = h_21e4471d26;
@@ -4359,11 +4666,20 @@ impl<T: Real> Prepared<T> {
         let k_34c11ee3e2 = h_1fe9c8964e;
         let k_34c59f96a1 = h_36b281030b;
         let k_34c75cdfd6 = h_2d778736f7;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
         let k_34e7c329db = h_044b63e788;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_965e264039 = h_6355f83c98 * h_e3d49f066c;
+        let h_73786a6ae2 = T::c(2.0) * h_965e264039;
+        let k_3533ca9351 = h_73786a6ae2;
+        let h_cbd3d26e9e = T::c(-2.0) * h_965e264039;
+        let k_3533d19351 = h_cbd3d26e9e;
         let k_353604766c = h_1fe9c8964e;
+        let h_1913d6c0a6 = h_056388997e * ramp_damping;
+        let k_3561d0bd0f = h_1913d6c0a6;
         let h_999890b5ab = ramp_damping * ramp_modulus;
-        let h_1add7561b6 = h_999890b5ab * h_e3a5ff66aa;
-        let k_3561d0bd0f = h_1add7561b6;
         let h_757c847244 = h_999890b5ab * h_a09ea164a6;
         let h_a53af1bfef = h_999890b5ab * ramp_length;
         let h_c9bab4d1f9 = h_757c847244 + h_a53af1bfef;
@@ -4374,7 +4690,6 @@ impl<T: Real> Prepared<T> {
         let k_36454988c1 = h_1fe9c8964e;
         let k_364855bf4e = h_21e4471d26;
         let k_36530a99fc = rocket_mass;
-        let h_77872a87cf = carriage_mass + turret_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
         let k_366f1cbeae = h_fbc7554c3c;
         let h_a86135c5da = h_5175444006 * ramp_support;
@@ -4423,9 +4738,10 @@ impl<T: Real> Prepared<T> {
         let h_1d0a1e363a = T::c(2.0) * h_1861b4d00f;
         let k_391f6a2c08 = h_1d0a1e363a;
         let k_3927b7b5da = h_1fe9c8964e;
-        let k_395bf1b5cb = h_1add7561b6;
-        let h_0da0f1fac7 = h_2194cd03a3 * h_999890b5ab;
-        let k_395bf6b5cb = h_0da0f1fac7;
+        let k_395bf1b5cb = h_1913d6c0a6;
+        let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
+        let h_b008508fae = h_3e2429f370 * ramp_damping;
+        let k_395bf6b5cb = h_b008508fae;
         let k_396fb08904 = h_1fe9c8964e;
         let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
         let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
@@ -4440,23 +4756,20 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
+        let k_3a3f893f54 = h_0b606b693e;
         let h_6e328098a7 = friction * h_ed4a788427;
         let k_3a5085de2f = h_6e328098a7;
         let k_3a50f593c0 = h_0e81779363;
         let k_3a7213fa5e = h_0e81779363;
-        let h_d25ade78a2 = h_0735ab71db + h_6a512a8187;
-        let k_3a840a77ef = h_d25ade78a2;
+        let h_b425e71853 = h_50ff316469 * ramp_support;
+        let h_88368562fd = h_6a512a8187 + h_b425e71853;
+        let k_3a840a77ef = h_88368562fd;
         let k_3a85fcf407 = h_f9c32c44b4;
         let k_3a8d7fbb18 = h_1fe9c8964e;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
-        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
-        let h_c5e9027b04 = h_38de96e8ff.recip();
-        let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_67bba4a815 = T::c(-12.0) * h_42362561ea;
-        let h_3eb5a00133 = T::c(6.0) * h_6a512a8187;
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
+        let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
+        let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
+        let h_b8c7de4afe = h_12e32dc9ae * h_8446ce24de;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
@@ -4464,22 +4777,19 @@ impl<T: Real> Prepared<T> {
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_728044e104 = h_3211f27028 * h_3eb5a00133 * h_c538eca1d5;
-        let h_bf613de402 = h_67bba4a815 + h_728044e104;
-        let h_3e77144b58 = h_bf613de402 * ramp_support;
-        let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
-        let h_b8c7de4afe = h_12e32dc9ae * h_8446ce24de;
-        let h_12f7486789 = h_3e77144b58 + h_b8c7de4afe;
-        let h_1f7a6fc270 = h_12f7486789 * h_f8cff2ec95;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_e10aca4892 = h_3eb5a00133 * h_5a70fe5dde * h_da8628fa83;
-        let h_b1e80f2efa = h_1f7a6fc270 + h_e10aca4892;
-        let k_3a968516d6 = h_b1e80f2efa;
+        let h_3f90bfa93b = T::c(6.0) * h_b425e71853 * h_c538eca1d5;
+        let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
+        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
+        let h_c5e9027b04 = h_38de96e8ff.recip();
+        let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
+        let h_67bba4a815 = T::c(-12.0) * h_42362561ea;
+        let h_bb2fa4cfed = h_3f90bfa93b + h_67bba4a815;
+        let h_e7ef6b2330 = h_bb2fa4cfed * ramp_support;
+        let h_e80bd771f8 = h_b8c7de4afe + h_e7ef6b2330;
+        let h_c8637da4a1 = h_e80bd771f8 * h_f8cff2ec95;
+        let h_eae9def468 = h_0351b18fda + h_c8637da4a1;
+        let k_3a968516d6 = h_eae9def468;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let k_3abd0283fd = h_044b63e788;
         let k_3ac329ec0f = h_e440db9e8a;
@@ -4554,16 +4864,21 @@ impl<T: Real> Prepared<T> {
         let k_3ffbdbf94c = rocket_mass;
         let k_40507d1059 = h_68e780515a;
         let k_409629a5e8 = h_35ac32db74;
+        let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
+        let k_409dc8dd46 = h_fc2412e012;
         let h_ebf8fa9cc7 = h_83be625b67 * h_ba512ba294;
         let k_40b9b0d3a1 = h_ebf8fa9cc7;
+        let k_40bd7814d1 = h_5361d08556;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_40fcb65553 = h_0d574c00b7;
         let k_4105ca6987 = h_17b0f35230;
+        let k_410e6e735c = h_fed14a3e65;
         let h_56efcfdcad = h_22be2febf0 * h_49ff8a82f2;
         let k_411519a67e = h_56efcfdcad;
         let k_41275cc5db = rocket_mass;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_415df3f155 = h_abb1cc3518;
+        let h_e3a5ff66aa = T::c(-2.0) * h_c2258727ec;
         let k_41629608af = h_e3a5ff66aa;
         let k_4171894a9f = h_652e9ea77f;
         let k_41872cfa58 = h_a7932e5189;
@@ -4582,6 +4897,7 @@ impl<T: Real> Prepared<T> {
         let h_b791d59587 = h_22be2febf0 * h_fb99ddbe5c;
         let k_421c9a74da = h_b791d59587;
         let k_4243d2b60c = h_e7c0b8a717;
+        let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42b969de7f = h_30681fcf3b;
@@ -4621,8 +4937,8 @@ impl<T: Real> Prepared<T> {
         let h_e73ffe88d5 = h_739c3b14c0 * h_9fbc8db05c;
         let k_454ba65471 = h_e73ffe88d5;
         let k_455199191d = h_c57e2a933e;
-        let h_29922afeb7 = -(h_8690316cae);
-        let k_4568c5f441 = h_29922afeb7;
+        let h_c01c79368a = -(h_02fd34d3b9);
+        let k_4568c5f441 = h_c01c79368a;
         let k_456b6690c7 = h_f9b2bf4a2a;
         let h_14e85f0851 = h_941a97c971 * h_ccb440cb18;
         let h_99e761ecbf = -(h_14e85f0851);
@@ -4647,6 +4963,7 @@ impl<T: Real> Prepared<T> {
         let k_4609025da6 = h_14bd3e67c9;
         let k_4611f1527b = rocket_mass;
         let k_4637c3ad6b = h_21e4471d26;
+        let k_4637e05466 = support_d;
         let k_46393eabee = h_36b281030b;
         let k_46555bde1a = h_1fe9c8964e;
         let k_46792cad53 = h_bf42b846d7;
@@ -4758,6 +5075,7 @@ impl<T: Real> Prepared<T> {
         let k_4dcaed4fc1 = h_c1d6640ec3;
         let k_4de39f6dfb = h_827b024610;
         let k_4de704b7aa = h_25453806ba;
+        let k_4df8850817 = h_4d007922bb;
         let k_4e0802f7cd = h_07915b0ca8;
         let k_4e10a6b380 = h_99e761ecbf;
         let k_4e2cd504cf = h_30681fcf3b;
@@ -4795,10 +5113,8 @@ impl<T: Real> Prepared<T> {
         let k_50447b1f1b = rocket_mass;
         let k_5046052a84 = h_044b63e788;
         let k_505110ae66 = h_1fe9c8964e;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
-        let h_84a6fb7450 = -(h_058ed069f4);
-        let k_50577989c3 = h_84a6fb7450;
+        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
+        let k_50577989c3 = h_58b8d9c32e;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a85066c = h_1fe9c8964e;
         let k_505db2a7d1 = h_4f6e71a2e4;
@@ -4818,20 +5134,18 @@ impl<T: Real> Prepared<T> {
         let h_16acf1b3d3 = T::c(0.03333333333333333) * h_95a2a4291a;
         let k_51219514f2 = h_16acf1b3d3;
         let k_516a4d2252 = h_0e81779363;
-        let h_1f96eb0c6f = h_114e6d5141 + h_1a3d66ffaa + h_8cf89c6b89;
-        let h_2c6f298247 = gravity * h_1f96eb0c6f;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_36281abd82 = h_0b22b51638 * turret_mass;
         let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_c10479e92b = h_2c6f298247 + h_36281abd82 + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_c10479e92b;
+        let h_cc6fa2e73c = gravity * h_58f74e0e2c;
+        let h_d87dead1b2 = h_80f4b1769f + h_c0d7fc20c4 + h_cc6fa2e73c;
+        let k_5183c758dd = h_d87dead1b2;
+        let h_994cd6d45d = h_98215528fe + h_bcaa8d1793;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_8b6788f7fd = carriage_mass + h_50f153c6d9 + riding_mass;
-        let h_8fd3ac1490 = gravity * h_8b6788f7fd;
-        let h_994cd6d45d = h_98215528fe + h_bcaa8d1793;
-        let h_8529b2e58a = h_21b536a3ca + h_8fd3ac1490 + h_994cd6d45d;
-        let k_5183c858dd = h_8529b2e58a;
+        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
+        let h_556fc126fb = h_5014c7988d + riding_mass;
+        let h_b9b9bf9313 = gravity * h_556fc126fb;
+        let h_61faa330d1 = h_994cd6d45d + h_b9b9bf9313;
+        let k_5183c858dd = h_61faa330d1;
         let k_5186b7ebb5 = h_9b5e1a4152;
         let k_5195d895df = h_fc69cb6b99;
         let k_51ac1960c7 = h_fc69cb6b99;
@@ -4842,11 +5156,15 @@ impl<T: Real> Prepared<T> {
         let k_5229b6b3ed = h_1fe9c8964e;
         let k_52795b376f = h_17b0f35230;
         let k_5298dc76bb = h_1fe9c8964e;
+        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
+        let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
+        let k_5304431e89 = h_267e7ec33e;
         let k_53048928b5 = h_e7c0b8a717;
         let k_5327328cda = h_0e81779363;
         let k_532ca8ebcf = rocket_mass;
         let k_5330672101 = h_bf42b846d7;
         let k_5340ab7ac3 = rocket_mass;
+        let k_53af721c0f = h_5361d08556;
         let k_53b47fd103 = h_f333e14148;
         let k_53cfebd969 = h_8cf89c6b89;
         let k_53ea2baed4 = h_c57e2a933e;
@@ -4910,7 +5228,6 @@ impl<T: Real> Prepared<T> {
         let h_b103bcb37b = h_2ef6e4b00f * h_e7de4569a5;
         let h_532f78df3b = T::c(-0.06666666666666667) * h_b103bcb37b;
         let k_56677a2957 = h_532f78df3b;
-        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
         let h_4f8333164d = h_941a97c971 * h_a272403f70;
@@ -4956,9 +5273,12 @@ impl<T: Real> Prepared<T> {
         let k_5702408fe1 = rocket_mass;
         let k_571b4f93d3 = h_6e328098a7;
         let k_5735f342f9 = rocket_mass;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
+        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
+        let k_575ce5e652 = h_f07bf053a0;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let k_575cece652 = h_f91dbb0a8f;
         let k_579e22fcdc = rocket_mass;
         let k_57c546ffbe = h_30681fcf3b;
         let k_57cbf2769e = h_0e81779363;
@@ -4995,6 +5315,7 @@ impl<T: Real> Prepared<T> {
         let k_5a28f315e9 = h_6196ea330e;
         let k_5a355819eb = h_a78c525189;
         let k_5a449d7d1f = h_07915b0ca8;
+        let k_5a4caae0f8 = h_4d007922bb;
         let h_513145bb64 = -(h_77c7027acc);
         let k_5a80e1380f = h_513145bb64;
         let h_9bbe20fdc1 = -(h_757b781cd7);
@@ -5003,8 +5324,12 @@ impl<T: Real> Prepared<T> {
         let k_5a9b5f3856 = h_30681fcf3b;
         let k_5a9c457388 = h_fc69cb6b99;
         let k_5ac37c3d00 = h_34d80ee1b5;
+        let k_5ad8f6d92c = h_ba7a1a7754;
+        let k_5ad8f9d92c = h_f703b2a959;
         let k_5ae6e86557 = h_56efcfdcad;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
+        let h_0b22b51638 = gravity * turret_x;
         let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0cdd82f3 = h_827b024610;
@@ -5018,6 +5343,7 @@ impl<T: Real> Prepared<T> {
         let k_5be02cf540 = rocket_mass;
         let k_5be0e50aa6 = h_5912a2e5e6;
         let k_5c101be8c2 = h_21e4471d26;
+        let k_5c111de8e9 = h_0b606b693e;
         let k_5c37527d04 = h_0e81779363;
         let k_5c3ad8745b = h_14bd3e67c9;
         let k_5c4792aca9 = h_0e81779363;
@@ -5034,6 +5360,8 @@ impl<T: Real> Prepared<T> {
         let k_5d35e26df4 = h_5cf094452b;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
+        let k_5d4218d49e = h_0755ca5e96;
+        let k_5d421dd49e = h_265848e8ff;
         let k_5d61629a6f = h_5249c27cc6;
         let k_5d716373a6 = h_16c5dcc0aa;
         let h_445dcf85c3 = T::c(-3.0) * h_16bb0c2146;
@@ -5061,6 +5389,7 @@ impl<T: Real> Prepared<T> {
         let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f3bd96891 = h_e7c0b8a717;
+        let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f5a889a86 = h_1fe9c8964e;
         let k_5f5e8ebaa1 = h_1fe9c8964e;
         let k_5f650b569e = rocket_mass;
@@ -5068,6 +5397,7 @@ impl<T: Real> Prepared<T> {
         let k_5f8bcf3eb5 = h_827b024610;
         let k_5f8efd8a90 = h_4f6e71a2e4;
         let k_5fed8347fd = h_0e81779363;
+        let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
@@ -5100,8 +5430,8 @@ impl<T: Real> Prepared<T> {
         let k_62716a4367 = h_adf01fc1de;
         let k_6289cf7ead = rocket_mass;
         let k_628c68eee9 = h_35ac32db74;
-        let h_c9fa04dd50 = T::c(-2.0) * h_e0a3ef142e;
-        let k_62aba317d1 = h_c9fa04dd50;
+        let h_ea2e28c85b = T::c(-2.0) * h_ca1388b654;
+        let k_62aba317d1 = h_ea2e28c85b;
         let k_62aba417d1 = h_fbc7554c3c;
         let k_62c12cfdfb = h_4f6e71a2e4;
         let k_62d5db89aa = h_c57e2a933e;
@@ -5109,11 +5439,10 @@ impl<T: Real> Prepared<T> {
         let k_62fa71db5f = h_5674751183;
         let k_62fb838068 = h_5912a2e5e6;
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_55a308d4c4 = h_77872a87cf + h_e41728780e;
-        let h_1629119734 = chassis_mass + h_55a308d4c4;
-        let h_6081f17cd9 = -(h_1629119734);
-        let h_a95cd6e93d = h_42d3ff96dd + h_6081f17cd9;
-        let k_63007344cc = h_a95cd6e93d;
+        let h_1dcbdce02b = chassis_mass + h_77872a87cf + h_e41728780e;
+        let h_6735c3c890 = -(h_1dcbdce02b);
+        let h_ccd5d68ec4 = h_42d3ff96dd + h_6735c3c890;
+        let k_63007344cc = h_ccd5d68ec4;
         let k_6355159a8c = h_fc69cb6b99;
         let k_6359dcd9f7 = h_efe7cf7d7a;
         let k_6392e76444 = rocket_mass;
@@ -5121,6 +5450,8 @@ impl<T: Real> Prepared<T> {
         let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_63e509ca0c = h_4f821bc036;
         let k_640ebbeea6 = h_f333e14148;
         let k_640eccf023 = h_14bd3e67c9;
         let k_6428064f87 = h_4f6e71a2e4;
@@ -5135,16 +5466,21 @@ impl<T: Real> Prepared<T> {
         let k_64b181511c = h_5249c27cc6;
         let k_64c05ae2bb = h_e440db9e8a;
         let k_64db83b73c = h_36b281030b;
+        let k_64ded40da2 = h_265848e8ff;
+        let k_64ded50da2 = h_0755ca5e96;
         let k_64e4cdd727 = h_0e81779363;
         let k_650c1e7e6d = rocket_mass;
         let k_6516e4e643 = h_2d778736f7;
         let k_6517f9d77b = h_652e9ea77f;
         let h_5896c781ef = T::c(0.002777777777777778) * h_2af9a8ddbd;
         let k_652fb87bd5 = h_5896c781ef;
+        let k_6533460638 = h_967e269873;
         let k_6540907dce = h_91dc6af96d;
         let k_6552b1ade0 = h_c57e2a933e;
         let k_655b6214b4 = rocket_mass;
         let k_65840a01ef = h_e7c0b8a717;
+        let k_659fd91b53 = h_99df8dd0e0;
+        let k_659fe01b53 = h_f92a875391;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_5978a12f0a;
@@ -5157,9 +5493,13 @@ impl<T: Real> Prepared<T> {
         let k_668181fe82 = h_c53a5efe87;
         let k_66f76f9d98 = h_21e4471d26;
         let k_67100fb6ea = rocket_mass;
-        let k_672b28d3ba = h_8690316cae;
+        let k_672b28d3ba = h_02fd34d3b9;
         let h_2a28717d63 = h_3133b7405f * h_a272403f70;
         let k_6733ea8ba6 = h_2a28717d63;
+        let k_6736d69731 = h_0755ca5e96;
+        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
+        let h_f5f936772f = h_2faa928368 * h_f52c39109a;
+        let k_6736d79731 = h_f5f936772f;
         let k_675f477a7b = h_0e81779363;
         let k_678d0954a5 = rocket_mass;
         let k_679065762a = h_e7c0b8a717;
@@ -5180,6 +5520,10 @@ impl<T: Real> Prepared<T> {
         let h_e602e8b4b2 = T::c(0.016666666666666666) * h_c5a7ae2100;
         let k_68d0619562 = h_e602e8b4b2;
         let k_68e9e089ca = h_ed4a788427;
+        let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
+        let k_68fa922416 = h_46e0128d6d;
+        let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
+        let k_68fa952416 = h_f927caf680;
         let h_e5267c3834 = T::c(0.03333333333333333) * h_b103bcb37b;
         let k_68ffff0370 = h_e5267c3834;
         let h_c99d762f86 = T::c(0.06666666666666667) * h_b51f3e5139;
@@ -5191,6 +5535,7 @@ impl<T: Real> Prepared<T> {
         let k_69865e739b = h_35ac32db74;
         let k_699eb9280e = h_21e4471d26;
         let k_69c3d7dab4 = h_82818e4610;
+        let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6a71aacf42 = h_3e90b964c2;
         let k_6a7e32629b = rocket_mass;
         let h_26db606b36 = h_66fb5c79bb * h_f5407d007e;
@@ -5206,6 +5551,9 @@ impl<T: Real> Prepared<T> {
         let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6adc632f4e = h_35ac32db74;
         let k_6aeef0126d = h_21e4471d26;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
+        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
+        let k_6b01cee5fc = h_48ed08adf3;
         let k_6b1d860206 = h_36b281030b;
         let k_6b20bb0152 = h_0e81779363;
         let k_6b7e57c305 = h_6e328098a7;
@@ -5217,6 +5565,8 @@ impl<T: Real> Prepared<T> {
         let k_6c1df52d74 = h_1fe9c8964e;
         let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
         let k_6c33cc031e = h_9660b1c42b;
+        let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
+        let k_6c3e37b6f5 = h_3728b8ff5b;
         let k_6c77e94c7f = h_6cfe49d3e3;
         let h_ad07422319 = h_3d4163b9a1 + h_f4a43e6de7;
         let h_b4e8286536 = h_ad07422319 * ramp_length;
@@ -5251,6 +5601,7 @@ impl<T: Real> Prepared<T> {
         let k_6e053c874c = h_c57e2a933e;
         let k_6e20c9869a = pivot_z;
         let k_6e2b64f99b = h_14bd3e67c9;
+        let k_6e341a79a9 = ground_stiffness;
         let k_6e3b2da709 = h_4f6e71a2e4;
         let k_6e55723739 = h_30681fcf3b;
         let k_6e63b7da21 = h_4f6e71a2e4;
@@ -5261,6 +5612,8 @@ impl<T: Real> Prepared<T> {
         let k_6e93a3c0bf = h_0e81779363;
         let k_6ec4627d78 = h_d4ae6b4f7b;
         let k_6ed44fe8eb = h_0e81779363;
+        let k_6edd484365 = h_5361d08556;
+        let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
         let k_6ee492f50a = h_e7c0b8a717;
         let k_6eea2d76ad = h_1fe9c8964e;
@@ -5276,28 +5629,28 @@ impl<T: Real> Prepared<T> {
         let k_702a22bc6d = h_9f6c29308b;
         let k_7037c287cc = rocket_mass;
         let k_705129ac65 = h_fcc68df7f1;
-        let h_27764bab11 = h_2194cd03a3 * h_f8cff2ec95;
-        let k_70630e9c88 = h_27764bab11;
+        let h_4909537e38 = h_d292020d06 * ramp_damping;
+        let k_70630e9c88 = h_4909537e38;
         let k_709ff636ba = pivot_x;
         let k_70b9437a3e = h_2d778736f7;
         let k_70c6ce0a64 = rocket_mass;
         let k_70cfcfc719 = h_056388997e;
-        let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
         let k_70cfd4c719 = h_3e2429f370;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
-        let k_70f0f40fed = h_f20a55a57c;
+        let h_177cc93032 = T::c(-2.0) * h_9aced1a6b0;
+        let k_70f0f40fed = h_177cc93032;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
         let k_70f0f50fed = h_5f64975815;
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
         let k_70f0f60fed = h_5718c5faee;
         let k_70feb17777 = h_30681fcf3b;
-        let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
-        let k_710bdd553b = h_f3c8361ba7;
+        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
+        let k_710bdd553b = h_3d7cf63044;
         let k_713ca937c2 = h_0e81779363;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let k_715e29891b = h_607b696390;
         let k_715f672e7e = h_36b281030b;
+        let k_71d459f691 = h_265848e8ff;
+        let k_71d45ef691 = h_0755ca5e96;
         let k_71d823114c = h_1fe9c8964e;
         let k_7217da1f72 = rocket_mass;
         let k_721e0cdbcc = h_0e81779363;
@@ -5352,6 +5705,8 @@ impl<T: Real> Prepared<T> {
         let k_775d134138 = h_fcc68df7f1;
         let k_777493ba3b = h_0e81779363;
         let k_778fe532e9 = h_0e81779363;
+        let k_779b6e5cf6 = h_0755ca5e96;
+        let k_779b755cf6 = h_265848e8ff;
         let k_77d20f8ce2 = rocket_mass;
         let k_77f2e9b05d = rocket_mass;
         let h_327358b16f = h_5f9339fb0f * h_9f4085c9c1;
@@ -5375,6 +5730,7 @@ impl<T: Real> Prepared<T> {
         let h_7a2d8bcca2 = h_701650fcbe * h_c1578ba6c4;
         let h_be97b72d33 = T::c(-0.004761904761904762) * h_7a2d8bcca2;
         let k_78d93165a4 = h_be97b72d33;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let k_79478fc3a0 = h_c57e2a933e;
         let k_794da9b6b7 = h_c57e2a933e;
         let k_796870e5a7 = h_5978a12f0a;
@@ -5444,7 +5800,7 @@ impl<T: Real> Prepared<T> {
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let k_7f74233e67 = h_cac313a8bc;
+        let k_7f74233e67 = h_557d1a4f1d;
         let h_351efbea5e = girder_damping * h_8925896125;
         let k_7f8482e8ac = h_351efbea5e;
         let k_7f8c2cd7b2 = h_9f6c29308b;
@@ -5452,7 +5808,6 @@ impl<T: Real> Prepared<T> {
         let k_7fb6244dea = h_35ac32db74;
         let k_7fbd6549d3 = h_9b5e1a4152;
         let k_7fe2ee826a = rocket_mass;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802587898f = h_21e4471d26;
@@ -5474,7 +5829,6 @@ impl<T: Real> Prepared<T> {
         let k_817d246ba9 = h_0022e1cc36;
         let k_81bdd02c93 = h_1fe9c8964e;
         let k_81d8e4e534 = rocket_mass;
-        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let k_81f534afe3 = h_d222732a69;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_82789fed8c = rocket_mass;
@@ -5490,7 +5844,9 @@ impl<T: Real> Prepared<T> {
         let k_82eb5d46b0 = h_35ac32db74;
         let k_82ffbb9617 = h_e7c0b8a717;
         let k_832f592b8f = h_c57e2a933e;
+        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
         let k_83759876da = h_0e81779363;
         let k_838bc06adb = h_a78c525189;
@@ -5552,12 +5908,14 @@ impl<T: Real> Prepared<T> {
         let k_8811815488 = h_9f6c29308b;
         let k_8862a20838 = h_35ac32db74;
         let k_888c6673f5 = rocket_mass;
-        let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
-        let k_888dc32991 = h_8bd9ef57a1;
+        let h_56bd678d62 = turret_mass * turret_z;
+        let h_09db680b86 = T::c(-2.0) * h_56bd678d62;
+        let k_888dc32991 = h_09db680b86;
         let k_888f90afa3 = h_c57e2a933e;
         let k_88a9f0a3e0 = rocket_mass;
         let k_88d3e3da30 = rocket_mass;
         let k_88e67c5112 = h_32bbf3d76a;
+        let k_88e9e1c57c = h_967e269873;
         let k_891f82bdba = h_1fe9c8964e;
         let k_893b29d0ba = h_1fe9c8964e;
         let k_89530e7ebc = h_0e81779363;
@@ -5568,19 +5926,24 @@ impl<T: Real> Prepared<T> {
         let k_89ef25d351 = h_c51b06fcd5;
         let k_89f93464f4 = h_4f6e71a2e4;
         let k_8a0ec0f2de = h_5cf094452b;
+        let k_8a3ed26f2b = h_265848e8ff;
+        let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a98266eaf = h_35ac32db74;
         let k_8ad48da548 = h_bcaa8d1793;
+        let k_8ad85435e5 = h_f490559b3d;
         let h_e4e400074a = h_3133b7405f * h_a09ea164a6;
         let k_8aff880474 = h_e4e400074a;
-        let h_57fce834e1 = T::c(4.0) * h_8848f41800 * h_c0a22ca4b2 * h_de87160fef;
-        let k_8b0c54fb19 = h_57fce834e1;
+        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
+        let h_c434bc366b = h_8848f41800 * h_943f5160f8 * h_de87160fef;
+        let k_8b0c54fb19 = h_c434bc366b;
         let k_8b1e4a538e = h_143c4df0b0;
         let k_8b27276ba3 = h_c66ccfd1ff;
         let k_8b272a6ba3 = h_c66ccfd1ff;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
-        let k_8b29212920 = h_77d7539ee5;
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
+        let k_8b29212920 = h_86c0c2746a;
         let k_8b6802993f = h_21e4471d26;
         let k_8b70eee9e8 = h_0e81779363;
         let k_8b84ca3749 = pivot_x;
@@ -5588,6 +5951,13 @@ impl<T: Real> Prepared<T> {
         let k_8c02ec74ae = h_7e2b8bbce4;
         let k_8c05de0e1a = rocket_mass;
         let k_8c0661c9a1 = h_e12c88439f;
+        let k_8c156f7270 = h_0755ca5e96;
+        let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
+        let h_b86b0dfd49 = T::c(5.0) * h_2b062210a1;
+        let h_acda359dc0 = h_25843c13bd + h_b86b0dfd49;
+        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
+        let h_3023c4d385 = h_acda359dc0 * h_e92dcde855;
+        let k_8c15727270 = h_3023c4d385;
         let k_8c2028f00f = h_aa2ab089c3;
         let k_8c34c88e4a = h_aa8d9a0527;
         let k_8c50c13c9e = h_0e81779363;
@@ -5628,11 +5998,12 @@ impl<T: Real> Prepared<T> {
         let k_8f4ea4dac8 = h_be2fe573ce;
         let k_8f5fbf74fd = h_55eebc20fd;
         let k_8f80e97aad = h_e7c0b8a717;
-        let h_e895f703d6 = h_50f153c6d9 + h_55a308d4c4;
-        let k_8f8d6f1dec = h_e895f703d6;
+        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
+        let k_8f8d6f1dec = h_442a4a8258;
         let k_8fac629698 = h_efe7cf7d7a;
         let k_8fd497c83c = h_577813e658;
         let k_9087c47036 = h_fc69cb6b99;
+        let k_90ed428cd7 = h_267e7ec33e;
         let h_ec0a077e3d = T::c(-0.5) * h_ee12c7eebc;
         let k_90f85703b1 = h_ec0a077e3d;
         let k_9101dcce3d = h_21e4471d26;
@@ -5642,11 +6013,15 @@ impl<T: Real> Prepared<T> {
         let k_91a68c8062 = h_16acf1b3d3;
         let k_91bb5a3eb9 = pivot_x;
         let k_91e645e5d9 = h_4f6e71a2e4;
+        let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
+        let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
+        let k_927f9dd8d6 = h_8226bf13d2;
+        let k_927f9ed8d6 = h_0755ca5e96;
         let k_928dec0cf9 = h_5978a12f0a;
         let k_928f4ea967 = h_18acbfeee6;
         let k_92a3bd3a48 = h_5043f15532;
-        let h_970a600c21 = h_039d30e19a * h_6a512a8187;
-        let k_92e5cab0d5 = h_970a600c21;
+        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
+        let k_92e5cab0d5 = h_0173152e12;
         let k_9335487bdc = rocket_mass;
         let k_934e43ed29 = rocket_mass;
         let k_93544b169d = h_0e81779363;
@@ -5664,12 +6039,12 @@ impl<T: Real> Prepared<T> {
         let k_94b13b2ef1 = h_0e81779363;
         let k_94fd58bfc5 = h_30681fcf3b;
         let k_9521fb7599 = h_fa5a6f9328;
-        let h_51047234fc = T::c(4.0) * h_6470360c92;
+        let h_bf049dc626 = h_943f5160f8 * h_ccbd12e321;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
-        let h_260338cd1d = h_51047234fc + h_f78880a7df;
+        let h_63b3cbf403 = h_bf049dc626 + h_f78880a7df;
         let h_f21435e29b = h_12e32dc9ae * h_8d11b9362b;
-        let h_edce6fcf46 = h_260338cd1d * h_f21435e29b;
-        let k_95477e155b = h_edce6fcf46;
+        let h_8fbf671eaa = h_63b3cbf403 * h_f21435e29b;
+        let k_95477e155b = h_8fbf671eaa;
         let k_95477f155b = h_e58a187c9e;
         let k_955bde5399 = h_bcaa8d1793;
         let k_955dac3d52 = h_5249c27cc6;
@@ -5694,6 +6069,9 @@ impl<T: Real> Prepared<T> {
         let k_96b2aed6ad = h_c57e2a933e;
         let k_96c8eb6803 = h_d1359c9968;
         let k_96cbf56993 = h_0e81779363;
+        let k_972420b7c3 = h_fed14a3e65;
+        let k_974465025b = h_42160b0de1;
+        let k_97446a025b = h_dbe7390e2b;
         let k_9751aed636 = h_1fe9c8964e;
         let k_9757e6d817 = h_14bd3e67c9;
         let k_97b6bf7afc = h_01c87a494a;
@@ -5746,6 +6124,7 @@ impl<T: Real> Prepared<T> {
         let k_9ca62317d2 = h_5cf094452b;
         let k_9cac8777e5 = h_36b281030b;
         let k_9cb78e4c62 = h_0e81779363;
+        let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d0d029147 = h_82fae38e37;
         let k_9d3b9e45f0 = ground_stiffness;
         let k_9d500bbf2b = h_700148e033;
@@ -5754,12 +6133,13 @@ impl<T: Real> Prepared<T> {
         let k_9db4b0ebc5 = h_0e81779363;
         let k_9dbf433887 = h_e440db9e8a;
         let k_9dd8d79f57 = rocket_mass;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e219ee5cc = h_a78c525189;
         let k_9e219fe5cc = h_cbba484488;
         let k_9e3c9e1046 = h_14bd3e67c9;
         let k_9e760391cd = h_ebec85abef;
-        let k_9eafb99d04 = h_27764bab11;
+        let k_9eafb99d04 = h_4909537e38;
         let k_9eafbe9d04 = h_20e3966df1;
         let k_9ede5fd758 = rocket_mass;
         let k_9ee4fb3a23 = h_d4f37f5c2b;
@@ -5786,7 +6166,7 @@ impl<T: Real> Prepared<T> {
         let k_a1a5e5fee9 = h_63863decd9;
         let k_a1cea3cd84 = h_7b40b2fdf4;
         let k_a202a909b6 = h_0e81779363;
-        let k_a212dff8bd = h_cac313a8bc;
+        let k_a212dff8bd = h_557d1a4f1d;
         let k_a2359fe62d = h_0e81779363;
         let k_a24bf3d10b = h_2d778736f7;
         let k_a26c1e41aa = h_30681fcf3b;
@@ -5810,12 +6190,17 @@ impl<T: Real> Prepared<T> {
         let k_a30ca48eda = h_2acdba3aa5;
         let k_a31f1319fb = h_36b281030b;
         let k_a344ea744d = h_36b281030b;
-        let k_a3615b1cec = h_d25ade78a2;
+        let k_a3615b1cec = h_88368562fd;
         let k_a3652b37a6 = h_60480b58e3;
         let k_a36f8056d8 = h_3e90b964c2;
         let k_a3a34a006f = h_10c6cf4f18;
         let k_a3bd8a6a3f = h_36b281030b;
         let k_a3decc96cb = h_bcaa8d1793;
+        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
+        let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
+        let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
+        let k_a3e79f6b13 = h_53505917a3;
+        let k_a3e7a06b13 = h_0755ca5e96;
         let k_a3f51f8265 = h_5249c27cc6;
         let h_69fa9a5914 = h_25698bb85c * h_c1578ba6c4;
         let h_6a29700c39 = T::c(0.06666666666666667) * h_69fa9a5914;
@@ -5833,6 +6218,7 @@ impl<T: Real> Prepared<T> {
         let k_a54c2fa192 = h_8793907c2c;
         let k_a54f3bba28 = h_ec0a077e3d;
         let k_a55a52bd5f = h_d70c16d9fd;
+        let k_a57a481143 = h_c66ccfd1ff;
         let k_a57efde10c = h_1df83cc514;
         let h_860b05e4a5 = T::c(-9.0) * h_8d11b9362b;
         let k_a5938d97f0 = h_860b05e4a5;
@@ -5858,7 +6244,6 @@ impl<T: Real> Prepared<T> {
         let k_a819444067 = h_35ac32db74;
         let k_a81b20b0ea = h_0e81779363;
         let k_a858b9beed = h_0e81779363;
-        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
         let k_a865f0cd66 = h_a5d0dc9a0a;
         let k_a865f5cd66 = h_d292020d06;
         let k_a882e90d13 = h_9f6c29308b;
@@ -5866,13 +6251,14 @@ impl<T: Real> Prepared<T> {
         let k_a8e4e88fbf = h_1fe9c8964e;
         let k_a90a3b2457 = h_0e81779363;
         let k_a9957defa4 = h_0d574c00b7;
-        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
         let h_010d0f7df8 = T::c(2.0) * h_7a47dcd8bb;
         let k_a9ad5181a8 = h_010d0f7df8;
         let h_63888e0620 = T::c(3.141592653589793) * T::c(-0.002777777777777778);
         let h_b69dc81239 = h_63888e0620 * h_fb99ddbe5c;
         let k_a9cb45574e = h_b69dc81239;
         let k_a9ea892cc9 = h_35ac32db74;
+        let k_a9f52f44fc = h_265848e8ff;
+        let k_a9f53044fc = h_0755ca5e96;
         let k_aa0dd07922 = h_1fe9c8964e;
         let k_aa3f85393a = h_1fe9c8964e;
         let h_865ab0b9fd = T::c(-0.009523809523809525) * h_195c0c4fcc;
@@ -5896,6 +6282,11 @@ impl<T: Real> Prepared<T> {
         let k_ab790062cf = h_03e6fa15c4;
         let k_ab7970653b = h_700148e033;
         let k_ab7977653b = h_2986915827;
+        let h_d7aab8d1ae = T::c(-5.0) * h_2b062210a1;
+        let h_7adb6c0619 = h_5a35bd2089 + h_d7aab8d1ae;
+        let h_48e74b8db9 = T::c(-0.4) * h_7adb6c0619 * h_c2258727ec;
+        let k_ab7b9e0d1c = h_48e74b8db9;
+        let k_ab7ba30d1c = h_0755ca5e96;
         let k_aba31e26d0 = h_30681fcf3b;
         let k_aba8daf191 = h_21e4471d26;
         let k_abcb06e416 = h_bcaa8d1793;
@@ -5908,6 +6299,9 @@ impl<T: Real> Prepared<T> {
         let k_ac1e7db866 = h_6c9d228ea6;
         let h_c5b53f9080 = T::c(-0.009523809523809525) * h_e86efbc726;
         let k_ac2f72ebed = h_c5b53f9080;
+        let k_ac44f88863 = h_0755ca5e96;
+        let k_ac44fb8863 = h_265848e8ff;
+        let k_ac9e9a7777 = h_48ed08adf3;
         let k_aca010a2fc = rocket_mass;
         let k_acc4b8ed38 = h_fc69cb6b99;
         let k_acc842125c = h_f9c32c44b4;
@@ -5925,7 +6319,9 @@ impl<T: Real> Prepared<T> {
         let k_adb7d457ce = h_0d2363c37d;
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_96ff7f495a;
-        let k_ae0f881cf2 = h_5ce262391a;
+        let k_addcb2737e = h_0755ca5e96;
+        let k_addcb9737e = h_265848e8ff;
+        let k_ae0f881cf2 = h_dfefcad078;
         let k_ae13c8e49f = h_c57e2a933e;
         let k_ae4a09c340 = h_4f6e71a2e4;
         let k_ae6a82fd63 = h_2d778736f7;
@@ -5954,6 +6350,7 @@ impl<T: Real> Prepared<T> {
         let h_6aebe60de3 = T::c(-0.000925925925925926) * h_17e1e99b4e * h_5b91cedd28;
         let k_b0a6a2b435 = h_6aebe60de3;
         let k_b0c0c37cc4 = h_c57e2a933e;
+        let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
         let k_b14340b226 = h_c57e2a933e;
         let h_2371b6781a = h_3079831a13 * h_c0a22ca4b2;
@@ -5978,25 +6375,23 @@ impl<T: Real> Prepared<T> {
         let k_b25c199109 = h_30681fcf3b;
         let k_b27be09434 = h_07915b0ca8;
         let k_b284f9b4f6 = h_652e9ea77f;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
-        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
-        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
-        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
-        let k_b2a0e46813 = h_b13fc5f0e1;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_8ada4f61f5 = h_77872a87cf * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_5441570628 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_653e6e7365 + h_8ada4f61f5 + h_c46e96cf7f + h_d74796b8a0;
+        let h_b538b7e0f5 = T::c(3.0) * h_5441570628;
+        let h_be9c4a0391 = h_34c9c8f306 + h_b538b7e0f5;
+        let h_8c7bb38451 = T::c(0.16666666666666666) * h_be9c4a0391;
+        let k_b2a0e46813 = h_8c7bb38451;
         let k_b2da3ae6e5 = h_6a29700c39;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2fc8eb1c2 = h_4f6e71a2e4;
         let k_b2fed9c954 = h_5978a12f0a;
@@ -6013,6 +6408,8 @@ impl<T: Real> Prepared<T> {
         let k_b3c33b4719 = h_0e81779363;
         let k_b3dff248c8 = h_e7c0b8a717;
         let k_b4005776e8 = h_4f6e71a2e4;
+        let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
+        let k_b411686d12 = h_a5e911a62e;
         let k_b44784086f = h_32fb570c91;
         let k_b477aa98a0 = h_bcaa8d1793;
         let k_b48dfd027d = h_b6b2d69505;
@@ -6020,7 +6417,6 @@ impl<T: Real> Prepared<T> {
         let k_b4eb5caedf = h_aa8d9a0527;
         let k_b4f37a817e = h_35ac32db74;
         let k_b5031b94b5 = h_35ac32db74;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
         let k_b50a769d57 = h_638d85818b;
         let k_b5212707a8 = h_aa8d9a0527;
         let k_b5621741bc = h_f73e90d628;
@@ -6073,11 +6469,13 @@ impl<T: Real> Prepared<T> {
         let k_b9ce2af0b6 = h_3d1b438b3d;
         let k_b9d8adaac8 = rocket_mass;
         let k_b9e6c50ce9 = h_01921624db;
-        let h_a769601d82 = T::c(0.5) * h_e895f703d6;
-        let k_b9f6876817 = h_a769601d82;
+        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
+        let k_b9f6876817 = h_6d0a480813;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba1d8bbcc9 = h_14c090ac45;
         let k_ba234264db = h_1fe9c8964e;
+        let k_ba53cab857 = h_265848e8ff;
+        let k_ba53cbb857 = h_0755ca5e96;
         let k_ba56a25ebd = h_8e401a94dd;
         let k_ba6099f212 = h_0e81779363;
         let k_ba75ef5f76 = h_7e2b8bbce4;
@@ -6090,14 +6488,17 @@ impl<T: Real> Prepared<T> {
         let k_bac6caf386 = h_fcc68df7f1;
         let k_bbd1a1bfcc = rocket_mass;
         let k_bbdc2dd756 = h_1fe9c8964e;
-        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
-        let k_bc06b311ea = h_43428a18e2;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
+        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
+        let k_bc06b311ea = h_e998cb6d91;
         let h_05766642f1 = h_e816f7b1e2 * h_ee4c9c1646;
         let k_bc0b12be1a = h_05766642f1;
         let k_bc1a008d48 = rocket_mass;
         let k_bc29563ea3 = h_aa2ab089c3;
         let k_bc461886ba = h_e6b55cd420;
         let k_bc461986ba = h_831e96cef2;
+        let k_bc5612552c = ground_damping;
         let k_bc8252beea = h_1fe9c8964e;
         let k_bc999acd42 = h_1f4dd85d9e;
         let k_bcbcb8dbe1 = h_ca4231b082;
@@ -6131,18 +6532,24 @@ impl<T: Real> Prepared<T> {
         let k_be5f4cf5cf = h_14bd3e67c9;
         let k_be6e527083 = h_1fe9c8964e;
         let k_be88c0a73c = h_532f78df3b;
+        let k_be9c746199 = h_f490559b3d;
         let k_bea5afea2a = h_e7c0b8a717;
         let k_beb1f3b439 = h_0e81779363;
         let k_beb9af18ed = h_1fe9c8964e;
         let k_bed8831e1b = h_36b281030b;
         let k_bf32bd6b4f = h_e7c0b8a717;
         let k_bf3ecbe881 = h_954820f756;
+        let k_bf4b77373c = h_0755ca5e96;
+        let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
+        let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
+        let k_bf4b7e373c = h_4585865a01;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf6e2368cd = h_aa62610c86;
         let k_bf6e2468cd = h_f490559b3d;
         let h_225734decc = T::c(-2.0) * gravity;
         let k_bf6f5e0e10 = h_225734decc;
+        let k_bf96d479d8 = h_e14fd72b95;
         let k_bfcc80a37c = h_1fee1cc90a;
         let k_bfccfa65a9 = h_0e81779363;
         let k_c00c21955f = h_c6164e632f;
@@ -6170,6 +6577,8 @@ impl<T: Real> Prepared<T> {
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1be1e3a4f = h_fc69cb6b99;
         let k_c1c3c18969 = h_1fe9c8964e;
+        let h_88938a342d = h_638d85818b * ramp_modulus;
+        let k_c1c5c6caf5 = h_88938a342d;
         let k_c1d139ebd1 = h_0e81779363;
         let k_c1d3a97da1 = h_0e81779363;
         let h_462a11b696 = h_a0d06fdb3a * h_aaa856d68a * h_ac02f939ff;
@@ -6241,6 +6650,8 @@ impl<T: Real> Prepared<T> {
         let k_c83a573deb = h_c66ccfd1ff;
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
+        let k_c84543ec11 = h_f07bf053a0;
+        let k_c84544ec11 = h_f91dbb0a8f;
         let k_c861257805 = rocket_mass;
         let k_c864c5bdd1 = h_967e269873;
         let k_c8fdae96ab = h_fc69cb6b99;
@@ -6252,6 +6663,7 @@ impl<T: Real> Prepared<T> {
         let k_c9e4418fde = rocket_mass;
         let k_c9e7d2f2f3 = h_4f6e71a2e4;
         let k_ca23e955af = h_e440db9e8a;
+        let k_ca48a0bf4f = h_fed14a3e65;
         let k_ca4d613a4b = h_9f6c29308b;
         let k_ca4ef266d6 = rocket_mass;
         let k_ca68ec3f3e = h_17b0f35230;
@@ -6282,7 +6694,8 @@ impl<T: Real> Prepared<T> {
         let k_cc07ce4e27 = h_1fe9c8964e;
         let k_cc1cfa5aee = h_1fe9c8964e;
         let k_cc1efae432 = h_0e81779363;
-        let k_cc3c3f6582 = h_6be5516bf1;
+        let k_cc3c3f6582 = h_dea139e9ad;
+        let h_6fa570b832 = ramp_area_moment * ramp_damping;
         let h_6c61c495a9 = h_6fa570b832 * ramp_length;
         let h_8aca47b026 = h_6fa570b832 * h_a09ea164a6;
         let h_db81e49321 = h_6c61c495a9 + h_8aca47b026;
@@ -6313,6 +6726,8 @@ impl<T: Real> Prepared<T> {
         let k_cdc582cd45 = h_35ac32db74;
         let k_cdf34a7588 = h_d6c42fc410;
         let k_ce01f6ceae = h_0e81779363;
+        let h_c4d6cb3691 = h_638d85818b * ramp_area_moment;
+        let k_ce06ebf7bd = h_c4d6cb3691;
         let k_ce14e2a217 = h_607b696390;
         let k_ce2e030122 = h_21e4471d26;
         let k_ce3e22bf59 = rocket_mass;
@@ -6322,8 +6737,13 @@ impl<T: Real> Prepared<T> {
         let k_ced685bf52 = rocket_mass;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
+        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
+        let k_cf11399ca0 = h_79ad2fc9a5;
+        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
+        let k_cf11409ca0 = h_f86299734c;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf2862ad59 = h_0e81779363;
+        let k_cf33f712bc = h_265848e8ff;
         let k_cf4feac765 = h_ec0a077e3d;
         let k_cf8edf42e4 = rocket_mass;
         let k_cfa2dd89f9 = stabilizer_mass;
@@ -6341,6 +6761,7 @@ impl<T: Real> Prepared<T> {
         let k_d101954a8a = h_a4c113b7e6;
         let k_d163bf99ba = h_21e4471d26;
         let k_d1b39a560e = h_4f6e71a2e4;
+        let k_d1be257e0f = h_9f34d173f1;
         let k_d1c27f0282 = h_1fe9c8964e;
         let h_6604856532 = h_b097c98b2a * h_ee4152ec61;
         let k_d1e155618f = h_6604856532;
@@ -6349,6 +6770,8 @@ impl<T: Real> Prepared<T> {
         let k_d22d0bf9ef = h_dd81eee3a6;
         let k_d22e313add = h_7e2b8bbce4;
         let k_d24480db43 = h_2d778736f7;
+        let k_d26a3ef2e6 = h_0755ca5e96;
+        let k_d26a43f2e6 = h_265848e8ff;
         let h_a78d88f47d = h_9cf355f44e * h_c033ca698f;
         let k_d26d899153 = h_a78d88f47d;
         let k_d276797b97 = h_e7c0b8a717;
@@ -6359,6 +6782,7 @@ impl<T: Real> Prepared<T> {
         let k_d2cfab1501 = support_d;
         let k_d2db3fe0f2 = h_1fe9c8964e;
         let k_d357e34cbf = h_aa2ab089c3;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
         let k_d38371205f = h_c6dfa486a3;
         let k_d395e8e459 = h_2986915827;
@@ -6388,6 +6812,7 @@ impl<T: Real> Prepared<T> {
         let k_d5a7b45c0b = h_d9ca658bc4;
         let k_d5ec1792b9 = h_0e81779363;
         let k_d5f6a91a70 = h_e602e8b4b2;
+        let k_d5fd27f1af = h_0b606b693e;
         let k_d6177b1277 = h_1fe9c8964e;
         let k_d6300533bd = h_0e81779363;
         let k_d676156c0b = h_f32cd54148;
@@ -6431,6 +6856,7 @@ impl<T: Real> Prepared<T> {
         let k_dab9208fce = h_4f6e71a2e4;
         let k_dae44599b9 = h_1fe9c8964e;
         let k_daf9189521 = h_fc69cb6b99;
+        let h_56b66b8d62 = turret_mass * turret_x;
         let k_db2075f090 = h_56b66b8d62;
         let k_db364cc026 = h_1fe9c8964e;
         let k_db7b3e3ba7 = h_c7d3d2ba7f;
@@ -6516,7 +6942,7 @@ impl<T: Real> Prepared<T> {
         let k_e386beea4d = h_fc69cb6b99;
         let k_e38b61a01e = h_e440db9e8a;
         let k_e38f303506 = h_fc69cb6b99;
-        let k_e3abd5b0d7 = h_970a600c21;
+        let k_e3abd5b0d7 = h_0173152e12;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
         let k_e3d4560fb4 = h_0e81779363;
@@ -6533,8 +6959,8 @@ impl<T: Real> Prepared<T> {
         let k_e4603299e2 = h_0b6572ab5d;
         let k_e476be9011 = h_4f6e71a2e4;
         let k_e4a0171872 = h_36b281030b;
-        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
-        let k_e4c7ca6ad2 = h_127c8a6524;
+        let h_d00db693dc = T::c(0.3333333333333333) * h_be9c4a0391;
+        let k_e4c7ca6ad2 = h_d00db693dc;
         let k_e4d556fcf9 = h_82818e4610;
         let k_e4e2b0e837 = h_30681fcf3b;
         let k_e4f0648dc7 = h_a78c525189;
@@ -6544,8 +6970,8 @@ impl<T: Real> Prepared<T> {
         let k_e5bee10670 = h_0e81779363;
         let k_e5c8c2988d = h_5978a12f0a;
         let k_e5dccff5ab = h_e3a5ff66aa;
-        let h_011b71d2a2 = -(h_c10479e92b);
-        let k_e5eb0af87c = h_011b71d2a2;
+        let h_402a7237f4 = -(h_d87dead1b2);
+        let k_e5eb0af87c = h_402a7237f4;
         let k_e5feaeeaca = h_82818e4610;
         let k_e62889e57c = h_aa3c533991;
         let k_e63a7756ee = h_044b63e788;
@@ -6560,6 +6986,8 @@ impl<T: Real> Prepared<T> {
         let k_e6fdc902ee = h_b6ee467c61;
         let k_e73df69bca = h_0e81779363;
         let k_e748e630f6 = h_1fe9c8964e;
+        let k_e79fb363f2 = h_e14fd72b95;
+        let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7a66c54e1 = h_0e81779363;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
@@ -6570,6 +6998,7 @@ impl<T: Real> Prepared<T> {
         let k_e80e5fa598 = h_7e2b8bbce4;
         let k_e884b2daf9 = h_e73ffe88d5;
         let k_e8adafc70a = h_c57e2a933e;
+        let k_e8f1d893bd = girder_stiffness;
         let k_e91bccc471 = h_e0b5535004;
         let k_e94f56549f = rocket_mass;
         let k_e97ab564ec = h_1fe9c8964e;
@@ -6579,6 +7008,8 @@ impl<T: Real> Prepared<T> {
         let k_e9e77ca19f = h_1fe9c8964e;
         let k_ea2626b44b = rocket_mass;
         let k_ea45958062 = h_5043f15532;
+        let k_ea534d4dcc = h_a5d0dc9a0a;
+        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea7379b339 = h_fcc68df7f1;
         let k_ea80a59228 = h_0e81779363;
         let k_eaa8786209 = h_aa2ab089c3;
@@ -6586,6 +7017,7 @@ impl<T: Real> Prepared<T> {
         let k_eab03f89c5 = h_f490559b3d;
         let k_eab0b97970 = h_7b40b2fdf4;
         let k_eacfc2738a = h_a103bf06df;
+        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9305c829 = rocket_mass;
         let k_eba0208398 = h_fa5a6f9328;
         let k_ebc20cb9eb = h_e7c0b8a717;
@@ -6593,15 +7025,18 @@ impl<T: Real> Prepared<T> {
         let k_ebe1acacfa = h_0e81779363;
         let k_ec1705d039 = h_9f2672b87a;
         let k_ec1be793cd = h_1fe9c8964e;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_edab4337ca = gravity * h_8e6450c4d8;
-        let k_ec3b1cb028 = h_edab4337ca;
+        let h_f2339c9cdb = cm_height * h_8f21f83c47;
+        let k_ec3b1cb028 = h_f2339c9cdb;
         let k_ec3b809b60 = h_36b281030b;
         let k_ec4f0a3eca = h_652e9ea77f;
         let k_ec72075ab6 = h_07915b0ca8;
         let k_ec74b136a5 = h_36b281030b;
         let k_ec8601cdfa = rocket_mass;
         let k_ecbcc6884d = h_1fe9c8964e;
+        let h_7c2740a003 = h_2b1907e7ee * h_47e3063220;
+        let k_ecc58672f7 = h_7c2740a003;
+        let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
+        let k_ecc58d72f7 = h_8218cd2577;
         let k_ecd77f1e09 = h_e7c0b8a717;
         let k_ecf9208f83 = h_c57e2a933e;
         let k_ed0984a74e = h_1b203681d0;
@@ -6646,8 +7081,12 @@ impl<T: Real> Prepared<T> {
         let k_f0d2b85be1 = h_ed4a788427;
         let k_f0d8299a92 = h_bf42b846d7;
         let k_f0ec9c1c57 = h_45b443cda4;
+        let k_f12d6f8d91 = h_265848e8ff;
+        let k_f12d728d91 = h_0755ca5e96;
         let k_f1334615f7 = pivot_z;
         let k_f163d2ea91 = h_0d574c00b7;
+        let k_f1ab2ce7c8 = h_0755ca5e96;
+        let k_f1ab2de7c8 = h_265848e8ff;
         let k_f1bf398ecd = h_1fe9c8964e;
         let k_f1cd1bdf1e = h_14bd3e67c9;
         let k_f1ddaf6670 = h_e440db9e8a;
@@ -6662,6 +7101,7 @@ impl<T: Real> Prepared<T> {
         let k_f256e709e3 = h_8a66f3595c;
         let k_f29ef41453 = rocket_mass;
         let k_f2accf0b2a = h_14e85f0851;
+        let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2ded64376 = h_5978a12f0a;
         let k_f32fac1cbe = h_36b281030b;
@@ -6670,6 +7110,8 @@ impl<T: Real> Prepared<T> {
         let k_f3a75ed9ea = h_32559509a8;
         let k_f3aa530bae = h_0d574c00b7;
         let k_f3b11d9553 = h_7b40b2fdf4;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
         let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
         let k_f41070ea3a = h_5ca9f02105;
         let k_f43fc76890 = rocket_mass;
@@ -6681,6 +7123,7 @@ impl<T: Real> Prepared<T> {
         let k_f481f16c4c = h_0e81779363;
         let k_f48d5cbf71 = h_763baa1278;
         let k_f4d9b47510 = rocket_mass;
+        let k_f4f0ad158e = h_e14fd72b95;
         let k_f51b9fc17d = rocket_mass;
         let k_f52e0ab92d = h_0e81779363;
         let k_f5501562dc = h_1fe9c8964e;
@@ -6691,7 +7134,9 @@ impl<T: Real> Prepared<T> {
         let k_f5beb7a170 = h_0e81779363;
         let k_f5f82dd17b = h_c57e2a933e;
         let k_f615dd67d4 = h_010d0f7df8;
+        let k_f65623323c = h_a5e911a62e;
         let k_f691c09c70 = h_c1d6640ec3;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f69c05683b = h_2a28717d63;
         let k_f6acb112eb = h_1fe9c8964e;
         let k_f6fadc8113 = h_0e81779363;
@@ -6735,12 +7180,14 @@ impl<T: Real> Prepared<T> {
         let k_f994c7e8ab = h_6aebe60de3;
         let k_f99af24148 = h_079fa9776a;
         let k_f9d7c0f3e0 = h_0e81779363;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_45f6bfaaf1 = chassis_mass + turret_mass;
+        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_5e13ec45bf = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_a1b083d044;
-        let h_afa1215597 = gravity * h_5e13ec45bf;
-        let h_83ce197fc7 = h_77d7539ee5 + h_a8095d87f3 + h_afa1215597 + h_fd74b42291;
-        let k_f9d9faa03c = h_83ce197fc7;
+        let h_b263e5fc9b = h_32e5f1cb63 + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
+            + h_a1b083d044;
+        let h_97d2135d05 = gravity * h_b263e5fc9b;
+        let h_1bf965bb80 = h_97d2135d05 + h_a8095d87f3 + h_fd74b42291;
+        let k_f9d9faa03c = h_1bf965bb80;
         let k_f9f086f221 = h_c57e2a933e;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a67c523 = h_700148e033;
@@ -6749,6 +7196,7 @@ impl<T: Real> Prepared<T> {
         let k_fa64295840 = h_4f6e71a2e4;
         let k_fa6d4c7a5e = h_a4c113b7e6;
         let k_fa71d956a7 = h_e7c0b8a717;
+        let k_fa83c012d4 = h_0755ca5e96;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fa9cfebb16 = rocket_mass;
@@ -6767,8 +7215,8 @@ impl<T: Real> Prepared<T> {
         let k_fbc8c1a092 = h_0e81779363;
         let h_cb8ea66141 = T::c(0.16666666666666666) * h_4ca12678c0;
         let k_fbcc1c0f32 = h_cb8ea66141;
-        let h_b585046062 = -(h_8529b2e58a);
-        let k_fbef89d92a = h_b585046062;
+        let h_239be4da9d = -(h_61faa330d1);
+        let k_fbef89d92a = h_239be4da9d;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc6773776b = h_0e81779363;
         let k_fc6ad19de7 = h_c57e2a933e;
@@ -6851,10 +7299,12 @@ impl<T: Real> Prepared<T> {
         let h_583f2b36bb = h_a8745ea50f * h_b13fe5c8ea;
         let k_fe52e33fb0 = h_583f2b36bb;
         let k_fe7d219df6 = h_14bd3e67c9;
+        let k_fe87119fed = h_265848e8ff;
+        let k_fe87189fed = h_0755ca5e96;
         let k_febcb53f18 = h_2986915827;
         let k_fecb119054 = h_0e81779363;
         let k_fef00d7018 = rocket_mass;
-        let k_ff2909e3f6 = h_6d10f20001;
+        let k_ff2909e3f6 = h_e1ac83d9e3;
         let k_ff30221d12 = h_35ac32db74;
         let k_ff950adfe3 = h_ed4a788427;
         let h_df230ed387 = T::c(0.002777777777777778) * T::c(3.141592653589793)
@@ -6877,6 +7327,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             friction,
             elevation_deg,
             pivot_x,
@@ -7009,11 +7460,14 @@ impl<T: Real> Prepared<T> {
             k_0607320e6c,
             k_060ead1f6b,
             k_063ecac384,
+            k_0643902347,
             k_067a317406,
             k_068a4faf9e,
             k_069f9c4f71,
             k_06a339b8f7,
             k_06aedbb2ab,
+            k_06bd8b5fa6,
+            k_06bd905fa6,
             k_06c38d7605,
             k_07014ced3e,
             k_070b5fa684,
@@ -7064,7 +7518,10 @@ impl<T: Real> Prepared<T> {
             k_0a592c8108,
             k_0a5be5937a,
             k_0a743eb88c,
+            k_0aa4a87167,
             k_0aa760376e,
+            k_0aaae8fcf8,
+            k_0aaaeffcf8,
             k_0acf563111,
             k_0ad65466bc,
             k_0ad65b66bc,
@@ -7075,6 +7532,7 @@ impl<T: Real> Prepared<T> {
             k_0b9bda0c4c,
             k_0ba4498729,
             k_0bc77d145a,
+            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c258457c0,
             k_0c26ea8f9a,
@@ -7083,13 +7541,18 @@ impl<T: Real> Prepared<T> {
             k_0c3d0259b3,
             k_0c3d0359b3,
             k_0c3d0459b3,
+            k_0c8f3663a8,
+            k_0c8f3d63a9,
             k_0cb0ac5000,
             k_0cb1d67f5f,
             k_0cbd440269,
+            k_0cc1480529,
+            k_0cc14b0529,
             k_0cd03d855c,
             k_0cdea79358,
             k_0cdeaa9358,
             k_0d073149cd,
+            k_0d44b098ff,
             k_0d5232f899,
             k_0d62f03501,
             k_0da862b44f,
@@ -7103,6 +7566,8 @@ impl<T: Real> Prepared<T> {
             k_0eb6799831,
             k_0ec8d59847,
             k_0f08144c4a,
+            k_0f088dee7d,
+            k_0f0894ee7d,
             k_0f1ec55fc3,
             k_0f6a3c3c6a,
             k_0f6a413c6a,
@@ -7138,6 +7603,7 @@ impl<T: Real> Prepared<T> {
             k_11c8dfe53e,
             k_11e2e6bb05,
             k_11f0c4f9bd,
+            k_121730c028,
             k_1217365f8e,
             k_121776011a,
             k_121d1862ff,
@@ -7176,6 +7642,8 @@ impl<T: Real> Prepared<T> {
             k_155cf9c2b5,
             k_156e5de194,
             k_1590ba15fe,
+            k_15fca30c13,
+            k_15fcaa0c13,
             k_16257770e1,
             k_16257c70e1,
             k_16362a0947,
@@ -7216,6 +7684,7 @@ impl<T: Real> Prepared<T> {
             k_1a6162effa,
             k_1a6bc1197b,
             k_1a7e25d6e5,
+            k_1a90aecf12,
             k_1a92bb7e81,
             k_1a95f027f3,
             k_1aa2d3b250,
@@ -7243,6 +7712,8 @@ impl<T: Real> Prepared<T> {
             k_1c4170b354,
             k_1c5102aa7d,
             k_1c92327cd8,
+            k_1c9eca1ce8,
+            k_1c9ecd1ce8,
             k_1c9f112294,
             k_1cba38dd21,
             k_1d0010ed76,
@@ -7255,12 +7726,16 @@ impl<T: Real> Prepared<T> {
             k_1e2ca07e11,
             k_1e2fe1d0b6,
             k_1e36a14036,
+            k_1e5dfc9f40,
+            k_1e5dff9f40,
             k_1e70b09540,
             k_1eb478e84d,
             k_1ee6a44710,
+            k_1eec231cb0,
             k_1ef4c630d1,
             k_1f0ee98f34,
             k_1f3efaba4a,
+            k_1f4c2ab43d,
             k_1f596b4fcd,
             k_1f5cc71c0c,
             k_1f758b21ac,
@@ -7304,6 +7779,7 @@ impl<T: Real> Prepared<T> {
             k_22cc107304,
             k_22f858ecbc,
             k_23476a01ce,
+            k_2366015b23,
             k_2390c21c74,
             k_23a47b5aaf,
             k_240e212f54,
@@ -7328,8 +7804,11 @@ impl<T: Real> Prepared<T> {
             k_25ed17cc3b,
             k_25ed18cc3b,
             k_25f00f4a42,
+            k_25fe795489,
+            k_25fe7a5489,
             k_26008cda10,
             k_26035bd29a,
+            k_2633d01cb4,
             k_263907c8af,
             k_267c625571,
             k_267de82732,
@@ -7341,6 +7820,8 @@ impl<T: Real> Prepared<T> {
             k_271701366f,
             k_2722b244a3,
             k_2766ef319f,
+            k_2782e672b6,
+            k_2782e972b6,
             k_27a0a2f1c4,
             k_27a207a768,
             k_27d0941cac,
@@ -7348,6 +7829,8 @@ impl<T: Real> Prepared<T> {
             k_2809d02891,
             k_280af17eb8,
             k_282a5c8aab,
+            k_282e0b39c0,
+            k_282e0c39c0,
             k_28414f30d1,
             k_28415030d1,
             k_28ca603269,
@@ -7414,6 +7897,7 @@ impl<T: Real> Prepared<T> {
             k_305bb10919,
             k_30865bdc33,
             k_30d9bc18fc,
+            k_3104709fac,
             k_31554978b8,
             k_315a308706,
             k_315a358706,
@@ -7426,6 +7910,8 @@ impl<T: Real> Prepared<T> {
             k_32701ad5c4,
             k_3273eeedf4,
             k_328873d9ea,
+            k_32c6b38b36,
+            k_32c6b88b36,
             k_32ec025ff8,
             k_32ff832450,
             k_33259c21d6,
@@ -7452,7 +7938,10 @@ impl<T: Real> Prepared<T> {
             k_34c11ee3e2,
             k_34c59f96a1,
             k_34c75cdfd6,
+            k_34cfeafecf,
             k_34e7c329db,
+            k_3533ca9351,
+            k_3533d19351,
             k_353604766c,
             k_3561d0bd0f,
             k_3561d5bd0f,
@@ -7491,6 +7980,7 @@ impl<T: Real> Prepared<T> {
             k_39fc34877b,
             k_3a207400d8,
             k_3a207900d8,
+            k_3a3f893f54,
             k_3a5085de2f,
             k_3a50f593c0,
             k_3a7213fa5e,
@@ -7549,9 +8039,12 @@ impl<T: Real> Prepared<T> {
             k_3ffbdbf94c,
             k_40507d1059,
             k_409629a5e8,
+            k_409dc8dd46,
             k_40b9b0d3a1,
+            k_40bd7814d1,
             k_40fcb65553,
             k_4105ca6987,
+            k_410e6e735c,
             k_411519a67e,
             k_41275cc5db,
             k_415df3f155,
@@ -7567,6 +8060,7 @@ impl<T: Real> Prepared<T> {
             k_421af73b33,
             k_421c9a74da,
             k_4243d2b60c,
+            k_4283d603a8,
             k_42a4ad89b5,
             k_42b969de7f,
             k_42da32782c,
@@ -7600,6 +8094,7 @@ impl<T: Real> Prepared<T> {
             k_4609025da6,
             k_4611f1527b,
             k_4637c3ad6b,
+            k_4637e05466,
             k_46393eabee,
             k_46555bde1a,
             k_46792cad53,
@@ -7674,6 +8169,7 @@ impl<T: Real> Prepared<T> {
             k_4dcaed4fc1,
             k_4de39f6dfb,
             k_4de704b7aa,
+            k_4df8850817,
             k_4e0802f7cd,
             k_4e10a6b380,
             k_4e2cd504cf,
@@ -7734,11 +8230,13 @@ impl<T: Real> Prepared<T> {
             k_5229b6b3ed,
             k_52795b376f,
             k_5298dc76bb,
+            k_5304431e89,
             k_53048928b5,
             k_5327328cda,
             k_532ca8ebcf,
             k_5330672101,
             k_5340ab7ac3,
+            k_53af721c0f,
             k_53b47fd103,
             k_53cfebd969,
             k_53ea2baed4,
@@ -7790,6 +8288,8 @@ impl<T: Real> Prepared<T> {
             k_571b4f93d3,
             k_5735f342f9,
             k_574c9580cb,
+            k_575ce5e652,
+            k_575cece652,
             k_579e22fcdc,
             k_57c546ffbe,
             k_57c56a38a2,
@@ -7821,12 +8321,15 @@ impl<T: Real> Prepared<T> {
             k_5a28f315e9,
             k_5a355819eb,
             k_5a449d7d1f,
+            k_5a4caae0f8,
             k_5a80e1380f,
             k_5a80e4380f,
             k_5a8a309796,
             k_5a9b5f3856,
             k_5a9c457388,
             k_5ac37c3d00,
+            k_5ad8f6d92c,
+            k_5ad8f9d92c,
             k_5ae6e86557,
             k_5b05b96a2c,
             k_5b05ba6a2c,
@@ -7840,6 +8343,7 @@ impl<T: Real> Prepared<T> {
             k_5be02cf540,
             k_5be0e50aa6,
             k_5c101be8c2,
+            k_5c111de8e9,
             k_5c37527d04,
             k_5c3ad8745b,
             k_5c4792aca9,
@@ -7854,6 +8358,8 @@ impl<T: Real> Prepared<T> {
             k_5cd3f6998c,
             k_5d35e26df4,
             k_5d38c995c2,
+            k_5d4218d49e,
+            k_5d421dd49e,
             k_5d61629a6f,
             k_5d716373a6,
             k_5d8690a0e5,
@@ -7873,6 +8379,7 @@ impl<T: Real> Prepared<T> {
             k_5f2274b1b5,
             k_5f373a5cb0,
             k_5f3bd96891,
+            k_5f4aa876e5,
             k_5f5a889a86,
             k_5f5e8ebaa1,
             k_5f650b569e,
@@ -7880,6 +8387,7 @@ impl<T: Real> Prepared<T> {
             k_5f8bcf3eb5,
             k_5f8efd8a90,
             k_5fed8347fd,
+            k_600198aad7,
             k_60090b80b5,
             k_6028825eb1,
             k_604cf55790,
@@ -7919,6 +8427,7 @@ impl<T: Real> Prepared<T> {
             k_63a6059774,
             k_63a903dd21,
             k_63ac459b54,
+            k_63e509ca0c,
             k_640ebbeea6,
             k_640eccf023,
             k_6428064f87,
@@ -7932,15 +8441,20 @@ impl<T: Real> Prepared<T> {
             k_64b181511c,
             k_64c05ae2bb,
             k_64db83b73c,
+            k_64ded40da2,
+            k_64ded50da2,
             k_64e4cdd727,
             k_650c1e7e6d,
             k_6516e4e643,
             k_6517f9d77b,
             k_652fb87bd5,
+            k_6533460638,
             k_6540907dce,
             k_6552b1ade0,
             k_655b6214b4,
             k_65840a01ef,
+            k_659fd91b53,
+            k_659fe01b53,
             k_65a0dd5a56,
             k_65a2dbd5de,
             k_65a31a6ad7,
@@ -7955,6 +8469,8 @@ impl<T: Real> Prepared<T> {
             k_67100fb6ea,
             k_672b28d3ba,
             k_6733ea8ba6,
+            k_6736d69731,
+            k_6736d79731,
             k_675f477a7b,
             k_678d0954a5,
             k_679065762a,
@@ -7972,6 +8488,8 @@ impl<T: Real> Prepared<T> {
             k_68c5560fcd,
             k_68d0619562,
             k_68e9e089ca,
+            k_68fa922416,
+            k_68fa952416,
             k_68ffff0370,
             k_6900000370,
             k_69084496f0,
@@ -7982,6 +8500,7 @@ impl<T: Real> Prepared<T> {
             k_699eb9280e,
             k_69c3d7dab4,
             k_6a325ff932,
+            k_6a5c34ec19,
             k_6a71aacf42,
             k_6a7e32629b,
             k_6a9ee3329b,
@@ -7991,6 +8510,7 @@ impl<T: Real> Prepared<T> {
             k_6ad68f5eb8,
             k_6adc632f4e,
             k_6aeef0126d,
+            k_6b01cee5fc,
             k_6b1d860206,
             k_6b20bb0152,
             k_6b7e57c305,
@@ -8001,6 +8521,7 @@ impl<T: Real> Prepared<T> {
             k_6c150237ae,
             k_6c1df52d74,
             k_6c33cc031e,
+            k_6c3e37b6f5,
             k_6c77e94c7f,
             k_6c814fb728,
             k_6c8153b728,
@@ -8020,6 +8541,7 @@ impl<T: Real> Prepared<T> {
             k_6e053c874c,
             k_6e20c9869a,
             k_6e2b64f99b,
+            k_6e341a79a9,
             k_6e3b2da709,
             k_6e55723739,
             k_6e63b7da21,
@@ -8030,6 +8552,8 @@ impl<T: Real> Prepared<T> {
             k_6e93a3c0bf,
             k_6ec4627d78,
             k_6ed44fe8eb,
+            k_6edd484365,
+            k_6edd494365,
             k_6ee2bf789c,
             k_6ee492f50a,
             k_6eea2d76ad,
@@ -8059,6 +8583,8 @@ impl<T: Real> Prepared<T> {
             k_713ca937c2,
             k_715e29891b,
             k_715f672e7e,
+            k_71d459f691,
+            k_71d45ef691,
             k_71d823114c,
             k_7217da1f72,
             k_721e0cdbcc,
@@ -8106,6 +8632,8 @@ impl<T: Real> Prepared<T> {
             k_775d134138,
             k_777493ba3b,
             k_778fe532e9,
+            k_779b6e5cf6,
+            k_779b755cf6,
             k_77d20f8ce2,
             k_77f2e9b05d,
             k_77f7679b02,
@@ -8116,6 +8644,7 @@ impl<T: Real> Prepared<T> {
             k_78d92c65a4,
             k_78d92e65a4,
             k_78d93165a4,
+            k_78ec0ac5dd,
             k_79478fc3a0,
             k_794da9b6b7,
             k_796870e5a7,
@@ -8274,6 +8803,7 @@ impl<T: Real> Prepared<T> {
             k_88a9f0a3e0,
             k_88d3e3da30,
             k_88e67c5112,
+            k_88e9e1c57c,
             k_891f82bdba,
             k_893b29d0ba,
             k_89530e7ebc,
@@ -8284,9 +8814,12 @@ impl<T: Real> Prepared<T> {
             k_89ef25d351,
             k_89f93464f4,
             k_8a0ec0f2de,
+            k_8a3ed26f2b,
+            k_8a3ed96f2b,
             k_8a4db29350,
             k_8a98266eaf,
             k_8ad48da548,
+            k_8ad85435e5,
             k_8aff880474,
             k_8b0c54fb19,
             k_8b1e4a538e,
@@ -8300,6 +8833,8 @@ impl<T: Real> Prepared<T> {
             k_8c02ec74ae,
             k_8c05de0e1a,
             k_8c0661c9a1,
+            k_8c156f7270,
+            k_8c15727270,
             k_8c2028f00f,
             k_8c34c88e4a,
             k_8c50c13c9e,
@@ -8339,6 +8874,7 @@ impl<T: Real> Prepared<T> {
             k_8fac629698,
             k_8fd497c83c,
             k_9087c47036,
+            k_90ed428cd7,
             k_90f85703b1,
             k_9101dcce3d,
             k_915e2ae0ef,
@@ -8347,6 +8883,8 @@ impl<T: Real> Prepared<T> {
             k_91a68c8062,
             k_91bb5a3eb9,
             k_91e645e5d9,
+            k_927f9dd8d6,
+            k_927f9ed8d6,
             k_928dec0cf9,
             k_928f4ea967,
             k_92a3bd3a48,
@@ -8388,6 +8926,9 @@ impl<T: Real> Prepared<T> {
             k_96b2aed6ad,
             k_96c8eb6803,
             k_96cbf56993,
+            k_972420b7c3,
+            k_974465025b,
+            k_97446a025b,
             k_9751aed636,
             k_9757e6d817,
             k_97b6bf7afc,
@@ -8435,6 +8976,7 @@ impl<T: Real> Prepared<T> {
             k_9ca62317d2,
             k_9cac8777e5,
             k_9cb78e4c62,
+            k_9ce1d18d55,
             k_9d0d029147,
             k_9d3b9e45f0,
             k_9d500bbf2b,
@@ -8493,6 +9035,8 @@ impl<T: Real> Prepared<T> {
             k_a3a34a006f,
             k_a3bd8a6a3f,
             k_a3decc96cb,
+            k_a3e79f6b13,
+            k_a3e7a06b13,
             k_a3f51f8265,
             k_a3ff2d8f89,
             k_a40beeab74,
@@ -8506,6 +9050,7 @@ impl<T: Real> Prepared<T> {
             k_a54c2fa192,
             k_a54f3bba28,
             k_a55a52bd5f,
+            k_a57a481143,
             k_a57efde10c,
             k_a5938d97f0,
             k_a59551a9ec,
@@ -8538,6 +9083,8 @@ impl<T: Real> Prepared<T> {
             k_a9ad5181a8,
             k_a9cb45574e,
             k_a9ea892cc9,
+            k_a9f52f44fc,
+            k_a9f53044fc,
             k_aa0dd07922,
             k_aa3f85393a,
             k_aa424611b7,
@@ -8559,6 +9106,8 @@ impl<T: Real> Prepared<T> {
             k_ab790062cf,
             k_ab7970653b,
             k_ab7977653b,
+            k_ab7b9e0d1c,
+            k_ab7ba30d1c,
             k_aba31e26d0,
             k_aba8daf191,
             k_abcb06e416,
@@ -8568,6 +9117,9 @@ impl<T: Real> Prepared<T> {
             k_ac1e7cb866,
             k_ac1e7db866,
             k_ac2f72ebed,
+            k_ac44f88863,
+            k_ac44fb8863,
+            k_ac9e9a7777,
             k_aca010a2fc,
             k_acc4b8ed38,
             k_acc842125c,
@@ -8583,6 +9135,8 @@ impl<T: Real> Prepared<T> {
             k_adb7d457ce,
             k_adc8cf0794,
             k_adc8d00794,
+            k_addcb2737e,
+            k_addcb9737e,
             k_ae0f881cf2,
             k_ae13c8e49f,
             k_ae4a09c340,
@@ -8611,6 +9165,7 @@ impl<T: Real> Prepared<T> {
             k_b0a3d612cb,
             k_b0a6a2b435,
             k_b0c0c37cc4,
+            k_b1189d3b26,
             k_b118d79969,
             k_b14340b226,
             k_b14b717b67,
@@ -8644,6 +9199,7 @@ impl<T: Real> Prepared<T> {
             k_b3c33b4719,
             k_b3dff248c8,
             k_b4005776e8,
+            k_b411686d12,
             k_b44784086f,
             k_b477aa98a0,
             k_b48dfd027d,
@@ -8702,6 +9258,8 @@ impl<T: Real> Prepared<T> {
             k_ba0979ae78,
             k_ba1d8bbcc9,
             k_ba234264db,
+            k_ba53cab857,
+            k_ba53cbb857,
             k_ba56a25ebd,
             k_ba6099f212,
             k_ba75ef5f76,
@@ -8718,6 +9276,7 @@ impl<T: Real> Prepared<T> {
             k_bc29563ea3,
             k_bc461886ba,
             k_bc461986ba,
+            k_bc5612552c,
             k_bc8252beea,
             k_bc999acd42,
             k_bcbcb8dbe1,
@@ -8748,17 +9307,21 @@ impl<T: Real> Prepared<T> {
             k_be5f4cf5cf,
             k_be6e527083,
             k_be88c0a73c,
+            k_be9c746199,
             k_bea5afea2a,
             k_beb1f3b439,
             k_beb9af18ed,
             k_bed8831e1b,
             k_bf32bd6b4f,
             k_bf3ecbe881,
+            k_bf4b77373c,
+            k_bf4b7e373c,
             k_bf5f7d9282,
             k_bf661a5b37,
             k_bf6e2368cd,
             k_bf6e2468cd,
             k_bf6f5e0e10,
+            k_bf96d479d8,
             k_bfcc80a37c,
             k_bfccfa65a9,
             k_c00c21955f,
@@ -8786,6 +9349,7 @@ impl<T: Real> Prepared<T> {
             k_c1ba39a735,
             k_c1be1e3a4f,
             k_c1c3c18969,
+            k_c1c5c6caf5,
             k_c1d139ebd1,
             k_c1d3a97da1,
             k_c1e1cf37fd,
@@ -8850,6 +9414,8 @@ impl<T: Real> Prepared<T> {
             k_c83a573deb,
             k_c83a583deb,
             k_c83e02c913,
+            k_c84543ec11,
+            k_c84544ec11,
             k_c861257805,
             k_c864c5bdd1,
             k_c8fdae96ab,
@@ -8861,6 +9427,7 @@ impl<T: Real> Prepared<T> {
             k_c9e4418fde,
             k_c9e7d2f2f3,
             k_ca23e955af,
+            k_ca48a0bf4f,
             k_ca4d613a4b,
             k_ca4ef266d6,
             k_ca68ec3f3e,
@@ -8910,6 +9477,7 @@ impl<T: Real> Prepared<T> {
             k_cdc582cd45,
             k_cdf34a7588,
             k_ce01f6ceae,
+            k_ce06ebf7bd,
             k_ce14e2a217,
             k_ce2e030122,
             k_ce3e22bf59,
@@ -8919,8 +9487,11 @@ impl<T: Real> Prepared<T> {
             k_ced685bf52,
             k_cee3c361fb,
             k_cef7ffb517,
+            k_cf11399ca0,
+            k_cf11409ca0,
             k_cf1a7206bc,
             k_cf2862ad59,
+            k_cf33f712bc,
             k_cf4feac765,
             k_cf8edf42e4,
             k_cfa2dd89f9,
@@ -8937,6 +9508,7 @@ impl<T: Real> Prepared<T> {
             k_d101954a8a,
             k_d163bf99ba,
             k_d1b39a560e,
+            k_d1be257e0f,
             k_d1c27f0282,
             k_d1e155618f,
             k_d1ed0a2b6a,
@@ -8944,6 +9516,8 @@ impl<T: Real> Prepared<T> {
             k_d22d0bf9ef,
             k_d22e313add,
             k_d24480db43,
+            k_d26a3ef2e6,
+            k_d26a43f2e6,
             k_d26d899153,
             k_d276797b97,
             k_d2864a8dc0,
@@ -8953,6 +9527,7 @@ impl<T: Real> Prepared<T> {
             k_d2cfab1501,
             k_d2db3fe0f2,
             k_d357e34cbf,
+            k_d368dca297,
             k_d369aea374,
             k_d38371205f,
             k_d395e8e459,
@@ -8980,6 +9555,7 @@ impl<T: Real> Prepared<T> {
             k_d5a7b45c0b,
             k_d5ec1792b9,
             k_d5f6a91a70,
+            k_d5fd27f1af,
             k_d6177b1277,
             k_d6300533bd,
             k_d676156c0b,
@@ -9136,6 +9712,8 @@ impl<T: Real> Prepared<T> {
             k_e6fdc902ee,
             k_e73df69bca,
             k_e748e630f6,
+            k_e79fb363f2,
+            k_e79fb463f2,
             k_e7a66c54e1,
             k_e7b6c2620d,
             k_e7b6c5620d,
@@ -9145,6 +9723,7 @@ impl<T: Real> Prepared<T> {
             k_e80e5fa598,
             k_e884b2daf9,
             k_e8adafc70a,
+            k_e8f1d893bd,
             k_e91bccc471,
             k_e94f56549f,
             k_e97ab564ec,
@@ -9154,6 +9733,8 @@ impl<T: Real> Prepared<T> {
             k_e9e77ca19f,
             k_ea2626b44b,
             k_ea45958062,
+            k_ea534d4dcc,
+            k_ea53504dcc,
             k_ea7379b339,
             k_ea80a59228,
             k_eaa8786209,
@@ -9161,6 +9742,7 @@ impl<T: Real> Prepared<T> {
             k_eab03f89c5,
             k_eab0b97970,
             k_eacfc2738a,
+            k_eb69de3ec0,
             k_eb9305c829,
             k_eba0208398,
             k_ebc20cb9eb,
@@ -9175,6 +9757,8 @@ impl<T: Real> Prepared<T> {
             k_ec74b136a5,
             k_ec8601cdfa,
             k_ecbcc6884d,
+            k_ecc58672f7,
+            k_ecc58d72f7,
             k_ecd77f1e09,
             k_ecf9208f83,
             k_ed0984a74e,
@@ -9215,8 +9799,12 @@ impl<T: Real> Prepared<T> {
             k_f0d2b85be1,
             k_f0d8299a92,
             k_f0ec9c1c57,
+            k_f12d6f8d91,
+            k_f12d728d91,
             k_f1334615f7,
             k_f163d2ea91,
+            k_f1ab2ce7c8,
+            k_f1ab2de7c8,
             k_f1bf398ecd,
             k_f1cd1bdf1e,
             k_f1ddaf6670,
@@ -9228,6 +9816,7 @@ impl<T: Real> Prepared<T> {
             k_f256e709e3,
             k_f29ef41453,
             k_f2accf0b2a,
+            k_f2b1eb3ec4,
             k_f2d5fb9113,
             k_f2ded64376,
             k_f32fac1cbe,
@@ -9245,6 +9834,7 @@ impl<T: Real> Prepared<T> {
             k_f481f16c4c,
             k_f48d5cbf71,
             k_f4d9b47510,
+            k_f4f0ad158e,
             k_f51b9fc17d,
             k_f52e0ab92d,
             k_f5501562dc,
@@ -9253,7 +9843,9 @@ impl<T: Real> Prepared<T> {
             k_f5beb7a170,
             k_f5f82dd17b,
             k_f615dd67d4,
+            k_f65623323c,
             k_f691c09c70,
+            k_f697b3ee5e,
             k_f69c05683b,
             k_f6acb112eb,
             k_f6fadc8113,
@@ -9298,6 +9890,7 @@ impl<T: Real> Prepared<T> {
             k_fa64295840,
             k_fa6d4c7a5e,
             k_fa71d956a7,
+            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa9cfebb16,
             k_faa54098a7,
@@ -9337,6 +9930,8 @@ impl<T: Real> Prepared<T> {
             k_fe4d9b69f3,
             k_fe52e33fb0,
             k_fe7d219df6,
+            k_fe87119fed,
+            k_fe87189fed,
             k_febcb53f18,
             k_fecb119054,
             k_fef00d7018,
@@ -9375,7 +9970,7 @@ impl<T: Real> Prepared<T> {
 ///- `18`: f[3] (equation of xi3)
 ///- `19`: f[4] (equation of xi4)
 ///
-///Total ops: 633 per call (344 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
+///Total ops: 633 per call (329 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9905,7 +10500,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 312 per call (334 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
+///Total ops: 312 per call (322 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -10207,7 +10802,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 396 per call (314 hoisted to `Prepared::new`; 5464 in the expression trees before elimination).
+///Total ops: 396 per call (316 hoisted to `Prepared::new`; 5464 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -10644,7 +11239,7 @@ pub fn forces<T: Real>(
 ///- `13`: K[3][4] = d2V/dxi3dxi4
 ///- `14`: K[4][4] = d2V/dxi4dxi4
 ///
-///Total ops: 190 per call (145 hoisted to `Prepared::new`; 3874 in the expression trees before elimination).
+///Total ops: 190 per call (142 hoisted to `Prepared::new`; 3874 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -10910,7 +11505,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 74 per call (36 hoisted to `Prepared::new`; 324 in the expression trees before elimination).
+///Total ops: 74 per call (34 hoisted to `Prepared::new`; 324 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -11002,6 +11597,351 @@ pub fn outputs<T: Real>(
         t_b092528f1f,
     ]
 }
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
+///- `9`: cylinder_force
+///
+///Total ops: 30 per call (31 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 10] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_182e6509fe = pre.k_78ec0ac5dd * xi0;
+    let t_1c5ba4d2e9 = dxi0 * pre.k_1a90aecf12;
+    let t_3c8c4144b8 = pre.k_0643902347 * xi1;
+    let t_d6000ec042 = dxi1 * pre.k_40bd7814d1;
+    let t_8aa8adf1e9 = t_182e6509fe + t_1c5ba4d2e9 + t_3c8c4144b8 + t_d6000ec042;
+    let t_7cd5f6177a = contact_a * t_8aa8adf1e9;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_953dabd85f = dxi0 * pre.k_6a5c34ec19;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_db88035b16 = dxi1 * pre.k_bf96d479d8;
+    let t_b36a58760f = t_2e68d3eec3 + t_953dabd85f + t_bb6126351b + t_db88035b16;
+    let t_688193caa1 = contact_d * t_b36a58760f;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
+    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_01ea7f42a4 = t_c0ffc4112b + t_fa6cbe8c47;
+    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_d742e78d99 = t_1148ec46ba + t_f1020ff8b8;
+    let t_691ce00b0a = pre.k_97446a025b * xi4;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    let t_cbc8f0ec78 = t_691ce00b0a + t_fc7620161a;
+    let t_37788ab023 = pre.k_f65623323c * xi4;
+    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    [
+        t_7cd5f6177a,
+        t_688193caa1,
+        t_1b92fdf2a4,
+        t_01ea7f42a4,
+        t_d742e78d99,
+        t_cbc8f0ec78,
+        T::c(0.0),
+        T::c(0.0),
+        t_37788ab023,
+        t_ee1de1aaed,
+    ]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_shear_force_at_pivot
+///- `7`: d/dt ramp_shear_force_below_support
+///- `8`: d/dt ramp_shear_force_above_support
+///- `9`: d/dt cylinder_force
+///
+///Total ops: 30 per call (31 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 10] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let a0 = a[0];
+    let a1 = a[1];
+    let t_1a3318d8be = dxi0 * pre.k_d368dca297;
+    let t_3026796a7a = a0 * pre.k_6edd494365;
+    let t_823aab4e42 = dxi1 * pre.k_be9c746199;
+    let t_d850486fc3 = a1 * pre.k_6edd484365;
+    let t_5356640638 = t_1a3318d8be + t_3026796a7a + t_823aab4e42 + t_d850486fc3;
+    let t_0edc3e2003 = contact_a * t_5356640638;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_42b1683962 = a1 * pre.k_e79fb363f2;
+    let t_7fa50495af = a0 * pre.k_e79fb463f2;
+    let t_7a976db992 = t_0edc2e8166 + t_41a068838a + t_42b1683962 + t_7fa50495af;
+    let t_acef1afb4d = contact_d * t_7a976db992;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
+    let t_82b3370ef5 = t_36382557f6 + t_5bb3d7fa4d;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
+    let t_646b8b16da = t_a4d3470e40 + t_be8ffcfba5;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
+    let t_dd6c063510 = t_4c94ff2e1c + t_a089d9086a;
+    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
+    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    [
+        t_0edc3e2003,
+        t_acef1afb4d,
+        t_dded330566,
+        t_82b3370ef5,
+        t_646b8b16da,
+        t_dd6c063510,
+        T::c(0.0),
+        T::c(0.0),
+        t_3bc7b321b2,
+        t_f705514ebd,
+    ]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 66 per call (51 hoisted to `Prepared::new`; 538 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_bf8e9aec0c = t_c00475d0b8 + t_d519c4bc8d;
+    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_673ff1e36c = t_0b5c569022 + t_1e6c678dd5;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
+    let t_1915e55678 = t_e844a24b05 + t_ea9b564bc8;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
+    let t_f151735a34 = t_20c78c1e0c + t_8fc28d1ce3;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
+    let t_9819d6e875 = t_abffb0b85d + t_dd79fd8190;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
+    let t_039066d2a0 = t_89cf42c479 + t_d67a06fa94;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_90b116b188 = pre.k_71d459f691 * xi4;
+    let t_c6bb4b8b91 = t_0d5e288f57 + t_90b116b188;
+    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_932f2c6232 = t_9f8798b6b9 + t_dbee9a58ad;
+    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_d49e02c786 = t_83bbe25ffa + t_aa5e637b41;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
+    let t_487d7d2fb6 = t_2948086b4b + t_3aa2b691d6;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
+    let t_d461b3b7d4 = t_84a277091c + t_a5bd42b05c;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_36ab9e308c = pre.k_addcb9737e * xi4;
+    let t_3812d9edef = t_159228a50b + t_36ab9e308c;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_768f46e49e = pre.k_2782e672b6 * xi4;
+    let t_678fdedf70 = t_51fac20eef + t_768f46e49e;
+    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_53b6aa2c4b = t_2916b873e1 + t_d55c126845;
+    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_b6987b3da9 = t_82d4d32551 + t_9cd064e7ef;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
+    let t_18e4396a1a = t_296c29fc89 + t_c5a030ee3a;
+    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_33b174f295 = t_146b5f6125 + t_33e13e10b8;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_43690ae250 = pre.k_8c15727270 * xi4;
+    let t_0ca976788a = t_175803d8e8 + t_43690ae250;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
+    let t_96b012cc6a = t_d6509ff84c + t_f3a60870ed;
+    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_c84a914098 = t_8e409321d0 + t_ad6c3fa8b3;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
+    let t_c39119b437 = t_6d2432e40a + t_fb112179ee;
+    let t_12d63b16bb = pre.k_6736d79731 * xi4;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let t_795dba782f = t_12d63b16bb + t_db12fbac09;
+    [
+        t_bf8e9aec0c,
+        t_673ff1e36c,
+        t_1915e55678,
+        t_f151735a34,
+        t_9819d6e875,
+        t_039066d2a0,
+        t_c6bb4b8b91,
+        t_932f2c6232,
+        t_d49e02c786,
+        t_487d7d2fb6,
+        t_d461b3b7d4,
+        t_3812d9edef,
+        t_678fdedf70,
+        t_53b6aa2c4b,
+        t_b6987b3da9,
+        t_18e4396a1a,
+        t_33b174f295,
+        t_0ca976788a,
+        t_96b012cc6a,
+        t_c84a914098,
+        t_c39119b437,
+        t_795dba782f,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[23];
+    let ramp_length = p[24];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
+    ]
+}
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
 ///
 ///Outputs, by index:
@@ -11056,7 +11996,7 @@ pub fn outputs<T: Real>(
 ///- `48`: dr[4]/ddxi3
 ///- `49`: dr[4]/ddxi4
 ///
-///Total ops: 1708 per call (292 hoisted to `Prepared::new`; 22243 in the expression trees before elimination).
+///Total ops: 1708 per call (288 hoisted to `Prepared::new`; 22243 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -12502,7 +13442,7 @@ pub fn jacobians<T: Real>(
 ///- `18`: dr[4]/dcontact_a
 ///- `19`: dr[4]/dcontact_d
 ///
-///Total ops: 119 per call (71 hoisted to `Prepared::new`; 231 in the expression trees before elimination).
+///Total ops: 119 per call (68 hoisted to `Prepared::new`; 231 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -12654,148 +13594,153 @@ pub fn input_jacobian<T: Real>(
 ///- `9`: dr[0]/dgirder_arm
 ///- `10`: dr[0]/dramp_modulus
 ///- `11`: dr[0]/dramp_area_moment
-///- `12`: dr[0]/dfriction
-///- `13`: dr[0]/delevation_deg
-///- `14`: dr[0]/dpivot_x
-///- `15`: dr[0]/dpivot_z
-///- `16`: dr[0]/dturret_x
-///- `17`: dr[0]/dturret_z
-///- `18`: dr[0]/dcarriage_z
-///- `19`: dr[0]/dsupport_a
-///- `20`: dr[0]/dsupport_d
-///- `21`: dr[0]/dcm_height
-///- `22`: dr[0]/dramp_support
-///- `23`: dr[0]/dramp_length
-///- `24`: dr[0]/dchassis_pitch_inertia
-///- `25`: dr[0]/dground_damping
-///- `26`: dr[0]/dgirder_damping
-///- `27`: dr[0]/dramp_damping
-///- `28`: dr[0]/driding_mass
-///- `29`: dr[1]/dgravity
-///- `30`: dr[1]/dchassis_mass
-///- `31`: dr[1]/dstabilizer_mass
-///- `32`: dr[1]/dturret_mass
-///- `33`: dr[1]/dcarriage_mass
-///- `34`: dr[1]/dramp_mass_per_length
-///- `35`: dr[1]/drocket_mass
-///- `36`: dr[1]/dground_stiffness
-///- `37`: dr[1]/dgirder_stiffness
-///- `38`: dr[1]/dgirder_arm
-///- `39`: dr[1]/dramp_modulus
-///- `40`: dr[1]/dramp_area_moment
-///- `41`: dr[1]/dfriction
-///- `42`: dr[1]/delevation_deg
-///- `43`: dr[1]/dpivot_x
-///- `44`: dr[1]/dpivot_z
-///- `45`: dr[1]/dturret_x
-///- `46`: dr[1]/dturret_z
-///- `47`: dr[1]/dcarriage_z
-///- `48`: dr[1]/dsupport_a
-///- `49`: dr[1]/dsupport_d
-///- `50`: dr[1]/dcm_height
-///- `51`: dr[1]/dramp_support
-///- `52`: dr[1]/dramp_length
-///- `53`: dr[1]/dchassis_pitch_inertia
-///- `54`: dr[1]/dground_damping
-///- `55`: dr[1]/dgirder_damping
-///- `56`: dr[1]/dramp_damping
-///- `57`: dr[1]/driding_mass
-///- `58`: dr[2]/dgravity
-///- `59`: dr[2]/dchassis_mass
-///- `60`: dr[2]/dstabilizer_mass
-///- `61`: dr[2]/dturret_mass
-///- `62`: dr[2]/dcarriage_mass
-///- `63`: dr[2]/dramp_mass_per_length
-///- `64`: dr[2]/drocket_mass
-///- `65`: dr[2]/dground_stiffness
-///- `66`: dr[2]/dgirder_stiffness
-///- `67`: dr[2]/dgirder_arm
-///- `68`: dr[2]/dramp_modulus
-///- `69`: dr[2]/dramp_area_moment
-///- `70`: dr[2]/dfriction
-///- `71`: dr[2]/delevation_deg
-///- `72`: dr[2]/dpivot_x
-///- `73`: dr[2]/dpivot_z
-///- `74`: dr[2]/dturret_x
-///- `75`: dr[2]/dturret_z
-///- `76`: dr[2]/dcarriage_z
-///- `77`: dr[2]/dsupport_a
-///- `78`: dr[2]/dsupport_d
-///- `79`: dr[2]/dcm_height
-///- `80`: dr[2]/dramp_support
-///- `81`: dr[2]/dramp_length
-///- `82`: dr[2]/dchassis_pitch_inertia
-///- `83`: dr[2]/dground_damping
-///- `84`: dr[2]/dgirder_damping
-///- `85`: dr[2]/dramp_damping
-///- `86`: dr[2]/driding_mass
-///- `87`: dr[3]/dgravity
-///- `88`: dr[3]/dchassis_mass
-///- `89`: dr[3]/dstabilizer_mass
-///- `90`: dr[3]/dturret_mass
-///- `91`: dr[3]/dcarriage_mass
-///- `92`: dr[3]/dramp_mass_per_length
-///- `93`: dr[3]/drocket_mass
-///- `94`: dr[3]/dground_stiffness
-///- `95`: dr[3]/dgirder_stiffness
-///- `96`: dr[3]/dgirder_arm
-///- `97`: dr[3]/dramp_modulus
-///- `98`: dr[3]/dramp_area_moment
-///- `99`: dr[3]/dfriction
-///- `100`: dr[3]/delevation_deg
-///- `101`: dr[3]/dpivot_x
-///- `102`: dr[3]/dpivot_z
-///- `103`: dr[3]/dturret_x
-///- `104`: dr[3]/dturret_z
-///- `105`: dr[3]/dcarriage_z
-///- `106`: dr[3]/dsupport_a
-///- `107`: dr[3]/dsupport_d
-///- `108`: dr[3]/dcm_height
-///- `109`: dr[3]/dramp_support
-///- `110`: dr[3]/dramp_length
-///- `111`: dr[3]/dchassis_pitch_inertia
-///- `112`: dr[3]/dground_damping
-///- `113`: dr[3]/dgirder_damping
-///- `114`: dr[3]/dramp_damping
-///- `115`: dr[3]/driding_mass
-///- `116`: dr[4]/dgravity
-///- `117`: dr[4]/dchassis_mass
-///- `118`: dr[4]/dstabilizer_mass
-///- `119`: dr[4]/dturret_mass
-///- `120`: dr[4]/dcarriage_mass
-///- `121`: dr[4]/dramp_mass_per_length
-///- `122`: dr[4]/drocket_mass
-///- `123`: dr[4]/dground_stiffness
-///- `124`: dr[4]/dgirder_stiffness
-///- `125`: dr[4]/dgirder_arm
-///- `126`: dr[4]/dramp_modulus
-///- `127`: dr[4]/dramp_area_moment
-///- `128`: dr[4]/dfriction
-///- `129`: dr[4]/delevation_deg
-///- `130`: dr[4]/dpivot_x
-///- `131`: dr[4]/dpivot_z
-///- `132`: dr[4]/dturret_x
-///- `133`: dr[4]/dturret_z
-///- `134`: dr[4]/dcarriage_z
-///- `135`: dr[4]/dsupport_a
-///- `136`: dr[4]/dsupport_d
-///- `137`: dr[4]/dcm_height
-///- `138`: dr[4]/dramp_support
-///- `139`: dr[4]/dramp_length
-///- `140`: dr[4]/dchassis_pitch_inertia
-///- `141`: dr[4]/dground_damping
-///- `142`: dr[4]/dgirder_damping
-///- `143`: dr[4]/dramp_damping
-///- `144`: dr[4]/driding_mass
+///- `12`: dr[0]/dramp_section_modulus
+///- `13`: dr[0]/dfriction
+///- `14`: dr[0]/delevation_deg
+///- `15`: dr[0]/dpivot_x
+///- `16`: dr[0]/dpivot_z
+///- `17`: dr[0]/dturret_x
+///- `18`: dr[0]/dturret_z
+///- `19`: dr[0]/dcarriage_z
+///- `20`: dr[0]/dsupport_a
+///- `21`: dr[0]/dsupport_d
+///- `22`: dr[0]/dcm_height
+///- `23`: dr[0]/dramp_support
+///- `24`: dr[0]/dramp_length
+///- `25`: dr[0]/dchassis_pitch_inertia
+///- `26`: dr[0]/dground_damping
+///- `27`: dr[0]/dgirder_damping
+///- `28`: dr[0]/dramp_damping
+///- `29`: dr[0]/driding_mass
+///- `30`: dr[1]/dgravity
+///- `31`: dr[1]/dchassis_mass
+///- `32`: dr[1]/dstabilizer_mass
+///- `33`: dr[1]/dturret_mass
+///- `34`: dr[1]/dcarriage_mass
+///- `35`: dr[1]/dramp_mass_per_length
+///- `36`: dr[1]/drocket_mass
+///- `37`: dr[1]/dground_stiffness
+///- `38`: dr[1]/dgirder_stiffness
+///- `39`: dr[1]/dgirder_arm
+///- `40`: dr[1]/dramp_modulus
+///- `41`: dr[1]/dramp_area_moment
+///- `42`: dr[1]/dramp_section_modulus
+///- `43`: dr[1]/dfriction
+///- `44`: dr[1]/delevation_deg
+///- `45`: dr[1]/dpivot_x
+///- `46`: dr[1]/dpivot_z
+///- `47`: dr[1]/dturret_x
+///- `48`: dr[1]/dturret_z
+///- `49`: dr[1]/dcarriage_z
+///- `50`: dr[1]/dsupport_a
+///- `51`: dr[1]/dsupport_d
+///- `52`: dr[1]/dcm_height
+///- `53`: dr[1]/dramp_support
+///- `54`: dr[1]/dramp_length
+///- `55`: dr[1]/dchassis_pitch_inertia
+///- `56`: dr[1]/dground_damping
+///- `57`: dr[1]/dgirder_damping
+///- `58`: dr[1]/dramp_damping
+///- `59`: dr[1]/driding_mass
+///- `60`: dr[2]/dgravity
+///- `61`: dr[2]/dchassis_mass
+///- `62`: dr[2]/dstabilizer_mass
+///- `63`: dr[2]/dturret_mass
+///- `64`: dr[2]/dcarriage_mass
+///- `65`: dr[2]/dramp_mass_per_length
+///- `66`: dr[2]/drocket_mass
+///- `67`: dr[2]/dground_stiffness
+///- `68`: dr[2]/dgirder_stiffness
+///- `69`: dr[2]/dgirder_arm
+///- `70`: dr[2]/dramp_modulus
+///- `71`: dr[2]/dramp_area_moment
+///- `72`: dr[2]/dramp_section_modulus
+///- `73`: dr[2]/dfriction
+///- `74`: dr[2]/delevation_deg
+///- `75`: dr[2]/dpivot_x
+///- `76`: dr[2]/dpivot_z
+///- `77`: dr[2]/dturret_x
+///- `78`: dr[2]/dturret_z
+///- `79`: dr[2]/dcarriage_z
+///- `80`: dr[2]/dsupport_a
+///- `81`: dr[2]/dsupport_d
+///- `82`: dr[2]/dcm_height
+///- `83`: dr[2]/dramp_support
+///- `84`: dr[2]/dramp_length
+///- `85`: dr[2]/dchassis_pitch_inertia
+///- `86`: dr[2]/dground_damping
+///- `87`: dr[2]/dgirder_damping
+///- `88`: dr[2]/dramp_damping
+///- `89`: dr[2]/driding_mass
+///- `90`: dr[3]/dgravity
+///- `91`: dr[3]/dchassis_mass
+///- `92`: dr[3]/dstabilizer_mass
+///- `93`: dr[3]/dturret_mass
+///- `94`: dr[3]/dcarriage_mass
+///- `95`: dr[3]/dramp_mass_per_length
+///- `96`: dr[3]/drocket_mass
+///- `97`: dr[3]/dground_stiffness
+///- `98`: dr[3]/dgirder_stiffness
+///- `99`: dr[3]/dgirder_arm
+///- `100`: dr[3]/dramp_modulus
+///- `101`: dr[3]/dramp_area_moment
+///- `102`: dr[3]/dramp_section_modulus
+///- `103`: dr[3]/dfriction
+///- `104`: dr[3]/delevation_deg
+///- `105`: dr[3]/dpivot_x
+///- `106`: dr[3]/dpivot_z
+///- `107`: dr[3]/dturret_x
+///- `108`: dr[3]/dturret_z
+///- `109`: dr[3]/dcarriage_z
+///- `110`: dr[3]/dsupport_a
+///- `111`: dr[3]/dsupport_d
+///- `112`: dr[3]/dcm_height
+///- `113`: dr[3]/dramp_support
+///- `114`: dr[3]/dramp_length
+///- `115`: dr[3]/dchassis_pitch_inertia
+///- `116`: dr[3]/dground_damping
+///- `117`: dr[3]/dgirder_damping
+///- `118`: dr[3]/dramp_damping
+///- `119`: dr[3]/driding_mass
+///- `120`: dr[4]/dgravity
+///- `121`: dr[4]/dchassis_mass
+///- `122`: dr[4]/dstabilizer_mass
+///- `123`: dr[4]/dturret_mass
+///- `124`: dr[4]/dcarriage_mass
+///- `125`: dr[4]/dramp_mass_per_length
+///- `126`: dr[4]/drocket_mass
+///- `127`: dr[4]/dground_stiffness
+///- `128`: dr[4]/dgirder_stiffness
+///- `129`: dr[4]/dgirder_arm
+///- `130`: dr[4]/dramp_modulus
+///- `131`: dr[4]/dramp_area_moment
+///- `132`: dr[4]/dramp_section_modulus
+///- `133`: dr[4]/dfriction
+///- `134`: dr[4]/delevation_deg
+///- `135`: dr[4]/dpivot_x
+///- `136`: dr[4]/dpivot_z
+///- `137`: dr[4]/dturret_x
+///- `138`: dr[4]/dturret_z
+///- `139`: dr[4]/dcarriage_z
+///- `140`: dr[4]/dsupport_a
+///- `141`: dr[4]/dsupport_d
+///- `142`: dr[4]/dcm_height
+///- `143`: dr[4]/dramp_support
+///- `144`: dr[4]/dramp_length
+///- `145`: dr[4]/dchassis_pitch_inertia
+///- `146`: dr[4]/dground_damping
+///- `147`: dr[4]/dgirder_damping
+///- `148`: dr[4]/dramp_damping
+///- `149`: dr[4]/driding_mass
 ///
-///Total ops: 2844 per call (970 hoisted to `Prepared::new`; 24586 in the expression trees before elimination).
+///Total ops: 2844 per call (964 hoisted to `Prepared::new`; 24586 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 145] {
+) -> [T; 150] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi2 = q[2];
@@ -15046,6 +15991,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_775ae77e2b,
         t_66eb86146f,
         T::c(0.0),
@@ -15074,6 +16020,7 @@ pub fn parameter_jacobian<T: Real>(
         t_91518b3bdb,
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_d671216fad,
         t_962b9723a3,
         t_d282558844,
@@ -15098,6 +16045,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_a172333820,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -15132,6 +16080,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_69357878f0,
         t_b87ea6076c,
+        T::c(0.0),
         t_d54f3bbb2d,
         t_7cd41cfbd6,
         t_b58d7a33bb,
@@ -15161,6 +16110,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_acbd3515e4,
         t_5cf46df1cb,
+        T::c(0.0),
         t_166af66d0e,
         t_7475ba8124,
         t_cc3d461308,
@@ -15304,7 +16254,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `118`: d(d/dt rocket_z)/ddxi3
 ///- `119`: d(d/dt rocket_z)/ddxi4
 ///
-///Total ops: 97 per call (38 hoisted to `Prepared::new`; 649 in the expression trees before elimination).
+///Total ops: 97 per call (36 hoisted to `Prepared::new`; 649 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -15547,350 +16497,362 @@ pub fn output_jacobian<T: Real>(
 ///- `9`: d(ground_compression_a)/dgirder_arm
 ///- `10`: d(ground_compression_a)/dramp_modulus
 ///- `11`: d(ground_compression_a)/dramp_area_moment
-///- `12`: d(ground_compression_a)/dfriction
-///- `13`: d(ground_compression_a)/delevation_deg
-///- `14`: d(ground_compression_a)/dpivot_x
-///- `15`: d(ground_compression_a)/dpivot_z
-///- `16`: d(ground_compression_a)/dturret_x
-///- `17`: d(ground_compression_a)/dturret_z
-///- `18`: d(ground_compression_a)/dcarriage_z
-///- `19`: d(ground_compression_a)/dsupport_a
-///- `20`: d(ground_compression_a)/dsupport_d
-///- `21`: d(ground_compression_a)/dcm_height
-///- `22`: d(ground_compression_a)/dramp_support
-///- `23`: d(ground_compression_a)/dramp_length
-///- `24`: d(ground_compression_a)/dchassis_pitch_inertia
-///- `25`: d(ground_compression_a)/dground_damping
-///- `26`: d(ground_compression_a)/dgirder_damping
-///- `27`: d(ground_compression_a)/dramp_damping
-///- `28`: d(ground_compression_a)/driding_mass
-///- `29`: d(ground_compression_d)/dgravity
-///- `30`: d(ground_compression_d)/dchassis_mass
-///- `31`: d(ground_compression_d)/dstabilizer_mass
-///- `32`: d(ground_compression_d)/dturret_mass
-///- `33`: d(ground_compression_d)/dcarriage_mass
-///- `34`: d(ground_compression_d)/dramp_mass_per_length
-///- `35`: d(ground_compression_d)/drocket_mass
-///- `36`: d(ground_compression_d)/dground_stiffness
-///- `37`: d(ground_compression_d)/dgirder_stiffness
-///- `38`: d(ground_compression_d)/dgirder_arm
-///- `39`: d(ground_compression_d)/dramp_modulus
-///- `40`: d(ground_compression_d)/dramp_area_moment
-///- `41`: d(ground_compression_d)/dfriction
-///- `42`: d(ground_compression_d)/delevation_deg
-///- `43`: d(ground_compression_d)/dpivot_x
-///- `44`: d(ground_compression_d)/dpivot_z
-///- `45`: d(ground_compression_d)/dturret_x
-///- `46`: d(ground_compression_d)/dturret_z
-///- `47`: d(ground_compression_d)/dcarriage_z
-///- `48`: d(ground_compression_d)/dsupport_a
-///- `49`: d(ground_compression_d)/dsupport_d
-///- `50`: d(ground_compression_d)/dcm_height
-///- `51`: d(ground_compression_d)/dramp_support
-///- `52`: d(ground_compression_d)/dramp_length
-///- `53`: d(ground_compression_d)/dchassis_pitch_inertia
-///- `54`: d(ground_compression_d)/dground_damping
-///- `55`: d(ground_compression_d)/dgirder_damping
-///- `56`: d(ground_compression_d)/dramp_damping
-///- `57`: d(ground_compression_d)/driding_mass
-///- `58`: d(tip_deflection)/dgravity
-///- `59`: d(tip_deflection)/dchassis_mass
-///- `60`: d(tip_deflection)/dstabilizer_mass
-///- `61`: d(tip_deflection)/dturret_mass
-///- `62`: d(tip_deflection)/dcarriage_mass
-///- `63`: d(tip_deflection)/dramp_mass_per_length
-///- `64`: d(tip_deflection)/drocket_mass
-///- `65`: d(tip_deflection)/dground_stiffness
-///- `66`: d(tip_deflection)/dgirder_stiffness
-///- `67`: d(tip_deflection)/dgirder_arm
-///- `68`: d(tip_deflection)/dramp_modulus
-///- `69`: d(tip_deflection)/dramp_area_moment
-///- `70`: d(tip_deflection)/dfriction
-///- `71`: d(tip_deflection)/delevation_deg
-///- `72`: d(tip_deflection)/dpivot_x
-///- `73`: d(tip_deflection)/dpivot_z
-///- `74`: d(tip_deflection)/dturret_x
-///- `75`: d(tip_deflection)/dturret_z
-///- `76`: d(tip_deflection)/dcarriage_z
-///- `77`: d(tip_deflection)/dsupport_a
-///- `78`: d(tip_deflection)/dsupport_d
-///- `79`: d(tip_deflection)/dcm_height
-///- `80`: d(tip_deflection)/dramp_support
-///- `81`: d(tip_deflection)/dramp_length
-///- `82`: d(tip_deflection)/dchassis_pitch_inertia
-///- `83`: d(tip_deflection)/dground_damping
-///- `84`: d(tip_deflection)/dgirder_damping
-///- `85`: d(tip_deflection)/dramp_damping
-///- `86`: d(tip_deflection)/driding_mass
-///- `87`: d(tip_direction)/dgravity
-///- `88`: d(tip_direction)/dchassis_mass
-///- `89`: d(tip_direction)/dstabilizer_mass
-///- `90`: d(tip_direction)/dturret_mass
-///- `91`: d(tip_direction)/dcarriage_mass
-///- `92`: d(tip_direction)/dramp_mass_per_length
-///- `93`: d(tip_direction)/drocket_mass
-///- `94`: d(tip_direction)/dground_stiffness
-///- `95`: d(tip_direction)/dgirder_stiffness
-///- `96`: d(tip_direction)/dgirder_arm
-///- `97`: d(tip_direction)/dramp_modulus
-///- `98`: d(tip_direction)/dramp_area_moment
-///- `99`: d(tip_direction)/dfriction
-///- `100`: d(tip_direction)/delevation_deg
-///- `101`: d(tip_direction)/dpivot_x
-///- `102`: d(tip_direction)/dpivot_z
-///- `103`: d(tip_direction)/dturret_x
-///- `104`: d(tip_direction)/dturret_z
-///- `105`: d(tip_direction)/dcarriage_z
-///- `106`: d(tip_direction)/dsupport_a
-///- `107`: d(tip_direction)/dsupport_d
-///- `108`: d(tip_direction)/dcm_height
-///- `109`: d(tip_direction)/dramp_support
-///- `110`: d(tip_direction)/dramp_length
-///- `111`: d(tip_direction)/dchassis_pitch_inertia
-///- `112`: d(tip_direction)/dground_damping
-///- `113`: d(tip_direction)/dgirder_damping
-///- `114`: d(tip_direction)/dramp_damping
-///- `115`: d(tip_direction)/driding_mass
-///- `116`: d(rocket_x)/dgravity
-///- `117`: d(rocket_x)/dchassis_mass
-///- `118`: d(rocket_x)/dstabilizer_mass
-///- `119`: d(rocket_x)/dturret_mass
-///- `120`: d(rocket_x)/dcarriage_mass
-///- `121`: d(rocket_x)/dramp_mass_per_length
-///- `122`: d(rocket_x)/drocket_mass
-///- `123`: d(rocket_x)/dground_stiffness
-///- `124`: d(rocket_x)/dgirder_stiffness
-///- `125`: d(rocket_x)/dgirder_arm
-///- `126`: d(rocket_x)/dramp_modulus
-///- `127`: d(rocket_x)/dramp_area_moment
-///- `128`: d(rocket_x)/dfriction
-///- `129`: d(rocket_x)/delevation_deg
-///- `130`: d(rocket_x)/dpivot_x
-///- `131`: d(rocket_x)/dpivot_z
-///- `132`: d(rocket_x)/dturret_x
-///- `133`: d(rocket_x)/dturret_z
-///- `134`: d(rocket_x)/dcarriage_z
-///- `135`: d(rocket_x)/dsupport_a
-///- `136`: d(rocket_x)/dsupport_d
-///- `137`: d(rocket_x)/dcm_height
-///- `138`: d(rocket_x)/dramp_support
-///- `139`: d(rocket_x)/dramp_length
-///- `140`: d(rocket_x)/dchassis_pitch_inertia
-///- `141`: d(rocket_x)/dground_damping
-///- `142`: d(rocket_x)/dgirder_damping
-///- `143`: d(rocket_x)/dramp_damping
-///- `144`: d(rocket_x)/driding_mass
-///- `145`: d(rocket_z)/dgravity
-///- `146`: d(rocket_z)/dchassis_mass
-///- `147`: d(rocket_z)/dstabilizer_mass
-///- `148`: d(rocket_z)/dturret_mass
-///- `149`: d(rocket_z)/dcarriage_mass
-///- `150`: d(rocket_z)/dramp_mass_per_length
-///- `151`: d(rocket_z)/drocket_mass
-///- `152`: d(rocket_z)/dground_stiffness
-///- `153`: d(rocket_z)/dgirder_stiffness
-///- `154`: d(rocket_z)/dgirder_arm
-///- `155`: d(rocket_z)/dramp_modulus
-///- `156`: d(rocket_z)/dramp_area_moment
-///- `157`: d(rocket_z)/dfriction
-///- `158`: d(rocket_z)/delevation_deg
-///- `159`: d(rocket_z)/dpivot_x
-///- `160`: d(rocket_z)/dpivot_z
-///- `161`: d(rocket_z)/dturret_x
-///- `162`: d(rocket_z)/dturret_z
-///- `163`: d(rocket_z)/dcarriage_z
-///- `164`: d(rocket_z)/dsupport_a
-///- `165`: d(rocket_z)/dsupport_d
-///- `166`: d(rocket_z)/dcm_height
-///- `167`: d(rocket_z)/dramp_support
-///- `168`: d(rocket_z)/dramp_length
-///- `169`: d(rocket_z)/dchassis_pitch_inertia
-///- `170`: d(rocket_z)/dground_damping
-///- `171`: d(rocket_z)/dgirder_damping
-///- `172`: d(rocket_z)/dramp_damping
-///- `173`: d(rocket_z)/driding_mass
-///- `174`: d(d/dt ground_compression_a)/dgravity
-///- `175`: d(d/dt ground_compression_a)/dchassis_mass
-///- `176`: d(d/dt ground_compression_a)/dstabilizer_mass
-///- `177`: d(d/dt ground_compression_a)/dturret_mass
-///- `178`: d(d/dt ground_compression_a)/dcarriage_mass
-///- `179`: d(d/dt ground_compression_a)/dramp_mass_per_length
-///- `180`: d(d/dt ground_compression_a)/drocket_mass
-///- `181`: d(d/dt ground_compression_a)/dground_stiffness
-///- `182`: d(d/dt ground_compression_a)/dgirder_stiffness
-///- `183`: d(d/dt ground_compression_a)/dgirder_arm
-///- `184`: d(d/dt ground_compression_a)/dramp_modulus
-///- `185`: d(d/dt ground_compression_a)/dramp_area_moment
-///- `186`: d(d/dt ground_compression_a)/dfriction
-///- `187`: d(d/dt ground_compression_a)/delevation_deg
-///- `188`: d(d/dt ground_compression_a)/dpivot_x
-///- `189`: d(d/dt ground_compression_a)/dpivot_z
-///- `190`: d(d/dt ground_compression_a)/dturret_x
-///- `191`: d(d/dt ground_compression_a)/dturret_z
-///- `192`: d(d/dt ground_compression_a)/dcarriage_z
-///- `193`: d(d/dt ground_compression_a)/dsupport_a
-///- `194`: d(d/dt ground_compression_a)/dsupport_d
-///- `195`: d(d/dt ground_compression_a)/dcm_height
-///- `196`: d(d/dt ground_compression_a)/dramp_support
-///- `197`: d(d/dt ground_compression_a)/dramp_length
-///- `198`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
-///- `199`: d(d/dt ground_compression_a)/dground_damping
-///- `200`: d(d/dt ground_compression_a)/dgirder_damping
-///- `201`: d(d/dt ground_compression_a)/dramp_damping
-///- `202`: d(d/dt ground_compression_a)/driding_mass
-///- `203`: d(d/dt ground_compression_d)/dgravity
-///- `204`: d(d/dt ground_compression_d)/dchassis_mass
-///- `205`: d(d/dt ground_compression_d)/dstabilizer_mass
-///- `206`: d(d/dt ground_compression_d)/dturret_mass
-///- `207`: d(d/dt ground_compression_d)/dcarriage_mass
-///- `208`: d(d/dt ground_compression_d)/dramp_mass_per_length
-///- `209`: d(d/dt ground_compression_d)/drocket_mass
-///- `210`: d(d/dt ground_compression_d)/dground_stiffness
-///- `211`: d(d/dt ground_compression_d)/dgirder_stiffness
-///- `212`: d(d/dt ground_compression_d)/dgirder_arm
-///- `213`: d(d/dt ground_compression_d)/dramp_modulus
-///- `214`: d(d/dt ground_compression_d)/dramp_area_moment
-///- `215`: d(d/dt ground_compression_d)/dfriction
-///- `216`: d(d/dt ground_compression_d)/delevation_deg
-///- `217`: d(d/dt ground_compression_d)/dpivot_x
-///- `218`: d(d/dt ground_compression_d)/dpivot_z
-///- `219`: d(d/dt ground_compression_d)/dturret_x
-///- `220`: d(d/dt ground_compression_d)/dturret_z
-///- `221`: d(d/dt ground_compression_d)/dcarriage_z
-///- `222`: d(d/dt ground_compression_d)/dsupport_a
-///- `223`: d(d/dt ground_compression_d)/dsupport_d
-///- `224`: d(d/dt ground_compression_d)/dcm_height
-///- `225`: d(d/dt ground_compression_d)/dramp_support
-///- `226`: d(d/dt ground_compression_d)/dramp_length
-///- `227`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
-///- `228`: d(d/dt ground_compression_d)/dground_damping
-///- `229`: d(d/dt ground_compression_d)/dgirder_damping
-///- `230`: d(d/dt ground_compression_d)/dramp_damping
-///- `231`: d(d/dt ground_compression_d)/driding_mass
-///- `232`: d(d/dt tip_deflection)/dgravity
-///- `233`: d(d/dt tip_deflection)/dchassis_mass
-///- `234`: d(d/dt tip_deflection)/dstabilizer_mass
-///- `235`: d(d/dt tip_deflection)/dturret_mass
-///- `236`: d(d/dt tip_deflection)/dcarriage_mass
-///- `237`: d(d/dt tip_deflection)/dramp_mass_per_length
-///- `238`: d(d/dt tip_deflection)/drocket_mass
-///- `239`: d(d/dt tip_deflection)/dground_stiffness
-///- `240`: d(d/dt tip_deflection)/dgirder_stiffness
-///- `241`: d(d/dt tip_deflection)/dgirder_arm
-///- `242`: d(d/dt tip_deflection)/dramp_modulus
-///- `243`: d(d/dt tip_deflection)/dramp_area_moment
-///- `244`: d(d/dt tip_deflection)/dfriction
-///- `245`: d(d/dt tip_deflection)/delevation_deg
-///- `246`: d(d/dt tip_deflection)/dpivot_x
-///- `247`: d(d/dt tip_deflection)/dpivot_z
-///- `248`: d(d/dt tip_deflection)/dturret_x
-///- `249`: d(d/dt tip_deflection)/dturret_z
-///- `250`: d(d/dt tip_deflection)/dcarriage_z
-///- `251`: d(d/dt tip_deflection)/dsupport_a
-///- `252`: d(d/dt tip_deflection)/dsupport_d
-///- `253`: d(d/dt tip_deflection)/dcm_height
-///- `254`: d(d/dt tip_deflection)/dramp_support
-///- `255`: d(d/dt tip_deflection)/dramp_length
-///- `256`: d(d/dt tip_deflection)/dchassis_pitch_inertia
-///- `257`: d(d/dt tip_deflection)/dground_damping
-///- `258`: d(d/dt tip_deflection)/dgirder_damping
-///- `259`: d(d/dt tip_deflection)/dramp_damping
-///- `260`: d(d/dt tip_deflection)/driding_mass
-///- `261`: d(d/dt tip_direction)/dgravity
-///- `262`: d(d/dt tip_direction)/dchassis_mass
-///- `263`: d(d/dt tip_direction)/dstabilizer_mass
-///- `264`: d(d/dt tip_direction)/dturret_mass
-///- `265`: d(d/dt tip_direction)/dcarriage_mass
-///- `266`: d(d/dt tip_direction)/dramp_mass_per_length
-///- `267`: d(d/dt tip_direction)/drocket_mass
-///- `268`: d(d/dt tip_direction)/dground_stiffness
-///- `269`: d(d/dt tip_direction)/dgirder_stiffness
-///- `270`: d(d/dt tip_direction)/dgirder_arm
-///- `271`: d(d/dt tip_direction)/dramp_modulus
-///- `272`: d(d/dt tip_direction)/dramp_area_moment
-///- `273`: d(d/dt tip_direction)/dfriction
-///- `274`: d(d/dt tip_direction)/delevation_deg
-///- `275`: d(d/dt tip_direction)/dpivot_x
-///- `276`: d(d/dt tip_direction)/dpivot_z
-///- `277`: d(d/dt tip_direction)/dturret_x
-///- `278`: d(d/dt tip_direction)/dturret_z
-///- `279`: d(d/dt tip_direction)/dcarriage_z
-///- `280`: d(d/dt tip_direction)/dsupport_a
-///- `281`: d(d/dt tip_direction)/dsupport_d
-///- `282`: d(d/dt tip_direction)/dcm_height
-///- `283`: d(d/dt tip_direction)/dramp_support
-///- `284`: d(d/dt tip_direction)/dramp_length
-///- `285`: d(d/dt tip_direction)/dchassis_pitch_inertia
-///- `286`: d(d/dt tip_direction)/dground_damping
-///- `287`: d(d/dt tip_direction)/dgirder_damping
-///- `288`: d(d/dt tip_direction)/dramp_damping
-///- `289`: d(d/dt tip_direction)/driding_mass
-///- `290`: d(d/dt rocket_x)/dgravity
-///- `291`: d(d/dt rocket_x)/dchassis_mass
-///- `292`: d(d/dt rocket_x)/dstabilizer_mass
-///- `293`: d(d/dt rocket_x)/dturret_mass
-///- `294`: d(d/dt rocket_x)/dcarriage_mass
-///- `295`: d(d/dt rocket_x)/dramp_mass_per_length
-///- `296`: d(d/dt rocket_x)/drocket_mass
-///- `297`: d(d/dt rocket_x)/dground_stiffness
-///- `298`: d(d/dt rocket_x)/dgirder_stiffness
-///- `299`: d(d/dt rocket_x)/dgirder_arm
-///- `300`: d(d/dt rocket_x)/dramp_modulus
-///- `301`: d(d/dt rocket_x)/dramp_area_moment
-///- `302`: d(d/dt rocket_x)/dfriction
-///- `303`: d(d/dt rocket_x)/delevation_deg
-///- `304`: d(d/dt rocket_x)/dpivot_x
-///- `305`: d(d/dt rocket_x)/dpivot_z
-///- `306`: d(d/dt rocket_x)/dturret_x
-///- `307`: d(d/dt rocket_x)/dturret_z
-///- `308`: d(d/dt rocket_x)/dcarriage_z
-///- `309`: d(d/dt rocket_x)/dsupport_a
-///- `310`: d(d/dt rocket_x)/dsupport_d
-///- `311`: d(d/dt rocket_x)/dcm_height
-///- `312`: d(d/dt rocket_x)/dramp_support
-///- `313`: d(d/dt rocket_x)/dramp_length
-///- `314`: d(d/dt rocket_x)/dchassis_pitch_inertia
-///- `315`: d(d/dt rocket_x)/dground_damping
-///- `316`: d(d/dt rocket_x)/dgirder_damping
-///- `317`: d(d/dt rocket_x)/dramp_damping
-///- `318`: d(d/dt rocket_x)/driding_mass
-///- `319`: d(d/dt rocket_z)/dgravity
-///- `320`: d(d/dt rocket_z)/dchassis_mass
-///- `321`: d(d/dt rocket_z)/dstabilizer_mass
-///- `322`: d(d/dt rocket_z)/dturret_mass
-///- `323`: d(d/dt rocket_z)/dcarriage_mass
-///- `324`: d(d/dt rocket_z)/dramp_mass_per_length
-///- `325`: d(d/dt rocket_z)/drocket_mass
-///- `326`: d(d/dt rocket_z)/dground_stiffness
-///- `327`: d(d/dt rocket_z)/dgirder_stiffness
-///- `328`: d(d/dt rocket_z)/dgirder_arm
-///- `329`: d(d/dt rocket_z)/dramp_modulus
-///- `330`: d(d/dt rocket_z)/dramp_area_moment
-///- `331`: d(d/dt rocket_z)/dfriction
-///- `332`: d(d/dt rocket_z)/delevation_deg
-///- `333`: d(d/dt rocket_z)/dpivot_x
-///- `334`: d(d/dt rocket_z)/dpivot_z
-///- `335`: d(d/dt rocket_z)/dturret_x
-///- `336`: d(d/dt rocket_z)/dturret_z
-///- `337`: d(d/dt rocket_z)/dcarriage_z
-///- `338`: d(d/dt rocket_z)/dsupport_a
-///- `339`: d(d/dt rocket_z)/dsupport_d
-///- `340`: d(d/dt rocket_z)/dcm_height
-///- `341`: d(d/dt rocket_z)/dramp_support
-///- `342`: d(d/dt rocket_z)/dramp_length
-///- `343`: d(d/dt rocket_z)/dchassis_pitch_inertia
-///- `344`: d(d/dt rocket_z)/dground_damping
-///- `345`: d(d/dt rocket_z)/dgirder_damping
-///- `346`: d(d/dt rocket_z)/dramp_damping
-///- `347`: d(d/dt rocket_z)/driding_mass
+///- `12`: d(ground_compression_a)/dramp_section_modulus
+///- `13`: d(ground_compression_a)/dfriction
+///- `14`: d(ground_compression_a)/delevation_deg
+///- `15`: d(ground_compression_a)/dpivot_x
+///- `16`: d(ground_compression_a)/dpivot_z
+///- `17`: d(ground_compression_a)/dturret_x
+///- `18`: d(ground_compression_a)/dturret_z
+///- `19`: d(ground_compression_a)/dcarriage_z
+///- `20`: d(ground_compression_a)/dsupport_a
+///- `21`: d(ground_compression_a)/dsupport_d
+///- `22`: d(ground_compression_a)/dcm_height
+///- `23`: d(ground_compression_a)/dramp_support
+///- `24`: d(ground_compression_a)/dramp_length
+///- `25`: d(ground_compression_a)/dchassis_pitch_inertia
+///- `26`: d(ground_compression_a)/dground_damping
+///- `27`: d(ground_compression_a)/dgirder_damping
+///- `28`: d(ground_compression_a)/dramp_damping
+///- `29`: d(ground_compression_a)/driding_mass
+///- `30`: d(ground_compression_d)/dgravity
+///- `31`: d(ground_compression_d)/dchassis_mass
+///- `32`: d(ground_compression_d)/dstabilizer_mass
+///- `33`: d(ground_compression_d)/dturret_mass
+///- `34`: d(ground_compression_d)/dcarriage_mass
+///- `35`: d(ground_compression_d)/dramp_mass_per_length
+///- `36`: d(ground_compression_d)/drocket_mass
+///- `37`: d(ground_compression_d)/dground_stiffness
+///- `38`: d(ground_compression_d)/dgirder_stiffness
+///- `39`: d(ground_compression_d)/dgirder_arm
+///- `40`: d(ground_compression_d)/dramp_modulus
+///- `41`: d(ground_compression_d)/dramp_area_moment
+///- `42`: d(ground_compression_d)/dramp_section_modulus
+///- `43`: d(ground_compression_d)/dfriction
+///- `44`: d(ground_compression_d)/delevation_deg
+///- `45`: d(ground_compression_d)/dpivot_x
+///- `46`: d(ground_compression_d)/dpivot_z
+///- `47`: d(ground_compression_d)/dturret_x
+///- `48`: d(ground_compression_d)/dturret_z
+///- `49`: d(ground_compression_d)/dcarriage_z
+///- `50`: d(ground_compression_d)/dsupport_a
+///- `51`: d(ground_compression_d)/dsupport_d
+///- `52`: d(ground_compression_d)/dcm_height
+///- `53`: d(ground_compression_d)/dramp_support
+///- `54`: d(ground_compression_d)/dramp_length
+///- `55`: d(ground_compression_d)/dchassis_pitch_inertia
+///- `56`: d(ground_compression_d)/dground_damping
+///- `57`: d(ground_compression_d)/dgirder_damping
+///- `58`: d(ground_compression_d)/dramp_damping
+///- `59`: d(ground_compression_d)/driding_mass
+///- `60`: d(tip_deflection)/dgravity
+///- `61`: d(tip_deflection)/dchassis_mass
+///- `62`: d(tip_deflection)/dstabilizer_mass
+///- `63`: d(tip_deflection)/dturret_mass
+///- `64`: d(tip_deflection)/dcarriage_mass
+///- `65`: d(tip_deflection)/dramp_mass_per_length
+///- `66`: d(tip_deflection)/drocket_mass
+///- `67`: d(tip_deflection)/dground_stiffness
+///- `68`: d(tip_deflection)/dgirder_stiffness
+///- `69`: d(tip_deflection)/dgirder_arm
+///- `70`: d(tip_deflection)/dramp_modulus
+///- `71`: d(tip_deflection)/dramp_area_moment
+///- `72`: d(tip_deflection)/dramp_section_modulus
+///- `73`: d(tip_deflection)/dfriction
+///- `74`: d(tip_deflection)/delevation_deg
+///- `75`: d(tip_deflection)/dpivot_x
+///- `76`: d(tip_deflection)/dpivot_z
+///- `77`: d(tip_deflection)/dturret_x
+///- `78`: d(tip_deflection)/dturret_z
+///- `79`: d(tip_deflection)/dcarriage_z
+///- `80`: d(tip_deflection)/dsupport_a
+///- `81`: d(tip_deflection)/dsupport_d
+///- `82`: d(tip_deflection)/dcm_height
+///- `83`: d(tip_deflection)/dramp_support
+///- `84`: d(tip_deflection)/dramp_length
+///- `85`: d(tip_deflection)/dchassis_pitch_inertia
+///- `86`: d(tip_deflection)/dground_damping
+///- `87`: d(tip_deflection)/dgirder_damping
+///- `88`: d(tip_deflection)/dramp_damping
+///- `89`: d(tip_deflection)/driding_mass
+///- `90`: d(tip_direction)/dgravity
+///- `91`: d(tip_direction)/dchassis_mass
+///- `92`: d(tip_direction)/dstabilizer_mass
+///- `93`: d(tip_direction)/dturret_mass
+///- `94`: d(tip_direction)/dcarriage_mass
+///- `95`: d(tip_direction)/dramp_mass_per_length
+///- `96`: d(tip_direction)/drocket_mass
+///- `97`: d(tip_direction)/dground_stiffness
+///- `98`: d(tip_direction)/dgirder_stiffness
+///- `99`: d(tip_direction)/dgirder_arm
+///- `100`: d(tip_direction)/dramp_modulus
+///- `101`: d(tip_direction)/dramp_area_moment
+///- `102`: d(tip_direction)/dramp_section_modulus
+///- `103`: d(tip_direction)/dfriction
+///- `104`: d(tip_direction)/delevation_deg
+///- `105`: d(tip_direction)/dpivot_x
+///- `106`: d(tip_direction)/dpivot_z
+///- `107`: d(tip_direction)/dturret_x
+///- `108`: d(tip_direction)/dturret_z
+///- `109`: d(tip_direction)/dcarriage_z
+///- `110`: d(tip_direction)/dsupport_a
+///- `111`: d(tip_direction)/dsupport_d
+///- `112`: d(tip_direction)/dcm_height
+///- `113`: d(tip_direction)/dramp_support
+///- `114`: d(tip_direction)/dramp_length
+///- `115`: d(tip_direction)/dchassis_pitch_inertia
+///- `116`: d(tip_direction)/dground_damping
+///- `117`: d(tip_direction)/dgirder_damping
+///- `118`: d(tip_direction)/dramp_damping
+///- `119`: d(tip_direction)/driding_mass
+///- `120`: d(rocket_x)/dgravity
+///- `121`: d(rocket_x)/dchassis_mass
+///- `122`: d(rocket_x)/dstabilizer_mass
+///- `123`: d(rocket_x)/dturret_mass
+///- `124`: d(rocket_x)/dcarriage_mass
+///- `125`: d(rocket_x)/dramp_mass_per_length
+///- `126`: d(rocket_x)/drocket_mass
+///- `127`: d(rocket_x)/dground_stiffness
+///- `128`: d(rocket_x)/dgirder_stiffness
+///- `129`: d(rocket_x)/dgirder_arm
+///- `130`: d(rocket_x)/dramp_modulus
+///- `131`: d(rocket_x)/dramp_area_moment
+///- `132`: d(rocket_x)/dramp_section_modulus
+///- `133`: d(rocket_x)/dfriction
+///- `134`: d(rocket_x)/delevation_deg
+///- `135`: d(rocket_x)/dpivot_x
+///- `136`: d(rocket_x)/dpivot_z
+///- `137`: d(rocket_x)/dturret_x
+///- `138`: d(rocket_x)/dturret_z
+///- `139`: d(rocket_x)/dcarriage_z
+///- `140`: d(rocket_x)/dsupport_a
+///- `141`: d(rocket_x)/dsupport_d
+///- `142`: d(rocket_x)/dcm_height
+///- `143`: d(rocket_x)/dramp_support
+///- `144`: d(rocket_x)/dramp_length
+///- `145`: d(rocket_x)/dchassis_pitch_inertia
+///- `146`: d(rocket_x)/dground_damping
+///- `147`: d(rocket_x)/dgirder_damping
+///- `148`: d(rocket_x)/dramp_damping
+///- `149`: d(rocket_x)/driding_mass
+///- `150`: d(rocket_z)/dgravity
+///- `151`: d(rocket_z)/dchassis_mass
+///- `152`: d(rocket_z)/dstabilizer_mass
+///- `153`: d(rocket_z)/dturret_mass
+///- `154`: d(rocket_z)/dcarriage_mass
+///- `155`: d(rocket_z)/dramp_mass_per_length
+///- `156`: d(rocket_z)/drocket_mass
+///- `157`: d(rocket_z)/dground_stiffness
+///- `158`: d(rocket_z)/dgirder_stiffness
+///- `159`: d(rocket_z)/dgirder_arm
+///- `160`: d(rocket_z)/dramp_modulus
+///- `161`: d(rocket_z)/dramp_area_moment
+///- `162`: d(rocket_z)/dramp_section_modulus
+///- `163`: d(rocket_z)/dfriction
+///- `164`: d(rocket_z)/delevation_deg
+///- `165`: d(rocket_z)/dpivot_x
+///- `166`: d(rocket_z)/dpivot_z
+///- `167`: d(rocket_z)/dturret_x
+///- `168`: d(rocket_z)/dturret_z
+///- `169`: d(rocket_z)/dcarriage_z
+///- `170`: d(rocket_z)/dsupport_a
+///- `171`: d(rocket_z)/dsupport_d
+///- `172`: d(rocket_z)/dcm_height
+///- `173`: d(rocket_z)/dramp_support
+///- `174`: d(rocket_z)/dramp_length
+///- `175`: d(rocket_z)/dchassis_pitch_inertia
+///- `176`: d(rocket_z)/dground_damping
+///- `177`: d(rocket_z)/dgirder_damping
+///- `178`: d(rocket_z)/dramp_damping
+///- `179`: d(rocket_z)/driding_mass
+///- `180`: d(d/dt ground_compression_a)/dgravity
+///- `181`: d(d/dt ground_compression_a)/dchassis_mass
+///- `182`: d(d/dt ground_compression_a)/dstabilizer_mass
+///- `183`: d(d/dt ground_compression_a)/dturret_mass
+///- `184`: d(d/dt ground_compression_a)/dcarriage_mass
+///- `185`: d(d/dt ground_compression_a)/dramp_mass_per_length
+///- `186`: d(d/dt ground_compression_a)/drocket_mass
+///- `187`: d(d/dt ground_compression_a)/dground_stiffness
+///- `188`: d(d/dt ground_compression_a)/dgirder_stiffness
+///- `189`: d(d/dt ground_compression_a)/dgirder_arm
+///- `190`: d(d/dt ground_compression_a)/dramp_modulus
+///- `191`: d(d/dt ground_compression_a)/dramp_area_moment
+///- `192`: d(d/dt ground_compression_a)/dramp_section_modulus
+///- `193`: d(d/dt ground_compression_a)/dfriction
+///- `194`: d(d/dt ground_compression_a)/delevation_deg
+///- `195`: d(d/dt ground_compression_a)/dpivot_x
+///- `196`: d(d/dt ground_compression_a)/dpivot_z
+///- `197`: d(d/dt ground_compression_a)/dturret_x
+///- `198`: d(d/dt ground_compression_a)/dturret_z
+///- `199`: d(d/dt ground_compression_a)/dcarriage_z
+///- `200`: d(d/dt ground_compression_a)/dsupport_a
+///- `201`: d(d/dt ground_compression_a)/dsupport_d
+///- `202`: d(d/dt ground_compression_a)/dcm_height
+///- `203`: d(d/dt ground_compression_a)/dramp_support
+///- `204`: d(d/dt ground_compression_a)/dramp_length
+///- `205`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
+///- `206`: d(d/dt ground_compression_a)/dground_damping
+///- `207`: d(d/dt ground_compression_a)/dgirder_damping
+///- `208`: d(d/dt ground_compression_a)/dramp_damping
+///- `209`: d(d/dt ground_compression_a)/driding_mass
+///- `210`: d(d/dt ground_compression_d)/dgravity
+///- `211`: d(d/dt ground_compression_d)/dchassis_mass
+///- `212`: d(d/dt ground_compression_d)/dstabilizer_mass
+///- `213`: d(d/dt ground_compression_d)/dturret_mass
+///- `214`: d(d/dt ground_compression_d)/dcarriage_mass
+///- `215`: d(d/dt ground_compression_d)/dramp_mass_per_length
+///- `216`: d(d/dt ground_compression_d)/drocket_mass
+///- `217`: d(d/dt ground_compression_d)/dground_stiffness
+///- `218`: d(d/dt ground_compression_d)/dgirder_stiffness
+///- `219`: d(d/dt ground_compression_d)/dgirder_arm
+///- `220`: d(d/dt ground_compression_d)/dramp_modulus
+///- `221`: d(d/dt ground_compression_d)/dramp_area_moment
+///- `222`: d(d/dt ground_compression_d)/dramp_section_modulus
+///- `223`: d(d/dt ground_compression_d)/dfriction
+///- `224`: d(d/dt ground_compression_d)/delevation_deg
+///- `225`: d(d/dt ground_compression_d)/dpivot_x
+///- `226`: d(d/dt ground_compression_d)/dpivot_z
+///- `227`: d(d/dt ground_compression_d)/dturret_x
+///- `228`: d(d/dt ground_compression_d)/dturret_z
+///- `229`: d(d/dt ground_compression_d)/dcarriage_z
+///- `230`: d(d/dt ground_compression_d)/dsupport_a
+///- `231`: d(d/dt ground_compression_d)/dsupport_d
+///- `232`: d(d/dt ground_compression_d)/dcm_height
+///- `233`: d(d/dt ground_compression_d)/dramp_support
+///- `234`: d(d/dt ground_compression_d)/dramp_length
+///- `235`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
+///- `236`: d(d/dt ground_compression_d)/dground_damping
+///- `237`: d(d/dt ground_compression_d)/dgirder_damping
+///- `238`: d(d/dt ground_compression_d)/dramp_damping
+///- `239`: d(d/dt ground_compression_d)/driding_mass
+///- `240`: d(d/dt tip_deflection)/dgravity
+///- `241`: d(d/dt tip_deflection)/dchassis_mass
+///- `242`: d(d/dt tip_deflection)/dstabilizer_mass
+///- `243`: d(d/dt tip_deflection)/dturret_mass
+///- `244`: d(d/dt tip_deflection)/dcarriage_mass
+///- `245`: d(d/dt tip_deflection)/dramp_mass_per_length
+///- `246`: d(d/dt tip_deflection)/drocket_mass
+///- `247`: d(d/dt tip_deflection)/dground_stiffness
+///- `248`: d(d/dt tip_deflection)/dgirder_stiffness
+///- `249`: d(d/dt tip_deflection)/dgirder_arm
+///- `250`: d(d/dt tip_deflection)/dramp_modulus
+///- `251`: d(d/dt tip_deflection)/dramp_area_moment
+///- `252`: d(d/dt tip_deflection)/dramp_section_modulus
+///- `253`: d(d/dt tip_deflection)/dfriction
+///- `254`: d(d/dt tip_deflection)/delevation_deg
+///- `255`: d(d/dt tip_deflection)/dpivot_x
+///- `256`: d(d/dt tip_deflection)/dpivot_z
+///- `257`: d(d/dt tip_deflection)/dturret_x
+///- `258`: d(d/dt tip_deflection)/dturret_z
+///- `259`: d(d/dt tip_deflection)/dcarriage_z
+///- `260`: d(d/dt tip_deflection)/dsupport_a
+///- `261`: d(d/dt tip_deflection)/dsupport_d
+///- `262`: d(d/dt tip_deflection)/dcm_height
+///- `263`: d(d/dt tip_deflection)/dramp_support
+///- `264`: d(d/dt tip_deflection)/dramp_length
+///- `265`: d(d/dt tip_deflection)/dchassis_pitch_inertia
+///- `266`: d(d/dt tip_deflection)/dground_damping
+///- `267`: d(d/dt tip_deflection)/dgirder_damping
+///- `268`: d(d/dt tip_deflection)/dramp_damping
+///- `269`: d(d/dt tip_deflection)/driding_mass
+///- `270`: d(d/dt tip_direction)/dgravity
+///- `271`: d(d/dt tip_direction)/dchassis_mass
+///- `272`: d(d/dt tip_direction)/dstabilizer_mass
+///- `273`: d(d/dt tip_direction)/dturret_mass
+///- `274`: d(d/dt tip_direction)/dcarriage_mass
+///- `275`: d(d/dt tip_direction)/dramp_mass_per_length
+///- `276`: d(d/dt tip_direction)/drocket_mass
+///- `277`: d(d/dt tip_direction)/dground_stiffness
+///- `278`: d(d/dt tip_direction)/dgirder_stiffness
+///- `279`: d(d/dt tip_direction)/dgirder_arm
+///- `280`: d(d/dt tip_direction)/dramp_modulus
+///- `281`: d(d/dt tip_direction)/dramp_area_moment
+///- `282`: d(d/dt tip_direction)/dramp_section_modulus
+///- `283`: d(d/dt tip_direction)/dfriction
+///- `284`: d(d/dt tip_direction)/delevation_deg
+///- `285`: d(d/dt tip_direction)/dpivot_x
+///- `286`: d(d/dt tip_direction)/dpivot_z
+///- `287`: d(d/dt tip_direction)/dturret_x
+///- `288`: d(d/dt tip_direction)/dturret_z
+///- `289`: d(d/dt tip_direction)/dcarriage_z
+///- `290`: d(d/dt tip_direction)/dsupport_a
+///- `291`: d(d/dt tip_direction)/dsupport_d
+///- `292`: d(d/dt tip_direction)/dcm_height
+///- `293`: d(d/dt tip_direction)/dramp_support
+///- `294`: d(d/dt tip_direction)/dramp_length
+///- `295`: d(d/dt tip_direction)/dchassis_pitch_inertia
+///- `296`: d(d/dt tip_direction)/dground_damping
+///- `297`: d(d/dt tip_direction)/dgirder_damping
+///- `298`: d(d/dt tip_direction)/dramp_damping
+///- `299`: d(d/dt tip_direction)/driding_mass
+///- `300`: d(d/dt rocket_x)/dgravity
+///- `301`: d(d/dt rocket_x)/dchassis_mass
+///- `302`: d(d/dt rocket_x)/dstabilizer_mass
+///- `303`: d(d/dt rocket_x)/dturret_mass
+///- `304`: d(d/dt rocket_x)/dcarriage_mass
+///- `305`: d(d/dt rocket_x)/dramp_mass_per_length
+///- `306`: d(d/dt rocket_x)/drocket_mass
+///- `307`: d(d/dt rocket_x)/dground_stiffness
+///- `308`: d(d/dt rocket_x)/dgirder_stiffness
+///- `309`: d(d/dt rocket_x)/dgirder_arm
+///- `310`: d(d/dt rocket_x)/dramp_modulus
+///- `311`: d(d/dt rocket_x)/dramp_area_moment
+///- `312`: d(d/dt rocket_x)/dramp_section_modulus
+///- `313`: d(d/dt rocket_x)/dfriction
+///- `314`: d(d/dt rocket_x)/delevation_deg
+///- `315`: d(d/dt rocket_x)/dpivot_x
+///- `316`: d(d/dt rocket_x)/dpivot_z
+///- `317`: d(d/dt rocket_x)/dturret_x
+///- `318`: d(d/dt rocket_x)/dturret_z
+///- `319`: d(d/dt rocket_x)/dcarriage_z
+///- `320`: d(d/dt rocket_x)/dsupport_a
+///- `321`: d(d/dt rocket_x)/dsupport_d
+///- `322`: d(d/dt rocket_x)/dcm_height
+///- `323`: d(d/dt rocket_x)/dramp_support
+///- `324`: d(d/dt rocket_x)/dramp_length
+///- `325`: d(d/dt rocket_x)/dchassis_pitch_inertia
+///- `326`: d(d/dt rocket_x)/dground_damping
+///- `327`: d(d/dt rocket_x)/dgirder_damping
+///- `328`: d(d/dt rocket_x)/dramp_damping
+///- `329`: d(d/dt rocket_x)/driding_mass
+///- `330`: d(d/dt rocket_z)/dgravity
+///- `331`: d(d/dt rocket_z)/dchassis_mass
+///- `332`: d(d/dt rocket_z)/dstabilizer_mass
+///- `333`: d(d/dt rocket_z)/dturret_mass
+///- `334`: d(d/dt rocket_z)/dcarriage_mass
+///- `335`: d(d/dt rocket_z)/dramp_mass_per_length
+///- `336`: d(d/dt rocket_z)/drocket_mass
+///- `337`: d(d/dt rocket_z)/dground_stiffness
+///- `338`: d(d/dt rocket_z)/dgirder_stiffness
+///- `339`: d(d/dt rocket_z)/dgirder_arm
+///- `340`: d(d/dt rocket_z)/dramp_modulus
+///- `341`: d(d/dt rocket_z)/dramp_area_moment
+///- `342`: d(d/dt rocket_z)/dramp_section_modulus
+///- `343`: d(d/dt rocket_z)/dfriction
+///- `344`: d(d/dt rocket_z)/delevation_deg
+///- `345`: d(d/dt rocket_z)/dpivot_x
+///- `346`: d(d/dt rocket_z)/dpivot_z
+///- `347`: d(d/dt rocket_z)/dturret_x
+///- `348`: d(d/dt rocket_z)/dturret_z
+///- `349`: d(d/dt rocket_z)/dcarriage_z
+///- `350`: d(d/dt rocket_z)/dsupport_a
+///- `351`: d(d/dt rocket_z)/dsupport_d
+///- `352`: d(d/dt rocket_z)/dcm_height
+///- `353`: d(d/dt rocket_z)/dramp_support
+///- `354`: d(d/dt rocket_z)/dramp_length
+///- `355`: d(d/dt rocket_z)/dchassis_pitch_inertia
+///- `356`: d(d/dt rocket_z)/dground_damping
+///- `357`: d(d/dt rocket_z)/dgirder_damping
+///- `358`: d(d/dt rocket_z)/dramp_damping
+///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 166 per call (70 hoisted to `Prepared::new`; 715 in the expression trees before elimination).
+///Total ops: 166 per call (66 hoisted to `Prepared::new`; 715 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 348] {
+) -> [T; 360] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -16070,6 +17032,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         (-xi1),
         T::c(0.0),
         T::c(0.0),
@@ -16100,7 +17063,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         xi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -16180,6 +17146,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_dbb269fc08,
         T::c(1.0),
         (-xi1),
@@ -16209,6 +17176,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_045e2f9e8b,
         xi1,
         T::c(1.0),
@@ -16220,6 +17188,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(1.0),
         t_20a0bba202,
         t_01983066bb,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -16274,7 +17243,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         dxi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -16354,6 +17326,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_6545df26da,
         T::c(0.0),
         (-dxi1),
@@ -16365,6 +17338,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_0f589092cd,
         t_e132a57085,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -16401,6 +17375,925 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
     ]
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi2
+///- `3`: d(support_force_a)/dxi3
+///- `4`: d(support_force_a)/dxi4
+///- `5`: d(support_force_a)/ddxi0
+///- `6`: d(support_force_a)/ddxi1
+///- `7`: d(support_force_a)/ddxi2
+///- `8`: d(support_force_a)/ddxi3
+///- `9`: d(support_force_a)/ddxi4
+///- `10`: d(support_force_d)/dxi0
+///- `11`: d(support_force_d)/dxi1
+///- `12`: d(support_force_d)/dxi2
+///- `13`: d(support_force_d)/dxi3
+///- `14`: d(support_force_d)/dxi4
+///- `15`: d(support_force_d)/ddxi0
+///- `16`: d(support_force_d)/ddxi1
+///- `17`: d(support_force_d)/ddxi2
+///- `18`: d(support_force_d)/ddxi3
+///- `19`: d(support_force_d)/ddxi4
+///- `20`: d(girder_force)/dxi0
+///- `21`: d(girder_force)/dxi1
+///- `22`: d(girder_force)/dxi2
+///- `23`: d(girder_force)/dxi3
+///- `24`: d(girder_force)/dxi4
+///- `25`: d(girder_force)/ddxi0
+///- `26`: d(girder_force)/ddxi1
+///- `27`: d(girder_force)/ddxi2
+///- `28`: d(girder_force)/ddxi3
+///- `29`: d(girder_force)/ddxi4
+///- `30`: d(ramp_bending_moment_at_support)/dxi0
+///- `31`: d(ramp_bending_moment_at_support)/dxi1
+///- `32`: d(ramp_bending_moment_at_support)/dxi2
+///- `33`: d(ramp_bending_moment_at_support)/dxi3
+///- `34`: d(ramp_bending_moment_at_support)/dxi4
+///- `35`: d(ramp_bending_moment_at_support)/ddxi0
+///- `36`: d(ramp_bending_moment_at_support)/ddxi1
+///- `37`: d(ramp_bending_moment_at_support)/ddxi2
+///- `38`: d(ramp_bending_moment_at_support)/ddxi3
+///- `39`: d(ramp_bending_moment_at_support)/ddxi4
+///- `40`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `41`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `42`: d(ramp_bending_moment_at_pivot)/dxi2
+///- `43`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `44`: d(ramp_bending_moment_at_pivot)/dxi4
+///- `45`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `46`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `47`: d(ramp_bending_moment_at_pivot)/ddxi2
+///- `48`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `49`: d(ramp_bending_moment_at_pivot)/ddxi4
+///- `50`: d(ramp_bending_stress_at_support)/dxi0
+///- `51`: d(ramp_bending_stress_at_support)/dxi1
+///- `52`: d(ramp_bending_stress_at_support)/dxi2
+///- `53`: d(ramp_bending_stress_at_support)/dxi3
+///- `54`: d(ramp_bending_stress_at_support)/dxi4
+///- `55`: d(ramp_bending_stress_at_support)/ddxi0
+///- `56`: d(ramp_bending_stress_at_support)/ddxi1
+///- `57`: d(ramp_bending_stress_at_support)/ddxi2
+///- `58`: d(ramp_bending_stress_at_support)/ddxi3
+///- `59`: d(ramp_bending_stress_at_support)/ddxi4
+///- `60`: d(ramp_shear_force_at_pivot)/dxi0
+///- `61`: d(ramp_shear_force_at_pivot)/dxi1
+///- `62`: d(ramp_shear_force_at_pivot)/dxi2
+///- `63`: d(ramp_shear_force_at_pivot)/dxi3
+///- `64`: d(ramp_shear_force_at_pivot)/dxi4
+///- `65`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `66`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `67`: d(ramp_shear_force_at_pivot)/ddxi2
+///- `68`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `69`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `70`: d(ramp_shear_force_below_support)/dxi0
+///- `71`: d(ramp_shear_force_below_support)/dxi1
+///- `72`: d(ramp_shear_force_below_support)/dxi2
+///- `73`: d(ramp_shear_force_below_support)/dxi3
+///- `74`: d(ramp_shear_force_below_support)/dxi4
+///- `75`: d(ramp_shear_force_below_support)/ddxi0
+///- `76`: d(ramp_shear_force_below_support)/ddxi1
+///- `77`: d(ramp_shear_force_below_support)/ddxi2
+///- `78`: d(ramp_shear_force_below_support)/ddxi3
+///- `79`: d(ramp_shear_force_below_support)/ddxi4
+///- `80`: d(ramp_shear_force_above_support)/dxi0
+///- `81`: d(ramp_shear_force_above_support)/dxi1
+///- `82`: d(ramp_shear_force_above_support)/dxi2
+///- `83`: d(ramp_shear_force_above_support)/dxi3
+///- `84`: d(ramp_shear_force_above_support)/dxi4
+///- `85`: d(ramp_shear_force_above_support)/ddxi0
+///- `86`: d(ramp_shear_force_above_support)/ddxi1
+///- `87`: d(ramp_shear_force_above_support)/ddxi2
+///- `88`: d(ramp_shear_force_above_support)/ddxi3
+///- `89`: d(ramp_shear_force_above_support)/ddxi4
+///- `90`: d(cylinder_force)/dxi0
+///- `91`: d(cylinder_force)/dxi1
+///- `92`: d(cylinder_force)/dxi2
+///- `93`: d(cylinder_force)/dxi3
+///- `94`: d(cylinder_force)/dxi4
+///- `95`: d(cylinder_force)/ddxi0
+///- `96`: d(cylinder_force)/ddxi1
+///- `97`: d(cylinder_force)/ddxi2
+///- `98`: d(cylinder_force)/ddxi3
+///- `99`: d(cylinder_force)/ddxi4
+///
+///Total ops: 8 per call (37 hoisted to `Prepared::new`; 104 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 100] {
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_ee8a9ad851 = contact_a * pre.k_a57a481143;
+    let t_09b9c0a103 = contact_a * pre.k_53af721c0f;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    let t_b32b880e5a = contact_d * pre.k_9ce1d18d55;
+    let t_bac0008166 = contact_d * pre.k_f4f0ad158e;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ee8a9ad851,
+        t_09b9c0a103,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b32b880e5a,
+        t_bac0008166,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        pre.k_2633d01cb4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        pre.k_cf33f712bc,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        pre.k_f2b1eb3ec4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_0c14d04b3b,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_63e509ca0c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dgravity
+///- `1`: d(support_force_a)/dchassis_mass
+///- `2`: d(support_force_a)/dstabilizer_mass
+///- `3`: d(support_force_a)/dturret_mass
+///- `4`: d(support_force_a)/dcarriage_mass
+///- `5`: d(support_force_a)/dramp_mass_per_length
+///- `6`: d(support_force_a)/drocket_mass
+///- `7`: d(support_force_a)/dground_stiffness
+///- `8`: d(support_force_a)/dgirder_stiffness
+///- `9`: d(support_force_a)/dgirder_arm
+///- `10`: d(support_force_a)/dramp_modulus
+///- `11`: d(support_force_a)/dramp_area_moment
+///- `12`: d(support_force_a)/dramp_section_modulus
+///- `13`: d(support_force_a)/dfriction
+///- `14`: d(support_force_a)/delevation_deg
+///- `15`: d(support_force_a)/dpivot_x
+///- `16`: d(support_force_a)/dpivot_z
+///- `17`: d(support_force_a)/dturret_x
+///- `18`: d(support_force_a)/dturret_z
+///- `19`: d(support_force_a)/dcarriage_z
+///- `20`: d(support_force_a)/dsupport_a
+///- `21`: d(support_force_a)/dsupport_d
+///- `22`: d(support_force_a)/dcm_height
+///- `23`: d(support_force_a)/dramp_support
+///- `24`: d(support_force_a)/dramp_length
+///- `25`: d(support_force_a)/dchassis_pitch_inertia
+///- `26`: d(support_force_a)/dground_damping
+///- `27`: d(support_force_a)/dgirder_damping
+///- `28`: d(support_force_a)/dramp_damping
+///- `29`: d(support_force_a)/driding_mass
+///- `30`: d(support_force_d)/dgravity
+///- `31`: d(support_force_d)/dchassis_mass
+///- `32`: d(support_force_d)/dstabilizer_mass
+///- `33`: d(support_force_d)/dturret_mass
+///- `34`: d(support_force_d)/dcarriage_mass
+///- `35`: d(support_force_d)/dramp_mass_per_length
+///- `36`: d(support_force_d)/drocket_mass
+///- `37`: d(support_force_d)/dground_stiffness
+///- `38`: d(support_force_d)/dgirder_stiffness
+///- `39`: d(support_force_d)/dgirder_arm
+///- `40`: d(support_force_d)/dramp_modulus
+///- `41`: d(support_force_d)/dramp_area_moment
+///- `42`: d(support_force_d)/dramp_section_modulus
+///- `43`: d(support_force_d)/dfriction
+///- `44`: d(support_force_d)/delevation_deg
+///- `45`: d(support_force_d)/dpivot_x
+///- `46`: d(support_force_d)/dpivot_z
+///- `47`: d(support_force_d)/dturret_x
+///- `48`: d(support_force_d)/dturret_z
+///- `49`: d(support_force_d)/dcarriage_z
+///- `50`: d(support_force_d)/dsupport_a
+///- `51`: d(support_force_d)/dsupport_d
+///- `52`: d(support_force_d)/dcm_height
+///- `53`: d(support_force_d)/dramp_support
+///- `54`: d(support_force_d)/dramp_length
+///- `55`: d(support_force_d)/dchassis_pitch_inertia
+///- `56`: d(support_force_d)/dground_damping
+///- `57`: d(support_force_d)/dgirder_damping
+///- `58`: d(support_force_d)/dramp_damping
+///- `59`: d(support_force_d)/driding_mass
+///- `60`: d(girder_force)/dgravity
+///- `61`: d(girder_force)/dchassis_mass
+///- `62`: d(girder_force)/dstabilizer_mass
+///- `63`: d(girder_force)/dturret_mass
+///- `64`: d(girder_force)/dcarriage_mass
+///- `65`: d(girder_force)/dramp_mass_per_length
+///- `66`: d(girder_force)/drocket_mass
+///- `67`: d(girder_force)/dground_stiffness
+///- `68`: d(girder_force)/dgirder_stiffness
+///- `69`: d(girder_force)/dgirder_arm
+///- `70`: d(girder_force)/dramp_modulus
+///- `71`: d(girder_force)/dramp_area_moment
+///- `72`: d(girder_force)/dramp_section_modulus
+///- `73`: d(girder_force)/dfriction
+///- `74`: d(girder_force)/delevation_deg
+///- `75`: d(girder_force)/dpivot_x
+///- `76`: d(girder_force)/dpivot_z
+///- `77`: d(girder_force)/dturret_x
+///- `78`: d(girder_force)/dturret_z
+///- `79`: d(girder_force)/dcarriage_z
+///- `80`: d(girder_force)/dsupport_a
+///- `81`: d(girder_force)/dsupport_d
+///- `82`: d(girder_force)/dcm_height
+///- `83`: d(girder_force)/dramp_support
+///- `84`: d(girder_force)/dramp_length
+///- `85`: d(girder_force)/dchassis_pitch_inertia
+///- `86`: d(girder_force)/dground_damping
+///- `87`: d(girder_force)/dgirder_damping
+///- `88`: d(girder_force)/dramp_damping
+///- `89`: d(girder_force)/driding_mass
+///- `90`: d(ramp_bending_moment_at_support)/dgravity
+///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
+///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
+///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_moment_at_support)/dfriction
+///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
+///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
+///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
+///- `107`: d(ramp_bending_moment_at_support)/dturret_x
+///- `108`: d(ramp_bending_moment_at_support)/dturret_z
+///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
+///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
+///- `112`: d(ramp_bending_moment_at_support)/dcm_height
+///- `113`: d(ramp_bending_moment_at_support)/dramp_support
+///- `114`: d(ramp_bending_moment_at_support)/dramp_length
+///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_moment_at_support)/dground_damping
+///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
+///- `119`: d(ramp_bending_moment_at_support)/driding_mass
+///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
+///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
+///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
+///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
+///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
+///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
+///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
+///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
+///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
+///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
+///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
+///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
+///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
+///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
+///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
+///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
+///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
+///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
+///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
+///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
+///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
+///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
+///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
+///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
+///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
+///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
+///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
+///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
+///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
+///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
+///- `150`: d(ramp_bending_stress_at_support)/dgravity
+///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
+///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
+///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
+///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
+///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
+///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
+///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
+///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
+///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
+///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
+///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
+///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
+///- `163`: d(ramp_bending_stress_at_support)/dfriction
+///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
+///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
+///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
+///- `167`: d(ramp_bending_stress_at_support)/dturret_x
+///- `168`: d(ramp_bending_stress_at_support)/dturret_z
+///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
+///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
+///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
+///- `172`: d(ramp_bending_stress_at_support)/dcm_height
+///- `173`: d(ramp_bending_stress_at_support)/dramp_support
+///- `174`: d(ramp_bending_stress_at_support)/dramp_length
+///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
+///- `176`: d(ramp_bending_stress_at_support)/dground_damping
+///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
+///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
+///- `179`: d(ramp_bending_stress_at_support)/driding_mass
+///- `180`: d(ramp_shear_force_at_pivot)/dgravity
+///- `181`: d(ramp_shear_force_at_pivot)/dchassis_mass
+///- `182`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
+///- `183`: d(ramp_shear_force_at_pivot)/dturret_mass
+///- `184`: d(ramp_shear_force_at_pivot)/dcarriage_mass
+///- `185`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
+///- `186`: d(ramp_shear_force_at_pivot)/drocket_mass
+///- `187`: d(ramp_shear_force_at_pivot)/dground_stiffness
+///- `188`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
+///- `189`: d(ramp_shear_force_at_pivot)/dgirder_arm
+///- `190`: d(ramp_shear_force_at_pivot)/dramp_modulus
+///- `191`: d(ramp_shear_force_at_pivot)/dramp_area_moment
+///- `192`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
+///- `193`: d(ramp_shear_force_at_pivot)/dfriction
+///- `194`: d(ramp_shear_force_at_pivot)/delevation_deg
+///- `195`: d(ramp_shear_force_at_pivot)/dpivot_x
+///- `196`: d(ramp_shear_force_at_pivot)/dpivot_z
+///- `197`: d(ramp_shear_force_at_pivot)/dturret_x
+///- `198`: d(ramp_shear_force_at_pivot)/dturret_z
+///- `199`: d(ramp_shear_force_at_pivot)/dcarriage_z
+///- `200`: d(ramp_shear_force_at_pivot)/dsupport_a
+///- `201`: d(ramp_shear_force_at_pivot)/dsupport_d
+///- `202`: d(ramp_shear_force_at_pivot)/dcm_height
+///- `203`: d(ramp_shear_force_at_pivot)/dramp_support
+///- `204`: d(ramp_shear_force_at_pivot)/dramp_length
+///- `205`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
+///- `206`: d(ramp_shear_force_at_pivot)/dground_damping
+///- `207`: d(ramp_shear_force_at_pivot)/dgirder_damping
+///- `208`: d(ramp_shear_force_at_pivot)/dramp_damping
+///- `209`: d(ramp_shear_force_at_pivot)/driding_mass
+///- `210`: d(ramp_shear_force_below_support)/dgravity
+///- `211`: d(ramp_shear_force_below_support)/dchassis_mass
+///- `212`: d(ramp_shear_force_below_support)/dstabilizer_mass
+///- `213`: d(ramp_shear_force_below_support)/dturret_mass
+///- `214`: d(ramp_shear_force_below_support)/dcarriage_mass
+///- `215`: d(ramp_shear_force_below_support)/dramp_mass_per_length
+///- `216`: d(ramp_shear_force_below_support)/drocket_mass
+///- `217`: d(ramp_shear_force_below_support)/dground_stiffness
+///- `218`: d(ramp_shear_force_below_support)/dgirder_stiffness
+///- `219`: d(ramp_shear_force_below_support)/dgirder_arm
+///- `220`: d(ramp_shear_force_below_support)/dramp_modulus
+///- `221`: d(ramp_shear_force_below_support)/dramp_area_moment
+///- `222`: d(ramp_shear_force_below_support)/dramp_section_modulus
+///- `223`: d(ramp_shear_force_below_support)/dfriction
+///- `224`: d(ramp_shear_force_below_support)/delevation_deg
+///- `225`: d(ramp_shear_force_below_support)/dpivot_x
+///- `226`: d(ramp_shear_force_below_support)/dpivot_z
+///- `227`: d(ramp_shear_force_below_support)/dturret_x
+///- `228`: d(ramp_shear_force_below_support)/dturret_z
+///- `229`: d(ramp_shear_force_below_support)/dcarriage_z
+///- `230`: d(ramp_shear_force_below_support)/dsupport_a
+///- `231`: d(ramp_shear_force_below_support)/dsupport_d
+///- `232`: d(ramp_shear_force_below_support)/dcm_height
+///- `233`: d(ramp_shear_force_below_support)/dramp_support
+///- `234`: d(ramp_shear_force_below_support)/dramp_length
+///- `235`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
+///- `236`: d(ramp_shear_force_below_support)/dground_damping
+///- `237`: d(ramp_shear_force_below_support)/dgirder_damping
+///- `238`: d(ramp_shear_force_below_support)/dramp_damping
+///- `239`: d(ramp_shear_force_below_support)/driding_mass
+///- `240`: d(ramp_shear_force_above_support)/dgravity
+///- `241`: d(ramp_shear_force_above_support)/dchassis_mass
+///- `242`: d(ramp_shear_force_above_support)/dstabilizer_mass
+///- `243`: d(ramp_shear_force_above_support)/dturret_mass
+///- `244`: d(ramp_shear_force_above_support)/dcarriage_mass
+///- `245`: d(ramp_shear_force_above_support)/dramp_mass_per_length
+///- `246`: d(ramp_shear_force_above_support)/drocket_mass
+///- `247`: d(ramp_shear_force_above_support)/dground_stiffness
+///- `248`: d(ramp_shear_force_above_support)/dgirder_stiffness
+///- `249`: d(ramp_shear_force_above_support)/dgirder_arm
+///- `250`: d(ramp_shear_force_above_support)/dramp_modulus
+///- `251`: d(ramp_shear_force_above_support)/dramp_area_moment
+///- `252`: d(ramp_shear_force_above_support)/dramp_section_modulus
+///- `253`: d(ramp_shear_force_above_support)/dfriction
+///- `254`: d(ramp_shear_force_above_support)/delevation_deg
+///- `255`: d(ramp_shear_force_above_support)/dpivot_x
+///- `256`: d(ramp_shear_force_above_support)/dpivot_z
+///- `257`: d(ramp_shear_force_above_support)/dturret_x
+///- `258`: d(ramp_shear_force_above_support)/dturret_z
+///- `259`: d(ramp_shear_force_above_support)/dcarriage_z
+///- `260`: d(ramp_shear_force_above_support)/dsupport_a
+///- `261`: d(ramp_shear_force_above_support)/dsupport_d
+///- `262`: d(ramp_shear_force_above_support)/dcm_height
+///- `263`: d(ramp_shear_force_above_support)/dramp_support
+///- `264`: d(ramp_shear_force_above_support)/dramp_length
+///- `265`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
+///- `266`: d(ramp_shear_force_above_support)/dground_damping
+///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
+///- `268`: d(ramp_shear_force_above_support)/dramp_damping
+///- `269`: d(ramp_shear_force_above_support)/driding_mass
+///- `270`: d(cylinder_force)/dgravity
+///- `271`: d(cylinder_force)/dchassis_mass
+///- `272`: d(cylinder_force)/dstabilizer_mass
+///- `273`: d(cylinder_force)/dturret_mass
+///- `274`: d(cylinder_force)/dcarriage_mass
+///- `275`: d(cylinder_force)/dramp_mass_per_length
+///- `276`: d(cylinder_force)/drocket_mass
+///- `277`: d(cylinder_force)/dground_stiffness
+///- `278`: d(cylinder_force)/dgirder_stiffness
+///- `279`: d(cylinder_force)/dgirder_arm
+///- `280`: d(cylinder_force)/dramp_modulus
+///- `281`: d(cylinder_force)/dramp_area_moment
+///- `282`: d(cylinder_force)/dramp_section_modulus
+///- `283`: d(cylinder_force)/dfriction
+///- `284`: d(cylinder_force)/delevation_deg
+///- `285`: d(cylinder_force)/dpivot_x
+///- `286`: d(cylinder_force)/dpivot_z
+///- `287`: d(cylinder_force)/dturret_x
+///- `288`: d(cylinder_force)/dturret_z
+///- `289`: d(cylinder_force)/dcarriage_z
+///- `290`: d(cylinder_force)/dsupport_a
+///- `291`: d(cylinder_force)/dsupport_d
+///- `292`: d(cylinder_force)/dcm_height
+///- `293`: d(cylinder_force)/dramp_support
+///- `294`: d(cylinder_force)/dramp_length
+///- `295`: d(cylinder_force)/dchassis_pitch_inertia
+///- `296`: d(cylinder_force)/dground_damping
+///- `297`: d(cylinder_force)/dgirder_damping
+///- `298`: d(cylinder_force)/dramp_damping
+///- `299`: d(cylinder_force)/driding_mass
+///
+///Total ops: 73 per call (67 hoisted to `Prepared::new`; 548 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 300] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_49162a47ef = (-contact_a) * xi0;
+    let t_0a219ce474 = contact_a * xi1;
+    let t_5ea1446242 = pre.k_88e9e1c57c * t_0a219ce474;
+    let t_2330405fa4 = t_49162a47ef + t_5ea1446242;
+    let t_303906a6a0 = contact_a * dxi1;
+    let t_ac2152861e = pre.k_1f4c2ab43d * t_303906a6a0;
+    let t_b301c38575 = pre.k_972420b7c3 * t_0a219ce474;
+    let t_043b76d3a2 = t_ac2152861e + t_b301c38575;
+    let t_00fa021cc5 = dxi0 * (-contact_a);
+    let t_16102fb9b7 = pre.k_6533460638 * t_303906a6a0;
+    let t_ec5700aafa = t_00fa021cc5 + t_16102fb9b7;
+    let t_145b9d4b8a = pre.k_4637e05466 * xi1;
+    let t_cc07707256 = t_145b9d4b8a - xi0;
+    let t_8ab3320385 = contact_d * t_cc07707256;
+    let t_570e649b07 = dxi1 * pre.k_bc5612552c;
+    let t_74cbcfebcd = pre.k_6e341a79a9 * xi1;
+    let t_c178dd2fd4 = t_570e649b07 + t_74cbcfebcd;
+    let t_70a9b462ef = contact_d * t_c178dd2fd4;
+    let t_13f4de363a = dxi1 * pre.k_0d44b098ff;
+    let t_0956c7d396 = t_13f4de363a - dxi0;
+    let t_53c85a34fc = contact_d * t_0956c7d396;
+    let t_e62b6dead6 = pre.k_b1189d3b26 * xi1;
+    let t_b747957562 = dxi1 * pre.k_0aa4a87167;
+    let t_c922609473 = pre.k_e8f1d893bd * xi1;
+    let t_010cff5519 = t_b747957562 + t_c922609473;
+    let t_335758c0b1 = dxi1 * pre.k_600198aad7;
+    let t_18e789b1b9 = pre.k_575ce5e652 * xi4;
+    let t_592bfe514a = pre.k_575cece652 * xi3;
+    let t_eaf6ee5047 = t_18e789b1b9 + t_592bfe514a;
+    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
+    let t_c70ce49a3d = pre.k_5ad8f9d92c * xi4;
+    let t_bc8aad2e2c = t_089c7fa6dd + t_c70ce49a3d;
+    let t_b98b8b6c6f = pre.k_ea534d4dcc * xi4;
+    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
+    let t_2f064e903f = t_b98b8b6c6f + t_f55e359ac4;
+    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
+    let t_4622938a29 = pre.k_659fe01b53 * xi4;
+    let t_a31699b36c = t_1b29ac9ad1 + t_4622938a29;
+    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
+    let t_eb9684133e = pre.k_c84543ec11 * xi4;
+    let t_90ee0cd7e4 = t_2cc09d8298 + t_eb9684133e;
+    let t_2780a72142 = pre.k_1e5dfc9f40 * xi4;
+    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
+    let t_bbc511150e = t_2780a72142 + t_97b8d5e420;
+    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
+    let t_336b81c44e = pre.k_32c6b38b36 * xi4;
+    let t_1db51d6c2e = t_0dd08b080e + t_336b81c44e;
+    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
+    let t_67132f03e9 = pre.k_1c9eca1ce8 * xi4;
+    let t_df075435be = t_5b12a0c56c + t_67132f03e9;
+    let t_2283da53fd = pre.k_cf11399ca0 * xi4;
+    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
+    let t_4f450773c1 = t_2283da53fd + t_4fcc95680f;
+    let t_8ac17fe1b6 = pre.k_0cc14b0529 * xi4;
+    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
+    let t_3fd5328953 = t_8ac17fe1b6 + t_b1f18c7b09;
+    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
+    let t_d36120ee28 = pre.k_3533ca9351 * xi4;
+    let t_a6f2d571f7 = t_6e5c739b95 + t_d36120ee28;
+    let t_1cbc395460 = pre.k_68fa952416 * xi3;
+    let t_34ce5fffeb = pre.k_68fa922416 * xi4;
+    let t_56ccb77514 = t_1cbc395460 + t_34ce5fffeb;
+    let t_9d85a71636 = pre.k_ecc58d72f7 * xi4;
+    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
+    let t_53de2d014d = t_9d85a71636 + t_da1ad010fd;
+    let t_5070752d21 = pre.k_409dc8dd46 * xi4;
+    let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
+    let t_4e409676eb = pre.k_5304431e89 * xi4;
+    let t_4031a49ace = pre.k_d1be257e0f * xi4;
+    let t_a63b29c7a9 = pre.k_ce06ebf7bd * xi4;
+    let t_840d4ef880 = pre.k_c1c5c6caf5 * xi4;
+    let t_4e15b6caf1 = pre.k_121730c028 * xi4;
+    let t_12a0474e31 = pre.k_90ed428cd7 * xi4;
+    [
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2330405fa4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_043b76d3a2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ec5700aafa,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_8ab3320385,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_70a9b462ef,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_53c85a34fc,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e62b6dead6,
+        t_010cff5519,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_335758c0b1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_eaf6ee5047,
+        t_bc8aad2e2c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2f064e903f,
+        t_a31699b36c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_90ee0cd7e4,
+        t_bbc511150e,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_1db51d6c2e,
+        t_df075435be,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4f450773c1,
+        t_3fd5328953,
+        t_a6f2d571f7,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_56ccb77514,
+        t_53de2d014d,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_5070752d21,
+        t_822a707e0a,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4e409676eb,
+        t_4031a49ace,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_a63b29c7a9,
+        t_840d4ef880,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4e15b6caf1,
+        t_12a0474e31,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -16409,8 +18302,8 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 8.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -16436,29 +18329,30 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `9`: dchassis_pitch_inertia/dgirder_arm
 ///- `10`: dchassis_pitch_inertia/dramp_modulus
 ///- `11`: dchassis_pitch_inertia/dramp_area_moment
-///- `12`: dchassis_pitch_inertia/dfriction
-///- `13`: dchassis_pitch_inertia/delevation_deg
-///- `14`: dchassis_pitch_inertia/dpivot_x
-///- `15`: dchassis_pitch_inertia/dpivot_z
-///- `16`: dchassis_pitch_inertia/dturret_x
-///- `17`: dchassis_pitch_inertia/dturret_z
-///- `18`: dchassis_pitch_inertia/dcarriage_z
-///- `19`: dchassis_pitch_inertia/dsupport_a
-///- `20`: dchassis_pitch_inertia/dsupport_d
-///- `21`: dchassis_pitch_inertia/dcm_height
-///- `22`: dchassis_pitch_inertia/dramp_support
-///- `23`: dchassis_pitch_inertia/dramp_length
-///- `24`: dchassis_pitch_inertia/dchassis_pitch_inertia
-///- `25`: dchassis_pitch_inertia/dground_damping
-///- `26`: dchassis_pitch_inertia/dgirder_damping
-///- `27`: dchassis_pitch_inertia/dramp_damping
-///- `28`: dchassis_pitch_inertia/driding_mass
+///- `12`: dchassis_pitch_inertia/dramp_section_modulus
+///- `13`: dchassis_pitch_inertia/dfriction
+///- `14`: dchassis_pitch_inertia/delevation_deg
+///- `15`: dchassis_pitch_inertia/dpivot_x
+///- `16`: dchassis_pitch_inertia/dpivot_z
+///- `17`: dchassis_pitch_inertia/dturret_x
+///- `18`: dchassis_pitch_inertia/dturret_z
+///- `19`: dchassis_pitch_inertia/dcarriage_z
+///- `20`: dchassis_pitch_inertia/dsupport_a
+///- `21`: dchassis_pitch_inertia/dsupport_d
+///- `22`: dchassis_pitch_inertia/dcm_height
+///- `23`: dchassis_pitch_inertia/dramp_support
+///- `24`: dchassis_pitch_inertia/dramp_length
+///- `25`: dchassis_pitch_inertia/dchassis_pitch_inertia
+///- `26`: dchassis_pitch_inertia/dground_damping
+///- `27`: dchassis_pitch_inertia/dgirder_damping
+///- `28`: dchassis_pitch_inertia/dramp_damping
+///- `29`: dchassis_pitch_inertia/driding_mass
 ///
 ///Total ops: 10.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 30] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -16471,6 +18365,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
     [
         (0.0),
         h_79f02f8d45,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -16511,8 +18406,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 5] {
-    let cm_height = p[21];
-    let ramp_length = p[23];
+    let cm_height = p[22];
+    let ramp_length = p[24];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [h_dc136cf0d5, (0.05), (-1.0), h_ba4829b6a3, h_ba4829b6a3]
@@ -16614,6 +18509,52 @@ impl crate::model::Model<5> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -16684,8 +18625,18 @@ impl crate::model::Model<5> for Equations {
         let o = output_parameter_jacobian(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed_parameter_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_parameter_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [24];
+        const DERIVED: [usize; 1] = [25];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

@@ -3,17 +3,24 @@
 //! Rocket launcher: the paper model completed, ramp of 3 shape functions (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 6;
 /// Number of time-varying inputs.
 pub const NU: usize = 4;
 /// Number of parameters.
-pub const NP: usize = 29;
+pub const NP: usize = 30;
 /// Number of named outputs.
 pub const NO: usize = 6;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -172,6 +179,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -401,6 +418,67 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "cylinder_force",
+            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            unit: "N",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -544,7 +622,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_3.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 4058 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 4264 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -570,6 +648,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///rocket-ramp friction coefficient [-].
     pub friction: T,
     ///elevation angle of the ramp [deg].
@@ -766,6 +846,7 @@ pub struct Prepared<T> {
     pub k_04b0b7c286: T,
     pub k_04bedb568e: T,
     pub k_04cb4e0514: T,
+    pub k_04cca74b37: T,
     pub k_04db88089a: T,
     pub k_04dc795829: T,
     pub k_04dec5490a: T,
@@ -794,12 +875,16 @@ pub struct Prepared<T> {
     pub k_060ead1f6b: T,
     pub k_063a0faecf: T,
     pub k_063ecac384: T,
+    pub k_0643902347: T,
     pub k_066327ab0b: T,
     pub k_067a317406: T,
     pub k_068a4faf9e: T,
     pub k_069f9c4f71: T,
     pub k_06a339b8f7: T,
     pub k_06aedbb2ab: T,
+    pub k_06bd8b5fa6: T,
+    pub k_06bd905fa6: T,
+    pub k_06bd915fa6: T,
     pub k_06c38d7605: T,
     pub k_06fd26d498: T,
     pub k_07014ced3e: T,
@@ -873,7 +958,11 @@ pub struct Prepared<T> {
     pub k_0a5be5937a: T,
     pub k_0a743eb88c: T,
     pub k_0a74a743e4: T,
+    pub k_0aa4a87167: T,
     pub k_0aa760376e: T,
+    pub k_0aaae8fcf8: T,
+    pub k_0aaaeefcf8: T,
+    pub k_0aaaeffcf8: T,
     pub k_0acf563111: T,
     pub k_0ad65466bc: T,
     pub k_0ad65566bc: T,
@@ -889,6 +978,7 @@ pub struct Prepared<T> {
     pub k_0ba4498729: T,
     pub k_0bc77d145a: T,
     pub k_0bce8364ec: T,
+    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c1b7b29e6: T,
     pub k_0c258457c0: T,
@@ -901,16 +991,23 @@ pub struct Prepared<T> {
     pub k_0c3d0459b3: T,
     pub k_0c476d9f17: T,
     pub k_0c575ac085: T,
+    pub k_0c8f3663a8: T,
+    pub k_0c8f3763a8: T,
+    pub k_0c8f3d63a9: T,
     pub k_0c905b3bff: T,
     pub k_0cb0ac5000: T,
     pub k_0cb1d67f5f: T,
     pub k_0cbd440269: T,
+    pub k_0cc1480529: T,
+    pub k_0cc14a0529: T,
+    pub k_0cc14b0529: T,
     pub k_0ccde6447c: T,
     pub k_0cd03d855c: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
     pub k_0d02ed1ef3: T,
     pub k_0d4188b6c1: T,
+    pub k_0d44b098ff: T,
     pub k_0d5232f899: T,
     pub k_0d52aad98d: T,
     pub k_0d62f03501: T,
@@ -930,6 +1027,9 @@ pub struct Prepared<T> {
     pub k_0eb6799831: T,
     pub k_0ec8d59847: T,
     pub k_0f08144c4a: T,
+    pub k_0f088dee7d: T,
+    pub k_0f0893ee7d: T,
+    pub k_0f0894ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f1ec55fc3: T,
     pub k_0f2f44dc37: T,
@@ -986,6 +1086,7 @@ pub struct Prepared<T> {
     pub k_1208bdbab5: T,
     pub k_1209f868cf: T,
     pub k_120a8006f9: T,
+    pub k_121730c028: T,
     pub k_1217365f8e: T,
     pub k_121776011a: T,
     pub k_121d1862ff: T,
@@ -1052,6 +1153,9 @@ pub struct Prepared<T> {
     pub k_156e5de194: T,
     pub k_1583826d21: T,
     pub k_1590ba15fe: T,
+    pub k_15fca30c13: T,
+    pub k_15fca40c13: T,
+    pub k_15fcaa0c13: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_16362a0947: T,
@@ -1095,6 +1199,7 @@ pub struct Prepared<T> {
     pub k_19ad227f38: T,
     pub k_19d46d8eba: T,
     pub k_19e2f34dbb: T,
+    pub k_19ea4d0fba: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19ee45816b: T,
@@ -1116,6 +1221,7 @@ pub struct Prepared<T> {
     pub k_1a7e25d6e5: T,
     pub k_1a80ee89ed: T,
     pub k_1a81568622: T,
+    pub k_1a90aecf12: T,
     pub k_1a92bb7e81: T,
     pub k_1a95f027f3: T,
     pub k_1aa2d3b250: T,
@@ -1153,11 +1259,15 @@ pub struct Prepared<T> {
     pub k_1c8eeb41e5: T,
     pub k_1c8f8ea511: T,
     pub k_1c92327cd8: T,
+    pub k_1c9eca1ce8: T,
+    pub k_1c9ecb1ce8: T,
+    pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
     pub k_1cba38dd21: T,
     pub k_1cdfb4b79b: T,
     pub k_1d0010ed76: T,
     pub k_1d04107c5c: T,
+    pub k_1d3f1b4f73: T,
     pub k_1d4c8d810d: T,
     pub k_1d5994c7a0: T,
     pub k_1d8483f946: T,
@@ -1173,16 +1283,21 @@ pub struct Prepared<T> {
     pub k_1e33acfc54: T,
     pub k_1e36a14036: T,
     pub k_1e5a91bea7: T,
+    pub k_1e5dfc9f40: T,
+    pub k_1e5dfd9f40: T,
+    pub k_1e5dff9f40: T,
     pub k_1e70b09540: T,
     pub k_1e7a34baed: T,
     pub k_1eb478e84d: T,
     pub k_1ee2abe0b7: T,
     pub k_1ee6a44710: T,
+    pub k_1eec231cb0: T,
     pub k_1ef3401998: T,
     pub k_1ef4c630d1: T,
     pub k_1f09ed1206: T,
     pub k_1f0ee98f34: T,
     pub k_1f3efaba4a: T,
+    pub k_1f4c2ab43d: T,
     pub k_1f596b4fcd: T,
     pub k_1f5cc71c0c: T,
     pub k_1f758b21ac: T,
@@ -1258,6 +1373,7 @@ pub struct Prepared<T> {
     pub k_2320a744a4: T,
     pub k_2347087ace: T,
     pub k_23476a01ce: T,
+    pub k_2366015b23: T,
     pub k_236df3f6e2: T,
     pub k_2390c21c74: T,
     pub k_23a0972521: T,
@@ -1301,8 +1417,12 @@ pub struct Prepared<T> {
     pub k_25ed18cc3b: T,
     pub k_25f00f4a42: T,
     pub k_25fce18d5b: T,
+    pub k_25fe795489: T,
+    pub k_25fe7a5489: T,
+    pub k_25fe7b5489: T,
     pub k_26008cda10: T,
     pub k_26035bd29a: T,
+    pub k_2633d01cb4: T,
     pub k_263907c8af: T,
     pub k_263b762468: T,
     pub k_267c625571: T,
@@ -1321,6 +1441,9 @@ pub struct Prepared<T> {
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
     pub k_277320e22f: T,
+    pub k_2782e672b6: T,
+    pub k_2782e772b6: T,
+    pub k_2782e972b6: T,
     pub k_27a0a2f1c4: T,
     pub k_27a207a768: T,
     pub k_27a3048018: T,
@@ -1335,11 +1458,15 @@ pub struct Prepared<T> {
     pub k_280af17eb8: T,
     pub k_280ba9c50c: T,
     pub k_282a5c8aab: T,
+    pub k_282e0b39c0: T,
+    pub k_282e0c39c0: T,
+    pub k_282e0d39c0: T,
     pub k_28414f30d1: T,
     pub k_28415030d1: T,
     pub k_28569d52f8: T,
     pub k_2857926bf0: T,
     pub k_289fe7f252: T,
+    pub k_28c1a947aa: T,
     pub k_28ca603269: T,
     pub k_28d36c8c0d: T,
     pub k_28ecc33d88: T,
@@ -1448,7 +1575,9 @@ pub struct Prepared<T> {
     pub k_30d7ae1628: T,
     pub k_30d9bc18fc: T,
     pub k_30dedfde94: T,
+    pub k_30fd691cbb: T,
     pub k_3103f13905: T,
+    pub k_3104709fac: T,
     pub k_31198dfdb8: T,
     pub k_3150d010a2: T,
     pub k_31554978b8: T,
@@ -1478,6 +1607,9 @@ pub struct Prepared<T> {
     pub k_3273eeedf4: T,
     pub k_3280c05592: T,
     pub k_328873d9ea: T,
+    pub k_32c6b28b36: T,
+    pub k_32c6b38b36: T,
+    pub k_32c6b88b36: T,
     pub k_32ec025ff8: T,
     pub k_32ff832450: T,
     pub k_33097c2899: T,
@@ -1514,7 +1646,11 @@ pub struct Prepared<T> {
     pub k_34c11ee3e2: T,
     pub k_34c59f96a1: T,
     pub k_34c75cdfd6: T,
+    pub k_34cfeafecf: T,
     pub k_34e7c329db: T,
+    pub k_3533ca9351: T,
+    pub k_3533cb9351: T,
+    pub k_3533d19351: T,
     pub k_353604766c: T,
     pub k_354770734a: T,
     pub k_3561d0bd0f: T,
@@ -1600,6 +1736,7 @@ pub struct Prepared<T> {
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
     pub k_3a2a821307: T,
+    pub k_3a3f893f54: T,
     pub k_3a451e9288: T,
     pub k_3a5085de2f: T,
     pub k_3a50f593c0: T,
@@ -1698,12 +1835,16 @@ pub struct Prepared<T> {
     pub k_40507d1059: T,
     pub k_405639035a: T,
     pub k_409629a5e8: T,
+    pub k_409dc7dd46: T,
+    pub k_409dc8dd46: T,
     pub k_40a8da8046: T,
     pub k_40b9b0d3a1: T,
+    pub k_40bd7814d1: T,
     pub k_40fcb65553: T,
     pub k_40fd5edef1: T,
     pub k_4105c96987: T,
     pub k_4105ca6987: T,
+    pub k_410e6e735c: T,
     pub k_411519a67e: T,
     pub k_41275cc5db: T,
     pub k_41554e4fb9: T,
@@ -1724,6 +1865,7 @@ pub struct Prepared<T> {
     pub k_421af73b33: T,
     pub k_421c9a74da: T,
     pub k_4243d2b60c: T,
+    pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
     pub k_42b969de7f: T,
     pub k_42cce940a8: T,
@@ -1785,6 +1927,7 @@ pub struct Prepared<T> {
     pub k_4623072c6f: T,
     pub k_4627ecea1d: T,
     pub k_4637c3ad6b: T,
+    pub k_4637e05466: T,
     pub k_46393eabee: T,
     pub k_46555bde1a: T,
     pub k_46792cad53: T,
@@ -1902,6 +2045,7 @@ pub struct Prepared<T> {
     pub k_4dcaed4fc1: T,
     pub k_4de39f6dfb: T,
     pub k_4de704b7aa: T,
+    pub k_4df8850817: T,
     pub k_4e0802f7cd: T,
     pub k_4e10a6b380: T,
     pub k_4e2cd504cf: T,
@@ -1988,6 +2132,7 @@ pub struct Prepared<T> {
     pub k_52849191fd: T,
     pub k_5298dc76bb: T,
     pub k_52b4c812bc: T,
+    pub k_5304431e89: T,
     pub k_53048928b5: T,
     pub k_5327328cda: T,
     pub k_532780d50c: T,
@@ -1995,6 +2140,7 @@ pub struct Prepared<T> {
     pub k_532ca8ebcf: T,
     pub k_5330672101: T,
     pub k_5340ab7ac3: T,
+    pub k_53af721c0f: T,
     pub k_53b47fd103: T,
     pub k_53c303a22a: T,
     pub k_53cfebd969: T,
@@ -2069,6 +2215,9 @@ pub struct Prepared<T> {
     pub k_5735f342f9: T,
     pub k_573e644831: T,
     pub k_574c9580cb: T,
+    pub k_575ce5e652: T,
+    pub k_575ce6e652: T,
+    pub k_575cece652: T,
     pub k_579e22fcdc: T,
     pub k_57c546ffbe: T,
     pub k_57c56a38a2: T,
@@ -2121,6 +2270,7 @@ pub struct Prepared<T> {
     pub k_5a355819eb: T,
     pub k_5a449d7d1f: T,
     pub k_5a470ac555: T,
+    pub k_5a4caae0f8: T,
     pub k_5a5631cfeb: T,
     pub k_5a80e1380f: T,
     pub k_5a80e4380f: T,
@@ -2131,6 +2281,9 @@ pub struct Prepared<T> {
     pub k_5a9b5f3856: T,
     pub k_5a9c457388: T,
     pub k_5ac37c3d00: T,
+    pub k_5ad8f6d92c: T,
+    pub k_5ad8f8d92c: T,
+    pub k_5ad8f9d92c: T,
     pub k_5ae6e86557: T,
     pub k_5afdbc74e2: T,
     pub k_5b05b96a2c: T,
@@ -2152,6 +2305,7 @@ pub struct Prepared<T> {
     pub k_5be0e50aa6: T,
     pub k_5bfe977bd4: T,
     pub k_5c101be8c2: T,
+    pub k_5c111de8e9: T,
     pub k_5c37527d04: T,
     pub k_5c3ad8745b: T,
     pub k_5c4792aca9: T,
@@ -2175,6 +2329,9 @@ pub struct Prepared<T> {
     pub k_5d0ab14f4c: T,
     pub k_5d35e26df4: T,
     pub k_5d38c995c2: T,
+    pub k_5d4218d49e: T,
+    pub k_5d421dd49e: T,
+    pub k_5d421ed49e: T,
     pub k_5d61629a6f: T,
     pub k_5d716373a6: T,
     pub k_5d798c382a: T,
@@ -2205,6 +2362,7 @@ pub struct Prepared<T> {
     pub k_5f382d36fa: T,
     pub k_5f3bd96891: T,
     pub k_5f44c1019f: T,
+    pub k_5f4aa876e5: T,
     pub k_5f5a889a86: T,
     pub k_5f5e8ebaa1: T,
     pub k_5f650b569e: T,
@@ -2219,6 +2377,7 @@ pub struct Prepared<T> {
     pub k_5fed8347fd: T,
     pub k_5feeacf18c: T,
     pub k_5fff2dc21c: T,
+    pub k_600198aad7: T,
     pub k_60090b80b5: T,
     pub k_6013f2355f: T,
     pub k_6028825eb1: T,
@@ -2300,6 +2459,7 @@ pub struct Prepared<T> {
     pub k_63a6059774: T,
     pub k_63a903dd21: T,
     pub k_63ac459b54: T,
+    pub k_63e509ca0c: T,
     pub k_640ebbeea6: T,
     pub k_640eccf023: T,
     pub k_6428064f87: T,
@@ -2316,6 +2476,9 @@ pub struct Prepared<T> {
     pub k_64bf1f8d5f: T,
     pub k_64c05ae2bb: T,
     pub k_64db83b73c: T,
+    pub k_64ded30da2: T,
+    pub k_64ded40da2: T,
+    pub k_64ded50da2: T,
     pub k_64e1ac487a: T,
     pub k_64e4cdd727: T,
     pub k_650c1e7e6d: T,
@@ -2323,6 +2486,7 @@ pub struct Prepared<T> {
     pub k_6517f9d77b: T,
     pub k_65205389a2: T,
     pub k_652fb87bd5: T,
+    pub k_6533460638: T,
     pub k_6540907dce: T,
     pub k_6552b1ade0: T,
     pub k_6554d7a156: T,
@@ -2331,6 +2495,9 @@ pub struct Prepared<T> {
     pub k_65631e3a82: T,
     pub k_65723fe20c: T,
     pub k_65840a01ef: T,
+    pub k_659fd91b53: T,
+    pub k_659fdf1b53: T,
+    pub k_659fe01b53: T,
     pub k_65a0dd5a56: T,
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
@@ -2353,6 +2520,9 @@ pub struct Prepared<T> {
     pub k_67214f5f11: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
+    pub k_6736d69731: T,
+    pub k_6736d79731: T,
+    pub k_6736d89731: T,
     pub k_675f477a7b: T,
     pub k_6763f8210f: T,
     pub k_67804c3a59: T,
@@ -2380,6 +2550,9 @@ pub struct Prepared<T> {
     pub k_68c5560fcd: T,
     pub k_68d0619562: T,
     pub k_68e9e089ca: T,
+    pub k_68fa922416: T,
+    pub k_68fa932416: T,
+    pub k_68fa952416: T,
     pub k_68fffe0370: T,
     pub k_68ffff0370: T,
     pub k_6900000370: T,
@@ -2398,6 +2571,7 @@ pub struct Prepared<T> {
     pub k_6a1d1ba1fe: T,
     pub k_6a272ea8c9: T,
     pub k_6a325ff932: T,
+    pub k_6a5c34ec19: T,
     pub k_6a6aa25799: T,
     pub k_6a71aacf42: T,
     pub k_6a7e32629b: T,
@@ -2411,6 +2585,7 @@ pub struct Prepared<T> {
     pub k_6ad68f5eb8: T,
     pub k_6adc632f4e: T,
     pub k_6aeef0126d: T,
+    pub k_6b01cee5fc: T,
     pub k_6b1d860206: T,
     pub k_6b20bb0152: T,
     pub k_6b36d47439: T,
@@ -2425,6 +2600,8 @@ pub struct Prepared<T> {
     pub k_6c1a47e350: T,
     pub k_6c1df52d74: T,
     pub k_6c33cc031e: T,
+    pub k_6c3e37b6f5: T,
+    pub k_6c3e38b6f5: T,
     pub k_6c5a97e13b: T,
     pub k_6c77e94c7f: T,
     pub k_6c814fb728: T,
@@ -2456,6 +2633,7 @@ pub struct Prepared<T> {
     pub k_6e12e97333: T,
     pub k_6e20c9869a: T,
     pub k_6e2b64f99b: T,
+    pub k_6e341a79a9: T,
     pub k_6e3b2da709: T,
     pub k_6e55723739: T,
     pub k_6e559e420b: T,
@@ -2469,6 +2647,8 @@ pub struct Prepared<T> {
     pub k_6e9d8e3f64: T,
     pub k_6ec4627d78: T,
     pub k_6ed44fe8eb: T,
+    pub k_6edd484365: T,
+    pub k_6edd494365: T,
     pub k_6ee2bf789c: T,
     pub k_6ee3ae054d: T,
     pub k_6ee492f50a: T,
@@ -2527,6 +2707,9 @@ pub struct Prepared<T> {
     pub k_71861bc194: T,
     pub k_71bf6e231e: T,
     pub k_71c45de9a4: T,
+    pub k_71d458f691: T,
+    pub k_71d459f691: T,
+    pub k_71d45ef691: T,
     pub k_71d823114c: T,
     pub k_7217da1f72: T,
     pub k_721e0cdbcc: T,
@@ -2598,6 +2781,9 @@ pub struct Prepared<T> {
     pub k_776af80937: T,
     pub k_777493ba3b: T,
     pub k_778fe532e9: T,
+    pub k_779b6e5cf6: T,
+    pub k_779b745cf6: T,
+    pub k_779b755cf6: T,
     pub k_77a3e02774: T,
     pub k_77a768a86d: T,
     pub k_77bd1b4803: T,
@@ -2618,6 +2804,7 @@ pub struct Prepared<T> {
     pub k_78d92e65a4: T,
     pub k_78d93065a4: T,
     pub k_78d93165a4: T,
+    pub k_78ec0ac5dd: T,
     pub k_78f88d30e9: T,
     pub k_793546e377: T,
     pub k_7942dfe173: T,
@@ -2672,6 +2859,7 @@ pub struct Prepared<T> {
     pub k_7ce58f6050: T,
     pub k_7d07bfdfcb: T,
     pub k_7d28a57c4a: T,
+    pub k_7d36791c3b: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
     pub k_7d5bea5a1c: T,
@@ -2858,6 +3046,7 @@ pub struct Prepared<T> {
     pub k_88bafb0ecf: T,
     pub k_88d3e3da30: T,
     pub k_88e67c5112: T,
+    pub k_88e9e1c57c: T,
     pub k_8915ac3eb0: T,
     pub k_891f82bdba: T,
     pub k_893b29d0ba: T,
@@ -2871,6 +3060,9 @@ pub struct Prepared<T> {
     pub k_89ef25d351: T,
     pub k_89f93464f4: T,
     pub k_8a0ec0f2de: T,
+    pub k_8a3ed26f2b: T,
+    pub k_8a3ed36f2b: T,
+    pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a750baa85: T,
     pub k_8a85e89091: T,
@@ -2880,6 +3072,7 @@ pub struct Prepared<T> {
     pub k_8ac3621ba3: T,
     pub k_8ac61c88dc: T,
     pub k_8ad48da548: T,
+    pub k_8ad85435e5: T,
     pub k_8aedcd0a46: T,
     pub k_8af8367f96: T,
     pub k_8aff880474: T,
@@ -2904,6 +3097,9 @@ pub struct Prepared<T> {
     pub k_8c02ec74ae: T,
     pub k_8c05de0e1a: T,
     pub k_8c0661c9a1: T,
+    pub k_8c156f7270: T,
+    pub k_8c15717270: T,
+    pub k_8c15727270: T,
     pub k_8c2028f00f: T,
     pub k_8c34c88e4a: T,
     pub k_8c50c13c9e: T,
@@ -2979,6 +3175,7 @@ pub struct Prepared<T> {
     pub k_907f348656: T,
     pub k_9087c47036: T,
     pub k_90d1ff6969: T,
+    pub k_90ed428cd7: T,
     pub k_90f85703b1: T,
     pub k_9101dcce3d: T,
     pub k_9102e42528: T,
@@ -2997,6 +3194,9 @@ pub struct Prepared<T> {
     pub k_923a752ab6: T,
     pub k_923a762ab6: T,
     pub k_924eb336c1: T,
+    pub k_927f9cd8d6: T,
+    pub k_927f9dd8d6: T,
+    pub k_927f9ed8d6: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
     pub k_92a3bd3a48: T,
@@ -3044,6 +3244,7 @@ pub struct Prepared<T> {
     pub k_959c31460a: T,
     pub k_95a12325e2: T,
     pub k_95a811e614: T,
+    pub k_95b1c82ee3: T,
     pub k_95c7d497b5: T,
     pub k_95f19b9157: T,
     pub k_95f44aef93: T,
@@ -3072,6 +3273,10 @@ pub struct Prepared<T> {
     pub k_9715c40eca: T,
     pub k_9715ca0eca: T,
     pub k_9715cb0eca: T,
+    pub k_972420b7c3: T,
+    pub k_974465025b: T,
+    pub k_97446a025b: T,
+    pub k_97446b025b: T,
     pub k_974bb3a085: T,
     pub k_9751aed636: T,
     pub k_9757e6d817: T,
@@ -3151,6 +3356,7 @@ pub struct Prepared<T> {
     pub k_9ca62317d2: T,
     pub k_9cac8777e5: T,
     pub k_9cb78e4c62: T,
+    pub k_9ce1d18d55: T,
     pub k_9d0d029147: T,
     pub k_9d0d0907f6: T,
     pub k_9d3358e44a: T,
@@ -3250,6 +3456,9 @@ pub struct Prepared<T> {
     pub k_a3bd8a6a3f: T,
     pub k_a3decc96cb: T,
     pub k_a3e212a7b7: T,
+    pub k_a3e79e6b13: T,
+    pub k_a3e79f6b13: T,
+    pub k_a3e7a06b13: T,
     pub k_a3f51f8265: T,
     pub k_a3ff2d8f89: T,
     pub k_a40beeab74: T,
@@ -3276,6 +3485,7 @@ pub struct Prepared<T> {
     pub k_a57566d6b8: T,
     pub k_a57567d6b8: T,
     pub k_a5756cd6b8: T,
+    pub k_a57a481143: T,
     pub k_a57efde10c: T,
     pub k_a5938d97f0: T,
     pub k_a59551a9ec: T,
@@ -3334,6 +3544,9 @@ pub struct Prepared<T> {
     pub k_a9cb45574e: T,
     pub k_a9ea892cc9: T,
     pub k_a9ee9df062: T,
+    pub k_a9f52e44fc: T,
+    pub k_a9f52f44fc: T,
+    pub k_a9f53044fc: T,
     pub k_aa0dd07922: T,
     pub k_aa3be63ba5: T,
     pub k_aa3dd9a907: T,
@@ -3367,6 +3580,9 @@ pub struct Prepared<T> {
     pub k_ab7970653b: T,
     pub k_ab7976653b: T,
     pub k_ab7977653b: T,
+    pub k_ab7b9d0d1c: T,
+    pub k_ab7b9e0d1c: T,
+    pub k_ab7ba30d1c: T,
     pub k_aba31e26d0: T,
     pub k_aba8daf191: T,
     pub k_abcb06e416: T,
@@ -3378,6 +3594,10 @@ pub struct Prepared<T> {
     pub k_ac1e7db866: T,
     pub k_ac2f71ebed: T,
     pub k_ac2f72ebed: T,
+    pub k_ac44f88863: T,
+    pub k_ac44fa8863: T,
+    pub k_ac44fb8863: T,
+    pub k_ac9e9a7777: T,
     pub k_acc4b8ed38: T,
     pub k_acc842125c: T,
     pub k_acd9278585: T,
@@ -3400,6 +3620,9 @@ pub struct Prepared<T> {
     pub k_adc7eaeda4: T,
     pub k_adc8cf0794: T,
     pub k_adc8d00794: T,
+    pub k_addcb2737e: T,
+    pub k_addcb8737e: T,
+    pub k_addcb9737e: T,
     pub k_adfede41b8: T,
     pub k_ae00c508a5: T,
     pub k_ae0f881cf2: T,
@@ -3450,6 +3673,7 @@ pub struct Prepared<T> {
     pub k_b0a6a2b435: T,
     pub k_b0b9045605: T,
     pub k_b0c0c37cc4: T,
+    pub k_b1189d3b26: T,
     pub k_b118d79969: T,
     pub k_b14340b226: T,
     pub k_b14b717b67: T,
@@ -3507,6 +3731,8 @@ pub struct Prepared<T> {
     pub k_b3dff248c8: T,
     pub k_b4005776e8: T,
     pub k_b408d111d2: T,
+    pub k_b411686d12: T,
+    pub k_b411696d12: T,
     pub k_b44784086f: T,
     pub k_b449bd4ec0: T,
     pub k_b47659a66e: T,
@@ -3603,6 +3829,9 @@ pub struct Prepared<T> {
     pub k_ba1d8bbcc9: T,
     pub k_ba234264db: T,
     pub k_ba4022b846: T,
+    pub k_ba53c9b857: T,
+    pub k_ba53cab857: T,
+    pub k_ba53cbb857: T,
     pub k_ba56a25ebd: T,
     pub k_ba6099f212: T,
     pub k_ba75ef5f76: T,
@@ -3629,6 +3858,7 @@ pub struct Prepared<T> {
     pub k_bc29563ea3: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
+    pub k_bc5612552c: T,
     pub k_bc6a68847d: T,
     pub k_bc74fe2407: T,
     pub k_bc8252beea: T,
@@ -3676,6 +3906,7 @@ pub struct Prepared<T> {
     pub k_be7a5c679a: T,
     pub k_be88c0a73c: T,
     pub k_be8aa91207: T,
+    pub k_be9c746199: T,
     pub k_bea5afea2a: T,
     pub k_beb1f3b439: T,
     pub k_beb9af18ed: T,
@@ -3688,12 +3919,16 @@ pub struct Prepared<T> {
     pub k_bf32bd6b4f: T,
     pub k_bf3eb1cbc9: T,
     pub k_bf3ecbe881: T,
+    pub k_bf4b77373c: T,
+    pub k_bf4b7d373c: T,
+    pub k_bf4b7e373c: T,
     pub k_bf5283a7f9: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
     pub k_bf6e2368cd: T,
     pub k_bf6e2468cd: T,
     pub k_bf6f5e0e10: T,
+    pub k_bf96d479d8: T,
     pub k_bfcc80a37c: T,
     pub k_bfccfa65a9: T,
     pub k_bfda18f5a1: T,
@@ -3738,6 +3973,7 @@ pub struct Prepared<T> {
     pub k_c1ba39a735: T,
     pub k_c1be1e3a4f: T,
     pub k_c1c3c18969: T,
+    pub k_c1c5c6caf5: T,
     pub k_c1d139ebd1: T,
     pub k_c1d3a97da1: T,
     pub k_c1e1cf37fd: T,
@@ -3823,6 +4059,7 @@ pub struct Prepared<T> {
     pub k_c7763604f6: T,
     pub k_c790f5df64: T,
     pub k_c7c86c3066: T,
+    pub k_c7d0be12b8: T,
     pub k_c7da0162eb: T,
     pub k_c7e9a292ac: T,
     pub k_c7ec6c175d: T,
@@ -3832,6 +4069,9 @@ pub struct Prepared<T> {
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
+    pub k_c84542ec11: T,
+    pub k_c84543ec11: T,
+    pub k_c84544ec11: T,
     pub k_c851a1fd6c: T,
     pub k_c85dfa7e2d: T,
     pub k_c861257805: T,
@@ -3854,6 +4094,7 @@ pub struct Prepared<T> {
     pub k_ca1d341608: T,
     pub k_ca23c1be3c: T,
     pub k_ca23e955af: T,
+    pub k_ca48a0bf4f: T,
     pub k_ca4d613a4b: T,
     pub k_ca4ef266d6: T,
     pub k_ca68ec3f3e: T,
@@ -3926,6 +4167,7 @@ pub struct Prepared<T> {
     pub k_cdd18f043c: T,
     pub k_cdf34a7588: T,
     pub k_ce01f6ceae: T,
+    pub k_ce06ebf7bd: T,
     pub k_ce14e2a217: T,
     pub k_ce20c154e4: T,
     pub k_ce2e030122: T,
@@ -3941,10 +4183,15 @@ pub struct Prepared<T> {
     pub k_cedd477af5: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
+    pub k_cf11399ca0: T,
+    pub k_cf113a9ca0: T,
+    pub k_cf11409ca0: T,
     pub k_cf1a7206bc: T,
     pub k_cf1f7feeb4: T,
     pub k_cf2862ad59: T,
+    pub k_cf33f712bc: T,
     pub k_cf4feac765: T,
+    pub k_cf6b891729: T,
     pub k_cf71f1f85c: T,
     pub k_cf8edf42e4: T,
     pub k_cf958b6eff: T,
@@ -3976,6 +4223,8 @@ pub struct Prepared<T> {
     pub k_d181bb0414: T,
     pub k_d1b39a560e: T,
     pub k_d1b5f461c7: T,
+    pub k_d1be257e0f: T,
+    pub k_d1be267e0f: T,
     pub k_d1c27f0282: T,
     pub k_d1d17ff404: T,
     pub k_d1e155618f: T,
@@ -3990,6 +4239,9 @@ pub struct Prepared<T> {
     pub k_d24480db43: T,
     pub k_d24dfdb2ee: T,
     pub k_d2683e73d0: T,
+    pub k_d26a3ef2e6: T,
+    pub k_d26a43f2e6: T,
+    pub k_d26a44f2e6: T,
     pub k_d26d899153: T,
     pub k_d276797b97: T,
     pub k_d280642803: T,
@@ -4005,6 +4257,7 @@ pub struct Prepared<T> {
     pub k_d2f2278af8: T,
     pub k_d31a1be364: T,
     pub k_d357e34cbf: T,
+    pub k_d368dca297: T,
     pub k_d369aea374: T,
     pub k_d3747d6510: T,
     pub k_d38371205f: T,
@@ -4043,6 +4296,7 @@ pub struct Prepared<T> {
     pub k_d5d43ea0b7: T,
     pub k_d5ec1792b9: T,
     pub k_d5f6a91a70: T,
+    pub k_d5fd27f1af: T,
     pub k_d6149977ee: T,
     pub k_d6177b1277: T,
     pub k_d6300533bd: T,
@@ -4069,6 +4323,7 @@ pub struct Prepared<T> {
     pub k_d7aa659f92: T,
     pub k_d7df7353a9: T,
     pub k_d7df7653a9: T,
+    pub k_d7f8c459d9: T,
     pub k_d80843bf63: T,
     pub k_d80844bf63: T,
     pub k_d80845bf63: T,
@@ -4188,6 +4443,7 @@ pub struct Prepared<T> {
     pub k_e0079c992d: T,
     pub k_e008fdf413: T,
     pub k_e01acc7f02: T,
+    pub k_e020d64388: T,
     pub k_e06c4a56ec: T,
     pub k_e081393130: T,
     pub k_e0bf581901: T,
@@ -4216,6 +4472,7 @@ pub struct Prepared<T> {
     pub k_e283b1b900: T,
     pub k_e2906ace47: T,
     pub k_e2922d2bf1: T,
+    pub k_e296ed8867: T,
     pub k_e29de2d0a8: T,
     pub k_e2a0ee456a: T,
     pub k_e2af377157: T,
@@ -4294,6 +4551,8 @@ pub struct Prepared<T> {
     pub k_e6fdc902ee: T,
     pub k_e73df69bca: T,
     pub k_e748e630f6: T,
+    pub k_e79fb363f2: T,
+    pub k_e79fb463f2: T,
     pub k_e7a66c54e1: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
@@ -4311,6 +4570,7 @@ pub struct Prepared<T> {
     pub k_e8adafc70a: T,
     pub k_e8cc2ab789: T,
     pub k_e8d870733c: T,
+    pub k_e8f1d893bd: T,
     pub k_e9090d1567: T,
     pub k_e91bccc471: T,
     pub k_e94f56549f: T,
@@ -4327,6 +4587,9 @@ pub struct Prepared<T> {
     pub k_ea3be3144e: T,
     pub k_ea45958062: T,
     pub k_ea494d2ecb: T,
+    pub k_ea534d4dcc: T,
+    pub k_ea534e4dcc: T,
+    pub k_ea53504dcc: T,
     pub k_ea7379b339: T,
     pub k_ea80a59228: T,
     pub k_eaa116824c: T,
@@ -4337,8 +4600,10 @@ pub struct Prepared<T> {
     pub k_eacfc2738a: T,
     pub k_eaf0639f50: T,
     pub k_eaf179f60e: T,
+    pub k_eb509e625d: T,
     pub k_eb5b894048: T,
     pub k_eb62bdae09: T,
+    pub k_eb69de3ec0: T,
     pub k_eb9305c829: T,
     pub k_eb9b3c3fef: T,
     pub k_eb9bc41a2a: T,
@@ -4360,6 +4625,9 @@ pub struct Prepared<T> {
     pub k_ec74b136a5: T,
     pub k_ec8601cdfa: T,
     pub k_ecbcc6884d: T,
+    pub k_ecc58672f7: T,
+    pub k_ecc58c72f7: T,
+    pub k_ecc58d72f7: T,
     pub k_ecd77f1e09: T,
     pub k_ecf9208f83: T,
     pub k_ed0984a74e: T,
@@ -4410,6 +4678,7 @@ pub struct Prepared<T> {
     pub k_efc6c1d934: T,
     pub k_efdfd73616: T,
     pub k_f012f97c48: T,
+    pub k_f01529cf37: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
     pub k_f025c74170: T,
@@ -4427,9 +4696,15 @@ pub struct Prepared<T> {
     pub k_f0ec9c1c57: T,
     pub k_f0ef7cbdc9: T,
     pub k_f11fda3b15: T,
+    pub k_f12d6f8d91: T,
+    pub k_f12d708d91: T,
+    pub k_f12d728d91: T,
     pub k_f1334615f7: T,
     pub k_f159c4c1ca: T,
     pub k_f163d2ea91: T,
+    pub k_f1ab2ce7c8: T,
+    pub k_f1ab2de7c8: T,
+    pub k_f1ab2ee7c8: T,
     pub k_f1b5272bd4: T,
     pub k_f1bf398ecd: T,
     pub k_f1cd1bdf1e: T,
@@ -4452,6 +4727,7 @@ pub struct Prepared<T> {
     pub k_f2965ed3ee: T,
     pub k_f29ef41453: T,
     pub k_f2accf0b2a: T,
+    pub k_f2b1eb3ec4: T,
     pub k_f2d5fb9113: T,
     pub k_f2ded64376: T,
     pub k_f2e145e6bf: T,
@@ -4476,6 +4752,7 @@ pub struct Prepared<T> {
     pub k_f48d5cbf71: T,
     pub k_f4abb0fbec: T,
     pub k_f4d9b47510: T,
+    pub k_f4f0ad158e: T,
     pub k_f51b9fc17d: T,
     pub k_f521aca280: T,
     pub k_f52e0ab92d: T,
@@ -4497,6 +4774,8 @@ pub struct Prepared<T> {
     pub k_f615dd67d4: T,
     pub k_f63f0909ad: T,
     pub k_f63f710f01: T,
+    pub k_f65622323c: T,
+    pub k_f65623323c: T,
     pub k_f65d1a7d03: T,
     pub k_f66ae28846: T,
     pub k_f6756442d2: T,
@@ -4504,6 +4783,7 @@ pub struct Prepared<T> {
     pub k_f68ac15c0e: T,
     pub k_f691c09c70: T,
     pub k_f691faa711: T,
+    pub k_f697b3ee5e: T,
     pub k_f69c05683b: T,
     pub k_f69e8528a9: T,
     pub k_f6ac9d3d51: T,
@@ -4561,6 +4841,7 @@ pub struct Prepared<T> {
     pub k_f9d7c0f3e0: T,
     pub k_f9d9faa03c: T,
     pub k_f9f086f221: T,
+    pub k_fa15243ec8: T,
     pub k_fa2a64c523: T,
     pub k_fa2a65c523: T,
     pub k_fa2a67c523: T,
@@ -4574,6 +4855,7 @@ pub struct Prepared<T> {
     pub k_fa6d4c7a5e: T,
     pub k_fa71d956a7: T,
     pub k_fa7256cd20: T,
+    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa963d27d2: T,
     pub k_fa9cfebb16: T,
@@ -4639,6 +4921,10 @@ pub struct Prepared<T> {
     pub k_fe755e5b7c: T,
     pub k_fe755f5b7c: T,
     pub k_fe7d219df6: T,
+    pub k_fe83e9a86f: T,
+    pub k_fe87119fed: T,
+    pub k_fe87129fed: T,
+    pub k_fe87189fed: T,
     pub k_fe96017ac4: T,
     pub k_feabd37a03: T,
     pub k_febcb43f18: T,
@@ -4671,7 +4957,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 4087)
+        write!(f, "Prepared {{ {} values }}", 4294)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -4689,23 +4975,24 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[9];
         let ramp_modulus = p[10];
         let ramp_area_moment = p[11];
-        let friction = p[12];
-        let elevation_deg = p[13];
-        let pivot_x = p[14];
-        let pivot_z = p[15];
-        let turret_x = p[16];
-        let turret_z = p[17];
-        let carriage_z = p[18];
-        let support_a = p[19];
-        let support_d = p[20];
-        let cm_height = p[21];
-        let ramp_support = p[22];
-        let ramp_length = p[23];
-        let chassis_pitch_inertia = p[24];
-        let ground_damping = p[25];
-        let girder_damping = p[26];
-        let ramp_damping = p[27];
-        let riding_mass = p[28];
+        let ramp_section_modulus = p[12];
+        let friction = p[13];
+        let elevation_deg = p[14];
+        let pivot_x = p[15];
+        let pivot_z = p[16];
+        let turret_x = p[17];
+        let turret_z = p[18];
+        let carriage_z = p[19];
+        let support_a = p[20];
+        let support_d = p[21];
+        let cm_height = p[22];
+        let ramp_support = p[23];
+        let ramp_length = p[24];
+        let chassis_pitch_inertia = p[25];
+        let ground_damping = p[26];
+        let girder_damping = p[27];
+        let ramp_damping = p[28];
+        let riding_mass = p[29];
         let h_1fe9c8964e = -(rocket_mass);
         let k_0b46dbb074 = h_1fe9c8964e;
         let h_bb9fa26f7c = ramp_length * ramp_length;
@@ -4746,8 +5033,9 @@ impl<T: Real> Prepared<T> {
         let h_0c7d02683b = k_57c56a38a2 * k_c33f59cfe1;
         let k_dbfe47e711 = h_1fe9c8964e;
         let h_0ddc44d2fd = k_6a325ff932 * k_dbfe47e711;
-        let h_6d10f20001 = h_6a512a8187 * h_cbbe44997f;
-        let k_435fa33984 = h_6d10f20001;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
+        let k_435fa33984 = h_e1ac83d9e3;
         let k_affbb91de4 = h_1fe9c8964e;
         let h_0f0f88ee2f = k_435fa33984 * k_affbb91de4;
         let k_7bacfed138 = h_1fe9c8964e;
@@ -5061,11 +5349,11 @@ impl<T: Real> Prepared<T> {
         let h_4e1aaf22ac = h_5865910d60 + h_96cc426318;
         let h_18acbfeee6 = h_178f1a196c * h_4e1aaf22ac;
         let k_0265fcda91 = h_18acbfeee6;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
-        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
-        let h_cac313a8bc = T::c(2.0) * h_adce86f527;
-        let k_026ac83283 = h_cac313a8bc;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
+        let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
+        let k_026ac83283 = h_557d1a4f1d;
         let k_026cbc7612 = rocket_mass;
         let k_027732fe9f = h_1fe9c8964e;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
@@ -5134,14 +5422,14 @@ impl<T: Real> Prepared<T> {
         let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
         let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_ca1388b654 = h_77872a87cf * turret_x;
+        let h_ea5cbe66c0 = h_8cf89c6b89 + h_ca1388b654;
+        let h_58f74e0e2c = h_114e6d5141 + h_ea5cbe66c0;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
-        let k_03cd25e58a = h_8690316cae;
+        let h_cdd4a034f8 = h_30681fcf3b + h_64a3138809;
+        let h_02fd34d3b9 = h_58f74e0e2c + h_cdd4a034f8;
+        let k_03cd25e58a = h_02fd34d3b9;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
@@ -5173,6 +5461,9 @@ impl<T: Real> Prepared<T> {
         let k_04b0b7c286 = h_1fe9c8964e;
         let k_04bedb568e = rocket_mass;
         let k_04cb4e0514 = rocket_mass;
+        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
+        let h_4604118f2b = h_312d9added * h_d16e7331ff;
+        let k_04cca74b37 = h_4604118f2b;
         let k_04db88089a = h_30681fcf3b;
         let k_04dc795829 = h_0e81779363;
         let k_04dec5490a = h_0e81779363;
@@ -5264,6 +5555,8 @@ impl<T: Real> Prepared<T> {
         let k_060ead1f6b = rocket_mass;
         let k_063a0faecf = h_c57e2a933e;
         let k_063ecac384 = h_4f6e71a2e4;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
         let k_066327ab0b = h_7e2b8bbce4;
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
@@ -5296,6 +5589,21 @@ impl<T: Real> Prepared<T> {
         let h_844f0b4991 = h_3133b7405f * h_baadce3333;
         let h_4f78e992d4 = T::c(-0.016666666666666666) * h_844f0b4991;
         let k_06aedbb2ab = h_4f78e992d4;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
+        let k_06bd8b5fa6 = h_0755ca5e96;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
+        let k_06bd905fa6 = h_aed081fe1b;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
+        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
+        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
+        let k_06bd915fa6 = h_40547a3567;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
@@ -5309,9 +5617,9 @@ impl<T: Real> Prepared<T> {
         let k_076322f28e = h_680523816a;
         let k_0764e04abb = rocket_mass;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
+        let h_99c1ec8b0a = h_941a97c971 * h_e48946fd32;
+        let k_07a05452a2 = h_99c1ec8b0a;
         let h_6535637338 = h_941a97c971 * h_c0a22ca4b2;
-        let h_129207ee18 = T::c(2.0) * h_6535637338;
-        let k_07a05452a2 = h_129207ee18;
         let h_52f256f0bd = T::c(-8.0) * h_6535637338;
         let k_07a05552a2 = h_52f256f0bd;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
@@ -5319,7 +5627,6 @@ impl<T: Real> Prepared<T> {
         let h_50af629c46 = h_489487a9e7.recip();
         let h_e004a6fd8f = T::c(-4.0) * h_50af629c46;
         let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
-        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
         let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
         let h_6cabe0cf2f = h_e004a6fd8f * h_f95a41e4f7;
         let k_07a05652a2 = h_6cabe0cf2f;
@@ -5389,8 +5696,6 @@ impl<T: Real> Prepared<T> {
         let k_086ac614e7 = h_71adf42749;
         let k_08823d55c8 = h_21e4471d26;
         let h_9924183727 = T::c(4.0) * h_3133b7405f;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
         let h_dbd4cb59a8 = h_9924183727 * h_9de90c5b16;
         let k_088347a968 = h_dbd4cb59a8;
         let k_089eeb3c56 = h_1fe9c8964e;
@@ -5406,8 +5711,6 @@ impl<T: Real> Prepared<T> {
         let h_4a62741d6a = h_919cbba54a * h_a4c113b7e6;
         let h_bf010a6919 = h_106e5449df * h_4a62741d6a;
         let k_08afa399f2 = h_bf010a6919;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_cb8edf91ab = T::c(-1.5) * h_919cbba54a;
         let h_5d1d926ae9 = h_10abb4c9a9 * h_cb8edf91ab;
         let k_08afa599f2 = h_5d1d926ae9;
@@ -5487,6 +5790,7 @@ impl<T: Real> Prepared<T> {
         let k_0a5be5937a = h_0c6601f26d;
         let k_0a743eb88c = support_d;
         let k_0a74a743e4 = h_e13bded230;
+        let k_0aa4a87167 = girder_damping;
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
         let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
@@ -5494,9 +5798,15 @@ impl<T: Real> Prepared<T> {
         let h_40eafb9ad7 = h_10abb4c9a9 * h_4d7ffe83cc;
         let h_0f18f7e555 = T::c(0.16666666666666666) * h_40eafb9ad7;
         let k_0aa760376e = h_0f18f7e555;
+        let k_0aaae8fcf8 = h_0755ca5e96;
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
+        let h_60ff22d6da = h_446a32e2b9 * h_f95a41e4f7;
+        let k_0aaaeefcf8 = h_60ff22d6da;
+        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
+        let h_743bc58505 = h_2d571e0cfe * h_50ff316469;
+        let k_0aaaeffcf8 = h_743bc58505;
         let k_0acf563111 = h_9525088a27;
         let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
         let h_e69958d170 = T::c(-8.0) * h_2b062210a1;
         let h_3e915b9ba7 = h_81a992e89a + h_e69958d170;
         let h_9d1d8bb204 = h_3e915b9ba7 * ramp_length;
@@ -5545,6 +5855,16 @@ impl<T: Real> Prepared<T> {
         let k_0ba4498729 = h_bf42b846d7;
         let k_0bc77d145a = h_30681fcf3b;
         let k_0bce8364ec = h_0e81779363;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_e739a54e3f = h_312d9added * h_da8628fa83;
+        let k_0c14d04b3b = h_e739a54e3f;
         let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
         let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
         let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
@@ -5591,10 +5911,41 @@ impl<T: Real> Prepared<T> {
         let k_0c3d0459b3 = h_46dd568908;
         let k_0c476d9f17 = h_1fe9c8964e;
         let k_0c575ac085 = h_1fe9c8964e;
+        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
+        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
+        let h_64f9ecf2c5 = h_c0a22ca4b2 * h_e25dd8c0b1;
+        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
+        let h_a20a322909 = h_64f9ecf2c5 + h_84c334d106;
+        let h_d77958ef28 = h_6e7ee1f299 * h_a20a322909;
+        let k_0c8f3663a8 = h_d77958ef28;
+        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
+        let h_ba6c38f373 = T::c(-11.0) * h_1fe61274c2;
+        let h_e5d3da12bf = h_2b062210a1 + h_ba6c38f373;
+        let h_75002679b5 = h_9c6b370bd3 * h_e5d3da12bf;
+        let k_0c8f3763a8 = h_75002679b5;
+        let k_0c8f3d63a9 = h_0755ca5e96;
         let k_0c905b3bff = h_1fe9c8964e;
         let k_0cb0ac5000 = h_c57e2a933e;
         let k_0cb1d67f5f = h_1fe9c8964e;
         let k_0cbd440269 = h_36b281030b;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
+        let h_ed762bd11e = h_445ac66ced * h_ba7a1a7754;
+        let k_0cc1480529 = h_ed762bd11e;
+        let h_528985e245 = h_445ac66ced * h_446a32e2b9;
+        let h_f5b612bf1d = ramp_modulus * ramp_support;
+        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
+        let h_21ec125b0d = ramp_length * ramp_modulus;
+        let h_eaff84a4b3 = -(h_21ec125b0d);
+        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
+        let h_405bf73107 = h_528985e245 * h_b0834ad65e;
+        let k_0cc14a0529 = h_405bf73107;
+        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
+        let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
+        let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
+        let k_0cc14b0529 = h_d4e41629bf;
         let k_0ccde6447c = h_2e8bc669e9;
         let k_0cd03d855c = h_0e81779363;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
@@ -5602,7 +5953,6 @@ impl<T: Real> Prepared<T> {
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
         let h_0c655f17ba = T::c(-0.016666666666666666) * h_adf94cd3c4;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
         let h_51f8b240c8 = h_98215528fe + h_a5b2328583;
         let h_307a72821a = h_51f8b240c8 * ramp_length;
@@ -5611,6 +5961,7 @@ impl<T: Real> Prepared<T> {
         let h_135b432026 = h_0c655f17ba * h_e3d9a13f18;
         let k_0d02ed1ef3 = h_135b432026;
         let k_0d4188b6c1 = h_bf42b846d7;
+        let k_0d44b098ff = support_d;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
         let k_0d52aad98d = h_0e81779363;
@@ -5640,6 +5991,14 @@ impl<T: Real> Prepared<T> {
         let k_0eb6799831 = h_07988d776a;
         let k_0ec8d59847 = h_1fe9c8964e;
         let k_0f08144c4a = rocket_mass;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
+        let k_0f088dee7d = h_42160b0de1;
+        let h_41f604d4db = h_528985e245 * h_f95a41e4f7;
+        let k_0f0893ee7d = h_41f604d4db;
+        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
+        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
+        let k_0f0894ee7d = h_dbe7390e2b;
         let h_d3cc5df23c = h_77c8e3be9f * ramp_damping;
         let h_bfff1cbed3 = h_c0a22ca4b2 * h_d3cc5df23c;
         let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
@@ -5675,10 +6034,11 @@ impl<T: Real> Prepared<T> {
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
         let k_0fdc8e5768 = h_0e81779363;
-        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
         let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
-        let h_6d69309f8e = h_87ba1a3b3e * h_adf94cd3c4 * h_e7cfdfc78c;
-        let k_0fe2f9fe82 = h_6d69309f8e;
+        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
+        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
+        let h_5bd34ec29d = T::c(-2.0) * h_7a47dcd8bb;
+        let k_0fe2f9fe82 = h_5bd34ec29d;
         let k_0fea34d5dc = h_1fe9c8964e;
         let k_0ff36ff839 = h_c57e2a933e;
         let h_f723d41944 = T::c(0.005555555555555556) * h_a5b62e3766;
@@ -5724,17 +6084,17 @@ impl<T: Real> Prepared<T> {
         let h_939dadbae1 = h_e22f00d81d + h_e740014ceb;
         let h_c7eedebe8e = h_00d6abf96c * h_939dadbae1;
         let k_118313e598 = h_c7eedebe8e;
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_2faa928368 = T::c(2.0) * h_c2258727ec;
         let k_119bc7c4e3 = h_2faa928368;
-        let h_36bd57c866 = T::c(-5.0) * h_af693278f2;
-        let h_487c02a4de = h_36bd57c866 + h_65b918bc58;
-        let h_07be76aac5 = h_487c02a4de * ramp_length;
         let h_3bb1ab4586 = h_697ee96594 * h_7a402b5b5c;
-        let h_091637fdba = h_07be76aac5 + h_3bb1ab4586;
+        let h_98b86a2bc9 = T::c(-5.0) * ramp_support;
+        let h_e88ec3d217 = h_7a402b5b5c * h_98b86a2bc9;
+        let h_6ba84cb77f = h_65b918bc58 + h_e88ec3d217;
+        let h_6767fbaa2c = h_6ba84cb77f * ramp_length;
+        let h_5a4416a23c = h_3bb1ab4586 + h_6767fbaa2c;
         let h_fb9e80ee41 = T::c(0.016666666666666666) * h_41dd8d5c20;
-        let h_ff03bfcb95 = h_091637fdba * h_fb9e80ee41;
-        let k_11c481bc69 = h_ff03bfcb95;
+        let h_0b5ca45f63 = h_5a4416a23c * h_fb9e80ee41;
+        let k_11c481bc69 = h_0b5ca45f63;
         let k_11c8dfe53e = h_a7932e5189;
         let k_11e2e6bb05 = h_1fe9c8964e;
         let k_11e9382add = h_21e4471d26;
@@ -5748,6 +6108,9 @@ impl<T: Real> Prepared<T> {
         let k_1208bdbab5 = h_6d86ecf403;
         let k_1209f868cf = h_0e81779363;
         let k_120a8006f9 = h_1fe9c8964e;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
+        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
+        let k_121730c028 = h_9f34d173f1;
         let k_1217365f8e = h_0e81779363;
         let k_121776011a = h_35a805d968;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
@@ -5807,7 +6170,6 @@ impl<T: Real> Prepared<T> {
         let k_12f4a4a41b = h_c19c48c54a;
         let k_12f8aa0ce3 = h_14bd3e67c9;
         let k_13056e5873 = h_7b40b2fdf4;
-        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_ee448f11f7 = T::c(4.0) * h_d3b07c2212;
         let h_7e0c3383e6 = h_34945d8a3a * h_ee448f11f7;
         let k_133170a96f = h_7e0c3383e6;
@@ -5825,15 +6187,16 @@ impl<T: Real> Prepared<T> {
         let k_1359f2b5fb = h_36b281030b;
         let k_136b398ee7 = h_0e81779363;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
-        let k_137c953399 = h_6f434fb280;
+        let h_a140bdf107 = h_4474594de3 * h_c0a22ca4b2 * h_c1578ba6c4;
+        let k_137c953399 = h_a140bdf107;
         let h_23f4664f87 = T::c(2.0) * h_d3b07c2212;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
         let h_7b93f58367 = h_0398dacfca + h_2335a33710;
         let h_82ff04d8e4 = h_23f4664f87 * h_7b93f58367;
         let k_137c963399 = h_82ff04d8e4;
-        let h_bd74cc9561 = T::c(-2.0) * h_243bfbaaed;
-        let k_139b7cbc77 = h_bd74cc9561;
+        let h_ab1b26070f = h_8cf89c6b89 + h_cdd4a034f8;
+        let h_e4ecaac46a = T::c(-2.0) * h_ab1b26070f;
+        let k_139b7cbc77 = h_e4ecaac46a;
         let h_69ca79d154 = h_1fee1cc90a + riding_mass;
         let h_e41728780e = h_69ca79d154 + rocket_mass;
         let h_80b6c37a07 = -(h_e41728780e);
@@ -5878,15 +6241,14 @@ impl<T: Real> Prepared<T> {
         let h_56db925dd6 = T::c(3.141592653589793) * ramp_support;
         let h_4caf691911 = h_56db925dd6 * h_7a402b5b5c;
         let h_4682d7204a = T::c(-3.0) * h_4caf691911;
-        let h_9fa3dcf96a = T::c(3.141592653589793) * ramp_length;
-        let h_4e81320b16 = h_7a402b5b5c * h_9fa3dcf96a;
-        let h_0ac8db7fc0 = h_4682d7204a + h_4e81320b16;
-        let h_4918b82383 = h_0ac8db7fc0 * ramp_length;
+        let h_a88abd1d83 = h_f5407d007e * ramp_length;
+        let h_23e7310117 = h_4682d7204a + h_a88abd1d83;
+        let h_5dd1aaf30c = h_23e7310117 * ramp_length;
         let h_95c01a4403 = T::c(5.0) * h_2af7478010;
-        let h_a9c1876964 = h_4918b82383 + h_95c01a4403;
-        let h_0246ec1e11 = h_a9c1876964 * h_adf94cd3c4;
-        let h_3ffa279b66 = T::c(0.00018518518518518518) * h_0246ec1e11;
-        let k_149f086da9 = h_3ffa279b66;
+        let h_41e34c1e42 = h_5dd1aaf30c + h_95c01a4403;
+        let h_15a189ef43 = h_41e34c1e42 * h_adf94cd3c4;
+        let h_e11ee7a592 = T::c(0.00018518518518518518) * h_15a189ef43;
+        let k_149f086da9 = h_e11ee7a592;
         let k_14a83ed596 = h_21e4471d26;
         let h_dbe5653882 = h_31df8b4f21 * h_fd98ba20ee;
         let k_14a9197163 = h_dbe5653882;
@@ -5921,6 +6283,12 @@ impl<T: Real> Prepared<T> {
         let k_156e5de194 = h_ebec85abef;
         let k_1583826d21 = h_0e81779363;
         let k_1590ba15fe = h_0e81779363;
+        let k_15fca30c13 = h_743bc58505;
+        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
+        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
+        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
+        let k_15fca40c13 = h_a3bacca758;
+        let k_15fcaa0c13 = h_0755ca5e96;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
         let h_485af2e952 = h_ed4a788427 * ramp_length;
@@ -5980,19 +6348,24 @@ impl<T: Real> Prepared<T> {
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
         let k_1975ece2f7 = h_e82a107114;
+        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
         let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
         let k_1975ede2f7 = h_d4f37f5c2b;
-        let h_10a0578fdd = h_a1b561a869 * ramp_area_moment;
-        let h_86571934ae = h_a09ea164a6 * ramp_area_moment;
-        let h_8213ee1738 = h_10a0578fdd + h_86571934ae;
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
+        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
         let h_dd4e3fdbc6 = T::c(-2.0) * h_d3b07c2212;
-        let h_0128cfb059 = h_8213ee1738 * h_dd4e3fdbc6;
-        let k_1975eee2f7 = h_0128cfb059;
+        let h_e903e5b1b0 = h_6e2b3754d3 * h_dd4e3fdbc6;
+        let k_1975eee2f7 = h_e903e5b1b0;
         let k_19ad227f38 = rocket_mass;
         let k_19d46d8eba = h_c57e2a933e;
         let h_6524a7f4ba = T::c(-4.0) * h_d3b07c2212;
         let h_a433cd5aea = h_34945d8a3a * h_6524a7f4ba;
         let k_19e2f34dbb = h_a433cd5aea;
+        let h_33490cc9f4 = T::c(18.0) * h_919cbba54a * h_c0a22ca4b2;
+        let k_19ea4d0fba = h_33490cc9f4;
         let k_19ec1b4775 = h_bcaa8d1793;
         let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
         let k_19ece3fdb3 = h_a103bf06df;
@@ -6015,7 +6388,6 @@ impl<T: Real> Prepared<T> {
         let k_1a5233a64a = h_a0ca207066;
         let h_93671af5da = h_8d11b9362b * h_d16e7331ff;
         let h_dc5a710559 = T::c(-7.0) * ramp_length;
-        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
         let h_cf053e5c07 = h_dc5a710559 + h_e25dd8c0b1;
         let h_1f0c591c83 = T::c(1.5) * h_93671af5da * h_cf053e5c07;
         let k_1a5234a64a = h_1f0c591c83;
@@ -6028,6 +6400,7 @@ impl<T: Real> Prepared<T> {
         let k_1a7e25d6e5 = h_1fe9c8964e;
         let k_1a80ee89ed = h_1fe9c8964e;
         let k_1a81568622 = h_0e81779363;
+        let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1a92bb7e81 = h_1fe9c8964e;
         let k_1a95f027f3 = h_0e81779363;
         let k_1aa2d3b250 = h_1fe9c8964e;
@@ -6078,10 +6451,11 @@ impl<T: Real> Prepared<T> {
         let h_31a50c0c20 = h_05217b6b53 * h_5f9339fb0f;
         let k_1be577c05e = h_31a50c0c20;
         let k_1be9442570 = h_0c6601f26d;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
         let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
         let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
         let h_7e3b695fcd = h_2410d47faf * ramp_length;
@@ -6105,12 +6479,28 @@ impl<T: Real> Prepared<T> {
         let k_1c8f8ea511 = h_0e81779363;
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
         let k_1c92327cd8 = h_77aa65beb1;
+        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
+        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
+        let h_96be3940cb = h_10abb4c9a9 * h_f255ca5ab8;
+        let h_f3cc4d168e = h_96be3940cb * h_aaa856d68a;
+        let k_1c9eca1ce8 = h_f3cc4d168e;
+        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
+        let h_ec0745ffa8 = h_93ec445ea7 * h_c0a22ca4b2;
+        let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
+        let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
+        let k_1c9ecb1ce8 = h_5b064a9454;
+        let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
+        let h_99df8dd0e0 = T::c(-2.0) * h_2b1907e7ee;
+        let k_1c9ecd1ce8 = h_99df8dd0e0;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
         let k_1cba38dd21 = h_1fe9c8964e;
         let k_1cdfb4b79b = h_c57e2a933e;
         let k_1d0010ed76 = ground_damping;
         let k_1d04107c5c = h_fc69cb6b99;
+        let h_cb7bd1e5d8 = T::c(-6.0) * ramp_area_moment;
+        let h_5368f03341 = h_cb7bd1e5d8 * h_d16e7331ff;
+        let k_1d3f1b4f73 = h_5368f03341;
         let k_1d4c8d810d = h_2d778736f7;
         let k_1d5994c7a0 = h_1fe9c8964e;
         let k_1d8483f946 = h_1fe9c8964e;
@@ -6140,44 +6530,51 @@ impl<T: Real> Prepared<T> {
         let k_1e33acfc54 = h_0e81779363;
         let h_68e780515a = T::c(-0.005555555555555556) * h_ad72cd9084;
         let k_1e36a14036 = h_68e780515a;
-        let h_2e1d482cea = T::c(2.0) * h_4e81320b16;
         let h_41bb5a27bf = T::c(-5.0) * h_4caf691911;
-        let h_702fe7c92e = h_2e1d482cea + h_41bb5a27bf;
-        let h_987d5dc34b = h_702fe7c92e * ramp_length;
+        let h_ee43d82250 = h_6de98724e1 * h_f5407d007e;
+        let h_9a40fcf997 = h_41bb5a27bf + h_ee43d82250;
+        let h_cc48c8959d = h_9a40fcf997 * ramp_length;
         let h_fe2bc176a8 = T::c(10.0) * h_2af7478010;
-        let h_e266a38717 = h_987d5dc34b + h_fe2bc176a8;
-        let h_439a625714 = T::c(0.00009259259259259259) * h_41dd8d5c20 * h_e266a38717;
-        let k_1e5a91bea7 = h_439a625714;
+        let h_3117d78fa7 = h_cc48c8959d + h_fe2bc176a8;
+        let h_cc6cb284d7 = T::c(0.00009259259259259259) * h_3117d78fa7 * h_41dd8d5c20;
+        let k_1e5a91bea7 = h_cc6cb284d7;
+        let k_1e5dfc9f40 = h_f703b2a959;
+        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
+        let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
+        let k_1e5dfd9f40 = h_7e1b44034d;
+        let k_1e5dff9f40 = h_ba7a1a7754;
         let k_1e70b09540 = h_f01ea38d07;
         let k_1e7a34baed = h_6d86ecf403;
         let k_1eb478e84d = h_f723d41944;
         let k_1ee2abe0b7 = h_1fe9c8964e;
         let k_1ee6a44710 = h_0e81779363;
+        let k_1eec231cb0 = h_0755ca5e96;
         let k_1ef3401998 = h_0c6601f26d;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f09ed1206 = rocket_mass;
         let k_1f0ee98f34 = h_1fe9c8964e;
         let k_1f3efaba4a = h_0e81779363;
+        let k_1f4c2ab43d = h_c66ccfd1ff;
         let k_1f596b4fcd = h_21e4471d26;
         let k_1f5cc71c0c = h_0e81779363;
         let k_1f758b21ac = h_36b281030b;
         let h_a7531fa053 = T::c(-0.016666666666666666) * h_9ffefc4aa0;
         let h_0f5a6edc7a = h_17e1e99b4e * h_a7531fa053;
-        let h_5549404350 = h_091637fdba * h_0f5a6edc7a;
-        let k_1f941fe7ed = h_5549404350;
+        let h_993debab13 = h_0f5a6edc7a * h_5a4416a23c;
+        let k_1f941fe7ed = h_993debab13;
         let k_1fd32e2dde = h_db941e9a01;
         let h_d73df65a3f = -(h_d16e7331ff);
         let k_1fdb753509 = h_d73df65a3f;
-        let h_08db6c9c58 = T::c(2.0) * h_bfff1cbed3;
+        let h_a7eca6c93b = h_d3cc5df23c * h_e48946fd32;
         let h_ccbd12e321 = ramp_damping * ramp_support;
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_862b2017b9 = T::c(-8.0) * h_6470360c92;
         let h_e739aa12fa = T::c(-3.0) * h_5a70fe5dde;
         let h_c995046c58 = h_862b2017b9 + h_e739aa12fa;
         let h_c2d54adbad = h_c995046c58 * ramp_length;
-        let h_13ff733716 = h_08db6c9c58 + h_c2d54adbad;
-        let h_9b0916569a = h_13ff733716 * h_c51166ccb2;
-        let k_1fdd9aa469 = h_9b0916569a;
+        let h_2a08a9e532 = h_a7eca6c93b + h_c2d54adbad;
+        let h_5395c09e52 = h_2a08a9e532 * h_c51166ccb2;
+        let k_1fdd9aa469 = h_5395c09e52;
         let h_84fdfa5814 = T::c(-2.0) * h_6470360c92;
         let h_5e275f1ba6 = h_84fdfa5814 + h_e739aa12fa;
         let h_5518c8d214 = h_5e275f1ba6 * ramp_length;
@@ -6275,26 +6672,21 @@ impl<T: Real> Prepared<T> {
         let k_21d5e8fff6 = h_c57e2a933e;
         let k_21d861f205 = h_0e81779363;
         let k_21e2a01ad8 = h_0c6601f26d;
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
         let k_21e436151c = h_056388997e;
-        let h_21ec125b0d = ramp_length * ramp_modulus;
-        let h_8ea43dce80 = h_a09ea164a6 * ramp_modulus;
-        let h_86fde17064 = h_21ec125b0d + h_8ea43dce80;
-        let h_4812270f19 = h_86fde17064 * h_9924183727;
-        let k_21e437151c = h_4812270f19;
-        let h_f5b612bf1d = ramp_modulus * ramp_support;
-        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
+        let h_2e8de7ee21 = h_0aa477eaa3 + h_21ec125b0d;
+        let h_999d1b9578 = h_2e8de7ee21 * h_9924183727;
+        let k_21e437151c = h_999d1b9578;
         let h_2f34cecc51 = h_7f4e4c6866 * h_ee448f11f7;
         let k_21e438151c = h_2f34cecc51;
         let k_21ea066c4e = h_e12c88439f;
         let h_03ab05a43e = h_35043c5da3 * h_ebc5612be1;
-        let h_02a56d497d = h_4caf691911 + h_4e81320b16;
-        let h_f95b396fc3 = h_02a56d497d * h_bb9fa26f7c;
-        let h_2bb63c8045 = h_03ab05a43e + h_f95b396fc3;
-        let h_67da101f65 = h_2bb63c8045 * h_c1578ba6c4;
-        let h_e8de7d9a5e = T::c(0.00018518518518518518) * h_67da101f65;
-        let k_220145937b = h_e8de7d9a5e;
+        let h_756ef18e66 = h_4caf691911 + h_a88abd1d83;
+        let h_c63d840658 = h_756ef18e66 * h_bb9fa26f7c;
+        let h_a7c3286ecc = h_03ab05a43e + h_c63d840658;
+        let h_cc0e1fd845 = h_a7c3286ecc * h_c1578ba6c4;
+        let h_4b5c13303a = T::c(0.00018518518518518518) * h_cc0e1fd845;
+        let k_220145937b = h_4b5c13303a;
         let k_22098bbf9a = h_9947b1ccbb;
         let h_911339e16e = h_77c8e3be9f * h_941a97c971;
         let k_220bd00eb6 = h_911339e16e;
@@ -6317,6 +6709,7 @@ impl<T: Real> Prepared<T> {
         let k_2320a744a4 = rocket_mass;
         let k_2347087ace = rocket_mass;
         let k_23476a01ce = h_0e81779363;
+        let k_2366015b23 = h_fed14a3e65;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
         let k_236df3f6e2 = h_072857ccf1;
         let k_2390c21c74 = h_1fe9c8964e;
@@ -6361,8 +6754,8 @@ impl<T: Real> Prepared<T> {
         let k_250818e4da = h_25453806ba;
         let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
         let k_253df32616 = h_c33ebdcc09;
-        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
-        let k_2542b6a979 = h_f73e90d628;
+        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
+        let k_2542b6a979 = h_e9efda2a65;
         let k_254589b06a = h_5249c27cc6;
         let h_5d0e107860 = T::c(-0.000925925925925926) * h_203d52fec6;
         let k_255e6ec4da = h_5d0e107860;
@@ -6382,9 +6775,21 @@ impl<T: Real> Prepared<T> {
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
         let k_25fce18d5b = h_0e81779363;
+        let k_25fe795489 = h_0755ca5e96;
+        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
+        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
+        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
+        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
+        let k_25fe7a5489 = h_884025fead;
+        let h_10a2681243 = T::c(11.0) * h_2b062210a1;
+        let h_64edb15cc4 = h_10a2681243 + h_3261eb91fd;
+        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
+        let h_4dc5a2d9b9 = h_64edb15cc4 * h_ae57018186;
+        let k_25fe7b5489 = h_4dc5a2d9b9;
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
+        let k_2633d01cb4 = h_743bc58505;
         let k_263907c8af = pivot_x;
         let k_263b762468 = h_c57e2a933e;
         let k_267c625571 = h_36b281030b;
@@ -6406,6 +6811,17 @@ impl<T: Real> Prepared<T> {
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
         let k_277320e22f = rocket_mass;
+        let h_7f3adc5b60 = T::c(7.0) * ramp_length;
+        let h_ef92869843 = h_7f3adc5b60 * h_c0a22ca4b2;
+        let h_0b4f74fb47 = h_cda5bd7a30 + h_ef92869843;
+        let h_e47563b844 = h_0b4f74fb47 * h_ef10ba6d03;
+        let k_2782e672b6 = h_e47563b844;
+        let h_3274fd6670 = h_c0a22ca4b2 * h_dc5a710559;
+        let h_d328da3db7 = T::c(17.0) * h_2b062210a1;
+        let h_8df42d78e8 = h_3274fd6670 + h_d328da3db7;
+        let h_2c0aeb9305 = h_8df42d78e8 * h_ae57018186;
+        let k_2782e772b6 = h_2c0aeb9305;
+        let k_2782e972b6 = h_0755ca5e96;
         let k_27a0a2f1c4 = h_36b281030b;
         let k_27a207a768 = h_aa8d9a0527;
         let k_27a3048018 = rocket_mass;
@@ -6448,6 +6864,12 @@ impl<T: Real> Prepared<T> {
         let k_280ba9c50c = h_2b54381eda;
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
+        let k_282e0b39c0 = h_0755ca5e96;
+        let k_282e0c39c0 = h_743bc58505;
+        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
+        let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
+        let h_c9f26efbce = h_ae57018186 * h_aff3865675;
+        let k_282e0d39c0 = h_c9f26efbce;
         let h_c68b0623ff = T::c(3.0) * h_8d11b9362b;
         let k_28414f30d1 = h_c68b0623ff;
         let h_f207451ffe = T::c(3.0) * h_16bb0c2146;
@@ -6456,6 +6878,7 @@ impl<T: Real> Prepared<T> {
         let k_2857926bf0 = h_0e81779363;
         let h_0d5f108a02 = h_abb6f94819 * h_baf1809a5e;
         let k_289fe7f252 = h_0d5f108a02;
+        let k_28c1a947aa = h_5368f03341;
         let k_28ca603269 = h_fed14a3e65;
         let k_28d36c8c0d = h_e13bded230;
         let k_28ecc33d88 = h_fcc68df7f1;
@@ -6605,8 +7028,8 @@ impl<T: Real> Prepared<T> {
         let k_2f5d8c88fa = h_e440db9e8a;
         let h_c4fa5376f2 = T::c(0.16666666666666666) * h_a7e676ea88;
         let k_2f680c0aba = h_c4fa5376f2;
-        let h_426d461d0a = T::c(0.00009259259259259259) * h_67da101f65;
-        let k_2f724773fe = h_426d461d0a;
+        let h_a2f6b12253 = T::c(0.00009259259259259259) * h_cc0e1fd845;
+        let k_2f724773fe = h_a2f6b12253;
         let k_2f93934ed3 = h_fc69cb6b99;
         let h_0560d9258f = T::c(-0.16666666666666666) * h_25c7577e74;
         let k_2fac7e9c16 = h_0560d9258f;
@@ -6627,8 +7050,16 @@ impl<T: Real> Prepared<T> {
         let k_30d7ae1628 = h_9f5de77dd2;
         let k_30d9bc18fc = h_c7eedebe8e;
         let k_30dedfde94 = h_1fe9c8964e;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_a5d5bb5252 = h_c1c5c3a5ac * ramp_support;
+        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
+        let h_78d0a515b6 = h_a5d5bb5252 + h_e6378fb974;
+        let h_7168bb12f2 = h_78d0a515b6 * h_c0a22ca4b2;
+        let k_30fd691cbb = h_7168bb12f2;
         let h_87d2343fff = h_adf94cd3c4 * ramp_support;
         let k_3103f13905 = h_87d2343fff;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let k_3104709fac = h_0ae4fcfdac;
         let k_31198dfdb8 = h_21e4471d26;
         let h_6a93847e79 = h_04ea829e61 * h_0cec116157;
         let h_f12c2c2dfe = h_a1b561a869 * h_bbbbc6a08b;
@@ -6677,6 +7108,11 @@ impl<T: Real> Prepared<T> {
         let k_3273eeedf4 = h_1fe9c8964e;
         let k_3280c05592 = h_bf42b846d7;
         let k_328873d9ea = h_49694d9b9c;
+        let h_e1f299d205 = h_c0a22ca4b2 * h_c5fef3dd1e;
+        let k_32c6b28b36 = h_e1f299d205;
+        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
+        let k_32c6b38b36 = h_a5d0dc9a0a;
+        let k_32c6b88b36 = h_e4e1dfedef;
         let k_32ec025ff8 = h_1fe9c8964e;
         let h_95a2a4291a = h_457aa56d0c * h_c1578ba6c4;
         let h_60480b58e3 = T::c(-0.03333333333333333) * h_95a2a4291a;
@@ -6686,9 +7122,7 @@ impl<T: Real> Prepared<T> {
         let k_331a9724b8 = rocket_mass;
         let k_33259c21d6 = h_14bd3e67c9;
         let k_33320f74e0 = h_0e81779363;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
         let k_3341ff912e = h_36b281030b;
@@ -6723,7 +7157,17 @@ impl<T: Real> Prepared<T> {
         let k_34c11ee3e2 = h_1fe9c8964e;
         let k_34c59f96a1 = h_36b281030b;
         let k_34c75cdfd6 = h_2d778736f7;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
         let k_34e7c329db = h_044b63e788;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_f305ca63e9 = h_0755ca5e96 * h_e3d49f066c;
+        let k_3533ca9351 = h_f305ca63e9;
+        let h_8ce775b34d = h_c5fef3dd1e * h_e3d49f066c * h_f95a41e4f7;
+        let k_3533cb9351 = h_8ce775b34d;
+        let h_8c0f8f59fa = h_743bc58505 * h_e3d49f066c;
+        let k_3533d19351 = h_8c0f8f59fa;
         let k_353604766c = h_1fe9c8964e;
         let k_354770734a = h_4f6e71a2e4;
         let h_999890b5ab = ramp_damping * ramp_modulus;
@@ -6768,7 +7212,6 @@ impl<T: Real> Prepared<T> {
         let h_9bb8c32301 = h_6ea782294a * h_c258145860;
         let k_36536552cf = h_9bb8c32301;
         let k_36536652cf = h_cf95d756dc;
-        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
         let h_4bb3b4413c = h_39b9c42210 + h_cda5bd7a30;
         let h_9692f20909 = h_4bb3b4413c * ramp_length;
         let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
@@ -6776,7 +7219,6 @@ impl<T: Real> Prepared<T> {
         let h_75a2153f19 = T::c(2.0) * h_4a62741d6a;
         let h_61d26fa062 = h_44e0ea4ccd * h_75a2153f19;
         let k_36536b52cf = h_61d26fa062;
-        let h_77872a87cf = carriage_mass + turret_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
         let k_366f1cbeae = h_fbc7554c3c;
         let k_3676623819 = h_e1441578ff;
@@ -6868,8 +7310,9 @@ impl<T: Real> Prepared<T> {
         let k_39158fad07 = h_f9c32c44b4;
         let h_4d2c059b5c = h_139461169d * h_77c8e3be9f;
         let h_33c701d0f8 = h_43138696bd + h_4d2c059b5c;
-        let h_6b1839167d = T::c(2.0) * h_33c701d0f8 * h_e283b5818b;
-        let k_391f6a2c08 = h_6b1839167d;
+        let h_9241d53e48 = h_16bb0c2146 * h_33c701d0f8;
+        let h_a452cc9373 = h_446a32e2b9 * h_9241d53e48;
+        let k_391f6a2c08 = h_a452cc9373;
         let k_3927b7b5da = h_1fe9c8964e;
         let k_393e999c7e = rocket_mass;
         let k_394f4f084f = h_c57e2a933e;
@@ -6897,24 +7340,19 @@ impl<T: Real> Prepared<T> {
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
         let k_3a2a821307 = h_0e81779363;
+        let k_3a3f893f54 = h_0b606b693e;
         let k_3a451e9288 = h_0e81779363;
         let k_3a5085de2f = h_6e328098a7;
         let k_3a50f593c0 = h_0e81779363;
         let k_3a6cc92ae7 = h_4f6e71a2e4;
         let k_3a7213fa5e = h_0e81779363;
-        let h_0735ab71db = h_3211f27028 * h_6a512a8187;
-        let h_d25ade78a2 = h_0735ab71db + h_6a512a8187;
-        let k_3a840a77ef = h_d25ade78a2;
+        let h_b425e71853 = h_50ff316469 * ramp_support;
+        let h_88368562fd = h_6a512a8187 + h_b425e71853;
+        let k_3a840a77ef = h_88368562fd;
         let k_3a85fcf407 = h_f9c32c44b4;
         let k_3a8d7fbb18 = h_1fe9c8964e;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_342e31eaf6 = T::c(6.0) * h_5a70fe5dde * h_6a512a8187 * h_da8628fa83;
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
+        let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
@@ -6928,16 +7366,15 @@ impl<T: Real> Prepared<T> {
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
-        let h_778094b077 = h_0735ab71db * h_bc73c02096;
-        let h_fe1f07184d = h_67bba4a815 + h_778094b077;
-        let h_6c6d8c0241 = h_fe1f07184d * ramp_support;
+        let h_be09d56b89 = h_50ff316469 * h_85e4153a4d * h_c538eca1d5;
+        let h_422bd12dcc = h_67bba4a815 + h_be09d56b89;
+        let h_4f3f1e8b7e = h_422bd12dcc * ramp_support;
         let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
         let h_b8c7de4afe = h_12e32dc9ae * h_8446ce24de;
-        let h_1ad86b5dc6 = h_6c6d8c0241 + h_b8c7de4afe;
-        let h_39da044477 = h_1ad86b5dc6 * h_f8cff2ec95;
-        let h_95f229c05f = h_342e31eaf6 + h_39da044477;
-        let k_3a968516d6 = h_95f229c05f;
+        let h_113e29f3d8 = h_4f3f1e8b7e + h_b8c7de4afe;
+        let h_af5cc323be = h_113e29f3d8 * h_f8cff2ec95;
+        let h_2bd0a0762b = h_0351b18fda + h_af5cc323be;
+        let k_3a968516d6 = h_2bd0a0762b;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let h_e8369eb713 = h_a862679693 * h_dcc9016816;
         let h_7755beb370 = h_e8369eb713.recip();
@@ -7009,7 +7446,7 @@ impl<T: Real> Prepared<T> {
         let k_3d21fb4ad7 = h_43bde59b47;
         let k_3d560f713e = h_fc69cb6b99;
         let k_3d60021b81 = h_4f6e71a2e4;
-        let k_3d6ec7a680 = h_5549404350;
+        let k_3d6ec7a680 = h_993debab13;
         let k_3d82a786bc = rocket_mass;
         let k_3da685cb19 = h_14bd3e67c9;
         let k_3dabeb7d02 = h_36b281030b;
@@ -7035,7 +7472,6 @@ impl<T: Real> Prepared<T> {
         let h_61a81bfdbd = h_46faab9065 * h_50af629c46;
         let h_ae9a607b5c = h_3f5f94e20c + h_61a81bfdbd;
         let h_3acb736723 = h_ae9a607b5c * ramp_support;
-        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
         let h_fdbdda8d3d = h_3acb736723 + h_c1c5c3a5ac;
         let h_f17d8455e8 = h_f8cff2ec95 * h_fdbdda8d3d;
         let k_3e4a3d2f16 = h_f17d8455e8;
@@ -7092,14 +7528,19 @@ impl<T: Real> Prepared<T> {
         let k_40507d1059 = h_68e780515a;
         let k_405639035a = h_135b432026;
         let k_409629a5e8 = h_35ac32db74;
+        let k_409dc7dd46 = h_5368f03341;
+        let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
+        let k_409dc8dd46 = h_fc2412e012;
         let k_40a8da8046 = h_4f6e71a2e4;
         let h_a0c9da60ba = h_7519969d8d * h_83be625b67;
         let k_40b9b0d3a1 = h_a0c9da60ba;
+        let k_40bd7814d1 = h_5361d08556;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_40fcb65553 = h_0d574c00b7;
         let k_40fd5edef1 = h_1fe9c8964e;
         let k_4105c96987 = h_a8863a77ea;
         let k_4105ca6987 = h_17b0f35230;
+        let k_410e6e735c = h_fed14a3e65;
         let h_a0aed43cf9 = h_22be2febf0 * h_939dadbae1;
         let k_411519a67e = h_a0aed43cf9;
         let k_41275cc5db = rocket_mass;
@@ -7127,6 +7568,7 @@ impl<T: Real> Prepared<T> {
         let h_b791d59587 = h_22be2febf0 * h_fb99ddbe5c;
         let k_421c9a74da = h_b791d59587;
         let k_4243d2b60c = h_35a805d968;
+        let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42b969de7f = h_30681fcf3b;
@@ -7199,8 +7641,8 @@ impl<T: Real> Prepared<T> {
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
         let k_455199191d = h_c57e2a933e;
-        let h_29922afeb7 = -(h_8690316cae);
-        let k_4568c5f441 = h_29922afeb7;
+        let h_c01c79368a = -(h_02fd34d3b9);
+        let k_4568c5f441 = h_c01c79368a;
         let k_456b6690c7 = h_db941e9a01;
         let h_0ea873354c = -(h_f5b612bf1d);
         let h_cb7d37c4ee = h_0ea873354c + h_21ec125b0d;
@@ -7210,10 +7652,8 @@ impl<T: Real> Prepared<T> {
         let h_b1f05959b3 = h_48f79d58f2 * h_e004a6fd8f;
         let k_459827537f = h_b1f05959b3;
         let k_459828537f = h_2f34cecc51;
-        let h_f39e176679 = h_a1b561a869 * ramp_modulus;
-        let h_fa3ef22982 = h_8ea43dce80 + h_f39e176679;
-        let h_5bd5bf482f = h_dd4e3fdbc6 * h_fa3ef22982;
-        let k_459829537f = h_5bd5bf482f;
+        let h_a79235a3c6 = h_b0834ad65e * h_dd4e3fdbc6;
+        let k_459829537f = h_a79235a3c6;
         let h_1014af7b72 = -(h_ccb440cb18);
         let h_a545e49ba6 = h_1014af7b72 * h_941a97c971;
         let k_45ab245809 = h_a545e49ba6;
@@ -7241,6 +7681,7 @@ impl<T: Real> Prepared<T> {
         let k_4623072c6f = h_1fe9c8964e;
         let k_4627ecea1d = h_21e4471d26;
         let k_4637c3ad6b = h_21e4471d26;
+        let k_4637e05466 = support_d;
         let k_46393eabee = h_36b281030b;
         let k_46555bde1a = h_1fe9c8964e;
         let k_46792cad53 = h_bf42b846d7;
@@ -7251,23 +7692,22 @@ impl<T: Real> Prepared<T> {
         let k_46a021f0a5 = rocket_mass;
         let k_46b43f7863 = h_a433cd5aea;
         let k_46d0231654 = h_1fe9c8964e;
-        let h_1f806be38d = T::c(-4.0) * h_4caf691911;
-        let h_3df42500bd = h_1f806be38d + h_2e1d482cea;
-        let h_37576a4904 = h_3df42500bd * ramp_length;
         let h_935830ed2d = h_49de9da116 * h_f5407d007e;
-        let h_3c2561c134 = h_37576a4904 + h_935830ed2d;
-        let h_bdc4a21dac = h_3c2561c134 * h_a4c113b7e6;
-        let h_0d91835bae = T::c(0.000462962962962963) * h_bdc4a21dac;
-        let k_46da5e665c = h_0d91835bae;
+        let h_1f806be38d = T::c(-4.0) * h_4caf691911;
+        let h_4f6470db36 = h_1f806be38d + h_ee43d82250;
+        let h_ab50124f0c = h_4f6470db36 * ramp_length;
+        let h_4f6a859b04 = h_935830ed2d + h_ab50124f0c;
+        let h_6672049017 = h_4f6a859b04 * h_a4c113b7e6;
+        let h_8ba4d02686 = T::c(0.000462962962962963) * h_6672049017;
+        let k_46da5e665c = h_8ba4d02686;
         let k_46e5c94bb9 = h_9c5d099a67;
         let h_3eb93a0465 = h_bb9fa26f7c * h_ed4a788427;
         let h_b838975413 = h_3eb93a0465 + h_e08e09f032;
         let h_3b4a6a2432 = h_b838975413 * h_fd98ba20ee;
         let k_46ec6ced32 = h_3b4a6a2432;
         let h_3cffaafd0c = h_6de98724e1 + h_93ec445ea7;
-        let h_0766cc177e = h_3cffaafd0c * h_919cbba54a;
-        let h_8707a17186 = T::c(2.0) * h_0766cc177e;
-        let k_470d257eba = h_8707a17186;
+        let h_5e1d99ca6d = h_16bf5b07a1 * h_3cffaafd0c;
+        let k_470d257eba = h_5e1d99ca6d;
         let k_4749885c81 = h_9f5de77dd2;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
@@ -7276,7 +7716,7 @@ impl<T: Real> Prepared<T> {
         let k_477bcbdb2e = h_35a805d968;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_477ec8959b = h_d292020d06;
-        let k_477ec9959b = h_f73e90d628;
+        let k_477ec9959b = h_e9efda2a65;
         let k_477eca959b = h_e9749bbabc;
         let k_4786d7a738 = h_1fe9c8964e;
         let k_4788dc8f18 = h_0e81779363;
@@ -7284,8 +7724,8 @@ impl<T: Real> Prepared<T> {
         let k_47a6cbccb3 = h_c57e2a933e;
         let k_47c2c5f907 = h_14bd3e67c9;
         let k_47c6890d81 = rocket_mass;
-        let h_ba456dc6f2 = h_16bb0c2146 * h_33c701d0f8 * h_c5fef3dd1e;
-        let k_47cae5edfd = h_ba456dc6f2;
+        let h_9c71a8630f = h_9241d53e48 * h_c5fef3dd1e;
+        let k_47cae5edfd = h_9c71a8630f;
         let k_47ccc1a20a = h_0e81779363;
         let k_47cd7f3707 = h_0e81779363;
         let k_47e33b7dac = h_0e81779363;
@@ -7355,16 +7795,16 @@ impl<T: Real> Prepared<T> {
         let h_e5b1987375 = h_024bef8227 * h_acb958e094;
         let k_4b1377c1d2 = h_e5b1987375;
         let k_4b26189766 = h_e4e1dfedef;
-        let h_5e8bafe75a = h_87d2343fff * h_bc73c02096;
+        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
+        let h_b77c4c7fec = h_725fd782fd * h_adf94cd3c4;
         let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
-        let h_b6e19d6943 = h_5e8bafe75a + h_a60928d56e + h_b341cf0263;
-        let h_0398e1e61e = h_b6e19d6943 * ramp_support;
-        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
-        let h_c2701793d0 = h_0398e1e61e + h_5a62e50026 + h_a699831094;
-        let h_9b40b49b0d = h_c2701793d0 * h_f8cff2ec95;
-        let k_4b52294c8c = h_9b40b49b0d;
+        let h_df6153d4bf = T::c(6.0) * h_87d2343fff * h_c538eca1d5;
+        let h_93328ac0aa = h_a60928d56e + h_b341cf0263 + h_df6153d4bf;
+        let h_d23ceb5a7f = h_93328ac0aa * ramp_support;
+        let h_9cc9eed43f = h_5a62e50026 + h_b77c4c7fec + h_d23ceb5a7f;
+        let h_7144a91cb8 = h_9cc9eed43f * h_f8cff2ec95;
+        let k_4b52294c8c = h_7144a91cb8;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
         let k_4b79484b14 = h_1fe9c8964e;
@@ -7415,6 +7855,7 @@ impl<T: Real> Prepared<T> {
         let k_4dcaed4fc1 = h_c1d6640ec3;
         let k_4de39f6dfb = h_f723d41944;
         let k_4de704b7aa = h_25453806ba;
+        let k_4df8850817 = h_4d007922bb;
         let k_4e0802f7cd = h_07915b0ca8;
         let k_4e10a6b380 = h_a545e49ba6;
         let k_4e2cd504cf = h_30681fcf3b;
@@ -7481,10 +7922,8 @@ impl<T: Real> Prepared<T> {
         let k_50447b1f1b = rocket_mass;
         let k_5046052a84 = h_044b63e788;
         let k_505110ae66 = h_1fe9c8964e;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
-        let h_84a6fb7450 = -(h_058ed069f4);
-        let k_50577989c3 = h_84a6fb7450;
+        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
+        let k_50577989c3 = h_58b8d9c32e;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a85066c = h_1fe9c8964e;
         let k_505db2a7d1 = h_4f6e71a2e4;
@@ -7507,20 +7946,18 @@ impl<T: Real> Prepared<T> {
         let k_51219514f2 = h_16acf1b3d3;
         let k_515748892a = h_e440db9e8a;
         let k_516a4d2252 = h_0e81779363;
-        let h_1f96eb0c6f = h_114e6d5141 + h_1a3d66ffaa + h_8cf89c6b89;
-        let h_2c6f298247 = gravity * h_1f96eb0c6f;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_36281abd82 = h_0b22b51638 * turret_mass;
         let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_c10479e92b = h_2c6f298247 + h_36281abd82 + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_c10479e92b;
+        let h_cc6fa2e73c = gravity * h_58f74e0e2c;
+        let h_d87dead1b2 = h_80f4b1769f + h_c0d7fc20c4 + h_cc6fa2e73c;
+        let k_5183c758dd = h_d87dead1b2;
+        let h_994cd6d45d = h_98215528fe + h_bcaa8d1793;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_8b6788f7fd = carriage_mass + h_50f153c6d9 + riding_mass;
-        let h_8fd3ac1490 = gravity * h_8b6788f7fd;
-        let h_994cd6d45d = h_98215528fe + h_bcaa8d1793;
-        let h_8529b2e58a = h_21b536a3ca + h_8fd3ac1490 + h_994cd6d45d;
-        let k_5183c858dd = h_8529b2e58a;
+        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
+        let h_556fc126fb = h_5014c7988d + riding_mass;
+        let h_b9b9bf9313 = gravity * h_556fc126fb;
+        let h_61faa330d1 = h_994cd6d45d + h_b9b9bf9313;
+        let k_5183c858dd = h_61faa330d1;
         let k_5186b7ebb5 = h_9b5e1a4152;
         let k_5195d895df = h_fc69cb6b99;
         let k_51ac1960c7 = h_fc69cb6b99;
@@ -7538,6 +7975,9 @@ impl<T: Real> Prepared<T> {
         let k_52849191fd = h_1fe9c8964e;
         let k_5298dc76bb = h_1fe9c8964e;
         let k_52b4c812bc = h_0e81779363;
+        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
+        let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
+        let k_5304431e89 = h_267e7ec33e;
         let k_53048928b5 = h_35a805d968;
         let k_5327328cda = h_0e81779363;
         let k_532780d50c = h_5249c27cc6;
@@ -7545,6 +7985,7 @@ impl<T: Real> Prepared<T> {
         let k_532ca8ebcf = rocket_mass;
         let k_5330672101 = h_bf42b846d7;
         let k_5340ab7ac3 = rocket_mass;
+        let k_53af721c0f = h_5361d08556;
         let k_53b47fd103 = h_f333e14148;
         let k_53c303a22a = h_1fe9c8964e;
         let k_53cfebd969 = h_8cf89c6b89;
@@ -7637,20 +8078,19 @@ impl<T: Real> Prepared<T> {
         let h_b103bcb37b = h_2ef6e4b00f * h_e7de4569a5;
         let h_532f78df3b = T::c(-0.06666666666666667) * h_b103bcb37b;
         let k_56677a2957 = h_532f78df3b;
-        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
         let h_4f8333164d = h_941a97c971 * h_a272403f70;
         let k_566b0e13a0 = h_4f8333164d;
         let h_2a4d71cd36 = T::c(6.0) * h_2af7478010;
         let h_fadd90c5f1 = h_3d4163b9a1 * h_f5407d007e;
-        let h_79b0fcc710 = h_2e1d482cea + h_fadd90c5f1;
-        let h_6787e80cb4 = h_79b0fcc710 * ramp_length;
-        let h_b3454beaa1 = h_2a4d71cd36 + h_6787e80cb4;
-        let h_7401ca4e81 = h_b3454beaa1 * ramp_length;
-        let h_38feaef4c0 = h_03ab05a43e + h_7401ca4e81;
-        let h_5e4cbd2432 = T::c(-0.00009259259259259259) * h_38feaef4c0 * h_c1578ba6c4;
-        let k_5672f05a11 = h_5e4cbd2432;
+        let h_a1c9fb33e7 = h_ee43d82250 + h_fadd90c5f1;
+        let h_c6f7380969 = h_a1c9fb33e7 * ramp_length;
+        let h_81f6a71160 = h_2a4d71cd36 + h_c6f7380969;
+        let h_cb80964b07 = h_81f6a71160 * ramp_length;
+        let h_64024370ec = h_03ab05a43e + h_cb80964b07;
+        let h_a9cea267ae = T::c(-0.00009259259259259259) * h_64024370ec * h_c1578ba6c4;
+        let k_5672f05a11 = h_a9cea267ae;
         let h_9131c2793d = h_77c8e3be9f * h_e004a6fd8f;
         let k_5692d97a86 = h_9131c2793d;
         let k_56a4c4562a = h_1fe9c8964e;
@@ -7696,11 +8136,17 @@ impl<T: Real> Prepared<T> {
         let k_573e644831 = h_0e81779363;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
+        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
+        let k_575ce5e652 = h_f07bf053a0;
+        let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
+        let k_575ce6e652 = h_80964c2109;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let k_575cece652 = h_f91dbb0a8f;
         let k_579e22fcdc = rocket_mass;
         let k_57c546ffbe = h_30681fcf3b;
         let k_57cbf2769e = h_0e81779363;
         let k_57dff443ee = h_0e81779363;
-        let k_57f2eddef9 = h_f73e90d628;
+        let k_57f2eddef9 = h_e9efda2a65;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
         let h_a009573cd8 = T::c(-5.0) * h_f14d3853ae;
@@ -7740,8 +8186,8 @@ impl<T: Real> Prepared<T> {
         let k_5947e29709 = h_21e4471d26;
         let k_595d0b0707 = h_954820f756;
         let k_595f39f865 = h_1fe9c8964e;
-        let h_e7755f9922 = h_a272403f70 * h_d16e7331ff;
-        let k_59654099b2 = h_e7755f9922;
+        let h_2199a9c853 = h_c5fef3dd1e * ramp_support;
+        let k_59654099b2 = h_2199a9c853;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_596bcf9b1a = rocket_mass;
         let k_5993664321 = h_26aa5a91c1;
@@ -7768,6 +8214,7 @@ impl<T: Real> Prepared<T> {
         let k_5a355819eb = h_a78c525189;
         let k_5a449d7d1f = h_07915b0ca8;
         let k_5a470ac555 = h_0e81779363;
+        let k_5a4caae0f8 = h_4d007922bb;
         let k_5a5631cfeb = h_fc69cb6b99;
         let h_513145bb64 = -(h_77c7027acc);
         let k_5a80e1380f = h_513145bb64;
@@ -7780,9 +8227,15 @@ impl<T: Real> Prepared<T> {
         let k_5a9b5f3856 = h_30681fcf3b;
         let k_5a9c457388 = h_fc69cb6b99;
         let k_5ac37c3d00 = h_34d80ee1b5;
+        let k_5ad8f6d92c = h_ba7a1a7754;
+        let h_01bf1180a6 = h_446a32e2b9 * h_b0834ad65e;
+        let k_5ad8f8d92c = h_01bf1180a6;
+        let k_5ad8f9d92c = h_f703b2a959;
         let k_5ae6e86557 = h_a0aed43cf9;
         let k_5afdbc74e2 = h_fc69cb6b99;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
+        let h_0b22b51638 = gravity * turret_x;
         let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0b02826d = h_0e81779363;
@@ -7804,6 +8257,7 @@ impl<T: Real> Prepared<T> {
         let h_f8ea421f25 = h_0f5a6edc7a * h_80dc25f3a1;
         let k_5bfe977bd4 = h_f8ea421f25;
         let k_5c101be8c2 = h_21e4471d26;
+        let k_5c111de8e9 = h_0b606b693e;
         let k_5c37527d04 = h_0e81779363;
         let k_5c3ad8745b = h_14bd3e67c9;
         let k_5c4792aca9 = h_0e81779363;
@@ -7830,6 +8284,9 @@ impl<T: Real> Prepared<T> {
         let k_5d35e26df4 = h_5cf094452b;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
+        let k_5d4218d49e = h_0755ca5e96;
+        let k_5d421dd49e = h_743bc58505;
+        let k_5d421ed49e = h_60ff22d6da;
         let k_5d61629a6f = h_5249c27cc6;
         let k_5d716373a6 = h_81bd18424b;
         let k_5d798c382a = rocket_mass;
@@ -7872,6 +8329,7 @@ impl<T: Real> Prepared<T> {
         let k_5f382d36fa = h_072857ccf1;
         let k_5f3bd96891 = h_35a805d968;
         let k_5f44c1019f = rocket_mass;
+        let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f5a889a86 = h_1fe9c8964e;
         let k_5f5e8ebaa1 = h_1fe9c8964e;
         let k_5f650b569e = rocket_mass;
@@ -7887,6 +8345,7 @@ impl<T: Real> Prepared<T> {
         let k_5fed8347fd = h_0e81779363;
         let k_5feeacf18c = h_0e81779363;
         let k_5fff2dc21c = h_26aa5a91c1;
+        let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
         let k_6013f2355f = h_1fe9c8964e;
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
@@ -7903,8 +8362,8 @@ impl<T: Real> Prepared<T> {
         let k_60a5dfea82 = h_1fe9c8964e;
         let k_60aa4b0428 = h_0e81779363;
         let k_60b17fa53c = h_6d86ecf403;
-        let h_b0db85eb86 = T::c(0.00009259259259259259) * h_0246ec1e11;
-        let k_60c78afe94 = h_b0db85eb86;
+        let h_273588e5c9 = T::c(0.00009259259259259259) * h_15a189ef43;
+        let k_60c78afe94 = h_273588e5c9;
         let k_60cb915bba = h_0e81779363;
         let k_60d42db0e5 = h_07988d776a;
         let k_60e5ca7a14 = h_e12c88439f;
@@ -7960,8 +8419,8 @@ impl<T: Real> Prepared<T> {
         let k_6289cf7ead = rocket_mass;
         let k_628c68eee9 = h_35ac32db74;
         let k_629098cf6b = h_1fe9c8964e;
-        let h_c9fa04dd50 = T::c(-2.0) * h_e0a3ef142e;
-        let k_62aba317d1 = h_c9fa04dd50;
+        let h_ea2e28c85b = T::c(-2.0) * h_ca1388b654;
+        let k_62aba317d1 = h_ea2e28c85b;
         let k_62aba417d1 = h_fbc7554c3c;
         let k_62ae6e63a3 = h_6d86ecf403;
         let k_62c12cfdfb = h_4f6e71a2e4;
@@ -7971,24 +8430,25 @@ impl<T: Real> Prepared<T> {
         let k_62fa71db5f = h_5674751183;
         let k_62fb838068 = h_5912a2e5e6;
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_55a308d4c4 = h_77872a87cf + h_e41728780e;
-        let h_1629119734 = chassis_mass + h_55a308d4c4;
-        let h_6081f17cd9 = -(h_1629119734);
-        let h_a95cd6e93d = h_42d3ff96dd + h_6081f17cd9;
-        let k_63007344cc = h_a95cd6e93d;
+        let h_1dcbdce02b = chassis_mass + h_77872a87cf + h_e41728780e;
+        let h_6735c3c890 = -(h_1dcbdce02b);
+        let h_ccd5d68ec4 = h_42d3ff96dd + h_6735c3c890;
+        let k_63007344cc = h_ccd5d68ec4;
         let k_631e5de06a = h_35a805d968;
-        let k_6321a5877a = h_ff03bfcb95;
+        let k_6321a5877a = h_0b5ca45f63;
         let k_632e224fed = h_1fe9c8964e;
         let h_3de849288f = T::c(-0.004761904761904762) * h_8e9e5f4f1c;
         let k_6350f6e2f5 = h_3de849288f;
         let k_6355159a8c = h_fc69cb6b99;
         let k_6359dcd9f7 = h_efe7cf7d7a;
         let k_6392e76444 = rocket_mass;
-        let k_63a0f8a0a5 = h_5549404350;
+        let k_63a0f8a0a5 = h_993debab13;
         let k_63a169ad25 = h_2d778736f7;
         let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_63e509ca0c = h_4f821bc036;
         let k_640ebbeea6 = h_f333e14148;
         let k_640eccf023 = h_14bd3e67c9;
         let k_6428064f87 = h_4f6e71a2e4;
@@ -8007,7 +8467,15 @@ impl<T: Real> Prepared<T> {
         let k_64bf1f8d5f = h_2e8bc669e9;
         let k_64c05ae2bb = h_e440db9e8a;
         let k_64db83b73c = h_36b281030b;
-        let k_64e1ac487a = h_5549404350;
+        let h_1c2c68bd0b = h_3318d686ec * h_c0a22ca4b2;
+        let h_5ee43fae43 = h_c0a22ca4b2 * h_dbe9b7782f;
+        let h_584d2f45dd = h_1c2c68bd0b + h_5ee43fae43;
+        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
+        let h_b413792d78 = h_584d2f45dd * h_dcda773cf9;
+        let k_64ded30da2 = h_b413792d78;
+        let k_64ded40da2 = h_743bc58505;
+        let k_64ded50da2 = h_0755ca5e96;
+        let k_64e1ac487a = h_993debab13;
         let k_64e4cdd727 = h_0e81779363;
         let k_650c1e7e6d = rocket_mass;
         let k_6516e4e643 = h_2d778736f7;
@@ -8015,6 +8483,7 @@ impl<T: Real> Prepared<T> {
         let k_65205389a2 = h_e440db9e8a;
         let h_bca96e44b7 = T::c(0.002777777777777778) * h_ed43358772;
         let k_652fb87bd5 = h_bca96e44b7;
+        let k_6533460638 = h_967e269873;
         let k_6540907dce = h_91dc6af96d;
         let k_6552b1ade0 = h_c57e2a933e;
         let k_6554d7a156 = h_0e81779363;
@@ -8023,6 +8492,11 @@ impl<T: Real> Prepared<T> {
         let k_65631e3a82 = rocket_mass;
         let k_65723fe20c = h_1fe9c8964e;
         let k_65840a01ef = h_35a805d968;
+        let k_659fd91b53 = h_99df8dd0e0;
+        let h_a7f388634c = h_3261eb91fd + h_ec0745ffa8;
+        let h_a49ed7322c = h_3f5f94e20c * h_a7f388634c;
+        let k_659fdf1b53 = h_a49ed7322c;
+        let k_659fe01b53 = h_f3cc4d168e;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_e13bded230;
@@ -8043,9 +8517,15 @@ impl<T: Real> Prepared<T> {
         let k_67100fb6ea = rocket_mass;
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
-        let k_672b28d3ba = h_8690316cae;
+        let k_672b28d3ba = h_02fd34d3b9;
         let h_2a28717d63 = h_3133b7405f * h_a272403f70;
         let k_6733ea8ba6 = h_2a28717d63;
+        let k_6736d69731 = h_0755ca5e96;
+        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
+        let h_f5f936772f = h_2faa928368 * h_f52c39109a;
+        let k_6736d79731 = h_f5f936772f;
+        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
+        let k_6736d89731 = h_1b8d31875a;
         let k_675f477a7b = h_0e81779363;
         let k_6763f8210f = rocket_mass;
         let k_67804c3a59 = h_0e81779363;
@@ -8077,6 +8557,13 @@ impl<T: Real> Prepared<T> {
         let h_1768d5ac09 = T::c(0.016666666666666666) * h_8088e9d332;
         let k_68d0619562 = h_1768d5ac09;
         let k_68e9e089ca = h_ed4a788427;
+        let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
+        let k_68fa922416 = h_46e0128d6d;
+        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
+        let h_cd92ba0038 = h_16ba14c4a8 * h_c0a22ca4b2;
+        let k_68fa932416 = h_cd92ba0038;
+        let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
+        let k_68fa952416 = h_f927caf680;
         let h_8aa179327b = h_68621a323f * h_9dd13e57af;
         let k_68fffe0370 = h_8aa179327b;
         let h_e5267c3834 = T::c(0.03333333333333333) * h_b103bcb37b;
@@ -8100,6 +8587,7 @@ impl<T: Real> Prepared<T> {
         let k_6a0a5ddb40 = h_0e81779363;
         let k_6a1d1ba1fe = h_c57e2a933e;
         let k_6a272ea8c9 = h_0e81779363;
+        let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6a6aa25799 = rocket_mass;
         let k_6a71aacf42 = h_3e90b964c2;
         let k_6a7e32629b = rocket_mass;
@@ -8119,6 +8607,9 @@ impl<T: Real> Prepared<T> {
         let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6adc632f4e = h_35ac32db74;
         let k_6aeef0126d = h_21e4471d26;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
+        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
+        let k_6b01cee5fc = h_48ed08adf3;
         let k_6b1d860206 = h_36b281030b;
         let k_6b20bb0152 = h_0e81779363;
         let k_6b36d47439 = pivot_z;
@@ -8138,6 +8629,11 @@ impl<T: Real> Prepared<T> {
         let k_6c1df52d74 = h_1fe9c8964e;
         let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
         let k_6c33cc031e = h_9660b1c42b;
+        let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
+        let k_6c3e37b6f5 = h_3728b8ff5b;
+        let h_184821f600 = T::c(-6.0) * ramp_modulus;
+        let h_d55def9027 = h_184821f600 * h_d16e7331ff;
+        let k_6c3e38b6f5 = h_d55def9027;
         let k_6c5a97e13b = h_f0eea8786f;
         let k_6c77e94c7f = h_6cfe49d3e3;
         let h_ad07422319 = h_3d4163b9a1 + h_f4a43e6de7;
@@ -8182,6 +8678,7 @@ impl<T: Real> Prepared<T> {
         let k_6e12e97333 = h_409d06660d;
         let k_6e20c9869a = pivot_z;
         let k_6e2b64f99b = h_14bd3e67c9;
+        let k_6e341a79a9 = ground_stiffness;
         let k_6e3b2da709 = h_4f6e71a2e4;
         let k_6e55723739 = h_30681fcf3b;
         let k_6e559e420b = h_1fe9c8964e;
@@ -8195,6 +8692,8 @@ impl<T: Real> Prepared<T> {
         let k_6e9d8e3f64 = h_0e81779363;
         let k_6ec4627d78 = h_d4ae6b4f7b;
         let k_6ed44fe8eb = h_0e81779363;
+        let k_6edd484365 = h_5361d08556;
+        let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
         let k_6ee3ae054d = h_ecefdf1771;
         let k_6ee492f50a = h_35a805d968;
@@ -8214,7 +8713,7 @@ impl<T: Real> Prepared<T> {
         let k_6fc711ef18 = h_e440db9e8a;
         let k_6fc81ca01d = h_4f6e71a2e4;
         let k_6fd08e6409 = h_82ff04d8e4;
-        let k_6fd08f6409 = h_6f434fb280;
+        let k_6fd08f6409 = h_a140bdf107;
         let k_6fe0e2cbc9 = h_1fa89cd628;
         let k_6ff51589ca = rocket_mass;
         let k_70057edc7a = h_a103bf06df;
@@ -8240,13 +8739,11 @@ impl<T: Real> Prepared<T> {
         let k_70b9437a3e = h_2d778736f7;
         let k_70c4c91480 = rocket_mass;
         let k_70c6ce0a64 = rocket_mass;
-        let k_70cfcec719 = h_5bd5bf482f;
+        let k_70cfcec719 = h_a79235a3c6;
         let k_70cfcfc719 = h_056388997e;
         let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
         let k_70cfd4c719 = h_3e2429f370;
-        let k_70e613853d = h_0128cfb059;
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
-        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let k_70e613853d = h_e903e5b1b0;
         let h_d0bbe617b5 = h_8cf0c3a677 + h_9fd0b682e0;
         let h_1f6a9abe78 = h_d0bbe617b5 * h_ee448f11f7;
         let k_70e618853d = h_1f6a9abe78;
@@ -8260,16 +8757,15 @@ impl<T: Real> Prepared<T> {
         let h_9ffe4d7c86 = T::c(0.002380952380952381) * h_a9383bb7bf;
         let k_70e65eedaa = h_9ffe4d7c86;
         let k_70eff6e225 = h_1fe9c8964e;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
-        let k_70f0f40fed = h_f20a55a57c;
+        let h_de06e4ef7b = h_8d11b9362b * h_9ffefc4aa0 * h_a272403f70;
+        let k_70f0f40fed = h_de06e4ef7b;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
         let k_70f0f50fed = h_5f64975815;
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
         let k_70f0f60fed = h_5718c5faee;
         let k_70feb17777 = h_30681fcf3b;
-        let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
-        let k_710bdd553b = h_f3c8361ba7;
+        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
+        let k_710bdd553b = h_3d7cf63044;
         let k_713ca937c2 = h_0e81779363;
         let k_7140c5933e = h_35ac32db74;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
@@ -8280,6 +8776,12 @@ impl<T: Real> Prepared<T> {
         let k_71861bc194 = h_0e81779363;
         let k_71bf6e231e = rocket_mass;
         let k_71c45de9a4 = h_9ffe4d7c86;
+        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
+        let h_dc67f69fea = h_1c2c68bd0b + h_a6b5d2e3ee;
+        let h_53fb984141 = h_dc67f69fea * h_dcda773cf9;
+        let k_71d458f691 = h_53fb984141;
+        let k_71d459f691 = h_743bc58505;
+        let k_71d45ef691 = h_0755ca5e96;
         let k_71d823114c = h_1fe9c8964e;
         let k_7217da1f72 = rocket_mass;
         let k_721e0cdbcc = h_0e81779363;
@@ -8361,6 +8863,11 @@ impl<T: Real> Prepared<T> {
         let k_776af80937 = h_e13bded230;
         let k_777493ba3b = h_0e81779363;
         let k_778fe532e9 = h_0e81779363;
+        let k_779b6e5cf6 = h_0755ca5e96;
+        let h_24b6c807e5 = h_1c2c68bd0b + h_2b062210a1;
+        let h_f3e20405b5 = h_24b6c807e5 * h_dcda773cf9;
+        let k_779b745cf6 = h_f3e20405b5;
+        let k_779b755cf6 = h_743bc58505;
         let k_77a3e02774 = h_0e81779363;
         let k_77a768a86d = h_21e4471d26;
         let k_77bd1b4803 = h_0c6601f26d;
@@ -8402,6 +8909,7 @@ impl<T: Real> Prepared<T> {
         let h_7a2d8bcca2 = h_701650fcbe * h_c1578ba6c4;
         let h_be97b72d33 = T::c(-0.004761904761904762) * h_7a2d8bcca2;
         let k_78d93165a4 = h_be97b72d33;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let k_78f88d30e9 = h_2e8bc669e9;
         let k_793546e377 = h_c57e2a933e;
         let k_7942dfe173 = h_ecefdf1771;
@@ -8465,6 +8973,7 @@ impl<T: Real> Prepared<T> {
         let k_7ce58f6050 = rocket_mass;
         let k_7d07bfdfcb = h_bf42b846d7;
         let k_7d28a57c4a = rocket_mass;
+        let k_7d36791c3b = h_4604118f2b;
         let k_7d51887a5e = h_e14fd72b95;
         let k_7d518d7a5e = h_5361d08556;
         let k_7d5bea5a1c = h_35a805d968;
@@ -8505,7 +9014,7 @@ impl<T: Real> Prepared<T> {
         let k_7f736f19c9 = h_7b40b2fdf4;
         let h_9dd44dde0b = h_23f4664f87 * h_f95a41e4f7;
         let k_7f74223e67 = h_9dd44dde0b;
-        let k_7f74233e67 = h_cac313a8bc;
+        let k_7f74233e67 = h_557d1a4f1d;
         let k_7f74cfba83 = h_c57e2a933e;
         let h_351efbea5e = girder_damping * h_8925896125;
         let k_7f8482e8ac = h_351efbea5e;
@@ -8517,7 +9026,6 @@ impl<T: Real> Prepared<T> {
         let k_7fbd6549d3 = h_9b5e1a4152;
         let k_7fe2ee826a = rocket_mass;
         let k_8021e40b56 = h_1fe9c8964e;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802587898f = h_21e4471d26;
@@ -8548,7 +9056,6 @@ impl<T: Real> Prepared<T> {
         let k_81bd78f7d6 = h_1fe9c8964e;
         let k_81bdd02c93 = h_1fe9c8964e;
         let k_81d8e4e534 = rocket_mass;
-        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let k_81f534afe3 = h_d222732a69;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_820775e397 = h_e440db9e8a;
@@ -8570,7 +9077,9 @@ impl<T: Real> Prepared<T> {
         let k_82ffbb9617 = h_35a805d968;
         let k_83044f28bd = h_1fe9c8964e;
         let k_831dd23722 = h_fc69cb6b99;
+        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
         let k_83759876da = h_0e81779363;
         let k_838bc06adb = h_a78c525189;
@@ -8607,7 +9116,7 @@ impl<T: Real> Prepared<T> {
         let k_8571e357fe = h_0e81779363;
         let k_857522c2a9 = h_a0c9da60ba;
         let k_859b1f28f9 = h_0e81779363;
-        let k_85a77af39c = h_ff03bfcb95;
+        let k_85a77af39c = h_0b5ca45f63;
         let k_85adea0059 = h_0d574c00b7;
         let k_85adee8ded = rocket_mass;
         let k_85b5bfcffe = h_17b0f35230;
@@ -8672,12 +9181,14 @@ impl<T: Real> Prepared<T> {
         let k_888862a81a = h_9ffe4d7c86;
         let k_888863a81a = h_9c01034b72;
         let k_888c6673f5 = rocket_mass;
-        let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
-        let k_888dc32991 = h_8bd9ef57a1;
+        let h_56bd678d62 = turret_mass * turret_z;
+        let h_09db680b86 = T::c(-2.0) * h_56bd678d62;
+        let k_888dc32991 = h_09db680b86;
         let k_888f90afa3 = h_c57e2a933e;
         let k_88bafb0ecf = h_9c01034b72;
         let k_88d3e3da30 = rocket_mass;
         let k_88e67c5112 = h_32bbf3d76a;
+        let k_88e9e1c57c = h_967e269873;
         let k_8915ac3eb0 = h_f9c32c44b4;
         let k_891f82bdba = h_1fe9c8964e;
         let k_893b29d0ba = h_1fe9c8964e;
@@ -8691,6 +9202,10 @@ impl<T: Real> Prepared<T> {
         let k_89ef25d351 = h_c51b06fcd5;
         let k_89f93464f4 = h_4f6e71a2e4;
         let k_8a0ec0f2de = h_5cf094452b;
+        let k_8a3ed26f2b = h_743bc58505;
+        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
+        let k_8a3ed36f2b = h_4907387f8b;
+        let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a750baa85 = h_1fe9c8964e;
         let k_8a85e89091 = h_6e328098a7;
@@ -8701,6 +9216,7 @@ impl<T: Real> Prepared<T> {
         let k_8ac3621ba3 = h_faf5cc7876;
         let k_8ac61c88dc = h_e13bded230;
         let k_8ad48da548 = h_bcaa8d1793;
+        let k_8ad85435e5 = h_f490559b3d;
         let k_8aedcd0a46 = h_35ac32db74;
         let k_8af8367f96 = h_0560d9258f;
         let h_e4e400074a = h_3133b7405f * h_a09ea164a6;
@@ -8712,9 +9228,10 @@ impl<T: Real> Prepared<T> {
         let k_8b268713be = h_14bd3e67c9;
         let k_8b27276ba3 = h_c66ccfd1ff;
         let k_8b272a6ba3 = h_c66ccfd1ff;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
-        let k_8b29212920 = h_77d7539ee5;
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
+        let k_8b29212920 = h_86c0c2746a;
         let h_999ef8c39d = T::c(1.8) * h_5b5b6c174c * h_d16e7331ff;
         let k_8b334c4892 = h_999ef8c39d;
         let h_6dcc6608a2 = T::c(-1.5) * h_6b2b0b1f89 * h_e283b5818b;
@@ -8732,12 +9249,22 @@ impl<T: Real> Prepared<T> {
         let k_8c02ec74ae = h_7e2b8bbce4;
         let k_8c05de0e1a = rocket_mass;
         let k_8c0661c9a1 = h_e12c88439f;
+        let k_8c156f7270 = h_0755ca5e96;
+        let h_94980d6351 = h_885feeb794 * h_c0a22ca4b2;
+        let h_5731141881 = h_2b062210a1 + h_94980d6351;
+        let h_88f406b02e = h_5731141881 * h_dcda773cf9;
+        let k_8c15717270 = h_88f406b02e;
+        let h_1e39b5a806 = h_5a507b23d5 * h_c0a22ca4b2;
+        let h_25706c6a93 = h_1e39b5a806 + h_94980d6351;
+        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
+        let h_f9f9c78b2e = h_25706c6a93 * h_e92dcde855;
+        let k_8c15727270 = h_f9f9c78b2e;
         let k_8c2028f00f = h_aa2ab089c3;
         let k_8c34c88e4a = h_aa8d9a0527;
         let k_8c50c13c9e = h_0e81779363;
         let k_8c67742f9d = rocket_mass;
         let k_8c8f6f1cbb = h_0e81779363;
-        let k_8ca2faede9 = h_5549404350;
+        let k_8ca2faede9 = h_993debab13;
         let k_8ca4d5c52c = h_fc69cb6b99;
         let k_8cb093992c = h_2eb53b7af0;
         let h_863e4fe176 = T::c(-0.009523809523809525) * h_7a2d8bcca2;
@@ -8747,7 +9274,7 @@ impl<T: Real> Prepared<T> {
         let k_8ce54b5d51 = h_1fe9c8964e;
         let k_8cf8584ac3 = h_0e81779363;
         let k_8cffe60660 = h_1fe9c8964e;
-        let k_8d0041e06a = h_ff03bfcb95;
+        let k_8d0041e06a = h_0b5ca45f63;
         let k_8d07713bc2 = h_30681fcf3b;
         let k_8d080f6cb7 = h_045ecb5c74;
         let k_8d154cbbf6 = h_4f6e71a2e4;
@@ -8803,8 +9330,8 @@ impl<T: Real> Prepared<T> {
         let h_578078bf3a = h_412a4b24c8 + h_ea4ca24eeb;
         let h_301c33e5b9 = h_578078bf3a * h_7fe5bc33dc;
         let k_8f854b01f5 = h_301c33e5b9;
-        let h_e895f703d6 = h_50f153c6d9 + h_55a308d4c4;
-        let k_8f8d6f1dec = h_e895f703d6;
+        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
+        let k_8f8d6f1dec = h_442a4a8258;
         let k_8fac629698 = h_efe7cf7d7a;
         let k_8fb73d7e7d = h_1fe9c8964e;
         let k_8fd497c83c = h_577813e658;
@@ -8816,6 +9343,7 @@ impl<T: Real> Prepared<T> {
         let k_907f348656 = h_1fe9c8964e;
         let k_9087c47036 = h_fc69cb6b99;
         let k_90d1ff6969 = h_36b281030b;
+        let k_90ed428cd7 = h_267e7ec33e;
         let k_90f85703b1 = h_15d1e0a303;
         let k_9101dcce3d = h_21e4471d26;
         let k_9102e42528 = h_3e90b964c2;
@@ -8836,13 +9364,20 @@ impl<T: Real> Prepared<T> {
         let k_923a752ab6 = h_e815a9d4b0;
         let k_923a762ab6 = h_7e0c3383e6;
         let k_924eb336c1 = rocket_mass;
+        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
+        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
+        let k_927f9cd8d6 = h_3a211e55a2;
+        let h_b73d64db87 = h_1e39b5a806 + h_1fe61274c2;
+        let h_b91bf46b87 = h_b73d64db87 * h_e92dcde855;
+        let k_927f9dd8d6 = h_b91bf46b87;
+        let k_927f9ed8d6 = h_0755ca5e96;
         let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_18acbfeee6;
         let k_92a3bd3a48 = h_5043f15532;
         let k_92abaff87e = h_4f6e71a2e4;
         let k_92acb52c64 = h_680523816a;
-        let h_970a600c21 = h_039d30e19a * h_6a512a8187;
-        let k_92e5cab0d5 = h_970a600c21;
+        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
+        let k_92e5cab0d5 = h_0173152e12;
         let k_92ef11e54e = h_0e81779363;
         let k_93039ce287 = h_0e81779363;
         let k_9335487bdc = rocket_mass;
@@ -8895,6 +9430,7 @@ impl<T: Real> Prepared<T> {
         let k_959c31460a = h_1fe9c8964e;
         let k_95a12325e2 = h_35a805d968;
         let k_95a811e614 = h_0c6601f26d;
+        let k_95b1c82ee3 = h_33490cc9f4;
         let k_95c7d497b5 = h_21e4471d26;
         let k_95f19b9157 = h_1fe9c8964e;
         let k_95f44aef93 = h_68e780515a;
@@ -8927,6 +9463,10 @@ impl<T: Real> Prepared<T> {
         let k_9715ca0eca = h_12bdff3d3a;
         let h_26bfa7a8eb = T::c(-3.6666666666666665) * h_4f37355a0a;
         let k_9715cb0eca = h_26bfa7a8eb;
+        let k_972420b7c3 = h_fed14a3e65;
+        let k_974465025b = h_42160b0de1;
+        let k_97446a025b = h_dbe7390e2b;
+        let k_97446b025b = h_41f604d4db;
         let k_974bb3a085 = h_0e81779363;
         let k_9751aed636 = h_1fe9c8964e;
         let k_9757e6d817 = h_14bd3e67c9;
@@ -8964,7 +9504,7 @@ impl<T: Real> Prepared<T> {
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99e4e9a1ec = h_1fe9c8964e;
         let k_99e626bcf2 = h_1fe9c8964e;
-        let k_99ef2ed39d = h_ba456dc6f2;
+        let k_99ef2ed39d = h_9c71a8630f;
         let k_9a64ebc0c6 = h_d3683a395c;
         let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
         let h_53c4d87414 = -(h_3d9ded0c16);
@@ -9021,6 +9561,7 @@ impl<T: Real> Prepared<T> {
         let k_9ca62317d2 = h_5cf094452b;
         let k_9cac8777e5 = h_36b281030b;
         let k_9cb78e4c62 = h_0e81779363;
+        let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d0d029147 = h_82fae38e37;
         let k_9d0d0907f6 = h_db941e9a01;
         let k_9d3358e44a = h_1fe9c8964e;
@@ -9038,6 +9579,7 @@ impl<T: Real> Prepared<T> {
         let k_9db818a3af = h_0e81779363;
         let k_9dbf433887 = h_e440db9e8a;
         let k_9dd8d79f57 = rocket_mass;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e219ee5cc = h_a78c525189;
         let k_9e219fe5cc = h_cbba484488;
@@ -9052,9 +9594,9 @@ impl<T: Real> Prepared<T> {
         let k_9ede5fd758 = rocket_mass;
         let k_9ee4fb3a23 = h_d4f37f5c2b;
         let k_9ee4fd3a23 = h_1f6a9abe78;
-        let h_48f5525a77 = h_86571934ae + h_9fd0b682e0;
-        let h_f58820e2db = h_48f5525a77 * h_9924183727;
-        let k_9ee4fe3a23 = h_f58820e2db;
+        let h_3f9e50dbc0 = h_9fd0b682e0 + h_ca58ee0edd;
+        let h_e82dcb1423 = h_3f9e50dbc0 * h_9924183727;
+        let k_9ee4fe3a23 = h_e82dcb1423;
         let k_9ef3e2a5a9 = h_0e81779363;
         let k_9ef670b76f = h_60480b58e3;
         let k_9ef8d0f3d6 = h_1fe9c8964e;
@@ -9097,7 +9639,7 @@ impl<T: Real> Prepared<T> {
         let k_a202a909b6 = h_0e81779363;
         let k_a2041816d4 = h_2d778736f7;
         let k_a212def8bd = h_9dd44dde0b;
-        let k_a212dff8bd = h_cac313a8bc;
+        let k_a212dff8bd = h_557d1a4f1d;
         let k_a2359fe62d = h_0e81779363;
         let k_a24bf3d10b = h_2d778736f7;
         let k_a26c1e41aa = h_30681fcf3b;
@@ -9123,7 +9665,7 @@ impl<T: Real> Prepared<T> {
         let k_a31f1319fb = h_36b281030b;
         let k_a33071f1c0 = h_1fe9c8964e;
         let k_a344ea744d = h_36b281030b;
-        let k_a3615b1cec = h_d25ade78a2;
+        let k_a3615b1cec = h_88368562fd;
         let k_a3652b37a6 = h_60480b58e3;
         let k_a36f8056d8 = h_3e90b964c2;
         let k_a3a34a006f = h_10a6d356c8;
@@ -9131,6 +9673,15 @@ impl<T: Real> Prepared<T> {
         let k_a3bd8a6a3f = h_36b281030b;
         let k_a3decc96cb = h_bcaa8d1793;
         let k_a3e212a7b7 = h_0e81779363;
+        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
+        let h_ca0c8d75ab = h_5ee43fae43 + h_b1dc79cb81;
+        let h_b229970a19 = h_9c6b370bd3 * h_ca0c8d75ab;
+        let k_a3e79e6b13 = h_b229970a19;
+        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
+        let h_db8ffcf730 = h_64f9ecf2c5 + h_dc12c3dcf6;
+        let h_255090a83a = h_6e7ee1f299 * h_db8ffcf730;
+        let k_a3e79f6b13 = h_255090a83a;
+        let k_a3e7a06b13 = h_0755ca5e96;
         let k_a3f51f8265 = h_5249c27cc6;
         let h_69fa9a5914 = h_25698bb85c * h_c1578ba6c4;
         let h_6a29700c39 = T::c(0.06666666666666667) * h_69fa9a5914;
@@ -9163,7 +9714,8 @@ impl<T: Real> Prepared<T> {
         let h_64438cf5ff = T::c(-0.002380952380952381) * h_91fec55cfb;
         let k_a57567d6b8 = h_64438cf5ff;
         let k_a5756cd6b8 = h_8aa179327b;
-        let k_a57efde10c = h_5e4cbd2432;
+        let k_a57a481143 = h_c66ccfd1ff;
+        let k_a57efde10c = h_a9cea267ae;
         let h_860b05e4a5 = T::c(-9.0) * h_8d11b9362b;
         let k_a5938d97f0 = h_860b05e4a5;
         let k_a59551a9ec = h_fa5a6f9328;
@@ -9176,7 +9728,7 @@ impl<T: Real> Prepared<T> {
         let k_a6261c0cd6 = h_55dc08d122;
         let k_a6281b3e73 = h_0e81779363;
         let k_a63e287564 = h_0e81779363;
-        let k_a6457b14de = h_ff03bfcb95;
+        let k_a6457b14de = h_0b5ca45f63;
         let k_a651fc757f = h_0e81779363;
         let k_a65dd8ca86 = h_e13bded230;
         let k_a663140f20 = rocket_mass;
@@ -9184,7 +9736,7 @@ impl<T: Real> Prepared<T> {
         let k_a6ae059537 = h_0e81779363;
         let k_a6be9fdde0 = h_5249c27cc6;
         let k_a6c0d2f617 = h_1fe9c8964e;
-        let k_a6c40483a8 = h_5549404350;
+        let k_a6c40483a8 = h_993debab13;
         let k_a6e5bc0256 = rocket_mass;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
@@ -9209,7 +9761,6 @@ impl<T: Real> Prepared<T> {
         let k_a81fdd5473 = h_1fe9c8964e;
         let k_a858b9beed = h_0e81779363;
         let k_a865efcd66 = h_e9749bbabc;
-        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
         let k_a865f0cd66 = h_a5d0dc9a0a;
         let k_a865f5cd66 = h_d292020d06;
         let k_a882e90d13 = h_9f6c29308b;
@@ -9221,14 +9772,16 @@ impl<T: Real> Prepared<T> {
         let k_a959f209c4 = rocket_mass;
         let k_a9957defa4 = h_0d574c00b7;
         let k_a996ce5b8a = h_0e81779363;
-        let h_e61878b512 = h_10abb4c9a9 * h_e7cfdfc78c;
-        let h_cda95fe96d = h_aaa856d68a * h_e61878b512;
-        let k_a9ad5181a8 = h_cda95fe96d;
+        let h_21e7844537 = h_10abb4c9a9 * h_aaa856d68a * h_e7cfdfc78c;
+        let k_a9ad5181a8 = h_21e7844537;
         let h_5a84e09532 = T::c(-0.002777777777777778) * h_bb9fa26f7c;
         let h_79ec2057e5 = h_5a84e09532 * h_f5407d007e;
         let k_a9cb45574e = h_79ec2057e5;
         let k_a9ea892cc9 = h_35ac32db74;
         let k_a9ee9df062 = h_8a5d9741b8;
+        let k_a9f52e44fc = h_4907387f8b;
+        let k_a9f52f44fc = h_743bc58505;
+        let k_a9f53044fc = h_0755ca5e96;
         let k_aa0dd07922 = h_1fe9c8964e;
         let k_aa3be63ba5 = h_0e81779363;
         let k_aa3dd9a907 = h_1fe9c8964e;
@@ -9264,6 +9817,14 @@ impl<T: Real> Prepared<T> {
         let k_ab7970653b = h_700148e033;
         let k_ab7976653b = h_7833f6f99f;
         let k_ab7977653b = h_2986915827;
+        let h_6c77a54879 = h_5ee43fae43 + h_ea41197f75;
+        let h_e311e9381c = h_6c77a54879 * h_dcda773cf9;
+        let k_ab7b9d0d1c = h_e311e9381c;
+        let h_ba0ecd9274 = h_98b86a2bc9 * h_c0a22ca4b2;
+        let h_29a99e7b26 = h_5a35bd2089 + h_ba0ecd9274;
+        let h_c7fed4c6de = T::c(-0.4) * h_29a99e7b26 * h_c2258727ec;
+        let k_ab7b9e0d1c = h_c7fed4c6de;
+        let k_ab7ba30d1c = h_0755ca5e96;
         let k_aba31e26d0 = h_30681fcf3b;
         let k_aba8daf191 = h_21e4471d26;
         let k_abcb06e416 = h_bcaa8d1793;
@@ -9278,6 +9839,14 @@ impl<T: Real> Prepared<T> {
         let k_ac2f71ebed = h_3de849288f;
         let h_c5b53f9080 = T::c(-0.009523809523809525) * h_e86efbc726;
         let k_ac2f72ebed = h_c5b53f9080;
+        let k_ac44f88863 = h_0755ca5e96;
+        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
+        let h_08314e5212 = h_5aefd6722e + h_dd7e511234;
+        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
+        let h_726a966c21 = h_08314e5212 * h_1015bd0f3d;
+        let k_ac44fa8863 = h_726a966c21;
+        let k_ac44fb8863 = h_743bc58505;
+        let k_ac9e9a7777 = h_48ed08adf3;
         let k_acc4b8ed38 = h_fc69cb6b99;
         let k_acc842125c = h_f9c32c44b4;
         let k_acd9278585 = h_4f6e71a2e4;
@@ -9304,6 +9873,9 @@ impl<T: Real> Prepared<T> {
         let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
+        let k_addcb2737e = h_0755ca5e96;
+        let k_addcb8737e = h_60ff22d6da;
+        let k_addcb9737e = h_743bc58505;
         let k_adfede41b8 = h_e9749bbabc;
         let k_ae00c508a5 = h_ed4a788427;
         let k_ae0f881cf2 = h_dfefcad078;
@@ -9350,7 +9922,7 @@ impl<T: Real> Prepared<T> {
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
         let k_aff469f90d = h_21e4471d26;
-        let k_b00acc8507 = h_8707a17186;
+        let k_b00acc8507 = h_5e1d99ca6d;
         let k_b017e92b79 = h_1fe9c8964e;
         let k_b01f20f47b = h_8a5d9741b8;
         let k_b035ce70bd = h_35ac32db74;
@@ -9364,13 +9936,12 @@ impl<T: Real> Prepared<T> {
         let k_b0a6a2b435 = h_0be27f79af;
         let k_b0b9045605 = h_0e81779363;
         let k_b0c0c37cc4 = h_c57e2a933e;
+        let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
         let k_b14340b226 = h_c57e2a933e;
         let h_2371b6781a = h_3079831a13 * h_c0a22ca4b2;
         let k_b14b717b67 = h_2371b6781a;
         let k_b14b777b67 = h_52f256f0bd;
-        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
-        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
         let h_df07babbef = h_5aefd6722e + h_a6b5d2e3ee;
         let h_4d2352093c = h_df07babbef * h_f21435e29b;
         let k_b14b787b67 = h_4d2352093c;
@@ -9406,26 +9977,24 @@ impl<T: Real> Prepared<T> {
         let h_f63ed7f01d = h_7fe5bc33dc * h_f950388be1;
         let k_b286fcb97d = h_f63ed7f01d;
         let k_b288980a17 = h_0e81779363;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
-        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
-        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
-        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
-        let k_b2a0e46813 = h_b13fc5f0e1;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_8ada4f61f5 = h_77872a87cf * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_5441570628 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_653e6e7365 + h_8ada4f61f5 + h_c46e96cf7f + h_d74796b8a0;
+        let h_b538b7e0f5 = T::c(3.0) * h_5441570628;
+        let h_be9c4a0391 = h_34c9c8f306 + h_b538b7e0f5;
+        let h_8c7bb38451 = T::c(0.16666666666666666) * h_be9c4a0391;
+        let k_b2a0e46813 = h_8c7bb38451;
         let k_b2da3ae6e5 = h_6a29700c39;
         let k_b2da3be6e5 = h_9d54cd2822;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2fc8eb1c2 = h_4f6e71a2e4;
         let k_b2fed9c954 = h_e13bded230;
@@ -9450,6 +10019,9 @@ impl<T: Real> Prepared<T> {
         let k_b3dff248c8 = h_35a805d968;
         let k_b4005776e8 = h_4f6e71a2e4;
         let k_b408d111d2 = h_fcc7898dfa;
+        let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
+        let k_b411686d12 = h_a5e911a62e;
+        let k_b411696d12 = h_4604118f2b;
         let k_b44784086f = h_32fb570c91;
         let k_b449bd4ec0 = h_84d361f065;
         let k_b47659a66e = h_c57e2a933e;
@@ -9459,17 +10031,16 @@ impl<T: Real> Prepared<T> {
         let k_b4eb5caedf = h_aa8d9a0527;
         let k_b4f37a817e = h_35ac32db74;
         let k_b5031b94b5 = h_35ac32db74;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
         let k_b50a769d57 = h_638d85818b;
         let k_b5212707a8 = h_aa8d9a0527;
         let h_0f56dfad33 = T::c(-3.0) * h_919cbba54a;
         let k_b525b9507e = h_0f56dfad33;
+        let h_0766cc177e = h_3cffaafd0c * h_919cbba54a;
         let k_b525ba507e = h_0766cc177e;
         let k_b556a6c941 = h_e13bded230;
-        let k_b5621741bc = h_f73e90d628;
+        let k_b5621741bc = h_e9efda2a65;
         let k_b56ca77443 = h_0e81779363;
         let k_b57059a22e = h_331fca0a92;
-        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
         let k_b5789f5119 = h_7a47dcd8bb;
         let k_b58274e53c = h_3e90b964c2;
         let k_b5a4cbaf4f = h_1fe9c8964e;
@@ -9553,12 +10124,15 @@ impl<T: Real> Prepared<T> {
         let k_b9e6c50ce9 = h_01921624db;
         let k_b9e6c60ce9 = h_b20aad09fe;
         let k_b9ec85ca5e = h_36b281030b;
-        let h_a769601d82 = T::c(0.5) * h_e895f703d6;
-        let k_b9f6876817 = h_a769601d82;
+        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
+        let k_b9f6876817 = h_6d0a480813;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba1d8bbcc9 = h_14c090ac45;
         let k_ba234264db = h_1fe9c8964e;
         let k_ba4022b846 = h_c57e2a933e;
+        let k_ba53c9b857 = h_4907387f8b;
+        let k_ba53cab857 = h_743bc58505;
+        let k_ba53cbb857 = h_0755ca5e96;
         let k_ba56a25ebd = h_8e401a94dd;
         let k_ba6099f212 = h_0e81779363;
         let k_ba75ef5f76 = h_7e2b8bbce4;
@@ -9581,8 +10155,10 @@ impl<T: Real> Prepared<T> {
         let k_bbdc2dd756 = h_1fe9c8964e;
         let k_bbe27be5aa = h_0e81779363;
         let k_bc03de2f6d = h_0e81779363;
-        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
-        let k_bc06b311ea = h_43428a18e2;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
+        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
+        let k_bc06b311ea = h_e998cb6d91;
         let h_05766642f1 = h_e816f7b1e2 * h_ee4c9c1646;
         let k_bc0b12be1a = h_05766642f1;
         let k_bc1a008d48 = rocket_mass;
@@ -9590,6 +10166,7 @@ impl<T: Real> Prepared<T> {
         let k_bc29563ea3 = h_aa2ab089c3;
         let k_bc461886ba = h_46d2d0ad7f;
         let k_bc461986ba = h_831e96cef2;
+        let k_bc5612552c = ground_damping;
         let k_bc6a68847d = h_1fe9c8964e;
         let k_bc74fe2407 = h_babb3532a2;
         let k_bc8252beea = h_1fe9c8964e;
@@ -9619,7 +10196,7 @@ impl<T: Real> Prepared<T> {
         let k_bd886bee2f = h_0e81779363;
         let k_bd891d3e2f = h_35ac32db74;
         let k_bd8d333784 = h_1fe9c8964e;
-        let k_bd96c09a05 = h_ff03bfcb95;
+        let k_bd96c09a05 = h_0b5ca45f63;
         let k_bd972069c9 = rocket_mass;
         let k_bda7e391fd = h_1fe9c8964e;
         let k_bdbade3259 = h_7b40b2fdf4;
@@ -9640,6 +10217,7 @@ impl<T: Real> Prepared<T> {
         let k_be7a5c679a = h_35ac32db74;
         let k_be88c0a73c = h_532f78df3b;
         let k_be8aa91207 = h_0e81779363;
+        let k_be9c746199 = h_f490559b3d;
         let k_bea5afea2a = h_35a805d968;
         let k_beb1f3b439 = h_0e81779363;
         let k_beb9af18ed = h_1fe9c8964e;
@@ -9652,6 +10230,13 @@ impl<T: Real> Prepared<T> {
         let k_bf32bd6b4f = h_35a805d968;
         let k_bf3eb1cbc9 = h_1fe9c8964e;
         let k_bf3ecbe881 = h_954820f756;
+        let k_bf4b77373c = h_0755ca5e96;
+        let h_7ded10ea18 = h_3274fd6670 + h_dd7e511234;
+        let h_d436003d8d = h_1015bd0f3d * h_7ded10ea18;
+        let k_bf4b7d373c = h_d436003d8d;
+        let h_a834bf11b7 = h_1e39b5a806 + h_ef92869843;
+        let h_fd65c7b97d = h_a834bf11b7 * h_e92dcde855;
+        let k_bf4b7e373c = h_fd65c7b97d;
         let k_bf5283a7f9 = h_15d1e0a303;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
@@ -9659,6 +10244,7 @@ impl<T: Real> Prepared<T> {
         let k_bf6e2468cd = h_f490559b3d;
         let h_225734decc = T::c(-2.0) * gravity;
         let k_bf6f5e0e10 = h_225734decc;
+        let k_bf96d479d8 = h_e14fd72b95;
         let k_bfcc80a37c = h_1fee1cc90a;
         let k_bfccfa65a9 = h_0e81779363;
         let k_bfda18f5a1 = h_c57e2a933e;
@@ -9703,6 +10289,8 @@ impl<T: Real> Prepared<T> {
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1be1e3a4f = h_fc69cb6b99;
         let k_c1c3c18969 = h_1fe9c8964e;
+        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
+        let k_c1c5c6caf5 = h_69d7c943b6;
         let k_c1d139ebd1 = h_0e81779363;
         let k_c1d3a97da1 = h_0e81779363;
         let h_4ff8261f69 = h_aaa856d68a * h_acb958e094;
@@ -9722,7 +10310,7 @@ impl<T: Real> Prepared<T> {
         let k_c27546e12d = rocket_mass;
         let k_c279245b1f = h_1fe9c8964e;
         let k_c28026a904 = rocket_mass;
-        let k_c282a963e5 = h_5e4cbd2432;
+        let k_c282a963e5 = h_a9cea267ae;
         let k_c2893a1488 = h_c57e2a933e;
         let k_c2980bc565 = h_fcc68df7f1;
         let k_c2a50e8fae = h_f333e14148;
@@ -9798,7 +10386,11 @@ impl<T: Real> Prepared<T> {
         let h_322d903dd9 = T::c(-0.06666666666666667) * h_bf9b8d6531;
         let k_c7763604f6 = h_322d903dd9;
         let k_c790f5df64 = pivot_z;
-        let k_c7c86c3066 = h_e7755f9922;
+        let k_c7c86c3066 = h_2199a9c853;
+        let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
+        let h_89ad03efee = h_69f5aeaa97 + h_adf94cd3c4;
+        let h_594effb15b = h_2d571e0cfe * h_89ad03efee;
+        let k_c7d0be12b8 = h_594effb15b;
         let k_c7da0162eb = rocket_mass;
         let k_c7e9a292ac = h_2e8bc669e9;
         let k_c7ec6c175d = h_0e81779363;
@@ -9808,6 +10400,10 @@ impl<T: Real> Prepared<T> {
         let k_c83a573deb = h_c66ccfd1ff;
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
+        let h_c42244ec06 = h_c5fef3dd1e * h_d0bbe617b5;
+        let k_c84542ec11 = h_c42244ec06;
+        let k_c84543ec11 = h_f07bf053a0;
+        let k_c84544ec11 = h_f91dbb0a8f;
         let k_c851a1fd6c = h_0e81779363;
         let k_c85dfa7e2d = h_0e81779363;
         let k_c861257805 = rocket_mass;
@@ -9831,6 +10427,7 @@ impl<T: Real> Prepared<T> {
         let k_ca1d341608 = h_19c8976602;
         let k_ca23c1be3c = h_1fe9c8964e;
         let k_ca23e955af = h_e440db9e8a;
+        let k_ca48a0bf4f = h_fed14a3e65;
         let k_ca4d613a4b = h_9f6c29308b;
         let k_ca4ef266d6 = rocket_mass;
         let k_ca68ec3f3e = h_17b0f35230;
@@ -9921,6 +10518,8 @@ impl<T: Real> Prepared<T> {
         let k_cdd18f043c = h_0e81779363;
         let k_cdf34a7588 = h_d6c42fc410;
         let k_ce01f6ceae = h_0e81779363;
+        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
+        let k_ce06ebf7bd = h_980e4b6c77;
         let k_ce14e2a217 = h_607b696390;
         let k_ce20c154e4 = h_0e81779363;
         let k_ce2e030122 = h_21e4471d26;
@@ -9936,17 +10535,25 @@ impl<T: Real> Prepared<T> {
         let k_cedd477af5 = h_1fe9c8964e;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
+        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
+        let k_cf11399ca0 = h_79ad2fc9a5;
+        let h_9eb6a2d26b = h_528985e245 * h_6e2b3754d3;
+        let k_cf113a9ca0 = h_9eb6a2d26b;
+        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
+        let k_cf11409ca0 = h_f86299734c;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1f7feeb4 = rocket_mass;
         let k_cf2862ad59 = h_0e81779363;
+        let k_cf33f712bc = h_743bc58505;
         let k_cf4feac765 = h_15d1e0a303;
+        let k_cf6b891729 = h_4604118f2b;
         let k_cf71f1f85c = h_0e81779363;
         let k_cf8edf42e4 = rocket_mass;
         let k_cf958b6eff = h_07ac98759b;
         let k_cfa2dd89f9 = stabilizer_mass;
-        let h_6e58bd0412 = T::c(0.000925925925925926) * h_bdc4a21dac;
-        let k_cfb6379493 = h_6e58bd0412;
-        let k_cfc292a7e3 = h_439a625714;
+        let h_aa3a5d50dd = T::c(0.000925925925925926) * h_6672049017;
+        let k_cfb6379493 = h_aa3a5d50dd;
+        let k_cfc292a7e3 = h_cc6cb284d7;
         let k_cfd9b09b92 = h_35ac32db74;
         let k_cfe65511c4 = h_0e81779363;
         let k_cff575443a = h_36b281030b;
@@ -9973,6 +10580,8 @@ impl<T: Real> Prepared<T> {
         let k_d181bb0414 = h_f723d41944;
         let k_d1b39a560e = h_4f6e71a2e4;
         let k_d1b5f461c7 = h_0e81779363;
+        let k_d1be257e0f = h_9f34d173f1;
+        let k_d1be267e0f = h_33490cc9f4;
         let k_d1c27f0282 = h_1fe9c8964e;
         let k_d1d17ff404 = h_35ac32db74;
         let h_6604856532 = h_b097c98b2a * h_ee4152ec61;
@@ -9994,6 +10603,12 @@ impl<T: Real> Prepared<T> {
         let k_d24480db43 = h_2d778736f7;
         let k_d24dfdb2ee = h_c57e2a933e;
         let k_d2683e73d0 = h_9f5de77dd2;
+        let k_d26a3ef2e6 = h_0755ca5e96;
+        let k_d26a43f2e6 = h_743bc58505;
+        let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
+        let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
+        let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
+        let k_d26a44f2e6 = h_124fef32b1;
         let h_a78d88f47d = h_9cf355f44e * h_c033ca698f;
         let k_d26d899153 = h_a78d88f47d;
         let k_d276797b97 = h_35a805d968;
@@ -10001,15 +10616,16 @@ impl<T: Real> Prepared<T> {
         let k_d2864a8dc0 = h_0e81779363;
         let k_d288527815 = h_35ac32db74;
         let k_d2933c1fe1 = h_36b281030b;
-        let k_d2b46863a7 = h_5549404350;
+        let k_d2b46863a7 = h_993debab13;
         let k_d2cbba1fe4 = h_0e81779363;
         let k_d2cc4e3851 = h_1fe9c8964e;
         let k_d2cfab1501 = support_d;
         let k_d2db3fe0f2 = h_1fe9c8964e;
-        let k_d2e79daee7 = h_5549404350;
+        let k_d2e79daee7 = h_993debab13;
         let k_d2f2278af8 = h_e3d4e5356c;
         let k_d31a1be364 = h_6e328098a7;
         let k_d357e34cbf = h_aa2ab089c3;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
         let k_d3747d6510 = h_fc69cb6b99;
         let k_d38371205f = h_c6dfa486a3;
@@ -10051,6 +10667,7 @@ impl<T: Real> Prepared<T> {
         let k_d5d43ea0b7 = rocket_mass;
         let k_d5ec1792b9 = h_0e81779363;
         let k_d5f6a91a70 = h_1768d5ac09;
+        let k_d5fd27f1af = h_0b606b693e;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_d6149977ee = h_b69a26561a;
         let k_d6177b1277 = h_1fe9c8964e;
@@ -10079,6 +10696,7 @@ impl<T: Real> Prepared<T> {
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7df7353a9 = h_f490559b3d;
         let k_d7df7653a9 = h_0b606b693e;
+        let k_d7f8c459d9 = h_4604118f2b;
         let k_d80843bf63 = h_61d26fa062;
         let k_d80844bf63 = h_db6d2f8c2c;
         let h_16cf3db1da = h_dff45be8e1 * h_f5a50bb395;
@@ -10126,6 +10744,7 @@ impl<T: Real> Prepared<T> {
         let k_dae44599b9 = h_1fe9c8964e;
         let k_daf9189521 = h_fc69cb6b99;
         let k_db0092bcec = h_0e81779363;
+        let h_56b66b8d62 = turret_mass * turret_x;
         let k_db2075f090 = h_56b66b8d62;
         let k_db20bae850 = h_e0dc533c25;
         let k_db364cc026 = h_1fe9c8964e;
@@ -10186,7 +10805,7 @@ impl<T: Real> Prepared<T> {
         let h_09400ef8d1 = h_878515651a * h_9ffefc4aa0;
         let k_deb73568ea = h_09400ef8d1;
         let k_deb73a68ea = h_2371b6781a;
-        let k_deb73b68ea = h_129207ee18;
+        let k_deb73b68ea = h_99c1ec8b0a;
         let k_dec4c7a86d = h_db941e9a01;
         let k_ded7b97cae = rocket_mass;
         let k_dee04eaf82 = h_e815a9d4b0;
@@ -10209,6 +10828,7 @@ impl<T: Real> Prepared<T> {
         let k_e0079c992d = h_ba593ba890;
         let k_e008fdf413 = h_a31b5c3f1c;
         let k_e01acc7f02 = h_1fe9c8964e;
+        let k_e020d64388 = h_d55def9027;
         let k_e06c4a56ec = h_0e81779363;
         let k_e081393130 = h_0e81779363;
         let k_e0bf581901 = h_6e328098a7;
@@ -10239,6 +10859,7 @@ impl<T: Real> Prepared<T> {
         let k_e283b1b900 = h_4690ff638e;
         let k_e2906ace47 = h_01c87a494a;
         let k_e2922d2bf1 = rocket_mass;
+        let k_e296ed8867 = h_4604118f2b;
         let k_e29de2d0a8 = h_e13bded230;
         let k_e2a0ee456a = h_1fe9c8964e;
         let k_e2af377157 = h_0e81779363;
@@ -10253,9 +10874,9 @@ impl<T: Real> Prepared<T> {
         let k_e33915b3b4 = h_fc69cb6b99;
         let k_e339e0baa8 = h_0b606b693e;
         let k_e339e1baa8 = h_3a06a777b5;
-        let k_e350f480e3 = h_ff03bfcb95;
+        let k_e350f480e3 = h_0b5ca45f63;
         let k_e35a0f59cc = h_0e81779363;
-        let k_e35e3a5467 = h_439a625714;
+        let k_e35e3a5467 = h_cc6cb284d7;
         let k_e3697e3b80 = h_0e81779363;
         let k_e37144836d = h_c57e2a933e;
         let k_e3774ad9da = h_4f6e71a2e4;
@@ -10265,7 +10886,7 @@ impl<T: Real> Prepared<T> {
         let k_e387291aaf = h_4f6e71a2e4;
         let k_e38b61a01e = h_e440db9e8a;
         let k_e38f303506 = h_fc69cb6b99;
-        let k_e3abd5b0d7 = h_970a600c21;
+        let k_e3abd5b0d7 = h_0173152e12;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
         let k_e3d4560fb4 = h_0e81779363;
@@ -10279,13 +10900,13 @@ impl<T: Real> Prepared<T> {
         let k_e453840888 = h_0e81779363;
         let k_e4543912dc = h_e86751510a;
         let k_e45bf1d8ab = rocket_mass;
-        let h_cbbd80c260 = h_024bef8227 * h_e61878b512;
-        let k_e4603299e2 = h_cbbd80c260;
+        let h_0b6572ab5d = -(h_7a47dcd8bb);
+        let k_e4603299e2 = h_0b6572ab5d;
         let k_e476be9011 = h_4f6e71a2e4;
         let k_e478d5dc55 = h_78caf03d7a;
         let k_e4a0171872 = h_36b281030b;
-        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
-        let k_e4c7ca6ad2 = h_127c8a6524;
+        let h_d00db693dc = T::c(0.3333333333333333) * h_be9c4a0391;
+        let k_e4c7ca6ad2 = h_d00db693dc;
         let k_e4d556fcf9 = h_0c6601f26d;
         let k_e4d91fefb7 = h_35a805d968;
         let k_e4e2b0e837 = h_30681fcf3b;
@@ -10298,8 +10919,8 @@ impl<T: Real> Prepared<T> {
         let k_e5bee10670 = h_0e81779363;
         let k_e5c8c2988d = h_e13bded230;
         let k_e5dccff5ab = h_e3a5ff66aa;
-        let h_011b71d2a2 = -(h_c10479e92b);
-        let k_e5eb0af87c = h_011b71d2a2;
+        let h_402a7237f4 = -(h_d87dead1b2);
+        let k_e5eb0af87c = h_402a7237f4;
         let k_e5feaeeaca = h_0c6601f26d;
         let k_e62889e57c = h_aa3c533991;
         let k_e62e1a13f0 = h_9ffe4d7c86;
@@ -10320,6 +10941,8 @@ impl<T: Real> Prepared<T> {
         let k_e6fdc902ee = h_5855d6d165;
         let k_e73df69bca = h_0e81779363;
         let k_e748e630f6 = h_1fe9c8964e;
+        let k_e79fb363f2 = h_e14fd72b95;
+        let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7a66c54e1 = h_0e81779363;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
@@ -10338,6 +10961,7 @@ impl<T: Real> Prepared<T> {
         let k_e8adafc70a = h_c57e2a933e;
         let k_e8cc2ab789 = h_f8b3e6ab7d;
         let k_e8d870733c = rocket_mass;
+        let k_e8f1d893bd = girder_stiffness;
         let k_e9090d1567 = h_21fec26ceb;
         let k_e91bccc471 = h_e0b5535004;
         let k_e94f56549f = rocket_mass;
@@ -10355,6 +10979,10 @@ impl<T: Real> Prepared<T> {
         let k_ea3be3144e = h_35a805d968;
         let k_ea45958062 = h_5043f15532;
         let k_ea494d2ecb = h_55dc08d122;
+        let k_ea534d4dcc = h_a5d0dc9a0a;
+        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
+        let k_ea534e4dcc = h_a56d6eca29;
+        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea7379b339 = h_fcc68df7f1;
         let k_ea80a59228 = h_0e81779363;
         let k_eaa116824c = h_e440db9e8a;
@@ -10365,8 +10993,10 @@ impl<T: Real> Prepared<T> {
         let k_eacfc2738a = h_a103bf06df;
         let k_eaf0639f50 = rocket_mass;
         let k_eaf179f60e = h_0e81779363;
+        let k_eb509e625d = h_4604118f2b;
         let k_eb5b894048 = h_2e8bc669e9;
         let k_eb62bdae09 = h_41b74347bf;
+        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9305c829 = rocket_mass;
         let k_eb9b3c3fef = h_c57e2a933e;
         let k_eb9bc41a2a = h_ecefdf1771;
@@ -10380,9 +11010,8 @@ impl<T: Real> Prepared<T> {
         let k_ebff698ec5 = h_1fe9c8964e;
         let k_ec1705d039 = h_6f06764a07;
         let k_ec1be793cd = h_1fe9c8964e;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_edab4337ca = gravity * h_8e6450c4d8;
-        let k_ec3b1cb028 = h_edab4337ca;
+        let h_f2339c9cdb = cm_height * h_8f21f83c47;
+        let k_ec3b1cb028 = h_f2339c9cdb;
         let k_ec3b809b60 = h_36b281030b;
         let k_ec4eb90a06 = h_1fe9c8964e;
         let k_ec4f0a3eca = h_652e9ea77f;
@@ -10391,6 +11020,12 @@ impl<T: Real> Prepared<T> {
         let k_ec74b136a5 = h_36b281030b;
         let k_ec8601cdfa = rocket_mass;
         let k_ecbcc6884d = h_1fe9c8964e;
+        let h_7c2740a003 = h_2b1907e7ee * h_47e3063220;
+        let k_ecc58672f7 = h_7c2740a003;
+        let h_a5969a852c = h_445ac66ced * h_a49ed7322c;
+        let k_ecc58c72f7 = h_a5969a852c;
+        let h_ce932d8701 = h_445ac66ced * h_f3cc4d168e;
+        let k_ecc58d72f7 = h_ce932d8701;
         let k_ecd77f1e09 = h_35a805d968;
         let k_ecf9208f83 = h_c57e2a933e;
         let k_ed0984a74e = h_63849d1cab;
@@ -10446,6 +11081,7 @@ impl<T: Real> Prepared<T> {
         let k_efc6c1d934 = h_14bd3e67c9;
         let k_efdfd73616 = h_b20aad09fe;
         let k_f012f97c48 = h_1fe9c8964e;
+        let k_f01529cf37 = h_d55def9027;
         let k_f02511b46a = h_abb1cc3518;
         let k_f025c14170 = h_a4c113b7e6;
         let k_f025c74170 = h_024bef8227;
@@ -10463,9 +11099,19 @@ impl<T: Real> Prepared<T> {
         let k_f0ec9c1c57 = h_45b443cda4;
         let k_f0ef7cbdc9 = h_5770be6412;
         let k_f11fda3b15 = h_35ac32db74;
+        let k_f12d6f8d91 = h_743bc58505;
+        let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
+        let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
+        let k_f12d708d91 = h_a84f32ecbc;
+        let k_f12d728d91 = h_0755ca5e96;
         let k_f1334615f7 = pivot_z;
         let k_f159c4c1ca = h_fc69cb6b99;
         let k_f163d2ea91 = h_0d574c00b7;
+        let k_f1ab2ce7c8 = h_0755ca5e96;
+        let k_f1ab2de7c8 = h_743bc58505;
+        let h_2a28b2f07e = h_0f46e84527 + h_5ee43fae43;
+        let h_66f19ea279 = h_2a28b2f07e * h_9c6b370bd3;
+        let k_f1ab2ee7c8 = h_66f19ea279;
         let k_f1b5272bd4 = h_ed4a788427;
         let k_f1bf398ecd = h_1fe9c8964e;
         let k_f1cd1bdf1e = h_14bd3e67c9;
@@ -10490,6 +11136,7 @@ impl<T: Real> Prepared<T> {
         let k_f2965ed3ee = h_7833f6f99f;
         let k_f29ef41453 = rocket_mass;
         let k_f2accf0b2a = h_14e85f0851;
+        let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2ded64376 = h_e13bded230;
         let k_f2e145e6bf = h_1fe9c8964e;
@@ -10503,6 +11150,8 @@ impl<T: Real> Prepared<T> {
         let k_f3ad04e328 = h_e440db9e8a;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f4074546b6 = h_1fe9c8964e;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
         let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
         let k_f41070ea3a = h_5ca9f02105;
         let k_f43fc76890 = rocket_mass;
@@ -10512,10 +11161,11 @@ impl<T: Real> Prepared<T> {
         let h_b875096021 = T::c(-0.002777777777777778) * h_6e70773044;
         let k_f4789d183d = h_b875096021;
         let k_f481f16c4c = h_0e81779363;
-        let k_f489a7fecd = h_5549404350;
+        let k_f489a7fecd = h_993debab13;
         let k_f48d5cbf71 = h_763baa1278;
         let k_f4abb0fbec = h_a78c525189;
         let k_f4d9b47510 = rocket_mass;
+        let k_f4f0ad158e = h_e14fd72b95;
         let k_f51b9fc17d = rocket_mass;
         let k_f521aca280 = h_21e4471d26;
         let k_f52e0ab92d = h_0e81779363;
@@ -10536,10 +11186,12 @@ impl<T: Real> Prepared<T> {
         let k_f5f0f4620a = h_4f6e71a2e4;
         let k_f5f82dd17b = h_c57e2a933e;
         let k_f60bc46601 = h_0e81779363;
-        let k_f615dd67d4 = h_cda95fe96d;
+        let k_f615dd67d4 = h_21e7844537;
         let k_f63f0909ad = h_1fe9c8964e;
         let h_bcf56426ce = T::c(-0.03333333333333333) * h_985fa0c763;
         let k_f63f710f01 = h_bcf56426ce;
+        let k_f65622323c = h_4604118f2b;
+        let k_f65623323c = h_a5e911a62e;
         let k_f65d1a7d03 = h_0560d9258f;
         let k_f66ae28846 = h_f333e14148;
         let k_f6756442d2 = h_36b281030b;
@@ -10547,6 +11199,7 @@ impl<T: Real> Prepared<T> {
         let k_f68ac15c0e = h_14bd3e67c9;
         let k_f691c09c70 = h_c1d6640ec3;
         let k_f691faa711 = h_35a805d968;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f69c05683b = h_2a28717d63;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f6ac9d3d51 = h_1fe9c8964e;
@@ -10610,13 +11263,20 @@ impl<T: Real> Prepared<T> {
         let k_f9b8b5aeb8 = h_c57e2a933e;
         let k_f9be483684 = h_db941e9a01;
         let k_f9d7c0f3e0 = h_0e81779363;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_45f6bfaaf1 = chassis_mass + turret_mass;
+        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_5e13ec45bf = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_a1b083d044;
-        let h_afa1215597 = gravity * h_5e13ec45bf;
-        let h_83ce197fc7 = h_77d7539ee5 + h_a8095d87f3 + h_afa1215597 + h_fd74b42291;
-        let k_f9d9faa03c = h_83ce197fc7;
+        let h_b263e5fc9b = h_32e5f1cb63 + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
+            + h_a1b083d044;
+        let h_97d2135d05 = gravity * h_b263e5fc9b;
+        let h_1bf965bb80 = h_97d2135d05 + h_a8095d87f3 + h_fd74b42291;
+        let k_f9d9faa03c = h_1bf965bb80;
         let k_f9f086f221 = h_c57e2a933e;
+        let h_0f03ee3125 = h_16ba14c4a8 * ramp_support;
+        let h_8946ccbffe = h_445ac66ced * h_e6378fb974;
+        let h_ba3739ba6c = h_0f03ee3125 + h_8946ccbffe;
+        let h_c6de6bb4e8 = h_ba3739ba6c * h_c0a22ca4b2;
+        let k_fa15243ec8 = h_c6de6bb4e8;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
         let k_fa2a67c523 = h_700148e033;
@@ -10630,6 +11290,7 @@ impl<T: Real> Prepared<T> {
         let k_fa6d4c7a5e = h_a4c113b7e6;
         let k_fa71d956a7 = h_35a805d968;
         let k_fa7256cd20 = h_0e81779363;
+        let k_fa83c012d4 = h_0755ca5e96;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fa963d27d2 = h_0e81779363;
@@ -10658,8 +11319,8 @@ impl<T: Real> Prepared<T> {
         let h_cb8ea66141 = T::c(0.16666666666666666) * h_4ca12678c0;
         let k_fbcc1c0f32 = h_cb8ea66141;
         let k_fbcd0cb1c8 = h_0e81779363;
-        let h_b585046062 = -(h_8529b2e58a);
-        let k_fbef89d92a = h_b585046062;
+        let h_239be4da9d = -(h_61faa330d1);
+        let k_fbef89d92a = h_239be4da9d;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc56f3c9e8 = h_c57e2a933e;
         let k_fc6773776b = h_0e81779363;
@@ -10755,6 +11416,10 @@ impl<T: Real> Prepared<T> {
         let h_a6cac82e16 = T::c(0.03333333333333333) * h_17bb9d619b;
         let k_fe755f5b7c = h_a6cac82e16;
         let k_fe7d219df6 = h_14bd3e67c9;
+        let k_fe83e9a86f = h_4604118f2b;
+        let k_fe87119fed = h_743bc58505;
+        let k_fe87129fed = h_60ff22d6da;
+        let k_fe87189fed = h_0755ca5e96;
         let k_fe96017ac4 = h_f9c32c44b4;
         let h_3b6be0a956 = T::c(-0.08333333333333333) * h_3fa914a7df;
         let k_feabd37a03 = h_3b6be0a956;
@@ -10765,7 +11430,7 @@ impl<T: Real> Prepared<T> {
         let k_fed995e669 = h_0e81779363;
         let k_fedae48d25 = h_0e81779363;
         let k_fef00d7018 = rocket_mass;
-        let k_ff2909e3f6 = h_6d10f20001;
+        let k_ff2909e3f6 = h_e1ac83d9e3;
         let k_ff30221d12 = h_35ac32db74;
         let k_ff363fc611 = h_f8b3e6ab7d;
         let k_ff453e0c94 = h_2dc471b366;
@@ -10773,7 +11438,6 @@ impl<T: Real> Prepared<T> {
         let h_9a5186fd60 = h_a09ea164a6 + ramp_length;
         let h_85b303a82c = h_931dbbc63d * h_9a5186fd60;
         let k_ff6ca828ed = h_85b303a82c;
-        let h_7f3adc5b60 = T::c(7.0) * ramp_length;
         let h_8cdbb077fd = h_46faab9065 + h_7f3adc5b60;
         let h_5e29478f7d = h_8cdbb077fd * h_d7b5d75a1b;
         let k_ff6ca928ed = h_5e29478f7d;
@@ -10798,6 +11462,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             friction,
             elevation_deg,
             pivot_x,
@@ -10977,6 +11642,7 @@ impl<T: Real> Prepared<T> {
             k_04b0b7c286,
             k_04bedb568e,
             k_04cb4e0514,
+            k_04cca74b37,
             k_04db88089a,
             k_04dc795829,
             k_04dec5490a,
@@ -11005,12 +11671,16 @@ impl<T: Real> Prepared<T> {
             k_060ead1f6b,
             k_063a0faecf,
             k_063ecac384,
+            k_0643902347,
             k_066327ab0b,
             k_067a317406,
             k_068a4faf9e,
             k_069f9c4f71,
             k_06a339b8f7,
             k_06aedbb2ab,
+            k_06bd8b5fa6,
+            k_06bd905fa6,
+            k_06bd915fa6,
             k_06c38d7605,
             k_06fd26d498,
             k_07014ced3e,
@@ -11084,7 +11754,11 @@ impl<T: Real> Prepared<T> {
             k_0a5be5937a,
             k_0a743eb88c,
             k_0a74a743e4,
+            k_0aa4a87167,
             k_0aa760376e,
+            k_0aaae8fcf8,
+            k_0aaaeefcf8,
+            k_0aaaeffcf8,
             k_0acf563111,
             k_0ad65466bc,
             k_0ad65566bc,
@@ -11100,6 +11774,7 @@ impl<T: Real> Prepared<T> {
             k_0ba4498729,
             k_0bc77d145a,
             k_0bce8364ec,
+            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c1b7b29e6,
             k_0c258457c0,
@@ -11112,16 +11787,23 @@ impl<T: Real> Prepared<T> {
             k_0c3d0459b3,
             k_0c476d9f17,
             k_0c575ac085,
+            k_0c8f3663a8,
+            k_0c8f3763a8,
+            k_0c8f3d63a9,
             k_0c905b3bff,
             k_0cb0ac5000,
             k_0cb1d67f5f,
             k_0cbd440269,
+            k_0cc1480529,
+            k_0cc14a0529,
+            k_0cc14b0529,
             k_0ccde6447c,
             k_0cd03d855c,
             k_0cdea79358,
             k_0cdeaa9358,
             k_0d02ed1ef3,
             k_0d4188b6c1,
+            k_0d44b098ff,
             k_0d5232f899,
             k_0d52aad98d,
             k_0d62f03501,
@@ -11141,6 +11823,9 @@ impl<T: Real> Prepared<T> {
             k_0eb6799831,
             k_0ec8d59847,
             k_0f08144c4a,
+            k_0f088dee7d,
+            k_0f0893ee7d,
+            k_0f0894ee7d,
             k_0f111fe242,
             k_0f1ec55fc3,
             k_0f2f44dc37,
@@ -11197,6 +11882,7 @@ impl<T: Real> Prepared<T> {
             k_1208bdbab5,
             k_1209f868cf,
             k_120a8006f9,
+            k_121730c028,
             k_1217365f8e,
             k_121776011a,
             k_121d1862ff,
@@ -11263,6 +11949,9 @@ impl<T: Real> Prepared<T> {
             k_156e5de194,
             k_1583826d21,
             k_1590ba15fe,
+            k_15fca30c13,
+            k_15fca40c13,
+            k_15fcaa0c13,
             k_16257770e1,
             k_16257c70e1,
             k_16362a0947,
@@ -11306,6 +11995,7 @@ impl<T: Real> Prepared<T> {
             k_19ad227f38,
             k_19d46d8eba,
             k_19e2f34dbb,
+            k_19ea4d0fba,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19ee45816b,
@@ -11327,6 +12017,7 @@ impl<T: Real> Prepared<T> {
             k_1a7e25d6e5,
             k_1a80ee89ed,
             k_1a81568622,
+            k_1a90aecf12,
             k_1a92bb7e81,
             k_1a95f027f3,
             k_1aa2d3b250,
@@ -11364,11 +12055,15 @@ impl<T: Real> Prepared<T> {
             k_1c8eeb41e5,
             k_1c8f8ea511,
             k_1c92327cd8,
+            k_1c9eca1ce8,
+            k_1c9ecb1ce8,
+            k_1c9ecd1ce8,
             k_1c9f112294,
             k_1cba38dd21,
             k_1cdfb4b79b,
             k_1d0010ed76,
             k_1d04107c5c,
+            k_1d3f1b4f73,
             k_1d4c8d810d,
             k_1d5994c7a0,
             k_1d8483f946,
@@ -11384,16 +12079,21 @@ impl<T: Real> Prepared<T> {
             k_1e33acfc54,
             k_1e36a14036,
             k_1e5a91bea7,
+            k_1e5dfc9f40,
+            k_1e5dfd9f40,
+            k_1e5dff9f40,
             k_1e70b09540,
             k_1e7a34baed,
             k_1eb478e84d,
             k_1ee2abe0b7,
             k_1ee6a44710,
+            k_1eec231cb0,
             k_1ef3401998,
             k_1ef4c630d1,
             k_1f09ed1206,
             k_1f0ee98f34,
             k_1f3efaba4a,
+            k_1f4c2ab43d,
             k_1f596b4fcd,
             k_1f5cc71c0c,
             k_1f758b21ac,
@@ -11469,6 +12169,7 @@ impl<T: Real> Prepared<T> {
             k_2320a744a4,
             k_2347087ace,
             k_23476a01ce,
+            k_2366015b23,
             k_236df3f6e2,
             k_2390c21c74,
             k_23a0972521,
@@ -11512,8 +12213,12 @@ impl<T: Real> Prepared<T> {
             k_25ed18cc3b,
             k_25f00f4a42,
             k_25fce18d5b,
+            k_25fe795489,
+            k_25fe7a5489,
+            k_25fe7b5489,
             k_26008cda10,
             k_26035bd29a,
+            k_2633d01cb4,
             k_263907c8af,
             k_263b762468,
             k_267c625571,
@@ -11532,6 +12237,9 @@ impl<T: Real> Prepared<T> {
             k_27676afdf8,
             k_2772e71809,
             k_277320e22f,
+            k_2782e672b6,
+            k_2782e772b6,
+            k_2782e972b6,
             k_27a0a2f1c4,
             k_27a207a768,
             k_27a3048018,
@@ -11546,11 +12254,15 @@ impl<T: Real> Prepared<T> {
             k_280af17eb8,
             k_280ba9c50c,
             k_282a5c8aab,
+            k_282e0b39c0,
+            k_282e0c39c0,
+            k_282e0d39c0,
             k_28414f30d1,
             k_28415030d1,
             k_28569d52f8,
             k_2857926bf0,
             k_289fe7f252,
+            k_28c1a947aa,
             k_28ca603269,
             k_28d36c8c0d,
             k_28ecc33d88,
@@ -11659,7 +12371,9 @@ impl<T: Real> Prepared<T> {
             k_30d7ae1628,
             k_30d9bc18fc,
             k_30dedfde94,
+            k_30fd691cbb,
             k_3103f13905,
+            k_3104709fac,
             k_31198dfdb8,
             k_3150d010a2,
             k_31554978b8,
@@ -11689,6 +12403,9 @@ impl<T: Real> Prepared<T> {
             k_3273eeedf4,
             k_3280c05592,
             k_328873d9ea,
+            k_32c6b28b36,
+            k_32c6b38b36,
+            k_32c6b88b36,
             k_32ec025ff8,
             k_32ff832450,
             k_33097c2899,
@@ -11725,7 +12442,11 @@ impl<T: Real> Prepared<T> {
             k_34c11ee3e2,
             k_34c59f96a1,
             k_34c75cdfd6,
+            k_34cfeafecf,
             k_34e7c329db,
+            k_3533ca9351,
+            k_3533cb9351,
+            k_3533d19351,
             k_353604766c,
             k_354770734a,
             k_3561d0bd0f,
@@ -11811,6 +12532,7 @@ impl<T: Real> Prepared<T> {
             k_3a207400d8,
             k_3a207900d8,
             k_3a2a821307,
+            k_3a3f893f54,
             k_3a451e9288,
             k_3a5085de2f,
             k_3a50f593c0,
@@ -11909,12 +12631,16 @@ impl<T: Real> Prepared<T> {
             k_40507d1059,
             k_405639035a,
             k_409629a5e8,
+            k_409dc7dd46,
+            k_409dc8dd46,
             k_40a8da8046,
             k_40b9b0d3a1,
+            k_40bd7814d1,
             k_40fcb65553,
             k_40fd5edef1,
             k_4105c96987,
             k_4105ca6987,
+            k_410e6e735c,
             k_411519a67e,
             k_41275cc5db,
             k_41554e4fb9,
@@ -11935,6 +12661,7 @@ impl<T: Real> Prepared<T> {
             k_421af73b33,
             k_421c9a74da,
             k_4243d2b60c,
+            k_4283d603a8,
             k_42a4ad89b5,
             k_42b969de7f,
             k_42cce940a8,
@@ -11996,6 +12723,7 @@ impl<T: Real> Prepared<T> {
             k_4623072c6f,
             k_4627ecea1d,
             k_4637c3ad6b,
+            k_4637e05466,
             k_46393eabee,
             k_46555bde1a,
             k_46792cad53,
@@ -12113,6 +12841,7 @@ impl<T: Real> Prepared<T> {
             k_4dcaed4fc1,
             k_4de39f6dfb,
             k_4de704b7aa,
+            k_4df8850817,
             k_4e0802f7cd,
             k_4e10a6b380,
             k_4e2cd504cf,
@@ -12199,6 +12928,7 @@ impl<T: Real> Prepared<T> {
             k_52849191fd,
             k_5298dc76bb,
             k_52b4c812bc,
+            k_5304431e89,
             k_53048928b5,
             k_5327328cda,
             k_532780d50c,
@@ -12206,6 +12936,7 @@ impl<T: Real> Prepared<T> {
             k_532ca8ebcf,
             k_5330672101,
             k_5340ab7ac3,
+            k_53af721c0f,
             k_53b47fd103,
             k_53c303a22a,
             k_53cfebd969,
@@ -12280,6 +13011,9 @@ impl<T: Real> Prepared<T> {
             k_5735f342f9,
             k_573e644831,
             k_574c9580cb,
+            k_575ce5e652,
+            k_575ce6e652,
+            k_575cece652,
             k_579e22fcdc,
             k_57c546ffbe,
             k_57c56a38a2,
@@ -12332,6 +13066,7 @@ impl<T: Real> Prepared<T> {
             k_5a355819eb,
             k_5a449d7d1f,
             k_5a470ac555,
+            k_5a4caae0f8,
             k_5a5631cfeb,
             k_5a80e1380f,
             k_5a80e4380f,
@@ -12342,6 +13077,9 @@ impl<T: Real> Prepared<T> {
             k_5a9b5f3856,
             k_5a9c457388,
             k_5ac37c3d00,
+            k_5ad8f6d92c,
+            k_5ad8f8d92c,
+            k_5ad8f9d92c,
             k_5ae6e86557,
             k_5afdbc74e2,
             k_5b05b96a2c,
@@ -12363,6 +13101,7 @@ impl<T: Real> Prepared<T> {
             k_5be0e50aa6,
             k_5bfe977bd4,
             k_5c101be8c2,
+            k_5c111de8e9,
             k_5c37527d04,
             k_5c3ad8745b,
             k_5c4792aca9,
@@ -12386,6 +13125,9 @@ impl<T: Real> Prepared<T> {
             k_5d0ab14f4c,
             k_5d35e26df4,
             k_5d38c995c2,
+            k_5d4218d49e,
+            k_5d421dd49e,
+            k_5d421ed49e,
             k_5d61629a6f,
             k_5d716373a6,
             k_5d798c382a,
@@ -12416,6 +13158,7 @@ impl<T: Real> Prepared<T> {
             k_5f382d36fa,
             k_5f3bd96891,
             k_5f44c1019f,
+            k_5f4aa876e5,
             k_5f5a889a86,
             k_5f5e8ebaa1,
             k_5f650b569e,
@@ -12430,6 +13173,7 @@ impl<T: Real> Prepared<T> {
             k_5fed8347fd,
             k_5feeacf18c,
             k_5fff2dc21c,
+            k_600198aad7,
             k_60090b80b5,
             k_6013f2355f,
             k_6028825eb1,
@@ -12511,6 +13255,7 @@ impl<T: Real> Prepared<T> {
             k_63a6059774,
             k_63a903dd21,
             k_63ac459b54,
+            k_63e509ca0c,
             k_640ebbeea6,
             k_640eccf023,
             k_6428064f87,
@@ -12527,6 +13272,9 @@ impl<T: Real> Prepared<T> {
             k_64bf1f8d5f,
             k_64c05ae2bb,
             k_64db83b73c,
+            k_64ded30da2,
+            k_64ded40da2,
+            k_64ded50da2,
             k_64e1ac487a,
             k_64e4cdd727,
             k_650c1e7e6d,
@@ -12534,6 +13282,7 @@ impl<T: Real> Prepared<T> {
             k_6517f9d77b,
             k_65205389a2,
             k_652fb87bd5,
+            k_6533460638,
             k_6540907dce,
             k_6552b1ade0,
             k_6554d7a156,
@@ -12542,6 +13291,9 @@ impl<T: Real> Prepared<T> {
             k_65631e3a82,
             k_65723fe20c,
             k_65840a01ef,
+            k_659fd91b53,
+            k_659fdf1b53,
+            k_659fe01b53,
             k_65a0dd5a56,
             k_65a2dbd5de,
             k_65a31a6ad7,
@@ -12564,6 +13316,9 @@ impl<T: Real> Prepared<T> {
             k_67214f5f11,
             k_672b28d3ba,
             k_6733ea8ba6,
+            k_6736d69731,
+            k_6736d79731,
+            k_6736d89731,
             k_675f477a7b,
             k_6763f8210f,
             k_67804c3a59,
@@ -12591,6 +13346,9 @@ impl<T: Real> Prepared<T> {
             k_68c5560fcd,
             k_68d0619562,
             k_68e9e089ca,
+            k_68fa922416,
+            k_68fa932416,
+            k_68fa952416,
             k_68fffe0370,
             k_68ffff0370,
             k_6900000370,
@@ -12609,6 +13367,7 @@ impl<T: Real> Prepared<T> {
             k_6a1d1ba1fe,
             k_6a272ea8c9,
             k_6a325ff932,
+            k_6a5c34ec19,
             k_6a6aa25799,
             k_6a71aacf42,
             k_6a7e32629b,
@@ -12622,6 +13381,7 @@ impl<T: Real> Prepared<T> {
             k_6ad68f5eb8,
             k_6adc632f4e,
             k_6aeef0126d,
+            k_6b01cee5fc,
             k_6b1d860206,
             k_6b20bb0152,
             k_6b36d47439,
@@ -12636,6 +13396,8 @@ impl<T: Real> Prepared<T> {
             k_6c1a47e350,
             k_6c1df52d74,
             k_6c33cc031e,
+            k_6c3e37b6f5,
+            k_6c3e38b6f5,
             k_6c5a97e13b,
             k_6c77e94c7f,
             k_6c814fb728,
@@ -12667,6 +13429,7 @@ impl<T: Real> Prepared<T> {
             k_6e12e97333,
             k_6e20c9869a,
             k_6e2b64f99b,
+            k_6e341a79a9,
             k_6e3b2da709,
             k_6e55723739,
             k_6e559e420b,
@@ -12680,6 +13443,8 @@ impl<T: Real> Prepared<T> {
             k_6e9d8e3f64,
             k_6ec4627d78,
             k_6ed44fe8eb,
+            k_6edd484365,
+            k_6edd494365,
             k_6ee2bf789c,
             k_6ee3ae054d,
             k_6ee492f50a,
@@ -12738,6 +13503,9 @@ impl<T: Real> Prepared<T> {
             k_71861bc194,
             k_71bf6e231e,
             k_71c45de9a4,
+            k_71d458f691,
+            k_71d459f691,
+            k_71d45ef691,
             k_71d823114c,
             k_7217da1f72,
             k_721e0cdbcc,
@@ -12809,6 +13577,9 @@ impl<T: Real> Prepared<T> {
             k_776af80937,
             k_777493ba3b,
             k_778fe532e9,
+            k_779b6e5cf6,
+            k_779b745cf6,
+            k_779b755cf6,
             k_77a3e02774,
             k_77a768a86d,
             k_77bd1b4803,
@@ -12829,6 +13600,7 @@ impl<T: Real> Prepared<T> {
             k_78d92e65a4,
             k_78d93065a4,
             k_78d93165a4,
+            k_78ec0ac5dd,
             k_78f88d30e9,
             k_793546e377,
             k_7942dfe173,
@@ -12883,6 +13655,7 @@ impl<T: Real> Prepared<T> {
             k_7ce58f6050,
             k_7d07bfdfcb,
             k_7d28a57c4a,
+            k_7d36791c3b,
             k_7d51887a5e,
             k_7d518d7a5e,
             k_7d5bea5a1c,
@@ -13069,6 +13842,7 @@ impl<T: Real> Prepared<T> {
             k_88bafb0ecf,
             k_88d3e3da30,
             k_88e67c5112,
+            k_88e9e1c57c,
             k_8915ac3eb0,
             k_891f82bdba,
             k_893b29d0ba,
@@ -13082,6 +13856,9 @@ impl<T: Real> Prepared<T> {
             k_89ef25d351,
             k_89f93464f4,
             k_8a0ec0f2de,
+            k_8a3ed26f2b,
+            k_8a3ed36f2b,
+            k_8a3ed96f2b,
             k_8a4db29350,
             k_8a750baa85,
             k_8a85e89091,
@@ -13091,6 +13868,7 @@ impl<T: Real> Prepared<T> {
             k_8ac3621ba3,
             k_8ac61c88dc,
             k_8ad48da548,
+            k_8ad85435e5,
             k_8aedcd0a46,
             k_8af8367f96,
             k_8aff880474,
@@ -13115,6 +13893,9 @@ impl<T: Real> Prepared<T> {
             k_8c02ec74ae,
             k_8c05de0e1a,
             k_8c0661c9a1,
+            k_8c156f7270,
+            k_8c15717270,
+            k_8c15727270,
             k_8c2028f00f,
             k_8c34c88e4a,
             k_8c50c13c9e,
@@ -13190,6 +13971,7 @@ impl<T: Real> Prepared<T> {
             k_907f348656,
             k_9087c47036,
             k_90d1ff6969,
+            k_90ed428cd7,
             k_90f85703b1,
             k_9101dcce3d,
             k_9102e42528,
@@ -13208,6 +13990,9 @@ impl<T: Real> Prepared<T> {
             k_923a752ab6,
             k_923a762ab6,
             k_924eb336c1,
+            k_927f9cd8d6,
+            k_927f9dd8d6,
+            k_927f9ed8d6,
             k_928dec0cf9,
             k_928f4ea967,
             k_92a3bd3a48,
@@ -13255,6 +14040,7 @@ impl<T: Real> Prepared<T> {
             k_959c31460a,
             k_95a12325e2,
             k_95a811e614,
+            k_95b1c82ee3,
             k_95c7d497b5,
             k_95f19b9157,
             k_95f44aef93,
@@ -13283,6 +14069,10 @@ impl<T: Real> Prepared<T> {
             k_9715c40eca,
             k_9715ca0eca,
             k_9715cb0eca,
+            k_972420b7c3,
+            k_974465025b,
+            k_97446a025b,
+            k_97446b025b,
             k_974bb3a085,
             k_9751aed636,
             k_9757e6d817,
@@ -13362,6 +14152,7 @@ impl<T: Real> Prepared<T> {
             k_9ca62317d2,
             k_9cac8777e5,
             k_9cb78e4c62,
+            k_9ce1d18d55,
             k_9d0d029147,
             k_9d0d0907f6,
             k_9d3358e44a,
@@ -13461,6 +14252,9 @@ impl<T: Real> Prepared<T> {
             k_a3bd8a6a3f,
             k_a3decc96cb,
             k_a3e212a7b7,
+            k_a3e79e6b13,
+            k_a3e79f6b13,
+            k_a3e7a06b13,
             k_a3f51f8265,
             k_a3ff2d8f89,
             k_a40beeab74,
@@ -13487,6 +14281,7 @@ impl<T: Real> Prepared<T> {
             k_a57566d6b8,
             k_a57567d6b8,
             k_a5756cd6b8,
+            k_a57a481143,
             k_a57efde10c,
             k_a5938d97f0,
             k_a59551a9ec,
@@ -13545,6 +14340,9 @@ impl<T: Real> Prepared<T> {
             k_a9cb45574e,
             k_a9ea892cc9,
             k_a9ee9df062,
+            k_a9f52e44fc,
+            k_a9f52f44fc,
+            k_a9f53044fc,
             k_aa0dd07922,
             k_aa3be63ba5,
             k_aa3dd9a907,
@@ -13578,6 +14376,9 @@ impl<T: Real> Prepared<T> {
             k_ab7970653b,
             k_ab7976653b,
             k_ab7977653b,
+            k_ab7b9d0d1c,
+            k_ab7b9e0d1c,
+            k_ab7ba30d1c,
             k_aba31e26d0,
             k_aba8daf191,
             k_abcb06e416,
@@ -13589,6 +14390,10 @@ impl<T: Real> Prepared<T> {
             k_ac1e7db866,
             k_ac2f71ebed,
             k_ac2f72ebed,
+            k_ac44f88863,
+            k_ac44fa8863,
+            k_ac44fb8863,
+            k_ac9e9a7777,
             k_acc4b8ed38,
             k_acc842125c,
             k_acd9278585,
@@ -13611,6 +14416,9 @@ impl<T: Real> Prepared<T> {
             k_adc7eaeda4,
             k_adc8cf0794,
             k_adc8d00794,
+            k_addcb2737e,
+            k_addcb8737e,
+            k_addcb9737e,
             k_adfede41b8,
             k_ae00c508a5,
             k_ae0f881cf2,
@@ -13661,6 +14469,7 @@ impl<T: Real> Prepared<T> {
             k_b0a6a2b435,
             k_b0b9045605,
             k_b0c0c37cc4,
+            k_b1189d3b26,
             k_b118d79969,
             k_b14340b226,
             k_b14b717b67,
@@ -13718,6 +14527,8 @@ impl<T: Real> Prepared<T> {
             k_b3dff248c8,
             k_b4005776e8,
             k_b408d111d2,
+            k_b411686d12,
+            k_b411696d12,
             k_b44784086f,
             k_b449bd4ec0,
             k_b47659a66e,
@@ -13814,6 +14625,9 @@ impl<T: Real> Prepared<T> {
             k_ba1d8bbcc9,
             k_ba234264db,
             k_ba4022b846,
+            k_ba53c9b857,
+            k_ba53cab857,
+            k_ba53cbb857,
             k_ba56a25ebd,
             k_ba6099f212,
             k_ba75ef5f76,
@@ -13840,6 +14654,7 @@ impl<T: Real> Prepared<T> {
             k_bc29563ea3,
             k_bc461886ba,
             k_bc461986ba,
+            k_bc5612552c,
             k_bc6a68847d,
             k_bc74fe2407,
             k_bc8252beea,
@@ -13887,6 +14702,7 @@ impl<T: Real> Prepared<T> {
             k_be7a5c679a,
             k_be88c0a73c,
             k_be8aa91207,
+            k_be9c746199,
             k_bea5afea2a,
             k_beb1f3b439,
             k_beb9af18ed,
@@ -13899,12 +14715,16 @@ impl<T: Real> Prepared<T> {
             k_bf32bd6b4f,
             k_bf3eb1cbc9,
             k_bf3ecbe881,
+            k_bf4b77373c,
+            k_bf4b7d373c,
+            k_bf4b7e373c,
             k_bf5283a7f9,
             k_bf5f7d9282,
             k_bf661a5b37,
             k_bf6e2368cd,
             k_bf6e2468cd,
             k_bf6f5e0e10,
+            k_bf96d479d8,
             k_bfcc80a37c,
             k_bfccfa65a9,
             k_bfda18f5a1,
@@ -13949,6 +14769,7 @@ impl<T: Real> Prepared<T> {
             k_c1ba39a735,
             k_c1be1e3a4f,
             k_c1c3c18969,
+            k_c1c5c6caf5,
             k_c1d139ebd1,
             k_c1d3a97da1,
             k_c1e1cf37fd,
@@ -14034,6 +14855,7 @@ impl<T: Real> Prepared<T> {
             k_c7763604f6,
             k_c790f5df64,
             k_c7c86c3066,
+            k_c7d0be12b8,
             k_c7da0162eb,
             k_c7e9a292ac,
             k_c7ec6c175d,
@@ -14043,6 +14865,9 @@ impl<T: Real> Prepared<T> {
             k_c83a573deb,
             k_c83a583deb,
             k_c83e02c913,
+            k_c84542ec11,
+            k_c84543ec11,
+            k_c84544ec11,
             k_c851a1fd6c,
             k_c85dfa7e2d,
             k_c861257805,
@@ -14065,6 +14890,7 @@ impl<T: Real> Prepared<T> {
             k_ca1d341608,
             k_ca23c1be3c,
             k_ca23e955af,
+            k_ca48a0bf4f,
             k_ca4d613a4b,
             k_ca4ef266d6,
             k_ca68ec3f3e,
@@ -14137,6 +14963,7 @@ impl<T: Real> Prepared<T> {
             k_cdd18f043c,
             k_cdf34a7588,
             k_ce01f6ceae,
+            k_ce06ebf7bd,
             k_ce14e2a217,
             k_ce20c154e4,
             k_ce2e030122,
@@ -14152,10 +14979,15 @@ impl<T: Real> Prepared<T> {
             k_cedd477af5,
             k_cee3c361fb,
             k_cef7ffb517,
+            k_cf11399ca0,
+            k_cf113a9ca0,
+            k_cf11409ca0,
             k_cf1a7206bc,
             k_cf1f7feeb4,
             k_cf2862ad59,
+            k_cf33f712bc,
             k_cf4feac765,
+            k_cf6b891729,
             k_cf71f1f85c,
             k_cf8edf42e4,
             k_cf958b6eff,
@@ -14187,6 +15019,8 @@ impl<T: Real> Prepared<T> {
             k_d181bb0414,
             k_d1b39a560e,
             k_d1b5f461c7,
+            k_d1be257e0f,
+            k_d1be267e0f,
             k_d1c27f0282,
             k_d1d17ff404,
             k_d1e155618f,
@@ -14201,6 +15035,9 @@ impl<T: Real> Prepared<T> {
             k_d24480db43,
             k_d24dfdb2ee,
             k_d2683e73d0,
+            k_d26a3ef2e6,
+            k_d26a43f2e6,
+            k_d26a44f2e6,
             k_d26d899153,
             k_d276797b97,
             k_d280642803,
@@ -14216,6 +15053,7 @@ impl<T: Real> Prepared<T> {
             k_d2f2278af8,
             k_d31a1be364,
             k_d357e34cbf,
+            k_d368dca297,
             k_d369aea374,
             k_d3747d6510,
             k_d38371205f,
@@ -14254,6 +15092,7 @@ impl<T: Real> Prepared<T> {
             k_d5d43ea0b7,
             k_d5ec1792b9,
             k_d5f6a91a70,
+            k_d5fd27f1af,
             k_d6149977ee,
             k_d6177b1277,
             k_d6300533bd,
@@ -14280,6 +15119,7 @@ impl<T: Real> Prepared<T> {
             k_d7aa659f92,
             k_d7df7353a9,
             k_d7df7653a9,
+            k_d7f8c459d9,
             k_d80843bf63,
             k_d80844bf63,
             k_d80845bf63,
@@ -14399,6 +15239,7 @@ impl<T: Real> Prepared<T> {
             k_e0079c992d,
             k_e008fdf413,
             k_e01acc7f02,
+            k_e020d64388,
             k_e06c4a56ec,
             k_e081393130,
             k_e0bf581901,
@@ -14427,6 +15268,7 @@ impl<T: Real> Prepared<T> {
             k_e283b1b900,
             k_e2906ace47,
             k_e2922d2bf1,
+            k_e296ed8867,
             k_e29de2d0a8,
             k_e2a0ee456a,
             k_e2af377157,
@@ -14505,6 +15347,8 @@ impl<T: Real> Prepared<T> {
             k_e6fdc902ee,
             k_e73df69bca,
             k_e748e630f6,
+            k_e79fb363f2,
+            k_e79fb463f2,
             k_e7a66c54e1,
             k_e7b6c2620d,
             k_e7b6c5620d,
@@ -14522,6 +15366,7 @@ impl<T: Real> Prepared<T> {
             k_e8adafc70a,
             k_e8cc2ab789,
             k_e8d870733c,
+            k_e8f1d893bd,
             k_e9090d1567,
             k_e91bccc471,
             k_e94f56549f,
@@ -14538,6 +15383,9 @@ impl<T: Real> Prepared<T> {
             k_ea3be3144e,
             k_ea45958062,
             k_ea494d2ecb,
+            k_ea534d4dcc,
+            k_ea534e4dcc,
+            k_ea53504dcc,
             k_ea7379b339,
             k_ea80a59228,
             k_eaa116824c,
@@ -14548,8 +15396,10 @@ impl<T: Real> Prepared<T> {
             k_eacfc2738a,
             k_eaf0639f50,
             k_eaf179f60e,
+            k_eb509e625d,
             k_eb5b894048,
             k_eb62bdae09,
+            k_eb69de3ec0,
             k_eb9305c829,
             k_eb9b3c3fef,
             k_eb9bc41a2a,
@@ -14571,6 +15421,9 @@ impl<T: Real> Prepared<T> {
             k_ec74b136a5,
             k_ec8601cdfa,
             k_ecbcc6884d,
+            k_ecc58672f7,
+            k_ecc58c72f7,
+            k_ecc58d72f7,
             k_ecd77f1e09,
             k_ecf9208f83,
             k_ed0984a74e,
@@ -14621,6 +15474,7 @@ impl<T: Real> Prepared<T> {
             k_efc6c1d934,
             k_efdfd73616,
             k_f012f97c48,
+            k_f01529cf37,
             k_f02511b46a,
             k_f025c14170,
             k_f025c74170,
@@ -14638,9 +15492,15 @@ impl<T: Real> Prepared<T> {
             k_f0ec9c1c57,
             k_f0ef7cbdc9,
             k_f11fda3b15,
+            k_f12d6f8d91,
+            k_f12d708d91,
+            k_f12d728d91,
             k_f1334615f7,
             k_f159c4c1ca,
             k_f163d2ea91,
+            k_f1ab2ce7c8,
+            k_f1ab2de7c8,
+            k_f1ab2ee7c8,
             k_f1b5272bd4,
             k_f1bf398ecd,
             k_f1cd1bdf1e,
@@ -14663,6 +15523,7 @@ impl<T: Real> Prepared<T> {
             k_f2965ed3ee,
             k_f29ef41453,
             k_f2accf0b2a,
+            k_f2b1eb3ec4,
             k_f2d5fb9113,
             k_f2ded64376,
             k_f2e145e6bf,
@@ -14687,6 +15548,7 @@ impl<T: Real> Prepared<T> {
             k_f48d5cbf71,
             k_f4abb0fbec,
             k_f4d9b47510,
+            k_f4f0ad158e,
             k_f51b9fc17d,
             k_f521aca280,
             k_f52e0ab92d,
@@ -14708,6 +15570,8 @@ impl<T: Real> Prepared<T> {
             k_f615dd67d4,
             k_f63f0909ad,
             k_f63f710f01,
+            k_f65622323c,
+            k_f65623323c,
             k_f65d1a7d03,
             k_f66ae28846,
             k_f6756442d2,
@@ -14715,6 +15579,7 @@ impl<T: Real> Prepared<T> {
             k_f68ac15c0e,
             k_f691c09c70,
             k_f691faa711,
+            k_f697b3ee5e,
             k_f69c05683b,
             k_f69e8528a9,
             k_f6ac9d3d51,
@@ -14772,6 +15637,7 @@ impl<T: Real> Prepared<T> {
             k_f9d7c0f3e0,
             k_f9d9faa03c,
             k_f9f086f221,
+            k_fa15243ec8,
             k_fa2a64c523,
             k_fa2a65c523,
             k_fa2a67c523,
@@ -14785,6 +15651,7 @@ impl<T: Real> Prepared<T> {
             k_fa6d4c7a5e,
             k_fa71d956a7,
             k_fa7256cd20,
+            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa963d27d2,
             k_fa9cfebb16,
@@ -14850,6 +15717,10 @@ impl<T: Real> Prepared<T> {
             k_fe755e5b7c,
             k_fe755f5b7c,
             k_fe7d219df6,
+            k_fe83e9a86f,
+            k_fe87119fed,
+            k_fe87129fed,
+            k_fe87189fed,
             k_fe96017ac4,
             k_feabd37a03,
             k_febcb43f18,
@@ -14907,7 +15778,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of xi4)
 ///- `26`: f[5] (equation of xi5)
 ///
-///Total ops: 1043 per call (540 hoisted to `Prepared::new`; 14354 in the expression trees before elimination).
+///Total ops: 1043 per call (528 hoisted to `Prepared::new`; 14354 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -15751,7 +16622,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 488 per call (510 hoisted to `Prepared::new`; 6995 in the expression trees before elimination).
+///Total ops: 488 per call (500 hoisted to `Prepared::new`; 6995 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -16187,7 +17058,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 568 per call (490 hoisted to `Prepared::new`; 6980 in the expression trees before elimination).
+///Total ops: 568 per call (494 hoisted to `Prepared::new`; 6980 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -16762,7 +17633,7 @@ pub fn forces<T: Real>(
 ///- `19`: K[4][5] = d2V/dxi4dxi5
 ///- `20`: K[5][5] = d2V/dxi5dxi5
 ///
-///Total ops: 341 per call (267 hoisted to `Prepared::new`; 5538 in the expression trees before elimination).
+///Total ops: 341 per call (266 hoisted to `Prepared::new`; 5538 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17164,7 +18035,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 94 per call (46 hoisted to `Prepared::new`; 409 in the expression trees before elimination).
+///Total ops: 94 per call (44 hoisted to `Prepared::new`; 409 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17276,6 +18147,390 @@ pub fn outputs<T: Real>(
         t_99e7fa7834,
     ]
 }
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
+///- `9`: cylinder_force
+///
+///Total ops: 40 per call (50 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 10] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_182e6509fe = pre.k_78ec0ac5dd * xi0;
+    let t_1c5ba4d2e9 = dxi0 * pre.k_1a90aecf12;
+    let t_3c8c4144b8 = pre.k_0643902347 * xi1;
+    let t_d6000ec042 = dxi1 * pre.k_40bd7814d1;
+    let t_8aa8adf1e9 = t_182e6509fe + t_1c5ba4d2e9 + t_3c8c4144b8 + t_d6000ec042;
+    let t_7cd5f6177a = contact_a * t_8aa8adf1e9;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_953dabd85f = dxi0 * pre.k_6a5c34ec19;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_db88035b16 = dxi1 * pre.k_bf96d479d8;
+    let t_b36a58760f = t_2e68d3eec3 + t_953dabd85f + t_bb6126351b + t_db88035b16;
+    let t_688193caa1 = contact_d * t_b36a58760f;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
+    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
+    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_bda901b8ea = t_0ee6b0cd89 + t_c0ffc4112b + t_fa6cbe8c47;
+    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
+    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_c9c405f6e5 = t_1148ec46ba + t_d4b55c955d + t_f1020ff8b8;
+    let t_2e438f408a = pre.k_97446b025b * xi5;
+    let t_691ce00b0a = pre.k_97446a025b * xi4;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    let t_70c730d376 = t_2e438f408a + t_691ce00b0a + t_fc7620161a;
+    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
+    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
+    let t_37788ab023 = pre.k_f65623323c * xi4;
+    let t_bc7207f146 = pre.k_f65622323c * xi5;
+    let t_2caaab2805 = t_37788ab023 + t_bc7207f146;
+    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    [
+        t_7cd5f6177a,
+        t_688193caa1,
+        t_1b92fdf2a4,
+        t_bda901b8ea,
+        t_c9c405f6e5,
+        t_70c730d376,
+        t_007aeb9e2c,
+        t_30dbd71ed6,
+        t_2caaab2805,
+        t_ee1de1aaed,
+    ]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_shear_force_at_pivot
+///- `7`: d/dt ramp_shear_force_below_support
+///- `8`: d/dt ramp_shear_force_above_support
+///- `9`: d/dt cylinder_force
+///
+///Total ops: 40 per call (50 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 10] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let dxi5 = v[5];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let a0 = a[0];
+    let a1 = a[1];
+    let t_1a3318d8be = dxi0 * pre.k_d368dca297;
+    let t_3026796a7a = a0 * pre.k_6edd494365;
+    let t_823aab4e42 = dxi1 * pre.k_be9c746199;
+    let t_d850486fc3 = a1 * pre.k_6edd484365;
+    let t_5356640638 = t_1a3318d8be + t_3026796a7a + t_823aab4e42 + t_d850486fc3;
+    let t_0edc3e2003 = contact_a * t_5356640638;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_42b1683962 = a1 * pre.k_e79fb363f2;
+    let t_7fa50495af = a0 * pre.k_e79fb463f2;
+    let t_7a976db992 = t_0edc2e8166 + t_41a068838a + t_42b1683962 + t_7fa50495af;
+    let t_acef1afb4d = contact_d * t_7a976db992;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
+    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
+    let t_78a5dbaaf7 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d;
+    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
+    let t_0f9606e5b4 = t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
+    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
+    let t_eb8228510a = t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
+    let t_03497074ea = dxi5 * pre.k_cf6b891729;
+    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
+    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
+    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
+    let t_c08db90456 = t_3bc7b321b2 + t_ec8517d277;
+    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    [
+        t_0edc3e2003,
+        t_acef1afb4d,
+        t_dded330566,
+        t_78a5dbaaf7,
+        t_0f9606e5b4,
+        t_eb8228510a,
+        t_03497074ea,
+        t_8441c3fc88,
+        t_c08db90456,
+        t_f705514ebd,
+    ]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 110 per call (126 hoisted to `Prepared::new`; 821 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
+    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_4abc3a552c = t_c00475d0b8 + t_cf3a34a9af + t_d519c4bc8d;
+    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
+    let t_bdd01ccfe5 = t_0b5c569022 + t_1e6c678dd5 + t_eb8b50aa17;
+    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
+    let t_73bd067f6e = t_44ed47d3ff + t_e844a24b05 + t_ea9b564bc8;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
+    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
+    let t_c3f12edea0 = t_20c78c1e0c + t_8fc28d1ce3 + t_c0e666dd8b;
+    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
+    let t_ab0d9960de = t_86c9d5b719 + t_abffb0b85d + t_dd79fd8190;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
+    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
+    let t_b837d736ff = t_89cf42c479 + t_d67a06fa94 + t_f4417cff39;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
+    let t_90b116b188 = pre.k_71d459f691 * xi4;
+    let t_6df83b39e6 = t_0d5e288f57 + t_0fe4f15d94 + t_90b116b188;
+    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
+    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_4379d890de = t_2e44412a77 + t_9f8798b6b9 + t_dbee9a58ad;
+    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
+    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_afd21c15d1 = t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
+    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
+    let t_13b6b602f5 = t_2948086b4b + t_3aa2b691d6 + t_e3821419bd;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
+    let t_e59d328b6b = pre.k_fe87129fed * xi5;
+    let t_286837d5fc = t_84a277091c + t_a5bd42b05c + t_e59d328b6b;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_36ab9e308c = pre.k_addcb9737e * xi4;
+    let t_6151899f68 = pre.k_addcb8737e * xi5;
+    let t_925dacaf3e = t_159228a50b + t_36ab9e308c + t_6151899f68;
+    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_768f46e49e = pre.k_2782e672b6 * xi4;
+    let t_460c72e2db = t_04c7d4b96c + t_51fac20eef + t_768f46e49e;
+    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
+    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_075e3d481d = t_2916b873e1 + t_6bc31f6d6b + t_d55c126845;
+    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
+    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_9fd0ed0047 = t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
+    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
+    let t_5125a0d1f6 = t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a;
+    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
+    let t_62ab22ade9 = t_146b5f6125 + t_33e13e10b8 + t_bb178fb48c;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_43690ae250 = pre.k_8c15727270 * xi4;
+    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
+    let t_e0ee9487e2 = t_175803d8e8 + t_43690ae250 + t_f5885a1f6d;
+    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
+    let t_6359edbe10 = t_9e43397801 + t_d6509ff84c + t_f3a60870ed;
+    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
+    let t_f32870e846 = t_8e409321d0 + t_ad6c3fa8b3 + t_e5def55aef;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
+    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
+    let t_4822fe59ff = t_6d2432e40a + t_b34dd668ee + t_fb112179ee;
+    let t_12d63b16bb = pre.k_6736d79731 * xi4;
+    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let t_033cc3b152 = t_12d63b16bb + t_c2bbb4bbcc + t_db12fbac09;
+    [
+        t_4abc3a552c,
+        t_bdd01ccfe5,
+        t_73bd067f6e,
+        t_c3f12edea0,
+        t_ab0d9960de,
+        t_b837d736ff,
+        t_6df83b39e6,
+        t_4379d890de,
+        t_afd21c15d1,
+        t_13b6b602f5,
+        t_286837d5fc,
+        t_925dacaf3e,
+        t_460c72e2db,
+        t_075e3d481d,
+        t_9fd0ed0047,
+        t_5125a0d1f6,
+        t_62ab22ade9,
+        t_e0ee9487e2,
+        t_6359edbe10,
+        t_f32870e846,
+        t_4822fe59ff,
+        t_033cc3b152,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[23];
+    let ramp_length = p[24];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
+    ]
+}
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
 ///
 ///Outputs, by index:
@@ -17352,7 +18607,7 @@ pub fn outputs<T: Real>(
 ///- `70`: dr[5]/ddxi4
 ///- `71`: dr[5]/ddxi5
 ///
-///Total ops: 3030 per call (508 hoisted to `Prepared::new`; 31430 in the expression trees before elimination).
+///Total ops: 3030 per call (507 hoisted to `Prepared::new`; 31430 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -19797,7 +21052,7 @@ pub fn jacobians<T: Real>(
 ///- `22`: dr[5]/dcontact_a
 ///- `23`: dr[5]/dcontact_d
 ///
-///Total ops: 194 per call (130 hoisted to `Prepared::new`; 373 in the expression trees before elimination).
+///Total ops: 194 per call (128 hoisted to `Prepared::new`; 373 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -20017,177 +21272,183 @@ pub fn input_jacobian<T: Real>(
 ///- `9`: dr[0]/dgirder_arm
 ///- `10`: dr[0]/dramp_modulus
 ///- `11`: dr[0]/dramp_area_moment
-///- `12`: dr[0]/dfriction
-///- `13`: dr[0]/delevation_deg
-///- `14`: dr[0]/dpivot_x
-///- `15`: dr[0]/dpivot_z
-///- `16`: dr[0]/dturret_x
-///- `17`: dr[0]/dturret_z
-///- `18`: dr[0]/dcarriage_z
-///- `19`: dr[0]/dsupport_a
-///- `20`: dr[0]/dsupport_d
-///- `21`: dr[0]/dcm_height
-///- `22`: dr[0]/dramp_support
-///- `23`: dr[0]/dramp_length
-///- `24`: dr[0]/dchassis_pitch_inertia
-///- `25`: dr[0]/dground_damping
-///- `26`: dr[0]/dgirder_damping
-///- `27`: dr[0]/dramp_damping
-///- `28`: dr[0]/driding_mass
-///- `29`: dr[1]/dgravity
-///- `30`: dr[1]/dchassis_mass
-///- `31`: dr[1]/dstabilizer_mass
-///- `32`: dr[1]/dturret_mass
-///- `33`: dr[1]/dcarriage_mass
-///- `34`: dr[1]/dramp_mass_per_length
-///- `35`: dr[1]/drocket_mass
-///- `36`: dr[1]/dground_stiffness
-///- `37`: dr[1]/dgirder_stiffness
-///- `38`: dr[1]/dgirder_arm
-///- `39`: dr[1]/dramp_modulus
-///- `40`: dr[1]/dramp_area_moment
-///- `41`: dr[1]/dfriction
-///- `42`: dr[1]/delevation_deg
-///- `43`: dr[1]/dpivot_x
-///- `44`: dr[1]/dpivot_z
-///- `45`: dr[1]/dturret_x
-///- `46`: dr[1]/dturret_z
-///- `47`: dr[1]/dcarriage_z
-///- `48`: dr[1]/dsupport_a
-///- `49`: dr[1]/dsupport_d
-///- `50`: dr[1]/dcm_height
-///- `51`: dr[1]/dramp_support
-///- `52`: dr[1]/dramp_length
-///- `53`: dr[1]/dchassis_pitch_inertia
-///- `54`: dr[1]/dground_damping
-///- `55`: dr[1]/dgirder_damping
-///- `56`: dr[1]/dramp_damping
-///- `57`: dr[1]/driding_mass
-///- `58`: dr[2]/dgravity
-///- `59`: dr[2]/dchassis_mass
-///- `60`: dr[2]/dstabilizer_mass
-///- `61`: dr[2]/dturret_mass
-///- `62`: dr[2]/dcarriage_mass
-///- `63`: dr[2]/dramp_mass_per_length
-///- `64`: dr[2]/drocket_mass
-///- `65`: dr[2]/dground_stiffness
-///- `66`: dr[2]/dgirder_stiffness
-///- `67`: dr[2]/dgirder_arm
-///- `68`: dr[2]/dramp_modulus
-///- `69`: dr[2]/dramp_area_moment
-///- `70`: dr[2]/dfriction
-///- `71`: dr[2]/delevation_deg
-///- `72`: dr[2]/dpivot_x
-///- `73`: dr[2]/dpivot_z
-///- `74`: dr[2]/dturret_x
-///- `75`: dr[2]/dturret_z
-///- `76`: dr[2]/dcarriage_z
-///- `77`: dr[2]/dsupport_a
-///- `78`: dr[2]/dsupport_d
-///- `79`: dr[2]/dcm_height
-///- `80`: dr[2]/dramp_support
-///- `81`: dr[2]/dramp_length
-///- `82`: dr[2]/dchassis_pitch_inertia
-///- `83`: dr[2]/dground_damping
-///- `84`: dr[2]/dgirder_damping
-///- `85`: dr[2]/dramp_damping
-///- `86`: dr[2]/driding_mass
-///- `87`: dr[3]/dgravity
-///- `88`: dr[3]/dchassis_mass
-///- `89`: dr[3]/dstabilizer_mass
-///- `90`: dr[3]/dturret_mass
-///- `91`: dr[3]/dcarriage_mass
-///- `92`: dr[3]/dramp_mass_per_length
-///- `93`: dr[3]/drocket_mass
-///- `94`: dr[3]/dground_stiffness
-///- `95`: dr[3]/dgirder_stiffness
-///- `96`: dr[3]/dgirder_arm
-///- `97`: dr[3]/dramp_modulus
-///- `98`: dr[3]/dramp_area_moment
-///- `99`: dr[3]/dfriction
-///- `100`: dr[3]/delevation_deg
-///- `101`: dr[3]/dpivot_x
-///- `102`: dr[3]/dpivot_z
-///- `103`: dr[3]/dturret_x
-///- `104`: dr[3]/dturret_z
-///- `105`: dr[3]/dcarriage_z
-///- `106`: dr[3]/dsupport_a
-///- `107`: dr[3]/dsupport_d
-///- `108`: dr[3]/dcm_height
-///- `109`: dr[3]/dramp_support
-///- `110`: dr[3]/dramp_length
-///- `111`: dr[3]/dchassis_pitch_inertia
-///- `112`: dr[3]/dground_damping
-///- `113`: dr[3]/dgirder_damping
-///- `114`: dr[3]/dramp_damping
-///- `115`: dr[3]/driding_mass
-///- `116`: dr[4]/dgravity
-///- `117`: dr[4]/dchassis_mass
-///- `118`: dr[4]/dstabilizer_mass
-///- `119`: dr[4]/dturret_mass
-///- `120`: dr[4]/dcarriage_mass
-///- `121`: dr[4]/dramp_mass_per_length
-///- `122`: dr[4]/drocket_mass
-///- `123`: dr[4]/dground_stiffness
-///- `124`: dr[4]/dgirder_stiffness
-///- `125`: dr[4]/dgirder_arm
-///- `126`: dr[4]/dramp_modulus
-///- `127`: dr[4]/dramp_area_moment
-///- `128`: dr[4]/dfriction
-///- `129`: dr[4]/delevation_deg
-///- `130`: dr[4]/dpivot_x
-///- `131`: dr[4]/dpivot_z
-///- `132`: dr[4]/dturret_x
-///- `133`: dr[4]/dturret_z
-///- `134`: dr[4]/dcarriage_z
-///- `135`: dr[4]/dsupport_a
-///- `136`: dr[4]/dsupport_d
-///- `137`: dr[4]/dcm_height
-///- `138`: dr[4]/dramp_support
-///- `139`: dr[4]/dramp_length
-///- `140`: dr[4]/dchassis_pitch_inertia
-///- `141`: dr[4]/dground_damping
-///- `142`: dr[4]/dgirder_damping
-///- `143`: dr[4]/dramp_damping
-///- `144`: dr[4]/driding_mass
-///- `145`: dr[5]/dgravity
-///- `146`: dr[5]/dchassis_mass
-///- `147`: dr[5]/dstabilizer_mass
-///- `148`: dr[5]/dturret_mass
-///- `149`: dr[5]/dcarriage_mass
-///- `150`: dr[5]/dramp_mass_per_length
-///- `151`: dr[5]/drocket_mass
-///- `152`: dr[5]/dground_stiffness
-///- `153`: dr[5]/dgirder_stiffness
-///- `154`: dr[5]/dgirder_arm
-///- `155`: dr[5]/dramp_modulus
-///- `156`: dr[5]/dramp_area_moment
-///- `157`: dr[5]/dfriction
-///- `158`: dr[5]/delevation_deg
-///- `159`: dr[5]/dpivot_x
-///- `160`: dr[5]/dpivot_z
-///- `161`: dr[5]/dturret_x
-///- `162`: dr[5]/dturret_z
-///- `163`: dr[5]/dcarriage_z
-///- `164`: dr[5]/dsupport_a
-///- `165`: dr[5]/dsupport_d
-///- `166`: dr[5]/dcm_height
-///- `167`: dr[5]/dramp_support
-///- `168`: dr[5]/dramp_length
-///- `169`: dr[5]/dchassis_pitch_inertia
-///- `170`: dr[5]/dground_damping
-///- `171`: dr[5]/dgirder_damping
-///- `172`: dr[5]/dramp_damping
-///- `173`: dr[5]/driding_mass
+///- `12`: dr[0]/dramp_section_modulus
+///- `13`: dr[0]/dfriction
+///- `14`: dr[0]/delevation_deg
+///- `15`: dr[0]/dpivot_x
+///- `16`: dr[0]/dpivot_z
+///- `17`: dr[0]/dturret_x
+///- `18`: dr[0]/dturret_z
+///- `19`: dr[0]/dcarriage_z
+///- `20`: dr[0]/dsupport_a
+///- `21`: dr[0]/dsupport_d
+///- `22`: dr[0]/dcm_height
+///- `23`: dr[0]/dramp_support
+///- `24`: dr[0]/dramp_length
+///- `25`: dr[0]/dchassis_pitch_inertia
+///- `26`: dr[0]/dground_damping
+///- `27`: dr[0]/dgirder_damping
+///- `28`: dr[0]/dramp_damping
+///- `29`: dr[0]/driding_mass
+///- `30`: dr[1]/dgravity
+///- `31`: dr[1]/dchassis_mass
+///- `32`: dr[1]/dstabilizer_mass
+///- `33`: dr[1]/dturret_mass
+///- `34`: dr[1]/dcarriage_mass
+///- `35`: dr[1]/dramp_mass_per_length
+///- `36`: dr[1]/drocket_mass
+///- `37`: dr[1]/dground_stiffness
+///- `38`: dr[1]/dgirder_stiffness
+///- `39`: dr[1]/dgirder_arm
+///- `40`: dr[1]/dramp_modulus
+///- `41`: dr[1]/dramp_area_moment
+///- `42`: dr[1]/dramp_section_modulus
+///- `43`: dr[1]/dfriction
+///- `44`: dr[1]/delevation_deg
+///- `45`: dr[1]/dpivot_x
+///- `46`: dr[1]/dpivot_z
+///- `47`: dr[1]/dturret_x
+///- `48`: dr[1]/dturret_z
+///- `49`: dr[1]/dcarriage_z
+///- `50`: dr[1]/dsupport_a
+///- `51`: dr[1]/dsupport_d
+///- `52`: dr[1]/dcm_height
+///- `53`: dr[1]/dramp_support
+///- `54`: dr[1]/dramp_length
+///- `55`: dr[1]/dchassis_pitch_inertia
+///- `56`: dr[1]/dground_damping
+///- `57`: dr[1]/dgirder_damping
+///- `58`: dr[1]/dramp_damping
+///- `59`: dr[1]/driding_mass
+///- `60`: dr[2]/dgravity
+///- `61`: dr[2]/dchassis_mass
+///- `62`: dr[2]/dstabilizer_mass
+///- `63`: dr[2]/dturret_mass
+///- `64`: dr[2]/dcarriage_mass
+///- `65`: dr[2]/dramp_mass_per_length
+///- `66`: dr[2]/drocket_mass
+///- `67`: dr[2]/dground_stiffness
+///- `68`: dr[2]/dgirder_stiffness
+///- `69`: dr[2]/dgirder_arm
+///- `70`: dr[2]/dramp_modulus
+///- `71`: dr[2]/dramp_area_moment
+///- `72`: dr[2]/dramp_section_modulus
+///- `73`: dr[2]/dfriction
+///- `74`: dr[2]/delevation_deg
+///- `75`: dr[2]/dpivot_x
+///- `76`: dr[2]/dpivot_z
+///- `77`: dr[2]/dturret_x
+///- `78`: dr[2]/dturret_z
+///- `79`: dr[2]/dcarriage_z
+///- `80`: dr[2]/dsupport_a
+///- `81`: dr[2]/dsupport_d
+///- `82`: dr[2]/dcm_height
+///- `83`: dr[2]/dramp_support
+///- `84`: dr[2]/dramp_length
+///- `85`: dr[2]/dchassis_pitch_inertia
+///- `86`: dr[2]/dground_damping
+///- `87`: dr[2]/dgirder_damping
+///- `88`: dr[2]/dramp_damping
+///- `89`: dr[2]/driding_mass
+///- `90`: dr[3]/dgravity
+///- `91`: dr[3]/dchassis_mass
+///- `92`: dr[3]/dstabilizer_mass
+///- `93`: dr[3]/dturret_mass
+///- `94`: dr[3]/dcarriage_mass
+///- `95`: dr[3]/dramp_mass_per_length
+///- `96`: dr[3]/drocket_mass
+///- `97`: dr[3]/dground_stiffness
+///- `98`: dr[3]/dgirder_stiffness
+///- `99`: dr[3]/dgirder_arm
+///- `100`: dr[3]/dramp_modulus
+///- `101`: dr[3]/dramp_area_moment
+///- `102`: dr[3]/dramp_section_modulus
+///- `103`: dr[3]/dfriction
+///- `104`: dr[3]/delevation_deg
+///- `105`: dr[3]/dpivot_x
+///- `106`: dr[3]/dpivot_z
+///- `107`: dr[3]/dturret_x
+///- `108`: dr[3]/dturret_z
+///- `109`: dr[3]/dcarriage_z
+///- `110`: dr[3]/dsupport_a
+///- `111`: dr[3]/dsupport_d
+///- `112`: dr[3]/dcm_height
+///- `113`: dr[3]/dramp_support
+///- `114`: dr[3]/dramp_length
+///- `115`: dr[3]/dchassis_pitch_inertia
+///- `116`: dr[3]/dground_damping
+///- `117`: dr[3]/dgirder_damping
+///- `118`: dr[3]/dramp_damping
+///- `119`: dr[3]/driding_mass
+///- `120`: dr[4]/dgravity
+///- `121`: dr[4]/dchassis_mass
+///- `122`: dr[4]/dstabilizer_mass
+///- `123`: dr[4]/dturret_mass
+///- `124`: dr[4]/dcarriage_mass
+///- `125`: dr[4]/dramp_mass_per_length
+///- `126`: dr[4]/drocket_mass
+///- `127`: dr[4]/dground_stiffness
+///- `128`: dr[4]/dgirder_stiffness
+///- `129`: dr[4]/dgirder_arm
+///- `130`: dr[4]/dramp_modulus
+///- `131`: dr[4]/dramp_area_moment
+///- `132`: dr[4]/dramp_section_modulus
+///- `133`: dr[4]/dfriction
+///- `134`: dr[4]/delevation_deg
+///- `135`: dr[4]/dpivot_x
+///- `136`: dr[4]/dpivot_z
+///- `137`: dr[4]/dturret_x
+///- `138`: dr[4]/dturret_z
+///- `139`: dr[4]/dcarriage_z
+///- `140`: dr[4]/dsupport_a
+///- `141`: dr[4]/dsupport_d
+///- `142`: dr[4]/dcm_height
+///- `143`: dr[4]/dramp_support
+///- `144`: dr[4]/dramp_length
+///- `145`: dr[4]/dchassis_pitch_inertia
+///- `146`: dr[4]/dground_damping
+///- `147`: dr[4]/dgirder_damping
+///- `148`: dr[4]/dramp_damping
+///- `149`: dr[4]/driding_mass
+///- `150`: dr[5]/dgravity
+///- `151`: dr[5]/dchassis_mass
+///- `152`: dr[5]/dstabilizer_mass
+///- `153`: dr[5]/dturret_mass
+///- `154`: dr[5]/dcarriage_mass
+///- `155`: dr[5]/dramp_mass_per_length
+///- `156`: dr[5]/drocket_mass
+///- `157`: dr[5]/dground_stiffness
+///- `158`: dr[5]/dgirder_stiffness
+///- `159`: dr[5]/dgirder_arm
+///- `160`: dr[5]/dramp_modulus
+///- `161`: dr[5]/dramp_area_moment
+///- `162`: dr[5]/dramp_section_modulus
+///- `163`: dr[5]/dfriction
+///- `164`: dr[5]/delevation_deg
+///- `165`: dr[5]/dpivot_x
+///- `166`: dr[5]/dpivot_z
+///- `167`: dr[5]/dturret_x
+///- `168`: dr[5]/dturret_z
+///- `169`: dr[5]/dcarriage_z
+///- `170`: dr[5]/dsupport_a
+///- `171`: dr[5]/dsupport_d
+///- `172`: dr[5]/dcm_height
+///- `173`: dr[5]/dramp_support
+///- `174`: dr[5]/dramp_length
+///- `175`: dr[5]/dchassis_pitch_inertia
+///- `176`: dr[5]/dground_damping
+///- `177`: dr[5]/dgirder_damping
+///- `178`: dr[5]/dramp_damping
+///- `179`: dr[5]/driding_mass
 ///
-///Total ops: 4762 per call (1569 hoisted to `Prepared::new`; 38331 in the expression trees before elimination).
+///Total ops: 4762 per call (1563 hoisted to `Prepared::new`; 38331 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 174] {
+) -> [T; 180] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi2 = q[2];
@@ -23878,6 +25139,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_6a09b34520,
         t_66eb86146f,
         T::c(0.0),
@@ -23906,6 +25168,7 @@ pub fn parameter_jacobian<T: Real>(
         t_91518b3bdb,
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_0b197d6dc7,
         t_faa3624f63,
         t_1f1330501a,
@@ -23930,6 +25193,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_24d9c4681d,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -23964,6 +25228,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_79441ae7df,
         t_2b4cc25d0f,
+        T::c(0.0),
         t_b98ea01cad,
         t_87801c6976,
         t_b58d7a33bb,
@@ -23993,6 +25258,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_63ff6b484a,
         t_a054877739,
+        T::c(0.0),
         t_24132964ff,
         t_a1d007d25e,
         t_cc3d461308,
@@ -24022,6 +25288,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_0b50a19a18,
         t_a60e6c4f6d,
+        T::c(0.0),
         t_c9de080eb8,
         t_8f164680e5,
         t_1c6f6f5cdb,
@@ -24189,7 +25456,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `142`: d(d/dt rocket_z)/ddxi4
 ///- `143`: d(d/dt rocket_z)/ddxi5
 ///
-///Total ops: 123 per call (53 hoisted to `Prepared::new`; 889 in the expression trees before elimination).
+///Total ops: 123 per call (50 hoisted to `Prepared::new`; 889 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -24483,350 +25750,362 @@ pub fn output_jacobian<T: Real>(
 ///- `9`: d(ground_compression_a)/dgirder_arm
 ///- `10`: d(ground_compression_a)/dramp_modulus
 ///- `11`: d(ground_compression_a)/dramp_area_moment
-///- `12`: d(ground_compression_a)/dfriction
-///- `13`: d(ground_compression_a)/delevation_deg
-///- `14`: d(ground_compression_a)/dpivot_x
-///- `15`: d(ground_compression_a)/dpivot_z
-///- `16`: d(ground_compression_a)/dturret_x
-///- `17`: d(ground_compression_a)/dturret_z
-///- `18`: d(ground_compression_a)/dcarriage_z
-///- `19`: d(ground_compression_a)/dsupport_a
-///- `20`: d(ground_compression_a)/dsupport_d
-///- `21`: d(ground_compression_a)/dcm_height
-///- `22`: d(ground_compression_a)/dramp_support
-///- `23`: d(ground_compression_a)/dramp_length
-///- `24`: d(ground_compression_a)/dchassis_pitch_inertia
-///- `25`: d(ground_compression_a)/dground_damping
-///- `26`: d(ground_compression_a)/dgirder_damping
-///- `27`: d(ground_compression_a)/dramp_damping
-///- `28`: d(ground_compression_a)/driding_mass
-///- `29`: d(ground_compression_d)/dgravity
-///- `30`: d(ground_compression_d)/dchassis_mass
-///- `31`: d(ground_compression_d)/dstabilizer_mass
-///- `32`: d(ground_compression_d)/dturret_mass
-///- `33`: d(ground_compression_d)/dcarriage_mass
-///- `34`: d(ground_compression_d)/dramp_mass_per_length
-///- `35`: d(ground_compression_d)/drocket_mass
-///- `36`: d(ground_compression_d)/dground_stiffness
-///- `37`: d(ground_compression_d)/dgirder_stiffness
-///- `38`: d(ground_compression_d)/dgirder_arm
-///- `39`: d(ground_compression_d)/dramp_modulus
-///- `40`: d(ground_compression_d)/dramp_area_moment
-///- `41`: d(ground_compression_d)/dfriction
-///- `42`: d(ground_compression_d)/delevation_deg
-///- `43`: d(ground_compression_d)/dpivot_x
-///- `44`: d(ground_compression_d)/dpivot_z
-///- `45`: d(ground_compression_d)/dturret_x
-///- `46`: d(ground_compression_d)/dturret_z
-///- `47`: d(ground_compression_d)/dcarriage_z
-///- `48`: d(ground_compression_d)/dsupport_a
-///- `49`: d(ground_compression_d)/dsupport_d
-///- `50`: d(ground_compression_d)/dcm_height
-///- `51`: d(ground_compression_d)/dramp_support
-///- `52`: d(ground_compression_d)/dramp_length
-///- `53`: d(ground_compression_d)/dchassis_pitch_inertia
-///- `54`: d(ground_compression_d)/dground_damping
-///- `55`: d(ground_compression_d)/dgirder_damping
-///- `56`: d(ground_compression_d)/dramp_damping
-///- `57`: d(ground_compression_d)/driding_mass
-///- `58`: d(tip_deflection)/dgravity
-///- `59`: d(tip_deflection)/dchassis_mass
-///- `60`: d(tip_deflection)/dstabilizer_mass
-///- `61`: d(tip_deflection)/dturret_mass
-///- `62`: d(tip_deflection)/dcarriage_mass
-///- `63`: d(tip_deflection)/dramp_mass_per_length
-///- `64`: d(tip_deflection)/drocket_mass
-///- `65`: d(tip_deflection)/dground_stiffness
-///- `66`: d(tip_deflection)/dgirder_stiffness
-///- `67`: d(tip_deflection)/dgirder_arm
-///- `68`: d(tip_deflection)/dramp_modulus
-///- `69`: d(tip_deflection)/dramp_area_moment
-///- `70`: d(tip_deflection)/dfriction
-///- `71`: d(tip_deflection)/delevation_deg
-///- `72`: d(tip_deflection)/dpivot_x
-///- `73`: d(tip_deflection)/dpivot_z
-///- `74`: d(tip_deflection)/dturret_x
-///- `75`: d(tip_deflection)/dturret_z
-///- `76`: d(tip_deflection)/dcarriage_z
-///- `77`: d(tip_deflection)/dsupport_a
-///- `78`: d(tip_deflection)/dsupport_d
-///- `79`: d(tip_deflection)/dcm_height
-///- `80`: d(tip_deflection)/dramp_support
-///- `81`: d(tip_deflection)/dramp_length
-///- `82`: d(tip_deflection)/dchassis_pitch_inertia
-///- `83`: d(tip_deflection)/dground_damping
-///- `84`: d(tip_deflection)/dgirder_damping
-///- `85`: d(tip_deflection)/dramp_damping
-///- `86`: d(tip_deflection)/driding_mass
-///- `87`: d(tip_direction)/dgravity
-///- `88`: d(tip_direction)/dchassis_mass
-///- `89`: d(tip_direction)/dstabilizer_mass
-///- `90`: d(tip_direction)/dturret_mass
-///- `91`: d(tip_direction)/dcarriage_mass
-///- `92`: d(tip_direction)/dramp_mass_per_length
-///- `93`: d(tip_direction)/drocket_mass
-///- `94`: d(tip_direction)/dground_stiffness
-///- `95`: d(tip_direction)/dgirder_stiffness
-///- `96`: d(tip_direction)/dgirder_arm
-///- `97`: d(tip_direction)/dramp_modulus
-///- `98`: d(tip_direction)/dramp_area_moment
-///- `99`: d(tip_direction)/dfriction
-///- `100`: d(tip_direction)/delevation_deg
-///- `101`: d(tip_direction)/dpivot_x
-///- `102`: d(tip_direction)/dpivot_z
-///- `103`: d(tip_direction)/dturret_x
-///- `104`: d(tip_direction)/dturret_z
-///- `105`: d(tip_direction)/dcarriage_z
-///- `106`: d(tip_direction)/dsupport_a
-///- `107`: d(tip_direction)/dsupport_d
-///- `108`: d(tip_direction)/dcm_height
-///- `109`: d(tip_direction)/dramp_support
-///- `110`: d(tip_direction)/dramp_length
-///- `111`: d(tip_direction)/dchassis_pitch_inertia
-///- `112`: d(tip_direction)/dground_damping
-///- `113`: d(tip_direction)/dgirder_damping
-///- `114`: d(tip_direction)/dramp_damping
-///- `115`: d(tip_direction)/driding_mass
-///- `116`: d(rocket_x)/dgravity
-///- `117`: d(rocket_x)/dchassis_mass
-///- `118`: d(rocket_x)/dstabilizer_mass
-///- `119`: d(rocket_x)/dturret_mass
-///- `120`: d(rocket_x)/dcarriage_mass
-///- `121`: d(rocket_x)/dramp_mass_per_length
-///- `122`: d(rocket_x)/drocket_mass
-///- `123`: d(rocket_x)/dground_stiffness
-///- `124`: d(rocket_x)/dgirder_stiffness
-///- `125`: d(rocket_x)/dgirder_arm
-///- `126`: d(rocket_x)/dramp_modulus
-///- `127`: d(rocket_x)/dramp_area_moment
-///- `128`: d(rocket_x)/dfriction
-///- `129`: d(rocket_x)/delevation_deg
-///- `130`: d(rocket_x)/dpivot_x
-///- `131`: d(rocket_x)/dpivot_z
-///- `132`: d(rocket_x)/dturret_x
-///- `133`: d(rocket_x)/dturret_z
-///- `134`: d(rocket_x)/dcarriage_z
-///- `135`: d(rocket_x)/dsupport_a
-///- `136`: d(rocket_x)/dsupport_d
-///- `137`: d(rocket_x)/dcm_height
-///- `138`: d(rocket_x)/dramp_support
-///- `139`: d(rocket_x)/dramp_length
-///- `140`: d(rocket_x)/dchassis_pitch_inertia
-///- `141`: d(rocket_x)/dground_damping
-///- `142`: d(rocket_x)/dgirder_damping
-///- `143`: d(rocket_x)/dramp_damping
-///- `144`: d(rocket_x)/driding_mass
-///- `145`: d(rocket_z)/dgravity
-///- `146`: d(rocket_z)/dchassis_mass
-///- `147`: d(rocket_z)/dstabilizer_mass
-///- `148`: d(rocket_z)/dturret_mass
-///- `149`: d(rocket_z)/dcarriage_mass
-///- `150`: d(rocket_z)/dramp_mass_per_length
-///- `151`: d(rocket_z)/drocket_mass
-///- `152`: d(rocket_z)/dground_stiffness
-///- `153`: d(rocket_z)/dgirder_stiffness
-///- `154`: d(rocket_z)/dgirder_arm
-///- `155`: d(rocket_z)/dramp_modulus
-///- `156`: d(rocket_z)/dramp_area_moment
-///- `157`: d(rocket_z)/dfriction
-///- `158`: d(rocket_z)/delevation_deg
-///- `159`: d(rocket_z)/dpivot_x
-///- `160`: d(rocket_z)/dpivot_z
-///- `161`: d(rocket_z)/dturret_x
-///- `162`: d(rocket_z)/dturret_z
-///- `163`: d(rocket_z)/dcarriage_z
-///- `164`: d(rocket_z)/dsupport_a
-///- `165`: d(rocket_z)/dsupport_d
-///- `166`: d(rocket_z)/dcm_height
-///- `167`: d(rocket_z)/dramp_support
-///- `168`: d(rocket_z)/dramp_length
-///- `169`: d(rocket_z)/dchassis_pitch_inertia
-///- `170`: d(rocket_z)/dground_damping
-///- `171`: d(rocket_z)/dgirder_damping
-///- `172`: d(rocket_z)/dramp_damping
-///- `173`: d(rocket_z)/driding_mass
-///- `174`: d(d/dt ground_compression_a)/dgravity
-///- `175`: d(d/dt ground_compression_a)/dchassis_mass
-///- `176`: d(d/dt ground_compression_a)/dstabilizer_mass
-///- `177`: d(d/dt ground_compression_a)/dturret_mass
-///- `178`: d(d/dt ground_compression_a)/dcarriage_mass
-///- `179`: d(d/dt ground_compression_a)/dramp_mass_per_length
-///- `180`: d(d/dt ground_compression_a)/drocket_mass
-///- `181`: d(d/dt ground_compression_a)/dground_stiffness
-///- `182`: d(d/dt ground_compression_a)/dgirder_stiffness
-///- `183`: d(d/dt ground_compression_a)/dgirder_arm
-///- `184`: d(d/dt ground_compression_a)/dramp_modulus
-///- `185`: d(d/dt ground_compression_a)/dramp_area_moment
-///- `186`: d(d/dt ground_compression_a)/dfriction
-///- `187`: d(d/dt ground_compression_a)/delevation_deg
-///- `188`: d(d/dt ground_compression_a)/dpivot_x
-///- `189`: d(d/dt ground_compression_a)/dpivot_z
-///- `190`: d(d/dt ground_compression_a)/dturret_x
-///- `191`: d(d/dt ground_compression_a)/dturret_z
-///- `192`: d(d/dt ground_compression_a)/dcarriage_z
-///- `193`: d(d/dt ground_compression_a)/dsupport_a
-///- `194`: d(d/dt ground_compression_a)/dsupport_d
-///- `195`: d(d/dt ground_compression_a)/dcm_height
-///- `196`: d(d/dt ground_compression_a)/dramp_support
-///- `197`: d(d/dt ground_compression_a)/dramp_length
-///- `198`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
-///- `199`: d(d/dt ground_compression_a)/dground_damping
-///- `200`: d(d/dt ground_compression_a)/dgirder_damping
-///- `201`: d(d/dt ground_compression_a)/dramp_damping
-///- `202`: d(d/dt ground_compression_a)/driding_mass
-///- `203`: d(d/dt ground_compression_d)/dgravity
-///- `204`: d(d/dt ground_compression_d)/dchassis_mass
-///- `205`: d(d/dt ground_compression_d)/dstabilizer_mass
-///- `206`: d(d/dt ground_compression_d)/dturret_mass
-///- `207`: d(d/dt ground_compression_d)/dcarriage_mass
-///- `208`: d(d/dt ground_compression_d)/dramp_mass_per_length
-///- `209`: d(d/dt ground_compression_d)/drocket_mass
-///- `210`: d(d/dt ground_compression_d)/dground_stiffness
-///- `211`: d(d/dt ground_compression_d)/dgirder_stiffness
-///- `212`: d(d/dt ground_compression_d)/dgirder_arm
-///- `213`: d(d/dt ground_compression_d)/dramp_modulus
-///- `214`: d(d/dt ground_compression_d)/dramp_area_moment
-///- `215`: d(d/dt ground_compression_d)/dfriction
-///- `216`: d(d/dt ground_compression_d)/delevation_deg
-///- `217`: d(d/dt ground_compression_d)/dpivot_x
-///- `218`: d(d/dt ground_compression_d)/dpivot_z
-///- `219`: d(d/dt ground_compression_d)/dturret_x
-///- `220`: d(d/dt ground_compression_d)/dturret_z
-///- `221`: d(d/dt ground_compression_d)/dcarriage_z
-///- `222`: d(d/dt ground_compression_d)/dsupport_a
-///- `223`: d(d/dt ground_compression_d)/dsupport_d
-///- `224`: d(d/dt ground_compression_d)/dcm_height
-///- `225`: d(d/dt ground_compression_d)/dramp_support
-///- `226`: d(d/dt ground_compression_d)/dramp_length
-///- `227`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
-///- `228`: d(d/dt ground_compression_d)/dground_damping
-///- `229`: d(d/dt ground_compression_d)/dgirder_damping
-///- `230`: d(d/dt ground_compression_d)/dramp_damping
-///- `231`: d(d/dt ground_compression_d)/driding_mass
-///- `232`: d(d/dt tip_deflection)/dgravity
-///- `233`: d(d/dt tip_deflection)/dchassis_mass
-///- `234`: d(d/dt tip_deflection)/dstabilizer_mass
-///- `235`: d(d/dt tip_deflection)/dturret_mass
-///- `236`: d(d/dt tip_deflection)/dcarriage_mass
-///- `237`: d(d/dt tip_deflection)/dramp_mass_per_length
-///- `238`: d(d/dt tip_deflection)/drocket_mass
-///- `239`: d(d/dt tip_deflection)/dground_stiffness
-///- `240`: d(d/dt tip_deflection)/dgirder_stiffness
-///- `241`: d(d/dt tip_deflection)/dgirder_arm
-///- `242`: d(d/dt tip_deflection)/dramp_modulus
-///- `243`: d(d/dt tip_deflection)/dramp_area_moment
-///- `244`: d(d/dt tip_deflection)/dfriction
-///- `245`: d(d/dt tip_deflection)/delevation_deg
-///- `246`: d(d/dt tip_deflection)/dpivot_x
-///- `247`: d(d/dt tip_deflection)/dpivot_z
-///- `248`: d(d/dt tip_deflection)/dturret_x
-///- `249`: d(d/dt tip_deflection)/dturret_z
-///- `250`: d(d/dt tip_deflection)/dcarriage_z
-///- `251`: d(d/dt tip_deflection)/dsupport_a
-///- `252`: d(d/dt tip_deflection)/dsupport_d
-///- `253`: d(d/dt tip_deflection)/dcm_height
-///- `254`: d(d/dt tip_deflection)/dramp_support
-///- `255`: d(d/dt tip_deflection)/dramp_length
-///- `256`: d(d/dt tip_deflection)/dchassis_pitch_inertia
-///- `257`: d(d/dt tip_deflection)/dground_damping
-///- `258`: d(d/dt tip_deflection)/dgirder_damping
-///- `259`: d(d/dt tip_deflection)/dramp_damping
-///- `260`: d(d/dt tip_deflection)/driding_mass
-///- `261`: d(d/dt tip_direction)/dgravity
-///- `262`: d(d/dt tip_direction)/dchassis_mass
-///- `263`: d(d/dt tip_direction)/dstabilizer_mass
-///- `264`: d(d/dt tip_direction)/dturret_mass
-///- `265`: d(d/dt tip_direction)/dcarriage_mass
-///- `266`: d(d/dt tip_direction)/dramp_mass_per_length
-///- `267`: d(d/dt tip_direction)/drocket_mass
-///- `268`: d(d/dt tip_direction)/dground_stiffness
-///- `269`: d(d/dt tip_direction)/dgirder_stiffness
-///- `270`: d(d/dt tip_direction)/dgirder_arm
-///- `271`: d(d/dt tip_direction)/dramp_modulus
-///- `272`: d(d/dt tip_direction)/dramp_area_moment
-///- `273`: d(d/dt tip_direction)/dfriction
-///- `274`: d(d/dt tip_direction)/delevation_deg
-///- `275`: d(d/dt tip_direction)/dpivot_x
-///- `276`: d(d/dt tip_direction)/dpivot_z
-///- `277`: d(d/dt tip_direction)/dturret_x
-///- `278`: d(d/dt tip_direction)/dturret_z
-///- `279`: d(d/dt tip_direction)/dcarriage_z
-///- `280`: d(d/dt tip_direction)/dsupport_a
-///- `281`: d(d/dt tip_direction)/dsupport_d
-///- `282`: d(d/dt tip_direction)/dcm_height
-///- `283`: d(d/dt tip_direction)/dramp_support
-///- `284`: d(d/dt tip_direction)/dramp_length
-///- `285`: d(d/dt tip_direction)/dchassis_pitch_inertia
-///- `286`: d(d/dt tip_direction)/dground_damping
-///- `287`: d(d/dt tip_direction)/dgirder_damping
-///- `288`: d(d/dt tip_direction)/dramp_damping
-///- `289`: d(d/dt tip_direction)/driding_mass
-///- `290`: d(d/dt rocket_x)/dgravity
-///- `291`: d(d/dt rocket_x)/dchassis_mass
-///- `292`: d(d/dt rocket_x)/dstabilizer_mass
-///- `293`: d(d/dt rocket_x)/dturret_mass
-///- `294`: d(d/dt rocket_x)/dcarriage_mass
-///- `295`: d(d/dt rocket_x)/dramp_mass_per_length
-///- `296`: d(d/dt rocket_x)/drocket_mass
-///- `297`: d(d/dt rocket_x)/dground_stiffness
-///- `298`: d(d/dt rocket_x)/dgirder_stiffness
-///- `299`: d(d/dt rocket_x)/dgirder_arm
-///- `300`: d(d/dt rocket_x)/dramp_modulus
-///- `301`: d(d/dt rocket_x)/dramp_area_moment
-///- `302`: d(d/dt rocket_x)/dfriction
-///- `303`: d(d/dt rocket_x)/delevation_deg
-///- `304`: d(d/dt rocket_x)/dpivot_x
-///- `305`: d(d/dt rocket_x)/dpivot_z
-///- `306`: d(d/dt rocket_x)/dturret_x
-///- `307`: d(d/dt rocket_x)/dturret_z
-///- `308`: d(d/dt rocket_x)/dcarriage_z
-///- `309`: d(d/dt rocket_x)/dsupport_a
-///- `310`: d(d/dt rocket_x)/dsupport_d
-///- `311`: d(d/dt rocket_x)/dcm_height
-///- `312`: d(d/dt rocket_x)/dramp_support
-///- `313`: d(d/dt rocket_x)/dramp_length
-///- `314`: d(d/dt rocket_x)/dchassis_pitch_inertia
-///- `315`: d(d/dt rocket_x)/dground_damping
-///- `316`: d(d/dt rocket_x)/dgirder_damping
-///- `317`: d(d/dt rocket_x)/dramp_damping
-///- `318`: d(d/dt rocket_x)/driding_mass
-///- `319`: d(d/dt rocket_z)/dgravity
-///- `320`: d(d/dt rocket_z)/dchassis_mass
-///- `321`: d(d/dt rocket_z)/dstabilizer_mass
-///- `322`: d(d/dt rocket_z)/dturret_mass
-///- `323`: d(d/dt rocket_z)/dcarriage_mass
-///- `324`: d(d/dt rocket_z)/dramp_mass_per_length
-///- `325`: d(d/dt rocket_z)/drocket_mass
-///- `326`: d(d/dt rocket_z)/dground_stiffness
-///- `327`: d(d/dt rocket_z)/dgirder_stiffness
-///- `328`: d(d/dt rocket_z)/dgirder_arm
-///- `329`: d(d/dt rocket_z)/dramp_modulus
-///- `330`: d(d/dt rocket_z)/dramp_area_moment
-///- `331`: d(d/dt rocket_z)/dfriction
-///- `332`: d(d/dt rocket_z)/delevation_deg
-///- `333`: d(d/dt rocket_z)/dpivot_x
-///- `334`: d(d/dt rocket_z)/dpivot_z
-///- `335`: d(d/dt rocket_z)/dturret_x
-///- `336`: d(d/dt rocket_z)/dturret_z
-///- `337`: d(d/dt rocket_z)/dcarriage_z
-///- `338`: d(d/dt rocket_z)/dsupport_a
-///- `339`: d(d/dt rocket_z)/dsupport_d
-///- `340`: d(d/dt rocket_z)/dcm_height
-///- `341`: d(d/dt rocket_z)/dramp_support
-///- `342`: d(d/dt rocket_z)/dramp_length
-///- `343`: d(d/dt rocket_z)/dchassis_pitch_inertia
-///- `344`: d(d/dt rocket_z)/dground_damping
-///- `345`: d(d/dt rocket_z)/dgirder_damping
-///- `346`: d(d/dt rocket_z)/dramp_damping
-///- `347`: d(d/dt rocket_z)/driding_mass
+///- `12`: d(ground_compression_a)/dramp_section_modulus
+///- `13`: d(ground_compression_a)/dfriction
+///- `14`: d(ground_compression_a)/delevation_deg
+///- `15`: d(ground_compression_a)/dpivot_x
+///- `16`: d(ground_compression_a)/dpivot_z
+///- `17`: d(ground_compression_a)/dturret_x
+///- `18`: d(ground_compression_a)/dturret_z
+///- `19`: d(ground_compression_a)/dcarriage_z
+///- `20`: d(ground_compression_a)/dsupport_a
+///- `21`: d(ground_compression_a)/dsupport_d
+///- `22`: d(ground_compression_a)/dcm_height
+///- `23`: d(ground_compression_a)/dramp_support
+///- `24`: d(ground_compression_a)/dramp_length
+///- `25`: d(ground_compression_a)/dchassis_pitch_inertia
+///- `26`: d(ground_compression_a)/dground_damping
+///- `27`: d(ground_compression_a)/dgirder_damping
+///- `28`: d(ground_compression_a)/dramp_damping
+///- `29`: d(ground_compression_a)/driding_mass
+///- `30`: d(ground_compression_d)/dgravity
+///- `31`: d(ground_compression_d)/dchassis_mass
+///- `32`: d(ground_compression_d)/dstabilizer_mass
+///- `33`: d(ground_compression_d)/dturret_mass
+///- `34`: d(ground_compression_d)/dcarriage_mass
+///- `35`: d(ground_compression_d)/dramp_mass_per_length
+///- `36`: d(ground_compression_d)/drocket_mass
+///- `37`: d(ground_compression_d)/dground_stiffness
+///- `38`: d(ground_compression_d)/dgirder_stiffness
+///- `39`: d(ground_compression_d)/dgirder_arm
+///- `40`: d(ground_compression_d)/dramp_modulus
+///- `41`: d(ground_compression_d)/dramp_area_moment
+///- `42`: d(ground_compression_d)/dramp_section_modulus
+///- `43`: d(ground_compression_d)/dfriction
+///- `44`: d(ground_compression_d)/delevation_deg
+///- `45`: d(ground_compression_d)/dpivot_x
+///- `46`: d(ground_compression_d)/dpivot_z
+///- `47`: d(ground_compression_d)/dturret_x
+///- `48`: d(ground_compression_d)/dturret_z
+///- `49`: d(ground_compression_d)/dcarriage_z
+///- `50`: d(ground_compression_d)/dsupport_a
+///- `51`: d(ground_compression_d)/dsupport_d
+///- `52`: d(ground_compression_d)/dcm_height
+///- `53`: d(ground_compression_d)/dramp_support
+///- `54`: d(ground_compression_d)/dramp_length
+///- `55`: d(ground_compression_d)/dchassis_pitch_inertia
+///- `56`: d(ground_compression_d)/dground_damping
+///- `57`: d(ground_compression_d)/dgirder_damping
+///- `58`: d(ground_compression_d)/dramp_damping
+///- `59`: d(ground_compression_d)/driding_mass
+///- `60`: d(tip_deflection)/dgravity
+///- `61`: d(tip_deflection)/dchassis_mass
+///- `62`: d(tip_deflection)/dstabilizer_mass
+///- `63`: d(tip_deflection)/dturret_mass
+///- `64`: d(tip_deflection)/dcarriage_mass
+///- `65`: d(tip_deflection)/dramp_mass_per_length
+///- `66`: d(tip_deflection)/drocket_mass
+///- `67`: d(tip_deflection)/dground_stiffness
+///- `68`: d(tip_deflection)/dgirder_stiffness
+///- `69`: d(tip_deflection)/dgirder_arm
+///- `70`: d(tip_deflection)/dramp_modulus
+///- `71`: d(tip_deflection)/dramp_area_moment
+///- `72`: d(tip_deflection)/dramp_section_modulus
+///- `73`: d(tip_deflection)/dfriction
+///- `74`: d(tip_deflection)/delevation_deg
+///- `75`: d(tip_deflection)/dpivot_x
+///- `76`: d(tip_deflection)/dpivot_z
+///- `77`: d(tip_deflection)/dturret_x
+///- `78`: d(tip_deflection)/dturret_z
+///- `79`: d(tip_deflection)/dcarriage_z
+///- `80`: d(tip_deflection)/dsupport_a
+///- `81`: d(tip_deflection)/dsupport_d
+///- `82`: d(tip_deflection)/dcm_height
+///- `83`: d(tip_deflection)/dramp_support
+///- `84`: d(tip_deflection)/dramp_length
+///- `85`: d(tip_deflection)/dchassis_pitch_inertia
+///- `86`: d(tip_deflection)/dground_damping
+///- `87`: d(tip_deflection)/dgirder_damping
+///- `88`: d(tip_deflection)/dramp_damping
+///- `89`: d(tip_deflection)/driding_mass
+///- `90`: d(tip_direction)/dgravity
+///- `91`: d(tip_direction)/dchassis_mass
+///- `92`: d(tip_direction)/dstabilizer_mass
+///- `93`: d(tip_direction)/dturret_mass
+///- `94`: d(tip_direction)/dcarriage_mass
+///- `95`: d(tip_direction)/dramp_mass_per_length
+///- `96`: d(tip_direction)/drocket_mass
+///- `97`: d(tip_direction)/dground_stiffness
+///- `98`: d(tip_direction)/dgirder_stiffness
+///- `99`: d(tip_direction)/dgirder_arm
+///- `100`: d(tip_direction)/dramp_modulus
+///- `101`: d(tip_direction)/dramp_area_moment
+///- `102`: d(tip_direction)/dramp_section_modulus
+///- `103`: d(tip_direction)/dfriction
+///- `104`: d(tip_direction)/delevation_deg
+///- `105`: d(tip_direction)/dpivot_x
+///- `106`: d(tip_direction)/dpivot_z
+///- `107`: d(tip_direction)/dturret_x
+///- `108`: d(tip_direction)/dturret_z
+///- `109`: d(tip_direction)/dcarriage_z
+///- `110`: d(tip_direction)/dsupport_a
+///- `111`: d(tip_direction)/dsupport_d
+///- `112`: d(tip_direction)/dcm_height
+///- `113`: d(tip_direction)/dramp_support
+///- `114`: d(tip_direction)/dramp_length
+///- `115`: d(tip_direction)/dchassis_pitch_inertia
+///- `116`: d(tip_direction)/dground_damping
+///- `117`: d(tip_direction)/dgirder_damping
+///- `118`: d(tip_direction)/dramp_damping
+///- `119`: d(tip_direction)/driding_mass
+///- `120`: d(rocket_x)/dgravity
+///- `121`: d(rocket_x)/dchassis_mass
+///- `122`: d(rocket_x)/dstabilizer_mass
+///- `123`: d(rocket_x)/dturret_mass
+///- `124`: d(rocket_x)/dcarriage_mass
+///- `125`: d(rocket_x)/dramp_mass_per_length
+///- `126`: d(rocket_x)/drocket_mass
+///- `127`: d(rocket_x)/dground_stiffness
+///- `128`: d(rocket_x)/dgirder_stiffness
+///- `129`: d(rocket_x)/dgirder_arm
+///- `130`: d(rocket_x)/dramp_modulus
+///- `131`: d(rocket_x)/dramp_area_moment
+///- `132`: d(rocket_x)/dramp_section_modulus
+///- `133`: d(rocket_x)/dfriction
+///- `134`: d(rocket_x)/delevation_deg
+///- `135`: d(rocket_x)/dpivot_x
+///- `136`: d(rocket_x)/dpivot_z
+///- `137`: d(rocket_x)/dturret_x
+///- `138`: d(rocket_x)/dturret_z
+///- `139`: d(rocket_x)/dcarriage_z
+///- `140`: d(rocket_x)/dsupport_a
+///- `141`: d(rocket_x)/dsupport_d
+///- `142`: d(rocket_x)/dcm_height
+///- `143`: d(rocket_x)/dramp_support
+///- `144`: d(rocket_x)/dramp_length
+///- `145`: d(rocket_x)/dchassis_pitch_inertia
+///- `146`: d(rocket_x)/dground_damping
+///- `147`: d(rocket_x)/dgirder_damping
+///- `148`: d(rocket_x)/dramp_damping
+///- `149`: d(rocket_x)/driding_mass
+///- `150`: d(rocket_z)/dgravity
+///- `151`: d(rocket_z)/dchassis_mass
+///- `152`: d(rocket_z)/dstabilizer_mass
+///- `153`: d(rocket_z)/dturret_mass
+///- `154`: d(rocket_z)/dcarriage_mass
+///- `155`: d(rocket_z)/dramp_mass_per_length
+///- `156`: d(rocket_z)/drocket_mass
+///- `157`: d(rocket_z)/dground_stiffness
+///- `158`: d(rocket_z)/dgirder_stiffness
+///- `159`: d(rocket_z)/dgirder_arm
+///- `160`: d(rocket_z)/dramp_modulus
+///- `161`: d(rocket_z)/dramp_area_moment
+///- `162`: d(rocket_z)/dramp_section_modulus
+///- `163`: d(rocket_z)/dfriction
+///- `164`: d(rocket_z)/delevation_deg
+///- `165`: d(rocket_z)/dpivot_x
+///- `166`: d(rocket_z)/dpivot_z
+///- `167`: d(rocket_z)/dturret_x
+///- `168`: d(rocket_z)/dturret_z
+///- `169`: d(rocket_z)/dcarriage_z
+///- `170`: d(rocket_z)/dsupport_a
+///- `171`: d(rocket_z)/dsupport_d
+///- `172`: d(rocket_z)/dcm_height
+///- `173`: d(rocket_z)/dramp_support
+///- `174`: d(rocket_z)/dramp_length
+///- `175`: d(rocket_z)/dchassis_pitch_inertia
+///- `176`: d(rocket_z)/dground_damping
+///- `177`: d(rocket_z)/dgirder_damping
+///- `178`: d(rocket_z)/dramp_damping
+///- `179`: d(rocket_z)/driding_mass
+///- `180`: d(d/dt ground_compression_a)/dgravity
+///- `181`: d(d/dt ground_compression_a)/dchassis_mass
+///- `182`: d(d/dt ground_compression_a)/dstabilizer_mass
+///- `183`: d(d/dt ground_compression_a)/dturret_mass
+///- `184`: d(d/dt ground_compression_a)/dcarriage_mass
+///- `185`: d(d/dt ground_compression_a)/dramp_mass_per_length
+///- `186`: d(d/dt ground_compression_a)/drocket_mass
+///- `187`: d(d/dt ground_compression_a)/dground_stiffness
+///- `188`: d(d/dt ground_compression_a)/dgirder_stiffness
+///- `189`: d(d/dt ground_compression_a)/dgirder_arm
+///- `190`: d(d/dt ground_compression_a)/dramp_modulus
+///- `191`: d(d/dt ground_compression_a)/dramp_area_moment
+///- `192`: d(d/dt ground_compression_a)/dramp_section_modulus
+///- `193`: d(d/dt ground_compression_a)/dfriction
+///- `194`: d(d/dt ground_compression_a)/delevation_deg
+///- `195`: d(d/dt ground_compression_a)/dpivot_x
+///- `196`: d(d/dt ground_compression_a)/dpivot_z
+///- `197`: d(d/dt ground_compression_a)/dturret_x
+///- `198`: d(d/dt ground_compression_a)/dturret_z
+///- `199`: d(d/dt ground_compression_a)/dcarriage_z
+///- `200`: d(d/dt ground_compression_a)/dsupport_a
+///- `201`: d(d/dt ground_compression_a)/dsupport_d
+///- `202`: d(d/dt ground_compression_a)/dcm_height
+///- `203`: d(d/dt ground_compression_a)/dramp_support
+///- `204`: d(d/dt ground_compression_a)/dramp_length
+///- `205`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
+///- `206`: d(d/dt ground_compression_a)/dground_damping
+///- `207`: d(d/dt ground_compression_a)/dgirder_damping
+///- `208`: d(d/dt ground_compression_a)/dramp_damping
+///- `209`: d(d/dt ground_compression_a)/driding_mass
+///- `210`: d(d/dt ground_compression_d)/dgravity
+///- `211`: d(d/dt ground_compression_d)/dchassis_mass
+///- `212`: d(d/dt ground_compression_d)/dstabilizer_mass
+///- `213`: d(d/dt ground_compression_d)/dturret_mass
+///- `214`: d(d/dt ground_compression_d)/dcarriage_mass
+///- `215`: d(d/dt ground_compression_d)/dramp_mass_per_length
+///- `216`: d(d/dt ground_compression_d)/drocket_mass
+///- `217`: d(d/dt ground_compression_d)/dground_stiffness
+///- `218`: d(d/dt ground_compression_d)/dgirder_stiffness
+///- `219`: d(d/dt ground_compression_d)/dgirder_arm
+///- `220`: d(d/dt ground_compression_d)/dramp_modulus
+///- `221`: d(d/dt ground_compression_d)/dramp_area_moment
+///- `222`: d(d/dt ground_compression_d)/dramp_section_modulus
+///- `223`: d(d/dt ground_compression_d)/dfriction
+///- `224`: d(d/dt ground_compression_d)/delevation_deg
+///- `225`: d(d/dt ground_compression_d)/dpivot_x
+///- `226`: d(d/dt ground_compression_d)/dpivot_z
+///- `227`: d(d/dt ground_compression_d)/dturret_x
+///- `228`: d(d/dt ground_compression_d)/dturret_z
+///- `229`: d(d/dt ground_compression_d)/dcarriage_z
+///- `230`: d(d/dt ground_compression_d)/dsupport_a
+///- `231`: d(d/dt ground_compression_d)/dsupport_d
+///- `232`: d(d/dt ground_compression_d)/dcm_height
+///- `233`: d(d/dt ground_compression_d)/dramp_support
+///- `234`: d(d/dt ground_compression_d)/dramp_length
+///- `235`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
+///- `236`: d(d/dt ground_compression_d)/dground_damping
+///- `237`: d(d/dt ground_compression_d)/dgirder_damping
+///- `238`: d(d/dt ground_compression_d)/dramp_damping
+///- `239`: d(d/dt ground_compression_d)/driding_mass
+///- `240`: d(d/dt tip_deflection)/dgravity
+///- `241`: d(d/dt tip_deflection)/dchassis_mass
+///- `242`: d(d/dt tip_deflection)/dstabilizer_mass
+///- `243`: d(d/dt tip_deflection)/dturret_mass
+///- `244`: d(d/dt tip_deflection)/dcarriage_mass
+///- `245`: d(d/dt tip_deflection)/dramp_mass_per_length
+///- `246`: d(d/dt tip_deflection)/drocket_mass
+///- `247`: d(d/dt tip_deflection)/dground_stiffness
+///- `248`: d(d/dt tip_deflection)/dgirder_stiffness
+///- `249`: d(d/dt tip_deflection)/dgirder_arm
+///- `250`: d(d/dt tip_deflection)/dramp_modulus
+///- `251`: d(d/dt tip_deflection)/dramp_area_moment
+///- `252`: d(d/dt tip_deflection)/dramp_section_modulus
+///- `253`: d(d/dt tip_deflection)/dfriction
+///- `254`: d(d/dt tip_deflection)/delevation_deg
+///- `255`: d(d/dt tip_deflection)/dpivot_x
+///- `256`: d(d/dt tip_deflection)/dpivot_z
+///- `257`: d(d/dt tip_deflection)/dturret_x
+///- `258`: d(d/dt tip_deflection)/dturret_z
+///- `259`: d(d/dt tip_deflection)/dcarriage_z
+///- `260`: d(d/dt tip_deflection)/dsupport_a
+///- `261`: d(d/dt tip_deflection)/dsupport_d
+///- `262`: d(d/dt tip_deflection)/dcm_height
+///- `263`: d(d/dt tip_deflection)/dramp_support
+///- `264`: d(d/dt tip_deflection)/dramp_length
+///- `265`: d(d/dt tip_deflection)/dchassis_pitch_inertia
+///- `266`: d(d/dt tip_deflection)/dground_damping
+///- `267`: d(d/dt tip_deflection)/dgirder_damping
+///- `268`: d(d/dt tip_deflection)/dramp_damping
+///- `269`: d(d/dt tip_deflection)/driding_mass
+///- `270`: d(d/dt tip_direction)/dgravity
+///- `271`: d(d/dt tip_direction)/dchassis_mass
+///- `272`: d(d/dt tip_direction)/dstabilizer_mass
+///- `273`: d(d/dt tip_direction)/dturret_mass
+///- `274`: d(d/dt tip_direction)/dcarriage_mass
+///- `275`: d(d/dt tip_direction)/dramp_mass_per_length
+///- `276`: d(d/dt tip_direction)/drocket_mass
+///- `277`: d(d/dt tip_direction)/dground_stiffness
+///- `278`: d(d/dt tip_direction)/dgirder_stiffness
+///- `279`: d(d/dt tip_direction)/dgirder_arm
+///- `280`: d(d/dt tip_direction)/dramp_modulus
+///- `281`: d(d/dt tip_direction)/dramp_area_moment
+///- `282`: d(d/dt tip_direction)/dramp_section_modulus
+///- `283`: d(d/dt tip_direction)/dfriction
+///- `284`: d(d/dt tip_direction)/delevation_deg
+///- `285`: d(d/dt tip_direction)/dpivot_x
+///- `286`: d(d/dt tip_direction)/dpivot_z
+///- `287`: d(d/dt tip_direction)/dturret_x
+///- `288`: d(d/dt tip_direction)/dturret_z
+///- `289`: d(d/dt tip_direction)/dcarriage_z
+///- `290`: d(d/dt tip_direction)/dsupport_a
+///- `291`: d(d/dt tip_direction)/dsupport_d
+///- `292`: d(d/dt tip_direction)/dcm_height
+///- `293`: d(d/dt tip_direction)/dramp_support
+///- `294`: d(d/dt tip_direction)/dramp_length
+///- `295`: d(d/dt tip_direction)/dchassis_pitch_inertia
+///- `296`: d(d/dt tip_direction)/dground_damping
+///- `297`: d(d/dt tip_direction)/dgirder_damping
+///- `298`: d(d/dt tip_direction)/dramp_damping
+///- `299`: d(d/dt tip_direction)/driding_mass
+///- `300`: d(d/dt rocket_x)/dgravity
+///- `301`: d(d/dt rocket_x)/dchassis_mass
+///- `302`: d(d/dt rocket_x)/dstabilizer_mass
+///- `303`: d(d/dt rocket_x)/dturret_mass
+///- `304`: d(d/dt rocket_x)/dcarriage_mass
+///- `305`: d(d/dt rocket_x)/dramp_mass_per_length
+///- `306`: d(d/dt rocket_x)/drocket_mass
+///- `307`: d(d/dt rocket_x)/dground_stiffness
+///- `308`: d(d/dt rocket_x)/dgirder_stiffness
+///- `309`: d(d/dt rocket_x)/dgirder_arm
+///- `310`: d(d/dt rocket_x)/dramp_modulus
+///- `311`: d(d/dt rocket_x)/dramp_area_moment
+///- `312`: d(d/dt rocket_x)/dramp_section_modulus
+///- `313`: d(d/dt rocket_x)/dfriction
+///- `314`: d(d/dt rocket_x)/delevation_deg
+///- `315`: d(d/dt rocket_x)/dpivot_x
+///- `316`: d(d/dt rocket_x)/dpivot_z
+///- `317`: d(d/dt rocket_x)/dturret_x
+///- `318`: d(d/dt rocket_x)/dturret_z
+///- `319`: d(d/dt rocket_x)/dcarriage_z
+///- `320`: d(d/dt rocket_x)/dsupport_a
+///- `321`: d(d/dt rocket_x)/dsupport_d
+///- `322`: d(d/dt rocket_x)/dcm_height
+///- `323`: d(d/dt rocket_x)/dramp_support
+///- `324`: d(d/dt rocket_x)/dramp_length
+///- `325`: d(d/dt rocket_x)/dchassis_pitch_inertia
+///- `326`: d(d/dt rocket_x)/dground_damping
+///- `327`: d(d/dt rocket_x)/dgirder_damping
+///- `328`: d(d/dt rocket_x)/dramp_damping
+///- `329`: d(d/dt rocket_x)/driding_mass
+///- `330`: d(d/dt rocket_z)/dgravity
+///- `331`: d(d/dt rocket_z)/dchassis_mass
+///- `332`: d(d/dt rocket_z)/dstabilizer_mass
+///- `333`: d(d/dt rocket_z)/dturret_mass
+///- `334`: d(d/dt rocket_z)/dcarriage_mass
+///- `335`: d(d/dt rocket_z)/dramp_mass_per_length
+///- `336`: d(d/dt rocket_z)/drocket_mass
+///- `337`: d(d/dt rocket_z)/dground_stiffness
+///- `338`: d(d/dt rocket_z)/dgirder_stiffness
+///- `339`: d(d/dt rocket_z)/dgirder_arm
+///- `340`: d(d/dt rocket_z)/dramp_modulus
+///- `341`: d(d/dt rocket_z)/dramp_area_moment
+///- `342`: d(d/dt rocket_z)/dramp_section_modulus
+///- `343`: d(d/dt rocket_z)/dfriction
+///- `344`: d(d/dt rocket_z)/delevation_deg
+///- `345`: d(d/dt rocket_z)/dpivot_x
+///- `346`: d(d/dt rocket_z)/dpivot_z
+///- `347`: d(d/dt rocket_z)/dturret_x
+///- `348`: d(d/dt rocket_z)/dturret_z
+///- `349`: d(d/dt rocket_z)/dcarriage_z
+///- `350`: d(d/dt rocket_z)/dsupport_a
+///- `351`: d(d/dt rocket_z)/dsupport_d
+///- `352`: d(d/dt rocket_z)/dcm_height
+///- `353`: d(d/dt rocket_z)/dramp_support
+///- `354`: d(d/dt rocket_z)/dramp_length
+///- `355`: d(d/dt rocket_z)/dchassis_pitch_inertia
+///- `356`: d(d/dt rocket_z)/dground_damping
+///- `357`: d(d/dt rocket_z)/dgirder_damping
+///- `358`: d(d/dt rocket_z)/dramp_damping
+///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 222 per call (95 hoisted to `Prepared::new`; 961 in the expression trees before elimination).
+///Total ops: 222 per call (92 hoisted to `Prepared::new`; 961 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 348] {
+) -> [T; 360] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -25052,6 +26331,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         (-xi1),
         T::c(0.0),
         T::c(0.0),
@@ -25082,7 +26362,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         xi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -25162,6 +26445,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_eef80d8148,
         T::c(1.0),
         (-xi1),
@@ -25191,6 +26475,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_e1f326590a,
         xi1,
         T::c(1.0),
@@ -25202,6 +26487,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(1.0),
         t_eeec4a8a30,
         t_6124fbfd11,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -25256,7 +26542,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         dxi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -25336,6 +26625,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_a80eb120c7,
         T::c(0.0),
         (-dxi1),
@@ -25347,6 +26637,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_c3d80b972d,
         t_65eca4173b,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -25383,6 +26674,991 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
     ]
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi2
+///- `3`: d(support_force_a)/dxi3
+///- `4`: d(support_force_a)/dxi4
+///- `5`: d(support_force_a)/dxi5
+///- `6`: d(support_force_a)/ddxi0
+///- `7`: d(support_force_a)/ddxi1
+///- `8`: d(support_force_a)/ddxi2
+///- `9`: d(support_force_a)/ddxi3
+///- `10`: d(support_force_a)/ddxi4
+///- `11`: d(support_force_a)/ddxi5
+///- `12`: d(support_force_d)/dxi0
+///- `13`: d(support_force_d)/dxi1
+///- `14`: d(support_force_d)/dxi2
+///- `15`: d(support_force_d)/dxi3
+///- `16`: d(support_force_d)/dxi4
+///- `17`: d(support_force_d)/dxi5
+///- `18`: d(support_force_d)/ddxi0
+///- `19`: d(support_force_d)/ddxi1
+///- `20`: d(support_force_d)/ddxi2
+///- `21`: d(support_force_d)/ddxi3
+///- `22`: d(support_force_d)/ddxi4
+///- `23`: d(support_force_d)/ddxi5
+///- `24`: d(girder_force)/dxi0
+///- `25`: d(girder_force)/dxi1
+///- `26`: d(girder_force)/dxi2
+///- `27`: d(girder_force)/dxi3
+///- `28`: d(girder_force)/dxi4
+///- `29`: d(girder_force)/dxi5
+///- `30`: d(girder_force)/ddxi0
+///- `31`: d(girder_force)/ddxi1
+///- `32`: d(girder_force)/ddxi2
+///- `33`: d(girder_force)/ddxi3
+///- `34`: d(girder_force)/ddxi4
+///- `35`: d(girder_force)/ddxi5
+///- `36`: d(ramp_bending_moment_at_support)/dxi0
+///- `37`: d(ramp_bending_moment_at_support)/dxi1
+///- `38`: d(ramp_bending_moment_at_support)/dxi2
+///- `39`: d(ramp_bending_moment_at_support)/dxi3
+///- `40`: d(ramp_bending_moment_at_support)/dxi4
+///- `41`: d(ramp_bending_moment_at_support)/dxi5
+///- `42`: d(ramp_bending_moment_at_support)/ddxi0
+///- `43`: d(ramp_bending_moment_at_support)/ddxi1
+///- `44`: d(ramp_bending_moment_at_support)/ddxi2
+///- `45`: d(ramp_bending_moment_at_support)/ddxi3
+///- `46`: d(ramp_bending_moment_at_support)/ddxi4
+///- `47`: d(ramp_bending_moment_at_support)/ddxi5
+///- `48`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `49`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `50`: d(ramp_bending_moment_at_pivot)/dxi2
+///- `51`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `52`: d(ramp_bending_moment_at_pivot)/dxi4
+///- `53`: d(ramp_bending_moment_at_pivot)/dxi5
+///- `54`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `55`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `56`: d(ramp_bending_moment_at_pivot)/ddxi2
+///- `57`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `58`: d(ramp_bending_moment_at_pivot)/ddxi4
+///- `59`: d(ramp_bending_moment_at_pivot)/ddxi5
+///- `60`: d(ramp_bending_stress_at_support)/dxi0
+///- `61`: d(ramp_bending_stress_at_support)/dxi1
+///- `62`: d(ramp_bending_stress_at_support)/dxi2
+///- `63`: d(ramp_bending_stress_at_support)/dxi3
+///- `64`: d(ramp_bending_stress_at_support)/dxi4
+///- `65`: d(ramp_bending_stress_at_support)/dxi5
+///- `66`: d(ramp_bending_stress_at_support)/ddxi0
+///- `67`: d(ramp_bending_stress_at_support)/ddxi1
+///- `68`: d(ramp_bending_stress_at_support)/ddxi2
+///- `69`: d(ramp_bending_stress_at_support)/ddxi3
+///- `70`: d(ramp_bending_stress_at_support)/ddxi4
+///- `71`: d(ramp_bending_stress_at_support)/ddxi5
+///- `72`: d(ramp_shear_force_at_pivot)/dxi0
+///- `73`: d(ramp_shear_force_at_pivot)/dxi1
+///- `74`: d(ramp_shear_force_at_pivot)/dxi2
+///- `75`: d(ramp_shear_force_at_pivot)/dxi3
+///- `76`: d(ramp_shear_force_at_pivot)/dxi4
+///- `77`: d(ramp_shear_force_at_pivot)/dxi5
+///- `78`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `79`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `80`: d(ramp_shear_force_at_pivot)/ddxi2
+///- `81`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `82`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `83`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `84`: d(ramp_shear_force_below_support)/dxi0
+///- `85`: d(ramp_shear_force_below_support)/dxi1
+///- `86`: d(ramp_shear_force_below_support)/dxi2
+///- `87`: d(ramp_shear_force_below_support)/dxi3
+///- `88`: d(ramp_shear_force_below_support)/dxi4
+///- `89`: d(ramp_shear_force_below_support)/dxi5
+///- `90`: d(ramp_shear_force_below_support)/ddxi0
+///- `91`: d(ramp_shear_force_below_support)/ddxi1
+///- `92`: d(ramp_shear_force_below_support)/ddxi2
+///- `93`: d(ramp_shear_force_below_support)/ddxi3
+///- `94`: d(ramp_shear_force_below_support)/ddxi4
+///- `95`: d(ramp_shear_force_below_support)/ddxi5
+///- `96`: d(ramp_shear_force_above_support)/dxi0
+///- `97`: d(ramp_shear_force_above_support)/dxi1
+///- `98`: d(ramp_shear_force_above_support)/dxi2
+///- `99`: d(ramp_shear_force_above_support)/dxi3
+///- `100`: d(ramp_shear_force_above_support)/dxi4
+///- `101`: d(ramp_shear_force_above_support)/dxi5
+///- `102`: d(ramp_shear_force_above_support)/ddxi0
+///- `103`: d(ramp_shear_force_above_support)/ddxi1
+///- `104`: d(ramp_shear_force_above_support)/ddxi2
+///- `105`: d(ramp_shear_force_above_support)/ddxi3
+///- `106`: d(ramp_shear_force_above_support)/ddxi4
+///- `107`: d(ramp_shear_force_above_support)/ddxi5
+///- `108`: d(cylinder_force)/dxi0
+///- `109`: d(cylinder_force)/dxi1
+///- `110`: d(cylinder_force)/dxi2
+///- `111`: d(cylinder_force)/dxi3
+///- `112`: d(cylinder_force)/dxi4
+///- `113`: d(cylinder_force)/dxi5
+///- `114`: d(cylinder_force)/ddxi0
+///- `115`: d(cylinder_force)/ddxi1
+///- `116`: d(cylinder_force)/ddxi2
+///- `117`: d(cylinder_force)/ddxi3
+///- `118`: d(cylinder_force)/ddxi4
+///- `119`: d(cylinder_force)/ddxi5
+///
+///Total ops: 8 per call (56 hoisted to `Prepared::new`; 150 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 120] {
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_ee8a9ad851 = contact_a * pre.k_a57a481143;
+    let t_09b9c0a103 = contact_a * pre.k_53af721c0f;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    let t_b32b880e5a = contact_d * pre.k_9ce1d18d55;
+    let t_bac0008166 = contact_d * pre.k_f4f0ad158e;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ee8a9ad851,
+        t_09b9c0a103,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b32b880e5a,
+        t_bac0008166,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        pre.k_2633d01cb4,
+        pre.k_30fd691cbb,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        pre.k_cf33f712bc,
+        pre.k_c7d0be12b8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        pre.k_f2b1eb3ec4,
+        pre.k_fa15243ec8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb509e625d,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fe83e9a86f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_0c14d04b3b,
+        pre.k_04cca74b37,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_63e509ca0c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dgravity
+///- `1`: d(support_force_a)/dchassis_mass
+///- `2`: d(support_force_a)/dstabilizer_mass
+///- `3`: d(support_force_a)/dturret_mass
+///- `4`: d(support_force_a)/dcarriage_mass
+///- `5`: d(support_force_a)/dramp_mass_per_length
+///- `6`: d(support_force_a)/drocket_mass
+///- `7`: d(support_force_a)/dground_stiffness
+///- `8`: d(support_force_a)/dgirder_stiffness
+///- `9`: d(support_force_a)/dgirder_arm
+///- `10`: d(support_force_a)/dramp_modulus
+///- `11`: d(support_force_a)/dramp_area_moment
+///- `12`: d(support_force_a)/dramp_section_modulus
+///- `13`: d(support_force_a)/dfriction
+///- `14`: d(support_force_a)/delevation_deg
+///- `15`: d(support_force_a)/dpivot_x
+///- `16`: d(support_force_a)/dpivot_z
+///- `17`: d(support_force_a)/dturret_x
+///- `18`: d(support_force_a)/dturret_z
+///- `19`: d(support_force_a)/dcarriage_z
+///- `20`: d(support_force_a)/dsupport_a
+///- `21`: d(support_force_a)/dsupport_d
+///- `22`: d(support_force_a)/dcm_height
+///- `23`: d(support_force_a)/dramp_support
+///- `24`: d(support_force_a)/dramp_length
+///- `25`: d(support_force_a)/dchassis_pitch_inertia
+///- `26`: d(support_force_a)/dground_damping
+///- `27`: d(support_force_a)/dgirder_damping
+///- `28`: d(support_force_a)/dramp_damping
+///- `29`: d(support_force_a)/driding_mass
+///- `30`: d(support_force_d)/dgravity
+///- `31`: d(support_force_d)/dchassis_mass
+///- `32`: d(support_force_d)/dstabilizer_mass
+///- `33`: d(support_force_d)/dturret_mass
+///- `34`: d(support_force_d)/dcarriage_mass
+///- `35`: d(support_force_d)/dramp_mass_per_length
+///- `36`: d(support_force_d)/drocket_mass
+///- `37`: d(support_force_d)/dground_stiffness
+///- `38`: d(support_force_d)/dgirder_stiffness
+///- `39`: d(support_force_d)/dgirder_arm
+///- `40`: d(support_force_d)/dramp_modulus
+///- `41`: d(support_force_d)/dramp_area_moment
+///- `42`: d(support_force_d)/dramp_section_modulus
+///- `43`: d(support_force_d)/dfriction
+///- `44`: d(support_force_d)/delevation_deg
+///- `45`: d(support_force_d)/dpivot_x
+///- `46`: d(support_force_d)/dpivot_z
+///- `47`: d(support_force_d)/dturret_x
+///- `48`: d(support_force_d)/dturret_z
+///- `49`: d(support_force_d)/dcarriage_z
+///- `50`: d(support_force_d)/dsupport_a
+///- `51`: d(support_force_d)/dsupport_d
+///- `52`: d(support_force_d)/dcm_height
+///- `53`: d(support_force_d)/dramp_support
+///- `54`: d(support_force_d)/dramp_length
+///- `55`: d(support_force_d)/dchassis_pitch_inertia
+///- `56`: d(support_force_d)/dground_damping
+///- `57`: d(support_force_d)/dgirder_damping
+///- `58`: d(support_force_d)/dramp_damping
+///- `59`: d(support_force_d)/driding_mass
+///- `60`: d(girder_force)/dgravity
+///- `61`: d(girder_force)/dchassis_mass
+///- `62`: d(girder_force)/dstabilizer_mass
+///- `63`: d(girder_force)/dturret_mass
+///- `64`: d(girder_force)/dcarriage_mass
+///- `65`: d(girder_force)/dramp_mass_per_length
+///- `66`: d(girder_force)/drocket_mass
+///- `67`: d(girder_force)/dground_stiffness
+///- `68`: d(girder_force)/dgirder_stiffness
+///- `69`: d(girder_force)/dgirder_arm
+///- `70`: d(girder_force)/dramp_modulus
+///- `71`: d(girder_force)/dramp_area_moment
+///- `72`: d(girder_force)/dramp_section_modulus
+///- `73`: d(girder_force)/dfriction
+///- `74`: d(girder_force)/delevation_deg
+///- `75`: d(girder_force)/dpivot_x
+///- `76`: d(girder_force)/dpivot_z
+///- `77`: d(girder_force)/dturret_x
+///- `78`: d(girder_force)/dturret_z
+///- `79`: d(girder_force)/dcarriage_z
+///- `80`: d(girder_force)/dsupport_a
+///- `81`: d(girder_force)/dsupport_d
+///- `82`: d(girder_force)/dcm_height
+///- `83`: d(girder_force)/dramp_support
+///- `84`: d(girder_force)/dramp_length
+///- `85`: d(girder_force)/dchassis_pitch_inertia
+///- `86`: d(girder_force)/dground_damping
+///- `87`: d(girder_force)/dgirder_damping
+///- `88`: d(girder_force)/dramp_damping
+///- `89`: d(girder_force)/driding_mass
+///- `90`: d(ramp_bending_moment_at_support)/dgravity
+///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
+///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
+///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_moment_at_support)/dfriction
+///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
+///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
+///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
+///- `107`: d(ramp_bending_moment_at_support)/dturret_x
+///- `108`: d(ramp_bending_moment_at_support)/dturret_z
+///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
+///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
+///- `112`: d(ramp_bending_moment_at_support)/dcm_height
+///- `113`: d(ramp_bending_moment_at_support)/dramp_support
+///- `114`: d(ramp_bending_moment_at_support)/dramp_length
+///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_moment_at_support)/dground_damping
+///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
+///- `119`: d(ramp_bending_moment_at_support)/driding_mass
+///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
+///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
+///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
+///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
+///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
+///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
+///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
+///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
+///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
+///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
+///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
+///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
+///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
+///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
+///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
+///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
+///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
+///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
+///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
+///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
+///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
+///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
+///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
+///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
+///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
+///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
+///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
+///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
+///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
+///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
+///- `150`: d(ramp_bending_stress_at_support)/dgravity
+///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
+///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
+///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
+///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
+///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
+///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
+///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
+///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
+///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
+///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
+///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
+///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
+///- `163`: d(ramp_bending_stress_at_support)/dfriction
+///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
+///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
+///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
+///- `167`: d(ramp_bending_stress_at_support)/dturret_x
+///- `168`: d(ramp_bending_stress_at_support)/dturret_z
+///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
+///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
+///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
+///- `172`: d(ramp_bending_stress_at_support)/dcm_height
+///- `173`: d(ramp_bending_stress_at_support)/dramp_support
+///- `174`: d(ramp_bending_stress_at_support)/dramp_length
+///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
+///- `176`: d(ramp_bending_stress_at_support)/dground_damping
+///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
+///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
+///- `179`: d(ramp_bending_stress_at_support)/driding_mass
+///- `180`: d(ramp_shear_force_at_pivot)/dgravity
+///- `181`: d(ramp_shear_force_at_pivot)/dchassis_mass
+///- `182`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
+///- `183`: d(ramp_shear_force_at_pivot)/dturret_mass
+///- `184`: d(ramp_shear_force_at_pivot)/dcarriage_mass
+///- `185`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
+///- `186`: d(ramp_shear_force_at_pivot)/drocket_mass
+///- `187`: d(ramp_shear_force_at_pivot)/dground_stiffness
+///- `188`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
+///- `189`: d(ramp_shear_force_at_pivot)/dgirder_arm
+///- `190`: d(ramp_shear_force_at_pivot)/dramp_modulus
+///- `191`: d(ramp_shear_force_at_pivot)/dramp_area_moment
+///- `192`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
+///- `193`: d(ramp_shear_force_at_pivot)/dfriction
+///- `194`: d(ramp_shear_force_at_pivot)/delevation_deg
+///- `195`: d(ramp_shear_force_at_pivot)/dpivot_x
+///- `196`: d(ramp_shear_force_at_pivot)/dpivot_z
+///- `197`: d(ramp_shear_force_at_pivot)/dturret_x
+///- `198`: d(ramp_shear_force_at_pivot)/dturret_z
+///- `199`: d(ramp_shear_force_at_pivot)/dcarriage_z
+///- `200`: d(ramp_shear_force_at_pivot)/dsupport_a
+///- `201`: d(ramp_shear_force_at_pivot)/dsupport_d
+///- `202`: d(ramp_shear_force_at_pivot)/dcm_height
+///- `203`: d(ramp_shear_force_at_pivot)/dramp_support
+///- `204`: d(ramp_shear_force_at_pivot)/dramp_length
+///- `205`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
+///- `206`: d(ramp_shear_force_at_pivot)/dground_damping
+///- `207`: d(ramp_shear_force_at_pivot)/dgirder_damping
+///- `208`: d(ramp_shear_force_at_pivot)/dramp_damping
+///- `209`: d(ramp_shear_force_at_pivot)/driding_mass
+///- `210`: d(ramp_shear_force_below_support)/dgravity
+///- `211`: d(ramp_shear_force_below_support)/dchassis_mass
+///- `212`: d(ramp_shear_force_below_support)/dstabilizer_mass
+///- `213`: d(ramp_shear_force_below_support)/dturret_mass
+///- `214`: d(ramp_shear_force_below_support)/dcarriage_mass
+///- `215`: d(ramp_shear_force_below_support)/dramp_mass_per_length
+///- `216`: d(ramp_shear_force_below_support)/drocket_mass
+///- `217`: d(ramp_shear_force_below_support)/dground_stiffness
+///- `218`: d(ramp_shear_force_below_support)/dgirder_stiffness
+///- `219`: d(ramp_shear_force_below_support)/dgirder_arm
+///- `220`: d(ramp_shear_force_below_support)/dramp_modulus
+///- `221`: d(ramp_shear_force_below_support)/dramp_area_moment
+///- `222`: d(ramp_shear_force_below_support)/dramp_section_modulus
+///- `223`: d(ramp_shear_force_below_support)/dfriction
+///- `224`: d(ramp_shear_force_below_support)/delevation_deg
+///- `225`: d(ramp_shear_force_below_support)/dpivot_x
+///- `226`: d(ramp_shear_force_below_support)/dpivot_z
+///- `227`: d(ramp_shear_force_below_support)/dturret_x
+///- `228`: d(ramp_shear_force_below_support)/dturret_z
+///- `229`: d(ramp_shear_force_below_support)/dcarriage_z
+///- `230`: d(ramp_shear_force_below_support)/dsupport_a
+///- `231`: d(ramp_shear_force_below_support)/dsupport_d
+///- `232`: d(ramp_shear_force_below_support)/dcm_height
+///- `233`: d(ramp_shear_force_below_support)/dramp_support
+///- `234`: d(ramp_shear_force_below_support)/dramp_length
+///- `235`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
+///- `236`: d(ramp_shear_force_below_support)/dground_damping
+///- `237`: d(ramp_shear_force_below_support)/dgirder_damping
+///- `238`: d(ramp_shear_force_below_support)/dramp_damping
+///- `239`: d(ramp_shear_force_below_support)/driding_mass
+///- `240`: d(ramp_shear_force_above_support)/dgravity
+///- `241`: d(ramp_shear_force_above_support)/dchassis_mass
+///- `242`: d(ramp_shear_force_above_support)/dstabilizer_mass
+///- `243`: d(ramp_shear_force_above_support)/dturret_mass
+///- `244`: d(ramp_shear_force_above_support)/dcarriage_mass
+///- `245`: d(ramp_shear_force_above_support)/dramp_mass_per_length
+///- `246`: d(ramp_shear_force_above_support)/drocket_mass
+///- `247`: d(ramp_shear_force_above_support)/dground_stiffness
+///- `248`: d(ramp_shear_force_above_support)/dgirder_stiffness
+///- `249`: d(ramp_shear_force_above_support)/dgirder_arm
+///- `250`: d(ramp_shear_force_above_support)/dramp_modulus
+///- `251`: d(ramp_shear_force_above_support)/dramp_area_moment
+///- `252`: d(ramp_shear_force_above_support)/dramp_section_modulus
+///- `253`: d(ramp_shear_force_above_support)/dfriction
+///- `254`: d(ramp_shear_force_above_support)/delevation_deg
+///- `255`: d(ramp_shear_force_above_support)/dpivot_x
+///- `256`: d(ramp_shear_force_above_support)/dpivot_z
+///- `257`: d(ramp_shear_force_above_support)/dturret_x
+///- `258`: d(ramp_shear_force_above_support)/dturret_z
+///- `259`: d(ramp_shear_force_above_support)/dcarriage_z
+///- `260`: d(ramp_shear_force_above_support)/dsupport_a
+///- `261`: d(ramp_shear_force_above_support)/dsupport_d
+///- `262`: d(ramp_shear_force_above_support)/dcm_height
+///- `263`: d(ramp_shear_force_above_support)/dramp_support
+///- `264`: d(ramp_shear_force_above_support)/dramp_length
+///- `265`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
+///- `266`: d(ramp_shear_force_above_support)/dground_damping
+///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
+///- `268`: d(ramp_shear_force_above_support)/dramp_damping
+///- `269`: d(ramp_shear_force_above_support)/driding_mass
+///- `270`: d(cylinder_force)/dgravity
+///- `271`: d(cylinder_force)/dchassis_mass
+///- `272`: d(cylinder_force)/dstabilizer_mass
+///- `273`: d(cylinder_force)/dturret_mass
+///- `274`: d(cylinder_force)/dcarriage_mass
+///- `275`: d(cylinder_force)/dramp_mass_per_length
+///- `276`: d(cylinder_force)/drocket_mass
+///- `277`: d(cylinder_force)/dground_stiffness
+///- `278`: d(cylinder_force)/dgirder_stiffness
+///- `279`: d(cylinder_force)/dgirder_arm
+///- `280`: d(cylinder_force)/dramp_modulus
+///- `281`: d(cylinder_force)/dramp_area_moment
+///- `282`: d(cylinder_force)/dramp_section_modulus
+///- `283`: d(cylinder_force)/dfriction
+///- `284`: d(cylinder_force)/delevation_deg
+///- `285`: d(cylinder_force)/dpivot_x
+///- `286`: d(cylinder_force)/dpivot_z
+///- `287`: d(cylinder_force)/dturret_x
+///- `288`: d(cylinder_force)/dturret_z
+///- `289`: d(cylinder_force)/dcarriage_z
+///- `290`: d(cylinder_force)/dsupport_a
+///- `291`: d(cylinder_force)/dsupport_d
+///- `292`: d(cylinder_force)/dcm_height
+///- `293`: d(cylinder_force)/dramp_support
+///- `294`: d(cylinder_force)/dramp_length
+///- `295`: d(cylinder_force)/dchassis_pitch_inertia
+///- `296`: d(cylinder_force)/dground_damping
+///- `297`: d(cylinder_force)/dgirder_damping
+///- `298`: d(cylinder_force)/dramp_damping
+///- `299`: d(cylinder_force)/driding_mass
+///
+///Total ops: 111 per call (121 hoisted to `Prepared::new`; 734 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 300] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_82ba6c5292 = pre.k_88e9e1c57c * xi1;
+    let t_81efaa5f43 = t_82ba6c5292 - xi0;
+    let t_171295470f = contact_a * t_81efaa5f43;
+    let t_0635ae0143 = dxi1 * pre.k_1f4c2ab43d;
+    let t_d9282810df = pre.k_972420b7c3 * xi1;
+    let t_c39556e66d = t_0635ae0143 + t_d9282810df;
+    let t_97a59db0c1 = contact_a * t_c39556e66d;
+    let t_dc98bd6dd3 = dxi1 * pre.k_6533460638;
+    let t_d7b3a39ff2 = t_dc98bd6dd3 - dxi0;
+    let t_15b2aad65a = contact_a * t_d7b3a39ff2;
+    let t_0898d06893 = (-contact_d) * xi0;
+    let t_d3b6c91fb7 = contact_d * xi1;
+    let t_a4028a5759 = pre.k_4637e05466 * t_d3b6c91fb7;
+    let t_449a3df335 = t_0898d06893 + t_a4028a5759;
+    let t_e49283d356 = contact_d * dxi1;
+    let t_093591789f = pre.k_bc5612552c * t_e49283d356;
+    let t_9cc50ced5d = pre.k_6e341a79a9 * t_d3b6c91fb7;
+    let t_e074d79d28 = t_093591789f + t_9cc50ced5d;
+    let t_361d9657f5 = dxi0 * (-contact_d);
+    let t_bd94a686a3 = pre.k_0d44b098ff * t_e49283d356;
+    let t_f5b83b2385 = t_361d9657f5 + t_bd94a686a3;
+    let t_e62b6dead6 = pre.k_b1189d3b26 * xi1;
+    let t_b747957562 = dxi1 * pre.k_0aa4a87167;
+    let t_c922609473 = pre.k_e8f1d893bd * xi1;
+    let t_010cff5519 = t_b747957562 + t_c922609473;
+    let t_335758c0b1 = dxi1 * pre.k_600198aad7;
+    let t_18e789b1b9 = pre.k_575ce5e652 * xi4;
+    let t_592bfe514a = pre.k_575cece652 * xi3;
+    let t_94fed94616 = pre.k_575ce6e652 * xi5;
+    let t_658ef9495b = t_18e789b1b9 + t_592bfe514a + t_94fed94616;
+    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
+    let t_c70ce49a3d = pre.k_5ad8f9d92c * xi4;
+    let t_c7c2c85d96 = pre.k_5ad8f8d92c * xi5;
+    let t_f9d9596842 = t_089c7fa6dd + t_c70ce49a3d + t_c7c2c85d96;
+    let t_b98b8b6c6f = pre.k_ea534d4dcc * xi4;
+    let t_d16ae7c83a = pre.k_ea534e4dcc * xi5;
+    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
+    let t_64757659ff = t_b98b8b6c6f + t_d16ae7c83a + t_f55e359ac4;
+    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
+    let t_4622938a29 = pre.k_659fe01b53 * xi4;
+    let t_a2cb552427 = pre.k_659fdf1b53 * xi5;
+    let t_a2736dffc5 = t_1b29ac9ad1 + t_4622938a29 + t_a2cb552427;
+    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
+    let t_988d519aa8 = pre.k_c84542ec11 * xi5;
+    let t_eb9684133e = pre.k_c84543ec11 * xi4;
+    let t_786697a2e9 = t_2cc09d8298 + t_988d519aa8 + t_eb9684133e;
+    let t_2780a72142 = pre.k_1e5dfc9f40 * xi4;
+    let t_888f078bd8 = pre.k_1e5dfd9f40 * xi5;
+    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
+    let t_1aad86d3ac = t_2780a72142 + t_888f078bd8 + t_97b8d5e420;
+    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
+    let t_336b81c44e = pre.k_32c6b38b36 * xi4;
+    let t_d084f15879 = pre.k_32c6b28b36 * xi5;
+    let t_4bd2780985 = t_0dd08b080e + t_336b81c44e + t_d084f15879;
+    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
+    let t_67132f03e9 = pre.k_1c9eca1ce8 * xi4;
+    let t_a79be69dbb = pre.k_1c9ecb1ce8 * xi5;
+    let t_92f972ae40 = t_5b12a0c56c + t_67132f03e9 + t_a79be69dbb;
+    let t_2283da53fd = pre.k_cf11399ca0 * xi4;
+    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
+    let t_c8eb5a1f6a = pre.k_cf113a9ca0 * xi5;
+    let t_634539a183 = t_2283da53fd + t_4fcc95680f + t_c8eb5a1f6a;
+    let t_5517617bee = pre.k_0cc14a0529 * xi5;
+    let t_8ac17fe1b6 = pre.k_0cc14b0529 * xi4;
+    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
+    let t_f8b56a6be9 = t_5517617bee + t_8ac17fe1b6 + t_b1f18c7b09;
+    let t_361d080ffe = pre.k_3533cb9351 * xi5;
+    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
+    let t_d36120ee28 = pre.k_3533ca9351 * xi4;
+    let t_ea0de9d500 = t_361d080ffe + t_6e5c739b95 + t_d36120ee28;
+    let t_1cbc395460 = pre.k_68fa952416 * xi3;
+    let t_34ce5fffeb = pre.k_68fa922416 * xi4;
+    let t_cb4abf3ca9 = pre.k_68fa932416 * xi5;
+    let t_f252790803 = t_1cbc395460 + t_34ce5fffeb + t_cb4abf3ca9;
+    let t_9d85a71636 = pre.k_ecc58d72f7 * xi4;
+    let t_bf67750b54 = pre.k_ecc58c72f7 * xi5;
+    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
+    let t_ca95c01ff3 = t_9d85a71636 + t_bf67750b54 + t_da1ad010fd;
+    let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
+    let t_2ff21d77c8 = pre.k_e020d64388 * xi5;
+    let t_6ccc7e0b3a = pre.k_95b1c82ee3 * xi5;
+    let t_6c7b23846b = pre.k_28c1a947aa * xi5;
+    let t_9434b8aa0c = pre.k_f01529cf37 * xi5;
+    let t_349d84d47b = pre.k_19ea4d0fba * xi5;
+    let t_5070752d21 = pre.k_409dc8dd46 * xi4;
+    let t_bee0e9dde8 = pre.k_409dc7dd46 * xi5;
+    let t_4dab35ed2d = t_5070752d21 + t_bee0e9dde8;
+    let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
+    let t_e87e129589 = pre.k_6c3e38b6f5 * xi5;
+    let t_7c22c0ab15 = t_822a707e0a + t_e87e129589;
+    let t_4e409676eb = pre.k_5304431e89 * xi4;
+    let t_4031a49ace = pre.k_d1be257e0f * xi4;
+    let t_cc9bd9487f = pre.k_d1be267e0f * xi5;
+    let t_ec18c7f51e = t_4031a49ace + t_cc9bd9487f;
+    let t_a63b29c7a9 = pre.k_ce06ebf7bd * xi4;
+    let t_840d4ef880 = pre.k_c1c5c6caf5 * xi4;
+    let t_4e15b6caf1 = pre.k_121730c028 * xi4;
+    let t_12a0474e31 = pre.k_90ed428cd7 * xi4;
+    [
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_171295470f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_97a59db0c1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_15b2aad65a,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_449a3df335,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e074d79d28,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f5b83b2385,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e62b6dead6,
+        t_010cff5519,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_335758c0b1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_658ef9495b,
+        t_f9d9596842,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_64757659ff,
+        t_a2736dffc5,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_786697a2e9,
+        t_1aad86d3ac,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4bd2780985,
+        t_92f972ae40,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_634539a183,
+        t_f8b56a6be9,
+        t_ea0de9d500,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f252790803,
+        t_ca95c01ff3,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_707d9a66af,
+        t_2ff21d77c8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_6ccc7e0b3a,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_6c7b23846b,
+        t_9434b8aa0c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_349d84d47b,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4dab35ed2d,
+        t_7c22c0ab15,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4e409676eb,
+        t_ec18c7f51e,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_a63b29c7a9,
+        t_840d4ef880,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4e15b6caf1,
+        t_12a0474e31,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -25391,8 +27667,8 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 8.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -25418,29 +27694,30 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `9`: dchassis_pitch_inertia/dgirder_arm
 ///- `10`: dchassis_pitch_inertia/dramp_modulus
 ///- `11`: dchassis_pitch_inertia/dramp_area_moment
-///- `12`: dchassis_pitch_inertia/dfriction
-///- `13`: dchassis_pitch_inertia/delevation_deg
-///- `14`: dchassis_pitch_inertia/dpivot_x
-///- `15`: dchassis_pitch_inertia/dpivot_z
-///- `16`: dchassis_pitch_inertia/dturret_x
-///- `17`: dchassis_pitch_inertia/dturret_z
-///- `18`: dchassis_pitch_inertia/dcarriage_z
-///- `19`: dchassis_pitch_inertia/dsupport_a
-///- `20`: dchassis_pitch_inertia/dsupport_d
-///- `21`: dchassis_pitch_inertia/dcm_height
-///- `22`: dchassis_pitch_inertia/dramp_support
-///- `23`: dchassis_pitch_inertia/dramp_length
-///- `24`: dchassis_pitch_inertia/dchassis_pitch_inertia
-///- `25`: dchassis_pitch_inertia/dground_damping
-///- `26`: dchassis_pitch_inertia/dgirder_damping
-///- `27`: dchassis_pitch_inertia/dramp_damping
-///- `28`: dchassis_pitch_inertia/driding_mass
+///- `12`: dchassis_pitch_inertia/dramp_section_modulus
+///- `13`: dchassis_pitch_inertia/dfriction
+///- `14`: dchassis_pitch_inertia/delevation_deg
+///- `15`: dchassis_pitch_inertia/dpivot_x
+///- `16`: dchassis_pitch_inertia/dpivot_z
+///- `17`: dchassis_pitch_inertia/dturret_x
+///- `18`: dchassis_pitch_inertia/dturret_z
+///- `19`: dchassis_pitch_inertia/dcarriage_z
+///- `20`: dchassis_pitch_inertia/dsupport_a
+///- `21`: dchassis_pitch_inertia/dsupport_d
+///- `22`: dchassis_pitch_inertia/dcm_height
+///- `23`: dchassis_pitch_inertia/dramp_support
+///- `24`: dchassis_pitch_inertia/dramp_length
+///- `25`: dchassis_pitch_inertia/dchassis_pitch_inertia
+///- `26`: dchassis_pitch_inertia/dground_damping
+///- `27`: dchassis_pitch_inertia/dgirder_damping
+///- `28`: dchassis_pitch_inertia/dramp_damping
+///- `29`: dchassis_pitch_inertia/driding_mass
 ///
 ///Total ops: 10.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 30] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -25453,6 +27730,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
     [
         (0.0),
         h_79f02f8d45,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -25494,8 +27772,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 6] {
-    let cm_height = p[21];
-    let ramp_length = p[23];
+    let cm_height = p[22];
+    let ramp_length = p[24];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [h_dc136cf0d5, (0.05), (-1.0), h_ba4829b6a3, h_ba4829b6a3, h_ba4829b6a3]
@@ -25600,6 +27878,52 @@ impl crate::model::Model<6> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -25672,8 +27996,18 @@ impl crate::model::Model<6> for Equations {
         let o = output_parameter_jacobian(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed_parameter_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_parameter_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [24];
+        const DERIVED: [usize; 1] = [25];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

@@ -3,17 +3,24 @@
 //! Rocket launcher: the paper model completed, ramp of 4 shape functions (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 7;
 /// Number of time-varying inputs.
 pub const NU: usize = 4;
 /// Number of parameters.
-pub const NP: usize = 29;
+pub const NP: usize = 30;
 /// Number of named outputs.
 pub const NO: usize = 6;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -177,6 +184,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -406,6 +423,67 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "cylinder_force",
+            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            unit: "N",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -549,7 +627,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_4.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 6076 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 6347 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -575,6 +653,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///rocket-ramp friction coefficient [-].
     pub friction: T,
     ///elevation angle of the ramp [deg].
@@ -822,8 +902,10 @@ pub struct Prepared<T> {
     pub k_04b6870415: T,
     pub k_04bd117e47: T,
     pub k_04bedb568e: T,
+    pub k_04c2d13ece: T,
     pub k_04cafabe9b: T,
     pub k_04cb4e0514: T,
+    pub k_04cca74b37: T,
     pub k_04db88089a: T,
     pub k_04dc795829: T,
     pub k_04dec5490a: T,
@@ -864,6 +946,7 @@ pub struct Prepared<T> {
     pub k_06189ec25a: T,
     pub k_063a0faecf: T,
     pub k_063ecac384: T,
+    pub k_0643902347: T,
     pub k_065bec0588: T,
     pub k_066327ab0b: T,
     pub k_0673b4a0b6: T,
@@ -877,6 +960,10 @@ pub struct Prepared<T> {
     pub k_06a339b8f7: T,
     pub k_06aedbb2ab: T,
     pub k_06b3fe4cfb: T,
+    pub k_06bd8b5fa6: T,
+    pub k_06bd8e5fa6: T,
+    pub k_06bd905fa6: T,
+    pub k_06bd915fa6: T,
     pub k_06c2dd6cf3: T,
     pub k_06c2fc6a9f: T,
     pub k_06c38d7605: T,
@@ -975,7 +1062,12 @@ pub struct Prepared<T> {
     pub k_0a743eb88c: T,
     pub k_0a74a743e4: T,
     pub k_0a80d0323e: T,
+    pub k_0aa4a87167: T,
     pub k_0aa760376e: T,
+    pub k_0aaae8fcf8: T,
+    pub k_0aaaedfcf8: T,
+    pub k_0aaaeefcf8: T,
+    pub k_0aaaeffcf8: T,
     pub k_0ab46c395e: T,
     pub k_0abe5cc76b: T,
     pub k_0acc0f24a2: T,
@@ -1004,6 +1096,7 @@ pub struct Prepared<T> {
     pub k_0bc83cdc70: T,
     pub k_0bce8364ec: T,
     pub k_0bd41231b3: T,
+    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c1b3ed334: T,
     pub k_0c1b7b29e6: T,
@@ -1021,10 +1114,18 @@ pub struct Prepared<T> {
     pub k_0c4ac401e0: T,
     pub k_0c4b4a798a: T,
     pub k_0c575ac085: T,
+    pub k_0c8f3663a8: T,
+    pub k_0c8f3763a8: T,
+    pub k_0c8f3863a8: T,
+    pub k_0c8f3d63a9: T,
     pub k_0c905b3bff: T,
     pub k_0cb0ac5000: T,
     pub k_0cb1d67f5f: T,
     pub k_0cbd440269: T,
+    pub k_0cc1480529: T,
+    pub k_0cc14a0529: T,
+    pub k_0cc14b0529: T,
+    pub k_0cc14d0529: T,
     pub k_0ccde6447c: T,
     pub k_0cd03d855c: T,
     pub k_0cd6b37f21: T,
@@ -1033,6 +1134,7 @@ pub struct Prepared<T> {
     pub k_0d02ed1ef3: T,
     pub k_0d073149cd: T,
     pub k_0d4188b6c1: T,
+    pub k_0d44b098ff: T,
     pub k_0d498047c3: T,
     pub k_0d5232f899: T,
     pub k_0d52aad98d: T,
@@ -1058,6 +1160,10 @@ pub struct Prepared<T> {
     pub k_0ec8d59847: T,
     pub k_0eff6fea46: T,
     pub k_0f08144c4a: T,
+    pub k_0f088dee7d: T,
+    pub k_0f0892ee7d: T,
+    pub k_0f0893ee7d: T,
+    pub k_0f0894ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f189e8984: T,
     pub k_0f1ec55fc3: T,
@@ -1133,6 +1239,7 @@ pub struct Prepared<T> {
     pub k_1208bdbab5: T,
     pub k_1209f868cf: T,
     pub k_120a8006f9: T,
+    pub k_121730c028: T,
     pub k_1217365f8e: T,
     pub k_121776011a: T,
     pub k_121d1862ff: T,
@@ -1229,6 +1336,10 @@ pub struct Prepared<T> {
     pub k_1583826d21: T,
     pub k_1590ba15fe: T,
     pub k_15eb1c8212: T,
+    pub k_15fca30c13: T,
+    pub k_15fca40c13: T,
+    pub k_15fca50c13: T,
+    pub k_15fcaa0c13: T,
     pub k_160ed7dbce: T,
     pub k_1619574d24: T,
     pub k_1621cb23e5: T,
@@ -1299,6 +1410,8 @@ pub struct Prepared<T> {
     pub k_19d46d8eba: T,
     pub k_19e2f34dbb: T,
     pub k_19e2f44dbb: T,
+    pub k_19ea4d0fba: T,
+    pub k_19ea4e0fba: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19ee45816b: T,
@@ -1324,6 +1437,7 @@ pub struct Prepared<T> {
     pub k_1a80ee89ed: T,
     pub k_1a81568622: T,
     pub k_1a85fb319c: T,
+    pub k_1a90aecf12: T,
     pub k_1a92bb7e81: T,
     pub k_1a95f027f3: T,
     pub k_1a9c7f88ae: T,
@@ -1380,6 +1494,10 @@ pub struct Prepared<T> {
     pub k_1c8f8ea511: T,
     pub k_1c92327cd8: T,
     pub k_1c9571b197: T,
+    pub k_1c9ec81ce8: T,
+    pub k_1c9eca1ce8: T,
+    pub k_1c9ecb1ce8: T,
+    pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
     pub k_1cba38dd21: T,
     pub k_1cdfb4b79b: T,
@@ -1388,6 +1506,8 @@ pub struct Prepared<T> {
     pub k_1d04107c5c: T,
     pub k_1d12b8d746: T,
     pub k_1d31f9b5b1: T,
+    pub k_1d3f1b4f73: T,
+    pub k_1d3f1c4f73: T,
     pub k_1d4c8d810d: T,
     pub k_1d5994c7a0: T,
     pub k_1d8483f946: T,
@@ -1406,6 +1526,10 @@ pub struct Prepared<T> {
     pub k_1e33acfc54: T,
     pub k_1e36a14036: T,
     pub k_1e5a91bea7: T,
+    pub k_1e5dfa9f40: T,
+    pub k_1e5dfc9f40: T,
+    pub k_1e5dfd9f40: T,
+    pub k_1e5dff9f40: T,
     pub k_1e70b09540: T,
     pub k_1e7a34baed: T,
     pub k_1e8b7fae7f: T,
@@ -1415,11 +1539,13 @@ pub struct Prepared<T> {
     pub k_1ec5eefa60: T,
     pub k_1ee2abe0b7: T,
     pub k_1ee6a44710: T,
+    pub k_1eec231cb0: T,
     pub k_1ef3401998: T,
     pub k_1ef4c630d1: T,
     pub k_1f09ed1206: T,
     pub k_1f0ee98f34: T,
     pub k_1f3efaba4a: T,
+    pub k_1f4c2ab43d: T,
     pub k_1f596b4fcd: T,
     pub k_1f5cc71c0c: T,
     pub k_1f68e99801: T,
@@ -1524,6 +1650,7 @@ pub struct Prepared<T> {
     pub k_2320a744a4: T,
     pub k_2347087ace: T,
     pub k_23476a01ce: T,
+    pub k_2366015b23: T,
     pub k_236df3f6e2: T,
     pub k_2390c21c74: T,
     pub k_23a0972521: T,
@@ -1587,8 +1714,13 @@ pub struct Prepared<T> {
     pub k_25ed18cc3b: T,
     pub k_25f00f4a42: T,
     pub k_25fce18d5b: T,
+    pub k_25fe795489: T,
+    pub k_25fe7a5489: T,
+    pub k_25fe7b5489: T,
+    pub k_25fe7c5489: T,
     pub k_26008cda10: T,
     pub k_26035bd29a: T,
+    pub k_2633d01cb4: T,
     pub k_263907c8af: T,
     pub k_263ada0ad5: T,
     pub k_263b762468: T,
@@ -1618,6 +1750,10 @@ pub struct Prepared<T> {
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
     pub k_277320e22f: T,
+    pub k_2782e472b6: T,
+    pub k_2782e672b6: T,
+    pub k_2782e772b6: T,
+    pub k_2782e972b6: T,
     pub k_27a0a2f1c4: T,
     pub k_27a207a768: T,
     pub k_27a3048018: T,
@@ -1634,6 +1770,10 @@ pub struct Prepared<T> {
     pub k_280af17eb8: T,
     pub k_280ba9c50c: T,
     pub k_282a5c8aab: T,
+    pub k_282e0b39c0: T,
+    pub k_282e0c39c0: T,
+    pub k_282e0d39c0: T,
+    pub k_282e0e39c0: T,
     pub k_2833036355: T,
     pub k_28414f30d1: T,
     pub k_28415030d1: T,
@@ -1644,6 +1784,8 @@ pub struct Prepared<T> {
     pub k_2878aeeae7: T,
     pub k_28980905af: T,
     pub k_289fe7f252: T,
+    pub k_28c1a947aa: T,
+    pub k_28c1ac47aa: T,
     pub k_28ca603269: T,
     pub k_28d36c8c0d: T,
     pub k_28e2ef8e9a: T,
@@ -1826,7 +1968,9 @@ pub struct Prepared<T> {
     pub k_30dc1ab248: T,
     pub k_30dedfde94: T,
     pub k_30f008ece0: T,
+    pub k_30fd691cbb: T,
     pub k_3103f13905: T,
+    pub k_3104709fac: T,
     pub k_31198dfdb8: T,
     pub k_314a9444f0: T,
     pub k_3150d010a2: T,
@@ -1882,6 +2026,10 @@ pub struct Prepared<T> {
     pub k_3288be7f58: T,
     pub k_329274180e: T,
     pub k_32bd581442: T,
+    pub k_32c6b28b36: T,
+    pub k_32c6b38b36: T,
+    pub k_32c6b58b36: T,
+    pub k_32c6b88b36: T,
     pub k_32d994177a: T,
     pub k_32ec025ff8: T,
     pub k_32ff832450: T,
@@ -1934,6 +2082,7 @@ pub struct Prepared<T> {
     pub k_34c11ee3e2: T,
     pub k_34c59f96a1: T,
     pub k_34c75cdfd6: T,
+    pub k_34cfeafecf: T,
     pub k_34e0b04ffd: T,
     pub k_34e7c329db: T,
     pub k_34f87544f2: T,
@@ -1942,6 +2091,10 @@ pub struct Prepared<T> {
     pub k_352e9e83ae: T,
     pub k_3530842366: T,
     pub k_3533257388: T,
+    pub k_3533ca9351: T,
+    pub k_3533cb9351: T,
+    pub k_3533cc9351: T,
+    pub k_3533d19351: T,
     pub k_353604766c: T,
     pub k_353743ff93: T,
     pub k_354770734a: T,
@@ -2026,6 +2179,7 @@ pub struct Prepared<T> {
     pub k_3838c8673e: T,
     pub k_383fd49b47: T,
     pub k_3842eb3abf: T,
+    pub k_3845161cbf: T,
     pub k_3847a33c15: T,
     pub k_387787d1ee: T,
     pub k_389c80486e: T,
@@ -2065,6 +2219,7 @@ pub struct Prepared<T> {
     pub k_3a2a821307: T,
     pub k_3a2b55e16a: T,
     pub k_3a347b2f8e: T,
+    pub k_3a3f893f54: T,
     pub k_3a451e9288: T,
     pub k_3a4dce3eaa: T,
     pub k_3a5085de2f: T,
@@ -2203,9 +2358,13 @@ pub struct Prepared<T> {
     pub k_405639035a: T,
     pub k_409207c2d0: T,
     pub k_409629a5e8: T,
+    pub k_409dc7dd46: T,
+    pub k_409dc8dd46: T,
+    pub k_409dcadd46: T,
     pub k_40a6ab745a: T,
     pub k_40a8da8046: T,
     pub k_40b9b0d3a1: T,
+    pub k_40bd7814d1: T,
     pub k_40c77379bb: T,
     pub k_40f95b1008: T,
     pub k_40fcb65553: T,
@@ -2215,6 +2374,7 @@ pub struct Prepared<T> {
     pub k_4105ca6987: T,
     pub k_410c79d6b7: T,
     pub k_410d9ac3b7: T,
+    pub k_410e6e735c: T,
     pub k_411519a67e: T,
     pub k_41275cc5db: T,
     pub k_41336bdf79: T,
@@ -2247,6 +2407,7 @@ pub struct Prepared<T> {
     pub k_427c9b9fad: T,
     pub k_427e7698a9: T,
     pub k_42818f8be0: T,
+    pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
     pub k_42b969de7f: T,
     pub k_42cce940a8: T,
@@ -2338,6 +2499,7 @@ pub struct Prepared<T> {
     pub k_4623072c6f: T,
     pub k_4627ecea1d: T,
     pub k_4637c3ad6b: T,
+    pub k_4637e05466: T,
     pub k_46393eabee: T,
     pub k_4650c232b7: T,
     pub k_46555bde1a: T,
@@ -2505,6 +2667,7 @@ pub struct Prepared<T> {
     pub k_4dcaed4fc1: T,
     pub k_4de39f6dfb: T,
     pub k_4de704b7aa: T,
+    pub k_4df8850817: T,
     pub k_4e0802f7cd: T,
     pub k_4e10a6b380: T,
     pub k_4e289e5fca: T,
@@ -2645,6 +2808,8 @@ pub struct Prepared<T> {
     pub k_52c7395f50: T,
     pub k_52e9578d88: T,
     pub k_52eff82aac: T,
+    pub k_5304411e89: T,
+    pub k_5304431e89: T,
     pub k_53048928b5: T,
     pub k_5324a87cf7: T,
     pub k_5327328cda: T,
@@ -2654,6 +2819,7 @@ pub struct Prepared<T> {
     pub k_5330672101: T,
     pub k_5340ab7ac3: T,
     pub k_5365a69986: T,
+    pub k_53af721c0f: T,
     pub k_53b47fd103: T,
     pub k_53c235d842: T,
     pub k_53c303a22a: T,
@@ -2751,6 +2917,10 @@ pub struct Prepared<T> {
     pub k_5735f342f9: T,
     pub k_573e644831: T,
     pub k_574c9580cb: T,
+    pub k_575ce5e652: T,
+    pub k_575ce6e652: T,
+    pub k_575ce7e652: T,
+    pub k_575cece652: T,
     pub k_575f4d89b6: T,
     pub k_577867e72e: T,
     pub k_5779a7dfb9: T,
@@ -2833,6 +3003,7 @@ pub struct Prepared<T> {
     pub k_5a3f1f68a2: T,
     pub k_5a449d7d1f: T,
     pub k_5a470ac555: T,
+    pub k_5a4caae0f8: T,
     pub k_5a5631cfeb: T,
     pub k_5a80e1380f: T,
     pub k_5a80e4380f: T,
@@ -2845,6 +3016,10 @@ pub struct Prepared<T> {
     pub k_5aa1e360ef: T,
     pub k_5ac37c3d00: T,
     pub k_5ad599cc9c: T,
+    pub k_5ad8f6d92c: T,
+    pub k_5ad8f8d92c: T,
+    pub k_5ad8f9d92c: T,
+    pub k_5ad8fbd92c: T,
     pub k_5adbfc2b57: T,
     pub k_5ae6e86557: T,
     pub k_5af02d3663: T,
@@ -2874,6 +3049,7 @@ pub struct Prepared<T> {
     pub k_5be0e50aa6: T,
     pub k_5bfe977bd4: T,
     pub k_5c101be8c2: T,
+    pub k_5c111de8e9: T,
     pub k_5c2691257c: T,
     pub k_5c37527d04: T,
     pub k_5c3ad8745b: T,
@@ -2901,6 +3077,10 @@ pub struct Prepared<T> {
     pub k_5d2deecb28: T,
     pub k_5d35e26df4: T,
     pub k_5d38c995c2: T,
+    pub k_5d4218d49e: T,
+    pub k_5d421bd49e: T,
+    pub k_5d421dd49e: T,
+    pub k_5d421ed49e: T,
     pub k_5d61629a6f: T,
     pub k_5d716373a6: T,
     pub k_5d798c382a: T,
@@ -2939,6 +3119,7 @@ pub struct Prepared<T> {
     pub k_5f382d36fa: T,
     pub k_5f3bd96891: T,
     pub k_5f44c1019f: T,
+    pub k_5f4aa876e5: T,
     pub k_5f511b607d: T,
     pub k_5f5a889a86: T,
     pub k_5f5e8ebaa1: T,
@@ -2959,6 +3140,7 @@ pub struct Prepared<T> {
     pub k_5feeacf18c: T,
     pub k_5ff19d129e: T,
     pub k_5fff2dc21c: T,
+    pub k_600198aad7: T,
     pub k_60090b80b5: T,
     pub k_6013f2355f: T,
     pub k_6018afb449: T,
@@ -3063,12 +3245,14 @@ pub struct Prepared<T> {
     pub k_6359dcd9f7: T,
     pub k_6392e76444: T,
     pub k_6399695572: T,
+    pub k_639f967c68: T,
     pub k_63a0f8a0a5: T,
     pub k_63a169ad25: T,
     pub k_63a6059774: T,
     pub k_63a903dd21: T,
     pub k_63ac459b54: T,
     pub k_63b5ea84fd: T,
+    pub k_63e509ca0c: T,
     pub k_63fec39dea: T,
     pub k_64048b49c1: T,
     pub k_640ebbeea6: T,
@@ -3094,6 +3278,10 @@ pub struct Prepared<T> {
     pub k_64cb05f7ac: T,
     pub k_64ce5bad7f: T,
     pub k_64db83b73c: T,
+    pub k_64ded20da2: T,
+    pub k_64ded30da2: T,
+    pub k_64ded40da2: T,
+    pub k_64ded50da2: T,
     pub k_64e1ac487a: T,
     pub k_64e4cdd727: T,
     pub k_64fcc4ac93: T,
@@ -3103,6 +3291,7 @@ pub struct Prepared<T> {
     pub k_65205389a2: T,
     pub k_65268079c4: T,
     pub k_652fb87bd5: T,
+    pub k_6533460638: T,
     pub k_6540907dce: T,
     pub k_6552b1ade0: T,
     pub k_6554d7a156: T,
@@ -3114,6 +3303,10 @@ pub struct Prepared<T> {
     pub k_657e389d9d: T,
     pub k_65840a01ef: T,
     pub k_6599e757e6: T,
+    pub k_659fd91b53: T,
+    pub k_659fde1b53: T,
+    pub k_659fdf1b53: T,
+    pub k_659fe01b53: T,
     pub k_65a0dd5a56: T,
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
@@ -3147,6 +3340,10 @@ pub struct Prepared<T> {
     pub k_67214f5f11: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
+    pub k_6736d69731: T,
+    pub k_6736d79731: T,
+    pub k_6736d89731: T,
+    pub k_6736d99731: T,
     pub k_673d456fc2: T,
     pub k_6751b109fb: T,
     pub k_675205d12d: T,
@@ -3187,6 +3384,10 @@ pub struct Prepared<T> {
     pub k_68f4dc1c56: T,
     pub k_68f610d941: T,
     pub k_68f78b781e: T,
+    pub k_68fa902416: T,
+    pub k_68fa922416: T,
+    pub k_68fa932416: T,
+    pub k_68fa952416: T,
     pub k_68fffd0370: T,
     pub k_68fffe0370: T,
     pub k_68ffff0370: T,
@@ -3215,6 +3416,7 @@ pub struct Prepared<T> {
     pub k_6a1d1ba1fe: T,
     pub k_6a272ea8c9: T,
     pub k_6a325ff932: T,
+    pub k_6a5c34ec19: T,
     pub k_6a64648c66: T,
     pub k_6a6aa25799: T,
     pub k_6a6ca5e309: T,
@@ -3240,6 +3442,7 @@ pub struct Prepared<T> {
     pub k_6ad68f5eb8: T,
     pub k_6adc632f4e: T,
     pub k_6aeef0126d: T,
+    pub k_6b01cee5fc: T,
     pub k_6b0797f0df: T,
     pub k_6b1d860206: T,
     pub k_6b20bb0152: T,
@@ -3269,6 +3472,9 @@ pub struct Prepared<T> {
     pub k_6c27df4f69: T,
     pub k_6c33cc031e: T,
     pub k_6c3ab502ed: T,
+    pub k_6c3e37b6f5: T,
+    pub k_6c3e38b6f5: T,
+    pub k_6c3e39b6f5: T,
     pub k_6c4bdc128b: T,
     pub k_6c5a97e13b: T,
     pub k_6c77e94c7f: T,
@@ -3317,6 +3523,7 @@ pub struct Prepared<T> {
     pub k_6e20c9869a: T,
     pub k_6e2b64f99b: T,
     pub k_6e32d3ce99: T,
+    pub k_6e341a79a9: T,
     pub k_6e3b2da709: T,
     pub k_6e46ff2462: T,
     pub k_6e55723739: T,
@@ -3335,6 +3542,8 @@ pub struct Prepared<T> {
     pub k_6ec4627d78: T,
     pub k_6ec596f1dd: T,
     pub k_6ed44fe8eb: T,
+    pub k_6edd484365: T,
+    pub k_6edd494365: T,
     pub k_6ee2bf789c: T,
     pub k_6ee3ae054d: T,
     pub k_6ee492f50a: T,
@@ -3417,6 +3626,10 @@ pub struct Prepared<T> {
     pub k_719070058b: T,
     pub k_71bf6e231e: T,
     pub k_71c45de9a4: T,
+    pub k_71d458f691: T,
+    pub k_71d459f691: T,
+    pub k_71d45bf691: T,
+    pub k_71d45ef691: T,
     pub k_71d823114c: T,
     pub k_71f6737dff: T,
     pub k_7217da1f72: T,
@@ -3524,6 +3737,10 @@ pub struct Prepared<T> {
     pub k_777493ba3b: T,
     pub k_777a7f7f1f: T,
     pub k_778fe532e9: T,
+    pub k_779b6e5cf6: T,
+    pub k_779b735cf6: T,
+    pub k_779b745cf6: T,
+    pub k_779b755cf6: T,
     pub k_77a3e02774: T,
     pub k_77a768a86d: T,
     pub k_77bd1b4803: T,
@@ -3554,6 +3771,7 @@ pub struct Prepared<T> {
     pub k_78d93065a4: T,
     pub k_78d93165a4: T,
     pub k_78d93365a4: T,
+    pub k_78ec0ac5dd: T,
     pub k_78f88d30e9: T,
     pub k_791ae5efad: T,
     pub k_791dd1bc08: T,
@@ -3644,6 +3862,8 @@ pub struct Prepared<T> {
     pub k_7d1d729b00: T,
     pub k_7d28a57c4a: T,
     pub k_7d3446143a: T,
+    pub k_7d36761c3b: T,
+    pub k_7d36791c3b: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
     pub k_7d5bea5a1c: T,
@@ -3926,6 +4146,7 @@ pub struct Prepared<T> {
     pub k_88d3e3da30: T,
     pub k_88dc53ad85: T,
     pub k_88e67c5112: T,
+    pub k_88e9e1c57c: T,
     pub k_88f72f8a84: T,
     pub k_8915ac3eb0: T,
     pub k_89172572b3: T,
@@ -3947,6 +4168,10 @@ pub struct Prepared<T> {
     pub k_8a0ec0f2de: T,
     pub k_8a0f81b9c2: T,
     pub k_8a1953143e: T,
+    pub k_8a3ed26f2b: T,
+    pub k_8a3ed36f2b: T,
+    pub k_8a3ed46f2b: T,
+    pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a573fbad7: T,
     pub k_8a750baa85: T,
@@ -3958,6 +4183,7 @@ pub struct Prepared<T> {
     pub k_8ac3621ba3: T,
     pub k_8ac61c88dc: T,
     pub k_8ad48da548: T,
+    pub k_8ad85435e5: T,
     pub k_8adfb8a1cf: T,
     pub k_8aedcd0a46: T,
     pub k_8af8367f96: T,
@@ -3991,6 +4217,10 @@ pub struct Prepared<T> {
     pub k_8c05de0e1a: T,
     pub k_8c0661c9a1: T,
     pub k_8c12f52af7: T,
+    pub k_8c156f7270: T,
+    pub k_8c15717270: T,
+    pub k_8c15727270: T,
+    pub k_8c15747270: T,
     pub k_8c2028f00f: T,
     pub k_8c34c88e4a: T,
     pub k_8c50c13c9e: T,
@@ -4100,6 +4330,7 @@ pub struct Prepared<T> {
     pub k_90c76e5789: T,
     pub k_90d1ff6969: T,
     pub k_90e85e154e: T,
+    pub k_90ed428cd7: T,
     pub k_90f85703b1: T,
     pub k_9101be808c: T,
     pub k_9101dcce3d: T,
@@ -4132,6 +4363,10 @@ pub struct Prepared<T> {
     pub k_92622eac4d: T,
     pub k_926233ac4d: T,
     pub k_926234ac4d: T,
+    pub k_927f9bd8d6: T,
+    pub k_927f9cd8d6: T,
+    pub k_927f9dd8d6: T,
+    pub k_927f9ed8d6: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
     pub k_929a6f5698: T,
@@ -4206,6 +4441,8 @@ pub struct Prepared<T> {
     pub k_95a12325e2: T,
     pub k_95a6fcf20a: T,
     pub k_95a811e614: T,
+    pub k_95b1c72ee3: T,
+    pub k_95b1c82ee3: T,
     pub k_95c7d497b5: T,
     pub k_95f19b9157: T,
     pub k_95f44aef93: T,
@@ -4245,6 +4482,11 @@ pub struct Prepared<T> {
     pub k_9715c40eca: T,
     pub k_9715ca0eca: T,
     pub k_9715cb0eca: T,
+    pub k_972420b7c3: T,
+    pub k_974465025b: T,
+    pub k_974468025b: T,
+    pub k_97446a025b: T,
+    pub k_97446b025b: T,
     pub k_974bb3a085: T,
     pub k_9751aed636: T,
     pub k_9757e6d817: T,
@@ -4366,6 +4608,7 @@ pub struct Prepared<T> {
     pub k_9cb78e4c62: T,
     pub k_9cbd5016e9: T,
     pub k_9ce155254e: T,
+    pub k_9ce1d18d55: T,
     pub k_9cf0f9d462: T,
     pub k_9d03b4b015: T,
     pub k_9d0d029147: T,
@@ -4529,6 +4772,10 @@ pub struct Prepared<T> {
     pub k_a3bd8a6a3f: T,
     pub k_a3decc96cb: T,
     pub k_a3e212a7b7: T,
+    pub k_a3e79d6b13: T,
+    pub k_a3e79e6b13: T,
+    pub k_a3e79f6b13: T,
+    pub k_a3e7a06b13: T,
     pub k_a3e9174f43: T,
     pub k_a3f51f8265: T,
     pub k_a3ff2d8f89: T,
@@ -4570,6 +4817,7 @@ pub struct Prepared<T> {
     pub k_a57567d6b8: T,
     pub k_a57569d6b8: T,
     pub k_a5756cd6b8: T,
+    pub k_a57a481143: T,
     pub k_a57efde10c: T,
     pub k_a58251a1c9: T,
     pub k_a58783f7d4: T,
@@ -4670,6 +4918,10 @@ pub struct Prepared<T> {
     pub k_a9dc816a8d: T,
     pub k_a9ea892cc9: T,
     pub k_a9ee9df062: T,
+    pub k_a9f52d44fc: T,
+    pub k_a9f52e44fc: T,
+    pub k_a9f52f44fc: T,
+    pub k_a9f53044fc: T,
     pub k_aa05ff8b1e: T,
     pub k_aa0dd07922: T,
     pub k_aa1ef169bd: T,
@@ -4720,6 +4972,10 @@ pub struct Prepared<T> {
     pub k_ab7975653b: T,
     pub k_ab7976653b: T,
     pub k_ab7977653b: T,
+    pub k_ab7b9d0d1c: T,
+    pub k_ab7b9e0d1c: T,
+    pub k_ab7ba00d1c: T,
+    pub k_ab7ba30d1c: T,
     pub k_ab876d30b5: T,
     pub k_aba31e26d0: T,
     pub k_aba8daf191: T,
@@ -4739,11 +4995,16 @@ pub struct Prepared<T> {
     pub k_ac2f70ebed: T,
     pub k_ac2f71ebed: T,
     pub k_ac2f72ebed: T,
+    pub k_ac44f88863: T,
+    pub k_ac44fa8863: T,
+    pub k_ac44fb8863: T,
+    pub k_ac44fd8863: T,
     pub k_ac4bbf7363: T,
     pub k_ac4de3f96d: T,
     pub k_ac857e27bd: T,
     pub k_ac86cb3b3f: T,
     pub k_ac966d0f04: T,
+    pub k_ac9e9a7777: T,
     pub k_aca010a2fc: T,
     pub k_acaba4e9b9: T,
     pub k_acc4b8ed38: T,
@@ -4775,6 +5036,10 @@ pub struct Prepared<T> {
     pub k_adc7eaeda4: T,
     pub k_adc8cf0794: T,
     pub k_adc8d00794: T,
+    pub k_addcb2737e: T,
+    pub k_addcb7737e: T,
+    pub k_addcb8737e: T,
+    pub k_addcb9737e: T,
     pub k_adfede41b8: T,
     pub k_ae00c508a5: T,
     pub k_ae07133a0c: T,
@@ -4846,6 +5111,7 @@ pub struct Prepared<T> {
     pub k_b0bc8ce97e: T,
     pub k_b0c0c37cc4: T,
     pub k_b101ebe321: T,
+    pub k_b1189d3b26: T,
     pub k_b118d79969: T,
     pub k_b121780483: T,
     pub k_b14340b226: T,
@@ -4931,6 +5197,9 @@ pub struct Prepared<T> {
     pub k_b4005776e8: T,
     pub k_b408d111d2: T,
     pub k_b408d286aa: T,
+    pub k_b411666d12: T,
+    pub k_b411686d12: T,
+    pub k_b411696d12: T,
     pub k_b4380c2040: T,
     pub k_b44784086f: T,
     pub k_b449bd4ec0: T,
@@ -5079,6 +5348,10 @@ pub struct Prepared<T> {
     pub k_ba3c625e97: T,
     pub k_ba3d509a80: T,
     pub k_ba4022b846: T,
+    pub k_ba53c8b857: T,
+    pub k_ba53c9b857: T,
+    pub k_ba53cab857: T,
+    pub k_ba53cbb857: T,
     pub k_ba56a25ebd: T,
     pub k_ba5e7efa8f: T,
     pub k_ba6099f212: T,
@@ -5118,6 +5391,7 @@ pub struct Prepared<T> {
     pub k_bc34b99013: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
+    pub k_bc5612552c: T,
     pub k_bc6a68847d: T,
     pub k_bc74fe2407: T,
     pub k_bc7a7a0afe: T,
@@ -5197,6 +5471,7 @@ pub struct Prepared<T> {
     pub k_be88c0a73c: T,
     pub k_be8aa91207: T,
     pub k_be96741868: T,
+    pub k_be9c746199: T,
     pub k_bea5afea2a: T,
     pub k_beb1f3b439: T,
     pub k_beb22ed281: T,
@@ -5213,6 +5488,10 @@ pub struct Prepared<T> {
     pub k_bf32bd6b4f: T,
     pub k_bf3eb1cbc9: T,
     pub k_bf3ecbe881: T,
+    pub k_bf4b77373c: T,
+    pub k_bf4b7c373c: T,
+    pub k_bf4b7d373c: T,
+    pub k_bf4b7e373c: T,
     pub k_bf5283a7f9: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
@@ -5220,6 +5499,7 @@ pub struct Prepared<T> {
     pub k_bf6e2468cd: T,
     pub k_bf6f5e0e10: T,
     pub k_bf7e270461: T,
+    pub k_bf96d479d8: T,
     pub k_bf9c2043d1: T,
     pub k_bfc1a5ef55: T,
     pub k_bfc9befed6: T,
@@ -5283,6 +5563,7 @@ pub struct Prepared<T> {
     pub k_c1ba39a735: T,
     pub k_c1be1e3a4f: T,
     pub k_c1c3c18969: T,
+    pub k_c1c5c6caf5: T,
     pub k_c1c7a72353: T,
     pub k_c1d139ebd1: T,
     pub k_c1d3a97da1: T,
@@ -5419,6 +5700,7 @@ pub struct Prepared<T> {
     pub k_c795a75cdb: T,
     pub k_c7a59b8258: T,
     pub k_c7c86c3066: T,
+    pub k_c7d0be12b8: T,
     pub k_c7da0162eb: T,
     pub k_c7e9a292ac: T,
     pub k_c7ec6c175d: T,
@@ -5429,6 +5711,10 @@ pub struct Prepared<T> {
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
+    pub k_c84541ec11: T,
+    pub k_c84542ec11: T,
+    pub k_c84543ec11: T,
+    pub k_c84544ec11: T,
     pub k_c84974bca6: T,
     pub k_c851a1fd6c: T,
     pub k_c85dfa7e2d: T,
@@ -5467,6 +5753,7 @@ pub struct Prepared<T> {
     pub k_ca23c1be3c: T,
     pub k_ca23e955af: T,
     pub k_ca3bf7aeec: T,
+    pub k_ca48a0bf4f: T,
     pub k_ca4d613a4b: T,
     pub k_ca4ef266d6: T,
     pub k_ca6575247c: T,
@@ -5566,6 +5853,7 @@ pub struct Prepared<T> {
     pub k_cdf34a7588: T,
     pub k_cdf87368d5: T,
     pub k_ce01f6ceae: T,
+    pub k_ce06ebf7bd: T,
     pub k_ce098bd516: T,
     pub k_ce098cd516: T,
     pub k_ce0c19f273: T,
@@ -5596,16 +5884,23 @@ pub struct Prepared<T> {
     pub k_cef7ffb517: T,
     pub k_cf05ec29de: T,
     pub k_cf06641b10: T,
+    pub k_cf11399ca0: T,
+    pub k_cf113a9ca0: T,
+    pub k_cf113b9ca0: T,
+    pub k_cf11409ca0: T,
     pub k_cf1a7206bc: T,
     pub k_cf1db5e33d: T,
     pub k_cf1f7feeb4: T,
     pub k_cf2862ad59: T,
+    pub k_cf33f712bc: T,
     pub k_cf3cf14884: T,
     pub k_cf3cf44884: T,
     pub k_cf3cf64884: T,
     pub k_cf3cf74884: T,
     pub k_cf4feac765: T,
     pub k_cf64fb6c5d: T,
+    pub k_cf6b891729: T,
+    pub k_cf6b8c1729: T,
     pub k_cf71f1f85c: T,
     pub k_cf8edf42e4: T,
     pub k_cf958b6eff: T,
@@ -5656,6 +5951,9 @@ pub struct Prepared<T> {
     pub k_d1b39a560e: T,
     pub k_d1b5f461c7: T,
     pub k_d1ba315f2f: T,
+    pub k_d1be257e0f: T,
+    pub k_d1be267e0f: T,
+    pub k_d1be277e0f: T,
     pub k_d1c27f0282: T,
     pub k_d1d17ff404: T,
     pub k_d1dbdac2f6: T,
@@ -5677,6 +5975,10 @@ pub struct Prepared<T> {
     pub k_d24480db43: T,
     pub k_d24dfdb2ee: T,
     pub k_d2683e73d0: T,
+    pub k_d26a3ef2e6: T,
+    pub k_d26a41f2e6: T,
+    pub k_d26a43f2e6: T,
+    pub k_d26a44f2e6: T,
     pub k_d26d899153: T,
     pub k_d27371b2d0: T,
     pub k_d276797b97: T,
@@ -5699,7 +6001,9 @@ pub struct Prepared<T> {
     pub k_d31a1be364: T,
     pub k_d333c2796a: T,
     pub k_d357e34cbf: T,
+    pub k_d368dca297: T,
     pub k_d369aea374: T,
+    pub k_d371e9320c: T,
     pub k_d3747d6510: T,
     pub k_d38371205f: T,
     pub k_d38e1539ad: T,
@@ -5753,6 +6057,7 @@ pub struct Prepared<T> {
     pub k_d5d43ea0b7: T,
     pub k_d5ec1792b9: T,
     pub k_d5f6a91a70: T,
+    pub k_d5fd27f1af: T,
     pub k_d6149977ee: T,
     pub k_d6177b1277: T,
     pub k_d6300533bd: T,
@@ -5795,6 +6100,8 @@ pub struct Prepared<T> {
     pub k_d7df7653a9: T,
     pub k_d7ec88aeeb: T,
     pub k_d7f8bd430e: T,
+    pub k_d7f8c459d9: T,
+    pub k_d7f8c759d9: T,
     pub k_d80842bf63: T,
     pub k_d80843bf63: T,
     pub k_d80844bf63: T,
@@ -5972,6 +6279,8 @@ pub struct Prepared<T> {
     pub k_e0079c992d: T,
     pub k_e008fdf413: T,
     pub k_e01acc7f02: T,
+    pub k_e020d64388: T,
+    pub k_e020d94388: T,
     pub k_e0383c1bdd: T,
     pub k_e064842638: T,
     pub k_e06c4a56ec: T,
@@ -5989,6 +6298,7 @@ pub struct Prepared<T> {
     pub k_e1125e5175: T,
     pub k_e1173573c0: T,
     pub k_e121c59a60: T,
+    pub k_e12a4d12c6: T,
     pub k_e138d48de0: T,
     pub k_e13d2f506d: T,
     pub k_e140668402: T,
@@ -6020,6 +6330,8 @@ pub struct Prepared<T> {
     pub k_e283b1b900: T,
     pub k_e2906ace47: T,
     pub k_e2922d2bf1: T,
+    pub k_e296ea8867: T,
+    pub k_e296ed8867: T,
     pub k_e29de2d0a8: T,
     pub k_e2a0ee456a: T,
     pub k_e2af377157: T,
@@ -6127,6 +6439,8 @@ pub struct Prepared<T> {
     pub k_e772c1c18b: T,
     pub k_e772c3c18b: T,
     pub k_e7766d7458: T,
+    pub k_e79fb363f2: T,
+    pub k_e79fb463f2: T,
     pub k_e7a66c54e1: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
@@ -6148,6 +6462,7 @@ pub struct Prepared<T> {
     pub k_e8adafc70a: T,
     pub k_e8cc2ab789: T,
     pub k_e8d870733c: T,
+    pub k_e8f1d893bd: T,
     pub k_e9090d1567: T,
     pub k_e90c922bb2: T,
     pub k_e91a558ded: T,
@@ -6176,6 +6491,10 @@ pub struct Prepared<T> {
     pub k_ea3be3144e: T,
     pub k_ea45958062: T,
     pub k_ea494d2ecb: T,
+    pub k_ea534b4dcc: T,
+    pub k_ea534d4dcc: T,
+    pub k_ea534e4dcc: T,
+    pub k_ea53504dcc: T,
     pub k_ea556beec5: T,
     pub k_ea5fbfc73e: T,
     pub k_ea7379b339: T,
@@ -6194,8 +6513,10 @@ pub struct Prepared<T> {
     pub k_eaf0639f50: T,
     pub k_eaf179f60e: T,
     pub k_eb325c26e5: T,
+    pub k_eb509e625d: T,
     pub k_eb5b894048: T,
     pub k_eb62bdae09: T,
+    pub k_eb69de3ec0: T,
     pub k_eb9305c829: T,
     pub k_eb9b3c3fef: T,
     pub k_eb9bc41a2a: T,
@@ -6224,6 +6545,10 @@ pub struct Prepared<T> {
     pub k_ec8601cdfa: T,
     pub k_eca312d0f6: T,
     pub k_ecbcc6884d: T,
+    pub k_ecc58672f7: T,
+    pub k_ecc58b72f7: T,
+    pub k_ecc58c72f7: T,
+    pub k_ecc58d72f7: T,
     pub k_ecd5583adf: T,
     pub k_ecd77f1e09: T,
     pub k_ecf9208f83: T,
@@ -6289,6 +6614,8 @@ pub struct Prepared<T> {
     pub k_eff5015cf9: T,
     pub k_effbd563c3: T,
     pub k_f012f97c48: T,
+    pub k_f01529cf37: T,
+    pub k_f0152acf37: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
     pub k_f025c64170: T,
@@ -6310,6 +6637,10 @@ pub struct Prepared<T> {
     pub k_f0ef7cbdc9: T,
     pub k_f116047ded: T,
     pub k_f11fda3b15: T,
+    pub k_f12d6d8d91: T,
+    pub k_f12d6f8d91: T,
+    pub k_f12d708d91: T,
+    pub k_f12d728d91: T,
     pub k_f1334615f7: T,
     pub k_f145e5a2f3: T,
     pub k_f159c4c1ca: T,
@@ -6318,6 +6649,10 @@ pub struct Prepared<T> {
     pub k_f18a60c1a8: T,
     pub k_f18ebf4675: T,
     pub k_f196e3b62f: T,
+    pub k_f1ab2ce7c8: T,
+    pub k_f1ab2de7c8: T,
+    pub k_f1ab2ee7c8: T,
+    pub k_f1ab2fe7c8: T,
     pub k_f1af14651c: T,
     pub k_f1b5272bd4: T,
     pub k_f1bf398ecd: T,
@@ -6346,8 +6681,10 @@ pub struct Prepared<T> {
     pub k_f29659d3ee: T,
     pub k_f2965bd3ee: T,
     pub k_f2965ed3ee: T,
+    pub k_f298cb6260: T,
     pub k_f29ef41453: T,
     pub k_f2accf0b2a: T,
+    pub k_f2b1eb3ec4: T,
     pub k_f2d5fb9113: T,
     pub k_f2ded64376: T,
     pub k_f2e145e6bf: T,
@@ -6380,6 +6717,7 @@ pub struct Prepared<T> {
     pub k_f3c0e9d281: T,
     pub k_f3cdddabcd: T,
     pub k_f3d16ec568: T,
+    pub k_f3d5bca868: T,
     pub k_f3e8017546: T,
     pub k_f3f6cba537: T,
     pub k_f4074546b6: T,
@@ -6400,6 +6738,7 @@ pub struct Prepared<T> {
     pub k_f4d9b47510: T,
     pub k_f4db6e0934: T,
     pub k_f4de0ae233: T,
+    pub k_f4f0ad158e: T,
     pub k_f5066fe995: T,
     pub k_f511bb72a9: T,
     pub k_f51b9fc17d: T,
@@ -6438,6 +6777,9 @@ pub struct Prepared<T> {
     pub k_f6427aedd2: T,
     pub k_f64ec52a34: T,
     pub k_f653ebf579: T,
+    pub k_f65622323c: T,
+    pub k_f65623323c: T,
+    pub k_f65625323c: T,
     pub k_f65d1a7d03: T,
     pub k_f66ae28846: T,
     pub k_f6756442d2: T,
@@ -6446,6 +6788,7 @@ pub struct Prepared<T> {
     pub k_f68ac15c0e: T,
     pub k_f691c09c70: T,
     pub k_f691faa711: T,
+    pub k_f697b3ee5e: T,
     pub k_f69c05683b: T,
     pub k_f69e8528a9: T,
     pub k_f6ac9d3d51: T,
@@ -6533,6 +6876,8 @@ pub struct Prepared<T> {
     pub k_f9d9faa03c: T,
     pub k_f9f086f221: T,
     pub k_f9f7e70195: T,
+    pub k_fa15243ec8: T,
+    pub k_fa1e7a4b31: T,
     pub k_fa2a62c523: T,
     pub k_fa2a64c523: T,
     pub k_fa2a65c523: T,
@@ -6547,6 +6892,7 @@ pub struct Prepared<T> {
     pub k_fa6d4c7a5e: T,
     pub k_fa71d956a7: T,
     pub k_fa7256cd20: T,
+    pub k_fa83c012d4: T,
     pub k_fa874373fe: T,
     pub k_fa874573fe: T,
     pub k_fa874673fe: T,
@@ -6646,6 +6992,11 @@ pub struct Prepared<T> {
     pub k_fe755e5b7c: T,
     pub k_fe755f5b7c: T,
     pub k_fe7d219df6: T,
+    pub k_fe83e9a86f: T,
+    pub k_fe87119fed: T,
+    pub k_fe87129fed: T,
+    pub k_fe87139fed: T,
+    pub k_fe87189fed: T,
     pub k_fe8bc424e5: T,
     pub k_fe96017ac4: T,
     pub k_feabd37a03: T,
@@ -6694,7 +7045,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 6105)
+        write!(f, "Prepared {{ {} values }}", 6377)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -6712,23 +7063,24 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[9];
         let ramp_modulus = p[10];
         let ramp_area_moment = p[11];
-        let friction = p[12];
-        let elevation_deg = p[13];
-        let pivot_x = p[14];
-        let pivot_z = p[15];
-        let turret_x = p[16];
-        let turret_z = p[17];
-        let carriage_z = p[18];
-        let support_a = p[19];
-        let support_d = p[20];
-        let cm_height = p[21];
-        let ramp_support = p[22];
-        let ramp_length = p[23];
-        let chassis_pitch_inertia = p[24];
-        let ground_damping = p[25];
-        let girder_damping = p[26];
-        let ramp_damping = p[27];
-        let riding_mass = p[28];
+        let ramp_section_modulus = p[12];
+        let friction = p[13];
+        let elevation_deg = p[14];
+        let pivot_x = p[15];
+        let pivot_z = p[16];
+        let turret_x = p[17];
+        let turret_z = p[18];
+        let carriage_z = p[19];
+        let support_a = p[20];
+        let support_d = p[21];
+        let cm_height = p[22];
+        let ramp_support = p[23];
+        let ramp_length = p[24];
+        let chassis_pitch_inertia = p[25];
+        let ground_damping = p[26];
+        let girder_damping = p[27];
+        let ramp_damping = p[28];
+        let riding_mass = p[29];
         let h_1fe9c8964e = -(rocket_mass);
         let k_0b46dbb074 = h_1fe9c8964e;
         let h_bb9fa26f7c = ramp_length * ramp_length;
@@ -6741,9 +7093,9 @@ impl<T: Real> Prepared<T> {
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_9ffefc4aa0 = ramp_length.recip();
-        let h_cbbe44997f = T::c(2.0) * h_9ffefc4aa0;
-        let h_6d10f20001 = h_6a512a8187 * h_cbbe44997f;
-        let k_435fa33984 = h_6d10f20001;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
+        let k_435fa33984 = h_e1ac83d9e3;
         let h_0e81779363 = T::c(-2.0) * rocket_mass;
         let k_cb87fcbb11 = h_0e81779363;
         let h_01f288efe7 = k_435fa33984 * k_cb87fcbb11;
@@ -6770,6 +7122,7 @@ impl<T: Real> Prepared<T> {
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_cbbe44997f = T::c(2.0) * h_9ffefc4aa0;
         let h_f8cda963ac = h_8848f41800 * h_cbbe44997f;
         let k_57c56a38a2 = h_f8cda963ac;
         let k_c33f59cfe1 = h_1fe9c8964e;
@@ -7257,19 +7610,20 @@ impl<T: Real> Prepared<T> {
         let k_03c1092c73 = h_01921624db;
         let k_03c6486c34 = h_1fe9c8964e;
         let k_03c84fac75 = h_0e81779363;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_966d7a9873 = -(support_d);
-        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
-        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_966d7a9873 = -(support_d);
+        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
+        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_56b66b8d62 = turret_mass * turret_x;
         let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
-        let k_03cd25e58a = h_8690316cae;
+        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
+        let h_9cf85dee20 = h_243bfbaaed + h_4eaa8af9f4;
+        let k_03cd25e58a = h_9cf85dee20;
         let k_03ce51b302 = h_c57e2a933e;
         let k_03d70b0b73 = h_1fe9c8964e;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
@@ -7311,8 +7665,25 @@ impl<T: Real> Prepared<T> {
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let k_04bd117e47 = h_f333e14148;
         let k_04bedb568e = rocket_mass;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_919cbba54a = h_a862679693.recip();
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
+        let h_db8671b91c = T::c(12.0) * ramp_support;
+        let h_238157ef1a = h_5262e8f8fe * h_db8671b91c;
+        let h_998f9f84d3 = T::c(-12.0) * h_d16e7331ff;
+        let h_77aafe1bcc = h_445ac66ced * h_998f9f84d3;
+        let h_56ef834b70 = h_238157ef1a + h_77aafe1bcc;
+        let h_0a5e0777a8 = h_56ef834b70 * ramp_support;
+        let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
+        let h_dfb5ef44b7 = h_445ac66ced * h_aaa856d68a;
+        let h_a0c34ff2b5 = h_0a5e0777a8 + h_dfb5ef44b7;
+        let h_81e98acc3d = h_a0c34ff2b5 * h_c0a22ca4b2;
+        let k_04c2d13ece = h_81e98acc3d;
         let k_04cafabe9b = h_c57e2a933e;
         let k_04cb4e0514 = rocket_mass;
+        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
+        let h_4604118f2b = h_312d9added * h_d16e7331ff;
+        let k_04cca74b37 = h_4604118f2b;
         let k_04db88089a = h_30681fcf3b;
         let k_04dc795829 = h_0e81779363;
         let k_04dec5490a = h_0e81779363;
@@ -7411,7 +7782,6 @@ impl<T: Real> Prepared<T> {
         let k_060b723550 = h_21e4471d26;
         let k_060befde05 = h_1fe9c8964e;
         let k_060ead1f6b = rocket_mass;
-        let h_919cbba54a = h_a862679693.recip();
         let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_18752dba2a = T::c(3.0) * h_fdac39ae61;
@@ -7431,6 +7801,8 @@ impl<T: Real> Prepared<T> {
         let k_06189ec25a = h_fc2142243b;
         let k_063a0faecf = h_c57e2a933e;
         let k_063ecac384 = h_4f6e71a2e4;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
         let k_065bec0588 = h_0e81779363;
         let k_066327ab0b = h_7e2b8bbce4;
         let h_0b1128c74e = T::c(-0.03333333333333333) * h_64a3138809;
@@ -7462,17 +7834,37 @@ impl<T: Real> Prepared<T> {
         let h_3292d4d6c7 = h_7a402b5b5c * h_9cf08557a0;
         let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
         let h_1259ebabd6 = h_7a402b5b5c * h_f4a43e6de7;
-        let h_a66f2ba411 = T::c(-11.0) * h_7a402b5b5c;
-        let h_4fc01bcb83 = h_a66f2ba411 * ramp_support;
-        let h_881e386d10 = h_1259ebabd6 + h_4fc01bcb83;
-        let h_651387c8ae = h_881e386d10 * ramp_length;
-        let h_4bd326d62a = h_3292d4d6c7 + h_651387c8ae;
-        let h_173887acc5 = h_4bd326d62a * ramp_length;
-        let h_0e4d50f208 = h_173887acc5 + h_401103964c;
-        let h_4dfb6f20fd = h_0e4d50f208 * h_3133b7405f;
-        let h_a3fd74c09c = T::c(-0.016666666666666666) * h_4dfb6f20fd;
-        let k_06aedbb2ab = h_a3fd74c09c;
+        let h_af693278f2 = h_7a402b5b5c * ramp_support;
+        let h_491d20531d = T::c(-11.0) * h_af693278f2;
+        let h_d32057369c = h_1259ebabd6 + h_491d20531d;
+        let h_806e522a79 = h_d32057369c * ramp_length;
+        let h_b634ed02a3 = h_3292d4d6c7 + h_806e522a79;
+        let h_737947a6cf = h_b634ed02a3 * ramp_length;
+        let h_83244f297c = h_401103964c + h_737947a6cf;
+        let h_5c8191176a = h_3133b7405f * h_83244f297c;
+        let h_97cac1d278 = T::c(-0.016666666666666666) * h_5c8191176a;
+        let k_06aedbb2ab = h_97cac1d278;
         let k_06b3fe4cfb = h_a7932e5189;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
+        let k_06bd8b5fa6 = h_0755ca5e96;
+        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
+        let h_ec0745ffa8 = h_93ec445ea7 * h_c0a22ca4b2;
+        let h_a7f388634c = h_3261eb91fd + h_ec0745ffa8;
+        let h_8df311d955 = h_a7f388634c * h_d16e7331ff;
+        let k_06bd8e5fa6 = h_8df311d955;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
+        let k_06bd905fa6 = h_aed081fe1b;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
+        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
+        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
+        let k_06bd915fa6 = h_40547a3567;
         let k_06c2dd6cf3 = h_35ac32db74;
         let k_06c2fc6a9f = h_1fe9c8964e;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
@@ -7494,15 +7886,14 @@ impl<T: Real> Prepared<T> {
         let k_076d71805e = h_1fe9c8964e;
         let k_0778e17ffb = rocket_mass;
         let k_077d0f773e = h_0e81779363;
+        let h_412edf2622 = h_a4c113b7e6 * h_aaa856d68a;
+        let h_4c969abdb1 = h_412edf2622 * h_c0a22ca4b2;
+        let k_07a05452a2 = h_4c969abdb1;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
-        let h_99c1ec8b0a = h_941a97c971 * h_e48946fd32;
-        let k_07a05452a2 = h_99c1ec8b0a;
-        let h_6535637338 = h_941a97c971 * h_c0a22ca4b2;
-        let h_52f256f0bd = T::c(-8.0) * h_6535637338;
-        let k_07a05552a2 = h_52f256f0bd;
+        let h_a1d3cf1f92 = T::c(-8.0) * h_941a97c971;
+        let h_7f05ba5e34 = h_a1d3cf1f92 * h_c0a22ca4b2;
+        let k_07a05552a2 = h_7f05ba5e34;
         let h_e004a6fd8f = T::c(-4.0) * h_50af629c46;
-        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
-        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
         let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
         let h_6cabe0cf2f = h_e004a6fd8f * h_f95a41e4f7;
         let k_07a05652a2 = h_6cabe0cf2f;
@@ -7585,8 +7976,6 @@ impl<T: Real> Prepared<T> {
         let k_086d6c5b1a = h_ca5ff3f309;
         let k_08823d55c8 = h_21e4471d26;
         let h_9924183727 = T::c(4.0) * h_3133b7405f;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
         let h_dbd4cb59a8 = h_9924183727 * h_9de90c5b16;
         let k_088347a968 = h_dbd4cb59a8;
         let k_089eeb3c56 = h_1fe9c8964e;
@@ -7601,8 +7990,6 @@ impl<T: Real> Prepared<T> {
         let h_4a62741d6a = h_919cbba54a * h_a4c113b7e6;
         let h_bf010a6919 = h_106e5449df * h_4a62741d6a;
         let k_08afa399f2 = h_bf010a6919;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_cb8edf91ab = T::c(-1.5) * h_919cbba54a;
         let h_5d1d926ae9 = h_10abb4c9a9 * h_cb8edf91ab;
         let k_08afa599f2 = h_5d1d926ae9;
@@ -7710,6 +8097,7 @@ impl<T: Real> Prepared<T> {
         let k_0a743eb88c = support_d;
         let k_0a74a743e4 = h_e13bded230;
         let k_0a80d0323e = h_14bd3e67c9;
+        let k_0aa4a87167 = girder_damping;
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
         let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
@@ -7717,6 +8105,21 @@ impl<T: Real> Prepared<T> {
         let h_40eafb9ad7 = h_10abb4c9a9 * h_4d7ffe83cc;
         let h_0f18f7e555 = T::c(0.16666666666666666) * h_40eafb9ad7;
         let k_0aa760376e = h_0f18f7e555;
+        let k_0aaae8fcf8 = h_0755ca5e96;
+        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
+        let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
+        let h_583e585210 = h_3c132b9cde * h_c0a22ca4b2;
+        let h_2aea7c12d2 = h_1fe61274c2 + h_583e585210;
+        let h_f790dd6a49 = h_2aea7c12d2 * ramp_length;
+        let h_c6f6414145 = h_d982cc0f52 + h_f790dd6a49;
+        let h_fe98f79ecb = h_16bf5b07a1 * h_c6f6414145;
+        let k_0aaaedfcf8 = h_fe98f79ecb;
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
+        let h_60ff22d6da = h_446a32e2b9 * h_f95a41e4f7;
+        let k_0aaaeefcf8 = h_60ff22d6da;
+        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
+        let h_743bc58505 = h_2d571e0cfe * h_50ff316469;
+        let k_0aaaeffcf8 = h_743bc58505;
         let k_0ab46c395e = h_f0eea8786f;
         let k_0abe5cc76b = h_1fe9c8964e;
         let k_0acc0f24a2 = h_1fe9c8964e;
@@ -7725,15 +8128,14 @@ impl<T: Real> Prepared<T> {
         let h_8d11b9362b = h_4e2ddbc141.recip();
         let h_a416182441 = T::c(-4.0) * h_adf94cd3c4;
         let h_33f3c02483 = h_8d11b9362b * h_a416182441;
-        let h_cca942b55b = T::c(-8.0) * ramp_support;
-        let h_1b85423db9 = h_c0a22ca4b2 * h_cca942b55b;
         let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
-        let h_4da80df353 = h_1b85423db9 + h_81a992e89a;
-        let h_aa20fec7e5 = h_4da80df353 * ramp_length;
+        let h_e69958d170 = T::c(-8.0) * h_2b062210a1;
+        let h_3e915b9ba7 = h_81a992e89a + h_e69958d170;
+        let h_9d1d8bb204 = h_3e915b9ba7 * ramp_length;
         let h_ffea59973a = h_7b51dbce88 * h_c0a22ca4b2;
-        let h_a87d494104 = h_aa20fec7e5 + h_ffea59973a;
-        let h_129368c18a = h_33f3c02483 * h_a87d494104;
-        let k_0ad65466bc = h_129368c18a;
+        let h_a4793c52ee = h_9d1d8bb204 + h_ffea59973a;
+        let h_c9dca5eaa0 = h_33f3c02483 * h_a4793c52ee;
+        let k_0ad65466bc = h_c9dca5eaa0;
         let h_db7124dfb0 = T::c(-4.0) * h_4a62741d6a;
         let h_004e0a9013 = h_49de9da116 * h_c0a22ca4b2;
         let h_00aaf7a2ab = h_a272403f70 * h_c0a22ca4b2;
@@ -7751,7 +8153,6 @@ impl<T: Real> Prepared<T> {
         let k_0ad65666bc = h_a1bc8781d8;
         let h_45dd09e73e = h_1b305fcb6e * h_af65d6e2f2;
         let h_5b5b6c174c = h_45dd09e73e.recip();
-        let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
         let h_17784e0712 = h_5b5b6c174c * h_aaa856d68a;
         let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_dff45be8e1 = h_2d151e832d + h_39b9c42210;
@@ -7786,6 +8187,16 @@ impl<T: Real> Prepared<T> {
         let k_0bc83cdc70 = rocket_mass;
         let k_0bce8364ec = h_0e81779363;
         let k_0bd41231b3 = h_1fe9c8964e;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_e739a54e3f = h_312d9added * h_da8628fa83;
+        let k_0c14d04b3b = h_e739a54e3f;
         let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
         let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
         let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
@@ -7886,10 +8297,60 @@ impl<T: Real> Prepared<T> {
         let k_0c4ac401e0 = h_4f6e71a2e4;
         let k_0c4b4a798a = h_1fe9c8964e;
         let k_0c575ac085 = h_1fe9c8964e;
+        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
+        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
+        let h_64f9ecf2c5 = h_c0a22ca4b2 * h_e25dd8c0b1;
+        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
+        let h_a20a322909 = h_64f9ecf2c5 + h_84c334d106;
+        let h_d77958ef28 = h_6e7ee1f299 * h_a20a322909;
+        let k_0c8f3663a8 = h_d77958ef28;
+        let h_078b90c5db = T::c(-11.0) * ramp_length;
+        let h_38befdb3bf = h_078b90c5db * h_c0a22ca4b2;
+        let h_99c2f49169 = h_2b062210a1 + h_38befdb3bf;
+        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
+        let h_838fb93e76 = h_99c2f49169 * h_9c6b370bd3;
+        let k_0c8f3763a8 = h_838fb93e76;
+        let h_e20fb266e0 = T::c(-29.0) * h_1fe61274c2;
+        let h_eaf0a5033b = T::c(-57.0) * h_2b062210a1;
+        let h_bbb135cc42 = h_e20fb266e0 + h_eaf0a5033b;
+        let h_5a5f37c121 = h_bbb135cc42 * ramp_length;
+        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
+        let h_f688397234 = h_c0a22ca4b2 * h_eb42354466;
+        let h_262d64aecc = h_5a5f37c121 + h_f688397234;
+        let h_7ed252d057 = T::c(-0.04) * h_919cbba54a;
+        let h_6be7647207 = h_262d64aecc * h_7ed252d057;
+        let k_0c8f3863a8 = h_6be7647207;
+        let k_0c8f3d63a9 = h_0755ca5e96;
         let k_0c905b3bff = h_1fe9c8964e;
         let k_0cb0ac5000 = h_c57e2a933e;
         let k_0cb1d67f5f = h_1fe9c8964e;
         let k_0cbd440269 = h_36b281030b;
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_e5a48edc27 = h_6a512a8187 * h_869ba62d08;
+        let h_3d7fb6f9bc = h_656c08bec9 * h_e5a48edc27;
+        let k_0cc1480529 = h_3d7fb6f9bc;
+        let h_528985e245 = h_445ac66ced * h_446a32e2b9;
+        let h_f5b612bf1d = ramp_modulus * ramp_support;
+        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
+        let h_21ec125b0d = ramp_length * ramp_modulus;
+        let h_eaff84a4b3 = -(h_21ec125b0d);
+        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
+        let h_405bf73107 = h_528985e245 * h_b0834ad65e;
+        let k_0cc14a0529 = h_405bf73107;
+        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
+        let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
+        let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
+        let k_0cc14b0529 = h_d4e41629bf;
+        let h_62db1d2df1 = h_869ba62d08 * h_919cbba54a;
+        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
+        let h_7d4b37fbf5 = T::c(6.0) * h_9c8f14066d;
+        let h_afd0000f6f = T::c(-6.0) * h_f5b612bf1d;
+        let h_e01179c4fb = h_21ec125b0d + h_afd0000f6f;
+        let h_d4f64e6d13 = h_e01179c4fb * ramp_length;
+        let h_aaf95afe91 = h_7d4b37fbf5 + h_d4f64e6d13;
+        let h_7bbbf22d62 = h_62db1d2df1 * h_aaf95afe91;
+        let k_0cc14d0529 = h_7bbbf22d62;
         let k_0ccde6447c = h_2e8bc669e9;
         let k_0cd03d855c = h_0e81779363;
         let h_8918125f3c = T::c(-0.016666666666666666) * ramp_length;
@@ -7900,7 +8361,6 @@ impl<T: Real> Prepared<T> {
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
         let h_0c655f17ba = T::c(-0.016666666666666666) * h_adf94cd3c4;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
         let h_51f8b240c8 = h_98215528fe + h_a5b2328583;
         let h_307a72821a = h_51f8b240c8 * ramp_length;
@@ -7910,6 +8370,7 @@ impl<T: Real> Prepared<T> {
         let k_0d02ed1ef3 = h_135b432026;
         let k_0d073149cd = h_fc69cb6b99;
         let k_0d4188b6c1 = h_bf42b846d7;
+        let k_0d44b098ff = support_d;
         let k_0d498047c3 = h_35a805d968;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
@@ -7946,6 +8407,15 @@ impl<T: Real> Prepared<T> {
         let k_0ec8d59847 = h_1fe9c8964e;
         let k_0eff6fea46 = h_1fe9c8964e;
         let k_0f08144c4a = rocket_mass;
+        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
+        let k_0f088dee7d = h_42160b0de1;
+        let h_e1bc07d6ec = h_62db1d2df1 * h_c6f6414145;
+        let k_0f0892ee7d = h_e1bc07d6ec;
+        let h_41f604d4db = h_528985e245 * h_f95a41e4f7;
+        let k_0f0893ee7d = h_41f604d4db;
+        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
+        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
+        let k_0f0894ee7d = h_dbe7390e2b;
         let h_ccbd12e321 = ramp_damping * ramp_support;
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_89f62efe6c = -(h_6470360c92);
@@ -8057,7 +8527,6 @@ impl<T: Real> Prepared<T> {
         let h_c7eedebe8e = h_00d6abf96c * h_939dadbae1;
         let k_118313e598 = h_c7eedebe8e;
         let k_11858ac8f7 = h_0e81779363;
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_2faa928368 = T::c(2.0) * h_c2258727ec;
         let k_119bc7c4e3 = h_2faa928368;
         let k_119e5376a6 = h_c57e2a933e;
@@ -8090,6 +8559,9 @@ impl<T: Real> Prepared<T> {
         let k_1208bdbab5 = h_6d86ecf403;
         let k_1209f868cf = h_0e81779363;
         let k_120a8006f9 = h_1fe9c8964e;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
+        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
+        let k_121730c028 = h_9f34d173f1;
         let k_1217365f8e = h_0e81779363;
         let k_121776011a = h_35a805d968;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
@@ -8156,8 +8628,6 @@ impl<T: Real> Prepared<T> {
         let k_12faa5d43b = h_483cbd6584;
         let k_13001376a2 = h_bf42b846d7;
         let k_13056e5873 = h_7b40b2fdf4;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_ee448f11f7 = T::c(4.0) * h_d3b07c2212;
         let h_7e0c3383e6 = h_34945d8a3a * h_ee448f11f7;
         let k_133170a96f = h_7e0c3383e6;
@@ -8246,10 +8716,11 @@ impl<T: Real> Prepared<T> {
         let h_b9ae0b6c36 = T::c(0.004761904761904762) * h_e86efbc726;
         let k_141be1ae0f = h_b9ae0b6c36;
         let k_1427f4f11d = rocket_mass;
-        let h_e4ed6c5fc5 = h_919cbba54a * h_cca942b55b;
-        let h_c68ab9cac8 = h_c1c5c3a5ac + h_e4ed6c5fc5;
-        let h_83e4801d8a = h_c68ab9cac8 * h_f8cff2ec95;
-        let k_142cd528b6 = h_83e4801d8a;
+        let h_48045c1351 = h_919cbba54a * ramp_support;
+        let h_25b02d9b2f = T::c(-8.0) * h_48045c1351;
+        let h_960d6b67ad = h_25b02d9b2f + h_c1c5c3a5ac;
+        let h_65a9ab02b6 = h_960d6b67ad * h_f8cff2ec95;
+        let k_142cd528b6 = h_65a9ab02b6;
         let h_776eaa0eb9 = h_a4c113b7e6 * h_bb9fa26f7c;
         let h_05537f68db = h_776eaa0eb9 * h_89e613965b;
         let h_6f0ba22817 = T::c(0.3333333333333333) * h_05537f68db;
@@ -8259,7 +8730,7 @@ impl<T: Real> Prepared<T> {
         let h_d89731152d = T::c(0.00018518518518518518) * h_2c5c00899b;
         let k_144dcc9d80 = h_d89731152d;
         let k_1453737f57 = h_5249c27cc6;
-        let k_1456abc3dc = h_a3fd74c09c;
+        let k_1456abc3dc = h_97cac1d278;
         let k_1464c1c264 = h_483cbd6584;
         let k_147b8e6878 = h_14bd3e67c9;
         let k_148e098bc3 = h_0e81779363;
@@ -8312,7 +8783,6 @@ impl<T: Real> Prepared<T> {
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
         let k_15615e3f49 = h_f333e14148;
-        let h_af693278f2 = h_7a402b5b5c * ramp_support;
         let h_c37c77bfb5 = h_98215528fe + h_af693278f2;
         let h_81dba4909b = h_bb9fa26f7c * h_c37c77bfb5;
         let h_457aa56d0c = h_401103964c + h_81dba4909b;
@@ -8321,6 +8791,16 @@ impl<T: Real> Prepared<T> {
         let k_1583826d21 = h_0e81779363;
         let k_1590ba15fe = h_0e81779363;
         let k_15eb1c8212 = h_fc69cb6b99;
+        let k_15fca30c13 = h_743bc58505;
+        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
+        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
+        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
+        let k_15fca40c13 = h_a3bacca758;
+        let h_d73df65a3f = -(h_d16e7331ff);
+        let h_ff8102cae1 = h_ea41197f75 + h_ec0745ffa8;
+        let h_f043238201 = h_d73df65a3f * h_ff8102cae1;
+        let k_15fca50c13 = h_f043238201;
+        let k_15fcaa0c13 = h_0755ca5e96;
         let k_160ed7dbce = h_0e81779363;
         let k_1619574d24 = h_e13bded230;
         let h_9c3740e1d7 = T::c(-0.03333333333333333) * h_1fee1cc90a;
@@ -8411,14 +8891,14 @@ impl<T: Real> Prepared<T> {
         let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
         let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
         let k_1975ede2f7 = h_d4f37f5c2b;
-        let h_10a0578fdd = h_a1b561a869 * ramp_area_moment;
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
         let h_8cf0c3a677 = ramp_area_moment * ramp_support;
         let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
-        let h_cca9b52c8e = h_10a0578fdd + h_ca58ee0edd;
+        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
         let h_dd4e3fdbc6 = T::c(-2.0) * h_d3b07c2212;
-        let h_ec04fdfa2d = h_cca9b52c8e * h_dd4e3fdbc6;
-        let k_1975eee2f7 = h_ec04fdfa2d;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
+        let h_e903e5b1b0 = h_6e2b3754d3 * h_dd4e3fdbc6;
+        let k_1975eee2f7 = h_e903e5b1b0;
         let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
         let h_ac0fe4e25b = h_725fd782fd * h_ff46dbf589;
         let k_1975efe2f7 = h_ac0fe4e25b;
@@ -8434,6 +8914,14 @@ impl<T: Real> Prepared<T> {
         let k_19e2f34dbb = h_a433cd5aea;
         let h_7bf3bdf70e = h_17e1e99b4e * h_a416182441 * h_c0a22ca4b2;
         let k_19e2f44dbb = h_7bf3bdf70e;
+        let h_f2c03e2da9 = h_919cbba54a * h_c0a22ca4b2;
+        let h_62ae1d8637 = T::c(18.0) * h_f2c03e2da9;
+        let k_19ea4d0fba = h_62ae1d8637;
+        let h_b965e6855f = T::c(8.0) * ramp_support;
+        let h_5bb4151497 = h_b965e6855f * h_c0a22ca4b2;
+        let h_454a1e54b5 = h_5bb4151497 + h_81a992e89a;
+        let h_518c371493 = T::c(18.0) * h_454a1e54b5 * h_50af629c46;
+        let k_19ea4e0fba = h_518c371493;
         let k_19ec1b4775 = h_bcaa8d1793;
         let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
         let k_19ece3fdb3 = h_a103bf06df;
@@ -8458,7 +8946,6 @@ impl<T: Real> Prepared<T> {
         let k_1a5233a64a = h_a0ca207066;
         let h_93671af5da = h_8d11b9362b * h_d16e7331ff;
         let h_dc5a710559 = T::c(-7.0) * ramp_length;
-        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
         let h_cf053e5c07 = h_dc5a710559 + h_e25dd8c0b1;
         let h_1f0c591c83 = T::c(1.5) * h_93671af5da * h_cf053e5c07;
         let k_1a5234a64a = h_1f0c591c83;
@@ -8473,6 +8960,7 @@ impl<T: Real> Prepared<T> {
         let k_1a80ee89ed = h_1fe9c8964e;
         let k_1a81568622 = h_0e81779363;
         let k_1a85fb319c = h_1fe9c8964e;
+        let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1a92bb7e81 = h_1fe9c8964e;
         let k_1a95f027f3 = h_0e81779363;
         let k_1a9c7f88ae = h_1fe9c8964e;
@@ -8567,6 +9055,21 @@ impl<T: Real> Prepared<T> {
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
         let k_1c92327cd8 = h_77aa65beb1;
         let k_1c9571b197 = h_14bd3e67c9;
+        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
+        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
+        let h_a3f35defc0 = h_c0a22ca4b2 * h_d1a385cb0f;
+        let h_b93d5b301d = h_5a35bd2089 + h_a3f35defc0;
+        let h_a5fc6caaed = h_569431c7e7 * h_b93d5b301d;
+        let k_1c9ec81ce8 = h_a5fc6caaed;
+        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
+        let h_96be3940cb = h_10abb4c9a9 * h_f255ca5ab8;
+        let h_f3cc4d168e = h_96be3940cb * h_aaa856d68a;
+        let k_1c9eca1ce8 = h_f3cc4d168e;
+        let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
+        let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
+        let k_1c9ecb1ce8 = h_5b064a9454;
+        let h_b0986e2fe9 = h_96be3940cb * h_e6378fb974;
+        let k_1c9ecd1ce8 = h_b0986e2fe9;
         let k_1c9f112294 = h_2d778736f7;
         let k_1cba38dd21 = h_1fe9c8964e;
         let k_1cdfb4b79b = h_c57e2a933e;
@@ -8576,6 +9079,14 @@ impl<T: Real> Prepared<T> {
         let k_1d04107c5c = h_fc69cb6b99;
         let k_1d12b8d746 = h_1fe9c8964e;
         let k_1d31f9b5b1 = h_f723d41944;
+        let h_cb7bd1e5d8 = T::c(-6.0) * ramp_area_moment;
+        let h_5368f03341 = h_cb7bd1e5d8 * h_d16e7331ff;
+        let k_1d3f1b4f73 = h_5368f03341;
+        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
+        let h_59bb783cbe = h_ca58ee0edd + h_d859ce080d;
+        let h_e9152c69b9 = T::c(6.0) * h_919cbba54a;
+        let h_c24b17ca75 = h_59bb783cbe * h_e9152c69b9;
+        let k_1d3f1c4f73 = h_c24b17ca75;
         let k_1d4c8d810d = h_2d778736f7;
         let k_1d5994c7a0 = h_1fe9c8964e;
         let k_1d8483f946 = h_1fe9c8964e;
@@ -8595,13 +9106,13 @@ impl<T: Real> Prepared<T> {
         let k_1df459afe8 = h_4280665215;
         let k_1e071ba427 = h_0e81779363;
         let k_1e0bcc45d8 = rocket_mass;
-        let h_c8997e4749 = h_522de4af53 * h_7a402b5b5c;
-        let h_8ab4fa4e01 = h_4fc01bcb83 + h_c8997e4749;
-        let h_2d5aa91cb2 = h_8ab4fa4e01 * ramp_length;
         let h_828d877879 = T::c(21.0) * h_5259e7fcd5;
-        let h_5549cccb22 = h_2d5aa91cb2 + h_828d877879;
-        let h_01d1d43123 = h_5549cccb22 * h_5bb251456a;
-        let k_1e20a562d5 = h_01d1d43123;
+        let h_c8997e4749 = h_522de4af53 * h_7a402b5b5c;
+        let h_27299d46ec = h_491d20531d + h_c8997e4749;
+        let h_c9ed769ab2 = h_27299d46ec * ramp_length;
+        let h_034094e36c = h_828d877879 + h_c9ed769ab2;
+        let h_360a4b7852 = h_034094e36c * h_5bb251456a;
+        let k_1e20a562d5 = h_360a4b7852;
         let k_1e2ca07e11 = h_c57e2a933e;
         let h_190f8fd468 = h_0beb55cc6b * h_0cf30d6157;
         let h_79c09a11e9 = T::c(-2.0) * h_2c5c00899b;
@@ -8620,6 +9131,17 @@ impl<T: Real> Prepared<T> {
         let h_e266a38717 = h_987d5dc34b + h_fe2bc176a8;
         let h_439a625714 = T::c(0.00009259259259259259) * h_41dd8d5c20 * h_e266a38717;
         let k_1e5a91bea7 = h_439a625714;
+        let h_fedc4d2d68 = T::c(3.0) * h_f5b612bf1d;
+        let h_f38a78554c = h_21ec125b0d + h_fedc4d2d68;
+        let h_8b36c5b3d5 = h_446a32e2b9 * h_f38a78554c;
+        let k_1e5dfa9f40 = h_8b36c5b3d5;
+        let k_1e5dfc9f40 = h_f703b2a959;
+        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
+        let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
+        let k_1e5dfd9f40 = h_7e1b44034d;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
+        let k_1e5dff9f40 = h_ba7a1a7754;
         let k_1e70b09540 = h_f01ea38d07;
         let k_1e7a34baed = h_6d86ecf403;
         let k_1e8b7fae7f = h_0e81779363;
@@ -8630,11 +9152,13 @@ impl<T: Real> Prepared<T> {
         let k_1ec5eefa60 = h_0e81779363;
         let k_1ee2abe0b7 = h_1fe9c8964e;
         let k_1ee6a44710 = h_0e81779363;
+        let k_1eec231cb0 = h_0755ca5e96;
         let k_1ef3401998 = h_0c6601f26d;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f09ed1206 = rocket_mass;
         let k_1f0ee98f34 = h_1fe9c8964e;
         let k_1f3efaba4a = h_0e81779363;
+        let k_1f4c2ab43d = h_c66ccfd1ff;
         let k_1f596b4fcd = h_21e4471d26;
         let k_1f5cc71c0c = h_0e81779363;
         let k_1f68e99801 = h_14bd3e67c9;
@@ -8647,7 +9171,6 @@ impl<T: Real> Prepared<T> {
         let h_724bbe17be = T::c(0.009523809523809525) * ramp_mass_per_length;
         let k_1f9b7cb5cf = h_724bbe17be;
         let k_1fd32e2dde = h_db941e9a01;
-        let h_d73df65a3f = -(h_d16e7331ff);
         let k_1fdb753509 = h_d73df65a3f;
         let k_1fdc5f4951 = h_c57e2a933e;
         let h_4f436f5481 = T::c(3.0) * h_5a70fe5dde;
@@ -8716,11 +9239,10 @@ impl<T: Real> Prepared<T> {
         let h_f30524a1eb = T::c(-0.3333333333333333) * h_9d265cc7b2;
         let k_20c4bae1ef = h_f30524a1eb;
         let k_20d2e7ffe7 = h_1fe9c8964e;
-        let h_78aa5ab5a7 = pivot_z * riding_mass;
-        let h_cd3c155089 = cm_height * riding_mass;
-        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
-        let h_334b2f8871 = gravity * h_a1b083d044;
-        let k_20e0fc7ec2 = h_334b2f8871;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
+        let k_20e0fc7ec2 = h_9dbe4ca36b;
         let k_20e57e535d = h_fcc68df7f1;
         let k_20f2db0fb5 = h_fc69cb6b99;
         let k_20f4b0fa35 = h_1fe9c8964e;
@@ -8786,16 +9308,11 @@ impl<T: Real> Prepared<T> {
         let k_21d5e8fff6 = h_c57e2a933e;
         let k_21d861f205 = h_0e81779363;
         let k_21e2a01ad8 = h_0c6601f26d;
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
         let k_21e436151c = h_056388997e;
-        let h_f5b612bf1d = ramp_modulus * ramp_support;
-        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
-        let h_21ec125b0d = ramp_length * ramp_modulus;
         let h_2e8de7ee21 = h_0aa477eaa3 + h_21ec125b0d;
         let h_999d1b9578 = h_2e8de7ee21 * h_9924183727;
         let k_21e437151c = h_999d1b9578;
-        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
         let h_2f34cecc51 = h_7f4e4c6866 * h_ee448f11f7;
         let k_21e438151c = h_2f34cecc51;
         let h_7b5d2a98f5 = T::c(-4.0) * h_6a512a8187;
@@ -8843,6 +9360,7 @@ impl<T: Real> Prepared<T> {
         let k_2320a744a4 = rocket_mass;
         let k_2347087ace = rocket_mass;
         let k_23476a01ce = h_0e81779363;
+        let k_2366015b23 = h_fed14a3e65;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
         let k_236df3f6e2 = h_072857ccf1;
         let k_2390c21c74 = h_1fe9c8964e;
@@ -8907,8 +9425,8 @@ impl<T: Real> Prepared<T> {
         let k_252e759a79 = h_1fe9c8964e;
         let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
         let k_253df32616 = h_c33ebdcc09;
-        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
-        let k_2542b6a979 = h_f73e90d628;
+        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
+        let k_2542b6a979 = h_e9efda2a65;
         let k_254589b06a = h_5249c27cc6;
         let h_9832962443 = T::c(-0.000925925925925926) * h_8c67612977;
         let k_255e6ec4da = h_9832962443;
@@ -8918,10 +9436,9 @@ impl<T: Real> Prepared<T> {
         let k_258ff76029 = h_4f6e71a2e4;
         let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
         let k_259019480a = h_ccbed13ec8;
-        let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let k_25aeb28550 = h_875ef1f1d0;
+        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
+        let k_25aeb28550 = h_1aba44d3f1;
         let k_25b1ff1f40 = h_0e81779363;
         let k_25bc7fa004 = h_1fe9c8964e;
         let k_25c01a23ae = h_fc69cb6b99;
@@ -8933,9 +9450,32 @@ impl<T: Real> Prepared<T> {
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
         let k_25fce18d5b = h_0e81779363;
+        let k_25fe795489 = h_0755ca5e96;
+        let h_2c3ebdc20a = T::c(-10.0) * ramp_support;
+        let h_8f206c6de7 = h_2c3ebdc20a * h_c0a22ca4b2;
+        let h_cce2653164 = h_1fe61274c2 + h_8f206c6de7;
+        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
+        let h_c86b62ccac = h_cce2653164 * h_ef10ba6d03;
+        let k_25fe7a5489 = h_c86b62ccac;
+        let h_10a2681243 = T::c(11.0) * h_2b062210a1;
+        let h_64edb15cc4 = h_10a2681243 + h_3261eb91fd;
+        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
+        let h_4dc5a2d9b9 = h_64edb15cc4 * h_ae57018186;
+        let k_25fe7b5489 = h_4dc5a2d9b9;
+        let h_11b068d15e = T::c(0.04) * h_919cbba54a;
+        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
+        let h_74e3e5aeaa = T::c(84.0) * h_edcf68b115;
+        let h_635456f724 = T::c(-31.0) * h_1fe61274c2;
+        let h_e050d537ad = h_3306d3d848 * h_c0a22ca4b2;
+        let h_1f0ffc901a = h_635456f724 + h_e050d537ad;
+        let h_7ad1e40871 = h_1f0ffc901a * ramp_length;
+        let h_9862d02534 = h_74e3e5aeaa + h_7ad1e40871;
+        let h_107575d7aa = h_11b068d15e * h_9862d02534;
+        let k_25fe7c5489 = h_107575d7aa;
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
+        let k_2633d01cb4 = h_743bc58505;
         let k_263907c8af = pivot_x;
         let k_263ada0ad5 = h_21e4471d26;
         let k_263b762468 = h_c57e2a933e;
@@ -8946,9 +9486,9 @@ impl<T: Real> Prepared<T> {
         let k_267c625571 = h_36b281030b;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
         let k_267de82732 = h_c7bede5489;
-        let h_5c4073249c = h_be24ddf8f3 * h_e7de4569a5;
-        let h_ed112b3f7b = T::c(-2.0) * h_5c4073249c;
-        let k_267de92732 = h_ed112b3f7b;
+        let h_55d73d4e9a = h_16bb0c2146 * h_be24ddf8f3;
+        let h_5a663cc974 = h_55d73d4e9a * h_e6378fb974;
+        let k_267de92732 = h_5a663cc974;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_269cb77d67 = h_abb1cc3518;
         let k_26a59c0061 = h_0e81779363;
@@ -8965,7 +9505,6 @@ impl<T: Real> Prepared<T> {
         let k_271701366f = support_d;
         let k_2718030b07 = h_4f6e71a2e4;
         let k_2722b244a3 = h_0e81779363;
-        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
         let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
         let h_8726f8b042 = h_446a32e2b9 * h_941d70f0f6;
         let k_2745bb2e2b = h_8726f8b042;
@@ -8973,6 +9512,24 @@ impl<T: Real> Prepared<T> {
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
         let k_277320e22f = rocket_mass;
+        let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
+        let h_eb822e9b15 = h_745438b9dc + h_84c334d106;
+        let h_367b10299c = h_eb822e9b15 * ramp_length;
+        let h_d58cd96e26 = T::c(216.0) * h_edcf68b115;
+        let h_626c224f47 = h_367b10299c + h_d58cd96e26;
+        let h_d7889acb02 = h_11b068d15e * h_626c224f47;
+        let k_2782e472b6 = h_d7889acb02;
+        let h_7f3adc5b60 = T::c(7.0) * ramp_length;
+        let h_ef92869843 = h_7f3adc5b60 * h_c0a22ca4b2;
+        let h_68ea45e4e8 = h_8f206c6de7 + h_ef92869843;
+        let h_4d2d31a1ab = h_68ea45e4e8 * h_ef10ba6d03;
+        let k_2782e672b6 = h_4d2d31a1ab;
+        let h_3274fd6670 = h_c0a22ca4b2 * h_dc5a710559;
+        let h_d328da3db7 = T::c(17.0) * h_2b062210a1;
+        let h_8df42d78e8 = h_3274fd6670 + h_d328da3db7;
+        let h_2c0aeb9305 = h_8df42d78e8 * h_ae57018186;
+        let k_2782e772b6 = h_2c0aeb9305;
+        let k_2782e972b6 = h_0755ca5e96;
         let k_27a0a2f1c4 = h_36b281030b;
         let k_27a207a768 = h_aa8d9a0527;
         let k_27a3048018 = rocket_mass;
@@ -9017,6 +9574,19 @@ impl<T: Real> Prepared<T> {
         let k_280ba9c50c = h_2b54381eda;
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
+        let k_282e0b39c0 = h_0755ca5e96;
+        let k_282e0c39c0 = h_743bc58505;
+        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
+        let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
+        let h_c9f26efbce = h_ae57018186 * h_aff3865675;
+        let k_282e0d39c0 = h_c9f26efbce;
+        let h_845123ae30 = T::c(50.0) * h_1fe61274c2;
+        let h_a0abcf919d = T::c(-255.0) * h_2b062210a1;
+        let h_91fc31b079 = h_845123ae30 + h_a0abcf919d;
+        let h_bd230e0218 = h_91fc31b079 * ramp_length;
+        let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
+        let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
+        let k_282e0e39c0 = h_5e1dd3b93c;
         let k_2833036355 = h_1fe9c8964e;
         let h_c68b0623ff = T::c(3.0) * h_8d11b9362b;
         let k_28414f30d1 = h_c68b0623ff;
@@ -9031,6 +9601,10 @@ impl<T: Real> Prepared<T> {
         let k_28980905af = h_1fe9c8964e;
         let h_0d5f108a02 = h_abb6f94819 * h_baf1809a5e;
         let k_289fe7f252 = h_0d5f108a02;
+        let k_28c1a947aa = h_5368f03341;
+        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
+        let h_5ae01a023b = h_6e2b3754d3 * h_df963dd87c;
+        let k_28c1ac47aa = h_5ae01a023b;
         let k_28ca603269 = h_fed14a3e65;
         let k_28d36c8c0d = h_e13bded230;
         let k_28e2ef8e9a = h_fc69cb6b99;
@@ -9062,7 +9636,6 @@ impl<T: Real> Prepared<T> {
         let k_2a3178b4aa = h_0e81779363;
         let h_80f9fa3962 = T::c(162.0) * h_35043c5da3;
         let h_14b9b63ca9 = T::c(-64.0) * h_5259e7fcd5;
-        let h_2c3ebdc20a = T::c(-10.0) * ramp_support;
         let h_18feb2ef21 = h_2c3ebdc20a * h_7a402b5b5c;
         let h_e448003935 = h_18feb2ef21 + h_65b918bc58;
         let h_630a472a38 = h_e448003935 * ramp_length;
@@ -9284,7 +9857,6 @@ impl<T: Real> Prepared<T> {
         let k_2f34d46f69 = h_7e0c3383e6;
         let h_ca14d3dc80 = h_1fe61274c2 + h_2d151e832d;
         let h_eb4847d457 = h_ca14d3dc80 * ramp_length;
-        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
         let h_ed2d883284 = h_eb4847d457 + h_edcf68b115;
         let h_e815a9d4b0 = h_e004a6fd8f * h_ed2d883284;
         let k_2f34d56f69 = h_e815a9d4b0;
@@ -9332,7 +9904,13 @@ impl<T: Real> Prepared<T> {
         let k_30dc1ab248 = rocket_mass;
         let k_30dedfde94 = h_1fe9c8964e;
         let k_30f008ece0 = h_0e81779363;
+        let h_a5d5bb5252 = h_c1c5c3a5ac * ramp_support;
+        let h_78d0a515b6 = h_a5d5bb5252 + h_e6378fb974;
+        let h_7168bb12f2 = h_78d0a515b6 * h_c0a22ca4b2;
+        let k_30fd691cbb = h_7168bb12f2;
         let k_3103f13905 = h_87d2343fff;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let k_3104709fac = h_0ae4fcfdac;
         let k_31198dfdb8 = h_21e4471d26;
         let k_314a9444f0 = h_0e81779363;
         let h_6a93847e79 = h_04ea829e61 * h_0cec116157;
@@ -9436,6 +10014,13 @@ impl<T: Real> Prepared<T> {
         let k_3288be7f58 = h_fc69cb6b99;
         let k_329274180e = h_c57e2a933e;
         let k_32bd581442 = h_42082e17a7;
+        let h_e1f299d205 = h_c0a22ca4b2 * h_c5fef3dd1e;
+        let k_32c6b28b36 = h_e1f299d205;
+        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
+        let k_32c6b38b36 = h_a5d0dc9a0a;
+        let h_6aa59dd706 = h_9df60e108d * h_c0a22ca4b2;
+        let k_32c6b58b36 = h_6aa59dd706;
+        let k_32c6b88b36 = h_e4e1dfedef;
         let k_32d994177a = h_c57e2a933e;
         let k_32ec025ff8 = h_1fe9c8964e;
         let h_95a2a4291a = h_457aa56d0c * h_c1578ba6c4;
@@ -9447,9 +10032,7 @@ impl<T: Real> Prepared<T> {
         let k_331fc9f991 = h_0e81779363;
         let k_33259c21d6 = h_14bd3e67c9;
         let k_33320f74e0 = h_0e81779363;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
         let k_3341ff912e = h_36b281030b;
@@ -9499,16 +10082,28 @@ impl<T: Real> Prepared<T> {
         let k_34c11ee3e2 = h_1fe9c8964e;
         let k_34c59f96a1 = h_36b281030b;
         let k_34c75cdfd6 = h_2d778736f7;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
         let k_34e0b04ffd = h_0e81779363;
         let k_34e7c329db = h_376838e911;
         let h_3edaa196b4 = h_3f5f94e20c * h_7b93f58367;
         let k_34f87544f2 = h_3edaa196b4;
         let k_34f909d786 = rocket_mass;
         let k_351e64bc6b = h_1fe9c8964e;
-        let h_6cb451516b = h_5549cccb22 * h_73c30a36ab;
-        let k_352e9e83ae = h_6cb451516b;
+        let h_0d5fa8e7bb = h_034094e36c * h_73c30a36ab;
+        let k_352e9e83ae = h_0d5fa8e7bb;
         let k_3530842366 = rocket_mass;
         let k_3533257388 = h_1fe9c8964e;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_f305ca63e9 = h_0755ca5e96 * h_e3d49f066c;
+        let k_3533ca9351 = h_f305ca63e9;
+        let h_8ce775b34d = h_c5fef3dd1e * h_e3d49f066c * h_f95a41e4f7;
+        let k_3533cb9351 = h_8ce775b34d;
+        let h_fdb5a57026 = h_569431c7e7 * h_c6f6414145 * h_e3d49f066c;
+        let k_3533cc9351 = h_fdb5a57026;
+        let h_8c0f8f59fa = h_743bc58505 * h_e3d49f066c;
+        let k_3533d19351 = h_8c0f8f59fa;
         let k_353604766c = h_1fe9c8964e;
         let h_e5a53cad5d = h_7a402b5b5c * h_da1cccaed5;
         let h_3f63160585 = T::c(-0.05) * h_e5a53cad5d;
@@ -9559,16 +10154,11 @@ impl<T: Real> Prepared<T> {
         let h_9bb8c32301 = h_6ea782294a * h_c258145860;
         let k_36536552cf = h_9bb8c32301;
         let k_36536652cf = h_cf95d756dc;
-        let h_b965e6855f = T::c(8.0) * ramp_support;
-        let h_5bb4151497 = h_b965e6855f * h_c0a22ca4b2;
-        let h_454a1e54b5 = h_5bb4151497 + h_81a992e89a;
         let h_10237f260a = h_454a1e54b5 * h_e004a6fd8f;
         let k_36536852cf = h_10237f260a;
         let h_75a2153f19 = T::c(2.0) * h_4a62741d6a;
-        let h_8f206c6de7 = h_2c3ebdc20a * h_c0a22ca4b2;
         let h_b7f7fa46fe = h_39b9c42210 + h_8f206c6de7;
         let h_761e78a627 = h_b7f7fa46fe * ramp_length;
-        let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
         let h_b593e24e86 = h_761e78a627 + h_d982cc0f52;
         let h_cd50187367 = h_75a2153f19 * h_b593e24e86;
         let k_36536b52cf = h_cd50187367;
@@ -9620,7 +10210,7 @@ impl<T: Real> Prepared<T> {
         let h_53d5178dbf = h_4a62741d6a * h_a3afb01acc;
         let h_beb661c532 = T::c(0.004761904761904762) * h_53d5178dbf;
         let k_36825cefcc = h_beb661c532;
-        let k_3683b03196 = h_6cb451516b;
+        let k_3683b03196 = h_0d5fa8e7bb;
         let k_3688d53811 = rocket_mass;
         let k_369c87811d = rocket_mass;
         let k_369f60cf53 = rocket_mass;
@@ -9666,6 +10256,13 @@ impl<T: Real> Prepared<T> {
         let k_3838c8673e = h_0e81779363;
         let k_383fd49b47 = h_c57e2a933e;
         let k_3842eb3abf = h_8a5d9741b8;
+        let h_469b1f611c = T::c(12.0) * h_919cbba54a;
+        let h_81834d39cc = h_469b1f611c * ramp_support;
+        let h_982b27f937 = h_81834d39cc + h_998f9f84d3;
+        let h_a1a676d26d = h_982b27f937 * ramp_support;
+        let h_cb90c454f5 = h_a1a676d26d + h_aaa856d68a;
+        let h_90bb448538 = h_c0a22ca4b2 * h_cb90c454f5;
+        let k_3845161cbf = h_90bb448538;
         let k_3847a33c15 = h_f0ab53e620;
         let k_387787d1ee = h_4f6e71a2e4;
         let k_389c80486e = h_1fe9c8964e;
@@ -9684,8 +10281,9 @@ impl<T: Real> Prepared<T> {
         let k_3916c28895 = h_e440db9e8a;
         let h_4d2c059b5c = h_139461169d * h_77c8e3be9f;
         let h_33c701d0f8 = h_43138696bd + h_4d2c059b5c;
-        let h_6b1839167d = T::c(2.0) * h_33c701d0f8 * h_e283b5818b;
-        let k_391f6a2c08 = h_6b1839167d;
+        let h_9241d53e48 = h_16bb0c2146 * h_33c701d0f8;
+        let h_a452cc9373 = h_446a32e2b9 * h_9241d53e48;
+        let k_391f6a2c08 = h_a452cc9373;
         let k_3927b7b5da = h_1fe9c8964e;
         let k_393e999c7e = rocket_mass;
         let k_394ea45299 = h_0e81779363;
@@ -9698,6 +10296,7 @@ impl<T: Real> Prepared<T> {
         let k_395bf6b5cb = h_0da0f1fac7;
         let k_396b29f18a = h_c1d6640ec3;
         let k_396fb08904 = h_1fe9c8964e;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
         let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
         let k_397d9cce37 = h_1ce1912159;
@@ -9718,25 +10317,20 @@ impl<T: Real> Prepared<T> {
         let k_3a2a821307 = h_0e81779363;
         let k_3a2b55e16a = h_0e81779363;
         let k_3a347b2f8e = h_0e81779363;
+        let k_3a3f893f54 = h_0b606b693e;
         let k_3a451e9288 = h_0e81779363;
         let k_3a4dce3eaa = h_0e81779363;
         let k_3a5085de2f = h_6e328098a7;
         let k_3a50f593c0 = h_0e81779363;
         let k_3a6cc92ae7 = h_4f6e71a2e4;
         let k_3a7213fa5e = h_0e81779363;
-        let h_0735ab71db = h_3211f27028 * h_6a512a8187;
-        let h_d25ade78a2 = h_0735ab71db + h_6a512a8187;
-        let k_3a840a77ef = h_d25ade78a2;
+        let h_b425e71853 = h_50ff316469 * ramp_support;
+        let h_88368562fd = h_6a512a8187 + h_b425e71853;
+        let k_3a840a77ef = h_88368562fd;
         let k_3a85fcf407 = h_f9c32c44b4;
         let k_3a8d7fbb18 = h_1fe9c8964e;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_342e31eaf6 = T::c(6.0) * h_5a70fe5dde * h_6a512a8187 * h_da8628fa83;
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
+        let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
@@ -9750,16 +10344,15 @@ impl<T: Real> Prepared<T> {
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
-        let h_778094b077 = h_0735ab71db * h_bc73c02096;
-        let h_fe1f07184d = h_67bba4a815 + h_778094b077;
-        let h_6c6d8c0241 = h_fe1f07184d * ramp_support;
+        let h_be09d56b89 = h_50ff316469 * h_85e4153a4d * h_c538eca1d5;
+        let h_422bd12dcc = h_67bba4a815 + h_be09d56b89;
+        let h_4f3f1e8b7e = h_422bd12dcc * ramp_support;
         let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
         let h_b8c7de4afe = h_12e32dc9ae * h_8446ce24de;
-        let h_1ad86b5dc6 = h_6c6d8c0241 + h_b8c7de4afe;
-        let h_39da044477 = h_1ad86b5dc6 * h_f8cff2ec95;
-        let h_95f229c05f = h_342e31eaf6 + h_39da044477;
-        let k_3a968516d6 = h_95f229c05f;
+        let h_113e29f3d8 = h_4f3f1e8b7e + h_b8c7de4afe;
+        let h_af5cc323be = h_113e29f3d8 * h_f8cff2ec95;
+        let h_2bd0a0762b = h_0351b18fda + h_af5cc323be;
+        let k_3a968516d6 = h_2bd0a0762b;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let h_9133aabbb2 = h_7def8dbfb7 + h_85e4153a4d;
         let h_540f69f415 = T::c(3.0) * h_7755beb370 * h_9133aabbb2;
@@ -9964,10 +10557,15 @@ impl<T: Real> Prepared<T> {
         let k_405639035a = h_135b432026;
         let k_409207c2d0 = h_81bd18424b;
         let k_409629a5e8 = h_35ac32db74;
+        let k_409dc7dd46 = h_5368f03341;
+        let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
+        let k_409dc8dd46 = h_fc2412e012;
+        let k_409dcadd46 = h_5ae01a023b;
         let k_40a6ab745a = h_7e2b8bbce4;
         let k_40a8da8046 = h_4f6e71a2e4;
         let h_a0c9da60ba = h_7519969d8d * h_83be625b67;
         let k_40b9b0d3a1 = h_a0c9da60ba;
+        let k_40bd7814d1 = h_5361d08556;
         let h_8d64cccae5 = T::c(-0.00009259259259259259) * h_4e81320b16;
         let k_40c77379bb = h_8d64cccae5;
         let k_40f95b1008 = h_333edc76fc;
@@ -9979,6 +10577,7 @@ impl<T: Real> Prepared<T> {
         let k_4105ca6987 = h_17b0f35230;
         let k_410c79d6b7 = h_21922de358;
         let k_410d9ac3b7 = h_9df60e108d;
+        let k_410e6e735c = h_fed14a3e65;
         let h_a0aed43cf9 = h_22be2febf0 * h_939dadbae1;
         let k_411519a67e = h_a0aed43cf9;
         let k_41275cc5db = rocket_mass;
@@ -10020,6 +10619,7 @@ impl<T: Real> Prepared<T> {
         let k_427c9b9fad = h_0e81779363;
         let k_427e7698a9 = h_36b281030b;
         let k_42818f8be0 = h_0e81779363;
+        let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42b969de7f = h_30681fcf3b;
@@ -10039,7 +10639,6 @@ impl<T: Real> Prepared<T> {
         let k_43556f7495 = h_e440db9e8a;
         let k_43624c1d31 = h_35a805d968;
         let k_4385b09649 = h_fa5a6f9328;
-        let h_813c2804ce = cm_height + pivot_z;
         let h_fd74b42291 = h_813c2804ce * h_98215528fe;
         let k_438f04148a = h_fd74b42291;
         let k_43bddd9f26 = h_db941e9a01;
@@ -10115,27 +10714,24 @@ impl<T: Real> Prepared<T> {
         let k_454d4377f6 = h_0cddb80685;
         let k_455199191d = h_c57e2a933e;
         let k_456748513b = h_b93f54af2b;
-        let h_29922afeb7 = -(h_8690316cae);
-        let k_4568c5f441 = h_29922afeb7;
+        let h_894acbb4d8 = -(h_9cf85dee20);
+        let k_4568c5f441 = h_894acbb4d8;
         let k_456b6690c7 = h_db941e9a01;
         let k_4570b2dccf = h_4f6e71a2e4;
         let k_4573b56beb = h_fc69cb6b99;
         let k_45742992e8 = h_e13bded230;
         let k_458045eb71 = h_0e81779363;
-        let h_f39e176679 = h_a1b561a869 * ramp_modulus;
-        let h_f78a47333b = h_0aa477eaa3 + h_f39e176679;
-        let h_635af2a995 = h_b34b77f871 * h_f78a47333b;
-        let k_459826537f = h_635af2a995;
+        let h_0efb6fad4a = h_b0834ad65e * h_b34b77f871;
+        let k_459826537f = h_0efb6fad4a;
         let h_0ea873354c = -(h_f5b612bf1d);
         let h_cb7d37c4ee = h_0ea873354c + h_21ec125b0d;
         let h_2582841013 = h_cb7d37c4ee * ramp_length;
-        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
         let h_48f79d58f2 = h_2582841013 + h_9c8f14066d;
         let h_b1f05959b3 = h_48f79d58f2 * h_e004a6fd8f;
         let k_459827537f = h_b1f05959b3;
         let k_459828537f = h_2f34cecc51;
-        let h_58976ba8ad = h_dd4e3fdbc6 * h_f78a47333b;
-        let k_459829537f = h_58976ba8ad;
+        let h_a79235a3c6 = h_b0834ad65e * h_dd4e3fdbc6;
+        let k_459829537f = h_a79235a3c6;
         let k_45a11acedd = h_fc69cb6b99;
         let h_14e85f0851 = h_941a97c971 * h_ccb440cb18;
         let h_99e761ecbf = -(h_14e85f0851);
@@ -10170,6 +10766,7 @@ impl<T: Real> Prepared<T> {
         let k_4623072c6f = h_1fe9c8964e;
         let k_4627ecea1d = h_21e4471d26;
         let k_4637c3ad6b = h_21e4471d26;
+        let k_4637e05466 = support_d;
         let k_46393eabee = h_36b281030b;
         let k_4650c232b7 = h_c57e2a933e;
         let k_46555bde1a = h_1fe9c8964e;
@@ -10201,7 +10798,6 @@ impl<T: Real> Prepared<T> {
         let k_46ec6ced32 = h_3b4a6a2432;
         let k_46f2f94210 = h_1fe9c8964e;
         let k_46f7368fb2 = h_0e81779363;
-        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
         let h_3cffaafd0c = h_6de98724e1 + h_93ec445ea7;
         let h_5e1d99ca6d = h_16bf5b07a1 * h_3cffaafd0c;
         let k_470d257eba = h_5e1d99ca6d;
@@ -10215,15 +10811,15 @@ impl<T: Real> Prepared<T> {
         let k_477bcbdb2e = h_35a805d968;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_477ec8959b = h_d292020d06;
-        let k_477ec9959b = h_f73e90d628;
+        let k_477ec9959b = h_e9efda2a65;
         let k_477eca959b = h_e9749bbabc;
-        let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
-        let k_477ecb959b = h_afcac5950b;
+        let h_06cf6afc9a = h_23c00a2b54 * h_2d571e0cfe;
+        let k_477ecb959b = h_06cf6afc9a;
         let h_06c5e6df39 = T::c(4.0) * h_17e1e99b4e;
+        let h_478f47a03e = h_06c5e6df39 * h_c0a22ca4b2;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_adab281dc0 = h_75bc08d13f * h_c0a22ca4b2;
-        let h_67744d1280 = h_06c5e6df39 * h_adab281dc0;
-        let k_4785631f4a = h_67744d1280;
+        let h_63c799aae2 = h_478f47a03e * h_75bc08d13f;
+        let k_4785631f4a = h_63c799aae2;
         let k_4786d7a738 = h_1fe9c8964e;
         let k_4788dc8f18 = h_0e81779363;
         let k_4789be5027 = h_0e81779363;
@@ -10235,8 +10831,8 @@ impl<T: Real> Prepared<T> {
         let k_47c46d65e3 = h_1fe9c8964e;
         let k_47c501d986 = h_e440db9e8a;
         let k_47c6890d81 = rocket_mass;
-        let h_ba456dc6f2 = h_16bb0c2146 * h_33c701d0f8 * h_c5fef3dd1e;
-        let k_47cae5edfd = h_ba456dc6f2;
+        let h_9c71a8630f = h_9241d53e48 * h_c5fef3dd1e;
+        let k_47cae5edfd = h_9c71a8630f;
         let k_47ccc1a20a = h_0e81779363;
         let k_47cd7f3707 = h_0e81779363;
         let k_47e33b7dac = h_0e81779363;
@@ -10269,8 +10865,9 @@ impl<T: Real> Prepared<T> {
         let h_bf76d2016b = T::c(-0.009523809523809525) * h_9ffefc4aa0;
         let h_6489f3991f = h_3dd8eb6759 * h_bf76d2016b;
         let k_4934a50b2b = h_6489f3991f;
-        let h_fe2e598937 = T::c(-4.0) * h_17e1e99b4e * h_adab281dc0;
-        let k_493dfd51d1 = h_fe2e598937;
+        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
+        let h_51cbad7b8f = h_1266cc0bdc * h_17e1e99b4e * h_75bc08d13f;
+        let k_493dfd51d1 = h_51cbad7b8f;
         let h_cd142cb538 = h_1bda734516 * h_6524a7f4ba;
         let k_493dfe51d1 = h_cd142cb538;
         let k_4944c99826 = h_0e81779363;
@@ -10331,17 +10928,17 @@ impl<T: Real> Prepared<T> {
         let k_4b26189766 = h_e4e1dfedef;
         let h_be6940a1c1 = h_7e8987e6a7 * h_9b9f8b46e9;
         let k_4b39ec5f0f = h_be6940a1c1;
+        let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
+        let h_df6153d4bf = T::c(6.0) * h_87d2343fff * h_c538eca1d5;
+        let h_2c02c052bf = h_a60928d56e + h_df6153d4bf;
+        let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
+        let h_8ece2b96db = h_2c02c052bf + h_b341cf0263;
+        let h_103481b521 = h_8ece2b96db * ramp_support;
         let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
         let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_5e8bafe75a = h_87d2343fff * h_bc73c02096;
-        let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
-        let h_749ff886f5 = h_5e8bafe75a + h_a60928d56e;
-        let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
-        let h_337076aa46 = h_749ff886f5 + h_b341cf0263;
-        let h_ef90b274a0 = h_337076aa46 * ramp_support;
-        let h_7b07aa5b4a = h_e06b65da08 + h_ef90b274a0;
-        let h_6052cf9711 = h_7b07aa5b4a * h_f8cff2ec95;
-        let k_4b52294c8c = h_6052cf9711;
+        let h_698a47a679 = h_103481b521 + h_e06b65da08;
+        let h_8ff83bb91b = h_698a47a679 * h_f8cff2ec95;
+        let k_4b52294c8c = h_8ff83bb91b;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
         let k_4b79484b14 = h_1fe9c8964e;
@@ -10361,9 +10958,9 @@ impl<T: Real> Prepared<T> {
         let h_a4cc20df38 = h_a78c525189 * h_c75c015ba4;
         let k_4bc363dc85 = h_a4cc20df38;
         let k_4bc56f7c79 = h_bcaa8d1793;
-        let h_727bd3a20c = h_5549cccb22 * h_adf94cd3c4;
-        let h_cc236086a2 = T::c(-0.002380952380952381) * h_727bd3a20c;
-        let k_4bd22302f9 = h_cc236086a2;
+        let h_c958409e4e = h_034094e36c * h_adf94cd3c4;
+        let h_e87398c5e2 = T::c(-0.002380952380952381) * h_c958409e4e;
+        let k_4bd22302f9 = h_e87398c5e2;
         let k_4bd6c08d79 = h_1fee1cc90a;
         let k_4be57d47e6 = h_1fe9c8964e;
         let h_1a41d6acf6 = T::c(-0.16666666666666666) * h_89e613965b;
@@ -10413,16 +11010,18 @@ impl<T: Real> Prepared<T> {
         let h_3079831a13 = h_12e32dc9ae * h_5b5b6c174c;
         let h_e58a187c9e = h_3079831a13 * h_f8cff2ec95;
         let k_4d8e32e612 = h_e58a187c9e;
-        let h_4d1b2a4d84 = h_4474594de3 * h_6535637338;
-        let k_4d8e33e612 = h_4d1b2a4d84;
-        let h_d0e984565d = h_10abb4c9a9 * h_e6378fb974 * h_f8cff2ec95;
-        let k_4d8e34e612 = h_d0e984565d;
+        let h_3e36f2cc7f = h_412edf2622 * h_f8cff2ec95;
+        let k_4d8e33e612 = h_3e36f2cc7f;
+        let h_faeb232622 = h_10abb4c9a9 * h_e6378fb974;
+        let h_d58599a703 = h_f8cff2ec95 * h_faeb232622;
+        let k_4d8e34e612 = h_d58599a703;
         let k_4d97d6cd59 = h_35ac32db74;
         let k_4d9cc74058 = h_7c68da114b;
         let k_4dc5f620b4 = h_45ad47cda4;
         let k_4dcaed4fc1 = h_c1d6640ec3;
         let k_4de39f6dfb = h_f723d41944;
         let k_4de704b7aa = h_25453806ba;
+        let k_4df8850817 = h_4d007922bb;
         let k_4e0802f7cd = h_07915b0ca8;
         let k_4e10a6b380 = h_99e761ecbf;
         let k_4e289e5fca = h_6fb8dd32bf;
@@ -10576,10 +11175,8 @@ impl<T: Real> Prepared<T> {
         let k_50447b1f1b = rocket_mass;
         let k_5046052a84 = h_376838e911;
         let k_505110ae66 = h_1fe9c8964e;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
-        let h_84a6fb7450 = -(h_058ed069f4);
-        let k_50577989c3 = h_84a6fb7450;
+        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
+        let k_50577989c3 = h_58b8d9c32e;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a479a6d = h_3ae969f609;
         let k_505a85066c = h_1fe9c8964e;
@@ -10612,20 +11209,18 @@ impl<T: Real> Prepared<T> {
         let k_5168e4d776 = h_36b281030b;
         let k_516a4d2252 = h_0e81779363;
         let k_51717b6271 = h_4f6e71a2e4;
-        let h_1f96eb0c6f = h_114e6d5141 + h_1a3d66ffaa + h_8cf89c6b89;
-        let h_2c6f298247 = gravity * h_1f96eb0c6f;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_36281abd82 = h_0b22b51638 * turret_mass;
+        let h_719e432302 = gravity * h_4eaa8af9f4;
         let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_c10479e92b = h_2c6f298247 + h_36281abd82 + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_c10479e92b;
+        let h_f0d3c46966 = h_1aba44d3f1 + h_719e432302 + h_80f4b1769f + h_c0d7fc20c4;
+        let k_5183c758dd = h_f0d3c46966;
+        let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
+        let h_b0a395efea = h_5590ed627d + h_98215528fe;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_8b6788f7fd = carriage_mass + h_50f153c6d9 + riding_mass;
-        let h_8fd3ac1490 = gravity * h_8b6788f7fd;
-        let h_994cd6d45d = h_98215528fe + h_bcaa8d1793;
-        let h_8529b2e58a = h_21b536a3ca + h_8fd3ac1490 + h_994cd6d45d;
-        let k_5183c858dd = h_8529b2e58a;
+        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
+        let h_b4bc80ee48 = gravity * h_5014c7988d;
+        let h_1aa7b1a37e = h_b0a395efea + h_b4bc80ee48;
+        let k_5183c858dd = h_1aa7b1a37e;
         let k_5186b7ebb5 = h_4aa70c64fd;
         let k_5195d895df = h_fc69cb6b99;
         let k_51a4285e71 = h_0e81779363;
@@ -10658,6 +11253,11 @@ impl<T: Real> Prepared<T> {
         let k_52c7395f50 = h_0e81779363;
         let k_52e9578d88 = h_c57e2a933e;
         let k_52eff82aac = h_1fe9c8964e;
+        let h_3f3c0afead = T::c(-36.0) * h_f2c03e2da9;
+        let k_5304411e89 = h_3f3c0afead;
+        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
+        let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
+        let k_5304431e89 = h_267e7ec33e;
         let k_53048928b5 = h_35a805d968;
         let k_5324a87cf7 = h_35ac32db74;
         let k_5327328cda = h_0e81779363;
@@ -10667,6 +11267,7 @@ impl<T: Real> Prepared<T> {
         let k_5330672101 = h_bf42b846d7;
         let k_5340ab7ac3 = rocket_mass;
         let k_5365a69986 = rocket_mass;
+        let k_53af721c0f = h_5361d08556;
         let k_53b47fd103 = h_f333e14148;
         let k_53c235d842 = h_1fe9c8964e;
         let k_53c303a22a = h_1fe9c8964e;
@@ -10790,8 +11391,8 @@ impl<T: Real> Prepared<T> {
         let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
-        let h_4f8333164d = h_941a97c971 * h_a272403f70;
-        let k_566b0e13a0 = h_4f8333164d;
+        let h_7260ba8a54 = h_153e4b73fb * h_e6378fb974;
+        let k_566b0e13a0 = h_7260ba8a54;
         let h_2a4d71cd36 = T::c(6.0) * h_2af7478010;
         let h_fadd90c5f1 = h_3d4163b9a1 * h_f5407d007e;
         let h_79b0fcc710 = h_2e1d482cea + h_fadd90c5f1;
@@ -10846,6 +11447,20 @@ impl<T: Real> Prepared<T> {
         let k_573e644831 = h_0e81779363;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
+        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
+        let k_575ce5e652 = h_f07bf053a0;
+        let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
+        let k_575ce6e652 = h_80964c2109;
+        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
+        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
+        let h_58456251a7 = h_88e5f6f016 * ramp_length;
+        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
+        let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
+        let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
+        let h_03ff450f43 = h_16bf5b07a1 * h_42527e2bb6;
+        let k_575ce7e652 = h_03ff450f43;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let k_575cece652 = h_f91dbb0a8f;
         let k_575f4d89b6 = h_9f6c29308b;
         let k_577867e72e = h_1fe9c8964e;
         let k_5779a7dfb9 = h_a310ad7917;
@@ -10856,11 +11471,11 @@ impl<T: Real> Prepared<T> {
         let k_57c68577d1 = h_0e81779363;
         let k_57cbf2769e = h_0e81779363;
         let k_57dff443ee = h_0e81779363;
-        let k_57f2eddef9 = h_f73e90d628;
+        let k_57f2eddef9 = h_e9efda2a65;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
-        let h_a1e810f15a = h_06c5e6df39 * h_adf94cd3c4 * h_c0a22ca4b2;
-        let k_57f2f0def9 = h_a1e810f15a;
+        let h_c7481e15fe = h_478f47a03e * h_adf94cd3c4;
+        let k_57f2f0def9 = h_c7481e15fe;
         let h_a009573cd8 = T::c(-5.0) * h_f14d3853ae;
         let h_22afa2b91e = h_3b77b1de26 + h_a009573cd8;
         let h_90ab671c4b = h_22afa2b91e * ramp_length;
@@ -10879,11 +11494,11 @@ impl<T: Real> Prepared<T> {
         let k_583ab465ed = h_483cbd6584;
         let k_5841eea435 = h_c57e2a933e;
         let k_58491316af = h_1fe9c8964e;
-        let k_585bfac364 = h_4d1b2a4d84;
+        let k_585bfac364 = h_3e36f2cc7f;
         let h_24d2c505dc = h_69d3ed9125 * h_f8cff2ec95;
         let k_585bfdc364 = h_24d2c505dc;
-        let h_0f5ce05147 = T::c(-8.0) * h_941a97c971 * h_f8cff2ec95;
-        let k_585bffc364 = h_0f5ce05147;
+        let h_2c58046d2d = h_a1d3cf1f92 * h_f8cff2ec95;
+        let k_585bffc364 = h_2c58046d2d;
         let h_e7b9e54a82 = h_7b93f58367 * h_e004a6fd8f;
         let k_585c00c364 = h_e7b9e54a82;
         let k_5865d69c8b = rocket_mass;
@@ -10901,7 +11516,6 @@ impl<T: Real> Prepared<T> {
         let h_aee1ec218c = T::c(204.0) * ramp_support;
         let h_0e5e07a83d = h_743cfaf143 + h_aee1ec218c;
         let h_863185756c = h_0e5e07a83d * ramp_length;
-        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
         let h_1b455437f1 = h_863185756c + h_eb42354466;
         let h_2cf436eaa7 = T::c(0.2) * h_1b455437f1 * h_d4da2bbfe1;
         let k_58f5bbad26 = h_2cf436eaa7;
@@ -10939,8 +11553,8 @@ impl<T: Real> Prepared<T> {
         let k_5947e29709 = h_21e4471d26;
         let k_595d0b0707 = h_fbf402d52b;
         let k_595f39f865 = h_1fe9c8964e;
-        let h_e7755f9922 = h_a272403f70 * h_d16e7331ff;
-        let k_59654099b2 = h_e7755f9922;
+        let h_2199a9c853 = h_c5fef3dd1e * ramp_support;
+        let k_59654099b2 = h_2199a9c853;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_596bcf9b1a = rocket_mass;
         let k_598e7c55b7 = rocket_mass;
@@ -10974,6 +11588,7 @@ impl<T: Real> Prepared<T> {
         let k_5a3f1f68a2 = h_0e81779363;
         let k_5a449d7d1f = h_07915b0ca8;
         let k_5a470ac555 = h_0e81779363;
+        let k_5a4caae0f8 = h_4d007922bb;
         let k_5a5631cfeb = h_fc69cb6b99;
         let h_513145bb64 = -(h_77c7027acc);
         let k_5a80e1380f = h_513145bb64;
@@ -10988,11 +11603,18 @@ impl<T: Real> Prepared<T> {
         let k_5aa1e360ef = h_e86751510a;
         let k_5ac37c3d00 = h_67ff9e9fd0;
         let k_5ad599cc9c = h_5249c27cc6;
+        let k_5ad8f6d92c = h_ba7a1a7754;
+        let h_01bf1180a6 = h_446a32e2b9 * h_b0834ad65e;
+        let k_5ad8f8d92c = h_01bf1180a6;
+        let k_5ad8f9d92c = h_f703b2a959;
+        let h_5e38e6f3ac = h_16bf5b07a1 * h_aaf95afe91;
+        let k_5ad8fbd92c = h_5e38e6f3ac;
         let k_5adbfc2b57 = h_0e81779363;
         let k_5ae6e86557 = h_a0aed43cf9;
         let k_5af02d3663 = h_db941e9a01;
         let k_5afdbc74e2 = h_fc69cb6b99;
         let k_5b05b96a2c = h_7b5538fcbf;
+        let h_0b22b51638 = gravity * turret_x;
         let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0b02826d = h_0e81779363;
@@ -11021,6 +11643,7 @@ impl<T: Real> Prepared<T> {
         let h_f8ea421f25 = h_0f5a6edc7a * h_80dc25f3a1;
         let k_5bfe977bd4 = h_f8ea421f25;
         let k_5c101be8c2 = h_21e4471d26;
+        let k_5c111de8e9 = h_0b606b693e;
         let k_5c2691257c = rocket_mass;
         let k_5c37527d04 = h_0e81779363;
         let k_5c3ad8745b = h_14bd3e67c9;
@@ -11051,6 +11674,10 @@ impl<T: Real> Prepared<T> {
         let k_5d35e26df4 = h_e2d798002a;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
+        let k_5d4218d49e = h_0755ca5e96;
+        let k_5d421bd49e = h_fe98f79ecb;
+        let k_5d421dd49e = h_743bc58505;
+        let k_5d421ed49e = h_60ff22d6da;
         let k_5d61629a6f = h_5249c27cc6;
         let k_5d716373a6 = h_81bd18424b;
         let k_5d798c382a = rocket_mass;
@@ -11104,6 +11731,7 @@ impl<T: Real> Prepared<T> {
         let k_5f382d36fa = h_072857ccf1;
         let k_5f3bd96891 = h_35a805d968;
         let k_5f44c1019f = rocket_mass;
+        let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f511b607d = rocket_mass;
         let k_5f5a889a86 = h_1fe9c8964e;
         let k_5f5e8ebaa1 = h_1fe9c8964e;
@@ -11125,6 +11753,7 @@ impl<T: Real> Prepared<T> {
         let k_5feeacf18c = h_0e81779363;
         let k_5ff19d129e = h_30681fcf3b;
         let k_5fff2dc21c = h_26aa5a91c1;
+        let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
         let k_6013f2355f = h_1fe9c8964e;
         let k_6018afb449 = h_4f6e71a2e4;
@@ -11234,11 +11863,10 @@ impl<T: Real> Prepared<T> {
         let k_62fb838068 = h_5912a2e5e6;
         let k_62fe781ad6 = rocket_mass;
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_55a308d4c4 = h_77872a87cf + h_e41728780e;
-        let h_1629119734 = chassis_mass + h_55a308d4c4;
-        let h_6081f17cd9 = -(h_1629119734);
-        let h_a95cd6e93d = h_42d3ff96dd + h_6081f17cd9;
-        let k_63007344cc = h_a95cd6e93d;
+        let h_1dcbdce02b = chassis_mass + h_77872a87cf + h_e41728780e;
+        let h_6735c3c890 = -(h_1dcbdce02b);
+        let h_ccd5d68ec4 = h_42d3ff96dd + h_6735c3c890;
+        let k_63007344cc = h_ccd5d68ec4;
         let k_631e5de06a = h_35a805d968;
         let k_6321a5877a = h_2403d588ea;
         let k_632b9b0100 = h_0e81779363;
@@ -11251,12 +11879,16 @@ impl<T: Real> Prepared<T> {
         let k_6359dcd9f7 = h_efe7cf7d7a;
         let k_6392e76444 = rocket_mass;
         let k_6399695572 = rocket_mass;
+        let h_2611bf8779 = h_469b1f611c * h_c0a22ca4b2;
+        let k_639f967c68 = h_2611bf8779;
         let k_63a0f8a0a5 = h_993debab13;
         let k_63a169ad25 = h_2d778736f7;
         let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_63b5ea84fd = h_0e81779363;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_63e509ca0c = h_4f821bc036;
         let k_63fec39dea = h_1fe9c8964e;
         let k_64048b49c1 = rocket_mass;
         let k_640ebbeea6 = h_f333e14148;
@@ -11284,6 +11916,23 @@ impl<T: Real> Prepared<T> {
         let k_64cb05f7ac = h_0e81779363;
         let k_64ce5bad7f = h_1fe9c8964e;
         let k_64db83b73c = h_36b281030b;
+        let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
+        let h_6067c7cc02 = T::c(72.0) * h_edcf68b115;
+        let h_5cf23b92c9 = T::c(25.0) * h_1fe61274c2;
+        let h_8dc0616862 = T::c(-105.0) * h_2b062210a1;
+        let h_22fbc73da9 = h_5cf23b92c9 + h_8dc0616862;
+        let h_c0b0b55ccc = h_22fbc73da9 * ramp_length;
+        let h_2ea4508b17 = h_6067c7cc02 + h_c0b0b55ccc;
+        let h_724cb7a6c2 = h_1f9a5055c7 * h_2ea4508b17;
+        let k_64ded20da2 = h_724cb7a6c2;
+        let h_1c2c68bd0b = h_3318d686ec * h_c0a22ca4b2;
+        let h_5ee43fae43 = h_c0a22ca4b2 * h_dbe9b7782f;
+        let h_584d2f45dd = h_1c2c68bd0b + h_5ee43fae43;
+        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
+        let h_b413792d78 = h_584d2f45dd * h_dcda773cf9;
+        let k_64ded30da2 = h_b413792d78;
+        let k_64ded40da2 = h_743bc58505;
+        let k_64ded50da2 = h_0755ca5e96;
         let k_64e1ac487a = h_993debab13;
         let k_64e4cdd727 = h_0e81779363;
         let k_64fcc4ac93 = h_0e81779363;
@@ -11293,6 +11942,7 @@ impl<T: Real> Prepared<T> {
         let k_65205389a2 = h_e440db9e8a;
         let k_65268079c4 = h_ccbed13ec8;
         let k_652fb87bd5 = h_bca96e44b7;
+        let k_6533460638 = h_967e269873;
         let k_6540907dce = h_91dc6af96d;
         let k_6552b1ade0 = h_c57e2a933e;
         let k_6554d7a156 = h_0e81779363;
@@ -11304,6 +11954,17 @@ impl<T: Real> Prepared<T> {
         let k_657e389d9d = h_c1d6640ec3;
         let k_65840a01ef = h_35a805d968;
         let k_6599e757e6 = rocket_mass;
+        let k_659fd91b53 = h_b0986e2fe9;
+        let h_0ec4a93c3b = T::c(-9.0) * h_2b062210a1;
+        let h_a3abf52690 = h_0ec4a93c3b + h_1fe61274c2;
+        let h_1ca03d13de = h_a3abf52690 * ramp_length;
+        let h_f0255d407c = h_0af4225e02 * h_c0a22ca4b2;
+        let h_f5f1df0f06 = h_1ca03d13de + h_f0255d407c;
+        let h_1068cd5df4 = h_e004a6fd8f * h_f5f1df0f06;
+        let k_659fde1b53 = h_1068cd5df4;
+        let h_a49ed7322c = h_3f5f94e20c * h_a7f388634c;
+        let k_659fdf1b53 = h_a49ed7322c;
+        let k_659fe01b53 = h_f3cc4d168e;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_e13bded230;
@@ -11337,9 +11998,19 @@ impl<T: Real> Prepared<T> {
         let k_67100fb6ea = rocket_mass;
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
-        let k_672b28d3ba = h_8690316cae;
+        let k_672b28d3ba = h_9cf85dee20;
         let h_2a28717d63 = h_3133b7405f * h_a272403f70;
         let k_6733ea8ba6 = h_2a28717d63;
+        let k_6736d69731 = h_0755ca5e96;
+        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
+        let h_f5f936772f = h_2faa928368 * h_f52c39109a;
+        let k_6736d79731 = h_f5f936772f;
+        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
+        let k_6736d89731 = h_1b8d31875a;
+        let h_dc0b50f706 = h_c0a22ca4b2 * h_d011143204;
+        let h_2e04e7fbdc = h_dc0b50f706 + h_ec0745ffa8;
+        let h_d397377a68 = h_2e04e7fbdc * h_c5fef3dd1e;
+        let k_6736d99731 = h_d397377a68;
         let k_673d456fc2 = h_84d7d2de94;
         let k_6751b109fb = h_346c4c4149;
         let k_675205d12d = h_1fe9c8964e;
@@ -11384,6 +12055,15 @@ impl<T: Real> Prepared<T> {
         let k_68f4dc1c56 = h_a78c525189;
         let k_68f610d941 = h_e440db9e8a;
         let k_68f78b781e = h_2decb4f7b5;
+        let h_9b2a5c8da5 = T::c(12.0) * h_5262e8f8fe * h_f95a41e4f7;
+        let k_68fa902416 = h_9b2a5c8da5;
+        let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
+        let k_68fa922416 = h_46e0128d6d;
+        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
+        let h_cd92ba0038 = h_16ba14c4a8 * h_c0a22ca4b2;
+        let k_68fa932416 = h_cd92ba0038;
+        let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
+        let k_68fa952416 = h_f927caf680;
         let h_d14f7bf533 = h_12304c5979 * h_7a858e10cd;
         let k_68fffd0370 = h_d14f7bf533;
         let h_8aa179327b = h_68621a323f * h_9dd13e57af;
@@ -11418,6 +12098,7 @@ impl<T: Real> Prepared<T> {
         let k_6a0cd04a06 = h_1fe9c8964e;
         let k_6a1d1ba1fe = h_c57e2a933e;
         let k_6a272ea8c9 = h_0e81779363;
+        let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6a64648c66 = h_0e81779363;
         let k_6a6aa25799 = rocket_mass;
         let k_6a6ca5e309 = h_b1b96b9b98;
@@ -11450,6 +12131,9 @@ impl<T: Real> Prepared<T> {
         let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6adc632f4e = h_35ac32db74;
         let k_6aeef0126d = h_21e4471d26;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
+        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
+        let k_6b01cee5fc = h_48ed08adf3;
         let k_6b0797f0df = h_0e81779363;
         let k_6b1d860206 = h_36b281030b;
         let k_6b20bb0152 = h_0e81779363;
@@ -11484,6 +12168,13 @@ impl<T: Real> Prepared<T> {
         let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
         let k_6c33cc031e = h_9660b1c42b;
         let k_6c3ab502ed = h_36b281030b;
+        let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
+        let k_6c3e37b6f5 = h_3728b8ff5b;
+        let h_184821f600 = T::c(-6.0) * ramp_modulus;
+        let h_d55def9027 = h_184821f600 * h_d16e7331ff;
+        let k_6c3e38b6f5 = h_d55def9027;
+        let h_14499f08a0 = h_b0834ad65e * h_df963dd87c;
+        let k_6c3e39b6f5 = h_14499f08a0;
         let k_6c4bdc128b = h_0e81779363;
         let k_6c5a97e13b = h_f0eea8786f;
         let k_6c77e94c7f = h_6cfe49d3e3;
@@ -11522,7 +12213,6 @@ impl<T: Real> Prepared<T> {
         let k_6d410f042b = h_967e269873;
         let h_d70c16d9fd = h_37c75d0421 * h_d56dbb1591;
         let k_6d608cfb59 = h_d70c16d9fd;
-        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
         let h_ecd45006ea = h_6de98724e1 + h_d1a385cb0f;
         let h_e10117c534 = h_569431c7e7 * h_ecd45006ea;
         let k_6d6652dea1 = h_e10117c534;
@@ -11548,6 +12238,7 @@ impl<T: Real> Prepared<T> {
         let k_6e20c9869a = pivot_z;
         let k_6e2b64f99b = h_14bd3e67c9;
         let k_6e32d3ce99 = h_1fe9c8964e;
+        let k_6e341a79a9 = ground_stiffness;
         let k_6e3b2da709 = h_4f6e71a2e4;
         let k_6e46ff2462 = h_c57e2a933e;
         let k_6e55723739 = h_30681fcf3b;
@@ -11566,6 +12257,8 @@ impl<T: Real> Prepared<T> {
         let k_6ec4627d78 = h_f191536768;
         let k_6ec596f1dd = h_0e81779363;
         let k_6ed44fe8eb = h_0e81779363;
+        let k_6edd484365 = h_5361d08556;
+        let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
         let k_6ee3ae054d = h_ecefdf1771;
         let k_6ee492f50a = h_35a805d968;
@@ -11615,8 +12308,9 @@ impl<T: Real> Prepared<T> {
         let h_b59d0b8fa0 = h_cdd33ea4c0 * h_e004a6fd8f;
         let k_705f8c7bec = h_b59d0b8fa0;
         let k_705f8d7bec = h_9538044534;
-        let h_27764bab11 = h_2194cd03a3 * h_f8cff2ec95;
-        let k_70630e9c88 = h_27764bab11;
+        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
+        let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
+        let k_70630e9c88 = h_d68520fedd;
         let k_706490c8fd = h_30681fcf3b;
         let h_84d361f065 = h_18bdeb0a42 * h_bf76d2016b;
         let k_706c891809 = h_84d361f065;
@@ -11624,21 +12318,19 @@ impl<T: Real> Prepared<T> {
         let k_70b9437a3e = h_2d778736f7;
         let k_70c4c91480 = rocket_mass;
         let k_70c6ce0a64 = rocket_mass;
-        let k_70cfcec719 = h_58976ba8ad;
+        let k_70cfcec719 = h_a79235a3c6;
         let k_70cfcfc719 = h_056388997e;
         let h_d220f4ca16 = h_725fd782fd * h_ff5c4467ef;
         let k_70cfd1c719 = h_d220f4ca16;
         let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
         let k_70cfd4c719 = h_3e2429f370;
         let k_70dd11421b = h_0c6601f26d;
-        let k_70e613853d = h_ec04fdfa2d;
-        let h_89f68131c6 = h_b34b77f871 * h_cca9b52c8e;
-        let k_70e616853d = h_89f68131c6;
-        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let k_70e613853d = h_e903e5b1b0;
+        let h_0cffc69147 = h_6e2b3754d3 * h_b34b77f871;
+        let k_70e616853d = h_0cffc69147;
         let h_d0bbe617b5 = h_8cf0c3a677 + h_9fd0b682e0;
         let h_1f6a9abe78 = h_d0bbe617b5 * h_ee448f11f7;
         let k_70e618853d = h_1f6a9abe78;
-        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
         let h_33a45289d6 = -(h_8cf0c3a677);
         let h_9c1028fd98 = h_33a45289d6 + h_9fd0b682e0;
         let h_0f6e6b18ce = h_9c1028fd98 * ramp_length;
@@ -11650,9 +12342,8 @@ impl<T: Real> Prepared<T> {
         let k_70e65eedaa = h_9ffe4d7c86;
         let k_70efc864d6 = h_024bef8227;
         let k_70eff6e225 = h_1fe9c8964e;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
-        let k_70f0f40fed = h_f20a55a57c;
+        let h_de06e4ef7b = h_8d11b9362b * h_9ffefc4aa0 * h_a272403f70;
+        let k_70f0f40fed = h_de06e4ef7b;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
         let k_70f0f50fed = h_5f64975815;
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
@@ -11677,6 +12368,19 @@ impl<T: Real> Prepared<T> {
         let k_719070058b = h_bcaa8d1793;
         let k_71bf6e231e = rocket_mass;
         let k_71c45de9a4 = h_9ffe4d7c86;
+        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
+        let h_dc67f69fea = h_1c2c68bd0b + h_a6b5d2e3ee;
+        let h_53fb984141 = h_dc67f69fea * h_dcda773cf9;
+        let k_71d458f691 = h_53fb984141;
+        let k_71d459f691 = h_743bc58505;
+        let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
+        let h_3af8b6a371 = h_5cf23b92c9 + h_b7eb28a4ba;
+        let h_e91fd19176 = h_3af8b6a371 * ramp_length;
+        let h_f3269946ab = h_c0a22ca4b2 * h_f3222fc3f7;
+        let h_da8557048a = h_e91fd19176 + h_f3269946ab;
+        let h_38b8d747e5 = h_1f9a5055c7 * h_da8557048a;
+        let k_71d45bf691 = h_38b8d747e5;
+        let k_71d45ef691 = h_0755ca5e96;
         let k_71d823114c = h_1fe9c8964e;
         let k_71f6737dff = h_c57e2a933e;
         let k_7217da1f72 = rocket_mass;
@@ -11718,12 +12422,11 @@ impl<T: Real> Prepared<T> {
         let k_73a103f80d = h_0e81779363;
         let h_8afca01881 = T::c(0.016666666666666666) * h_475b0c0bd9;
         let k_73a4d1ef7b = h_8afca01881;
-        let h_1aa3f31c29 = h_10abb4c9a9 * h_c0a22ca4b2;
-        let h_44a9aae507 = h_1aa3f31c29 * h_e6378fb974;
-        let k_73a77d6119 = h_44a9aae507;
+        let h_efde1384fe = h_c0a22ca4b2 * h_faeb232622;
+        let k_73a77d6119 = h_efde1384fe;
         let k_73a77f6119 = h_cd3429a436;
-        let h_ca08d59dc5 = h_1aa3f31c29 * h_a416182441;
-        let k_73a7806119 = h_ca08d59dc5;
+        let h_935d42703c = h_1266cc0bdc * h_eda61e6660;
+        let k_73a7806119 = h_935d42703c;
         let h_af097dce8f = T::c(-12.0) * h_50af629c46;
         let h_6068ec88b6 = h_af097dce8f * h_f95a41e4f7;
         let k_73a7826119 = h_6068ec88b6;
@@ -11802,6 +12505,20 @@ impl<T: Real> Prepared<T> {
         let k_777493ba3b = h_0e81779363;
         let k_777a7f7f1f = h_0e81779363;
         let k_778fe532e9 = h_0e81779363;
+        let k_779b6e5cf6 = h_0755ca5e96;
+        let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
+        let h_d325d29d3f = T::c(-25.0) * ramp_length;
+        let h_4edbfa0719 = h_c0a22ca4b2 * h_d325d29d3f;
+        let h_6f032397ea = T::c(15.0) * h_2b062210a1;
+        let h_e1bbaf19e7 = h_4edbfa0719 + h_6f032397ea;
+        let h_ff60302118 = h_e1bbaf19e7 * ramp_length;
+        let h_a2d646edb1 = h_f0255d407c + h_ff60302118;
+        let h_f1ea885e57 = h_1f20c48a79 * h_a2d646edb1;
+        let k_779b735cf6 = h_f1ea885e57;
+        let h_24b6c807e5 = h_1c2c68bd0b + h_2b062210a1;
+        let h_f3e20405b5 = h_24b6c807e5 * h_dcda773cf9;
+        let k_779b745cf6 = h_f3e20405b5;
+        let k_779b755cf6 = h_743bc58505;
         let k_77a3e02774 = h_0e81779363;
         let k_77a768a86d = h_21e4471d26;
         let k_77bd1b4803 = h_0c6601f26d;
@@ -11853,6 +12570,7 @@ impl<T: Real> Prepared<T> {
         let h_be97b72d33 = T::c(-0.004761904761904762) * h_7a2d8bcca2;
         let k_78d93165a4 = h_be97b72d33;
         let k_78d93365a4 = h_e4dc21654f;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let k_78f88d30e9 = h_2e8bc669e9;
         let k_791ae5efad = rocket_mass;
         let k_791dd1bc08 = rocket_mass;
@@ -11887,9 +12605,9 @@ impl<T: Real> Prepared<T> {
         let h_4ca12678c0 = h_10abb4c9a9 * h_add84b682f;
         let h_93d4eead5c = T::c(-0.08333333333333333) * h_4ca12678c0;
         let k_7a8fd201c3 = h_93d4eead5c;
-        let k_7a9052a43c = h_a1e810f15a;
-        let h_20010845d0 = T::c(0.016666666666666666) * h_4dfb6f20fd;
-        let k_7aa6c5e9f6 = h_20010845d0;
+        let k_7a9052a43c = h_c7481e15fe;
+        let h_ee5463fc49 = T::c(0.016666666666666666) * h_5c8191176a;
+        let k_7aa6c5e9f6 = h_ee5463fc49;
         let k_7aade7801b = h_0e81779363;
         let k_7aaf17349e = h_c7eedebe8e;
         let k_7abb847315 = h_0e81779363;
@@ -11951,6 +12669,10 @@ impl<T: Real> Prepared<T> {
         let k_7d1d729b00 = h_3399adda00;
         let k_7d28a57c4a = rocket_mass;
         let k_7d3446143a = h_b93f54af2b;
+        let h_603c14f659 = h_39b9c42210 + h_dd7e511234;
+        let h_2e8a5e4bb0 = h_603c14f659 * h_e9152c69b9;
+        let k_7d36761c3b = h_2e8a5e4bb0;
+        let k_7d36791c3b = h_4604118f2b;
         let k_7d51887a5e = h_e14fd72b95;
         let k_7d518d7a5e = h_5361d08556;
         let k_7d5bea5a1c = h_35a805d968;
@@ -11987,7 +12709,7 @@ impl<T: Real> Prepared<T> {
         let k_7ead403b56 = h_d542f11f31;
         let h_27add7c6f2 = h_0f9905731d * h_c06dfab173;
         let k_7ead413b56 = h_27add7c6f2;
-        let k_7ead463b56 = h_afcac5950b;
+        let k_7ead463b56 = h_06cf6afc9a;
         let k_7ebf9890ef = h_36b281030b;
         let h_459ce2692a = h_286beab49a * h_89e613965b;
         let k_7ec298cb46 = h_459ce2692a;
@@ -12010,22 +12732,21 @@ impl<T: Real> Prepared<T> {
         let k_7f61ff587c = h_0b5647693e;
         let k_7f68935792 = h_e440db9e8a;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let h_2dc450f8db = T::c(2.0) * h_2a1175d8dd;
-        let k_7f74213e67 = h_2dc450f8db;
+        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
+        let k_7f74213e67 = h_de7834afa7;
         let h_9dd44dde0b = h_23f4664f87 * h_f95a41e4f7;
         let k_7f74223e67 = h_9dd44dde0b;
         let k_7f74233e67 = h_557d1a4f1d;
         let k_7f74cfba83 = h_c57e2a933e;
         let k_7f82ca6777 = h_ac0fe4e25b;
         let h_8a44903d0b = T::c(-5.0) * h_8cf0c3a677;
-        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
         let h_dc496eac9d = h_8a44903d0b + h_d859ce080d;
         let h_3a6f1eef02 = h_dc496eac9d * ramp_length;
         let h_4d0dfe79d7 = T::c(5.0) * h_005b7a217a;
         let h_586bcc92aa = h_3a6f1eef02 + h_4d0dfe79d7;
         let h_2254a93a1a = h_586bcc92aa * h_c06dfab173;
         let k_7f82cf6777 = h_2254a93a1a;
-        let k_7f82d06777 = h_89f68131c6;
+        let k_7f82d06777 = h_0cffc69147;
         let h_1881c66452 = h_7b5d2a98f5 * h_ff46dbf589;
         let k_7f82d16777 = h_1881c66452;
         let h_351efbea5e = girder_damping * h_8925896125;
@@ -12043,7 +12764,6 @@ impl<T: Real> Prepared<T> {
         let k_80146a29ad = h_fcc68df7f1;
         let k_801dc8844a = rocket_mass;
         let k_8021e40b56 = h_1fe9c8964e;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802587898f = h_21e4471d26;
@@ -12083,7 +12803,6 @@ impl<T: Real> Prepared<T> {
         let k_81ce38f70e = rocket_mass;
         let k_81d8e4e534 = rocket_mass;
         let k_81db4c8c47 = h_c57e2a933e;
-        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let k_81f534afe3 = h_d222732a69;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_820775e397 = h_e440db9e8a;
@@ -12124,7 +12843,9 @@ impl<T: Real> Prepared<T> {
         let k_83327cd808 = rocket_mass;
         let k_8349388930 = h_0e81779363;
         let k_83625fc884 = h_4f6e71a2e4;
+        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
         let k_83759876da = h_0e81779363;
         let k_838bc06adb = h_a78c525189;
@@ -12223,10 +12944,10 @@ impl<T: Real> Prepared<T> {
         let k_86fad0d610 = h_6e328098a7;
         let k_86fbcd99c1 = h_6e328098a7;
         let h_62fc35cdfa = T::c(42.0) * h_af693278f2;
-        let h_735a472e44 = h_a66f2ba411 * ramp_length;
-        let h_6a4b963be2 = h_62fc35cdfa + h_735a472e44;
-        let h_85161e6827 = h_398b39123c * h_6a4b963be2;
-        let k_86fcfe854e = h_85161e6827;
+        let h_68aa2255b5 = h_078b90c5db * h_7a402b5b5c;
+        let h_063bb2dd3f = h_62fc35cdfa + h_68aa2255b5;
+        let h_63665750da = h_063bb2dd3f * h_398b39123c;
+        let k_86fcfe854e = h_63665750da;
         let k_870574434a = h_0e81779363;
         let k_870ceded5c = h_0e81779363;
         let k_870e6c2e90 = h_2d778736f7;
@@ -12275,6 +12996,7 @@ impl<T: Real> Prepared<T> {
         let k_88d3e3da30 = rocket_mass;
         let k_88dc53ad85 = h_1fe9c8964e;
         let k_88e67c5112 = h_32bbf3d76a;
+        let k_88e9e1c57c = h_967e269873;
         let k_88f72f8a84 = h_617461e79f;
         let k_8915ac3eb0 = h_f9c32c44b4;
         let k_89172572b3 = h_6e328098a7;
@@ -12298,6 +13020,13 @@ impl<T: Real> Prepared<T> {
         let k_8a0ec0f2de = h_e2d798002a;
         let k_8a0f81b9c2 = h_0e81779363;
         let k_8a1953143e = h_c57e2a933e;
+        let k_8a3ed26f2b = h_743bc58505;
+        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
+        let k_8a3ed36f2b = h_4907387f8b;
+        let h_2afd39c084 = h_1fe61274c2 + h_ec0745ffa8;
+        let h_1bc239774f = h_2afd39c084 * h_446a32e2b9;
+        let k_8a3ed46f2b = h_1bc239774f;
+        let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a573fbad7 = h_0e81779363;
         let k_8a750baa85 = h_1fe9c8964e;
@@ -12310,6 +13039,7 @@ impl<T: Real> Prepared<T> {
         let k_8ac3621ba3 = h_faf5cc7876;
         let k_8ac61c88dc = h_e13bded230;
         let k_8ad48da548 = h_bcaa8d1793;
+        let k_8ad85435e5 = h_f490559b3d;
         let k_8adfb8a1cf = h_e440db9e8a;
         let k_8aedcd0a46 = h_35ac32db74;
         let k_8af8367f96 = h_0560d9258f;
@@ -12351,6 +13081,22 @@ impl<T: Real> Prepared<T> {
         let k_8c0661c9a1 = h_e12c88439f;
         let h_69552ad322 = T::c(0.03333333333333333) * ramp_mass_per_length;
         let k_8c12f52af7 = h_69552ad322;
+        let k_8c156f7270 = h_0755ca5e96;
+        let h_94980d6351 = h_885feeb794 * h_c0a22ca4b2;
+        let h_5731141881 = h_2b062210a1 + h_94980d6351;
+        let h_88f406b02e = h_5731141881 * h_dcda773cf9;
+        let k_8c15717270 = h_88f406b02e;
+        let h_1e39b5a806 = h_5a507b23d5 * h_c0a22ca4b2;
+        let h_25706c6a93 = h_1e39b5a806 + h_94980d6351;
+        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
+        let h_f9f9c78b2e = h_25706c6a93 * h_e92dcde855;
+        let k_8c15727270 = h_f9f9c78b2e;
+        let h_299ea57b2d = T::c(-39.0) * h_2b062210a1;
+        let h_f0eeb22945 = h_299ea57b2d + h_5a35bd2089;
+        let h_09d86e9fd8 = h_f0eeb22945 * ramp_length;
+        let h_d9eb9e94ca = h_09d86e9fd8 + h_f0255d407c;
+        let h_167a74ccbc = h_1f20c48a79 * h_d9eb9e94ca;
+        let k_8c15747270 = h_167a74ccbc;
         let k_8c2028f00f = h_aa2ab089c3;
         let k_8c34c88e4a = h_aa8d9a0527;
         let k_8c50c13c9e = h_0e81779363;
@@ -12451,8 +13197,8 @@ impl<T: Real> Prepared<T> {
         let h_578078bf3a = h_412a4b24c8 + h_ea4ca24eeb;
         let h_301c33e5b9 = h_578078bf3a * h_7fe5bc33dc;
         let k_8f854b01f5 = h_301c33e5b9;
-        let h_e895f703d6 = h_50f153c6d9 + h_55a308d4c4;
-        let k_8f8d6f1dec = h_e895f703d6;
+        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
+        let k_8f8d6f1dec = h_442a4a8258;
         let k_8fac629698 = h_efe7cf7d7a;
         let k_8fb73d7e7d = h_1fe9c8964e;
         let h_278a91b708 = T::c(0.016666666666666666) * h_64a3138809;
@@ -12471,6 +13217,7 @@ impl<T: Real> Prepared<T> {
         let k_90c76e5789 = h_fcc68df7f1;
         let k_90d1ff6969 = h_36b281030b;
         let k_90e85e154e = h_e13bded230;
+        let k_90ed428cd7 = h_267e7ec33e;
         let k_90f85703b1 = h_15d1e0a303;
         let k_9101be808c = h_1fe9c8964e;
         let k_9101dcce3d = h_21e4471d26;
@@ -12503,7 +13250,6 @@ impl<T: Real> Prepared<T> {
         let k_924eb336c1 = rocket_mass;
         let k_9250be7cb2 = h_be6940a1c1;
         let h_0ff00f4e4f = T::c(-12.0) * ramp_support;
-        let h_d325d29d3f = T::c(-25.0) * ramp_length;
         let h_dae347856c = h_0ff00f4e4f + h_d325d29d3f;
         let h_6375d1d9b4 = h_dae347856c * ramp_length;
         let h_a04741fee7 = h_6375d1d9b4 + h_a46c279bd9;
@@ -12519,6 +13265,20 @@ impl<T: Real> Prepared<T> {
         let k_926233ac4d = h_5337af7071;
         let h_e8b62cbb0c = T::c(-9.5) * h_4a62741d6a;
         let k_926234ac4d = h_e8b62cbb0c;
+        let h_62ff4ac20a = T::c(24.0) * h_2b062210a1;
+        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
+        let h_ccc05a5102 = h_62ff4ac20a + h_b1dc79cb81;
+        let h_7c5a1202c8 = h_ccc05a5102 * ramp_length;
+        let h_6d1c728dac = h_7c5a1202c8 + h_f3269946ab;
+        let h_56a947820a = h_1f9a5055c7 * h_6d1c728dac;
+        let k_927f9bd8d6 = h_56a947820a;
+        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
+        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
+        let k_927f9cd8d6 = h_3a211e55a2;
+        let h_b73d64db87 = h_1e39b5a806 + h_1fe61274c2;
+        let h_b91bf46b87 = h_b73d64db87 * h_e92dcde855;
+        let k_927f9dd8d6 = h_b91bf46b87;
+        let k_927f9ed8d6 = h_0755ca5e96;
         let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_581f18641f;
         let k_929a6f5698 = h_1fe9c8964e;
@@ -12527,8 +13287,8 @@ impl<T: Real> Prepared<T> {
         let k_92a56bd94f = h_ccbed13ec8;
         let k_92abaff87e = h_4f6e71a2e4;
         let k_92acb52c64 = h_680523816a;
-        let h_970a600c21 = h_039d30e19a * h_6a512a8187;
-        let k_92e5cab0d5 = h_970a600c21;
+        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
+        let k_92e5cab0d5 = h_0173152e12;
         let k_92e758c094 = h_2decb4f7b5;
         let k_92ef11e54e = h_0e81779363;
         let k_92f173fa7b = h_ed4a788427;
@@ -12537,7 +13297,7 @@ impl<T: Real> Prepared<T> {
         let k_930f9c1336 = h_a1fbe22785;
         let h_679edc60c5 = h_6a56824480 * h_c06dfab173;
         let k_930f9f1336 = h_679edc60c5;
-        let k_930fa11336 = h_67744d1280;
+        let k_930fa11336 = h_63c799aae2;
         let k_930fa21336 = h_7c68da114b;
         let k_9316cb8268 = h_1fe9c8964e;
         let k_9327fa6c42 = h_c57e2a933e;
@@ -12569,10 +13329,10 @@ impl<T: Real> Prepared<T> {
         let k_9469933c2e = h_0e81779363;
         let k_947d7b5a2b = h_21e4471d26;
         let k_94853af4e7 = pivot_z;
-        let h_579e46b35d = T::c(3.0) * h_4caf691911;
-        let h_3e504134f2 = h_3f8e133414 + h_579e46b35d;
-        let h_31ce8fc003 = h_3e504134f2 * h_f380db3b39;
-        let k_948bcc3c69 = h_31ce8fc003;
+        let h_040febac6a = h_93ec445ea7 * h_f5407d007e;
+        let h_7f3755528e = h_040febac6a + h_3f8e133414;
+        let h_b948fb929f = h_7f3755528e * h_f380db3b39;
+        let k_948bcc3c69 = h_b948fb929f;
         let k_948e588d1a = rocket_mass;
         let k_94a70b41bc = h_1fe9c8964e;
         let k_94b13b2ef1 = h_0e81779363;
@@ -12587,9 +13347,9 @@ impl<T: Real> Prepared<T> {
         let h_a09b4564ad = h_5f1f495294 * h_ee9ba16a61;
         let k_95246a7a56 = h_a09b4564ad;
         let k_95330138b6 = h_e440db9e8a;
-        let h_8901d38812 = h_adab281dc0 * h_b9cda87c02;
-        let k_95477c155b = h_8901d38812;
-        let k_95477d155b = h_0f5ce05147;
+        let h_6e59dc1199 = h_a2c1ecc6d4 * h_c0a22ca4b2 * h_eda61e6660;
+        let k_95477c155b = h_6e59dc1199;
+        let k_95477d155b = h_2c58046d2d;
         let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
         let h_260338cd1d = h_51047234fc + h_f78880a7df;
@@ -12610,6 +13370,11 @@ impl<T: Real> Prepared<T> {
         let k_95a12325e2 = h_35a805d968;
         let k_95a6fcf20a = h_1fe9c8964e;
         let k_95a811e614 = h_0c6601f26d;
+        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
+        let h_cec025856f = h_473a416d93 + h_5bb4151497;
+        let h_ed41433479 = T::c(-6.0) * h_50af629c46 * h_cec025856f;
+        let k_95b1c72ee3 = h_ed41433479;
+        let k_95b1c82ee3 = h_62ae1d8637;
         let k_95c7d497b5 = h_21e4471d26;
         let k_95f19b9157 = h_1fe9c8964e;
         let k_95f44aef93 = h_68e780515a;
@@ -12665,6 +13430,11 @@ impl<T: Real> Prepared<T> {
         let k_9715ca0eca = h_7593a642b2;
         let h_26bfa7a8eb = T::c(-3.6666666666666665) * h_4f37355a0a;
         let k_9715cb0eca = h_26bfa7a8eb;
+        let k_972420b7c3 = h_fed14a3e65;
+        let k_974465025b = h_42160b0de1;
+        let k_974468025b = h_e1bc07d6ec;
+        let k_97446a025b = h_dbe7390e2b;
+        let k_97446b025b = h_41f604d4db;
         let k_974bb3a085 = h_0e81779363;
         let k_9751aed636 = h_1fe9c8964e;
         let k_9757e6d817 = h_14bd3e67c9;
@@ -12686,13 +13456,13 @@ impl<T: Real> Prepared<T> {
         let k_9808560f21 = h_14bd3e67c9;
         let k_98144cddcb = h_3e90b964c2;
         let k_981865d0af = h_0e81779363;
-        let h_6257422946 = T::c(0.002380952380952381) * h_727bd3a20c;
-        let k_982b201843 = h_6257422946;
+        let h_6efbd7c7ce = T::c(0.002380952380952381) * h_c958409e4e;
+        let k_982b201843 = h_6efbd7c7ce;
         let k_982c00b9f9 = h_2e8bc669e9;
         let k_982e740df1 = h_4f6e71a2e4;
         let k_9846abffc7 = h_0e81779363;
-        let h_e867471b74 = h_6a4b963be2 * h_73c30a36ab;
-        let k_98515dd1a5 = h_e867471b74;
+        let h_a492b5f5a8 = h_063bb2dd3f * h_73c30a36ab;
+        let k_98515dd1a5 = h_a492b5f5a8;
         let h_6a69e8845b = h_15461ddcb2 * h_7d927b1364;
         let k_986fdf9086 = h_6a69e8845b;
         let k_98ae95fd7e = h_36b281030b;
@@ -12725,7 +13495,7 @@ impl<T: Real> Prepared<T> {
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99e4e9a1ec = h_1fe9c8964e;
         let k_99e626bcf2 = h_1fe9c8964e;
-        let k_99ef2ed39d = h_ba456dc6f2;
+        let k_99ef2ed39d = h_9c71a8630f;
         let k_99faa153bd = h_0e81779363;
         let k_9a105a3ab3 = h_e440db9e8a;
         let k_9a3ea08747 = h_1fe9c8964e;
@@ -12744,11 +13514,11 @@ impl<T: Real> Prepared<T> {
         let k_9abaafe66c = h_14bd3e67c9;
         let h_1d8b04e83b = T::c(42.0) * h_77c8e3be9f;
         let h_3fe024fb91 = h_1d8b04e83b * h_7a402b5b5c;
-        let h_a9042c65a0 = h_54087dfc4e * h_a66f2ba411;
-        let h_9551b006e8 = h_3fe024fb91 + h_a9042c65a0;
-        let h_8df35b6a24 = h_9551b006e8 * h_d16e7331ff;
-        let h_fb9e3872ce = T::c(-0.004761904761904762) * h_8df35b6a24;
-        let k_9ac97c935c = h_fb9e3872ce;
+        let h_c612a442a8 = T::c(-11.0) * h_51b1c11da3;
+        let h_ab5ea4f27a = h_3fe024fb91 + h_c612a442a8;
+        let h_cbd4e44225 = h_ab5ea4f27a * h_d16e7331ff;
+        let h_ee36974218 = T::c(-0.004761904761904762) * h_cbd4e44225;
+        let k_9ac97c935c = h_ee36974218;
         let k_9ad7293e30 = h_36b281030b;
         let k_9ae3029289 = h_0e81779363;
         let k_9afdafc526 = h_8a5d9741b8;
@@ -12810,6 +13580,7 @@ impl<T: Real> Prepared<T> {
         let k_9cb78e4c62 = h_0e81779363;
         let k_9cbd5016e9 = h_0e81779363;
         let k_9ce155254e = h_1fe9c8964e;
+        let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9cf0f9d462 = h_0e81779363;
         let k_9d03b4b015 = h_30681fcf3b;
         let k_9d0d029147 = h_82fae38e37;
@@ -12851,7 +13622,7 @@ impl<T: Real> Prepared<T> {
         let k_9e69821f56 = h_0e81779363;
         let k_9e6c2e3327 = h_84d7d2de94;
         let k_9e760391cd = h_ebec85abef;
-        let k_9eafb99d04 = h_27764bab11;
+        let k_9eafb99d04 = h_d68520fedd;
         let k_9eafbc9d04 = h_a1fbe22785;
         let k_9eafbe9d04 = h_06081bf64c;
         let k_9eafbf9d04 = h_e1441578ff;
@@ -12929,7 +13700,7 @@ impl<T: Real> Prepared<T> {
         let k_a2129298d9 = h_1fe9c8964e;
         let k_a212def8bd = h_9dd44dde0b;
         let k_a212dff8bd = h_557d1a4f1d;
-        let k_a212e1f8bd = h_2dc450f8db;
+        let k_a212e1f8bd = h_de7834afa7;
         let k_a22109fb83 = h_d951b78a1b;
         let k_a2258ed751 = h_ccbed13ec8;
         let k_a2359fe62d = h_0e81779363;
@@ -12976,9 +13747,8 @@ impl<T: Real> Prepared<T> {
         let k_a2fc77db39 = h_0e81779363;
         let k_a2feff4423 = h_0e81779363;
         let k_a309f2331c = h_a78c525189;
-        let h_301c50edc3 = h_5e862e711c + h_994cd6d45d;
-        let h_2acdba3aa5 = -(h_301c50edc3);
-        let k_a30ca48eda = h_2acdba3aa5;
+        let h_84e5472543 = -(h_b0a395efea);
+        let k_a30ca48eda = h_84e5472543;
         let k_a31f1319fb = h_36b281030b;
         let k_a324a7dc89 = h_1fe9c8964e;
         let k_a33071f1c0 = h_1fe9c8964e;
@@ -12993,7 +13763,7 @@ impl<T: Real> Prepared<T> {
         let k_a344ea744d = h_36b281030b;
         let k_a354a78fd0 = h_0e81779363;
         let k_a35bb55239 = rocket_mass;
-        let k_a3615b1cec = h_d25ade78a2;
+        let k_a3615b1cec = h_88368562fd;
         let k_a3652b37a6 = h_60480b58e3;
         let k_a36f8056d8 = h_3e90b964c2;
         let k_a3a34a006f = h_55296f2cd6;
@@ -13002,6 +13772,23 @@ impl<T: Real> Prepared<T> {
         let k_a3bd8a6a3f = h_36b281030b;
         let k_a3decc96cb = h_bcaa8d1793;
         let k_a3e212a7b7 = h_0e81779363;
+        let h_972ada1ebc = h_b25c3c60cc * h_c0a22ca4b2;
+        let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
+        let h_cfb526cf4a = T::c(57.0) * h_2b062210a1;
+        let h_4ac41bc642 = h_77fbc46417 + h_cfb526cf4a;
+        let h_fcf864baa7 = h_4ac41bc642 * ramp_length;
+        let h_23f18dd3fd = h_972ada1ebc + h_fcf864baa7;
+        let h_0c753e0af7 = h_23f18dd3fd * h_7ed252d057;
+        let k_a3e79d6b13 = h_0c753e0af7;
+        let h_ca0c8d75ab = h_5ee43fae43 + h_b1dc79cb81;
+        let h_b229970a19 = h_9c6b370bd3 * h_ca0c8d75ab;
+        let k_a3e79e6b13 = h_b229970a19;
+        let h_faefbaf016 = T::c(17.0) * ramp_length;
+        let h_6e2198c04f = h_c0a22ca4b2 * h_faefbaf016;
+        let h_a374fc3f8e = h_64f9ecf2c5 + h_6e2198c04f;
+        let h_a70ef604db = h_6e7ee1f299 * h_a374fc3f8e;
+        let k_a3e79f6b13 = h_a70ef604db;
+        let k_a3e7a06b13 = h_0755ca5e96;
         let k_a3e9174f43 = rocket_mass;
         let k_a3f51f8265 = h_5249c27cc6;
         let h_69fa9a5914 = h_25698bb85c * h_c1578ba6c4;
@@ -13050,6 +13837,7 @@ impl<T: Real> Prepared<T> {
         let h_63a7c274db = T::c(0.002380952380952381) * ramp_mass_per_length;
         let k_a57569d6b8 = h_63a7c274db;
         let k_a5756cd6b8 = h_8aa179327b;
+        let k_a57a481143 = h_c66ccfd1ff;
         let k_a57efde10c = h_5e4cbd2432;
         let k_a58251a1c9 = h_1fe9c8964e;
         let k_a58783f7d4 = h_1fe9c8964e;
@@ -13122,9 +13910,8 @@ impl<T: Real> Prepared<T> {
         let k_a8427142d9 = h_4f6e71a2e4;
         let k_a858b9beed = h_0e81779363;
         let k_a865efcd66 = h_e9749bbabc;
-        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
         let k_a865f0cd66 = h_a5d0dc9a0a;
-        let k_a865f2cd66 = h_afcac5950b;
+        let k_a865f2cd66 = h_06cf6afc9a;
         let k_a865f5cd66 = h_d292020d06;
         let k_a8711e2d2c = h_2decb4f7b5;
         let k_a882e90d13 = h_9f6c29308b;
@@ -13147,14 +13934,14 @@ impl<T: Real> Prepared<T> {
         let k_a8e6a23e23 = h_1fe9c8964e;
         let k_a8f532f12e = h_fc69cb6b99;
         let k_a90a3b2457 = h_0e81779363;
-        let k_a910fa1b99 = h_67744d1280;
+        let k_a910fa1b99 = h_63c799aae2;
+        let h_6671a4f180 = h_50af629c46 * h_db8671b91c;
+        let h_aea7d4a322 = h_6671a4f180 + h_f36032ec35;
+        let h_ac9937ad4e = h_aea7d4a322 * ramp_support;
         let h_d7f6c6b370 = T::c(7.2) * h_d16e7331ff;
-        let h_1bcdb22b93 = T::c(12.0) * h_50af629c46 * ramp_support;
-        let h_7074066561 = h_1bcdb22b93 + h_f36032ec35;
-        let h_f85d4e447b = h_7074066561 * ramp_support;
-        let h_82a387a9cc = h_d7f6c6b370 + h_f85d4e447b;
-        let h_dada589ba3 = h_82a387a9cc * h_f8cff2ec95;
-        let k_a911be875a = h_dada589ba3;
+        let h_3be73faaba = h_ac9937ad4e + h_d7f6c6b370;
+        let h_4d58f1c357 = h_3be73faaba * h_f8cff2ec95;
+        let k_a911be875a = h_4d58f1c357;
         let k_a93e304ed9 = h_36b281030b;
         let k_a95884a674 = h_0e81779363;
         let k_a959f209c4 = rocket_mass;
@@ -13172,6 +13959,10 @@ impl<T: Real> Prepared<T> {
         let k_a9dc816a8d = rocket_mass;
         let k_a9ea892cc9 = h_35ac32db74;
         let k_a9ee9df062 = h_8a5d9741b8;
+        let k_a9f52d44fc = h_1bc239774f;
+        let k_a9f52e44fc = h_4907387f8b;
+        let k_a9f52f44fc = h_743bc58505;
+        let k_a9f53044fc = h_0755ca5e96;
         let k_aa05ff8b1e = h_0e81779363;
         let k_aa0dd07922 = h_1fe9c8964e;
         let k_aa1ef169bd = rocket_mass;
@@ -13251,6 +14042,19 @@ impl<T: Real> Prepared<T> {
         let k_ab7975653b = h_71fb84c7f7;
         let k_ab7976653b = h_7833f6f99f;
         let k_ab7977653b = h_2986915827;
+        let h_6c77a54879 = h_5ee43fae43 + h_ea41197f75;
+        let h_e311e9381c = h_6c77a54879 * h_dcda773cf9;
+        let k_ab7b9d0d1c = h_e311e9381c;
+        let h_29a99e7b26 = h_5a35bd2089 + h_ba0ecd9274;
+        let h_c7fed4c6de = T::c(-0.4) * h_29a99e7b26 * h_c2258727ec;
+        let k_ab7b9e0d1c = h_c7fed4c6de;
+        let h_5ce1127e1e = T::c(-8.0) * h_1fe61274c2;
+        let h_58cf88aef3 = h_299ea57b2d + h_5ce1127e1e;
+        let h_9ae1548ed8 = h_58cf88aef3 * ramp_length;
+        let h_bfff70536b = h_6067c7cc02 + h_9ae1548ed8;
+        let h_d1f883a5b3 = h_1f9a5055c7 * h_bfff70536b;
+        let k_ab7ba00d1c = h_d1f883a5b3;
+        let k_ab7ba30d1c = h_0755ca5e96;
         let k_ab876d30b5 = h_0e81779363;
         let k_aba31e26d0 = h_30681fcf3b;
         let k_aba8daf191 = h_21e4471d26;
@@ -13260,7 +14064,6 @@ impl<T: Real> Prepared<T> {
         let h_953758f966 = h_85e4153a4d + ramp_length;
         let h_970bcbbe08 = h_931dbbc63d * h_953758f966;
         let k_abfa3d60c9 = h_970bcbbe08;
-        let h_7f3adc5b60 = T::c(7.0) * ramp_length;
         let h_ca2e8ace27 = T::c(16.0) * ramp_support;
         let h_65c13354db = h_7f3adc5b60 + h_ca2e8ace27;
         let h_5251d7ca12 = h_65c13354db * h_6a3524fce2;
@@ -13270,7 +14073,6 @@ impl<T: Real> Prepared<T> {
         let h_ec6cbaadb8 = h_02cc33e0cd + h_550c9f8224;
         let h_c600b1434c = h_7a182ab7bf * h_ec6cbaadb8;
         let k_abfa3f60c9 = h_c600b1434c;
-        let h_faefbaf016 = T::c(17.0) * ramp_length;
         let h_6b8b5dd3be = h_85e4153a4d + h_faefbaf016;
         let h_18ecdaa2c4 = T::c(2.4) * h_6b8b5dd3be * h_d4da2bbfe1;
         let k_abfa4060c9 = h_18ecdaa2c4;
@@ -13279,8 +14081,8 @@ impl<T: Real> Prepared<T> {
         let k_abffd6c333 = h_6e328098a7;
         let k_ac0a451158 = rocket_mass;
         let k_ac1d1c7130 = h_30681fcf3b;
-        let h_bae278a028 = T::c(2.0) * h_5c4073249c;
-        let k_ac1e7cb866 = h_bae278a028;
+        let h_b0d55f4e2c = h_55d73d4e9a * h_aaa856d68a;
+        let k_ac1e7cb866 = h_b0d55f4e2c;
         let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
         let k_ac1e7db866 = h_6c9d228ea6;
         let h_e3492ea4f5 = T::c(-0.004761904761904762) * h_007a815e86;
@@ -13288,11 +14090,25 @@ impl<T: Real> Prepared<T> {
         let k_ac2f71ebed = h_3de849288f;
         let h_c5b53f9080 = T::c(-0.009523809523809525) * h_e86efbc726;
         let k_ac2f72ebed = h_c5b53f9080;
+        let k_ac44f88863 = h_0755ca5e96;
+        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
+        let h_08314e5212 = h_5aefd6722e + h_dd7e511234;
+        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
+        let h_726a966c21 = h_08314e5212 * h_1015bd0f3d;
+        let k_ac44fa8863 = h_726a966c21;
+        let k_ac44fb8863 = h_743bc58505;
+        let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
+        let h_2aa0cfd497 = h_31f3f06bc3 + h_4edbfa0719;
+        let h_254bb4258b = h_2aa0cfd497 * ramp_length;
+        let h_7f097e991f = h_254bb4258b + h_f3269946ab;
+        let h_25564bc93e = h_1f20c48a79 * h_7f097e991f;
+        let k_ac44fd8863 = h_25564bc93e;
         let k_ac4bbf7363 = h_0e81779363;
         let k_ac4de3f96d = h_c57e2a933e;
         let k_ac857e27bd = h_0e81779363;
         let k_ac86cb3b3f = h_c57e2a933e;
         let k_ac966d0f04 = h_cfe03b5435;
+        let k_ac9e9a7777 = h_48ed08adf3;
         let k_aca010a2fc = rocket_mass;
         let k_acaba4e9b9 = h_0e81779363;
         let k_acc4b8ed38 = h_fc69cb6b99;
@@ -13326,6 +14142,10 @@ impl<T: Real> Prepared<T> {
         let k_adc7eaeda4 = h_9c01034b72;
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
+        let k_addcb2737e = h_0755ca5e96;
+        let k_addcb7737e = h_fe98f79ecb;
+        let k_addcb8737e = h_60ff22d6da;
+        let k_addcb9737e = h_743bc58505;
         let k_adfede41b8 = h_e9749bbabc;
         let k_ae00c508a5 = h_ed4a788427;
         let k_ae07133a0c = h_c57e2a933e;
@@ -13333,7 +14153,6 @@ impl<T: Real> Prepared<T> {
         let k_ae13c8e49f = h_c57e2a933e;
         let k_ae16657947 = h_0e81779363;
         let k_ae1e1c176b = pivot_z;
-        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
         let k_ae23e22f04 = h_df963dd87c;
         let k_ae35e6ee75 = h_fc69cb6b99;
         let k_ae4728fc31 = rocket_mass;
@@ -13408,15 +14227,14 @@ impl<T: Real> Prepared<T> {
         let k_b0bc8ce97e = h_30681fcf3b;
         let k_b0c0c37cc4 = h_c57e2a933e;
         let k_b101ebe321 = h_806a0944a5;
+        let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
         let k_b121780483 = h_0e81779363;
         let k_b14340b226 = h_c57e2a933e;
         let h_2371b6781a = h_3079831a13 * h_c0a22ca4b2;
         let k_b14b717b67 = h_2371b6781a;
-        let k_b14b767b67 = h_ca08d59dc5;
-        let k_b14b777b67 = h_52f256f0bd;
-        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
-        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
+        let k_b14b767b67 = h_935d42703c;
+        let k_b14b777b67 = h_7f05ba5e34;
         let h_df07babbef = h_5aefd6722e + h_a6b5d2e3ee;
         let h_4d2352093c = h_df07babbef * h_f21435e29b;
         let k_b14b787b67 = h_4d2352093c;
@@ -13438,11 +14256,9 @@ impl<T: Real> Prepared<T> {
         let k_b1d314bc5e = h_c57e2a933e;
         let k_b1d99acca9 = h_ecefdf1771;
         let k_b1e5d321b0 = h_1fe9c8964e;
-        let h_0797f68aef = h_5971121d5f * riding_mass;
-        let h_71797d61e8 = h_42f2602eec * riding_mass;
-        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
-        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
-        let k_b1f52362d2 = h_4c6da1361f;
+        let h_45deab066b = h_5ec9703597 * riding_mass;
+        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
+        let k_b1f52362d2 = h_3e65567fe2;
         let k_b1fdbcb4eb = h_0e81779363;
         let k_b202f6e11f = h_b070fd09c6;
         let k_b202f7e11f = h_d1e26f7af6;
@@ -13467,23 +14283,22 @@ impl<T: Real> Prepared<T> {
         let h_f63ed7f01d = h_7fe5bc33dc * h_f950388be1;
         let k_b286fcb97d = h_f63ed7f01d;
         let k_b288980a17 = h_0e81779363;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
-        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
-        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
-        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
-        let k_b2a0e46813 = h_b13fc5f0e1;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_ebb8b1edce = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
+            + h_45deab066b + h_8ebce7ecc8 + h_ca355debad + h_d74796b8a0;
+        let h_511688840e = T::c(3.0) * h_ebb8b1edce;
+        let h_6184aad7a7 = h_34c9c8f306 + h_511688840e;
+        let h_d758d667e1 = T::c(0.16666666666666666) * h_6184aad7a7;
+        let k_b2a0e46813 = h_d758d667e1;
         let k_b2a246f783 = h_0e81779363;
         let k_b2bbb634a1 = rocket_mass;
         let k_b2bbf02285 = h_1fe9c8964e;
@@ -13491,7 +14306,6 @@ impl<T: Real> Prepared<T> {
         let k_b2da3be6e5 = h_9d54cd2822;
         let k_b2da3ce6e5 = h_baef32e235;
         let k_b2e16cb409 = h_1fe9c8964e;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2fc8eb1c2 = h_4f6e71a2e4;
         let k_b2fd2dccf4 = h_db941e9a01;
@@ -13552,6 +14366,11 @@ impl<T: Real> Prepared<T> {
         let k_b4005776e8 = h_4f6e71a2e4;
         let k_b408d111d2 = h_fcc7898dfa;
         let k_b408d286aa = h_1fe9c8964e;
+        let h_fb339555cd = h_df963dd87c * h_f95a41e4f7;
+        let k_b411666d12 = h_fb339555cd;
+        let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
+        let k_b411686d12 = h_a5e911a62e;
+        let k_b411696d12 = h_4604118f2b;
         let k_b4380c2040 = h_a103bf06df;
         let k_b44784086f = h_32fb570c91;
         let k_b449bd4ec0 = h_84d361f065;
@@ -13559,14 +14378,13 @@ impl<T: Real> Prepared<T> {
         let k_b47659a66e = h_c57e2a933e;
         let k_b477aa98a0 = h_bcaa8d1793;
         let k_b48dfd027d = h_b6b2d69505;
-        let k_b48dfe027d = h_4f8333164d;
+        let k_b48dfe027d = h_7260ba8a54;
         let k_b49c1dbed2 = rocket_mass;
         let k_b4d18dd259 = h_1fe9c8964e;
         let k_b4eb5caedf = h_aa8d9a0527;
         let k_b4f37a817e = h_35ac32db74;
         let k_b50203427f = h_c57e2a933e;
         let k_b5031b94b5 = h_35ac32db74;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
         let k_b50a769d57 = h_638d85818b;
         let k_b50f1e26e3 = h_1fe9c8964e;
         let k_b5212707a8 = h_aa8d9a0527;
@@ -13575,7 +14393,7 @@ impl<T: Real> Prepared<T> {
         let h_0766cc177e = h_3cffaafd0c * h_919cbba54a;
         let k_b525ba507e = h_0766cc177e;
         let k_b556a6c941 = h_e13bded230;
-        let k_b5621741bc = h_f73e90d628;
+        let k_b5621741bc = h_e9efda2a65;
         let k_b56ca77443 = h_0e81779363;
         let k_b57059a22e = h_6f0ba22817;
         let k_b57146c2b1 = h_e440db9e8a;
@@ -13625,7 +14443,7 @@ impl<T: Real> Prepared<T> {
         let k_b6b3e7e2b1 = h_0e81779363;
         let k_b6b59a3b3c = h_0e81779363;
         let k_b6d0dcbf00 = h_06081bf64c;
-        let k_b6d0dfbf00 = h_67744d1280;
+        let k_b6d0dfbf00 = h_63c799aae2;
         let k_b6d0e1bf00 = h_95336ca7c9;
         let k_b6d0e2bf00 = h_543772df30;
         let k_b6e7dadfec = rocket_mass;
@@ -13667,7 +14485,7 @@ impl<T: Real> Prepared<T> {
         let h_e073948109 = T::c(0.16666666666666666) * h_544aa7e4c7;
         let k_b7e4a75c1f = h_e073948109;
         let k_b7f07e0795 = h_4f6e71a2e4;
-        let k_b7f0fda45f = h_afcac5950b;
+        let k_b7f0fda45f = h_06cf6afc9a;
         let k_b80cd5e20f = h_9f6c29308b;
         let k_b811e60cb3 = h_1fe9c8964e;
         let k_b817419c1a = rocket_mass;
@@ -13719,8 +14537,8 @@ impl<T: Real> Prepared<T> {
         let k_b9ea9894fa = h_0c6601f26d;
         let k_b9ec85ca5e = h_36b281030b;
         let k_b9f180049d = h_346c4c4149;
-        let h_a769601d82 = T::c(0.5) * h_e895f703d6;
-        let k_b9f6876817 = h_a769601d82;
+        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
+        let k_b9f6876817 = h_6d0a480813;
         let k_ba04db0a52 = h_9f6c29308b;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba1225c21d = h_76a1066a3a;
@@ -13733,6 +14551,10 @@ impl<T: Real> Prepared<T> {
         let h_46bde8cce5 = T::c(0.000013227513227513228) * h_5281d2229e;
         let k_ba3d509a80 = h_46bde8cce5;
         let k_ba4022b846 = h_c57e2a933e;
+        let k_ba53c8b857 = h_1bc239774f;
+        let k_ba53c9b857 = h_4907387f8b;
+        let k_ba53cab857 = h_743bc58505;
+        let k_ba53cbb857 = h_0755ca5e96;
         let k_ba56a25ebd = h_b9ec79ac25;
         let k_ba5e7efa8f = h_0e81779363;
         let k_ba6099f212 = h_0e81779363;
@@ -13777,6 +14599,7 @@ impl<T: Real> Prepared<T> {
         let k_bc34b99013 = h_0e81779363;
         let k_bc461886ba = h_46d2d0ad7f;
         let k_bc461986ba = h_831e96cef2;
+        let k_bc5612552c = ground_damping;
         let k_bc6a68847d = h_1fe9c8964e;
         let k_bc74fe2407 = h_babb3532a2;
         let h_c671f0326e = h_6aaf1d6f80 * h_73f2097f18;
@@ -13786,9 +14609,9 @@ impl<T: Real> Prepared<T> {
         let k_bc7a800afe = h_6d8d68a58d;
         let h_4a5f007b9d = h_7be0f8e6e9 * h_c235f5585b;
         let k_bc7a810afe = h_4a5f007b9d;
-        let k_bc80c021f9 = h_d0e984565d;
+        let k_bc80c021f9 = h_d58599a703;
         let k_bc80c221f9 = h_24d2c505dc;
-        let k_bc80c321f9 = h_8901d38812;
+        let k_bc80c321f9 = h_6e59dc1199;
         let h_5739be00ce = h_7b93f58367 * h_af097dce8f;
         let k_bc80c521f9 = h_5739be00ce;
         let k_bc8252beea = h_1fe9c8964e;
@@ -13837,7 +14660,6 @@ impl<T: Real> Prepared<T> {
         let h_673a0f9d9b = h_446a32e2b9 * h_539f114df9;
         let k_bdc72c631d = h_673a0f9d9b;
         let h_39960289ce = h_36dc37814a * h_c0a22ca4b2;
-        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
         let h_1f30c9fef1 = h_39960289ce + h_473a416d93;
         let h_80679c762f = h_1f30c9fef1 * ramp_length;
         let h_9cb0b777e9 = T::c(25.0) * h_edcf68b115;
@@ -13872,6 +14694,7 @@ impl<T: Real> Prepared<T> {
         let k_be88c0a73c = h_532f78df3b;
         let k_be8aa91207 = h_0e81779363;
         let k_be96741868 = h_68aa49f508;
+        let k_be9c746199 = h_f490559b3d;
         let k_bea5afea2a = h_35a805d968;
         let k_beb1f3b439 = h_0e81779363;
         let k_beb22ed281 = h_0e81779363;
@@ -13888,6 +14711,19 @@ impl<T: Real> Prepared<T> {
         let k_bf32bd6b4f = h_35a805d968;
         let k_bf3eb1cbc9 = h_1fe9c8964e;
         let k_bf3ecbe881 = h_fbf402d52b;
+        let k_bf4b77373c = h_0755ca5e96;
+        let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
+        let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
+        let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
+        let h_c3af734009 = h_ead43b1e63 + h_f3269946ab;
+        let h_7e7e9a3d5d = h_1f20c48a79 * h_c3af734009;
+        let k_bf4b7c373c = h_7e7e9a3d5d;
+        let h_7ded10ea18 = h_3274fd6670 + h_dd7e511234;
+        let h_d436003d8d = h_1015bd0f3d * h_7ded10ea18;
+        let k_bf4b7d373c = h_d436003d8d;
+        let h_a834bf11b7 = h_1e39b5a806 + h_ef92869843;
+        let h_fd65c7b97d = h_a834bf11b7 * h_e92dcde855;
+        let k_bf4b7e373c = h_fd65c7b97d;
         let k_bf5283a7f9 = h_15d1e0a303;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
@@ -13896,6 +14732,7 @@ impl<T: Real> Prepared<T> {
         let h_225734decc = T::c(-2.0) * gravity;
         let k_bf6f5e0e10 = h_225734decc;
         let k_bf7e270461 = h_35ac32db74;
+        let k_bf96d479d8 = h_e14fd72b95;
         let k_bf9c2043d1 = h_21e4471d26;
         let k_bfc1a5ef55 = h_0e81779363;
         let k_bfc9befed6 = h_6933971c8c;
@@ -13926,8 +14763,8 @@ impl<T: Real> Prepared<T> {
         let h_8583eff518 = h_5404777633 + h_ce1d3c00c3;
         let h_f97a524f83 = T::c(4.5) * h_52c1272977 * h_8583eff518;
         let k_c05c134349 = h_f97a524f83;
-        let h_afb218383b = T::c(12.0) * h_52c1272977;
-        let k_c05c154349 = h_afb218383b;
+        let h_68182e3467 = h_469b1f611c * h_8d11b9362b;
+        let k_c05c154349 = h_68182e3467;
         let h_a78d180c19 = T::c(-33.0) * ramp_support;
         let h_8e506295b0 = h_7def8dbfb7 + h_a78d180c19;
         let h_a09d66bb39 = h_8e506295b0 * ramp_length;
@@ -13977,6 +14814,8 @@ impl<T: Real> Prepared<T> {
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1be1e3a4f = h_fc69cb6b99;
         let k_c1c3c18969 = h_1fe9c8964e;
+        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
+        let k_c1c5c6caf5 = h_69d7c943b6;
         let k_c1c7a72353 = h_0e81779363;
         let k_c1d139ebd1 = h_0e81779363;
         let k_c1d3a97da1 = h_0e81779363;
@@ -13988,10 +14827,10 @@ impl<T: Real> Prepared<T> {
         let h_54e635adb8 = T::c(3.0) * h_ef528c0b5c;
         let k_c1e1d237fd = h_54e635adb8;
         let k_c21836681c = h_63849d1cab;
-        let k_c21d458fac = h_cc236086a2;
+        let k_c21d458fac = h_e87398c5e2;
         let k_c222aa996d = rocket_mass;
         let k_c2274b5017 = rocket_mass;
-        let k_c22c2250c1 = h_fe2e598937;
+        let k_c22c2250c1 = h_51cbad7b8f;
         let k_c22c2550c1 = h_cd142cb538;
         let k_c22e926644 = rocket_mass;
         let k_c24c7e89ef = h_045ecb5c74;
@@ -14029,7 +14868,7 @@ impl<T: Real> Prepared<T> {
         let h_66d078e951 = T::c(-0.016666666666666666) * h_29732ea92d;
         let k_c3b3f36b9d = h_66d078e951;
         let k_c3cc2e173f = h_0e81779363;
-        let k_c3dc01a3e9 = h_2dc450f8db;
+        let k_c3dc01a3e9 = h_de7834afa7;
         let k_c3e23992d4 = h_0e81779363;
         let k_c3f995597c = h_1fe9c8964e;
         let k_c42230ca58 = h_1fe9c8964e;
@@ -14135,7 +14974,7 @@ impl<T: Real> Prepared<T> {
         let k_c732a9e46b = rocket_mass;
         let k_c742378302 = h_c1d6640ec3;
         let k_c7433b7812 = h_1fe9c8964e;
-        let k_c757ed41c6 = h_afcac5950b;
+        let k_c757ed41c6 = h_06cf6afc9a;
         let h_6018c52e32 = T::c(0.08333333333333333) * h_6b2b0b1f89;
         let k_c7620c139f = h_6018c52e32;
         let k_c7762f04f6 = h_6a29700c39;
@@ -14152,7 +14991,11 @@ impl<T: Real> Prepared<T> {
         let h_0ac50f0967 = T::c(-0.3333333333333333) * h_1a299ed483;
         let k_c795a75cdb = h_0ac50f0967;
         let k_c7a59b8258 = h_1fe9c8964e;
-        let k_c7c86c3066 = h_e7755f9922;
+        let k_c7c86c3066 = h_2199a9c853;
+        let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
+        let h_89ad03efee = h_69f5aeaa97 + h_adf94cd3c4;
+        let h_594effb15b = h_2d571e0cfe * h_89ad03efee;
+        let k_c7d0be12b8 = h_594effb15b;
         let k_c7da0162eb = rocket_mass;
         let k_c7e9a292ac = h_2e8bc669e9;
         let k_c7ec6c175d = h_0e81779363;
@@ -14163,6 +15006,14 @@ impl<T: Real> Prepared<T> {
         let k_c83a573deb = h_c66ccfd1ff;
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
+        let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
+        let h_240c44a1a4 = h_0b3c1339fb + h_9fd0b682e0;
+        let h_6a1c44a891 = h_240c44a1a4 * h_446a32e2b9;
+        let k_c84541ec11 = h_6a1c44a891;
+        let h_c42244ec06 = h_c5fef3dd1e * h_d0bbe617b5;
+        let k_c84542ec11 = h_c42244ec06;
+        let k_c84543ec11 = h_f07bf053a0;
+        let k_c84544ec11 = h_f91dbb0a8f;
         let k_c84974bca6 = h_a8bb552b1a;
         let k_c851a1fd6c = h_0e81779363;
         let k_c85dfa7e2d = h_0e81779363;
@@ -14202,6 +15053,7 @@ impl<T: Real> Prepared<T> {
         let k_ca23c1be3c = h_1fe9c8964e;
         let k_ca23e955af = h_e440db9e8a;
         let k_ca3bf7aeec = h_1fe9c8964e;
+        let k_ca48a0bf4f = h_fed14a3e65;
         let k_ca4d613a4b = h_9f6c29308b;
         let k_ca4ef266d6 = rocket_mass;
         let k_ca6575247c = h_0e81779363;
@@ -14322,6 +15174,8 @@ impl<T: Real> Prepared<T> {
         let k_cdf34a7588 = h_2dbcaaefcc;
         let k_cdf87368d5 = h_0e81779363;
         let k_ce01f6ceae = h_0e81779363;
+        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
+        let k_ce06ebf7bd = h_980e4b6c77;
         let k_ce098bd516 = h_69d3ed9125;
         let h_24cb98dffc = T::c(-3.0) * h_405d722fd4;
         let k_ce098cd516 = h_24cb98dffc;
@@ -14353,10 +15207,19 @@ impl<T: Real> Prepared<T> {
         let k_cef7ffb517 = h_bcaa8d1793;
         let k_cf05ec29de = h_0e81779363;
         let k_cf06641b10 = h_1fe9c8964e;
+        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
+        let k_cf11399ca0 = h_79ad2fc9a5;
+        let h_9eb6a2d26b = h_528985e245 * h_6e2b3754d3;
+        let k_cf113a9ca0 = h_9eb6a2d26b;
+        let h_cc92d2da3a = h_42527e2bb6 * h_62db1d2df1;
+        let k_cf113b9ca0 = h_cc92d2da3a;
+        let h_b5353a37a8 = h_c8f2554d78 * h_e5a48edc27;
+        let k_cf11409ca0 = h_b5353a37a8;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1db5e33d = h_0e81779363;
         let k_cf1f7feeb4 = rocket_mass;
         let k_cf2862ad59 = h_0e81779363;
+        let k_cf33f712bc = h_743bc58505;
         let h_810efd8f65 = h_4574eaf1ce * h_562aae05b1;
         let k_cf3cf14884 = h_810efd8f65;
         let h_7a3628d09b = h_5b5b6c174c * h_b34b77f871;
@@ -14370,6 +15233,8 @@ impl<T: Real> Prepared<T> {
         let k_cf3cf74884 = h_77117f4c3a;
         let k_cf4feac765 = h_15d1e0a303;
         let k_cf64fb6c5d = h_1fe9c8964e;
+        let k_cf6b891729 = h_4604118f2b;
+        let k_cf6b8c1729 = h_2e8a5e4bb0;
         let k_cf71f1f85c = h_0e81779363;
         let k_cf8edf42e4 = rocket_mass;
         let k_cf958b6eff = h_07ac98759b;
@@ -14421,6 +15286,9 @@ impl<T: Real> Prepared<T> {
         let k_d1b39a560e = h_4f6e71a2e4;
         let k_d1b5f461c7 = h_0e81779363;
         let k_d1ba315f2f = h_1fe9c8964e;
+        let k_d1be257e0f = h_9f34d173f1;
+        let k_d1be267e0f = h_62ae1d8637;
+        let k_d1be277e0f = h_518c371493;
         let k_d1c27f0282 = h_1fe9c8964e;
         let k_d1d17ff404 = h_35ac32db74;
         let h_957a1ff14b = T::c(-8.0) * h_50af629c46;
@@ -14453,8 +15321,21 @@ impl<T: Real> Prepared<T> {
         let k_d24480db43 = h_2d778736f7;
         let k_d24dfdb2ee = h_c57e2a933e;
         let k_d2683e73d0 = h_9f5de77dd2;
-        let h_6aeb4c05fa = h_3e504134f2 * h_9cf355f44e;
-        let k_d26d899153 = h_6aeb4c05fa;
+        let k_d26a3ef2e6 = h_0755ca5e96;
+        let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
+        let h_07c9537de1 = h_c0a22ca4b2 * h_fa34e6e334;
+        let h_b51c2a104b = h_0013ec8c5f + h_07c9537de1;
+        let h_37a0df1a2b = h_b51c2a104b * ramp_length;
+        let h_14a7e2a6aa = h_37a0df1a2b + h_f688397234;
+        let h_548542fef0 = h_14a7e2a6aa * h_7ed252d057;
+        let k_d26a41f2e6 = h_548542fef0;
+        let k_d26a43f2e6 = h_743bc58505;
+        let h_da1c11afb7 = h_2a3ac3706e * h_c0a22ca4b2;
+        let h_8bbf4b71ab = h_2b062210a1 + h_da1c11afb7;
+        let h_f8e506f321 = h_8bbf4b71ab * h_9c6b370bd3;
+        let k_d26a44f2e6 = h_f8e506f321;
+        let h_2a61c0e6de = h_7f3755528e * h_9cf355f44e;
+        let k_d26d899153 = h_2a61c0e6de;
         let k_d27371b2d0 = h_be6940a1c1;
         let k_d276797b97 = h_35a805d968;
         let k_d280642803 = rocket_mass;
@@ -14476,7 +15357,9 @@ impl<T: Real> Prepared<T> {
         let k_d31a1be364 = h_6e328098a7;
         let k_d333c2796a = h_4f6e71a2e4;
         let k_d357e34cbf = h_aa2ab089c3;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
+        let k_d371e9320c = h_3f3c0afead;
         let k_d3747d6510 = h_fc69cb6b99;
         let k_d38371205f = h_c6dfa486a3;
         let k_d38e1539ad = h_1fe9c8964e;
@@ -14533,6 +15416,7 @@ impl<T: Real> Prepared<T> {
         let k_d5d43ea0b7 = rocket_mass;
         let k_d5ec1792b9 = h_0e81779363;
         let k_d5f6a91a70 = h_1768d5ac09;
+        let k_d5fd27f1af = h_0b606b693e;
         let h_58d1e4d40f = h_e5eaa4473e * h_ed2d883284;
         let k_d6149977ee = h_58d1e4d40f;
         let k_d6177b1277 = h_1fe9c8964e;
@@ -14570,13 +15454,15 @@ impl<T: Real> Prepared<T> {
         let k_d798a1af7e = h_d542f11f31;
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
-        let k_d7aa649f92 = h_bae278a028;
+        let k_d7aa649f92 = h_b0d55f4e2c;
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7c1bd3fda = h_35ac32db74;
         let k_d7df7353a9 = h_f490559b3d;
         let k_d7df7653a9 = h_0b606b693e;
         let k_d7ec88aeeb = h_0e81779363;
         let k_d7f8bd430e = h_0cedb48a9d;
+        let k_d7f8c459d9 = h_4604118f2b;
+        let k_d7f8c759d9 = h_fb339555cd;
         let k_d80842bf63 = h_673a0f9d9b;
         let k_d80843bf63 = h_cd50187367;
         let k_d80844bf63 = h_db6d2f8c2c;
@@ -14667,7 +15553,7 @@ impl<T: Real> Prepared<T> {
         let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
         let k_dc00b01819 = h_202eddb9b7;
         let k_dc0b6e29d3 = h_0e81779363;
-        let k_dc1a879fea = h_6cb451516b;
+        let k_dc1a879fea = h_0d5fa8e7bb;
         let k_dc1d5cdb29 = h_14bd3e67c9;
         let k_dc298ede61 = h_1fe9c8964e;
         let k_dc31439730 = h_0e81779363;
@@ -14679,7 +15565,6 @@ impl<T: Real> Prepared<T> {
         let h_454b762aa3 = T::c(0.00009259259259259259) * h_2c5c00899b;
         let k_dc5958b7bd = h_454b762aa3;
         let k_dc5cbad81f = h_3e90b964c2;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
@@ -14732,9 +15617,9 @@ impl<T: Real> Prepared<T> {
         let k_deb1e90583 = h_a4c113b7e6;
         let h_09400ef8d1 = h_878515651a * h_9ffefc4aa0;
         let k_deb73568ea = h_09400ef8d1;
-        let k_deb73868ea = h_44a9aae507;
+        let k_deb73868ea = h_efde1384fe;
         let k_deb73a68ea = h_2371b6781a;
-        let k_deb73b68ea = h_99c1ec8b0a;
+        let k_deb73b68ea = h_4c969abdb1;
         let k_dec4c7a86d = h_db941e9a01;
         let k_decf171246 = rocket_mass;
         let k_ded7b97cae = rocket_mass;
@@ -14775,6 +15660,11 @@ impl<T: Real> Prepared<T> {
         let k_e0079c992d = h_ba593ba890;
         let k_e008fdf413 = h_a31b5c3f1c;
         let k_e01acc7f02 = h_1fe9c8964e;
+        let k_e020d64388 = h_d55def9027;
+        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
+        let h_f446148cb5 = h_0aa477eaa3 + h_928016f9e0;
+        let h_66890052c6 = h_e9152c69b9 * h_f446148cb5;
+        let k_e020d94388 = h_66890052c6;
         let k_e0383c1bdd = h_36b281030b;
         let k_e064842638 = h_1fe9c8964e;
         let k_e06c4a56ec = h_0e81779363;
@@ -14792,6 +15682,10 @@ impl<T: Real> Prepared<T> {
         let k_e1125e5175 = h_1fe9c8964e;
         let k_e1173573c0 = h_0e81779363;
         let k_e121c59a60 = h_0e81779363;
+        let h_7422567925 = T::c(6.0) * h_69f5aeaa97;
+        let h_90241adfc3 = h_7422567925 + h_aaa856d68a;
+        let h_3ec082225e = h_90241adfc3 * h_c0a22ca4b2;
+        let k_e12a4d12c6 = h_3ec082225e;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e13d2f506d = h_fc69cb6b99;
         let k_e140668402 = h_fa7e32e61d;
@@ -14814,7 +15708,7 @@ impl<T: Real> Prepared<T> {
         let h_b1914628b4 = T::c(-0.000462962962962963) * h_46aaa8fd18;
         let k_e23c80e217 = h_b1914628b4;
         let k_e2426eaa24 = h_f333e14148;
-        let k_e242a71142 = h_01d1d43123;
+        let k_e242a71142 = h_360a4b7852;
         let k_e24f47e26d = h_fb8db5174f;
         let k_e24fb06071 = h_2d778736f7;
         let k_e25784fd24 = h_1fe9c8964e;
@@ -14826,6 +15720,8 @@ impl<T: Real> Prepared<T> {
         let k_e283b1b900 = h_d3f0c6521e;
         let k_e2906ace47 = h_01c87a494a;
         let k_e2922d2bf1 = rocket_mass;
+        let k_e296ea8867 = h_fb339555cd;
+        let k_e296ed8867 = h_4604118f2b;
         let k_e29de2d0a8 = h_e13bded230;
         let k_e2a0ee456a = h_1fe9c8964e;
         let k_e2af377157 = h_0e81779363;
@@ -14857,7 +15753,7 @@ impl<T: Real> Prepared<T> {
         let k_e38f303506 = h_fc69cb6b99;
         let k_e3974d50d2 = h_21922de358;
         let k_e3a155b4b3 = rocket_mass;
-        let k_e3abd5b0d7 = h_970a600c21;
+        let k_e3abd5b0d7 = h_0173152e12;
         let k_e3c7f234a3 = h_1fe9c8964e;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
@@ -14882,8 +15778,8 @@ impl<T: Real> Prepared<T> {
         let h_1a0b05ef94 = h_919cbba54a * h_a272403f70;
         let k_e49ef9661e = h_1a0b05ef94;
         let k_e4a0171872 = h_36b281030b;
-        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
-        let k_e4c7ca6ad2 = h_127c8a6524;
+        let h_775e232dde = T::c(0.3333333333333333) * h_6184aad7a7;
+        let k_e4c7ca6ad2 = h_775e232dde;
         let k_e4ccf296a2 = h_a310ad7917;
         let k_e4d556fcf9 = h_0c6601f26d;
         let k_e4d91fefb7 = h_35a805d968;
@@ -14903,8 +15799,8 @@ impl<T: Real> Prepared<T> {
         let k_e5c8c2988d = h_e13bded230;
         let k_e5db917243 = rocket_mass;
         let k_e5dccff5ab = h_e3a5ff66aa;
-        let h_011b71d2a2 = -(h_c10479e92b);
-        let k_e5eb0af87c = h_011b71d2a2;
+        let h_7edee5e4c1 = -(h_f0d3c46966);
+        let k_e5eb0af87c = h_7edee5e4c1;
         let k_e5feaeeaca = h_0c6601f26d;
         let k_e62889e57c = h_aa3c533991;
         let h_0bfe14d4e1 = T::c(0.007142857142857143) * h_84b7552d3a;
@@ -14940,6 +15836,8 @@ impl<T: Real> Prepared<T> {
         let k_e772c1c18b = h_952ef23a82;
         let k_e772c3c18b = h_cd6ec37b3c;
         let k_e7766d7458 = h_68e780515a;
+        let k_e79fb363f2 = h_e14fd72b95;
+        let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7a66c54e1 = h_0e81779363;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
@@ -14951,8 +15849,8 @@ impl<T: Real> Prepared<T> {
         let k_e7dfc40726 = h_1fe9c8964e;
         let k_e7e2484dc7 = h_87d2343fff;
         let k_e7f40bd470 = rocket_mass;
-        let h_94105f3264 = T::c(0.002380952380952381) * h_8df35b6a24;
-        let k_e7f56860c9 = h_94105f3264;
+        let h_2a3339c6a5 = T::c(0.002380952380952381) * h_cbd4e44225;
+        let k_e7f56860c9 = h_2a3339c6a5;
         let k_e7fea051ee = h_35a805d968;
         let k_e80e5fa598 = h_7e2b8bbce4;
         let k_e82f9a1e9f = h_5770be6412;
@@ -14963,10 +15861,11 @@ impl<T: Real> Prepared<T> {
         let k_e8adafc70a = h_c57e2a933e;
         let k_e8cc2ab789 = h_68a68f3003;
         let k_e8d870733c = rocket_mass;
+        let k_e8f1d893bd = girder_stiffness;
         let k_e9090d1567 = h_21fec26ceb;
         let k_e90c922bb2 = h_c1d6640ec3;
-        let k_e91a558ded = h_afcac5950b;
-        let k_e91a568ded = h_a1e810f15a;
+        let k_e91a558ded = h_06cf6afc9a;
+        let k_e91a568ded = h_c7481e15fe;
         let k_e91a578ded = h_d542f11f31;
         let k_e91a588ded = h_27add7c6f2;
         let k_e91bccc471 = h_e0b5535004;
@@ -14993,6 +15892,12 @@ impl<T: Real> Prepared<T> {
         let k_ea3be3144e = h_35a805d968;
         let k_ea45958062 = h_5043f15532;
         let k_ea494d2ecb = h_55dc08d122;
+        let h_97b7982916 = h_469b1f611c * h_f95a41e4f7;
+        let k_ea534b4dcc = h_97b7982916;
+        let k_ea534d4dcc = h_a5d0dc9a0a;
+        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
+        let k_ea534e4dcc = h_a56d6eca29;
+        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea556beec5 = h_21e4471d26;
         let k_ea5fbfc73e = h_fc69cb6b99;
         let k_ea7379b339 = h_fcc68df7f1;
@@ -15011,8 +15916,10 @@ impl<T: Real> Prepared<T> {
         let k_eaf0639f50 = rocket_mass;
         let k_eaf179f60e = h_0e81779363;
         let k_eb325c26e5 = h_680523816a;
+        let k_eb509e625d = h_4604118f2b;
         let k_eb5b894048 = h_2e8bc669e9;
         let k_eb62bdae09 = h_b6fd064d9b;
+        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9305c829 = rocket_mass;
         let k_eb9b3c3fef = h_c57e2a933e;
         let k_eb9bc41a2a = h_ecefdf1771;
@@ -15044,6 +15951,14 @@ impl<T: Real> Prepared<T> {
         let k_ec8601cdfa = rocket_mass;
         let k_eca312d0f6 = h_1fe9c8964e;
         let k_ecbcc6884d = h_1fe9c8964e;
+        let h_bbf34bcec3 = h_445ac66ced * h_b0986e2fe9;
+        let k_ecc58672f7 = h_bbf34bcec3;
+        let h_9087410b88 = h_1068cd5df4 * h_445ac66ced;
+        let k_ecc58b72f7 = h_9087410b88;
+        let h_a5969a852c = h_445ac66ced * h_a49ed7322c;
+        let k_ecc58c72f7 = h_a5969a852c;
+        let h_ce932d8701 = h_445ac66ced * h_f3cc4d168e;
+        let k_ecc58d72f7 = h_ce932d8701;
         let k_ecd5583adf = h_0c6601f26d;
         let k_ecd77f1e09 = h_35a805d968;
         let k_ecf9208f83 = h_c57e2a933e;
@@ -15114,6 +16029,8 @@ impl<T: Real> Prepared<T> {
         let k_eff5015cf9 = h_c57e2a933e;
         let k_effbd563c3 = h_1fe9c8964e;
         let k_f012f97c48 = h_1fe9c8964e;
+        let k_f01529cf37 = h_d55def9027;
+        let k_f0152acf37 = h_14499f08a0;
         let k_f02511b46a = h_abb1cc3518;
         let k_f025c14170 = h_a4c113b7e6;
         let k_f025c64170 = h_024bef8227;
@@ -15135,6 +16052,17 @@ impl<T: Real> Prepared<T> {
         let k_f0ef7cbdc9 = h_5770be6412;
         let k_f116047ded = rocket_mass;
         let k_f11fda3b15 = h_35ac32db74;
+        let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
+        let h_e7601d41dd = h_845123ae30 + h_9f9307f20b;
+        let h_6310d57fae = h_e7601d41dd * ramp_length;
+        let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
+        let h_454adc84dc = h_11b068d15e * h_28c496f748;
+        let k_f12d6d8d91 = h_454adc84dc;
+        let k_f12d6f8d91 = h_743bc58505;
+        let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
+        let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
+        let k_f12d708d91 = h_a84f32ecbc;
+        let k_f12d728d91 = h_0755ca5e96;
         let k_f1334615f7 = pivot_z;
         let k_f145e5a2f3 = h_1fe9c8964e;
         let k_f159c4c1ca = h_fc69cb6b99;
@@ -15143,6 +16071,16 @@ impl<T: Real> Prepared<T> {
         let k_f18a60c1a8 = h_1fe9c8964e;
         let k_f18ebf4675 = rocket_mass;
         let k_f196e3b62f = h_c1d6640ec3;
+        let k_f1ab2ce7c8 = h_0755ca5e96;
+        let k_f1ab2de7c8 = h_743bc58505;
+        let h_31d0a25346 = h_5ee43fae43 + h_da1c11afb7;
+        let h_c957fd77ed = h_31d0a25346 * h_9c6b370bd3;
+        let k_f1ab2ee7c8 = h_c957fd77ed;
+        let h_4b0ab08bcd = h_0013ec8c5f + h_8dc0616862;
+        let h_666529fe17 = h_4b0ab08bcd * ramp_length;
+        let h_ad84a5d33e = h_666529fe17 + h_972ada1ebc;
+        let h_565520e7b9 = h_7ed252d057 * h_ad84a5d33e;
+        let k_f1ab2fe7c8 = h_565520e7b9;
         let k_f1af14651c = h_7d0f1c69d2;
         let k_f1b5272bd4 = h_ed4a788427;
         let k_f1bf398ecd = h_1fe9c8964e;
@@ -15174,8 +16112,13 @@ impl<T: Real> Prepared<T> {
         let k_f29659d3ee = h_86422b7cd6;
         let k_f2965bd3ee = h_5738f990b6;
         let k_f2965ed3ee = h_7833f6f99f;
+        let h_d7bd1a37be = T::c(18.0) * h_d16e7331ff;
+        let h_284131f8eb = h_81834d39cc + h_d7bd1a37be;
+        let h_d33106cd8f = h_284131f8eb * h_c0a22ca4b2;
+        let k_f298cb6260 = h_d33106cd8f;
         let k_f29ef41453 = rocket_mass;
         let k_f2accf0b2a = h_14e85f0851;
+        let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2ded64376 = h_e13bded230;
         let k_f2e145e6bf = h_1fe9c8964e;
@@ -15194,14 +16137,13 @@ impl<T: Real> Prepared<T> {
         let k_f37661d998 = h_d220f4ca16;
         let h_18f1870b3a = T::c(5.0) * h_9c8f14066d;
         let h_25dc8db854 = T::c(-5.0) * h_f5b612bf1d;
-        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
         let h_91d7ec9843 = h_25dc8db854 + h_928016f9e0;
         let h_ff83ae74e7 = h_91d7ec9843 * ramp_length;
         let h_6dc7394986 = h_18f1870b3a + h_ff83ae74e7;
         let h_3b59f7560a = h_6dc7394986 * h_c06dfab173;
         let k_f37664d998 = h_3b59f7560a;
         let k_f37666d998 = h_a4483d479f;
-        let k_f37667d998 = h_635af2a995;
+        let k_f37667d998 = h_0efb6fad4a;
         let k_f388b5cd7c = rocket_mass;
         let k_f39f1d2b94 = h_f32cd54148;
         let k_f39fd44b6d = h_be6940a1c1;
@@ -15217,11 +16159,15 @@ impl<T: Real> Prepared<T> {
         let k_f3c0e9d281 = h_d14f7bf533;
         let k_f3cdddabcd = h_0e81779363;
         let k_f3d16ec568 = h_ccbed13ec8;
+        let h_405fd3c76b = T::c(-36.0) * h_48045c1351;
+        let h_4739321d95 = h_405fd3c76b + h_d7bd1a37be;
+        let h_dd817df8be = h_4739321d95 * h_c0a22ca4b2;
+        let k_f3d5bca868 = h_dd817df8be;
         let k_f3e8017546 = h_0e81779363;
         let k_f3f6cba537 = h_9f6c29308b;
         let k_f4074546b6 = h_1fe9c8964e;
-        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
-        let k_f41070ea3a = h_5ca9f02105;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
         let k_f4266a6202 = h_35ac32db74;
         let k_f43fc76890 = rocket_mass;
         let k_f452d84cc4 = h_9c57153ca8;
@@ -15239,6 +16185,7 @@ impl<T: Real> Prepared<T> {
         let k_f4d9b47510 = rocket_mass;
         let k_f4db6e0934 = h_1fe9c8964e;
         let k_f4de0ae233 = h_8d885cd1f4;
+        let k_f4f0ad158e = h_e14fd72b95;
         let k_f5066fe995 = h_0e81779363;
         let k_f511bb72a9 = h_c57e2a933e;
         let k_f51b9fc17d = rocket_mass;
@@ -15273,17 +16220,20 @@ impl<T: Real> Prepared<T> {
         let k_f60bc46601 = h_0e81779363;
         let k_f615dd67d4 = h_cda95fe96d;
         let k_f61f585394 = rocket_mass;
-        let k_f6364bcd9d = h_cc236086a2;
-        let h_c8d9559c9f = h_749ff886f5 * ramp_support;
-        let h_99d8ca33da = h_c8d9559c9f + h_e06b65da08;
-        let h_1ce01f7c74 = h_99d8ca33da * h_f8cff2ec95;
-        let k_f63ef1569b = h_1ce01f7c74;
+        let k_f6364bcd9d = h_e87398c5e2;
+        let h_ccfcf26e88 = h_2c02c052bf * ramp_support;
+        let h_99cd7cfdec = h_ccfcf26e88 + h_e06b65da08;
+        let h_b78caa6d8d = h_99cd7cfdec * h_f8cff2ec95;
+        let k_f63ef1569b = h_b78caa6d8d;
         let k_f63f0909ad = h_1fe9c8964e;
         let h_bcf56426ce = T::c(-0.03333333333333333) * h_985fa0c763;
         let k_f63f710f01 = h_bcf56426ce;
         let k_f6427aedd2 = h_c57e2a933e;
         let k_f64ec52a34 = h_1fe9c8964e;
         let k_f653ebf579 = h_c0e9156f04;
+        let k_f65622323c = h_4604118f2b;
+        let k_f65623323c = h_a5e911a62e;
+        let k_f65625323c = h_fb339555cd;
         let k_f65d1a7d03 = h_0560d9258f;
         let k_f66ae28846 = h_f333e14148;
         let k_f6756442d2 = h_36b281030b;
@@ -15292,6 +16242,7 @@ impl<T: Real> Prepared<T> {
         let k_f68ac15c0e = h_14bd3e67c9;
         let k_f691c09c70 = h_c1d6640ec3;
         let k_f691faa711 = h_35a805d968;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f69c05683b = h_2a28717d63;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f6ac9d3d51 = h_1fe9c8964e;
@@ -15338,7 +16289,7 @@ impl<T: Real> Prepared<T> {
         let k_f83fd658f4 = h_0e81779363;
         let k_f85d5bd4c0 = h_15d1e0a303;
         let k_f869bcee21 = h_0e81779363;
-        let k_f880e6d98b = h_cc236086a2;
+        let k_f880e6d98b = h_e87398c5e2;
         let k_f8905fc6d4 = h_98215528fe;
         let k_f89060c6d4 = h_c0d7fc20c4;
         let k_f8a2e1144b = h_36b281030b;
@@ -15385,15 +16336,22 @@ impl<T: Real> Prepared<T> {
         let k_f9be483684 = h_db941e9a01;
         let k_f9be9256a9 = h_36b281030b;
         let k_f9d7c0f3e0 = h_0e81779363;
-        let k_f9d801a961 = h_a1e810f15a;
+        let k_f9d801a961 = h_c7481e15fe;
         let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_5e13ec45bf = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_a1b083d044;
-        let h_afa1215597 = gravity * h_5e13ec45bf;
-        let h_83ce197fc7 = h_77d7539ee5 + h_a8095d87f3 + h_afa1215597 + h_fd74b42291;
-        let k_f9d9faa03c = h_83ce197fc7;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
+        let h_b46b65e18a = gravity * h_3e3af65253;
+        let h_207eafdfab = h_9dbe4ca36b + h_a8095d87f3 + h_b46b65e18a + h_fd74b42291;
+        let k_f9d9faa03c = h_207eafdfab;
         let k_f9f086f221 = h_c57e2a933e;
         let k_f9f7e70195 = h_c331d7b384;
+        let h_0f03ee3125 = h_16ba14c4a8 * ramp_support;
+        let h_8946ccbffe = h_445ac66ced * h_e6378fb974;
+        let h_ba3739ba6c = h_0f03ee3125 + h_8946ccbffe;
+        let h_c6de6bb4e8 = h_ba3739ba6c * h_c0a22ca4b2;
+        let k_fa15243ec8 = h_c6de6bb4e8;
+        let k_fa1e7a4b31 = h_dd817df8be;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
@@ -15408,6 +16366,7 @@ impl<T: Real> Prepared<T> {
         let k_fa6d4c7a5e = h_a4c113b7e6;
         let k_fa71d956a7 = h_35a805d968;
         let k_fa7256cd20 = h_0e81779363;
+        let k_fa83c012d4 = h_0755ca5e96;
         let k_fa874373fe = h_3ebd0d1629;
         let k_fa874573fe = h_9b880d2e26;
         let k_fa874673fe = h_5738f990b6;
@@ -15455,8 +16414,8 @@ impl<T: Real> Prepared<T> {
         let k_fbcc1c0f32 = h_cb8ea66141;
         let k_fbcd0cb1c8 = h_0e81779363;
         let k_fbeec7655f = h_f9fc668ce4;
-        let h_b585046062 = -(h_8529b2e58a);
-        let k_fbef89d92a = h_b585046062;
+        let h_fca8e0cc42 = -(h_1aa7b1a37e);
+        let k_fbef89d92a = h_fca8e0cc42;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc2edec71f = h_1fe9c8964e;
         let k_fc56f3c9e8 = h_c57e2a933e;
@@ -15561,13 +16520,18 @@ impl<T: Real> Prepared<T> {
         let k_fe52e33fb0 = h_463be35d61;
         let k_fe564d76b0 = h_0e81779363;
         let k_fe5df774a2 = h_1fe9c8964e;
-        let k_fe6cec94a0 = h_01d1d43123;
+        let k_fe6cec94a0 = h_360a4b7852;
         let k_fe75595b7c = h_a1f1950ac2;
         let k_fe755c5b7c = h_03c896a33f;
         let k_fe755e5b7c = h_e9f4143333;
         let h_a6cac82e16 = T::c(0.03333333333333333) * h_17bb9d619b;
         let k_fe755f5b7c = h_a6cac82e16;
         let k_fe7d219df6 = h_14bd3e67c9;
+        let k_fe83e9a86f = h_4604118f2b;
+        let k_fe87119fed = h_743bc58505;
+        let k_fe87129fed = h_60ff22d6da;
+        let k_fe87139fed = h_fe98f79ecb;
+        let k_fe87189fed = h_0755ca5e96;
         let k_fe8bc424e5 = h_0e81779363;
         let k_fe96017ac4 = h_f9c32c44b4;
         let h_3b6be0a956 = T::c(-0.08333333333333333) * h_3fa914a7df;
@@ -15580,7 +16544,7 @@ impl<T: Real> Prepared<T> {
         let k_fed995e669 = h_0e81779363;
         let k_fedae48d25 = h_0e81779363;
         let k_fef00d7018 = rocket_mass;
-        let k_ff2909e3f6 = h_6d10f20001;
+        let k_ff2909e3f6 = h_e1ac83d9e3;
         let k_ff2aef864e = h_35ac32db74;
         let k_ff30221d12 = h_35ac32db74;
         let k_ff363fc611 = h_68a68f3003;
@@ -15633,6 +16597,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             friction,
             elevation_deg,
             pivot_x,
@@ -15863,8 +16828,10 @@ impl<T: Real> Prepared<T> {
             k_04b6870415,
             k_04bd117e47,
             k_04bedb568e,
+            k_04c2d13ece,
             k_04cafabe9b,
             k_04cb4e0514,
+            k_04cca74b37,
             k_04db88089a,
             k_04dc795829,
             k_04dec5490a,
@@ -15905,6 +16872,7 @@ impl<T: Real> Prepared<T> {
             k_06189ec25a,
             k_063a0faecf,
             k_063ecac384,
+            k_0643902347,
             k_065bec0588,
             k_066327ab0b,
             k_0673b4a0b6,
@@ -15918,6 +16886,10 @@ impl<T: Real> Prepared<T> {
             k_06a339b8f7,
             k_06aedbb2ab,
             k_06b3fe4cfb,
+            k_06bd8b5fa6,
+            k_06bd8e5fa6,
+            k_06bd905fa6,
+            k_06bd915fa6,
             k_06c2dd6cf3,
             k_06c2fc6a9f,
             k_06c38d7605,
@@ -16016,7 +16988,12 @@ impl<T: Real> Prepared<T> {
             k_0a743eb88c,
             k_0a74a743e4,
             k_0a80d0323e,
+            k_0aa4a87167,
             k_0aa760376e,
+            k_0aaae8fcf8,
+            k_0aaaedfcf8,
+            k_0aaaeefcf8,
+            k_0aaaeffcf8,
             k_0ab46c395e,
             k_0abe5cc76b,
             k_0acc0f24a2,
@@ -16045,6 +17022,7 @@ impl<T: Real> Prepared<T> {
             k_0bc83cdc70,
             k_0bce8364ec,
             k_0bd41231b3,
+            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c1b3ed334,
             k_0c1b7b29e6,
@@ -16062,10 +17040,18 @@ impl<T: Real> Prepared<T> {
             k_0c4ac401e0,
             k_0c4b4a798a,
             k_0c575ac085,
+            k_0c8f3663a8,
+            k_0c8f3763a8,
+            k_0c8f3863a8,
+            k_0c8f3d63a9,
             k_0c905b3bff,
             k_0cb0ac5000,
             k_0cb1d67f5f,
             k_0cbd440269,
+            k_0cc1480529,
+            k_0cc14a0529,
+            k_0cc14b0529,
+            k_0cc14d0529,
             k_0ccde6447c,
             k_0cd03d855c,
             k_0cd6b37f21,
@@ -16074,6 +17060,7 @@ impl<T: Real> Prepared<T> {
             k_0d02ed1ef3,
             k_0d073149cd,
             k_0d4188b6c1,
+            k_0d44b098ff,
             k_0d498047c3,
             k_0d5232f899,
             k_0d52aad98d,
@@ -16099,6 +17086,10 @@ impl<T: Real> Prepared<T> {
             k_0ec8d59847,
             k_0eff6fea46,
             k_0f08144c4a,
+            k_0f088dee7d,
+            k_0f0892ee7d,
+            k_0f0893ee7d,
+            k_0f0894ee7d,
             k_0f111fe242,
             k_0f189e8984,
             k_0f1ec55fc3,
@@ -16174,6 +17165,7 @@ impl<T: Real> Prepared<T> {
             k_1208bdbab5,
             k_1209f868cf,
             k_120a8006f9,
+            k_121730c028,
             k_1217365f8e,
             k_121776011a,
             k_121d1862ff,
@@ -16270,6 +17262,10 @@ impl<T: Real> Prepared<T> {
             k_1583826d21,
             k_1590ba15fe,
             k_15eb1c8212,
+            k_15fca30c13,
+            k_15fca40c13,
+            k_15fca50c13,
+            k_15fcaa0c13,
             k_160ed7dbce,
             k_1619574d24,
             k_1621cb23e5,
@@ -16340,6 +17336,8 @@ impl<T: Real> Prepared<T> {
             k_19d46d8eba,
             k_19e2f34dbb,
             k_19e2f44dbb,
+            k_19ea4d0fba,
+            k_19ea4e0fba,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19ee45816b,
@@ -16365,6 +17363,7 @@ impl<T: Real> Prepared<T> {
             k_1a80ee89ed,
             k_1a81568622,
             k_1a85fb319c,
+            k_1a90aecf12,
             k_1a92bb7e81,
             k_1a95f027f3,
             k_1a9c7f88ae,
@@ -16421,6 +17420,10 @@ impl<T: Real> Prepared<T> {
             k_1c8f8ea511,
             k_1c92327cd8,
             k_1c9571b197,
+            k_1c9ec81ce8,
+            k_1c9eca1ce8,
+            k_1c9ecb1ce8,
+            k_1c9ecd1ce8,
             k_1c9f112294,
             k_1cba38dd21,
             k_1cdfb4b79b,
@@ -16429,6 +17432,8 @@ impl<T: Real> Prepared<T> {
             k_1d04107c5c,
             k_1d12b8d746,
             k_1d31f9b5b1,
+            k_1d3f1b4f73,
+            k_1d3f1c4f73,
             k_1d4c8d810d,
             k_1d5994c7a0,
             k_1d8483f946,
@@ -16447,6 +17452,10 @@ impl<T: Real> Prepared<T> {
             k_1e33acfc54,
             k_1e36a14036,
             k_1e5a91bea7,
+            k_1e5dfa9f40,
+            k_1e5dfc9f40,
+            k_1e5dfd9f40,
+            k_1e5dff9f40,
             k_1e70b09540,
             k_1e7a34baed,
             k_1e8b7fae7f,
@@ -16456,11 +17465,13 @@ impl<T: Real> Prepared<T> {
             k_1ec5eefa60,
             k_1ee2abe0b7,
             k_1ee6a44710,
+            k_1eec231cb0,
             k_1ef3401998,
             k_1ef4c630d1,
             k_1f09ed1206,
             k_1f0ee98f34,
             k_1f3efaba4a,
+            k_1f4c2ab43d,
             k_1f596b4fcd,
             k_1f5cc71c0c,
             k_1f68e99801,
@@ -16565,6 +17576,7 @@ impl<T: Real> Prepared<T> {
             k_2320a744a4,
             k_2347087ace,
             k_23476a01ce,
+            k_2366015b23,
             k_236df3f6e2,
             k_2390c21c74,
             k_23a0972521,
@@ -16628,8 +17640,13 @@ impl<T: Real> Prepared<T> {
             k_25ed18cc3b,
             k_25f00f4a42,
             k_25fce18d5b,
+            k_25fe795489,
+            k_25fe7a5489,
+            k_25fe7b5489,
+            k_25fe7c5489,
             k_26008cda10,
             k_26035bd29a,
+            k_2633d01cb4,
             k_263907c8af,
             k_263ada0ad5,
             k_263b762468,
@@ -16659,6 +17676,10 @@ impl<T: Real> Prepared<T> {
             k_27676afdf8,
             k_2772e71809,
             k_277320e22f,
+            k_2782e472b6,
+            k_2782e672b6,
+            k_2782e772b6,
+            k_2782e972b6,
             k_27a0a2f1c4,
             k_27a207a768,
             k_27a3048018,
@@ -16675,6 +17696,10 @@ impl<T: Real> Prepared<T> {
             k_280af17eb8,
             k_280ba9c50c,
             k_282a5c8aab,
+            k_282e0b39c0,
+            k_282e0c39c0,
+            k_282e0d39c0,
+            k_282e0e39c0,
             k_2833036355,
             k_28414f30d1,
             k_28415030d1,
@@ -16685,6 +17710,8 @@ impl<T: Real> Prepared<T> {
             k_2878aeeae7,
             k_28980905af,
             k_289fe7f252,
+            k_28c1a947aa,
+            k_28c1ac47aa,
             k_28ca603269,
             k_28d36c8c0d,
             k_28e2ef8e9a,
@@ -16867,7 +17894,9 @@ impl<T: Real> Prepared<T> {
             k_30dc1ab248,
             k_30dedfde94,
             k_30f008ece0,
+            k_30fd691cbb,
             k_3103f13905,
+            k_3104709fac,
             k_31198dfdb8,
             k_314a9444f0,
             k_3150d010a2,
@@ -16923,6 +17952,10 @@ impl<T: Real> Prepared<T> {
             k_3288be7f58,
             k_329274180e,
             k_32bd581442,
+            k_32c6b28b36,
+            k_32c6b38b36,
+            k_32c6b58b36,
+            k_32c6b88b36,
             k_32d994177a,
             k_32ec025ff8,
             k_32ff832450,
@@ -16975,6 +18008,7 @@ impl<T: Real> Prepared<T> {
             k_34c11ee3e2,
             k_34c59f96a1,
             k_34c75cdfd6,
+            k_34cfeafecf,
             k_34e0b04ffd,
             k_34e7c329db,
             k_34f87544f2,
@@ -16983,6 +18017,10 @@ impl<T: Real> Prepared<T> {
             k_352e9e83ae,
             k_3530842366,
             k_3533257388,
+            k_3533ca9351,
+            k_3533cb9351,
+            k_3533cc9351,
+            k_3533d19351,
             k_353604766c,
             k_353743ff93,
             k_354770734a,
@@ -17067,6 +18105,7 @@ impl<T: Real> Prepared<T> {
             k_3838c8673e,
             k_383fd49b47,
             k_3842eb3abf,
+            k_3845161cbf,
             k_3847a33c15,
             k_387787d1ee,
             k_389c80486e,
@@ -17106,6 +18145,7 @@ impl<T: Real> Prepared<T> {
             k_3a2a821307,
             k_3a2b55e16a,
             k_3a347b2f8e,
+            k_3a3f893f54,
             k_3a451e9288,
             k_3a4dce3eaa,
             k_3a5085de2f,
@@ -17244,9 +18284,13 @@ impl<T: Real> Prepared<T> {
             k_405639035a,
             k_409207c2d0,
             k_409629a5e8,
+            k_409dc7dd46,
+            k_409dc8dd46,
+            k_409dcadd46,
             k_40a6ab745a,
             k_40a8da8046,
             k_40b9b0d3a1,
+            k_40bd7814d1,
             k_40c77379bb,
             k_40f95b1008,
             k_40fcb65553,
@@ -17256,6 +18300,7 @@ impl<T: Real> Prepared<T> {
             k_4105ca6987,
             k_410c79d6b7,
             k_410d9ac3b7,
+            k_410e6e735c,
             k_411519a67e,
             k_41275cc5db,
             k_41336bdf79,
@@ -17288,6 +18333,7 @@ impl<T: Real> Prepared<T> {
             k_427c9b9fad,
             k_427e7698a9,
             k_42818f8be0,
+            k_4283d603a8,
             k_42a4ad89b5,
             k_42b969de7f,
             k_42cce940a8,
@@ -17379,6 +18425,7 @@ impl<T: Real> Prepared<T> {
             k_4623072c6f,
             k_4627ecea1d,
             k_4637c3ad6b,
+            k_4637e05466,
             k_46393eabee,
             k_4650c232b7,
             k_46555bde1a,
@@ -17546,6 +18593,7 @@ impl<T: Real> Prepared<T> {
             k_4dcaed4fc1,
             k_4de39f6dfb,
             k_4de704b7aa,
+            k_4df8850817,
             k_4e0802f7cd,
             k_4e10a6b380,
             k_4e289e5fca,
@@ -17686,6 +18734,8 @@ impl<T: Real> Prepared<T> {
             k_52c7395f50,
             k_52e9578d88,
             k_52eff82aac,
+            k_5304411e89,
+            k_5304431e89,
             k_53048928b5,
             k_5324a87cf7,
             k_5327328cda,
@@ -17695,6 +18745,7 @@ impl<T: Real> Prepared<T> {
             k_5330672101,
             k_5340ab7ac3,
             k_5365a69986,
+            k_53af721c0f,
             k_53b47fd103,
             k_53c235d842,
             k_53c303a22a,
@@ -17792,6 +18843,10 @@ impl<T: Real> Prepared<T> {
             k_5735f342f9,
             k_573e644831,
             k_574c9580cb,
+            k_575ce5e652,
+            k_575ce6e652,
+            k_575ce7e652,
+            k_575cece652,
             k_575f4d89b6,
             k_577867e72e,
             k_5779a7dfb9,
@@ -17874,6 +18929,7 @@ impl<T: Real> Prepared<T> {
             k_5a3f1f68a2,
             k_5a449d7d1f,
             k_5a470ac555,
+            k_5a4caae0f8,
             k_5a5631cfeb,
             k_5a80e1380f,
             k_5a80e4380f,
@@ -17886,6 +18942,10 @@ impl<T: Real> Prepared<T> {
             k_5aa1e360ef,
             k_5ac37c3d00,
             k_5ad599cc9c,
+            k_5ad8f6d92c,
+            k_5ad8f8d92c,
+            k_5ad8f9d92c,
+            k_5ad8fbd92c,
             k_5adbfc2b57,
             k_5ae6e86557,
             k_5af02d3663,
@@ -17915,6 +18975,7 @@ impl<T: Real> Prepared<T> {
             k_5be0e50aa6,
             k_5bfe977bd4,
             k_5c101be8c2,
+            k_5c111de8e9,
             k_5c2691257c,
             k_5c37527d04,
             k_5c3ad8745b,
@@ -17942,6 +19003,10 @@ impl<T: Real> Prepared<T> {
             k_5d2deecb28,
             k_5d35e26df4,
             k_5d38c995c2,
+            k_5d4218d49e,
+            k_5d421bd49e,
+            k_5d421dd49e,
+            k_5d421ed49e,
             k_5d61629a6f,
             k_5d716373a6,
             k_5d798c382a,
@@ -17980,6 +19045,7 @@ impl<T: Real> Prepared<T> {
             k_5f382d36fa,
             k_5f3bd96891,
             k_5f44c1019f,
+            k_5f4aa876e5,
             k_5f511b607d,
             k_5f5a889a86,
             k_5f5e8ebaa1,
@@ -18000,6 +19066,7 @@ impl<T: Real> Prepared<T> {
             k_5feeacf18c,
             k_5ff19d129e,
             k_5fff2dc21c,
+            k_600198aad7,
             k_60090b80b5,
             k_6013f2355f,
             k_6018afb449,
@@ -18104,12 +19171,14 @@ impl<T: Real> Prepared<T> {
             k_6359dcd9f7,
             k_6392e76444,
             k_6399695572,
+            k_639f967c68,
             k_63a0f8a0a5,
             k_63a169ad25,
             k_63a6059774,
             k_63a903dd21,
             k_63ac459b54,
             k_63b5ea84fd,
+            k_63e509ca0c,
             k_63fec39dea,
             k_64048b49c1,
             k_640ebbeea6,
@@ -18135,6 +19204,10 @@ impl<T: Real> Prepared<T> {
             k_64cb05f7ac,
             k_64ce5bad7f,
             k_64db83b73c,
+            k_64ded20da2,
+            k_64ded30da2,
+            k_64ded40da2,
+            k_64ded50da2,
             k_64e1ac487a,
             k_64e4cdd727,
             k_64fcc4ac93,
@@ -18144,6 +19217,7 @@ impl<T: Real> Prepared<T> {
             k_65205389a2,
             k_65268079c4,
             k_652fb87bd5,
+            k_6533460638,
             k_6540907dce,
             k_6552b1ade0,
             k_6554d7a156,
@@ -18155,6 +19229,10 @@ impl<T: Real> Prepared<T> {
             k_657e389d9d,
             k_65840a01ef,
             k_6599e757e6,
+            k_659fd91b53,
+            k_659fde1b53,
+            k_659fdf1b53,
+            k_659fe01b53,
             k_65a0dd5a56,
             k_65a2dbd5de,
             k_65a31a6ad7,
@@ -18188,6 +19266,10 @@ impl<T: Real> Prepared<T> {
             k_67214f5f11,
             k_672b28d3ba,
             k_6733ea8ba6,
+            k_6736d69731,
+            k_6736d79731,
+            k_6736d89731,
+            k_6736d99731,
             k_673d456fc2,
             k_6751b109fb,
             k_675205d12d,
@@ -18228,6 +19310,10 @@ impl<T: Real> Prepared<T> {
             k_68f4dc1c56,
             k_68f610d941,
             k_68f78b781e,
+            k_68fa902416,
+            k_68fa922416,
+            k_68fa932416,
+            k_68fa952416,
             k_68fffd0370,
             k_68fffe0370,
             k_68ffff0370,
@@ -18256,6 +19342,7 @@ impl<T: Real> Prepared<T> {
             k_6a1d1ba1fe,
             k_6a272ea8c9,
             k_6a325ff932,
+            k_6a5c34ec19,
             k_6a64648c66,
             k_6a6aa25799,
             k_6a6ca5e309,
@@ -18281,6 +19368,7 @@ impl<T: Real> Prepared<T> {
             k_6ad68f5eb8,
             k_6adc632f4e,
             k_6aeef0126d,
+            k_6b01cee5fc,
             k_6b0797f0df,
             k_6b1d860206,
             k_6b20bb0152,
@@ -18310,6 +19398,9 @@ impl<T: Real> Prepared<T> {
             k_6c27df4f69,
             k_6c33cc031e,
             k_6c3ab502ed,
+            k_6c3e37b6f5,
+            k_6c3e38b6f5,
+            k_6c3e39b6f5,
             k_6c4bdc128b,
             k_6c5a97e13b,
             k_6c77e94c7f,
@@ -18358,6 +19449,7 @@ impl<T: Real> Prepared<T> {
             k_6e20c9869a,
             k_6e2b64f99b,
             k_6e32d3ce99,
+            k_6e341a79a9,
             k_6e3b2da709,
             k_6e46ff2462,
             k_6e55723739,
@@ -18376,6 +19468,8 @@ impl<T: Real> Prepared<T> {
             k_6ec4627d78,
             k_6ec596f1dd,
             k_6ed44fe8eb,
+            k_6edd484365,
+            k_6edd494365,
             k_6ee2bf789c,
             k_6ee3ae054d,
             k_6ee492f50a,
@@ -18458,6 +19552,10 @@ impl<T: Real> Prepared<T> {
             k_719070058b,
             k_71bf6e231e,
             k_71c45de9a4,
+            k_71d458f691,
+            k_71d459f691,
+            k_71d45bf691,
+            k_71d45ef691,
             k_71d823114c,
             k_71f6737dff,
             k_7217da1f72,
@@ -18565,6 +19663,10 @@ impl<T: Real> Prepared<T> {
             k_777493ba3b,
             k_777a7f7f1f,
             k_778fe532e9,
+            k_779b6e5cf6,
+            k_779b735cf6,
+            k_779b745cf6,
+            k_779b755cf6,
             k_77a3e02774,
             k_77a768a86d,
             k_77bd1b4803,
@@ -18595,6 +19697,7 @@ impl<T: Real> Prepared<T> {
             k_78d93065a4,
             k_78d93165a4,
             k_78d93365a4,
+            k_78ec0ac5dd,
             k_78f88d30e9,
             k_791ae5efad,
             k_791dd1bc08,
@@ -18685,6 +19788,8 @@ impl<T: Real> Prepared<T> {
             k_7d1d729b00,
             k_7d28a57c4a,
             k_7d3446143a,
+            k_7d36761c3b,
+            k_7d36791c3b,
             k_7d51887a5e,
             k_7d518d7a5e,
             k_7d5bea5a1c,
@@ -18967,6 +20072,7 @@ impl<T: Real> Prepared<T> {
             k_88d3e3da30,
             k_88dc53ad85,
             k_88e67c5112,
+            k_88e9e1c57c,
             k_88f72f8a84,
             k_8915ac3eb0,
             k_89172572b3,
@@ -18988,6 +20094,10 @@ impl<T: Real> Prepared<T> {
             k_8a0ec0f2de,
             k_8a0f81b9c2,
             k_8a1953143e,
+            k_8a3ed26f2b,
+            k_8a3ed36f2b,
+            k_8a3ed46f2b,
+            k_8a3ed96f2b,
             k_8a4db29350,
             k_8a573fbad7,
             k_8a750baa85,
@@ -18999,6 +20109,7 @@ impl<T: Real> Prepared<T> {
             k_8ac3621ba3,
             k_8ac61c88dc,
             k_8ad48da548,
+            k_8ad85435e5,
             k_8adfb8a1cf,
             k_8aedcd0a46,
             k_8af8367f96,
@@ -19032,6 +20143,10 @@ impl<T: Real> Prepared<T> {
             k_8c05de0e1a,
             k_8c0661c9a1,
             k_8c12f52af7,
+            k_8c156f7270,
+            k_8c15717270,
+            k_8c15727270,
+            k_8c15747270,
             k_8c2028f00f,
             k_8c34c88e4a,
             k_8c50c13c9e,
@@ -19141,6 +20256,7 @@ impl<T: Real> Prepared<T> {
             k_90c76e5789,
             k_90d1ff6969,
             k_90e85e154e,
+            k_90ed428cd7,
             k_90f85703b1,
             k_9101be808c,
             k_9101dcce3d,
@@ -19173,6 +20289,10 @@ impl<T: Real> Prepared<T> {
             k_92622eac4d,
             k_926233ac4d,
             k_926234ac4d,
+            k_927f9bd8d6,
+            k_927f9cd8d6,
+            k_927f9dd8d6,
+            k_927f9ed8d6,
             k_928dec0cf9,
             k_928f4ea967,
             k_929a6f5698,
@@ -19247,6 +20367,8 @@ impl<T: Real> Prepared<T> {
             k_95a12325e2,
             k_95a6fcf20a,
             k_95a811e614,
+            k_95b1c72ee3,
+            k_95b1c82ee3,
             k_95c7d497b5,
             k_95f19b9157,
             k_95f44aef93,
@@ -19286,6 +20408,11 @@ impl<T: Real> Prepared<T> {
             k_9715c40eca,
             k_9715ca0eca,
             k_9715cb0eca,
+            k_972420b7c3,
+            k_974465025b,
+            k_974468025b,
+            k_97446a025b,
+            k_97446b025b,
             k_974bb3a085,
             k_9751aed636,
             k_9757e6d817,
@@ -19407,6 +20534,7 @@ impl<T: Real> Prepared<T> {
             k_9cb78e4c62,
             k_9cbd5016e9,
             k_9ce155254e,
+            k_9ce1d18d55,
             k_9cf0f9d462,
             k_9d03b4b015,
             k_9d0d029147,
@@ -19570,6 +20698,10 @@ impl<T: Real> Prepared<T> {
             k_a3bd8a6a3f,
             k_a3decc96cb,
             k_a3e212a7b7,
+            k_a3e79d6b13,
+            k_a3e79e6b13,
+            k_a3e79f6b13,
+            k_a3e7a06b13,
             k_a3e9174f43,
             k_a3f51f8265,
             k_a3ff2d8f89,
@@ -19611,6 +20743,7 @@ impl<T: Real> Prepared<T> {
             k_a57567d6b8,
             k_a57569d6b8,
             k_a5756cd6b8,
+            k_a57a481143,
             k_a57efde10c,
             k_a58251a1c9,
             k_a58783f7d4,
@@ -19711,6 +20844,10 @@ impl<T: Real> Prepared<T> {
             k_a9dc816a8d,
             k_a9ea892cc9,
             k_a9ee9df062,
+            k_a9f52d44fc,
+            k_a9f52e44fc,
+            k_a9f52f44fc,
+            k_a9f53044fc,
             k_aa05ff8b1e,
             k_aa0dd07922,
             k_aa1ef169bd,
@@ -19761,6 +20898,10 @@ impl<T: Real> Prepared<T> {
             k_ab7975653b,
             k_ab7976653b,
             k_ab7977653b,
+            k_ab7b9d0d1c,
+            k_ab7b9e0d1c,
+            k_ab7ba00d1c,
+            k_ab7ba30d1c,
             k_ab876d30b5,
             k_aba31e26d0,
             k_aba8daf191,
@@ -19780,11 +20921,16 @@ impl<T: Real> Prepared<T> {
             k_ac2f70ebed,
             k_ac2f71ebed,
             k_ac2f72ebed,
+            k_ac44f88863,
+            k_ac44fa8863,
+            k_ac44fb8863,
+            k_ac44fd8863,
             k_ac4bbf7363,
             k_ac4de3f96d,
             k_ac857e27bd,
             k_ac86cb3b3f,
             k_ac966d0f04,
+            k_ac9e9a7777,
             k_aca010a2fc,
             k_acaba4e9b9,
             k_acc4b8ed38,
@@ -19816,6 +20962,10 @@ impl<T: Real> Prepared<T> {
             k_adc7eaeda4,
             k_adc8cf0794,
             k_adc8d00794,
+            k_addcb2737e,
+            k_addcb7737e,
+            k_addcb8737e,
+            k_addcb9737e,
             k_adfede41b8,
             k_ae00c508a5,
             k_ae07133a0c,
@@ -19887,6 +21037,7 @@ impl<T: Real> Prepared<T> {
             k_b0bc8ce97e,
             k_b0c0c37cc4,
             k_b101ebe321,
+            k_b1189d3b26,
             k_b118d79969,
             k_b121780483,
             k_b14340b226,
@@ -19972,6 +21123,9 @@ impl<T: Real> Prepared<T> {
             k_b4005776e8,
             k_b408d111d2,
             k_b408d286aa,
+            k_b411666d12,
+            k_b411686d12,
+            k_b411696d12,
             k_b4380c2040,
             k_b44784086f,
             k_b449bd4ec0,
@@ -20120,6 +21274,10 @@ impl<T: Real> Prepared<T> {
             k_ba3c625e97,
             k_ba3d509a80,
             k_ba4022b846,
+            k_ba53c8b857,
+            k_ba53c9b857,
+            k_ba53cab857,
+            k_ba53cbb857,
             k_ba56a25ebd,
             k_ba5e7efa8f,
             k_ba6099f212,
@@ -20159,6 +21317,7 @@ impl<T: Real> Prepared<T> {
             k_bc34b99013,
             k_bc461886ba,
             k_bc461986ba,
+            k_bc5612552c,
             k_bc6a68847d,
             k_bc74fe2407,
             k_bc7a7a0afe,
@@ -20238,6 +21397,7 @@ impl<T: Real> Prepared<T> {
             k_be88c0a73c,
             k_be8aa91207,
             k_be96741868,
+            k_be9c746199,
             k_bea5afea2a,
             k_beb1f3b439,
             k_beb22ed281,
@@ -20254,6 +21414,10 @@ impl<T: Real> Prepared<T> {
             k_bf32bd6b4f,
             k_bf3eb1cbc9,
             k_bf3ecbe881,
+            k_bf4b77373c,
+            k_bf4b7c373c,
+            k_bf4b7d373c,
+            k_bf4b7e373c,
             k_bf5283a7f9,
             k_bf5f7d9282,
             k_bf661a5b37,
@@ -20261,6 +21425,7 @@ impl<T: Real> Prepared<T> {
             k_bf6e2468cd,
             k_bf6f5e0e10,
             k_bf7e270461,
+            k_bf96d479d8,
             k_bf9c2043d1,
             k_bfc1a5ef55,
             k_bfc9befed6,
@@ -20324,6 +21489,7 @@ impl<T: Real> Prepared<T> {
             k_c1ba39a735,
             k_c1be1e3a4f,
             k_c1c3c18969,
+            k_c1c5c6caf5,
             k_c1c7a72353,
             k_c1d139ebd1,
             k_c1d3a97da1,
@@ -20460,6 +21626,7 @@ impl<T: Real> Prepared<T> {
             k_c795a75cdb,
             k_c7a59b8258,
             k_c7c86c3066,
+            k_c7d0be12b8,
             k_c7da0162eb,
             k_c7e9a292ac,
             k_c7ec6c175d,
@@ -20470,6 +21637,10 @@ impl<T: Real> Prepared<T> {
             k_c83a573deb,
             k_c83a583deb,
             k_c83e02c913,
+            k_c84541ec11,
+            k_c84542ec11,
+            k_c84543ec11,
+            k_c84544ec11,
             k_c84974bca6,
             k_c851a1fd6c,
             k_c85dfa7e2d,
@@ -20508,6 +21679,7 @@ impl<T: Real> Prepared<T> {
             k_ca23c1be3c,
             k_ca23e955af,
             k_ca3bf7aeec,
+            k_ca48a0bf4f,
             k_ca4d613a4b,
             k_ca4ef266d6,
             k_ca6575247c,
@@ -20607,6 +21779,7 @@ impl<T: Real> Prepared<T> {
             k_cdf34a7588,
             k_cdf87368d5,
             k_ce01f6ceae,
+            k_ce06ebf7bd,
             k_ce098bd516,
             k_ce098cd516,
             k_ce0c19f273,
@@ -20637,16 +21810,23 @@ impl<T: Real> Prepared<T> {
             k_cef7ffb517,
             k_cf05ec29de,
             k_cf06641b10,
+            k_cf11399ca0,
+            k_cf113a9ca0,
+            k_cf113b9ca0,
+            k_cf11409ca0,
             k_cf1a7206bc,
             k_cf1db5e33d,
             k_cf1f7feeb4,
             k_cf2862ad59,
+            k_cf33f712bc,
             k_cf3cf14884,
             k_cf3cf44884,
             k_cf3cf64884,
             k_cf3cf74884,
             k_cf4feac765,
             k_cf64fb6c5d,
+            k_cf6b891729,
+            k_cf6b8c1729,
             k_cf71f1f85c,
             k_cf8edf42e4,
             k_cf958b6eff,
@@ -20697,6 +21877,9 @@ impl<T: Real> Prepared<T> {
             k_d1b39a560e,
             k_d1b5f461c7,
             k_d1ba315f2f,
+            k_d1be257e0f,
+            k_d1be267e0f,
+            k_d1be277e0f,
             k_d1c27f0282,
             k_d1d17ff404,
             k_d1dbdac2f6,
@@ -20718,6 +21901,10 @@ impl<T: Real> Prepared<T> {
             k_d24480db43,
             k_d24dfdb2ee,
             k_d2683e73d0,
+            k_d26a3ef2e6,
+            k_d26a41f2e6,
+            k_d26a43f2e6,
+            k_d26a44f2e6,
             k_d26d899153,
             k_d27371b2d0,
             k_d276797b97,
@@ -20740,7 +21927,9 @@ impl<T: Real> Prepared<T> {
             k_d31a1be364,
             k_d333c2796a,
             k_d357e34cbf,
+            k_d368dca297,
             k_d369aea374,
+            k_d371e9320c,
             k_d3747d6510,
             k_d38371205f,
             k_d38e1539ad,
@@ -20794,6 +21983,7 @@ impl<T: Real> Prepared<T> {
             k_d5d43ea0b7,
             k_d5ec1792b9,
             k_d5f6a91a70,
+            k_d5fd27f1af,
             k_d6149977ee,
             k_d6177b1277,
             k_d6300533bd,
@@ -20836,6 +22026,8 @@ impl<T: Real> Prepared<T> {
             k_d7df7653a9,
             k_d7ec88aeeb,
             k_d7f8bd430e,
+            k_d7f8c459d9,
+            k_d7f8c759d9,
             k_d80842bf63,
             k_d80843bf63,
             k_d80844bf63,
@@ -21013,6 +22205,8 @@ impl<T: Real> Prepared<T> {
             k_e0079c992d,
             k_e008fdf413,
             k_e01acc7f02,
+            k_e020d64388,
+            k_e020d94388,
             k_e0383c1bdd,
             k_e064842638,
             k_e06c4a56ec,
@@ -21030,6 +22224,7 @@ impl<T: Real> Prepared<T> {
             k_e1125e5175,
             k_e1173573c0,
             k_e121c59a60,
+            k_e12a4d12c6,
             k_e138d48de0,
             k_e13d2f506d,
             k_e140668402,
@@ -21061,6 +22256,8 @@ impl<T: Real> Prepared<T> {
             k_e283b1b900,
             k_e2906ace47,
             k_e2922d2bf1,
+            k_e296ea8867,
+            k_e296ed8867,
             k_e29de2d0a8,
             k_e2a0ee456a,
             k_e2af377157,
@@ -21168,6 +22365,8 @@ impl<T: Real> Prepared<T> {
             k_e772c1c18b,
             k_e772c3c18b,
             k_e7766d7458,
+            k_e79fb363f2,
+            k_e79fb463f2,
             k_e7a66c54e1,
             k_e7b6c2620d,
             k_e7b6c5620d,
@@ -21189,6 +22388,7 @@ impl<T: Real> Prepared<T> {
             k_e8adafc70a,
             k_e8cc2ab789,
             k_e8d870733c,
+            k_e8f1d893bd,
             k_e9090d1567,
             k_e90c922bb2,
             k_e91a558ded,
@@ -21217,6 +22417,10 @@ impl<T: Real> Prepared<T> {
             k_ea3be3144e,
             k_ea45958062,
             k_ea494d2ecb,
+            k_ea534b4dcc,
+            k_ea534d4dcc,
+            k_ea534e4dcc,
+            k_ea53504dcc,
             k_ea556beec5,
             k_ea5fbfc73e,
             k_ea7379b339,
@@ -21235,8 +22439,10 @@ impl<T: Real> Prepared<T> {
             k_eaf0639f50,
             k_eaf179f60e,
             k_eb325c26e5,
+            k_eb509e625d,
             k_eb5b894048,
             k_eb62bdae09,
+            k_eb69de3ec0,
             k_eb9305c829,
             k_eb9b3c3fef,
             k_eb9bc41a2a,
@@ -21265,6 +22471,10 @@ impl<T: Real> Prepared<T> {
             k_ec8601cdfa,
             k_eca312d0f6,
             k_ecbcc6884d,
+            k_ecc58672f7,
+            k_ecc58b72f7,
+            k_ecc58c72f7,
+            k_ecc58d72f7,
             k_ecd5583adf,
             k_ecd77f1e09,
             k_ecf9208f83,
@@ -21330,6 +22540,8 @@ impl<T: Real> Prepared<T> {
             k_eff5015cf9,
             k_effbd563c3,
             k_f012f97c48,
+            k_f01529cf37,
+            k_f0152acf37,
             k_f02511b46a,
             k_f025c14170,
             k_f025c64170,
@@ -21351,6 +22563,10 @@ impl<T: Real> Prepared<T> {
             k_f0ef7cbdc9,
             k_f116047ded,
             k_f11fda3b15,
+            k_f12d6d8d91,
+            k_f12d6f8d91,
+            k_f12d708d91,
+            k_f12d728d91,
             k_f1334615f7,
             k_f145e5a2f3,
             k_f159c4c1ca,
@@ -21359,6 +22575,10 @@ impl<T: Real> Prepared<T> {
             k_f18a60c1a8,
             k_f18ebf4675,
             k_f196e3b62f,
+            k_f1ab2ce7c8,
+            k_f1ab2de7c8,
+            k_f1ab2ee7c8,
+            k_f1ab2fe7c8,
             k_f1af14651c,
             k_f1b5272bd4,
             k_f1bf398ecd,
@@ -21387,8 +22607,10 @@ impl<T: Real> Prepared<T> {
             k_f29659d3ee,
             k_f2965bd3ee,
             k_f2965ed3ee,
+            k_f298cb6260,
             k_f29ef41453,
             k_f2accf0b2a,
+            k_f2b1eb3ec4,
             k_f2d5fb9113,
             k_f2ded64376,
             k_f2e145e6bf,
@@ -21421,6 +22643,7 @@ impl<T: Real> Prepared<T> {
             k_f3c0e9d281,
             k_f3cdddabcd,
             k_f3d16ec568,
+            k_f3d5bca868,
             k_f3e8017546,
             k_f3f6cba537,
             k_f4074546b6,
@@ -21441,6 +22664,7 @@ impl<T: Real> Prepared<T> {
             k_f4d9b47510,
             k_f4db6e0934,
             k_f4de0ae233,
+            k_f4f0ad158e,
             k_f5066fe995,
             k_f511bb72a9,
             k_f51b9fc17d,
@@ -21479,6 +22703,9 @@ impl<T: Real> Prepared<T> {
             k_f6427aedd2,
             k_f64ec52a34,
             k_f653ebf579,
+            k_f65622323c,
+            k_f65623323c,
+            k_f65625323c,
             k_f65d1a7d03,
             k_f66ae28846,
             k_f6756442d2,
@@ -21487,6 +22714,7 @@ impl<T: Real> Prepared<T> {
             k_f68ac15c0e,
             k_f691c09c70,
             k_f691faa711,
+            k_f697b3ee5e,
             k_f69c05683b,
             k_f69e8528a9,
             k_f6ac9d3d51,
@@ -21574,6 +22802,8 @@ impl<T: Real> Prepared<T> {
             k_f9d9faa03c,
             k_f9f086f221,
             k_f9f7e70195,
+            k_fa15243ec8,
+            k_fa1e7a4b31,
             k_fa2a62c523,
             k_fa2a64c523,
             k_fa2a65c523,
@@ -21588,6 +22818,7 @@ impl<T: Real> Prepared<T> {
             k_fa6d4c7a5e,
             k_fa71d956a7,
             k_fa7256cd20,
+            k_fa83c012d4,
             k_fa874373fe,
             k_fa874573fe,
             k_fa874673fe,
@@ -21687,6 +22918,11 @@ impl<T: Real> Prepared<T> {
             k_fe755e5b7c,
             k_fe755f5b7c,
             k_fe7d219df6,
+            k_fe83e9a86f,
+            k_fe87119fed,
+            k_fe87129fed,
+            k_fe87139fed,
+            k_fe87189fed,
             k_fe8bc424e5,
             k_fe96017ac4,
             k_feabd37a03,
@@ -21768,7 +23004,7 @@ impl<T: Real> Prepared<T> {
 ///- `33`: f[5] (equation of xi5)
 ///- `34`: f[6] (equation of xi6)
 ///
-///Total ops: 1530 per call (769 hoisted to `Prepared::new`; 18307 in the expression trees before elimination).
+///Total ops: 1530 per call (760 hoisted to `Prepared::new`; 18307 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -22989,7 +24225,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 706 per call (718 hoisted to `Prepared::new`; 8498 in the expression trees before elimination).
+///Total ops: 706 per call (707 hoisted to `Prepared::new`; 8498 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -23601,7 +24837,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 804 per call (698 hoisted to `Prepared::new`; 8483 in the expression trees before elimination).
+///Total ops: 804 per call (691 hoisted to `Prepared::new`; 8483 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -24369,7 +25605,7 @@ pub fn forces<T: Real>(
 ///- `26`: K[5][6] = d2V/dxi5dxi6
 ///- `27`: K[6][6] = d2V/dxi6dxi6
 ///
-///Total ops: 554 per call (439 hoisted to `Prepared::new`; 7352 in the expression trees before elimination).
+///Total ops: 554 per call (437 hoisted to `Prepared::new`; 7352 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -24956,7 +26192,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 117 per call (63 hoisted to `Prepared::new`; 494 in the expression trees before elimination).
+///Total ops: 117 per call (61 hoisted to `Prepared::new`; 494 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -25088,6 +26324,431 @@ pub fn outputs<T: Real>(
         t_3ae8d74f8c,
     ]
 }
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
+///- `9`: cylinder_force
+///
+///Total ops: 52 per call (75 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 10] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let xi6 = q[6];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_182e6509fe = pre.k_78ec0ac5dd * xi0;
+    let t_1c5ba4d2e9 = dxi0 * pre.k_1a90aecf12;
+    let t_3c8c4144b8 = pre.k_0643902347 * xi1;
+    let t_d6000ec042 = dxi1 * pre.k_40bd7814d1;
+    let t_8aa8adf1e9 = t_182e6509fe + t_1c5ba4d2e9 + t_3c8c4144b8 + t_d6000ec042;
+    let t_7cd5f6177a = contact_a * t_8aa8adf1e9;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_953dabd85f = dxi0 * pre.k_6a5c34ec19;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_db88035b16 = dxi1 * pre.k_bf96d479d8;
+    let t_b36a58760f = t_2e68d3eec3 + t_953dabd85f + t_bb6126351b + t_db88035b16;
+    let t_688193caa1 = contact_d * t_b36a58760f;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
+    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
+    let t_6abab6a1c8 = pre.k_5d421bd49e * xi6;
+    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_9e2e0daf2f = t_0ee6b0cd89 + t_6abab6a1c8 + t_c0ffc4112b + t_fa6cbe8c47;
+    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
+    let t_8d03741065 = pre.k_ba53c8b857 * xi6;
+    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_8ec9b030c9 = t_1148ec46ba + t_8d03741065 + t_d4b55c955d + t_f1020ff8b8;
+    let t_2e438f408a = pre.k_97446b025b * xi5;
+    let t_40cbabba19 = pre.k_974468025b * xi6;
+    let t_691ce00b0a = pre.k_97446a025b * xi4;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    let t_813b756dc6 = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_fc7620161a;
+    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
+    let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
+    let t_1236433268 = t_007aeb9e2c + t_5e23a527e0;
+    let t_1a52d9afce = pre.k_d7f8c759d9 * xi6;
+    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
+    let t_de3ecac66e = t_1a52d9afce + t_30dbd71ed6;
+    let t_1163d11c5b = pre.k_f65625323c * xi6;
+    let t_37788ab023 = pre.k_f65623323c * xi4;
+    let t_bc7207f146 = pre.k_f65622323c * xi5;
+    let t_28c8f013f9 = t_1163d11c5b + t_37788ab023 + t_bc7207f146;
+    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    [
+        t_7cd5f6177a,
+        t_688193caa1,
+        t_1b92fdf2a4,
+        t_9e2e0daf2f,
+        t_8ec9b030c9,
+        t_813b756dc6,
+        t_1236433268,
+        t_de3ecac66e,
+        t_28c8f013f9,
+        t_ee1de1aaed,
+    ]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_shear_force_at_pivot
+///- `7`: d/dt ramp_shear_force_below_support
+///- `8`: d/dt ramp_shear_force_above_support
+///- `9`: d/dt cylinder_force
+///
+///Total ops: 52 per call (75 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 10] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let dxi5 = v[5];
+    let dxi6 = v[6];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let a0 = a[0];
+    let a1 = a[1];
+    let t_1a3318d8be = dxi0 * pre.k_d368dca297;
+    let t_3026796a7a = a0 * pre.k_6edd494365;
+    let t_823aab4e42 = dxi1 * pre.k_be9c746199;
+    let t_d850486fc3 = a1 * pre.k_6edd484365;
+    let t_5356640638 = t_1a3318d8be + t_3026796a7a + t_823aab4e42 + t_d850486fc3;
+    let t_0edc3e2003 = contact_a * t_5356640638;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_42b1683962 = a1 * pre.k_e79fb363f2;
+    let t_7fa50495af = a0 * pre.k_e79fb463f2;
+    let t_7a976db992 = t_0edc2e8166 + t_41a068838a + t_42b1683962 + t_7fa50495af;
+    let t_acef1afb4d = contact_d * t_7a976db992;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
+    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
+    let t_bc3d39c880 = dxi6 * pre.k_0aaaedfcf8;
+    let t_c9d89885a1 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d + t_bc3d39c880;
+    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
+    let t_c05cf41444 = dxi6 * pre.k_8a3ed46f2b;
+    let t_ca0427195b = t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5 + t_c05cf41444;
+    let t_2546f6346f = dxi6 * pre.k_0f0892ee7d;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
+    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
+    let t_1ca06d5bfb = t_2546f6346f + t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
+    let t_03497074ea = dxi5 * pre.k_cf6b891729;
+    let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
+    let t_4410c764f2 = t_03497074ea + t_39a161ed78;
+    let t_491c5a8c09 = dxi6 * pre.k_e296ea8867;
+    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
+    let t_983de48f0b = t_491c5a8c09 + t_8441c3fc88;
+    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
+    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
+    let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
+    let t_b2133b6141 = t_3bc7b321b2 + t_ec8517d277 + t_ee9d2daf79;
+    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    [
+        t_0edc3e2003,
+        t_acef1afb4d,
+        t_dded330566,
+        t_c9d89885a1,
+        t_ca0427195b,
+        t_1ca06d5bfb,
+        t_4410c764f2,
+        t_983de48f0b,
+        t_b2133b6141,
+        t_f705514ebd,
+    ]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 154 per call (260 hoisted to `Prepared::new`; 1251 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let xi6 = q[6];
+    let t_5cb020be3b = pre.k_a9f52d44fc * xi6;
+    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
+    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_5fca6fccf9 = t_5cb020be3b + t_c00475d0b8 + t_cf3a34a9af + t_d519c4bc8d;
+    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_b018f89da4 = pre.k_f1ab2fe7c8 * xi6;
+    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
+    let t_37d41520ae = t_0b5c569022 + t_1e6c678dd5 + t_b018f89da4 + t_eb8b50aa17;
+    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
+    let t_e683d2b0c1 = pre.k_ac44fd8863 * xi6;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
+    let t_cc19a39e8e = t_44ed47d3ff + t_e683d2b0c1 + t_e844a24b05 + t_ea9b564bc8;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_38ed30c7f9 = pre.k_d26a41f2e6 * xi6;
+    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
+    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
+    let t_ac3e73f1a2 = t_20c78c1e0c + t_38ed30c7f9 + t_8fc28d1ce3 + t_c0e666dd8b;
+    let t_298a0d2c4c = pre.k_779b735cf6 * xi6;
+    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
+    let t_57fa2262bf = t_298a0d2c4c + t_86c9d5b719 + t_abffb0b85d + t_dd79fd8190;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
+    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
+    let t_f481c5dd4c = pre.k_15fca50c13 * xi6;
+    let t_42a211895b = t_89cf42c479 + t_d67a06fa94 + t_f4417cff39 + t_f481c5dd4c;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
+    let t_7a333276ff = pre.k_71d45bf691 * xi6;
+    let t_90b116b188 = pre.k_71d459f691 * xi4;
+    let t_75b7bc0c51 = t_0d5e288f57 + t_0fe4f15d94 + t_7a333276ff + t_90b116b188;
+    let t_2a517d1e5b = pre.k_f12d6d8d91 * xi6;
+    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
+    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_079edc7dc0 = t_2a517d1e5b + t_2e44412a77 + t_9f8798b6b9 + t_dbee9a58ad;
+    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
+    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_b917c9994e = pre.k_64ded20da2 * xi6;
+    let t_9ec41dd76c = t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41 + t_b917c9994e;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
+    let t_88c2c70463 = pre.k_282e0e39c0 * xi6;
+    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
+    let t_e3d11b234d = t_2948086b4b + t_3aa2b691d6 + t_88c2c70463 + t_e3821419bd;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
+    let t_e59d328b6b = pre.k_fe87129fed * xi5;
+    let t_f430f1dced = pre.k_fe87139fed * xi6;
+    let t_3b7b831f52 = t_84a277091c + t_a5bd42b05c + t_e59d328b6b + t_f430f1dced;
+    let t_0ab23765c6 = pre.k_addcb7737e * xi6;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_36ab9e308c = pre.k_addcb9737e * xi4;
+    let t_6151899f68 = pre.k_addcb8737e * xi5;
+    let t_3f7753b032 = t_0ab23765c6 + t_159228a50b + t_36ab9e308c + t_6151899f68;
+    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
+    let t_3c26d815e6 = pre.k_2782e472b6 * xi6;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_768f46e49e = pre.k_2782e672b6 * xi4;
+    let t_b0d271c448 = t_04c7d4b96c + t_3c26d815e6 + t_51fac20eef + t_768f46e49e;
+    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
+    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
+    let t_94fac35a05 = pre.k_ab7ba00d1c * xi6;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_e216cc48df = t_2916b873e1 + t_6bc31f6d6b + t_94fac35a05 + t_d55c126845;
+    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
+    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_b4dd17c3f1 = pre.k_25fe7c5489 * xi6;
+    let t_c845ce4a4e = t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef + t_b4dd17c3f1;
+    let t_2096ad977a = pre.k_927f9bd8d6 * xi6;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
+    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
+    let t_f3a394744a = t_2096ad977a + t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a;
+    let t_11a67c2dc6 = pre.k_06bd8e5fa6 * xi6;
+    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
+    let t_1e53c8ef22 = t_11a67c2dc6 + t_146b5f6125 + t_33e13e10b8 + t_bb178fb48c;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_43690ae250 = pre.k_8c15727270 * xi4;
+    let t_ccc6cd9426 = pre.k_8c15747270 * xi6;
+    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
+    let t_6cced2dedd = t_175803d8e8 + t_43690ae250 + t_ccc6cd9426 + t_f5885a1f6d;
+    let t_5a62ab8a4d = pre.k_0c8f3863a8 * xi6;
+    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
+    let t_6a44703840 = t_5a62ab8a4d + t_9e43397801 + t_d6509ff84c + t_f3a60870ed;
+    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_d092f8408d = pre.k_bf4b7c373c * xi6;
+    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
+    let t_c379c1e47a = t_8e409321d0 + t_ad6c3fa8b3 + t_d092f8408d + t_e5def55aef;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_71a49e8496 = pre.k_a3e79d6b13 * xi6;
+    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
+    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
+    let t_4a2ffe47c0 = t_6d2432e40a + t_71a49e8496 + t_b34dd668ee + t_fb112179ee;
+    let t_12d63b16bb = pre.k_6736d79731 * xi4;
+    let t_a7d81a4389 = pre.k_6736d99731 * xi6;
+    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let t_1fdf867bcf = t_12d63b16bb + t_a7d81a4389 + t_c2bbb4bbcc + t_db12fbac09;
+    [
+        t_5fca6fccf9,
+        t_37d41520ae,
+        t_cc19a39e8e,
+        t_ac3e73f1a2,
+        t_57fa2262bf,
+        t_42a211895b,
+        t_75b7bc0c51,
+        t_079edc7dc0,
+        t_9ec41dd76c,
+        t_e3d11b234d,
+        t_3b7b831f52,
+        t_3f7753b032,
+        t_b0d271c448,
+        t_e216cc48df,
+        t_c845ce4a4e,
+        t_f3a394744a,
+        t_1e53c8ef22,
+        t_6cced2dedd,
+        t_6a44703840,
+        t_c379c1e47a,
+        t_4a2ffe47c0,
+        t_1fdf867bcf,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[23];
+    let ramp_length = p[24];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
+    ]
+}
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
 ///
 ///Outputs, by index:
@@ -25190,7 +26851,7 @@ pub fn outputs<T: Real>(
 ///- `96`: dr[6]/ddxi5
 ///- `97`: dr[6]/ddxi6
 ///
-///Total ops: 4654 per call (756 hoisted to `Prepared::new`; 41263 in the expression trees before elimination).
+///Total ops: 4654 per call (755 hoisted to `Prepared::new`; 41263 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -29172,206 +30833,213 @@ pub fn input_jacobian<T: Real>(
 ///- `9`: dr[0]/dgirder_arm
 ///- `10`: dr[0]/dramp_modulus
 ///- `11`: dr[0]/dramp_area_moment
-///- `12`: dr[0]/dfriction
-///- `13`: dr[0]/delevation_deg
-///- `14`: dr[0]/dpivot_x
-///- `15`: dr[0]/dpivot_z
-///- `16`: dr[0]/dturret_x
-///- `17`: dr[0]/dturret_z
-///- `18`: dr[0]/dcarriage_z
-///- `19`: dr[0]/dsupport_a
-///- `20`: dr[0]/dsupport_d
-///- `21`: dr[0]/dcm_height
-///- `22`: dr[0]/dramp_support
-///- `23`: dr[0]/dramp_length
-///- `24`: dr[0]/dchassis_pitch_inertia
-///- `25`: dr[0]/dground_damping
-///- `26`: dr[0]/dgirder_damping
-///- `27`: dr[0]/dramp_damping
-///- `28`: dr[0]/driding_mass
-///- `29`: dr[1]/dgravity
-///- `30`: dr[1]/dchassis_mass
-///- `31`: dr[1]/dstabilizer_mass
-///- `32`: dr[1]/dturret_mass
-///- `33`: dr[1]/dcarriage_mass
-///- `34`: dr[1]/dramp_mass_per_length
-///- `35`: dr[1]/drocket_mass
-///- `36`: dr[1]/dground_stiffness
-///- `37`: dr[1]/dgirder_stiffness
-///- `38`: dr[1]/dgirder_arm
-///- `39`: dr[1]/dramp_modulus
-///- `40`: dr[1]/dramp_area_moment
-///- `41`: dr[1]/dfriction
-///- `42`: dr[1]/delevation_deg
-///- `43`: dr[1]/dpivot_x
-///- `44`: dr[1]/dpivot_z
-///- `45`: dr[1]/dturret_x
-///- `46`: dr[1]/dturret_z
-///- `47`: dr[1]/dcarriage_z
-///- `48`: dr[1]/dsupport_a
-///- `49`: dr[1]/dsupport_d
-///- `50`: dr[1]/dcm_height
-///- `51`: dr[1]/dramp_support
-///- `52`: dr[1]/dramp_length
-///- `53`: dr[1]/dchassis_pitch_inertia
-///- `54`: dr[1]/dground_damping
-///- `55`: dr[1]/dgirder_damping
-///- `56`: dr[1]/dramp_damping
-///- `57`: dr[1]/driding_mass
-///- `58`: dr[2]/dgravity
-///- `59`: dr[2]/dchassis_mass
-///- `60`: dr[2]/dstabilizer_mass
-///- `61`: dr[2]/dturret_mass
-///- `62`: dr[2]/dcarriage_mass
-///- `63`: dr[2]/dramp_mass_per_length
-///- `64`: dr[2]/drocket_mass
-///- `65`: dr[2]/dground_stiffness
-///- `66`: dr[2]/dgirder_stiffness
-///- `67`: dr[2]/dgirder_arm
-///- `68`: dr[2]/dramp_modulus
-///- `69`: dr[2]/dramp_area_moment
-///- `70`: dr[2]/dfriction
-///- `71`: dr[2]/delevation_deg
-///- `72`: dr[2]/dpivot_x
-///- `73`: dr[2]/dpivot_z
-///- `74`: dr[2]/dturret_x
-///- `75`: dr[2]/dturret_z
-///- `76`: dr[2]/dcarriage_z
-///- `77`: dr[2]/dsupport_a
-///- `78`: dr[2]/dsupport_d
-///- `79`: dr[2]/dcm_height
-///- `80`: dr[2]/dramp_support
-///- `81`: dr[2]/dramp_length
-///- `82`: dr[2]/dchassis_pitch_inertia
-///- `83`: dr[2]/dground_damping
-///- `84`: dr[2]/dgirder_damping
-///- `85`: dr[2]/dramp_damping
-///- `86`: dr[2]/driding_mass
-///- `87`: dr[3]/dgravity
-///- `88`: dr[3]/dchassis_mass
-///- `89`: dr[3]/dstabilizer_mass
-///- `90`: dr[3]/dturret_mass
-///- `91`: dr[3]/dcarriage_mass
-///- `92`: dr[3]/dramp_mass_per_length
-///- `93`: dr[3]/drocket_mass
-///- `94`: dr[3]/dground_stiffness
-///- `95`: dr[3]/dgirder_stiffness
-///- `96`: dr[3]/dgirder_arm
-///- `97`: dr[3]/dramp_modulus
-///- `98`: dr[3]/dramp_area_moment
-///- `99`: dr[3]/dfriction
-///- `100`: dr[3]/delevation_deg
-///- `101`: dr[3]/dpivot_x
-///- `102`: dr[3]/dpivot_z
-///- `103`: dr[3]/dturret_x
-///- `104`: dr[3]/dturret_z
-///- `105`: dr[3]/dcarriage_z
-///- `106`: dr[3]/dsupport_a
-///- `107`: dr[3]/dsupport_d
-///- `108`: dr[3]/dcm_height
-///- `109`: dr[3]/dramp_support
-///- `110`: dr[3]/dramp_length
-///- `111`: dr[3]/dchassis_pitch_inertia
-///- `112`: dr[3]/dground_damping
-///- `113`: dr[3]/dgirder_damping
-///- `114`: dr[3]/dramp_damping
-///- `115`: dr[3]/driding_mass
-///- `116`: dr[4]/dgravity
-///- `117`: dr[4]/dchassis_mass
-///- `118`: dr[4]/dstabilizer_mass
-///- `119`: dr[4]/dturret_mass
-///- `120`: dr[4]/dcarriage_mass
-///- `121`: dr[4]/dramp_mass_per_length
-///- `122`: dr[4]/drocket_mass
-///- `123`: dr[4]/dground_stiffness
-///- `124`: dr[4]/dgirder_stiffness
-///- `125`: dr[4]/dgirder_arm
-///- `126`: dr[4]/dramp_modulus
-///- `127`: dr[4]/dramp_area_moment
-///- `128`: dr[4]/dfriction
-///- `129`: dr[4]/delevation_deg
-///- `130`: dr[4]/dpivot_x
-///- `131`: dr[4]/dpivot_z
-///- `132`: dr[4]/dturret_x
-///- `133`: dr[4]/dturret_z
-///- `134`: dr[4]/dcarriage_z
-///- `135`: dr[4]/dsupport_a
-///- `136`: dr[4]/dsupport_d
-///- `137`: dr[4]/dcm_height
-///- `138`: dr[4]/dramp_support
-///- `139`: dr[4]/dramp_length
-///- `140`: dr[4]/dchassis_pitch_inertia
-///- `141`: dr[4]/dground_damping
-///- `142`: dr[4]/dgirder_damping
-///- `143`: dr[4]/dramp_damping
-///- `144`: dr[4]/driding_mass
-///- `145`: dr[5]/dgravity
-///- `146`: dr[5]/dchassis_mass
-///- `147`: dr[5]/dstabilizer_mass
-///- `148`: dr[5]/dturret_mass
-///- `149`: dr[5]/dcarriage_mass
-///- `150`: dr[5]/dramp_mass_per_length
-///- `151`: dr[5]/drocket_mass
-///- `152`: dr[5]/dground_stiffness
-///- `153`: dr[5]/dgirder_stiffness
-///- `154`: dr[5]/dgirder_arm
-///- `155`: dr[5]/dramp_modulus
-///- `156`: dr[5]/dramp_area_moment
-///- `157`: dr[5]/dfriction
-///- `158`: dr[5]/delevation_deg
-///- `159`: dr[5]/dpivot_x
-///- `160`: dr[5]/dpivot_z
-///- `161`: dr[5]/dturret_x
-///- `162`: dr[5]/dturret_z
-///- `163`: dr[5]/dcarriage_z
-///- `164`: dr[5]/dsupport_a
-///- `165`: dr[5]/dsupport_d
-///- `166`: dr[5]/dcm_height
-///- `167`: dr[5]/dramp_support
-///- `168`: dr[5]/dramp_length
-///- `169`: dr[5]/dchassis_pitch_inertia
-///- `170`: dr[5]/dground_damping
-///- `171`: dr[5]/dgirder_damping
-///- `172`: dr[5]/dramp_damping
-///- `173`: dr[5]/driding_mass
-///- `174`: dr[6]/dgravity
-///- `175`: dr[6]/dchassis_mass
-///- `176`: dr[6]/dstabilizer_mass
-///- `177`: dr[6]/dturret_mass
-///- `178`: dr[6]/dcarriage_mass
-///- `179`: dr[6]/dramp_mass_per_length
-///- `180`: dr[6]/drocket_mass
-///- `181`: dr[6]/dground_stiffness
-///- `182`: dr[6]/dgirder_stiffness
-///- `183`: dr[6]/dgirder_arm
-///- `184`: dr[6]/dramp_modulus
-///- `185`: dr[6]/dramp_area_moment
-///- `186`: dr[6]/dfriction
-///- `187`: dr[6]/delevation_deg
-///- `188`: dr[6]/dpivot_x
-///- `189`: dr[6]/dpivot_z
-///- `190`: dr[6]/dturret_x
-///- `191`: dr[6]/dturret_z
-///- `192`: dr[6]/dcarriage_z
-///- `193`: dr[6]/dsupport_a
-///- `194`: dr[6]/dsupport_d
-///- `195`: dr[6]/dcm_height
-///- `196`: dr[6]/dramp_support
-///- `197`: dr[6]/dramp_length
-///- `198`: dr[6]/dchassis_pitch_inertia
-///- `199`: dr[6]/dground_damping
-///- `200`: dr[6]/dgirder_damping
-///- `201`: dr[6]/dramp_damping
-///- `202`: dr[6]/driding_mass
+///- `12`: dr[0]/dramp_section_modulus
+///- `13`: dr[0]/dfriction
+///- `14`: dr[0]/delevation_deg
+///- `15`: dr[0]/dpivot_x
+///- `16`: dr[0]/dpivot_z
+///- `17`: dr[0]/dturret_x
+///- `18`: dr[0]/dturret_z
+///- `19`: dr[0]/dcarriage_z
+///- `20`: dr[0]/dsupport_a
+///- `21`: dr[0]/dsupport_d
+///- `22`: dr[0]/dcm_height
+///- `23`: dr[0]/dramp_support
+///- `24`: dr[0]/dramp_length
+///- `25`: dr[0]/dchassis_pitch_inertia
+///- `26`: dr[0]/dground_damping
+///- `27`: dr[0]/dgirder_damping
+///- `28`: dr[0]/dramp_damping
+///- `29`: dr[0]/driding_mass
+///- `30`: dr[1]/dgravity
+///- `31`: dr[1]/dchassis_mass
+///- `32`: dr[1]/dstabilizer_mass
+///- `33`: dr[1]/dturret_mass
+///- `34`: dr[1]/dcarriage_mass
+///- `35`: dr[1]/dramp_mass_per_length
+///- `36`: dr[1]/drocket_mass
+///- `37`: dr[1]/dground_stiffness
+///- `38`: dr[1]/dgirder_stiffness
+///- `39`: dr[1]/dgirder_arm
+///- `40`: dr[1]/dramp_modulus
+///- `41`: dr[1]/dramp_area_moment
+///- `42`: dr[1]/dramp_section_modulus
+///- `43`: dr[1]/dfriction
+///- `44`: dr[1]/delevation_deg
+///- `45`: dr[1]/dpivot_x
+///- `46`: dr[1]/dpivot_z
+///- `47`: dr[1]/dturret_x
+///- `48`: dr[1]/dturret_z
+///- `49`: dr[1]/dcarriage_z
+///- `50`: dr[1]/dsupport_a
+///- `51`: dr[1]/dsupport_d
+///- `52`: dr[1]/dcm_height
+///- `53`: dr[1]/dramp_support
+///- `54`: dr[1]/dramp_length
+///- `55`: dr[1]/dchassis_pitch_inertia
+///- `56`: dr[1]/dground_damping
+///- `57`: dr[1]/dgirder_damping
+///- `58`: dr[1]/dramp_damping
+///- `59`: dr[1]/driding_mass
+///- `60`: dr[2]/dgravity
+///- `61`: dr[2]/dchassis_mass
+///- `62`: dr[2]/dstabilizer_mass
+///- `63`: dr[2]/dturret_mass
+///- `64`: dr[2]/dcarriage_mass
+///- `65`: dr[2]/dramp_mass_per_length
+///- `66`: dr[2]/drocket_mass
+///- `67`: dr[2]/dground_stiffness
+///- `68`: dr[2]/dgirder_stiffness
+///- `69`: dr[2]/dgirder_arm
+///- `70`: dr[2]/dramp_modulus
+///- `71`: dr[2]/dramp_area_moment
+///- `72`: dr[2]/dramp_section_modulus
+///- `73`: dr[2]/dfriction
+///- `74`: dr[2]/delevation_deg
+///- `75`: dr[2]/dpivot_x
+///- `76`: dr[2]/dpivot_z
+///- `77`: dr[2]/dturret_x
+///- `78`: dr[2]/dturret_z
+///- `79`: dr[2]/dcarriage_z
+///- `80`: dr[2]/dsupport_a
+///- `81`: dr[2]/dsupport_d
+///- `82`: dr[2]/dcm_height
+///- `83`: dr[2]/dramp_support
+///- `84`: dr[2]/dramp_length
+///- `85`: dr[2]/dchassis_pitch_inertia
+///- `86`: dr[2]/dground_damping
+///- `87`: dr[2]/dgirder_damping
+///- `88`: dr[2]/dramp_damping
+///- `89`: dr[2]/driding_mass
+///- `90`: dr[3]/dgravity
+///- `91`: dr[3]/dchassis_mass
+///- `92`: dr[3]/dstabilizer_mass
+///- `93`: dr[3]/dturret_mass
+///- `94`: dr[3]/dcarriage_mass
+///- `95`: dr[3]/dramp_mass_per_length
+///- `96`: dr[3]/drocket_mass
+///- `97`: dr[3]/dground_stiffness
+///- `98`: dr[3]/dgirder_stiffness
+///- `99`: dr[3]/dgirder_arm
+///- `100`: dr[3]/dramp_modulus
+///- `101`: dr[3]/dramp_area_moment
+///- `102`: dr[3]/dramp_section_modulus
+///- `103`: dr[3]/dfriction
+///- `104`: dr[3]/delevation_deg
+///- `105`: dr[3]/dpivot_x
+///- `106`: dr[3]/dpivot_z
+///- `107`: dr[3]/dturret_x
+///- `108`: dr[3]/dturret_z
+///- `109`: dr[3]/dcarriage_z
+///- `110`: dr[3]/dsupport_a
+///- `111`: dr[3]/dsupport_d
+///- `112`: dr[3]/dcm_height
+///- `113`: dr[3]/dramp_support
+///- `114`: dr[3]/dramp_length
+///- `115`: dr[3]/dchassis_pitch_inertia
+///- `116`: dr[3]/dground_damping
+///- `117`: dr[3]/dgirder_damping
+///- `118`: dr[3]/dramp_damping
+///- `119`: dr[3]/driding_mass
+///- `120`: dr[4]/dgravity
+///- `121`: dr[4]/dchassis_mass
+///- `122`: dr[4]/dstabilizer_mass
+///- `123`: dr[4]/dturret_mass
+///- `124`: dr[4]/dcarriage_mass
+///- `125`: dr[4]/dramp_mass_per_length
+///- `126`: dr[4]/drocket_mass
+///- `127`: dr[4]/dground_stiffness
+///- `128`: dr[4]/dgirder_stiffness
+///- `129`: dr[4]/dgirder_arm
+///- `130`: dr[4]/dramp_modulus
+///- `131`: dr[4]/dramp_area_moment
+///- `132`: dr[4]/dramp_section_modulus
+///- `133`: dr[4]/dfriction
+///- `134`: dr[4]/delevation_deg
+///- `135`: dr[4]/dpivot_x
+///- `136`: dr[4]/dpivot_z
+///- `137`: dr[4]/dturret_x
+///- `138`: dr[4]/dturret_z
+///- `139`: dr[4]/dcarriage_z
+///- `140`: dr[4]/dsupport_a
+///- `141`: dr[4]/dsupport_d
+///- `142`: dr[4]/dcm_height
+///- `143`: dr[4]/dramp_support
+///- `144`: dr[4]/dramp_length
+///- `145`: dr[4]/dchassis_pitch_inertia
+///- `146`: dr[4]/dground_damping
+///- `147`: dr[4]/dgirder_damping
+///- `148`: dr[4]/dramp_damping
+///- `149`: dr[4]/driding_mass
+///- `150`: dr[5]/dgravity
+///- `151`: dr[5]/dchassis_mass
+///- `152`: dr[5]/dstabilizer_mass
+///- `153`: dr[5]/dturret_mass
+///- `154`: dr[5]/dcarriage_mass
+///- `155`: dr[5]/dramp_mass_per_length
+///- `156`: dr[5]/drocket_mass
+///- `157`: dr[5]/dground_stiffness
+///- `158`: dr[5]/dgirder_stiffness
+///- `159`: dr[5]/dgirder_arm
+///- `160`: dr[5]/dramp_modulus
+///- `161`: dr[5]/dramp_area_moment
+///- `162`: dr[5]/dramp_section_modulus
+///- `163`: dr[5]/dfriction
+///- `164`: dr[5]/delevation_deg
+///- `165`: dr[5]/dpivot_x
+///- `166`: dr[5]/dpivot_z
+///- `167`: dr[5]/dturret_x
+///- `168`: dr[5]/dturret_z
+///- `169`: dr[5]/dcarriage_z
+///- `170`: dr[5]/dsupport_a
+///- `171`: dr[5]/dsupport_d
+///- `172`: dr[5]/dcm_height
+///- `173`: dr[5]/dramp_support
+///- `174`: dr[5]/dramp_length
+///- `175`: dr[5]/dchassis_pitch_inertia
+///- `176`: dr[5]/dground_damping
+///- `177`: dr[5]/dgirder_damping
+///- `178`: dr[5]/dramp_damping
+///- `179`: dr[5]/driding_mass
+///- `180`: dr[6]/dgravity
+///- `181`: dr[6]/dchassis_mass
+///- `182`: dr[6]/dstabilizer_mass
+///- `183`: dr[6]/dturret_mass
+///- `184`: dr[6]/dcarriage_mass
+///- `185`: dr[6]/dramp_mass_per_length
+///- `186`: dr[6]/drocket_mass
+///- `187`: dr[6]/dground_stiffness
+///- `188`: dr[6]/dgirder_stiffness
+///- `189`: dr[6]/dgirder_arm
+///- `190`: dr[6]/dramp_modulus
+///- `191`: dr[6]/dramp_area_moment
+///- `192`: dr[6]/dramp_section_modulus
+///- `193`: dr[6]/dfriction
+///- `194`: dr[6]/delevation_deg
+///- `195`: dr[6]/dpivot_x
+///- `196`: dr[6]/dpivot_z
+///- `197`: dr[6]/dturret_x
+///- `198`: dr[6]/dturret_z
+///- `199`: dr[6]/dcarriage_z
+///- `200`: dr[6]/dsupport_a
+///- `201`: dr[6]/dsupport_d
+///- `202`: dr[6]/dcm_height
+///- `203`: dr[6]/dramp_support
+///- `204`: dr[6]/dramp_length
+///- `205`: dr[6]/dchassis_pitch_inertia
+///- `206`: dr[6]/dground_damping
+///- `207`: dr[6]/dgirder_damping
+///- `208`: dr[6]/dramp_damping
+///- `209`: dr[6]/driding_mass
 ///
-///Total ops: 7207 per call (2273 hoisted to `Prepared::new`; 52739 in the expression trees before elimination).
+///Total ops: 7207 per call (2268 hoisted to `Prepared::new`; 52739 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 203] {
+) -> [T; 210] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi2 = q[2];
@@ -34863,6 +36531,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_415d445c81,
         t_66eb86146f,
         T::c(0.0),
@@ -34891,6 +36560,7 @@ pub fn parameter_jacobian<T: Real>(
         t_91518b3bdb,
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_cc756bfdc7,
         t_f207229ffc,
         t_edce2d7f86,
@@ -34915,6 +36585,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_42ec0a64bd,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -34949,6 +36620,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_67b739ff1a,
         t_788f613e2f,
+        T::c(0.0),
         t_6ff0af35c6,
         t_5049894e23,
         t_b58d7a33bb,
@@ -34978,6 +36650,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_340dea34bc,
         t_b4b81c65e2,
+        T::c(0.0),
         t_0b5d9a9b70,
         t_2cf7ec0c6d,
         t_cc3d461308,
@@ -35007,6 +36680,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_7c24d75661,
         t_f7a292ff59,
+        T::c(0.0),
         t_6f7a015fa0,
         t_b97b212eb2,
         t_1c6f6f5cdb,
@@ -35036,6 +36710,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_df92945b61,
         t_f8ef2648eb,
+        T::c(0.0),
         t_e2ce647be8,
         t_31fed58bb5,
         t_153050cfb9,
@@ -35227,7 +36902,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `166`: d(d/dt rocket_z)/ddxi5
 ///- `167`: d(d/dt rocket_z)/ddxi6
 ///
-///Total ops: 158 per call (71 hoisted to `Prepared::new`; 1129 in the expression trees before elimination).
+///Total ops: 158 per call (68 hoisted to `Prepared::new`; 1129 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -35579,350 +37254,362 @@ pub fn output_jacobian<T: Real>(
 ///- `9`: d(ground_compression_a)/dgirder_arm
 ///- `10`: d(ground_compression_a)/dramp_modulus
 ///- `11`: d(ground_compression_a)/dramp_area_moment
-///- `12`: d(ground_compression_a)/dfriction
-///- `13`: d(ground_compression_a)/delevation_deg
-///- `14`: d(ground_compression_a)/dpivot_x
-///- `15`: d(ground_compression_a)/dpivot_z
-///- `16`: d(ground_compression_a)/dturret_x
-///- `17`: d(ground_compression_a)/dturret_z
-///- `18`: d(ground_compression_a)/dcarriage_z
-///- `19`: d(ground_compression_a)/dsupport_a
-///- `20`: d(ground_compression_a)/dsupport_d
-///- `21`: d(ground_compression_a)/dcm_height
-///- `22`: d(ground_compression_a)/dramp_support
-///- `23`: d(ground_compression_a)/dramp_length
-///- `24`: d(ground_compression_a)/dchassis_pitch_inertia
-///- `25`: d(ground_compression_a)/dground_damping
-///- `26`: d(ground_compression_a)/dgirder_damping
-///- `27`: d(ground_compression_a)/dramp_damping
-///- `28`: d(ground_compression_a)/driding_mass
-///- `29`: d(ground_compression_d)/dgravity
-///- `30`: d(ground_compression_d)/dchassis_mass
-///- `31`: d(ground_compression_d)/dstabilizer_mass
-///- `32`: d(ground_compression_d)/dturret_mass
-///- `33`: d(ground_compression_d)/dcarriage_mass
-///- `34`: d(ground_compression_d)/dramp_mass_per_length
-///- `35`: d(ground_compression_d)/drocket_mass
-///- `36`: d(ground_compression_d)/dground_stiffness
-///- `37`: d(ground_compression_d)/dgirder_stiffness
-///- `38`: d(ground_compression_d)/dgirder_arm
-///- `39`: d(ground_compression_d)/dramp_modulus
-///- `40`: d(ground_compression_d)/dramp_area_moment
-///- `41`: d(ground_compression_d)/dfriction
-///- `42`: d(ground_compression_d)/delevation_deg
-///- `43`: d(ground_compression_d)/dpivot_x
-///- `44`: d(ground_compression_d)/dpivot_z
-///- `45`: d(ground_compression_d)/dturret_x
-///- `46`: d(ground_compression_d)/dturret_z
-///- `47`: d(ground_compression_d)/dcarriage_z
-///- `48`: d(ground_compression_d)/dsupport_a
-///- `49`: d(ground_compression_d)/dsupport_d
-///- `50`: d(ground_compression_d)/dcm_height
-///- `51`: d(ground_compression_d)/dramp_support
-///- `52`: d(ground_compression_d)/dramp_length
-///- `53`: d(ground_compression_d)/dchassis_pitch_inertia
-///- `54`: d(ground_compression_d)/dground_damping
-///- `55`: d(ground_compression_d)/dgirder_damping
-///- `56`: d(ground_compression_d)/dramp_damping
-///- `57`: d(ground_compression_d)/driding_mass
-///- `58`: d(tip_deflection)/dgravity
-///- `59`: d(tip_deflection)/dchassis_mass
-///- `60`: d(tip_deflection)/dstabilizer_mass
-///- `61`: d(tip_deflection)/dturret_mass
-///- `62`: d(tip_deflection)/dcarriage_mass
-///- `63`: d(tip_deflection)/dramp_mass_per_length
-///- `64`: d(tip_deflection)/drocket_mass
-///- `65`: d(tip_deflection)/dground_stiffness
-///- `66`: d(tip_deflection)/dgirder_stiffness
-///- `67`: d(tip_deflection)/dgirder_arm
-///- `68`: d(tip_deflection)/dramp_modulus
-///- `69`: d(tip_deflection)/dramp_area_moment
-///- `70`: d(tip_deflection)/dfriction
-///- `71`: d(tip_deflection)/delevation_deg
-///- `72`: d(tip_deflection)/dpivot_x
-///- `73`: d(tip_deflection)/dpivot_z
-///- `74`: d(tip_deflection)/dturret_x
-///- `75`: d(tip_deflection)/dturret_z
-///- `76`: d(tip_deflection)/dcarriage_z
-///- `77`: d(tip_deflection)/dsupport_a
-///- `78`: d(tip_deflection)/dsupport_d
-///- `79`: d(tip_deflection)/dcm_height
-///- `80`: d(tip_deflection)/dramp_support
-///- `81`: d(tip_deflection)/dramp_length
-///- `82`: d(tip_deflection)/dchassis_pitch_inertia
-///- `83`: d(tip_deflection)/dground_damping
-///- `84`: d(tip_deflection)/dgirder_damping
-///- `85`: d(tip_deflection)/dramp_damping
-///- `86`: d(tip_deflection)/driding_mass
-///- `87`: d(tip_direction)/dgravity
-///- `88`: d(tip_direction)/dchassis_mass
-///- `89`: d(tip_direction)/dstabilizer_mass
-///- `90`: d(tip_direction)/dturret_mass
-///- `91`: d(tip_direction)/dcarriage_mass
-///- `92`: d(tip_direction)/dramp_mass_per_length
-///- `93`: d(tip_direction)/drocket_mass
-///- `94`: d(tip_direction)/dground_stiffness
-///- `95`: d(tip_direction)/dgirder_stiffness
-///- `96`: d(tip_direction)/dgirder_arm
-///- `97`: d(tip_direction)/dramp_modulus
-///- `98`: d(tip_direction)/dramp_area_moment
-///- `99`: d(tip_direction)/dfriction
-///- `100`: d(tip_direction)/delevation_deg
-///- `101`: d(tip_direction)/dpivot_x
-///- `102`: d(tip_direction)/dpivot_z
-///- `103`: d(tip_direction)/dturret_x
-///- `104`: d(tip_direction)/dturret_z
-///- `105`: d(tip_direction)/dcarriage_z
-///- `106`: d(tip_direction)/dsupport_a
-///- `107`: d(tip_direction)/dsupport_d
-///- `108`: d(tip_direction)/dcm_height
-///- `109`: d(tip_direction)/dramp_support
-///- `110`: d(tip_direction)/dramp_length
-///- `111`: d(tip_direction)/dchassis_pitch_inertia
-///- `112`: d(tip_direction)/dground_damping
-///- `113`: d(tip_direction)/dgirder_damping
-///- `114`: d(tip_direction)/dramp_damping
-///- `115`: d(tip_direction)/driding_mass
-///- `116`: d(rocket_x)/dgravity
-///- `117`: d(rocket_x)/dchassis_mass
-///- `118`: d(rocket_x)/dstabilizer_mass
-///- `119`: d(rocket_x)/dturret_mass
-///- `120`: d(rocket_x)/dcarriage_mass
-///- `121`: d(rocket_x)/dramp_mass_per_length
-///- `122`: d(rocket_x)/drocket_mass
-///- `123`: d(rocket_x)/dground_stiffness
-///- `124`: d(rocket_x)/dgirder_stiffness
-///- `125`: d(rocket_x)/dgirder_arm
-///- `126`: d(rocket_x)/dramp_modulus
-///- `127`: d(rocket_x)/dramp_area_moment
-///- `128`: d(rocket_x)/dfriction
-///- `129`: d(rocket_x)/delevation_deg
-///- `130`: d(rocket_x)/dpivot_x
-///- `131`: d(rocket_x)/dpivot_z
-///- `132`: d(rocket_x)/dturret_x
-///- `133`: d(rocket_x)/dturret_z
-///- `134`: d(rocket_x)/dcarriage_z
-///- `135`: d(rocket_x)/dsupport_a
-///- `136`: d(rocket_x)/dsupport_d
-///- `137`: d(rocket_x)/dcm_height
-///- `138`: d(rocket_x)/dramp_support
-///- `139`: d(rocket_x)/dramp_length
-///- `140`: d(rocket_x)/dchassis_pitch_inertia
-///- `141`: d(rocket_x)/dground_damping
-///- `142`: d(rocket_x)/dgirder_damping
-///- `143`: d(rocket_x)/dramp_damping
-///- `144`: d(rocket_x)/driding_mass
-///- `145`: d(rocket_z)/dgravity
-///- `146`: d(rocket_z)/dchassis_mass
-///- `147`: d(rocket_z)/dstabilizer_mass
-///- `148`: d(rocket_z)/dturret_mass
-///- `149`: d(rocket_z)/dcarriage_mass
-///- `150`: d(rocket_z)/dramp_mass_per_length
-///- `151`: d(rocket_z)/drocket_mass
-///- `152`: d(rocket_z)/dground_stiffness
-///- `153`: d(rocket_z)/dgirder_stiffness
-///- `154`: d(rocket_z)/dgirder_arm
-///- `155`: d(rocket_z)/dramp_modulus
-///- `156`: d(rocket_z)/dramp_area_moment
-///- `157`: d(rocket_z)/dfriction
-///- `158`: d(rocket_z)/delevation_deg
-///- `159`: d(rocket_z)/dpivot_x
-///- `160`: d(rocket_z)/dpivot_z
-///- `161`: d(rocket_z)/dturret_x
-///- `162`: d(rocket_z)/dturret_z
-///- `163`: d(rocket_z)/dcarriage_z
-///- `164`: d(rocket_z)/dsupport_a
-///- `165`: d(rocket_z)/dsupport_d
-///- `166`: d(rocket_z)/dcm_height
-///- `167`: d(rocket_z)/dramp_support
-///- `168`: d(rocket_z)/dramp_length
-///- `169`: d(rocket_z)/dchassis_pitch_inertia
-///- `170`: d(rocket_z)/dground_damping
-///- `171`: d(rocket_z)/dgirder_damping
-///- `172`: d(rocket_z)/dramp_damping
-///- `173`: d(rocket_z)/driding_mass
-///- `174`: d(d/dt ground_compression_a)/dgravity
-///- `175`: d(d/dt ground_compression_a)/dchassis_mass
-///- `176`: d(d/dt ground_compression_a)/dstabilizer_mass
-///- `177`: d(d/dt ground_compression_a)/dturret_mass
-///- `178`: d(d/dt ground_compression_a)/dcarriage_mass
-///- `179`: d(d/dt ground_compression_a)/dramp_mass_per_length
-///- `180`: d(d/dt ground_compression_a)/drocket_mass
-///- `181`: d(d/dt ground_compression_a)/dground_stiffness
-///- `182`: d(d/dt ground_compression_a)/dgirder_stiffness
-///- `183`: d(d/dt ground_compression_a)/dgirder_arm
-///- `184`: d(d/dt ground_compression_a)/dramp_modulus
-///- `185`: d(d/dt ground_compression_a)/dramp_area_moment
-///- `186`: d(d/dt ground_compression_a)/dfriction
-///- `187`: d(d/dt ground_compression_a)/delevation_deg
-///- `188`: d(d/dt ground_compression_a)/dpivot_x
-///- `189`: d(d/dt ground_compression_a)/dpivot_z
-///- `190`: d(d/dt ground_compression_a)/dturret_x
-///- `191`: d(d/dt ground_compression_a)/dturret_z
-///- `192`: d(d/dt ground_compression_a)/dcarriage_z
-///- `193`: d(d/dt ground_compression_a)/dsupport_a
-///- `194`: d(d/dt ground_compression_a)/dsupport_d
-///- `195`: d(d/dt ground_compression_a)/dcm_height
-///- `196`: d(d/dt ground_compression_a)/dramp_support
-///- `197`: d(d/dt ground_compression_a)/dramp_length
-///- `198`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
-///- `199`: d(d/dt ground_compression_a)/dground_damping
-///- `200`: d(d/dt ground_compression_a)/dgirder_damping
-///- `201`: d(d/dt ground_compression_a)/dramp_damping
-///- `202`: d(d/dt ground_compression_a)/driding_mass
-///- `203`: d(d/dt ground_compression_d)/dgravity
-///- `204`: d(d/dt ground_compression_d)/dchassis_mass
-///- `205`: d(d/dt ground_compression_d)/dstabilizer_mass
-///- `206`: d(d/dt ground_compression_d)/dturret_mass
-///- `207`: d(d/dt ground_compression_d)/dcarriage_mass
-///- `208`: d(d/dt ground_compression_d)/dramp_mass_per_length
-///- `209`: d(d/dt ground_compression_d)/drocket_mass
-///- `210`: d(d/dt ground_compression_d)/dground_stiffness
-///- `211`: d(d/dt ground_compression_d)/dgirder_stiffness
-///- `212`: d(d/dt ground_compression_d)/dgirder_arm
-///- `213`: d(d/dt ground_compression_d)/dramp_modulus
-///- `214`: d(d/dt ground_compression_d)/dramp_area_moment
-///- `215`: d(d/dt ground_compression_d)/dfriction
-///- `216`: d(d/dt ground_compression_d)/delevation_deg
-///- `217`: d(d/dt ground_compression_d)/dpivot_x
-///- `218`: d(d/dt ground_compression_d)/dpivot_z
-///- `219`: d(d/dt ground_compression_d)/dturret_x
-///- `220`: d(d/dt ground_compression_d)/dturret_z
-///- `221`: d(d/dt ground_compression_d)/dcarriage_z
-///- `222`: d(d/dt ground_compression_d)/dsupport_a
-///- `223`: d(d/dt ground_compression_d)/dsupport_d
-///- `224`: d(d/dt ground_compression_d)/dcm_height
-///- `225`: d(d/dt ground_compression_d)/dramp_support
-///- `226`: d(d/dt ground_compression_d)/dramp_length
-///- `227`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
-///- `228`: d(d/dt ground_compression_d)/dground_damping
-///- `229`: d(d/dt ground_compression_d)/dgirder_damping
-///- `230`: d(d/dt ground_compression_d)/dramp_damping
-///- `231`: d(d/dt ground_compression_d)/driding_mass
-///- `232`: d(d/dt tip_deflection)/dgravity
-///- `233`: d(d/dt tip_deflection)/dchassis_mass
-///- `234`: d(d/dt tip_deflection)/dstabilizer_mass
-///- `235`: d(d/dt tip_deflection)/dturret_mass
-///- `236`: d(d/dt tip_deflection)/dcarriage_mass
-///- `237`: d(d/dt tip_deflection)/dramp_mass_per_length
-///- `238`: d(d/dt tip_deflection)/drocket_mass
-///- `239`: d(d/dt tip_deflection)/dground_stiffness
-///- `240`: d(d/dt tip_deflection)/dgirder_stiffness
-///- `241`: d(d/dt tip_deflection)/dgirder_arm
-///- `242`: d(d/dt tip_deflection)/dramp_modulus
-///- `243`: d(d/dt tip_deflection)/dramp_area_moment
-///- `244`: d(d/dt tip_deflection)/dfriction
-///- `245`: d(d/dt tip_deflection)/delevation_deg
-///- `246`: d(d/dt tip_deflection)/dpivot_x
-///- `247`: d(d/dt tip_deflection)/dpivot_z
-///- `248`: d(d/dt tip_deflection)/dturret_x
-///- `249`: d(d/dt tip_deflection)/dturret_z
-///- `250`: d(d/dt tip_deflection)/dcarriage_z
-///- `251`: d(d/dt tip_deflection)/dsupport_a
-///- `252`: d(d/dt tip_deflection)/dsupport_d
-///- `253`: d(d/dt tip_deflection)/dcm_height
-///- `254`: d(d/dt tip_deflection)/dramp_support
-///- `255`: d(d/dt tip_deflection)/dramp_length
-///- `256`: d(d/dt tip_deflection)/dchassis_pitch_inertia
-///- `257`: d(d/dt tip_deflection)/dground_damping
-///- `258`: d(d/dt tip_deflection)/dgirder_damping
-///- `259`: d(d/dt tip_deflection)/dramp_damping
-///- `260`: d(d/dt tip_deflection)/driding_mass
-///- `261`: d(d/dt tip_direction)/dgravity
-///- `262`: d(d/dt tip_direction)/dchassis_mass
-///- `263`: d(d/dt tip_direction)/dstabilizer_mass
-///- `264`: d(d/dt tip_direction)/dturret_mass
-///- `265`: d(d/dt tip_direction)/dcarriage_mass
-///- `266`: d(d/dt tip_direction)/dramp_mass_per_length
-///- `267`: d(d/dt tip_direction)/drocket_mass
-///- `268`: d(d/dt tip_direction)/dground_stiffness
-///- `269`: d(d/dt tip_direction)/dgirder_stiffness
-///- `270`: d(d/dt tip_direction)/dgirder_arm
-///- `271`: d(d/dt tip_direction)/dramp_modulus
-///- `272`: d(d/dt tip_direction)/dramp_area_moment
-///- `273`: d(d/dt tip_direction)/dfriction
-///- `274`: d(d/dt tip_direction)/delevation_deg
-///- `275`: d(d/dt tip_direction)/dpivot_x
-///- `276`: d(d/dt tip_direction)/dpivot_z
-///- `277`: d(d/dt tip_direction)/dturret_x
-///- `278`: d(d/dt tip_direction)/dturret_z
-///- `279`: d(d/dt tip_direction)/dcarriage_z
-///- `280`: d(d/dt tip_direction)/dsupport_a
-///- `281`: d(d/dt tip_direction)/dsupport_d
-///- `282`: d(d/dt tip_direction)/dcm_height
-///- `283`: d(d/dt tip_direction)/dramp_support
-///- `284`: d(d/dt tip_direction)/dramp_length
-///- `285`: d(d/dt tip_direction)/dchassis_pitch_inertia
-///- `286`: d(d/dt tip_direction)/dground_damping
-///- `287`: d(d/dt tip_direction)/dgirder_damping
-///- `288`: d(d/dt tip_direction)/dramp_damping
-///- `289`: d(d/dt tip_direction)/driding_mass
-///- `290`: d(d/dt rocket_x)/dgravity
-///- `291`: d(d/dt rocket_x)/dchassis_mass
-///- `292`: d(d/dt rocket_x)/dstabilizer_mass
-///- `293`: d(d/dt rocket_x)/dturret_mass
-///- `294`: d(d/dt rocket_x)/dcarriage_mass
-///- `295`: d(d/dt rocket_x)/dramp_mass_per_length
-///- `296`: d(d/dt rocket_x)/drocket_mass
-///- `297`: d(d/dt rocket_x)/dground_stiffness
-///- `298`: d(d/dt rocket_x)/dgirder_stiffness
-///- `299`: d(d/dt rocket_x)/dgirder_arm
-///- `300`: d(d/dt rocket_x)/dramp_modulus
-///- `301`: d(d/dt rocket_x)/dramp_area_moment
-///- `302`: d(d/dt rocket_x)/dfriction
-///- `303`: d(d/dt rocket_x)/delevation_deg
-///- `304`: d(d/dt rocket_x)/dpivot_x
-///- `305`: d(d/dt rocket_x)/dpivot_z
-///- `306`: d(d/dt rocket_x)/dturret_x
-///- `307`: d(d/dt rocket_x)/dturret_z
-///- `308`: d(d/dt rocket_x)/dcarriage_z
-///- `309`: d(d/dt rocket_x)/dsupport_a
-///- `310`: d(d/dt rocket_x)/dsupport_d
-///- `311`: d(d/dt rocket_x)/dcm_height
-///- `312`: d(d/dt rocket_x)/dramp_support
-///- `313`: d(d/dt rocket_x)/dramp_length
-///- `314`: d(d/dt rocket_x)/dchassis_pitch_inertia
-///- `315`: d(d/dt rocket_x)/dground_damping
-///- `316`: d(d/dt rocket_x)/dgirder_damping
-///- `317`: d(d/dt rocket_x)/dramp_damping
-///- `318`: d(d/dt rocket_x)/driding_mass
-///- `319`: d(d/dt rocket_z)/dgravity
-///- `320`: d(d/dt rocket_z)/dchassis_mass
-///- `321`: d(d/dt rocket_z)/dstabilizer_mass
-///- `322`: d(d/dt rocket_z)/dturret_mass
-///- `323`: d(d/dt rocket_z)/dcarriage_mass
-///- `324`: d(d/dt rocket_z)/dramp_mass_per_length
-///- `325`: d(d/dt rocket_z)/drocket_mass
-///- `326`: d(d/dt rocket_z)/dground_stiffness
-///- `327`: d(d/dt rocket_z)/dgirder_stiffness
-///- `328`: d(d/dt rocket_z)/dgirder_arm
-///- `329`: d(d/dt rocket_z)/dramp_modulus
-///- `330`: d(d/dt rocket_z)/dramp_area_moment
-///- `331`: d(d/dt rocket_z)/dfriction
-///- `332`: d(d/dt rocket_z)/delevation_deg
-///- `333`: d(d/dt rocket_z)/dpivot_x
-///- `334`: d(d/dt rocket_z)/dpivot_z
-///- `335`: d(d/dt rocket_z)/dturret_x
-///- `336`: d(d/dt rocket_z)/dturret_z
-///- `337`: d(d/dt rocket_z)/dcarriage_z
-///- `338`: d(d/dt rocket_z)/dsupport_a
-///- `339`: d(d/dt rocket_z)/dsupport_d
-///- `340`: d(d/dt rocket_z)/dcm_height
-///- `341`: d(d/dt rocket_z)/dramp_support
-///- `342`: d(d/dt rocket_z)/dramp_length
-///- `343`: d(d/dt rocket_z)/dchassis_pitch_inertia
-///- `344`: d(d/dt rocket_z)/dground_damping
-///- `345`: d(d/dt rocket_z)/dgirder_damping
-///- `346`: d(d/dt rocket_z)/dramp_damping
-///- `347`: d(d/dt rocket_z)/driding_mass
+///- `12`: d(ground_compression_a)/dramp_section_modulus
+///- `13`: d(ground_compression_a)/dfriction
+///- `14`: d(ground_compression_a)/delevation_deg
+///- `15`: d(ground_compression_a)/dpivot_x
+///- `16`: d(ground_compression_a)/dpivot_z
+///- `17`: d(ground_compression_a)/dturret_x
+///- `18`: d(ground_compression_a)/dturret_z
+///- `19`: d(ground_compression_a)/dcarriage_z
+///- `20`: d(ground_compression_a)/dsupport_a
+///- `21`: d(ground_compression_a)/dsupport_d
+///- `22`: d(ground_compression_a)/dcm_height
+///- `23`: d(ground_compression_a)/dramp_support
+///- `24`: d(ground_compression_a)/dramp_length
+///- `25`: d(ground_compression_a)/dchassis_pitch_inertia
+///- `26`: d(ground_compression_a)/dground_damping
+///- `27`: d(ground_compression_a)/dgirder_damping
+///- `28`: d(ground_compression_a)/dramp_damping
+///- `29`: d(ground_compression_a)/driding_mass
+///- `30`: d(ground_compression_d)/dgravity
+///- `31`: d(ground_compression_d)/dchassis_mass
+///- `32`: d(ground_compression_d)/dstabilizer_mass
+///- `33`: d(ground_compression_d)/dturret_mass
+///- `34`: d(ground_compression_d)/dcarriage_mass
+///- `35`: d(ground_compression_d)/dramp_mass_per_length
+///- `36`: d(ground_compression_d)/drocket_mass
+///- `37`: d(ground_compression_d)/dground_stiffness
+///- `38`: d(ground_compression_d)/dgirder_stiffness
+///- `39`: d(ground_compression_d)/dgirder_arm
+///- `40`: d(ground_compression_d)/dramp_modulus
+///- `41`: d(ground_compression_d)/dramp_area_moment
+///- `42`: d(ground_compression_d)/dramp_section_modulus
+///- `43`: d(ground_compression_d)/dfriction
+///- `44`: d(ground_compression_d)/delevation_deg
+///- `45`: d(ground_compression_d)/dpivot_x
+///- `46`: d(ground_compression_d)/dpivot_z
+///- `47`: d(ground_compression_d)/dturret_x
+///- `48`: d(ground_compression_d)/dturret_z
+///- `49`: d(ground_compression_d)/dcarriage_z
+///- `50`: d(ground_compression_d)/dsupport_a
+///- `51`: d(ground_compression_d)/dsupport_d
+///- `52`: d(ground_compression_d)/dcm_height
+///- `53`: d(ground_compression_d)/dramp_support
+///- `54`: d(ground_compression_d)/dramp_length
+///- `55`: d(ground_compression_d)/dchassis_pitch_inertia
+///- `56`: d(ground_compression_d)/dground_damping
+///- `57`: d(ground_compression_d)/dgirder_damping
+///- `58`: d(ground_compression_d)/dramp_damping
+///- `59`: d(ground_compression_d)/driding_mass
+///- `60`: d(tip_deflection)/dgravity
+///- `61`: d(tip_deflection)/dchassis_mass
+///- `62`: d(tip_deflection)/dstabilizer_mass
+///- `63`: d(tip_deflection)/dturret_mass
+///- `64`: d(tip_deflection)/dcarriage_mass
+///- `65`: d(tip_deflection)/dramp_mass_per_length
+///- `66`: d(tip_deflection)/drocket_mass
+///- `67`: d(tip_deflection)/dground_stiffness
+///- `68`: d(tip_deflection)/dgirder_stiffness
+///- `69`: d(tip_deflection)/dgirder_arm
+///- `70`: d(tip_deflection)/dramp_modulus
+///- `71`: d(tip_deflection)/dramp_area_moment
+///- `72`: d(tip_deflection)/dramp_section_modulus
+///- `73`: d(tip_deflection)/dfriction
+///- `74`: d(tip_deflection)/delevation_deg
+///- `75`: d(tip_deflection)/dpivot_x
+///- `76`: d(tip_deflection)/dpivot_z
+///- `77`: d(tip_deflection)/dturret_x
+///- `78`: d(tip_deflection)/dturret_z
+///- `79`: d(tip_deflection)/dcarriage_z
+///- `80`: d(tip_deflection)/dsupport_a
+///- `81`: d(tip_deflection)/dsupport_d
+///- `82`: d(tip_deflection)/dcm_height
+///- `83`: d(tip_deflection)/dramp_support
+///- `84`: d(tip_deflection)/dramp_length
+///- `85`: d(tip_deflection)/dchassis_pitch_inertia
+///- `86`: d(tip_deflection)/dground_damping
+///- `87`: d(tip_deflection)/dgirder_damping
+///- `88`: d(tip_deflection)/dramp_damping
+///- `89`: d(tip_deflection)/driding_mass
+///- `90`: d(tip_direction)/dgravity
+///- `91`: d(tip_direction)/dchassis_mass
+///- `92`: d(tip_direction)/dstabilizer_mass
+///- `93`: d(tip_direction)/dturret_mass
+///- `94`: d(tip_direction)/dcarriage_mass
+///- `95`: d(tip_direction)/dramp_mass_per_length
+///- `96`: d(tip_direction)/drocket_mass
+///- `97`: d(tip_direction)/dground_stiffness
+///- `98`: d(tip_direction)/dgirder_stiffness
+///- `99`: d(tip_direction)/dgirder_arm
+///- `100`: d(tip_direction)/dramp_modulus
+///- `101`: d(tip_direction)/dramp_area_moment
+///- `102`: d(tip_direction)/dramp_section_modulus
+///- `103`: d(tip_direction)/dfriction
+///- `104`: d(tip_direction)/delevation_deg
+///- `105`: d(tip_direction)/dpivot_x
+///- `106`: d(tip_direction)/dpivot_z
+///- `107`: d(tip_direction)/dturret_x
+///- `108`: d(tip_direction)/dturret_z
+///- `109`: d(tip_direction)/dcarriage_z
+///- `110`: d(tip_direction)/dsupport_a
+///- `111`: d(tip_direction)/dsupport_d
+///- `112`: d(tip_direction)/dcm_height
+///- `113`: d(tip_direction)/dramp_support
+///- `114`: d(tip_direction)/dramp_length
+///- `115`: d(tip_direction)/dchassis_pitch_inertia
+///- `116`: d(tip_direction)/dground_damping
+///- `117`: d(tip_direction)/dgirder_damping
+///- `118`: d(tip_direction)/dramp_damping
+///- `119`: d(tip_direction)/driding_mass
+///- `120`: d(rocket_x)/dgravity
+///- `121`: d(rocket_x)/dchassis_mass
+///- `122`: d(rocket_x)/dstabilizer_mass
+///- `123`: d(rocket_x)/dturret_mass
+///- `124`: d(rocket_x)/dcarriage_mass
+///- `125`: d(rocket_x)/dramp_mass_per_length
+///- `126`: d(rocket_x)/drocket_mass
+///- `127`: d(rocket_x)/dground_stiffness
+///- `128`: d(rocket_x)/dgirder_stiffness
+///- `129`: d(rocket_x)/dgirder_arm
+///- `130`: d(rocket_x)/dramp_modulus
+///- `131`: d(rocket_x)/dramp_area_moment
+///- `132`: d(rocket_x)/dramp_section_modulus
+///- `133`: d(rocket_x)/dfriction
+///- `134`: d(rocket_x)/delevation_deg
+///- `135`: d(rocket_x)/dpivot_x
+///- `136`: d(rocket_x)/dpivot_z
+///- `137`: d(rocket_x)/dturret_x
+///- `138`: d(rocket_x)/dturret_z
+///- `139`: d(rocket_x)/dcarriage_z
+///- `140`: d(rocket_x)/dsupport_a
+///- `141`: d(rocket_x)/dsupport_d
+///- `142`: d(rocket_x)/dcm_height
+///- `143`: d(rocket_x)/dramp_support
+///- `144`: d(rocket_x)/dramp_length
+///- `145`: d(rocket_x)/dchassis_pitch_inertia
+///- `146`: d(rocket_x)/dground_damping
+///- `147`: d(rocket_x)/dgirder_damping
+///- `148`: d(rocket_x)/dramp_damping
+///- `149`: d(rocket_x)/driding_mass
+///- `150`: d(rocket_z)/dgravity
+///- `151`: d(rocket_z)/dchassis_mass
+///- `152`: d(rocket_z)/dstabilizer_mass
+///- `153`: d(rocket_z)/dturret_mass
+///- `154`: d(rocket_z)/dcarriage_mass
+///- `155`: d(rocket_z)/dramp_mass_per_length
+///- `156`: d(rocket_z)/drocket_mass
+///- `157`: d(rocket_z)/dground_stiffness
+///- `158`: d(rocket_z)/dgirder_stiffness
+///- `159`: d(rocket_z)/dgirder_arm
+///- `160`: d(rocket_z)/dramp_modulus
+///- `161`: d(rocket_z)/dramp_area_moment
+///- `162`: d(rocket_z)/dramp_section_modulus
+///- `163`: d(rocket_z)/dfriction
+///- `164`: d(rocket_z)/delevation_deg
+///- `165`: d(rocket_z)/dpivot_x
+///- `166`: d(rocket_z)/dpivot_z
+///- `167`: d(rocket_z)/dturret_x
+///- `168`: d(rocket_z)/dturret_z
+///- `169`: d(rocket_z)/dcarriage_z
+///- `170`: d(rocket_z)/dsupport_a
+///- `171`: d(rocket_z)/dsupport_d
+///- `172`: d(rocket_z)/dcm_height
+///- `173`: d(rocket_z)/dramp_support
+///- `174`: d(rocket_z)/dramp_length
+///- `175`: d(rocket_z)/dchassis_pitch_inertia
+///- `176`: d(rocket_z)/dground_damping
+///- `177`: d(rocket_z)/dgirder_damping
+///- `178`: d(rocket_z)/dramp_damping
+///- `179`: d(rocket_z)/driding_mass
+///- `180`: d(d/dt ground_compression_a)/dgravity
+///- `181`: d(d/dt ground_compression_a)/dchassis_mass
+///- `182`: d(d/dt ground_compression_a)/dstabilizer_mass
+///- `183`: d(d/dt ground_compression_a)/dturret_mass
+///- `184`: d(d/dt ground_compression_a)/dcarriage_mass
+///- `185`: d(d/dt ground_compression_a)/dramp_mass_per_length
+///- `186`: d(d/dt ground_compression_a)/drocket_mass
+///- `187`: d(d/dt ground_compression_a)/dground_stiffness
+///- `188`: d(d/dt ground_compression_a)/dgirder_stiffness
+///- `189`: d(d/dt ground_compression_a)/dgirder_arm
+///- `190`: d(d/dt ground_compression_a)/dramp_modulus
+///- `191`: d(d/dt ground_compression_a)/dramp_area_moment
+///- `192`: d(d/dt ground_compression_a)/dramp_section_modulus
+///- `193`: d(d/dt ground_compression_a)/dfriction
+///- `194`: d(d/dt ground_compression_a)/delevation_deg
+///- `195`: d(d/dt ground_compression_a)/dpivot_x
+///- `196`: d(d/dt ground_compression_a)/dpivot_z
+///- `197`: d(d/dt ground_compression_a)/dturret_x
+///- `198`: d(d/dt ground_compression_a)/dturret_z
+///- `199`: d(d/dt ground_compression_a)/dcarriage_z
+///- `200`: d(d/dt ground_compression_a)/dsupport_a
+///- `201`: d(d/dt ground_compression_a)/dsupport_d
+///- `202`: d(d/dt ground_compression_a)/dcm_height
+///- `203`: d(d/dt ground_compression_a)/dramp_support
+///- `204`: d(d/dt ground_compression_a)/dramp_length
+///- `205`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
+///- `206`: d(d/dt ground_compression_a)/dground_damping
+///- `207`: d(d/dt ground_compression_a)/dgirder_damping
+///- `208`: d(d/dt ground_compression_a)/dramp_damping
+///- `209`: d(d/dt ground_compression_a)/driding_mass
+///- `210`: d(d/dt ground_compression_d)/dgravity
+///- `211`: d(d/dt ground_compression_d)/dchassis_mass
+///- `212`: d(d/dt ground_compression_d)/dstabilizer_mass
+///- `213`: d(d/dt ground_compression_d)/dturret_mass
+///- `214`: d(d/dt ground_compression_d)/dcarriage_mass
+///- `215`: d(d/dt ground_compression_d)/dramp_mass_per_length
+///- `216`: d(d/dt ground_compression_d)/drocket_mass
+///- `217`: d(d/dt ground_compression_d)/dground_stiffness
+///- `218`: d(d/dt ground_compression_d)/dgirder_stiffness
+///- `219`: d(d/dt ground_compression_d)/dgirder_arm
+///- `220`: d(d/dt ground_compression_d)/dramp_modulus
+///- `221`: d(d/dt ground_compression_d)/dramp_area_moment
+///- `222`: d(d/dt ground_compression_d)/dramp_section_modulus
+///- `223`: d(d/dt ground_compression_d)/dfriction
+///- `224`: d(d/dt ground_compression_d)/delevation_deg
+///- `225`: d(d/dt ground_compression_d)/dpivot_x
+///- `226`: d(d/dt ground_compression_d)/dpivot_z
+///- `227`: d(d/dt ground_compression_d)/dturret_x
+///- `228`: d(d/dt ground_compression_d)/dturret_z
+///- `229`: d(d/dt ground_compression_d)/dcarriage_z
+///- `230`: d(d/dt ground_compression_d)/dsupport_a
+///- `231`: d(d/dt ground_compression_d)/dsupport_d
+///- `232`: d(d/dt ground_compression_d)/dcm_height
+///- `233`: d(d/dt ground_compression_d)/dramp_support
+///- `234`: d(d/dt ground_compression_d)/dramp_length
+///- `235`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
+///- `236`: d(d/dt ground_compression_d)/dground_damping
+///- `237`: d(d/dt ground_compression_d)/dgirder_damping
+///- `238`: d(d/dt ground_compression_d)/dramp_damping
+///- `239`: d(d/dt ground_compression_d)/driding_mass
+///- `240`: d(d/dt tip_deflection)/dgravity
+///- `241`: d(d/dt tip_deflection)/dchassis_mass
+///- `242`: d(d/dt tip_deflection)/dstabilizer_mass
+///- `243`: d(d/dt tip_deflection)/dturret_mass
+///- `244`: d(d/dt tip_deflection)/dcarriage_mass
+///- `245`: d(d/dt tip_deflection)/dramp_mass_per_length
+///- `246`: d(d/dt tip_deflection)/drocket_mass
+///- `247`: d(d/dt tip_deflection)/dground_stiffness
+///- `248`: d(d/dt tip_deflection)/dgirder_stiffness
+///- `249`: d(d/dt tip_deflection)/dgirder_arm
+///- `250`: d(d/dt tip_deflection)/dramp_modulus
+///- `251`: d(d/dt tip_deflection)/dramp_area_moment
+///- `252`: d(d/dt tip_deflection)/dramp_section_modulus
+///- `253`: d(d/dt tip_deflection)/dfriction
+///- `254`: d(d/dt tip_deflection)/delevation_deg
+///- `255`: d(d/dt tip_deflection)/dpivot_x
+///- `256`: d(d/dt tip_deflection)/dpivot_z
+///- `257`: d(d/dt tip_deflection)/dturret_x
+///- `258`: d(d/dt tip_deflection)/dturret_z
+///- `259`: d(d/dt tip_deflection)/dcarriage_z
+///- `260`: d(d/dt tip_deflection)/dsupport_a
+///- `261`: d(d/dt tip_deflection)/dsupport_d
+///- `262`: d(d/dt tip_deflection)/dcm_height
+///- `263`: d(d/dt tip_deflection)/dramp_support
+///- `264`: d(d/dt tip_deflection)/dramp_length
+///- `265`: d(d/dt tip_deflection)/dchassis_pitch_inertia
+///- `266`: d(d/dt tip_deflection)/dground_damping
+///- `267`: d(d/dt tip_deflection)/dgirder_damping
+///- `268`: d(d/dt tip_deflection)/dramp_damping
+///- `269`: d(d/dt tip_deflection)/driding_mass
+///- `270`: d(d/dt tip_direction)/dgravity
+///- `271`: d(d/dt tip_direction)/dchassis_mass
+///- `272`: d(d/dt tip_direction)/dstabilizer_mass
+///- `273`: d(d/dt tip_direction)/dturret_mass
+///- `274`: d(d/dt tip_direction)/dcarriage_mass
+///- `275`: d(d/dt tip_direction)/dramp_mass_per_length
+///- `276`: d(d/dt tip_direction)/drocket_mass
+///- `277`: d(d/dt tip_direction)/dground_stiffness
+///- `278`: d(d/dt tip_direction)/dgirder_stiffness
+///- `279`: d(d/dt tip_direction)/dgirder_arm
+///- `280`: d(d/dt tip_direction)/dramp_modulus
+///- `281`: d(d/dt tip_direction)/dramp_area_moment
+///- `282`: d(d/dt tip_direction)/dramp_section_modulus
+///- `283`: d(d/dt tip_direction)/dfriction
+///- `284`: d(d/dt tip_direction)/delevation_deg
+///- `285`: d(d/dt tip_direction)/dpivot_x
+///- `286`: d(d/dt tip_direction)/dpivot_z
+///- `287`: d(d/dt tip_direction)/dturret_x
+///- `288`: d(d/dt tip_direction)/dturret_z
+///- `289`: d(d/dt tip_direction)/dcarriage_z
+///- `290`: d(d/dt tip_direction)/dsupport_a
+///- `291`: d(d/dt tip_direction)/dsupport_d
+///- `292`: d(d/dt tip_direction)/dcm_height
+///- `293`: d(d/dt tip_direction)/dramp_support
+///- `294`: d(d/dt tip_direction)/dramp_length
+///- `295`: d(d/dt tip_direction)/dchassis_pitch_inertia
+///- `296`: d(d/dt tip_direction)/dground_damping
+///- `297`: d(d/dt tip_direction)/dgirder_damping
+///- `298`: d(d/dt tip_direction)/dramp_damping
+///- `299`: d(d/dt tip_direction)/driding_mass
+///- `300`: d(d/dt rocket_x)/dgravity
+///- `301`: d(d/dt rocket_x)/dchassis_mass
+///- `302`: d(d/dt rocket_x)/dstabilizer_mass
+///- `303`: d(d/dt rocket_x)/dturret_mass
+///- `304`: d(d/dt rocket_x)/dcarriage_mass
+///- `305`: d(d/dt rocket_x)/dramp_mass_per_length
+///- `306`: d(d/dt rocket_x)/drocket_mass
+///- `307`: d(d/dt rocket_x)/dground_stiffness
+///- `308`: d(d/dt rocket_x)/dgirder_stiffness
+///- `309`: d(d/dt rocket_x)/dgirder_arm
+///- `310`: d(d/dt rocket_x)/dramp_modulus
+///- `311`: d(d/dt rocket_x)/dramp_area_moment
+///- `312`: d(d/dt rocket_x)/dramp_section_modulus
+///- `313`: d(d/dt rocket_x)/dfriction
+///- `314`: d(d/dt rocket_x)/delevation_deg
+///- `315`: d(d/dt rocket_x)/dpivot_x
+///- `316`: d(d/dt rocket_x)/dpivot_z
+///- `317`: d(d/dt rocket_x)/dturret_x
+///- `318`: d(d/dt rocket_x)/dturret_z
+///- `319`: d(d/dt rocket_x)/dcarriage_z
+///- `320`: d(d/dt rocket_x)/dsupport_a
+///- `321`: d(d/dt rocket_x)/dsupport_d
+///- `322`: d(d/dt rocket_x)/dcm_height
+///- `323`: d(d/dt rocket_x)/dramp_support
+///- `324`: d(d/dt rocket_x)/dramp_length
+///- `325`: d(d/dt rocket_x)/dchassis_pitch_inertia
+///- `326`: d(d/dt rocket_x)/dground_damping
+///- `327`: d(d/dt rocket_x)/dgirder_damping
+///- `328`: d(d/dt rocket_x)/dramp_damping
+///- `329`: d(d/dt rocket_x)/driding_mass
+///- `330`: d(d/dt rocket_z)/dgravity
+///- `331`: d(d/dt rocket_z)/dchassis_mass
+///- `332`: d(d/dt rocket_z)/dstabilizer_mass
+///- `333`: d(d/dt rocket_z)/dturret_mass
+///- `334`: d(d/dt rocket_z)/dcarriage_mass
+///- `335`: d(d/dt rocket_z)/dramp_mass_per_length
+///- `336`: d(d/dt rocket_z)/drocket_mass
+///- `337`: d(d/dt rocket_z)/dground_stiffness
+///- `338`: d(d/dt rocket_z)/dgirder_stiffness
+///- `339`: d(d/dt rocket_z)/dgirder_arm
+///- `340`: d(d/dt rocket_z)/dramp_modulus
+///- `341`: d(d/dt rocket_z)/dramp_area_moment
+///- `342`: d(d/dt rocket_z)/dramp_section_modulus
+///- `343`: d(d/dt rocket_z)/dfriction
+///- `344`: d(d/dt rocket_z)/delevation_deg
+///- `345`: d(d/dt rocket_z)/dpivot_x
+///- `346`: d(d/dt rocket_z)/dpivot_z
+///- `347`: d(d/dt rocket_z)/dturret_x
+///- `348`: d(d/dt rocket_z)/dturret_z
+///- `349`: d(d/dt rocket_z)/dcarriage_z
+///- `350`: d(d/dt rocket_z)/dsupport_a
+///- `351`: d(d/dt rocket_z)/dsupport_d
+///- `352`: d(d/dt rocket_z)/dcm_height
+///- `353`: d(d/dt rocket_z)/dramp_support
+///- `354`: d(d/dt rocket_z)/dramp_length
+///- `355`: d(d/dt rocket_z)/dchassis_pitch_inertia
+///- `356`: d(d/dt rocket_z)/dground_damping
+///- `357`: d(d/dt rocket_z)/dgirder_damping
+///- `358`: d(d/dt rocket_z)/dramp_damping
+///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 296 per call (123 hoisted to `Prepared::new`; 1207 in the expression trees before elimination).
+///Total ops: 296 per call (121 hoisted to `Prepared::new`; 1207 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 348] {
+) -> [T; 360] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -36208,6 +37895,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         (-xi1),
         T::c(0.0),
         T::c(0.0),
@@ -36238,7 +37926,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         xi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -36318,6 +38009,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_631de52fb7,
         T::c(1.0),
         (-xi1),
@@ -36347,6 +38039,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_8fe9e0bc13,
         xi1,
         T::c(1.0),
@@ -36358,6 +38051,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(1.0),
         t_1520cdaadd,
         t_acb30746d8,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -36412,7 +38106,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         dxi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -36492,6 +38189,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_4929bf1279,
         T::c(0.0),
         (-dxi1),
@@ -36503,6 +38201,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_bece308902,
         t_97905980e1,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -36539,6 +38238,1064 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
     ]
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi2
+///- `3`: d(support_force_a)/dxi3
+///- `4`: d(support_force_a)/dxi4
+///- `5`: d(support_force_a)/dxi5
+///- `6`: d(support_force_a)/dxi6
+///- `7`: d(support_force_a)/ddxi0
+///- `8`: d(support_force_a)/ddxi1
+///- `9`: d(support_force_a)/ddxi2
+///- `10`: d(support_force_a)/ddxi3
+///- `11`: d(support_force_a)/ddxi4
+///- `12`: d(support_force_a)/ddxi5
+///- `13`: d(support_force_a)/ddxi6
+///- `14`: d(support_force_d)/dxi0
+///- `15`: d(support_force_d)/dxi1
+///- `16`: d(support_force_d)/dxi2
+///- `17`: d(support_force_d)/dxi3
+///- `18`: d(support_force_d)/dxi4
+///- `19`: d(support_force_d)/dxi5
+///- `20`: d(support_force_d)/dxi6
+///- `21`: d(support_force_d)/ddxi0
+///- `22`: d(support_force_d)/ddxi1
+///- `23`: d(support_force_d)/ddxi2
+///- `24`: d(support_force_d)/ddxi3
+///- `25`: d(support_force_d)/ddxi4
+///- `26`: d(support_force_d)/ddxi5
+///- `27`: d(support_force_d)/ddxi6
+///- `28`: d(girder_force)/dxi0
+///- `29`: d(girder_force)/dxi1
+///- `30`: d(girder_force)/dxi2
+///- `31`: d(girder_force)/dxi3
+///- `32`: d(girder_force)/dxi4
+///- `33`: d(girder_force)/dxi5
+///- `34`: d(girder_force)/dxi6
+///- `35`: d(girder_force)/ddxi0
+///- `36`: d(girder_force)/ddxi1
+///- `37`: d(girder_force)/ddxi2
+///- `38`: d(girder_force)/ddxi3
+///- `39`: d(girder_force)/ddxi4
+///- `40`: d(girder_force)/ddxi5
+///- `41`: d(girder_force)/ddxi6
+///- `42`: d(ramp_bending_moment_at_support)/dxi0
+///- `43`: d(ramp_bending_moment_at_support)/dxi1
+///- `44`: d(ramp_bending_moment_at_support)/dxi2
+///- `45`: d(ramp_bending_moment_at_support)/dxi3
+///- `46`: d(ramp_bending_moment_at_support)/dxi4
+///- `47`: d(ramp_bending_moment_at_support)/dxi5
+///- `48`: d(ramp_bending_moment_at_support)/dxi6
+///- `49`: d(ramp_bending_moment_at_support)/ddxi0
+///- `50`: d(ramp_bending_moment_at_support)/ddxi1
+///- `51`: d(ramp_bending_moment_at_support)/ddxi2
+///- `52`: d(ramp_bending_moment_at_support)/ddxi3
+///- `53`: d(ramp_bending_moment_at_support)/ddxi4
+///- `54`: d(ramp_bending_moment_at_support)/ddxi5
+///- `55`: d(ramp_bending_moment_at_support)/ddxi6
+///- `56`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `57`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `58`: d(ramp_bending_moment_at_pivot)/dxi2
+///- `59`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `60`: d(ramp_bending_moment_at_pivot)/dxi4
+///- `61`: d(ramp_bending_moment_at_pivot)/dxi5
+///- `62`: d(ramp_bending_moment_at_pivot)/dxi6
+///- `63`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `64`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `65`: d(ramp_bending_moment_at_pivot)/ddxi2
+///- `66`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `67`: d(ramp_bending_moment_at_pivot)/ddxi4
+///- `68`: d(ramp_bending_moment_at_pivot)/ddxi5
+///- `69`: d(ramp_bending_moment_at_pivot)/ddxi6
+///- `70`: d(ramp_bending_stress_at_support)/dxi0
+///- `71`: d(ramp_bending_stress_at_support)/dxi1
+///- `72`: d(ramp_bending_stress_at_support)/dxi2
+///- `73`: d(ramp_bending_stress_at_support)/dxi3
+///- `74`: d(ramp_bending_stress_at_support)/dxi4
+///- `75`: d(ramp_bending_stress_at_support)/dxi5
+///- `76`: d(ramp_bending_stress_at_support)/dxi6
+///- `77`: d(ramp_bending_stress_at_support)/ddxi0
+///- `78`: d(ramp_bending_stress_at_support)/ddxi1
+///- `79`: d(ramp_bending_stress_at_support)/ddxi2
+///- `80`: d(ramp_bending_stress_at_support)/ddxi3
+///- `81`: d(ramp_bending_stress_at_support)/ddxi4
+///- `82`: d(ramp_bending_stress_at_support)/ddxi5
+///- `83`: d(ramp_bending_stress_at_support)/ddxi6
+///- `84`: d(ramp_shear_force_at_pivot)/dxi0
+///- `85`: d(ramp_shear_force_at_pivot)/dxi1
+///- `86`: d(ramp_shear_force_at_pivot)/dxi2
+///- `87`: d(ramp_shear_force_at_pivot)/dxi3
+///- `88`: d(ramp_shear_force_at_pivot)/dxi4
+///- `89`: d(ramp_shear_force_at_pivot)/dxi5
+///- `90`: d(ramp_shear_force_at_pivot)/dxi6
+///- `91`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `92`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `93`: d(ramp_shear_force_at_pivot)/ddxi2
+///- `94`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `95`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `96`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `97`: d(ramp_shear_force_at_pivot)/ddxi6
+///- `98`: d(ramp_shear_force_below_support)/dxi0
+///- `99`: d(ramp_shear_force_below_support)/dxi1
+///- `100`: d(ramp_shear_force_below_support)/dxi2
+///- `101`: d(ramp_shear_force_below_support)/dxi3
+///- `102`: d(ramp_shear_force_below_support)/dxi4
+///- `103`: d(ramp_shear_force_below_support)/dxi5
+///- `104`: d(ramp_shear_force_below_support)/dxi6
+///- `105`: d(ramp_shear_force_below_support)/ddxi0
+///- `106`: d(ramp_shear_force_below_support)/ddxi1
+///- `107`: d(ramp_shear_force_below_support)/ddxi2
+///- `108`: d(ramp_shear_force_below_support)/ddxi3
+///- `109`: d(ramp_shear_force_below_support)/ddxi4
+///- `110`: d(ramp_shear_force_below_support)/ddxi5
+///- `111`: d(ramp_shear_force_below_support)/ddxi6
+///- `112`: d(ramp_shear_force_above_support)/dxi0
+///- `113`: d(ramp_shear_force_above_support)/dxi1
+///- `114`: d(ramp_shear_force_above_support)/dxi2
+///- `115`: d(ramp_shear_force_above_support)/dxi3
+///- `116`: d(ramp_shear_force_above_support)/dxi4
+///- `117`: d(ramp_shear_force_above_support)/dxi5
+///- `118`: d(ramp_shear_force_above_support)/dxi6
+///- `119`: d(ramp_shear_force_above_support)/ddxi0
+///- `120`: d(ramp_shear_force_above_support)/ddxi1
+///- `121`: d(ramp_shear_force_above_support)/ddxi2
+///- `122`: d(ramp_shear_force_above_support)/ddxi3
+///- `123`: d(ramp_shear_force_above_support)/ddxi4
+///- `124`: d(ramp_shear_force_above_support)/ddxi5
+///- `125`: d(ramp_shear_force_above_support)/ddxi6
+///- `126`: d(cylinder_force)/dxi0
+///- `127`: d(cylinder_force)/dxi1
+///- `128`: d(cylinder_force)/dxi2
+///- `129`: d(cylinder_force)/dxi3
+///- `130`: d(cylinder_force)/dxi4
+///- `131`: d(cylinder_force)/dxi5
+///- `132`: d(cylinder_force)/dxi6
+///- `133`: d(cylinder_force)/ddxi0
+///- `134`: d(cylinder_force)/ddxi1
+///- `135`: d(cylinder_force)/ddxi2
+///- `136`: d(cylinder_force)/ddxi3
+///- `137`: d(cylinder_force)/ddxi4
+///- `138`: d(cylinder_force)/ddxi5
+///- `139`: d(cylinder_force)/ddxi6
+///
+///Total ops: 8 per call (85 hoisted to `Prepared::new`; 230 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 140] {
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_ee8a9ad851 = contact_a * pre.k_a57a481143;
+    let t_09b9c0a103 = contact_a * pre.k_53af721c0f;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    let t_b32b880e5a = contact_d * pre.k_9ce1d18d55;
+    let t_bac0008166 = contact_d * pre.k_f4f0ad158e;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ee8a9ad851,
+        t_09b9c0a103,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b32b880e5a,
+        t_bac0008166,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        pre.k_2633d01cb4,
+        pre.k_30fd691cbb,
+        pre.k_3845161cbf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        pre.k_cf33f712bc,
+        pre.k_c7d0be12b8,
+        pre.k_e12a4d12c6,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        pre.k_f2b1eb3ec4,
+        pre.k_fa15243ec8,
+        pre.k_04c2d13ece,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb509e625d,
+        pre.k_f298cb6260,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fe83e9a86f,
+        pre.k_f3d5bca868,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_0c14d04b3b,
+        pre.k_04cca74b37,
+        pre.k_fa1e7a4b31,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_63e509ca0c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dgravity
+///- `1`: d(support_force_a)/dchassis_mass
+///- `2`: d(support_force_a)/dstabilizer_mass
+///- `3`: d(support_force_a)/dturret_mass
+///- `4`: d(support_force_a)/dcarriage_mass
+///- `5`: d(support_force_a)/dramp_mass_per_length
+///- `6`: d(support_force_a)/drocket_mass
+///- `7`: d(support_force_a)/dground_stiffness
+///- `8`: d(support_force_a)/dgirder_stiffness
+///- `9`: d(support_force_a)/dgirder_arm
+///- `10`: d(support_force_a)/dramp_modulus
+///- `11`: d(support_force_a)/dramp_area_moment
+///- `12`: d(support_force_a)/dramp_section_modulus
+///- `13`: d(support_force_a)/dfriction
+///- `14`: d(support_force_a)/delevation_deg
+///- `15`: d(support_force_a)/dpivot_x
+///- `16`: d(support_force_a)/dpivot_z
+///- `17`: d(support_force_a)/dturret_x
+///- `18`: d(support_force_a)/dturret_z
+///- `19`: d(support_force_a)/dcarriage_z
+///- `20`: d(support_force_a)/dsupport_a
+///- `21`: d(support_force_a)/dsupport_d
+///- `22`: d(support_force_a)/dcm_height
+///- `23`: d(support_force_a)/dramp_support
+///- `24`: d(support_force_a)/dramp_length
+///- `25`: d(support_force_a)/dchassis_pitch_inertia
+///- `26`: d(support_force_a)/dground_damping
+///- `27`: d(support_force_a)/dgirder_damping
+///- `28`: d(support_force_a)/dramp_damping
+///- `29`: d(support_force_a)/driding_mass
+///- `30`: d(support_force_d)/dgravity
+///- `31`: d(support_force_d)/dchassis_mass
+///- `32`: d(support_force_d)/dstabilizer_mass
+///- `33`: d(support_force_d)/dturret_mass
+///- `34`: d(support_force_d)/dcarriage_mass
+///- `35`: d(support_force_d)/dramp_mass_per_length
+///- `36`: d(support_force_d)/drocket_mass
+///- `37`: d(support_force_d)/dground_stiffness
+///- `38`: d(support_force_d)/dgirder_stiffness
+///- `39`: d(support_force_d)/dgirder_arm
+///- `40`: d(support_force_d)/dramp_modulus
+///- `41`: d(support_force_d)/dramp_area_moment
+///- `42`: d(support_force_d)/dramp_section_modulus
+///- `43`: d(support_force_d)/dfriction
+///- `44`: d(support_force_d)/delevation_deg
+///- `45`: d(support_force_d)/dpivot_x
+///- `46`: d(support_force_d)/dpivot_z
+///- `47`: d(support_force_d)/dturret_x
+///- `48`: d(support_force_d)/dturret_z
+///- `49`: d(support_force_d)/dcarriage_z
+///- `50`: d(support_force_d)/dsupport_a
+///- `51`: d(support_force_d)/dsupport_d
+///- `52`: d(support_force_d)/dcm_height
+///- `53`: d(support_force_d)/dramp_support
+///- `54`: d(support_force_d)/dramp_length
+///- `55`: d(support_force_d)/dchassis_pitch_inertia
+///- `56`: d(support_force_d)/dground_damping
+///- `57`: d(support_force_d)/dgirder_damping
+///- `58`: d(support_force_d)/dramp_damping
+///- `59`: d(support_force_d)/driding_mass
+///- `60`: d(girder_force)/dgravity
+///- `61`: d(girder_force)/dchassis_mass
+///- `62`: d(girder_force)/dstabilizer_mass
+///- `63`: d(girder_force)/dturret_mass
+///- `64`: d(girder_force)/dcarriage_mass
+///- `65`: d(girder_force)/dramp_mass_per_length
+///- `66`: d(girder_force)/drocket_mass
+///- `67`: d(girder_force)/dground_stiffness
+///- `68`: d(girder_force)/dgirder_stiffness
+///- `69`: d(girder_force)/dgirder_arm
+///- `70`: d(girder_force)/dramp_modulus
+///- `71`: d(girder_force)/dramp_area_moment
+///- `72`: d(girder_force)/dramp_section_modulus
+///- `73`: d(girder_force)/dfriction
+///- `74`: d(girder_force)/delevation_deg
+///- `75`: d(girder_force)/dpivot_x
+///- `76`: d(girder_force)/dpivot_z
+///- `77`: d(girder_force)/dturret_x
+///- `78`: d(girder_force)/dturret_z
+///- `79`: d(girder_force)/dcarriage_z
+///- `80`: d(girder_force)/dsupport_a
+///- `81`: d(girder_force)/dsupport_d
+///- `82`: d(girder_force)/dcm_height
+///- `83`: d(girder_force)/dramp_support
+///- `84`: d(girder_force)/dramp_length
+///- `85`: d(girder_force)/dchassis_pitch_inertia
+///- `86`: d(girder_force)/dground_damping
+///- `87`: d(girder_force)/dgirder_damping
+///- `88`: d(girder_force)/dramp_damping
+///- `89`: d(girder_force)/driding_mass
+///- `90`: d(ramp_bending_moment_at_support)/dgravity
+///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
+///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
+///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_moment_at_support)/dfriction
+///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
+///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
+///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
+///- `107`: d(ramp_bending_moment_at_support)/dturret_x
+///- `108`: d(ramp_bending_moment_at_support)/dturret_z
+///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
+///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
+///- `112`: d(ramp_bending_moment_at_support)/dcm_height
+///- `113`: d(ramp_bending_moment_at_support)/dramp_support
+///- `114`: d(ramp_bending_moment_at_support)/dramp_length
+///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_moment_at_support)/dground_damping
+///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
+///- `119`: d(ramp_bending_moment_at_support)/driding_mass
+///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
+///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
+///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
+///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
+///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
+///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
+///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
+///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
+///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
+///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
+///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
+///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
+///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
+///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
+///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
+///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
+///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
+///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
+///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
+///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
+///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
+///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
+///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
+///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
+///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
+///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
+///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
+///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
+///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
+///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
+///- `150`: d(ramp_bending_stress_at_support)/dgravity
+///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
+///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
+///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
+///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
+///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
+///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
+///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
+///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
+///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
+///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
+///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
+///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
+///- `163`: d(ramp_bending_stress_at_support)/dfriction
+///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
+///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
+///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
+///- `167`: d(ramp_bending_stress_at_support)/dturret_x
+///- `168`: d(ramp_bending_stress_at_support)/dturret_z
+///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
+///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
+///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
+///- `172`: d(ramp_bending_stress_at_support)/dcm_height
+///- `173`: d(ramp_bending_stress_at_support)/dramp_support
+///- `174`: d(ramp_bending_stress_at_support)/dramp_length
+///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
+///- `176`: d(ramp_bending_stress_at_support)/dground_damping
+///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
+///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
+///- `179`: d(ramp_bending_stress_at_support)/driding_mass
+///- `180`: d(ramp_shear_force_at_pivot)/dgravity
+///- `181`: d(ramp_shear_force_at_pivot)/dchassis_mass
+///- `182`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
+///- `183`: d(ramp_shear_force_at_pivot)/dturret_mass
+///- `184`: d(ramp_shear_force_at_pivot)/dcarriage_mass
+///- `185`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
+///- `186`: d(ramp_shear_force_at_pivot)/drocket_mass
+///- `187`: d(ramp_shear_force_at_pivot)/dground_stiffness
+///- `188`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
+///- `189`: d(ramp_shear_force_at_pivot)/dgirder_arm
+///- `190`: d(ramp_shear_force_at_pivot)/dramp_modulus
+///- `191`: d(ramp_shear_force_at_pivot)/dramp_area_moment
+///- `192`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
+///- `193`: d(ramp_shear_force_at_pivot)/dfriction
+///- `194`: d(ramp_shear_force_at_pivot)/delevation_deg
+///- `195`: d(ramp_shear_force_at_pivot)/dpivot_x
+///- `196`: d(ramp_shear_force_at_pivot)/dpivot_z
+///- `197`: d(ramp_shear_force_at_pivot)/dturret_x
+///- `198`: d(ramp_shear_force_at_pivot)/dturret_z
+///- `199`: d(ramp_shear_force_at_pivot)/dcarriage_z
+///- `200`: d(ramp_shear_force_at_pivot)/dsupport_a
+///- `201`: d(ramp_shear_force_at_pivot)/dsupport_d
+///- `202`: d(ramp_shear_force_at_pivot)/dcm_height
+///- `203`: d(ramp_shear_force_at_pivot)/dramp_support
+///- `204`: d(ramp_shear_force_at_pivot)/dramp_length
+///- `205`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
+///- `206`: d(ramp_shear_force_at_pivot)/dground_damping
+///- `207`: d(ramp_shear_force_at_pivot)/dgirder_damping
+///- `208`: d(ramp_shear_force_at_pivot)/dramp_damping
+///- `209`: d(ramp_shear_force_at_pivot)/driding_mass
+///- `210`: d(ramp_shear_force_below_support)/dgravity
+///- `211`: d(ramp_shear_force_below_support)/dchassis_mass
+///- `212`: d(ramp_shear_force_below_support)/dstabilizer_mass
+///- `213`: d(ramp_shear_force_below_support)/dturret_mass
+///- `214`: d(ramp_shear_force_below_support)/dcarriage_mass
+///- `215`: d(ramp_shear_force_below_support)/dramp_mass_per_length
+///- `216`: d(ramp_shear_force_below_support)/drocket_mass
+///- `217`: d(ramp_shear_force_below_support)/dground_stiffness
+///- `218`: d(ramp_shear_force_below_support)/dgirder_stiffness
+///- `219`: d(ramp_shear_force_below_support)/dgirder_arm
+///- `220`: d(ramp_shear_force_below_support)/dramp_modulus
+///- `221`: d(ramp_shear_force_below_support)/dramp_area_moment
+///- `222`: d(ramp_shear_force_below_support)/dramp_section_modulus
+///- `223`: d(ramp_shear_force_below_support)/dfriction
+///- `224`: d(ramp_shear_force_below_support)/delevation_deg
+///- `225`: d(ramp_shear_force_below_support)/dpivot_x
+///- `226`: d(ramp_shear_force_below_support)/dpivot_z
+///- `227`: d(ramp_shear_force_below_support)/dturret_x
+///- `228`: d(ramp_shear_force_below_support)/dturret_z
+///- `229`: d(ramp_shear_force_below_support)/dcarriage_z
+///- `230`: d(ramp_shear_force_below_support)/dsupport_a
+///- `231`: d(ramp_shear_force_below_support)/dsupport_d
+///- `232`: d(ramp_shear_force_below_support)/dcm_height
+///- `233`: d(ramp_shear_force_below_support)/dramp_support
+///- `234`: d(ramp_shear_force_below_support)/dramp_length
+///- `235`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
+///- `236`: d(ramp_shear_force_below_support)/dground_damping
+///- `237`: d(ramp_shear_force_below_support)/dgirder_damping
+///- `238`: d(ramp_shear_force_below_support)/dramp_damping
+///- `239`: d(ramp_shear_force_below_support)/driding_mass
+///- `240`: d(ramp_shear_force_above_support)/dgravity
+///- `241`: d(ramp_shear_force_above_support)/dchassis_mass
+///- `242`: d(ramp_shear_force_above_support)/dstabilizer_mass
+///- `243`: d(ramp_shear_force_above_support)/dturret_mass
+///- `244`: d(ramp_shear_force_above_support)/dcarriage_mass
+///- `245`: d(ramp_shear_force_above_support)/dramp_mass_per_length
+///- `246`: d(ramp_shear_force_above_support)/drocket_mass
+///- `247`: d(ramp_shear_force_above_support)/dground_stiffness
+///- `248`: d(ramp_shear_force_above_support)/dgirder_stiffness
+///- `249`: d(ramp_shear_force_above_support)/dgirder_arm
+///- `250`: d(ramp_shear_force_above_support)/dramp_modulus
+///- `251`: d(ramp_shear_force_above_support)/dramp_area_moment
+///- `252`: d(ramp_shear_force_above_support)/dramp_section_modulus
+///- `253`: d(ramp_shear_force_above_support)/dfriction
+///- `254`: d(ramp_shear_force_above_support)/delevation_deg
+///- `255`: d(ramp_shear_force_above_support)/dpivot_x
+///- `256`: d(ramp_shear_force_above_support)/dpivot_z
+///- `257`: d(ramp_shear_force_above_support)/dturret_x
+///- `258`: d(ramp_shear_force_above_support)/dturret_z
+///- `259`: d(ramp_shear_force_above_support)/dcarriage_z
+///- `260`: d(ramp_shear_force_above_support)/dsupport_a
+///- `261`: d(ramp_shear_force_above_support)/dsupport_d
+///- `262`: d(ramp_shear_force_above_support)/dcm_height
+///- `263`: d(ramp_shear_force_above_support)/dramp_support
+///- `264`: d(ramp_shear_force_above_support)/dramp_length
+///- `265`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
+///- `266`: d(ramp_shear_force_above_support)/dground_damping
+///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
+///- `268`: d(ramp_shear_force_above_support)/dramp_damping
+///- `269`: d(ramp_shear_force_above_support)/driding_mass
+///- `270`: d(cylinder_force)/dgravity
+///- `271`: d(cylinder_force)/dchassis_mass
+///- `272`: d(cylinder_force)/dstabilizer_mass
+///- `273`: d(cylinder_force)/dturret_mass
+///- `274`: d(cylinder_force)/dcarriage_mass
+///- `275`: d(cylinder_force)/dramp_mass_per_length
+///- `276`: d(cylinder_force)/drocket_mass
+///- `277`: d(cylinder_force)/dground_stiffness
+///- `278`: d(cylinder_force)/dgirder_stiffness
+///- `279`: d(cylinder_force)/dgirder_arm
+///- `280`: d(cylinder_force)/dramp_modulus
+///- `281`: d(cylinder_force)/dramp_area_moment
+///- `282`: d(cylinder_force)/dramp_section_modulus
+///- `283`: d(cylinder_force)/dfriction
+///- `284`: d(cylinder_force)/delevation_deg
+///- `285`: d(cylinder_force)/dpivot_x
+///- `286`: d(cylinder_force)/dpivot_z
+///- `287`: d(cylinder_force)/dturret_x
+///- `288`: d(cylinder_force)/dturret_z
+///- `289`: d(cylinder_force)/dcarriage_z
+///- `290`: d(cylinder_force)/dsupport_a
+///- `291`: d(cylinder_force)/dsupport_d
+///- `292`: d(cylinder_force)/dcm_height
+///- `293`: d(cylinder_force)/dramp_support
+///- `294`: d(cylinder_force)/dramp_length
+///- `295`: d(cylinder_force)/dchassis_pitch_inertia
+///- `296`: d(cylinder_force)/dground_damping
+///- `297`: d(cylinder_force)/dgirder_damping
+///- `298`: d(cylinder_force)/dramp_damping
+///- `299`: d(cylinder_force)/driding_mass
+///
+///Total ops: 161 per call (203 hoisted to `Prepared::new`; 1057 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 300] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let xi6 = q[6];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_4806e22e90 = -(contact_a * xi0);
+    let t_0a219ce474 = contact_a * xi1;
+    let t_5ea1446242 = pre.k_88e9e1c57c * t_0a219ce474;
+    let t_59a4617b25 = t_4806e22e90 + t_5ea1446242;
+    let t_81d100b5ff = contact_a * dxi1 * pre.k_1f4c2ab43d;
+    let t_b301c38575 = pre.k_972420b7c3 * t_0a219ce474;
+    let t_4d08ba3526 = t_81d100b5ff + t_b301c38575;
+    let t_dc98bd6dd3 = dxi1 * pre.k_6533460638;
+    let t_d7b3a39ff2 = t_dc98bd6dd3 - dxi0;
+    let t_15b2aad65a = contact_a * t_d7b3a39ff2;
+    let t_0898d06893 = (-contact_d) * xi0;
+    let t_d3b6c91fb7 = contact_d * xi1;
+    let t_a4028a5759 = pre.k_4637e05466 * t_d3b6c91fb7;
+    let t_449a3df335 = t_0898d06893 + t_a4028a5759;
+    let t_e49283d356 = contact_d * dxi1;
+    let t_093591789f = pre.k_bc5612552c * t_e49283d356;
+    let t_9cc50ced5d = pre.k_6e341a79a9 * t_d3b6c91fb7;
+    let t_e074d79d28 = t_093591789f + t_9cc50ced5d;
+    let t_361d9657f5 = dxi0 * (-contact_d);
+    let t_bd94a686a3 = pre.k_0d44b098ff * t_e49283d356;
+    let t_f5b83b2385 = t_361d9657f5 + t_bd94a686a3;
+    let t_e62b6dead6 = pre.k_b1189d3b26 * xi1;
+    let t_b747957562 = dxi1 * pre.k_0aa4a87167;
+    let t_c922609473 = pre.k_e8f1d893bd * xi1;
+    let t_010cff5519 = t_b747957562 + t_c922609473;
+    let t_335758c0b1 = dxi1 * pre.k_600198aad7;
+    let t_18e789b1b9 = pre.k_575ce5e652 * xi4;
+    let t_592bfe514a = pre.k_575cece652 * xi3;
+    let t_94fed94616 = pre.k_575ce6e652 * xi5;
+    let t_e9dbc741e3 = pre.k_575ce7e652 * xi6;
+    let t_741e217d73 = t_18e789b1b9 + t_592bfe514a + t_94fed94616 + t_e9dbc741e3;
+    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
+    let t_5adb1f419b = pre.k_5ad8fbd92c * xi6;
+    let t_c70ce49a3d = pre.k_5ad8f9d92c * xi4;
+    let t_c7c2c85d96 = pre.k_5ad8f8d92c * xi5;
+    let t_59ed7578f3 = t_089c7fa6dd + t_5adb1f419b + t_c70ce49a3d + t_c7c2c85d96;
+    let t_b98b8b6c6f = pre.k_ea534d4dcc * xi4;
+    let t_d16ae7c83a = pre.k_ea534e4dcc * xi5;
+    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
+    let t_f7c10f0215 = pre.k_ea534b4dcc * xi6;
+    let t_712871df54 = t_b98b8b6c6f + t_d16ae7c83a + t_f55e359ac4 + t_f7c10f0215;
+    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
+    let t_4622938a29 = pre.k_659fe01b53 * xi4;
+    let t_a2cb552427 = pre.k_659fdf1b53 * xi5;
+    let t_f3892a8bca = pre.k_659fde1b53 * xi6;
+    let t_86a659eee8 = t_1b29ac9ad1 + t_4622938a29 + t_a2cb552427 + t_f3892a8bca;
+    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
+    let t_6ffafb7b9a = pre.k_c84541ec11 * xi6;
+    let t_988d519aa8 = pre.k_c84542ec11 * xi5;
+    let t_eb9684133e = pre.k_c84543ec11 * xi4;
+    let t_4256eb9f0f = t_2cc09d8298 + t_6ffafb7b9a + t_988d519aa8 + t_eb9684133e;
+    let t_2780a72142 = pre.k_1e5dfc9f40 * xi4;
+    let t_6b6b863d04 = pre.k_1e5dfa9f40 * xi6;
+    let t_888f078bd8 = pre.k_1e5dfd9f40 * xi5;
+    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
+    let t_a6996a4d61 = t_2780a72142 + t_6b6b863d04 + t_888f078bd8 + t_97b8d5e420;
+    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
+    let t_336b81c44e = pre.k_32c6b38b36 * xi4;
+    let t_522114b918 = pre.k_32c6b58b36 * xi6;
+    let t_d084f15879 = pre.k_32c6b28b36 * xi5;
+    let t_207fb897bf = t_0dd08b080e + t_336b81c44e + t_522114b918 + t_d084f15879;
+    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
+    let t_67132f03e9 = pre.k_1c9eca1ce8 * xi4;
+    let t_a79be69dbb = pre.k_1c9ecb1ce8 * xi5;
+    let t_f848cb25c1 = pre.k_1c9ec81ce8 * xi6;
+    let t_9f4ec5d31e = t_5b12a0c56c + t_67132f03e9 + t_a79be69dbb + t_f848cb25c1;
+    let t_2283da53fd = pre.k_cf11399ca0 * xi4;
+    let t_2a3c1df2c7 = pre.k_cf113b9ca0 * xi6;
+    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
+    let t_c8eb5a1f6a = pre.k_cf113a9ca0 * xi5;
+    let t_463f5b6609 = t_2283da53fd + t_2a3c1df2c7 + t_4fcc95680f + t_c8eb5a1f6a;
+    let t_5517617bee = pre.k_0cc14a0529 * xi5;
+    let t_8ac17fe1b6 = pre.k_0cc14b0529 * xi4;
+    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
+    let t_de012f8c5b = pre.k_0cc14d0529 * xi6;
+    let t_4a8cf4168e = t_5517617bee + t_8ac17fe1b6 + t_b1f18c7b09 + t_de012f8c5b;
+    let t_361d080ffe = pre.k_3533cb9351 * xi5;
+    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
+    let t_a838afdf23 = pre.k_3533cc9351 * xi6;
+    let t_d36120ee28 = pre.k_3533ca9351 * xi4;
+    let t_52df322a54 = t_361d080ffe + t_6e5c739b95 + t_a838afdf23 + t_d36120ee28;
+    let t_1cbc395460 = pre.k_68fa952416 * xi3;
+    let t_1d4a546707 = pre.k_68fa902416 * xi6;
+    let t_34ce5fffeb = pre.k_68fa922416 * xi4;
+    let t_cb4abf3ca9 = pre.k_68fa932416 * xi5;
+    let t_044c58234d = t_1cbc395460 + t_1d4a546707 + t_34ce5fffeb + t_cb4abf3ca9;
+    let t_9d85a71636 = pre.k_ecc58d72f7 * xi4;
+    let t_bf67750b54 = pre.k_ecc58c72f7 * xi5;
+    let t_c7f3de6280 = pre.k_ecc58b72f7 * xi6;
+    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
+    let t_ed409487fd = t_9d85a71636 + t_bf67750b54 + t_c7f3de6280 + t_da1ad010fd;
+    let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
+    let t_9579b670f2 = pre.k_1d3f1c4f73 * xi6;
+    let t_7c6655f080 = t_707d9a66af + t_9579b670f2;
+    let t_0ab5b7faf9 = pre.k_e020d94388 * xi6;
+    let t_2ff21d77c8 = pre.k_e020d64388 * xi5;
+    let t_025443eb3b = t_0ab5b7faf9 + t_2ff21d77c8;
+    let t_37a62732c9 = pre.k_639f967c68 * xi6;
+    let t_6ccc7e0b3a = pre.k_95b1c82ee3 * xi5;
+    let t_91b90833da = pre.k_95b1c72ee3 * xi6;
+    let t_5ec207a006 = t_6ccc7e0b3a + t_91b90833da;
+    let t_64c32a05f3 = pre.k_28c1ac47aa * xi6;
+    let t_6c7b23846b = pre.k_28c1a947aa * xi5;
+    let t_9b0f2c6043 = t_64c32a05f3 + t_6c7b23846b;
+    let t_9434b8aa0c = pre.k_f01529cf37 * xi5;
+    let t_998a5b8f76 = pre.k_f0152acf37 * xi6;
+    let t_b4adf863a7 = t_9434b8aa0c + t_998a5b8f76;
+    let t_0187bf32e1 = pre.k_d371e9320c * xi6;
+    let t_2de831d5e4 = pre.k_19ea4e0fba * xi6;
+    let t_349d84d47b = pre.k_19ea4d0fba * xi5;
+    let t_d0256c105b = t_2de831d5e4 + t_349d84d47b;
+    let t_5070752d21 = pre.k_409dc8dd46 * xi4;
+    let t_5ae8efd3b4 = pre.k_409dcadd46 * xi6;
+    let t_bee0e9dde8 = pre.k_409dc7dd46 * xi5;
+    let t_811ccf79bc = t_5070752d21 + t_5ae8efd3b4 + t_bee0e9dde8;
+    let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
+    let t_85363a41d8 = pre.k_6c3e39b6f5 * xi6;
+    let t_e87e129589 = pre.k_6c3e38b6f5 * xi5;
+    let t_fb447a4dbd = t_822a707e0a + t_85363a41d8 + t_e87e129589;
+    let t_4e409676eb = pre.k_5304431e89 * xi4;
+    let t_93c882f36e = pre.k_5304411e89 * xi6;
+    let t_7e0b6aacec = t_4e409676eb + t_93c882f36e;
+    let t_4031a49ace = pre.k_d1be257e0f * xi4;
+    let t_6ec0f5d47b = pre.k_d1be277e0f * xi6;
+    let t_cc9bd9487f = pre.k_d1be267e0f * xi5;
+    let t_b302c16d64 = t_4031a49ace + t_6ec0f5d47b + t_cc9bd9487f;
+    let t_a63b29c7a9 = pre.k_ce06ebf7bd * xi4;
+    let t_840d4ef880 = pre.k_c1c5c6caf5 * xi4;
+    let t_4e15b6caf1 = pre.k_121730c028 * xi4;
+    let t_12a0474e31 = pre.k_90ed428cd7 * xi4;
+    [
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_59a4617b25,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4d08ba3526,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_15b2aad65a,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_449a3df335,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e074d79d28,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f5b83b2385,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e62b6dead6,
+        t_010cff5519,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_335758c0b1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_741e217d73,
+        t_59ed7578f3,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_712871df54,
+        t_86a659eee8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4256eb9f0f,
+        t_a6996a4d61,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_207fb897bf,
+        t_9f4ec5d31e,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_463f5b6609,
+        t_4a8cf4168e,
+        t_52df322a54,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_044c58234d,
+        t_ed409487fd,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_7c6655f080,
+        t_025443eb3b,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_37a62732c9,
+        t_5ec207a006,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_9b0f2c6043,
+        t_b4adf863a7,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_0187bf32e1,
+        t_d0256c105b,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_811ccf79bc,
+        t_fb447a4dbd,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_7e0b6aacec,
+        t_b302c16d64,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_a63b29c7a9,
+        t_840d4ef880,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4e15b6caf1,
+        t_12a0474e31,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -36547,8 +39304,8 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 8.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -36574,29 +39331,30 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `9`: dchassis_pitch_inertia/dgirder_arm
 ///- `10`: dchassis_pitch_inertia/dramp_modulus
 ///- `11`: dchassis_pitch_inertia/dramp_area_moment
-///- `12`: dchassis_pitch_inertia/dfriction
-///- `13`: dchassis_pitch_inertia/delevation_deg
-///- `14`: dchassis_pitch_inertia/dpivot_x
-///- `15`: dchassis_pitch_inertia/dpivot_z
-///- `16`: dchassis_pitch_inertia/dturret_x
-///- `17`: dchassis_pitch_inertia/dturret_z
-///- `18`: dchassis_pitch_inertia/dcarriage_z
-///- `19`: dchassis_pitch_inertia/dsupport_a
-///- `20`: dchassis_pitch_inertia/dsupport_d
-///- `21`: dchassis_pitch_inertia/dcm_height
-///- `22`: dchassis_pitch_inertia/dramp_support
-///- `23`: dchassis_pitch_inertia/dramp_length
-///- `24`: dchassis_pitch_inertia/dchassis_pitch_inertia
-///- `25`: dchassis_pitch_inertia/dground_damping
-///- `26`: dchassis_pitch_inertia/dgirder_damping
-///- `27`: dchassis_pitch_inertia/dramp_damping
-///- `28`: dchassis_pitch_inertia/driding_mass
+///- `12`: dchassis_pitch_inertia/dramp_section_modulus
+///- `13`: dchassis_pitch_inertia/dfriction
+///- `14`: dchassis_pitch_inertia/delevation_deg
+///- `15`: dchassis_pitch_inertia/dpivot_x
+///- `16`: dchassis_pitch_inertia/dpivot_z
+///- `17`: dchassis_pitch_inertia/dturret_x
+///- `18`: dchassis_pitch_inertia/dturret_z
+///- `19`: dchassis_pitch_inertia/dcarriage_z
+///- `20`: dchassis_pitch_inertia/dsupport_a
+///- `21`: dchassis_pitch_inertia/dsupport_d
+///- `22`: dchassis_pitch_inertia/dcm_height
+///- `23`: dchassis_pitch_inertia/dramp_support
+///- `24`: dchassis_pitch_inertia/dramp_length
+///- `25`: dchassis_pitch_inertia/dchassis_pitch_inertia
+///- `26`: dchassis_pitch_inertia/dground_damping
+///- `27`: dchassis_pitch_inertia/dgirder_damping
+///- `28`: dchassis_pitch_inertia/dramp_damping
+///- `29`: dchassis_pitch_inertia/driding_mass
 ///
 ///Total ops: 10.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 30] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -36609,6 +39367,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
     [
         (0.0),
         h_79f02f8d45,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -36651,8 +39410,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 7] {
-    let cm_height = p[21];
-    let ramp_length = p[23];
+    let cm_height = p[22];
+    let ramp_length = p[24];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [
@@ -36768,6 +39527,52 @@ impl crate::model::Model<7> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -36842,8 +39647,18 @@ impl crate::model::Model<7> for Equations {
         let o = output_parameter_jacobian(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed_parameter_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_parameter_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [24];
+        const DERIVED: [usize; 1] = [25];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

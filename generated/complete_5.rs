@@ -3,17 +3,24 @@
 //! Rocket launcher: the paper model completed, ramp of 5 shape functions (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 8;
 /// Number of time-varying inputs.
 pub const NU: usize = 4;
 /// Number of parameters.
-pub const NP: usize = 29;
+pub const NP: usize = 30;
 /// Number of named outputs.
 pub const NO: usize = 6;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -182,6 +189,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -411,6 +428,67 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "cylinder_force",
+            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            unit: "N",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -554,7 +632,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_5.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 8510 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 8846 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -580,6 +658,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///rocket-ramp friction coefficient [-].
     pub friction: T,
     ///elevation angle of the ramp [deg].
@@ -880,8 +960,10 @@ pub struct Prepared<T> {
     pub k_04b6870415: T,
     pub k_04bd117e47: T,
     pub k_04bedb568e: T,
+    pub k_04c2d13ece: T,
     pub k_04cafabe9b: T,
     pub k_04cb4e0514: T,
+    pub k_04cca74b37: T,
     pub k_04db88089a: T,
     pub k_04dc795829: T,
     pub k_04dec5490a: T,
@@ -932,6 +1014,7 @@ pub struct Prepared<T> {
     pub k_06189ec25a: T,
     pub k_063a0faecf: T,
     pub k_063ecac384: T,
+    pub k_0643902347: T,
     pub k_0658fea612: T,
     pub k_065bec0588: T,
     pub k_066327ab0b: T,
@@ -947,6 +1030,11 @@ pub struct Prepared<T> {
     pub k_06a339b8f7: T,
     pub k_06aedbb2ab: T,
     pub k_06b3fe4cfb: T,
+    pub k_06bd8b5fa6: T,
+    pub k_06bd8e5fa6: T,
+    pub k_06bd8f5fa6: T,
+    pub k_06bd905fa6: T,
+    pub k_06bd915fa6: T,
     pub k_06be19c504: T,
     pub k_06c01b4620: T,
     pub k_06c2dd6cf3: T,
@@ -1084,12 +1172,18 @@ pub struct Prepared<T> {
     pub k_0a743eb88c: T,
     pub k_0a74a743e4: T,
     pub k_0a80d0323e: T,
+    pub k_0aa4a87167: T,
     pub k_0aa760376e: T,
     pub k_0aa8dc948b: T,
     pub k_0aa8dd948b: T,
     pub k_0aa8de948b: T,
     pub k_0aa8df948b: T,
     pub k_0aa8e1948b: T,
+    pub k_0aaae8fcf8: T,
+    pub k_0aaaecfcf8: T,
+    pub k_0aaaedfcf8: T,
+    pub k_0aaaeefcf8: T,
+    pub k_0aaaeffcf8: T,
     pub k_0ab46c395e: T,
     pub k_0abe5cc76b: T,
     pub k_0acc0f24a2: T,
@@ -1128,6 +1222,8 @@ pub struct Prepared<T> {
     pub k_0bce8364ec: T,
     pub k_0bd41231b3: T,
     pub k_0be29efb72: T,
+    pub k_0c0afa3ed2: T,
+    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c1948038b: T,
     pub k_0c1b3ed334: T,
@@ -1152,10 +1248,20 @@ pub struct Prepared<T> {
     pub k_0c575ac085: T,
     pub k_0c5b8407d4: T,
     pub k_0c79989dd0: T,
+    pub k_0c8f3663a8: T,
+    pub k_0c8f3763a8: T,
+    pub k_0c8f3863a8: T,
+    pub k_0c8f3963a8: T,
+    pub k_0c8f3d63a9: T,
     pub k_0c905b3bff: T,
     pub k_0cb0ac5000: T,
     pub k_0cb1d67f5f: T,
     pub k_0cbd440269: T,
+    pub k_0cc1480529: T,
+    pub k_0cc14a0529: T,
+    pub k_0cc14b0529: T,
+    pub k_0cc14c0529: T,
+    pub k_0cc14d0529: T,
     pub k_0cc3f2125e: T,
     pub k_0ccae1361d: T,
     pub k_0ccde6447c: T,
@@ -1177,6 +1283,7 @@ pub struct Prepared<T> {
     pub k_0d0cf5b47a: T,
     pub k_0d2ce4ddfc: T,
     pub k_0d4188b6c1: T,
+    pub k_0d44b098ff: T,
     pub k_0d498047c3: T,
     pub k_0d4f62f16b: T,
     pub k_0d5232f899: T,
@@ -1213,6 +1320,11 @@ pub struct Prepared<T> {
     pub k_0ef14bc402: T,
     pub k_0eff6fea46: T,
     pub k_0f08144c4a: T,
+    pub k_0f088dee7d: T,
+    pub k_0f0891ee7d: T,
+    pub k_0f0892ee7d: T,
+    pub k_0f0893ee7d: T,
+    pub k_0f0894ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f189e8984: T,
     pub k_0f1ec55fc3: T,
@@ -1317,6 +1429,7 @@ pub struct Prepared<T> {
     pub k_120a8006f9: T,
     pub k_1211cadf3a: T,
     pub k_1213fcb691: T,
+    pub k_121730c028: T,
     pub k_1217365f8e: T,
     pub k_121776011a: T,
     pub k_121d1862ff: T,
@@ -1440,6 +1553,11 @@ pub struct Prepared<T> {
     pub k_15bddd6781: T,
     pub k_15eb1c8212: T,
     pub k_15eca0591f: T,
+    pub k_15fca30c13: T,
+    pub k_15fca40c13: T,
+    pub k_15fca50c13: T,
+    pub k_15fca60c13: T,
+    pub k_15fcaa0c13: T,
     pub k_1604e7b8ad: T,
     pub k_1606079399: T,
     pub k_160ed7dbce: T,
@@ -1553,6 +1671,9 @@ pub struct Prepared<T> {
     pub k_19e2f44dbb: T,
     pub k_19e2f54dbb: T,
     pub k_19e6706205: T,
+    pub k_19ea4d0fba: T,
+    pub k_19ea4e0fba: T,
+    pub k_19ea4f0fba: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19ee45816b: T,
@@ -1583,6 +1704,7 @@ pub struct Prepared<T> {
     pub k_1a80ee89ed: T,
     pub k_1a81568622: T,
     pub k_1a85fb319c: T,
+    pub k_1a90aecf12: T,
     pub k_1a92bb7e81: T,
     pub k_1a95f027f3: T,
     pub k_1a9c7f88ae: T,
@@ -1663,6 +1785,11 @@ pub struct Prepared<T> {
     pub k_1c8f8ea511: T,
     pub k_1c92327cd8: T,
     pub k_1c9571b197: T,
+    pub k_1c9ec81ce8: T,
+    pub k_1c9ec91ce8: T,
+    pub k_1c9eca1ce8: T,
+    pub k_1c9ecb1ce8: T,
+    pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
     pub k_1cba38dd21: T,
     pub k_1cdfb4b79b: T,
@@ -1674,6 +1801,9 @@ pub struct Prepared<T> {
     pub k_1d31f9b5b1: T,
     pub k_1d398e6488: T,
     pub k_1d3f146ff2: T,
+    pub k_1d3f1b4f73: T,
+    pub k_1d3f1c4f73: T,
+    pub k_1d3f1d4f73: T,
     pub k_1d4c8d810d: T,
     pub k_1d5994c7a0: T,
     pub k_1d5b5d6a75: T,
@@ -1700,6 +1830,11 @@ pub struct Prepared<T> {
     pub k_1e45d67dcf: T,
     pub k_1e56afeeee: T,
     pub k_1e5a91bea7: T,
+    pub k_1e5dfa9f40: T,
+    pub k_1e5dfb9f40: T,
+    pub k_1e5dfc9f40: T,
+    pub k_1e5dfd9f40: T,
+    pub k_1e5dff9f40: T,
     pub k_1e638b23f2: T,
     pub k_1e6572e8d2: T,
     pub k_1e70b09540: T,
@@ -1715,6 +1850,7 @@ pub struct Prepared<T> {
     pub k_1ec5eefa60: T,
     pub k_1ee2abe0b7: T,
     pub k_1ee6a44710: T,
+    pub k_1eec231cb0: T,
     pub k_1ef3401998: T,
     pub k_1ef4c630d1: T,
     pub k_1ef5d6d137: T,
@@ -1724,6 +1860,7 @@ pub struct Prepared<T> {
     pub k_1f2596d6fb: T,
     pub k_1f35abcb4e: T,
     pub k_1f3efaba4a: T,
+    pub k_1f4c2ab43d: T,
     pub k_1f4de37a8f: T,
     pub k_1f54bd05cd: T,
     pub k_1f58699830: T,
@@ -1876,6 +2013,7 @@ pub struct Prepared<T> {
     pub k_235c8d7115: T,
     pub k_2363b2854e: T,
     pub k_2364a074a2: T,
+    pub k_2366015b23: T,
     pub k_236a4f9b5a: T,
     pub k_236df3f6e2: T,
     pub k_2390c21c74: T,
@@ -1966,10 +2104,16 @@ pub struct Prepared<T> {
     pub k_25ed18cc3b: T,
     pub k_25f00f4a42: T,
     pub k_25fce18d5b: T,
+    pub k_25fe795489: T,
+    pub k_25fe7a5489: T,
+    pub k_25fe7b5489: T,
+    pub k_25fe7c5489: T,
+    pub k_25fe7d5489: T,
     pub k_26008cda10: T,
     pub k_26035bd29a: T,
     pub k_26116b3557: T,
     pub k_262f4d10c7: T,
+    pub k_2633d01cb4: T,
     pub k_2637b92284: T,
     pub k_263907c8af: T,
     pub k_263ada0ad5: T,
@@ -2006,6 +2150,11 @@ pub struct Prepared<T> {
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
     pub k_277320e22f: T,
+    pub k_2782e472b6: T,
+    pub k_2782e572b6: T,
+    pub k_2782e672b6: T,
+    pub k_2782e772b6: T,
+    pub k_2782e972b6: T,
     pub k_278bd5261a: T,
     pub k_27a0a2f1c4: T,
     pub k_27a207a768: T,
@@ -2029,6 +2178,11 @@ pub struct Prepared<T> {
     pub k_281b542aa8: T,
     pub k_28219a6bd2: T,
     pub k_282a5c8aab: T,
+    pub k_282e0b39c0: T,
+    pub k_282e0c39c0: T,
+    pub k_282e0d39c0: T,
+    pub k_282e0e39c0: T,
+    pub k_282e0f39c0: T,
     pub k_2833036355: T,
     pub k_28414f30d1: T,
     pub k_28415030d1: T,
@@ -2042,6 +2196,9 @@ pub struct Prepared<T> {
     pub k_288b49fcc0: T,
     pub k_28980905af: T,
     pub k_289fe7f252: T,
+    pub k_28c1a947aa: T,
+    pub k_28c1ab47aa: T,
+    pub k_28c1ac47aa: T,
     pub k_28ca603269: T,
     pub k_28d36c8c0d: T,
     pub k_28e2ef8e9a: T,
@@ -2300,7 +2457,9 @@ pub struct Prepared<T> {
     pub k_30f008ece0: T,
     pub k_30f4941b12: T,
     pub k_30f8fca3a9: T,
+    pub k_30fd691cbb: T,
     pub k_3103f13905: T,
+    pub k_3104709fac: T,
     pub k_31198dfdb8: T,
     pub k_3128b536fc: T,
     pub k_314a9444f0: T,
@@ -2371,6 +2530,11 @@ pub struct Prepared<T> {
     pub k_329c88a56e: T,
     pub k_32a9120203: T,
     pub k_32bd581442: T,
+    pub k_32c6b28b36: T,
+    pub k_32c6b38b36: T,
+    pub k_32c6b48b36: T,
+    pub k_32c6b58b36: T,
+    pub k_32c6b88b36: T,
     pub k_32d994177a: T,
     pub k_32ec025ff8: T,
     pub k_32ef1e078c: T,
@@ -2440,6 +2604,7 @@ pub struct Prepared<T> {
     pub k_34c11ee3e2: T,
     pub k_34c59f96a1: T,
     pub k_34c75cdfd6: T,
+    pub k_34cfeafecf: T,
     pub k_34d138995a: T,
     pub k_34e0b04ffd: T,
     pub k_34e7c329db: T,
@@ -2454,6 +2619,11 @@ pub struct Prepared<T> {
     pub k_352f03c9be: T,
     pub k_3530842366: T,
     pub k_3533257388: T,
+    pub k_3533ca9351: T,
+    pub k_3533cb9351: T,
+    pub k_3533cc9351: T,
+    pub k_3533cd9351: T,
+    pub k_3533d19351: T,
     pub k_353604766c: T,
     pub k_353743ff93: T,
     pub k_354574432f: T,
@@ -2562,6 +2732,7 @@ pub struct Prepared<T> {
     pub k_383fd49b47: T,
     pub k_3842eb3abf: T,
     pub k_38448733c3: T,
+    pub k_3845161cbf: T,
     pub k_3847a33c15: T,
     pub k_3862c15d5d: T,
     pub k_386edc79ae: T,
@@ -2616,6 +2787,7 @@ pub struct Prepared<T> {
     pub k_3a2a821307: T,
     pub k_3a2b55e16a: T,
     pub k_3a347b2f8e: T,
+    pub k_3a3f893f54: T,
     pub k_3a451e9288: T,
     pub k_3a4dce3eaa: T,
     pub k_3a50808406: T,
@@ -2779,6 +2951,7 @@ pub struct Prepared<T> {
     pub k_3f7e01cf88: T,
     pub k_3f876400ed: T,
     pub k_3f87c86afa: T,
+    pub k_3f8d3f1cc2: T,
     pub k_3f8d5545ec: T,
     pub k_3fa550258a: T,
     pub k_3fa7b89ec0: T,
@@ -2816,6 +2989,10 @@ pub struct Prepared<T> {
     pub k_4072c23a93: T,
     pub k_409207c2d0: T,
     pub k_409629a5e8: T,
+    pub k_409dc7dd46: T,
+    pub k_409dc8dd46: T,
+    pub k_409dc9dd46: T,
+    pub k_409dcadd46: T,
     pub k_40a44ff594: T,
     pub k_40a6ab745a: T,
     pub k_40a8da8046: T,
@@ -2823,6 +3000,7 @@ pub struct Prepared<T> {
     pub k_40b1942f96: T,
     pub k_40b4dc2473: T,
     pub k_40b9b0d3a1: T,
+    pub k_40bd7814d1: T,
     pub k_40c77379bb: T,
     pub k_40d057e435: T,
     pub k_40d2f6d660: T,
@@ -2837,6 +3015,7 @@ pub struct Prepared<T> {
     pub k_4105ca6987: T,
     pub k_410c79d6b7: T,
     pub k_410d9ac3b7: T,
+    pub k_410e6e735c: T,
     pub k_411519a67e: T,
     pub k_41275cc5db: T,
     pub k_41336bdf79: T,
@@ -2884,6 +3063,7 @@ pub struct Prepared<T> {
     pub k_427c9b9fad: T,
     pub k_427e7698a9: T,
     pub k_42818f8be0: T,
+    pub k_4283d603a8: T,
     pub k_4297322c1b: T,
     pub k_42a4ad89b5: T,
     pub k_42b6486115: T,
@@ -3016,6 +3196,7 @@ pub struct Prepared<T> {
     pub k_4623072c6f: T,
     pub k_4627ecea1d: T,
     pub k_4637c3ad6b: T,
+    pub k_4637e05466: T,
     pub k_46392e4054: T,
     pub k_46393eabee: T,
     pub k_4650c232b7: T,
@@ -3247,6 +3428,7 @@ pub struct Prepared<T> {
     pub k_4de39f6dfb: T,
     pub k_4de704b7aa: T,
     pub k_4deead9eb5: T,
+    pub k_4df8850817: T,
     pub k_4e0802f7cd: T,
     pub k_4e10a6b380: T,
     pub k_4e289e5fca: T,
@@ -3432,6 +3614,9 @@ pub struct Prepared<T> {
     pub k_52e9578d88: T,
     pub k_52eff82aac: T,
     pub k_52f32d040c: T,
+    pub k_5304401e89: T,
+    pub k_5304411e89: T,
+    pub k_5304431e89: T,
     pub k_53048928b5: T,
     pub k_531d34b15a: T,
     pub k_5324a87cf7: T,
@@ -3447,6 +3632,7 @@ pub struct Prepared<T> {
     pub k_5365a69986: T,
     pub k_537fe45813: T,
     pub k_538e915a15: T,
+    pub k_53af721c0f: T,
     pub k_53b245842d: T,
     pub k_53b47fd103: T,
     pub k_53c235d842: T,
@@ -3590,6 +3776,11 @@ pub struct Prepared<T> {
     pub k_573e644831: T,
     pub k_5741292a5d: T,
     pub k_574c9580cb: T,
+    pub k_575ce5e652: T,
+    pub k_575ce6e652: T,
+    pub k_575ce7e652: T,
+    pub k_575ce8e652: T,
+    pub k_575cece652: T,
     pub k_575f4d89b6: T,
     pub k_576708aa28: T,
     pub k_577867e72e: T,
@@ -3709,6 +3900,7 @@ pub struct Prepared<T> {
     pub k_5a449d7d1f: T,
     pub k_5a470ac555: T,
     pub k_5a4bbc55ba: T,
+    pub k_5a4caae0f8: T,
     pub k_5a51a1afb9: T,
     pub k_5a5377bc12: T,
     pub k_5a5631cfeb: T,
@@ -3726,6 +3918,11 @@ pub struct Prepared<T> {
     pub k_5ac37c3d00: T,
     pub k_5ac45467bc: T,
     pub k_5ad599cc9c: T,
+    pub k_5ad8f6d92c: T,
+    pub k_5ad8f8d92c: T,
+    pub k_5ad8f9d92c: T,
+    pub k_5ad8fad92c: T,
+    pub k_5ad8fbd92c: T,
     pub k_5adbfc2b57: T,
     pub k_5ae2082880: T,
     pub k_5ae6e86557: T,
@@ -3764,6 +3961,7 @@ pub struct Prepared<T> {
     pub k_5c03bfc9f1: T,
     pub k_5c07862b6b: T,
     pub k_5c101be8c2: T,
+    pub k_5c111de8e9: T,
     pub k_5c2691257c: T,
     pub k_5c26ff84fd: T,
     pub k_5c30dbfe99: T,
@@ -3801,6 +3999,11 @@ pub struct Prepared<T> {
     pub k_5d349af6d6: T,
     pub k_5d35e26df4: T,
     pub k_5d38c995c2: T,
+    pub k_5d4218d49e: T,
+    pub k_5d421bd49e: T,
+    pub k_5d421cd49e: T,
+    pub k_5d421dd49e: T,
+    pub k_5d421ed49e: T,
     pub k_5d4bb49e60: T,
     pub k_5d61629a6f: T,
     pub k_5d61ad179b: T,
@@ -3864,6 +4067,7 @@ pub struct Prepared<T> {
     pub k_5f382d36fa: T,
     pub k_5f3bd96891: T,
     pub k_5f44c1019f: T,
+    pub k_5f4aa876e5: T,
     pub k_5f511b607d: T,
     pub k_5f5a889a86: T,
     pub k_5f5c426b15: T,
@@ -3890,6 +4094,7 @@ pub struct Prepared<T> {
     pub k_5feeacf18c: T,
     pub k_5ff19d129e: T,
     pub k_5fff2dc21c: T,
+    pub k_600198aad7: T,
     pub k_60090b80b5: T,
     pub k_6013f2355f: T,
     pub k_6018afb449: T,
@@ -4023,12 +4228,15 @@ pub struct Prepared<T> {
     pub k_63912dc78e: T,
     pub k_6392e76444: T,
     pub k_6399695572: T,
+    pub k_639f967c68: T,
+    pub k_639f977c68: T,
     pub k_63a0f8a0a5: T,
     pub k_63a169ad25: T,
     pub k_63a6059774: T,
     pub k_63a903dd21: T,
     pub k_63ac459b54: T,
     pub k_63b5ea84fd: T,
+    pub k_63e509ca0c: T,
     pub k_63e6f99bbc: T,
     pub k_63fe82b0a5: T,
     pub k_63fec39dea: T,
@@ -4063,6 +4271,11 @@ pub struct Prepared<T> {
     pub k_64cb05f7ac: T,
     pub k_64ce5bad7f: T,
     pub k_64db83b73c: T,
+    pub k_64ded10da2: T,
+    pub k_64ded20da2: T,
+    pub k_64ded30da2: T,
+    pub k_64ded40da2: T,
+    pub k_64ded50da2: T,
     pub k_64e1ac487a: T,
     pub k_64e4cdd727: T,
     pub k_64fcc4ac93: T,
@@ -4072,6 +4285,7 @@ pub struct Prepared<T> {
     pub k_65205389a2: T,
     pub k_65268079c4: T,
     pub k_652fb87bd5: T,
+    pub k_6533460638: T,
     pub k_6540907dce: T,
     pub k_6552b1ade0: T,
     pub k_6553046c99: T,
@@ -4088,6 +4302,11 @@ pub struct Prepared<T> {
     pub k_658cfd0f5d: T,
     pub k_658cff0f5d: T,
     pub k_6599e757e6: T,
+    pub k_659fd91b53: T,
+    pub k_659fdd1b53: T,
+    pub k_659fde1b53: T,
+    pub k_659fdf1b53: T,
+    pub k_659fe01b53: T,
     pub k_65a0dd5a56: T,
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
@@ -4130,6 +4349,11 @@ pub struct Prepared<T> {
     pub k_67214f5f11: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
+    pub k_6736d69731: T,
+    pub k_6736d79731: T,
+    pub k_6736d89731: T,
+    pub k_6736d99731: T,
+    pub k_6736da9731: T,
     pub k_673d456fc2: T,
     pub k_6751b109fb: T,
     pub k_675205d12d: T,
@@ -4196,6 +4420,11 @@ pub struct Prepared<T> {
     pub k_68f4dc1c56: T,
     pub k_68f610d941: T,
     pub k_68f78b781e: T,
+    pub k_68fa902416: T,
+    pub k_68fa912416: T,
+    pub k_68fa922416: T,
+    pub k_68fa932416: T,
+    pub k_68fa952416: T,
     pub k_68fffc0370: T,
     pub k_68fffd0370: T,
     pub k_68fffe0370: T,
@@ -4240,6 +4469,7 @@ pub struct Prepared<T> {
     pub k_6a218d2e79: T,
     pub k_6a272ea8c9: T,
     pub k_6a325ff932: T,
+    pub k_6a5c34ec19: T,
     pub k_6a64648c66: T,
     pub k_6a6aa25799: T,
     pub k_6a6ca5e309: T,
@@ -4268,6 +4498,7 @@ pub struct Prepared<T> {
     pub k_6adc632f4e: T,
     pub k_6aed87e5fd: T,
     pub k_6aeef0126d: T,
+    pub k_6b01cee5fc: T,
     pub k_6b0797f0df: T,
     pub k_6b0f21ddd0: T,
     pub k_6b1d860206: T,
@@ -4304,6 +4535,10 @@ pub struct Prepared<T> {
     pub k_6c27df4f69: T,
     pub k_6c33cc031e: T,
     pub k_6c3ab502ed: T,
+    pub k_6c3e37b6f5: T,
+    pub k_6c3e38b6f5: T,
+    pub k_6c3e39b6f5: T,
+    pub k_6c3e3ab6f5: T,
     pub k_6c4bdc128b: T,
     pub k_6c5a97e13b: T,
     pub k_6c60c0ed6a: T,
@@ -4375,6 +4610,7 @@ pub struct Prepared<T> {
     pub k_6e2b64f99b: T,
     pub k_6e2da3013e: T,
     pub k_6e32d3ce99: T,
+    pub k_6e341a79a9: T,
     pub k_6e3b2da709: T,
     pub k_6e46ff2462: T,
     pub k_6e483ed916: T,
@@ -4400,6 +4636,8 @@ pub struct Prepared<T> {
     pub k_6eca3e7490: T,
     pub k_6ed44fe8eb: T,
     pub k_6edb814147: T,
+    pub k_6edd484365: T,
+    pub k_6edd494365: T,
     pub k_6ee2bf789c: T,
     pub k_6ee3ae054d: T,
     pub k_6ee492f50a: T,
@@ -4516,6 +4754,11 @@ pub struct Prepared<T> {
     pub k_71bebc374b: T,
     pub k_71bf6e231e: T,
     pub k_71c45de9a4: T,
+    pub k_71d458f691: T,
+    pub k_71d459f691: T,
+    pub k_71d45af691: T,
+    pub k_71d45bf691: T,
+    pub k_71d45ef691: T,
     pub k_71d461a129: T,
     pub k_71d7eb0dda: T,
     pub k_71d823114c: T,
@@ -4671,6 +4914,11 @@ pub struct Prepared<T> {
     pub k_777bc063f0: T,
     pub k_778caee829: T,
     pub k_778fe532e9: T,
+    pub k_779b6e5cf6: T,
+    pub k_779b725cf6: T,
+    pub k_779b735cf6: T,
+    pub k_779b745cf6: T,
+    pub k_779b755cf6: T,
     pub k_77a3e02774: T,
     pub k_77a768a86d: T,
     pub k_77bd1b4803: T,
@@ -4710,6 +4958,7 @@ pub struct Prepared<T> {
     pub k_78d93365a4: T,
     pub k_78e14b4377: T,
     pub k_78e3e18f8e: T,
+    pub k_78ec0ac5dd: T,
     pub k_78ee525cfd: T,
     pub k_78f88d30e9: T,
     pub k_7908783483: T,
@@ -4836,6 +5085,9 @@ pub struct Prepared<T> {
     pub k_7d30eb5be5: T,
     pub k_7d3446143a: T,
     pub k_7d351bc08e: T,
+    pub k_7d36761c3b: T,
+    pub k_7d36771c3b: T,
+    pub k_7d36791c3b: T,
     pub k_7d490d8cc8: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
@@ -5219,6 +5471,7 @@ pub struct Prepared<T> {
     pub k_88d3e3da30: T,
     pub k_88dc53ad85: T,
     pub k_88e67c5112: T,
+    pub k_88e9e1c57c: T,
     pub k_88f72f8a84: T,
     pub k_88fdd5a13c: T,
     pub k_890312b429: T,
@@ -5250,6 +5503,11 @@ pub struct Prepared<T> {
     pub k_8a1953143e: T,
     pub k_8a2cb7e858: T,
     pub k_8a3d714d3c: T,
+    pub k_8a3ed26f2b: T,
+    pub k_8a3ed36f2b: T,
+    pub k_8a3ed46f2b: T,
+    pub k_8a3ed56f2b: T,
+    pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a54efe461: T,
     pub k_8a573fbad7: T,
@@ -5266,6 +5524,7 @@ pub struct Prepared<T> {
     pub k_8ac3621ba3: T,
     pub k_8ac61c88dc: T,
     pub k_8ad48da548: T,
+    pub k_8ad85435e5: T,
     pub k_8adfb8a1cf: T,
     pub k_8aedcd0a46: T,
     pub k_8af8367f96: T,
@@ -5316,6 +5575,11 @@ pub struct Prepared<T> {
     pub k_8c05de0e1a: T,
     pub k_8c0661c9a1: T,
     pub k_8c12f52af7: T,
+    pub k_8c156f7270: T,
+    pub k_8c15717270: T,
+    pub k_8c15727270: T,
+    pub k_8c15737270: T,
+    pub k_8c15747270: T,
     pub k_8c2028f00f: T,
     pub k_8c34c88e4a: T,
     pub k_8c50c13c9e: T,
@@ -5475,6 +5739,7 @@ pub struct Prepared<T> {
     pub k_90d1ff6969: T,
     pub k_90e4d89dda: T,
     pub k_90e85e154e: T,
+    pub k_90ed428cd7: T,
     pub k_90f85703b1: T,
     pub k_9101be808c: T,
     pub k_9101dcce3d: T,
@@ -5528,6 +5793,11 @@ pub struct Prepared<T> {
     pub k_926233ac4d: T,
     pub k_926234ac4d: T,
     pub k_927d2f0c0e: T,
+    pub k_927f9ad8d6: T,
+    pub k_927f9bd8d6: T,
+    pub k_927f9cd8d6: T,
+    pub k_927f9dd8d6: T,
+    pub k_927f9ed8d6: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
     pub k_929a6f5698: T,
@@ -5636,6 +5906,9 @@ pub struct Prepared<T> {
     pub k_95a2ce338e: T,
     pub k_95a6fcf20a: T,
     pub k_95a811e614: T,
+    pub k_95b1c62ee3: T,
+    pub k_95b1c72ee3: T,
+    pub k_95b1c82ee3: T,
     pub k_95c383a4d6: T,
     pub k_95c7d497b5: T,
     pub k_95f19b9157: T,
@@ -5686,9 +5959,15 @@ pub struct Prepared<T> {
     pub k_9715c40eca: T,
     pub k_9715ca0eca: T,
     pub k_9715cb0eca: T,
+    pub k_972420b7c3: T,
     pub k_97264096bd: T,
     pub k_9740d2eb90: T,
     pub k_9743bd8115: T,
+    pub k_974465025b: T,
+    pub k_974468025b: T,
+    pub k_974469025b: T,
+    pub k_97446a025b: T,
+    pub k_97446b025b: T,
     pub k_9744935789: T,
     pub k_974bb3a085: T,
     pub k_9751aed636: T,
@@ -5853,6 +6132,7 @@ pub struct Prepared<T> {
     pub k_9cbd5016e9: T,
     pub k_9cdf08e4a6: T,
     pub k_9ce155254e: T,
+    pub k_9ce1d18d55: T,
     pub k_9cf0f9d462: T,
     pub k_9d03b4b015: T,
     pub k_9d0d029147: T,
@@ -6084,6 +6364,11 @@ pub struct Prepared<T> {
     pub k_a3decc96cb: T,
     pub k_a3e212a7b7: T,
     pub k_a3e3ba8292: T,
+    pub k_a3e79c6b13: T,
+    pub k_a3e79d6b13: T,
+    pub k_a3e79e6b13: T,
+    pub k_a3e79f6b13: T,
+    pub k_a3e7a06b13: T,
     pub k_a3e9174f43: T,
     pub k_a3f51f8265: T,
     pub k_a3ff2d8f89: T,
@@ -6135,6 +6420,7 @@ pub struct Prepared<T> {
     pub k_a57568d6b8: T,
     pub k_a57569d6b8: T,
     pub k_a5756cd6b8: T,
+    pub k_a57a481143: T,
     pub k_a57efde10c: T,
     pub k_a58251a1c9: T,
     pub k_a5866caf1d: T,
@@ -6270,6 +6556,11 @@ pub struct Prepared<T> {
     pub k_a9e6de3448: T,
     pub k_a9ea892cc9: T,
     pub k_a9ee9df062: T,
+    pub k_a9f52c44fc: T,
+    pub k_a9f52d44fc: T,
+    pub k_a9f52e44fc: T,
+    pub k_a9f52f44fc: T,
+    pub k_a9f53044fc: T,
     pub k_aa05ff8b1e: T,
     pub k_aa0dd07922: T,
     pub k_aa1ef169bd: T,
@@ -6334,6 +6625,11 @@ pub struct Prepared<T> {
     pub k_ab7975653b: T,
     pub k_ab7976653b: T,
     pub k_ab7977653b: T,
+    pub k_ab7b9d0d1c: T,
+    pub k_ab7b9e0d1c: T,
+    pub k_ab7b9f0d1c: T,
+    pub k_ab7ba00d1c: T,
+    pub k_ab7ba30d1c: T,
     pub k_ab7bf67363: T,
     pub k_ab84615d91: T,
     pub k_ab876d30b5: T,
@@ -6360,6 +6656,11 @@ pub struct Prepared<T> {
     pub k_ac2f71ebed: T,
     pub k_ac2f72ebed: T,
     pub k_ac3be5c5e5: T,
+    pub k_ac44f88863: T,
+    pub k_ac44fa8863: T,
+    pub k_ac44fb8863: T,
+    pub k_ac44fc8863: T,
+    pub k_ac44fd8863: T,
     pub k_ac4bbf7363: T,
     pub k_ac4de3f96d: T,
     pub k_ac4e63c88e: T,
@@ -6368,6 +6669,7 @@ pub struct Prepared<T> {
     pub k_ac857e27bd: T,
     pub k_ac86cb3b3f: T,
     pub k_ac966d0f04: T,
+    pub k_ac9e9a7777: T,
     pub k_aca010a2fc: T,
     pub k_acaba4e9b9: T,
     pub k_acbef70350: T,
@@ -6405,6 +6707,11 @@ pub struct Prepared<T> {
     pub k_adc8cf0794: T,
     pub k_adc8d00794: T,
     pub k_adce75660f: T,
+    pub k_addcb2737e: T,
+    pub k_addcb6737e: T,
+    pub k_addcb7737e: T,
+    pub k_addcb8737e: T,
+    pub k_addcb9737e: T,
     pub k_adf9921ce2: T,
     pub k_adfede41b8: T,
     pub k_adff46e882: T,
@@ -6522,6 +6829,7 @@ pub struct Prepared<T> {
     pub k_b10465a83f: T,
     pub k_b1080d6563: T,
     pub k_b10bcb640b: T,
+    pub k_b1189d3b26: T,
     pub k_b118d79969: T,
     pub k_b1214744fb: T,
     pub k_b121780483: T,
@@ -6641,6 +6949,10 @@ pub struct Prepared<T> {
     pub k_b408d111d2: T,
     pub k_b408d286aa: T,
     pub k_b409a9408e: T,
+    pub k_b411666d12: T,
+    pub k_b411676d12: T,
+    pub k_b411686d12: T,
+    pub k_b411696d12: T,
     pub k_b4380c2040: T,
     pub k_b44784086f: T,
     pub k_b4497fc5da: T,
@@ -6854,6 +7166,11 @@ pub struct Prepared<T> {
     pub k_ba3c625e97: T,
     pub k_ba3d509a80: T,
     pub k_ba4022b846: T,
+    pub k_ba53c7b857: T,
+    pub k_ba53c8b857: T,
+    pub k_ba53c9b857: T,
+    pub k_ba53cab857: T,
+    pub k_ba53cbb857: T,
     pub k_ba56a25ebd: T,
     pub k_ba5e7efa8f: T,
     pub k_ba6099f212: T,
@@ -6916,6 +7233,7 @@ pub struct Prepared<T> {
     pub k_bc34b99013: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
+    pub k_bc5612552c: T,
     pub k_bc5613d1ad: T,
     pub k_bc5ceebcc9: T,
     pub k_bc5cefbcc9: T,
@@ -7024,6 +7342,7 @@ pub struct Prepared<T> {
     pub k_be8aa91207: T,
     pub k_be96741868: T,
     pub k_be96e59cf6: T,
+    pub k_be9c746199: T,
     pub k_bea5afea2a: T,
     pub k_beb1f3b439: T,
     pub k_beb22ed281: T,
@@ -7041,6 +7360,11 @@ pub struct Prepared<T> {
     pub k_bf3eb1cbc9: T,
     pub k_bf3ecbe881: T,
     pub k_bf49968809: T,
+    pub k_bf4b77373c: T,
+    pub k_bf4b7b373c: T,
+    pub k_bf4b7c373c: T,
+    pub k_bf4b7d373c: T,
+    pub k_bf4b7e373c: T,
     pub k_bf5283a7f9: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
@@ -7050,6 +7374,7 @@ pub struct Prepared<T> {
     pub k_bf6f5e0e10: T,
     pub k_bf7e270461: T,
     pub k_bf90472f00: T,
+    pub k_bf96d479d8: T,
     pub k_bf9c2043d1: T,
     pub k_bfaa6d3275: T,
     pub k_bfb459aaec: T,
@@ -7132,6 +7457,7 @@ pub struct Prepared<T> {
     pub k_c1ba39a735: T,
     pub k_c1be1e3a4f: T,
     pub k_c1c3c18969: T,
+    pub k_c1c5c6caf5: T,
     pub k_c1c7a72353: T,
     pub k_c1d139ebd1: T,
     pub k_c1d3a97da1: T,
@@ -7318,6 +7644,7 @@ pub struct Prepared<T> {
     pub k_c7a59b8258: T,
     pub k_c7ba6aaa89: T,
     pub k_c7c86c3066: T,
+    pub k_c7d0be12b8: T,
     pub k_c7d96a40de: T,
     pub k_c7da0162eb: T,
     pub k_c7df54b67e: T,
@@ -7336,6 +7663,11 @@ pub struct Prepared<T> {
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
+    pub k_c84540ec11: T,
+    pub k_c84541ec11: T,
+    pub k_c84542ec11: T,
+    pub k_c84543ec11: T,
+    pub k_c84544ec11: T,
     pub k_c84974bca6: T,
     pub k_c851a1fd6c: T,
     pub k_c85dfa7e2d: T,
@@ -7399,6 +7731,7 @@ pub struct Prepared<T> {
     pub k_ca2b2e4b9b: T,
     pub k_ca3bf7aeec: T,
     pub k_ca43992705: T,
+    pub k_ca48a0bf4f: T,
     pub k_ca4d613a4b: T,
     pub k_ca4ef266d6: T,
     pub k_ca6575247c: T,
@@ -7537,6 +7870,7 @@ pub struct Prepared<T> {
     pub k_cdf34a7588: T,
     pub k_cdf87368d5: T,
     pub k_ce01f6ceae: T,
+    pub k_ce06ebf7bd: T,
     pub k_ce098bd516: T,
     pub k_ce098cd516: T,
     pub k_ce0c19f273: T,
@@ -7578,11 +7912,17 @@ pub struct Prepared<T> {
     pub k_cf06641b10: T,
     pub k_cf0c69c4b6: T,
     pub k_cf111828d9: T,
+    pub k_cf11399ca0: T,
+    pub k_cf113a9ca0: T,
+    pub k_cf113b9ca0: T,
+    pub k_cf113c9ca0: T,
+    pub k_cf11409ca0: T,
     pub k_cf1a7206bc: T,
     pub k_cf1db5e33d: T,
     pub k_cf1f7feeb4: T,
     pub k_cf2862ad59: T,
     pub k_cf30cb7de2: T,
+    pub k_cf33f712bc: T,
     pub k_cf3cf14884: T,
     pub k_cf3cf44884: T,
     pub k_cf3cf64884: T,
@@ -7591,6 +7931,9 @@ pub struct Prepared<T> {
     pub k_cf532a26d3: T,
     pub k_cf5c7e5fd5: T,
     pub k_cf64fb6c5d: T,
+    pub k_cf6b891729: T,
+    pub k_cf6b8b1729: T,
+    pub k_cf6b8c1729: T,
     pub k_cf6c64541b: T,
     pub k_cf71f1f85c: T,
     pub k_cf7dd3fdf2: T,
@@ -7669,6 +8012,10 @@ pub struct Prepared<T> {
     pub k_d1b39a560e: T,
     pub k_d1b5f461c7: T,
     pub k_d1ba315f2f: T,
+    pub k_d1be257e0f: T,
+    pub k_d1be267e0f: T,
+    pub k_d1be277e0f: T,
+    pub k_d1be287e0f: T,
     pub k_d1c27f0282: T,
     pub k_d1d17ff404: T,
     pub k_d1d4453588: T,
@@ -7697,6 +8044,11 @@ pub struct Prepared<T> {
     pub k_d24dfdb2ee: T,
     pub k_d261bfc988: T,
     pub k_d2683e73d0: T,
+    pub k_d26a3ef2e6: T,
+    pub k_d26a41f2e6: T,
+    pub k_d26a42f2e6: T,
+    pub k_d26a43f2e6: T,
+    pub k_d26a44f2e6: T,
     pub k_d26d899153: T,
     pub k_d27371b2d0: T,
     pub k_d276797b97: T,
@@ -7726,8 +8078,11 @@ pub struct Prepared<T> {
     pub k_d333c2796a: T,
     pub k_d357e34cbf: T,
     pub k_d3684b8dfa: T,
+    pub k_d368dca297: T,
     pub k_d369aea374: T,
     pub k_d36f6ed9f3: T,
+    pub k_d371e8320c: T,
+    pub k_d371e9320c: T,
     pub k_d3747d6510: T,
     pub k_d38371205f: T,
     pub k_d38e1539ad: T,
@@ -7804,6 +8159,7 @@ pub struct Prepared<T> {
     pub k_d5ec1792b9: T,
     pub k_d5f6a91a70: T,
     pub k_d5fa22e45c: T,
+    pub k_d5fd27f1af: T,
     pub k_d6149977ee: T,
     pub k_d6177b1277: T,
     pub k_d6237e7b70: T,
@@ -7861,6 +8217,9 @@ pub struct Prepared<T> {
     pub k_d7ec88aeeb: T,
     pub k_d7f8bc430e: T,
     pub k_d7f8bd430e: T,
+    pub k_d7f8c459d9: T,
+    pub k_d7f8c659d9: T,
+    pub k_d7f8c759d9: T,
     pub k_d807fa4a38: T,
     pub k_d80841bf63: T,
     pub k_d80842bf63: T,
@@ -7917,6 +8276,7 @@ pub struct Prepared<T> {
     pub k_d9ce4a360d: T,
     pub k_d9e0d272e9: T,
     pub k_d9e203866d: T,
+    pub k_d9e22412c2: T,
     pub k_d9e3f82e6d: T,
     pub k_d9eb3327ea: T,
     pub k_d9f300c029: T,
@@ -8118,6 +8478,9 @@ pub struct Prepared<T> {
     pub k_e0092e8c9c: T,
     pub k_e012f04ee0: T,
     pub k_e01acc7f02: T,
+    pub k_e020d64388: T,
+    pub k_e020d84388: T,
+    pub k_e020d94388: T,
     pub k_e025835ad8: T,
     pub k_e031d7173b: T,
     pub k_e0383c1bdd: T,
@@ -8150,6 +8513,7 @@ pub struct Prepared<T> {
     pub k_e1125e5175: T,
     pub k_e1173573c0: T,
     pub k_e121c59a60: T,
+    pub k_e12a4d12c6: T,
     pub k_e1316c88f8: T,
     pub k_e138d48de0: T,
     pub k_e13d2f506d: T,
@@ -8195,6 +8559,9 @@ pub struct Prepared<T> {
     pub k_e2906ace47: T,
     pub k_e2922d2bf1: T,
     pub k_e294bb57b7: T,
+    pub k_e296ea8867: T,
+    pub k_e296eb8867: T,
+    pub k_e296ed8867: T,
     pub k_e29de2d0a8: T,
     pub k_e2a0ee456a: T,
     pub k_e2a22fdbb7: T,
@@ -8375,6 +8742,8 @@ pub struct Prepared<T> {
     pub k_e772c1c18b: T,
     pub k_e772c3c18b: T,
     pub k_e7766d7458: T,
+    pub k_e79fb363f2: T,
+    pub k_e79fb463f2: T,
     pub k_e7a66c54e1: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
@@ -8402,6 +8771,7 @@ pub struct Prepared<T> {
     pub k_e8adafc70a: T,
     pub k_e8cc2ab789: T,
     pub k_e8d870733c: T,
+    pub k_e8f1d893bd: T,
     pub k_e8f27b0358: T,
     pub k_e8fc7d1b80: T,
     pub k_e9090d1567: T,
@@ -8439,6 +8809,11 @@ pub struct Prepared<T> {
     pub k_ea3be3144e: T,
     pub k_ea45958062: T,
     pub k_ea494d2ecb: T,
+    pub k_ea534b4dcc: T,
+    pub k_ea534c4dcc: T,
+    pub k_ea534d4dcc: T,
+    pub k_ea534e4dcc: T,
+    pub k_ea53504dcc: T,
     pub k_ea556beec5: T,
     pub k_ea5fbfc73e: T,
     pub k_ea6bbfb3c4: T,
@@ -8467,8 +8842,10 @@ pub struct Prepared<T> {
     pub k_eb020348e3: T,
     pub k_eb325c26e5: T,
     pub k_eb36d2112a: T,
+    pub k_eb509e625d: T,
     pub k_eb5b894048: T,
     pub k_eb62bdae09: T,
+    pub k_eb69de3ec0: T,
     pub k_eb8e757c0b: T,
     pub k_eb9305c829: T,
     pub k_eb9b3c3fef: T,
@@ -8496,11 +8873,17 @@ pub struct Prepared<T> {
     pub k_ec62901fbe: T,
     pub k_ec631b6ac9: T,
     pub k_ec72075ab6: T,
+    pub k_ec72a3a865: T,
     pub k_ec74b136a5: T,
     pub k_ec7a121b7f: T,
     pub k_ec8601cdfa: T,
     pub k_eca312d0f6: T,
     pub k_ecbcc6884d: T,
+    pub k_ecc58672f7: T,
+    pub k_ecc58a72f7: T,
+    pub k_ecc58b72f7: T,
+    pub k_ecc58c72f7: T,
+    pub k_ecc58d72f7: T,
     pub k_ecc6457647: T,
     pub k_ecc84a75f5: T,
     pub k_ecd5583adf: T,
@@ -8597,6 +8980,9 @@ pub struct Prepared<T> {
     pub k_eff5015cf9: T,
     pub k_effbd563c3: T,
     pub k_f012f97c48: T,
+    pub k_f01529cf37: T,
+    pub k_f0152acf37: T,
+    pub k_f0152bcf37: T,
     pub k_f01cdfc284: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
@@ -8632,6 +9018,11 @@ pub struct Prepared<T> {
     pub k_f10728eea7: T,
     pub k_f116047ded: T,
     pub k_f11fda3b15: T,
+    pub k_f12d6d8d91: T,
+    pub k_f12d6e8d91: T,
+    pub k_f12d6f8d91: T,
+    pub k_f12d708d91: T,
+    pub k_f12d728d91: T,
     pub k_f1334615f7: T,
     pub k_f145d27d8a: T,
     pub k_f145e5a2f3: T,
@@ -8644,6 +9035,11 @@ pub struct Prepared<T> {
     pub k_f18fe58569: T,
     pub k_f196e3b62f: T,
     pub k_f1ab0e3559: T,
+    pub k_f1ab2ce7c8: T,
+    pub k_f1ab2de7c8: T,
+    pub k_f1ab2ee7c8: T,
+    pub k_f1ab2fe7c8: T,
+    pub k_f1ab30e7c8: T,
     pub k_f1af14651c: T,
     pub k_f1b418f11a: T,
     pub k_f1b5272bd4: T,
@@ -8678,10 +9074,13 @@ pub struct Prepared<T> {
     pub k_f2965ad3ee: T,
     pub k_f2965bd3ee: T,
     pub k_f2965ed3ee: T,
+    pub k_f298cb6260: T,
     pub k_f29ef41453: T,
     pub k_f2a10bf3b4: T,
     pub k_f2a24bc1d1: T,
     pub k_f2accf0b2a: T,
+    pub k_f2b1eb3ec4: T,
+    pub k_f2bb614b2d: T,
     pub k_f2cdc408d1: T,
     pub k_f2d5fb9113: T,
     pub k_f2dc47baac: T,
@@ -8722,6 +9121,7 @@ pub struct Prepared<T> {
     pub k_f3cdddabcd: T,
     pub k_f3ce13a906: T,
     pub k_f3d16ec568: T,
+    pub k_f3d5bca868: T,
     pub k_f3e8017546: T,
     pub k_f3f6cba537: T,
     pub k_f4074546b6: T,
@@ -8748,6 +9148,7 @@ pub struct Prepared<T> {
     pub k_f4d9b47510: T,
     pub k_f4db6e0934: T,
     pub k_f4de0ae233: T,
+    pub k_f4f0ad158e: T,
     pub k_f5064bf4bd: T,
     pub k_f5066fe995: T,
     pub k_f511bb72a9: T,
@@ -8800,6 +9201,10 @@ pub struct Prepared<T> {
     pub k_f6427aedd2: T,
     pub k_f64ec52a34: T,
     pub k_f653ebf579: T,
+    pub k_f65622323c: T,
+    pub k_f65623323c: T,
+    pub k_f65624323c: T,
+    pub k_f65625323c: T,
     pub k_f656cd2a39: T,
     pub k_f65d1a7d03: T,
     pub k_f664b12718: T,
@@ -8811,6 +9216,7 @@ pub struct Prepared<T> {
     pub k_f68ac15c0e: T,
     pub k_f691c09c70: T,
     pub k_f691faa711: T,
+    pub k_f697b3ee5e: T,
     pub k_f69c05683b: T,
     pub k_f69e8528a9: T,
     pub k_f6ac9d3d51: T,
@@ -8920,12 +9326,15 @@ pub struct Prepared<T> {
     pub k_f9d7c0f3e0: T,
     pub k_f9d801a961: T,
     pub k_f9d9faa03c: T,
+    pub k_f9e0f46264: T,
     pub k_f9eb55ae80: T,
     pub k_f9f086f221: T,
     pub k_f9f299db69: T,
     pub k_f9f5584d4d: T,
     pub k_f9f7e70195: T,
     pub k_fa090a7cbd: T,
+    pub k_fa15243ec8: T,
+    pub k_fa1e7a4b31: T,
     pub k_fa2a62c523: T,
     pub k_fa2a63c523: T,
     pub k_fa2a64c523: T,
@@ -8942,6 +9351,7 @@ pub struct Prepared<T> {
     pub k_fa71d956a7: T,
     pub k_fa7256cd20: T,
     pub k_fa76f1e6a7: T,
+    pub k_fa83c012d4: T,
     pub k_fa874373fe: T,
     pub k_fa874573fe: T,
     pub k_fa874673fe: T,
@@ -9074,6 +9484,12 @@ pub struct Prepared<T> {
     pub k_fe755e5b7c: T,
     pub k_fe755f5b7c: T,
     pub k_fe7d219df6: T,
+    pub k_fe83e9a86f: T,
+    pub k_fe87119fed: T,
+    pub k_fe87129fed: T,
+    pub k_fe87139fed: T,
+    pub k_fe87149fed: T,
+    pub k_fe87189fed: T,
     pub k_fe8bc424e5: T,
     pub k_fe96017ac4: T,
     pub k_feabd37a03: T,
@@ -9133,7 +9549,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 8539)
+        write!(f, "Prepared {{ {} values }}", 8876)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -9151,23 +9567,24 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[9];
         let ramp_modulus = p[10];
         let ramp_area_moment = p[11];
-        let friction = p[12];
-        let elevation_deg = p[13];
-        let pivot_x = p[14];
-        let pivot_z = p[15];
-        let turret_x = p[16];
-        let turret_z = p[17];
-        let carriage_z = p[18];
-        let support_a = p[19];
-        let support_d = p[20];
-        let cm_height = p[21];
-        let ramp_support = p[22];
-        let ramp_length = p[23];
-        let chassis_pitch_inertia = p[24];
-        let ground_damping = p[25];
-        let girder_damping = p[26];
-        let ramp_damping = p[27];
-        let riding_mass = p[28];
+        let ramp_section_modulus = p[12];
+        let friction = p[13];
+        let elevation_deg = p[14];
+        let pivot_x = p[15];
+        let pivot_z = p[16];
+        let turret_x = p[17];
+        let turret_z = p[18];
+        let carriage_z = p[19];
+        let support_a = p[20];
+        let support_d = p[21];
+        let cm_height = p[22];
+        let ramp_support = p[23];
+        let ramp_length = p[24];
+        let chassis_pitch_inertia = p[25];
+        let ground_damping = p[26];
+        let girder_damping = p[27];
+        let ramp_damping = p[28];
+        let riding_mass = p[29];
         let h_1fe9c8964e = -(rocket_mass);
         let k_0b46dbb074 = h_1fe9c8964e;
         let h_bb9fa26f7c = ramp_length * ramp_length;
@@ -9180,9 +9597,9 @@ impl<T: Real> Prepared<T> {
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_9ffefc4aa0 = ramp_length.recip();
-        let h_cbbe44997f = T::c(2.0) * h_9ffefc4aa0;
-        let h_6d10f20001 = h_6a512a8187 * h_cbbe44997f;
-        let k_435fa33984 = h_6d10f20001;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
+        let k_435fa33984 = h_e1ac83d9e3;
         let h_0e81779363 = T::c(-2.0) * rocket_mass;
         let k_cb87fcbb11 = h_0e81779363;
         let h_01f288efe7 = k_435fa33984 * k_cb87fcbb11;
@@ -9209,6 +9626,7 @@ impl<T: Real> Prepared<T> {
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_cbbe44997f = T::c(2.0) * h_9ffefc4aa0;
         let h_f8cda963ac = h_8848f41800 * h_cbbe44997f;
         let k_57c56a38a2 = h_f8cda963ac;
         let k_c33f59cfe1 = h_1fe9c8964e;
@@ -9780,19 +10198,20 @@ impl<T: Real> Prepared<T> {
         let k_03c1092c73 = h_01921624db;
         let k_03c6486c34 = h_1fe9c8964e;
         let k_03c84fac75 = h_0e81779363;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_966d7a9873 = -(support_d);
-        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
-        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_966d7a9873 = -(support_d);
+        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
+        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_56b66b8d62 = turret_mass * turret_x;
         let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
-        let k_03cd25e58a = h_8690316cae;
+        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
+        let h_9cf85dee20 = h_243bfbaaed + h_4eaa8af9f4;
+        let k_03cd25e58a = h_9cf85dee20;
         let k_03ce51b302 = h_c57e2a933e;
         let k_03d70b0b73 = h_1fe9c8964e;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
@@ -9851,8 +10270,25 @@ impl<T: Real> Prepared<T> {
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let k_04bd117e47 = h_f333e14148;
         let k_04bedb568e = rocket_mass;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_c60048bb26 = h_869ba62d08 * h_adf94cd3c4;
+        let h_4292cb7b27 = h_445ac66ced * h_d16e7331ff;
+        let h_28b45ad7f4 = T::c(-12.0) * h_4292cb7b27;
+        let h_919cbba54a = h_a862679693.recip();
+        let h_48045c1351 = h_919cbba54a * ramp_support;
+        let h_066afab86f = T::c(12.0) * h_48045c1351;
+        let h_2bb497e36a = h_066afab86f * h_445ac66ced;
+        let h_45c51413fc = h_28b45ad7f4 + h_2bb497e36a;
+        let h_dc749677f4 = h_45c51413fc * ramp_support;
+        let h_9270918df8 = h_c60048bb26 + h_dc749677f4;
+        let h_f13c229017 = h_9270918df8 * h_c0a22ca4b2;
+        let k_04c2d13ece = h_f13c229017;
         let k_04cafabe9b = h_c57e2a933e;
         let k_04cb4e0514 = rocket_mass;
+        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
+        let h_4604118f2b = h_312d9added * h_d16e7331ff;
+        let k_04cca74b37 = h_4604118f2b;
         let k_04db88089a = h_30681fcf3b;
         let k_04dc795829 = h_0e81779363;
         let k_04dec5490a = h_0e81779363;
@@ -9986,7 +10422,6 @@ impl<T: Real> Prepared<T> {
         let k_060b723550 = h_21e4471d26;
         let k_060befde05 = h_1fe9c8964e;
         let k_060ead1f6b = rocket_mass;
-        let h_919cbba54a = h_a862679693.recip();
         let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_18752dba2a = T::c(3.0) * h_fdac39ae61;
@@ -10006,6 +10441,8 @@ impl<T: Real> Prepared<T> {
         let k_06189ec25a = h_fc2142243b;
         let k_063a0faecf = h_c57e2a933e;
         let k_063ecac384 = h_4f6e71a2e4;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
         let h_51b1c11da3 = h_54087dfc4e * h_7a402b5b5c;
         let h_4f900b3ba8 = T::c(-15.0) * h_51b1c11da3;
         let h_68abb9a9b3 = T::c(46.0) * h_5259e7fcd5;
@@ -10056,6 +10493,31 @@ impl<T: Real> Prepared<T> {
         let h_07419fb5e1 = T::c(-0.016666666666666666) * h_455605007d;
         let k_06aedbb2ab = h_07419fb5e1;
         let k_06b3fe4cfb = h_a7932e5189;
+        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
+        let k_06bd8b5fa6 = h_3b3ceb8181;
+        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
+        let h_ec0745ffa8 = h_93ec445ea7 * h_c0a22ca4b2;
+        let h_a7f388634c = h_3261eb91fd + h_ec0745ffa8;
+        let h_8df311d955 = h_a7f388634c * h_d16e7331ff;
+        let k_06bd8e5fa6 = h_8df311d955;
+        let h_24f7dc3969 = h_8efe8e27ce * h_c0a22ca4b2;
+        let h_312fd29dc6 = h_34945d8a3a * h_6de98724e1;
+        let h_9f5808eed2 = h_9cf08557a0 * h_c0a22ca4b2;
+        let h_234a21e325 = h_312fd29dc6 + h_9f5808eed2;
+        let h_b76828f5f9 = h_234a21e325 * ramp_length;
+        let h_7b907f7967 = h_24f7dc3969 + h_b76828f5f9;
+        let h_92ee9dbe6c = -(h_50af629c46);
+        let h_b214fb86ef = h_7b907f7967 * h_92ee9dbe6c;
+        let k_06bd8f5fa6 = h_b214fb86ef;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
+        let k_06bd905fa6 = h_aed081fe1b;
+        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
+        let k_06bd915fa6 = h_40547a3567;
         let k_06be19c504 = h_0e81779363;
         let k_06c01b4620 = h_0e81779363;
         let k_06c2dd6cf3 = h_35ac32db74;
@@ -10104,8 +10566,6 @@ impl<T: Real> Prepared<T> {
         let h_52f256f0bd = T::c(-8.0) * h_6535637338;
         let k_07a05552a2 = h_52f256f0bd;
         let h_e004a6fd8f = T::c(-4.0) * h_50af629c46;
-        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
-        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
         let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
         let h_6cabe0cf2f = h_e004a6fd8f * h_f95a41e4f7;
         let k_07a05652a2 = h_6cabe0cf2f;
@@ -10156,13 +10616,13 @@ impl<T: Real> Prepared<T> {
         let h_4f8ffed72f = T::c(0.11428571428571428) * h_79f1264f85;
         let h_0f7ab380e2 = h_3cef79e38d * h_4f8ffed72f;
         let k_0810e35d75 = h_0f7ab380e2;
-        let h_234f2f354c = T::c(-8.8) * h_50af629c46;
         let h_b965e6855f = T::c(8.0) * ramp_support;
         let h_5bb4151497 = h_b965e6855f * h_c0a22ca4b2;
         let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
         let h_454a1e54b5 = h_5bb4151497 + h_81a992e89a;
-        let h_e3125ef385 = h_234f2f354c * h_454a1e54b5;
-        let k_0810e45d75 = h_e3125ef385;
+        let h_44c54d9166 = h_454a1e54b5 * h_50af629c46;
+        let h_a065078fc3 = T::c(-8.8) * h_44c54d9166;
+        let k_0810e45d75 = h_a065078fc3;
         let h_fec6234107 = T::c(5.0) * h_77c8e3be9f;
         let h_12c28778eb = h_c0a22ca4b2 * h_fec6234107;
         let h_331dda0d7b = T::c(-4.0) * ramp_support;
@@ -10248,7 +10708,6 @@ impl<T: Real> Prepared<T> {
         let k_086d6c5b1a = h_ca5ff3f309;
         let k_08823d55c8 = h_21e4471d26;
         let h_9924183727 = T::c(4.0) * h_3133b7405f;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
         let h_dbd4cb59a8 = h_9924183727 * h_9de90c5b16;
         let k_088347a968 = h_dbd4cb59a8;
         let k_089eeb3c56 = h_1fe9c8964e;
@@ -10263,8 +10722,6 @@ impl<T: Real> Prepared<T> {
         let h_106e5449df = h_1c21257925 + h_77c8e3be9f;
         let h_bf010a6919 = h_106e5449df * h_4a62741d6a;
         let k_08afa399f2 = h_bf010a6919;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_cb8edf91ab = T::c(-1.5) * h_919cbba54a;
         let h_5d1d926ae9 = h_10abb4c9a9 * h_cb8edf91ab;
         let k_08afa599f2 = h_5d1d926ae9;
@@ -10422,6 +10879,7 @@ impl<T: Real> Prepared<T> {
         let k_0a743eb88c = support_d;
         let k_0a74a743e4 = h_e13bded230;
         let k_0a80d0323e = h_14bd3e67c9;
+        let k_0aa4a87167 = girder_damping;
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
         let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
@@ -10480,6 +10938,32 @@ impl<T: Real> Prepared<T> {
         let h_c550bae7ae = h_3ed140c7b4 + h_dd99e4c3d7;
         let h_32217f2b8d = h_16bb0c2146 * h_79f1264f85 * h_c550bae7ae;
         let k_0aa8e1948b = h_32217f2b8d;
+        let k_0aaae8fcf8 = h_3b3ceb8181;
+        let h_43d4c6f957 = T::c(24.0) * h_43138696bd;
+        let h_29e68abed8 = h_43d4c6f957 * h_c0a22ca4b2;
+        let h_6d325296d4 = h_b769649f0a * h_c0a22ca4b2;
+        let h_4651afc61b = h_3261eb91fd + h_6d325296d4;
+        let h_0f4317042f = h_4651afc61b * ramp_length;
+        let h_b1c7356f88 = T::c(-36.0) * h_77c8e3be9f;
+        let h_b951d3cfc0 = h_b1c7356f88 * h_c0a22ca4b2;
+        let h_855b6f09b8 = h_0f4317042f + h_b951d3cfc0;
+        let h_bb002f1bd1 = h_855b6f09b8 * ramp_length;
+        let h_ff89a99955 = h_29e68abed8 + h_bb002f1bd1;
+        let h_8c7773effb = h_e62adfdcff * h_ff89a99955;
+        let k_0aaaecfcf8 = h_8c7773effb;
+        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
+        let h_583e585210 = h_3c132b9cde * h_c0a22ca4b2;
+        let h_2aea7c12d2 = h_1fe61274c2 + h_583e585210;
+        let h_f790dd6a49 = h_2aea7c12d2 * ramp_length;
+        let h_c6f6414145 = h_d982cc0f52 + h_f790dd6a49;
+        let h_fe98f79ecb = h_16bf5b07a1 * h_c6f6414145;
+        let k_0aaaedfcf8 = h_fe98f79ecb;
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
+        let h_60ff22d6da = h_446a32e2b9 * h_f95a41e4f7;
+        let k_0aaaeefcf8 = h_60ff22d6da;
+        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
+        let h_743bc58505 = h_2d571e0cfe * h_50ff316469;
+        let k_0aaaeffcf8 = h_743bc58505;
         let k_0ab46c395e = h_f0eea8786f;
         let k_0abe5cc76b = h_1fe9c8964e;
         let k_0acc0f24a2 = h_1fe9c8964e;
@@ -10578,6 +11062,31 @@ impl<T: Real> Prepared<T> {
         let k_0bce8364ec = h_0e81779363;
         let k_0bd41231b3 = h_1fe9c8964e;
         let k_0be29efb72 = h_0e81779363;
+        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
+        let h_8946ccbffe = h_445ac66ced * h_e6378fb974;
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
+        let h_58573365b9 = T::c(-72.0) * h_5262e8f8fe;
+        let h_c550b291d2 = h_50af629c46 * ramp_support;
+        let h_d68b0d7cc1 = T::c(48.0) * h_c550b291d2;
+        let h_e83800e586 = h_445ac66ced * h_d68b0d7cc1;
+        let h_0114652db6 = h_58573365b9 + h_e83800e586;
+        let h_57352c9b26 = h_0114652db6 * ramp_support;
+        let h_6d79232e35 = T::c(28.0) * h_4292cb7b27;
+        let h_9579f12bbd = h_57352c9b26 + h_6d79232e35;
+        let h_ac4ab58990 = h_9579f12bbd * ramp_support;
+        let h_fc7c0e6847 = h_8946ccbffe + h_ac4ab58990;
+        let h_eb4319a22b = h_c0a22ca4b2 * h_fc7c0e6847;
+        let k_0c0afa3ed2 = h_eb4319a22b;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_e739a54e3f = h_312d9added * h_da8628fa83;
+        let k_0c14d04b3b = h_e739a54e3f;
         let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
         let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
         let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
@@ -10686,10 +11195,83 @@ impl<T: Real> Prepared<T> {
         let h_325ba29e99 = h_7a402b5b5c * h_c6cf720759;
         let h_020a0ce07e = T::c(-0.0761904761904762) * h_325ba29e99;
         let k_0c79989dd0 = h_020a0ce07e;
+        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
+        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
+        let h_64f9ecf2c5 = h_c0a22ca4b2 * h_e25dd8c0b1;
+        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
+        let h_a20a322909 = h_64f9ecf2c5 + h_84c334d106;
+        let h_d77958ef28 = h_6e7ee1f299 * h_a20a322909;
+        let k_0c8f3663a8 = h_d77958ef28;
+        let h_078b90c5db = T::c(-11.0) * ramp_length;
+        let h_38befdb3bf = h_078b90c5db * h_c0a22ca4b2;
+        let h_99c2f49169 = h_2b062210a1 + h_38befdb3bf;
+        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
+        let h_838fb93e76 = h_99c2f49169 * h_9c6b370bd3;
+        let k_0c8f3763a8 = h_838fb93e76;
+        let h_e20fb266e0 = T::c(-29.0) * h_1fe61274c2;
+        let h_eaf0a5033b = T::c(-57.0) * h_2b062210a1;
+        let h_bbb135cc42 = h_e20fb266e0 + h_eaf0a5033b;
+        let h_5a5f37c121 = h_bbb135cc42 * ramp_length;
+        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
+        let h_f688397234 = h_c0a22ca4b2 * h_eb42354466;
+        let h_262d64aecc = h_5a5f37c121 + h_f688397234;
+        let h_7ed252d057 = T::c(-0.04) * h_919cbba54a;
+        let h_6be7647207 = h_262d64aecc * h_7ed252d057;
+        let k_0c8f3863a8 = h_6be7647207;
+        let h_682ee90216 = T::c(-27.0) * h_edcf68b115;
+        let h_845123ae30 = T::c(50.0) * h_1fe61274c2;
+        let h_fffb8d5dd7 = T::c(-154.0) * h_2b062210a1;
+        let h_7146f3aeec = h_845123ae30 + h_fffb8d5dd7;
+        let h_6c24eb52db = h_7146f3aeec * ramp_length;
+        let h_44e7745240 = h_682ee90216 + h_6c24eb52db;
+        let h_a3b05321b2 = h_44e7745240 * ramp_length;
+        let h_22a28d3b94 = h_43138696bd * h_c0a22ca4b2;
+        let h_e0c2f40cad = T::c(81.0) * h_22a28d3b94;
+        let h_715ee1db7a = h_a3b05321b2 + h_e0c2f40cad;
+        let h_8f09a0b677 = T::c(-0.04) * h_50af629c46;
+        let h_e10364ebfd = h_715ee1db7a * h_8f09a0b677;
+        let k_0c8f3963a8 = h_e10364ebfd;
+        let k_0c8f3d63a9 = h_3b3ceb8181;
         let k_0c905b3bff = h_1fe9c8964e;
         let k_0cb0ac5000 = h_c57e2a933e;
         let k_0cb1d67f5f = h_1fe9c8964e;
         let k_0cbd440269 = h_36b281030b;
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
+        let h_e5a48edc27 = h_6a512a8187 * h_869ba62d08;
+        let h_3d7fb6f9bc = h_656c08bec9 * h_e5a48edc27;
+        let k_0cc1480529 = h_3d7fb6f9bc;
+        let h_528985e245 = h_445ac66ced * h_446a32e2b9;
+        let h_f5b612bf1d = ramp_modulus * ramp_support;
+        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
+        let h_21ec125b0d = ramp_length * ramp_modulus;
+        let h_eaff84a4b3 = -(h_21ec125b0d);
+        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
+        let h_405bf73107 = h_528985e245 * h_b0834ad65e;
+        let k_0cc14a0529 = h_405bf73107;
+        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
+        let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
+        let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
+        let k_0cc14b0529 = h_d4e41629bf;
+        let h_12ae6cfd62 = h_43d4c6f957 * ramp_modulus;
+        let h_083760c30a = T::c(14.0) * h_f5b612bf1d;
+        let h_a9dad2ca87 = h_083760c30a + h_eaff84a4b3;
+        let h_59b38f1b65 = h_a9dad2ca87 * ramp_length;
+        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
+        let h_b3f21b4db2 = T::c(-36.0) * h_9c8f14066d;
+        let h_e8d9f372ce = h_59b38f1b65 + h_b3f21b4db2;
+        let h_4ad6740425 = h_e8d9f372ce * ramp_length;
+        let h_8766806f45 = h_12ae6cfd62 + h_4ad6740425;
+        let h_be7cfea75a = h_50af629c46 * h_869ba62d08;
+        let h_4bb78709fb = h_8766806f45 * h_be7cfea75a;
+        let k_0cc14c0529 = h_4bb78709fb;
+        let h_62db1d2df1 = h_869ba62d08 * h_919cbba54a;
+        let h_7d4b37fbf5 = T::c(6.0) * h_9c8f14066d;
+        let h_afd0000f6f = T::c(-6.0) * h_f5b612bf1d;
+        let h_e01179c4fb = h_21ec125b0d + h_afd0000f6f;
+        let h_d4f64e6d13 = h_e01179c4fb * ramp_length;
+        let h_aaf95afe91 = h_7d4b37fbf5 + h_d4f64e6d13;
+        let h_7bbbf22d62 = h_62db1d2df1 * h_aaf95afe91;
+        let k_0cc14d0529 = h_7bbbf22d62;
         let h_6916684d27 = T::c(-0.016666666666666666) * h_544aa7e4c7;
         let k_0cc3f2125e = h_6916684d27;
         let k_0ccae1361d = h_0e81779363;
@@ -10747,7 +11329,6 @@ impl<T: Real> Prepared<T> {
         let h_307c408017 = h_357ed1a136 * h_6daf54cb21;
         let k_0cf69b354f = h_307c408017;
         let h_0c655f17ba = T::c(-0.016666666666666666) * h_adf94cd3c4;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
         let h_51f8b240c8 = h_98215528fe + h_a5b2328583;
         let h_307a72821a = h_51f8b240c8 * ramp_length;
@@ -10759,6 +11340,7 @@ impl<T: Real> Prepared<T> {
         let k_0d0cf5b47a = h_c57e2a933e;
         let k_0d2ce4ddfc = h_e440db9e8a;
         let k_0d4188b6c1 = h_bf42b846d7;
+        let k_0d44b098ff = support_d;
         let k_0d498047c3 = h_35a805d968;
         let k_0d4f62f16b = h_0e81779363;
         let h_8f21f83c47 = chassis_mass * gravity;
@@ -10766,7 +11348,6 @@ impl<T: Real> Prepared<T> {
         let k_0d52aad98d = h_0e81779363;
         let h_0a9c149f4d = T::c(21.0) * ramp_support;
         let h_05dcd33540 = h_0a9c149f4d + h_6de98724e1;
-        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
         let h_f0bf39278d = h_05dcd33540 * h_16bf5b07a1;
         let k_0d5ab2cc14 = h_f0bf39278d;
         let k_0d62f03501 = h_14bd3e67c9;
@@ -10838,6 +11419,18 @@ impl<T: Real> Prepared<T> {
         let k_0ef14bc402 = h_a103bf06df;
         let k_0eff6fea46 = h_1fe9c8964e;
         let k_0f08144c4a = rocket_mass;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
+        let k_0f088dee7d = h_42160b0de1;
+        let h_290d713905 = h_be7cfea75a * h_ff89a99955;
+        let k_0f0891ee7d = h_290d713905;
+        let h_e1bc07d6ec = h_62db1d2df1 * h_c6f6414145;
+        let k_0f0892ee7d = h_e1bc07d6ec;
+        let h_41f604d4db = h_528985e245 * h_f95a41e4f7;
+        let k_0f0893ee7d = h_41f604d4db;
+        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
+        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
+        let k_0f0894ee7d = h_dbe7390e2b;
         let h_ccbd12e321 = ramp_damping * ramp_support;
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_89f62efe6c = -(h_6470360c92);
@@ -10892,7 +11485,6 @@ impl<T: Real> Prepared<T> {
         let k_0fe0b4014f = h_fc69cb6b99;
         let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
         let h_e61878b512 = h_10abb4c9a9 * h_e7cfdfc78c;
-        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
         let h_dcd794cdf6 = h_e61878b512 * h_e6378fb974;
         let k_0fe2f9fe82 = h_dcd794cdf6;
         let k_0fea34d5dc = h_1fe9c8964e;
@@ -10987,7 +11579,6 @@ impl<T: Real> Prepared<T> {
         let k_11858ac8f7 = h_0e81779363;
         let k_1189cd1640 = h_14bd3e67c9;
         let k_1195ff3dde = rocket_mass;
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_2faa928368 = T::c(2.0) * h_c2258727ec;
         let k_119bc7c4e3 = h_2faa928368;
         let k_119e5376a6 = h_c57e2a933e;
@@ -11022,6 +11613,9 @@ impl<T: Real> Prepared<T> {
         let k_120a8006f9 = h_1fe9c8964e;
         let k_1211cadf3a = h_4f6e71a2e4;
         let k_1213fcb691 = h_0e81779363;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
+        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
+        let k_121730c028 = h_9f34d173f1;
         let k_1217365f8e = h_0e81779363;
         let k_121776011a = h_35a805d968;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
@@ -11227,10 +11821,10 @@ impl<T: Real> Prepared<T> {
         let h_b9ae0b6c36 = T::c(0.004761904761904762) * h_e86efbc726;
         let k_141be1ae0f = h_b9ae0b6c36;
         let k_1427f4f11d = rocket_mass;
-        let h_e4ed6c5fc5 = h_919cbba54a * h_cca942b55b;
-        let h_c68ab9cac8 = h_c1c5c3a5ac + h_e4ed6c5fc5;
-        let h_83e4801d8a = h_c68ab9cac8 * h_f8cff2ec95;
-        let k_142cd528b6 = h_83e4801d8a;
+        let h_25b02d9b2f = T::c(-8.0) * h_48045c1351;
+        let h_960d6b67ad = h_25b02d9b2f + h_c1c5c3a5ac;
+        let h_65a9ab02b6 = h_960d6b67ad * h_f8cff2ec95;
+        let k_142cd528b6 = h_65a9ab02b6;
         let h_776eaa0eb9 = h_a4c113b7e6 * h_bb9fa26f7c;
         let h_05537f68db = h_776eaa0eb9 * h_89e613965b;
         let h_6f0ba22817 = T::c(0.3333333333333333) * h_05537f68db;
@@ -11318,6 +11912,23 @@ impl<T: Real> Prepared<T> {
         let k_15bddd6781 = h_1e1abd02c4;
         let k_15eb1c8212 = h_fc69cb6b99;
         let k_15eca0591f = h_db941e9a01;
+        let k_15fca30c13 = h_743bc58505;
+        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
+        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
+        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
+        let k_15fca40c13 = h_a3bacca758;
+        let h_d73df65a3f = -(h_d16e7331ff);
+        let h_ff8102cae1 = h_ea41197f75 + h_ec0745ffa8;
+        let h_f043238201 = h_d73df65a3f * h_ff8102cae1;
+        let k_15fca50c13 = h_f043238201;
+        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
+        let h_8ab6d36e24 = h_57ece896d8 * h_c0a22ca4b2;
+        let h_f85765fdf5 = h_5a35bd2089 + h_8ab6d36e24;
+        let h_967365103b = h_bb9fa26f7c * h_f85765fdf5;
+        let h_0157219710 = h_24f7dc3969 + h_967365103b;
+        let h_4895e88a8d = h_0157219710 * h_92ee9dbe6c;
+        let k_15fca60c13 = h_4895e88a8d;
+        let k_15fcaa0c13 = h_3b3ceb8181;
         let k_1604e7b8ad = h_c57e2a933e;
         let k_1606079399 = rocket_mass;
         let k_160ed7dbce = h_0e81779363;
@@ -11369,9 +11980,8 @@ impl<T: Real> Prepared<T> {
         let k_16c70d9e64 = h_f723d41944;
         let k_16cebe4670 = h_c57e2a933e;
         let k_16e1282e29 = h_1fe9c8964e;
-        let h_8948b31261 = T::c(-8.8) * h_919cbba54a;
-        let h_341d46dd97 = h_7b93f58367 * h_8948b31261;
-        let k_16fea7e816 = h_341d46dd97;
+        let h_6062bd1c43 = T::c(-8.8) * h_7b93f58367 * h_919cbba54a;
+        let k_16fea7e816 = h_6062bd1c43;
         let k_1705f5863c = h_19a048e002;
         let k_1707eb8490 = h_f9c32c44b4;
         let k_170dbadc43 = h_36b281030b;
@@ -11477,7 +12087,6 @@ impl<T: Real> Prepared<T> {
         let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
         let h_e903e5b1b0 = h_6e2b3754d3 * h_dd4e3fdbc6;
         let k_1975eee2f7 = h_e903e5b1b0;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
         let h_ac0fe4e25b = h_725fd782fd * h_ff46dbf589;
         let k_1975efe2f7 = h_ac0fe4e25b;
@@ -11531,12 +12140,26 @@ impl<T: Real> Prepared<T> {
         let h_14eb143c53 = h_4ab56913e8 * h_5b6e6d7aeb;
         let h_f99d75fa34 = T::c(-0.002380952380952381) * h_14eb143c53;
         let k_19e6706205 = h_f99d75fa34;
+        let h_f2c03e2da9 = h_919cbba54a * h_c0a22ca4b2;
+        let h_62ae1d8637 = T::c(18.0) * h_f2c03e2da9;
+        let k_19ea4d0fba = h_62ae1d8637;
+        let h_9bc5c26268 = T::c(18.0) * h_44c54d9166;
+        let k_19ea4e0fba = h_9bc5c26268;
+        let h_99b0ec12fe = T::c(-48.0) * h_2b062210a1;
+        let h_ef92869843 = h_7f3adc5b60 * h_c0a22ca4b2;
+        let h_4dfbd88dc9 = h_99b0ec12fe + h_ef92869843;
+        let h_42f9165c1b = h_4dfbd88dc9 * ramp_length;
+        let h_6ddde0df46 = T::c(60.0) * h_edcf68b115;
+        let h_4f9f4626de = h_42f9165c1b + h_6ddde0df46;
+        let h_e560b551bc = T::c(18.0) * h_4f9f4626de * h_79f1264f85;
+        let k_19ea4f0fba = h_e560b551bc;
         let k_19ec1b4775 = h_bcaa8d1793;
         let k_19ece3fdb3 = h_a103bf06df;
         let k_19ee45816b = h_0e81779363;
         let k_19f4e40ce2 = h_149cd765e5;
-        let h_b7c214348c = h_8948b31261 * h_f95a41e4f7;
-        let k_1a01c79cb3 = h_b7c214348c;
+        let h_b993f2de82 = h_919cbba54a * h_f95a41e4f7;
+        let h_b0aa48514a = T::c(-8.8) * h_b993f2de82;
+        let k_1a01c79cb3 = h_b0aa48514a;
         let k_1a0aab105f = h_c57e2a933e;
         let k_1a0b423731 = h_0e81779363;
         let k_1a19dc0084 = h_1fe9c8964e;
@@ -11558,7 +12181,6 @@ impl<T: Real> Prepared<T> {
         let h_a0ca207066 = h_d55cf170a9 * h_e283b5818b;
         let k_1a5233a64a = h_a0ca207066;
         let h_dc5a710559 = T::c(-7.0) * ramp_length;
-        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
         let h_cf053e5c07 = h_dc5a710559 + h_e25dd8c0b1;
         let h_f33746ebbc = h_cf053e5c07 * h_d16e7331ff * h_f3de28ab54;
         let k_1a5234a64a = h_f33746ebbc;
@@ -11575,6 +12197,7 @@ impl<T: Real> Prepared<T> {
         let k_1a80ee89ed = h_1fe9c8964e;
         let k_1a81568622 = h_0e81779363;
         let k_1a85fb319c = h_1fe9c8964e;
+        let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1a92bb7e81 = h_1fe9c8964e;
         let k_1a95f027f3 = h_0e81779363;
         let k_1a9c7f88ae = h_1fe9c8964e;
@@ -11700,6 +12323,24 @@ impl<T: Real> Prepared<T> {
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
         let k_1c92327cd8 = h_77aa65beb1;
         let k_1c9571b197 = h_14bd3e67c9;
+        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
+        let h_a3f35defc0 = h_c0a22ca4b2 * h_d1a385cb0f;
+        let h_b93d5b301d = h_5a35bd2089 + h_a3f35defc0;
+        let h_a5fc6caaed = h_569431c7e7 * h_b93d5b301d;
+        let k_1c9ec81ce8 = h_a5fc6caaed;
+        let h_01c3acdb85 = h_0a9c149f4d * h_c0a22ca4b2;
+        let h_78504a3d84 = h_01c3acdb85 + h_5a35bd2089;
+        let h_f8c59e6940 = h_16bf5b07a1 * h_78504a3d84;
+        let k_1c9ec91ce8 = h_f8c59e6940;
+        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
+        let h_96be3940cb = h_10abb4c9a9 * h_f255ca5ab8;
+        let h_f3cc4d168e = h_96be3940cb * h_aaa856d68a;
+        let k_1c9eca1ce8 = h_f3cc4d168e;
+        let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
+        let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
+        let k_1c9ecb1ce8 = h_5b064a9454;
+        let h_b0986e2fe9 = h_96be3940cb * h_e6378fb974;
+        let k_1c9ecd1ce8 = h_b0986e2fe9;
         let k_1c9f112294 = h_2d778736f7;
         let k_1cba38dd21 = h_1fe9c8964e;
         let k_1cdfb4b79b = h_c57e2a933e;
@@ -11712,6 +12353,20 @@ impl<T: Real> Prepared<T> {
         let k_1d31f9b5b1 = h_f723d41944;
         let k_1d398e6488 = h_0e81779363;
         let k_1d3f146ff2 = h_0e81779363;
+        let h_cb7bd1e5d8 = T::c(-6.0) * ramp_area_moment;
+        let h_5368f03341 = h_cb7bd1e5d8 * h_d16e7331ff;
+        let k_1d3f1b4f73 = h_5368f03341;
+        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
+        let h_59bb783cbe = h_ca58ee0edd + h_d859ce080d;
+        let h_e9152c69b9 = T::c(6.0) * h_919cbba54a;
+        let h_c24b17ca75 = h_59bb783cbe * h_e9152c69b9;
+        let k_1d3f1c4f73 = h_c24b17ca75;
+        let h_28a9914fa1 = T::c(7.0) * h_9fd0b682e0;
+        let h_d1e9608950 = T::c(12.0) * h_8cf0c3a677;
+        let h_04090f8673 = h_28a9914fa1 + h_d1e9608950;
+        let h_ca90ec5e20 = T::c(-6.0) * h_919cbba54a;
+        let h_5f5c70cf7b = h_04090f8673 * h_ca90ec5e20;
+        let k_1d3f1d4f73 = h_5f5c70cf7b;
         let k_1d4c8d810d = h_2d778736f7;
         let k_1d5994c7a0 = h_1fe9c8964e;
         let k_1d5b5d6a75 = h_1fe9c8964e;
@@ -11772,6 +12427,21 @@ impl<T: Real> Prepared<T> {
         let h_e266a38717 = h_987d5dc34b + h_fe2bc176a8;
         let h_439a625714 = T::c(0.00009259259259259259) * h_41dd8d5c20 * h_e266a38717;
         let k_1e5a91bea7 = h_439a625714;
+        let h_fedc4d2d68 = T::c(3.0) * h_f5b612bf1d;
+        let h_f38a78554c = h_21ec125b0d + h_fedc4d2d68;
+        let h_8b36c5b3d5 = h_446a32e2b9 * h_f38a78554c;
+        let k_1e5dfa9f40 = h_8b36c5b3d5;
+        let h_ca27e6c7c5 = T::c(7.0) * h_f5b612bf1d;
+        let h_14530441b5 = h_21ec125b0d + h_ca27e6c7c5;
+        let h_699bba6e00 = h_14530441b5 * h_c5fef3dd1e;
+        let k_1e5dfb9f40 = h_699bba6e00;
+        let k_1e5dfc9f40 = h_f703b2a959;
+        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
+        let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
+        let k_1e5dfd9f40 = h_7e1b44034d;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
+        let k_1e5dff9f40 = h_ba7a1a7754;
         let k_1e638b23f2 = h_0e81779363;
         let k_1e6572e8d2 = rocket_mass;
         let k_1e70b09540 = h_f01ea38d07;
@@ -11791,6 +12461,7 @@ impl<T: Real> Prepared<T> {
         let k_1ec5eefa60 = h_0e81779363;
         let k_1ee2abe0b7 = h_1fe9c8964e;
         let k_1ee6a44710 = h_0e81779363;
+        let k_1eec231cb0 = h_3b3ceb8181;
         let k_1ef3401998 = h_0c6601f26d;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1ef5d6d137 = h_1fe9c8964e;
@@ -11800,6 +12471,7 @@ impl<T: Real> Prepared<T> {
         let k_1f2596d6fb = h_1fe9c8964e;
         let k_1f35abcb4e = h_1fe9c8964e;
         let k_1f3efaba4a = h_0e81779363;
+        let k_1f4c2ab43d = h_c66ccfd1ff;
         let k_1f4de37a8f = h_0e81779363;
         let k_1f54bd05cd = h_e440db9e8a;
         let k_1f58699830 = h_0e81779363;
@@ -11807,8 +12479,8 @@ impl<T: Real> Prepared<T> {
         let k_1f5cc71c0c = h_0e81779363;
         let k_1f641dfa08 = h_1fe9c8964e;
         let k_1f68e99801 = h_14bd3e67c9;
-        let h_e7755f9922 = h_a272403f70 * h_d16e7331ff;
-        let k_1f70d25270 = h_e7755f9922;
+        let h_2199a9c853 = h_c5fef3dd1e * ramp_support;
+        let k_1f70d25270 = h_2199a9c853;
         let k_1f758b21ac = h_36b281030b;
         let k_1f9157ed58 = h_1fe9c8964e;
         let h_8644dfabdd = T::c(-0.016666666666666666) * h_41dd8d5c20;
@@ -11819,7 +12491,6 @@ impl<T: Real> Prepared<T> {
         let k_1f9b7cb5cf = h_724bbe17be;
         let k_1fc8ba1e84 = h_c57e2a933e;
         let k_1fd32e2dde = h_db941e9a01;
-        let h_d73df65a3f = -(h_d16e7331ff);
         let k_1fdb753509 = h_d73df65a3f;
         let k_1fdc5f4951 = h_c57e2a933e;
         let k_1fdcbc0b33 = h_0e81779363;
@@ -11899,11 +12570,10 @@ impl<T: Real> Prepared<T> {
         let k_20d6e19404 = h_6de2969e65;
         let h_15d4299236 = T::c(0.0004329004329004329) * h_89e370a489;
         let k_20dfa44221 = h_15d4299236;
-        let h_78aa5ab5a7 = pivot_z * riding_mass;
-        let h_cd3c155089 = cm_height * riding_mass;
-        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
-        let h_334b2f8871 = gravity * h_a1b083d044;
-        let k_20e0fc7ec2 = h_334b2f8871;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
+        let k_20e0fc7ec2 = h_9dbe4ca36b;
         let k_20e56b25ef = h_0e81779363;
         let k_20e57e535d = h_fcc68df7f1;
         let k_20ea39eee9 = h_c57e2a933e;
@@ -11978,16 +12648,11 @@ impl<T: Real> Prepared<T> {
         let k_21d5e8fff6 = h_c57e2a933e;
         let k_21d861f205 = h_0e81779363;
         let k_21e2a01ad8 = h_0c6601f26d;
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
         let k_21e436151c = h_056388997e;
-        let h_f5b612bf1d = ramp_modulus * ramp_support;
-        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
-        let h_21ec125b0d = ramp_length * ramp_modulus;
         let h_2e8de7ee21 = h_0aa477eaa3 + h_21ec125b0d;
         let h_999d1b9578 = h_2e8de7ee21 * h_9924183727;
         let k_21e437151c = h_999d1b9578;
-        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
         let h_2f34cecc51 = h_7f4e4c6866 * h_ee448f11f7;
         let k_21e438151c = h_2f34cecc51;
         let h_7b5d2a98f5 = T::c(-4.0) * h_6a512a8187;
@@ -12067,6 +12732,7 @@ impl<T: Real> Prepared<T> {
         let k_2363b2854e = h_0e81779363;
         let h_f16fbb31a4 = T::c(-0.016666666666666666) * h_7a402b5b5c;
         let k_2364a074a2 = h_f16fbb31a4;
+        let k_2366015b23 = h_fed14a3e65;
         let k_236a4f9b5a = h_36b281030b;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
         let k_236df3f6e2 = h_072857ccf1;
@@ -12095,14 +12761,11 @@ impl<T: Real> Prepared<T> {
         let k_240e212f54 = h_6c246b0ae5;
         let k_240e3c43b7 = h_14bd3e67c9;
         let k_24128f5b97 = h_21e4471d26;
-        let h_eaff84a4b3 = -(h_21ec125b0d);
-        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
         let h_a79235a3c6 = h_b0834ad65e * h_dd4e3fdbc6;
         let k_24150f1aed = h_a79235a3c6;
         let h_0ea873354c = -(h_f5b612bf1d);
         let h_cb7d37c4ee = h_0ea873354c + h_21ec125b0d;
         let h_2582841013 = h_cb7d37c4ee * ramp_length;
-        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
         let h_48f79d58f2 = h_2582841013 + h_9c8f14066d;
         let h_b1f05959b3 = h_48f79d58f2 * h_e004a6fd8f;
         let k_2415111aed = h_b1f05959b3;
@@ -12171,8 +12834,8 @@ impl<T: Real> Prepared<T> {
         let k_252e759a79 = h_1fe9c8964e;
         let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
         let k_253df32616 = h_c33ebdcc09;
-        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
-        let k_2542b6a979 = h_f73e90d628;
+        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
+        let k_2542b6a979 = h_e9efda2a65;
         let k_254589b06a = h_5249c27cc6;
         let h_9832962443 = T::c(-0.000925925925925926) * h_8c67612977;
         let k_255e6ec4da = h_9832962443;
@@ -12214,10 +12877,9 @@ impl<T: Real> Prepared<T> {
         let k_258ff76029 = h_4f6e71a2e4;
         let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
         let k_259019480a = h_ccbed13ec8;
-        let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let k_25aeb28550 = h_875ef1f1d0;
+        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
+        let k_25aeb28550 = h_1aba44d3f1;
         let k_25b1ff1f40 = h_0e81779363;
         let k_25bc7fa004 = h_1fe9c8964e;
         let k_25c01a23ae = h_fc69cb6b99;
@@ -12229,11 +12891,45 @@ impl<T: Real> Prepared<T> {
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
         let k_25fce18d5b = h_0e81779363;
+        let k_25fe795489 = h_3b3ceb8181;
+        let h_cce2653164 = h_1fe61274c2 + h_8f206c6de7;
+        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
+        let h_c86b62ccac = h_cce2653164 * h_ef10ba6d03;
+        let k_25fe7a5489 = h_c86b62ccac;
+        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
+        let h_8ecf32a85b = h_5bfc94ea2a * h_c0a22ca4b2;
+        let h_fb5a9017aa = h_3261eb91fd + h_8ecf32a85b;
+        let h_69981f0246 = h_ae57018186 * h_fb5a9017aa;
+        let k_25fe7b5489 = h_69981f0246;
+        let h_11b068d15e = T::c(0.04) * h_919cbba54a;
+        let h_89604ce511 = T::c(-31.0) * ramp_length;
+        let h_45d464ff51 = h_89604ce511 * h_c0a22ca4b2;
+        let h_e050d537ad = h_3306d3d848 * h_c0a22ca4b2;
+        let h_c79a03783d = h_45d464ff51 + h_e050d537ad;
+        let h_4a302e08ae = h_c79a03783d * ramp_length;
+        let h_74e3e5aeaa = T::c(84.0) * h_edcf68b115;
+        let h_d2a1207f2e = h_4a302e08ae + h_74e3e5aeaa;
+        let h_0cecf4b409 = h_11b068d15e * h_d2a1207f2e;
+        let k_25fe7c5489 = h_0cecf4b409;
+        let h_58d010da12 = T::c(147.0) * h_22a28d3b94;
+        let h_d4b4379f04 = T::c(63.0) * h_77c8e3be9f;
+        let h_030c4da478 = h_c0a22ca4b2 * h_d4b4379f04;
+        let h_04a4e1ea38 = T::c(-182.0) * h_2b062210a1;
+        let h_30221eaf5b = T::c(22.0) * h_1fe61274c2;
+        let h_0b4f38ac18 = h_04a4e1ea38 + h_30221eaf5b;
+        let h_3cd1cb6721 = h_0b4f38ac18 * ramp_length;
+        let h_1f00ad2aba = h_030c4da478 + h_3cd1cb6721;
+        let h_73de44f57b = h_1f00ad2aba * ramp_length;
+        let h_379afc397f = h_58d010da12 + h_73de44f57b;
+        let h_cd59b3b3b8 = T::c(0.04) * h_50af629c46;
+        let h_2766b8ce0e = h_379afc397f * h_cd59b3b3b8;
+        let k_25fe7d5489 = h_2766b8ce0e;
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
         let k_26116b3557 = h_0e81779363;
         let k_262f4d10c7 = h_1fe9c8964e;
+        let k_2633d01cb4 = h_743bc58505;
         let k_2637b92284 = h_c57e2a933e;
         let k_263907c8af = pivot_x;
         let k_263ada0ad5 = h_21e4471d26;
@@ -12247,9 +12943,9 @@ impl<T: Real> Prepared<T> {
         let k_267c625571 = h_36b281030b;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
         let k_267de82732 = h_c7bede5489;
-        let h_5c4073249c = h_be24ddf8f3 * h_e7de4569a5;
-        let h_ed112b3f7b = T::c(-2.0) * h_5c4073249c;
-        let k_267de92732 = h_ed112b3f7b;
+        let h_55d73d4e9a = h_16bb0c2146 * h_be24ddf8f3;
+        let h_5a663cc974 = h_55d73d4e9a * h_e6378fb974;
+        let k_267de92732 = h_5a663cc974;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_268b7fcdb9 = h_abb1cc3518;
         let k_269cb77d67 = h_abb1cc3518;
@@ -12270,7 +12966,6 @@ impl<T: Real> Prepared<T> {
         let k_271701366f = support_d;
         let k_2718030b07 = h_4f6e71a2e4;
         let k_2722b244a3 = h_0e81779363;
-        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
         let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
         let h_8726f8b042 = h_446a32e2b9 * h_941d70f0f6;
         let k_2745bb2e2b = h_8726f8b042;
@@ -12278,6 +12973,32 @@ impl<T: Real> Prepared<T> {
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
         let k_277320e22f = rocket_mass;
+        let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
+        let h_eb822e9b15 = h_745438b9dc + h_84c334d106;
+        let h_367b10299c = h_eb822e9b15 * ramp_length;
+        let h_d58cd96e26 = T::c(216.0) * h_edcf68b115;
+        let h_626c224f47 = h_367b10299c + h_d58cd96e26;
+        let h_d7889acb02 = h_11b068d15e * h_626c224f47;
+        let k_2782e472b6 = h_d7889acb02;
+        let h_1dde27af0a = T::c(-891.0) * h_edcf68b115;
+        let h_78b2eff777 = T::c(190.0) * h_2b062210a1;
+        let h_f44c0c88d6 = h_30221eaf5b + h_78b2eff777;
+        let h_a884812b69 = h_f44c0c88d6 * ramp_length;
+        let h_0cc0784237 = h_1dde27af0a + h_a884812b69;
+        let h_174e074a6e = h_0cc0784237 * ramp_length;
+        let h_99f131f4d1 = T::c(729.0) * h_22a28d3b94;
+        let h_a30a5ae72e = h_174e074a6e + h_99f131f4d1;
+        let h_ae6587a047 = h_a30a5ae72e * h_cd59b3b3b8;
+        let k_2782e572b6 = h_ae6587a047;
+        let h_68ea45e4e8 = h_8f206c6de7 + h_ef92869843;
+        let h_4d2d31a1ab = h_68ea45e4e8 * h_ef10ba6d03;
+        let k_2782e672b6 = h_4d2d31a1ab;
+        let h_2469570670 = h_b6efa8b96b * h_c0a22ca4b2;
+        let h_3274fd6670 = h_c0a22ca4b2 * h_dc5a710559;
+        let h_570c012c66 = h_2469570670 + h_3274fd6670;
+        let h_a05fed70db = h_570c012c66 * h_ae57018186;
+        let k_2782e772b6 = h_a05fed70db;
+        let k_2782e972b6 = h_3b3ceb8181;
         let h_f772436a29 = T::c(0.0761904761904762) * h_325ba29e99;
         let k_278bd5261a = h_f772436a29;
         let k_27a0a2f1c4 = h_36b281030b;
@@ -12326,6 +13047,28 @@ impl<T: Real> Prepared<T> {
         let k_28219a6bd2 = h_14bd3e67c9;
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
+        let k_282e0b39c0 = h_3b3ceb8181;
+        let k_282e0c39c0 = h_743bc58505;
+        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
+        let h_09edd77ba6 = h_2469570670 + h_b5e3343f79;
+        let h_8f81b65cc6 = h_09edd77ba6 * h_ae57018186;
+        let k_282e0d39c0 = h_8f81b65cc6;
+        let h_a0abcf919d = T::c(-255.0) * h_2b062210a1;
+        let h_91fc31b079 = h_845123ae30 + h_a0abcf919d;
+        let h_bd230e0218 = h_91fc31b079 * ramp_length;
+        let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
+        let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
+        let k_282e0e39c0 = h_5e1dd3b93c;
+        let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
+        let h_815690a595 = T::c(595.0) * h_2b062210a1;
+        let h_a68c8c8fb4 = h_0013ec8c5f + h_815690a595;
+        let h_75b85aae8b = h_a68c8c8fb4 * ramp_length;
+        let h_9885da180e = T::c(-1296.0) * h_edcf68b115;
+        let h_f355f5338b = h_75b85aae8b + h_9885da180e;
+        let h_a576434c1b = h_f355f5338b * ramp_length;
+        let h_38fd1e1e6a = h_99f131f4d1 + h_a576434c1b;
+        let h_dd1afa863f = h_38fd1e1e6a * h_cd59b3b3b8;
+        let k_282e0f39c0 = h_dd1afa863f;
         let k_2833036355 = h_1fe9c8964e;
         let h_c68b0623ff = T::c(3.0) * h_8d11b9362b;
         let k_28414f30d1 = h_c68b0623ff;
@@ -12343,6 +13086,18 @@ impl<T: Real> Prepared<T> {
         let k_28980905af = h_1fe9c8964e;
         let h_285a833047 = h_933486acb9 * h_baf1809a5e;
         let k_289fe7f252 = h_285a833047;
+        let k_28c1a947aa = h_5368f03341;
+        let h_8cdc0bdc7e = T::c(-36.0) * h_8cf0c3a677;
+        let h_64d6e0f0ff = h_28a9914fa1 + h_8cdc0bdc7e;
+        let h_588333c371 = h_64d6e0f0ff * ramp_length;
+        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
+        let h_97bfdb277f = T::c(36.0) * h_005b7a217a;
+        let h_2698c1ec8f = h_588333c371 + h_97bfdb277f;
+        let h_ce820db507 = h_2698c1ec8f * h_e3a831c400;
+        let k_28c1ab47aa = h_ce820db507;
+        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
+        let h_5ae01a023b = h_6e2b3754d3 * h_df963dd87c;
+        let k_28c1ac47aa = h_5ae01a023b;
         let k_28ca603269 = h_fed14a3e65;
         let k_28d36c8c0d = h_e13bded230;
         let k_28e2ef8e9a = h_fc69cb6b99;
@@ -12560,9 +13315,8 @@ impl<T: Real> Prepared<T> {
         let h_ed2d883284 = h_eb4847d457 + h_edcf68b115;
         let h_58d1e4d40f = h_e5eaa4473e * h_ed2d883284;
         let k_2d003fd47b = h_58d1e4d40f;
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
-        let h_0cedb48a9d = h_3f5f94e20c * h_f95a41e4f7;
-        let k_2d0040d47b = h_0cedb48a9d;
+        let h_f90d963617 = T::c(-4.0) * h_b993f2de82;
+        let k_2d0040d47b = h_f90d963617;
         let k_2d05b3c5c6 = h_1fe9c8964e;
         let k_2d19bcbe1b = h_0e81779363;
         let k_2d202fdc0a = h_c57e2a933e;
@@ -12656,9 +13410,8 @@ impl<T: Real> Prepared<T> {
         let k_2f34d46f69 = h_7e0c3383e6;
         let h_e815a9d4b0 = h_e004a6fd8f * h_ed2d883284;
         let k_2f34d56f69 = h_e815a9d4b0;
-        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
-        let h_d542f11f31 = h_b34b77f871 * h_f95a41e4f7;
-        let k_2f34d66f69 = h_d542f11f31;
+        let h_37ef50dcb4 = T::c(4.0) * h_b993f2de82;
+        let k_2f34d66f69 = h_37ef50dcb4;
         let k_2f34d76f69 = h_e815a9d4b0;
         let k_2f41c5ff15 = h_c57e2a933e;
         let k_2f53519537 = h_36b281030b;
@@ -12722,7 +13475,13 @@ impl<T: Real> Prepared<T> {
         let h_edab77aa83 = T::c(-0.009523809523809525) * h_17bb9d619b;
         let k_30f4941b12 = h_edab77aa83;
         let k_30f8fca3a9 = h_1fe9c8964e;
+        let h_a5d5bb5252 = h_c1c5c3a5ac * ramp_support;
+        let h_78d0a515b6 = h_a5d5bb5252 + h_e6378fb974;
+        let h_7168bb12f2 = h_78d0a515b6 * h_c0a22ca4b2;
+        let k_30fd691cbb = h_7168bb12f2;
         let k_3103f13905 = h_87d2343fff;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let k_3104709fac = h_0ae4fcfdac;
         let k_31198dfdb8 = h_21e4471d26;
         let k_3128b536fc = rocket_mass;
         let k_314a9444f0 = h_0e81779363;
@@ -12740,15 +13499,15 @@ impl<T: Real> Prepared<T> {
         let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
         let h_edaa665f2e = h_6fa570b832 * h_a699831094;
         let k_315a338706 = h_edaa665f2e;
-        let h_8aca47b026 = h_6fa570b832 * h_a09ea164a6;
+        let h_29823df682 = h_4474594de3 * h_8cf0c3a677;
         let h_b76d2f2cfd = h_6fa570b832 * h_a1b561a869;
-        let h_7d6efc68cc = h_8aca47b026 + h_b76d2f2cfd;
-        let h_155ceb7182 = h_7d6efc68cc * h_dd4e3fdbc6;
-        let k_315a348706 = h_155ceb7182;
+        let h_28a8aad02e = h_29823df682 + h_b76d2f2cfd;
+        let h_57b158d632 = h_28a8aad02e * h_dd4e3fdbc6;
+        let k_315a348706 = h_57b158d632;
         let h_e3a5ff66aa = T::c(-2.0) * h_c2258727ec;
         let h_6be5516bf1 = h_6fa570b832 * h_e3a5ff66aa;
         let k_315a358706 = h_6be5516bf1;
-        let k_315a368706 = h_155ceb7182;
+        let k_315a368706 = h_57b158d632;
         let k_315a6822a7 = h_6e328098a7;
         let k_315afb0729 = h_0e81779363;
         let k_315b17856d = rocket_mass;
@@ -12778,22 +13537,24 @@ impl<T: Real> Prepared<T> {
         let h_5517986625 = T::c(-4.0) * h_23c00a2b54;
         let h_6f1e9a4607 = h_5517986625 * h_999890b5ab;
         let k_3197d65956 = h_6f1e9a4607;
-        let h_757c847244 = h_999890b5ab * h_a09ea164a6;
+        let h_4042af29bb = h_4474594de3 * h_f5b612bf1d;
         let h_9d0838d8ad = h_999890b5ab * h_a1b561a869;
-        let h_062170e350 = h_757c847244 + h_9d0838d8ad;
-        let h_d075a8df42 = h_062170e350 * h_b34b77f871;
-        let k_3197d75956 = h_d075a8df42;
+        let h_89868b077f = h_4042af29bb + h_9d0838d8ad;
+        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
+        let h_e025112933 = h_89868b077f * h_b34b77f871;
+        let k_3197d75956 = h_e025112933;
         let h_34f5bde38d = h_999890b5ab * h_fec6234107;
-        let h_0a90abc753 = h_98b86a2bc9 * h_999890b5ab;
+        let h_d3350ecbb0 = T::c(-5.0) * ramp_damping;
+        let h_7cb95c19b5 = h_d3350ecbb0 * h_f5b612bf1d;
         let h_c6519e2cd7 = h_522de4af53 * h_999890b5ab;
-        let h_41a100dd05 = h_0a90abc753 + h_c6519e2cd7;
-        let h_3c0e017079 = h_41a100dd05 * ramp_length;
-        let h_265f7c8205 = h_34f5bde38d + h_3c0e017079;
+        let h_6cf90ddca6 = h_7cb95c19b5 + h_c6519e2cd7;
+        let h_9238c271e3 = h_6cf90ddca6 * ramp_length;
+        let h_8158a10ba8 = h_34f5bde38d + h_9238c271e3;
         let h_c06dfab173 = T::c(-2.4) * h_50af629c46;
-        let h_e4d6f35db9 = h_265f7c8205 * h_c06dfab173;
-        let k_3197d85956 = h_e4d6f35db9;
-        let h_cca9c1e5d3 = h_062170e350 * h_84c2bba14a;
-        let k_3197d95956 = h_cca9c1e5d3;
+        let h_81a143de83 = h_8158a10ba8 * h_c06dfab173;
+        let k_3197d85956 = h_81a143de83;
+        let h_1b5f49f2e6 = h_84c2bba14a * h_89868b077f;
+        let k_3197d95956 = h_1b5f49f2e6;
         let k_31a12b8250 = h_e440db9e8a;
         let h_8da9fbb445 = T::c(-15.0) * h_98215528fe;
         let h_cb8e8959e2 = T::c(46.0) * h_af693278f2;
@@ -12851,6 +13612,15 @@ impl<T: Real> Prepared<T> {
         let k_329c88a56e = h_160479d017;
         let k_32a9120203 = h_0e81779363;
         let k_32bd581442 = h_42082e17a7;
+        let h_e1f299d205 = h_c0a22ca4b2 * h_c5fef3dd1e;
+        let k_32c6b28b36 = h_e1f299d205;
+        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
+        let k_32c6b38b36 = h_a5d0dc9a0a;
+        let h_a8f8f98cf6 = h_94c1bbe782 * h_c0a22ca4b2;
+        let k_32c6b48b36 = h_a8f8f98cf6;
+        let h_6aa59dd706 = h_9df60e108d * h_c0a22ca4b2;
+        let k_32c6b58b36 = h_6aa59dd706;
+        let k_32c6b88b36 = h_e4e1dfedef;
         let k_32d994177a = h_c57e2a933e;
         let k_32ec025ff8 = h_1fe9c8964e;
         let k_32ef1e078c = h_0e81779363;
@@ -12864,7 +13634,6 @@ impl<T: Real> Prepared<T> {
         let h_0ac94ffdca = h_54087dfc4e + h_fec6234107;
         let h_9275a4c78a = h_0ac94ffdca * h_e62adfdcff;
         let k_3305c4daf3 = h_9275a4c78a;
-        let h_d4b4379f04 = T::c(63.0) * h_77c8e3be9f;
         let h_ff0ef76142 = T::c(35.0) * ramp_support;
         let h_6328ebd58d = h_6de98724e1 + h_ff0ef76142;
         let h_f76d181bb3 = h_6328ebd58d * ramp_length;
@@ -12907,9 +13676,7 @@ impl<T: Real> Prepared<T> {
         let k_331fc9f991 = h_0e81779363;
         let k_33259c21d6 = h_14bd3e67c9;
         let k_33320f74e0 = h_0e81779363;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
         let k_3341ff912e = h_36b281030b;
@@ -12968,10 +13735,13 @@ impl<T: Real> Prepared<T> {
         let k_34c11ee3e2 = h_1fe9c8964e;
         let k_34c59f96a1 = h_36b281030b;
         let k_34c75cdfd6 = h_2d778736f7;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
         let k_34d138995a = h_c57e2a933e;
         let k_34e0b04ffd = h_0e81779363;
         let k_34e7c329db = h_376838e911;
         let k_34ee386c19 = rocket_mass;
+        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
         let h_3edaa196b4 = h_3f5f94e20c * h_7b93f58367;
         let k_34f87544f2 = h_3edaa196b4;
         let h_010f76b5cc = h_0f7766c036 * h_e5eaa4473e;
@@ -12985,6 +13755,19 @@ impl<T: Real> Prepared<T> {
         let k_352f03c9be = h_0e81779363;
         let k_3530842366 = rocket_mass;
         let k_3533257388 = h_1fe9c8964e;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_b2a9181746 = h_50ff316469 * h_e3d49f066c;
+        let h_cc8969a7d8 = h_b2a9181746 * h_e48946fd32;
+        let k_3533ca9351 = h_cc8969a7d8;
+        let h_8ce775b34d = h_c5fef3dd1e * h_e3d49f066c * h_f95a41e4f7;
+        let k_3533cb9351 = h_8ce775b34d;
+        let h_fdb5a57026 = h_569431c7e7 * h_c6f6414145 * h_e3d49f066c;
+        let k_3533cc9351 = h_fdb5a57026;
+        let h_8a392feb7c = h_931dbbc63d * h_e3d49f066c * h_ff89a99955;
+        let k_3533cd9351 = h_8a392feb7c;
+        let h_d41cded9c3 = h_2d571e0cfe * h_b2a9181746;
+        let k_3533d19351 = h_d41cded9c3;
         let k_353604766c = h_1fe9c8964e;
         let h_e5a53cad5d = h_7a402b5b5c * h_da1cccaed5;
         let h_3f63160585 = T::c(-0.05) * h_e5a53cad5d;
@@ -13003,15 +13786,15 @@ impl<T: Real> Prepared<T> {
         let h_1add7561b6 = h_999890b5ab * h_e3a5ff66aa;
         let k_3561d0bd0f = h_1add7561b6;
         let k_3561d3bd0f = h_6f1e9a4607;
+        let h_5be24a9244 = h_f5b612bf1d * ramp_damping;
         let h_a53af1bfef = h_999890b5ab * ramp_length;
-        let h_dd6083bd1a = h_999890b5ab * ramp_support;
-        let h_40532ea101 = h_a53af1bfef + h_dd6083bd1a;
-        let h_9538044534 = h_40532ea101 * h_ee448f11f7;
-        let k_3561d4bd0f = h_9538044534;
-        let h_c9bab4d1f9 = h_757c847244 + h_a53af1bfef;
-        let h_5fcf1ff9c5 = h_9924183727 * h_c9bab4d1f9;
-        let k_3561d5bd0f = h_5fcf1ff9c5;
-        let k_3561d6bd0f = h_9538044534;
+        let h_f22d791b9e = h_5be24a9244 + h_a53af1bfef;
+        let h_8e7e813930 = h_ee448f11f7 * h_f22d791b9e;
+        let k_3561d4bd0f = h_8e7e813930;
+        let h_7865871950 = h_4042af29bb + h_a53af1bfef;
+        let h_5d4197a06f = h_7865871950 * h_9924183727;
+        let k_3561d5bd0f = h_5d4197a06f;
+        let k_3561d6bd0f = h_8e7e813930;
         let k_35665a88ed = h_5af0a4c6de;
         let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
         let h_f85ca8cca8 = h_569f02fdb8 + h_a4d1a10909;
@@ -13182,6 +13965,12 @@ impl<T: Real> Prepared<T> {
         let k_383fd49b47 = h_c57e2a933e;
         let k_3842eb3abf = h_8a5d9741b8;
         let k_38448733c3 = h_0e81779363;
+        let h_998f9f84d3 = T::c(-12.0) * h_d16e7331ff;
+        let h_97d8097976 = h_066afab86f + h_998f9f84d3;
+        let h_35f7ae01fd = h_97d8097976 * ramp_support;
+        let h_d9c01e5593 = h_35f7ae01fd + h_aaa856d68a;
+        let h_2f56842ed1 = h_c0a22ca4b2 * h_d9c01e5593;
+        let k_3845161cbf = h_2f56842ed1;
         let k_3847a33c15 = h_f0ab53e620;
         let k_3862c15d5d = h_0e81779363;
         let k_386edc79ae = h_21e4471d26;
@@ -13203,8 +13992,9 @@ impl<T: Real> Prepared<T> {
         let k_3916c28895 = h_e440db9e8a;
         let h_4d2c059b5c = h_139461169d * h_77c8e3be9f;
         let h_33c701d0f8 = h_43138696bd + h_4d2c059b5c;
-        let h_6b1839167d = T::c(2.0) * h_33c701d0f8 * h_e283b5818b;
-        let k_391f6a2c08 = h_6b1839167d;
+        let h_9241d53e48 = h_16bb0c2146 * h_33c701d0f8;
+        let h_a452cc9373 = h_446a32e2b9 * h_9241d53e48;
+        let k_391f6a2c08 = h_a452cc9373;
         let k_3927b7b5da = h_1fe9c8964e;
         let k_392f33ca54 = rocket_mass;
         let k_393e999c7e = rocket_mass;
@@ -13212,10 +14002,10 @@ impl<T: Real> Prepared<T> {
         let k_394f4f084f = h_c57e2a933e;
         let k_39598e22a5 = h_0e81779363;
         let k_395bbfee81 = h_0e81779363;
-        let h_312333c810 = h_062170e350 * h_dd4e3fdbc6;
-        let k_395bf0b5cb = h_312333c810;
+        let h_f13f65853a = h_89868b077f * h_dd4e3fdbc6;
+        let k_395bf0b5cb = h_f13f65853a;
         let k_395bf1b5cb = h_1add7561b6;
-        let k_395bf2b5cb = h_312333c810;
+        let k_395bf2b5cb = h_f13f65853a;
         let k_395bf3b5cb = h_44d9ae3f48;
         let h_0da0f1fac7 = h_2194cd03a3 * h_999890b5ab;
         let k_395bf6b5cb = h_0da0f1fac7;
@@ -13224,6 +14014,7 @@ impl<T: Real> Prepared<T> {
         let k_396fb08904 = h_1fe9c8964e;
         let k_397295aff9 = rocket_mass;
         let k_39787719de = rocket_mass;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
         let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
         let k_397d9cce37 = h_1ce1912159;
@@ -13250,6 +14041,7 @@ impl<T: Real> Prepared<T> {
         let k_3a2a821307 = h_0e81779363;
         let k_3a2b55e16a = h_0e81779363;
         let k_3a347b2f8e = h_0e81779363;
+        let k_3a3f893f54 = h_0b606b693e;
         let k_3a451e9288 = h_0e81779363;
         let k_3a4dce3eaa = h_0e81779363;
         let k_3a50808406 = rocket_mass;
@@ -13259,21 +14051,15 @@ impl<T: Real> Prepared<T> {
         let k_3a6cc92ae7 = h_4f6e71a2e4;
         let k_3a705eb609 = h_0e81779363;
         let k_3a7213fa5e = h_0e81779363;
-        let h_0735ab71db = h_3211f27028 * h_6a512a8187;
-        let h_d25ade78a2 = h_0735ab71db + h_6a512a8187;
-        let k_3a840a77ef = h_d25ade78a2;
+        let h_b425e71853 = h_50ff316469 * ramp_support;
+        let h_88368562fd = h_6a512a8187 + h_b425e71853;
+        let k_3a840a77ef = h_88368562fd;
         let k_3a85fcf407 = h_f9c32c44b4;
         let h_3a574d36b3 = T::c(0.016666666666666666) * h_a7e676ea88;
         let k_3a861da700 = h_3a574d36b3;
         let k_3a8d7fbb18 = h_1fe9c8964e;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_342e31eaf6 = T::c(6.0) * h_5a70fe5dde * h_6a512a8187 * h_da8628fa83;
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
+        let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
         let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
         let h_2ba051fdcf = h_12e32dc9ae * h_b97a1956a2;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
@@ -13289,14 +14075,13 @@ impl<T: Real> Prepared<T> {
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
-        let h_778094b077 = h_0735ab71db * h_bc73c02096;
-        let h_fe1f07184d = h_67bba4a815 + h_778094b077;
-        let h_6c6d8c0241 = h_fe1f07184d * ramp_support;
-        let h_9203722c23 = h_2ba051fdcf + h_6c6d8c0241;
-        let h_c53cba1b67 = h_9203722c23 * h_f8cff2ec95;
-        let h_bf3a5782ff = h_342e31eaf6 + h_c53cba1b67;
-        let k_3a968516d6 = h_bf3a5782ff;
+        let h_be09d56b89 = h_50ff316469 * h_85e4153a4d * h_c538eca1d5;
+        let h_422bd12dcc = h_67bba4a815 + h_be09d56b89;
+        let h_4f3f1e8b7e = h_422bd12dcc * ramp_support;
+        let h_4a93254501 = h_2ba051fdcf + h_4f3f1e8b7e;
+        let h_bb50fa9e08 = h_4a93254501 * h_f8cff2ec95;
+        let h_3958ef4016 = h_0351b18fda + h_bb50fa9e08;
+        let k_3a968516d6 = h_3958ef4016;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let h_9133aabbb2 = h_7def8dbfb7 + h_85e4153a4d;
         let h_540f69f415 = T::c(3.0) * h_7755beb370 * h_9133aabbb2;
@@ -13486,8 +14271,8 @@ impl<T: Real> Prepared<T> {
         let h_9da548bcf6 = T::c(0.002380952380952381) * h_6b2b0b1f89;
         let k_3e6f6cd30f = h_9da548bcf6;
         let k_3e6f6dd30f = h_307c408017;
-        let h_26492b7f3b = T::c(6.0) * h_97d31ea50d;
-        let k_3e8c157327 = h_26492b7f3b;
+        let h_7cbf4cf967 = h_e9152c69b9 * h_f2dc4933c8;
+        let k_3e8c157327 = h_7cbf4cf967;
         let k_3eab7f127c = h_35a805d968;
         let k_3ebb9b56fa = rocket_mass;
         let k_3ebf95c904 = h_0e81779363;
@@ -13518,6 +14303,15 @@ impl<T: Real> Prepared<T> {
         let k_3f7e01cf88 = h_c57e2a933e;
         let k_3f876400ed = h_1fe9c8964e;
         let k_3f87c86afa = h_c57e2a933e;
+        let h_5410f7d9ee = T::c(28.0) * h_d16e7331ff;
+        let h_f76b613591 = T::c(-72.0) * h_919cbba54a;
+        let h_483dd5b0fe = h_d68b0d7cc1 + h_f76b613591;
+        let h_c47a983ede = h_483dd5b0fe * ramp_support;
+        let h_5661347c2c = h_5410f7d9ee + h_c47a983ede;
+        let h_c0b33acd6d = h_5661347c2c * ramp_support;
+        let h_70ca3f4906 = h_c0b33acd6d + h_e6378fb974;
+        let h_54dd0dadd0 = h_70ca3f4906 * h_c0a22ca4b2;
+        let k_3f8d3f1cc2 = h_54dd0dadd0;
         let k_3f8d5545ec = h_0e81779363;
         let k_3fa550258a = h_c0f962fffc;
         let k_3fa7b89ec0 = h_36b281030b;
@@ -13601,6 +14395,11 @@ impl<T: Real> Prepared<T> {
         let k_4072c23a93 = h_9040a54bf5;
         let k_409207c2d0 = h_81bd18424b;
         let k_409629a5e8 = h_35ac32db74;
+        let k_409dc7dd46 = h_5368f03341;
+        let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
+        let k_409dc8dd46 = h_fc2412e012;
+        let k_409dc9dd46 = h_ce820db507;
+        let k_409dcadd46 = h_5ae01a023b;
         let k_40a44ff594 = h_1fe9c8964e;
         let k_40a6ab745a = h_7e2b8bbce4;
         let k_40a8da8046 = h_4f6e71a2e4;
@@ -13609,6 +14408,7 @@ impl<T: Real> Prepared<T> {
         let k_40b4dc2473 = h_7277673434;
         let h_a0c9da60ba = h_7519969d8d * h_83be625b67;
         let k_40b9b0d3a1 = h_a0c9da60ba;
+        let k_40bd7814d1 = h_5361d08556;
         let h_8d64cccae5 = T::c(-0.00009259259259259259) * h_4e81320b16;
         let k_40c77379bb = h_8d64cccae5;
         let k_40d057e435 = h_0e81779363;
@@ -13626,6 +14426,7 @@ impl<T: Real> Prepared<T> {
         let k_4105ca6987 = h_17b0f35230;
         let k_410c79d6b7 = h_21922de358;
         let k_410d9ac3b7 = h_9df60e108d;
+        let k_410e6e735c = h_fed14a3e65;
         let h_a0aed43cf9 = h_22be2febf0 * h_939dadbae1;
         let k_411519a67e = h_a0aed43cf9;
         let k_41275cc5db = rocket_mass;
@@ -13687,6 +14488,7 @@ impl<T: Real> Prepared<T> {
         let k_427c9b9fad = h_0e81779363;
         let k_427e7698a9 = h_36b281030b;
         let k_42818f8be0 = h_0e81779363;
+        let k_4283d603a8 = h_0ae4fcfdac;
         let k_4297322c1b = h_0e81779363;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
@@ -13717,7 +14519,6 @@ impl<T: Real> Prepared<T> {
         let k_4379d18ff2 = h_0e81779363;
         let k_4382063ed3 = h_e440db9e8a;
         let k_4385b09649 = h_fa5a6f9328;
-        let h_813c2804ce = cm_height + pivot_z;
         let h_fd74b42291 = h_813c2804ce * h_98215528fe;
         let k_438f04148a = h_fd74b42291;
         let k_4391e45763 = h_bcaa8d1793;
@@ -13788,7 +14589,6 @@ impl<T: Real> Prepared<T> {
         let h_e17f6e2913 = T::c(72.0) * h_77c8e3be9f;
         let h_95648b861b = h_70dc3b50e6 + h_e17f6e2913;
         let h_127d418074 = h_95648b861b * ramp_length;
-        let h_43d4c6f957 = T::c(24.0) * h_43138696bd;
         let h_b59716a5b1 = h_127d418074 + h_43d4c6f957;
         let h_cf08ca05be = h_b59716a5b1 * h_be3eb9e15b;
         let h_b78efd18c2 = T::c(-1.5) * h_cf08ca05be;
@@ -13825,18 +14625,17 @@ impl<T: Real> Prepared<T> {
         let k_44e2a3c291 = h_cbba484488;
         let k_44e2a4c291 = h_a78c525189;
         let k_44ea83bbdd = h_0e81779363;
-        let h_f8ca6ed2be = T::c(143.0) * ramp_length;
-        let h_47231f4f05 = h_c0a22ca4b2 * h_f8ca6ed2be;
-        let h_8c1a1dc8b4 = T::c(-287.0) * ramp_support;
-        let h_6875ec9394 = h_8c1a1dc8b4 * h_c0a22ca4b2;
-        let h_c874008f0c = h_47231f4f05 + h_6875ec9394;
-        let h_60d20fe2a5 = h_c874008f0c * ramp_length;
         let h_524f081318 = T::c(287.0) * h_77c8e3be9f;
         let h_6540788e53 = h_524f081318 * h_c0a22ca4b2;
-        let h_8cd0c7035b = h_60d20fe2a5 + h_6540788e53;
-        let h_4303b3043f = h_50af629c46 * h_8cd0c7035b;
-        let h_9b309b945c = T::c(0.05714285714285714) * h_4303b3043f;
-        let k_44ef7fb1a6 = h_9b309b945c;
+        let h_f8ca6ed2be = T::c(143.0) * ramp_length;
+        let h_47231f4f05 = h_c0a22ca4b2 * h_f8ca6ed2be;
+        let h_69c76ab054 = T::c(-287.0) * h_2b062210a1;
+        let h_a3dc0dbe11 = h_47231f4f05 + h_69c76ab054;
+        let h_e996edbcfd = h_a3dc0dbe11 * ramp_length;
+        let h_dc27370894 = h_6540788e53 + h_e996edbcfd;
+        let h_fc2ffc2d1d = h_50af629c46 * h_dc27370894;
+        let h_b92c010ad4 = T::c(0.05714285714285714) * h_fc2ffc2d1d;
+        let k_44ef7fb1a6 = h_b92c010ad4;
         let h_6e91905003 = h_6de98724e1 + h_dbe9b7782f;
         let h_1dd6bedf50 = h_6e91905003 * ramp_length;
         let h_0f47229061 = h_1dd6bedf50 + h_7b51dbce88;
@@ -13869,8 +14668,8 @@ impl<T: Real> Prepared<T> {
         let k_455199191d = h_c57e2a933e;
         let k_455d4e6522 = h_7277673434;
         let k_456748513b = h_b93f54af2b;
-        let h_29922afeb7 = -(h_8690316cae);
-        let k_4568c5f441 = h_29922afeb7;
+        let h_894acbb4d8 = -(h_9cf85dee20);
+        let k_4568c5f441 = h_894acbb4d8;
         let k_456b6690c7 = h_db941e9a01;
         let k_4570b2dccf = h_4f6e71a2e4;
         let k_4573b56beb = h_fc69cb6b99;
@@ -13921,30 +14720,31 @@ impl<T: Real> Prepared<T> {
         let k_4623072c6f = h_1fe9c8964e;
         let k_4627ecea1d = h_21e4471d26;
         let k_4637c3ad6b = h_21e4471d26;
+        let k_4637e05466 = support_d;
         let k_46392e4054 = h_7a47a2581c;
         let k_46393eabee = h_36b281030b;
         let k_4650c232b7 = h_c57e2a933e;
         let k_46555bde1a = h_1fe9c8964e;
-        let h_7643711cfe = T::c(315.0) * h_28f72e2833 * h_7a402b5b5c;
-        let h_c1de626445 = T::c(-1170.0) * h_b2bb48f64d;
         let h_25f4c3689a = T::c(1566.0) * h_4b195f6f39;
-        let h_4ac0e5f061 = T::c(3.0) * h_51b1c11da3;
-        let h_e9fd433bae = T::c(44.0) * h_5259e7fcd5;
-        let h_b689839d5d = h_4ac0e5f061 + h_e9fd433bae;
-        let h_2af158c079 = h_b689839d5d * ramp_length;
-        let h_da3914d6fa = T::c(59.0) * h_35043c5da3;
-        let h_e583b2ac3e = h_2af158c079 + h_da3914d6fa;
-        let h_6ba6aa5f35 = h_e583b2ac3e * ramp_length;
         let h_aa183c9a3c = T::c(-822.0) * h_97fe3ca776;
-        let h_99da1e1bd8 = h_6ba6aa5f35 + h_aa183c9a3c;
-        let h_d61ad98e28 = h_99da1e1bd8 * ramp_length;
-        let h_7fc91ac309 = h_25f4c3689a + h_d61ad98e28;
-        let h_fc34e0b473 = h_7fc91ac309 * ramp_length;
-        let h_f2cddb117e = h_c1de626445 + h_fc34e0b473;
-        let h_9ecba44b0c = h_f2cddb117e * ramp_length;
-        let h_c7fa8ea524 = h_7643711cfe + h_9ecba44b0c;
-        let h_10c040d912 = T::c(-0.002380952380952381) * h_80e9e55f50 * h_c7fa8ea524;
-        let k_46557acf28 = h_10c040d912;
+        let h_45d5081adf = h_93ec445ea7 * h_98215528fe;
+        let h_e9fd433bae = T::c(44.0) * h_5259e7fcd5;
+        let h_2e78aa8f21 = h_45d5081adf + h_e9fd433bae;
+        let h_c8e97f4899 = h_2e78aa8f21 * ramp_length;
+        let h_da3914d6fa = T::c(59.0) * h_35043c5da3;
+        let h_303417f2e2 = h_c8e97f4899 + h_da3914d6fa;
+        let h_ea45c7f19e = h_303417f2e2 * ramp_length;
+        let h_a65b58cc0d = h_aa183c9a3c + h_ea45c7f19e;
+        let h_acc74e1a85 = h_a65b58cc0d * ramp_length;
+        let h_7702dbaa7e = h_25f4c3689a + h_acc74e1a85;
+        let h_a43f98e629 = h_7702dbaa7e * ramp_length;
+        let h_c1de626445 = T::c(-1170.0) * h_b2bb48f64d;
+        let h_e8578b9edf = h_a43f98e629 + h_c1de626445;
+        let h_5f1ae50baf = h_e8578b9edf * ramp_length;
+        let h_7643711cfe = T::c(315.0) * h_28f72e2833 * h_7a402b5b5c;
+        let h_7ff6d2d4a1 = h_5f1ae50baf + h_7643711cfe;
+        let h_9f46bcb083 = T::c(-0.002380952380952381) * h_7ff6d2d4a1 * h_80e9e55f50;
+        let k_46557acf28 = h_9f46bcb083;
         let k_46658ee910 = h_6e328098a7;
         let k_46792cad53 = h_bf42b846d7;
         let h_915ef979d2 = h_9f4085c9c1 * h_a84eafc22b;
@@ -14000,17 +14800,17 @@ impl<T: Real> Prepared<T> {
         let k_477bcbdb2e = h_35a805d968;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_477ec8959b = h_d292020d06;
-        let k_477ec9959b = h_f73e90d628;
+        let k_477ec9959b = h_e9efda2a65;
         let k_477eca959b = h_e9749bbabc;
-        let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
-        let k_477ecb959b = h_afcac5950b;
+        let h_06cf6afc9a = h_23c00a2b54 * h_2d571e0cfe;
+        let k_477ecb959b = h_06cf6afc9a;
         let k_477ecc959b = h_e9749bbabc;
         let k_4781ba0e4a = h_c57e2a933e;
         let h_06c5e6df39 = T::c(4.0) * h_17e1e99b4e;
+        let h_478f47a03e = h_06c5e6df39 * h_c0a22ca4b2;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_adab281dc0 = h_75bc08d13f * h_c0a22ca4b2;
-        let h_67744d1280 = h_06c5e6df39 * h_adab281dc0;
-        let k_4785631f4a = h_67744d1280;
+        let h_63c799aae2 = h_478f47a03e * h_75bc08d13f;
+        let k_4785631f4a = h_63c799aae2;
         let k_4786d7a738 = h_1fe9c8964e;
         let k_4788dc8f18 = h_0e81779363;
         let k_4789be5027 = h_0e81779363;
@@ -14022,8 +14822,8 @@ impl<T: Real> Prepared<T> {
         let k_47c46d65e3 = h_1fe9c8964e;
         let k_47c501d986 = h_e440db9e8a;
         let k_47c6890d81 = rocket_mass;
-        let h_ba456dc6f2 = h_16bb0c2146 * h_33c701d0f8 * h_c5fef3dd1e;
-        let k_47cae5edfd = h_ba456dc6f2;
+        let h_9c71a8630f = h_9241d53e48 * h_c5fef3dd1e;
+        let k_47cae5edfd = h_9c71a8630f;
         let k_47ccc1a20a = h_0e81779363;
         let k_47cd7f3707 = h_0e81779363;
         let k_47e33b7dac = h_0e81779363;
@@ -14067,8 +14867,9 @@ impl<T: Real> Prepared<T> {
         let k_4934a50b2b = h_6489f3991f;
         let h_cd142cb538 = h_1bda734516 * h_6524a7f4ba;
         let k_493dfc51d1 = h_cd142cb538;
-        let h_fe2e598937 = T::c(-4.0) * h_17e1e99b4e * h_adab281dc0;
-        let k_493dfd51d1 = h_fe2e598937;
+        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
+        let h_51cbad7b8f = h_1266cc0bdc * h_17e1e99b4e * h_75bc08d13f;
+        let k_493dfd51d1 = h_51cbad7b8f;
         let k_493dfe51d1 = h_cd142cb538;
         let k_4944c99826 = h_0e81779363;
         let k_494e68253f = rocket_mass;
@@ -14160,17 +14961,17 @@ impl<T: Real> Prepared<T> {
         let h_be6940a1c1 = h_7e8987e6a7 * h_9b9f8b46e9;
         let k_4b39ec5f0f = h_be6940a1c1;
         let k_4b465cd318 = h_1fe9c8964e;
+        let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
+        let h_df6153d4bf = T::c(6.0) * h_87d2343fff * h_c538eca1d5;
+        let h_2c02c052bf = h_a60928d56e + h_df6153d4bf;
+        let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
+        let h_8ece2b96db = h_2c02c052bf + h_b341cf0263;
+        let h_103481b521 = h_8ece2b96db * ramp_support;
         let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
         let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_5e8bafe75a = h_87d2343fff * h_bc73c02096;
-        let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
-        let h_749ff886f5 = h_5e8bafe75a + h_a60928d56e;
-        let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
-        let h_337076aa46 = h_749ff886f5 + h_b341cf0263;
-        let h_ef90b274a0 = h_337076aa46 * ramp_support;
-        let h_7b07aa5b4a = h_e06b65da08 + h_ef90b274a0;
-        let h_6052cf9711 = h_7b07aa5b4a * h_f8cff2ec95;
-        let k_4b52294c8c = h_6052cf9711;
+        let h_698a47a679 = h_103481b521 + h_e06b65da08;
+        let h_8ff83bb91b = h_698a47a679 * h_f8cff2ec95;
+        let k_4b52294c8c = h_8ff83bb91b;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
         let k_4b79484b14 = h_1fe9c8964e;
@@ -14259,8 +15060,9 @@ impl<T: Real> Prepared<T> {
         let h_e58a187c9e = h_3079831a13 * h_f8cff2ec95;
         let k_4d8e32e612 = h_e58a187c9e;
         let k_4d8e33e612 = h_4d1b2a4d84;
-        let h_d0e984565d = h_10abb4c9a9 * h_e6378fb974 * h_f8cff2ec95;
-        let k_4d8e34e612 = h_d0e984565d;
+        let h_faeb232622 = h_10abb4c9a9 * h_e6378fb974;
+        let h_d58599a703 = h_f8cff2ec95 * h_faeb232622;
+        let k_4d8e34e612 = h_d58599a703;
         let k_4d8e35e612 = h_4d1b2a4d84;
         let k_4d91af6ff4 = pivot_z;
         let k_4d97d6cd59 = h_35ac32db74;
@@ -14272,6 +15074,7 @@ impl<T: Real> Prepared<T> {
         let k_4de39f6dfb = h_f723d41944;
         let k_4de704b7aa = h_25453806ba;
         let k_4deead9eb5 = h_15d4299236;
+        let k_4df8850817 = h_4d007922bb;
         let k_4e0802f7cd = h_07915b0ca8;
         let k_4e10a6b380 = h_9c736a7655;
         let k_4e289e5fca = h_6fb8dd32bf;
@@ -14308,9 +15111,10 @@ impl<T: Real> Prepared<T> {
         let h_15e6bd28bc = h_3402405a01 + h_bda407c729;
         let h_0efa1f51d0 = T::c(1.3333333333333333) * h_15e6bd28bc * h_7755beb370;
         let k_4e6fcf869e = h_0efa1f51d0;
+        let h_7cc63866de = T::c(-4.0) * h_79f1264f85;
         let h_f61177efe3 = h_1d375850f3 + h_fec6234107;
-        let h_0e3b926b93 = T::c(-4.0) * h_79f1264f85 * h_f61177efe3;
-        let k_4e6fd0869e = h_0e3b926b93;
+        let h_6bb2f47b55 = h_7cc63866de * h_f61177efe3;
+        let k_4e6fd0869e = h_6bb2f47b55;
         let h_4385dc05be = T::c(129.0) * ramp_length;
         let h_8ff61f8f38 = T::c(119.0) * ramp_support;
         let h_3c10968995 = h_4385dc05be + h_8ff61f8f38;
@@ -14383,9 +15187,8 @@ impl<T: Real> Prepared<T> {
         let k_4f7051555b = h_ee7ee8ae59;
         let k_4f7287d427 = h_1fe9c8964e;
         let h_d5163ead9c = h_522de4af53 + h_a09ea164a6;
-        let h_405d722fd4 = h_919cbba54a * h_d5163ead9c;
-        let h_117a6481ad = T::c(-6.0) * h_405d722fd4;
-        let k_4f84c56889 = h_117a6481ad;
+        let h_a068e12bd2 = h_ca90ec5e20 * h_d5163ead9c;
+        let k_4f84c56889 = h_a068e12bd2;
         let k_4f8710b2cc = h_0e81779363;
         let k_4f87ace547 = h_4f6e71a2e4;
         let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
@@ -14444,10 +15247,8 @@ impl<T: Real> Prepared<T> {
         let k_50447b1f1b = rocket_mass;
         let k_5046052a84 = h_376838e911;
         let k_505110ae66 = h_1fe9c8964e;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
-        let h_84a6fb7450 = -(h_058ed069f4);
-        let k_50577989c3 = h_84a6fb7450;
+        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
+        let k_50577989c3 = h_58b8d9c32e;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a479a6d = h_3ae969f609;
         let k_505a85066c = h_1fe9c8964e;
@@ -14489,20 +15290,18 @@ impl<T: Real> Prepared<T> {
         let k_516a4d2252 = h_0e81779363;
         let k_516d4984a2 = h_c57e2a933e;
         let k_51717b6271 = h_4f6e71a2e4;
-        let h_1f96eb0c6f = h_114e6d5141 + h_1a3d66ffaa + h_8cf89c6b89;
-        let h_2c6f298247 = gravity * h_1f96eb0c6f;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_36281abd82 = h_0b22b51638 * turret_mass;
+        let h_719e432302 = gravity * h_4eaa8af9f4;
         let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_c10479e92b = h_2c6f298247 + h_36281abd82 + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_c10479e92b;
+        let h_f0d3c46966 = h_1aba44d3f1 + h_719e432302 + h_80f4b1769f + h_c0d7fc20c4;
+        let k_5183c758dd = h_f0d3c46966;
+        let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
+        let h_b0a395efea = h_5590ed627d + h_98215528fe;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_8b6788f7fd = carriage_mass + h_50f153c6d9 + riding_mass;
-        let h_8fd3ac1490 = gravity * h_8b6788f7fd;
-        let h_994cd6d45d = h_98215528fe + h_bcaa8d1793;
-        let h_8529b2e58a = h_21b536a3ca + h_8fd3ac1490 + h_994cd6d45d;
-        let k_5183c858dd = h_8529b2e58a;
+        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
+        let h_b4bc80ee48 = gravity * h_5014c7988d;
+        let h_1aa7b1a37e = h_b0a395efea + h_b4bc80ee48;
+        let k_5183c858dd = h_1aa7b1a37e;
         let k_5186b7ebb5 = h_4aa70c64fd;
         let k_5195d895df = h_fc69cb6b99;
         let k_51a4285e71 = h_0e81779363;
@@ -14510,7 +15309,6 @@ impl<T: Real> Prepared<T> {
         let h_f2aefe1f8d = T::c(-72.0) * ramp_support;
         let h_368e7add53 = h_7cedef8978 + h_f2aefe1f8d;
         let h_87a5a933e9 = h_368e7add53 * ramp_length;
-        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
         let h_51c451d8e7 = h_87a5a933e9 + h_eb42354466;
         let h_b4bc72f652 = T::c(-0.3333333333333333) * h_5b6e6d7aeb;
         let h_71fe213d18 = h_51c451d8e7 * h_b4bc72f652;
@@ -14585,11 +15383,18 @@ impl<T: Real> Prepared<T> {
         let h_3d6d123e00 = h_4c77dbd72b * h_8ad3804461;
         let k_52d7d3f8c7 = h_3d6d123e00;
         let k_52e0845c91 = h_1fe9c8964e;
-        let h_da3e2eef84 = h_8bda594220 * h_8cd0c7035b;
-        let k_52e3dcd66b = h_da3e2eef84;
+        let h_abb9e351df = h_8bda594220 * h_dc27370894;
+        let k_52e3dcd66b = h_abb9e351df;
         let k_52e9578d88 = h_c57e2a933e;
         let k_52eff82aac = h_1fe9c8964e;
         let k_52f32d040c = rocket_mass;
+        let h_a5987be724 = T::c(-216.0) * h_a63344df6f;
+        let k_5304401e89 = h_a5987be724;
+        let h_3f3c0afead = T::c(-36.0) * h_f2c03e2da9;
+        let k_5304411e89 = h_3f3c0afead;
+        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
+        let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
+        let k_5304431e89 = h_267e7ec33e;
         let k_53048928b5 = h_35a805d968;
         let k_531d34b15a = h_1fe9c8964e;
         let k_5324a87cf7 = h_35ac32db74;
@@ -14605,6 +15410,7 @@ impl<T: Real> Prepared<T> {
         let k_5365a69986 = rocket_mass;
         let k_537fe45813 = h_7c5bb3db6d;
         let k_538e915a15 = h_1fe9c8964e;
+        let k_53af721c0f = h_5361d08556;
         let k_53b245842d = rocket_mass;
         let k_53b47fd103 = h_f333e14148;
         let k_53c235d842 = h_1fe9c8964e;
@@ -14790,8 +15596,8 @@ impl<T: Real> Prepared<T> {
         let k_56a9d6e58c = h_0e81779363;
         let k_56ac3c52a6 = rocket_mass;
         let h_a68c3809b4 = h_687fb4401f * h_79f1264f85;
-        let h_c1a750d30a = h_a68c3809b4 * h_c7fa8ea524;
-        let k_56ad7a2e67 = h_c1a750d30a;
+        let h_6cc60e4d97 = h_7ff6d2d4a1 * h_a68c3809b4;
+        let k_56ad7a2e67 = h_6cc60e4d97;
         let k_56b12b6cbb = h_1fe9c8964e;
         let k_56b7e7d8e8 = h_1fe9c8964e;
         let k_56be0e688b = h_14bd3e67c9;
@@ -14842,6 +15648,29 @@ impl<T: Real> Prepared<T> {
         let k_5741292a5d = h_0e81779363;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
+        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
+        let k_575ce5e652 = h_f07bf053a0;
+        let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
+        let k_575ce6e652 = h_80964c2109;
+        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
+        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
+        let h_58456251a7 = h_88e5f6f016 * ramp_length;
+        let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
+        let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
+        let h_03ff450f43 = h_16bf5b07a1 * h_42527e2bb6;
+        let k_575ce7e652 = h_03ff450f43;
+        let h_47f780a769 = h_43d4c6f957 * ramp_area_moment;
+        let h_efaeaf19a6 = T::c(14.0) * h_8cf0c3a677;
+        let h_af7f807e10 = h_bd0a1eb6f6 + h_efaeaf19a6;
+        let h_1a0ae780a9 = h_af7f807e10 * ramp_length;
+        let h_864bf5186a = T::c(-36.0) * h_005b7a217a;
+        let h_c27a2e244b = h_1a0ae780a9 + h_864bf5186a;
+        let h_83c090f2ec = h_c27a2e244b * ramp_length;
+        let h_21a4b7c538 = h_47f780a769 + h_83c090f2ec;
+        let h_9ee593f33e = h_21a4b7c538 * h_e62adfdcff;
+        let k_575ce8e652 = h_9ee593f33e;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let k_575cece652 = h_f91dbb0a8f;
         let k_575f4d89b6 = h_9f6c29308b;
         let k_576708aa28 = h_e440db9e8a;
         let k_577867e72e = h_1fe9c8964e;
@@ -14850,40 +15679,42 @@ impl<T: Real> Prepared<T> {
         let k_5797e9797a = h_0e81779363;
         let k_579dd5dff8 = h_e440db9e8a;
         let k_579e22fcdc = rocket_mass;
-        let h_f933cf913f = h_7d6efc68cc * h_84c2bba14a;
-        let k_57a6e0ed8d = h_f933cf913f;
+        let h_b2f316c0e2 = h_28a8aad02e * h_84c2bba14a;
+        let k_57a6e0ed8d = h_b2f316c0e2;
         let h_5634b1b89c = h_524f081318 * h_6fa570b832;
-        let h_41ce83f237 = h_6fa570b832 * h_8c1a1dc8b4;
+        let h_bbc6e151c1 = T::c(-287.0) * ramp_damping;
+        let h_c5751a4904 = h_8cf0c3a677 * h_bbc6e151c1;
         let h_dcb3dd7093 = h_6fa570b832 * h_f8ca6ed2be;
-        let h_d9fa959ee0 = h_41ce83f237 + h_dcb3dd7093;
-        let h_6175b0270d = h_d9fa959ee0 * ramp_length;
-        let h_1b88ed37d1 = h_5634b1b89c + h_6175b0270d;
-        let h_7ad856a0cb = h_1b88ed37d1 * h_8bda594220;
-        let k_57a6e1ed8d = h_7ad856a0cb;
-        let h_31b5ed35ad = h_6fa570b832 * ramp_support;
+        let h_273271a2e4 = h_c5751a4904 + h_dcb3dd7093;
+        let h_b5c826a01f = h_273271a2e4 * ramp_length;
+        let h_10e2190988 = h_5634b1b89c + h_b5c826a01f;
+        let h_fec7ef4364 = h_10e2190988 * h_8bda594220;
+        let k_57a6e1ed8d = h_fec7ef4364;
+        let h_1595cc7416 = h_8cf0c3a677 * ramp_damping;
         let h_6c61c495a9 = h_6fa570b832 * ramp_length;
-        let h_8da9d2ce7b = h_31b5ed35ad + h_6c61c495a9;
-        let h_e494f068b7 = h_8da9d2ce7b * h_ee448f11f7;
-        let k_57a6e2ed8d = h_e494f068b7;
+        let h_5038f77ea9 = h_1595cc7416 + h_6c61c495a9;
+        let h_088a4348ac = h_5038f77ea9 * h_ee448f11f7;
+        let k_57a6e2ed8d = h_088a4348ac;
         let h_2fe6e23a5d = h_6fa570b832 * h_77c8e3be9f;
-        let h_fd2d3eea68 = h_3d4163b9a1 * h_6fa570b832;
-        let h_ac4b267bde = h_6c61c495a9 + h_fd2d3eea68;
-        let h_ca20990443 = h_ac4b267bde * ramp_length;
-        let h_7e521c1205 = h_2fe6e23a5d + h_ca20990443;
-        let h_4f1b5a5914 = h_7e521c1205 * h_e004a6fd8f;
-        let k_57a6e3ed8d = h_4f1b5a5914;
-        let k_57a6e5ed8d = h_155ceb7182;
+        let h_37b6a79163 = -(ramp_damping);
+        let h_73bc91c0e4 = h_37b6a79163 * h_8cf0c3a677;
+        let h_f6ab7ec065 = h_6c61c495a9 + h_73bc91c0e4;
+        let h_3200776c1c = h_f6ab7ec065 * ramp_length;
+        let h_f4e1b4e988 = h_2fe6e23a5d + h_3200776c1c;
+        let h_e64198b54a = h_e004a6fd8f * h_f4e1b4e988;
+        let k_57a6e3ed8d = h_e64198b54a;
+        let k_57a6e5ed8d = h_57b158d632;
         let k_57ba383d86 = h_b31ac59d2e;
         let k_57c546ffbe = h_30681fcf3b;
         let k_57c68577d1 = h_0e81779363;
         let k_57cbf2769e = h_0e81779363;
         let k_57da1fa57f = h_1fe9c8964e;
         let k_57dff443ee = h_0e81779363;
-        let k_57f2eddef9 = h_f73e90d628;
+        let k_57f2eddef9 = h_e9efda2a65;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
-        let h_a1e810f15a = h_06c5e6df39 * h_adf94cd3c4 * h_c0a22ca4b2;
-        let k_57f2f0def9 = h_a1e810f15a;
+        let h_c7481e15fe = h_478f47a03e * h_adf94cd3c4;
+        let k_57f2f0def9 = h_c7481e15fe;
         let k_57f2f1def9 = h_7e0c3383e6;
         let k_57f9d10481 = rocket_mass;
         let h_a009573cd8 = T::c(-5.0) * h_f14d3853ae;
@@ -14977,14 +15808,14 @@ impl<T: Real> Prepared<T> {
         let k_5947e29709 = h_21e4471d26;
         let k_595d0b0707 = h_fbf402d52b;
         let k_595f39f865 = h_1fe9c8964e;
-        let k_59654099b2 = h_e7755f9922;
+        let k_59654099b2 = h_2199a9c853;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_596bcf9b1a = rocket_mass;
         let h_5a85191e1e = h_7f7e0d6604 * h_d73df65a3f;
         let k_598d057b41 = h_5a85191e1e;
         let k_598d067b41 = h_97d31ea50d;
-        let h_6d7e0a8d76 = T::c(-6.0) * h_057fa0c52a;
-        let k_598d0b7b41 = h_6d7e0a8d76;
+        let h_b4e00514ce = h_959a615a30 * h_e3a831c400;
+        let k_598d0b7b41 = h_b4e00514ce;
         let h_94edcb2c3f = T::c(6.0) * h_50af629c46;
         let k_598d0c7b41 = h_94edcb2c3f;
         let k_598e7c55b7 = rocket_mass;
@@ -15014,8 +15845,8 @@ impl<T: Real> Prepared<T> {
         let k_5a224328c3 = h_c57e2a933e;
         let k_5a251a3886 = h_e13bded230;
         let k_5a28f315e9 = h_6196ea330e;
-        let h_c5b19f00f9 = h_84c2bba14a * h_f95a41e4f7;
-        let k_5a2c05d66e = h_c5b19f00f9;
+        let h_7b60325d41 = T::c(8.8) * h_b993f2de82;
+        let k_5a2c05d66e = h_7b60325d41;
         let k_5a2cd9c883 = rocket_mass;
         let k_5a355819eb = h_a78c525189;
         let k_5a3f02cae3 = h_42082e17a7;
@@ -15023,6 +15854,7 @@ impl<T: Real> Prepared<T> {
         let k_5a449d7d1f = h_07915b0ca8;
         let k_5a470ac555 = h_0e81779363;
         let k_5a4bbc55ba = h_d64da6613e;
+        let k_5a4caae0f8 = h_4d007922bb;
         let k_5a51a1afb9 = h_d38f696e5b;
         let k_5a5377bc12 = rocket_mass;
         let k_5a5631cfeb = h_fc69cb6b99;
@@ -15042,14 +15874,23 @@ impl<T: Real> Prepared<T> {
         let k_5ac37c3d00 = h_67ff9e9fd0;
         let k_5ac45467bc = h_4f6e71a2e4;
         let k_5ad599cc9c = h_5249c27cc6;
+        let k_5ad8f6d92c = h_ba7a1a7754;
+        let h_01bf1180a6 = h_446a32e2b9 * h_b0834ad65e;
+        let k_5ad8f8d92c = h_01bf1180a6;
+        let k_5ad8f9d92c = h_f703b2a959;
+        let h_66104d1af9 = h_8766806f45 * h_e62adfdcff;
+        let k_5ad8fad92c = h_66104d1af9;
+        let h_5e38e6f3ac = h_16bf5b07a1 * h_aaf95afe91;
+        let k_5ad8fbd92c = h_5e38e6f3ac;
         let k_5adbfc2b57 = h_0e81779363;
-        let k_5ae2082880 = h_e7755f9922;
+        let k_5ae2082880 = h_2199a9c853;
         let k_5ae6e86557 = h_a0aed43cf9;
         let k_5af02d3663 = h_db941e9a01;
         let h_5342a3c8e8 = T::c(0.00009259259259259259) * h_1a1f5e124d;
         let k_5af5c8606b = h_5342a3c8e8;
         let k_5afdbc74e2 = h_fc69cb6b99;
         let k_5b05b96a2c = h_7b5538fcbf;
+        let h_0b22b51638 = gravity * turret_x;
         let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0b02826d = h_0e81779363;
@@ -15086,6 +15927,7 @@ impl<T: Real> Prepared<T> {
         let k_5c03bfc9f1 = h_2ef15e33b2;
         let k_5c07862b6b = h_e440db9e8a;
         let k_5c101be8c2 = h_21e4471d26;
+        let k_5c111de8e9 = h_0b606b693e;
         let k_5c2691257c = rocket_mass;
         let k_5c26ff84fd = h_35a805d968;
         let k_5c30dbfe99 = h_1fe9c8964e;
@@ -15126,6 +15968,11 @@ impl<T: Real> Prepared<T> {
         let k_5d35e26df4 = h_e2d798002a;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
+        let k_5d4218d49e = h_3b3ceb8181;
+        let k_5d421bd49e = h_fe98f79ecb;
+        let k_5d421cd49e = h_8c7773effb;
+        let k_5d421dd49e = h_743bc58505;
+        let k_5d421ed49e = h_60ff22d6da;
         let k_5d4bb49e60 = h_14bd3e67c9;
         let k_5d61629a6f = h_5249c27cc6;
         let k_5d61ad179b = h_c57e2a933e;
@@ -15194,7 +16041,7 @@ impl<T: Real> Prepared<T> {
         let k_5ed31b8a0a = h_35a805d968;
         let k_5eda073f94 = rocket_mass;
         let k_5ef280ec5c = h_21e4471d26;
-        let k_5ef3e0fad6 = h_10c040d912;
+        let k_5ef3e0fad6 = h_9f46bcb083;
         let k_5efc40ee5c = h_c57e2a933e;
         let k_5f19200d0b = h_0e81779363;
         let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
@@ -15205,6 +16052,7 @@ impl<T: Real> Prepared<T> {
         let k_5f382d36fa = h_072857ccf1;
         let k_5f3bd96891 = h_35a805d968;
         let k_5f44c1019f = rocket_mass;
+        let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f511b607d = rocket_mass;
         let k_5f5a889a86 = h_1fe9c8964e;
         let k_5f5c426b15 = h_c57e2a933e;
@@ -15232,6 +16080,7 @@ impl<T: Real> Prepared<T> {
         let k_5feeacf18c = h_0e81779363;
         let k_5ff19d129e = h_30681fcf3b;
         let k_5fff2dc21c = h_26aa5a91c1;
+        let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
         let k_6013f2355f = h_1fe9c8964e;
         let k_6018afb449 = h_4f6e71a2e4;
@@ -15240,7 +16089,7 @@ impl<T: Real> Prepared<T> {
         let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
         let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
         let k_6028825eb1 = h_91dc6af96d;
-        let k_6034036009 = h_341d46dd97;
+        let k_6034036009 = h_6062bd1c43;
         let k_6034dee085 = h_1fe9c8964e;
         let k_6042ed9fef = h_0e81779363;
         let k_604cf55790 = h_f32cd54148;
@@ -15367,11 +16216,10 @@ impl<T: Real> Prepared<T> {
         let k_62fb838068 = h_5912a2e5e6;
         let k_62fe781ad6 = rocket_mass;
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_55a308d4c4 = h_77872a87cf + h_e41728780e;
-        let h_1629119734 = chassis_mass + h_55a308d4c4;
-        let h_6081f17cd9 = -(h_1629119734);
-        let h_a95cd6e93d = h_42d3ff96dd + h_6081f17cd9;
-        let k_63007344cc = h_a95cd6e93d;
+        let h_1dcbdce02b = chassis_mass + h_77872a87cf + h_e41728780e;
+        let h_6735c3c890 = -(h_1dcbdce02b);
+        let h_ccd5d68ec4 = h_42d3ff96dd + h_6735c3c890;
+        let k_63007344cc = h_ccd5d68ec4;
         let k_630670d378 = h_1fe9c8964e;
         let k_631e5de06a = h_35a805d968;
         let k_6321a5877a = h_0b5ca45f63;
@@ -15387,12 +16235,18 @@ impl<T: Real> Prepared<T> {
         let k_63912dc78e = h_0e81779363;
         let k_6392e76444 = rocket_mass;
         let k_6399695572 = rocket_mass;
+        let h_2611bf8779 = h_469b1f611c * h_c0a22ca4b2;
+        let k_639f967c68 = h_2611bf8779;
+        let h_c554307696 = h_c0a22ca4b2 * h_f76b613591;
+        let k_639f977c68 = h_c554307696;
         let k_63a0f8a0a5 = h_07f01c7cc8;
         let k_63a169ad25 = h_2d778736f7;
         let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_63b5ea84fd = h_0e81779363;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_63e509ca0c = h_4f821bc036;
         let k_63e6f99bbc = h_1fe9c8964e;
         let k_63fe82b0a5 = h_0e81779363;
         let k_63fec39dea = h_1fe9c8964e;
@@ -15430,6 +16284,37 @@ impl<T: Real> Prepared<T> {
         let k_64cb05f7ac = h_0e81779363;
         let k_64ce5bad7f = h_1fe9c8964e;
         let k_64db83b73c = h_36b281030b;
+        let h_29410af7f8 = T::c(0.08) * h_50af629c46;
+        let h_80d8bb6bbd = T::c(192.0) * h_22a28d3b94;
+        let h_4ce1821db1 = T::c(-432.0) * h_edcf68b115;
+        let h_d325d29d3f = T::c(-25.0) * ramp_length;
+        let h_4edbfa0719 = h_c0a22ca4b2 * h_d325d29d3f;
+        let h_bd0ae0df36 = T::c(245.0) * ramp_support;
+        let h_dd8511e04b = h_bd0ae0df36 * h_c0a22ca4b2;
+        let h_837b2aaa96 = h_4edbfa0719 + h_dd8511e04b;
+        let h_a20b268f90 = h_837b2aaa96 * ramp_length;
+        let h_0ccb0f8a49 = h_4ce1821db1 + h_a20b268f90;
+        let h_f1408ede89 = h_0ccb0f8a49 * ramp_length;
+        let h_46c475368e = h_80d8bb6bbd + h_f1408ede89;
+        let h_cc60ee3869 = h_29410af7f8 * h_46c475368e;
+        let k_64ded10da2 = h_cc60ee3869;
+        let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
+        let h_312ec6b587 = h_c0a22ca4b2 * h_f4c90ee807;
+        let h_8dc0616862 = T::c(-105.0) * h_2b062210a1;
+        let h_a4c7eff137 = h_312ec6b587 + h_8dc0616862;
+        let h_0e21e0c176 = h_a4c7eff137 * ramp_length;
+        let h_f8ae37858b = h_c0a22ca4b2 * h_e17f6e2913;
+        let h_bed01dc0c9 = h_0e21e0c176 + h_f8ae37858b;
+        let h_32d814c4c0 = h_1f9a5055c7 * h_bed01dc0c9;
+        let k_64ded20da2 = h_32d814c4c0;
+        let h_1c2c68bd0b = h_3318d686ec * h_c0a22ca4b2;
+        let h_5ee43fae43 = h_c0a22ca4b2 * h_dbe9b7782f;
+        let h_584d2f45dd = h_1c2c68bd0b + h_5ee43fae43;
+        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
+        let h_b413792d78 = h_584d2f45dd * h_dcda773cf9;
+        let k_64ded30da2 = h_b413792d78;
+        let k_64ded40da2 = h_743bc58505;
+        let k_64ded50da2 = h_3b3ceb8181;
         let k_64e1ac487a = h_07f01c7cc8;
         let k_64e4cdd727 = h_0e81779363;
         let k_64fcc4ac93 = h_0e81779363;
@@ -15439,6 +16324,7 @@ impl<T: Real> Prepared<T> {
         let k_65205389a2 = h_e440db9e8a;
         let k_65268079c4 = h_ccbed13ec8;
         let k_652fb87bd5 = h_bca96e44b7;
+        let k_6533460638 = h_967e269873;
         let k_6540907dce = h_91dc6af96d;
         let k_6552b1ade0 = h_c57e2a933e;
         let k_6553046c99 = h_0e81779363;
@@ -15457,6 +16343,26 @@ impl<T: Real> Prepared<T> {
         let h_0872bb8bda = T::c(0.004761904761904762) * h_17bb9d619b;
         let k_658cff0f5d = h_0872bb8bda;
         let k_6599e757e6 = rocket_mass;
+        let k_659fd91b53 = h_b0986e2fe9;
+        let h_8981f29611 = h_c0a22ca4b2 * h_de297ed59d;
+        let h_4c9b95d7cc = T::c(-72.0) * h_edcf68b115;
+        let h_317835c2b6 = h_01c3acdb85 + h_3261eb91fd;
+        let h_72adbd37ab = h_317835c2b6 * ramp_length;
+        let h_fea521aa82 = h_4c9b95d7cc + h_72adbd37ab;
+        let h_a41b0b49f3 = h_fea521aa82 * ramp_length;
+        let h_523b12a3da = h_8981f29611 + h_a41b0b49f3;
+        let h_a99a2e78eb = h_523b12a3da * h_7cc63866de;
+        let k_659fdd1b53 = h_a99a2e78eb;
+        let h_0ec4a93c3b = T::c(-9.0) * h_2b062210a1;
+        let h_a3abf52690 = h_0ec4a93c3b + h_1fe61274c2;
+        let h_1ca03d13de = h_a3abf52690 * ramp_length;
+        let h_f0255d407c = h_0af4225e02 * h_c0a22ca4b2;
+        let h_f5f1df0f06 = h_1ca03d13de + h_f0255d407c;
+        let h_1068cd5df4 = h_e004a6fd8f * h_f5f1df0f06;
+        let k_659fde1b53 = h_1068cd5df4;
+        let h_a49ed7322c = h_3f5f94e20c * h_a7f388634c;
+        let k_659fdf1b53 = h_a49ed7322c;
+        let k_659fe01b53 = h_f3cc4d168e;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_e13bded230;
@@ -15500,9 +16406,23 @@ impl<T: Real> Prepared<T> {
         let k_67100fb6ea = rocket_mass;
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
-        let k_672b28d3ba = h_8690316cae;
+        let k_672b28d3ba = h_9cf85dee20;
         let h_2a28717d63 = h_3133b7405f * h_a272403f70;
         let k_6733ea8ba6 = h_2a28717d63;
+        let k_6736d69731 = h_3b3ceb8181;
+        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
+        let h_f5f936772f = h_2faa928368 * h_f52c39109a;
+        let k_6736d79731 = h_f5f936772f;
+        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
+        let k_6736d89731 = h_1b8d31875a;
+        let h_dc0b50f706 = h_c0a22ca4b2 * h_d011143204;
+        let h_2e04e7fbdc = h_dc0b50f706 + h_ec0745ffa8;
+        let h_d397377a68 = h_2e04e7fbdc * h_c5fef3dd1e;
+        let k_6736d99731 = h_d397377a68;
+        let h_ead5b267c9 = h_5170acaada * h_c0a22ca4b2;
+        let h_96c1658a4e = h_5ee43fae43 + h_ead5b267c9;
+        let h_6d7a04f448 = h_96c1658a4e * h_c5fef3dd1e;
+        let k_6736da9731 = h_6d7a04f448;
         let k_673d456fc2 = h_a1f451b53a;
         let k_6751b109fb = h_f606e41aff;
         let k_675205d12d = h_1fe9c8964e;
@@ -15551,10 +16471,11 @@ impl<T: Real> Prepared<T> {
         let h_1156b86966 = T::c(0.000462962962962963) * h_eac69a8054;
         let k_680af0407c = h_1156b86966;
         let h_23def9d0d9 = T::c(2.0) * h_23c00a2b54;
-        let h_7c97e4f304 = h_331dda0d7b * h_6a512a8187 * h_d16e7331ff;
-        let h_015068afd4 = h_23def9d0d9 + h_7c97e4f304;
-        let h_760a8e564b = h_015068afd4 * h_f8cff2ec95;
-        let k_681a0d1d38 = h_760a8e564b;
+        let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
+        let h_a225d206c1 = h_69f5aeaa97 * h_7b5d2a98f5;
+        let h_0e61e7a307 = h_23def9d0d9 + h_a225d206c1;
+        let h_37c876df22 = h_0e61e7a307 * h_f8cff2ec95;
+        let k_681a0d1d38 = h_37c876df22;
         let k_681b0416f1 = h_1fe9c8964e;
         let k_68377a8d78 = h_e1441578ff;
         let h_0901fc52e6 = h_7b93f58367 * h_84c2bba14a;
@@ -15585,6 +16506,23 @@ impl<T: Real> Prepared<T> {
         let k_68f4dc1c56 = h_a78c525189;
         let k_68f610d941 = h_e440db9e8a;
         let k_68f78b781e = h_ff9b2c15b7;
+        let h_9b2a5c8da5 = T::c(12.0) * h_5262e8f8fe * h_f95a41e4f7;
+        let k_68fa902416 = h_9b2a5c8da5;
+        let h_57486b6ad0 = T::c(-36.0) * ramp_support;
+        let h_ec9a308ed0 = h_57486b6ad0 * h_c0a22ca4b2;
+        let h_e5913f0366 = h_ec9a308ed0 + h_ef92869843;
+        let h_38772295de = h_e5913f0366 * ramp_length;
+        let h_440152ae9c = h_38772295de + h_f688397234;
+        let h_594ae3ae18 = h_440152ae9c * h_e5eaa4473e;
+        let h_c15250bd67 = h_445ac66ced * h_594ae3ae18;
+        let k_68fa912416 = h_c15250bd67;
+        let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
+        let k_68fa922416 = h_46e0128d6d;
+        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
+        let h_cd92ba0038 = h_16ba14c4a8 * h_c0a22ca4b2;
+        let k_68fa932416 = h_cd92ba0038;
+        let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
+        let k_68fa952416 = h_f927caf680;
         let h_7018ed3a49 = h_7a858e10cd * h_ffec38ad6d;
         let k_68fffc0370 = h_7018ed3a49;
         let h_d14f7bf533 = h_12304c5979 * h_7a858e10cd;
@@ -15644,6 +16582,7 @@ impl<T: Real> Prepared<T> {
         let k_6a1d1ba1fe = h_c57e2a933e;
         let k_6a218d2e79 = h_bdb5b0e2b3;
         let k_6a272ea8c9 = h_0e81779363;
+        let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6a64648c66 = h_0e81779363;
         let k_6a6aa25799 = rocket_mass;
         let k_6a6ca5e309 = h_ff2c9a8c11;
@@ -15679,6 +16618,9 @@ impl<T: Real> Prepared<T> {
         let k_6adc632f4e = h_35ac32db74;
         let k_6aed87e5fd = h_1fe9c8964e;
         let k_6aeef0126d = h_21e4471d26;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
+        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
+        let k_6b01cee5fc = h_48ed08adf3;
         let k_6b0797f0df = h_0e81779363;
         let k_6b0f21ddd0 = h_0e81779363;
         let k_6b1d860206 = h_36b281030b;
@@ -15694,7 +16636,7 @@ impl<T: Real> Prepared<T> {
         let k_6b81a8f9b4 = h_0e81779363;
         let k_6b9d52b63f = h_35ac32db74;
         let k_6ba11d5a3c = h_1fe9c8964e;
-        let k_6ba29d0cb2 = h_760a8e564b;
+        let k_6ba29d0cb2 = h_37c876df22;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6bbe226fba = rocket_mass;
@@ -15716,6 +16658,21 @@ impl<T: Real> Prepared<T> {
         let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
         let k_6c33cc031e = h_9660b1c42b;
         let k_6c3ab502ed = h_36b281030b;
+        let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
+        let k_6c3e37b6f5 = h_3728b8ff5b;
+        let h_184821f600 = T::c(-6.0) * ramp_modulus;
+        let h_d55def9027 = h_184821f600 * h_d16e7331ff;
+        let k_6c3e38b6f5 = h_d55def9027;
+        let h_14499f08a0 = h_b0834ad65e * h_df963dd87c;
+        let k_6c3e39b6f5 = h_14499f08a0;
+        let h_ab80df2983 = T::c(7.0) * h_21ec125b0d;
+        let h_c76b1a6d49 = T::c(-36.0) * h_f5b612bf1d;
+        let h_b70f432705 = h_ab80df2983 + h_c76b1a6d49;
+        let h_3ad3eaf52f = h_b70f432705 * ramp_length;
+        let h_7df387b311 = T::c(36.0) * h_9c8f14066d;
+        let h_a5cf2b1aba = h_3ad3eaf52f + h_7df387b311;
+        let h_a866d8d57f = h_a5cf2b1aba * h_e3a831c400;
+        let k_6c3e3ab6f5 = h_a866d8d57f;
         let k_6c4bdc128b = h_0e81779363;
         let k_6c5a97e13b = h_f0eea8786f;
         let k_6c60c0ed6a = h_0e81779363;
@@ -15769,7 +16726,6 @@ impl<T: Real> Prepared<T> {
         let k_6d49d4618c = rocket_mass;
         let h_d70c16d9fd = h_37c75d0421 * h_d56dbb1591;
         let k_6d608cfb59 = h_d70c16d9fd;
-        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
         let h_ecd45006ea = h_6de98724e1 + h_d1a385cb0f;
         let h_e10117c534 = h_569431c7e7 * h_ecd45006ea;
         let k_6d6652dea1 = h_e10117c534;
@@ -15804,10 +16760,11 @@ impl<T: Real> Prepared<T> {
         let k_6e2b64f99b = h_14bd3e67c9;
         let k_6e2da3013e = h_0e81779363;
         let k_6e32d3ce99 = h_1fe9c8964e;
+        let k_6e341a79a9 = ground_stiffness;
         let k_6e3b2da709 = h_4f6e71a2e4;
         let k_6e46ff2462 = h_c57e2a933e;
         let k_6e483ed916 = h_c57e2a933e;
-        let k_6e5434977a = h_9b309b945c;
+        let k_6e5434977a = h_b92c010ad4;
         let k_6e55723739 = h_30681fcf3b;
         let k_6e559e420b = h_1fe9c8964e;
         let k_6e63b7da21 = h_4f6e71a2e4;
@@ -15829,6 +16786,8 @@ impl<T: Real> Prepared<T> {
         let k_6eca3e7490 = h_1fe9c8964e;
         let k_6ed44fe8eb = h_0e81779363;
         let k_6edb814147 = h_0e81779363;
+        let k_6edd484365 = h_5361d08556;
+        let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
         let k_6ee3ae054d = h_5af0a4c6de;
         let k_6ee492f50a = h_35a805d968;
@@ -15890,19 +16849,20 @@ impl<T: Real> Prepared<T> {
         let k_705129ac65 = h_fcc68df7f1;
         let k_7057644754 = h_21e4471d26;
         let k_705a7166e1 = h_35ac32db74;
-        let k_705f867bec = h_312333c810;
-        let h_c835fbcc0f = h_3d4163b9a1 * h_999890b5ab;
-        let h_4e29cee02c = h_a53af1bfef + h_c835fbcc0f;
-        let h_072d25dfac = h_4e29cee02c * ramp_length;
+        let k_705f867bec = h_f13f65853a;
         let h_6f40090e80 = h_77c8e3be9f * h_999890b5ab;
-        let h_cdd33ea4c0 = h_072d25dfac + h_6f40090e80;
-        let h_b59d0b8fa0 = h_cdd33ea4c0 * h_e004a6fd8f;
-        let k_705f8a7bec = h_b59d0b8fa0;
-        let k_705f8b7bec = h_d075a8df42;
-        let k_705f8c7bec = h_b59d0b8fa0;
-        let k_705f8d7bec = h_9538044534;
-        let h_27764bab11 = h_2194cd03a3 * h_f8cff2ec95;
-        let k_70630e9c88 = h_27764bab11;
+        let h_8c45436a48 = h_37b6a79163 * h_f5b612bf1d;
+        let h_a14868bb17 = h_8c45436a48 + h_a53af1bfef;
+        let h_b6b7f46f31 = h_a14868bb17 * ramp_length;
+        let h_58f41e6402 = h_6f40090e80 + h_b6b7f46f31;
+        let h_bf46af7f75 = h_58f41e6402 * h_e004a6fd8f;
+        let k_705f8a7bec = h_bf46af7f75;
+        let k_705f8b7bec = h_e025112933;
+        let k_705f8c7bec = h_bf46af7f75;
+        let k_705f8d7bec = h_8e7e813930;
+        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
+        let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
+        let k_70630e9c88 = h_d68520fedd;
         let k_706490c8fd = h_30681fcf3b;
         let h_84d361f065 = h_18bdeb0a42 * h_bf76d2016b;
         let k_706c891809 = h_84d361f065;
@@ -15923,7 +16883,6 @@ impl<T: Real> Prepared<T> {
         let k_70e613853d = h_e903e5b1b0;
         let h_0cffc69147 = h_6e2b3754d3 * h_b34b77f871;
         let k_70e616853d = h_0cffc69147;
-        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
         let h_33a45289d6 = -(h_8cf0c3a677);
         let h_9c1028fd98 = h_33a45289d6 + h_9fd0b682e0;
         let h_0f6e6b18ce = h_9c1028fd98 * ramp_length;
@@ -15940,9 +16899,8 @@ impl<T: Real> Prepared<T> {
         let k_70e65eedaa = h_9ffe4d7c86;
         let k_70efc864d6 = h_024bef8227;
         let k_70eff6e225 = h_1fe9c8964e;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
-        let k_70f0f40fed = h_f20a55a57c;
+        let h_de06e4ef7b = h_8d11b9362b * h_9ffefc4aa0 * h_a272403f70;
+        let k_70f0f40fed = h_de06e4ef7b;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
         let k_70f0f50fed = h_5f64975815;
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
@@ -15975,6 +16933,27 @@ impl<T: Real> Prepared<T> {
         let k_71bebc374b = h_0e81779363;
         let k_71bf6e231e = rocket_mass;
         let k_71c45de9a4 = h_9ffe4d7c86;
+        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
+        let h_dc67f69fea = h_1c2c68bd0b + h_a6b5d2e3ee;
+        let h_53fb984141 = h_dc67f69fea * h_dcda773cf9;
+        let k_71d458f691 = h_53fb984141;
+        let k_71d459f691 = h_743bc58505;
+        let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
+        let h_aa16389be5 = h_1014ebd4f7 * h_c0a22ca4b2;
+        let h_a31d0e860d = T::c(-140.0) * h_2b062210a1;
+        let h_df3769b49a = h_312ec6b587 + h_a31d0e860d;
+        let h_fe767a91bb = h_df3769b49a * ramp_length;
+        let h_826f6d1f01 = h_aa16389be5 + h_fe767a91bb;
+        let h_f5a33075e6 = h_1f20c48a79 * h_826f6d1f01;
+        let k_71d45af691 = h_f5a33075e6;
+        let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
+        let h_a2305a9387 = h_312ec6b587 + h_b7eb28a4ba;
+        let h_cf938a2b10 = h_a2305a9387 * ramp_length;
+        let h_f3269946ab = h_c0a22ca4b2 * h_f3222fc3f7;
+        let h_99fa11c46b = h_cf938a2b10 + h_f3269946ab;
+        let h_094c109420 = h_1f9a5055c7 * h_99fa11c46b;
+        let k_71d45bf691 = h_094c109420;
+        let k_71d45ef691 = h_3b3ceb8181;
         let k_71d461a129 = rocket_mass;
         let k_71d7eb0dda = rocket_mass;
         let k_71d823114c = h_1fe9c8964e;
@@ -16029,12 +17008,11 @@ impl<T: Real> Prepared<T> {
         let k_73876e827f = h_4f6e71a2e4;
         let k_73a103f80d = h_0e81779363;
         let k_73a4d1ef7b = h_8afca01881;
-        let h_1aa3f31c29 = h_10abb4c9a9 * h_c0a22ca4b2;
-        let h_44a9aae507 = h_1aa3f31c29 * h_e6378fb974;
-        let k_73a77d6119 = h_44a9aae507;
+        let h_efde1384fe = h_c0a22ca4b2 * h_faeb232622;
+        let k_73a77d6119 = h_efde1384fe;
         let k_73a77f6119 = h_cd3429a436;
-        let h_ca08d59dc5 = h_1aa3f31c29 * h_a416182441;
-        let k_73a7806119 = h_ca08d59dc5;
+        let h_935d42703c = h_1266cc0bdc * h_eda61e6660;
+        let k_73a7806119 = h_935d42703c;
         let k_73a7816119 = h_21d4c2395e;
         let h_9fc2ba84fd = T::c(-12.0) * h_a63344df6f;
         let k_73a7826119 = h_9fc2ba84fd;
@@ -16146,6 +17124,27 @@ impl<T: Real> Prepared<T> {
         let k_777bc063f0 = h_6de2969e65;
         let k_778caee829 = rocket_mass;
         let k_778fe532e9 = h_0e81779363;
+        let k_779b6e5cf6 = h_3b3ceb8181;
+        let h_22132a56ae = T::c(-35.0) * h_2b062210a1;
+        let h_c2f652d351 = h_22132a56ae + h_312ec6b587;
+        let h_7b16bba624 = h_c2f652d351 * ramp_length;
+        let h_545a42c3ce = h_4c9b95d7cc + h_7b16bba624;
+        let h_2548198f35 = h_545a42c3ce * ramp_length;
+        let h_e822b64197 = T::c(48.0) * h_22a28d3b94;
+        let h_4d7c90e588 = h_2548198f35 + h_e822b64197;
+        let h_c48218fb3d = T::c(-0.08) * h_50af629c46;
+        let h_c3e21d74c5 = h_4d7c90e588 * h_c48218fb3d;
+        let k_779b725cf6 = h_c3e21d74c5;
+        let h_6f032397ea = T::c(15.0) * h_2b062210a1;
+        let h_e1bbaf19e7 = h_4edbfa0719 + h_6f032397ea;
+        let h_ff60302118 = h_e1bbaf19e7 * ramp_length;
+        let h_a2d646edb1 = h_f0255d407c + h_ff60302118;
+        let h_f1ea885e57 = h_1f20c48a79 * h_a2d646edb1;
+        let k_779b735cf6 = h_f1ea885e57;
+        let h_24b6c807e5 = h_1c2c68bd0b + h_2b062210a1;
+        let h_f3e20405b5 = h_24b6c807e5 * h_dcda773cf9;
+        let k_779b745cf6 = h_f3e20405b5;
+        let k_779b755cf6 = h_743bc58505;
         let k_77a3e02774 = h_0e81779363;
         let k_77a768a86d = h_21e4471d26;
         let k_77bd1b4803 = h_0c6601f26d;
@@ -16162,13 +17161,13 @@ impl<T: Real> Prepared<T> {
         let k_782c2595bc = h_f64dfe6573;
         let k_78394a9829 = h_1fe9c8964e;
         let h_da2d0b561f = h_20a08e234c * h_7a402b5b5c;
-        let h_311314d291 = h_4ac0e5f061 + h_da2d0b561f;
-        let h_2cb8e5d0b7 = h_311314d291 * ramp_length;
+        let h_78af54134a = h_45d5081adf + h_da2d0b561f;
+        let h_08cfeeb747 = h_78af54134a * ramp_length;
         let h_bad0c43e7e = T::c(10.0) * h_35043c5da3;
-        let h_aa97ff0b35 = h_2cb8e5d0b7 + h_bad0c43e7e;
-        let h_46c541a1c5 = h_941a97c971 * h_aa97ff0b35;
-        let h_056cd31111 = T::c(0.016666666666666666) * h_46c541a1c5;
-        let k_783ae62d7f = h_056cd31111;
+        let h_9437e044e2 = h_08cfeeb747 + h_bad0c43e7e;
+        let h_2306e001df = h_941a97c971 * h_9437e044e2;
+        let h_aa4e023a54 = T::c(0.016666666666666666) * h_2306e001df;
+        let k_783ae62d7f = h_aa4e023a54;
         let k_783cd71359 = h_1fe9c8964e;
         let k_783e3818f8 = h_36b281030b;
         let k_7866e00eda = h_9e77c3aef0;
@@ -16204,6 +17203,7 @@ impl<T: Real> Prepared<T> {
         let k_78d93365a4 = h_e4dc21654f;
         let k_78e14b4377 = h_9fd4b2ca3a;
         let k_78e3e18f8e = h_9f6c29308b;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let h_cb7e862049 = T::c(-0.00018518518518518518) * h_1a1f5e124d;
         let k_78ee525cfd = h_cb7e862049;
         let k_78f88d30e9 = h_2e8bc669e9;
@@ -16253,7 +17253,7 @@ impl<T: Real> Prepared<T> {
         let h_4ca12678c0 = h_10abb4c9a9 * h_add84b682f;
         let h_93d4eead5c = T::c(-0.08333333333333333) * h_4ca12678c0;
         let k_7a8fd201c3 = h_93d4eead5c;
-        let k_7a9052a43c = h_a1e810f15a;
+        let k_7a9052a43c = h_c7481e15fe;
         let h_774d81b99a = T::c(0.016666666666666666) * h_455605007d;
         let k_7aa6c5e9f6 = h_774d81b99a;
         let k_7aac88a466 = h_1fe9c8964e;
@@ -16342,6 +17342,14 @@ impl<T: Real> Prepared<T> {
         let k_7d3446143a = h_b93f54af2b;
         let h_4e962584ef = T::c(-0.0761904761904762) * h_87b2ae4bb5;
         let k_7d351bc08e = h_4e962584ef;
+        let h_603c14f659 = h_39b9c42210 + h_dd7e511234;
+        let h_2e8a5e4bb0 = h_603c14f659 * h_e9152c69b9;
+        let k_7d36761c3b = h_2e8a5e4bb0;
+        let h_4010bd9353 = h_c0a22ca4b2 * h_db8671b91c;
+        let h_9c5df68f66 = h_4010bd9353 + h_ef92869843;
+        let h_5e59d5253d = h_9c5df68f66 * h_ca90ec5e20;
+        let k_7d36771c3b = h_5e59d5253d;
+        let k_7d36791c3b = h_4604118f2b;
         let h_38f71f9155 = h_398b39123c * h_ed0b351c10;
         let k_7d490d8cc8 = h_38f71f9155;
         let k_7d51887a5e = h_e14fd72b95;
@@ -16391,11 +17399,11 @@ impl<T: Real> Prepared<T> {
         let k_7eacd6e6e9 = h_1fe9c8964e;
         let h_0889e96a97 = T::c(-4.0) * h_2a1175d8dd;
         let k_7ead3f3b56 = h_0889e96a97;
-        let k_7ead403b56 = h_d542f11f31;
+        let k_7ead403b56 = h_37ef50dcb4;
         let h_27add7c6f2 = h_0f9905731d * h_c06dfab173;
         let k_7ead413b56 = h_27add7c6f2;
-        let k_7ead423b56 = h_c5b19f00f9;
-        let k_7ead463b56 = h_afcac5950b;
+        let k_7ead423b56 = h_7b60325d41;
+        let k_7ead463b56 = h_06cf6afc9a;
         let k_7ebf9890ef = h_36b281030b;
         let k_7ec2704bfa = h_35ac32db74;
         let h_459ce2692a = h_286beab49a * h_89e613965b;
@@ -16430,8 +17438,8 @@ impl<T: Real> Prepared<T> {
         let k_7f68935792 = h_e440db9e8a;
         let k_7f736f19c9 = h_7b40b2fdf4;
         let k_7f74203e67 = h_9dd44dde0b;
-        let h_2dc450f8db = T::c(2.0) * h_2a1175d8dd;
-        let k_7f74213e67 = h_2dc450f8db;
+        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
+        let k_7f74213e67 = h_de7834afa7;
         let k_7f74223e67 = h_9dd44dde0b;
         let k_7f74233e67 = h_557d1a4f1d;
         let k_7f74cfba83 = h_c57e2a933e;
@@ -16439,7 +17447,6 @@ impl<T: Real> Prepared<T> {
         let h_918f503a34 = h_6e2b3754d3 * h_84c2bba14a;
         let k_7f82ce6777 = h_918f503a34;
         let h_8a44903d0b = T::c(-5.0) * h_8cf0c3a677;
-        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
         let h_dc496eac9d = h_8a44903d0b + h_d859ce080d;
         let h_3a6f1eef02 = h_dc496eac9d * ramp_length;
         let h_4d0dfe79d7 = T::c(5.0) * h_005b7a217a;
@@ -16468,7 +17475,6 @@ impl<T: Real> Prepared<T> {
         let k_80194fa231 = h_c57e2a933e;
         let k_801dc8844a = rocket_mass;
         let k_8021e40b56 = h_1fe9c8964e;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802587898f = h_21e4471d26;
@@ -16520,7 +17526,6 @@ impl<T: Real> Prepared<T> {
         let k_81d8e4e534 = rocket_mass;
         let k_81db4c8c47 = h_c57e2a933e;
         let k_81db775869 = h_21e4471d26;
-        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let k_81f534afe3 = h_d222732a69;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_820775e397 = h_e440db9e8a;
@@ -16571,7 +17576,9 @@ impl<T: Real> Prepared<T> {
         let k_8354731278 = h_0e81779363;
         let k_835738b87b = h_d9843d06c6;
         let k_83625fc884 = h_4f6e71a2e4;
+        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
         let k_83759876da = h_0e81779363;
         let k_838bc06adb = h_a78c525189;
@@ -16623,7 +17630,7 @@ impl<T: Real> Prepared<T> {
         let k_853ed0dbaf = rocket_mass;
         let k_8544ba3c03 = h_6de2969e65;
         let k_854b73253f = h_0e81779363;
-        let k_85598ba443 = h_d542f11f31;
+        let k_85598ba443 = h_37ef50dcb4;
         let k_855c1a6c8e = h_7c5bb3db6d;
         let k_855ed42bae = rocket_mass;
         let k_8571e357fe = h_0e81779363;
@@ -16702,10 +17709,10 @@ impl<T: Real> Prepared<T> {
         let k_86fad0d610 = h_6e328098a7;
         let k_86fbcd99c1 = h_6e328098a7;
         let h_62fc35cdfa = T::c(42.0) * h_af693278f2;
-        let h_fcfc9dc034 = T::c(-11.0) * h_98215528fe;
-        let h_8bc57a2314 = h_62fc35cdfa + h_fcfc9dc034;
-        let h_ac24a55016 = h_398b39123c * h_8bc57a2314;
-        let k_86fcfe854e = h_ac24a55016;
+        let h_68aa2255b5 = h_078b90c5db * h_7a402b5b5c;
+        let h_063bb2dd3f = h_62fc35cdfa + h_68aa2255b5;
+        let h_63665750da = h_063bb2dd3f * h_398b39123c;
+        let k_86fcfe854e = h_63665750da;
         let k_870574434a = h_0e81779363;
         let k_870ceded5c = h_0e81779363;
         let k_870e6c2e90 = h_2d778736f7;
@@ -16791,6 +17798,7 @@ impl<T: Real> Prepared<T> {
         let k_88d3e3da30 = rocket_mass;
         let k_88dc53ad85 = h_1fe9c8964e;
         let k_88e67c5112 = h_32bbf3d76a;
+        let k_88e9e1c57c = h_967e269873;
         let k_88f72f8a84 = h_617461e79f;
         let k_88fdd5a13c = h_1fe9c8964e;
         let k_890312b429 = h_1fe9c8964e;
@@ -16824,6 +17832,16 @@ impl<T: Real> Prepared<T> {
         let k_8a1953143e = h_c57e2a933e;
         let k_8a2cb7e858 = h_1fe9c8964e;
         let k_8a3d714d3c = h_1fe9c8964e;
+        let k_8a3ed26f2b = h_743bc58505;
+        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
+        let k_8a3ed36f2b = h_4907387f8b;
+        let h_2afd39c084 = h_1fe61274c2 + h_ec0745ffa8;
+        let h_1bc239774f = h_2afd39c084 * h_446a32e2b9;
+        let k_8a3ed46f2b = h_1bc239774f;
+        let h_7d4833fa55 = h_1fe61274c2 + h_5ee43fae43;
+        let h_22a9649490 = h_7d4833fa55 * h_c5fef3dd1e;
+        let k_8a3ed56f2b = h_22a9649490;
+        let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a54efe461 = h_e440db9e8a;
         let k_8a573fbad7 = h_0e81779363;
@@ -16840,6 +17858,7 @@ impl<T: Real> Prepared<T> {
         let k_8ac3621ba3 = h_faf5cc7876;
         let k_8ac61c88dc = h_e13bded230;
         let k_8ad48da548 = h_bcaa8d1793;
+        let k_8ad85435e5 = h_f490559b3d;
         let k_8adfb8a1cf = h_e440db9e8a;
         let k_8aedcd0a46 = h_35ac32db74;
         let k_8af8367f96 = h_0560d9258f;
@@ -16928,7 +17947,6 @@ impl<T: Real> Prepared<T> {
         let h_e2812cc108 = h_a9eb898035 + h_cc4c03d7eb;
         let h_9969a91b05 = h_6a3524fce2 * h_e2812cc108;
         let k_8bf8cd873e = h_9969a91b05;
-        let h_bd0ae0df36 = T::c(245.0) * ramp_support;
         let h_4ca66f9752 = h_3d02ad786b + h_bd0ae0df36;
         let h_1559037dbe = h_4ca66f9752 * ramp_length;
         let h_808f6d517b = T::c(804.0) * h_77c8e3be9f;
@@ -16941,6 +17959,30 @@ impl<T: Real> Prepared<T> {
         let k_8c0661c9a1 = h_e12c88439f;
         let h_69552ad322 = T::c(0.03333333333333333) * ramp_mass_per_length;
         let k_8c12f52af7 = h_69552ad322;
+        let k_8c156f7270 = h_3b3ceb8181;
+        let h_94980d6351 = h_885feeb794 * h_c0a22ca4b2;
+        let h_5731141881 = h_2b062210a1 + h_94980d6351;
+        let h_88f406b02e = h_5731141881 * h_dcda773cf9;
+        let k_8c15717270 = h_88f406b02e;
+        let h_1e39b5a806 = h_5a507b23d5 * h_c0a22ca4b2;
+        let h_25706c6a93 = h_1e39b5a806 + h_94980d6351;
+        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
+        let h_f9f9c78b2e = h_25706c6a93 * h_e92dcde855;
+        let k_8c15727270 = h_f9f9c78b2e;
+        let h_269dac3ebf = T::c(34.0) * h_1fe61274c2;
+        let h_24d8bded12 = h_22132a56ae + h_269dac3ebf;
+        let h_e390a7d41c = h_24d8bded12 * ramp_length;
+        let h_df0c55c495 = h_4c9b95d7cc + h_e390a7d41c;
+        let h_572ff5d84b = h_df0c55c495 * ramp_length;
+        let h_b38e68dba2 = h_572ff5d84b + h_e822b64197;
+        let h_282bc67809 = h_b38e68dba2 * h_c48218fb3d;
+        let k_8c15737270 = h_282bc67809;
+        let h_299ea57b2d = T::c(-39.0) * h_2b062210a1;
+        let h_f0eeb22945 = h_299ea57b2d + h_5a35bd2089;
+        let h_09d86e9fd8 = h_f0eeb22945 * ramp_length;
+        let h_d9eb9e94ca = h_09d86e9fd8 + h_f0255d407c;
+        let h_167a74ccbc = h_1f20c48a79 * h_d9eb9e94ca;
+        let k_8c15747270 = h_167a74ccbc;
         let k_8c2028f00f = h_aa2ab089c3;
         let k_8c34c88e4a = h_aa8d9a0527;
         let k_8c50c13c9e = h_0e81779363;
@@ -16979,7 +18021,6 @@ impl<T: Real> Prepared<T> {
         let k_8d1671bd3a = h_0e81779363;
         let k_8d1b17e257 = h_0e81779363;
         let h_02768a54b2 = T::c(16.34285714285714) * h_d16e7331ff;
-        let h_c550b291d2 = h_50af629c46 * ramp_support;
         let h_0dc1d33c5f = T::c(32.8) * h_c550b291d2;
         let h_769ecf0155 = T::c(-32.8) * h_919cbba54a;
         let h_be447aa04d = h_0dc1d33c5f + h_769ecf0155;
@@ -17085,8 +18126,8 @@ impl<T: Real> Prepared<T> {
         let h_578078bf3a = h_412a4b24c8 + h_ea4ca24eeb;
         let h_301c33e5b9 = h_578078bf3a * h_7fe5bc33dc;
         let k_8f854b01f5 = h_301c33e5b9;
-        let h_e895f703d6 = h_50f153c6d9 + h_55a308d4c4;
-        let k_8f8d6f1dec = h_e895f703d6;
+        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
+        let k_8f8d6f1dec = h_442a4a8258;
         let h_07b236bf3d = T::c(119.0) * ramp_length;
         let h_d4b61ec1b7 = T::c(88.0) * ramp_support;
         let h_98c7a4c8b0 = h_07b236bf3d + h_d4b61ec1b7;
@@ -17141,6 +18182,7 @@ impl<T: Real> Prepared<T> {
         let k_90d1ff6969 = h_36b281030b;
         let k_90e4d89dda = h_9d4abc78af;
         let k_90e85e154e = h_e13bded230;
+        let k_90ed428cd7 = h_267e7ec33e;
         let k_90f85703b1 = h_15d1e0a303;
         let k_9101be808c = h_1fe9c8964e;
         let k_9101dcce3d = h_21e4471d26;
@@ -17221,7 +18263,7 @@ impl<T: Real> Prepared<T> {
         let k_92302cf3ed = h_1fe9c8964e;
         let k_923a6f2ab6 = h_e9749bbabc;
         let k_923a732ab6 = h_e815a9d4b0;
-        let k_923a742ab6 = h_d542f11f31;
+        let k_923a742ab6 = h_37ef50dcb4;
         let k_923a752ab6 = h_e815a9d4b0;
         let k_923a762ab6 = h_7e0c3383e6;
         let k_923eb5cdcb = h_9f6c29308b;
@@ -17230,7 +18272,6 @@ impl<T: Real> Prepared<T> {
         let k_924eb336c1 = rocket_mass;
         let k_9250be7cb2 = h_be6940a1c1;
         let h_0ff00f4e4f = T::c(-12.0) * ramp_support;
-        let h_d325d29d3f = T::c(-25.0) * ramp_length;
         let h_dae347856c = h_0ff00f4e4f + h_d325d29d3f;
         let h_6375d1d9b4 = h_dae347856c * ramp_length;
         let h_a04741fee7 = h_6375d1d9b4 + h_a46c279bd9;
@@ -17246,6 +18287,26 @@ impl<T: Real> Prepared<T> {
         let h_e8b62cbb0c = T::c(-9.5) * h_4a62741d6a;
         let k_926234ac4d = h_e8b62cbb0c;
         let k_927d2f0c0e = h_1fe9c8964e;
+        let h_d3828288f7 = T::c(-76.0) * h_2b062210a1;
+        let h_163b0b8d17 = h_3274fd6670 + h_d3828288f7;
+        let h_714f1800e9 = h_163b0b8d17 * ramp_length;
+        let h_dff02a9fc8 = h_714f1800e9 + h_aa16389be5;
+        let h_1c5039fa65 = h_1f9a5055c7 * h_dff02a9fc8;
+        let k_927f9ad8d6 = h_1c5039fa65;
+        let h_62ff4ac20a = T::c(24.0) * h_2b062210a1;
+        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
+        let h_ccc05a5102 = h_62ff4ac20a + h_b1dc79cb81;
+        let h_7c5a1202c8 = h_ccc05a5102 * ramp_length;
+        let h_6d1c728dac = h_7c5a1202c8 + h_f3269946ab;
+        let h_56a947820a = h_1f9a5055c7 * h_6d1c728dac;
+        let k_927f9bd8d6 = h_56a947820a;
+        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
+        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
+        let k_927f9cd8d6 = h_3a211e55a2;
+        let h_b73d64db87 = h_1e39b5a806 + h_1fe61274c2;
+        let h_b91bf46b87 = h_b73d64db87 * h_e92dcde855;
+        let k_927f9dd8d6 = h_b91bf46b87;
+        let k_927f9ed8d6 = h_3b3ceb8181;
         let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_581f18641f;
         let k_929a6f5698 = h_1fe9c8964e;
@@ -17257,8 +18318,8 @@ impl<T: Real> Prepared<T> {
         let h_6dea1f59ab = h_bc53b86fdc * h_ea2c00aa8c;
         let k_92bd9315b9 = h_6dea1f59ab;
         let k_92d84f8ed5 = h_4d8cd32271;
-        let h_970a600c21 = h_039d30e19a * h_6a512a8187;
-        let k_92e5cab0d5 = h_970a600c21;
+        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
+        let k_92e5cab0d5 = h_0173152e12;
         let k_92e758c094 = h_ff9b2c15b7;
         let k_92ef11e54e = h_0e81779363;
         let k_92f173fa7b = h_ed4a788427;
@@ -17268,7 +18329,7 @@ impl<T: Real> Prepared<T> {
         let h_a4c05213a4 = h_22d91111fa * h_c06dfab173;
         let k_930f9f1336 = h_a4c05213a4;
         let k_930fa01336 = h_0901fc52e6;
-        let k_930fa11336 = h_67744d1280;
+        let k_930fa11336 = h_63c799aae2;
         let k_930fa21336 = h_7c68da114b;
         let k_9316cb8268 = h_1fe9c8964e;
         let k_931f009a00 = h_1fe9c8964e;
@@ -17290,9 +18351,9 @@ impl<T: Real> Prepared<T> {
         let k_93bdd955cb = h_0e81779363;
         let k_93d1de6b2f = rocket_mass;
         let k_93e8346d40 = h_4f6e71a2e4;
-        let k_93e961a44b = h_c5b19f00f9;
+        let k_93e961a44b = h_7b60325d41;
         let k_93f0539038 = rocket_mass;
-        let k_93feada2be = h_117a6481ad;
+        let k_93feada2be = h_a068e12bd2;
         let k_9401208d02 = h_0e81779363;
         let h_3508bd028b = h_58d8d3af45 * h_7e8987e6a7;
         let k_94024ed68a = h_3508bd028b;
@@ -17353,8 +18414,8 @@ impl<T: Real> Prepared<T> {
         let k_9532c0ff59 = h_21e4471d26;
         let k_95330138b6 = h_e440db9e8a;
         let k_95477b155b = h_0f5ce05147;
-        let h_8901d38812 = h_adab281dc0 * h_b9cda87c02;
-        let k_95477c155b = h_8901d38812;
+        let h_6e59dc1199 = h_a2c1ecc6d4 * h_c0a22ca4b2 * h_eda61e6660;
+        let k_95477c155b = h_6e59dc1199;
         let k_95477d155b = h_0f5ce05147;
         let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
@@ -17381,6 +18442,15 @@ impl<T: Real> Prepared<T> {
         let k_95a2ce338e = h_4f6e71a2e4;
         let k_95a6fcf20a = h_1fe9c8964e;
         let k_95a811e614 = h_0c6601f26d;
+        let h_81bb387acb = h_c0a22ca4b2 * h_ca2e8ace27;
+        let h_fd2c3500f3 = h_81bb387acb + h_ef92869843;
+        let h_1af27e91f8 = T::c(18.0) * h_50af629c46 * h_fd2c3500f3;
+        let k_95b1c62ee3 = h_1af27e91f8;
+        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
+        let h_cec025856f = h_473a416d93 + h_5bb4151497;
+        let h_85de12a45d = h_cec025856f * h_e3a831c400;
+        let k_95b1c72ee3 = h_85de12a45d;
+        let k_95b1c82ee3 = h_62ae1d8637;
         let k_95c383a4d6 = rocket_mass;
         let k_95c7d497b5 = h_21e4471d26;
         let k_95f19b9157 = h_1fe9c8964e;
@@ -17447,9 +18517,15 @@ impl<T: Real> Prepared<T> {
         let k_9715ca0eca = h_7593a642b2;
         let h_26bfa7a8eb = T::c(-3.6666666666666665) * h_4f37355a0a;
         let k_9715cb0eca = h_26bfa7a8eb;
+        let k_972420b7c3 = h_fed14a3e65;
         let k_97264096bd = h_9fd4b2ca3a;
         let k_9740d2eb90 = h_2adb351faf;
         let k_9743bd8115 = h_0e81779363;
+        let k_974465025b = h_42160b0de1;
+        let k_974468025b = h_e1bc07d6ec;
+        let k_974469025b = h_290d713905;
+        let k_97446a025b = h_dbe7390e2b;
+        let k_97446b025b = h_41f604d4db;
         let k_9744935789 = h_d64da6613e;
         let k_974bb3a085 = h_0e81779363;
         let k_9751aed636 = h_1fe9c8964e;
@@ -17487,8 +18563,8 @@ impl<T: Real> Prepared<T> {
         let k_982e740df1 = h_4f6e71a2e4;
         let k_9846abffc7 = h_0e81779363;
         let k_98474c98ab = h_c57e2a933e;
-        let h_20cec8d3f3 = h_73c30a36ab * h_8bc57a2314;
-        let k_98515dd1a5 = h_20cec8d3f3;
+        let h_a492b5f5a8 = h_063bb2dd3f * h_73c30a36ab;
+        let k_98515dd1a5 = h_a492b5f5a8;
         let k_985d83723f = h_0e81779363;
         let k_9865a3d168 = h_6fb8dd32bf;
         let k_986a55f36d = h_69552ad322;
@@ -17530,7 +18606,7 @@ impl<T: Real> Prepared<T> {
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99e4e9a1ec = h_1fe9c8964e;
         let k_99e626bcf2 = h_1fe9c8964e;
-        let k_99ef2ed39d = h_ba456dc6f2;
+        let k_99ef2ed39d = h_9c71a8630f;
         let k_99faa153bd = h_0e81779363;
         let k_9a105a3ab3 = h_e440db9e8a;
         let k_9a26e05601 = rocket_mass;
@@ -17601,7 +18677,7 @@ impl<T: Real> Prepared<T> {
         let k_9c09676d18 = rocket_mass;
         let k_9c19b21ce8 = h_0cddb80685;
         let k_9c1ffaa0e1 = h_14bd3e67c9;
-        let k_9c388e3345 = h_b7c214348c;
+        let k_9c388e3345 = h_b0aa48514a;
         let k_9c414d1d63 = h_6a66460471;
         let k_9c41c887c9 = h_c57e2a933e;
         let k_9c446dbcd8 = h_35ac32db74;
@@ -17611,12 +18687,12 @@ impl<T: Real> Prepared<T> {
         let k_9c58f905ed = h_87c1f71275;
         let k_9c59fe39e1 = h_b28e3eec93;
         let k_9c6489e291 = h_1fe9c8964e;
-        let k_9c7da379b7 = h_155ceb7182;
-        let k_9c7da479b7 = h_e494f068b7;
-        let k_9c7da579b7 = h_4f1b5a5914;
-        let h_674aa800cd = h_7d6efc68cc * h_b34b77f871;
-        let k_9c7da679b7 = h_674aa800cd;
-        let k_9c7da779b7 = h_4f1b5a5914;
+        let k_9c7da379b7 = h_57b158d632;
+        let k_9c7da479b7 = h_088a4348ac;
+        let k_9c7da579b7 = h_e64198b54a;
+        let h_1562156b8f = h_28a8aad02e * h_b34b77f871;
+        let k_9c7da679b7 = h_1562156b8f;
+        let k_9c7da779b7 = h_e64198b54a;
         let k_9c8904bfa6 = h_1fe9c8964e;
         let k_9c911ebd7b = h_0e81779363;
         let k_9c9202ce00 = rocket_mass;
@@ -17627,6 +18703,7 @@ impl<T: Real> Prepared<T> {
         let k_9cbd5016e9 = h_0e81779363;
         let k_9cdf08e4a6 = h_0e81779363;
         let k_9ce155254e = h_1fe9c8964e;
+        let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9cf0f9d462 = h_0e81779363;
         let k_9d03b4b015 = h_30681fcf3b;
         let k_9d0d029147 = h_82fae38e37;
@@ -17680,7 +18757,7 @@ impl<T: Real> Prepared<T> {
         let k_9e760391cd = h_ebec85abef;
         let k_9e839498a5 = h_c57e2a933e;
         let k_9e99aedd62 = h_e13bded230;
-        let k_9eafb99d04 = h_27764bab11;
+        let k_9eafb99d04 = h_d68520fedd;
         let k_9eafbc9d04 = h_a1fbe22785;
         let k_9eafbd9d04 = h_e1441578ff;
         let k_9eafbe9d04 = h_06081bf64c;
@@ -17701,8 +18778,8 @@ impl<T: Real> Prepared<T> {
         let k_9ee86f3511 = h_e9749bbabc;
         let k_9ee8703511 = h_7e0c3383e6;
         let k_9ee8713511 = h_e815a9d4b0;
-        let k_9ee8723511 = h_c5b19f00f9;
-        let k_9ee8733511 = h_da3e2eef84;
+        let k_9ee8723511 = h_7b60325d41;
+        let k_9ee8733511 = h_abb9e351df;
         let k_9ee9c3dd17 = rocket_mass;
         let k_9eec7d02de = h_e92b4107de;
         let k_9ef3e2a5a9 = h_0e81779363;
@@ -17798,7 +18875,7 @@ impl<T: Real> Prepared<T> {
         let k_a212def8bd = h_9dd44dde0b;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a212e0f8bd = h_9dd44dde0b;
-        let k_a212e1f8bd = h_2dc450f8db;
+        let k_a212e1f8bd = h_de7834afa7;
         let k_a22109fb83 = h_f76cc67dd2;
         let k_a2258ed751 = h_ccbed13ec8;
         let k_a231753735 = h_c57e2a933e;
@@ -17873,9 +18950,8 @@ impl<T: Real> Prepared<T> {
         let k_a2fc77db39 = h_0e81779363;
         let k_a2feff4423 = h_0e81779363;
         let k_a309f2331c = h_a78c525189;
-        let h_301c50edc3 = h_5e862e711c + h_994cd6d45d;
-        let h_2acdba3aa5 = -(h_301c50edc3);
-        let k_a30ca48eda = h_2acdba3aa5;
+        let h_84e5472543 = -(h_b0a395efea);
+        let k_a30ca48eda = h_84e5472543;
         let k_a31f1319fb = h_36b281030b;
         let k_a324a7dc89 = h_1fe9c8964e;
         let k_a33071f1c0 = h_1fe9c8964e;
@@ -17891,7 +18967,7 @@ impl<T: Real> Prepared<T> {
         let h_6d86f8720a = T::c(-0.0008658008658008658) * h_fe5fbd6c65;
         let k_a35aaf4c4a = h_6d86f8720a;
         let k_a35bb55239 = rocket_mass;
-        let k_a3615b1cec = h_d25ade78a2;
+        let k_a3615b1cec = h_88368562fd;
         let k_a363df7494 = h_ed4a788427;
         let k_a3652b37a6 = h_60480b58e3;
         let k_a36b053717 = rocket_mass;
@@ -17905,6 +18981,32 @@ impl<T: Real> Prepared<T> {
         let k_a3decc96cb = h_bcaa8d1793;
         let k_a3e212a7b7 = h_0e81779363;
         let k_a3e3ba8292 = h_21e4471d26;
+        let h_76cd8e7bcf = T::c(15.0) * h_22a28d3b94;
+        let h_8bc2061e5c = T::c(99.0) * h_edcf68b115;
+        let h_beff64cea2 = T::c(-166.0) * h_1fe61274c2;
+        let h_768feeed62 = h_beff64cea2 + h_dd7e511234;
+        let h_ccec459b6d = h_768feeed62 * ramp_length;
+        let h_8a616ce2ab = h_8bc2061e5c + h_ccec459b6d;
+        let h_fa22f6fa57 = h_8a616ce2ab * ramp_length;
+        let h_b21ecedc6b = h_76cd8e7bcf + h_fa22f6fa57;
+        let h_531e80027a = h_8f09a0b677 * h_b21ecedc6b;
+        let k_a3e79c6b13 = h_531e80027a;
+        let h_972ada1ebc = h_b25c3c60cc * h_c0a22ca4b2;
+        let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
+        let h_cfb526cf4a = T::c(57.0) * h_2b062210a1;
+        let h_4ac41bc642 = h_77fbc46417 + h_cfb526cf4a;
+        let h_fcf864baa7 = h_4ac41bc642 * ramp_length;
+        let h_23f18dd3fd = h_972ada1ebc + h_fcf864baa7;
+        let h_0c753e0af7 = h_23f18dd3fd * h_7ed252d057;
+        let k_a3e79d6b13 = h_0c753e0af7;
+        let h_ca0c8d75ab = h_5ee43fae43 + h_b1dc79cb81;
+        let h_b229970a19 = h_9c6b370bd3 * h_ca0c8d75ab;
+        let k_a3e79e6b13 = h_b229970a19;
+        let h_6e2198c04f = h_c0a22ca4b2 * h_faefbaf016;
+        let h_a374fc3f8e = h_64f9ecf2c5 + h_6e2198c04f;
+        let h_a70ef604db = h_6e7ee1f299 * h_a374fc3f8e;
+        let k_a3e79f6b13 = h_a70ef604db;
+        let k_a3e7a06b13 = h_3b3ceb8181;
         let k_a3e9174f43 = rocket_mass;
         let k_a3f51f8265 = h_5249c27cc6;
         let h_69fa9a5914 = h_25698bb85c * h_c1578ba6c4;
@@ -17912,11 +19014,11 @@ impl<T: Real> Prepared<T> {
         let k_a3ff2d8f89 = h_6a29700c39;
         let k_a40beeab74 = h_1fe9c8964e;
         let k_a410f4cd77 = rocket_mass;
+        let h_19d6a562fd = T::c(-17.6) * h_48045c1351;
         let h_db08e51f1f = T::c(8.8) * h_d16e7331ff;
-        let h_f342c9daaa = T::c(-17.6) * h_919cbba54a * ramp_support;
-        let h_cfee781b0a = h_db08e51f1f + h_f342c9daaa;
-        let h_0539cc4edb = h_cfee781b0a * h_f8cff2ec95;
-        let k_a4176692ba = h_0539cc4edb;
+        let h_6b68614323 = h_19d6a562fd + h_db08e51f1f;
+        let h_02091c614e = h_6b68614323 * h_f8cff2ec95;
+        let k_a4176692ba = h_02091c614e;
         let k_a42014c603 = h_35a805d968;
         let k_a4222f703b = h_1fe9c8964e;
         let k_a432bd3216 = h_0e81779363;
@@ -17968,6 +19070,7 @@ impl<T: Real> Prepared<T> {
         let h_63a7c274db = T::c(0.002380952380952381) * ramp_mass_per_length;
         let k_a57569d6b8 = h_63a7c274db;
         let k_a5756cd6b8 = h_8aa179327b;
+        let k_a57a481143 = h_c66ccfd1ff;
         let k_a57efde10c = h_12d42f6eb1;
         let k_a58251a1c9 = h_1fe9c8964e;
         let k_a5866caf1d = h_1fe9c8964e;
@@ -18066,26 +19169,25 @@ impl<T: Real> Prepared<T> {
         let k_a849e4c1fd = h_0c6601f26d;
         let k_a858b9beed = h_0e81779363;
         let k_a865efcd66 = h_e9749bbabc;
-        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
         let k_a865f0cd66 = h_a5d0dc9a0a;
         let k_a865f1cd66 = h_e9749bbabc;
-        let k_a865f2cd66 = h_afcac5950b;
+        let k_a865f2cd66 = h_06cf6afc9a;
         let k_a865f5cd66 = h_d292020d06;
         let k_a8711e2d2c = h_ff9b2c15b7;
         let k_a875bf5586 = h_35ac32db74;
         let k_a882e90d13 = h_9f6c29308b;
         let k_a883159944 = h_c57e2a933e;
         let k_a8a4844a69 = h_bdb46cc85a;
-        let k_a8b4fbb1b4 = h_f933cf913f;
+        let k_a8b4fbb1b4 = h_b2f316c0e2;
         let h_3ddb8f7607 = h_6fa570b832 * h_fec6234107;
+        let h_42bed397bc = h_8cf0c3a677 * h_d3350ecbb0;
         let h_be65f05753 = h_522de4af53 * h_6fa570b832;
-        let h_cef08ba378 = h_6fa570b832 * h_98b86a2bc9;
-        let h_b87676a1dc = h_be65f05753 + h_cef08ba378;
-        let h_4d3e49d7e1 = h_b87676a1dc * ramp_length;
-        let h_dd7c5a3b79 = h_3ddb8f7607 + h_4d3e49d7e1;
-        let h_a3d302edd5 = h_c06dfab173 * h_dd7c5a3b79;
-        let k_a8b4fcb1b4 = h_a3d302edd5;
-        let k_a8b4fdb1b4 = h_674aa800cd;
+        let h_9cf98a18a2 = h_42bed397bc + h_be65f05753;
+        let h_7acb922be8 = h_9cf98a18a2 * ramp_length;
+        let h_38e30a533c = h_3ddb8f7607 + h_7acb922be8;
+        let h_1ccf18eaf1 = h_38e30a533c * h_c06dfab173;
+        let k_a8b4fcb1b4 = h_1ccf18eaf1;
+        let k_a8b4fdb1b4 = h_1562156b8f;
         let h_6786ea9315 = h_5517986625 * h_6fa570b832;
         let k_a8b4feb1b4 = h_6786ea9315;
         let k_a8b4ffb1b4 = h_edaa665f2e;
@@ -18095,14 +19197,14 @@ impl<T: Real> Prepared<T> {
         let k_a8e6a23e23 = h_1fe9c8964e;
         let k_a8f532f12e = h_fc69cb6b99;
         let k_a90a3b2457 = h_0e81779363;
-        let k_a910fa1b99 = h_67744d1280;
-        let h_cfa160520b = T::c(12.0) * h_c550b291d2;
-        let h_995e9928de = h_cfa160520b + h_f36032ec35;
-        let h_91c68aea5f = h_995e9928de * ramp_support;
+        let k_a910fa1b99 = h_63c799aae2;
+        let h_6671a4f180 = h_50af629c46 * h_db8671b91c;
+        let h_aea7d4a322 = h_6671a4f180 + h_f36032ec35;
+        let h_ac9937ad4e = h_aea7d4a322 * ramp_support;
         let h_d7f6c6b370 = T::c(7.2) * h_d16e7331ff;
-        let h_5aa490c207 = h_91c68aea5f + h_d7f6c6b370;
-        let h_693697ed65 = h_5aa490c207 * h_f8cff2ec95;
-        let k_a911be875a = h_693697ed65;
+        let h_3be73faaba = h_ac9937ad4e + h_d7f6c6b370;
+        let h_4d58f1c357 = h_3be73faaba * h_f8cff2ec95;
+        let k_a911be875a = h_4d58f1c357;
         let k_a93e304ed9 = h_36b281030b;
         let k_a9521aac11 = h_6916684d27;
         let k_a95884a674 = h_0e81779363;
@@ -18126,6 +19228,11 @@ impl<T: Real> Prepared<T> {
         let k_a9e6de3448 = h_36b281030b;
         let k_a9ea892cc9 = h_35ac32db74;
         let k_a9ee9df062 = h_8a5d9741b8;
+        let k_a9f52c44fc = h_22a9649490;
+        let k_a9f52d44fc = h_1bc239774f;
+        let k_a9f52e44fc = h_4907387f8b;
+        let k_a9f52f44fc = h_743bc58505;
+        let k_a9f53044fc = h_3b3ceb8181;
         let k_aa05ff8b1e = h_0e81779363;
         let k_aa0dd07922 = h_1fe9c8964e;
         let k_aa1ef169bd = rocket_mass;
@@ -18220,6 +19327,28 @@ impl<T: Real> Prepared<T> {
         let k_ab7975653b = h_71fb84c7f7;
         let k_ab7976653b = h_7833f6f99f;
         let k_ab7977653b = h_2986915827;
+        let h_6c77a54879 = h_5ee43fae43 + h_ea41197f75;
+        let h_e311e9381c = h_6c77a54879 * h_dcda773cf9;
+        let k_ab7b9d0d1c = h_e311e9381c;
+        let h_29a99e7b26 = h_5a35bd2089 + h_ba0ecd9274;
+        let h_c7fed4c6de = T::c(-0.4) * h_29a99e7b26 * h_c2258727ec;
+        let k_ab7b9e0d1c = h_c7fed4c6de;
+        let h_80778c5d91 = h_c0a22ca4b2 * h_f64fdb19ec;
+        let h_17c93b307d = T::c(20.0) * h_1fe61274c2;
+        let h_9a489cbd03 = T::c(-43.0) * h_2b062210a1;
+        let h_83e0017899 = h_17c93b307d + h_9a489cbd03;
+        let h_84dbe316a2 = h_83e0017899 * ramp_length;
+        let h_0b0b187362 = h_80778c5d91 + h_84dbe316a2;
+        let h_6e50344697 = h_0b0b187362 * ramp_length;
+        let h_5539564b29 = h_6e50344697 + h_80d8bb6bbd;
+        let h_8a100fadb5 = h_29410af7f8 * h_5539564b29;
+        let k_ab7b9f0d1c = h_8a100fadb5;
+        let h_184bc43450 = h_299ea57b2d + h_ead5b267c9;
+        let h_217ab44e29 = h_184bc43450 * ramp_length;
+        let h_1a4bfe1883 = h_217ab44e29 + h_f8ae37858b;
+        let h_497f2ffcae = h_1a4bfe1883 * h_1f9a5055c7;
+        let k_ab7ba00d1c = h_497f2ffcae;
+        let k_ab7ba30d1c = h_3b3ceb8181;
         let h_30f6941ba8 = T::c(-0.00009259259259259259) * h_46aaa8fd18;
         let k_ab7bf67363 = h_30f6941ba8;
         let k_ab84615d91 = h_0e81779363;
@@ -18251,8 +19380,8 @@ impl<T: Real> Prepared<T> {
         let k_ac0a451158 = rocket_mass;
         let k_ac0e26ecd2 = h_1fe9c8964e;
         let k_ac1d1c7130 = h_30681fcf3b;
-        let h_bae278a028 = T::c(2.0) * h_5c4073249c;
-        let k_ac1e7cb866 = h_bae278a028;
+        let h_b0d55f4e2c = h_55d73d4e9a * h_aaa856d68a;
+        let k_ac1e7cb866 = h_b0d55f4e2c;
         let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
         let k_ac1e7db866 = h_6c9d228ea6;
         let h_f6088629ff = T::c(-0.004761904761904762) * h_9bfb01da30;
@@ -18263,6 +19392,28 @@ impl<T: Real> Prepared<T> {
         let h_c5b53f9080 = T::c(-0.009523809523809525) * h_e86efbc726;
         let k_ac2f72ebed = h_c5b53f9080;
         let k_ac3be5c5e5 = h_fc69cb6b99;
+        let k_ac44f88863 = h_3b3ceb8181;
+        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
+        let h_08314e5212 = h_5aefd6722e + h_dd7e511234;
+        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
+        let h_726a966c21 = h_08314e5212 * h_1015bd0f3d;
+        let k_ac44fa8863 = h_726a966c21;
+        let k_ac44fb8863 = h_743bc58505;
+        let h_d92ddcbfd7 = T::c(70.0) * h_2b062210a1;
+        let h_55e7361f55 = h_312ec6b587 + h_d92ddcbfd7;
+        let h_aab3a2d19f = h_55e7361f55 * ramp_length;
+        let h_b05b4b00c1 = T::c(-108.0) * h_edcf68b115;
+        let h_b9aa134555 = h_aab3a2d19f + h_b05b4b00c1;
+        let h_54d60a7758 = h_b9aa134555 * ramp_length;
+        let h_5ebf34e4b2 = h_29e68abed8 + h_54d60a7758;
+        let h_ef2c7253c9 = h_5ebf34e4b2 * h_c48218fb3d;
+        let k_ac44fc8863 = h_ef2c7253c9;
+        let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
+        let h_2aa0cfd497 = h_31f3f06bc3 + h_4edbfa0719;
+        let h_254bb4258b = h_2aa0cfd497 * ramp_length;
+        let h_7f097e991f = h_254bb4258b + h_f3269946ab;
+        let h_25564bc93e = h_1f20c48a79 * h_7f097e991f;
+        let k_ac44fd8863 = h_25564bc93e;
         let k_ac4bbf7363 = h_0e81779363;
         let k_ac4de3f96d = h_c57e2a933e;
         let k_ac4e63c88e = h_1fe9c8964e;
@@ -18271,6 +19422,7 @@ impl<T: Real> Prepared<T> {
         let k_ac857e27bd = h_0e81779363;
         let k_ac86cb3b3f = h_c57e2a933e;
         let k_ac966d0f04 = h_cfe03b5435;
+        let k_ac9e9a7777 = h_48ed08adf3;
         let k_aca010a2fc = rocket_mass;
         let k_acaba4e9b9 = h_0e81779363;
         let k_acbef70350 = h_0e81779363;
@@ -18311,6 +19463,11 @@ impl<T: Real> Prepared<T> {
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
         let k_adce75660f = h_36b281030b;
+        let k_addcb2737e = h_3b3ceb8181;
+        let k_addcb6737e = h_8c7773effb;
+        let k_addcb7737e = h_fe98f79ecb;
+        let k_addcb8737e = h_60ff22d6da;
+        let k_addcb9737e = h_743bc58505;
         let k_adf9921ce2 = h_7277673434;
         let k_adfede41b8 = h_e9749bbabc;
         let k_adff46e882 = h_0e81779363;
@@ -18321,7 +19478,6 @@ impl<T: Real> Prepared<T> {
         let k_ae13c8e49f = h_c57e2a933e;
         let k_ae16657947 = h_0e81779363;
         let k_ae1e1c176b = pivot_z;
-        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
         let k_ae23e22f04 = h_df963dd87c;
         let k_ae35e6ee75 = h_fc69cb6b99;
         let k_ae4728fc31 = rocket_mass;
@@ -18434,8 +19590,8 @@ impl<T: Real> Prepared<T> {
         let k_b0aaff3636 = h_e9749bbabc;
         let k_b0ab013636 = h_e815a9d4b0;
         let k_b0ab023636 = h_7e0c3383e6;
-        let k_b0ab033636 = h_da3e2eef84;
-        let k_b0ab043636 = h_c5b19f00f9;
+        let k_b0ab033636 = h_abb9e351df;
+        let k_b0ab043636 = h_7b60325d41;
         let k_b0b9045605 = h_0e81779363;
         let k_b0bc8ce97e = h_30681fcf3b;
         let k_b0c0a43eb9 = h_1fe9c8964e;
@@ -18446,6 +19602,7 @@ impl<T: Real> Prepared<T> {
         let k_b10465a83f = h_0e81779363;
         let k_b1080d6563 = rocket_mass;
         let k_b10bcb640b = h_b2a06ab384;
+        let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
         let k_b1214744fb = h_c57e2a933e;
         let k_b121780483 = h_0e81779363;
@@ -18454,10 +19611,8 @@ impl<T: Real> Prepared<T> {
         let h_2371b6781a = h_3079831a13 * h_c0a22ca4b2;
         let k_b14b717b67 = h_2371b6781a;
         let k_b14b757b67 = h_52f256f0bd;
-        let k_b14b767b67 = h_ca08d59dc5;
+        let k_b14b767b67 = h_935d42703c;
         let k_b14b777b67 = h_52f256f0bd;
-        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
-        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
         let h_df07babbef = h_5aefd6722e + h_a6b5d2e3ee;
         let h_4d2352093c = h_df07babbef * h_f21435e29b;
         let k_b14b787b67 = h_4d2352093c;
@@ -18482,11 +19637,9 @@ impl<T: Real> Prepared<T> {
         let k_b1d99acca9 = h_5af0a4c6de;
         let k_b1e5d321b0 = h_1fe9c8964e;
         let k_b1ef507b7e = h_3f90d902ab;
-        let h_0797f68aef = h_5971121d5f * riding_mass;
-        let h_71797d61e8 = h_42f2602eec * riding_mass;
-        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
-        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
-        let k_b1f52362d2 = h_4c6da1361f;
+        let h_45deab066b = h_5ec9703597 * riding_mass;
+        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
+        let k_b1f52362d2 = h_3e65567fe2;
         let k_b1fd552daf = h_1fe9c8964e;
         let k_b1fdbcb4eb = h_0e81779363;
         let k_b202f6e11f = h_b070fd09c6;
@@ -18518,23 +19671,22 @@ impl<T: Real> Prepared<T> {
         let h_f63ed7f01d = h_7fe5bc33dc * h_f950388be1;
         let k_b286fcb97d = h_f63ed7f01d;
         let k_b288980a17 = h_0e81779363;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
-        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
-        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
-        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
-        let k_b2a0e46813 = h_b13fc5f0e1;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_ebb8b1edce = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
+            + h_45deab066b + h_8ebce7ecc8 + h_ca355debad + h_d74796b8a0;
+        let h_511688840e = T::c(3.0) * h_ebb8b1edce;
+        let h_6184aad7a7 = h_34c9c8f306 + h_511688840e;
+        let h_d758d667e1 = T::c(0.16666666666666666) * h_6184aad7a7;
+        let k_b2a0e46813 = h_d758d667e1;
         let k_b2a246f783 = h_0e81779363;
         let k_b2aeb61bce = h_0e81779363;
         let h_39543d5984 = T::c(0.002380952380952381) * h_29c8e2a322;
@@ -18549,7 +19701,6 @@ impl<T: Real> Prepared<T> {
         let k_b2da3ce6e5 = h_baef32e235;
         let k_b2da3de6e5 = h_1f3f71c9c5;
         let k_b2e16cb409 = h_1fe9c8964e;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2ee873619 = h_1fe9c8964e;
         let k_b2f7304205 = h_1fe9c8964e;
@@ -18621,6 +19772,13 @@ impl<T: Real> Prepared<T> {
         let k_b408d111d2 = h_fcc7898dfa;
         let k_b408d286aa = h_1fe9c8964e;
         let k_b409a9408e = h_f723d41944;
+        let h_844f12f12e = T::c(-18.0) * h_b993f2de82;
+        let k_b411666d12 = h_844f12f12e;
+        let h_ba4f085720 = h_440152ae9c * h_e3a831c400;
+        let k_b411676d12 = h_ba4f085720;
+        let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
+        let k_b411686d12 = h_a5e911a62e;
+        let k_b411696d12 = h_4604118f2b;
         let k_b4380c2040 = h_a103bf06df;
         let k_b44784086f = h_32fb570c91;
         let k_b4497fc5da = h_0e81779363;
@@ -18646,7 +19804,6 @@ impl<T: Real> Prepared<T> {
         let k_b4ff257182 = h_1fe9c8964e;
         let k_b50203427f = h_c57e2a933e;
         let k_b5031b94b5 = h_35ac32db74;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
         let k_b50a769d57 = h_638d85818b;
         let k_b50ab61479 = rocket_mass;
         let k_b50f1e26e3 = h_1fe9c8964e;
@@ -18658,7 +19815,7 @@ impl<T: Real> Prepared<T> {
         let k_b525ba507e = h_0766cc177e;
         let k_b556a6c941 = h_e13bded230;
         let k_b562160d09 = h_e440db9e8a;
-        let k_b5621741bc = h_f73e90d628;
+        let k_b5621741bc = h_e9efda2a65;
         let k_b56ca77443 = h_0e81779363;
         let k_b57059a22e = h_6f0ba22817;
         let k_b57146c2b1 = h_e440db9e8a;
@@ -18678,7 +19835,6 @@ impl<T: Real> Prepared<T> {
         let h_1f511e754b = T::c(216.0) * h_43138696bd;
         let h_291067b2b5 = T::c(-396.0) * h_77c8e3be9f;
         let h_60f063a075 = T::c(214.0) * ramp_support;
-        let h_89604ce511 = T::c(-31.0) * ramp_length;
         let h_db0a302b3d = h_60f063a075 + h_89604ce511;
         let h_690014559c = h_db0a302b3d * ramp_length;
         let h_2ac79ae885 = h_291067b2b5 + h_690014559c;
@@ -18758,7 +19914,7 @@ impl<T: Real> Prepared<T> {
         let k_b6b3e7e2b1 = h_0e81779363;
         let k_b6b59a3b3c = h_0e81779363;
         let k_b6d0dcbf00 = h_06081bf64c;
-        let k_b6d0dfbf00 = h_67744d1280;
+        let k_b6d0dfbf00 = h_63c799aae2;
         let k_b6d0e0bf00 = h_543772df30;
         let k_b6d0e1bf00 = h_95336ca7c9;
         let k_b6d0e2bf00 = h_543772df30;
@@ -18818,7 +19974,7 @@ impl<T: Real> Prepared<T> {
         let h_e073948109 = T::c(0.16666666666666666) * h_544aa7e4c7;
         let k_b7e4a75c1f = h_e073948109;
         let k_b7f07e0795 = h_4f6e71a2e4;
-        let k_b7f0fda45f = h_afcac5950b;
+        let k_b7f0fda45f = h_06cf6afc9a;
         let k_b80cd5e20f = h_9f6c29308b;
         let k_b811e60cb3 = h_1fe9c8964e;
         let k_b817419c1a = rocket_mass;
@@ -18894,8 +20050,8 @@ impl<T: Real> Prepared<T> {
         let k_b9ea9894fa = h_0c6601f26d;
         let k_b9ec85ca5e = h_36b281030b;
         let k_b9f180049d = h_f606e41aff;
-        let h_a769601d82 = T::c(0.5) * h_e895f703d6;
-        let k_b9f6876817 = h_a769601d82;
+        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
+        let k_b9f6876817 = h_6d0a480813;
         let k_ba04db0a52 = h_9f6c29308b;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba1225c21d = h_76a1066a3a;
@@ -18911,6 +20067,11 @@ impl<T: Real> Prepared<T> {
         let h_46bde8cce5 = T::c(0.000013227513227513228) * h_5281d2229e;
         let k_ba3d509a80 = h_46bde8cce5;
         let k_ba4022b846 = h_c57e2a933e;
+        let k_ba53c7b857 = h_22a9649490;
+        let k_ba53c8b857 = h_1bc239774f;
+        let k_ba53c9b857 = h_4907387f8b;
+        let k_ba53cab857 = h_743bc58505;
+        let k_ba53cbb857 = h_3b3ceb8181;
         let k_ba56a25ebd = h_b9ec79ac25;
         let k_ba5e7efa8f = h_0e81779363;
         let k_ba6099f212 = h_0e81779363;
@@ -18978,12 +20139,12 @@ impl<T: Real> Prepared<T> {
         let k_bc34b99013 = h_0e81779363;
         let k_bc461886ba = h_3e8d1f826f;
         let k_bc461986ba = h_831e96cef2;
+        let k_bc5612552c = ground_damping;
         let k_bc5613d1ad = h_1fe9c8964e;
         let h_380ec901e0 = T::c(12.857142857142858) * h_50af629c46 * h_5b5b6c174c;
         let k_bc5ceebcc9 = h_380ec901e0;
         let h_424dcf2d83 = T::c(-24.0) * h_0901b6becf * h_6b2b0b1f89;
         let k_bc5cefbcc9 = h_424dcf2d83;
-        let h_57486b6ad0 = T::c(-36.0) * ramp_support;
         let h_7266411962 = h_57486b6ad0 + h_7f3adc5b60;
         let h_be04306933 = h_7266411962 * ramp_length;
         let h_7411dd6b72 = h_be04306933 + h_eb42354466;
@@ -18991,7 +20152,6 @@ impl<T: Real> Prepared<T> {
         let k_bc5cf0bcc9 = h_286040f08a;
         let h_43c5e7b179 = h_a1b561a869 + h_b769649f0a;
         let h_635ba76f5a = h_43c5e7b179 * ramp_length;
-        let h_b1c7356f88 = T::c(-36.0) * h_77c8e3be9f;
         let h_0bfec01717 = h_635ba76f5a + h_b1c7356f88;
         let h_cfff9228ff = h_0bfec01717 * ramp_length;
         let h_944ba053bc = h_43d4c6f957 + h_cfff9228ff;
@@ -19009,9 +20169,9 @@ impl<T: Real> Prepared<T> {
         let k_bc7a800afe = h_6d8d68a58d;
         let h_4a5f007b9d = h_7be0f8e6e9 * h_c235f5585b;
         let k_bc7a810afe = h_4a5f007b9d;
-        let k_bc80c021f9 = h_d0e984565d;
+        let k_bc80c021f9 = h_d58599a703;
         let k_bc80c221f9 = h_24d2c505dc;
-        let k_bc80c321f9 = h_8901d38812;
+        let k_bc80c321f9 = h_6e59dc1199;
         let k_bc80c421f9 = h_71164dc596;
         let h_deb9dfbb60 = T::c(-12.0) * h_99d1651cdd;
         let k_bc80c521f9 = h_deb9dfbb60;
@@ -19072,7 +20232,6 @@ impl<T: Real> Prepared<T> {
         let h_673a0f9d9b = h_446a32e2b9 * h_539f114df9;
         let k_bdc72c631d = h_673a0f9d9b;
         let h_39960289ce = h_36dc37814a * h_c0a22ca4b2;
-        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
         let h_1f30c9fef1 = h_39960289ce + h_473a416d93;
         let h_80679c762f = h_1f30c9fef1 * ramp_length;
         let h_949dcb6aba = h_aa554053ec * h_c0a22ca4b2;
@@ -19080,7 +20239,7 @@ impl<T: Real> Prepared<T> {
         let h_c51110102e = T::c(2.4) * h_79f1264f85;
         let h_e2a805699d = h_853f9983be * h_c51110102e;
         let k_bdc72f631d = h_e2a805699d;
-        let k_bdc730631d = h_e3125ef385;
+        let k_bdc730631d = h_a065078fc3;
         let k_bdc731631d = h_a1bc8781d8;
         let k_bdc732631d = h_10237f260a;
         let k_bdcc95f4c4 = h_1fe9c8964e;
@@ -19118,6 +20277,7 @@ impl<T: Real> Prepared<T> {
         let k_be8aa91207 = h_0e81779363;
         let k_be96741868 = h_68aa49f508;
         let k_be96e59cf6 = h_1fe9c8964e;
+        let k_be9c746199 = h_f490559b3d;
         let k_bea5afea2a = h_35a805d968;
         let k_beb1f3b439 = h_0e81779363;
         let k_beb22ed281 = h_0e81779363;
@@ -19135,6 +20295,27 @@ impl<T: Real> Prepared<T> {
         let k_bf3eb1cbc9 = h_1fe9c8964e;
         let k_bf3ecbe881 = h_fbf402d52b;
         let k_bf49968809 = h_3e90b964c2;
+        let k_bf4b77373c = h_3b3ceb8181;
+        let h_486c53e664 = T::c(-74.0) * h_2b062210a1;
+        let h_7bd56dac1e = h_38befdb3bf + h_486c53e664;
+        let h_ac1889192b = h_7bd56dac1e * ramp_length;
+        let h_8dc1744590 = h_ac1889192b + h_f688397234;
+        let h_7b99250610 = h_8dc1744590 * ramp_length;
+        let h_2a56748cc2 = h_29e68abed8 + h_7b99250610;
+        let h_08790f36bd = h_2a56748cc2 * h_c48218fb3d;
+        let k_bf4b7b373c = h_08790f36bd;
+        let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
+        let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
+        let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
+        let h_c3af734009 = h_ead43b1e63 + h_f3269946ab;
+        let h_7e7e9a3d5d = h_1f20c48a79 * h_c3af734009;
+        let k_bf4b7c373c = h_7e7e9a3d5d;
+        let h_7ded10ea18 = h_3274fd6670 + h_dd7e511234;
+        let h_d436003d8d = h_1015bd0f3d * h_7ded10ea18;
+        let k_bf4b7d373c = h_d436003d8d;
+        let h_a834bf11b7 = h_1e39b5a806 + h_ef92869843;
+        let h_fd65c7b97d = h_a834bf11b7 * h_e92dcde855;
+        let k_bf4b7e373c = h_fd65c7b97d;
         let k_bf5283a7f9 = h_15d1e0a303;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
@@ -19145,6 +20326,7 @@ impl<T: Real> Prepared<T> {
         let k_bf6f5e0e10 = h_225734decc;
         let k_bf7e270461 = h_35ac32db74;
         let k_bf90472f00 = h_9f6c29308b;
+        let k_bf96d479d8 = h_e14fd72b95;
         let k_bf9c2043d1 = h_21e4471d26;
         let k_bfaa6d3275 = h_1fe9c8964e;
         let h_16214422f6 = T::c(1435.0) * h_bfff1cbed3;
@@ -19157,8 +20339,8 @@ impl<T: Real> Prepared<T> {
         let k_bfb459aaec = h_2084c23d3f;
         let h_8a4d248172 = T::c(8.0) * h_6470360c92;
         let h_6799127a00 = h_8a4d248172 + h_e739aa12fa;
-        let h_c57e05e7b8 = h_234f2f354c * h_6799127a00;
-        let k_bfb45aaaec = h_c57e05e7b8;
+        let h_84438558f0 = T::c(-8.8) * h_50af629c46 * h_6799127a00;
+        let k_bfb45aaaec = h_84438558f0;
         let h_dfb111451e = T::c(-4.0) * h_6470360c92;
         let h_9b8a8fa678 = h_4f436f5481 + h_dfb111451e;
         let h_6c81ea3145 = h_9b8a8fa678 * ramp_length;
@@ -19207,8 +20389,8 @@ impl<T: Real> Prepared<T> {
         let h_8583eff518 = h_5404777633 + h_ce1d3c00c3;
         let h_f97a524f83 = T::c(4.5) * h_52c1272977 * h_8583eff518;
         let k_c05c134349 = h_f97a524f83;
-        let h_afb218383b = T::c(12.0) * h_52c1272977;
-        let k_c05c154349 = h_afb218383b;
+        let h_68182e3467 = h_469b1f611c * h_8d11b9362b;
+        let k_c05c154349 = h_68182e3467;
         let h_a78d180c19 = T::c(-33.0) * ramp_support;
         let h_8e506295b0 = h_7def8dbfb7 + h_a78d180c19;
         let h_a09d66bb39 = h_8e506295b0 * ramp_length;
@@ -19266,6 +20448,8 @@ impl<T: Real> Prepared<T> {
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1be1e3a4f = h_fc69cb6b99;
         let k_c1c3c18969 = h_1fe9c8964e;
+        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
+        let k_c1c5c6caf5 = h_69d7c943b6;
         let k_c1c7a72353 = h_0e81779363;
         let k_c1d139ebd1 = h_0e81779363;
         let k_c1d3a97da1 = h_0e81779363;
@@ -19283,7 +20467,7 @@ impl<T: Real> Prepared<T> {
         let k_c222aa996d = rocket_mass;
         let k_c22562ecf9 = h_e13bded230;
         let k_c2274b5017 = rocket_mass;
-        let k_c22c2250c1 = h_fe2e598937;
+        let k_c22c2250c1 = h_51cbad7b8f;
         let k_c22c2350c1 = h_cd142cb538;
         let k_c22c2550c1 = h_cd142cb538;
         let k_c22d058867 = h_1fe9c8964e;
@@ -19335,7 +20519,7 @@ impl<T: Real> Prepared<T> {
         let k_c3cab39a71 = h_db941e9a01;
         let k_c3cc2e173f = h_0e81779363;
         let k_c3cd57f88a = h_0e81779363;
-        let k_c3dc01a3e9 = h_2dc450f8db;
+        let k_c3dc01a3e9 = h_de7834afa7;
         let k_c3e23992d4 = h_0e81779363;
         let k_c3f995597c = h_1fe9c8964e;
         let k_c408e59c6d = h_14bd3e67c9;
@@ -19469,7 +20653,7 @@ impl<T: Real> Prepared<T> {
         let k_c742378302 = h_c1d6640ec3;
         let k_c7433b7812 = h_1fe9c8964e;
         let k_c74d79d61d = h_6916684d27;
-        let k_c757ed41c6 = h_afcac5950b;
+        let k_c757ed41c6 = h_06cf6afc9a;
         let h_6018c52e32 = T::c(0.08333333333333333) * h_6b2b0b1f89;
         let k_c7620c139f = h_6018c52e32;
         let k_c7762f04f6 = h_6a29700c39;
@@ -19492,7 +20676,10 @@ impl<T: Real> Prepared<T> {
         let k_c7979e4c33 = h_21e4471d26;
         let k_c7a59b8258 = h_1fe9c8964e;
         let k_c7ba6aaa89 = h_e1ad59efb5;
-        let k_c7c86c3066 = h_e7755f9922;
+        let k_c7c86c3066 = h_2199a9c853;
+        let h_89ad03efee = h_69f5aeaa97 + h_adf94cd3c4;
+        let h_594effb15b = h_2d571e0cfe * h_89ad03efee;
+        let k_c7d0be12b8 = h_594effb15b;
         let h_91158610f9 = T::c(0.00018518518518518518) * h_eac69a8054;
         let k_c7d96a40de = h_91158610f9;
         let k_c7da0162eb = rocket_mass;
@@ -19513,6 +20700,18 @@ impl<T: Real> Prepared<T> {
         let k_c83a573deb = h_c66ccfd1ff;
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
+        let h_b3bd2f552a = T::c(7.0) * h_8cf0c3a677;
+        let h_fa7462a06b = h_9fd0b682e0 + h_b3bd2f552a;
+        let h_9bfd06c27c = h_c5fef3dd1e * h_fa7462a06b;
+        let k_c84540ec11 = h_9bfd06c27c;
+        let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
+        let h_240c44a1a4 = h_0b3c1339fb + h_9fd0b682e0;
+        let h_6a1c44a891 = h_240c44a1a4 * h_446a32e2b9;
+        let k_c84541ec11 = h_6a1c44a891;
+        let h_c42244ec06 = h_c5fef3dd1e * h_d0bbe617b5;
+        let k_c84542ec11 = h_c42244ec06;
+        let k_c84543ec11 = h_f07bf053a0;
+        let k_c84544ec11 = h_f91dbb0a8f;
         let k_c84974bca6 = h_a8bb552b1a;
         let k_c851a1fd6c = h_0e81779363;
         let k_c85dfa7e2d = h_0e81779363;
@@ -19578,6 +20777,7 @@ impl<T: Real> Prepared<T> {
         let k_ca2b2e4b9b = h_1fe9c8964e;
         let k_ca3bf7aeec = h_1fe9c8964e;
         let k_ca43992705 = h_1fe9c8964e;
+        let k_ca48a0bf4f = h_fed14a3e65;
         let k_ca4d613a4b = h_9f6c29308b;
         let k_ca4ef266d6 = rocket_mass;
         let k_ca6575247c = h_0e81779363;
@@ -19666,11 +20866,11 @@ impl<T: Real> Prepared<T> {
         let k_cc37b893c1 = h_c30c0975ac;
         let k_cc38b34956 = h_1fe9c8964e;
         let k_cc3c3f6582 = h_6be5516bf1;
-        let k_cc3c416582 = h_e494f068b7;
-        let h_db81e49321 = h_6c61c495a9 + h_8aca47b026;
-        let h_be0546098b = h_9924183727 * h_db81e49321;
-        let k_cc3c426582 = h_be0546098b;
-        let k_cc3c436582 = h_e494f068b7;
+        let k_cc3c416582 = h_088a4348ac;
+        let h_5d6b270625 = h_29823df682 + h_6c61c495a9;
+        let h_3915c889cf = h_5d6b270625 * h_9924183727;
+        let k_cc3c426582 = h_3915c889cf;
+        let k_cc3c436582 = h_088a4348ac;
         let k_cc3c446582 = h_6786ea9315;
         let k_cc49ee8f63 = h_0e81779363;
         let k_cc4adda2a1 = h_9ade019487;
@@ -19733,9 +20933,11 @@ impl<T: Real> Prepared<T> {
         let k_cdf34a7588 = h_2dbcaaefcc;
         let k_cdf87368d5 = h_0e81779363;
         let k_ce01f6ceae = h_0e81779363;
+        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
+        let k_ce06ebf7bd = h_980e4b6c77;
         let k_ce098bd516 = h_69d3ed9125;
-        let h_24cb98dffc = T::c(-3.0) * h_405d722fd4;
-        let k_ce098cd516 = h_24cb98dffc;
+        let h_db6ab1c758 = h_0f56dfad33 * h_d5163ead9c;
+        let k_ce098cd516 = h_db6ab1c758;
         let k_ce0c19f273 = h_21e4471d26;
         let k_ce114e32b4 = h_1fe9c8964e;
         let k_ce139c9205 = h_21e4471d26;
@@ -19775,11 +20977,22 @@ impl<T: Real> Prepared<T> {
         let k_cf06641b10 = h_1fe9c8964e;
         let k_cf0c69c4b6 = h_4f6e71a2e4;
         let k_cf111828d9 = h_1fe9c8964e;
+        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
+        let k_cf11399ca0 = h_79ad2fc9a5;
+        let h_9eb6a2d26b = h_528985e245 * h_6e2b3754d3;
+        let k_cf113a9ca0 = h_9eb6a2d26b;
+        let h_cc92d2da3a = h_42527e2bb6 * h_62db1d2df1;
+        let k_cf113b9ca0 = h_cc92d2da3a;
+        let h_05570d5607 = h_21a4b7c538 * h_be7cfea75a;
+        let k_cf113c9ca0 = h_05570d5607;
+        let h_b5353a37a8 = h_c8f2554d78 * h_e5a48edc27;
+        let k_cf11409ca0 = h_b5353a37a8;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1db5e33d = h_0e81779363;
         let k_cf1f7feeb4 = rocket_mass;
         let k_cf2862ad59 = h_0e81779363;
         let k_cf30cb7de2 = h_2a550ea79a;
+        let k_cf33f712bc = h_743bc58505;
         let h_810efd8f65 = h_4574eaf1ce * h_562aae05b1;
         let k_cf3cf14884 = h_810efd8f65;
         let h_7a3628d09b = h_5b5b6c174c * h_b34b77f871;
@@ -19793,6 +21006,9 @@ impl<T: Real> Prepared<T> {
         let k_cf532a26d3 = h_1fe9c8964e;
         let k_cf5c7e5fd5 = rocket_mass;
         let k_cf64fb6c5d = h_1fe9c8964e;
+        let k_cf6b891729 = h_4604118f2b;
+        let k_cf6b8b1729 = h_5e59d5253d;
+        let k_cf6b8c1729 = h_2e8a5e4bb0;
         let k_cf6c64541b = h_1fe9c8964e;
         let k_cf71f1f85c = h_0e81779363;
         let k_cf7dd3fdf2 = rocket_mass;
@@ -19812,18 +21028,18 @@ impl<T: Real> Prepared<T> {
         let k_cfd0589035 = rocket_mass;
         let k_cfd9b09b92 = h_35ac32db74;
         let k_cfe2470cf9 = h_0e81779363;
-        let k_cfe32dd97f = h_312333c810;
-        let k_cfe32fd97f = h_b59d0b8fa0;
-        let k_cfe330d97f = h_9538044534;
+        let k_cfe32dd97f = h_f13f65853a;
+        let k_cfe32fd97f = h_bf46af7f75;
+        let k_cfe330d97f = h_8e7e813930;
         let h_5b92ee61b7 = h_999890b5ab * h_f8ca6ed2be;
-        let h_b8ed24843d = h_8c1a1dc8b4 * h_999890b5ab;
-        let h_5ed4838991 = h_5b92ee61b7 + h_b8ed24843d;
-        let h_5a1b355fe5 = h_5ed4838991 * ramp_length;
+        let h_91a1ae9ef2 = h_bbc6e151c1 * h_f5b612bf1d;
+        let h_2a31c74b36 = h_5b92ee61b7 + h_91a1ae9ef2;
+        let h_84417689fe = h_2a31c74b36 * ramp_length;
         let h_ae69b21b38 = h_524f081318 * h_999890b5ab;
-        let h_21261472c4 = h_5a1b355fe5 + h_ae69b21b38;
-        let h_e8188dfb7f = h_21261472c4 * h_8bda594220;
-        let k_cfe331d97f = h_e8188dfb7f;
-        let k_cfe332d97f = h_cca9c1e5d3;
+        let h_a1781c15be = h_84417689fe + h_ae69b21b38;
+        let h_5e11bed5aa = h_8bda594220 * h_a1781c15be;
+        let k_cfe331d97f = h_5e11bed5aa;
+        let k_cfe332d97f = h_1b5f49f2e6;
         let k_cfe65511c4 = h_0e81779363;
         let k_cff575443a = h_36b281030b;
         let k_d00b731d99 = h_35ac32db74;
@@ -19881,6 +21097,10 @@ impl<T: Real> Prepared<T> {
         let k_d1b39a560e = h_4f6e71a2e4;
         let k_d1b5f461c7 = h_0e81779363;
         let k_d1ba315f2f = h_1fe9c8964e;
+        let k_d1be257e0f = h_9f34d173f1;
+        let k_d1be267e0f = h_62ae1d8637;
+        let k_d1be277e0f = h_9bc5c26268;
+        let k_d1be287e0f = h_e560b551bc;
         let k_d1c27f0282 = h_1fe9c8964e;
         let k_d1d17ff404 = h_35ac32db74;
         let k_d1d4453588 = rocket_mass;
@@ -19913,6 +21133,27 @@ impl<T: Real> Prepared<T> {
         let k_d24dfdb2ee = h_c57e2a933e;
         let k_d261bfc988 = h_4f6e71a2e4;
         let k_d2683e73d0 = h_73d04b4772;
+        let k_d26a3ef2e6 = h_3b3ceb8181;
+        let h_07c9537de1 = h_c0a22ca4b2 * h_fa34e6e334;
+        let h_b51c2a104b = h_0013ec8c5f + h_07c9537de1;
+        let h_37a0df1a2b = h_b51c2a104b * ramp_length;
+        let h_14a7e2a6aa = h_37a0df1a2b + h_f688397234;
+        let h_548542fef0 = h_14a7e2a6aa * h_7ed252d057;
+        let k_d26a41f2e6 = h_548542fef0;
+        let h_67314bbad5 = T::c(-216.0) * h_edcf68b115;
+        let h_aade08e18c = h_c0a22ca4b2 * h_ff0ef76142;
+        let h_77a0c6dfa4 = h_845123ae30 + h_aade08e18c;
+        let h_e3ec0d9e17 = h_77a0c6dfa4 * ramp_length;
+        let h_936955c001 = h_67314bbad5 + h_e3ec0d9e17;
+        let h_8645d31b6d = h_936955c001 * ramp_length;
+        let h_2e949c16f8 = h_8645d31b6d + h_e0c2f40cad;
+        let h_a344bc8584 = h_2e949c16f8 * h_8f09a0b677;
+        let k_d26a42f2e6 = h_a344bc8584;
+        let k_d26a43f2e6 = h_743bc58505;
+        let h_da1c11afb7 = h_2a3ac3706e * h_c0a22ca4b2;
+        let h_8bbf4b71ab = h_2b062210a1 + h_da1c11afb7;
+        let h_f8e506f321 = h_8bbf4b71ab * h_9c6b370bd3;
+        let k_d26a44f2e6 = h_f8e506f321;
         let h_6aeb4c05fa = h_3e504134f2 * h_9cf355f44e;
         let k_d26d899153 = h_6aeb4c05fa;
         let k_d27371b2d0 = h_be6940a1c1;
@@ -19943,8 +21184,11 @@ impl<T: Real> Prepared<T> {
         let k_d333c2796a = h_4f6e71a2e4;
         let k_d357e34cbf = h_aa2ab089c3;
         let k_d3684b8dfa = h_06d3d1d3ab;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
         let k_d36f6ed9f3 = h_0e81779363;
+        let k_d371e8320c = h_a5987be724;
+        let k_d371e9320c = h_3f3c0afead;
         let k_d3747d6510 = h_fc69cb6b99;
         let k_d38371205f = h_c6dfa486a3;
         let k_d38e1539ad = h_1fe9c8964e;
@@ -20024,6 +21268,7 @@ impl<T: Real> Prepared<T> {
         let k_d5ec1792b9 = h_0e81779363;
         let k_d5f6a91a70 = h_840486e977;
         let k_d5fa22e45c = h_1fe9c8964e;
+        let k_d5fd27f1af = h_0b606b693e;
         let k_d6149977ee = h_58d1e4d40f;
         let k_d6177b1277 = h_1fe9c8964e;
         let k_d6237e7b70 = h_0e81779363;
@@ -20068,12 +21313,12 @@ impl<T: Real> Prepared<T> {
         let k_d77eeb7060 = rocket_mass;
         let k_d77fcf1280 = h_fcc68df7f1;
         let k_d78c2e7d67 = h_30681fcf3b;
-        let k_d798a1af7e = h_d542f11f31;
+        let k_d798a1af7e = h_37ef50dcb4;
         let k_d7a05a35a1 = h_1fe9c8964e;
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
         let k_d7a775d64e = h_4f6e71a2e4;
-        let k_d7aa649f92 = h_bae278a028;
+        let k_d7aa649f92 = h_b0d55f4e2c;
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7b01f2e31 = h_1fe9c8964e;
         let k_d7c1bd3fda = h_35ac32db74;
@@ -20081,7 +21326,10 @@ impl<T: Real> Prepared<T> {
         let k_d7df7653a9 = h_0b606b693e;
         let k_d7ec88aeeb = h_0e81779363;
         let k_d7f8bc430e = h_58d1e4d40f;
-        let k_d7f8bd430e = h_0cedb48a9d;
+        let k_d7f8bd430e = h_f90d963617;
+        let k_d7f8c459d9 = h_4604118f2b;
+        let k_d7f8c659d9 = h_ba4f085720;
+        let k_d7f8c759d9 = h_844f12f12e;
         let k_d807fa4a38 = h_0e81779363;
         let k_d80841bf63 = h_cd50187367;
         let k_d80842bf63 = h_673a0f9d9b;
@@ -20141,6 +21389,10 @@ impl<T: Real> Prepared<T> {
         let k_d9ce4a360d = h_0e81779363;
         let k_d9e0d272e9 = h_1fe9c8964e;
         let k_d9e203866d = h_fc69cb6b99;
+        let h_6500610f87 = T::c(-14.0) * h_69f5aeaa97;
+        let h_e66e5162e9 = h_6500610f87 + h_e6378fb974;
+        let h_d36558fa1b = h_c0a22ca4b2 * h_e66e5162e9;
+        let k_d9e22412c2 = h_d36558fa1b;
         let k_d9e3f82e6d = h_21e4471d26;
         let k_d9eb3327ea = h_fbf402d52b;
         let k_d9f300c029 = h_0e81779363;
@@ -20227,7 +21479,6 @@ impl<T: Real> Prepared<T> {
         let h_454b762aa3 = T::c(0.00009259259259259259) * h_2c5c00899b;
         let k_dc5958b7bd = h_454b762aa3;
         let k_dc5cbad81f = h_3e90b964c2;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
@@ -20309,7 +21560,7 @@ impl<T: Real> Prepared<T> {
         let k_deb1e90583 = h_a4c113b7e6;
         let h_09400ef8d1 = h_878515651a * h_9ffefc4aa0;
         let k_deb73568ea = h_09400ef8d1;
-        let k_deb73868ea = h_44a9aae507;
+        let k_deb73868ea = h_efde1384fe;
         let k_deb73968ea = h_99c1ec8b0a;
         let k_deb73a68ea = h_2371b6781a;
         let k_deb73b68ea = h_99c1ec8b0a;
@@ -20345,7 +21596,7 @@ impl<T: Real> Prepared<T> {
         let h_4403f49899 = h_2a2e820d76 + h_41d6f30a45;
         let h_9e4e41f9ab = h_4403f49899 * h_c51110102e;
         let k_df8d5889ab = h_9e4e41f9ab;
-        let k_df8d5989ab = h_c57e05e7b8;
+        let k_df8d5989ab = h_84438558f0;
         let k_df8d9465ea = h_4f6e71a2e4;
         let k_df9c70da36 = h_1fe9c8964e;
         let k_dfa22d0317 = pivot_x;
@@ -20366,6 +21617,15 @@ impl<T: Real> Prepared<T> {
         let k_e0092e8c9c = h_e440db9e8a;
         let k_e012f04ee0 = rocket_mass;
         let k_e01acc7f02 = h_1fe9c8964e;
+        let k_e020d64388 = h_d55def9027;
+        let h_aced8134c6 = T::c(12.0) * h_f5b612bf1d;
+        let h_a44eb48aae = h_ab80df2983 + h_aced8134c6;
+        let h_4ae3ddb0e6 = h_a44eb48aae * h_ca90ec5e20;
+        let k_e020d84388 = h_4ae3ddb0e6;
+        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
+        let h_f446148cb5 = h_0aa477eaa3 + h_928016f9e0;
+        let h_66890052c6 = h_e9152c69b9 * h_f446148cb5;
+        let k_e020d94388 = h_66890052c6;
         let k_e025835ad8 = h_e440db9e8a;
         let k_e031d7173b = h_1fe9c8964e;
         let k_e0383c1bdd = h_36b281030b;
@@ -20398,12 +21658,16 @@ impl<T: Real> Prepared<T> {
         let k_e1125e5175 = h_1fe9c8964e;
         let k_e1173573c0 = h_0e81779363;
         let k_e121c59a60 = h_0e81779363;
+        let h_7422567925 = T::c(6.0) * h_69f5aeaa97;
+        let h_90241adfc3 = h_7422567925 + h_aaa856d68a;
+        let h_3ec082225e = h_90241adfc3 * h_c0a22ca4b2;
+        let k_e12a4d12c6 = h_3ec082225e;
         let k_e1316c88f8 = h_21e4471d26;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e13d2f506d = h_fc69cb6b99;
         let k_e140668402 = h_fa7e32e61d;
-        let h_ec649e9724 = T::c(0.11428571428571428) * h_4303b3043f;
-        let k_e164d12cbb = h_ec649e9724;
+        let h_4db139c35b = T::c(0.11428571428571428) * h_fc2ffc2d1d;
+        let k_e164d12cbb = h_4db139c35b;
         let h_7060f13f66 = T::c(0.002777777777777778) * h_ae146feff6;
         let k_e166a2fc2b = h_7060f13f66;
         let k_e1688c919d = h_0e81779363;
@@ -20448,6 +21712,9 @@ impl<T: Real> Prepared<T> {
         let k_e2906ace47 = h_01c87a494a;
         let k_e2922d2bf1 = rocket_mass;
         let k_e294bb57b7 = h_1fe9c8964e;
+        let k_e296ea8867 = h_844f12f12e;
+        let k_e296eb8867 = h_ba4f085720;
+        let k_e296ed8867 = h_4604118f2b;
         let k_e29de2d0a8 = h_e13bded230;
         let k_e2a0ee456a = h_1fe9c8964e;
         let k_e2a22fdbb7 = h_1fe9c8964e;
@@ -20494,7 +21761,7 @@ impl<T: Real> Prepared<T> {
         let k_e38f303506 = h_fc69cb6b99;
         let k_e3974d50d2 = h_21922de358;
         let k_e3a155b4b3 = rocket_mass;
-        let k_e3abd5b0d7 = h_970a600c21;
+        let k_e3abd5b0d7 = h_0173152e12;
         let k_e3b0ce795d = h_0e81779363;
         let k_e3c7f234a3 = h_1fe9c8964e;
         let k_e3d160843c = h_b07f281c51;
@@ -20568,8 +21835,8 @@ impl<T: Real> Prepared<T> {
         let k_e4a0171872 = h_36b281030b;
         let k_e4b33b3dc0 = h_0e81779363;
         let k_e4bfa5781f = h_0e81779363;
-        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
-        let k_e4c7ca6ad2 = h_127c8a6524;
+        let h_775e232dde = T::c(0.3333333333333333) * h_6184aad7a7;
+        let k_e4c7ca6ad2 = h_775e232dde;
         let k_e4ccf296a2 = h_a310ad7917;
         let k_e4d556fcf9 = h_0c6601f26d;
         let k_e4d91fefb7 = h_35a805d968;
@@ -20598,8 +21865,8 @@ impl<T: Real> Prepared<T> {
         let k_e5db917243 = rocket_mass;
         let k_e5dccff5ab = h_e3a5ff66aa;
         let k_e5deac7584 = h_543772df30;
-        let h_011b71d2a2 = -(h_c10479e92b);
-        let k_e5eb0af87c = h_011b71d2a2;
+        let h_7edee5e4c1 = -(h_f0d3c46966);
+        let k_e5eb0af87c = h_7edee5e4c1;
         let k_e5edcba4e0 = h_0e81779363;
         let k_e5f03a8757 = h_61572f9aa9;
         let k_e5f34d8164 = h_0e81779363;
@@ -20660,6 +21927,8 @@ impl<T: Real> Prepared<T> {
         let k_e772c1c18b = h_952ef23a82;
         let k_e772c3c18b = h_f908471800;
         let k_e7766d7458 = h_68e780515a;
+        let k_e79fb363f2 = h_e14fd72b95;
+        let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7a66c54e1 = h_0e81779363;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
@@ -20689,16 +21958,17 @@ impl<T: Real> Prepared<T> {
         let k_e8adafc70a = h_c57e2a933e;
         let k_e8cc2ab789 = h_68a68f3003;
         let k_e8d870733c = rocket_mass;
+        let k_e8f1d893bd = girder_stiffness;
         let k_e8f27b0358 = h_655522c110;
         let k_e8fc7d1b80 = rocket_mass;
         let k_e9090d1567 = h_21fec26ceb;
         let k_e90c274769 = h_7277673434;
         let k_e90c922bb2 = h_c1d6640ec3;
-        let k_e91a558ded = h_afcac5950b;
-        let k_e91a568ded = h_a1e810f15a;
-        let k_e91a578ded = h_d542f11f31;
+        let k_e91a558ded = h_06cf6afc9a;
+        let k_e91a568ded = h_c7481e15fe;
+        let k_e91a578ded = h_37ef50dcb4;
         let k_e91a588ded = h_27add7c6f2;
-        let k_e91a598ded = h_c5b19f00f9;
+        let k_e91a598ded = h_7b60325d41;
         let k_e91bccc471 = h_e0b5535004;
         let k_e9454c846a = h_1fe9c8964e;
         let k_e94f56549f = rocket_mass;
@@ -20728,11 +21998,18 @@ impl<T: Real> Prepared<T> {
         let k_ea3be3144e = h_35a805d968;
         let k_ea45958062 = h_5043f15532;
         let k_ea494d2ecb = h_55dc08d122;
+        let h_38a3150991 = T::c(12.0) * h_b993f2de82;
+        let k_ea534b4dcc = h_38a3150991;
+        let k_ea534c4dcc = h_594ae3ae18;
+        let k_ea534d4dcc = h_a5d0dc9a0a;
+        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
+        let k_ea534e4dcc = h_a56d6eca29;
+        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea556beec5 = h_21e4471d26;
         let k_ea5fbfc73e = h_fc69cb6b99;
         let k_ea6bbfb3c4 = h_14bd3e67c9;
         let k_ea7379b339 = h_fcc68df7f1;
-        let k_ea7b1ad917 = h_0cedb48a9d;
+        let k_ea7b1ad917 = h_f90d963617;
         let k_ea80a59228 = h_0e81779363;
         let k_ea8648434e = h_f333e14148;
         let k_ea9443aa99 = h_36b281030b;
@@ -20756,8 +22033,10 @@ impl<T: Real> Prepared<T> {
         let k_eb020348e3 = h_d64da6613e;
         let k_eb325c26e5 = h_680523816a;
         let k_eb36d2112a = h_fc69cb6b99;
+        let k_eb509e625d = h_4604118f2b;
         let k_eb5b894048 = h_2e8bc669e9;
         let k_eb62bdae09 = h_b6fd064d9b;
+        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb8e757c0b = h_0e81779363;
         let k_eb9305c829 = rocket_mass;
         let k_eb9b3c3fef = h_c57e2a933e;
@@ -20788,11 +22067,29 @@ impl<T: Real> Prepared<T> {
         let k_ec62901fbe = h_1fe9c8964e;
         let k_ec631b6ac9 = h_adf94cd3c4;
         let k_ec72075ab6 = h_07915b0ca8;
+        let h_3937a33557 = T::c(-216.0) * h_c550b291d2;
+        let h_d4397bbe9d = T::c(216.0) * h_919cbba54a;
+        let h_46453fd4ba = h_3937a33557 + h_d4397bbe9d;
+        let h_b844e6f6c3 = h_46453fd4ba * ramp_support;
+        let h_f49f0ed671 = T::c(-42.0) * h_d16e7331ff;
+        let h_c58c8fff8a = h_b844e6f6c3 + h_f49f0ed671;
+        let h_3d8d23cf39 = h_c0a22ca4b2 * h_c58c8fff8a;
+        let k_ec72a3a865 = h_3d8d23cf39;
         let k_ec74b136a5 = h_36b281030b;
         let k_ec7a121b7f = h_c57e2a933e;
         let k_ec8601cdfa = rocket_mass;
         let k_eca312d0f6 = h_1fe9c8964e;
         let k_ecbcc6884d = h_1fe9c8964e;
+        let h_bbf34bcec3 = h_445ac66ced * h_b0986e2fe9;
+        let k_ecc58672f7 = h_bbf34bcec3;
+        let h_cf6ce1fe51 = h_445ac66ced * h_a99a2e78eb;
+        let k_ecc58a72f7 = h_cf6ce1fe51;
+        let h_9087410b88 = h_1068cd5df4 * h_445ac66ced;
+        let k_ecc58b72f7 = h_9087410b88;
+        let h_72a9f738bf = T::c(-4.0) * h_5262e8f8fe * h_a7f388634c;
+        let k_ecc58c72f7 = h_72a9f738bf;
+        let h_eecd4403b1 = h_869ba62d08 * h_eda61e6660 * h_f255ca5ab8;
+        let k_ecc58d72f7 = h_eecd4403b1;
         let k_ecc6457647 = h_4b316daed1;
         let k_ecc84a75f5 = h_c1d6640ec3;
         let k_ecd5583adf = h_0c6601f26d;
@@ -20833,8 +22130,8 @@ impl<T: Real> Prepared<T> {
         let k_edff65351f = h_35a805d968;
         let k_ee0501b637 = h_6e328098a7;
         let k_ee1c099e89 = h_14bd3e67c9;
-        let h_19d7218106 = T::c(-0.016666666666666666) * h_46c541a1c5;
-        let k_ee3e0eaf51 = h_19d7218106;
+        let h_a306d0a084 = T::c(-0.016666666666666666) * h_2306e001df;
+        let k_ee3e0eaf51 = h_a306d0a084;
         let k_ee5743246b = h_38d89aa48d;
         let k_ee5d4536c5 = h_0e81779363;
         let k_ee5f802e8b = pivot_z;
@@ -20895,6 +22192,9 @@ impl<T: Real> Prepared<T> {
         let k_eff5015cf9 = h_c57e2a933e;
         let k_effbd563c3 = h_1fe9c8964e;
         let k_f012f97c48 = h_1fe9c8964e;
+        let k_f01529cf37 = h_d55def9027;
+        let k_f0152acf37 = h_14499f08a0;
+        let k_f0152bcf37 = h_a866d8d57f;
         let k_f01cdfc284 = h_ee7ee8ae59;
         let k_f02511b46a = h_abb1cc3518;
         let k_f025c14170 = h_a4c113b7e6;
@@ -20931,6 +22231,26 @@ impl<T: Real> Prepared<T> {
         let k_f10728eea7 = h_0e81779363;
         let k_f116047ded = rocket_mass;
         let k_f11fda3b15 = h_35ac32db74;
+        let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
+        let h_e7601d41dd = h_845123ae30 + h_9f9307f20b;
+        let h_6310d57fae = h_e7601d41dd * ramp_length;
+        let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
+        let h_454adc84dc = h_11b068d15e * h_28c496f748;
+        let k_f12d6d8d91 = h_454adc84dc;
+        let h_9fffca75da = T::c(385.0) * h_2b062210a1;
+        let h_f284b2f979 = h_0013ec8c5f + h_9fffca75da;
+        let h_466d0914f7 = h_f284b2f979 * ramp_length;
+        let h_d7d261fc64 = T::c(-504.0) * h_edcf68b115;
+        let h_37ead70a91 = h_466d0914f7 + h_d7d261fc64;
+        let h_3c80793648 = h_37ead70a91 * ramp_length;
+        let h_7debe95a71 = h_3c80793648 + h_58d010da12;
+        let h_6bef96a8c0 = h_7debe95a71 * h_cd59b3b3b8;
+        let k_f12d6e8d91 = h_6bef96a8c0;
+        let k_f12d6f8d91 = h_743bc58505;
+        let h_7d0487f289 = h_8ecf32a85b + h_b5e3343f79;
+        let h_978e35c29c = h_7d0487f289 * h_ae57018186;
+        let k_f12d708d91 = h_978e35c29c;
+        let k_f12d728d91 = h_3b3ceb8181;
         let k_f1334615f7 = pivot_z;
         let k_f145d27d8a = h_c57e2a933e;
         let k_f145e5a2f3 = h_1fe9c8964e;
@@ -20943,6 +22263,23 @@ impl<T: Real> Prepared<T> {
         let k_f18fe58569 = h_0e81779363;
         let k_f196e3b62f = h_c1d6640ec3;
         let k_f1ab0e3559 = h_0e81779363;
+        let k_f1ab2ce7c8 = h_3b3ceb8181;
+        let k_f1ab2de7c8 = h_743bc58505;
+        let h_31d0a25346 = h_5ee43fae43 + h_da1c11afb7;
+        let h_c957fd77ed = h_31d0a25346 * h_9c6b370bd3;
+        let k_f1ab2ee7c8 = h_c957fd77ed;
+        let h_4b0ab08bcd = h_0013ec8c5f + h_8dc0616862;
+        let h_666529fe17 = h_4b0ab08bcd * ramp_length;
+        let h_ad84a5d33e = h_666529fe17 + h_972ada1ebc;
+        let h_565520e7b9 = h_7ed252d057 * h_ad84a5d33e;
+        let k_f1ab2fe7c8 = h_565520e7b9;
+        let h_b7784e3fc5 = h_845123ae30 + h_dd8511e04b;
+        let h_8ed373d5e3 = h_b7784e3fc5 * ramp_length;
+        let h_70d910c40e = h_80778c5d91 + h_8ed373d5e3;
+        let h_fc90bc4a28 = h_70d910c40e * ramp_length;
+        let h_0637812f8d = h_76cd8e7bcf + h_fc90bc4a28;
+        let h_cb4f8888b4 = h_0637812f8d * h_8f09a0b677;
+        let k_f1ab30e7c8 = h_cb4f8888b4;
         let k_f1af14651c = h_7d0f1c69d2;
         let k_f1b418f11a = rocket_mass;
         let k_f1b5272bd4 = h_ed4a788427;
@@ -20956,7 +22293,7 @@ impl<T: Real> Prepared<T> {
         let k_f1e7febc43 = rocket_mass;
         let k_f1fc5cc384 = rocket_mass;
         let k_f212649628 = h_e440db9e8a;
-        let k_f2169f5471 = h_19d7218106;
+        let k_f2169f5471 = h_a306d0a084;
         let k_f21b7cc79c = h_0e81779363;
         let k_f21c74fcf0 = h_967e269873;
         let k_f22dcca0a3 = h_5a70d07437;
@@ -20980,10 +22317,16 @@ impl<T: Real> Prepared<T> {
         let k_f2965ad3ee = h_46aa47f93f;
         let k_f2965bd3ee = h_5738f990b6;
         let k_f2965ed3ee = h_7833f6f99f;
+        let h_d7bd1a37be = T::c(18.0) * h_d16e7331ff;
+        let h_aba8d63991 = h_066afab86f + h_d7bd1a37be;
+        let h_8a4451b5f7 = h_aba8d63991 * h_c0a22ca4b2;
+        let k_f298cb6260 = h_8a4451b5f7;
         let k_f29ef41453 = rocket_mass;
         let k_f2a10bf3b4 = h_fc69cb6b99;
         let k_f2a24bc1d1 = rocket_mass;
         let k_f2accf0b2a = h_574d4742fa;
+        let k_f2b1eb3ec4 = h_dbe7390e2b;
+        let k_f2bb614b2d = h_3d8d23cf39;
         let k_f2cdc408d1 = h_1fe9c8964e;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2dc47baac = h_14bd3e67c9;
@@ -21007,7 +22350,6 @@ impl<T: Real> Prepared<T> {
         let k_f37661d998 = h_d220f4ca16;
         let h_18f1870b3a = T::c(5.0) * h_9c8f14066d;
         let h_25dc8db854 = T::c(-5.0) * h_f5b612bf1d;
-        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
         let h_91d7ec9843 = h_25dc8db854 + h_928016f9e0;
         let h_ff83ae74e7 = h_91d7ec9843 * ramp_length;
         let h_6dc7394986 = h_18f1870b3a + h_ff83ae74e7;
@@ -21033,11 +22375,15 @@ impl<T: Real> Prepared<T> {
         let k_f3cdddabcd = h_0e81779363;
         let k_f3ce13a906 = h_35ac32db74;
         let k_f3d16ec568 = h_ccbed13ec8;
+        let h_405fd3c76b = T::c(-36.0) * h_48045c1351;
+        let h_4739321d95 = h_405fd3c76b + h_d7bd1a37be;
+        let h_dd817df8be = h_4739321d95 * h_c0a22ca4b2;
+        let k_f3d5bca868 = h_dd817df8be;
         let k_f3e8017546 = h_0e81779363;
         let k_f3f6cba537 = h_9f6c29308b;
         let k_f4074546b6 = h_1fe9c8964e;
-        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
-        let k_f41070ea3a = h_5ca9f02105;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
         let k_f415c86b97 = h_0e81779363;
         let k_f4266a6202 = h_35ac32db74;
         let k_f42aa7af5c = rocket_mass;
@@ -21061,6 +22407,7 @@ impl<T: Real> Prepared<T> {
         let k_f4d9b47510 = rocket_mass;
         let k_f4db6e0934 = h_1fe9c8964e;
         let k_f4de0ae233 = h_c9f4d69817;
+        let k_f4f0ad158e = h_e14fd72b95;
         let k_f5064bf4bd = h_30681fcf3b;
         let k_f5066fe995 = h_0e81779363;
         let k_f511bb72a9 = h_c57e2a933e;
@@ -21083,7 +22430,6 @@ impl<T: Real> Prepared<T> {
         let k_f597bf05d2 = rocket_mass;
         let k_f59b31588e = h_0e81779363;
         let k_f5a2855c87 = h_1fe9c8964e;
-        let h_ca90ec5e20 = T::c(-6.0) * h_919cbba54a;
         let k_f5a2fd8807 = h_ca90ec5e20;
         let k_f5a868309c = h_1fe9c8964e;
         let k_f5aef497be = h_0e81779363;
@@ -21109,17 +22455,21 @@ impl<T: Real> Prepared<T> {
         let k_f61f585394 = rocket_mass;
         let k_f62124c0d0 = h_f0eea8786f;
         let k_f6364bcd9d = h_048a5f8977;
-        let h_c8d9559c9f = h_749ff886f5 * ramp_support;
-        let h_99d8ca33da = h_c8d9559c9f + h_e06b65da08;
-        let h_1ce01f7c74 = h_99d8ca33da * h_f8cff2ec95;
-        let k_f63ef1569b = h_1ce01f7c74;
+        let h_ccfcf26e88 = h_2c02c052bf * ramp_support;
+        let h_99cd7cfdec = h_ccfcf26e88 + h_e06b65da08;
+        let h_b78caa6d8d = h_99cd7cfdec * h_f8cff2ec95;
+        let k_f63ef1569b = h_b78caa6d8d;
         let k_f63f0909ad = h_1fe9c8964e;
         let h_bcf56426ce = T::c(-0.03333333333333333) * h_985fa0c763;
         let k_f63f710f01 = h_bcf56426ce;
-        let k_f6414e2361 = h_b7c214348c;
+        let k_f6414e2361 = h_b0aa48514a;
         let k_f6427aedd2 = h_c57e2a933e;
         let k_f64ec52a34 = h_1fe9c8964e;
         let k_f653ebf579 = h_c0e9156f04;
+        let k_f65622323c = h_4604118f2b;
+        let k_f65623323c = h_a5e911a62e;
+        let k_f65624323c = h_ba4f085720;
+        let k_f65625323c = h_844f12f12e;
         let k_f656cd2a39 = h_619fbf34a5;
         let k_f65d1a7d03 = h_0560d9258f;
         let k_f664b12718 = h_7025832522;
@@ -21131,6 +22481,7 @@ impl<T: Real> Prepared<T> {
         let k_f68ac15c0e = h_14bd3e67c9;
         let k_f691c09c70 = h_c1d6640ec3;
         let k_f691faa711 = h_35a805d968;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f69c05683b = h_2a28717d63;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f6ac9d3d51 = h_1fe9c8964e;
@@ -21247,19 +22598,29 @@ impl<T: Real> Prepared<T> {
         let k_f9be483684 = h_db941e9a01;
         let k_f9be9256a9 = h_36b281030b;
         let k_f9d7c0f3e0 = h_0e81779363;
-        let k_f9d801a961 = h_a1e810f15a;
+        let k_f9d801a961 = h_c7481e15fe;
         let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_5e13ec45bf = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_a1b083d044;
-        let h_afa1215597 = gravity * h_5e13ec45bf;
-        let h_83ce197fc7 = h_77d7539ee5 + h_a8095d87f3 + h_afa1215597 + h_fd74b42291;
-        let k_f9d9faa03c = h_83ce197fc7;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
+        let h_b46b65e18a = gravity * h_3e3af65253;
+        let h_207eafdfab = h_9dbe4ca36b + h_a8095d87f3 + h_b46b65e18a + h_fd74b42291;
+        let k_f9d9faa03c = h_207eafdfab;
+        let h_939411b745 = T::c(-72.0) * h_48045c1351;
+        let h_82607d191f = h_939411b745 + h_f49f0ed671;
+        let h_6c38e8d4fd = h_82607d191f * h_c0a22ca4b2;
+        let k_f9e0f46264 = h_6c38e8d4fd;
         let k_f9eb55ae80 = pivot_z;
         let k_f9f086f221 = h_c57e2a933e;
         let k_f9f299db69 = h_6916684d27;
         let k_f9f5584d4d = h_fcc68df7f1;
         let k_f9f7e70195 = h_c331d7b384;
         let k_fa090a7cbd = h_21e4471d26;
+        let h_0f03ee3125 = h_16ba14c4a8 * ramp_support;
+        let h_ba3739ba6c = h_0f03ee3125 + h_8946ccbffe;
+        let h_c6de6bb4e8 = h_ba3739ba6c * h_c0a22ca4b2;
+        let k_fa15243ec8 = h_c6de6bb4e8;
+        let k_fa1e7a4b31 = h_dd817df8be;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a63c523 = h_226eace992;
         let k_fa2a64c523 = h_2986915827;
@@ -21276,6 +22637,7 @@ impl<T: Real> Prepared<T> {
         let k_fa71d956a7 = h_35a805d968;
         let k_fa7256cd20 = h_0e81779363;
         let k_fa76f1e6a7 = h_1fe9c8964e;
+        let k_fa83c012d4 = h_3b3ceb8181;
         let k_fa874373fe = h_3ebd0d1629;
         let k_fa874573fe = h_dc2241cbd7;
         let k_fa874673fe = h_5738f990b6;
@@ -21331,8 +22693,8 @@ impl<T: Real> Prepared<T> {
         let k_fbcd0cb1c8 = h_0e81779363;
         let k_fbd29b6d67 = rocket_mass;
         let k_fbeec7655f = h_f9fc668ce4;
-        let h_b585046062 = -(h_8529b2e58a);
-        let k_fbef89d92a = h_b585046062;
+        let h_fca8e0cc42 = -(h_1aa7b1a37e);
+        let k_fbef89d92a = h_fca8e0cc42;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc036f84b2 = h_0e81779363;
         let k_fc198bfa33 = h_c57e2a933e;
@@ -21451,7 +22813,7 @@ impl<T: Real> Prepared<T> {
         let k_fe28700303 = h_e12c88439f;
         let k_fe400199e3 = h_35a805d968;
         let k_fe48851630 = h_fc69cb6b99;
-        let k_fe49a3f916 = h_26492b7f3b;
+        let k_fe49a3f916 = h_7cbf4cf967;
         let k_fe49b00a40 = h_0e81779363;
         let k_fe4d9b69f3 = h_36b281030b;
         let k_fe50ed2e30 = h_1fe9c8964e;
@@ -21468,6 +22830,12 @@ impl<T: Real> Prepared<T> {
         let h_a6cac82e16 = T::c(0.03333333333333333) * h_17bb9d619b;
         let k_fe755f5b7c = h_a6cac82e16;
         let k_fe7d219df6 = h_14bd3e67c9;
+        let k_fe83e9a86f = h_4604118f2b;
+        let k_fe87119fed = h_743bc58505;
+        let k_fe87129fed = h_60ff22d6da;
+        let k_fe87139fed = h_fe98f79ecb;
+        let k_fe87149fed = h_8c7773effb;
+        let k_fe87189fed = h_3b3ceb8181;
         let k_fe8bc424e5 = h_0e81779363;
         let k_fe96017ac4 = h_f9c32c44b4;
         let h_3b6be0a956 = T::c(-0.08333333333333333) * h_3fa914a7df;
@@ -21482,7 +22850,7 @@ impl<T: Real> Prepared<T> {
         let k_fed995e669 = h_0e81779363;
         let k_fedae48d25 = h_0e81779363;
         let k_fef00d7018 = rocket_mass;
-        let k_ff2909e3f6 = h_6d10f20001;
+        let k_ff2909e3f6 = h_e1ac83d9e3;
         let k_ff2aef864e = h_35ac32db74;
         let k_ff2faf0839 = h_35a805d968;
         let k_ff30221d12 = h_35ac32db74;
@@ -21520,7 +22888,7 @@ impl<T: Real> Prepared<T> {
         let k_ffa21ba57c = h_14127810fe;
         let k_ffa2f743cd = h_0e81779363;
         let k_ffa66c1450 = h_1fe9c8964e;
-        let k_ffbb415ce9 = h_6052cf9711;
+        let k_ffbb415ce9 = h_8ff83bb91b;
         let k_ffc2a30240 = h_ded2308648;
         let k_ffcb44ad2d = h_e440db9e8a;
         let k_ffcf694bbb = h_1fe9c8964e;
@@ -21544,6 +22912,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             friction,
             elevation_deg,
             pivot_x,
@@ -21827,8 +23196,10 @@ impl<T: Real> Prepared<T> {
             k_04b6870415,
             k_04bd117e47,
             k_04bedb568e,
+            k_04c2d13ece,
             k_04cafabe9b,
             k_04cb4e0514,
+            k_04cca74b37,
             k_04db88089a,
             k_04dc795829,
             k_04dec5490a,
@@ -21879,6 +23250,7 @@ impl<T: Real> Prepared<T> {
             k_06189ec25a,
             k_063a0faecf,
             k_063ecac384,
+            k_0643902347,
             k_0658fea612,
             k_065bec0588,
             k_066327ab0b,
@@ -21894,6 +23266,11 @@ impl<T: Real> Prepared<T> {
             k_06a339b8f7,
             k_06aedbb2ab,
             k_06b3fe4cfb,
+            k_06bd8b5fa6,
+            k_06bd8e5fa6,
+            k_06bd8f5fa6,
+            k_06bd905fa6,
+            k_06bd915fa6,
             k_06be19c504,
             k_06c01b4620,
             k_06c2dd6cf3,
@@ -22031,12 +23408,18 @@ impl<T: Real> Prepared<T> {
             k_0a743eb88c,
             k_0a74a743e4,
             k_0a80d0323e,
+            k_0aa4a87167,
             k_0aa760376e,
             k_0aa8dc948b,
             k_0aa8dd948b,
             k_0aa8de948b,
             k_0aa8df948b,
             k_0aa8e1948b,
+            k_0aaae8fcf8,
+            k_0aaaecfcf8,
+            k_0aaaedfcf8,
+            k_0aaaeefcf8,
+            k_0aaaeffcf8,
             k_0ab46c395e,
             k_0abe5cc76b,
             k_0acc0f24a2,
@@ -22075,6 +23458,8 @@ impl<T: Real> Prepared<T> {
             k_0bce8364ec,
             k_0bd41231b3,
             k_0be29efb72,
+            k_0c0afa3ed2,
+            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c1948038b,
             k_0c1b3ed334,
@@ -22099,10 +23484,20 @@ impl<T: Real> Prepared<T> {
             k_0c575ac085,
             k_0c5b8407d4,
             k_0c79989dd0,
+            k_0c8f3663a8,
+            k_0c8f3763a8,
+            k_0c8f3863a8,
+            k_0c8f3963a8,
+            k_0c8f3d63a9,
             k_0c905b3bff,
             k_0cb0ac5000,
             k_0cb1d67f5f,
             k_0cbd440269,
+            k_0cc1480529,
+            k_0cc14a0529,
+            k_0cc14b0529,
+            k_0cc14c0529,
+            k_0cc14d0529,
             k_0cc3f2125e,
             k_0ccae1361d,
             k_0ccde6447c,
@@ -22124,6 +23519,7 @@ impl<T: Real> Prepared<T> {
             k_0d0cf5b47a,
             k_0d2ce4ddfc,
             k_0d4188b6c1,
+            k_0d44b098ff,
             k_0d498047c3,
             k_0d4f62f16b,
             k_0d5232f899,
@@ -22160,6 +23556,11 @@ impl<T: Real> Prepared<T> {
             k_0ef14bc402,
             k_0eff6fea46,
             k_0f08144c4a,
+            k_0f088dee7d,
+            k_0f0891ee7d,
+            k_0f0892ee7d,
+            k_0f0893ee7d,
+            k_0f0894ee7d,
             k_0f111fe242,
             k_0f189e8984,
             k_0f1ec55fc3,
@@ -22264,6 +23665,7 @@ impl<T: Real> Prepared<T> {
             k_120a8006f9,
             k_1211cadf3a,
             k_1213fcb691,
+            k_121730c028,
             k_1217365f8e,
             k_121776011a,
             k_121d1862ff,
@@ -22387,6 +23789,11 @@ impl<T: Real> Prepared<T> {
             k_15bddd6781,
             k_15eb1c8212,
             k_15eca0591f,
+            k_15fca30c13,
+            k_15fca40c13,
+            k_15fca50c13,
+            k_15fca60c13,
+            k_15fcaa0c13,
             k_1604e7b8ad,
             k_1606079399,
             k_160ed7dbce,
@@ -22500,6 +23907,9 @@ impl<T: Real> Prepared<T> {
             k_19e2f44dbb,
             k_19e2f54dbb,
             k_19e6706205,
+            k_19ea4d0fba,
+            k_19ea4e0fba,
+            k_19ea4f0fba,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19ee45816b,
@@ -22530,6 +23940,7 @@ impl<T: Real> Prepared<T> {
             k_1a80ee89ed,
             k_1a81568622,
             k_1a85fb319c,
+            k_1a90aecf12,
             k_1a92bb7e81,
             k_1a95f027f3,
             k_1a9c7f88ae,
@@ -22610,6 +24021,11 @@ impl<T: Real> Prepared<T> {
             k_1c8f8ea511,
             k_1c92327cd8,
             k_1c9571b197,
+            k_1c9ec81ce8,
+            k_1c9ec91ce8,
+            k_1c9eca1ce8,
+            k_1c9ecb1ce8,
+            k_1c9ecd1ce8,
             k_1c9f112294,
             k_1cba38dd21,
             k_1cdfb4b79b,
@@ -22621,6 +24037,9 @@ impl<T: Real> Prepared<T> {
             k_1d31f9b5b1,
             k_1d398e6488,
             k_1d3f146ff2,
+            k_1d3f1b4f73,
+            k_1d3f1c4f73,
+            k_1d3f1d4f73,
             k_1d4c8d810d,
             k_1d5994c7a0,
             k_1d5b5d6a75,
@@ -22647,6 +24066,11 @@ impl<T: Real> Prepared<T> {
             k_1e45d67dcf,
             k_1e56afeeee,
             k_1e5a91bea7,
+            k_1e5dfa9f40,
+            k_1e5dfb9f40,
+            k_1e5dfc9f40,
+            k_1e5dfd9f40,
+            k_1e5dff9f40,
             k_1e638b23f2,
             k_1e6572e8d2,
             k_1e70b09540,
@@ -22662,6 +24086,7 @@ impl<T: Real> Prepared<T> {
             k_1ec5eefa60,
             k_1ee2abe0b7,
             k_1ee6a44710,
+            k_1eec231cb0,
             k_1ef3401998,
             k_1ef4c630d1,
             k_1ef5d6d137,
@@ -22671,6 +24096,7 @@ impl<T: Real> Prepared<T> {
             k_1f2596d6fb,
             k_1f35abcb4e,
             k_1f3efaba4a,
+            k_1f4c2ab43d,
             k_1f4de37a8f,
             k_1f54bd05cd,
             k_1f58699830,
@@ -22823,6 +24249,7 @@ impl<T: Real> Prepared<T> {
             k_235c8d7115,
             k_2363b2854e,
             k_2364a074a2,
+            k_2366015b23,
             k_236a4f9b5a,
             k_236df3f6e2,
             k_2390c21c74,
@@ -22913,10 +24340,16 @@ impl<T: Real> Prepared<T> {
             k_25ed18cc3b,
             k_25f00f4a42,
             k_25fce18d5b,
+            k_25fe795489,
+            k_25fe7a5489,
+            k_25fe7b5489,
+            k_25fe7c5489,
+            k_25fe7d5489,
             k_26008cda10,
             k_26035bd29a,
             k_26116b3557,
             k_262f4d10c7,
+            k_2633d01cb4,
             k_2637b92284,
             k_263907c8af,
             k_263ada0ad5,
@@ -22953,6 +24386,11 @@ impl<T: Real> Prepared<T> {
             k_27676afdf8,
             k_2772e71809,
             k_277320e22f,
+            k_2782e472b6,
+            k_2782e572b6,
+            k_2782e672b6,
+            k_2782e772b6,
+            k_2782e972b6,
             k_278bd5261a,
             k_27a0a2f1c4,
             k_27a207a768,
@@ -22976,6 +24414,11 @@ impl<T: Real> Prepared<T> {
             k_281b542aa8,
             k_28219a6bd2,
             k_282a5c8aab,
+            k_282e0b39c0,
+            k_282e0c39c0,
+            k_282e0d39c0,
+            k_282e0e39c0,
+            k_282e0f39c0,
             k_2833036355,
             k_28414f30d1,
             k_28415030d1,
@@ -22989,6 +24432,9 @@ impl<T: Real> Prepared<T> {
             k_288b49fcc0,
             k_28980905af,
             k_289fe7f252,
+            k_28c1a947aa,
+            k_28c1ab47aa,
+            k_28c1ac47aa,
             k_28ca603269,
             k_28d36c8c0d,
             k_28e2ef8e9a,
@@ -23247,7 +24693,9 @@ impl<T: Real> Prepared<T> {
             k_30f008ece0,
             k_30f4941b12,
             k_30f8fca3a9,
+            k_30fd691cbb,
             k_3103f13905,
+            k_3104709fac,
             k_31198dfdb8,
             k_3128b536fc,
             k_314a9444f0,
@@ -23318,6 +24766,11 @@ impl<T: Real> Prepared<T> {
             k_329c88a56e,
             k_32a9120203,
             k_32bd581442,
+            k_32c6b28b36,
+            k_32c6b38b36,
+            k_32c6b48b36,
+            k_32c6b58b36,
+            k_32c6b88b36,
             k_32d994177a,
             k_32ec025ff8,
             k_32ef1e078c,
@@ -23387,6 +24840,7 @@ impl<T: Real> Prepared<T> {
             k_34c11ee3e2,
             k_34c59f96a1,
             k_34c75cdfd6,
+            k_34cfeafecf,
             k_34d138995a,
             k_34e0b04ffd,
             k_34e7c329db,
@@ -23401,6 +24855,11 @@ impl<T: Real> Prepared<T> {
             k_352f03c9be,
             k_3530842366,
             k_3533257388,
+            k_3533ca9351,
+            k_3533cb9351,
+            k_3533cc9351,
+            k_3533cd9351,
+            k_3533d19351,
             k_353604766c,
             k_353743ff93,
             k_354574432f,
@@ -23509,6 +24968,7 @@ impl<T: Real> Prepared<T> {
             k_383fd49b47,
             k_3842eb3abf,
             k_38448733c3,
+            k_3845161cbf,
             k_3847a33c15,
             k_3862c15d5d,
             k_386edc79ae,
@@ -23563,6 +25023,7 @@ impl<T: Real> Prepared<T> {
             k_3a2a821307,
             k_3a2b55e16a,
             k_3a347b2f8e,
+            k_3a3f893f54,
             k_3a451e9288,
             k_3a4dce3eaa,
             k_3a50808406,
@@ -23726,6 +25187,7 @@ impl<T: Real> Prepared<T> {
             k_3f7e01cf88,
             k_3f876400ed,
             k_3f87c86afa,
+            k_3f8d3f1cc2,
             k_3f8d5545ec,
             k_3fa550258a,
             k_3fa7b89ec0,
@@ -23763,6 +25225,10 @@ impl<T: Real> Prepared<T> {
             k_4072c23a93,
             k_409207c2d0,
             k_409629a5e8,
+            k_409dc7dd46,
+            k_409dc8dd46,
+            k_409dc9dd46,
+            k_409dcadd46,
             k_40a44ff594,
             k_40a6ab745a,
             k_40a8da8046,
@@ -23770,6 +25236,7 @@ impl<T: Real> Prepared<T> {
             k_40b1942f96,
             k_40b4dc2473,
             k_40b9b0d3a1,
+            k_40bd7814d1,
             k_40c77379bb,
             k_40d057e435,
             k_40d2f6d660,
@@ -23784,6 +25251,7 @@ impl<T: Real> Prepared<T> {
             k_4105ca6987,
             k_410c79d6b7,
             k_410d9ac3b7,
+            k_410e6e735c,
             k_411519a67e,
             k_41275cc5db,
             k_41336bdf79,
@@ -23831,6 +25299,7 @@ impl<T: Real> Prepared<T> {
             k_427c9b9fad,
             k_427e7698a9,
             k_42818f8be0,
+            k_4283d603a8,
             k_4297322c1b,
             k_42a4ad89b5,
             k_42b6486115,
@@ -23963,6 +25432,7 @@ impl<T: Real> Prepared<T> {
             k_4623072c6f,
             k_4627ecea1d,
             k_4637c3ad6b,
+            k_4637e05466,
             k_46392e4054,
             k_46393eabee,
             k_4650c232b7,
@@ -24194,6 +25664,7 @@ impl<T: Real> Prepared<T> {
             k_4de39f6dfb,
             k_4de704b7aa,
             k_4deead9eb5,
+            k_4df8850817,
             k_4e0802f7cd,
             k_4e10a6b380,
             k_4e289e5fca,
@@ -24379,6 +25850,9 @@ impl<T: Real> Prepared<T> {
             k_52e9578d88,
             k_52eff82aac,
             k_52f32d040c,
+            k_5304401e89,
+            k_5304411e89,
+            k_5304431e89,
             k_53048928b5,
             k_531d34b15a,
             k_5324a87cf7,
@@ -24394,6 +25868,7 @@ impl<T: Real> Prepared<T> {
             k_5365a69986,
             k_537fe45813,
             k_538e915a15,
+            k_53af721c0f,
             k_53b245842d,
             k_53b47fd103,
             k_53c235d842,
@@ -24537,6 +26012,11 @@ impl<T: Real> Prepared<T> {
             k_573e644831,
             k_5741292a5d,
             k_574c9580cb,
+            k_575ce5e652,
+            k_575ce6e652,
+            k_575ce7e652,
+            k_575ce8e652,
+            k_575cece652,
             k_575f4d89b6,
             k_576708aa28,
             k_577867e72e,
@@ -24656,6 +26136,7 @@ impl<T: Real> Prepared<T> {
             k_5a449d7d1f,
             k_5a470ac555,
             k_5a4bbc55ba,
+            k_5a4caae0f8,
             k_5a51a1afb9,
             k_5a5377bc12,
             k_5a5631cfeb,
@@ -24673,6 +26154,11 @@ impl<T: Real> Prepared<T> {
             k_5ac37c3d00,
             k_5ac45467bc,
             k_5ad599cc9c,
+            k_5ad8f6d92c,
+            k_5ad8f8d92c,
+            k_5ad8f9d92c,
+            k_5ad8fad92c,
+            k_5ad8fbd92c,
             k_5adbfc2b57,
             k_5ae2082880,
             k_5ae6e86557,
@@ -24711,6 +26197,7 @@ impl<T: Real> Prepared<T> {
             k_5c03bfc9f1,
             k_5c07862b6b,
             k_5c101be8c2,
+            k_5c111de8e9,
             k_5c2691257c,
             k_5c26ff84fd,
             k_5c30dbfe99,
@@ -24748,6 +26235,11 @@ impl<T: Real> Prepared<T> {
             k_5d349af6d6,
             k_5d35e26df4,
             k_5d38c995c2,
+            k_5d4218d49e,
+            k_5d421bd49e,
+            k_5d421cd49e,
+            k_5d421dd49e,
+            k_5d421ed49e,
             k_5d4bb49e60,
             k_5d61629a6f,
             k_5d61ad179b,
@@ -24811,6 +26303,7 @@ impl<T: Real> Prepared<T> {
             k_5f382d36fa,
             k_5f3bd96891,
             k_5f44c1019f,
+            k_5f4aa876e5,
             k_5f511b607d,
             k_5f5a889a86,
             k_5f5c426b15,
@@ -24837,6 +26330,7 @@ impl<T: Real> Prepared<T> {
             k_5feeacf18c,
             k_5ff19d129e,
             k_5fff2dc21c,
+            k_600198aad7,
             k_60090b80b5,
             k_6013f2355f,
             k_6018afb449,
@@ -24970,12 +26464,15 @@ impl<T: Real> Prepared<T> {
             k_63912dc78e,
             k_6392e76444,
             k_6399695572,
+            k_639f967c68,
+            k_639f977c68,
             k_63a0f8a0a5,
             k_63a169ad25,
             k_63a6059774,
             k_63a903dd21,
             k_63ac459b54,
             k_63b5ea84fd,
+            k_63e509ca0c,
             k_63e6f99bbc,
             k_63fe82b0a5,
             k_63fec39dea,
@@ -25010,6 +26507,11 @@ impl<T: Real> Prepared<T> {
             k_64cb05f7ac,
             k_64ce5bad7f,
             k_64db83b73c,
+            k_64ded10da2,
+            k_64ded20da2,
+            k_64ded30da2,
+            k_64ded40da2,
+            k_64ded50da2,
             k_64e1ac487a,
             k_64e4cdd727,
             k_64fcc4ac93,
@@ -25019,6 +26521,7 @@ impl<T: Real> Prepared<T> {
             k_65205389a2,
             k_65268079c4,
             k_652fb87bd5,
+            k_6533460638,
             k_6540907dce,
             k_6552b1ade0,
             k_6553046c99,
@@ -25035,6 +26538,11 @@ impl<T: Real> Prepared<T> {
             k_658cfd0f5d,
             k_658cff0f5d,
             k_6599e757e6,
+            k_659fd91b53,
+            k_659fdd1b53,
+            k_659fde1b53,
+            k_659fdf1b53,
+            k_659fe01b53,
             k_65a0dd5a56,
             k_65a2dbd5de,
             k_65a31a6ad7,
@@ -25077,6 +26585,11 @@ impl<T: Real> Prepared<T> {
             k_67214f5f11,
             k_672b28d3ba,
             k_6733ea8ba6,
+            k_6736d69731,
+            k_6736d79731,
+            k_6736d89731,
+            k_6736d99731,
+            k_6736da9731,
             k_673d456fc2,
             k_6751b109fb,
             k_675205d12d,
@@ -25143,6 +26656,11 @@ impl<T: Real> Prepared<T> {
             k_68f4dc1c56,
             k_68f610d941,
             k_68f78b781e,
+            k_68fa902416,
+            k_68fa912416,
+            k_68fa922416,
+            k_68fa932416,
+            k_68fa952416,
             k_68fffc0370,
             k_68fffd0370,
             k_68fffe0370,
@@ -25187,6 +26705,7 @@ impl<T: Real> Prepared<T> {
             k_6a218d2e79,
             k_6a272ea8c9,
             k_6a325ff932,
+            k_6a5c34ec19,
             k_6a64648c66,
             k_6a6aa25799,
             k_6a6ca5e309,
@@ -25215,6 +26734,7 @@ impl<T: Real> Prepared<T> {
             k_6adc632f4e,
             k_6aed87e5fd,
             k_6aeef0126d,
+            k_6b01cee5fc,
             k_6b0797f0df,
             k_6b0f21ddd0,
             k_6b1d860206,
@@ -25251,6 +26771,10 @@ impl<T: Real> Prepared<T> {
             k_6c27df4f69,
             k_6c33cc031e,
             k_6c3ab502ed,
+            k_6c3e37b6f5,
+            k_6c3e38b6f5,
+            k_6c3e39b6f5,
+            k_6c3e3ab6f5,
             k_6c4bdc128b,
             k_6c5a97e13b,
             k_6c60c0ed6a,
@@ -25322,6 +26846,7 @@ impl<T: Real> Prepared<T> {
             k_6e2b64f99b,
             k_6e2da3013e,
             k_6e32d3ce99,
+            k_6e341a79a9,
             k_6e3b2da709,
             k_6e46ff2462,
             k_6e483ed916,
@@ -25347,6 +26872,8 @@ impl<T: Real> Prepared<T> {
             k_6eca3e7490,
             k_6ed44fe8eb,
             k_6edb814147,
+            k_6edd484365,
+            k_6edd494365,
             k_6ee2bf789c,
             k_6ee3ae054d,
             k_6ee492f50a,
@@ -25463,6 +26990,11 @@ impl<T: Real> Prepared<T> {
             k_71bebc374b,
             k_71bf6e231e,
             k_71c45de9a4,
+            k_71d458f691,
+            k_71d459f691,
+            k_71d45af691,
+            k_71d45bf691,
+            k_71d45ef691,
             k_71d461a129,
             k_71d7eb0dda,
             k_71d823114c,
@@ -25618,6 +27150,11 @@ impl<T: Real> Prepared<T> {
             k_777bc063f0,
             k_778caee829,
             k_778fe532e9,
+            k_779b6e5cf6,
+            k_779b725cf6,
+            k_779b735cf6,
+            k_779b745cf6,
+            k_779b755cf6,
             k_77a3e02774,
             k_77a768a86d,
             k_77bd1b4803,
@@ -25657,6 +27194,7 @@ impl<T: Real> Prepared<T> {
             k_78d93365a4,
             k_78e14b4377,
             k_78e3e18f8e,
+            k_78ec0ac5dd,
             k_78ee525cfd,
             k_78f88d30e9,
             k_7908783483,
@@ -25783,6 +27321,9 @@ impl<T: Real> Prepared<T> {
             k_7d30eb5be5,
             k_7d3446143a,
             k_7d351bc08e,
+            k_7d36761c3b,
+            k_7d36771c3b,
+            k_7d36791c3b,
             k_7d490d8cc8,
             k_7d51887a5e,
             k_7d518d7a5e,
@@ -26166,6 +27707,7 @@ impl<T: Real> Prepared<T> {
             k_88d3e3da30,
             k_88dc53ad85,
             k_88e67c5112,
+            k_88e9e1c57c,
             k_88f72f8a84,
             k_88fdd5a13c,
             k_890312b429,
@@ -26197,6 +27739,11 @@ impl<T: Real> Prepared<T> {
             k_8a1953143e,
             k_8a2cb7e858,
             k_8a3d714d3c,
+            k_8a3ed26f2b,
+            k_8a3ed36f2b,
+            k_8a3ed46f2b,
+            k_8a3ed56f2b,
+            k_8a3ed96f2b,
             k_8a4db29350,
             k_8a54efe461,
             k_8a573fbad7,
@@ -26213,6 +27760,7 @@ impl<T: Real> Prepared<T> {
             k_8ac3621ba3,
             k_8ac61c88dc,
             k_8ad48da548,
+            k_8ad85435e5,
             k_8adfb8a1cf,
             k_8aedcd0a46,
             k_8af8367f96,
@@ -26263,6 +27811,11 @@ impl<T: Real> Prepared<T> {
             k_8c05de0e1a,
             k_8c0661c9a1,
             k_8c12f52af7,
+            k_8c156f7270,
+            k_8c15717270,
+            k_8c15727270,
+            k_8c15737270,
+            k_8c15747270,
             k_8c2028f00f,
             k_8c34c88e4a,
             k_8c50c13c9e,
@@ -26422,6 +27975,7 @@ impl<T: Real> Prepared<T> {
             k_90d1ff6969,
             k_90e4d89dda,
             k_90e85e154e,
+            k_90ed428cd7,
             k_90f85703b1,
             k_9101be808c,
             k_9101dcce3d,
@@ -26475,6 +28029,11 @@ impl<T: Real> Prepared<T> {
             k_926233ac4d,
             k_926234ac4d,
             k_927d2f0c0e,
+            k_927f9ad8d6,
+            k_927f9bd8d6,
+            k_927f9cd8d6,
+            k_927f9dd8d6,
+            k_927f9ed8d6,
             k_928dec0cf9,
             k_928f4ea967,
             k_929a6f5698,
@@ -26583,6 +28142,9 @@ impl<T: Real> Prepared<T> {
             k_95a2ce338e,
             k_95a6fcf20a,
             k_95a811e614,
+            k_95b1c62ee3,
+            k_95b1c72ee3,
+            k_95b1c82ee3,
             k_95c383a4d6,
             k_95c7d497b5,
             k_95f19b9157,
@@ -26633,9 +28195,15 @@ impl<T: Real> Prepared<T> {
             k_9715c40eca,
             k_9715ca0eca,
             k_9715cb0eca,
+            k_972420b7c3,
             k_97264096bd,
             k_9740d2eb90,
             k_9743bd8115,
+            k_974465025b,
+            k_974468025b,
+            k_974469025b,
+            k_97446a025b,
+            k_97446b025b,
             k_9744935789,
             k_974bb3a085,
             k_9751aed636,
@@ -26800,6 +28368,7 @@ impl<T: Real> Prepared<T> {
             k_9cbd5016e9,
             k_9cdf08e4a6,
             k_9ce155254e,
+            k_9ce1d18d55,
             k_9cf0f9d462,
             k_9d03b4b015,
             k_9d0d029147,
@@ -27031,6 +28600,11 @@ impl<T: Real> Prepared<T> {
             k_a3decc96cb,
             k_a3e212a7b7,
             k_a3e3ba8292,
+            k_a3e79c6b13,
+            k_a3e79d6b13,
+            k_a3e79e6b13,
+            k_a3e79f6b13,
+            k_a3e7a06b13,
             k_a3e9174f43,
             k_a3f51f8265,
             k_a3ff2d8f89,
@@ -27082,6 +28656,7 @@ impl<T: Real> Prepared<T> {
             k_a57568d6b8,
             k_a57569d6b8,
             k_a5756cd6b8,
+            k_a57a481143,
             k_a57efde10c,
             k_a58251a1c9,
             k_a5866caf1d,
@@ -27217,6 +28792,11 @@ impl<T: Real> Prepared<T> {
             k_a9e6de3448,
             k_a9ea892cc9,
             k_a9ee9df062,
+            k_a9f52c44fc,
+            k_a9f52d44fc,
+            k_a9f52e44fc,
+            k_a9f52f44fc,
+            k_a9f53044fc,
             k_aa05ff8b1e,
             k_aa0dd07922,
             k_aa1ef169bd,
@@ -27281,6 +28861,11 @@ impl<T: Real> Prepared<T> {
             k_ab7975653b,
             k_ab7976653b,
             k_ab7977653b,
+            k_ab7b9d0d1c,
+            k_ab7b9e0d1c,
+            k_ab7b9f0d1c,
+            k_ab7ba00d1c,
+            k_ab7ba30d1c,
             k_ab7bf67363,
             k_ab84615d91,
             k_ab876d30b5,
@@ -27307,6 +28892,11 @@ impl<T: Real> Prepared<T> {
             k_ac2f71ebed,
             k_ac2f72ebed,
             k_ac3be5c5e5,
+            k_ac44f88863,
+            k_ac44fa8863,
+            k_ac44fb8863,
+            k_ac44fc8863,
+            k_ac44fd8863,
             k_ac4bbf7363,
             k_ac4de3f96d,
             k_ac4e63c88e,
@@ -27315,6 +28905,7 @@ impl<T: Real> Prepared<T> {
             k_ac857e27bd,
             k_ac86cb3b3f,
             k_ac966d0f04,
+            k_ac9e9a7777,
             k_aca010a2fc,
             k_acaba4e9b9,
             k_acbef70350,
@@ -27352,6 +28943,11 @@ impl<T: Real> Prepared<T> {
             k_adc8cf0794,
             k_adc8d00794,
             k_adce75660f,
+            k_addcb2737e,
+            k_addcb6737e,
+            k_addcb7737e,
+            k_addcb8737e,
+            k_addcb9737e,
             k_adf9921ce2,
             k_adfede41b8,
             k_adff46e882,
@@ -27469,6 +29065,7 @@ impl<T: Real> Prepared<T> {
             k_b10465a83f,
             k_b1080d6563,
             k_b10bcb640b,
+            k_b1189d3b26,
             k_b118d79969,
             k_b1214744fb,
             k_b121780483,
@@ -27588,6 +29185,10 @@ impl<T: Real> Prepared<T> {
             k_b408d111d2,
             k_b408d286aa,
             k_b409a9408e,
+            k_b411666d12,
+            k_b411676d12,
+            k_b411686d12,
+            k_b411696d12,
             k_b4380c2040,
             k_b44784086f,
             k_b4497fc5da,
@@ -27801,6 +29402,11 @@ impl<T: Real> Prepared<T> {
             k_ba3c625e97,
             k_ba3d509a80,
             k_ba4022b846,
+            k_ba53c7b857,
+            k_ba53c8b857,
+            k_ba53c9b857,
+            k_ba53cab857,
+            k_ba53cbb857,
             k_ba56a25ebd,
             k_ba5e7efa8f,
             k_ba6099f212,
@@ -27863,6 +29469,7 @@ impl<T: Real> Prepared<T> {
             k_bc34b99013,
             k_bc461886ba,
             k_bc461986ba,
+            k_bc5612552c,
             k_bc5613d1ad,
             k_bc5ceebcc9,
             k_bc5cefbcc9,
@@ -27971,6 +29578,7 @@ impl<T: Real> Prepared<T> {
             k_be8aa91207,
             k_be96741868,
             k_be96e59cf6,
+            k_be9c746199,
             k_bea5afea2a,
             k_beb1f3b439,
             k_beb22ed281,
@@ -27988,6 +29596,11 @@ impl<T: Real> Prepared<T> {
             k_bf3eb1cbc9,
             k_bf3ecbe881,
             k_bf49968809,
+            k_bf4b77373c,
+            k_bf4b7b373c,
+            k_bf4b7c373c,
+            k_bf4b7d373c,
+            k_bf4b7e373c,
             k_bf5283a7f9,
             k_bf5f7d9282,
             k_bf661a5b37,
@@ -27997,6 +29610,7 @@ impl<T: Real> Prepared<T> {
             k_bf6f5e0e10,
             k_bf7e270461,
             k_bf90472f00,
+            k_bf96d479d8,
             k_bf9c2043d1,
             k_bfaa6d3275,
             k_bfb459aaec,
@@ -28079,6 +29693,7 @@ impl<T: Real> Prepared<T> {
             k_c1ba39a735,
             k_c1be1e3a4f,
             k_c1c3c18969,
+            k_c1c5c6caf5,
             k_c1c7a72353,
             k_c1d139ebd1,
             k_c1d3a97da1,
@@ -28265,6 +29880,7 @@ impl<T: Real> Prepared<T> {
             k_c7a59b8258,
             k_c7ba6aaa89,
             k_c7c86c3066,
+            k_c7d0be12b8,
             k_c7d96a40de,
             k_c7da0162eb,
             k_c7df54b67e,
@@ -28283,6 +29899,11 @@ impl<T: Real> Prepared<T> {
             k_c83a573deb,
             k_c83a583deb,
             k_c83e02c913,
+            k_c84540ec11,
+            k_c84541ec11,
+            k_c84542ec11,
+            k_c84543ec11,
+            k_c84544ec11,
             k_c84974bca6,
             k_c851a1fd6c,
             k_c85dfa7e2d,
@@ -28346,6 +29967,7 @@ impl<T: Real> Prepared<T> {
             k_ca2b2e4b9b,
             k_ca3bf7aeec,
             k_ca43992705,
+            k_ca48a0bf4f,
             k_ca4d613a4b,
             k_ca4ef266d6,
             k_ca6575247c,
@@ -28484,6 +30106,7 @@ impl<T: Real> Prepared<T> {
             k_cdf34a7588,
             k_cdf87368d5,
             k_ce01f6ceae,
+            k_ce06ebf7bd,
             k_ce098bd516,
             k_ce098cd516,
             k_ce0c19f273,
@@ -28525,11 +30148,17 @@ impl<T: Real> Prepared<T> {
             k_cf06641b10,
             k_cf0c69c4b6,
             k_cf111828d9,
+            k_cf11399ca0,
+            k_cf113a9ca0,
+            k_cf113b9ca0,
+            k_cf113c9ca0,
+            k_cf11409ca0,
             k_cf1a7206bc,
             k_cf1db5e33d,
             k_cf1f7feeb4,
             k_cf2862ad59,
             k_cf30cb7de2,
+            k_cf33f712bc,
             k_cf3cf14884,
             k_cf3cf44884,
             k_cf3cf64884,
@@ -28538,6 +30167,9 @@ impl<T: Real> Prepared<T> {
             k_cf532a26d3,
             k_cf5c7e5fd5,
             k_cf64fb6c5d,
+            k_cf6b891729,
+            k_cf6b8b1729,
+            k_cf6b8c1729,
             k_cf6c64541b,
             k_cf71f1f85c,
             k_cf7dd3fdf2,
@@ -28616,6 +30248,10 @@ impl<T: Real> Prepared<T> {
             k_d1b39a560e,
             k_d1b5f461c7,
             k_d1ba315f2f,
+            k_d1be257e0f,
+            k_d1be267e0f,
+            k_d1be277e0f,
+            k_d1be287e0f,
             k_d1c27f0282,
             k_d1d17ff404,
             k_d1d4453588,
@@ -28644,6 +30280,11 @@ impl<T: Real> Prepared<T> {
             k_d24dfdb2ee,
             k_d261bfc988,
             k_d2683e73d0,
+            k_d26a3ef2e6,
+            k_d26a41f2e6,
+            k_d26a42f2e6,
+            k_d26a43f2e6,
+            k_d26a44f2e6,
             k_d26d899153,
             k_d27371b2d0,
             k_d276797b97,
@@ -28673,8 +30314,11 @@ impl<T: Real> Prepared<T> {
             k_d333c2796a,
             k_d357e34cbf,
             k_d3684b8dfa,
+            k_d368dca297,
             k_d369aea374,
             k_d36f6ed9f3,
+            k_d371e8320c,
+            k_d371e9320c,
             k_d3747d6510,
             k_d38371205f,
             k_d38e1539ad,
@@ -28751,6 +30395,7 @@ impl<T: Real> Prepared<T> {
             k_d5ec1792b9,
             k_d5f6a91a70,
             k_d5fa22e45c,
+            k_d5fd27f1af,
             k_d6149977ee,
             k_d6177b1277,
             k_d6237e7b70,
@@ -28808,6 +30453,9 @@ impl<T: Real> Prepared<T> {
             k_d7ec88aeeb,
             k_d7f8bc430e,
             k_d7f8bd430e,
+            k_d7f8c459d9,
+            k_d7f8c659d9,
+            k_d7f8c759d9,
             k_d807fa4a38,
             k_d80841bf63,
             k_d80842bf63,
@@ -28864,6 +30512,7 @@ impl<T: Real> Prepared<T> {
             k_d9ce4a360d,
             k_d9e0d272e9,
             k_d9e203866d,
+            k_d9e22412c2,
             k_d9e3f82e6d,
             k_d9eb3327ea,
             k_d9f300c029,
@@ -29065,6 +30714,9 @@ impl<T: Real> Prepared<T> {
             k_e0092e8c9c,
             k_e012f04ee0,
             k_e01acc7f02,
+            k_e020d64388,
+            k_e020d84388,
+            k_e020d94388,
             k_e025835ad8,
             k_e031d7173b,
             k_e0383c1bdd,
@@ -29097,6 +30749,7 @@ impl<T: Real> Prepared<T> {
             k_e1125e5175,
             k_e1173573c0,
             k_e121c59a60,
+            k_e12a4d12c6,
             k_e1316c88f8,
             k_e138d48de0,
             k_e13d2f506d,
@@ -29142,6 +30795,9 @@ impl<T: Real> Prepared<T> {
             k_e2906ace47,
             k_e2922d2bf1,
             k_e294bb57b7,
+            k_e296ea8867,
+            k_e296eb8867,
+            k_e296ed8867,
             k_e29de2d0a8,
             k_e2a0ee456a,
             k_e2a22fdbb7,
@@ -29322,6 +30978,8 @@ impl<T: Real> Prepared<T> {
             k_e772c1c18b,
             k_e772c3c18b,
             k_e7766d7458,
+            k_e79fb363f2,
+            k_e79fb463f2,
             k_e7a66c54e1,
             k_e7b6c2620d,
             k_e7b6c5620d,
@@ -29349,6 +31007,7 @@ impl<T: Real> Prepared<T> {
             k_e8adafc70a,
             k_e8cc2ab789,
             k_e8d870733c,
+            k_e8f1d893bd,
             k_e8f27b0358,
             k_e8fc7d1b80,
             k_e9090d1567,
@@ -29386,6 +31045,11 @@ impl<T: Real> Prepared<T> {
             k_ea3be3144e,
             k_ea45958062,
             k_ea494d2ecb,
+            k_ea534b4dcc,
+            k_ea534c4dcc,
+            k_ea534d4dcc,
+            k_ea534e4dcc,
+            k_ea53504dcc,
             k_ea556beec5,
             k_ea5fbfc73e,
             k_ea6bbfb3c4,
@@ -29414,8 +31078,10 @@ impl<T: Real> Prepared<T> {
             k_eb020348e3,
             k_eb325c26e5,
             k_eb36d2112a,
+            k_eb509e625d,
             k_eb5b894048,
             k_eb62bdae09,
+            k_eb69de3ec0,
             k_eb8e757c0b,
             k_eb9305c829,
             k_eb9b3c3fef,
@@ -29443,11 +31109,17 @@ impl<T: Real> Prepared<T> {
             k_ec62901fbe,
             k_ec631b6ac9,
             k_ec72075ab6,
+            k_ec72a3a865,
             k_ec74b136a5,
             k_ec7a121b7f,
             k_ec8601cdfa,
             k_eca312d0f6,
             k_ecbcc6884d,
+            k_ecc58672f7,
+            k_ecc58a72f7,
+            k_ecc58b72f7,
+            k_ecc58c72f7,
+            k_ecc58d72f7,
             k_ecc6457647,
             k_ecc84a75f5,
             k_ecd5583adf,
@@ -29544,6 +31216,9 @@ impl<T: Real> Prepared<T> {
             k_eff5015cf9,
             k_effbd563c3,
             k_f012f97c48,
+            k_f01529cf37,
+            k_f0152acf37,
+            k_f0152bcf37,
             k_f01cdfc284,
             k_f02511b46a,
             k_f025c14170,
@@ -29579,6 +31254,11 @@ impl<T: Real> Prepared<T> {
             k_f10728eea7,
             k_f116047ded,
             k_f11fda3b15,
+            k_f12d6d8d91,
+            k_f12d6e8d91,
+            k_f12d6f8d91,
+            k_f12d708d91,
+            k_f12d728d91,
             k_f1334615f7,
             k_f145d27d8a,
             k_f145e5a2f3,
@@ -29591,6 +31271,11 @@ impl<T: Real> Prepared<T> {
             k_f18fe58569,
             k_f196e3b62f,
             k_f1ab0e3559,
+            k_f1ab2ce7c8,
+            k_f1ab2de7c8,
+            k_f1ab2ee7c8,
+            k_f1ab2fe7c8,
+            k_f1ab30e7c8,
             k_f1af14651c,
             k_f1b418f11a,
             k_f1b5272bd4,
@@ -29625,10 +31310,13 @@ impl<T: Real> Prepared<T> {
             k_f2965ad3ee,
             k_f2965bd3ee,
             k_f2965ed3ee,
+            k_f298cb6260,
             k_f29ef41453,
             k_f2a10bf3b4,
             k_f2a24bc1d1,
             k_f2accf0b2a,
+            k_f2b1eb3ec4,
+            k_f2bb614b2d,
             k_f2cdc408d1,
             k_f2d5fb9113,
             k_f2dc47baac,
@@ -29669,6 +31357,7 @@ impl<T: Real> Prepared<T> {
             k_f3cdddabcd,
             k_f3ce13a906,
             k_f3d16ec568,
+            k_f3d5bca868,
             k_f3e8017546,
             k_f3f6cba537,
             k_f4074546b6,
@@ -29695,6 +31384,7 @@ impl<T: Real> Prepared<T> {
             k_f4d9b47510,
             k_f4db6e0934,
             k_f4de0ae233,
+            k_f4f0ad158e,
             k_f5064bf4bd,
             k_f5066fe995,
             k_f511bb72a9,
@@ -29747,6 +31437,10 @@ impl<T: Real> Prepared<T> {
             k_f6427aedd2,
             k_f64ec52a34,
             k_f653ebf579,
+            k_f65622323c,
+            k_f65623323c,
+            k_f65624323c,
+            k_f65625323c,
             k_f656cd2a39,
             k_f65d1a7d03,
             k_f664b12718,
@@ -29758,6 +31452,7 @@ impl<T: Real> Prepared<T> {
             k_f68ac15c0e,
             k_f691c09c70,
             k_f691faa711,
+            k_f697b3ee5e,
             k_f69c05683b,
             k_f69e8528a9,
             k_f6ac9d3d51,
@@ -29867,12 +31562,15 @@ impl<T: Real> Prepared<T> {
             k_f9d7c0f3e0,
             k_f9d801a961,
             k_f9d9faa03c,
+            k_f9e0f46264,
             k_f9eb55ae80,
             k_f9f086f221,
             k_f9f299db69,
             k_f9f5584d4d,
             k_f9f7e70195,
             k_fa090a7cbd,
+            k_fa15243ec8,
+            k_fa1e7a4b31,
             k_fa2a62c523,
             k_fa2a63c523,
             k_fa2a64c523,
@@ -29889,6 +31587,7 @@ impl<T: Real> Prepared<T> {
             k_fa71d956a7,
             k_fa7256cd20,
             k_fa76f1e6a7,
+            k_fa83c012d4,
             k_fa874373fe,
             k_fa874573fe,
             k_fa874673fe,
@@ -30021,6 +31720,12 @@ impl<T: Real> Prepared<T> {
             k_fe755e5b7c,
             k_fe755f5b7c,
             k_fe7d219df6,
+            k_fe83e9a86f,
+            k_fe87119fed,
+            k_fe87129fed,
+            k_fe87139fed,
+            k_fe87149fed,
+            k_fe87189fed,
             k_fe8bc424e5,
             k_fe96017ac4,
             k_feabd37a03,
@@ -30122,7 +31827,7 @@ impl<T: Real> Prepared<T> {
 ///- `42`: f[6] (equation of xi6)
 ///- `43`: f[7] (equation of xi7)
 ///
-///Total ops: 2163 per call (1090 hoisted to `Prepared::new`; 23358 in the expression trees before elimination).
+///Total ops: 2163 per call (1083 hoisted to `Prepared::new`; 23358 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -31833,7 +33538,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 995 per call (1020 hoisted to `Prepared::new`; 10428 in the expression trees before elimination).
+///Total ops: 995 per call (1009 hoisted to `Prepared::new`; 10428 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -32668,7 +34373,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 1101 per call (1000 hoisted to `Prepared::new`; 10413 in the expression trees before elimination).
+///Total ops: 1101 per call (993 hoisted to `Prepared::new`; 10413 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -33677,7 +35382,7 @@ pub fn forces<T: Real>(
 ///- `34`: K[6][7] = d2V/dxi6dxi7
 ///- `35`: K[7][7] = d2V/dxi7dxi7
 ///
-///Total ops: 834 per call (693 hoisted to `Prepared::new`; 9849 in the expression trees before elimination).
+///Total ops: 834 per call (691 hoisted to `Prepared::new`; 9849 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -34524,7 +36229,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 144 per call (81 hoisted to `Prepared::new`; 579 in the expression trees before elimination).
+///Total ops: 144 per call (80 hoisted to `Prepared::new`; 579 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -34683,6 +36388,496 @@ pub fn outputs<T: Real>(
         t_a78f4597dd,
     ]
 }
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
+///- `9`: cylinder_force
+///
+///Total ops: 64 per call (114 hoisted to `Prepared::new`; 425 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 10] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let xi6 = q[6];
+    let xi7 = q[7];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_182e6509fe = pre.k_78ec0ac5dd * xi0;
+    let t_1c5ba4d2e9 = dxi0 * pre.k_1a90aecf12;
+    let t_3c8c4144b8 = pre.k_0643902347 * xi1;
+    let t_d6000ec042 = dxi1 * pre.k_40bd7814d1;
+    let t_8aa8adf1e9 = t_182e6509fe + t_1c5ba4d2e9 + t_3c8c4144b8 + t_d6000ec042;
+    let t_7cd5f6177a = contact_a * t_8aa8adf1e9;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_953dabd85f = dxi0 * pre.k_6a5c34ec19;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_db88035b16 = dxi1 * pre.k_bf96d479d8;
+    let t_b36a58760f = t_2e68d3eec3 + t_953dabd85f + t_bb6126351b + t_db88035b16;
+    let t_688193caa1 = contact_d * t_b36a58760f;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
+    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
+    let t_446a4429a9 = pre.k_5d421cd49e * xi7;
+    let t_6abab6a1c8 = pre.k_5d421bd49e * xi6;
+    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_c5f091b627 = t_0ee6b0cd89 + t_446a4429a9 + t_6abab6a1c8 + t_c0ffc4112b
+        + t_fa6cbe8c47;
+    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
+    let t_8d03741065 = pre.k_ba53c8b857 * xi6;
+    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
+    let t_e3f82dbf6f = pre.k_ba53c7b857 * xi7;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_d6d1f71f57 = t_1148ec46ba + t_8d03741065 + t_d4b55c955d + t_e3f82dbf6f
+        + t_f1020ff8b8;
+    let t_2e438f408a = pre.k_97446b025b * xi5;
+    let t_40cbabba19 = pre.k_974468025b * xi6;
+    let t_691ce00b0a = pre.k_97446a025b * xi4;
+    let t_c2bbd7aad9 = pre.k_974469025b * xi7;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    let t_96e68e6b62 = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_c2bbd7aad9
+        + t_fc7620161a;
+    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
+    let t_0ca14deafc = pre.k_7d36771c3b * xi7;
+    let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
+    let t_fb1c90c538 = t_007aeb9e2c + t_0ca14deafc + t_5e23a527e0;
+    let t_127435e17c = pre.k_d7f8c659d9 * xi7;
+    let t_1a52d9afce = pre.k_d7f8c759d9 * xi6;
+    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
+    let t_611a531a34 = t_127435e17c + t_1a52d9afce + t_30dbd71ed6;
+    let t_1163d11c5b = pre.k_f65625323c * xi6;
+    let t_37788ab023 = pre.k_f65623323c * xi4;
+    let t_bc7207f146 = pre.k_f65622323c * xi5;
+    let t_d1a521ece7 = pre.k_f65624323c * xi7;
+    let t_e2d309366f = t_1163d11c5b + t_37788ab023 + t_bc7207f146 + t_d1a521ece7;
+    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    [
+        t_7cd5f6177a,
+        t_688193caa1,
+        t_1b92fdf2a4,
+        t_c5f091b627,
+        t_d6d1f71f57,
+        t_96e68e6b62,
+        t_fb1c90c538,
+        t_611a531a34,
+        t_e2d309366f,
+        t_ee1de1aaed,
+    ]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_shear_force_at_pivot
+///- `7`: d/dt ramp_shear_force_below_support
+///- `8`: d/dt ramp_shear_force_above_support
+///- `9`: d/dt cylinder_force
+///
+///Total ops: 64 per call (114 hoisted to `Prepared::new`; 425 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 10] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let dxi5 = v[5];
+    let dxi6 = v[6];
+    let dxi7 = v[7];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let a0 = a[0];
+    let a1 = a[1];
+    let t_1a3318d8be = dxi0 * pre.k_d368dca297;
+    let t_3026796a7a = a0 * pre.k_6edd494365;
+    let t_823aab4e42 = dxi1 * pre.k_be9c746199;
+    let t_d850486fc3 = a1 * pre.k_6edd484365;
+    let t_5356640638 = t_1a3318d8be + t_3026796a7a + t_823aab4e42 + t_d850486fc3;
+    let t_0edc3e2003 = contact_a * t_5356640638;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_42b1683962 = a1 * pre.k_e79fb363f2;
+    let t_7fa50495af = a0 * pre.k_e79fb463f2;
+    let t_7a976db992 = t_0edc2e8166 + t_41a068838a + t_42b1683962 + t_7fa50495af;
+    let t_acef1afb4d = contact_d * t_7a976db992;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
+    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
+    let t_b9732ada6f = dxi7 * pre.k_0aaaecfcf8;
+    let t_bc3d39c880 = dxi6 * pre.k_0aaaedfcf8;
+    let t_da80ddc59a = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d + t_b9732ada6f
+        + t_bc3d39c880;
+    let t_779193bf41 = dxi7 * pre.k_8a3ed56f2b;
+    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
+    let t_c05cf41444 = dxi6 * pre.k_8a3ed46f2b;
+    let t_c96642a829 = t_779193bf41 + t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5
+        + t_c05cf41444;
+    let t_2546f6346f = dxi6 * pre.k_0f0892ee7d;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
+    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
+    let t_dc0d441a94 = dxi7 * pre.k_0f0891ee7d;
+    let t_c994aff92a = t_2546f6346f + t_4c94ff2e1c + t_749d756a72 + t_a089d9086a
+        + t_dc0d441a94;
+    let t_03497074ea = dxi5 * pre.k_cf6b891729;
+    let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
+    let t_f770081a46 = dxi7 * pre.k_cf6b8b1729;
+    let t_33a90df134 = t_03497074ea + t_39a161ed78 + t_f770081a46;
+    let t_491c5a8c09 = dxi6 * pre.k_e296ea8867;
+    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
+    let t_ab301c9ed0 = dxi7 * pre.k_e296eb8867;
+    let t_99de9ceb50 = t_491c5a8c09 + t_8441c3fc88 + t_ab301c9ed0;
+    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
+    let t_8911fb8f0a = dxi7 * pre.k_b411676d12;
+    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
+    let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
+    let t_d7f8581c7a = t_3bc7b321b2 + t_8911fb8f0a + t_ec8517d277 + t_ee9d2daf79;
+    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    [
+        t_0edc3e2003,
+        t_acef1afb4d,
+        t_dded330566,
+        t_da80ddc59a,
+        t_c96642a829,
+        t_c994aff92a,
+        t_33a90df134,
+        t_99de9ceb50,
+        t_d7f8581c7a,
+        t_f705514ebd,
+    ]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 198 per call (439 hoisted to `Prepared::new`; 1833 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let xi6 = q[6];
+    let xi7 = q[7];
+    let t_18d2a1755e = pre.k_a9f52c44fc * xi7;
+    let t_5cb020be3b = pre.k_a9f52d44fc * xi6;
+    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
+    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_6b42eb8ea6 = t_18d2a1755e + t_5cb020be3b + t_c00475d0b8 + t_cf3a34a9af
+        + t_d519c4bc8d;
+    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_8415bf8735 = pre.k_f1ab30e7c8 * xi7;
+    let t_b018f89da4 = pre.k_f1ab2fe7c8 * xi6;
+    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
+    let t_b9aa76d16c = t_0b5c569022 + t_1e6c678dd5 + t_8415bf8735 + t_b018f89da4
+        + t_eb8b50aa17;
+    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
+    let t_dd8f3d08e1 = pre.k_ac44fc8863 * xi7;
+    let t_e683d2b0c1 = pre.k_ac44fd8863 * xi6;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
+    let t_fbbf323598 = t_44ed47d3ff + t_dd8f3d08e1 + t_e683d2b0c1 + t_e844a24b05
+        + t_ea9b564bc8;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_38ed30c7f9 = pre.k_d26a41f2e6 * xi6;
+    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
+    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
+    let t_ed70f382c8 = pre.k_d26a42f2e6 * xi7;
+    let t_e47c8ba246 = t_20c78c1e0c + t_38ed30c7f9 + t_8fc28d1ce3 + t_c0e666dd8b
+        + t_ed70f382c8;
+    let t_298a0d2c4c = pre.k_779b735cf6 * xi6;
+    let t_6a104630ef = pre.k_779b725cf6 * xi7;
+    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
+    let t_698b9a4e68 = t_298a0d2c4c + t_6a104630ef + t_86c9d5b719 + t_abffb0b85d
+        + t_dd79fd8190;
+    let t_86b98f72e7 = pre.k_15fca60c13 * xi7;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
+    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
+    let t_f481c5dd4c = pre.k_15fca50c13 * xi6;
+    let t_6d84b31642 = t_86b98f72e7 + t_89cf42c479 + t_d67a06fa94 + t_f4417cff39
+        + t_f481c5dd4c;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
+    let t_32e806e0a3 = pre.k_71d45af691 * xi7;
+    let t_7a333276ff = pre.k_71d45bf691 * xi6;
+    let t_90b116b188 = pre.k_71d459f691 * xi4;
+    let t_5afd20b34b = t_0d5e288f57 + t_0fe4f15d94 + t_32e806e0a3 + t_7a333276ff
+        + t_90b116b188;
+    let t_2a517d1e5b = pre.k_f12d6d8d91 * xi6;
+    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
+    let t_51a2cc3d2e = pre.k_f12d6e8d91 * xi7;
+    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_cf65759671 = t_2a517d1e5b + t_2e44412a77 + t_51a2cc3d2e + t_9f8798b6b9
+        + t_dbee9a58ad;
+    let t_190b26c84b = pre.k_64ded10da2 * xi7;
+    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
+    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_b917c9994e = pre.k_64ded20da2 * xi6;
+    let t_8fbf4c8532 = t_190b26c84b + t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41
+        + t_b917c9994e;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
+    let t_88c2c70463 = pre.k_282e0e39c0 * xi6;
+    let t_d8ef4a4113 = pre.k_282e0f39c0 * xi7;
+    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
+    let t_f207ae9c57 = t_2948086b4b + t_3aa2b691d6 + t_88c2c70463 + t_d8ef4a4113
+        + t_e3821419bd;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_95164ac3ec = pre.k_fe87149fed * xi7;
+    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
+    let t_e59d328b6b = pre.k_fe87129fed * xi5;
+    let t_f430f1dced = pre.k_fe87139fed * xi6;
+    let t_088ad1dd7f = t_84a277091c + t_95164ac3ec + t_a5bd42b05c + t_e59d328b6b
+        + t_f430f1dced;
+    let t_0ab23765c6 = pre.k_addcb7737e * xi6;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_36ab9e308c = pre.k_addcb9737e * xi4;
+    let t_6151899f68 = pre.k_addcb8737e * xi5;
+    let t_9a3621e06b = pre.k_addcb6737e * xi7;
+    let t_9fceba8076 = t_0ab23765c6 + t_159228a50b + t_36ab9e308c + t_6151899f68
+        + t_9a3621e06b;
+    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
+    let t_3c26d815e6 = pre.k_2782e472b6 * xi6;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_69f5be1a0c = pre.k_2782e572b6 * xi7;
+    let t_768f46e49e = pre.k_2782e672b6 * xi4;
+    let t_d90f9c265f = t_04c7d4b96c + t_3c26d815e6 + t_51fac20eef + t_69f5be1a0c
+        + t_768f46e49e;
+    let t_1948c4d2ad = pre.k_ab7b9f0d1c * xi7;
+    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
+    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
+    let t_94fac35a05 = pre.k_ab7ba00d1c * xi6;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_a14f1ea0ef = t_1948c4d2ad + t_2916b873e1 + t_6bc31f6d6b + t_94fac35a05
+        + t_d55c126845;
+    let t_0f22b2b876 = pre.k_25fe7d5489 * xi7;
+    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
+    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_b4dd17c3f1 = pre.k_25fe7c5489 * xi6;
+    let t_6ee0e80816 = t_0f22b2b876 + t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef
+        + t_b4dd17c3f1;
+    let t_2096ad977a = pre.k_927f9bd8d6 * xi6;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
+    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
+    let t_d5aecb602d = pre.k_927f9ad8d6 * xi7;
+    let t_150a53fc7c = t_2096ad977a + t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a
+        + t_d5aecb602d;
+    let t_11a67c2dc6 = pre.k_06bd8e5fa6 * xi6;
+    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_b7f6fa280b = pre.k_06bd8f5fa6 * xi7;
+    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
+    let t_c998c791f3 = t_11a67c2dc6 + t_146b5f6125 + t_33e13e10b8 + t_b7f6fa280b
+        + t_bb178fb48c;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_43690ae250 = pre.k_8c15727270 * xi4;
+    let t_b7b71efb56 = pre.k_8c15737270 * xi7;
+    let t_ccc6cd9426 = pre.k_8c15747270 * xi6;
+    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
+    let t_82488c7853 = t_175803d8e8 + t_43690ae250 + t_b7b71efb56 + t_ccc6cd9426
+        + t_f5885a1f6d;
+    let t_5a62ab8a4d = pre.k_0c8f3863a8 * xi6;
+    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_d9c3be2d78 = pre.k_0c8f3963a8 * xi7;
+    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
+    let t_aa060426e1 = t_5a62ab8a4d + t_9e43397801 + t_d6509ff84c + t_d9c3be2d78
+        + t_f3a60870ed;
+    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_d092f8408d = pre.k_bf4b7c373c * xi6;
+    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
+    let t_ffdc62ed16 = pre.k_bf4b7b373c * xi7;
+    let t_f3f81454da = t_8e409321d0 + t_ad6c3fa8b3 + t_d092f8408d + t_e5def55aef
+        + t_ffdc62ed16;
+    let t_17b62f26c9 = pre.k_a3e79c6b13 * xi7;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_71a49e8496 = pre.k_a3e79d6b13 * xi6;
+    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
+    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
+    let t_4f13f41c26 = t_17b62f26c9 + t_6d2432e40a + t_71a49e8496 + t_b34dd668ee
+        + t_fb112179ee;
+    let t_12d63b16bb = pre.k_6736d79731 * xi4;
+    let t_2822f2271e = pre.k_6736da9731 * xi7;
+    let t_a7d81a4389 = pre.k_6736d99731 * xi6;
+    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let t_dc46f36c0c = t_12d63b16bb + t_2822f2271e + t_a7d81a4389 + t_c2bbb4bbcc
+        + t_db12fbac09;
+    [
+        t_6b42eb8ea6,
+        t_b9aa76d16c,
+        t_fbbf323598,
+        t_e47c8ba246,
+        t_698b9a4e68,
+        t_6d84b31642,
+        t_5afd20b34b,
+        t_cf65759671,
+        t_8fbf4c8532,
+        t_f207ae9c57,
+        t_088ad1dd7f,
+        t_9fceba8076,
+        t_d90f9c265f,
+        t_a14f1ea0ef,
+        t_6ee0e80816,
+        t_150a53fc7c,
+        t_c998c791f3,
+        t_82488c7853,
+        t_aa060426e1,
+        t_f3f81454da,
+        t_4f13f41c26,
+        t_dc46f36c0c,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[23];
+    let ramp_length = p[24];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
+    ]
+}
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
 ///
 ///Outputs, by index:
@@ -34815,7 +37010,7 @@ pub fn outputs<T: Real>(
 ///- `126`: dr[7]/ddxi6
 ///- `127`: dr[7]/ddxi7
 ///
-///Total ops: 6667 per call (1089 hoisted to `Prepared::new`; 53707 in the expression trees before elimination).
+///Total ops: 6667 per call (1090 hoisted to `Prepared::new`; 53707 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -40029,7 +42224,7 @@ pub fn jacobians<T: Real>(
 ///- `30`: dr[7]/dcontact_a
 ///- `31`: dr[7]/dcontact_d
 ///
-///Total ops: 454 per call (414 hoisted to `Prepared::new`; 810 in the expression trees before elimination).
+///Total ops: 454 per call (413 hoisted to `Prepared::new`; 810 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -40486,235 +42681,243 @@ pub fn input_jacobian<T: Real>(
 ///- `9`: dr[0]/dgirder_arm
 ///- `10`: dr[0]/dramp_modulus
 ///- `11`: dr[0]/dramp_area_moment
-///- `12`: dr[0]/dfriction
-///- `13`: dr[0]/delevation_deg
-///- `14`: dr[0]/dpivot_x
-///- `15`: dr[0]/dpivot_z
-///- `16`: dr[0]/dturret_x
-///- `17`: dr[0]/dturret_z
-///- `18`: dr[0]/dcarriage_z
-///- `19`: dr[0]/dsupport_a
-///- `20`: dr[0]/dsupport_d
-///- `21`: dr[0]/dcm_height
-///- `22`: dr[0]/dramp_support
-///- `23`: dr[0]/dramp_length
-///- `24`: dr[0]/dchassis_pitch_inertia
-///- `25`: dr[0]/dground_damping
-///- `26`: dr[0]/dgirder_damping
-///- `27`: dr[0]/dramp_damping
-///- `28`: dr[0]/driding_mass
-///- `29`: dr[1]/dgravity
-///- `30`: dr[1]/dchassis_mass
-///- `31`: dr[1]/dstabilizer_mass
-///- `32`: dr[1]/dturret_mass
-///- `33`: dr[1]/dcarriage_mass
-///- `34`: dr[1]/dramp_mass_per_length
-///- `35`: dr[1]/drocket_mass
-///- `36`: dr[1]/dground_stiffness
-///- `37`: dr[1]/dgirder_stiffness
-///- `38`: dr[1]/dgirder_arm
-///- `39`: dr[1]/dramp_modulus
-///- `40`: dr[1]/dramp_area_moment
-///- `41`: dr[1]/dfriction
-///- `42`: dr[1]/delevation_deg
-///- `43`: dr[1]/dpivot_x
-///- `44`: dr[1]/dpivot_z
-///- `45`: dr[1]/dturret_x
-///- `46`: dr[1]/dturret_z
-///- `47`: dr[1]/dcarriage_z
-///- `48`: dr[1]/dsupport_a
-///- `49`: dr[1]/dsupport_d
-///- `50`: dr[1]/dcm_height
-///- `51`: dr[1]/dramp_support
-///- `52`: dr[1]/dramp_length
-///- `53`: dr[1]/dchassis_pitch_inertia
-///- `54`: dr[1]/dground_damping
-///- `55`: dr[1]/dgirder_damping
-///- `56`: dr[1]/dramp_damping
-///- `57`: dr[1]/driding_mass
-///- `58`: dr[2]/dgravity
-///- `59`: dr[2]/dchassis_mass
-///- `60`: dr[2]/dstabilizer_mass
-///- `61`: dr[2]/dturret_mass
-///- `62`: dr[2]/dcarriage_mass
-///- `63`: dr[2]/dramp_mass_per_length
-///- `64`: dr[2]/drocket_mass
-///- `65`: dr[2]/dground_stiffness
-///- `66`: dr[2]/dgirder_stiffness
-///- `67`: dr[2]/dgirder_arm
-///- `68`: dr[2]/dramp_modulus
-///- `69`: dr[2]/dramp_area_moment
-///- `70`: dr[2]/dfriction
-///- `71`: dr[2]/delevation_deg
-///- `72`: dr[2]/dpivot_x
-///- `73`: dr[2]/dpivot_z
-///- `74`: dr[2]/dturret_x
-///- `75`: dr[2]/dturret_z
-///- `76`: dr[2]/dcarriage_z
-///- `77`: dr[2]/dsupport_a
-///- `78`: dr[2]/dsupport_d
-///- `79`: dr[2]/dcm_height
-///- `80`: dr[2]/dramp_support
-///- `81`: dr[2]/dramp_length
-///- `82`: dr[2]/dchassis_pitch_inertia
-///- `83`: dr[2]/dground_damping
-///- `84`: dr[2]/dgirder_damping
-///- `85`: dr[2]/dramp_damping
-///- `86`: dr[2]/driding_mass
-///- `87`: dr[3]/dgravity
-///- `88`: dr[3]/dchassis_mass
-///- `89`: dr[3]/dstabilizer_mass
-///- `90`: dr[3]/dturret_mass
-///- `91`: dr[3]/dcarriage_mass
-///- `92`: dr[3]/dramp_mass_per_length
-///- `93`: dr[3]/drocket_mass
-///- `94`: dr[3]/dground_stiffness
-///- `95`: dr[3]/dgirder_stiffness
-///- `96`: dr[3]/dgirder_arm
-///- `97`: dr[3]/dramp_modulus
-///- `98`: dr[3]/dramp_area_moment
-///- `99`: dr[3]/dfriction
-///- `100`: dr[3]/delevation_deg
-///- `101`: dr[3]/dpivot_x
-///- `102`: dr[3]/dpivot_z
-///- `103`: dr[3]/dturret_x
-///- `104`: dr[3]/dturret_z
-///- `105`: dr[3]/dcarriage_z
-///- `106`: dr[3]/dsupport_a
-///- `107`: dr[3]/dsupport_d
-///- `108`: dr[3]/dcm_height
-///- `109`: dr[3]/dramp_support
-///- `110`: dr[3]/dramp_length
-///- `111`: dr[3]/dchassis_pitch_inertia
-///- `112`: dr[3]/dground_damping
-///- `113`: dr[3]/dgirder_damping
-///- `114`: dr[3]/dramp_damping
-///- `115`: dr[3]/driding_mass
-///- `116`: dr[4]/dgravity
-///- `117`: dr[4]/dchassis_mass
-///- `118`: dr[4]/dstabilizer_mass
-///- `119`: dr[4]/dturret_mass
-///- `120`: dr[4]/dcarriage_mass
-///- `121`: dr[4]/dramp_mass_per_length
-///- `122`: dr[4]/drocket_mass
-///- `123`: dr[4]/dground_stiffness
-///- `124`: dr[4]/dgirder_stiffness
-///- `125`: dr[4]/dgirder_arm
-///- `126`: dr[4]/dramp_modulus
-///- `127`: dr[4]/dramp_area_moment
-///- `128`: dr[4]/dfriction
-///- `129`: dr[4]/delevation_deg
-///- `130`: dr[4]/dpivot_x
-///- `131`: dr[4]/dpivot_z
-///- `132`: dr[4]/dturret_x
-///- `133`: dr[4]/dturret_z
-///- `134`: dr[4]/dcarriage_z
-///- `135`: dr[4]/dsupport_a
-///- `136`: dr[4]/dsupport_d
-///- `137`: dr[4]/dcm_height
-///- `138`: dr[4]/dramp_support
-///- `139`: dr[4]/dramp_length
-///- `140`: dr[4]/dchassis_pitch_inertia
-///- `141`: dr[4]/dground_damping
-///- `142`: dr[4]/dgirder_damping
-///- `143`: dr[4]/dramp_damping
-///- `144`: dr[4]/driding_mass
-///- `145`: dr[5]/dgravity
-///- `146`: dr[5]/dchassis_mass
-///- `147`: dr[5]/dstabilizer_mass
-///- `148`: dr[5]/dturret_mass
-///- `149`: dr[5]/dcarriage_mass
-///- `150`: dr[5]/dramp_mass_per_length
-///- `151`: dr[5]/drocket_mass
-///- `152`: dr[5]/dground_stiffness
-///- `153`: dr[5]/dgirder_stiffness
-///- `154`: dr[5]/dgirder_arm
-///- `155`: dr[5]/dramp_modulus
-///- `156`: dr[5]/dramp_area_moment
-///- `157`: dr[5]/dfriction
-///- `158`: dr[5]/delevation_deg
-///- `159`: dr[5]/dpivot_x
-///- `160`: dr[5]/dpivot_z
-///- `161`: dr[5]/dturret_x
-///- `162`: dr[5]/dturret_z
-///- `163`: dr[5]/dcarriage_z
-///- `164`: dr[5]/dsupport_a
-///- `165`: dr[5]/dsupport_d
-///- `166`: dr[5]/dcm_height
-///- `167`: dr[5]/dramp_support
-///- `168`: dr[5]/dramp_length
-///- `169`: dr[5]/dchassis_pitch_inertia
-///- `170`: dr[5]/dground_damping
-///- `171`: dr[5]/dgirder_damping
-///- `172`: dr[5]/dramp_damping
-///- `173`: dr[5]/driding_mass
-///- `174`: dr[6]/dgravity
-///- `175`: dr[6]/dchassis_mass
-///- `176`: dr[6]/dstabilizer_mass
-///- `177`: dr[6]/dturret_mass
-///- `178`: dr[6]/dcarriage_mass
-///- `179`: dr[6]/dramp_mass_per_length
-///- `180`: dr[6]/drocket_mass
-///- `181`: dr[6]/dground_stiffness
-///- `182`: dr[6]/dgirder_stiffness
-///- `183`: dr[6]/dgirder_arm
-///- `184`: dr[6]/dramp_modulus
-///- `185`: dr[6]/dramp_area_moment
-///- `186`: dr[6]/dfriction
-///- `187`: dr[6]/delevation_deg
-///- `188`: dr[6]/dpivot_x
-///- `189`: dr[6]/dpivot_z
-///- `190`: dr[6]/dturret_x
-///- `191`: dr[6]/dturret_z
-///- `192`: dr[6]/dcarriage_z
-///- `193`: dr[6]/dsupport_a
-///- `194`: dr[6]/dsupport_d
-///- `195`: dr[6]/dcm_height
-///- `196`: dr[6]/dramp_support
-///- `197`: dr[6]/dramp_length
-///- `198`: dr[6]/dchassis_pitch_inertia
-///- `199`: dr[6]/dground_damping
-///- `200`: dr[6]/dgirder_damping
-///- `201`: dr[6]/dramp_damping
-///- `202`: dr[6]/driding_mass
-///- `203`: dr[7]/dgravity
-///- `204`: dr[7]/dchassis_mass
-///- `205`: dr[7]/dstabilizer_mass
-///- `206`: dr[7]/dturret_mass
-///- `207`: dr[7]/dcarriage_mass
-///- `208`: dr[7]/dramp_mass_per_length
-///- `209`: dr[7]/drocket_mass
-///- `210`: dr[7]/dground_stiffness
-///- `211`: dr[7]/dgirder_stiffness
-///- `212`: dr[7]/dgirder_arm
-///- `213`: dr[7]/dramp_modulus
-///- `214`: dr[7]/dramp_area_moment
-///- `215`: dr[7]/dfriction
-///- `216`: dr[7]/delevation_deg
-///- `217`: dr[7]/dpivot_x
-///- `218`: dr[7]/dpivot_z
-///- `219`: dr[7]/dturret_x
-///- `220`: dr[7]/dturret_z
-///- `221`: dr[7]/dcarriage_z
-///- `222`: dr[7]/dsupport_a
-///- `223`: dr[7]/dsupport_d
-///- `224`: dr[7]/dcm_height
-///- `225`: dr[7]/dramp_support
-///- `226`: dr[7]/dramp_length
-///- `227`: dr[7]/dchassis_pitch_inertia
-///- `228`: dr[7]/dground_damping
-///- `229`: dr[7]/dgirder_damping
-///- `230`: dr[7]/dramp_damping
-///- `231`: dr[7]/driding_mass
+///- `12`: dr[0]/dramp_section_modulus
+///- `13`: dr[0]/dfriction
+///- `14`: dr[0]/delevation_deg
+///- `15`: dr[0]/dpivot_x
+///- `16`: dr[0]/dpivot_z
+///- `17`: dr[0]/dturret_x
+///- `18`: dr[0]/dturret_z
+///- `19`: dr[0]/dcarriage_z
+///- `20`: dr[0]/dsupport_a
+///- `21`: dr[0]/dsupport_d
+///- `22`: dr[0]/dcm_height
+///- `23`: dr[0]/dramp_support
+///- `24`: dr[0]/dramp_length
+///- `25`: dr[0]/dchassis_pitch_inertia
+///- `26`: dr[0]/dground_damping
+///- `27`: dr[0]/dgirder_damping
+///- `28`: dr[0]/dramp_damping
+///- `29`: dr[0]/driding_mass
+///- `30`: dr[1]/dgravity
+///- `31`: dr[1]/dchassis_mass
+///- `32`: dr[1]/dstabilizer_mass
+///- `33`: dr[1]/dturret_mass
+///- `34`: dr[1]/dcarriage_mass
+///- `35`: dr[1]/dramp_mass_per_length
+///- `36`: dr[1]/drocket_mass
+///- `37`: dr[1]/dground_stiffness
+///- `38`: dr[1]/dgirder_stiffness
+///- `39`: dr[1]/dgirder_arm
+///- `40`: dr[1]/dramp_modulus
+///- `41`: dr[1]/dramp_area_moment
+///- `42`: dr[1]/dramp_section_modulus
+///- `43`: dr[1]/dfriction
+///- `44`: dr[1]/delevation_deg
+///- `45`: dr[1]/dpivot_x
+///- `46`: dr[1]/dpivot_z
+///- `47`: dr[1]/dturret_x
+///- `48`: dr[1]/dturret_z
+///- `49`: dr[1]/dcarriage_z
+///- `50`: dr[1]/dsupport_a
+///- `51`: dr[1]/dsupport_d
+///- `52`: dr[1]/dcm_height
+///- `53`: dr[1]/dramp_support
+///- `54`: dr[1]/dramp_length
+///- `55`: dr[1]/dchassis_pitch_inertia
+///- `56`: dr[1]/dground_damping
+///- `57`: dr[1]/dgirder_damping
+///- `58`: dr[1]/dramp_damping
+///- `59`: dr[1]/driding_mass
+///- `60`: dr[2]/dgravity
+///- `61`: dr[2]/dchassis_mass
+///- `62`: dr[2]/dstabilizer_mass
+///- `63`: dr[2]/dturret_mass
+///- `64`: dr[2]/dcarriage_mass
+///- `65`: dr[2]/dramp_mass_per_length
+///- `66`: dr[2]/drocket_mass
+///- `67`: dr[2]/dground_stiffness
+///- `68`: dr[2]/dgirder_stiffness
+///- `69`: dr[2]/dgirder_arm
+///- `70`: dr[2]/dramp_modulus
+///- `71`: dr[2]/dramp_area_moment
+///- `72`: dr[2]/dramp_section_modulus
+///- `73`: dr[2]/dfriction
+///- `74`: dr[2]/delevation_deg
+///- `75`: dr[2]/dpivot_x
+///- `76`: dr[2]/dpivot_z
+///- `77`: dr[2]/dturret_x
+///- `78`: dr[2]/dturret_z
+///- `79`: dr[2]/dcarriage_z
+///- `80`: dr[2]/dsupport_a
+///- `81`: dr[2]/dsupport_d
+///- `82`: dr[2]/dcm_height
+///- `83`: dr[2]/dramp_support
+///- `84`: dr[2]/dramp_length
+///- `85`: dr[2]/dchassis_pitch_inertia
+///- `86`: dr[2]/dground_damping
+///- `87`: dr[2]/dgirder_damping
+///- `88`: dr[2]/dramp_damping
+///- `89`: dr[2]/driding_mass
+///- `90`: dr[3]/dgravity
+///- `91`: dr[3]/dchassis_mass
+///- `92`: dr[3]/dstabilizer_mass
+///- `93`: dr[3]/dturret_mass
+///- `94`: dr[3]/dcarriage_mass
+///- `95`: dr[3]/dramp_mass_per_length
+///- `96`: dr[3]/drocket_mass
+///- `97`: dr[3]/dground_stiffness
+///- `98`: dr[3]/dgirder_stiffness
+///- `99`: dr[3]/dgirder_arm
+///- `100`: dr[3]/dramp_modulus
+///- `101`: dr[3]/dramp_area_moment
+///- `102`: dr[3]/dramp_section_modulus
+///- `103`: dr[3]/dfriction
+///- `104`: dr[3]/delevation_deg
+///- `105`: dr[3]/dpivot_x
+///- `106`: dr[3]/dpivot_z
+///- `107`: dr[3]/dturret_x
+///- `108`: dr[3]/dturret_z
+///- `109`: dr[3]/dcarriage_z
+///- `110`: dr[3]/dsupport_a
+///- `111`: dr[3]/dsupport_d
+///- `112`: dr[3]/dcm_height
+///- `113`: dr[3]/dramp_support
+///- `114`: dr[3]/dramp_length
+///- `115`: dr[3]/dchassis_pitch_inertia
+///- `116`: dr[3]/dground_damping
+///- `117`: dr[3]/dgirder_damping
+///- `118`: dr[3]/dramp_damping
+///- `119`: dr[3]/driding_mass
+///- `120`: dr[4]/dgravity
+///- `121`: dr[4]/dchassis_mass
+///- `122`: dr[4]/dstabilizer_mass
+///- `123`: dr[4]/dturret_mass
+///- `124`: dr[4]/dcarriage_mass
+///- `125`: dr[4]/dramp_mass_per_length
+///- `126`: dr[4]/drocket_mass
+///- `127`: dr[4]/dground_stiffness
+///- `128`: dr[4]/dgirder_stiffness
+///- `129`: dr[4]/dgirder_arm
+///- `130`: dr[4]/dramp_modulus
+///- `131`: dr[4]/dramp_area_moment
+///- `132`: dr[4]/dramp_section_modulus
+///- `133`: dr[4]/dfriction
+///- `134`: dr[4]/delevation_deg
+///- `135`: dr[4]/dpivot_x
+///- `136`: dr[4]/dpivot_z
+///- `137`: dr[4]/dturret_x
+///- `138`: dr[4]/dturret_z
+///- `139`: dr[4]/dcarriage_z
+///- `140`: dr[4]/dsupport_a
+///- `141`: dr[4]/dsupport_d
+///- `142`: dr[4]/dcm_height
+///- `143`: dr[4]/dramp_support
+///- `144`: dr[4]/dramp_length
+///- `145`: dr[4]/dchassis_pitch_inertia
+///- `146`: dr[4]/dground_damping
+///- `147`: dr[4]/dgirder_damping
+///- `148`: dr[4]/dramp_damping
+///- `149`: dr[4]/driding_mass
+///- `150`: dr[5]/dgravity
+///- `151`: dr[5]/dchassis_mass
+///- `152`: dr[5]/dstabilizer_mass
+///- `153`: dr[5]/dturret_mass
+///- `154`: dr[5]/dcarriage_mass
+///- `155`: dr[5]/dramp_mass_per_length
+///- `156`: dr[5]/drocket_mass
+///- `157`: dr[5]/dground_stiffness
+///- `158`: dr[5]/dgirder_stiffness
+///- `159`: dr[5]/dgirder_arm
+///- `160`: dr[5]/dramp_modulus
+///- `161`: dr[5]/dramp_area_moment
+///- `162`: dr[5]/dramp_section_modulus
+///- `163`: dr[5]/dfriction
+///- `164`: dr[5]/delevation_deg
+///- `165`: dr[5]/dpivot_x
+///- `166`: dr[5]/dpivot_z
+///- `167`: dr[5]/dturret_x
+///- `168`: dr[5]/dturret_z
+///- `169`: dr[5]/dcarriage_z
+///- `170`: dr[5]/dsupport_a
+///- `171`: dr[5]/dsupport_d
+///- `172`: dr[5]/dcm_height
+///- `173`: dr[5]/dramp_support
+///- `174`: dr[5]/dramp_length
+///- `175`: dr[5]/dchassis_pitch_inertia
+///- `176`: dr[5]/dground_damping
+///- `177`: dr[5]/dgirder_damping
+///- `178`: dr[5]/dramp_damping
+///- `179`: dr[5]/driding_mass
+///- `180`: dr[6]/dgravity
+///- `181`: dr[6]/dchassis_mass
+///- `182`: dr[6]/dstabilizer_mass
+///- `183`: dr[6]/dturret_mass
+///- `184`: dr[6]/dcarriage_mass
+///- `185`: dr[6]/dramp_mass_per_length
+///- `186`: dr[6]/drocket_mass
+///- `187`: dr[6]/dground_stiffness
+///- `188`: dr[6]/dgirder_stiffness
+///- `189`: dr[6]/dgirder_arm
+///- `190`: dr[6]/dramp_modulus
+///- `191`: dr[6]/dramp_area_moment
+///- `192`: dr[6]/dramp_section_modulus
+///- `193`: dr[6]/dfriction
+///- `194`: dr[6]/delevation_deg
+///- `195`: dr[6]/dpivot_x
+///- `196`: dr[6]/dpivot_z
+///- `197`: dr[6]/dturret_x
+///- `198`: dr[6]/dturret_z
+///- `199`: dr[6]/dcarriage_z
+///- `200`: dr[6]/dsupport_a
+///- `201`: dr[6]/dsupport_d
+///- `202`: dr[6]/dcm_height
+///- `203`: dr[6]/dramp_support
+///- `204`: dr[6]/dramp_length
+///- `205`: dr[6]/dchassis_pitch_inertia
+///- `206`: dr[6]/dground_damping
+///- `207`: dr[6]/dgirder_damping
+///- `208`: dr[6]/dramp_damping
+///- `209`: dr[6]/driding_mass
+///- `210`: dr[7]/dgravity
+///- `211`: dr[7]/dchassis_mass
+///- `212`: dr[7]/dstabilizer_mass
+///- `213`: dr[7]/dturret_mass
+///- `214`: dr[7]/dcarriage_mass
+///- `215`: dr[7]/dramp_mass_per_length
+///- `216`: dr[7]/drocket_mass
+///- `217`: dr[7]/dground_stiffness
+///- `218`: dr[7]/dgirder_stiffness
+///- `219`: dr[7]/dgirder_arm
+///- `220`: dr[7]/dramp_modulus
+///- `221`: dr[7]/dramp_area_moment
+///- `222`: dr[7]/dramp_section_modulus
+///- `223`: dr[7]/dfriction
+///- `224`: dr[7]/delevation_deg
+///- `225`: dr[7]/dpivot_x
+///- `226`: dr[7]/dpivot_z
+///- `227`: dr[7]/dturret_x
+///- `228`: dr[7]/dturret_z
+///- `229`: dr[7]/dcarriage_z
+///- `230`: dr[7]/dsupport_a
+///- `231`: dr[7]/dsupport_d
+///- `232`: dr[7]/dcm_height
+///- `233`: dr[7]/dramp_support
+///- `234`: dr[7]/dramp_length
+///- `235`: dr[7]/dchassis_pitch_inertia
+///- `236`: dr[7]/dground_damping
+///- `237`: dr[7]/dgirder_damping
+///- `238`: dr[7]/dramp_damping
+///- `239`: dr[7]/driding_mass
 ///
-///Total ops: 10287 per call (3217 hoisted to `Prepared::new`; 71829 in the expression trees before elimination).
+///Total ops: 10287 per call (3218 hoisted to `Prepared::new`; 71829 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 232] {
+) -> [T; 240] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi2 = q[2];
@@ -48574,6 +50777,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_95966cd9d0,
         t_66eb86146f,
         T::c(0.0),
@@ -48602,6 +50806,7 @@ pub fn parameter_jacobian<T: Real>(
         t_91518b3bdb,
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_8dda0bfb66,
         t_adc201bc8f,
         t_c152343679,
@@ -48626,6 +50831,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_34dc337bc1,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -48660,6 +50866,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_3b2d93c14b,
         t_2d9fc33a54,
+        T::c(0.0),
         t_75f0df8c0d,
         t_6e8c8fb605,
         t_b58d7a33bb,
@@ -48689,6 +50896,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_e4d06c7af5,
         t_d5ae029446,
+        T::c(0.0),
         t_ad9e246b3a,
         t_42af3f63a2,
         t_cc3d461308,
@@ -48718,6 +50926,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_9894617c1a,
         t_56487cab1c,
+        T::c(0.0),
         t_09d7713d86,
         t_70385f9e43,
         t_1c6f6f5cdb,
@@ -48747,6 +50956,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_b9e994e910,
         t_3755bc8e99,
+        T::c(0.0),
         t_fefc350919,
         t_274ac2cca7,
         t_153050cfb9,
@@ -48776,6 +50986,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_3035e089d9,
         t_a9ec14cde1,
+        T::c(0.0),
         t_50ccf08a8c,
         t_657e3f3c72,
         t_79bf6559f2,
@@ -49409,350 +51620,362 @@ pub fn output_jacobian<T: Real>(
 ///- `9`: d(ground_compression_a)/dgirder_arm
 ///- `10`: d(ground_compression_a)/dramp_modulus
 ///- `11`: d(ground_compression_a)/dramp_area_moment
-///- `12`: d(ground_compression_a)/dfriction
-///- `13`: d(ground_compression_a)/delevation_deg
-///- `14`: d(ground_compression_a)/dpivot_x
-///- `15`: d(ground_compression_a)/dpivot_z
-///- `16`: d(ground_compression_a)/dturret_x
-///- `17`: d(ground_compression_a)/dturret_z
-///- `18`: d(ground_compression_a)/dcarriage_z
-///- `19`: d(ground_compression_a)/dsupport_a
-///- `20`: d(ground_compression_a)/dsupport_d
-///- `21`: d(ground_compression_a)/dcm_height
-///- `22`: d(ground_compression_a)/dramp_support
-///- `23`: d(ground_compression_a)/dramp_length
-///- `24`: d(ground_compression_a)/dchassis_pitch_inertia
-///- `25`: d(ground_compression_a)/dground_damping
-///- `26`: d(ground_compression_a)/dgirder_damping
-///- `27`: d(ground_compression_a)/dramp_damping
-///- `28`: d(ground_compression_a)/driding_mass
-///- `29`: d(ground_compression_d)/dgravity
-///- `30`: d(ground_compression_d)/dchassis_mass
-///- `31`: d(ground_compression_d)/dstabilizer_mass
-///- `32`: d(ground_compression_d)/dturret_mass
-///- `33`: d(ground_compression_d)/dcarriage_mass
-///- `34`: d(ground_compression_d)/dramp_mass_per_length
-///- `35`: d(ground_compression_d)/drocket_mass
-///- `36`: d(ground_compression_d)/dground_stiffness
-///- `37`: d(ground_compression_d)/dgirder_stiffness
-///- `38`: d(ground_compression_d)/dgirder_arm
-///- `39`: d(ground_compression_d)/dramp_modulus
-///- `40`: d(ground_compression_d)/dramp_area_moment
-///- `41`: d(ground_compression_d)/dfriction
-///- `42`: d(ground_compression_d)/delevation_deg
-///- `43`: d(ground_compression_d)/dpivot_x
-///- `44`: d(ground_compression_d)/dpivot_z
-///- `45`: d(ground_compression_d)/dturret_x
-///- `46`: d(ground_compression_d)/dturret_z
-///- `47`: d(ground_compression_d)/dcarriage_z
-///- `48`: d(ground_compression_d)/dsupport_a
-///- `49`: d(ground_compression_d)/dsupport_d
-///- `50`: d(ground_compression_d)/dcm_height
-///- `51`: d(ground_compression_d)/dramp_support
-///- `52`: d(ground_compression_d)/dramp_length
-///- `53`: d(ground_compression_d)/dchassis_pitch_inertia
-///- `54`: d(ground_compression_d)/dground_damping
-///- `55`: d(ground_compression_d)/dgirder_damping
-///- `56`: d(ground_compression_d)/dramp_damping
-///- `57`: d(ground_compression_d)/driding_mass
-///- `58`: d(tip_deflection)/dgravity
-///- `59`: d(tip_deflection)/dchassis_mass
-///- `60`: d(tip_deflection)/dstabilizer_mass
-///- `61`: d(tip_deflection)/dturret_mass
-///- `62`: d(tip_deflection)/dcarriage_mass
-///- `63`: d(tip_deflection)/dramp_mass_per_length
-///- `64`: d(tip_deflection)/drocket_mass
-///- `65`: d(tip_deflection)/dground_stiffness
-///- `66`: d(tip_deflection)/dgirder_stiffness
-///- `67`: d(tip_deflection)/dgirder_arm
-///- `68`: d(tip_deflection)/dramp_modulus
-///- `69`: d(tip_deflection)/dramp_area_moment
-///- `70`: d(tip_deflection)/dfriction
-///- `71`: d(tip_deflection)/delevation_deg
-///- `72`: d(tip_deflection)/dpivot_x
-///- `73`: d(tip_deflection)/dpivot_z
-///- `74`: d(tip_deflection)/dturret_x
-///- `75`: d(tip_deflection)/dturret_z
-///- `76`: d(tip_deflection)/dcarriage_z
-///- `77`: d(tip_deflection)/dsupport_a
-///- `78`: d(tip_deflection)/dsupport_d
-///- `79`: d(tip_deflection)/dcm_height
-///- `80`: d(tip_deflection)/dramp_support
-///- `81`: d(tip_deflection)/dramp_length
-///- `82`: d(tip_deflection)/dchassis_pitch_inertia
-///- `83`: d(tip_deflection)/dground_damping
-///- `84`: d(tip_deflection)/dgirder_damping
-///- `85`: d(tip_deflection)/dramp_damping
-///- `86`: d(tip_deflection)/driding_mass
-///- `87`: d(tip_direction)/dgravity
-///- `88`: d(tip_direction)/dchassis_mass
-///- `89`: d(tip_direction)/dstabilizer_mass
-///- `90`: d(tip_direction)/dturret_mass
-///- `91`: d(tip_direction)/dcarriage_mass
-///- `92`: d(tip_direction)/dramp_mass_per_length
-///- `93`: d(tip_direction)/drocket_mass
-///- `94`: d(tip_direction)/dground_stiffness
-///- `95`: d(tip_direction)/dgirder_stiffness
-///- `96`: d(tip_direction)/dgirder_arm
-///- `97`: d(tip_direction)/dramp_modulus
-///- `98`: d(tip_direction)/dramp_area_moment
-///- `99`: d(tip_direction)/dfriction
-///- `100`: d(tip_direction)/delevation_deg
-///- `101`: d(tip_direction)/dpivot_x
-///- `102`: d(tip_direction)/dpivot_z
-///- `103`: d(tip_direction)/dturret_x
-///- `104`: d(tip_direction)/dturret_z
-///- `105`: d(tip_direction)/dcarriage_z
-///- `106`: d(tip_direction)/dsupport_a
-///- `107`: d(tip_direction)/dsupport_d
-///- `108`: d(tip_direction)/dcm_height
-///- `109`: d(tip_direction)/dramp_support
-///- `110`: d(tip_direction)/dramp_length
-///- `111`: d(tip_direction)/dchassis_pitch_inertia
-///- `112`: d(tip_direction)/dground_damping
-///- `113`: d(tip_direction)/dgirder_damping
-///- `114`: d(tip_direction)/dramp_damping
-///- `115`: d(tip_direction)/driding_mass
-///- `116`: d(rocket_x)/dgravity
-///- `117`: d(rocket_x)/dchassis_mass
-///- `118`: d(rocket_x)/dstabilizer_mass
-///- `119`: d(rocket_x)/dturret_mass
-///- `120`: d(rocket_x)/dcarriage_mass
-///- `121`: d(rocket_x)/dramp_mass_per_length
-///- `122`: d(rocket_x)/drocket_mass
-///- `123`: d(rocket_x)/dground_stiffness
-///- `124`: d(rocket_x)/dgirder_stiffness
-///- `125`: d(rocket_x)/dgirder_arm
-///- `126`: d(rocket_x)/dramp_modulus
-///- `127`: d(rocket_x)/dramp_area_moment
-///- `128`: d(rocket_x)/dfriction
-///- `129`: d(rocket_x)/delevation_deg
-///- `130`: d(rocket_x)/dpivot_x
-///- `131`: d(rocket_x)/dpivot_z
-///- `132`: d(rocket_x)/dturret_x
-///- `133`: d(rocket_x)/dturret_z
-///- `134`: d(rocket_x)/dcarriage_z
-///- `135`: d(rocket_x)/dsupport_a
-///- `136`: d(rocket_x)/dsupport_d
-///- `137`: d(rocket_x)/dcm_height
-///- `138`: d(rocket_x)/dramp_support
-///- `139`: d(rocket_x)/dramp_length
-///- `140`: d(rocket_x)/dchassis_pitch_inertia
-///- `141`: d(rocket_x)/dground_damping
-///- `142`: d(rocket_x)/dgirder_damping
-///- `143`: d(rocket_x)/dramp_damping
-///- `144`: d(rocket_x)/driding_mass
-///- `145`: d(rocket_z)/dgravity
-///- `146`: d(rocket_z)/dchassis_mass
-///- `147`: d(rocket_z)/dstabilizer_mass
-///- `148`: d(rocket_z)/dturret_mass
-///- `149`: d(rocket_z)/dcarriage_mass
-///- `150`: d(rocket_z)/dramp_mass_per_length
-///- `151`: d(rocket_z)/drocket_mass
-///- `152`: d(rocket_z)/dground_stiffness
-///- `153`: d(rocket_z)/dgirder_stiffness
-///- `154`: d(rocket_z)/dgirder_arm
-///- `155`: d(rocket_z)/dramp_modulus
-///- `156`: d(rocket_z)/dramp_area_moment
-///- `157`: d(rocket_z)/dfriction
-///- `158`: d(rocket_z)/delevation_deg
-///- `159`: d(rocket_z)/dpivot_x
-///- `160`: d(rocket_z)/dpivot_z
-///- `161`: d(rocket_z)/dturret_x
-///- `162`: d(rocket_z)/dturret_z
-///- `163`: d(rocket_z)/dcarriage_z
-///- `164`: d(rocket_z)/dsupport_a
-///- `165`: d(rocket_z)/dsupport_d
-///- `166`: d(rocket_z)/dcm_height
-///- `167`: d(rocket_z)/dramp_support
-///- `168`: d(rocket_z)/dramp_length
-///- `169`: d(rocket_z)/dchassis_pitch_inertia
-///- `170`: d(rocket_z)/dground_damping
-///- `171`: d(rocket_z)/dgirder_damping
-///- `172`: d(rocket_z)/dramp_damping
-///- `173`: d(rocket_z)/driding_mass
-///- `174`: d(d/dt ground_compression_a)/dgravity
-///- `175`: d(d/dt ground_compression_a)/dchassis_mass
-///- `176`: d(d/dt ground_compression_a)/dstabilizer_mass
-///- `177`: d(d/dt ground_compression_a)/dturret_mass
-///- `178`: d(d/dt ground_compression_a)/dcarriage_mass
-///- `179`: d(d/dt ground_compression_a)/dramp_mass_per_length
-///- `180`: d(d/dt ground_compression_a)/drocket_mass
-///- `181`: d(d/dt ground_compression_a)/dground_stiffness
-///- `182`: d(d/dt ground_compression_a)/dgirder_stiffness
-///- `183`: d(d/dt ground_compression_a)/dgirder_arm
-///- `184`: d(d/dt ground_compression_a)/dramp_modulus
-///- `185`: d(d/dt ground_compression_a)/dramp_area_moment
-///- `186`: d(d/dt ground_compression_a)/dfriction
-///- `187`: d(d/dt ground_compression_a)/delevation_deg
-///- `188`: d(d/dt ground_compression_a)/dpivot_x
-///- `189`: d(d/dt ground_compression_a)/dpivot_z
-///- `190`: d(d/dt ground_compression_a)/dturret_x
-///- `191`: d(d/dt ground_compression_a)/dturret_z
-///- `192`: d(d/dt ground_compression_a)/dcarriage_z
-///- `193`: d(d/dt ground_compression_a)/dsupport_a
-///- `194`: d(d/dt ground_compression_a)/dsupport_d
-///- `195`: d(d/dt ground_compression_a)/dcm_height
-///- `196`: d(d/dt ground_compression_a)/dramp_support
-///- `197`: d(d/dt ground_compression_a)/dramp_length
-///- `198`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
-///- `199`: d(d/dt ground_compression_a)/dground_damping
-///- `200`: d(d/dt ground_compression_a)/dgirder_damping
-///- `201`: d(d/dt ground_compression_a)/dramp_damping
-///- `202`: d(d/dt ground_compression_a)/driding_mass
-///- `203`: d(d/dt ground_compression_d)/dgravity
-///- `204`: d(d/dt ground_compression_d)/dchassis_mass
-///- `205`: d(d/dt ground_compression_d)/dstabilizer_mass
-///- `206`: d(d/dt ground_compression_d)/dturret_mass
-///- `207`: d(d/dt ground_compression_d)/dcarriage_mass
-///- `208`: d(d/dt ground_compression_d)/dramp_mass_per_length
-///- `209`: d(d/dt ground_compression_d)/drocket_mass
-///- `210`: d(d/dt ground_compression_d)/dground_stiffness
-///- `211`: d(d/dt ground_compression_d)/dgirder_stiffness
-///- `212`: d(d/dt ground_compression_d)/dgirder_arm
-///- `213`: d(d/dt ground_compression_d)/dramp_modulus
-///- `214`: d(d/dt ground_compression_d)/dramp_area_moment
-///- `215`: d(d/dt ground_compression_d)/dfriction
-///- `216`: d(d/dt ground_compression_d)/delevation_deg
-///- `217`: d(d/dt ground_compression_d)/dpivot_x
-///- `218`: d(d/dt ground_compression_d)/dpivot_z
-///- `219`: d(d/dt ground_compression_d)/dturret_x
-///- `220`: d(d/dt ground_compression_d)/dturret_z
-///- `221`: d(d/dt ground_compression_d)/dcarriage_z
-///- `222`: d(d/dt ground_compression_d)/dsupport_a
-///- `223`: d(d/dt ground_compression_d)/dsupport_d
-///- `224`: d(d/dt ground_compression_d)/dcm_height
-///- `225`: d(d/dt ground_compression_d)/dramp_support
-///- `226`: d(d/dt ground_compression_d)/dramp_length
-///- `227`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
-///- `228`: d(d/dt ground_compression_d)/dground_damping
-///- `229`: d(d/dt ground_compression_d)/dgirder_damping
-///- `230`: d(d/dt ground_compression_d)/dramp_damping
-///- `231`: d(d/dt ground_compression_d)/driding_mass
-///- `232`: d(d/dt tip_deflection)/dgravity
-///- `233`: d(d/dt tip_deflection)/dchassis_mass
-///- `234`: d(d/dt tip_deflection)/dstabilizer_mass
-///- `235`: d(d/dt tip_deflection)/dturret_mass
-///- `236`: d(d/dt tip_deflection)/dcarriage_mass
-///- `237`: d(d/dt tip_deflection)/dramp_mass_per_length
-///- `238`: d(d/dt tip_deflection)/drocket_mass
-///- `239`: d(d/dt tip_deflection)/dground_stiffness
-///- `240`: d(d/dt tip_deflection)/dgirder_stiffness
-///- `241`: d(d/dt tip_deflection)/dgirder_arm
-///- `242`: d(d/dt tip_deflection)/dramp_modulus
-///- `243`: d(d/dt tip_deflection)/dramp_area_moment
-///- `244`: d(d/dt tip_deflection)/dfriction
-///- `245`: d(d/dt tip_deflection)/delevation_deg
-///- `246`: d(d/dt tip_deflection)/dpivot_x
-///- `247`: d(d/dt tip_deflection)/dpivot_z
-///- `248`: d(d/dt tip_deflection)/dturret_x
-///- `249`: d(d/dt tip_deflection)/dturret_z
-///- `250`: d(d/dt tip_deflection)/dcarriage_z
-///- `251`: d(d/dt tip_deflection)/dsupport_a
-///- `252`: d(d/dt tip_deflection)/dsupport_d
-///- `253`: d(d/dt tip_deflection)/dcm_height
-///- `254`: d(d/dt tip_deflection)/dramp_support
-///- `255`: d(d/dt tip_deflection)/dramp_length
-///- `256`: d(d/dt tip_deflection)/dchassis_pitch_inertia
-///- `257`: d(d/dt tip_deflection)/dground_damping
-///- `258`: d(d/dt tip_deflection)/dgirder_damping
-///- `259`: d(d/dt tip_deflection)/dramp_damping
-///- `260`: d(d/dt tip_deflection)/driding_mass
-///- `261`: d(d/dt tip_direction)/dgravity
-///- `262`: d(d/dt tip_direction)/dchassis_mass
-///- `263`: d(d/dt tip_direction)/dstabilizer_mass
-///- `264`: d(d/dt tip_direction)/dturret_mass
-///- `265`: d(d/dt tip_direction)/dcarriage_mass
-///- `266`: d(d/dt tip_direction)/dramp_mass_per_length
-///- `267`: d(d/dt tip_direction)/drocket_mass
-///- `268`: d(d/dt tip_direction)/dground_stiffness
-///- `269`: d(d/dt tip_direction)/dgirder_stiffness
-///- `270`: d(d/dt tip_direction)/dgirder_arm
-///- `271`: d(d/dt tip_direction)/dramp_modulus
-///- `272`: d(d/dt tip_direction)/dramp_area_moment
-///- `273`: d(d/dt tip_direction)/dfriction
-///- `274`: d(d/dt tip_direction)/delevation_deg
-///- `275`: d(d/dt tip_direction)/dpivot_x
-///- `276`: d(d/dt tip_direction)/dpivot_z
-///- `277`: d(d/dt tip_direction)/dturret_x
-///- `278`: d(d/dt tip_direction)/dturret_z
-///- `279`: d(d/dt tip_direction)/dcarriage_z
-///- `280`: d(d/dt tip_direction)/dsupport_a
-///- `281`: d(d/dt tip_direction)/dsupport_d
-///- `282`: d(d/dt tip_direction)/dcm_height
-///- `283`: d(d/dt tip_direction)/dramp_support
-///- `284`: d(d/dt tip_direction)/dramp_length
-///- `285`: d(d/dt tip_direction)/dchassis_pitch_inertia
-///- `286`: d(d/dt tip_direction)/dground_damping
-///- `287`: d(d/dt tip_direction)/dgirder_damping
-///- `288`: d(d/dt tip_direction)/dramp_damping
-///- `289`: d(d/dt tip_direction)/driding_mass
-///- `290`: d(d/dt rocket_x)/dgravity
-///- `291`: d(d/dt rocket_x)/dchassis_mass
-///- `292`: d(d/dt rocket_x)/dstabilizer_mass
-///- `293`: d(d/dt rocket_x)/dturret_mass
-///- `294`: d(d/dt rocket_x)/dcarriage_mass
-///- `295`: d(d/dt rocket_x)/dramp_mass_per_length
-///- `296`: d(d/dt rocket_x)/drocket_mass
-///- `297`: d(d/dt rocket_x)/dground_stiffness
-///- `298`: d(d/dt rocket_x)/dgirder_stiffness
-///- `299`: d(d/dt rocket_x)/dgirder_arm
-///- `300`: d(d/dt rocket_x)/dramp_modulus
-///- `301`: d(d/dt rocket_x)/dramp_area_moment
-///- `302`: d(d/dt rocket_x)/dfriction
-///- `303`: d(d/dt rocket_x)/delevation_deg
-///- `304`: d(d/dt rocket_x)/dpivot_x
-///- `305`: d(d/dt rocket_x)/dpivot_z
-///- `306`: d(d/dt rocket_x)/dturret_x
-///- `307`: d(d/dt rocket_x)/dturret_z
-///- `308`: d(d/dt rocket_x)/dcarriage_z
-///- `309`: d(d/dt rocket_x)/dsupport_a
-///- `310`: d(d/dt rocket_x)/dsupport_d
-///- `311`: d(d/dt rocket_x)/dcm_height
-///- `312`: d(d/dt rocket_x)/dramp_support
-///- `313`: d(d/dt rocket_x)/dramp_length
-///- `314`: d(d/dt rocket_x)/dchassis_pitch_inertia
-///- `315`: d(d/dt rocket_x)/dground_damping
-///- `316`: d(d/dt rocket_x)/dgirder_damping
-///- `317`: d(d/dt rocket_x)/dramp_damping
-///- `318`: d(d/dt rocket_x)/driding_mass
-///- `319`: d(d/dt rocket_z)/dgravity
-///- `320`: d(d/dt rocket_z)/dchassis_mass
-///- `321`: d(d/dt rocket_z)/dstabilizer_mass
-///- `322`: d(d/dt rocket_z)/dturret_mass
-///- `323`: d(d/dt rocket_z)/dcarriage_mass
-///- `324`: d(d/dt rocket_z)/dramp_mass_per_length
-///- `325`: d(d/dt rocket_z)/drocket_mass
-///- `326`: d(d/dt rocket_z)/dground_stiffness
-///- `327`: d(d/dt rocket_z)/dgirder_stiffness
-///- `328`: d(d/dt rocket_z)/dgirder_arm
-///- `329`: d(d/dt rocket_z)/dramp_modulus
-///- `330`: d(d/dt rocket_z)/dramp_area_moment
-///- `331`: d(d/dt rocket_z)/dfriction
-///- `332`: d(d/dt rocket_z)/delevation_deg
-///- `333`: d(d/dt rocket_z)/dpivot_x
-///- `334`: d(d/dt rocket_z)/dpivot_z
-///- `335`: d(d/dt rocket_z)/dturret_x
-///- `336`: d(d/dt rocket_z)/dturret_z
-///- `337`: d(d/dt rocket_z)/dcarriage_z
-///- `338`: d(d/dt rocket_z)/dsupport_a
-///- `339`: d(d/dt rocket_z)/dsupport_d
-///- `340`: d(d/dt rocket_z)/dcm_height
-///- `341`: d(d/dt rocket_z)/dramp_support
-///- `342`: d(d/dt rocket_z)/dramp_length
-///- `343`: d(d/dt rocket_z)/dchassis_pitch_inertia
-///- `344`: d(d/dt rocket_z)/dground_damping
-///- `345`: d(d/dt rocket_z)/dgirder_damping
-///- `346`: d(d/dt rocket_z)/dramp_damping
-///- `347`: d(d/dt rocket_z)/driding_mass
+///- `12`: d(ground_compression_a)/dramp_section_modulus
+///- `13`: d(ground_compression_a)/dfriction
+///- `14`: d(ground_compression_a)/delevation_deg
+///- `15`: d(ground_compression_a)/dpivot_x
+///- `16`: d(ground_compression_a)/dpivot_z
+///- `17`: d(ground_compression_a)/dturret_x
+///- `18`: d(ground_compression_a)/dturret_z
+///- `19`: d(ground_compression_a)/dcarriage_z
+///- `20`: d(ground_compression_a)/dsupport_a
+///- `21`: d(ground_compression_a)/dsupport_d
+///- `22`: d(ground_compression_a)/dcm_height
+///- `23`: d(ground_compression_a)/dramp_support
+///- `24`: d(ground_compression_a)/dramp_length
+///- `25`: d(ground_compression_a)/dchassis_pitch_inertia
+///- `26`: d(ground_compression_a)/dground_damping
+///- `27`: d(ground_compression_a)/dgirder_damping
+///- `28`: d(ground_compression_a)/dramp_damping
+///- `29`: d(ground_compression_a)/driding_mass
+///- `30`: d(ground_compression_d)/dgravity
+///- `31`: d(ground_compression_d)/dchassis_mass
+///- `32`: d(ground_compression_d)/dstabilizer_mass
+///- `33`: d(ground_compression_d)/dturret_mass
+///- `34`: d(ground_compression_d)/dcarriage_mass
+///- `35`: d(ground_compression_d)/dramp_mass_per_length
+///- `36`: d(ground_compression_d)/drocket_mass
+///- `37`: d(ground_compression_d)/dground_stiffness
+///- `38`: d(ground_compression_d)/dgirder_stiffness
+///- `39`: d(ground_compression_d)/dgirder_arm
+///- `40`: d(ground_compression_d)/dramp_modulus
+///- `41`: d(ground_compression_d)/dramp_area_moment
+///- `42`: d(ground_compression_d)/dramp_section_modulus
+///- `43`: d(ground_compression_d)/dfriction
+///- `44`: d(ground_compression_d)/delevation_deg
+///- `45`: d(ground_compression_d)/dpivot_x
+///- `46`: d(ground_compression_d)/dpivot_z
+///- `47`: d(ground_compression_d)/dturret_x
+///- `48`: d(ground_compression_d)/dturret_z
+///- `49`: d(ground_compression_d)/dcarriage_z
+///- `50`: d(ground_compression_d)/dsupport_a
+///- `51`: d(ground_compression_d)/dsupport_d
+///- `52`: d(ground_compression_d)/dcm_height
+///- `53`: d(ground_compression_d)/dramp_support
+///- `54`: d(ground_compression_d)/dramp_length
+///- `55`: d(ground_compression_d)/dchassis_pitch_inertia
+///- `56`: d(ground_compression_d)/dground_damping
+///- `57`: d(ground_compression_d)/dgirder_damping
+///- `58`: d(ground_compression_d)/dramp_damping
+///- `59`: d(ground_compression_d)/driding_mass
+///- `60`: d(tip_deflection)/dgravity
+///- `61`: d(tip_deflection)/dchassis_mass
+///- `62`: d(tip_deflection)/dstabilizer_mass
+///- `63`: d(tip_deflection)/dturret_mass
+///- `64`: d(tip_deflection)/dcarriage_mass
+///- `65`: d(tip_deflection)/dramp_mass_per_length
+///- `66`: d(tip_deflection)/drocket_mass
+///- `67`: d(tip_deflection)/dground_stiffness
+///- `68`: d(tip_deflection)/dgirder_stiffness
+///- `69`: d(tip_deflection)/dgirder_arm
+///- `70`: d(tip_deflection)/dramp_modulus
+///- `71`: d(tip_deflection)/dramp_area_moment
+///- `72`: d(tip_deflection)/dramp_section_modulus
+///- `73`: d(tip_deflection)/dfriction
+///- `74`: d(tip_deflection)/delevation_deg
+///- `75`: d(tip_deflection)/dpivot_x
+///- `76`: d(tip_deflection)/dpivot_z
+///- `77`: d(tip_deflection)/dturret_x
+///- `78`: d(tip_deflection)/dturret_z
+///- `79`: d(tip_deflection)/dcarriage_z
+///- `80`: d(tip_deflection)/dsupport_a
+///- `81`: d(tip_deflection)/dsupport_d
+///- `82`: d(tip_deflection)/dcm_height
+///- `83`: d(tip_deflection)/dramp_support
+///- `84`: d(tip_deflection)/dramp_length
+///- `85`: d(tip_deflection)/dchassis_pitch_inertia
+///- `86`: d(tip_deflection)/dground_damping
+///- `87`: d(tip_deflection)/dgirder_damping
+///- `88`: d(tip_deflection)/dramp_damping
+///- `89`: d(tip_deflection)/driding_mass
+///- `90`: d(tip_direction)/dgravity
+///- `91`: d(tip_direction)/dchassis_mass
+///- `92`: d(tip_direction)/dstabilizer_mass
+///- `93`: d(tip_direction)/dturret_mass
+///- `94`: d(tip_direction)/dcarriage_mass
+///- `95`: d(tip_direction)/dramp_mass_per_length
+///- `96`: d(tip_direction)/drocket_mass
+///- `97`: d(tip_direction)/dground_stiffness
+///- `98`: d(tip_direction)/dgirder_stiffness
+///- `99`: d(tip_direction)/dgirder_arm
+///- `100`: d(tip_direction)/dramp_modulus
+///- `101`: d(tip_direction)/dramp_area_moment
+///- `102`: d(tip_direction)/dramp_section_modulus
+///- `103`: d(tip_direction)/dfriction
+///- `104`: d(tip_direction)/delevation_deg
+///- `105`: d(tip_direction)/dpivot_x
+///- `106`: d(tip_direction)/dpivot_z
+///- `107`: d(tip_direction)/dturret_x
+///- `108`: d(tip_direction)/dturret_z
+///- `109`: d(tip_direction)/dcarriage_z
+///- `110`: d(tip_direction)/dsupport_a
+///- `111`: d(tip_direction)/dsupport_d
+///- `112`: d(tip_direction)/dcm_height
+///- `113`: d(tip_direction)/dramp_support
+///- `114`: d(tip_direction)/dramp_length
+///- `115`: d(tip_direction)/dchassis_pitch_inertia
+///- `116`: d(tip_direction)/dground_damping
+///- `117`: d(tip_direction)/dgirder_damping
+///- `118`: d(tip_direction)/dramp_damping
+///- `119`: d(tip_direction)/driding_mass
+///- `120`: d(rocket_x)/dgravity
+///- `121`: d(rocket_x)/dchassis_mass
+///- `122`: d(rocket_x)/dstabilizer_mass
+///- `123`: d(rocket_x)/dturret_mass
+///- `124`: d(rocket_x)/dcarriage_mass
+///- `125`: d(rocket_x)/dramp_mass_per_length
+///- `126`: d(rocket_x)/drocket_mass
+///- `127`: d(rocket_x)/dground_stiffness
+///- `128`: d(rocket_x)/dgirder_stiffness
+///- `129`: d(rocket_x)/dgirder_arm
+///- `130`: d(rocket_x)/dramp_modulus
+///- `131`: d(rocket_x)/dramp_area_moment
+///- `132`: d(rocket_x)/dramp_section_modulus
+///- `133`: d(rocket_x)/dfriction
+///- `134`: d(rocket_x)/delevation_deg
+///- `135`: d(rocket_x)/dpivot_x
+///- `136`: d(rocket_x)/dpivot_z
+///- `137`: d(rocket_x)/dturret_x
+///- `138`: d(rocket_x)/dturret_z
+///- `139`: d(rocket_x)/dcarriage_z
+///- `140`: d(rocket_x)/dsupport_a
+///- `141`: d(rocket_x)/dsupport_d
+///- `142`: d(rocket_x)/dcm_height
+///- `143`: d(rocket_x)/dramp_support
+///- `144`: d(rocket_x)/dramp_length
+///- `145`: d(rocket_x)/dchassis_pitch_inertia
+///- `146`: d(rocket_x)/dground_damping
+///- `147`: d(rocket_x)/dgirder_damping
+///- `148`: d(rocket_x)/dramp_damping
+///- `149`: d(rocket_x)/driding_mass
+///- `150`: d(rocket_z)/dgravity
+///- `151`: d(rocket_z)/dchassis_mass
+///- `152`: d(rocket_z)/dstabilizer_mass
+///- `153`: d(rocket_z)/dturret_mass
+///- `154`: d(rocket_z)/dcarriage_mass
+///- `155`: d(rocket_z)/dramp_mass_per_length
+///- `156`: d(rocket_z)/drocket_mass
+///- `157`: d(rocket_z)/dground_stiffness
+///- `158`: d(rocket_z)/dgirder_stiffness
+///- `159`: d(rocket_z)/dgirder_arm
+///- `160`: d(rocket_z)/dramp_modulus
+///- `161`: d(rocket_z)/dramp_area_moment
+///- `162`: d(rocket_z)/dramp_section_modulus
+///- `163`: d(rocket_z)/dfriction
+///- `164`: d(rocket_z)/delevation_deg
+///- `165`: d(rocket_z)/dpivot_x
+///- `166`: d(rocket_z)/dpivot_z
+///- `167`: d(rocket_z)/dturret_x
+///- `168`: d(rocket_z)/dturret_z
+///- `169`: d(rocket_z)/dcarriage_z
+///- `170`: d(rocket_z)/dsupport_a
+///- `171`: d(rocket_z)/dsupport_d
+///- `172`: d(rocket_z)/dcm_height
+///- `173`: d(rocket_z)/dramp_support
+///- `174`: d(rocket_z)/dramp_length
+///- `175`: d(rocket_z)/dchassis_pitch_inertia
+///- `176`: d(rocket_z)/dground_damping
+///- `177`: d(rocket_z)/dgirder_damping
+///- `178`: d(rocket_z)/dramp_damping
+///- `179`: d(rocket_z)/driding_mass
+///- `180`: d(d/dt ground_compression_a)/dgravity
+///- `181`: d(d/dt ground_compression_a)/dchassis_mass
+///- `182`: d(d/dt ground_compression_a)/dstabilizer_mass
+///- `183`: d(d/dt ground_compression_a)/dturret_mass
+///- `184`: d(d/dt ground_compression_a)/dcarriage_mass
+///- `185`: d(d/dt ground_compression_a)/dramp_mass_per_length
+///- `186`: d(d/dt ground_compression_a)/drocket_mass
+///- `187`: d(d/dt ground_compression_a)/dground_stiffness
+///- `188`: d(d/dt ground_compression_a)/dgirder_stiffness
+///- `189`: d(d/dt ground_compression_a)/dgirder_arm
+///- `190`: d(d/dt ground_compression_a)/dramp_modulus
+///- `191`: d(d/dt ground_compression_a)/dramp_area_moment
+///- `192`: d(d/dt ground_compression_a)/dramp_section_modulus
+///- `193`: d(d/dt ground_compression_a)/dfriction
+///- `194`: d(d/dt ground_compression_a)/delevation_deg
+///- `195`: d(d/dt ground_compression_a)/dpivot_x
+///- `196`: d(d/dt ground_compression_a)/dpivot_z
+///- `197`: d(d/dt ground_compression_a)/dturret_x
+///- `198`: d(d/dt ground_compression_a)/dturret_z
+///- `199`: d(d/dt ground_compression_a)/dcarriage_z
+///- `200`: d(d/dt ground_compression_a)/dsupport_a
+///- `201`: d(d/dt ground_compression_a)/dsupport_d
+///- `202`: d(d/dt ground_compression_a)/dcm_height
+///- `203`: d(d/dt ground_compression_a)/dramp_support
+///- `204`: d(d/dt ground_compression_a)/dramp_length
+///- `205`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
+///- `206`: d(d/dt ground_compression_a)/dground_damping
+///- `207`: d(d/dt ground_compression_a)/dgirder_damping
+///- `208`: d(d/dt ground_compression_a)/dramp_damping
+///- `209`: d(d/dt ground_compression_a)/driding_mass
+///- `210`: d(d/dt ground_compression_d)/dgravity
+///- `211`: d(d/dt ground_compression_d)/dchassis_mass
+///- `212`: d(d/dt ground_compression_d)/dstabilizer_mass
+///- `213`: d(d/dt ground_compression_d)/dturret_mass
+///- `214`: d(d/dt ground_compression_d)/dcarriage_mass
+///- `215`: d(d/dt ground_compression_d)/dramp_mass_per_length
+///- `216`: d(d/dt ground_compression_d)/drocket_mass
+///- `217`: d(d/dt ground_compression_d)/dground_stiffness
+///- `218`: d(d/dt ground_compression_d)/dgirder_stiffness
+///- `219`: d(d/dt ground_compression_d)/dgirder_arm
+///- `220`: d(d/dt ground_compression_d)/dramp_modulus
+///- `221`: d(d/dt ground_compression_d)/dramp_area_moment
+///- `222`: d(d/dt ground_compression_d)/dramp_section_modulus
+///- `223`: d(d/dt ground_compression_d)/dfriction
+///- `224`: d(d/dt ground_compression_d)/delevation_deg
+///- `225`: d(d/dt ground_compression_d)/dpivot_x
+///- `226`: d(d/dt ground_compression_d)/dpivot_z
+///- `227`: d(d/dt ground_compression_d)/dturret_x
+///- `228`: d(d/dt ground_compression_d)/dturret_z
+///- `229`: d(d/dt ground_compression_d)/dcarriage_z
+///- `230`: d(d/dt ground_compression_d)/dsupport_a
+///- `231`: d(d/dt ground_compression_d)/dsupport_d
+///- `232`: d(d/dt ground_compression_d)/dcm_height
+///- `233`: d(d/dt ground_compression_d)/dramp_support
+///- `234`: d(d/dt ground_compression_d)/dramp_length
+///- `235`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
+///- `236`: d(d/dt ground_compression_d)/dground_damping
+///- `237`: d(d/dt ground_compression_d)/dgirder_damping
+///- `238`: d(d/dt ground_compression_d)/dramp_damping
+///- `239`: d(d/dt ground_compression_d)/driding_mass
+///- `240`: d(d/dt tip_deflection)/dgravity
+///- `241`: d(d/dt tip_deflection)/dchassis_mass
+///- `242`: d(d/dt tip_deflection)/dstabilizer_mass
+///- `243`: d(d/dt tip_deflection)/dturret_mass
+///- `244`: d(d/dt tip_deflection)/dcarriage_mass
+///- `245`: d(d/dt tip_deflection)/dramp_mass_per_length
+///- `246`: d(d/dt tip_deflection)/drocket_mass
+///- `247`: d(d/dt tip_deflection)/dground_stiffness
+///- `248`: d(d/dt tip_deflection)/dgirder_stiffness
+///- `249`: d(d/dt tip_deflection)/dgirder_arm
+///- `250`: d(d/dt tip_deflection)/dramp_modulus
+///- `251`: d(d/dt tip_deflection)/dramp_area_moment
+///- `252`: d(d/dt tip_deflection)/dramp_section_modulus
+///- `253`: d(d/dt tip_deflection)/dfriction
+///- `254`: d(d/dt tip_deflection)/delevation_deg
+///- `255`: d(d/dt tip_deflection)/dpivot_x
+///- `256`: d(d/dt tip_deflection)/dpivot_z
+///- `257`: d(d/dt tip_deflection)/dturret_x
+///- `258`: d(d/dt tip_deflection)/dturret_z
+///- `259`: d(d/dt tip_deflection)/dcarriage_z
+///- `260`: d(d/dt tip_deflection)/dsupport_a
+///- `261`: d(d/dt tip_deflection)/dsupport_d
+///- `262`: d(d/dt tip_deflection)/dcm_height
+///- `263`: d(d/dt tip_deflection)/dramp_support
+///- `264`: d(d/dt tip_deflection)/dramp_length
+///- `265`: d(d/dt tip_deflection)/dchassis_pitch_inertia
+///- `266`: d(d/dt tip_deflection)/dground_damping
+///- `267`: d(d/dt tip_deflection)/dgirder_damping
+///- `268`: d(d/dt tip_deflection)/dramp_damping
+///- `269`: d(d/dt tip_deflection)/driding_mass
+///- `270`: d(d/dt tip_direction)/dgravity
+///- `271`: d(d/dt tip_direction)/dchassis_mass
+///- `272`: d(d/dt tip_direction)/dstabilizer_mass
+///- `273`: d(d/dt tip_direction)/dturret_mass
+///- `274`: d(d/dt tip_direction)/dcarriage_mass
+///- `275`: d(d/dt tip_direction)/dramp_mass_per_length
+///- `276`: d(d/dt tip_direction)/drocket_mass
+///- `277`: d(d/dt tip_direction)/dground_stiffness
+///- `278`: d(d/dt tip_direction)/dgirder_stiffness
+///- `279`: d(d/dt tip_direction)/dgirder_arm
+///- `280`: d(d/dt tip_direction)/dramp_modulus
+///- `281`: d(d/dt tip_direction)/dramp_area_moment
+///- `282`: d(d/dt tip_direction)/dramp_section_modulus
+///- `283`: d(d/dt tip_direction)/dfriction
+///- `284`: d(d/dt tip_direction)/delevation_deg
+///- `285`: d(d/dt tip_direction)/dpivot_x
+///- `286`: d(d/dt tip_direction)/dpivot_z
+///- `287`: d(d/dt tip_direction)/dturret_x
+///- `288`: d(d/dt tip_direction)/dturret_z
+///- `289`: d(d/dt tip_direction)/dcarriage_z
+///- `290`: d(d/dt tip_direction)/dsupport_a
+///- `291`: d(d/dt tip_direction)/dsupport_d
+///- `292`: d(d/dt tip_direction)/dcm_height
+///- `293`: d(d/dt tip_direction)/dramp_support
+///- `294`: d(d/dt tip_direction)/dramp_length
+///- `295`: d(d/dt tip_direction)/dchassis_pitch_inertia
+///- `296`: d(d/dt tip_direction)/dground_damping
+///- `297`: d(d/dt tip_direction)/dgirder_damping
+///- `298`: d(d/dt tip_direction)/dramp_damping
+///- `299`: d(d/dt tip_direction)/driding_mass
+///- `300`: d(d/dt rocket_x)/dgravity
+///- `301`: d(d/dt rocket_x)/dchassis_mass
+///- `302`: d(d/dt rocket_x)/dstabilizer_mass
+///- `303`: d(d/dt rocket_x)/dturret_mass
+///- `304`: d(d/dt rocket_x)/dcarriage_mass
+///- `305`: d(d/dt rocket_x)/dramp_mass_per_length
+///- `306`: d(d/dt rocket_x)/drocket_mass
+///- `307`: d(d/dt rocket_x)/dground_stiffness
+///- `308`: d(d/dt rocket_x)/dgirder_stiffness
+///- `309`: d(d/dt rocket_x)/dgirder_arm
+///- `310`: d(d/dt rocket_x)/dramp_modulus
+///- `311`: d(d/dt rocket_x)/dramp_area_moment
+///- `312`: d(d/dt rocket_x)/dramp_section_modulus
+///- `313`: d(d/dt rocket_x)/dfriction
+///- `314`: d(d/dt rocket_x)/delevation_deg
+///- `315`: d(d/dt rocket_x)/dpivot_x
+///- `316`: d(d/dt rocket_x)/dpivot_z
+///- `317`: d(d/dt rocket_x)/dturret_x
+///- `318`: d(d/dt rocket_x)/dturret_z
+///- `319`: d(d/dt rocket_x)/dcarriage_z
+///- `320`: d(d/dt rocket_x)/dsupport_a
+///- `321`: d(d/dt rocket_x)/dsupport_d
+///- `322`: d(d/dt rocket_x)/dcm_height
+///- `323`: d(d/dt rocket_x)/dramp_support
+///- `324`: d(d/dt rocket_x)/dramp_length
+///- `325`: d(d/dt rocket_x)/dchassis_pitch_inertia
+///- `326`: d(d/dt rocket_x)/dground_damping
+///- `327`: d(d/dt rocket_x)/dgirder_damping
+///- `328`: d(d/dt rocket_x)/dramp_damping
+///- `329`: d(d/dt rocket_x)/driding_mass
+///- `330`: d(d/dt rocket_z)/dgravity
+///- `331`: d(d/dt rocket_z)/dchassis_mass
+///- `332`: d(d/dt rocket_z)/dstabilizer_mass
+///- `333`: d(d/dt rocket_z)/dturret_mass
+///- `334`: d(d/dt rocket_z)/dcarriage_mass
+///- `335`: d(d/dt rocket_z)/dramp_mass_per_length
+///- `336`: d(d/dt rocket_z)/drocket_mass
+///- `337`: d(d/dt rocket_z)/dground_stiffness
+///- `338`: d(d/dt rocket_z)/dgirder_stiffness
+///- `339`: d(d/dt rocket_z)/dgirder_arm
+///- `340`: d(d/dt rocket_z)/dramp_modulus
+///- `341`: d(d/dt rocket_z)/dramp_area_moment
+///- `342`: d(d/dt rocket_z)/dramp_section_modulus
+///- `343`: d(d/dt rocket_z)/dfriction
+///- `344`: d(d/dt rocket_z)/delevation_deg
+///- `345`: d(d/dt rocket_z)/dpivot_x
+///- `346`: d(d/dt rocket_z)/dpivot_z
+///- `347`: d(d/dt rocket_z)/dturret_x
+///- `348`: d(d/dt rocket_z)/dturret_z
+///- `349`: d(d/dt rocket_z)/dcarriage_z
+///- `350`: d(d/dt rocket_z)/dsupport_a
+///- `351`: d(d/dt rocket_z)/dsupport_d
+///- `352`: d(d/dt rocket_z)/dcm_height
+///- `353`: d(d/dt rocket_z)/dramp_support
+///- `354`: d(d/dt rocket_z)/dramp_length
+///- `355`: d(d/dt rocket_z)/dchassis_pitch_inertia
+///- `356`: d(d/dt rocket_z)/dground_damping
+///- `357`: d(d/dt rocket_z)/dgirder_damping
+///- `358`: d(d/dt rocket_z)/dramp_damping
+///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 382 per call (163 hoisted to `Prepared::new`; 1453 in the expression trees before elimination).
+///Total ops: 382 per call (160 hoisted to `Prepared::new`; 1453 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 348] {
+) -> [T; 360] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -50122,6 +52345,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         (-xi1),
         T::c(0.0),
         T::c(0.0),
@@ -50152,7 +52376,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         xi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -50232,6 +52459,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_b7c1e056f1,
         T::c(1.0),
         (-xi1),
@@ -50261,6 +52489,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_bae5a9dcc2,
         xi1,
         T::c(1.0),
@@ -50272,6 +52501,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(1.0),
         t_e14bb6ddef,
         t_81acd86c8b,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -50326,7 +52556,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         dxi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -50406,6 +52639,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_ec92969dcf,
         T::c(0.0),
         (-dxi1),
@@ -50417,6 +52651,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_fd2bb269de,
         t_4b07674618,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -50453,6 +52688,1145 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
     ]
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi2
+///- `3`: d(support_force_a)/dxi3
+///- `4`: d(support_force_a)/dxi4
+///- `5`: d(support_force_a)/dxi5
+///- `6`: d(support_force_a)/dxi6
+///- `7`: d(support_force_a)/dxi7
+///- `8`: d(support_force_a)/ddxi0
+///- `9`: d(support_force_a)/ddxi1
+///- `10`: d(support_force_a)/ddxi2
+///- `11`: d(support_force_a)/ddxi3
+///- `12`: d(support_force_a)/ddxi4
+///- `13`: d(support_force_a)/ddxi5
+///- `14`: d(support_force_a)/ddxi6
+///- `15`: d(support_force_a)/ddxi7
+///- `16`: d(support_force_d)/dxi0
+///- `17`: d(support_force_d)/dxi1
+///- `18`: d(support_force_d)/dxi2
+///- `19`: d(support_force_d)/dxi3
+///- `20`: d(support_force_d)/dxi4
+///- `21`: d(support_force_d)/dxi5
+///- `22`: d(support_force_d)/dxi6
+///- `23`: d(support_force_d)/dxi7
+///- `24`: d(support_force_d)/ddxi0
+///- `25`: d(support_force_d)/ddxi1
+///- `26`: d(support_force_d)/ddxi2
+///- `27`: d(support_force_d)/ddxi3
+///- `28`: d(support_force_d)/ddxi4
+///- `29`: d(support_force_d)/ddxi5
+///- `30`: d(support_force_d)/ddxi6
+///- `31`: d(support_force_d)/ddxi7
+///- `32`: d(girder_force)/dxi0
+///- `33`: d(girder_force)/dxi1
+///- `34`: d(girder_force)/dxi2
+///- `35`: d(girder_force)/dxi3
+///- `36`: d(girder_force)/dxi4
+///- `37`: d(girder_force)/dxi5
+///- `38`: d(girder_force)/dxi6
+///- `39`: d(girder_force)/dxi7
+///- `40`: d(girder_force)/ddxi0
+///- `41`: d(girder_force)/ddxi1
+///- `42`: d(girder_force)/ddxi2
+///- `43`: d(girder_force)/ddxi3
+///- `44`: d(girder_force)/ddxi4
+///- `45`: d(girder_force)/ddxi5
+///- `46`: d(girder_force)/ddxi6
+///- `47`: d(girder_force)/ddxi7
+///- `48`: d(ramp_bending_moment_at_support)/dxi0
+///- `49`: d(ramp_bending_moment_at_support)/dxi1
+///- `50`: d(ramp_bending_moment_at_support)/dxi2
+///- `51`: d(ramp_bending_moment_at_support)/dxi3
+///- `52`: d(ramp_bending_moment_at_support)/dxi4
+///- `53`: d(ramp_bending_moment_at_support)/dxi5
+///- `54`: d(ramp_bending_moment_at_support)/dxi6
+///- `55`: d(ramp_bending_moment_at_support)/dxi7
+///- `56`: d(ramp_bending_moment_at_support)/ddxi0
+///- `57`: d(ramp_bending_moment_at_support)/ddxi1
+///- `58`: d(ramp_bending_moment_at_support)/ddxi2
+///- `59`: d(ramp_bending_moment_at_support)/ddxi3
+///- `60`: d(ramp_bending_moment_at_support)/ddxi4
+///- `61`: d(ramp_bending_moment_at_support)/ddxi5
+///- `62`: d(ramp_bending_moment_at_support)/ddxi6
+///- `63`: d(ramp_bending_moment_at_support)/ddxi7
+///- `64`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `65`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `66`: d(ramp_bending_moment_at_pivot)/dxi2
+///- `67`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `68`: d(ramp_bending_moment_at_pivot)/dxi4
+///- `69`: d(ramp_bending_moment_at_pivot)/dxi5
+///- `70`: d(ramp_bending_moment_at_pivot)/dxi6
+///- `71`: d(ramp_bending_moment_at_pivot)/dxi7
+///- `72`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `73`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `74`: d(ramp_bending_moment_at_pivot)/ddxi2
+///- `75`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `76`: d(ramp_bending_moment_at_pivot)/ddxi4
+///- `77`: d(ramp_bending_moment_at_pivot)/ddxi5
+///- `78`: d(ramp_bending_moment_at_pivot)/ddxi6
+///- `79`: d(ramp_bending_moment_at_pivot)/ddxi7
+///- `80`: d(ramp_bending_stress_at_support)/dxi0
+///- `81`: d(ramp_bending_stress_at_support)/dxi1
+///- `82`: d(ramp_bending_stress_at_support)/dxi2
+///- `83`: d(ramp_bending_stress_at_support)/dxi3
+///- `84`: d(ramp_bending_stress_at_support)/dxi4
+///- `85`: d(ramp_bending_stress_at_support)/dxi5
+///- `86`: d(ramp_bending_stress_at_support)/dxi6
+///- `87`: d(ramp_bending_stress_at_support)/dxi7
+///- `88`: d(ramp_bending_stress_at_support)/ddxi0
+///- `89`: d(ramp_bending_stress_at_support)/ddxi1
+///- `90`: d(ramp_bending_stress_at_support)/ddxi2
+///- `91`: d(ramp_bending_stress_at_support)/ddxi3
+///- `92`: d(ramp_bending_stress_at_support)/ddxi4
+///- `93`: d(ramp_bending_stress_at_support)/ddxi5
+///- `94`: d(ramp_bending_stress_at_support)/ddxi6
+///- `95`: d(ramp_bending_stress_at_support)/ddxi7
+///- `96`: d(ramp_shear_force_at_pivot)/dxi0
+///- `97`: d(ramp_shear_force_at_pivot)/dxi1
+///- `98`: d(ramp_shear_force_at_pivot)/dxi2
+///- `99`: d(ramp_shear_force_at_pivot)/dxi3
+///- `100`: d(ramp_shear_force_at_pivot)/dxi4
+///- `101`: d(ramp_shear_force_at_pivot)/dxi5
+///- `102`: d(ramp_shear_force_at_pivot)/dxi6
+///- `103`: d(ramp_shear_force_at_pivot)/dxi7
+///- `104`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `105`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `106`: d(ramp_shear_force_at_pivot)/ddxi2
+///- `107`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `108`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `109`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `110`: d(ramp_shear_force_at_pivot)/ddxi6
+///- `111`: d(ramp_shear_force_at_pivot)/ddxi7
+///- `112`: d(ramp_shear_force_below_support)/dxi0
+///- `113`: d(ramp_shear_force_below_support)/dxi1
+///- `114`: d(ramp_shear_force_below_support)/dxi2
+///- `115`: d(ramp_shear_force_below_support)/dxi3
+///- `116`: d(ramp_shear_force_below_support)/dxi4
+///- `117`: d(ramp_shear_force_below_support)/dxi5
+///- `118`: d(ramp_shear_force_below_support)/dxi6
+///- `119`: d(ramp_shear_force_below_support)/dxi7
+///- `120`: d(ramp_shear_force_below_support)/ddxi0
+///- `121`: d(ramp_shear_force_below_support)/ddxi1
+///- `122`: d(ramp_shear_force_below_support)/ddxi2
+///- `123`: d(ramp_shear_force_below_support)/ddxi3
+///- `124`: d(ramp_shear_force_below_support)/ddxi4
+///- `125`: d(ramp_shear_force_below_support)/ddxi5
+///- `126`: d(ramp_shear_force_below_support)/ddxi6
+///- `127`: d(ramp_shear_force_below_support)/ddxi7
+///- `128`: d(ramp_shear_force_above_support)/dxi0
+///- `129`: d(ramp_shear_force_above_support)/dxi1
+///- `130`: d(ramp_shear_force_above_support)/dxi2
+///- `131`: d(ramp_shear_force_above_support)/dxi3
+///- `132`: d(ramp_shear_force_above_support)/dxi4
+///- `133`: d(ramp_shear_force_above_support)/dxi5
+///- `134`: d(ramp_shear_force_above_support)/dxi6
+///- `135`: d(ramp_shear_force_above_support)/dxi7
+///- `136`: d(ramp_shear_force_above_support)/ddxi0
+///- `137`: d(ramp_shear_force_above_support)/ddxi1
+///- `138`: d(ramp_shear_force_above_support)/ddxi2
+///- `139`: d(ramp_shear_force_above_support)/ddxi3
+///- `140`: d(ramp_shear_force_above_support)/ddxi4
+///- `141`: d(ramp_shear_force_above_support)/ddxi5
+///- `142`: d(ramp_shear_force_above_support)/ddxi6
+///- `143`: d(ramp_shear_force_above_support)/ddxi7
+///- `144`: d(cylinder_force)/dxi0
+///- `145`: d(cylinder_force)/dxi1
+///- `146`: d(cylinder_force)/dxi2
+///- `147`: d(cylinder_force)/dxi3
+///- `148`: d(cylinder_force)/dxi4
+///- `149`: d(cylinder_force)/dxi5
+///- `150`: d(cylinder_force)/dxi6
+///- `151`: d(cylinder_force)/dxi7
+///- `152`: d(cylinder_force)/ddxi0
+///- `153`: d(cylinder_force)/ddxi1
+///- `154`: d(cylinder_force)/ddxi2
+///- `155`: d(cylinder_force)/ddxi3
+///- `156`: d(cylinder_force)/ddxi4
+///- `157`: d(cylinder_force)/ddxi5
+///- `158`: d(cylinder_force)/ddxi6
+///- `159`: d(cylinder_force)/ddxi7
+///
+///Total ops: 8 per call (119 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 160] {
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_ee8a9ad851 = contact_a * pre.k_a57a481143;
+    let t_09b9c0a103 = contact_a * pre.k_53af721c0f;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    let t_b32b880e5a = contact_d * pre.k_9ce1d18d55;
+    let t_bac0008166 = contact_d * pre.k_f4f0ad158e;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ee8a9ad851,
+        t_09b9c0a103,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b32b880e5a,
+        t_bac0008166,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        pre.k_2633d01cb4,
+        pre.k_30fd691cbb,
+        pre.k_3845161cbf,
+        pre.k_3f8d3f1cc2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        pre.k_cf33f712bc,
+        pre.k_c7d0be12b8,
+        pre.k_e12a4d12c6,
+        pre.k_d9e22412c2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        pre.k_f2b1eb3ec4,
+        pre.k_fa15243ec8,
+        pre.k_04c2d13ece,
+        pre.k_0c0afa3ed2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb509e625d,
+        pre.k_f298cb6260,
+        pre.k_f9e0f46264,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fe83e9a86f,
+        pre.k_f3d5bca868,
+        pre.k_ec72a3a865,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_0c14d04b3b,
+        pre.k_04cca74b37,
+        pre.k_fa1e7a4b31,
+        pre.k_f2bb614b2d,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_63e509ca0c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dgravity
+///- `1`: d(support_force_a)/dchassis_mass
+///- `2`: d(support_force_a)/dstabilizer_mass
+///- `3`: d(support_force_a)/dturret_mass
+///- `4`: d(support_force_a)/dcarriage_mass
+///- `5`: d(support_force_a)/dramp_mass_per_length
+///- `6`: d(support_force_a)/drocket_mass
+///- `7`: d(support_force_a)/dground_stiffness
+///- `8`: d(support_force_a)/dgirder_stiffness
+///- `9`: d(support_force_a)/dgirder_arm
+///- `10`: d(support_force_a)/dramp_modulus
+///- `11`: d(support_force_a)/dramp_area_moment
+///- `12`: d(support_force_a)/dramp_section_modulus
+///- `13`: d(support_force_a)/dfriction
+///- `14`: d(support_force_a)/delevation_deg
+///- `15`: d(support_force_a)/dpivot_x
+///- `16`: d(support_force_a)/dpivot_z
+///- `17`: d(support_force_a)/dturret_x
+///- `18`: d(support_force_a)/dturret_z
+///- `19`: d(support_force_a)/dcarriage_z
+///- `20`: d(support_force_a)/dsupport_a
+///- `21`: d(support_force_a)/dsupport_d
+///- `22`: d(support_force_a)/dcm_height
+///- `23`: d(support_force_a)/dramp_support
+///- `24`: d(support_force_a)/dramp_length
+///- `25`: d(support_force_a)/dchassis_pitch_inertia
+///- `26`: d(support_force_a)/dground_damping
+///- `27`: d(support_force_a)/dgirder_damping
+///- `28`: d(support_force_a)/dramp_damping
+///- `29`: d(support_force_a)/driding_mass
+///- `30`: d(support_force_d)/dgravity
+///- `31`: d(support_force_d)/dchassis_mass
+///- `32`: d(support_force_d)/dstabilizer_mass
+///- `33`: d(support_force_d)/dturret_mass
+///- `34`: d(support_force_d)/dcarriage_mass
+///- `35`: d(support_force_d)/dramp_mass_per_length
+///- `36`: d(support_force_d)/drocket_mass
+///- `37`: d(support_force_d)/dground_stiffness
+///- `38`: d(support_force_d)/dgirder_stiffness
+///- `39`: d(support_force_d)/dgirder_arm
+///- `40`: d(support_force_d)/dramp_modulus
+///- `41`: d(support_force_d)/dramp_area_moment
+///- `42`: d(support_force_d)/dramp_section_modulus
+///- `43`: d(support_force_d)/dfriction
+///- `44`: d(support_force_d)/delevation_deg
+///- `45`: d(support_force_d)/dpivot_x
+///- `46`: d(support_force_d)/dpivot_z
+///- `47`: d(support_force_d)/dturret_x
+///- `48`: d(support_force_d)/dturret_z
+///- `49`: d(support_force_d)/dcarriage_z
+///- `50`: d(support_force_d)/dsupport_a
+///- `51`: d(support_force_d)/dsupport_d
+///- `52`: d(support_force_d)/dcm_height
+///- `53`: d(support_force_d)/dramp_support
+///- `54`: d(support_force_d)/dramp_length
+///- `55`: d(support_force_d)/dchassis_pitch_inertia
+///- `56`: d(support_force_d)/dground_damping
+///- `57`: d(support_force_d)/dgirder_damping
+///- `58`: d(support_force_d)/dramp_damping
+///- `59`: d(support_force_d)/driding_mass
+///- `60`: d(girder_force)/dgravity
+///- `61`: d(girder_force)/dchassis_mass
+///- `62`: d(girder_force)/dstabilizer_mass
+///- `63`: d(girder_force)/dturret_mass
+///- `64`: d(girder_force)/dcarriage_mass
+///- `65`: d(girder_force)/dramp_mass_per_length
+///- `66`: d(girder_force)/drocket_mass
+///- `67`: d(girder_force)/dground_stiffness
+///- `68`: d(girder_force)/dgirder_stiffness
+///- `69`: d(girder_force)/dgirder_arm
+///- `70`: d(girder_force)/dramp_modulus
+///- `71`: d(girder_force)/dramp_area_moment
+///- `72`: d(girder_force)/dramp_section_modulus
+///- `73`: d(girder_force)/dfriction
+///- `74`: d(girder_force)/delevation_deg
+///- `75`: d(girder_force)/dpivot_x
+///- `76`: d(girder_force)/dpivot_z
+///- `77`: d(girder_force)/dturret_x
+///- `78`: d(girder_force)/dturret_z
+///- `79`: d(girder_force)/dcarriage_z
+///- `80`: d(girder_force)/dsupport_a
+///- `81`: d(girder_force)/dsupport_d
+///- `82`: d(girder_force)/dcm_height
+///- `83`: d(girder_force)/dramp_support
+///- `84`: d(girder_force)/dramp_length
+///- `85`: d(girder_force)/dchassis_pitch_inertia
+///- `86`: d(girder_force)/dground_damping
+///- `87`: d(girder_force)/dgirder_damping
+///- `88`: d(girder_force)/dramp_damping
+///- `89`: d(girder_force)/driding_mass
+///- `90`: d(ramp_bending_moment_at_support)/dgravity
+///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
+///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
+///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_moment_at_support)/dfriction
+///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
+///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
+///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
+///- `107`: d(ramp_bending_moment_at_support)/dturret_x
+///- `108`: d(ramp_bending_moment_at_support)/dturret_z
+///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
+///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
+///- `112`: d(ramp_bending_moment_at_support)/dcm_height
+///- `113`: d(ramp_bending_moment_at_support)/dramp_support
+///- `114`: d(ramp_bending_moment_at_support)/dramp_length
+///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_moment_at_support)/dground_damping
+///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
+///- `119`: d(ramp_bending_moment_at_support)/driding_mass
+///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
+///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
+///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
+///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
+///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
+///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
+///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
+///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
+///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
+///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
+///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
+///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
+///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
+///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
+///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
+///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
+///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
+///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
+///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
+///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
+///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
+///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
+///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
+///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
+///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
+///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
+///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
+///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
+///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
+///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
+///- `150`: d(ramp_bending_stress_at_support)/dgravity
+///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
+///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
+///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
+///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
+///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
+///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
+///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
+///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
+///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
+///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
+///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
+///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
+///- `163`: d(ramp_bending_stress_at_support)/dfriction
+///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
+///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
+///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
+///- `167`: d(ramp_bending_stress_at_support)/dturret_x
+///- `168`: d(ramp_bending_stress_at_support)/dturret_z
+///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
+///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
+///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
+///- `172`: d(ramp_bending_stress_at_support)/dcm_height
+///- `173`: d(ramp_bending_stress_at_support)/dramp_support
+///- `174`: d(ramp_bending_stress_at_support)/dramp_length
+///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
+///- `176`: d(ramp_bending_stress_at_support)/dground_damping
+///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
+///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
+///- `179`: d(ramp_bending_stress_at_support)/driding_mass
+///- `180`: d(ramp_shear_force_at_pivot)/dgravity
+///- `181`: d(ramp_shear_force_at_pivot)/dchassis_mass
+///- `182`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
+///- `183`: d(ramp_shear_force_at_pivot)/dturret_mass
+///- `184`: d(ramp_shear_force_at_pivot)/dcarriage_mass
+///- `185`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
+///- `186`: d(ramp_shear_force_at_pivot)/drocket_mass
+///- `187`: d(ramp_shear_force_at_pivot)/dground_stiffness
+///- `188`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
+///- `189`: d(ramp_shear_force_at_pivot)/dgirder_arm
+///- `190`: d(ramp_shear_force_at_pivot)/dramp_modulus
+///- `191`: d(ramp_shear_force_at_pivot)/dramp_area_moment
+///- `192`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
+///- `193`: d(ramp_shear_force_at_pivot)/dfriction
+///- `194`: d(ramp_shear_force_at_pivot)/delevation_deg
+///- `195`: d(ramp_shear_force_at_pivot)/dpivot_x
+///- `196`: d(ramp_shear_force_at_pivot)/dpivot_z
+///- `197`: d(ramp_shear_force_at_pivot)/dturret_x
+///- `198`: d(ramp_shear_force_at_pivot)/dturret_z
+///- `199`: d(ramp_shear_force_at_pivot)/dcarriage_z
+///- `200`: d(ramp_shear_force_at_pivot)/dsupport_a
+///- `201`: d(ramp_shear_force_at_pivot)/dsupport_d
+///- `202`: d(ramp_shear_force_at_pivot)/dcm_height
+///- `203`: d(ramp_shear_force_at_pivot)/dramp_support
+///- `204`: d(ramp_shear_force_at_pivot)/dramp_length
+///- `205`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
+///- `206`: d(ramp_shear_force_at_pivot)/dground_damping
+///- `207`: d(ramp_shear_force_at_pivot)/dgirder_damping
+///- `208`: d(ramp_shear_force_at_pivot)/dramp_damping
+///- `209`: d(ramp_shear_force_at_pivot)/driding_mass
+///- `210`: d(ramp_shear_force_below_support)/dgravity
+///- `211`: d(ramp_shear_force_below_support)/dchassis_mass
+///- `212`: d(ramp_shear_force_below_support)/dstabilizer_mass
+///- `213`: d(ramp_shear_force_below_support)/dturret_mass
+///- `214`: d(ramp_shear_force_below_support)/dcarriage_mass
+///- `215`: d(ramp_shear_force_below_support)/dramp_mass_per_length
+///- `216`: d(ramp_shear_force_below_support)/drocket_mass
+///- `217`: d(ramp_shear_force_below_support)/dground_stiffness
+///- `218`: d(ramp_shear_force_below_support)/dgirder_stiffness
+///- `219`: d(ramp_shear_force_below_support)/dgirder_arm
+///- `220`: d(ramp_shear_force_below_support)/dramp_modulus
+///- `221`: d(ramp_shear_force_below_support)/dramp_area_moment
+///- `222`: d(ramp_shear_force_below_support)/dramp_section_modulus
+///- `223`: d(ramp_shear_force_below_support)/dfriction
+///- `224`: d(ramp_shear_force_below_support)/delevation_deg
+///- `225`: d(ramp_shear_force_below_support)/dpivot_x
+///- `226`: d(ramp_shear_force_below_support)/dpivot_z
+///- `227`: d(ramp_shear_force_below_support)/dturret_x
+///- `228`: d(ramp_shear_force_below_support)/dturret_z
+///- `229`: d(ramp_shear_force_below_support)/dcarriage_z
+///- `230`: d(ramp_shear_force_below_support)/dsupport_a
+///- `231`: d(ramp_shear_force_below_support)/dsupport_d
+///- `232`: d(ramp_shear_force_below_support)/dcm_height
+///- `233`: d(ramp_shear_force_below_support)/dramp_support
+///- `234`: d(ramp_shear_force_below_support)/dramp_length
+///- `235`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
+///- `236`: d(ramp_shear_force_below_support)/dground_damping
+///- `237`: d(ramp_shear_force_below_support)/dgirder_damping
+///- `238`: d(ramp_shear_force_below_support)/dramp_damping
+///- `239`: d(ramp_shear_force_below_support)/driding_mass
+///- `240`: d(ramp_shear_force_above_support)/dgravity
+///- `241`: d(ramp_shear_force_above_support)/dchassis_mass
+///- `242`: d(ramp_shear_force_above_support)/dstabilizer_mass
+///- `243`: d(ramp_shear_force_above_support)/dturret_mass
+///- `244`: d(ramp_shear_force_above_support)/dcarriage_mass
+///- `245`: d(ramp_shear_force_above_support)/dramp_mass_per_length
+///- `246`: d(ramp_shear_force_above_support)/drocket_mass
+///- `247`: d(ramp_shear_force_above_support)/dground_stiffness
+///- `248`: d(ramp_shear_force_above_support)/dgirder_stiffness
+///- `249`: d(ramp_shear_force_above_support)/dgirder_arm
+///- `250`: d(ramp_shear_force_above_support)/dramp_modulus
+///- `251`: d(ramp_shear_force_above_support)/dramp_area_moment
+///- `252`: d(ramp_shear_force_above_support)/dramp_section_modulus
+///- `253`: d(ramp_shear_force_above_support)/dfriction
+///- `254`: d(ramp_shear_force_above_support)/delevation_deg
+///- `255`: d(ramp_shear_force_above_support)/dpivot_x
+///- `256`: d(ramp_shear_force_above_support)/dpivot_z
+///- `257`: d(ramp_shear_force_above_support)/dturret_x
+///- `258`: d(ramp_shear_force_above_support)/dturret_z
+///- `259`: d(ramp_shear_force_above_support)/dcarriage_z
+///- `260`: d(ramp_shear_force_above_support)/dsupport_a
+///- `261`: d(ramp_shear_force_above_support)/dsupport_d
+///- `262`: d(ramp_shear_force_above_support)/dcm_height
+///- `263`: d(ramp_shear_force_above_support)/dramp_support
+///- `264`: d(ramp_shear_force_above_support)/dramp_length
+///- `265`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
+///- `266`: d(ramp_shear_force_above_support)/dground_damping
+///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
+///- `268`: d(ramp_shear_force_above_support)/dramp_damping
+///- `269`: d(ramp_shear_force_above_support)/driding_mass
+///- `270`: d(cylinder_force)/dgravity
+///- `271`: d(cylinder_force)/dchassis_mass
+///- `272`: d(cylinder_force)/dstabilizer_mass
+///- `273`: d(cylinder_force)/dturret_mass
+///- `274`: d(cylinder_force)/dcarriage_mass
+///- `275`: d(cylinder_force)/dramp_mass_per_length
+///- `276`: d(cylinder_force)/drocket_mass
+///- `277`: d(cylinder_force)/dground_stiffness
+///- `278`: d(cylinder_force)/dgirder_stiffness
+///- `279`: d(cylinder_force)/dgirder_arm
+///- `280`: d(cylinder_force)/dramp_modulus
+///- `281`: d(cylinder_force)/dramp_area_moment
+///- `282`: d(cylinder_force)/dramp_section_modulus
+///- `283`: d(cylinder_force)/dfriction
+///- `284`: d(cylinder_force)/delevation_deg
+///- `285`: d(cylinder_force)/dpivot_x
+///- `286`: d(cylinder_force)/dpivot_z
+///- `287`: d(cylinder_force)/dturret_x
+///- `288`: d(cylinder_force)/dturret_z
+///- `289`: d(cylinder_force)/dcarriage_z
+///- `290`: d(cylinder_force)/dsupport_a
+///- `291`: d(cylinder_force)/dsupport_d
+///- `292`: d(cylinder_force)/dcm_height
+///- `293`: d(cylinder_force)/dramp_support
+///- `294`: d(cylinder_force)/dramp_length
+///- `295`: d(cylinder_force)/dchassis_pitch_inertia
+///- `296`: d(cylinder_force)/dground_damping
+///- `297`: d(cylinder_force)/dgirder_damping
+///- `298`: d(cylinder_force)/dramp_damping
+///- `299`: d(cylinder_force)/driding_mass
+///
+///Total ops: 209 per call (318 hoisted to `Prepared::new`; 1501 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 300] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let xi6 = q[6];
+    let xi7 = q[7];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_82ba6c5292 = pre.k_88e9e1c57c * xi1;
+    let t_81efaa5f43 = t_82ba6c5292 - xi0;
+    let t_171295470f = contact_a * t_81efaa5f43;
+    let t_0635ae0143 = dxi1 * pre.k_1f4c2ab43d;
+    let t_d9282810df = pre.k_972420b7c3 * xi1;
+    let t_c39556e66d = t_0635ae0143 + t_d9282810df;
+    let t_97a59db0c1 = contact_a * t_c39556e66d;
+    let t_dc98bd6dd3 = dxi1 * pre.k_6533460638;
+    let t_d7b3a39ff2 = t_dc98bd6dd3 - dxi0;
+    let t_15b2aad65a = contact_a * t_d7b3a39ff2;
+    let t_0898d06893 = (-contact_d) * xi0;
+    let t_d3b6c91fb7 = contact_d * xi1;
+    let t_a4028a5759 = pre.k_4637e05466 * t_d3b6c91fb7;
+    let t_449a3df335 = t_0898d06893 + t_a4028a5759;
+    let t_e49283d356 = contact_d * dxi1;
+    let t_093591789f = pre.k_bc5612552c * t_e49283d356;
+    let t_9cc50ced5d = pre.k_6e341a79a9 * t_d3b6c91fb7;
+    let t_e074d79d28 = t_093591789f + t_9cc50ced5d;
+    let t_361d9657f5 = dxi0 * (-contact_d);
+    let t_bd94a686a3 = pre.k_0d44b098ff * t_e49283d356;
+    let t_f5b83b2385 = t_361d9657f5 + t_bd94a686a3;
+    let t_e62b6dead6 = pre.k_b1189d3b26 * xi1;
+    let t_b747957562 = dxi1 * pre.k_0aa4a87167;
+    let t_c922609473 = pre.k_e8f1d893bd * xi1;
+    let t_010cff5519 = t_b747957562 + t_c922609473;
+    let t_335758c0b1 = dxi1 * pre.k_600198aad7;
+    let t_18e789b1b9 = pre.k_575ce5e652 * xi4;
+    let t_592bfe514a = pre.k_575cece652 * xi3;
+    let t_94fed94616 = pre.k_575ce6e652 * xi5;
+    let t_b066b85a74 = pre.k_575ce8e652 * xi7;
+    let t_e9dbc741e3 = pre.k_575ce7e652 * xi6;
+    let t_6b75370a2d = t_18e789b1b9 + t_592bfe514a + t_94fed94616 + t_b066b85a74
+        + t_e9dbc741e3;
+    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
+    let t_36bb8f92de = pre.k_5ad8fad92c * xi7;
+    let t_5adb1f419b = pre.k_5ad8fbd92c * xi6;
+    let t_c70ce49a3d = pre.k_5ad8f9d92c * xi4;
+    let t_c7c2c85d96 = pre.k_5ad8f8d92c * xi5;
+    let t_0696fb5c85 = t_089c7fa6dd + t_36bb8f92de + t_5adb1f419b + t_c70ce49a3d
+        + t_c7c2c85d96;
+    let t_8719288adc = pre.k_ea534c4dcc * xi7;
+    let t_b98b8b6c6f = pre.k_ea534d4dcc * xi4;
+    let t_d16ae7c83a = pre.k_ea534e4dcc * xi5;
+    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
+    let t_f7c10f0215 = pre.k_ea534b4dcc * xi6;
+    let t_ffb1478152 = t_8719288adc + t_b98b8b6c6f + t_d16ae7c83a + t_f55e359ac4
+        + t_f7c10f0215;
+    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
+    let t_4622938a29 = pre.k_659fe01b53 * xi4;
+    let t_5a237b0b96 = pre.k_659fdd1b53 * xi7;
+    let t_a2cb552427 = pre.k_659fdf1b53 * xi5;
+    let t_f3892a8bca = pre.k_659fde1b53 * xi6;
+    let t_751f177473 = t_1b29ac9ad1 + t_4622938a29 + t_5a237b0b96 + t_a2cb552427
+        + t_f3892a8bca;
+    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
+    let t_65f4cd4ea7 = pre.k_c84540ec11 * xi7;
+    let t_6ffafb7b9a = pre.k_c84541ec11 * xi6;
+    let t_988d519aa8 = pre.k_c84542ec11 * xi5;
+    let t_eb9684133e = pre.k_c84543ec11 * xi4;
+    let t_e49dccbc96 = t_2cc09d8298 + t_65f4cd4ea7 + t_6ffafb7b9a + t_988d519aa8
+        + t_eb9684133e;
+    let t_2780a72142 = pre.k_1e5dfc9f40 * xi4;
+    let t_566369e388 = pre.k_1e5dfb9f40 * xi7;
+    let t_6b6b863d04 = pre.k_1e5dfa9f40 * xi6;
+    let t_888f078bd8 = pre.k_1e5dfd9f40 * xi5;
+    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
+    let t_c5284e01ea = t_2780a72142 + t_566369e388 + t_6b6b863d04 + t_888f078bd8
+        + t_97b8d5e420;
+    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
+    let t_336b81c44e = pre.k_32c6b38b36 * xi4;
+    let t_522114b918 = pre.k_32c6b58b36 * xi6;
+    let t_baf4a9b9fa = pre.k_32c6b48b36 * xi7;
+    let t_d084f15879 = pre.k_32c6b28b36 * xi5;
+    let t_511315e0f3 = t_0dd08b080e + t_336b81c44e + t_522114b918 + t_baf4a9b9fa
+        + t_d084f15879;
+    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
+    let t_67132f03e9 = pre.k_1c9eca1ce8 * xi4;
+    let t_a00122a839 = pre.k_1c9ec91ce8 * xi7;
+    let t_a79be69dbb = pre.k_1c9ecb1ce8 * xi5;
+    let t_f848cb25c1 = pre.k_1c9ec81ce8 * xi6;
+    let t_aaf0e3795d = t_5b12a0c56c + t_67132f03e9 + t_a00122a839 + t_a79be69dbb
+        + t_f848cb25c1;
+    let t_2283da53fd = pre.k_cf11399ca0 * xi4;
+    let t_2a3c1df2c7 = pre.k_cf113b9ca0 * xi6;
+    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
+    let t_b60284df82 = pre.k_cf113c9ca0 * xi7;
+    let t_c8eb5a1f6a = pre.k_cf113a9ca0 * xi5;
+    let t_617f4fbc07 = t_2283da53fd + t_2a3c1df2c7 + t_4fcc95680f + t_b60284df82
+        + t_c8eb5a1f6a;
+    let t_309f9e0c52 = pre.k_0cc14c0529 * xi7;
+    let t_5517617bee = pre.k_0cc14a0529 * xi5;
+    let t_8ac17fe1b6 = pre.k_0cc14b0529 * xi4;
+    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
+    let t_de012f8c5b = pre.k_0cc14d0529 * xi6;
+    let t_7719cd1b36 = t_309f9e0c52 + t_5517617bee + t_8ac17fe1b6 + t_b1f18c7b09
+        + t_de012f8c5b;
+    let t_361d080ffe = pre.k_3533cb9351 * xi5;
+    let t_4059361ab8 = pre.k_3533cd9351 * xi7;
+    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
+    let t_a838afdf23 = pre.k_3533cc9351 * xi6;
+    let t_d36120ee28 = pre.k_3533ca9351 * xi4;
+    let t_46066bea7c = t_361d080ffe + t_4059361ab8 + t_6e5c739b95 + t_a838afdf23
+        + t_d36120ee28;
+    let t_1cbc395460 = pre.k_68fa952416 * xi3;
+    let t_1d4a546707 = pre.k_68fa902416 * xi6;
+    let t_34ce5fffeb = pre.k_68fa922416 * xi4;
+    let t_b39a96f86b = pre.k_68fa912416 * xi7;
+    let t_cb4abf3ca9 = pre.k_68fa932416 * xi5;
+    let t_6331a285a2 = t_1cbc395460 + t_1d4a546707 + t_34ce5fffeb + t_b39a96f86b
+        + t_cb4abf3ca9;
+    let t_9d85a71636 = pre.k_ecc58d72f7 * xi4;
+    let t_a7238283c1 = pre.k_ecc58a72f7 * xi7;
+    let t_bf67750b54 = pre.k_ecc58c72f7 * xi5;
+    let t_c7f3de6280 = pre.k_ecc58b72f7 * xi6;
+    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
+    let t_8b28d038b5 = t_9d85a71636 + t_a7238283c1 + t_bf67750b54 + t_c7f3de6280
+        + t_da1ad010fd;
+    let t_0ce096c0d6 = pre.k_1d3f1d4f73 * xi7;
+    let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
+    let t_9579b670f2 = pre.k_1d3f1c4f73 * xi6;
+    let t_4b496d7685 = t_0ce096c0d6 + t_707d9a66af + t_9579b670f2;
+    let t_0ab5b7faf9 = pre.k_e020d94388 * xi6;
+    let t_2ff21d77c8 = pre.k_e020d64388 * xi5;
+    let t_86c11427a0 = pre.k_e020d84388 * xi7;
+    let t_451a11e802 = t_0ab5b7faf9 + t_2ff21d77c8 + t_86c11427a0;
+    let t_37a62732c9 = pre.k_639f967c68 * xi6;
+    let t_e4d30f7d75 = pre.k_639f977c68 * xi7;
+    let t_468fc8205f = t_37a62732c9 + t_e4d30f7d75;
+    let t_2b021b6b64 = pre.k_95b1c62ee3 * xi7;
+    let t_6ccc7e0b3a = pre.k_95b1c82ee3 * xi5;
+    let t_91b90833da = pre.k_95b1c72ee3 * xi6;
+    let t_fd30097d8c = t_2b021b6b64 + t_6ccc7e0b3a + t_91b90833da;
+    let t_64c32a05f3 = pre.k_28c1ac47aa * xi6;
+    let t_6c7b23846b = pre.k_28c1a947aa * xi5;
+    let t_b3430e422a = pre.k_28c1ab47aa * xi7;
+    let t_a2646ce94b = t_64c32a05f3 + t_6c7b23846b + t_b3430e422a;
+    let t_7ae2b7da11 = pre.k_f0152bcf37 * xi7;
+    let t_9434b8aa0c = pre.k_f01529cf37 * xi5;
+    let t_998a5b8f76 = pre.k_f0152acf37 * xi6;
+    let t_70fb6a0be2 = t_7ae2b7da11 + t_9434b8aa0c + t_998a5b8f76;
+    let t_0187bf32e1 = pre.k_d371e9320c * xi6;
+    let t_99ad5d97c4 = pre.k_d371e8320c * xi7;
+    let t_a5e0f9bcfc = t_0187bf32e1 + t_99ad5d97c4;
+    let t_1fc1845309 = pre.k_19ea4f0fba * xi7;
+    let t_2de831d5e4 = pre.k_19ea4e0fba * xi6;
+    let t_349d84d47b = pre.k_19ea4d0fba * xi5;
+    let t_ce85adb01e = t_1fc1845309 + t_2de831d5e4 + t_349d84d47b;
+    let t_02d83f6810 = pre.k_409dc9dd46 * xi7;
+    let t_5070752d21 = pre.k_409dc8dd46 * xi4;
+    let t_5ae8efd3b4 = pre.k_409dcadd46 * xi6;
+    let t_bee0e9dde8 = pre.k_409dc7dd46 * xi5;
+    let t_7cc2d7ac22 = t_02d83f6810 + t_5070752d21 + t_5ae8efd3b4 + t_bee0e9dde8;
+    let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
+    let t_85363a41d8 = pre.k_6c3e39b6f5 * xi6;
+    let t_e87e129589 = pre.k_6c3e38b6f5 * xi5;
+    let t_ff1682beeb = pre.k_6c3e3ab6f5 * xi7;
+    let t_b417cdc8d4 = t_822a707e0a + t_85363a41d8 + t_e87e129589 + t_ff1682beeb;
+    let t_223fb10c55 = pre.k_5304401e89 * xi7;
+    let t_4e409676eb = pre.k_5304431e89 * xi4;
+    let t_93c882f36e = pre.k_5304411e89 * xi6;
+    let t_43cb2fed24 = t_223fb10c55 + t_4e409676eb + t_93c882f36e;
+    let t_4031a49ace = pre.k_d1be257e0f * xi4;
+    let t_6ec0f5d47b = pre.k_d1be277e0f * xi6;
+    let t_cc9bd9487f = pre.k_d1be267e0f * xi5;
+    let t_ed2e531024 = pre.k_d1be287e0f * xi7;
+    let t_344eb06766 = t_4031a49ace + t_6ec0f5d47b + t_cc9bd9487f + t_ed2e531024;
+    let t_a63b29c7a9 = pre.k_ce06ebf7bd * xi4;
+    let t_840d4ef880 = pre.k_c1c5c6caf5 * xi4;
+    let t_4e15b6caf1 = pre.k_121730c028 * xi4;
+    let t_12a0474e31 = pre.k_90ed428cd7 * xi4;
+    [
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_171295470f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_97a59db0c1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_15b2aad65a,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_449a3df335,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e074d79d28,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f5b83b2385,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e62b6dead6,
+        t_010cff5519,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_335758c0b1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_6b75370a2d,
+        t_0696fb5c85,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ffb1478152,
+        t_751f177473,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e49dccbc96,
+        t_c5284e01ea,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_511315e0f3,
+        t_aaf0e3795d,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_617f4fbc07,
+        t_7719cd1b36,
+        t_46066bea7c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_6331a285a2,
+        t_8b28d038b5,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4b496d7685,
+        t_451a11e802,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_468fc8205f,
+        t_fd30097d8c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_a2646ce94b,
+        t_70fb6a0be2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_a5e0f9bcfc,
+        t_ce85adb01e,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_7cc2d7ac22,
+        t_b417cdc8d4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_43cb2fed24,
+        t_344eb06766,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_a63b29c7a9,
+        t_840d4ef880,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4e15b6caf1,
+        t_12a0474e31,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -50461,8 +53835,8 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 8.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -50488,29 +53862,30 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `9`: dchassis_pitch_inertia/dgirder_arm
 ///- `10`: dchassis_pitch_inertia/dramp_modulus
 ///- `11`: dchassis_pitch_inertia/dramp_area_moment
-///- `12`: dchassis_pitch_inertia/dfriction
-///- `13`: dchassis_pitch_inertia/delevation_deg
-///- `14`: dchassis_pitch_inertia/dpivot_x
-///- `15`: dchassis_pitch_inertia/dpivot_z
-///- `16`: dchassis_pitch_inertia/dturret_x
-///- `17`: dchassis_pitch_inertia/dturret_z
-///- `18`: dchassis_pitch_inertia/dcarriage_z
-///- `19`: dchassis_pitch_inertia/dsupport_a
-///- `20`: dchassis_pitch_inertia/dsupport_d
-///- `21`: dchassis_pitch_inertia/dcm_height
-///- `22`: dchassis_pitch_inertia/dramp_support
-///- `23`: dchassis_pitch_inertia/dramp_length
-///- `24`: dchassis_pitch_inertia/dchassis_pitch_inertia
-///- `25`: dchassis_pitch_inertia/dground_damping
-///- `26`: dchassis_pitch_inertia/dgirder_damping
-///- `27`: dchassis_pitch_inertia/dramp_damping
-///- `28`: dchassis_pitch_inertia/driding_mass
+///- `12`: dchassis_pitch_inertia/dramp_section_modulus
+///- `13`: dchassis_pitch_inertia/dfriction
+///- `14`: dchassis_pitch_inertia/delevation_deg
+///- `15`: dchassis_pitch_inertia/dpivot_x
+///- `16`: dchassis_pitch_inertia/dpivot_z
+///- `17`: dchassis_pitch_inertia/dturret_x
+///- `18`: dchassis_pitch_inertia/dturret_z
+///- `19`: dchassis_pitch_inertia/dcarriage_z
+///- `20`: dchassis_pitch_inertia/dsupport_a
+///- `21`: dchassis_pitch_inertia/dsupport_d
+///- `22`: dchassis_pitch_inertia/dcm_height
+///- `23`: dchassis_pitch_inertia/dramp_support
+///- `24`: dchassis_pitch_inertia/dramp_length
+///- `25`: dchassis_pitch_inertia/dchassis_pitch_inertia
+///- `26`: dchassis_pitch_inertia/dground_damping
+///- `27`: dchassis_pitch_inertia/dgirder_damping
+///- `28`: dchassis_pitch_inertia/dramp_damping
+///- `29`: dchassis_pitch_inertia/driding_mass
 ///
 ///Total ops: 10.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 30] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -50523,6 +53898,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
     [
         (0.0),
         h_79f02f8d45,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -50566,8 +53942,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 8] {
-    let cm_height = p[21];
-    let ramp_length = p[23];
+    let cm_height = p[22];
+    let ramp_length = p[24];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [
@@ -50687,6 +54063,52 @@ impl crate::model::Model<8> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -50763,8 +54185,18 @@ impl crate::model::Model<8> for Equations {
         let o = output_parameter_jacobian(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed_parameter_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_parameter_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [24];
+        const DERIVED: [usize; 1] = [25];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

@@ -3,17 +3,24 @@
 //! Rocket launcher: the paper model completed, ramp of 6 shape functions (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 9;
 /// Number of time-varying inputs.
 pub const NU: usize = 4;
 /// Number of parameters.
-pub const NP: usize = 29;
+pub const NP: usize = 30;
 /// Number of named outputs.
 pub const NO: usize = 6;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -187,6 +194,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -416,6 +433,67 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "cylinder_force",
+            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            unit: "N",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -559,7 +637,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_6.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 11419 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 11820 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -585,6 +663,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///rocket-ramp friction coefficient [-].
     pub friction: T,
     ///elevation angle of the ramp [deg].
@@ -958,6 +1038,7 @@ pub struct Prepared<T> {
     pub k_04844d8581: T,
     pub k_0484aee229: T,
     pub k_048712cbb0: T,
+    pub k_048ea1626b: T,
     pub k_0497540d0c: T,
     pub k_04a58ffeed: T,
     pub k_04a59fffe8: T,
@@ -971,9 +1052,11 @@ pub struct Prepared<T> {
     pub k_04b720c806: T,
     pub k_04bd117e47: T,
     pub k_04bedb568e: T,
+    pub k_04c2d13ece: T,
     pub k_04c2e0bd5b: T,
     pub k_04cafabe9b: T,
     pub k_04cb4e0514: T,
+    pub k_04cca74b37: T,
     pub k_04db88089a: T,
     pub k_04dc795829: T,
     pub k_04dec5490a: T,
@@ -1038,6 +1121,7 @@ pub struct Prepared<T> {
     pub k_0625cacfea: T,
     pub k_063a0faecf: T,
     pub k_063ecac384: T,
+    pub k_0643902347: T,
     pub k_0658fea612: T,
     pub k_065bec0588: T,
     pub k_065c8b783b: T,
@@ -1059,6 +1143,12 @@ pub struct Prepared<T> {
     pub k_06a75834da: T,
     pub k_06aedbb2ab: T,
     pub k_06b3fe4cfb: T,
+    pub k_06bd8b5fa6: T,
+    pub k_06bd8e5fa6: T,
+    pub k_06bd8f5fa6: T,
+    pub k_06bd905fa6: T,
+    pub k_06bd915fa6: T,
+    pub k_06bd945fa6: T,
     pub k_06be19c504: T,
     pub k_06c01b4620: T,
     pub k_06c2dd6cf3: T,
@@ -1241,12 +1331,19 @@ pub struct Prepared<T> {
     pub k_0a80d0323e: T,
     pub k_0a82ac8dbf: T,
     pub k_0a96bffe74: T,
+    pub k_0aa4a87167: T,
     pub k_0aa760376e: T,
     pub k_0aa8dc948b: T,
     pub k_0aa8dd948b: T,
     pub k_0aa8de948b: T,
     pub k_0aa8df948b: T,
     pub k_0aa8e1948b: T,
+    pub k_0aaae8fcf8: T,
+    pub k_0aaaecfcf8: T,
+    pub k_0aaaedfcf8: T,
+    pub k_0aaaeefcf8: T,
+    pub k_0aaaeffcf8: T,
+    pub k_0aaaf3fcf8: T,
     pub k_0ab46c395e: T,
     pub k_0abe5cc76b: T,
     pub k_0acc0f24a2: T,
@@ -1299,7 +1396,9 @@ pub struct Prepared<T> {
     pub k_0be29efb72: T,
     pub k_0be3520e8b: T,
     pub k_0be36282c4: T,
+    pub k_0c0afa3ed2: T,
     pub k_0c1497b63a: T,
+    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c1948038b: T,
     pub k_0c1b3ed334: T,
@@ -1330,12 +1429,24 @@ pub struct Prepared<T> {
     pub k_0c596bbf75: T,
     pub k_0c5b8407d4: T,
     pub k_0c79989dd0: T,
+    pub k_0c8f3663a8: T,
+    pub k_0c8f3763a8: T,
+    pub k_0c8f3863a8: T,
+    pub k_0c8f3963a8: T,
+    pub k_0c8f3d63a9: T,
+    pub k_0c8f4263a9: T,
     pub k_0c905b3bff: T,
     pub k_0c91e9e16c: T,
     pub k_0ca11f2c8d: T,
     pub k_0cb0ac5000: T,
     pub k_0cb1d67f5f: T,
     pub k_0cbd440269: T,
+    pub k_0cc1480529: T,
+    pub k_0cc14a0529: T,
+    pub k_0cc14b0529: T,
+    pub k_0cc14c0529: T,
+    pub k_0cc14d0529: T,
+    pub k_0cc14f0529: T,
     pub k_0cc3f2125e: T,
     pub k_0ccae1361d: T,
     pub k_0ccde6447c: T,
@@ -1362,6 +1473,7 @@ pub struct Prepared<T> {
     pub k_0d2ce4ddfc: T,
     pub k_0d2d3b8379: T,
     pub k_0d4188b6c1: T,
+    pub k_0d44b098ff: T,
     pub k_0d498047c3: T,
     pub k_0d4f62f16b: T,
     pub k_0d5232f899: T,
@@ -1418,6 +1530,12 @@ pub struct Prepared<T> {
     pub k_0ef14bc402: T,
     pub k_0eff6fea46: T,
     pub k_0f08144c4a: T,
+    pub k_0f088dee7d: T,
+    pub k_0f0891ee7d: T,
+    pub k_0f0892ee7d: T,
+    pub k_0f0893ee7d: T,
+    pub k_0f0894ee7d: T,
+    pub k_0f0898ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f189e8984: T,
     pub k_0f1ec55fc3: T,
@@ -1551,6 +1669,7 @@ pub struct Prepared<T> {
     pub k_120a8006f9: T,
     pub k_1211cadf3a: T,
     pub k_1213fcb691: T,
+    pub k_121730c028: T,
     pub k_1217365f8e: T,
     pub k_121776011a: T,
     pub k_121d1862ff: T,
@@ -1716,6 +1835,12 @@ pub struct Prepared<T> {
     pub k_15d40d271e: T,
     pub k_15eb1c8212: T,
     pub k_15eca0591f: T,
+    pub k_15fc9f0c13: T,
+    pub k_15fca30c13: T,
+    pub k_15fca40c13: T,
+    pub k_15fca50c13: T,
+    pub k_15fca60c13: T,
+    pub k_15fcaa0c13: T,
     pub k_1604e7b8ad: T,
     pub k_1606079399: T,
     pub k_160ed7dbce: T,
@@ -1753,6 +1878,7 @@ pub struct Prepared<T> {
     pub k_16950b6b30: T,
     pub k_169a3562bc: T,
     pub k_16b023e0a2: T,
+    pub k_16b9273ed9: T,
     pub k_16bb183c11: T,
     pub k_16be37dd85: T,
     pub k_16bf17f7e2: T,
@@ -1875,6 +2001,10 @@ pub struct Prepared<T> {
     pub k_19e2fe4dbb: T,
     pub k_19e4820563: T,
     pub k_19e6706205: T,
+    pub k_19ea4d0fba: T,
+    pub k_19ea4e0fba: T,
+    pub k_19ea4f0fba: T,
+    pub k_19ea580fba: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19ee45816b: T,
@@ -1913,6 +2043,7 @@ pub struct Prepared<T> {
     pub k_1a80ee89ed: T,
     pub k_1a81568622: T,
     pub k_1a85fb319c: T,
+    pub k_1a90aecf12: T,
     pub k_1a92bb7e81: T,
     pub k_1a95f027f3: T,
     pub k_1a9c7f88ae: T,
@@ -2013,6 +2144,12 @@ pub struct Prepared<T> {
     pub k_1c92327cd8: T,
     pub k_1c9338ab7e: T,
     pub k_1c9571b197: T,
+    pub k_1c9ec81ce8: T,
+    pub k_1c9ec91ce8: T,
+    pub k_1c9eca1ce8: T,
+    pub k_1c9ecb1ce8: T,
+    pub k_1c9ecd1ce8: T,
+    pub k_1c9ed61ce8: T,
     pub k_1c9f112294: T,
     pub k_1cba38dd21: T,
     pub k_1cdfb4b79b: T,
@@ -2027,6 +2164,10 @@ pub struct Prepared<T> {
     pub k_1d398e6488: T,
     pub k_1d39bc0ab2: T,
     pub k_1d3f146ff2: T,
+    pub k_1d3f164f73: T,
+    pub k_1d3f1b4f73: T,
+    pub k_1d3f1c4f73: T,
+    pub k_1d3f1d4f73: T,
     pub k_1d41d96c90: T,
     pub k_1d4bf71f4c: T,
     pub k_1d4c8d810d: T,
@@ -2062,6 +2203,12 @@ pub struct Prepared<T> {
     pub k_1e56afeeee: T,
     pub k_1e574ebc86: T,
     pub k_1e5a91bea7: T,
+    pub k_1e5df89f40: T,
+    pub k_1e5dfa9f40: T,
+    pub k_1e5dfb9f40: T,
+    pub k_1e5dfc9f40: T,
+    pub k_1e5dfd9f40: T,
+    pub k_1e5dff9f40: T,
     pub k_1e638b23f2: T,
     pub k_1e6572e8d2: T,
     pub k_1e70b09540: T,
@@ -2082,6 +2229,7 @@ pub struct Prepared<T> {
     pub k_1ee2abe0b7: T,
     pub k_1ee4668324: T,
     pub k_1ee6a44710: T,
+    pub k_1eec231cb0: T,
     pub k_1ef3401998: T,
     pub k_1ef4c630d1: T,
     pub k_1ef5d6d137: T,
@@ -2099,6 +2247,7 @@ pub struct Prepared<T> {
     pub k_1f35abcb4e: T,
     pub k_1f3c236d77: T,
     pub k_1f3efaba4a: T,
+    pub k_1f4c2ab43d: T,
     pub k_1f4de37a8f: T,
     pub k_1f4ee31372: T,
     pub k_1f54bd05cd: T,
@@ -2294,6 +2443,7 @@ pub struct Prepared<T> {
     pub k_235c8d7115: T,
     pub k_2363b2854e: T,
     pub k_2364a074a2: T,
+    pub k_2366015b23: T,
     pub k_236a4f9b5a: T,
     pub k_236df3f6e2: T,
     pub k_2390c21c74: T,
@@ -2411,10 +2561,17 @@ pub struct Prepared<T> {
     pub k_25ef321db4: T,
     pub k_25f00f4a42: T,
     pub k_25fce18d5b: T,
+    pub k_25fe6e5489: T,
+    pub k_25fe795489: T,
+    pub k_25fe7a5489: T,
+    pub k_25fe7b5489: T,
+    pub k_25fe7c5489: T,
+    pub k_25fe7d5489: T,
     pub k_26008cda10: T,
     pub k_26035bd29a: T,
     pub k_26116b3557: T,
     pub k_262f4d10c7: T,
+    pub k_2633d01cb4: T,
     pub k_2637b92284: T,
     pub k_263907c8af: T,
     pub k_263ada0ad5: T,
@@ -2465,6 +2622,12 @@ pub struct Prepared<T> {
     pub k_277320e22f: T,
     pub k_277872b74a: T,
     pub k_277e2b73de: T,
+    pub k_2782e472b6: T,
+    pub k_2782e572b6: T,
+    pub k_2782e672b6: T,
+    pub k_2782e772b6: T,
+    pub k_2782e972b6: T,
+    pub k_2782f272b6: T,
     pub k_278bd5261a: T,
     pub k_27a0a2f1c4: T,
     pub k_27a207a768: T,
@@ -2501,6 +2664,12 @@ pub struct Prepared<T> {
     pub k_28219a6bd2: T,
     pub k_2824609638: T,
     pub k_282a5c8aab: T,
+    pub k_282e0b39c0: T,
+    pub k_282e0c39c0: T,
+    pub k_282e0d39c0: T,
+    pub k_282e0e39c0: T,
+    pub k_282e0f39c0: T,
+    pub k_282e1039c0: T,
     pub k_2833036355: T,
     pub k_28414f30d1: T,
     pub k_28415030d1: T,
@@ -2518,6 +2687,10 @@ pub struct Prepared<T> {
     pub k_289fe7f252: T,
     pub k_28a2caed3d: T,
     pub k_28b8cc2f15: T,
+    pub k_28c19e47aa: T,
+    pub k_28c1a947aa: T,
+    pub k_28c1ab47aa: T,
+    pub k_28c1ac47aa: T,
     pub k_28ca603269: T,
     pub k_28cac27b0c: T,
     pub k_28d36c8c0d: T,
@@ -2853,7 +3026,9 @@ pub struct Prepared<T> {
     pub k_30f4941b12: T,
     pub k_30f8fca3a9: T,
     pub k_30fb0a61ee: T,
+    pub k_30fd691cbb: T,
     pub k_3103f13905: T,
+    pub k_3104709fac: T,
     pub k_31198dfdb8: T,
     pub k_3126fc78c8: T,
     pub k_3128b536fc: T,
@@ -2947,6 +3122,12 @@ pub struct Prepared<T> {
     pub k_32b9da65f7: T,
     pub k_32b9db65f7: T,
     pub k_32bd581442: T,
+    pub k_32c6af8b36: T,
+    pub k_32c6b28b36: T,
+    pub k_32c6b38b36: T,
+    pub k_32c6b48b36: T,
+    pub k_32c6b58b36: T,
+    pub k_32c6b88b36: T,
     pub k_32c7c5bb3e: T,
     pub k_32d994177a: T,
     pub k_32ec025ff8: T,
@@ -3045,6 +3226,7 @@ pub struct Prepared<T> {
     pub k_34c11ee3e2: T,
     pub k_34c59f96a1: T,
     pub k_34c75cdfd6: T,
+    pub k_34cfeafecf: T,
     pub k_34d138995a: T,
     pub k_34ddaddd3f: T,
     pub k_34e0b04ffd: T,
@@ -3064,6 +3246,12 @@ pub struct Prepared<T> {
     pub k_352f03c9be: T,
     pub k_3530842366: T,
     pub k_3533257388: T,
+    pub k_3533ca9351: T,
+    pub k_3533cb9351: T,
+    pub k_3533cc9351: T,
+    pub k_3533cd9351: T,
+    pub k_3533d19351: T,
+    pub k_3533d69351: T,
     pub k_353604766c: T,
     pub k_353743ff93: T,
     pub k_354574432f: T,
@@ -3192,6 +3380,7 @@ pub struct Prepared<T> {
     pub k_37dbc86afb: T,
     pub k_37dd80258d: T,
     pub k_37e42383aa: T,
+    pub k_37e44b12f7: T,
     pub k_37e5c1d372: T,
     pub k_37e6896b11: T,
     pub k_37e882f97c: T,
@@ -3212,6 +3401,7 @@ pub struct Prepared<T> {
     pub k_383fd49b47: T,
     pub k_3842eb3abf: T,
     pub k_38448733c3: T,
+    pub k_3845161cbf: T,
     pub k_3847a33c15: T,
     pub k_384eb6a2b3: T,
     pub k_3858d367df: T,
@@ -3295,6 +3485,7 @@ pub struct Prepared<T> {
     pub k_3a2b55e16a: T,
     pub k_3a2e7944cc: T,
     pub k_3a347b2f8e: T,
+    pub k_3a3f893f54: T,
     pub k_3a451e9288: T,
     pub k_3a4dce3eaa: T,
     pub k_3a50808406: T,
@@ -3523,6 +3714,7 @@ pub struct Prepared<T> {
     pub k_3f7e01cf88: T,
     pub k_3f876400ed: T,
     pub k_3f87c86afa: T,
+    pub k_3f8d3f1cc2: T,
     pub k_3f8d5545ec: T,
     pub k_3f96967338: T,
     pub k_3fa2992d48: T,
@@ -3573,6 +3765,11 @@ pub struct Prepared<T> {
     pub k_4072c23a93: T,
     pub k_409207c2d0: T,
     pub k_409629a5e8: T,
+    pub k_409dc7dd46: T,
+    pub k_409dc8dd46: T,
+    pub k_409dc9dd46: T,
+    pub k_409dcadd46: T,
+    pub k_409dccdd46: T,
     pub k_40a44ff594: T,
     pub k_40a6ab745a: T,
     pub k_40a8da8046: T,
@@ -3580,6 +3777,7 @@ pub struct Prepared<T> {
     pub k_40b1942f96: T,
     pub k_40b4dc2473: T,
     pub k_40b9b0d3a1: T,
+    pub k_40bd7814d1: T,
     pub k_40c77379bb: T,
     pub k_40ca6e32e2: T,
     pub k_40d057e435: T,
@@ -3597,6 +3795,7 @@ pub struct Prepared<T> {
     pub k_410af86d31: T,
     pub k_410c79d6b7: T,
     pub k_410d9ac3b7: T,
+    pub k_410e6e735c: T,
     pub k_411519a67e: T,
     pub k_4115baff74: T,
     pub k_4117c2304d: T,
@@ -3656,6 +3855,7 @@ pub struct Prepared<T> {
     pub k_427c9b9fad: T,
     pub k_427e7698a9: T,
     pub k_42818f8be0: T,
+    pub k_4283d603a8: T,
     pub k_4297322c1b: T,
     pub k_42a16da4e8: T,
     pub k_42a33726e5: T,
@@ -3837,6 +4037,7 @@ pub struct Prepared<T> {
     pub k_462e7313ce: T,
     pub k_4636ffd85d: T,
     pub k_4637c3ad6b: T,
+    pub k_4637e05466: T,
     pub k_46392e4054: T,
     pub k_46393eabee: T,
     pub k_4650c232b7: T,
@@ -4144,6 +4345,7 @@ pub struct Prepared<T> {
     pub k_4de704b7aa: T,
     pub k_4deead9eb5: T,
     pub k_4df288bd1d: T,
+    pub k_4df8850817: T,
     pub k_4e0444b070: T,
     pub k_4e0802f7cd: T,
     pub k_4e10a6b380: T,
@@ -4388,6 +4590,10 @@ pub struct Prepared<T> {
     pub k_52f8dab023: T,
     pub k_52faa569ef: T,
     pub k_52fe94271a: T,
+    pub k_5304401e89: T,
+    pub k_5304411e89: T,
+    pub k_5304431e89: T,
+    pub k_5304471e89: T,
     pub k_53048928b5: T,
     pub k_5316eb83ba: T,
     pub k_531d34b15a: T,
@@ -4410,6 +4616,7 @@ pub struct Prepared<T> {
     pub k_539a1f09be: T,
     pub k_539ca2b4c7: T,
     pub k_53a5db1cc2: T,
+    pub k_53af721c0f: T,
     pub k_53b245842d: T,
     pub k_53b47fd103: T,
     pub k_53c235d842: T,
@@ -4600,6 +4807,12 @@ pub struct Prepared<T> {
     pub k_5741292a5d: T,
     pub k_57492eec3e: T,
     pub k_574c9580cb: T,
+    pub k_575ce5e652: T,
+    pub k_575ce6e652: T,
+    pub k_575ce7e652: T,
+    pub k_575ce8e652: T,
+    pub k_575cece652: T,
+    pub k_575cf1e652: T,
     pub k_575f4d89b6: T,
     pub k_576708aa28: T,
     pub k_577867e72e: T,
@@ -4748,6 +4961,7 @@ pub struct Prepared<T> {
     pub k_5a470ac555: T,
     pub k_5a4bbc55ba: T,
     pub k_5a4bd2df14: T,
+    pub k_5a4caae0f8: T,
     pub k_5a51a1afb9: T,
     pub k_5a5377bc12: T,
     pub k_5a5631cfeb: T,
@@ -4767,6 +4981,12 @@ pub struct Prepared<T> {
     pub k_5ac37c3d00: T,
     pub k_5ac45467bc: T,
     pub k_5ad599cc9c: T,
+    pub k_5ad8edd92c: T,
+    pub k_5ad8f6d92c: T,
+    pub k_5ad8f8d92c: T,
+    pub k_5ad8f9d92c: T,
+    pub k_5ad8fad92c: T,
+    pub k_5ad8fbd92c: T,
     pub k_5adbfc2b57: T,
     pub k_5ae2082880: T,
     pub k_5ae6e86557: T,
@@ -4816,6 +5036,7 @@ pub struct Prepared<T> {
     pub k_5c03bfc9f1: T,
     pub k_5c07862b6b: T,
     pub k_5c101be8c2: T,
+    pub k_5c111de8e9: T,
     pub k_5c139a7b5b: T,
     pub k_5c2691257c: T,
     pub k_5c26ff84fd: T,
@@ -4862,6 +5083,12 @@ pub struct Prepared<T> {
     pub k_5d35e26df4: T,
     pub k_5d38c995c2: T,
     pub k_5d41188611: T,
+    pub k_5d4218d49e: T,
+    pub k_5d421bd49e: T,
+    pub k_5d421cd49e: T,
+    pub k_5d421dd49e: T,
+    pub k_5d421ed49e: T,
+    pub k_5d4221d49e: T,
     pub k_5d4bb49e60: T,
     pub k_5d61629a6f: T,
     pub k_5d61ad179b: T,
@@ -4948,6 +5175,7 @@ pub struct Prepared<T> {
     pub k_5f382d36fa: T,
     pub k_5f3bd96891: T,
     pub k_5f44c1019f: T,
+    pub k_5f4aa876e5: T,
     pub k_5f511b607d: T,
     pub k_5f55ce7bb6: T,
     pub k_5f59bb9526: T,
@@ -4985,6 +5213,7 @@ pub struct Prepared<T> {
     pub k_5ff19d129e: T,
     pub k_5ff7d6f029: T,
     pub k_5fff2dc21c: T,
+    pub k_600198aad7: T,
     pub k_60090b80b5: T,
     pub k_6013f2355f: T,
     pub k_6017417962: T,
@@ -5162,12 +5391,16 @@ pub struct Prepared<T> {
     pub k_63912dc78e: T,
     pub k_6392e76444: T,
     pub k_6399695572: T,
+    pub k_639f967c68: T,
+    pub k_639f977c68: T,
+    pub k_639fa47c68: T,
     pub k_63a0f8a0a5: T,
     pub k_63a169ad25: T,
     pub k_63a6059774: T,
     pub k_63a903dd21: T,
     pub k_63ac459b54: T,
     pub k_63b5ea84fd: T,
+    pub k_63e509ca0c: T,
     pub k_63e6f99bbc: T,
     pub k_63fe82b0a5: T,
     pub k_63fec39dea: T,
@@ -5210,6 +5443,12 @@ pub struct Prepared<T> {
     pub k_64cb05f7ac: T,
     pub k_64ce5bad7f: T,
     pub k_64db83b73c: T,
+    pub k_64ded10da2: T,
+    pub k_64ded20da2: T,
+    pub k_64ded30da2: T,
+    pub k_64ded40da2: T,
+    pub k_64ded50da2: T,
+    pub k_64dee00da2: T,
     pub k_64e1ac487a: T,
     pub k_64e3353b7e: T,
     pub k_64e4cdd727: T,
@@ -5223,6 +5462,7 @@ pub struct Prepared<T> {
     pub k_6521739e14: T,
     pub k_65268079c4: T,
     pub k_652fb87bd5: T,
+    pub k_6533460638: T,
     pub k_6540907dce: T,
     pub k_654b3a3eed: T,
     pub k_6550de57a7: T,
@@ -5248,6 +5488,12 @@ pub struct Prepared<T> {
     pub k_659967459a: T,
     pub k_6599e757e6: T,
     pub k_659ac4fdd8: T,
+    pub k_659fd41b53: T,
+    pub k_659fd91b53: T,
+    pub k_659fdd1b53: T,
+    pub k_659fde1b53: T,
+    pub k_659fdf1b53: T,
+    pub k_659fe01b53: T,
     pub k_65a0dd5a56: T,
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
@@ -5307,6 +5553,12 @@ pub struct Prepared<T> {
     pub k_67214f5f11: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
+    pub k_6736d69731: T,
+    pub k_6736d79731: T,
+    pub k_6736d89731: T,
+    pub k_6736d99731: T,
+    pub k_6736da9731: T,
+    pub k_6736db9731: T,
     pub k_673d456fc2: T,
     pub k_6751b109fb: T,
     pub k_675205d12d: T,
@@ -5385,6 +5637,12 @@ pub struct Prepared<T> {
     pub k_68f4dc1c56: T,
     pub k_68f610d941: T,
     pub k_68f78b781e: T,
+    pub k_68fa902416: T,
+    pub k_68fa912416: T,
+    pub k_68fa922416: T,
+    pub k_68fa932416: T,
+    pub k_68fa952416: T,
+    pub k_68fa9e2416: T,
     pub k_68fffb0370: T,
     pub k_68fffc0370: T,
     pub k_68fffd0370: T,
@@ -5449,6 +5707,7 @@ pub struct Prepared<T> {
     pub k_6a325ff932: T,
     pub k_6a4f1b79d2: T,
     pub k_6a5a910c82: T,
+    pub k_6a5c34ec19: T,
     pub k_6a64648c66: T,
     pub k_6a6aa25799: T,
     pub k_6a6ca0e309: T,
@@ -5483,6 +5742,7 @@ pub struct Prepared<T> {
     pub k_6aed87e5fd: T,
     pub k_6aeef0126d: T,
     pub k_6af604d2f2: T,
+    pub k_6b01cee5fc: T,
     pub k_6b0797f0df: T,
     pub k_6b0f21ddd0: T,
     pub k_6b1d860206: T,
@@ -5527,6 +5787,11 @@ pub struct Prepared<T> {
     pub k_6c27df4f69: T,
     pub k_6c33cc031e: T,
     pub k_6c3ab502ed: T,
+    pub k_6c3e37b6f5: T,
+    pub k_6c3e38b6f5: T,
+    pub k_6c3e39b6f5: T,
+    pub k_6c3e3ab6f5: T,
+    pub k_6c3e3bb6f5: T,
     pub k_6c4bdc128b: T,
     pub k_6c4c41446e: T,
     pub k_6c5a97e13b: T,
@@ -5621,6 +5886,7 @@ pub struct Prepared<T> {
     pub k_6e2b64f99b: T,
     pub k_6e2da3013e: T,
     pub k_6e32d3ce99: T,
+    pub k_6e341a79a9: T,
     pub k_6e3b2da709: T,
     pub k_6e43c992b7: T,
     pub k_6e46ff2462: T,
@@ -5654,6 +5920,8 @@ pub struct Prepared<T> {
     pub k_6eca3e7490: T,
     pub k_6ed44fe8eb: T,
     pub k_6edb814147: T,
+    pub k_6edd484365: T,
+    pub k_6edd494365: T,
     pub k_6ee2bf789c: T,
     pub k_6ee3ae054d: T,
     pub k_6ee492f50a: T,
@@ -5813,7 +6081,13 @@ pub struct Prepared<T> {
     pub k_71bf6e231e: T,
     pub k_71c45de9a4: T,
     pub k_71d2adb215: T,
+    pub k_71d458f691: T,
+    pub k_71d459f691: T,
+    pub k_71d45af691: T,
+    pub k_71d45bf691: T,
+    pub k_71d45ef691: T,
     pub k_71d461a129: T,
+    pub k_71d465f691: T,
     pub k_71d7eb0dda: T,
     pub k_71d823114c: T,
     pub k_71dc2b1d0f: T,
@@ -6033,6 +6307,12 @@ pub struct Prepared<T> {
     pub k_777bc063f0: T,
     pub k_778caee829: T,
     pub k_778fe532e9: T,
+    pub k_779b6e5cf6: T,
+    pub k_779b725cf6: T,
+    pub k_779b735cf6: T,
+    pub k_779b745cf6: T,
+    pub k_779b755cf6: T,
+    pub k_779b795cf6: T,
     pub k_77a3129a3b: T,
     pub k_77a3e02774: T,
     pub k_77a768a86d: T,
@@ -6091,6 +6371,7 @@ pub struct Prepared<T> {
     pub k_78d93365a4: T,
     pub k_78e14b4377: T,
     pub k_78e3e18f8e: T,
+    pub k_78ec0ac5dd: T,
     pub k_78ee525cfd: T,
     pub k_78f070472f: T,
     pub k_78f7a89c1b: T,
@@ -6261,6 +6542,10 @@ pub struct Prepared<T> {
     pub k_7d30eb5be5: T,
     pub k_7d3446143a: T,
     pub k_7d351bc08e: T,
+    pub k_7d366c1c3b: T,
+    pub k_7d36761c3b: T,
+    pub k_7d36771c3b: T,
+    pub k_7d36791c3b: T,
     pub k_7d490d8cc8: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
@@ -6783,6 +7068,7 @@ pub struct Prepared<T> {
     pub k_88dc53ad85: T,
     pub k_88e61562a5: T,
     pub k_88e67c5112: T,
+    pub k_88e9e1c57c: T,
     pub k_88f72f8a84: T,
     pub k_88fdd5a13c: T,
     pub k_890312b429: T,
@@ -6824,6 +7110,12 @@ pub struct Prepared<T> {
     pub k_8a1953143e: T,
     pub k_8a2cb7e858: T,
     pub k_8a3d714d3c: T,
+    pub k_8a3ece6f2b: T,
+    pub k_8a3ed26f2b: T,
+    pub k_8a3ed36f2b: T,
+    pub k_8a3ed46f2b: T,
+    pub k_8a3ed56f2b: T,
+    pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a5261018f: T,
     pub k_8a5484475f: T,
@@ -6851,6 +7143,7 @@ pub struct Prepared<T> {
     pub k_8ac61c88dc: T,
     pub k_8ad45ee788: T,
     pub k_8ad48da548: T,
+    pub k_8ad85435e5: T,
     pub k_8adfb8a1cf: T,
     pub k_8aedcd0a46: T,
     pub k_8af4c1a040: T,
@@ -6910,6 +7203,12 @@ pub struct Prepared<T> {
     pub k_8c0e532941: T,
     pub k_8c12f52af7: T,
     pub k_8c14595f56: T,
+    pub k_8c156f7270: T,
+    pub k_8c15717270: T,
+    pub k_8c15727270: T,
+    pub k_8c15737270: T,
+    pub k_8c15747270: T,
+    pub k_8c15767270: T,
     pub k_8c1870f1b6: T,
     pub k_8c2028f00f: T,
     pub k_8c34c88e4a: T,
@@ -7136,6 +7435,7 @@ pub struct Prepared<T> {
     pub k_90e4d89dda: T,
     pub k_90e6a22093: T,
     pub k_90e85e154e: T,
+    pub k_90ed428cd7: T,
     pub k_90f85703b1: T,
     pub k_9101be808c: T,
     pub k_9101dcce3d: T,
@@ -7208,6 +7508,12 @@ pub struct Prepared<T> {
     pub k_926234ac4d: T,
     pub k_9273b53779: T,
     pub k_927d2f0c0e: T,
+    pub k_927f99d8d6: T,
+    pub k_927f9ad8d6: T,
+    pub k_927f9bd8d6: T,
+    pub k_927f9cd8d6: T,
+    pub k_927f9dd8d6: T,
+    pub k_927f9ed8d6: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
     pub k_92942f48e0: T,
@@ -7355,6 +7661,10 @@ pub struct Prepared<T> {
     pub k_95a6fcf20a: T,
     pub k_95a811e614: T,
     pub k_95b1442c4e: T,
+    pub k_95b1c62ee3: T,
+    pub k_95b1c72ee3: T,
+    pub k_95b1c82ee3: T,
+    pub k_95b1cd2ee3: T,
     pub k_95b6ff9058: T,
     pub k_95c383a4d6: T,
     pub k_95c7d497b5: T,
@@ -7411,11 +7721,18 @@ pub struct Prepared<T> {
     pub k_9715c40eca: T,
     pub k_9715ca0eca: T,
     pub k_9715cb0eca: T,
+    pub k_972420b7c3: T,
     pub k_97263796bd: T,
     pub k_97264096bd: T,
     pub k_9738446d8c: T,
     pub k_9740d2eb90: T,
     pub k_9743bd8115: T,
+    pub k_97445e025b: T,
+    pub k_974465025b: T,
+    pub k_974468025b: T,
+    pub k_974469025b: T,
+    pub k_97446a025b: T,
+    pub k_97446b025b: T,
     pub k_9744935789: T,
     pub k_974bb3a085: T,
     pub k_9751aed636: T,
@@ -7652,12 +7969,14 @@ pub struct Prepared<T> {
     pub k_9cbd5016e9: T,
     pub k_9cdf08e4a6: T,
     pub k_9ce155254e: T,
+    pub k_9ce1d18d55: T,
     pub k_9ce4b80e1a: T,
     pub k_9cf0f9d462: T,
     pub k_9d03b4b015: T,
     pub k_9d0d029147: T,
     pub k_9d0d0907f6: T,
     pub k_9d11e497c9: T,
+    pub k_9d1bbea837: T,
     pub k_9d1d3a43c7: T,
     pub k_9d1ed203b2: T,
     pub k_9d22695754: T,
@@ -7938,6 +8257,7 @@ pub struct Prepared<T> {
     pub k_a35bb55239: T,
     pub k_a3615b1cec: T,
     pub k_a363df7494: T,
+    pub k_a3647c4b00: T,
     pub k_a3652b37a6: T,
     pub k_a36b053717: T,
     pub k_a36f8056d8: T,
@@ -7956,6 +8276,12 @@ pub struct Prepared<T> {
     pub k_a3decc96cb: T,
     pub k_a3e212a7b7: T,
     pub k_a3e3ba8292: T,
+    pub k_a3e79c6b13: T,
+    pub k_a3e79d6b13: T,
+    pub k_a3e79e6b13: T,
+    pub k_a3e79f6b13: T,
+    pub k_a3e7a06b13: T,
+    pub k_a3e7ab6b13: T,
     pub k_a3e9174f43: T,
     pub k_a3f51f8265: T,
     pub k_a3f93b8284: T,
@@ -8029,6 +8355,7 @@ pub struct Prepared<T> {
     pub k_a57569d6b8: T,
     pub k_a5756cd6b8: T,
     pub k_a57573d6b8: T,
+    pub k_a57a481143: T,
     pub k_a57efde10c: T,
     pub k_a58251a1c9: T,
     pub k_a5866caf1d: T,
@@ -8216,6 +8543,12 @@ pub struct Prepared<T> {
     pub k_a9ea892cc9: T,
     pub k_a9ee9df062: T,
     pub k_a9f50ee365: T,
+    pub k_a9f52b44fc: T,
+    pub k_a9f52c44fc: T,
+    pub k_a9f52d44fc: T,
+    pub k_a9f52e44fc: T,
+    pub k_a9f52f44fc: T,
+    pub k_a9f53044fc: T,
     pub k_a9ffbb0902: T,
     pub k_aa05ff8b1e: T,
     pub k_aa0dd07922: T,
@@ -8298,6 +8631,12 @@ pub struct Prepared<T> {
     pub k_ab7975653b: T,
     pub k_ab7976653b: T,
     pub k_ab7977653b: T,
+    pub k_ab7b9d0d1c: T,
+    pub k_ab7b9e0d1c: T,
+    pub k_ab7b9f0d1c: T,
+    pub k_ab7ba00d1c: T,
+    pub k_ab7ba30d1c: T,
+    pub k_ab7baa0d1c: T,
     pub k_ab7bf67363: T,
     pub k_ab84615d91: T,
     pub k_ab876d30b5: T,
@@ -8330,6 +8669,12 @@ pub struct Prepared<T> {
     pub k_ac2f72ebed: T,
     pub k_ac3be5c5e5: T,
     pub k_ac4216c219: T,
+    pub k_ac44f88863: T,
+    pub k_ac44fa8863: T,
+    pub k_ac44fb8863: T,
+    pub k_ac44fc8863: T,
+    pub k_ac44fd8863: T,
+    pub k_ac44ff8863: T,
     pub k_ac4bbf7363: T,
     pub k_ac4de3f96d: T,
     pub k_ac4e63c88e: T,
@@ -8342,6 +8687,7 @@ pub struct Prepared<T> {
     pub k_ac86cb3b3f: T,
     pub k_ac8f93a892: T,
     pub k_ac966d0f04: T,
+    pub k_ac9e9a7777: T,
     pub k_aca010a2fc: T,
     pub k_acaba4e9b9: T,
     pub k_acaeba3bb5: T,
@@ -8386,6 +8732,12 @@ pub struct Prepared<T> {
     pub k_adc8d00794: T,
     pub k_adce75660f: T,
     pub k_add30ed8ce: T,
+    pub k_addcb2737e: T,
+    pub k_addcb6737e: T,
+    pub k_addcb7737e: T,
+    pub k_addcb8737e: T,
+    pub k_addcb9737e: T,
+    pub k_addcbd737e: T,
     pub k_adf9921ce2: T,
     pub k_adfadf471b: T,
     pub k_adfede41b8: T,
@@ -8535,6 +8887,7 @@ pub struct Prepared<T> {
     pub k_b1074a58e4: T,
     pub k_b1080d6563: T,
     pub k_b10bcb640b: T,
+    pub k_b1189d3b26: T,
     pub k_b118d79969: T,
     pub k_b119a00c04: T,
     pub k_b1214744fb: T,
@@ -8685,6 +9038,11 @@ pub struct Prepared<T> {
     pub k_b408d286aa: T,
     pub k_b409a9408e: T,
     pub k_b4112ebe26: T,
+    pub k_b4115c6d12: T,
+    pub k_b411666d12: T,
+    pub k_b411676d12: T,
+    pub k_b411686d12: T,
+    pub k_b411696d12: T,
     pub k_b4208c9be4: T,
     pub k_b426d3a3e5: T,
     pub k_b4380c2040: T,
@@ -8984,6 +9342,12 @@ pub struct Prepared<T> {
     pub k_ba3fdb479c: T,
     pub k_ba4022b846: T,
     pub k_ba4c891345: T,
+    pub k_ba53c7b857: T,
+    pub k_ba53c8b857: T,
+    pub k_ba53c9b857: T,
+    pub k_ba53cab857: T,
+    pub k_ba53cbb857: T,
+    pub k_ba53d6b857: T,
     pub k_ba56a25ebd: T,
     pub k_ba5e7efa8f: T,
     pub k_ba6099f212: T,
@@ -9082,6 +9446,7 @@ pub struct Prepared<T> {
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
     pub k_bc4ea5c26d: T,
+    pub k_bc5612552c: T,
     pub k_bc5613d1ad: T,
     pub k_bc5ceebcc9: T,
     pub k_bc5cefbcc9: T,
@@ -9156,6 +9521,7 @@ pub struct Prepared<T> {
     pub k_bd7c6b83ee: T,
     pub k_bd7c6c83ee: T,
     pub k_bd7c7683ee: T,
+    pub k_bd83dc1c79: T,
     pub k_bd8816876e: T,
     pub k_bd886bee2f: T,
     pub k_bd891d3e2f: T,
@@ -9222,6 +9588,7 @@ pub struct Prepared<T> {
     pub k_be8aa91207: T,
     pub k_be96741868: T,
     pub k_be96e59cf6: T,
+    pub k_be9c746199: T,
     pub k_bea5afea2a: T,
     pub k_beb1f3b439: T,
     pub k_beb22ed281: T,
@@ -9245,6 +9612,12 @@ pub struct Prepared<T> {
     pub k_bf3eb1cbc9: T,
     pub k_bf3ecbe881: T,
     pub k_bf49968809: T,
+    pub k_bf4b72373c: T,
+    pub k_bf4b77373c: T,
+    pub k_bf4b7b373c: T,
+    pub k_bf4b7c373c: T,
+    pub k_bf4b7d373c: T,
+    pub k_bf4b7e373c: T,
     pub k_bf5283a7f9: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
@@ -9255,6 +9628,7 @@ pub struct Prepared<T> {
     pub k_bf6f5e0e10: T,
     pub k_bf7e270461: T,
     pub k_bf90472f00: T,
+    pub k_bf96d479d8: T,
     pub k_bf98382e06: T,
     pub k_bf9c2043d1: T,
     pub k_bfaa6d3275: T,
@@ -9349,6 +9723,7 @@ pub struct Prepared<T> {
     pub k_c1ba39a735: T,
     pub k_c1be1e3a4f: T,
     pub k_c1c3c18969: T,
+    pub k_c1c5c6caf5: T,
     pub k_c1c7a72353: T,
     pub k_c1d139ebd1: T,
     pub k_c1d3a97da1: T,
@@ -9606,6 +9981,7 @@ pub struct Prepared<T> {
     pub k_c7a7f63fbf: T,
     pub k_c7ba6aaa89: T,
     pub k_c7c86c3066: T,
+    pub k_c7d0be12b8: T,
     pub k_c7d96a40de: T,
     pub k_c7da0162eb: T,
     pub k_c7df54b67e: T,
@@ -9625,6 +10001,12 @@ pub struct Prepared<T> {
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
+    pub k_c84540ec11: T,
+    pub k_c84541ec11: T,
+    pub k_c84542ec11: T,
+    pub k_c84543ec11: T,
+    pub k_c84544ec11: T,
+    pub k_c8454fec11: T,
     pub k_c84974bca6: T,
     pub k_c851a1fd6c: T,
     pub k_c85dfa7e2d: T,
@@ -9705,6 +10087,7 @@ pub struct Prepared<T> {
     pub k_ca3bf7aeec: T,
     pub k_ca405fc82f: T,
     pub k_ca43992705: T,
+    pub k_ca48a0bf4f: T,
     pub k_ca4d613a4b: T,
     pub k_ca4ef266d6: T,
     pub k_ca520e876c: T,
@@ -9896,6 +10279,7 @@ pub struct Prepared<T> {
     pub k_cdf87368d5: T,
     pub k_ce01f6ceae: T,
     pub k_ce028f749c: T,
+    pub k_ce06ebf7bd: T,
     pub k_ce076f4588: T,
     pub k_ce097e1d89: T,
     pub k_ce098bd516: T,
@@ -9948,11 +10332,18 @@ pub struct Prepared<T> {
     pub k_cf06641b10: T,
     pub k_cf0c69c4b6: T,
     pub k_cf111828d9: T,
+    pub k_cf11359ca0: T,
+    pub k_cf11399ca0: T,
+    pub k_cf113a9ca0: T,
+    pub k_cf113b9ca0: T,
+    pub k_cf113c9ca0: T,
+    pub k_cf11409ca0: T,
     pub k_cf1a7206bc: T,
     pub k_cf1db5e33d: T,
     pub k_cf1f7feeb4: T,
     pub k_cf2862ad59: T,
     pub k_cf30cb7de2: T,
+    pub k_cf33f712bc: T,
     pub k_cf3cf14884: T,
     pub k_cf3cf44884: T,
     pub k_cf3cf64884: T,
@@ -9966,6 +10357,10 @@ pub struct Prepared<T> {
     pub k_cf5fbe1027: T,
     pub k_cf64e264ea: T,
     pub k_cf64fb6c5d: T,
+    pub k_cf6b891729: T,
+    pub k_cf6b8b1729: T,
+    pub k_cf6b8c1729: T,
+    pub k_cf6b961729: T,
     pub k_cf6c64541b: T,
     pub k_cf71f1f85c: T,
     pub k_cf7dd3fdf2: T,
@@ -10059,6 +10454,11 @@ pub struct Prepared<T> {
     pub k_d1b39a560e: T,
     pub k_d1b5f461c7: T,
     pub k_d1ba315f2f: T,
+    pub k_d1be217e0f: T,
+    pub k_d1be257e0f: T,
+    pub k_d1be267e0f: T,
+    pub k_d1be277e0f: T,
+    pub k_d1be287e0f: T,
     pub k_d1c27f0282: T,
     pub k_d1d17ff404: T,
     pub k_d1d4453588: T,
@@ -10091,6 +10491,12 @@ pub struct Prepared<T> {
     pub k_d24dfdb2ee: T,
     pub k_d261bfc988: T,
     pub k_d2683e73d0: T,
+    pub k_d26a3ef2e6: T,
+    pub k_d26a41f2e6: T,
+    pub k_d26a42f2e6: T,
+    pub k_d26a43f2e6: T,
+    pub k_d26a44f2e6: T,
+    pub k_d26a47f2e6: T,
     pub k_d26d899153: T,
     pub k_d2730d810b: T,
     pub k_d27371b2d0: T,
@@ -10126,9 +10532,13 @@ pub struct Prepared<T> {
     pub k_d333c2796a: T,
     pub k_d357e34cbf: T,
     pub k_d3684b8dfa: T,
+    pub k_d368dca297: T,
     pub k_d369aea374: T,
     pub k_d36f6ed9f3: T,
     pub k_d36fed7a88: T,
+    pub k_d371df320c: T,
+    pub k_d371e8320c: T,
+    pub k_d371e9320c: T,
     pub k_d3747d6510: T,
     pub k_d38371205f: T,
     pub k_d384987c3a: T,
@@ -10242,6 +10652,7 @@ pub struct Prepared<T> {
     pub k_d5f034d49c: T,
     pub k_d5f6a91a70: T,
     pub k_d5fa22e45c: T,
+    pub k_d5fd27f1af: T,
     pub k_d6022ceb27: T,
     pub k_d6149977ee: T,
     pub k_d614ab96f2: T,
@@ -10330,7 +10741,11 @@ pub struct Prepared<T> {
     pub k_d7ec88aeeb: T,
     pub k_d7f8bc430e: T,
     pub k_d7f8bd430e: T,
+    pub k_d7f8c459d9: T,
+    pub k_d7f8c659d9: T,
     pub k_d7f8c7430e: T,
+    pub k_d7f8c759d9: T,
+    pub k_d7f8c959d9: T,
     pub k_d807fa4a38: T,
     pub k_d80841bf63: T,
     pub k_d80842bf63: T,
@@ -10410,6 +10825,7 @@ pub struct Prepared<T> {
     pub k_d9de3667da: T,
     pub k_d9e0d272e9: T,
     pub k_d9e203866d: T,
+    pub k_d9e22412c2: T,
     pub k_d9e3f82e6d: T,
     pub k_d9eb3327ea: T,
     pub k_d9f300c029: T,
@@ -10681,6 +11097,10 @@ pub struct Prepared<T> {
     pub k_e0092e8c9c: T,
     pub k_e012f04ee0: T,
     pub k_e01acc7f02: T,
+    pub k_e020d64388: T,
+    pub k_e020d84388: T,
+    pub k_e020d94388: T,
+    pub k_e020db4388: T,
     pub k_e025835ad8: T,
     pub k_e031d7173b: T,
     pub k_e0383c1bdd: T,
@@ -10723,6 +11143,7 @@ pub struct Prepared<T> {
     pub k_e1173573c0: T,
     pub k_e1194387d6: T,
     pub k_e121c59a60: T,
+    pub k_e12a4d12c6: T,
     pub k_e1316c88f8: T,
     pub k_e138d48de0: T,
     pub k_e13d2f506d: T,
@@ -10794,6 +11215,10 @@ pub struct Prepared<T> {
     pub k_e2906ace47: T,
     pub k_e2922d2bf1: T,
     pub k_e294bb57b7: T,
+    pub k_e296e88867: T,
+    pub k_e296ea8867: T,
+    pub k_e296eb8867: T,
+    pub k_e296ed8867: T,
     pub k_e29de2d0a8: T,
     pub k_e29ee3a611: T,
     pub k_e2a0ee456a: T,
@@ -11029,6 +11454,8 @@ pub struct Prepared<T> {
     pub k_e772c3c18b: T,
     pub k_e7766d7458: T,
     pub k_e778be6bbd: T,
+    pub k_e79fb363f2: T,
+    pub k_e79fb463f2: T,
     pub k_e7a66c54e1: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
@@ -11068,6 +11495,7 @@ pub struct Prepared<T> {
     pub k_e8cc2ab789: T,
     pub k_e8d78dd319: T,
     pub k_e8d870733c: T,
+    pub k_e8f1d893bd: T,
     pub k_e8f27b0358: T,
     pub k_e8fc7d1b80: T,
     pub k_e9090d1567: T,
@@ -11118,6 +11546,12 @@ pub struct Prepared<T> {
     pub k_ea45958062: T,
     pub k_ea494d2ecb: T,
     pub k_ea50157945: T,
+    pub k_ea53494dcc: T,
+    pub k_ea534b4dcc: T,
+    pub k_ea534c4dcc: T,
+    pub k_ea534d4dcc: T,
+    pub k_ea534e4dcc: T,
+    pub k_ea53504dcc: T,
     pub k_ea556beec5: T,
     pub k_ea5fbfc73e: T,
     pub k_ea6bbfb3c4: T,
@@ -11155,8 +11589,10 @@ pub struct Prepared<T> {
     pub k_eb14347daf: T,
     pub k_eb325c26e5: T,
     pub k_eb36d2112a: T,
+    pub k_eb509e625d: T,
     pub k_eb5b894048: T,
     pub k_eb62bdae09: T,
+    pub k_eb69de3ec0: T,
     pub k_eb6f46a249: T,
     pub k_eb71df5829: T,
     pub k_eb86913f9d: T,
@@ -11198,6 +11634,7 @@ pub struct Prepared<T> {
     pub k_ec62901fbe: T,
     pub k_ec631b6ac9: T,
     pub k_ec72075ab6: T,
+    pub k_ec72a3a865: T,
     pub k_ec74b136a5: T,
     pub k_ec7a121b7f: T,
     pub k_ec7b4ed5da: T,
@@ -11212,6 +11649,12 @@ pub struct Prepared<T> {
     pub k_ecb57fd571: T,
     pub k_ecb580d571: T,
     pub k_ecbcc6884d: T,
+    pub k_ecc58672f7: T,
+    pub k_ecc58a72f7: T,
+    pub k_ecc58b72f7: T,
+    pub k_ecc58c72f7: T,
+    pub k_ecc58d72f7: T,
+    pub k_ecc59172f7: T,
     pub k_ecc6457647: T,
     pub k_ecc786ba6c: T,
     pub k_ecc84a75f5: T,
@@ -11342,6 +11785,10 @@ pub struct Prepared<T> {
     pub k_effbd563c3: T,
     pub k_f0111f1745: T,
     pub k_f012f97c48: T,
+    pub k_f0151ccf37: T,
+    pub k_f01529cf37: T,
+    pub k_f0152acf37: T,
+    pub k_f0152bcf37: T,
     pub k_f01cdfc284: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
@@ -11388,6 +11835,12 @@ pub struct Prepared<T> {
     pub k_f116047ded: T,
     pub k_f11fda3b15: T,
     pub k_f123f6342c: T,
+    pub k_f12d6d8d91: T,
+    pub k_f12d6e8d91: T,
+    pub k_f12d6f8d91: T,
+    pub k_f12d708d91: T,
+    pub k_f12d728d91: T,
+    pub k_f12d7b8d91: T,
     pub k_f1334615f7: T,
     pub k_f145d27d8a: T,
     pub k_f145e5a2f3: T,
@@ -11406,6 +11859,12 @@ pub struct Prepared<T> {
     pub k_f19d38dc8d: T,
     pub k_f1a5d41b94: T,
     pub k_f1ab0e3559: T,
+    pub k_f1ab21e7c8: T,
+    pub k_f1ab2ce7c8: T,
+    pub k_f1ab2de7c8: T,
+    pub k_f1ab2ee7c8: T,
+    pub k_f1ab2fe7c8: T,
+    pub k_f1ab30e7c8: T,
     pub k_f1af14651c: T,
     pub k_f1b418f11a: T,
     pub k_f1b5272bd4: T,
@@ -11447,11 +11906,14 @@ pub struct Prepared<T> {
     pub k_f2965bd3ee: T,
     pub k_f2965ed3ee: T,
     pub k_f29665d3ee: T,
+    pub k_f298cb6260: T,
     pub k_f29ef41453: T,
     pub k_f2a10bf3b4: T,
     pub k_f2a24bc1d1: T,
     pub k_f2accf0b2a: T,
+    pub k_f2b1eb3ec4: T,
     pub k_f2b348ee19: T,
+    pub k_f2bb614b2d: T,
     pub k_f2cdc408d1: T,
     pub k_f2d5fb9113: T,
     pub k_f2d6964abd: T,
@@ -11506,6 +11968,7 @@ pub struct Prepared<T> {
     pub k_f3ce13a906: T,
     pub k_f3ce8958c0: T,
     pub k_f3d16ec568: T,
+    pub k_f3d5bca868: T,
     pub k_f3e8017546: T,
     pub k_f3f6cba537: T,
     pub k_f4074546b6: T,
@@ -11544,6 +12007,7 @@ pub struct Prepared<T> {
     pub k_f4db6e0934: T,
     pub k_f4de0ae233: T,
     pub k_f4e4102d58: T,
+    pub k_f4f0ad158e: T,
     pub k_f5064bf4bd: T,
     pub k_f5066fe995: T,
     pub k_f511bb72a9: T,
@@ -11607,6 +12071,11 @@ pub struct Prepared<T> {
     pub k_f6427aedd2: T,
     pub k_f64ec52a34: T,
     pub k_f653ebf579: T,
+    pub k_f65622323c: T,
+    pub k_f65623323c: T,
+    pub k_f65624323c: T,
+    pub k_f65625323c: T,
+    pub k_f65627323c: T,
     pub k_f656cd2a39: T,
     pub k_f65d1a7d03: T,
     pub k_f664b12718: T,
@@ -11621,6 +12090,7 @@ pub struct Prepared<T> {
     pub k_f68ac15c0e: T,
     pub k_f691c09c70: T,
     pub k_f691faa711: T,
+    pub k_f697b3ee5e: T,
     pub k_f69c05683b: T,
     pub k_f69e8528a9: T,
     pub k_f69f5e54e1: T,
@@ -11769,6 +12239,7 @@ pub struct Prepared<T> {
     pub k_f9e01704fd: T,
     pub k_f9e01b04fd: T,
     pub k_f9e02004fd: T,
+    pub k_f9e0f46264: T,
     pub k_f9e93fe8d0: T,
     pub k_f9eb55ae80: T,
     pub k_f9f086f221: T,
@@ -11776,6 +12247,8 @@ pub struct Prepared<T> {
     pub k_f9f5584d4d: T,
     pub k_f9f7e70195: T,
     pub k_fa090a7cbd: T,
+    pub k_fa15243ec8: T,
+    pub k_fa1e7a4b31: T,
     pub k_fa210a5c69: T,
     pub k_fa2a60c523: T,
     pub k_fa2a62c523: T,
@@ -11801,6 +12274,7 @@ pub struct Prepared<T> {
     pub k_fa738f81dc: T,
     pub k_fa74f4cddc: T,
     pub k_fa76f1e6a7: T,
+    pub k_fa83c012d4: T,
     pub k_fa874373fe: T,
     pub k_fa874573fe: T,
     pub k_fa874673fe: T,
@@ -11973,6 +12447,13 @@ pub struct Prepared<T> {
     pub k_fe755e5b7c: T,
     pub k_fe755f5b7c: T,
     pub k_fe7d219df6: T,
+    pub k_fe83e9a86f: T,
+    pub k_fe870d9fed: T,
+    pub k_fe87119fed: T,
+    pub k_fe87129fed: T,
+    pub k_fe87139fed: T,
+    pub k_fe87149fed: T,
+    pub k_fe87189fed: T,
     pub k_fe8b24f537: T,
     pub k_fe8bc424e5: T,
     pub k_fe96017ac4: T,
@@ -12047,7 +12528,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 11448)
+        write!(f, "Prepared {{ {} values }}", 11850)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -12065,23 +12546,24 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[9];
         let ramp_modulus = p[10];
         let ramp_area_moment = p[11];
-        let friction = p[12];
-        let elevation_deg = p[13];
-        let pivot_x = p[14];
-        let pivot_z = p[15];
-        let turret_x = p[16];
-        let turret_z = p[17];
-        let carriage_z = p[18];
-        let support_a = p[19];
-        let support_d = p[20];
-        let cm_height = p[21];
-        let ramp_support = p[22];
-        let ramp_length = p[23];
-        let chassis_pitch_inertia = p[24];
-        let ground_damping = p[25];
-        let girder_damping = p[26];
-        let ramp_damping = p[27];
-        let riding_mass = p[28];
+        let ramp_section_modulus = p[12];
+        let friction = p[13];
+        let elevation_deg = p[14];
+        let pivot_x = p[15];
+        let pivot_z = p[16];
+        let turret_x = p[17];
+        let turret_z = p[18];
+        let carriage_z = p[19];
+        let support_a = p[20];
+        let support_d = p[21];
+        let cm_height = p[22];
+        let ramp_support = p[23];
+        let ramp_length = p[24];
+        let chassis_pitch_inertia = p[25];
+        let ground_damping = p[26];
+        let girder_damping = p[27];
+        let ramp_damping = p[28];
+        let riding_mass = p[29];
         let h_1fe9c8964e = -(rocket_mass);
         let k_0b46dbb074 = h_1fe9c8964e;
         let h_bb9fa26f7c = ramp_length * ramp_length;
@@ -12094,9 +12576,9 @@ impl<T: Real> Prepared<T> {
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_9ffefc4aa0 = ramp_length.recip();
-        let h_cbbe44997f = T::c(2.0) * h_9ffefc4aa0;
-        let h_6d10f20001 = h_6a512a8187 * h_cbbe44997f;
-        let k_435fa33984 = h_6d10f20001;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
+        let k_435fa33984 = h_e1ac83d9e3;
         let h_0e81779363 = T::c(-2.0) * rocket_mass;
         let k_cb87fcbb11 = h_0e81779363;
         let h_01f288efe7 = k_435fa33984 * k_cb87fcbb11;
@@ -12123,6 +12605,7 @@ impl<T: Real> Prepared<T> {
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_cbbe44997f = T::c(2.0) * h_9ffefc4aa0;
         let h_f8cda963ac = h_8848f41800 * h_cbbe44997f;
         let k_57c56a38a2 = h_f8cda963ac;
         let k_c33f59cfe1 = h_1fe9c8964e;
@@ -12892,19 +13375,20 @@ impl<T: Real> Prepared<T> {
         let k_03c1092c73 = h_01921624db;
         let k_03c6486c34 = h_1fe9c8964e;
         let k_03c84fac75 = h_0e81779363;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_966d7a9873 = -(support_d);
-        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
-        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_966d7a9873 = -(support_d);
+        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
+        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_56b66b8d62 = turret_mass * turret_x;
         let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
-        let k_03cd25e58a = h_8690316cae;
+        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
+        let h_9cf85dee20 = h_243bfbaaed + h_4eaa8af9f4;
+        let k_03cd25e58a = h_9cf85dee20;
         let k_03ce51b302 = h_c57e2a933e;
         let k_03d70b0b73 = h_1fe9c8964e;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
@@ -12962,6 +13446,12 @@ impl<T: Real> Prepared<T> {
         let h_615397b381 = h_bb9fa26f7c * pivot_x;
         let h_1232347d75 = T::c(0.5) * h_615397b381;
         let k_048712cbb0 = h_1232347d75;
+        let h_bace2126ad = T::c(78.0) * h_d16e7331ff;
+        let h_48045c1351 = h_919cbba54a * ramp_support;
+        let h_f10de218cd = T::c(252.0) * h_48045c1351;
+        let h_0567fe4af0 = h_bace2126ad + h_f10de218cd;
+        let h_ad5540a9ba = h_0567fe4af0 * h_c0a22ca4b2;
+        let k_048ea1626b = h_ad5540a9ba;
         let k_0497540d0c = h_db941e9a01;
         let k_04a58ffeed = h_36b281030b;
         let h_68e780515a = T::c(-0.005555555555555556) * h_ad72cd9084;
@@ -12980,9 +13470,24 @@ impl<T: Real> Prepared<T> {
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let k_04bd117e47 = h_f333e14148;
         let k_04bedb568e = rocket_mass;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_c60048bb26 = h_869ba62d08 * h_adf94cd3c4;
+        let h_4292cb7b27 = h_445ac66ced * h_d16e7331ff;
+        let h_28b45ad7f4 = T::c(-12.0) * h_4292cb7b27;
+        let h_8e2f014f9d = T::c(12.0) * h_445ac66ced;
+        let h_7657b25306 = h_48045c1351 * h_8e2f014f9d;
+        let h_bb3c97e3e5 = h_28b45ad7f4 + h_7657b25306;
+        let h_c975768bf3 = h_bb3c97e3e5 * ramp_support;
+        let h_dea4ab38fe = h_c60048bb26 + h_c975768bf3;
+        let h_618afcf492 = h_c0a22ca4b2 * h_dea4ab38fe;
+        let k_04c2d13ece = h_618afcf492;
         let k_04c2e0bd5b = h_0e81779363;
         let k_04cafabe9b = h_c57e2a933e;
         let k_04cb4e0514 = rocket_mass;
+        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
+        let h_4604118f2b = h_312d9added * h_d16e7331ff;
+        let k_04cca74b37 = h_4604118f2b;
         let k_04db88089a = h_30681fcf3b;
         let k_04dc795829 = h_0e81779363;
         let k_04dec5490a = h_0e81779363;
@@ -13149,6 +13654,8 @@ impl<T: Real> Prepared<T> {
         let k_0625cacfea = h_3c242345f4;
         let k_063a0faecf = h_c57e2a933e;
         let k_063ecac384 = h_4f6e71a2e4;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
         let h_51b1c11da3 = h_54087dfc4e * h_7a402b5b5c;
         let h_4f900b3ba8 = T::c(-15.0) * h_51b1c11da3;
         let h_68abb9a9b3 = T::c(46.0) * h_5259e7fcd5;
@@ -13214,6 +13721,44 @@ impl<T: Real> Prepared<T> {
         let h_07419fb5e1 = T::c(-0.016666666666666666) * h_455605007d;
         let k_06aedbb2ab = h_07419fb5e1;
         let k_06b3fe4cfb = h_a7932e5189;
+        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
+        let k_06bd8b5fa6 = h_3b3ceb8181;
+        let h_ec0745ffa8 = h_93ec445ea7 * h_c0a22ca4b2;
+        let h_a7f388634c = h_3261eb91fd + h_ec0745ffa8;
+        let h_8df311d955 = h_a7f388634c * h_d16e7331ff;
+        let k_06bd8e5fa6 = h_8df311d955;
+        let h_24f7dc3969 = h_8efe8e27ce * h_c0a22ca4b2;
+        let h_312fd29dc6 = h_34945d8a3a * h_6de98724e1;
+        let h_9f5808eed2 = h_9cf08557a0 * h_c0a22ca4b2;
+        let h_234a21e325 = h_312fd29dc6 + h_9f5808eed2;
+        let h_b76828f5f9 = h_234a21e325 * ramp_length;
+        let h_7b907f7967 = h_24f7dc3969 + h_b76828f5f9;
+        let h_92ee9dbe6c = -(h_50af629c46);
+        let h_b214fb86ef = h_7b907f7967 * h_92ee9dbe6c;
+        let k_06bd8f5fa6 = h_b214fb86ef;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
+        let k_06bd905fa6 = h_aed081fe1b;
+        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
+        let k_06bd915fa6 = h_40547a3567;
+        let h_30d903e46d = h_5175444006 * h_c0a22ca4b2;
+        let h_78901b14f9 = T::c(25.0) * h_30d903e46d;
+        let h_22a28d3b94 = h_43138696bd * h_c0a22ca4b2;
+        let h_57fbc3668a = T::c(-50.0) * h_22a28d3b94;
+        let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
+        let h_54778cd749 = T::c(24.0) * ramp_support;
+        let h_a10693e8be = h_54778cd749 * h_c0a22ca4b2;
+        let h_85cc70bf16 = h_81a992e89a + h_a10693e8be;
+        let h_dd632f5cb0 = h_85cc70bf16 * h_bb9fa26f7c;
+        let h_959d53a9c2 = h_57fbc3668a + h_dd632f5cb0;
+        let h_801b7fcfd7 = h_959d53a9c2 * ramp_length;
+        let h_388ddf3ba7 = h_78901b14f9 + h_801b7fcfd7;
+        let h_cbe60455c1 = T::c(-0.5) * h_79f1264f85;
+        let h_87eb0f54c7 = h_388ddf3ba7 * h_cbe60455c1;
+        let k_06bd945fa6 = h_87eb0f54c7;
         let k_06be19c504 = h_0e81779363;
         let k_06c01b4620 = h_0e81779363;
         let k_06c2dd6cf3 = h_35ac32db74;
@@ -13320,7 +13865,6 @@ impl<T: Real> Prepared<T> {
         let k_08099c9f99 = h_c57e2a933e;
         let h_b965e6855f = T::c(8.0) * ramp_support;
         let h_5bb4151497 = h_b965e6855f * h_c0a22ca4b2;
-        let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
         let h_454a1e54b5 = h_5bb4151497 + h_81a992e89a;
         let h_44c54d9166 = h_454a1e54b5 * h_50af629c46;
         let h_ebe708f8e7 = T::c(-19.085714285714285) * h_44c54d9166;
@@ -13449,7 +13993,6 @@ impl<T: Real> Prepared<T> {
         let k_087223d3ac = h_81e39f6e30;
         let k_08823d55c8 = h_21e4471d26;
         let h_9924183727 = T::c(4.0) * h_3133b7405f;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
         let h_dbd4cb59a8 = h_9924183727 * h_9de90c5b16;
         let k_088347a968 = h_dbd4cb59a8;
         let k_089eeb3c56 = h_1fe9c8964e;
@@ -13464,8 +14007,6 @@ impl<T: Real> Prepared<T> {
         let h_106e5449df = h_1c21257925 + h_77c8e3be9f;
         let h_bf010a6919 = h_106e5449df * h_4a62741d6a;
         let k_08afa399f2 = h_bf010a6919;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_cb8edf91ab = T::c(-1.5) * h_919cbba54a;
         let h_5d1d926ae9 = h_10abb4c9a9 * h_cb8edf91ab;
         let k_08afa599f2 = h_5d1d926ae9;
@@ -13607,9 +14148,9 @@ impl<T: Real> Prepared<T> {
         let h_111a4348de = T::c(42.0) * ramp_support;
         let h_adebae113e = T::c(13.0) * ramp_length;
         let h_6dc83372e5 = h_111a4348de + h_adebae113e;
-        let h_e86ed76dae = h_6dc83372e5 * h_919cbba54a;
-        let h_c0859b6ae6 = T::c(-6.0) * h_e86ed76dae;
-        let k_09cc42f157 = h_c0859b6ae6;
+        let h_ca90ec5e20 = T::c(-6.0) * h_919cbba54a;
+        let h_37a5f6f634 = h_6dc83372e5 * h_ca90ec5e20;
+        let k_09cc42f157 = h_37a5f6f634;
         let k_09d1d3d724 = h_0e81779363;
         let k_09d75efd0f = h_0e81779363;
         let k_09d761f959 = rocket_mass;
@@ -13645,6 +14186,7 @@ impl<T: Real> Prepared<T> {
         let k_0a80d0323e = h_14bd3e67c9;
         let k_0a82ac8dbf = h_0e81779363;
         let k_0a96bffe74 = h_35a805d968;
+        let k_0aa4a87167 = girder_damping;
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
         let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
@@ -13703,6 +14245,50 @@ impl<T: Real> Prepared<T> {
         let h_c550bae7ae = h_3ed140c7b4 + h_dd99e4c3d7;
         let h_6fb04587d4 = h_9e2c752ab3 * h_c550bae7ae;
         let k_0aa8e1948b = h_6fb04587d4;
+        let k_0aaae8fcf8 = h_3b3ceb8181;
+        let h_43d4c6f957 = T::c(24.0) * h_43138696bd;
+        let h_29e68abed8 = h_43d4c6f957 * h_c0a22ca4b2;
+        let h_6d325296d4 = h_b769649f0a * h_c0a22ca4b2;
+        let h_4651afc61b = h_3261eb91fd + h_6d325296d4;
+        let h_0f4317042f = h_4651afc61b * ramp_length;
+        let h_b1c7356f88 = T::c(-36.0) * h_77c8e3be9f;
+        let h_b951d3cfc0 = h_b1c7356f88 * h_c0a22ca4b2;
+        let h_855b6f09b8 = h_0f4317042f + h_b951d3cfc0;
+        let h_bb002f1bd1 = h_855b6f09b8 * ramp_length;
+        let h_ff89a99955 = h_29e68abed8 + h_bb002f1bd1;
+        let h_8c7773effb = h_e62adfdcff * h_ff89a99955;
+        let k_0aaaecfcf8 = h_8c7773effb;
+        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
+        let h_583e585210 = h_3c132b9cde * h_c0a22ca4b2;
+        let h_2aea7c12d2 = h_1fe61274c2 + h_583e585210;
+        let h_f790dd6a49 = h_2aea7c12d2 * ramp_length;
+        let h_c6f6414145 = h_d982cc0f52 + h_f790dd6a49;
+        let h_fe98f79ecb = h_16bf5b07a1 * h_c6f6414145;
+        let k_0aaaedfcf8 = h_fe98f79ecb;
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
+        let h_60ff22d6da = h_446a32e2b9 * h_f95a41e4f7;
+        let k_0aaaeefcf8 = h_60ff22d6da;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
+        let k_0aaaeffcf8 = h_265848e8ff;
+        let h_35e099a2e4 = T::c(100.0) * h_5175444006;
+        let h_69822e1f85 = h_35e099a2e4 * h_c0a22ca4b2;
+        let h_bed5eac4a7 = T::c(126.0) * h_77c8e3be9f;
+        let h_08c71b2c0e = h_bed5eac4a7 * h_c0a22ca4b2;
+        let h_e1061834b5 = T::c(-26.0) * ramp_support;
+        let h_35a326aaf0 = h_c0a22ca4b2 * h_e1061834b5;
+        let h_ad836953ae = h_1fe61274c2 + h_35a326aaf0;
+        let h_ca481906e4 = h_ad836953ae * ramp_length;
+        let h_aa82177a07 = h_08c71b2c0e + h_ca481906e4;
+        let h_7645e4838e = h_aa82177a07 * ramp_length;
+        let h_be1e2c4cf9 = T::c(-200.0) * h_43138696bd;
+        let h_f59a534b8a = h_be1e2c4cf9 * h_c0a22ca4b2;
+        let h_e3b9e13125 = h_7645e4838e + h_f59a534b8a;
+        let h_d6eda51918 = h_e3b9e13125 * ramp_length;
+        let h_669375be5b = h_69822e1f85 + h_d6eda51918;
+        let h_6a3524fce2 = T::c(2.0) * h_79f1264f85;
+        let h_ade62edfdc = h_669375be5b * h_6a3524fce2;
+        let k_0aaaf3fcf8 = h_ade62edfdc;
         let k_0ab46c395e = h_35a0c7abf9;
         let k_0abe5cc76b = h_1fe9c8964e;
         let k_0acc0f24a2 = h_1fe9c8964e;
@@ -13813,7 +14399,31 @@ impl<T: Real> Prepared<T> {
         let k_0be29efb72 = h_0e81779363;
         let k_0be3520e8b = h_0e81779363;
         let k_0be36282c4 = h_1fe9c8964e;
+        let h_6d79232e35 = T::c(28.0) * h_4292cb7b27;
+        let h_909550fadb = h_445ac66ced * h_50af629c46;
+        let h_0c2833a0a9 = T::c(48.0) * h_909550fadb * ramp_support;
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
+        let h_58573365b9 = T::c(-72.0) * h_5262e8f8fe;
+        let h_42f5a85248 = h_0c2833a0a9 + h_58573365b9;
+        let h_e59bab2a19 = h_42f5a85248 * ramp_support;
+        let h_28fd5dd55c = h_6d79232e35 + h_e59bab2a19;
+        let h_0f99e69ee9 = h_28fd5dd55c * ramp_support;
+        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
+        let h_8946ccbffe = h_445ac66ced * h_e6378fb974;
+        let h_97799f569a = h_0f99e69ee9 + h_8946ccbffe;
+        let h_f98d2e3c3d = h_97799f569a * h_c0a22ca4b2;
+        let k_0c0afa3ed2 = h_f98d2e3c3d;
         let k_0c1497b63a = h_e440db9e8a;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_e739a54e3f = h_312d9added * h_da8628fa83;
+        let k_0c14d04b3b = h_e739a54e3f;
         let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
         let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
         let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
@@ -13928,12 +14538,116 @@ impl<T: Real> Prepared<T> {
         let h_325ba29e99 = h_7a402b5b5c * h_c6cf720759;
         let h_020a0ce07e = T::c(-0.0761904761904762) * h_325ba29e99;
         let k_0c79989dd0 = h_020a0ce07e;
+        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
+        let h_90d4fae0f7 = T::c(11.0) * ramp_length;
+        let h_35affd714d = h_90d4fae0f7 * h_c0a22ca4b2;
+        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
+        let h_64f9ecf2c5 = h_c0a22ca4b2 * h_e25dd8c0b1;
+        let h_c1afc5a20d = h_35affd714d + h_64f9ecf2c5;
+        let h_824aa42b98 = h_6e7ee1f299 * h_c1afc5a20d;
+        let k_0c8f3663a8 = h_824aa42b98;
+        let h_078b90c5db = T::c(-11.0) * ramp_length;
+        let h_38befdb3bf = h_078b90c5db * h_c0a22ca4b2;
+        let h_99c2f49169 = h_2b062210a1 + h_38befdb3bf;
+        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
+        let h_838fb93e76 = h_99c2f49169 * h_9c6b370bd3;
+        let k_0c8f3763a8 = h_838fb93e76;
+        let h_e20fb266e0 = T::c(-29.0) * h_1fe61274c2;
+        let h_eaf0a5033b = T::c(-57.0) * h_2b062210a1;
+        let h_bbb135cc42 = h_e20fb266e0 + h_eaf0a5033b;
+        let h_5a5f37c121 = h_bbb135cc42 * ramp_length;
+        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
+        let h_f688397234 = h_c0a22ca4b2 * h_eb42354466;
+        let h_262d64aecc = h_5a5f37c121 + h_f688397234;
+        let h_7ed252d057 = T::c(-0.04) * h_919cbba54a;
+        let h_6be7647207 = h_262d64aecc * h_7ed252d057;
+        let k_0c8f3863a8 = h_6be7647207;
+        let h_682ee90216 = T::c(-27.0) * h_edcf68b115;
+        let h_845123ae30 = T::c(50.0) * h_1fe61274c2;
+        let h_fffb8d5dd7 = T::c(-154.0) * h_2b062210a1;
+        let h_7146f3aeec = h_845123ae30 + h_fffb8d5dd7;
+        let h_6c24eb52db = h_7146f3aeec * ramp_length;
+        let h_44e7745240 = h_682ee90216 + h_6c24eb52db;
+        let h_a3b05321b2 = h_44e7745240 * ramp_length;
+        let h_e0c2f40cad = T::c(81.0) * h_22a28d3b94;
+        let h_715ee1db7a = h_a3b05321b2 + h_e0c2f40cad;
+        let h_8f09a0b677 = T::c(-0.04) * h_50af629c46;
+        let h_e10364ebfd = h_715ee1db7a * h_8f09a0b677;
+        let k_0c8f3963a8 = h_e10364ebfd;
+        let k_0c8f3d63a9 = h_3b3ceb8181;
+        let h_6305a15c10 = T::c(-0.02) * h_79f1264f85;
+        let h_77158f1693 = T::c(229.0) * h_1fe61274c2;
+        let h_a0c6b96f79 = T::c(-32.0) * h_2b062210a1;
+        let h_3018e2bae1 = h_77158f1693 + h_a0c6b96f79;
+        let h_ca09c99970 = h_3018e2bae1 * ramp_length;
+        let h_d8e660b307 = T::c(-756.0) * h_edcf68b115;
+        let h_1acc686e50 = h_ca09c99970 + h_d8e660b307;
+        let h_a0aae8f58f = h_1acc686e50 * ramp_length;
+        let h_9d9c7f72c1 = T::c(162.0) * h_43138696bd;
+        let h_f7b294998b = h_9d9c7f72c1 * h_c0a22ca4b2;
+        let h_79acaaa296 = h_a0aae8f58f + h_f7b294998b;
+        let h_42bae466c8 = h_79acaaa296 * ramp_length;
+        let h_5fe5fce53f = T::c(297.0) * h_30d903e46d;
+        let h_de5b311c8d = h_42bae466c8 + h_5fe5fce53f;
+        let h_fe37630ee3 = h_6305a15c10 * h_de5b311c8d;
+        let k_0c8f4263a9 = h_fe37630ee3;
         let k_0c905b3bff = h_1fe9c8964e;
         let k_0c91e9e16c = h_0e81779363;
         let k_0ca11f2c8d = rocket_mass;
         let k_0cb0ac5000 = h_c57e2a933e;
         let k_0cb1d67f5f = h_1fe9c8964e;
         let k_0cbd440269 = h_36b281030b;
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
+        let h_e5a48edc27 = h_6a512a8187 * h_869ba62d08;
+        let h_3d7fb6f9bc = h_656c08bec9 * h_e5a48edc27;
+        let k_0cc1480529 = h_3d7fb6f9bc;
+        let h_528985e245 = h_445ac66ced * h_446a32e2b9;
+        let h_f5b612bf1d = ramp_modulus * ramp_support;
+        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
+        let h_21ec125b0d = ramp_length * ramp_modulus;
+        let h_eaff84a4b3 = -(h_21ec125b0d);
+        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
+        let h_405bf73107 = h_528985e245 * h_b0834ad65e;
+        let k_0cc14a0529 = h_405bf73107;
+        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
+        let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
+        let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
+        let k_0cc14b0529 = h_d4e41629bf;
+        let h_083760c30a = T::c(14.0) * h_f5b612bf1d;
+        let h_a9dad2ca87 = h_083760c30a + h_eaff84a4b3;
+        let h_59b38f1b65 = h_a9dad2ca87 * ramp_length;
+        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
+        let h_b3f21b4db2 = T::c(-36.0) * h_9c8f14066d;
+        let h_e8d9f372ce = h_59b38f1b65 + h_b3f21b4db2;
+        let h_4ad6740425 = h_e8d9f372ce * ramp_length;
+        let h_b72de08d88 = h_43138696bd * ramp_modulus;
+        let h_c45b570f21 = T::c(24.0) * h_b72de08d88;
+        let h_2a3b22c48a = h_4ad6740425 + h_c45b570f21;
+        let h_be7cfea75a = h_50af629c46 * h_869ba62d08;
+        let h_785d8f8fab = h_2a3b22c48a * h_be7cfea75a;
+        let k_0cc14c0529 = h_785d8f8fab;
+        let h_62db1d2df1 = h_869ba62d08 * h_919cbba54a;
+        let h_7d4b37fbf5 = T::c(6.0) * h_9c8f14066d;
+        let h_afd0000f6f = T::c(-6.0) * h_f5b612bf1d;
+        let h_e01179c4fb = h_21ec125b0d + h_afd0000f6f;
+        let h_d4f64e6d13 = h_e01179c4fb * ramp_length;
+        let h_aaf95afe91 = h_7d4b37fbf5 + h_d4f64e6d13;
+        let h_7bbbf22d62 = h_62db1d2df1 * h_aaf95afe91;
+        let k_0cc14d0529 = h_7bbbf22d62;
+        let h_c1453973f2 = h_79f1264f85 * h_869ba62d08;
+        let h_0105e7d7b0 = T::c(-200.0) * h_b72de08d88;
+        let h_7f0e0840cc = T::c(126.0) * h_9c8f14066d;
+        let h_942acc5697 = T::c(-26.0) * h_f5b612bf1d;
+        let h_d435c58646 = h_21ec125b0d + h_942acc5697;
+        let h_d096784731 = h_d435c58646 * ramp_length;
+        let h_4d8d747ad9 = h_7f0e0840cc + h_d096784731;
+        let h_d1f373f668 = h_4d8d747ad9 * ramp_length;
+        let h_0317dc2c9f = h_0105e7d7b0 + h_d1f373f668;
+        let h_47fcec7aaf = h_0317dc2c9f * ramp_length;
+        let h_e16439c56d = h_35e099a2e4 * ramp_modulus;
+        let h_c8e8e7c9d3 = h_47fcec7aaf + h_e16439c56d;
+        let h_7f853e7a5f = h_c1453973f2 * h_c8e8e7c9d3;
+        let k_0cc14f0529 = h_7f853e7a5f;
         let h_6916684d27 = T::c(-0.016666666666666666) * h_544aa7e4c7;
         let k_0cc3f2125e = h_6916684d27;
         let k_0ccae1361d = h_0e81779363;
@@ -13997,7 +14711,6 @@ impl<T: Real> Prepared<T> {
         let h_307c408017 = h_357ed1a136 * h_6daf54cb21;
         let k_0cf69b354f = h_307c408017;
         let h_0c655f17ba = T::c(-0.016666666666666666) * h_adf94cd3c4;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
         let h_51f8b240c8 = h_98215528fe + h_a5b2328583;
         let h_307a72821a = h_51f8b240c8 * ramp_length;
@@ -14010,6 +14723,7 @@ impl<T: Real> Prepared<T> {
         let k_0d2ce4ddfc = h_e440db9e8a;
         let k_0d2d3b8379 = h_c57e2a933e;
         let k_0d4188b6c1 = h_bf42b846d7;
+        let k_0d44b098ff = support_d;
         let k_0d498047c3 = h_35a805d968;
         let k_0d4f62f16b = h_0e81779363;
         let h_8f21f83c47 = chassis_mass * gravity;
@@ -14017,7 +14731,6 @@ impl<T: Real> Prepared<T> {
         let k_0d52aad98d = h_0e81779363;
         let h_0a9c149f4d = T::c(21.0) * ramp_support;
         let h_05dcd33540 = h_0a9c149f4d + h_6de98724e1;
-        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
         let h_f0bf39278d = h_05dcd33540 * h_16bf5b07a1;
         let k_0d5ab2cc14 = h_f0bf39278d;
         let k_0d62f03501 = h_14bd3e67c9;
@@ -14143,8 +14856,8 @@ impl<T: Real> Prepared<T> {
         let h_52474967c1 = h_006ead4b06 + h_74ac2ffcf8;
         let h_ff9a62ee90 = h_52474967c1 * ramp_length;
         let h_9a5ef4b7c5 = h_e31a58e220 + h_ff9a62ee90;
-        let h_06a1095adb = T::c(2.0) * h_06f051e909 * h_9a5ef4b7c5;
-        let k_0eb418e962 = h_06a1095adb;
+        let h_546b74f782 = h_6a3524fce2 * h_8d11b9362b * h_9a5ef4b7c5;
+        let k_0eb418e962 = h_546b74f782;
         let h_0b7560170c = T::c(-7100.0) * h_77c8e3be9f;
         let h_2163d722c7 = T::c(3796.0) * ramp_support;
         let h_e0d1b83bfe = T::c(-579.0) * ramp_length;
@@ -14178,6 +14891,20 @@ impl<T: Real> Prepared<T> {
         let k_0ef14bc402 = h_a103bf06df;
         let k_0eff6fea46 = h_1fe9c8964e;
         let k_0f08144c4a = rocket_mass;
+        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
+        let k_0f088dee7d = h_42160b0de1;
+        let h_290d713905 = h_be7cfea75a * h_ff89a99955;
+        let k_0f0891ee7d = h_290d713905;
+        let h_e1bc07d6ec = h_62db1d2df1 * h_c6f6414145;
+        let k_0f0892ee7d = h_e1bc07d6ec;
+        let h_41f604d4db = h_528985e245 * h_f95a41e4f7;
+        let k_0f0893ee7d = h_41f604d4db;
+        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
+        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
+        let k_0f0894ee7d = h_dbe7390e2b;
+        let h_1f85d86da8 = h_669375be5b * h_79f1264f85;
+        let h_6e1cb4f930 = h_1f85d86da8 * h_869ba62d08;
+        let k_0f0898ee7d = h_6e1cb4f930;
         let h_89f62efe6c = -(h_6470360c92);
         let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
         let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
@@ -14234,7 +14961,6 @@ impl<T: Real> Prepared<T> {
         let k_0fe0b4014f = h_fc69cb6b99;
         let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
         let h_e61878b512 = h_10abb4c9a9 * h_e7cfdfc78c;
-        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
         let h_dcd794cdf6 = h_e61878b512 * h_e6378fb974;
         let k_0fe2f9fe82 = h_dcd794cdf6;
         let k_0fea34d5dc = h_1fe9c8964e;
@@ -14357,12 +15083,10 @@ impl<T: Real> Prepared<T> {
         let h_ec7105256f = T::c(-95.0) * ramp_length;
         let h_9f91f8abd3 = h_add05bb825 + h_ec7105256f;
         let h_a495efea32 = h_9f91f8abd3 * ramp_length;
-        let h_bed5eac4a7 = T::c(126.0) * h_77c8e3be9f;
         let h_bb1bb7b62a = h_a495efea32 + h_bed5eac4a7;
         let h_2bf89f47c9 = h_b4bc72f652 * h_bb1bb7b62a;
         let k_11652045f9 = h_2bf89f47c9;
         let h_65d130fdc2 = T::c(13.0) * h_77c8e3be9f;
-        let h_e1061834b5 = T::c(-26.0) * ramp_support;
         let h_1d487dabd7 = h_139461169d + h_e1061834b5;
         let h_bffbcf17ea = h_1d487dabd7 * ramp_length;
         let h_80aea5c71e = h_65d130fdc2 + h_bffbcf17ea;
@@ -14382,7 +15106,6 @@ impl<T: Real> Prepared<T> {
         let k_11858ac8f7 = h_0e81779363;
         let k_1189cd1640 = h_14bd3e67c9;
         let k_1195ff3dde = rocket_mass;
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_2faa928368 = T::c(2.0) * h_c2258727ec;
         let k_119bc7c4e3 = h_2faa928368;
         let k_119e5376a6 = h_c57e2a933e;
@@ -14431,6 +15154,9 @@ impl<T: Real> Prepared<T> {
         let k_120a8006f9 = h_1fe9c8964e;
         let k_1211cadf3a = h_4f6e71a2e4;
         let k_1213fcb691 = h_0e81779363;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
+        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
+        let k_121730c028 = h_9f34d173f1;
         let k_1217365f8e = h_0e81779363;
         let k_121776011a = h_35a805d968;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
@@ -14697,11 +15423,11 @@ impl<T: Real> Prepared<T> {
         let h_af2f84fbe0 = T::c(0.0007936507936507937) * h_7b05dd8eaf;
         let k_141be5ae0f = h_af2f84fbe0;
         let k_1427f4f11d = rocket_mass;
-        let h_e4ed6c5fc5 = h_919cbba54a * h_cca942b55b;
-        let h_c68ab9cac8 = h_c1c5c3a5ac + h_e4ed6c5fc5;
+        let h_25b02d9b2f = T::c(-8.0) * h_48045c1351;
+        let h_960d6b67ad = h_25b02d9b2f + h_c1c5c3a5ac;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_83e4801d8a = h_c68ab9cac8 * h_f8cff2ec95;
-        let k_142cd528b6 = h_83e4801d8a;
+        let h_65a9ab02b6 = h_960d6b67ad * h_f8cff2ec95;
+        let k_142cd528b6 = h_65a9ab02b6;
         let h_776eaa0eb9 = h_a4c113b7e6 * h_bb9fa26f7c;
         let h_05537f68db = h_776eaa0eb9 * h_89e613965b;
         let h_6f0ba22817 = T::c(0.3333333333333333) * h_05537f68db;
@@ -14755,10 +15481,10 @@ impl<T: Real> Prepared<T> {
         let k_14c5f95fa4 = h_f92b090977;
         let k_14c728e270 = h_0e81779363;
         let h_06c5e6df39 = T::c(4.0) * h_17e1e99b4e;
+        let h_478f47a03e = h_06c5e6df39 * h_c0a22ca4b2;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_adab281dc0 = h_75bc08d13f * h_c0a22ca4b2;
-        let h_67744d1280 = h_06c5e6df39 * h_adab281dc0;
-        let k_14d2e11f2e = h_67744d1280;
+        let h_63c799aae2 = h_478f47a03e * h_75bc08d13f;
+        let k_14d2e11f2e = h_63c799aae2;
         let k_14e3aad9b6 = h_0e81779363;
         let k_14e738874e = pivot_z;
         let k_14e8258445 = h_0e81779363;
@@ -14842,6 +15568,34 @@ impl<T: Real> Prepared<T> {
         let k_15d40d271e = h_30681fcf3b;
         let k_15eb1c8212 = h_fc69cb6b99;
         let k_15eca0591f = h_db941e9a01;
+        let h_d011143204 = T::c(-4.0) * ramp_length;
+        let h_dc0b50f706 = h_c0a22ca4b2 * h_d011143204;
+        let h_e090ad89f7 = T::c(26.0) * ramp_support;
+        let h_ff7b74357e = h_c0a22ca4b2 * h_e090ad89f7;
+        let h_be7de77b43 = h_dc0b50f706 + h_ff7b74357e;
+        let h_7d5af67c9d = h_bb9fa26f7c * h_be7de77b43;
+        let h_3e2caa5af9 = h_57fbc3668a + h_7d5af67c9d;
+        let h_5f4b9a8590 = h_3e2caa5af9 * ramp_length;
+        let h_223012587a = h_5f4b9a8590 + h_78901b14f9;
+        let h_9fad0cfac7 = h_223012587a * h_cbe60455c1;
+        let k_15fc9f0c13 = h_9fad0cfac7;
+        let k_15fca30c13 = h_265848e8ff;
+        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
+        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
+        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
+        let k_15fca40c13 = h_a3bacca758;
+        let h_d73df65a3f = -(h_d16e7331ff);
+        let h_ff8102cae1 = h_ea41197f75 + h_ec0745ffa8;
+        let h_f043238201 = h_d73df65a3f * h_ff8102cae1;
+        let k_15fca50c13 = h_f043238201;
+        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
+        let h_8ab6d36e24 = h_57ece896d8 * h_c0a22ca4b2;
+        let h_f85765fdf5 = h_5a35bd2089 + h_8ab6d36e24;
+        let h_967365103b = h_bb9fa26f7c * h_f85765fdf5;
+        let h_0157219710 = h_24f7dc3969 + h_967365103b;
+        let h_4895e88a8d = h_0157219710 * h_92ee9dbe6c;
+        let k_15fca60c13 = h_4895e88a8d;
+        let k_15fcaa0c13 = h_3b3ceb8181;
         let k_1604e7b8ad = h_c57e2a933e;
         let k_1606079399 = rocket_mass;
         let k_160ed7dbce = h_0e81779363;
@@ -14907,6 +15661,20 @@ impl<T: Real> Prepared<T> {
         let k_16950b6b30 = h_14bd3e67c9;
         let k_169a3562bc = h_35a805d968;
         let k_16b023e0a2 = h_0e81779363;
+        let h_6d42216d37 = T::c(-52.0) * h_4292cb7b27;
+        let h_8c8d7e345a = T::c(252.0) * h_5262e8f8fe;
+        let h_71c886e4a0 = h_445ac66ced * h_79f1264f85;
+        let h_5123aeb572 = T::c(200.0) * h_71c886e4a0 * ramp_support;
+        let h_55f4e18808 = T::c(-400.0) * h_909550fadb;
+        let h_dd4e3c838f = h_5123aeb572 + h_55f4e18808;
+        let h_b245040320 = h_dd4e3c838f * ramp_support;
+        let h_aaefc7e070 = h_8c8d7e345a + h_b245040320;
+        let h_dbb5caab34 = h_aaefc7e070 * ramp_support;
+        let h_17c41b27bc = h_6d42216d37 + h_dbb5caab34;
+        let h_d9cd745a71 = h_17c41b27bc * ramp_support;
+        let h_fddc842656 = h_c60048bb26 + h_d9cd745a71;
+        let h_459e183907 = h_c0a22ca4b2 * h_fddc842656;
+        let k_16b9273ed9 = h_459e183907;
         let h_d02f7a74bf = T::c(-0.016666666666666666) * h_a7e676ea88;
         let k_16bb183c11 = h_d02f7a74bf;
         let k_16be37dd85 = h_4f6e71a2e4;
@@ -14969,8 +15737,9 @@ impl<T: Real> Prepared<T> {
         let k_17b87732b1 = h_21922de358;
         let k_17c9ea8063 = rocket_mass;
         let k_17d048bc4f = rocket_mass;
-        let h_c02c2369a7 = h_50af629c46 * h_64b90cb5a0;
-        let k_17d2ffaa43 = h_c02c2369a7;
+        let h_e5eaa4473e = T::c(4.0) * h_50af629c46;
+        let h_65371d7e57 = h_77c8e3be9f * h_e5eaa4473e;
+        let k_17d2ffaa43 = h_65371d7e57;
         let k_17d66089ab = h_35ac32db74;
         let k_17e3db7bd9 = h_c57e2a933e;
         let h_a6d53123cc = T::c(0.00007936507936507937) * h_ea87505fa0;
@@ -15049,7 +15818,6 @@ impl<T: Real> Prepared<T> {
         let h_8b24d53fe5 = h_f0b81dfe59.recip();
         let h_802b15e73c = T::c(-15709.09090909091) * h_8b24d53fe5;
         let k_195164e645 = h_802b15e73c;
-        let h_54778cd749 = T::c(24.0) * ramp_support;
         let h_250cca43fb = h_54778cd749 + h_7185c5ac44;
         let h_6630571532 = T::c(1200.0) * h_250cca43fb * h_8b24d53fe5;
         let k_195165e645 = h_6630571532;
@@ -15075,7 +15843,6 @@ impl<T: Real> Prepared<T> {
         let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
         let h_e903e5b1b0 = h_6e2b3754d3 * h_dd4e3fdbc6;
         let k_1975eee2f7 = h_e903e5b1b0;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
         let h_ac0fe4e25b = h_725fd782fd * h_ff46dbf589;
         let k_1975efe2f7 = h_ac0fe4e25b;
@@ -15145,6 +15912,30 @@ impl<T: Real> Prepared<T> {
         let h_14eb143c53 = h_4ab56913e8 * h_5b6e6d7aeb;
         let h_f99d75fa34 = T::c(-0.002380952380952381) * h_14eb143c53;
         let k_19e6706205 = h_f99d75fa34;
+        let h_62ae1d8637 = T::c(18.0) * h_f2c03e2da9;
+        let k_19ea4d0fba = h_62ae1d8637;
+        let h_9bc5c26268 = T::c(18.0) * h_44c54d9166;
+        let k_19ea4e0fba = h_9bc5c26268;
+        let h_99b0ec12fe = T::c(-48.0) * h_2b062210a1;
+        let h_ef92869843 = h_7f3adc5b60 * h_c0a22ca4b2;
+        let h_4dfbd88dc9 = h_99b0ec12fe + h_ef92869843;
+        let h_42f9165c1b = h_4dfbd88dc9 * ramp_length;
+        let h_6ddde0df46 = T::c(60.0) * h_edcf68b115;
+        let h_4f9f4626de = h_42f9165c1b + h_6ddde0df46;
+        let h_e560b551bc = T::c(18.0) * h_4f9f4626de * h_79f1264f85;
+        let k_19ea4f0fba = h_e560b551bc;
+        let h_5275f45ae3 = T::c(400.0) * h_22a28d3b94;
+        let h_780bb0dfaf = T::c(-500.0) * h_edcf68b115;
+        let h_19f4b4e2b7 = T::c(-13.0) * ramp_length;
+        let h_b349852b74 = h_19f4b4e2b7 * h_c0a22ca4b2;
+        let h_dcc384e846 = T::c(168.0) * h_2b062210a1;
+        let h_c5baf5839e = h_b349852b74 + h_dcc384e846;
+        let h_889ad67265 = h_c5baf5839e * ramp_length;
+        let h_be28615cc1 = h_780bb0dfaf + h_889ad67265;
+        let h_88f43ac2ea = h_be28615cc1 * ramp_length;
+        let h_6e9191bbc8 = h_5275f45ae3 + h_88f43ac2ea;
+        let h_f3f6c5b327 = T::c(18.0) * h_6e9191bbc8 * h_7755beb370;
+        let k_19ea580fba = h_f3f6c5b327;
         let k_19ec1b4775 = h_bcaa8d1793;
         let k_19ece3fdb3 = h_a103bf06df;
         let k_19ee45816b = h_0e81779363;
@@ -15177,7 +15968,6 @@ impl<T: Real> Prepared<T> {
         let h_a0ca207066 = h_d55cf170a9 * h_e283b5818b;
         let k_1a5233a64a = h_a0ca207066;
         let h_dc5a710559 = T::c(-7.0) * ramp_length;
-        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
         let h_cf053e5c07 = h_dc5a710559 + h_e25dd8c0b1;
         let h_f3de28ab54 = T::c(1.5) * h_8d11b9362b;
         let h_f33746ebbc = h_cf053e5c07 * h_d16e7331ff * h_f3de28ab54;
@@ -15198,6 +15988,7 @@ impl<T: Real> Prepared<T> {
         let k_1a80ee89ed = h_1fe9c8964e;
         let k_1a81568622 = h_0e81779363;
         let k_1a85fb319c = h_1fe9c8964e;
+        let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1a92bb7e81 = h_1fe9c8964e;
         let k_1a95f027f3 = h_0e81779363;
         let k_1a9c7f88ae = h_1fe9c8964e;
@@ -15246,7 +16037,6 @@ impl<T: Real> Prepared<T> {
         let k_1b77d3c03b = gravity;
         let k_1b7e6e7e99 = h_23da392525;
         let h_85e4153a4d = T::c(6.0) * ramp_support;
-        let h_d011143204 = T::c(-4.0) * ramp_length;
         let h_82147c6c04 = h_85e4153a4d + h_d011143204;
         let h_4132522403 = h_82147c6c04 * ramp_length;
         let h_6e011b18a2 = h_4132522403 + h_ac880cc5d2;
@@ -15362,6 +16152,27 @@ impl<T: Real> Prepared<T> {
         let k_1c92327cd8 = h_77aa65beb1;
         let k_1c9338ab7e = h_c57e2a933e;
         let k_1c9571b197 = h_14bd3e67c9;
+        let h_a3f35defc0 = h_c0a22ca4b2 * h_d1a385cb0f;
+        let h_b93d5b301d = h_5a35bd2089 + h_a3f35defc0;
+        let h_a5fc6caaed = h_569431c7e7 * h_b93d5b301d;
+        let k_1c9ec81ce8 = h_a5fc6caaed;
+        let h_01c3acdb85 = h_0a9c149f4d * h_c0a22ca4b2;
+        let h_78504a3d84 = h_01c3acdb85 + h_5a35bd2089;
+        let h_f8c59e6940 = h_16bf5b07a1 * h_78504a3d84;
+        let k_1c9ec91ce8 = h_f8c59e6940;
+        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
+        let h_96be3940cb = h_10abb4c9a9 * h_f255ca5ab8;
+        let h_f3cc4d168e = h_96be3940cb * h_aaa856d68a;
+        let k_1c9eca1ce8 = h_f3cc4d168e;
+        let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
+        let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
+        let k_1c9ecb1ce8 = h_5b064a9454;
+        let h_b0986e2fe9 = h_96be3940cb * h_e6378fb974;
+        let k_1c9ecd1ce8 = h_b0986e2fe9;
+        let h_820ec8175e = h_adc233a78e * h_c0a22ca4b2;
+        let h_db45202b99 = h_5a35bd2089 + h_820ec8175e;
+        let h_3b5f0212cf = h_569431c7e7 * h_db45202b99;
+        let k_1c9ed61ce8 = h_3b5f0212cf;
         let k_1c9f112294 = h_2d778736f7;
         let k_1cba38dd21 = h_1fe9c8964e;
         let k_1cdfb4b79b = h_c57e2a933e;
@@ -15377,6 +16188,24 @@ impl<T: Real> Prepared<T> {
         let k_1d398e6488 = h_0e81779363;
         let k_1d39bc0ab2 = rocket_mass;
         let k_1d3f146ff2 = h_0e81779363;
+        let h_bd53254b31 = T::c(13.0) * h_9fd0b682e0;
+        let h_fb6e3bbfaa = T::c(42.0) * h_8cf0c3a677;
+        let h_2449fd6e91 = h_bd53254b31 + h_fb6e3bbfaa;
+        let h_e9152c69b9 = T::c(6.0) * h_919cbba54a;
+        let h_276de44a3f = h_2449fd6e91 * h_e9152c69b9;
+        let k_1d3f164f73 = h_276de44a3f;
+        let h_cb7bd1e5d8 = T::c(-6.0) * ramp_area_moment;
+        let h_5368f03341 = h_cb7bd1e5d8 * h_d16e7331ff;
+        let k_1d3f1b4f73 = h_5368f03341;
+        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
+        let h_59bb783cbe = h_ca58ee0edd + h_d859ce080d;
+        let h_c24b17ca75 = h_59bb783cbe * h_e9152c69b9;
+        let k_1d3f1c4f73 = h_c24b17ca75;
+        let h_28a9914fa1 = T::c(7.0) * h_9fd0b682e0;
+        let h_d1e9608950 = T::c(12.0) * h_8cf0c3a677;
+        let h_04090f8673 = h_28a9914fa1 + h_d1e9608950;
+        let h_5f5c70cf7b = h_04090f8673 * h_ca90ec5e20;
+        let k_1d3f1d4f73 = h_5f5c70cf7b;
         let k_1d41d96c90 = h_1fe9c8964e;
         let k_1d4bf71f4c = h_0e81779363;
         let k_1d4c8d810d = h_2d778736f7;
@@ -15448,6 +16277,25 @@ impl<T: Real> Prepared<T> {
         let h_e266a38717 = h_987d5dc34b + h_fe2bc176a8;
         let h_439a625714 = T::c(0.00009259259259259259) * h_41dd8d5c20 * h_e266a38717;
         let k_1e5a91bea7 = h_439a625714;
+        let h_cd309b5ff6 = T::c(13.0) * h_f5b612bf1d;
+        let h_9929727915 = h_21ec125b0d + h_cd309b5ff6;
+        let h_469ef94062 = h_446a32e2b9 * h_9929727915;
+        let k_1e5df89f40 = h_469ef94062;
+        let h_fedc4d2d68 = T::c(3.0) * h_f5b612bf1d;
+        let h_f38a78554c = h_21ec125b0d + h_fedc4d2d68;
+        let h_8b36c5b3d5 = h_446a32e2b9 * h_f38a78554c;
+        let k_1e5dfa9f40 = h_8b36c5b3d5;
+        let h_ca27e6c7c5 = T::c(7.0) * h_f5b612bf1d;
+        let h_14530441b5 = h_21ec125b0d + h_ca27e6c7c5;
+        let h_699bba6e00 = h_14530441b5 * h_c5fef3dd1e;
+        let k_1e5dfb9f40 = h_699bba6e00;
+        let k_1e5dfc9f40 = h_f703b2a959;
+        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
+        let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
+        let k_1e5dfd9f40 = h_7e1b44034d;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
+        let k_1e5dff9f40 = h_ba7a1a7754;
         let k_1e638b23f2 = h_0e81779363;
         let k_1e6572e8d2 = rocket_mass;
         let k_1e70b09540 = h_f01ea38d07;
@@ -15489,6 +16337,7 @@ impl<T: Real> Prepared<T> {
         let h_5e20b6d371 = h_54bbd5ba3a * h_c3fa210c70;
         let k_1ee4668324 = h_5e20b6d371;
         let k_1ee6a44710 = h_0e81779363;
+        let k_1eec231cb0 = h_3b3ceb8181;
         let k_1ef3401998 = h_6a9d9c6a48;
         let k_1ef4c630d1 = h_303cc2c48f;
         let k_1ef5d6d137 = h_1fe9c8964e;
@@ -15507,6 +16356,7 @@ impl<T: Real> Prepared<T> {
         let k_1f35abcb4e = h_1fe9c8964e;
         let k_1f3c236d77 = h_ff3f261cb1;
         let k_1f3efaba4a = h_0e81779363;
+        let k_1f4c2ab43d = h_c66ccfd1ff;
         let k_1f4de37a8f = h_0e81779363;
         let k_1f4ee31372 = h_4f6e71a2e4;
         let k_1f54bd05cd = h_e440db9e8a;
@@ -15516,8 +16366,8 @@ impl<T: Real> Prepared<T> {
         let k_1f641dfa08 = h_1fe9c8964e;
         let k_1f68e99801 = h_14bd3e67c9;
         let k_1f6c98c79c = h_1fe9c8964e;
-        let h_e7755f9922 = h_a272403f70 * h_d16e7331ff;
-        let k_1f70d25270 = h_e7755f9922;
+        let h_2199a9c853 = h_c5fef3dd1e * ramp_support;
+        let k_1f70d25270 = h_2199a9c853;
         let k_1f758b21ac = h_36b281030b;
         let k_1f7d7728c3 = rocket_mass;
         let k_1f9157ed58 = h_1fe9c8964e;
@@ -15531,7 +16381,6 @@ impl<T: Real> Prepared<T> {
         let k_1fc0eb8d78 = h_0e81779363;
         let k_1fc8ba1e84 = h_c57e2a933e;
         let k_1fd32e2dde = h_db941e9a01;
-        let h_d73df65a3f = -(h_d16e7331ff);
         let k_1fdb753509 = h_d73df65a3f;
         let k_1fdc5f4951 = h_c57e2a933e;
         let k_1fdcbc0b33 = h_0e81779363;
@@ -15581,11 +16430,13 @@ impl<T: Real> Prepared<T> {
         let h_9fc2ba84fd = T::c(-12.0) * h_a63344df6f;
         let k_2021922efb = h_9fc2ba84fd;
         let k_2021932efb = h_cd3429a436;
-        let h_1aa3f31c29 = h_10abb4c9a9 * h_c0a22ca4b2;
-        let h_ca08d59dc5 = h_1aa3f31c29 * h_a416182441;
-        let k_2021942efb = h_ca08d59dc5;
-        let h_44a9aae507 = h_1aa3f31c29 * h_e6378fb974;
-        let k_2021952efb = h_44a9aae507;
+        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
+        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
+        let h_935d42703c = h_1266cc0bdc * h_eda61e6660;
+        let k_2021942efb = h_935d42703c;
+        let h_faeb232622 = h_10abb4c9a9 * h_e6378fb974;
+        let h_efde1384fe = h_c0a22ca4b2 * h_faeb232622;
+        let k_2021952efb = h_efde1384fe;
         let k_202ba3887f = h_0e81779363;
         let k_202ebf74bb = h_0e81779363;
         let k_2036283cfa = h_9df60e108d;
@@ -15629,11 +16480,10 @@ impl<T: Real> Prepared<T> {
         let k_20df8e20a9 = h_d10a82d5f8;
         let h_15d4299236 = T::c(0.0004329004329004329) * h_89e370a489;
         let k_20dfa44221 = h_15d4299236;
-        let h_78aa5ab5a7 = pivot_z * riding_mass;
-        let h_cd3c155089 = cm_height * riding_mass;
-        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
-        let h_334b2f8871 = gravity * h_a1b083d044;
-        let k_20e0fc7ec2 = h_334b2f8871;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
+        let k_20e0fc7ec2 = h_9dbe4ca36b;
         let k_20e56b25ef = h_0e81779363;
         let k_20e57e535d = h_fcc68df7f1;
         let k_20ea39eee9 = h_c57e2a933e;
@@ -15719,16 +16569,11 @@ impl<T: Real> Prepared<T> {
         let k_21d861f205 = h_0e81779363;
         let k_21d8c0e685 = rocket_mass;
         let k_21e2a01ad8 = h_6a9d9c6a48;
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
         let k_21e436151c = h_056388997e;
-        let h_f5b612bf1d = ramp_modulus * ramp_support;
-        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
-        let h_21ec125b0d = ramp_length * ramp_modulus;
         let h_2e8de7ee21 = h_0aa477eaa3 + h_21ec125b0d;
         let h_999d1b9578 = h_2e8de7ee21 * h_9924183727;
         let k_21e437151c = h_999d1b9578;
-        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
         let h_2f34cecc51 = h_7f4e4c6866 * h_ee448f11f7;
         let k_21e438151c = h_2f34cecc51;
         let h_7b5d2a98f5 = T::c(-4.0) * h_6a512a8187;
@@ -15744,9 +16589,8 @@ impl<T: Real> Prepared<T> {
         let k_21efac50d3 = rocket_mass;
         let k_21f175cdb3 = h_0e81779363;
         let h_1f4dd85d9e = -(h_a4c113b7e6);
-        let h_ba0022b1af = h_1f4dd85d9e * h_d16e7331ff;
-        let h_fc2ca05713 = h_ba0022b1af * h_cde2b714a4;
-        let k_21fc189894 = h_fc2ca05713;
+        let h_bf3a698127 = h_1f4dd85d9e * h_cde2b714a4 * h_d16e7331ff;
+        let k_21fc189894 = h_bf3a698127;
         let h_03ab05a43e = h_35043c5da3 * h_ebc5612be1;
         let h_02a56d497d = h_4caf691911 + h_4e81320b16;
         let h_f95b396fc3 = h_02a56d497d * h_bb9fa26f7c;
@@ -15838,6 +16682,7 @@ impl<T: Real> Prepared<T> {
         let k_2363b2854e = h_0e81779363;
         let h_f16fbb31a4 = T::c(-0.016666666666666666) * h_7a402b5b5c;
         let k_2364a074a2 = h_f16fbb31a4;
+        let k_2366015b23 = h_fed14a3e65;
         let k_236a4f9b5a = h_36b281030b;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
         let k_236df3f6e2 = h_072857ccf1;
@@ -15870,8 +16715,6 @@ impl<T: Real> Prepared<T> {
         let k_240e212f54 = h_6c246b0ae5;
         let k_240e3c43b7 = h_14bd3e67c9;
         let k_24128f5b97 = h_21e4471d26;
-        let h_eaff84a4b3 = -(h_21ec125b0d);
-        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
         let h_d3946f441b = T::c(19.085714285714285) * h_919cbba54a;
         let h_714b6b1a4a = h_b0834ad65e * h_d3946f441b;
         let k_2415061aed = h_714b6b1a4a;
@@ -15880,7 +16723,6 @@ impl<T: Real> Prepared<T> {
         let h_0ea873354c = -(h_f5b612bf1d);
         let h_cb7d37c4ee = h_0ea873354c + h_21ec125b0d;
         let h_2582841013 = h_cb7d37c4ee * ramp_length;
-        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
         let h_48f79d58f2 = h_2582841013 + h_9c8f14066d;
         let h_b1f05959b3 = h_48f79d58f2 * h_e004a6fd8f;
         let k_2415111aed = h_b1f05959b3;
@@ -15960,8 +16802,9 @@ impl<T: Real> Prepared<T> {
         let k_253dbb1bf2 = h_c57e2a933e;
         let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
         let k_253df32616 = h_c33ebdcc09;
-        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
-        let k_2542b6a979 = h_f73e90d628;
+        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
+        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
+        let k_2542b6a979 = h_e9efda2a65;
         let k_254589b06a = h_5249c27cc6;
         let k_25466f822e = h_0e81779363;
         let k_25474798c4 = rocket_mass;
@@ -16008,10 +16851,9 @@ impl<T: Real> Prepared<T> {
         let k_259019480a = h_ccbed13ec8;
         let k_25958567af = h_0e81779363;
         let k_259925c615 = h_0e81779363;
-        let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let k_25aeb28550 = h_875ef1f1d0;
+        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
+        let k_25aeb28550 = h_1aba44d3f1;
         let k_25b1ff1f40 = h_0e81779363;
         let k_25b69f74c0 = h_0e81779363;
         let k_25bc7fa004 = h_1fe9c8964e;
@@ -16026,11 +16868,62 @@ impl<T: Real> Prepared<T> {
         let k_25ef321db4 = h_c57e2a933e;
         let k_25f00f4a42 = rocket_mass;
         let k_25fce18d5b = h_0e81779363;
+        let h_b6ca4c30b4 = T::c(0.02) * h_79f1264f85;
+        let h_32a503be6b = T::c(1078.0) * h_22a28d3b94;
+        let h_252106d1d6 = T::c(352.0) * h_2b062210a1;
+        let h_7b0e8361d0 = T::c(91.0) * ramp_length;
+        let h_9db3714700 = h_7b0e8361d0 * h_c0a22ca4b2;
+        let h_93dc301c07 = h_252106d1d6 + h_9db3714700;
+        let h_50e343a596 = h_93dc301c07 * ramp_length;
+        let h_c5c50591f9 = T::c(-1764.0) * h_edcf68b115;
+        let h_01e4ba5945 = h_50e343a596 + h_c5c50591f9;
+        let h_4a22c1ad76 = h_01e4ba5945 * ramp_length;
+        let h_7bc5c9f499 = h_32a503be6b + h_4a22c1ad76;
+        let h_bef878b824 = h_7bc5c9f499 * ramp_length;
+        let h_cedb35cb5b = T::c(343.0) * h_30d903e46d;
+        let h_dcfe63c99b = h_bef878b824 + h_cedb35cb5b;
+        let h_6c45e8b399 = h_b6ca4c30b4 * h_dcfe63c99b;
+        let k_25fe6e5489 = h_6c45e8b399;
+        let k_25fe795489 = h_3b3ceb8181;
+        let h_cce2653164 = h_1fe61274c2 + h_8f206c6de7;
+        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
+        let h_c86b62ccac = h_cce2653164 * h_ef10ba6d03;
+        let k_25fe7a5489 = h_c86b62ccac;
+        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
+        let h_8ecf32a85b = h_5bfc94ea2a * h_c0a22ca4b2;
+        let h_fb5a9017aa = h_3261eb91fd + h_8ecf32a85b;
+        let h_69981f0246 = h_ae57018186 * h_fb5a9017aa;
+        let k_25fe7b5489 = h_69981f0246;
+        let h_11b068d15e = T::c(0.04) * h_919cbba54a;
+        let h_89604ce511 = T::c(-31.0) * ramp_length;
+        let h_45d464ff51 = h_89604ce511 * h_c0a22ca4b2;
+        let h_e050d537ad = h_3306d3d848 * h_c0a22ca4b2;
+        let h_c79a03783d = h_45d464ff51 + h_e050d537ad;
+        let h_4a302e08ae = h_c79a03783d * ramp_length;
+        let h_74e3e5aeaa = T::c(84.0) * h_edcf68b115;
+        let h_d2a1207f2e = h_4a302e08ae + h_74e3e5aeaa;
+        let h_0cecf4b409 = h_11b068d15e * h_d2a1207f2e;
+        let k_25fe7c5489 = h_0cecf4b409;
+        let h_58d010da12 = T::c(147.0) * h_22a28d3b94;
+        let h_d4b4379f04 = T::c(63.0) * h_77c8e3be9f;
+        let h_030c4da478 = h_c0a22ca4b2 * h_d4b4379f04;
+        let h_04a4e1ea38 = T::c(-182.0) * h_2b062210a1;
+        let h_e6d9a67d59 = T::c(22.0) * ramp_length;
+        let h_60907c9347 = h_c0a22ca4b2 * h_e6d9a67d59;
+        let h_2e097abc6d = h_04a4e1ea38 + h_60907c9347;
+        let h_bcf52d2f14 = h_2e097abc6d * ramp_length;
+        let h_2811c0f16f = h_030c4da478 + h_bcf52d2f14;
+        let h_69cf149f37 = h_2811c0f16f * ramp_length;
+        let h_1a7ce1dfe8 = h_58d010da12 + h_69cf149f37;
+        let h_cd59b3b3b8 = T::c(0.04) * h_50af629c46;
+        let h_8db3d6b56d = h_1a7ce1dfe8 * h_cd59b3b3b8;
+        let k_25fe7d5489 = h_8db3d6b56d;
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
         let k_26116b3557 = h_0e81779363;
         let k_262f4d10c7 = h_1fe9c8964e;
+        let k_2633d01cb4 = h_265848e8ff;
         let k_2637b92284 = h_c57e2a933e;
         let k_263907c8af = pivot_x;
         let k_263ada0ad5 = h_21e4471d26;
@@ -16048,9 +16941,9 @@ impl<T: Real> Prepared<T> {
         let k_267c625571 = h_36b281030b;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
         let k_267de82732 = h_c7bede5489;
-        let h_5c4073249c = h_be24ddf8f3 * h_e7de4569a5;
-        let h_ed112b3f7b = T::c(-2.0) * h_5c4073249c;
-        let k_267de92732 = h_ed112b3f7b;
+        let h_55d73d4e9a = h_16bb0c2146 * h_be24ddf8f3;
+        let h_5a663cc974 = h_55d73d4e9a * h_e6378fb974;
+        let k_267de92732 = h_5a663cc974;
         let k_267e4f889b = h_1fe9c8964e;
         let k_2681b544af = h_918b25187f;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
@@ -16084,7 +16977,6 @@ impl<T: Real> Prepared<T> {
         let k_271f632333 = h_e440db9e8a;
         let k_2722b244a3 = h_0e81779363;
         let k_272843fec2 = rocket_mass;
-        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
         let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
         let h_8726f8b042 = h_446a32e2b9 * h_941d70f0f6;
         let k_2745bb2e2b = h_8726f8b042;
@@ -16095,6 +16987,46 @@ impl<T: Real> Prepared<T> {
         let k_277320e22f = rocket_mass;
         let k_277872b74a = h_0e81779363;
         let k_277e2b73de = rocket_mass;
+        let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
+        let h_69f0610e54 = h_35affd714d + h_745438b9dc;
+        let h_8a526eea5d = h_69f0610e54 * ramp_length;
+        let h_d58cd96e26 = T::c(216.0) * h_edcf68b115;
+        let h_c84569d91d = h_8a526eea5d + h_d58cd96e26;
+        let h_d5a17cda3a = h_11b068d15e * h_c84569d91d;
+        let k_2782e472b6 = h_d5a17cda3a;
+        let h_1dde27af0a = T::c(-891.0) * h_edcf68b115;
+        let h_78b2eff777 = T::c(190.0) * h_2b062210a1;
+        let h_1c7b127706 = h_60907c9347 + h_78b2eff777;
+        let h_ee5e045271 = h_1c7b127706 * ramp_length;
+        let h_1503e5adb1 = h_1dde27af0a + h_ee5e045271;
+        let h_7f260d7fa1 = h_1503e5adb1 * ramp_length;
+        let h_99f131f4d1 = T::c(729.0) * h_22a28d3b94;
+        let h_3c60a5e5da = h_7f260d7fa1 + h_99f131f4d1;
+        let h_9546e4cfac = h_3c60a5e5da * h_cd59b3b3b8;
+        let k_2782e572b6 = h_9546e4cfac;
+        let h_68ea45e4e8 = h_8f206c6de7 + h_ef92869843;
+        let h_4d2d31a1ab = h_68ea45e4e8 * h_ef10ba6d03;
+        let k_2782e672b6 = h_4d2d31a1ab;
+        let h_2469570670 = h_b6efa8b96b * h_c0a22ca4b2;
+        let h_3274fd6670 = h_c0a22ca4b2 * h_dc5a710559;
+        let h_570c012c66 = h_2469570670 + h_3274fd6670;
+        let h_a05fed70db = h_570c012c66 * h_ae57018186;
+        let k_2782e772b6 = h_a05fed70db;
+        let k_2782e972b6 = h_3b3ceb8181;
+        let h_60f362d093 = T::c(5103.0) * h_30d903e46d;
+        let h_97a7e89a9b = T::c(104.0) * h_2b062210a1;
+        let h_b858244271 = T::c(-85.0) * h_1fe61274c2;
+        let h_ccb6baed78 = h_97a7e89a9b + h_b858244271;
+        let h_4858ff641b = h_ccb6baed78 * ramp_length;
+        let h_8f55fe57e8 = T::c(3240.0) * h_edcf68b115;
+        let h_2cbd546131 = h_4858ff641b + h_8f55fe57e8;
+        let h_0f5a589804 = h_2cbd546131 * ramp_length;
+        let h_90023ba261 = T::c(-8262.0) * h_22a28d3b94;
+        let h_372a855231 = h_0f5a589804 + h_90023ba261;
+        let h_78a33aef26 = h_372a855231 * ramp_length;
+        let h_8a4bae4882 = h_60f362d093 + h_78a33aef26;
+        let h_2caa989f97 = h_8a4bae4882 * h_b6ca4c30b4;
+        let k_2782f272b6 = h_2caa989f97;
         let h_f772436a29 = T::c(0.0761904761904762) * h_325ba29e99;
         let k_278bd5261a = h_f772436a29;
         let k_27a0a2f1c4 = h_36b281030b;
@@ -16215,6 +17147,41 @@ impl<T: Real> Prepared<T> {
         let k_2824609638 = rocket_mass;
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
+        let k_282e0b39c0 = h_3b3ceb8181;
+        let k_282e0c39c0 = h_265848e8ff;
+        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
+        let h_09edd77ba6 = h_2469570670 + h_b5e3343f79;
+        let h_8f81b65cc6 = h_09edd77ba6 * h_ae57018186;
+        let k_282e0d39c0 = h_8f81b65cc6;
+        let h_a0abcf919d = T::c(-255.0) * h_2b062210a1;
+        let h_91fc31b079 = h_845123ae30 + h_a0abcf919d;
+        let h_bd230e0218 = h_91fc31b079 * ramp_length;
+        let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
+        let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
+        let k_282e0e39c0 = h_5e1dd3b93c;
+        let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
+        let h_815690a595 = T::c(595.0) * h_2b062210a1;
+        let h_a68c8c8fb4 = h_0013ec8c5f + h_815690a595;
+        let h_75b85aae8b = h_a68c8c8fb4 * ramp_length;
+        let h_9885da180e = T::c(-1296.0) * h_edcf68b115;
+        let h_f355f5338b = h_75b85aae8b + h_9885da180e;
+        let h_a576434c1b = h_f355f5338b * ramp_length;
+        let h_38fd1e1e6a = h_99f131f4d1 + h_a576434c1b;
+        let h_dd1afa863f = h_38fd1e1e6a * h_cd59b3b3b8;
+        let k_282e0f39c0 = h_dd1afa863f;
+        let h_256baac0dd = T::c(-2210.0) * h_2b062210a1;
+        let h_5ef9566fbc = T::c(100.0) * h_1fe61274c2;
+        let h_c81be4fb17 = h_256baac0dd + h_5ef9566fbc;
+        let h_263b65e31a = h_c81be4fb17 * ramp_length;
+        let h_5185762a76 = T::c(9072.0) * h_edcf68b115;
+        let h_8901d8fed6 = h_263b65e31a + h_5185762a76;
+        let h_5309f103e0 = h_8901d8fed6 * ramp_length;
+        let h_f380fc0d59 = T::c(-12150.0) * h_22a28d3b94;
+        let h_e6c93eed2d = h_5309f103e0 + h_f380fc0d59;
+        let h_b645dd7292 = h_e6c93eed2d * ramp_length;
+        let h_8509aa5714 = h_60f362d093 + h_b645dd7292;
+        let h_a787112973 = h_8509aa5714 * h_b6ca4c30b4;
+        let k_282e1039c0 = h_a787112973;
         let k_2833036355 = h_1fe9c8964e;
         let h_c68b0623ff = T::c(3.0) * h_8d11b9362b;
         let k_28414f30d1 = h_c68b0623ff;
@@ -16238,6 +17205,31 @@ impl<T: Real> Prepared<T> {
         let k_289fe7f252 = h_285a833047;
         let k_28a2caed3d = h_0e81779363;
         let k_28b8cc2f15 = h_4f6e71a2e4;
+        let h_db541d4d66 = h_43138696bd * ramp_area_moment;
+        let h_d04c17f389 = T::c(200.0) * h_db541d4d66;
+        let h_c537d5104c = T::c(126.0) * h_8cf0c3a677;
+        let h_d1848d7e14 = T::c(-13.0) * h_9fd0b682e0;
+        let h_f6c17f5eed = h_c537d5104c + h_d1848d7e14;
+        let h_3080727c89 = h_f6c17f5eed * ramp_length;
+        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
+        let h_e8b35f8944 = T::c(-300.0) * h_005b7a217a;
+        let h_dc677a4110 = h_3080727c89 + h_e8b35f8944;
+        let h_fbe682df6e = h_dc677a4110 * ramp_length;
+        let h_3f45ff67f6 = h_d04c17f389 + h_fbe682df6e;
+        let h_8afd6edb12 = T::c(-6.0) * h_79f1264f85;
+        let h_2ccdf0e7a9 = h_3f45ff67f6 * h_8afd6edb12;
+        let k_28c19e47aa = h_2ccdf0e7a9;
+        let k_28c1a947aa = h_5368f03341;
+        let h_8cdc0bdc7e = T::c(-36.0) * h_8cf0c3a677;
+        let h_64d6e0f0ff = h_28a9914fa1 + h_8cdc0bdc7e;
+        let h_588333c371 = h_64d6e0f0ff * ramp_length;
+        let h_97bfdb277f = T::c(36.0) * h_005b7a217a;
+        let h_2698c1ec8f = h_588333c371 + h_97bfdb277f;
+        let h_ce820db507 = h_2698c1ec8f * h_e3a831c400;
+        let k_28c1ab47aa = h_ce820db507;
+        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
+        let h_5ae01a023b = h_6e2b3754d3 * h_df963dd87c;
+        let k_28c1ac47aa = h_5ae01a023b;
         let k_28ca603269 = h_fed14a3e65;
         let k_28cac27b0c = h_0e81779363;
         let k_28d36c8c0d = h_e13bded230;
@@ -16300,22 +17292,22 @@ impl<T: Real> Prepared<T> {
         let k_2a2eb7cef8 = h_0e81779363;
         let k_2a3178b4aa = h_0e81779363;
         let k_2a326ddfcd = rocket_mass;
-        let h_80f9fa3962 = T::c(162.0) * h_35043c5da3;
+        let h_b1da431365 = T::c(40.0) * h_4b195f6f39;
+        let h_2e7a922b11 = T::c(-137.0) * h_97fe3ca776;
+        let h_2ba691c13b = h_7a402b5b5c * h_9d9c7f72c1;
         let h_14b9b63ca9 = T::c(-64.0) * h_5259e7fcd5;
         let h_e448003935 = h_18feb2ef21 + h_65b918bc58;
         let h_630a472a38 = h_e448003935 * ramp_length;
         let h_890f5cf7a8 = h_14b9b63ca9 + h_630a472a38;
         let h_922b519865 = h_890f5cf7a8 * ramp_length;
-        let h_0dd8dacc02 = h_80f9fa3962 + h_922b519865;
-        let h_2b86ccc773 = h_0dd8dacc02 * ramp_length;
-        let h_2e7a922b11 = T::c(-137.0) * h_97fe3ca776;
-        let h_e7f2a26345 = h_2b86ccc773 + h_2e7a922b11;
-        let h_78fa213fac = h_e7f2a26345 * ramp_length;
-        let h_b1da431365 = T::c(40.0) * h_4b195f6f39;
-        let h_142ce56ba6 = h_78fa213fac + h_b1da431365;
-        let h_919f1138e2 = h_142ce56ba6 * h_4a62741d6a;
-        let h_959d1c984d = T::c(0.007142857142857143) * h_919f1138e2;
-        let k_2a3517d177 = h_959d1c984d;
+        let h_83ca702234 = h_2ba691c13b + h_922b519865;
+        let h_d27125dfbd = h_83ca702234 * ramp_length;
+        let h_9d859c6ba1 = h_2e7a922b11 + h_d27125dfbd;
+        let h_e6a9cd4639 = h_9d859c6ba1 * ramp_length;
+        let h_5f11e5adcc = h_b1da431365 + h_e6a9cd4639;
+        let h_5da75e4429 = h_4a62741d6a * h_5f11e5adcc;
+        let h_bae5126e10 = T::c(0.007142857142857143) * h_5da75e4429;
+        let k_2a3517d177 = h_bae5126e10;
         let k_2a4b69e22b = h_0e81779363;
         let k_2a4c390f13 = rocket_mass;
         let k_2a54901bc7 = pivot_z;
@@ -16347,7 +17339,7 @@ impl<T: Real> Prepared<T> {
         let k_2adad58a78 = h_1fe9c8964e;
         let k_2adf09b331 = ground_stiffness;
         let k_2ae4c16391 = h_c57e2a933e;
-        let k_2aed4ad4e4 = h_c02c2369a7;
+        let k_2aed4ad4e4 = h_65371d7e57;
         let h_cc519a9a86 = h_3d4163b9a1 * h_41dd8d5c20;
         let k_2af31df35d = h_cc519a9a86;
         let k_2b02e86829 = h_1fe9c8964e;
@@ -16491,7 +17483,6 @@ impl<T: Real> Prepared<T> {
         let k_2cf5013fe1 = pivot_z;
         let h_f90d963617 = T::c(-4.0) * h_b993f2de82;
         let k_2d0036d47b = h_f90d963617;
-        let h_e5eaa4473e = T::c(4.0) * h_50af629c46;
         let h_ca14d3dc80 = h_1fe61274c2 + h_2d151e832d;
         let h_eb4847d457 = h_ca14d3dc80 * ramp_length;
         let h_ed2d883284 = h_eb4847d457 + h_edcf68b115;
@@ -16619,11 +17610,10 @@ impl<T: Real> Prepared<T> {
         let k_2f34d46f69 = h_7e0c3383e6;
         let h_e815a9d4b0 = h_e004a6fd8f * h_ed2d883284;
         let k_2f34d56f69 = h_e815a9d4b0;
-        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
-        let h_d542f11f31 = h_b34b77f871 * h_f95a41e4f7;
-        let k_2f34d66f69 = h_d542f11f31;
+        let h_37ef50dcb4 = T::c(4.0) * h_b993f2de82;
+        let k_2f34d66f69 = h_37ef50dcb4;
         let k_2f34d76f69 = h_e815a9d4b0;
-        let k_2f34d86f69 = h_d542f11f31;
+        let k_2f34d86f69 = h_37ef50dcb4;
         let k_2f41c5ff15 = h_c57e2a933e;
         let h_40fe633da2 = T::c(26.0) * h_d16e7331ff;
         let k_2f4739ed10 = h_40fe633da2;
@@ -16717,7 +17707,13 @@ impl<T: Real> Prepared<T> {
         let k_30f4941b12 = h_edab77aa83;
         let k_30f8fca3a9 = h_1fe9c8964e;
         let k_30fb0a61ee = h_0e81779363;
+        let h_a5d5bb5252 = h_c1c5c3a5ac * ramp_support;
+        let h_78d0a515b6 = h_a5d5bb5252 + h_e6378fb974;
+        let h_7168bb12f2 = h_78d0a515b6 * h_c0a22ca4b2;
+        let k_30fd691cbb = h_7168bb12f2;
         let k_3103f13905 = h_87d2343fff;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let k_3104709fac = h_0ae4fcfdac;
         let k_31198dfdb8 = h_21e4471d26;
         let k_3126fc78c8 = h_0e81779363;
         let k_3128b536fc = rocket_mass;
@@ -16737,15 +17733,15 @@ impl<T: Real> Prepared<T> {
         let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
         let h_edaa665f2e = h_6fa570b832 * h_a699831094;
         let k_315a338706 = h_edaa665f2e;
-        let h_8aca47b026 = h_6fa570b832 * h_a09ea164a6;
+        let h_29823df682 = h_4474594de3 * h_8cf0c3a677;
         let h_b76d2f2cfd = h_6fa570b832 * h_a1b561a869;
-        let h_7d6efc68cc = h_8aca47b026 + h_b76d2f2cfd;
-        let h_155ceb7182 = h_7d6efc68cc * h_dd4e3fdbc6;
-        let k_315a348706 = h_155ceb7182;
+        let h_28a8aad02e = h_29823df682 + h_b76d2f2cfd;
+        let h_57b158d632 = h_28a8aad02e * h_dd4e3fdbc6;
+        let k_315a348706 = h_57b158d632;
         let h_e3a5ff66aa = T::c(-2.0) * h_c2258727ec;
         let h_6be5516bf1 = h_6fa570b832 * h_e3a5ff66aa;
         let k_315a358706 = h_6be5516bf1;
-        let k_315a368706 = h_155ceb7182;
+        let k_315a368706 = h_57b158d632;
         let k_315a398706 = h_edaa665f2e;
         let k_315a6822a7 = h_6e328098a7;
         let k_315afb0729 = h_0e81779363;
@@ -16778,33 +17774,35 @@ impl<T: Real> Prepared<T> {
         let h_5517986625 = T::c(-4.0) * h_23c00a2b54;
         let h_6f1e9a4607 = h_5517986625 * h_999890b5ab;
         let k_3197d65956 = h_6f1e9a4607;
-        let h_757c847244 = h_999890b5ab * h_a09ea164a6;
+        let h_4042af29bb = h_4474594de3 * h_f5b612bf1d;
         let h_9d0838d8ad = h_999890b5ab * h_a1b561a869;
-        let h_062170e350 = h_757c847244 + h_9d0838d8ad;
-        let h_d075a8df42 = h_062170e350 * h_b34b77f871;
-        let k_3197d75956 = h_d075a8df42;
+        let h_89868b077f = h_4042af29bb + h_9d0838d8ad;
+        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
+        let h_e025112933 = h_89868b077f * h_b34b77f871;
+        let k_3197d75956 = h_e025112933;
         let h_34f5bde38d = h_999890b5ab * h_fec6234107;
-        let h_0a90abc753 = h_98b86a2bc9 * h_999890b5ab;
+        let h_d3350ecbb0 = T::c(-5.0) * ramp_damping;
+        let h_7cb95c19b5 = h_d3350ecbb0 * h_f5b612bf1d;
         let h_c6519e2cd7 = h_522de4af53 * h_999890b5ab;
-        let h_41a100dd05 = h_0a90abc753 + h_c6519e2cd7;
-        let h_3c0e017079 = h_41a100dd05 * ramp_length;
-        let h_265f7c8205 = h_34f5bde38d + h_3c0e017079;
+        let h_6cf90ddca6 = h_7cb95c19b5 + h_c6519e2cd7;
+        let h_9238c271e3 = h_6cf90ddca6 * ramp_length;
+        let h_8158a10ba8 = h_34f5bde38d + h_9238c271e3;
         let h_c06dfab173 = T::c(-2.4) * h_50af629c46;
-        let h_e4d6f35db9 = h_265f7c8205 * h_c06dfab173;
-        let k_3197d85956 = h_e4d6f35db9;
-        let h_cca9c1e5d3 = h_062170e350 * h_84c2bba14a;
-        let k_3197d95956 = h_cca9c1e5d3;
-        let h_8a142c810e = T::c(105.0) * h_77c8e3be9f;
-        let h_b39d2d02d6 = h_8a142c810e * h_999890b5ab;
-        let h_cfd9ca768f = T::c(-105.0) * ramp_support;
-        let h_498f871a6b = h_999890b5ab * h_cfd9ca768f;
+        let h_81a143de83 = h_8158a10ba8 * h_c06dfab173;
+        let k_3197d85956 = h_81a143de83;
+        let h_1b5f49f2e6 = h_84c2bba14a * h_89868b077f;
+        let k_3197d95956 = h_1b5f49f2e6;
         let h_49ee9a0c83 = T::c(73.0) * ramp_length;
         let h_837cd4f67b = h_49ee9a0c83 * h_999890b5ab;
-        let h_52ab677424 = h_498f871a6b + h_837cd4f67b;
-        let h_df52e23102 = h_52ab677424 * ramp_length;
-        let h_8a106591fe = h_b39d2d02d6 + h_df52e23102;
-        let h_0467ab5e84 = h_8a106591fe * h_8bda594220;
-        let k_3197da5956 = h_0467ab5e84;
+        let h_963b83d1f2 = T::c(-105.0) * ramp_damping;
+        let h_b2719d6905 = h_963b83d1f2 * h_f5b612bf1d;
+        let h_1923c2ef67 = h_837cd4f67b + h_b2719d6905;
+        let h_02aa484760 = h_1923c2ef67 * ramp_length;
+        let h_8a142c810e = T::c(105.0) * h_77c8e3be9f;
+        let h_b39d2d02d6 = h_8a142c810e * h_999890b5ab;
+        let h_383e494edc = h_02aa484760 + h_b39d2d02d6;
+        let h_0fba614195 = h_383e494edc * h_8bda594220;
+        let k_3197da5956 = h_0fba614195;
         let k_31a12b8250 = h_e440db9e8a;
         let k_31a19674ff = h_c57e2a933e;
         let h_8da9fbb445 = T::c(-15.0) * h_98215528fe;
@@ -16931,17 +17929,26 @@ impl<T: Real> Prepared<T> {
         let h_c790374ca7 = h_b382022f54 + h_cb895170af;
         let h_1b90b3ec4c = h_14feb21816 * h_c790374ca7;
         let k_32b9d765f7 = h_1b90b3ec4c;
-        let h_e090ad89f7 = T::c(26.0) * ramp_support;
         let h_13f90e0e89 = h_e090ad89f7 + ramp_length;
         let h_d35e797f05 = h_13f90e0e89 * h_931dbbc63d;
         let k_32b9da65f7 = h_d35e797f05;
         let h_d7b5d75a1b = T::c(0.6666666666666666) * h_79f1264f85;
         let h_165d8014ee = T::c(928.0) * ramp_support;
-        let h_7b0e8361d0 = T::c(91.0) * ramp_length;
         let h_f9e93e2c99 = h_165d8014ee + h_7b0e8361d0;
         let h_3a4c91aaac = h_d7b5d75a1b * h_f9e93e2c99;
         let k_32b9db65f7 = h_3a4c91aaac;
         let k_32bd581442 = h_42082e17a7;
+        let h_e312c28971 = h_40fe633da2 * h_c0a22ca4b2;
+        let k_32c6af8b36 = h_e312c28971;
+        let h_e1f299d205 = h_c0a22ca4b2 * h_c5fef3dd1e;
+        let k_32c6b28b36 = h_e1f299d205;
+        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
+        let k_32c6b38b36 = h_a5d0dc9a0a;
+        let h_a8f8f98cf6 = h_94c1bbe782 * h_c0a22ca4b2;
+        let k_32c6b48b36 = h_a8f8f98cf6;
+        let h_6aa59dd706 = h_9df60e108d * h_c0a22ca4b2;
+        let k_32c6b58b36 = h_6aa59dd706;
+        let k_32c6b88b36 = h_e4e1dfedef;
         let k_32c7c5bb3e = rocket_mass;
         let k_32d994177a = h_c57e2a933e;
         let k_32ec025ff8 = h_1fe9c8964e;
@@ -17011,7 +18018,6 @@ impl<T: Real> Prepared<T> {
         let h_0ac94ffdca = h_54087dfc4e + h_fec6234107;
         let h_9275a4c78a = h_0ac94ffdca * h_e62adfdcff;
         let k_3305c4daf3 = h_9275a4c78a;
-        let h_d4b4379f04 = T::c(63.0) * h_77c8e3be9f;
         let h_ff0ef76142 = T::c(35.0) * ramp_support;
         let h_6328ebd58d = h_6de98724e1 + h_ff0ef76142;
         let h_f76d181bb3 = h_6328ebd58d * ramp_length;
@@ -17050,9 +18056,7 @@ impl<T: Real> Prepared<T> {
         let k_331fc9f991 = h_0e81779363;
         let k_33259c21d6 = h_14bd3e67c9;
         let k_33320f74e0 = h_0e81779363;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
         let k_3341ff912e = h_36b281030b;
@@ -17131,17 +18135,20 @@ impl<T: Real> Prepared<T> {
         let k_34c11ee3e2 = h_1fe9c8964e;
         let k_34c59f96a1 = h_36b281030b;
         let k_34c75cdfd6 = h_2d778736f7;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
         let k_34d138995a = h_c57e2a933e;
         let k_34ddaddd3f = rocket_mass;
         let k_34e0b04ffd = h_0e81779363;
         let k_34e333cde4 = h_0e81779363;
         let k_34e7c329db = h_376838e911;
         let k_34ee386c19 = rocket_mass;
-        let h_d0783e65e6 = T::c(-4.0) * h_777954efba;
-        let k_34f87544f2 = h_d0783e65e6;
+        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
+        let h_479374cb5b = h_3f5f94e20c * h_b20c3931b4;
+        let k_34f87544f2 = h_479374cb5b;
         let h_010f76b5cc = h_0f7766c036 * h_e5eaa4473e;
         let k_34f87644f2 = h_010f76b5cc;
-        let k_34f87f44f2 = h_d0783e65e6;
+        let k_34f87f44f2 = h_479374cb5b;
         let k_34f909d786 = rocket_mass;
         let k_3504fef495 = h_abb1cc3518;
         let h_83c0609ce1 = T::c(-0.00003968253968253968) * h_1a60ba804c;
@@ -17154,6 +18161,21 @@ impl<T: Real> Prepared<T> {
         let k_352f03c9be = h_0e81779363;
         let k_3530842366 = rocket_mass;
         let k_3533257388 = h_1fe9c8964e;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_997d050bc8 = h_3b3ceb8181 * h_e3d49f066c;
+        let k_3533ca9351 = h_997d050bc8;
+        let h_8ce775b34d = h_c5fef3dd1e * h_e3d49f066c * h_f95a41e4f7;
+        let k_3533cb9351 = h_8ce775b34d;
+        let h_fdb5a57026 = h_569431c7e7 * h_c6f6414145 * h_e3d49f066c;
+        let k_3533cc9351 = h_fdb5a57026;
+        let h_8a392feb7c = h_931dbbc63d * h_e3d49f066c * h_ff89a99955;
+        let k_3533cd9351 = h_8a392feb7c;
+        let h_1b73b72719 = T::c(-2.0) * h_e3d49f066c;
+        let h_b0425bea3e = h_1b73b72719 * h_6355f83c98;
+        let k_3533d19351 = h_b0425bea3e;
+        let h_59d676200b = h_1b73b72719 * h_1f85d86da8;
+        let k_3533d69351 = h_59d676200b;
         let k_353604766c = h_1fe9c8964e;
         let h_3f63160585 = T::c(-0.05) * h_e5a53cad5d;
         let k_353743ff93 = h_3f63160585;
@@ -17173,15 +18195,15 @@ impl<T: Real> Prepared<T> {
         let h_1add7561b6 = h_999890b5ab * h_e3a5ff66aa;
         let k_3561d0bd0f = h_1add7561b6;
         let k_3561d3bd0f = h_6f1e9a4607;
+        let h_5be24a9244 = h_f5b612bf1d * ramp_damping;
         let h_a53af1bfef = h_999890b5ab * ramp_length;
-        let h_dd6083bd1a = h_999890b5ab * ramp_support;
-        let h_40532ea101 = h_a53af1bfef + h_dd6083bd1a;
-        let h_9538044534 = h_40532ea101 * h_ee448f11f7;
-        let k_3561d4bd0f = h_9538044534;
-        let h_c9bab4d1f9 = h_757c847244 + h_a53af1bfef;
-        let h_5fcf1ff9c5 = h_9924183727 * h_c9bab4d1f9;
-        let k_3561d5bd0f = h_5fcf1ff9c5;
-        let k_3561d6bd0f = h_9538044534;
+        let h_f22d791b9e = h_5be24a9244 + h_a53af1bfef;
+        let h_8e7e813930 = h_ee448f11f7 * h_f22d791b9e;
+        let k_3561d4bd0f = h_8e7e813930;
+        let h_7865871950 = h_4042af29bb + h_a53af1bfef;
+        let h_5d4197a06f = h_7865871950 * h_9924183727;
+        let k_3561d5bd0f = h_5d4197a06f;
+        let k_3561d6bd0f = h_8e7e813930;
         let k_3561d9bd0f = h_6f1e9a4607;
         let k_35665a88ed = h_5af0a4c6de;
         let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
@@ -17376,23 +18398,23 @@ impl<T: Real> Prepared<T> {
         let h_9dd44dde0b = h_23f4664f87 * h_f95a41e4f7;
         let k_37a5f16eaf = h_9dd44dde0b;
         let k_37a889eb7e = h_eaa0a6c84f;
-        let k_37b35c21e7 = h_0467ab5e84;
-        let h_933d83ef09 = h_062170e350 * h_d3946f441b;
-        let k_37b35d21e7 = h_933d83ef09;
+        let k_37b35c21e7 = h_0fba614195;
+        let h_9f0d08b801 = h_89868b077f * h_d3946f441b;
+        let k_37b35d21e7 = h_9f0d08b801;
         let k_37b35e21e7 = h_6f1e9a4607;
-        let k_37b35f21e7 = h_d075a8df42;
+        let k_37b35f21e7 = h_e025112933;
         let k_37b36121e7 = h_44d9ae3f48;
         let h_5c233abd88 = T::c(605.0) * h_77c8e3be9f;
         let h_0c25dfbf90 = h_5c233abd88 * h_999890b5ab;
-        let h_1b11bbac8a = T::c(-605.0) * ramp_support;
-        let h_1fb02afc69 = h_1b11bbac8a * h_999890b5ab;
+        let h_4458c82a0d = T::c(-605.0) * ramp_damping;
+        let h_30384b86bb = h_4458c82a0d * h_f5b612bf1d;
         let h_6a5e43799f = T::c(283.0) * ramp_length;
         let h_70b82154d7 = h_6a5e43799f * h_999890b5ab;
-        let h_4d632499f8 = h_1fb02afc69 + h_70b82154d7;
-        let h_48ac0fd070 = h_4d632499f8 * ramp_length;
-        let h_3af04e63fe = h_0c25dfbf90 + h_48ac0fd070;
-        let h_9ead33f6a2 = h_3af04e63fe * h_8bda594220;
-        let k_37b36a21e7 = h_9ead33f6a2;
+        let h_dd99909d75 = h_30384b86bb + h_70b82154d7;
+        let h_ca69a7abd4 = h_dd99909d75 * ramp_length;
+        let h_6c33c1b9cc = h_0c25dfbf90 + h_ca69a7abd4;
+        let h_0306be1cc6 = h_6c33c1b9cc * h_8bda594220;
+        let k_37b36a21e7 = h_0306be1cc6;
         let k_37c308d35f = h_21e4471d26;
         let h_195bb4dad4 = T::c(-0.007142857142857143) * ramp_mass_per_length;
         let k_37c744c7d5 = h_195bb4dad4;
@@ -17402,6 +18424,11 @@ impl<T: Real> Prepared<T> {
         let h_2ffd6a4cbd = h_37c75d0421 * h_a55ea08c31;
         let k_37dd80258d = h_2ffd6a4cbd;
         let k_37e42383aa = h_0e81779363;
+        let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
+        let h_52397b1b50 = T::c(26.0) * h_69f5aeaa97;
+        let h_400c22afc2 = h_52397b1b50 + h_aaa856d68a;
+        let h_b784bc4a0d = h_400c22afc2 * h_c0a22ca4b2;
+        let k_37e44b12f7 = h_b784bc4a0d;
         let k_37e5c1d372 = h_30681fcf3b;
         let h_58165d7c98 = T::c(-0.08333333333333333) * h_a7e676ea88;
         let k_37e6896b11 = h_58165d7c98;
@@ -17429,6 +18456,13 @@ impl<T: Real> Prepared<T> {
         let k_383fd49b47 = h_c57e2a933e;
         let k_3842eb3abf = h_8a5d9741b8;
         let k_38448733c3 = h_0e81779363;
+        let h_066afab86f = T::c(12.0) * h_48045c1351;
+        let h_998f9f84d3 = T::c(-12.0) * h_d16e7331ff;
+        let h_97d8097976 = h_066afab86f + h_998f9f84d3;
+        let h_35f7ae01fd = h_97d8097976 * ramp_support;
+        let h_d9c01e5593 = h_35f7ae01fd + h_aaa856d68a;
+        let h_2f56842ed1 = h_c0a22ca4b2 * h_d9c01e5593;
+        let k_3845161cbf = h_2f56842ed1;
         let k_3847a33c15 = h_f0ab53e620;
         let k_384eb6a2b3 = h_0e81779363;
         let k_3858d367df = h_0e81779363;
@@ -17442,27 +18476,25 @@ impl<T: Real> Prepared<T> {
         let k_38b2a3d256 = h_0e81779363;
         let k_38be9ef79a = h_1fe9c8964e;
         let k_38c14fd27c = h_1fe9c8964e;
+        let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
+        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
+        let h_c5e9027b04 = h_38de96e8ff.recip();
+        let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
-        let h_5e8bafe75a = h_87d2343fff * h_bc73c02096;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
-        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
-        let h_c5e9027b04 = h_38de96e8ff.recip();
-        let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
-        let h_749ff886f5 = h_5e8bafe75a + h_a60928d56e;
-        let h_c8d9559c9f = h_749ff886f5 * ramp_support;
+        let h_df6153d4bf = T::c(6.0) * h_87d2343fff * h_c538eca1d5;
+        let h_2c02c052bf = h_a60928d56e + h_df6153d4bf;
+        let h_ccfcf26e88 = h_2c02c052bf * ramp_support;
         let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
         let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_99d8ca33da = h_c8d9559c9f + h_e06b65da08;
-        let h_1ce01f7c74 = h_99d8ca33da * h_f8cff2ec95;
-        let k_38cc49a9fb = h_1ce01f7c74;
+        let h_99cd7cfdec = h_ccfcf26e88 + h_e06b65da08;
+        let h_b78caa6d8d = h_99cd7cfdec * h_f8cff2ec95;
+        let k_38cc49a9fb = h_b78caa6d8d;
         let h_a51ab6fdda = h_3ef48005f1 * h_9924183727;
         let k_38da1d1f43 = h_a51ab6fdda;
         let k_38e82870e5 = h_df58037708;
@@ -17485,8 +18517,9 @@ impl<T: Real> Prepared<T> {
         let k_3916c28895 = h_e440db9e8a;
         let h_4d2c059b5c = h_139461169d * h_77c8e3be9f;
         let h_33c701d0f8 = h_43138696bd + h_4d2c059b5c;
-        let h_6b1839167d = T::c(2.0) * h_33c701d0f8 * h_e283b5818b;
-        let k_391f6a2c08 = h_6b1839167d;
+        let h_9241d53e48 = h_16bb0c2146 * h_33c701d0f8;
+        let h_a452cc9373 = h_446a32e2b9 * h_9241d53e48;
+        let k_391f6a2c08 = h_a452cc9373;
         let k_3927b7b5da = h_1fe9c8964e;
         let k_39293d9c4d = h_1fe9c8964e;
         let k_392f33ca54 = rocket_mass;
@@ -17499,10 +18532,10 @@ impl<T: Real> Prepared<T> {
         let k_394f4f084f = h_c57e2a933e;
         let k_39598e22a5 = h_0e81779363;
         let k_395bbfee81 = h_0e81779363;
-        let h_312333c810 = h_062170e350 * h_dd4e3fdbc6;
-        let k_395bf0b5cb = h_312333c810;
+        let h_f13f65853a = h_89868b077f * h_dd4e3fdbc6;
+        let k_395bf0b5cb = h_f13f65853a;
         let k_395bf1b5cb = h_1add7561b6;
-        let k_395bf2b5cb = h_312333c810;
+        let k_395bf2b5cb = h_f13f65853a;
         let k_395bf3b5cb = h_44d9ae3f48;
         let h_0da0f1fac7 = h_2194cd03a3 * h_999890b5ab;
         let k_395bf6b5cb = h_0da0f1fac7;
@@ -17514,6 +18547,7 @@ impl<T: Real> Prepared<T> {
         let k_3974101793 = h_0e81779363;
         let k_39787719de = rocket_mass;
         let k_39794ad120 = rocket_mass;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
         let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
         let k_397d9cce37 = h_1ce1912159;
@@ -17601,6 +18635,7 @@ impl<T: Real> Prepared<T> {
         let k_3a2b55e16a = h_0e81779363;
         let k_3a2e7944cc = h_3e90b964c2;
         let k_3a347b2f8e = h_0e81779363;
+        let k_3a3f893f54 = h_0b606b693e;
         let k_3a451e9288 = h_0e81779363;
         let k_3a4dce3eaa = h_0e81779363;
         let k_3a50808406 = rocket_mass;
@@ -17621,32 +18656,27 @@ impl<T: Real> Prepared<T> {
         let h_589daede13 = T::c(0.0031746031746031746) * h_ec9914eadc;
         let k_3a77c716a1 = h_589daede13;
         let k_3a831aebfe = h_7e2b8bbce4;
-        let h_0735ab71db = h_3211f27028 * h_6a512a8187;
-        let h_d25ade78a2 = h_0735ab71db + h_6a512a8187;
-        let k_3a840a77ef = h_d25ade78a2;
+        let h_b425e71853 = h_50ff316469 * ramp_support;
+        let h_88368562fd = h_6a512a8187 + h_b425e71853;
+        let k_3a840a77ef = h_88368562fd;
         let k_3a85fcf407 = h_441b087c38;
         let h_3a574d36b3 = T::c(0.016666666666666666) * h_a7e676ea88;
         let k_3a861da700 = h_3a574d36b3;
         let k_3a8b935e59 = h_c39e921076;
         let k_3a8d7fbb18 = h_1fe9c8964e;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_342e31eaf6 = T::c(6.0) * h_5a70fe5dde * h_6a512a8187 * h_da8628fa83;
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
+        let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
         let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
         let h_2ba051fdcf = h_12e32dc9ae * h_b97a1956a2;
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
         let h_67bba4a815 = T::c(-12.0) * h_42362561ea;
-        let h_778094b077 = h_0735ab71db * h_bc73c02096;
-        let h_fe1f07184d = h_67bba4a815 + h_778094b077;
-        let h_6c6d8c0241 = h_fe1f07184d * ramp_support;
-        let h_9203722c23 = h_2ba051fdcf + h_6c6d8c0241;
-        let h_c53cba1b67 = h_9203722c23 * h_f8cff2ec95;
-        let h_bf3a5782ff = h_342e31eaf6 + h_c53cba1b67;
-        let k_3a968516d6 = h_bf3a5782ff;
+        let h_be09d56b89 = h_50ff316469 * h_85e4153a4d * h_c538eca1d5;
+        let h_422bd12dcc = h_67bba4a815 + h_be09d56b89;
+        let h_4f3f1e8b7e = h_422bd12dcc * ramp_support;
+        let h_4a93254501 = h_2ba051fdcf + h_4f3f1e8b7e;
+        let h_bb50fa9e08 = h_4a93254501 * h_f8cff2ec95;
+        let h_3958ef4016 = h_0351b18fda + h_bb50fa9e08;
+        let k_3a968516d6 = h_3958ef4016;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let h_9133aabbb2 = h_7def8dbfb7 + h_85e4153a4d;
         let h_540f69f415 = T::c(3.0) * h_7755beb370 * h_9133aabbb2;
@@ -17655,7 +18685,6 @@ impl<T: Real> Prepared<T> {
         let k_3a9c4c612a = h_2eea62e233;
         let h_a9eb898035 = T::c(4.0) * h_54087dfc4e;
         let h_2f86ed9cde = h_a9eb898035 + h_fec6234107;
-        let h_6a3524fce2 = T::c(2.0) * h_79f1264f85;
         let h_5342e9f082 = h_2f86ed9cde * h_6a3524fce2;
         let k_3a9c51612a = h_5342e9f082;
         let h_49776f5031 = h_3d02ad786b + h_ff0ef76142;
@@ -17845,8 +18874,9 @@ impl<T: Real> Prepared<T> {
         let h_5f429ccec0 = h_50af629c46 * h_c5ce794fa6;
         let h_01837cbbca = T::c(8.0) * h_5f429ccec0;
         let k_3c6f148f4c = h_01837cbbca;
-        let h_acc862b199 = T::c(-3.0) * h_e86ed76dae;
-        let k_3c6f158f4c = h_acc862b199;
+        let h_0f56dfad33 = T::c(-3.0) * h_919cbba54a;
+        let h_7723756b77 = h_0f56dfad33 * h_6dc83372e5;
+        let k_3c6f158f4c = h_7723756b77;
         let h_193013d003 = T::c(120.0) * h_79f1264f85;
         let k_3c6f168f4c = h_193013d003;
         let h_f8a4242157 = h_7def8dbfb7 + h_a09ea164a6;
@@ -17939,7 +18969,6 @@ impl<T: Real> Prepared<T> {
         let k_3e40f4e4d3 = h_e440db9e8a;
         let h_dd81eee3a6 = h_00d6abf96c * h_5f9339fb0f;
         let k_3e45914825 = h_dd81eee3a6;
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
         let h_61a81bfdbd = h_46faab9065 * h_50af629c46;
         let h_ae9a607b5c = h_3f5f94e20c + h_61a81bfdbd;
         let h_3acb736723 = h_ae9a607b5c * ramp_support;
@@ -17968,8 +18997,8 @@ impl<T: Real> Prepared<T> {
         let h_9da548bcf6 = T::c(0.002380952380952381) * h_6b2b0b1f89;
         let k_3e6f6cd30f = h_9da548bcf6;
         let k_3e6f6dd30f = h_307c408017;
-        let h_26492b7f3b = T::c(6.0) * h_97d31ea50d;
-        let k_3e8c157327 = h_26492b7f3b;
+        let h_7cbf4cf967 = h_e9152c69b9 * h_f2dc4933c8;
+        let k_3e8c157327 = h_7cbf4cf967;
         let k_3eab7f127c = h_35a805d968;
         let k_3eb0910ad7 = h_1fe9c8964e;
         let k_3ebb9b56fa = rocket_mass;
@@ -18012,6 +19041,17 @@ impl<T: Real> Prepared<T> {
         let k_3f7e01cf88 = h_c57e2a933e;
         let k_3f876400ed = h_1fe9c8964e;
         let k_3f87c86afa = h_c57e2a933e;
+        let h_5410f7d9ee = T::c(28.0) * h_d16e7331ff;
+        let h_c550b291d2 = h_50af629c46 * ramp_support;
+        let h_d68b0d7cc1 = T::c(48.0) * h_c550b291d2;
+        let h_f76b613591 = T::c(-72.0) * h_919cbba54a;
+        let h_483dd5b0fe = h_d68b0d7cc1 + h_f76b613591;
+        let h_c47a983ede = h_483dd5b0fe * ramp_support;
+        let h_5661347c2c = h_5410f7d9ee + h_c47a983ede;
+        let h_c0b33acd6d = h_5661347c2c * ramp_support;
+        let h_70ca3f4906 = h_c0b33acd6d + h_e6378fb974;
+        let h_54dd0dadd0 = h_70ca3f4906 * h_c0a22ca4b2;
+        let k_3f8d3f1cc2 = h_54dd0dadd0;
         let k_3f8d5545ec = h_0e81779363;
         let k_3f96967338 = h_0e81779363;
         let k_3fa2992d48 = h_0e81779363;
@@ -18104,6 +19144,12 @@ impl<T: Real> Prepared<T> {
         let k_4072c23a93 = h_9040a54bf5;
         let k_409207c2d0 = h_81bd18424b;
         let k_409629a5e8 = h_35ac32db74;
+        let k_409dc7dd46 = h_5368f03341;
+        let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
+        let k_409dc8dd46 = h_fc2412e012;
+        let k_409dc9dd46 = h_ce820db507;
+        let k_409dcadd46 = h_5ae01a023b;
+        let k_409dccdd46 = h_2ccdf0e7a9;
         let k_40a44ff594 = h_1fe9c8964e;
         let k_40a6ab745a = h_7e2b8bbce4;
         let k_40a8da8046 = h_4f6e71a2e4;
@@ -18112,6 +19158,7 @@ impl<T: Real> Prepared<T> {
         let k_40b4dc2473 = h_7277673434;
         let h_a0c9da60ba = h_7519969d8d * h_83be625b67;
         let k_40b9b0d3a1 = h_a0c9da60ba;
+        let k_40bd7814d1 = h_5361d08556;
         let h_8d64cccae5 = T::c(-0.00009259259259259259) * h_4e81320b16;
         let k_40c77379bb = h_8d64cccae5;
         let k_40ca6e32e2 = h_21e4471d26;
@@ -18132,6 +19179,7 @@ impl<T: Real> Prepared<T> {
         let k_410af86d31 = h_1fe9c8964e;
         let k_410c79d6b7 = h_21922de358;
         let k_410d9ac3b7 = h_9df60e108d;
+        let k_410e6e735c = h_fed14a3e65;
         let h_a0aed43cf9 = h_22be2febf0 * h_939dadbae1;
         let k_411519a67e = h_a0aed43cf9;
         let k_4115baff74 = h_0e81779363;
@@ -18204,6 +19252,7 @@ impl<T: Real> Prepared<T> {
         let k_427c9b9fad = h_0e81779363;
         let k_427e7698a9 = h_36b281030b;
         let k_42818f8be0 = h_0e81779363;
+        let k_4283d603a8 = h_0ae4fcfdac;
         let k_4297322c1b = h_0e81779363;
         let k_42a16da4e8 = h_1fe9c8964e;
         let h_694503a792 = T::c(-0.014285714285714285) * h_89e613965b;
@@ -18243,7 +19292,6 @@ impl<T: Real> Prepared<T> {
         let k_4379d18ff2 = h_0e81779363;
         let k_4382063ed3 = h_e440db9e8a;
         let k_4385b09649 = h_fa5a6f9328;
-        let h_813c2804ce = cm_height + pivot_z;
         let h_fd74b42291 = h_813c2804ce * h_98215528fe;
         let k_438f04148a = h_fd74b42291;
         let k_4391e45763 = h_bcaa8d1793;
@@ -18316,7 +19364,6 @@ impl<T: Real> Prepared<T> {
         let h_e17f6e2913 = T::c(72.0) * h_77c8e3be9f;
         let h_95648b861b = h_70dc3b50e6 + h_e17f6e2913;
         let h_127d418074 = h_95648b861b * ramp_length;
-        let h_43d4c6f957 = T::c(24.0) * h_43138696bd;
         let h_b59716a5b1 = h_127d418074 + h_43d4c6f957;
         let h_cf08ca05be = h_b59716a5b1 * h_be3eb9e15b;
         let h_b78efd18c2 = T::c(-1.5) * h_cf08ca05be;
@@ -18366,17 +19413,16 @@ impl<T: Real> Prepared<T> {
         let k_44e2a4c291 = h_a78c525189;
         let k_44ea83bbdd = h_0e81779363;
         let k_44ec6fbbc0 = h_1fe9c8964e;
-        let h_f8ca6ed2be = T::c(143.0) * ramp_length;
-        let h_47231f4f05 = h_c0a22ca4b2 * h_f8ca6ed2be;
-        let h_8c1a1dc8b4 = T::c(-287.0) * ramp_support;
-        let h_6875ec9394 = h_8c1a1dc8b4 * h_c0a22ca4b2;
-        let h_c874008f0c = h_47231f4f05 + h_6875ec9394;
-        let h_60d20fe2a5 = h_c874008f0c * ramp_length;
         let h_524f081318 = T::c(287.0) * h_77c8e3be9f;
         let h_6540788e53 = h_524f081318 * h_c0a22ca4b2;
-        let h_8cd0c7035b = h_60d20fe2a5 + h_6540788e53;
-        let h_16efa3b881 = h_3d6b34ae8f * h_8cd0c7035b;
-        let k_44ef7fb1a6 = h_16efa3b881;
+        let h_f8ca6ed2be = T::c(143.0) * ramp_length;
+        let h_47231f4f05 = h_c0a22ca4b2 * h_f8ca6ed2be;
+        let h_69c76ab054 = T::c(-287.0) * h_2b062210a1;
+        let h_a3dc0dbe11 = h_47231f4f05 + h_69c76ab054;
+        let h_e996edbcfd = h_a3dc0dbe11 * ramp_length;
+        let h_dc27370894 = h_6540788e53 + h_e996edbcfd;
+        let h_b98373625e = h_3d6b34ae8f * h_dc27370894;
+        let k_44ef7fb1a6 = h_b98373625e;
         let h_6e91905003 = h_6de98724e1 + h_dbe9b7782f;
         let h_1dd6bedf50 = h_6e91905003 * ramp_length;
         let h_0f47229061 = h_1dd6bedf50 + h_7b51dbce88;
@@ -18412,8 +19458,8 @@ impl<T: Real> Prepared<T> {
         let k_455199191d = h_c57e2a933e;
         let k_455d4e6522 = h_7277673434;
         let k_456748513b = h_b93f54af2b;
-        let h_29922afeb7 = -(h_8690316cae);
-        let k_4568c5f441 = h_29922afeb7;
+        let h_894acbb4d8 = -(h_9cf85dee20);
+        let k_4568c5f441 = h_894acbb4d8;
         let k_456b6690c7 = h_db941e9a01;
         let k_456bca11e2 = h_0e81779363;
         let k_4570b2dccf = h_4f6e71a2e4;
@@ -18495,6 +19541,7 @@ impl<T: Real> Prepared<T> {
         let k_462e7313ce = h_0e81779363;
         let k_4636ffd85d = h_0e81779363;
         let k_4637c3ad6b = h_21e4471d26;
+        let k_4637e05466 = support_d;
         let k_46392e4054 = h_7a47a2581c;
         let k_46393eabee = h_36b281030b;
         let k_4650c232b7 = h_c57e2a933e;
@@ -18581,16 +19628,16 @@ impl<T: Real> Prepared<T> {
         let k_477784777e = h_c57e2a933e;
         let k_477a7cea00 = h_68e780515a;
         let k_477bcbdb2e = h_35a805d968;
-        let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
-        let k_477ebd959b = h_afcac5950b;
+        let h_06cf6afc9a = h_23c00a2b54 * h_2d571e0cfe;
+        let k_477ebd959b = h_06cf6afc9a;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_477ec8959b = h_d292020d06;
-        let k_477ec9959b = h_f73e90d628;
+        let k_477ec9959b = h_e9efda2a65;
         let k_477eca959b = h_e9749bbabc;
-        let k_477ecb959b = h_afcac5950b;
+        let k_477ecb959b = h_06cf6afc9a;
         let k_477ecc959b = h_e9749bbabc;
         let k_4781ba0e4a = h_c57e2a933e;
-        let k_4785631f4a = h_67744d1280;
+        let k_4785631f4a = h_63c799aae2;
         let k_4786d7a738 = h_1fe9c8964e;
         let k_4788dc8f18 = h_0e81779363;
         let k_4789be5027 = h_0e81779363;
@@ -18603,8 +19650,8 @@ impl<T: Real> Prepared<T> {
         let k_47c46d65e3 = h_1fe9c8964e;
         let k_47c501d986 = h_e440db9e8a;
         let k_47c6890d81 = rocket_mass;
-        let h_ba456dc6f2 = h_16bb0c2146 * h_33c701d0f8 * h_c5fef3dd1e;
-        let k_47cae5edfd = h_ba456dc6f2;
+        let h_9c71a8630f = h_9241d53e48 * h_c5fef3dd1e;
+        let k_47cae5edfd = h_9c71a8630f;
         let k_47ccc1a20a = h_0e81779363;
         let k_47cd7f3707 = h_0e81779363;
         let k_47e33b7dac = h_0e81779363;
@@ -18657,11 +19704,11 @@ impl<T: Real> Prepared<T> {
         let k_4934a50b2b = h_6489f3991f;
         let h_9c87f2e71f = T::c(-0.0031746031746031746) * h_6b2b0b1f89;
         let k_4934b00b2b = h_9c87f2e71f;
-        let h_fe2e598937 = T::c(-4.0) * h_17e1e99b4e * h_adab281dc0;
-        let k_493df351d1 = h_fe2e598937;
+        let h_51cbad7b8f = h_1266cc0bdc * h_17e1e99b4e * h_75bc08d13f;
+        let k_493df351d1 = h_51cbad7b8f;
         let h_cd142cb538 = h_1bda734516 * h_6524a7f4ba;
         let k_493dfc51d1 = h_cd142cb538;
-        let k_493dfd51d1 = h_fe2e598937;
+        let k_493dfd51d1 = h_51cbad7b8f;
         let k_493dfe51d1 = h_cd142cb538;
         let k_4940ad8f5e = h_7877724cee;
         let k_4944c99826 = h_0e81779363;
@@ -18782,11 +19829,11 @@ impl<T: Real> Prepared<T> {
         let k_4b465cd318 = h_1fe9c8964e;
         let k_4b4802b5d4 = rocket_mass;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
-        let h_337076aa46 = h_749ff886f5 + h_b341cf0263;
-        let h_ef90b274a0 = h_337076aa46 * ramp_support;
-        let h_7b07aa5b4a = h_e06b65da08 + h_ef90b274a0;
-        let h_6052cf9711 = h_7b07aa5b4a * h_f8cff2ec95;
-        let k_4b52294c8c = h_6052cf9711;
+        let h_8ece2b96db = h_2c02c052bf + h_b341cf0263;
+        let h_103481b521 = h_8ece2b96db * ramp_support;
+        let h_698a47a679 = h_103481b521 + h_e06b65da08;
+        let h_8ff83bb91b = h_698a47a679 * h_f8cff2ec95;
+        let k_4b52294c8c = h_8ff83bb91b;
         let k_4b56139349 = h_1fe9c8964e;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
@@ -18918,7 +19965,7 @@ impl<T: Real> Prepared<T> {
         let k_4d689e068e = h_1fe9c8964e;
         let k_4d74b755d8 = h_1229c2313f;
         let k_4d75743a07 = h_1fe9c8964e;
-        let k_4d802558bc = h_83e4801d8a;
+        let k_4d802558bc = h_65a9ab02b6;
         let k_4d813f5f4d = h_0e81779363;
         let h_a87a92ea5d = T::c(-8.0) * h_5b5b6c174c;
         let h_878515651a = h_a87a92ea5d * h_c0a22ca4b2;
@@ -18929,10 +19976,10 @@ impl<T: Real> Prepared<T> {
         let h_e58a187c9e = h_3079831a13 * h_f8cff2ec95;
         let k_4d8e32e612 = h_e58a187c9e;
         let k_4d8e33e612 = h_4d1b2a4d84;
-        let h_d0e984565d = h_10abb4c9a9 * h_e6378fb974 * h_f8cff2ec95;
-        let k_4d8e34e612 = h_d0e984565d;
+        let h_d58599a703 = h_f8cff2ec95 * h_faeb232622;
+        let k_4d8e34e612 = h_d58599a703;
         let k_4d8e35e612 = h_4d1b2a4d84;
-        let k_4d8e36e612 = h_d0e984565d;
+        let k_4d8e36e612 = h_d58599a703;
         let k_4d91af6ff4 = pivot_z;
         let k_4d97d6cd59 = h_35ac32db74;
         let k_4d9cc74058 = h_fad6502021;
@@ -18947,6 +19994,7 @@ impl<T: Real> Prepared<T> {
         let k_4de704b7aa = h_25453806ba;
         let k_4deead9eb5 = h_15d4299236;
         let k_4df288bd1d = h_36b281030b;
+        let k_4df8850817 = h_4d007922bb;
         let k_4e0444b070 = h_e440db9e8a;
         let k_4e0802f7cd = h_07915b0ca8;
         let k_4e10a6b380 = h_7eb33a3791;
@@ -19073,9 +20121,8 @@ impl<T: Real> Prepared<T> {
         let k_4f7051555b = h_ee7ee8ae59;
         let k_4f7287d427 = h_1fe9c8964e;
         let h_d5163ead9c = h_522de4af53 + h_a09ea164a6;
-        let h_405d722fd4 = h_919cbba54a * h_d5163ead9c;
-        let h_117a6481ad = T::c(-6.0) * h_405d722fd4;
-        let k_4f84c56889 = h_117a6481ad;
+        let h_a068e12bd2 = h_ca90ec5e20 * h_d5163ead9c;
+        let k_4f84c56889 = h_a068e12bd2;
         let k_4f8710b2cc = h_0e81779363;
         let k_4f87ace547 = h_4f6e71a2e4;
         let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
@@ -19128,7 +20175,7 @@ impl<T: Real> Prepared<T> {
         let k_501380e692 = rocket_mass;
         let k_5016e89cae = rocket_mass;
         let k_501e681231 = h_1fe9c8964e;
-        let k_50206bceb0 = h_fc2ca05713;
+        let k_50206bceb0 = h_bf3a698127;
         let k_5020ced537 = h_4f6e71a2e4;
         let k_502a6b7779 = h_4f6e71a2e4;
         let k_502d0483e1 = rocket_mass;
@@ -19142,10 +20189,8 @@ impl<T: Real> Prepared<T> {
         let k_5046052a84 = h_376838e911;
         let k_505110ae66 = h_1fe9c8964e;
         let k_505286a7e8 = rocket_mass;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
-        let h_84a6fb7450 = -(h_058ed069f4);
-        let k_50577989c3 = h_84a6fb7450;
+        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
+        let k_50577989c3 = h_58b8d9c32e;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a479a6d = h_3ae969f609;
         let k_505a85066c = h_1fe9c8964e;
@@ -19221,20 +20266,18 @@ impl<T: Real> Prepared<T> {
         let h_a6a4e1a936 = h_0df2a748a9 * h_4f8ffed72f;
         let k_517474da25 = h_a6a4e1a936;
         let k_5174caedf6 = h_9624e96ab8;
-        let h_1f96eb0c6f = h_114e6d5141 + h_1a3d66ffaa + h_8cf89c6b89;
-        let h_2c6f298247 = gravity * h_1f96eb0c6f;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_36281abd82 = h_0b22b51638 * turret_mass;
+        let h_719e432302 = gravity * h_4eaa8af9f4;
         let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_c10479e92b = h_2c6f298247 + h_36281abd82 + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_c10479e92b;
+        let h_f0d3c46966 = h_1aba44d3f1 + h_719e432302 + h_80f4b1769f + h_c0d7fc20c4;
+        let k_5183c758dd = h_f0d3c46966;
+        let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
+        let h_b0a395efea = h_5590ed627d + h_98215528fe;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_8b6788f7fd = carriage_mass + h_50f153c6d9 + riding_mass;
-        let h_8fd3ac1490 = gravity * h_8b6788f7fd;
-        let h_994cd6d45d = h_98215528fe + h_bcaa8d1793;
-        let h_8529b2e58a = h_21b536a3ca + h_8fd3ac1490 + h_994cd6d45d;
-        let k_5183c858dd = h_8529b2e58a;
+        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
+        let h_b4bc80ee48 = gravity * h_5014c7988d;
+        let h_1aa7b1a37e = h_b0a395efea + h_b4bc80ee48;
+        let k_5183c858dd = h_1aa7b1a37e;
         let k_5186b7ebb5 = h_4aa70c64fd;
         let k_5195d895df = h_fc69cb6b99;
         let k_519be3c125 = h_c57e2a933e;
@@ -19244,7 +20287,6 @@ impl<T: Real> Prepared<T> {
         let h_f2aefe1f8d = T::c(-72.0) * ramp_support;
         let h_368e7add53 = h_7cedef8978 + h_f2aefe1f8d;
         let h_87a5a933e9 = h_368e7add53 * ramp_length;
-        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
         let h_51c451d8e7 = h_87a5a933e9 + h_eb42354466;
         let h_71fe213d18 = h_51c451d8e7 * h_b4bc72f652;
         let k_51a980c7be = h_71fe213d18;
@@ -19384,14 +20426,29 @@ impl<T: Real> Prepared<T> {
         let k_52d7d3f8c7 = h_3d6d123e00;
         let k_52d8e84b40 = h_c57e2a933e;
         let k_52e0845c91 = h_1fe9c8964e;
-        let h_da3e2eef84 = h_8bda594220 * h_8cd0c7035b;
-        let k_52e3dcd66b = h_da3e2eef84;
+        let h_abb9e351df = h_8bda594220 * h_dc27370894;
+        let k_52e3dcd66b = h_abb9e351df;
         let k_52e9578d88 = h_c57e2a933e;
         let k_52eff82aac = h_1fe9c8964e;
         let k_52f32d040c = rocket_mass;
         let k_52f8dab023 = h_c57e2a933e;
         let k_52faa569ef = rocket_mass;
         let k_52fe94271a = rocket_mass;
+        let h_a5987be724 = T::c(-216.0) * h_a63344df6f;
+        let k_5304401e89 = h_a5987be724;
+        let h_3f3c0afead = T::c(-36.0) * h_f2c03e2da9;
+        let k_5304411e89 = h_3f3c0afead;
+        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
+        let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
+        let k_5304431e89 = h_267e7ec33e;
+        let h_a81b65c9a2 = h_23ece06e59 * h_c0a22ca4b2;
+        let h_ccea7a4d90 = h_a67dbb9e50 * h_c0a22ca4b2;
+        let h_ce8313b9ef = h_a81b65c9a2 + h_ccea7a4d90;
+        let h_0fa453d8b8 = h_ce8313b9ef * ramp_length;
+        let h_3a41af2eeb = h_bc55e444fc * h_c0a22ca4b2;
+        let h_287dad88ac = h_0fa453d8b8 + h_3a41af2eeb;
+        let h_13c13ac740 = T::c(-36.0) * h_287dad88ac * h_79f1264f85;
+        let k_5304471e89 = h_13c13ac740;
         let k_53048928b5 = h_35a805d968;
         let k_5316eb83ba = h_1fe9c8964e;
         let k_531d34b15a = h_1fe9c8964e;
@@ -19414,6 +20471,7 @@ impl<T: Real> Prepared<T> {
         let k_539a1f09be = rocket_mass;
         let k_539ca2b4c7 = h_1fe9c8964e;
         let k_53a5db1cc2 = h_1fe9c8964e;
+        let k_53af721c0f = h_5361d08556;
         let k_53b245842d = rocket_mass;
         let k_53b47fd103 = h_f333e14148;
         let k_53c235d842 = h_1fe9c8964e;
@@ -19678,7 +20736,6 @@ impl<T: Real> Prepared<T> {
         let h_74f96cdc79 = T::c(-0.0015873015873015873) * h_37fa0a507c;
         let k_56677e2957 = h_74f96cdc79;
         let k_56690e974b = rocket_mass;
-        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
         let h_4f8333164d = h_941a97c971 * h_a272403f70;
@@ -19760,6 +20817,42 @@ impl<T: Real> Prepared<T> {
         let k_57492eec3e = h_1fe9c8964e;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
+        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
+        let k_575ce5e652 = h_f07bf053a0;
+        let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
+        let k_575ce6e652 = h_80964c2109;
+        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
+        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
+        let h_58456251a7 = h_88e5f6f016 * ramp_length;
+        let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
+        let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
+        let h_03ff450f43 = h_16bf5b07a1 * h_42527e2bb6;
+        let k_575ce7e652 = h_03ff450f43;
+        let h_3cb62994ad = T::c(24.0) * h_db541d4d66;
+        let h_efaeaf19a6 = T::c(14.0) * h_8cf0c3a677;
+        let h_af7f807e10 = h_bd0a1eb6f6 + h_efaeaf19a6;
+        let h_1a0ae780a9 = h_af7f807e10 * ramp_length;
+        let h_864bf5186a = T::c(-36.0) * h_005b7a217a;
+        let h_c27a2e244b = h_1a0ae780a9 + h_864bf5186a;
+        let h_83c090f2ec = h_c27a2e244b * ramp_length;
+        let h_8a72ea4426 = h_3cb62994ad + h_83c090f2ec;
+        let h_ff357421f9 = h_8a72ea4426 * h_e62adfdcff;
+        let k_575ce8e652 = h_ff357421f9;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let k_575cece652 = h_f91dbb0a8f;
+        let h_27db41e740 = h_35e099a2e4 * ramp_area_moment;
+        let h_9b150be00d = T::c(126.0) * h_005b7a217a;
+        let h_e862e2a304 = T::c(-26.0) * h_8cf0c3a677;
+        let h_8ecfecf0e6 = h_9fd0b682e0 + h_e862e2a304;
+        let h_a5973393c9 = h_8ecfecf0e6 * ramp_length;
+        let h_c2ed199851 = h_9b150be00d + h_a5973393c9;
+        let h_cb6f11ee97 = h_c2ed199851 * ramp_length;
+        let h_d68022422e = T::c(-200.0) * h_db541d4d66;
+        let h_e2ba1a03b2 = h_cb6f11ee97 + h_d68022422e;
+        let h_a6cc251dde = h_e2ba1a03b2 * ramp_length;
+        let h_4ad4f14d90 = h_27db41e740 + h_a6cc251dde;
+        let h_7c7c7d4450 = h_4ad4f14d90 * h_6a3524fce2;
+        let k_575cf1e652 = h_7c7c7d4450;
         let k_575f4d89b6 = h_9f6c29308b;
         let k_576708aa28 = h_e440db9e8a;
         let k_577867e72e = h_1fe9c8964e;
@@ -19768,44 +20861,46 @@ impl<T: Real> Prepared<T> {
         let k_5797e9797a = h_0e81779363;
         let k_579dd5dff8 = h_e440db9e8a;
         let k_579e22fcdc = rocket_mass;
-        let h_f933cf913f = h_7d6efc68cc * h_84c2bba14a;
-        let k_57a6e0ed8d = h_f933cf913f;
+        let h_b2f316c0e2 = h_28a8aad02e * h_84c2bba14a;
+        let k_57a6e0ed8d = h_b2f316c0e2;
         let h_5634b1b89c = h_524f081318 * h_6fa570b832;
-        let h_41ce83f237 = h_6fa570b832 * h_8c1a1dc8b4;
+        let h_bbc6e151c1 = T::c(-287.0) * ramp_damping;
+        let h_c5751a4904 = h_8cf0c3a677 * h_bbc6e151c1;
         let h_dcb3dd7093 = h_6fa570b832 * h_f8ca6ed2be;
-        let h_d9fa959ee0 = h_41ce83f237 + h_dcb3dd7093;
-        let h_6175b0270d = h_d9fa959ee0 * ramp_length;
-        let h_1b88ed37d1 = h_5634b1b89c + h_6175b0270d;
-        let h_7ad856a0cb = h_1b88ed37d1 * h_8bda594220;
-        let k_57a6e1ed8d = h_7ad856a0cb;
-        let h_31b5ed35ad = h_6fa570b832 * ramp_support;
+        let h_273271a2e4 = h_c5751a4904 + h_dcb3dd7093;
+        let h_b5c826a01f = h_273271a2e4 * ramp_length;
+        let h_10e2190988 = h_5634b1b89c + h_b5c826a01f;
+        let h_fec7ef4364 = h_10e2190988 * h_8bda594220;
+        let k_57a6e1ed8d = h_fec7ef4364;
+        let h_1595cc7416 = h_8cf0c3a677 * ramp_damping;
         let h_6c61c495a9 = h_6fa570b832 * ramp_length;
-        let h_8da9d2ce7b = h_31b5ed35ad + h_6c61c495a9;
-        let h_e494f068b7 = h_8da9d2ce7b * h_ee448f11f7;
-        let k_57a6e2ed8d = h_e494f068b7;
+        let h_5038f77ea9 = h_1595cc7416 + h_6c61c495a9;
+        let h_088a4348ac = h_5038f77ea9 * h_ee448f11f7;
+        let k_57a6e2ed8d = h_088a4348ac;
         let h_2fe6e23a5d = h_6fa570b832 * h_77c8e3be9f;
-        let h_fd2d3eea68 = h_3d4163b9a1 * h_6fa570b832;
-        let h_ac4b267bde = h_6c61c495a9 + h_fd2d3eea68;
-        let h_ca20990443 = h_ac4b267bde * ramp_length;
-        let h_7e521c1205 = h_2fe6e23a5d + h_ca20990443;
-        let h_4f1b5a5914 = h_7e521c1205 * h_e004a6fd8f;
-        let k_57a6e3ed8d = h_4f1b5a5914;
-        let k_57a6e5ed8d = h_155ceb7182;
-        let h_8c8a379cb4 = h_7d6efc68cc * h_d3946f441b;
-        let k_57a6eeed8d = h_8c8a379cb4;
+        let h_37b6a79163 = -(ramp_damping);
+        let h_73bc91c0e4 = h_37b6a79163 * h_8cf0c3a677;
+        let h_f6ab7ec065 = h_6c61c495a9 + h_73bc91c0e4;
+        let h_3200776c1c = h_f6ab7ec065 * ramp_length;
+        let h_f4e1b4e988 = h_2fe6e23a5d + h_3200776c1c;
+        let h_e64198b54a = h_e004a6fd8f * h_f4e1b4e988;
+        let k_57a6e3ed8d = h_e64198b54a;
+        let k_57a6e5ed8d = h_57b158d632;
+        let h_7f812ac493 = h_28a8aad02e * h_d3946f441b;
+        let k_57a6eeed8d = h_7f812ac493;
         let k_57ba383d86 = h_b31ac59d2e;
         let k_57c546ffbe = h_30681fcf3b;
         let k_57c68577d1 = h_0e81779363;
         let k_57cbf2769e = h_0e81779363;
         let k_57da1fa57f = h_1fe9c8964e;
         let k_57dff443ee = h_0e81779363;
-        let k_57f2eddef9 = h_f73e90d628;
+        let k_57f2eddef9 = h_e9efda2a65;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
-        let h_a1e810f15a = h_06c5e6df39 * h_adf94cd3c4 * h_c0a22ca4b2;
-        let k_57f2f0def9 = h_a1e810f15a;
+        let h_c7481e15fe = h_478f47a03e * h_adf94cd3c4;
+        let k_57f2f0def9 = h_c7481e15fe;
         let k_57f2f1def9 = h_7e0c3383e6;
-        let k_57f2f2def9 = h_a1e810f15a;
+        let k_57f2f2def9 = h_c7481e15fe;
         let k_57f9d10481 = rocket_mass;
         let h_a009573cd8 = T::c(-5.0) * h_f14d3853ae;
         let h_22afa2b91e = h_3b77b1de26 + h_a009573cd8;
@@ -19911,7 +21006,7 @@ impl<T: Real> Prepared<T> {
         let k_59487d6b2a = h_1fe9c8964e;
         let k_595d0b0707 = h_fbf402d52b;
         let k_595f39f865 = h_1fe9c8964e;
-        let k_59654099b2 = h_e7755f9922;
+        let k_59654099b2 = h_2199a9c853;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_596bcf9b1a = rocket_mass;
         let k_598592339d = h_07ac98759b;
@@ -19919,8 +21014,8 @@ impl<T: Real> Prepared<T> {
         let h_5a85191e1e = h_7f7e0d6604 * h_d73df65a3f;
         let k_598d057b41 = h_5a85191e1e;
         let k_598d067b41 = h_97d31ea50d;
-        let h_6d7e0a8d76 = T::c(-6.0) * h_057fa0c52a;
-        let k_598d0b7b41 = h_6d7e0a8d76;
+        let h_b4e00514ce = h_959a615a30 * h_e3a831c400;
+        let k_598d0b7b41 = h_b4e00514ce;
         let h_94edcb2c3f = T::c(6.0) * h_50af629c46;
         let k_598d0c7b41 = h_94edcb2c3f;
         let k_598e7c55b7 = rocket_mass;
@@ -19971,6 +21066,7 @@ impl<T: Real> Prepared<T> {
         let k_5a470ac555 = h_0e81779363;
         let k_5a4bbc55ba = h_d64da6613e;
         let k_5a4bd2df14 = rocket_mass;
+        let k_5a4caae0f8 = h_4d007922bb;
         let k_5a51a1afb9 = h_d38f696e5b;
         let k_5a5377bc12 = rocket_mass;
         let k_5a5631cfeb = h_fc69cb6b99;
@@ -19992,8 +21088,18 @@ impl<T: Real> Prepared<T> {
         let k_5ac37c3d00 = h_67ff9e9fd0;
         let k_5ac45467bc = h_4f6e71a2e4;
         let k_5ad599cc9c = h_5249c27cc6;
+        let h_7ec832a24d = h_6a3524fce2 * h_c8e8e7c9d3;
+        let k_5ad8edd92c = h_7ec832a24d;
+        let k_5ad8f6d92c = h_ba7a1a7754;
+        let h_01bf1180a6 = h_446a32e2b9 * h_b0834ad65e;
+        let k_5ad8f8d92c = h_01bf1180a6;
+        let k_5ad8f9d92c = h_f703b2a959;
+        let h_5a72990c11 = h_2a3b22c48a * h_e62adfdcff;
+        let k_5ad8fad92c = h_5a72990c11;
+        let h_5e38e6f3ac = h_16bf5b07a1 * h_aaf95afe91;
+        let k_5ad8fbd92c = h_5e38e6f3ac;
         let k_5adbfc2b57 = h_0e81779363;
-        let k_5ae2082880 = h_e7755f9922;
+        let k_5ae2082880 = h_2199a9c853;
         let k_5ae6e86557 = h_a0aed43cf9;
         let k_5aec0de7a0 = rocket_mass;
         let k_5af02d3663 = h_db941e9a01;
@@ -20001,6 +21107,7 @@ impl<T: Real> Prepared<T> {
         let k_5af5c8606b = h_5342a3c8e8;
         let k_5afdbc74e2 = h_fc69cb6b99;
         let k_5b05b96a2c = h_7b5538fcbf;
+        let h_0b22b51638 = gravity * turret_x;
         let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0b02826d = h_0e81779363;
@@ -20048,6 +21155,7 @@ impl<T: Real> Prepared<T> {
         let k_5c03bfc9f1 = h_2ef15e33b2;
         let k_5c07862b6b = h_e440db9e8a;
         let k_5c101be8c2 = h_21e4471d26;
+        let k_5c111de8e9 = h_0b606b693e;
         let k_5c139a7b5b = rocket_mass;
         let k_5c2691257c = rocket_mass;
         let k_5c26ff84fd = h_35a805d968;
@@ -20096,6 +21204,12 @@ impl<T: Real> Prepared<T> {
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
         let k_5d41188611 = h_c57e2a933e;
+        let k_5d4218d49e = h_3b3ceb8181;
+        let k_5d421bd49e = h_fe98f79ecb;
+        let k_5d421cd49e = h_8c7773effb;
+        let k_5d421dd49e = h_265848e8ff;
+        let k_5d421ed49e = h_60ff22d6da;
+        let k_5d4221d49e = h_ade62edfdc;
         let k_5d4bb49e60 = h_14bd3e67c9;
         let k_5d61629a6f = h_5249c27cc6;
         let k_5d61ad179b = h_c57e2a933e;
@@ -20208,6 +21322,7 @@ impl<T: Real> Prepared<T> {
         let k_5f382d36fa = h_072857ccf1;
         let k_5f3bd96891 = h_35a805d968;
         let k_5f44c1019f = rocket_mass;
+        let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f511b607d = rocket_mass;
         let k_5f55ce7bb6 = h_35ac32db74;
         let k_5f59bb9526 = h_c57e2a933e;
@@ -20247,6 +21362,7 @@ impl<T: Real> Prepared<T> {
         let k_5ff19d129e = h_30681fcf3b;
         let k_5ff7d6f029 = h_1fe9c8964e;
         let k_5fff2dc21c = h_26aa5a91c1;
+        let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
         let k_6013f2355f = h_1fe9c8964e;
         let k_6017417962 = h_14bd3e67c9;
@@ -20433,11 +21549,10 @@ impl<T: Real> Prepared<T> {
         let k_62fb838068 = h_5912a2e5e6;
         let k_62fe781ad6 = rocket_mass;
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_55a308d4c4 = h_77872a87cf + h_e41728780e;
-        let h_1629119734 = chassis_mass + h_55a308d4c4;
-        let h_6081f17cd9 = -(h_1629119734);
-        let h_a95cd6e93d = h_42d3ff96dd + h_6081f17cd9;
-        let k_63007344cc = h_a95cd6e93d;
+        let h_1dcbdce02b = chassis_mass + h_77872a87cf + h_e41728780e;
+        let h_6735c3c890 = -(h_1dcbdce02b);
+        let h_ccd5d68ec4 = h_42d3ff96dd + h_6735c3c890;
+        let k_63007344cc = h_ccd5d68ec4;
         let k_630670d378 = h_1fe9c8964e;
         let k_631e5de06a = h_35a805d968;
         let k_6321a5877a = h_0b5ca45f63;
@@ -20458,12 +21573,21 @@ impl<T: Real> Prepared<T> {
         let k_63912dc78e = h_0e81779363;
         let k_6392e76444 = rocket_mass;
         let k_6399695572 = rocket_mass;
+        let h_2611bf8779 = h_469b1f611c * h_c0a22ca4b2;
+        let k_639f967c68 = h_2611bf8779;
+        let h_c554307696 = h_c0a22ca4b2 * h_f76b613591;
+        let k_639f977c68 = h_c554307696;
+        let h_ffff754993 = T::c(252.0) * h_919cbba54a;
+        let h_52e64fd6b8 = h_c0a22ca4b2 * h_ffff754993;
+        let k_639fa47c68 = h_52e64fd6b8;
         let k_63a0f8a0a5 = h_07f01c7cc8;
         let k_63a169ad25 = h_2d778736f7;
         let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_63b5ea84fd = h_0e81779363;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_63e509ca0c = h_4f821bc036;
         let k_63e6f99bbc = h_1fe9c8964e;
         let k_63fe82b0a5 = h_0e81779363;
         let k_63fec39dea = h_1fe9c8964e;
@@ -20509,6 +21633,51 @@ impl<T: Real> Prepared<T> {
         let k_64cb05f7ac = h_0e81779363;
         let k_64ce5bad7f = h_1fe9c8964e;
         let k_64db83b73c = h_36b281030b;
+        let h_29410af7f8 = T::c(0.08) * h_50af629c46;
+        let h_80d8bb6bbd = T::c(192.0) * h_22a28d3b94;
+        let h_4ce1821db1 = T::c(-432.0) * h_edcf68b115;
+        let h_d325d29d3f = T::c(-25.0) * ramp_length;
+        let h_4edbfa0719 = h_c0a22ca4b2 * h_d325d29d3f;
+        let h_bd0ae0df36 = T::c(245.0) * ramp_support;
+        let h_dd8511e04b = h_bd0ae0df36 * h_c0a22ca4b2;
+        let h_837b2aaa96 = h_4edbfa0719 + h_dd8511e04b;
+        let h_a20b268f90 = h_837b2aaa96 * ramp_length;
+        let h_0ccb0f8a49 = h_4ce1821db1 + h_a20b268f90;
+        let h_f1408ede89 = h_0ccb0f8a49 * ramp_length;
+        let h_46c475368e = h_80d8bb6bbd + h_f1408ede89;
+        let h_cc60ee3869 = h_29410af7f8 * h_46c475368e;
+        let k_64ded10da2 = h_cc60ee3869;
+        let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
+        let h_312ec6b587 = h_c0a22ca4b2 * h_f4c90ee807;
+        let h_8dc0616862 = T::c(-105.0) * h_2b062210a1;
+        let h_a4c7eff137 = h_312ec6b587 + h_8dc0616862;
+        let h_0e21e0c176 = h_a4c7eff137 * ramp_length;
+        let h_f8ae37858b = h_c0a22ca4b2 * h_e17f6e2913;
+        let h_bed01dc0c9 = h_0e21e0c176 + h_f8ae37858b;
+        let h_32d814c4c0 = h_1f9a5055c7 * h_bed01dc0c9;
+        let k_64ded20da2 = h_32d814c4c0;
+        let h_1c2c68bd0b = h_3318d686ec * h_c0a22ca4b2;
+        let h_5ee43fae43 = h_c0a22ca4b2 * h_dbe9b7782f;
+        let h_584d2f45dd = h_1c2c68bd0b + h_5ee43fae43;
+        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
+        let h_b413792d78 = h_584d2f45dd * h_dcda773cf9;
+        let k_64ded30da2 = h_b413792d78;
+        let k_64ded40da2 = h_265848e8ff;
+        let k_64ded50da2 = h_3b3ceb8181;
+        let h_480a55ee60 = T::c(0.08) * h_79f1264f85;
+        let h_7f80058601 = T::c(512.0) * h_30d903e46d;
+        let h_a61bbee958 = T::c(1512.0) * h_edcf68b115;
+        let h_89dc2498d1 = T::c(-455.0) * h_2b062210a1;
+        let h_42009d0d06 = h_312ec6b587 + h_89dc2498d1;
+        let h_d3cc3f0cb3 = h_42009d0d06 * ramp_length;
+        let h_881ac70e61 = h_a61bbee958 + h_d3cc3f0cb3;
+        let h_58bd67eeb5 = h_881ac70e61 * ramp_length;
+        let h_5f8785aabc = T::c(-1600.0) * h_22a28d3b94;
+        let h_aad48b0291 = h_58bd67eeb5 + h_5f8785aabc;
+        let h_8aae208ff9 = h_aad48b0291 * ramp_length;
+        let h_4a3924c41e = h_7f80058601 + h_8aae208ff9;
+        let h_3b61067ee6 = h_480a55ee60 * h_4a3924c41e;
+        let k_64dee00da2 = h_3b61067ee6;
         let k_64e1ac487a = h_07f01c7cc8;
         let k_64e3353b7e = h_0e81779363;
         let k_64e4cdd727 = h_0e81779363;
@@ -20522,6 +21691,7 @@ impl<T: Real> Prepared<T> {
         let k_6521739e14 = h_1fe9c8964e;
         let k_65268079c4 = h_ccbed13ec8;
         let k_652fb87bd5 = h_bca96e44b7;
+        let k_6533460638 = h_967e269873;
         let k_6540907dce = h_91dc6af96d;
         let k_654b3a3eed = h_35ac32db74;
         let k_6550de57a7 = h_f0a1d1d8a2;
@@ -20549,6 +21719,40 @@ impl<T: Real> Prepared<T> {
         let k_659967459a = h_7e2b8bbce4;
         let k_6599e757e6 = rocket_mass;
         let k_659ac4fdd8 = h_c57e2a933e;
+        let h_61168e7ce5 = T::c(300.0) * h_30d903e46d;
+        let h_682643ecb0 = T::c(252.0) * h_edcf68b115;
+        let h_299ea57b2d = T::c(-39.0) * h_2b062210a1;
+        let h_5f2b1482c9 = h_1fe61274c2 + h_299ea57b2d;
+        let h_af8bc1b88c = h_5f2b1482c9 * ramp_length;
+        let h_8429866e98 = h_682643ecb0 + h_af8bc1b88c;
+        let h_60b40be951 = h_8429866e98 * ramp_length;
+        let h_ff3cfff950 = T::c(-500.0) * h_22a28d3b94;
+        let h_329c21a309 = h_60b40be951 + h_ff3cfff950;
+        let h_c850ceaff9 = h_329c21a309 * ramp_length;
+        let h_1bc88ad69d = h_61168e7ce5 + h_c850ceaff9;
+        let h_3c0a8334ea = h_1bc88ad69d * h_7755beb370;
+        let h_57c49e4416 = T::c(-4.0) * h_3c0a8334ea;
+        let k_659fd41b53 = h_57c49e4416;
+        let k_659fd91b53 = h_b0986e2fe9;
+        let h_8981f29611 = h_c0a22ca4b2 * h_de297ed59d;
+        let h_4c9b95d7cc = T::c(-72.0) * h_edcf68b115;
+        let h_317835c2b6 = h_01c3acdb85 + h_3261eb91fd;
+        let h_72adbd37ab = h_317835c2b6 * ramp_length;
+        let h_fea521aa82 = h_4c9b95d7cc + h_72adbd37ab;
+        let h_a41b0b49f3 = h_fea521aa82 * ramp_length;
+        let h_523b12a3da = h_8981f29611 + h_a41b0b49f3;
+        let h_a99a2e78eb = h_523b12a3da * h_7cc63866de;
+        let k_659fdd1b53 = h_a99a2e78eb;
+        let h_0ec4a93c3b = T::c(-9.0) * h_2b062210a1;
+        let h_a3abf52690 = h_0ec4a93c3b + h_1fe61274c2;
+        let h_1ca03d13de = h_a3abf52690 * ramp_length;
+        let h_f0255d407c = h_0af4225e02 * h_c0a22ca4b2;
+        let h_f5f1df0f06 = h_1ca03d13de + h_f0255d407c;
+        let h_1068cd5df4 = h_e004a6fd8f * h_f5f1df0f06;
+        let k_659fde1b53 = h_1068cd5df4;
+        let h_a49ed7322c = h_3f5f94e20c * h_a7f388634c;
+        let k_659fdf1b53 = h_a49ed7322c;
+        let k_659fe01b53 = h_f3cc4d168e;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_e13bded230;
@@ -20579,26 +21783,25 @@ impl<T: Real> Prepared<T> {
         let k_6605d31f80 = h_45ad47cda4;
         let k_6608d14b7e = h_0e81779363;
         let k_660c6fe868 = h_0e81779363;
-        let k_662c935f9a = h_afcac5950b;
-        let k_662c945f9a = h_a1e810f15a;
-        let k_662c955f9a = h_d542f11f31;
+        let k_662c935f9a = h_06cf6afc9a;
+        let k_662c945f9a = h_c7481e15fe;
+        let k_662c955f9a = h_37ef50dcb4;
+        let h_177139b0ff = h_2bc077f73a + h_8dc0616862;
+        let h_4d72bdc132 = h_177139b0ff * ramp_length;
         let h_7fc92725b5 = h_8a142c810e * h_c0a22ca4b2;
-        let h_379cef0389 = h_c0a22ca4b2 * h_cfd9ca768f;
-        let h_e23af06ca5 = h_2bc077f73a + h_379cef0389;
-        let h_da59d45b4a = h_e23af06ca5 * ramp_length;
-        let h_fc4dd62d4b = h_7fc92725b5 + h_da59d45b4a;
-        let h_948d4f9c98 = h_8bda594220 * h_fc4dd62d4b;
-        let k_662c965f9a = h_948d4f9c98;
+        let h_fc3701180b = h_4d72bdc132 + h_7fc92725b5;
+        let h_3b6ffff8be = h_8bda594220 * h_fc3701180b;
+        let k_662c965f9a = h_3b6ffff8be;
         let h_1870822b04 = T::c(19.085714285714285) * h_b993f2de82;
         let k_662c975f9a = h_1870822b04;
         let h_46c36b4b3f = h_5c233abd88 * h_c0a22ca4b2;
         let h_358d9a48f7 = h_6a5e43799f * h_c0a22ca4b2;
-        let h_dc6a3c20ac = h_1b11bbac8a * h_c0a22ca4b2;
-        let h_288fea1dda = h_358d9a48f7 + h_dc6a3c20ac;
-        let h_b59a2840a9 = h_288fea1dda * ramp_length;
-        let h_de3593f48e = h_46c36b4b3f + h_b59a2840a9;
-        let h_8659470438 = h_8bda594220 * h_de3593f48e;
-        let k_662c985f9a = h_8659470438;
+        let h_6e7d9deeca = T::c(-605.0) * h_2b062210a1;
+        let h_cf8b32edb5 = h_358d9a48f7 + h_6e7d9deeca;
+        let h_a6efff0e25 = h_cf8b32edb5 * ramp_length;
+        let h_23b597f25b = h_46c36b4b3f + h_a6efff0e25;
+        let h_3197e737c4 = h_23b597f25b * h_8bda594220;
+        let k_662c985f9a = h_3197e737c4;
         let h_4b35112f80 = h_398b39123c * h_5dd7c14172;
         let k_662cf00498 = h_4b35112f80;
         let k_6642c21316 = h_1fe9c8964e;
@@ -20627,9 +21830,27 @@ impl<T: Real> Prepared<T> {
         let k_67100fb6ea = rocket_mass;
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
-        let k_672b28d3ba = h_8690316cae;
+        let k_672b28d3ba = h_9cf85dee20;
         let h_2a28717d63 = h_3133b7405f * h_a272403f70;
         let k_6733ea8ba6 = h_2a28717d63;
+        let k_6736d69731 = h_3b3ceb8181;
+        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
+        let h_f5f936772f = h_2faa928368 * h_f52c39109a;
+        let k_6736d79731 = h_f5f936772f;
+        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
+        let k_6736d89731 = h_1b8d31875a;
+        let h_2e04e7fbdc = h_dc0b50f706 + h_ec0745ffa8;
+        let h_d397377a68 = h_2e04e7fbdc * h_c5fef3dd1e;
+        let k_6736d99731 = h_d397377a68;
+        let h_ead5b267c9 = h_5170acaada * h_c0a22ca4b2;
+        let h_96c1658a4e = h_5ee43fae43 + h_ead5b267c9;
+        let h_6d7a04f448 = h_96c1658a4e * h_c5fef3dd1e;
+        let k_6736da9731 = h_6d7a04f448;
+        let h_322c2c843d = h_b6ede73aff * h_c0a22ca4b2;
+        let h_e3dc6cf9b6 = h_c0a22ca4b2 * h_d98853e241;
+        let h_6c4c906eda = h_322c2c843d + h_e3dc6cf9b6;
+        let h_734ec735d9 = h_6c4c906eda * h_c5fef3dd1e;
+        let k_6736db9731 = h_734ec735d9;
         let k_673d456fc2 = h_57b5ae865c;
         let k_6751b109fb = h_f606e41aff;
         let k_675205d12d = h_1fe9c8964e;
@@ -20683,10 +21904,10 @@ impl<T: Real> Prepared<T> {
         let h_1156b86966 = T::c(0.000462962962962963) * h_eac69a8054;
         let k_680af0407c = h_1156b86966;
         let h_23def9d0d9 = T::c(2.0) * h_23c00a2b54;
-        let h_7c97e4f304 = h_331dda0d7b * h_6a512a8187 * h_d16e7331ff;
-        let h_015068afd4 = h_23def9d0d9 + h_7c97e4f304;
-        let h_760a8e564b = h_015068afd4 * h_f8cff2ec95;
-        let k_681a0d1d38 = h_760a8e564b;
+        let h_a225d206c1 = h_69f5aeaa97 * h_7b5d2a98f5;
+        let h_0e61e7a307 = h_23def9d0d9 + h_a225d206c1;
+        let h_37c876df22 = h_0e61e7a307 * h_f8cff2ec95;
+        let k_681a0d1d38 = h_37c876df22;
         let k_681b0416f1 = h_1fe9c8964e;
         let k_681ca18ed8 = h_0e81779363;
         let k_6837738d78 = h_8c9e997dda;
@@ -20724,6 +21945,35 @@ impl<T: Real> Prepared<T> {
         let k_68f4dc1c56 = h_a78c525189;
         let k_68f610d941 = h_e440db9e8a;
         let k_68f78b781e = h_65d5e89428;
+        let h_8328950d9f = h_8e2f014f9d * h_b993f2de82;
+        let k_68fa902416 = h_8328950d9f;
+        let h_57486b6ad0 = T::c(-36.0) * ramp_support;
+        let h_ec9a308ed0 = h_57486b6ad0 * h_c0a22ca4b2;
+        let h_e5913f0366 = h_ec9a308ed0 + h_ef92869843;
+        let h_38772295de = h_e5913f0366 * ramp_length;
+        let h_440152ae9c = h_38772295de + h_f688397234;
+        let h_6b262889ce = T::c(4.0) * h_440152ae9c * h_909550fadb;
+        let k_68fa912416 = h_6b262889ce;
+        let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
+        let k_68fa922416 = h_46e0128d6d;
+        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
+        let h_cd92ba0038 = h_16ba14c4a8 * h_c0a22ca4b2;
+        let k_68fa932416 = h_cd92ba0038;
+        let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
+        let k_68fa952416 = h_f927caf680;
+        let h_f198de4dfe = T::c(126.0) * ramp_support;
+        let h_ed92398579 = h_c0a22ca4b2 * h_f198de4dfe;
+        let h_2fce4ee2bc = h_b349852b74 + h_ed92398579;
+        let h_99d73df34f = h_2fce4ee2bc * ramp_length;
+        let h_52182479c8 = T::c(-300.0) * h_77c8e3be9f;
+        let h_9a82582713 = h_52182479c8 * h_c0a22ca4b2;
+        let h_556dcc6a2e = h_99d73df34f + h_9a82582713;
+        let h_4f2c1ff680 = h_556dcc6a2e * ramp_length;
+        let h_e517b807d1 = T::c(200.0) * h_43138696bd;
+        let h_502f97f09d = h_c0a22ca4b2 * h_e517b807d1;
+        let h_40cdc10ff3 = h_4f2c1ff680 + h_502f97f09d;
+        let h_6ae4189923 = T::c(4.0) * h_40cdc10ff3 * h_71c886e4a0;
+        let k_68fa9e2416 = h_6ae4189923;
         let h_84dc130623 = T::c(0.0007936507936507937) * h_37fa0a507c;
         let k_68fffb0370 = h_84dc130623;
         let h_7018ed3a49 = h_7a858e10cd * h_ffec38ad6d;
@@ -20805,10 +22055,11 @@ impl<T: Real> Prepared<T> {
         let k_6a1d1ba1fe = h_c57e2a933e;
         let k_6a218d2e79 = h_bdb5b0e2b3;
         let k_6a272ea8c9 = h_0e81779363;
-        let k_6a2ff161b7 = h_afcac5950b;
+        let k_6a2ff161b7 = h_06cf6afc9a;
         let h_6719a8a4b9 = h_e920694b60 * h_e96cb229f2;
         let k_6a4f1b79d2 = h_6719a8a4b9;
         let k_6a5a910c82 = h_74f96cdc79;
+        let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6a64648c66 = h_0e81779363;
         let k_6a6aa25799 = rocket_mass;
         let h_df0e8c89fa = T::c(-44.0) * ramp_support;
@@ -20856,6 +22107,9 @@ impl<T: Real> Prepared<T> {
         let k_6aed87e5fd = h_1fe9c8964e;
         let k_6aeef0126d = h_21e4471d26;
         let k_6af604d2f2 = h_fcc68df7f1;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
+        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
+        let k_6b01cee5fc = h_48ed08adf3;
         let k_6b0797f0df = h_0e81779363;
         let k_6b0f21ddd0 = h_0e81779363;
         let k_6b1d860206 = h_36b281030b;
@@ -20874,7 +22128,7 @@ impl<T: Real> Prepared<T> {
         let k_6b9d52b63f = h_35ac32db74;
         let k_6b9fba6a8d = h_0e81779363;
         let k_6ba11d5a3c = h_1fe9c8964e;
-        let k_6ba29d0cb2 = h_760a8e564b;
+        let k_6ba29d0cb2 = h_37c876df22;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6bbe226fba = rocket_mass;
@@ -20903,6 +22157,32 @@ impl<T: Real> Prepared<T> {
         let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
         let k_6c33cc031e = h_9660b1c42b;
         let k_6c3ab502ed = h_36b281030b;
+        let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
+        let k_6c3e37b6f5 = h_3728b8ff5b;
+        let h_184821f600 = T::c(-6.0) * ramp_modulus;
+        let h_d55def9027 = h_184821f600 * h_d16e7331ff;
+        let k_6c3e38b6f5 = h_d55def9027;
+        let h_14499f08a0 = h_b0834ad65e * h_df963dd87c;
+        let k_6c3e39b6f5 = h_14499f08a0;
+        let h_ab80df2983 = T::c(7.0) * h_21ec125b0d;
+        let h_c76b1a6d49 = T::c(-36.0) * h_f5b612bf1d;
+        let h_b70f432705 = h_ab80df2983 + h_c76b1a6d49;
+        let h_3ad3eaf52f = h_b70f432705 * ramp_length;
+        let h_7df387b311 = T::c(36.0) * h_9c8f14066d;
+        let h_a5cf2b1aba = h_3ad3eaf52f + h_7df387b311;
+        let h_a866d8d57f = h_a5cf2b1aba * h_e3a831c400;
+        let k_6c3e3ab6f5 = h_a866d8d57f;
+        let h_0501f886b0 = T::c(-300.0) * h_9c8f14066d;
+        let h_8ffb6bfac4 = T::c(-13.0) * h_21ec125b0d;
+        let h_ba2d1d6637 = T::c(126.0) * h_f5b612bf1d;
+        let h_687b9b346e = h_8ffb6bfac4 + h_ba2d1d6637;
+        let h_3f2472b963 = h_687b9b346e * ramp_length;
+        let h_3a9c592756 = h_0501f886b0 + h_3f2472b963;
+        let h_758ac3f3a8 = h_3a9c592756 * ramp_length;
+        let h_7b9e7e334a = T::c(200.0) * h_b72de08d88;
+        let h_3bd01ebe81 = h_758ac3f3a8 + h_7b9e7e334a;
+        let h_186e628cab = h_3bd01ebe81 * h_8afd6edb12;
+        let k_6c3e3bb6f5 = h_186e628cab;
         let k_6c4bdc128b = h_0e81779363;
         let h_de77f3281e = T::c(0.007142857142857143) * h_89e613965b;
         let k_6c4c41446e = h_de77f3281e;
@@ -21066,13 +22346,14 @@ impl<T: Real> Prepared<T> {
         let k_6e2b64f99b = h_14bd3e67c9;
         let k_6e2da3013e = h_0e81779363;
         let k_6e32d3ce99 = h_1fe9c8964e;
+        let k_6e341a79a9 = ground_stiffness;
         let k_6e3b2da709 = h_4f6e71a2e4;
         let k_6e43c992b7 = rocket_mass;
         let k_6e46ff2462 = h_c57e2a933e;
         let k_6e470afdc4 = h_1fe9c8964e;
         let k_6e483ed916 = h_c57e2a933e;
         let k_6e542f8457 = h_9339c32a24;
-        let k_6e5434977a = h_16efa3b881;
+        let k_6e5434977a = h_b98373625e;
         let k_6e55723739 = h_30681fcf3b;
         let k_6e559e420b = h_1fe9c8964e;
         let k_6e625c2606 = h_0e81779363;
@@ -21100,6 +22381,8 @@ impl<T: Real> Prepared<T> {
         let k_6eca3e7490 = h_1fe9c8964e;
         let k_6ed44fe8eb = h_0e81779363;
         let k_6edb814147 = h_0e81779363;
+        let k_6edd484365 = h_5361d08556;
+        let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
         let k_6ee3ae054d = h_5af0a4c6de;
         let k_6ee492f50a = h_35a805d968;
@@ -21174,20 +22457,21 @@ impl<T: Real> Prepared<T> {
         let k_7057644754 = h_21e4471d26;
         let k_705a7166e1 = h_35ac32db74;
         let k_705db5b748 = h_e440db9e8a;
-        let k_705f817bec = h_d075a8df42;
-        let k_705f867bec = h_312333c810;
-        let h_c835fbcc0f = h_3d4163b9a1 * h_999890b5ab;
-        let h_4e29cee02c = h_a53af1bfef + h_c835fbcc0f;
-        let h_072d25dfac = h_4e29cee02c * ramp_length;
+        let k_705f817bec = h_e025112933;
+        let k_705f867bec = h_f13f65853a;
         let h_6f40090e80 = h_77c8e3be9f * h_999890b5ab;
-        let h_cdd33ea4c0 = h_072d25dfac + h_6f40090e80;
-        let h_b59d0b8fa0 = h_cdd33ea4c0 * h_e004a6fd8f;
-        let k_705f8a7bec = h_b59d0b8fa0;
-        let k_705f8b7bec = h_d075a8df42;
-        let k_705f8c7bec = h_b59d0b8fa0;
-        let k_705f8d7bec = h_9538044534;
-        let h_27764bab11 = h_2194cd03a3 * h_f8cff2ec95;
-        let k_70630e9c88 = h_27764bab11;
+        let h_8c45436a48 = h_37b6a79163 * h_f5b612bf1d;
+        let h_a14868bb17 = h_8c45436a48 + h_a53af1bfef;
+        let h_b6b7f46f31 = h_a14868bb17 * ramp_length;
+        let h_58f41e6402 = h_6f40090e80 + h_b6b7f46f31;
+        let h_bf46af7f75 = h_58f41e6402 * h_e004a6fd8f;
+        let k_705f8a7bec = h_bf46af7f75;
+        let k_705f8b7bec = h_e025112933;
+        let k_705f8c7bec = h_bf46af7f75;
+        let k_705f8d7bec = h_8e7e813930;
+        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
+        let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
+        let k_70630e9c88 = h_d68520fedd;
         let k_706490c8fd = h_30681fcf3b;
         let h_84d361f065 = h_18bdeb0a42 * h_bf76d2016b;
         let k_706c891809 = h_84d361f065;
@@ -21219,7 +22503,6 @@ impl<T: Real> Prepared<T> {
         let k_70e60c853d = h_0cffc69147;
         let k_70e613853d = h_e903e5b1b0;
         let k_70e616853d = h_0cffc69147;
-        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
         let h_33a45289d6 = -(h_8cf0c3a677);
         let h_9c1028fd98 = h_33a45289d6 + h_9fd0b682e0;
         let h_0f6e6b18ce = h_9c1028fd98 * ramp_length;
@@ -21237,9 +22520,8 @@ impl<T: Real> Prepared<T> {
         let k_70e65eedaa = h_9ffe4d7c86;
         let k_70efc864d6 = h_024bef8227;
         let k_70eff6e225 = h_1fe9c8964e;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
-        let k_70f0f40fed = h_f20a55a57c;
+        let h_de06e4ef7b = h_8d11b9362b * h_9ffefc4aa0 * h_a272403f70;
+        let k_70f0f40fed = h_de06e4ef7b;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
         let k_70f0f50fed = h_5f64975815;
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
@@ -21289,7 +22571,38 @@ impl<T: Real> Prepared<T> {
         let k_71bf6e231e = rocket_mass;
         let k_71c45de9a4 = h_9ffe4d7c86;
         let k_71d2adb215 = h_21e4471d26;
+        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
+        let h_dc67f69fea = h_1c2c68bd0b + h_a6b5d2e3ee;
+        let h_53fb984141 = h_dc67f69fea * h_dcda773cf9;
+        let k_71d458f691 = h_53fb984141;
+        let k_71d459f691 = h_265848e8ff;
+        let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
+        let h_aa16389be5 = h_1014ebd4f7 * h_c0a22ca4b2;
+        let h_df3769b49a = h_312ec6b587 + h_a31d0e860d;
+        let h_fe767a91bb = h_df3769b49a * ramp_length;
+        let h_826f6d1f01 = h_aa16389be5 + h_fe767a91bb;
+        let h_f5a33075e6 = h_1f20c48a79 * h_826f6d1f01;
+        let k_71d45af691 = h_f5a33075e6;
+        let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
+        let h_a2305a9387 = h_312ec6b587 + h_b7eb28a4ba;
+        let h_cf938a2b10 = h_a2305a9387 * ramp_length;
+        let h_f3269946ab = h_c0a22ca4b2 * h_f3222fc3f7;
+        let h_99fa11c46b = h_cf938a2b10 + h_f3269946ab;
+        let h_094c109420 = h_1f9a5055c7 * h_99fa11c46b;
+        let k_71d45bf691 = h_094c109420;
+        let k_71d45ef691 = h_3b3ceb8181;
         let k_71d461a129 = rocket_mass;
+        let h_2a4976e381 = T::c(108.0) * h_30d903e46d;
+        let h_8c9a12f6be = T::c(260.0) * h_2b062210a1;
+        let h_272d82ac66 = h_4edbfa0719 + h_8c9a12f6be;
+        let h_aea37eb19f = h_272d82ac66 * ramp_length;
+        let h_bcc53e7ba9 = T::c(-378.0) * h_edcf68b115;
+        let h_36334d7720 = h_aea37eb19f + h_bcc53e7ba9;
+        let h_8f4e2a3c3b = h_36334d7720 * h_bb9fa26f7c;
+        let h_4245e77252 = h_2a4976e381 + h_8f4e2a3c3b;
+        let h_67f13b78c4 = T::c(-0.08) * h_79f1264f85;
+        let h_bf3f642ea5 = h_4245e77252 * h_67f13b78c4;
+        let k_71d465f691 = h_bf3f642ea5;
         let k_71d7eb0dda = rocket_mass;
         let k_71d823114c = h_1fe9c8964e;
         let k_71dc2b1d0f = h_0e81779363;
@@ -21311,8 +22624,8 @@ impl<T: Real> Prepared<T> {
         let k_726c3dafea = h_e48d826f7f;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_728035264e = h_f333e14148;
-        let h_e6fff2d7ea = h_66dd9ae130 * h_de3593f48e;
-        let k_728d48512b = h_e6fff2d7ea;
+        let h_3b901c5aaa = h_23b597f25b * h_66dd9ae130;
+        let k_728d48512b = h_3b901c5aaa;
         let k_728eb3ae1e = h_5249c27cc6;
         let k_729532659e = h_1fe9c8964e;
         let k_72a38f4d91 = rocket_mass;
@@ -21374,9 +22687,9 @@ impl<T: Real> Prepared<T> {
         let k_73a103f80d = h_0e81779363;
         let k_73a4d1ef7b = h_8afca01881;
         let k_73a7746119 = h_9fc2ba84fd;
-        let k_73a77d6119 = h_44a9aae507;
+        let k_73a77d6119 = h_efde1384fe;
         let k_73a77f6119 = h_cd3429a436;
-        let k_73a7806119 = h_ca08d59dc5;
+        let k_73a7806119 = h_935d42703c;
         let k_73a7816119 = h_5a1de89547;
         let k_73a7826119 = h_9fc2ba84fd;
         let k_73b29c1a46 = h_35ac32db74;
@@ -21531,6 +22844,40 @@ impl<T: Real> Prepared<T> {
         let k_777bc063f0 = h_6de2969e65;
         let k_778caee829 = rocket_mass;
         let k_778fe532e9 = h_0e81779363;
+        let k_779b6e5cf6 = h_3b3ceb8181;
+        let h_22132a56ae = T::c(-35.0) * h_2b062210a1;
+        let h_c2f652d351 = h_22132a56ae + h_312ec6b587;
+        let h_7b16bba624 = h_c2f652d351 * ramp_length;
+        let h_545a42c3ce = h_4c9b95d7cc + h_7b16bba624;
+        let h_2548198f35 = h_545a42c3ce * ramp_length;
+        let h_e822b64197 = T::c(48.0) * h_22a28d3b94;
+        let h_4d7c90e588 = h_2548198f35 + h_e822b64197;
+        let h_c48218fb3d = T::c(-0.08) * h_50af629c46;
+        let h_c3e21d74c5 = h_4d7c90e588 * h_c48218fb3d;
+        let k_779b725cf6 = h_c3e21d74c5;
+        let h_f1419a2437 = T::c(15.0) * ramp_support;
+        let h_cebbb294f3 = h_c0a22ca4b2 * h_f1419a2437;
+        let h_a0605e9e6b = h_4edbfa0719 + h_cebbb294f3;
+        let h_d87ed199d4 = h_a0605e9e6b * ramp_length;
+        let h_649f6221ab = h_d87ed199d4 + h_f0255d407c;
+        let h_9a94c5bcec = h_1f20c48a79 * h_649f6221ab;
+        let k_779b735cf6 = h_9a94c5bcec;
+        let h_24b6c807e5 = h_1c2c68bd0b + h_2b062210a1;
+        let h_f3e20405b5 = h_24b6c807e5 * h_dcda773cf9;
+        let k_779b745cf6 = h_f3e20405b5;
+        let k_779b755cf6 = h_265848e8ff;
+        let h_0b4c008a65 = T::c(65.0) * h_2b062210a1;
+        let h_29dd17bcf4 = h_0b4c008a65 + h_4edbfa0719;
+        let h_fed3ddce10 = h_29dd17bcf4 * ramp_length;
+        let h_11593e98ed = h_682643ecb0 + h_fed3ddce10;
+        let h_6c787a3fb9 = h_11593e98ed * ramp_length;
+        let h_e9f73b9b9a = T::c(-400.0) * h_22a28d3b94;
+        let h_e6d70da159 = h_6c787a3fb9 + h_e9f73b9b9a;
+        let h_4646e4da0f = h_e6d70da159 * ramp_length;
+        let h_7f86975af9 = T::c(128.0) * h_30d903e46d;
+        let h_2fe179ea5a = h_4646e4da0f + h_7f86975af9;
+        let h_6f2696bc9a = h_2fe179ea5a * h_67f13b78c4;
+        let k_779b795cf6 = h_6f2696bc9a;
         let k_77a3129a3b = h_0e81779363;
         let k_77a3e02774 = h_0e81779363;
         let k_77a768a86d = h_21e4471d26;
@@ -21625,6 +22972,7 @@ impl<T: Real> Prepared<T> {
         let k_78d93365a4 = h_e4dc21654f;
         let k_78e14b4377 = h_9fd4b2ca3a;
         let k_78e3e18f8e = h_9f6c29308b;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let h_cb7e862049 = T::c(-0.00018518518518518518) * h_1a1f5e124d;
         let k_78ee525cfd = h_cb7e862049;
         let k_78f070472f = h_1fe9c8964e;
@@ -21695,7 +23043,7 @@ impl<T: Real> Prepared<T> {
         let h_4ca12678c0 = h_10abb4c9a9 * h_add84b682f;
         let h_93d4eead5c = T::c(-0.08333333333333333) * h_4ca12678c0;
         let k_7a8fd201c3 = h_93d4eead5c;
-        let k_7a9052a43c = h_a1e810f15a;
+        let k_7a9052a43c = h_c7481e15fe;
         let k_7a951979e6 = h_1fe9c8964e;
         let h_774d81b99a = T::c(0.016666666666666666) * h_455605007d;
         let k_7aa6c5e9f6 = h_774d81b99a;
@@ -21828,6 +23176,19 @@ impl<T: Real> Prepared<T> {
         let k_7d3446143a = h_b93f54af2b;
         let h_4e962584ef = T::c(-0.0761904761904762) * h_87b2ae4bb5;
         let k_7d351bc08e = h_4e962584ef;
+        let h_8f8889e9b1 = h_111a4348de * h_c0a22ca4b2;
+        let h_e9fc302677 = h_adebae113e * h_c0a22ca4b2;
+        let h_8d161cb9aa = h_8f8889e9b1 + h_e9fc302677;
+        let h_7ffdab5751 = h_8d161cb9aa * h_e9152c69b9;
+        let k_7d366c1c3b = h_7ffdab5751;
+        let h_603c14f659 = h_39b9c42210 + h_dd7e511234;
+        let h_2e8a5e4bb0 = h_603c14f659 * h_e9152c69b9;
+        let k_7d36761c3b = h_2e8a5e4bb0;
+        let h_4010bd9353 = h_c0a22ca4b2 * h_db8671b91c;
+        let h_9c5df68f66 = h_4010bd9353 + h_ef92869843;
+        let h_5e59d5253d = h_9c5df68f66 * h_ca90ec5e20;
+        let k_7d36771c3b = h_5e59d5253d;
+        let k_7d36791c3b = h_4604118f2b;
         let h_38f71f9155 = h_398b39123c * h_ed0b351c10;
         let k_7d490d8cc8 = h_38f71f9155;
         let k_7d51887a5e = h_e14fd72b95;
@@ -21889,12 +23250,12 @@ impl<T: Real> Prepared<T> {
         let k_7eacd6e6e9 = h_1fe9c8964e;
         let h_0889e96a97 = T::c(-4.0) * h_2a1175d8dd;
         let k_7ead3f3b56 = h_0889e96a97;
-        let k_7ead403b56 = h_d542f11f31;
+        let k_7ead403b56 = h_37ef50dcb4;
         let h_27add7c6f2 = h_0f9905731d * h_c06dfab173;
         let k_7ead413b56 = h_27add7c6f2;
         let k_7ead423b56 = h_7b60325d41;
-        let k_7ead463b56 = h_afcac5950b;
-        let k_7ead4b3b56 = h_948d4f9c98;
+        let k_7ead463b56 = h_06cf6afc9a;
+        let k_7ead4b3b56 = h_3b6ffff8be;
         let k_7eb930f972 = h_0e81779363;
         let k_7ebf9890ef = h_36b281030b;
         let k_7ec2704bfa = h_35ac32db74;
@@ -21946,7 +23307,6 @@ impl<T: Real> Prepared<T> {
         let h_918f503a34 = h_6e2b3754d3 * h_84c2bba14a;
         let k_7f82ce6777 = h_918f503a34;
         let h_8a44903d0b = T::c(-5.0) * h_8cf0c3a677;
-        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
         let h_dc496eac9d = h_8a44903d0b + h_d859ce080d;
         let h_3a6f1eef02 = h_dc496eac9d * ramp_length;
         let h_4d0dfe79d7 = T::c(5.0) * h_005b7a217a;
@@ -21983,7 +23343,6 @@ impl<T: Real> Prepared<T> {
         let k_8021e40b56 = h_1fe9c8964e;
         let k_80223a60a6 = h_0e81779363;
         let k_8022e2be26 = h_a7932e5189;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802587898f = h_21e4471d26;
@@ -22005,7 +23364,7 @@ impl<T: Real> Prepared<T> {
         let k_808b91aab2 = h_0e81779363;
         let k_808c30bb1e = h_e440db9e8a;
         let k_80902114d4 = rocket_mass;
-        let k_809529e9a0 = h_c0859b6ae6;
+        let k_809529e9a0 = h_37a5f6f634;
         let k_80a2b7072c = rocket_mass;
         let k_80a81ca9df = h_0e81779363;
         let k_80b4e729a2 = h_6fb8dd32bf;
@@ -22062,7 +23421,6 @@ impl<T: Real> Prepared<T> {
         let k_81db775869 = h_21e4471d26;
         let k_81de17eaaa = h_1fe9c8964e;
         let k_81e9e71783 = h_0e81779363;
-        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let k_81f534afe3 = h_d222732a69;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_820775e397 = h_e440db9e8a;
@@ -22076,8 +23434,8 @@ impl<T: Real> Prepared<T> {
         let k_824140988f = h_0e81779363;
         let k_82417f2349 = h_1fe9c8964e;
         let k_824e5a9472 = h_c57e2a933e;
-        let h_4085f7387d = h_3d6b34ae8f * h_de3593f48e;
-        let k_825030b1c9 = h_4085f7387d;
+        let h_d4d10b424c = h_23b597f25b * h_3d6b34ae8f;
+        let k_825030b1c9 = h_d4d10b424c;
         let k_82528a32e8 = rocket_mass;
         let k_82582cfb3f = h_0e81779363;
         let k_82602f7695 = h_303cc2c48f;
@@ -22135,8 +23493,10 @@ impl<T: Real> Prepared<T> {
         let h_cc3ca1ab43 = T::c(-0.05714285714285714) * h_87b2ae4bb5;
         let k_8365c6ed48 = h_cc3ca1ab43;
         let k_83698ad925 = h_0e81779363;
-        let k_836dd461c5 = h_948d4f9c98;
+        let k_836dd461c5 = h_3b6ffff8be;
+        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
         let k_83759876da = h_0e81779363;
         let k_83785679e4 = h_0e81779363;
@@ -22210,7 +23570,7 @@ impl<T: Real> Prepared<T> {
         let k_8544ba3c03 = h_6de2969e65;
         let k_854b73253f = h_0e81779363;
         let k_85521fff90 = rocket_mass;
-        let k_85598ba443 = h_d542f11f31;
+        let k_85598ba443 = h_37ef50dcb4;
         let k_855c1a6c8e = h_7c5bb3db6d;
         let k_855ed42bae = rocket_mass;
         let k_8571e357fe = h_0e81779363;
@@ -22311,11 +23671,11 @@ impl<T: Real> Prepared<T> {
         let k_86f672135b = rocket_mass;
         let k_86fad0d610 = h_6e328098a7;
         let k_86fbcd99c1 = h_6e328098a7;
+        let h_68aa2255b5 = h_078b90c5db * h_7a402b5b5c;
         let h_b8edbb4ed5 = h_111a4348de * h_7a402b5b5c;
-        let h_fcfc9dc034 = T::c(-11.0) * h_98215528fe;
-        let h_8eeb5e01f6 = h_b8edbb4ed5 + h_fcfc9dc034;
-        let h_f6a1b50532 = h_398b39123c * h_8eeb5e01f6;
-        let k_86fcfe854e = h_f6a1b50532;
+        let h_2cb457408c = h_68aa2255b5 + h_b8edbb4ed5;
+        let h_c9db45be3e = h_2cb457408c * h_398b39123c;
+        let k_86fcfe854e = h_c9db45be3e;
         let k_8701c6f84b = h_0e81779363;
         let k_87054afba6 = h_4f6e71a2e4;
         let k_870574434a = h_0e81779363;
@@ -22346,7 +23706,7 @@ impl<T: Real> Prepared<T> {
         let k_878a344019 = h_0e81779363;
         let k_87acb6f732 = h_0e81779363;
         let k_87ad0ee9ab = h_0b87267f0f;
-        let k_87ad419788 = h_4085f7387d;
+        let k_87ad419788 = h_d4d10b424c;
         let k_87bf800117 = rocket_mass;
         let k_87c7cdd441 = h_0e81779363;
         let k_87c88470fb = h_0e81779363;
@@ -22420,6 +23780,7 @@ impl<T: Real> Prepared<T> {
         let h_0c1e2c3fce = T::c(-0.014285714285714285) * h_29732ea92d;
         let k_88e61562a5 = h_0c1e2c3fce;
         let k_88e67c5112 = h_32bbf3d76a;
+        let k_88e9e1c57c = h_967e269873;
         let k_88f72f8a84 = h_617461e79f;
         let k_88fdd5a13c = h_1fe9c8964e;
         let k_890312b429 = h_1fe9c8964e;
@@ -22461,6 +23822,19 @@ impl<T: Real> Prepared<T> {
         let k_8a1953143e = h_c57e2a933e;
         let k_8a2cb7e858 = h_1fe9c8964e;
         let k_8a3d714d3c = h_1fe9c8964e;
+        let h_5ea00b40f5 = h_1fe61274c2 + h_e3dc6cf9b6;
+        let h_2c7dc6333c = h_446a32e2b9 * h_5ea00b40f5;
+        let k_8a3ece6f2b = h_2c7dc6333c;
+        let k_8a3ed26f2b = h_265848e8ff;
+        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
+        let k_8a3ed36f2b = h_4907387f8b;
+        let h_2afd39c084 = h_1fe61274c2 + h_ec0745ffa8;
+        let h_1bc239774f = h_2afd39c084 * h_446a32e2b9;
+        let k_8a3ed46f2b = h_1bc239774f;
+        let h_7d4833fa55 = h_1fe61274c2 + h_5ee43fae43;
+        let h_22a9649490 = h_7d4833fa55 * h_c5fef3dd1e;
+        let k_8a3ed56f2b = h_22a9649490;
+        let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a5261018f = rocket_mass;
         let k_8a5484475f = h_1fe9c8964e;
@@ -22490,6 +23864,7 @@ impl<T: Real> Prepared<T> {
         let k_8ac61c88dc = h_e13bded230;
         let k_8ad45ee788 = h_c57e2a933e;
         let k_8ad48da548 = h_bcaa8d1793;
+        let k_8ad85435e5 = h_f490559b3d;
         let k_8adfb8a1cf = h_e440db9e8a;
         let k_8aedcd0a46 = h_35ac32db74;
         let k_8af4c1a040 = h_1fe9c8964e;
@@ -22513,8 +23888,8 @@ impl<T: Real> Prepared<T> {
         let k_8b334c4892 = h_999ef8c39d;
         let h_6dcc6608a2 = T::c(-1.5) * h_6b2b0b1f89 * h_e283b5818b;
         let k_8b334d4892 = h_6dcc6608a2;
-        let h_9c0ee395d2 = h_ba0022b1af * ramp_support;
-        let k_8b33524892 = h_9c0ee395d2;
+        let h_5e39d18e39 = h_1f4dd85d9e * h_69f5aeaa97;
+        let k_8b33524892 = h_5e39d18e39;
         let k_8b405f06eb = h_0e81779363;
         let k_8b476cc57d = rocket_mass;
         let k_8b490b5bfe = h_1fe9c8964e;
@@ -22583,7 +23958,6 @@ impl<T: Real> Prepared<T> {
         let h_e2812cc108 = h_a9eb898035 + h_cc4c03d7eb;
         let h_9969a91b05 = h_6a3524fce2 * h_e2812cc108;
         let k_8bf8cd873e = h_9969a91b05;
-        let h_bd0ae0df36 = T::c(245.0) * ramp_support;
         let h_4ca66f9752 = h_3d02ad786b + h_bd0ae0df36;
         let h_1559037dbe = h_4ca66f9752 * ramp_length;
         let h_808f6d517b = T::c(804.0) * h_77c8e3be9f;
@@ -22598,6 +23972,42 @@ impl<T: Real> Prepared<T> {
         let h_69552ad322 = T::c(0.03333333333333333) * ramp_mass_per_length;
         let k_8c12f52af7 = h_69552ad322;
         let k_8c14595f56 = rocket_mass;
+        let k_8c156f7270 = h_3b3ceb8181;
+        let h_94980d6351 = h_885feeb794 * h_c0a22ca4b2;
+        let h_5731141881 = h_2b062210a1 + h_94980d6351;
+        let h_88f406b02e = h_5731141881 * h_dcda773cf9;
+        let k_8c15717270 = h_88f406b02e;
+        let h_1e39b5a806 = h_5a507b23d5 * h_c0a22ca4b2;
+        let h_25706c6a93 = h_1e39b5a806 + h_94980d6351;
+        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
+        let h_f9f9c78b2e = h_25706c6a93 * h_e92dcde855;
+        let k_8c15727270 = h_f9f9c78b2e;
+        let h_269dac3ebf = T::c(34.0) * h_1fe61274c2;
+        let h_24d8bded12 = h_22132a56ae + h_269dac3ebf;
+        let h_e390a7d41c = h_24d8bded12 * ramp_length;
+        let h_df0c55c495 = h_4c9b95d7cc + h_e390a7d41c;
+        let h_572ff5d84b = h_df0c55c495 * ramp_length;
+        let h_b38e68dba2 = h_572ff5d84b + h_e822b64197;
+        let h_282bc67809 = h_b38e68dba2 * h_c48218fb3d;
+        let k_8c15737270 = h_282bc67809;
+        let h_f0eeb22945 = h_299ea57b2d + h_5a35bd2089;
+        let h_09d86e9fd8 = h_f0eeb22945 * ramp_length;
+        let h_d9eb9e94ca = h_09d86e9fd8 + h_f0255d407c;
+        let h_167a74ccbc = h_1f20c48a79 * h_d9eb9e94ca;
+        let k_8c15747270 = h_167a74ccbc;
+        let h_4e6c1ea086 = T::c(-180.0) * h_edcf68b115;
+        let h_17c93b307d = T::c(20.0) * h_1fe61274c2;
+        let h_923dabb7ed = h_8ff61f8f38 * h_c0a22ca4b2;
+        let h_b44e719a67 = h_17c93b307d + h_923dabb7ed;
+        let h_ab40ea8ded = h_b44e719a67 * ramp_length;
+        let h_19330b7a2c = h_4e6c1ea086 + h_ab40ea8ded;
+        let h_2802f8b934 = h_19330b7a2c * ramp_length;
+        let h_857c84d0de = T::c(-112.0) * h_22a28d3b94;
+        let h_e189bc1441 = h_2802f8b934 + h_857c84d0de;
+        let h_f1dac657a2 = h_e189bc1441 * ramp_length;
+        let h_dccbf4e46d = h_7f86975af9 + h_f1dac657a2;
+        let h_8a2f2579b0 = h_67f13b78c4 * h_dccbf4e46d;
+        let k_8c15767270 = h_8a2f2579b0;
         let k_8c1870f1b6 = h_81e39f6e30;
         let k_8c2028f00f = h_aa2ab089c3;
         let k_8c34c88e4a = h_aa8d9a0527;
@@ -22655,7 +24065,6 @@ impl<T: Real> Prepared<T> {
         let k_8d17788419 = h_1fe9c8964e;
         let k_8d1b17e257 = h_0e81779363;
         let h_02768a54b2 = T::c(16.34285714285714) * h_d16e7331ff;
-        let h_c550b291d2 = h_50af629c46 * ramp_support;
         let h_0dc1d33c5f = T::c(32.8) * h_c550b291d2;
         let h_769ecf0155 = T::c(-32.8) * h_919cbba54a;
         let h_be447aa04d = h_0dc1d33c5f + h_769ecf0155;
@@ -22797,8 +24206,8 @@ impl<T: Real> Prepared<T> {
         let h_301c33e5b9 = h_578078bf3a * h_7fe5bc33dc;
         let k_8f854b01f5 = h_301c33e5b9;
         let k_8f8b7513f3 = h_21e4471d26;
-        let h_e895f703d6 = h_50f153c6d9 + h_55a308d4c4;
-        let k_8f8d6f1dec = h_e895f703d6;
+        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
+        let k_8f8d6f1dec = h_442a4a8258;
         let h_07b236bf3d = T::c(119.0) * ramp_length;
         let h_d4b61ec1b7 = T::c(88.0) * ramp_support;
         let h_98c7a4c8b0 = h_07b236bf3d + h_d4b61ec1b7;
@@ -22871,6 +24280,7 @@ impl<T: Real> Prepared<T> {
         let k_90e4d89dda = h_70e766c232;
         let k_90e6a22093 = h_51a1fabc2b;
         let k_90e85e154e = h_e13bded230;
+        let k_90ed428cd7 = h_267e7ec33e;
         let k_90f85703b1 = h_15d1e0a303;
         let k_9101be808c = h_1fe9c8964e;
         let k_9101dcce3d = h_21e4471d26;
@@ -22970,10 +24380,10 @@ impl<T: Real> Prepared<T> {
         let k_921b3212fd = h_b1965766af;
         let k_922a24a5bc = h_c57e2a933e;
         let k_92302cf3ed = h_1fe9c8964e;
-        let k_923a6a2ab6 = h_d542f11f31;
+        let k_923a6a2ab6 = h_37ef50dcb4;
         let k_923a6f2ab6 = h_e9749bbabc;
         let k_923a732ab6 = h_e815a9d4b0;
-        let k_923a742ab6 = h_d542f11f31;
+        let k_923a742ab6 = h_37ef50dcb4;
         let k_923a752ab6 = h_e815a9d4b0;
         let k_923a762ab6 = h_7e0c3383e6;
         let k_923eb5cdcb = h_9f6c29308b;
@@ -22984,7 +24394,6 @@ impl<T: Real> Prepared<T> {
         let k_924eb336c1 = rocket_mass;
         let k_9250be7cb2 = h_be6940a1c1;
         let h_0ff00f4e4f = T::c(-12.0) * ramp_support;
-        let h_d325d29d3f = T::c(-25.0) * ramp_length;
         let h_dae347856c = h_0ff00f4e4f + h_d325d29d3f;
         let h_6375d1d9b4 = h_dae347856c * ramp_length;
         let h_a04741fee7 = h_6375d1d9b4 + h_a46c279bd9;
@@ -23001,6 +24410,38 @@ impl<T: Real> Prepared<T> {
         let k_926234ac4d = h_e8b62cbb0c;
         let k_9273b53779 = rocket_mass;
         let k_927d2f0c0e = h_1fe9c8964e;
+        let h_7ea2e79040 = T::c(-432.0) * h_22a28d3b94;
+        let h_730936755c = T::c(270.0) * h_edcf68b115;
+        let h_02caa36f42 = T::c(64.0) * h_2b062210a1;
+        let h_effbc4c96c = h_a879b12cca * h_c0a22ca4b2;
+        let h_5f4a841288 = h_02caa36f42 + h_effbc4c96c;
+        let h_c78f42fe87 = h_5f4a841288 * ramp_length;
+        let h_36145bbb35 = h_730936755c + h_c78f42fe87;
+        let h_8e4a4207eb = h_36145bbb35 * ramp_length;
+        let h_99dd50b4ba = h_7ea2e79040 + h_8e4a4207eb;
+        let h_56605a7a7c = h_99dd50b4ba * ramp_length;
+        let h_c745f8b154 = h_2a4976e381 + h_56605a7a7c;
+        let h_16b1acc288 = h_67f13b78c4 * h_c745f8b154;
+        let k_927f99d8d6 = h_16b1acc288;
+        let h_d3828288f7 = T::c(-76.0) * h_2b062210a1;
+        let h_163b0b8d17 = h_3274fd6670 + h_d3828288f7;
+        let h_714f1800e9 = h_163b0b8d17 * ramp_length;
+        let h_dff02a9fc8 = h_714f1800e9 + h_aa16389be5;
+        let h_1c5039fa65 = h_1f9a5055c7 * h_dff02a9fc8;
+        let k_927f9ad8d6 = h_1c5039fa65;
+        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
+        let h_af13d2ac37 = h_a10693e8be + h_b1dc79cb81;
+        let h_63fa618553 = h_af13d2ac37 * ramp_length;
+        let h_2c5204d611 = h_63fa618553 + h_f3269946ab;
+        let h_b2d3036bd6 = h_1f9a5055c7 * h_2c5204d611;
+        let k_927f9bd8d6 = h_b2d3036bd6;
+        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
+        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
+        let k_927f9cd8d6 = h_3a211e55a2;
+        let h_b73d64db87 = h_1e39b5a806 + h_1fe61274c2;
+        let h_b91bf46b87 = h_b73d64db87 * h_e92dcde855;
+        let k_927f9dd8d6 = h_b91bf46b87;
+        let k_927f9ed8d6 = h_3b3ceb8181;
         let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_581f18641f;
         let k_92942f48e0 = rocket_mass;
@@ -23015,8 +24456,8 @@ impl<T: Real> Prepared<T> {
         let k_92bfe0ec4e = h_0e81779363;
         let k_92c809a486 = h_6cc125b4a6;
         let k_92d84f8ed5 = h_4d8cd32271;
-        let h_970a600c21 = h_039d30e19a * h_6a512a8187;
-        let k_92e5cab0d5 = h_970a600c21;
+        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
+        let k_92e5cab0d5 = h_0173152e12;
         let k_92e758c094 = h_65d5e89428;
         let k_92ef11e54e = h_0e81779363;
         let k_92f173fa7b = h_ed4a788427;
@@ -23027,7 +24468,7 @@ impl<T: Real> Prepared<T> {
         let h_a4c05213a4 = h_22d91111fa * h_c06dfab173;
         let k_930f9f1336 = h_a4c05213a4;
         let k_930fa01336 = h_7406ae4b08;
-        let k_930fa11336 = h_67744d1280;
+        let k_930fa11336 = h_63c799aae2;
         let k_930fa21336 = h_fad6502021;
         let k_930fa51336 = h_9bb1f3b8b7;
         let k_9316cb8268 = h_1fe9c8964e;
@@ -23063,7 +24504,7 @@ impl<T: Real> Prepared<T> {
         let k_93e8346d40 = h_4f6e71a2e4;
         let k_93e961a44b = h_7b60325d41;
         let k_93f0539038 = rocket_mass;
-        let k_93feada2be = h_117a6481ad;
+        let k_93feada2be = h_a068e12bd2;
         let k_9401208d02 = h_0e81779363;
         let k_940243d68a = h_6b1c94d23d;
         let h_3508bd028b = h_58d8d3af45 * h_7e8987e6a7;
@@ -23137,10 +24578,10 @@ impl<T: Real> Prepared<T> {
         let k_9532c0ff59 = h_21e4471d26;
         let k_95330138b6 = h_e440db9e8a;
         let k_953da1beca = h_58606b6869;
-        let h_8901d38812 = h_adab281dc0 * h_b9cda87c02;
-        let k_95477a155b = h_8901d38812;
+        let h_6e59dc1199 = h_a2c1ecc6d4 * h_c0a22ca4b2 * h_eda61e6660;
+        let k_95477a155b = h_6e59dc1199;
         let k_95477b155b = h_0f5ce05147;
-        let k_95477c155b = h_8901d38812;
+        let k_95477c155b = h_6e59dc1199;
         let k_95477d155b = h_0f5ce05147;
         let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
@@ -23160,7 +24601,7 @@ impl<T: Real> Prepared<T> {
         let k_9571875759 = h_36b281030b;
         let k_9571b776c4 = h_0e81779363;
         let k_957b5096cd = h_0e81779363;
-        let k_957f3a61cf = h_a1e810f15a;
+        let k_957f3a61cf = h_c7481e15fe;
         let k_9581263e09 = h_6e328098a7;
         let k_95831eab16 = h_c57e2a933e;
         let k_9585d5aae7 = rocket_mass;
@@ -23181,6 +24622,19 @@ impl<T: Real> Prepared<T> {
         let k_95a6fcf20a = h_1fe9c8964e;
         let k_95a811e614 = h_6a9d9c6a48;
         let k_95b1442c4e = h_1fe9c8964e;
+        let h_81bb387acb = h_c0a22ca4b2 * h_ca2e8ace27;
+        let h_fd2c3500f3 = h_81bb387acb + h_ef92869843;
+        let h_1af27e91f8 = T::c(18.0) * h_50af629c46 * h_fd2c3500f3;
+        let k_95b1c62ee3 = h_1af27e91f8;
+        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
+        let h_cec025856f = h_473a416d93 + h_5bb4151497;
+        let h_85de12a45d = h_cec025856f * h_e3a831c400;
+        let k_95b1c72ee3 = h_85de12a45d;
+        let k_95b1c82ee3 = h_62ae1d8637;
+        let h_a12320be8e = h_74f5341c9a * h_c0a22ca4b2;
+        let h_bde790b5e1 = h_a12320be8e + h_e9fc302677;
+        let h_4c3a8b95ca = T::c(-18.0) * h_50af629c46 * h_bde790b5e1;
+        let k_95b1cd2ee3 = h_4c3a8b95ca;
         let k_95b6ff9058 = h_db941e9a01;
         let k_95c383a4d6 = rocket_mass;
         let k_95c7d497b5 = h_21e4471d26;
@@ -23253,11 +24707,18 @@ impl<T: Real> Prepared<T> {
         let k_9715ca0eca = h_7593a642b2;
         let h_26bfa7a8eb = T::c(-3.6666666666666665) * h_4f37355a0a;
         let k_9715cb0eca = h_26bfa7a8eb;
+        let k_972420b7c3 = h_fed14a3e65;
         let k_97263796bd = h_4c036e6999;
         let k_97264096bd = h_9fd4b2ca3a;
         let k_9738446d8c = h_1fe9c8964e;
         let k_9740d2eb90 = h_2adb351faf;
         let k_9743bd8115 = h_0e81779363;
+        let k_97445e025b = h_6e1cb4f930;
+        let k_974465025b = h_42160b0de1;
+        let k_974468025b = h_e1bc07d6ec;
+        let k_974469025b = h_290d713905;
+        let k_97446a025b = h_dbe7390e2b;
+        let k_97446b025b = h_41f604d4db;
         let k_9744935789 = h_d64da6613e;
         let k_974bb3a085 = h_0e81779363;
         let k_9751aed636 = h_1fe9c8964e;
@@ -23306,8 +24767,8 @@ impl<T: Real> Prepared<T> {
         let k_9841b5bf4c = h_0e81779363;
         let k_9846abffc7 = h_0e81779363;
         let k_98474c98ab = h_c57e2a933e;
-        let h_c86c10ad54 = h_73c30a36ab * h_8eeb5e01f6;
-        let k_98515dd1a5 = h_c86c10ad54;
+        let h_9891b18095 = h_2cb457408c * h_73c30a36ab;
+        let k_98515dd1a5 = h_9891b18095;
         let k_9856a3430b = h_0e81779363;
         let k_985d83723f = h_0e81779363;
         let k_985ecf69a9 = h_e440db9e8a;
@@ -23361,14 +24822,14 @@ impl<T: Real> Prepared<T> {
         let k_99cc4a7a99 = h_1fe9c8964e;
         let k_99cd308eac = h_0e81779363;
         let k_99ce030f46 = h_0e81779363;
-        let k_99ce8451ee = h_959d1c984d;
+        let k_99ce8451ee = h_bae5126e10;
         let k_99db9b727a = h_1fe9c8964e;
         let k_99dc4b3f35 = h_fc69cb6b99;
         let k_99dff20efa = h_1fe9c8964e;
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99e4e9a1ec = h_1fe9c8964e;
         let k_99e626bcf2 = h_1fe9c8964e;
-        let k_99ef2ed39d = h_ba456dc6f2;
+        let k_99ef2ed39d = h_9c71a8630f;
         let k_99f6122f94 = h_1fe9c8964e;
         let k_99faa153bd = h_0e81779363;
         let k_9a105a3ab3 = h_e440db9e8a;
@@ -23488,8 +24949,8 @@ impl<T: Real> Prepared<T> {
         let k_9c1ce6ff30 = rocket_mass;
         let k_9c1ffaa0e1 = h_14bd3e67c9;
         let k_9c388e3345 = h_b0aa48514a;
-        let h_3a07d960c5 = h_66dd9ae130 * h_fc4dd62d4b;
-        let k_9c38933345 = h_3a07d960c5;
+        let h_3bef3d2fc6 = h_66dd9ae130 * h_fc3701180b;
+        let k_9c38933345 = h_3bef3d2fc6;
         let k_9c3932f09e = h_08b2934c2a;
         let k_9c3ac990cd = h_9624e96ab8;
         let k_9c414d1d63 = h_6a66460471;
@@ -23502,13 +24963,13 @@ impl<T: Real> Prepared<T> {
         let k_9c58f905ed = h_87c1f71275;
         let k_9c59fe39e1 = h_b28e3eec93;
         let k_9c6489e291 = h_1fe9c8964e;
-        let h_674aa800cd = h_7d6efc68cc * h_b34b77f871;
-        let k_9c7d9879b7 = h_674aa800cd;
-        let k_9c7da379b7 = h_155ceb7182;
-        let k_9c7da479b7 = h_e494f068b7;
-        let k_9c7da579b7 = h_4f1b5a5914;
-        let k_9c7da679b7 = h_674aa800cd;
-        let k_9c7da779b7 = h_4f1b5a5914;
+        let h_1562156b8f = h_28a8aad02e * h_b34b77f871;
+        let k_9c7d9879b7 = h_1562156b8f;
+        let k_9c7da379b7 = h_57b158d632;
+        let k_9c7da479b7 = h_088a4348ac;
+        let k_9c7da579b7 = h_e64198b54a;
+        let k_9c7da679b7 = h_1562156b8f;
+        let k_9c7da779b7 = h_e64198b54a;
         let k_9c8904bfa6 = h_1fe9c8964e;
         let k_9c911ebd7b = h_0e81779363;
         let k_9c9202ce00 = rocket_mass;
@@ -23519,12 +24980,24 @@ impl<T: Real> Prepared<T> {
         let k_9cbd5016e9 = h_0e81779363;
         let k_9cdf08e4a6 = h_0e81779363;
         let k_9ce155254e = h_1fe9c8964e;
+        let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9ce4b80e1a = rocket_mass;
         let k_9cf0f9d462 = h_0e81779363;
         let k_9d03b4b015 = h_30681fcf3b;
         let k_9d0d029147 = h_82fae38e37;
         let k_9d0d0907f6 = h_db941e9a01;
         let k_9d11e497c9 = h_0e81779363;
+        let h_18fe1f8a54 = T::c(-756.0) * h_919cbba54a;
+        let h_d4519023b0 = h_79f1264f85 * ramp_support;
+        let h_8358efa9b1 = T::c(-1200.0) * h_d4519023b0;
+        let h_af102c37ae = T::c(1800.0) * h_50af629c46;
+        let h_64253b4b6f = h_8358efa9b1 + h_af102c37ae;
+        let h_b356733f95 = h_64253b4b6f * ramp_support;
+        let h_98ed23562c = h_18fe1f8a54 + h_b356733f95;
+        let h_0e39008ac7 = h_98ed23562c * ramp_support;
+        let h_ac66a6bd84 = h_0e39008ac7 + h_bace2126ad;
+        let h_2621c63406 = h_ac66a6bd84 * h_c0a22ca4b2;
+        let k_9d1bbea837 = h_2621c63406;
         let k_9d1d3a43c7 = h_3e90b964c2;
         let k_9d1ed203b2 = h_3e90b964c2;
         let k_9d22695754 = h_bb2b81a73a;
@@ -23591,7 +25064,7 @@ impl<T: Real> Prepared<T> {
         let k_9e99aedd62 = h_e13bded230;
         let k_9eab7e3b98 = h_e13bded230;
         let k_9eafb29d04 = h_a1fbe22785;
-        let k_9eafb99d04 = h_27764bab11;
+        let k_9eafb99d04 = h_d68520fedd;
         let k_9eafbc9d04 = h_a1fbe22785;
         let k_9eafbd9d04 = h_07b3ad83bb;
         let k_9eafbe9d04 = h_06081bf64c;
@@ -23615,7 +25088,7 @@ impl<T: Real> Prepared<T> {
         let k_9ee8703511 = h_7e0c3383e6;
         let k_9ee8713511 = h_e815a9d4b0;
         let k_9ee8723511 = h_7b60325d41;
-        let k_9ee8733511 = h_da3e2eef84;
+        let k_9ee8733511 = h_abb9e351df;
         let k_9ee9c3dd17 = rocket_mass;
         let k_9eec7d02de = h_e92b4107de;
         let k_9ef33db850 = h_0e81779363;
@@ -23667,7 +25140,7 @@ impl<T: Real> Prepared<T> {
         let k_a010a2a707 = h_15d1e0a303;
         let k_a012229a6f = h_0e81779363;
         let k_a0174b9b24 = h_1fe9c8964e;
-        let k_a02d6361d6 = h_d542f11f31;
+        let k_a02d6361d6 = h_37ef50dcb4;
         let k_a02eb9a156 = rocket_mass;
         let k_a02f20f162 = h_0e81779363;
         let k_a02fa77e4a = h_c57e2a933e;
@@ -23825,9 +25298,8 @@ impl<T: Real> Prepared<T> {
         let k_a2fc77db39 = h_0e81779363;
         let k_a2feff4423 = h_0e81779363;
         let k_a309f2331c = h_a78c525189;
-        let h_301c50edc3 = h_5e862e711c + h_994cd6d45d;
-        let h_2acdba3aa5 = -(h_301c50edc3);
-        let k_a30ca48eda = h_2acdba3aa5;
+        let h_84e5472543 = -(h_b0a395efea);
+        let k_a30ca48eda = h_84e5472543;
         let k_a31b59b1aa = h_0e81779363;
         let k_a31f1319fb = h_36b281030b;
         let k_a324a7dc89 = h_1fe9c8964e;
@@ -23850,8 +25322,9 @@ impl<T: Real> Prepared<T> {
         let k_a35aaf4c4a = h_6d86f8720a;
         let k_a35ab04c4a = h_ab5f35ff6e;
         let k_a35bb55239 = rocket_mass;
-        let k_a3615b1cec = h_d25ade78a2;
+        let k_a3615b1cec = h_88368562fd;
         let k_a363df7494 = h_ed4a788427;
+        let k_a3647c4b00 = h_2621c63406;
         let k_a3652b37a6 = h_60480b58e3;
         let k_a36b053717 = rocket_mass;
         let k_a36f8056d8 = h_3e90b964c2;
@@ -23870,6 +25343,46 @@ impl<T: Real> Prepared<T> {
         let k_a3decc96cb = h_bcaa8d1793;
         let k_a3e212a7b7 = h_0e81779363;
         let k_a3e3ba8292 = h_21e4471d26;
+        let h_76cd8e7bcf = T::c(15.0) * h_22a28d3b94;
+        let h_8bc2061e5c = T::c(99.0) * h_edcf68b115;
+        let h_beff64cea2 = T::c(-166.0) * h_1fe61274c2;
+        let h_768feeed62 = h_beff64cea2 + h_dd7e511234;
+        let h_ccec459b6d = h_768feeed62 * ramp_length;
+        let h_8a616ce2ab = h_8bc2061e5c + h_ccec459b6d;
+        let h_fa22f6fa57 = h_8a616ce2ab * ramp_length;
+        let h_b21ecedc6b = h_76cd8e7bcf + h_fa22f6fa57;
+        let h_531e80027a = h_8f09a0b677 * h_b21ecedc6b;
+        let k_a3e79c6b13 = h_531e80027a;
+        let h_972ada1ebc = h_b25c3c60cc * h_c0a22ca4b2;
+        let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
+        let h_cfb526cf4a = T::c(57.0) * h_2b062210a1;
+        let h_4ac41bc642 = h_77fbc46417 + h_cfb526cf4a;
+        let h_fcf864baa7 = h_4ac41bc642 * ramp_length;
+        let h_23f18dd3fd = h_972ada1ebc + h_fcf864baa7;
+        let h_0c753e0af7 = h_23f18dd3fd * h_7ed252d057;
+        let k_a3e79d6b13 = h_0c753e0af7;
+        let h_ca0c8d75ab = h_5ee43fae43 + h_b1dc79cb81;
+        let h_b229970a19 = h_9c6b370bd3 * h_ca0c8d75ab;
+        let k_a3e79e6b13 = h_b229970a19;
+        let h_6e2198c04f = h_c0a22ca4b2 * h_faefbaf016;
+        let h_a374fc3f8e = h_64f9ecf2c5 + h_6e2198c04f;
+        let h_a70ef604db = h_6e7ee1f299 * h_a374fc3f8e;
+        let k_a3e79f6b13 = h_a70ef604db;
+        let k_a3e7a06b13 = h_3b3ceb8181;
+        let h_63c000f765 = T::c(17.0) * h_30d903e46d;
+        let h_11cf91a2b0 = h_c0a22ca4b2 * h_f1de13218c;
+        let h_174f9670fc = T::c(-235.0) * h_1fe61274c2;
+        let h_9505e9d461 = T::c(-424.0) * h_2b062210a1;
+        let h_fa2cceacb8 = h_174f9670fc + h_9505e9d461;
+        let h_bfbd8d7c68 = h_fa2cceacb8 * ramp_length;
+        let h_23d937be8e = h_11cf91a2b0 + h_bfbd8d7c68;
+        let h_107be885a1 = h_23d937be8e * ramp_length;
+        let h_737381fcca = T::c(182.0) * h_22a28d3b94;
+        let h_d89808c4d9 = h_107be885a1 + h_737381fcca;
+        let h_7bcc4c486c = h_d89808c4d9 * ramp_length;
+        let h_6de0c7845c = h_63c000f765 + h_7bcc4c486c;
+        let h_6f701b2f31 = h_6305a15c10 * h_6de0c7845c;
+        let k_a3e7ab6b13 = h_6f701b2f31;
         let k_a3e9174f43 = rocket_mass;
         let k_a3f51f8265 = h_5249c27cc6;
         let h_0c2dfd657e = h_3066941647 * h_a8561161a2;
@@ -23889,7 +25402,6 @@ impl<T: Real> Prepared<T> {
         let k_a405f9da21 = h_1fe9c8964e;
         let k_a40beeab74 = h_1fe9c8964e;
         let k_a410f4cd77 = rocket_mass;
-        let h_48045c1351 = h_919cbba54a * ramp_support;
         let h_19d6a562fd = T::c(-17.6) * h_48045c1351;
         let h_db08e51f1f = T::c(8.8) * h_d16e7331ff;
         let h_6b68614323 = h_19d6a562fd + h_db08e51f1f;
@@ -23901,7 +25413,7 @@ impl<T: Real> Prepared<T> {
         let k_a432bd3216 = h_0e81779363;
         let k_a438fd1f99 = h_4f6e71a2e4;
         let k_a43c011db9 = h_1fe9c8964e;
-        let k_a441dac9c4 = h_3a07d960c5;
+        let k_a441dac9c4 = h_3bef3d2fc6;
         let k_a44f33a34b = h_4f6e71a2e4;
         let k_a44faaeb66 = h_0e81779363;
         let k_a463203283 = h_0e81779363;
@@ -23962,6 +25474,7 @@ impl<T: Real> Prepared<T> {
         let k_a5756cd6b8 = h_8aa179327b;
         let h_126320f5d1 = T::c(-0.0015873015873015873) * ramp_mass_per_length;
         let k_a57573d6b8 = h_126320f5d1;
+        let k_a57a481143 = h_c66ccfd1ff;
         let k_a57efde10c = h_12d42f6eb1;
         let k_a58251a1c9 = h_1fe9c8964e;
         let k_a5866caf1d = h_1fe9c8964e;
@@ -24027,7 +25540,7 @@ impl<T: Real> Prepared<T> {
         let h_0d2f268cea = T::c(0.01904761904761905) * h_17bb9d619b;
         let k_a6c280588c = h_0d2f268cea;
         let k_a6c40483a8 = h_07f01c7cc8;
-        let k_a6cf595b81 = h_c02c2369a7;
+        let k_a6cf595b81 = h_65371d7e57;
         let k_a6d37484f2 = h_1fe9c8964e;
         let k_a6d8911139 = rocket_mass;
         let k_a6d964a262 = h_21e4471d26;
@@ -24099,12 +25612,11 @@ impl<T: Real> Prepared<T> {
         let k_a849e4c1fd = h_6a9d9c6a48;
         let k_a858b9beed = h_0e81779363;
         let k_a865efcd66 = h_e9749bbabc;
-        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
         let k_a865f0cd66 = h_a5d0dc9a0a;
         let k_a865f1cd66 = h_e9749bbabc;
-        let k_a865f2cd66 = h_afcac5950b;
+        let k_a865f2cd66 = h_06cf6afc9a;
         let k_a865f5cd66 = h_d292020d06;
-        let k_a865fccd66 = h_afcac5950b;
+        let k_a865fccd66 = h_06cf6afc9a;
         let k_a8711e2d2c = h_65d5e89428;
         let k_a875bf5586 = h_35ac32db74;
         let k_a882e90d13 = h_9f6c29308b;
@@ -24112,27 +25624,27 @@ impl<T: Real> Prepared<T> {
         let k_a89af3bd5d = h_21e4471d26;
         let k_a89b34a0bd = h_36b281030b;
         let k_a8a4844a69 = h_bdb46cc85a;
-        let k_a8b4fbb1b4 = h_f933cf913f;
+        let k_a8b4fbb1b4 = h_b2f316c0e2;
         let h_3ddb8f7607 = h_6fa570b832 * h_fec6234107;
+        let h_42bed397bc = h_8cf0c3a677 * h_d3350ecbb0;
         let h_be65f05753 = h_522de4af53 * h_6fa570b832;
-        let h_cef08ba378 = h_6fa570b832 * h_98b86a2bc9;
-        let h_b87676a1dc = h_be65f05753 + h_cef08ba378;
-        let h_4d3e49d7e1 = h_b87676a1dc * ramp_length;
-        let h_dd7c5a3b79 = h_3ddb8f7607 + h_4d3e49d7e1;
-        let h_a3d302edd5 = h_c06dfab173 * h_dd7c5a3b79;
-        let k_a8b4fcb1b4 = h_a3d302edd5;
-        let k_a8b4fdb1b4 = h_674aa800cd;
+        let h_9cf98a18a2 = h_42bed397bc + h_be65f05753;
+        let h_7acb922be8 = h_9cf98a18a2 * ramp_length;
+        let h_38e30a533c = h_3ddb8f7607 + h_7acb922be8;
+        let h_1ccf18eaf1 = h_38e30a533c * h_c06dfab173;
+        let k_a8b4fcb1b4 = h_1ccf18eaf1;
+        let k_a8b4fdb1b4 = h_1562156b8f;
         let h_6786ea9315 = h_5517986625 * h_6fa570b832;
         let k_a8b4feb1b4 = h_6786ea9315;
         let k_a8b4ffb1b4 = h_edaa665f2e;
         let h_32d8170f8a = h_6fa570b832 * h_8a142c810e;
         let h_2ee54712ee = h_49ee9a0c83 * h_6fa570b832;
-        let h_b798f8a546 = h_6fa570b832 * h_cfd9ca768f;
-        let h_07f185b871 = h_2ee54712ee + h_b798f8a546;
-        let h_ef9983707a = h_07f185b871 * ramp_length;
-        let h_5a08dbeac2 = h_32d8170f8a + h_ef9983707a;
-        let h_51e94b7c45 = h_5a08dbeac2 * h_8bda594220;
-        let k_a8b50ab1b4 = h_51e94b7c45;
+        let h_fd6e86a64b = h_8cf0c3a677 * h_963b83d1f2;
+        let h_c59172243d = h_2ee54712ee + h_fd6e86a64b;
+        let h_4566561c01 = h_c59172243d * ramp_length;
+        let h_0efef3996d = h_32d8170f8a + h_4566561c01;
+        let h_060a10f681 = h_0efef3996d * h_8bda594220;
+        let k_a8b50ab1b4 = h_060a10f681;
         let k_a8bbc457cc = h_0e81779363;
         let k_a8bd09b098 = h_c57e2a933e;
         let k_a8ccbd680d = h_2f100d3c52;
@@ -24142,7 +25654,7 @@ impl<T: Real> Prepared<T> {
         let k_a8f532f12e = h_fc69cb6b99;
         let k_a90a3b2457 = h_0e81779363;
         let k_a90ec98aaa = h_0e81779363;
-        let k_a910fa1b99 = h_67744d1280;
+        let k_a910fa1b99 = h_63c799aae2;
         let h_cfa160520b = T::c(12.0) * h_c550b291d2;
         let h_995e9928de = h_cfa160520b + h_f36032ec35;
         let h_91c68aea5f = h_995e9928de * ramp_support;
@@ -24183,6 +25695,12 @@ impl<T: Real> Prepared<T> {
         let k_a9ea892cc9 = h_35ac32db74;
         let k_a9ee9df062 = h_8a5d9741b8;
         let k_a9f50ee365 = h_1fe9c8964e;
+        let k_a9f52b44fc = h_2c7dc6333c;
+        let k_a9f52c44fc = h_22a9649490;
+        let k_a9f52d44fc = h_1bc239774f;
+        let k_a9f52e44fc = h_4907387f8b;
+        let k_a9f52f44fc = h_265848e8ff;
+        let k_a9f53044fc = h_3b3ceb8181;
         let h_02fd564a1f = T::c(0.00007215007215007215) * h_d3c1248dae;
         let k_a9ffbb0902 = h_02fd564a1f;
         let k_aa05ff8b1e = h_0e81779363;
@@ -24296,6 +25814,40 @@ impl<T: Real> Prepared<T> {
         let k_ab7975653b = h_71fb84c7f7;
         let k_ab7976653b = h_7833f6f99f;
         let k_ab7977653b = h_2986915827;
+        let h_6c77a54879 = h_5ee43fae43 + h_ea41197f75;
+        let h_e311e9381c = h_6c77a54879 * h_dcda773cf9;
+        let k_ab7b9d0d1c = h_e311e9381c;
+        let h_29a99e7b26 = h_5a35bd2089 + h_ba0ecd9274;
+        let h_c7fed4c6de = T::c(-0.4) * h_29a99e7b26 * h_c2258727ec;
+        let k_ab7b9e0d1c = h_c7fed4c6de;
+        let h_80778c5d91 = h_c0a22ca4b2 * h_f64fdb19ec;
+        let h_9a489cbd03 = T::c(-43.0) * h_2b062210a1;
+        let h_83e0017899 = h_17c93b307d + h_9a489cbd03;
+        let h_84dbe316a2 = h_83e0017899 * ramp_length;
+        let h_0b0b187362 = h_80778c5d91 + h_84dbe316a2;
+        let h_6e50344697 = h_0b0b187362 * ramp_length;
+        let h_5539564b29 = h_6e50344697 + h_80d8bb6bbd;
+        let h_8a100fadb5 = h_29410af7f8 * h_5539564b29;
+        let k_ab7b9f0d1c = h_8a100fadb5;
+        let h_184bc43450 = h_299ea57b2d + h_ead5b267c9;
+        let h_217ab44e29 = h_184bc43450 * ramp_length;
+        let h_1a4bfe1883 = h_217ab44e29 + h_f8ae37858b;
+        let h_497f2ffcae = h_1a4bfe1883 * h_1f9a5055c7;
+        let k_ab7ba00d1c = h_497f2ffcae;
+        let k_ab7ba30d1c = h_3b3ceb8181;
+        let h_1c0fc605a3 = T::c(-448.0) * h_22a28d3b94;
+        let h_67314bbad5 = T::c(-216.0) * h_edcf68b115;
+        let h_c41e950899 = T::c(183.0) * h_2b062210a1;
+        let h_d2becca255 = h_bb417a9728 * h_c0a22ca4b2;
+        let h_4e6ee97d51 = h_c41e950899 + h_d2becca255;
+        let h_95613eaed2 = h_4e6ee97d51 * ramp_length;
+        let h_1b0c716454 = h_67314bbad5 + h_95613eaed2;
+        let h_9267d905a3 = h_1b0c716454 * ramp_length;
+        let h_e57187edfc = h_1c0fc605a3 + h_9267d905a3;
+        let h_e7cc6d9cd4 = h_e57187edfc * ramp_length;
+        let h_c2b983609e = h_7f80058601 + h_e7cc6d9cd4;
+        let h_00a411b710 = h_480a55ee60 * h_c2b983609e;
+        let k_ab7baa0d1c = h_00a411b710;
         let h_30f6941ba8 = T::c(-0.00009259259259259259) * h_46aaa8fd18;
         let k_ab7bf67363 = h_30f6941ba8;
         let k_ab84615d91 = h_0e81779363;
@@ -24331,8 +25883,8 @@ impl<T: Real> Prepared<T> {
         let k_ac0a451158 = rocket_mass;
         let k_ac0e26ecd2 = h_1fe9c8964e;
         let k_ac1d1c7130 = h_30681fcf3b;
-        let h_bae278a028 = T::c(2.0) * h_5c4073249c;
-        let k_ac1e7cb866 = h_bae278a028;
+        let h_b0d55f4e2c = h_55d73d4e9a * h_aaa856d68a;
+        let k_ac1e7cb866 = h_b0d55f4e2c;
         let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
         let k_ac1e7db866 = h_6c9d228ea6;
         let k_ac2f6eebed = h_5c2048709b;
@@ -24345,6 +25897,40 @@ impl<T: Real> Prepared<T> {
         let k_ac2f72ebed = h_c5b53f9080;
         let k_ac3be5c5e5 = h_fc69cb6b99;
         let k_ac4216c219 = h_0e81779363;
+        let k_ac44f88863 = h_3b3ceb8181;
+        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
+        let h_08314e5212 = h_5aefd6722e + h_dd7e511234;
+        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
+        let h_726a966c21 = h_08314e5212 * h_1015bd0f3d;
+        let k_ac44fa8863 = h_726a966c21;
+        let k_ac44fb8863 = h_265848e8ff;
+        let h_39937e972e = h_56a781e586 * h_c0a22ca4b2;
+        let h_eeae3d6ec3 = h_312ec6b587 + h_39937e972e;
+        let h_154754333f = h_eeae3d6ec3 * ramp_length;
+        let h_b05b4b00c1 = T::c(-108.0) * h_edcf68b115;
+        let h_2e1d0b3bdd = h_154754333f + h_b05b4b00c1;
+        let h_cba16ac163 = h_2e1d0b3bdd * ramp_length;
+        let h_c1074034e8 = h_29e68abed8 + h_cba16ac163;
+        let h_f5fb77471c = h_c1074034e8 * h_c48218fb3d;
+        let k_ac44fc8863 = h_f5fb77471c;
+        let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
+        let h_2aa0cfd497 = h_31f3f06bc3 + h_4edbfa0719;
+        let h_254bb4258b = h_2aa0cfd497 * ramp_length;
+        let h_7f097e991f = h_254bb4258b + h_f3269946ab;
+        let h_25564bc93e = h_1f20c48a79 * h_7f097e991f;
+        let k_ac44fd8863 = h_25564bc93e;
+        let h_4f93551d19 = T::c(28.0) * h_30d903e46d;
+        let h_3cdc4987ba = h_c0a22ca4b2 * h_e10fc4e597;
+        let h_27bd8e90c5 = T::c(-130.0) * h_2b062210a1;
+        let h_ce2bee7abb = h_27bd8e90c5 + h_4edbfa0719;
+        let h_7dd91b7603 = h_ce2bee7abb * ramp_length;
+        let h_fbd1cd39a1 = h_3cdc4987ba + h_7dd91b7603;
+        let h_521581de18 = h_fbd1cd39a1 * ramp_length;
+        let h_97b112746f = h_521581de18 + h_f59a534b8a;
+        let h_979d2e4f85 = h_97b112746f * ramp_length;
+        let h_2630174e63 = h_4f93551d19 + h_979d2e4f85;
+        let h_bf58cb3c0e = h_2630174e63 * h_67f13b78c4;
+        let k_ac44ff8863 = h_bf58cb3c0e;
         let k_ac4bbf7363 = h_0e81779363;
         let k_ac4de3f96d = h_c57e2a933e;
         let k_ac4e63c88e = h_1fe9c8964e;
@@ -24357,6 +25943,7 @@ impl<T: Real> Prepared<T> {
         let k_ac86cb3b3f = h_c57e2a933e;
         let k_ac8f93a892 = h_0e81779363;
         let k_ac966d0f04 = h_cfe03b5435;
+        let k_ac9e9a7777 = h_48ed08adf3;
         let k_aca010a2fc = rocket_mass;
         let k_acaba4e9b9 = h_0e81779363;
         let k_acaeba3bb5 = h_e78d1b22dc;
@@ -24404,6 +25991,12 @@ impl<T: Real> Prepared<T> {
         let k_adc8d00794 = h_741c1fcbe4;
         let k_adce75660f = h_36b281030b;
         let k_add30ed8ce = h_e440db9e8a;
+        let k_addcb2737e = h_3b3ceb8181;
+        let k_addcb6737e = h_8c7773effb;
+        let k_addcb7737e = h_fe98f79ecb;
+        let k_addcb8737e = h_60ff22d6da;
+        let k_addcb9737e = h_265848e8ff;
+        let k_addcbd737e = h_ade62edfdc;
         let k_adf9921ce2 = h_7277673434;
         let k_adfadf471b = h_21e4471d26;
         let k_adfede41b8 = h_e9749bbabc;
@@ -24416,7 +26009,6 @@ impl<T: Real> Prepared<T> {
         let k_ae16657947 = h_0e81779363;
         let k_ae18a55f3d = h_0e81779363;
         let k_ae1e1c176b = pivot_z;
-        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
         let k_ae23e22f04 = h_df963dd87c;
         let k_ae35e6ee75 = h_fc69cb6b99;
         let k_ae45953196 = h_1fe9c8964e;
@@ -24553,7 +26145,7 @@ impl<T: Real> Prepared<T> {
         let k_b0aaff3636 = h_e9749bbabc;
         let k_b0ab013636 = h_e815a9d4b0;
         let k_b0ab023636 = h_7e0c3383e6;
-        let k_b0ab033636 = h_da3e2eef84;
+        let k_b0ab033636 = h_abb9e351df;
         let k_b0ab043636 = h_7b60325d41;
         let k_b0b9045605 = h_0e81779363;
         let k_b0bc8ce97e = h_30681fcf3b;
@@ -24571,6 +26163,7 @@ impl<T: Real> Prepared<T> {
         let k_b1074a58e4 = h_1fe9c8964e;
         let k_b1080d6563 = rocket_mass;
         let k_b10bcb640b = h_b2a06ab384;
+        let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
         let k_b119a00c04 = rocket_mass;
         let k_b1214744fb = h_c57e2a933e;
@@ -24583,14 +26176,12 @@ impl<T: Real> Prepared<T> {
         let h_2371b6781a = h_3079831a13 * h_c0a22ca4b2;
         let k_b14b717b67 = h_2371b6781a;
         let k_b14b757b67 = h_52f256f0bd;
-        let k_b14b767b67 = h_ca08d59dc5;
+        let k_b14b767b67 = h_935d42703c;
         let k_b14b777b67 = h_52f256f0bd;
-        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
-        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
         let h_df07babbef = h_5aefd6722e + h_a6b5d2e3ee;
         let h_4d2352093c = h_df07babbef * h_f21435e29b;
         let k_b14b787b67 = h_4d2352093c;
-        let k_b14b7c7b67 = h_ca08d59dc5;
+        let k_b14b7c7b67 = h_935d42703c;
         let k_b14ca14156 = rocket_mass;
         let k_b14d27451a = h_9e77c3aef0;
         let k_b14e76a3af = h_3e90b964c2;
@@ -24618,11 +26209,9 @@ impl<T: Real> Prepared<T> {
         let k_b1e5d321b0 = h_1fe9c8964e;
         let k_b1ef507b7e = h_3f90d902ab;
         let k_b1f42ebb6b = h_0e81779363;
-        let h_0797f68aef = h_5971121d5f * riding_mass;
-        let h_71797d61e8 = h_42f2602eec * riding_mass;
-        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
-        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
-        let k_b1f52362d2 = h_4c6da1361f;
+        let h_45deab066b = h_5ec9703597 * riding_mass;
+        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
+        let k_b1f52362d2 = h_3e65567fe2;
         let k_b1fd552daf = h_1fe9c8964e;
         let k_b1fdbcb4eb = h_0e81779363;
         let k_b200c3f7eb = h_1fe9c8964e;
@@ -24659,23 +26248,22 @@ impl<T: Real> Prepared<T> {
         let h_f63ed7f01d = h_7fe5bc33dc * h_f950388be1;
         let k_b286fcb97d = h_f63ed7f01d;
         let k_b288980a17 = h_0e81779363;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
-        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
-        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
-        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
-        let k_b2a0e46813 = h_b13fc5f0e1;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_ebb8b1edce = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
+            + h_45deab066b + h_8ebce7ecc8 + h_ca355debad + h_d74796b8a0;
+        let h_511688840e = T::c(3.0) * h_ebb8b1edce;
+        let h_6184aad7a7 = h_34c9c8f306 + h_511688840e;
+        let h_d758d667e1 = T::c(0.16666666666666666) * h_6184aad7a7;
+        let k_b2a0e46813 = h_d758d667e1;
         let k_b2a246f783 = h_0e81779363;
         let k_b2aeb61bce = h_0e81779363;
         let h_39543d5984 = T::c(0.002380952380952381) * h_29c8e2a322;
@@ -24691,7 +26279,6 @@ impl<T: Real> Prepared<T> {
         let k_b2da3de6e5 = h_1f3f71c9c5;
         let k_b2da3ee6e5 = h_5139730d90;
         let k_b2e16cb409 = h_1fe9c8964e;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2ee873619 = h_1fe9c8964e;
         let k_b2f659b444 = h_f90d963617;
@@ -24776,6 +26363,15 @@ impl<T: Real> Prepared<T> {
         let k_b408d286aa = h_1fe9c8964e;
         let k_b409a9408e = h_1229c2313f;
         let k_b4112ebe26 = h_0e81779363;
+        let h_fce39748d3 = h_40cdc10ff3 * h_8afd6edb12;
+        let k_b4115c6d12 = h_fce39748d3;
+        let h_844f12f12e = T::c(-18.0) * h_b993f2de82;
+        let k_b411666d12 = h_844f12f12e;
+        let h_ba4f085720 = h_440152ae9c * h_e3a831c400;
+        let k_b411676d12 = h_ba4f085720;
+        let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
+        let k_b411686d12 = h_a5e911a62e;
+        let k_b411696d12 = h_4604118f2b;
         let k_b4208c9be4 = rocket_mass;
         let k_b426d3a3e5 = h_5449077a6e;
         let k_b4380c2040 = h_a103bf06df;
@@ -24802,7 +26398,6 @@ impl<T: Real> Prepared<T> {
         let h_b7eb68df75 = h_78252cc4bd + h_d98bd19e4c;
         let h_a7fbeb139f = T::c(0.6666666666666666) * h_029c433a4b * h_b7eb68df75;
         let k_b4397c2998 = h_a7fbeb139f;
-        let h_90d4fae0f7 = T::c(11.0) * ramp_length;
         let h_08bb6027a9 = h_85e4153a4d + h_90d4fae0f7;
         let h_f8198e171e = T::c(-12.857142857142858) * h_029c433a4b * h_08bb6027a9;
         let k_b4397d2998 = h_f8198e171e;
@@ -24841,14 +26436,12 @@ impl<T: Real> Prepared<T> {
         let k_b4ff257182 = h_1fe9c8964e;
         let k_b50203427f = h_c57e2a933e;
         let k_b5031b94b5 = h_35ac32db74;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
         let k_b50a769d57 = h_638d85818b;
         let k_b50ab61479 = rocket_mass;
         let k_b50f1e26e3 = h_1fe9c8964e;
         let k_b517d6c8a5 = rocket_mass;
         let k_b51fe76dd1 = h_1fe9c8964e;
         let k_b5212707a8 = h_aa8d9a0527;
-        let h_0f56dfad33 = T::c(-3.0) * h_919cbba54a;
         let k_b525b9507e = h_0f56dfad33;
         let h_0766cc177e = h_3cffaafd0c * h_919cbba54a;
         let k_b525ba507e = h_0766cc177e;
@@ -24856,7 +26449,7 @@ impl<T: Real> Prepared<T> {
         let k_b53e3c0784 = h_fc69cb6b99;
         let k_b556a6c941 = h_e13bded230;
         let k_b562160d09 = h_e440db9e8a;
-        let k_b5621741bc = h_f73e90d628;
+        let k_b5621741bc = h_e9efda2a65;
         let k_b56ca77443 = h_0e81779363;
         let k_b57059a22e = h_6f0ba22817;
         let k_b57146c2b1 = h_e440db9e8a;
@@ -24881,7 +26474,6 @@ impl<T: Real> Prepared<T> {
         let h_1f511e754b = T::c(216.0) * h_43138696bd;
         let h_291067b2b5 = T::c(-396.0) * h_77c8e3be9f;
         let h_60f063a075 = T::c(214.0) * ramp_support;
-        let h_89604ce511 = T::c(-31.0) * ramp_length;
         let h_db0a302b3d = h_60f063a075 + h_89604ce511;
         let h_690014559c = h_db0a302b3d * ramp_length;
         let h_2ac79ae885 = h_291067b2b5 + h_690014559c;
@@ -24977,12 +26569,12 @@ impl<T: Real> Prepared<T> {
         let k_b6890f2073 = h_1fe9c8964e;
         let k_b68d40b1fe = h_0e81779363;
         let k_b696b4485f = h_0e81779363;
-        let k_b698a8fdf8 = h_afcac5950b;
-        let k_b698abfdf8 = h_948d4f9c98;
+        let k_b698a8fdf8 = h_06cf6afc9a;
+        let k_b698abfdf8 = h_3b6ffff8be;
         let k_b698acfdf8 = h_1870822b04;
         let k_b698adfdf8 = h_0889e96a97;
-        let k_b698aefdf8 = h_d542f11f31;
-        let k_b698b1fdf8 = h_8659470438;
+        let k_b698aefdf8 = h_37ef50dcb4;
+        let k_b698b1fdf8 = h_3197e737c4;
         let k_b69a765495 = h_0e81779363;
         let k_b6a2efdd6d = h_0e81779363;
         let k_b6a6481450 = h_35a805d968;
@@ -24995,11 +26587,11 @@ impl<T: Real> Prepared<T> {
         let k_b6c8b0d997 = h_0e81779363;
         let k_b6ca595254 = rocket_mass;
         let k_b6d0dcbf00 = h_06081bf64c;
-        let k_b6d0dfbf00 = h_67744d1280;
+        let k_b6d0dfbf00 = h_63c799aae2;
         let k_b6d0e0bf00 = h_543772df30;
         let k_b6d0e1bf00 = h_a51ab6fdda;
         let k_b6d0e2bf00 = h_543772df30;
-        let k_b6d0e5bf00 = h_67744d1280;
+        let k_b6d0e5bf00 = h_63c799aae2;
         let k_b6e26f653e = h_1fe9c8964e;
         let k_b6e2b423a7 = h_c57e2a933e;
         let k_b6e7dadfec = rocket_mass;
@@ -25060,7 +26652,7 @@ impl<T: Real> Prepared<T> {
         let h_e073948109 = T::c(0.16666666666666666) * h_544aa7e4c7;
         let k_b7e4a75c1f = h_e073948109;
         let k_b7f07e0795 = h_4f6e71a2e4;
-        let k_b7f0fda45f = h_afcac5950b;
+        let k_b7f0fda45f = h_06cf6afc9a;
         let k_b80cd5e20f = h_9f6c29308b;
         let k_b811e60cb3 = h_1fe9c8964e;
         let k_b817419c1a = rocket_mass;
@@ -25113,12 +26705,12 @@ impl<T: Real> Prepared<T> {
         let k_b911a908f2 = h_7a5d5da37c;
         let h_d73f331641 = T::c(-69.14285714285714) * h_42305ef131;
         let k_b917587bb9 = h_d73f331641;
-        let k_b9175d7bb9 = h_d0e984565d;
+        let k_b9175d7bb9 = h_d58599a703;
         let k_b917617bb9 = h_1e5efc5052;
         let h_38d3a1ed8b = T::c(-12.0) * h_42305ef131;
         let k_b917627bb9 = h_38d3a1ed8b;
         let k_b917637bb9 = h_24d2c505dc;
-        let k_b917647bb9 = h_8901d38812;
+        let k_b917647bb9 = h_6e59dc1199;
         let k_b9201926cc = h_0e81779363;
         let h_06733c8f45 = T::c(-9.0) * h_919cbba54a;
         let k_b9248aafaf = h_06733c8f45;
@@ -25143,7 +26735,7 @@ impl<T: Real> Prepared<T> {
         let k_b97844f132 = h_0e81779363;
         let k_b97ab9043b = h_0e81779363;
         let k_b984fa3a00 = h_0e81779363;
-        let k_b986d661e4 = h_8659470438;
+        let k_b986d661e4 = h_3197e737c4;
         let k_b98af6a731 = h_cb5aba4a1b;
         let k_b9a51c8632 = h_4f6e71a2e4;
         let k_b9a839a624 = h_0e81779363;
@@ -25165,8 +26757,8 @@ impl<T: Real> Prepared<T> {
         let k_b9ea9894fa = h_6a9d9c6a48;
         let k_b9ec85ca5e = h_36b281030b;
         let k_b9f180049d = h_f606e41aff;
-        let h_a769601d82 = T::c(0.5) * h_e895f703d6;
-        let k_b9f6876817 = h_a769601d82;
+        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
+        let k_b9f6876817 = h_6d0a480813;
         let k_ba00072408 = h_ed4a788427;
         let k_ba038fd1ee = h_1fe9c8964e;
         let k_ba04db0a52 = h_9f6c29308b;
@@ -25185,6 +26777,12 @@ impl<T: Real> Prepared<T> {
         let k_ba3fdb479c = h_1fe9c8964e;
         let k_ba4022b846 = h_c57e2a933e;
         let k_ba4c891345 = h_e78d1b22dc;
+        let k_ba53c7b857 = h_22a9649490;
+        let k_ba53c8b857 = h_1bc239774f;
+        let k_ba53c9b857 = h_4907387f8b;
+        let k_ba53cab857 = h_265848e8ff;
+        let k_ba53cbb857 = h_3b3ceb8181;
+        let k_ba53d6b857 = h_2c7dc6333c;
         let k_ba56a25ebd = h_b9ec79ac25;
         let k_ba5e7efa8f = h_0e81779363;
         let k_ba6099f212 = h_0e81779363;
@@ -25226,7 +26824,6 @@ impl<T: Real> Prepared<T> {
         let h_63287cc0fb = h_7d1c0d16fb * h_8c941e08cf;
         let k_bb3d2f609a = h_63287cc0fb;
         let h_876ab9bf4f = T::c(59.0) * ramp_length;
-        let h_f1419a2437 = T::c(15.0) * ramp_support;
         let h_a9174188aa = h_876ab9bf4f + h_f1419a2437;
         let h_c70196f5fe = h_14feb21816 * h_a9174188aa;
         let k_bb3d30609a = h_c70196f5fe;
@@ -25317,12 +26914,12 @@ impl<T: Real> Prepared<T> {
         let k_bc461886ba = h_3e8d1f826f;
         let k_bc461986ba = h_831e96cef2;
         let k_bc4ea5c26d = h_0e81779363;
+        let k_bc5612552c = ground_damping;
         let k_bc5613d1ad = h_1fe9c8964e;
         let h_380ec901e0 = T::c(12.857142857142858) * h_50af629c46 * h_5b5b6c174c;
         let k_bc5ceebcc9 = h_380ec901e0;
         let h_424dcf2d83 = T::c(-24.0) * h_0901b6becf * h_6b2b0b1f89;
         let k_bc5cefbcc9 = h_424dcf2d83;
-        let h_57486b6ad0 = T::c(-36.0) * ramp_support;
         let h_7266411962 = h_57486b6ad0 + h_7f3adc5b60;
         let h_be04306933 = h_7266411962 * ramp_length;
         let h_7411dd6b72 = h_be04306933 + h_eb42354466;
@@ -25330,7 +26927,6 @@ impl<T: Real> Prepared<T> {
         let k_bc5cf0bcc9 = h_286040f08a;
         let h_43c5e7b179 = h_a1b561a869 + h_b769649f0a;
         let h_635ba76f5a = h_43c5e7b179 * ramp_length;
-        let h_b1c7356f88 = T::c(-36.0) * h_77c8e3be9f;
         let h_0bfec01717 = h_635ba76f5a + h_b1c7356f88;
         let h_cfff9228ff = h_0bfec01717 * ramp_length;
         let h_944ba053bc = h_43d4c6f957 + h_cfff9228ff;
@@ -25351,9 +26947,9 @@ impl<T: Real> Prepared<T> {
         let h_4a5f007b9d = h_7be0f8e6e9 * h_c235f5585b;
         let k_bc7a810afe = h_4a5f007b9d;
         let k_bc80b721f9 = h_38d3a1ed8b;
-        let k_bc80c021f9 = h_d0e984565d;
+        let k_bc80c021f9 = h_d58599a703;
         let k_bc80c221f9 = h_24d2c505dc;
-        let k_bc80c321f9 = h_8901d38812;
+        let k_bc80c321f9 = h_6e59dc1199;
         let k_bc80c421f9 = h_b2699cfeab;
         let k_bc80c521f9 = h_38d3a1ed8b;
         let k_bc8252beea = h_1fe9c8964e;
@@ -25411,6 +27007,18 @@ impl<T: Real> Prepared<T> {
         let k_bd7c6b83ee = h_95f41ae3de;
         let k_bd7c6c83ee = h_4558e3704c;
         let k_bd7c7683ee = h_2a79366943;
+        let h_43fa1d3702 = T::c(200.0) * h_d4519023b0;
+        let h_cb7842cffe = T::c(-400.0) * h_50af629c46;
+        let h_38f9eeaeba = h_43fa1d3702 + h_cb7842cffe;
+        let h_061c71f443 = h_38f9eeaeba * ramp_support;
+        let h_2932e6723e = h_061c71f443 + h_ffff754993;
+        let h_4d31522a48 = h_2932e6723e * ramp_support;
+        let h_870978c2a6 = T::c(-52.0) * h_d16e7331ff;
+        let h_4cd6bcd448 = h_4d31522a48 + h_870978c2a6;
+        let h_96120f4274 = h_4cd6bcd448 * ramp_support;
+        let h_1d6b8afc99 = h_96120f4274 + h_aaa856d68a;
+        let h_857185b914 = h_1d6b8afc99 * h_c0a22ca4b2;
+        let k_bd83dc1c79 = h_857185b914;
         let k_bd8816876e = h_0e81779363;
         let k_bd886bee2f = h_0e81779363;
         let k_bd891d3e2f = h_35ac32db74;
@@ -25428,7 +27036,6 @@ impl<T: Real> Prepared<T> {
         let k_bdc725631d = h_8201bab663;
         let k_bdc72c631d = h_673a0f9d9b;
         let h_39960289ce = h_36dc37814a * h_c0a22ca4b2;
-        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
         let h_1f30c9fef1 = h_39960289ce + h_473a416d93;
         let h_80679c762f = h_1f30c9fef1 * ramp_length;
         let h_949dcb6aba = h_aa554053ec * h_c0a22ca4b2;
@@ -25503,6 +27110,7 @@ impl<T: Real> Prepared<T> {
         let k_be8aa91207 = h_0e81779363;
         let k_be96741868 = h_68aa49f508;
         let k_be96e59cf6 = h_1fe9c8964e;
+        let k_be9c746199 = h_f490559b3d;
         let k_bea5afea2a = h_35a805d968;
         let k_beb1f3b439 = h_0e81779363;
         let k_beb22ed281 = h_0e81779363;
@@ -25526,6 +27134,40 @@ impl<T: Real> Prepared<T> {
         let k_bf3eb1cbc9 = h_1fe9c8964e;
         let k_bf3ecbe881 = h_fbf402d52b;
         let k_bf49968809 = h_3e90b964c2;
+        let h_7a4828f012 = T::c(51.0) * h_1fe61274c2;
+        let h_906870def8 = T::c(-138.0) * h_2b062210a1;
+        let h_e3617238f1 = h_7a4828f012 + h_906870def8;
+        let h_3004835ffb = h_e3617238f1 * ramp_length;
+        let h_b18b65add3 = T::c(-54.0) * h_edcf68b115;
+        let h_6aef16344f = h_3004835ffb + h_b18b65add3;
+        let h_37153d635b = h_6aef16344f * ramp_length;
+        let h_b66ea33bf5 = T::c(88.0) * h_22a28d3b94;
+        let h_0bb61c1d46 = h_37153d635b + h_b66ea33bf5;
+        let h_6805d83a7e = h_0bb61c1d46 * ramp_length;
+        let h_d37a70e14e = h_4f93551d19 + h_6805d83a7e;
+        let h_6463e4776f = h_67f13b78c4 * h_d37a70e14e;
+        let k_bf4b72373c = h_6463e4776f;
+        let k_bf4b77373c = h_3b3ceb8181;
+        let h_486c53e664 = T::c(-74.0) * h_2b062210a1;
+        let h_7bd56dac1e = h_38befdb3bf + h_486c53e664;
+        let h_ac1889192b = h_7bd56dac1e * ramp_length;
+        let h_8dc1744590 = h_ac1889192b + h_f688397234;
+        let h_7b99250610 = h_8dc1744590 * ramp_length;
+        let h_2a56748cc2 = h_29e68abed8 + h_7b99250610;
+        let h_08790f36bd = h_2a56748cc2 * h_c48218fb3d;
+        let k_bf4b7b373c = h_08790f36bd;
+        let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
+        let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
+        let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
+        let h_c3af734009 = h_ead43b1e63 + h_f3269946ab;
+        let h_7e7e9a3d5d = h_1f20c48a79 * h_c3af734009;
+        let k_bf4b7c373c = h_7e7e9a3d5d;
+        let h_7ded10ea18 = h_3274fd6670 + h_dd7e511234;
+        let h_d436003d8d = h_1015bd0f3d * h_7ded10ea18;
+        let k_bf4b7d373c = h_d436003d8d;
+        let h_a834bf11b7 = h_1e39b5a806 + h_ef92869843;
+        let h_fd65c7b97d = h_a834bf11b7 * h_e92dcde855;
+        let k_bf4b7e373c = h_fd65c7b97d;
         let k_bf5283a7f9 = h_15d1e0a303;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
@@ -25537,6 +27179,7 @@ impl<T: Real> Prepared<T> {
         let k_bf6f5e0e10 = h_225734decc;
         let k_bf7e270461 = h_35ac32db74;
         let k_bf90472f00 = h_9f6c29308b;
+        let k_bf96d479d8 = h_e14fd72b95;
         let k_bf98382e06 = h_1c84a9faf4;
         let k_bf9c2043d1 = h_21e4471d26;
         let k_bfaa6d3275 = h_1fe9c8964e;
@@ -25598,8 +27241,8 @@ impl<T: Real> Prepared<T> {
         let h_8583eff518 = h_5404777633 + h_ce1d3c00c3;
         let h_f97a524f83 = T::c(4.5) * h_52c1272977 * h_8583eff518;
         let k_c05c134349 = h_f97a524f83;
-        let h_afb218383b = T::c(12.0) * h_52c1272977;
-        let k_c05c154349 = h_afb218383b;
+        let h_68182e3467 = h_469b1f611c * h_8d11b9362b;
+        let k_c05c154349 = h_68182e3467;
         let h_a78d180c19 = T::c(-33.0) * ramp_support;
         let h_8e506295b0 = h_7def8dbfb7 + h_a78d180c19;
         let h_a09d66bb39 = h_8e506295b0 * ramp_length;
@@ -25686,6 +27329,8 @@ impl<T: Real> Prepared<T> {
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1be1e3a4f = h_fc69cb6b99;
         let k_c1c3c18969 = h_1fe9c8964e;
+        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
+        let k_c1c5c6caf5 = h_69d7c943b6;
         let k_c1c7a72353 = h_0e81779363;
         let k_c1d139ebd1 = h_0e81779363;
         let k_c1d3a97da1 = h_0e81779363;
@@ -25707,8 +27352,8 @@ impl<T: Real> Prepared<T> {
         let k_c222aa996d = rocket_mass;
         let k_c22562ecf9 = h_e13bded230;
         let k_c2274b5017 = rocket_mass;
-        let k_c22c1850c1 = h_fe2e598937;
-        let k_c22c2250c1 = h_fe2e598937;
+        let k_c22c1850c1 = h_51cbad7b8f;
+        let k_c22c2250c1 = h_51cbad7b8f;
         let k_c22c2350c1 = h_cd142cb538;
         let k_c22c2550c1 = h_cd142cb538;
         let k_c22d058867 = h_1fe9c8964e;
@@ -25838,7 +27483,7 @@ impl<T: Real> Prepared<T> {
         let k_c532b9346b = h_1fe9c8964e;
         let k_c5395719c7 = h_15d1e0a303;
         let k_c548c2e50c = h_14bd3e67c9;
-        let k_c557b5a0db = h_fc2ca05713;
+        let k_c557b5a0db = h_bf3a698127;
         let k_c560622dbb = h_36b281030b;
         let k_c56806b750 = h_1fe9c8964e;
         let k_c56c228c67 = h_c57e2a933e;
@@ -25846,7 +27491,7 @@ impl<T: Real> Prepared<T> {
         let k_c5757e7867 = h_ccbed13ec8;
         let k_c575928be1 = rocket_mass;
         let k_c57ea4dd42 = h_0e81779363;
-        let k_c5875baf74 = h_d542f11f31;
+        let k_c5875baf74 = h_37ef50dcb4;
         let k_c595ff699f = h_42082e17a7;
         let k_c59e96cf16 = h_1d7b71c935;
         let h_fe68d6ab61 = T::c(-0.06666666666666667) * h_17bb9d619b;
@@ -25888,7 +27533,7 @@ impl<T: Real> Prepared<T> {
         let k_c697798a3b = h_c57e2a933e;
         let k_c699fbb2cc = h_c1d6640ec3;
         let k_c69acf6f50 = h_1fe9c8964e;
-        let k_c69bc99a81 = h_fc2ca05713;
+        let k_c69bc99a81 = h_bf3a698127;
         let k_c69cd81140 = h_0e81779363;
         let k_c69f099633 = h_e440db9e8a;
         let k_c6a2992f63 = h_68e780515a;
@@ -25988,7 +27633,7 @@ impl<T: Real> Prepared<T> {
         let k_c742803702 = h_de12d53427;
         let k_c7433b7812 = h_1fe9c8964e;
         let k_c74d79d61d = h_6916684d27;
-        let k_c757ed41c6 = h_afcac5950b;
+        let k_c757ed41c6 = h_06cf6afc9a;
         let k_c75f4e03bd = h_30681fcf3b;
         let h_6018c52e32 = T::c(0.08333333333333333) * h_6b2b0b1f89;
         let k_c7620c139f = h_6018c52e32;
@@ -26016,7 +27661,10 @@ impl<T: Real> Prepared<T> {
         let k_c7a59b8258 = h_1fe9c8964e;
         let k_c7a7f63fbf = rocket_mass;
         let k_c7ba6aaa89 = h_e1ad59efb5;
-        let k_c7c86c3066 = h_e7755f9922;
+        let k_c7c86c3066 = h_2199a9c853;
+        let h_89ad03efee = h_69f5aeaa97 + h_adf94cd3c4;
+        let h_594effb15b = h_2d571e0cfe * h_89ad03efee;
+        let k_c7d0be12b8 = h_594effb15b;
         let h_91158610f9 = T::c(0.00018518518518518518) * h_eac69a8054;
         let k_c7d96a40de = h_91158610f9;
         let k_c7da0162eb = rocket_mass;
@@ -26038,6 +27686,22 @@ impl<T: Real> Prepared<T> {
         let k_c83a573deb = h_c66ccfd1ff;
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
+        let h_b3bd2f552a = T::c(7.0) * h_8cf0c3a677;
+        let h_fa7462a06b = h_9fd0b682e0 + h_b3bd2f552a;
+        let h_9bfd06c27c = h_c5fef3dd1e * h_fa7462a06b;
+        let k_c84540ec11 = h_9bfd06c27c;
+        let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
+        let h_240c44a1a4 = h_0b3c1339fb + h_9fd0b682e0;
+        let h_6a1c44a891 = h_240c44a1a4 * h_446a32e2b9;
+        let k_c84541ec11 = h_6a1c44a891;
+        let h_c42244ec06 = h_c5fef3dd1e * h_d0bbe617b5;
+        let k_c84542ec11 = h_c42244ec06;
+        let k_c84543ec11 = h_f07bf053a0;
+        let k_c84544ec11 = h_f91dbb0a8f;
+        let h_d9152a071d = T::c(13.0) * h_8cf0c3a677;
+        let h_285385cd68 = h_9fd0b682e0 + h_d9152a071d;
+        let h_88e1442076 = h_285385cd68 * h_446a32e2b9;
+        let k_c8454fec11 = h_88e1442076;
         let k_c84974bca6 = h_feaa4dd6ff;
         let k_c851a1fd6c = h_0e81779363;
         let k_c85dfa7e2d = h_0e81779363;
@@ -26121,6 +27785,7 @@ impl<T: Real> Prepared<T> {
         let k_ca3bf7aeec = h_1fe9c8964e;
         let k_ca405fc82f = h_0e81779363;
         let k_ca43992705 = h_1fe9c8964e;
+        let k_ca48a0bf4f = h_fed14a3e65;
         let k_ca4d613a4b = h_9f6c29308b;
         let k_ca4ef266d6 = rocket_mass;
         let k_ca520e876c = h_7d920b4ce3;
@@ -26250,11 +27915,11 @@ impl<T: Real> Prepared<T> {
         let k_cc37b893c1 = h_c30c0975ac;
         let k_cc38b34956 = h_1fe9c8964e;
         let k_cc3c3f6582 = h_6be5516bf1;
-        let k_cc3c416582 = h_e494f068b7;
-        let h_db81e49321 = h_6c61c495a9 + h_8aca47b026;
-        let h_be0546098b = h_9924183727 * h_db81e49321;
-        let k_cc3c426582 = h_be0546098b;
-        let k_cc3c436582 = h_e494f068b7;
+        let k_cc3c416582 = h_088a4348ac;
+        let h_5d6b270625 = h_29823df682 + h_6c61c495a9;
+        let h_3915c889cf = h_5d6b270625 * h_9924183727;
+        let k_cc3c426582 = h_3915c889cf;
+        let k_cc3c436582 = h_088a4348ac;
         let k_cc3c446582 = h_6786ea9315;
         let k_cc3c466582 = h_6786ea9315;
         let k_cc4783eb9d = rocket_mass;
@@ -26337,11 +28002,13 @@ impl<T: Real> Prepared<T> {
         let k_cdf87368d5 = h_0e81779363;
         let k_ce01f6ceae = h_0e81779363;
         let k_ce028f749c = h_1fe9c8964e;
+        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
+        let k_ce06ebf7bd = h_980e4b6c77;
         let k_ce076f4588 = h_1fe9c8964e;
         let k_ce097e1d89 = rocket_mass;
         let k_ce098bd516 = h_69d3ed9125;
-        let h_24cb98dffc = T::c(-3.0) * h_405d722fd4;
-        let k_ce098cd516 = h_24cb98dffc;
+        let h_db6ab1c758 = h_0f56dfad33 * h_d5163ead9c;
+        let k_ce098cd516 = h_db6ab1c758;
         let k_ce0c19f273 = h_21e4471d26;
         let k_ce0eeddd98 = h_0e81779363;
         let k_ce114e32b4 = h_1fe9c8964e;
@@ -26390,11 +28057,24 @@ impl<T: Real> Prepared<T> {
         let k_cf06641b10 = h_1fe9c8964e;
         let k_cf0c69c4b6 = h_4f6e71a2e4;
         let k_cf111828d9 = h_1fe9c8964e;
+        let h_a221f9a14a = h_4ad4f14d90 * h_c1453973f2;
+        let k_cf11359ca0 = h_a221f9a14a;
+        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
+        let k_cf11399ca0 = h_79ad2fc9a5;
+        let h_9eb6a2d26b = h_528985e245 * h_6e2b3754d3;
+        let k_cf113a9ca0 = h_9eb6a2d26b;
+        let h_cc92d2da3a = h_42527e2bb6 * h_62db1d2df1;
+        let k_cf113b9ca0 = h_cc92d2da3a;
+        let h_3d05241dc9 = h_8a72ea4426 * h_be7cfea75a;
+        let k_cf113c9ca0 = h_3d05241dc9;
+        let h_b5353a37a8 = h_c8f2554d78 * h_e5a48edc27;
+        let k_cf11409ca0 = h_b5353a37a8;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1db5e33d = h_0e81779363;
         let k_cf1f7feeb4 = rocket_mass;
         let k_cf2862ad59 = h_0e81779363;
         let k_cf30cb7de2 = h_2a550ea79a;
+        let k_cf33f712bc = h_265848e8ff;
         let h_810efd8f65 = h_4574eaf1ce * h_562aae05b1;
         let k_cf3cf14884 = h_810efd8f65;
         let h_7a3628d09b = h_5b5b6c174c * h_b34b77f871;
@@ -26413,6 +28093,10 @@ impl<T: Real> Prepared<T> {
         let k_cf5fbe1027 = rocket_mass;
         let k_cf64e264ea = rocket_mass;
         let k_cf64fb6c5d = h_1fe9c8964e;
+        let k_cf6b891729 = h_4604118f2b;
+        let k_cf6b8b1729 = h_5e59d5253d;
+        let k_cf6b8c1729 = h_2e8a5e4bb0;
+        let k_cf6b961729 = h_7ffdab5751;
         let k_cf6c64541b = h_1fe9c8964e;
         let k_cf71f1f85c = h_0e81779363;
         let k_cf7dd3fdf2 = rocket_mass;
@@ -26435,19 +28119,19 @@ impl<T: Real> Prepared<T> {
         let k_cfd0589035 = rocket_mass;
         let k_cfd9b09b92 = h_35ac32db74;
         let k_cfe2470cf9 = h_0e81779363;
-        let k_cfe324d97f = h_933d83ef09;
-        let k_cfe32dd97f = h_312333c810;
-        let k_cfe32fd97f = h_b59d0b8fa0;
-        let k_cfe330d97f = h_9538044534;
+        let k_cfe324d97f = h_9f0d08b801;
+        let k_cfe32dd97f = h_f13f65853a;
+        let k_cfe32fd97f = h_bf46af7f75;
+        let k_cfe330d97f = h_8e7e813930;
         let h_5b92ee61b7 = h_999890b5ab * h_f8ca6ed2be;
-        let h_b8ed24843d = h_8c1a1dc8b4 * h_999890b5ab;
-        let h_5ed4838991 = h_5b92ee61b7 + h_b8ed24843d;
-        let h_5a1b355fe5 = h_5ed4838991 * ramp_length;
+        let h_91a1ae9ef2 = h_bbc6e151c1 * h_f5b612bf1d;
+        let h_2a31c74b36 = h_5b92ee61b7 + h_91a1ae9ef2;
+        let h_84417689fe = h_2a31c74b36 * ramp_length;
         let h_ae69b21b38 = h_524f081318 * h_999890b5ab;
-        let h_21261472c4 = h_5a1b355fe5 + h_ae69b21b38;
-        let h_e8188dfb7f = h_21261472c4 * h_8bda594220;
-        let k_cfe331d97f = h_e8188dfb7f;
-        let k_cfe332d97f = h_cca9c1e5d3;
+        let h_a1781c15be = h_84417689fe + h_ae69b21b38;
+        let h_5e11bed5aa = h_8bda594220 * h_a1781c15be;
+        let k_cfe331d97f = h_5e11bed5aa;
+        let k_cfe332d97f = h_1b5f49f2e6;
         let k_cfe65511c4 = h_0e81779363;
         let k_cff2e7086b = h_1fe9c8964e;
         let k_cff575443a = h_36b281030b;
@@ -26517,6 +28201,11 @@ impl<T: Real> Prepared<T> {
         let k_d1b39a560e = h_4f6e71a2e4;
         let k_d1b5f461c7 = h_0e81779363;
         let k_d1ba315f2f = h_1fe9c8964e;
+        let k_d1be217e0f = h_f3f6c5b327;
+        let k_d1be257e0f = h_9f34d173f1;
+        let k_d1be267e0f = h_62ae1d8637;
+        let k_d1be277e0f = h_9bc5c26268;
+        let k_d1be287e0f = h_e560b551bc;
         let k_d1c27f0282 = h_1fe9c8964e;
         let k_d1d17ff404 = h_35ac32db74;
         let k_d1d4453588 = rocket_mass;
@@ -26552,6 +28241,37 @@ impl<T: Real> Prepared<T> {
         let k_d24dfdb2ee = h_c57e2a933e;
         let k_d261bfc988 = h_4f6e71a2e4;
         let k_d2683e73d0 = h_73d04b4772;
+        let k_d26a3ef2e6 = h_3b3ceb8181;
+        let h_07c9537de1 = h_c0a22ca4b2 * h_fa34e6e334;
+        let h_b51c2a104b = h_0013ec8c5f + h_07c9537de1;
+        let h_37a0df1a2b = h_b51c2a104b * ramp_length;
+        let h_14a7e2a6aa = h_37a0df1a2b + h_f688397234;
+        let h_548542fef0 = h_14a7e2a6aa * h_7ed252d057;
+        let k_d26a41f2e6 = h_548542fef0;
+        let h_aade08e18c = h_c0a22ca4b2 * h_ff0ef76142;
+        let h_77a0c6dfa4 = h_845123ae30 + h_aade08e18c;
+        let h_e3ec0d9e17 = h_77a0c6dfa4 * ramp_length;
+        let h_936955c001 = h_67314bbad5 + h_e3ec0d9e17;
+        let h_8645d31b6d = h_936955c001 * ramp_length;
+        let h_2e949c16f8 = h_8645d31b6d + h_e0c2f40cad;
+        let h_a344bc8584 = h_2e949c16f8 * h_8f09a0b677;
+        let k_d26a42f2e6 = h_a344bc8584;
+        let k_d26a43f2e6 = h_265848e8ff;
+        let h_da1c11afb7 = h_2a3ac3706e * h_c0a22ca4b2;
+        let h_8bbf4b71ab = h_2b062210a1 + h_da1c11afb7;
+        let h_f8e506f321 = h_8bbf4b71ab * h_9c6b370bd3;
+        let k_d26a44f2e6 = h_f8e506f321;
+        let h_c0790e9c97 = T::c(-100.0) * h_1fe61274c2;
+        let h_edf22a2e90 = h_27bd8e90c5 + h_c0790e9c97;
+        let h_2ee1a42458 = h_edf22a2e90 * ramp_length;
+        let h_1fbb5eb99a = h_2ee1a42458 + h_a61bbee958;
+        let h_6369b6ad65 = h_1fbb5eb99a * ramp_length;
+        let h_dce0a11de9 = T::c(-1350.0) * h_22a28d3b94;
+        let h_dabd76b4ef = h_6369b6ad65 + h_dce0a11de9;
+        let h_b0e579ed0d = h_dabd76b4ef * ramp_length;
+        let h_6957be2fd5 = h_5fe5fce53f + h_b0e579ed0d;
+        let h_04058669a2 = h_6305a15c10 * h_6957be2fd5;
+        let k_d26a47f2e6 = h_04058669a2;
         let h_6aeb4c05fa = h_3e504134f2 * h_9cf355f44e;
         let k_d26d899153 = h_6aeb4c05fa;
         let k_d2730d810b = rocket_mass;
@@ -26588,9 +28308,13 @@ impl<T: Real> Prepared<T> {
         let k_d333c2796a = h_4f6e71a2e4;
         let k_d357e34cbf = h_aa2ab089c3;
         let k_d3684b8dfa = h_06d3d1d3ab;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
         let k_d36f6ed9f3 = h_0e81779363;
         let k_d36fed7a88 = h_c57e2a933e;
+        let k_d371df320c = h_13c13ac740;
+        let k_d371e8320c = h_a5987be724;
+        let k_d371e9320c = h_3f3c0afead;
         let k_d3747d6510 = h_fc69cb6b99;
         let k_d38371205f = h_c6dfa486a3;
         let k_d384987c3a = h_0e81779363;
@@ -26712,6 +28436,7 @@ impl<T: Real> Prepared<T> {
         let k_d5f034d49c = h_0e81779363;
         let k_d5f6a91a70 = h_840486e977;
         let k_d5fa22e45c = h_1fe9c8964e;
+        let k_d5fd27f1af = h_0b606b693e;
         let k_d6022ceb27 = h_7ec1dc6f2a;
         let k_d6149977ee = h_58d1e4d40f;
         let k_d614ab96f2 = h_1fe9c8964e;
@@ -26750,19 +28475,19 @@ impl<T: Real> Prepared<T> {
         let k_d6c649c0ad = h_9ffe4d7c86;
         let k_d6c96acf8b = h_1fe9c8964e;
         let k_d6c9854f93 = h_1fe9c8964e;
-        let k_d6cd42bde4 = h_674aa800cd;
+        let k_d6cd42bde4 = h_1562156b8f;
         let k_d6cd43bde4 = h_6786ea9315;
-        let k_d6cd44bde4 = h_8c8a379cb4;
-        let k_d6cd45bde4 = h_51e94b7c45;
+        let k_d6cd44bde4 = h_7f812ac493;
+        let k_d6cd45bde4 = h_060a10f681;
         let k_d6cd48bde4 = h_edaa665f2e;
         let h_269f38a1f9 = h_5c233abd88 * h_6fa570b832;
-        let h_2c5b4902ac = h_1b11bbac8a * h_6fa570b832;
+        let h_1cf82b8647 = h_4458c82a0d * h_8cf0c3a677;
         let h_3c417bb007 = h_6a5e43799f * h_6fa570b832;
-        let h_841d1a0556 = h_2c5b4902ac + h_3c417bb007;
-        let h_ae253c907b = h_841d1a0556 * ramp_length;
-        let h_b4e2a55d2d = h_269f38a1f9 + h_ae253c907b;
-        let h_ac3b4674a7 = h_8bda594220 * h_b4e2a55d2d;
-        let k_d6cd4fbde4 = h_ac3b4674a7;
+        let h_82f17b7caa = h_1cf82b8647 + h_3c417bb007;
+        let h_eaea724eaa = h_82f17b7caa * ramp_length;
+        let h_f0f34bdb37 = h_269f38a1f9 + h_eaea724eaa;
+        let h_be839a0b81 = h_8bda594220 * h_f0f34bdb37;
+        let k_d6cd4fbde4 = h_be839a0b81;
         let k_d6dd29a9fb = rocket_mass;
         let k_d6e3ea285f = h_0e81779363;
         let h_9f9fb13c17 = ground_damping * h_2be58a67af;
@@ -26788,13 +28513,13 @@ impl<T: Real> Prepared<T> {
         let k_d77fcf1280 = h_fcc68df7f1;
         let k_d78c2e7d67 = h_30681fcf3b;
         let k_d78c645a54 = h_e440db9e8a;
-        let k_d798a1af7e = h_d542f11f31;
+        let k_d798a1af7e = h_37ef50dcb4;
         let k_d79c0e6263 = h_0e81779363;
         let k_d7a05a35a1 = h_1fe9c8964e;
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
         let k_d7a775d64e = h_4f6e71a2e4;
-        let k_d7aa649f92 = h_bae278a028;
+        let k_d7aa649f92 = h_b0d55f4e2c;
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7b01f2e31 = h_1fe9c8964e;
         let k_d7b13e1b62 = h_0e81779363;
@@ -26809,7 +28534,11 @@ impl<T: Real> Prepared<T> {
         let k_d7ec88aeeb = h_0e81779363;
         let k_d7f8bc430e = h_58d1e4d40f;
         let k_d7f8bd430e = h_f90d963617;
+        let k_d7f8c459d9 = h_4604118f2b;
+        let k_d7f8c659d9 = h_ba4f085720;
         let k_d7f8c7430e = h_f90d963617;
+        let k_d7f8c759d9 = h_844f12f12e;
+        let k_d7f8c959d9 = h_fce39748d3;
         let k_d807fa4a38 = h_0e81779363;
         let k_d80841bf63 = h_cd50187367;
         let k_d80842bf63 = h_673a0f9d9b;
@@ -26843,7 +28572,7 @@ impl<T: Real> Prepared<T> {
         let k_d8aa965081 = h_a1fbe22785;
         let k_d8aa995081 = h_9bb1f3b8b7;
         let k_d8aa9a5081 = h_8c9e997dda;
-        let k_d8aa9b5081 = h_67744d1280;
+        let k_d8aa9b5081 = h_63c799aae2;
         let k_d8aa9c5081 = h_fad6502021;
         let k_d8aa9f5081 = h_a04c3168e7;
         let k_d8ae781e0c = h_0e81779363;
@@ -26873,7 +28602,7 @@ impl<T: Real> Prepared<T> {
         let k_d95da340a3 = h_0f158afe3b;
         let k_d95febe5ad = h_04f8f5bdf2;
         let k_d968e6947f = h_e440db9e8a;
-        let k_d9693341d1 = h_afcac5950b;
+        let k_d9693341d1 = h_06cf6afc9a;
         let k_d97098fa3e = h_0e81779363;
         let k_d97170112b = h_1fe9c8964e;
         let k_d97306808c = rocket_mass;
@@ -26893,6 +28622,10 @@ impl<T: Real> Prepared<T> {
         let k_d9de3667da = h_de12d53427;
         let k_d9e0d272e9 = h_1fe9c8964e;
         let k_d9e203866d = h_fc69cb6b99;
+        let h_6500610f87 = T::c(-14.0) * h_69f5aeaa97;
+        let h_e66e5162e9 = h_6500610f87 + h_e6378fb974;
+        let h_d36558fa1b = h_c0a22ca4b2 * h_e66e5162e9;
+        let k_d9e22412c2 = h_d36558fa1b;
         let k_d9e3f82e6d = h_21e4471d26;
         let k_d9eb3327ea = h_fbf402d52b;
         let k_d9f300c029 = h_0e81779363;
@@ -26985,7 +28718,7 @@ impl<T: Real> Prepared<T> {
         let k_dbf4c8aabe = h_e440db9e8a;
         let k_dbfa966349 = h_36b281030b;
         let k_dbfc4bf18a = rocket_mass;
-        let k_dbfd7f32ff = h_67744d1280;
+        let k_dbfd7f32ff = h_63c799aae2;
         let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
         let k_dc00b01819 = h_202eddb9b7;
         let k_dc0b6e29d3 = h_0e81779363;
@@ -27006,7 +28739,6 @@ impl<T: Real> Prepared<T> {
         let h_454b762aa3 = T::c(0.00009259259259259259) * h_2c5c00899b;
         let k_dc5958b7bd = h_454b762aa3;
         let k_dc5cbad81f = h_3e90b964c2;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
@@ -27118,11 +28850,11 @@ impl<T: Real> Prepared<T> {
         let k_deb1f20583 = h_024bef8227;
         let h_09400ef8d1 = h_878515651a * h_9ffefc4aa0;
         let k_deb73568ea = h_09400ef8d1;
-        let k_deb73868ea = h_44a9aae507;
+        let k_deb73868ea = h_efde1384fe;
         let k_deb73968ea = h_99c1ec8b0a;
         let k_deb73a68ea = h_2371b6781a;
         let k_deb73b68ea = h_99c1ec8b0a;
-        let k_deb73e68ea = h_44a9aae507;
+        let k_deb73e68ea = h_efde1384fe;
         let k_dec4c7a86d = h_db941e9a01;
         let k_dec9e1bb77 = h_1fe9c8964e;
         let k_decf171246 = rocket_mass;
@@ -27190,6 +28922,20 @@ impl<T: Real> Prepared<T> {
         let k_e0092e8c9c = h_e440db9e8a;
         let k_e012f04ee0 = rocket_mass;
         let k_e01acc7f02 = h_1fe9c8964e;
+        let k_e020d64388 = h_d55def9027;
+        let h_aced8134c6 = T::c(12.0) * h_f5b612bf1d;
+        let h_a44eb48aae = h_ab80df2983 + h_aced8134c6;
+        let h_4ae3ddb0e6 = h_a44eb48aae * h_ca90ec5e20;
+        let k_e020d84388 = h_4ae3ddb0e6;
+        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
+        let h_f446148cb5 = h_0aa477eaa3 + h_928016f9e0;
+        let h_66890052c6 = h_e9152c69b9 * h_f446148cb5;
+        let k_e020d94388 = h_66890052c6;
+        let h_3a8eef7bc2 = T::c(13.0) * h_21ec125b0d;
+        let h_6655ab5881 = T::c(42.0) * h_f5b612bf1d;
+        let h_70f6408e30 = h_3a8eef7bc2 + h_6655ab5881;
+        let h_483824bf9c = h_70f6408e30 * h_e9152c69b9;
+        let k_e020db4388 = h_483824bf9c;
         let k_e025835ad8 = h_e440db9e8a;
         let k_e031d7173b = h_1fe9c8964e;
         let k_e0383c1bdd = h_36b281030b;
@@ -27232,13 +28978,17 @@ impl<T: Real> Prepared<T> {
         let k_e1173573c0 = h_0e81779363;
         let k_e1194387d6 = h_c57e2a933e;
         let k_e121c59a60 = h_0e81779363;
+        let h_7422567925 = T::c(6.0) * h_69f5aeaa97;
+        let h_90241adfc3 = h_7422567925 + h_aaa856d68a;
+        let h_3ec082225e = h_90241adfc3 * h_c0a22ca4b2;
+        let k_e12a4d12c6 = h_3ec082225e;
         let k_e1316c88f8 = h_21e4471d26;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e13d2f506d = h_fc69cb6b99;
         let k_e140668402 = h_fa7e32e61d;
         let k_e14f38a565 = h_21e4471d26;
-        let h_637e65e790 = h_66dd9ae130 * h_8cd0c7035b;
-        let k_e164d12cbb = h_637e65e790;
+        let h_2b6fa96f41 = h_66dd9ae130 * h_dc27370894;
+        let k_e164d12cbb = h_2b6fa96f41;
         let h_7060f13f66 = T::c(0.002777777777777778) * h_ae146feff6;
         let k_e166a2fc2b = h_7060f13f66;
         let k_e1688c919d = h_0e81779363;
@@ -27309,6 +29059,10 @@ impl<T: Real> Prepared<T> {
         let k_e2906ace47 = h_303cc2c48f;
         let k_e2922d2bf1 = rocket_mass;
         let k_e294bb57b7 = h_1fe9c8964e;
+        let k_e296e88867 = h_fce39748d3;
+        let k_e296ea8867 = h_844f12f12e;
+        let k_e296eb8867 = h_ba4f085720;
+        let k_e296ed8867 = h_4604118f2b;
         let k_e29de2d0a8 = h_e13bded230;
         let k_e29ee3a611 = rocket_mass;
         let k_e2a0ee456a = h_1fe9c8964e;
@@ -27391,7 +29145,7 @@ impl<T: Real> Prepared<T> {
         let k_e33915b3b4 = h_fc69cb6b99;
         let k_e339e0baa8 = h_0b606b693e;
         let k_e339e1baa8 = h_3a06a777b5;
-        let k_e34046a478 = h_948d4f9c98;
+        let k_e34046a478 = h_3b6ffff8be;
         let k_e344bc0f95 = h_1458e5f575;
         let k_e34aeb011a = h_9f6c29308b;
         let k_e350f480e3 = h_0b5ca45f63;
@@ -27413,7 +29167,7 @@ impl<T: Real> Prepared<T> {
         let k_e3974d50d2 = h_21922de358;
         let k_e39db3a977 = h_18cdfcdc85;
         let k_e3a155b4b3 = rocket_mass;
-        let k_e3abd5b0d7 = h_970a600c21;
+        let k_e3abd5b0d7 = h_0173152e12;
         let k_e3b0ce795d = h_0e81779363;
         let k_e3b440e22a = h_1194027aeb;
         let k_e3c1f92c73 = h_1fe9c8964e;
@@ -27495,8 +29249,8 @@ impl<T: Real> Prepared<T> {
         let k_e4bb62de08 = h_c57e2a933e;
         let k_e4bf6d8276 = h_1fe9c8964e;
         let k_e4bfa5781f = h_0e81779363;
-        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
-        let k_e4c7ca6ad2 = h_127c8a6524;
+        let h_775e232dde = T::c(0.3333333333333333) * h_6184aad7a7;
+        let k_e4c7ca6ad2 = h_775e232dde;
         let k_e4ccf296a2 = h_a310ad7917;
         let k_e4d556fcf9 = h_6a9d9c6a48;
         let k_e4d91fefb7 = h_35a805d968;
@@ -27535,8 +29289,8 @@ impl<T: Real> Prepared<T> {
         let k_e5deac7584 = h_543772df30;
         let k_e5e829f736 = h_0e81779363;
         let k_e5e9e8e102 = h_c57e2a933e;
-        let h_011b71d2a2 = -(h_c10479e92b);
-        let k_e5eb0af87c = h_011b71d2a2;
+        let h_7edee5e4c1 = -(h_f0d3c46966);
+        let k_e5eb0af87c = h_7edee5e4c1;
         let k_e5edcba4e0 = h_0e81779363;
         let k_e5f03a8757 = h_61572f9aa9;
         let k_e5f34d8164 = h_0e81779363;
@@ -27612,6 +29366,8 @@ impl<T: Real> Prepared<T> {
         let k_e772c3c18b = h_f908471800;
         let k_e7766d7458 = h_68e780515a;
         let k_e778be6bbd = h_0e81779363;
+        let k_e79fb363f2 = h_e14fd72b95;
+        let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7a66c54e1 = h_0e81779363;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
@@ -27626,21 +29382,15 @@ impl<T: Real> Prepared<T> {
         let h_e1008084a1 = h_cc2cce2ff0 * ramp_length;
         let h_5ca4e4b843 = h_bed5eac4a7 + h_e1008084a1;
         let h_3d7090428b = h_5ca4e4b843 * ramp_length;
-        let h_be1e2c4cf9 = T::c(-200.0) * h_43138696bd;
         let h_f32af4d92e = h_3d7090428b + h_be1e2c4cf9;
         let h_2b9081a32e = h_f32af4d92e * ramp_length;
-        let h_35e099a2e4 = T::c(100.0) * h_5175444006;
         let h_24537b9fe1 = h_2b9081a32e + h_35e099a2e4;
         let h_937237beb3 = T::c(-1.5) * h_24537b9fe1 * h_9e2c752ab3;
         let k_e7d4c25296 = h_937237beb3;
-        let h_19f4b4e2b7 = T::c(-13.0) * ramp_length;
-        let h_f198de4dfe = T::c(126.0) * ramp_support;
         let h_add651eaec = h_19f4b4e2b7 + h_f198de4dfe;
         let h_3fb22a8c9c = h_add651eaec * ramp_length;
-        let h_52182479c8 = T::c(-300.0) * h_77c8e3be9f;
         let h_1e491b91da = h_3fb22a8c9c + h_52182479c8;
         let h_2d4eab7e20 = h_1e491b91da * ramp_length;
-        let h_e517b807d1 = T::c(200.0) * h_43138696bd;
         let h_9f209b4e66 = h_2d4eab7e20 + h_e517b807d1;
         let h_e1e0ba5e23 = T::c(-1.8) * h_9e2c752ab3 * h_9f209b4e66;
         let k_e7d4c35296 = h_e1e0ba5e23;
@@ -27656,7 +29406,7 @@ impl<T: Real> Prepared<T> {
         let h_dd647669c2 = T::c(0.5) * h_615a93b381;
         let k_e7d62a6cf3 = h_dd647669c2;
         let k_e7dfc40726 = h_1fe9c8964e;
-        let k_e7e1aba956 = h_a1e810f15a;
+        let k_e7e1aba956 = h_c7481e15fe;
         let k_e7e2484dc7 = h_87d2343fff;
         let k_e7f40bd470 = rocket_mass;
         let h_58915d8a48 = h_ab5ea4f27a * h_c40a8126e3;
@@ -27680,17 +29430,18 @@ impl<T: Real> Prepared<T> {
         let k_e8cc2ab789 = h_68a68f3003;
         let k_e8d78dd319 = h_c57e2a933e;
         let k_e8d870733c = rocket_mass;
+        let k_e8f1d893bd = girder_stiffness;
         let k_e8f27b0358 = h_655522c110;
         let k_e8fc7d1b80 = rocket_mass;
         let k_e9090d1567 = h_21fec26ceb;
         let k_e90c274769 = h_7277673434;
         let k_e90c922bb2 = h_c1d6640ec3;
-        let k_e91a558ded = h_afcac5950b;
-        let k_e91a568ded = h_a1e810f15a;
-        let k_e91a578ded = h_d542f11f31;
+        let k_e91a558ded = h_06cf6afc9a;
+        let k_e91a568ded = h_c7481e15fe;
+        let k_e91a578ded = h_37ef50dcb4;
         let k_e91a588ded = h_27add7c6f2;
         let k_e91a598ded = h_7b60325d41;
-        let k_e91a5a8ded = h_948d4f9c98;
+        let k_e91a5a8ded = h_3b6ffff8be;
         let k_e91bccc471 = h_e0b5535004;
         let k_e9454c846a = h_1fe9c8964e;
         let k_e94f56549f = rocket_mass;
@@ -27732,6 +29483,16 @@ impl<T: Real> Prepared<T> {
         let k_ea45958062 = h_5043f15532;
         let k_ea494d2ecb = h_55dc08d122;
         let k_ea50157945 = h_de12d53427;
+        let h_a3d91d4a51 = h_40cdc10ff3 * h_c258145860;
+        let k_ea53494dcc = h_a3d91d4a51;
+        let h_38a3150991 = T::c(12.0) * h_b993f2de82;
+        let k_ea534b4dcc = h_38a3150991;
+        let h_594ae3ae18 = h_440152ae9c * h_e5eaa4473e;
+        let k_ea534c4dcc = h_594ae3ae18;
+        let k_ea534d4dcc = h_a5d0dc9a0a;
+        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
+        let k_ea534e4dcc = h_a56d6eca29;
+        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea556beec5 = h_21e4471d26;
         let k_ea5fbfc73e = h_fc69cb6b99;
         let k_ea6bbfb3c4 = h_14bd3e67c9;
@@ -27754,9 +29515,9 @@ impl<T: Real> Prepared<T> {
         let k_eab2074d79 = h_70e766c232;
         let k_eab22fb83a = h_3e90b964c2;
         let k_eab35296fb = h_bb2b81a73a;
-        let k_eac812c486 = h_d0783e65e6;
+        let k_eac812c486 = h_479374cb5b;
         let k_eac81fc486 = h_010f76b5cc;
-        let k_eac820c486 = h_d0783e65e6;
+        let k_eac820c486 = h_479374cb5b;
         let k_eacfc2738a = h_a103bf06df;
         let k_ead0dc7b5f = h_1fe9c8964e;
         let k_ead26ee8c0 = h_21e4471d26;
@@ -27769,8 +29530,10 @@ impl<T: Real> Prepared<T> {
         let k_eb14347daf = h_0e81779363;
         let k_eb325c26e5 = h_680523816a;
         let k_eb36d2112a = h_fc69cb6b99;
+        let k_eb509e625d = h_4604118f2b;
         let k_eb5b894048 = h_2e8bc669e9;
         let k_eb62bdae09 = h_b6fd064d9b;
+        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb6f46a249 = rocket_mass;
         let k_eb71df5829 = h_0e81779363;
         let k_eb86913f9d = h_6cc125b4a6;
@@ -27815,6 +29578,14 @@ impl<T: Real> Prepared<T> {
         let k_ec62901fbe = h_1fe9c8964e;
         let k_ec631b6ac9 = h_adf94cd3c4;
         let k_ec72075ab6 = h_07915b0ca8;
+        let h_3937a33557 = T::c(-216.0) * h_c550b291d2;
+        let h_d4397bbe9d = T::c(216.0) * h_919cbba54a;
+        let h_46453fd4ba = h_3937a33557 + h_d4397bbe9d;
+        let h_b844e6f6c3 = h_46453fd4ba * ramp_support;
+        let h_f49f0ed671 = T::c(-42.0) * h_d16e7331ff;
+        let h_c58c8fff8a = h_b844e6f6c3 + h_f49f0ed671;
+        let h_3d8d23cf39 = h_c0a22ca4b2 * h_c58c8fff8a;
+        let k_ec72a3a865 = h_3d8d23cf39;
         let k_ec74b136a5 = h_36b281030b;
         let k_ec7a121b7f = h_c57e2a933e;
         let k_ec7b4ed5da = h_1fe9c8964e;
@@ -27850,11 +29621,22 @@ impl<T: Real> Prepared<T> {
         let k_ecb57ed571 = h_eec7b43039;
         let h_e03b6c1f4f = T::c(-653.3333333333334) * h_5bb161594c;
         let k_ecb57fd571 = h_e03b6c1f4f;
-        let h_e6d9a67d59 = T::c(22.0) * ramp_length;
         let h_80eedd9f09 = h_5a507b23d5 + h_e6d9a67d59;
         let h_dd715713c6 = T::c(120.0) * h_5bb161594c * h_80eedd9f09;
         let k_ecb580d571 = h_dd715713c6;
         let k_ecbcc6884d = h_1fe9c8964e;
+        let h_bbf34bcec3 = h_445ac66ced * h_b0986e2fe9;
+        let k_ecc58672f7 = h_bbf34bcec3;
+        let h_5207693cc3 = T::c(-4.0) * h_523b12a3da * h_71c886e4a0;
+        let k_ecc58a72f7 = h_5207693cc3;
+        let h_9087410b88 = h_1068cd5df4 * h_445ac66ced;
+        let k_ecc58b72f7 = h_9087410b88;
+        let h_72a9f738bf = T::c(-4.0) * h_5262e8f8fe * h_a7f388634c;
+        let k_ecc58c72f7 = h_72a9f738bf;
+        let h_eecd4403b1 = h_869ba62d08 * h_eda61e6660 * h_f255ca5ab8;
+        let k_ecc58d72f7 = h_eecd4403b1;
+        let h_333cda347f = h_445ac66ced * h_57c49e4416;
+        let k_ecc59172f7 = h_333cda347f;
         let k_ecc6457647 = h_4b316daed1;
         let k_ecc786ba6c = h_0e81779363;
         let k_ecc84a75f5 = h_c1d6640ec3;
@@ -27992,6 +29774,10 @@ impl<T: Real> Prepared<T> {
         let k_effbd563c3 = h_1fe9c8964e;
         let k_f0111f1745 = h_1fe9c8964e;
         let k_f012f97c48 = h_1fe9c8964e;
+        let k_f0151ccf37 = h_186e628cab;
+        let k_f01529cf37 = h_d55def9027;
+        let k_f0152acf37 = h_14499f08a0;
+        let k_f0152bcf37 = h_a866d8d57f;
         let k_f01cdfc284 = h_ee7ee8ae59;
         let k_f02511b46a = h_abb1cc3518;
         let k_f025c14170 = h_a4c113b7e6;
@@ -28040,6 +29826,38 @@ impl<T: Real> Prepared<T> {
         let k_f11fda3b15 = h_35ac32db74;
         let h_28651862c6 = T::c(-0.0031746031746031746) * h_ec9914eadc;
         let k_f123f6342c = h_28651862c6;
+        let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
+        let h_e7601d41dd = h_845123ae30 + h_9f9307f20b;
+        let h_6310d57fae = h_e7601d41dd * ramp_length;
+        let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
+        let h_454adc84dc = h_11b068d15e * h_28c496f748;
+        let k_f12d6d8d91 = h_454adc84dc;
+        let h_9fffca75da = T::c(385.0) * h_2b062210a1;
+        let h_f284b2f979 = h_0013ec8c5f + h_9fffca75da;
+        let h_466d0914f7 = h_f284b2f979 * ramp_length;
+        let h_d7d261fc64 = T::c(-504.0) * h_edcf68b115;
+        let h_37ead70a91 = h_466d0914f7 + h_d7d261fc64;
+        let h_3c80793648 = h_37ead70a91 * ramp_length;
+        let h_7debe95a71 = h_3c80793648 + h_58d010da12;
+        let h_6bef96a8c0 = h_7debe95a71 * h_cd59b3b3b8;
+        let k_f12d6e8d91 = h_6bef96a8c0;
+        let k_f12d6f8d91 = h_265848e8ff;
+        let h_7d0487f289 = h_8ecf32a85b + h_b5e3343f79;
+        let h_978e35c29c = h_7d0487f289 * h_ae57018186;
+        let k_f12d708d91 = h_978e35c29c;
+        let k_f12d728d91 = h_3b3ceb8181;
+        let h_2fc217b400 = T::c(3528.0) * h_edcf68b115;
+        let h_35368127ff = T::c(-1430.0) * h_2b062210a1;
+        let h_855b6c41aa = h_35368127ff + h_5ef9566fbc;
+        let h_adef6c98fd = h_855b6c41aa * ramp_length;
+        let h_6522b94317 = h_2fc217b400 + h_adef6c98fd;
+        let h_59016fed86 = h_6522b94317 * ramp_length;
+        let h_f53fb257fe = T::c(-2450.0) * h_22a28d3b94;
+        let h_63ba1396c8 = h_59016fed86 + h_f53fb257fe;
+        let h_a66afe8272 = h_63ba1396c8 * ramp_length;
+        let h_8825afb7a4 = h_a66afe8272 + h_cedb35cb5b;
+        let h_00d0142f36 = h_8825afb7a4 * h_b6ca4c30b4;
+        let k_f12d7b8d91 = h_00d0142f36;
         let k_f1334615f7 = pivot_z;
         let k_f145d27d8a = h_c57e2a933e;
         let k_f145e5a2f3 = h_1fe9c8964e;
@@ -28058,6 +29876,35 @@ impl<T: Real> Prepared<T> {
         let k_f19d38dc8d = h_30681fcf3b;
         let k_f1a5d41b94 = h_0e81779363;
         let k_f1ab0e3559 = h_0e81779363;
+        let h_6e91b78f5e = T::c(-250.0) * h_22a28d3b94;
+        let h_b92a044039 = T::c(-910.0) * h_2b062210a1;
+        let h_f5d337129b = h_b92a044039 + h_c0790e9c97;
+        let h_86589b2c74 = h_f5d337129b * ramp_length;
+        let h_ada13c9ebb = T::c(1008.0) * h_edcf68b115;
+        let h_2f5322e829 = h_86589b2c74 + h_ada13c9ebb;
+        let h_d92eb2238a = h_2f5322e829 * ramp_length;
+        let h_b363220a51 = h_6e91b78f5e + h_d92eb2238a;
+        let h_848f145586 = h_b363220a51 * ramp_length;
+        let h_ab3838d973 = h_63c000f765 + h_848f145586;
+        let h_5bc9213169 = h_6305a15c10 * h_ab3838d973;
+        let k_f1ab21e7c8 = h_5bc9213169;
+        let k_f1ab2ce7c8 = h_3b3ceb8181;
+        let k_f1ab2de7c8 = h_265848e8ff;
+        let h_31d0a25346 = h_5ee43fae43 + h_da1c11afb7;
+        let h_c957fd77ed = h_31d0a25346 * h_9c6b370bd3;
+        let k_f1ab2ee7c8 = h_c957fd77ed;
+        let h_4b0ab08bcd = h_0013ec8c5f + h_8dc0616862;
+        let h_666529fe17 = h_4b0ab08bcd * ramp_length;
+        let h_ad84a5d33e = h_666529fe17 + h_972ada1ebc;
+        let h_565520e7b9 = h_7ed252d057 * h_ad84a5d33e;
+        let k_f1ab2fe7c8 = h_565520e7b9;
+        let h_b7784e3fc5 = h_845123ae30 + h_dd8511e04b;
+        let h_8ed373d5e3 = h_b7784e3fc5 * ramp_length;
+        let h_70d910c40e = h_80778c5d91 + h_8ed373d5e3;
+        let h_fc90bc4a28 = h_70d910c40e * ramp_length;
+        let h_0637812f8d = h_76cd8e7bcf + h_fc90bc4a28;
+        let h_cb4f8888b4 = h_0637812f8d * h_8f09a0b677;
+        let k_f1ab30e7c8 = h_cb4f8888b4;
         let k_f1af14651c = h_7d0f1c69d2;
         let k_f1b418f11a = rocket_mass;
         let k_f1b5272bd4 = h_ed4a788427;
@@ -28102,11 +29949,17 @@ impl<T: Real> Prepared<T> {
         let k_f2965bd3ee = h_5738f990b6;
         let k_f2965ed3ee = h_7833f6f99f;
         let k_f29665d3ee = h_9339c32a24;
+        let h_d7bd1a37be = T::c(18.0) * h_d16e7331ff;
+        let h_aba8d63991 = h_066afab86f + h_d7bd1a37be;
+        let h_8a4451b5f7 = h_aba8d63991 * h_c0a22ca4b2;
+        let k_f298cb6260 = h_8a4451b5f7;
         let k_f29ef41453 = rocket_mass;
         let k_f2a10bf3b4 = h_fc69cb6b99;
         let k_f2a24bc1d1 = rocket_mass;
         let k_f2accf0b2a = h_574d4742fa;
+        let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f2b348ee19 = h_5187c5a19a;
+        let k_f2bb614b2d = h_3d8d23cf39;
         let k_f2cdc408d1 = h_1fe9c8964e;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2d6964abd = h_1fe9c8964e;
@@ -28125,7 +29978,7 @@ impl<T: Real> Prepared<T> {
         let k_f32fac1cbe = h_36b281030b;
         let k_f331fd59af = rocket_mass;
         let k_f33752c730 = h_0e81779363;
-        let k_f33a87e1fb = h_c02c2369a7;
+        let k_f33a87e1fb = h_65371d7e57;
         let k_f340a26faa = h_0e81779363;
         let k_f3490587d4 = h_21e4471d26;
         let k_f35468ec68 = rocket_mass;
@@ -28136,7 +29989,6 @@ impl<T: Real> Prepared<T> {
         let k_f37661d998 = h_d220f4ca16;
         let h_18f1870b3a = T::c(5.0) * h_9c8f14066d;
         let h_25dc8db854 = T::c(-5.0) * h_f5b612bf1d;
-        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
         let h_91d7ec9843 = h_25dc8db854 + h_928016f9e0;
         let h_ff83ae74e7 = h_91d7ec9843 * ramp_length;
         let h_6dc7394986 = h_18f1870b3a + h_ff83ae74e7;
@@ -28178,12 +30030,16 @@ impl<T: Real> Prepared<T> {
         let k_f3ce13a906 = h_35ac32db74;
         let k_f3ce8958c0 = h_cc785ba827;
         let k_f3d16ec568 = h_ccbed13ec8;
+        let h_405fd3c76b = T::c(-36.0) * h_48045c1351;
+        let h_4739321d95 = h_405fd3c76b + h_d7bd1a37be;
+        let h_dd817df8be = h_4739321d95 * h_c0a22ca4b2;
+        let k_f3d5bca868 = h_dd817df8be;
         let k_f3e8017546 = h_0e81779363;
         let k_f3f6cba537 = h_9f6c29308b;
         let k_f4074546b6 = h_1fe9c8964e;
         let k_f40dd5773f = h_9f6c29308b;
-        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
-        let k_f41070ea3a = h_5ca9f02105;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
         let k_f411f4e8a8 = h_1fe9c8964e;
         let k_f415c86b97 = h_0e81779363;
         let k_f4266a6202 = h_35ac32db74;
@@ -28221,6 +30077,7 @@ impl<T: Real> Prepared<T> {
         let k_f4db6e0934 = h_1fe9c8964e;
         let k_f4de0ae233 = h_c9f4d69817;
         let k_f4e4102d58 = h_14bd3e67c9;
+        let k_f4f0ad158e = h_e14fd72b95;
         let k_f5064bf4bd = h_30681fcf3b;
         let k_f5066fe995 = h_0e81779363;
         let k_f511bb72a9 = h_c57e2a933e;
@@ -28248,7 +30105,6 @@ impl<T: Real> Prepared<T> {
         let k_f59b31588e = h_0e81779363;
         let k_f5a0182dbd = h_35ac32db74;
         let k_f5a2855c87 = h_1fe9c8964e;
-        let h_ca90ec5e20 = T::c(-6.0) * h_919cbba54a;
         let k_f5a2fd8807 = h_ca90ec5e20;
         let k_f5a868309c = h_1fe9c8964e;
         let k_f5aef497be = h_0e81779363;
@@ -28279,15 +30135,20 @@ impl<T: Real> Prepared<T> {
         let k_f61f585394 = rocket_mass;
         let k_f62124c0d0 = h_35a0c7abf9;
         let k_f6364bcd9d = h_048a5f8977;
-        let k_f63ef1569b = h_1ce01f7c74;
+        let k_f63ef1569b = h_b78caa6d8d;
         let k_f63f0909ad = h_1fe9c8964e;
         let h_bcf56426ce = T::c(-0.03333333333333333) * h_985fa0c763;
         let k_f63f710f01 = h_bcf56426ce;
         let k_f6414e2361 = h_b0aa48514a;
-        let k_f641572361 = h_3a07d960c5;
+        let k_f641572361 = h_3bef3d2fc6;
         let k_f6427aedd2 = h_c57e2a933e;
         let k_f64ec52a34 = h_1fe9c8964e;
         let k_f653ebf579 = h_c0e9156f04;
+        let k_f65622323c = h_4604118f2b;
+        let k_f65623323c = h_a5e911a62e;
+        let k_f65624323c = h_ba4f085720;
+        let k_f65625323c = h_844f12f12e;
+        let k_f65627323c = h_fce39748d3;
         let k_f656cd2a39 = h_619fbf34a5;
         let k_f65d1a7d03 = h_0560d9258f;
         let k_f664b12718 = h_7025832522;
@@ -28302,6 +30163,7 @@ impl<T: Real> Prepared<T> {
         let k_f68ac15c0e = h_14bd3e67c9;
         let k_f691c09c70 = h_c1d6640ec3;
         let k_f691faa711 = h_35a805d968;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f69c05683b = h_2a28717d63;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f69f5e54e1 = rocket_mass;
@@ -28425,8 +30287,8 @@ impl<T: Real> Prepared<T> {
         let k_f929d4d602 = h_30681fcf3b;
         let k_f92aea0286 = rocket_mass;
         let k_f92b39a507 = h_0e81779363;
-        let h_b852102f82 = T::c(-0.007142857142857143) * h_919f1138e2;
-        let k_f92e84ef46 = h_b852102f82;
+        let h_bad026d1de = T::c(-0.007142857142857143) * h_5da75e4429;
+        let k_f92e84ef46 = h_bad026d1de;
         let k_f92f694a5f = h_1fe9c8964e;
         let k_f93b1becae = h_e13bded230;
         let k_f93df36784 = h_0e81779363;
@@ -28453,13 +30315,14 @@ impl<T: Real> Prepared<T> {
         let k_f9be483684 = h_db941e9a01;
         let k_f9be9256a9 = h_36b281030b;
         let k_f9d7c0f3e0 = h_0e81779363;
-        let k_f9d801a961 = h_a1e810f15a;
+        let k_f9d801a961 = h_c7481e15fe;
         let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_5e13ec45bf = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_a1b083d044;
-        let h_afa1215597 = gravity * h_5e13ec45bf;
-        let h_83ce197fc7 = h_77d7539ee5 + h_a8095d87f3 + h_afa1215597 + h_fd74b42291;
-        let k_f9d9faa03c = h_83ce197fc7;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
+        let h_b46b65e18a = gravity * h_3e3af65253;
+        let h_207eafdfab = h_9dbe4ca36b + h_a8095d87f3 + h_b46b65e18a + h_fd74b42291;
+        let k_f9d9faa03c = h_207eafdfab;
         let k_f9e01404fd = h_a4483d479f;
         let k_f9e01504fd = h_0efb6fad4a;
         let k_f9e01604fd = h_46fd72bae9;
@@ -28473,6 +30336,10 @@ impl<T: Real> Prepared<T> {
         let h_f8b0b611eb = h_b315a86919 + h_f3714d5259;
         let h_cea1cace2f = h_8bda594220 * h_f8b0b611eb;
         let k_f9e02004fd = h_cea1cace2f;
+        let h_939411b745 = T::c(-72.0) * h_48045c1351;
+        let h_82607d191f = h_939411b745 + h_f49f0ed671;
+        let h_6c38e8d4fd = h_82607d191f * h_c0a22ca4b2;
+        let k_f9e0f46264 = h_6c38e8d4fd;
         let k_f9e93fe8d0 = h_21e4471d26;
         let k_f9eb55ae80 = pivot_z;
         let k_f9f086f221 = h_c57e2a933e;
@@ -28480,6 +30347,11 @@ impl<T: Real> Prepared<T> {
         let k_f9f5584d4d = h_fcc68df7f1;
         let k_f9f7e70195 = h_c331d7b384;
         let k_fa090a7cbd = h_21e4471d26;
+        let h_0f03ee3125 = h_16ba14c4a8 * ramp_support;
+        let h_ba3739ba6c = h_0f03ee3125 + h_8946ccbffe;
+        let h_c6de6bb4e8 = h_ba3739ba6c * h_c0a22ca4b2;
+        let k_fa15243ec8 = h_c6de6bb4e8;
+        let k_fa1e7a4b31 = h_dd817df8be;
         let k_fa210a5c69 = h_0e81779363;
         let k_fa2a60c523 = h_f7d0dd2651;
         let k_fa2a62c523 = h_71fb84c7f7;
@@ -28505,6 +30377,7 @@ impl<T: Real> Prepared<T> {
         let k_fa738f81dc = rocket_mass;
         let k_fa74f4cddc = h_fc69cb6b99;
         let k_fa76f1e6a7 = h_1fe9c8964e;
+        let k_fa83c012d4 = h_3b3ceb8181;
         let k_fa874373fe = h_3ebd0d1629;
         let k_fa874573fe = h_dc2241cbd7;
         let k_fa874673fe = h_5738f990b6;
@@ -28576,8 +30449,8 @@ impl<T: Real> Prepared<T> {
         let k_fbcd0cb1c8 = h_0e81779363;
         let k_fbd29b6d67 = rocket_mass;
         let k_fbeec7655f = h_f9fc668ce4;
-        let h_b585046062 = -(h_8529b2e58a);
-        let k_fbef89d92a = h_b585046062;
+        let h_fca8e0cc42 = -(h_1aa7b1a37e);
+        let k_fbef89d92a = h_fca8e0cc42;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc036f84b2 = h_0e81779363;
         let k_fc198bfa33 = h_c57e2a933e;
@@ -28717,7 +30590,7 @@ impl<T: Real> Prepared<T> {
         let k_fe406e34c4 = h_0e81779363;
         let k_fe40e75521 = h_e440db9e8a;
         let k_fe48851630 = h_fc69cb6b99;
-        let k_fe49a3f916 = h_26492b7f3b;
+        let k_fe49a3f916 = h_7cbf4cf967;
         let k_fe49b00a40 = h_0e81779363;
         let k_fe4d9b69f3 = h_36b281030b;
         let k_fe50ed2e30 = h_1fe9c8964e;
@@ -28737,6 +30610,13 @@ impl<T: Real> Prepared<T> {
         let h_a6cac82e16 = T::c(0.03333333333333333) * h_17bb9d619b;
         let k_fe755f5b7c = h_a6cac82e16;
         let k_fe7d219df6 = h_14bd3e67c9;
+        let k_fe83e9a86f = h_4604118f2b;
+        let k_fe870d9fed = h_ade62edfdc;
+        let k_fe87119fed = h_265848e8ff;
+        let k_fe87129fed = h_60ff22d6da;
+        let k_fe87139fed = h_fe98f79ecb;
+        let k_fe87149fed = h_8c7773effb;
+        let k_fe87189fed = h_3b3ceb8181;
         let k_fe8b24f537 = h_0e81779363;
         let k_fe8bc424e5 = h_0e81779363;
         let k_fe96017ac4 = h_441b087c38;
@@ -28761,7 +30641,7 @@ impl<T: Real> Prepared<T> {
         let k_fef74b3281 = h_0e81779363;
         let k_ff017334f4 = rocket_mass;
         let k_ff1cb6f3e2 = h_35ac32db74;
-        let k_ff2909e3f6 = h_6d10f20001;
+        let k_ff2909e3f6 = h_e1ac83d9e3;
         let k_ff2aef864e = h_35ac32db74;
         let k_ff2faf0839 = h_35a805d968;
         let k_ff30221d12 = h_35ac32db74;
@@ -28800,7 +30680,7 @@ impl<T: Real> Prepared<T> {
         let k_ffa21ba57c = h_14127810fe;
         let k_ffa2f743cd = h_0e81779363;
         let k_ffa66c1450 = h_1fe9c8964e;
-        let k_ffbb415ce9 = h_6052cf9711;
+        let k_ffbb415ce9 = h_8ff83bb91b;
         let k_ffc2a30240 = h_a015639309;
         let k_ffcb44ad2d = h_e440db9e8a;
         let k_ffcf694bbb = h_1fe9c8964e;
@@ -28828,6 +30708,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             friction,
             elevation_deg,
             pivot_x,
@@ -29184,6 +31065,7 @@ impl<T: Real> Prepared<T> {
             k_04844d8581,
             k_0484aee229,
             k_048712cbb0,
+            k_048ea1626b,
             k_0497540d0c,
             k_04a58ffeed,
             k_04a59fffe8,
@@ -29197,9 +31079,11 @@ impl<T: Real> Prepared<T> {
             k_04b720c806,
             k_04bd117e47,
             k_04bedb568e,
+            k_04c2d13ece,
             k_04c2e0bd5b,
             k_04cafabe9b,
             k_04cb4e0514,
+            k_04cca74b37,
             k_04db88089a,
             k_04dc795829,
             k_04dec5490a,
@@ -29264,6 +31148,7 @@ impl<T: Real> Prepared<T> {
             k_0625cacfea,
             k_063a0faecf,
             k_063ecac384,
+            k_0643902347,
             k_0658fea612,
             k_065bec0588,
             k_065c8b783b,
@@ -29285,6 +31170,12 @@ impl<T: Real> Prepared<T> {
             k_06a75834da,
             k_06aedbb2ab,
             k_06b3fe4cfb,
+            k_06bd8b5fa6,
+            k_06bd8e5fa6,
+            k_06bd8f5fa6,
+            k_06bd905fa6,
+            k_06bd915fa6,
+            k_06bd945fa6,
             k_06be19c504,
             k_06c01b4620,
             k_06c2dd6cf3,
@@ -29467,12 +31358,19 @@ impl<T: Real> Prepared<T> {
             k_0a80d0323e,
             k_0a82ac8dbf,
             k_0a96bffe74,
+            k_0aa4a87167,
             k_0aa760376e,
             k_0aa8dc948b,
             k_0aa8dd948b,
             k_0aa8de948b,
             k_0aa8df948b,
             k_0aa8e1948b,
+            k_0aaae8fcf8,
+            k_0aaaecfcf8,
+            k_0aaaedfcf8,
+            k_0aaaeefcf8,
+            k_0aaaeffcf8,
+            k_0aaaf3fcf8,
             k_0ab46c395e,
             k_0abe5cc76b,
             k_0acc0f24a2,
@@ -29525,7 +31423,9 @@ impl<T: Real> Prepared<T> {
             k_0be29efb72,
             k_0be3520e8b,
             k_0be36282c4,
+            k_0c0afa3ed2,
             k_0c1497b63a,
+            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c1948038b,
             k_0c1b3ed334,
@@ -29556,12 +31456,24 @@ impl<T: Real> Prepared<T> {
             k_0c596bbf75,
             k_0c5b8407d4,
             k_0c79989dd0,
+            k_0c8f3663a8,
+            k_0c8f3763a8,
+            k_0c8f3863a8,
+            k_0c8f3963a8,
+            k_0c8f3d63a9,
+            k_0c8f4263a9,
             k_0c905b3bff,
             k_0c91e9e16c,
             k_0ca11f2c8d,
             k_0cb0ac5000,
             k_0cb1d67f5f,
             k_0cbd440269,
+            k_0cc1480529,
+            k_0cc14a0529,
+            k_0cc14b0529,
+            k_0cc14c0529,
+            k_0cc14d0529,
+            k_0cc14f0529,
             k_0cc3f2125e,
             k_0ccae1361d,
             k_0ccde6447c,
@@ -29588,6 +31500,7 @@ impl<T: Real> Prepared<T> {
             k_0d2ce4ddfc,
             k_0d2d3b8379,
             k_0d4188b6c1,
+            k_0d44b098ff,
             k_0d498047c3,
             k_0d4f62f16b,
             k_0d5232f899,
@@ -29644,6 +31557,12 @@ impl<T: Real> Prepared<T> {
             k_0ef14bc402,
             k_0eff6fea46,
             k_0f08144c4a,
+            k_0f088dee7d,
+            k_0f0891ee7d,
+            k_0f0892ee7d,
+            k_0f0893ee7d,
+            k_0f0894ee7d,
+            k_0f0898ee7d,
             k_0f111fe242,
             k_0f189e8984,
             k_0f1ec55fc3,
@@ -29777,6 +31696,7 @@ impl<T: Real> Prepared<T> {
             k_120a8006f9,
             k_1211cadf3a,
             k_1213fcb691,
+            k_121730c028,
             k_1217365f8e,
             k_121776011a,
             k_121d1862ff,
@@ -29942,6 +31862,12 @@ impl<T: Real> Prepared<T> {
             k_15d40d271e,
             k_15eb1c8212,
             k_15eca0591f,
+            k_15fc9f0c13,
+            k_15fca30c13,
+            k_15fca40c13,
+            k_15fca50c13,
+            k_15fca60c13,
+            k_15fcaa0c13,
             k_1604e7b8ad,
             k_1606079399,
             k_160ed7dbce,
@@ -29979,6 +31905,7 @@ impl<T: Real> Prepared<T> {
             k_16950b6b30,
             k_169a3562bc,
             k_16b023e0a2,
+            k_16b9273ed9,
             k_16bb183c11,
             k_16be37dd85,
             k_16bf17f7e2,
@@ -30101,6 +32028,10 @@ impl<T: Real> Prepared<T> {
             k_19e2fe4dbb,
             k_19e4820563,
             k_19e6706205,
+            k_19ea4d0fba,
+            k_19ea4e0fba,
+            k_19ea4f0fba,
+            k_19ea580fba,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19ee45816b,
@@ -30139,6 +32070,7 @@ impl<T: Real> Prepared<T> {
             k_1a80ee89ed,
             k_1a81568622,
             k_1a85fb319c,
+            k_1a90aecf12,
             k_1a92bb7e81,
             k_1a95f027f3,
             k_1a9c7f88ae,
@@ -30239,6 +32171,12 @@ impl<T: Real> Prepared<T> {
             k_1c92327cd8,
             k_1c9338ab7e,
             k_1c9571b197,
+            k_1c9ec81ce8,
+            k_1c9ec91ce8,
+            k_1c9eca1ce8,
+            k_1c9ecb1ce8,
+            k_1c9ecd1ce8,
+            k_1c9ed61ce8,
             k_1c9f112294,
             k_1cba38dd21,
             k_1cdfb4b79b,
@@ -30253,6 +32191,10 @@ impl<T: Real> Prepared<T> {
             k_1d398e6488,
             k_1d39bc0ab2,
             k_1d3f146ff2,
+            k_1d3f164f73,
+            k_1d3f1b4f73,
+            k_1d3f1c4f73,
+            k_1d3f1d4f73,
             k_1d41d96c90,
             k_1d4bf71f4c,
             k_1d4c8d810d,
@@ -30288,6 +32230,12 @@ impl<T: Real> Prepared<T> {
             k_1e56afeeee,
             k_1e574ebc86,
             k_1e5a91bea7,
+            k_1e5df89f40,
+            k_1e5dfa9f40,
+            k_1e5dfb9f40,
+            k_1e5dfc9f40,
+            k_1e5dfd9f40,
+            k_1e5dff9f40,
             k_1e638b23f2,
             k_1e6572e8d2,
             k_1e70b09540,
@@ -30308,6 +32256,7 @@ impl<T: Real> Prepared<T> {
             k_1ee2abe0b7,
             k_1ee4668324,
             k_1ee6a44710,
+            k_1eec231cb0,
             k_1ef3401998,
             k_1ef4c630d1,
             k_1ef5d6d137,
@@ -30325,6 +32274,7 @@ impl<T: Real> Prepared<T> {
             k_1f35abcb4e,
             k_1f3c236d77,
             k_1f3efaba4a,
+            k_1f4c2ab43d,
             k_1f4de37a8f,
             k_1f4ee31372,
             k_1f54bd05cd,
@@ -30520,6 +32470,7 @@ impl<T: Real> Prepared<T> {
             k_235c8d7115,
             k_2363b2854e,
             k_2364a074a2,
+            k_2366015b23,
             k_236a4f9b5a,
             k_236df3f6e2,
             k_2390c21c74,
@@ -30637,10 +32588,17 @@ impl<T: Real> Prepared<T> {
             k_25ef321db4,
             k_25f00f4a42,
             k_25fce18d5b,
+            k_25fe6e5489,
+            k_25fe795489,
+            k_25fe7a5489,
+            k_25fe7b5489,
+            k_25fe7c5489,
+            k_25fe7d5489,
             k_26008cda10,
             k_26035bd29a,
             k_26116b3557,
             k_262f4d10c7,
+            k_2633d01cb4,
             k_2637b92284,
             k_263907c8af,
             k_263ada0ad5,
@@ -30691,6 +32649,12 @@ impl<T: Real> Prepared<T> {
             k_277320e22f,
             k_277872b74a,
             k_277e2b73de,
+            k_2782e472b6,
+            k_2782e572b6,
+            k_2782e672b6,
+            k_2782e772b6,
+            k_2782e972b6,
+            k_2782f272b6,
             k_278bd5261a,
             k_27a0a2f1c4,
             k_27a207a768,
@@ -30727,6 +32691,12 @@ impl<T: Real> Prepared<T> {
             k_28219a6bd2,
             k_2824609638,
             k_282a5c8aab,
+            k_282e0b39c0,
+            k_282e0c39c0,
+            k_282e0d39c0,
+            k_282e0e39c0,
+            k_282e0f39c0,
+            k_282e1039c0,
             k_2833036355,
             k_28414f30d1,
             k_28415030d1,
@@ -30744,6 +32714,10 @@ impl<T: Real> Prepared<T> {
             k_289fe7f252,
             k_28a2caed3d,
             k_28b8cc2f15,
+            k_28c19e47aa,
+            k_28c1a947aa,
+            k_28c1ab47aa,
+            k_28c1ac47aa,
             k_28ca603269,
             k_28cac27b0c,
             k_28d36c8c0d,
@@ -31079,7 +33053,9 @@ impl<T: Real> Prepared<T> {
             k_30f4941b12,
             k_30f8fca3a9,
             k_30fb0a61ee,
+            k_30fd691cbb,
             k_3103f13905,
+            k_3104709fac,
             k_31198dfdb8,
             k_3126fc78c8,
             k_3128b536fc,
@@ -31173,6 +33149,12 @@ impl<T: Real> Prepared<T> {
             k_32b9da65f7,
             k_32b9db65f7,
             k_32bd581442,
+            k_32c6af8b36,
+            k_32c6b28b36,
+            k_32c6b38b36,
+            k_32c6b48b36,
+            k_32c6b58b36,
+            k_32c6b88b36,
             k_32c7c5bb3e,
             k_32d994177a,
             k_32ec025ff8,
@@ -31271,6 +33253,7 @@ impl<T: Real> Prepared<T> {
             k_34c11ee3e2,
             k_34c59f96a1,
             k_34c75cdfd6,
+            k_34cfeafecf,
             k_34d138995a,
             k_34ddaddd3f,
             k_34e0b04ffd,
@@ -31290,6 +33273,12 @@ impl<T: Real> Prepared<T> {
             k_352f03c9be,
             k_3530842366,
             k_3533257388,
+            k_3533ca9351,
+            k_3533cb9351,
+            k_3533cc9351,
+            k_3533cd9351,
+            k_3533d19351,
+            k_3533d69351,
             k_353604766c,
             k_353743ff93,
             k_354574432f,
@@ -31418,6 +33407,7 @@ impl<T: Real> Prepared<T> {
             k_37dbc86afb,
             k_37dd80258d,
             k_37e42383aa,
+            k_37e44b12f7,
             k_37e5c1d372,
             k_37e6896b11,
             k_37e882f97c,
@@ -31438,6 +33428,7 @@ impl<T: Real> Prepared<T> {
             k_383fd49b47,
             k_3842eb3abf,
             k_38448733c3,
+            k_3845161cbf,
             k_3847a33c15,
             k_384eb6a2b3,
             k_3858d367df,
@@ -31521,6 +33512,7 @@ impl<T: Real> Prepared<T> {
             k_3a2b55e16a,
             k_3a2e7944cc,
             k_3a347b2f8e,
+            k_3a3f893f54,
             k_3a451e9288,
             k_3a4dce3eaa,
             k_3a50808406,
@@ -31749,6 +33741,7 @@ impl<T: Real> Prepared<T> {
             k_3f7e01cf88,
             k_3f876400ed,
             k_3f87c86afa,
+            k_3f8d3f1cc2,
             k_3f8d5545ec,
             k_3f96967338,
             k_3fa2992d48,
@@ -31799,6 +33792,11 @@ impl<T: Real> Prepared<T> {
             k_4072c23a93,
             k_409207c2d0,
             k_409629a5e8,
+            k_409dc7dd46,
+            k_409dc8dd46,
+            k_409dc9dd46,
+            k_409dcadd46,
+            k_409dccdd46,
             k_40a44ff594,
             k_40a6ab745a,
             k_40a8da8046,
@@ -31806,6 +33804,7 @@ impl<T: Real> Prepared<T> {
             k_40b1942f96,
             k_40b4dc2473,
             k_40b9b0d3a1,
+            k_40bd7814d1,
             k_40c77379bb,
             k_40ca6e32e2,
             k_40d057e435,
@@ -31823,6 +33822,7 @@ impl<T: Real> Prepared<T> {
             k_410af86d31,
             k_410c79d6b7,
             k_410d9ac3b7,
+            k_410e6e735c,
             k_411519a67e,
             k_4115baff74,
             k_4117c2304d,
@@ -31882,6 +33882,7 @@ impl<T: Real> Prepared<T> {
             k_427c9b9fad,
             k_427e7698a9,
             k_42818f8be0,
+            k_4283d603a8,
             k_4297322c1b,
             k_42a16da4e8,
             k_42a33726e5,
@@ -32063,6 +34064,7 @@ impl<T: Real> Prepared<T> {
             k_462e7313ce,
             k_4636ffd85d,
             k_4637c3ad6b,
+            k_4637e05466,
             k_46392e4054,
             k_46393eabee,
             k_4650c232b7,
@@ -32370,6 +34372,7 @@ impl<T: Real> Prepared<T> {
             k_4de704b7aa,
             k_4deead9eb5,
             k_4df288bd1d,
+            k_4df8850817,
             k_4e0444b070,
             k_4e0802f7cd,
             k_4e10a6b380,
@@ -32614,6 +34617,10 @@ impl<T: Real> Prepared<T> {
             k_52f8dab023,
             k_52faa569ef,
             k_52fe94271a,
+            k_5304401e89,
+            k_5304411e89,
+            k_5304431e89,
+            k_5304471e89,
             k_53048928b5,
             k_5316eb83ba,
             k_531d34b15a,
@@ -32636,6 +34643,7 @@ impl<T: Real> Prepared<T> {
             k_539a1f09be,
             k_539ca2b4c7,
             k_53a5db1cc2,
+            k_53af721c0f,
             k_53b245842d,
             k_53b47fd103,
             k_53c235d842,
@@ -32826,6 +34834,12 @@ impl<T: Real> Prepared<T> {
             k_5741292a5d,
             k_57492eec3e,
             k_574c9580cb,
+            k_575ce5e652,
+            k_575ce6e652,
+            k_575ce7e652,
+            k_575ce8e652,
+            k_575cece652,
+            k_575cf1e652,
             k_575f4d89b6,
             k_576708aa28,
             k_577867e72e,
@@ -32974,6 +34988,7 @@ impl<T: Real> Prepared<T> {
             k_5a470ac555,
             k_5a4bbc55ba,
             k_5a4bd2df14,
+            k_5a4caae0f8,
             k_5a51a1afb9,
             k_5a5377bc12,
             k_5a5631cfeb,
@@ -32993,6 +35008,12 @@ impl<T: Real> Prepared<T> {
             k_5ac37c3d00,
             k_5ac45467bc,
             k_5ad599cc9c,
+            k_5ad8edd92c,
+            k_5ad8f6d92c,
+            k_5ad8f8d92c,
+            k_5ad8f9d92c,
+            k_5ad8fad92c,
+            k_5ad8fbd92c,
             k_5adbfc2b57,
             k_5ae2082880,
             k_5ae6e86557,
@@ -33042,6 +35063,7 @@ impl<T: Real> Prepared<T> {
             k_5c03bfc9f1,
             k_5c07862b6b,
             k_5c101be8c2,
+            k_5c111de8e9,
             k_5c139a7b5b,
             k_5c2691257c,
             k_5c26ff84fd,
@@ -33088,6 +35110,12 @@ impl<T: Real> Prepared<T> {
             k_5d35e26df4,
             k_5d38c995c2,
             k_5d41188611,
+            k_5d4218d49e,
+            k_5d421bd49e,
+            k_5d421cd49e,
+            k_5d421dd49e,
+            k_5d421ed49e,
+            k_5d4221d49e,
             k_5d4bb49e60,
             k_5d61629a6f,
             k_5d61ad179b,
@@ -33174,6 +35202,7 @@ impl<T: Real> Prepared<T> {
             k_5f382d36fa,
             k_5f3bd96891,
             k_5f44c1019f,
+            k_5f4aa876e5,
             k_5f511b607d,
             k_5f55ce7bb6,
             k_5f59bb9526,
@@ -33211,6 +35240,7 @@ impl<T: Real> Prepared<T> {
             k_5ff19d129e,
             k_5ff7d6f029,
             k_5fff2dc21c,
+            k_600198aad7,
             k_60090b80b5,
             k_6013f2355f,
             k_6017417962,
@@ -33388,12 +35418,16 @@ impl<T: Real> Prepared<T> {
             k_63912dc78e,
             k_6392e76444,
             k_6399695572,
+            k_639f967c68,
+            k_639f977c68,
+            k_639fa47c68,
             k_63a0f8a0a5,
             k_63a169ad25,
             k_63a6059774,
             k_63a903dd21,
             k_63ac459b54,
             k_63b5ea84fd,
+            k_63e509ca0c,
             k_63e6f99bbc,
             k_63fe82b0a5,
             k_63fec39dea,
@@ -33436,6 +35470,12 @@ impl<T: Real> Prepared<T> {
             k_64cb05f7ac,
             k_64ce5bad7f,
             k_64db83b73c,
+            k_64ded10da2,
+            k_64ded20da2,
+            k_64ded30da2,
+            k_64ded40da2,
+            k_64ded50da2,
+            k_64dee00da2,
             k_64e1ac487a,
             k_64e3353b7e,
             k_64e4cdd727,
@@ -33449,6 +35489,7 @@ impl<T: Real> Prepared<T> {
             k_6521739e14,
             k_65268079c4,
             k_652fb87bd5,
+            k_6533460638,
             k_6540907dce,
             k_654b3a3eed,
             k_6550de57a7,
@@ -33474,6 +35515,12 @@ impl<T: Real> Prepared<T> {
             k_659967459a,
             k_6599e757e6,
             k_659ac4fdd8,
+            k_659fd41b53,
+            k_659fd91b53,
+            k_659fdd1b53,
+            k_659fde1b53,
+            k_659fdf1b53,
+            k_659fe01b53,
             k_65a0dd5a56,
             k_65a2dbd5de,
             k_65a31a6ad7,
@@ -33533,6 +35580,12 @@ impl<T: Real> Prepared<T> {
             k_67214f5f11,
             k_672b28d3ba,
             k_6733ea8ba6,
+            k_6736d69731,
+            k_6736d79731,
+            k_6736d89731,
+            k_6736d99731,
+            k_6736da9731,
+            k_6736db9731,
             k_673d456fc2,
             k_6751b109fb,
             k_675205d12d,
@@ -33611,6 +35664,12 @@ impl<T: Real> Prepared<T> {
             k_68f4dc1c56,
             k_68f610d941,
             k_68f78b781e,
+            k_68fa902416,
+            k_68fa912416,
+            k_68fa922416,
+            k_68fa932416,
+            k_68fa952416,
+            k_68fa9e2416,
             k_68fffb0370,
             k_68fffc0370,
             k_68fffd0370,
@@ -33675,6 +35734,7 @@ impl<T: Real> Prepared<T> {
             k_6a325ff932,
             k_6a4f1b79d2,
             k_6a5a910c82,
+            k_6a5c34ec19,
             k_6a64648c66,
             k_6a6aa25799,
             k_6a6ca0e309,
@@ -33709,6 +35769,7 @@ impl<T: Real> Prepared<T> {
             k_6aed87e5fd,
             k_6aeef0126d,
             k_6af604d2f2,
+            k_6b01cee5fc,
             k_6b0797f0df,
             k_6b0f21ddd0,
             k_6b1d860206,
@@ -33753,6 +35814,11 @@ impl<T: Real> Prepared<T> {
             k_6c27df4f69,
             k_6c33cc031e,
             k_6c3ab502ed,
+            k_6c3e37b6f5,
+            k_6c3e38b6f5,
+            k_6c3e39b6f5,
+            k_6c3e3ab6f5,
+            k_6c3e3bb6f5,
             k_6c4bdc128b,
             k_6c4c41446e,
             k_6c5a97e13b,
@@ -33847,6 +35913,7 @@ impl<T: Real> Prepared<T> {
             k_6e2b64f99b,
             k_6e2da3013e,
             k_6e32d3ce99,
+            k_6e341a79a9,
             k_6e3b2da709,
             k_6e43c992b7,
             k_6e46ff2462,
@@ -33880,6 +35947,8 @@ impl<T: Real> Prepared<T> {
             k_6eca3e7490,
             k_6ed44fe8eb,
             k_6edb814147,
+            k_6edd484365,
+            k_6edd494365,
             k_6ee2bf789c,
             k_6ee3ae054d,
             k_6ee492f50a,
@@ -34039,7 +36108,13 @@ impl<T: Real> Prepared<T> {
             k_71bf6e231e,
             k_71c45de9a4,
             k_71d2adb215,
+            k_71d458f691,
+            k_71d459f691,
+            k_71d45af691,
+            k_71d45bf691,
+            k_71d45ef691,
             k_71d461a129,
+            k_71d465f691,
             k_71d7eb0dda,
             k_71d823114c,
             k_71dc2b1d0f,
@@ -34259,6 +36334,12 @@ impl<T: Real> Prepared<T> {
             k_777bc063f0,
             k_778caee829,
             k_778fe532e9,
+            k_779b6e5cf6,
+            k_779b725cf6,
+            k_779b735cf6,
+            k_779b745cf6,
+            k_779b755cf6,
+            k_779b795cf6,
             k_77a3129a3b,
             k_77a3e02774,
             k_77a768a86d,
@@ -34317,6 +36398,7 @@ impl<T: Real> Prepared<T> {
             k_78d93365a4,
             k_78e14b4377,
             k_78e3e18f8e,
+            k_78ec0ac5dd,
             k_78ee525cfd,
             k_78f070472f,
             k_78f7a89c1b,
@@ -34487,6 +36569,10 @@ impl<T: Real> Prepared<T> {
             k_7d30eb5be5,
             k_7d3446143a,
             k_7d351bc08e,
+            k_7d366c1c3b,
+            k_7d36761c3b,
+            k_7d36771c3b,
+            k_7d36791c3b,
             k_7d490d8cc8,
             k_7d51887a5e,
             k_7d518d7a5e,
@@ -35009,6 +37095,7 @@ impl<T: Real> Prepared<T> {
             k_88dc53ad85,
             k_88e61562a5,
             k_88e67c5112,
+            k_88e9e1c57c,
             k_88f72f8a84,
             k_88fdd5a13c,
             k_890312b429,
@@ -35050,6 +37137,12 @@ impl<T: Real> Prepared<T> {
             k_8a1953143e,
             k_8a2cb7e858,
             k_8a3d714d3c,
+            k_8a3ece6f2b,
+            k_8a3ed26f2b,
+            k_8a3ed36f2b,
+            k_8a3ed46f2b,
+            k_8a3ed56f2b,
+            k_8a3ed96f2b,
             k_8a4db29350,
             k_8a5261018f,
             k_8a5484475f,
@@ -35077,6 +37170,7 @@ impl<T: Real> Prepared<T> {
             k_8ac61c88dc,
             k_8ad45ee788,
             k_8ad48da548,
+            k_8ad85435e5,
             k_8adfb8a1cf,
             k_8aedcd0a46,
             k_8af4c1a040,
@@ -35136,6 +37230,12 @@ impl<T: Real> Prepared<T> {
             k_8c0e532941,
             k_8c12f52af7,
             k_8c14595f56,
+            k_8c156f7270,
+            k_8c15717270,
+            k_8c15727270,
+            k_8c15737270,
+            k_8c15747270,
+            k_8c15767270,
             k_8c1870f1b6,
             k_8c2028f00f,
             k_8c34c88e4a,
@@ -35362,6 +37462,7 @@ impl<T: Real> Prepared<T> {
             k_90e4d89dda,
             k_90e6a22093,
             k_90e85e154e,
+            k_90ed428cd7,
             k_90f85703b1,
             k_9101be808c,
             k_9101dcce3d,
@@ -35434,6 +37535,12 @@ impl<T: Real> Prepared<T> {
             k_926234ac4d,
             k_9273b53779,
             k_927d2f0c0e,
+            k_927f99d8d6,
+            k_927f9ad8d6,
+            k_927f9bd8d6,
+            k_927f9cd8d6,
+            k_927f9dd8d6,
+            k_927f9ed8d6,
             k_928dec0cf9,
             k_928f4ea967,
             k_92942f48e0,
@@ -35581,6 +37688,10 @@ impl<T: Real> Prepared<T> {
             k_95a6fcf20a,
             k_95a811e614,
             k_95b1442c4e,
+            k_95b1c62ee3,
+            k_95b1c72ee3,
+            k_95b1c82ee3,
+            k_95b1cd2ee3,
             k_95b6ff9058,
             k_95c383a4d6,
             k_95c7d497b5,
@@ -35637,11 +37748,18 @@ impl<T: Real> Prepared<T> {
             k_9715c40eca,
             k_9715ca0eca,
             k_9715cb0eca,
+            k_972420b7c3,
             k_97263796bd,
             k_97264096bd,
             k_9738446d8c,
             k_9740d2eb90,
             k_9743bd8115,
+            k_97445e025b,
+            k_974465025b,
+            k_974468025b,
+            k_974469025b,
+            k_97446a025b,
+            k_97446b025b,
             k_9744935789,
             k_974bb3a085,
             k_9751aed636,
@@ -35878,12 +37996,14 @@ impl<T: Real> Prepared<T> {
             k_9cbd5016e9,
             k_9cdf08e4a6,
             k_9ce155254e,
+            k_9ce1d18d55,
             k_9ce4b80e1a,
             k_9cf0f9d462,
             k_9d03b4b015,
             k_9d0d029147,
             k_9d0d0907f6,
             k_9d11e497c9,
+            k_9d1bbea837,
             k_9d1d3a43c7,
             k_9d1ed203b2,
             k_9d22695754,
@@ -36164,6 +38284,7 @@ impl<T: Real> Prepared<T> {
             k_a35bb55239,
             k_a3615b1cec,
             k_a363df7494,
+            k_a3647c4b00,
             k_a3652b37a6,
             k_a36b053717,
             k_a36f8056d8,
@@ -36182,6 +38303,12 @@ impl<T: Real> Prepared<T> {
             k_a3decc96cb,
             k_a3e212a7b7,
             k_a3e3ba8292,
+            k_a3e79c6b13,
+            k_a3e79d6b13,
+            k_a3e79e6b13,
+            k_a3e79f6b13,
+            k_a3e7a06b13,
+            k_a3e7ab6b13,
             k_a3e9174f43,
             k_a3f51f8265,
             k_a3f93b8284,
@@ -36255,6 +38382,7 @@ impl<T: Real> Prepared<T> {
             k_a57569d6b8,
             k_a5756cd6b8,
             k_a57573d6b8,
+            k_a57a481143,
             k_a57efde10c,
             k_a58251a1c9,
             k_a5866caf1d,
@@ -36442,6 +38570,12 @@ impl<T: Real> Prepared<T> {
             k_a9ea892cc9,
             k_a9ee9df062,
             k_a9f50ee365,
+            k_a9f52b44fc,
+            k_a9f52c44fc,
+            k_a9f52d44fc,
+            k_a9f52e44fc,
+            k_a9f52f44fc,
+            k_a9f53044fc,
             k_a9ffbb0902,
             k_aa05ff8b1e,
             k_aa0dd07922,
@@ -36524,6 +38658,12 @@ impl<T: Real> Prepared<T> {
             k_ab7975653b,
             k_ab7976653b,
             k_ab7977653b,
+            k_ab7b9d0d1c,
+            k_ab7b9e0d1c,
+            k_ab7b9f0d1c,
+            k_ab7ba00d1c,
+            k_ab7ba30d1c,
+            k_ab7baa0d1c,
             k_ab7bf67363,
             k_ab84615d91,
             k_ab876d30b5,
@@ -36556,6 +38696,12 @@ impl<T: Real> Prepared<T> {
             k_ac2f72ebed,
             k_ac3be5c5e5,
             k_ac4216c219,
+            k_ac44f88863,
+            k_ac44fa8863,
+            k_ac44fb8863,
+            k_ac44fc8863,
+            k_ac44fd8863,
+            k_ac44ff8863,
             k_ac4bbf7363,
             k_ac4de3f96d,
             k_ac4e63c88e,
@@ -36568,6 +38714,7 @@ impl<T: Real> Prepared<T> {
             k_ac86cb3b3f,
             k_ac8f93a892,
             k_ac966d0f04,
+            k_ac9e9a7777,
             k_aca010a2fc,
             k_acaba4e9b9,
             k_acaeba3bb5,
@@ -36612,6 +38759,12 @@ impl<T: Real> Prepared<T> {
             k_adc8d00794,
             k_adce75660f,
             k_add30ed8ce,
+            k_addcb2737e,
+            k_addcb6737e,
+            k_addcb7737e,
+            k_addcb8737e,
+            k_addcb9737e,
+            k_addcbd737e,
             k_adf9921ce2,
             k_adfadf471b,
             k_adfede41b8,
@@ -36761,6 +38914,7 @@ impl<T: Real> Prepared<T> {
             k_b1074a58e4,
             k_b1080d6563,
             k_b10bcb640b,
+            k_b1189d3b26,
             k_b118d79969,
             k_b119a00c04,
             k_b1214744fb,
@@ -36911,6 +39065,11 @@ impl<T: Real> Prepared<T> {
             k_b408d286aa,
             k_b409a9408e,
             k_b4112ebe26,
+            k_b4115c6d12,
+            k_b411666d12,
+            k_b411676d12,
+            k_b411686d12,
+            k_b411696d12,
             k_b4208c9be4,
             k_b426d3a3e5,
             k_b4380c2040,
@@ -37210,6 +39369,12 @@ impl<T: Real> Prepared<T> {
             k_ba3fdb479c,
             k_ba4022b846,
             k_ba4c891345,
+            k_ba53c7b857,
+            k_ba53c8b857,
+            k_ba53c9b857,
+            k_ba53cab857,
+            k_ba53cbb857,
+            k_ba53d6b857,
             k_ba56a25ebd,
             k_ba5e7efa8f,
             k_ba6099f212,
@@ -37308,6 +39473,7 @@ impl<T: Real> Prepared<T> {
             k_bc461886ba,
             k_bc461986ba,
             k_bc4ea5c26d,
+            k_bc5612552c,
             k_bc5613d1ad,
             k_bc5ceebcc9,
             k_bc5cefbcc9,
@@ -37382,6 +39548,7 @@ impl<T: Real> Prepared<T> {
             k_bd7c6b83ee,
             k_bd7c6c83ee,
             k_bd7c7683ee,
+            k_bd83dc1c79,
             k_bd8816876e,
             k_bd886bee2f,
             k_bd891d3e2f,
@@ -37448,6 +39615,7 @@ impl<T: Real> Prepared<T> {
             k_be8aa91207,
             k_be96741868,
             k_be96e59cf6,
+            k_be9c746199,
             k_bea5afea2a,
             k_beb1f3b439,
             k_beb22ed281,
@@ -37471,6 +39639,12 @@ impl<T: Real> Prepared<T> {
             k_bf3eb1cbc9,
             k_bf3ecbe881,
             k_bf49968809,
+            k_bf4b72373c,
+            k_bf4b77373c,
+            k_bf4b7b373c,
+            k_bf4b7c373c,
+            k_bf4b7d373c,
+            k_bf4b7e373c,
             k_bf5283a7f9,
             k_bf5f7d9282,
             k_bf661a5b37,
@@ -37481,6 +39655,7 @@ impl<T: Real> Prepared<T> {
             k_bf6f5e0e10,
             k_bf7e270461,
             k_bf90472f00,
+            k_bf96d479d8,
             k_bf98382e06,
             k_bf9c2043d1,
             k_bfaa6d3275,
@@ -37575,6 +39750,7 @@ impl<T: Real> Prepared<T> {
             k_c1ba39a735,
             k_c1be1e3a4f,
             k_c1c3c18969,
+            k_c1c5c6caf5,
             k_c1c7a72353,
             k_c1d139ebd1,
             k_c1d3a97da1,
@@ -37832,6 +40008,7 @@ impl<T: Real> Prepared<T> {
             k_c7a7f63fbf,
             k_c7ba6aaa89,
             k_c7c86c3066,
+            k_c7d0be12b8,
             k_c7d96a40de,
             k_c7da0162eb,
             k_c7df54b67e,
@@ -37851,6 +40028,12 @@ impl<T: Real> Prepared<T> {
             k_c83a573deb,
             k_c83a583deb,
             k_c83e02c913,
+            k_c84540ec11,
+            k_c84541ec11,
+            k_c84542ec11,
+            k_c84543ec11,
+            k_c84544ec11,
+            k_c8454fec11,
             k_c84974bca6,
             k_c851a1fd6c,
             k_c85dfa7e2d,
@@ -37931,6 +40114,7 @@ impl<T: Real> Prepared<T> {
             k_ca3bf7aeec,
             k_ca405fc82f,
             k_ca43992705,
+            k_ca48a0bf4f,
             k_ca4d613a4b,
             k_ca4ef266d6,
             k_ca520e876c,
@@ -38122,6 +40306,7 @@ impl<T: Real> Prepared<T> {
             k_cdf87368d5,
             k_ce01f6ceae,
             k_ce028f749c,
+            k_ce06ebf7bd,
             k_ce076f4588,
             k_ce097e1d89,
             k_ce098bd516,
@@ -38174,11 +40359,18 @@ impl<T: Real> Prepared<T> {
             k_cf06641b10,
             k_cf0c69c4b6,
             k_cf111828d9,
+            k_cf11359ca0,
+            k_cf11399ca0,
+            k_cf113a9ca0,
+            k_cf113b9ca0,
+            k_cf113c9ca0,
+            k_cf11409ca0,
             k_cf1a7206bc,
             k_cf1db5e33d,
             k_cf1f7feeb4,
             k_cf2862ad59,
             k_cf30cb7de2,
+            k_cf33f712bc,
             k_cf3cf14884,
             k_cf3cf44884,
             k_cf3cf64884,
@@ -38192,6 +40384,10 @@ impl<T: Real> Prepared<T> {
             k_cf5fbe1027,
             k_cf64e264ea,
             k_cf64fb6c5d,
+            k_cf6b891729,
+            k_cf6b8b1729,
+            k_cf6b8c1729,
+            k_cf6b961729,
             k_cf6c64541b,
             k_cf71f1f85c,
             k_cf7dd3fdf2,
@@ -38285,6 +40481,11 @@ impl<T: Real> Prepared<T> {
             k_d1b39a560e,
             k_d1b5f461c7,
             k_d1ba315f2f,
+            k_d1be217e0f,
+            k_d1be257e0f,
+            k_d1be267e0f,
+            k_d1be277e0f,
+            k_d1be287e0f,
             k_d1c27f0282,
             k_d1d17ff404,
             k_d1d4453588,
@@ -38317,6 +40518,12 @@ impl<T: Real> Prepared<T> {
             k_d24dfdb2ee,
             k_d261bfc988,
             k_d2683e73d0,
+            k_d26a3ef2e6,
+            k_d26a41f2e6,
+            k_d26a42f2e6,
+            k_d26a43f2e6,
+            k_d26a44f2e6,
+            k_d26a47f2e6,
             k_d26d899153,
             k_d2730d810b,
             k_d27371b2d0,
@@ -38352,9 +40559,13 @@ impl<T: Real> Prepared<T> {
             k_d333c2796a,
             k_d357e34cbf,
             k_d3684b8dfa,
+            k_d368dca297,
             k_d369aea374,
             k_d36f6ed9f3,
             k_d36fed7a88,
+            k_d371df320c,
+            k_d371e8320c,
+            k_d371e9320c,
             k_d3747d6510,
             k_d38371205f,
             k_d384987c3a,
@@ -38468,6 +40679,7 @@ impl<T: Real> Prepared<T> {
             k_d5f034d49c,
             k_d5f6a91a70,
             k_d5fa22e45c,
+            k_d5fd27f1af,
             k_d6022ceb27,
             k_d6149977ee,
             k_d614ab96f2,
@@ -38556,7 +40768,11 @@ impl<T: Real> Prepared<T> {
             k_d7ec88aeeb,
             k_d7f8bc430e,
             k_d7f8bd430e,
+            k_d7f8c459d9,
+            k_d7f8c659d9,
             k_d7f8c7430e,
+            k_d7f8c759d9,
+            k_d7f8c959d9,
             k_d807fa4a38,
             k_d80841bf63,
             k_d80842bf63,
@@ -38636,6 +40852,7 @@ impl<T: Real> Prepared<T> {
             k_d9de3667da,
             k_d9e0d272e9,
             k_d9e203866d,
+            k_d9e22412c2,
             k_d9e3f82e6d,
             k_d9eb3327ea,
             k_d9f300c029,
@@ -38907,6 +41124,10 @@ impl<T: Real> Prepared<T> {
             k_e0092e8c9c,
             k_e012f04ee0,
             k_e01acc7f02,
+            k_e020d64388,
+            k_e020d84388,
+            k_e020d94388,
+            k_e020db4388,
             k_e025835ad8,
             k_e031d7173b,
             k_e0383c1bdd,
@@ -38949,6 +41170,7 @@ impl<T: Real> Prepared<T> {
             k_e1173573c0,
             k_e1194387d6,
             k_e121c59a60,
+            k_e12a4d12c6,
             k_e1316c88f8,
             k_e138d48de0,
             k_e13d2f506d,
@@ -39020,6 +41242,10 @@ impl<T: Real> Prepared<T> {
             k_e2906ace47,
             k_e2922d2bf1,
             k_e294bb57b7,
+            k_e296e88867,
+            k_e296ea8867,
+            k_e296eb8867,
+            k_e296ed8867,
             k_e29de2d0a8,
             k_e29ee3a611,
             k_e2a0ee456a,
@@ -39255,6 +41481,8 @@ impl<T: Real> Prepared<T> {
             k_e772c3c18b,
             k_e7766d7458,
             k_e778be6bbd,
+            k_e79fb363f2,
+            k_e79fb463f2,
             k_e7a66c54e1,
             k_e7b6c2620d,
             k_e7b6c5620d,
@@ -39294,6 +41522,7 @@ impl<T: Real> Prepared<T> {
             k_e8cc2ab789,
             k_e8d78dd319,
             k_e8d870733c,
+            k_e8f1d893bd,
             k_e8f27b0358,
             k_e8fc7d1b80,
             k_e9090d1567,
@@ -39344,6 +41573,12 @@ impl<T: Real> Prepared<T> {
             k_ea45958062,
             k_ea494d2ecb,
             k_ea50157945,
+            k_ea53494dcc,
+            k_ea534b4dcc,
+            k_ea534c4dcc,
+            k_ea534d4dcc,
+            k_ea534e4dcc,
+            k_ea53504dcc,
             k_ea556beec5,
             k_ea5fbfc73e,
             k_ea6bbfb3c4,
@@ -39381,8 +41616,10 @@ impl<T: Real> Prepared<T> {
             k_eb14347daf,
             k_eb325c26e5,
             k_eb36d2112a,
+            k_eb509e625d,
             k_eb5b894048,
             k_eb62bdae09,
+            k_eb69de3ec0,
             k_eb6f46a249,
             k_eb71df5829,
             k_eb86913f9d,
@@ -39424,6 +41661,7 @@ impl<T: Real> Prepared<T> {
             k_ec62901fbe,
             k_ec631b6ac9,
             k_ec72075ab6,
+            k_ec72a3a865,
             k_ec74b136a5,
             k_ec7a121b7f,
             k_ec7b4ed5da,
@@ -39438,6 +41676,12 @@ impl<T: Real> Prepared<T> {
             k_ecb57fd571,
             k_ecb580d571,
             k_ecbcc6884d,
+            k_ecc58672f7,
+            k_ecc58a72f7,
+            k_ecc58b72f7,
+            k_ecc58c72f7,
+            k_ecc58d72f7,
+            k_ecc59172f7,
             k_ecc6457647,
             k_ecc786ba6c,
             k_ecc84a75f5,
@@ -39568,6 +41812,10 @@ impl<T: Real> Prepared<T> {
             k_effbd563c3,
             k_f0111f1745,
             k_f012f97c48,
+            k_f0151ccf37,
+            k_f01529cf37,
+            k_f0152acf37,
+            k_f0152bcf37,
             k_f01cdfc284,
             k_f02511b46a,
             k_f025c14170,
@@ -39614,6 +41862,12 @@ impl<T: Real> Prepared<T> {
             k_f116047ded,
             k_f11fda3b15,
             k_f123f6342c,
+            k_f12d6d8d91,
+            k_f12d6e8d91,
+            k_f12d6f8d91,
+            k_f12d708d91,
+            k_f12d728d91,
+            k_f12d7b8d91,
             k_f1334615f7,
             k_f145d27d8a,
             k_f145e5a2f3,
@@ -39632,6 +41886,12 @@ impl<T: Real> Prepared<T> {
             k_f19d38dc8d,
             k_f1a5d41b94,
             k_f1ab0e3559,
+            k_f1ab21e7c8,
+            k_f1ab2ce7c8,
+            k_f1ab2de7c8,
+            k_f1ab2ee7c8,
+            k_f1ab2fe7c8,
+            k_f1ab30e7c8,
             k_f1af14651c,
             k_f1b418f11a,
             k_f1b5272bd4,
@@ -39673,11 +41933,14 @@ impl<T: Real> Prepared<T> {
             k_f2965bd3ee,
             k_f2965ed3ee,
             k_f29665d3ee,
+            k_f298cb6260,
             k_f29ef41453,
             k_f2a10bf3b4,
             k_f2a24bc1d1,
             k_f2accf0b2a,
+            k_f2b1eb3ec4,
             k_f2b348ee19,
+            k_f2bb614b2d,
             k_f2cdc408d1,
             k_f2d5fb9113,
             k_f2d6964abd,
@@ -39732,6 +41995,7 @@ impl<T: Real> Prepared<T> {
             k_f3ce13a906,
             k_f3ce8958c0,
             k_f3d16ec568,
+            k_f3d5bca868,
             k_f3e8017546,
             k_f3f6cba537,
             k_f4074546b6,
@@ -39770,6 +42034,7 @@ impl<T: Real> Prepared<T> {
             k_f4db6e0934,
             k_f4de0ae233,
             k_f4e4102d58,
+            k_f4f0ad158e,
             k_f5064bf4bd,
             k_f5066fe995,
             k_f511bb72a9,
@@ -39833,6 +42098,11 @@ impl<T: Real> Prepared<T> {
             k_f6427aedd2,
             k_f64ec52a34,
             k_f653ebf579,
+            k_f65622323c,
+            k_f65623323c,
+            k_f65624323c,
+            k_f65625323c,
+            k_f65627323c,
             k_f656cd2a39,
             k_f65d1a7d03,
             k_f664b12718,
@@ -39847,6 +42117,7 @@ impl<T: Real> Prepared<T> {
             k_f68ac15c0e,
             k_f691c09c70,
             k_f691faa711,
+            k_f697b3ee5e,
             k_f69c05683b,
             k_f69e8528a9,
             k_f69f5e54e1,
@@ -39995,6 +42266,7 @@ impl<T: Real> Prepared<T> {
             k_f9e01704fd,
             k_f9e01b04fd,
             k_f9e02004fd,
+            k_f9e0f46264,
             k_f9e93fe8d0,
             k_f9eb55ae80,
             k_f9f086f221,
@@ -40002,6 +42274,8 @@ impl<T: Real> Prepared<T> {
             k_f9f5584d4d,
             k_f9f7e70195,
             k_fa090a7cbd,
+            k_fa15243ec8,
+            k_fa1e7a4b31,
             k_fa210a5c69,
             k_fa2a60c523,
             k_fa2a62c523,
@@ -40027,6 +42301,7 @@ impl<T: Real> Prepared<T> {
             k_fa738f81dc,
             k_fa74f4cddc,
             k_fa76f1e6a7,
+            k_fa83c012d4,
             k_fa874373fe,
             k_fa874573fe,
             k_fa874673fe,
@@ -40199,6 +42474,13 @@ impl<T: Real> Prepared<T> {
             k_fe755e5b7c,
             k_fe755f5b7c,
             k_fe7d219df6,
+            k_fe83e9a86f,
+            k_fe870d9fed,
+            k_fe87119fed,
+            k_fe87129fed,
+            k_fe87139fed,
+            k_fe87149fed,
+            k_fe87189fed,
             k_fe8b24f537,
             k_fe8bc424e5,
             k_fe96017ac4,
@@ -40325,7 +42607,7 @@ impl<T: Real> Prepared<T> {
 ///- `52`: f[7] (equation of xi7)
 ///- `53`: f[8] (equation of xi8)
 ///
-///Total ops: 2942 per call (1551 hoisted to `Prepared::new`; 28639 in the expression trees before elimination).
+///Total ops: 2942 per call (1539 hoisted to `Prepared::new`; 28639 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -42625,7 +44907,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 1343 per call (1446 hoisted to `Prepared::new`; 12384 in the expression trees before elimination).
+///Total ops: 1343 per call (1432 hoisted to `Prepared::new`; 12384 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -43734,7 +46016,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 1463 per call (1426 hoisted to `Prepared::new`; 12369 in the expression trees before elimination).
+///Total ops: 1463 per call (1416 hoisted to `Prepared::new`; 12369 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -45023,7 +47305,7 @@ pub fn forces<T: Real>(
 ///- `43`: K[7][8] = d2V/dxi7dxi8
 ///- `44`: K[8][8] = d2V/dxi8dxi8
 ///
-///Total ops: 1187 per call (1068 hoisted to `Prepared::new`; 12392 in the expression trees before elimination).
+///Total ops: 1187 per call (1065 hoisted to `Prepared::new`; 12392 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -46092,7 +48374,7 @@ pub fn stiffness<T: Real>(
 ///- `43`: C[7][8]
 ///- `44`: C[8][8]
 ///
-///Total ops: 10 per call (218 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
+///Total ops: 10 per call (217 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -46174,7 +48456,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 175 per call (107 hoisted to `Prepared::new`; 664 in the expression trees before elimination).
+///Total ops: 175 per call (105 hoisted to `Prepared::new`; 664 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -46361,6 +48643,535 @@ pub fn outputs<T: Real>(
         t_b87949da6e,
     ]
 }
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
+///- `9`: cylinder_force
+///
+///Total ops: 76 per call (160 hoisted to `Prepared::new`; 593 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 10] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let xi6 = q[6];
+    let xi7 = q[7];
+    let xi8 = q[8];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_182e6509fe = pre.k_78ec0ac5dd * xi0;
+    let t_1c5ba4d2e9 = dxi0 * pre.k_1a90aecf12;
+    let t_3c8c4144b8 = pre.k_0643902347 * xi1;
+    let t_d6000ec042 = dxi1 * pre.k_40bd7814d1;
+    let t_8aa8adf1e9 = t_182e6509fe + t_1c5ba4d2e9 + t_3c8c4144b8 + t_d6000ec042;
+    let t_7cd5f6177a = contact_a * t_8aa8adf1e9;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_953dabd85f = dxi0 * pre.k_6a5c34ec19;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_db88035b16 = dxi1 * pre.k_bf96d479d8;
+    let t_b36a58760f = t_2e68d3eec3 + t_953dabd85f + t_bb6126351b + t_db88035b16;
+    let t_688193caa1 = contact_d * t_b36a58760f;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
+    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
+    let t_446a4429a9 = pre.k_5d421cd49e * xi7;
+    let t_6abab6a1c8 = pre.k_5d421bd49e * xi6;
+    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
+    let t_e84a27c7ae = pre.k_5d4221d49e * xi8;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_73bd8ad394 = t_0ee6b0cd89 + t_446a4429a9 + t_6abab6a1c8 + t_c0ffc4112b
+        + t_e84a27c7ae + t_fa6cbe8c47;
+    let t_058ac45974 = pre.k_ba53d6b857 * xi8;
+    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
+    let t_8d03741065 = pre.k_ba53c8b857 * xi6;
+    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
+    let t_e3f82dbf6f = pre.k_ba53c7b857 * xi7;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_99228f8002 = t_058ac45974 + t_1148ec46ba + t_8d03741065 + t_d4b55c955d
+        + t_e3f82dbf6f + t_f1020ff8b8;
+    let t_2e438f408a = pre.k_97446b025b * xi5;
+    let t_40cbabba19 = pre.k_974468025b * xi6;
+    let t_691ce00b0a = pre.k_97446a025b * xi4;
+    let t_c2bbd7aad9 = pre.k_974469025b * xi7;
+    let t_f39d54d485 = pre.k_97445e025b * xi8;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    let t_fdf7d13dae = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_c2bbd7aad9
+        + t_f39d54d485 + t_fc7620161a;
+    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
+    let t_0ca14deafc = pre.k_7d36771c3b * xi7;
+    let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
+    let t_6cd6c1d989 = pre.k_7d366c1c3b * xi8;
+    let t_48773fb827 = t_007aeb9e2c + t_0ca14deafc + t_5e23a527e0 + t_6cd6c1d989;
+    let t_01a375bacc = pre.k_d7f8c959d9 * xi8;
+    let t_127435e17c = pre.k_d7f8c659d9 * xi7;
+    let t_1a52d9afce = pre.k_d7f8c759d9 * xi6;
+    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
+    let t_19ac7cc9e5 = t_01a375bacc + t_127435e17c + t_1a52d9afce + t_30dbd71ed6;
+    let t_1163d11c5b = pre.k_f65625323c * xi6;
+    let t_37788ab023 = pre.k_f65623323c * xi4;
+    let t_6beb585f50 = pre.k_f65627323c * xi8;
+    let t_bc7207f146 = pre.k_f65622323c * xi5;
+    let t_d1a521ece7 = pre.k_f65624323c * xi7;
+    let t_029cce8005 = t_1163d11c5b + t_37788ab023 + t_6beb585f50 + t_bc7207f146
+        + t_d1a521ece7;
+    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    [
+        t_7cd5f6177a,
+        t_688193caa1,
+        t_1b92fdf2a4,
+        t_73bd8ad394,
+        t_99228f8002,
+        t_fdf7d13dae,
+        t_48773fb827,
+        t_19ac7cc9e5,
+        t_029cce8005,
+        t_ee1de1aaed,
+    ]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_shear_force_at_pivot
+///- `7`: d/dt ramp_shear_force_below_support
+///- `8`: d/dt ramp_shear_force_above_support
+///- `9`: d/dt cylinder_force
+///
+///Total ops: 76 per call (160 hoisted to `Prepared::new`; 593 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 10] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let dxi5 = v[5];
+    let dxi6 = v[6];
+    let dxi7 = v[7];
+    let dxi8 = v[8];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let a0 = a[0];
+    let a1 = a[1];
+    let t_1a3318d8be = dxi0 * pre.k_d368dca297;
+    let t_3026796a7a = a0 * pre.k_6edd494365;
+    let t_823aab4e42 = dxi1 * pre.k_be9c746199;
+    let t_d850486fc3 = a1 * pre.k_6edd484365;
+    let t_5356640638 = t_1a3318d8be + t_3026796a7a + t_823aab4e42 + t_d850486fc3;
+    let t_0edc3e2003 = contact_a * t_5356640638;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_42b1683962 = a1 * pre.k_e79fb363f2;
+    let t_7fa50495af = a0 * pre.k_e79fb463f2;
+    let t_7a976db992 = t_0edc2e8166 + t_41a068838a + t_42b1683962 + t_7fa50495af;
+    let t_acef1afb4d = contact_d * t_7a976db992;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
+    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
+    let t_b9732ada6f = dxi7 * pre.k_0aaaecfcf8;
+    let t_bc3d39c880 = dxi6 * pre.k_0aaaedfcf8;
+    let t_c6e39f41f8 = dxi8 * pre.k_0aaaf3fcf8;
+    let t_8ae32087a9 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d + t_b9732ada6f
+        + t_bc3d39c880 + t_c6e39f41f8;
+    let t_779193bf41 = dxi7 * pre.k_8a3ed56f2b;
+    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
+    let t_c05cf41444 = dxi6 * pre.k_8a3ed46f2b;
+    let t_ef5bed0b58 = dxi8 * pre.k_8a3ece6f2b;
+    let t_c3b076ecac = t_779193bf41 + t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5
+        + t_c05cf41444 + t_ef5bed0b58;
+    let t_2546f6346f = dxi6 * pre.k_0f0892ee7d;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    let t_5030cc3b27 = dxi8 * pre.k_0f0898ee7d;
+    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
+    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
+    let t_dc0d441a94 = dxi7 * pre.k_0f0891ee7d;
+    let t_afa0e8371a = t_2546f6346f + t_4c94ff2e1c + t_5030cc3b27 + t_749d756a72
+        + t_a089d9086a + t_dc0d441a94;
+    let t_03497074ea = dxi5 * pre.k_cf6b891729;
+    let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
+    let t_505982df1d = dxi8 * pre.k_cf6b961729;
+    let t_f770081a46 = dxi7 * pre.k_cf6b8b1729;
+    let t_4584d3cc52 = t_03497074ea + t_39a161ed78 + t_505982df1d + t_f770081a46;
+    let t_491c5a8c09 = dxi6 * pre.k_e296ea8867;
+    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
+    let t_ab301c9ed0 = dxi7 * pre.k_e296eb8867;
+    let t_e6f3b99e55 = dxi8 * pre.k_e296e88867;
+    let t_d7c712b27b = t_491c5a8c09 + t_8441c3fc88 + t_ab301c9ed0 + t_e6f3b99e55;
+    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
+    let t_507e3e8868 = dxi8 * pre.k_b4115c6d12;
+    let t_8911fb8f0a = dxi7 * pre.k_b411676d12;
+    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
+    let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
+    let t_4a4e3d3be5 = t_3bc7b321b2 + t_507e3e8868 + t_8911fb8f0a + t_ec8517d277
+        + t_ee9d2daf79;
+    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    [
+        t_0edc3e2003,
+        t_acef1afb4d,
+        t_dded330566,
+        t_8ae32087a9,
+        t_c3b076ecac,
+        t_afa0e8371a,
+        t_4584d3cc52,
+        t_d7c712b27b,
+        t_4a4e3d3be5,
+        t_f705514ebd,
+    ]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 242 per call (689 hoisted to `Prepared::new`; 2575 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let xi6 = q[6];
+    let xi7 = q[7];
+    let xi8 = q[8];
+    let t_0432c15587 = pre.k_a9f52b44fc * xi8;
+    let t_18d2a1755e = pre.k_a9f52c44fc * xi7;
+    let t_5cb020be3b = pre.k_a9f52d44fc * xi6;
+    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
+    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_227cbb115a = t_0432c15587 + t_18d2a1755e + t_5cb020be3b + t_c00475d0b8
+        + t_cf3a34a9af + t_d519c4bc8d;
+    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_2b30f90d6b = pre.k_f1ab21e7c8 * xi8;
+    let t_8415bf8735 = pre.k_f1ab30e7c8 * xi7;
+    let t_b018f89da4 = pre.k_f1ab2fe7c8 * xi6;
+    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
+    let t_e80068ab55 = t_0b5c569022 + t_1e6c678dd5 + t_2b30f90d6b + t_8415bf8735
+        + t_b018f89da4 + t_eb8b50aa17;
+    let t_0e056ce51d = pre.k_ac44ff8863 * xi8;
+    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
+    let t_dd8f3d08e1 = pre.k_ac44fc8863 * xi7;
+    let t_e683d2b0c1 = pre.k_ac44fd8863 * xi6;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
+    let t_98e4db781a = t_0e056ce51d + t_44ed47d3ff + t_dd8f3d08e1 + t_e683d2b0c1
+        + t_e844a24b05 + t_ea9b564bc8;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_38ed30c7f9 = pre.k_d26a41f2e6 * xi6;
+    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
+    let t_a81949eea9 = pre.k_d26a47f2e6 * xi8;
+    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
+    let t_ed70f382c8 = pre.k_d26a42f2e6 * xi7;
+    let t_df31d47b7a = t_20c78c1e0c + t_38ed30c7f9 + t_8fc28d1ce3 + t_a81949eea9
+        + t_c0e666dd8b + t_ed70f382c8;
+    let t_298a0d2c4c = pre.k_779b735cf6 * xi6;
+    let t_6a104630ef = pre.k_779b725cf6 * xi7;
+    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
+    let t_de58d269ee = pre.k_779b795cf6 * xi8;
+    let t_6857863712 = t_298a0d2c4c + t_6a104630ef + t_86c9d5b719 + t_abffb0b85d
+        + t_dd79fd8190 + t_de58d269ee;
+    let t_02359f4ddc = pre.k_15fc9f0c13 * xi8;
+    let t_86b98f72e7 = pre.k_15fca60c13 * xi7;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
+    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
+    let t_f481c5dd4c = pre.k_15fca50c13 * xi6;
+    let t_9b854847af = t_02359f4ddc + t_86b98f72e7 + t_89cf42c479 + t_d67a06fa94
+        + t_f4417cff39 + t_f481c5dd4c;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
+    let t_32e806e0a3 = pre.k_71d45af691 * xi7;
+    let t_7a333276ff = pre.k_71d45bf691 * xi6;
+    let t_90b116b188 = pre.k_71d459f691 * xi4;
+    let t_bc5753145d = pre.k_71d465f691 * xi8;
+    let t_08f4f2087f = t_0d5e288f57 + t_0fe4f15d94 + t_32e806e0a3 + t_7a333276ff
+        + t_90b116b188 + t_bc5753145d;
+    let t_2a517d1e5b = pre.k_f12d6d8d91 * xi6;
+    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
+    let t_51a2cc3d2e = pre.k_f12d6e8d91 * xi7;
+    let t_6902602df4 = pre.k_f12d7b8d91 * xi8;
+    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_efad23b7b0 = t_2a517d1e5b + t_2e44412a77 + t_51a2cc3d2e + t_6902602df4
+        + t_9f8798b6b9 + t_dbee9a58ad;
+    let t_190b26c84b = pre.k_64ded10da2 * xi7;
+    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
+    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_b23bc59989 = pre.k_64dee00da2 * xi8;
+    let t_b917c9994e = pre.k_64ded20da2 * xi6;
+    let t_8c392abcdd = t_190b26c84b + t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41
+        + t_b23bc59989 + t_b917c9994e;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
+    let t_88c2c70463 = pre.k_282e0e39c0 * xi6;
+    let t_944711a850 = pre.k_282e1039c0 * xi8;
+    let t_d8ef4a4113 = pre.k_282e0f39c0 * xi7;
+    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
+    let t_1337b8eeec = t_2948086b4b + t_3aa2b691d6 + t_88c2c70463 + t_944711a850
+        + t_d8ef4a4113 + t_e3821419bd;
+    let t_34e2c4573b = pre.k_fe870d9fed * xi8;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_95164ac3ec = pre.k_fe87149fed * xi7;
+    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
+    let t_e59d328b6b = pre.k_fe87129fed * xi5;
+    let t_f430f1dced = pre.k_fe87139fed * xi6;
+    let t_e036d341b8 = t_34e2c4573b + t_84a277091c + t_95164ac3ec + t_a5bd42b05c
+        + t_e59d328b6b + t_f430f1dced;
+    let t_0ab23765c6 = pre.k_addcb7737e * xi6;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_36ab9e308c = pre.k_addcb9737e * xi4;
+    let t_43d7696aeb = pre.k_addcbd737e * xi8;
+    let t_6151899f68 = pre.k_addcb8737e * xi5;
+    let t_9a3621e06b = pre.k_addcb6737e * xi7;
+    let t_6db1ca4588 = t_0ab23765c6 + t_159228a50b + t_36ab9e308c + t_43d7696aeb
+        + t_6151899f68 + t_9a3621e06b;
+    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
+    let t_3c26d815e6 = pre.k_2782e472b6 * xi6;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_69f5be1a0c = pre.k_2782e572b6 * xi7;
+    let t_768f46e49e = pre.k_2782e672b6 * xi4;
+    let t_9c5eb341ca = pre.k_2782f272b6 * xi8;
+    let t_53fcb46017 = t_04c7d4b96c + t_3c26d815e6 + t_51fac20eef + t_69f5be1a0c
+        + t_768f46e49e + t_9c5eb341ca;
+    let t_1948c4d2ad = pre.k_ab7b9f0d1c * xi7;
+    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
+    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
+    let t_94fac35a05 = pre.k_ab7ba00d1c * xi6;
+    let t_b668783097 = pre.k_ab7baa0d1c * xi8;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_3dbd4745b6 = t_1948c4d2ad + t_2916b873e1 + t_6bc31f6d6b + t_94fac35a05
+        + t_b668783097 + t_d55c126845;
+    let t_0f22b2b876 = pre.k_25fe7d5489 * xi7;
+    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
+    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_b4dd17c3f1 = pre.k_25fe7c5489 * xi6;
+    let t_c62aa4910d = pre.k_25fe6e5489 * xi8;
+    let t_f81c0e7a82 = t_0f22b2b876 + t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef
+        + t_b4dd17c3f1 + t_c62aa4910d;
+    let t_2096ad977a = pre.k_927f9bd8d6 * xi6;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
+    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
+    let t_d5aecb602d = pre.k_927f9ad8d6 * xi7;
+    let t_d93e17c2b2 = pre.k_927f99d8d6 * xi8;
+    let t_cbae3b715b = t_2096ad977a + t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a
+        + t_d5aecb602d + t_d93e17c2b2;
+    let t_11a67c2dc6 = pre.k_06bd8e5fa6 * xi6;
+    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_92c7104577 = pre.k_06bd945fa6 * xi8;
+    let t_b7f6fa280b = pre.k_06bd8f5fa6 * xi7;
+    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
+    let t_8351cef01c = t_11a67c2dc6 + t_146b5f6125 + t_33e13e10b8 + t_92c7104577
+        + t_b7f6fa280b + t_bb178fb48c;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_43690ae250 = pre.k_8c15727270 * xi4;
+    let t_5912216ac1 = pre.k_8c15767270 * xi8;
+    let t_b7b71efb56 = pre.k_8c15737270 * xi7;
+    let t_ccc6cd9426 = pre.k_8c15747270 * xi6;
+    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
+    let t_c64a228892 = t_175803d8e8 + t_43690ae250 + t_5912216ac1 + t_b7b71efb56
+        + t_ccc6cd9426 + t_f5885a1f6d;
+    let t_5a62ab8a4d = pre.k_0c8f3863a8 * xi6;
+    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
+    let t_c3177cd1c3 = pre.k_0c8f4263a9 * xi8;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_d9c3be2d78 = pre.k_0c8f3963a8 * xi7;
+    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
+    let t_fe44163b90 = t_5a62ab8a4d + t_9e43397801 + t_c3177cd1c3 + t_d6509ff84c
+        + t_d9c3be2d78 + t_f3a60870ed;
+    let t_2f43014d1f = pre.k_bf4b72373c * xi8;
+    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_d092f8408d = pre.k_bf4b7c373c * xi6;
+    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
+    let t_ffdc62ed16 = pre.k_bf4b7b373c * xi7;
+    let t_791b03ff32 = t_2f43014d1f + t_8e409321d0 + t_ad6c3fa8b3 + t_d092f8408d
+        + t_e5def55aef + t_ffdc62ed16;
+    let t_17b62f26c9 = pre.k_a3e79c6b13 * xi7;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_71a49e8496 = pre.k_a3e79d6b13 * xi6;
+    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
+    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
+    let t_ff7b4e482f = pre.k_a3e7ab6b13 * xi8;
+    let t_de27014e02 = t_17b62f26c9 + t_6d2432e40a + t_71a49e8496 + t_b34dd668ee
+        + t_fb112179ee + t_ff7b4e482f;
+    let t_12d63b16bb = pre.k_6736d79731 * xi4;
+    let t_2822f2271e = pre.k_6736da9731 * xi7;
+    let t_92bd7f853c = pre.k_6736db9731 * xi8;
+    let t_a7d81a4389 = pre.k_6736d99731 * xi6;
+    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let t_a50747a35b = t_12d63b16bb + t_2822f2271e + t_92bd7f853c + t_a7d81a4389
+        + t_c2bbb4bbcc + t_db12fbac09;
+    [
+        t_227cbb115a,
+        t_e80068ab55,
+        t_98e4db781a,
+        t_df31d47b7a,
+        t_6857863712,
+        t_9b854847af,
+        t_08f4f2087f,
+        t_efad23b7b0,
+        t_8c392abcdd,
+        t_1337b8eeec,
+        t_e036d341b8,
+        t_6db1ca4588,
+        t_53fcb46017,
+        t_3dbd4745b6,
+        t_f81c0e7a82,
+        t_cbae3b715b,
+        t_8351cef01c,
+        t_c64a228892,
+        t_fe44163b90,
+        t_791b03ff32,
+        t_de27014e02,
+        t_a50747a35b,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[23];
+    let ramp_length = p[24];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
+    ]
+}
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
 ///
 ///Outputs, by index:
@@ -46527,7 +49338,7 @@ pub fn outputs<T: Real>(
 ///- `160`: dr[8]/ddxi7
 ///- `161`: dr[8]/ddxi8
 ///
-///Total ops: 9063 per call (1565 hoisted to `Prepared::new`; 66976 in the expression trees before elimination).
+///Total ops: 9063 per call (1561 hoisted to `Prepared::new`; 66976 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -53474,7 +56285,7 @@ pub fn jacobians<T: Real>(
 ///- `34`: dr[8]/dcontact_a
 ///- `35`: dr[8]/dcontact_d
 ///
-///Total ops: 655 per call (704 hoisted to `Prepared::new`; 1105 in the expression trees before elimination).
+///Total ops: 655 per call (702 hoisted to `Prepared::new`; 1105 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -54107,264 +56918,273 @@ pub fn input_jacobian<T: Real>(
 ///- `9`: dr[0]/dgirder_arm
 ///- `10`: dr[0]/dramp_modulus
 ///- `11`: dr[0]/dramp_area_moment
-///- `12`: dr[0]/dfriction
-///- `13`: dr[0]/delevation_deg
-///- `14`: dr[0]/dpivot_x
-///- `15`: dr[0]/dpivot_z
-///- `16`: dr[0]/dturret_x
-///- `17`: dr[0]/dturret_z
-///- `18`: dr[0]/dcarriage_z
-///- `19`: dr[0]/dsupport_a
-///- `20`: dr[0]/dsupport_d
-///- `21`: dr[0]/dcm_height
-///- `22`: dr[0]/dramp_support
-///- `23`: dr[0]/dramp_length
-///- `24`: dr[0]/dchassis_pitch_inertia
-///- `25`: dr[0]/dground_damping
-///- `26`: dr[0]/dgirder_damping
-///- `27`: dr[0]/dramp_damping
-///- `28`: dr[0]/driding_mass
-///- `29`: dr[1]/dgravity
-///- `30`: dr[1]/dchassis_mass
-///- `31`: dr[1]/dstabilizer_mass
-///- `32`: dr[1]/dturret_mass
-///- `33`: dr[1]/dcarriage_mass
-///- `34`: dr[1]/dramp_mass_per_length
-///- `35`: dr[1]/drocket_mass
-///- `36`: dr[1]/dground_stiffness
-///- `37`: dr[1]/dgirder_stiffness
-///- `38`: dr[1]/dgirder_arm
-///- `39`: dr[1]/dramp_modulus
-///- `40`: dr[1]/dramp_area_moment
-///- `41`: dr[1]/dfriction
-///- `42`: dr[1]/delevation_deg
-///- `43`: dr[1]/dpivot_x
-///- `44`: dr[1]/dpivot_z
-///- `45`: dr[1]/dturret_x
-///- `46`: dr[1]/dturret_z
-///- `47`: dr[1]/dcarriage_z
-///- `48`: dr[1]/dsupport_a
-///- `49`: dr[1]/dsupport_d
-///- `50`: dr[1]/dcm_height
-///- `51`: dr[1]/dramp_support
-///- `52`: dr[1]/dramp_length
-///- `53`: dr[1]/dchassis_pitch_inertia
-///- `54`: dr[1]/dground_damping
-///- `55`: dr[1]/dgirder_damping
-///- `56`: dr[1]/dramp_damping
-///- `57`: dr[1]/driding_mass
-///- `58`: dr[2]/dgravity
-///- `59`: dr[2]/dchassis_mass
-///- `60`: dr[2]/dstabilizer_mass
-///- `61`: dr[2]/dturret_mass
-///- `62`: dr[2]/dcarriage_mass
-///- `63`: dr[2]/dramp_mass_per_length
-///- `64`: dr[2]/drocket_mass
-///- `65`: dr[2]/dground_stiffness
-///- `66`: dr[2]/dgirder_stiffness
-///- `67`: dr[2]/dgirder_arm
-///- `68`: dr[2]/dramp_modulus
-///- `69`: dr[2]/dramp_area_moment
-///- `70`: dr[2]/dfriction
-///- `71`: dr[2]/delevation_deg
-///- `72`: dr[2]/dpivot_x
-///- `73`: dr[2]/dpivot_z
-///- `74`: dr[2]/dturret_x
-///- `75`: dr[2]/dturret_z
-///- `76`: dr[2]/dcarriage_z
-///- `77`: dr[2]/dsupport_a
-///- `78`: dr[2]/dsupport_d
-///- `79`: dr[2]/dcm_height
-///- `80`: dr[2]/dramp_support
-///- `81`: dr[2]/dramp_length
-///- `82`: dr[2]/dchassis_pitch_inertia
-///- `83`: dr[2]/dground_damping
-///- `84`: dr[2]/dgirder_damping
-///- `85`: dr[2]/dramp_damping
-///- `86`: dr[2]/driding_mass
-///- `87`: dr[3]/dgravity
-///- `88`: dr[3]/dchassis_mass
-///- `89`: dr[3]/dstabilizer_mass
-///- `90`: dr[3]/dturret_mass
-///- `91`: dr[3]/dcarriage_mass
-///- `92`: dr[3]/dramp_mass_per_length
-///- `93`: dr[3]/drocket_mass
-///- `94`: dr[3]/dground_stiffness
-///- `95`: dr[3]/dgirder_stiffness
-///- `96`: dr[3]/dgirder_arm
-///- `97`: dr[3]/dramp_modulus
-///- `98`: dr[3]/dramp_area_moment
-///- `99`: dr[3]/dfriction
-///- `100`: dr[3]/delevation_deg
-///- `101`: dr[3]/dpivot_x
-///- `102`: dr[3]/dpivot_z
-///- `103`: dr[3]/dturret_x
-///- `104`: dr[3]/dturret_z
-///- `105`: dr[3]/dcarriage_z
-///- `106`: dr[3]/dsupport_a
-///- `107`: dr[3]/dsupport_d
-///- `108`: dr[3]/dcm_height
-///- `109`: dr[3]/dramp_support
-///- `110`: dr[3]/dramp_length
-///- `111`: dr[3]/dchassis_pitch_inertia
-///- `112`: dr[3]/dground_damping
-///- `113`: dr[3]/dgirder_damping
-///- `114`: dr[3]/dramp_damping
-///- `115`: dr[3]/driding_mass
-///- `116`: dr[4]/dgravity
-///- `117`: dr[4]/dchassis_mass
-///- `118`: dr[4]/dstabilizer_mass
-///- `119`: dr[4]/dturret_mass
-///- `120`: dr[4]/dcarriage_mass
-///- `121`: dr[4]/dramp_mass_per_length
-///- `122`: dr[4]/drocket_mass
-///- `123`: dr[4]/dground_stiffness
-///- `124`: dr[4]/dgirder_stiffness
-///- `125`: dr[4]/dgirder_arm
-///- `126`: dr[4]/dramp_modulus
-///- `127`: dr[4]/dramp_area_moment
-///- `128`: dr[4]/dfriction
-///- `129`: dr[4]/delevation_deg
-///- `130`: dr[4]/dpivot_x
-///- `131`: dr[4]/dpivot_z
-///- `132`: dr[4]/dturret_x
-///- `133`: dr[4]/dturret_z
-///- `134`: dr[4]/dcarriage_z
-///- `135`: dr[4]/dsupport_a
-///- `136`: dr[4]/dsupport_d
-///- `137`: dr[4]/dcm_height
-///- `138`: dr[4]/dramp_support
-///- `139`: dr[4]/dramp_length
-///- `140`: dr[4]/dchassis_pitch_inertia
-///- `141`: dr[4]/dground_damping
-///- `142`: dr[4]/dgirder_damping
-///- `143`: dr[4]/dramp_damping
-///- `144`: dr[4]/driding_mass
-///- `145`: dr[5]/dgravity
-///- `146`: dr[5]/dchassis_mass
-///- `147`: dr[5]/dstabilizer_mass
-///- `148`: dr[5]/dturret_mass
-///- `149`: dr[5]/dcarriage_mass
-///- `150`: dr[5]/dramp_mass_per_length
-///- `151`: dr[5]/drocket_mass
-///- `152`: dr[5]/dground_stiffness
-///- `153`: dr[5]/dgirder_stiffness
-///- `154`: dr[5]/dgirder_arm
-///- `155`: dr[5]/dramp_modulus
-///- `156`: dr[5]/dramp_area_moment
-///- `157`: dr[5]/dfriction
-///- `158`: dr[5]/delevation_deg
-///- `159`: dr[5]/dpivot_x
-///- `160`: dr[5]/dpivot_z
-///- `161`: dr[5]/dturret_x
-///- `162`: dr[5]/dturret_z
-///- `163`: dr[5]/dcarriage_z
-///- `164`: dr[5]/dsupport_a
-///- `165`: dr[5]/dsupport_d
-///- `166`: dr[5]/dcm_height
-///- `167`: dr[5]/dramp_support
-///- `168`: dr[5]/dramp_length
-///- `169`: dr[5]/dchassis_pitch_inertia
-///- `170`: dr[5]/dground_damping
-///- `171`: dr[5]/dgirder_damping
-///- `172`: dr[5]/dramp_damping
-///- `173`: dr[5]/driding_mass
-///- `174`: dr[6]/dgravity
-///- `175`: dr[6]/dchassis_mass
-///- `176`: dr[6]/dstabilizer_mass
-///- `177`: dr[6]/dturret_mass
-///- `178`: dr[6]/dcarriage_mass
-///- `179`: dr[6]/dramp_mass_per_length
-///- `180`: dr[6]/drocket_mass
-///- `181`: dr[6]/dground_stiffness
-///- `182`: dr[6]/dgirder_stiffness
-///- `183`: dr[6]/dgirder_arm
-///- `184`: dr[6]/dramp_modulus
-///- `185`: dr[6]/dramp_area_moment
-///- `186`: dr[6]/dfriction
-///- `187`: dr[6]/delevation_deg
-///- `188`: dr[6]/dpivot_x
-///- `189`: dr[6]/dpivot_z
-///- `190`: dr[6]/dturret_x
-///- `191`: dr[6]/dturret_z
-///- `192`: dr[6]/dcarriage_z
-///- `193`: dr[6]/dsupport_a
-///- `194`: dr[6]/dsupport_d
-///- `195`: dr[6]/dcm_height
-///- `196`: dr[6]/dramp_support
-///- `197`: dr[6]/dramp_length
-///- `198`: dr[6]/dchassis_pitch_inertia
-///- `199`: dr[6]/dground_damping
-///- `200`: dr[6]/dgirder_damping
-///- `201`: dr[6]/dramp_damping
-///- `202`: dr[6]/driding_mass
-///- `203`: dr[7]/dgravity
-///- `204`: dr[7]/dchassis_mass
-///- `205`: dr[7]/dstabilizer_mass
-///- `206`: dr[7]/dturret_mass
-///- `207`: dr[7]/dcarriage_mass
-///- `208`: dr[7]/dramp_mass_per_length
-///- `209`: dr[7]/drocket_mass
-///- `210`: dr[7]/dground_stiffness
-///- `211`: dr[7]/dgirder_stiffness
-///- `212`: dr[7]/dgirder_arm
-///- `213`: dr[7]/dramp_modulus
-///- `214`: dr[7]/dramp_area_moment
-///- `215`: dr[7]/dfriction
-///- `216`: dr[7]/delevation_deg
-///- `217`: dr[7]/dpivot_x
-///- `218`: dr[7]/dpivot_z
-///- `219`: dr[7]/dturret_x
-///- `220`: dr[7]/dturret_z
-///- `221`: dr[7]/dcarriage_z
-///- `222`: dr[7]/dsupport_a
-///- `223`: dr[7]/dsupport_d
-///- `224`: dr[7]/dcm_height
-///- `225`: dr[7]/dramp_support
-///- `226`: dr[7]/dramp_length
-///- `227`: dr[7]/dchassis_pitch_inertia
-///- `228`: dr[7]/dground_damping
-///- `229`: dr[7]/dgirder_damping
-///- `230`: dr[7]/dramp_damping
-///- `231`: dr[7]/driding_mass
-///- `232`: dr[8]/dgravity
-///- `233`: dr[8]/dchassis_mass
-///- `234`: dr[8]/dstabilizer_mass
-///- `235`: dr[8]/dturret_mass
-///- `236`: dr[8]/dcarriage_mass
-///- `237`: dr[8]/dramp_mass_per_length
-///- `238`: dr[8]/drocket_mass
-///- `239`: dr[8]/dground_stiffness
-///- `240`: dr[8]/dgirder_stiffness
-///- `241`: dr[8]/dgirder_arm
-///- `242`: dr[8]/dramp_modulus
-///- `243`: dr[8]/dramp_area_moment
-///- `244`: dr[8]/dfriction
-///- `245`: dr[8]/delevation_deg
-///- `246`: dr[8]/dpivot_x
-///- `247`: dr[8]/dpivot_z
-///- `248`: dr[8]/dturret_x
-///- `249`: dr[8]/dturret_z
-///- `250`: dr[8]/dcarriage_z
-///- `251`: dr[8]/dsupport_a
-///- `252`: dr[8]/dsupport_d
-///- `253`: dr[8]/dcm_height
-///- `254`: dr[8]/dramp_support
-///- `255`: dr[8]/dramp_length
-///- `256`: dr[8]/dchassis_pitch_inertia
-///- `257`: dr[8]/dground_damping
-///- `258`: dr[8]/dgirder_damping
-///- `259`: dr[8]/dramp_damping
-///- `260`: dr[8]/driding_mass
+///- `12`: dr[0]/dramp_section_modulus
+///- `13`: dr[0]/dfriction
+///- `14`: dr[0]/delevation_deg
+///- `15`: dr[0]/dpivot_x
+///- `16`: dr[0]/dpivot_z
+///- `17`: dr[0]/dturret_x
+///- `18`: dr[0]/dturret_z
+///- `19`: dr[0]/dcarriage_z
+///- `20`: dr[0]/dsupport_a
+///- `21`: dr[0]/dsupport_d
+///- `22`: dr[0]/dcm_height
+///- `23`: dr[0]/dramp_support
+///- `24`: dr[0]/dramp_length
+///- `25`: dr[0]/dchassis_pitch_inertia
+///- `26`: dr[0]/dground_damping
+///- `27`: dr[0]/dgirder_damping
+///- `28`: dr[0]/dramp_damping
+///- `29`: dr[0]/driding_mass
+///- `30`: dr[1]/dgravity
+///- `31`: dr[1]/dchassis_mass
+///- `32`: dr[1]/dstabilizer_mass
+///- `33`: dr[1]/dturret_mass
+///- `34`: dr[1]/dcarriage_mass
+///- `35`: dr[1]/dramp_mass_per_length
+///- `36`: dr[1]/drocket_mass
+///- `37`: dr[1]/dground_stiffness
+///- `38`: dr[1]/dgirder_stiffness
+///- `39`: dr[1]/dgirder_arm
+///- `40`: dr[1]/dramp_modulus
+///- `41`: dr[1]/dramp_area_moment
+///- `42`: dr[1]/dramp_section_modulus
+///- `43`: dr[1]/dfriction
+///- `44`: dr[1]/delevation_deg
+///- `45`: dr[1]/dpivot_x
+///- `46`: dr[1]/dpivot_z
+///- `47`: dr[1]/dturret_x
+///- `48`: dr[1]/dturret_z
+///- `49`: dr[1]/dcarriage_z
+///- `50`: dr[1]/dsupport_a
+///- `51`: dr[1]/dsupport_d
+///- `52`: dr[1]/dcm_height
+///- `53`: dr[1]/dramp_support
+///- `54`: dr[1]/dramp_length
+///- `55`: dr[1]/dchassis_pitch_inertia
+///- `56`: dr[1]/dground_damping
+///- `57`: dr[1]/dgirder_damping
+///- `58`: dr[1]/dramp_damping
+///- `59`: dr[1]/driding_mass
+///- `60`: dr[2]/dgravity
+///- `61`: dr[2]/dchassis_mass
+///- `62`: dr[2]/dstabilizer_mass
+///- `63`: dr[2]/dturret_mass
+///- `64`: dr[2]/dcarriage_mass
+///- `65`: dr[2]/dramp_mass_per_length
+///- `66`: dr[2]/drocket_mass
+///- `67`: dr[2]/dground_stiffness
+///- `68`: dr[2]/dgirder_stiffness
+///- `69`: dr[2]/dgirder_arm
+///- `70`: dr[2]/dramp_modulus
+///- `71`: dr[2]/dramp_area_moment
+///- `72`: dr[2]/dramp_section_modulus
+///- `73`: dr[2]/dfriction
+///- `74`: dr[2]/delevation_deg
+///- `75`: dr[2]/dpivot_x
+///- `76`: dr[2]/dpivot_z
+///- `77`: dr[2]/dturret_x
+///- `78`: dr[2]/dturret_z
+///- `79`: dr[2]/dcarriage_z
+///- `80`: dr[2]/dsupport_a
+///- `81`: dr[2]/dsupport_d
+///- `82`: dr[2]/dcm_height
+///- `83`: dr[2]/dramp_support
+///- `84`: dr[2]/dramp_length
+///- `85`: dr[2]/dchassis_pitch_inertia
+///- `86`: dr[2]/dground_damping
+///- `87`: dr[2]/dgirder_damping
+///- `88`: dr[2]/dramp_damping
+///- `89`: dr[2]/driding_mass
+///- `90`: dr[3]/dgravity
+///- `91`: dr[3]/dchassis_mass
+///- `92`: dr[3]/dstabilizer_mass
+///- `93`: dr[3]/dturret_mass
+///- `94`: dr[3]/dcarriage_mass
+///- `95`: dr[3]/dramp_mass_per_length
+///- `96`: dr[3]/drocket_mass
+///- `97`: dr[3]/dground_stiffness
+///- `98`: dr[3]/dgirder_stiffness
+///- `99`: dr[3]/dgirder_arm
+///- `100`: dr[3]/dramp_modulus
+///- `101`: dr[3]/dramp_area_moment
+///- `102`: dr[3]/dramp_section_modulus
+///- `103`: dr[3]/dfriction
+///- `104`: dr[3]/delevation_deg
+///- `105`: dr[3]/dpivot_x
+///- `106`: dr[3]/dpivot_z
+///- `107`: dr[3]/dturret_x
+///- `108`: dr[3]/dturret_z
+///- `109`: dr[3]/dcarriage_z
+///- `110`: dr[3]/dsupport_a
+///- `111`: dr[3]/dsupport_d
+///- `112`: dr[3]/dcm_height
+///- `113`: dr[3]/dramp_support
+///- `114`: dr[3]/dramp_length
+///- `115`: dr[3]/dchassis_pitch_inertia
+///- `116`: dr[3]/dground_damping
+///- `117`: dr[3]/dgirder_damping
+///- `118`: dr[3]/dramp_damping
+///- `119`: dr[3]/driding_mass
+///- `120`: dr[4]/dgravity
+///- `121`: dr[4]/dchassis_mass
+///- `122`: dr[4]/dstabilizer_mass
+///- `123`: dr[4]/dturret_mass
+///- `124`: dr[4]/dcarriage_mass
+///- `125`: dr[4]/dramp_mass_per_length
+///- `126`: dr[4]/drocket_mass
+///- `127`: dr[4]/dground_stiffness
+///- `128`: dr[4]/dgirder_stiffness
+///- `129`: dr[4]/dgirder_arm
+///- `130`: dr[4]/dramp_modulus
+///- `131`: dr[4]/dramp_area_moment
+///- `132`: dr[4]/dramp_section_modulus
+///- `133`: dr[4]/dfriction
+///- `134`: dr[4]/delevation_deg
+///- `135`: dr[4]/dpivot_x
+///- `136`: dr[4]/dpivot_z
+///- `137`: dr[4]/dturret_x
+///- `138`: dr[4]/dturret_z
+///- `139`: dr[4]/dcarriage_z
+///- `140`: dr[4]/dsupport_a
+///- `141`: dr[4]/dsupport_d
+///- `142`: dr[4]/dcm_height
+///- `143`: dr[4]/dramp_support
+///- `144`: dr[4]/dramp_length
+///- `145`: dr[4]/dchassis_pitch_inertia
+///- `146`: dr[4]/dground_damping
+///- `147`: dr[4]/dgirder_damping
+///- `148`: dr[4]/dramp_damping
+///- `149`: dr[4]/driding_mass
+///- `150`: dr[5]/dgravity
+///- `151`: dr[5]/dchassis_mass
+///- `152`: dr[5]/dstabilizer_mass
+///- `153`: dr[5]/dturret_mass
+///- `154`: dr[5]/dcarriage_mass
+///- `155`: dr[5]/dramp_mass_per_length
+///- `156`: dr[5]/drocket_mass
+///- `157`: dr[5]/dground_stiffness
+///- `158`: dr[5]/dgirder_stiffness
+///- `159`: dr[5]/dgirder_arm
+///- `160`: dr[5]/dramp_modulus
+///- `161`: dr[5]/dramp_area_moment
+///- `162`: dr[5]/dramp_section_modulus
+///- `163`: dr[5]/dfriction
+///- `164`: dr[5]/delevation_deg
+///- `165`: dr[5]/dpivot_x
+///- `166`: dr[5]/dpivot_z
+///- `167`: dr[5]/dturret_x
+///- `168`: dr[5]/dturret_z
+///- `169`: dr[5]/dcarriage_z
+///- `170`: dr[5]/dsupport_a
+///- `171`: dr[5]/dsupport_d
+///- `172`: dr[5]/dcm_height
+///- `173`: dr[5]/dramp_support
+///- `174`: dr[5]/dramp_length
+///- `175`: dr[5]/dchassis_pitch_inertia
+///- `176`: dr[5]/dground_damping
+///- `177`: dr[5]/dgirder_damping
+///- `178`: dr[5]/dramp_damping
+///- `179`: dr[5]/driding_mass
+///- `180`: dr[6]/dgravity
+///- `181`: dr[6]/dchassis_mass
+///- `182`: dr[6]/dstabilizer_mass
+///- `183`: dr[6]/dturret_mass
+///- `184`: dr[6]/dcarriage_mass
+///- `185`: dr[6]/dramp_mass_per_length
+///- `186`: dr[6]/drocket_mass
+///- `187`: dr[6]/dground_stiffness
+///- `188`: dr[6]/dgirder_stiffness
+///- `189`: dr[6]/dgirder_arm
+///- `190`: dr[6]/dramp_modulus
+///- `191`: dr[6]/dramp_area_moment
+///- `192`: dr[6]/dramp_section_modulus
+///- `193`: dr[6]/dfriction
+///- `194`: dr[6]/delevation_deg
+///- `195`: dr[6]/dpivot_x
+///- `196`: dr[6]/dpivot_z
+///- `197`: dr[6]/dturret_x
+///- `198`: dr[6]/dturret_z
+///- `199`: dr[6]/dcarriage_z
+///- `200`: dr[6]/dsupport_a
+///- `201`: dr[6]/dsupport_d
+///- `202`: dr[6]/dcm_height
+///- `203`: dr[6]/dramp_support
+///- `204`: dr[6]/dramp_length
+///- `205`: dr[6]/dchassis_pitch_inertia
+///- `206`: dr[6]/dground_damping
+///- `207`: dr[6]/dgirder_damping
+///- `208`: dr[6]/dramp_damping
+///- `209`: dr[6]/driding_mass
+///- `210`: dr[7]/dgravity
+///- `211`: dr[7]/dchassis_mass
+///- `212`: dr[7]/dstabilizer_mass
+///- `213`: dr[7]/dturret_mass
+///- `214`: dr[7]/dcarriage_mass
+///- `215`: dr[7]/dramp_mass_per_length
+///- `216`: dr[7]/drocket_mass
+///- `217`: dr[7]/dground_stiffness
+///- `218`: dr[7]/dgirder_stiffness
+///- `219`: dr[7]/dgirder_arm
+///- `220`: dr[7]/dramp_modulus
+///- `221`: dr[7]/dramp_area_moment
+///- `222`: dr[7]/dramp_section_modulus
+///- `223`: dr[7]/dfriction
+///- `224`: dr[7]/delevation_deg
+///- `225`: dr[7]/dpivot_x
+///- `226`: dr[7]/dpivot_z
+///- `227`: dr[7]/dturret_x
+///- `228`: dr[7]/dturret_z
+///- `229`: dr[7]/dcarriage_z
+///- `230`: dr[7]/dsupport_a
+///- `231`: dr[7]/dsupport_d
+///- `232`: dr[7]/dcm_height
+///- `233`: dr[7]/dramp_support
+///- `234`: dr[7]/dramp_length
+///- `235`: dr[7]/dchassis_pitch_inertia
+///- `236`: dr[7]/dground_damping
+///- `237`: dr[7]/dgirder_damping
+///- `238`: dr[7]/dramp_damping
+///- `239`: dr[7]/driding_mass
+///- `240`: dr[8]/dgravity
+///- `241`: dr[8]/dchassis_mass
+///- `242`: dr[8]/dstabilizer_mass
+///- `243`: dr[8]/dturret_mass
+///- `244`: dr[8]/dcarriage_mass
+///- `245`: dr[8]/dramp_mass_per_length
+///- `246`: dr[8]/drocket_mass
+///- `247`: dr[8]/dground_stiffness
+///- `248`: dr[8]/dgirder_stiffness
+///- `249`: dr[8]/dgirder_arm
+///- `250`: dr[8]/dramp_modulus
+///- `251`: dr[8]/dramp_area_moment
+///- `252`: dr[8]/dramp_section_modulus
+///- `253`: dr[8]/dfriction
+///- `254`: dr[8]/delevation_deg
+///- `255`: dr[8]/dpivot_x
+///- `256`: dr[8]/dpivot_z
+///- `257`: dr[8]/dturret_x
+///- `258`: dr[8]/dturret_z
+///- `259`: dr[8]/dcarriage_z
+///- `260`: dr[8]/dsupport_a
+///- `261`: dr[8]/dsupport_d
+///- `262`: dr[8]/dcm_height
+///- `263`: dr[8]/dramp_support
+///- `264`: dr[8]/dramp_length
+///- `265`: dr[8]/dchassis_pitch_inertia
+///- `266`: dr[8]/dground_damping
+///- `267`: dr[8]/dgirder_damping
+///- `268`: dr[8]/dramp_damping
+///- `269`: dr[8]/driding_mass
 ///
-///Total ops: 13823 per call (4556 hoisted to `Prepared::new`; 91330 in the expression trees before elimination).
+///Total ops: 13823 per call (4557 hoisted to `Prepared::new`; 91330 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 261] {
+) -> [T; 270] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi2 = q[2];
@@ -64672,6 +67492,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_a1711932f2,
         t_66eb86146f,
         T::c(0.0),
@@ -64700,6 +67521,7 @@ pub fn parameter_jacobian<T: Real>(
         t_91518b3bdb,
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_c033e5c3fd,
         t_20e1853f1c,
         t_f7824c7e70,
@@ -64724,6 +67546,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_ba94d5d5e5,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -64758,6 +67581,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_d81cca09e5,
         t_6a8a7d53ad,
+        T::c(0.0),
         t_f1eee49fbb,
         t_84467a3627,
         t_b58d7a33bb,
@@ -64787,6 +67611,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_b6e38f5461,
         t_54f505c1e2,
+        T::c(0.0),
         t_5907716925,
         t_4e0da13d49,
         t_cc3d461308,
@@ -64816,6 +67641,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_8d5b151769,
         t_5f2731f50c,
+        T::c(0.0),
         t_9a38997ed1,
         t_5b43546746,
         t_1c6f6f5cdb,
@@ -64845,6 +67671,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_5b6a2db5a4,
         t_330ad7a079,
+        T::c(0.0),
         t_4ef4745d6a,
         t_0b78551e1f,
         t_153050cfb9,
@@ -64874,6 +67701,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_23d854dfdd,
         t_42bd1f27f1,
+        T::c(0.0),
         t_2a34fe89c4,
         t_8da911e46d,
         t_79bf6559f2,
@@ -64903,6 +67731,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_df89c5dc11,
         t_a20af26034,
+        T::c(0.0),
         t_2f0a346f37,
         t_b8eeb03a9e,
         t_cdff731805,
@@ -65142,7 +67971,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `214`: d(d/dt rocket_z)/ddxi7
 ///- `215`: d(d/dt rocket_z)/ddxi8
 ///
-///Total ops: 246 per call (122 hoisted to `Prepared::new`; 1609 in the expression trees before elimination).
+///Total ops: 246 per call (121 hoisted to `Prepared::new`; 1609 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -65629,350 +68458,362 @@ pub fn output_jacobian<T: Real>(
 ///- `9`: d(ground_compression_a)/dgirder_arm
 ///- `10`: d(ground_compression_a)/dramp_modulus
 ///- `11`: d(ground_compression_a)/dramp_area_moment
-///- `12`: d(ground_compression_a)/dfriction
-///- `13`: d(ground_compression_a)/delevation_deg
-///- `14`: d(ground_compression_a)/dpivot_x
-///- `15`: d(ground_compression_a)/dpivot_z
-///- `16`: d(ground_compression_a)/dturret_x
-///- `17`: d(ground_compression_a)/dturret_z
-///- `18`: d(ground_compression_a)/dcarriage_z
-///- `19`: d(ground_compression_a)/dsupport_a
-///- `20`: d(ground_compression_a)/dsupport_d
-///- `21`: d(ground_compression_a)/dcm_height
-///- `22`: d(ground_compression_a)/dramp_support
-///- `23`: d(ground_compression_a)/dramp_length
-///- `24`: d(ground_compression_a)/dchassis_pitch_inertia
-///- `25`: d(ground_compression_a)/dground_damping
-///- `26`: d(ground_compression_a)/dgirder_damping
-///- `27`: d(ground_compression_a)/dramp_damping
-///- `28`: d(ground_compression_a)/driding_mass
-///- `29`: d(ground_compression_d)/dgravity
-///- `30`: d(ground_compression_d)/dchassis_mass
-///- `31`: d(ground_compression_d)/dstabilizer_mass
-///- `32`: d(ground_compression_d)/dturret_mass
-///- `33`: d(ground_compression_d)/dcarriage_mass
-///- `34`: d(ground_compression_d)/dramp_mass_per_length
-///- `35`: d(ground_compression_d)/drocket_mass
-///- `36`: d(ground_compression_d)/dground_stiffness
-///- `37`: d(ground_compression_d)/dgirder_stiffness
-///- `38`: d(ground_compression_d)/dgirder_arm
-///- `39`: d(ground_compression_d)/dramp_modulus
-///- `40`: d(ground_compression_d)/dramp_area_moment
-///- `41`: d(ground_compression_d)/dfriction
-///- `42`: d(ground_compression_d)/delevation_deg
-///- `43`: d(ground_compression_d)/dpivot_x
-///- `44`: d(ground_compression_d)/dpivot_z
-///- `45`: d(ground_compression_d)/dturret_x
-///- `46`: d(ground_compression_d)/dturret_z
-///- `47`: d(ground_compression_d)/dcarriage_z
-///- `48`: d(ground_compression_d)/dsupport_a
-///- `49`: d(ground_compression_d)/dsupport_d
-///- `50`: d(ground_compression_d)/dcm_height
-///- `51`: d(ground_compression_d)/dramp_support
-///- `52`: d(ground_compression_d)/dramp_length
-///- `53`: d(ground_compression_d)/dchassis_pitch_inertia
-///- `54`: d(ground_compression_d)/dground_damping
-///- `55`: d(ground_compression_d)/dgirder_damping
-///- `56`: d(ground_compression_d)/dramp_damping
-///- `57`: d(ground_compression_d)/driding_mass
-///- `58`: d(tip_deflection)/dgravity
-///- `59`: d(tip_deflection)/dchassis_mass
-///- `60`: d(tip_deflection)/dstabilizer_mass
-///- `61`: d(tip_deflection)/dturret_mass
-///- `62`: d(tip_deflection)/dcarriage_mass
-///- `63`: d(tip_deflection)/dramp_mass_per_length
-///- `64`: d(tip_deflection)/drocket_mass
-///- `65`: d(tip_deflection)/dground_stiffness
-///- `66`: d(tip_deflection)/dgirder_stiffness
-///- `67`: d(tip_deflection)/dgirder_arm
-///- `68`: d(tip_deflection)/dramp_modulus
-///- `69`: d(tip_deflection)/dramp_area_moment
-///- `70`: d(tip_deflection)/dfriction
-///- `71`: d(tip_deflection)/delevation_deg
-///- `72`: d(tip_deflection)/dpivot_x
-///- `73`: d(tip_deflection)/dpivot_z
-///- `74`: d(tip_deflection)/dturret_x
-///- `75`: d(tip_deflection)/dturret_z
-///- `76`: d(tip_deflection)/dcarriage_z
-///- `77`: d(tip_deflection)/dsupport_a
-///- `78`: d(tip_deflection)/dsupport_d
-///- `79`: d(tip_deflection)/dcm_height
-///- `80`: d(tip_deflection)/dramp_support
-///- `81`: d(tip_deflection)/dramp_length
-///- `82`: d(tip_deflection)/dchassis_pitch_inertia
-///- `83`: d(tip_deflection)/dground_damping
-///- `84`: d(tip_deflection)/dgirder_damping
-///- `85`: d(tip_deflection)/dramp_damping
-///- `86`: d(tip_deflection)/driding_mass
-///- `87`: d(tip_direction)/dgravity
-///- `88`: d(tip_direction)/dchassis_mass
-///- `89`: d(tip_direction)/dstabilizer_mass
-///- `90`: d(tip_direction)/dturret_mass
-///- `91`: d(tip_direction)/dcarriage_mass
-///- `92`: d(tip_direction)/dramp_mass_per_length
-///- `93`: d(tip_direction)/drocket_mass
-///- `94`: d(tip_direction)/dground_stiffness
-///- `95`: d(tip_direction)/dgirder_stiffness
-///- `96`: d(tip_direction)/dgirder_arm
-///- `97`: d(tip_direction)/dramp_modulus
-///- `98`: d(tip_direction)/dramp_area_moment
-///- `99`: d(tip_direction)/dfriction
-///- `100`: d(tip_direction)/delevation_deg
-///- `101`: d(tip_direction)/dpivot_x
-///- `102`: d(tip_direction)/dpivot_z
-///- `103`: d(tip_direction)/dturret_x
-///- `104`: d(tip_direction)/dturret_z
-///- `105`: d(tip_direction)/dcarriage_z
-///- `106`: d(tip_direction)/dsupport_a
-///- `107`: d(tip_direction)/dsupport_d
-///- `108`: d(tip_direction)/dcm_height
-///- `109`: d(tip_direction)/dramp_support
-///- `110`: d(tip_direction)/dramp_length
-///- `111`: d(tip_direction)/dchassis_pitch_inertia
-///- `112`: d(tip_direction)/dground_damping
-///- `113`: d(tip_direction)/dgirder_damping
-///- `114`: d(tip_direction)/dramp_damping
-///- `115`: d(tip_direction)/driding_mass
-///- `116`: d(rocket_x)/dgravity
-///- `117`: d(rocket_x)/dchassis_mass
-///- `118`: d(rocket_x)/dstabilizer_mass
-///- `119`: d(rocket_x)/dturret_mass
-///- `120`: d(rocket_x)/dcarriage_mass
-///- `121`: d(rocket_x)/dramp_mass_per_length
-///- `122`: d(rocket_x)/drocket_mass
-///- `123`: d(rocket_x)/dground_stiffness
-///- `124`: d(rocket_x)/dgirder_stiffness
-///- `125`: d(rocket_x)/dgirder_arm
-///- `126`: d(rocket_x)/dramp_modulus
-///- `127`: d(rocket_x)/dramp_area_moment
-///- `128`: d(rocket_x)/dfriction
-///- `129`: d(rocket_x)/delevation_deg
-///- `130`: d(rocket_x)/dpivot_x
-///- `131`: d(rocket_x)/dpivot_z
-///- `132`: d(rocket_x)/dturret_x
-///- `133`: d(rocket_x)/dturret_z
-///- `134`: d(rocket_x)/dcarriage_z
-///- `135`: d(rocket_x)/dsupport_a
-///- `136`: d(rocket_x)/dsupport_d
-///- `137`: d(rocket_x)/dcm_height
-///- `138`: d(rocket_x)/dramp_support
-///- `139`: d(rocket_x)/dramp_length
-///- `140`: d(rocket_x)/dchassis_pitch_inertia
-///- `141`: d(rocket_x)/dground_damping
-///- `142`: d(rocket_x)/dgirder_damping
-///- `143`: d(rocket_x)/dramp_damping
-///- `144`: d(rocket_x)/driding_mass
-///- `145`: d(rocket_z)/dgravity
-///- `146`: d(rocket_z)/dchassis_mass
-///- `147`: d(rocket_z)/dstabilizer_mass
-///- `148`: d(rocket_z)/dturret_mass
-///- `149`: d(rocket_z)/dcarriage_mass
-///- `150`: d(rocket_z)/dramp_mass_per_length
-///- `151`: d(rocket_z)/drocket_mass
-///- `152`: d(rocket_z)/dground_stiffness
-///- `153`: d(rocket_z)/dgirder_stiffness
-///- `154`: d(rocket_z)/dgirder_arm
-///- `155`: d(rocket_z)/dramp_modulus
-///- `156`: d(rocket_z)/dramp_area_moment
-///- `157`: d(rocket_z)/dfriction
-///- `158`: d(rocket_z)/delevation_deg
-///- `159`: d(rocket_z)/dpivot_x
-///- `160`: d(rocket_z)/dpivot_z
-///- `161`: d(rocket_z)/dturret_x
-///- `162`: d(rocket_z)/dturret_z
-///- `163`: d(rocket_z)/dcarriage_z
-///- `164`: d(rocket_z)/dsupport_a
-///- `165`: d(rocket_z)/dsupport_d
-///- `166`: d(rocket_z)/dcm_height
-///- `167`: d(rocket_z)/dramp_support
-///- `168`: d(rocket_z)/dramp_length
-///- `169`: d(rocket_z)/dchassis_pitch_inertia
-///- `170`: d(rocket_z)/dground_damping
-///- `171`: d(rocket_z)/dgirder_damping
-///- `172`: d(rocket_z)/dramp_damping
-///- `173`: d(rocket_z)/driding_mass
-///- `174`: d(d/dt ground_compression_a)/dgravity
-///- `175`: d(d/dt ground_compression_a)/dchassis_mass
-///- `176`: d(d/dt ground_compression_a)/dstabilizer_mass
-///- `177`: d(d/dt ground_compression_a)/dturret_mass
-///- `178`: d(d/dt ground_compression_a)/dcarriage_mass
-///- `179`: d(d/dt ground_compression_a)/dramp_mass_per_length
-///- `180`: d(d/dt ground_compression_a)/drocket_mass
-///- `181`: d(d/dt ground_compression_a)/dground_stiffness
-///- `182`: d(d/dt ground_compression_a)/dgirder_stiffness
-///- `183`: d(d/dt ground_compression_a)/dgirder_arm
-///- `184`: d(d/dt ground_compression_a)/dramp_modulus
-///- `185`: d(d/dt ground_compression_a)/dramp_area_moment
-///- `186`: d(d/dt ground_compression_a)/dfriction
-///- `187`: d(d/dt ground_compression_a)/delevation_deg
-///- `188`: d(d/dt ground_compression_a)/dpivot_x
-///- `189`: d(d/dt ground_compression_a)/dpivot_z
-///- `190`: d(d/dt ground_compression_a)/dturret_x
-///- `191`: d(d/dt ground_compression_a)/dturret_z
-///- `192`: d(d/dt ground_compression_a)/dcarriage_z
-///- `193`: d(d/dt ground_compression_a)/dsupport_a
-///- `194`: d(d/dt ground_compression_a)/dsupport_d
-///- `195`: d(d/dt ground_compression_a)/dcm_height
-///- `196`: d(d/dt ground_compression_a)/dramp_support
-///- `197`: d(d/dt ground_compression_a)/dramp_length
-///- `198`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
-///- `199`: d(d/dt ground_compression_a)/dground_damping
-///- `200`: d(d/dt ground_compression_a)/dgirder_damping
-///- `201`: d(d/dt ground_compression_a)/dramp_damping
-///- `202`: d(d/dt ground_compression_a)/driding_mass
-///- `203`: d(d/dt ground_compression_d)/dgravity
-///- `204`: d(d/dt ground_compression_d)/dchassis_mass
-///- `205`: d(d/dt ground_compression_d)/dstabilizer_mass
-///- `206`: d(d/dt ground_compression_d)/dturret_mass
-///- `207`: d(d/dt ground_compression_d)/dcarriage_mass
-///- `208`: d(d/dt ground_compression_d)/dramp_mass_per_length
-///- `209`: d(d/dt ground_compression_d)/drocket_mass
-///- `210`: d(d/dt ground_compression_d)/dground_stiffness
-///- `211`: d(d/dt ground_compression_d)/dgirder_stiffness
-///- `212`: d(d/dt ground_compression_d)/dgirder_arm
-///- `213`: d(d/dt ground_compression_d)/dramp_modulus
-///- `214`: d(d/dt ground_compression_d)/dramp_area_moment
-///- `215`: d(d/dt ground_compression_d)/dfriction
-///- `216`: d(d/dt ground_compression_d)/delevation_deg
-///- `217`: d(d/dt ground_compression_d)/dpivot_x
-///- `218`: d(d/dt ground_compression_d)/dpivot_z
-///- `219`: d(d/dt ground_compression_d)/dturret_x
-///- `220`: d(d/dt ground_compression_d)/dturret_z
-///- `221`: d(d/dt ground_compression_d)/dcarriage_z
-///- `222`: d(d/dt ground_compression_d)/dsupport_a
-///- `223`: d(d/dt ground_compression_d)/dsupport_d
-///- `224`: d(d/dt ground_compression_d)/dcm_height
-///- `225`: d(d/dt ground_compression_d)/dramp_support
-///- `226`: d(d/dt ground_compression_d)/dramp_length
-///- `227`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
-///- `228`: d(d/dt ground_compression_d)/dground_damping
-///- `229`: d(d/dt ground_compression_d)/dgirder_damping
-///- `230`: d(d/dt ground_compression_d)/dramp_damping
-///- `231`: d(d/dt ground_compression_d)/driding_mass
-///- `232`: d(d/dt tip_deflection)/dgravity
-///- `233`: d(d/dt tip_deflection)/dchassis_mass
-///- `234`: d(d/dt tip_deflection)/dstabilizer_mass
-///- `235`: d(d/dt tip_deflection)/dturret_mass
-///- `236`: d(d/dt tip_deflection)/dcarriage_mass
-///- `237`: d(d/dt tip_deflection)/dramp_mass_per_length
-///- `238`: d(d/dt tip_deflection)/drocket_mass
-///- `239`: d(d/dt tip_deflection)/dground_stiffness
-///- `240`: d(d/dt tip_deflection)/dgirder_stiffness
-///- `241`: d(d/dt tip_deflection)/dgirder_arm
-///- `242`: d(d/dt tip_deflection)/dramp_modulus
-///- `243`: d(d/dt tip_deflection)/dramp_area_moment
-///- `244`: d(d/dt tip_deflection)/dfriction
-///- `245`: d(d/dt tip_deflection)/delevation_deg
-///- `246`: d(d/dt tip_deflection)/dpivot_x
-///- `247`: d(d/dt tip_deflection)/dpivot_z
-///- `248`: d(d/dt tip_deflection)/dturret_x
-///- `249`: d(d/dt tip_deflection)/dturret_z
-///- `250`: d(d/dt tip_deflection)/dcarriage_z
-///- `251`: d(d/dt tip_deflection)/dsupport_a
-///- `252`: d(d/dt tip_deflection)/dsupport_d
-///- `253`: d(d/dt tip_deflection)/dcm_height
-///- `254`: d(d/dt tip_deflection)/dramp_support
-///- `255`: d(d/dt tip_deflection)/dramp_length
-///- `256`: d(d/dt tip_deflection)/dchassis_pitch_inertia
-///- `257`: d(d/dt tip_deflection)/dground_damping
-///- `258`: d(d/dt tip_deflection)/dgirder_damping
-///- `259`: d(d/dt tip_deflection)/dramp_damping
-///- `260`: d(d/dt tip_deflection)/driding_mass
-///- `261`: d(d/dt tip_direction)/dgravity
-///- `262`: d(d/dt tip_direction)/dchassis_mass
-///- `263`: d(d/dt tip_direction)/dstabilizer_mass
-///- `264`: d(d/dt tip_direction)/dturret_mass
-///- `265`: d(d/dt tip_direction)/dcarriage_mass
-///- `266`: d(d/dt tip_direction)/dramp_mass_per_length
-///- `267`: d(d/dt tip_direction)/drocket_mass
-///- `268`: d(d/dt tip_direction)/dground_stiffness
-///- `269`: d(d/dt tip_direction)/dgirder_stiffness
-///- `270`: d(d/dt tip_direction)/dgirder_arm
-///- `271`: d(d/dt tip_direction)/dramp_modulus
-///- `272`: d(d/dt tip_direction)/dramp_area_moment
-///- `273`: d(d/dt tip_direction)/dfriction
-///- `274`: d(d/dt tip_direction)/delevation_deg
-///- `275`: d(d/dt tip_direction)/dpivot_x
-///- `276`: d(d/dt tip_direction)/dpivot_z
-///- `277`: d(d/dt tip_direction)/dturret_x
-///- `278`: d(d/dt tip_direction)/dturret_z
-///- `279`: d(d/dt tip_direction)/dcarriage_z
-///- `280`: d(d/dt tip_direction)/dsupport_a
-///- `281`: d(d/dt tip_direction)/dsupport_d
-///- `282`: d(d/dt tip_direction)/dcm_height
-///- `283`: d(d/dt tip_direction)/dramp_support
-///- `284`: d(d/dt tip_direction)/dramp_length
-///- `285`: d(d/dt tip_direction)/dchassis_pitch_inertia
-///- `286`: d(d/dt tip_direction)/dground_damping
-///- `287`: d(d/dt tip_direction)/dgirder_damping
-///- `288`: d(d/dt tip_direction)/dramp_damping
-///- `289`: d(d/dt tip_direction)/driding_mass
-///- `290`: d(d/dt rocket_x)/dgravity
-///- `291`: d(d/dt rocket_x)/dchassis_mass
-///- `292`: d(d/dt rocket_x)/dstabilizer_mass
-///- `293`: d(d/dt rocket_x)/dturret_mass
-///- `294`: d(d/dt rocket_x)/dcarriage_mass
-///- `295`: d(d/dt rocket_x)/dramp_mass_per_length
-///- `296`: d(d/dt rocket_x)/drocket_mass
-///- `297`: d(d/dt rocket_x)/dground_stiffness
-///- `298`: d(d/dt rocket_x)/dgirder_stiffness
-///- `299`: d(d/dt rocket_x)/dgirder_arm
-///- `300`: d(d/dt rocket_x)/dramp_modulus
-///- `301`: d(d/dt rocket_x)/dramp_area_moment
-///- `302`: d(d/dt rocket_x)/dfriction
-///- `303`: d(d/dt rocket_x)/delevation_deg
-///- `304`: d(d/dt rocket_x)/dpivot_x
-///- `305`: d(d/dt rocket_x)/dpivot_z
-///- `306`: d(d/dt rocket_x)/dturret_x
-///- `307`: d(d/dt rocket_x)/dturret_z
-///- `308`: d(d/dt rocket_x)/dcarriage_z
-///- `309`: d(d/dt rocket_x)/dsupport_a
-///- `310`: d(d/dt rocket_x)/dsupport_d
-///- `311`: d(d/dt rocket_x)/dcm_height
-///- `312`: d(d/dt rocket_x)/dramp_support
-///- `313`: d(d/dt rocket_x)/dramp_length
-///- `314`: d(d/dt rocket_x)/dchassis_pitch_inertia
-///- `315`: d(d/dt rocket_x)/dground_damping
-///- `316`: d(d/dt rocket_x)/dgirder_damping
-///- `317`: d(d/dt rocket_x)/dramp_damping
-///- `318`: d(d/dt rocket_x)/driding_mass
-///- `319`: d(d/dt rocket_z)/dgravity
-///- `320`: d(d/dt rocket_z)/dchassis_mass
-///- `321`: d(d/dt rocket_z)/dstabilizer_mass
-///- `322`: d(d/dt rocket_z)/dturret_mass
-///- `323`: d(d/dt rocket_z)/dcarriage_mass
-///- `324`: d(d/dt rocket_z)/dramp_mass_per_length
-///- `325`: d(d/dt rocket_z)/drocket_mass
-///- `326`: d(d/dt rocket_z)/dground_stiffness
-///- `327`: d(d/dt rocket_z)/dgirder_stiffness
-///- `328`: d(d/dt rocket_z)/dgirder_arm
-///- `329`: d(d/dt rocket_z)/dramp_modulus
-///- `330`: d(d/dt rocket_z)/dramp_area_moment
-///- `331`: d(d/dt rocket_z)/dfriction
-///- `332`: d(d/dt rocket_z)/delevation_deg
-///- `333`: d(d/dt rocket_z)/dpivot_x
-///- `334`: d(d/dt rocket_z)/dpivot_z
-///- `335`: d(d/dt rocket_z)/dturret_x
-///- `336`: d(d/dt rocket_z)/dturret_z
-///- `337`: d(d/dt rocket_z)/dcarriage_z
-///- `338`: d(d/dt rocket_z)/dsupport_a
-///- `339`: d(d/dt rocket_z)/dsupport_d
-///- `340`: d(d/dt rocket_z)/dcm_height
-///- `341`: d(d/dt rocket_z)/dramp_support
-///- `342`: d(d/dt rocket_z)/dramp_length
-///- `343`: d(d/dt rocket_z)/dchassis_pitch_inertia
-///- `344`: d(d/dt rocket_z)/dground_damping
-///- `345`: d(d/dt rocket_z)/dgirder_damping
-///- `346`: d(d/dt rocket_z)/dramp_damping
-///- `347`: d(d/dt rocket_z)/driding_mass
+///- `12`: d(ground_compression_a)/dramp_section_modulus
+///- `13`: d(ground_compression_a)/dfriction
+///- `14`: d(ground_compression_a)/delevation_deg
+///- `15`: d(ground_compression_a)/dpivot_x
+///- `16`: d(ground_compression_a)/dpivot_z
+///- `17`: d(ground_compression_a)/dturret_x
+///- `18`: d(ground_compression_a)/dturret_z
+///- `19`: d(ground_compression_a)/dcarriage_z
+///- `20`: d(ground_compression_a)/dsupport_a
+///- `21`: d(ground_compression_a)/dsupport_d
+///- `22`: d(ground_compression_a)/dcm_height
+///- `23`: d(ground_compression_a)/dramp_support
+///- `24`: d(ground_compression_a)/dramp_length
+///- `25`: d(ground_compression_a)/dchassis_pitch_inertia
+///- `26`: d(ground_compression_a)/dground_damping
+///- `27`: d(ground_compression_a)/dgirder_damping
+///- `28`: d(ground_compression_a)/dramp_damping
+///- `29`: d(ground_compression_a)/driding_mass
+///- `30`: d(ground_compression_d)/dgravity
+///- `31`: d(ground_compression_d)/dchassis_mass
+///- `32`: d(ground_compression_d)/dstabilizer_mass
+///- `33`: d(ground_compression_d)/dturret_mass
+///- `34`: d(ground_compression_d)/dcarriage_mass
+///- `35`: d(ground_compression_d)/dramp_mass_per_length
+///- `36`: d(ground_compression_d)/drocket_mass
+///- `37`: d(ground_compression_d)/dground_stiffness
+///- `38`: d(ground_compression_d)/dgirder_stiffness
+///- `39`: d(ground_compression_d)/dgirder_arm
+///- `40`: d(ground_compression_d)/dramp_modulus
+///- `41`: d(ground_compression_d)/dramp_area_moment
+///- `42`: d(ground_compression_d)/dramp_section_modulus
+///- `43`: d(ground_compression_d)/dfriction
+///- `44`: d(ground_compression_d)/delevation_deg
+///- `45`: d(ground_compression_d)/dpivot_x
+///- `46`: d(ground_compression_d)/dpivot_z
+///- `47`: d(ground_compression_d)/dturret_x
+///- `48`: d(ground_compression_d)/dturret_z
+///- `49`: d(ground_compression_d)/dcarriage_z
+///- `50`: d(ground_compression_d)/dsupport_a
+///- `51`: d(ground_compression_d)/dsupport_d
+///- `52`: d(ground_compression_d)/dcm_height
+///- `53`: d(ground_compression_d)/dramp_support
+///- `54`: d(ground_compression_d)/dramp_length
+///- `55`: d(ground_compression_d)/dchassis_pitch_inertia
+///- `56`: d(ground_compression_d)/dground_damping
+///- `57`: d(ground_compression_d)/dgirder_damping
+///- `58`: d(ground_compression_d)/dramp_damping
+///- `59`: d(ground_compression_d)/driding_mass
+///- `60`: d(tip_deflection)/dgravity
+///- `61`: d(tip_deflection)/dchassis_mass
+///- `62`: d(tip_deflection)/dstabilizer_mass
+///- `63`: d(tip_deflection)/dturret_mass
+///- `64`: d(tip_deflection)/dcarriage_mass
+///- `65`: d(tip_deflection)/dramp_mass_per_length
+///- `66`: d(tip_deflection)/drocket_mass
+///- `67`: d(tip_deflection)/dground_stiffness
+///- `68`: d(tip_deflection)/dgirder_stiffness
+///- `69`: d(tip_deflection)/dgirder_arm
+///- `70`: d(tip_deflection)/dramp_modulus
+///- `71`: d(tip_deflection)/dramp_area_moment
+///- `72`: d(tip_deflection)/dramp_section_modulus
+///- `73`: d(tip_deflection)/dfriction
+///- `74`: d(tip_deflection)/delevation_deg
+///- `75`: d(tip_deflection)/dpivot_x
+///- `76`: d(tip_deflection)/dpivot_z
+///- `77`: d(tip_deflection)/dturret_x
+///- `78`: d(tip_deflection)/dturret_z
+///- `79`: d(tip_deflection)/dcarriage_z
+///- `80`: d(tip_deflection)/dsupport_a
+///- `81`: d(tip_deflection)/dsupport_d
+///- `82`: d(tip_deflection)/dcm_height
+///- `83`: d(tip_deflection)/dramp_support
+///- `84`: d(tip_deflection)/dramp_length
+///- `85`: d(tip_deflection)/dchassis_pitch_inertia
+///- `86`: d(tip_deflection)/dground_damping
+///- `87`: d(tip_deflection)/dgirder_damping
+///- `88`: d(tip_deflection)/dramp_damping
+///- `89`: d(tip_deflection)/driding_mass
+///- `90`: d(tip_direction)/dgravity
+///- `91`: d(tip_direction)/dchassis_mass
+///- `92`: d(tip_direction)/dstabilizer_mass
+///- `93`: d(tip_direction)/dturret_mass
+///- `94`: d(tip_direction)/dcarriage_mass
+///- `95`: d(tip_direction)/dramp_mass_per_length
+///- `96`: d(tip_direction)/drocket_mass
+///- `97`: d(tip_direction)/dground_stiffness
+///- `98`: d(tip_direction)/dgirder_stiffness
+///- `99`: d(tip_direction)/dgirder_arm
+///- `100`: d(tip_direction)/dramp_modulus
+///- `101`: d(tip_direction)/dramp_area_moment
+///- `102`: d(tip_direction)/dramp_section_modulus
+///- `103`: d(tip_direction)/dfriction
+///- `104`: d(tip_direction)/delevation_deg
+///- `105`: d(tip_direction)/dpivot_x
+///- `106`: d(tip_direction)/dpivot_z
+///- `107`: d(tip_direction)/dturret_x
+///- `108`: d(tip_direction)/dturret_z
+///- `109`: d(tip_direction)/dcarriage_z
+///- `110`: d(tip_direction)/dsupport_a
+///- `111`: d(tip_direction)/dsupport_d
+///- `112`: d(tip_direction)/dcm_height
+///- `113`: d(tip_direction)/dramp_support
+///- `114`: d(tip_direction)/dramp_length
+///- `115`: d(tip_direction)/dchassis_pitch_inertia
+///- `116`: d(tip_direction)/dground_damping
+///- `117`: d(tip_direction)/dgirder_damping
+///- `118`: d(tip_direction)/dramp_damping
+///- `119`: d(tip_direction)/driding_mass
+///- `120`: d(rocket_x)/dgravity
+///- `121`: d(rocket_x)/dchassis_mass
+///- `122`: d(rocket_x)/dstabilizer_mass
+///- `123`: d(rocket_x)/dturret_mass
+///- `124`: d(rocket_x)/dcarriage_mass
+///- `125`: d(rocket_x)/dramp_mass_per_length
+///- `126`: d(rocket_x)/drocket_mass
+///- `127`: d(rocket_x)/dground_stiffness
+///- `128`: d(rocket_x)/dgirder_stiffness
+///- `129`: d(rocket_x)/dgirder_arm
+///- `130`: d(rocket_x)/dramp_modulus
+///- `131`: d(rocket_x)/dramp_area_moment
+///- `132`: d(rocket_x)/dramp_section_modulus
+///- `133`: d(rocket_x)/dfriction
+///- `134`: d(rocket_x)/delevation_deg
+///- `135`: d(rocket_x)/dpivot_x
+///- `136`: d(rocket_x)/dpivot_z
+///- `137`: d(rocket_x)/dturret_x
+///- `138`: d(rocket_x)/dturret_z
+///- `139`: d(rocket_x)/dcarriage_z
+///- `140`: d(rocket_x)/dsupport_a
+///- `141`: d(rocket_x)/dsupport_d
+///- `142`: d(rocket_x)/dcm_height
+///- `143`: d(rocket_x)/dramp_support
+///- `144`: d(rocket_x)/dramp_length
+///- `145`: d(rocket_x)/dchassis_pitch_inertia
+///- `146`: d(rocket_x)/dground_damping
+///- `147`: d(rocket_x)/dgirder_damping
+///- `148`: d(rocket_x)/dramp_damping
+///- `149`: d(rocket_x)/driding_mass
+///- `150`: d(rocket_z)/dgravity
+///- `151`: d(rocket_z)/dchassis_mass
+///- `152`: d(rocket_z)/dstabilizer_mass
+///- `153`: d(rocket_z)/dturret_mass
+///- `154`: d(rocket_z)/dcarriage_mass
+///- `155`: d(rocket_z)/dramp_mass_per_length
+///- `156`: d(rocket_z)/drocket_mass
+///- `157`: d(rocket_z)/dground_stiffness
+///- `158`: d(rocket_z)/dgirder_stiffness
+///- `159`: d(rocket_z)/dgirder_arm
+///- `160`: d(rocket_z)/dramp_modulus
+///- `161`: d(rocket_z)/dramp_area_moment
+///- `162`: d(rocket_z)/dramp_section_modulus
+///- `163`: d(rocket_z)/dfriction
+///- `164`: d(rocket_z)/delevation_deg
+///- `165`: d(rocket_z)/dpivot_x
+///- `166`: d(rocket_z)/dpivot_z
+///- `167`: d(rocket_z)/dturret_x
+///- `168`: d(rocket_z)/dturret_z
+///- `169`: d(rocket_z)/dcarriage_z
+///- `170`: d(rocket_z)/dsupport_a
+///- `171`: d(rocket_z)/dsupport_d
+///- `172`: d(rocket_z)/dcm_height
+///- `173`: d(rocket_z)/dramp_support
+///- `174`: d(rocket_z)/dramp_length
+///- `175`: d(rocket_z)/dchassis_pitch_inertia
+///- `176`: d(rocket_z)/dground_damping
+///- `177`: d(rocket_z)/dgirder_damping
+///- `178`: d(rocket_z)/dramp_damping
+///- `179`: d(rocket_z)/driding_mass
+///- `180`: d(d/dt ground_compression_a)/dgravity
+///- `181`: d(d/dt ground_compression_a)/dchassis_mass
+///- `182`: d(d/dt ground_compression_a)/dstabilizer_mass
+///- `183`: d(d/dt ground_compression_a)/dturret_mass
+///- `184`: d(d/dt ground_compression_a)/dcarriage_mass
+///- `185`: d(d/dt ground_compression_a)/dramp_mass_per_length
+///- `186`: d(d/dt ground_compression_a)/drocket_mass
+///- `187`: d(d/dt ground_compression_a)/dground_stiffness
+///- `188`: d(d/dt ground_compression_a)/dgirder_stiffness
+///- `189`: d(d/dt ground_compression_a)/dgirder_arm
+///- `190`: d(d/dt ground_compression_a)/dramp_modulus
+///- `191`: d(d/dt ground_compression_a)/dramp_area_moment
+///- `192`: d(d/dt ground_compression_a)/dramp_section_modulus
+///- `193`: d(d/dt ground_compression_a)/dfriction
+///- `194`: d(d/dt ground_compression_a)/delevation_deg
+///- `195`: d(d/dt ground_compression_a)/dpivot_x
+///- `196`: d(d/dt ground_compression_a)/dpivot_z
+///- `197`: d(d/dt ground_compression_a)/dturret_x
+///- `198`: d(d/dt ground_compression_a)/dturret_z
+///- `199`: d(d/dt ground_compression_a)/dcarriage_z
+///- `200`: d(d/dt ground_compression_a)/dsupport_a
+///- `201`: d(d/dt ground_compression_a)/dsupport_d
+///- `202`: d(d/dt ground_compression_a)/dcm_height
+///- `203`: d(d/dt ground_compression_a)/dramp_support
+///- `204`: d(d/dt ground_compression_a)/dramp_length
+///- `205`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
+///- `206`: d(d/dt ground_compression_a)/dground_damping
+///- `207`: d(d/dt ground_compression_a)/dgirder_damping
+///- `208`: d(d/dt ground_compression_a)/dramp_damping
+///- `209`: d(d/dt ground_compression_a)/driding_mass
+///- `210`: d(d/dt ground_compression_d)/dgravity
+///- `211`: d(d/dt ground_compression_d)/dchassis_mass
+///- `212`: d(d/dt ground_compression_d)/dstabilizer_mass
+///- `213`: d(d/dt ground_compression_d)/dturret_mass
+///- `214`: d(d/dt ground_compression_d)/dcarriage_mass
+///- `215`: d(d/dt ground_compression_d)/dramp_mass_per_length
+///- `216`: d(d/dt ground_compression_d)/drocket_mass
+///- `217`: d(d/dt ground_compression_d)/dground_stiffness
+///- `218`: d(d/dt ground_compression_d)/dgirder_stiffness
+///- `219`: d(d/dt ground_compression_d)/dgirder_arm
+///- `220`: d(d/dt ground_compression_d)/dramp_modulus
+///- `221`: d(d/dt ground_compression_d)/dramp_area_moment
+///- `222`: d(d/dt ground_compression_d)/dramp_section_modulus
+///- `223`: d(d/dt ground_compression_d)/dfriction
+///- `224`: d(d/dt ground_compression_d)/delevation_deg
+///- `225`: d(d/dt ground_compression_d)/dpivot_x
+///- `226`: d(d/dt ground_compression_d)/dpivot_z
+///- `227`: d(d/dt ground_compression_d)/dturret_x
+///- `228`: d(d/dt ground_compression_d)/dturret_z
+///- `229`: d(d/dt ground_compression_d)/dcarriage_z
+///- `230`: d(d/dt ground_compression_d)/dsupport_a
+///- `231`: d(d/dt ground_compression_d)/dsupport_d
+///- `232`: d(d/dt ground_compression_d)/dcm_height
+///- `233`: d(d/dt ground_compression_d)/dramp_support
+///- `234`: d(d/dt ground_compression_d)/dramp_length
+///- `235`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
+///- `236`: d(d/dt ground_compression_d)/dground_damping
+///- `237`: d(d/dt ground_compression_d)/dgirder_damping
+///- `238`: d(d/dt ground_compression_d)/dramp_damping
+///- `239`: d(d/dt ground_compression_d)/driding_mass
+///- `240`: d(d/dt tip_deflection)/dgravity
+///- `241`: d(d/dt tip_deflection)/dchassis_mass
+///- `242`: d(d/dt tip_deflection)/dstabilizer_mass
+///- `243`: d(d/dt tip_deflection)/dturret_mass
+///- `244`: d(d/dt tip_deflection)/dcarriage_mass
+///- `245`: d(d/dt tip_deflection)/dramp_mass_per_length
+///- `246`: d(d/dt tip_deflection)/drocket_mass
+///- `247`: d(d/dt tip_deflection)/dground_stiffness
+///- `248`: d(d/dt tip_deflection)/dgirder_stiffness
+///- `249`: d(d/dt tip_deflection)/dgirder_arm
+///- `250`: d(d/dt tip_deflection)/dramp_modulus
+///- `251`: d(d/dt tip_deflection)/dramp_area_moment
+///- `252`: d(d/dt tip_deflection)/dramp_section_modulus
+///- `253`: d(d/dt tip_deflection)/dfriction
+///- `254`: d(d/dt tip_deflection)/delevation_deg
+///- `255`: d(d/dt tip_deflection)/dpivot_x
+///- `256`: d(d/dt tip_deflection)/dpivot_z
+///- `257`: d(d/dt tip_deflection)/dturret_x
+///- `258`: d(d/dt tip_deflection)/dturret_z
+///- `259`: d(d/dt tip_deflection)/dcarriage_z
+///- `260`: d(d/dt tip_deflection)/dsupport_a
+///- `261`: d(d/dt tip_deflection)/dsupport_d
+///- `262`: d(d/dt tip_deflection)/dcm_height
+///- `263`: d(d/dt tip_deflection)/dramp_support
+///- `264`: d(d/dt tip_deflection)/dramp_length
+///- `265`: d(d/dt tip_deflection)/dchassis_pitch_inertia
+///- `266`: d(d/dt tip_deflection)/dground_damping
+///- `267`: d(d/dt tip_deflection)/dgirder_damping
+///- `268`: d(d/dt tip_deflection)/dramp_damping
+///- `269`: d(d/dt tip_deflection)/driding_mass
+///- `270`: d(d/dt tip_direction)/dgravity
+///- `271`: d(d/dt tip_direction)/dchassis_mass
+///- `272`: d(d/dt tip_direction)/dstabilizer_mass
+///- `273`: d(d/dt tip_direction)/dturret_mass
+///- `274`: d(d/dt tip_direction)/dcarriage_mass
+///- `275`: d(d/dt tip_direction)/dramp_mass_per_length
+///- `276`: d(d/dt tip_direction)/drocket_mass
+///- `277`: d(d/dt tip_direction)/dground_stiffness
+///- `278`: d(d/dt tip_direction)/dgirder_stiffness
+///- `279`: d(d/dt tip_direction)/dgirder_arm
+///- `280`: d(d/dt tip_direction)/dramp_modulus
+///- `281`: d(d/dt tip_direction)/dramp_area_moment
+///- `282`: d(d/dt tip_direction)/dramp_section_modulus
+///- `283`: d(d/dt tip_direction)/dfriction
+///- `284`: d(d/dt tip_direction)/delevation_deg
+///- `285`: d(d/dt tip_direction)/dpivot_x
+///- `286`: d(d/dt tip_direction)/dpivot_z
+///- `287`: d(d/dt tip_direction)/dturret_x
+///- `288`: d(d/dt tip_direction)/dturret_z
+///- `289`: d(d/dt tip_direction)/dcarriage_z
+///- `290`: d(d/dt tip_direction)/dsupport_a
+///- `291`: d(d/dt tip_direction)/dsupport_d
+///- `292`: d(d/dt tip_direction)/dcm_height
+///- `293`: d(d/dt tip_direction)/dramp_support
+///- `294`: d(d/dt tip_direction)/dramp_length
+///- `295`: d(d/dt tip_direction)/dchassis_pitch_inertia
+///- `296`: d(d/dt tip_direction)/dground_damping
+///- `297`: d(d/dt tip_direction)/dgirder_damping
+///- `298`: d(d/dt tip_direction)/dramp_damping
+///- `299`: d(d/dt tip_direction)/driding_mass
+///- `300`: d(d/dt rocket_x)/dgravity
+///- `301`: d(d/dt rocket_x)/dchassis_mass
+///- `302`: d(d/dt rocket_x)/dstabilizer_mass
+///- `303`: d(d/dt rocket_x)/dturret_mass
+///- `304`: d(d/dt rocket_x)/dcarriage_mass
+///- `305`: d(d/dt rocket_x)/dramp_mass_per_length
+///- `306`: d(d/dt rocket_x)/drocket_mass
+///- `307`: d(d/dt rocket_x)/dground_stiffness
+///- `308`: d(d/dt rocket_x)/dgirder_stiffness
+///- `309`: d(d/dt rocket_x)/dgirder_arm
+///- `310`: d(d/dt rocket_x)/dramp_modulus
+///- `311`: d(d/dt rocket_x)/dramp_area_moment
+///- `312`: d(d/dt rocket_x)/dramp_section_modulus
+///- `313`: d(d/dt rocket_x)/dfriction
+///- `314`: d(d/dt rocket_x)/delevation_deg
+///- `315`: d(d/dt rocket_x)/dpivot_x
+///- `316`: d(d/dt rocket_x)/dpivot_z
+///- `317`: d(d/dt rocket_x)/dturret_x
+///- `318`: d(d/dt rocket_x)/dturret_z
+///- `319`: d(d/dt rocket_x)/dcarriage_z
+///- `320`: d(d/dt rocket_x)/dsupport_a
+///- `321`: d(d/dt rocket_x)/dsupport_d
+///- `322`: d(d/dt rocket_x)/dcm_height
+///- `323`: d(d/dt rocket_x)/dramp_support
+///- `324`: d(d/dt rocket_x)/dramp_length
+///- `325`: d(d/dt rocket_x)/dchassis_pitch_inertia
+///- `326`: d(d/dt rocket_x)/dground_damping
+///- `327`: d(d/dt rocket_x)/dgirder_damping
+///- `328`: d(d/dt rocket_x)/dramp_damping
+///- `329`: d(d/dt rocket_x)/driding_mass
+///- `330`: d(d/dt rocket_z)/dgravity
+///- `331`: d(d/dt rocket_z)/dchassis_mass
+///- `332`: d(d/dt rocket_z)/dstabilizer_mass
+///- `333`: d(d/dt rocket_z)/dturret_mass
+///- `334`: d(d/dt rocket_z)/dcarriage_mass
+///- `335`: d(d/dt rocket_z)/dramp_mass_per_length
+///- `336`: d(d/dt rocket_z)/drocket_mass
+///- `337`: d(d/dt rocket_z)/dground_stiffness
+///- `338`: d(d/dt rocket_z)/dgirder_stiffness
+///- `339`: d(d/dt rocket_z)/dgirder_arm
+///- `340`: d(d/dt rocket_z)/dramp_modulus
+///- `341`: d(d/dt rocket_z)/dramp_area_moment
+///- `342`: d(d/dt rocket_z)/dramp_section_modulus
+///- `343`: d(d/dt rocket_z)/dfriction
+///- `344`: d(d/dt rocket_z)/delevation_deg
+///- `345`: d(d/dt rocket_z)/dpivot_x
+///- `346`: d(d/dt rocket_z)/dpivot_z
+///- `347`: d(d/dt rocket_z)/dturret_x
+///- `348`: d(d/dt rocket_z)/dturret_z
+///- `349`: d(d/dt rocket_z)/dcarriage_z
+///- `350`: d(d/dt rocket_z)/dsupport_a
+///- `351`: d(d/dt rocket_z)/dsupport_d
+///- `352`: d(d/dt rocket_z)/dcm_height
+///- `353`: d(d/dt rocket_z)/dramp_support
+///- `354`: d(d/dt rocket_z)/dramp_length
+///- `355`: d(d/dt rocket_z)/dchassis_pitch_inertia
+///- `356`: d(d/dt rocket_z)/dground_damping
+///- `357`: d(d/dt rocket_z)/dgirder_damping
+///- `358`: d(d/dt rocket_z)/dramp_damping
+///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 480 per call (219 hoisted to `Prepared::new`; 1699 in the expression trees before elimination).
+///Total ops: 480 per call (215 hoisted to `Prepared::new`; 1699 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 348] {
+) -> [T; 360] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -66424,6 +69265,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         (-xi1),
         T::c(0.0),
         T::c(0.0),
@@ -66454,7 +69296,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         xi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -66534,6 +69379,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_08a9ac4222,
         T::c(1.0),
         (-xi1),
@@ -66563,6 +69409,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_b9bf3959e8,
         xi1,
         T::c(1.0),
@@ -66574,6 +69421,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(1.0),
         t_ecbb986cea,
         t_cf965cc29b,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -66628,7 +69476,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         dxi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -66708,6 +69559,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_618b546b7b,
         T::c(0.0),
         (-dxi1),
@@ -66719,6 +69571,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_fa0e58bcf2,
         t_c7244e92cf,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -66755,6 +69608,1213 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
     ]
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi2
+///- `3`: d(support_force_a)/dxi3
+///- `4`: d(support_force_a)/dxi4
+///- `5`: d(support_force_a)/dxi5
+///- `6`: d(support_force_a)/dxi6
+///- `7`: d(support_force_a)/dxi7
+///- `8`: d(support_force_a)/dxi8
+///- `9`: d(support_force_a)/ddxi0
+///- `10`: d(support_force_a)/ddxi1
+///- `11`: d(support_force_a)/ddxi2
+///- `12`: d(support_force_a)/ddxi3
+///- `13`: d(support_force_a)/ddxi4
+///- `14`: d(support_force_a)/ddxi5
+///- `15`: d(support_force_a)/ddxi6
+///- `16`: d(support_force_a)/ddxi7
+///- `17`: d(support_force_a)/ddxi8
+///- `18`: d(support_force_d)/dxi0
+///- `19`: d(support_force_d)/dxi1
+///- `20`: d(support_force_d)/dxi2
+///- `21`: d(support_force_d)/dxi3
+///- `22`: d(support_force_d)/dxi4
+///- `23`: d(support_force_d)/dxi5
+///- `24`: d(support_force_d)/dxi6
+///- `25`: d(support_force_d)/dxi7
+///- `26`: d(support_force_d)/dxi8
+///- `27`: d(support_force_d)/ddxi0
+///- `28`: d(support_force_d)/ddxi1
+///- `29`: d(support_force_d)/ddxi2
+///- `30`: d(support_force_d)/ddxi3
+///- `31`: d(support_force_d)/ddxi4
+///- `32`: d(support_force_d)/ddxi5
+///- `33`: d(support_force_d)/ddxi6
+///- `34`: d(support_force_d)/ddxi7
+///- `35`: d(support_force_d)/ddxi8
+///- `36`: d(girder_force)/dxi0
+///- `37`: d(girder_force)/dxi1
+///- `38`: d(girder_force)/dxi2
+///- `39`: d(girder_force)/dxi3
+///- `40`: d(girder_force)/dxi4
+///- `41`: d(girder_force)/dxi5
+///- `42`: d(girder_force)/dxi6
+///- `43`: d(girder_force)/dxi7
+///- `44`: d(girder_force)/dxi8
+///- `45`: d(girder_force)/ddxi0
+///- `46`: d(girder_force)/ddxi1
+///- `47`: d(girder_force)/ddxi2
+///- `48`: d(girder_force)/ddxi3
+///- `49`: d(girder_force)/ddxi4
+///- `50`: d(girder_force)/ddxi5
+///- `51`: d(girder_force)/ddxi6
+///- `52`: d(girder_force)/ddxi7
+///- `53`: d(girder_force)/ddxi8
+///- `54`: d(ramp_bending_moment_at_support)/dxi0
+///- `55`: d(ramp_bending_moment_at_support)/dxi1
+///- `56`: d(ramp_bending_moment_at_support)/dxi2
+///- `57`: d(ramp_bending_moment_at_support)/dxi3
+///- `58`: d(ramp_bending_moment_at_support)/dxi4
+///- `59`: d(ramp_bending_moment_at_support)/dxi5
+///- `60`: d(ramp_bending_moment_at_support)/dxi6
+///- `61`: d(ramp_bending_moment_at_support)/dxi7
+///- `62`: d(ramp_bending_moment_at_support)/dxi8
+///- `63`: d(ramp_bending_moment_at_support)/ddxi0
+///- `64`: d(ramp_bending_moment_at_support)/ddxi1
+///- `65`: d(ramp_bending_moment_at_support)/ddxi2
+///- `66`: d(ramp_bending_moment_at_support)/ddxi3
+///- `67`: d(ramp_bending_moment_at_support)/ddxi4
+///- `68`: d(ramp_bending_moment_at_support)/ddxi5
+///- `69`: d(ramp_bending_moment_at_support)/ddxi6
+///- `70`: d(ramp_bending_moment_at_support)/ddxi7
+///- `71`: d(ramp_bending_moment_at_support)/ddxi8
+///- `72`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `73`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `74`: d(ramp_bending_moment_at_pivot)/dxi2
+///- `75`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `76`: d(ramp_bending_moment_at_pivot)/dxi4
+///- `77`: d(ramp_bending_moment_at_pivot)/dxi5
+///- `78`: d(ramp_bending_moment_at_pivot)/dxi6
+///- `79`: d(ramp_bending_moment_at_pivot)/dxi7
+///- `80`: d(ramp_bending_moment_at_pivot)/dxi8
+///- `81`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `82`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `83`: d(ramp_bending_moment_at_pivot)/ddxi2
+///- `84`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `85`: d(ramp_bending_moment_at_pivot)/ddxi4
+///- `86`: d(ramp_bending_moment_at_pivot)/ddxi5
+///- `87`: d(ramp_bending_moment_at_pivot)/ddxi6
+///- `88`: d(ramp_bending_moment_at_pivot)/ddxi7
+///- `89`: d(ramp_bending_moment_at_pivot)/ddxi8
+///- `90`: d(ramp_bending_stress_at_support)/dxi0
+///- `91`: d(ramp_bending_stress_at_support)/dxi1
+///- `92`: d(ramp_bending_stress_at_support)/dxi2
+///- `93`: d(ramp_bending_stress_at_support)/dxi3
+///- `94`: d(ramp_bending_stress_at_support)/dxi4
+///- `95`: d(ramp_bending_stress_at_support)/dxi5
+///- `96`: d(ramp_bending_stress_at_support)/dxi6
+///- `97`: d(ramp_bending_stress_at_support)/dxi7
+///- `98`: d(ramp_bending_stress_at_support)/dxi8
+///- `99`: d(ramp_bending_stress_at_support)/ddxi0
+///- `100`: d(ramp_bending_stress_at_support)/ddxi1
+///- `101`: d(ramp_bending_stress_at_support)/ddxi2
+///- `102`: d(ramp_bending_stress_at_support)/ddxi3
+///- `103`: d(ramp_bending_stress_at_support)/ddxi4
+///- `104`: d(ramp_bending_stress_at_support)/ddxi5
+///- `105`: d(ramp_bending_stress_at_support)/ddxi6
+///- `106`: d(ramp_bending_stress_at_support)/ddxi7
+///- `107`: d(ramp_bending_stress_at_support)/ddxi8
+///- `108`: d(ramp_shear_force_at_pivot)/dxi0
+///- `109`: d(ramp_shear_force_at_pivot)/dxi1
+///- `110`: d(ramp_shear_force_at_pivot)/dxi2
+///- `111`: d(ramp_shear_force_at_pivot)/dxi3
+///- `112`: d(ramp_shear_force_at_pivot)/dxi4
+///- `113`: d(ramp_shear_force_at_pivot)/dxi5
+///- `114`: d(ramp_shear_force_at_pivot)/dxi6
+///- `115`: d(ramp_shear_force_at_pivot)/dxi7
+///- `116`: d(ramp_shear_force_at_pivot)/dxi8
+///- `117`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `118`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `119`: d(ramp_shear_force_at_pivot)/ddxi2
+///- `120`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `121`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `122`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `123`: d(ramp_shear_force_at_pivot)/ddxi6
+///- `124`: d(ramp_shear_force_at_pivot)/ddxi7
+///- `125`: d(ramp_shear_force_at_pivot)/ddxi8
+///- `126`: d(ramp_shear_force_below_support)/dxi0
+///- `127`: d(ramp_shear_force_below_support)/dxi1
+///- `128`: d(ramp_shear_force_below_support)/dxi2
+///- `129`: d(ramp_shear_force_below_support)/dxi3
+///- `130`: d(ramp_shear_force_below_support)/dxi4
+///- `131`: d(ramp_shear_force_below_support)/dxi5
+///- `132`: d(ramp_shear_force_below_support)/dxi6
+///- `133`: d(ramp_shear_force_below_support)/dxi7
+///- `134`: d(ramp_shear_force_below_support)/dxi8
+///- `135`: d(ramp_shear_force_below_support)/ddxi0
+///- `136`: d(ramp_shear_force_below_support)/ddxi1
+///- `137`: d(ramp_shear_force_below_support)/ddxi2
+///- `138`: d(ramp_shear_force_below_support)/ddxi3
+///- `139`: d(ramp_shear_force_below_support)/ddxi4
+///- `140`: d(ramp_shear_force_below_support)/ddxi5
+///- `141`: d(ramp_shear_force_below_support)/ddxi6
+///- `142`: d(ramp_shear_force_below_support)/ddxi7
+///- `143`: d(ramp_shear_force_below_support)/ddxi8
+///- `144`: d(ramp_shear_force_above_support)/dxi0
+///- `145`: d(ramp_shear_force_above_support)/dxi1
+///- `146`: d(ramp_shear_force_above_support)/dxi2
+///- `147`: d(ramp_shear_force_above_support)/dxi3
+///- `148`: d(ramp_shear_force_above_support)/dxi4
+///- `149`: d(ramp_shear_force_above_support)/dxi5
+///- `150`: d(ramp_shear_force_above_support)/dxi6
+///- `151`: d(ramp_shear_force_above_support)/dxi7
+///- `152`: d(ramp_shear_force_above_support)/dxi8
+///- `153`: d(ramp_shear_force_above_support)/ddxi0
+///- `154`: d(ramp_shear_force_above_support)/ddxi1
+///- `155`: d(ramp_shear_force_above_support)/ddxi2
+///- `156`: d(ramp_shear_force_above_support)/ddxi3
+///- `157`: d(ramp_shear_force_above_support)/ddxi4
+///- `158`: d(ramp_shear_force_above_support)/ddxi5
+///- `159`: d(ramp_shear_force_above_support)/ddxi6
+///- `160`: d(ramp_shear_force_above_support)/ddxi7
+///- `161`: d(ramp_shear_force_above_support)/ddxi8
+///- `162`: d(cylinder_force)/dxi0
+///- `163`: d(cylinder_force)/dxi1
+///- `164`: d(cylinder_force)/dxi2
+///- `165`: d(cylinder_force)/dxi3
+///- `166`: d(cylinder_force)/dxi4
+///- `167`: d(cylinder_force)/dxi5
+///- `168`: d(cylinder_force)/dxi6
+///- `169`: d(cylinder_force)/dxi7
+///- `170`: d(cylinder_force)/dxi8
+///- `171`: d(cylinder_force)/ddxi0
+///- `172`: d(cylinder_force)/ddxi1
+///- `173`: d(cylinder_force)/ddxi2
+///- `174`: d(cylinder_force)/ddxi3
+///- `175`: d(cylinder_force)/ddxi4
+///- `176`: d(cylinder_force)/ddxi5
+///- `177`: d(cylinder_force)/ddxi6
+///- `178`: d(cylinder_force)/ddxi7
+///- `179`: d(cylinder_force)/ddxi8
+///
+///Total ops: 8 per call (167 hoisted to `Prepared::new`; 480 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 180] {
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_ee8a9ad851 = contact_a * pre.k_a57a481143;
+    let t_09b9c0a103 = contact_a * pre.k_53af721c0f;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    let t_b32b880e5a = contact_d * pre.k_9ce1d18d55;
+    let t_bac0008166 = contact_d * pre.k_f4f0ad158e;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ee8a9ad851,
+        t_09b9c0a103,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b32b880e5a,
+        t_bac0008166,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        pre.k_2633d01cb4,
+        pre.k_30fd691cbb,
+        pre.k_3845161cbf,
+        pre.k_3f8d3f1cc2,
+        pre.k_bd83dc1c79,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        pre.k_cf33f712bc,
+        pre.k_c7d0be12b8,
+        pre.k_e12a4d12c6,
+        pre.k_d9e22412c2,
+        pre.k_37e44b12f7,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        pre.k_f2b1eb3ec4,
+        pre.k_fa15243ec8,
+        pre.k_04c2d13ece,
+        pre.k_0c0afa3ed2,
+        pre.k_16b9273ed9,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb509e625d,
+        pre.k_f298cb6260,
+        pre.k_f9e0f46264,
+        pre.k_048ea1626b,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fe83e9a86f,
+        pre.k_f3d5bca868,
+        pre.k_ec72a3a865,
+        pre.k_9d1bbea837,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_0c14d04b3b,
+        pre.k_04cca74b37,
+        pre.k_fa1e7a4b31,
+        pre.k_f2bb614b2d,
+        pre.k_a3647c4b00,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_63e509ca0c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dgravity
+///- `1`: d(support_force_a)/dchassis_mass
+///- `2`: d(support_force_a)/dstabilizer_mass
+///- `3`: d(support_force_a)/dturret_mass
+///- `4`: d(support_force_a)/dcarriage_mass
+///- `5`: d(support_force_a)/dramp_mass_per_length
+///- `6`: d(support_force_a)/drocket_mass
+///- `7`: d(support_force_a)/dground_stiffness
+///- `8`: d(support_force_a)/dgirder_stiffness
+///- `9`: d(support_force_a)/dgirder_arm
+///- `10`: d(support_force_a)/dramp_modulus
+///- `11`: d(support_force_a)/dramp_area_moment
+///- `12`: d(support_force_a)/dramp_section_modulus
+///- `13`: d(support_force_a)/dfriction
+///- `14`: d(support_force_a)/delevation_deg
+///- `15`: d(support_force_a)/dpivot_x
+///- `16`: d(support_force_a)/dpivot_z
+///- `17`: d(support_force_a)/dturret_x
+///- `18`: d(support_force_a)/dturret_z
+///- `19`: d(support_force_a)/dcarriage_z
+///- `20`: d(support_force_a)/dsupport_a
+///- `21`: d(support_force_a)/dsupport_d
+///- `22`: d(support_force_a)/dcm_height
+///- `23`: d(support_force_a)/dramp_support
+///- `24`: d(support_force_a)/dramp_length
+///- `25`: d(support_force_a)/dchassis_pitch_inertia
+///- `26`: d(support_force_a)/dground_damping
+///- `27`: d(support_force_a)/dgirder_damping
+///- `28`: d(support_force_a)/dramp_damping
+///- `29`: d(support_force_a)/driding_mass
+///- `30`: d(support_force_d)/dgravity
+///- `31`: d(support_force_d)/dchassis_mass
+///- `32`: d(support_force_d)/dstabilizer_mass
+///- `33`: d(support_force_d)/dturret_mass
+///- `34`: d(support_force_d)/dcarriage_mass
+///- `35`: d(support_force_d)/dramp_mass_per_length
+///- `36`: d(support_force_d)/drocket_mass
+///- `37`: d(support_force_d)/dground_stiffness
+///- `38`: d(support_force_d)/dgirder_stiffness
+///- `39`: d(support_force_d)/dgirder_arm
+///- `40`: d(support_force_d)/dramp_modulus
+///- `41`: d(support_force_d)/dramp_area_moment
+///- `42`: d(support_force_d)/dramp_section_modulus
+///- `43`: d(support_force_d)/dfriction
+///- `44`: d(support_force_d)/delevation_deg
+///- `45`: d(support_force_d)/dpivot_x
+///- `46`: d(support_force_d)/dpivot_z
+///- `47`: d(support_force_d)/dturret_x
+///- `48`: d(support_force_d)/dturret_z
+///- `49`: d(support_force_d)/dcarriage_z
+///- `50`: d(support_force_d)/dsupport_a
+///- `51`: d(support_force_d)/dsupport_d
+///- `52`: d(support_force_d)/dcm_height
+///- `53`: d(support_force_d)/dramp_support
+///- `54`: d(support_force_d)/dramp_length
+///- `55`: d(support_force_d)/dchassis_pitch_inertia
+///- `56`: d(support_force_d)/dground_damping
+///- `57`: d(support_force_d)/dgirder_damping
+///- `58`: d(support_force_d)/dramp_damping
+///- `59`: d(support_force_d)/driding_mass
+///- `60`: d(girder_force)/dgravity
+///- `61`: d(girder_force)/dchassis_mass
+///- `62`: d(girder_force)/dstabilizer_mass
+///- `63`: d(girder_force)/dturret_mass
+///- `64`: d(girder_force)/dcarriage_mass
+///- `65`: d(girder_force)/dramp_mass_per_length
+///- `66`: d(girder_force)/drocket_mass
+///- `67`: d(girder_force)/dground_stiffness
+///- `68`: d(girder_force)/dgirder_stiffness
+///- `69`: d(girder_force)/dgirder_arm
+///- `70`: d(girder_force)/dramp_modulus
+///- `71`: d(girder_force)/dramp_area_moment
+///- `72`: d(girder_force)/dramp_section_modulus
+///- `73`: d(girder_force)/dfriction
+///- `74`: d(girder_force)/delevation_deg
+///- `75`: d(girder_force)/dpivot_x
+///- `76`: d(girder_force)/dpivot_z
+///- `77`: d(girder_force)/dturret_x
+///- `78`: d(girder_force)/dturret_z
+///- `79`: d(girder_force)/dcarriage_z
+///- `80`: d(girder_force)/dsupport_a
+///- `81`: d(girder_force)/dsupport_d
+///- `82`: d(girder_force)/dcm_height
+///- `83`: d(girder_force)/dramp_support
+///- `84`: d(girder_force)/dramp_length
+///- `85`: d(girder_force)/dchassis_pitch_inertia
+///- `86`: d(girder_force)/dground_damping
+///- `87`: d(girder_force)/dgirder_damping
+///- `88`: d(girder_force)/dramp_damping
+///- `89`: d(girder_force)/driding_mass
+///- `90`: d(ramp_bending_moment_at_support)/dgravity
+///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
+///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
+///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_moment_at_support)/dfriction
+///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
+///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
+///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
+///- `107`: d(ramp_bending_moment_at_support)/dturret_x
+///- `108`: d(ramp_bending_moment_at_support)/dturret_z
+///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
+///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
+///- `112`: d(ramp_bending_moment_at_support)/dcm_height
+///- `113`: d(ramp_bending_moment_at_support)/dramp_support
+///- `114`: d(ramp_bending_moment_at_support)/dramp_length
+///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_moment_at_support)/dground_damping
+///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
+///- `119`: d(ramp_bending_moment_at_support)/driding_mass
+///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
+///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
+///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
+///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
+///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
+///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
+///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
+///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
+///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
+///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
+///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
+///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
+///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
+///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
+///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
+///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
+///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
+///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
+///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
+///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
+///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
+///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
+///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
+///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
+///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
+///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
+///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
+///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
+///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
+///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
+///- `150`: d(ramp_bending_stress_at_support)/dgravity
+///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
+///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
+///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
+///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
+///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
+///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
+///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
+///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
+///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
+///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
+///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
+///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
+///- `163`: d(ramp_bending_stress_at_support)/dfriction
+///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
+///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
+///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
+///- `167`: d(ramp_bending_stress_at_support)/dturret_x
+///- `168`: d(ramp_bending_stress_at_support)/dturret_z
+///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
+///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
+///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
+///- `172`: d(ramp_bending_stress_at_support)/dcm_height
+///- `173`: d(ramp_bending_stress_at_support)/dramp_support
+///- `174`: d(ramp_bending_stress_at_support)/dramp_length
+///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
+///- `176`: d(ramp_bending_stress_at_support)/dground_damping
+///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
+///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
+///- `179`: d(ramp_bending_stress_at_support)/driding_mass
+///- `180`: d(ramp_shear_force_at_pivot)/dgravity
+///- `181`: d(ramp_shear_force_at_pivot)/dchassis_mass
+///- `182`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
+///- `183`: d(ramp_shear_force_at_pivot)/dturret_mass
+///- `184`: d(ramp_shear_force_at_pivot)/dcarriage_mass
+///- `185`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
+///- `186`: d(ramp_shear_force_at_pivot)/drocket_mass
+///- `187`: d(ramp_shear_force_at_pivot)/dground_stiffness
+///- `188`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
+///- `189`: d(ramp_shear_force_at_pivot)/dgirder_arm
+///- `190`: d(ramp_shear_force_at_pivot)/dramp_modulus
+///- `191`: d(ramp_shear_force_at_pivot)/dramp_area_moment
+///- `192`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
+///- `193`: d(ramp_shear_force_at_pivot)/dfriction
+///- `194`: d(ramp_shear_force_at_pivot)/delevation_deg
+///- `195`: d(ramp_shear_force_at_pivot)/dpivot_x
+///- `196`: d(ramp_shear_force_at_pivot)/dpivot_z
+///- `197`: d(ramp_shear_force_at_pivot)/dturret_x
+///- `198`: d(ramp_shear_force_at_pivot)/dturret_z
+///- `199`: d(ramp_shear_force_at_pivot)/dcarriage_z
+///- `200`: d(ramp_shear_force_at_pivot)/dsupport_a
+///- `201`: d(ramp_shear_force_at_pivot)/dsupport_d
+///- `202`: d(ramp_shear_force_at_pivot)/dcm_height
+///- `203`: d(ramp_shear_force_at_pivot)/dramp_support
+///- `204`: d(ramp_shear_force_at_pivot)/dramp_length
+///- `205`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
+///- `206`: d(ramp_shear_force_at_pivot)/dground_damping
+///- `207`: d(ramp_shear_force_at_pivot)/dgirder_damping
+///- `208`: d(ramp_shear_force_at_pivot)/dramp_damping
+///- `209`: d(ramp_shear_force_at_pivot)/driding_mass
+///- `210`: d(ramp_shear_force_below_support)/dgravity
+///- `211`: d(ramp_shear_force_below_support)/dchassis_mass
+///- `212`: d(ramp_shear_force_below_support)/dstabilizer_mass
+///- `213`: d(ramp_shear_force_below_support)/dturret_mass
+///- `214`: d(ramp_shear_force_below_support)/dcarriage_mass
+///- `215`: d(ramp_shear_force_below_support)/dramp_mass_per_length
+///- `216`: d(ramp_shear_force_below_support)/drocket_mass
+///- `217`: d(ramp_shear_force_below_support)/dground_stiffness
+///- `218`: d(ramp_shear_force_below_support)/dgirder_stiffness
+///- `219`: d(ramp_shear_force_below_support)/dgirder_arm
+///- `220`: d(ramp_shear_force_below_support)/dramp_modulus
+///- `221`: d(ramp_shear_force_below_support)/dramp_area_moment
+///- `222`: d(ramp_shear_force_below_support)/dramp_section_modulus
+///- `223`: d(ramp_shear_force_below_support)/dfriction
+///- `224`: d(ramp_shear_force_below_support)/delevation_deg
+///- `225`: d(ramp_shear_force_below_support)/dpivot_x
+///- `226`: d(ramp_shear_force_below_support)/dpivot_z
+///- `227`: d(ramp_shear_force_below_support)/dturret_x
+///- `228`: d(ramp_shear_force_below_support)/dturret_z
+///- `229`: d(ramp_shear_force_below_support)/dcarriage_z
+///- `230`: d(ramp_shear_force_below_support)/dsupport_a
+///- `231`: d(ramp_shear_force_below_support)/dsupport_d
+///- `232`: d(ramp_shear_force_below_support)/dcm_height
+///- `233`: d(ramp_shear_force_below_support)/dramp_support
+///- `234`: d(ramp_shear_force_below_support)/dramp_length
+///- `235`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
+///- `236`: d(ramp_shear_force_below_support)/dground_damping
+///- `237`: d(ramp_shear_force_below_support)/dgirder_damping
+///- `238`: d(ramp_shear_force_below_support)/dramp_damping
+///- `239`: d(ramp_shear_force_below_support)/driding_mass
+///- `240`: d(ramp_shear_force_above_support)/dgravity
+///- `241`: d(ramp_shear_force_above_support)/dchassis_mass
+///- `242`: d(ramp_shear_force_above_support)/dstabilizer_mass
+///- `243`: d(ramp_shear_force_above_support)/dturret_mass
+///- `244`: d(ramp_shear_force_above_support)/dcarriage_mass
+///- `245`: d(ramp_shear_force_above_support)/dramp_mass_per_length
+///- `246`: d(ramp_shear_force_above_support)/drocket_mass
+///- `247`: d(ramp_shear_force_above_support)/dground_stiffness
+///- `248`: d(ramp_shear_force_above_support)/dgirder_stiffness
+///- `249`: d(ramp_shear_force_above_support)/dgirder_arm
+///- `250`: d(ramp_shear_force_above_support)/dramp_modulus
+///- `251`: d(ramp_shear_force_above_support)/dramp_area_moment
+///- `252`: d(ramp_shear_force_above_support)/dramp_section_modulus
+///- `253`: d(ramp_shear_force_above_support)/dfriction
+///- `254`: d(ramp_shear_force_above_support)/delevation_deg
+///- `255`: d(ramp_shear_force_above_support)/dpivot_x
+///- `256`: d(ramp_shear_force_above_support)/dpivot_z
+///- `257`: d(ramp_shear_force_above_support)/dturret_x
+///- `258`: d(ramp_shear_force_above_support)/dturret_z
+///- `259`: d(ramp_shear_force_above_support)/dcarriage_z
+///- `260`: d(ramp_shear_force_above_support)/dsupport_a
+///- `261`: d(ramp_shear_force_above_support)/dsupport_d
+///- `262`: d(ramp_shear_force_above_support)/dcm_height
+///- `263`: d(ramp_shear_force_above_support)/dramp_support
+///- `264`: d(ramp_shear_force_above_support)/dramp_length
+///- `265`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
+///- `266`: d(ramp_shear_force_above_support)/dground_damping
+///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
+///- `268`: d(ramp_shear_force_above_support)/dramp_damping
+///- `269`: d(ramp_shear_force_above_support)/driding_mass
+///- `270`: d(cylinder_force)/dgravity
+///- `271`: d(cylinder_force)/dchassis_mass
+///- `272`: d(cylinder_force)/dstabilizer_mass
+///- `273`: d(cylinder_force)/dturret_mass
+///- `274`: d(cylinder_force)/dcarriage_mass
+///- `275`: d(cylinder_force)/dramp_mass_per_length
+///- `276`: d(cylinder_force)/drocket_mass
+///- `277`: d(cylinder_force)/dground_stiffness
+///- `278`: d(cylinder_force)/dgirder_stiffness
+///- `279`: d(cylinder_force)/dgirder_arm
+///- `280`: d(cylinder_force)/dramp_modulus
+///- `281`: d(cylinder_force)/dramp_area_moment
+///- `282`: d(cylinder_force)/dramp_section_modulus
+///- `283`: d(cylinder_force)/dfriction
+///- `284`: d(cylinder_force)/delevation_deg
+///- `285`: d(cylinder_force)/dpivot_x
+///- `286`: d(cylinder_force)/dpivot_z
+///- `287`: d(cylinder_force)/dturret_x
+///- `288`: d(cylinder_force)/dturret_z
+///- `289`: d(cylinder_force)/dcarriage_z
+///- `290`: d(cylinder_force)/dsupport_a
+///- `291`: d(cylinder_force)/dsupport_d
+///- `292`: d(cylinder_force)/dcm_height
+///- `293`: d(cylinder_force)/dramp_support
+///- `294`: d(cylinder_force)/dramp_length
+///- `295`: d(cylinder_force)/dchassis_pitch_inertia
+///- `296`: d(cylinder_force)/dground_damping
+///- `297`: d(cylinder_force)/dgirder_damping
+///- `298`: d(cylinder_force)/dramp_damping
+///- `299`: d(cylinder_force)/driding_mass
+///
+///Total ops: 259 per call (477 hoisted to `Prepared::new`; 2066 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 300] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let xi6 = q[6];
+    let xi7 = q[7];
+    let xi8 = q[8];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_82ba6c5292 = pre.k_88e9e1c57c * xi1;
+    let t_81efaa5f43 = t_82ba6c5292 - xi0;
+    let t_171295470f = contact_a * t_81efaa5f43;
+    let t_0635ae0143 = dxi1 * pre.k_1f4c2ab43d;
+    let t_d9282810df = pre.k_972420b7c3 * xi1;
+    let t_c39556e66d = t_0635ae0143 + t_d9282810df;
+    let t_97a59db0c1 = contact_a * t_c39556e66d;
+    let t_dc98bd6dd3 = dxi1 * pre.k_6533460638;
+    let t_d7b3a39ff2 = t_dc98bd6dd3 - dxi0;
+    let t_15b2aad65a = contact_a * t_d7b3a39ff2;
+    let t_2ac9d2bdd7 = contact_d * (-xi0);
+    let t_d3b6c91fb7 = contact_d * xi1;
+    let t_a4028a5759 = pre.k_4637e05466 * t_d3b6c91fb7;
+    let t_e74cf10697 = t_2ac9d2bdd7 + t_a4028a5759;
+    let t_1b645e4496 = contact_d * dxi1 * pre.k_bc5612552c;
+    let t_9cc50ced5d = pre.k_6e341a79a9 * t_d3b6c91fb7;
+    let t_f85e48d3f8 = t_1b645e4496 + t_9cc50ced5d;
+    let t_13f4de363a = dxi1 * pre.k_0d44b098ff;
+    let t_0956c7d396 = t_13f4de363a - dxi0;
+    let t_53c85a34fc = contact_d * t_0956c7d396;
+    let t_e62b6dead6 = pre.k_b1189d3b26 * xi1;
+    let t_b747957562 = dxi1 * pre.k_0aa4a87167;
+    let t_c922609473 = pre.k_e8f1d893bd * xi1;
+    let t_010cff5519 = t_b747957562 + t_c922609473;
+    let t_335758c0b1 = dxi1 * pre.k_600198aad7;
+    let t_18e789b1b9 = pre.k_575ce5e652 * xi4;
+    let t_592bfe514a = pre.k_575cece652 * xi3;
+    let t_729d6ee0f9 = pre.k_575cf1e652 * xi8;
+    let t_94fed94616 = pre.k_575ce6e652 * xi5;
+    let t_b066b85a74 = pre.k_575ce8e652 * xi7;
+    let t_e9dbc741e3 = pre.k_575ce7e652 * xi6;
+    let t_692b45a544 = t_18e789b1b9 + t_592bfe514a + t_729d6ee0f9 + t_94fed94616
+        + t_b066b85a74 + t_e9dbc741e3;
+    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
+    let t_0aed029318 = pre.k_5ad8edd92c * xi8;
+    let t_36bb8f92de = pre.k_5ad8fad92c * xi7;
+    let t_5adb1f419b = pre.k_5ad8fbd92c * xi6;
+    let t_c70ce49a3d = pre.k_5ad8f9d92c * xi4;
+    let t_c7c2c85d96 = pre.k_5ad8f8d92c * xi5;
+    let t_8cfab72674 = t_089c7fa6dd + t_0aed029318 + t_36bb8f92de + t_5adb1f419b
+        + t_c70ce49a3d + t_c7c2c85d96;
+    let t_62cbf17794 = pre.k_ea53494dcc * xi8;
+    let t_8719288adc = pre.k_ea534c4dcc * xi7;
+    let t_b98b8b6c6f = pre.k_ea534d4dcc * xi4;
+    let t_d16ae7c83a = pre.k_ea534e4dcc * xi5;
+    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
+    let t_f7c10f0215 = pre.k_ea534b4dcc * xi6;
+    let t_e3a2d972a0 = t_62cbf17794 + t_8719288adc + t_b98b8b6c6f + t_d16ae7c83a
+        + t_f55e359ac4 + t_f7c10f0215;
+    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
+    let t_4622938a29 = pre.k_659fe01b53 * xi4;
+    let t_5a237b0b96 = pre.k_659fdd1b53 * xi7;
+    let t_a2cb552427 = pre.k_659fdf1b53 * xi5;
+    let t_c527b1b9f8 = pre.k_659fd41b53 * xi8;
+    let t_f3892a8bca = pre.k_659fde1b53 * xi6;
+    let t_b9f0072ca4 = t_1b29ac9ad1 + t_4622938a29 + t_5a237b0b96 + t_a2cb552427
+        + t_c527b1b9f8 + t_f3892a8bca;
+    let t_1e281f406b = pre.k_c8454fec11 * xi8;
+    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
+    let t_65f4cd4ea7 = pre.k_c84540ec11 * xi7;
+    let t_6ffafb7b9a = pre.k_c84541ec11 * xi6;
+    let t_988d519aa8 = pre.k_c84542ec11 * xi5;
+    let t_eb9684133e = pre.k_c84543ec11 * xi4;
+    let t_72a75c7fe7 = t_1e281f406b + t_2cc09d8298 + t_65f4cd4ea7 + t_6ffafb7b9a
+        + t_988d519aa8 + t_eb9684133e;
+    let t_20d2494e04 = pre.k_1e5df89f40 * xi8;
+    let t_2780a72142 = pre.k_1e5dfc9f40 * xi4;
+    let t_566369e388 = pre.k_1e5dfb9f40 * xi7;
+    let t_6b6b863d04 = pre.k_1e5dfa9f40 * xi6;
+    let t_888f078bd8 = pre.k_1e5dfd9f40 * xi5;
+    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
+    let t_8890af3dd4 = t_20d2494e04 + t_2780a72142 + t_566369e388 + t_6b6b863d04
+        + t_888f078bd8 + t_97b8d5e420;
+    let t_00b73b685e = pre.k_32c6af8b36 * xi8;
+    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
+    let t_336b81c44e = pre.k_32c6b38b36 * xi4;
+    let t_522114b918 = pre.k_32c6b58b36 * xi6;
+    let t_baf4a9b9fa = pre.k_32c6b48b36 * xi7;
+    let t_d084f15879 = pre.k_32c6b28b36 * xi5;
+    let t_75ac467d6f = t_00b73b685e + t_0dd08b080e + t_336b81c44e + t_522114b918
+        + t_baf4a9b9fa + t_d084f15879;
+    let t_2e7177145e = pre.k_1c9ed61ce8 * xi8;
+    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
+    let t_67132f03e9 = pre.k_1c9eca1ce8 * xi4;
+    let t_a00122a839 = pre.k_1c9ec91ce8 * xi7;
+    let t_a79be69dbb = pre.k_1c9ecb1ce8 * xi5;
+    let t_f848cb25c1 = pre.k_1c9ec81ce8 * xi6;
+    let t_cb1bbc3859 = t_2e7177145e + t_5b12a0c56c + t_67132f03e9 + t_a00122a839
+        + t_a79be69dbb + t_f848cb25c1;
+    let t_2283da53fd = pre.k_cf11399ca0 * xi4;
+    let t_2a3c1df2c7 = pre.k_cf113b9ca0 * xi6;
+    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
+    let t_b60284df82 = pre.k_cf113c9ca0 * xi7;
+    let t_c8eb5a1f6a = pre.k_cf113a9ca0 * xi5;
+    let t_e5f29fbe93 = pre.k_cf11359ca0 * xi8;
+    let t_f0f8417daf = t_2283da53fd + t_2a3c1df2c7 + t_4fcc95680f + t_b60284df82
+        + t_c8eb5a1f6a + t_e5f29fbe93;
+    let t_309f9e0c52 = pre.k_0cc14c0529 * xi7;
+    let t_5517617bee = pre.k_0cc14a0529 * xi5;
+    let t_6ec4155ece = pre.k_0cc14f0529 * xi8;
+    let t_8ac17fe1b6 = pre.k_0cc14b0529 * xi4;
+    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
+    let t_de012f8c5b = pre.k_0cc14d0529 * xi6;
+    let t_1645d9efe7 = t_309f9e0c52 + t_5517617bee + t_6ec4155ece + t_8ac17fe1b6
+        + t_b1f18c7b09 + t_de012f8c5b;
+    let t_361d080ffe = pre.k_3533cb9351 * xi5;
+    let t_4059361ab8 = pre.k_3533cd9351 * xi7;
+    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
+    let t_a838afdf23 = pre.k_3533cc9351 * xi6;
+    let t_b602b82b87 = pre.k_3533d69351 * xi8;
+    let t_d36120ee28 = pre.k_3533ca9351 * xi4;
+    let t_7dfccab126 = t_361d080ffe + t_4059361ab8 + t_6e5c739b95 + t_a838afdf23
+        + t_b602b82b87 + t_d36120ee28;
+    let t_1cbc395460 = pre.k_68fa952416 * xi3;
+    let t_1d4a546707 = pre.k_68fa902416 * xi6;
+    let t_34ce5fffeb = pre.k_68fa922416 * xi4;
+    let t_39c5b3688b = pre.k_68fa9e2416 * xi8;
+    let t_b39a96f86b = pre.k_68fa912416 * xi7;
+    let t_cb4abf3ca9 = pre.k_68fa932416 * xi5;
+    let t_93422a3385 = t_1cbc395460 + t_1d4a546707 + t_34ce5fffeb + t_39c5b3688b
+        + t_b39a96f86b + t_cb4abf3ca9;
+    let t_80420c1d88 = pre.k_ecc59172f7 * xi8;
+    let t_9d85a71636 = pre.k_ecc58d72f7 * xi4;
+    let t_a7238283c1 = pre.k_ecc58a72f7 * xi7;
+    let t_bf67750b54 = pre.k_ecc58c72f7 * xi5;
+    let t_c7f3de6280 = pre.k_ecc58b72f7 * xi6;
+    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
+    let t_cba4d781f3 = t_80420c1d88 + t_9d85a71636 + t_a7238283c1 + t_bf67750b54
+        + t_c7f3de6280 + t_da1ad010fd;
+    let t_0ce096c0d6 = pre.k_1d3f1d4f73 * xi7;
+    let t_66fcfe3697 = pre.k_1d3f164f73 * xi8;
+    let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
+    let t_9579b670f2 = pre.k_1d3f1c4f73 * xi6;
+    let t_ba03c30afe = t_0ce096c0d6 + t_66fcfe3697 + t_707d9a66af + t_9579b670f2;
+    let t_0ab5b7faf9 = pre.k_e020d94388 * xi6;
+    let t_0c45d0d087 = pre.k_e020db4388 * xi8;
+    let t_2ff21d77c8 = pre.k_e020d64388 * xi5;
+    let t_86c11427a0 = pre.k_e020d84388 * xi7;
+    let t_7afd292792 = t_0ab5b7faf9 + t_0c45d0d087 + t_2ff21d77c8 + t_86c11427a0;
+    let t_05b33f11a0 = pre.k_639fa47c68 * xi8;
+    let t_37a62732c9 = pre.k_639f967c68 * xi6;
+    let t_e4d30f7d75 = pre.k_639f977c68 * xi7;
+    let t_8c6149690a = t_05b33f11a0 + t_37a62732c9 + t_e4d30f7d75;
+    let t_2b021b6b64 = pre.k_95b1c62ee3 * xi7;
+    let t_6ccc7e0b3a = pre.k_95b1c82ee3 * xi5;
+    let t_91b90833da = pre.k_95b1c72ee3 * xi6;
+    let t_9e57839c93 = pre.k_95b1cd2ee3 * xi8;
+    let t_b95fe892d0 = t_2b021b6b64 + t_6ccc7e0b3a + t_91b90833da + t_9e57839c93;
+    let t_64c32a05f3 = pre.k_28c1ac47aa * xi6;
+    let t_69780f4338 = pre.k_28c19e47aa * xi8;
+    let t_6c7b23846b = pre.k_28c1a947aa * xi5;
+    let t_b3430e422a = pre.k_28c1ab47aa * xi7;
+    let t_8efa20e5b4 = t_64c32a05f3 + t_69780f4338 + t_6c7b23846b + t_b3430e422a;
+    let t_1b19f30cf4 = pre.k_f0151ccf37 * xi8;
+    let t_7ae2b7da11 = pre.k_f0152bcf37 * xi7;
+    let t_9434b8aa0c = pre.k_f01529cf37 * xi5;
+    let t_998a5b8f76 = pre.k_f0152acf37 * xi6;
+    let t_b056bc6840 = t_1b19f30cf4 + t_7ae2b7da11 + t_9434b8aa0c + t_998a5b8f76;
+    let t_0187bf32e1 = pre.k_d371e9320c * xi6;
+    let t_99ad5d97c4 = pre.k_d371e8320c * xi7;
+    let t_f82eb764a8 = pre.k_d371df320c * xi8;
+    let t_ac77914462 = t_0187bf32e1 + t_99ad5d97c4 + t_f82eb764a8;
+    let t_1fc1845309 = pre.k_19ea4f0fba * xi7;
+    let t_2de831d5e4 = pre.k_19ea4e0fba * xi6;
+    let t_349d84d47b = pre.k_19ea4d0fba * xi5;
+    let t_acb593a25b = pre.k_19ea580fba * xi8;
+    let t_ea71fa2b07 = t_1fc1845309 + t_2de831d5e4 + t_349d84d47b + t_acb593a25b;
+    let t_02d83f6810 = pre.k_409dc9dd46 * xi7;
+    let t_5070752d21 = pre.k_409dc8dd46 * xi4;
+    let t_5ae8efd3b4 = pre.k_409dcadd46 * xi6;
+    let t_6d2a31aa68 = pre.k_409dccdd46 * xi8;
+    let t_bee0e9dde8 = pre.k_409dc7dd46 * xi5;
+    let t_195156a2e3 = t_02d83f6810 + t_5070752d21 + t_5ae8efd3b4 + t_6d2a31aa68
+        + t_bee0e9dde8;
+    let t_7572e95577 = pre.k_6c3e3bb6f5 * xi8;
+    let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
+    let t_85363a41d8 = pre.k_6c3e39b6f5 * xi6;
+    let t_e87e129589 = pre.k_6c3e38b6f5 * xi5;
+    let t_ff1682beeb = pre.k_6c3e3ab6f5 * xi7;
+    let t_a1f3908fa6 = t_7572e95577 + t_822a707e0a + t_85363a41d8 + t_e87e129589
+        + t_ff1682beeb;
+    let t_223fb10c55 = pre.k_5304401e89 * xi7;
+    let t_244c22b4e6 = pre.k_5304471e89 * xi8;
+    let t_4e409676eb = pre.k_5304431e89 * xi4;
+    let t_93c882f36e = pre.k_5304411e89 * xi6;
+    let t_77983e90ff = t_223fb10c55 + t_244c22b4e6 + t_4e409676eb + t_93c882f36e;
+    let t_4031a49ace = pre.k_d1be257e0f * xi4;
+    let t_6ec0f5d47b = pre.k_d1be277e0f * xi6;
+    let t_9e7d5050e6 = pre.k_d1be217e0f * xi8;
+    let t_cc9bd9487f = pre.k_d1be267e0f * xi5;
+    let t_ed2e531024 = pre.k_d1be287e0f * xi7;
+    let t_e294180803 = t_4031a49ace + t_6ec0f5d47b + t_9e7d5050e6 + t_cc9bd9487f
+        + t_ed2e531024;
+    let t_a63b29c7a9 = pre.k_ce06ebf7bd * xi4;
+    let t_840d4ef880 = pre.k_c1c5c6caf5 * xi4;
+    let t_4e15b6caf1 = pre.k_121730c028 * xi4;
+    let t_12a0474e31 = pre.k_90ed428cd7 * xi4;
+    [
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_171295470f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_97a59db0c1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_15b2aad65a,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e74cf10697,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f85e48d3f8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_53c85a34fc,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e62b6dead6,
+        t_010cff5519,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_335758c0b1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_692b45a544,
+        t_8cfab72674,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e3a2d972a0,
+        t_b9f0072ca4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_72a75c7fe7,
+        t_8890af3dd4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_75ac467d6f,
+        t_cb1bbc3859,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f0f8417daf,
+        t_1645d9efe7,
+        t_7dfccab126,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_93422a3385,
+        t_cba4d781f3,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ba03c30afe,
+        t_7afd292792,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_8c6149690a,
+        t_b95fe892d0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_8efa20e5b4,
+        t_b056bc6840,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ac77914462,
+        t_ea71fa2b07,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_195156a2e3,
+        t_a1f3908fa6,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_77983e90ff,
+        t_e294180803,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_a63b29c7a9,
+        t_840d4ef880,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4e15b6caf1,
+        t_12a0474e31,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -66763,8 +70823,8 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 8.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -66790,29 +70850,30 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `9`: dchassis_pitch_inertia/dgirder_arm
 ///- `10`: dchassis_pitch_inertia/dramp_modulus
 ///- `11`: dchassis_pitch_inertia/dramp_area_moment
-///- `12`: dchassis_pitch_inertia/dfriction
-///- `13`: dchassis_pitch_inertia/delevation_deg
-///- `14`: dchassis_pitch_inertia/dpivot_x
-///- `15`: dchassis_pitch_inertia/dpivot_z
-///- `16`: dchassis_pitch_inertia/dturret_x
-///- `17`: dchassis_pitch_inertia/dturret_z
-///- `18`: dchassis_pitch_inertia/dcarriage_z
-///- `19`: dchassis_pitch_inertia/dsupport_a
-///- `20`: dchassis_pitch_inertia/dsupport_d
-///- `21`: dchassis_pitch_inertia/dcm_height
-///- `22`: dchassis_pitch_inertia/dramp_support
-///- `23`: dchassis_pitch_inertia/dramp_length
-///- `24`: dchassis_pitch_inertia/dchassis_pitch_inertia
-///- `25`: dchassis_pitch_inertia/dground_damping
-///- `26`: dchassis_pitch_inertia/dgirder_damping
-///- `27`: dchassis_pitch_inertia/dramp_damping
-///- `28`: dchassis_pitch_inertia/driding_mass
+///- `12`: dchassis_pitch_inertia/dramp_section_modulus
+///- `13`: dchassis_pitch_inertia/dfriction
+///- `14`: dchassis_pitch_inertia/delevation_deg
+///- `15`: dchassis_pitch_inertia/dpivot_x
+///- `16`: dchassis_pitch_inertia/dpivot_z
+///- `17`: dchassis_pitch_inertia/dturret_x
+///- `18`: dchassis_pitch_inertia/dturret_z
+///- `19`: dchassis_pitch_inertia/dcarriage_z
+///- `20`: dchassis_pitch_inertia/dsupport_a
+///- `21`: dchassis_pitch_inertia/dsupport_d
+///- `22`: dchassis_pitch_inertia/dcm_height
+///- `23`: dchassis_pitch_inertia/dramp_support
+///- `24`: dchassis_pitch_inertia/dramp_length
+///- `25`: dchassis_pitch_inertia/dchassis_pitch_inertia
+///- `26`: dchassis_pitch_inertia/dground_damping
+///- `27`: dchassis_pitch_inertia/dgirder_damping
+///- `28`: dchassis_pitch_inertia/dramp_damping
+///- `29`: dchassis_pitch_inertia/driding_mass
 ///
 ///Total ops: 10.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 30] {
     let chassis_mass = p[1];
-    let support_a = p[19];
-    let support_d = p[20];
+    let support_a = p[20];
+    let support_d = p[21];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -66825,6 +70886,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
     [
         (0.0),
         h_79f02f8d45,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -66869,8 +70931,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 29] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 9] {
-    let cm_height = p[21];
-    let ramp_length = p[23];
+    let cm_height = p[22];
+    let ramp_length = p[24];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [
@@ -66994,6 +71056,52 @@ impl crate::model::Model<9> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -67072,8 +71180,18 @@ impl crate::model::Model<9> for Equations {
         let o = output_parameter_jacobian(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed_parameter_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_parameter_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [24];
+        const DERIVED: [usize; 1] = [25];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

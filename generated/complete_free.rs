@@ -3,17 +3,24 @@
 //! Rocket launcher: the launcher between rockets (no sliding rocket), ramp of 1 shape function (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 3;
 /// Number of time-varying inputs.
 pub const NU: usize = 2;
 /// Number of parameters.
-pub const NP: usize = 27;
+pub const NP: usize = 28;
 /// Number of named outputs.
 pub const NO: usize = 4;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -147,6 +154,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -346,6 +363,47 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -477,7 +535,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 196 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 257 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -501,6 +559,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///elevation angle of the ramp [deg].
     pub elevation_deg: T,
     ///pivot P offset from C along x [m].
@@ -541,6 +601,8 @@ pub struct Prepared<T> {
     pub k_03e153a735: T,
     pub k_046fb40702: T,
     pub k_04f60f76bf: T,
+    pub k_0643902347: T,
+    pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
     pub k_081556eedb: T,
     pub k_081559eedb: T,
@@ -548,12 +610,15 @@ pub struct Prepared<T> {
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
     pub k_0a743eb88c: T,
+    pub k_0aaae8fcf8: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c1768a99f: T,
+    pub k_0c8f3d63a9: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
     pub k_0d5232f899: T,
     pub k_0eb6799831: T,
+    pub k_0f088dee7d: T,
     pub k_0f801711b1: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
@@ -562,30 +627,38 @@ pub struct Prepared<T> {
     pub k_12d7460700: T,
     pub k_148e07b072: T,
     pub k_152656c4a9: T,
+    pub k_15fcaa0c13: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
+    pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1bf6c900c3: T,
     pub k_1d9296dc30: T,
+    pub k_1eec231cb0: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_207be83140: T,
     pub k_20e0fc7ec2: T,
     pub k_21ea066c4e: T,
+    pub k_2366015b23: T,
     pub k_244e63b195: T,
     pub k_248f64c65d: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
+    pub k_25fe795489: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
+    pub k_2782e972b6: T,
     pub k_280af17eb8: T,
+    pub k_282e0b39c0: T,
     pub k_2a86b2f597: T,
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
     pub k_2d5eb40432: T,
     pub k_2e1ca87e88: T,
+    pub k_3104709fac: T,
     pub k_328873d9ea: T,
     pub k_333bfd77eb: T,
     pub k_33b8b455b7: T,
@@ -593,52 +666,71 @@ pub struct Prepared<T> {
     pub k_33c535b19d: T,
     pub k_33fc703f67: T,
     pub k_34a5f8cbaf: T,
+    pub k_34cfeafecf: T,
     pub k_36ddef2e2f: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
     pub k_3847a33c15: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
+    pub k_3a3f893f54: T,
     pub k_3b4eea89b2: T,
     pub k_3c2e64d13d: T,
     pub k_3d21fb4ad7: T,
     pub k_3feb833930: T,
+    pub k_40bd7814d1: T,
+    pub k_410e6e735c: T,
+    pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
     pub k_438f04148a: T,
     pub k_4762ea9c10: T,
     pub k_49eb898936: T,
     pub k_4b26189766: T,
     pub k_4ca08718d7: T,
+    pub k_4df8850817: T,
     pub k_4f9105feed: T,
     pub k_50a048898c: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
+    pub k_53af721c0f: T,
     pub k_53cfebd969: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
     pub k_55818fb105: T,
     pub k_56da3c9c18: T,
     pub k_58bf854d3f: T,
+    pub k_5a4caae0f8: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
     pub k_5bca342ef8: T,
+    pub k_5c111de8e9: T,
     pub k_5c6da56916: T,
     pub k_5cd3f6998c: T,
+    pub k_5d4218d49e: T,
     pub k_5e656c378b: T,
+    pub k_5f4aa876e5: T,
     pub k_60e5ca7a14: T,
     pub k_62028b53d4: T,
     pub k_6359dcd9f7: T,
+    pub k_64ded50da2: T,
     pub k_65bcc7a525: T,
     pub k_672b28d3ba: T,
+    pub k_6736d69731: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
+    pub k_6a5c34ec19: T,
     pub k_6ad68f5eb8: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
     pub k_6e6828019d: T,
+    pub k_6edd484365: T,
+    pub k_6edd494365: T,
+    pub k_71d45ef691: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
     pub k_745805888e: T,
+    pub k_779b6e5cf6: T,
+    pub k_78ec0ac5dd: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_7b22dced88: T,
@@ -652,24 +744,36 @@ pub struct Prepared<T> {
     pub k_837080fca4: T,
     pub k_83aebaf72f: T,
     pub k_86150b2d27: T,
+    pub k_8a3ed96f2b: T,
+    pub k_8ad85435e5: T,
     pub k_8b29212920: T,
+    pub k_8c156f7270: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
     pub k_90b36d5eee: T,
     pub k_9178336308: T,
+    pub k_927f9ed8d6: T,
+    pub k_974465025b: T,
     pub k_9965549067: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
     pub k_9c58f905ed: T,
+    pub k_9ce1d18d55: T,
     pub k_9dea713861: T,
+    pub k_a3e7a06b13: T,
     pub k_a54c2fa192: T,
+    pub k_a57a481143: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
+    pub k_a9f53044fc: T,
     pub k_aac76134ae: T,
     pub k_ab790062cf: T,
+    pub k_ab7ba30d1c: T,
+    pub k_ac44f88863: T,
     pub k_ad58bc26e6: T,
+    pub k_addcb2737e: T,
     pub k_ae0f881cf2: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
@@ -681,12 +785,16 @@ pub struct Prepared<T> {
     pub k_b7af367183: T,
     pub k_b93afd5c2c: T,
     pub k_b9f6876817: T,
+    pub k_ba53cbb857: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bd49000970: T,
+    pub k_be9c746199: T,
+    pub k_bf4b77373c: T,
     pub k_bf661a5b37: T,
+    pub k_bf96d479d8: T,
     pub k_c037323efd: T,
     pub k_c037353efd: T,
     pub k_c180c247f8: T,
@@ -695,9 +803,13 @@ pub struct Prepared<T> {
     pub k_c6c25611f1: T,
     pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
+    pub k_ca48a0bf4f: T,
     pub k_ce14e2a217: T,
+    pub k_d26a3ef2e6: T,
     pub k_d2cfab1501: T,
+    pub k_d368dca297: T,
     pub k_d4ba4f1c86: T,
+    pub k_d5fd27f1af: T,
     pub k_db2075f090: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
@@ -708,9 +820,12 @@ pub struct Prepared<T> {
     pub k_e5eb0af87c: T,
     pub k_e62889e57c: T,
     pub k_e6de8be0db: T,
+    pub k_e79fb363f2: T,
+    pub k_e79fb463f2: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_ea45958062: T,
+    pub k_eb69de3ec0: T,
     pub k_ec3b1cb028: T,
     pub k_ed0984a74e: T,
     pub k_eeb39407cd: T,
@@ -718,17 +833,23 @@ pub struct Prepared<T> {
     pub k_ef3a37b3f5: T,
     pub k_ef839886a3: T,
     pub k_ef96fb666f: T,
+    pub k_f12d728d91: T,
+    pub k_f1ab2ce7c8: T,
     pub k_f21c74fcf0: T,
     pub k_f41070ea3a: T,
+    pub k_f4f0ad158e: T,
+    pub k_f697b3ee5e: T,
     pub k_f7c61e6674: T,
     pub k_f8905fc6d4: T,
     pub k_f89060c6d4: T,
     pub k_f8cf2ba40c: T,
     pub k_f9d9faa03c: T,
     pub k_fa2a67c523: T,
+    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fbef89d92a: T,
     pub k_fdb3eb3897: T,
+    pub k_fe87189fed: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
     fn clone(&self) -> Self {
@@ -738,7 +859,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 223)
+        write!(f, "Prepared {{ {} values }}", 285)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -755,22 +876,23 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[8];
         let ramp_modulus = p[9];
         let ramp_area_moment = p[10];
-        let elevation_deg = p[11];
-        let pivot_x = p[12];
-        let pivot_z = p[13];
-        let turret_x = p[14];
-        let turret_z = p[15];
-        let carriage_z = p[16];
-        let support_a = p[17];
-        let support_d = p[18];
-        let cm_height = p[19];
-        let ramp_support = p[20];
-        let ramp_length = p[21];
-        let chassis_pitch_inertia = p[22];
-        let ground_damping = p[23];
-        let girder_damping = p[24];
-        let ramp_damping = p[25];
-        let riding_mass = p[26];
+        let ramp_section_modulus = p[11];
+        let elevation_deg = p[12];
+        let pivot_x = p[13];
+        let pivot_z = p[14];
+        let turret_x = p[15];
+        let turret_z = p[16];
+        let carriage_z = p[17];
+        let support_a = p[18];
+        let support_d = p[19];
+        let cm_height = p[20];
+        let ramp_support = p[21];
+        let ramp_length = p[22];
+        let chassis_pitch_inertia = p[23];
+        let ground_damping = p[24];
+        let girder_damping = p[25];
+        let ramp_damping = p[26];
+        let riding_mass = p[27];
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
         let h_77c8e3be9f = ramp_support * ramp_support;
@@ -825,6 +947,18 @@ impl<T: Real> Prepared<T> {
         let h_a1c552d9eb = h_6974282898 * h_b2fb01256c;
         let h_f1d9c2b91d = T::c(0.16666666666666666) * h_a1c552d9eb;
         let k_04f60f76bf = h_f1d9c2b91d;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_75c8ee565f = T::c(2.0) * ramp_modulus;
+        let h_b3215264af = h_6a512a8187 * h_75c8ee565f;
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_7534c983c3 = h_b3215264af * h_c8f2554d78;
+        let k_06bd8b5fa6 = h_7534c983c3;
         let k_06c38d7605 = h_ea1fb527ac;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
@@ -844,19 +978,17 @@ impl<T: Real> Prepared<T> {
         let h_efa1d48382 = h_1786253e21 * h_a4c113b7e6;
         let h_af785f0161 = T::c(0.16666666666666666) * h_efa1d48382;
         let k_0892c63a17 = h_af785f0161;
-        let h_fed14a3e65 = -(ground_stiffness);
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
         let k_0a743eb88c = support_d;
+        let k_0aaae8fcf8 = h_7534c983c3;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_9ffefc4aa0 = ramp_length.recip();
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_132969c126 = T::c(4.0) * h_8848f41800 * h_c8f2554d78 * ramp_damping
             * ramp_modulus;
         let k_0c0f4a8fa2 = h_132969c126;
@@ -865,6 +997,7 @@ impl<T: Real> Prepared<T> {
         let h_7b4023691c = h_1cac83880d + h_ffd96d5ccd;
         let h_300bf4b01c = T::c(-0.16666666666666666) * h_7b4023691c * h_b2fb01256c;
         let k_0c1768a99f = h_300bf4b01c;
+        let k_0c8f3d63a9 = h_7534c983c3;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
@@ -873,6 +1006,9 @@ impl<T: Real> Prepared<T> {
         let k_0d5232f899 = h_8f21f83c47;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_db5a601667 = h_445ac66ced * h_7534c983c3;
+        let k_0f088dee7d = h_db5a601667;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
@@ -903,25 +1039,25 @@ impl<T: Real> Prepared<T> {
         let k_148e07b072 = h_1fd36efe21;
         let h_5edc8c90e6 = h_02e55d5bc1 * h_17e1e99b4e * h_9ffefc4aa0;
         let k_152656c4a9 = h_5edc8c90e6;
+        let k_15fcaa0c13 = h_7534c983c3;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
+        let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_3e0803397d = carriage_mass * cm_height;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
-        let h_62ab13103e = gravity * h_32e5f1cb63;
-        let k_1bf6c900c3 = h_62ab13103e;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
+        let k_1bf6c900c3 = h_c02e5d6dad;
         let h_336d7423f6 = h_3bf62ad014 * pivot_x;
         let h_38b9f384d2 = h_0beb55cc6b * pivot_x;
         let h_db41a93431 = h_336d7423f6 + h_38b9f384d2;
         let h_ed538514f4 = h_b2fb01256c * h_db41a93431;
         let h_82098980ab = T::c(-0.3333333333333333) * h_ed538514f4;
         let k_1d9296dc30 = h_82098980ab;
+        let k_1eec231cb0 = h_7534c983c3;
         let h_2301d60e2f = gravity * h_5043f15532;
         let k_20166b1629 = h_2301d60e2f;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
         let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_b883e0f0fd = h_10abb4c9a9 * ramp_modulus;
@@ -940,27 +1076,32 @@ impl<T: Real> Prepared<T> {
         let k_20e0fc7ec2 = h_334b2f8871;
         let h_6d23824cbe = T::c(-0.16666666666666666) * h_a1c552d9eb;
         let k_21ea066c4e = h_6d23824cbe;
+        let k_2366015b23 = h_fed14a3e65;
         let k_244e63b195 = h_442555e257;
         let k_248f64c65d = h_2301d60e2f;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let k_25aeb28550 = h_875ef1f1d0;
+        let k_25fe795489 = h_7534c983c3;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
+        let k_2782e972b6 = h_7534c983c3;
         let k_280af17eb8 = h_0ab7e72840;
+        let k_282e0b39c0 = h_7534c983c3;
         let k_2a86b2f597 = h_af785f0161;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
         let h_fba0d3cdf0 = h_37c75d0421 * h_7b4023691c;
         let k_2d5eb40432 = h_fba0d3cdf0;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_28e5f36f38 = cm_height * gravity;
-        let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
-        let k_2e1ca87e88 = h_47a8feae56;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_16ba9f667e = gravity * h_7f4812e227;
+        let k_2e1ca87e88 = h_16ba9f667e;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let k_3104709fac = h_0ae4fcfdac;
         let k_328873d9ea = h_e06828c376;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_3d025d373e = h_8e27811ffa * h_9ffefc4aa0;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
@@ -975,6 +1116,8 @@ impl<T: Real> Prepared<T> {
         let k_33fc703f67 = support_d;
         let h_227839d674 = -(h_6116794c7e * pivot_x);
         let k_34a5f8cbaf = h_227839d674;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
         let k_36ddef2e2f = h_07915b0ca8;
         let h_bb62b76727 = gravity * h_8cd3e604d2;
         let k_3755bf0b4b = h_bb62b76727;
@@ -987,6 +1130,8 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_3a3f893f54 = h_0b606b693e;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3c2e64d13d = h_07915b0ca8;
@@ -994,6 +1139,9 @@ impl<T: Real> Prepared<T> {
         let k_3d21fb4ad7 = h_43bde59b47;
         let h_e061acc376 = h_5043f15532 * pivot_x;
         let k_3feb833930 = h_e061acc376;
+        let k_40bd7814d1 = h_5361d08556;
+        let k_410e6e735c = h_fed14a3e65;
+        let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let h_813c2804ce = cm_height + pivot_z;
@@ -1006,6 +1154,7 @@ impl<T: Real> Prepared<T> {
         let k_4b26189766 = h_442555e257;
         let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
         let k_4ca08718d7 = h_9efaf1ec6d;
+        let k_4df8850817 = h_4d007922bb;
         let h_9b8d7d4ce2 = h_37c75d0421 * h_db41a93431;
         let k_4f9105feed = h_9b8d7d4ce2;
         let h_7f09027512 = T::c(-0.3333333333333333) * h_41c798b6b4 * h_b2fb01256c;
@@ -1021,6 +1170,7 @@ impl<T: Real> Prepared<T> {
         let h_b2fd87a6f4 = gravity * h_72dd334d0b;
         let h_a4c24f3a0a = h_2d68f0464a + h_b2fd87a6f4;
         let k_5183c858dd = h_a4c24f3a0a;
+        let k_53af721c0f = h_5361d08556;
         let k_53cfebd969 = h_8cf89c6b89;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
@@ -1028,34 +1178,45 @@ impl<T: Real> Prepared<T> {
         let k_55818fb105 = h_9b8d7d4ce2;
         let k_56da3c9c18 = h_1de976eb8d;
         let k_58bf854d3f = h_07915b0ca8;
-        let h_7b5538fcbf = carriage_mass * gravity;
+        let k_5a4caae0f8 = h_4d007922bb;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_091703fc98 = gravity * h_1a3d66ffaa;
-        let k_5b05ba6a2c = h_091703fc98;
+        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
+        let k_5b05ba6a2c = h_bb75f7d7a1;
         let k_5bca342ef8 = h_300bf4b01c;
+        let k_5c111de8e9 = h_0b606b693e;
         let k_5c6da56916 = h_5edc8c90e6;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
+        let k_5d4218d49e = h_7534c983c3;
         let k_5e656c378b = h_07915b0ca8;
+        let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_60e5ca7a14 = h_6d23824cbe;
         let h_52c1d32507 = T::c(0.3333333333333333) * h_ed538514f4;
         let k_62028b53d4 = h_52c1d32507;
         let k_6359dcd9f7 = h_9b8d7d4ce2;
+        let k_64ded50da2 = h_7534c983c3;
         let k_65bcc7a525 = h_9b8d7d4ce2;
         let k_672b28d3ba = h_266a7307c7;
+        let k_6736d69731 = h_7534c983c3;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
+        let k_6a5c34ec19 = h_c66ccfd1ff;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6ba99c3cee = h_e06828c376;
         let k_6d608cfb59 = h_fba0d3cdf0;
         let k_6e6828019d = h_43bde59b47;
+        let k_6edd484365 = h_5361d08556;
+        let k_6edd494365 = h_c66ccfd1ff;
+        let k_71d45ef691 = h_7534c983c3;
         let h_c351d7fa59 = h_43bde59b47 * pivot_x;
         let k_726c3dafea = h_c351d7fa59;
         let k_726ea85237 = h_eeff3ee8e5;
         let h_d7b8f0a90f = gravity * h_43bde59b47;
         let k_745805888e = h_d7b8f0a90f;
+        let k_779b6e5cf6 = h_7534c983c3;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
         let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
@@ -1071,52 +1232,61 @@ impl<T: Real> Prepared<T> {
         let k_83347cd0ab = h_aa668488d5;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
-        let h_a9c3dae3c1 = gravity * h_56b66b8d62;
-        let k_837080fca4 = h_a9c3dae3c1;
+        let h_44101bc23a = h_21b536a3ca * turret_x;
+        let k_837080fca4 = h_44101bc23a;
         let k_83aebaf72f = h_43bde59b47;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_86150b2d27 = h_f6f82e23ca;
-        let h_56bd678d62 = turret_mass * turret_z;
-        let h_f7ac1ce745 = cm_height * turret_mass;
-        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
-        let h_86c0c2746a = gravity * h_c20fe208e3;
-        let k_8b29212920 = h_86c0c2746a;
+        let k_8a3ed96f2b = h_7534c983c3;
+        let k_8ad85435e5 = h_f490559b3d;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let k_8b29212920 = h_77d7539ee5;
+        let k_8c156f7270 = h_7534c983c3;
         let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
         let k_8f8d6f1dec = h_1a1728ca22;
         let k_8fac629698 = h_9b8d7d4ce2;
         let k_90b36d5eee = h_6d23824cbe;
         let k_9178336308 = h_8db51cdd4f;
+        let k_927f9ed8d6 = h_7534c983c3;
+        let k_974465025b = h_db5a601667;
         let k_9965549067 = h_9b8d7d4ce2;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_9be8ab0bd1 = h_f490559b3d;
-        let h_0b606b693e = ground_stiffness * support_d;
         let k_9be8b00bd1 = h_0b606b693e;
         let h_eb7a024a5c = T::c(0.08333333333333333) * h_efa1d48382;
         let k_9c58f905ed = h_eb7a024a5c;
+        let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9dea713861 = h_1a3d66ffaa;
+        let k_a3e7a06b13 = h_7534c983c3;
         let k_a54c2fa192 = h_8793907c2c;
+        let k_a57a481143 = h_c66ccfd1ff;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
+        let k_a9f53044fc = h_7534c983c3;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
+        let k_ab7ba30d1c = h_7534c983c3;
+        let k_ac44f88863 = h_7534c983c3;
         let h_4154ea9d32 = T::c(-0.08333333333333333) * h_efa1d48382;
         let k_ad58bc26e6 = h_4154ea9d32;
+        let k_addcb2737e = h_7534c983c3;
         let k_ae0f881cf2 = h_eb07039ae1;
         let h_d2fc047e1a = T::c(-0.16666666666666666) * h_efa1d48382;
         let k_af9bba298e = h_d2fc047e1a;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
-        let h_42f2602eec = pivot_x * pivot_x;
         let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
-        let k_b1f52362d2 = h_3e65567fe2;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
+        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
+        let k_b1f52362d2 = h_4c6da1361f;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_dd98c53862 = turret_x * turret_x;
@@ -1126,15 +1296,16 @@ impl<T: Real> Prepared<T> {
         let h_55c67ee7a7 = carriage_z * carriage_z;
         let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_c4336c9c9b = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
-            + h_45deab066b + h_8ebce7ecc8 + h_ca355debad;
-        let h_9978d5c7e6 = T::c(3.0) * h_c4336c9c9b;
+        let h_6b10e485fe = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_ca355debad;
+        let h_9055032cf5 = T::c(3.0) * h_6b10e485fe;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_4d947571e6 = T::c(3.0) * h_5ec9703597 * ramp_mass_per_length;
         let h_b258269330 = h_4d947571e6 + h_6116794c7e;
         let h_f09aa9612d = h_b258269330 * ramp_length;
-        let h_c6c5132cc5 = h_9978d5c7e6 + h_f09aa9612d;
-        let h_8a8f78d164 = T::c(0.16666666666666666) * h_c6c5132cc5;
-        let k_b2a0e46813 = h_8a8f78d164;
+        let h_5c8d153b35 = h_9055032cf5 + h_f09aa9612d;
+        let h_d320139381 = T::c(0.16666666666666666) * h_5c8d153b35;
+        let k_b2a0e46813 = h_d320139381;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let k_b7af367183 = h_07915b0ca8;
@@ -1142,6 +1313,7 @@ impl<T: Real> Prepared<T> {
         let k_b93afd5c2c = h_f7d76f185f;
         let h_52e6963550 = T::c(0.5) * h_1a1728ca22;
         let k_b9f6876817 = h_52e6963550;
+        let k_ba53cbb857 = h_7534c983c3;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
@@ -1151,7 +1323,10 @@ impl<T: Real> Prepared<T> {
         let h_b65e7044f0 = T::c(0.3333333333333333) * h_a1c552d9eb;
         let k_bc0b12be1a = h_b65e7044f0;
         let k_bd49000970 = h_4154ea9d32;
+        let k_be9c746199 = h_f490559b3d;
+        let k_bf4b77373c = h_7534c983c3;
         let k_bf661a5b37 = h_64a3138809;
+        let k_bf96d479d8 = h_e14fd72b95;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c180c247f8 = h_6d23824cbe;
@@ -1161,10 +1336,14 @@ impl<T: Real> Prepared<T> {
         let k_c6c25611f1 = h_096458e145;
         let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_70261b61fc;
+        let k_ca48a0bf4f = h_fed14a3e65;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
+        let k_d26a3ef2e6 = h_7534c983c3;
         let k_d2cfab1501 = support_d;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d4ba4f1c86 = h_c351d7fa59;
+        let k_d5fd27f1af = h_0b606b693e;
         let k_db2075f090 = h_56b66b8d62;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
@@ -1172,17 +1351,21 @@ impl<T: Real> Prepared<T> {
         let k_e3d163843c = h_078c7409d9;
         let h_82d676ce16 = T::c(-0.3333333333333333) * h_a1c552d9eb;
         let k_e40900c3e7 = h_82d676ce16;
-        let h_8f7137645d = T::c(0.3333333333333333) * h_c6c5132cc5;
-        let k_e4c7ca6ad2 = h_8f7137645d;
+        let h_967134d445 = T::c(0.3333333333333333) * h_5c8d153b35;
+        let k_e4c7ca6ad2 = h_967134d445;
         let h_598744b8f9 = -(h_63970d3c35);
         let k_e5eb0af87c = h_598744b8f9;
         let k_e62889e57c = h_2301d60e2f;
         let k_e6de8be0db = h_4154ea9d32;
+        let k_e79fb363f2 = h_e14fd72b95;
+        let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
         let k_ea45958062 = h_5043f15532;
-        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
-        let k_ec3b1cb028 = h_c9de7fa8bb;
+        let k_eb69de3ec0 = h_db5a601667;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
+        let k_ec3b1cb028 = h_edab4337ca;
         let k_ed0984a74e = h_70261b61fc;
         let k_eeb39407cd = h_fba0d3cdf0;
         let h_7276d1e8d8 = T::c(0.16666666666666666) * h_f09aa9612d;
@@ -1191,26 +1374,34 @@ impl<T: Real> Prepared<T> {
         let k_ef839886a3 = h_cb03248307;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
+        let k_f12d728d91 = h_7534c983c3;
+        let k_f1ab2ce7c8 = h_7534c983c3;
         let k_f21c74fcf0 = h_967e269873;
         let h_c141a87293 = T::c(0.5) * h_ca355debad;
         let k_f41070ea3a = h_c141a87293;
+        let k_f4f0ad158e = h_e14fd72b95;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f8905fc6d4 = h_2d68f0464a;
         let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let h_1ad58248c8 = cm_height * h_72dd334d0b;
-        let h_a355f11d0c = h_1ad58248c8 + h_56bd678d62 + h_78aa5ab5a7 + h_a8f5659d33;
-        let h_d1da8c0bae = gravity * h_a355f11d0c;
-        let h_4bc4317edd = h_986b306633 + h_d1da8c0bae;
-        let k_f9d9faa03c = h_4bc4317edd;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
+            + h_a1b083d044;
+        let h_3311ad1c93 = gravity * h_31928e0e60;
+        let h_09df037661 = h_3311ad1c93 + h_986b306633;
+        let k_f9d9faa03c = h_09df037661;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
+        let k_fa83c012d4 = h_7534c983c3;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let h_0ba0b0178a = -(h_a4c24f3a0a);
         let k_fbef89d92a = h_0ba0b0178a;
         let k_fdb3eb3897 = h_cb03248307;
+        let k_fe87189fed = h_7534c983c3;
         Prepared {
             gravity,
             chassis_mass,
@@ -1223,6 +1414,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             elevation_deg,
             pivot_x,
             pivot_z,
@@ -1247,6 +1439,8 @@ impl<T: Real> Prepared<T> {
             k_03e153a735,
             k_046fb40702,
             k_04f60f76bf,
+            k_0643902347,
+            k_06bd8b5fa6,
             k_06c38d7605,
             k_081556eedb,
             k_081559eedb,
@@ -1254,12 +1448,15 @@ impl<T: Real> Prepared<T> {
             k_08cd940edb,
             k_08cd970edb,
             k_0a743eb88c,
+            k_0aaae8fcf8,
             k_0c0f4a8fa2,
             k_0c1768a99f,
+            k_0c8f3d63a9,
             k_0cdea79358,
             k_0cdeaa9358,
             k_0d5232f899,
             k_0eb6799831,
+            k_0f088dee7d,
             k_0f801711b1,
             k_0fd4641968,
             k_0fd4671968,
@@ -1268,30 +1465,38 @@ impl<T: Real> Prepared<T> {
             k_12d7460700,
             k_148e07b072,
             k_152656c4a9,
+            k_15fcaa0c13,
             k_16257770e1,
             k_16257c70e1,
+            k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1bf6c900c3,
             k_1d9296dc30,
+            k_1eec231cb0,
             k_20166b1629,
             k_203b69e24c,
             k_207be83140,
             k_20e0fc7ec2,
             k_21ea066c4e,
+            k_2366015b23,
             k_244e63b195,
             k_248f64c65d,
             k_25aeb18550,
             k_25aeb28550,
+            k_25fe795489,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
+            k_2782e972b6,
             k_280af17eb8,
+            k_282e0b39c0,
             k_2a86b2f597,
             k_2cce799636,
             k_2cce7c9636,
             k_2d5eb40432,
             k_2e1ca87e88,
+            k_3104709fac,
             k_328873d9ea,
             k_333bfd77eb,
             k_33b8b455b7,
@@ -1299,52 +1504,71 @@ impl<T: Real> Prepared<T> {
             k_33c535b19d,
             k_33fc703f67,
             k_34a5f8cbaf,
+            k_34cfeafecf,
             k_36ddef2e2f,
             k_3755bf0b4b,
             k_3755c00b4b,
             k_3847a33c15,
             k_3a207400d8,
             k_3a207900d8,
+            k_3a3f893f54,
             k_3b4eea89b2,
             k_3c2e64d13d,
             k_3d21fb4ad7,
             k_3feb833930,
+            k_40bd7814d1,
+            k_410e6e735c,
+            k_4283d603a8,
             k_42a4ad89b5,
             k_438f04148a,
             k_4762ea9c10,
             k_49eb898936,
             k_4b26189766,
             k_4ca08718d7,
+            k_4df8850817,
             k_4f9105feed,
             k_50a048898c,
             k_5183c758dd,
             k_5183c858dd,
+            k_53af721c0f,
             k_53cfebd969,
             k_553fd90650,
             k_553fde0650,
             k_55818fb105,
             k_56da3c9c18,
             k_58bf854d3f,
+            k_5a4caae0f8,
             k_5b05b96a2c,
             k_5b05ba6a2c,
             k_5bca342ef8,
+            k_5c111de8e9,
             k_5c6da56916,
             k_5cd3f6998c,
+            k_5d4218d49e,
             k_5e656c378b,
+            k_5f4aa876e5,
             k_60e5ca7a14,
             k_62028b53d4,
             k_6359dcd9f7,
+            k_64ded50da2,
             k_65bcc7a525,
             k_672b28d3ba,
+            k_6736d69731,
             k_68c5530fcd,
             k_68c5560fcd,
+            k_6a5c34ec19,
             k_6ad68f5eb8,
             k_6ba99c3cee,
             k_6d608cfb59,
             k_6e6828019d,
+            k_6edd484365,
+            k_6edd494365,
+            k_71d45ef691,
             k_726c3dafea,
             k_726ea85237,
             k_745805888e,
+            k_779b6e5cf6,
+            k_78ec0ac5dd,
             k_79ac8fede4,
             k_79af5efc44,
             k_7b22dced88,
@@ -1358,24 +1582,36 @@ impl<T: Real> Prepared<T> {
             k_837080fca4,
             k_83aebaf72f,
             k_86150b2d27,
+            k_8a3ed96f2b,
+            k_8ad85435e5,
             k_8b29212920,
+            k_8c156f7270,
             k_8f8d6f1dec,
             k_8fac629698,
             k_90b36d5eee,
             k_9178336308,
+            k_927f9ed8d6,
+            k_974465025b,
             k_9965549067,
             k_9be8ab0bd1,
             k_9be8b00bd1,
             k_9c58f905ed,
+            k_9ce1d18d55,
             k_9dea713861,
+            k_a3e7a06b13,
             k_a54c2fa192,
+            k_a57a481143,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
             k_a729aab06b,
             k_a729adb06b,
+            k_a9f53044fc,
             k_aac76134ae,
             k_ab790062cf,
+            k_ab7ba30d1c,
+            k_ac44f88863,
             k_ad58bc26e6,
+            k_addcb2737e,
             k_ae0f881cf2,
             k_af9bba298e,
             k_afef5f4ab1,
@@ -1387,12 +1623,16 @@ impl<T: Real> Prepared<T> {
             k_b7af367183,
             k_b93afd5c2c,
             k_b9f6876817,
+            k_ba53cbb857,
             k_bab2667272,
             k_bab26b7272,
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bd49000970,
+            k_be9c746199,
+            k_bf4b77373c,
             k_bf661a5b37,
+            k_bf96d479d8,
             k_c037323efd,
             k_c037353efd,
             k_c180c247f8,
@@ -1401,9 +1641,13 @@ impl<T: Real> Prepared<T> {
             k_c6c25611f1,
             k_c864c5bdd1,
             k_c96edd14e0,
+            k_ca48a0bf4f,
             k_ce14e2a217,
+            k_d26a3ef2e6,
             k_d2cfab1501,
+            k_d368dca297,
             k_d4ba4f1c86,
+            k_d5fd27f1af,
             k_db2075f090,
             k_dd61f9107f,
             k_dd61fc107f,
@@ -1414,9 +1658,12 @@ impl<T: Real> Prepared<T> {
             k_e5eb0af87c,
             k_e62889e57c,
             k_e6de8be0db,
+            k_e79fb363f2,
+            k_e79fb463f2,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_ea45958062,
+            k_eb69de3ec0,
             k_ec3b1cb028,
             k_ed0984a74e,
             k_eeb39407cd,
@@ -1424,17 +1671,23 @@ impl<T: Real> Prepared<T> {
             k_ef3a37b3f5,
             k_ef839886a3,
             k_ef96fb666f,
+            k_f12d728d91,
+            k_f1ab2ce7c8,
             k_f21c74fcf0,
             k_f41070ea3a,
+            k_f4f0ad158e,
+            k_f697b3ee5e,
             k_f7c61e6674,
             k_f8905fc6d4,
             k_f89060c6d4,
             k_f8cf2ba40c,
             k_f9d9faa03c,
             k_fa2a67c523,
+            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fbef89d92a,
             k_fdb3eb3897,
+            k_fe87189fed,
         }
     }
 }
@@ -1451,7 +1704,7 @@ impl<T: Real> Prepared<T> {
 ///- `7`: f[1] (equation of xi1)
 ///- `8`: f[2] (equation of xi3)
 ///
-///Total ops: 110 per call (174 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+///Total ops: 110 per call (176 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -1566,7 +1819,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 89 per call (156 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
+///Total ops: 89 per call (164 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -1674,7 +1927,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 137 per call (160 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
+///Total ops: 137 per call (159 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -1972,6 +2225,258 @@ pub fn outputs<T: Real>(
         t_8441aa1077,
     ]
 }
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///
+///Total ops: 22 per call (18 hoisted to `Prepared::new`; 66 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 6] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_182e6509fe = pre.k_78ec0ac5dd * xi0;
+    let t_1c5ba4d2e9 = dxi0 * pre.k_1a90aecf12;
+    let t_3c8c4144b8 = pre.k_0643902347 * xi1;
+    let t_d6000ec042 = dxi1 * pre.k_40bd7814d1;
+    let t_8aa8adf1e9 = t_182e6509fe + t_1c5ba4d2e9 + t_3c8c4144b8 + t_d6000ec042;
+    let t_7cd5f6177a = contact_a * t_8aa8adf1e9;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_953dabd85f = dxi0 * pre.k_6a5c34ec19;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_db88035b16 = dxi1 * pre.k_bf96d479d8;
+    let t_b36a58760f = t_2e68d3eec3 + t_953dabd85f + t_bb6126351b + t_db88035b16;
+    let t_688193caa1 = contact_d * t_b36a58760f;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    [t_7cd5f6177a, t_688193caa1, t_1b92fdf2a4, t_fa6cbe8c47, t_f1020ff8b8, t_fc7620161a]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///
+///Total ops: 22 per call (18 hoisted to `Prepared::new`; 66 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 6] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let a0 = a[0];
+    let a1 = a[1];
+    let t_1a3318d8be = dxi0 * pre.k_d368dca297;
+    let t_3026796a7a = a0 * pre.k_6edd494365;
+    let t_823aab4e42 = dxi1 * pre.k_be9c746199;
+    let t_d850486fc3 = a1 * pre.k_6edd484365;
+    let t_5356640638 = t_1a3318d8be + t_3026796a7a + t_823aab4e42 + t_d850486fc3;
+    let t_0edc3e2003 = contact_a * t_5356640638;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_42b1683962 = a1 * pre.k_e79fb363f2;
+    let t_7fa50495af = a0 * pre.k_e79fb463f2;
+    let t_7a976db992 = t_0edc2e8166 + t_41a068838a + t_42b1683962 + t_7fa50495af;
+    let t_acef1afb4d = contact_d * t_7a976db992;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    [t_0edc3e2003, t_acef1afb4d, t_dded330566, t_36382557f6, t_a4d3470e40, t_4c94ff2e1c]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 22 per call (8 hoisted to `Prepared::new`; 198 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[2];
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    [
+        t_d519c4bc8d,
+        t_1e6c678dd5,
+        t_e844a24b05,
+        t_20c78c1e0c,
+        t_abffb0b85d,
+        t_89cf42c479,
+        t_0d5e288f57,
+        t_dbee9a58ad,
+        t_aa5e637b41,
+        t_2948086b4b,
+        t_84a277091c,
+        t_159228a50b,
+        t_51fac20eef,
+        t_d55c126845,
+        t_9cd064e7ef,
+        t_296c29fc89,
+        t_33e13e10b8,
+        t_175803d8e8,
+        t_d6509ff84c,
+        t_ad6c3fa8b3,
+        t_6d2432e40a,
+        t_db12fbac09,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[21];
+    let ramp_length = p[22];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
+    ]
+}
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
 ///
 ///Outputs, by index:
@@ -2137,6 +2642,115 @@ pub fn output_parameter_jacobian<T: Real>(
 ) -> [T; 0] {
     []
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi3
+///- `3`: d(support_force_a)/ddxi0
+///- `4`: d(support_force_a)/ddxi1
+///- `5`: d(support_force_a)/ddxi3
+///- `6`: d(support_force_d)/dxi0
+///- `7`: d(support_force_d)/dxi1
+///- `8`: d(support_force_d)/dxi3
+///- `9`: d(support_force_d)/ddxi0
+///- `10`: d(support_force_d)/ddxi1
+///- `11`: d(support_force_d)/ddxi3
+///- `12`: d(girder_force)/dxi0
+///- `13`: d(girder_force)/dxi1
+///- `14`: d(girder_force)/dxi3
+///- `15`: d(girder_force)/ddxi0
+///- `16`: d(girder_force)/ddxi1
+///- `17`: d(girder_force)/ddxi3
+///- `18`: d(ramp_bending_moment_at_support)/dxi0
+///- `19`: d(ramp_bending_moment_at_support)/dxi1
+///- `20`: d(ramp_bending_moment_at_support)/dxi3
+///- `21`: d(ramp_bending_moment_at_support)/ddxi0
+///- `22`: d(ramp_bending_moment_at_support)/ddxi1
+///- `23`: d(ramp_bending_moment_at_support)/ddxi3
+///- `24`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `25`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `26`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `27`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `28`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `29`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `30`: d(ramp_bending_stress_at_support)/dxi0
+///- `31`: d(ramp_bending_stress_at_support)/dxi1
+///- `32`: d(ramp_bending_stress_at_support)/dxi3
+///- `33`: d(ramp_bending_stress_at_support)/ddxi0
+///- `34`: d(ramp_bending_stress_at_support)/ddxi1
+///- `35`: d(ramp_bending_stress_at_support)/ddxi3
+///
+///Total ops: 8 per call (18 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 36] {
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_ee8a9ad851 = contact_a * pre.k_a57a481143;
+    let t_09b9c0a103 = contact_a * pre.k_53af721c0f;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    let t_b32b880e5a = contact_d * pre.k_9ce1d18d55;
+    let t_bac0008166 = contact_d * pre.k_f4f0ad158e;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        t_ee8a9ad851,
+        t_09b9c0a103,
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        t_b32b880e5a,
+        t_bac0008166,
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 0] {
+    []
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -2145,8 +2759,8 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 8.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let chassis_mass = p[1];
-    let support_a = p[17];
-    let support_d = p[18];
+    let support_a = p[18];
+    let support_d = p[19];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -2171,28 +2785,29 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `8`: dchassis_pitch_inertia/dgirder_arm
 ///- `9`: dchassis_pitch_inertia/dramp_modulus
 ///- `10`: dchassis_pitch_inertia/dramp_area_moment
-///- `11`: dchassis_pitch_inertia/delevation_deg
-///- `12`: dchassis_pitch_inertia/dpivot_x
-///- `13`: dchassis_pitch_inertia/dpivot_z
-///- `14`: dchassis_pitch_inertia/dturret_x
-///- `15`: dchassis_pitch_inertia/dturret_z
-///- `16`: dchassis_pitch_inertia/dcarriage_z
-///- `17`: dchassis_pitch_inertia/dsupport_a
-///- `18`: dchassis_pitch_inertia/dsupport_d
-///- `19`: dchassis_pitch_inertia/dcm_height
-///- `20`: dchassis_pitch_inertia/dramp_support
-///- `21`: dchassis_pitch_inertia/dramp_length
-///- `22`: dchassis_pitch_inertia/dchassis_pitch_inertia
-///- `23`: dchassis_pitch_inertia/dground_damping
-///- `24`: dchassis_pitch_inertia/dgirder_damping
-///- `25`: dchassis_pitch_inertia/dramp_damping
-///- `26`: dchassis_pitch_inertia/driding_mass
+///- `11`: dchassis_pitch_inertia/dramp_section_modulus
+///- `12`: dchassis_pitch_inertia/delevation_deg
+///- `13`: dchassis_pitch_inertia/dpivot_x
+///- `14`: dchassis_pitch_inertia/dpivot_z
+///- `15`: dchassis_pitch_inertia/dturret_x
+///- `16`: dchassis_pitch_inertia/dturret_z
+///- `17`: dchassis_pitch_inertia/dcarriage_z
+///- `18`: dchassis_pitch_inertia/dsupport_a
+///- `19`: dchassis_pitch_inertia/dsupport_d
+///- `20`: dchassis_pitch_inertia/dcm_height
+///- `21`: dchassis_pitch_inertia/dramp_support
+///- `22`: dchassis_pitch_inertia/dramp_length
+///- `23`: dchassis_pitch_inertia/dchassis_pitch_inertia
+///- `24`: dchassis_pitch_inertia/dground_damping
+///- `25`: dchassis_pitch_inertia/dgirder_damping
+///- `26`: dchassis_pitch_inertia/dramp_damping
+///- `27`: dchassis_pitch_inertia/driding_mass
 ///
 ///Total ops: 10.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 28] {
     let chassis_mass = p[1];
-    let support_a = p[17];
-    let support_d = p[18];
+    let support_a = p[18];
+    let support_d = p[19];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -2205,6 +2820,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
     [
         (0.0),
         h_79f02f8d45,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -2241,8 +2857,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 3] {
-    let cm_height = p[19];
-    let ramp_length = p[21];
+    let cm_height = p[20];
+    let ramp_length = p[22];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [h_dc136cf0d5, (0.05), h_ba4829b6a3]
@@ -2326,6 +2942,52 @@ impl crate::model::Model<3> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -2382,8 +3044,19 @@ impl crate::model::Model<3> for Equations {
             "complete_free: no sensitivities are derived (INFO.sensitivities is false)"
         )
     }
+    fn observed_parameter_jacobian<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
+        _: &mut [T],
+    ) {
+        unreachable!(
+            "complete_free: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [22];
+        const DERIVED: [usize; 1] = [23];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

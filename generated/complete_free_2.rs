@@ -3,17 +3,24 @@
 //! Rocket launcher: the launcher between rockets (no sliding rocket), ramp of 2 shape functions (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 4;
 /// Number of time-varying inputs.
 pub const NU: usize = 2;
 /// Number of parameters.
-pub const NP: usize = 27;
+pub const NP: usize = 28;
 /// Number of named outputs.
 pub const NO: usize = 4;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -152,6 +159,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -351,6 +368,67 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "cylinder_force",
+            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            unit: "N",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -482,7 +560,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 287 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 385 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -506,6 +584,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///elevation angle of the ramp [deg].
     pub elevation_deg: T,
     ///pivot P offset from C along x [m].
@@ -547,6 +627,9 @@ pub struct Prepared<T> {
     pub k_03e153a735: T,
     pub k_046fb40702: T,
     pub k_04f60f76bf: T,
+    pub k_0643902347: T,
+    pub k_06bd8b5fa6: T,
+    pub k_06bd905fa6: T,
     pub k_06c38d7605: T,
     pub k_07bb5ce23e: T,
     pub k_081556eedb: T,
@@ -555,12 +638,19 @@ pub struct Prepared<T> {
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
     pub k_0a743eb88c: T,
+    pub k_0aaae8fcf8: T,
+    pub k_0aaaeffcf8: T,
     pub k_0c0f4a8fa2: T,
+    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
+    pub k_0c8f3663a8: T,
+    pub k_0c8f3d63a9: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
     pub k_0d5232f899: T,
     pub k_0eb6799831: T,
+    pub k_0f088dee7d: T,
+    pub k_0f0894ee7d: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
     pub k_0fd4641968: T,
@@ -577,29 +667,41 @@ pub struct Prepared<T> {
     pub k_152656c4a9: T,
     pub k_15331ea9c7: T,
     pub k_156e5de194: T,
+    pub k_15fca30c13: T,
+    pub k_15fcaa0c13: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_16c39d90ad: T,
     pub k_1a4a47a41f: T,
+    pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1bf6c900c3: T,
     pub k_1cdaddf1cc: T,
     pub k_1d9296dc30: T,
+    pub k_1eec231cb0: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_207be83140: T,
     pub k_20e0fc7ec2: T,
     pub k_21989fa62a: T,
     pub k_21ea066c4e: T,
+    pub k_2366015b23: T,
     pub k_244e63b195: T,
     pub k_248f64c65d: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
+    pub k_25fe795489: T,
+    pub k_25fe7a5489: T,
+    pub k_2633d01cb4: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
+    pub k_2782e672b6: T,
+    pub k_2782e972b6: T,
     pub k_280af17eb8: T,
+    pub k_282e0b39c0: T,
+    pub k_282e0c39c0: T,
     pub k_2a86b2f597: T,
     pub k_2a917415a4: T,
     pub k_2b8af19c00: T,
@@ -608,6 +710,7 @@ pub struct Prepared<T> {
     pub k_2d5eb40432: T,
     pub k_2e1ca87e88: T,
     pub k_2e621ca3fb: T,
+    pub k_3104709fac: T,
     pub k_328873d9ea: T,
     pub k_333bfd77eb: T,
     pub k_33b8b455b7: T,
@@ -615,18 +718,23 @@ pub struct Prepared<T> {
     pub k_33c535b19d: T,
     pub k_33fc703f67: T,
     pub k_34a5f8cbaf: T,
+    pub k_34cfeafecf: T,
     pub k_36ddef2e2f: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
     pub k_3847a33c15: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
+    pub k_3a3f893f54: T,
     pub k_3a840a77ef: T,
     pub k_3b4eea89b2: T,
     pub k_3c2e64d13d: T,
     pub k_3d21fb4ad7: T,
     pub k_3feb833930: T,
+    pub k_40bd7814d1: T,
     pub k_4105ca6987: T,
+    pub k_410e6e735c: T,
+    pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
     pub k_438f04148a: T,
     pub k_4762ea9c10: T,
@@ -635,12 +743,14 @@ pub struct Prepared<T> {
     pub k_4ca08618d7: T,
     pub k_4ca08718d7: T,
     pub k_4d46bb49b8: T,
+    pub k_4df8850817: T,
     pub k_4f9105feed: T,
     pub k_50a048898c: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5186b7ebb5: T,
     pub k_52795b376f: T,
+    pub k_53af721c0f: T,
     pub k_53cfebd969: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
@@ -649,15 +759,20 @@ pub struct Prepared<T> {
     pub k_56da3c9c18: T,
     pub k_580851470b: T,
     pub k_58bf854d3f: T,
+    pub k_5a4caae0f8: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
     pub k_5bca342ef8: T,
+    pub k_5c111de8e9: T,
     pub k_5c6da46916: T,
     pub k_5c6da56916: T,
     pub k_5cd3f6998c: T,
+    pub k_5d4218d49e: T,
+    pub k_5d421dd49e: T,
     pub k_5e656c378b: T,
     pub k_5edd6c1434: T,
     pub k_5f2274b1b5: T,
+    pub k_5f4aa876e5: T,
     pub k_6028825eb1: T,
     pub k_60e5ca7a14: T,
     pub k_61a63ffe87: T,
@@ -665,25 +780,39 @@ pub struct Prepared<T> {
     pub k_624e56aa62: T,
     pub k_6359dcd9f7: T,
     pub k_63a6059774: T,
+    pub k_63e509ca0c: T,
+    pub k_64ded40da2: T,
+    pub k_64ded50da2: T,
     pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_6640df3c58: T,
     pub k_672b28d3ba: T,
+    pub k_6736d69731: T,
+    pub k_6736d79731: T,
     pub k_67cc5bc4e6: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
+    pub k_6a5c34ec19: T,
     pub k_6ad68f5eb8: T,
+    pub k_6b01cee5fc: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
     pub k_6dd3d8ea30: T,
     pub k_6e6828019d: T,
+    pub k_6edd484365: T,
+    pub k_6edd494365: T,
     pub k_6fd08f6409: T,
     pub k_6fe0e2cbc9: T,
+    pub k_71d459f691: T,
+    pub k_71d45ef691: T,
     pub k_7209ef9df8: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
     pub k_745805888e: T,
+    pub k_779b6e5cf6: T,
+    pub k_779b755cf6: T,
+    pub k_78ec0ac5dd: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_7a69981450: T,
@@ -708,33 +837,55 @@ pub struct Prepared<T> {
     pub k_875d642203: T,
     pub k_8954e53031: T,
     pub k_8a0ec0f2de: T,
+    pub k_8a3ed26f2b: T,
+    pub k_8a3ed96f2b: T,
+    pub k_8ad85435e5: T,
     pub k_8b0c54fb19: T,
     pub k_8b29212920: T,
+    pub k_8c156f7270: T,
+    pub k_8c15727270: T,
     pub k_8dd5a44439: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
     pub k_90b36d5eee: T,
     pub k_9178336308: T,
+    pub k_927f9dd8d6: T,
+    pub k_927f9ed8d6: T,
     pub k_96c8eb6803: T,
+    pub k_974465025b: T,
+    pub k_97446a025b: T,
     pub k_986fdf9086: T,
     pub k_9965549067: T,
     pub k_9997e824c7: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
     pub k_9c58f905ed: T,
+    pub k_9ce1d18d55: T,
     pub k_9dea713861: T,
     pub k_9e760391cd: T,
     pub k_a212dff8bd: T,
     pub k_a3615b1cec: T,
+    pub k_a3e79f6b13: T,
+    pub k_a3e7a06b13: T,
     pub k_a54c2fa192: T,
+    pub k_a57a481143: T,
     pub k_a5d7030855: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
+    pub k_a9f52f44fc: T,
+    pub k_a9f53044fc: T,
     pub k_aac76134ae: T,
     pub k_ab790062cf: T,
+    pub k_ab7b9e0d1c: T,
+    pub k_ab7ba30d1c: T,
+    pub k_ac44f88863: T,
+    pub k_ac44fb8863: T,
+    pub k_ac9e9a7777: T,
     pub k_ad58bc26e6: T,
+    pub k_addcb2737e: T,
+    pub k_addcb9737e: T,
     pub k_ae0f881cf2: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
@@ -746,12 +897,15 @@ pub struct Prepared<T> {
     pub k_b296a2bc2b: T,
     pub k_b2a0e46813: T,
     pub k_b3bb02e25b: T,
+    pub k_b411686d12: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
     pub k_b93afd5c2c: T,
     pub k_b9f6876817: T,
+    pub k_ba53cab857: T,
+    pub k_ba53cbb857: T,
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
@@ -759,8 +913,12 @@ pub struct Prepared<T> {
     pub k_bc0b12be1a: T,
     pub k_bc29563ea3: T,
     pub k_bd49000970: T,
+    pub k_be9c746199: T,
     pub k_bf3ecbe881: T,
+    pub k_bf4b77373c: T,
+    pub k_bf4b7e373c: T,
     pub k_bf661a5b37: T,
+    pub k_bf96d479d8: T,
     pub k_c037323efd: T,
     pub k_c037353efd: T,
     pub k_c0d12ba986: T,
@@ -777,12 +935,18 @@ pub struct Prepared<T> {
     pub k_c7085b9f76: T,
     pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
+    pub k_ca48a0bf4f: T,
     pub k_cabe07458a: T,
     pub k_cb77e50c3a: T,
     pub k_ce14e2a217: T,
+    pub k_cf33f712bc: T,
+    pub k_d26a3ef2e6: T,
+    pub k_d26a43f2e6: T,
     pub k_d2cfab1501: T,
+    pub k_d368dca297: T,
     pub k_d4a8e848be: T,
     pub k_d4ba4f1c86: T,
+    pub k_d5fd27f1af: T,
     pub k_d6c3e8bdf7: T,
     pub k_d8b05b021c: T,
     pub k_da6840172b: T,
@@ -799,10 +963,13 @@ pub struct Prepared<T> {
     pub k_e5eb0af87c: T,
     pub k_e62889e57c: T,
     pub k_e6de8be0db: T,
+    pub k_e79fb363f2: T,
+    pub k_e79fb463f2: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_ea45958062: T,
     pub k_eab0b97970: T,
+    pub k_eb69de3ec0: T,
     pub k_ec3b1cb028: T,
     pub k_ed0984a74e: T,
     pub k_eeb39407cd: T,
@@ -811,9 +978,17 @@ pub struct Prepared<T> {
     pub k_ef839386a3: T,
     pub k_ef839886a3: T,
     pub k_ef96fb666f: T,
+    pub k_f12d6f8d91: T,
+    pub k_f12d728d91: T,
+    pub k_f1ab2ce7c8: T,
+    pub k_f1ab2de7c8: T,
     pub k_f21c74fcf0: T,
+    pub k_f2b1eb3ec4: T,
     pub k_f3b11d9553: T,
     pub k_f41070ea3a: T,
+    pub k_f4f0ad158e: T,
+    pub k_f65623323c: T,
+    pub k_f697b3ee5e: T,
     pub k_f7c61e6674: T,
     pub k_f823950da3: T,
     pub k_f8905fc6d4: T,
@@ -822,9 +997,12 @@ pub struct Prepared<T> {
     pub k_f9d9faa03c: T,
     pub k_fa2a64c523: T,
     pub k_fa2a67c523: T,
+    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fbef89d92a: T,
     pub k_fdb3eb3897: T,
+    pub k_fe87119fed: T,
+    pub k_fe87189fed: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
     fn clone(&self) -> Self {
@@ -834,7 +1012,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 314)
+        write!(f, "Prepared {{ {} values }}", 413)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -851,22 +1029,23 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[8];
         let ramp_modulus = p[9];
         let ramp_area_moment = p[10];
-        let elevation_deg = p[11];
-        let pivot_x = p[12];
-        let pivot_z = p[13];
-        let turret_x = p[14];
-        let turret_z = p[15];
-        let carriage_z = p[16];
-        let support_a = p[17];
-        let support_d = p[18];
-        let cm_height = p[19];
-        let ramp_support = p[20];
-        let ramp_length = p[21];
-        let chassis_pitch_inertia = p[22];
-        let ground_damping = p[23];
-        let girder_damping = p[24];
-        let ramp_damping = p[25];
-        let riding_mass = p[26];
+        let ramp_section_modulus = p[11];
+        let elevation_deg = p[12];
+        let pivot_x = p[13];
+        let pivot_z = p[14];
+        let turret_x = p[15];
+        let turret_z = p[16];
+        let carriage_z = p[17];
+        let support_a = p[18];
+        let support_d = p[19];
+        let cm_height = p[20];
+        let ramp_support = p[21];
+        let ramp_length = p[22];
+        let chassis_pitch_inertia = p[23];
+        let ground_damping = p[24];
+        let girder_damping = p[25];
+        let ramp_damping = p[26];
+        let riding_mass = p[27];
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
         let h_77c8e3be9f = ramp_support * ramp_support;
@@ -889,65 +1068,69 @@ impl<T: Real> Prepared<T> {
         let k_00173aa410 = h_70261b61fc;
         let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
         let k_028a8bd8a0 = h_27a43a9d22;
-        let h_9ffefc4aa0 = ramp_length.recip();
-        let h_bb9fa26f7c = ramp_length * ramp_length;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_e50bf6c17f = h_139461169d * ramp_support;
-        let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
-        let h_f31b3b32e6 = h_78c65c81b0.recip();
-        let h_03ea1e5e66 = T::c(-4.0) * h_9ffefc4aa0 * h_f31b3b32e6;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
-        let h_9faa9f1796 = h_71a17f4947 * ramp_support;
         let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_70401606d2 = h_9923dbf3f1 + h_9faa9f1796 + h_c2ef46d381 + h_dcc9016816;
-        let h_de8d3fc6c2 = h_70401606d2.recip();
-        let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
-        let h_33a5caddab = T::c(-12.0) * h_b9ca03f5c8;
-        let h_522de4af53 = T::c(3.0) * ramp_length;
-        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
-        let h_0127de4b8b = h_f96e560eac * ramp_support;
-        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
-        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
-        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
-        let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
-        let h_298700e817 = h_6a0e839f8d * h_9ffefc4aa0;
-        let h_5f0faaa443 = T::c(6.0) * h_298700e817 * ramp_support;
-        let h_99b1e0acb3 = h_33a5caddab + h_5f0faaa443;
-        let h_c1ff1483f7 = h_99b1e0acb3 * ramp_support;
-        let h_7dfaa4da98 = h_03ea1e5e66 + h_c1ff1483f7;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_3798e8be47 = h_7dfaa4da98 * h_f8cff2ec95;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
         let h_98704c943d = h_5508b30e94 * ramp_length;
         let h_000ae8d525 = h_49de9da116 + h_98704c943d;
         let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
         let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
         let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_8b5f65e0dc = T::c(6.0) * h_812ea82cd7 * h_da8628fa83 * h_f8cff2ec95;
-        let h_f7fc2a36ad = h_3798e8be47 + h_8b5f65e0dc;
-        let k_03aef29aff = h_f7fc2a36ad;
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_18648e4343 = h_47af4780a6 * h_812ea82cd7 * h_f8cff2ec95;
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_522de4af53 = T::c(3.0) * ramp_length;
+        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
+        let h_0127de4b8b = h_f96e560eac * ramp_support;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
+        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
+        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
+        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
+        let h_c538eca1d5 = h_c79376ad46.recip();
+        let h_ccbd12e321 = ramp_damping * ramp_support;
+        let h_159c7d8ea9 = T::c(6.0) * h_6355f83c98 * h_c538eca1d5 * h_ccbd12e321;
+        let h_9faa9f1796 = h_71a17f4947 * ramp_support;
+        let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_70401606d2 = h_9923dbf3f1 + h_9faa9f1796 + h_c2ef46d381 + h_dcc9016816;
+        let h_de8d3fc6c2 = h_70401606d2.recip();
+        let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
+        let h_e9ee47c378 = h_b9ca03f5c8 * h_f8cff2ec95;
+        let h_fdd0781be0 = T::c(-12.0) * h_e9ee47c378;
+        let h_6caba38e81 = h_159c7d8ea9 + h_fdd0781be0;
+        let h_cfbe49b125 = h_6caba38e81 * ramp_support;
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_e50bf6c17f = h_139461169d * ramp_support;
+        let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
+        let h_f31b3b32e6 = h_78c65c81b0.recip();
+        let h_4320341060 = h_de87160fef * h_f31b3b32e6;
+        let h_fc4ae1ce8b = T::c(-4.0) * h_4320341060 * h_c0a22ca4b2;
+        let h_09f0c3feb2 = h_18648e4343 + h_cfbe49b125 + h_fc4ae1ce8b;
+        let k_03aef29aff = h_09f0c3feb2;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
         let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_4251014416 = h_8cd3e604d2 + h_e0a3ef142e;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_4df5e9d7e1 = h_4251014416 + h_64a3138809 + h_8cf89c6b89;
-        let k_03cd25e58a = h_4df5e9d7e1;
+        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
+        let h_65b2b13107 = h_8cd3e604d2 + h_e6fef619ed;
+        let h_c4de1357eb = h_56b66b8d62 + h_65b2b13107;
+        let h_266a7307c7 = h_64a3138809 + h_c4de1357eb;
+        let k_03cd25e58a = h_266a7307c7;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
@@ -967,19 +1150,31 @@ impl<T: Real> Prepared<T> {
         let h_4b54aa02ae = h_b2fb01256c * h_bfba215361;
         let h_21edc22802 = T::c(0.16666666666666666) * h_4b54aa02ae;
         let k_04f60f76bf = h_21edc22802;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
+        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
+        let k_06bd8b5fa6 = h_3b3ceb8181;
+        let h_07b79a8425 = h_e48946fd32 * ramp_support;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_93562bd2ce = h_07b79a8425 + h_1fe61274c2;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_51ea1f1958 = h_93562bd2ce * h_c2258727ec;
+        let k_06bd905fa6 = h_51ea1f1958;
         let k_06c38d7605 = h_ea1fb527ac;
-        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
-        let h_16bb0c2146 = h_0c189f0464.recip();
-        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
+        let h_4383878e20 = h_ccbd12e321 * h_e48946fd32;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_61c17fee95 = h_2b062210a1 * h_4474594de3;
-        let h_927bd72595 = h_5a70fe5dde + h_61c17fee95;
-        let h_a2061b38c7 = h_3133b7405f * h_927bd72595;
-        let h_699a01ec0a = T::c(-2.0) * h_a2061b38c7;
-        let k_07bb5ce23e = h_699a01ec0a;
+        let h_a5f96fc9c3 = h_4383878e20 + h_5a70fe5dde;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
+        let h_16bb0c2146 = h_0c189f0464.recip();
+        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
+        let h_83616769d8 = h_a5f96fc9c3 * h_faf0ccf8c8;
+        let k_07bb5ce23e = h_83616769d8;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
@@ -998,25 +1193,37 @@ impl<T: Real> Prepared<T> {
         let h_62f14ec72b = h_31b54e5b1e * h_a4c113b7e6;
         let h_bc2b74a638 = T::c(0.16666666666666666) * h_62f14ec72b;
         let k_0892c63a17 = h_bc2b74a638;
-        let h_fed14a3e65 = -(ground_stiffness);
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
         let k_0a743eb88c = support_d;
-        let h_1f16b2fed8 = T::c(4.0) * h_9ffefc4aa0;
+        let k_0aaae8fcf8 = h_3b3ceb8181;
+        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
+        let k_0aaaeffcf8 = h_265848e8ff;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_897236d9a4 = h_1f16b2fed8 * h_8848f41800 * h_f8cff2ec95;
-        let k_0c0f4a8fa2 = h_897236d9a4;
+        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
+        let h_c434bc366b = h_8848f41800 * h_943f5160f8 * h_de87160fef;
+        let k_0c0f4a8fa2 = h_c434bc366b;
+        let h_3309fef3f7 = T::c(-6.0) * h_c0a22ca4b2 * h_da8628fa83;
+        let k_0c14d04b3b = h_3309fef3f7;
         let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
         let h_6795743b75 = T::c(3.0) * h_8dbed87d34;
         let h_4a40e04df5 = h_1cac83880d + h_6795743b75;
         let h_ac149fdc61 = T::c(-0.16666666666666666) * h_4a40e04df5 * h_b2fb01256c;
         let k_0c1768a99f = h_ac149fdc61;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
+        let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
+        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
+        let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
+        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
+        let h_fe9ec3fe21 = h_1d74382263 * h_6e7ee1f299;
+        let k_0c8f3663a8 = h_fe9ec3fe21;
+        let k_0c8f3d63a9 = h_3b3ceb8181;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
@@ -1025,6 +1232,11 @@ impl<T: Real> Prepared<T> {
         let k_0d5232f899 = h_8f21f83c47;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_0b5b4c60b4 = h_3b3ceb8181 * h_445ac66ced;
+        let k_0f088dee7d = h_0b5b4c60b4;
+        let h_a344eaefc8 = h_265848e8ff * h_445ac66ced;
+        let k_0f0894ee7d = h_a344eaefc8;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
         let h_a4d1a10909 = -(h_6116794c7e);
@@ -1062,12 +1274,13 @@ impl<T: Real> Prepared<T> {
         let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
+        let h_4474594de3 = T::c(2.0) * ramp_damping;
         let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
         let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
         let h_6f434fb280 = h_4474594de3 * h_adce86f527;
         let k_137c953399 = h_6f434fb280;
-        let h_cac313a8bc = T::c(2.0) * h_adce86f527;
-        let k_13c71064d3 = h_cac313a8bc;
+        let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
+        let k_13c71064d3 = h_557d1a4f1d;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
         let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
@@ -1089,8 +1302,10 @@ impl<T: Real> Prepared<T> {
         let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
-        let h_54fd800b7b = T::c(-0.03333333333333333) * h_298700e817 * h_5c40cb00c0;
+        let h_ab1c5e9c00 = T::c(-0.03333333333333333) * h_50ff316469 * h_5c40cb00c0
+            * h_c538eca1d5;
         let h_91541b7bdb = T::c(-0.3333333333333333) * h_f31b3b32e6;
+        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
         let h_4bbf235ac6 = h_6a0e839f8d * h_77c8e3be9f;
         let h_fc05345b89 = T::c(0.5) * h_4bbf235ac6;
         let h_6a1126fd48 = h_91541b7bdb + h_fc05345b89;
@@ -1114,8 +1329,8 @@ impl<T: Real> Prepared<T> {
         let h_a0cb45e26e = h_04fab10663 * ramp_length;
         let h_1e1d55c3d3 = h_01382d718c + h_a0cb45e26e;
         let h_f59c46201d = h_1e1d55c3d3 * ramp_length;
-        let h_41c118f091 = h_54fd800b7b + h_f59c46201d;
-        let k_15331ea9c7 = h_41c118f091;
+        let h_2be2f7c576 = h_ab1c5e9c00 + h_f59c46201d;
+        let k_15331ea9c7 = h_2be2f7c576;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
         let h_6f10188720 = T::c(3.0) * h_43138696bd * h_7a402b5b5c;
@@ -1123,6 +1338,8 @@ impl<T: Real> Prepared<T> {
         let h_215e8cadef = h_c1578ba6c4 * h_c1e3c9e651;
         let h_38423c1951 = T::c(-0.016666666666666666) * h_215e8cadef;
         let k_156e5de194 = h_38423c1951;
+        let k_15fca30c13 = h_265848e8ff;
+        let k_15fcaa0c13 = h_3b3ceb8181;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
         let h_59545ee321 = h_a4d1a10909 * pivot_z;
@@ -1147,12 +1364,14 @@ impl<T: Real> Prepared<T> {
         let h_8e029e45ee = h_3e85734f2d * h_c1578ba6c4;
         let h_d1359c9968 = T::c(0.002380952380952381) * h_8e029e45ee;
         let k_1a4a47a41f = h_d1359c9968;
+        let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
         let h_a14dc34c2b = T::c(0.03333333333333333) * h_215e8cadef;
         let k_1cdaddf1cc = h_a14dc34c2b;
         let h_336d7423f6 = h_3bf62ad014 * pivot_x;
@@ -1161,12 +1380,10 @@ impl<T: Real> Prepared<T> {
         let h_aef670f7ac = h_054aeecf2a * h_b2fb01256c;
         let h_18eee79c4b = T::c(-0.3333333333333333) * h_aef670f7ac;
         let k_1d9296dc30 = h_18eee79c4b;
+        let k_1eec231cb0 = h_3b3ceb8181;
         let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
         let h_0ca49569f6 = T::c(0.5) * h_fb99ddbe5c;
         let k_20166b1629 = h_0ca49569f6;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
         let k_203b69e24c = h_075c81b6e7;
@@ -1175,40 +1392,58 @@ impl<T: Real> Prepared<T> {
         let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let k_20e0fc7ec2 = h_9dbe4ca36b;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
+        let k_20e0fc7ec2 = h_334b2f8871;
         let h_2c67c5e639 = T::c(0.016666666666666666) * h_215e8cadef;
         let k_21989fa62a = h_2c67c5e639;
         let h_d379bb809a = T::c(-0.16666666666666666) * h_4b54aa02ae;
         let k_21ea066c4e = h_d379bb809a;
-        let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
-        let k_244e63b195 = h_e4e1dfedef;
+        let k_2366015b23 = h_fed14a3e65;
+        let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
+        let k_244e63b195 = h_ae038bb605;
         let k_248f64c65d = h_0ca49569f6;
+        let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
-        let k_25aeb28550 = h_1aba44d3f1;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
+        let k_25aeb28550 = h_875ef1f1d0;
+        let k_25fe795489 = h_3b3ceb8181;
+        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
+        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
+        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
+        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
+        let k_25fe7a5489 = h_884025fead;
+        let k_2633d01cb4 = h_265848e8ff;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
+        let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
+        let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
+        let h_ad79642a9b = h_86e3980e17 * h_ef10ba6d03;
+        let k_2782e672b6 = h_ad79642a9b;
+        let k_2782e972b6 = h_3b3ceb8181;
         let k_280af17eb8 = h_0ab7e72840;
+        let k_282e0b39c0 = h_3b3ceb8181;
+        let k_282e0c39c0 = h_265848e8ff;
         let k_2a86b2f597 = h_bc2b74a638;
         let k_2a917415a4 = h_82f1c1bf8b;
-        let k_2b8af19c00 = h_699a01ec0a;
+        let k_2b8af19c00 = h_83616769d8;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
         let h_f0ce262af1 = h_37c75d0421 * h_4a40e04df5;
         let k_2d5eb40432 = h_f0ce262af1;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_16ba9f667e = gravity * h_7f4812e227;
-        let k_2e1ca87e88 = h_16ba9f667e;
+        let h_28e5f36f38 = cm_height * gravity;
+        let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
+        let k_2e1ca87e88 = h_47a8feae56;
         let h_b3859a9f25 = T::c(0.16666666666666666) * h_17e1e99b4e;
         let h_c927a8f977 = h_b3859a9f25 * h_fcbdc1cf81;
         let k_2e621ca3fb = h_c927a8f977;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let k_3104709fac = h_0ae4fcfdac;
         let k_328873d9ea = h_e06828c376;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
@@ -1221,6 +1456,8 @@ impl<T: Real> Prepared<T> {
         let k_33c535b19d = h_eeff3ee8e5;
         let k_33fc703f67 = support_d;
         let k_34a5f8cbaf = h_595b5ae321;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
         let k_36ddef2e2f = h_07915b0ca8;
         let h_bb62b76727 = gravity * h_8cd3e604d2;
         let k_3755bf0b4b = h_bb62b76727;
@@ -1233,6 +1470,8 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_3a3f893f54 = h_0b606b693e;
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
         let k_3a840a77ef = h_88368562fd;
@@ -1243,6 +1482,7 @@ impl<T: Real> Prepared<T> {
         let k_3d21fb4ad7 = h_43bde59b47;
         let h_e061acc376 = h_5043f15532 * pivot_x;
         let k_3feb833930 = h_e061acc376;
+        let k_40bd7814d1 = h_5361d08556;
         let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
         let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
         let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
@@ -1255,15 +1495,18 @@ impl<T: Real> Prepared<T> {
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
         let h_17b0f35230 = T::c(-0.03333333333333333) * h_f91f79db02;
         let k_4105ca6987 = h_17b0f35230;
+        let k_410e6e735c = h_fed14a3e65;
+        let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
         let k_49eb898936 = h_ac149fdc61;
-        let k_4b26189766 = h_e4e1dfedef;
+        let k_4b26189766 = h_ae038bb605;
         let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
         let k_4ca08618d7 = h_f73e90d628;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
@@ -1278,23 +1521,26 @@ impl<T: Real> Prepared<T> {
         let h_6e99922b8a = h_c0840b02c8 * h_c1578ba6c4;
         let h_2541c4fa94 = T::c(0.016666666666666666) * h_6e99922b8a;
         let k_4d46bb49b8 = h_2541c4fa94;
+        let k_4df8850817 = h_4d007922bb;
         let h_db91bd44cb = h_054aeecf2a * h_37c75d0421;
         let k_4f9105feed = h_db91bd44cb;
         let h_7f09027512 = T::c(-0.3333333333333333) * h_41c798b6b4 * h_b2fb01256c;
         let k_50a048898c = h_7f09027512;
-        let h_7eafb2fb7f = gravity * h_4251014416;
+        let h_710e70023a = gravity * h_c4de1357eb;
         let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
-        let h_50e173d250 = h_1aba44d3f1 + h_7eafb2fb7f + h_ad90fb6c23;
-        let k_5183c758dd = h_50e173d250;
+        let h_63970d3c35 = h_710e70023a + h_ad90fb6c23;
+        let k_5183c758dd = h_63970d3c35;
         let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_be18029292 = h_013dfdf834 + h_45f6bfaaf1;
-        let h_2f4c90ab31 = gravity * h_be18029292;
-        let h_942e4174d1 = h_2d68f0464a + h_2f4c90ab31 + h_5e862e711c;
-        let k_5183c858dd = h_942e4174d1;
+        let h_9eb954c0ca = chassis_mass + riding_mass;
+        let h_ee531ca4ae = h_013dfdf834 + h_9eb954c0ca;
+        let h_2124ab7527 = h_ee531ca4ae + turret_mass;
+        let h_b0785486d2 = gravity * h_2124ab7527;
+        let h_a57a86acfd = h_2d68f0464a + h_b0785486d2;
+        let k_5183c858dd = h_a57a86acfd;
         let h_56a13a2ca0 = h_85f032b2d2 * h_fcbdc1cf81;
         let k_5186b7ebb5 = h_56a13a2ca0;
         let k_52795b376f = h_17b0f35230;
+        let k_53af721c0f = h_5361d08556;
         let k_53cfebd969 = h_8cf89c6b89;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
@@ -1305,22 +1551,24 @@ impl<T: Real> Prepared<T> {
         let h_210d24f44d = T::c(-0.016666666666666666) * h_6e99922b8a;
         let k_580851470b = h_210d24f44d;
         let k_58bf854d3f = h_07915b0ca8;
+        let k_5a4caae0f8 = h_4d007922bb;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
-        let k_5b05ba6a2c = h_bb75f7d7a1;
+        let h_091703fc98 = gravity * h_1a3d66ffaa;
+        let k_5b05ba6a2c = h_091703fc98;
         let k_5bca342ef8 = h_ac149fdc61;
+        let k_5c111de8e9 = h_0b606b693e;
         let k_5c6da46916 = h_aa1c7ac900;
         let k_5c6da56916 = h_002ca46d64;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
+        let k_5d4218d49e = h_3b3ceb8181;
+        let k_5d421dd49e = h_265848e8ff;
         let k_5e656c378b = h_07915b0ca8;
         let k_5edd6c1434 = h_210d24f44d;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_7c48009786 = T::c(2.0) * h_2b062210a1;
-        let h_355d873e4c = h_1fe61274c2 + h_7c48009786;
-        let h_836b7923a4 = h_3133b7405f * h_355d873e4c;
-        let h_88f0c67cb8 = T::c(-2.0) * h_836b7923a4;
-        let k_5f2274b1b5 = h_88f0c67cb8;
+        let h_a2abc4a591 = h_93562bd2ce * h_faf0ccf8c8;
+        let k_5f2274b1b5 = h_a2abc4a591;
+        let k_5f4aa876e5 = h_0ae4fcfdac;
         let h_24b1f7082b = -(h_812ea82cd7);
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
@@ -1334,36 +1582,57 @@ impl<T: Real> Prepared<T> {
         let k_62028b53d4 = h_28e84569ed;
         let k_624e56aa62 = h_17b0f35230;
         let k_6359dcd9f7 = h_db91bd44cb;
-        let k_63a6059774 = h_88f0c67cb8;
+        let k_63a6059774 = h_a2abc4a591;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_63e509ca0c = h_4f821bc036;
+        let k_64ded40da2 = h_265848e8ff;
+        let k_64ded50da2 = h_3b3ceb8181;
         let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_db91bd44cb;
         let k_65de8cc44d = h_82f1c1bf8b;
         let h_fc5154ceec = T::c(-0.03333333333333333) * h_215e8cadef;
         let k_6640df3c58 = h_fc5154ceec;
-        let k_672b28d3ba = h_4df5e9d7e1;
+        let k_672b28d3ba = h_266a7307c7;
+        let k_6736d69731 = h_3b3ceb8181;
+        let h_f93fcdcc58 = h_e48946fd32 * ramp_length;
+        let h_e0cace6ceb = h_2b062210a1 + h_f93fcdcc58;
+        let h_4a768e3c0c = T::c(2.0) * h_c2258727ec * h_e0cace6ceb;
+        let k_6736d79731 = h_4a768e3c0c;
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
+        let k_6a5c34ec19 = h_c66ccfd1ff;
         let h_b58b88c0eb = -(h_c57cd3ecdd);
         let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
         let k_6ad68f5eb8 = h_a6ae022208;
+        let h_538eff38cb = h_16bb0c2146 * h_c0a22ca4b2;
+        let h_36a4aecb75 = T::c(-6.0) * h_538eff38cb;
+        let k_6b01cee5fc = h_36a4aecb75;
         let k_6ba99c3cee = h_e06828c376;
         let k_6d608cfb59 = h_f0ce262af1;
         let k_6dd3d8ea30 = h_82f1c1bf8b;
         let k_6e6828019d = h_43bde59b47;
+        let k_6edd484365 = h_5361d08556;
+        let k_6edd494365 = h_c66ccfd1ff;
         let k_6fd08f6409 = h_6f434fb280;
         let k_6fe0e2cbc9 = h_82f1c1bf8b;
+        let k_71d459f691 = h_265848e8ff;
+        let k_71d45ef691 = h_3b3ceb8181;
         let k_7209ef9df8 = h_2541c4fa94;
         let h_c351d7fa59 = h_43bde59b47 * pivot_x;
         let k_726c3dafea = h_c351d7fa59;
         let k_726ea85237 = h_eeff3ee8e5;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
         let k_745805888e = h_d2f4a37bc3;
+        let k_779b6e5cf6 = h_3b3ceb8181;
+        let k_779b755cf6 = h_265848e8ff;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
         let k_7a69981450 = h_210d24f44d;
-        let h_4de4c00971 = T::c(4.0) * h_a2061b38c7;
-        let k_7abc2f1c3b = h_4de4c00971;
+        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
+        let h_61fcf42bd7 = T::c(4.0) * h_3133b7405f * h_a5f96fc9c3;
+        let k_7abc2f1c3b = h_61fcf42bd7;
         let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
         let k_7abc341c3b = h_20e3966df1;
         let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
@@ -1376,7 +1645,7 @@ impl<T: Real> Prepared<T> {
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let k_7f74233e67 = h_cac313a8bc;
+        let k_7f74233e67 = h_557d1a4f1d;
         let k_7fbd6549d3 = h_56a13a2ca0;
         let k_81ffff7ddf = h_a6ae022208;
         let h_ec0d18d32b = T::c(-4.0) * h_c2258727ec * h_f8cff2ec95;
@@ -1394,7 +1663,9 @@ impl<T: Real> Prepared<T> {
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_8954e53031 = h_0d574c00b7;
         let k_8a0ec0f2de = h_a26b12a878;
-        let h_2700e14367 = h_9ffefc4aa0 * h_b9ca03f5c8;
+        let k_8a3ed26f2b = h_265848e8ff;
+        let k_8a3ed96f2b = h_3b3ceb8181;
+        let k_8ad85435e5 = h_f490559b3d;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
@@ -1415,20 +1686,11 @@ impl<T: Real> Prepared<T> {
         let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_bd6a2566c8 = h_2700e14367 + h_4d447ee8fd;
-        let h_467cb38967 = T::c(-12.0) * h_bd6a2566c8 * ramp_support;
-        let h_4922d0817f = T::c(24.0) * h_b9ca03f5c8;
-        let h_85df23b520 = h_467cb38967 + h_4922d0817f;
-        let h_7569212ba2 = h_85df23b520 * ramp_support;
-        let h_d7c9cdc588 = h_1f16b2fed8 * h_f31b3b32e6;
-        let h_591cf80690 = h_7569212ba2 + h_d7c9cdc588;
-        let h_10cceb5d2c = h_591cf80690 * h_f8cff2ec95;
         let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_12158390be = T::c(36.0) * h_3708d58b00;
-        let h_8197597c58 = h_12158390be + h_33a5caddab;
-        let h_26630b9830 = h_8197597c58 * h_f8cff2ec95;
-        let h_58f17d6f5c = T::c(-36.0) * h_4d447ee8fd * h_f8cff2ec95;
+        let h_9e0c705001 = T::c(36.0) * h_3708d58b00 * h_f8cff2ec95;
+        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
+        let h_916001e609 = h_4d447ee8fd * h_f8cff2ec95;
+        let h_44dae9e44b = T::c(-36.0) * h_916001e609;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
         let h_3c132b9cde = T::c(-6.0) * ramp_support;
@@ -1448,38 +1710,64 @@ impl<T: Real> Prepared<T> {
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
-        let h_1f442e7a53 = h_58f17d6f5c + h_6e9e388f2b;
-        let h_295b26e730 = h_1f442e7a53 * ramp_length;
-        let h_ec157f04c0 = h_26630b9830 + h_295b26e730;
-        let h_56d06f1e7a = h_ec157f04c0 * ramp_length;
-        let h_08dbef01ce = h_10cceb5d2c + h_56d06f1e7a;
-        let k_8b0c54fb19 = h_08dbef01ce;
+        let h_6f6bc923d9 = h_44dae9e44b + h_6e9e388f2b;
+        let h_d458c6dac6 = h_6f6bc923d9 * ramp_length;
+        let h_677f8fcf0b = h_9e0c705001 + h_d458c6dac6 + h_fdd0781be0;
+        let h_409421f796 = h_677f8fcf0b * ramp_length;
+        let h_6f64162ab7 = h_4320341060 * h_943f5160f8;
+        let h_cc2e3bc681 = h_50ff316469 * h_de8d3fc6c2;
+        let h_af7fe9a88a = h_cc2e3bc681 * h_f8cff2ec95;
+        let h_1c381c073c = h_916001e609 + h_af7fe9a88a;
+        let h_174c964c3c = T::c(-12.0) * h_1c381c073c * ramp_support;
+        let h_8f12747d90 = T::c(24.0) * h_e9ee47c378;
+        let h_460771e8aa = h_174c964c3c + h_8f12747d90;
+        let h_f3f95db5dc = h_460771e8aa * ramp_support;
+        let h_301e9e0b59 = h_409421f796 + h_6f64162ab7 + h_f3f95db5dc;
+        let k_8b0c54fb19 = h_301e9e0b59;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
+        let k_8c156f7270 = h_3b3ceb8181;
+        let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
+        let h_b86b0dfd49 = T::c(5.0) * h_2b062210a1;
+        let h_acda359dc0 = h_25843c13bd + h_b86b0dfd49;
+        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
+        let h_3023c4d385 = h_acda359dc0 * h_e92dcde855;
+        let k_8c15727270 = h_3023c4d385;
         let h_5cb6a96e43 = h_5e54fd51ef * h_85f032b2d2;
         let k_8dd5a44439 = h_5cb6a96e43;
-        let h_50f9b248f2 = h_1fee1cc90a + h_be18029292 + riding_mass;
-        let k_8f8d6f1dec = h_50f9b248f2;
+        let h_e190d81c99 = h_1fee1cc90a + h_2124ab7527;
+        let k_8f8d6f1dec = h_e190d81c99;
         let k_8fac629698 = h_db91bd44cb;
         let k_90b36d5eee = h_d379bb809a;
         let k_9178336308 = h_8db51cdd4f;
+        let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
+        let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
+        let k_927f9dd8d6 = h_8226bf13d2;
+        let k_927f9ed8d6 = h_3b3ceb8181;
         let k_96c8eb6803 = h_d1359c9968;
+        let k_974465025b = h_0b5b4c60b4;
+        let k_97446a025b = h_a344eaefc8;
         let h_4733379b2e = T::c(-0.16666666666666666) * h_895a548ccd;
         let k_986fdf9086 = h_4733379b2e;
         let k_9965549067 = h_db91bd44cb;
         let k_9997e824c7 = h_ddeff436aa;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_9be8ab0bd1 = h_f490559b3d;
-        let h_0b606b693e = ground_stiffness * support_d;
         let k_9be8b00bd1 = h_0b606b693e;
         let h_fc6a3c6618 = T::c(0.08333333333333333) * h_62f14ec72b;
         let k_9c58f905ed = h_fc6a3c6618;
+        let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e760391cd = h_38423c1951;
-        let k_a212dff8bd = h_cac313a8bc;
+        let k_a212dff8bd = h_557d1a4f1d;
         let k_a3615b1cec = h_88368562fd;
+        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
+        let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
+        let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
+        let k_a3e79f6b13 = h_53505917a3;
+        let k_a3e7a06b13 = h_3b3ceb8181;
         let k_a54c2fa192 = h_8793907c2c;
+        let k_a57a481143 = h_c66ccfd1ff;
         let k_a5d7030855 = h_210d24f44d;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
@@ -1487,11 +1775,23 @@ impl<T: Real> Prepared<T> {
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
+        let k_a9f52f44fc = h_265848e8ff;
+        let k_a9f53044fc = h_3b3ceb8181;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
+        let h_d7aab8d1ae = T::c(-5.0) * h_2b062210a1;
+        let h_91eb97ca11 = h_d7aab8d1ae + h_f93fcdcc58;
+        let h_9ab9ba97d0 = T::c(-0.4) * h_91eb97ca11 * h_c2258727ec;
+        let k_ab7b9e0d1c = h_9ab9ba97d0;
+        let k_ab7ba30d1c = h_3b3ceb8181;
+        let k_ac44f88863 = h_3b3ceb8181;
+        let k_ac44fb8863 = h_265848e8ff;
+        let k_ac9e9a7777 = h_36a4aecb75;
         let h_6a15e3d445 = T::c(-0.08333333333333333) * h_62f14ec72b;
         let k_ad58bc26e6 = h_6a15e3d445;
+        let k_addcb2737e = h_3b3ceb8181;
+        let k_addcb9737e = h_265848e8ff;
         let k_ae0f881cf2 = h_dfefcad078;
         let h_f07b4ccbca = T::c(-0.16666666666666666) * h_62f14ec72b;
         let k_af9bba298e = h_f07b4ccbca;
@@ -1500,15 +1800,17 @@ impl<T: Real> Prepared<T> {
         let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
         let k_b070ea2527 = h_2986915827;
         let k_b08390147d = h_2a343d268d;
-        let h_42f2602eec = pivot_x * pivot_x;
         let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
-        let k_b1f52362d2 = h_3e65567fe2;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
+        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
+        let k_b1f52362d2 = h_4c6da1361f;
         let h_d1e26f7af6 = T::c(-0.06666666666666667) * h_f91f79db02;
         let k_b202f7e11f = h_d1e26f7af6;
         let k_b296a2bc2b = h_5cb6a96e43;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
@@ -1518,16 +1820,19 @@ impl<T: Real> Prepared<T> {
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_c4336c9c9b = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
-            + h_45deab066b + h_8ebce7ecc8 + h_ca355debad;
-        let h_9978d5c7e6 = T::c(3.0) * h_c4336c9c9b;
-        let h_ea95abe144 = h_34c9c8f306 + h_9978d5c7e6;
-        let h_9ab343bb60 = T::c(0.16666666666666666) * h_ea95abe144;
-        let k_b2a0e46813 = h_9ab343bb60;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_3b4a41325e = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_ea8e0537be;
+        let h_8f5452c937 = T::c(3.0) * h_3b4a41325e;
+        let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
+        let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
+        let k_b2a0e46813 = h_c5dd77580a;
         let k_b3bb02e25b = h_2a343d268d;
+        let h_59351146be = T::c(6.0) * h_538eff38cb;
+        let k_b411686d12 = h_59351146be;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let h_51d0331a2c = T::c(0.004761904761904762) * h_8e029e45ee;
@@ -1535,8 +1840,10 @@ impl<T: Real> Prepared<T> {
         let k_b7af367183 = h_07915b0ca8;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
-        let h_4e3697ac92 = T::c(0.5) * h_50f9b248f2;
-        let k_b9f6876817 = h_4e3697ac92;
+        let h_42b919e1e2 = T::c(0.5) * h_e190d81c99;
+        let k_b9f6876817 = h_42b919e1e2;
+        let k_ba53cab857 = h_265848e8ff;
+        let k_ba53cbb857 = h_3b3ceb8181;
         let k_ba862a7d80 = h_a26b12a878;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
@@ -1548,9 +1855,15 @@ impl<T: Real> Prepared<T> {
         let k_bc0b12be1a = h_f7b4b9d4fd;
         let k_bc29563ea3 = h_2541c4fa94;
         let k_bd49000970 = h_6a15e3d445;
+        let k_be9c746199 = h_f490559b3d;
         let h_f614146efa = h_75cd555a25 * h_b3859a9f25;
         let k_bf3ecbe881 = h_f614146efa;
+        let k_bf4b77373c = h_3b3ceb8181;
+        let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
+        let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
+        let k_bf4b7e373c = h_4585865a01;
         let k_bf661a5b37 = h_64a3138809;
+        let k_bf96d479d8 = h_e14fd72b95;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c0d12ba986 = h_38423c1951;
@@ -1597,15 +1910,16 @@ impl<T: Real> Prepared<T> {
         let h_12056ac3ab = h_5fd6585b62 + h_e872be1db4;
         let h_3b17d5d7eb = h_12056ac3ab * ramp_length;
         let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
-        let h_82eb008c50 = T::c(0.06666666666666667) * h_2700e14367;
-        let h_f61657b3de = h_6e20625762 + h_82eb008c50;
-        let h_4018a1e955 = h_5c40cb00c0 * h_f61657b3de;
-        let h_a5689fa065 = h_3b17d5d7eb + h_4018a1e955;
-        let k_c1710a46cf = h_a5689fa065;
+        let h_e17a9136cc = T::c(0.06666666666666667) * h_cc2e3bc681;
+        let h_6ac83356ba = h_6e20625762 + h_e17a9136cc;
+        let h_eb8fa62811 = h_5c40cb00c0 * h_6ac83356ba;
+        let h_082260de64 = h_3b17d5d7eb + h_eb8fa62811;
+        let k_c1710a46cf = h_082260de64;
         let k_c180c247f8 = h_d379bb809a;
         let k_c1ba39a735 = h_d1359c9968;
-        let h_d20d513c78 = T::c(4.0) * h_836b7923a4;
-        let k_c1f7d30697 = h_d20d513c78;
+        let h_f0be5546eb = h_3133b7405f * h_93562bd2ce;
+        let h_a415806798 = T::c(4.0) * h_f0be5546eb;
+        let k_c1f7d30697 = h_a415806798;
         let k_c1f7d80697 = h_f73e90d628;
         let k_c21836681c = h_70261b61fc;
         let k_c58d5e43e2 = h_17b0f35230;
@@ -1616,14 +1930,20 @@ impl<T: Real> Prepared<T> {
         let k_c7085b9f76 = h_a26b12a878;
         let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_70261b61fc;
-        let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
-        let k_cabe07458a = h_e3a53559db;
+        let k_ca48a0bf4f = h_fed14a3e65;
+        let h_f5cd241192 = T::c(-4.0) * h_f0be5546eb;
+        let k_cabe07458a = h_f5cd241192;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
+        let k_cf33f712bc = h_265848e8ff;
+        let k_d26a3ef2e6 = h_3b3ceb8181;
+        let k_d26a43f2e6 = h_265848e8ff;
         let k_d2cfab1501 = support_d;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d4a8e848be = h_2541c4fa94;
         let k_d4ba4f1c86 = h_c351d7fa59;
+        let k_d5fd27f1af = h_0b606b693e;
         let h_43fc1e01e5 = T::c(-0.16666666666666666) * h_17e1e99b4e * h_75cd555a25;
         let k_d6c3e8bdf7 = h_43fc1e01e5;
         let k_d8b05b021c = h_5cb6a96e43;
@@ -1638,19 +1958,21 @@ impl<T: Real> Prepared<T> {
         let k_e3d163843c = h_078c7409d9;
         let h_cff72f3262 = T::c(-0.3333333333333333) * h_4b54aa02ae;
         let k_e40900c3e7 = h_cff72f3262;
-        let h_b51132d6dd = T::c(0.3333333333333333) * h_ea95abe144;
-        let k_e4c7ca6ad2 = h_b51132d6dd;
-        let h_31bea663b4 = -(h_50e173d250);
-        let k_e5eb0af87c = h_31bea663b4;
+        let h_08b014e5d2 = T::c(0.3333333333333333) * h_fd4779c634;
+        let k_e4c7ca6ad2 = h_08b014e5d2;
+        let h_598744b8f9 = -(h_63970d3c35);
+        let k_e5eb0af87c = h_598744b8f9;
         let k_e62889e57c = h_0ca49569f6;
         let k_e6de8be0db = h_6a15e3d445;
+        let k_e79fb363f2 = h_e14fd72b95;
+        let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_edab4337ca = gravity * h_8e6450c4d8;
-        let k_ec3b1cb028 = h_edab4337ca;
+        let k_eb69de3ec0 = h_0b5b4c60b4;
+        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
+        let k_ec3b1cb028 = h_c9de7fa8bb;
         let k_ed0984a74e = h_70261b61fc;
         let k_eeb39407cd = h_f0ce262af1;
         let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
@@ -1660,30 +1982,43 @@ impl<T: Real> Prepared<T> {
         let k_ef839886a3 = h_163daefc3b;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
+        let k_f12d6f8d91 = h_265848e8ff;
+        let k_f12d728d91 = h_3b3ceb8181;
+        let k_f1ab2ce7c8 = h_3b3ceb8181;
+        let k_f1ab2de7c8 = h_265848e8ff;
         let k_f21c74fcf0 = h_967e269873;
+        let k_f2b1eb3ec4 = h_a344eaefc8;
         let k_f3b11d9553 = h_7b40b2fdf4;
-        let h_c141a87293 = T::c(0.5) * h_ca355debad;
-        let k_f41070ea3a = h_c141a87293;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
+        let k_f4f0ad158e = h_e14fd72b95;
+        let k_f65623323c = h_59351146be;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f823950da3 = h_82f1c1bf8b;
         let k_f8905fc6d4 = h_2d68f0464a;
         let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
-        let h_b46b65e18a = gravity * h_3e3af65253;
-        let h_38f116721f = h_986b306633 + h_9dbe4ca36b + h_b46b65e18a;
-        let k_f9d9faa03c = h_38f116721f;
+        let h_a725f3779d = cm_height * h_9eb954c0ca;
+        let h_177ab5e9e6 = h_32e5f1cb63 + h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3
+            + h_a725f3779d;
+        let h_45ef7c8612 = gravity * h_177ab5e9e6;
+        let h_cff70bba07 = h_45ef7c8612 + h_986b306633;
+        let k_f9d9faa03c = h_cff70bba07;
         let k_fa2a64c523 = h_2986915827;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
+        let k_fa83c012d4 = h_3b3ceb8181;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let h_10dbf2d855 = -(h_942e4174d1);
-        let k_fbef89d92a = h_10dbf2d855;
+        let h_8bec9a3daa = -(h_a57a86acfd);
+        let k_fbef89d92a = h_8bec9a3daa;
         let k_fdb3eb3897 = h_163daefc3b;
+        let k_fe87119fed = h_265848e8ff;
+        let k_fe87189fed = h_3b3ceb8181;
         Prepared {
             gravity,
             chassis_mass,
@@ -1696,6 +2031,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             elevation_deg,
             pivot_x,
             pivot_z,
@@ -1721,6 +2057,9 @@ impl<T: Real> Prepared<T> {
             k_03e153a735,
             k_046fb40702,
             k_04f60f76bf,
+            k_0643902347,
+            k_06bd8b5fa6,
+            k_06bd905fa6,
             k_06c38d7605,
             k_07bb5ce23e,
             k_081556eedb,
@@ -1729,12 +2068,19 @@ impl<T: Real> Prepared<T> {
             k_08cd940edb,
             k_08cd970edb,
             k_0a743eb88c,
+            k_0aaae8fcf8,
+            k_0aaaeffcf8,
             k_0c0f4a8fa2,
+            k_0c14d04b3b,
             k_0c1768a99f,
+            k_0c8f3663a8,
+            k_0c8f3d63a9,
             k_0cdea79358,
             k_0cdeaa9358,
             k_0d5232f899,
             k_0eb6799831,
+            k_0f088dee7d,
+            k_0f0894ee7d,
             k_0f801711b1,
             k_0f83689d96,
             k_0fd4641968,
@@ -1751,29 +2097,41 @@ impl<T: Real> Prepared<T> {
             k_152656c4a9,
             k_15331ea9c7,
             k_156e5de194,
+            k_15fca30c13,
+            k_15fcaa0c13,
             k_16257770e1,
             k_16257c70e1,
             k_16c39d90ad,
             k_1a4a47a41f,
+            k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1bf6c900c3,
             k_1cdaddf1cc,
             k_1d9296dc30,
+            k_1eec231cb0,
             k_20166b1629,
             k_203b69e24c,
             k_207be83140,
             k_20e0fc7ec2,
             k_21989fa62a,
             k_21ea066c4e,
+            k_2366015b23,
             k_244e63b195,
             k_248f64c65d,
             k_25aeb18550,
             k_25aeb28550,
+            k_25fe795489,
+            k_25fe7a5489,
+            k_2633d01cb4,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
+            k_2782e672b6,
+            k_2782e972b6,
             k_280af17eb8,
+            k_282e0b39c0,
+            k_282e0c39c0,
             k_2a86b2f597,
             k_2a917415a4,
             k_2b8af19c00,
@@ -1782,6 +2140,7 @@ impl<T: Real> Prepared<T> {
             k_2d5eb40432,
             k_2e1ca87e88,
             k_2e621ca3fb,
+            k_3104709fac,
             k_328873d9ea,
             k_333bfd77eb,
             k_33b8b455b7,
@@ -1789,18 +2148,23 @@ impl<T: Real> Prepared<T> {
             k_33c535b19d,
             k_33fc703f67,
             k_34a5f8cbaf,
+            k_34cfeafecf,
             k_36ddef2e2f,
             k_3755bf0b4b,
             k_3755c00b4b,
             k_3847a33c15,
             k_3a207400d8,
             k_3a207900d8,
+            k_3a3f893f54,
             k_3a840a77ef,
             k_3b4eea89b2,
             k_3c2e64d13d,
             k_3d21fb4ad7,
             k_3feb833930,
+            k_40bd7814d1,
             k_4105ca6987,
+            k_410e6e735c,
+            k_4283d603a8,
             k_42a4ad89b5,
             k_438f04148a,
             k_4762ea9c10,
@@ -1809,12 +2173,14 @@ impl<T: Real> Prepared<T> {
             k_4ca08618d7,
             k_4ca08718d7,
             k_4d46bb49b8,
+            k_4df8850817,
             k_4f9105feed,
             k_50a048898c,
             k_5183c758dd,
             k_5183c858dd,
             k_5186b7ebb5,
             k_52795b376f,
+            k_53af721c0f,
             k_53cfebd969,
             k_553fd90650,
             k_553fde0650,
@@ -1823,15 +2189,20 @@ impl<T: Real> Prepared<T> {
             k_56da3c9c18,
             k_580851470b,
             k_58bf854d3f,
+            k_5a4caae0f8,
             k_5b05b96a2c,
             k_5b05ba6a2c,
             k_5bca342ef8,
+            k_5c111de8e9,
             k_5c6da46916,
             k_5c6da56916,
             k_5cd3f6998c,
+            k_5d4218d49e,
+            k_5d421dd49e,
             k_5e656c378b,
             k_5edd6c1434,
             k_5f2274b1b5,
+            k_5f4aa876e5,
             k_6028825eb1,
             k_60e5ca7a14,
             k_61a63ffe87,
@@ -1839,25 +2210,39 @@ impl<T: Real> Prepared<T> {
             k_624e56aa62,
             k_6359dcd9f7,
             k_63a6059774,
+            k_63e509ca0c,
+            k_64ded40da2,
+            k_64ded50da2,
             k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_6640df3c58,
             k_672b28d3ba,
+            k_6736d69731,
+            k_6736d79731,
             k_67cc5bc4e6,
             k_68c5530fcd,
             k_68c5560fcd,
+            k_6a5c34ec19,
             k_6ad68f5eb8,
+            k_6b01cee5fc,
             k_6ba99c3cee,
             k_6d608cfb59,
             k_6dd3d8ea30,
             k_6e6828019d,
+            k_6edd484365,
+            k_6edd494365,
             k_6fd08f6409,
             k_6fe0e2cbc9,
+            k_71d459f691,
+            k_71d45ef691,
             k_7209ef9df8,
             k_726c3dafea,
             k_726ea85237,
             k_745805888e,
+            k_779b6e5cf6,
+            k_779b755cf6,
+            k_78ec0ac5dd,
             k_79ac8fede4,
             k_79af5efc44,
             k_7a69981450,
@@ -1882,33 +2267,55 @@ impl<T: Real> Prepared<T> {
             k_875d642203,
             k_8954e53031,
             k_8a0ec0f2de,
+            k_8a3ed26f2b,
+            k_8a3ed96f2b,
+            k_8ad85435e5,
             k_8b0c54fb19,
             k_8b29212920,
+            k_8c156f7270,
+            k_8c15727270,
             k_8dd5a44439,
             k_8f8d6f1dec,
             k_8fac629698,
             k_90b36d5eee,
             k_9178336308,
+            k_927f9dd8d6,
+            k_927f9ed8d6,
             k_96c8eb6803,
+            k_974465025b,
+            k_97446a025b,
             k_986fdf9086,
             k_9965549067,
             k_9997e824c7,
             k_9be8ab0bd1,
             k_9be8b00bd1,
             k_9c58f905ed,
+            k_9ce1d18d55,
             k_9dea713861,
             k_9e760391cd,
             k_a212dff8bd,
             k_a3615b1cec,
+            k_a3e79f6b13,
+            k_a3e7a06b13,
             k_a54c2fa192,
+            k_a57a481143,
             k_a5d7030855,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
             k_a729aab06b,
             k_a729adb06b,
+            k_a9f52f44fc,
+            k_a9f53044fc,
             k_aac76134ae,
             k_ab790062cf,
+            k_ab7b9e0d1c,
+            k_ab7ba30d1c,
+            k_ac44f88863,
+            k_ac44fb8863,
+            k_ac9e9a7777,
             k_ad58bc26e6,
+            k_addcb2737e,
+            k_addcb9737e,
             k_ae0f881cf2,
             k_af9bba298e,
             k_afef5f4ab1,
@@ -1920,12 +2327,15 @@ impl<T: Real> Prepared<T> {
             k_b296a2bc2b,
             k_b2a0e46813,
             k_b3bb02e25b,
+            k_b411686d12,
             k_b659068b42,
             k_b6590b8b42,
             k_b7aa0dedaa,
             k_b7af367183,
             k_b93afd5c2c,
             k_b9f6876817,
+            k_ba53cab857,
+            k_ba53cbb857,
             k_ba862a7d80,
             k_bab2667272,
             k_bab26b7272,
@@ -1933,8 +2343,12 @@ impl<T: Real> Prepared<T> {
             k_bc0b12be1a,
             k_bc29563ea3,
             k_bd49000970,
+            k_be9c746199,
             k_bf3ecbe881,
+            k_bf4b77373c,
+            k_bf4b7e373c,
             k_bf661a5b37,
+            k_bf96d479d8,
             k_c037323efd,
             k_c037353efd,
             k_c0d12ba986,
@@ -1951,12 +2365,18 @@ impl<T: Real> Prepared<T> {
             k_c7085b9f76,
             k_c864c5bdd1,
             k_c96edd14e0,
+            k_ca48a0bf4f,
             k_cabe07458a,
             k_cb77e50c3a,
             k_ce14e2a217,
+            k_cf33f712bc,
+            k_d26a3ef2e6,
+            k_d26a43f2e6,
             k_d2cfab1501,
+            k_d368dca297,
             k_d4a8e848be,
             k_d4ba4f1c86,
+            k_d5fd27f1af,
             k_d6c3e8bdf7,
             k_d8b05b021c,
             k_da6840172b,
@@ -1973,10 +2393,13 @@ impl<T: Real> Prepared<T> {
             k_e5eb0af87c,
             k_e62889e57c,
             k_e6de8be0db,
+            k_e79fb363f2,
+            k_e79fb463f2,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_ea45958062,
             k_eab0b97970,
+            k_eb69de3ec0,
             k_ec3b1cb028,
             k_ed0984a74e,
             k_eeb39407cd,
@@ -1985,9 +2408,17 @@ impl<T: Real> Prepared<T> {
             k_ef839386a3,
             k_ef839886a3,
             k_ef96fb666f,
+            k_f12d6f8d91,
+            k_f12d728d91,
+            k_f1ab2ce7c8,
+            k_f1ab2de7c8,
             k_f21c74fcf0,
+            k_f2b1eb3ec4,
             k_f3b11d9553,
             k_f41070ea3a,
+            k_f4f0ad158e,
+            k_f65623323c,
+            k_f697b3ee5e,
             k_f7c61e6674,
             k_f823950da3,
             k_f8905fc6d4,
@@ -1996,9 +2427,12 @@ impl<T: Real> Prepared<T> {
             k_f9d9faa03c,
             k_fa2a64c523,
             k_fa2a67c523,
+            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fbef89d92a,
             k_fdb3eb3897,
+            k_fe87119fed,
+            k_fe87189fed,
         }
     }
 }
@@ -2350,7 +2784,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 180 per call (249 hoisted to `Prepared::new`; 4959 in the expression trees before elimination).
+///Total ops: 180 per call (256 hoisted to `Prepared::new`; 4959 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2582,7 +3016,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi3dxi4
 ///- `9`: K[3][3] = d2V/dxi4dxi4
 ///
-///Total ops: 46 per call (92 hoisted to `Prepared::new`; 3486 in the expression trees before elimination).
+///Total ops: 46 per call (91 hoisted to `Prepared::new`; 3486 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2663,7 +3097,7 @@ pub fn stiffness<T: Real>(
 ///- `8`: C[2][3]
 ///- `9`: C[3][3]
 ///
-///Total ops: 10 per call (138 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
+///Total ops: 10 per call (142 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2744,6 +3178,351 @@ pub fn outputs<T: Real>(
         t_c2c063f1ed,
         dxi3,
         t_ddf982750d,
+    ]
+}
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
+///- `9`: cylinder_force
+///
+///Total ops: 30 per call (29 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 10] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_182e6509fe = pre.k_78ec0ac5dd * xi0;
+    let t_1c5ba4d2e9 = dxi0 * pre.k_1a90aecf12;
+    let t_3c8c4144b8 = pre.k_0643902347 * xi1;
+    let t_d6000ec042 = dxi1 * pre.k_40bd7814d1;
+    let t_8aa8adf1e9 = t_182e6509fe + t_1c5ba4d2e9 + t_3c8c4144b8 + t_d6000ec042;
+    let t_7cd5f6177a = contact_a * t_8aa8adf1e9;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_953dabd85f = dxi0 * pre.k_6a5c34ec19;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_db88035b16 = dxi1 * pre.k_bf96d479d8;
+    let t_b36a58760f = t_2e68d3eec3 + t_953dabd85f + t_bb6126351b + t_db88035b16;
+    let t_688193caa1 = contact_d * t_b36a58760f;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
+    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_01ea7f42a4 = t_c0ffc4112b + t_fa6cbe8c47;
+    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_d742e78d99 = t_1148ec46ba + t_f1020ff8b8;
+    let t_691ce00b0a = pre.k_97446a025b * xi4;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    let t_cbc8f0ec78 = t_691ce00b0a + t_fc7620161a;
+    let t_37788ab023 = pre.k_f65623323c * xi4;
+    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    [
+        t_7cd5f6177a,
+        t_688193caa1,
+        t_1b92fdf2a4,
+        t_01ea7f42a4,
+        t_d742e78d99,
+        t_cbc8f0ec78,
+        T::c(0.0),
+        T::c(0.0),
+        t_37788ab023,
+        t_ee1de1aaed,
+    ]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_shear_force_at_pivot
+///- `7`: d/dt ramp_shear_force_below_support
+///- `8`: d/dt ramp_shear_force_above_support
+///- `9`: d/dt cylinder_force
+///
+///Total ops: 30 per call (29 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 10] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let a0 = a[0];
+    let a1 = a[1];
+    let t_1a3318d8be = dxi0 * pre.k_d368dca297;
+    let t_3026796a7a = a0 * pre.k_6edd494365;
+    let t_823aab4e42 = dxi1 * pre.k_be9c746199;
+    let t_d850486fc3 = a1 * pre.k_6edd484365;
+    let t_5356640638 = t_1a3318d8be + t_3026796a7a + t_823aab4e42 + t_d850486fc3;
+    let t_0edc3e2003 = contact_a * t_5356640638;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_42b1683962 = a1 * pre.k_e79fb363f2;
+    let t_7fa50495af = a0 * pre.k_e79fb463f2;
+    let t_7a976db992 = t_0edc2e8166 + t_41a068838a + t_42b1683962 + t_7fa50495af;
+    let t_acef1afb4d = contact_d * t_7a976db992;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
+    let t_82b3370ef5 = t_36382557f6 + t_5bb3d7fa4d;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
+    let t_646b8b16da = t_a4d3470e40 + t_be8ffcfba5;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
+    let t_dd6c063510 = t_4c94ff2e1c + t_a089d9086a;
+    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
+    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    [
+        t_0edc3e2003,
+        t_acef1afb4d,
+        t_dded330566,
+        t_82b3370ef5,
+        t_646b8b16da,
+        t_dd6c063510,
+        T::c(0.0),
+        T::c(0.0),
+        t_3bc7b321b2,
+        t_f705514ebd,
+    ]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 66 per call (50 hoisted to `Prepared::new`; 538 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_bf8e9aec0c = t_c00475d0b8 + t_d519c4bc8d;
+    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_673ff1e36c = t_0b5c569022 + t_1e6c678dd5;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
+    let t_1915e55678 = t_e844a24b05 + t_ea9b564bc8;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
+    let t_f151735a34 = t_20c78c1e0c + t_8fc28d1ce3;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
+    let t_9819d6e875 = t_abffb0b85d + t_dd79fd8190;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
+    let t_039066d2a0 = t_89cf42c479 + t_d67a06fa94;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_90b116b188 = pre.k_71d459f691 * xi4;
+    let t_c6bb4b8b91 = t_0d5e288f57 + t_90b116b188;
+    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_932f2c6232 = t_9f8798b6b9 + t_dbee9a58ad;
+    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_d49e02c786 = t_83bbe25ffa + t_aa5e637b41;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
+    let t_487d7d2fb6 = t_2948086b4b + t_3aa2b691d6;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
+    let t_d461b3b7d4 = t_84a277091c + t_a5bd42b05c;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_36ab9e308c = pre.k_addcb9737e * xi4;
+    let t_3812d9edef = t_159228a50b + t_36ab9e308c;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_768f46e49e = pre.k_2782e672b6 * xi4;
+    let t_678fdedf70 = t_51fac20eef + t_768f46e49e;
+    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_53b6aa2c4b = t_2916b873e1 + t_d55c126845;
+    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_b6987b3da9 = t_82d4d32551 + t_9cd064e7ef;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
+    let t_18e4396a1a = t_296c29fc89 + t_c5a030ee3a;
+    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_33b174f295 = t_146b5f6125 + t_33e13e10b8;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_43690ae250 = pre.k_8c15727270 * xi4;
+    let t_0ca976788a = t_175803d8e8 + t_43690ae250;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
+    let t_96b012cc6a = t_d6509ff84c + t_f3a60870ed;
+    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_c84a914098 = t_8e409321d0 + t_ad6c3fa8b3;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
+    let t_c39119b437 = t_6d2432e40a + t_fb112179ee;
+    let t_12d63b16bb = pre.k_6736d79731 * xi4;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let t_795dba782f = t_12d63b16bb + t_db12fbac09;
+    [
+        t_bf8e9aec0c,
+        t_673ff1e36c,
+        t_1915e55678,
+        t_f151735a34,
+        t_9819d6e875,
+        t_039066d2a0,
+        t_c6bb4b8b91,
+        t_932f2c6232,
+        t_d49e02c786,
+        t_487d7d2fb6,
+        t_d461b3b7d4,
+        t_3812d9edef,
+        t_678fdedf70,
+        t_53b6aa2c4b,
+        t_b6987b3da9,
+        t_18e4396a1a,
+        t_33b174f295,
+        t_0ca976788a,
+        t_96b012cc6a,
+        t_c84a914098,
+        t_c39119b437,
+        t_795dba782f,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[21];
+    let ramp_length = p[22];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
@@ -2943,6 +3722,203 @@ pub fn output_parameter_jacobian<T: Real>(
 ) -> [T; 0] {
     []
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi3
+///- `3`: d(support_force_a)/dxi4
+///- `4`: d(support_force_a)/ddxi0
+///- `5`: d(support_force_a)/ddxi1
+///- `6`: d(support_force_a)/ddxi3
+///- `7`: d(support_force_a)/ddxi4
+///- `8`: d(support_force_d)/dxi0
+///- `9`: d(support_force_d)/dxi1
+///- `10`: d(support_force_d)/dxi3
+///- `11`: d(support_force_d)/dxi4
+///- `12`: d(support_force_d)/ddxi0
+///- `13`: d(support_force_d)/ddxi1
+///- `14`: d(support_force_d)/ddxi3
+///- `15`: d(support_force_d)/ddxi4
+///- `16`: d(girder_force)/dxi0
+///- `17`: d(girder_force)/dxi1
+///- `18`: d(girder_force)/dxi3
+///- `19`: d(girder_force)/dxi4
+///- `20`: d(girder_force)/ddxi0
+///- `21`: d(girder_force)/ddxi1
+///- `22`: d(girder_force)/ddxi3
+///- `23`: d(girder_force)/ddxi4
+///- `24`: d(ramp_bending_moment_at_support)/dxi0
+///- `25`: d(ramp_bending_moment_at_support)/dxi1
+///- `26`: d(ramp_bending_moment_at_support)/dxi3
+///- `27`: d(ramp_bending_moment_at_support)/dxi4
+///- `28`: d(ramp_bending_moment_at_support)/ddxi0
+///- `29`: d(ramp_bending_moment_at_support)/ddxi1
+///- `30`: d(ramp_bending_moment_at_support)/ddxi3
+///- `31`: d(ramp_bending_moment_at_support)/ddxi4
+///- `32`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `33`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `34`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `35`: d(ramp_bending_moment_at_pivot)/dxi4
+///- `36`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `37`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `38`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `39`: d(ramp_bending_moment_at_pivot)/ddxi4
+///- `40`: d(ramp_bending_stress_at_support)/dxi0
+///- `41`: d(ramp_bending_stress_at_support)/dxi1
+///- `42`: d(ramp_bending_stress_at_support)/dxi3
+///- `43`: d(ramp_bending_stress_at_support)/dxi4
+///- `44`: d(ramp_bending_stress_at_support)/ddxi0
+///- `45`: d(ramp_bending_stress_at_support)/ddxi1
+///- `46`: d(ramp_bending_stress_at_support)/ddxi3
+///- `47`: d(ramp_bending_stress_at_support)/ddxi4
+///- `48`: d(ramp_shear_force_at_pivot)/dxi0
+///- `49`: d(ramp_shear_force_at_pivot)/dxi1
+///- `50`: d(ramp_shear_force_at_pivot)/dxi3
+///- `51`: d(ramp_shear_force_at_pivot)/dxi4
+///- `52`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `53`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `54`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `55`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `56`: d(ramp_shear_force_below_support)/dxi0
+///- `57`: d(ramp_shear_force_below_support)/dxi1
+///- `58`: d(ramp_shear_force_below_support)/dxi3
+///- `59`: d(ramp_shear_force_below_support)/dxi4
+///- `60`: d(ramp_shear_force_below_support)/ddxi0
+///- `61`: d(ramp_shear_force_below_support)/ddxi1
+///- `62`: d(ramp_shear_force_below_support)/ddxi3
+///- `63`: d(ramp_shear_force_below_support)/ddxi4
+///- `64`: d(ramp_shear_force_above_support)/dxi0
+///- `65`: d(ramp_shear_force_above_support)/dxi1
+///- `66`: d(ramp_shear_force_above_support)/dxi3
+///- `67`: d(ramp_shear_force_above_support)/dxi4
+///- `68`: d(ramp_shear_force_above_support)/ddxi0
+///- `69`: d(ramp_shear_force_above_support)/ddxi1
+///- `70`: d(ramp_shear_force_above_support)/ddxi3
+///- `71`: d(ramp_shear_force_above_support)/ddxi4
+///- `72`: d(cylinder_force)/dxi0
+///- `73`: d(cylinder_force)/dxi1
+///- `74`: d(cylinder_force)/dxi3
+///- `75`: d(cylinder_force)/dxi4
+///- `76`: d(cylinder_force)/ddxi0
+///- `77`: d(cylinder_force)/ddxi1
+///- `78`: d(cylinder_force)/ddxi3
+///- `79`: d(cylinder_force)/ddxi4
+///
+///Total ops: 8 per call (36 hoisted to `Prepared::new`; 104 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 80] {
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_ee8a9ad851 = contact_a * pre.k_a57a481143;
+    let t_09b9c0a103 = contact_a * pre.k_53af721c0f;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    let t_b32b880e5a = contact_d * pre.k_9ce1d18d55;
+    let t_bac0008166 = contact_d * pre.k_f4f0ad158e;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        T::c(0.0),
+        t_ee8a9ad851,
+        t_09b9c0a103,
+        T::c(0.0),
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        T::c(0.0),
+        t_b32b880e5a,
+        t_bac0008166,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        pre.k_2633d01cb4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        pre.k_cf33f712bc,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        pre.k_f2b1eb3ec4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_0c14d04b3b,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_63e509ca0c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 0] {
+    []
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -2951,8 +3927,8 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 8.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let chassis_mass = p[1];
-    let support_a = p[17];
-    let support_d = p[18];
+    let support_a = p[18];
+    let support_d = p[19];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -2977,28 +3953,29 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `8`: dchassis_pitch_inertia/dgirder_arm
 ///- `9`: dchassis_pitch_inertia/dramp_modulus
 ///- `10`: dchassis_pitch_inertia/dramp_area_moment
-///- `11`: dchassis_pitch_inertia/delevation_deg
-///- `12`: dchassis_pitch_inertia/dpivot_x
-///- `13`: dchassis_pitch_inertia/dpivot_z
-///- `14`: dchassis_pitch_inertia/dturret_x
-///- `15`: dchassis_pitch_inertia/dturret_z
-///- `16`: dchassis_pitch_inertia/dcarriage_z
-///- `17`: dchassis_pitch_inertia/dsupport_a
-///- `18`: dchassis_pitch_inertia/dsupport_d
-///- `19`: dchassis_pitch_inertia/dcm_height
-///- `20`: dchassis_pitch_inertia/dramp_support
-///- `21`: dchassis_pitch_inertia/dramp_length
-///- `22`: dchassis_pitch_inertia/dchassis_pitch_inertia
-///- `23`: dchassis_pitch_inertia/dground_damping
-///- `24`: dchassis_pitch_inertia/dgirder_damping
-///- `25`: dchassis_pitch_inertia/dramp_damping
-///- `26`: dchassis_pitch_inertia/driding_mass
+///- `11`: dchassis_pitch_inertia/dramp_section_modulus
+///- `12`: dchassis_pitch_inertia/delevation_deg
+///- `13`: dchassis_pitch_inertia/dpivot_x
+///- `14`: dchassis_pitch_inertia/dpivot_z
+///- `15`: dchassis_pitch_inertia/dturret_x
+///- `16`: dchassis_pitch_inertia/dturret_z
+///- `17`: dchassis_pitch_inertia/dcarriage_z
+///- `18`: dchassis_pitch_inertia/dsupport_a
+///- `19`: dchassis_pitch_inertia/dsupport_d
+///- `20`: dchassis_pitch_inertia/dcm_height
+///- `21`: dchassis_pitch_inertia/dramp_support
+///- `22`: dchassis_pitch_inertia/dramp_length
+///- `23`: dchassis_pitch_inertia/dchassis_pitch_inertia
+///- `24`: dchassis_pitch_inertia/dground_damping
+///- `25`: dchassis_pitch_inertia/dgirder_damping
+///- `26`: dchassis_pitch_inertia/dramp_damping
+///- `27`: dchassis_pitch_inertia/driding_mass
 ///
 ///Total ops: 10.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 28] {
     let chassis_mass = p[1];
-    let support_a = p[17];
-    let support_d = p[18];
+    let support_a = p[18];
+    let support_d = p[19];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -3011,6 +3988,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
     [
         (0.0),
         h_79f02f8d45,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -3048,8 +4026,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 4] {
-    let cm_height = p[19];
-    let ramp_length = p[21];
+    let cm_height = p[20];
+    let ramp_length = p[22];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [h_dc136cf0d5, (0.05), h_ba4829b6a3, h_ba4829b6a3]
@@ -3148,6 +4126,52 @@ impl crate::model::Model<4> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -3204,8 +4228,19 @@ impl crate::model::Model<4> for Equations {
             "complete_free_2: no sensitivities are derived (INFO.sensitivities is false)"
         )
     }
+    fn observed_parameter_jacobian<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
+        _: &mut [T],
+    ) {
+        unreachable!(
+            "complete_free_2: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [22];
+        const DERIVED: [usize; 1] = [23];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

@@ -3,17 +3,24 @@
 //! Rocket launcher: the launcher between rockets (no sliding rocket), ramp of 3 shape functions (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 5;
 /// Number of time-varying inputs.
 pub const NU: usize = 2;
 /// Number of parameters.
-pub const NP: usize = 27;
+pub const NP: usize = 28;
 /// Number of named outputs.
 pub const NO: usize = 4;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -157,6 +164,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -356,6 +373,67 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "cylinder_force",
+            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            unit: "N",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -487,7 +565,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_3.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 405 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 543 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -511,6 +589,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///elevation angle of the ramp [deg].
     pub elevation_deg: T,
     ///pivot P offset from C along x [m].
@@ -554,8 +634,13 @@ pub struct Prepared<T> {
     pub k_03e14ea735: T,
     pub k_03e153a735: T,
     pub k_046fb40702: T,
+    pub k_04cca74b37: T,
     pub k_04f60f76bf: T,
     pub k_05b4efa34a: T,
+    pub k_0643902347: T,
+    pub k_06bd8b5fa6: T,
+    pub k_06bd905fa6: T,
+    pub k_06bd915fa6: T,
     pub k_06c38d7605: T,
     pub k_06f02362a2: T,
     pub k_07bb5ce23e: T,
@@ -565,13 +650,23 @@ pub struct Prepared<T> {
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
     pub k_0a743eb88c: T,
+    pub k_0aaae8fcf8: T,
+    pub k_0aaaeefcf8: T,
+    pub k_0aaaeffcf8: T,
     pub k_0c0f4a8fa2: T,
+    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c7d854371: T,
+    pub k_0c8f3663a8: T,
+    pub k_0c8f3763a8: T,
+    pub k_0c8f3d63a9: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
     pub k_0d5232f899: T,
     pub k_0eb6799831: T,
+    pub k_0f088dee7d: T,
+    pub k_0f0893ee7d: T,
+    pub k_0f0894ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
@@ -595,6 +690,9 @@ pub struct Prepared<T> {
     pub k_152656c4a9: T,
     pub k_15331ea9c7: T,
     pub k_156e5de194: T,
+    pub k_15fca30c13: T,
+    pub k_15fca40c13: T,
+    pub k_15fcaa0c13: T,
     pub k_15ff8dad59: T,
     pub k_15ff8ead59: T,
     pub k_15ff8fad59: T,
@@ -603,12 +701,14 @@ pub struct Prepared<T> {
     pub k_16c39d90ad: T,
     pub k_19e2f34dbb: T,
     pub k_1a4a47a41f: T,
+    pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1bf6c900c3: T,
     pub k_1cdaddf1cc: T,
     pub k_1d9296dc30: T,
     pub k_1e7a34baed: T,
+    pub k_1eec231cb0: T,
     pub k_1f941fe7ed: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
@@ -616,16 +716,27 @@ pub struct Prepared<T> {
     pub k_20e0fc7ec2: T,
     pub k_21989fa62a: T,
     pub k_21ea066c4e: T,
+    pub k_2366015b23: T,
     pub k_24352e9bfc: T,
     pub k_244e63b195: T,
     pub k_248f64c65d: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
+    pub k_25fe795489: T,
+    pub k_25fe7a5489: T,
+    pub k_25fe7b5489: T,
+    pub k_2633d01cb4: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
+    pub k_2782e672b6: T,
+    pub k_2782e772b6: T,
+    pub k_2782e972b6: T,
     pub k_280af17eb8: T,
     pub k_2817f065f3: T,
+    pub k_282e0b39c0: T,
+    pub k_282e0c39c0: T,
+    pub k_282e0d39c0: T,
     pub k_2a86b2f597: T,
     pub k_2a917415a4: T,
     pub k_2b8af19c00: T,
@@ -635,6 +746,8 @@ pub struct Prepared<T> {
     pub k_2d5eb40432: T,
     pub k_2e1ca87e88: T,
     pub k_2e621ca3fb: T,
+    pub k_30fd691cbb: T,
+    pub k_3104709fac: T,
     pub k_316c901042: T,
     pub k_328873d9ea: T,
     pub k_333bfd77eb: T,
@@ -644,6 +757,7 @@ pub struct Prepared<T> {
     pub k_33c535b19d: T,
     pub k_33fc703f67: T,
     pub k_34a5f8cbaf: T,
+    pub k_34cfeafecf: T,
     pub k_35b36fbc0b: T,
     pub k_36ddef2e2f: T,
     pub k_3755bf0b4b: T,
@@ -655,6 +769,7 @@ pub struct Prepared<T> {
     pub k_3a07797809: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
+    pub k_3a3f893f54: T,
     pub k_3a840a77ef: T,
     pub k_3a968516d6: T,
     pub k_3b4eea89b2: T,
@@ -663,8 +778,11 @@ pub struct Prepared<T> {
     pub k_3dfb670e81: T,
     pub k_3feb833930: T,
     pub k_405639035a: T,
+    pub k_40bd7814d1: T,
     pub k_4105c96987: T,
     pub k_4105ca6987: T,
+    pub k_410e6e735c: T,
+    pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
     pub k_438f04148a: T,
     pub k_4439aaec7f: T,
@@ -679,6 +797,7 @@ pub struct Prepared<T> {
     pub k_4ca08718d7: T,
     pub k_4d46bb49b8: T,
     pub k_4d5e9f9afa: T,
+    pub k_4df8850817: T,
     pub k_4eb3e32fe7: T,
     pub k_4eb3e42fe7: T,
     pub k_4eb3e52fe7: T,
@@ -690,6 +809,7 @@ pub struct Prepared<T> {
     pub k_5186b7ebb5: T,
     pub k_52795a376f: T,
     pub k_52795b376f: T,
+    pub k_53af721c0f: T,
     pub k_53cfebd969: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
@@ -700,17 +820,23 @@ pub struct Prepared<T> {
     pub k_56f351b1b1: T,
     pub k_580851470b: T,
     pub k_58bf854d3f: T,
+    pub k_5a4caae0f8: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
     pub k_5bca342ef8: T,
+    pub k_5c111de8e9: T,
     pub k_5c50629770: T,
     pub k_5c6da36916: T,
     pub k_5c6da46916: T,
     pub k_5c6da56916: T,
     pub k_5cd3f6998c: T,
+    pub k_5d4218d49e: T,
+    pub k_5d421dd49e: T,
+    pub k_5d421ed49e: T,
     pub k_5e656c378b: T,
     pub k_5edd6c1434: T,
     pub k_5f2274b1b5: T,
+    pub k_5f4aa876e5: T,
     pub k_5f955aeb1f: T,
     pub k_6028825eb1: T,
     pub k_60b17fa53c: T,
@@ -722,35 +848,53 @@ pub struct Prepared<T> {
     pub k_624e56aa62: T,
     pub k_6359dcd9f7: T,
     pub k_63a6059774: T,
+    pub k_63e509ca0c: T,
     pub k_63fd01cd5e: T,
     pub k_64bf1f8d5f: T,
+    pub k_64ded30da2: T,
+    pub k_64ded40da2: T,
+    pub k_64ded50da2: T,
     pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_6640df3c58: T,
     pub k_672b28d3ba: T,
+    pub k_6736d69731: T,
+    pub k_6736d79731: T,
+    pub k_6736d89731: T,
     pub k_67cc5bc4e6: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
     pub k_69ac69f511: T,
+    pub k_6a5c34ec19: T,
     pub k_6ad6239f71: T,
     pub k_6ad68f5eb8: T,
+    pub k_6b01cee5fc: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
     pub k_6dd3d8ea30: T,
     pub k_6e6828019d: T,
+    pub k_6edd484365: T,
+    pub k_6edd494365: T,
     pub k_6ee3ae054d: T,
     pub k_6fd08e6409: T,
     pub k_6fd08f6409: T,
     pub k_6fe0e2cbc9: T,
     pub k_70e65eedaa: T,
+    pub k_71d458f691: T,
+    pub k_71d459f691: T,
+    pub k_71d45ef691: T,
     pub k_7209ef9df8: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
     pub k_7378362581: T,
     pub k_73b7f92bd5: T,
     pub k_745805888e: T,
+    pub k_779b6e5cf6: T,
+    pub k_779b745cf6: T,
+    pub k_779b755cf6: T,
     pub k_786c50beee: T,
+    pub k_78ec0ac5dd: T,
     pub k_7942dfe173: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
@@ -764,6 +908,7 @@ pub struct Prepared<T> {
     pub k_7be4bf5857: T,
     pub k_7bfce908ee: T,
     pub k_7ceb284ab0: T,
+    pub k_7d36791c3b: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
     pub k_7f736f19c9: T,
@@ -784,8 +929,15 @@ pub struct Prepared<T> {
     pub k_875d642203: T,
     pub k_8954e53031: T,
     pub k_8a0ec0f2de: T,
+    pub k_8a3ed26f2b: T,
+    pub k_8a3ed36f2b: T,
+    pub k_8a3ed96f2b: T,
+    pub k_8ad85435e5: T,
     pub k_8b0c54fb19: T,
     pub k_8b29212920: T,
+    pub k_8c156f7270: T,
+    pub k_8c15717270: T,
+    pub k_8c15727270: T,
     pub k_8d16051c6e: T,
     pub k_8dd5a44439: T,
     pub k_8e99a867ff: T,
@@ -794,7 +946,13 @@ pub struct Prepared<T> {
     pub k_90b36d5eee: T,
     pub k_90b9b9a685: T,
     pub k_9178336308: T,
+    pub k_927f9cd8d6: T,
+    pub k_927f9dd8d6: T,
+    pub k_927f9ed8d6: T,
     pub k_96c8eb6803: T,
+    pub k_974465025b: T,
+    pub k_97446a025b: T,
+    pub k_97446b025b: T,
     pub k_986fdf9086: T,
     pub k_9965549067: T,
     pub k_9997e824c7: T,
@@ -802,6 +960,7 @@ pub struct Prepared<T> {
     pub k_9be8b00bd1: T,
     pub k_9c19b21ce8: T,
     pub k_9c58f905ed: T,
+    pub k_9ce1d18d55: T,
     pub k_9d176a6d32: T,
     pub k_9d9bfb1304: T,
     pub k_9dbdb42fcd: T,
@@ -812,17 +971,34 @@ pub struct Prepared<T> {
     pub k_a212def8bd: T,
     pub k_a212dff8bd: T,
     pub k_a3615b1cec: T,
+    pub k_a3e79e6b13: T,
+    pub k_a3e79f6b13: T,
+    pub k_a3e7a06b13: T,
     pub k_a54c2fa192: T,
+    pub k_a57a481143: T,
     pub k_a5d7030855: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
     pub k_a7a124a1b3: T,
+    pub k_a9f52e44fc: T,
+    pub k_a9f52f44fc: T,
+    pub k_a9f53044fc: T,
     pub k_aac76134ae: T,
     pub k_ab790062cf: T,
+    pub k_ab7b9d0d1c: T,
+    pub k_ab7b9e0d1c: T,
+    pub k_ab7ba30d1c: T,
+    pub k_ac44f88863: T,
+    pub k_ac44fa8863: T,
+    pub k_ac44fb8863: T,
+    pub k_ac9e9a7777: T,
     pub k_ad58bc26e6: T,
     pub k_adc7eaeda4: T,
+    pub k_addcb2737e: T,
+    pub k_addcb8737e: T,
+    pub k_addcb9737e: T,
     pub k_ae0f881cf2: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
@@ -837,6 +1013,8 @@ pub struct Prepared<T> {
     pub k_b296a2bc2b: T,
     pub k_b2a0e46813: T,
     pub k_b3bb02e25b: T,
+    pub k_b411686d12: T,
+    pub k_b411696d12: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
     pub k_b7aa0dedaa: T,
@@ -845,6 +1023,9 @@ pub struct Prepared<T> {
     pub k_b98af6a731: T,
     pub k_b9f6876817: T,
     pub k_ba010f12ee: T,
+    pub k_ba53c9b857: T,
+    pub k_ba53cab857: T,
+    pub k_ba53cbb857: T,
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
@@ -852,8 +1033,13 @@ pub struct Prepared<T> {
     pub k_bc0b12be1a: T,
     pub k_bc29563ea3: T,
     pub k_bd49000970: T,
+    pub k_be9c746199: T,
     pub k_bf3ecbe881: T,
+    pub k_bf4b77373c: T,
+    pub k_bf4b7d373c: T,
+    pub k_bf4b7e373c: T,
     pub k_bf661a5b37: T,
+    pub k_bf96d479d8: T,
     pub k_c037323efd: T,
     pub k_c037353efd: T,
     pub k_c0d12ba986: T,
@@ -875,20 +1061,30 @@ pub struct Prepared<T> {
     pub k_c5eded556f: T,
     pub k_c6c25611f1: T,
     pub k_c7085b9f76: T,
+    pub k_c7d0be12b8: T,
     pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
+    pub k_ca48a0bf4f: T,
     pub k_cabe07458a: T,
     pub k_cb77e50c3a: T,
     pub k_ce14e2a217: T,
+    pub k_cf33f712bc: T,
+    pub k_cf6b891729: T,
     pub k_d00d2f0ca9: T,
     pub k_d00d350ca9: T,
     pub k_d00d360ca9: T,
     pub k_d177ea5734: T,
+    pub k_d26a3ef2e6: T,
+    pub k_d26a43f2e6: T,
+    pub k_d26a44f2e6: T,
     pub k_d2b46863a7: T,
     pub k_d2cfab1501: T,
+    pub k_d368dca297: T,
     pub k_d4a8e848be: T,
     pub k_d4ba4f1c86: T,
+    pub k_d5fd27f1af: T,
     pub k_d6c3e8bdf7: T,
+    pub k_d7f8c459d9: T,
     pub k_d8b05b021c: T,
     pub k_d92ee356d7: T,
     pub k_da683f172b: T,
@@ -901,6 +1097,7 @@ pub struct Prepared<T> {
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
     pub k_e21cca2f87: T,
+    pub k_e296ed8867: T,
     pub k_e2c7ca14ee: T,
     pub k_e3652a825a: T,
     pub k_e3d160843c: T,
@@ -910,12 +1107,16 @@ pub struct Prepared<T> {
     pub k_e5eb0af87c: T,
     pub k_e62889e57c: T,
     pub k_e6de8be0db: T,
+    pub k_e79fb363f2: T,
+    pub k_e79fb463f2: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_e7c79ae598: T,
     pub k_e95148a132: T,
     pub k_ea45958062: T,
     pub k_eab0b97970: T,
+    pub k_eb509e625d: T,
+    pub k_eb69de3ec0: T,
     pub k_eb9bc41a2a: T,
     pub k_ec3b1cb028: T,
     pub k_ed0984a74e: T,
@@ -927,12 +1128,23 @@ pub struct Prepared<T> {
     pub k_ef839386a3: T,
     pub k_ef839886a3: T,
     pub k_ef96fb666f: T,
+    pub k_f12d6f8d91: T,
+    pub k_f12d708d91: T,
+    pub k_f12d728d91: T,
+    pub k_f1ab2ce7c8: T,
+    pub k_f1ab2de7c8: T,
+    pub k_f1ab2ee7c8: T,
     pub k_f21c74fcf0: T,
+    pub k_f2b1eb3ec4: T,
     pub k_f3b11d9553: T,
     pub k_f41070ea3a: T,
     pub k_f489a7fecd: T,
+    pub k_f4f0ad158e: T,
     pub k_f560e78276: T,
+    pub k_f65622323c: T,
+    pub k_f65623323c: T,
     pub k_f65d1a7d03: T,
+    pub k_f697b3ee5e: T,
     pub k_f7c61e6674: T,
     pub k_f823950da3: T,
     pub k_f8905fc6d4: T,
@@ -940,14 +1152,20 @@ pub struct Prepared<T> {
     pub k_f8cf2ba40c: T,
     pub k_f99daf8d7b: T,
     pub k_f9d9faa03c: T,
+    pub k_fa15243ec8: T,
     pub k_fa2a64c523: T,
     pub k_fa2a65c523: T,
     pub k_fa2a67c523: T,
+    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fadacc146f: T,
     pub k_fbef89d92a: T,
     pub k_fd2d014617: T,
     pub k_fdb3eb3897: T,
+    pub k_fe83e9a86f: T,
+    pub k_fe87119fed: T,
+    pub k_fe87129fed: T,
+    pub k_fe87189fed: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
     fn clone(&self) -> Self {
@@ -957,7 +1175,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 432)
+        write!(f, "Prepared {{ {} values }}", 571)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -974,22 +1192,23 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[8];
         let ramp_modulus = p[9];
         let ramp_area_moment = p[10];
-        let elevation_deg = p[11];
-        let pivot_x = p[12];
-        let pivot_z = p[13];
-        let turret_x = p[14];
-        let turret_z = p[15];
-        let carriage_z = p[16];
-        let support_a = p[17];
-        let support_d = p[18];
-        let cm_height = p[19];
-        let ramp_support = p[20];
-        let ramp_length = p[21];
-        let chassis_pitch_inertia = p[22];
-        let ground_damping = p[23];
-        let girder_damping = p[24];
-        let ramp_damping = p[25];
-        let riding_mass = p[26];
+        let ramp_section_modulus = p[11];
+        let elevation_deg = p[12];
+        let pivot_x = p[13];
+        let pivot_z = p[14];
+        let turret_x = p[15];
+        let turret_z = p[16];
+        let carriage_z = p[17];
+        let support_a = p[18];
+        let support_d = p[19];
+        let cm_height = p[20];
+        let ramp_support = p[21];
+        let ramp_length = p[22];
+        let chassis_pitch_inertia = p[23];
+        let ground_damping = p[24];
+        let girder_damping = p[25];
+        let ramp_damping = p[26];
+        let riding_mass = p[27];
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
         let h_77c8e3be9f = ramp_support * ramp_support;
@@ -1031,64 +1250,71 @@ impl<T: Real> Prepared<T> {
         let h_7d0bb9e9bf = h_04b360c94e + h_ecd7c777b2;
         let h_40a7e7cfca = T::c(-0.08333333333333333) * h_7d0bb9e9bf;
         let k_036c51c821 = h_40a7e7cfca;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_8b5f65e0dc = T::c(6.0) * h_812ea82cd7 * h_da8628fa83 * h_f8cff2ec95;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_e50bf6c17f = h_139461169d * ramp_support;
-        let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
-        let h_f31b3b32e6 = h_78c65c81b0.recip();
-        let h_03ea1e5e66 = T::c(-4.0) * h_9ffefc4aa0 * h_f31b3b32e6;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
+        let h_ccbd12e321 = ramp_damping * ramp_support;
+        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
+        let h_3d4163b9a1 = -(ramp_support);
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
         let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_281b63f7e0 = T::c(6.0) * h_a82e457895 * h_c538eca1d5;
+        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
+        let h_45037d739d = h_6470360c92 * h_bc73c02096;
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_70f124f8e1 = h_45037d739d * h_50ff316469;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_67bba4a815 = T::c(-12.0) * h_42362561ea;
-        let h_56d85fa464 = h_281b63f7e0 + h_67bba4a815;
-        let h_5a7b2e1e31 = h_56d85fa464 * ramp_support;
-        let h_5ac585a960 = h_03ea1e5e66 + h_5a7b2e1e31;
-        let h_cc32feb317 = h_5ac585a960 * h_f8cff2ec95;
-        let h_4d08df842e = h_8b5f65e0dc + h_cc32feb317;
-        let k_03aef29aff = h_4d08df842e;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_ead5125a53 = h_42362561ea * h_f8cff2ec95;
+        let h_bdb9451b91 = T::c(-12.0) * h_ead5125a53;
+        let h_3613027510 = h_70f124f8e1 + h_bdb9451b91;
+        let h_35bb83d091 = h_3613027510 * ramp_support;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
+        let h_6d2a3ae32d = h_1fe61274c2 * h_3bd3b66b4b * h_47af4780a6;
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_e50bf6c17f = h_139461169d * ramp_support;
+        let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
+        let h_f31b3b32e6 = h_78c65c81b0.recip();
+        let h_4320341060 = h_de87160fef * h_f31b3b32e6;
+        let h_fc4ae1ce8b = T::c(-4.0) * h_4320341060 * h_c0a22ca4b2;
+        let h_4598218464 = h_35bb83d091 + h_6d2a3ae32d + h_fc4ae1ce8b;
+        let k_03aef29aff = h_4598218464;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
         let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_4251014416 = h_8cd3e604d2 + h_e0a3ef142e;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_4df5e9d7e1 = h_4251014416 + h_64a3138809 + h_8cf89c6b89;
-        let k_03cd25e58a = h_4df5e9d7e1;
+        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
+        let h_65b2b13107 = h_8cd3e604d2 + h_e6fef619ed;
+        let h_c4de1357eb = h_56b66b8d62 + h_65b2b13107;
+        let h_266a7307c7 = h_64a3138809 + h_c4de1357eb;
+        let k_03cd25e58a = h_266a7307c7;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
@@ -1098,6 +1324,10 @@ impl<T: Real> Prepared<T> {
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_e06828c376 = h_5043f15532 * pivot_z;
         let k_046fb40702 = h_e06828c376;
+        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_4604118f2b = h_312d9added * h_d16e7331ff;
+        let k_04cca74b37 = h_4604118f2b;
         let h_17e1e99b4e = h_b65a71107e.recip();
         let h_b2fb01256c = h_17e1e99b4e * ramp_length;
         let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
@@ -1114,6 +1344,23 @@ impl<T: Real> Prepared<T> {
         let h_ddcf003309 = h_870fd99aa3 + h_d34c9e9b7f;
         let h_983ed03e4d = T::c(-0.08333333333333333) * h_ddcf003309;
         let k_05b4efa34a = h_983ed03e4d;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
+        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
+        let k_06bd8b5fa6 = h_3b3ceb8181;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
+        let h_7c48009786 = T::c(2.0) * h_2b062210a1;
+        let h_355d873e4c = h_1fe61274c2 + h_7c48009786;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_17e9f43409 = h_355d873e4c * h_c2258727ec;
+        let k_06bd905fa6 = h_17e9f43409;
+        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
+        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
+        let k_06bd915fa6 = h_40547a3567;
         let k_06c38d7605 = h_ea1fb527ac;
         let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
@@ -1128,17 +1375,16 @@ impl<T: Real> Prepared<T> {
         let h_63120963a0 = h_41dd8d5c20 * h_66c818c177;
         let h_ef14e24f19 = T::c(0.016666666666666666) * h_63120963a0;
         let k_06f02362a2 = h_ef14e24f19;
-        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
-        let h_16bb0c2146 = h_0c189f0464.recip();
-        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
-        let h_a09ea164a6 = T::c(2.0) * ramp_support;
-        let h_0398dacfca = h_a09ea164a6 * h_f8cff2ec95;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
-        let h_61a8278de5 = h_0398dacfca + h_5a70fe5dde;
-        let h_6a292f59dd = h_3133b7405f * h_61a8278de5;
-        let h_08a761dc69 = T::c(-2.0) * h_6a292f59dd;
-        let k_07bb5ce23e = h_08a761dc69;
+        let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
+        let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
+        let h_16bb0c2146 = h_0c189f0464.recip();
+        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
+        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
+        let k_07bb5ce23e = h_8cf8accf79;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
@@ -1153,26 +1399,48 @@ impl<T: Real> Prepared<T> {
         let h_e5223f507b = h_a4c113b7e6 * h_a73a599ede;
         let h_bba3033f7f = T::c(0.16666666666666666) * h_e5223f507b;
         let k_0892c63a17 = h_bba3033f7f;
-        let h_fed14a3e65 = -(ground_stiffness);
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
         let k_0a743eb88c = support_d;
-        let h_1f16b2fed8 = T::c(4.0) * h_9ffefc4aa0;
+        let k_0aaae8fcf8 = h_3b3ceb8181;
+        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
+        let h_f344f2064c = h_3261eb91fd + h_7c48009786;
+        let h_d206ff543a = h_d16e7331ff * h_f344f2064c;
+        let h_751dc00991 = T::c(2.0) * h_d206ff543a;
+        let k_0aaaeefcf8 = h_751dc00991;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
+        let k_0aaaeffcf8 = h_265848e8ff;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_897236d9a4 = h_1f16b2fed8 * h_8848f41800 * h_f8cff2ec95;
-        let k_0c0f4a8fa2 = h_897236d9a4;
+        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
+        let h_c434bc366b = h_8848f41800 * h_943f5160f8 * h_de87160fef;
+        let k_0c0f4a8fa2 = h_c434bc366b;
+        let h_e739a54e3f = h_312d9added * h_da8628fa83;
+        let k_0c14d04b3b = h_e739a54e3f;
         let h_6795743b75 = T::c(3.0) * h_8dbed87d34;
         let h_d64c4cc7fe = gravity * h_3bf62ad014;
         let h_9e88e8c35e = h_6795743b75 + h_d64c4cc7fe;
         let h_a6681bad33 = T::c(-0.16666666666666666) * h_9e88e8c35e * h_b2fb01256c;
         let k_0c1768a99f = h_a6681bad33;
         let k_0c7d854371 = h_ef14e24f19;
+        let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
+        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
+        let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
+        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
+        let h_fe9ec3fe21 = h_1d74382263 * h_6e7ee1f299;
+        let k_0c8f3663a8 = h_fe9ec3fe21;
+        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
+        let h_ba6c38f373 = T::c(-11.0) * h_1fe61274c2;
+        let h_e5d3da12bf = h_2b062210a1 + h_ba6c38f373;
+        let h_75002679b5 = h_9c6b370bd3 * h_e5d3da12bf;
+        let k_0c8f3763a8 = h_75002679b5;
+        let k_0c8f3d63a9 = h_3b3ceb8181;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
@@ -1181,6 +1449,14 @@ impl<T: Real> Prepared<T> {
         let k_0d5232f899 = h_8f21f83c47;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
+        let k_0f088dee7d = h_42160b0de1;
+        let h_08b20b9585 = h_869ba62d08 * h_d206ff543a;
+        let k_0f0893ee7d = h_08b20b9585;
+        let h_a344eaefc8 = h_265848e8ff * h_445ac66ced;
+        let k_0f0894ee7d = h_a344eaefc8;
         let h_48ed5ac928 = h_77c8e3be9f * h_f8cff2ec95;
         let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
         let h_f8243c2716 = h_5a70fe5dde + h_8cce935f8e;
@@ -1252,12 +1528,11 @@ impl<T: Real> Prepared<T> {
         let h_6f434fb280 = h_4474594de3 * h_adce86f527;
         let k_137c953399 = h_6f434fb280;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
-        let h_7b93f58367 = h_0398dacfca + h_2335a33710;
-        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_d15b438ea2 = h_2335a33710 + h_5f63e1a108;
         let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
-        let h_7b525aea85 = h_7b93f58367 * h_d3b07c2212;
-        let h_7206669fcd = T::c(2.0) * h_7b525aea85;
-        let k_137c963399 = h_7206669fcd;
+        let h_0aa4d17692 = h_d15b438ea2 * h_d3b07c2212;
+        let h_e46d6bed32 = T::c(2.0) * h_0aa4d17692;
+        let k_137c963399 = h_e46d6bed32;
         let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
         let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
         let h_45134344df = h_d64c4cc7fe + h_ecd7c777b2;
@@ -1273,8 +1548,8 @@ impl<T: Real> Prepared<T> {
         let h_28d34655cd = h_2705ac3360 * h_d3b07c2212;
         let h_20208b0705 = T::c(0.016666666666666666) * h_28d34655cd;
         let k_13bc58a2d2 = h_20208b0705;
-        let h_cac313a8bc = T::c(2.0) * h_adce86f527;
-        let k_13c71064d3 = h_cac313a8bc;
+        let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
+        let k_13c71064d3 = h_557d1a4f1d;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
         let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
@@ -1322,10 +1597,10 @@ impl<T: Real> Prepared<T> {
         let h_31ba8e331e = h_28112ae7d7 * ramp_length;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
-        let h_c6dd320be9 = T::c(-0.03333333333333333) * h_5c40cb00c0 * h_6a0e839f8d
-            * h_9ffefc4aa0;
-        let h_b9d6a41d0a = h_31ba8e331e + h_c6dd320be9;
-        let k_15331ea9c7 = h_b9d6a41d0a;
+        let h_ab1c5e9c00 = T::c(-0.03333333333333333) * h_50ff316469 * h_5c40cb00c0
+            * h_c538eca1d5;
+        let h_a50bc3dfde = h_31ba8e331e + h_ab1c5e9c00;
+        let k_15331ea9c7 = h_a50bc3dfde;
         let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
@@ -1334,6 +1609,12 @@ impl<T: Real> Prepared<T> {
         let h_2ef581105c = h_c1578ba6c4 * h_fc83e45c76;
         let h_61cce34515 = T::c(-0.016666666666666666) * h_2ef581105c;
         let k_156e5de194 = h_61cce34515;
+        let k_15fca30c13 = h_265848e8ff;
+        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
+        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
+        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
+        let k_15fca40c13 = h_a3bacca758;
+        let k_15fcaa0c13 = h_3b3ceb8181;
         let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
         let k_15ff8dad59 = h_d8a5cb378c;
         let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
@@ -1372,9 +1653,6 @@ impl<T: Real> Prepared<T> {
         let h_078da71367 = h_17e1e99b4e * h_a84415d2f9;
         let h_927bb42db7 = T::c(0.08333333333333333) * h_078da71367;
         let k_16c39d90ad = h_927bb42db7;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_15ed1c4874 = T::c(-4.0) * h_9ce569e666;
         let k_19e2f34dbb = h_15ed1c4874;
@@ -1391,6 +1669,7 @@ impl<T: Real> Prepared<T> {
         let h_8e029e45ee = h_3e85734f2d * h_c1578ba6c4;
         let h_d1359c9968 = T::c(0.002380952380952381) * h_8e029e45ee;
         let k_1a4a47a41f = h_d1359c9968;
+        let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
         let h_3e0803397d = carriage_mass * cm_height;
@@ -1411,14 +1690,12 @@ impl<T: Real> Prepared<T> {
         let h_9e356df843 = h_816769d790 + h_d3539a9b7f;
         let h_970dcd2629 = T::c(0.08333333333333333) * h_9e356df843;
         let k_1e7a34baed = h_970dcd2629;
+        let k_1eec231cb0 = h_3b3ceb8181;
         let h_8dce2ea956 = T::c(-0.016666666666666666) * h_63120963a0;
         let k_1f941fe7ed = h_8dce2ea956;
         let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
         let h_0ca49569f6 = T::c(0.5) * h_fb99ddbe5c;
         let k_20166b1629 = h_0ca49569f6;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
         let k_203b69e24c = h_075c81b6e7;
@@ -1427,30 +1704,61 @@ impl<T: Real> Prepared<T> {
         let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let k_20e0fc7ec2 = h_9dbe4ca36b;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
+        let k_20e0fc7ec2 = h_334b2f8871;
         let h_32f1289c73 = T::c(0.016666666666666666) * h_2ef581105c;
         let k_21989fa62a = h_32f1289c73;
         let h_d379bb809a = T::c(-0.16666666666666666) * h_4b54aa02ae;
         let k_21ea066c4e = h_d379bb809a;
+        let k_2366015b23 = h_fed14a3e65;
         let k_24352e9bfc = h_ac28ee4ec6;
-        let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
-        let k_244e63b195 = h_e4e1dfedef;
+        let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
+        let k_244e63b195 = h_ae038bb605;
         let k_248f64c65d = h_0ca49569f6;
+        let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
-        let k_25aeb28550 = h_1aba44d3f1;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
+        let k_25aeb28550 = h_875ef1f1d0;
+        let k_25fe795489 = h_3b3ceb8181;
+        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
+        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
+        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
+        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
+        let k_25fe7a5489 = h_884025fead;
+        let h_10a2681243 = T::c(11.0) * h_2b062210a1;
+        let h_64edb15cc4 = h_10a2681243 + h_3261eb91fd;
+        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
+        let h_4dc5a2d9b9 = h_64edb15cc4 * h_ae57018186;
+        let k_25fe7b5489 = h_4dc5a2d9b9;
+        let k_2633d01cb4 = h_265848e8ff;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
+        let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
+        let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
+        let h_ad79642a9b = h_86e3980e17 * h_ef10ba6d03;
+        let k_2782e672b6 = h_ad79642a9b;
+        let h_b8aa779f06 = T::c(-7.0) * h_1fe61274c2;
+        let h_d328da3db7 = T::c(17.0) * h_2b062210a1;
+        let h_830c63bb9b = h_b8aa779f06 + h_d328da3db7;
+        let h_866591b85d = h_830c63bb9b * h_ae57018186;
+        let k_2782e772b6 = h_866591b85d;
+        let k_2782e972b6 = h_3b3ceb8181;
         let k_280af17eb8 = h_0ab7e72840;
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
         let k_2817f065f3 = h_0f15556330;
+        let k_282e0b39c0 = h_3b3ceb8181;
+        let k_282e0c39c0 = h_265848e8ff;
+        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
+        let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
+        let h_c9f26efbce = h_ae57018186 * h_aff3865675;
+        let k_282e0d39c0 = h_c9f26efbce;
         let k_2a86b2f597 = h_bba3033f7f;
         let k_2a917415a4 = h_1fa89cd628;
-        let k_2b8af19c00 = h_08a761dc69;
+        let k_2b8af19c00 = h_8cf8accf79;
         let h_b04b6307aa = T::c(-0.004761904761904762) * h_90406c3103;
         let k_2c9ee1100e = h_b04b6307aa;
         let k_2cce799636 = h_e14fd72b95;
@@ -1464,6 +1772,14 @@ impl<T: Real> Prepared<T> {
         let h_b3859a9f25 = T::c(0.16666666666666666) * h_17e1e99b4e;
         let h_044b63e788 = h_a84415d2f9 * h_b3859a9f25;
         let k_2e621ca3fb = h_044b63e788;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_0dfa16bbbd = h_2b062210a1 * h_c1c5c3a5ac;
+        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
+        let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
+        let h_4d732d10ea = h_0dfa16bbbd + h_a6ac2f6747;
+        let k_30fd691cbb = h_4d732d10ea;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let k_3104709fac = h_0ae4fcfdac;
         let h_5ba17cc66a = T::c(5.0) * h_5259e7fcd5;
         let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
@@ -1473,17 +1789,14 @@ impl<T: Real> Prepared<T> {
         let h_b4cfec9b72 = T::c(0.016666666666666666) * h_e71f52f1a8;
         let k_316c901042 = h_b4cfec9b72;
         let k_328873d9ea = h_e06828c376;
-        let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
-        let h_3d025d373e = h_8e27811ffa * h_9ffefc4aa0;
+        let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_eb07039ae1 = h_3d025d373e + h_e5dce690ee;
-        let k_333bfd77eb = h_eb07039ae1;
-        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_23def9d0d9 = T::c(2.0) * h_23c00a2b54;
-        let h_7c4240c3d3 = T::c(-4.0) * h_c57cd3ecdd * h_d16e7331ff;
-        let h_f4c871bf4c = h_23def9d0d9 + h_7c4240c3d3;
-        let h_7235b87e30 = h_f4c871bf4c * h_f8cff2ec95;
-        let k_3385f2c4b6 = h_7235b87e30;
+        let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
+        let k_333bfd77eb = h_dfefcad078;
+        let h_1abc0dde9e = h_3bd3b66b4b * h_adf94cd3c4 * h_e48946fd32;
+        let h_f7530d1885 = T::c(-4.0) * h_6470360c92 * h_6a512a8187 * h_d16e7331ff;
+        let h_6da803f7c9 = h_1abc0dde9e + h_f7530d1885;
+        let k_3385f2c4b6 = h_6da803f7c9;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -1492,6 +1805,8 @@ impl<T: Real> Prepared<T> {
         let k_33c535b19d = h_eeff3ee8e5;
         let k_33fc703f67 = support_d;
         let k_34a5f8cbaf = h_06ce18c71f;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
         let h_baf3be39a1 = T::c(0.1) * h_6a512a8187 * h_9dcd04426b;
         let h_e732d9fccf = T::c(-0.03333333333333333) * h_1fee1cc90a * h_6a512a8187;
         let h_3479f658be = h_baf3be39a1 + h_e732d9fccf;
@@ -1517,20 +1832,24 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
-        let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
-        let k_3a840a77ef = h_3fbca03b1d;
-        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_3a3f893f54 = h_0b606b693e;
+        let h_b425e71853 = h_50ff316469 * ramp_support;
+        let h_88368562fd = h_6a512a8187 + h_b425e71853;
+        let k_3a840a77ef = h_88368562fd;
         let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
-        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
-        let h_296b48841e = h_c538eca1d5 * ramp_support;
-        let h_bfcc2c294c = T::c(6.0) * h_296b48841e * h_adf94cd3c4;
-        let h_d252735b7b = h_a60928d56e + h_b341cf0263 + h_bfcc2c294c;
-        let h_aa5063be86 = h_d252735b7b * ramp_support;
-        let h_61195e06c2 = h_5a62e50026 + h_a699831094 + h_aa5063be86;
-        let h_8e2acb70f6 = h_61195e06c2 * h_f8cff2ec95;
-        let k_3a968516d6 = h_8e2acb70f6;
+        let h_fd361cfa14 = h_a60928d56e + h_b341cf0263;
+        let h_07d897cfff = h_f8cff2ec95 * h_fd361cfa14;
+        let h_63d148f2fe = h_45037d739d * h_adf94cd3c4;
+        let h_4c458e25af = h_07d897cfff + h_63d148f2fe;
+        let h_14ddf95779 = h_4c458e25af * ramp_support;
+        let h_03df0dce25 = h_6a512a8187 * h_e6378fb974;
+        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
+        let h_8830d274a3 = h_03df0dce25 + h_5a62e50026;
+        let h_fcef7b1c5f = h_8830d274a3 * h_f8cff2ec95;
+        let h_c3aa9763f3 = h_14ddf95779 + h_fcef7b1c5f;
+        let k_3a968516d6 = h_c3aa9763f3;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3c2e64d13d = h_07915b0ca8;
@@ -1542,6 +1861,7 @@ impl<T: Real> Prepared<T> {
         let k_3feb833930 = h_e061acc376;
         let h_b01ef5ea6c = T::c(-0.016666666666666666) * h_e71f52f1a8;
         let k_405639035a = h_b01ef5ea6c;
+        let k_40bd7814d1 = h_5361d08556;
         let k_4105c96987 = h_a8863a77ea;
         let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
         let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
@@ -1555,8 +1875,11 @@ impl<T: Real> Prepared<T> {
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
         let h_17b0f35230 = T::c(-0.03333333333333333) * h_f91f79db02;
         let k_4105ca6987 = h_17b0f35230;
+        let k_410e6e735c = h_fed14a3e65;
+        let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
         let k_4439aaec7f = h_40a7e7cfca;
@@ -1567,19 +1890,15 @@ impl<T: Real> Prepared<T> {
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
         let k_47ea8c388e = h_2e8bc669e9;
-        let h_e7f1a32ac0 = h_f8cff2ec95 * ramp_support;
-        let h_80bd3e5662 = h_5a70fe5dde + h_e7f1a32ac0;
-        let h_64bc566a28 = h_80bd3e5662 * h_d3b07c2212;
-        let h_822d675049 = T::c(-4.0) * h_64bc566a28;
-        let k_493dfe51d1 = h_822d675049;
+        let h_1bda734516 = h_5a70fe5dde + h_6470360c92;
+        let h_440c648ca8 = h_1bda734516 * h_d3b07c2212;
+        let h_d0a3211f74 = T::c(-4.0) * h_440c648ca8;
+        let k_493dfe51d1 = h_d0a3211f74;
         let k_49eb898936 = h_a6681bad33;
-        let k_4b26189766 = h_e4e1dfedef;
-        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
-        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
-        let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
-        let h_f813a2e968 = h_d3b07c2212 * h_f95a41e4f7;
-        let h_84ddae4aeb = T::c(-2.0) * h_f813a2e968;
-        let k_4ca08518d7 = h_84ddae4aeb;
+        let k_4b26189766 = h_ae038bb605;
+        let h_d17bb5b09e = h_d3b07c2212 * h_f344f2064c;
+        let h_aff326395d = T::c(-2.0) * h_d17bb5b09e;
+        let k_4ca08518d7 = h_aff326395d;
         let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
         let k_4ca08618d7 = h_f73e90d628;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
@@ -1594,8 +1913,9 @@ impl<T: Real> Prepared<T> {
         let h_0f1e403235 = h_274298f847 * h_c1578ba6c4;
         let h_2032e92cf2 = T::c(0.016666666666666666) * h_0f1e403235;
         let k_4d46bb49b8 = h_2032e92cf2;
-        let h_4676314f2d = T::c(2.0) * h_f813a2e968;
-        let k_4d5e9f9afa = h_4676314f2d;
+        let h_794afb0764 = T::c(2.0) * h_d17bb5b09e;
+        let k_4d5e9f9afa = h_794afb0764;
+        let k_4df8850817 = h_4d007922bb;
         let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_ca14d3dc80 = h_1fe61274c2 + h_2d151e832d;
         let h_eb4847d457 = h_ca14d3dc80 * ramp_length;
@@ -1606,26 +1926,28 @@ impl<T: Real> Prepared<T> {
         let k_4eb3e32fe7 = h_3eb9a9e52d;
         let h_2d329873b7 = T::c(4.0) * h_9ce569e666;
         let k_4eb3e42fe7 = h_2d329873b7;
-        let k_4eb3e52fe7 = h_84ddae4aeb;
+        let k_4eb3e52fe7 = h_aff326395d;
         let h_db91bd44cb = h_054aeecf2a * h_37c75d0421;
         let k_4f9105feed = h_db91bd44cb;
         let h_7f09027512 = T::c(-0.3333333333333333) * h_41c798b6b4 * h_b2fb01256c;
         let k_50a048898c = h_7f09027512;
         let k_516b8d4273 = h_8dce2ea956;
-        let h_7eafb2fb7f = gravity * h_4251014416;
+        let h_710e70023a = gravity * h_c4de1357eb;
         let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
-        let h_50e173d250 = h_1aba44d3f1 + h_7eafb2fb7f + h_ad90fb6c23;
-        let k_5183c758dd = h_50e173d250;
-        let h_1f3b511ea5 = carriage_mass + chassis_mass;
-        let h_36cb7b4bd0 = h_15baeaf1c7 + turret_mass;
-        let h_740f732f7b = h_1f3b511ea5 + h_36cb7b4bd0;
-        let h_d2112792d6 = gravity * h_740f732f7b;
-        let h_d4cf8d8bdd = h_2d68f0464a + h_5e862e711c + h_d2112792d6;
-        let k_5183c858dd = h_d4cf8d8bdd;
+        let h_63970d3c35 = h_710e70023a + h_ad90fb6c23;
+        let k_5183c758dd = h_63970d3c35;
+        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
+        let h_9eb954c0ca = chassis_mass + riding_mass;
+        let h_ee531ca4ae = h_013dfdf834 + h_9eb954c0ca;
+        let h_2124ab7527 = h_ee531ca4ae + turret_mass;
+        let h_b0785486d2 = gravity * h_2124ab7527;
+        let h_a57a86acfd = h_2d68f0464a + h_b0785486d2;
+        let k_5183c858dd = h_a57a86acfd;
         let h_9b5e1a4152 = h_85f032b2d2 * h_a84415d2f9;
         let k_5186b7ebb5 = h_9b5e1a4152;
         let k_52795a376f = h_a8863a77ea;
         let k_52795b376f = h_17b0f35230;
+        let k_53af721c0f = h_5361d08556;
         let k_53cfebd969 = h_8cf89c6b89;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
@@ -1639,24 +1961,29 @@ impl<T: Real> Prepared<T> {
         let h_ebb31d8bcf = T::c(-0.016666666666666666) * h_0f1e403235;
         let k_580851470b = h_ebb31d8bcf;
         let k_58bf854d3f = h_07915b0ca8;
+        let k_5a4caae0f8 = h_4d007922bb;
         let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_091703fc98 = gravity * h_1a3d66ffaa;
         let k_5b05ba6a2c = h_091703fc98;
         let k_5bca342ef8 = h_a6681bad33;
+        let k_5c111de8e9 = h_0b606b693e;
         let k_5c50629770 = h_5e89992dd3;
         let k_5c6da36916 = h_be0f165ca9;
         let k_5c6da46916 = h_aa1c7ac900;
         let k_5c6da56916 = h_002ca46d64;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
+        let k_5d4218d49e = h_3b3ceb8181;
+        let k_5d421dd49e = h_265848e8ff;
+        let k_5d421ed49e = h_751dc00991;
         let k_5e656c378b = h_07915b0ca8;
         let k_5edd6c1434 = h_ebb31d8bcf;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
-        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
-        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
-        let k_5f2274b1b5 = h_7f0df53eb4;
+        let h_8448303fbf = h_355d873e4c * h_faf0ccf8c8;
+        let k_5f2274b1b5 = h_8448303fbf;
+        let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f955aeb1f = h_e56ff62547;
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
         let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
         let k_6028825eb1 = h_91dc6af96d;
@@ -1672,33 +1999,63 @@ impl<T: Real> Prepared<T> {
         let k_624e55aa62 = h_a8863a77ea;
         let k_624e56aa62 = h_17b0f35230;
         let k_6359dcd9f7 = h_db91bd44cb;
-        let k_63a6059774 = h_7f0df53eb4;
+        let k_63a6059774 = h_8448303fbf;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_63e509ca0c = h_4f821bc036;
         let k_63fd01cd5e = h_20208b0705;
         let k_64bf1f8d5f = h_2e8bc669e9;
+        let h_98a223c3bb = T::c(-5.0) * h_1fe61274c2;
+        let h_b0ee53766b = T::c(7.0) * h_2b062210a1;
+        let h_2a48a91355 = h_98a223c3bb + h_b0ee53766b;
+        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
+        let h_00b4570538 = h_2a48a91355 * h_dcda773cf9;
+        let k_64ded30da2 = h_00b4570538;
+        let k_64ded40da2 = h_265848e8ff;
+        let k_64ded50da2 = h_3b3ceb8181;
         let k_6540907dce = h_91dc6af96d;
         let k_65bcc7a525 = h_db91bd44cb;
         let k_65de8cc44d = h_1fa89cd628;
         let h_bd1f7c3c32 = T::c(-0.03333333333333333) * h_2ef581105c;
         let k_6640df3c58 = h_bd1f7c3c32;
-        let k_672b28d3ba = h_4df5e9d7e1;
+        let k_672b28d3ba = h_266a7307c7;
+        let k_6736d69731 = h_3b3ceb8181;
+        let h_26f684d55f = T::c(2.0) * h_1fe61274c2;
+        let h_d566645aa3 = h_26f684d55f + h_2b062210a1;
+        let h_c7813e42af = T::c(2.0) * h_c2258727ec * h_d566645aa3;
+        let k_6736d79731 = h_c7813e42af;
+        let h_d2b92c1cb2 = T::c(-2.0) * h_a3bacca758;
+        let k_6736d89731 = h_d2b92c1cb2;
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
         let h_8072e0983b = T::c(-0.16666666666666666) * h_9e356df843;
         let k_69ac69f511 = h_8072e0983b;
+        let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6ad6239f71 = h_41b74347bf;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
+        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
+        let k_6b01cee5fc = h_918bad83d3;
         let k_6ba99c3cee = h_e06828c376;
         let k_6d608cfb59 = h_2318ec9aa1;
         let k_6dd3d8ea30 = h_1fa89cd628;
         let k_6e6828019d = h_43bde59b47;
+        let k_6edd484365 = h_5361d08556;
+        let k_6edd494365 = h_c66ccfd1ff;
         let h_687aef172c = T::c(-0.016666666666666666) * h_28d34655cd;
         let k_6ee3ae054d = h_687aef172c;
-        let k_6fd08e6409 = h_7206669fcd;
+        let k_6fd08e6409 = h_e46d6bed32;
         let k_6fd08f6409 = h_6f434fb280;
         let k_6fe0e2cbc9 = h_1fa89cd628;
         let k_70e65eedaa = h_676951ddb0;
+        let h_e2fb1300d7 = T::c(4.0) * h_2b062210a1;
+        let h_782f9c2dee = h_98a223c3bb + h_e2fb1300d7;
+        let h_d796b342f6 = h_782f9c2dee * h_dcda773cf9;
+        let k_71d458f691 = h_d796b342f6;
+        let k_71d459f691 = h_265848e8ff;
+        let k_71d45ef691 = h_3b3ceb8181;
         let k_7209ef9df8 = h_2032e92cf2;
         let h_c351d7fa59 = h_43bde59b47 * pivot_x;
         let k_726c3dafea = h_c351d7fa59;
@@ -1707,16 +2064,23 @@ impl<T: Real> Prepared<T> {
         let k_73b7f92bd5 = h_2e8bc669e9;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
         let k_745805888e = h_d2f4a37bc3;
+        let k_779b6e5cf6 = h_3b3ceb8181;
+        let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
+        let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
+        let k_779b745cf6 = h_2797c4587f;
+        let k_779b755cf6 = h_265848e8ff;
         let h_76ed16e3d7 = T::c(-0.009523809523809525) * h_4f998bcb15;
         let k_786c50beee = h_76ed16e3d7;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let k_7942dfe173 = h_687aef172c;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
         let k_7a69981450 = h_ebb31d8bcf;
-        let h_1007b34f57 = T::c(4.0) * h_64bc566a28;
-        let k_7abc2e1c3b = h_1007b34f57;
-        let h_ca6aab4428 = T::c(4.0) * h_6a292f59dd;
-        let k_7abc2f1c3b = h_ca6aab4428;
+        let h_f1d0748251 = T::c(4.0) * h_440c648ca8;
+        let k_7abc2e1c3b = h_f1d0748251;
+        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
+        let h_0d7739a98f = T::c(4.0) * h_3133b7405f * h_3ef48005f1;
+        let k_7abc2f1c3b = h_0d7739a98f;
         let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
         let k_7abc341c3b = h_20e3966df1;
         let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
@@ -1728,17 +2092,19 @@ impl<T: Real> Prepared<T> {
         let k_7be4bf5857 = h_7b40b2fdf4;
         let k_7bfce908ee = h_15ed1c4874;
         let k_7ceb284ab0 = h_1e12f1dd5d;
+        let k_7d36791c3b = h_4604118f2b;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let k_7f74223e67 = h_4676314f2d;
-        let k_7f74233e67 = h_cac313a8bc;
+        let k_7f74223e67 = h_794afb0764;
+        let k_7f74233e67 = h_557d1a4f1d;
         let k_7fbd6549d3 = h_9b5e1a4152;
         let k_81ffff7ddf = h_2baffa2e06;
-        let h_ec0d18d32b = T::c(-4.0) * h_c2258727ec * h_f8cff2ec95;
-        let k_83347cd0ab = h_ec0d18d32b;
-        let h_160fba9a74 = T::c(-2.0) * h_7b525aea85;
-        let k_833482d0ab = h_160fba9a74;
+        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
+        let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
+        let k_83347cd0ab = h_d68520fedd;
+        let h_d706ea1351 = T::c(-2.0) * h_0aa4d17692;
+        let k_833482d0ab = h_d706ea1351;
         let k_833483d0ab = h_20e3966df1;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
@@ -1748,15 +2114,22 @@ impl<T: Real> Prepared<T> {
         let h_e3f18aec68 = T::c(0.16666666666666666) * h_ddcf003309;
         let k_83e8d07b3a = h_e3f18aec68;
         let k_85a77af39c = h_ef14e24f19;
-        let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
-        let k_86150b2d27 = h_0dd1abc304;
+        let h_7c55ee7d70 = h_943f5160f8 * h_c2258727ec;
+        let k_86150b2d27 = h_7c55ee7d70;
         let k_875d632203 = h_b04b6307aa;
         let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
         let k_875d642203 = h_5b5573dfce;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_8954e53031 = h_0d574c00b7;
         let k_8a0ec0f2de = h_927bb42db7;
-        let h_0b57b03e42 = h_42362561ea * h_9ffefc4aa0;
+        let k_8a3ed26f2b = h_265848e8ff;
+        let h_e093f746e1 = T::c(-2.0) * h_40547a3567;
+        let k_8a3ed36f2b = h_e093f746e1;
+        let k_8a3ed96f2b = h_3b3ceb8181;
+        let k_8ad85435e5 = h_f490559b3d;
+        let h_d667608b8a = T::c(24.0) * h_ead5125a53;
+        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
+        let h_8df14ddce2 = h_5c4f044d50 * h_f8cff2ec95;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -1775,16 +2148,14 @@ impl<T: Real> Prepared<T> {
         let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_5f18d587f2 = h_0b57b03e42 + h_4d447ee8fd;
-        let h_0b3fcd6b91 = T::c(-12.0) * h_5f18d587f2 * ramp_support;
-        let h_976271dd41 = T::c(24.0) * h_42362561ea;
-        let h_9592d79140 = h_0b3fcd6b91 + h_976271dd41;
-        let h_642a517164 = h_9592d79140 * ramp_support;
-        let h_d7c9cdc588 = h_1f16b2fed8 * h_f31b3b32e6;
-        let h_667bc7bee8 = h_642a517164 + h_d7c9cdc588;
-        let h_1e095ac793 = h_667bc7bee8 * h_f8cff2ec95;
-        let h_58f17d6f5c = T::c(-36.0) * h_4d447ee8fd * h_f8cff2ec95;
+        let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
+        let h_805f31da87 = h_8df14ddce2 + h_c4d4f1ae84;
+        let h_e73558e972 = T::c(-12.0) * h_805f31da87 * ramp_support;
+        let h_971edaa5ba = h_d667608b8a + h_e73558e972;
+        let h_5a0466a68f = h_971edaa5ba * ramp_support;
+        let h_6f64162ab7 = h_4320341060 * h_943f5160f8;
+        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
+        let h_9e0c705001 = T::c(36.0) * h_3708d58b00 * h_f8cff2ec95;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
         let h_3c132b9cde = T::c(-6.0) * ramp_support;
@@ -1803,44 +2174,71 @@ impl<T: Real> Prepared<T> {
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
-        let h_1f442e7a53 = h_58f17d6f5c + h_6e9e388f2b;
-        let h_295b26e730 = h_1f442e7a53 * ramp_length;
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_12158390be = T::c(36.0) * h_3708d58b00;
-        let h_b35184c735 = h_12158390be + h_67bba4a815;
-        let h_d8ddc45baf = h_b35184c735 * h_f8cff2ec95;
-        let h_fdc1bf5197 = h_295b26e730 + h_d8ddc45baf;
-        let h_9de1a03aba = h_fdc1bf5197 * ramp_length;
-        let h_3faa184c35 = h_1e095ac793 + h_9de1a03aba;
-        let k_8b0c54fb19 = h_3faa184c35;
+        let h_7de60c548b = T::c(-36.0) * h_c4d4f1ae84;
+        let h_4f5aa078bf = h_6e9e388f2b + h_7de60c548b;
+        let h_db4686ae44 = h_4f5aa078bf * ramp_length;
+        let h_f7791fca29 = h_9e0c705001 + h_bdb9451b91 + h_db4686ae44;
+        let h_c042abbc5f = h_f7791fca29 * ramp_length;
+        let h_36ca7d8e20 = h_5a0466a68f + h_6f64162ab7 + h_c042abbc5f;
+        let k_8b0c54fb19 = h_36ca7d8e20;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
+        let k_8c156f7270 = h_3b3ceb8181;
+        let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
+        let h_9f099b1931 = h_25843c13bd + h_2b062210a1;
+        let h_7f27648036 = h_9f099b1931 * h_dcda773cf9;
+        let k_8c15717270 = h_7f27648036;
+        let h_b86b0dfd49 = T::c(5.0) * h_2b062210a1;
+        let h_acda359dc0 = h_25843c13bd + h_b86b0dfd49;
+        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
+        let h_3023c4d385 = h_acda359dc0 * h_e92dcde855;
+        let k_8c15727270 = h_3023c4d385;
         let h_b1a2e23854 = T::c(0.004761904761904762) * h_90406c3103;
         let k_8d16051c6e = h_b1a2e23854;
         let h_5cb6a96e43 = h_5e54fd51ef * h_85f032b2d2;
         let k_8dd5a44439 = h_5cb6a96e43;
         let k_8e99a867ff = h_c19c48c54a;
-        let h_31e8550e8c = h_1fee1cc90a + h_740f732f7b + riding_mass;
-        let k_8f8d6f1dec = h_31e8550e8c;
+        let h_e190d81c99 = h_1fee1cc90a + h_2124ab7527;
+        let k_8f8d6f1dec = h_e190d81c99;
         let k_8fac629698 = h_db91bd44cb;
         let k_90b36d5eee = h_d379bb809a;
         let k_90b9b9a685 = h_2e8bc669e9;
         let k_9178336308 = h_8db51cdd4f;
+        let h_5ae6ce453e = h_1fe61274c2 + h_e2fb1300d7;
+        let h_833451c619 = h_5ae6ce453e * h_dcda773cf9;
+        let k_927f9cd8d6 = h_833451c619;
+        let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
+        let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
+        let k_927f9dd8d6 = h_8226bf13d2;
+        let k_927f9ed8d6 = h_3b3ceb8181;
         let k_96c8eb6803 = h_d1359c9968;
+        let k_974465025b = h_42160b0de1;
+        let k_97446a025b = h_a344eaefc8;
+        let k_97446b025b = h_08b20b9585;
         let h_d32b1c866d = T::c(-0.16666666666666666) * h_078da71367;
         let k_986fdf9086 = h_d32b1c866d;
         let k_9965549067 = h_db91bd44cb;
         let k_9997e824c7 = h_ae24faad01;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_9be8ab0bd1 = h_f490559b3d;
-        let h_0b606b693e = ground_stiffness * support_d;
         let k_9be8b00bd1 = h_0b606b693e;
         let k_9c19b21ce8 = h_0cddb80685;
         let h_8cca8766ab = T::c(0.08333333333333333) * h_e5223f507b;
         let k_9c58f905ed = h_8cca8766ab;
+        let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d176a6d32 = h_970dcd2629;
         let k_9d9bfb1304 = h_2e8bc669e9;
+        let h_d4fc440c42 = T::c(-0.16666666666666666) * h_c5e9027b04;
+        let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
+        let h_070ed3f375 = T::c(-0.009523809523809525) * h_69f5aeaa97 * h_c538eca1d5;
+        let h_895926458b = T::c(0.03333333333333333) * h_adf94cd3c4 * h_c5e9027b04;
+        let h_cda3d0edcf = h_070ed3f375 + h_895926458b;
+        let h_e0ad47e002 = h_77c8e3be9f * h_cda3d0edcf;
+        let h_d5757b672a = h_d4fc440c42 + h_e0ad47e002;
+        let h_1bb6d49294 = h_77c8e3be9f * h_d5757b672a;
+        let h_1c6304b33a = T::c(0.08333333333333333) * h_6a512a8187;
+        let h_b04fa6c29d = h_1bb6d49294 + h_1c6304b33a;
+        let h_46067375d7 = h_b04482ee9e * h_b04fa6c29d;
         let h_69ced2eacd = T::c(-0.023809523809523808) * h_2e533ffd02;
         let h_b428f89ee7 = T::c(0.13333333333333333) * h_9dcd04426b * h_c538eca1d5;
         let h_27cdc5e363 = h_69ced2eacd + h_b428f89ee7;
@@ -1858,26 +2256,26 @@ impl<T: Real> Prepared<T> {
         let h_ff9002a112 = h_8eb8f7dd07 * h_9dcd04426b;
         let h_7622b723bb = h_f68f4b13ee + h_ff9002a112;
         let h_6e55045642 = h_7622b723bb * ramp_length;
-        let h_1c6304b33a = T::c(0.08333333333333333) * h_6a512a8187;
-        let h_895926458b = T::c(0.03333333333333333) * h_adf94cd3c4 * h_c5e9027b04;
-        let h_e018d3f4b5 = T::c(-0.009523809523809525) * h_296b48841e * h_d16e7331ff;
-        let h_c5484696f7 = h_895926458b + h_e018d3f4b5;
-        let h_0deddbaac6 = h_77c8e3be9f * h_c5484696f7;
-        let h_d4fc440c42 = T::c(-0.16666666666666666) * h_c5e9027b04;
-        let h_c038a99062 = h_0deddbaac6 + h_d4fc440c42;
-        let h_2c953a832d = h_77c8e3be9f * h_c038a99062;
-        let h_5ec9f9145d = h_1c6304b33a + h_2c953a832d;
-        let h_eab97b45bb = h_5ec9f9145d * h_b04482ee9e;
-        let h_2ddf7917bc = h_6e55045642 + h_eab97b45bb;
-        let k_9dbdb42fcd = h_2ddf7917bc;
+        let h_d383d24280 = h_46067375d7 + h_6e55045642;
+        let k_9dbdb42fcd = h_d383d24280;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e760391cd = h_61cce34515;
         let k_9fa71250a8 = h_40a7e7cfca;
         let k_a01b3df69d = h_15ed1c4874;
-        let k_a212def8bd = h_4676314f2d;
-        let k_a212dff8bd = h_cac313a8bc;
-        let k_a3615b1cec = h_3fbca03b1d;
+        let k_a212def8bd = h_794afb0764;
+        let k_a212dff8bd = h_557d1a4f1d;
+        let k_a3615b1cec = h_88368562fd;
+        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
+        let h_9942b2723c = h_b0ee53766b + h_b1dc79cb81;
+        let h_0855019857 = h_9942b2723c * h_9c6b370bd3;
+        let k_a3e79e6b13 = h_0855019857;
+        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
+        let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
+        let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
+        let k_a3e79f6b13 = h_53505917a3;
+        let k_a3e7a06b13 = h_3b3ceb8181;
         let k_a54c2fa192 = h_8793907c2c;
+        let k_a57a481143 = h_c66ccfd1ff;
         let k_a5d7030855 = h_ebb31d8bcf;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
@@ -1886,13 +2284,35 @@ impl<T: Real> Prepared<T> {
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
         let k_a7a124a1b3 = h_676951ddb0;
+        let k_a9f52e44fc = h_e093f746e1;
+        let k_a9f52f44fc = h_265848e8ff;
+        let k_a9f53044fc = h_3b3ceb8181;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
+        let h_ca663127f6 = h_b0ee53766b + h_ea41197f75;
+        let h_0ad2877369 = h_ca663127f6 * h_dcda773cf9;
+        let k_ab7b9d0d1c = h_0ad2877369;
+        let h_d7aab8d1ae = T::c(-5.0) * h_2b062210a1;
+        let h_ffcbf4f995 = h_26f684d55f + h_d7aab8d1ae;
+        let h_4422208ade = T::c(-0.4) * h_c2258727ec * h_ffcbf4f995;
+        let k_ab7b9e0d1c = h_4422208ade;
+        let k_ab7ba30d1c = h_3b3ceb8181;
+        let k_ac44f88863 = h_3b3ceb8181;
+        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
+        let h_8d5876792d = T::c(5.0) * h_1fe61274c2;
+        let h_7891de06eb = h_7c48009786 + h_8d5876792d;
+        let h_a148f90003 = h_1015bd0f3d * h_7891de06eb;
+        let k_ac44fa8863 = h_a148f90003;
+        let k_ac44fb8863 = h_265848e8ff;
+        let k_ac9e9a7777 = h_918bad83d3;
         let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
         let k_ad58bc26e6 = h_eb617e111d;
         let k_adc7eaeda4 = h_d8a5cb378c;
-        let k_ae0f881cf2 = h_eb07039ae1;
+        let k_addcb2737e = h_3b3ceb8181;
+        let k_addcb8737e = h_751dc00991;
+        let k_addcb9737e = h_265848e8ff;
+        let k_ae0f881cf2 = h_dfefcad078;
         let h_42b7dfe121 = T::c(-0.16666666666666666) * h_e5223f507b;
         let k_af9bba298e = h_42b7dfe121;
         let k_afef5f4ab1 = ground_stiffness;
@@ -1904,17 +2324,19 @@ impl<T: Real> Prepared<T> {
         let k_b070eb2527 = h_7833f6f99f;
         let k_b08390147d = h_2a343d268d;
         let k_b0d8d412f8 = h_ef14e24f19;
-        let h_42f2602eec = pivot_x * pivot_x;
         let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
-        let k_b1f52362d2 = h_3e65567fe2;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
+        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
+        let k_b1f52362d2 = h_4c6da1361f;
         let h_b070fd09c6 = T::c(0.03333333333333333) * h_136c0b9d52;
         let k_b202f6e11f = h_b070fd09c6;
         let h_d1e26f7af6 = T::c(-0.06666666666666667) * h_f91f79db02;
         let k_b202f7e11f = h_d1e26f7af6;
         let k_b296a2bc2b = h_5cb6a96e43;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
@@ -1928,13 +2350,16 @@ impl<T: Real> Prepared<T> {
         let h_55c67ee7a7 = carriage_z * carriage_z;
         let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
         let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_84d32f72cd = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
-            + h_45deab066b + h_8ebce7ecc8 + h_ea8e0537be;
-        let h_7de008b006 = T::c(3.0) * h_84d32f72cd;
-        let h_4536552f17 = h_34c9c8f306 + h_7de008b006;
-        let h_68e726eb29 = T::c(0.16666666666666666) * h_4536552f17;
-        let k_b2a0e46813 = h_68e726eb29;
+        let h_3b4a41325e = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_ea8e0537be;
+        let h_8f5452c937 = T::c(3.0) * h_3b4a41325e;
+        let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
+        let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
+        let k_b2a0e46813 = h_c5dd77580a;
         let k_b3bb02e25b = h_2a343d268d;
+        let h_4eb40aec39 = T::c(6.0) * h_16bb0c2146 * h_c0a22ca4b2;
+        let k_b411686d12 = h_4eb40aec39;
+        let k_b411696d12 = h_4604118f2b;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let h_51d0331a2c = T::c(0.004761904761904762) * h_8e029e45ee;
@@ -1943,9 +2368,12 @@ impl<T: Real> Prepared<T> {
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
         let k_b98af6a731 = h_c19c48c54a;
-        let h_ed136d78d2 = T::c(0.5) * h_31e8550e8c;
-        let k_b9f6876817 = h_ed136d78d2;
+        let h_42b919e1e2 = T::c(0.5) * h_e190d81c99;
+        let k_b9f6876817 = h_42b919e1e2;
         let k_ba010f12ee = h_687aef172c;
+        let k_ba53c9b857 = h_e093f746e1;
+        let k_ba53cab857 = h_265848e8ff;
+        let k_ba53cbb857 = h_3b3ceb8181;
         let k_ba862a7d80 = h_927bb42db7;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
@@ -1957,9 +2385,18 @@ impl<T: Real> Prepared<T> {
         let k_bc0b12be1a = h_f7b4b9d4fd;
         let k_bc29563ea3 = h_2032e92cf2;
         let k_bd49000970 = h_eb617e111d;
+        let k_be9c746199 = h_f490559b3d;
         let h_954820f756 = h_31df8b4f21 * h_b3859a9f25;
         let k_bf3ecbe881 = h_954820f756;
+        let k_bf4b77373c = h_3b3ceb8181;
+        let h_6cf0211f90 = h_7c48009786 + h_b8aa779f06;
+        let h_18480ac778 = h_1015bd0f3d * h_6cf0211f90;
+        let k_bf4b7d373c = h_18480ac778;
+        let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
+        let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
+        let k_bf4b7e373c = h_4585865a01;
         let k_bf661a5b37 = h_64a3138809;
+        let k_bf96d479d8 = h_e14fd72b95;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c0d12ba986 = h_61cce34515;
@@ -2008,20 +2445,21 @@ impl<T: Real> Prepared<T> {
         let h_ed10c23b99 = h_ea105ce83a * ramp_length;
         let h_16021620bc = h_311352d1b9 + h_ed10c23b99;
         let h_0ed25297f0 = h_16021620bc * ramp_length;
-        let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
-        let h_b5bac6ba34 = T::c(0.06666666666666667) * h_0b57b03e42;
-        let h_d8752e7c87 = h_6e20625762 + h_b5bac6ba34;
-        let h_3d80da24f3 = h_5c40cb00c0 * h_d8752e7c87;
-        let h_4e2ac26363 = h_0ed25297f0 + h_3d80da24f3;
-        let k_c1710a46cf = h_4e2ac26363;
+        let h_4f7fdd9945 = T::c(-0.14285714285714285) * h_0735d39b9b * ramp_support;
+        let h_67826d89d8 = T::c(0.06666666666666667) * h_5c4f044d50;
+        let h_f06df632a7 = h_4f7fdd9945 + h_67826d89d8;
+        let h_ec3ae3e50d = h_5c40cb00c0 * h_f06df632a7;
+        let h_acab0758db = h_0ed25297f0 + h_ec3ae3e50d;
+        let k_c1710a46cf = h_acab0758db;
         let k_c180c247f8 = h_d379bb809a;
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1f7d20697 = h_2d329873b7;
-        let h_42e0fe6529 = T::c(4.0) * h_f061fc5dc0;
-        let k_c1f7d30697 = h_42e0fe6529;
+        let h_836b7923a4 = h_3133b7405f * h_355d873e4c;
+        let h_d20d513c78 = T::c(4.0) * h_836b7923a4;
+        let k_c1f7d30697 = h_d20d513c78;
         let k_c1f7d80697 = h_f73e90d628;
         let k_c21836681c = h_70261b61fc;
-        let k_c22c2550c1 = h_822d675049;
+        let k_c22c2550c1 = h_d0a3211f74;
         let k_c255177e68 = h_2e8bc669e9;
         let k_c58d5d43e2 = h_a8863a77ea;
         let k_c58d5e43e2 = h_17b0f35230;
@@ -2030,24 +2468,41 @@ impl<T: Real> Prepared<T> {
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c7085b9f76 = h_927bb42db7;
+        let h_3766643022 = h_69f5aeaa97 * h_c0a22ca4b2;
+        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
+        let h_746401ab8e = h_3766643022 + h_f27d631fbf;
+        let h_42ad85368c = T::c(-2.0) * h_746401ab8e;
+        let k_c7d0be12b8 = h_42ad85368c;
         let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_70261b61fc;
-        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
-        let k_cabe07458a = h_202eddb9b7;
+        let k_ca48a0bf4f = h_fed14a3e65;
+        let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
+        let k_cabe07458a = h_e3a53559db;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
-        let k_d00d2f0ca9 = h_160fba9a74;
+        let k_cf33f712bc = h_265848e8ff;
+        let k_cf6b891729 = h_4604118f2b;
+        let k_d00d2f0ca9 = h_d706ea1351;
         let h_b96b74096e = T::c(-4.0) * h_ddff9922db;
         let k_d00d350ca9 = h_b96b74096e;
-        let k_d00d360ca9 = h_1007b34f57;
+        let k_d00d360ca9 = h_f1d0748251;
         let k_d177ea5734 = h_b01ef5ea6c;
+        let k_d26a3ef2e6 = h_3b3ceb8181;
+        let k_d26a43f2e6 = h_265848e8ff;
+        let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
+        let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
+        let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
+        let k_d26a44f2e6 = h_124fef32b1;
         let k_d2b46863a7 = h_8dce2ea956;
         let k_d2cfab1501 = support_d;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d4a8e848be = h_2032e92cf2;
         let k_d4ba4f1c86 = h_c351d7fa59;
+        let k_d5fd27f1af = h_0b606b693e;
         let h_08dfecfc95 = T::c(-0.16666666666666666) * h_17e1e99b4e * h_31df8b4f21;
         let k_d6c3e8bdf7 = h_08dfecfc95;
+        let k_d7f8c459d9 = h_4604118f2b;
         let k_d8b05b021c = h_5cb6a96e43;
         let k_d92ee356d7 = h_970dcd2629;
         let k_da683f172b = h_676951ddb0;
@@ -2060,6 +2515,7 @@ impl<T: Real> Prepared<T> {
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
         let k_e21cca2f87 = h_ebb31d8bcf;
+        let k_e296ed8867 = h_4604118f2b;
         let k_e2c7ca14ee = h_d1359c9968;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_e3652a825a = h_b69a26561a;
@@ -2067,12 +2523,14 @@ impl<T: Real> Prepared<T> {
         let k_e3d163843c = h_078c7409d9;
         let h_cff72f3262 = T::c(-0.3333333333333333) * h_4b54aa02ae;
         let k_e40900c3e7 = h_cff72f3262;
-        let h_cb31d5a69c = T::c(0.3333333333333333) * h_4536552f17;
-        let k_e4c7ca6ad2 = h_cb31d5a69c;
-        let h_31bea663b4 = -(h_50e173d250);
-        let k_e5eb0af87c = h_31bea663b4;
+        let h_08b014e5d2 = T::c(0.3333333333333333) * h_fd4779c634;
+        let k_e4c7ca6ad2 = h_08b014e5d2;
+        let h_598744b8f9 = -(h_63970d3c35);
+        let k_e5eb0af87c = h_598744b8f9;
         let k_e62889e57c = h_0ca49569f6;
         let k_e6de8be0db = h_eb617e111d;
+        let k_e79fb363f2 = h_e14fd72b95;
+        let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
         let h_72628729dd = T::c(0.16666666666666666) * h_9e356df843;
@@ -2080,6 +2538,8 @@ impl<T: Real> Prepared<T> {
         let k_e95148a132 = h_983ed03e4d;
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
+        let k_eb509e625d = h_4604118f2b;
+        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9bc41a2a = h_687aef172c;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
@@ -2094,14 +2554,29 @@ impl<T: Real> Prepared<T> {
         let k_ef839886a3 = h_163daefc3b;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
+        let k_f12d6f8d91 = h_265848e8ff;
+        let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
+        let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
+        let k_f12d708d91 = h_a84f32ecbc;
+        let k_f12d728d91 = h_3b3ceb8181;
+        let k_f1ab2ce7c8 = h_3b3ceb8181;
+        let k_f1ab2de7c8 = h_265848e8ff;
+        let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
+        let h_3e04961a23 = h_9c6b370bd3 * h_f81f4903bb;
+        let k_f1ab2ee7c8 = h_3e04961a23;
         let k_f21c74fcf0 = h_967e269873;
+        let k_f2b1eb3ec4 = h_a344eaefc8;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
         let k_f41070ea3a = h_5ca9f02105;
         let k_f489a7fecd = h_8dce2ea956;
+        let k_f4f0ad158e = h_e14fd72b95;
         let k_f560e78276 = h_983ed03e4d;
+        let k_f65622323c = h_4604118f2b;
+        let k_f65623323c = h_4eb40aec39;
         let h_a45bbba45e = T::c(-0.16666666666666666) * h_ddcf003309;
         let k_f65d1a7d03 = h_a45bbba45e;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f823950da3 = h_1fa89cd628;
         let k_f8905fc6d4 = h_2d68f0464a;
@@ -2109,31 +2584,41 @@ impl<T: Real> Prepared<T> {
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
         let k_f99daf8d7b = h_20208b0705;
-        let h_5594b27939 = cm_height * h_1f3b511ea5;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_c1652061af = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a8f5659d33;
-        let h_f3785bf74f = gravity * h_c1652061af;
-        let h_5f4af445f2 = h_986b306633 + h_9dbe4ca36b + h_f3785bf74f;
-        let k_f9d9faa03c = h_5f4af445f2;
+        let h_a725f3779d = cm_height * h_9eb954c0ca;
+        let h_177ab5e9e6 = h_32e5f1cb63 + h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3
+            + h_a725f3779d;
+        let h_45ef7c8612 = gravity * h_177ab5e9e6;
+        let h_cff70bba07 = h_45ef7c8612 + h_986b306633;
+        let k_f9d9faa03c = h_cff70bba07;
+        let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
+        let h_fb900d028e = h_0dfa16bbbd * h_445ac66ced;
+        let h_17e199c431 = h_c279506a9a + h_fb900d028e;
+        let k_fa15243ec8 = h_17e199c431;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
+        let k_fa83c012d4 = h_3b3ceb8181;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fadacc146f = h_676951ddb0;
-        let h_4202147d8a = -(h_d4cf8d8bdd);
-        let k_fbef89d92a = h_4202147d8a;
+        let h_8bec9a3daa = -(h_a57a86acfd);
+        let k_fbef89d92a = h_8bec9a3daa;
         let h_919cbba54a = h_a862679693.recip();
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
-        let h_f4b6b5f14e = T::c(4.0) * h_50af629c46 * ramp_support;
-        let h_b6cc7858ef = h_3f5f94e20c + h_f4b6b5f14e;
-        let h_52750f4f3a = h_b6cc7858ef * ramp_support;
-        let h_1f590f3f6f = h_52750f4f3a + h_c1c5c3a5ac;
-        let h_0b1eadd281 = h_1f590f3f6f * h_f8cff2ec95;
-        let k_fd2d014617 = h_0b1eadd281;
+        let h_2c5186bc08 = h_919cbba54a * h_a2c1ecc6d4 * h_c0a22ca4b2;
+        let h_96ce8c9d35 = T::c(4.0) * h_50af629c46 * h_6470360c92;
+        let h_58a95ac08d = h_2c5186bc08 + h_96ce8c9d35;
+        let h_01975d317d = h_58a95ac08d * ramp_support;
+        let h_b729fd3e64 = h_c1c5c3a5ac * h_f8cff2ec95;
+        let h_a639829953 = h_01975d317d + h_b729fd3e64;
+        let k_fd2d014617 = h_a639829953;
         let k_fdb3eb3897 = h_163daefc3b;
+        let k_fe83e9a86f = h_4604118f2b;
+        let k_fe87119fed = h_265848e8ff;
+        let k_fe87129fed = h_751dc00991;
+        let k_fe87189fed = h_3b3ceb8181;
         Prepared {
             gravity,
             chassis_mass,
@@ -2146,6 +2631,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             elevation_deg,
             pivot_x,
             pivot_z,
@@ -2173,8 +2659,13 @@ impl<T: Real> Prepared<T> {
             k_03e14ea735,
             k_03e153a735,
             k_046fb40702,
+            k_04cca74b37,
             k_04f60f76bf,
             k_05b4efa34a,
+            k_0643902347,
+            k_06bd8b5fa6,
+            k_06bd905fa6,
+            k_06bd915fa6,
             k_06c38d7605,
             k_06f02362a2,
             k_07bb5ce23e,
@@ -2184,13 +2675,23 @@ impl<T: Real> Prepared<T> {
             k_08cd940edb,
             k_08cd970edb,
             k_0a743eb88c,
+            k_0aaae8fcf8,
+            k_0aaaeefcf8,
+            k_0aaaeffcf8,
             k_0c0f4a8fa2,
+            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c7d854371,
+            k_0c8f3663a8,
+            k_0c8f3763a8,
+            k_0c8f3d63a9,
             k_0cdea79358,
             k_0cdeaa9358,
             k_0d5232f899,
             k_0eb6799831,
+            k_0f088dee7d,
+            k_0f0893ee7d,
+            k_0f0894ee7d,
             k_0f111fe242,
             k_0f801711b1,
             k_0f83689d96,
@@ -2214,6 +2715,9 @@ impl<T: Real> Prepared<T> {
             k_152656c4a9,
             k_15331ea9c7,
             k_156e5de194,
+            k_15fca30c13,
+            k_15fca40c13,
+            k_15fcaa0c13,
             k_15ff8dad59,
             k_15ff8ead59,
             k_15ff8fad59,
@@ -2222,12 +2726,14 @@ impl<T: Real> Prepared<T> {
             k_16c39d90ad,
             k_19e2f34dbb,
             k_1a4a47a41f,
+            k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1bf6c900c3,
             k_1cdaddf1cc,
             k_1d9296dc30,
             k_1e7a34baed,
+            k_1eec231cb0,
             k_1f941fe7ed,
             k_20166b1629,
             k_203b69e24c,
@@ -2235,16 +2741,27 @@ impl<T: Real> Prepared<T> {
             k_20e0fc7ec2,
             k_21989fa62a,
             k_21ea066c4e,
+            k_2366015b23,
             k_24352e9bfc,
             k_244e63b195,
             k_248f64c65d,
             k_25aeb18550,
             k_25aeb28550,
+            k_25fe795489,
+            k_25fe7a5489,
+            k_25fe7b5489,
+            k_2633d01cb4,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
+            k_2782e672b6,
+            k_2782e772b6,
+            k_2782e972b6,
             k_280af17eb8,
             k_2817f065f3,
+            k_282e0b39c0,
+            k_282e0c39c0,
+            k_282e0d39c0,
             k_2a86b2f597,
             k_2a917415a4,
             k_2b8af19c00,
@@ -2254,6 +2771,8 @@ impl<T: Real> Prepared<T> {
             k_2d5eb40432,
             k_2e1ca87e88,
             k_2e621ca3fb,
+            k_30fd691cbb,
+            k_3104709fac,
             k_316c901042,
             k_328873d9ea,
             k_333bfd77eb,
@@ -2263,6 +2782,7 @@ impl<T: Real> Prepared<T> {
             k_33c535b19d,
             k_33fc703f67,
             k_34a5f8cbaf,
+            k_34cfeafecf,
             k_35b36fbc0b,
             k_36ddef2e2f,
             k_3755bf0b4b,
@@ -2274,6 +2794,7 @@ impl<T: Real> Prepared<T> {
             k_3a07797809,
             k_3a207400d8,
             k_3a207900d8,
+            k_3a3f893f54,
             k_3a840a77ef,
             k_3a968516d6,
             k_3b4eea89b2,
@@ -2282,8 +2803,11 @@ impl<T: Real> Prepared<T> {
             k_3dfb670e81,
             k_3feb833930,
             k_405639035a,
+            k_40bd7814d1,
             k_4105c96987,
             k_4105ca6987,
+            k_410e6e735c,
+            k_4283d603a8,
             k_42a4ad89b5,
             k_438f04148a,
             k_4439aaec7f,
@@ -2298,6 +2822,7 @@ impl<T: Real> Prepared<T> {
             k_4ca08718d7,
             k_4d46bb49b8,
             k_4d5e9f9afa,
+            k_4df8850817,
             k_4eb3e32fe7,
             k_4eb3e42fe7,
             k_4eb3e52fe7,
@@ -2309,6 +2834,7 @@ impl<T: Real> Prepared<T> {
             k_5186b7ebb5,
             k_52795a376f,
             k_52795b376f,
+            k_53af721c0f,
             k_53cfebd969,
             k_553fd90650,
             k_553fde0650,
@@ -2319,17 +2845,23 @@ impl<T: Real> Prepared<T> {
             k_56f351b1b1,
             k_580851470b,
             k_58bf854d3f,
+            k_5a4caae0f8,
             k_5b05b96a2c,
             k_5b05ba6a2c,
             k_5bca342ef8,
+            k_5c111de8e9,
             k_5c50629770,
             k_5c6da36916,
             k_5c6da46916,
             k_5c6da56916,
             k_5cd3f6998c,
+            k_5d4218d49e,
+            k_5d421dd49e,
+            k_5d421ed49e,
             k_5e656c378b,
             k_5edd6c1434,
             k_5f2274b1b5,
+            k_5f4aa876e5,
             k_5f955aeb1f,
             k_6028825eb1,
             k_60b17fa53c,
@@ -2341,35 +2873,53 @@ impl<T: Real> Prepared<T> {
             k_624e56aa62,
             k_6359dcd9f7,
             k_63a6059774,
+            k_63e509ca0c,
             k_63fd01cd5e,
             k_64bf1f8d5f,
+            k_64ded30da2,
+            k_64ded40da2,
+            k_64ded50da2,
             k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_6640df3c58,
             k_672b28d3ba,
+            k_6736d69731,
+            k_6736d79731,
+            k_6736d89731,
             k_67cc5bc4e6,
             k_68c5530fcd,
             k_68c5560fcd,
             k_69ac69f511,
+            k_6a5c34ec19,
             k_6ad6239f71,
             k_6ad68f5eb8,
+            k_6b01cee5fc,
             k_6ba99c3cee,
             k_6d608cfb59,
             k_6dd3d8ea30,
             k_6e6828019d,
+            k_6edd484365,
+            k_6edd494365,
             k_6ee3ae054d,
             k_6fd08e6409,
             k_6fd08f6409,
             k_6fe0e2cbc9,
             k_70e65eedaa,
+            k_71d458f691,
+            k_71d459f691,
+            k_71d45ef691,
             k_7209ef9df8,
             k_726c3dafea,
             k_726ea85237,
             k_7378362581,
             k_73b7f92bd5,
             k_745805888e,
+            k_779b6e5cf6,
+            k_779b745cf6,
+            k_779b755cf6,
             k_786c50beee,
+            k_78ec0ac5dd,
             k_7942dfe173,
             k_79ac8fede4,
             k_79af5efc44,
@@ -2383,6 +2933,7 @@ impl<T: Real> Prepared<T> {
             k_7be4bf5857,
             k_7bfce908ee,
             k_7ceb284ab0,
+            k_7d36791c3b,
             k_7f61fa587c,
             k_7f61ff587c,
             k_7f736f19c9,
@@ -2403,8 +2954,15 @@ impl<T: Real> Prepared<T> {
             k_875d642203,
             k_8954e53031,
             k_8a0ec0f2de,
+            k_8a3ed26f2b,
+            k_8a3ed36f2b,
+            k_8a3ed96f2b,
+            k_8ad85435e5,
             k_8b0c54fb19,
             k_8b29212920,
+            k_8c156f7270,
+            k_8c15717270,
+            k_8c15727270,
             k_8d16051c6e,
             k_8dd5a44439,
             k_8e99a867ff,
@@ -2413,7 +2971,13 @@ impl<T: Real> Prepared<T> {
             k_90b36d5eee,
             k_90b9b9a685,
             k_9178336308,
+            k_927f9cd8d6,
+            k_927f9dd8d6,
+            k_927f9ed8d6,
             k_96c8eb6803,
+            k_974465025b,
+            k_97446a025b,
+            k_97446b025b,
             k_986fdf9086,
             k_9965549067,
             k_9997e824c7,
@@ -2421,6 +2985,7 @@ impl<T: Real> Prepared<T> {
             k_9be8b00bd1,
             k_9c19b21ce8,
             k_9c58f905ed,
+            k_9ce1d18d55,
             k_9d176a6d32,
             k_9d9bfb1304,
             k_9dbdb42fcd,
@@ -2431,17 +2996,34 @@ impl<T: Real> Prepared<T> {
             k_a212def8bd,
             k_a212dff8bd,
             k_a3615b1cec,
+            k_a3e79e6b13,
+            k_a3e79f6b13,
+            k_a3e7a06b13,
             k_a54c2fa192,
+            k_a57a481143,
             k_a5d7030855,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
             k_a729aab06b,
             k_a729adb06b,
             k_a7a124a1b3,
+            k_a9f52e44fc,
+            k_a9f52f44fc,
+            k_a9f53044fc,
             k_aac76134ae,
             k_ab790062cf,
+            k_ab7b9d0d1c,
+            k_ab7b9e0d1c,
+            k_ab7ba30d1c,
+            k_ac44f88863,
+            k_ac44fa8863,
+            k_ac44fb8863,
+            k_ac9e9a7777,
             k_ad58bc26e6,
             k_adc7eaeda4,
+            k_addcb2737e,
+            k_addcb8737e,
+            k_addcb9737e,
             k_ae0f881cf2,
             k_af9bba298e,
             k_afef5f4ab1,
@@ -2456,6 +3038,8 @@ impl<T: Real> Prepared<T> {
             k_b296a2bc2b,
             k_b2a0e46813,
             k_b3bb02e25b,
+            k_b411686d12,
+            k_b411696d12,
             k_b659068b42,
             k_b6590b8b42,
             k_b7aa0dedaa,
@@ -2464,6 +3048,9 @@ impl<T: Real> Prepared<T> {
             k_b98af6a731,
             k_b9f6876817,
             k_ba010f12ee,
+            k_ba53c9b857,
+            k_ba53cab857,
+            k_ba53cbb857,
             k_ba862a7d80,
             k_bab2667272,
             k_bab26b7272,
@@ -2471,8 +3058,13 @@ impl<T: Real> Prepared<T> {
             k_bc0b12be1a,
             k_bc29563ea3,
             k_bd49000970,
+            k_be9c746199,
             k_bf3ecbe881,
+            k_bf4b77373c,
+            k_bf4b7d373c,
+            k_bf4b7e373c,
             k_bf661a5b37,
+            k_bf96d479d8,
             k_c037323efd,
             k_c037353efd,
             k_c0d12ba986,
@@ -2494,20 +3086,30 @@ impl<T: Real> Prepared<T> {
             k_c5eded556f,
             k_c6c25611f1,
             k_c7085b9f76,
+            k_c7d0be12b8,
             k_c864c5bdd1,
             k_c96edd14e0,
+            k_ca48a0bf4f,
             k_cabe07458a,
             k_cb77e50c3a,
             k_ce14e2a217,
+            k_cf33f712bc,
+            k_cf6b891729,
             k_d00d2f0ca9,
             k_d00d350ca9,
             k_d00d360ca9,
             k_d177ea5734,
+            k_d26a3ef2e6,
+            k_d26a43f2e6,
+            k_d26a44f2e6,
             k_d2b46863a7,
             k_d2cfab1501,
+            k_d368dca297,
             k_d4a8e848be,
             k_d4ba4f1c86,
+            k_d5fd27f1af,
             k_d6c3e8bdf7,
+            k_d7f8c459d9,
             k_d8b05b021c,
             k_d92ee356d7,
             k_da683f172b,
@@ -2520,6 +3122,7 @@ impl<T: Real> Prepared<T> {
             k_dd61f9107f,
             k_dd61fc107f,
             k_e21cca2f87,
+            k_e296ed8867,
             k_e2c7ca14ee,
             k_e3652a825a,
             k_e3d160843c,
@@ -2529,12 +3132,16 @@ impl<T: Real> Prepared<T> {
             k_e5eb0af87c,
             k_e62889e57c,
             k_e6de8be0db,
+            k_e79fb363f2,
+            k_e79fb463f2,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_e7c79ae598,
             k_e95148a132,
             k_ea45958062,
             k_eab0b97970,
+            k_eb509e625d,
+            k_eb69de3ec0,
             k_eb9bc41a2a,
             k_ec3b1cb028,
             k_ed0984a74e,
@@ -2546,12 +3153,23 @@ impl<T: Real> Prepared<T> {
             k_ef839386a3,
             k_ef839886a3,
             k_ef96fb666f,
+            k_f12d6f8d91,
+            k_f12d708d91,
+            k_f12d728d91,
+            k_f1ab2ce7c8,
+            k_f1ab2de7c8,
+            k_f1ab2ee7c8,
             k_f21c74fcf0,
+            k_f2b1eb3ec4,
             k_f3b11d9553,
             k_f41070ea3a,
             k_f489a7fecd,
+            k_f4f0ad158e,
             k_f560e78276,
+            k_f65622323c,
+            k_f65623323c,
             k_f65d1a7d03,
+            k_f697b3ee5e,
             k_f7c61e6674,
             k_f823950da3,
             k_f8905fc6d4,
@@ -2559,14 +3177,20 @@ impl<T: Real> Prepared<T> {
             k_f8cf2ba40c,
             k_f99daf8d7b,
             k_f9d9faa03c,
+            k_fa15243ec8,
             k_fa2a64c523,
             k_fa2a65c523,
             k_fa2a67c523,
+            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fadacc146f,
             k_fbef89d92a,
             k_fd2d014617,
             k_fdb3eb3897,
+            k_fe83e9a86f,
+            k_fe87119fed,
+            k_fe87129fed,
+            k_fe87189fed,
         }
     }
 }
@@ -2594,7 +3218,7 @@ impl<T: Real> Prepared<T> {
 ///- `18`: f[3] (equation of xi4)
 ///- `19`: f[4] (equation of xi5)
 ///
-///Total ops: 274 per call (615 hoisted to `Prepared::new`; 12215 in the expression trees before elimination).
+///Total ops: 274 per call (614 hoisted to `Prepared::new`; 12215 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3032,7 +3656,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 231 per call (374 hoisted to `Prepared::new`; 6213 in the expression trees before elimination).
+///Total ops: 231 per call (379 hoisted to `Prepared::new`; 6213 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3307,7 +3931,7 @@ pub fn forces<T: Real>(
 ///- `13`: K[3][4] = d2V/dxi4dxi5
 ///- `14`: K[4][4] = d2V/dxi5dxi5
 ///
-///Total ops: 73 per call (155 hoisted to `Prepared::new`; 4789 in the expression trees before elimination).
+///Total ops: 73 per call (154 hoisted to `Prepared::new`; 4789 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3420,7 +4044,7 @@ pub fn stiffness<T: Real>(
 ///- `13`: C[3][4]
 ///- `14`: C[4][4]
 ///
-///Total ops: 10 per call (170 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
+///Total ops: 10 per call (177 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3511,6 +4135,390 @@ pub fn outputs<T: Real>(
         t_c2c063f1ed,
         dxi3,
         t_4a74f9effa,
+    ]
+}
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
+///- `9`: cylinder_force
+///
+///Total ops: 40 per call (46 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 10] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_182e6509fe = pre.k_78ec0ac5dd * xi0;
+    let t_1c5ba4d2e9 = dxi0 * pre.k_1a90aecf12;
+    let t_3c8c4144b8 = pre.k_0643902347 * xi1;
+    let t_d6000ec042 = dxi1 * pre.k_40bd7814d1;
+    let t_8aa8adf1e9 = t_182e6509fe + t_1c5ba4d2e9 + t_3c8c4144b8 + t_d6000ec042;
+    let t_7cd5f6177a = contact_a * t_8aa8adf1e9;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_953dabd85f = dxi0 * pre.k_6a5c34ec19;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_db88035b16 = dxi1 * pre.k_bf96d479d8;
+    let t_b36a58760f = t_2e68d3eec3 + t_953dabd85f + t_bb6126351b + t_db88035b16;
+    let t_688193caa1 = contact_d * t_b36a58760f;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
+    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
+    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_bda901b8ea = t_0ee6b0cd89 + t_c0ffc4112b + t_fa6cbe8c47;
+    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
+    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_c9c405f6e5 = t_1148ec46ba + t_d4b55c955d + t_f1020ff8b8;
+    let t_2e438f408a = pre.k_97446b025b * xi5;
+    let t_691ce00b0a = pre.k_97446a025b * xi4;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    let t_70c730d376 = t_2e438f408a + t_691ce00b0a + t_fc7620161a;
+    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
+    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
+    let t_37788ab023 = pre.k_f65623323c * xi4;
+    let t_bc7207f146 = pre.k_f65622323c * xi5;
+    let t_2caaab2805 = t_37788ab023 + t_bc7207f146;
+    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    [
+        t_7cd5f6177a,
+        t_688193caa1,
+        t_1b92fdf2a4,
+        t_bda901b8ea,
+        t_c9c405f6e5,
+        t_70c730d376,
+        t_007aeb9e2c,
+        t_30dbd71ed6,
+        t_2caaab2805,
+        t_ee1de1aaed,
+    ]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_shear_force_at_pivot
+///- `7`: d/dt ramp_shear_force_below_support
+///- `8`: d/dt ramp_shear_force_above_support
+///- `9`: d/dt cylinder_force
+///
+///Total ops: 40 per call (46 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 10] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let dxi5 = v[4];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let a0 = a[0];
+    let a1 = a[1];
+    let t_1a3318d8be = dxi0 * pre.k_d368dca297;
+    let t_3026796a7a = a0 * pre.k_6edd494365;
+    let t_823aab4e42 = dxi1 * pre.k_be9c746199;
+    let t_d850486fc3 = a1 * pre.k_6edd484365;
+    let t_5356640638 = t_1a3318d8be + t_3026796a7a + t_823aab4e42 + t_d850486fc3;
+    let t_0edc3e2003 = contact_a * t_5356640638;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_42b1683962 = a1 * pre.k_e79fb363f2;
+    let t_7fa50495af = a0 * pre.k_e79fb463f2;
+    let t_7a976db992 = t_0edc2e8166 + t_41a068838a + t_42b1683962 + t_7fa50495af;
+    let t_acef1afb4d = contact_d * t_7a976db992;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
+    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
+    let t_78a5dbaaf7 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d;
+    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
+    let t_0f9606e5b4 = t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
+    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
+    let t_eb8228510a = t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
+    let t_03497074ea = dxi5 * pre.k_cf6b891729;
+    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
+    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
+    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
+    let t_c08db90456 = t_3bc7b321b2 + t_ec8517d277;
+    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    [
+        t_0edc3e2003,
+        t_acef1afb4d,
+        t_dded330566,
+        t_78a5dbaaf7,
+        t_0f9606e5b4,
+        t_eb8228510a,
+        t_03497074ea,
+        t_8441c3fc88,
+        t_c08db90456,
+        t_f705514ebd,
+    ]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 110 per call (113 hoisted to `Prepared::new`; 821 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
+    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_4abc3a552c = t_c00475d0b8 + t_cf3a34a9af + t_d519c4bc8d;
+    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
+    let t_bdd01ccfe5 = t_0b5c569022 + t_1e6c678dd5 + t_eb8b50aa17;
+    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
+    let t_73bd067f6e = t_44ed47d3ff + t_e844a24b05 + t_ea9b564bc8;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
+    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
+    let t_c3f12edea0 = t_20c78c1e0c + t_8fc28d1ce3 + t_c0e666dd8b;
+    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
+    let t_ab0d9960de = t_86c9d5b719 + t_abffb0b85d + t_dd79fd8190;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
+    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
+    let t_b837d736ff = t_89cf42c479 + t_d67a06fa94 + t_f4417cff39;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
+    let t_90b116b188 = pre.k_71d459f691 * xi4;
+    let t_6df83b39e6 = t_0d5e288f57 + t_0fe4f15d94 + t_90b116b188;
+    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
+    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_4379d890de = t_2e44412a77 + t_9f8798b6b9 + t_dbee9a58ad;
+    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
+    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_afd21c15d1 = t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
+    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
+    let t_13b6b602f5 = t_2948086b4b + t_3aa2b691d6 + t_e3821419bd;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
+    let t_e59d328b6b = pre.k_fe87129fed * xi5;
+    let t_286837d5fc = t_84a277091c + t_a5bd42b05c + t_e59d328b6b;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_36ab9e308c = pre.k_addcb9737e * xi4;
+    let t_6151899f68 = pre.k_addcb8737e * xi5;
+    let t_925dacaf3e = t_159228a50b + t_36ab9e308c + t_6151899f68;
+    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_768f46e49e = pre.k_2782e672b6 * xi4;
+    let t_460c72e2db = t_04c7d4b96c + t_51fac20eef + t_768f46e49e;
+    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
+    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_075e3d481d = t_2916b873e1 + t_6bc31f6d6b + t_d55c126845;
+    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
+    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_9fd0ed0047 = t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
+    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
+    let t_5125a0d1f6 = t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a;
+    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
+    let t_62ab22ade9 = t_146b5f6125 + t_33e13e10b8 + t_bb178fb48c;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_43690ae250 = pre.k_8c15727270 * xi4;
+    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
+    let t_e0ee9487e2 = t_175803d8e8 + t_43690ae250 + t_f5885a1f6d;
+    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
+    let t_6359edbe10 = t_9e43397801 + t_d6509ff84c + t_f3a60870ed;
+    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
+    let t_f32870e846 = t_8e409321d0 + t_ad6c3fa8b3 + t_e5def55aef;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
+    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
+    let t_4822fe59ff = t_6d2432e40a + t_b34dd668ee + t_fb112179ee;
+    let t_12d63b16bb = pre.k_6736d79731 * xi4;
+    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let t_033cc3b152 = t_12d63b16bb + t_c2bbb4bbcc + t_db12fbac09;
+    [
+        t_4abc3a552c,
+        t_bdd01ccfe5,
+        t_73bd067f6e,
+        t_c3f12edea0,
+        t_ab0d9960de,
+        t_b837d736ff,
+        t_6df83b39e6,
+        t_4379d890de,
+        t_afd21c15d1,
+        t_13b6b602f5,
+        t_286837d5fc,
+        t_925dacaf3e,
+        t_460c72e2db,
+        t_075e3d481d,
+        t_9fd0ed0047,
+        t_5125a0d1f6,
+        t_62ab22ade9,
+        t_e0ee9487e2,
+        t_6359edbe10,
+        t_f32870e846,
+        t_4822fe59ff,
+        t_033cc3b152,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[21];
+    let ramp_length = p[22];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
@@ -3639,7 +4647,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `78`: d(d/dt tip_direction)/ddxi4
 ///- `79`: d(d/dt tip_direction)/ddxi5
 ///
-///Total ops: 0 per call (22 hoisted to `Prepared::new`; 98 in the expression trees before elimination).
+///Total ops: 0 per call (23 hoisted to `Prepared::new`; 98 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3742,6 +4750,243 @@ pub fn output_parameter_jacobian<T: Real>(
 ) -> [T; 0] {
     []
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi3
+///- `3`: d(support_force_a)/dxi4
+///- `4`: d(support_force_a)/dxi5
+///- `5`: d(support_force_a)/ddxi0
+///- `6`: d(support_force_a)/ddxi1
+///- `7`: d(support_force_a)/ddxi3
+///- `8`: d(support_force_a)/ddxi4
+///- `9`: d(support_force_a)/ddxi5
+///- `10`: d(support_force_d)/dxi0
+///- `11`: d(support_force_d)/dxi1
+///- `12`: d(support_force_d)/dxi3
+///- `13`: d(support_force_d)/dxi4
+///- `14`: d(support_force_d)/dxi5
+///- `15`: d(support_force_d)/ddxi0
+///- `16`: d(support_force_d)/ddxi1
+///- `17`: d(support_force_d)/ddxi3
+///- `18`: d(support_force_d)/ddxi4
+///- `19`: d(support_force_d)/ddxi5
+///- `20`: d(girder_force)/dxi0
+///- `21`: d(girder_force)/dxi1
+///- `22`: d(girder_force)/dxi3
+///- `23`: d(girder_force)/dxi4
+///- `24`: d(girder_force)/dxi5
+///- `25`: d(girder_force)/ddxi0
+///- `26`: d(girder_force)/ddxi1
+///- `27`: d(girder_force)/ddxi3
+///- `28`: d(girder_force)/ddxi4
+///- `29`: d(girder_force)/ddxi5
+///- `30`: d(ramp_bending_moment_at_support)/dxi0
+///- `31`: d(ramp_bending_moment_at_support)/dxi1
+///- `32`: d(ramp_bending_moment_at_support)/dxi3
+///- `33`: d(ramp_bending_moment_at_support)/dxi4
+///- `34`: d(ramp_bending_moment_at_support)/dxi5
+///- `35`: d(ramp_bending_moment_at_support)/ddxi0
+///- `36`: d(ramp_bending_moment_at_support)/ddxi1
+///- `37`: d(ramp_bending_moment_at_support)/ddxi3
+///- `38`: d(ramp_bending_moment_at_support)/ddxi4
+///- `39`: d(ramp_bending_moment_at_support)/ddxi5
+///- `40`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `41`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `42`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `43`: d(ramp_bending_moment_at_pivot)/dxi4
+///- `44`: d(ramp_bending_moment_at_pivot)/dxi5
+///- `45`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `46`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `47`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `48`: d(ramp_bending_moment_at_pivot)/ddxi4
+///- `49`: d(ramp_bending_moment_at_pivot)/ddxi5
+///- `50`: d(ramp_bending_stress_at_support)/dxi0
+///- `51`: d(ramp_bending_stress_at_support)/dxi1
+///- `52`: d(ramp_bending_stress_at_support)/dxi3
+///- `53`: d(ramp_bending_stress_at_support)/dxi4
+///- `54`: d(ramp_bending_stress_at_support)/dxi5
+///- `55`: d(ramp_bending_stress_at_support)/ddxi0
+///- `56`: d(ramp_bending_stress_at_support)/ddxi1
+///- `57`: d(ramp_bending_stress_at_support)/ddxi3
+///- `58`: d(ramp_bending_stress_at_support)/ddxi4
+///- `59`: d(ramp_bending_stress_at_support)/ddxi5
+///- `60`: d(ramp_shear_force_at_pivot)/dxi0
+///- `61`: d(ramp_shear_force_at_pivot)/dxi1
+///- `62`: d(ramp_shear_force_at_pivot)/dxi3
+///- `63`: d(ramp_shear_force_at_pivot)/dxi4
+///- `64`: d(ramp_shear_force_at_pivot)/dxi5
+///- `65`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `66`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `67`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `68`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `69`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `70`: d(ramp_shear_force_below_support)/dxi0
+///- `71`: d(ramp_shear_force_below_support)/dxi1
+///- `72`: d(ramp_shear_force_below_support)/dxi3
+///- `73`: d(ramp_shear_force_below_support)/dxi4
+///- `74`: d(ramp_shear_force_below_support)/dxi5
+///- `75`: d(ramp_shear_force_below_support)/ddxi0
+///- `76`: d(ramp_shear_force_below_support)/ddxi1
+///- `77`: d(ramp_shear_force_below_support)/ddxi3
+///- `78`: d(ramp_shear_force_below_support)/ddxi4
+///- `79`: d(ramp_shear_force_below_support)/ddxi5
+///- `80`: d(ramp_shear_force_above_support)/dxi0
+///- `81`: d(ramp_shear_force_above_support)/dxi1
+///- `82`: d(ramp_shear_force_above_support)/dxi3
+///- `83`: d(ramp_shear_force_above_support)/dxi4
+///- `84`: d(ramp_shear_force_above_support)/dxi5
+///- `85`: d(ramp_shear_force_above_support)/ddxi0
+///- `86`: d(ramp_shear_force_above_support)/ddxi1
+///- `87`: d(ramp_shear_force_above_support)/ddxi3
+///- `88`: d(ramp_shear_force_above_support)/ddxi4
+///- `89`: d(ramp_shear_force_above_support)/ddxi5
+///- `90`: d(cylinder_force)/dxi0
+///- `91`: d(cylinder_force)/dxi1
+///- `92`: d(cylinder_force)/dxi3
+///- `93`: d(cylinder_force)/dxi4
+///- `94`: d(cylinder_force)/dxi5
+///- `95`: d(cylinder_force)/ddxi0
+///- `96`: d(cylinder_force)/ddxi1
+///- `97`: d(cylinder_force)/ddxi3
+///- `98`: d(cylinder_force)/ddxi4
+///- `99`: d(cylinder_force)/ddxi5
+///
+///Total ops: 8 per call (56 hoisted to `Prepared::new`; 150 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 100] {
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_ee8a9ad851 = contact_a * pre.k_a57a481143;
+    let t_09b9c0a103 = contact_a * pre.k_53af721c0f;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    let t_b32b880e5a = contact_d * pre.k_9ce1d18d55;
+    let t_bac0008166 = contact_d * pre.k_f4f0ad158e;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ee8a9ad851,
+        t_09b9c0a103,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b32b880e5a,
+        t_bac0008166,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        pre.k_2633d01cb4,
+        pre.k_30fd691cbb,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        pre.k_cf33f712bc,
+        pre.k_c7d0be12b8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        pre.k_f2b1eb3ec4,
+        pre.k_fa15243ec8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb509e625d,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fe83e9a86f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_0c14d04b3b,
+        pre.k_04cca74b37,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_63e509ca0c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 0] {
+    []
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -3750,8 +4995,8 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 8.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let chassis_mass = p[1];
-    let support_a = p[17];
-    let support_d = p[18];
+    let support_a = p[18];
+    let support_d = p[19];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -3776,28 +5021,29 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `8`: dchassis_pitch_inertia/dgirder_arm
 ///- `9`: dchassis_pitch_inertia/dramp_modulus
 ///- `10`: dchassis_pitch_inertia/dramp_area_moment
-///- `11`: dchassis_pitch_inertia/delevation_deg
-///- `12`: dchassis_pitch_inertia/dpivot_x
-///- `13`: dchassis_pitch_inertia/dpivot_z
-///- `14`: dchassis_pitch_inertia/dturret_x
-///- `15`: dchassis_pitch_inertia/dturret_z
-///- `16`: dchassis_pitch_inertia/dcarriage_z
-///- `17`: dchassis_pitch_inertia/dsupport_a
-///- `18`: dchassis_pitch_inertia/dsupport_d
-///- `19`: dchassis_pitch_inertia/dcm_height
-///- `20`: dchassis_pitch_inertia/dramp_support
-///- `21`: dchassis_pitch_inertia/dramp_length
-///- `22`: dchassis_pitch_inertia/dchassis_pitch_inertia
-///- `23`: dchassis_pitch_inertia/dground_damping
-///- `24`: dchassis_pitch_inertia/dgirder_damping
-///- `25`: dchassis_pitch_inertia/dramp_damping
-///- `26`: dchassis_pitch_inertia/driding_mass
+///- `11`: dchassis_pitch_inertia/dramp_section_modulus
+///- `12`: dchassis_pitch_inertia/delevation_deg
+///- `13`: dchassis_pitch_inertia/dpivot_x
+///- `14`: dchassis_pitch_inertia/dpivot_z
+///- `15`: dchassis_pitch_inertia/dturret_x
+///- `16`: dchassis_pitch_inertia/dturret_z
+///- `17`: dchassis_pitch_inertia/dcarriage_z
+///- `18`: dchassis_pitch_inertia/dsupport_a
+///- `19`: dchassis_pitch_inertia/dsupport_d
+///- `20`: dchassis_pitch_inertia/dcm_height
+///- `21`: dchassis_pitch_inertia/dramp_support
+///- `22`: dchassis_pitch_inertia/dramp_length
+///- `23`: dchassis_pitch_inertia/dchassis_pitch_inertia
+///- `24`: dchassis_pitch_inertia/dground_damping
+///- `25`: dchassis_pitch_inertia/dgirder_damping
+///- `26`: dchassis_pitch_inertia/dramp_damping
+///- `27`: dchassis_pitch_inertia/driding_mass
 ///
 ///Total ops: 10.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 28] {
     let chassis_mass = p[1];
-    let support_a = p[17];
-    let support_d = p[18];
+    let support_a = p[18];
+    let support_d = p[19];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -3810,6 +5056,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
     [
         (0.0),
         h_79f02f8d45,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -3848,8 +5095,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 5] {
-    let cm_height = p[19];
-    let ramp_length = p[21];
+    let cm_height = p[20];
+    let ramp_length = p[22];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [h_dc136cf0d5, (0.05), h_ba4829b6a3, h_ba4829b6a3, h_ba4829b6a3]
@@ -3951,6 +5198,52 @@ impl crate::model::Model<5> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -4007,8 +5300,19 @@ impl crate::model::Model<5> for Equations {
             "complete_free_3: no sensitivities are derived (INFO.sensitivities is false)"
         )
     }
+    fn observed_parameter_jacobian<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
+        _: &mut [T],
+    ) {
+        unreachable!(
+            "complete_free_3: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [22];
+        const DERIVED: [usize; 1] = [23];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

@@ -3,17 +3,24 @@
 //! Rocket launcher: the launcher between rockets (no sliding rocket), ramp of 5 shape functions (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 7;
 /// Number of time-varying inputs.
 pub const NU: usize = 2;
 /// Number of parameters.
-pub const NP: usize = 27;
+pub const NP: usize = 28;
 /// Number of named outputs.
 pub const NO: usize = 4;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -167,6 +174,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -366,6 +383,67 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "cylinder_force",
+            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            unit: "N",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -497,7 +575,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_5.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 718 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 936 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -521,6 +599,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///elevation angle of the ramp [deg].
     pub elevation_deg: T,
     ///pivot P offset from C along x [m].
@@ -567,8 +647,16 @@ pub struct Prepared<T> {
     pub k_03e14ea735: T,
     pub k_03e153a735: T,
     pub k_046fb40702: T,
+    pub k_04c2d13ece: T,
+    pub k_04cca74b37: T,
     pub k_04f60f76bf: T,
     pub k_05b4efa34a: T,
+    pub k_0643902347: T,
+    pub k_06bd8b5fa6: T,
+    pub k_06bd8e5fa6: T,
+    pub k_06bd8f5fa6: T,
+    pub k_06bd905fa6: T,
+    pub k_06bd915fa6: T,
     pub k_06c38d7605: T,
     pub k_06f02362a2: T,
     pub k_07bb5ce23e: T,
@@ -580,9 +668,21 @@ pub struct Prepared<T> {
     pub k_08cd970edb: T,
     pub k_0a45f4991f: T,
     pub k_0a743eb88c: T,
+    pub k_0aaae8fcf8: T,
+    pub k_0aaaecfcf8: T,
+    pub k_0aaaedfcf8: T,
+    pub k_0aaaeefcf8: T,
+    pub k_0aaaeffcf8: T,
+    pub k_0c0afa3ed2: T,
     pub k_0c0f4a8fa2: T,
+    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c7d854371: T,
+    pub k_0c8f3663a8: T,
+    pub k_0c8f3763a8: T,
+    pub k_0c8f3863a8: T,
+    pub k_0c8f3963a8: T,
+    pub k_0c8f3d63a9: T,
     pub k_0cbdd3b132: T,
     pub k_0cc3f2125e: T,
     pub k_0cdea79358: T,
@@ -591,6 +691,11 @@ pub struct Prepared<T> {
     pub k_0da0a1a61d: T,
     pub k_0e6262b2f7: T,
     pub k_0eb6799831: T,
+    pub k_0f088dee7d: T,
+    pub k_0f0891ee7d: T,
+    pub k_0f0892ee7d: T,
+    pub k_0f0893ee7d: T,
+    pub k_0f0894ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
@@ -624,6 +729,11 @@ pub struct Prepared<T> {
     pub k_152656c4a9: T,
     pub k_15331ea9c7: T,
     pub k_156e5de194: T,
+    pub k_15fca30c13: T,
+    pub k_15fca40c13: T,
+    pub k_15fca50c13: T,
+    pub k_15fca60c13: T,
+    pub k_15fcaa0c13: T,
     pub k_15ff8bad59: T,
     pub k_15ff8cad59: T,
     pub k_15ff8dad59: T,
@@ -639,6 +749,7 @@ pub struct Prepared<T> {
     pub k_19e2f44dbb: T,
     pub k_19e2f54dbb: T,
     pub k_1a4a47a41f: T,
+    pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1bf6c900c3: T,
@@ -648,6 +759,7 @@ pub struct Prepared<T> {
     pub k_1dbbbf7b0c: T,
     pub k_1e45d67dcf: T,
     pub k_1e7a34baed: T,
+    pub k_1eec231cb0: T,
     pub k_1f941fe7ed: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
@@ -659,6 +771,7 @@ pub struct Prepared<T> {
     pub k_221485cb55: T,
     pub k_22ee350bc8: T,
     pub k_230d11a24e: T,
+    pub k_2366015b23: T,
     pub k_23def02147: T,
     pub k_241ef6a425: T,
     pub k_24352e9bfc: T,
@@ -670,11 +783,27 @@ pub struct Prepared<T> {
     pub k_2578f5947d: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
+    pub k_25fe795489: T,
+    pub k_25fe7a5489: T,
+    pub k_25fe7b5489: T,
+    pub k_25fe7c5489: T,
+    pub k_25fe7d5489: T,
+    pub k_2633d01cb4: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
+    pub k_2782e472b6: T,
+    pub k_2782e572b6: T,
+    pub k_2782e672b6: T,
+    pub k_2782e772b6: T,
+    pub k_2782e972b6: T,
     pub k_280af17eb8: T,
     pub k_2817f065f3: T,
+    pub k_282e0b39c0: T,
+    pub k_282e0c39c0: T,
+    pub k_282e0d39c0: T,
+    pub k_282e0e39c0: T,
+    pub k_282e0f39c0: T,
     pub k_2837c38bd1: T,
     pub k_291eaf6fcf: T,
     pub k_2a86b2f597: T,
@@ -697,6 +826,8 @@ pub struct Prepared<T> {
     pub k_2e621ca3fb: T,
     pub k_2f394b8534: T,
     pub k_2ffbb7bc6c: T,
+    pub k_30fd691cbb: T,
+    pub k_3104709fac: T,
     pub k_316c901042: T,
     pub k_321604639a: T,
     pub k_326402e2c8: T,
@@ -710,6 +841,7 @@ pub struct Prepared<T> {
     pub k_33c535b19d: T,
     pub k_33fc703f67: T,
     pub k_34a5f8cbaf: T,
+    pub k_34cfeafecf: T,
     pub k_34f87544f2: T,
     pub k_34f87644f2: T,
     pub k_355f809c06: T,
@@ -720,6 +852,7 @@ pub struct Prepared<T> {
     pub k_3755c00b4b: T,
     pub k_37f89fb430: T,
     pub k_3842eb3abf: T,
+    pub k_3845161cbf: T,
     pub k_3847a33c15: T,
     pub k_38ba9a9c8d: T,
     pub k_38cb5ab00b: T,
@@ -727,6 +860,7 @@ pub struct Prepared<T> {
     pub k_3a07797809: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
+    pub k_3a3f893f54: T,
     pub k_3a840a77ef: T,
     pub k_3a968516d6: T,
     pub k_3ac37454b5: T,
@@ -744,17 +878,21 @@ pub struct Prepared<T> {
     pub k_3dfb670e81: T,
     pub k_3e0e0c473f: T,
     pub k_3e4a3d2f16: T,
+    pub k_3f8d3f1cc2: T,
     pub k_3feb833930: T,
     pub k_405637bce0: T,
     pub k_405638bce0: T,
     pub k_405639035a: T,
     pub k_40b5724bae: T,
+    pub k_40bd7814d1: T,
     pub k_4105c76987: T,
     pub k_4105c86987: T,
     pub k_4105c96987: T,
     pub k_4105ca6987: T,
     pub k_410c79d6b7: T,
+    pub k_410e6e735c: T,
     pub k_417477c9ff: T,
+    pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
     pub k_438f04148a: T,
     pub k_4439aaec7f: T,
@@ -781,6 +919,7 @@ pub struct Prepared<T> {
     pub k_4ca08718d7: T,
     pub k_4d46bb49b8: T,
     pub k_4d5e9f9afa: T,
+    pub k_4df8850817: T,
     pub k_4e2c087ea4: T,
     pub k_4eb3e12fe7: T,
     pub k_4eb3e22fe7: T,
@@ -799,6 +938,7 @@ pub struct Prepared<T> {
     pub k_527959376f: T,
     pub k_52795a376f: T,
     pub k_52795b376f: T,
+    pub k_53af721c0f: T,
     pub k_53cfebd969: T,
     pub k_53dd9977fd: T,
     pub k_546c5f8baa: T,
@@ -819,9 +959,11 @@ pub struct Prepared<T> {
     pub k_58bf854d3f: T,
     pub k_5942265275: T,
     pub k_5a4bbc55ba: T,
+    pub k_5a4caae0f8: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
     pub k_5bca342ef8: T,
+    pub k_5c111de8e9: T,
     pub k_5c50629770: T,
     pub k_5c6da16916: T,
     pub k_5c6da26916: T,
@@ -831,6 +973,11 @@ pub struct Prepared<T> {
     pub k_5c9cd18ec3: T,
     pub k_5c9cd28ec3: T,
     pub k_5cd3f6998c: T,
+    pub k_5d4218d49e: T,
+    pub k_5d421bd49e: T,
+    pub k_5d421cd49e: T,
+    pub k_5d421dd49e: T,
+    pub k_5d421ed49e: T,
     pub k_5e528aa0e1: T,
     pub k_5e528ba0e1: T,
     pub k_5e656c378b: T,
@@ -838,6 +985,7 @@ pub struct Prepared<T> {
     pub k_5edd6c1434: T,
     pub k_5eee3e453d: T,
     pub k_5f2274b1b5: T,
+    pub k_5f4aa876e5: T,
     pub k_5f8ecbbe60: T,
     pub k_5f955aeb1f: T,
     pub k_5fc98cb69c: T,
@@ -861,31 +1009,46 @@ pub struct Prepared<T> {
     pub k_6343686146: T,
     pub k_6359dcd9f7: T,
     pub k_63a6059774: T,
+    pub k_63e509ca0c: T,
     pub k_63fd01cd5e: T,
     pub k_6412ce6dc0: T,
     pub k_6431512996: T,
     pub k_644571e96b: T,
     pub k_6472e3e397: T,
     pub k_64bf1f8d5f: T,
+    pub k_64ded10da2: T,
+    pub k_64ded20da2: T,
+    pub k_64ded30da2: T,
+    pub k_64ded40da2: T,
+    pub k_64ded50da2: T,
     pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_6640df3c58: T,
     pub k_672b28d3ba: T,
+    pub k_6736d69731: T,
+    pub k_6736d79731: T,
+    pub k_6736d89731: T,
+    pub k_6736d99731: T,
+    pub k_6736da9731: T,
     pub k_67cc5bc4e6: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
     pub k_691422cc40: T,
     pub k_692fda2696: T,
     pub k_69ac69f511: T,
+    pub k_6a5c34ec19: T,
     pub k_6ad6239f71: T,
     pub k_6ad68f5eb8: T,
+    pub k_6b01cee5fc: T,
     pub k_6ba29d0cb2: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
     pub k_6dd3d8ea30: T,
     pub k_6e5434977a: T,
     pub k_6e6828019d: T,
+    pub k_6edd484365: T,
+    pub k_6edd494365: T,
     pub k_6ee3ae054d: T,
     pub k_6fa6e0a04a: T,
     pub k_6fa6e2a04a: T,
@@ -900,6 +1063,11 @@ pub struct Prepared<T> {
     pub k_70e65bedaa: T,
     pub k_70e65cedaa: T,
     pub k_70e65eedaa: T,
+    pub k_71d458f691: T,
+    pub k_71d459f691: T,
+    pub k_71d45af691: T,
+    pub k_71d45bf691: T,
+    pub k_71d45ef691: T,
     pub k_7209ef9df8: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
@@ -916,11 +1084,17 @@ pub struct Prepared<T> {
     pub k_766bd86bab: T,
     pub k_768357977f: T,
     pub k_777bc063f0: T,
+    pub k_779b6e5cf6: T,
+    pub k_779b725cf6: T,
+    pub k_779b735cf6: T,
+    pub k_779b745cf6: T,
+    pub k_779b755cf6: T,
     pub k_77da37cabe: T,
     pub k_7866e00eda: T,
     pub k_786c50beee: T,
     pub k_786c51beee: T,
     pub k_786c52beee: T,
+    pub k_78ec0ac5dd: T,
     pub k_7942dfe173: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
@@ -942,6 +1116,9 @@ pub struct Prepared<T> {
     pub k_7bfce908ee: T,
     pub k_7ceb284ab0: T,
     pub k_7d3446143a: T,
+    pub k_7d36761c3b: T,
+    pub k_7d36771c3b: T,
+    pub k_7d36791c3b: T,
     pub k_7dc07bec8d: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
@@ -975,10 +1152,21 @@ pub struct Prepared<T> {
     pub k_8954e53031: T,
     pub k_8a086c1cdd: T,
     pub k_8a0ec0f2de: T,
+    pub k_8a3ed26f2b: T,
+    pub k_8a3ed36f2b: T,
+    pub k_8a3ed46f2b: T,
+    pub k_8a3ed56f2b: T,
+    pub k_8a3ed96f2b: T,
+    pub k_8ad85435e5: T,
     pub k_8b0c54fb19: T,
     pub k_8b270c08f0: T,
     pub k_8b29212920: T,
     pub k_8b82cda309: T,
+    pub k_8c156f7270: T,
+    pub k_8c15717270: T,
+    pub k_8c15727270: T,
+    pub k_8c15737270: T,
+    pub k_8c15747270: T,
     pub k_8d0f61948f: T,
     pub k_8d16021c6e: T,
     pub k_8d16031c6e: T,
@@ -996,10 +1184,20 @@ pub struct Prepared<T> {
     pub k_9178336308: T,
     pub k_91fa786ebe: T,
     pub k_9250be7cb2: T,
+    pub k_927f9ad8d6: T,
+    pub k_927f9bd8d6: T,
+    pub k_927f9cd8d6: T,
+    pub k_927f9dd8d6: T,
+    pub k_927f9ed8d6: T,
     pub k_92d84f8ed5: T,
     pub k_93404d821e: T,
     pub k_94d1ee38ce: T,
     pub k_96c8eb6803: T,
+    pub k_974465025b: T,
+    pub k_974468025b: T,
+    pub k_974469025b: T,
+    pub k_97446a025b: T,
+    pub k_97446b025b: T,
     pub k_97b6c4659d: T,
     pub k_982b201843: T,
     pub k_986fdf9086: T,
@@ -1012,6 +1210,7 @@ pub struct Prepared<T> {
     pub k_9c19b21ce8: T,
     pub k_9c388e3345: T,
     pub k_9c58f905ed: T,
+    pub k_9ce1d18d55: T,
     pub k_9d176a6d32: T,
     pub k_9d9bfb1304: T,
     pub k_9dbdb42fcd: T,
@@ -1030,7 +1229,13 @@ pub struct Prepared<T> {
     pub k_a212e0f8bd: T,
     pub k_a212e1f8bd: T,
     pub k_a3615b1cec: T,
+    pub k_a3e79c6b13: T,
+    pub k_a3e79d6b13: T,
+    pub k_a3e79e6b13: T,
+    pub k_a3e79f6b13: T,
+    pub k_a3e7a06b13: T,
     pub k_a54c2fa192: T,
+    pub k_a57a481143: T,
     pub k_a5bd8cfee0: T,
     pub k_a5bd8dfee0: T,
     pub k_a5d7030855: T,
@@ -1048,9 +1253,25 @@ pub struct Prepared<T> {
     pub k_a902aa8b71: T,
     pub k_a911be875a: T,
     pub k_a9b3481820: T,
+    pub k_a9f52c44fc: T,
+    pub k_a9f52d44fc: T,
+    pub k_a9f52e44fc: T,
+    pub k_a9f52f44fc: T,
+    pub k_a9f53044fc: T,
     pub k_aaa446a6c6: T,
     pub k_aac76134ae: T,
     pub k_ab790062cf: T,
+    pub k_ab7b9d0d1c: T,
+    pub k_ab7b9e0d1c: T,
+    pub k_ab7b9f0d1c: T,
+    pub k_ab7ba00d1c: T,
+    pub k_ab7ba30d1c: T,
+    pub k_ac44f88863: T,
+    pub k_ac44fa8863: T,
+    pub k_ac44fb8863: T,
+    pub k_ac44fc8863: T,
+    pub k_ac44fd8863: T,
+    pub k_ac9e9a7777: T,
     pub k_ad58bc26e6: T,
     pub k_ada1397558: T,
     pub k_ada13d7558: T,
@@ -1058,6 +1279,11 @@ pub struct Prepared<T> {
     pub k_ada13f7558: T,
     pub k_ada1407558: T,
     pub k_adc7eaeda4: T,
+    pub k_addcb2737e: T,
+    pub k_addcb6737e: T,
+    pub k_addcb7737e: T,
+    pub k_addcb8737e: T,
+    pub k_addcb9737e: T,
     pub k_ae0f881cf2: T,
     pub k_af4e0f59bf: T,
     pub k_af9bba298e: T,
@@ -1080,6 +1306,10 @@ pub struct Prepared<T> {
     pub k_b296a2bc2b: T,
     pub k_b2a0e46813: T,
     pub k_b3bb02e25b: T,
+    pub k_b411666d12: T,
+    pub k_b411676d12: T,
+    pub k_b411686d12: T,
+    pub k_b411696d12: T,
     pub k_b595ee8531: T,
     pub k_b62effc402: T,
     pub k_b659068b42: T,
@@ -1093,6 +1323,11 @@ pub struct Prepared<T> {
     pub k_b9f6876817: T,
     pub k_b9fcaba7ae: T,
     pub k_ba010f12ee: T,
+    pub k_ba53c7b857: T,
+    pub k_ba53c8b857: T,
+    pub k_ba53c9b857: T,
+    pub k_ba53cab857: T,
+    pub k_ba53cbb857: T,
     pub k_ba6ae28fd5: T,
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
@@ -1104,9 +1339,16 @@ pub struct Prepared<T> {
     pub k_bd49000970: T,
     pub k_bd7c6b83ee: T,
     pub k_bd7c6c83ee: T,
+    pub k_be9c746199: T,
     pub k_bf3ecbe881: T,
+    pub k_bf4b77373c: T,
+    pub k_bf4b7b373c: T,
+    pub k_bf4b7c373c: T,
+    pub k_bf4b7d373c: T,
+    pub k_bf4b7e373c: T,
     pub k_bf661a5b37: T,
     pub k_bf847ed633: T,
+    pub k_bf96d479d8: T,
     pub k_c034d3d712: T,
     pub k_c037323efd: T,
     pub k_c037353efd: T,
@@ -1141,33 +1383,50 @@ pub struct Prepared<T> {
     pub k_c5eded556f: T,
     pub k_c6c25611f1: T,
     pub k_c7085b9f76: T,
+    pub k_c7d0be12b8: T,
     pub k_c82d272b65: T,
     pub k_c836fb3f44: T,
     pub k_c864c5bdd1: T,
     pub k_c90248a739: T,
     pub k_c96edd14e0: T,
+    pub k_ca48a0bf4f: T,
     pub k_cabe07458a: T,
     pub k_cacf943c23: T,
     pub k_cb77e50c3a: T,
     pub k_ce14e2a217: T,
     pub k_ceb4c6688d: T,
+    pub k_cf33f712bc: T,
+    pub k_cf6b891729: T,
+    pub k_cf6b8b1729: T,
+    pub k_cf6b8c1729: T,
     pub k_d00d2f0ca9: T,
     pub k_d00d330ca9: T,
     pub k_d00d340ca9: T,
     pub k_d00d350ca9: T,
     pub k_d00d360ca9: T,
     pub k_d177ea5734: T,
+    pub k_d26a3ef2e6: T,
+    pub k_d26a41f2e6: T,
+    pub k_d26a42f2e6: T,
+    pub k_d26a43f2e6: T,
+    pub k_d26a44f2e6: T,
     pub k_d2b46863a7: T,
     pub k_d2cfab1501: T,
+    pub k_d368dca297: T,
     pub k_d3be0ba73f: T,
     pub k_d4a8e848be: T,
     pub k_d4ba4f1c86: T,
+    pub k_d5fd27f1af: T,
     pub k_d6c3e8bdf7: T,
     pub k_d7f8bc430e: T,
     pub k_d7f8bd430e: T,
+    pub k_d7f8c459d9: T,
+    pub k_d7f8c659d9: T,
+    pub k_d7f8c759d9: T,
     pub k_d8b05b021c: T,
     pub k_d92ee356d7: T,
     pub k_d9b1bc8802: T,
+    pub k_d9e22412c2: T,
     pub k_da683f172b: T,
     pub k_da6840172b: T,
     pub k_da6841172b: T,
@@ -1184,9 +1443,13 @@ pub struct Prepared<T> {
     pub k_ddbcb90f58: T,
     pub k_ddf00a1cb8: T,
     pub k_de33f100e9: T,
+    pub k_e12a4d12c6: T,
     pub k_e20d30558a: T,
     pub k_e20ee655a0: T,
     pub k_e21cca2f87: T,
+    pub k_e296ea8867: T,
+    pub k_e296eb8867: T,
+    pub k_e296ed8867: T,
     pub k_e2c7ca14ee: T,
     pub k_e3652a825a: T,
     pub k_e3d160843c: T,
@@ -1203,6 +1466,8 @@ pub struct Prepared<T> {
     pub k_e62889e57c: T,
     pub k_e68edf2d01: T,
     pub k_e6de8be0db: T,
+    pub k_e79fb363f2: T,
+    pub k_e79fb463f2: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_e7c4ddfc1e: T,
@@ -1216,9 +1481,12 @@ pub struct Prepared<T> {
     pub k_eac820c486: T,
     pub k_eb01aa29f1: T,
     pub k_eb020348e3: T,
+    pub k_eb509e625d: T,
     pub k_eb592f952c: T,
+    pub k_eb69de3ec0: T,
     pub k_eb9bc41a2a: T,
     pub k_ec3b1cb028: T,
+    pub k_ec72a3a865: T,
     pub k_ed0984a74e: T,
     pub k_ed75f914f5: T,
     pub k_ee9cc9f8be: T,
@@ -1232,21 +1500,41 @@ pub struct Prepared<T> {
     pub k_ef839886a3: T,
     pub k_ef96fb666f: T,
     pub k_f1045cd3b7: T,
+    pub k_f12d6d8d91: T,
+    pub k_f12d6e8d91: T,
+    pub k_f12d6f8d91: T,
+    pub k_f12d708d91: T,
+    pub k_f12d728d91: T,
     pub k_f189ff523c: T,
+    pub k_f1ab2ce7c8: T,
+    pub k_f1ab2de7c8: T,
+    pub k_f1ab2ee7c8: T,
+    pub k_f1ab2fe7c8: T,
+    pub k_f1ab30e7c8: T,
     pub k_f21c74fcf0: T,
     pub k_f233639235: T,
+    pub k_f298cb6260: T,
+    pub k_f2b1eb3ec4: T,
+    pub k_f2bb614b2d: T,
     pub k_f2f5f13cc1: T,
     pub k_f39fd44b6d: T,
     pub k_f3b11d9553: T,
     pub k_f3d16ec568: T,
+    pub k_f3d5bca868: T,
     pub k_f41070ea3a: T,
     pub k_f489a7fecd: T,
     pub k_f4cb9c14f8: T,
     pub k_f4de0ae233: T,
+    pub k_f4f0ad158e: T,
     pub k_f560e78276: T,
     pub k_f63ef1569b: T,
     pub k_f6414e2361: T,
+    pub k_f65622323c: T,
+    pub k_f65623323c: T,
+    pub k_f65624323c: T,
+    pub k_f65625323c: T,
     pub k_f65d1a7d03: T,
+    pub k_f697b3ee5e: T,
     pub k_f7c61e6674: T,
     pub k_f823950da3: T,
     pub k_f880e6d98b: T,
@@ -1256,12 +1544,16 @@ pub struct Prepared<T> {
     pub k_f99daf8d7b: T,
     pub k_f9c7cabaa5: T,
     pub k_f9d9faa03c: T,
+    pub k_f9e0f46264: T,
     pub k_f9f299db69: T,
+    pub k_fa15243ec8: T,
+    pub k_fa1e7a4b31: T,
     pub k_fa2a62c523: T,
     pub k_fa2a63c523: T,
     pub k_fa2a64c523: T,
     pub k_fa2a65c523: T,
     pub k_fa2a67c523: T,
+    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fadac9146f: T,
     pub k_fadaca146f: T,
@@ -1270,6 +1562,12 @@ pub struct Prepared<T> {
     pub k_fbef89d92a: T,
     pub k_fd2d014617: T,
     pub k_fdb3eb3897: T,
+    pub k_fe83e9a86f: T,
+    pub k_fe87119fed: T,
+    pub k_fe87129fed: T,
+    pub k_fe87139fed: T,
+    pub k_fe87149fed: T,
+    pub k_fe87189fed: T,
     pub k_ff99cde23a: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
@@ -1280,7 +1578,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 745)
+        write!(f, "Prepared {{ {} values }}", 964)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1297,22 +1595,23 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[8];
         let ramp_modulus = p[9];
         let ramp_area_moment = p[10];
-        let elevation_deg = p[11];
-        let pivot_x = p[12];
-        let pivot_z = p[13];
-        let turret_x = p[14];
-        let turret_z = p[15];
-        let carriage_z = p[16];
-        let support_a = p[17];
-        let support_d = p[18];
-        let cm_height = p[19];
-        let ramp_support = p[20];
-        let ramp_length = p[21];
-        let chassis_pitch_inertia = p[22];
-        let ground_damping = p[23];
-        let girder_damping = p[24];
-        let ramp_damping = p[25];
-        let riding_mass = p[26];
+        let ramp_section_modulus = p[11];
+        let elevation_deg = p[12];
+        let pivot_x = p[13];
+        let pivot_z = p[14];
+        let turret_x = p[15];
+        let turret_z = p[16];
+        let carriage_z = p[17];
+        let support_a = p[18];
+        let support_d = p[19];
+        let cm_height = p[20];
+        let ramp_support = p[21];
+        let ramp_length = p[22];
+        let chassis_pitch_inertia = p[23];
+        let ground_damping = p[24];
+        let girder_damping = p[25];
+        let ramp_damping = p[26];
+        let riding_mass = p[27];
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
         let h_77c8e3be9f = ramp_support * ramp_support;
@@ -1374,30 +1673,15 @@ impl<T: Real> Prepared<T> {
         let h_996522c31c = h_1307ec44ec * h_adf94cd3c4;
         let h_906f4879ce = T::c(-0.004761904761904762) * h_996522c31c;
         let k_039788ec1d = h_906f4879ce;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_8b5f65e0dc = T::c(6.0) * h_812ea82cd7 * h_da8628fa83 * h_f8cff2ec95;
+        let h_6fa570b832 = ramp_area_moment * ramp_damping;
         let h_139461169d = T::c(-2.0) * ramp_length;
         let h_e50bf6c17f = h_139461169d * ramp_support;
         let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
         let h_f31b3b32e6 = h_78c65c81b0.recip();
-        let h_03ea1e5e66 = T::c(-4.0) * h_9ffefc4aa0 * h_f31b3b32e6;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
+        let h_2b169a69f9 = h_6fa570b832 * h_f31b3b32e6;
+        let h_019196a7f4 = T::c(-4.0) * h_2b169a69f9 * h_9ffefc4aa0;
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_3d4163b9a1 = -(ramp_support);
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
@@ -1407,30 +1691,52 @@ impl<T: Real> Prepared<T> {
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_281b63f7e0 = T::c(6.0) * h_a82e457895 * h_c538eca1d5;
+        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
+        let h_04ea8aacea = h_8cf0c3a677 * h_bc73c02096;
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_665e193eb7 = h_04ea8aacea * h_50ff316469 * ramp_damping;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_67bba4a815 = T::c(-12.0) * h_42362561ea;
-        let h_56d85fa464 = h_281b63f7e0 + h_67bba4a815;
-        let h_5a7b2e1e31 = h_56d85fa464 * ramp_support;
-        let h_5ac585a960 = h_03ea1e5e66 + h_5a7b2e1e31;
-        let h_cc32feb317 = h_5ac585a960 * h_f8cff2ec95;
-        let h_4d08df842e = h_8b5f65e0dc + h_cc32feb317;
-        let k_03aef29aff = h_4d08df842e;
+        let h_a49b7392de = T::c(-12.0) * h_6fa570b832;
+        let h_b5d0cf9a11 = h_42362561ea * h_a49b7392de;
+        let h_2f6fd7d5d2 = h_665e193eb7 + h_b5d0cf9a11;
+        let h_bbb29cffa1 = h_2f6fd7d5d2 * ramp_support;
+        let h_2eeec2a87b = h_019196a7f4 + h_bbb29cffa1;
+        let h_2ca54c9da7 = h_2eeec2a87b * ramp_modulus;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_cf98349ab1 = T::c(6.0) * h_c0a22ca4b2;
+        let h_3fbd448662 = h_3bd3b66b4b * h_b4a3bca409 * h_cf98349ab1;
+        let h_05a452bd6a = h_2ca54c9da7 + h_3fbd448662;
+        let k_03aef29aff = h_05a452bd6a;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
         let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_4251014416 = h_8cd3e604d2 + h_e0a3ef142e;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_4df5e9d7e1 = h_4251014416 + h_64a3138809 + h_8cf89c6b89;
-        let k_03cd25e58a = h_4df5e9d7e1;
+        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
+        let h_65b2b13107 = h_8cd3e604d2 + h_e6fef619ed;
+        let h_c4de1357eb = h_56b66b8d62 + h_65b2b13107;
+        let h_266a7307c7 = h_64a3138809 + h_c4de1357eb;
+        let k_03cd25e58a = h_266a7307c7;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
@@ -1440,6 +1746,27 @@ impl<T: Real> Prepared<T> {
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_e06828c376 = h_5043f15532 * pivot_z;
         let k_046fb40702 = h_e06828c376;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
+        let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_6c8c1adc3f = h_d16e7331ff * ramp_area_moment;
+        let h_646b27687c = h_445ac66ced * h_6c8c1adc3f;
+        let h_8fcc55373d = T::c(-12.0) * h_646b27687c;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_919cbba54a = h_a862679693.recip();
+        let h_469b1f611c = T::c(12.0) * h_919cbba54a;
+        let h_931d8560da = h_445ac66ced * h_8cf0c3a677;
+        let h_9699b95dd8 = h_469b1f611c * h_931d8560da;
+        let h_7835e8cb5a = h_8fcc55373d + h_9699b95dd8;
+        let h_699b8c376d = h_7835e8cb5a * ramp_support;
+        let h_d50a008825 = h_05fe1f9b6b + h_699b8c376d;
+        let h_f8d5d9f2c1 = h_d50a008825 * ramp_modulus;
+        let k_04c2d13ece = h_f8d5d9f2c1;
+        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
+        let h_4604118f2b = h_312d9added * h_d16e7331ff;
+        let k_04cca74b37 = h_4604118f2b;
         let h_17e1e99b4e = h_b65a71107e.recip();
         let h_b2fb01256c = h_17e1e99b4e * ramp_length;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
@@ -1456,6 +1783,43 @@ impl<T: Real> Prepared<T> {
         let h_ddcf003309 = h_870fd99aa3 + h_d34c9e9b7f;
         let h_983ed03e4d = T::c(-0.08333333333333333) * h_ddcf003309;
         let k_05b4efa34a = h_983ed03e4d;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
+        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
+        let k_06bd8b5fa6 = h_3b3ceb8181;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
+        let h_0d2f5495d5 = T::c(3.0) * h_2b062210a1;
+        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
+        let h_c9373771e9 = h_0d2f5495d5 + h_3261eb91fd;
+        let h_3463e653f3 = h_c9373771e9 * h_d16e7331ff;
+        let k_06bd8e5fa6 = h_3463e653f3;
+        let h_489487a9e7 = h_a862679693 * ramp_length;
+        let h_50af629c46 = h_489487a9e7.recip();
+        let h_92ee9dbe6c = -(h_50af629c46);
+        let h_8efe8e27ce = T::c(3.0) * h_43138696bd;
+        let h_24f7dc3969 = h_8efe8e27ce * h_c0a22ca4b2;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
+        let h_6de98724e1 = T::c(2.0) * ramp_length;
+        let h_312fd29dc6 = h_34945d8a3a * h_6de98724e1;
+        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
+        let h_50995b1af5 = T::c(-9.0) * h_edcf68b115;
+        let h_65cd47ecb1 = h_312fd29dc6 + h_50995b1af5;
+        let h_c2b4b39e09 = h_65cd47ecb1 * ramp_length;
+        let h_a8ca81cb9b = h_24f7dc3969 + h_c2b4b39e09;
+        let h_92d81bfe45 = h_92ee9dbe6c * h_a8ca81cb9b;
+        let k_06bd8f5fa6 = h_92d81bfe45;
+        let h_7c48009786 = T::c(2.0) * h_2b062210a1;
+        let h_355d873e4c = h_1fe61274c2 + h_7c48009786;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_17e9f43409 = h_355d873e4c * h_c2258727ec;
+        let k_06bd905fa6 = h_17e9f43409;
+        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
+        let k_06bd915fa6 = h_40547a3567;
         let k_06c38d7605 = h_ea1fb527ac;
         let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
         let h_b43adb2ff6 = T::c(10.0) * h_5259e7fcd5;
@@ -1468,17 +1832,17 @@ impl<T: Real> Prepared<T> {
         let h_63120963a0 = h_41dd8d5c20 * h_66c818c177;
         let h_ef14e24f19 = T::c(0.016666666666666666) * h_63120963a0;
         let k_06f02362a2 = h_ef14e24f19;
-        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
-        let h_16bb0c2146 = h_0c189f0464.recip();
-        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
-        let h_a09ea164a6 = T::c(2.0) * ramp_support;
-        let h_0398dacfca = h_a09ea164a6 * h_f8cff2ec95;
+        let h_ccbd12e321 = ramp_damping * ramp_support;
+        let h_4383878e20 = h_ccbd12e321 * h_e48946fd32;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
-        let h_61a8278de5 = h_0398dacfca + h_5a70fe5dde;
-        let h_6a292f59dd = h_3133b7405f * h_61a8278de5;
-        let h_08a761dc69 = T::c(-2.0) * h_6a292f59dd;
-        let k_07bb5ce23e = h_08a761dc69;
+        let h_a5f96fc9c3 = h_4383878e20 + h_5a70fe5dde;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
+        let h_16bb0c2146 = h_0c189f0464.recip();
+        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
+        let h_83616769d8 = h_a5f96fc9c3 * h_faf0ccf8c8;
+        let k_07bb5ce23e = h_83616769d8;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
@@ -1499,7 +1863,6 @@ impl<T: Real> Prepared<T> {
         let h_9759d2ac17 = T::c(0.0015873015873015873) * h_1fee1cc90a;
         let h_c9b0839239 = h_72bac3945d + h_9759d2ac17;
         let k_08a5aa658d = h_c9b0839239;
-        let h_fed14a3e65 = -(ground_stiffness);
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
@@ -1508,14 +1871,62 @@ impl<T: Real> Prepared<T> {
         let h_02dd399c89 = h_72bac3945d + h_8cf561d8f9;
         let k_0a45f4991f = h_02dd399c89;
         let k_0a743eb88c = support_d;
+        let k_0aaae8fcf8 = h_3b3ceb8181;
+        let h_6343f65395 = T::c(-36.0) * h_edcf68b115;
+        let h_ca9831e4d2 = T::c(14.0) * h_2b062210a1;
+        let h_dc472296f5 = h_3261eb91fd + h_ca9831e4d2;
+        let h_b9bfb96eea = h_dc472296f5 * ramp_length;
+        let h_94563eec6e = h_6343f65395 + h_b9bfb96eea;
+        let h_8be1a2e9fc = h_94563eec6e * ramp_length;
+        let h_22a28d3b94 = h_43138696bd * h_c0a22ca4b2;
+        let h_bc836fe19e = T::c(24.0) * h_22a28d3b94;
+        let h_dba2795456 = h_8be1a2e9fc + h_bc836fe19e;
+        let h_e62adfdcff = T::c(2.0) * h_50af629c46;
+        let h_46f638c80f = h_dba2795456 * h_e62adfdcff;
+        let k_0aaaecfcf8 = h_46f638c80f;
+        let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
+        let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
+        let h_3c132b9cde = T::c(-6.0) * ramp_support;
+        let h_583e585210 = h_3c132b9cde * h_c0a22ca4b2;
+        let h_2aea7c12d2 = h_1fe61274c2 + h_583e585210;
+        let h_f790dd6a49 = h_2aea7c12d2 * ramp_length;
+        let h_c6f6414145 = h_d982cc0f52 + h_f790dd6a49;
+        let h_8f7bfbd3f7 = h_919cbba54a * h_c6f6414145;
+        let h_0557ad8d1b = T::c(2.0) * h_8f7bfbd3f7;
+        let k_0aaaedfcf8 = h_0557ad8d1b;
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
+        let h_f344f2064c = h_3261eb91fd + h_7c48009786;
+        let h_8db88c7075 = h_446a32e2b9 * h_f344f2064c;
+        let k_0aaaeefcf8 = h_8db88c7075;
+        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
+        let h_743bc58505 = h_2d571e0cfe * h_50ff316469;
+        let k_0aaaeffcf8 = h_743bc58505;
+        let h_14921cd0ea = T::c(28.0) * h_646b27687c;
+        let h_a070bea19e = T::c(48.0) * h_50af629c46;
+        let h_10ae43212b = h_931d8560da * h_a070bea19e;
+        let h_33c8a6ebe2 = h_919cbba54a * ramp_area_moment;
+        let h_55a5ffbcf1 = T::c(-72.0) * h_33c8a6ebe2;
+        let h_12fcf2e986 = h_445ac66ced * h_55a5ffbcf1;
+        let h_1d231dd073 = h_10ae43212b + h_12fcf2e986;
+        let h_bda8c9975a = h_1d231dd073 * ramp_support;
+        let h_4f6beace8a = h_14921cd0ea + h_bda8c9975a;
+        let h_2cafd6e902 = h_4f6beace8a * ramp_support;
+        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
+        let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
+        let h_d7aa5de3c4 = h_2cafd6e902 + h_8d30b63473;
+        let h_5a2af088e2 = h_d7aa5de3c4 * ramp_modulus;
+        let k_0c0afa3ed2 = h_5a2af088e2;
         let h_1f16b2fed8 = T::c(4.0) * h_9ffefc4aa0;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_897236d9a4 = h_1f16b2fed8 * h_8848f41800 * h_f8cff2ec95;
         let k_0c0f4a8fa2 = h_897236d9a4;
+        let h_e739a54e3f = h_312d9added * h_da8628fa83;
+        let k_0c14d04b3b = h_e739a54e3f;
         let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
         let h_e295471e08 = T::c(3.0) * gravity;
@@ -1524,6 +1935,39 @@ impl<T: Real> Prepared<T> {
         let h_213c026d14 = T::c(-0.16666666666666666) * h_b2fb01256c * h_b89a811aad;
         let k_0c1768a99f = h_213c026d14;
         let k_0c7d854371 = h_ef14e24f19;
+        let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
+        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
+        let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
+        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
+        let h_fe9ec3fe21 = h_1d74382263 * h_6e7ee1f299;
+        let k_0c8f3663a8 = h_fe9ec3fe21;
+        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
+        let h_ba6c38f373 = T::c(-11.0) * h_1fe61274c2;
+        let h_e5d3da12bf = h_2b062210a1 + h_ba6c38f373;
+        let h_75002679b5 = h_9c6b370bd3 * h_e5d3da12bf;
+        let k_0c8f3763a8 = h_75002679b5;
+        let h_0728bc6308 = T::c(36.0) * h_edcf68b115;
+        let h_e20fb266e0 = T::c(-29.0) * h_1fe61274c2;
+        let h_eaf0a5033b = T::c(-57.0) * h_2b062210a1;
+        let h_bbb135cc42 = h_e20fb266e0 + h_eaf0a5033b;
+        let h_5a5f37c121 = h_bbb135cc42 * ramp_length;
+        let h_73868c93db = h_0728bc6308 + h_5a5f37c121;
+        let h_7ed252d057 = T::c(-0.04) * h_919cbba54a;
+        let h_4fc94eaf4e = h_73868c93db * h_7ed252d057;
+        let k_0c8f3863a8 = h_4fc94eaf4e;
+        let h_682ee90216 = T::c(-27.0) * h_edcf68b115;
+        let h_845123ae30 = T::c(50.0) * h_1fe61274c2;
+        let h_fffb8d5dd7 = T::c(-154.0) * h_2b062210a1;
+        let h_7146f3aeec = h_845123ae30 + h_fffb8d5dd7;
+        let h_6c24eb52db = h_7146f3aeec * ramp_length;
+        let h_44e7745240 = h_682ee90216 + h_6c24eb52db;
+        let h_a3b05321b2 = h_44e7745240 * ramp_length;
+        let h_e0c2f40cad = T::c(81.0) * h_22a28d3b94;
+        let h_715ee1db7a = h_a3b05321b2 + h_e0c2f40cad;
+        let h_8f09a0b677 = T::c(-0.04) * h_50af629c46;
+        let h_e10364ebfd = h_715ee1db7a * h_8f09a0b677;
+        let k_0c8f3963a8 = h_e10364ebfd;
+        let k_0c8f3d63a9 = h_3b3ceb8181;
         let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
         let k_0cbdd3b132 = h_91f4fcda97;
         let h_6916684d27 = T::c(-0.016666666666666666) * h_544aa7e4c7;
@@ -1534,36 +1978,42 @@ impl<T: Real> Prepared<T> {
         let k_0cdeaa9358 = h_c6164e632f;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
-        let h_489487a9e7 = h_a862679693 * ramp_length;
-        let h_50af629c46 = h_489487a9e7.recip();
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
         let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_ca14d3dc80 = h_1fe61274c2 + h_2d151e832d;
         let h_eb4847d457 = h_ca14d3dc80 * ramp_length;
-        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
         let h_ed2d883284 = h_eb4847d457 + h_edcf68b115;
         let h_1ff7ca02e4 = h_50af629c46 * h_ed2d883284;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_0da0a1a61d = h_b69a26561a;
+        let h_d455f365d1 = h_8cf0c3a677 * h_d16e7331ff;
+        let h_4674aaace8 = T::c(-4.0) * h_3bd3b66b4b * h_d455f365d1;
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_23def9d0d9 = T::c(2.0) * h_23c00a2b54;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_7c4240c3d3 = T::c(-4.0) * h_c57cd3ecdd * h_d16e7331ff;
-        let h_f4c871bf4c = h_23def9d0d9 + h_7c4240c3d3;
-        let h_7235b87e30 = h_f4c871bf4c * h_f8cff2ec95;
-        let k_0e6262b2f7 = h_7235b87e30;
+        let h_8bff052b72 = T::c(2.0) * h_23c00a2b54 * h_6fa570b832;
+        let h_a2bdc31828 = h_4674aaace8 + h_8bff052b72;
+        let h_94bb247c52 = h_a2bdc31828 * ramp_modulus;
+        let k_0e6262b2f7 = h_94bb247c52;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
+        let k_0f088dee7d = h_42160b0de1;
+        let h_6b15be1a01 = h_50af629c46 * h_869ba62d08 * h_dba2795456;
+        let k_0f0891ee7d = h_6b15be1a01;
+        let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
+        let k_0f0892ee7d = h_d7ed7efd4d;
+        let h_755eb7042b = h_869ba62d08 * h_d16e7331ff * h_f344f2064c;
+        let k_0f0893ee7d = h_755eb7042b;
+        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
+        let k_0f0894ee7d = h_dbe7390e2b;
+        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
+        let h_89f62efe6c = -(h_6470360c92);
+        let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
+        let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
         let h_d3cc5df23c = h_77c8e3be9f * ramp_damping;
         let h_bfff1cbed3 = h_c0a22ca4b2 * h_d3cc5df23c;
-        let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
-        let h_f8243c2716 = h_5a70fe5dde + h_8cce935f8e;
-        let h_fa4eb678e9 = h_f8243c2716 * ramp_length;
-        let h_87861b4fad = h_bfff1cbed3 + h_fa4eb678e9;
-        let h_79961df079 = h_50af629c46 * h_87861b4fad;
-        let h_f372fef8b1 = T::c(2.0) * h_79961df079;
-        let k_0f111fe242 = h_f372fef8b1;
+        let h_0f7766c036 = h_3b0b8507ae + h_bfff1cbed3;
+        let h_237778446b = h_0f7766c036 * h_e62adfdcff;
+        let k_0f111fe242 = h_237778446b;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
         let h_06ce18c71f = h_6116794c7e * h_a78c525189;
@@ -1634,21 +2084,20 @@ impl<T: Real> Prepared<T> {
         let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
-        let h_2a1175d8dd = h_23c00a2b54 * h_c0a22ca4b2;
-        let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_f43f9290eb = h_2a1175d8dd * h_4474594de3;
-        let k_137c933399 = h_f43f9290eb;
-        let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
-        let h_7b93f58367 = h_0398dacfca + h_2335a33710;
+        let h_04b0929b30 = h_3bd3b66b4b * h_adf94cd3c4;
+        let h_3982b8df8e = h_04b0929b30 * h_e48946fd32;
+        let k_137c933399 = h_3982b8df8e;
         let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
-        let h_7b525aea85 = h_7b93f58367 * h_d3b07c2212;
-        let h_7206669fcd = T::c(2.0) * h_7b525aea85;
-        let k_137c943399 = h_7206669fcd;
+        let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
+        let h_d58cf51b29 = h_2335a33710 + h_4383878e20;
+        let h_e41d0932d8 = h_d3b07c2212 * h_d58cf51b29;
+        let h_7784905b48 = T::c(2.0) * h_e41d0932d8;
+        let k_137c943399 = h_7784905b48;
+        let h_4474594de3 = T::c(2.0) * ramp_damping;
         let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
-        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
-        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
-        let k_137c953399 = h_6f434fb280;
-        let k_137c963399 = h_7206669fcd;
+        let h_a140bdf107 = h_4474594de3 * h_c0a22ca4b2 * h_c1578ba6c4;
+        let k_137c953399 = h_a140bdf107;
+        let k_137c963399 = h_7784905b48;
         let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
         let h_97fe3ca776 = h_5175444006 * h_7a402b5b5c;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
@@ -1665,15 +2114,16 @@ impl<T: Real> Prepared<T> {
         let h_3e403985fa = h_0f510866f2 * h_d3b07c2212;
         let h_1b4cd688e7 = T::c(0.016666666666666666) * h_3e403985fa;
         let k_13bc58a2d2 = h_1b4cd688e7;
-        let h_cac313a8bc = T::c(2.0) * h_adce86f527;
-        let k_13c71064d3 = h_cac313a8bc;
-        let h_919cbba54a = h_a862679693.recip();
-        let h_48045c1351 = h_919cbba54a * ramp_support;
-        let h_19d6a562fd = T::c(-17.6) * h_48045c1351;
-        let h_db08e51f1f = T::c(8.8) * h_d16e7331ff;
-        let h_6b68614323 = h_19d6a562fd + h_db08e51f1f;
-        let h_02091c614e = h_6b68614323 * h_f8cff2ec95;
-        let k_142cd528b6 = h_02091c614e;
+        let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
+        let k_13c71064d3 = h_557d1a4f1d;
+        let h_ed4950e449 = h_6fa570b832 * h_d16e7331ff;
+        let h_04736fed5d = T::c(8.8) * h_ed4950e449;
+        let h_d8bd336ed0 = h_919cbba54a * ramp_damping;
+        let h_bacbf31eee = h_8cf0c3a677 * h_d8bd336ed0;
+        let h_0b3e5733bc = T::c(-17.6) * h_bacbf31eee;
+        let h_83afe67f89 = h_04736fed5d + h_0b3e5733bc;
+        let h_6458587d15 = h_83afe67f89 * ramp_modulus;
+        let k_142cd528b6 = h_6458587d15;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
         let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
@@ -1701,39 +2151,55 @@ impl<T: Real> Prepared<T> {
         let h_c207b222bf = T::c(-1.3333333333333333) * h_21e884bf55;
         let h_598315cc90 = h_54bc01456c + h_c207b222bf;
         let h_5bd2098075 = h_598315cc90 * h_9dcd04426b;
-        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
-        let h_19e74caf9d = T::c(0.16666666666666666) * h_2e533ffd02 * h_6a512a8187;
-        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
-        let h_528553b820 = T::c(-0.8) * h_6a0e839f8d * h_9dcd04426b;
-        let h_fad273b099 = h_19e74caf9d + h_528553b820;
-        let h_677d04b458 = h_fad273b099 * ramp_length;
         let h_26ff7ec6c9 = T::c(-0.2) * h_f31b3b32e6;
         let h_98b6e4c957 = T::c(1.5) * h_21e884bf55;
         let h_9874b42610 = h_26ff7ec6c9 + h_98b6e4c957;
         let h_af2a90c491 = h_9874b42610 * ramp_mass_per_length;
-        let h_8f3c6932cf = h_677d04b458 + h_af2a90c491;
-        let h_8e258c441e = h_8f3c6932cf * ramp_length;
-        let h_2dca741347 = h_5bd2098075 + h_8e258c441e;
-        let h_53ee023ca6 = h_2dca741347 * ramp_length;
+        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
+        let h_19e74caf9d = T::c(0.16666666666666666) * h_2e533ffd02 * h_6a512a8187;
+        let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
+        let h_606b6bb700 = T::c(-0.8) * h_6a512a8187 * h_740cae9db3;
+        let h_4980ba5fd2 = h_19e74caf9d + h_606b6bb700;
+        let h_d5f8867b5a = h_4980ba5fd2 * ramp_length;
+        let h_a116147a8d = h_af2a90c491 + h_d5f8867b5a;
+        let h_f9d6fc47c8 = h_a116147a8d * ramp_length;
+        let h_472edbd687 = h_5bd2098075 + h_f9d6fc47c8;
+        let h_659c399229 = h_472edbd687 * ramp_length;
         let h_91541b7bdb = T::c(-0.3333333333333333) * h_f31b3b32e6;
         let h_bd8c6be37d = T::c(0.5) * h_21e884bf55;
         let h_bef7d956f6 = h_91541b7bdb + h_bd8c6be37d;
         let h_cbe0a932f7 = h_b04482ee9e * h_bef7d956f6;
-        let h_213252ee48 = h_53ee023ca6 + h_cbe0a932f7;
-        let h_61516d0541 = h_213252ee48 * ramp_length;
+        let h_f6708aed02 = h_659c399229 + h_cbe0a932f7;
+        let h_7851a1eb91 = h_f6708aed02 * ramp_length;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
-        let h_c6dd320be9 = T::c(-0.03333333333333333) * h_5c40cb00c0 * h_6a0e839f8d
-            * h_9ffefc4aa0;
-        let h_be7438f9b5 = h_61516d0541 + h_c6dd320be9;
-        let k_15331ea9c7 = h_be7438f9b5;
+        let h_ab1c5e9c00 = T::c(-0.03333333333333333) * h_50ff316469 * h_5c40cb00c0
+            * h_c538eca1d5;
+        let h_647a5bc190 = h_7851a1eb91 + h_ab1c5e9c00;
+        let k_15331ea9c7 = h_647a5bc190;
+        let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
-        let h_ced7b55893 = T::c(3.0) * h_35043c5da3;
-        let h_fc83e45c76 = h_5bc02020d0 + h_ced7b55893;
-        let h_2ef581105c = h_c1578ba6c4 * h_fc83e45c76;
-        let h_61cce34515 = T::c(-0.016666666666666666) * h_2ef581105c;
-        let k_156e5de194 = h_61cce34515;
+        let h_e0caf4f611 = h_401103964c + h_5bc02020d0;
+        let h_2fa4c12526 = h_c1578ba6c4 * h_e0caf4f611;
+        let h_d9ea58d26c = T::c(-0.016666666666666666) * h_2fa4c12526;
+        let k_156e5de194 = h_d9ea58d26c;
+        let k_15fca30c13 = h_743bc58505;
+        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
+        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
+        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
+        let k_15fca40c13 = h_a3bacca758;
+        let h_d99a725186 = h_0d2f5495d5 + h_ea41197f75;
+        let h_3381bec3bb = -(h_d16e7331ff * h_d99a725186);
+        let k_15fca50c13 = h_3381bec3bb;
+        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
+        let h_ccd8a12173 = T::c(-7.0) * h_2b062210a1;
+        let h_d9c7163e9b = h_5a35bd2089 + h_ccd8a12173;
+        let h_4abc80cf1e = h_bb9fa26f7c * h_d9c7163e9b;
+        let h_229761c308 = h_24f7dc3969 + h_4abc80cf1e;
+        let h_4461fa195e = h_229761c308 * h_92ee9dbe6c;
+        let k_15fca60c13 = h_4461fa195e;
+        let k_15fcaa0c13 = h_3b3ceb8181;
         let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
         let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
         let h_ff2a58dab3 = h_1fee1cc90a + h_a00776857f;
@@ -1793,20 +2259,18 @@ impl<T: Real> Prepared<T> {
         let h_078da71367 = h_17e1e99b4e * h_a84415d2f9;
         let h_927bb42db7 = T::c(0.08333333333333333) * h_078da71367;
         let k_16c39d90ad = h_927bb42db7;
-        let h_55293e5d4b = h_7b93f58367 * h_919cbba54a;
-        let h_fd1613e83b = T::c(-8.8) * h_55293e5d4b;
-        let k_16fea7e816 = h_fd1613e83b;
+        let h_3a333f70c4 = h_919cbba54a * h_d58cf51b29;
+        let h_e3de50881d = T::c(-8.8) * h_3a333f70c4;
+        let k_16fea7e816 = h_e3de50881d;
         let h_60c8382c48 = T::c(-0.016666666666666666) * h_9e356df843;
         let k_198f960247 = h_60c8382c48;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_15ed1c4874 = T::c(-4.0) * h_9ce569e666;
         let k_19e2f34dbb = h_15ed1c4874;
+        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
         let h_e63f5de55d = h_17e1e99b4e * h_adf94cd3c4;
-        let h_0acae4996f = h_c0a22ca4b2 * h_e63f5de55d;
-        let h_71285a3ece = T::c(-4.0) * h_0acae4996f;
-        let k_19e2f44dbb = h_71285a3ece;
+        let h_f666656f3d = h_1266cc0bdc * h_e63f5de55d;
+        let k_19e2f44dbb = h_f666656f3d;
         let k_19e2f54dbb = h_15ed1c4874;
         let h_96151031af = T::c(-2.0) * h_29f88c6087;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
@@ -1821,15 +2285,15 @@ impl<T: Real> Prepared<T> {
         let h_8e029e45ee = h_3e85734f2d * h_c1578ba6c4;
         let h_d1359c9968 = T::c(0.002380952380952381) * h_8e029e45ee;
         let k_1a4a47a41f = h_d1359c9968;
+        let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_3e0803397d = carriage_mass * cm_height;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
-        let h_62ab13103e = gravity * h_32e5f1cb63;
-        let k_1bf6c900c3 = h_62ab13103e;
-        let h_80c0698e3f = T::c(0.03333333333333333) * h_2ef581105c;
-        let k_1cdaddf1cc = h_80c0698e3f;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
+        let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_681563ea2a = T::c(0.03333333333333333) * h_2fa4c12526;
+        let k_1cdaddf1cc = h_681563ea2a;
         let h_de6b709ca0 = T::c(0.016666666666666666) * h_2d68f0464a;
         let k_1d769e6ee9 = h_de6b709ca0;
         let h_dfa985b171 = h_129669949c * h_9dcd04426b;
@@ -1850,13 +2314,11 @@ impl<T: Real> Prepared<T> {
         let k_1e45d67dcf = h_9fd4b2ca3a;
         let h_970dcd2629 = T::c(0.08333333333333333) * h_9e356df843;
         let k_1e7a34baed = h_970dcd2629;
+        let k_1eec231cb0 = h_3b3ceb8181;
         let h_8dce2ea956 = T::c(-0.016666666666666666) * h_63120963a0;
         let k_1f941fe7ed = h_8dce2ea956;
         let h_0ca49569f6 = T::c(0.5) * h_fb99ddbe5c;
         let k_20166b1629 = h_0ca49569f6;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
         let k_203b69e24c = h_075c81b6e7;
@@ -1868,12 +2330,13 @@ impl<T: Real> Prepared<T> {
         let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let k_20e0fc7ec2 = h_9dbe4ca36b;
-        let h_32f1289c73 = T::c(0.016666666666666666) * h_2ef581105c;
-        let k_21989fa62a = h_32f1289c73;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
+        let k_20e0fc7ec2 = h_334b2f8871;
+        let h_cb5d58a22a = T::c(0.016666666666666666) * h_2fa4c12526;
+        let k_21989fa62a = h_cb5d58a22a;
         let h_8203eb11af = T::c(-0.16666666666666666) * h_40c492bd35;
         let k_21ea066c4e = h_8203eb11af;
         let h_5073cc67bf = T::c(-24.0) * h_8dbed87d34;
@@ -1888,6 +2351,7 @@ impl<T: Real> Prepared<T> {
         let k_22ee350bc8 = h_8468257392;
         let h_10d479e91b = T::c(-0.016666666666666666) * h_64aa0f8809;
         let k_230d11a24e = h_10d479e91b;
+        let k_2366015b23 = h_fed14a3e65;
         let h_4b60119cd6 = T::c(0.002380952380952381) * h_adf94cd3c4;
         let h_41163eaf75 = T::c(16.0) * h_5259e7fcd5;
         let h_8092a0f8e9 = h_41163eaf75 + h_f30ac2cb40;
@@ -1895,9 +2359,9 @@ impl<T: Real> Prepared<T> {
         let k_23def02147 = h_31412fc5f1;
         let h_782054802d = T::c(0.00021645021645021645) * h_89e370a489;
         let k_241ef6a425 = h_782054802d;
-        let k_24352e9bfc = h_f372fef8b1;
-        let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
-        let k_244e63b195 = h_e4e1dfedef;
+        let k_24352e9bfc = h_237778446b;
+        let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
+        let k_244e63b195 = h_ae038bb605;
         let k_248f64c65d = h_0ca49569f6;
         let h_80b540e694 = T::c(-14.0) * h_9dcd04426b;
         let h_9c58a096bf = h_80b540e694 + h_9b8fcf6c6a;
@@ -1932,15 +2396,98 @@ impl<T: Real> Prepared<T> {
         let h_d5a96b82ca = h_13d495b529 * h_9ffefc4aa0;
         let h_6cfff8329e = T::c(0.0015873015873015873) * h_d5a96b82ca;
         let k_2578f5947d = h_6cfff8329e;
+        let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
-        let k_25aeb28550 = h_1aba44d3f1;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
+        let k_25aeb28550 = h_875ef1f1d0;
+        let k_25fe795489 = h_3b3ceb8181;
+        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
+        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
+        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
+        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
+        let k_25fe7a5489 = h_884025fead;
+        let h_10a2681243 = T::c(11.0) * h_2b062210a1;
+        let h_64edb15cc4 = h_10a2681243 + h_3261eb91fd;
+        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
+        let h_4dc5a2d9b9 = h_64edb15cc4 * h_ae57018186;
+        let k_25fe7b5489 = h_4dc5a2d9b9;
+        let h_11b068d15e = T::c(0.04) * h_919cbba54a;
+        let h_74e3e5aeaa = T::c(84.0) * h_edcf68b115;
+        let h_635456f724 = T::c(-31.0) * h_1fe61274c2;
+        let h_e050d537ad = h_3306d3d848 * h_c0a22ca4b2;
+        let h_1f0ffc901a = h_635456f724 + h_e050d537ad;
+        let h_7ad1e40871 = h_1f0ffc901a * ramp_length;
+        let h_9862d02534 = h_74e3e5aeaa + h_7ad1e40871;
+        let h_107575d7aa = h_11b068d15e * h_9862d02534;
+        let k_25fe7c5489 = h_107575d7aa;
+        let h_58d010da12 = T::c(147.0) * h_22a28d3b94;
+        let h_04a4e1ea38 = T::c(-182.0) * h_2b062210a1;
+        let h_30221eaf5b = T::c(22.0) * h_1fe61274c2;
+        let h_0b4f38ac18 = h_04a4e1ea38 + h_30221eaf5b;
+        let h_3cd1cb6721 = h_0b4f38ac18 * ramp_length;
+        let h_f4b0f539a8 = T::c(63.0) * h_edcf68b115;
+        let h_c205676e0b = h_3cd1cb6721 + h_f4b0f539a8;
+        let h_beacc057c6 = h_c205676e0b * ramp_length;
+        let h_2748e2f833 = h_58d010da12 + h_beacc057c6;
+        let h_cd59b3b3b8 = T::c(0.04) * h_50af629c46;
+        let h_a4551d03f3 = h_2748e2f833 * h_cd59b3b3b8;
+        let k_25fe7d5489 = h_a4551d03f3;
+        let k_2633d01cb4 = h_743bc58505;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
+        let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
+        let h_eb822e9b15 = h_745438b9dc + h_84c334d106;
+        let h_367b10299c = h_eb822e9b15 * ramp_length;
+        let h_d58cd96e26 = T::c(216.0) * h_edcf68b115;
+        let h_626c224f47 = h_367b10299c + h_d58cd96e26;
+        let h_d7889acb02 = h_11b068d15e * h_626c224f47;
+        let k_2782e472b6 = h_d7889acb02;
+        let h_1dde27af0a = T::c(-891.0) * h_edcf68b115;
+        let h_78b2eff777 = T::c(190.0) * h_2b062210a1;
+        let h_f44c0c88d6 = h_30221eaf5b + h_78b2eff777;
+        let h_a884812b69 = h_f44c0c88d6 * ramp_length;
+        let h_0cc0784237 = h_1dde27af0a + h_a884812b69;
+        let h_174e074a6e = h_0cc0784237 * ramp_length;
+        let h_99f131f4d1 = T::c(729.0) * h_22a28d3b94;
+        let h_a30a5ae72e = h_174e074a6e + h_99f131f4d1;
+        let h_ae6587a047 = h_a30a5ae72e * h_cd59b3b3b8;
+        let k_2782e572b6 = h_ae6587a047;
+        let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
+        let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
+        let h_ad79642a9b = h_86e3980e17 * h_ef10ba6d03;
+        let k_2782e672b6 = h_ad79642a9b;
+        let h_b8aa779f06 = T::c(-7.0) * h_1fe61274c2;
+        let h_d328da3db7 = T::c(17.0) * h_2b062210a1;
+        let h_830c63bb9b = h_b8aa779f06 + h_d328da3db7;
+        let h_866591b85d = h_830c63bb9b * h_ae57018186;
+        let k_2782e772b6 = h_866591b85d;
+        let k_2782e972b6 = h_3b3ceb8181;
         let k_280af17eb8 = h_0ab7e72840;
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
         let k_2817f065f3 = h_0f15556330;
+        let k_282e0b39c0 = h_3b3ceb8181;
+        let k_282e0c39c0 = h_743bc58505;
+        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
+        let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
+        let h_c9f26efbce = h_ae57018186 * h_aff3865675;
+        let k_282e0d39c0 = h_c9f26efbce;
+        let h_a0abcf919d = T::c(-255.0) * h_2b062210a1;
+        let h_91fc31b079 = h_845123ae30 + h_a0abcf919d;
+        let h_bd230e0218 = h_91fc31b079 * ramp_length;
+        let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
+        let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
+        let k_282e0e39c0 = h_5e1dd3b93c;
+        let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
+        let h_815690a595 = T::c(595.0) * h_2b062210a1;
+        let h_a68c8c8fb4 = h_0013ec8c5f + h_815690a595;
+        let h_75b85aae8b = h_a68c8c8fb4 * ramp_length;
+        let h_9885da180e = T::c(-1296.0) * h_edcf68b115;
+        let h_f355f5338b = h_75b85aae8b + h_9885da180e;
+        let h_a576434c1b = h_f355f5338b * ramp_length;
+        let h_38fd1e1e6a = h_99f131f4d1 + h_a576434c1b;
+        let h_dd1afa863f = h_38fd1e1e6a * h_cd59b3b3b8;
+        let k_282e0f39c0 = h_dd1afa863f;
         let h_fcad23b52c = T::c(0.016666666666666666) * h_6a512a8187;
         let h_1f1eac6f50 = h_b04482ee9e * h_fcad23b52c;
         let h_ec3e13eb50 = T::c(0.002380952380952381) * h_1fee1cc90a;
@@ -1963,8 +2510,8 @@ impl<T: Real> Prepared<T> {
         let k_2b4633da29 = h_7d0f1c69d2;
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_2b7499a428 = h_2f100d3c52;
-        let k_2b8af19c00 = h_08a761dc69;
-        let k_2c5e9100df = h_71285a3ece;
+        let k_2b8af19c00 = h_83616769d8;
+        let k_2c5e9100df = h_f666656f3d;
         let h_81537c5c25 = T::c(-0.004761904761904762) * h_b79322cfa8;
         let k_2c9ee1100e = h_81537c5c25;
         let h_be936f369c = T::c(-10.0) * h_5c40cb00c0;
@@ -1997,12 +2544,9 @@ impl<T: Real> Prepared<T> {
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
         let k_2d003fd47b = h_b69a26561a;
-        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
-        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
-        let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
-        let h_b993f2de82 = h_919cbba54a * h_f95a41e4f7;
-        let h_f90d963617 = T::c(-4.0) * h_b993f2de82;
-        let k_2d0040d47b = h_f90d963617;
+        let h_a150d63f25 = h_919cbba54a * h_f344f2064c;
+        let h_75d5cc3795 = T::c(-4.0) * h_a150d63f25;
+        let k_2d0040d47b = h_75d5cc3795;
         let h_aabd077868 = h_37c75d0421 * h_b89a811aad;
         let k_2d5eb40432 = h_aabd077868;
         let h_6cd50b1a03 = h_1fee1cc90a * h_e295471e08;
@@ -2024,6 +2568,14 @@ impl<T: Real> Prepared<T> {
         let k_2f394b8534 = h_795bbdbf6e;
         let h_23fa3df29c = T::c(0.016666666666666666) * h_7d0bb9e9bf;
         let k_2ffbb7bc6c = h_23fa3df29c;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_4cebfd342a = h_8cf0c3a677 * h_c1c5c3a5ac;
+        let h_f2a4083a71 = T::c(-2.0) * h_ff46dbf589;
+        let h_01194aea3a = h_4cebfd342a + h_f2a4083a71;
+        let h_a34bb39d04 = h_01194aea3a * ramp_modulus;
+        let k_30fd691cbb = h_a34bb39d04;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let k_3104709fac = h_0ae4fcfdac;
         let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
         let h_8c0b0fe18c = h_28e6c66b71 * ramp_length;
@@ -2059,11 +2611,11 @@ impl<T: Real> Prepared<T> {
         let k_328873d9ea = h_e06828c376;
         let h_6a39d5d4cf = T::c(-0.002380952380952381) * h_6981567c3e * h_7079c5fc39;
         let k_329c88a56e = h_6a39d5d4cf;
-        let h_811528de3b = -(h_a82e457895);
+        let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_49ef634b61 = h_811528de3b + h_e5dce690ee;
-        let k_333bfd77eb = h_49ef634b61;
-        let k_3385f2c4b6 = h_7235b87e30;
+        let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
+        let k_333bfd77eb = h_dfefcad078;
+        let k_3385f2c4b6 = h_94bb247c52;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -2072,12 +2624,13 @@ impl<T: Real> Prepared<T> {
         let k_33c535b19d = h_eeff3ee8e5;
         let k_33fc703f67 = support_d;
         let k_34a5f8cbaf = h_06ce18c71f;
-        let h_33dc47983f = T::c(-4.0) * h_55293e5d4b;
-        let k_34f87544f2 = h_33dc47983f;
-        let h_36490e4d2e = T::c(4.0) * h_79961df079;
-        let k_34f87644f2 = h_36490e4d2e;
-        let h_ccbd12e321 = ramp_damping * ramp_support;
-        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
+        let h_ed335443d1 = T::c(-4.0) * h_3a333f70c4;
+        let k_34f87544f2 = h_ed335443d1;
+        let h_37bce37eb4 = h_0f7766c036 * h_50af629c46;
+        let h_6d25751e1f = T::c(4.0) * h_37bce37eb4;
+        let k_34f87644f2 = h_6d25751e1f;
         let h_2d3fc0a565 = T::c(-287.0) * h_6470360c92;
         let h_a619ab6bbd = T::c(143.0) * h_5a70fe5dde;
         let h_42fb075b7d = h_2d3fc0a565 + h_a619ab6bbd;
@@ -2104,6 +2657,14 @@ impl<T: Real> Prepared<T> {
         let k_37f89fb430 = h_91f4fcda97;
         let h_8a5d9741b8 = T::c(-0.16666666666666666) * h_544aa7e4c7;
         let k_3842eb3abf = h_8a5d9741b8;
+        let h_41714e7cde = T::c(2.0) * h_ff46dbf589;
+        let h_5741880bbb = h_469b1f611c * h_8cf0c3a677;
+        let h_943a74a971 = T::c(-12.0) * h_6c8c1adc3f;
+        let h_0875d40293 = h_5741880bbb + h_943a74a971;
+        let h_48c116182c = h_0875d40293 * ramp_support;
+        let h_ca15f4c999 = h_41714e7cde + h_48c116182c;
+        let h_1af4046f29 = h_ca15f4c999 * ramp_modulus;
+        let k_3845161cbf = h_1af4046f29;
         let k_3847a33c15 = h_f0ab53e620;
         let k_38ba9a9c8d = h_1b4cd688e7;
         let k_38cb5ab00b = h_1b4cd688e7;
@@ -2116,22 +2677,27 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
-        let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
-        let k_3a840a77ef = h_3fbca03b1d;
-        let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
-        let h_296b48841e = h_c538eca1d5 * ramp_support;
-        let h_bfcc2c294c = T::c(6.0) * h_296b48841e * h_adf94cd3c4;
-        let h_9f3afef344 = h_a60928d56e + h_bfcc2c294c;
-        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
-        let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
-        let h_15ba86afe5 = h_9f3afef344 + h_b341cf0263;
-        let h_19c7d8921c = h_15ba86afe5 * ramp_support;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_3a3f893f54 = h_0b606b693e;
+        let h_b425e71853 = h_50ff316469 * ramp_support;
+        let h_88368562fd = h_6a512a8187 + h_b425e71853;
+        let k_3a840a77ef = h_88368562fd;
         let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
         let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
         let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_c76ac0bcd7 = h_19c7d8921c + h_e06b65da08;
-        let h_1805b3c7ed = h_c76ac0bcd7 * h_f8cff2ec95;
-        let k_3a968516d6 = h_1805b3c7ed;
+        let h_499392303c = h_6fa570b832 * h_e06b65da08;
+        let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
+        let h_389a4ea46f = T::c(-12.0) * h_adddec3aa6;
+        let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
+        let h_0d24b9cb38 = h_389a4ea46f + h_b341cf0263;
+        let h_34b9e3bb6f = h_0d24b9cb38 * h_6fa570b832;
+        let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
+        let h_4ad5600dac = h_04ea8aacea * h_75bc08d13f;
+        let h_8b093ab97f = h_34b9e3bb6f + h_4ad5600dac;
+        let h_b701b92e48 = h_8b093ab97f * ramp_support;
+        let h_9501c18466 = h_499392303c + h_b701b92e48;
+        let h_3ffcd28844 = h_9501c18466 * ramp_modulus;
+        let k_3a968516d6 = h_3ffcd28844;
         let k_3ac37454b5 = h_de2fcb0209;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
@@ -2144,15 +2710,15 @@ impl<T: Real> Prepared<T> {
         let h_06b78677f8 = h_50af629c46 * h_63cdc96c9a;
         let h_d8aae84dbe = T::c(-0.11428571428571428) * h_06b78677f8;
         let k_3bb4c083bd = h_d8aae84dbe;
-        let h_7b60325d41 = T::c(8.8) * h_b993f2de82;
-        let k_3bb4c183bd = h_7b60325d41;
+        let h_19691a3e7a = T::c(8.8) * h_a150d63f25;
+        let k_3bb4c183bd = h_19691a3e7a;
         let h_3eb9a9e52d = T::c(-4.0) * h_1ff7ca02e4;
         let k_3bb4c283bd = h_3eb9a9e52d;
         let h_2d329873b7 = T::c(4.0) * h_9ce569e666;
         let k_3bb4c383bd = h_2d329873b7;
-        let h_f813a2e968 = h_d3b07c2212 * h_f95a41e4f7;
-        let h_84ddae4aeb = T::c(-2.0) * h_f813a2e968;
-        let k_3bb4c483bd = h_84ddae4aeb;
+        let h_d17bb5b09e = h_d3b07c2212 * h_f344f2064c;
+        let h_aff326395d = T::c(-2.0) * h_d17bb5b09e;
+        let k_3bb4c483bd = h_aff326395d;
         let h_6c9546052e = T::c(30.0) * h_4b195f6f39;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
         let h_158f952fd5 = h_278d52cc6b * h_7a402b5b5c;
@@ -2187,15 +2753,26 @@ impl<T: Real> Prepared<T> {
         let k_3dfb670e81 = h_685e7f182f;
         let h_19e480b57e = T::c(-0.016666666666666666) * h_ddcf003309;
         let k_3e0e0c473f = h_19e480b57e;
-        let h_c550b291d2 = h_50af629c46 * ramp_support;
-        let h_cfa160520b = T::c(12.0) * h_c550b291d2;
-        let h_f36032ec35 = T::c(-12.0) * h_919cbba54a;
-        let h_995e9928de = h_cfa160520b + h_f36032ec35;
-        let h_91c68aea5f = h_995e9928de * ramp_support;
-        let h_d7f6c6b370 = T::c(7.2) * h_d16e7331ff;
-        let h_5aa490c207 = h_91c68aea5f + h_d7f6c6b370;
-        let h_693697ed65 = h_5aa490c207 * h_f8cff2ec95;
-        let k_3e4a3d2f16 = h_693697ed65;
+        let h_306ccb94f7 = T::c(7.2) * h_ed4950e449;
+        let h_b7b2b59b1b = h_50af629c46 * ramp_damping;
+        let h_42a395c030 = h_8cf0c3a677 * h_b7b2b59b1b;
+        let h_07aec753fb = T::c(12.0) * h_42a395c030;
+        let h_b9a5043a6f = h_6fa570b832 * h_919cbba54a;
+        let h_bbe9fb112a = T::c(-12.0) * h_b9a5043a6f;
+        let h_f99137272c = h_07aec753fb + h_bbe9fb112a;
+        let h_313e1ee7a7 = h_f99137272c * ramp_support;
+        let h_a6ee0b8556 = h_306ccb94f7 + h_313e1ee7a7;
+        let h_9fff4c5b6b = h_a6ee0b8556 * ramp_modulus;
+        let k_3e4a3d2f16 = h_9fff4c5b6b;
+        let h_14e3cc5cff = T::c(28.0) * h_6c8c1adc3f;
+        let h_2953fc97ab = h_8cf0c3a677 * h_a070bea19e;
+        let h_1c17311c36 = h_2953fc97ab + h_55a5ffbcf1;
+        let h_c7188a5d8c = h_1c17311c36 * ramp_support;
+        let h_fb0936409a = h_14e3cc5cff + h_c7188a5d8c;
+        let h_b7ad8a815e = h_fb0936409a * ramp_support;
+        let h_7be66e1ffa = h_b7ad8a815e + h_f2a4083a71;
+        let h_4467fd7cc5 = h_7be66e1ffa * ramp_modulus;
+        let k_3f8d3f1cc2 = h_4467fd7cc5;
         let h_e061acc376 = h_5043f15532 * pivot_x;
         let k_3feb833930 = h_e061acc376;
         let h_f0b5f51835 = T::c(-0.004761904761904762) * h_c47586994b;
@@ -2206,6 +2783,7 @@ impl<T: Real> Prepared<T> {
         let k_405639035a = h_9ed02cceec;
         let h_5d74fa4ec0 = h_398b39123c * h_8092a0f8e9;
         let k_40b5724bae = h_5d74fa4ec0;
+        let k_40bd7814d1 = h_5361d08556;
         let h_f186228abb = h_1fee1cc90a + h_2ad4afc362;
         let h_520655b169 = h_f186228abb * ramp_length;
         let h_ea3a92973a = h_520655b169 + h_e63c9c4f74;
@@ -2227,10 +2805,13 @@ impl<T: Real> Prepared<T> {
         let k_4105ca6987 = h_17b0f35230;
         let h_21922de358 = T::c(0.03333333333333333) * h_1fee1cc90a;
         let k_410c79d6b7 = h_21922de358;
+        let k_410e6e735c = h_fed14a3e65;
         let h_14127810fe = T::c(0.03333333333333333) * h_544aa7e4c7;
         let k_417477c9ff = h_14127810fe;
+        let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
         let k_4439aaec7f = h_40a7e7cfca;
@@ -2248,51 +2829,53 @@ impl<T: Real> Prepared<T> {
         let h_440c648ca8 = h_1bda734516 * h_d3b07c2212;
         let h_d0a3211f74 = T::c(-4.0) * h_440c648ca8;
         let k_493dfc51d1 = h_d0a3211f74;
-        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
-        let h_7fe549dbef = h_0acae4996f * h_a2c1ecc6d4;
-        let k_493dfd51d1 = h_7fe549dbef;
+        let h_292a8bb3a8 = h_17e1e99b4e * h_75bc08d13f;
+        let h_96ab2e22b8 = h_1266cc0bdc * h_292a8bb3a8;
+        let k_493dfd51d1 = h_96ab2e22b8;
         let k_493dfe51d1 = h_d0a3211f74;
         let k_49a127ab43 = h_906f4879ce;
         let k_49eb898936 = h_213c026d14;
         let k_4a8006fdb1 = h_31412fc5f1;
-        let k_4b26189766 = h_e4e1dfedef;
-        let h_25b02d9b2f = T::c(-8.0) * h_48045c1351;
-        let h_960d6b67ad = h_25b02d9b2f + h_c1c5c3a5ac;
-        let h_65a9ab02b6 = h_960d6b67ad * h_f8cff2ec95;
-        let k_4b52294c8c = h_65a9ab02b6;
+        let k_4b26189766 = h_ae038bb605;
+        let h_7d7507904b = h_6fa570b832 * h_c1c5c3a5ac;
+        let h_ac6ebb99e0 = T::c(-8.0) * h_bacbf31eee;
+        let h_bdaf1f17e3 = h_7d7507904b + h_ac6ebb99e0;
+        let h_6451f2812e = h_bdaf1f17e3 * ramp_modulus;
+        let k_4b52294c8c = h_6451f2812e;
         let h_43ec93cddf = T::c(-0.002380952380952381) * h_d5988808a1;
         let k_4bd22302f9 = h_43ec93cddf;
         let h_3ebd0d1629 = T::c(-0.0031746031746031746) * h_d5a96b82ca;
         let k_4c35cb9b5e = h_3ebd0d1629;
         let k_4c957077f9 = h_0cddb80685;
-        let k_4ca08318d7 = h_84ddae4aeb;
-        let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
-        let k_4ca08418d7 = h_afcac5950b;
-        let k_4ca08518d7 = h_84ddae4aeb;
-        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
-        let k_4ca08618d7 = h_f73e90d628;
+        let k_4ca08318d7 = h_aff326395d;
+        let h_06cf6afc9a = h_23c00a2b54 * h_2d571e0cfe;
+        let k_4ca08418d7 = h_06cf6afc9a;
+        let k_4ca08518d7 = h_aff326395d;
+        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
+        let k_4ca08618d7 = h_e9efda2a65;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_4ca08718d7 = h_d292020d06;
-        let h_324b4253b0 = T::c(6.0) * h_5259e7fcd5;
+        let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
         let h_f7248a4e87 = h_9dcd04426b * h_ed4a788427;
         let h_370956bb49 = h_3e74a6246f + h_f7248a4e87;
         let h_c6d5e39d13 = h_370956bb49 * ramp_length;
-        let h_a2e90f1d80 = h_324b4253b0 + h_c6d5e39d13;
-        let h_384e899c1f = h_a2e90f1d80 * ramp_length;
-        let h_274298f847 = h_384e899c1f + h_ced7b55893;
-        let h_0f1e403235 = h_274298f847 * h_c1578ba6c4;
-        let h_2032e92cf2 = T::c(0.016666666666666666) * h_0f1e403235;
-        let k_4d46bb49b8 = h_2032e92cf2;
-        let h_4676314f2d = T::c(2.0) * h_f813a2e968;
-        let k_4d5e9f9afa = h_4676314f2d;
+        let h_26847afbd7 = h_919ece0dd9 + h_c6d5e39d13;
+        let h_6c27ff8a75 = h_26847afbd7 * ramp_length;
+        let h_188eb03f39 = h_401103964c + h_6c27ff8a75;
+        let h_8874a02bd8 = h_188eb03f39 * h_c1578ba6c4;
+        let h_cc82ec7dde = T::c(0.016666666666666666) * h_8874a02bd8;
+        let k_4d46bb49b8 = h_cc82ec7dde;
+        let h_794afb0764 = T::c(2.0) * h_d17bb5b09e;
+        let k_4d5e9f9afa = h_794afb0764;
+        let k_4df8850817 = h_4d007922bb;
         let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
         let k_4e2c087ea4 = h_ccbed13ec8;
         let k_4eb3e12fe7 = h_3eb9a9e52d;
-        let h_37ef50dcb4 = T::c(4.0) * h_b993f2de82;
-        let k_4eb3e22fe7 = h_37ef50dcb4;
+        let h_0eefd52f94 = T::c(4.0) * h_a150d63f25;
+        let k_4eb3e22fe7 = h_0eefd52f94;
         let k_4eb3e32fe7 = h_3eb9a9e52d;
         let k_4eb3e42fe7 = h_2d329873b7;
-        let k_4eb3e52fe7 = h_84ddae4aeb;
+        let k_4eb3e52fe7 = h_aff326395d;
         let h_c6d0f58ac6 = T::c(-0.002380952380952381) * h_0e0a93b717 * h_18d637f44e;
         let k_4f762597a4 = h_c6d0f58ac6;
         let h_57ba37e4bb = h_058b8164b2 * h_37c75d0421;
@@ -2309,22 +2892,24 @@ impl<T: Real> Prepared<T> {
         let h_7f09027512 = T::c(-0.3333333333333333) * h_41c798b6b4 * h_b2fb01256c;
         let k_50a048898c = h_7f09027512;
         let k_516b8d4273 = h_8dce2ea956;
-        let h_7eafb2fb7f = gravity * h_4251014416;
+        let h_710e70023a = gravity * h_c4de1357eb;
         let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
-        let h_50e173d250 = h_1aba44d3f1 + h_7eafb2fb7f + h_ad90fb6c23;
-        let k_5183c758dd = h_50e173d250;
-        let h_1f3b511ea5 = carriage_mass + chassis_mass;
-        let h_36cb7b4bd0 = h_15baeaf1c7 + turret_mass;
-        let h_740f732f7b = h_1f3b511ea5 + h_36cb7b4bd0;
-        let h_d2112792d6 = gravity * h_740f732f7b;
-        let h_d4cf8d8bdd = h_2d68f0464a + h_5e862e711c + h_d2112792d6;
-        let k_5183c858dd = h_d4cf8d8bdd;
+        let h_63970d3c35 = h_710e70023a + h_ad90fb6c23;
+        let k_5183c758dd = h_63970d3c35;
+        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
+        let h_9eb954c0ca = chassis_mass + riding_mass;
+        let h_ee531ca4ae = h_013dfdf834 + h_9eb954c0ca;
+        let h_2124ab7527 = h_ee531ca4ae + turret_mass;
+        let h_b0785486d2 = gravity * h_2124ab7527;
+        let h_a57a86acfd = h_2d68f0464a + h_b0785486d2;
+        let k_5183c858dd = h_a57a86acfd;
         let h_9b5e1a4152 = h_85f032b2d2 * h_a84415d2f9;
         let k_5186b7ebb5 = h_9b5e1a4152;
         let k_527958376f = h_03ab1f464a;
         let k_527959376f = h_11dac7b477;
         let k_52795a376f = h_a8863a77ea;
         let k_52795b376f = h_17b0f35230;
+        let k_53af721c0f = h_5361d08556;
         let k_53cfebd969 = h_8cf89c6b89;
         let k_53dd9977fd = h_0cddb80685;
         let k_546c5f8baa = h_6916684d27;
@@ -2338,10 +2923,10 @@ impl<T: Real> Prepared<T> {
         let k_560dafe499 = h_17b0f35230;
         let k_562922dd78 = h_ccbed13ec8;
         let k_56da3c9c18 = h_075c81b6e7;
-        let h_5e89992dd3 = T::c(2.0) * h_1ff7ca02e4;
-        let k_56f351b1b1 = h_5e89992dd3;
-        let h_ebb31d8bcf = T::c(-0.016666666666666666) * h_0f1e403235;
-        let k_580851470b = h_ebb31d8bcf;
+        let h_c5464c5d44 = h_e62adfdcff * h_ed2d883284;
+        let k_56f351b1b1 = h_c5464c5d44;
+        let h_a94a4a76df = T::c(-0.016666666666666666) * h_8874a02bd8;
+        let k_580851470b = h_a94a4a76df;
         let h_483cbd6584 = T::c(0.03333333333333333) * h_64aa0f8809;
         let k_583ab465ed = h_483cbd6584;
         let k_5851e2b870 = h_19e480b57e;
@@ -2350,12 +2935,13 @@ impl<T: Real> Prepared<T> {
         let k_5942265275 = h_6916684d27;
         let h_fff2ea84b7 = h_3e4296b7f3 * h_73f2097f18 * h_9ffefc4aa0;
         let k_5a4bbc55ba = h_fff2ea84b7;
-        let h_7b5538fcbf = carriage_mass * gravity;
+        let k_5a4caae0f8 = h_4d007922bb;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_091703fc98 = gravity * h_1a3d66ffaa;
-        let k_5b05ba6a2c = h_091703fc98;
+        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
+        let k_5b05ba6a2c = h_bb75f7d7a1;
         let k_5bca342ef8 = h_213c026d14;
-        let k_5c50629770 = h_5e89992dd3;
+        let k_5c111de8e9 = h_0b606b693e;
+        let k_5c50629770 = h_c5464c5d44;
         let k_5c6da16916 = h_be0f165ca9;
         let k_5c6da26916 = h_be0f165ca9;
         let k_5c6da36916 = h_be0f165ca9;
@@ -2365,24 +2951,29 @@ impl<T: Real> Prepared<T> {
         let k_5c9cd28ec3 = h_4558e3704c;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
+        let k_5d4218d49e = h_3b3ceb8181;
+        let k_5d421bd49e = h_0557ad8d1b;
+        let k_5d421cd49e = h_46f638c80f;
+        let k_5d421dd49e = h_743bc58505;
+        let k_5d421ed49e = h_8db88c7075;
         let k_5e528aa0e1 = h_babc721d50;
         let k_5e528ba0e1 = h_4558e3704c;
         let k_5e656c378b = h_07915b0ca8;
         let k_5e6fb11a00 = h_45b97581d9;
-        let k_5edd6c1434 = h_ebb31d8bcf;
+        let k_5edd6c1434 = h_a94a4a76df;
         let h_cbe89b141c = h_1bae30f91e * h_4b60119cd6;
         let k_5eee3e453d = h_cbe89b141c;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
-        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
-        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
-        let k_5f2274b1b5 = h_7f0df53eb4;
+        let h_8448303fbf = h_355d873e4c * h_faf0ccf8c8;
+        let k_5f2274b1b5 = h_8448303fbf;
+        let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f8ecbbe60 = h_ee9fd26ba0;
         let k_5f955aeb1f = h_e56ff62547;
         let k_5fc98cb69c = h_15ed1c4874;
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
         let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
         let k_6028825eb1 = h_91dc6af96d;
-        let k_6034036009 = h_fd1613e83b;
+        let k_6034036009 = h_e3de50881d;
         let k_60b17fa53c = h_970dcd2629;
         let k_60e5ca7a14 = h_8203eb11af;
         let h_5e54fd51ef = h_e740014ceb + h_f30ac2cb40;
@@ -2396,16 +2987,19 @@ impl<T: Real> Prepared<T> {
         let k_624e55aa62 = h_a8863a77ea;
         let k_624e56aa62 = h_17b0f35230;
         let k_629be3e8ea = h_795bbdbf6e;
-        let k_633233f381 = h_afcac5950b;
-        let k_633235f381 = h_37ef50dcb4;
-        let h_40e8173f08 = T::c(4.0) * h_0acae4996f;
-        let k_633236f381 = h_40e8173f08;
-        let k_633237f381 = h_7b60325d41;
+        let k_633233f381 = h_06cf6afc9a;
+        let k_633235f381 = h_0eefd52f94;
+        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
+        let h_1c7fca54f3 = h_943f5160f8 * h_e63f5de55d;
+        let k_633236f381 = h_1c7fca54f3;
+        let k_633237f381 = h_19691a3e7a;
         let h_f970ca2fbf = T::c(-2.4) * h_5fb9ba440a;
         let k_633238f381 = h_f970ca2fbf;
         let k_6343686146 = h_906f4879ce;
         let k_6359dcd9f7 = h_57ba37e4bb;
-        let k_63a6059774 = h_7f0df53eb4;
+        let k_63a6059774 = h_8448303fbf;
+        let h_ca5b70b0b1 = h_cf98349ab1 * h_da8628fa83;
+        let k_63e509ca0c = h_ca5b70b0b1;
         let k_63fd01cd5e = h_1b4cd688e7;
         let k_6412ce6dc0 = h_2566ec6597;
         let k_6431512996 = h_10d479e91b;
@@ -2414,32 +3008,84 @@ impl<T: Real> Prepared<T> {
         let h_6dced4dc0d = h_637c7e9fc1 * h_7e8987e6a7;
         let k_6472e3e397 = h_6dced4dc0d;
         let k_64bf1f8d5f = h_2e8bc669e9;
+        let h_29410af7f8 = T::c(0.08) * h_50af629c46;
+        let h_1c6b454498 = T::c(245.0) * h_2b062210a1;
+        let h_76d34b8230 = T::c(-25.0) * h_1fe61274c2;
+        let h_aef7804672 = h_1c6b454498 + h_76d34b8230;
+        let h_3cb00aa42c = h_aef7804672 * ramp_length;
+        let h_4ce1821db1 = T::c(-432.0) * h_edcf68b115;
+        let h_3dd993eaa8 = h_3cb00aa42c + h_4ce1821db1;
+        let h_30b8ef0a2e = h_3dd993eaa8 * ramp_length;
+        let h_80d8bb6bbd = T::c(192.0) * h_22a28d3b94;
+        let h_84297e599d = h_30b8ef0a2e + h_80d8bb6bbd;
+        let h_48838c44dc = h_29410af7f8 * h_84297e599d;
+        let k_64ded10da2 = h_48838c44dc;
+        let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
+        let h_6067c7cc02 = T::c(72.0) * h_edcf68b115;
+        let h_5cf23b92c9 = T::c(25.0) * h_1fe61274c2;
+        let h_8dc0616862 = T::c(-105.0) * h_2b062210a1;
+        let h_22fbc73da9 = h_5cf23b92c9 + h_8dc0616862;
+        let h_c0b0b55ccc = h_22fbc73da9 * ramp_length;
+        let h_2ea4508b17 = h_6067c7cc02 + h_c0b0b55ccc;
+        let h_724cb7a6c2 = h_1f9a5055c7 * h_2ea4508b17;
+        let k_64ded20da2 = h_724cb7a6c2;
+        let h_98a223c3bb = T::c(-5.0) * h_1fe61274c2;
+        let h_b0ee53766b = T::c(7.0) * h_2b062210a1;
+        let h_2a48a91355 = h_98a223c3bb + h_b0ee53766b;
+        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
+        let h_00b4570538 = h_2a48a91355 * h_dcda773cf9;
+        let k_64ded30da2 = h_00b4570538;
+        let k_64ded40da2 = h_743bc58505;
+        let k_64ded50da2 = h_3b3ceb8181;
         let k_6540907dce = h_91dc6af96d;
         let k_65bcc7a525 = h_57ba37e4bb;
         let k_65de8cc44d = h_1fa89cd628;
-        let h_bd1f7c3c32 = T::c(-0.03333333333333333) * h_2ef581105c;
-        let k_6640df3c58 = h_bd1f7c3c32;
-        let k_672b28d3ba = h_4df5e9d7e1;
+        let h_a2e5ad0fab = T::c(-0.03333333333333333) * h_2fa4c12526;
+        let k_6640df3c58 = h_a2e5ad0fab;
+        let k_672b28d3ba = h_266a7307c7;
+        let k_6736d69731 = h_3b3ceb8181;
+        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
+        let h_bb4d233adf = T::c(2.0) * h_c2258727ec * h_f52c39109a;
+        let k_6736d79731 = h_bb4d233adf;
+        let h_c5fef3dd1e = T::c(-2.0) * h_d16e7331ff;
+        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
+        let k_6736d89731 = h_1b8d31875a;
+        let h_af1c4188ce = T::c(-4.0) * h_1fe61274c2;
+        let h_a0792b793a = h_0d2f5495d5 + h_af1c4188ce;
+        let h_58f9ca16ed = h_a0792b793a * h_c5fef3dd1e;
+        let k_6736d99731 = h_58f9ca16ed;
+        let h_5ce1127e1e = T::c(-8.0) * h_1fe61274c2;
+        let h_8b8a9de15a = h_5ce1127e1e + h_b0ee53766b;
+        let h_cb67e164f9 = h_8b8a9de15a * h_c5fef3dd1e;
+        let k_6736da9731 = h_cb67e164f9;
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let k_691422cc40 = h_f43f9290eb;
+        let k_691422cc40 = h_3982b8df8e;
         let k_692fda2696 = h_6a39d5d4cf;
         let h_8072e0983b = T::c(-0.16666666666666666) * h_9e356df843;
         let k_69ac69f511 = h_8072e0983b;
+        let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6ad6239f71 = h_b6fd064d9b;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_b58b88c0eb = -(h_c57cd3ecdd);
         let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
         let k_6ad68f5eb8 = h_a6ae022208;
-        let h_55998ba8a6 = h_9f3afef344 * ramp_support;
-        let h_63032415ca = h_55998ba8a6 + h_e06b65da08;
-        let h_6a2e656738 = h_63032415ca * h_f8cff2ec95;
-        let k_6ba29d0cb2 = h_6a2e656738;
+        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
+        let k_6b01cee5fc = h_918bad83d3;
+        let h_3b4a62b34d = h_a49b7392de * h_adddec3aa6;
+        let h_59cf00ead4 = h_3b4a62b34d + h_4ad5600dac;
+        let h_446272a561 = h_59cf00ead4 * ramp_support;
+        let h_26b94b58e3 = h_446272a561 + h_499392303c;
+        let h_bc5f061d40 = h_26b94b58e3 * ramp_modulus;
+        let k_6ba29d0cb2 = h_bc5f061d40;
         let k_6ba99c3cee = h_e06828c376;
         let k_6d608cfb59 = h_aabd077868;
         let k_6dd3d8ea30 = h_1fa89cd628;
         let k_6e5434977a = h_08794a0b92;
         let k_6e6828019d = h_43bde59b47;
+        let k_6edd484365 = h_5361d08556;
+        let k_6edd494365 = h_c66ccfd1ff;
         let h_08414dddcc = T::c(-0.016666666666666666) * h_3e403985fa;
         let k_6ee3ae054d = h_08414dddcc;
         let h_15d4299236 = T::c(0.0004329004329004329) * h_89e370a489;
@@ -2448,16 +3094,37 @@ impl<T: Real> Prepared<T> {
         let h_452744a838 = h_0a33ada47d * h_5fa45ed46a;
         let k_6fa6e3a04a = h_452744a838;
         let k_6fa6e4a04a = h_03ab1f464a;
-        let k_6fd08c6409 = h_7206669fcd;
-        let k_6fd08d6409 = h_f43f9290eb;
-        let k_6fd08e6409 = h_7206669fcd;
-        let k_6fd08f6409 = h_6f434fb280;
+        let k_6fd08c6409 = h_7784905b48;
+        let k_6fd08d6409 = h_3982b8df8e;
+        let k_6fd08e6409 = h_7784905b48;
+        let k_6fd08f6409 = h_a140bdf107;
         let k_6fe0e2cbc9 = h_1fa89cd628;
         let k_707c72d792 = h_5d74fa4ec0;
         let k_70e65bedaa = h_d695da7d1b;
         let k_70e65cedaa = h_452744a838;
         let k_70e65eedaa = h_99cbcb30b7;
-        let k_7209ef9df8 = h_2032e92cf2;
+        let h_e2fb1300d7 = T::c(4.0) * h_2b062210a1;
+        let h_782f9c2dee = h_98a223c3bb + h_e2fb1300d7;
+        let h_d796b342f6 = h_782f9c2dee * h_dcda773cf9;
+        let k_71d458f691 = h_d796b342f6;
+        let k_71d459f691 = h_743bc58505;
+        let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
+        let h_308ff0cd94 = T::c(108.0) * h_edcf68b115;
+        let h_a31d0e860d = T::c(-140.0) * h_2b062210a1;
+        let h_b12f3fb05e = h_5cf23b92c9 + h_a31d0e860d;
+        let h_ee2f2bc485 = h_b12f3fb05e * ramp_length;
+        let h_d164b16ae4 = h_308ff0cd94 + h_ee2f2bc485;
+        let h_a0cf55fb8a = h_1f20c48a79 * h_d164b16ae4;
+        let k_71d45af691 = h_a0cf55fb8a;
+        let h_37756d471d = T::c(18.0) * h_edcf68b115;
+        let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
+        let h_3af8b6a371 = h_5cf23b92c9 + h_b7eb28a4ba;
+        let h_e91fd19176 = h_3af8b6a371 * ramp_length;
+        let h_0850b74326 = h_37756d471d + h_e91fd19176;
+        let h_52587ff3c9 = h_0850b74326 * h_1f9a5055c7;
+        let k_71d45bf691 = h_52587ff3c9;
+        let k_71d45ef691 = h_3b3ceb8181;
+        let k_7209ef9df8 = h_cc82ec7dde;
         let h_c351d7fa59 = h_43bde59b47 * pivot_x;
         let k_726c3dafea = h_c351d7fa59;
         let k_726ea85237 = h_eeff3ee8e5;
@@ -2470,19 +3137,41 @@ impl<T: Real> Prepared<T> {
         let k_75d2ac732b = h_45b97581d9;
         let h_9e77c3aef0 = T::c(-0.016666666666666666) * h_64a3138809;
         let k_75dc4cd170 = h_9e77c3aef0;
-        let h_03ce8ee533 = T::c(-2.0) * ramp_damping;
-        let h_a1fbe22785 = h_03ce8ee533 * h_2a1175d8dd;
-        let k_766bd36bab = h_a1fbe22785;
-        let h_ab2e11fdc8 = T::c(4.0) * h_55293e5d4b;
-        let k_766bd56bab = h_ab2e11fdc8;
-        let h_5c12a39eb1 = T::c(4.0) * h_e63f5de55d * h_f8cff2ec95;
-        let k_766bd66bab = h_5c12a39eb1;
-        let h_22faa2d0bc = T::c(8.8) * h_55293e5d4b;
-        let k_766bd76bab = h_22faa2d0bc;
+        let h_ae22f774f9 = h_04b0929b30 * h_2d571e0cfe;
+        let k_766bd36bab = h_ae22f774f9;
+        let h_15422837ec = T::c(4.0) * h_3a333f70c4;
+        let k_766bd56bab = h_15422837ec;
+        let h_25e31b90dd = h_292a8bb3a8 * h_943f5160f8;
+        let k_766bd66bab = h_25e31b90dd;
+        let h_f4c14bd4f8 = T::c(8.8) * h_3a333f70c4;
+        let k_766bd76bab = h_f4c14bd4f8;
         let h_053473596b = T::c(-2.4) * h_8d23fc7ce8;
         let k_766bd86bab = h_053473596b;
         let k_768357977f = h_ac66abc986;
         let k_777bc063f0 = h_cbe89b141c;
+        let k_779b6e5cf6 = h_3b3ceb8181;
+        let h_22132a56ae = T::c(-35.0) * h_2b062210a1;
+        let h_d9fb3f7454 = h_22132a56ae + h_5cf23b92c9;
+        let h_0b9a0710c7 = h_d9fb3f7454 * ramp_length;
+        let h_4c9b95d7cc = T::c(-72.0) * h_edcf68b115;
+        let h_a4e1fa7212 = h_0b9a0710c7 + h_4c9b95d7cc;
+        let h_7af7a3b48a = h_a4e1fa7212 * ramp_length;
+        let h_e822b64197 = T::c(48.0) * h_22a28d3b94;
+        let h_aa74d6c770 = h_7af7a3b48a + h_e822b64197;
+        let h_c48218fb3d = T::c(-0.08) * h_50af629c46;
+        let h_41fac3046a = h_aa74d6c770 * h_c48218fb3d;
+        let k_779b725cf6 = h_41fac3046a;
+        let h_6f032397ea = T::c(15.0) * h_2b062210a1;
+        let h_594e558bb1 = h_6f032397ea + h_76d34b8230;
+        let h_ae0aa77cfd = h_594e558bb1 * ramp_length;
+        let h_c2a13eff0b = T::c(12.0) * h_edcf68b115;
+        let h_846b5e5910 = h_ae0aa77cfd + h_c2a13eff0b;
+        let h_cf7774baeb = h_1f20c48a79 * h_846b5e5910;
+        let k_779b735cf6 = h_cf7774baeb;
+        let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
+        let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
+        let k_779b745cf6 = h_2797c4587f;
+        let k_779b755cf6 = h_743bc58505;
         let h_672e5dda99 = T::c(2.4) * h_5fb9ba440a;
         let k_77da37cabe = h_672e5dda99;
         let k_7866e00eda = h_9e77c3aef0;
@@ -2492,19 +3181,21 @@ impl<T: Real> Prepared<T> {
         let k_786c51beee = h_5738f990b6;
         let h_46aa47f93f = h_73d5722f6c * h_e2b8d8dbf7;
         let k_786c52beee = h_46aa47f93f;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let k_7942dfe173 = h_08414dddcc;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
         let k_79eb48883d = h_a08977ccd3;
-        let k_7a69981450 = h_ebb31d8bcf;
+        let k_7a69981450 = h_a94a4a76df;
         let h_f1d0748251 = T::c(4.0) * h_440c648ca8;
         let k_7abc2e1c3b = h_f1d0748251;
-        let h_ca6aab4428 = T::c(4.0) * h_6a292f59dd;
-        let k_7abc2f1c3b = h_ca6aab4428;
+        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
+        let h_61fcf42bd7 = T::c(4.0) * h_3133b7405f * h_a5f96fc9c3;
+        let k_7abc2f1c3b = h_61fcf42bd7;
         let k_7abc301c3b = h_f1d0748251;
-        let k_7abc311c3b = h_5c12a39eb1;
-        let h_06081bf64c = h_03ce8ee533 * h_adce86f527;
-        let k_7abc341c3b = h_06081bf64c;
+        let k_7abc311c3b = h_25e31b90dd;
+        let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
+        let k_7abc341c3b = h_20e3966df1;
         let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
         let k_7b22dced88 = h_30aedd7e67;
         let k_7b308a075e = h_6916684d27;
@@ -2514,30 +3205,38 @@ impl<T: Real> Prepared<T> {
         let k_7b95682626 = h_aa62610c86;
         let k_7b9faf94cc = h_45b97581d9;
         let k_7be4bf5857 = h_7b40b2fdf4;
-        let k_7bfce608ee = h_71285a3ece;
+        let k_7bfce608ee = h_f666656f3d;
         let k_7bfce708ee = h_15ed1c4874;
         let k_7bfce908ee = h_15ed1c4874;
         let k_7ceb284ab0 = h_685e7f182f;
         let k_7d3446143a = h_8a702c5207;
+        let h_da9c1f76bb = h_39b9c42210 + h_7c48009786;
+        let h_e5d8a4cfcc = T::c(6.0) * h_919cbba54a * h_da9c1f76bb;
+        let k_7d36761c3b = h_e5d8a4cfcc;
+        let h_a57f021254 = T::c(12.0) * h_2b062210a1;
+        let h_141b7037e7 = h_a57f021254 + h_f33279b6a8;
+        let h_69359aba09 = T::c(-6.0) * h_141b7037e7 * h_919cbba54a;
+        let k_7d36771c3b = h_69359aba09;
+        let k_7d36791c3b = h_4604118f2b;
         let h_1c7848e56e = T::c(-0.002380952380952381) * h_8c5a733517;
         let k_7dc07bec8d = h_1c7848e56e;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let k_7f74203e67 = h_4676314f2d;
-        let h_2dc450f8db = T::c(2.0) * h_2a1175d8dd;
-        let k_7f74213e67 = h_2dc450f8db;
-        let k_7f74223e67 = h_4676314f2d;
-        let k_7f74233e67 = h_cac313a8bc;
+        let k_7f74203e67 = h_794afb0764;
+        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
+        let k_7f74213e67 = h_de7834afa7;
+        let k_7f74223e67 = h_794afb0764;
+        let k_7f74233e67 = h_557d1a4f1d;
         let k_7fbd6549d3 = h_9b5e1a4152;
         let k_81ffff7ddf = h_a6ae022208;
-        let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
-        let k_83347cd0ab = h_d68520fedd;
-        let h_160fba9a74 = T::c(-2.0) * h_7b525aea85;
-        let k_833480d0ab = h_160fba9a74;
-        let k_833481d0ab = h_a1fbe22785;
-        let k_833482d0ab = h_160fba9a74;
-        let k_833483d0ab = h_06081bf64c;
+        let h_ec0d18d32b = T::c(-4.0) * h_c2258727ec * h_f8cff2ec95;
+        let k_83347cd0ab = h_ec0d18d32b;
+        let h_bad878cd78 = T::c(-2.0) * h_e41d0932d8;
+        let k_833480d0ab = h_bad878cd78;
+        let k_833481d0ab = h_ae22f774f9;
+        let k_833482d0ab = h_bad878cd78;
+        let k_833483d0ab = h_20e3966df1;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_44101bc23a = h_21b536a3ca * turret_x;
@@ -2572,7 +3271,18 @@ impl<T: Real> Prepared<T> {
         let k_8954e53031 = h_0d574c00b7;
         let k_8a086c1cdd = h_0cddb80685;
         let k_8a0ec0f2de = h_927bb42db7;
-        let h_0b57b03e42 = h_42362561ea * h_9ffefc4aa0;
+        let k_8a3ed26f2b = h_743bc58505;
+        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
+        let k_8a3ed36f2b = h_4907387f8b;
+        let h_a7fa4d5855 = h_0d2f5495d5 + h_1fe61274c2;
+        let h_515a6bd81d = h_446a32e2b9 * h_a7fa4d5855;
+        let k_8a3ed46f2b = h_515a6bd81d;
+        let h_cc779fb126 = h_1fe61274c2 + h_b0ee53766b;
+        let h_6ec29b6f9d = h_c5fef3dd1e * h_cc779fb126;
+        let k_8a3ed56f2b = h_6ec29b6f9d;
+        let k_8a3ed96f2b = h_3b3ceb8181;
+        let k_8ad85435e5 = h_f490559b3d;
+        let h_8c7a3248d5 = h_1f16b2fed8 * h_2b169a69f9;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -2591,18 +3301,22 @@ impl<T: Real> Prepared<T> {
         let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_5f18d587f2 = h_0b57b03e42 + h_4d447ee8fd;
-        let h_0b3fcd6b91 = T::c(-12.0) * h_5f18d587f2 * ramp_support;
-        let h_976271dd41 = T::c(24.0) * h_42362561ea;
-        let h_9592d79140 = h_0b3fcd6b91 + h_976271dd41;
-        let h_642a517164 = h_9592d79140 * ramp_support;
-        let h_d7c9cdc588 = h_1f16b2fed8 * h_f31b3b32e6;
-        let h_667bc7bee8 = h_642a517164 + h_d7c9cdc588;
-        let h_1e095ac793 = h_667bc7bee8 * h_f8cff2ec95;
+        let h_2653723ed8 = h_0735d39b9b * h_8cf0c3a677 * ramp_damping;
+        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
+        let h_47aeacd55e = h_5c4f044d50 * h_6fa570b832;
+        let h_3d65d49f36 = h_2653723ed8 + h_47aeacd55e;
+        let h_045b8a1ff5 = T::c(-12.0) * h_3d65d49f36 * ramp_support;
+        let h_c4b9a977c4 = T::c(24.0) * h_42362561ea * h_6fa570b832;
+        let h_fdfb343416 = h_045b8a1ff5 + h_c4b9a977c4;
+        let h_d398caf15c = h_fdfb343416 * ramp_support;
+        let h_3bb86e1e5f = h_8c7a3248d5 + h_d398caf15c;
+        let h_0c48813872 = h_3bb86e1e5f * ramp_modulus;
+        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
+        let h_0e6b1bdadb = T::c(36.0) * h_3708d58b00 * h_6fa570b832;
+        let h_f85e5e48fd = h_0e6b1bdadb + h_b5d0cf9a11;
+        let h_0c3884602a = h_f85e5e48fd * ramp_modulus;
         let h_58059e9f8a = T::c(-36.0) * h_0735d39b9b * h_6470360c92;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
-        let h_3c132b9cde = T::c(-6.0) * ramp_support;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
         let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
@@ -2619,20 +3333,40 @@ impl<T: Real> Prepared<T> {
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
         let h_c61a0cbea9 = h_58059e9f8a + h_6e9e388f2b;
         let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_12158390be = T::c(36.0) * h_3708d58b00;
-        let h_b35184c735 = h_12158390be + h_67bba4a815;
-        let h_d8ddc45baf = h_b35184c735 * h_f8cff2ec95;
-        let h_48073d8dd4 = h_b8d388ec50 + h_d8ddc45baf;
-        let h_a6ca4b1bed = h_48073d8dd4 * ramp_length;
-        let h_13666c365d = h_1e095ac793 + h_a6ca4b1bed;
-        let k_8b0c54fb19 = h_13666c365d;
-        let h_b0aa48514a = T::c(-8.8) * h_b993f2de82;
-        let k_8b270c08f0 = h_b0aa48514a;
+        let h_9d8f9ff493 = h_0c3884602a + h_b8d388ec50;
+        let h_fb0c612bc2 = h_9d8f9ff493 * ramp_length;
+        let h_f5a918e622 = h_0c48813872 + h_fb0c612bc2;
+        let k_8b0c54fb19 = h_f5a918e622;
+        let h_e6b93ed985 = T::c(-8.8) * h_a150d63f25;
+        let k_8b270c08f0 = h_e6b93ed985;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
         let k_8b82cda309 = h_31412fc5f1;
+        let k_8c156f7270 = h_3b3ceb8181;
+        let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
+        let h_9f099b1931 = h_25843c13bd + h_2b062210a1;
+        let h_7f27648036 = h_9f099b1931 * h_dcda773cf9;
+        let k_8c15717270 = h_7f27648036;
+        let h_b86b0dfd49 = T::c(5.0) * h_2b062210a1;
+        let h_acda359dc0 = h_25843c13bd + h_b86b0dfd49;
+        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
+        let h_3023c4d385 = h_acda359dc0 * h_e92dcde855;
+        let k_8c15727270 = h_3023c4d385;
+        let h_269dac3ebf = T::c(34.0) * h_1fe61274c2;
+        let h_24d8bded12 = h_22132a56ae + h_269dac3ebf;
+        let h_e390a7d41c = h_24d8bded12 * ramp_length;
+        let h_df0c55c495 = h_4c9b95d7cc + h_e390a7d41c;
+        let h_572ff5d84b = h_df0c55c495 * ramp_length;
+        let h_b38e68dba2 = h_572ff5d84b + h_e822b64197;
+        let h_282bc67809 = h_b38e68dba2 * h_c48218fb3d;
+        let k_8c15737270 = h_282bc67809;
+        let h_299ea57b2d = T::c(-39.0) * h_2b062210a1;
+        let h_f0eeb22945 = h_299ea57b2d + h_5a35bd2089;
+        let h_09d86e9fd8 = h_f0eeb22945 * ramp_length;
+        let h_f824854bbd = h_09d86e9fd8 + h_c2a13eff0b;
+        let h_e99ac90d3c = h_1f20c48a79 * h_f824854bbd;
+        let k_8c15747270 = h_e99ac90d3c;
         let k_8d0f61948f = h_c6d0f58ac6;
         let h_3b8f11b9e9 = T::c(0.004761904761904762) * h_313bf03bba;
         let k_8d16021c6e = h_3b8f11b9e9;
@@ -2645,8 +3379,8 @@ impl<T: Real> Prepared<T> {
         let k_8dd5a44439 = h_5cb6a96e43;
         let k_8e99a867ff = h_c19c48c54a;
         let k_8eb1f09c81 = h_45b97581d9;
-        let h_31e8550e8c = h_1fee1cc90a + h_740f732f7b + riding_mass;
-        let k_8f8d6f1dec = h_31e8550e8c;
+        let h_e190d81c99 = h_1fee1cc90a + h_2124ab7527;
+        let k_8f8d6f1dec = h_e190d81c99;
         let k_8fac629698 = h_57ba37e4bb;
         let k_906871ef2e = h_60c8382c48;
         let k_90b36d5eee = h_8203eb11af;
@@ -2655,10 +3389,35 @@ impl<T: Real> Prepared<T> {
         let k_9178336308 = h_8db51cdd4f;
         let k_91fa786ebe = h_9e77c3aef0;
         let k_9250be7cb2 = h_6dced4dc0d;
+        let h_d3828288f7 = T::c(-76.0) * h_2b062210a1;
+        let h_01257f8125 = h_b8aa779f06 + h_d3828288f7;
+        let h_2b2c25d0a5 = h_01257f8125 * ramp_length;
+        let h_b8f810f112 = h_2b2c25d0a5 + h_308ff0cd94;
+        let h_843b9ca3b1 = h_1f9a5055c7 * h_b8f810f112;
+        let k_927f9ad8d6 = h_843b9ca3b1;
+        let h_62ff4ac20a = T::c(24.0) * h_2b062210a1;
+        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
+        let h_ccc05a5102 = h_62ff4ac20a + h_b1dc79cb81;
+        let h_7c5a1202c8 = h_ccc05a5102 * ramp_length;
+        let h_825aab53ae = h_37756d471d + h_7c5a1202c8;
+        let h_4739fca8e9 = h_1f9a5055c7 * h_825aab53ae;
+        let k_927f9bd8d6 = h_4739fca8e9;
+        let h_5ae6ce453e = h_1fe61274c2 + h_e2fb1300d7;
+        let h_833451c619 = h_5ae6ce453e * h_dcda773cf9;
+        let k_927f9cd8d6 = h_833451c619;
+        let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
+        let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
+        let k_927f9dd8d6 = h_8226bf13d2;
+        let k_927f9ed8d6 = h_3b3ceb8181;
         let k_92d84f8ed5 = h_a08977ccd3;
         let k_93404d821e = h_91f4fcda97;
         let k_94d1ee38ce = h_6a39d5d4cf;
         let k_96c8eb6803 = h_d1359c9968;
+        let k_974465025b = h_42160b0de1;
+        let k_974468025b = h_d7ed7efd4d;
+        let k_974469025b = h_6b15be1a01;
+        let k_97446a025b = h_dbe7390e2b;
+        let k_97446b025b = h_755eb7042b;
         let k_97b6c4659d = h_6a39d5d4cf;
         let h_02a54f4010 = T::c(0.002380952380952381) * h_d5988808a1;
         let k_982b201843 = h_02a54f4010;
@@ -2667,18 +3426,16 @@ impl<T: Real> Prepared<T> {
         let k_9965549067 = h_57ba37e4bb;
         let k_998a5a97aa = h_d33794a94f;
         let k_9997e824c7 = h_ae24faad01;
-        let k_9a421d24bf = h_1805b3c7ed;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_9a421d24bf = h_3ffcd28844;
         let k_9be8ab0bd1 = h_f490559b3d;
-        let h_0b606b693e = ground_stiffness * support_d;
         let k_9be8b00bd1 = h_0b606b693e;
         let k_9c19b21ce8 = h_0cddb80685;
-        let k_9c388e3345 = h_b0aa48514a;
+        let k_9c388e3345 = h_e6b93ed985;
         let h_8cca8766ab = T::c(0.08333333333333333) * h_e5223f507b;
         let k_9c58f905ed = h_8cca8766ab;
+        let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d176a6d32 = h_970dcd2629;
         let k_9d9bfb1304 = h_2e8bc669e9;
-        let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
         let h_46854e3706 = T::c(0.13333333333333333) * h_740cae9db3;
         let h_69ced2eacd = T::c(-0.023809523809523808) * h_2e533ffd02;
         let h_4125cd509b = h_46854e3706 + h_69ced2eacd;
@@ -2697,6 +3454,7 @@ impl<T: Real> Prepared<T> {
         let h_1c6304b33a = T::c(0.08333333333333333) * h_6a512a8187;
         let h_e775ffac9f = h_adf94cd3c4 * h_c5e9027b04;
         let h_360703208a = T::c(0.03333333333333333) * h_e775ffac9f;
+        let h_296b48841e = h_c538eca1d5 * ramp_support;
         let h_ca32b22717 = T::c(-0.009523809523809525) * h_296b48841e;
         let h_bc355bc696 = h_ca32b22717 * h_d16e7331ff;
         let h_0cd858f80b = h_360703208a + h_bc355bc696;
@@ -2710,7 +3468,7 @@ impl<T: Real> Prepared<T> {
         let k_9dbdb42fcd = h_b41958176c;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e5098ed9c = h_15d4299236;
-        let k_9e760391cd = h_61cce34515;
+        let k_9e760391cd = h_d9ea58d26c;
         let k_9eec7d02de = h_1c7848e56e;
         let k_9fa71250a8 = h_40a7e7cfca;
         let k_a01b3df69d = h_15ed1c4874;
@@ -2718,15 +3476,42 @@ impl<T: Real> Prepared<T> {
         let k_a0f1fbc492 = h_60c8382c48;
         let k_a176fa680a = h_782054802d;
         let k_a198bde693 = h_23fa3df29c;
-        let k_a212def8bd = h_4676314f2d;
-        let k_a212dff8bd = h_cac313a8bc;
-        let k_a212e0f8bd = h_4676314f2d;
-        let k_a212e1f8bd = h_2dc450f8db;
-        let k_a3615b1cec = h_3fbca03b1d;
+        let k_a212def8bd = h_794afb0764;
+        let k_a212dff8bd = h_557d1a4f1d;
+        let k_a212e0f8bd = h_794afb0764;
+        let k_a212e1f8bd = h_de7834afa7;
+        let k_a3615b1cec = h_88368562fd;
+        let h_8bc2061e5c = T::c(99.0) * h_edcf68b115;
+        let h_beff64cea2 = T::c(-166.0) * h_1fe61274c2;
+        let h_93026f6c25 = h_7c48009786 + h_beff64cea2;
+        let h_f3acf190a7 = h_93026f6c25 * ramp_length;
+        let h_1affb9ae8a = h_8bc2061e5c + h_f3acf190a7;
+        let h_7073849863 = h_1affb9ae8a * ramp_length;
+        let h_76cd8e7bcf = T::c(15.0) * h_22a28d3b94;
+        let h_8d38222e0a = h_7073849863 + h_76cd8e7bcf;
+        let h_a7b8e723e7 = h_8d38222e0a * h_8f09a0b677;
+        let k_a3e79c6b13 = h_a7b8e723e7;
+        let h_713e88463b = T::c(24.0) * h_edcf68b115;
+        let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
+        let h_cfb526cf4a = T::c(57.0) * h_2b062210a1;
+        let h_4ac41bc642 = h_77fbc46417 + h_cfb526cf4a;
+        let h_fcf864baa7 = h_4ac41bc642 * ramp_length;
+        let h_c332391378 = h_713e88463b + h_fcf864baa7;
+        let h_fd399b0d6d = h_7ed252d057 * h_c332391378;
+        let k_a3e79d6b13 = h_fd399b0d6d;
+        let h_9942b2723c = h_b0ee53766b + h_b1dc79cb81;
+        let h_0855019857 = h_9942b2723c * h_9c6b370bd3;
+        let k_a3e79e6b13 = h_0855019857;
+        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
+        let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
+        let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
+        let k_a3e79f6b13 = h_53505917a3;
+        let k_a3e7a06b13 = h_3b3ceb8181;
         let k_a54c2fa192 = h_8793907c2c;
+        let k_a57a481143 = h_c66ccfd1ff;
         let k_a5bd8cfee0 = h_babc721d50;
         let k_a5bd8dfee0 = h_4558e3704c;
-        let k_a5d7030855 = h_ebb31d8bcf;
+        let k_a5d7030855 = h_a94a4a76df;
         let k_a5e4dc1f3b = h_6dced4dc0d;
         let k_a67fbbeda0 = h_6cfff8329e;
         let k_a6ba1d955e = h_3e98f19761;
@@ -2741,30 +3526,85 @@ impl<T: Real> Prepared<T> {
         let k_a7a126a1b3 = h_452744a838;
         let k_a8ccbd680d = h_2f100d3c52;
         let k_a902aa8b71 = h_5d74fa4ec0;
-        let h_02768a54b2 = T::c(16.34285714285714) * h_d16e7331ff;
-        let h_0dc1d33c5f = T::c(32.8) * h_c550b291d2;
-        let h_769ecf0155 = T::c(-32.8) * h_919cbba54a;
-        let h_be447aa04d = h_0dc1d33c5f + h_769ecf0155;
-        let h_8e8057de6e = h_be447aa04d * ramp_support;
-        let h_6986a4f7cc = h_02768a54b2 + h_8e8057de6e;
-        let h_ea7ad8c450 = h_6986a4f7cc * h_f8cff2ec95;
-        let k_a911be875a = h_ea7ad8c450;
+        let h_7adcc2160d = T::c(16.34285714285714) * h_ed4950e449;
+        let h_8c58dbe579 = T::c(-32.8) * h_b9a5043a6f;
+        let h_954b612051 = T::c(32.8) * h_42a395c030;
+        let h_41c233289f = h_8c58dbe579 + h_954b612051;
+        let h_ab0fe6c29d = h_41c233289f * ramp_support;
+        let h_22d17e9ed8 = h_7adcc2160d + h_ab0fe6c29d;
+        let h_62d86f4619 = h_22d17e9ed8 * ramp_modulus;
+        let k_a911be875a = h_62d86f4619;
         let k_a9b3481820 = h_c6d0f58ac6;
+        let k_a9f52c44fc = h_6ec29b6f9d;
+        let k_a9f52d44fc = h_515a6bd81d;
+        let k_a9f52e44fc = h_4907387f8b;
+        let k_a9f52f44fc = h_743bc58505;
+        let k_a9f53044fc = h_3b3ceb8181;
         let k_aaa446a6c6 = h_8a702c5207;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
+        let h_ca663127f6 = h_b0ee53766b + h_ea41197f75;
+        let h_0ad2877369 = h_ca663127f6 * h_dcda773cf9;
+        let k_ab7b9d0d1c = h_0ad2877369;
+        let h_7adb6c0619 = h_5a35bd2089 + h_d7aab8d1ae;
+        let h_48e74b8db9 = T::c(-0.4) * h_7adb6c0619 * h_c2258727ec;
+        let k_ab7b9e0d1c = h_48e74b8db9;
+        let h_17c93b307d = T::c(20.0) * h_1fe61274c2;
+        let h_9a489cbd03 = T::c(-43.0) * h_2b062210a1;
+        let h_83e0017899 = h_17c93b307d + h_9a489cbd03;
+        let h_84dbe316a2 = h_83e0017899 * ramp_length;
+        let h_bd131e8506 = T::c(-144.0) * h_edcf68b115;
+        let h_e4b97a5fcf = h_84dbe316a2 + h_bd131e8506;
+        let h_32a917979f = h_e4b97a5fcf * ramp_length;
+        let h_c4ce98d536 = h_32a917979f + h_80d8bb6bbd;
+        let h_a4bb204410 = h_29410af7f8 * h_c4ce98d536;
+        let k_ab7b9f0d1c = h_a4bb204410;
+        let h_58cf88aef3 = h_299ea57b2d + h_5ce1127e1e;
+        let h_9ae1548ed8 = h_58cf88aef3 * ramp_length;
+        let h_bfff70536b = h_6067c7cc02 + h_9ae1548ed8;
+        let h_d1f883a5b3 = h_1f9a5055c7 * h_bfff70536b;
+        let k_ab7ba00d1c = h_d1f883a5b3;
+        let k_ab7ba30d1c = h_3b3ceb8181;
+        let k_ac44f88863 = h_3b3ceb8181;
+        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
+        let h_8d5876792d = T::c(5.0) * h_1fe61274c2;
+        let h_7891de06eb = h_7c48009786 + h_8d5876792d;
+        let h_a148f90003 = h_1015bd0f3d * h_7891de06eb;
+        let k_ac44fa8863 = h_a148f90003;
+        let k_ac44fb8863 = h_743bc58505;
+        let h_d92ddcbfd7 = T::c(70.0) * h_2b062210a1;
+        let h_cb6f1807ca = h_5cf23b92c9 + h_d92ddcbfd7;
+        let h_146eb81fed = h_cb6f1807ca * ramp_length;
+        let h_b05b4b00c1 = T::c(-108.0) * h_edcf68b115;
+        let h_8c12cc8055 = h_146eb81fed + h_b05b4b00c1;
+        let h_8d42f2b9b8 = h_8c12cc8055 * ramp_length;
+        let h_965fbb7713 = h_8d42f2b9b8 + h_bc836fe19e;
+        let h_90df368dc1 = h_965fbb7713 * h_c48218fb3d;
+        let k_ac44fc8863 = h_90df368dc1;
+        let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
+        let h_15e1da29ec = h_31f3f06bc3 + h_76d34b8230;
+        let h_3658b78016 = h_15e1da29ec * ramp_length;
+        let h_1b62919690 = h_3658b78016 + h_37756d471d;
+        let h_48aef5f482 = h_1b62919690 * h_1f20c48a79;
+        let k_ac44fd8863 = h_48aef5f482;
+        let k_ac9e9a7777 = h_918bad83d3;
         let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
         let k_ad58bc26e6 = h_eb617e111d;
-        let k_ada1397558 = h_160fba9a74;
+        let k_ada1397558 = h_bad878cd78;
         let h_4634a8ea66 = T::c(-0.11428571428571428) * h_6fdf512938;
         let k_ada13d7558 = h_4634a8ea66;
-        let k_ada13e7558 = h_22faa2d0bc;
-        let h_382f25218a = T::c(-4.0) * h_79961df079;
-        let k_ada13f7558 = h_382f25218a;
+        let k_ada13e7558 = h_f4c14bd4f8;
+        let h_4d6a6ba90b = T::c(-4.0) * h_37bce37eb4;
+        let k_ada13f7558 = h_4d6a6ba90b;
         let k_ada1407558 = h_f1d0748251;
         let k_adc7eaeda4 = h_9c01034b72;
-        let k_ae0f881cf2 = h_49ef634b61;
+        let k_addcb2737e = h_3b3ceb8181;
+        let k_addcb6737e = h_46f638c80f;
+        let k_addcb7737e = h_0557ad8d1b;
+        let k_addcb8737e = h_8db88c7075;
+        let k_addcb9737e = h_743bc58505;
+        let k_ae0f881cf2 = h_dfefcad078;
         let k_af4e0f59bf = h_795bbdbf6e;
         let h_42b7dfe121 = T::c(-0.16666666666666666) * h_e5223f507b;
         let k_af9bba298e = h_42b7dfe121;
@@ -2785,12 +3625,13 @@ impl<T: Real> Prepared<T> {
         let k_b08390147d = h_2a343d268d;
         let k_b0d8d412f8 = h_ef14e24f19;
         let k_b14d27451a = h_9e77c3aef0;
-        let h_42f2602eec = pivot_x * pivot_x;
         let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
-        let k_b1f52362d2 = h_3e65567fe2;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
+        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
+        let k_b1f52362d2 = h_4c6da1361f;
         let h_b070fd09c6 = T::c(0.03333333333333333) * h_136c0b9d52;
         let k_b202f6e11f = h_b070fd09c6;
         let h_d1e26f7af6 = T::c(-0.06666666666666667) * h_f91f79db02;
@@ -2801,6 +3642,7 @@ impl<T: Real> Prepared<T> {
         let k_b202f9e11f = h_f908471800;
         let k_b240d2420c = h_795bbdbf6e;
         let k_b296a2bc2b = h_5cb6a96e43;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
@@ -2810,17 +3652,27 @@ impl<T: Real> Prepared<T> {
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_84d32f72cd = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
-            + h_45deab066b + h_8ebce7ecc8 + h_ea8e0537be;
-        let h_7de008b006 = T::c(3.0) * h_84d32f72cd;
-        let h_4536552f17 = h_34c9c8f306 + h_7de008b006;
-        let h_68e726eb29 = T::c(0.16666666666666666) * h_4536552f17;
-        let k_b2a0e46813 = h_68e726eb29;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_6b10e485fe = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_ca355debad;
+        let h_9055032cf5 = T::c(3.0) * h_6b10e485fe;
+        let h_60105d376f = h_34c9c8f306 + h_9055032cf5;
+        let h_5d64fc97cb = T::c(0.16666666666666666) * h_60105d376f;
+        let k_b2a0e46813 = h_5d64fc97cb;
         let k_b3bb02e25b = h_2a343d268d;
+        let h_4daa6c0177 = T::c(-18.0) * h_a150d63f25;
+        let k_b411666d12 = h_4daa6c0177;
+        let h_797ebee187 = T::c(-36.0) * h_2b062210a1;
+        let h_38ecaf95a1 = h_797ebee187 + h_f33279b6a8;
+        let h_f44714386a = h_38ecaf95a1 * ramp_length;
+        let h_80edccb4d4 = h_0728bc6308 + h_f44714386a;
+        let h_2c3e0fe5d3 = T::c(-6.0) * h_50af629c46 * h_80edccb4d4;
+        let k_b411676d12 = h_2c3e0fe5d3;
+        let h_d427ed1b0f = h_16bb0c2146 * h_cf98349ab1;
+        let k_b411686d12 = h_d427ed1b0f;
+        let k_b411696d12 = h_4604118f2b;
         let k_b595ee8531 = h_cd35d69cb8;
         let k_b62effc402 = h_5d74fa4ec0;
         let k_b659068b42 = h_0b606b693e;
@@ -2834,11 +3686,16 @@ impl<T: Real> Prepared<T> {
         let k_b93afd5c2c = h_f7d76f185f;
         let k_b94b1c3689 = h_ccbed13ec8;
         let k_b98af6a731 = h_c19c48c54a;
-        let h_ed136d78d2 = T::c(0.5) * h_31e8550e8c;
-        let k_b9f6876817 = h_ed136d78d2;
+        let h_42b919e1e2 = T::c(0.5) * h_e190d81c99;
+        let k_b9f6876817 = h_42b919e1e2;
         let k_b9fcaba7ae = h_2566ec6597;
         let k_ba010f12ee = h_08414dddcc;
-        let k_ba6ae28fd5 = h_2dc450f8db;
+        let k_ba53c7b857 = h_6ec29b6f9d;
+        let k_ba53c8b857 = h_515a6bd81d;
+        let k_ba53c9b857 = h_4907387f8b;
+        let k_ba53cab857 = h_743bc58505;
+        let k_ba53cbb857 = h_3b3ceb8181;
+        let k_ba6ae28fd5 = h_de7834afa7;
         let k_ba862a7d80 = h_927bb42db7;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
@@ -2850,19 +3707,42 @@ impl<T: Real> Prepared<T> {
         let k_bc06b311ea = h_43428a18e2;
         let h_aab0c5b43b = T::c(0.3333333333333333) * h_40c492bd35;
         let k_bc0b12be1a = h_aab0c5b43b;
-        let k_bc29563ea3 = h_2032e92cf2;
+        let k_bc29563ea3 = h_cc82ec7dde;
         let k_bd49000970 = h_eb617e111d;
         let k_bd7c6b83ee = h_babc721d50;
         let k_bd7c6c83ee = h_4558e3704c;
+        let k_be9c746199 = h_f490559b3d;
         let h_954820f756 = h_31df8b4f21 * h_b3859a9f25;
         let k_bf3ecbe881 = h_954820f756;
+        let k_bf4b77373c = h_3b3ceb8181;
+        let h_486c53e664 = T::c(-74.0) * h_2b062210a1;
+        let h_4b958ba6fa = h_486c53e664 + h_ba6c38f373;
+        let h_a652f4a7fc = h_4b958ba6fa * ramp_length;
+        let h_09c9324e98 = h_0728bc6308 + h_a652f4a7fc;
+        let h_1876da220d = h_09c9324e98 * ramp_length;
+        let h_7dcefaa575 = h_1876da220d + h_bc836fe19e;
+        let h_4b82a6a4fa = h_7dcefaa575 * h_c48218fb3d;
+        let k_bf4b7b373c = h_4b82a6a4fa;
+        let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
+        let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
+        let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
+        let h_1eb612862b = h_37756d471d + h_ead43b1e63;
+        let h_02bced4fcf = h_1eb612862b * h_1f20c48a79;
+        let k_bf4b7c373c = h_02bced4fcf;
+        let h_6cf0211f90 = h_7c48009786 + h_b8aa779f06;
+        let h_18480ac778 = h_1015bd0f3d * h_6cf0211f90;
+        let k_bf4b7d373c = h_18480ac778;
+        let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
+        let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
+        let k_bf4b7e373c = h_4585865a01;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf847ed633 = h_fe7ac81fc1;
+        let k_bf96d479d8 = h_e14fd72b95;
         let k_c034d3d712 = h_fff2ea84b7;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c0bfe7ceda = h_ccbed13ec8;
-        let k_c0d12ba986 = h_61cce34515;
+        let k_c0d12ba986 = h_d9ea58d26c;
         let k_c122c81c5d = h_6916684d27;
         let k_c135382d62 = h_0f15556330;
         let k_c154a4af3b = h_970dcd2629;
@@ -2911,23 +3791,24 @@ impl<T: Real> Prepared<T> {
         let h_ed10c23b99 = h_ea105ce83a * ramp_length;
         let h_16021620bc = h_311352d1b9 + h_ed10c23b99;
         let h_0ed25297f0 = h_16021620bc * ramp_length;
-        let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
-        let h_b5bac6ba34 = T::c(0.06666666666666667) * h_0b57b03e42;
-        let h_d8752e7c87 = h_6e20625762 + h_b5bac6ba34;
-        let h_3d80da24f3 = h_5c40cb00c0 * h_d8752e7c87;
-        let h_4e2ac26363 = h_0ed25297f0 + h_3d80da24f3;
-        let k_c1710a46cf = h_4e2ac26363;
+        let h_4f7fdd9945 = T::c(-0.14285714285714285) * h_0735d39b9b * ramp_support;
+        let h_67826d89d8 = T::c(0.06666666666666667) * h_5c4f044d50;
+        let h_f06df632a7 = h_4f7fdd9945 + h_67826d89d8;
+        let h_ec3ae3e50d = h_5c40cb00c0 * h_f06df632a7;
+        let h_acab0758db = h_0ed25297f0 + h_ec3ae3e50d;
+        let k_c1710a46cf = h_acab0758db;
         let k_c180c247f8 = h_8203eb11af;
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1f7d20697 = h_2d329873b7;
-        let h_42e0fe6529 = T::c(4.0) * h_f061fc5dc0;
-        let k_c1f7d30697 = h_42e0fe6529;
+        let h_836b7923a4 = h_3133b7405f * h_355d873e4c;
+        let h_d20d513c78 = T::c(4.0) * h_836b7923a4;
+        let k_c1f7d30697 = h_d20d513c78;
         let k_c1f7d40697 = h_2d329873b7;
-        let k_c1f7d50697 = h_40e8173f08;
-        let k_c1f7d80697 = h_f73e90d628;
+        let k_c1f7d50697 = h_1c7fca54f3;
+        let k_c1f7d80697 = h_e9efda2a65;
         let k_c21836681c = h_70261b61fc;
         let k_c21d458fac = h_43ec93cddf;
-        let k_c22c2250c1 = h_7fe549dbef;
+        let k_c22c2250c1 = h_96ab2e22b8;
         let k_c22c2350c1 = h_d0a3211f74;
         let k_c22c2550c1 = h_d0a3211f74;
         let k_c255177e68 = h_2e8bc669e9;
@@ -2937,10 +3818,13 @@ impl<T: Real> Prepared<T> {
         let k_c58d5d43e2 = h_a8863a77ea;
         let k_c58d5e43e2 = h_17b0f35230;
         let k_c58d5f43e2 = h_30aedd7e67;
-        let k_c5eded556f = h_80c0698e3f;
+        let k_c5eded556f = h_681563ea2a;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c7085b9f76 = h_927bb42db7;
+        let h_c6cd920fe6 = h_d455f365d1 + h_ff46dbf589;
+        let h_a75643da79 = T::c(-2.0) * h_c6cd920fe6 * ramp_modulus;
+        let k_c7d0be12b8 = h_a75643da79;
         let h_b0474310f7 = T::c(-0.002380952380952381) * h_1fee1cc90a;
         let h_af58341a91 = T::c(-0.009523809523809525) * h_3211f27028;
         let h_d50811502a = T::c(0.009523809523809525) + h_af58341a91;
@@ -2951,32 +3835,67 @@ impl<T: Real> Prepared<T> {
         let k_c864c5bdd1 = h_967e269873;
         let k_c90248a739 = h_782054802d;
         let k_c96edd14e0 = h_70261b61fc;
-        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
-        let k_cabe07458a = h_202eddb9b7;
+        let k_ca48a0bf4f = h_fed14a3e65;
+        let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
+        let k_cabe07458a = h_e3a53559db;
         let k_cacf943c23 = h_23fa3df29c;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
         let h_0b1128c74e = T::c(-0.03333333333333333) * h_64a3138809;
         let k_ceb4c6688d = h_0b1128c74e;
-        let k_d00d2f0ca9 = h_160fba9a74;
-        let k_d00d330ca9 = h_382f25218a;
-        let k_d00d340ca9 = h_ab2e11fdc8;
-        let k_d00d350ca9 = h_382f25218a;
+        let k_cf33f712bc = h_743bc58505;
+        let k_cf6b891729 = h_4604118f2b;
+        let k_cf6b8b1729 = h_69359aba09;
+        let k_cf6b8c1729 = h_e5d8a4cfcc;
+        let k_d00d2f0ca9 = h_bad878cd78;
+        let k_d00d330ca9 = h_4d6a6ba90b;
+        let k_d00d340ca9 = h_15422837ec;
+        let k_d00d350ca9 = h_4d6a6ba90b;
         let k_d00d360ca9 = h_f1d0748251;
         let k_d177ea5734 = h_9ed02cceec;
+        let k_d26a3ef2e6 = h_3b3ceb8181;
+        let h_c42d773c6c = T::c(-15.0) * h_2b062210a1;
+        let h_96478362b1 = h_0013ec8c5f + h_c42d773c6c;
+        let h_d2a01fcdf6 = h_96478362b1 * ramp_length;
+        let h_f8c31b24ae = h_0728bc6308 + h_d2a01fcdf6;
+        let h_3e4a7ee0a6 = h_7ed252d057 * h_f8c31b24ae;
+        let k_d26a41f2e6 = h_3e4a7ee0a6;
+        let h_67314bbad5 = T::c(-216.0) * h_edcf68b115;
+        let h_06715d337d = T::c(35.0) * h_2b062210a1;
+        let h_23b681bee9 = h_06715d337d + h_845123ae30;
+        let h_c5ba9adcc1 = h_23b681bee9 * ramp_length;
+        let h_8c67df7a23 = h_67314bbad5 + h_c5ba9adcc1;
+        let h_df38a63eed = h_8c67df7a23 * ramp_length;
+        let h_1e68b0a70f = h_df38a63eed + h_e0c2f40cad;
+        let h_ac39505c9c = h_1e68b0a70f * h_8f09a0b677;
+        let k_d26a42f2e6 = h_ac39505c9c;
+        let k_d26a43f2e6 = h_743bc58505;
+        let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
+        let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
+        let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
+        let k_d26a44f2e6 = h_124fef32b1;
         let k_d2b46863a7 = h_8dce2ea956;
         let k_d2cfab1501 = support_d;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d3be0ba73f = h_2f100d3c52;
-        let k_d4a8e848be = h_2032e92cf2;
+        let k_d4a8e848be = h_cc82ec7dde;
         let k_d4ba4f1c86 = h_c351d7fa59;
+        let k_d5fd27f1af = h_0b606b693e;
         let h_08dfecfc95 = T::c(-0.16666666666666666) * h_17e1e99b4e * h_31df8b4f21;
         let k_d6c3e8bdf7 = h_08dfecfc95;
         let k_d7f8bc430e = h_b69a26561a;
-        let k_d7f8bd430e = h_f90d963617;
+        let k_d7f8bd430e = h_75d5cc3795;
+        let k_d7f8c459d9 = h_4604118f2b;
+        let k_d7f8c659d9 = h_2c3e0fe5d3;
+        let k_d7f8c759d9 = h_4daa6c0177;
         let k_d8b05b021c = h_5cb6a96e43;
         let k_d92ee356d7 = h_970dcd2629;
         let k_d9b1bc8802 = h_ee9fd26ba0;
+        let h_3c61a702d7 = T::c(-14.0) * h_d455f365d1;
+        let h_dd2bcb4249 = h_3c61a702d7 + h_f2a4083a71;
+        let h_57567414c6 = h_dd2bcb4249 * ramp_modulus;
+        let k_d9e22412c2 = h_57567414c6;
         let k_da683f172b = h_99cbcb30b7;
         let k_da6840172b = h_51d0331a2c;
         let k_da6841172b = h_452744a838;
@@ -2990,12 +3909,19 @@ impl<T: Real> Prepared<T> {
         let k_dd229c0507 = h_60c8382c48;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
-        let k_ddbcb90f58 = h_4676314f2d;
+        let k_ddbcb90f58 = h_794afb0764;
         let k_ddf00a1cb8 = h_1c7848e56e;
         let k_de33f100e9 = h_fff2ea84b7;
+        let h_e218a635fb = T::c(6.0) * h_d455f365d1;
+        let h_1254023ec0 = h_41714e7cde + h_e218a635fb;
+        let h_11c6c94ca3 = h_1254023ec0 * ramp_modulus;
+        let k_e12a4d12c6 = h_11c6c94ca3;
         let k_e20d30558a = h_60c8382c48;
         let k_e20ee655a0 = h_9e77c3aef0;
-        let k_e21cca2f87 = h_ebb31d8bcf;
+        let k_e21cca2f87 = h_a94a4a76df;
+        let k_e296ea8867 = h_4daa6c0177;
+        let k_e296eb8867 = h_2c3e0fe5d3;
+        let k_e296ed8867 = h_4604118f2b;
         let k_e2c7ca14ee = h_d1359c9968;
         let k_e3652a825a = h_b69a26561a;
         let k_e3d160843c = h_b07f281c51;
@@ -3029,22 +3955,24 @@ impl<T: Real> Prepared<T> {
         let h_c4637c6418 = h_3d5115f0da * h_b04482ee9e;
         let h_d9afc7c7ab = h_4b533ed718 + h_c4637c6418;
         let k_e4ac1d53d4 = h_d9afc7c7ab;
-        let h_cb31d5a69c = T::c(0.3333333333333333) * h_4536552f17;
-        let k_e4c7ca6ad2 = h_cb31d5a69c;
+        let h_724afbd0e5 = T::c(0.3333333333333333) * h_60105d376f;
+        let k_e4c7ca6ad2 = h_724afbd0e5;
         let k_e4ccf296a2 = h_de6b709ca0;
         let k_e594e180e8 = h_60c8382c48;
         let k_e5a48b1a6e = h_5738f990b6;
         let k_e5a48c1a6e = h_46aa47f93f;
-        let h_31bea663b4 = -(h_50e173d250);
-        let k_e5eb0af87c = h_31bea663b4;
+        let h_598744b8f9 = -(h_63970d3c35);
+        let k_e5eb0af87c = h_598744b8f9;
         let k_e5f03a8757 = h_5d74fa4ec0;
         let k_e62889e57c = h_0ca49569f6;
         let h_76d173b862 = T::c(0.002380952380952381) * h_8c5a733517;
         let k_e68edf2d01 = h_76d173b862;
         let k_e6de8be0db = h_eb617e111d;
+        let k_e79fb363f2 = h_e14fd72b95;
+        let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
-        let k_e7c4ddfc1e = h_f90d963617;
+        let k_e7c4ddfc1e = h_75d5cc3795;
         let h_72628729dd = T::c(0.16666666666666666) * h_9e356df843;
         let k_e7c79ae598 = h_72628729dd;
         let k_e8f27b0358 = h_31412fc5f1;
@@ -3052,15 +3980,25 @@ impl<T: Real> Prepared<T> {
         let k_e9be274cfc = h_ee9fd26ba0;
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
-        let k_eac81fc486 = h_36490e4d2e;
-        let k_eac820c486 = h_33dc47983f;
+        let k_eac81fc486 = h_6d25751e1f;
+        let k_eac820c486 = h_ed335443d1;
         let h_f7c4440924 = T::c(-0.004761904761904762) * h_d5988808a1;
         let k_eb01aa29f1 = h_f7c4440924;
         let k_eb020348e3 = h_fff2ea84b7;
+        let k_eb509e625d = h_4604118f2b;
         let k_eb592f952c = h_906f4879ce;
+        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9bc41a2a = h_08414dddcc;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
+        let h_0754c42997 = T::c(216.0) * h_33c8a6ebe2;
+        let h_a869c47af5 = T::c(-216.0) * h_50af629c46 * h_8cf0c3a677;
+        let h_0b95609a98 = h_0754c42997 + h_a869c47af5;
+        let h_84e6041763 = h_0b95609a98 * ramp_support;
+        let h_c992862733 = T::c(-42.0) * h_6c8c1adc3f;
+        let h_0a50757ddb = h_84e6041763 + h_c992862733;
+        let h_13892a9648 = h_0a50757ddb * ramp_modulus;
+        let k_ec72a3a865 = h_13892a9648;
         let k_ed0984a74e = h_70261b61fc;
         let k_ed75f914f5 = h_782054802d;
         let k_ee9cc9f8be = h_970dcd2629;
@@ -3079,15 +4017,14 @@ impl<T: Real> Prepared<T> {
         let h_8bdd12c558 = T::c(-0.002380952380952381) * h_6a512a8187;
         let h_5b45facf18 = h_75acca30bb + h_8bdd12c558;
         let h_3892246ec8 = h_5b45facf18 * ramp_mass_per_length;
-        let h_b3fb876bf1 = T::c(-0.009523809523809525) * h_9dcd04426b * h_da8628fa83
-            * ramp_length;
-        let h_29b8a80d71 = h_3892246ec8 + h_b3fb876bf1;
-        let h_23d440d93b = h_29b8a80d71 * ramp_length;
+        let h_6fe8a60d06 = T::c(-0.009523809523809525) * h_9dcd04426b * h_b4a3bca409;
+        let h_b237128f6f = h_3892246ec8 + h_6fe8a60d06;
+        let h_4d9d2402dc = h_b237128f6f * ramp_length;
         let h_adf7206383 = T::c(-0.06666666666666667) * h_9826bfc815;
         let h_e855cb029e = h_5bcc449c15 + h_adf7206383;
         let h_ceb8754c27 = h_9dcd04426b * h_e855cb029e;
-        let h_4011b7fd4a = h_23d440d93b + h_ceb8754c27;
-        let h_162d2008c4 = h_4011b7fd4a * ramp_length;
+        let h_ee3d5ed0c8 = h_4d9d2402dc + h_ceb8754c27;
+        let h_6ceaf90727 = h_ee3d5ed0c8 * ramp_length;
         let h_47821185a7 = T::c(0.03333333333333333) * h_c5e9027b04;
         let h_09cd3991f9 = T::c(-0.06666666666666667) * h_8cc6a11317;
         let h_e855ee80b3 = h_50af629c46 * h_ca32b22717;
@@ -3102,31 +4039,85 @@ impl<T: Real> Prepared<T> {
         let h_8b8112810a = h_190922b8bb * h_77c8e3be9f;
         let h_060aef7880 = h_8b8112810a + h_abf6941812;
         let h_f7307fba3d = h_060aef7880 * h_b04482ee9e;
-        let h_2ec6b90613 = h_162d2008c4 + h_f7307fba3d;
-        let k_f1045cd3b7 = h_2ec6b90613;
+        let h_a76b4cb5c7 = h_6ceaf90727 + h_f7307fba3d;
+        let k_f1045cd3b7 = h_a76b4cb5c7;
+        let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
+        let h_e7601d41dd = h_845123ae30 + h_9f9307f20b;
+        let h_6310d57fae = h_e7601d41dd * ramp_length;
+        let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
+        let h_454adc84dc = h_11b068d15e * h_28c496f748;
+        let k_f12d6d8d91 = h_454adc84dc;
+        let h_9fffca75da = T::c(385.0) * h_2b062210a1;
+        let h_f284b2f979 = h_0013ec8c5f + h_9fffca75da;
+        let h_466d0914f7 = h_f284b2f979 * ramp_length;
+        let h_d7d261fc64 = T::c(-504.0) * h_edcf68b115;
+        let h_37ead70a91 = h_466d0914f7 + h_d7d261fc64;
+        let h_3c80793648 = h_37ead70a91 * ramp_length;
+        let h_7debe95a71 = h_3c80793648 + h_58d010da12;
+        let h_6bef96a8c0 = h_7debe95a71 * h_cd59b3b3b8;
+        let k_f12d6e8d91 = h_6bef96a8c0;
+        let k_f12d6f8d91 = h_743bc58505;
+        let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
+        let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
+        let k_f12d708d91 = h_a84f32ecbc;
+        let k_f12d728d91 = h_3b3ceb8181;
         let k_f189ff523c = h_cd35d69cb8;
+        let k_f1ab2ce7c8 = h_3b3ceb8181;
+        let k_f1ab2de7c8 = h_743bc58505;
+        let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
+        let h_3e04961a23 = h_9c6b370bd3 * h_f81f4903bb;
+        let k_f1ab2ee7c8 = h_3e04961a23;
+        let h_4b0ab08bcd = h_0013ec8c5f + h_8dc0616862;
+        let h_666529fe17 = h_4b0ab08bcd * ramp_length;
+        let h_e99aa6a8ff = h_666529fe17 + h_713e88463b;
+        let h_13c7730ddb = h_7ed252d057 * h_e99aa6a8ff;
+        let k_f1ab2fe7c8 = h_13c7730ddb;
+        let h_5dfa0f46fe = h_1c6b454498 + h_845123ae30;
+        let h_e34bde4103 = h_5dfa0f46fe * ramp_length;
+        let h_1cc2857b79 = h_bd131e8506 + h_e34bde4103;
+        let h_a02a1c9ed3 = h_1cc2857b79 * ramp_length;
+        let h_6e7be1cc51 = h_76cd8e7bcf + h_a02a1c9ed3;
+        let h_7593f02a59 = h_6e7be1cc51 * h_8f09a0b677;
+        let k_f1ab30e7c8 = h_7593f02a59;
         let k_f21c74fcf0 = h_967e269873;
         let k_f233639235 = h_3b84f8bdb3;
+        let h_9542462624 = T::c(18.0) * h_6c8c1adc3f;
+        let h_c77bb6a39e = h_5741880bbb + h_9542462624;
+        let h_9a3c0165a5 = h_c77bb6a39e * ramp_modulus;
+        let k_f298cb6260 = h_9a3c0165a5;
+        let k_f2b1eb3ec4 = h_dbe7390e2b;
+        let k_f2bb614b2d = h_13892a9648;
         let k_f2f5f13cc1 = h_cbe89b141c;
         let k_f39fd44b6d = h_6dced4dc0d;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
-        let k_f41070ea3a = h_5ca9f02105;
+        let h_9b14e4a096 = h_8cf0c3a677 * h_919cbba54a;
+        let h_299089355d = T::c(-36.0) * h_9b14e4a096;
+        let h_5ae2a9da5f = h_299089355d + h_9542462624;
+        let h_800b84b3ec = h_5ae2a9da5f * ramp_modulus;
+        let k_f3d5bca868 = h_800b84b3ec;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
         let k_f489a7fecd = h_8dce2ea956;
         let k_f4cb9c14f8 = h_2f100d3c52;
         let k_f4de0ae233 = h_f71cf2a27d;
+        let k_f4f0ad158e = h_e14fd72b95;
         let k_f560e78276 = h_983ed03e4d;
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
-        let h_90c70ccb26 = T::c(4.0) * h_c550b291d2;
-        let h_827458ad21 = h_3f5f94e20c + h_90c70ccb26;
-        let h_cffce20d1e = h_827458ad21 * ramp_support;
-        let h_03e2bf992f = h_c1c5c3a5ac + h_cffce20d1e;
-        let h_a33ea402b7 = h_03e2bf992f * h_f8cff2ec95;
-        let k_f63ef1569b = h_a33ea402b7;
-        let k_f6414e2361 = h_b0aa48514a;
+        let h_e5b397606e = T::c(-4.0) * h_b9a5043a6f;
+        let h_ff5430dc91 = T::c(4.0) * h_42a395c030;
+        let h_c3105cd127 = h_e5b397606e + h_ff5430dc91;
+        let h_336779523b = h_c3105cd127 * ramp_support;
+        let h_0470292daa = h_336779523b + h_7d7507904b;
+        let h_74281c20ec = h_0470292daa * ramp_modulus;
+        let k_f63ef1569b = h_74281c20ec;
+        let k_f6414e2361 = h_e6b93ed985;
+        let k_f65622323c = h_4604118f2b;
+        let k_f65623323c = h_d427ed1b0f;
+        let k_f65624323c = h_2c3e0fe5d3;
+        let k_f65625323c = h_4daa6c0177;
         let h_a45bbba45e = T::c(-0.16666666666666666) * h_ddcf003309;
         let k_f65d1a7d03 = h_a45bbba45e;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f823950da3 = h_1fa89cd628;
         let k_f880e6d98b = h_43ec93cddf;
@@ -3136,30 +4127,48 @@ impl<T: Real> Prepared<T> {
         let k_f8cf2ba40c = h_9b8f73249c;
         let k_f99daf8d7b = h_1b4cd688e7;
         let k_f9c7cabaa5 = h_8a702c5207;
-        let h_5594b27939 = cm_height * h_1f3b511ea5;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_c1652061af = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a8f5659d33;
-        let h_f3785bf74f = gravity * h_c1652061af;
-        let h_5f4af445f2 = h_986b306633 + h_9dbe4ca36b + h_f3785bf74f;
-        let k_f9d9faa03c = h_5f4af445f2;
+        let h_a725f3779d = cm_height * h_9eb954c0ca;
+        let h_2bedb35456 = h_1b11a9599e + h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3
+            + h_a725f3779d;
+        let h_fd28780ea7 = gravity * h_2bedb35456;
+        let h_07f893855a = h_986b306633 + h_fd28780ea7;
+        let k_f9d9faa03c = h_07f893855a;
+        let h_039bb42016 = T::c(-72.0) * h_9b14e4a096;
+        let h_f2c2668b35 = h_039bb42016 + h_c992862733;
+        let h_a407303623 = h_f2c2668b35 * ramp_modulus;
+        let k_f9e0f46264 = h_a407303623;
         let k_f9f299db69 = h_6916684d27;
+        let h_afb5465a7b = h_931d8560da * h_c1c5c3a5ac;
+        let h_4e80d3f5b8 = h_8d30b63473 + h_afb5465a7b;
+        let h_9ae64c6ecc = h_4e80d3f5b8 * ramp_modulus;
+        let k_fa15243ec8 = h_9ae64c6ecc;
+        let k_fa1e7a4b31 = h_800b84b3ec;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a63c523 = h_226eace992;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
+        let k_fa83c012d4 = h_3b3ceb8181;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fadac9146f = h_d695da7d1b;
         let k_fadaca146f = h_452744a838;
         let k_fadacc146f = h_99cbcb30b7;
         let k_fbc03feabd = h_ccbed13ec8;
-        let h_4202147d8a = -(h_d4cf8d8bdd);
-        let k_fbef89d92a = h_4202147d8a;
-        let k_fd2d014617 = h_a33ea402b7;
+        let h_8bec9a3daa = -(h_a57a86acfd);
+        let k_fbef89d92a = h_8bec9a3daa;
+        let k_fd2d014617 = h_74281c20ec;
         let k_fdb3eb3897 = h_163daefc3b;
+        let k_fe83e9a86f = h_4604118f2b;
+        let k_fe87119fed = h_743bc58505;
+        let k_fe87129fed = h_8db88c7075;
+        let k_fe87139fed = h_0557ad8d1b;
+        let k_fe87149fed = h_46f638c80f;
+        let k_fe87189fed = h_3b3ceb8181;
         let k_ff99cde23a = h_07a48b1285;
         Prepared {
             gravity,
@@ -3173,6 +4182,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             elevation_deg,
             pivot_x,
             pivot_z,
@@ -3203,8 +4213,16 @@ impl<T: Real> Prepared<T> {
             k_03e14ea735,
             k_03e153a735,
             k_046fb40702,
+            k_04c2d13ece,
+            k_04cca74b37,
             k_04f60f76bf,
             k_05b4efa34a,
+            k_0643902347,
+            k_06bd8b5fa6,
+            k_06bd8e5fa6,
+            k_06bd8f5fa6,
+            k_06bd905fa6,
+            k_06bd915fa6,
             k_06c38d7605,
             k_06f02362a2,
             k_07bb5ce23e,
@@ -3216,9 +4234,21 @@ impl<T: Real> Prepared<T> {
             k_08cd970edb,
             k_0a45f4991f,
             k_0a743eb88c,
+            k_0aaae8fcf8,
+            k_0aaaecfcf8,
+            k_0aaaedfcf8,
+            k_0aaaeefcf8,
+            k_0aaaeffcf8,
+            k_0c0afa3ed2,
             k_0c0f4a8fa2,
+            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c7d854371,
+            k_0c8f3663a8,
+            k_0c8f3763a8,
+            k_0c8f3863a8,
+            k_0c8f3963a8,
+            k_0c8f3d63a9,
             k_0cbdd3b132,
             k_0cc3f2125e,
             k_0cdea79358,
@@ -3227,6 +4257,11 @@ impl<T: Real> Prepared<T> {
             k_0da0a1a61d,
             k_0e6262b2f7,
             k_0eb6799831,
+            k_0f088dee7d,
+            k_0f0891ee7d,
+            k_0f0892ee7d,
+            k_0f0893ee7d,
+            k_0f0894ee7d,
             k_0f111fe242,
             k_0f801711b1,
             k_0f83689d96,
@@ -3260,6 +4295,11 @@ impl<T: Real> Prepared<T> {
             k_152656c4a9,
             k_15331ea9c7,
             k_156e5de194,
+            k_15fca30c13,
+            k_15fca40c13,
+            k_15fca50c13,
+            k_15fca60c13,
+            k_15fcaa0c13,
             k_15ff8bad59,
             k_15ff8cad59,
             k_15ff8dad59,
@@ -3275,6 +4315,7 @@ impl<T: Real> Prepared<T> {
             k_19e2f44dbb,
             k_19e2f54dbb,
             k_1a4a47a41f,
+            k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1bf6c900c3,
@@ -3284,6 +4325,7 @@ impl<T: Real> Prepared<T> {
             k_1dbbbf7b0c,
             k_1e45d67dcf,
             k_1e7a34baed,
+            k_1eec231cb0,
             k_1f941fe7ed,
             k_20166b1629,
             k_203b69e24c,
@@ -3295,6 +4337,7 @@ impl<T: Real> Prepared<T> {
             k_221485cb55,
             k_22ee350bc8,
             k_230d11a24e,
+            k_2366015b23,
             k_23def02147,
             k_241ef6a425,
             k_24352e9bfc,
@@ -3306,11 +4349,27 @@ impl<T: Real> Prepared<T> {
             k_2578f5947d,
             k_25aeb18550,
             k_25aeb28550,
+            k_25fe795489,
+            k_25fe7a5489,
+            k_25fe7b5489,
+            k_25fe7c5489,
+            k_25fe7d5489,
+            k_2633d01cb4,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
+            k_2782e472b6,
+            k_2782e572b6,
+            k_2782e672b6,
+            k_2782e772b6,
+            k_2782e972b6,
             k_280af17eb8,
             k_2817f065f3,
+            k_282e0b39c0,
+            k_282e0c39c0,
+            k_282e0d39c0,
+            k_282e0e39c0,
+            k_282e0f39c0,
             k_2837c38bd1,
             k_291eaf6fcf,
             k_2a86b2f597,
@@ -3333,6 +4392,8 @@ impl<T: Real> Prepared<T> {
             k_2e621ca3fb,
             k_2f394b8534,
             k_2ffbb7bc6c,
+            k_30fd691cbb,
+            k_3104709fac,
             k_316c901042,
             k_321604639a,
             k_326402e2c8,
@@ -3346,6 +4407,7 @@ impl<T: Real> Prepared<T> {
             k_33c535b19d,
             k_33fc703f67,
             k_34a5f8cbaf,
+            k_34cfeafecf,
             k_34f87544f2,
             k_34f87644f2,
             k_355f809c06,
@@ -3356,6 +4418,7 @@ impl<T: Real> Prepared<T> {
             k_3755c00b4b,
             k_37f89fb430,
             k_3842eb3abf,
+            k_3845161cbf,
             k_3847a33c15,
             k_38ba9a9c8d,
             k_38cb5ab00b,
@@ -3363,6 +4426,7 @@ impl<T: Real> Prepared<T> {
             k_3a07797809,
             k_3a207400d8,
             k_3a207900d8,
+            k_3a3f893f54,
             k_3a840a77ef,
             k_3a968516d6,
             k_3ac37454b5,
@@ -3380,17 +4444,21 @@ impl<T: Real> Prepared<T> {
             k_3dfb670e81,
             k_3e0e0c473f,
             k_3e4a3d2f16,
+            k_3f8d3f1cc2,
             k_3feb833930,
             k_405637bce0,
             k_405638bce0,
             k_405639035a,
             k_40b5724bae,
+            k_40bd7814d1,
             k_4105c76987,
             k_4105c86987,
             k_4105c96987,
             k_4105ca6987,
             k_410c79d6b7,
+            k_410e6e735c,
             k_417477c9ff,
+            k_4283d603a8,
             k_42a4ad89b5,
             k_438f04148a,
             k_4439aaec7f,
@@ -3417,6 +4485,7 @@ impl<T: Real> Prepared<T> {
             k_4ca08718d7,
             k_4d46bb49b8,
             k_4d5e9f9afa,
+            k_4df8850817,
             k_4e2c087ea4,
             k_4eb3e12fe7,
             k_4eb3e22fe7,
@@ -3435,6 +4504,7 @@ impl<T: Real> Prepared<T> {
             k_527959376f,
             k_52795a376f,
             k_52795b376f,
+            k_53af721c0f,
             k_53cfebd969,
             k_53dd9977fd,
             k_546c5f8baa,
@@ -3455,9 +4525,11 @@ impl<T: Real> Prepared<T> {
             k_58bf854d3f,
             k_5942265275,
             k_5a4bbc55ba,
+            k_5a4caae0f8,
             k_5b05b96a2c,
             k_5b05ba6a2c,
             k_5bca342ef8,
+            k_5c111de8e9,
             k_5c50629770,
             k_5c6da16916,
             k_5c6da26916,
@@ -3467,6 +4539,11 @@ impl<T: Real> Prepared<T> {
             k_5c9cd18ec3,
             k_5c9cd28ec3,
             k_5cd3f6998c,
+            k_5d4218d49e,
+            k_5d421bd49e,
+            k_5d421cd49e,
+            k_5d421dd49e,
+            k_5d421ed49e,
             k_5e528aa0e1,
             k_5e528ba0e1,
             k_5e656c378b,
@@ -3474,6 +4551,7 @@ impl<T: Real> Prepared<T> {
             k_5edd6c1434,
             k_5eee3e453d,
             k_5f2274b1b5,
+            k_5f4aa876e5,
             k_5f8ecbbe60,
             k_5f955aeb1f,
             k_5fc98cb69c,
@@ -3497,31 +4575,46 @@ impl<T: Real> Prepared<T> {
             k_6343686146,
             k_6359dcd9f7,
             k_63a6059774,
+            k_63e509ca0c,
             k_63fd01cd5e,
             k_6412ce6dc0,
             k_6431512996,
             k_644571e96b,
             k_6472e3e397,
             k_64bf1f8d5f,
+            k_64ded10da2,
+            k_64ded20da2,
+            k_64ded30da2,
+            k_64ded40da2,
+            k_64ded50da2,
             k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_6640df3c58,
             k_672b28d3ba,
+            k_6736d69731,
+            k_6736d79731,
+            k_6736d89731,
+            k_6736d99731,
+            k_6736da9731,
             k_67cc5bc4e6,
             k_68c5530fcd,
             k_68c5560fcd,
             k_691422cc40,
             k_692fda2696,
             k_69ac69f511,
+            k_6a5c34ec19,
             k_6ad6239f71,
             k_6ad68f5eb8,
+            k_6b01cee5fc,
             k_6ba29d0cb2,
             k_6ba99c3cee,
             k_6d608cfb59,
             k_6dd3d8ea30,
             k_6e5434977a,
             k_6e6828019d,
+            k_6edd484365,
+            k_6edd494365,
             k_6ee3ae054d,
             k_6fa6e0a04a,
             k_6fa6e2a04a,
@@ -3536,6 +4629,11 @@ impl<T: Real> Prepared<T> {
             k_70e65bedaa,
             k_70e65cedaa,
             k_70e65eedaa,
+            k_71d458f691,
+            k_71d459f691,
+            k_71d45af691,
+            k_71d45bf691,
+            k_71d45ef691,
             k_7209ef9df8,
             k_726c3dafea,
             k_726ea85237,
@@ -3552,11 +4650,17 @@ impl<T: Real> Prepared<T> {
             k_766bd86bab,
             k_768357977f,
             k_777bc063f0,
+            k_779b6e5cf6,
+            k_779b725cf6,
+            k_779b735cf6,
+            k_779b745cf6,
+            k_779b755cf6,
             k_77da37cabe,
             k_7866e00eda,
             k_786c50beee,
             k_786c51beee,
             k_786c52beee,
+            k_78ec0ac5dd,
             k_7942dfe173,
             k_79ac8fede4,
             k_79af5efc44,
@@ -3578,6 +4682,9 @@ impl<T: Real> Prepared<T> {
             k_7bfce908ee,
             k_7ceb284ab0,
             k_7d3446143a,
+            k_7d36761c3b,
+            k_7d36771c3b,
+            k_7d36791c3b,
             k_7dc07bec8d,
             k_7f61fa587c,
             k_7f61ff587c,
@@ -3611,10 +4718,21 @@ impl<T: Real> Prepared<T> {
             k_8954e53031,
             k_8a086c1cdd,
             k_8a0ec0f2de,
+            k_8a3ed26f2b,
+            k_8a3ed36f2b,
+            k_8a3ed46f2b,
+            k_8a3ed56f2b,
+            k_8a3ed96f2b,
+            k_8ad85435e5,
             k_8b0c54fb19,
             k_8b270c08f0,
             k_8b29212920,
             k_8b82cda309,
+            k_8c156f7270,
+            k_8c15717270,
+            k_8c15727270,
+            k_8c15737270,
+            k_8c15747270,
             k_8d0f61948f,
             k_8d16021c6e,
             k_8d16031c6e,
@@ -3632,10 +4750,20 @@ impl<T: Real> Prepared<T> {
             k_9178336308,
             k_91fa786ebe,
             k_9250be7cb2,
+            k_927f9ad8d6,
+            k_927f9bd8d6,
+            k_927f9cd8d6,
+            k_927f9dd8d6,
+            k_927f9ed8d6,
             k_92d84f8ed5,
             k_93404d821e,
             k_94d1ee38ce,
             k_96c8eb6803,
+            k_974465025b,
+            k_974468025b,
+            k_974469025b,
+            k_97446a025b,
+            k_97446b025b,
             k_97b6c4659d,
             k_982b201843,
             k_986fdf9086,
@@ -3648,6 +4776,7 @@ impl<T: Real> Prepared<T> {
             k_9c19b21ce8,
             k_9c388e3345,
             k_9c58f905ed,
+            k_9ce1d18d55,
             k_9d176a6d32,
             k_9d9bfb1304,
             k_9dbdb42fcd,
@@ -3666,7 +4795,13 @@ impl<T: Real> Prepared<T> {
             k_a212e0f8bd,
             k_a212e1f8bd,
             k_a3615b1cec,
+            k_a3e79c6b13,
+            k_a3e79d6b13,
+            k_a3e79e6b13,
+            k_a3e79f6b13,
+            k_a3e7a06b13,
             k_a54c2fa192,
+            k_a57a481143,
             k_a5bd8cfee0,
             k_a5bd8dfee0,
             k_a5d7030855,
@@ -3684,9 +4819,25 @@ impl<T: Real> Prepared<T> {
             k_a902aa8b71,
             k_a911be875a,
             k_a9b3481820,
+            k_a9f52c44fc,
+            k_a9f52d44fc,
+            k_a9f52e44fc,
+            k_a9f52f44fc,
+            k_a9f53044fc,
             k_aaa446a6c6,
             k_aac76134ae,
             k_ab790062cf,
+            k_ab7b9d0d1c,
+            k_ab7b9e0d1c,
+            k_ab7b9f0d1c,
+            k_ab7ba00d1c,
+            k_ab7ba30d1c,
+            k_ac44f88863,
+            k_ac44fa8863,
+            k_ac44fb8863,
+            k_ac44fc8863,
+            k_ac44fd8863,
+            k_ac9e9a7777,
             k_ad58bc26e6,
             k_ada1397558,
             k_ada13d7558,
@@ -3694,6 +4845,11 @@ impl<T: Real> Prepared<T> {
             k_ada13f7558,
             k_ada1407558,
             k_adc7eaeda4,
+            k_addcb2737e,
+            k_addcb6737e,
+            k_addcb7737e,
+            k_addcb8737e,
+            k_addcb9737e,
             k_ae0f881cf2,
             k_af4e0f59bf,
             k_af9bba298e,
@@ -3716,6 +4872,10 @@ impl<T: Real> Prepared<T> {
             k_b296a2bc2b,
             k_b2a0e46813,
             k_b3bb02e25b,
+            k_b411666d12,
+            k_b411676d12,
+            k_b411686d12,
+            k_b411696d12,
             k_b595ee8531,
             k_b62effc402,
             k_b659068b42,
@@ -3729,6 +4889,11 @@ impl<T: Real> Prepared<T> {
             k_b9f6876817,
             k_b9fcaba7ae,
             k_ba010f12ee,
+            k_ba53c7b857,
+            k_ba53c8b857,
+            k_ba53c9b857,
+            k_ba53cab857,
+            k_ba53cbb857,
             k_ba6ae28fd5,
             k_ba862a7d80,
             k_bab2667272,
@@ -3740,9 +4905,16 @@ impl<T: Real> Prepared<T> {
             k_bd49000970,
             k_bd7c6b83ee,
             k_bd7c6c83ee,
+            k_be9c746199,
             k_bf3ecbe881,
+            k_bf4b77373c,
+            k_bf4b7b373c,
+            k_bf4b7c373c,
+            k_bf4b7d373c,
+            k_bf4b7e373c,
             k_bf661a5b37,
             k_bf847ed633,
+            k_bf96d479d8,
             k_c034d3d712,
             k_c037323efd,
             k_c037353efd,
@@ -3777,33 +4949,50 @@ impl<T: Real> Prepared<T> {
             k_c5eded556f,
             k_c6c25611f1,
             k_c7085b9f76,
+            k_c7d0be12b8,
             k_c82d272b65,
             k_c836fb3f44,
             k_c864c5bdd1,
             k_c90248a739,
             k_c96edd14e0,
+            k_ca48a0bf4f,
             k_cabe07458a,
             k_cacf943c23,
             k_cb77e50c3a,
             k_ce14e2a217,
             k_ceb4c6688d,
+            k_cf33f712bc,
+            k_cf6b891729,
+            k_cf6b8b1729,
+            k_cf6b8c1729,
             k_d00d2f0ca9,
             k_d00d330ca9,
             k_d00d340ca9,
             k_d00d350ca9,
             k_d00d360ca9,
             k_d177ea5734,
+            k_d26a3ef2e6,
+            k_d26a41f2e6,
+            k_d26a42f2e6,
+            k_d26a43f2e6,
+            k_d26a44f2e6,
             k_d2b46863a7,
             k_d2cfab1501,
+            k_d368dca297,
             k_d3be0ba73f,
             k_d4a8e848be,
             k_d4ba4f1c86,
+            k_d5fd27f1af,
             k_d6c3e8bdf7,
             k_d7f8bc430e,
             k_d7f8bd430e,
+            k_d7f8c459d9,
+            k_d7f8c659d9,
+            k_d7f8c759d9,
             k_d8b05b021c,
             k_d92ee356d7,
             k_d9b1bc8802,
+            k_d9e22412c2,
             k_da683f172b,
             k_da6840172b,
             k_da6841172b,
@@ -3820,9 +5009,13 @@ impl<T: Real> Prepared<T> {
             k_ddbcb90f58,
             k_ddf00a1cb8,
             k_de33f100e9,
+            k_e12a4d12c6,
             k_e20d30558a,
             k_e20ee655a0,
             k_e21cca2f87,
+            k_e296ea8867,
+            k_e296eb8867,
+            k_e296ed8867,
             k_e2c7ca14ee,
             k_e3652a825a,
             k_e3d160843c,
@@ -3839,6 +5032,8 @@ impl<T: Real> Prepared<T> {
             k_e62889e57c,
             k_e68edf2d01,
             k_e6de8be0db,
+            k_e79fb363f2,
+            k_e79fb463f2,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_e7c4ddfc1e,
@@ -3852,9 +5047,12 @@ impl<T: Real> Prepared<T> {
             k_eac820c486,
             k_eb01aa29f1,
             k_eb020348e3,
+            k_eb509e625d,
             k_eb592f952c,
+            k_eb69de3ec0,
             k_eb9bc41a2a,
             k_ec3b1cb028,
+            k_ec72a3a865,
             k_ed0984a74e,
             k_ed75f914f5,
             k_ee9cc9f8be,
@@ -3868,21 +5066,41 @@ impl<T: Real> Prepared<T> {
             k_ef839886a3,
             k_ef96fb666f,
             k_f1045cd3b7,
+            k_f12d6d8d91,
+            k_f12d6e8d91,
+            k_f12d6f8d91,
+            k_f12d708d91,
+            k_f12d728d91,
             k_f189ff523c,
+            k_f1ab2ce7c8,
+            k_f1ab2de7c8,
+            k_f1ab2ee7c8,
+            k_f1ab2fe7c8,
+            k_f1ab30e7c8,
             k_f21c74fcf0,
             k_f233639235,
+            k_f298cb6260,
+            k_f2b1eb3ec4,
+            k_f2bb614b2d,
             k_f2f5f13cc1,
             k_f39fd44b6d,
             k_f3b11d9553,
             k_f3d16ec568,
+            k_f3d5bca868,
             k_f41070ea3a,
             k_f489a7fecd,
             k_f4cb9c14f8,
             k_f4de0ae233,
+            k_f4f0ad158e,
             k_f560e78276,
             k_f63ef1569b,
             k_f6414e2361,
+            k_f65622323c,
+            k_f65623323c,
+            k_f65624323c,
+            k_f65625323c,
             k_f65d1a7d03,
+            k_f697b3ee5e,
             k_f7c61e6674,
             k_f823950da3,
             k_f880e6d98b,
@@ -3892,12 +5110,16 @@ impl<T: Real> Prepared<T> {
             k_f99daf8d7b,
             k_f9c7cabaa5,
             k_f9d9faa03c,
+            k_f9e0f46264,
             k_f9f299db69,
+            k_fa15243ec8,
+            k_fa1e7a4b31,
             k_fa2a62c523,
             k_fa2a63c523,
             k_fa2a64c523,
             k_fa2a65c523,
             k_fa2a67c523,
+            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fadac9146f,
             k_fadaca146f,
@@ -3906,6 +5128,12 @@ impl<T: Real> Prepared<T> {
             k_fbef89d92a,
             k_fd2d014617,
             k_fdb3eb3897,
+            k_fe83e9a86f,
+            k_fe87119fed,
+            k_fe87129fed,
+            k_fe87139fed,
+            k_fe87149fed,
+            k_fe87189fed,
             k_ff99cde23a,
         }
     }
@@ -3949,7 +5177,7 @@ impl<T: Real> Prepared<T> {
 ///- `33`: f[5] (equation of xi6)
 ///- `34`: f[6] (equation of xi7)
 ///
-///Total ops: 522 per call (957 hoisted to `Prepared::new`; 18986 in the expression trees before elimination).
+///Total ops: 522 per call (958 hoisted to `Prepared::new`; 18986 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4400,7 +5628,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 315 per call (606 hoisted to `Prepared::new`; 9003 in the expression trees before elimination).
+///Total ops: 315 per call (608 hoisted to `Prepared::new`; 9003 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4677,7 +5905,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 359 per call (598 hoisted to `Prepared::new`; 8990 in the expression trees before elimination).
+///Total ops: 359 per call (604 hoisted to `Prepared::new`; 8990 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5272,7 +6500,7 @@ pub fn stiffness<T: Real>(
 ///- `26`: C[5][6]
 ///- `27`: C[6][6]
 ///
-///Total ops: 10 per call (200 hoisted to `Prepared::new`; 725 in the expression trees before elimination).
+///Total ops: 10 per call (220 hoisted to `Prepared::new`; 725 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5385,6 +6613,496 @@ pub fn outputs<T: Real>(
         t_c2c063f1ed,
         dxi3,
         t_903c32c0bc,
+    ]
+}
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
+///- `9`: cylinder_force
+///
+///Total ops: 64 per call (104 hoisted to `Prepared::new`; 425 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 10] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let xi6 = q[5];
+    let xi7 = q[6];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_182e6509fe = pre.k_78ec0ac5dd * xi0;
+    let t_1c5ba4d2e9 = dxi0 * pre.k_1a90aecf12;
+    let t_3c8c4144b8 = pre.k_0643902347 * xi1;
+    let t_d6000ec042 = dxi1 * pre.k_40bd7814d1;
+    let t_8aa8adf1e9 = t_182e6509fe + t_1c5ba4d2e9 + t_3c8c4144b8 + t_d6000ec042;
+    let t_7cd5f6177a = contact_a * t_8aa8adf1e9;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_953dabd85f = dxi0 * pre.k_6a5c34ec19;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_db88035b16 = dxi1 * pre.k_bf96d479d8;
+    let t_b36a58760f = t_2e68d3eec3 + t_953dabd85f + t_bb6126351b + t_db88035b16;
+    let t_688193caa1 = contact_d * t_b36a58760f;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
+    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
+    let t_446a4429a9 = pre.k_5d421cd49e * xi7;
+    let t_6abab6a1c8 = pre.k_5d421bd49e * xi6;
+    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_c5f091b627 = t_0ee6b0cd89 + t_446a4429a9 + t_6abab6a1c8 + t_c0ffc4112b
+        + t_fa6cbe8c47;
+    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
+    let t_8d03741065 = pre.k_ba53c8b857 * xi6;
+    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
+    let t_e3f82dbf6f = pre.k_ba53c7b857 * xi7;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_d6d1f71f57 = t_1148ec46ba + t_8d03741065 + t_d4b55c955d + t_e3f82dbf6f
+        + t_f1020ff8b8;
+    let t_2e438f408a = pre.k_97446b025b * xi5;
+    let t_40cbabba19 = pre.k_974468025b * xi6;
+    let t_691ce00b0a = pre.k_97446a025b * xi4;
+    let t_c2bbd7aad9 = pre.k_974469025b * xi7;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    let t_96e68e6b62 = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_c2bbd7aad9
+        + t_fc7620161a;
+    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
+    let t_0ca14deafc = pre.k_7d36771c3b * xi7;
+    let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
+    let t_fb1c90c538 = t_007aeb9e2c + t_0ca14deafc + t_5e23a527e0;
+    let t_127435e17c = pre.k_d7f8c659d9 * xi7;
+    let t_1a52d9afce = pre.k_d7f8c759d9 * xi6;
+    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
+    let t_611a531a34 = t_127435e17c + t_1a52d9afce + t_30dbd71ed6;
+    let t_1163d11c5b = pre.k_f65625323c * xi6;
+    let t_37788ab023 = pre.k_f65623323c * xi4;
+    let t_bc7207f146 = pre.k_f65622323c * xi5;
+    let t_d1a521ece7 = pre.k_f65624323c * xi7;
+    let t_e2d309366f = t_1163d11c5b + t_37788ab023 + t_bc7207f146 + t_d1a521ece7;
+    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    [
+        t_7cd5f6177a,
+        t_688193caa1,
+        t_1b92fdf2a4,
+        t_c5f091b627,
+        t_d6d1f71f57,
+        t_96e68e6b62,
+        t_fb1c90c538,
+        t_611a531a34,
+        t_e2d309366f,
+        t_ee1de1aaed,
+    ]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_shear_force_at_pivot
+///- `7`: d/dt ramp_shear_force_below_support
+///- `8`: d/dt ramp_shear_force_above_support
+///- `9`: d/dt cylinder_force
+///
+///Total ops: 64 per call (104 hoisted to `Prepared::new`; 425 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 10] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let dxi5 = v[4];
+    let dxi6 = v[5];
+    let dxi7 = v[6];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let a0 = a[0];
+    let a1 = a[1];
+    let t_1a3318d8be = dxi0 * pre.k_d368dca297;
+    let t_3026796a7a = a0 * pre.k_6edd494365;
+    let t_823aab4e42 = dxi1 * pre.k_be9c746199;
+    let t_d850486fc3 = a1 * pre.k_6edd484365;
+    let t_5356640638 = t_1a3318d8be + t_3026796a7a + t_823aab4e42 + t_d850486fc3;
+    let t_0edc3e2003 = contact_a * t_5356640638;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_42b1683962 = a1 * pre.k_e79fb363f2;
+    let t_7fa50495af = a0 * pre.k_e79fb463f2;
+    let t_7a976db992 = t_0edc2e8166 + t_41a068838a + t_42b1683962 + t_7fa50495af;
+    let t_acef1afb4d = contact_d * t_7a976db992;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
+    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
+    let t_b9732ada6f = dxi7 * pre.k_0aaaecfcf8;
+    let t_bc3d39c880 = dxi6 * pre.k_0aaaedfcf8;
+    let t_da80ddc59a = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d + t_b9732ada6f
+        + t_bc3d39c880;
+    let t_779193bf41 = dxi7 * pre.k_8a3ed56f2b;
+    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
+    let t_c05cf41444 = dxi6 * pre.k_8a3ed46f2b;
+    let t_c96642a829 = t_779193bf41 + t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5
+        + t_c05cf41444;
+    let t_2546f6346f = dxi6 * pre.k_0f0892ee7d;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
+    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
+    let t_dc0d441a94 = dxi7 * pre.k_0f0891ee7d;
+    let t_c994aff92a = t_2546f6346f + t_4c94ff2e1c + t_749d756a72 + t_a089d9086a
+        + t_dc0d441a94;
+    let t_03497074ea = dxi5 * pre.k_cf6b891729;
+    let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
+    let t_f770081a46 = dxi7 * pre.k_cf6b8b1729;
+    let t_33a90df134 = t_03497074ea + t_39a161ed78 + t_f770081a46;
+    let t_491c5a8c09 = dxi6 * pre.k_e296ea8867;
+    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
+    let t_ab301c9ed0 = dxi7 * pre.k_e296eb8867;
+    let t_99de9ceb50 = t_491c5a8c09 + t_8441c3fc88 + t_ab301c9ed0;
+    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
+    let t_8911fb8f0a = dxi7 * pre.k_b411676d12;
+    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
+    let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
+    let t_d7f8581c7a = t_3bc7b321b2 + t_8911fb8f0a + t_ec8517d277 + t_ee9d2daf79;
+    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    [
+        t_0edc3e2003,
+        t_acef1afb4d,
+        t_dded330566,
+        t_da80ddc59a,
+        t_c96642a829,
+        t_c994aff92a,
+        t_33a90df134,
+        t_99de9ceb50,
+        t_d7f8581c7a,
+        t_f705514ebd,
+    ]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 198 per call (400 hoisted to `Prepared::new`; 1833 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let xi6 = q[5];
+    let xi7 = q[6];
+    let t_18d2a1755e = pre.k_a9f52c44fc * xi7;
+    let t_5cb020be3b = pre.k_a9f52d44fc * xi6;
+    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
+    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_6b42eb8ea6 = t_18d2a1755e + t_5cb020be3b + t_c00475d0b8 + t_cf3a34a9af
+        + t_d519c4bc8d;
+    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_8415bf8735 = pre.k_f1ab30e7c8 * xi7;
+    let t_b018f89da4 = pre.k_f1ab2fe7c8 * xi6;
+    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
+    let t_b9aa76d16c = t_0b5c569022 + t_1e6c678dd5 + t_8415bf8735 + t_b018f89da4
+        + t_eb8b50aa17;
+    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
+    let t_dd8f3d08e1 = pre.k_ac44fc8863 * xi7;
+    let t_e683d2b0c1 = pre.k_ac44fd8863 * xi6;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
+    let t_fbbf323598 = t_44ed47d3ff + t_dd8f3d08e1 + t_e683d2b0c1 + t_e844a24b05
+        + t_ea9b564bc8;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_38ed30c7f9 = pre.k_d26a41f2e6 * xi6;
+    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
+    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
+    let t_ed70f382c8 = pre.k_d26a42f2e6 * xi7;
+    let t_e47c8ba246 = t_20c78c1e0c + t_38ed30c7f9 + t_8fc28d1ce3 + t_c0e666dd8b
+        + t_ed70f382c8;
+    let t_298a0d2c4c = pre.k_779b735cf6 * xi6;
+    let t_6a104630ef = pre.k_779b725cf6 * xi7;
+    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
+    let t_698b9a4e68 = t_298a0d2c4c + t_6a104630ef + t_86c9d5b719 + t_abffb0b85d
+        + t_dd79fd8190;
+    let t_86b98f72e7 = pre.k_15fca60c13 * xi7;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
+    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
+    let t_f481c5dd4c = pre.k_15fca50c13 * xi6;
+    let t_6d84b31642 = t_86b98f72e7 + t_89cf42c479 + t_d67a06fa94 + t_f4417cff39
+        + t_f481c5dd4c;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
+    let t_32e806e0a3 = pre.k_71d45af691 * xi7;
+    let t_7a333276ff = pre.k_71d45bf691 * xi6;
+    let t_90b116b188 = pre.k_71d459f691 * xi4;
+    let t_5afd20b34b = t_0d5e288f57 + t_0fe4f15d94 + t_32e806e0a3 + t_7a333276ff
+        + t_90b116b188;
+    let t_2a517d1e5b = pre.k_f12d6d8d91 * xi6;
+    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
+    let t_51a2cc3d2e = pre.k_f12d6e8d91 * xi7;
+    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_cf65759671 = t_2a517d1e5b + t_2e44412a77 + t_51a2cc3d2e + t_9f8798b6b9
+        + t_dbee9a58ad;
+    let t_190b26c84b = pre.k_64ded10da2 * xi7;
+    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
+    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_b917c9994e = pre.k_64ded20da2 * xi6;
+    let t_8fbf4c8532 = t_190b26c84b + t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41
+        + t_b917c9994e;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
+    let t_88c2c70463 = pre.k_282e0e39c0 * xi6;
+    let t_d8ef4a4113 = pre.k_282e0f39c0 * xi7;
+    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
+    let t_f207ae9c57 = t_2948086b4b + t_3aa2b691d6 + t_88c2c70463 + t_d8ef4a4113
+        + t_e3821419bd;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_95164ac3ec = pre.k_fe87149fed * xi7;
+    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
+    let t_e59d328b6b = pre.k_fe87129fed * xi5;
+    let t_f430f1dced = pre.k_fe87139fed * xi6;
+    let t_088ad1dd7f = t_84a277091c + t_95164ac3ec + t_a5bd42b05c + t_e59d328b6b
+        + t_f430f1dced;
+    let t_0ab23765c6 = pre.k_addcb7737e * xi6;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_36ab9e308c = pre.k_addcb9737e * xi4;
+    let t_6151899f68 = pre.k_addcb8737e * xi5;
+    let t_9a3621e06b = pre.k_addcb6737e * xi7;
+    let t_9fceba8076 = t_0ab23765c6 + t_159228a50b + t_36ab9e308c + t_6151899f68
+        + t_9a3621e06b;
+    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
+    let t_3c26d815e6 = pre.k_2782e472b6 * xi6;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_69f5be1a0c = pre.k_2782e572b6 * xi7;
+    let t_768f46e49e = pre.k_2782e672b6 * xi4;
+    let t_d90f9c265f = t_04c7d4b96c + t_3c26d815e6 + t_51fac20eef + t_69f5be1a0c
+        + t_768f46e49e;
+    let t_1948c4d2ad = pre.k_ab7b9f0d1c * xi7;
+    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
+    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
+    let t_94fac35a05 = pre.k_ab7ba00d1c * xi6;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_a14f1ea0ef = t_1948c4d2ad + t_2916b873e1 + t_6bc31f6d6b + t_94fac35a05
+        + t_d55c126845;
+    let t_0f22b2b876 = pre.k_25fe7d5489 * xi7;
+    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
+    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_b4dd17c3f1 = pre.k_25fe7c5489 * xi6;
+    let t_6ee0e80816 = t_0f22b2b876 + t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef
+        + t_b4dd17c3f1;
+    let t_2096ad977a = pre.k_927f9bd8d6 * xi6;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
+    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
+    let t_d5aecb602d = pre.k_927f9ad8d6 * xi7;
+    let t_150a53fc7c = t_2096ad977a + t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a
+        + t_d5aecb602d;
+    let t_11a67c2dc6 = pre.k_06bd8e5fa6 * xi6;
+    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_b7f6fa280b = pre.k_06bd8f5fa6 * xi7;
+    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
+    let t_c998c791f3 = t_11a67c2dc6 + t_146b5f6125 + t_33e13e10b8 + t_b7f6fa280b
+        + t_bb178fb48c;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_43690ae250 = pre.k_8c15727270 * xi4;
+    let t_b7b71efb56 = pre.k_8c15737270 * xi7;
+    let t_ccc6cd9426 = pre.k_8c15747270 * xi6;
+    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
+    let t_82488c7853 = t_175803d8e8 + t_43690ae250 + t_b7b71efb56 + t_ccc6cd9426
+        + t_f5885a1f6d;
+    let t_5a62ab8a4d = pre.k_0c8f3863a8 * xi6;
+    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_d9c3be2d78 = pre.k_0c8f3963a8 * xi7;
+    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
+    let t_aa060426e1 = t_5a62ab8a4d + t_9e43397801 + t_d6509ff84c + t_d9c3be2d78
+        + t_f3a60870ed;
+    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_d092f8408d = pre.k_bf4b7c373c * xi6;
+    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
+    let t_ffdc62ed16 = pre.k_bf4b7b373c * xi7;
+    let t_f3f81454da = t_8e409321d0 + t_ad6c3fa8b3 + t_d092f8408d + t_e5def55aef
+        + t_ffdc62ed16;
+    let t_17b62f26c9 = pre.k_a3e79c6b13 * xi7;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_71a49e8496 = pre.k_a3e79d6b13 * xi6;
+    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
+    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
+    let t_4f13f41c26 = t_17b62f26c9 + t_6d2432e40a + t_71a49e8496 + t_b34dd668ee
+        + t_fb112179ee;
+    let t_12d63b16bb = pre.k_6736d79731 * xi4;
+    let t_2822f2271e = pre.k_6736da9731 * xi7;
+    let t_a7d81a4389 = pre.k_6736d99731 * xi6;
+    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let t_dc46f36c0c = t_12d63b16bb + t_2822f2271e + t_a7d81a4389 + t_c2bbb4bbcc
+        + t_db12fbac09;
+    [
+        t_6b42eb8ea6,
+        t_b9aa76d16c,
+        t_fbbf323598,
+        t_e47c8ba246,
+        t_698b9a4e68,
+        t_6d84b31642,
+        t_5afd20b34b,
+        t_cf65759671,
+        t_8fbf4c8532,
+        t_f207ae9c57,
+        t_088ad1dd7f,
+        t_9fceba8076,
+        t_d90f9c265f,
+        t_a14f1ea0ef,
+        t_6ee0e80816,
+        t_150a53fc7c,
+        t_c998c791f3,
+        t_82488c7853,
+        t_aa060426e1,
+        t_f3f81454da,
+        t_4f13f41c26,
+        t_dc46f36c0c,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[21];
+    let ramp_length = p[22];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
@@ -5545,7 +7263,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `110`: d(d/dt tip_direction)/ddxi6
 ///- `111`: d(d/dt tip_direction)/ddxi7
 ///
-///Total ops: 0 per call (22 hoisted to `Prepared::new`; 118 in the expression trees before elimination).
+///Total ops: 0 per call (23 hoisted to `Prepared::new`; 118 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5680,6 +7398,323 @@ pub fn output_parameter_jacobian<T: Real>(
 ) -> [T; 0] {
     []
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi3
+///- `3`: d(support_force_a)/dxi4
+///- `4`: d(support_force_a)/dxi5
+///- `5`: d(support_force_a)/dxi6
+///- `6`: d(support_force_a)/dxi7
+///- `7`: d(support_force_a)/ddxi0
+///- `8`: d(support_force_a)/ddxi1
+///- `9`: d(support_force_a)/ddxi3
+///- `10`: d(support_force_a)/ddxi4
+///- `11`: d(support_force_a)/ddxi5
+///- `12`: d(support_force_a)/ddxi6
+///- `13`: d(support_force_a)/ddxi7
+///- `14`: d(support_force_d)/dxi0
+///- `15`: d(support_force_d)/dxi1
+///- `16`: d(support_force_d)/dxi3
+///- `17`: d(support_force_d)/dxi4
+///- `18`: d(support_force_d)/dxi5
+///- `19`: d(support_force_d)/dxi6
+///- `20`: d(support_force_d)/dxi7
+///- `21`: d(support_force_d)/ddxi0
+///- `22`: d(support_force_d)/ddxi1
+///- `23`: d(support_force_d)/ddxi3
+///- `24`: d(support_force_d)/ddxi4
+///- `25`: d(support_force_d)/ddxi5
+///- `26`: d(support_force_d)/ddxi6
+///- `27`: d(support_force_d)/ddxi7
+///- `28`: d(girder_force)/dxi0
+///- `29`: d(girder_force)/dxi1
+///- `30`: d(girder_force)/dxi3
+///- `31`: d(girder_force)/dxi4
+///- `32`: d(girder_force)/dxi5
+///- `33`: d(girder_force)/dxi6
+///- `34`: d(girder_force)/dxi7
+///- `35`: d(girder_force)/ddxi0
+///- `36`: d(girder_force)/ddxi1
+///- `37`: d(girder_force)/ddxi3
+///- `38`: d(girder_force)/ddxi4
+///- `39`: d(girder_force)/ddxi5
+///- `40`: d(girder_force)/ddxi6
+///- `41`: d(girder_force)/ddxi7
+///- `42`: d(ramp_bending_moment_at_support)/dxi0
+///- `43`: d(ramp_bending_moment_at_support)/dxi1
+///- `44`: d(ramp_bending_moment_at_support)/dxi3
+///- `45`: d(ramp_bending_moment_at_support)/dxi4
+///- `46`: d(ramp_bending_moment_at_support)/dxi5
+///- `47`: d(ramp_bending_moment_at_support)/dxi6
+///- `48`: d(ramp_bending_moment_at_support)/dxi7
+///- `49`: d(ramp_bending_moment_at_support)/ddxi0
+///- `50`: d(ramp_bending_moment_at_support)/ddxi1
+///- `51`: d(ramp_bending_moment_at_support)/ddxi3
+///- `52`: d(ramp_bending_moment_at_support)/ddxi4
+///- `53`: d(ramp_bending_moment_at_support)/ddxi5
+///- `54`: d(ramp_bending_moment_at_support)/ddxi6
+///- `55`: d(ramp_bending_moment_at_support)/ddxi7
+///- `56`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `57`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `58`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `59`: d(ramp_bending_moment_at_pivot)/dxi4
+///- `60`: d(ramp_bending_moment_at_pivot)/dxi5
+///- `61`: d(ramp_bending_moment_at_pivot)/dxi6
+///- `62`: d(ramp_bending_moment_at_pivot)/dxi7
+///- `63`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `64`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `65`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `66`: d(ramp_bending_moment_at_pivot)/ddxi4
+///- `67`: d(ramp_bending_moment_at_pivot)/ddxi5
+///- `68`: d(ramp_bending_moment_at_pivot)/ddxi6
+///- `69`: d(ramp_bending_moment_at_pivot)/ddxi7
+///- `70`: d(ramp_bending_stress_at_support)/dxi0
+///- `71`: d(ramp_bending_stress_at_support)/dxi1
+///- `72`: d(ramp_bending_stress_at_support)/dxi3
+///- `73`: d(ramp_bending_stress_at_support)/dxi4
+///- `74`: d(ramp_bending_stress_at_support)/dxi5
+///- `75`: d(ramp_bending_stress_at_support)/dxi6
+///- `76`: d(ramp_bending_stress_at_support)/dxi7
+///- `77`: d(ramp_bending_stress_at_support)/ddxi0
+///- `78`: d(ramp_bending_stress_at_support)/ddxi1
+///- `79`: d(ramp_bending_stress_at_support)/ddxi3
+///- `80`: d(ramp_bending_stress_at_support)/ddxi4
+///- `81`: d(ramp_bending_stress_at_support)/ddxi5
+///- `82`: d(ramp_bending_stress_at_support)/ddxi6
+///- `83`: d(ramp_bending_stress_at_support)/ddxi7
+///- `84`: d(ramp_shear_force_at_pivot)/dxi0
+///- `85`: d(ramp_shear_force_at_pivot)/dxi1
+///- `86`: d(ramp_shear_force_at_pivot)/dxi3
+///- `87`: d(ramp_shear_force_at_pivot)/dxi4
+///- `88`: d(ramp_shear_force_at_pivot)/dxi5
+///- `89`: d(ramp_shear_force_at_pivot)/dxi6
+///- `90`: d(ramp_shear_force_at_pivot)/dxi7
+///- `91`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `92`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `93`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `94`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `95`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `96`: d(ramp_shear_force_at_pivot)/ddxi6
+///- `97`: d(ramp_shear_force_at_pivot)/ddxi7
+///- `98`: d(ramp_shear_force_below_support)/dxi0
+///- `99`: d(ramp_shear_force_below_support)/dxi1
+///- `100`: d(ramp_shear_force_below_support)/dxi3
+///- `101`: d(ramp_shear_force_below_support)/dxi4
+///- `102`: d(ramp_shear_force_below_support)/dxi5
+///- `103`: d(ramp_shear_force_below_support)/dxi6
+///- `104`: d(ramp_shear_force_below_support)/dxi7
+///- `105`: d(ramp_shear_force_below_support)/ddxi0
+///- `106`: d(ramp_shear_force_below_support)/ddxi1
+///- `107`: d(ramp_shear_force_below_support)/ddxi3
+///- `108`: d(ramp_shear_force_below_support)/ddxi4
+///- `109`: d(ramp_shear_force_below_support)/ddxi5
+///- `110`: d(ramp_shear_force_below_support)/ddxi6
+///- `111`: d(ramp_shear_force_below_support)/ddxi7
+///- `112`: d(ramp_shear_force_above_support)/dxi0
+///- `113`: d(ramp_shear_force_above_support)/dxi1
+///- `114`: d(ramp_shear_force_above_support)/dxi3
+///- `115`: d(ramp_shear_force_above_support)/dxi4
+///- `116`: d(ramp_shear_force_above_support)/dxi5
+///- `117`: d(ramp_shear_force_above_support)/dxi6
+///- `118`: d(ramp_shear_force_above_support)/dxi7
+///- `119`: d(ramp_shear_force_above_support)/ddxi0
+///- `120`: d(ramp_shear_force_above_support)/ddxi1
+///- `121`: d(ramp_shear_force_above_support)/ddxi3
+///- `122`: d(ramp_shear_force_above_support)/ddxi4
+///- `123`: d(ramp_shear_force_above_support)/ddxi5
+///- `124`: d(ramp_shear_force_above_support)/ddxi6
+///- `125`: d(ramp_shear_force_above_support)/ddxi7
+///- `126`: d(cylinder_force)/dxi0
+///- `127`: d(cylinder_force)/dxi1
+///- `128`: d(cylinder_force)/dxi3
+///- `129`: d(cylinder_force)/dxi4
+///- `130`: d(cylinder_force)/dxi5
+///- `131`: d(cylinder_force)/dxi6
+///- `132`: d(cylinder_force)/dxi7
+///- `133`: d(cylinder_force)/ddxi0
+///- `134`: d(cylinder_force)/ddxi1
+///- `135`: d(cylinder_force)/ddxi3
+///- `136`: d(cylinder_force)/ddxi4
+///- `137`: d(cylinder_force)/ddxi5
+///- `138`: d(cylinder_force)/ddxi6
+///- `139`: d(cylinder_force)/ddxi7
+///
+///Total ops: 8 per call (125 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 140] {
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_ee8a9ad851 = contact_a * pre.k_a57a481143;
+    let t_09b9c0a103 = contact_a * pre.k_53af721c0f;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    let t_b32b880e5a = contact_d * pre.k_9ce1d18d55;
+    let t_bac0008166 = contact_d * pre.k_f4f0ad158e;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ee8a9ad851,
+        t_09b9c0a103,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b32b880e5a,
+        t_bac0008166,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        pre.k_2633d01cb4,
+        pre.k_30fd691cbb,
+        pre.k_3845161cbf,
+        pre.k_3f8d3f1cc2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        pre.k_cf33f712bc,
+        pre.k_c7d0be12b8,
+        pre.k_e12a4d12c6,
+        pre.k_d9e22412c2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        pre.k_f2b1eb3ec4,
+        pre.k_fa15243ec8,
+        pre.k_04c2d13ece,
+        pre.k_0c0afa3ed2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb509e625d,
+        pre.k_f298cb6260,
+        pre.k_f9e0f46264,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fe83e9a86f,
+        pre.k_f3d5bca868,
+        pre.k_ec72a3a865,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_0c14d04b3b,
+        pre.k_04cca74b37,
+        pre.k_fa1e7a4b31,
+        pre.k_f2bb614b2d,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_63e509ca0c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 0] {
+    []
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -5688,8 +7723,8 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 8.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let chassis_mass = p[1];
-    let support_a = p[17];
-    let support_d = p[18];
+    let support_a = p[18];
+    let support_d = p[19];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -5714,28 +7749,29 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `8`: dchassis_pitch_inertia/dgirder_arm
 ///- `9`: dchassis_pitch_inertia/dramp_modulus
 ///- `10`: dchassis_pitch_inertia/dramp_area_moment
-///- `11`: dchassis_pitch_inertia/delevation_deg
-///- `12`: dchassis_pitch_inertia/dpivot_x
-///- `13`: dchassis_pitch_inertia/dpivot_z
-///- `14`: dchassis_pitch_inertia/dturret_x
-///- `15`: dchassis_pitch_inertia/dturret_z
-///- `16`: dchassis_pitch_inertia/dcarriage_z
-///- `17`: dchassis_pitch_inertia/dsupport_a
-///- `18`: dchassis_pitch_inertia/dsupport_d
-///- `19`: dchassis_pitch_inertia/dcm_height
-///- `20`: dchassis_pitch_inertia/dramp_support
-///- `21`: dchassis_pitch_inertia/dramp_length
-///- `22`: dchassis_pitch_inertia/dchassis_pitch_inertia
-///- `23`: dchassis_pitch_inertia/dground_damping
-///- `24`: dchassis_pitch_inertia/dgirder_damping
-///- `25`: dchassis_pitch_inertia/dramp_damping
-///- `26`: dchassis_pitch_inertia/driding_mass
+///- `11`: dchassis_pitch_inertia/dramp_section_modulus
+///- `12`: dchassis_pitch_inertia/delevation_deg
+///- `13`: dchassis_pitch_inertia/dpivot_x
+///- `14`: dchassis_pitch_inertia/dpivot_z
+///- `15`: dchassis_pitch_inertia/dturret_x
+///- `16`: dchassis_pitch_inertia/dturret_z
+///- `17`: dchassis_pitch_inertia/dcarriage_z
+///- `18`: dchassis_pitch_inertia/dsupport_a
+///- `19`: dchassis_pitch_inertia/dsupport_d
+///- `20`: dchassis_pitch_inertia/dcm_height
+///- `21`: dchassis_pitch_inertia/dramp_support
+///- `22`: dchassis_pitch_inertia/dramp_length
+///- `23`: dchassis_pitch_inertia/dchassis_pitch_inertia
+///- `24`: dchassis_pitch_inertia/dground_damping
+///- `25`: dchassis_pitch_inertia/dgirder_damping
+///- `26`: dchassis_pitch_inertia/dramp_damping
+///- `27`: dchassis_pitch_inertia/driding_mass
 ///
 ///Total ops: 10.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 28] {
     let chassis_mass = p[1];
-    let support_a = p[17];
-    let support_d = p[18];
+    let support_a = p[18];
+    let support_d = p[19];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -5748,6 +7784,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
     [
         (0.0),
         h_79f02f8d45,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -5788,8 +7825,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 7] {
-    let cm_height = p[19];
-    let ramp_length = p[21];
+    let cm_height = p[20];
+    let ramp_length = p[22];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [
@@ -5905,6 +7942,52 @@ impl crate::model::Model<7> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -5961,8 +8044,19 @@ impl crate::model::Model<7> for Equations {
             "complete_free_5: no sensitivities are derived (INFO.sensitivities is false)"
         )
     }
+    fn observed_parameter_jacobian<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
+        _: &mut [T],
+    ) {
+        unreachable!(
+            "complete_free_5: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [22];
+        const DERIVED: [usize; 1] = [23];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

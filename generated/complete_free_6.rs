@@ -3,17 +3,24 @@
 //! Rocket launcher: the launcher between rockets (no sliding rocket), ramp of 6 shape functions (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 8;
 /// Number of time-varying inputs.
 pub const NU: usize = 2;
 /// Number of parameters.
-pub const NP: usize = 27;
+pub const NP: usize = 28;
 /// Number of named outputs.
 pub const NO: usize = 4;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -172,6 +179,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -371,6 +388,67 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "cylinder_force",
+            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            unit: "N",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -502,7 +580,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_6.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 923 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1181 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -526,6 +604,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///elevation angle of the ramp [deg].
     pub elevation_deg: T,
     ///pivot P offset from C along x [m].
@@ -573,9 +653,19 @@ pub struct Prepared<T> {
     pub k_03e14ea735: T,
     pub k_03e153a735: T,
     pub k_046fb40702: T,
+    pub k_048ea1626b: T,
+    pub k_04c2d13ece: T,
+    pub k_04cca74b37: T,
     pub k_04f60f76bf: T,
     pub k_05438272f4: T,
     pub k_05b4efa34a: T,
+    pub k_0643902347: T,
+    pub k_06bd8b5fa6: T,
+    pub k_06bd8e5fa6: T,
+    pub k_06bd8f5fa6: T,
+    pub k_06bd905fa6: T,
+    pub k_06bd915fa6: T,
+    pub k_06bd945fa6: T,
     pub k_06c38d7605: T,
     pub k_06d27b1e8d: T,
     pub k_06f02362a2: T,
@@ -590,9 +680,23 @@ pub struct Prepared<T> {
     pub k_0a0fb59bed: T,
     pub k_0a45f4991f: T,
     pub k_0a743eb88c: T,
+    pub k_0aaae8fcf8: T,
+    pub k_0aaaecfcf8: T,
+    pub k_0aaaedfcf8: T,
+    pub k_0aaaeefcf8: T,
+    pub k_0aaaeffcf8: T,
+    pub k_0aaaf3fcf8: T,
+    pub k_0c0afa3ed2: T,
     pub k_0c0f4a8fa2: T,
+    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c7d854371: T,
+    pub k_0c8f3663a8: T,
+    pub k_0c8f3763a8: T,
+    pub k_0c8f3863a8: T,
+    pub k_0c8f3963a8: T,
+    pub k_0c8f3d63a9: T,
+    pub k_0c8f4263a9: T,
     pub k_0cbdd3b132: T,
     pub k_0cc3f2125e: T,
     pub k_0cdea79358: T,
@@ -602,6 +706,12 @@ pub struct Prepared<T> {
     pub k_0da0a1a61d: T,
     pub k_0e6262b2f7: T,
     pub k_0eb6799831: T,
+    pub k_0f088dee7d: T,
+    pub k_0f0891ee7d: T,
+    pub k_0f0892ee7d: T,
+    pub k_0f0893ee7d: T,
+    pub k_0f0894ee7d: T,
+    pub k_0f0898ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
@@ -641,6 +751,12 @@ pub struct Prepared<T> {
     pub k_152656c4a9: T,
     pub k_15331ea9c7: T,
     pub k_156e5de194: T,
+    pub k_15fc9f0c13: T,
+    pub k_15fca30c13: T,
+    pub k_15fca40c13: T,
+    pub k_15fca50c13: T,
+    pub k_15fca60c13: T,
+    pub k_15fcaa0c13: T,
     pub k_15ff8bad59: T,
     pub k_15ff8cad59: T,
     pub k_15ff8dad59: T,
@@ -650,6 +766,7 @@ pub struct Prepared<T> {
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_16abd3e2e5: T,
+    pub k_16b9273ed9: T,
     pub k_16c39d90ad: T,
     pub k_16fea7e816: T,
     pub k_16feb0e816: T,
@@ -659,6 +776,7 @@ pub struct Prepared<T> {
     pub k_19e2f54dbb: T,
     pub k_19e2fe4dbb: T,
     pub k_1a4a47a41f: T,
+    pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1bf6c900c3: T,
@@ -670,6 +788,7 @@ pub struct Prepared<T> {
     pub k_1e45d67dcf: T,
     pub k_1e66077a72: T,
     pub k_1e7a34baed: T,
+    pub k_1eec231cb0: T,
     pub k_1f941fe7ed: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
@@ -683,6 +802,7 @@ pub struct Prepared<T> {
     pub k_22ee350bc8: T,
     pub k_22f38d3f6f: T,
     pub k_230d11a24e: T,
+    pub k_2366015b23: T,
     pub k_23def02147: T,
     pub k_241ef6a425: T,
     pub k_24352e9bfc: T,
@@ -696,13 +816,32 @@ pub struct Prepared<T> {
     pub k_2578f5947d: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
+    pub k_25fe6e5489: T,
+    pub k_25fe795489: T,
+    pub k_25fe7a5489: T,
+    pub k_25fe7b5489: T,
+    pub k_25fe7c5489: T,
+    pub k_25fe7d5489: T,
+    pub k_2633d01cb4: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
+    pub k_2782e472b6: T,
+    pub k_2782e572b6: T,
+    pub k_2782e672b6: T,
+    pub k_2782e772b6: T,
+    pub k_2782e972b6: T,
+    pub k_2782f272b6: T,
     pub k_27dda4f4f2: T,
     pub k_280af17eb8: T,
     pub k_281082a0ab: T,
     pub k_2817f065f3: T,
+    pub k_282e0b39c0: T,
+    pub k_282e0c39c0: T,
+    pub k_282e0d39c0: T,
+    pub k_282e0e39c0: T,
+    pub k_282e0f39c0: T,
+    pub k_282e1039c0: T,
     pub k_2837c38bd1: T,
     pub k_2850b3fdcb: T,
     pub k_291eaf6fcf: T,
@@ -729,6 +868,8 @@ pub struct Prepared<T> {
     pub k_2e621ca3fb: T,
     pub k_2f394b8534: T,
     pub k_2ffbb7bc6c: T,
+    pub k_30fd691cbb: T,
+    pub k_3104709fac: T,
     pub k_316c901042: T,
     pub k_321604639a: T,
     pub k_324404427b: T,
@@ -744,6 +885,7 @@ pub struct Prepared<T> {
     pub k_33fc703f67: T,
     pub k_3424e017c7: T,
     pub k_34a5f8cbaf: T,
+    pub k_34cfeafecf: T,
     pub k_34f87544f2: T,
     pub k_34f87644f2: T,
     pub k_34f87f44f2: T,
@@ -753,8 +895,10 @@ pub struct Prepared<T> {
     pub k_37374b76a7: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
+    pub k_37e44b12f7: T,
     pub k_37f89fb430: T,
     pub k_3842eb3abf: T,
+    pub k_3845161cbf: T,
     pub k_3847a33c15: T,
     pub k_385b6294ed: T,
     pub k_38ba9a9c8d: T,
@@ -763,6 +907,7 @@ pub struct Prepared<T> {
     pub k_3a07797809: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
+    pub k_3a3f893f54: T,
     pub k_3a840a77ef: T,
     pub k_3a968516d6: T,
     pub k_3ac37454b5: T,
@@ -788,20 +933,24 @@ pub struct Prepared<T> {
     pub k_3e0e0c473f: T,
     pub k_3e4a3d2f16: T,
     pub k_3ef0caebaa: T,
+    pub k_3f8d3f1cc2: T,
     pub k_3feb833930: T,
     pub k_405637bce0: T,
     pub k_405638bce0: T,
     pub k_405639035a: T,
     pub k_40563ebce0: T,
     pub k_40b5724bae: T,
+    pub k_40bd7814d1: T,
     pub k_4105c76987: T,
     pub k_4105c86987: T,
     pub k_4105c96987: T,
     pub k_4105ca6987: T,
     pub k_4105ce6987: T,
     pub k_410c79d6b7: T,
+    pub k_410e6e735c: T,
     pub k_417477c9ff: T,
     pub k_41d65c9b59: T,
+    pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
     pub k_438f04148a: T,
     pub k_4439aaec7f: T,
@@ -838,6 +987,7 @@ pub struct Prepared<T> {
     pub k_4d46bb49b8: T,
     pub k_4d5e9f9afa: T,
     pub k_4dba73f282: T,
+    pub k_4df8850817: T,
     pub k_4e2c087ea4: T,
     pub k_4eb3e02fe7: T,
     pub k_4eb3e12fe7: T,
@@ -867,6 +1017,7 @@ pub struct Prepared<T> {
     pub k_53366bfd4a: T,
     pub k_53366efd4a: T,
     pub k_533675fd4a: T,
+    pub k_53af721c0f: T,
     pub k_53cfebd969: T,
     pub k_53dd9977fd: T,
     pub k_541d226929: T,
@@ -889,9 +1040,11 @@ pub struct Prepared<T> {
     pub k_58bf854d3f: T,
     pub k_5942265275: T,
     pub k_5a4bbc55ba: T,
+    pub k_5a4caae0f8: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
     pub k_5bca342ef8: T,
+    pub k_5c111de8e9: T,
     pub k_5c29dcf020: T,
     pub k_5c50629770: T,
     pub k_5c6da06916: T,
@@ -904,6 +1057,12 @@ pub struct Prepared<T> {
     pub k_5c9cd18ec3: T,
     pub k_5c9cd28ec3: T,
     pub k_5cd3f6998c: T,
+    pub k_5d4218d49e: T,
+    pub k_5d421bd49e: T,
+    pub k_5d421cd49e: T,
+    pub k_5d421dd49e: T,
+    pub k_5d421ed49e: T,
+    pub k_5d4221d49e: T,
     pub k_5dd2201d9b: T,
     pub k_5e527da0e1: T,
     pub k_5e528aa0e1: T,
@@ -914,6 +1073,7 @@ pub struct Prepared<T> {
     pub k_5edd6c1434: T,
     pub k_5eee3e453d: T,
     pub k_5f2274b1b5: T,
+    pub k_5f4aa876e5: T,
     pub k_5f8ecbbe60: T,
     pub k_5f955aeb1f: T,
     pub k_5fc98cb69c: T,
@@ -942,6 +1102,7 @@ pub struct Prepared<T> {
     pub k_6343686146: T,
     pub k_6359dcd9f7: T,
     pub k_63a6059774: T,
+    pub k_63e509ca0c: T,
     pub k_63ec28d1d5: T,
     pub k_63fd01cd5e: T,
     pub k_6412ce6dc0: T,
@@ -949,12 +1110,24 @@ pub struct Prepared<T> {
     pub k_644571e96b: T,
     pub k_6472e3e397: T,
     pub k_64bf1f8d5f: T,
+    pub k_64ded10da2: T,
+    pub k_64ded20da2: T,
+    pub k_64ded30da2: T,
+    pub k_64ded40da2: T,
+    pub k_64ded50da2: T,
+    pub k_64dee00da2: T,
     pub k_6505727b01: T,
     pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_6640df3c58: T,
     pub k_672b28d3ba: T,
+    pub k_6736d69731: T,
+    pub k_6736d79731: T,
+    pub k_6736d89731: T,
+    pub k_6736d99731: T,
+    pub k_6736da9731: T,
+    pub k_6736db9731: T,
     pub k_67cc5bc4e6: T,
     pub k_67faa1fff8: T,
     pub k_681a0d1d38: T,
@@ -964,8 +1137,10 @@ pub struct Prepared<T> {
     pub k_691422cc40: T,
     pub k_692fda2696: T,
     pub k_69ac69f511: T,
+    pub k_6a5c34ec19: T,
     pub k_6ad6239f71: T,
     pub k_6ad68f5eb8: T,
+    pub k_6b01cee5fc: T,
     pub k_6ba29d0cb2: T,
     pub k_6ba99c3cee: T,
     pub k_6be54b776e: T,
@@ -974,6 +1149,8 @@ pub struct Prepared<T> {
     pub k_6e5434977a: T,
     pub k_6e6828019d: T,
     pub k_6eb7c37eae: T,
+    pub k_6edd484365: T,
+    pub k_6edd494365: T,
     pub k_6ee3ae054d: T,
     pub k_6fa6e0a04a: T,
     pub k_6fa6e2a04a: T,
@@ -991,6 +1168,12 @@ pub struct Prepared<T> {
     pub k_70e65bedaa: T,
     pub k_70e65cedaa: T,
     pub k_70e65eedaa: T,
+    pub k_71d458f691: T,
+    pub k_71d459f691: T,
+    pub k_71d45af691: T,
+    pub k_71d45bf691: T,
+    pub k_71d45ef691: T,
+    pub k_71d465f691: T,
     pub k_7209ef9df8: T,
     pub k_725ce46926: T,
     pub k_726c3dafea: T,
@@ -1011,12 +1194,19 @@ pub struct Prepared<T> {
     pub k_766bda6bab: T,
     pub k_768357977f: T,
     pub k_777bc063f0: T,
+    pub k_779b6e5cf6: T,
+    pub k_779b725cf6: T,
+    pub k_779b735cf6: T,
+    pub k_779b745cf6: T,
+    pub k_779b755cf6: T,
+    pub k_779b795cf6: T,
     pub k_77da37cabe: T,
     pub k_7866e00eda: T,
     pub k_786c50beee: T,
     pub k_786c51beee: T,
     pub k_786c52beee: T,
     pub k_786c5bbeee: T,
+    pub k_78ec0ac5dd: T,
     pub k_7942dfe173: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
@@ -1042,6 +1232,10 @@ pub struct Prepared<T> {
     pub k_7bfcec08ee: T,
     pub k_7ceb284ab0: T,
     pub k_7d3446143a: T,
+    pub k_7d366c1c3b: T,
+    pub k_7d36761c3b: T,
+    pub k_7d36771c3b: T,
+    pub k_7d36791c3b: T,
     pub k_7dc07bec8d: T,
     pub k_7e2311ae86: T,
     pub k_7f61fa587c: T,
@@ -1087,10 +1281,23 @@ pub struct Prepared<T> {
     pub k_8987cd57d0: T,
     pub k_8a086c1cdd: T,
     pub k_8a0ec0f2de: T,
+    pub k_8a3ece6f2b: T,
+    pub k_8a3ed26f2b: T,
+    pub k_8a3ed36f2b: T,
+    pub k_8a3ed46f2b: T,
+    pub k_8a3ed56f2b: T,
+    pub k_8a3ed96f2b: T,
+    pub k_8ad85435e5: T,
     pub k_8b0c54fb19: T,
     pub k_8b270c08f0: T,
     pub k_8b29212920: T,
     pub k_8b82cda309: T,
+    pub k_8c156f7270: T,
+    pub k_8c15717270: T,
+    pub k_8c15727270: T,
+    pub k_8c15737270: T,
+    pub k_8c15747270: T,
+    pub k_8c15767270: T,
     pub k_8d0f61948f: T,
     pub k_8d12f194fb: T,
     pub k_8d15f81c6e: T,
@@ -1113,6 +1320,12 @@ pub struct Prepared<T> {
     pub k_9178336308: T,
     pub k_91fa786ebe: T,
     pub k_9250be7cb2: T,
+    pub k_927f99d8d6: T,
+    pub k_927f9ad8d6: T,
+    pub k_927f9bd8d6: T,
+    pub k_927f9cd8d6: T,
+    pub k_927f9dd8d6: T,
+    pub k_927f9ed8d6: T,
     pub k_92d84f8ed5: T,
     pub k_933ffa3049: T,
     pub k_93404d821e: T,
@@ -1120,6 +1333,12 @@ pub struct Prepared<T> {
     pub k_94d1ee38ce: T,
     pub k_9534602a95: T,
     pub k_96c8eb6803: T,
+    pub k_97445e025b: T,
+    pub k_974465025b: T,
+    pub k_974468025b: T,
+    pub k_974469025b: T,
+    pub k_97446a025b: T,
+    pub k_97446b025b: T,
     pub k_97b6c4659d: T,
     pub k_982b201843: T,
     pub k_986fdf9086: T,
@@ -1139,7 +1358,9 @@ pub struct Prepared<T> {
     pub k_9c3ac990cd: T,
     pub k_9c4fd4a3eb: T,
     pub k_9c58f905ed: T,
+    pub k_9ce1d18d55: T,
     pub k_9d176a6d32: T,
+    pub k_9d1bbea837: T,
     pub k_9d9bfb1304: T,
     pub k_9db2fda720: T,
     pub k_9dbdb42fcd: T,
@@ -1163,10 +1384,18 @@ pub struct Prepared<T> {
     pub k_a2ca411b8a: T,
     pub k_a344c5e1bc: T,
     pub k_a3615b1cec: T,
+    pub k_a3647c4b00: T,
+    pub k_a3e79c6b13: T,
+    pub k_a3e79d6b13: T,
+    pub k_a3e79e6b13: T,
+    pub k_a3e79f6b13: T,
+    pub k_a3e7a06b13: T,
+    pub k_a3e7ab6b13: T,
     pub k_a4176692ba: T,
     pub k_a46a18613d: T,
     pub k_a4b7072dd9: T,
     pub k_a54c2fa192: T,
+    pub k_a57a481143: T,
     pub k_a5bd7ffee0: T,
     pub k_a5bd8cfee0: T,
     pub k_a5bd8dfee0: T,
@@ -1196,11 +1425,30 @@ pub struct Prepared<T> {
     pub k_a9adca5d5b: T,
     pub k_a9b3481820: T,
     pub k_a9ebfcb010: T,
+    pub k_a9f52b44fc: T,
+    pub k_a9f52c44fc: T,
+    pub k_a9f52d44fc: T,
+    pub k_a9f52e44fc: T,
+    pub k_a9f52f44fc: T,
+    pub k_a9f53044fc: T,
     pub k_a9ffbb0902: T,
     pub k_aaa446a6c6: T,
     pub k_aac76134ae: T,
     pub k_ab790062cf: T,
+    pub k_ab7b9d0d1c: T,
+    pub k_ab7b9e0d1c: T,
+    pub k_ab7b9f0d1c: T,
+    pub k_ab7ba00d1c: T,
+    pub k_ab7ba30d1c: T,
+    pub k_ab7baa0d1c: T,
     pub k_abfd88a4e1: T,
+    pub k_ac44f88863: T,
+    pub k_ac44fa8863: T,
+    pub k_ac44fb8863: T,
+    pub k_ac44fc8863: T,
+    pub k_ac44fd8863: T,
+    pub k_ac44ff8863: T,
+    pub k_ac9e9a7777: T,
     pub k_ad58bc26e6: T,
     pub k_ada1347558: T,
     pub k_ada1397558: T,
@@ -1209,6 +1457,12 @@ pub struct Prepared<T> {
     pub k_ada13f7558: T,
     pub k_ada1407558: T,
     pub k_adc7eaeda4: T,
+    pub k_addcb2737e: T,
+    pub k_addcb6737e: T,
+    pub k_addcb7737e: T,
+    pub k_addcb8737e: T,
+    pub k_addcb9737e: T,
+    pub k_addcbd737e: T,
     pub k_adf7c87603: T,
     pub k_ae0f881cf2: T,
     pub k_af4e0f59bf: T,
@@ -1236,6 +1490,11 @@ pub struct Prepared<T> {
     pub k_b2a0e46813: T,
     pub k_b3207ae772: T,
     pub k_b3bb02e25b: T,
+    pub k_b4115c6d12: T,
+    pub k_b411666d12: T,
+    pub k_b411676d12: T,
+    pub k_b411686d12: T,
+    pub k_b411696d12: T,
     pub k_b426d3a3e5: T,
     pub k_b595ee8531: T,
     pub k_b62effc402: T,
@@ -1251,6 +1510,12 @@ pub struct Prepared<T> {
     pub k_b9fcaba7ae: T,
     pub k_ba010f12ee: T,
     pub k_ba4c891345: T,
+    pub k_ba53c7b857: T,
+    pub k_ba53c8b857: T,
+    pub k_ba53c9b857: T,
+    pub k_ba53cab857: T,
+    pub k_ba53cbb857: T,
+    pub k_ba53d6b857: T,
     pub k_ba6ae28fd5: T,
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
@@ -1265,11 +1530,20 @@ pub struct Prepared<T> {
     pub k_bd7c6b83ee: T,
     pub k_bd7c6c83ee: T,
     pub k_bd7c7683ee: T,
+    pub k_bd83dc1c79: T,
     pub k_bdb6443930: T,
+    pub k_be9c746199: T,
     pub k_bebf86867f: T,
     pub k_bf3ecbe881: T,
+    pub k_bf4b72373c: T,
+    pub k_bf4b77373c: T,
+    pub k_bf4b7b373c: T,
+    pub k_bf4b7c373c: T,
+    pub k_bf4b7d373c: T,
+    pub k_bf4b7e373c: T,
     pub k_bf661a5b37: T,
     pub k_bf847ed633: T,
+    pub k_bf96d479d8: T,
     pub k_bf98382e06: T,
     pub k_c02ed2e4a1: T,
     pub k_c034d3d712: T,
@@ -1317,12 +1591,14 @@ pub struct Prepared<T> {
     pub k_c742803702: T,
     pub k_c76a4385b8: T,
     pub k_c7a4857291: T,
+    pub k_c7d0be12b8: T,
     pub k_c82d272b65: T,
     pub k_c836fb3f44: T,
     pub k_c864c5bdd1: T,
     pub k_c90248a739: T,
     pub k_c96edd14e0: T,
     pub k_c98b6ae829: T,
+    pub k_ca48a0bf4f: T,
     pub k_cabe07458a: T,
     pub k_cacf943c23: T,
     pub k_cae5421e9b: T,
@@ -1332,6 +1608,11 @@ pub struct Prepared<T> {
     pub k_ce14e2a217: T,
     pub k_ce644f4420: T,
     pub k_ceb4c6688d: T,
+    pub k_cf33f712bc: T,
+    pub k_cf6b891729: T,
+    pub k_cf6b8b1729: T,
+    pub k_cf6b8c1729: T,
+    pub k_cf6b961729: T,
     pub k_d00d2a0ca9: T,
     pub k_d00d2f0ca9: T,
     pub k_d00d330ca9: T,
@@ -1341,22 +1622,35 @@ pub struct Prepared<T> {
     pub k_d0443e0787: T,
     pub k_d177ea5734: T,
     pub k_d1cf5a961e: T,
+    pub k_d26a3ef2e6: T,
+    pub k_d26a41f2e6: T,
+    pub k_d26a42f2e6: T,
+    pub k_d26a43f2e6: T,
+    pub k_d26a44f2e6: T,
+    pub k_d26a47f2e6: T,
     pub k_d2805a3e41: T,
     pub k_d2b46863a7: T,
     pub k_d2cfab1501: T,
+    pub k_d368dca297: T,
     pub k_d3be0ba73f: T,
     pub k_d4a8e848be: T,
     pub k_d4ba4f1c86: T,
     pub k_d4c83a1616: T,
     pub k_d52fdbe3cc: T,
+    pub k_d5fd27f1af: T,
     pub k_d6c3e8bdf7: T,
     pub k_d7f8bc430e: T,
     pub k_d7f8bd430e: T,
+    pub k_d7f8c459d9: T,
+    pub k_d7f8c659d9: T,
     pub k_d7f8c7430e: T,
+    pub k_d7f8c759d9: T,
+    pub k_d7f8c959d9: T,
     pub k_d8b05b021c: T,
     pub k_d92ee356d7: T,
     pub k_d95da340a3: T,
     pub k_d9b1bc8802: T,
+    pub k_d9e22412c2: T,
     pub k_da683c172b: T,
     pub k_da683f172b: T,
     pub k_da6840172b: T,
@@ -1378,9 +1672,14 @@ pub struct Prepared<T> {
     pub k_de33f100e9: T,
     pub k_de600f52ce: T,
     pub k_e022d58ed2: T,
+    pub k_e12a4d12c6: T,
     pub k_e20d30558a: T,
     pub k_e20ee655a0: T,
     pub k_e21cca2f87: T,
+    pub k_e296e88867: T,
+    pub k_e296ea8867: T,
+    pub k_e296eb8867: T,
+    pub k_e296ed8867: T,
     pub k_e2c7ca14ee: T,
     pub k_e3652a825a: T,
     pub k_e3b440e22a: T,
@@ -1401,6 +1700,8 @@ pub struct Prepared<T> {
     pub k_e62889e57c: T,
     pub k_e68edf2d01: T,
     pub k_e6de8be0db: T,
+    pub k_e79fb363f2: T,
+    pub k_e79fb463f2: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_e7c4ddfc1e: T,
@@ -1415,10 +1716,13 @@ pub struct Prepared<T> {
     pub k_eac820c486: T,
     pub k_eb01aa29f1: T,
     pub k_eb020348e3: T,
+    pub k_eb509e625d: T,
     pub k_eb592f952c: T,
+    pub k_eb69de3ec0: T,
     pub k_eb9bc41a2a: T,
     pub k_ebf83dcd43: T,
     pub k_ec3b1cb028: T,
+    pub k_ec72a3a865: T,
     pub k_ed0984a74e: T,
     pub k_ed75f914f5: T,
     pub k_ee9cc9f8be: T,
@@ -1437,22 +1741,45 @@ pub struct Prepared<T> {
     pub k_eff9d46e1c: T,
     pub k_f0822f489b: T,
     pub k_f1045cd3b7: T,
+    pub k_f12d6d8d91: T,
+    pub k_f12d6e8d91: T,
+    pub k_f12d6f8d91: T,
+    pub k_f12d708d91: T,
+    pub k_f12d728d91: T,
+    pub k_f12d7b8d91: T,
     pub k_f189ff523c: T,
+    pub k_f1ab21e7c8: T,
+    pub k_f1ab2ce7c8: T,
+    pub k_f1ab2de7c8: T,
+    pub k_f1ab2ee7c8: T,
+    pub k_f1ab2fe7c8: T,
+    pub k_f1ab30e7c8: T,
     pub k_f21c74fcf0: T,
     pub k_f233639235: T,
+    pub k_f298cb6260: T,
+    pub k_f2b1eb3ec4: T,
+    pub k_f2bb614b2d: T,
     pub k_f2f5f13cc1: T,
     pub k_f39fd44b6d: T,
     pub k_f3b11d9553: T,
     pub k_f3d16ec568: T,
+    pub k_f3d5bca868: T,
     pub k_f41070ea3a: T,
     pub k_f489a7fecd: T,
     pub k_f4cb9c14f8: T,
     pub k_f4de0ae233: T,
+    pub k_f4f0ad158e: T,
     pub k_f560e78276: T,
     pub k_f63ef1569b: T,
     pub k_f6414e2361: T,
     pub k_f641572361: T,
+    pub k_f65622323c: T,
+    pub k_f65623323c: T,
+    pub k_f65624323c: T,
+    pub k_f65625323c: T,
+    pub k_f65627323c: T,
     pub k_f65d1a7d03: T,
+    pub k_f697b3ee5e: T,
     pub k_f7c61e6674: T,
     pub k_f823950da3: T,
     pub k_f880e6d98b: T,
@@ -1462,13 +1789,17 @@ pub struct Prepared<T> {
     pub k_f99daf8d7b: T,
     pub k_f9c7cabaa5: T,
     pub k_f9d9faa03c: T,
+    pub k_f9e0f46264: T,
     pub k_f9f299db69: T,
+    pub k_fa15243ec8: T,
+    pub k_fa1e7a4b31: T,
     pub k_fa2a60c523: T,
     pub k_fa2a62c523: T,
     pub k_fa2a63c523: T,
     pub k_fa2a64c523: T,
     pub k_fa2a65c523: T,
     pub k_fa2a67c523: T,
+    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fadabf146f: T,
     pub k_fadac9146f: T,
@@ -1479,6 +1810,13 @@ pub struct Prepared<T> {
     pub k_fd2d014617: T,
     pub k_fd4df19a5e: T,
     pub k_fdb3eb3897: T,
+    pub k_fe83e9a86f: T,
+    pub k_fe870d9fed: T,
+    pub k_fe87119fed: T,
+    pub k_fe87129fed: T,
+    pub k_fe87139fed: T,
+    pub k_fe87149fed: T,
+    pub k_fe87189fed: T,
     pub k_ff99cde23a: T,
     pub k_ffbb415ce9: T,
 }
@@ -1490,7 +1828,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 950)
+        write!(f, "Prepared {{ {} values }}", 1209)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1507,22 +1845,23 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[8];
         let ramp_modulus = p[9];
         let ramp_area_moment = p[10];
-        let elevation_deg = p[11];
-        let pivot_x = p[12];
-        let pivot_z = p[13];
-        let turret_x = p[14];
-        let turret_z = p[15];
-        let carriage_z = p[16];
-        let support_a = p[17];
-        let support_d = p[18];
-        let cm_height = p[19];
-        let ramp_support = p[20];
-        let ramp_length = p[21];
-        let chassis_pitch_inertia = p[22];
-        let ground_damping = p[23];
-        let girder_damping = p[24];
-        let ramp_damping = p[25];
-        let riding_mass = p[26];
+        let ramp_section_modulus = p[11];
+        let elevation_deg = p[12];
+        let pivot_x = p[13];
+        let pivot_z = p[14];
+        let turret_x = p[15];
+        let turret_z = p[16];
+        let carriage_z = p[17];
+        let support_a = p[18];
+        let support_d = p[19];
+        let cm_height = p[20];
+        let ramp_support = p[21];
+        let ramp_length = p[22];
+        let chassis_pitch_inertia = p[23];
+        let ground_damping = p[24];
+        let girder_damping = p[25];
+        let ramp_damping = p[26];
+        let riding_mass = p[27];
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
         let h_77c8e3be9f = ramp_support * ramp_support;
@@ -1589,28 +1928,15 @@ impl<T: Real> Prepared<T> {
         let h_1c7909d9f7 = h_34ef29a617 * h_adf94cd3c4;
         let h_fa8c1fda8b = T::c(-0.004761904761904762) * h_1c7909d9f7;
         let k_039788ec1d = h_fa8c1fda8b;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_8b5f65e0dc = T::c(6.0) * h_812ea82cd7 * h_da8628fa83 * h_f8cff2ec95;
+        let h_6fa570b832 = ramp_area_moment * ramp_damping;
         let h_139461169d = T::c(-2.0) * ramp_length;
         let h_e50bf6c17f = h_139461169d * ramp_support;
         let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
         let h_f31b3b32e6 = h_78c65c81b0.recip();
-        let h_03ea1e5e66 = T::c(-4.0) * h_9ffefc4aa0 * h_f31b3b32e6;
+        let h_2b169a69f9 = h_6fa570b832 * h_f31b3b32e6;
+        let h_019196a7f4 = T::c(-4.0) * h_2b169a69f9 * h_9ffefc4aa0;
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_3d4163b9a1 = -(ramp_support);
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
@@ -1620,31 +1946,51 @@ impl<T: Real> Prepared<T> {
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_296b48841e = h_c538eca1d5 * ramp_support;
-        let h_f28baf4778 = T::c(6.0) * h_296b48841e;
-        let h_07bc727a47 = h_6a512a8187 * h_9ffefc4aa0 * h_f28baf4778;
+        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
+        let h_04ea8aacea = h_8cf0c3a677 * h_bc73c02096;
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_665e193eb7 = h_04ea8aacea * h_50ff316469 * ramp_damping;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_67bba4a815 = T::c(-12.0) * h_42362561ea;
-        let h_1aa0a88b04 = h_07bc727a47 + h_67bba4a815;
-        let h_9c9974f2e6 = h_1aa0a88b04 * ramp_support;
-        let h_87b8c41f48 = h_03ea1e5e66 + h_9c9974f2e6;
-        let h_fb1bf7bac9 = h_87b8c41f48 * h_f8cff2ec95;
-        let h_34a8c5a3ae = h_8b5f65e0dc + h_fb1bf7bac9;
-        let k_03aef29aff = h_34a8c5a3ae;
+        let h_a49b7392de = T::c(-12.0) * h_6fa570b832;
+        let h_b5d0cf9a11 = h_42362561ea * h_a49b7392de;
+        let h_2f6fd7d5d2 = h_665e193eb7 + h_b5d0cf9a11;
+        let h_bbb29cffa1 = h_2f6fd7d5d2 * ramp_support;
+        let h_2eeec2a87b = h_019196a7f4 + h_bbb29cffa1;
+        let h_2ca54c9da7 = h_2eeec2a87b * ramp_modulus;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
+        let h_6d2a3ae32d = h_1fe61274c2 * h_3bd3b66b4b * h_47af4780a6;
+        let h_c1fbf9e983 = h_2ca54c9da7 + h_6d2a3ae32d;
+        let k_03aef29aff = h_c1fbf9e983;
+        let h_56b66b8d62 = turret_mass * turret_x;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
         let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_4251014416 = h_8cd3e604d2 + h_e0a3ef142e;
         let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_4df5e9d7e1 = h_4251014416 + h_64a3138809 + h_8cf89c6b89;
-        let k_03cd25e58a = h_4df5e9d7e1;
+        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
+        let h_65b2b13107 = h_8cd3e604d2 + h_e6fef619ed;
+        let h_c4de1357eb = h_56b66b8d62 + h_65b2b13107;
+        let h_266a7307c7 = h_64a3138809 + h_c4de1357eb;
+        let k_03cd25e58a = h_266a7307c7;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
@@ -1654,6 +2000,33 @@ impl<T: Real> Prepared<T> {
         let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
         let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
         let k_046fb40702 = h_1b40491d85;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_6c8c1adc3f = h_d16e7331ff * ramp_area_moment;
+        let h_46b6c6197d = T::c(78.0) * h_6c8c1adc3f;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_919cbba54a = h_a862679693.recip();
+        let h_9b14e4a096 = h_8cf0c3a677 * h_919cbba54a;
+        let h_fe6f0cd913 = T::c(252.0) * h_9b14e4a096;
+        let h_e20b93a737 = h_46b6c6197d + h_fe6f0cd913;
+        let h_95d5415bd7 = h_e20b93a737 * ramp_modulus;
+        let k_048ea1626b = h_95d5415bd7;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
+        let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
+        let h_646b27687c = h_445ac66ced * h_6c8c1adc3f;
+        let h_8fcc55373d = T::c(-12.0) * h_646b27687c;
+        let h_469b1f611c = T::c(12.0) * h_919cbba54a;
+        let h_931d8560da = h_445ac66ced * h_8cf0c3a677;
+        let h_9699b95dd8 = h_469b1f611c * h_931d8560da;
+        let h_7835e8cb5a = h_8fcc55373d + h_9699b95dd8;
+        let h_699b8c376d = h_7835e8cb5a * ramp_support;
+        let h_d50a008825 = h_05fe1f9b6b + h_699b8c376d;
+        let h_f8d5d9f2c1 = h_d50a008825 * ramp_modulus;
+        let k_04c2d13ece = h_f8d5d9f2c1;
+        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
+        let h_4604118f2b = h_312d9added * h_d16e7331ff;
+        let k_04cca74b37 = h_4604118f2b;
         let h_17e1e99b4e = h_b65a71107e.recip();
         let h_b2fb01256c = h_17e1e99b4e * ramp_length;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
@@ -1664,8 +2037,6 @@ impl<T: Real> Prepared<T> {
         let h_40c492bd35 = h_b2fb01256c * h_b4d2584144;
         let h_0508f63707 = T::c(0.16666666666666666) * h_40c492bd35;
         let k_04f60f76bf = h_0508f63707;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
-        let h_919cbba54a = h_a862679693.recip();
         let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
         let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
         let h_7c48009786 = T::c(2.0) * h_2b062210a1;
@@ -1678,6 +2049,56 @@ impl<T: Real> Prepared<T> {
         let h_b360112f33 = h_cbfb7ccbae + h_d34c9e9b7f;
         let h_12d0644485 = T::c(-0.08333333333333333) * h_b360112f33;
         let k_05b4efa34a = h_12d0644485;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
+        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
+        let k_06bd8b5fa6 = h_3b3ceb8181;
+        let h_0d2f5495d5 = T::c(3.0) * h_2b062210a1;
+        let h_c9373771e9 = h_0d2f5495d5 + h_3261eb91fd;
+        let h_3463e653f3 = h_c9373771e9 * h_d16e7331ff;
+        let k_06bd8e5fa6 = h_3463e653f3;
+        let h_489487a9e7 = h_a862679693 * ramp_length;
+        let h_50af629c46 = h_489487a9e7.recip();
+        let h_92ee9dbe6c = -(h_50af629c46);
+        let h_8efe8e27ce = T::c(3.0) * h_43138696bd;
+        let h_24f7dc3969 = h_8efe8e27ce * h_c0a22ca4b2;
+        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
+        let h_6de98724e1 = T::c(2.0) * ramp_length;
+        let h_312fd29dc6 = h_34945d8a3a * h_6de98724e1;
+        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
+        let h_50995b1af5 = T::c(-9.0) * h_edcf68b115;
+        let h_65cd47ecb1 = h_312fd29dc6 + h_50995b1af5;
+        let h_c2b4b39e09 = h_65cd47ecb1 * ramp_length;
+        let h_a8ca81cb9b = h_24f7dc3969 + h_c2b4b39e09;
+        let h_92d81bfe45 = h_92ee9dbe6c * h_a8ca81cb9b;
+        let k_06bd8f5fa6 = h_92d81bfe45;
+        let h_355d873e4c = h_1fe61274c2 + h_7c48009786;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_17e9f43409 = h_355d873e4c * h_c2258727ec;
+        let k_06bd905fa6 = h_17e9f43409;
+        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
+        let k_06bd915fa6 = h_40547a3567;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_30d903e46d = h_5175444006 * h_c0a22ca4b2;
+        let h_78901b14f9 = T::c(25.0) * h_30d903e46d;
+        let h_22a28d3b94 = h_43138696bd * h_c0a22ca4b2;
+        let h_57fbc3668a = T::c(-50.0) * h_22a28d3b94;
+        let h_529dff2ca8 = T::c(-3.0) * h_1fe61274c2;
+        let h_62ff4ac20a = T::c(24.0) * h_2b062210a1;
+        let h_ff5a46cd9d = h_529dff2ca8 + h_62ff4ac20a;
+        let h_f8d5930a03 = h_bb9fa26f7c * h_ff5a46cd9d;
+        let h_31b64c4577 = h_57fbc3668a + h_f8d5930a03;
+        let h_dbadcd94e9 = h_31b64c4577 * ramp_length;
+        let h_ade165cd19 = h_78901b14f9 + h_dbadcd94e9;
+        let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
+        let h_79f1264f85 = h_d24a0eb08c.recip();
+        let h_cbe60455c1 = T::c(-0.5) * h_79f1264f85;
+        let h_da11211eb0 = h_ade165cd19 * h_cbe60455c1;
+        let k_06bd945fa6 = h_da11211eb0;
         let k_06c38d7605 = h_ea1fb527ac;
         let h_0520e8ce61 = T::c(-44.0) * h_9dcd04426b;
         let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
@@ -1708,18 +2129,18 @@ impl<T: Real> Prepared<T> {
         let h_64fbceb8d7 = h_5053b1937e * h_9ffefc4aa0;
         let h_5449077a6e = T::c(0.00000555000555000555) * h_64fbceb8d7;
         let k_07a9061504 = h_5449077a6e;
-        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
-        let h_16bb0c2146 = h_0c189f0464.recip();
-        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
         let h_ccbd12e321 = ramp_damping * ramp_support;
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
         let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
-        let h_a40607245e = h_3133b7405f * h_3ef48005f1;
-        let h_59173de33a = T::c(-2.0) * h_a40607245e;
-        let k_07bb5ce23e = h_59173de33a;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
+        let h_16bb0c2146 = h_0c189f0464.recip();
+        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
+        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
+        let k_07bb5ce23e = h_8cf8accf79;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
@@ -1740,13 +2161,10 @@ impl<T: Real> Prepared<T> {
         let h_9759d2ac17 = T::c(0.0015873015873015873) * h_1fee1cc90a;
         let h_c9b0839239 = h_72bac3945d + h_9759d2ac17;
         let k_08a5aa658d = h_c9b0839239;
-        let h_fed14a3e65 = -(ground_stiffness);
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
-        let h_489487a9e7 = h_a862679693 * ramp_length;
-        let h_50af629c46 = h_489487a9e7.recip();
         let h_3d6b34ae8f = T::c(0.05714285714285714) * h_50af629c46;
         let h_d3cc5df23c = h_77c8e3be9f * ramp_damping;
         let h_bfff1cbed3 = h_c0a22ca4b2 * h_d3cc5df23c;
@@ -1762,14 +2180,74 @@ impl<T: Real> Prepared<T> {
         let h_02dd399c89 = h_72bac3945d + h_8cf561d8f9;
         let k_0a45f4991f = h_02dd399c89;
         let k_0a743eb88c = support_d;
+        let k_0aaae8fcf8 = h_3b3ceb8181;
+        let h_6343f65395 = T::c(-36.0) * h_edcf68b115;
+        let h_ca9831e4d2 = T::c(14.0) * h_2b062210a1;
+        let h_dc472296f5 = h_3261eb91fd + h_ca9831e4d2;
+        let h_b9bfb96eea = h_dc472296f5 * ramp_length;
+        let h_94563eec6e = h_6343f65395 + h_b9bfb96eea;
+        let h_8be1a2e9fc = h_94563eec6e * ramp_length;
+        let h_bc836fe19e = T::c(24.0) * h_22a28d3b94;
+        let h_dba2795456 = h_8be1a2e9fc + h_bc836fe19e;
+        let h_e62adfdcff = T::c(2.0) * h_50af629c46;
+        let h_46f638c80f = h_dba2795456 * h_e62adfdcff;
+        let k_0aaaecfcf8 = h_46f638c80f;
+        let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
+        let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
+        let h_3c132b9cde = T::c(-6.0) * ramp_support;
+        let h_583e585210 = h_3c132b9cde * h_c0a22ca4b2;
+        let h_2aea7c12d2 = h_1fe61274c2 + h_583e585210;
+        let h_f790dd6a49 = h_2aea7c12d2 * ramp_length;
+        let h_c6f6414145 = h_d982cc0f52 + h_f790dd6a49;
+        let h_8f7bfbd3f7 = h_919cbba54a * h_c6f6414145;
+        let h_0557ad8d1b = T::c(2.0) * h_8f7bfbd3f7;
+        let k_0aaaedfcf8 = h_0557ad8d1b;
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
+        let h_8db88c7075 = h_446a32e2b9 * h_f344f2064c;
+        let k_0aaaeefcf8 = h_8db88c7075;
+        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
+        let h_743bc58505 = h_2d571e0cfe * h_50ff316469;
+        let k_0aaaeffcf8 = h_743bc58505;
+        let h_0ea2e35860 = T::c(100.0) * h_30d903e46d;
+        let h_59b7802cf0 = T::c(-200.0) * h_22a28d3b94;
+        let h_a27b08021c = T::c(-26.0) * h_2b062210a1;
+        let h_4331f2baf9 = h_1fe61274c2 + h_a27b08021c;
+        let h_0947aca9c5 = h_4331f2baf9 * ramp_length;
+        let h_953b60ec94 = T::c(126.0) * h_edcf68b115;
+        let h_d7c09db6c8 = h_0947aca9c5 + h_953b60ec94;
+        let h_ac26b1b38f = h_d7c09db6c8 * ramp_length;
+        let h_16c9b26dcd = h_59b7802cf0 + h_ac26b1b38f;
+        let h_294ec557a7 = h_16c9b26dcd * ramp_length;
+        let h_e115a598c2 = h_0ea2e35860 + h_294ec557a7;
+        let h_e3858ffee6 = h_79f1264f85 * h_e115a598c2;
+        let h_07eea37deb = T::c(2.0) * h_e3858ffee6;
+        let k_0aaaf3fcf8 = h_07eea37deb;
+        let h_14921cd0ea = T::c(28.0) * h_646b27687c;
+        let h_a070bea19e = T::c(48.0) * h_50af629c46;
+        let h_10ae43212b = h_931d8560da * h_a070bea19e;
+        let h_33c8a6ebe2 = h_919cbba54a * ramp_area_moment;
+        let h_20bc93f1e3 = h_33c8a6ebe2 * h_445ac66ced;
+        let h_ced145a9c8 = T::c(-72.0) * h_20bc93f1e3;
+        let h_efec1cfbf2 = h_10ae43212b + h_ced145a9c8;
+        let h_81ce28e2e7 = h_efec1cfbf2 * ramp_support;
+        let h_a03ad633e2 = h_14921cd0ea + h_81ce28e2e7;
+        let h_14f640b69c = h_a03ad633e2 * ramp_support;
+        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
+        let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
+        let h_7b94b57b6e = h_14f640b69c + h_8d30b63473;
+        let h_9cd228dadf = h_7b94b57b6e * ramp_modulus;
+        let k_0c0afa3ed2 = h_9cd228dadf;
         let h_1f16b2fed8 = T::c(4.0) * h_9ffefc4aa0;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_897236d9a4 = h_1f16b2fed8 * h_8848f41800 * h_f8cff2ec95;
         let k_0c0f4a8fa2 = h_897236d9a4;
+        let h_e739a54e3f = h_312d9added * h_da8628fa83;
+        let k_0c14d04b3b = h_e739a54e3f;
         let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
         let h_e295471e08 = T::c(3.0) * gravity;
@@ -1778,6 +2256,54 @@ impl<T: Real> Prepared<T> {
         let h_213c026d14 = T::c(-0.16666666666666666) * h_b2fb01256c * h_b89a811aad;
         let k_0c1768a99f = h_213c026d14;
         let k_0c7d854371 = h_ef14e24f19;
+        let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
+        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
+        let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
+        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
+        let h_fe9ec3fe21 = h_1d74382263 * h_6e7ee1f299;
+        let k_0c8f3663a8 = h_fe9ec3fe21;
+        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
+        let h_ba6c38f373 = T::c(-11.0) * h_1fe61274c2;
+        let h_e5d3da12bf = h_2b062210a1 + h_ba6c38f373;
+        let h_75002679b5 = h_9c6b370bd3 * h_e5d3da12bf;
+        let k_0c8f3763a8 = h_75002679b5;
+        let h_0728bc6308 = T::c(36.0) * h_edcf68b115;
+        let h_e20fb266e0 = T::c(-29.0) * h_1fe61274c2;
+        let h_eaf0a5033b = T::c(-57.0) * h_2b062210a1;
+        let h_bbb135cc42 = h_e20fb266e0 + h_eaf0a5033b;
+        let h_5a5f37c121 = h_bbb135cc42 * ramp_length;
+        let h_73868c93db = h_0728bc6308 + h_5a5f37c121;
+        let h_7ed252d057 = T::c(-0.04) * h_919cbba54a;
+        let h_4fc94eaf4e = h_73868c93db * h_7ed252d057;
+        let k_0c8f3863a8 = h_4fc94eaf4e;
+        let h_682ee90216 = T::c(-27.0) * h_edcf68b115;
+        let h_845123ae30 = T::c(50.0) * h_1fe61274c2;
+        let h_fffb8d5dd7 = T::c(-154.0) * h_2b062210a1;
+        let h_7146f3aeec = h_845123ae30 + h_fffb8d5dd7;
+        let h_6c24eb52db = h_7146f3aeec * ramp_length;
+        let h_44e7745240 = h_682ee90216 + h_6c24eb52db;
+        let h_a3b05321b2 = h_44e7745240 * ramp_length;
+        let h_e0c2f40cad = T::c(81.0) * h_22a28d3b94;
+        let h_715ee1db7a = h_a3b05321b2 + h_e0c2f40cad;
+        let h_8f09a0b677 = T::c(-0.04) * h_50af629c46;
+        let h_e10364ebfd = h_715ee1db7a * h_8f09a0b677;
+        let k_0c8f3963a8 = h_e10364ebfd;
+        let k_0c8f3d63a9 = h_3b3ceb8181;
+        let h_5fe5fce53f = T::c(297.0) * h_30d903e46d;
+        let h_49a26ff608 = T::c(162.0) * h_22a28d3b94;
+        let h_77158f1693 = T::c(229.0) * h_1fe61274c2;
+        let h_a0c6b96f79 = T::c(-32.0) * h_2b062210a1;
+        let h_3018e2bae1 = h_77158f1693 + h_a0c6b96f79;
+        let h_ca09c99970 = h_3018e2bae1 * ramp_length;
+        let h_d8e660b307 = T::c(-756.0) * h_edcf68b115;
+        let h_1acc686e50 = h_ca09c99970 + h_d8e660b307;
+        let h_a0aae8f58f = h_1acc686e50 * ramp_length;
+        let h_add02df9a6 = h_49a26ff608 + h_a0aae8f58f;
+        let h_a658ff79cd = h_add02df9a6 * ramp_length;
+        let h_5cb32601bf = h_5fe5fce53f + h_a658ff79cd;
+        let h_6305a15c10 = T::c(-0.02) * h_79f1264f85;
+        let h_eca9ee1168 = h_5cb32601bf * h_6305a15c10;
+        let k_0c8f4263a9 = h_eca9ee1168;
         let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
         let k_0cbdd3b132 = h_91f4fcda97;
         let h_6916684d27 = T::c(-0.016666666666666666) * h_544aa7e4c7;
@@ -1793,32 +2319,41 @@ impl<T: Real> Prepared<T> {
         let h_90161f8790 = h_25b55ae233 * h_adf94cd3c4;
         let h_995f9fc2c7 = T::c(-0.003463203463203463) * h_90161f8790;
         let k_0d9353d693 = h_995f9fc2c7;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
         let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_ca14d3dc80 = h_1fe61274c2 + h_2d151e832d;
         let h_eb4847d457 = h_ca14d3dc80 * ramp_length;
-        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
         let h_ed2d883284 = h_eb4847d457 + h_edcf68b115;
         let h_1ff7ca02e4 = h_50af629c46 * h_ed2d883284;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_0da0a1a61d = h_b69a26561a;
+        let h_d455f365d1 = h_8cf0c3a677 * h_d16e7331ff;
+        let h_4674aaace8 = T::c(-4.0) * h_3bd3b66b4b * h_d455f365d1;
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_23def9d0d9 = T::c(2.0) * h_23c00a2b54;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_7c4240c3d3 = T::c(-4.0) * h_c57cd3ecdd * h_d16e7331ff;
-        let h_f4c871bf4c = h_23def9d0d9 + h_7c4240c3d3;
-        let h_7235b87e30 = h_f4c871bf4c * h_f8cff2ec95;
-        let k_0e6262b2f7 = h_7235b87e30;
+        let h_8bff052b72 = T::c(2.0) * h_23c00a2b54 * h_6fa570b832;
+        let h_a2bdc31828 = h_4674aaace8 + h_8bff052b72;
+        let h_94bb247c52 = h_a2bdc31828 * ramp_modulus;
+        let k_0e6262b2f7 = h_94bb247c52;
         let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
         let k_0eb6799831 = h_4927dce37d;
-        let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
-        let h_f8243c2716 = h_5a70fe5dde + h_8cce935f8e;
-        let h_fa4eb678e9 = h_f8243c2716 * ramp_length;
-        let h_87861b4fad = h_bfff1cbed3 + h_fa4eb678e9;
-        let h_79961df079 = h_50af629c46 * h_87861b4fad;
-        let h_f372fef8b1 = T::c(2.0) * h_79961df079;
-        let k_0f111fe242 = h_f372fef8b1;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
+        let k_0f088dee7d = h_42160b0de1;
+        let h_6b15be1a01 = h_50af629c46 * h_869ba62d08 * h_dba2795456;
+        let k_0f0891ee7d = h_6b15be1a01;
+        let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
+        let k_0f0892ee7d = h_d7ed7efd4d;
+        let h_755eb7042b = h_869ba62d08 * h_d16e7331ff * h_f344f2064c;
+        let k_0f0893ee7d = h_755eb7042b;
+        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
+        let k_0f0894ee7d = h_dbe7390e2b;
+        let h_017e07b33d = h_869ba62d08 * h_e3858ffee6;
+        let k_0f0898ee7d = h_017e07b33d;
+        let h_89f62efe6c = -(h_6470360c92);
+        let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
+        let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
+        let h_0f7766c036 = h_3b0b8507ae + h_bfff1cbed3;
+        let h_237778446b = h_0f7766c036 * h_e62adfdcff;
+        let k_0f111fe242 = h_237778446b;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
         let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
@@ -1836,10 +2371,7 @@ impl<T: Real> Prepared<T> {
         let h_3b84f8bdb3 = T::c(-0.016666666666666666) * h_2d68f0464a;
         let k_0febb2a049 = h_3b84f8bdb3;
         let k_10180218d2 = h_fa8c1fda8b;
-        let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
-        let h_79f1264f85 = h_d24a0eb08c.recip();
         let h_263b028fb7 = h_17e1e99b4e * h_79f1264f85;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_b2bb48f64d = h_7a402b5b5c * h_fdac39ae61;
         let h_8aee1d6d53 = T::c(-175.0) * h_b2bb48f64d;
@@ -1923,21 +2455,20 @@ impl<T: Real> Prepared<T> {
         let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
-        let h_2a1175d8dd = h_23c00a2b54 * h_c0a22ca4b2;
-        let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_f43f9290eb = h_2a1175d8dd * h_4474594de3;
-        let k_137c913399 = h_f43f9290eb;
-        let k_137c933399 = h_f43f9290eb;
+        let h_04b0929b30 = h_3bd3b66b4b * h_adf94cd3c4;
+        let h_3982b8df8e = h_04b0929b30 * h_e48946fd32;
+        let k_137c913399 = h_3982b8df8e;
+        let k_137c933399 = h_3982b8df8e;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
         let h_d15b438ea2 = h_2335a33710 + h_5f63e1a108;
         let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
         let h_0aa4d17692 = h_d15b438ea2 * h_d3b07c2212;
         let h_e46d6bed32 = T::c(2.0) * h_0aa4d17692;
         let k_137c943399 = h_e46d6bed32;
+        let h_4474594de3 = T::c(2.0) * ramp_damping;
         let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
-        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
-        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
-        let k_137c953399 = h_6f434fb280;
+        let h_a140bdf107 = h_4474594de3 * h_c0a22ca4b2 * h_c1578ba6c4;
+        let k_137c953399 = h_a140bdf107;
         let k_137c963399 = h_e46d6bed32;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
         let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
@@ -1952,15 +2483,16 @@ impl<T: Real> Prepared<T> {
         let h_3e403985fa = h_0f510866f2 * h_d3b07c2212;
         let h_1b4cd688e7 = T::c(0.016666666666666666) * h_3e403985fa;
         let k_13bc58a2d2 = h_1b4cd688e7;
-        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
-        let h_48045c1351 = h_919cbba54a * ramp_support;
-        let h_19d6a562fd = T::c(-17.6) * h_48045c1351;
-        let h_db08e51f1f = T::c(8.8) * h_d16e7331ff;
-        let h_6b68614323 = h_19d6a562fd + h_db08e51f1f;
-        let h_02091c614e = h_6b68614323 * h_f8cff2ec95;
-        let k_142cd528b6 = h_02091c614e;
+        let h_ed4950e449 = h_6fa570b832 * h_d16e7331ff;
+        let h_04736fed5d = T::c(8.8) * h_ed4950e449;
+        let h_d8bd336ed0 = h_919cbba54a * ramp_damping;
+        let h_bacbf31eee = h_8cf0c3a677 * h_d8bd336ed0;
+        let h_0b3e5733bc = T::c(-17.6) * h_bacbf31eee;
+        let h_83afe67f89 = h_04736fed5d + h_0b3e5733bc;
+        let h_6458587d15 = h_83afe67f89 * ramp_modulus;
+        let k_142cd528b6 = h_6458587d15;
         let k_145414977c = h_995f9fc2c7;
         let h_570d78fb70 = T::c(0.003463203463203463) * h_90161f8790;
         let k_147325b886 = h_570d78fb70;
@@ -1992,38 +2524,63 @@ impl<T: Real> Prepared<T> {
         let h_c207b222bf = T::c(-1.3333333333333333) * h_21e884bf55;
         let h_598315cc90 = h_54bc01456c + h_c207b222bf;
         let h_5bd2098075 = h_598315cc90 * h_9dcd04426b;
-        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
-        let h_19e74caf9d = T::c(0.16666666666666666) * h_2e533ffd02 * h_6a512a8187;
-        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
-        let h_528553b820 = T::c(-0.8) * h_6a0e839f8d * h_9dcd04426b;
-        let h_fad273b099 = h_19e74caf9d + h_528553b820;
-        let h_677d04b458 = h_fad273b099 * ramp_length;
         let h_26ff7ec6c9 = T::c(-0.2) * h_f31b3b32e6;
         let h_98b6e4c957 = T::c(1.5) * h_21e884bf55;
         let h_9874b42610 = h_26ff7ec6c9 + h_98b6e4c957;
         let h_af2a90c491 = h_9874b42610 * ramp_mass_per_length;
-        let h_8f3c6932cf = h_677d04b458 + h_af2a90c491;
-        let h_8e258c441e = h_8f3c6932cf * ramp_length;
-        let h_2dca741347 = h_5bd2098075 + h_8e258c441e;
-        let h_53ee023ca6 = h_2dca741347 * ramp_length;
+        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
+        let h_19e74caf9d = T::c(0.16666666666666666) * h_2e533ffd02 * h_6a512a8187;
+        let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
+        let h_606b6bb700 = T::c(-0.8) * h_6a512a8187 * h_740cae9db3;
+        let h_4980ba5fd2 = h_19e74caf9d + h_606b6bb700;
+        let h_d5f8867b5a = h_4980ba5fd2 * ramp_length;
+        let h_a116147a8d = h_af2a90c491 + h_d5f8867b5a;
+        let h_f9d6fc47c8 = h_a116147a8d * ramp_length;
+        let h_472edbd687 = h_5bd2098075 + h_f9d6fc47c8;
+        let h_659c399229 = h_472edbd687 * ramp_length;
         let h_91541b7bdb = T::c(-0.3333333333333333) * h_f31b3b32e6;
         let h_bd8c6be37d = T::c(0.5) * h_21e884bf55;
         let h_bef7d956f6 = h_91541b7bdb + h_bd8c6be37d;
         let h_cbe0a932f7 = h_b04482ee9e * h_bef7d956f6;
-        let h_213252ee48 = h_53ee023ca6 + h_cbe0a932f7;
-        let h_61516d0541 = h_213252ee48 * ramp_length;
+        let h_f6708aed02 = h_659c399229 + h_cbe0a932f7;
+        let h_7851a1eb91 = h_f6708aed02 * ramp_length;
         let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
-        let h_c6dd320be9 = T::c(-0.03333333333333333) * h_5c40cb00c0 * h_6a0e839f8d
-            * h_9ffefc4aa0;
-        let h_be7438f9b5 = h_61516d0541 + h_c6dd320be9;
-        let k_15331ea9c7 = h_be7438f9b5;
+        let h_ab1c5e9c00 = T::c(-0.03333333333333333) * h_50ff316469 * h_5c40cb00c0
+            * h_c538eca1d5;
+        let h_647a5bc190 = h_7851a1eb91 + h_ab1c5e9c00;
+        let k_15331ea9c7 = h_647a5bc190;
+        let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
-        let h_ced7b55893 = T::c(3.0) * h_35043c5da3;
-        let h_fc83e45c76 = h_5bc02020d0 + h_ced7b55893;
-        let h_2ef581105c = h_c1578ba6c4 * h_fc83e45c76;
-        let h_61cce34515 = T::c(-0.016666666666666666) * h_2ef581105c;
-        let k_156e5de194 = h_61cce34515;
+        let h_e0caf4f611 = h_401103964c + h_5bc02020d0;
+        let h_2fa4c12526 = h_c1578ba6c4 * h_e0caf4f611;
+        let h_d9ea58d26c = T::c(-0.016666666666666666) * h_2fa4c12526;
+        let k_156e5de194 = h_d9ea58d26c;
+        let h_af1c4188ce = T::c(-4.0) * h_1fe61274c2;
+        let h_c67e53a12b = T::c(26.0) * h_2b062210a1;
+        let h_b1f3b93bbc = h_af1c4188ce + h_c67e53a12b;
+        let h_04e0b1bbae = h_b1f3b93bbc * h_bb9fa26f7c;
+        let h_f3c102e536 = h_04e0b1bbae + h_57fbc3668a;
+        let h_f3cd8b2195 = h_f3c102e536 * ramp_length;
+        let h_817c7cbbcc = h_78901b14f9 + h_f3cd8b2195;
+        let h_57fe0379c9 = h_817c7cbbcc * h_cbe60455c1;
+        let k_15fc9f0c13 = h_57fe0379c9;
+        let k_15fca30c13 = h_743bc58505;
+        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
+        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
+        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
+        let k_15fca40c13 = h_a3bacca758;
+        let h_d99a725186 = h_0d2f5495d5 + h_ea41197f75;
+        let h_3381bec3bb = -(h_d16e7331ff * h_d99a725186);
+        let k_15fca50c13 = h_3381bec3bb;
+        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
+        let h_ccd8a12173 = T::c(-7.0) * h_2b062210a1;
+        let h_d9c7163e9b = h_5a35bd2089 + h_ccd8a12173;
+        let h_4abc80cf1e = h_bb9fa26f7c * h_d9c7163e9b;
+        let h_229761c308 = h_24f7dc3969 + h_4abc80cf1e;
+        let h_4461fa195e = h_229761c308 * h_92ee9dbe6c;
+        let k_15fca60c13 = h_4461fa195e;
+        let k_15fcaa0c13 = h_3b3ceb8181;
         let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
         let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
         let h_ff2a58dab3 = h_1fee1cc90a + h_a00776857f;
@@ -2078,6 +2635,22 @@ impl<T: Real> Prepared<T> {
         let h_8c5a733517 = h_9243f372e2 * h_adf94cd3c4;
         let h_f68ae587e8 = T::c(-0.004761904761904762) * h_8c5a733517;
         let k_16abd3e2e5 = h_f68ae587e8;
+        let h_b8ac14b733 = T::c(-52.0) * h_646b27687c;
+        let h_27e6d49833 = h_50af629c46 * ramp_area_moment;
+        let h_a351e7b8c0 = T::c(-400.0) * h_27e6d49833;
+        let h_ca987423ae = h_445ac66ced * h_a351e7b8c0;
+        let h_e4783fb5f0 = T::c(200.0) * h_79f1264f85;
+        let h_ff36138428 = h_931d8560da * h_e4783fb5f0;
+        let h_790bb98806 = h_ca987423ae + h_ff36138428;
+        let h_8e0bc4ce46 = h_790bb98806 * ramp_support;
+        let h_9f3dce10aa = T::c(252.0) * h_20bc93f1e3;
+        let h_25fd863660 = h_8e0bc4ce46 + h_9f3dce10aa;
+        let h_ea076cac65 = h_25fd863660 * ramp_support;
+        let h_576e330c5d = h_b8ac14b733 + h_ea076cac65;
+        let h_cb8af7e916 = h_576e330c5d * ramp_support;
+        let h_e02fc2719d = h_05fe1f9b6b + h_cb8af7e916;
+        let h_2a6a998932 = h_e02fc2719d * ramp_modulus;
+        let k_16b9273ed9 = h_2a6a998932;
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
         let h_d07418974a = h_475b0c0bd9 * h_66fb5c79bb;
         let h_15461ddcb2 = h_cb787df1b4 + h_d07418974a;
@@ -2098,16 +2671,15 @@ impl<T: Real> Prepared<T> {
         let k_16feb0e816 = h_7c5b0a9da7;
         let h_44011baa7d = T::c(-0.016666666666666666) * h_e3cf80b401;
         let k_198f960247 = h_44011baa7d;
-        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_15ed1c4874 = T::c(-4.0) * h_9ce569e666;
         let k_19e2f34dbb = h_15ed1c4874;
+        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
         let h_e63f5de55d = h_17e1e99b4e * h_adf94cd3c4;
-        let h_0acae4996f = h_c0a22ca4b2 * h_e63f5de55d;
-        let h_71285a3ece = T::c(-4.0) * h_0acae4996f;
-        let k_19e2f44dbb = h_71285a3ece;
+        let h_f666656f3d = h_1266cc0bdc * h_e63f5de55d;
+        let k_19e2f44dbb = h_f666656f3d;
         let k_19e2f54dbb = h_15ed1c4874;
-        let k_19e2fe4dbb = h_71285a3ece;
+        let k_19e2fe4dbb = h_f666656f3d;
         let h_96151031af = T::c(-2.0) * h_29f88c6087;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
@@ -2121,6 +2693,7 @@ impl<T: Real> Prepared<T> {
         let h_8e029e45ee = h_3e85734f2d * h_c1578ba6c4;
         let h_d1359c9968 = T::c(0.002380952380952381) * h_8e029e45ee;
         let k_1a4a47a41f = h_d1359c9968;
+        let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
         let h_3e0803397d = carriage_mass * cm_height;
@@ -2128,8 +2701,8 @@ impl<T: Real> Prepared<T> {
         let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
         let h_62ab13103e = gravity * h_32e5f1cb63;
         let k_1bf6c900c3 = h_62ab13103e;
-        let h_80c0698e3f = T::c(0.03333333333333333) * h_2ef581105c;
-        let k_1cdaddf1cc = h_80c0698e3f;
+        let h_681563ea2a = T::c(0.03333333333333333) * h_2fa4c12526;
+        let k_1cdaddf1cc = h_681563ea2a;
         let h_de6b709ca0 = T::c(0.016666666666666666) * h_2d68f0464a;
         let k_1d769e6ee9 = h_de6b709ca0;
         let h_dfa985b171 = h_129669949c * h_9dcd04426b;
@@ -2154,13 +2727,11 @@ impl<T: Real> Prepared<T> {
         let k_1e66077a72 = h_362d4aada5;
         let h_15c6b05f2c = T::c(0.08333333333333333) * h_e3cf80b401;
         let k_1e7a34baed = h_15c6b05f2c;
+        let k_1eec231cb0 = h_3b3ceb8181;
         let h_8dce2ea956 = T::c(-0.016666666666666666) * h_63120963a0;
         let k_1f941fe7ed = h_8dce2ea956;
         let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
         let k_20166b1629 = h_aa3c533991;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
         let k_203b69e24c = h_075c81b6e7;
@@ -2172,12 +2743,13 @@ impl<T: Real> Prepared<T> {
         let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let k_20e0fc7ec2 = h_9dbe4ca36b;
-        let h_32f1289c73 = T::c(0.016666666666666666) * h_2ef581105c;
-        let k_21989fa62a = h_32f1289c73;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
+        let k_20e0fc7ec2 = h_334b2f8871;
+        let h_cb5d58a22a = T::c(0.016666666666666666) * h_2fa4c12526;
+        let k_21989fa62a = h_cb5d58a22a;
         let h_8203eb11af = T::c(-0.16666666666666666) * h_40c492bd35;
         let k_21ea066c4e = h_8203eb11af;
         let h_5073cc67bf = T::c(-24.0) * h_8dbed87d34;
@@ -2202,6 +2774,7 @@ impl<T: Real> Prepared<T> {
         let k_22f38d3f6f = h_73a9099049;
         let h_10d479e91b = T::c(-0.016666666666666666) * h_64aa0f8809;
         let k_230d11a24e = h_10d479e91b;
+        let k_2366015b23 = h_fed14a3e65;
         let h_41163eaf75 = T::c(16.0) * h_5259e7fcd5;
         let h_02f8ad676e = h_41163eaf75 + h_bbf23e6754;
         let h_4b60119cd6 = T::c(0.002380952380952381) * h_adf94cd3c4;
@@ -2209,11 +2782,11 @@ impl<T: Real> Prepared<T> {
         let k_23def02147 = h_10cc815aae;
         let h_782054802d = T::c(0.00021645021645021645) * h_89e370a489;
         let k_241ef6a425 = h_782054802d;
-        let k_24352e9bfc = h_f372fef8b1;
+        let k_24352e9bfc = h_237778446b;
         let h_ce4912ce68 = T::c(-0.014285714285714285) * h_64a3138809;
         let k_244e08a2af = h_ce4912ce68;
-        let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
-        let k_244e63b195 = h_e4e1dfedef;
+        let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
+        let k_244e63b195 = h_ae038bb605;
         let k_248f64c65d = h_aa3c533991;
         let k_2578e7947d = h_9624e96ab8;
         let h_80b540e694 = T::c(-14.0) * h_9dcd04426b;
@@ -2249,18 +2822,143 @@ impl<T: Real> Prepared<T> {
         let h_d5a96b82ca = h_13d495b529 * h_9ffefc4aa0;
         let h_6cfff8329e = T::c(0.0015873015873015873) * h_d5a96b82ca;
         let k_2578f5947d = h_6cfff8329e;
+        let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
-        let k_25aeb28550 = h_1aba44d3f1;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
+        let k_25aeb28550 = h_875ef1f1d0;
+        let h_32a503be6b = T::c(1078.0) * h_22a28d3b94;
+        let h_252106d1d6 = T::c(352.0) * h_2b062210a1;
+        let h_9f7e5aefe7 = T::c(91.0) * h_1fe61274c2;
+        let h_2f9e0e720c = h_252106d1d6 + h_9f7e5aefe7;
+        let h_c13198a3b6 = h_2f9e0e720c * ramp_length;
+        let h_c5c50591f9 = T::c(-1764.0) * h_edcf68b115;
+        let h_64f3d44a0e = h_c13198a3b6 + h_c5c50591f9;
+        let h_554d42d6f2 = h_64f3d44a0e * ramp_length;
+        let h_995d2d6681 = h_32a503be6b + h_554d42d6f2;
+        let h_5191e288e1 = h_995d2d6681 * ramp_length;
+        let h_cedb35cb5b = T::c(343.0) * h_30d903e46d;
+        let h_09738e7df1 = h_5191e288e1 + h_cedb35cb5b;
+        let h_b6ca4c30b4 = T::c(0.02) * h_79f1264f85;
+        let h_861a15dc9b = h_09738e7df1 * h_b6ca4c30b4;
+        let k_25fe6e5489 = h_861a15dc9b;
+        let k_25fe795489 = h_3b3ceb8181;
+        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
+        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
+        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
+        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
+        let k_25fe7a5489 = h_884025fead;
+        let h_10a2681243 = T::c(11.0) * h_2b062210a1;
+        let h_64edb15cc4 = h_10a2681243 + h_3261eb91fd;
+        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
+        let h_4dc5a2d9b9 = h_64edb15cc4 * h_ae57018186;
+        let k_25fe7b5489 = h_4dc5a2d9b9;
+        let h_11b068d15e = T::c(0.04) * h_919cbba54a;
+        let h_74e3e5aeaa = T::c(84.0) * h_edcf68b115;
+        let h_635456f724 = T::c(-31.0) * h_1fe61274c2;
+        let h_e050d537ad = h_3306d3d848 * h_c0a22ca4b2;
+        let h_1f0ffc901a = h_635456f724 + h_e050d537ad;
+        let h_7ad1e40871 = h_1f0ffc901a * ramp_length;
+        let h_9862d02534 = h_74e3e5aeaa + h_7ad1e40871;
+        let h_107575d7aa = h_11b068d15e * h_9862d02534;
+        let k_25fe7c5489 = h_107575d7aa;
+        let h_58d010da12 = T::c(147.0) * h_22a28d3b94;
+        let h_04a4e1ea38 = T::c(-182.0) * h_2b062210a1;
+        let h_30221eaf5b = T::c(22.0) * h_1fe61274c2;
+        let h_0b4f38ac18 = h_04a4e1ea38 + h_30221eaf5b;
+        let h_3cd1cb6721 = h_0b4f38ac18 * ramp_length;
+        let h_f4b0f539a8 = T::c(63.0) * h_edcf68b115;
+        let h_c205676e0b = h_3cd1cb6721 + h_f4b0f539a8;
+        let h_beacc057c6 = h_c205676e0b * ramp_length;
+        let h_2748e2f833 = h_58d010da12 + h_beacc057c6;
+        let h_cd59b3b3b8 = T::c(0.04) * h_50af629c46;
+        let h_a4551d03f3 = h_2748e2f833 * h_cd59b3b3b8;
+        let k_25fe7d5489 = h_a4551d03f3;
+        let k_2633d01cb4 = h_743bc58505;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
+        let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
+        let h_eb822e9b15 = h_745438b9dc + h_84c334d106;
+        let h_367b10299c = h_eb822e9b15 * ramp_length;
+        let h_d58cd96e26 = T::c(216.0) * h_edcf68b115;
+        let h_626c224f47 = h_367b10299c + h_d58cd96e26;
+        let h_d7889acb02 = h_11b068d15e * h_626c224f47;
+        let k_2782e472b6 = h_d7889acb02;
+        let h_1dde27af0a = T::c(-891.0) * h_edcf68b115;
+        let h_78b2eff777 = T::c(190.0) * h_2b062210a1;
+        let h_f44c0c88d6 = h_30221eaf5b + h_78b2eff777;
+        let h_a884812b69 = h_f44c0c88d6 * ramp_length;
+        let h_0cc0784237 = h_1dde27af0a + h_a884812b69;
+        let h_174e074a6e = h_0cc0784237 * ramp_length;
+        let h_99f131f4d1 = T::c(729.0) * h_22a28d3b94;
+        let h_a30a5ae72e = h_174e074a6e + h_99f131f4d1;
+        let h_ae6587a047 = h_a30a5ae72e * h_cd59b3b3b8;
+        let k_2782e572b6 = h_ae6587a047;
+        let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
+        let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
+        let h_ad79642a9b = h_86e3980e17 * h_ef10ba6d03;
+        let k_2782e672b6 = h_ad79642a9b;
+        let h_b8aa779f06 = T::c(-7.0) * h_1fe61274c2;
+        let h_d328da3db7 = T::c(17.0) * h_2b062210a1;
+        let h_830c63bb9b = h_b8aa779f06 + h_d328da3db7;
+        let h_866591b85d = h_830c63bb9b * h_ae57018186;
+        let k_2782e772b6 = h_866591b85d;
+        let k_2782e972b6 = h_3b3ceb8181;
+        let h_60f362d093 = T::c(5103.0) * h_30d903e46d;
+        let h_97a7e89a9b = T::c(104.0) * h_2b062210a1;
+        let h_b858244271 = T::c(-85.0) * h_1fe61274c2;
+        let h_ccb6baed78 = h_97a7e89a9b + h_b858244271;
+        let h_4858ff641b = h_ccb6baed78 * ramp_length;
+        let h_8f55fe57e8 = T::c(3240.0) * h_edcf68b115;
+        let h_2cbd546131 = h_4858ff641b + h_8f55fe57e8;
+        let h_0f5a589804 = h_2cbd546131 * ramp_length;
+        let h_90023ba261 = T::c(-8262.0) * h_22a28d3b94;
+        let h_372a855231 = h_0f5a589804 + h_90023ba261;
+        let h_78a33aef26 = h_372a855231 * ramp_length;
+        let h_8a4bae4882 = h_60f362d093 + h_78a33aef26;
+        let h_2caa989f97 = h_8a4bae4882 * h_b6ca4c30b4;
+        let k_2782f272b6 = h_2caa989f97;
         let h_af9ee6af72 = T::c(-19.085714285714285) * h_485ff84d12;
         let k_27dda4f4f2 = h_af9ee6af72;
         let k_280af17eb8 = h_0ab7e72840;
         let k_281082a0ab = h_9624e96ab8;
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
         let k_2817f065f3 = h_0f15556330;
+        let k_282e0b39c0 = h_3b3ceb8181;
+        let k_282e0c39c0 = h_743bc58505;
+        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
+        let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
+        let h_c9f26efbce = h_ae57018186 * h_aff3865675;
+        let k_282e0d39c0 = h_c9f26efbce;
+        let h_a0abcf919d = T::c(-255.0) * h_2b062210a1;
+        let h_91fc31b079 = h_845123ae30 + h_a0abcf919d;
+        let h_bd230e0218 = h_91fc31b079 * ramp_length;
+        let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
+        let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
+        let k_282e0e39c0 = h_5e1dd3b93c;
+        let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
+        let h_815690a595 = T::c(595.0) * h_2b062210a1;
+        let h_a68c8c8fb4 = h_0013ec8c5f + h_815690a595;
+        let h_75b85aae8b = h_a68c8c8fb4 * ramp_length;
+        let h_9885da180e = T::c(-1296.0) * h_edcf68b115;
+        let h_f355f5338b = h_75b85aae8b + h_9885da180e;
+        let h_a576434c1b = h_f355f5338b * ramp_length;
+        let h_38fd1e1e6a = h_99f131f4d1 + h_a576434c1b;
+        let h_dd1afa863f = h_38fd1e1e6a * h_cd59b3b3b8;
+        let k_282e0f39c0 = h_dd1afa863f;
+        let h_256baac0dd = T::c(-2210.0) * h_2b062210a1;
+        let h_5ef9566fbc = T::c(100.0) * h_1fe61274c2;
+        let h_c81be4fb17 = h_256baac0dd + h_5ef9566fbc;
+        let h_263b65e31a = h_c81be4fb17 * ramp_length;
+        let h_5185762a76 = T::c(9072.0) * h_edcf68b115;
+        let h_8901d8fed6 = h_263b65e31a + h_5185762a76;
+        let h_5309f103e0 = h_8901d8fed6 * ramp_length;
+        let h_f380fc0d59 = T::c(-12150.0) * h_22a28d3b94;
+        let h_e6c93eed2d = h_5309f103e0 + h_f380fc0d59;
+        let h_b645dd7292 = h_e6c93eed2d * ramp_length;
+        let h_8509aa5714 = h_60f362d093 + h_b645dd7292;
+        let h_a787112973 = h_8509aa5714 * h_b6ca4c30b4;
+        let k_282e1039c0 = h_a787112973;
         let h_6176834ce7 = T::c(-0.014285714285714285) * h_6a512a8187;
         let h_66595aaae2 = h_6176834ce7 * h_9dcd04426b;
         let h_62f7252f1e = h_1fee1cc90a * h_6a512a8187;
@@ -2287,8 +2985,8 @@ impl<T: Real> Prepared<T> {
         let k_2b4633da29 = h_7d0f1c69d2;
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_2b7499a428 = h_2f100d3c52;
-        let k_2b8af19c00 = h_59173de33a;
-        let k_2c5e9100df = h_71285a3ece;
+        let k_2b8af19c00 = h_8cf8accf79;
+        let k_2c5e9100df = h_f666656f3d;
         let h_0f572f7246 = T::c(-3.0) * h_651ec603d0;
         let h_a6736a17c5 = T::c(2.0) * h_6116794c7e;
         let h_ad50b7e226 = T::c(-4.0) * h_b04482ee9e;
@@ -2368,6 +3066,14 @@ impl<T: Real> Prepared<T> {
         let k_2f394b8534 = h_795bbdbf6e;
         let h_23fa3df29c = T::c(0.016666666666666666) * h_7d0bb9e9bf;
         let k_2ffbb7bc6c = h_23fa3df29c;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_4cebfd342a = h_8cf0c3a677 * h_c1c5c3a5ac;
+        let h_f2a4083a71 = T::c(-2.0) * h_ff46dbf589;
+        let h_01194aea3a = h_4cebfd342a + h_f2a4083a71;
+        let h_a34bb39d04 = h_01194aea3a * ramp_modulus;
+        let k_30fd691cbb = h_a34bb39d04;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let k_3104709fac = h_0ae4fcfdac;
         let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
         let h_8c0b0fe18c = h_28e6c66b71 * ramp_length;
@@ -2403,12 +3109,11 @@ impl<T: Real> Prepared<T> {
         let k_328873d9ea = h_1b40491d85;
         let h_44546dfabf = T::c(-0.002380952380952381) * h_6981567c3e * h_aac4ee69e5;
         let k_329c88a56e = h_44546dfabf;
-        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
-        let h_811528de3b = -(h_a82e457895);
+        let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_49ef634b61 = h_811528de3b + h_e5dce690ee;
-        let k_333bfd77eb = h_49ef634b61;
-        let k_3385f2c4b6 = h_7235b87e30;
+        let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
+        let k_333bfd77eb = h_dfefcad078;
+        let k_3385f2c4b6 = h_94bb247c52;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -2419,10 +3124,13 @@ impl<T: Real> Prepared<T> {
         let h_8c518f8dd2 = T::c(-0.0001443001443001443) * h_d79096599d;
         let k_3424e017c7 = h_8c518f8dd2;
         let k_34a5f8cbaf = h_f2c8f51f12;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
         let h_f54fe15bd3 = T::c(-4.0) * h_485ff84d12;
         let k_34f87544f2 = h_f54fe15bd3;
-        let h_36490e4d2e = T::c(4.0) * h_79961df079;
-        let k_34f87644f2 = h_36490e4d2e;
+        let h_37bce37eb4 = h_0f7766c036 * h_50af629c46;
+        let h_6d25751e1f = T::c(4.0) * h_37bce37eb4;
+        let k_34f87644f2 = h_6d25751e1f;
         let k_34f87f44f2 = h_f54fe15bd3;
         let h_2d3fc0a565 = T::c(-287.0) * h_6470360c92;
         let h_a619ab6bbd = T::c(143.0) * h_5a70fe5dde;
@@ -2447,9 +3155,21 @@ impl<T: Real> Prepared<T> {
         let k_3755bf0b4b = h_bb62b76727;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_3755c00b4b = h_3f1ac196f4;
+        let h_41714e7cde = T::c(2.0) * h_ff46dbf589;
+        let h_520d4ab8f2 = T::c(26.0) * h_d455f365d1;
+        let h_dba58b8005 = h_41714e7cde + h_520d4ab8f2;
+        let h_a8ae3dcab7 = h_dba58b8005 * ramp_modulus;
+        let k_37e44b12f7 = h_a8ae3dcab7;
         let k_37f89fb430 = h_91f4fcda97;
         let h_8a5d9741b8 = T::c(-0.16666666666666666) * h_544aa7e4c7;
         let k_3842eb3abf = h_8a5d9741b8;
+        let h_5741880bbb = h_469b1f611c * h_8cf0c3a677;
+        let h_943a74a971 = T::c(-12.0) * h_6c8c1adc3f;
+        let h_0875d40293 = h_5741880bbb + h_943a74a971;
+        let h_48c116182c = h_0875d40293 * ramp_support;
+        let h_ca15f4c999 = h_41714e7cde + h_48c116182c;
+        let h_1af4046f29 = h_ca15f4c999 * ramp_modulus;
+        let k_3845161cbf = h_1af4046f29;
         let k_3847a33c15 = h_f0ab53e620;
         let h_a092bb8bc2 = T::c(913.0) * h_5259e7fcd5;
         let h_7535b4f174 = T::c(-633.0) * h_8dbed87d34;
@@ -2471,21 +3191,27 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
-        let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
-        let k_3a840a77ef = h_3fbca03b1d;
-        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
-        let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
-        let h_50cc42f876 = h_adf94cd3c4 * h_f28baf4778;
-        let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
-        let h_e5ef60d51c = h_50cc42f876 + h_a60928d56e;
-        let h_8750c8d5b4 = h_b341cf0263 + h_e5ef60d51c;
-        let h_1d0256132b = h_8750c8d5b4 * ramp_support;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_3a3f893f54 = h_0b606b693e;
+        let h_b425e71853 = h_50ff316469 * ramp_support;
+        let h_88368562fd = h_6a512a8187 + h_b425e71853;
+        let k_3a840a77ef = h_88368562fd;
         let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
         let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
         let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_808505c6cd = h_1d0256132b + h_e06b65da08;
-        let h_4cce34490a = h_808505c6cd * h_f8cff2ec95;
-        let k_3a968516d6 = h_4cce34490a;
+        let h_499392303c = h_6fa570b832 * h_e06b65da08;
+        let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
+        let h_389a4ea46f = T::c(-12.0) * h_adddec3aa6;
+        let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
+        let h_0d24b9cb38 = h_389a4ea46f + h_b341cf0263;
+        let h_34b9e3bb6f = h_0d24b9cb38 * h_6fa570b832;
+        let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
+        let h_4ad5600dac = h_04ea8aacea * h_75bc08d13f;
+        let h_8b093ab97f = h_34b9e3bb6f + h_4ad5600dac;
+        let h_b701b92e48 = h_8b093ab97f * ramp_support;
+        let h_9501c18466 = h_499392303c + h_b701b92e48;
+        let h_3ffcd28844 = h_9501c18466 * ramp_modulus;
+        let k_3a968516d6 = h_3ffcd28844;
         let k_3ac37454b5 = h_de2fcb0209;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
@@ -2542,15 +3268,15 @@ impl<T: Real> Prepared<T> {
         let h_45b97581d9 = h_18d637f44e * h_d26e873692;
         let k_3bc381a5fe = h_45b97581d9;
         let k_3c2e64d13d = h_07915b0ca8;
-        let h_e20b60f01e = h_f8cff2ec95 * h_fec6234107;
+        let h_1ccb522595 = T::c(5.0) * h_bfff1cbed3;
         let h_227cef19f9 = T::c(-5.0) * h_6470360c92;
         let h_4f436f5481 = T::c(3.0) * h_5a70fe5dde;
         let h_ad722c5382 = h_227cef19f9 + h_4f436f5481;
         let h_e7cec3364f = h_ad722c5382 * ramp_length;
-        let h_6a56824480 = h_e20b60f01e + h_e7cec3364f;
-        let h_6e3ecc2964 = h_50af629c46 * h_6a56824480;
-        let h_2eb9adf06d = T::c(1.2) * h_6e3ecc2964;
-        let k_3cb4c39c0a = h_2eb9adf06d;
+        let h_22d91111fa = h_1ccb522595 + h_e7cec3364f;
+        let h_a370483ec8 = h_22d91111fa * h_50af629c46;
+        let h_c1c8c6d38a = T::c(1.2) * h_a370483ec8;
+        let k_3cb4c39c0a = h_c1c8c6d38a;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
         let h_178d45687d = T::c(-0.03333333333333333) * h_64aa0f8809;
@@ -2559,17 +3285,29 @@ impl<T: Real> Prepared<T> {
         let k_3dfb670e81 = h_685e7f182f;
         let h_7d69a2c1e6 = T::c(-0.016666666666666666) * h_b360112f33;
         let k_3e0e0c473f = h_7d69a2c1e6;
-        let h_c550b291d2 = h_50af629c46 * ramp_support;
-        let h_cfa160520b = T::c(12.0) * h_c550b291d2;
-        let h_f36032ec35 = T::c(-12.0) * h_919cbba54a;
-        let h_995e9928de = h_cfa160520b + h_f36032ec35;
-        let h_91c68aea5f = h_995e9928de * ramp_support;
-        let h_d7f6c6b370 = T::c(7.2) * h_d16e7331ff;
-        let h_5aa490c207 = h_91c68aea5f + h_d7f6c6b370;
-        let h_693697ed65 = h_5aa490c207 * h_f8cff2ec95;
-        let k_3e4a3d2f16 = h_693697ed65;
+        let h_306ccb94f7 = T::c(7.2) * h_ed4950e449;
+        let h_b7b2b59b1b = h_50af629c46 * ramp_damping;
+        let h_42a395c030 = h_8cf0c3a677 * h_b7b2b59b1b;
+        let h_07aec753fb = T::c(12.0) * h_42a395c030;
+        let h_b9a5043a6f = h_6fa570b832 * h_919cbba54a;
+        let h_bbe9fb112a = T::c(-12.0) * h_b9a5043a6f;
+        let h_f99137272c = h_07aec753fb + h_bbe9fb112a;
+        let h_313e1ee7a7 = h_f99137272c * ramp_support;
+        let h_a6ee0b8556 = h_306ccb94f7 + h_313e1ee7a7;
+        let h_9fff4c5b6b = h_a6ee0b8556 * ramp_modulus;
+        let k_3e4a3d2f16 = h_9fff4c5b6b;
         let h_31a018678d = T::c(-0.007142857142857143) * h_64aa0f8809;
         let k_3ef0caebaa = h_31a018678d;
+        let h_14e3cc5cff = T::c(28.0) * h_6c8c1adc3f;
+        let h_2953fc97ab = h_8cf0c3a677 * h_a070bea19e;
+        let h_55a5ffbcf1 = T::c(-72.0) * h_33c8a6ebe2;
+        let h_1c17311c36 = h_2953fc97ab + h_55a5ffbcf1;
+        let h_c7188a5d8c = h_1c17311c36 * ramp_support;
+        let h_fb0936409a = h_14e3cc5cff + h_c7188a5d8c;
+        let h_b7ad8a815e = h_fb0936409a * ramp_support;
+        let h_7be66e1ffa = h_b7ad8a815e + h_f2a4083a71;
+        let h_4467fd7cc5 = h_7be66e1ffa * ramp_modulus;
+        let k_3f8d3f1cc2 = h_4467fd7cc5;
         let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
         let k_3feb833930 = h_4fac948ad1;
         let h_f0b5f51835 = T::c(-0.004761904761904762) * h_c47586994b;
@@ -2582,6 +3320,7 @@ impl<T: Real> Prepared<T> {
         let k_40563ebce0 = h_13ed762e55;
         let h_21c6c0e49b = h_02f8ad676e * h_398b39123c;
         let k_40b5724bae = h_21c6c0e49b;
+        let k_40bd7814d1 = h_5361d08556;
         let h_f186228abb = h_1fee1cc90a + h_2ad4afc362;
         let h_520655b169 = h_f186228abb * ramp_length;
         let h_ea3a92973a = h_520655b169 + h_e63c9c4f74;
@@ -2604,12 +3343,15 @@ impl<T: Real> Prepared<T> {
         let k_4105ce6987 = h_2fd7a657c5;
         let h_21922de358 = T::c(0.03333333333333333) * h_1fee1cc90a;
         let k_410c79d6b7 = h_21922de358;
+        let k_410e6e735c = h_fed14a3e65;
         let h_14127810fe = T::c(0.03333333333333333) * h_544aa7e4c7;
         let k_417477c9ff = h_14127810fe;
         let h_0f158afe3b = T::c(0.007142857142857143) * h_64a3138809;
         let k_41d65c9b59 = h_0f158afe3b;
+        let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
         let k_4439aaec7f = h_40a7e7cfca;
@@ -2618,10 +3360,10 @@ impl<T: Real> Prepared<T> {
         let k_446748a93e = h_a4205dc4e9;
         let h_56c2b9f604 = h_3d6b34ae8f * h_63cdc96c9a;
         let k_44ef7fb1a6 = h_56c2b9f604;
-        let h_2c9e6533ac = T::c(8.342857142857143) * h_d16e7331ff;
-        let h_09fa53eac8 = h_2c9e6533ac + h_91c68aea5f;
-        let h_7f6c39b80a = h_09fa53eac8 * h_f8cff2ec95;
-        let k_4538ed1e92 = h_7f6c39b80a;
+        let h_4408559394 = T::c(8.342857142857143) * h_ed4950e449;
+        let h_dadaf07b9c = h_313e1ee7a7 + h_4408559394;
+        let h_3aabeadac3 = h_dadaf07b9c * ramp_modulus;
+        let k_4538ed1e92 = h_3aabeadac3;
         let h_e78d1b22dc = T::c(0.007142857142857143) * h_1fee1cc90a;
         let k_454757800b = h_e78d1b22dc;
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
@@ -2631,23 +3373,24 @@ impl<T: Real> Prepared<T> {
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
         let k_47ea8c388e = h_2e8bc669e9;
-        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
-        let h_7fe549dbef = h_0acae4996f * h_a2c1ecc6d4;
-        let k_493df351d1 = h_7fe549dbef;
+        let h_292a8bb3a8 = h_17e1e99b4e * h_75bc08d13f;
+        let h_96ab2e22b8 = h_1266cc0bdc * h_292a8bb3a8;
+        let k_493df351d1 = h_96ab2e22b8;
         let h_1bda734516 = h_5a70fe5dde + h_6470360c92;
         let h_440c648ca8 = h_1bda734516 * h_d3b07c2212;
         let h_d0a3211f74 = T::c(-4.0) * h_440c648ca8;
         let k_493dfc51d1 = h_d0a3211f74;
-        let k_493dfd51d1 = h_7fe549dbef;
+        let k_493dfd51d1 = h_96ab2e22b8;
         let k_493dfe51d1 = h_d0a3211f74;
         let k_49a127ab43 = h_fa8c1fda8b;
         let k_49eb898936 = h_213c026d14;
         let k_4a8006fdb1 = h_10cc815aae;
-        let k_4b26189766 = h_e4e1dfedef;
-        let h_25b02d9b2f = T::c(-8.0) * h_48045c1351;
-        let h_960d6b67ad = h_25b02d9b2f + h_c1c5c3a5ac;
-        let h_65a9ab02b6 = h_960d6b67ad * h_f8cff2ec95;
-        let k_4b52294c8c = h_65a9ab02b6;
+        let k_4b26189766 = h_ae038bb605;
+        let h_7d7507904b = h_6fa570b832 * h_c1c5c3a5ac;
+        let h_ac6ebb99e0 = T::c(-8.0) * h_bacbf31eee;
+        let h_bdaf1f17e3 = h_7d7507904b + h_ac6ebb99e0;
+        let h_6451f2812e = h_bdaf1f17e3 * ramp_modulus;
+        let k_4b52294c8c = h_6451f2812e;
         let k_4b58adf494 = h_995f9fc2c7;
         let h_43ec93cddf = T::c(-0.002380952380952381) * h_d5988808a1;
         let k_4bd22302f9 = h_43ec93cddf;
@@ -2659,29 +3402,30 @@ impl<T: Real> Prepared<T> {
         let h_854393b8bf = T::c(0.014285714285714285) * h_64aa0f8809;
         let k_4c97b15d07 = h_854393b8bf;
         let k_4c9f5ce557 = h_362d4aada5;
-        let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
-        let k_4ca08218d7 = h_afcac5950b;
+        let h_06cf6afc9a = h_23c00a2b54 * h_2d571e0cfe;
+        let k_4ca08218d7 = h_06cf6afc9a;
         let k_4ca08318d7 = h_aff326395d;
-        let k_4ca08418d7 = h_afcac5950b;
+        let k_4ca08418d7 = h_06cf6afc9a;
         let k_4ca08518d7 = h_aff326395d;
-        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
-        let k_4ca08618d7 = h_f73e90d628;
+        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
+        let k_4ca08618d7 = h_e9efda2a65;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_4ca08718d7 = h_d292020d06;
-        let h_324b4253b0 = T::c(6.0) * h_5259e7fcd5;
+        let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
         let h_f7248a4e87 = h_9dcd04426b * h_ed4a788427;
         let h_370956bb49 = h_3e74a6246f + h_f7248a4e87;
         let h_c6d5e39d13 = h_370956bb49 * ramp_length;
-        let h_a2e90f1d80 = h_324b4253b0 + h_c6d5e39d13;
-        let h_384e899c1f = h_a2e90f1d80 * ramp_length;
-        let h_274298f847 = h_384e899c1f + h_ced7b55893;
-        let h_0f1e403235 = h_274298f847 * h_c1578ba6c4;
-        let h_2032e92cf2 = T::c(0.016666666666666666) * h_0f1e403235;
-        let k_4d46bb49b8 = h_2032e92cf2;
+        let h_26847afbd7 = h_919ece0dd9 + h_c6d5e39d13;
+        let h_6c27ff8a75 = h_26847afbd7 * ramp_length;
+        let h_188eb03f39 = h_401103964c + h_6c27ff8a75;
+        let h_8874a02bd8 = h_188eb03f39 * h_c1578ba6c4;
+        let h_cc82ec7dde = T::c(0.016666666666666666) * h_8874a02bd8;
+        let k_4d46bb49b8 = h_cc82ec7dde;
         let h_794afb0764 = T::c(2.0) * h_d17bb5b09e;
         let k_4d5e9f9afa = h_794afb0764;
         let h_7d9f5e2591 = T::c(-0.0007936507936507937) * h_54a659cc85;
         let k_4dba73f282 = h_7d9f5e2591;
+        let k_4df8850817 = h_4d007922bb;
         let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
         let k_4e2c087ea4 = h_ccbed13ec8;
         let h_0eefd52f94 = T::c(4.0) * h_a150d63f25;
@@ -2716,16 +3460,17 @@ impl<T: Real> Prepared<T> {
         let h_7f09027512 = T::c(-0.3333333333333333) * h_41c798b6b4 * h_b2fb01256c;
         let k_50a048898c = h_7f09027512;
         let k_516b8d4273 = h_8dce2ea956;
-        let h_7eafb2fb7f = gravity * h_4251014416;
+        let h_710e70023a = gravity * h_c4de1357eb;
         let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
-        let h_50e173d250 = h_1aba44d3f1 + h_7eafb2fb7f + h_ad90fb6c23;
-        let k_5183c758dd = h_50e173d250;
+        let h_63970d3c35 = h_710e70023a + h_ad90fb6c23;
+        let k_5183c758dd = h_63970d3c35;
         let h_1f3b511ea5 = carriage_mass + chassis_mass;
-        let h_36cb7b4bd0 = h_15baeaf1c7 + turret_mass;
-        let h_740f732f7b = h_1f3b511ea5 + h_36cb7b4bd0;
-        let h_d2112792d6 = gravity * h_740f732f7b;
-        let h_d4cf8d8bdd = h_2d68f0464a + h_5e862e711c + h_d2112792d6;
-        let k_5183c858dd = h_d4cf8d8bdd;
+        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
+        let h_ab282a88ec = h_1f3b511ea5 + h_7da40c1705;
+        let h_e29041d3d3 = h_ab282a88ec + turret_mass;
+        let h_bc00670c9d = gravity * h_e29041d3d3;
+        let h_ca63049a1c = h_2d68f0464a + h_bc00670c9d;
+        let k_5183c858dd = h_ca63049a1c;
         let h_4aa70c64fd = h_15461ddcb2 * h_85f032b2d2;
         let k_5186b7ebb5 = h_4aa70c64fd;
         let k_52794f376f = h_2fd7a657c5;
@@ -2735,17 +3480,18 @@ impl<T: Real> Prepared<T> {
         let k_52795b376f = h_17b0f35230;
         let h_5db8cb1a27 = T::c(4.0) * h_485ff84d12;
         let k_533668fd4a = h_5db8cb1a27;
-        let h_5c12a39eb1 = T::c(4.0) * h_e63f5de55d * h_f8cff2ec95;
-        let k_533669fd4a = h_5c12a39eb1;
+        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
+        let h_25e31b90dd = h_292a8bb3a8 * h_943f5160f8;
+        let k_533669fd4a = h_25e31b90dd;
         let h_34f262838a = T::c(19.085714285714285) * h_485ff84d12;
         let k_53366afd4a = h_34f262838a;
         let h_9bb1f3b8b7 = h_4ab17934b5 * h_8bda594220;
         let k_53366bfd4a = h_9bb1f3b8b7;
-        let h_03ce8ee533 = T::c(-2.0) * ramp_damping;
-        let h_a1fbe22785 = h_03ce8ee533 * h_2a1175d8dd;
-        let k_53366efd4a = h_a1fbe22785;
+        let h_ae22f774f9 = h_04b0929b30 * h_2d571e0cfe;
+        let k_53366efd4a = h_ae22f774f9;
         let h_a04c3168e7 = h_8bda594220 * h_b18e98a86a;
         let k_533675fd4a = h_a04c3168e7;
+        let k_53af721c0f = h_5361d08556;
         let k_53cfebd969 = h_8cf89c6b89;
         let k_53dd9977fd = h_0cddb80685;
         let k_541d226929 = h_e78d1b22dc;
@@ -2761,10 +3507,10 @@ impl<T: Real> Prepared<T> {
         let k_560dafe499 = h_17b0f35230;
         let k_562922dd78 = h_ccbed13ec8;
         let k_56da3c9c18 = h_075c81b6e7;
-        let h_5e89992dd3 = T::c(2.0) * h_1ff7ca02e4;
-        let k_56f351b1b1 = h_5e89992dd3;
-        let h_ebb31d8bcf = T::c(-0.016666666666666666) * h_0f1e403235;
-        let k_580851470b = h_ebb31d8bcf;
+        let h_c5464c5d44 = h_e62adfdcff * h_ed2d883284;
+        let k_56f351b1b1 = h_c5464c5d44;
+        let h_a94a4a76df = T::c(-0.016666666666666666) * h_8874a02bd8;
+        let k_580851470b = h_a94a4a76df;
         let h_483cbd6584 = T::c(0.03333333333333333) * h_64aa0f8809;
         let k_583ab465ed = h_483cbd6584;
         let k_5851e2b870 = h_7d69a2c1e6;
@@ -2773,13 +3519,15 @@ impl<T: Real> Prepared<T> {
         let k_5942265275 = h_6916684d27;
         let h_fff2ea84b7 = h_3e4296b7f3 * h_73f2097f18 * h_9ffefc4aa0;
         let k_5a4bbc55ba = h_fff2ea84b7;
+        let k_5a4caae0f8 = h_4d007922bb;
         let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_091703fc98 = gravity * h_1a3d66ffaa;
         let k_5b05ba6a2c = h_091703fc98;
         let k_5bca342ef8 = h_213c026d14;
+        let k_5c111de8e9 = h_0b606b693e;
         let k_5c29dcf020 = h_9794b900f9;
-        let k_5c50629770 = h_5e89992dd3;
+        let k_5c50629770 = h_c5464c5d44;
         let k_5c6da06916 = h_be0f165ca9;
         let k_5c6da16916 = h_be0f165ca9;
         let k_5c6da26916 = h_be0f165ca9;
@@ -2791,6 +3539,12 @@ impl<T: Real> Prepared<T> {
         let k_5c9cd28ec3 = h_4558e3704c;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
+        let k_5d4218d49e = h_3b3ceb8181;
+        let k_5d421bd49e = h_0557ad8d1b;
+        let k_5d421cd49e = h_46f638c80f;
+        let k_5d421dd49e = h_743bc58505;
+        let k_5d421ed49e = h_8db88c7075;
+        let k_5d4221d49e = h_07eea37deb;
         let h_bad16a6720 = T::c(-19.085714285714285) * h_a150d63f25;
         let k_5dd2201d9b = h_bad16a6720;
         let k_5e527da0e1 = h_2a79366943;
@@ -2799,18 +3553,19 @@ impl<T: Real> Prepared<T> {
         let k_5e656c378b = h_07915b0ca8;
         let k_5e6fb11a00 = h_45b97581d9;
         let k_5e8b467804 = h_0cddb80685;
-        let k_5edd6c1434 = h_ebb31d8bcf;
+        let k_5edd6c1434 = h_a94a4a76df;
         let h_cbe89b141c = h_1bae30f91e * h_4b60119cd6;
         let k_5eee3e453d = h_cbe89b141c;
-        let h_355d873e4c = h_1fe61274c2 + h_7c48009786;
-        let h_836b7923a4 = h_3133b7405f * h_355d873e4c;
-        let h_88f0c67cb8 = T::c(-2.0) * h_836b7923a4;
-        let k_5f2274b1b5 = h_88f0c67cb8;
+        let h_8448303fbf = h_355d873e4c * h_faf0ccf8c8;
+        let k_5f2274b1b5 = h_8448303fbf;
+        let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f8ecbbe60 = h_ee9fd26ba0;
         let k_5f955aeb1f = h_0db1a11325;
         let k_5fc98cb69c = h_15ed1c4874;
-        let k_5fed8ab96f = h_f43f9290eb;
+        let k_5fed8ab96f = h_3982b8df8e;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_24b1f7082b = -(h_812ea82cd7);
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
         let k_6028825eb1 = h_1dbcc7aeef;
         let k_6033f66009 = h_7c5b0a9da7;
@@ -2831,10 +3586,10 @@ impl<T: Real> Prepared<T> {
         let k_624e56aa62 = h_17b0f35230;
         let k_624e62aa62 = h_2fd7a657c5;
         let k_629be3e8ea = h_795bbdbf6e;
-        let k_633233f381 = h_afcac5950b;
+        let k_633233f381 = h_06cf6afc9a;
         let k_633235f381 = h_0eefd52f94;
-        let h_40e8173f08 = T::c(4.0) * h_0acae4996f;
-        let k_633236f381 = h_40e8173f08;
+        let h_1c7fca54f3 = h_943f5160f8 * h_e63f5de55d;
+        let k_633236f381 = h_1c7fca54f3;
         let k_633237f381 = h_19691a3e7a;
         let h_f970ca2fbf = T::c(-2.4) * h_5fb9ba440a;
         let k_633238f381 = h_f970ca2fbf;
@@ -2848,7 +3603,9 @@ impl<T: Real> Prepared<T> {
         let k_63323af381 = h_349e38a69b;
         let k_6343686146 = h_fa8c1fda8b;
         let k_6359dcd9f7 = h_57ba37e4bb;
-        let k_63a6059774 = h_88f0c67cb8;
+        let k_63a6059774 = h_8448303fbf;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_63e509ca0c = h_4f821bc036;
         let k_63ec28d1d5 = h_362d4aada5;
         let k_63fd01cd5e = h_1b4cd688e7;
         let k_6412ce6dc0 = h_a4205dc4e9;
@@ -2858,32 +3615,98 @@ impl<T: Real> Prepared<T> {
         let h_6dced4dc0d = h_637c7e9fc1 * h_7e8987e6a7;
         let k_6472e3e397 = h_6dced4dc0d;
         let k_64bf1f8d5f = h_2e8bc669e9;
+        let h_29410af7f8 = T::c(0.08) * h_50af629c46;
+        let h_1c6b454498 = T::c(245.0) * h_2b062210a1;
+        let h_76d34b8230 = T::c(-25.0) * h_1fe61274c2;
+        let h_aef7804672 = h_1c6b454498 + h_76d34b8230;
+        let h_3cb00aa42c = h_aef7804672 * ramp_length;
+        let h_4ce1821db1 = T::c(-432.0) * h_edcf68b115;
+        let h_3dd993eaa8 = h_3cb00aa42c + h_4ce1821db1;
+        let h_30b8ef0a2e = h_3dd993eaa8 * ramp_length;
+        let h_80d8bb6bbd = T::c(192.0) * h_22a28d3b94;
+        let h_84297e599d = h_30b8ef0a2e + h_80d8bb6bbd;
+        let h_48838c44dc = h_29410af7f8 * h_84297e599d;
+        let k_64ded10da2 = h_48838c44dc;
+        let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
+        let h_6067c7cc02 = T::c(72.0) * h_edcf68b115;
+        let h_5cf23b92c9 = T::c(25.0) * h_1fe61274c2;
+        let h_22fbc73da9 = h_5cf23b92c9 + h_8dc0616862;
+        let h_c0b0b55ccc = h_22fbc73da9 * ramp_length;
+        let h_2ea4508b17 = h_6067c7cc02 + h_c0b0b55ccc;
+        let h_724cb7a6c2 = h_1f9a5055c7 * h_2ea4508b17;
+        let k_64ded20da2 = h_724cb7a6c2;
+        let h_98a223c3bb = T::c(-5.0) * h_1fe61274c2;
+        let h_b0ee53766b = T::c(7.0) * h_2b062210a1;
+        let h_2a48a91355 = h_98a223c3bb + h_b0ee53766b;
+        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
+        let h_00b4570538 = h_2a48a91355 * h_dcda773cf9;
+        let k_64ded30da2 = h_00b4570538;
+        let k_64ded40da2 = h_743bc58505;
+        let k_64ded50da2 = h_3b3ceb8181;
+        let h_480a55ee60 = T::c(0.08) * h_79f1264f85;
+        let h_7f80058601 = T::c(512.0) * h_30d903e46d;
+        let h_a61bbee958 = T::c(1512.0) * h_edcf68b115;
+        let h_89dc2498d1 = T::c(-455.0) * h_2b062210a1;
+        let h_cb1e7df331 = h_5cf23b92c9 + h_89dc2498d1;
+        let h_ca5a7abb3a = h_cb1e7df331 * ramp_length;
+        let h_7fbb15c303 = h_a61bbee958 + h_ca5a7abb3a;
+        let h_0b70442850 = h_7fbb15c303 * ramp_length;
+        let h_5f8785aabc = T::c(-1600.0) * h_22a28d3b94;
+        let h_27035b2ca6 = h_0b70442850 + h_5f8785aabc;
+        let h_efa665b4c8 = h_27035b2ca6 * ramp_length;
+        let h_53e1545e0b = h_7f80058601 + h_efa665b4c8;
+        let h_c6309005d3 = h_480a55ee60 * h_53e1545e0b;
+        let k_64dee00da2 = h_c6309005d3;
         let k_6505727b01 = h_e78d1b22dc;
         let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_57ba37e4bb;
         let k_65de8cc44d = h_4280665215;
-        let h_bd1f7c3c32 = T::c(-0.03333333333333333) * h_2ef581105c;
-        let k_6640df3c58 = h_bd1f7c3c32;
-        let k_672b28d3ba = h_4df5e9d7e1;
+        let h_a2e5ad0fab = T::c(-0.03333333333333333) * h_2fa4c12526;
+        let k_6640df3c58 = h_a2e5ad0fab;
+        let k_672b28d3ba = h_266a7307c7;
+        let k_6736d69731 = h_3b3ceb8181;
+        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
+        let h_bb4d233adf = T::c(2.0) * h_c2258727ec * h_f52c39109a;
+        let k_6736d79731 = h_bb4d233adf;
+        let h_c5fef3dd1e = T::c(-2.0) * h_d16e7331ff;
+        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
+        let k_6736d89731 = h_1b8d31875a;
+        let h_a0792b793a = h_0d2f5495d5 + h_af1c4188ce;
+        let h_58f9ca16ed = h_a0792b793a * h_c5fef3dd1e;
+        let k_6736d99731 = h_58f9ca16ed;
+        let h_5ce1127e1e = T::c(-8.0) * h_1fe61274c2;
+        let h_8b8a9de15a = h_5ce1127e1e + h_b0ee53766b;
+        let h_cb67e164f9 = h_8b8a9de15a * h_c5fef3dd1e;
+        let k_6736da9731 = h_cb67e164f9;
+        let h_a70584fb44 = T::c(-14.0) * h_1fe61274c2;
+        let h_e26b7673c4 = T::c(13.0) * h_2b062210a1;
+        let h_283727281a = h_a70584fb44 + h_e26b7673c4;
+        let h_57bb6e686c = h_283727281a * h_c5fef3dd1e;
+        let k_6736db9731 = h_57bb6e686c;
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_67faa1fff8 = h_4c036e6999;
-        let h_1e6a6760e6 = h_e5ef60d51c * ramp_support;
-        let h_cac44500b1 = h_1e6a6760e6 + h_e06b65da08;
-        let h_563692f637 = h_cac44500b1 * h_f8cff2ec95;
-        let k_681a0d1d38 = h_563692f637;
+        let h_3b4a62b34d = h_a49b7392de * h_adddec3aa6;
+        let h_59cf00ead4 = h_3b4a62b34d + h_4ad5600dac;
+        let h_446272a561 = h_59cf00ead4 * ramp_support;
+        let h_26b94b58e3 = h_446272a561 + h_499392303c;
+        let h_bc5f061d40 = h_26b94b58e3 * ramp_modulus;
+        let k_681a0d1d38 = h_bc5f061d40;
         let h_2b53cc783e = T::c(-0.007142857142857143) * h_e2566b90fc;
         let k_687fe09c6c = h_2b53cc783e;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let k_691422cc40 = h_f43f9290eb;
+        let k_691422cc40 = h_3982b8df8e;
         let k_692fda2696 = h_44546dfabf;
         let h_6c6affd264 = T::c(-0.16666666666666666) * h_e3cf80b401;
         let k_69ac69f511 = h_6c6affd264;
+        let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6ad6239f71 = h_b6fd064d9b;
         let h_b58b88c0eb = -(h_c57cd3ecdd);
         let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
         let k_6ad68f5eb8 = h_a6ae022208;
-        let k_6ba29d0cb2 = h_563692f637;
+        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
+        let k_6b01cee5fc = h_918bad83d3;
+        let k_6ba29d0cb2 = h_bc5f061d40;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6be54b776e = h_0f158afe3b;
         let k_6d608cfb59 = h_aabd077868;
@@ -2892,6 +3715,8 @@ impl<T: Real> Prepared<T> {
         let k_6e6828019d = h_43bde59b47;
         let h_0d51e0f686 = T::c(0.014285714285714285) * h_64a3138809;
         let k_6eb7c37eae = h_0d51e0f686;
+        let k_6edd484365 = h_5361d08556;
+        let k_6edd494365 = h_c66ccfd1ff;
         let h_08414dddcc = T::c(-0.016666666666666666) * h_3e403985fa;
         let k_6ee3ae054d = h_08414dddcc;
         let h_15d4299236 = T::c(0.0004329004329004329) * h_89e370a489;
@@ -2901,18 +3726,50 @@ impl<T: Real> Prepared<T> {
         let k_6fa6e3a04a = h_452744a838;
         let k_6fa6e4a04a = h_03ab1f464a;
         let k_6fa6efa04a = h_a15a24f7dd;
-        let k_6fd08b6409 = h_f43f9290eb;
+        let k_6fd08b6409 = h_3982b8df8e;
         let k_6fd08c6409 = h_e46d6bed32;
-        let k_6fd08d6409 = h_f43f9290eb;
+        let k_6fd08d6409 = h_3982b8df8e;
         let k_6fd08e6409 = h_e46d6bed32;
-        let k_6fd08f6409 = h_6f434fb280;
+        let k_6fd08f6409 = h_a140bdf107;
         let k_6fe0e2cbc9 = h_4280665215;
         let k_707c72d792 = h_21c6c0e49b;
         let k_70e659edaa = h_4a1738f8da;
         let k_70e65bedaa = h_a1a77aff0b;
         let k_70e65cedaa = h_452744a838;
         let k_70e65eedaa = h_99cbcb30b7;
-        let k_7209ef9df8 = h_2032e92cf2;
+        let h_e2fb1300d7 = T::c(4.0) * h_2b062210a1;
+        let h_782f9c2dee = h_98a223c3bb + h_e2fb1300d7;
+        let h_d796b342f6 = h_782f9c2dee * h_dcda773cf9;
+        let k_71d458f691 = h_d796b342f6;
+        let k_71d459f691 = h_743bc58505;
+        let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
+        let h_308ff0cd94 = T::c(108.0) * h_edcf68b115;
+        let h_a31d0e860d = T::c(-140.0) * h_2b062210a1;
+        let h_b12f3fb05e = h_5cf23b92c9 + h_a31d0e860d;
+        let h_ee2f2bc485 = h_b12f3fb05e * ramp_length;
+        let h_d164b16ae4 = h_308ff0cd94 + h_ee2f2bc485;
+        let h_a0cf55fb8a = h_1f20c48a79 * h_d164b16ae4;
+        let k_71d45af691 = h_a0cf55fb8a;
+        let h_37756d471d = T::c(18.0) * h_edcf68b115;
+        let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
+        let h_3af8b6a371 = h_5cf23b92c9 + h_b7eb28a4ba;
+        let h_e91fd19176 = h_3af8b6a371 * ramp_length;
+        let h_0850b74326 = h_37756d471d + h_e91fd19176;
+        let h_52587ff3c9 = h_0850b74326 * h_1f9a5055c7;
+        let k_71d45bf691 = h_52587ff3c9;
+        let k_71d45ef691 = h_3b3ceb8181;
+        let h_2a4976e381 = T::c(108.0) * h_30d903e46d;
+        let h_8c9a12f6be = T::c(260.0) * h_2b062210a1;
+        let h_87e019bbff = h_76d34b8230 + h_8c9a12f6be;
+        let h_9ea79ceb98 = h_87e019bbff * ramp_length;
+        let h_bcc53e7ba9 = T::c(-378.0) * h_edcf68b115;
+        let h_b77d31d59b = h_9ea79ceb98 + h_bcc53e7ba9;
+        let h_a15bbf840c = h_b77d31d59b * h_bb9fa26f7c;
+        let h_065cd3997d = h_2a4976e381 + h_a15bbf840c;
+        let h_67f13b78c4 = T::c(-0.08) * h_79f1264f85;
+        let h_18d495930b = h_065cd3997d * h_67f13b78c4;
+        let k_71d465f691 = h_18d495930b;
+        let k_7209ef9df8 = h_cc82ec7dde;
         let k_725ce46926 = h_8158cfd2f0;
         let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
         let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
@@ -2929,16 +3786,52 @@ impl<T: Real> Prepared<T> {
         let k_75dc4cd170 = h_9e77c3aef0;
         let k_75fee6634a = h_e78d1b22dc;
         let k_7627af67f1 = h_5449077a6e;
-        let k_766bd36bab = h_a1fbe22785;
+        let k_766bd36bab = h_ae22f774f9;
         let k_766bd56bab = h_5db8cb1a27;
-        let k_766bd66bab = h_5c12a39eb1;
+        let k_766bd66bab = h_25e31b90dd;
         let h_e58d97e090 = T::c(8.8) * h_485ff84d12;
         let k_766bd76bab = h_e58d97e090;
-        let h_242baf453c = T::c(-2.4) * h_6e3ecc2964;
-        let k_766bd86bab = h_242baf453c;
+        let h_13b3f8b6c2 = T::c(-2.4) * h_a370483ec8;
+        let k_766bd86bab = h_13b3f8b6c2;
         let k_766bda6bab = h_9bb1f3b8b7;
         let k_768357977f = h_ac66abc986;
         let k_777bc063f0 = h_cbe89b141c;
+        let k_779b6e5cf6 = h_3b3ceb8181;
+        let h_22132a56ae = T::c(-35.0) * h_2b062210a1;
+        let h_d9fb3f7454 = h_22132a56ae + h_5cf23b92c9;
+        let h_0b9a0710c7 = h_d9fb3f7454 * ramp_length;
+        let h_4c9b95d7cc = T::c(-72.0) * h_edcf68b115;
+        let h_a4e1fa7212 = h_0b9a0710c7 + h_4c9b95d7cc;
+        let h_7af7a3b48a = h_a4e1fa7212 * ramp_length;
+        let h_e822b64197 = T::c(48.0) * h_22a28d3b94;
+        let h_aa74d6c770 = h_7af7a3b48a + h_e822b64197;
+        let h_c48218fb3d = T::c(-0.08) * h_50af629c46;
+        let h_41fac3046a = h_aa74d6c770 * h_c48218fb3d;
+        let k_779b725cf6 = h_41fac3046a;
+        let h_6f032397ea = T::c(15.0) * h_2b062210a1;
+        let h_594e558bb1 = h_6f032397ea + h_76d34b8230;
+        let h_ae0aa77cfd = h_594e558bb1 * ramp_length;
+        let h_c2a13eff0b = T::c(12.0) * h_edcf68b115;
+        let h_846b5e5910 = h_ae0aa77cfd + h_c2a13eff0b;
+        let h_cf7774baeb = h_1f20c48a79 * h_846b5e5910;
+        let k_779b735cf6 = h_cf7774baeb;
+        let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
+        let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
+        let k_779b745cf6 = h_2797c4587f;
+        let k_779b755cf6 = h_743bc58505;
+        let h_682643ecb0 = T::c(252.0) * h_edcf68b115;
+        let h_0b4c008a65 = T::c(65.0) * h_2b062210a1;
+        let h_af21b66f57 = h_0b4c008a65 + h_76d34b8230;
+        let h_89089bfa2e = h_af21b66f57 * ramp_length;
+        let h_83c50520c6 = h_682643ecb0 + h_89089bfa2e;
+        let h_4b70c05665 = h_83c50520c6 * ramp_length;
+        let h_e9f73b9b9a = T::c(-400.0) * h_22a28d3b94;
+        let h_5aa026beb1 = h_4b70c05665 + h_e9f73b9b9a;
+        let h_38d34b3e47 = h_5aa026beb1 * ramp_length;
+        let h_7f86975af9 = T::c(128.0) * h_30d903e46d;
+        let h_d7636ee4c1 = h_38d34b3e47 + h_7f86975af9;
+        let h_3b4f280c15 = h_67f13b78c4 * h_d7636ee4c1;
+        let k_779b795cf6 = h_3b4f280c15;
         let h_672e5dda99 = T::c(2.4) * h_5fb9ba440a;
         let k_77da37cabe = h_672e5dda99;
         let k_7866e00eda = h_9e77c3aef0;
@@ -2950,20 +3843,22 @@ impl<T: Real> Prepared<T> {
         let k_786c52beee = h_46aa47f93f;
         let h_9339c32a24 = T::c(-0.0031746031746031746) * h_544aa7e4c7;
         let k_786c5bbeee = h_9339c32a24;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let k_7942dfe173 = h_08414dddcc;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
         let k_79eb48883d = h_38182c2c98;
-        let k_7a69981450 = h_ebb31d8bcf;
-        let k_7abc2b1c3b = h_5c12a39eb1;
+        let k_7a69981450 = h_a94a4a76df;
+        let k_7abc2b1c3b = h_25e31b90dd;
         let h_f1d0748251 = T::c(4.0) * h_440c648ca8;
         let k_7abc2e1c3b = h_f1d0748251;
-        let h_80840a7440 = T::c(4.0) * h_a40607245e;
-        let k_7abc2f1c3b = h_80840a7440;
+        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
+        let h_0d7739a98f = T::c(4.0) * h_3133b7405f * h_3ef48005f1;
+        let k_7abc2f1c3b = h_0d7739a98f;
         let k_7abc301c3b = h_f1d0748251;
-        let k_7abc311c3b = h_5c12a39eb1;
-        let h_06081bf64c = h_03ce8ee533 * h_adce86f527;
-        let k_7abc341c3b = h_06081bf64c;
+        let k_7abc311c3b = h_25e31b90dd;
+        let h_7208b55886 = h_e9efda2a65 * ramp_damping;
+        let k_7abc341c3b = h_7208b55886;
         let h_47c4ec1e50 = T::c(-0.007142857142857143) * h_3d715618f0;
         let k_7ad57edcda = h_47c4ec1e50;
         let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
@@ -2976,12 +3871,26 @@ impl<T: Real> Prepared<T> {
         let k_7b9faf94cc = h_45b97581d9;
         let k_7bb1ad1473 = h_73a9099049;
         let k_7be4bf5857 = h_7b40b2fdf4;
-        let k_7bfce608ee = h_71285a3ece;
+        let k_7bfce608ee = h_f666656f3d;
         let k_7bfce708ee = h_15ed1c4874;
         let k_7bfce908ee = h_15ed1c4874;
-        let k_7bfcec08ee = h_71285a3ece;
+        let k_7bfcec08ee = h_f666656f3d;
         let k_7ceb284ab0 = h_685e7f182f;
         let k_7d3446143a = h_d71ef02a63;
+        let h_0b1ac65ae5 = T::c(13.0) * h_1fe61274c2;
+        let h_1ee5c6a0a4 = T::c(42.0) * h_2b062210a1;
+        let h_9bd5b8fbf2 = h_0b1ac65ae5 + h_1ee5c6a0a4;
+        let h_e9152c69b9 = T::c(6.0) * h_919cbba54a;
+        let h_82d60ddd73 = h_9bd5b8fbf2 * h_e9152c69b9;
+        let k_7d366c1c3b = h_82d60ddd73;
+        let h_da9c1f76bb = h_39b9c42210 + h_7c48009786;
+        let h_9c7e0fdeeb = h_da9c1f76bb * h_e9152c69b9;
+        let k_7d36761c3b = h_9c7e0fdeeb;
+        let h_a57f021254 = T::c(12.0) * h_2b062210a1;
+        let h_141b7037e7 = h_a57f021254 + h_f33279b6a8;
+        let h_69359aba09 = T::c(-6.0) * h_141b7037e7 * h_919cbba54a;
+        let k_7d36771c3b = h_69359aba09;
+        let k_7d36791c3b = h_4604118f2b;
         let h_1c7848e56e = T::c(-0.002380952380952381) * h_8c5a733517;
         let k_7dc07bec8d = h_1c7848e56e;
         let k_7e2311ae86 = h_7d9f5e2591;
@@ -3008,14 +3917,14 @@ impl<T: Real> Prepared<T> {
         let k_825030b1c9 = h_3b729fbe48;
         let k_8278c69f43 = h_9624e96ab8;
         let k_82c03f1cda = h_0cddb80685;
-        let k_833477d0ab = h_a1fbe22785;
-        let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
-        let k_83347cd0ab = h_d68520fedd;
+        let k_833477d0ab = h_ae22f774f9;
+        let h_4909537e38 = h_d292020d06 * ramp_damping;
+        let k_83347cd0ab = h_4909537e38;
         let h_d706ea1351 = T::c(-2.0) * h_0aa4d17692;
         let k_833480d0ab = h_d706ea1351;
-        let k_833481d0ab = h_a1fbe22785;
+        let k_833481d0ab = h_ae22f774f9;
         let k_833482d0ab = h_d706ea1351;
-        let k_833483d0ab = h_06081bf64c;
+        let k_833483d0ab = h_7208b55886;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_44101bc23a = h_21b536a3ca * turret_x;
@@ -3056,7 +3965,21 @@ impl<T: Real> Prepared<T> {
         let k_8987cd57d0 = h_47c4ec1e50;
         let k_8a086c1cdd = h_0cddb80685;
         let k_8a0ec0f2de = h_41e45cbc70;
-        let h_0b57b03e42 = h_42362561ea * h_9ffefc4aa0;
+        let h_d43f69ec6c = h_1fe61274c2 + h_e26b7673c4;
+        let h_b03df0de51 = h_446a32e2b9 * h_d43f69ec6c;
+        let k_8a3ece6f2b = h_b03df0de51;
+        let k_8a3ed26f2b = h_743bc58505;
+        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
+        let k_8a3ed36f2b = h_4907387f8b;
+        let h_a7fa4d5855 = h_0d2f5495d5 + h_1fe61274c2;
+        let h_515a6bd81d = h_446a32e2b9 * h_a7fa4d5855;
+        let k_8a3ed46f2b = h_515a6bd81d;
+        let h_cc779fb126 = h_1fe61274c2 + h_b0ee53766b;
+        let h_6ec29b6f9d = h_c5fef3dd1e * h_cc779fb126;
+        let k_8a3ed56f2b = h_6ec29b6f9d;
+        let k_8a3ed96f2b = h_3b3ceb8181;
+        let k_8ad85435e5 = h_f490559b3d;
+        let h_8c7a3248d5 = h_1f16b2fed8 * h_2b169a69f9;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -3074,18 +3997,22 @@ impl<T: Real> Prepared<T> {
         let h_55c2bdae81 = h_3c1325540e * ramp_support;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_5f18d587f2 = h_0b57b03e42 + h_4d447ee8fd;
-        let h_0b3fcd6b91 = T::c(-12.0) * h_5f18d587f2 * ramp_support;
-        let h_976271dd41 = T::c(24.0) * h_42362561ea;
-        let h_9592d79140 = h_0b3fcd6b91 + h_976271dd41;
-        let h_642a517164 = h_9592d79140 * ramp_support;
-        let h_d7c9cdc588 = h_1f16b2fed8 * h_f31b3b32e6;
-        let h_667bc7bee8 = h_642a517164 + h_d7c9cdc588;
-        let h_1e095ac793 = h_667bc7bee8 * h_f8cff2ec95;
+        let h_2653723ed8 = h_0735d39b9b * h_8cf0c3a677 * ramp_damping;
+        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
+        let h_47aeacd55e = h_5c4f044d50 * h_6fa570b832;
+        let h_3d65d49f36 = h_2653723ed8 + h_47aeacd55e;
+        let h_045b8a1ff5 = T::c(-12.0) * h_3d65d49f36 * ramp_support;
+        let h_c4b9a977c4 = T::c(24.0) * h_42362561ea * h_6fa570b832;
+        let h_fdfb343416 = h_045b8a1ff5 + h_c4b9a977c4;
+        let h_d398caf15c = h_fdfb343416 * ramp_support;
+        let h_3bb86e1e5f = h_8c7a3248d5 + h_d398caf15c;
+        let h_0c48813872 = h_3bb86e1e5f * ramp_modulus;
+        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
+        let h_0e6b1bdadb = T::c(36.0) * h_3708d58b00 * h_6fa570b832;
+        let h_f85e5e48fd = h_0e6b1bdadb + h_b5d0cf9a11;
+        let h_0c3884602a = h_f85e5e48fd * ramp_modulus;
         let h_58059e9f8a = T::c(-36.0) * h_0735d39b9b * h_6470360c92;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
-        let h_3c132b9cde = T::c(-6.0) * ramp_support;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
         let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
@@ -3103,20 +4030,53 @@ impl<T: Real> Prepared<T> {
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
         let h_c61a0cbea9 = h_58059e9f8a + h_6e9e388f2b;
         let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_12158390be = T::c(36.0) * h_3708d58b00;
-        let h_b35184c735 = h_12158390be + h_67bba4a815;
-        let h_d8ddc45baf = h_b35184c735 * h_f8cff2ec95;
-        let h_48073d8dd4 = h_b8d388ec50 + h_d8ddc45baf;
-        let h_a6ca4b1bed = h_48073d8dd4 * ramp_length;
-        let h_13666c365d = h_1e095ac793 + h_a6ca4b1bed;
-        let k_8b0c54fb19 = h_13666c365d;
+        let h_9d8f9ff493 = h_0c3884602a + h_b8d388ec50;
+        let h_fb0c612bc2 = h_9d8f9ff493 * ramp_length;
+        let h_f5a918e622 = h_0c48813872 + h_fb0c612bc2;
+        let k_8b0c54fb19 = h_f5a918e622;
         let h_e6b93ed985 = T::c(-8.8) * h_a150d63f25;
         let k_8b270c08f0 = h_e6b93ed985;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
         let k_8b82cda309 = h_10cc815aae;
+        let k_8c156f7270 = h_3b3ceb8181;
+        let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
+        let h_9f099b1931 = h_25843c13bd + h_2b062210a1;
+        let h_7f27648036 = h_9f099b1931 * h_dcda773cf9;
+        let k_8c15717270 = h_7f27648036;
+        let h_b86b0dfd49 = T::c(5.0) * h_2b062210a1;
+        let h_acda359dc0 = h_25843c13bd + h_b86b0dfd49;
+        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
+        let h_3023c4d385 = h_acda359dc0 * h_e92dcde855;
+        let k_8c15727270 = h_3023c4d385;
+        let h_269dac3ebf = T::c(34.0) * h_1fe61274c2;
+        let h_24d8bded12 = h_22132a56ae + h_269dac3ebf;
+        let h_e390a7d41c = h_24d8bded12 * ramp_length;
+        let h_df0c55c495 = h_4c9b95d7cc + h_e390a7d41c;
+        let h_572ff5d84b = h_df0c55c495 * ramp_length;
+        let h_b38e68dba2 = h_572ff5d84b + h_e822b64197;
+        let h_282bc67809 = h_b38e68dba2 * h_c48218fb3d;
+        let k_8c15737270 = h_282bc67809;
+        let h_299ea57b2d = T::c(-39.0) * h_2b062210a1;
+        let h_f0eeb22945 = h_299ea57b2d + h_5a35bd2089;
+        let h_09d86e9fd8 = h_f0eeb22945 * ramp_length;
+        let h_f824854bbd = h_09d86e9fd8 + h_c2a13eff0b;
+        let h_e99ac90d3c = h_1f20c48a79 * h_f824854bbd;
+        let k_8c15747270 = h_e99ac90d3c;
+        let h_857c84d0de = T::c(-112.0) * h_22a28d3b94;
+        let h_17c93b307d = T::c(20.0) * h_1fe61274c2;
+        let h_305fae9fc3 = T::c(119.0) * h_2b062210a1;
+        let h_ae2854dfeb = h_17c93b307d + h_305fae9fc3;
+        let h_132bd40482 = h_ae2854dfeb * ramp_length;
+        let h_4e6c1ea086 = T::c(-180.0) * h_edcf68b115;
+        let h_766746fe21 = h_132bd40482 + h_4e6c1ea086;
+        let h_f3c7c407b2 = h_766746fe21 * ramp_length;
+        let h_5f790ada4f = h_857c84d0de + h_f3c7c407b2;
+        let h_975ffbab80 = h_5f790ada4f * ramp_length;
+        let h_61f6b81907 = h_7f86975af9 + h_975ffbab80;
+        let h_b32df9705b = h_61f6b81907 * h_67f13b78c4;
+        let k_8c15767270 = h_b32df9705b;
         let k_8d0f61948f = h_c6d0f58ac6;
         let k_8d12f194fb = h_73a9099049;
         let h_ee3ce0ba78 = T::c(0.0015873015873015873) * h_15fdbccfbc;
@@ -3127,22 +4087,22 @@ impl<T: Real> Prepared<T> {
         let k_8d16031c6e = h_ad2b0e9cbc;
         let h_f36c2bdce8 = T::c(0.004761904761904762) * h_b79322cfa8;
         let k_8d16051c6e = h_f36c2bdce8;
-        let h_4171b8f48e = T::c(32.34285714285714) * h_d16e7331ff;
-        let h_8731e2ca19 = T::c(-69.14285714285714) * h_919cbba54a;
-        let h_ef11d88d97 = T::c(69.14285714285714) * h_c550b291d2;
-        let h_80b96b1919 = h_8731e2ca19 + h_ef11d88d97;
-        let h_94632b4cfb = h_80b96b1919 * ramp_support;
-        let h_fe890c16ca = h_4171b8f48e + h_94632b4cfb;
-        let h_1289fa975d = h_f8cff2ec95 * h_fe890c16ca;
-        let k_8d243dcc3e = h_1289fa975d;
+        let h_7ef4929b4e = T::c(32.34285714285714) * h_ed4950e449;
+        let h_271f3f8f87 = T::c(69.14285714285714) * h_42a395c030;
+        let h_eb1668af4e = T::c(-69.14285714285714) * h_b9a5043a6f;
+        let h_2d0193d992 = h_271f3f8f87 + h_eb1668af4e;
+        let h_d5c48711da = h_2d0193d992 * ramp_support;
+        let h_e554a6ff19 = h_7ef4929b4e + h_d5c48711da;
+        let h_4098ae6469 = h_e554a6ff19 * ramp_modulus;
+        let k_8d243dcc3e = h_4098ae6469;
         let k_8d8ce5e547 = h_3b84f8bdb3;
         let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
         let k_8dd5a44439 = h_92255d1201;
         let k_8e7fdc8116 = h_73a9099049;
         let k_8e99a867ff = h_c19c48c54a;
         let k_8eb1f09c81 = h_45b97581d9;
-        let h_31e8550e8c = h_1fee1cc90a + h_740f732f7b + riding_mass;
-        let k_8f8d6f1dec = h_31e8550e8c;
+        let h_2d7f3490a6 = h_1fee1cc90a + h_e29041d3d3;
+        let k_8f8d6f1dec = h_2d7f3490a6;
         let k_8fac629698 = h_57ba37e4bb;
         let k_906871ef2e = h_44011baa7d;
         let k_90acce0a86 = h_bad16a6720;
@@ -3152,6 +4112,38 @@ impl<T: Real> Prepared<T> {
         let k_9178336308 = h_8db51cdd4f;
         let k_91fa786ebe = h_9e77c3aef0;
         let k_9250be7cb2 = h_6dced4dc0d;
+        let h_730936755c = T::c(270.0) * h_edcf68b115;
+        let h_02caa36f42 = T::c(64.0) * h_2b062210a1;
+        let h_918bbf3803 = T::c(-35.0) * h_1fe61274c2;
+        let h_009c8f3716 = h_02caa36f42 + h_918bbf3803;
+        let h_c69261ba3d = h_009c8f3716 * ramp_length;
+        let h_b8130c412e = h_730936755c + h_c69261ba3d;
+        let h_5084aabbaa = h_b8130c412e * ramp_length;
+        let h_7ea2e79040 = T::c(-432.0) * h_22a28d3b94;
+        let h_939ee9add5 = h_5084aabbaa + h_7ea2e79040;
+        let h_1e12ea0df5 = h_939ee9add5 * ramp_length;
+        let h_b17387c449 = h_1e12ea0df5 + h_2a4976e381;
+        let h_882355b5e5 = h_67f13b78c4 * h_b17387c449;
+        let k_927f99d8d6 = h_882355b5e5;
+        let h_d3828288f7 = T::c(-76.0) * h_2b062210a1;
+        let h_01257f8125 = h_b8aa779f06 + h_d3828288f7;
+        let h_2b2c25d0a5 = h_01257f8125 * ramp_length;
+        let h_b8f810f112 = h_2b2c25d0a5 + h_308ff0cd94;
+        let h_843b9ca3b1 = h_1f9a5055c7 * h_b8f810f112;
+        let k_927f9ad8d6 = h_843b9ca3b1;
+        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
+        let h_ccc05a5102 = h_62ff4ac20a + h_b1dc79cb81;
+        let h_7c5a1202c8 = h_ccc05a5102 * ramp_length;
+        let h_825aab53ae = h_37756d471d + h_7c5a1202c8;
+        let h_4739fca8e9 = h_1f9a5055c7 * h_825aab53ae;
+        let k_927f9bd8d6 = h_4739fca8e9;
+        let h_5ae6ce453e = h_1fe61274c2 + h_e2fb1300d7;
+        let h_833451c619 = h_5ae6ce453e * h_dcda773cf9;
+        let k_927f9cd8d6 = h_833451c619;
+        let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
+        let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
+        let k_927f9dd8d6 = h_8226bf13d2;
+        let k_927f9ed8d6 = h_3b3ceb8181;
         let k_92d84f8ed5 = h_38182c2c98;
         let k_933ffa3049 = h_ffa33ba28f;
         let k_93404d821e = h_91f4fcda97;
@@ -3160,6 +4152,12 @@ impl<T: Real> Prepared<T> {
         let k_94d1ee38ce = h_44546dfabf;
         let k_9534602a95 = h_8158cfd2f0;
         let k_96c8eb6803 = h_d1359c9968;
+        let k_97445e025b = h_017e07b33d;
+        let k_974465025b = h_42160b0de1;
+        let k_974468025b = h_d7ed7efd4d;
+        let k_974469025b = h_6b15be1a01;
+        let k_97446a025b = h_dbe7390e2b;
+        let k_97446b025b = h_755eb7042b;
         let k_97b6c4659d = h_44546dfabf;
         let h_02a54f4010 = T::c(0.002380952380952381) * h_d5988808a1;
         let k_982b201843 = h_02a54f4010;
@@ -3169,13 +4167,11 @@ impl<T: Real> Prepared<T> {
         let k_9965549067 = h_57ba37e4bb;
         let k_998a5a97aa = h_d33794a94f;
         let k_9997e824c7 = h_ae24faad01;
-        let k_9a421d24bf = h_4cce34490a;
+        let k_9a421d24bf = h_3ffcd28844;
         let k_9b676ece97 = h_2b53cc783e;
         let k_9ba1f30fd5 = h_362d4aada5;
         let k_9be57bfc41 = h_2b53cc783e;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_9be8ab0bd1 = h_f490559b3d;
-        let h_0b606b693e = ground_stiffness * support_d;
         let k_9be8b00bd1 = h_0b606b693e;
         let k_9c19b21ce8 = h_0cddb80685;
         let k_9c388e3345 = h_e6b93ed985;
@@ -3185,10 +4181,20 @@ impl<T: Real> Prepared<T> {
         let k_9c4fd4a3eb = h_47c4ec1e50;
         let h_8cca8766ab = T::c(0.08333333333333333) * h_e5223f507b;
         let k_9c58f905ed = h_8cca8766ab;
+        let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d176a6d32 = h_15c6b05f2c;
+        let h_239936c6ec = T::c(-756.0) * h_33c8a6ebe2;
+        let h_8190c8823c = T::c(-1200.0) * h_79f1264f85 * h_8cf0c3a677;
+        let h_c321e57a08 = T::c(1800.0) * h_27e6d49833;
+        let h_2b12c833fb = h_8190c8823c + h_c321e57a08;
+        let h_e939439a9f = h_2b12c833fb * ramp_support;
+        let h_866b816d3c = h_239936c6ec + h_e939439a9f;
+        let h_01ec87481c = h_866b816d3c * ramp_support;
+        let h_e4d8b924bb = h_01ec87481c + h_46b6c6197d;
+        let h_d16e1810be = h_e4d8b924bb * ramp_modulus;
+        let k_9d1bbea837 = h_d16e1810be;
         let k_9d9bfb1304 = h_2e8bc669e9;
         let k_9db2fda720 = h_5449077a6e;
-        let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
         let h_46854e3706 = T::c(0.13333333333333333) * h_740cae9db3;
         let h_69ced2eacd = T::c(-0.023809523809523808) * h_2e533ffd02;
         let h_4125cd509b = h_46854e3706 + h_69ced2eacd;
@@ -3207,6 +4213,7 @@ impl<T: Real> Prepared<T> {
         let h_1c6304b33a = T::c(0.08333333333333333) * h_6a512a8187;
         let h_e775ffac9f = h_adf94cd3c4 * h_c5e9027b04;
         let h_360703208a = T::c(0.03333333333333333) * h_e775ffac9f;
+        let h_296b48841e = h_c538eca1d5 * ramp_support;
         let h_ca32b22717 = T::c(-0.009523809523809525) * h_296b48841e;
         let h_bc355bc696 = h_ca32b22717 * h_d16e7331ff;
         let h_0cd858f80b = h_360703208a + h_bc355bc696;
@@ -3220,7 +4227,7 @@ impl<T: Real> Prepared<T> {
         let k_9dbdb42fcd = h_b41958176c;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e5098ed9c = h_15d4299236;
-        let k_9e760391cd = h_61cce34515;
+        let k_9e760391cd = h_d9ea58d26c;
         let k_9eec7d02de = h_1c7848e56e;
         let k_9f7fc82d04 = h_f60f64682c;
         let k_9fa71250a8 = h_40a7e7cfca;
@@ -3238,19 +4245,61 @@ impl<T: Real> Prepared<T> {
         let k_a2ca411b8a = h_0f158afe3b;
         let h_c840383e03 = T::c(-0.014285714285714285) * h_1fee1cc90a;
         let k_a344c5e1bc = h_c840383e03;
-        let k_a3615b1cec = h_3fbca03b1d;
-        let h_737c11c490 = T::c(-38.17142857142857) * h_48045c1351;
-        let h_c0194f6c0a = T::c(19.085714285714285) * h_d16e7331ff;
-        let h_82828b345f = h_737c11c490 + h_c0194f6c0a;
-        let h_81fcb11d8d = h_82828b345f * h_f8cff2ec95;
-        let k_a4176692ba = h_81fcb11d8d;
+        let k_a3615b1cec = h_88368562fd;
+        let k_a3647c4b00 = h_d16e1810be;
+        let h_8bc2061e5c = T::c(99.0) * h_edcf68b115;
+        let h_beff64cea2 = T::c(-166.0) * h_1fe61274c2;
+        let h_93026f6c25 = h_7c48009786 + h_beff64cea2;
+        let h_f3acf190a7 = h_93026f6c25 * ramp_length;
+        let h_1affb9ae8a = h_8bc2061e5c + h_f3acf190a7;
+        let h_7073849863 = h_1affb9ae8a * ramp_length;
+        let h_76cd8e7bcf = T::c(15.0) * h_22a28d3b94;
+        let h_8d38222e0a = h_7073849863 + h_76cd8e7bcf;
+        let h_a7b8e723e7 = h_8d38222e0a * h_8f09a0b677;
+        let k_a3e79c6b13 = h_a7b8e723e7;
+        let h_713e88463b = T::c(24.0) * h_edcf68b115;
+        let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
+        let h_cfb526cf4a = T::c(57.0) * h_2b062210a1;
+        let h_4ac41bc642 = h_77fbc46417 + h_cfb526cf4a;
+        let h_fcf864baa7 = h_4ac41bc642 * ramp_length;
+        let h_c332391378 = h_713e88463b + h_fcf864baa7;
+        let h_fd399b0d6d = h_7ed252d057 * h_c332391378;
+        let k_a3e79d6b13 = h_fd399b0d6d;
+        let h_9942b2723c = h_b0ee53766b + h_b1dc79cb81;
+        let h_0855019857 = h_9942b2723c * h_9c6b370bd3;
+        let k_a3e79e6b13 = h_0855019857;
+        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
+        let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
+        let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
+        let k_a3e79f6b13 = h_53505917a3;
+        let k_a3e7a06b13 = h_3b3ceb8181;
+        let h_63c000f765 = T::c(17.0) * h_30d903e46d;
+        let h_737381fcca = T::c(182.0) * h_22a28d3b94;
+        let h_174f9670fc = T::c(-235.0) * h_1fe61274c2;
+        let h_9505e9d461 = T::c(-424.0) * h_2b062210a1;
+        let h_fa2cceacb8 = h_174f9670fc + h_9505e9d461;
+        let h_bfbd8d7c68 = h_fa2cceacb8 * ramp_length;
+        let h_edf4830709 = T::c(360.0) * h_edcf68b115;
+        let h_346c88377d = h_bfbd8d7c68 + h_edf4830709;
+        let h_f2ebd2b063 = h_346c88377d * ramp_length;
+        let h_3d3ee0d432 = h_737381fcca + h_f2ebd2b063;
+        let h_dde46e9112 = h_3d3ee0d432 * ramp_length;
+        let h_872962e011 = h_63c000f765 + h_dde46e9112;
+        let h_4547f6b7de = h_6305a15c10 * h_872962e011;
+        let k_a3e7ab6b13 = h_4547f6b7de;
+        let h_4c1ab3a740 = T::c(-38.17142857142857) * h_bacbf31eee;
+        let h_6e15371bd8 = T::c(19.085714285714285) * h_ed4950e449;
+        let h_55a7dadc40 = h_4c1ab3a740 + h_6e15371bd8;
+        let h_032fca0734 = h_55a7dadc40 * ramp_modulus;
+        let k_a4176692ba = h_032fca0734;
         let k_a46a18613d = h_570d78fb70;
         let k_a4b7072dd9 = h_4ac7760ae9;
         let k_a54c2fa192 = h_8793907c2c;
+        let k_a57a481143 = h_c66ccfd1ff;
         let k_a5bd7ffee0 = h_2a79366943;
         let k_a5bd8cfee0 = h_babc721d50;
         let k_a5bd8dfee0 = h_4558e3704c;
-        let k_a5d7030855 = h_ebb31d8bcf;
+        let k_a5d7030855 = h_a94a4a76df;
         let k_a5e4dc1f3b = h_6dced4dc0d;
         let k_a67fbbeda0 = h_6cfff8329e;
         let k_a6ba1d955e = h_3e98f19761;
@@ -3267,22 +4316,22 @@ impl<T: Real> Prepared<T> {
         let k_a7a126a1b3 = h_452744a838;
         let k_a7a12fa1b3 = h_4a1738f8da;
         let k_a857ce9ce4 = h_0eefd52f94;
-        let k_a857cf9ce4 = h_40e8173f08;
+        let k_a857cf9ce4 = h_1c7fca54f3;
         let k_a857d09ce4 = h_d59628c328;
         let k_a857d19ce4 = h_349e38a69b;
-        let k_a857d49ce4 = h_afcac5950b;
+        let k_a857d49ce4 = h_06cf6afc9a;
         let h_98b4d40c94 = h_657626e50c * h_8bda594220;
         let k_a857db9ce4 = h_98b4d40c94;
         let k_a8ccbd680d = h_2f100d3c52;
         let k_a902aa8b71 = h_21c6c0e49b;
-        let h_02768a54b2 = T::c(16.34285714285714) * h_d16e7331ff;
-        let h_0dc1d33c5f = T::c(32.8) * h_c550b291d2;
-        let h_769ecf0155 = T::c(-32.8) * h_919cbba54a;
-        let h_be447aa04d = h_0dc1d33c5f + h_769ecf0155;
-        let h_8e8057de6e = h_be447aa04d * ramp_support;
-        let h_6986a4f7cc = h_02768a54b2 + h_8e8057de6e;
-        let h_ea7ad8c450 = h_6986a4f7cc * h_f8cff2ec95;
-        let k_a911be875a = h_ea7ad8c450;
+        let h_7adcc2160d = T::c(16.34285714285714) * h_ed4950e449;
+        let h_8c58dbe579 = T::c(-32.8) * h_b9a5043a6f;
+        let h_954b612051 = T::c(32.8) * h_42a395c030;
+        let h_41c233289f = h_8c58dbe579 + h_954b612051;
+        let h_ab0fe6c29d = h_41c233289f * ramp_support;
+        let h_22d17e9ed8 = h_7adcc2160d + h_ab0fe6c29d;
+        let h_62d86f4619 = h_22d17e9ed8 * ramp_modulus;
+        let k_a911be875a = h_62d86f4619;
         let k_a9adca5d5b = h_31a018678d;
         let k_a9b3481820 = h_c6d0f58ac6;
         let h_57a5a00dbc = T::c(-0.000937950937950938) * h_1fee1cc90a;
@@ -3291,13 +4340,88 @@ impl<T: Real> Prepared<T> {
         let h_62cc076ac2 = h_374cadfbb0 * h_9dcd04426b;
         let h_886797d56e = h_57a5a00dbc + h_62cc076ac2;
         let k_a9ebfcb010 = h_886797d56e;
+        let k_a9f52b44fc = h_b03df0de51;
+        let k_a9f52c44fc = h_6ec29b6f9d;
+        let k_a9f52d44fc = h_515a6bd81d;
+        let k_a9f52e44fc = h_4907387f8b;
+        let k_a9f52f44fc = h_743bc58505;
+        let k_a9f53044fc = h_3b3ceb8181;
         let h_d9330bf453 = T::c(0.00007215007215007215) * h_96aacc87ef;
         let k_a9ffbb0902 = h_d9330bf453;
         let k_aaa446a6c6 = h_d71ef02a63;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
+        let h_ca663127f6 = h_b0ee53766b + h_ea41197f75;
+        let h_0ad2877369 = h_ca663127f6 * h_dcda773cf9;
+        let k_ab7b9d0d1c = h_0ad2877369;
+        let h_7adb6c0619 = h_5a35bd2089 + h_d7aab8d1ae;
+        let h_48e74b8db9 = T::c(-0.4) * h_7adb6c0619 * h_c2258727ec;
+        let k_ab7b9e0d1c = h_48e74b8db9;
+        let h_9a489cbd03 = T::c(-43.0) * h_2b062210a1;
+        let h_83e0017899 = h_17c93b307d + h_9a489cbd03;
+        let h_84dbe316a2 = h_83e0017899 * ramp_length;
+        let h_bd131e8506 = T::c(-144.0) * h_edcf68b115;
+        let h_e4b97a5fcf = h_84dbe316a2 + h_bd131e8506;
+        let h_32a917979f = h_e4b97a5fcf * ramp_length;
+        let h_c4ce98d536 = h_32a917979f + h_80d8bb6bbd;
+        let h_a4bb204410 = h_29410af7f8 * h_c4ce98d536;
+        let k_ab7b9f0d1c = h_a4bb204410;
+        let h_58cf88aef3 = h_299ea57b2d + h_5ce1127e1e;
+        let h_9ae1548ed8 = h_58cf88aef3 * ramp_length;
+        let h_bfff70536b = h_6067c7cc02 + h_9ae1548ed8;
+        let h_d1f883a5b3 = h_1f9a5055c7 * h_bfff70536b;
+        let k_ab7ba00d1c = h_d1f883a5b3;
+        let k_ab7ba30d1c = h_3b3ceb8181;
+        let h_1c0fc605a3 = T::c(-448.0) * h_22a28d3b94;
+        let h_67314bbad5 = T::c(-216.0) * h_edcf68b115;
+        let h_c41e950899 = T::c(183.0) * h_2b062210a1;
+        let h_d2becca255 = h_bb417a9728 * h_c0a22ca4b2;
+        let h_4e6ee97d51 = h_c41e950899 + h_d2becca255;
+        let h_95613eaed2 = h_4e6ee97d51 * ramp_length;
+        let h_1b0c716454 = h_67314bbad5 + h_95613eaed2;
+        let h_9267d905a3 = h_1b0c716454 * ramp_length;
+        let h_e57187edfc = h_1c0fc605a3 + h_9267d905a3;
+        let h_e7cc6d9cd4 = h_e57187edfc * ramp_length;
+        let h_c2b983609e = h_7f80058601 + h_e7cc6d9cd4;
+        let h_00a411b710 = h_480a55ee60 * h_c2b983609e;
+        let k_ab7baa0d1c = h_00a411b710;
         let k_abfd88a4e1 = h_2524dbe44e;
+        let k_ac44f88863 = h_3b3ceb8181;
+        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
+        let h_8d5876792d = T::c(5.0) * h_1fe61274c2;
+        let h_7891de06eb = h_7c48009786 + h_8d5876792d;
+        let h_a148f90003 = h_1015bd0f3d * h_7891de06eb;
+        let k_ac44fa8863 = h_a148f90003;
+        let k_ac44fb8863 = h_743bc58505;
+        let h_d92ddcbfd7 = T::c(70.0) * h_2b062210a1;
+        let h_cb6f1807ca = h_5cf23b92c9 + h_d92ddcbfd7;
+        let h_146eb81fed = h_cb6f1807ca * ramp_length;
+        let h_b05b4b00c1 = T::c(-108.0) * h_edcf68b115;
+        let h_8c12cc8055 = h_146eb81fed + h_b05b4b00c1;
+        let h_8d42f2b9b8 = h_8c12cc8055 * ramp_length;
+        let h_965fbb7713 = h_8d42f2b9b8 + h_bc836fe19e;
+        let h_90df368dc1 = h_965fbb7713 * h_c48218fb3d;
+        let k_ac44fc8863 = h_90df368dc1;
+        let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
+        let h_15e1da29ec = h_31f3f06bc3 + h_76d34b8230;
+        let h_3658b78016 = h_15e1da29ec * ramp_length;
+        let h_1b62919690 = h_3658b78016 + h_37756d471d;
+        let h_48aef5f482 = h_1b62919690 * h_1f20c48a79;
+        let k_ac44fd8863 = h_48aef5f482;
+        let h_4f93551d19 = T::c(28.0) * h_30d903e46d;
+        let h_27bd8e90c5 = T::c(-130.0) * h_2b062210a1;
+        let h_d9d1372b8e = h_27bd8e90c5 + h_76d34b8230;
+        let h_a662a226d6 = h_d9d1372b8e * ramp_length;
+        let h_f4695cd5e0 = T::c(378.0) * h_edcf68b115;
+        let h_384d458cc1 = h_a662a226d6 + h_f4695cd5e0;
+        let h_abb9a506cd = h_384d458cc1 * ramp_length;
+        let h_9bd6cba29a = h_59b7802cf0 + h_abb9a506cd;
+        let h_ff60ed5c18 = h_9bd6cba29a * ramp_length;
+        let h_2287df0929 = h_4f93551d19 + h_ff60ed5c18;
+        let h_0053acd5d2 = h_2287df0929 * h_67f13b78c4;
+        let k_ac44ff8863 = h_0053acd5d2;
+        let k_ac9e9a7777 = h_918bad83d3;
         let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
         let k_ad58bc26e6 = h_eb617e111d;
         let k_ada1347558 = h_34f262838a;
@@ -3305,12 +4429,18 @@ impl<T: Real> Prepared<T> {
         let h_6d31716f41 = h_550ee61061 * h_8bda594220;
         let k_ada13d7558 = h_6d31716f41;
         let k_ada13e7558 = h_e58d97e090;
-        let h_382f25218a = T::c(-4.0) * h_79961df079;
-        let k_ada13f7558 = h_382f25218a;
+        let h_4d6a6ba90b = T::c(-4.0) * h_37bce37eb4;
+        let k_ada13f7558 = h_4d6a6ba90b;
         let k_ada1407558 = h_f1d0748251;
         let k_adc7eaeda4 = h_9c01034b72;
+        let k_addcb2737e = h_3b3ceb8181;
+        let k_addcb6737e = h_46f638c80f;
+        let k_addcb7737e = h_0557ad8d1b;
+        let k_addcb8737e = h_8db88c7075;
+        let k_addcb9737e = h_743bc58505;
+        let k_addcbd737e = h_07eea37deb;
         let k_adf7c87603 = h_0817025def;
-        let k_ae0f881cf2 = h_49ef634b61;
+        let k_ae0f881cf2 = h_dfefcad078;
         let k_af4e0f59bf = h_795bbdbf6e;
         let h_42b7dfe121 = T::c(-0.16666666666666666) * h_e5223f507b;
         let k_af9bba298e = h_42b7dfe121;
@@ -3334,12 +4464,13 @@ impl<T: Real> Prepared<T> {
         let k_b08390147d = h_241772bd9a;
         let k_b0d8d412f8 = h_ef14e24f19;
         let k_b14d27451a = h_9e77c3aef0;
-        let h_42f2602eec = pivot_x * pivot_x;
         let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
-        let k_b1f52362d2 = h_3e65567fe2;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
+        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
+        let k_b1f52362d2 = h_4c6da1361f;
         let h_f0a0565131 = T::c(-0.0015873015873015873) * h_e5224b3dc6;
         let k_b202ebe11f = h_f0a0565131;
         let h_b070fd09c6 = T::c(0.03333333333333333) * h_136c0b9d52;
@@ -3352,6 +4483,7 @@ impl<T: Real> Prepared<T> {
         let k_b202f9e11f = h_f908471800;
         let k_b240d2420c = h_795bbdbf6e;
         let k_b296a2bc2b = h_92255d1201;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
@@ -3365,14 +4497,36 @@ impl<T: Real> Prepared<T> {
         let h_55c67ee7a7 = carriage_z * carriage_z;
         let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
         let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_84d32f72cd = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
-            + h_45deab066b + h_8ebce7ecc8 + h_ea8e0537be;
-        let h_7de008b006 = T::c(3.0) * h_84d32f72cd;
-        let h_4536552f17 = h_34c9c8f306 + h_7de008b006;
-        let h_68e726eb29 = T::c(0.16666666666666666) * h_4536552f17;
-        let k_b2a0e46813 = h_68e726eb29;
+        let h_3b4a41325e = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_ea8e0537be;
+        let h_8f5452c937 = T::c(3.0) * h_3b4a41325e;
+        let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
+        let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
+        let k_b2a0e46813 = h_c5dd77580a;
         let k_b3207ae772 = h_7d9f5e2591;
         let k_b3bb02e25b = h_241772bd9a;
+        let h_711de2da26 = T::c(-13.0) * h_1fe61274c2;
+        let h_f8fb442039 = T::c(126.0) * h_2b062210a1;
+        let h_8a797955f2 = h_711de2da26 + h_f8fb442039;
+        let h_58f7c8b253 = h_8a797955f2 * ramp_length;
+        let h_6aa01c8fdb = T::c(-300.0) * h_edcf68b115;
+        let h_5920ea6aa6 = h_58f7c8b253 + h_6aa01c8fdb;
+        let h_223a091215 = h_5920ea6aa6 * ramp_length;
+        let h_507424a0f8 = T::c(200.0) * h_22a28d3b94;
+        let h_8b48b9a21a = h_223a091215 + h_507424a0f8;
+        let h_0bba6fac95 = T::c(-6.0) * h_79f1264f85 * h_8b48b9a21a;
+        let k_b4115c6d12 = h_0bba6fac95;
+        let h_4daa6c0177 = T::c(-18.0) * h_a150d63f25;
+        let k_b411666d12 = h_4daa6c0177;
+        let h_797ebee187 = T::c(-36.0) * h_2b062210a1;
+        let h_38ecaf95a1 = h_797ebee187 + h_f33279b6a8;
+        let h_f44714386a = h_38ecaf95a1 * ramp_length;
+        let h_80edccb4d4 = h_0728bc6308 + h_f44714386a;
+        let h_2c3e0fe5d3 = T::c(-6.0) * h_50af629c46 * h_80edccb4d4;
+        let k_b411676d12 = h_2c3e0fe5d3;
+        let h_4eb40aec39 = T::c(6.0) * h_16bb0c2146 * h_c0a22ca4b2;
+        let k_b411686d12 = h_4eb40aec39;
+        let k_b411696d12 = h_4604118f2b;
         let k_b426d3a3e5 = h_5449077a6e;
         let k_b595ee8531 = h_dc5968d607;
         let k_b62effc402 = h_21c6c0e49b;
@@ -3387,11 +4541,17 @@ impl<T: Real> Prepared<T> {
         let k_b93afd5c2c = h_f7d76f185f;
         let k_b94b1c3689 = h_ccbed13ec8;
         let k_b98af6a731 = h_c19c48c54a;
-        let h_ed136d78d2 = T::c(0.5) * h_31e8550e8c;
-        let k_b9f6876817 = h_ed136d78d2;
+        let h_6cd0f5ae65 = T::c(0.5) * h_2d7f3490a6;
+        let k_b9f6876817 = h_6cd0f5ae65;
         let k_b9fcaba7ae = h_a4205dc4e9;
         let k_ba010f12ee = h_08414dddcc;
         let k_ba4c891345 = h_e78d1b22dc;
+        let k_ba53c7b857 = h_6ec29b6f9d;
+        let k_ba53c8b857 = h_515a6bd81d;
+        let k_ba53c9b857 = h_4907387f8b;
+        let k_ba53cab857 = h_743bc58505;
+        let k_ba53cbb857 = h_3b3ceb8181;
+        let k_ba53d6b857 = h_b03df0de51;
         let k_ba6ae28fd5 = h_de7834afa7;
         let k_ba862a7d80 = h_41e45cbc70;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
@@ -3405,21 +4565,69 @@ impl<T: Real> Prepared<T> {
         let k_bc06b311ea = h_43428a18e2;
         let h_aab0c5b43b = T::c(0.3333333333333333) * h_40c492bd35;
         let k_bc0b12be1a = h_aab0c5b43b;
-        let k_bc29563ea3 = h_2032e92cf2;
-        let k_bccf883640 = h_71285a3ece;
+        let k_bc29563ea3 = h_cc82ec7dde;
+        let k_bccf883640 = h_f666656f3d;
         let k_bd49000970 = h_eb617e111d;
         let k_bd7c6b83ee = h_babc721d50;
         let k_bd7c6c83ee = h_4558e3704c;
         let k_bd7c7683ee = h_2a79366943;
+        let h_19376672a7 = T::c(-52.0) * h_6c8c1adc3f;
+        let h_90d3a5ac31 = h_8cf0c3a677 * h_e4783fb5f0;
+        let h_d0d6cf2e60 = h_90d3a5ac31 + h_a351e7b8c0;
+        let h_4ae7213329 = h_d0d6cf2e60 * ramp_support;
+        let h_c6e28b6922 = T::c(252.0) * h_33c8a6ebe2;
+        let h_dc3871132f = h_4ae7213329 + h_c6e28b6922;
+        let h_bbed85d210 = h_dc3871132f * ramp_support;
+        let h_103cc718b7 = h_19376672a7 + h_bbed85d210;
+        let h_ad3a20402d = h_103cc718b7 * ramp_support;
+        let h_598fc18559 = h_41714e7cde + h_ad3a20402d;
+        let h_b60482dea8 = h_598fc18559 * ramp_modulus;
+        let k_bd83dc1c79 = h_b60482dea8;
         let h_8ca448710a = T::c(-0.0015873015873015873) * h_1fee1cc90a;
         let h_8d7eef0d78 = T::c(0.0031746031746031746) * h_9dcd04426b;
         let h_86e8a37c3d = h_8ca448710a + h_8d7eef0d78;
         let k_bdb6443930 = h_86e8a37c3d;
+        let k_be9c746199 = h_f490559b3d;
         let k_bebf86867f = h_a15a24f7dd;
         let h_fbf402d52b = h_ab5215f45d * h_b3859a9f25;
         let k_bf3ecbe881 = h_fbf402d52b;
+        let h_7a4828f012 = T::c(51.0) * h_1fe61274c2;
+        let h_906870def8 = T::c(-138.0) * h_2b062210a1;
+        let h_e3617238f1 = h_7a4828f012 + h_906870def8;
+        let h_3004835ffb = h_e3617238f1 * ramp_length;
+        let h_b18b65add3 = T::c(-54.0) * h_edcf68b115;
+        let h_6aef16344f = h_3004835ffb + h_b18b65add3;
+        let h_37153d635b = h_6aef16344f * ramp_length;
+        let h_b66ea33bf5 = T::c(88.0) * h_22a28d3b94;
+        let h_0bb61c1d46 = h_37153d635b + h_b66ea33bf5;
+        let h_6805d83a7e = h_0bb61c1d46 * ramp_length;
+        let h_d37a70e14e = h_4f93551d19 + h_6805d83a7e;
+        let h_6463e4776f = h_67f13b78c4 * h_d37a70e14e;
+        let k_bf4b72373c = h_6463e4776f;
+        let k_bf4b77373c = h_3b3ceb8181;
+        let h_486c53e664 = T::c(-74.0) * h_2b062210a1;
+        let h_4b958ba6fa = h_486c53e664 + h_ba6c38f373;
+        let h_a652f4a7fc = h_4b958ba6fa * ramp_length;
+        let h_09c9324e98 = h_0728bc6308 + h_a652f4a7fc;
+        let h_1876da220d = h_09c9324e98 * ramp_length;
+        let h_7dcefaa575 = h_1876da220d + h_bc836fe19e;
+        let h_4b82a6a4fa = h_7dcefaa575 * h_c48218fb3d;
+        let k_bf4b7b373c = h_4b82a6a4fa;
+        let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
+        let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
+        let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
+        let h_1eb612862b = h_37756d471d + h_ead43b1e63;
+        let h_02bced4fcf = h_1eb612862b * h_1f20c48a79;
+        let k_bf4b7c373c = h_02bced4fcf;
+        let h_6cf0211f90 = h_7c48009786 + h_b8aa779f06;
+        let h_18480ac778 = h_1015bd0f3d * h_6cf0211f90;
+        let k_bf4b7d373c = h_18480ac778;
+        let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
+        let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
+        let k_bf4b7e373c = h_4585865a01;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf847ed633 = h_fe7ac81fc1;
+        let k_bf96d479d8 = h_e14fd72b95;
         let h_1c84a9faf4 = T::c(-0.0000222000222000222) * h_64fbceb8d7;
         let k_bf98382e06 = h_1c84a9faf4;
         let k_c02ed2e4a1 = h_995f9fc2c7;
@@ -3427,7 +4635,7 @@ impl<T: Real> Prepared<T> {
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c0bfe7ceda = h_ccbed13ec8;
-        let k_c0d12ba986 = h_61cce34515;
+        let k_c0d12ba986 = h_d9ea58d26c;
         let k_c122c81c5d = h_6916684d27;
         let k_c135382d62 = h_0f15556330;
         let k_c154a4af3b = h_15c6b05f2c;
@@ -3477,25 +4685,26 @@ impl<T: Real> Prepared<T> {
         let h_ed10c23b99 = h_ea105ce83a * ramp_length;
         let h_16021620bc = h_311352d1b9 + h_ed10c23b99;
         let h_0ed25297f0 = h_16021620bc * ramp_length;
-        let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
-        let h_b5bac6ba34 = T::c(0.06666666666666667) * h_0b57b03e42;
-        let h_d8752e7c87 = h_6e20625762 + h_b5bac6ba34;
-        let h_3d80da24f3 = h_5c40cb00c0 * h_d8752e7c87;
-        let h_4e2ac26363 = h_0ed25297f0 + h_3d80da24f3;
-        let k_c1710a46cf = h_4e2ac26363;
+        let h_4f7fdd9945 = T::c(-0.14285714285714285) * h_0735d39b9b * ramp_support;
+        let h_67826d89d8 = T::c(0.06666666666666667) * h_5c4f044d50;
+        let h_f06df632a7 = h_4f7fdd9945 + h_67826d89d8;
+        let h_ec3ae3e50d = h_5c40cb00c0 * h_f06df632a7;
+        let h_acab0758db = h_0ed25297f0 + h_ec3ae3e50d;
+        let k_c1710a46cf = h_acab0758db;
         let k_c180c247f8 = h_8203eb11af;
         let k_c1ba39a735 = h_d1359c9968;
-        let k_c1f7cf0697 = h_40e8173f08;
+        let k_c1f7cf0697 = h_1c7fca54f3;
         let k_c1f7d20697 = h_2d329873b7;
+        let h_836b7923a4 = h_3133b7405f * h_355d873e4c;
         let h_d20d513c78 = T::c(4.0) * h_836b7923a4;
         let k_c1f7d30697 = h_d20d513c78;
         let k_c1f7d40697 = h_2d329873b7;
-        let k_c1f7d50697 = h_40e8173f08;
-        let k_c1f7d80697 = h_f73e90d628;
+        let k_c1f7d50697 = h_1c7fca54f3;
+        let k_c1f7d80697 = h_e9efda2a65;
         let k_c21836681c = h_70261b61fc;
         let k_c21d458fac = h_43ec93cddf;
-        let k_c22c1850c1 = h_7fe549dbef;
-        let k_c22c2250c1 = h_7fe549dbef;
+        let k_c22c1850c1 = h_96ab2e22b8;
+        let k_c22c2250c1 = h_96ab2e22b8;
         let k_c22c2350c1 = h_d0a3211f74;
         let k_c22c2550c1 = h_d0a3211f74;
         let k_c255177e68 = h_2e8bc669e9;
@@ -3513,13 +4722,16 @@ impl<T: Real> Prepared<T> {
         let h_e6c81ffa28 = T::c(0.00036075036075036075) * h_1fee1cc90a;
         let h_89566378e8 = h_2d7787ce96 + h_e6c81ffa28;
         let k_c5a3043124 = h_89566378e8;
-        let k_c5eded556f = h_80c0698e3f;
+        let k_c5eded556f = h_681563ea2a;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c7085b9f76 = h_41e45cbc70;
         let k_c742803702 = h_570d78fb70;
         let k_c76a4385b8 = h_6f68d9a5d7;
         let k_c7a4857291 = h_2524dbe44e;
+        let h_c6cd920fe6 = h_d455f365d1 + h_ff46dbf589;
+        let h_a75643da79 = T::c(-2.0) * h_c6cd920fe6 * ramp_modulus;
+        let k_c7d0be12b8 = h_a75643da79;
         let h_b0474310f7 = T::c(-0.002380952380952381) * h_1fee1cc90a;
         let h_af58341a91 = T::c(-0.009523809523809525) * h_3211f27028;
         let h_d50811502a = T::c(0.009523809523809525) + h_af58341a91;
@@ -3531,6 +4743,7 @@ impl<T: Real> Prepared<T> {
         let k_c90248a739 = h_782054802d;
         let k_c96edd14e0 = h_70261b61fc;
         let k_c98b6ae829 = h_47c4ec1e50;
+        let k_ca48a0bf4f = h_fed14a3e65;
         let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
         let k_cabe07458a = h_e3a53559db;
         let k_cacf943c23 = h_23fa3df29c;
@@ -3545,15 +4758,51 @@ impl<T: Real> Prepared<T> {
         let k_ce644f4420 = h_ff3f261cb1;
         let h_0b1128c74e = T::c(-0.03333333333333333) * h_64a3138809;
         let k_ceb4c6688d = h_0b1128c74e;
+        let k_cf33f712bc = h_743bc58505;
+        let k_cf6b891729 = h_4604118f2b;
+        let k_cf6b8b1729 = h_69359aba09;
+        let k_cf6b8c1729 = h_9c7e0fdeeb;
+        let k_cf6b961729 = h_82d60ddd73;
         let k_d00d2a0ca9 = h_5db8cb1a27;
         let k_d00d2f0ca9 = h_d706ea1351;
-        let k_d00d330ca9 = h_382f25218a;
+        let k_d00d330ca9 = h_4d6a6ba90b;
         let k_d00d340ca9 = h_5db8cb1a27;
-        let k_d00d350ca9 = h_382f25218a;
+        let k_d00d350ca9 = h_4d6a6ba90b;
         let k_d00d360ca9 = h_f1d0748251;
         let k_d0443e0787 = h_28909ef53c;
         let k_d177ea5734 = h_9ed02cceec;
         let k_d1cf5a961e = h_8158cfd2f0;
+        let k_d26a3ef2e6 = h_3b3ceb8181;
+        let h_c42d773c6c = T::c(-15.0) * h_2b062210a1;
+        let h_96478362b1 = h_0013ec8c5f + h_c42d773c6c;
+        let h_d2a01fcdf6 = h_96478362b1 * ramp_length;
+        let h_f8c31b24ae = h_0728bc6308 + h_d2a01fcdf6;
+        let h_3e4a7ee0a6 = h_7ed252d057 * h_f8c31b24ae;
+        let k_d26a41f2e6 = h_3e4a7ee0a6;
+        let h_06715d337d = T::c(35.0) * h_2b062210a1;
+        let h_23b681bee9 = h_06715d337d + h_845123ae30;
+        let h_c5ba9adcc1 = h_23b681bee9 * ramp_length;
+        let h_8c67df7a23 = h_67314bbad5 + h_c5ba9adcc1;
+        let h_df38a63eed = h_8c67df7a23 * ramp_length;
+        let h_1e68b0a70f = h_df38a63eed + h_e0c2f40cad;
+        let h_ac39505c9c = h_1e68b0a70f * h_8f09a0b677;
+        let k_d26a42f2e6 = h_ac39505c9c;
+        let k_d26a43f2e6 = h_743bc58505;
+        let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
+        let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
+        let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
+        let k_d26a44f2e6 = h_124fef32b1;
+        let h_c0790e9c97 = T::c(-100.0) * h_1fe61274c2;
+        let h_edf22a2e90 = h_27bd8e90c5 + h_c0790e9c97;
+        let h_2ee1a42458 = h_edf22a2e90 * ramp_length;
+        let h_1fbb5eb99a = h_2ee1a42458 + h_a61bbee958;
+        let h_6369b6ad65 = h_1fbb5eb99a * ramp_length;
+        let h_dce0a11de9 = T::c(-1350.0) * h_22a28d3b94;
+        let h_dabd76b4ef = h_6369b6ad65 + h_dce0a11de9;
+        let h_b0e579ed0d = h_dabd76b4ef * ramp_length;
+        let h_6957be2fd5 = h_5fe5fce53f + h_b0e579ed0d;
+        let h_04058669a2 = h_6305a15c10 * h_6957be2fd5;
+        let k_d26a47f2e6 = h_04058669a2;
         let h_473be520c6 = T::c(0.007142857142857143) * h_fcf9dfa317;
         let h_88b44d7412 = T::c(0.005555555555555556) * h_62f7252f1e;
         let h_d8ef0ad5c9 = h_66595aaae2 + h_88b44d7412;
@@ -3562,8 +4811,9 @@ impl<T: Real> Prepared<T> {
         let k_d2805a3e41 = h_e150451030;
         let k_d2b46863a7 = h_8dce2ea956;
         let k_d2cfab1501 = support_d;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d3be0ba73f = h_2f100d3c52;
-        let k_d4a8e848be = h_2032e92cf2;
+        let k_d4a8e848be = h_cc82ec7dde;
         let k_d4ba4f1c86 = h_e48d826f7f;
         let h_4d1902e9a3 = T::c(-0.02857142857142857) * h_9826bfc815;
         let h_5bcc449c15 = T::c(0.014285714285714285) * h_6a512a8187;
@@ -3602,15 +4852,24 @@ impl<T: Real> Prepared<T> {
         let h_09a4fab4c2 = h_2bd1ca0ed3 + h_6444cfeb17;
         let k_d4c83a1616 = h_09a4fab4c2;
         let k_d52fdbe3cc = h_31a018678d;
+        let k_d5fd27f1af = h_0b606b693e;
         let h_22e5643c98 = T::c(-0.16666666666666666) * h_17e1e99b4e * h_ab5215f45d;
         let k_d6c3e8bdf7 = h_22e5643c98;
         let k_d7f8bc430e = h_b69a26561a;
         let k_d7f8bd430e = h_75d5cc3795;
+        let k_d7f8c459d9 = h_4604118f2b;
+        let k_d7f8c659d9 = h_2c3e0fe5d3;
         let k_d7f8c7430e = h_75d5cc3795;
+        let k_d7f8c759d9 = h_4daa6c0177;
+        let k_d7f8c959d9 = h_0bba6fac95;
         let k_d8b05b021c = h_92255d1201;
         let k_d92ee356d7 = h_15c6b05f2c;
         let k_d95da340a3 = h_0f158afe3b;
         let k_d9b1bc8802 = h_ee9fd26ba0;
+        let h_3c61a702d7 = T::c(-14.0) * h_d455f365d1;
+        let h_dd2bcb4249 = h_3c61a702d7 + h_f2a4083a71;
+        let h_57567414c6 = h_dd2bcb4249 * ramp_modulus;
+        let k_d9e22412c2 = h_57567414c6;
         let k_da683c172b = h_4a1738f8da;
         let k_da683f172b = h_99cbcb30b7;
         let k_da6840172b = h_51d0331a2c;
@@ -3632,9 +4891,17 @@ impl<T: Real> Prepared<T> {
         let k_de33f100e9 = h_fff2ea84b7;
         let k_de600f52ce = h_a15a24f7dd;
         let k_e022d58ed2 = h_8158cfd2f0;
+        let h_e218a635fb = T::c(6.0) * h_d455f365d1;
+        let h_1254023ec0 = h_41714e7cde + h_e218a635fb;
+        let h_11c6c94ca3 = h_1254023ec0 * ramp_modulus;
+        let k_e12a4d12c6 = h_11c6c94ca3;
         let k_e20d30558a = h_44011baa7d;
         let k_e20ee655a0 = h_9e77c3aef0;
-        let k_e21cca2f87 = h_ebb31d8bcf;
+        let k_e21cca2f87 = h_a94a4a76df;
+        let k_e296e88867 = h_0bba6fac95;
+        let k_e296ea8867 = h_4daa6c0177;
+        let k_e296eb8867 = h_2c3e0fe5d3;
+        let k_e296ed8867 = h_4604118f2b;
         let k_e2c7ca14ee = h_d1359c9968;
         let k_e3652a825a = h_b69a26561a;
         let k_e3b440e22a = h_1194027aeb;
@@ -3667,21 +4934,23 @@ impl<T: Real> Prepared<T> {
         let h_c4637c6418 = h_3d5115f0da * h_b04482ee9e;
         let h_d9afc7c7ab = h_4b533ed718 + h_c4637c6418;
         let k_e4ac1d53d4 = h_d9afc7c7ab;
-        let h_cb31d5a69c = T::c(0.3333333333333333) * h_4536552f17;
-        let k_e4c7ca6ad2 = h_cb31d5a69c;
+        let h_08b014e5d2 = T::c(0.3333333333333333) * h_fd4779c634;
+        let k_e4c7ca6ad2 = h_08b014e5d2;
         let k_e4ccf296a2 = h_de6b709ca0;
         let k_e594e180e8 = h_44011baa7d;
         let k_e5a47d1a6e = h_9339c32a24;
         let k_e5a48b1a6e = h_5738f990b6;
         let k_e5a48c1a6e = h_46aa47f93f;
         let k_e5cae55f01 = h_5d0d36d708;
-        let h_31bea663b4 = -(h_50e173d250);
-        let k_e5eb0af87c = h_31bea663b4;
+        let h_598744b8f9 = -(h_63970d3c35);
+        let k_e5eb0af87c = h_598744b8f9;
         let k_e5f03a8757 = h_21c6c0e49b;
         let k_e62889e57c = h_aa3c533991;
         let h_76d173b862 = T::c(0.002380952380952381) * h_8c5a733517;
         let k_e68edf2d01 = h_76d173b862;
         let k_e6de8be0db = h_eb617e111d;
+        let k_e79fb363f2 = h_e14fd72b95;
+        let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
         let k_e7c4ddfc1e = h_75d5cc3795;
@@ -3694,17 +4963,27 @@ impl<T: Real> Prepared<T> {
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
         let k_eac812c486 = h_f54fe15bd3;
-        let k_eac81fc486 = h_36490e4d2e;
+        let k_eac81fc486 = h_6d25751e1f;
         let k_eac820c486 = h_f54fe15bd3;
         let h_f7c4440924 = T::c(-0.004761904761904762) * h_d5988808a1;
         let k_eb01aa29f1 = h_f7c4440924;
         let k_eb020348e3 = h_fff2ea84b7;
+        let k_eb509e625d = h_4604118f2b;
         let k_eb592f952c = h_fa8c1fda8b;
+        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9bc41a2a = h_08414dddcc;
         let h_e67c5204ac = h_657626e50c * h_66dd9ae130;
         let k_ebf83dcd43 = h_e67c5204ac;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
+        let h_0754c42997 = T::c(216.0) * h_33c8a6ebe2;
+        let h_a869c47af5 = T::c(-216.0) * h_50af629c46 * h_8cf0c3a677;
+        let h_0b95609a98 = h_0754c42997 + h_a869c47af5;
+        let h_84e6041763 = h_0b95609a98 * ramp_support;
+        let h_c992862733 = T::c(-42.0) * h_6c8c1adc3f;
+        let h_0a50757ddb = h_84e6041763 + h_c992862733;
+        let h_13892a9648 = h_0a50757ddb * ramp_modulus;
+        let k_ec72a3a865 = h_13892a9648;
         let k_ed0984a74e = h_70261b61fc;
         let k_ed75f914f5 = h_782054802d;
         let k_ee9cc9f8be = h_15c6b05f2c;
@@ -3751,30 +5030,108 @@ impl<T: Real> Prepared<T> {
         let h_2dbf98df73 = h_55865ec632 * h_b04482ee9e;
         let h_89369cfae4 = h_0baacdc293 + h_2dbf98df73;
         let k_f1045cd3b7 = h_89369cfae4;
+        let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
+        let h_e7601d41dd = h_845123ae30 + h_9f9307f20b;
+        let h_6310d57fae = h_e7601d41dd * ramp_length;
+        let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
+        let h_454adc84dc = h_11b068d15e * h_28c496f748;
+        let k_f12d6d8d91 = h_454adc84dc;
+        let h_9fffca75da = T::c(385.0) * h_2b062210a1;
+        let h_f284b2f979 = h_0013ec8c5f + h_9fffca75da;
+        let h_466d0914f7 = h_f284b2f979 * ramp_length;
+        let h_d7d261fc64 = T::c(-504.0) * h_edcf68b115;
+        let h_37ead70a91 = h_466d0914f7 + h_d7d261fc64;
+        let h_3c80793648 = h_37ead70a91 * ramp_length;
+        let h_7debe95a71 = h_3c80793648 + h_58d010da12;
+        let h_6bef96a8c0 = h_7debe95a71 * h_cd59b3b3b8;
+        let k_f12d6e8d91 = h_6bef96a8c0;
+        let k_f12d6f8d91 = h_743bc58505;
+        let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
+        let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
+        let k_f12d708d91 = h_a84f32ecbc;
+        let k_f12d728d91 = h_3b3ceb8181;
+        let h_2fc217b400 = T::c(3528.0) * h_edcf68b115;
+        let h_35368127ff = T::c(-1430.0) * h_2b062210a1;
+        let h_855b6c41aa = h_35368127ff + h_5ef9566fbc;
+        let h_adef6c98fd = h_855b6c41aa * ramp_length;
+        let h_6522b94317 = h_2fc217b400 + h_adef6c98fd;
+        let h_59016fed86 = h_6522b94317 * ramp_length;
+        let h_f53fb257fe = T::c(-2450.0) * h_22a28d3b94;
+        let h_63ba1396c8 = h_59016fed86 + h_f53fb257fe;
+        let h_a66afe8272 = h_63ba1396c8 * ramp_length;
+        let h_8825afb7a4 = h_a66afe8272 + h_cedb35cb5b;
+        let h_00d0142f36 = h_8825afb7a4 * h_b6ca4c30b4;
+        let k_f12d7b8d91 = h_00d0142f36;
         let k_f189ff523c = h_dc5968d607;
+        let h_6e91b78f5e = T::c(-250.0) * h_22a28d3b94;
+        let h_b92a044039 = T::c(-910.0) * h_2b062210a1;
+        let h_f5d337129b = h_b92a044039 + h_c0790e9c97;
+        let h_86589b2c74 = h_f5d337129b * ramp_length;
+        let h_ada13c9ebb = T::c(1008.0) * h_edcf68b115;
+        let h_2f5322e829 = h_86589b2c74 + h_ada13c9ebb;
+        let h_d92eb2238a = h_2f5322e829 * ramp_length;
+        let h_b363220a51 = h_6e91b78f5e + h_d92eb2238a;
+        let h_848f145586 = h_b363220a51 * ramp_length;
+        let h_ab3838d973 = h_63c000f765 + h_848f145586;
+        let h_5bc9213169 = h_6305a15c10 * h_ab3838d973;
+        let k_f1ab21e7c8 = h_5bc9213169;
+        let k_f1ab2ce7c8 = h_3b3ceb8181;
+        let k_f1ab2de7c8 = h_743bc58505;
+        let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
+        let h_3e04961a23 = h_9c6b370bd3 * h_f81f4903bb;
+        let k_f1ab2ee7c8 = h_3e04961a23;
+        let h_4b0ab08bcd = h_0013ec8c5f + h_8dc0616862;
+        let h_666529fe17 = h_4b0ab08bcd * ramp_length;
+        let h_e99aa6a8ff = h_666529fe17 + h_713e88463b;
+        let h_13c7730ddb = h_7ed252d057 * h_e99aa6a8ff;
+        let k_f1ab2fe7c8 = h_13c7730ddb;
+        let h_5dfa0f46fe = h_1c6b454498 + h_845123ae30;
+        let h_e34bde4103 = h_5dfa0f46fe * ramp_length;
+        let h_1cc2857b79 = h_bd131e8506 + h_e34bde4103;
+        let h_a02a1c9ed3 = h_1cc2857b79 * ramp_length;
+        let h_6e7be1cc51 = h_76cd8e7bcf + h_a02a1c9ed3;
+        let h_7593f02a59 = h_6e7be1cc51 * h_8f09a0b677;
+        let k_f1ab30e7c8 = h_7593f02a59;
         let k_f21c74fcf0 = h_967e269873;
         let k_f233639235 = h_3b84f8bdb3;
+        let h_9542462624 = T::c(18.0) * h_6c8c1adc3f;
+        let h_c77bb6a39e = h_5741880bbb + h_9542462624;
+        let h_9a3c0165a5 = h_c77bb6a39e * ramp_modulus;
+        let k_f298cb6260 = h_9a3c0165a5;
+        let k_f2b1eb3ec4 = h_dbe7390e2b;
+        let k_f2bb614b2d = h_13892a9648;
         let k_f2f5f13cc1 = h_cbe89b141c;
         let k_f39fd44b6d = h_6dced4dc0d;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3d16ec568 = h_ccbed13ec8;
+        let h_299089355d = T::c(-36.0) * h_9b14e4a096;
+        let h_5ae2a9da5f = h_299089355d + h_9542462624;
+        let h_800b84b3ec = h_5ae2a9da5f * ramp_modulus;
+        let k_f3d5bca868 = h_800b84b3ec;
         let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
         let k_f41070ea3a = h_5ca9f02105;
         let k_f489a7fecd = h_8dce2ea956;
         let k_f4cb9c14f8 = h_2f100d3c52;
-        let k_f4de0ae233 = h_2eb9adf06d;
+        let k_f4de0ae233 = h_c1c8c6d38a;
+        let k_f4f0ad158e = h_e14fd72b95;
         let k_f560e78276 = h_12d0644485;
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
-        let h_90c70ccb26 = T::c(4.0) * h_c550b291d2;
-        let h_827458ad21 = h_3f5f94e20c + h_90c70ccb26;
-        let h_cffce20d1e = h_827458ad21 * ramp_support;
-        let h_03e2bf992f = h_c1c5c3a5ac + h_cffce20d1e;
-        let h_a33ea402b7 = h_03e2bf992f * h_f8cff2ec95;
-        let k_f63ef1569b = h_a33ea402b7;
+        let h_e5b397606e = T::c(-4.0) * h_b9a5043a6f;
+        let h_ff5430dc91 = T::c(4.0) * h_42a395c030;
+        let h_c3105cd127 = h_e5b397606e + h_ff5430dc91;
+        let h_336779523b = h_c3105cd127 * ramp_support;
+        let h_0470292daa = h_336779523b + h_7d7507904b;
+        let h_74281c20ec = h_0470292daa * ramp_modulus;
+        let k_f63ef1569b = h_74281c20ec;
         let k_f6414e2361 = h_e6b93ed985;
         let k_f641572361 = h_6175684f3b;
+        let k_f65622323c = h_4604118f2b;
+        let k_f65623323c = h_4eb40aec39;
+        let k_f65624323c = h_2c3e0fe5d3;
+        let k_f65625323c = h_4daa6c0177;
+        let k_f65627323c = h_0bba6fac95;
         let h_3f51c2bc94 = T::c(-0.16666666666666666) * h_b360112f33;
         let k_f65d1a7d03 = h_3f51c2bc94;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f823950da3 = h_4280665215;
         let k_f880e6d98b = h_43ec93cddf;
@@ -3787,11 +5144,21 @@ impl<T: Real> Prepared<T> {
         let h_5594b27939 = cm_height * h_1f3b511ea5;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_c1652061af = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a8f5659d33;
-        let h_f3785bf74f = gravity * h_c1652061af;
-        let h_5f4af445f2 = h_986b306633 + h_9dbe4ca36b + h_f3785bf74f;
-        let k_f9d9faa03c = h_5f4af445f2;
+        let h_01d7cd8278 = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a1b083d044
+            + h_a8f5659d33;
+        let h_6f0c8a7513 = gravity * h_01d7cd8278;
+        let h_d94be9a64c = h_6f0c8a7513 + h_986b306633;
+        let k_f9d9faa03c = h_d94be9a64c;
+        let h_039bb42016 = T::c(-72.0) * h_9b14e4a096;
+        let h_f2c2668b35 = h_039bb42016 + h_c992862733;
+        let h_a407303623 = h_f2c2668b35 * ramp_modulus;
+        let k_f9e0f46264 = h_a407303623;
         let k_f9f299db69 = h_6916684d27;
+        let h_afb5465a7b = h_931d8560da * h_c1c5c3a5ac;
+        let h_4e80d3f5b8 = h_8d30b63473 + h_afb5465a7b;
+        let h_9ae64c6ecc = h_4e80d3f5b8 * ramp_modulus;
+        let k_fa15243ec8 = h_9ae64c6ecc;
+        let k_fa1e7a4b31 = h_800b84b3ec;
         let k_fa2a60c523 = h_f7d0dd2651;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a63c523 = h_226eace992;
@@ -3799,6 +5166,7 @@ impl<T: Real> Prepared<T> {
         let k_fa2a65c523 = h_7833f6f99f;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
+        let k_fa83c012d4 = h_3b3ceb8181;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fadabf146f = h_4a1738f8da;
@@ -3806,13 +5174,20 @@ impl<T: Real> Prepared<T> {
         let k_fadaca146f = h_452744a838;
         let k_fadacc146f = h_99cbcb30b7;
         let k_fbc03feabd = h_ccbed13ec8;
-        let h_4202147d8a = -(h_d4cf8d8bdd);
-        let k_fbef89d92a = h_4202147d8a;
-        let k_fd2d014617 = h_a33ea402b7;
+        let h_0e07195e6a = -(h_ca63049a1c);
+        let k_fbef89d92a = h_0e07195e6a;
+        let k_fd2d014617 = h_74281c20ec;
         let k_fd4df19a5e = h_31a018678d;
         let k_fdb3eb3897 = h_163daefc3b;
+        let k_fe83e9a86f = h_4604118f2b;
+        let k_fe870d9fed = h_07eea37deb;
+        let k_fe87119fed = h_743bc58505;
+        let k_fe87129fed = h_8db88c7075;
+        let k_fe87139fed = h_0557ad8d1b;
+        let k_fe87149fed = h_46f638c80f;
+        let k_fe87189fed = h_3b3ceb8181;
         let k_ff99cde23a = h_0d3cd899f8;
-        let k_ffbb415ce9 = h_65a9ab02b6;
+        let k_ffbb415ce9 = h_6451f2812e;
         Prepared {
             gravity,
             chassis_mass,
@@ -3825,6 +5200,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             elevation_deg,
             pivot_x,
             pivot_z,
@@ -3856,9 +5232,19 @@ impl<T: Real> Prepared<T> {
             k_03e14ea735,
             k_03e153a735,
             k_046fb40702,
+            k_048ea1626b,
+            k_04c2d13ece,
+            k_04cca74b37,
             k_04f60f76bf,
             k_05438272f4,
             k_05b4efa34a,
+            k_0643902347,
+            k_06bd8b5fa6,
+            k_06bd8e5fa6,
+            k_06bd8f5fa6,
+            k_06bd905fa6,
+            k_06bd915fa6,
+            k_06bd945fa6,
             k_06c38d7605,
             k_06d27b1e8d,
             k_06f02362a2,
@@ -3873,9 +5259,23 @@ impl<T: Real> Prepared<T> {
             k_0a0fb59bed,
             k_0a45f4991f,
             k_0a743eb88c,
+            k_0aaae8fcf8,
+            k_0aaaecfcf8,
+            k_0aaaedfcf8,
+            k_0aaaeefcf8,
+            k_0aaaeffcf8,
+            k_0aaaf3fcf8,
+            k_0c0afa3ed2,
             k_0c0f4a8fa2,
+            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c7d854371,
+            k_0c8f3663a8,
+            k_0c8f3763a8,
+            k_0c8f3863a8,
+            k_0c8f3963a8,
+            k_0c8f3d63a9,
+            k_0c8f4263a9,
             k_0cbdd3b132,
             k_0cc3f2125e,
             k_0cdea79358,
@@ -3885,6 +5285,12 @@ impl<T: Real> Prepared<T> {
             k_0da0a1a61d,
             k_0e6262b2f7,
             k_0eb6799831,
+            k_0f088dee7d,
+            k_0f0891ee7d,
+            k_0f0892ee7d,
+            k_0f0893ee7d,
+            k_0f0894ee7d,
+            k_0f0898ee7d,
             k_0f111fe242,
             k_0f801711b1,
             k_0f83689d96,
@@ -3924,6 +5330,12 @@ impl<T: Real> Prepared<T> {
             k_152656c4a9,
             k_15331ea9c7,
             k_156e5de194,
+            k_15fc9f0c13,
+            k_15fca30c13,
+            k_15fca40c13,
+            k_15fca50c13,
+            k_15fca60c13,
+            k_15fcaa0c13,
             k_15ff8bad59,
             k_15ff8cad59,
             k_15ff8dad59,
@@ -3933,6 +5345,7 @@ impl<T: Real> Prepared<T> {
             k_16257770e1,
             k_16257c70e1,
             k_16abd3e2e5,
+            k_16b9273ed9,
             k_16c39d90ad,
             k_16fea7e816,
             k_16feb0e816,
@@ -3942,6 +5355,7 @@ impl<T: Real> Prepared<T> {
             k_19e2f54dbb,
             k_19e2fe4dbb,
             k_1a4a47a41f,
+            k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1bf6c900c3,
@@ -3953,6 +5367,7 @@ impl<T: Real> Prepared<T> {
             k_1e45d67dcf,
             k_1e66077a72,
             k_1e7a34baed,
+            k_1eec231cb0,
             k_1f941fe7ed,
             k_20166b1629,
             k_203b69e24c,
@@ -3966,6 +5381,7 @@ impl<T: Real> Prepared<T> {
             k_22ee350bc8,
             k_22f38d3f6f,
             k_230d11a24e,
+            k_2366015b23,
             k_23def02147,
             k_241ef6a425,
             k_24352e9bfc,
@@ -3979,13 +5395,32 @@ impl<T: Real> Prepared<T> {
             k_2578f5947d,
             k_25aeb18550,
             k_25aeb28550,
+            k_25fe6e5489,
+            k_25fe795489,
+            k_25fe7a5489,
+            k_25fe7b5489,
+            k_25fe7c5489,
+            k_25fe7d5489,
+            k_2633d01cb4,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
+            k_2782e472b6,
+            k_2782e572b6,
+            k_2782e672b6,
+            k_2782e772b6,
+            k_2782e972b6,
+            k_2782f272b6,
             k_27dda4f4f2,
             k_280af17eb8,
             k_281082a0ab,
             k_2817f065f3,
+            k_282e0b39c0,
+            k_282e0c39c0,
+            k_282e0d39c0,
+            k_282e0e39c0,
+            k_282e0f39c0,
+            k_282e1039c0,
             k_2837c38bd1,
             k_2850b3fdcb,
             k_291eaf6fcf,
@@ -4012,6 +5447,8 @@ impl<T: Real> Prepared<T> {
             k_2e621ca3fb,
             k_2f394b8534,
             k_2ffbb7bc6c,
+            k_30fd691cbb,
+            k_3104709fac,
             k_316c901042,
             k_321604639a,
             k_324404427b,
@@ -4027,6 +5464,7 @@ impl<T: Real> Prepared<T> {
             k_33fc703f67,
             k_3424e017c7,
             k_34a5f8cbaf,
+            k_34cfeafecf,
             k_34f87544f2,
             k_34f87644f2,
             k_34f87f44f2,
@@ -4036,8 +5474,10 @@ impl<T: Real> Prepared<T> {
             k_37374b76a7,
             k_3755bf0b4b,
             k_3755c00b4b,
+            k_37e44b12f7,
             k_37f89fb430,
             k_3842eb3abf,
+            k_3845161cbf,
             k_3847a33c15,
             k_385b6294ed,
             k_38ba9a9c8d,
@@ -4046,6 +5486,7 @@ impl<T: Real> Prepared<T> {
             k_3a07797809,
             k_3a207400d8,
             k_3a207900d8,
+            k_3a3f893f54,
             k_3a840a77ef,
             k_3a968516d6,
             k_3ac37454b5,
@@ -4071,20 +5512,24 @@ impl<T: Real> Prepared<T> {
             k_3e0e0c473f,
             k_3e4a3d2f16,
             k_3ef0caebaa,
+            k_3f8d3f1cc2,
             k_3feb833930,
             k_405637bce0,
             k_405638bce0,
             k_405639035a,
             k_40563ebce0,
             k_40b5724bae,
+            k_40bd7814d1,
             k_4105c76987,
             k_4105c86987,
             k_4105c96987,
             k_4105ca6987,
             k_4105ce6987,
             k_410c79d6b7,
+            k_410e6e735c,
             k_417477c9ff,
             k_41d65c9b59,
+            k_4283d603a8,
             k_42a4ad89b5,
             k_438f04148a,
             k_4439aaec7f,
@@ -4121,6 +5566,7 @@ impl<T: Real> Prepared<T> {
             k_4d46bb49b8,
             k_4d5e9f9afa,
             k_4dba73f282,
+            k_4df8850817,
             k_4e2c087ea4,
             k_4eb3e02fe7,
             k_4eb3e12fe7,
@@ -4150,6 +5596,7 @@ impl<T: Real> Prepared<T> {
             k_53366bfd4a,
             k_53366efd4a,
             k_533675fd4a,
+            k_53af721c0f,
             k_53cfebd969,
             k_53dd9977fd,
             k_541d226929,
@@ -4172,9 +5619,11 @@ impl<T: Real> Prepared<T> {
             k_58bf854d3f,
             k_5942265275,
             k_5a4bbc55ba,
+            k_5a4caae0f8,
             k_5b05b96a2c,
             k_5b05ba6a2c,
             k_5bca342ef8,
+            k_5c111de8e9,
             k_5c29dcf020,
             k_5c50629770,
             k_5c6da06916,
@@ -4187,6 +5636,12 @@ impl<T: Real> Prepared<T> {
             k_5c9cd18ec3,
             k_5c9cd28ec3,
             k_5cd3f6998c,
+            k_5d4218d49e,
+            k_5d421bd49e,
+            k_5d421cd49e,
+            k_5d421dd49e,
+            k_5d421ed49e,
+            k_5d4221d49e,
             k_5dd2201d9b,
             k_5e527da0e1,
             k_5e528aa0e1,
@@ -4197,6 +5652,7 @@ impl<T: Real> Prepared<T> {
             k_5edd6c1434,
             k_5eee3e453d,
             k_5f2274b1b5,
+            k_5f4aa876e5,
             k_5f8ecbbe60,
             k_5f955aeb1f,
             k_5fc98cb69c,
@@ -4225,6 +5681,7 @@ impl<T: Real> Prepared<T> {
             k_6343686146,
             k_6359dcd9f7,
             k_63a6059774,
+            k_63e509ca0c,
             k_63ec28d1d5,
             k_63fd01cd5e,
             k_6412ce6dc0,
@@ -4232,12 +5689,24 @@ impl<T: Real> Prepared<T> {
             k_644571e96b,
             k_6472e3e397,
             k_64bf1f8d5f,
+            k_64ded10da2,
+            k_64ded20da2,
+            k_64ded30da2,
+            k_64ded40da2,
+            k_64ded50da2,
+            k_64dee00da2,
             k_6505727b01,
             k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_6640df3c58,
             k_672b28d3ba,
+            k_6736d69731,
+            k_6736d79731,
+            k_6736d89731,
+            k_6736d99731,
+            k_6736da9731,
+            k_6736db9731,
             k_67cc5bc4e6,
             k_67faa1fff8,
             k_681a0d1d38,
@@ -4247,8 +5716,10 @@ impl<T: Real> Prepared<T> {
             k_691422cc40,
             k_692fda2696,
             k_69ac69f511,
+            k_6a5c34ec19,
             k_6ad6239f71,
             k_6ad68f5eb8,
+            k_6b01cee5fc,
             k_6ba29d0cb2,
             k_6ba99c3cee,
             k_6be54b776e,
@@ -4257,6 +5728,8 @@ impl<T: Real> Prepared<T> {
             k_6e5434977a,
             k_6e6828019d,
             k_6eb7c37eae,
+            k_6edd484365,
+            k_6edd494365,
             k_6ee3ae054d,
             k_6fa6e0a04a,
             k_6fa6e2a04a,
@@ -4274,6 +5747,12 @@ impl<T: Real> Prepared<T> {
             k_70e65bedaa,
             k_70e65cedaa,
             k_70e65eedaa,
+            k_71d458f691,
+            k_71d459f691,
+            k_71d45af691,
+            k_71d45bf691,
+            k_71d45ef691,
+            k_71d465f691,
             k_7209ef9df8,
             k_725ce46926,
             k_726c3dafea,
@@ -4294,12 +5773,19 @@ impl<T: Real> Prepared<T> {
             k_766bda6bab,
             k_768357977f,
             k_777bc063f0,
+            k_779b6e5cf6,
+            k_779b725cf6,
+            k_779b735cf6,
+            k_779b745cf6,
+            k_779b755cf6,
+            k_779b795cf6,
             k_77da37cabe,
             k_7866e00eda,
             k_786c50beee,
             k_786c51beee,
             k_786c52beee,
             k_786c5bbeee,
+            k_78ec0ac5dd,
             k_7942dfe173,
             k_79ac8fede4,
             k_79af5efc44,
@@ -4325,6 +5811,10 @@ impl<T: Real> Prepared<T> {
             k_7bfcec08ee,
             k_7ceb284ab0,
             k_7d3446143a,
+            k_7d366c1c3b,
+            k_7d36761c3b,
+            k_7d36771c3b,
+            k_7d36791c3b,
             k_7dc07bec8d,
             k_7e2311ae86,
             k_7f61fa587c,
@@ -4370,10 +5860,23 @@ impl<T: Real> Prepared<T> {
             k_8987cd57d0,
             k_8a086c1cdd,
             k_8a0ec0f2de,
+            k_8a3ece6f2b,
+            k_8a3ed26f2b,
+            k_8a3ed36f2b,
+            k_8a3ed46f2b,
+            k_8a3ed56f2b,
+            k_8a3ed96f2b,
+            k_8ad85435e5,
             k_8b0c54fb19,
             k_8b270c08f0,
             k_8b29212920,
             k_8b82cda309,
+            k_8c156f7270,
+            k_8c15717270,
+            k_8c15727270,
+            k_8c15737270,
+            k_8c15747270,
+            k_8c15767270,
             k_8d0f61948f,
             k_8d12f194fb,
             k_8d15f81c6e,
@@ -4396,6 +5899,12 @@ impl<T: Real> Prepared<T> {
             k_9178336308,
             k_91fa786ebe,
             k_9250be7cb2,
+            k_927f99d8d6,
+            k_927f9ad8d6,
+            k_927f9bd8d6,
+            k_927f9cd8d6,
+            k_927f9dd8d6,
+            k_927f9ed8d6,
             k_92d84f8ed5,
             k_933ffa3049,
             k_93404d821e,
@@ -4403,6 +5912,12 @@ impl<T: Real> Prepared<T> {
             k_94d1ee38ce,
             k_9534602a95,
             k_96c8eb6803,
+            k_97445e025b,
+            k_974465025b,
+            k_974468025b,
+            k_974469025b,
+            k_97446a025b,
+            k_97446b025b,
             k_97b6c4659d,
             k_982b201843,
             k_986fdf9086,
@@ -4422,7 +5937,9 @@ impl<T: Real> Prepared<T> {
             k_9c3ac990cd,
             k_9c4fd4a3eb,
             k_9c58f905ed,
+            k_9ce1d18d55,
             k_9d176a6d32,
+            k_9d1bbea837,
             k_9d9bfb1304,
             k_9db2fda720,
             k_9dbdb42fcd,
@@ -4446,10 +5963,18 @@ impl<T: Real> Prepared<T> {
             k_a2ca411b8a,
             k_a344c5e1bc,
             k_a3615b1cec,
+            k_a3647c4b00,
+            k_a3e79c6b13,
+            k_a3e79d6b13,
+            k_a3e79e6b13,
+            k_a3e79f6b13,
+            k_a3e7a06b13,
+            k_a3e7ab6b13,
             k_a4176692ba,
             k_a46a18613d,
             k_a4b7072dd9,
             k_a54c2fa192,
+            k_a57a481143,
             k_a5bd7ffee0,
             k_a5bd8cfee0,
             k_a5bd8dfee0,
@@ -4479,11 +6004,30 @@ impl<T: Real> Prepared<T> {
             k_a9adca5d5b,
             k_a9b3481820,
             k_a9ebfcb010,
+            k_a9f52b44fc,
+            k_a9f52c44fc,
+            k_a9f52d44fc,
+            k_a9f52e44fc,
+            k_a9f52f44fc,
+            k_a9f53044fc,
             k_a9ffbb0902,
             k_aaa446a6c6,
             k_aac76134ae,
             k_ab790062cf,
+            k_ab7b9d0d1c,
+            k_ab7b9e0d1c,
+            k_ab7b9f0d1c,
+            k_ab7ba00d1c,
+            k_ab7ba30d1c,
+            k_ab7baa0d1c,
             k_abfd88a4e1,
+            k_ac44f88863,
+            k_ac44fa8863,
+            k_ac44fb8863,
+            k_ac44fc8863,
+            k_ac44fd8863,
+            k_ac44ff8863,
+            k_ac9e9a7777,
             k_ad58bc26e6,
             k_ada1347558,
             k_ada1397558,
@@ -4492,6 +6036,12 @@ impl<T: Real> Prepared<T> {
             k_ada13f7558,
             k_ada1407558,
             k_adc7eaeda4,
+            k_addcb2737e,
+            k_addcb6737e,
+            k_addcb7737e,
+            k_addcb8737e,
+            k_addcb9737e,
+            k_addcbd737e,
             k_adf7c87603,
             k_ae0f881cf2,
             k_af4e0f59bf,
@@ -4519,6 +6069,11 @@ impl<T: Real> Prepared<T> {
             k_b2a0e46813,
             k_b3207ae772,
             k_b3bb02e25b,
+            k_b4115c6d12,
+            k_b411666d12,
+            k_b411676d12,
+            k_b411686d12,
+            k_b411696d12,
             k_b426d3a3e5,
             k_b595ee8531,
             k_b62effc402,
@@ -4534,6 +6089,12 @@ impl<T: Real> Prepared<T> {
             k_b9fcaba7ae,
             k_ba010f12ee,
             k_ba4c891345,
+            k_ba53c7b857,
+            k_ba53c8b857,
+            k_ba53c9b857,
+            k_ba53cab857,
+            k_ba53cbb857,
+            k_ba53d6b857,
             k_ba6ae28fd5,
             k_ba862a7d80,
             k_bab2667272,
@@ -4548,11 +6109,20 @@ impl<T: Real> Prepared<T> {
             k_bd7c6b83ee,
             k_bd7c6c83ee,
             k_bd7c7683ee,
+            k_bd83dc1c79,
             k_bdb6443930,
+            k_be9c746199,
             k_bebf86867f,
             k_bf3ecbe881,
+            k_bf4b72373c,
+            k_bf4b77373c,
+            k_bf4b7b373c,
+            k_bf4b7c373c,
+            k_bf4b7d373c,
+            k_bf4b7e373c,
             k_bf661a5b37,
             k_bf847ed633,
+            k_bf96d479d8,
             k_bf98382e06,
             k_c02ed2e4a1,
             k_c034d3d712,
@@ -4600,12 +6170,14 @@ impl<T: Real> Prepared<T> {
             k_c742803702,
             k_c76a4385b8,
             k_c7a4857291,
+            k_c7d0be12b8,
             k_c82d272b65,
             k_c836fb3f44,
             k_c864c5bdd1,
             k_c90248a739,
             k_c96edd14e0,
             k_c98b6ae829,
+            k_ca48a0bf4f,
             k_cabe07458a,
             k_cacf943c23,
             k_cae5421e9b,
@@ -4615,6 +6187,11 @@ impl<T: Real> Prepared<T> {
             k_ce14e2a217,
             k_ce644f4420,
             k_ceb4c6688d,
+            k_cf33f712bc,
+            k_cf6b891729,
+            k_cf6b8b1729,
+            k_cf6b8c1729,
+            k_cf6b961729,
             k_d00d2a0ca9,
             k_d00d2f0ca9,
             k_d00d330ca9,
@@ -4624,22 +6201,35 @@ impl<T: Real> Prepared<T> {
             k_d0443e0787,
             k_d177ea5734,
             k_d1cf5a961e,
+            k_d26a3ef2e6,
+            k_d26a41f2e6,
+            k_d26a42f2e6,
+            k_d26a43f2e6,
+            k_d26a44f2e6,
+            k_d26a47f2e6,
             k_d2805a3e41,
             k_d2b46863a7,
             k_d2cfab1501,
+            k_d368dca297,
             k_d3be0ba73f,
             k_d4a8e848be,
             k_d4ba4f1c86,
             k_d4c83a1616,
             k_d52fdbe3cc,
+            k_d5fd27f1af,
             k_d6c3e8bdf7,
             k_d7f8bc430e,
             k_d7f8bd430e,
+            k_d7f8c459d9,
+            k_d7f8c659d9,
             k_d7f8c7430e,
+            k_d7f8c759d9,
+            k_d7f8c959d9,
             k_d8b05b021c,
             k_d92ee356d7,
             k_d95da340a3,
             k_d9b1bc8802,
+            k_d9e22412c2,
             k_da683c172b,
             k_da683f172b,
             k_da6840172b,
@@ -4661,9 +6251,14 @@ impl<T: Real> Prepared<T> {
             k_de33f100e9,
             k_de600f52ce,
             k_e022d58ed2,
+            k_e12a4d12c6,
             k_e20d30558a,
             k_e20ee655a0,
             k_e21cca2f87,
+            k_e296e88867,
+            k_e296ea8867,
+            k_e296eb8867,
+            k_e296ed8867,
             k_e2c7ca14ee,
             k_e3652a825a,
             k_e3b440e22a,
@@ -4684,6 +6279,8 @@ impl<T: Real> Prepared<T> {
             k_e62889e57c,
             k_e68edf2d01,
             k_e6de8be0db,
+            k_e79fb363f2,
+            k_e79fb463f2,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_e7c4ddfc1e,
@@ -4698,10 +6295,13 @@ impl<T: Real> Prepared<T> {
             k_eac820c486,
             k_eb01aa29f1,
             k_eb020348e3,
+            k_eb509e625d,
             k_eb592f952c,
+            k_eb69de3ec0,
             k_eb9bc41a2a,
             k_ebf83dcd43,
             k_ec3b1cb028,
+            k_ec72a3a865,
             k_ed0984a74e,
             k_ed75f914f5,
             k_ee9cc9f8be,
@@ -4720,22 +6320,45 @@ impl<T: Real> Prepared<T> {
             k_eff9d46e1c,
             k_f0822f489b,
             k_f1045cd3b7,
+            k_f12d6d8d91,
+            k_f12d6e8d91,
+            k_f12d6f8d91,
+            k_f12d708d91,
+            k_f12d728d91,
+            k_f12d7b8d91,
             k_f189ff523c,
+            k_f1ab21e7c8,
+            k_f1ab2ce7c8,
+            k_f1ab2de7c8,
+            k_f1ab2ee7c8,
+            k_f1ab2fe7c8,
+            k_f1ab30e7c8,
             k_f21c74fcf0,
             k_f233639235,
+            k_f298cb6260,
+            k_f2b1eb3ec4,
+            k_f2bb614b2d,
             k_f2f5f13cc1,
             k_f39fd44b6d,
             k_f3b11d9553,
             k_f3d16ec568,
+            k_f3d5bca868,
             k_f41070ea3a,
             k_f489a7fecd,
             k_f4cb9c14f8,
             k_f4de0ae233,
+            k_f4f0ad158e,
             k_f560e78276,
             k_f63ef1569b,
             k_f6414e2361,
             k_f641572361,
+            k_f65622323c,
+            k_f65623323c,
+            k_f65624323c,
+            k_f65625323c,
+            k_f65627323c,
             k_f65d1a7d03,
+            k_f697b3ee5e,
             k_f7c61e6674,
             k_f823950da3,
             k_f880e6d98b,
@@ -4745,13 +6368,17 @@ impl<T: Real> Prepared<T> {
             k_f99daf8d7b,
             k_f9c7cabaa5,
             k_f9d9faa03c,
+            k_f9e0f46264,
             k_f9f299db69,
+            k_fa15243ec8,
+            k_fa1e7a4b31,
             k_fa2a60c523,
             k_fa2a62c523,
             k_fa2a63c523,
             k_fa2a64c523,
             k_fa2a65c523,
             k_fa2a67c523,
+            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fadabf146f,
             k_fadac9146f,
@@ -4762,6 +6389,13 @@ impl<T: Real> Prepared<T> {
             k_fd2d014617,
             k_fd4df19a5e,
             k_fdb3eb3897,
+            k_fe83e9a86f,
+            k_fe870d9fed,
+            k_fe87119fed,
+            k_fe87129fed,
+            k_fe87139fed,
+            k_fe87149fed,
+            k_fe87189fed,
             k_ff99cde23a,
             k_ffbb415ce9,
         }
@@ -5387,7 +7021,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 397 per call (743 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
+///Total ops: 397 per call (747 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5720,7 +7354,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 440 per call (735 hoisted to `Prepared::new`; 10552 in the expression trees before elimination).
+///Total ops: 440 per call (744 hoisted to `Prepared::new`; 10552 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6183,7 +7817,7 @@ pub fn forces<T: Real>(
 ///- `34`: K[6][7] = d2V/dxi7dxi8
 ///- `35`: K[7][7] = d2V/dxi8dxi8
 ///
-///Total ops: 202 per call (357 hoisted to `Prepared::new`; 9858 in the expression trees before elimination).
+///Total ops: 202 per call (359 hoisted to `Prepared::new`; 9858 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6444,7 +8078,7 @@ pub fn stiffness<T: Real>(
 ///- `34`: C[6][7]
 ///- `35`: C[7][7]
 ///
-///Total ops: 10 per call (213 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
+///Total ops: 10 per call (234 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6569,6 +8203,535 @@ pub fn outputs<T: Real>(
         t_c2c063f1ed,
         dxi3,
         t_02e54c1230,
+    ]
+}
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
+///- `9`: cylinder_force
+///
+///Total ops: 76 per call (140 hoisted to `Prepared::new`; 593 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 10] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let xi6 = q[5];
+    let xi7 = q[6];
+    let xi8 = q[7];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_182e6509fe = pre.k_78ec0ac5dd * xi0;
+    let t_1c5ba4d2e9 = dxi0 * pre.k_1a90aecf12;
+    let t_3c8c4144b8 = pre.k_0643902347 * xi1;
+    let t_d6000ec042 = dxi1 * pre.k_40bd7814d1;
+    let t_8aa8adf1e9 = t_182e6509fe + t_1c5ba4d2e9 + t_3c8c4144b8 + t_d6000ec042;
+    let t_7cd5f6177a = contact_a * t_8aa8adf1e9;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_953dabd85f = dxi0 * pre.k_6a5c34ec19;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_db88035b16 = dxi1 * pre.k_bf96d479d8;
+    let t_b36a58760f = t_2e68d3eec3 + t_953dabd85f + t_bb6126351b + t_db88035b16;
+    let t_688193caa1 = contact_d * t_b36a58760f;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
+    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
+    let t_446a4429a9 = pre.k_5d421cd49e * xi7;
+    let t_6abab6a1c8 = pre.k_5d421bd49e * xi6;
+    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
+    let t_e84a27c7ae = pre.k_5d4221d49e * xi8;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_73bd8ad394 = t_0ee6b0cd89 + t_446a4429a9 + t_6abab6a1c8 + t_c0ffc4112b
+        + t_e84a27c7ae + t_fa6cbe8c47;
+    let t_058ac45974 = pre.k_ba53d6b857 * xi8;
+    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
+    let t_8d03741065 = pre.k_ba53c8b857 * xi6;
+    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
+    let t_e3f82dbf6f = pre.k_ba53c7b857 * xi7;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_99228f8002 = t_058ac45974 + t_1148ec46ba + t_8d03741065 + t_d4b55c955d
+        + t_e3f82dbf6f + t_f1020ff8b8;
+    let t_2e438f408a = pre.k_97446b025b * xi5;
+    let t_40cbabba19 = pre.k_974468025b * xi6;
+    let t_691ce00b0a = pre.k_97446a025b * xi4;
+    let t_c2bbd7aad9 = pre.k_974469025b * xi7;
+    let t_f39d54d485 = pre.k_97445e025b * xi8;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    let t_fdf7d13dae = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_c2bbd7aad9
+        + t_f39d54d485 + t_fc7620161a;
+    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
+    let t_0ca14deafc = pre.k_7d36771c3b * xi7;
+    let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
+    let t_6cd6c1d989 = pre.k_7d366c1c3b * xi8;
+    let t_48773fb827 = t_007aeb9e2c + t_0ca14deafc + t_5e23a527e0 + t_6cd6c1d989;
+    let t_01a375bacc = pre.k_d7f8c959d9 * xi8;
+    let t_127435e17c = pre.k_d7f8c659d9 * xi7;
+    let t_1a52d9afce = pre.k_d7f8c759d9 * xi6;
+    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
+    let t_19ac7cc9e5 = t_01a375bacc + t_127435e17c + t_1a52d9afce + t_30dbd71ed6;
+    let t_1163d11c5b = pre.k_f65625323c * xi6;
+    let t_37788ab023 = pre.k_f65623323c * xi4;
+    let t_6beb585f50 = pre.k_f65627323c * xi8;
+    let t_bc7207f146 = pre.k_f65622323c * xi5;
+    let t_d1a521ece7 = pre.k_f65624323c * xi7;
+    let t_029cce8005 = t_1163d11c5b + t_37788ab023 + t_6beb585f50 + t_bc7207f146
+        + t_d1a521ece7;
+    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    [
+        t_7cd5f6177a,
+        t_688193caa1,
+        t_1b92fdf2a4,
+        t_73bd8ad394,
+        t_99228f8002,
+        t_fdf7d13dae,
+        t_48773fb827,
+        t_19ac7cc9e5,
+        t_029cce8005,
+        t_ee1de1aaed,
+    ]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_shear_force_at_pivot
+///- `7`: d/dt ramp_shear_force_below_support
+///- `8`: d/dt ramp_shear_force_above_support
+///- `9`: d/dt cylinder_force
+///
+///Total ops: 76 per call (140 hoisted to `Prepared::new`; 593 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 10] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let dxi5 = v[4];
+    let dxi6 = v[5];
+    let dxi7 = v[6];
+    let dxi8 = v[7];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let a0 = a[0];
+    let a1 = a[1];
+    let t_1a3318d8be = dxi0 * pre.k_d368dca297;
+    let t_3026796a7a = a0 * pre.k_6edd494365;
+    let t_823aab4e42 = dxi1 * pre.k_be9c746199;
+    let t_d850486fc3 = a1 * pre.k_6edd484365;
+    let t_5356640638 = t_1a3318d8be + t_3026796a7a + t_823aab4e42 + t_d850486fc3;
+    let t_0edc3e2003 = contact_a * t_5356640638;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_42b1683962 = a1 * pre.k_e79fb363f2;
+    let t_7fa50495af = a0 * pre.k_e79fb463f2;
+    let t_7a976db992 = t_0edc2e8166 + t_41a068838a + t_42b1683962 + t_7fa50495af;
+    let t_acef1afb4d = contact_d * t_7a976db992;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
+    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
+    let t_b9732ada6f = dxi7 * pre.k_0aaaecfcf8;
+    let t_bc3d39c880 = dxi6 * pre.k_0aaaedfcf8;
+    let t_c6e39f41f8 = dxi8 * pre.k_0aaaf3fcf8;
+    let t_8ae32087a9 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d + t_b9732ada6f
+        + t_bc3d39c880 + t_c6e39f41f8;
+    let t_779193bf41 = dxi7 * pre.k_8a3ed56f2b;
+    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
+    let t_c05cf41444 = dxi6 * pre.k_8a3ed46f2b;
+    let t_ef5bed0b58 = dxi8 * pre.k_8a3ece6f2b;
+    let t_c3b076ecac = t_779193bf41 + t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5
+        + t_c05cf41444 + t_ef5bed0b58;
+    let t_2546f6346f = dxi6 * pre.k_0f0892ee7d;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    let t_5030cc3b27 = dxi8 * pre.k_0f0898ee7d;
+    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
+    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
+    let t_dc0d441a94 = dxi7 * pre.k_0f0891ee7d;
+    let t_afa0e8371a = t_2546f6346f + t_4c94ff2e1c + t_5030cc3b27 + t_749d756a72
+        + t_a089d9086a + t_dc0d441a94;
+    let t_03497074ea = dxi5 * pre.k_cf6b891729;
+    let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
+    let t_505982df1d = dxi8 * pre.k_cf6b961729;
+    let t_f770081a46 = dxi7 * pre.k_cf6b8b1729;
+    let t_4584d3cc52 = t_03497074ea + t_39a161ed78 + t_505982df1d + t_f770081a46;
+    let t_491c5a8c09 = dxi6 * pre.k_e296ea8867;
+    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
+    let t_ab301c9ed0 = dxi7 * pre.k_e296eb8867;
+    let t_e6f3b99e55 = dxi8 * pre.k_e296e88867;
+    let t_d7c712b27b = t_491c5a8c09 + t_8441c3fc88 + t_ab301c9ed0 + t_e6f3b99e55;
+    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
+    let t_507e3e8868 = dxi8 * pre.k_b4115c6d12;
+    let t_8911fb8f0a = dxi7 * pre.k_b411676d12;
+    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
+    let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
+    let t_4a4e3d3be5 = t_3bc7b321b2 + t_507e3e8868 + t_8911fb8f0a + t_ec8517d277
+        + t_ee9d2daf79;
+    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    [
+        t_0edc3e2003,
+        t_acef1afb4d,
+        t_dded330566,
+        t_8ae32087a9,
+        t_c3b076ecac,
+        t_afa0e8371a,
+        t_4584d3cc52,
+        t_d7c712b27b,
+        t_4a4e3d3be5,
+        t_f705514ebd,
+    ]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 242 per call (631 hoisted to `Prepared::new`; 2575 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let xi6 = q[5];
+    let xi7 = q[6];
+    let xi8 = q[7];
+    let t_0432c15587 = pre.k_a9f52b44fc * xi8;
+    let t_18d2a1755e = pre.k_a9f52c44fc * xi7;
+    let t_5cb020be3b = pre.k_a9f52d44fc * xi6;
+    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
+    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_227cbb115a = t_0432c15587 + t_18d2a1755e + t_5cb020be3b + t_c00475d0b8
+        + t_cf3a34a9af + t_d519c4bc8d;
+    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_2b30f90d6b = pre.k_f1ab21e7c8 * xi8;
+    let t_8415bf8735 = pre.k_f1ab30e7c8 * xi7;
+    let t_b018f89da4 = pre.k_f1ab2fe7c8 * xi6;
+    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
+    let t_e80068ab55 = t_0b5c569022 + t_1e6c678dd5 + t_2b30f90d6b + t_8415bf8735
+        + t_b018f89da4 + t_eb8b50aa17;
+    let t_0e056ce51d = pre.k_ac44ff8863 * xi8;
+    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
+    let t_dd8f3d08e1 = pre.k_ac44fc8863 * xi7;
+    let t_e683d2b0c1 = pre.k_ac44fd8863 * xi6;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
+    let t_98e4db781a = t_0e056ce51d + t_44ed47d3ff + t_dd8f3d08e1 + t_e683d2b0c1
+        + t_e844a24b05 + t_ea9b564bc8;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_38ed30c7f9 = pre.k_d26a41f2e6 * xi6;
+    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
+    let t_a81949eea9 = pre.k_d26a47f2e6 * xi8;
+    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
+    let t_ed70f382c8 = pre.k_d26a42f2e6 * xi7;
+    let t_df31d47b7a = t_20c78c1e0c + t_38ed30c7f9 + t_8fc28d1ce3 + t_a81949eea9
+        + t_c0e666dd8b + t_ed70f382c8;
+    let t_298a0d2c4c = pre.k_779b735cf6 * xi6;
+    let t_6a104630ef = pre.k_779b725cf6 * xi7;
+    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
+    let t_de58d269ee = pre.k_779b795cf6 * xi8;
+    let t_6857863712 = t_298a0d2c4c + t_6a104630ef + t_86c9d5b719 + t_abffb0b85d
+        + t_dd79fd8190 + t_de58d269ee;
+    let t_02359f4ddc = pre.k_15fc9f0c13 * xi8;
+    let t_86b98f72e7 = pre.k_15fca60c13 * xi7;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
+    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
+    let t_f481c5dd4c = pre.k_15fca50c13 * xi6;
+    let t_9b854847af = t_02359f4ddc + t_86b98f72e7 + t_89cf42c479 + t_d67a06fa94
+        + t_f4417cff39 + t_f481c5dd4c;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
+    let t_32e806e0a3 = pre.k_71d45af691 * xi7;
+    let t_7a333276ff = pre.k_71d45bf691 * xi6;
+    let t_90b116b188 = pre.k_71d459f691 * xi4;
+    let t_bc5753145d = pre.k_71d465f691 * xi8;
+    let t_08f4f2087f = t_0d5e288f57 + t_0fe4f15d94 + t_32e806e0a3 + t_7a333276ff
+        + t_90b116b188 + t_bc5753145d;
+    let t_2a517d1e5b = pre.k_f12d6d8d91 * xi6;
+    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
+    let t_51a2cc3d2e = pre.k_f12d6e8d91 * xi7;
+    let t_6902602df4 = pre.k_f12d7b8d91 * xi8;
+    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_efad23b7b0 = t_2a517d1e5b + t_2e44412a77 + t_51a2cc3d2e + t_6902602df4
+        + t_9f8798b6b9 + t_dbee9a58ad;
+    let t_190b26c84b = pre.k_64ded10da2 * xi7;
+    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
+    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_b23bc59989 = pre.k_64dee00da2 * xi8;
+    let t_b917c9994e = pre.k_64ded20da2 * xi6;
+    let t_8c392abcdd = t_190b26c84b + t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41
+        + t_b23bc59989 + t_b917c9994e;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
+    let t_88c2c70463 = pre.k_282e0e39c0 * xi6;
+    let t_944711a850 = pre.k_282e1039c0 * xi8;
+    let t_d8ef4a4113 = pre.k_282e0f39c0 * xi7;
+    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
+    let t_1337b8eeec = t_2948086b4b + t_3aa2b691d6 + t_88c2c70463 + t_944711a850
+        + t_d8ef4a4113 + t_e3821419bd;
+    let t_34e2c4573b = pre.k_fe870d9fed * xi8;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_95164ac3ec = pre.k_fe87149fed * xi7;
+    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
+    let t_e59d328b6b = pre.k_fe87129fed * xi5;
+    let t_f430f1dced = pre.k_fe87139fed * xi6;
+    let t_e036d341b8 = t_34e2c4573b + t_84a277091c + t_95164ac3ec + t_a5bd42b05c
+        + t_e59d328b6b + t_f430f1dced;
+    let t_0ab23765c6 = pre.k_addcb7737e * xi6;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_36ab9e308c = pre.k_addcb9737e * xi4;
+    let t_43d7696aeb = pre.k_addcbd737e * xi8;
+    let t_6151899f68 = pre.k_addcb8737e * xi5;
+    let t_9a3621e06b = pre.k_addcb6737e * xi7;
+    let t_6db1ca4588 = t_0ab23765c6 + t_159228a50b + t_36ab9e308c + t_43d7696aeb
+        + t_6151899f68 + t_9a3621e06b;
+    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
+    let t_3c26d815e6 = pre.k_2782e472b6 * xi6;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_69f5be1a0c = pre.k_2782e572b6 * xi7;
+    let t_768f46e49e = pre.k_2782e672b6 * xi4;
+    let t_9c5eb341ca = pre.k_2782f272b6 * xi8;
+    let t_53fcb46017 = t_04c7d4b96c + t_3c26d815e6 + t_51fac20eef + t_69f5be1a0c
+        + t_768f46e49e + t_9c5eb341ca;
+    let t_1948c4d2ad = pre.k_ab7b9f0d1c * xi7;
+    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
+    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
+    let t_94fac35a05 = pre.k_ab7ba00d1c * xi6;
+    let t_b668783097 = pre.k_ab7baa0d1c * xi8;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_3dbd4745b6 = t_1948c4d2ad + t_2916b873e1 + t_6bc31f6d6b + t_94fac35a05
+        + t_b668783097 + t_d55c126845;
+    let t_0f22b2b876 = pre.k_25fe7d5489 * xi7;
+    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
+    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_b4dd17c3f1 = pre.k_25fe7c5489 * xi6;
+    let t_c62aa4910d = pre.k_25fe6e5489 * xi8;
+    let t_f81c0e7a82 = t_0f22b2b876 + t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef
+        + t_b4dd17c3f1 + t_c62aa4910d;
+    let t_2096ad977a = pre.k_927f9bd8d6 * xi6;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
+    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
+    let t_d5aecb602d = pre.k_927f9ad8d6 * xi7;
+    let t_d93e17c2b2 = pre.k_927f99d8d6 * xi8;
+    let t_cbae3b715b = t_2096ad977a + t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a
+        + t_d5aecb602d + t_d93e17c2b2;
+    let t_11a67c2dc6 = pre.k_06bd8e5fa6 * xi6;
+    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_92c7104577 = pre.k_06bd945fa6 * xi8;
+    let t_b7f6fa280b = pre.k_06bd8f5fa6 * xi7;
+    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
+    let t_8351cef01c = t_11a67c2dc6 + t_146b5f6125 + t_33e13e10b8 + t_92c7104577
+        + t_b7f6fa280b + t_bb178fb48c;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_43690ae250 = pre.k_8c15727270 * xi4;
+    let t_5912216ac1 = pre.k_8c15767270 * xi8;
+    let t_b7b71efb56 = pre.k_8c15737270 * xi7;
+    let t_ccc6cd9426 = pre.k_8c15747270 * xi6;
+    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
+    let t_c64a228892 = t_175803d8e8 + t_43690ae250 + t_5912216ac1 + t_b7b71efb56
+        + t_ccc6cd9426 + t_f5885a1f6d;
+    let t_5a62ab8a4d = pre.k_0c8f3863a8 * xi6;
+    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
+    let t_c3177cd1c3 = pre.k_0c8f4263a9 * xi8;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_d9c3be2d78 = pre.k_0c8f3963a8 * xi7;
+    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
+    let t_fe44163b90 = t_5a62ab8a4d + t_9e43397801 + t_c3177cd1c3 + t_d6509ff84c
+        + t_d9c3be2d78 + t_f3a60870ed;
+    let t_2f43014d1f = pre.k_bf4b72373c * xi8;
+    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_d092f8408d = pre.k_bf4b7c373c * xi6;
+    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
+    let t_ffdc62ed16 = pre.k_bf4b7b373c * xi7;
+    let t_791b03ff32 = t_2f43014d1f + t_8e409321d0 + t_ad6c3fa8b3 + t_d092f8408d
+        + t_e5def55aef + t_ffdc62ed16;
+    let t_17b62f26c9 = pre.k_a3e79c6b13 * xi7;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_71a49e8496 = pre.k_a3e79d6b13 * xi6;
+    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
+    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
+    let t_ff7b4e482f = pre.k_a3e7ab6b13 * xi8;
+    let t_de27014e02 = t_17b62f26c9 + t_6d2432e40a + t_71a49e8496 + t_b34dd668ee
+        + t_fb112179ee + t_ff7b4e482f;
+    let t_12d63b16bb = pre.k_6736d79731 * xi4;
+    let t_2822f2271e = pre.k_6736da9731 * xi7;
+    let t_92bd7f853c = pre.k_6736db9731 * xi8;
+    let t_a7d81a4389 = pre.k_6736d99731 * xi6;
+    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let t_a50747a35b = t_12d63b16bb + t_2822f2271e + t_92bd7f853c + t_a7d81a4389
+        + t_c2bbb4bbcc + t_db12fbac09;
+    [
+        t_227cbb115a,
+        t_e80068ab55,
+        t_98e4db781a,
+        t_df31d47b7a,
+        t_6857863712,
+        t_9b854847af,
+        t_08f4f2087f,
+        t_efad23b7b0,
+        t_8c392abcdd,
+        t_1337b8eeec,
+        t_e036d341b8,
+        t_6db1ca4588,
+        t_53fcb46017,
+        t_3dbd4745b6,
+        t_f81c0e7a82,
+        t_cbae3b715b,
+        t_8351cef01c,
+        t_c64a228892,
+        t_fe44163b90,
+        t_791b03ff32,
+        t_de27014e02,
+        t_a50747a35b,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[21];
+    let ramp_length = p[22];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
@@ -6745,7 +8908,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `126`: d(d/dt tip_direction)/ddxi7
 ///- `127`: d(d/dt tip_direction)/ddxi8
 ///
-///Total ops: 0 per call (21 hoisted to `Prepared::new`; 128 in the expression trees before elimination).
+///Total ops: 0 per call (22 hoisted to `Prepared::new`; 128 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6896,6 +9059,363 @@ pub fn output_parameter_jacobian<T: Real>(
 ) -> [T; 0] {
     []
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi3
+///- `3`: d(support_force_a)/dxi4
+///- `4`: d(support_force_a)/dxi5
+///- `5`: d(support_force_a)/dxi6
+///- `6`: d(support_force_a)/dxi7
+///- `7`: d(support_force_a)/dxi8
+///- `8`: d(support_force_a)/ddxi0
+///- `9`: d(support_force_a)/ddxi1
+///- `10`: d(support_force_a)/ddxi3
+///- `11`: d(support_force_a)/ddxi4
+///- `12`: d(support_force_a)/ddxi5
+///- `13`: d(support_force_a)/ddxi6
+///- `14`: d(support_force_a)/ddxi7
+///- `15`: d(support_force_a)/ddxi8
+///- `16`: d(support_force_d)/dxi0
+///- `17`: d(support_force_d)/dxi1
+///- `18`: d(support_force_d)/dxi3
+///- `19`: d(support_force_d)/dxi4
+///- `20`: d(support_force_d)/dxi5
+///- `21`: d(support_force_d)/dxi6
+///- `22`: d(support_force_d)/dxi7
+///- `23`: d(support_force_d)/dxi8
+///- `24`: d(support_force_d)/ddxi0
+///- `25`: d(support_force_d)/ddxi1
+///- `26`: d(support_force_d)/ddxi3
+///- `27`: d(support_force_d)/ddxi4
+///- `28`: d(support_force_d)/ddxi5
+///- `29`: d(support_force_d)/ddxi6
+///- `30`: d(support_force_d)/ddxi7
+///- `31`: d(support_force_d)/ddxi8
+///- `32`: d(girder_force)/dxi0
+///- `33`: d(girder_force)/dxi1
+///- `34`: d(girder_force)/dxi3
+///- `35`: d(girder_force)/dxi4
+///- `36`: d(girder_force)/dxi5
+///- `37`: d(girder_force)/dxi6
+///- `38`: d(girder_force)/dxi7
+///- `39`: d(girder_force)/dxi8
+///- `40`: d(girder_force)/ddxi0
+///- `41`: d(girder_force)/ddxi1
+///- `42`: d(girder_force)/ddxi3
+///- `43`: d(girder_force)/ddxi4
+///- `44`: d(girder_force)/ddxi5
+///- `45`: d(girder_force)/ddxi6
+///- `46`: d(girder_force)/ddxi7
+///- `47`: d(girder_force)/ddxi8
+///- `48`: d(ramp_bending_moment_at_support)/dxi0
+///- `49`: d(ramp_bending_moment_at_support)/dxi1
+///- `50`: d(ramp_bending_moment_at_support)/dxi3
+///- `51`: d(ramp_bending_moment_at_support)/dxi4
+///- `52`: d(ramp_bending_moment_at_support)/dxi5
+///- `53`: d(ramp_bending_moment_at_support)/dxi6
+///- `54`: d(ramp_bending_moment_at_support)/dxi7
+///- `55`: d(ramp_bending_moment_at_support)/dxi8
+///- `56`: d(ramp_bending_moment_at_support)/ddxi0
+///- `57`: d(ramp_bending_moment_at_support)/ddxi1
+///- `58`: d(ramp_bending_moment_at_support)/ddxi3
+///- `59`: d(ramp_bending_moment_at_support)/ddxi4
+///- `60`: d(ramp_bending_moment_at_support)/ddxi5
+///- `61`: d(ramp_bending_moment_at_support)/ddxi6
+///- `62`: d(ramp_bending_moment_at_support)/ddxi7
+///- `63`: d(ramp_bending_moment_at_support)/ddxi8
+///- `64`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `65`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `66`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `67`: d(ramp_bending_moment_at_pivot)/dxi4
+///- `68`: d(ramp_bending_moment_at_pivot)/dxi5
+///- `69`: d(ramp_bending_moment_at_pivot)/dxi6
+///- `70`: d(ramp_bending_moment_at_pivot)/dxi7
+///- `71`: d(ramp_bending_moment_at_pivot)/dxi8
+///- `72`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `73`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `74`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `75`: d(ramp_bending_moment_at_pivot)/ddxi4
+///- `76`: d(ramp_bending_moment_at_pivot)/ddxi5
+///- `77`: d(ramp_bending_moment_at_pivot)/ddxi6
+///- `78`: d(ramp_bending_moment_at_pivot)/ddxi7
+///- `79`: d(ramp_bending_moment_at_pivot)/ddxi8
+///- `80`: d(ramp_bending_stress_at_support)/dxi0
+///- `81`: d(ramp_bending_stress_at_support)/dxi1
+///- `82`: d(ramp_bending_stress_at_support)/dxi3
+///- `83`: d(ramp_bending_stress_at_support)/dxi4
+///- `84`: d(ramp_bending_stress_at_support)/dxi5
+///- `85`: d(ramp_bending_stress_at_support)/dxi6
+///- `86`: d(ramp_bending_stress_at_support)/dxi7
+///- `87`: d(ramp_bending_stress_at_support)/dxi8
+///- `88`: d(ramp_bending_stress_at_support)/ddxi0
+///- `89`: d(ramp_bending_stress_at_support)/ddxi1
+///- `90`: d(ramp_bending_stress_at_support)/ddxi3
+///- `91`: d(ramp_bending_stress_at_support)/ddxi4
+///- `92`: d(ramp_bending_stress_at_support)/ddxi5
+///- `93`: d(ramp_bending_stress_at_support)/ddxi6
+///- `94`: d(ramp_bending_stress_at_support)/ddxi7
+///- `95`: d(ramp_bending_stress_at_support)/ddxi8
+///- `96`: d(ramp_shear_force_at_pivot)/dxi0
+///- `97`: d(ramp_shear_force_at_pivot)/dxi1
+///- `98`: d(ramp_shear_force_at_pivot)/dxi3
+///- `99`: d(ramp_shear_force_at_pivot)/dxi4
+///- `100`: d(ramp_shear_force_at_pivot)/dxi5
+///- `101`: d(ramp_shear_force_at_pivot)/dxi6
+///- `102`: d(ramp_shear_force_at_pivot)/dxi7
+///- `103`: d(ramp_shear_force_at_pivot)/dxi8
+///- `104`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `105`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `106`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `107`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `108`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `109`: d(ramp_shear_force_at_pivot)/ddxi6
+///- `110`: d(ramp_shear_force_at_pivot)/ddxi7
+///- `111`: d(ramp_shear_force_at_pivot)/ddxi8
+///- `112`: d(ramp_shear_force_below_support)/dxi0
+///- `113`: d(ramp_shear_force_below_support)/dxi1
+///- `114`: d(ramp_shear_force_below_support)/dxi3
+///- `115`: d(ramp_shear_force_below_support)/dxi4
+///- `116`: d(ramp_shear_force_below_support)/dxi5
+///- `117`: d(ramp_shear_force_below_support)/dxi6
+///- `118`: d(ramp_shear_force_below_support)/dxi7
+///- `119`: d(ramp_shear_force_below_support)/dxi8
+///- `120`: d(ramp_shear_force_below_support)/ddxi0
+///- `121`: d(ramp_shear_force_below_support)/ddxi1
+///- `122`: d(ramp_shear_force_below_support)/ddxi3
+///- `123`: d(ramp_shear_force_below_support)/ddxi4
+///- `124`: d(ramp_shear_force_below_support)/ddxi5
+///- `125`: d(ramp_shear_force_below_support)/ddxi6
+///- `126`: d(ramp_shear_force_below_support)/ddxi7
+///- `127`: d(ramp_shear_force_below_support)/ddxi8
+///- `128`: d(ramp_shear_force_above_support)/dxi0
+///- `129`: d(ramp_shear_force_above_support)/dxi1
+///- `130`: d(ramp_shear_force_above_support)/dxi3
+///- `131`: d(ramp_shear_force_above_support)/dxi4
+///- `132`: d(ramp_shear_force_above_support)/dxi5
+///- `133`: d(ramp_shear_force_above_support)/dxi6
+///- `134`: d(ramp_shear_force_above_support)/dxi7
+///- `135`: d(ramp_shear_force_above_support)/dxi8
+///- `136`: d(ramp_shear_force_above_support)/ddxi0
+///- `137`: d(ramp_shear_force_above_support)/ddxi1
+///- `138`: d(ramp_shear_force_above_support)/ddxi3
+///- `139`: d(ramp_shear_force_above_support)/ddxi4
+///- `140`: d(ramp_shear_force_above_support)/ddxi5
+///- `141`: d(ramp_shear_force_above_support)/ddxi6
+///- `142`: d(ramp_shear_force_above_support)/ddxi7
+///- `143`: d(ramp_shear_force_above_support)/ddxi8
+///- `144`: d(cylinder_force)/dxi0
+///- `145`: d(cylinder_force)/dxi1
+///- `146`: d(cylinder_force)/dxi3
+///- `147`: d(cylinder_force)/dxi4
+///- `148`: d(cylinder_force)/dxi5
+///- `149`: d(cylinder_force)/dxi6
+///- `150`: d(cylinder_force)/dxi7
+///- `151`: d(cylinder_force)/dxi8
+///- `152`: d(cylinder_force)/ddxi0
+///- `153`: d(cylinder_force)/ddxi1
+///- `154`: d(cylinder_force)/ddxi3
+///- `155`: d(cylinder_force)/ddxi4
+///- `156`: d(cylinder_force)/ddxi5
+///- `157`: d(cylinder_force)/ddxi6
+///- `158`: d(cylinder_force)/ddxi7
+///- `159`: d(cylinder_force)/ddxi8
+///
+///Total ops: 8 per call (171 hoisted to `Prepared::new`; 480 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 160] {
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_ee8a9ad851 = contact_a * pre.k_a57a481143;
+    let t_09b9c0a103 = contact_a * pre.k_53af721c0f;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    let t_b32b880e5a = contact_d * pre.k_9ce1d18d55;
+    let t_bac0008166 = contact_d * pre.k_f4f0ad158e;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ee8a9ad851,
+        t_09b9c0a103,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b32b880e5a,
+        t_bac0008166,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        pre.k_2633d01cb4,
+        pre.k_30fd691cbb,
+        pre.k_3845161cbf,
+        pre.k_3f8d3f1cc2,
+        pre.k_bd83dc1c79,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        pre.k_cf33f712bc,
+        pre.k_c7d0be12b8,
+        pre.k_e12a4d12c6,
+        pre.k_d9e22412c2,
+        pre.k_37e44b12f7,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        pre.k_f2b1eb3ec4,
+        pre.k_fa15243ec8,
+        pre.k_04c2d13ece,
+        pre.k_0c0afa3ed2,
+        pre.k_16b9273ed9,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb509e625d,
+        pre.k_f298cb6260,
+        pre.k_f9e0f46264,
+        pre.k_048ea1626b,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fe83e9a86f,
+        pre.k_f3d5bca868,
+        pre.k_ec72a3a865,
+        pre.k_9d1bbea837,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_0c14d04b3b,
+        pre.k_04cca74b37,
+        pre.k_fa1e7a4b31,
+        pre.k_f2bb614b2d,
+        pre.k_a3647c4b00,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_63e509ca0c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 0] {
+    []
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -6904,8 +9424,8 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 8.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let chassis_mass = p[1];
-    let support_a = p[17];
-    let support_d = p[18];
+    let support_a = p[18];
+    let support_d = p[19];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -6930,28 +9450,29 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `8`: dchassis_pitch_inertia/dgirder_arm
 ///- `9`: dchassis_pitch_inertia/dramp_modulus
 ///- `10`: dchassis_pitch_inertia/dramp_area_moment
-///- `11`: dchassis_pitch_inertia/delevation_deg
-///- `12`: dchassis_pitch_inertia/dpivot_x
-///- `13`: dchassis_pitch_inertia/dpivot_z
-///- `14`: dchassis_pitch_inertia/dturret_x
-///- `15`: dchassis_pitch_inertia/dturret_z
-///- `16`: dchassis_pitch_inertia/dcarriage_z
-///- `17`: dchassis_pitch_inertia/dsupport_a
-///- `18`: dchassis_pitch_inertia/dsupport_d
-///- `19`: dchassis_pitch_inertia/dcm_height
-///- `20`: dchassis_pitch_inertia/dramp_support
-///- `21`: dchassis_pitch_inertia/dramp_length
-///- `22`: dchassis_pitch_inertia/dchassis_pitch_inertia
-///- `23`: dchassis_pitch_inertia/dground_damping
-///- `24`: dchassis_pitch_inertia/dgirder_damping
-///- `25`: dchassis_pitch_inertia/dramp_damping
-///- `26`: dchassis_pitch_inertia/driding_mass
+///- `11`: dchassis_pitch_inertia/dramp_section_modulus
+///- `12`: dchassis_pitch_inertia/delevation_deg
+///- `13`: dchassis_pitch_inertia/dpivot_x
+///- `14`: dchassis_pitch_inertia/dpivot_z
+///- `15`: dchassis_pitch_inertia/dturret_x
+///- `16`: dchassis_pitch_inertia/dturret_z
+///- `17`: dchassis_pitch_inertia/dcarriage_z
+///- `18`: dchassis_pitch_inertia/dsupport_a
+///- `19`: dchassis_pitch_inertia/dsupport_d
+///- `20`: dchassis_pitch_inertia/dcm_height
+///- `21`: dchassis_pitch_inertia/dramp_support
+///- `22`: dchassis_pitch_inertia/dramp_length
+///- `23`: dchassis_pitch_inertia/dchassis_pitch_inertia
+///- `24`: dchassis_pitch_inertia/dground_damping
+///- `25`: dchassis_pitch_inertia/dgirder_damping
+///- `26`: dchassis_pitch_inertia/dramp_damping
+///- `27`: dchassis_pitch_inertia/driding_mass
 ///
 ///Total ops: 10.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 28] {
     let chassis_mass = p[1];
-    let support_a = p[17];
-    let support_d = p[18];
+    let support_a = p[18];
+    let support_d = p[19];
     let h_77c7027acc = support_a * support_a;
     let h_42ae351dc0 = (0.08333333333333333) * h_77c7027acc;
     let h_67d1958e34 = (0.16666666666666666) * support_a;
@@ -6964,6 +9485,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
     [
         (0.0),
         h_79f02f8d45,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -7005,8 +9527,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 27] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 8] {
-    let cm_height = p[19];
-    let ramp_length = p[21];
+    let cm_height = p[20];
+    let ramp_length = p[22];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [
@@ -7126,6 +9648,52 @@ impl crate::model::Model<8> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -7182,8 +9750,19 @@ impl crate::model::Model<8> for Equations {
             "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
         )
     }
+    fn observed_parameter_jacobian<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
+        _: &mut [T],
+    ) {
+        unreachable!(
+            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [22];
+        const DERIVED: [usize; 1] = [23];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

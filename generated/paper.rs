@@ -3,17 +3,24 @@
 //! Rocket launcher, four degrees of freedom: the paper model (docs/model.md)
 //!
 //! Generated from `derive/src/models/paper.rs` by `cargo run --release -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+#![allow(
+    clippy::all,
+    clippy::pedantic,
+    unused_imports,
+    unused_parens,
+    unused_variables,
+    non_snake_case
+)]
 use crate::model::{
-    Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, TermInfo, MAX_INPUTS,
+    Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo,
+    ParameterInfo, Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 4;
 /// Number of time-varying inputs.
 pub const NU: usize = 4;
 /// Number of parameters.
-pub const NP: usize = 25;
+pub const NP: usize = 26;
 /// Number of named outputs.
 pub const NO: usize = 6;
 /// What this model is: its coordinates, parameters, inputs and outputs.
@@ -162,6 +169,16 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp area moment of inertia",
             unit: "m^4",
             default: Default::Value(0.00012),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        },
+        ParameterInfo {
+            key: "ramp_section_modulus",
+            symbol: "Wr",
+            description: "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+            unit: "m^3",
+            default: Default::Value(0.0008),
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
@@ -351,6 +368,47 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m",
         },
     ],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on support A, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on support D, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -464,7 +522,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("paper.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1770 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1835 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -490,6 +548,8 @@ pub struct Prepared<T> {
     pub ramp_modulus: T,
     ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
+    ///section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high) [m^3].
+    pub ramp_section_modulus: T,
     ///rocket-ramp friction coefficient [-].
     pub friction: T,
     ///elevation angle of the ramp [deg].
@@ -564,9 +624,11 @@ pub struct Prepared<T> {
     pub k_05f2150dfd: T,
     pub k_06007c626d: T,
     pub k_0628257e9f: T,
+    pub k_0643902347: T,
     pub k_064834e377: T,
     pub k_06801d8ecc: T,
     pub k_06acdb43e6: T,
+    pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
     pub k_070eaa88dd: T,
     pub k_072f79c203: T,
@@ -595,6 +657,7 @@ pub struct Prepared<T> {
     pub k_09fbdcfa54: T,
     pub k_0a4f0ae711: T,
     pub k_0a743eb88c: T,
+    pub k_0aaae8fcf8: T,
     pub k_0b01c1cdc1: T,
     pub k_0b13fd913f: T,
     pub k_0b311b9df4: T,
@@ -609,9 +672,11 @@ pub struct Prepared<T> {
     pub k_0c4111800c: T,
     pub k_0c6fee1fb9: T,
     pub k_0c7f9636f0: T,
+    pub k_0c8f3d63a9: T,
     pub k_0c9f34f252: T,
     pub k_0cb0fa596a: T,
     pub k_0cb46b2a72: T,
+    pub k_0cc1480529: T,
     pub k_0cd7ffa5f5: T,
     pub k_0cdcb5be7e: T,
     pub k_0ce4bd98d8: T,
@@ -633,6 +698,7 @@ pub struct Prepared<T> {
     pub k_0eaedb3bf4: T,
     pub k_0ed57f9881: T,
     pub k_0ef5680f0e: T,
+    pub k_0f088dee7d: T,
     pub k_0f16193717: T,
     pub k_0f2258f9da: T,
     pub k_0f801711b1: T,
@@ -677,6 +743,7 @@ pub struct Prepared<T> {
     pub k_15766d7e17: T,
     pub k_158cfa3321: T,
     pub k_15ea57130f: T,
+    pub k_15fcaa0c13: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_1651644750: T,
@@ -725,6 +792,7 @@ pub struct Prepared<T> {
     pub k_1c101862f3: T,
     pub k_1c58e30915: T,
     pub k_1c92327cd8: T,
+    pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
     pub k_1ca7100310: T,
     pub k_1cb0ef5f6c: T,
@@ -735,10 +803,12 @@ pub struct Prepared<T> {
     pub k_1d6d8a2834: T,
     pub k_1da995942e: T,
     pub k_1e30d71eea: T,
+    pub k_1e5dff9f40: T,
     pub k_1e5e1a5ef5: T,
     pub k_1e6043be8d: T,
     pub k_1e952afa42: T,
     pub k_1eae9893f5: T,
+    pub k_1eec231cb0: T,
     pub k_1f2c1fffb1: T,
     pub k_1f3287000e: T,
     pub k_1f3e34f162: T,
@@ -769,6 +839,7 @@ pub struct Prepared<T> {
     pub k_22f4771cc2: T,
     pub k_22fd526e1f: T,
     pub k_2350d2fea2: T,
+    pub k_2366015b23: T,
     pub k_23678623fe: T,
     pub k_2381e9b372: T,
     pub k_23b6cd8c0b: T,
@@ -780,6 +851,7 @@ pub struct Prepared<T> {
     pub k_2572588474: T,
     pub k_25bf391f61: T,
     pub k_25dfe6dfb4: T,
+    pub k_25fe795489: T,
     pub k_2608070750: T,
     pub k_2656946156: T,
     pub k_266d701cf5: T,
@@ -794,10 +866,12 @@ pub struct Prepared<T> {
     pub k_274b7ed17b: T,
     pub k_27625209e0: T,
     pub k_2776738a1c: T,
+    pub k_2782e972b6: T,
     pub k_279965c0fe: T,
     pub k_27e839070d: T,
     pub k_2809d02891: T,
     pub k_280af17eb8: T,
+    pub k_282e0b39c0: T,
     pub k_285019d019: T,
     pub k_28628c9add: T,
     pub k_2867511c3d: T,
@@ -860,6 +934,7 @@ pub struct Prepared<T> {
     pub k_324e1e970e: T,
     pub k_32ab4a2213: T,
     pub k_32b605eaf4: T,
+    pub k_32c6b88b36: T,
     pub k_330380ea62: T,
     pub k_330ec61efb: T,
     pub k_333bfd77eb: T,
@@ -874,9 +949,11 @@ pub struct Prepared<T> {
     pub k_349ab16417: T,
     pub k_349cc0d241: T,
     pub k_34ac536b91: T,
+    pub k_34cfeafecf: T,
     pub k_34fd1298d4: T,
     pub k_3508c55eb6: T,
     pub k_350ce11819: T,
+    pub k_3533d19351: T,
     pub k_35a787b21e: T,
     pub k_35d1c82718: T,
     pub k_35ded7ebb7: T,
@@ -910,6 +987,7 @@ pub struct Prepared<T> {
     pub k_3a18cf642f: T,
     pub k_3a23db7e4d: T,
     pub k_3a3b2e5f34: T,
+    pub k_3a3f893f54: T,
     pub k_3a5085de2f: T,
     pub k_3a5919d098: T,
     pub k_3a6f9987f3: T,
@@ -944,6 +1022,7 @@ pub struct Prepared<T> {
     pub k_40ad7a97d1: T,
     pub k_40f6b473bc: T,
     pub k_4104aa2599: T,
+    pub k_410e6e735c: T,
     pub k_410e8d2ee6: T,
     pub k_411519a67e: T,
     pub k_4124748a41: T,
@@ -983,6 +1062,7 @@ pub struct Prepared<T> {
     pub k_45919a3b4b: T,
     pub k_4609025da6: T,
     pub k_4614ce3bf8: T,
+    pub k_4637e05466: T,
     pub k_465f26b82f: T,
     pub k_46810f59c0: T,
     pub k_46b5d91443: T,
@@ -1036,6 +1116,7 @@ pub struct Prepared<T> {
     pub k_4d99fe74f8: T,
     pub k_4de39f6dfb: T,
     pub k_4de704b7aa: T,
+    pub k_4df8850817: T,
     pub k_4e5d2de537: T,
     pub k_4e66ab98be: T,
     pub k_4e828a0eea: T,
@@ -1108,6 +1189,7 @@ pub struct Prepared<T> {
     pub k_5702408fe1: T,
     pub k_5739593b70: T,
     pub k_57504a3de8: T,
+    pub k_575cece652: T,
     pub k_5763927fa8: T,
     pub k_579ca6c13f: T,
     pub k_57a23317d5: T,
@@ -1127,10 +1209,12 @@ pub struct Prepared<T> {
     pub k_59cb8749d4: T,
     pub k_5a1e5410cc: T,
     pub k_5a22e80aa9: T,
+    pub k_5a4caae0f8: T,
     pub k_5a552d53a1: T,
     pub k_5a5be9385e: T,
     pub k_5a8a309796: T,
     pub k_5a9b5f3856: T,
+    pub k_5ad8f6d92c: T,
     pub k_5ae6e86557: T,
     pub k_5ae73b6ef2: T,
     pub k_5b05b96a2c: T,
@@ -1144,6 +1228,7 @@ pub struct Prepared<T> {
     pub k_5ba67b4326: T,
     pub k_5be78d5f01: T,
     pub k_5c09d5cff8: T,
+    pub k_5c111de8e9: T,
     pub k_5c3ad8745b: T,
     pub k_5c49938511: T,
     pub k_5c6bc200a7: T,
@@ -1155,6 +1240,7 @@ pub struct Prepared<T> {
     pub k_5ceba6a445: T,
     pub k_5cfd421632: T,
     pub k_5d38c995c2: T,
+    pub k_5d4218d49e: T,
     pub k_5d665b78d9: T,
     pub k_5d8d8a505d: T,
     pub k_5d8fc8fb08: T,
@@ -1213,6 +1299,7 @@ pub struct Prepared<T> {
     pub k_64974183ec: T,
     pub k_649b1589b7: T,
     pub k_649ebeb032: T,
+    pub k_64ded50da2: T,
     pub k_65055474e0: T,
     pub k_6505a2a8d4: T,
     pub k_650a097971: T,
@@ -1220,6 +1307,7 @@ pub struct Prepared<T> {
     pub k_653ccd170e: T,
     pub k_65639c812e: T,
     pub k_658207ae90: T,
+    pub k_659fd91b53: T,
     pub k_65dc805186: T,
     pub k_65dc825186: T,
     pub k_65ef75ff43: T,
@@ -1231,6 +1319,7 @@ pub struct Prepared<T> {
     pub k_66f00dd5a4: T,
     pub k_67178cba70: T,
     pub k_672b28d3ba: T,
+    pub k_6736d69731: T,
     pub k_67588eb3b0: T,
     pub k_675d8a6c52: T,
     pub k_67c85f5e09: T,
@@ -1242,6 +1331,7 @@ pub struct Prepared<T> {
     pub k_688fb4ae0a: T,
     pub k_6899d68cd6: T,
     pub k_68d38d9788: T,
+    pub k_68fa952416: T,
     pub k_6911a42049: T,
     pub k_6913e45362: T,
     pub k_6938f1d24c: T,
@@ -1283,6 +1373,7 @@ pub struct Prepared<T> {
     pub k_6e20c9869a: T,
     pub k_6e2f88422e: T,
     pub k_6e335a244f: T,
+    pub k_6e341a79a9: T,
     pub k_6e46c39eef: T,
     pub k_6e4ecfc61b: T,
     pub k_6e5057374d: T,
@@ -1327,6 +1418,7 @@ pub struct Prepared<T> {
     pub k_717ebeb240: T,
     pub k_71bfb5d3f2: T,
     pub k_71d1e784b8: T,
+    pub k_71d45ef691: T,
     pub k_726ea85237: T,
     pub k_72d19dd776: T,
     pub k_72d679650e: T,
@@ -1364,12 +1456,14 @@ pub struct Prepared<T> {
     pub k_775cf60a3b: T,
     pub k_775d134138: T,
     pub k_777934f8d0: T,
+    pub k_779b6e5cf6: T,
     pub k_77ba34f3e8: T,
     pub k_77c79ea4d1: T,
     pub k_77f7679b02: T,
     pub k_78a4bcbb60: T,
     pub k_78b93b821f: T,
     pub k_78d7d2e458: T,
+    pub k_78ec0ac5dd: T,
     pub k_792c31e8cc: T,
     pub k_79857130cd: T,
     pub k_79a2058e6f: T,
@@ -1470,6 +1564,7 @@ pub struct Prepared<T> {
     pub k_88292fdce6: T,
     pub k_888dc32991: T,
     pub k_88a3aa0353: T,
+    pub k_88e9e1c57c: T,
     pub k_89074d614a: T,
     pub k_89235a7faa: T,
     pub k_895dde32d0: T,
@@ -1479,8 +1574,10 @@ pub struct Prepared<T> {
     pub k_89a294415f: T,
     pub k_89c24fcf36: T,
     pub k_89d4b400d3: T,
+    pub k_8a3ed96f2b: T,
     pub k_8a6e3d9d67: T,
     pub k_8a8f44a270: T,
+    pub k_8ad85435e5: T,
     pub k_8ae9e016d2: T,
     pub k_8b04ba219d: T,
     pub k_8b19b9288c: T,
@@ -1501,6 +1598,7 @@ pub struct Prepared<T> {
     pub k_8bc05e6513: T,
     pub k_8bed75f546: T,
     pub k_8bed77f546: T,
+    pub k_8c156f7270: T,
     pub k_8c5b9ba753: T,
     pub k_8c8bef5d5c: T,
     pub k_8ca4d5c52c: T,
@@ -1534,6 +1632,7 @@ pub struct Prepared<T> {
     pub k_92283814c3: T,
     pub k_9231bec79f: T,
     pub k_92477fd39b: T,
+    pub k_927f9ed8d6: T,
     pub k_92a603031a: T,
     pub k_92d27aed7e: T,
     pub k_92dce4d295: T,
@@ -1563,6 +1662,8 @@ pub struct Prepared<T> {
     pub k_96b8a1e3f5: T,
     pub k_96ea36692c: T,
     pub k_9705f33886: T,
+    pub k_972420b7c3: T,
+    pub k_974465025b: T,
     pub k_979f787d58: T,
     pub k_97b6bf7afc: T,
     pub k_97f721080f: T,
@@ -1670,6 +1771,7 @@ pub struct Prepared<T> {
     pub k_a3973cb55f: T,
     pub k_a3c76b843c: T,
     pub k_a3decc96cb: T,
+    pub k_a3e7a06b13: T,
     pub k_a40ef2a0fd: T,
     pub k_a41874f796: T,
     pub k_a43ccc0e30: T,
@@ -1711,6 +1813,7 @@ pub struct Prepared<T> {
     pub k_a9d2614851: T,
     pub k_a9e037dd4a: T,
     pub k_a9e1a8d848: T,
+    pub k_a9f53044fc: T,
     pub k_aa0a9b93c9: T,
     pub k_aa3f85393a: T,
     pub k_aa66f63a2f: T,
@@ -1718,10 +1821,12 @@ pub struct Prepared<T> {
     pub k_aae2d6b054: T,
     pub k_aafd1586f2: T,
     pub k_ab0b7ce714: T,
+    pub k_ab7ba30d1c: T,
     pub k_abbd6e3830: T,
     pub k_abd3129d44: T,
     pub k_abea0571be: T,
     pub k_ac239892cc: T,
+    pub k_ac44f88863: T,
     pub k_ac916c491a: T,
     pub k_acc4b8ed38: T,
     pub k_ace5303fb8: T,
@@ -1735,6 +1840,7 @@ pub struct Prepared<T> {
     pub k_ad8ef27374: T,
     pub k_ada9c26f93: T,
     pub k_adb6f72965: T,
+    pub k_addcb2737e: T,
     pub k_ae0f881cf2: T,
     pub k_ae66e9f0d1: T,
     pub k_ae6a82fd63: T,
@@ -1753,6 +1859,7 @@ pub struct Prepared<T> {
     pub k_b092bb32d1: T,
     pub k_b0d8eb8e67: T,
     pub k_b100bb4e40: T,
+    pub k_b1189d3b26: T,
     pub k_b11acabb2b: T,
     pub k_b1386c8715: T,
     pub k_b15e612035: T,
@@ -1811,6 +1918,7 @@ pub struct Prepared<T> {
     pub k_b9da967970: T,
     pub k_b9f6876817: T,
     pub k_ba2b367b01: T,
+    pub k_ba53cbb857: T,
     pub k_ba819e143d: T,
     pub k_baa6827e83: T,
     pub k_bac2e540df: T,
@@ -1837,11 +1945,13 @@ pub struct Prepared<T> {
     pub k_be0e3964c4: T,
     pub k_be3bf107be: T,
     pub k_be6961cdc1: T,
+    pub k_be9c746199: T,
     pub k_bec9be8ff2: T,
     pub k_beca85d967: T,
     pub k_becea5c984: T,
     pub k_bee18d3aa3: T,
     pub k_bf2bb84bdb: T,
+    pub k_bf4b77373c: T,
     pub k_bf539be299: T,
     pub k_bf6e2368cd: T,
     pub k_bf6e2468cd: T,
@@ -1901,6 +2011,7 @@ pub struct Prepared<T> {
     pub k_c7b8a03f1c: T,
     pub k_c7e548ee26: T,
     pub k_c839033159: T,
+    pub k_c84544ec11: T,
     pub k_c864c5bdd1: T,
     pub k_c86c5e94e4: T,
     pub k_c8c75b929b: T,
@@ -1916,6 +2027,7 @@ pub struct Prepared<T> {
     pub k_c981b1acdf: T,
     pub k_c9f451044a: T,
     pub k_ca1de9a485: T,
+    pub k_ca48a0bf4f: T,
     pub k_caff84921a: T,
     pub k_cb2498d717: T,
     pub k_cb733d7d20: T,
@@ -1944,6 +2056,7 @@ pub struct Prepared<T> {
     pub k_ce14e2a217: T,
     pub k_cec22c9b76: T,
     pub k_cee3c361fb: T,
+    pub k_cf11409ca0: T,
     pub k_cf28f59bf6: T,
     pub k_cf5ce8824f: T,
     pub k_cf83b54be7: T,
@@ -1968,6 +2081,7 @@ pub struct Prepared<T> {
     pub k_d208c2285c: T,
     pub k_d20d2649fa: T,
     pub k_d22e8b421e: T,
+    pub k_d26a3ef2e6: T,
     pub k_d26d899153: T,
     pub k_d26fec50c7: T,
     pub k_d27ffe897c: T,
@@ -1977,6 +2091,7 @@ pub struct Prepared<T> {
     pub k_d33e9218b1: T,
     pub k_d33ffddd14: T,
     pub k_d346a58d4e: T,
+    pub k_d368dca297: T,
     pub k_d37ec8e049: T,
     pub k_d38371205f: T,
     pub k_d388bfedf5: T,
@@ -1992,6 +2107,7 @@ pub struct Prepared<T> {
     pub k_d58e539953: T,
     pub k_d594d0f521: T,
     pub k_d5ae7d5351: T,
+    pub k_d5fd27f1af: T,
     pub k_d610ea13f6: T,
     pub k_d61bf0a419: T,
     pub k_d679fb499b: T,
@@ -2129,6 +2245,7 @@ pub struct Prepared<T> {
     pub k_e8a4b9032e: T,
     pub k_e8c3e0b50c: T,
     pub k_e8ca68fb11: T,
+    pub k_e8f1d893bd: T,
     pub k_e908cd9e53: T,
     pub k_e94c250a2a: T,
     pub k_e9566836fa: T,
@@ -2141,6 +2258,7 @@ pub struct Prepared<T> {
     pub k_ea2626b44b: T,
     pub k_ea32e1e4be: T,
     pub k_ea3afa1999: T,
+    pub k_ea53504dcc: T,
     pub k_ea558e4dfc: T,
     pub k_ea991776f0: T,
     pub k_ea9f71c303: T,
@@ -2152,6 +2270,7 @@ pub struct Prepared<T> {
     pub k_eadc92f916: T,
     pub k_eb267aa945: T,
     pub k_eb4308d7f8: T,
+    pub k_eb69de3ec0: T,
     pub k_eb87c65a0e: T,
     pub k_eba127038e: T,
     pub k_ebbe50a748: T,
@@ -2162,6 +2281,7 @@ pub struct Prepared<T> {
     pub k_ec57a4f33a: T,
     pub k_ecbdc7b6e4: T,
     pub k_ecc1ab44e5: T,
+    pub k_ecc58672f7: T,
     pub k_ecdcb3104f: T,
     pub k_ece7255e59: T,
     pub k_ed0b0acfbb: T,
@@ -2190,10 +2310,12 @@ pub struct Prepared<T> {
     pub k_f0bee3de3a: T,
     pub k_f0d2b85be1: T,
     pub k_f0ec9c1c57: T,
+    pub k_f12d728d91: T,
     pub k_f13360288e: T,
     pub k_f165a60a86: T,
     pub k_f16d5d0eb5: T,
     pub k_f17eb435c7: T,
+    pub k_f1ab2ce7c8: T,
     pub k_f21c74fcf0: T,
     pub k_f231403246: T,
     pub k_f236322435: T,
@@ -2228,6 +2350,7 @@ pub struct Prepared<T> {
     pub k_f62689ee55: T,
     pub k_f6268eee55: T,
     pub k_f6268fee55: T,
+    pub k_f697b3ee5e: T,
     pub k_f70e3de31a: T,
     pub k_f75c08eecb: T,
     pub k_f75fb921cf: T,
@@ -2245,6 +2368,7 @@ pub struct Prepared<T> {
     pub k_fa251d9597: T,
     pub k_fa2e552ae6: T,
     pub k_fa7ef6d995: T,
+    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa8f7d0fc3: T,
     pub k_faa54098a7: T,
@@ -2281,6 +2405,7 @@ pub struct Prepared<T> {
     pub k_fe52e33fb0: T,
     pub k_fe79e80022: T,
     pub k_fe82a712f0: T,
+    pub k_fe87189fed: T,
     pub k_fec6b508cc: T,
     pub k_ff166ff813: T,
     pub k_ffbbc24c7c: T,
@@ -2295,7 +2420,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1795)
+        write!(f, "Prepared {{ {} values }}", 1861)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2313,19 +2438,20 @@ impl<T: Real> Prepared<T> {
         let girder_arm = p[9];
         let ramp_modulus = p[10];
         let ramp_area_moment = p[11];
-        let friction = p[12];
-        let elevation_deg = p[13];
-        let pivot_x = p[14];
-        let pivot_z = p[15];
-        let turret_x = p[16];
-        let turret_z = p[17];
-        let carriage_z = p[18];
-        let support_a = p[19];
-        let support_d = p[20];
-        let cm_height = p[21];
-        let ramp_support = p[22];
-        let ramp_length = p[23];
-        let ramp_rotary_inertia = p[24];
+        let ramp_section_modulus = p[12];
+        let friction = p[13];
+        let elevation_deg = p[14];
+        let pivot_x = p[15];
+        let pivot_z = p[16];
+        let turret_x = p[17];
+        let turret_z = p[18];
+        let carriage_z = p[19];
+        let support_a = p[20];
+        let support_d = p[21];
+        let cm_height = p[22];
+        let ramp_support = p[23];
+        let ramp_length = p[24];
+        let ramp_rotary_inertia = p[25];
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
         let h_9ffefc4aa0 = ramp_length.recip();
@@ -2432,17 +2558,16 @@ impl<T: Real> Prepared<T> {
         let h_42029f4441 = T::c(-2.0) * h_790aaddc8c;
         let k_0374d57326 = h_42029f4441;
         let k_038ef21b5d = h_8d66c81180;
-        let h_30681fcf3b = pivot_x * rocket_mass;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_966d7a9873 = -(support_d);
         let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
         let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
+        let h_30681fcf3b = pivot_x * rocket_mass;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_56b66b8d62 = turret_mass * turret_x;
         let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
-        let h_51a4e38cca = h_30681fcf3b + h_4eaa8af9f4;
-        let k_03cd25e58a = h_51a4e38cca;
+        let h_6b11421df4 = h_114e6d5141 + h_30681fcf3b + h_e0a3ef142e;
+        let k_03cd25e58a = h_6b11421df4;
         let h_153e4b73fb = h_a4c113b7e6 * ramp_support;
         let h_342f323c03 = h_153e4b73fb * h_192dea516d;
         let h_79283bee6f = T::c(6.0) * h_342f323c03;
@@ -2513,6 +2638,8 @@ impl<T: Real> Prepared<T> {
         let h_900ad522a9 = h_17d6fe8d9e + h_1f9d6e4f22;
         let h_9ce7922ade = h_900ad522a9 * h_eda61e6660;
         let k_0628257e9f = h_9ce7922ade;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_0643902347 = h_f490559b3d;
         let h_3dd2d4a790 = h_3211f27028 * h_bcaa8d1793;
         let h_22b260eab7 = h_17e1e99b4e * h_3dd2d4a790;
         let h_11128c78bc = T::c(1.25) * h_22b260eab7;
@@ -2521,6 +2648,10 @@ impl<T: Real> Prepared<T> {
         let h_13d219f346 = T::c(0.6666666666666666) * h_eda61e6660;
         let h_f56ccf7dfa = h_13d219f346 * h_e440db9e8a;
         let k_06acdb43e6 = h_f56ccf7dfa;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
+        let k_06bd8b5fa6 = h_0755ca5e96;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
@@ -2579,6 +2710,7 @@ impl<T: Real> Prepared<T> {
         let h_9c4aa174b8 = T::c(-4.0) * h_6faa82c024;
         let k_0a4f0ae711 = h_9c4aa174b8;
         let k_0a743eb88c = support_d;
+        let k_0aaae8fcf8 = h_0755ca5e96;
         let k_0b01c1cdc1 = h_d420970f4d;
         let h_9205de02cf = h_6a512a8187 * pivot_z;
         let h_b9226219a6 = h_1f3e280088 * h_9205de02cf;
@@ -2622,10 +2754,16 @@ impl<T: Real> Prepared<T> {
         let h_74d509f73e = T::c(-4.0) * h_50ff316469;
         let h_23b27790b1 = h_74d509f73e * pivot_x;
         let k_0c7f9636f0 = h_23b27790b1;
+        let k_0c8f3d63a9 = h_0755ca5e96;
         let k_0c9f34f252 = h_c38524c716;
         let k_0cb0fa596a = h_7ca3834170;
         let h_af7246765b = T::c(2.0) * h_6faa82c024;
         let k_0cb46b2a72 = h_af7246765b;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_75c8ee565f = T::c(2.0) * ramp_modulus;
+        let h_9f81674718 = h_50ff316469 * h_75c8ee565f;
+        let h_5ecda4a33a = h_445ac66ced * h_9f81674718;
+        let k_0cc1480529 = h_5ecda4a33a;
         let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
         let k_0cd7ffa5f5 = h_e1ac83d9e3;
         let h_f333e14148 = T::c(-2.0) * pivot_x;
@@ -2673,6 +2811,9 @@ impl<T: Real> Prepared<T> {
         let h_e6e25ae99e = T::c(0.011111111111111112) * pivot_z;
         let h_b1474a5231 = h_e6e25ae99e * h_e83ef4b1dc;
         let k_0ef5680f0e = h_b1474a5231;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
+        let k_0f088dee7d = h_42160b0de1;
         let h_00a28c9961 = T::c(2.0) * h_e283b5818b;
         let h_c2cbc86383 = h_43138696bd * rocket_mass;
         let h_de6b6d75b7 = h_0e81779363 * h_77c8e3be9f * ramp_length;
@@ -2777,6 +2918,7 @@ impl<T: Real> Prepared<T> {
         let k_158cfa3321 = h_6faa82c024;
         let h_85727c974c = h_5249c27cc6 * h_8d66c81180;
         let k_15ea57130f = h_85727c974c;
+        let k_15fcaa0c13 = h_0755ca5e96;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
         let k_1651644750 = h_a7932e5189;
@@ -2862,6 +3004,12 @@ impl<T: Real> Prepared<T> {
         let k_1c58e30915 = h_c2cf2533be;
         let h_74616ad0fa = h_5249c27cc6 * pivot_x;
         let k_1c92327cd8 = h_74616ad0fa;
+        let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
+        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
+        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
+        let h_08de5c7ef7 = T::c(-2.0) * h_f255ca5ab8;
+        let h_ec55c4115e = h_08de5c7ef7 * h_eda61e6660;
+        let k_1c9ecd1ce8 = h_ec55c4115e;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
         let k_1ca7100310 = h_50ff316469;
@@ -2878,6 +3026,7 @@ impl<T: Real> Prepared<T> {
         let k_1da995942e = pivot_x;
         let h_9a7428381a = T::c(2.0) * h_342f323c03;
         let k_1e30d71eea = h_9a7428381a;
+        let k_1e5dff9f40 = h_9f81674718;
         let k_1e5e1a5ef5 = h_7e006a7d4b;
         let h_46fd35e518 = T::c(-4.0) * h_b9226219a6;
         let k_1e6043be8d = h_46fd35e518;
@@ -2888,6 +3037,7 @@ impl<T: Real> Prepared<T> {
         let h_4e453b9ba3 = h_5b5b6c174c * h_d16e7331ff;
         let h_47748f2d52 = h_4dd4028025 * h_4e453b9ba3;
         let k_1eae9893f5 = h_47748f2d52;
+        let k_1eec231cb0 = h_0755ca5e96;
         let h_56d1d4ba50 = T::c(3.141592653589793) * h_17e1e99b4e;
         let h_bd0322e94b = h_3dd2d4a790 * h_56d1d4ba50;
         let h_14b98d53cf = T::c(-0.006944444444444444) * h_bd0322e94b;
@@ -2938,11 +3088,11 @@ impl<T: Real> Prepared<T> {
         let k_22fd526e1f = h_6db2860ba6;
         let h_b53a7037cd = T::c(0.005555555555555556) * h_e83ef4b1dc;
         let k_2350d2fea2 = h_b53a7037cd;
+        let k_2366015b23 = h_fed14a3e65;
         let k_23678623fe = h_5f9a0f3b0e;
         let k_2381e9b372 = h_8d66c81180;
         let k_23b6cd8c0b = h_c2cf2533be;
         let k_23d5f9ab6c = h_4ce10aefed;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
         let k_244e63b195 = h_e4e1dfedef;
@@ -2959,6 +3109,7 @@ impl<T: Real> Prepared<T> {
         let h_bf12b23c00 = T::c(-2.0) * h_d420970f4d;
         let k_25bf391f61 = h_bf12b23c00;
         let k_25dfe6dfb4 = h_af7246765b;
+        let k_25fe795489 = h_0755ca5e96;
         let k_2608070750 = h_b445344593;
         let k_2656946156 = h_a61e891f86;
         let k_266d701cf5 = h_dd6c5812d2;
@@ -2982,12 +3133,14 @@ impl<T: Real> Prepared<T> {
         let h_65f3db5f14 = T::c(-2.0) * h_911339e16e;
         let k_27625209e0 = h_65f3db5f14;
         let k_2776738a1c = h_6db2860ba6;
+        let k_2782e972b6 = h_0755ca5e96;
         let h_2ff31ba2d2 = T::c(-4.0) * h_b17e10d839;
         let k_279965c0fe = h_2ff31ba2d2;
         let k_27e839070d = h_19fc22c562;
         let h_c6dfa486a3 = -(turret_x);
         let k_2809d02891 = h_c6dfa486a3;
         let k_280af17eb8 = h_0ab7e72840;
+        let k_282e0b39c0 = h_0755ca5e96;
         let k_285019d019 = h_b445344593;
         let k_28628c9add = h_8d66c81180;
         let h_497cc0f747 = h_941a97c971 * h_ee12c7eebc;
@@ -3086,6 +3239,7 @@ impl<T: Real> Prepared<T> {
         let h_af49e65d20 = h_8d66c81180 * h_a7932e5189;
         let k_32ab4a2213 = h_af49e65d20;
         let k_32b605eaf4 = h_1709f941f5;
+        let k_32c6b88b36 = h_e4e1dfedef;
         let h_b94cc87b38 = -(h_c2258727ec);
         let k_330380ea62 = h_b94cc87b38;
         let k_330ec61efb = h_1f4dd85d9e;
@@ -3109,10 +3263,16 @@ impl<T: Real> Prepared<T> {
         let k_349ab16417 = h_fc69cb6b99;
         let k_349cc0d241 = h_845d6f9f59;
         let k_34ac536b91 = h_ebbd9d2f40;
+        let h_4d007922bb = girder_arm * girder_stiffness;
+        let k_34cfeafecf = h_4d007922bb;
         let k_34fd1298d4 = h_8d66c81180;
         let h_8e44fb2ea6 = T::c(-2.0) * h_b17e10d839;
         let k_3508c55eb6 = h_8e44fb2ea6;
         let k_350ce11819 = h_6db2860ba6;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_124ddd2d63 = T::c(-2.0) * h_6355f83c98 * h_e3d49f066c;
+        let k_3533d19351 = h_124ddd2d63;
         let k_35a787b21e = h_9f6c29308b;
         let h_da21db54f6 = T::c(1.3333333333333333) * h_b17e10d839;
         let k_35d1c82718 = h_da21db54f6;
@@ -3167,6 +3327,7 @@ impl<T: Real> Prepared<T> {
         let h_6b2390041d = gravity * h_13d219f346;
         let k_3a23db7e4d = h_6b2390041d;
         let k_3a3b2e5f34 = h_c38524c716;
+        let k_3a3f893f54 = h_0b606b693e;
         let h_cc9863f4d9 = -(h_ee12c7eebc);
         let k_3a5085de2f = h_cc9863f4d9;
         let h_0ad4deb00b = h_4e453b9ba3 * h_64bf65790c;
@@ -3220,6 +3381,7 @@ impl<T: Real> Prepared<T> {
         let k_40ad7a97d1 = h_bacf01f8a7;
         let k_40f6b473bc = h_8d66c81180;
         let k_4104aa2599 = h_ebbd9d2f40;
+        let k_410e6e735c = h_fed14a3e65;
         let k_410e8d2ee6 = h_e7e5708b7f;
         let h_19a8c39203 = T::c(-0.16666666666666666) * h_ed6a8524f5;
         let k_411519a67e = h_19a8c39203;
@@ -3277,8 +3439,8 @@ impl<T: Real> Prepared<T> {
         let k_44e2a4c291 = h_a78c525189;
         let k_451a769449 = h_c38524c716;
         let k_4527c334a4 = h_7ce26fc73f;
-        let h_01e71582ad = -(h_51a4e38cca);
-        let k_4568c5f441 = h_01e71582ad;
+        let h_1379da1f15 = -(h_6b11421df4);
+        let k_4568c5f441 = h_1379da1f15;
         let h_39b9e0df35 = T::c(-4.0) * h_2c0033a9bb;
         let h_814bd139ee = h_39b9e0df35 * h_eda61e6660;
         let k_45769adbf7 = h_814bd139ee;
@@ -3288,6 +3450,7 @@ impl<T: Real> Prepared<T> {
         let k_4609025da6 = h_14bd3e67c9;
         let h_3e8850beb3 = h_5249c27cc6 * h_e7e5708b7f;
         let k_4614ce3bf8 = h_3e8850beb3;
+        let k_4637e05466 = support_d;
         let k_465f26b82f = h_bcc8044384;
         let h_c51d3c1730 = T::c(0.08333333333333333) * h_a4c113b7e6;
         let h_30815e5bcf = h_a84eafc22b * h_c51d3c1730;
@@ -3376,6 +3539,7 @@ impl<T: Real> Prepared<T> {
         let k_4d99fe74f8 = h_1938886fda;
         let k_4de39f6dfb = h_b3da7de90b;
         let k_4de704b7aa = h_caceae96df;
+        let k_4df8850817 = h_4d007922bb;
         let h_203ff57a59 = h_966d7a9873 + support_a;
         let h_d3683a395c = -(h_203ff57a59);
         let k_4e5d2de537 = h_d3683a395c;
@@ -3394,8 +3558,10 @@ impl<T: Real> Prepared<T> {
         let h_3fce903838 = h_8d66c81180 * h_a78c525189;
         let k_5021b5e07b = h_3fce903838;
         let k_502817b80a = h_790aaddc8c;
-        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
-        let k_50577989c3 = h_58b8d9c32e;
+        let h_21b536a3ca = gravity * turret_mass;
+        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
+        let h_84a6fb7450 = -(h_058ed069f4);
+        let k_50577989c3 = h_84a6fb7450;
         let h_510e10541f = T::c(4.0) * h_342f323c03;
         let k_5075b97d05 = h_510e10541f;
         let k_50779e984c = h_9c4aa174b8;
@@ -3403,8 +3569,8 @@ impl<T: Real> Prepared<T> {
         let k_50803955b4 = h_04c66b5ca8;
         let k_50ba4098b0 = h_07efb9d66c;
         let k_50d3e527a5 = h_0e81779363;
-        let h_f0fa020e13 = T::c(-2.0) * girder_arm * girder_stiffness;
-        let k_50e36b2de4 = h_f0fa020e13;
+        let h_ef87b3a04f = T::c(-2.0) * h_4d007922bb;
+        let k_50e36b2de4 = h_ef87b3a04f;
         let h_5ce4fee98d = T::c(4.0) * h_a1d524d246;
         let k_5105811432 = h_5ce4fee98d;
         let k_512389aac5 = h_e440db9e8a;
@@ -3413,14 +3579,18 @@ impl<T: Real> Prepared<T> {
         let k_513800fcbc = h_f85ca53e31;
         let h_38cf0326bb = h_1709f941f5 * h_a7932e5189;
         let k_51522a421f = h_38cf0326bb;
-        let h_719e432302 = gravity * h_4eaa8af9f4;
-        let h_fa1c4959f6 = h_719e432302 + h_80f4b1769f;
-        let k_5183c758dd = h_fa1c4959f6;
+        let h_780e1bfd54 = h_114e6d5141 + h_1a3d66ffaa;
+        let h_0dc52e5283 = gravity * h_780e1bfd54;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
+        let h_f174b35381 = h_0dc52e5283 + h_36281abd82 + h_80f4b1769f;
+        let k_5183c758dd = h_f174b35381;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_888e3e9b3d = h_15baeaf1c7 + h_77872a87cf;
-        let h_7714863f5b = gravity * h_888e3e9b3d;
-        let h_9a4a5aaafa = h_7714863f5b + h_8f21f83c47 + h_bcaa8d1793;
-        let k_5183c858dd = h_9a4a5aaafa;
+        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
+        let h_dc02faad84 = chassis_mass + h_013dfdf834;
+        let h_be80158362 = gravity * h_dc02faad84;
+        let h_dd10531a73 = h_21b536a3ca + h_bcaa8d1793 + h_be80158362;
+        let k_5183c858dd = h_dd10531a73;
         let k_51871d63f5 = h_8d66c81180;
         let k_5195d895df = h_fc69cb6b99;
         let k_519ee5e0a1 = h_19fc22c562;
@@ -3492,6 +3662,9 @@ impl<T: Real> Prepared<T> {
         let h_4df7b165a8 = -(h_80a62b5b9e);
         let k_5739593b70 = h_4df7b165a8;
         let k_57504a3de8 = h_2faa928368;
+        let h_c61615b945 = T::c(2.0) * ramp_area_moment;
+        let h_28747164c0 = h_50ff316469 * h_c61615b945;
+        let k_575cece652 = h_28747164c0;
         let k_5763927fa8 = h_42029f4441;
         let h_77e356f7ce = T::c(3.0) * h_07efb9d66c;
         let k_579ca6c13f = h_77e356f7ce;
@@ -3519,14 +3692,15 @@ impl<T: Real> Prepared<T> {
         let h_27526af6d0 = h_9c111d6ea0 * h_ad72cd9084;
         let k_5a1e5410cc = h_27526af6d0;
         let k_5a22e80aa9 = h_aa1925289b;
+        let k_5a4caae0f8 = h_4d007922bb;
         let k_5a552d53a1 = h_1f4dd85d9e;
         let k_5a5be9385e = h_8d66c81180;
         let k_5a8a309796 = h_761aaae765;
         let k_5a9b5f3856 = h_30681fcf3b;
+        let k_5ad8f6d92c = h_9f81674718;
         let k_5ae6e86557 = h_19a8c39203;
         let k_5ae73b6ef2 = h_5ce4fee98d;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_0b22b51638 = gravity * turret_x;
         let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let h_f884eecb8c = T::c(-6.0) * h_2dcedb7d3d;
@@ -3542,6 +3716,7 @@ impl<T: Real> Prepared<T> {
         let k_5ba67b4326 = h_0173152e12;
         let k_5be78d5f01 = h_42029f4441;
         let k_5c09d5cff8 = h_d867e4094b;
+        let k_5c111de8e9 = h_0b606b693e;
         let k_5c3ad8745b = h_14bd3e67c9;
         let k_5c49938511 = h_8d66c81180;
         let k_5c6bc200a7 = h_1fe9c8964e;
@@ -3555,6 +3730,7 @@ impl<T: Real> Prepared<T> {
         let k_5cfd421632 = h_9a7428381a;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
+        let k_5d4218d49e = h_0755ca5e96;
         let h_bf54fc6ef6 = h_4a5c29173f * h_4e453b9ba3;
         let h_a49abbaf3a = T::c(4.0) * h_bf54fc6ef6;
         let k_5d665b78d9 = h_a49abbaf3a;
@@ -3624,9 +3800,9 @@ impl<T: Real> Prepared<T> {
         let k_62aba417d1 = h_fbc7554c3c;
         let h_5674751183 = h_ed4a788427 * pivot_x;
         let k_62fa71db5f = h_5674751183;
-        let h_8241135791 = chassis_mass + h_888e3e9b3d + rocket_mass;
-        let h_a186d05089 = -(h_8241135791);
-        let k_63007344cc = h_a186d05089;
+        let h_656758c275 = h_dc02faad84 + rocket_mass + turret_mass;
+        let h_5e91ffe25e = -(h_656758c275);
+        let k_63007344cc = h_5e91ffe25e;
         let h_41346c0ec0 = h_680523816a * h_8d66c81180;
         let k_632f5e9a07 = h_41346c0ec0;
         let h_9cb4036173 = T::c(-3.0) * h_342f323c03;
@@ -3646,6 +3822,7 @@ impl<T: Real> Prepared<T> {
         let k_64974183ec = h_7af37a705f;
         let k_649b1589b7 = h_9c4aa174b8;
         let k_649ebeb032 = h_db31173ebd;
+        let k_64ded50da2 = h_0755ca5e96;
         let h_c71a69f50c = h_680523816a * h_d22d3d156c;
         let k_65055474e0 = h_c71a69f50c;
         let k_6505a2a8d4 = h_0fa474f7f8;
@@ -3655,6 +3832,7 @@ impl<T: Real> Prepared<T> {
         let k_65639c812e = h_9a7428381a;
         let h_b8d3569076 = h_192dea516d * h_7bd8ccc41a;
         let k_658207ae90 = h_b8d3569076;
+        let k_659fd91b53 = h_ec55c4115e;
         let h_93e44c8974 = T::c(3.0) * h_342f323c03;
         let k_65dc805186 = h_93e44c8974;
         let k_65dc825186 = h_07efb9d66c;
@@ -3667,7 +3845,8 @@ impl<T: Real> Prepared<T> {
         let k_66bb19df86 = h_a20f981a56;
         let k_66f00dd5a4 = h_8d66c81180;
         let k_67178cba70 = h_50ff316469;
-        let k_672b28d3ba = h_51a4e38cca;
+        let k_672b28d3ba = h_6b11421df4;
+        let k_6736d69731 = h_0755ca5e96;
         let k_67588eb3b0 = h_510e10541f;
         let k_675d8a6c52 = h_6db2860ba6;
         let k_67c85f5e09 = h_1c2b55ccb0;
@@ -3681,6 +3860,8 @@ impl<T: Real> Prepared<T> {
         let k_6899d68cd6 = h_07efb9d66c;
         let h_8456739f59 = h_1a8004faad * pivot_x;
         let k_68d38d9788 = h_8456739f59;
+        let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
+        let k_68fa952416 = h_f927caf680;
         let k_6911a42049 = h_f85ca53e31;
         let k_6913e45362 = h_4ce10aefed;
         let h_fa8d878023 = T::c(4.0) * h_80a62b5b9e;
@@ -3734,6 +3915,7 @@ impl<T: Real> Prepared<T> {
         let h_44d2f5931c = h_07efb9d66c * h_24424289f6;
         let k_6e2f88422e = h_44d2f5931c;
         let k_6e335a244f = h_5e1c5c9d56;
+        let k_6e341a79a9 = ground_stiffness;
         let k_6e46c39eef = h_74e7180240;
         let k_6e4ecfc61b = h_4ce10aefed;
         let k_6e5057374d = h_e5fab44d1c;
@@ -3787,6 +3969,7 @@ impl<T: Real> Prepared<T> {
         let k_717ebeb240 = h_3a21dfe010;
         let k_71bfb5d3f2 = h_2ee6d92e5b;
         let k_71d1e784b8 = h_4edfad3e77;
+        let k_71d45ef691 = h_0755ca5e96;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_72d19dd776 = h_6166f60f8a;
         let h_d63abb7700 = T::c(0.011111111111111112) * h_907b8b5f99;
@@ -3835,6 +4018,7 @@ impl<T: Real> Prepared<T> {
         let k_775cf60a3b = h_2f194bbcb4;
         let k_775d134138 = h_fcc68df7f1;
         let k_777934f8d0 = h_e1ac83d9e3;
+        let k_779b6e5cf6 = h_0755ca5e96;
         let k_77ba34f3e8 = h_85727c974c;
         let k_77c79ea4d1 = h_790aaddc8c;
         let h_699385e9f4 = h_6de98724e1 * ramp_mass_per_length;
@@ -3848,6 +4032,7 @@ impl<T: Real> Prepared<T> {
         let k_78b93b821f = h_74d509f73e;
         let h_2c1a59e611 = T::c(0.25) * h_5da5c38542;
         let k_78d7d2e458 = h_2c1a59e611;
+        let k_78ec0ac5dd = h_fed14a3e65;
         let h_72c72b2e4c = h_56a407c879 * h_790aaddc8c;
         let k_792c31e8cc = h_72c72b2e4c;
         let k_79857130cd = h_c2258727ec;
@@ -3899,7 +4084,6 @@ impl<T: Real> Prepared<T> {
         let k_7ff8797db5 = h_c6d8fa3b06;
         let h_5383108d16 = T::c(0.25) * h_22b260eab7;
         let k_8006c4633a = h_5383108d16;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802e72c835 = h_36ae3d47d6;
@@ -3926,9 +4110,7 @@ impl<T: Real> Prepared<T> {
         let k_8300bb2882 = h_63d5bdccf8;
         let k_83506f81d4 = h_4edfad3e77;
         let k_8351e2b549 = h_8be1628798;
-        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
-        let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
         let h_be92bc5660 = T::c(0.006944444444444444) * h_bd0322e94b;
         let k_83daa03d04 = h_be92bc5660;
@@ -3976,6 +4158,7 @@ impl<T: Real> Prepared<T> {
         let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
         let k_888dc32991 = h_8bd9ef57a1;
         let k_88a3aa0353 = h_510e10541f;
+        let k_88e9e1c57c = h_967e269873;
         let k_89074d614a = h_d420970f4d;
         let k_89235a7faa = h_8d66c81180;
         let k_895dde32d0 = h_79283bee6f;
@@ -3986,8 +4169,10 @@ impl<T: Real> Prepared<T> {
         let k_89a294415f = h_911339e16e;
         let k_89c24fcf36 = h_42029f4441;
         let k_89d4b400d3 = h_fa095f9cc0;
+        let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a6e3d9d67 = h_790aaddc8c;
         let k_8a8f44a270 = h_5f9a0f3b0e;
+        let k_8ad85435e5 = h_f490559b3d;
         let k_8ae9e016d2 = h_b515d8e401;
         let h_d4b14c8dd0 = h_484f3144d0 * h_b900dae88a;
         let k_8b04ba219d = h_d4b14c8dd0;
@@ -4015,6 +4200,7 @@ impl<T: Real> Prepared<T> {
         let k_8bc05e6513 = h_77c7880d78;
         let k_8bed75f546 = h_79283bee6f;
         let k_8bed77f546 = h_cb91f7eefe;
+        let k_8c156f7270 = h_0755ca5e96;
         let k_8c5b9ba753 = h_1f0f7e6e21;
         let k_8c8bef5d5c = h_2438117032;
         let k_8ca4d5c52c = h_fc69cb6b99;
@@ -4042,7 +4228,7 @@ impl<T: Real> Prepared<T> {
         let k_8f4ea1dac8 = h_315f810e81;
         let k_8f6795804b = h_cb91f7eefe;
         let k_8f7a73ef6c = h_97ab56087c;
-        let k_8f8d6f1dec = h_8241135791;
+        let k_8f8d6f1dec = h_656758c275;
         let k_8f9745ce0f = h_c6d8fa3b06;
         let k_8fafb5a3ca = h_29f84d5c66;
         let h_30519850a5 = h_00d6abf96c * h_8a86acc558;
@@ -4063,6 +4249,7 @@ impl<T: Real> Prepared<T> {
         let h_45603e6678 = h_1f3e280088 * h_8e94cc8811;
         let k_9231bec79f = h_45603e6678;
         let k_92477fd39b = h_cb82e4e851;
+        let k_927f9ed8d6 = h_0755ca5e96;
         let h_e2f7e88c9e = h_5d234f16a6 * h_941a97c971;
         let h_7e61700b4a = T::c(-2.0) * h_e2f7e88c9e;
         let k_92a603031a = h_7e61700b4a;
@@ -4105,6 +4292,8 @@ impl<T: Real> Prepared<T> {
         let k_96ea36692c = h_6166f60f8a;
         let h_0ec73f0ad7 = T::c(8.0) * h_18576a4f23;
         let k_9705f33886 = h_0ec73f0ad7;
+        let k_972420b7c3 = h_fed14a3e65;
+        let k_974465025b = h_42160b0de1;
         let k_979f787d58 = h_790aaddc8c;
         let h_b68af51c82 = T::c(-0.011111111111111112) * pivot_x;
         let h_be5c70629c = h_ad72cd9084 * h_b68af51c82;
@@ -4238,6 +4427,7 @@ impl<T: Real> Prepared<T> {
         let k_a3973cb55f = h_18a113b9c3;
         let k_a3c76b843c = h_0fa474f7f8;
         let k_a3decc96cb = h_bcaa8d1793;
+        let k_a3e7a06b13 = h_0755ca5e96;
         let h_47a69f44d4 = T::c(-6.0) * h_7ca3834170;
         let k_a40ef2a0fd = h_47a69f44d4;
         let k_a41874f796 = h_aa1925289b;
@@ -4287,6 +4477,7 @@ impl<T: Real> Prepared<T> {
         let h_785084b9f0 = h_57a672095f * h_ee12c7eebc;
         let k_a9e037dd4a = h_785084b9f0;
         let k_a9e1a8d848 = h_0fa474f7f8;
+        let k_a9f53044fc = h_0755ca5e96;
         let k_aa0a9b93c9 = h_8d66c81180;
         let k_aa3f85393a = h_1fe9c8964e;
         let k_aa66f63a2f = h_8f8ffd3fa8;
@@ -4295,11 +4486,13 @@ impl<T: Real> Prepared<T> {
         let k_aae2d6b054 = h_80f54206aa;
         let k_aafd1586f2 = h_7ca3834170;
         let k_ab0b7ce714 = h_c2cf2533be;
+        let k_ab7ba30d1c = h_0755ca5e96;
         let h_f904ecb49f = T::c(-2.0) * h_1709f941f5;
         let k_abbd6e3830 = h_f904ecb49f;
         let k_abd3129d44 = h_38c97af0f2;
         let k_abea0571be = h_1f4dd85d9e;
         let k_ac239892cc = h_cb6bed464f;
+        let k_ac44f88863 = h_0755ca5e96;
         let h_a4a79ca3dd = h_4e453b9ba3 * h_900ad522a9;
         let h_8ad9008bb6 = T::c(2.6666666666666665) * h_a4a79ca3dd;
         let k_ac916c491a = h_8ad9008bb6;
@@ -4315,6 +4508,7 @@ impl<T: Real> Prepared<T> {
         let k_ad8ef27374 = h_9e1d60ab72;
         let k_ada9c26f93 = h_fcc68df7f1;
         let k_adb6f72965 = h_a01d6b85c4;
+        let k_addcb2737e = h_0755ca5e96;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_ae66e9f0d1 = h_c8aa18c022;
         let k_ae6a82fd63 = h_2d778736f7;
@@ -4333,6 +4527,7 @@ impl<T: Real> Prepared<T> {
         let k_b092bb32d1 = h_e2f7e88c9e;
         let k_b0d8eb8e67 = h_63d5bdccf8;
         let k_b100bb4e40 = h_db31173ebd;
+        let k_b1189d3b26 = girder_arm;
         let k_b11acabb2b = h_602a77733a;
         let k_b1386c8715 = h_e7de948b7f;
         let k_b15e612035 = h_cb91f7eefe;
@@ -4344,17 +4539,16 @@ impl<T: Real> Prepared<T> {
         let k_b28a0f3319 = h_e7e5708b7f;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
-        let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
         let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_0bf3909f20 = h_130d0bbd52 + h_2738090a83 + h_831629bf48 + h_ca355debad
-            + h_d74796b8a0 + ramp_rotary_inertia;
-        let h_3ee5c6b91f = T::c(0.5) * h_0bf3909f20;
-        let k_b2a0e46813 = h_3ee5c6b91f;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_f67bca4c63 = h_130d0bbd52 + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0
+            + h_ea8e0537be + ramp_rotary_inertia;
+        let h_6de32f7f86 = T::c(0.5) * h_f67bca4c63;
+        let k_b2a0e46813 = h_6de32f7f86;
         let k_b2aac63787 = h_07efb9d66c;
         let k_b2e7f52bb4 = h_7af37a705f;
         let k_b2ef5fade5 = h_42029f4441;
@@ -4405,10 +4599,11 @@ impl<T: Real> Prepared<T> {
         let k_b9a1838d01 = h_3fce903838;
         let h_26ede02146 = h_bcaa8d1793 * h_e6e25ae99e * h_ea54b09f53;
         let k_b9da967970 = h_26ede02146;
-        let h_2c8a4cbefb = T::c(0.5) * h_8241135791;
-        let k_b9f6876817 = h_2c8a4cbefb;
+        let h_5eda7d345c = T::c(0.5) * h_656758c275;
+        let k_b9f6876817 = h_5eda7d345c;
         let h_fed645e74d = h_497cc0f747 * h_6caf145e88;
         let k_ba2b367b01 = h_fed645e74d;
+        let k_ba53cbb857 = h_0755ca5e96;
         let k_ba819e143d = h_25f9ac51a6;
         let k_baa6827e83 = h_e7e5708b7f;
         let k_bac2e540df = h_cb91f7eefe;
@@ -4417,8 +4612,8 @@ impl<T: Real> Prepared<T> {
         let k_bb86d09a16 = h_50ff316469;
         let k_bb99e7c4be = h_f6b052cc05;
         let k_bc033655d8 = h_60f2c8d0bd;
-        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
-        let k_bc06b311ea = h_e998cb6d91;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
         let k_bc83585cd5 = h_1c2b55ccb0;
         let h_f73341e6c3 = T::c(-1.3333333333333333) * h_bf54fc6ef6;
         let k_bc9f1ac1a3 = h_f73341e6c3;
@@ -4442,12 +4637,14 @@ impl<T: Real> Prepared<T> {
         let k_be3bf107be = h_e52de0dffb;
         let h_1b95af5184 = h_a7439751fd * pivot_x;
         let k_be6961cdc1 = h_1b95af5184;
+        let k_be9c746199 = h_f490559b3d;
         let k_bec9be8ff2 = h_93a2b58703;
         let k_beca85d967 = h_85551f39e9;
         let h_6ae688464b = h_a35b4bdda0 * h_a416182441;
         let k_becea5c984 = h_6ae688464b;
         let k_bee18d3aa3 = h_0fa474f7f8;
         let k_bf2bb84bdb = h_ebbd9d2f40;
+        let k_bf4b77373c = h_0755ca5e96;
         let k_bf539be299 = h_f4d7888f4a;
         let k_bf6e2368cd = h_aa62610c86;
         let k_bf6e2468cd = h_f490559b3d;
@@ -4515,6 +4712,7 @@ impl<T: Real> Prepared<T> {
         let k_c7b8a03f1c = h_eec5e88872;
         let k_c7e548ee26 = h_07efb9d66c;
         let k_c839033159 = h_52c8010871;
+        let k_c84544ec11 = h_28747164c0;
         let k_c864c5bdd1 = h_967e269873;
         let k_c86c5e94e4 = h_ebfd681767;
         let k_c8c75b929b = h_f4d7888f4a;
@@ -4531,6 +4729,7 @@ impl<T: Real> Prepared<T> {
         let k_c981b1acdf = rocket_mass;
         let k_c9f451044a = h_94957e0c47;
         let k_ca1de9a485 = h_b96bffb348;
+        let k_ca48a0bf4f = h_fed14a3e65;
         let k_caff84921a = h_0fa474f7f8;
         let k_cb2498d717 = h_30681fcf3b;
         let k_cb733d7d20 = h_14bd3e67c9;
@@ -4562,6 +4761,8 @@ impl<T: Real> Prepared<T> {
         let h_a016a828de = T::c(-4.0) * h_d420970f4d;
         let k_cec22c9b76 = h_a016a828de;
         let k_cee3c361fb = h_1fe9c8964e;
+        let h_bacf5b0abd = h_28747164c0 * h_445ac66ced;
+        let k_cf11409ca0 = h_bacf5b0abd;
         let k_cf28f59bf6 = h_2ff31ba2d2;
         let k_cf5ce8824f = h_bacf01f8a7;
         let k_cf83b54be7 = h_b1474a5231;
@@ -4589,6 +4790,7 @@ impl<T: Real> Prepared<T> {
         let k_d208c2285c = h_e7de948b7f;
         let k_d20d2649fa = h_24475a71ac;
         let k_d22e8b421e = h_6006ac4f0e;
+        let k_d26a3ef2e6 = h_0755ca5e96;
         let h_dd4d7062fe = T::c(-0.0002314814814814815) * h_189f955dc4;
         let k_d26d899153 = h_dd4d7062fe;
         let k_d26fec50c7 = h_1709f941f5;
@@ -4600,6 +4802,7 @@ impl<T: Real> Prepared<T> {
         let k_d33e9218b1 = h_5f1c0ad831;
         let k_d33ffddd14 = h_c2cf2533be;
         let k_d346a58d4e = h_715c36f6ba;
+        let k_d368dca297 = h_fed14a3e65;
         let k_d37ec8e049 = h_134e4c2537;
         let k_d38371205f = h_c6dfa486a3;
         let k_d388bfedf5 = h_92b15b4431;
@@ -4619,6 +4822,7 @@ impl<T: Real> Prepared<T> {
         let k_d594d0f521 = h_e8893c6f49;
         let h_7dc263ed24 = T::c(-0.003703703703703704) * h_3f332d65be;
         let k_d5ae7d5351 = h_7dc263ed24;
+        let k_d5fd27f1af = h_0b606b693e;
         let k_d610ea13f6 = h_ebfd681767;
         let k_d61bf0a419 = h_0fa474f7f8;
         let k_d679fb499b = h_3e51db6ab9;
@@ -4638,7 +4842,6 @@ impl<T: Real> Prepared<T> {
         let k_d7df7353a9 = h_f490559b3d;
         let k_d7df7653a9 = h_0b606b693e;
         let k_d7fdb97abd = h_f904ecb49f;
-        let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_a06ae41816 = T::c(3.0) * h_c0a22ca4b2 * ramp_length;
         let h_804b08446b = h_2d151e832d + h_a06ae41816;
         let h_bd31a284ef = T::c(4.0) * h_804b08446b * h_be8f6bdbae;
@@ -4683,6 +4886,7 @@ impl<T: Real> Prepared<T> {
         let h_0cfbf088dd = T::c(4.0) * h_a4a79ca3dd;
         let k_dc4f74b821 = h_0cfbf088dd;
         let k_dc5ca4e892 = h_ed44cdc6ec;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
@@ -4750,7 +4954,7 @@ impl<T: Real> Prepared<T> {
         let k_e3d163843c = h_6e848068f9;
         let k_e3ec7d3052 = h_602a77733a;
         let k_e3eed316fa = h_5249c27cc6;
-        let k_e4c7ca6ad2 = h_0bf3909f20;
+        let k_e4c7ca6ad2 = h_f67bca4c63;
         let k_e4c94ebb4b = h_07efb9d66c;
         let k_e4d107f69f = h_e5fab44d1c;
         let k_e4e5e81431 = h_6166f60f8a;
@@ -4761,8 +4965,8 @@ impl<T: Real> Prepared<T> {
         let k_e5a2f0beb9 = h_e1ac83d9e3;
         let k_e5ac9ee2c2 = h_f6b052cc05;
         let k_e5b6f3d004 = h_5589e802ed;
-        let h_824ecb38c1 = -(h_fa1c4959f6);
-        let k_e5eb0af87c = h_824ecb38c1;
+        let h_b4d4f101c0 = -(h_f174b35381);
+        let k_e5eb0af87c = h_b4d4f101c0;
         let k_e5f2d1dc06 = h_4967746ca2;
         let k_e5f978e7fe = h_c6d8fa3b06;
         let h_32e5123275 = h_104dd2fd96 * h_ad72cd9084;
@@ -4785,6 +4989,7 @@ impl<T: Real> Prepared<T> {
         let k_e8a4b9032e = h_42029f4441;
         let k_e8c3e0b50c = h_aa1925289b;
         let k_e8ca68fb11 = h_f1b2fd99ff;
+        let k_e8f1d893bd = girder_stiffness;
         let k_e908cd9e53 = h_74e7180240;
         let k_e94c250a2a = h_d7322350d6;
         let h_5914a0bdc9 = h_11e022e735 * h_a7932e5189;
@@ -4799,6 +5004,7 @@ impl<T: Real> Prepared<T> {
         let k_ea2626b44b = rocket_mass;
         let k_ea32e1e4be = h_0df09df8bc;
         let k_ea3afa1999 = h_602a77733a;
+        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea558e4dfc = h_a61e891f86;
         let k_ea991776f0 = h_65f3db5f14;
         let k_ea9f71c303 = h_2911244bc8;
@@ -4811,18 +5017,22 @@ impl<T: Real> Prepared<T> {
         let k_eadc92f916 = h_9e1d60ab72;
         let k_eb267aa945 = h_f85ca53e31;
         let k_eb4308d7f8 = h_97ab56087c;
+        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb87c65a0e = h_22b02b5906;
         let k_eba127038e = h_74e7180240;
         let k_ebbe50a748 = h_f85ca53e31;
         let k_ec1f0fcb94 = h_c2cf2533be;
         let k_ec300344db = h_72c72b2e4c;
         let k_ec39b26403 = h_5892e2449f;
-        let h_f2339c9cdb = cm_height * h_8f21f83c47;
-        let k_ec3b1cb028 = h_f2339c9cdb;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
+        let k_ec3b1cb028 = h_edab4337ca;
         let k_ec57a4f33a = h_e2fb080b85;
         let h_a63581b7a4 = h_16bb0c2146 * h_54b5a73c50;
         let k_ecbdc7b6e4 = h_a63581b7a4;
         let k_ecc1ab44e5 = h_ebfd681767;
+        let h_3972cf04f9 = h_445ac66ced * h_ec55c4115e;
+        let k_ecc58672f7 = h_3972cf04f9;
         let k_ecdcb3104f = h_c72723feec;
         let k_ece7255e59 = h_ff1189a999;
         let h_17cdaca334 = h_911339e16e * h_ed4a788427;
@@ -4855,10 +5065,12 @@ impl<T: Real> Prepared<T> {
         let k_f0bee3de3a = h_39dc285618;
         let k_f0d2b85be1 = h_ed4a788427;
         let k_f0ec9c1c57 = h_45b443cda4;
+        let k_f12d728d91 = h_0755ca5e96;
         let k_f13360288e = h_9354f93353;
         let k_f165a60a86 = h_bacf01f8a7;
         let k_f16d5d0eb5 = h_1f4dd85d9e;
         let k_f17eb435c7 = h_d1206f2b38;
+        let k_f1ab2ce7c8 = h_0755ca5e96;
         let k_f21c74fcf0 = h_967e269873;
         let h_dba71a1af2 = T::c(1.3333333333333333) * h_a4a79ca3dd;
         let k_f231403246 = h_dba71a1af2;
@@ -4881,8 +5093,8 @@ impl<T: Real> Prepared<T> {
         let k_f398b60651 = h_9c4aa174b8;
         let k_f3e4fdd06e = h_46fd35e518;
         let k_f3fdd01bad = h_cb91f7eefe;
-        let h_c141a87293 = T::c(0.5) * h_ca355debad;
-        let k_f41070ea3a = h_c141a87293;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
         let k_f430c1a178 = h_50ff316469;
         let k_f432adbce5 = h_6e6f135505;
         let k_f436c67dbf = h_9c4aa174b8;
@@ -4901,6 +5113,7 @@ impl<T: Real> Prepared<T> {
         let k_f62689ee55 = h_7ca3834170;
         let k_f6268eee55 = h_f6b052cc05;
         let k_f6268fee55 = h_09d5e55f25;
+        let k_f697b3ee5e = h_fed14a3e65;
         let k_f70e3de31a = h_5249c27cc6;
         let k_f75c08eecb = h_a78c525189;
         let k_f75fb921cf = h_8d66c81180;
@@ -4918,14 +5131,14 @@ impl<T: Real> Prepared<T> {
         let k_f9c5f00009 = h_3aca476933;
         let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_81aec6c51f = h_1b11a9599e + h_7f4812e227 + h_930be219a3;
-        let h_cde56d6474 = gravity * h_81aec6c51f;
-        let h_c385c1a8ef = h_a8095d87f3 + h_cde56d6474 + h_f2339c9cdb;
-        let k_f9d9faa03c = h_c385c1a8ef;
+        let h_471f4d4eee = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8;
+        let h_0947c29314 = gravity * h_471f4d4eee;
+        let h_3b6abc0287 = h_0947c29314 + h_77d7539ee5 + h_a8095d87f3;
+        let k_f9d9faa03c = h_3b6abc0287;
         let k_fa251d9597 = h_09d6a16bb2;
         let k_fa2e552ae6 = h_46fd35e518;
         let k_fa7ef6d995 = h_9cb4036173;
+        let k_fa83c012d4 = h_0755ca5e96;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fa8f7d0fc3 = h_5f9a0f3b0e;
@@ -4939,8 +5152,8 @@ impl<T: Real> Prepared<T> {
         let k_fb84dd09cd = h_e11df2b39a;
         let k_fbb3d2a243 = h_07efb9d66c;
         let k_fbbb33e5cd = h_75c6cff25f;
-        let h_0360420b8c = -(h_9a4a5aaafa);
-        let k_fbef89d92a = h_0360420b8c;
+        let h_257549678d = -(h_dd10531a73);
+        let k_fbef89d92a = h_257549678d;
         let k_fbf8295193 = h_c38524c716;
         let k_fc04df5a0e = h_5e0fdbaf67;
         let k_fc3c915370 = h_5f9a0f3b0e;
@@ -4968,6 +5181,7 @@ impl<T: Real> Prepared<T> {
         let k_fe52e33fb0 = h_b50ebb7f10;
         let k_fe79e80022 = h_e7de948b7f;
         let k_fe82a712f0 = h_eae439a99b;
+        let k_fe87189fed = h_0755ca5e96;
         let k_fec6b508cc = h_0df09df8bc;
         let k_ff166ff813 = h_b3105d95e1;
         let k_ffbbc24c7c = h_4edfad3e77;
@@ -4986,6 +5200,7 @@ impl<T: Real> Prepared<T> {
             girder_arm,
             ramp_modulus,
             ramp_area_moment,
+            ramp_section_modulus,
             friction,
             elevation_deg,
             pivot_x,
@@ -5047,9 +5262,11 @@ impl<T: Real> Prepared<T> {
             k_05f2150dfd,
             k_06007c626d,
             k_0628257e9f,
+            k_0643902347,
             k_064834e377,
             k_06801d8ecc,
             k_06acdb43e6,
+            k_06bd8b5fa6,
             k_06c38d7605,
             k_070eaa88dd,
             k_072f79c203,
@@ -5078,6 +5295,7 @@ impl<T: Real> Prepared<T> {
             k_09fbdcfa54,
             k_0a4f0ae711,
             k_0a743eb88c,
+            k_0aaae8fcf8,
             k_0b01c1cdc1,
             k_0b13fd913f,
             k_0b311b9df4,
@@ -5092,9 +5310,11 @@ impl<T: Real> Prepared<T> {
             k_0c4111800c,
             k_0c6fee1fb9,
             k_0c7f9636f0,
+            k_0c8f3d63a9,
             k_0c9f34f252,
             k_0cb0fa596a,
             k_0cb46b2a72,
+            k_0cc1480529,
             k_0cd7ffa5f5,
             k_0cdcb5be7e,
             k_0ce4bd98d8,
@@ -5116,6 +5336,7 @@ impl<T: Real> Prepared<T> {
             k_0eaedb3bf4,
             k_0ed57f9881,
             k_0ef5680f0e,
+            k_0f088dee7d,
             k_0f16193717,
             k_0f2258f9da,
             k_0f801711b1,
@@ -5160,6 +5381,7 @@ impl<T: Real> Prepared<T> {
             k_15766d7e17,
             k_158cfa3321,
             k_15ea57130f,
+            k_15fcaa0c13,
             k_16257770e1,
             k_16257c70e1,
             k_1651644750,
@@ -5208,6 +5430,7 @@ impl<T: Real> Prepared<T> {
             k_1c101862f3,
             k_1c58e30915,
             k_1c92327cd8,
+            k_1c9ecd1ce8,
             k_1c9f112294,
             k_1ca7100310,
             k_1cb0ef5f6c,
@@ -5218,10 +5441,12 @@ impl<T: Real> Prepared<T> {
             k_1d6d8a2834,
             k_1da995942e,
             k_1e30d71eea,
+            k_1e5dff9f40,
             k_1e5e1a5ef5,
             k_1e6043be8d,
             k_1e952afa42,
             k_1eae9893f5,
+            k_1eec231cb0,
             k_1f2c1fffb1,
             k_1f3287000e,
             k_1f3e34f162,
@@ -5252,6 +5477,7 @@ impl<T: Real> Prepared<T> {
             k_22f4771cc2,
             k_22fd526e1f,
             k_2350d2fea2,
+            k_2366015b23,
             k_23678623fe,
             k_2381e9b372,
             k_23b6cd8c0b,
@@ -5263,6 +5489,7 @@ impl<T: Real> Prepared<T> {
             k_2572588474,
             k_25bf391f61,
             k_25dfe6dfb4,
+            k_25fe795489,
             k_2608070750,
             k_2656946156,
             k_266d701cf5,
@@ -5277,10 +5504,12 @@ impl<T: Real> Prepared<T> {
             k_274b7ed17b,
             k_27625209e0,
             k_2776738a1c,
+            k_2782e972b6,
             k_279965c0fe,
             k_27e839070d,
             k_2809d02891,
             k_280af17eb8,
+            k_282e0b39c0,
             k_285019d019,
             k_28628c9add,
             k_2867511c3d,
@@ -5343,6 +5572,7 @@ impl<T: Real> Prepared<T> {
             k_324e1e970e,
             k_32ab4a2213,
             k_32b605eaf4,
+            k_32c6b88b36,
             k_330380ea62,
             k_330ec61efb,
             k_333bfd77eb,
@@ -5357,9 +5587,11 @@ impl<T: Real> Prepared<T> {
             k_349ab16417,
             k_349cc0d241,
             k_34ac536b91,
+            k_34cfeafecf,
             k_34fd1298d4,
             k_3508c55eb6,
             k_350ce11819,
+            k_3533d19351,
             k_35a787b21e,
             k_35d1c82718,
             k_35ded7ebb7,
@@ -5393,6 +5625,7 @@ impl<T: Real> Prepared<T> {
             k_3a18cf642f,
             k_3a23db7e4d,
             k_3a3b2e5f34,
+            k_3a3f893f54,
             k_3a5085de2f,
             k_3a5919d098,
             k_3a6f9987f3,
@@ -5427,6 +5660,7 @@ impl<T: Real> Prepared<T> {
             k_40ad7a97d1,
             k_40f6b473bc,
             k_4104aa2599,
+            k_410e6e735c,
             k_410e8d2ee6,
             k_411519a67e,
             k_4124748a41,
@@ -5466,6 +5700,7 @@ impl<T: Real> Prepared<T> {
             k_45919a3b4b,
             k_4609025da6,
             k_4614ce3bf8,
+            k_4637e05466,
             k_465f26b82f,
             k_46810f59c0,
             k_46b5d91443,
@@ -5519,6 +5754,7 @@ impl<T: Real> Prepared<T> {
             k_4d99fe74f8,
             k_4de39f6dfb,
             k_4de704b7aa,
+            k_4df8850817,
             k_4e5d2de537,
             k_4e66ab98be,
             k_4e828a0eea,
@@ -5591,6 +5827,7 @@ impl<T: Real> Prepared<T> {
             k_5702408fe1,
             k_5739593b70,
             k_57504a3de8,
+            k_575cece652,
             k_5763927fa8,
             k_579ca6c13f,
             k_57a23317d5,
@@ -5610,10 +5847,12 @@ impl<T: Real> Prepared<T> {
             k_59cb8749d4,
             k_5a1e5410cc,
             k_5a22e80aa9,
+            k_5a4caae0f8,
             k_5a552d53a1,
             k_5a5be9385e,
             k_5a8a309796,
             k_5a9b5f3856,
+            k_5ad8f6d92c,
             k_5ae6e86557,
             k_5ae73b6ef2,
             k_5b05b96a2c,
@@ -5627,6 +5866,7 @@ impl<T: Real> Prepared<T> {
             k_5ba67b4326,
             k_5be78d5f01,
             k_5c09d5cff8,
+            k_5c111de8e9,
             k_5c3ad8745b,
             k_5c49938511,
             k_5c6bc200a7,
@@ -5638,6 +5878,7 @@ impl<T: Real> Prepared<T> {
             k_5ceba6a445,
             k_5cfd421632,
             k_5d38c995c2,
+            k_5d4218d49e,
             k_5d665b78d9,
             k_5d8d8a505d,
             k_5d8fc8fb08,
@@ -5696,6 +5937,7 @@ impl<T: Real> Prepared<T> {
             k_64974183ec,
             k_649b1589b7,
             k_649ebeb032,
+            k_64ded50da2,
             k_65055474e0,
             k_6505a2a8d4,
             k_650a097971,
@@ -5703,6 +5945,7 @@ impl<T: Real> Prepared<T> {
             k_653ccd170e,
             k_65639c812e,
             k_658207ae90,
+            k_659fd91b53,
             k_65dc805186,
             k_65dc825186,
             k_65ef75ff43,
@@ -5714,6 +5957,7 @@ impl<T: Real> Prepared<T> {
             k_66f00dd5a4,
             k_67178cba70,
             k_672b28d3ba,
+            k_6736d69731,
             k_67588eb3b0,
             k_675d8a6c52,
             k_67c85f5e09,
@@ -5725,6 +5969,7 @@ impl<T: Real> Prepared<T> {
             k_688fb4ae0a,
             k_6899d68cd6,
             k_68d38d9788,
+            k_68fa952416,
             k_6911a42049,
             k_6913e45362,
             k_6938f1d24c,
@@ -5766,6 +6011,7 @@ impl<T: Real> Prepared<T> {
             k_6e20c9869a,
             k_6e2f88422e,
             k_6e335a244f,
+            k_6e341a79a9,
             k_6e46c39eef,
             k_6e4ecfc61b,
             k_6e5057374d,
@@ -5810,6 +6056,7 @@ impl<T: Real> Prepared<T> {
             k_717ebeb240,
             k_71bfb5d3f2,
             k_71d1e784b8,
+            k_71d45ef691,
             k_726ea85237,
             k_72d19dd776,
             k_72d679650e,
@@ -5847,12 +6094,14 @@ impl<T: Real> Prepared<T> {
             k_775cf60a3b,
             k_775d134138,
             k_777934f8d0,
+            k_779b6e5cf6,
             k_77ba34f3e8,
             k_77c79ea4d1,
             k_77f7679b02,
             k_78a4bcbb60,
             k_78b93b821f,
             k_78d7d2e458,
+            k_78ec0ac5dd,
             k_792c31e8cc,
             k_79857130cd,
             k_79a2058e6f,
@@ -5953,6 +6202,7 @@ impl<T: Real> Prepared<T> {
             k_88292fdce6,
             k_888dc32991,
             k_88a3aa0353,
+            k_88e9e1c57c,
             k_89074d614a,
             k_89235a7faa,
             k_895dde32d0,
@@ -5962,8 +6212,10 @@ impl<T: Real> Prepared<T> {
             k_89a294415f,
             k_89c24fcf36,
             k_89d4b400d3,
+            k_8a3ed96f2b,
             k_8a6e3d9d67,
             k_8a8f44a270,
+            k_8ad85435e5,
             k_8ae9e016d2,
             k_8b04ba219d,
             k_8b19b9288c,
@@ -5984,6 +6236,7 @@ impl<T: Real> Prepared<T> {
             k_8bc05e6513,
             k_8bed75f546,
             k_8bed77f546,
+            k_8c156f7270,
             k_8c5b9ba753,
             k_8c8bef5d5c,
             k_8ca4d5c52c,
@@ -6017,6 +6270,7 @@ impl<T: Real> Prepared<T> {
             k_92283814c3,
             k_9231bec79f,
             k_92477fd39b,
+            k_927f9ed8d6,
             k_92a603031a,
             k_92d27aed7e,
             k_92dce4d295,
@@ -6046,6 +6300,8 @@ impl<T: Real> Prepared<T> {
             k_96b8a1e3f5,
             k_96ea36692c,
             k_9705f33886,
+            k_972420b7c3,
+            k_974465025b,
             k_979f787d58,
             k_97b6bf7afc,
             k_97f721080f,
@@ -6153,6 +6409,7 @@ impl<T: Real> Prepared<T> {
             k_a3973cb55f,
             k_a3c76b843c,
             k_a3decc96cb,
+            k_a3e7a06b13,
             k_a40ef2a0fd,
             k_a41874f796,
             k_a43ccc0e30,
@@ -6194,6 +6451,7 @@ impl<T: Real> Prepared<T> {
             k_a9d2614851,
             k_a9e037dd4a,
             k_a9e1a8d848,
+            k_a9f53044fc,
             k_aa0a9b93c9,
             k_aa3f85393a,
             k_aa66f63a2f,
@@ -6201,10 +6459,12 @@ impl<T: Real> Prepared<T> {
             k_aae2d6b054,
             k_aafd1586f2,
             k_ab0b7ce714,
+            k_ab7ba30d1c,
             k_abbd6e3830,
             k_abd3129d44,
             k_abea0571be,
             k_ac239892cc,
+            k_ac44f88863,
             k_ac916c491a,
             k_acc4b8ed38,
             k_ace5303fb8,
@@ -6218,6 +6478,7 @@ impl<T: Real> Prepared<T> {
             k_ad8ef27374,
             k_ada9c26f93,
             k_adb6f72965,
+            k_addcb2737e,
             k_ae0f881cf2,
             k_ae66e9f0d1,
             k_ae6a82fd63,
@@ -6236,6 +6497,7 @@ impl<T: Real> Prepared<T> {
             k_b092bb32d1,
             k_b0d8eb8e67,
             k_b100bb4e40,
+            k_b1189d3b26,
             k_b11acabb2b,
             k_b1386c8715,
             k_b15e612035,
@@ -6294,6 +6556,7 @@ impl<T: Real> Prepared<T> {
             k_b9da967970,
             k_b9f6876817,
             k_ba2b367b01,
+            k_ba53cbb857,
             k_ba819e143d,
             k_baa6827e83,
             k_bac2e540df,
@@ -6320,11 +6583,13 @@ impl<T: Real> Prepared<T> {
             k_be0e3964c4,
             k_be3bf107be,
             k_be6961cdc1,
+            k_be9c746199,
             k_bec9be8ff2,
             k_beca85d967,
             k_becea5c984,
             k_bee18d3aa3,
             k_bf2bb84bdb,
+            k_bf4b77373c,
             k_bf539be299,
             k_bf6e2368cd,
             k_bf6e2468cd,
@@ -6384,6 +6649,7 @@ impl<T: Real> Prepared<T> {
             k_c7b8a03f1c,
             k_c7e548ee26,
             k_c839033159,
+            k_c84544ec11,
             k_c864c5bdd1,
             k_c86c5e94e4,
             k_c8c75b929b,
@@ -6399,6 +6665,7 @@ impl<T: Real> Prepared<T> {
             k_c981b1acdf,
             k_c9f451044a,
             k_ca1de9a485,
+            k_ca48a0bf4f,
             k_caff84921a,
             k_cb2498d717,
             k_cb733d7d20,
@@ -6427,6 +6694,7 @@ impl<T: Real> Prepared<T> {
             k_ce14e2a217,
             k_cec22c9b76,
             k_cee3c361fb,
+            k_cf11409ca0,
             k_cf28f59bf6,
             k_cf5ce8824f,
             k_cf83b54be7,
@@ -6451,6 +6719,7 @@ impl<T: Real> Prepared<T> {
             k_d208c2285c,
             k_d20d2649fa,
             k_d22e8b421e,
+            k_d26a3ef2e6,
             k_d26d899153,
             k_d26fec50c7,
             k_d27ffe897c,
@@ -6460,6 +6729,7 @@ impl<T: Real> Prepared<T> {
             k_d33e9218b1,
             k_d33ffddd14,
             k_d346a58d4e,
+            k_d368dca297,
             k_d37ec8e049,
             k_d38371205f,
             k_d388bfedf5,
@@ -6475,6 +6745,7 @@ impl<T: Real> Prepared<T> {
             k_d58e539953,
             k_d594d0f521,
             k_d5ae7d5351,
+            k_d5fd27f1af,
             k_d610ea13f6,
             k_d61bf0a419,
             k_d679fb499b,
@@ -6612,6 +6883,7 @@ impl<T: Real> Prepared<T> {
             k_e8a4b9032e,
             k_e8c3e0b50c,
             k_e8ca68fb11,
+            k_e8f1d893bd,
             k_e908cd9e53,
             k_e94c250a2a,
             k_e9566836fa,
@@ -6624,6 +6896,7 @@ impl<T: Real> Prepared<T> {
             k_ea2626b44b,
             k_ea32e1e4be,
             k_ea3afa1999,
+            k_ea53504dcc,
             k_ea558e4dfc,
             k_ea991776f0,
             k_ea9f71c303,
@@ -6635,6 +6908,7 @@ impl<T: Real> Prepared<T> {
             k_eadc92f916,
             k_eb267aa945,
             k_eb4308d7f8,
+            k_eb69de3ec0,
             k_eb87c65a0e,
             k_eba127038e,
             k_ebbe50a748,
@@ -6645,6 +6919,7 @@ impl<T: Real> Prepared<T> {
             k_ec57a4f33a,
             k_ecbdc7b6e4,
             k_ecc1ab44e5,
+            k_ecc58672f7,
             k_ecdcb3104f,
             k_ece7255e59,
             k_ed0b0acfbb,
@@ -6673,10 +6948,12 @@ impl<T: Real> Prepared<T> {
             k_f0bee3de3a,
             k_f0d2b85be1,
             k_f0ec9c1c57,
+            k_f12d728d91,
             k_f13360288e,
             k_f165a60a86,
             k_f16d5d0eb5,
             k_f17eb435c7,
+            k_f1ab2ce7c8,
             k_f21c74fcf0,
             k_f231403246,
             k_f236322435,
@@ -6711,6 +6988,7 @@ impl<T: Real> Prepared<T> {
             k_f62689ee55,
             k_f6268eee55,
             k_f6268fee55,
+            k_f697b3ee5e,
             k_f70e3de31a,
             k_f75c08eecb,
             k_f75fb921cf,
@@ -6728,6 +7006,7 @@ impl<T: Real> Prepared<T> {
             k_fa251d9597,
             k_fa2e552ae6,
             k_fa7ef6d995,
+            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa8f7d0fc3,
             k_faa54098a7,
@@ -6764,6 +7043,7 @@ impl<T: Real> Prepared<T> {
             k_fe52e33fb0,
             k_fe79e80022,
             k_fe82a712f0,
+            k_fe87189fed,
             k_fec6b508cc,
             k_ff166ff813,
             k_ffbbc24c7c,
@@ -6790,7 +7070,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi2)
 ///- `13`: f[3] (equation of xi3)
 ///
-///Total ops: 373 per call (222 hoisted to `Prepared::new`; 2776 in the expression trees before elimination).
+///Total ops: 373 per call (226 hoisted to `Prepared::new`; 2776 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7151,7 +7431,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 166 per call (182 hoisted to `Prepared::new`; 1223 in the expression trees before elimination).
+///Total ops: 166 per call (186 hoisted to `Prepared::new`; 1223 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7336,7 +7616,7 @@ pub fn energies<T: Real>(
 ///- `16`: Ep7,2 [paper (14)-(16)]: ramp axial force
 ///- `17`: Ep7,3 [paper (17)-(19)]: ramp transversal force (regime 0 <= xi2 <= l9)
 ///
-///Total ops: 220 per call (172 hoisted to `Prepared::new`; 1247 in the expression trees before elimination).
+///Total ops: 220 per call (173 hoisted to `Prepared::new`; 1247 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7923,6 +8203,240 @@ pub fn outputs<T: Real>(
         t_8441aa1077,
         t_2a904321f9,
         t_e6e3101b6b,
+    ]
+}
+///The model's observed quantities (loads), which may read the rates q̇.
+///
+///Outputs, by index:
+///- `0`: support_force_a
+///- `1`: support_force_d
+///- `2`: girder_force
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_moment_at_pivot
+///- `5`: ramp_bending_stress_at_support
+///
+///Total ops: 13 per call (15 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
+pub fn observed<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 6] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_77c37d3275 = contact_a * pre.k_78ec0ac5dd * xi0;
+    let t_d1a8d79cd4 = contact_a * pre.k_0643902347 * xi1;
+    let t_b6acfe9a8a = t_77c37d3275 + t_d1a8d79cd4;
+    let t_2e68d3eec3 = pre.k_410e6e735c * xi0;
+    let t_bb6126351b = pre.k_5c111de8e9 * xi1;
+    let t_723146a6b8 = t_2e68d3eec3 + t_bb6126351b;
+    let t_3078395de0 = contact_d * t_723146a6b8;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    [t_b6acfe9a8a, t_3078395de0, t_48a4646671, t_fa6cbe8c47, t_f1020ff8b8, t_fc7620161a]
+}
+///The observed quantities' time derivatives, which read the accelerations.
+///
+///Outputs, by index:
+///- `0`: d/dt support_force_a
+///- `1`: d/dt support_force_d
+///- `2`: d/dt girder_force
+///- `3`: d/dt ramp_bending_moment_at_support
+///- `4`: d/dt ramp_bending_moment_at_pivot
+///- `5`: d/dt ramp_bending_stress_at_support
+///
+///Total ops: 13 per call (15 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
+pub fn observed_rates<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 6] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[3];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_18f47bc468 = contact_a * dxi0 * pre.k_d368dca297;
+    let t_6fe548348c = contact_a * dxi1 * pre.k_be9c746199;
+    let t_27df84dd81 = t_18f47bc468 + t_6fe548348c;
+    let t_0edc2e8166 = dxi1 * pre.k_d5fd27f1af;
+    let t_41a068838a = dxi0 * pre.k_f697b3ee5e;
+    let t_121d4611a4 = t_0edc2e8166 + t_41a068838a;
+    let t_0c569567de = contact_d * t_121d4611a4;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    [t_27df84dd81, t_0c569567de, t_8f847bf9a0, t_36382557f6, t_a4d3470e40, t_4c94ff2e1c]
+}
+///The values of every field at its stations, field by field.
+///
+///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
+///
+///Total ops: 22 per call (8 hoisted to `Prepared::new`; 198 in the expression trees before elimination).
+pub fn field_values<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 22] {
+    let xi3 = q[3];
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    [
+        t_d519c4bc8d,
+        t_1e6c678dd5,
+        t_e844a24b05,
+        t_20c78c1e0c,
+        t_abffb0b85d,
+        t_89cf42c479,
+        t_0d5e288f57,
+        t_dbee9a58ad,
+        t_aa5e637b41,
+        t_2948086b4b,
+        t_84a277091c,
+        t_159228a50b,
+        t_51fac20eef,
+        t_d55c126845,
+        t_9cd064e7ef,
+        t_296c29fc89,
+        t_33e13e10b8,
+        t_175803d8e8,
+        t_d6509ff84c,
+        t_ad6c3fa8b3,
+        t_6d2432e40a,
+        t_db12fbac09,
+    ]
+}
+///The positions of every field's stations, field by field.
+///
+///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
+///
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[23];
+    let ramp_length = p[24];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
@@ -9000,103 +9514,107 @@ pub fn input_jacobian<T: Real>(
 ///- `9`: dr[0]/dgirder_arm
 ///- `10`: dr[0]/dramp_modulus
 ///- `11`: dr[0]/dramp_area_moment
-///- `12`: dr[0]/dfriction
-///- `13`: dr[0]/delevation_deg
-///- `14`: dr[0]/dpivot_x
-///- `15`: dr[0]/dpivot_z
-///- `16`: dr[0]/dturret_x
-///- `17`: dr[0]/dturret_z
-///- `18`: dr[0]/dcarriage_z
-///- `19`: dr[0]/dsupport_a
-///- `20`: dr[0]/dsupport_d
-///- `21`: dr[0]/dcm_height
-///- `22`: dr[0]/dramp_support
-///- `23`: dr[0]/dramp_length
-///- `24`: dr[0]/dramp_rotary_inertia
-///- `25`: dr[1]/dgravity
-///- `26`: dr[1]/dchassis_mass
-///- `27`: dr[1]/dstabilizer_mass
-///- `28`: dr[1]/dturret_mass
-///- `29`: dr[1]/dcarriage_mass
-///- `30`: dr[1]/dramp_mass_per_length
-///- `31`: dr[1]/drocket_mass
-///- `32`: dr[1]/dground_stiffness
-///- `33`: dr[1]/dgirder_stiffness
-///- `34`: dr[1]/dgirder_arm
-///- `35`: dr[1]/dramp_modulus
-///- `36`: dr[1]/dramp_area_moment
-///- `37`: dr[1]/dfriction
-///- `38`: dr[1]/delevation_deg
-///- `39`: dr[1]/dpivot_x
-///- `40`: dr[1]/dpivot_z
-///- `41`: dr[1]/dturret_x
-///- `42`: dr[1]/dturret_z
-///- `43`: dr[1]/dcarriage_z
-///- `44`: dr[1]/dsupport_a
-///- `45`: dr[1]/dsupport_d
-///- `46`: dr[1]/dcm_height
-///- `47`: dr[1]/dramp_support
-///- `48`: dr[1]/dramp_length
-///- `49`: dr[1]/dramp_rotary_inertia
-///- `50`: dr[2]/dgravity
-///- `51`: dr[2]/dchassis_mass
-///- `52`: dr[2]/dstabilizer_mass
-///- `53`: dr[2]/dturret_mass
-///- `54`: dr[2]/dcarriage_mass
-///- `55`: dr[2]/dramp_mass_per_length
-///- `56`: dr[2]/drocket_mass
-///- `57`: dr[2]/dground_stiffness
-///- `58`: dr[2]/dgirder_stiffness
-///- `59`: dr[2]/dgirder_arm
-///- `60`: dr[2]/dramp_modulus
-///- `61`: dr[2]/dramp_area_moment
-///- `62`: dr[2]/dfriction
-///- `63`: dr[2]/delevation_deg
-///- `64`: dr[2]/dpivot_x
-///- `65`: dr[2]/dpivot_z
-///- `66`: dr[2]/dturret_x
-///- `67`: dr[2]/dturret_z
-///- `68`: dr[2]/dcarriage_z
-///- `69`: dr[2]/dsupport_a
-///- `70`: dr[2]/dsupport_d
-///- `71`: dr[2]/dcm_height
-///- `72`: dr[2]/dramp_support
-///- `73`: dr[2]/dramp_length
-///- `74`: dr[2]/dramp_rotary_inertia
-///- `75`: dr[3]/dgravity
-///- `76`: dr[3]/dchassis_mass
-///- `77`: dr[3]/dstabilizer_mass
-///- `78`: dr[3]/dturret_mass
-///- `79`: dr[3]/dcarriage_mass
-///- `80`: dr[3]/dramp_mass_per_length
-///- `81`: dr[3]/drocket_mass
-///- `82`: dr[3]/dground_stiffness
-///- `83`: dr[3]/dgirder_stiffness
-///- `84`: dr[3]/dgirder_arm
-///- `85`: dr[3]/dramp_modulus
-///- `86`: dr[3]/dramp_area_moment
-///- `87`: dr[3]/dfriction
-///- `88`: dr[3]/delevation_deg
-///- `89`: dr[3]/dpivot_x
-///- `90`: dr[3]/dpivot_z
-///- `91`: dr[3]/dturret_x
-///- `92`: dr[3]/dturret_z
-///- `93`: dr[3]/dcarriage_z
-///- `94`: dr[3]/dsupport_a
-///- `95`: dr[3]/dsupport_d
-///- `96`: dr[3]/dcm_height
-///- `97`: dr[3]/dramp_support
-///- `98`: dr[3]/dramp_length
-///- `99`: dr[3]/dramp_rotary_inertia
+///- `12`: dr[0]/dramp_section_modulus
+///- `13`: dr[0]/dfriction
+///- `14`: dr[0]/delevation_deg
+///- `15`: dr[0]/dpivot_x
+///- `16`: dr[0]/dpivot_z
+///- `17`: dr[0]/dturret_x
+///- `18`: dr[0]/dturret_z
+///- `19`: dr[0]/dcarriage_z
+///- `20`: dr[0]/dsupport_a
+///- `21`: dr[0]/dsupport_d
+///- `22`: dr[0]/dcm_height
+///- `23`: dr[0]/dramp_support
+///- `24`: dr[0]/dramp_length
+///- `25`: dr[0]/dramp_rotary_inertia
+///- `26`: dr[1]/dgravity
+///- `27`: dr[1]/dchassis_mass
+///- `28`: dr[1]/dstabilizer_mass
+///- `29`: dr[1]/dturret_mass
+///- `30`: dr[1]/dcarriage_mass
+///- `31`: dr[1]/dramp_mass_per_length
+///- `32`: dr[1]/drocket_mass
+///- `33`: dr[1]/dground_stiffness
+///- `34`: dr[1]/dgirder_stiffness
+///- `35`: dr[1]/dgirder_arm
+///- `36`: dr[1]/dramp_modulus
+///- `37`: dr[1]/dramp_area_moment
+///- `38`: dr[1]/dramp_section_modulus
+///- `39`: dr[1]/dfriction
+///- `40`: dr[1]/delevation_deg
+///- `41`: dr[1]/dpivot_x
+///- `42`: dr[1]/dpivot_z
+///- `43`: dr[1]/dturret_x
+///- `44`: dr[1]/dturret_z
+///- `45`: dr[1]/dcarriage_z
+///- `46`: dr[1]/dsupport_a
+///- `47`: dr[1]/dsupport_d
+///- `48`: dr[1]/dcm_height
+///- `49`: dr[1]/dramp_support
+///- `50`: dr[1]/dramp_length
+///- `51`: dr[1]/dramp_rotary_inertia
+///- `52`: dr[2]/dgravity
+///- `53`: dr[2]/dchassis_mass
+///- `54`: dr[2]/dstabilizer_mass
+///- `55`: dr[2]/dturret_mass
+///- `56`: dr[2]/dcarriage_mass
+///- `57`: dr[2]/dramp_mass_per_length
+///- `58`: dr[2]/drocket_mass
+///- `59`: dr[2]/dground_stiffness
+///- `60`: dr[2]/dgirder_stiffness
+///- `61`: dr[2]/dgirder_arm
+///- `62`: dr[2]/dramp_modulus
+///- `63`: dr[2]/dramp_area_moment
+///- `64`: dr[2]/dramp_section_modulus
+///- `65`: dr[2]/dfriction
+///- `66`: dr[2]/delevation_deg
+///- `67`: dr[2]/dpivot_x
+///- `68`: dr[2]/dpivot_z
+///- `69`: dr[2]/dturret_x
+///- `70`: dr[2]/dturret_z
+///- `71`: dr[2]/dcarriage_z
+///- `72`: dr[2]/dsupport_a
+///- `73`: dr[2]/dsupport_d
+///- `74`: dr[2]/dcm_height
+///- `75`: dr[2]/dramp_support
+///- `76`: dr[2]/dramp_length
+///- `77`: dr[2]/dramp_rotary_inertia
+///- `78`: dr[3]/dgravity
+///- `79`: dr[3]/dchassis_mass
+///- `80`: dr[3]/dstabilizer_mass
+///- `81`: dr[3]/dturret_mass
+///- `82`: dr[3]/dcarriage_mass
+///- `83`: dr[3]/dramp_mass_per_length
+///- `84`: dr[3]/drocket_mass
+///- `85`: dr[3]/dground_stiffness
+///- `86`: dr[3]/dgirder_stiffness
+///- `87`: dr[3]/dgirder_arm
+///- `88`: dr[3]/dramp_modulus
+///- `89`: dr[3]/dramp_area_moment
+///- `90`: dr[3]/dramp_section_modulus
+///- `91`: dr[3]/dfriction
+///- `92`: dr[3]/delevation_deg
+///- `93`: dr[3]/dpivot_x
+///- `94`: dr[3]/dpivot_z
+///- `95`: dr[3]/dturret_x
+///- `96`: dr[3]/dturret_z
+///- `97`: dr[3]/dcarriage_z
+///- `98`: dr[3]/dsupport_a
+///- `99`: dr[3]/dsupport_d
+///- `100`: dr[3]/dcm_height
+///- `101`: dr[3]/dramp_support
+///- `102`: dr[3]/dramp_length
+///- `103`: dr[3]/dramp_rotary_inertia
 ///
-///Total ops: 1594 per call (701 hoisted to `Prepared::new`; 16635 in the expression trees before elimination).
+///Total ops: 1594 per call (705 hoisted to `Prepared::new`; 16635 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 100] {
+) -> [T; 104] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi2 = q[2];
@@ -10509,6 +11027,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_eef5e9bbd7,
         t_15cb51b878,
         t_66eb86146f,
@@ -10534,6 +11053,7 @@ pub fn parameter_jacobian<T: Real>(
         t_1c407270e7,
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_64bee9aa72,
         t_1c4f532a6e,
         t_3140dca069,
@@ -10554,6 +11074,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_3089017663,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -10584,6 +11105,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_5e34912f34,
         t_0aab278d22,
+        T::c(0.0),
         t_46ecdb95e2,
         t_9b23df3309,
         t_c6b7b294c0,
@@ -10949,294 +11471,306 @@ pub fn output_jacobian<T: Real>(
 ///- `9`: d(ground_compression_a)/dgirder_arm
 ///- `10`: d(ground_compression_a)/dramp_modulus
 ///- `11`: d(ground_compression_a)/dramp_area_moment
-///- `12`: d(ground_compression_a)/dfriction
-///- `13`: d(ground_compression_a)/delevation_deg
-///- `14`: d(ground_compression_a)/dpivot_x
-///- `15`: d(ground_compression_a)/dpivot_z
-///- `16`: d(ground_compression_a)/dturret_x
-///- `17`: d(ground_compression_a)/dturret_z
-///- `18`: d(ground_compression_a)/dcarriage_z
-///- `19`: d(ground_compression_a)/dsupport_a
-///- `20`: d(ground_compression_a)/dsupport_d
-///- `21`: d(ground_compression_a)/dcm_height
-///- `22`: d(ground_compression_a)/dramp_support
-///- `23`: d(ground_compression_a)/dramp_length
-///- `24`: d(ground_compression_a)/dramp_rotary_inertia
-///- `25`: d(ground_compression_d)/dgravity
-///- `26`: d(ground_compression_d)/dchassis_mass
-///- `27`: d(ground_compression_d)/dstabilizer_mass
-///- `28`: d(ground_compression_d)/dturret_mass
-///- `29`: d(ground_compression_d)/dcarriage_mass
-///- `30`: d(ground_compression_d)/dramp_mass_per_length
-///- `31`: d(ground_compression_d)/drocket_mass
-///- `32`: d(ground_compression_d)/dground_stiffness
-///- `33`: d(ground_compression_d)/dgirder_stiffness
-///- `34`: d(ground_compression_d)/dgirder_arm
-///- `35`: d(ground_compression_d)/dramp_modulus
-///- `36`: d(ground_compression_d)/dramp_area_moment
-///- `37`: d(ground_compression_d)/dfriction
-///- `38`: d(ground_compression_d)/delevation_deg
-///- `39`: d(ground_compression_d)/dpivot_x
-///- `40`: d(ground_compression_d)/dpivot_z
-///- `41`: d(ground_compression_d)/dturret_x
-///- `42`: d(ground_compression_d)/dturret_z
-///- `43`: d(ground_compression_d)/dcarriage_z
-///- `44`: d(ground_compression_d)/dsupport_a
-///- `45`: d(ground_compression_d)/dsupport_d
-///- `46`: d(ground_compression_d)/dcm_height
-///- `47`: d(ground_compression_d)/dramp_support
-///- `48`: d(ground_compression_d)/dramp_length
-///- `49`: d(ground_compression_d)/dramp_rotary_inertia
-///- `50`: d(tip_deflection)/dgravity
-///- `51`: d(tip_deflection)/dchassis_mass
-///- `52`: d(tip_deflection)/dstabilizer_mass
-///- `53`: d(tip_deflection)/dturret_mass
-///- `54`: d(tip_deflection)/dcarriage_mass
-///- `55`: d(tip_deflection)/dramp_mass_per_length
-///- `56`: d(tip_deflection)/drocket_mass
-///- `57`: d(tip_deflection)/dground_stiffness
-///- `58`: d(tip_deflection)/dgirder_stiffness
-///- `59`: d(tip_deflection)/dgirder_arm
-///- `60`: d(tip_deflection)/dramp_modulus
-///- `61`: d(tip_deflection)/dramp_area_moment
-///- `62`: d(tip_deflection)/dfriction
-///- `63`: d(tip_deflection)/delevation_deg
-///- `64`: d(tip_deflection)/dpivot_x
-///- `65`: d(tip_deflection)/dpivot_z
-///- `66`: d(tip_deflection)/dturret_x
-///- `67`: d(tip_deflection)/dturret_z
-///- `68`: d(tip_deflection)/dcarriage_z
-///- `69`: d(tip_deflection)/dsupport_a
-///- `70`: d(tip_deflection)/dsupport_d
-///- `71`: d(tip_deflection)/dcm_height
-///- `72`: d(tip_deflection)/dramp_support
-///- `73`: d(tip_deflection)/dramp_length
-///- `74`: d(tip_deflection)/dramp_rotary_inertia
-///- `75`: d(tip_direction)/dgravity
-///- `76`: d(tip_direction)/dchassis_mass
-///- `77`: d(tip_direction)/dstabilizer_mass
-///- `78`: d(tip_direction)/dturret_mass
-///- `79`: d(tip_direction)/dcarriage_mass
-///- `80`: d(tip_direction)/dramp_mass_per_length
-///- `81`: d(tip_direction)/drocket_mass
-///- `82`: d(tip_direction)/dground_stiffness
-///- `83`: d(tip_direction)/dgirder_stiffness
-///- `84`: d(tip_direction)/dgirder_arm
-///- `85`: d(tip_direction)/dramp_modulus
-///- `86`: d(tip_direction)/dramp_area_moment
-///- `87`: d(tip_direction)/dfriction
-///- `88`: d(tip_direction)/delevation_deg
-///- `89`: d(tip_direction)/dpivot_x
-///- `90`: d(tip_direction)/dpivot_z
-///- `91`: d(tip_direction)/dturret_x
-///- `92`: d(tip_direction)/dturret_z
-///- `93`: d(tip_direction)/dcarriage_z
-///- `94`: d(tip_direction)/dsupport_a
-///- `95`: d(tip_direction)/dsupport_d
-///- `96`: d(tip_direction)/dcm_height
-///- `97`: d(tip_direction)/dramp_support
-///- `98`: d(tip_direction)/dramp_length
-///- `99`: d(tip_direction)/dramp_rotary_inertia
-///- `100`: d(rocket_x)/dgravity
-///- `101`: d(rocket_x)/dchassis_mass
-///- `102`: d(rocket_x)/dstabilizer_mass
-///- `103`: d(rocket_x)/dturret_mass
-///- `104`: d(rocket_x)/dcarriage_mass
-///- `105`: d(rocket_x)/dramp_mass_per_length
-///- `106`: d(rocket_x)/drocket_mass
-///- `107`: d(rocket_x)/dground_stiffness
-///- `108`: d(rocket_x)/dgirder_stiffness
-///- `109`: d(rocket_x)/dgirder_arm
-///- `110`: d(rocket_x)/dramp_modulus
-///- `111`: d(rocket_x)/dramp_area_moment
-///- `112`: d(rocket_x)/dfriction
-///- `113`: d(rocket_x)/delevation_deg
-///- `114`: d(rocket_x)/dpivot_x
-///- `115`: d(rocket_x)/dpivot_z
-///- `116`: d(rocket_x)/dturret_x
-///- `117`: d(rocket_x)/dturret_z
-///- `118`: d(rocket_x)/dcarriage_z
-///- `119`: d(rocket_x)/dsupport_a
-///- `120`: d(rocket_x)/dsupport_d
-///- `121`: d(rocket_x)/dcm_height
-///- `122`: d(rocket_x)/dramp_support
-///- `123`: d(rocket_x)/dramp_length
-///- `124`: d(rocket_x)/dramp_rotary_inertia
-///- `125`: d(rocket_z)/dgravity
-///- `126`: d(rocket_z)/dchassis_mass
-///- `127`: d(rocket_z)/dstabilizer_mass
-///- `128`: d(rocket_z)/dturret_mass
-///- `129`: d(rocket_z)/dcarriage_mass
-///- `130`: d(rocket_z)/dramp_mass_per_length
-///- `131`: d(rocket_z)/drocket_mass
-///- `132`: d(rocket_z)/dground_stiffness
-///- `133`: d(rocket_z)/dgirder_stiffness
-///- `134`: d(rocket_z)/dgirder_arm
-///- `135`: d(rocket_z)/dramp_modulus
-///- `136`: d(rocket_z)/dramp_area_moment
-///- `137`: d(rocket_z)/dfriction
-///- `138`: d(rocket_z)/delevation_deg
-///- `139`: d(rocket_z)/dpivot_x
-///- `140`: d(rocket_z)/dpivot_z
-///- `141`: d(rocket_z)/dturret_x
-///- `142`: d(rocket_z)/dturret_z
-///- `143`: d(rocket_z)/dcarriage_z
-///- `144`: d(rocket_z)/dsupport_a
-///- `145`: d(rocket_z)/dsupport_d
-///- `146`: d(rocket_z)/dcm_height
-///- `147`: d(rocket_z)/dramp_support
-///- `148`: d(rocket_z)/dramp_length
-///- `149`: d(rocket_z)/dramp_rotary_inertia
-///- `150`: d(d/dt ground_compression_a)/dgravity
-///- `151`: d(d/dt ground_compression_a)/dchassis_mass
-///- `152`: d(d/dt ground_compression_a)/dstabilizer_mass
-///- `153`: d(d/dt ground_compression_a)/dturret_mass
-///- `154`: d(d/dt ground_compression_a)/dcarriage_mass
-///- `155`: d(d/dt ground_compression_a)/dramp_mass_per_length
-///- `156`: d(d/dt ground_compression_a)/drocket_mass
-///- `157`: d(d/dt ground_compression_a)/dground_stiffness
-///- `158`: d(d/dt ground_compression_a)/dgirder_stiffness
-///- `159`: d(d/dt ground_compression_a)/dgirder_arm
-///- `160`: d(d/dt ground_compression_a)/dramp_modulus
-///- `161`: d(d/dt ground_compression_a)/dramp_area_moment
-///- `162`: d(d/dt ground_compression_a)/dfriction
-///- `163`: d(d/dt ground_compression_a)/delevation_deg
-///- `164`: d(d/dt ground_compression_a)/dpivot_x
-///- `165`: d(d/dt ground_compression_a)/dpivot_z
-///- `166`: d(d/dt ground_compression_a)/dturret_x
-///- `167`: d(d/dt ground_compression_a)/dturret_z
-///- `168`: d(d/dt ground_compression_a)/dcarriage_z
-///- `169`: d(d/dt ground_compression_a)/dsupport_a
-///- `170`: d(d/dt ground_compression_a)/dsupport_d
-///- `171`: d(d/dt ground_compression_a)/dcm_height
-///- `172`: d(d/dt ground_compression_a)/dramp_support
-///- `173`: d(d/dt ground_compression_a)/dramp_length
-///- `174`: d(d/dt ground_compression_a)/dramp_rotary_inertia
-///- `175`: d(d/dt ground_compression_d)/dgravity
-///- `176`: d(d/dt ground_compression_d)/dchassis_mass
-///- `177`: d(d/dt ground_compression_d)/dstabilizer_mass
-///- `178`: d(d/dt ground_compression_d)/dturret_mass
-///- `179`: d(d/dt ground_compression_d)/dcarriage_mass
-///- `180`: d(d/dt ground_compression_d)/dramp_mass_per_length
-///- `181`: d(d/dt ground_compression_d)/drocket_mass
-///- `182`: d(d/dt ground_compression_d)/dground_stiffness
-///- `183`: d(d/dt ground_compression_d)/dgirder_stiffness
-///- `184`: d(d/dt ground_compression_d)/dgirder_arm
-///- `185`: d(d/dt ground_compression_d)/dramp_modulus
-///- `186`: d(d/dt ground_compression_d)/dramp_area_moment
-///- `187`: d(d/dt ground_compression_d)/dfriction
-///- `188`: d(d/dt ground_compression_d)/delevation_deg
-///- `189`: d(d/dt ground_compression_d)/dpivot_x
-///- `190`: d(d/dt ground_compression_d)/dpivot_z
-///- `191`: d(d/dt ground_compression_d)/dturret_x
-///- `192`: d(d/dt ground_compression_d)/dturret_z
-///- `193`: d(d/dt ground_compression_d)/dcarriage_z
-///- `194`: d(d/dt ground_compression_d)/dsupport_a
-///- `195`: d(d/dt ground_compression_d)/dsupport_d
-///- `196`: d(d/dt ground_compression_d)/dcm_height
-///- `197`: d(d/dt ground_compression_d)/dramp_support
-///- `198`: d(d/dt ground_compression_d)/dramp_length
-///- `199`: d(d/dt ground_compression_d)/dramp_rotary_inertia
-///- `200`: d(d/dt tip_deflection)/dgravity
-///- `201`: d(d/dt tip_deflection)/dchassis_mass
-///- `202`: d(d/dt tip_deflection)/dstabilizer_mass
-///- `203`: d(d/dt tip_deflection)/dturret_mass
-///- `204`: d(d/dt tip_deflection)/dcarriage_mass
-///- `205`: d(d/dt tip_deflection)/dramp_mass_per_length
-///- `206`: d(d/dt tip_deflection)/drocket_mass
-///- `207`: d(d/dt tip_deflection)/dground_stiffness
-///- `208`: d(d/dt tip_deflection)/dgirder_stiffness
-///- `209`: d(d/dt tip_deflection)/dgirder_arm
-///- `210`: d(d/dt tip_deflection)/dramp_modulus
-///- `211`: d(d/dt tip_deflection)/dramp_area_moment
-///- `212`: d(d/dt tip_deflection)/dfriction
-///- `213`: d(d/dt tip_deflection)/delevation_deg
-///- `214`: d(d/dt tip_deflection)/dpivot_x
-///- `215`: d(d/dt tip_deflection)/dpivot_z
-///- `216`: d(d/dt tip_deflection)/dturret_x
-///- `217`: d(d/dt tip_deflection)/dturret_z
-///- `218`: d(d/dt tip_deflection)/dcarriage_z
-///- `219`: d(d/dt tip_deflection)/dsupport_a
-///- `220`: d(d/dt tip_deflection)/dsupport_d
-///- `221`: d(d/dt tip_deflection)/dcm_height
-///- `222`: d(d/dt tip_deflection)/dramp_support
-///- `223`: d(d/dt tip_deflection)/dramp_length
-///- `224`: d(d/dt tip_deflection)/dramp_rotary_inertia
-///- `225`: d(d/dt tip_direction)/dgravity
-///- `226`: d(d/dt tip_direction)/dchassis_mass
-///- `227`: d(d/dt tip_direction)/dstabilizer_mass
-///- `228`: d(d/dt tip_direction)/dturret_mass
-///- `229`: d(d/dt tip_direction)/dcarriage_mass
-///- `230`: d(d/dt tip_direction)/dramp_mass_per_length
-///- `231`: d(d/dt tip_direction)/drocket_mass
-///- `232`: d(d/dt tip_direction)/dground_stiffness
-///- `233`: d(d/dt tip_direction)/dgirder_stiffness
-///- `234`: d(d/dt tip_direction)/dgirder_arm
-///- `235`: d(d/dt tip_direction)/dramp_modulus
-///- `236`: d(d/dt tip_direction)/dramp_area_moment
-///- `237`: d(d/dt tip_direction)/dfriction
-///- `238`: d(d/dt tip_direction)/delevation_deg
-///- `239`: d(d/dt tip_direction)/dpivot_x
-///- `240`: d(d/dt tip_direction)/dpivot_z
-///- `241`: d(d/dt tip_direction)/dturret_x
-///- `242`: d(d/dt tip_direction)/dturret_z
-///- `243`: d(d/dt tip_direction)/dcarriage_z
-///- `244`: d(d/dt tip_direction)/dsupport_a
-///- `245`: d(d/dt tip_direction)/dsupport_d
-///- `246`: d(d/dt tip_direction)/dcm_height
-///- `247`: d(d/dt tip_direction)/dramp_support
-///- `248`: d(d/dt tip_direction)/dramp_length
-///- `249`: d(d/dt tip_direction)/dramp_rotary_inertia
-///- `250`: d(d/dt rocket_x)/dgravity
-///- `251`: d(d/dt rocket_x)/dchassis_mass
-///- `252`: d(d/dt rocket_x)/dstabilizer_mass
-///- `253`: d(d/dt rocket_x)/dturret_mass
-///- `254`: d(d/dt rocket_x)/dcarriage_mass
-///- `255`: d(d/dt rocket_x)/dramp_mass_per_length
-///- `256`: d(d/dt rocket_x)/drocket_mass
-///- `257`: d(d/dt rocket_x)/dground_stiffness
-///- `258`: d(d/dt rocket_x)/dgirder_stiffness
-///- `259`: d(d/dt rocket_x)/dgirder_arm
-///- `260`: d(d/dt rocket_x)/dramp_modulus
-///- `261`: d(d/dt rocket_x)/dramp_area_moment
-///- `262`: d(d/dt rocket_x)/dfriction
-///- `263`: d(d/dt rocket_x)/delevation_deg
-///- `264`: d(d/dt rocket_x)/dpivot_x
-///- `265`: d(d/dt rocket_x)/dpivot_z
-///- `266`: d(d/dt rocket_x)/dturret_x
-///- `267`: d(d/dt rocket_x)/dturret_z
-///- `268`: d(d/dt rocket_x)/dcarriage_z
-///- `269`: d(d/dt rocket_x)/dsupport_a
-///- `270`: d(d/dt rocket_x)/dsupport_d
-///- `271`: d(d/dt rocket_x)/dcm_height
-///- `272`: d(d/dt rocket_x)/dramp_support
-///- `273`: d(d/dt rocket_x)/dramp_length
-///- `274`: d(d/dt rocket_x)/dramp_rotary_inertia
-///- `275`: d(d/dt rocket_z)/dgravity
-///- `276`: d(d/dt rocket_z)/dchassis_mass
-///- `277`: d(d/dt rocket_z)/dstabilizer_mass
-///- `278`: d(d/dt rocket_z)/dturret_mass
-///- `279`: d(d/dt rocket_z)/dcarriage_mass
-///- `280`: d(d/dt rocket_z)/dramp_mass_per_length
-///- `281`: d(d/dt rocket_z)/drocket_mass
-///- `282`: d(d/dt rocket_z)/dground_stiffness
-///- `283`: d(d/dt rocket_z)/dgirder_stiffness
-///- `284`: d(d/dt rocket_z)/dgirder_arm
-///- `285`: d(d/dt rocket_z)/dramp_modulus
-///- `286`: d(d/dt rocket_z)/dramp_area_moment
-///- `287`: d(d/dt rocket_z)/dfriction
-///- `288`: d(d/dt rocket_z)/delevation_deg
-///- `289`: d(d/dt rocket_z)/dpivot_x
-///- `290`: d(d/dt rocket_z)/dpivot_z
-///- `291`: d(d/dt rocket_z)/dturret_x
-///- `292`: d(d/dt rocket_z)/dturret_z
-///- `293`: d(d/dt rocket_z)/dcarriage_z
-///- `294`: d(d/dt rocket_z)/dsupport_a
-///- `295`: d(d/dt rocket_z)/dsupport_d
-///- `296`: d(d/dt rocket_z)/dcm_height
-///- `297`: d(d/dt rocket_z)/dramp_support
-///- `298`: d(d/dt rocket_z)/dramp_length
-///- `299`: d(d/dt rocket_z)/dramp_rotary_inertia
+///- `12`: d(ground_compression_a)/dramp_section_modulus
+///- `13`: d(ground_compression_a)/dfriction
+///- `14`: d(ground_compression_a)/delevation_deg
+///- `15`: d(ground_compression_a)/dpivot_x
+///- `16`: d(ground_compression_a)/dpivot_z
+///- `17`: d(ground_compression_a)/dturret_x
+///- `18`: d(ground_compression_a)/dturret_z
+///- `19`: d(ground_compression_a)/dcarriage_z
+///- `20`: d(ground_compression_a)/dsupport_a
+///- `21`: d(ground_compression_a)/dsupport_d
+///- `22`: d(ground_compression_a)/dcm_height
+///- `23`: d(ground_compression_a)/dramp_support
+///- `24`: d(ground_compression_a)/dramp_length
+///- `25`: d(ground_compression_a)/dramp_rotary_inertia
+///- `26`: d(ground_compression_d)/dgravity
+///- `27`: d(ground_compression_d)/dchassis_mass
+///- `28`: d(ground_compression_d)/dstabilizer_mass
+///- `29`: d(ground_compression_d)/dturret_mass
+///- `30`: d(ground_compression_d)/dcarriage_mass
+///- `31`: d(ground_compression_d)/dramp_mass_per_length
+///- `32`: d(ground_compression_d)/drocket_mass
+///- `33`: d(ground_compression_d)/dground_stiffness
+///- `34`: d(ground_compression_d)/dgirder_stiffness
+///- `35`: d(ground_compression_d)/dgirder_arm
+///- `36`: d(ground_compression_d)/dramp_modulus
+///- `37`: d(ground_compression_d)/dramp_area_moment
+///- `38`: d(ground_compression_d)/dramp_section_modulus
+///- `39`: d(ground_compression_d)/dfriction
+///- `40`: d(ground_compression_d)/delevation_deg
+///- `41`: d(ground_compression_d)/dpivot_x
+///- `42`: d(ground_compression_d)/dpivot_z
+///- `43`: d(ground_compression_d)/dturret_x
+///- `44`: d(ground_compression_d)/dturret_z
+///- `45`: d(ground_compression_d)/dcarriage_z
+///- `46`: d(ground_compression_d)/dsupport_a
+///- `47`: d(ground_compression_d)/dsupport_d
+///- `48`: d(ground_compression_d)/dcm_height
+///- `49`: d(ground_compression_d)/dramp_support
+///- `50`: d(ground_compression_d)/dramp_length
+///- `51`: d(ground_compression_d)/dramp_rotary_inertia
+///- `52`: d(tip_deflection)/dgravity
+///- `53`: d(tip_deflection)/dchassis_mass
+///- `54`: d(tip_deflection)/dstabilizer_mass
+///- `55`: d(tip_deflection)/dturret_mass
+///- `56`: d(tip_deflection)/dcarriage_mass
+///- `57`: d(tip_deflection)/dramp_mass_per_length
+///- `58`: d(tip_deflection)/drocket_mass
+///- `59`: d(tip_deflection)/dground_stiffness
+///- `60`: d(tip_deflection)/dgirder_stiffness
+///- `61`: d(tip_deflection)/dgirder_arm
+///- `62`: d(tip_deflection)/dramp_modulus
+///- `63`: d(tip_deflection)/dramp_area_moment
+///- `64`: d(tip_deflection)/dramp_section_modulus
+///- `65`: d(tip_deflection)/dfriction
+///- `66`: d(tip_deflection)/delevation_deg
+///- `67`: d(tip_deflection)/dpivot_x
+///- `68`: d(tip_deflection)/dpivot_z
+///- `69`: d(tip_deflection)/dturret_x
+///- `70`: d(tip_deflection)/dturret_z
+///- `71`: d(tip_deflection)/dcarriage_z
+///- `72`: d(tip_deflection)/dsupport_a
+///- `73`: d(tip_deflection)/dsupport_d
+///- `74`: d(tip_deflection)/dcm_height
+///- `75`: d(tip_deflection)/dramp_support
+///- `76`: d(tip_deflection)/dramp_length
+///- `77`: d(tip_deflection)/dramp_rotary_inertia
+///- `78`: d(tip_direction)/dgravity
+///- `79`: d(tip_direction)/dchassis_mass
+///- `80`: d(tip_direction)/dstabilizer_mass
+///- `81`: d(tip_direction)/dturret_mass
+///- `82`: d(tip_direction)/dcarriage_mass
+///- `83`: d(tip_direction)/dramp_mass_per_length
+///- `84`: d(tip_direction)/drocket_mass
+///- `85`: d(tip_direction)/dground_stiffness
+///- `86`: d(tip_direction)/dgirder_stiffness
+///- `87`: d(tip_direction)/dgirder_arm
+///- `88`: d(tip_direction)/dramp_modulus
+///- `89`: d(tip_direction)/dramp_area_moment
+///- `90`: d(tip_direction)/dramp_section_modulus
+///- `91`: d(tip_direction)/dfriction
+///- `92`: d(tip_direction)/delevation_deg
+///- `93`: d(tip_direction)/dpivot_x
+///- `94`: d(tip_direction)/dpivot_z
+///- `95`: d(tip_direction)/dturret_x
+///- `96`: d(tip_direction)/dturret_z
+///- `97`: d(tip_direction)/dcarriage_z
+///- `98`: d(tip_direction)/dsupport_a
+///- `99`: d(tip_direction)/dsupport_d
+///- `100`: d(tip_direction)/dcm_height
+///- `101`: d(tip_direction)/dramp_support
+///- `102`: d(tip_direction)/dramp_length
+///- `103`: d(tip_direction)/dramp_rotary_inertia
+///- `104`: d(rocket_x)/dgravity
+///- `105`: d(rocket_x)/dchassis_mass
+///- `106`: d(rocket_x)/dstabilizer_mass
+///- `107`: d(rocket_x)/dturret_mass
+///- `108`: d(rocket_x)/dcarriage_mass
+///- `109`: d(rocket_x)/dramp_mass_per_length
+///- `110`: d(rocket_x)/drocket_mass
+///- `111`: d(rocket_x)/dground_stiffness
+///- `112`: d(rocket_x)/dgirder_stiffness
+///- `113`: d(rocket_x)/dgirder_arm
+///- `114`: d(rocket_x)/dramp_modulus
+///- `115`: d(rocket_x)/dramp_area_moment
+///- `116`: d(rocket_x)/dramp_section_modulus
+///- `117`: d(rocket_x)/dfriction
+///- `118`: d(rocket_x)/delevation_deg
+///- `119`: d(rocket_x)/dpivot_x
+///- `120`: d(rocket_x)/dpivot_z
+///- `121`: d(rocket_x)/dturret_x
+///- `122`: d(rocket_x)/dturret_z
+///- `123`: d(rocket_x)/dcarriage_z
+///- `124`: d(rocket_x)/dsupport_a
+///- `125`: d(rocket_x)/dsupport_d
+///- `126`: d(rocket_x)/dcm_height
+///- `127`: d(rocket_x)/dramp_support
+///- `128`: d(rocket_x)/dramp_length
+///- `129`: d(rocket_x)/dramp_rotary_inertia
+///- `130`: d(rocket_z)/dgravity
+///- `131`: d(rocket_z)/dchassis_mass
+///- `132`: d(rocket_z)/dstabilizer_mass
+///- `133`: d(rocket_z)/dturret_mass
+///- `134`: d(rocket_z)/dcarriage_mass
+///- `135`: d(rocket_z)/dramp_mass_per_length
+///- `136`: d(rocket_z)/drocket_mass
+///- `137`: d(rocket_z)/dground_stiffness
+///- `138`: d(rocket_z)/dgirder_stiffness
+///- `139`: d(rocket_z)/dgirder_arm
+///- `140`: d(rocket_z)/dramp_modulus
+///- `141`: d(rocket_z)/dramp_area_moment
+///- `142`: d(rocket_z)/dramp_section_modulus
+///- `143`: d(rocket_z)/dfriction
+///- `144`: d(rocket_z)/delevation_deg
+///- `145`: d(rocket_z)/dpivot_x
+///- `146`: d(rocket_z)/dpivot_z
+///- `147`: d(rocket_z)/dturret_x
+///- `148`: d(rocket_z)/dturret_z
+///- `149`: d(rocket_z)/dcarriage_z
+///- `150`: d(rocket_z)/dsupport_a
+///- `151`: d(rocket_z)/dsupport_d
+///- `152`: d(rocket_z)/dcm_height
+///- `153`: d(rocket_z)/dramp_support
+///- `154`: d(rocket_z)/dramp_length
+///- `155`: d(rocket_z)/dramp_rotary_inertia
+///- `156`: d(d/dt ground_compression_a)/dgravity
+///- `157`: d(d/dt ground_compression_a)/dchassis_mass
+///- `158`: d(d/dt ground_compression_a)/dstabilizer_mass
+///- `159`: d(d/dt ground_compression_a)/dturret_mass
+///- `160`: d(d/dt ground_compression_a)/dcarriage_mass
+///- `161`: d(d/dt ground_compression_a)/dramp_mass_per_length
+///- `162`: d(d/dt ground_compression_a)/drocket_mass
+///- `163`: d(d/dt ground_compression_a)/dground_stiffness
+///- `164`: d(d/dt ground_compression_a)/dgirder_stiffness
+///- `165`: d(d/dt ground_compression_a)/dgirder_arm
+///- `166`: d(d/dt ground_compression_a)/dramp_modulus
+///- `167`: d(d/dt ground_compression_a)/dramp_area_moment
+///- `168`: d(d/dt ground_compression_a)/dramp_section_modulus
+///- `169`: d(d/dt ground_compression_a)/dfriction
+///- `170`: d(d/dt ground_compression_a)/delevation_deg
+///- `171`: d(d/dt ground_compression_a)/dpivot_x
+///- `172`: d(d/dt ground_compression_a)/dpivot_z
+///- `173`: d(d/dt ground_compression_a)/dturret_x
+///- `174`: d(d/dt ground_compression_a)/dturret_z
+///- `175`: d(d/dt ground_compression_a)/dcarriage_z
+///- `176`: d(d/dt ground_compression_a)/dsupport_a
+///- `177`: d(d/dt ground_compression_a)/dsupport_d
+///- `178`: d(d/dt ground_compression_a)/dcm_height
+///- `179`: d(d/dt ground_compression_a)/dramp_support
+///- `180`: d(d/dt ground_compression_a)/dramp_length
+///- `181`: d(d/dt ground_compression_a)/dramp_rotary_inertia
+///- `182`: d(d/dt ground_compression_d)/dgravity
+///- `183`: d(d/dt ground_compression_d)/dchassis_mass
+///- `184`: d(d/dt ground_compression_d)/dstabilizer_mass
+///- `185`: d(d/dt ground_compression_d)/dturret_mass
+///- `186`: d(d/dt ground_compression_d)/dcarriage_mass
+///- `187`: d(d/dt ground_compression_d)/dramp_mass_per_length
+///- `188`: d(d/dt ground_compression_d)/drocket_mass
+///- `189`: d(d/dt ground_compression_d)/dground_stiffness
+///- `190`: d(d/dt ground_compression_d)/dgirder_stiffness
+///- `191`: d(d/dt ground_compression_d)/dgirder_arm
+///- `192`: d(d/dt ground_compression_d)/dramp_modulus
+///- `193`: d(d/dt ground_compression_d)/dramp_area_moment
+///- `194`: d(d/dt ground_compression_d)/dramp_section_modulus
+///- `195`: d(d/dt ground_compression_d)/dfriction
+///- `196`: d(d/dt ground_compression_d)/delevation_deg
+///- `197`: d(d/dt ground_compression_d)/dpivot_x
+///- `198`: d(d/dt ground_compression_d)/dpivot_z
+///- `199`: d(d/dt ground_compression_d)/dturret_x
+///- `200`: d(d/dt ground_compression_d)/dturret_z
+///- `201`: d(d/dt ground_compression_d)/dcarriage_z
+///- `202`: d(d/dt ground_compression_d)/dsupport_a
+///- `203`: d(d/dt ground_compression_d)/dsupport_d
+///- `204`: d(d/dt ground_compression_d)/dcm_height
+///- `205`: d(d/dt ground_compression_d)/dramp_support
+///- `206`: d(d/dt ground_compression_d)/dramp_length
+///- `207`: d(d/dt ground_compression_d)/dramp_rotary_inertia
+///- `208`: d(d/dt tip_deflection)/dgravity
+///- `209`: d(d/dt tip_deflection)/dchassis_mass
+///- `210`: d(d/dt tip_deflection)/dstabilizer_mass
+///- `211`: d(d/dt tip_deflection)/dturret_mass
+///- `212`: d(d/dt tip_deflection)/dcarriage_mass
+///- `213`: d(d/dt tip_deflection)/dramp_mass_per_length
+///- `214`: d(d/dt tip_deflection)/drocket_mass
+///- `215`: d(d/dt tip_deflection)/dground_stiffness
+///- `216`: d(d/dt tip_deflection)/dgirder_stiffness
+///- `217`: d(d/dt tip_deflection)/dgirder_arm
+///- `218`: d(d/dt tip_deflection)/dramp_modulus
+///- `219`: d(d/dt tip_deflection)/dramp_area_moment
+///- `220`: d(d/dt tip_deflection)/dramp_section_modulus
+///- `221`: d(d/dt tip_deflection)/dfriction
+///- `222`: d(d/dt tip_deflection)/delevation_deg
+///- `223`: d(d/dt tip_deflection)/dpivot_x
+///- `224`: d(d/dt tip_deflection)/dpivot_z
+///- `225`: d(d/dt tip_deflection)/dturret_x
+///- `226`: d(d/dt tip_deflection)/dturret_z
+///- `227`: d(d/dt tip_deflection)/dcarriage_z
+///- `228`: d(d/dt tip_deflection)/dsupport_a
+///- `229`: d(d/dt tip_deflection)/dsupport_d
+///- `230`: d(d/dt tip_deflection)/dcm_height
+///- `231`: d(d/dt tip_deflection)/dramp_support
+///- `232`: d(d/dt tip_deflection)/dramp_length
+///- `233`: d(d/dt tip_deflection)/dramp_rotary_inertia
+///- `234`: d(d/dt tip_direction)/dgravity
+///- `235`: d(d/dt tip_direction)/dchassis_mass
+///- `236`: d(d/dt tip_direction)/dstabilizer_mass
+///- `237`: d(d/dt tip_direction)/dturret_mass
+///- `238`: d(d/dt tip_direction)/dcarriage_mass
+///- `239`: d(d/dt tip_direction)/dramp_mass_per_length
+///- `240`: d(d/dt tip_direction)/drocket_mass
+///- `241`: d(d/dt tip_direction)/dground_stiffness
+///- `242`: d(d/dt tip_direction)/dgirder_stiffness
+///- `243`: d(d/dt tip_direction)/dgirder_arm
+///- `244`: d(d/dt tip_direction)/dramp_modulus
+///- `245`: d(d/dt tip_direction)/dramp_area_moment
+///- `246`: d(d/dt tip_direction)/dramp_section_modulus
+///- `247`: d(d/dt tip_direction)/dfriction
+///- `248`: d(d/dt tip_direction)/delevation_deg
+///- `249`: d(d/dt tip_direction)/dpivot_x
+///- `250`: d(d/dt tip_direction)/dpivot_z
+///- `251`: d(d/dt tip_direction)/dturret_x
+///- `252`: d(d/dt tip_direction)/dturret_z
+///- `253`: d(d/dt tip_direction)/dcarriage_z
+///- `254`: d(d/dt tip_direction)/dsupport_a
+///- `255`: d(d/dt tip_direction)/dsupport_d
+///- `256`: d(d/dt tip_direction)/dcm_height
+///- `257`: d(d/dt tip_direction)/dramp_support
+///- `258`: d(d/dt tip_direction)/dramp_length
+///- `259`: d(d/dt tip_direction)/dramp_rotary_inertia
+///- `260`: d(d/dt rocket_x)/dgravity
+///- `261`: d(d/dt rocket_x)/dchassis_mass
+///- `262`: d(d/dt rocket_x)/dstabilizer_mass
+///- `263`: d(d/dt rocket_x)/dturret_mass
+///- `264`: d(d/dt rocket_x)/dcarriage_mass
+///- `265`: d(d/dt rocket_x)/dramp_mass_per_length
+///- `266`: d(d/dt rocket_x)/drocket_mass
+///- `267`: d(d/dt rocket_x)/dground_stiffness
+///- `268`: d(d/dt rocket_x)/dgirder_stiffness
+///- `269`: d(d/dt rocket_x)/dgirder_arm
+///- `270`: d(d/dt rocket_x)/dramp_modulus
+///- `271`: d(d/dt rocket_x)/dramp_area_moment
+///- `272`: d(d/dt rocket_x)/dramp_section_modulus
+///- `273`: d(d/dt rocket_x)/dfriction
+///- `274`: d(d/dt rocket_x)/delevation_deg
+///- `275`: d(d/dt rocket_x)/dpivot_x
+///- `276`: d(d/dt rocket_x)/dpivot_z
+///- `277`: d(d/dt rocket_x)/dturret_x
+///- `278`: d(d/dt rocket_x)/dturret_z
+///- `279`: d(d/dt rocket_x)/dcarriage_z
+///- `280`: d(d/dt rocket_x)/dsupport_a
+///- `281`: d(d/dt rocket_x)/dsupport_d
+///- `282`: d(d/dt rocket_x)/dcm_height
+///- `283`: d(d/dt rocket_x)/dramp_support
+///- `284`: d(d/dt rocket_x)/dramp_length
+///- `285`: d(d/dt rocket_x)/dramp_rotary_inertia
+///- `286`: d(d/dt rocket_z)/dgravity
+///- `287`: d(d/dt rocket_z)/dchassis_mass
+///- `288`: d(d/dt rocket_z)/dstabilizer_mass
+///- `289`: d(d/dt rocket_z)/dturret_mass
+///- `290`: d(d/dt rocket_z)/dcarriage_mass
+///- `291`: d(d/dt rocket_z)/dramp_mass_per_length
+///- `292`: d(d/dt rocket_z)/drocket_mass
+///- `293`: d(d/dt rocket_z)/dground_stiffness
+///- `294`: d(d/dt rocket_z)/dgirder_stiffness
+///- `295`: d(d/dt rocket_z)/dgirder_arm
+///- `296`: d(d/dt rocket_z)/dramp_modulus
+///- `297`: d(d/dt rocket_z)/dramp_area_moment
+///- `298`: d(d/dt rocket_z)/dramp_section_modulus
+///- `299`: d(d/dt rocket_z)/dfriction
+///- `300`: d(d/dt rocket_z)/delevation_deg
+///- `301`: d(d/dt rocket_z)/dpivot_x
+///- `302`: d(d/dt rocket_z)/dpivot_z
+///- `303`: d(d/dt rocket_z)/dturret_x
+///- `304`: d(d/dt rocket_z)/dturret_z
+///- `305`: d(d/dt rocket_z)/dcarriage_z
+///- `306`: d(d/dt rocket_z)/dsupport_a
+///- `307`: d(d/dt rocket_z)/dsupport_d
+///- `308`: d(d/dt rocket_z)/dcm_height
+///- `309`: d(d/dt rocket_z)/dramp_support
+///- `310`: d(d/dt rocket_z)/dramp_length
+///- `311`: d(d/dt rocket_z)/dramp_rotary_inertia
 ///
 ///Total ops: 143 per call (52 hoisted to `Prepared::new`; 1236 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
@@ -11244,7 +11778,7 @@ pub fn output_parameter_jacobian<T: Real>(
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 300] {
+) -> [T; 312] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -11403,6 +11937,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         (-xi1),
         T::c(0.0),
         T::c(0.0),
@@ -11429,7 +11964,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         xi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -11497,6 +12035,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_a6c675d3db,
         T::c(1.0),
         (-xi1),
@@ -11522,6 +12061,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_f87fb3c377,
         xi1,
         T::c(1.0),
@@ -11533,6 +12073,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(1.0),
         t_49731970a0,
         t_e546de7dfb,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -11579,7 +12120,10 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         dxi1,
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -11647,6 +12191,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
         t_42adbdedf9,
         T::c(0.0),
         (-dxi1),
@@ -11658,6 +12203,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_fffa61f8b2,
         t_20e7ead9bb,
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -11686,6 +12232,477 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
     ]
 }
+///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dxi0
+///- `1`: d(support_force_a)/dxi1
+///- `2`: d(support_force_a)/dxi2
+///- `3`: d(support_force_a)/dxi3
+///- `4`: d(support_force_a)/ddxi0
+///- `5`: d(support_force_a)/ddxi1
+///- `6`: d(support_force_a)/ddxi2
+///- `7`: d(support_force_a)/ddxi3
+///- `8`: d(support_force_d)/dxi0
+///- `9`: d(support_force_d)/dxi1
+///- `10`: d(support_force_d)/dxi2
+///- `11`: d(support_force_d)/dxi3
+///- `12`: d(support_force_d)/ddxi0
+///- `13`: d(support_force_d)/ddxi1
+///- `14`: d(support_force_d)/ddxi2
+///- `15`: d(support_force_d)/ddxi3
+///- `16`: d(girder_force)/dxi0
+///- `17`: d(girder_force)/dxi1
+///- `18`: d(girder_force)/dxi2
+///- `19`: d(girder_force)/dxi3
+///- `20`: d(girder_force)/ddxi0
+///- `21`: d(girder_force)/ddxi1
+///- `22`: d(girder_force)/ddxi2
+///- `23`: d(girder_force)/ddxi3
+///- `24`: d(ramp_bending_moment_at_support)/dxi0
+///- `25`: d(ramp_bending_moment_at_support)/dxi1
+///- `26`: d(ramp_bending_moment_at_support)/dxi2
+///- `27`: d(ramp_bending_moment_at_support)/dxi3
+///- `28`: d(ramp_bending_moment_at_support)/ddxi0
+///- `29`: d(ramp_bending_moment_at_support)/ddxi1
+///- `30`: d(ramp_bending_moment_at_support)/ddxi2
+///- `31`: d(ramp_bending_moment_at_support)/ddxi3
+///- `32`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `33`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `34`: d(ramp_bending_moment_at_pivot)/dxi2
+///- `35`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `36`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `37`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `38`: d(ramp_bending_moment_at_pivot)/ddxi2
+///- `39`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `40`: d(ramp_bending_stress_at_support)/dxi0
+///- `41`: d(ramp_bending_stress_at_support)/dxi1
+///- `42`: d(ramp_bending_stress_at_support)/dxi2
+///- `43`: d(ramp_bending_stress_at_support)/dxi3
+///- `44`: d(ramp_bending_stress_at_support)/ddxi0
+///- `45`: d(ramp_bending_stress_at_support)/ddxi1
+///- `46`: d(ramp_bending_stress_at_support)/ddxi2
+///- `47`: d(ramp_bending_stress_at_support)/ddxi3
+///
+///Total ops: 4 per call (15 hoisted to `Prepared::new`; 36 in the expression trees before elimination).
+pub fn observed_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 48] {
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_43433b1792 = contact_a * pre.k_2366015b23;
+    let t_80c1821544 = contact_a * pre.k_8ad85435e5;
+    let t_2fc7d931da = contact_d * pre.k_ca48a0bf4f;
+    let t_15e06b33c0 = contact_d * pre.k_3a3f893f54;
+    [
+        t_43433b1792,
+        t_80c1821544,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2fc7d931da,
+        t_15e06b33c0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
+}
+///d(observed)/dp, a row per observed quantity.
+///
+///Outputs, by index:
+///- `0`: d(support_force_a)/dgravity
+///- `1`: d(support_force_a)/dchassis_mass
+///- `2`: d(support_force_a)/dstabilizer_mass
+///- `3`: d(support_force_a)/dturret_mass
+///- `4`: d(support_force_a)/dcarriage_mass
+///- `5`: d(support_force_a)/dramp_mass_per_length
+///- `6`: d(support_force_a)/drocket_mass
+///- `7`: d(support_force_a)/dground_stiffness
+///- `8`: d(support_force_a)/dgirder_stiffness
+///- `9`: d(support_force_a)/dgirder_arm
+///- `10`: d(support_force_a)/dramp_modulus
+///- `11`: d(support_force_a)/dramp_area_moment
+///- `12`: d(support_force_a)/dramp_section_modulus
+///- `13`: d(support_force_a)/dfriction
+///- `14`: d(support_force_a)/delevation_deg
+///- `15`: d(support_force_a)/dpivot_x
+///- `16`: d(support_force_a)/dpivot_z
+///- `17`: d(support_force_a)/dturret_x
+///- `18`: d(support_force_a)/dturret_z
+///- `19`: d(support_force_a)/dcarriage_z
+///- `20`: d(support_force_a)/dsupport_a
+///- `21`: d(support_force_a)/dsupport_d
+///- `22`: d(support_force_a)/dcm_height
+///- `23`: d(support_force_a)/dramp_support
+///- `24`: d(support_force_a)/dramp_length
+///- `25`: d(support_force_a)/dramp_rotary_inertia
+///- `26`: d(support_force_d)/dgravity
+///- `27`: d(support_force_d)/dchassis_mass
+///- `28`: d(support_force_d)/dstabilizer_mass
+///- `29`: d(support_force_d)/dturret_mass
+///- `30`: d(support_force_d)/dcarriage_mass
+///- `31`: d(support_force_d)/dramp_mass_per_length
+///- `32`: d(support_force_d)/drocket_mass
+///- `33`: d(support_force_d)/dground_stiffness
+///- `34`: d(support_force_d)/dgirder_stiffness
+///- `35`: d(support_force_d)/dgirder_arm
+///- `36`: d(support_force_d)/dramp_modulus
+///- `37`: d(support_force_d)/dramp_area_moment
+///- `38`: d(support_force_d)/dramp_section_modulus
+///- `39`: d(support_force_d)/dfriction
+///- `40`: d(support_force_d)/delevation_deg
+///- `41`: d(support_force_d)/dpivot_x
+///- `42`: d(support_force_d)/dpivot_z
+///- `43`: d(support_force_d)/dturret_x
+///- `44`: d(support_force_d)/dturret_z
+///- `45`: d(support_force_d)/dcarriage_z
+///- `46`: d(support_force_d)/dsupport_a
+///- `47`: d(support_force_d)/dsupport_d
+///- `48`: d(support_force_d)/dcm_height
+///- `49`: d(support_force_d)/dramp_support
+///- `50`: d(support_force_d)/dramp_length
+///- `51`: d(support_force_d)/dramp_rotary_inertia
+///- `52`: d(girder_force)/dgravity
+///- `53`: d(girder_force)/dchassis_mass
+///- `54`: d(girder_force)/dstabilizer_mass
+///- `55`: d(girder_force)/dturret_mass
+///- `56`: d(girder_force)/dcarriage_mass
+///- `57`: d(girder_force)/dramp_mass_per_length
+///- `58`: d(girder_force)/drocket_mass
+///- `59`: d(girder_force)/dground_stiffness
+///- `60`: d(girder_force)/dgirder_stiffness
+///- `61`: d(girder_force)/dgirder_arm
+///- `62`: d(girder_force)/dramp_modulus
+///- `63`: d(girder_force)/dramp_area_moment
+///- `64`: d(girder_force)/dramp_section_modulus
+///- `65`: d(girder_force)/dfriction
+///- `66`: d(girder_force)/delevation_deg
+///- `67`: d(girder_force)/dpivot_x
+///- `68`: d(girder_force)/dpivot_z
+///- `69`: d(girder_force)/dturret_x
+///- `70`: d(girder_force)/dturret_z
+///- `71`: d(girder_force)/dcarriage_z
+///- `72`: d(girder_force)/dsupport_a
+///- `73`: d(girder_force)/dsupport_d
+///- `74`: d(girder_force)/dcm_height
+///- `75`: d(girder_force)/dramp_support
+///- `76`: d(girder_force)/dramp_length
+///- `77`: d(girder_force)/dramp_rotary_inertia
+///- `78`: d(ramp_bending_moment_at_support)/dgravity
+///- `79`: d(ramp_bending_moment_at_support)/dchassis_mass
+///- `80`: d(ramp_bending_moment_at_support)/dstabilizer_mass
+///- `81`: d(ramp_bending_moment_at_support)/dturret_mass
+///- `82`: d(ramp_bending_moment_at_support)/dcarriage_mass
+///- `83`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
+///- `84`: d(ramp_bending_moment_at_support)/drocket_mass
+///- `85`: d(ramp_bending_moment_at_support)/dground_stiffness
+///- `86`: d(ramp_bending_moment_at_support)/dgirder_stiffness
+///- `87`: d(ramp_bending_moment_at_support)/dgirder_arm
+///- `88`: d(ramp_bending_moment_at_support)/dramp_modulus
+///- `89`: d(ramp_bending_moment_at_support)/dramp_area_moment
+///- `90`: d(ramp_bending_moment_at_support)/dramp_section_modulus
+///- `91`: d(ramp_bending_moment_at_support)/dfriction
+///- `92`: d(ramp_bending_moment_at_support)/delevation_deg
+///- `93`: d(ramp_bending_moment_at_support)/dpivot_x
+///- `94`: d(ramp_bending_moment_at_support)/dpivot_z
+///- `95`: d(ramp_bending_moment_at_support)/dturret_x
+///- `96`: d(ramp_bending_moment_at_support)/dturret_z
+///- `97`: d(ramp_bending_moment_at_support)/dcarriage_z
+///- `98`: d(ramp_bending_moment_at_support)/dsupport_a
+///- `99`: d(ramp_bending_moment_at_support)/dsupport_d
+///- `100`: d(ramp_bending_moment_at_support)/dcm_height
+///- `101`: d(ramp_bending_moment_at_support)/dramp_support
+///- `102`: d(ramp_bending_moment_at_support)/dramp_length
+///- `103`: d(ramp_bending_moment_at_support)/dramp_rotary_inertia
+///- `104`: d(ramp_bending_moment_at_pivot)/dgravity
+///- `105`: d(ramp_bending_moment_at_pivot)/dchassis_mass
+///- `106`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
+///- `107`: d(ramp_bending_moment_at_pivot)/dturret_mass
+///- `108`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
+///- `109`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
+///- `110`: d(ramp_bending_moment_at_pivot)/drocket_mass
+///- `111`: d(ramp_bending_moment_at_pivot)/dground_stiffness
+///- `112`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
+///- `113`: d(ramp_bending_moment_at_pivot)/dgirder_arm
+///- `114`: d(ramp_bending_moment_at_pivot)/dramp_modulus
+///- `115`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
+///- `116`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
+///- `117`: d(ramp_bending_moment_at_pivot)/dfriction
+///- `118`: d(ramp_bending_moment_at_pivot)/delevation_deg
+///- `119`: d(ramp_bending_moment_at_pivot)/dpivot_x
+///- `120`: d(ramp_bending_moment_at_pivot)/dpivot_z
+///- `121`: d(ramp_bending_moment_at_pivot)/dturret_x
+///- `122`: d(ramp_bending_moment_at_pivot)/dturret_z
+///- `123`: d(ramp_bending_moment_at_pivot)/dcarriage_z
+///- `124`: d(ramp_bending_moment_at_pivot)/dsupport_a
+///- `125`: d(ramp_bending_moment_at_pivot)/dsupport_d
+///- `126`: d(ramp_bending_moment_at_pivot)/dcm_height
+///- `127`: d(ramp_bending_moment_at_pivot)/dramp_support
+///- `128`: d(ramp_bending_moment_at_pivot)/dramp_length
+///- `129`: d(ramp_bending_moment_at_pivot)/dramp_rotary_inertia
+///- `130`: d(ramp_bending_stress_at_support)/dgravity
+///- `131`: d(ramp_bending_stress_at_support)/dchassis_mass
+///- `132`: d(ramp_bending_stress_at_support)/dstabilizer_mass
+///- `133`: d(ramp_bending_stress_at_support)/dturret_mass
+///- `134`: d(ramp_bending_stress_at_support)/dcarriage_mass
+///- `135`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
+///- `136`: d(ramp_bending_stress_at_support)/drocket_mass
+///- `137`: d(ramp_bending_stress_at_support)/dground_stiffness
+///- `138`: d(ramp_bending_stress_at_support)/dgirder_stiffness
+///- `139`: d(ramp_bending_stress_at_support)/dgirder_arm
+///- `140`: d(ramp_bending_stress_at_support)/dramp_modulus
+///- `141`: d(ramp_bending_stress_at_support)/dramp_area_moment
+///- `142`: d(ramp_bending_stress_at_support)/dramp_section_modulus
+///- `143`: d(ramp_bending_stress_at_support)/dfriction
+///- `144`: d(ramp_bending_stress_at_support)/delevation_deg
+///- `145`: d(ramp_bending_stress_at_support)/dpivot_x
+///- `146`: d(ramp_bending_stress_at_support)/dpivot_z
+///- `147`: d(ramp_bending_stress_at_support)/dturret_x
+///- `148`: d(ramp_bending_stress_at_support)/dturret_z
+///- `149`: d(ramp_bending_stress_at_support)/dcarriage_z
+///- `150`: d(ramp_bending_stress_at_support)/dsupport_a
+///- `151`: d(ramp_bending_stress_at_support)/dsupport_d
+///- `152`: d(ramp_bending_stress_at_support)/dcm_height
+///- `153`: d(ramp_bending_stress_at_support)/dramp_support
+///- `154`: d(ramp_bending_stress_at_support)/dramp_length
+///- `155`: d(ramp_bending_stress_at_support)/dramp_rotary_inertia
+///
+///Total ops: 25 per call (37 hoisted to `Prepared::new`; 192 in the expression trees before elimination).
+pub fn observed_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 156] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[3];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_5b8fa2121e = contact_a * (-xi0);
+    let t_0a219ce474 = contact_a * xi1;
+    let t_5ea1446242 = pre.k_88e9e1c57c * t_0a219ce474;
+    let t_fd23310690 = t_5b8fa2121e + t_5ea1446242;
+    let t_b301c38575 = pre.k_972420b7c3 * t_0a219ce474;
+    let t_145b9d4b8a = pre.k_4637e05466 * xi1;
+    let t_cc07707256 = t_145b9d4b8a - xi0;
+    let t_8ab3320385 = contact_d * t_cc07707256;
+    let t_f5c3774f34 = contact_d * pre.k_6e341a79a9 * xi1;
+    let t_e62b6dead6 = pre.k_b1189d3b26 * xi1;
+    let t_c922609473 = pre.k_e8f1d893bd * xi1;
+    let t_592bfe514a = pre.k_575cece652 * xi3;
+    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
+    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
+    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
+    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
+    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
+    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
+    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
+    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
+    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
+    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
+    let t_1cbc395460 = pre.k_68fa952416 * xi3;
+    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
+    [
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_fd23310690,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b301c38575,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_8ab3320385,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f5c3774f34,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e62b6dead6,
+        t_c922609473,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_592bfe514a,
+        t_089c7fa6dd,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f55e359ac4,
+        t_1b29ac9ad1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_2cc09d8298,
+        t_97b8d5e420,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_0dd08b080e,
+        t_5b12a0c56c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4fcc95680f,
+        t_b1f18c7b09,
+        t_6e5c739b95,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_1cbc395460,
+        t_da1ad010fd,
+        T::c(0.0),
+    ]
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -11694,7 +12711,7 @@ pub fn output_parameter_jacobian<T: Real>(
 ///Total ops: 4.
 pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
     let ramp_mass_per_length = p[5];
-    let ramp_length = p[23];
+    let ramp_length = p[24];
     let h_9c67535698 = ramp_length * ramp_length * ramp_length;
     let h_b32a88e9ca = (0.3333333333333333) * h_9c67535698 * ramp_mass_per_length;
     [h_b32a88e9ca]
@@ -11714,24 +12731,25 @@ pub fn derived_defaults(p: &[f64; NP]) -> [f64; 1] {
 ///- `9`: dramp_rotary_inertia/dgirder_arm
 ///- `10`: dramp_rotary_inertia/dramp_modulus
 ///- `11`: dramp_rotary_inertia/dramp_area_moment
-///- `12`: dramp_rotary_inertia/dfriction
-///- `13`: dramp_rotary_inertia/delevation_deg
-///- `14`: dramp_rotary_inertia/dpivot_x
-///- `15`: dramp_rotary_inertia/dpivot_z
-///- `16`: dramp_rotary_inertia/dturret_x
-///- `17`: dramp_rotary_inertia/dturret_z
-///- `18`: dramp_rotary_inertia/dcarriage_z
-///- `19`: dramp_rotary_inertia/dsupport_a
-///- `20`: dramp_rotary_inertia/dsupport_d
-///- `21`: dramp_rotary_inertia/dcm_height
-///- `22`: dramp_rotary_inertia/dramp_support
-///- `23`: dramp_rotary_inertia/dramp_length
-///- `24`: dramp_rotary_inertia/dramp_rotary_inertia
+///- `12`: dramp_rotary_inertia/dramp_section_modulus
+///- `13`: dramp_rotary_inertia/dfriction
+///- `14`: dramp_rotary_inertia/delevation_deg
+///- `15`: dramp_rotary_inertia/dpivot_x
+///- `16`: dramp_rotary_inertia/dpivot_z
+///- `17`: dramp_rotary_inertia/dturret_x
+///- `18`: dramp_rotary_inertia/dturret_z
+///- `19`: dramp_rotary_inertia/dcarriage_z
+///- `20`: dramp_rotary_inertia/dsupport_a
+///- `21`: dramp_rotary_inertia/dsupport_d
+///- `22`: dramp_rotary_inertia/dcm_height
+///- `23`: dramp_rotary_inertia/dramp_support
+///- `24`: dramp_rotary_inertia/dramp_length
+///- `25`: dramp_rotary_inertia/dramp_rotary_inertia
 ///
 ///Total ops: 4.
-pub fn default_jacobian(p: &[f64; NP]) -> [f64; 25] {
+pub fn default_jacobian(p: &[f64; NP]) -> [f64; 26] {
     let ramp_mass_per_length = p[5];
-    let ramp_length = p[23];
+    let ramp_length = p[24];
     let h_bb9fa26f7c = ramp_length * ramp_length;
     let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
     let h_385d88ba61 = (0.3333333333333333) * h_dcc9016816;
@@ -11743,6 +12761,7 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 25] {
         (0.0),
         (0.0),
         h_385d88ba61,
+        (0.0),
         (0.0),
         (0.0),
         (0.0),
@@ -11774,8 +12793,8 @@ pub fn default_jacobian(p: &[f64; NP]) -> [f64; 25] {
 ///
 ///Total ops: 2.
 pub fn small_motion(p: &[f64; NP]) -> [f64; 4] {
-    let cm_height = p[21];
-    let ramp_length = p[23];
+    let cm_height = p[22];
+    let ramp_length = p[24];
     let h_dc136cf0d5 = (0.1) * cm_height;
     let h_ba4829b6a3 = (0.05) * ramp_length;
     [h_dc136cf0d5, (0.05), (-1.0), h_ba4829b6a3]
@@ -11874,6 +12893,52 @@ impl crate::model::Model<4> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
@@ -11942,8 +13007,18 @@ impl crate::model::Model<4> for Equations {
         let o = output_parameter_jacobian(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn observed_parameter_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = observed_parameter_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [24];
+        const DERIVED: [usize; 1] = [25];
         let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
         let values = derived_defaults(all);
         for (k, &i) in DERIVED.iter().enumerate() {

@@ -845,6 +845,21 @@ fn diff_models_names_the_changed_terms() {
 }
 
 #[test]
+fn modes_of_a_model_without_vibration_refuse_by_name_and_write_nothing() {
+    let dir = temp_dir("modes-one-dof");
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = launcher(&["modes", "--model", "one-dof", "--out", p(&dir)]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(
+        e.contains("--model") && e.contains("no vibration modes"),
+        "{e}"
+    );
+    assert!(!e.contains("panicked"), "{e}");
+    assert!(!dir.exists(), "an --out folder was left behind");
+}
+
+#[test]
 fn modes_report_frequencies_shapes_and_a_state_space_form() {
     let o = launcher(&["modes", "--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -996,6 +1011,7 @@ fn montecarlo_writes_cases_probabilities_quantiles_and_figures() {
     for event in [
         "lift_off",
         "tip_exceeds_allowable",
+        "stress_exceeds_allowable",
         "unstable",
         "any_verdict_fails",
     ] {
@@ -1025,7 +1041,20 @@ fn montecarlo_writes_cases_probabilities_quantiles_and_figures() {
     let text = std::fs::read_to_string(dir.join("cases.csv")).unwrap();
     let header = text.lines().next().unwrap();
     assert!(header.starts_with("case,rocket_mass,thrust_scale,release_time_s"));
-    assert!(header.ends_with("lift_off,tip_exceeds_allowable,unstable,any_verdict_fails,error"));
+    assert!(header.ends_with(
+        "lift_off,tip_exceeds_allowable,stress_exceeds_allowable,unstable,any_verdict_fails,error"
+    ));
+    // The loads' quantiles: the ramp's largest stress stays far below the allowable here.
+    let stress = &s["quantiles"]["max_ramp_bending_stress_pa"];
+    let (p01, p99) = (
+        stress["p01"].as_f64().unwrap(),
+        stress["p99"].as_f64().unwrap(),
+    );
+    assert!(1e6 < p01 && p01 <= p99 && p99 < 2.35e8, "{stress}");
+    assert_eq!(
+        s["probabilities"]["stress_exceeds_allowable"]["failures"],
+        0
+    );
     for f in [
         "summary.json",
         "summary.txt",
@@ -1226,6 +1255,61 @@ fn montecarlo_and_limit_refuse_bad_input_by_name() {
         "rocket_mass",
         "a distribution is a string",
     );
+}
+
+/// The ramp's moments do not depend on its section modulus W, so the stress criterion flips
+/// where W = max |M| / allowable stress: a closed form for the limit.
+#[test]
+fn limit_finds_the_section_modulus_where_the_ramp_stress_reaches_the_allowable() {
+    let o = launcher(&[
+        "limit",
+        "--model",
+        "complete",
+        "--ramp-modes",
+        "4",
+        "--vary",
+        "ramp_section_modulus=1e-5:1e-3",
+        "--log",
+        "--criterion",
+        "ramp_stress_within_allowable",
+        "--grid",
+        "7",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let l = json(&o);
+    let w = l["value"].as_f64().unwrap();
+    assert_eq!(l["flips"][0]["fails"], "below");
+    let o = launcher(&[
+        "simulate",
+        "--model",
+        "complete",
+        "--ramp-modes",
+        "4",
+        "--json",
+    ]);
+    let s = json(&o);
+    let moment = s["max_abs_ramp_bending_moment_n_m"].as_f64().unwrap();
+    let expected = moment / s["ramp_allowable_stress_pa"].as_f64().unwrap();
+    assert!(
+        (w / expected - 1.0).abs() < 1e-6,
+        "W* {w:e}, max |M| / allowable {expected:e}"
+    );
+    // Its margin falls with the stress: the allowable less the largest stress.
+    let o = launcher(&[
+        "simulate",
+        "--model",
+        "complete",
+        "--ramp-modes",
+        "4",
+        "--json",
+        "--set",
+        "ramp_section_modulus=5e-5",
+    ]);
+    let s = json(&o);
+    assert_eq!(s["ramp_stress_within_allowable"], false);
+    let stress = s["max_ramp_bending_stress_pa"].as_f64().unwrap();
+    assert!((stress * 5e-5 / moment - 1.0).abs() < 1e-9, "{stress}");
 }
 
 #[test]

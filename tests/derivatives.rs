@@ -196,6 +196,74 @@ fn output_jacobians_match_differences_of_the_outputs() {
     }
 }
 
+#[test]
+fn observed_jacobians_and_rates_match_differences_of_the_loads() {
+    // Dashpots on, so that the loads read the rates.
+    let mut case = Case::reference();
+    for (key, value) in [("ground_damping", 3.0e5), ("girder_damping", 2.0e5)] {
+        case = case.with(key, value).unwrap();
+    }
+    for name in models() {
+        let p = parameters(name, &case);
+        let eq = equations(name, &p).unwrap();
+        let info = eq.info();
+        if info.observed.is_empty() {
+            // The rigid one-degree model has no supports or ramp to load.
+            assert_eq!(name, "one_dof");
+            continue;
+        }
+        let (q, v, a, u) = state(eq.as_ref(), 4.0);
+        let jo = eq.observed_jacobian(&q, &v, &u);
+        let n = q.len();
+        for j in 0..n {
+            let h = 1e-6 * q[j].abs().max(1.0);
+            let d = central(&q, j, h, &|x| eq.observed(x, &v, &u));
+            let col: Vec<f64> = jo.iter().map(|row| row[j]).collect();
+            check_column(&format!("{name} d(observed)/dq{j}"), &col, &d, 1e-6);
+            let h = 1e-3 * v[j].abs().max(1.0);
+            let d = central(&v, j, h, &|x| eq.observed(&q, x, &u));
+            let col: Vec<f64> = jo.iter().map(|row| row[n + j]).collect();
+            check_column(&format!("{name} d(observed)/ddq{j}"), &col, &d, 1e-6);
+        }
+        // The rate along the motion: d/dt o(q + t q̇, q̇ + t q̈) at t = 0.
+        let rates = eq.observed_rates(&q, &v, &u, &a);
+        let h = 1e-6;
+        let along = |t: f64| {
+            let qt: Vec<f64> = q.iter().zip(&v).map(|(x, d)| x + t * d).collect();
+            let vt: Vec<f64> = v.iter().zip(&a).map(|(x, d)| x + t * d).collect();
+            eq.observed(&qt, &vt, &u)
+        };
+        let (up, down) = (along(h), along(-h));
+        let d = Difference {
+            value: up
+                .iter()
+                .zip(&down)
+                .map(|(x, y)| (x - y) / (2.0 * h))
+                .collect(),
+            noise: up
+                .iter()
+                .zip(&down)
+                .map(|(x, y)| 1e-14 * x.abs().max(y.abs()) / h)
+                .collect(),
+        };
+        check_column(&format!("{name} d(observed)/dt"), &rates, &d, 1e-6);
+        if let Some(jp) = eq.observed_parameter_jacobian(&q, &v, &u) {
+            for (k, param) in info.parameters.iter().enumerate() {
+                let h = 1e-6 * p[k].abs().max(1e-3);
+                let o = |x: &[f64]| equations(name, x).unwrap().observed(&q, &v, &u);
+                let d = central(&p, k, h, &o);
+                let col: Vec<f64> = jp.iter().map(|row| row[k]).collect();
+                check_column(
+                    &format!("{name} d(observed)/d{}", param.key),
+                    &col,
+                    &d,
+                    2e-6,
+                );
+            }
+        }
+    }
+}
+
 /// Frequencies from an eigenproblem built without the derived K: differences of the
 /// generated f about the static state, the travel held.
 fn frequencies_by_differences(name: &str, case: &Case, at: f64) -> Vec<f64> {
@@ -449,7 +517,11 @@ fn worst_disagreement(name: &str, case: &Case) -> f64 {
             let exact = o.derivatives[k];
             // Judged on the larger of the two, so that a derivative missed (zero) is caught.
             let size = exact.abs().max(fd.abs());
-            let relevant = size * s.values[k].abs() > 1e-3 * o.value.abs();
+            // Where the outcome moves, and the difference resolves it: a launch at rtol 1e-12
+            // repeats an outcome to about 1e-10 of itself, which the step h = 1e-4 |p| turns
+            // into a noise of 1e-10 |y| / h in the difference.
+            let noise = 1e-10 * o.value.abs() / (1e-4 * s.values[k].abs());
+            let relevant = size * s.values[k].abs() > 1e-3 * o.value.abs() && noise < 1e-5 * size;
             if relevant {
                 let rel = (exact - fd).abs() / exact.abs().max(fd.abs());
                 assert!(

@@ -58,6 +58,32 @@ fn a_salvo_of_one_rocket_is_a_launch() {
     assert!(rel(r.ramp_rate_at_exit_rad_s, l.ramp_rate_at_exit_rad_s) < 1e-9);
     assert_eq!(r.riding_mass_kg, 0.0);
     assert!(s.stable && s.end_time_s >= l.exit_time_s.unwrap() + 0.3 - 1e-12);
+    // The rocket's loads are the launch's; the salvo's also cover the 0.3 s after the exit,
+    // so each of its extremes is at least as extreme.
+    for key in [
+        "max_support_force_a_n",
+        "max_girder_force_n",
+        "max_ramp_bending_stress_pa",
+    ] {
+        let (rocket, launch) = (
+            r.loads.get(key).unwrap(),
+            l.extremes.loads.get(key).unwrap(),
+        );
+        assert!(
+            (rocket / launch - 1.0).abs() < 1e-9,
+            "{key}: {rocket} vs {launch}"
+        );
+        assert!(
+            s.loads.get(key).unwrap().abs() >= rocket.abs() * (1.0 - 1e-12),
+            "{key}"
+        );
+    }
+    let (whole, rocket) = (
+        s.loads.get("min_support_force_a_n").unwrap(),
+        r.loads.get("min_support_force_a_n").unwrap(),
+    );
+    assert!(whole <= rocket);
+    assert_eq!(s.ramp_stress_within_allowable, Some(true));
 }
 
 #[test]

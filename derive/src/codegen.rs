@@ -58,6 +58,32 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
             .zip(&d.output_rates)
             .map(|(o, r)| (format!("d/dt {}", o.term.label), r.clone())),
     );
+    let observed_values = d
+        .observed
+        .iter()
+        .map(|o| (o.term.label.clone(), o.expanded.clone()))
+        .collect();
+    let observed_rates = d
+        .observed
+        .iter()
+        .zip(&d.observed_rates)
+        .map(|(o, r)| (format!("d/dt {}", o.term.label), r.clone()))
+        .collect();
+    let station_labels: Vec<String> = model
+        .fields
+        .iter()
+        .flat_map(|f| (0..f.stations.len()).map(move |k| format!("{}[{k}]", f.key)))
+        .collect();
+    let field_values = station_labels
+        .iter()
+        .zip(&d.field_values)
+        .map(|(l, e)| (l.clone(), e.clone()))
+        .collect();
+    let field_positions = station_labels
+        .iter()
+        .zip(&d.field_positions)
+        .map(|(l, e)| (format!("position of {l}"), e.clone()))
+        .collect();
     let mut jacobians = full(&d.residual_q, &|i, j| format!("dr[{i}]/d{}", keys[j]));
     jacobians.extend(full(&d.residual_v, &|i, j| {
         format!("dr[{i}]/dd{}", keys[j])
@@ -77,6 +103,19 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
             output_jacobian.push((format!("d({})/dd{}", observed[r], keys[j]), e.clone()));
         }
     }
+    let observed_keys: Vec<&str> = d.observed.iter().map(|o| o.term.label.as_str()).collect();
+    let mut observed_jacobian = vec![];
+    for (r, (dq, dv)) in d.observed_q.iter().zip(&d.observed_v).enumerate() {
+        for (j, e) in dq.iter().enumerate() {
+            observed_jacobian.push((format!("d({})/d{}", observed_keys[r], keys[j]), e.clone()));
+        }
+        for (j, e) in dv.iter().enumerate() {
+            observed_jacobian.push((format!("d({})/dd{}", observed_keys[r], keys[j]), e.clone()));
+        }
+    }
+    let observed_parameter_jacobian = full(&d.observed_p, &|r, k| {
+        format!("d({})/d{}", observed_keys[r], params[k])
+    });
     let output_parameter_jacobian = full(&d.output_p, &|r, k| {
         format!("d({})/d{}", observed[r], params[k])
     });
@@ -164,6 +203,30 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
             outputs,
         ),
         f(
+            "observed",
+            "The model's observed quantities (loads), which may read the rates q̇.",
+            Arguments::State,
+            observed_values,
+        ),
+        f(
+            "observed_rates",
+            "The observed quantities' time derivatives, which read the accelerations.",
+            Arguments::StateAndAccelerations,
+            observed_rates,
+        ),
+        f(
+            "field_values",
+            "The values of every field at its stations, field by field.",
+            Arguments::State,
+            field_values,
+        ),
+        f(
+            "field_positions",
+            "The positions of every field's stations, field by field.",
+            Arguments::Parameters,
+            field_positions,
+        ),
+        f(
             "jacobians",
             "dr/dq then dr/ddq (row-major) of the residual r = f - M a.",
             Arguments::StateAndAccelerations,
@@ -192,6 +255,18 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
             "d(output)/dp, a row per output then per output rate.",
             Arguments::State,
             sensitive(output_parameter_jacobian),
+        ),
+        f(
+            "observed_jacobian",
+            "d(observed)/dq then d(observed)/ddq, a row per observed quantity.",
+            Arguments::State,
+            observed_jacobian,
+        ),
+        f(
+            "observed_parameter_jacobian",
+            "d(observed)/dp, a row per observed quantity.",
+            Arguments::State,
+            sensitive(observed_parameter_jacobian),
         ),
         f(
             "derived_defaults",
@@ -294,6 +369,19 @@ fn info(model: &Model, listing_file: &str) -> TokenStream {
         let (key, description, unit) = (&o.term.label, &o.term.description, &o.unit);
         quote!(OutputInfo { key: #key, description: #description, unit: #unit })
     });
+    let observed = model.observed.iter().map(|o| {
+        let (key, description, unit) = (&o.term.label, &o.term.description, &o.unit);
+        quote!(OutputInfo { key: #key, description: #description, unit: #unit })
+    });
+    let fields = model.fields.iter().map(|f| {
+        let (key, description, unit, position_unit) =
+            (&f.key, &f.description, &f.unit, &f.position_unit);
+        let stations = Literal::usize_unsuffixed(f.stations.len());
+        quote!(FieldInfo {
+            key: #key, description: #description, unit: #unit,
+            position_unit: #position_unit, stations: #stations,
+        })
+    });
     let (name, family, title, source) =
         (&model.name, &model.family, &model.title, &model.source_file);
     let variant = Literal::usize_unsuffixed(model.variant);
@@ -310,6 +398,8 @@ fn info(model: &Model, listing_file: &str) -> TokenStream {
             parameters: &[#(#params),*],
             inputs: &[#(#inputs),*],
             outputs: &[#(#outputs),*],
+            observed: &[#(#observed),*],
+            fields: &[#(#fields),*],
             terms: &[#(#terms),*],
             sensitivities: #sensitivities,
             listing: include_str!(#listing_file),
@@ -403,6 +493,11 @@ pub fn module(
                 let o = output_parameter_jacobian(pre, q, v, inputs(u));
                 out[..o.len()].copy_from_slice(&o);
             }
+
+            fn observed_parameter_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+                let o = observed_parameter_jacobian(pre, q, v, inputs(u));
+                out[..o.len()].copy_from_slice(&o);
+            }
         }
     } else {
         let why = format!(
@@ -422,15 +517,18 @@ pub fn module(
             fn output_parameter_jacobian<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &mut [T]) {
                 unreachable!(#why)
             }
+            fn observed_parameter_jacobian<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &mut [T]) {
+                unreachable!(#why)
+            }
         }
     };
     let tokens = quote! {
         #![doc = #title]
         #![doc = ""]
         #![doc = #from]
-        #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
+        #![allow(clippy::all, clippy::pedantic, unused_imports, unused_parens, unused_variables, non_snake_case)]
 
-        use #runtime::{Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo, Real, TermInfo, MAX_INPUTS};
+        use #runtime::{Bound, CoordinateInfo, Default, FieldInfo, InputInfo, ModelInfo, OutputInfo, ParameterInfo, Real, TermInfo, MAX_INPUTS};
 
         /// Number of generalised coordinates.
         pub const N: usize = #n_lit;
@@ -493,6 +591,32 @@ pub fn module(
             #[inline(always)]
             fn outputs<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
                 let o = outputs(pre, q, v, inputs(u));
+                out[..o.len()].copy_from_slice(&o);
+            }
+
+            fn observed<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+                let o = observed(pre, q, v, inputs(u));
+                out[..o.len()].copy_from_slice(&o);
+            }
+
+            fn observed_rates<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], a: &[T; N], out: &mut [T]) {
+                let o = observed_rates(pre, q, v, inputs(u), a);
+                out[..o.len()].copy_from_slice(&o);
+            }
+
+            fn field_values<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+                let o = field_values(pre, q, v, inputs(u));
+                out[..o.len()].copy_from_slice(&o);
+            }
+
+            fn field_positions(p: &[f64], out: &mut [f64]) {
+                let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+                let o = field_positions(all);
+                out[..o.len()].copy_from_slice(&o);
+            }
+
+            fn observed_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+                let o = observed_jacobian(pre, q, v, inputs(u));
                 out[..o.len()].copy_from_slice(&o);
             }
 

@@ -71,6 +71,20 @@ pub struct Derived {
     pub outputs: Vec<DerivedTerm>,
     /// Their time derivatives.
     pub output_rates: Vec<Atom>,
+    /// The observed quantities, simplified.
+    pub observed: Vec<DerivedTerm>,
+    /// Their time derivatives, which read the accelerations a_j.
+    pub observed_rates: Vec<Atom>,
+    /// ∂o/∂q of the observed quantities (rows).
+    pub observed_q: Vec<Vec<Atom>>,
+    /// ∂o/∂q̇ of the observed quantities.
+    pub observed_v: Vec<Vec<Atom>>,
+    /// ∂o/∂p_k of the observed quantities (shorthands expanded), where sensitivities are derived.
+    pub observed_p: Vec<Vec<Atom>>,
+    /// Every field's station values, field by field, simplified.
+    pub field_values: Vec<Atom>,
+    /// Their positions, expressions of the parameters.
+    pub field_positions: Vec<Atom>,
     /// The acceleration symbols a_j of the residual r = f − M a.
     pub accelerations: Vec<Symbol>,
     /// ∂r_i/∂q_j, row-major.
@@ -199,6 +213,18 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         })
         .collect::<Vec<_>>();
     lap("outputs expanded");
+    let observed_terms = model
+        .observed
+        .iter()
+        .map(|o| DerivedTerm {
+            term: o.term.clone(),
+            expanded: simplify(&o.term.expr),
+        })
+        .collect::<Vec<_>>();
+    let stations = model.fields.iter().flat_map(|f| &f.stations);
+    let field_values = stations.clone().map(|(_, v)| simplify(v)).collect();
+    let field_positions = stations.map(|(x, _)| simplify(x)).collect();
+    lap("observed and fields");
     let output_rates: Vec<Atom> = outputs
         .iter()
         .map(|o| {
@@ -217,6 +243,20 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
             })
         })
         .collect();
+    // The observed quantities may read q̇: their rates ∂o/∂q q̇ + ∂o/∂q̇ q̈ read the accelerations.
+    let observed_rates = observed_terms
+        .iter()
+        .map(|o| {
+            (0..n)
+                .try_fold(Atom::num(0), |acc, j| {
+                    Ok::<_, String>(
+                        acc + partial(&o.expanded, j)? * Atom::var(coords[j].v)
+                            + o.expanded.derivative(coords[j].v) * Atom::var(accelerations[j]),
+                    )
+                })
+                .map(|r| simplify(&r))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     lap("outputs");
     // The Jacobians, where the model asks for sensitivities.
     let rows = if model.sensitivities { n } else { 0 };
@@ -270,6 +310,29 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         .map(|o| crate::emit::parameter_derivatives(model, motions, o))
         .collect::<Result<Vec<_>, _>>()?;
     lap("do/dq, do/ddq, do/dp");
+    // The observed quantities' Jacobians, for the sensitivities of their extremes.
+    let observed_q = observed_terms
+        .iter()
+        .map(|o| {
+            (0..n)
+                .map(|j| Ok(simplify(&partial(&o.expanded, j)?)))
+                .collect::<Result<Vec<_>, String>>()
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let observed_v = observed_terms
+        .iter()
+        .map(|o| {
+            (0..n)
+                .map(|j| simplify(&o.expanded.derivative(coords[j].v)))
+                .collect()
+        })
+        .collect();
+    let observed_p = observed_terms
+        .iter()
+        .filter(|_| model.sensitivities)
+        .map(|o| crate::emit::parameter_derivatives(model, motions, &o.expanded))
+        .collect::<Result<Vec<_>, _>>()?;
+    lap("observed: d/dq, d/ddq, d/dp");
     let defaults = model
         .parameters
         .iter()
@@ -342,6 +405,13 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         damping,
         outputs,
         output_rates,
+        observed: observed_terms,
+        observed_rates,
+        observed_q,
+        observed_v,
+        observed_p,
+        field_values,
+        field_positions,
         accelerations,
         residual,
         residual_q,

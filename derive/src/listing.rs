@@ -205,6 +205,34 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
             push((s.expr)(rate));
         }
     }
+    if !d.observed.is_empty() {
+        push((s.heading)(
+            "Observed quantities and their rates (a_j: the accelerations)",
+        ));
+        for (t, rate) in d.observed.iter().zip(&d.observed_rates) {
+            push((s.item)(
+                &format!("{} [{}]", t.term.label, t.term.source),
+                &t.term.description,
+            ));
+            push((s.expr)(&t.expanded));
+            push((s.item)(&format!("d/dt {}", t.term.label), "its rate"));
+            push((s.expr)(rate));
+        }
+    }
+    let mut station = 0;
+    for f in &model.fields {
+        push((s.heading)(&format!(
+            "Field {} [{}]: {}",
+            f.key, f.source, f.description
+        )));
+        for k in 0..f.stations.len() {
+            push((s.item)(&format!("{}[{k}]", f.key), "at"));
+            push((s.expr)(&d.field_positions[station]));
+            push((s.item)(&format!("{}[{k}]", f.key), "value"));
+            push((s.expr)(&d.field_values[station]));
+            station += 1;
+        }
+    }
     push((s.heading)("Cost of the emitted functions (operations)"));
     for e in emitted {
         push((s.item)(
@@ -341,6 +369,31 @@ pub fn derivatives_listing(model: &Model, d: &Derived, header: &str) -> String {
     section(
         "d(output)/dp (shorthands expanded)",
         op.iter().map(|(n, e)| (n.clone(), e)).collect(),
+    );
+    let observed_keys: Vec<&str> = d.observed.iter().map(|o| o.term.label.as_str()).collect();
+    let by_observed = |m: &[Vec<Atom>], by: &dyn Fn(usize) -> String| -> Vec<(String, Atom)> {
+        let mut v = vec![];
+        for (r, row) in m.iter().enumerate() {
+            for (j, e) in row.iter().enumerate() {
+                v.push((format!("d({})/d{}", observed_keys[r], by(j)), e.clone()));
+            }
+        }
+        v
+    };
+    let bq = by_observed(&d.observed_q, &|j| keys[j].to_string());
+    section(
+        "d(observed)/dq",
+        bq.iter().map(|(n, e)| (n.clone(), e)).collect(),
+    );
+    let bv = by_observed(&d.observed_v, &|j| format!("d{}", keys[j]));
+    section(
+        "d(observed)/ddq",
+        bv.iter().map(|(n, e)| (n.clone(), e)).collect(),
+    );
+    let bp = by_observed(&d.observed_p, &|j| model.parameters[j].key.clone());
+    section(
+        "d(observed)/dp (shorthands expanded)",
+        bp.iter().map(|(n, e)| (n.clone(), e)).collect(),
     );
     let mut defaults = vec![];
     for (i, e, row) in &d.defaults {

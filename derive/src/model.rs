@@ -171,6 +171,24 @@ pub struct Output {
     pub unit: String,
 }
 
+/// A quantity along a body (a beam's bending moment), sampled at stations: each station's
+/// position, an expression of the parameters, and its value, an expression of the state.
+#[derive(Clone)]
+pub struct Field {
+    /// Its key (`ramp_bending_moment`).
+    pub key: String,
+    /// Unit of its values.
+    pub unit: String,
+    /// Unit of the positions.
+    pub position_unit: String,
+    /// Where it comes from.
+    pub source: String,
+    /// What it is.
+    pub description: String,
+    /// (position, value) of each station, in order along the body.
+    pub stations: Vec<(Atom, Atom)>,
+}
+
 /// A force applied at a point; it contributes Q_i = F · ∂R/∂q_i (virtual work).
 #[derive(Clone)]
 pub struct PointForce {
@@ -263,6 +281,11 @@ pub struct Model {
     pub forces: Vec<PointForce>,
     /// Named outputs of the state (criteria, positions).
     pub outputs: Vec<Output>,
+    /// Named quantities of the state and its rates (loads: a dashpot's force reads q̇), whose
+    /// rates read the accelerations q̈.
+    pub observed: Vec<Output>,
+    /// Quantities along a body, sampled at stations.
+    pub fields: Vec<Field>,
     /// Claims of equal forms to establish symbolically.
     pub coincidences: Vec<Coincidence>,
     /// Whether to derive the Jacobians of the residual for sensitivities (they are most of
@@ -293,6 +316,8 @@ impl Model {
             dissipation: vec![],
             forces: vec![],
             outputs: vec![],
+            observed: vec![],
+            fields: vec![],
             coincidences: vec![],
             sensitivities: true,
             motions: vec![],
@@ -680,6 +705,19 @@ impl Model {
             term: term(key, source, description, expr),
             unit: unit.into(),
         });
+    }
+
+    /// Add a named quantity of the state and its rates (its rate reads the accelerations).
+    pub fn observe(&mut self, key: &str, unit: &str, source: &str, description: &str, expr: Atom) {
+        self.observed.push(Output {
+            term: term(key, source, description, expr),
+            unit: unit.into(),
+        });
+    }
+
+    /// Add a quantity along a body, given at stations (position, value).
+    pub fn field(&mut self, field: Field) {
+        self.fields.push(field);
     }
 
     /// Claim two forms equal; the derivation establishes whether they are.

@@ -101,8 +101,7 @@ def _options(
 def _table(text: str) -> pd.DataFrame:
     """A table of the library's CSV: verdicts as nullable booleans, an empty error as ''."""
     frame = pd.read_csv(io.StringIO(text), keep_default_na=False, na_values=[""])
-    flags = ("stable", "ramp_within_allowable", "tip_rising_at_exit", "lift_off",
-             "tip_exceeds_allowable", "unstable", "any_verdict_fails")
+    flags = tuple(_native.flags())
     # Numbers as float64 whatever a chunk holds (a column of whole numbers reads as int).
     for column in frame.columns:
         if column not in flags and column not in ("case", "error"):
@@ -228,7 +227,8 @@ def limit(
     **options: Any,
 ) -> dict:
     """The value of ``key`` in [lo, hi] where ``criterion`` ("stable",
-    "ramp_within_allowable", "tip_rising_at_exit") flips (the CLI's ``limit --json``)."""
+    "ramp_within_allowable", "tip_rising_at_exit", "ramp_stress_within_allowable") flips
+    (the CLI's ``limit --json``)."""
     return json.loads(_native.limit(_options(model, **options), key, float(lo), float(hi),
                                     criterion, int(grid), bool(log)))
 

@@ -477,6 +477,16 @@ fn models() -> String {
     serde_json::to_string(&rows).expect("serialises")
 }
 
+/// The names of the verdicts and of the Monte Carlo events, the boolean columns of a table.
+#[pyfunction]
+fn flags() -> Vec<&'static str> {
+    launcher::output::quantities::VERDICTS
+        .iter()
+        .map(|v| v.key)
+        .chain(launcher::studies::criteria::EVENTS.iter().map(|e| e.key))
+        .collect()
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate_case, m)?)?;
@@ -490,6 +500,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(montecarlo_summary, m)?)?;
     m.add_function(wrap_pyfunction!(models, m)?)?;
     m.add_function(wrap_pyfunction!(salvo, m)?)?;
+    m.add_function(wrap_pyfunction!(flags, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -130,3 +130,19 @@ def test_salvo_equals_the_cli_salvo(cli, tmp_path):
         launcher.salvo(2, 1.0, model="paper")
     with pytest.raises(ValueError, match="before rocket 1 leaves the ramp"):
         launcher.salvo(2, 0.05)
+
+
+def test_the_loads_reach_python_with_their_verdict():
+    launch = launcher.simulate(model="complete_4")
+    s = launch.summary
+    # At rest the supports carry the whole weight; the cylinder the ramp's statics.
+    assert 2.0e5 < s["static"]["support_force_a_n"] + s["static"]["support_force_d_n"] < 2.5e5
+    assert s["max_ramp_bending_stress_pa"] > abs(s["static"]["ramp_bending_stress_at_support_pa"])
+    assert s["ramp_stress_within_allowable"] is True
+    for column in ("support_force_a_n", "girder_force_n", "ramp_bending_moment_at_support_n_m"):
+        assert column in launch.series.columns
+    # The paper model's one-term ramp has no shear, so no cylinder force.
+    assert launcher.simulate(output_step=None).summary["max_cylinder_force_n"] is None
+    frame = launcher.sweep([{"rocket_mass": 274.0}, {"rocket_mass": 600.0}], model="complete_4")
+    assert frame["ramp_stress_within_allowable"].dtype == "boolean"
+    assert frame["max_ramp_bending_stress_pa"].is_monotonic_increasing

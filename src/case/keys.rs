@@ -29,6 +29,16 @@ pub static CASE_KEYS: &[ParameterInfo] = &[
         max: Bound::None,
     },
     ParameterInfo {
+        key: "ramp_allowable_stress",
+        symbol: "-",
+        description: "allowable bending stress of the ramp (the ramp-stress criterion: max |M| / W)",
+        unit: "Pa",
+        default: Default::Value(2.35e8),
+        assumed: true,
+        min: Bound::Exclusive(0.0),
+        max: Bound::None,
+    },
+    ParameterInfo {
         key: "thrust_scale",
         symbol: "-",
         description: "factor on the thrust history (round-to-round scatter of the motor)",

@@ -28,6 +28,8 @@ pub struct Resolved {
     pub engines: f64,
     /// `allowable_tip_deflection` [m].
     pub allowable_tip_deflection: f64,
+    /// `ramp_allowable_stress` [Pa].
+    pub ramp_allowable_stress: f64,
     /// `thrust_scale`.
     pub thrust_scale: f64,
     /// Keys the user set that this model does not use (known to other models).
@@ -35,11 +37,20 @@ pub struct Resolved {
 }
 
 impl Resolved {
+    /// What the verdicts judge against.
+    pub fn allowables(&self) -> crate::launch::Allowables {
+        crate::launch::Allowables {
+            allowable_tip_deflection_m: self.allowable_tip_deflection,
+            ramp_allowable_stress_pa: self.ramp_allowable_stress,
+        }
+    }
+
     /// A parameter or case value by key.
     pub fn get(&self, key: &str) -> Option<f64> {
         match key {
             "engines" => Some(self.engines),
             "allowable_tip_deflection" => Some(self.allowable_tip_deflection),
+            "ramp_allowable_stress" => Some(self.ramp_allowable_stress),
             "thrust_scale" => Some(self.thrust_scale),
             k => self.model.parameter(k).map(|i| self.parameters[i]),
         }
@@ -231,6 +242,7 @@ impl Values {
             given,
             engines,
             allowable_tip_deflection: case("allowable_tip_deflection")?,
+            ramp_allowable_stress: case("ramp_allowable_stress")?,
             thrust_scale: case("thrust_scale")?,
             unused,
         })

@@ -350,7 +350,8 @@ pub struct MonteCarloArgs {
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Estimate the small probability of this criterion's failure by importance sampling
-    /// around its design point: stable, ramp_within_allowable or tip_rising_at_exit.
+    /// around its design point: stable, ramp_within_allowable, tip_rising_at_exit or
+    /// ramp_stress_within_allowable.
     #[arg(long, value_name = "CRITERION")]
     pub importance: Option<String>,
     /// Folder for `cases.csv` (one row per case as the run goes), `summary.json`,
@@ -378,7 +379,8 @@ pub struct LimitArgs {
     /// The key and its range: `KEY=LO:HI`.
     #[arg(long, value_name = "KEY=LO:HI", allow_hyphen_values = true)]
     pub vary: String,
-    /// The verdict: stable, ramp_within_allowable or tip_rising_at_exit.
+    /// The verdict: stable, ramp_within_allowable, tip_rising_at_exit or
+    /// ramp_stress_within_allowable.
     #[arg(long)]
     pub criterion: String,
     /// Grid points over the range before each flip is refined (every flip between two grid

@@ -74,24 +74,16 @@ pub(super) fn write_case(
 }
 
 /// Write a launch's files into a folder.
-fn write_launch(
-    dir: &OutputDir,
-    launch: &Launch,
-    allowable: f64,
-    plot: bool,
-) -> Result<Vec<String>, Error> {
+fn write_launch(dir: &OutputDir, launch: &Launch, plot: bool) -> Result<Vec<String>, Error> {
     let mut written = vec![];
     let json = serde_json::to_string_pretty(&launch.summary).expect("a summary serialises");
     dir.write("summary.json", json.as_bytes())?;
-    dir.write(
-        "summary.txt",
-        summary_text(&launch.summary, allowable).as_bytes(),
-    )?;
+    dir.write("summary.txt", summary_text(&launch.summary).as_bytes())?;
     dir.write("series.csv", series_csv(&launch.series)?.as_bytes())?;
     written
         .extend(["summary.json", "summary.txt", "series.csv", "launcher.toml"].map(String::from));
     if plot {
-        for (name, chart) in time_histories(launch, allowable) {
+        for (name, chart) in time_histories(launch) {
             let stem = format!("launch-{name}");
             for f in [format!("{stem}.svg"), format!("{stem}.png")] {
                 dir.claim(&f)?;
@@ -109,7 +101,6 @@ pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
     note_unused(&case, model);
     let output_step = a.out.as_ref().map(|_| a.output_step);
     let settings = a.solver.settings(output_step);
-    let allowable = case.for_model(model)?.resolved.allowable_tip_deflection;
     let dir = match &a.out {
         Some(p) => Some(OutputDir::create(p)?),
         None => None,
@@ -120,7 +111,7 @@ pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
             // Nothing lost: the launch up to where it stopped.
             if let Some(dir) = &dir {
                 write_case(dir, &case, &a.case, model)?;
-                write_launch(dir, &partial, allowable, a.plot)?;
+                write_launch(dir, &partial, a.plot)?;
                 eprintln!("wrote the partial launch to {}", dir.path().display());
             }
             return Err(Error::NoExit { reason, partial });
@@ -129,13 +120,13 @@ pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
     };
     if let Some(dir) = &dir {
         write_case(dir, &case, &a.case, model)?;
-        write_launch(dir, &launch, allowable, a.plot)?;
+        write_launch(dir, &launch, a.plot)?;
     }
     if a.json {
         let json = serde_json::to_string_pretty(&launch.summary).expect("a summary serialises");
         print(&format!("{json}\n"))?;
     } else {
-        print(&summary_text(&launch.summary, allowable))?;
+        print(&summary_text(&launch.summary))?;
         if let Some(dir) = &dir {
             print(&format!("wrote {}\n", dir.path().display()))?;
         }
@@ -484,13 +475,14 @@ pub fn modes_command(a: ModesArgs) -> Result<ExitCode, Error> {
     let case = a.case.load()?;
     let model = a.model.info()?;
     note_unused(&case, model);
-    let dir = match &a.out {
-        Some(p) => Some(OutputDir::create(p)?),
-        None => None,
-    };
     let lin = linearise(&case, model, a.at_travel)?;
     let scan = match a.travel_scan {
         Some(n) => Some(travel_scan(&case, model, n)?),
+        None => None,
+    };
+    // The folder only once there is something to write into it.
+    let dir = match &a.out {
+        Some(p) => Some(OutputDir::create(p)?),
         None => None,
     };
     let json = modes_json(&lin, scan.as_deref());

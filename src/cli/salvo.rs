@@ -333,14 +333,28 @@ fn salvo_text(s: &Salvo) -> String {
         n(s.min_ground_compression_d_m, 1e3),
         n(s.max_abs_tip_deflection_m, 1e3)
     ));
+    let kn = |key: &str| n(s.loads.get(key), 1e-3);
     o.push_str(&format!(
-        "launcher stability: {}{}\nramp within the allowable: {}\n",
+        "loads over the salvo: force on A {}..{} kN, on D {}..{} kN, max |girder| {} kN, max |M| along the ramp {} kN m at λ = {} m, max stress {} MPa\n",
+        kn("min_support_force_a_n"),
+        kn("max_support_force_a_n"),
+        kn("min_support_force_d_n"),
+        kn("max_support_force_d_n"),
+        kn("max_girder_force_n"),
+        kn("max_abs_ramp_bending_moment_n_m"),
+        n(s.loads.get("max_abs_ramp_bending_moment_at_m"), 1.0),
+        n(s.loads.get("max_ramp_bending_stress_pa"), 1e-6),
+    ));
+    o.push_str(&format!(
+        "launcher stability: {}{}\nramp within the allowable: {}\nramp stress within the allowable: {}\n",
         if s.stable { "stable" } else { "UNSTABLE" },
         s.lift_off
             .as_ref()
             .map(|l| format!(" (support {} lifts off at {:.6} s)", l.support, l.time_s))
             .unwrap_or_default(),
         s.ramp_within_allowable
+            .map_or("-".into(), |b| if b { "yes" } else { "NO" }.to_string()),
+        s.ramp_stress_within_allowable
             .map_or("-".into(), |b| if b { "yes" } else { "NO" }.to_string())
     ));
     o

@@ -4,6 +4,9 @@
 //! supports stay on the paper's bilateral springs, and a compression that falls below zero is
 //! reported as a lift-off, with what follows flagged as outside the model.
 
+use super::context::Mode;
+use super::extremes::Place;
+use super::loads::{peak_along, LoadWatch, Peak, Probe, MOMENT_FIELD};
 use super::rest::rest_inputs;
 use super::series::state_columns;
 use super::summary::{Column, Extremes, LiftOff, Series};
@@ -118,6 +121,45 @@ pub fn coast<const N: usize, M: Model<N>>(
             }
         }
     };
+    // The loads: the observed quantities and their rates (which read the accelerations),
+    // and the bending moment's peak along the ramp.
+    let n_obs = info.observed.len();
+    let observed = |_: f64, y: &Phase<N>| {
+        let mut out = vec![0.0; 2 * n_obs];
+        M::observed(&pre, &y.q, &y.v, &u, &mut out[..n_obs]);
+        let a = rate(0.0, y).v;
+        M::observed_rates(&pre, &y.q, &y.v, &u, &a, &mut out[n_obs..]);
+        out
+    };
+    let mut positions = vec![0.0; info.stations()];
+    M::field_positions(parameters, &mut positions);
+    let peak = |_: f64, y: &Phase<N>| {
+        let (first, field) = info.field(MOMENT_FIELD)?;
+        let mut all = vec![0.0; info.stations()];
+        M::field_values(&pre, &y.q, &y.v, &u, &mut all);
+        let range = first..first + field.stations;
+        let values = all[range.clone()].to_vec();
+        peak_along(&positions[range], &values).map(|(at, value)| Peak {
+            value,
+            at,
+            t: 0.0,
+            stations: values,
+        })
+    };
+    let with_time = |t: f64, p: Option<Peak>| p.map(|p| Peak { t, ..p });
+    let probe = Probe {
+        observed: &observed,
+        peak: &|t, y| with_time(t, peak(t, y)),
+        time: |t| t,
+    };
+    let steady = Mode {
+        held: false,
+        held_again: false,
+        contact: vec![],
+    };
+    let mut loads = LoadWatch::new(n_obs);
+    loads.offer(&observed(t0, &y), t0, Place::Rest);
+    loads.offer_peak(with_time(t0, peak(t0, &y)));
     // The outputs at the current step's start: the last step's end.
     let mut oa = outputs(&y);
     offer(&mut lows, &mut high, t0, &oa);
@@ -185,6 +227,8 @@ pub fn coast<const N: usize, M: Model<N>>(
                 }
             }
             offer(&mut lows, &mut high, step.x1, &ob);
+            let (mut step, x1) = (step, step.x1);
+            loads.scan(&probe, &mut step, &mut |_| {}, (0, x1), &steady, 1e-15);
             if let (Some(dt), Some(k)) = (output_step, next.as_mut()) {
                 while (*k as f64) * dt <= step.x1 {
                     let t = *k as f64 * dt;
@@ -213,6 +257,11 @@ pub fn coast<const N: usize, M: Model<N>>(
         min_ground_compression_d_time_s: compression("D").map(|l| l.1),
         max_abs_tip_deflection_m: tip.map(|_| high.0.abs()),
         max_abs_tip_deflection_time_s: tip.map(|_| high.1),
+        loads: loads.loads(
+            info,
+            info.parameter("ramp_section_modulus")
+                .map(|i| parameters[i]),
+        ),
     };
     Ok(Coast {
         series,

@@ -4,6 +4,7 @@
 
 use std::cell::Cell;
 
+use super::loads::{peak_along, Peak};
 use super::rest::rest_inputs;
 use super::roles::Roles;
 use super::ContactModel;
@@ -57,6 +58,8 @@ pub struct Context<'a, const N: usize, M: Model<N>> {
     pub ramp_length: f64,
     /// The case's parameters, in the model's order.
     pub parameters: &'a [f64],
+    /// The positions of the stations of the model's fields.
+    pub field_positions: Vec<f64>,
     /// The inputs at rest (each input's default), the base of every evaluation's.
     rest: [f64; MAX_INPUTS],
     /// Set to the time at which M was found not positive definite.
@@ -89,6 +92,11 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
             pitch: info.coordinate("xi1"),
             ramp_length: key("ramp_length").unwrap_or(f64::NAN),
             parameters: &r.parameters,
+            field_positions: {
+                let mut at = vec![0.0; info.stations()];
+                M::field_positions(&r.parameters, &mut at);
+                at
+            },
             rest: rest_inputs(info),
             singular: Cell::new(None),
         };
@@ -180,6 +188,43 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
         let mut out = [0.0; 2 * MAX_OUTPUTS];
         M::outputs(&self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut out);
         out
+    }
+
+    /// The observed quantities then their rates (which read the accelerations) at a state.
+    pub fn observed(&self, s: f64, y: &State<N>, mode: &Mode) -> Vec<f64> {
+        let n = M::INFO.observed.len();
+        let mut out = vec![0.0; 2 * n];
+        let u = self.inputs(s, mode);
+        M::observed(&self.pre, &y.q, &y.v, &u, &mut out[..n]);
+        let a = self.accelerations(s, y, mode).unwrap_or([f64::NAN; N]);
+        M::observed_rates(&self.pre, &y.q, &y.v, &u, &a, &mut out[n..]);
+        out
+    }
+
+    /// A field's stations at a state: (positions, values), if the model has the field.
+    pub fn field(
+        &self,
+        key: &str,
+        s: f64,
+        y: &State<N>,
+        mode: &Mode,
+    ) -> Option<(&[f64], Vec<f64>)> {
+        let (first, field) = M::INFO.field(key)?;
+        let mut all = vec![0.0; M::INFO.stations()];
+        M::field_values(&self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut all);
+        let range = first..first + field.stations;
+        Some((&self.field_positions[range.clone()], all[range].to_vec()))
+    }
+
+    /// A field's largest magnitude along the body at a state, with where (time t = s²).
+    pub fn field_peak(&self, key: &str, s: f64, y: &State<N>, mode: &Mode) -> Option<Peak> {
+        let (at, values) = self.field(key, s, y, mode)?;
+        peak_along(at, &values).map(|(at, value)| Peak {
+            value,
+            at,
+            t: s * s,
+            stations: values.clone(),
+        })
     }
 
     /// F_p − G5(sin β + μ cos β): positive once the thrust can move the rocket.

@@ -3,6 +3,7 @@
 //! between step ends where a rate changes sign, located on the dense output like an event.
 
 use super::context::{Context, Mode, Outputs};
+use super::loads::LoadWatch;
 use super::roles::Roles;
 use super::summary::Extremes;
 use crate::model::Model;
@@ -40,14 +41,17 @@ pub struct Watch {
     pub min_support: Vec<Option<Reached>>,
     /// The largest |tip deflection| (its value signed).
     pub max_tip: Option<Reached>,
+    /// The observed quantities' extremes (the loads).
+    pub loads: LoadWatch,
 }
 
 impl Watch {
-    /// Nothing seen yet, for a model with this many supports.
-    pub fn new(supports: usize) -> Watch {
+    /// Nothing seen yet, for a model with this many supports and observed quantities.
+    pub fn new(supports: usize, observed: usize) -> Watch {
         Watch {
             min_support: vec![None; supports],
             max_tip: None,
+            loads: LoadWatch::new(observed),
         }
     }
     /// A support's compression, at time t.
@@ -79,6 +83,7 @@ impl Watch {
             min_ground_compression_d_time_s: d.map(|x| x.t),
             max_abs_tip_deflection_m: self.max_tip.map(|x| x.value.abs()),
             max_abs_tip_deflection_time_s: self.max_tip.map(|x| x.t),
+            loads: Default::default(),
         }
     }
 }

@@ -3,6 +3,7 @@
 pub mod coast;
 mod context;
 mod extremes;
+pub mod loads;
 pub mod rest;
 pub mod roles;
 mod run;
@@ -12,7 +13,9 @@ pub mod summary;
 mod trace;
 
 pub use context::{Context, Mode};
-pub use summary::{Column, ContactChange, Extremes, Launch, LiftOff, Series, Summary};
+pub use summary::{
+    Allowables, Column, ContactChange, Diagram, Extremes, Launch, LiftOff, Loads, Series, Summary,
+};
 
 use crate::case::Case;
 use crate::error::Error;

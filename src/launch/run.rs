@@ -9,10 +9,11 @@
 
 use super::context::{Context, Event, Mode, Outputs, State};
 use super::extremes::{interior, scan, Place, Watch};
+use super::loads::{Probe, MOMENT_FIELD};
 use super::rest::{blame, implausibility, implausible_error, rest_inputs, static_state};
 use super::roles::Roles;
-use super::series::{columns, record};
-use super::summary::{ContactChange, Extremes, Launch, LiftOff, Series, Summary};
+use super::series::{columns, record, unit_key};
+use super::summary::{ContactChange, Diagram, Extremes, Launch, LiftOff, Series, Summary};
 use super::trace::{Item, Trace};
 use super::{AfterLiftOff, Settings};
 use crate::case::ModelCase;
@@ -187,6 +188,12 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
                 static_state.insert(format!("{}_{}", o.key, o.unit), *v);
             }
         }
+        let rest = Phase { q: q0, v: [0.0; N] };
+        let rest_observed = ctx.observed(0.0, &rest, &mode);
+        let rest_moment = ctx.field(MOMENT_FIELD, 0.0, &rest, &mode);
+        for (o, v) in info.observed.iter().zip(&rest_observed) {
+            static_state.insert(format!("{}_{}", o.key, unit_key(o.unit)), *v);
+        }
 
         let mut summary = Summary {
             model: info.name.to_string(),
@@ -204,10 +211,18 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
             ramp_angle_at_exit_rad: None,
             ramp_rate_at_exit_rad_s: None,
             extremes: Extremes::default(),
+            allowables: r.allowables(),
             stable: None,
             ramp_within_allowable: None,
             tip_rising_at_exit: None,
+            ramp_stress_within_allowable: None,
             static_state,
+            ramp_bending_moment_diagram: rest_moment.map(|(at, values)| Diagram {
+                position_m: at.to_vec(),
+                at_rest_n_m: values.clone(),
+                at_peak_n_m: values,
+                peak_time_s: 0.0,
+            }),
             lift_off: None,
             outside_model_after_s: None,
             outside_model: None,
@@ -219,8 +234,15 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
             warnings,
             counters: Counters::default(),
         };
-        let mut inside = Watch::new(roles.supports.len());
-        let outside = Watch::new(roles.supports.len());
+        let observed = info.observed.len();
+        let mut inside = Watch::new(roles.supports.len(), observed);
+        let outside = Watch::new(roles.supports.len(), observed);
+        inside
+            .loads
+            .offer(&ctx.observed(0.0, &y, &mode), 0.0, Place::Rest);
+        inside
+            .loads
+            .offer_peak(ctx.field_peak(MOMENT_FIELD, 0.0, &y, &mode));
         for (k, support) in roles.supports.iter().enumerate() {
             inside.offer_support(k, start_outputs[support.output], 0.0, Place::Rest);
         }
@@ -417,6 +439,20 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
             &mut self.summary.tip_deflection_sign_changes_s,
             EVENT_TOL,
         );
+        let (ctx, mode) = (self.ctx, &self.mode);
+        let probe = Probe {
+            observed: &|x, y| ctx.observed(x, y, mode),
+            peak: &|x, y| ctx.field_peak(MOMENT_FIELD, x, y, mode),
+            time: |s| s * s,
+        };
+        watch.loads.scan(
+            &probe,
+            step,
+            &mut |s| ops.densify(s),
+            (self.item, s_end),
+            mode,
+            EVENT_TOL,
+        );
         let Some((located, event)) = first else {
             if let Some(trace) = self.trace.as_deref_mut() {
                 trace.items.push(Item::Step(*step));
@@ -603,13 +639,24 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
         let roles = ctx.roles;
         let r = &case.resolved;
         summary.counters = counters;
-        let in_model = inside.extremes(roles);
+        let section_modulus = r.get("ramp_section_modulus");
+        let mut in_model = inside.extremes(roles);
+        in_model.loads = inside.loads.loads(M::INFO, section_modulus);
+        if let (Some(d), Some(p)) = (
+            &mut summary.ramp_bending_moment_diagram,
+            &inside.loads.moment,
+        ) {
+            d.at_peak_n_m = p.stations.clone();
+            d.peak_time_s = p.t;
+        }
         if let Some(trace) = trace {
             trace.extremes = inside.clone();
         }
         summary.extremes = in_model;
         if lifted.is_some() {
-            summary.outside_model = Some(outside.extremes(roles));
+            let mut after = outside.extremes(roles);
+            after.loads = outside.loads.loads(M::INFO, section_modulus);
+            summary.outside_model = Some(after);
         }
         let t_end = summary
             .exit_time_s
@@ -625,7 +672,7 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
                 ));
             }
         }
-        verdicts(&mut summary, roles, r.allowable_tip_deflection);
+        verdicts(&mut summary, roles);
         match ended {
             Ok(()) => {
                 check_finite(&summary)?;
@@ -751,8 +798,9 @@ fn event_item<const N: usize>(
 }
 
 /// The verdicts, where the model can judge them.
-fn verdicts(s: &mut Summary, roles: &Roles, allowable: f64) {
+fn verdicts(s: &mut Summary, roles: &Roles) {
     let e = &s.extremes;
+    let allowable = s.allowables.allowable_tip_deflection_m;
     if !roles.supports.is_empty() {
         let compressed = [e.min_ground_compression_a_m, e.min_ground_compression_d_m]
             .iter()
@@ -771,6 +819,11 @@ fn verdicts(s: &mut Summary, roles: &Roles, allowable: f64) {
             s.ramp_within_allowable = Some(false);
         }
     }
+    let stress = std::iter::once(&s.extremes)
+        .chain(s.outside_model.as_ref())
+        .filter_map(|e| e.loads.get("max_ramp_bending_stress_pa"))
+        .reduce(f64::max);
+    s.ramp_stress_within_allowable = stress.map(|m| m <= s.allowables.ramp_allowable_stress_pa);
 }
 
 /// Refuse a summary with a non-finite number in it.

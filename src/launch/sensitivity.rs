@@ -23,6 +23,7 @@
 
 use super::context::{Context, Event, Mode, State};
 use super::extremes::{Place, Reached};
+use super::loads::{Extreme, LOAD_OUTCOMES};
 use super::rest::rest_inputs;
 use super::roles::Roles;
 use super::run;
@@ -141,6 +142,9 @@ struct Replay<'a, const N: usize, M: Model<N>> {
     ju: Vec<f64>,
     oj: Vec<f64>,
     op: Vec<f64>,
+    /// The observed quantities' Jacobians in the state and in the parameters.
+    bj: Vec<f64>,
+    bp: Vec<f64>,
     /// ∂q̈ of each column, reused by every stage.
     da: Vec<[f64; N]>,
     jacobians: usize,
@@ -159,6 +163,8 @@ impl<'a, const N: usize, M: Model<N>> Replay<'a, N, M> {
             ju: vec![0.0; N * info.inputs.len()],
             oj: vec![0.0; no * 2 * N],
             op: vec![0.0; no * np],
+            bj: vec![0.0; info.observed.len() * 2 * N],
+            bp: vec![0.0; info.observed.len() * np],
             da: vec![],
             jacobians: 0,
             singular: false,
@@ -243,17 +249,29 @@ impl<'a, const N: usize, M: Model<N>> Replay<'a, N, M> {
         s: f64,
         y: &State<N>,
         mode: &Mode,
-        row: usize,
+        row: Row,
         dy: &[State<N>],
         with_parameters: bool,
     ) -> Vec<f64> {
         let ctx = self.ctx;
         let u = ctx.inputs(s, mode);
-        M::output_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.oj);
-        if with_parameters {
-            M::output_parameter_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.op);
-        }
-        let g = &self.oj[row * 2 * N..(row + 1) * 2 * N];
+        let (jacobian, parameters, row) = match row {
+            Row::Output(row) => {
+                M::output_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.oj);
+                if with_parameters {
+                    M::output_parameter_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.op);
+                }
+                (&self.oj, &self.op, row)
+            }
+            Row::Observed(row) => {
+                M::observed_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.bj);
+                if with_parameters {
+                    M::observed_parameter_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.bp);
+                }
+                (&self.bj, &self.bp, row)
+            }
+        };
+        let g = &jacobian[row * 2 * N..(row + 1) * 2 * N];
         dy.iter()
             .enumerate()
             .map(|(c, d)| {
@@ -262,7 +280,7 @@ impl<'a, const N: usize, M: Model<N>> Replay<'a, N, M> {
                     r += g[j] * d.q[j] + g[N + j] * d.v[j];
                 }
                 if with_parameters && c < self.np {
-                    r += self.op[row * self.np + c];
+                    r += parameters[row * self.np + c];
                 }
                 r
             })
@@ -368,8 +386,8 @@ impl<'a, const N: usize, M: Model<N>> Replay<'a, N, M> {
             }
             Event::LiftOff(k) | Event::Leave(k) | Event::Land(k) => {
                 let row = ctx.roles.supports[k].output;
-                let n = self.output(s, y, mode, row, columns, true);
-                let d = self.output(s, y, mode, row, &[*rate], false)[0];
+                let n = self.output(s, y, mode, Row::Output(row), columns, true);
+                let d = self.output(s, y, mode, Row::Output(row), &[*rate], false)[0];
                 (n, d)
             }
         };
@@ -380,10 +398,19 @@ impl<'a, const N: usize, M: Model<N>> Replay<'a, N, M> {
 /// An extreme to differentiate: which outcome, which output row, its sign, where.
 struct Request {
     value_outcome: &'static str,
-    time_outcome: &'static str,
-    row: usize,
+    /// The outcome of its time, where the row's rate is differentiated (outputs, not the
+    /// observed quantities, whose rates read the accelerations).
+    time_outcome: Option<&'static str>,
+    row: Row,
     sign: f64,
     reached: Reached,
+}
+
+/// A row of the outputs or of the observed quantities.
+#[derive(Clone, Copy)]
+enum Row {
+    Output(usize),
+    Observed(usize),
 }
 
 /// The sensitivities of a launch of model `M`.
@@ -451,8 +478,8 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
             if let Some(reached) = trace.extremes.min_support[k] {
                 requests.push(Request {
                     value_outcome: value,
-                    time_outcome: time,
-                    row: roles.supports[k].output,
+                    time_outcome: Some(time),
+                    row: Row::Output(roles.supports[k].output),
                     sign: 1.0,
                     reached,
                 });
@@ -462,9 +489,25 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
     if let (Some(i), Some(reached)) = (roles.tip, trace.extremes.max_tip) {
         requests.push(Request {
             value_outcome: "max_abs_tip_deflection_m",
-            time_outcome: "max_abs_tip_deflection_time_s",
-            row: i,
+            time_outcome: Some("max_abs_tip_deflection_time_s"),
+            row: Row::Output(i),
             sign: if reached.value < 0.0 { -1.0 } else { 1.0 },
+            reached,
+        });
+    }
+    for outcome in LOAD_OUTCOMES {
+        let (Some(i), Some(reached)) = (
+            info.observed(outcome.observed),
+            trace.extremes.loads.reached(info, outcome),
+        ) else {
+            continue;
+        };
+        let absolute = outcome.extreme == Extreme::Absolute && reached.value < 0.0;
+        requests.push(Request {
+            value_outcome: outcome.key,
+            time_outcome: None,
+            row: Row::Observed(i),
+            sign: if absolute { -1.0 } else { 1.0 },
             reached,
         });
     }
@@ -476,7 +519,9 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
             d.iter().map(|x| x * r.sign).collect(),
             "at rest".into(),
         ));
-        raw.push((r.time_outcome, vec![0.0; np + 1], "at rest".into()));
+        if let Some(time) = r.time_outcome {
+            raw.push((time, vec![0.0; np + 1], "at rest".into()));
+        }
     }
 
     let mut work = TangentWork::default();
@@ -496,11 +541,6 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
             replay.stage(x, y, mode, dy, dk)
         });
         let value = replay.output(s, &y, mode, r.row, &at, true);
-        // The time of the rate's zero, by implicit differentiation.
-        let rate_row = n_out + r.row;
-        let n = replay.output(s, &y, mode, rate_row, &at, true);
-        let f = ctx.rate(s, &y, mode);
-        let d = replay.output(s, &y, mode, rate_row, &[f], false)[0];
         let t = s * s;
         let how = format!("rate zero at t = {t:.6} s (envelope theorem)");
         raw.push((
@@ -508,11 +548,14 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
             value.iter().map(|x| x * r.sign).collect(),
             how.clone(),
         ));
-        raw.push((
-            r.time_outcome,
-            n.iter().map(|n| -2.0 * s * n / d).collect(),
-            how,
-        ));
+        // The time of the rate's zero, by implicit differentiation.
+        if let (Some(time), Row::Output(row)) = (r.time_outcome, r.row) {
+            let rate_row = Row::Output(n_out + row);
+            let n = replay.output(s, &y, mode, rate_row, &at, true);
+            let f = ctx.rate(s, &y, mode);
+            let d = replay.output(s, &y, mode, rate_row, &[f], false)[0];
+            raw.push((time, n.iter().map(|n| -2.0 * s * n / d).collect(), how));
+        }
     };
 
     for (index, item) in trace.items.iter().enumerate() {
@@ -560,11 +603,13 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
                         value.iter().map(|x| x * r.sign).collect(),
                         format!("step end at t = {:.6} s", step.x1 * step.x1),
                     ));
-                    raw.push((
-                        r.time_outcome,
-                        vec![0.0; np + 1],
-                        "at a step's end (time not differentiated)".into(),
-                    ));
+                    if let Some(time) = r.time_outcome {
+                        raw.push((
+                            time,
+                            vec![0.0; np + 1],
+                            "at a step's end (time not differentiated)".into(),
+                        ));
+                    }
                 }
             }
             Item::Event {
@@ -623,9 +668,9 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
                         how.clone(),
                     ));
                     if let Some(i) = roles.tip {
-                        let d = replay.output(s, y, &mode, i, &total, true);
+                        let d = replay.output(s, y, &mode, Row::Output(i), &total, true);
                         raw.push(("tip_deflection_at_exit_m", d, how.clone()));
-                        let d = replay.output(s, y, &mode, n_out + i, &total, true);
+                        let d = replay.output(s, y, &mode, Row::Output(n_out + i), &total, true);
                         raw.push(("tip_velocity_at_exit_m_s", d, how.clone()));
                     }
                 }
@@ -640,7 +685,9 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
                         value.iter().map(|x| x * r.sign).collect(),
                         how.clone(),
                     ));
-                    raw.push((r.time_outcome, dt.clone(), how));
+                    if let Some(time) = r.time_outcome {
+                        raw.push((time, dt.clone(), how));
+                    }
                 }
                 if *ends {
                     break;
@@ -680,11 +727,13 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
     let mut values = case.resolved.parameters.clone();
     values.push(case.resolved.thrust_scale);
     let mut outcomes = vec![];
-    for (key, _) in OUTCOMES {
-        let Some((_, d, at)) = raw.iter().find(|r| r.0 == *key) else {
+    // Each outcome's value by its key in the summary's JSON, the one list of its keys.
+    let json = serde_json::to_value(summary).expect("a summary serialises");
+    for (key, _) in self::outcomes() {
+        let Some((_, d, at)) = raw.iter().find(|r| r.0 == key) else {
             continue;
         };
-        let Some(value) = summary_value(summary, key) else {
+        let Some(value) = json.get(key).and_then(|v| v.as_f64()) else {
             continue;
         };
         let derivatives: Vec<f64> = (0..=np)
@@ -754,23 +803,12 @@ fn chain_matrix<const N: usize, M: Model<N>>(p: &[f64], given: &[bool]) -> Vec<V
     chain
 }
 
-/// An outcome's value in a summary.
-fn summary_value(s: &super::Summary, key: &str) -> Option<f64> {
-    let e = &s.extremes;
-    match key {
-        "release_time_s" => s.release_time_s,
-        "exit_time_s" => s.exit_time_s,
-        "exit_speed_m_s" => s.exit_speed_m_s,
-        "tip_deflection_at_exit_m" => s.tip_deflection_at_exit_m,
-        "tip_velocity_at_exit_m_s" => s.tip_velocity_at_exit_m_s,
-        "min_ground_compression_a_m" => e.min_ground_compression_a_m,
-        "min_ground_compression_d_m" => e.min_ground_compression_d_m,
-        "max_abs_tip_deflection_m" => e.max_abs_tip_deflection_m,
-        "min_ground_compression_a_time_s" => e.min_ground_compression_a_time_s,
-        "min_ground_compression_d_time_s" => e.min_ground_compression_d_time_s,
-        "max_abs_tip_deflection_time_s" => e.max_abs_tip_deflection_time_s,
-        _ => None,
-    }
+/// Every outcome whose derivatives are reported: (summary key, what it is).
+pub fn outcomes() -> impl Iterator<Item = (&'static str, &'static str)> {
+    OUTCOMES
+        .iter()
+        .copied()
+        .chain(LOAD_OUTCOMES.iter().map(|o| (o.key, o.description)))
 }
 
 /// An event in words.

@@ -6,6 +6,13 @@ use super::roles::Roles;
 use super::summary::{Column, Series};
 use crate::model::{Model, ModelInfo};
 
+/// A unit as part of a key: `m/s` → `m_s`, `N m` → `n_m`, `kg m^2` → `kg_m2`.
+pub fn unit_key(unit: &str) -> String {
+    unit.to_lowercase()
+        .replace(['/', ' '], "_")
+        .replace('^', "")
+}
+
 /// The columns every series of a model starts with: time, coordinates, rates, outputs and
 /// their rates.
 pub fn state_columns(info: &ModelInfo) -> Vec<Column> {
@@ -13,7 +20,6 @@ pub fn state_columns(info: &ModelInfo) -> Vec<Column> {
         key: "t_s".into(),
         description: "time [s]".into(),
     }];
-    let unit_key = |u: &str| u.replace('/', "_").replace('^', "");
     for x in info.coordinates {
         c.push(Column {
             key: format!("{}_{}", x.key, unit_key(x.unit)),
@@ -44,6 +50,18 @@ pub fn state_columns(info: &ModelInfo) -> Vec<Column> {
 /// The columns of a model's time series.
 pub fn columns<const N: usize, M: Model<N>>(roles: &Roles) -> Vec<Column> {
     let mut c = state_columns(M::INFO);
+    for o in M::INFO.observed {
+        c.push(Column {
+            key: format!("{}_{}", o.key, unit_key(o.unit)),
+            description: format!("{} [{}]", o.description, o.unit),
+        });
+    }
+    for o in M::INFO.observed {
+        c.push(Column {
+            key: format!("{}_rate_{}_s", o.key, unit_key(o.unit)),
+            description: format!("rate of {} [{}/s]", o.description, o.unit),
+        });
+    }
     c.push(Column {
         key: "thrust_n".into(),
         description: "thrust [N]".into(),
@@ -98,6 +116,7 @@ pub fn record<const N: usize, M: Model<N>>(
     row.extend_from_slice(&y.q);
     row.extend_from_slice(&y.v);
     row.extend_from_slice(&out[..2 * M::INFO.outputs.len()]);
+    row.extend(ctx.observed(s, y, mode));
     row.push(ctx.thrust_scale * ctx.thrust.at(t));
     let u = ctx.inputs(s, mode);
     let [kinetic, potential, dissipation] = M::energies(&ctx.pre, &y.q, &y.v, &u);

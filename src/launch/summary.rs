@@ -46,6 +46,46 @@ pub struct Extremes {
     pub max_abs_tip_deflection_m: Option<f64>,
     /// When [s].
     pub max_abs_tip_deflection_time_s: Option<f64>,
+    /// The design loads.
+    #[serde(flatten)]
+    pub loads: Loads,
+}
+
+/// The design loads over a stretch of the launch (docs/model.md, "Loads"), by summary key:
+/// every key of `launch::loads::LOAD_KEYS`, null where the model lacks the part. Forces in N
+/// (the supports' positive in compression), moments in N m, stresses in Pa, times in s.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+#[serde(transparent)]
+pub struct Loads(pub BTreeMap<String, Option<f64>>);
+
+impl Loads {
+    /// A load by key (None where the model lacks it or the key is not a load's).
+    pub fn get(&self, key: &str) -> Option<f64> {
+        self.0.get(key).copied().flatten()
+    }
+}
+
+/// A quantity along the ramp at two instants, station by station.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Diagram {
+    /// The stations' positions from the pivot [m] (the cylinder's appears twice: the values
+    /// just below and just above it).
+    pub position_m: Vec<f64>,
+    /// At rest [N m].
+    pub at_rest_n_m: Vec<f64>,
+    /// At the instant of the largest magnitude [N m].
+    pub at_peak_n_m: Vec<f64>,
+    /// That instant [s].
+    pub peak_time_s: f64,
+}
+
+/// The allowables a launch's verdicts judge against (the case keys of the same names).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Allowables {
+    /// `allowable_tip_deflection` [m].
+    pub allowable_tip_deflection_m: f64,
+    /// `ramp_allowable_stress` [Pa].
+    pub ramp_allowable_stress_pa: f64,
 }
 
 /// The summary of a launch.
@@ -74,15 +114,23 @@ pub struct Summary {
     /// The extremes while the launch is inside the model.
     #[serde(flatten)]
     pub extremes: Extremes,
+    /// What the verdicts judge against.
+    #[serde(flatten)]
+    pub allowables: Allowables,
     /// Both supports in contact throughout.
     pub stable: Option<bool>,
     /// |η(l10)| within the allowable tip deflection throughout.
     pub ramp_within_allowable: Option<bool>,
     /// dη(l10)/dt ≥ 0 at exit.
     pub tip_rising_at_exit: Option<bool>,
+    /// The largest bending stress along the ramp within the allowable stress throughout.
+    pub ramp_stress_within_allowable: Option<bool>,
     /// The resting state: each coordinate (`xi0_m`) and each output (`tip_deflection_m`).
     #[serde(rename = "static")]
     pub static_state: BTreeMap<String, f64>,
+    /// The ramp's bending moment along its length at rest and at the instant of its largest
+    /// magnitude (inside the model), if the model has the field.
+    pub ramp_bending_moment_diagram: Option<Diagram>,
     /// First lift-off, if any.
     pub lift_off: Option<LiftOff>,
     /// Results after this time [s] are outside the model (after a lift-off with bilateral
@@ -108,11 +156,15 @@ pub struct Summary {
 
 impl Summary {
     /// The verdicts as a list of (name, value), for scripts that gate on them.
-    pub fn verdicts(&self) -> [(&'static str, Option<bool>); 3] {
+    pub fn verdicts(&self) -> [(&'static str, Option<bool>); 4] {
         [
             ("stable", self.stable),
             ("ramp_within_allowable", self.ramp_within_allowable),
             ("tip_rising_at_exit", self.tip_rising_at_exit),
+            (
+                "ramp_stress_within_allowable",
+                self.ramp_stress_within_allowable,
+            ),
         ]
     }
 

@@ -45,6 +45,17 @@ pub trait Equations: Send + Sync {
     fn output_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<Vec<f64>>;
     /// ∂o/∂p, a row per output then per output rate (None without sensitivities).
     fn output_parameter_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Option<Vec<Vec<f64>>>;
+    /// The observed quantities (loads).
+    fn observed(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64>;
+    /// Their rates, at the accelerations `a`.
+    fn observed_rates(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Vec<f64>;
+    /// ∂o/∂q then ∂o/∂q̇ (2N columns) of the observed quantities, a row each.
+    fn observed_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<Vec<f64>>;
+    /// ∂o/∂p of the observed quantities, a row each (None without sensitivities).
+    fn observed_parameter_jacobian(&self, q: &[f64], v: &[f64], u: &[f64])
+        -> Option<Vec<Vec<f64>>>;
+    /// Every field's values at its stations.
+    fn field_values(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64>;
 }
 
 struct Erased<const N: usize, M: Model<N>> {
@@ -144,6 +155,39 @@ impl<const N: usize, M: Model<N>> Equations for Erased<N, M> {
             M::output_parameter_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
             split(&out, np)
         })
+    }
+    fn observed(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
+        let mut out = vec![0.0; M::INFO.observed.len()];
+        M::observed(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        out
+    }
+    fn observed_rates(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Vec<f64> {
+        let mut out = vec![0.0; M::INFO.observed.len()];
+        M::observed_rates(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
+        out
+    }
+    fn observed_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<Vec<f64>> {
+        let mut out = vec![0.0; M::INFO.observed.len() * 2 * N];
+        M::observed_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        split(&out, 2 * N)
+    }
+    fn observed_parameter_jacobian(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        u: &[f64],
+    ) -> Option<Vec<Vec<f64>>> {
+        M::INFO.sensitivities.then(|| {
+            let (rows, np) = (M::INFO.observed.len(), M::INFO.parameters.len());
+            let mut out = vec![0.0; rows * np];
+            M::observed_parameter_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+            split(&out, np)
+        })
+    }
+    fn field_values(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
+        let mut out = vec![0.0; M::INFO.stations()];
+        M::field_values(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        out
     }
 }
 

@@ -69,6 +69,33 @@ pub trait Model<const N: usize>: Copy + Send + Sync + 'static + std::default::De
         u: &[T; MAX_INPUTS],
         out: &mut [T],
     );
+    /// The observed quantities (loads), in the order of `INFO.observed`.
+    fn observed<T: Real>(
+        pre: &Self::Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    );
+    /// The observed quantities' rates, which read the accelerations `a`.
+    fn observed_rates<T: Real>(
+        pre: &Self::Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    );
+    /// Every field's values at its stations, field after field (`INFO.fields`).
+    fn field_values<T: Real>(
+        pre: &Self::Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    );
+    /// The positions of the stations, from the parameters.
+    fn field_positions(p: &[f64], out: &mut [f64]);
     /// ∂r/∂q and ∂r/∂q̇ of the residual r = f − M a.
     fn jacobians<T: Real>(
         pre: &Self::Prepared<T>,
@@ -97,6 +124,22 @@ pub trait Model<const N: usize>: Copy + Send + Sync + 'static + std::default::De
     );
     /// ∂o/∂q then ∂o/∂q̇ (2N columns), a row per output then per output rate.
     fn output_jacobian<T: Real>(
+        pre: &Self::Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    );
+    /// ∂o/∂q then ∂o/∂q̇ (2N columns) of the observed quantities, a row each.
+    fn observed_jacobian<T: Real>(
+        pre: &Self::Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    );
+    /// ∂o/∂p (`INFO.parameters.len()` columns) of the observed quantities, a row each.
+    fn observed_parameter_jacobian<T: Real>(
         pre: &Self::Prepared<T>,
         q: &[T; N],
         v: &[T; N],

@@ -78,6 +78,21 @@ pub struct OutputInfo {
     pub unit: &'static str,
 }
 
+/// A quantity along a body (a beam's bending moment), given at stations.
+#[derive(Debug)]
+pub struct FieldInfo {
+    /// Its key (`ramp_bending_moment`).
+    pub key: &'static str,
+    /// What it is.
+    pub description: &'static str,
+    /// The unit of its values.
+    pub unit: &'static str,
+    /// The unit of the stations' positions.
+    pub position_unit: &'static str,
+    /// How many stations; `Model::field_values` gives every field's, field after field.
+    pub stations: usize,
+}
+
 /// A stated term of an energy or of the dissipation function.
 #[derive(Debug)]
 pub struct TermInfo {
@@ -112,6 +127,11 @@ pub struct ModelInfo {
     pub inputs: &'static [InputInfo],
     /// Its outputs, in order; `Model::outputs` gives them, then their rates.
     pub outputs: &'static [OutputInfo],
+    /// Its observed quantities (loads), in the order of `Model::observed`; they may read the
+    /// rates q̇, and their rates (`Model::observed_rates`) the accelerations.
+    pub observed: &'static [OutputInfo],
+    /// Its fields, in the order of `Model::field_values`.
+    pub fields: &'static [FieldInfo],
     /// Its stated energy and dissipation terms, in the order of `Model::terms`.
     pub terms: &'static [TermInfo],
     /// Whether the Jacobians for sensitivities were derived.
@@ -143,5 +163,24 @@ impl ModelInfo {
     /// The index of an output by key.
     pub fn output(&self, key: &str) -> Option<usize> {
         self.outputs.iter().position(|o| o.key == key)
+    }
+    /// The index of an observed quantity by key.
+    pub fn observed(&self, key: &str) -> Option<usize> {
+        self.observed.iter().position(|o| o.key == key)
+    }
+    /// A field by key, with the index of its first station in `Model::field_values`.
+    pub fn field(&self, key: &str) -> Option<(usize, &'static FieldInfo)> {
+        let mut first = 0;
+        for f in self.fields {
+            if f.key == key {
+                return Some((first, f));
+            }
+            first += f.stations;
+        }
+        None
+    }
+    /// The number of stations of every field together.
+    pub fn stations(&self) -> usize {
+        self.fields.iter().map(|f| f.stations).sum()
     }
 }

@@ -32,7 +32,8 @@ pub fn events(launch: &Launch) -> Vec<Mark> {
 }
 
 /// The chart of one plot of the table for a launch, if the launch's series has its columns.
-pub fn chart(plot: &Plot, launch: &Launch, allowable: f64, subtitle: &str) -> Option<Chart> {
+pub fn chart(plot: &Plot, launch: &Launch, subtitle: &str) -> Option<Chart> {
+    let allowable = launch.summary.allowables.allowable_tip_deflection_m;
     let mut curves = vec![];
     for line in plot.lines {
         let points = launch.series.pairs(line.column)?;
@@ -62,14 +63,56 @@ pub fn chart(plot: &Plot, launch: &Launch, allowable: f64, subtitle: &str) -> Op
 }
 
 /// Every figure of a launch the model's series supports: (file stem, chart).
-pub fn time_histories(launch: &Launch, allowable: f64) -> Vec<(&'static str, Chart)> {
+pub fn time_histories(launch: &Launch) -> Vec<(&'static str, Chart)> {
     let s = &launch.summary;
     let subtitle = match s.rocket_mass_kg {
         Some(m) => format!("{} model, {}, {m} kg", s.model, s.thrust),
         None => format!("{} model, {}", s.model, s.thrust),
     };
-    PLOTS
+    let mut charts: Vec<(&'static str, Chart)> = PLOTS
         .iter()
-        .filter_map(|p| Some((p.name, chart(p, launch, allowable, &subtitle)?)))
-        .collect()
+        .filter_map(|p| Some((p.name, chart(p, launch, &subtitle)?)))
+        .collect();
+    if let Some(diagram) = moment_diagram(launch, &subtitle) {
+        charts.push(("ramp-bending-moment-diagram", diagram));
+    }
+    charts
+}
+
+/// The ramp's bending-moment diagram at rest and at the instant of its largest magnitude,
+/// the cylinder marked where the moment's slope (the shear) jumps.
+pub fn moment_diagram(launch: &Launch, subtitle: &str) -> Option<Chart> {
+    let d = launch.summary.ramp_bending_moment_diagram.as_ref()?;
+    let curve = |label: String, values: &[f64]| Curve {
+        label,
+        points: d
+            .position_m
+            .iter()
+            .zip(values)
+            .map(|(x, m)| (*x, m * 1e-3))
+            .collect(),
+        shade: None,
+    };
+    let curves = vec![
+        curve("at rest".into(), &d.at_rest_n_m),
+        curve(
+            format!("at t = {:.4} s (largest |M|)", d.peak_time_s),
+            &d.at_peak_n_m,
+        ),
+    ];
+    let mut chart = Chart::new(
+        &format!("Bending moment along the ramp ({subtitle})"),
+        "position along the ramp from the pivot λ [m]",
+        "bending moment M = E I η″ [kN m]",
+        curves,
+    );
+    chart.include_zero = true;
+    // The cylinder is where the position repeats (the values on both sides of it).
+    if let Some(w) = d.position_m.windows(2).find(|w| w[0] == w[1]) {
+        chart.events.push(Mark {
+            at: w[0],
+            label: "cylinder".into(),
+        });
+    }
+    Some(chart)
 }

@@ -73,7 +73,7 @@ impl Layout {
                     Some(b) => b.to_string(),
                     None => String::new(),
                 }));
-                row.extend(CRITERIA.iter().map(|c| cell((c.margin)(s, d.allowable))));
+                row.extend(CRITERIA.iter().map(|c| cell((c.margin)(s))));
                 row.extend(EVENTS.iter().map(|e| (e.happened)(s).to_string()));
                 row.push(String::new());
             }

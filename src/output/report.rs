@@ -266,6 +266,39 @@ fn figures(dir: &OutputDir, st: &Studies, entry: &Entry) -> Result<(), Error> {
     figure_file(dir, &format!("fig05-one-dof-error{sfx}"), &chart)
 }
 
+/// The design loads of a study's launches (docs/model.md, "Loads").
+fn loads_table(title: &str, label: fn(f64) -> String, launches: &[(f64, &Launch)]) -> String {
+    let mut o = format!(
+        "\n#### {title}: design loads\n\n| case | F_A min–max [kN] | F_D min–max [kN] | max \\|girder\\| [kN] | max cylinder [kN] | max \\|M\\| [kN m] | at λ [m] | max σ [MPa] | stress within allowable |\n|---|---|---|---|---|---|---|---|---|\n"
+    );
+    let kilo = |v: Option<f64>| v.map_or("–".into(), |x| format!("{:.2}", x * 1e-3));
+    let yes = |v: Option<bool>| match v {
+        Some(true) => "yes",
+        Some(false) => "**no**",
+        None => "–",
+    };
+    for (value, l) in launches {
+        let s = &l.summary;
+        let get = |k: &str| s.extremes.loads.get(k);
+        let _ = writeln!(
+            o,
+            "| {} | {}–{} | {}–{} | {} | {} | {} | {} | {} | {} |",
+            label(*value),
+            kilo(get("min_support_force_a_n")),
+            kilo(get("max_support_force_a_n")),
+            kilo(get("min_support_force_d_n")),
+            kilo(get("max_support_force_d_n")),
+            kilo(get("max_girder_force_n").map(f64::abs)),
+            kilo(get("max_cylinder_force_n")),
+            kilo(get("max_abs_ramp_bending_moment_n_m")),
+            get("max_abs_ramp_bending_moment_at_m").map_or("–".into(), |x| format!("{x:.2}")),
+            get("max_ramp_bending_stress_pa").map_or("–".into(), |x| format!("{:.2}", x * 1e-6)),
+            yes(s.ramp_stress_within_allowable),
+        );
+    }
+    o
+}
+
 fn table(title: &str, label: fn(f64) -> String, launches: &[(f64, &Launch)]) -> String {
     let mut o = format!(
         "\n#### {title}\n\n| case | exit time [s] | exit speed [m/s] | min Δ_A [mm] | min Δ_D [mm] | max abs ξ3 [mm] | ξ3 at exit [mm] | dξ3/dt at exit [m/s] | stable | ramp within allowable |\n|---|---|---|---|---|---|---|---|---|---|\n"
@@ -446,6 +479,7 @@ pub fn write_report(
         let _ = write!(md, "\n## Summary tables, {}\n", entry.label);
         for study in STUDIES {
             md.push_str(&table(study.key, study.label, &st.of(study.key)));
+            md.push_str(&loads_table(study.key, study.label, &st.of(study.key)));
         }
         let rigid: Vec<(f64, &Launch)> = st.rigid.iter().map(|(e, l)| (*e, l)).collect();
         md.push_str(&table(

@@ -7,7 +7,7 @@ use super::files::OutputDir;
 use super::plots::{save_bars, Bars};
 use super::tables::csv_line;
 use crate::error::Error;
-use crate::launch::sensitivity::{Outcome, Sensitivities, OUTCOMES};
+use crate::launch::sensitivity::{outcomes, Outcome, Sensitivities};
 
 /// The JSON form: every outcome against every key.
 #[derive(Serialize)]
@@ -81,8 +81,7 @@ pub fn csv(s: &Sensitivities, elasticities: bool) -> String {
 
 /// What an outcome is, from the table of outcomes.
 fn described(key: &str) -> &'static str {
-    OUTCOMES
-        .iter()
+    outcomes()
         .find(|(k, _)| *k == key)
         .map_or("", |(_, what)| what)
 }

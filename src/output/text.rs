@@ -13,25 +13,44 @@ fn verdict(v: Option<bool>) -> &'static str {
     }
 }
 
+/// A resting value for people, by the unit its key ends with.
+fn at_rest(key: &str, v: f64) -> String {
+    let units: [(&str, f64, &str); 5] = [
+        ("_n_m", 1e-3, "kN m"),
+        ("_pa", 1e-6, "MPa"),
+        ("_n", 1e-3, "kN"),
+        ("_m", 1e3, "mm"),
+        ("_rad", 1e3, "mrad"),
+    ];
+    for (suffix, scale, unit) in units {
+        if let Some(name) = key.strip_suffix(suffix) {
+            return format!("{name} = {:.4} {unit}", v * scale);
+        }
+    }
+    format!("{key} = {v:e}")
+}
+
 /// A short summary with the verdicts.
-pub fn summary_text(s: &Summary, allowable_tip_deflection: f64) -> String {
+pub fn summary_text(s: &Summary) -> String {
     let mut o = String::new();
     let mass = s
         .rocket_mass_kg
         .map(|m| format!(", rocket {m} kg"))
         .unwrap_or_default();
     let _ = writeln!(o, "Launch ({} model, {}{mass})", s.model, s.thrust);
-    let rest: Vec<String> = s
-        .static_state
-        .iter()
-        .filter(|(k, _)| !k.starts_with("tip_direction"))
-        .map(|(k, v)| match k.rsplit_once('_') {
-            Some((name, "m")) => format!("{name} = {:.4} mm", v * 1e3),
-            Some((name, "rad")) => format!("{name} = {:.4} mrad", v * 1e3),
-            _ => format!("{k} = {v:e}"),
-        })
-        .collect();
-    let _ = writeln!(o, "  at rest             {}", rest.join(", "));
+    let is_load = |k: &str| k.ends_with("_n") || k.ends_with("_n_m") || k.ends_with("_pa");
+    let shown = |loads: bool| -> Vec<String> {
+        s.static_state
+            .iter()
+            .filter(|(k, _)| !k.starts_with("tip_direction") && is_load(k) == loads)
+            .map(|(k, v)| at_rest(k, *v))
+            .collect()
+    };
+    let _ = writeln!(o, "  at rest             {}", shown(false).join(", "));
+    let loads = shown(true);
+    if !loads.is_empty() {
+        let _ = writeln!(o, "  loads at rest       {}", loads.join(", "));
+    }
     for q in SUMMARY {
         let Some(v) = (q.read)(s) else {
             continue;
@@ -47,8 +66,9 @@ pub fn summary_text(s: &Summary, allowable_tip_deflection: f64) -> String {
     }
     let _ = writeln!(
         o,
-        "  allowable tip deflection {:.4} mm",
-        allowable_tip_deflection * 1e3
+        "  allowable tip deflection {:.4} mm, allowable ramp stress {:.1} MPa",
+        s.allowables.allowable_tip_deflection_m * 1e3,
+        s.allowables.ramp_allowable_stress_pa * 1e-6
     );
     if let Some(l) = &s.lift_off {
         let after = match s.outside_model_after_s {

@@ -16,9 +16,9 @@ pub struct Criterion {
     pub margin_label: &'static str,
     /// The margin's unit.
     pub unit: &'static str,
-    /// The margin of a launch (and the case's allowable tip deflection), if the model has
+    /// The margin of a launch (against the allowables it was judged by), if the model has
     /// the quantities.
-    pub margin: fn(&Summary, f64) -> Option<f64>,
+    pub margin: fn(&Summary) -> Option<f64>,
 }
 
 /// Both parts of a launch: inside the model and, after a lift-off, outside it.
@@ -36,7 +36,7 @@ pub static CRITERIA: &[Criterion] = &[
         key: "stable",
         margin_label: "smallest ground compression under A or D, min Δ",
         unit: "m",
-        margin: |s, _| {
+        margin: |s| {
             smallest(
                 parts(s).flat_map(|e| [e.min_ground_compression_a_m, e.min_ground_compression_d_m]),
             )
@@ -46,18 +46,29 @@ pub static CRITERIA: &[Criterion] = &[
         key: "ramp_within_allowable",
         margin_label: "allowable tip deflection − max |η(l10)|",
         unit: "m",
-        margin: |s, allowable| {
+        margin: |s| {
             let largest = parts(s)
                 .filter_map(|e| e.max_abs_tip_deflection_m)
                 .reduce(f64::max)?;
-            Some(allowable - largest)
+            Some(s.allowables.allowable_tip_deflection_m - largest)
         },
     },
     Criterion {
         key: "tip_rising_at_exit",
         margin_label: "tip velocity at exit, dη(l10)/dt",
         unit: "m/s",
-        margin: |s, _| s.tip_velocity_at_exit_m_s,
+        margin: |s| s.tip_velocity_at_exit_m_s,
+    },
+    Criterion {
+        key: "ramp_stress_within_allowable",
+        margin_label: "allowable ramp stress − max |M| / W along the ramp",
+        unit: "Pa",
+        margin: |s| {
+            let largest = parts(s)
+                .filter_map(|e| e.loads.get("max_ramp_bending_stress_pa"))
+                .reduce(f64::max)?;
+            Some(s.allowables.ramp_allowable_stress_pa - largest)
+        },
     },
 ];
 
@@ -92,6 +103,11 @@ pub static EVENTS: &[Event] = &[
         key: "tip_exceeds_allowable",
         description: "the ramp's tip deflects beyond the allowable (the ramp's stability fails)",
         happened: |s| s.ramp_within_allowable == Some(false),
+    },
+    Event {
+        key: "stress_exceeds_allowable",
+        description: "the ramp's largest bending stress exceeds the allowable stress",
+        happened: |s| s.ramp_stress_within_allowable == Some(false),
     },
     Event {
         key: "unstable",

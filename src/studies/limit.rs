@@ -72,14 +72,13 @@ pub fn margin(
     settings: &Settings,
     criterion: &Criterion,
 ) -> Result<Option<f64>, Error> {
-    let allowable = case.for_model(model)?.resolved.allowable_tip_deflection;
     let settings = Settings {
         after_lift_off: AfterLiftOff::Continue,
         output_step: None,
         ..settings.clone()
     };
     let launch = simulate(case, model, &settings)?;
-    Ok((criterion.margin)(&launch.summary, allowable))
+    Ok((criterion.margin)(&launch.summary))
 }
 
 /// Parse `KEY=LO:HI` (the `--vary` option of `limit`).

@@ -130,6 +130,15 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
     let damping = M::damping(&pre, &q, &v, &u);
     let keep: Vec<usize> = (0..N).filter(|&i| Some(i) != held.map(|h| h.0)).collect();
     let n = keep.len();
+    if n == 0 {
+        return Err(Error::usage(
+            "--model",
+            format!(
+                "model {} has no vibration modes: its only coordinate is the rocket's travel, which is held; use --model paper or complete",
+                info.name
+            ),
+        ));
+    }
     let sub = |m: &[[f64; N]; N]| DMatrix::from_fn(n, n, |i, j| m[keep[i]][keep[j]]);
     let (m, k, c) = (sub(&mass), sub(&stiffness), sub(&damping));
     let k = (&k + k.transpose()) * 0.5;

@@ -14,7 +14,8 @@ use rayon::prelude::*;
 use crate::case::Case;
 use crate::error::Error;
 use crate::launch::coast::Coast;
-use crate::launch::summary::Column;
+use crate::launch::loads::PEAK;
+use crate::launch::summary::{Column, Loads};
 use crate::launch::{
     coast_from, simulate_from, ContactModel, Extremes, Launch, LiftOff, Series, Settings,
 };
@@ -66,6 +67,11 @@ pub struct RocketResult {
     pub ramp_within_allowable: Option<bool>,
     /// The tip rising at its exit.
     pub tip_rising_at_exit: Option<bool>,
+    /// The ramp's bending stress within the allowable during its launch.
+    pub ramp_stress_within_allowable: Option<bool>,
+    /// The design loads during its launch (times from the salvo's start).
+    #[serde(flatten)]
+    pub loads: Loads,
 }
 
 /// A whole salvo.
@@ -87,6 +93,11 @@ pub struct Salvo {
     pub max_abs_tip_deflection_m: Option<f64>,
     /// |η(l10)| within the allowable throughout.
     pub ramp_within_allowable: Option<bool>,
+    /// The ramp's largest bending stress within the allowable throughout.
+    pub ramp_stress_within_allowable: Option<bool>,
+    /// The design loads over the whole salvo, launches and the stretches between them.
+    #[serde(flatten)]
+    pub loads: Loads,
     /// The first lift-off, if any.
     pub lift_off: Option<LiftOff>,
     /// The end of the simulated time [s].
@@ -295,8 +306,10 @@ pub fn salvo(
             support: l.support.clone(),
         });
         whole.add(e, lifted);
+        whole.loads = whole.loads.combined(&e.loads.shifted(t0));
         if let Some(o) = &s.outside_model {
             whole.add(o, None);
+            whole.loads = whole.loads.combined(&o.loads.shifted(t0));
         }
         let shift = |x: Option<f64>| x.map(|x| t0 + x);
         results.push(RocketResult {
@@ -316,6 +329,8 @@ pub fn salvo(
             stable: s.stable,
             ramp_within_allowable: s.ramp_within_allowable,
             tip_rising_at_exit: s.tip_rising_at_exit,
+            ramp_stress_within_allowable: s.ramp_stress_within_allowable,
+            loads: e.loads.shifted(t0),
         });
         t = t0 + s.exit_time_s.unwrap_or(0.0);
         state = Some(carry(model, &launch.final_state, free));
@@ -328,6 +343,7 @@ pub fn salvo(
     if let Some(s) = &state {
         let c = coast_from(base, free, settings, s, (t, end))?;
         whole.add(&c.extremes, c.lift_off.clone());
+        whole.loads = whole.loads.combined(&c.extremes.loads);
         if settings.output_step.is_some() {
             append_coast(&mut series, &c);
         }
@@ -337,8 +353,11 @@ pub fn salvo(
         min_d,
         max_tip,
         lift_off,
+        loads,
     } = whole;
-    let allowable = base.for_model(model)?.resolved.allowable_tip_deflection;
+    let allowables = base.for_model(model)?.resolved.allowables();
+    let allowable = allowables.allowable_tip_deflection_m;
+    let stress = loads.get(PEAK.stress);
     let stable = lift_off.is_none()
         && [min_a, min_d].iter().flatten().all(|&d| d >= 0.0)
         && results.iter().all(|r| r.stable != Some(false));
@@ -351,6 +370,8 @@ pub fn salvo(
         min_ground_compression_d_m: min_d,
         max_abs_tip_deflection_m: max_tip,
         ramp_within_allowable: max_tip.map(|m| m <= allowable),
+        ramp_stress_within_allowable: stress.map(|m| m <= allowables.ramp_allowable_stress_pa),
+        loads,
         lift_off,
         end_time_s: end,
         series,
@@ -364,6 +385,7 @@ struct Whole {
     min_d: Option<f64>,
     max_tip: Option<f64>,
     lift_off: Option<LiftOff>,
+    loads: Loads,
 }
 
 impl Whole {

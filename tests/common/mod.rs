@@ -672,3 +672,29 @@ impl Rng {
         lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
     }
 }
+
+/// The vertical momentum Σ m ż of every mass of a launcher model (the ramp by quadrature),
+/// velocities by differentiating positions along q + τ q̇.
+pub fn vertical_momentum(p: &P, q: &[f64], v: &[f64], which: Which) -> f64 {
+    let qt: Vec<Dual<f64>> = q.iter().zip(v).map(|(&a, &b)| Dual::var(a, b)).collect();
+    let rt = roles(&qt, which);
+    let mut momentum = 0.0;
+    if which.rocket() {
+        momentum += p.m5 * rocket(p, &rt, which).1.eps;
+    }
+    for (m, dx, dz) in [
+        (p.m1, 0.0, 0.0),
+        (p.m6, p.l3, 0.0),
+        (p.m6, -p.l4, 0.0),
+        (p.m2, p.l2, p.l11),
+        (p.m3, p.l2, p.l8),
+        (p.mr, p.l1, p.l7),
+    ] {
+        momentum += m * body(p, &rt, dx, dz).1.eps;
+    }
+    momentum
+        + p.rho_a
+            * quad(0.0, p.l10, &[p.l9], |lam| {
+                ramp_point(p, &rt, Dual::var(lam, 0.0)).1.eps
+            })
+}

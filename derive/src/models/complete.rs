@@ -9,7 +9,8 @@ use symbolica::symbol;
 
 use crate::model::{Model, ParameterSpec};
 use crate::models::geometry::{
-    criteria_outputs, curvature, d_lambda, declare, point_kinetic, shared_terms, slope, At, Layout,
+    criteria_outputs, curvature, d_lambda, declare, load_outputs, point_kinetic, shared_terms,
+    slope, At, Dashpots, Layout,
 };
 
 /// The model's name for a layout: `complete`, `complete_4`, `complete_free`, `complete_free_4`.
@@ -260,5 +261,10 @@ pub fn model(layout: Layout) -> Result<Model, String> {
         );
     }
     criteria_outputs(&mut m, &l, layout.rocket);
+    let dashpots = Dashpots {
+        ground: &c_d,
+        girder: &cs_d,
+    };
+    load_outputs(&mut m, &l, Some(dashpots));
     Ok(m)
 }

@@ -7,7 +7,7 @@ use symbolica::atom::{Atom, AtomCore, Symbol};
 use symbolica::{parse, symbol};
 
 use crate::integrate::{integrate, integrate_piecewise, PositivePart};
-use crate::model::{Bound, Model, ParameterSpec, Vec2};
+use crate::model::{Bound, Field, Model, ParameterSpec, Vec2};
 
 /// How a launcher model is built.
 #[derive(Clone, Copy)]
@@ -50,6 +50,8 @@ pub struct Launcher {
     pub l5: Atom,
     pub e_mod: Atom,
     pub i_y: Atom,
+    /// The ramp's section modulus in bending.
+    pub w_r: Atom,
     /// Friction coefficient.
     pub mu: Atom,
     /// Lengths of docs/model.md.
@@ -329,6 +331,14 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             "ramp area moment of inertia",
         ),
         p(
+            "ramp_section_modulus",
+            "Wr",
+            "W_r",
+            "m^3",
+            8.0e-4,
+            "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
+        ),
+        p(
             "friction",
             "mu",
             "\\mu",
@@ -424,6 +434,7 @@ pub fn declare(m: &mut Model, layout: Layout) -> Result<Launcher, String> {
         p("friction"),
         p("elevation_deg"),
     );
+    let w_r = p("ramp_section_modulus");
     let (l1, l7, l2, l11, l8, l3, l4, l6, l9, l10) = (
         p("pivot_x"),
         p("pivot_z"),
@@ -574,6 +585,7 @@ pub fn declare(m: &mut Model, layout: Layout) -> Result<Launcher, String> {
         l5,
         e_mod,
         i_y,
+        w_r,
         mu,
         l1,
         l2,
@@ -800,4 +812,149 @@ pub fn criteria_outputs(m: &mut Model, l: &Launcher, rocket: bool) {
             s.z,
         );
     }
+}
+
+/// The dashpots of a model beside its springs: under each support, and at the girder.
+pub struct Dashpots<'a> {
+    /// Under each support [N s/m].
+    pub ground: &'a Atom,
+    /// At the girder connection [N s/m].
+    pub girder: &'a Atom,
+}
+
+/// η(λ) on one side of the elevating cylinder: below it (λ ≤ l9) the positive part
+/// (λ − l9)₊ is 0, above it λ − l9, so that derivatives along λ stay one-sided.
+fn eta_side(l: &Launcher, above: bool) -> Atom {
+    let plus = if above { l.lam() - &l.l9 } else { Atom::num(0) };
+    l.eta_lambda().replace(Atom::var(l.lambda_plus)).with(plus)
+}
+
+/// The design loads (docs/model.md, "Loads"): the support and girder forces, the ramp's
+/// bending moment, shear and stress where the ramp is supported, the cylinder's reaction
+/// and the bending moment along the ramp.
+pub fn load_outputs(m: &mut Model, l: &Launcher, dashpots: Option<Dashpots>) {
+    let (xi0, xi1, dxi0, dxi1) = (&l.xi0, &l.xi1, &l.dxi0, &l.dxi1);
+    let zero = Atom::num(0);
+    let (c_d, cs_d) = dashpots.map_or((zero.clone(), zero.clone()), |d| {
+        (d.ground.clone(), d.girder.clone())
+    });
+    // Compression Δ and its rate under each support; the spring and dashpot push while the
+    // support touches the ground (its contact input is 1).
+    for (name, arm, contact) in [
+        ("a", l.l3.clone(), &l.contact_a),
+        ("d", -&l.l4, &l.contact_d),
+    ] {
+        let compression = -(xi0 + &arm * xi1);
+        let rate = -(dxi0 + &arm * dxi1);
+        m.observe(
+            &format!("support_force_{name}"),
+            "N",
+            "docs/model.md",
+            &format!(
+                "force of the ground on support {}, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+                name.to_uppercase()
+            ),
+            contact * (&l.c * compression + &c_d * rate),
+        );
+    }
+    m.observe(
+        "girder_force",
+        "N",
+        "docs/model.md",
+        "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
+        &l.cs * &l.l5 * xi1 + &cs_d * &l.l5 * dxi1,
+    );
+    // M = E I η″ and V = −E I η‴, one-sided at the cylinder where the shear jumps.
+    let ei = &l.e_mod * &l.i_y;
+    let d = |e: &Atom, times: usize| (0..times).fold(e.clone(), |e, _| e.derivative(l.lambda));
+    let at = |e: Atom, x: &Atom| e.replace(l.lam()).with(x.clone());
+    let (below, above) = (eta_side(l, false), eta_side(l, true));
+    let moment_support = &ei * at(d(&below, 2), &l.l9);
+    m.observe(
+        "ramp_bending_moment_at_support",
+        "N m",
+        "docs/model.md",
+        "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+        moment_support.clone(),
+    );
+    m.observe(
+        "ramp_bending_moment_at_pivot",
+        "N m",
+        "docs/model.md",
+        "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+        &ei * at(d(&below, 2), &zero),
+    );
+    m.observe(
+        "ramp_bending_stress_at_support",
+        "Pa",
+        "docs/model.md",
+        "E I eta''(l9) / W, the bending stress at the cylinder support",
+        &moment_support / &l.w_r,
+    );
+    // A one-term ramp bends uniformly: its shear is zero and tells nothing.
+    if l.modes >= 2 {
+        shear_outputs(m, l, &ei);
+    }
+    // The bending moment along the ramp: eleven stations on each side of the cylinder, l9 on
+    // both (where the moment's slope, the shear, jumps).
+    let per_side = 10;
+    let mut stations = vec![];
+    for (side, start, end) in [(&below, &zero, &l.l9), (&above, &l.l9, &l.l10)] {
+        for k in 0..=per_side {
+            let s = Atom::num(k as i64) / Atom::num(per_side as i64);
+            let x = start + (end - start) * s;
+            stations.push((x.clone(), &ei * at(d(side, 2), &x)));
+        }
+    }
+    m.field(Field {
+        key: "ramp_bending_moment".into(),
+        unit: "N m".into(),
+        position_unit: "m".into(),
+        source: "docs/model.md".into(),
+        description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)".into(),
+        stations,
+    });
+}
+
+/// The ramp's shear force V = −E I η‴ at the pivot and on both sides of the cylinder, and the
+/// cylinder's reaction, the jump of the shear there.
+fn shear_outputs(m: &mut Model, l: &Launcher, ei: &Atom) {
+    let zero = Atom::num(0);
+    let d3 = |e: &Atom| {
+        e.derivative(l.lambda)
+            .derivative(l.lambda)
+            .derivative(l.lambda)
+    };
+    let at = |e: Atom, x: &Atom| e.replace(l.lam()).with(x.clone());
+    let (below, above) = (eta_side(l, false), eta_side(l, true));
+    let shear_below = -(ei * at(d3(&below), &l.l9));
+    let shear_above = -(ei * at(d3(&above), &l.l9));
+    m.observe(
+        "ramp_shear_force_at_pivot",
+        "N",
+        "docs/model.md",
+        "-E I eta'''(0), the ramp's shear force at the pivot P",
+        -(ei * at(d3(&below), &zero)),
+    );
+    m.observe(
+        "ramp_shear_force_below_support",
+        "N",
+        "docs/model.md",
+        "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
+        shear_below.clone(),
+    );
+    m.observe(
+        "ramp_shear_force_above_support",
+        "N",
+        "docs/model.md",
+        "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
+        shear_above.clone(),
+    );
+    m.observe(
+        "cylinder_force",
+        "N",
+        "docs/model.md",
+        "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+        shear_below - shear_above,
+    );
 }

@@ -5,7 +5,9 @@
 use symbolica::atom::{Atom, AtomCore};
 
 use crate::model::{Model, ParameterSpec};
-use crate::models::geometry::{criteria_outputs, declare, shared_terms, slope, At, Layout};
+use crate::models::geometry::{
+    criteria_outputs, declare, load_outputs, shared_terms, slope, At, Layout,
+};
 
 /// State the paper model.
 pub fn model() -> Result<Model, String> {
@@ -97,5 +99,6 @@ pub fn model() -> Result<Model, String> {
         l.rocket(),
     );
     criteria_outputs(&mut m, &l, true);
+    load_outputs(&mut m, &l, None);
     Ok(m)
 }

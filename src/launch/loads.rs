@@ -1,0 +1,371 @@
+//! The design loads of a launch, from the model's observed quantities (docs/model.md, "Loads"):
+//! each one's smallest and largest value with when, found between step ends where its rate
+//! changes sign (located on the dense output, as the supports' compressions are), and the
+//! largest bending moment along the ramp, with where and when, from the moment's stations.
+
+use super::context::Mode;
+use super::extremes::{Place, Reached};
+use super::summary::Loads;
+use crate::model::ModelInfo;
+use crate::numerics::events::{locate, Direction};
+use crate::numerics::integrator::Step;
+use crate::numerics::vector::Phase;
+
+/// The field whose largest magnitude along the ramp the summary reports.
+pub const MOMENT_FIELD: &str = "ramp_bending_moment";
+
+/// The keys of the largest bending moment along the ramp: its magnitude, where, when, and
+/// the stress it makes.
+pub struct PeakKeys {
+    pub moment: &'static str,
+    pub at: &'static str,
+    pub time: &'static str,
+    pub stress: &'static str,
+}
+
+/// The summary keys of the ramp's peak bending moment.
+pub const PEAK: PeakKeys = PeakKeys {
+    moment: "max_abs_ramp_bending_moment_n_m",
+    at: "max_abs_ramp_bending_moment_at_m",
+    time: "max_abs_ramp_bending_moment_time_s",
+    stress: "max_ramp_bending_stress_pa",
+};
+
+/// Every key of a summary's loads: each outcome's and its time, then the peak's.
+pub static LOAD_KEYS: std::sync::LazyLock<Vec<&'static str>> = std::sync::LazyLock::new(|| {
+    LOAD_OUTCOMES
+        .iter()
+        .flat_map(|o| [o.key, o.time_key])
+        .chain([PEAK.moment, PEAK.at, PEAK.time, PEAK.stress])
+        .collect()
+});
+
+impl Loads {
+    /// The same loads with every time moved by `t0` (a salvo's launch at its ignition).
+    pub fn shifted(&self, t0: f64) -> Loads {
+        let mut out = self.clone();
+        for (key, value) in out.0.iter_mut() {
+            if key.ends_with("_time_s") {
+                *value = value.map(|t| t + t0);
+            }
+        }
+        out
+    }
+
+    /// The loads over two stretches: each extreme the more extreme of the two, with its time.
+    pub fn combined(&self, other: &Loads) -> Loads {
+        let mut out = self.clone();
+        let mut take = |from: &Loads, keys: &[&str]| {
+            for k in keys {
+                out.0.insert(k.to_string(), from.get(k));
+            }
+        };
+        for o in LOAD_OUTCOMES {
+            let (a, b) = (self.get(o.key), other.get(o.key));
+            let other_wins = match (a, b) {
+                (_, None) => false,
+                (None, Some(_)) => true,
+                (Some(a), Some(b)) => match o.extreme {
+                    Extreme::Min => b < a,
+                    Extreme::Max => b > a,
+                    Extreme::Magnitude | Extreme::Absolute => b.abs() > a.abs(),
+                },
+            };
+            if other_wins {
+                take(other, &[o.key, o.time_key]);
+            }
+        }
+        let (a, b) = (self.get(PEAK.moment), other.get(PEAK.moment));
+        if b.is_some_and(|b| a.is_none_or(|a| b > a)) {
+            take(other, &[PEAK.moment, PEAK.at, PEAK.time, PEAK.stress]);
+        }
+        out
+    }
+}
+
+/// Which extreme of an observed quantity an outcome is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Extreme {
+    /// The smallest value.
+    Min,
+    /// The largest value.
+    Max,
+    /// The value of largest magnitude (its sign kept).
+    Magnitude,
+    /// The largest magnitude.
+    Absolute,
+}
+
+/// A load outcome of the summary: the extreme of an observed quantity.
+pub struct LoadOutcome {
+    /// Its summary key.
+    pub key: &'static str,
+    /// The summary key of its time.
+    pub time_key: &'static str,
+    /// The observed quantity.
+    pub observed: &'static str,
+    /// Which extreme.
+    pub extreme: Extreme,
+    /// What it is, for people.
+    pub description: &'static str,
+}
+
+/// The load outcomes, one row each (the summary's `Loads` and the sensitivities read it).
+pub static LOAD_OUTCOMES: &[LoadOutcome] = &[
+    LoadOutcome {
+        key: "min_support_force_a_n",
+        time_key: "min_support_force_a_time_s",
+        observed: "support_force_a",
+        extreme: Extreme::Min,
+        description: "smallest force of the ground on support A [N]",
+    },
+    LoadOutcome {
+        key: "max_support_force_a_n",
+        time_key: "max_support_force_a_time_s",
+        observed: "support_force_a",
+        extreme: Extreme::Max,
+        description: "largest force of the ground on support A [N]",
+    },
+    LoadOutcome {
+        key: "min_support_force_d_n",
+        time_key: "min_support_force_d_time_s",
+        observed: "support_force_d",
+        extreme: Extreme::Min,
+        description: "smallest force of the ground on support D [N]",
+    },
+    LoadOutcome {
+        key: "max_support_force_d_n",
+        time_key: "max_support_force_d_time_s",
+        observed: "support_force_d",
+        extreme: Extreme::Max,
+        description: "largest force of the ground on support D [N]",
+    },
+    LoadOutcome {
+        key: "max_girder_force_n",
+        time_key: "max_girder_force_time_s",
+        observed: "girder_force",
+        extreme: Extreme::Magnitude,
+        description: "girder force of largest magnitude [N]",
+    },
+    LoadOutcome {
+        key: "max_cylinder_force_n",
+        time_key: "max_cylinder_force_time_s",
+        observed: "cylinder_force",
+        extreme: Extreme::Max,
+        description: "largest force of the elevating cylinder on the ramp [N]",
+    },
+    LoadOutcome {
+        key: "max_abs_ramp_bending_moment_at_support_n_m",
+        time_key: "max_abs_ramp_bending_moment_at_support_time_s",
+        observed: "ramp_bending_moment_at_support",
+        extreme: Extreme::Absolute,
+        description: "largest |bending moment| of the ramp over the cylinder [N m]",
+    },
+];
+
+/// The values and rates of the observed quantities at one state.
+#[derive(Clone, Debug)]
+pub struct Observed {
+    /// Position of the state on the integration's axis (s = √t).
+    pub x: f64,
+    /// The mode they were evaluated in.
+    pub mode: Mode,
+    /// Values, then rates.
+    pub values: Vec<f64>,
+}
+
+/// The largest |value| of a field along the body, at one instant.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Peak {
+    /// The value there (its sign kept).
+    pub value: f64,
+    /// Where along the body.
+    pub at: f64,
+    /// When [s].
+    pub t: f64,
+    /// The field's values at every station then.
+    pub stations: Vec<f64>,
+}
+
+/// Running extremes of the observed quantities over a stretch of the launch.
+#[derive(Clone, Debug, Default)]
+pub struct LoadWatch {
+    /// Each observed quantity's smallest value.
+    pub min: Vec<Option<Reached>>,
+    /// Each observed quantity's largest value.
+    pub max: Vec<Option<Reached>>,
+    /// The largest |bending moment| along the ramp.
+    pub moment: Option<Peak>,
+    /// The last state's values, reused as the next step's start.
+    last: Option<Observed>,
+}
+
+impl LoadWatch {
+    /// Nothing seen yet, for a model with this many observed quantities.
+    pub fn new(observed: usize) -> LoadWatch {
+        LoadWatch {
+            min: vec![None; observed],
+            max: vec![None; observed],
+            ..LoadWatch::default()
+        }
+    }
+
+    /// Offer the values at a state.
+    pub fn offer(&mut self, values: &[f64], t: f64, place: Place) {
+        for (k, &value) in values.iter().take(self.min.len()).enumerate() {
+            if self.min[k].is_none_or(|r| value < r.value) {
+                self.min[k] = Some(Reached { value, t, place });
+            }
+            if self.max[k].is_none_or(|r| value > r.value) {
+                self.max[k] = Some(Reached { value, t, place });
+            }
+        }
+    }
+
+    /// Offer a field's peak along the body.
+    pub fn offer_peak(&mut self, peak: Option<Peak>) {
+        if let Some(p) = peak {
+            if self
+                .moment
+                .as_ref()
+                .is_none_or(|m| p.value.abs() > m.value.abs())
+            {
+                self.moment = Some(p);
+            }
+        }
+    }
+
+    /// Where a load outcome was reached (its value signed), if the model has the quantity.
+    pub fn reached(&self, info: &ModelInfo, outcome: &LoadOutcome) -> Option<Reached> {
+        let i = info.observed(outcome.observed)?;
+        let (low, high) = (self.min[i]?, self.max[i]?);
+        Some(match outcome.extreme {
+            Extreme::Min => low,
+            Extreme::Max => high,
+            Extreme::Magnitude | Extreme::Absolute => {
+                if low.value.abs() > high.value.abs() {
+                    low
+                } else {
+                    high
+                }
+            }
+        })
+    }
+
+    /// The loads for the summary: every key of `LOAD_KEYS`, null where the model lacks it.
+    pub fn loads(&self, info: &ModelInfo, section_modulus: Option<f64>) -> Loads {
+        let mut out = Loads(LOAD_KEYS.iter().map(|k| (k.to_string(), None)).collect());
+        let mut set = |key: &str, value: Option<f64>| {
+            out.0.insert(key.to_string(), value);
+        };
+        for outcome in LOAD_OUTCOMES {
+            let r = self.reached(info, outcome);
+            let value = r.map(|r| match outcome.extreme {
+                Extreme::Absolute => r.value.abs(),
+                _ => r.value,
+            });
+            set(outcome.key, value);
+            set(outcome.time_key, r.map(|r| r.t));
+        }
+        let m = self.moment.as_ref();
+        set(PEAK.moment, m.map(|p| p.value.abs()));
+        set(PEAK.at, m.map(|p| p.at));
+        set(PEAK.time, m.map(|p| p.t));
+        set(
+            PEAK.stress,
+            m.zip(section_modulus).map(|(p, w)| p.value.abs() / w),
+        );
+        out
+    }
+
+    /// Take in the part [x0, s_end] of a step: its ends, and every extreme inside (where a
+    /// rate changes sign), located on the dense output. Densifies the step only then.
+    pub fn scan<const N: usize>(
+        &mut self,
+        probe: &Probe<N>,
+        step: &mut Step<Phase<N>>,
+        densify: &mut dyn FnMut(&mut Step<Phase<N>>),
+        (item, s_end): (usize, f64),
+        mode: &Mode,
+        tol: f64,
+    ) {
+        let n = self.min.len();
+        if n == 0 {
+            return;
+        }
+        let t_of = probe.time;
+        let o0 = match self.last.take() {
+            Some(last) if last.x == step.x0 && last.mode == *mode => last.values,
+            _ => (probe.observed)(step.x0, &step.y0),
+        };
+        let y_end = if s_end == step.x1 {
+            step.y1
+        } else {
+            step.at(s_end)
+        };
+        let o1 = (probe.observed)(s_end, &y_end);
+        self.offer(&o0, t_of(step.x0), Place::End { item });
+        self.offer(&o1, t_of(s_end), Place::End { item });
+        self.offer_peak((probe.peak)(s_end, &y_end));
+        for k in 0..n {
+            let (r0, r1) = (o0[n + k], o1[n + k]);
+            if Direction::Either.crosses(r0, r1) && r0 != 0.0 {
+                densify(step);
+                let rate = |x: f64, y: &Phase<N>| (probe.observed)(x, y)[n + k];
+                let x = locate(step, rate, r0, (s_end, r1), tol);
+                let y = step.at(x);
+                let o = (probe.observed)(x, &y);
+                self.offer(&o, t_of(x), Place::Inside { item, s: x });
+                self.offer_peak((probe.peak)(x, &y));
+            }
+        }
+        self.last = Some(Observed {
+            x: s_end,
+            mode: mode.clone(),
+            values: o1,
+        });
+    }
+}
+
+/// How a stretch of integration evaluates the loads: the observed quantities then their
+/// rates at (x, y), the bending moment's peak along the ramp there, and the time at x.
+pub struct Probe<'a, const N: usize> {
+    /// Values then rates.
+    pub observed: &'a dyn Fn(f64, &Phase<N>) -> Vec<f64>,
+    /// The largest |M| along the ramp.
+    pub peak: &'a dyn Fn(f64, &Phase<N>) -> Option<Peak>,
+    /// t at x (s² on a launch's axis s = √t).
+    pub time: fn(f64) -> f64,
+}
+
+/// The largest |value| among stations (positions `at`, values `v`), refined by the parabola
+/// through the largest and its neighbours on the same smooth piece (positions strictly
+/// increasing; a repeated position marks where the pieces meet).
+pub fn peak_along(at: &[f64], v: &[f64]) -> Option<(f64, f64)> {
+    // The first of equal largest values (a uniform field's peak is at its start).
+    let k = (0..v.len()).fold(None, |best: Option<usize>, i| match best {
+        Some(b) if v[i].abs() <= v[b].abs() => Some(b),
+        _ => Some(i),
+    })?;
+    let (mut best_at, mut best) = (at[k], v[k]);
+    if k > 0 && k + 1 < v.len() {
+        let (x0, x1, x2) = (at[k - 1], at[k], at[k + 1]);
+        let (y0, y1, y2) = (v[k - 1], v[k], v[k + 1]);
+        if x0 < x1 && x1 < x2 {
+            // Newton's form p(x) = y0 + f01 (x − x0) + a (x − x0)(x − x1); its vertex, if it
+            // lies between the neighbours.
+            let f01 = (y1 - y0) / (x1 - x0);
+            let a = ((y2 - y1) / (x2 - x1) - f01) / (x2 - x0);
+            if a != 0.0 {
+                let xv = 0.5 * (x0 + x1) - f01 / (2.0 * a);
+                if xv > x0 && xv < x2 {
+                    let yv = y0 + f01 * (xv - x0) + a * (xv - x0) * (xv - x1);
+                    if yv.abs() > best.abs() {
+                        (best_at, best) = (xv, yv);
+                    }
+                }
+            }
+        }
+    }
+    Some((best_at, best))
+}
