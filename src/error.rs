@@ -84,6 +84,12 @@ pub enum Error {
         /// The launch up to where it stopped.
         partial: Box<crate::launch::Launch>,
     },
+    /// A study whose every case failed: it has no result.
+    #[error("{reason}")]
+    NothingRan {
+        /// How many cases, and why they failed.
+        reason: String,
+    },
     /// A command-line argument or option is malformed.
     #[error("{message}")]
     Usage {
@@ -113,6 +119,7 @@ impl Error {
             Error::Implausible { .. } => "implausible",
             Error::Integration { .. } => "integration",
             Error::NoExit { .. } => "no_exit",
+            Error::NothingRan { .. } => "nothing_ran",
             Error::Usage { .. } => "usage",
         }
     }

@@ -13,7 +13,15 @@ use cli::args::{Cli, Command};
 use cli::commands::*;
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    // A launcher file's `[run]` options, for those the command line does not give.
+    let args = match cli::config::with_run(std::env::args_os().collect()) {
+        Ok(args) => args,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let cli = Cli::parse_from(args);
     let json = match &cli.command {
         Command::Simulate(a) => a.json,
         Command::Modes(a) => a.json,

@@ -591,6 +591,76 @@ fn bad_parameters_and_options_are_refused_by_name() {
     }
 }
 
+/// A table's header units are honoured (or refused), no thrust acts before its first time
+/// (an ignition delay), none after its last, and `engines` with a table is explained.
+#[test]
+fn thrust_tables_honour_their_units_ignition_and_end() {
+    let run = |name: &str, text: &str, extra: &[&str]| {
+        let table = temp_file(name, text);
+        let mut args = vec!["simulate", "--json", "--thrust-table", p(&table)];
+        args.extend_from_slice(extra);
+        launcher(&args)
+    };
+    let plain = json(&run("si.csv", "t,F\n0,0\n0.01,30000\n0.3,30000\n", &[]));
+    let scaled = run("ms.csv", "t [ms],F [kN]\n0,0\n10,30\n300,30\n", &[]);
+    assert!(scaled.status.success(), "{}", stderr(&scaled));
+    let scaled = json(&scaled);
+    assert_eq!(plain["exit_time_s"], scaled["exit_time_s"]);
+    assert!(
+        scaled["thrust"]
+            .as_str()
+            .unwrap()
+            .contains("read in ms and kN"),
+        "{}",
+        scaled["thrust"]
+    );
+    let suffixed = json(&run(
+        "suffix.csv",
+        "t_ms,thrust_kn\n0,0\n10,30\n300,30\n",
+        &[],
+    ));
+    assert_eq!(plain["exit_time_s"], suffixed["exit_time_s"]);
+    // A unit the tool does not know is refused, naming it.
+    let o = run("minutes.csv", "t [min],F [N]\n0,0\n1,30000\n", &[]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("`min`") && stderr(&o).contains("line 1"),
+        "{}",
+        stderr(&o)
+    );
+    // Ignition 50 ms late: nothing moves the rocket before, and the exit is 50 ms later.
+    let late = json(&run(
+        "late.csv",
+        "t,F\n0.05,0\n0.06,30000\n0.35,30000\n",
+        &[],
+    ));
+    assert!(late["release_time_s"].as_f64().unwrap() > 0.05, "{late}");
+    let shift = late["exit_time_s"].as_f64().unwrap() - plain["exit_time_s"].as_f64().unwrap();
+    assert!((shift - 0.05).abs() < 1e-6, "{shift}");
+    assert!(late["thrust"]
+        .as_str()
+        .unwrap()
+        .contains("no thrust before 0.05 s"));
+    // A table that ends before the exit: zero thrust after it, and said so.
+    let short = json(&run("short-burn.csv", "t,F\n0,60000\n0.05,60000\n", &[]));
+    let warned = short["warnings"].as_array().unwrap().iter().any(|w| {
+        let w = w.as_str().unwrap();
+        w.contains("the thrust is zero after it") && !w.contains("extrapolated")
+    });
+    assert!(warned, "{short}");
+    // `engines` does nothing with a table: the note says why.
+    let o = run(
+        "si.csv",
+        "t,F\n0,0\n0.01,30000\n0.3,30000\n",
+        &["--set", "engines=4"],
+    );
+    assert!(
+        stderr(&o).contains("engines = 4 is not used"),
+        "{}",
+        stderr(&o)
+    );
+}
+
 #[test]
 fn engines_other_than_3_or_4_are_fine_with_a_thrust_table() {
     let table = temp_file("constant.csv", "t_s,thrust_n\n0,60000\n2,60000\n");
@@ -603,6 +673,83 @@ fn engines_other_than_3_or_4_are_fine_with_a_thrust_table() {
         p(&table),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// The `launcher.toml` a run writes reruns it with `--config` alone: the model, the solver,
+/// the contact, the series step and the thrust table are in its `[run]` table; an option on
+/// the command line still wins.
+#[test]
+fn the_launcher_file_a_run_writes_reruns_it() {
+    let table = temp_file("rerun.csv", "t,F\n0,0\n0.01,30000\n0.3,30000\n");
+    let dir = temp_dir("rerun");
+    let first = launcher(&[
+        "simulate",
+        "--json",
+        "--model",
+        "complete",
+        "--ramp-modes",
+        "4",
+        "--contact",
+        "unilateral",
+        "--rtol",
+        "1e-10",
+        "--method",
+        "dopri5",
+        "--set",
+        "rocket_mass=600",
+        "--thrust-table",
+        p(&table),
+        "--out",
+        p(&dir),
+        "--output-step",
+        "5e-4",
+    ]);
+    assert!(first.status.success(), "{}", stderr(&first));
+    let config = dir.join("launcher.toml");
+    let text = std::fs::read_to_string(&config).unwrap();
+    assert!(
+        text.contains("[run]") && text.contains("model = \"complete_4\""),
+        "{text}"
+    );
+    let again_dir = temp_dir("rerun-again");
+    let again = launcher(&[
+        "simulate",
+        "--json",
+        "--config",
+        p(&config),
+        "--out",
+        p(&again_dir),
+    ]);
+    assert!(again.status.success(), "{}", stderr(&again));
+    assert_eq!(json(&first), json(&again));
+    let series = |d: &Path| std::fs::read_to_string(d.join("series.csv")).unwrap();
+    assert_eq!(series(&dir), series(&again_dir));
+    // The command line wins over the file.
+    let other = json(&launcher(&[
+        "simulate",
+        "--json",
+        "--config",
+        p(&config),
+        "--model",
+        "paper",
+    ]));
+    assert_eq!(other["model"], "paper");
+    // modes writes its own options, and its file reruns it too.
+    let modes_dir = temp_dir("rerun-modes");
+    let modes = launcher(&[
+        "modes",
+        "--json",
+        "--model",
+        "complete",
+        "--at-travel",
+        "3",
+        "--out",
+        p(&modes_dir),
+    ]);
+    assert!(modes.status.success(), "{}", stderr(&modes));
+    let config = modes_dir.join("launcher.toml");
+    let again = launcher(&["modes", "--json", "--config", p(&config)]);
+    assert_eq!(json(&modes), json(&again));
 }
 
 #[test]
@@ -996,6 +1143,70 @@ fn rows(dir: &Path) -> usize {
     std::fs::read_to_string(dir.join("cases.csv"))
         .map(|t| t.matches('\n').count().saturating_sub(1))
         .unwrap_or(0)
+}
+
+/// Cases that cannot run (a sampled rocket mass below zero) are counted and explained, left
+/// out by default or counted as failures on request; a run where none ran is an error.
+#[test]
+fn montecarlo_counts_the_cases_that_cannot_run_as_asked() {
+    let run = |n: &str, dist: &str, extra: &[&str]| {
+        let dir = temp_dir(&format!("mc-failed-{n}-{}", extra.len()));
+        let mut args = vec![
+            "montecarlo",
+            "--dist",
+            dist,
+            "--n",
+            n,
+            "--seed",
+            "3",
+            "--json",
+            "--out",
+            p(&dir),
+        ];
+        args.extend_from_slice(extra);
+        launcher(&args)
+    };
+    // normal(100, 100): about one case in six has a negative mass.
+    let o = run("300", "rocket_mass=normal(100,100)", &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = json(&o);
+    let errors = s["errors"].as_u64().unwrap();
+    assert!((20..90).contains(&errors), "{errors}");
+    assert_eq!(s["failed_runs"], "exclude");
+    assert_eq!(s["counted"].as_u64().unwrap(), 300 - errors);
+    let reasons = s["error_reasons"].as_object().unwrap();
+    assert!(
+        reasons.keys().all(|r| r.contains("rocket_mass")),
+        "{reasons:?}"
+    );
+    assert_eq!(
+        reasons.values().map(|v| v.as_u64().unwrap()).sum::<u64>(),
+        errors
+    );
+    // Each probability is over the cases that ran.
+    let any = &s["probabilities"]["any_verdict_fails"];
+    let k = any["failures"].as_u64().unwrap();
+    assert!(k <= 300 - errors);
+    assert!((any["estimate"].as_f64().unwrap() - k as f64 / (300 - errors) as f64).abs() < 1e-12);
+    // Counted as failures: every event then happens in them too.
+    let o = run(
+        "300",
+        "rocket_mass=normal(100,100)",
+        &["--failed-runs", "fail"],
+    );
+    let f = json(&o);
+    assert_eq!(f["counted"], 300);
+    let lift = |v: &serde_json::Value| v["probabilities"]["lift_off"]["failures"].as_u64().unwrap();
+    assert_eq!(lift(&f), lift(&s) + errors);
+    // Nothing ran: an error, not NaN.
+    let o = run("20", "rocket_mass=uniform(-20,-10)", &[]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert!(
+        e.contains("none of the 20 cases could run") && e.contains("rocket_mass"),
+        "{e}"
+    );
+    assert!(!stdout(&o).contains("NaN"));
 }
 
 #[test]

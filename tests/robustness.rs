@@ -277,7 +277,7 @@ proptest! {
     #[test]
     fn any_thrust_table_parses_or_is_refused(bytes in prop::collection::vec(any::<u8>(), 0..600)) {
         let text = String::from_utf8_lossy(&bytes);
-        if let Ok(launcher::Thrust::Table(points)) = launcher::Thrust::from_csv(&text) {
+        if let Ok(launcher::Thrust::Table(points, _)) = launcher::Thrust::from_csv(&text) {
             prop_assert!(points.len() >= 2);
             prop_assert!(points.windows(2).all(|w| w[0].0 < w[1].0));
             prop_assert!(points.iter().all(|p| p.0 >= 0.0 && p.1 >= 0.0 && p.1.is_finite()));

@@ -17,7 +17,7 @@ fn event(key: &str) -> usize {
 
 /// Run `n` cases and tally them.
 fn tally(run: &MonteCarlo<'_>, n: u64) -> Tally {
-    let mut t = Tally::new(run.shift.is_some(), 0, u64::MAX);
+    let mut t = Tally::new(run.shift.is_some(), 0, u64::MAX, Default::default());
     run.run(0..n, 512, |block| {
         for d in &block {
             let events: Option<Vec<bool>> = d

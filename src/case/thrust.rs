@@ -24,8 +24,63 @@ pub enum Thrust {
         /// Coefficients of 1, t, t^1.5, t³, t^0.5.
         coefficients: [f64; 5],
     },
-    /// A table of (t, F), linearly interpolated; zero past its last time.
-    Table(Vec<(f64, f64)>),
+    /// A table of (t [s], F [N]), linearly interpolated; zero before its first time (an
+    /// ignition delay) and after its last; with the units its header named.
+    Table(Vec<(f64, f64)>, Units),
+}
+
+/// The units a thrust table was read in (its header's, or seconds and newtons).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Units {
+    /// `s` or `ms`.
+    pub time: &'static str,
+    /// `N` or `kN`.
+    pub force: &'static str,
+}
+
+impl std::default::Default for Units {
+    fn default() -> Self {
+        Units {
+            time: "s",
+            force: "N",
+        }
+    }
+}
+
+/// The time units a table's header may name, with their size in seconds.
+const TIME_UNITS: &[(&str, f64)] = &[("s", 1.0), ("ms", 1e-3)];
+/// The force units, with their size in newtons.
+const FORCE_UNITS: &[(&str, f64)] = &[("N", 1.0), ("kN", 1e3)];
+
+/// The unit a header cell names, in brackets (`t [ms]`, `F (kN)`) or as a suffix (`t_ms`,
+/// `thrust_n`): Ok(None) when it names none; an error for a bracketed unit not in `known`.
+fn header_unit(
+    cell: &str,
+    known: &[(&'static str, f64)],
+    what: &str,
+) -> Result<Option<(&'static str, f64)>, String> {
+    let find = |u: &str| {
+        known
+            .iter()
+            .copied()
+            .find(|(k, _)| k.eq_ignore_ascii_case(u.trim()))
+    };
+    let bracketed = cell
+        .split_once('[')
+        .and_then(|(_, r)| r.split_once(']'))
+        .or_else(|| cell.split_once('(').and_then(|(_, r)| r.split_once(')')))
+        .map(|(u, _)| u);
+    if let Some(u) = bracketed {
+        let names: Vec<&str> = known.iter().map(|k| k.0).collect();
+        return find(u).map(Some).ok_or_else(|| {
+            format!(
+                "the header names the {what} unit `{}`; known: {}",
+                u.trim(),
+                names.join(", ")
+            )
+        });
+    }
+    Ok(cell.rsplit_once('_').and_then(|(_, u)| find(u)))
 }
 
 impl Thrust {
@@ -47,7 +102,8 @@ impl Thrust {
         })
     }
 
-    /// Read a CSV table of `t, F` (seconds, newtons), with or without a header line.
+    /// Read a CSV table of `t, F`, with or without a header line: seconds and newtons, or
+    /// the units the header names (`t [ms]`, `F [kN]`, `t_s`, `thrust_n`; s, ms, N, kN).
     pub fn from_csv(text: &str) -> Result<Thrust, Error> {
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(false)
@@ -56,6 +112,7 @@ impl Thrust {
             .flexible(true)
             .from_reader(text.as_bytes());
         let mut points: Vec<(f64, f64)> = vec![];
+        let (mut units, mut scale) = (Units::default(), (1.0, 1.0));
         for (index, record) in reader.records().enumerate() {
             let record = record.map_err(|e| Error::ThrustTable {
                 line: e.position().map(|p| p.line() as usize),
@@ -77,8 +134,21 @@ impl Thrust {
             }
             let (t, f) = (record[0].parse::<f64>(), record[1].parse::<f64>());
             let (t, f) = match (t, f) {
-                (Ok(t), Ok(f)) => (t, f),
-                _ if index == 0 && points.is_empty() => continue, // a header line
+                (Ok(t), Ok(f)) => (t * scale.0, f * scale.1),
+                _ if index == 0 && points.is_empty() => {
+                    // A header line, and the units it names.
+                    if let Some((u, k)) =
+                        header_unit(&record[0], TIME_UNITS, "time").map_err(err)?
+                    {
+                        (units.time, scale.0) = (u, k);
+                    }
+                    if let Some((u, k)) =
+                        header_unit(&record[1], FORCE_UNITS, "force").map_err(err)?
+                    {
+                        (units.force, scale.1) = (u, k);
+                    }
+                    continue;
+                }
                 _ => {
                     return Err(err(format!(
                         "`{}`, `{}` is not a pair of numbers",
@@ -113,7 +183,7 @@ impl Thrust {
                 reason: format!("needs at least 2 points, found {}", points.len()),
             });
         }
-        Ok(Thrust::Table(points))
+        Ok(Thrust::Table(points, units))
     }
 
     /// F_p at time t = s², never negative.
@@ -127,7 +197,7 @@ impl Thrust {
                 let f = c[0] + s * (c[4] + s * (c[1] + s * c[2])) + c[3] * t * t * t;
                 f.max(0.0)
             }
-            Thrust::Table(points) => interpolate(points, s * s),
+            Thrust::Table(points, _) => interpolate(points, s * s),
         }
     }
 
@@ -146,7 +216,7 @@ impl Thrust {
                     c[4] + s * (2.0 * c[1] + s * 3.0 * c[2]) + 6.0 * c[3] * t * t * s
                 }
             }
-            Thrust::Table(points) => {
+            Thrust::Table(points, _) => {
                 let t = s * s;
                 let i = points.partition_point(|p| p.0 < t);
                 if i == 0 || i >= points.len() {
@@ -201,7 +271,23 @@ impl Thrust {
     pub fn valid_until(&self) -> f64 {
         match self {
             Thrust::Fit { .. } => FIT_RANGE_S,
-            Thrust::Table(p) => p[p.len() - 1].0,
+            Thrust::Table(p, _) => p[p.len() - 1].0,
+        }
+    }
+
+    /// The time the thrust starts: a table's first time (zero thrust before it).
+    pub fn ignition(&self) -> f64 {
+        match self {
+            Thrust::Fit { .. } => 0.0,
+            Thrust::Table(p, _) => p[0].0,
+        }
+    }
+
+    /// What the thrust is after the history ends: the fit's extrapolation, or a table's zero.
+    pub fn after_end(&self) -> &'static str {
+        match self {
+            Thrust::Fit { .. } => "the fit is extrapolated after it",
+            Thrust::Table(..) => "the thrust is zero after it",
         }
     }
 
@@ -209,7 +295,23 @@ impl Thrust {
     pub fn describe(&self) -> String {
         match self {
             Thrust::Fit { engines, .. } => format!("paper fit, {engines} engines"),
-            Thrust::Table(p) => format!("table of {} points up to {} s", p.len(), p[p.len() - 1].0),
+            Thrust::Table(p, units) => {
+                let read = if *units == Units::default() {
+                    String::new()
+                } else {
+                    format!(", read in {} and {}", units.time, units.force)
+                };
+                let delay = if p[0].0 > 0.0 {
+                    format!(", no thrust before {} s", p[0].0)
+                } else {
+                    String::new()
+                };
+                format!(
+                    "table of {} points up to {} s{delay}{read}",
+                    p.len(),
+                    p[p.len() - 1].0
+                )
+            }
         }
     }
 }
@@ -219,7 +321,11 @@ fn interpolate(points: &[(f64, f64)], t: f64) -> f64 {
     if t >= last.0 {
         return if t == last.0 { last.1 } else { 0.0 };
     }
-    if t <= points[0].0 {
+    // Before the table's first time the motor has not ignited.
+    if t < points[0].0 {
+        return 0.0;
+    }
+    if t == points[0].0 {
         return points[0].1;
     }
     let i = points.partition_point(|p| p.0 <= t);

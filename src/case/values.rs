@@ -8,6 +8,9 @@ use super::keys::{all_keys, describe, model_keys, models_with, CASE_KEYS};
 use crate::error::Error;
 use crate::model::{Bound, Default, ModelInfo, ParameterInfo};
 
+/// The table of a launcher file that holds the options a run was made with.
+pub const RUN_TABLE: &str = "run";
+
 /// The values a user set, by key, each with where it came from.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Values {
@@ -34,6 +37,8 @@ pub struct Resolved {
     pub thrust_scale: f64,
     /// Keys the user set that this model does not use (known to other models).
     pub unused: Vec<String>,
+    /// Keys the user set that this case does not use, each with why.
+    pub ignored: Vec<String>,
 }
 
 impl Resolved {
@@ -148,6 +153,10 @@ impl Values {
         })?;
         let mut values = Values::new();
         for (key, value) in &table {
+            // The options a run was made with, which the command line reads (not a key).
+            if key == RUN_TABLE && value.is_table() {
+                continue;
+            }
             let v = match value {
                 toml::Value::Float(f) => *f,
                 toml::Value::Integer(i) => *i as f64,
@@ -231,6 +240,12 @@ impl Values {
                 format!("must be 3 or 4 unless a thrust table is given (got {engines})"),
             ));
         }
+        let mut ignored = vec![];
+        if has_table && self.get("engines").is_some() {
+            ignored.push(format!(
+                "engines = {engines} is not used: the thrust table gives the thrust of all engines together"
+            ));
+        }
         let unused = self
             .keys()
             .filter(|k| model.parameter(k).is_none() && !CASE_KEYS.iter().any(|c| c.key == *k))
@@ -245,6 +260,7 @@ impl Values {
             ramp_allowable_stress: case("ramp_allowable_stress")?,
             thrust_scale: case("thrust_scale")?,
             unused,
+            ignored,
         })
     }
 
@@ -371,17 +387,22 @@ pub fn check(
 
 /// A note for stderr on keys set but not used by a model.
 pub fn unused_note(resolved: &Resolved) -> Option<String> {
-    if resolved.unused.is_empty() {
-        return None;
-    }
-    let parts: Vec<String> = resolved
-        .unused
+    let mut lines: Vec<String> = resolved
+        .ignored
         .iter()
-        .map(|k| format!("{k} (used by {})", models_with(k).join(", ")))
+        .map(|why| format!("note: {why}"))
         .collect();
-    Some(format!(
-        "note: the {} model does not use {}",
-        resolved.model.name,
-        parts.join("; ")
-    ))
+    if !resolved.unused.is_empty() {
+        let parts: Vec<String> = resolved
+            .unused
+            .iter()
+            .map(|k| format!("{k} (used by {})", models_with(k).join(", ")))
+            .collect();
+        lines.push(format!(
+            "note: the {} model does not use {}",
+            resolved.model.name,
+            parts.join("; ")
+        ));
+    }
+    (!lines.is_empty()).then(|| lines.join("\n"))
 }

@@ -6,6 +6,9 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use launcher::error::Error;
 use launcher::launch::{AfterLiftOff, ContactModel, Settings};
+use launcher::studies::montecarlo::FailedRuns;
+
+use super::config::RunOption;
 use launcher::model::{registry, ModelInfo};
 use launcher::numerics::integrator::Method;
 use launcher::output::files::read_text;
@@ -107,6 +110,13 @@ impl ModelArgs {
     }
 }
 
+/// The name clap gives a value of an option.
+fn value_name(v: impl ValueEnum) -> String {
+    v.to_possible_value()
+        .map(|p| p.get_name().to_string())
+        .unwrap_or_default()
+}
+
 /// What to do at a lift-off (bilateral springs).
 #[derive(Clone, Copy, ValueEnum)]
 pub enum AfterLiftOffArg {
@@ -155,6 +165,26 @@ pub struct SolverArgs {
 }
 
 impl SolverArgs {
+    /// The options as a launcher file's `[run]` table records them.
+    pub fn run_options(&self) -> Vec<RunOption> {
+        let mut o: Vec<RunOption> = vec![
+            ("method", Some(self.method.name().to_string())),
+            ("rtol", Some(format!("{:e}", self.rtol))),
+            ("atol", Some(format!("{:e}", self.atol))),
+            ("t-max", Some(format!("{:e}", self.t_max))),
+            ("after-lift-off", Some(value_name(self.after_lift_off))),
+            ("contact", Some(value_name(self.contact))),
+            (
+                "max-contact-changes",
+                Some(self.max_contact_changes.to_string()),
+            ),
+        ];
+        if self.allow_implausible {
+            o.push(("allow-implausible", None));
+        }
+        o
+    }
+
     /// The library's settings.
     pub fn settings(&self, output_step: Option<f64>) -> Settings {
         Settings {
@@ -362,6 +392,10 @@ pub struct MonteCarloArgs {
     /// as an uninterrupted run's.
     #[arg(long)]
     pub resume: bool,
+    /// How cases whose launch cannot run count: `exclude` (left out of the probabilities,
+    /// the default) or `fail` (as failing every event). Their number and reasons are reported.
+    #[arg(long, default_value = "exclude", value_name = "exclude|fail", value_parser = str::parse::<FailedRuns>)]
+    pub failed_runs: FailedRuns,
     /// Print the summary as one JSON object.
     #[arg(long)]
     pub json: bool,

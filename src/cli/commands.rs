@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use super::args::*;
+use super::config::{run_table, RunOption};
 use launcher::case::values::unused_note;
 use launcher::error::Error;
 use launcher::launch::rest::rest_inputs;
@@ -41,31 +42,45 @@ pub(super) fn progress_bar(total: u64, template: &str) -> ProgressBar {
     bar
 }
 
-/// The launcher file of a case for a model, with a note naming the thrust table if one is used.
+/// The launcher file of a case for a model, with the `[run]` table of the options it was run
+/// with (`run`; the model and the thrust table added), so that `--config` alone reruns it;
+/// without a run (`params`), the keys alone.
 pub(super) fn launcher_file(
     case: &Case,
     a: &CaseArgs,
     model: &'static launcher::model::ModelInfo,
+    run: Option<&[RunOption]>,
 ) -> Result<String, Error> {
     let mc = case.for_model(model)?;
     let mut text = case.values.to_toml(&mc.resolved);
+    let mut options: Vec<RunOption> = vec![("model", Some(model.name.to_string()))];
     if let Some(p) = &a.thrust_table {
         text.push_str(&format!(
             "# thrust: the table {} (copied beside this file as thrust.csv)\n",
             p.display()
         ));
+        options.push(("thrust-table", Some("thrust.csv".into())));
+    }
+    if let Some(run) = run {
+        options.extend(run.iter().cloned());
+        text.push_str(&run_table(&options));
     }
     Ok(text)
 }
 
-/// Write what describes a case into an output folder: `launcher.toml` and the thrust table.
+/// Write what describes a case into an output folder: `launcher.toml` (with the `[run]`
+/// options) and the thrust table.
 pub(super) fn write_case(
     dir: &OutputDir,
     case: &Case,
     a: &CaseArgs,
     model: &'static launcher::model::ModelInfo,
+    run: &[RunOption],
 ) -> Result<(), Error> {
-    dir.write("launcher.toml", launcher_file(case, a, model)?.as_bytes())?;
+    dir.write(
+        "launcher.toml",
+        launcher_file(case, a, model, Some(run))?.as_bytes(),
+    )?;
     if let Some(p) = &a.thrust_table {
         let table = launcher::output::files::read_text(p)?;
         dir.write("thrust.csv", table.as_bytes())?;
@@ -94,6 +109,25 @@ fn write_launch(dir: &OutputDir, launch: &Launch, plot: bool) -> Result<Vec<Stri
     Ok(written)
 }
 
+/// The options of a `simulate` for its launcher file's `[run]` table.
+fn simulate_run(a: &SimulateArgs) -> Vec<RunOption> {
+    let mut run = a.solver.run_options();
+    run.push(("output-step", Some(format!("{:e}", a.output_step))));
+    run
+}
+
+/// The options of a `modes` for its launcher file's `[run]` table.
+fn modes_run(a: &ModesArgs) -> Vec<RunOption> {
+    let mut run = vec![];
+    if let Some(x) = a.at_travel {
+        run.push(("at-travel", Some(format!("{x:e}"))));
+    }
+    if let Some(n) = a.travel_scan {
+        run.push(("travel-scan", Some(n.to_string())));
+    }
+    run
+}
+
 /// `simulate`.
 pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
     let case = a.case.load()?;
@@ -110,7 +144,7 @@ pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
         Err(Error::NoExit { reason, partial }) => {
             // Nothing lost: the launch up to where it stopped.
             if let Some(dir) = &dir {
-                write_case(dir, &case, &a.case, model)?;
+                write_case(dir, &case, &a.case, model, &simulate_run(&a))?;
                 write_launch(dir, &partial, a.plot)?;
                 eprintln!("wrote the partial launch to {}", dir.path().display());
             }
@@ -119,7 +153,7 @@ pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
         Err(e) => return Err(e),
     };
     if let Some(dir) = &dir {
-        write_case(dir, &case, &a.case, model)?;
+        write_case(dir, &case, &a.case, model, &simulate_run(&a))?;
         write_launch(dir, &launch, a.plot)?;
     }
     if a.json {
@@ -268,7 +302,7 @@ pub fn params_command(a: ParamsArgs) -> Result<ExitCode, Error> {
     let case = a.case.load()?;
     let model = a.model.info()?;
     note_unused(&case, model);
-    print(&launcher_file(&case, &a.case, model)?)?;
+    print(&launcher_file(&case, &a.case, model, None)?)?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -297,7 +331,7 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     settings.check()?;
     case.for_model(model)?;
     let dir = OutputDir::create(&a.out)?;
-    write_case(&dir, &case, &a.case, model)?;
+    write_case(&dir, &case, &a.case, model, &a.solver.run_options())?;
     // The summary table grows as the cases finish, in case order.
     let summary_path = dir.claim("summary.csv")?;
     let mut summary = std::io::BufWriter::new(std::fs::File::create(&summary_path).map_err(
@@ -487,7 +521,7 @@ pub fn modes_command(a: ModesArgs) -> Result<ExitCode, Error> {
     };
     let json = modes_json(&lin, scan.as_deref());
     if let Some(dir) = &dir {
-        write_case(dir, &case, &a.case, model)?;
+        write_case(dir, &case, &a.case, model, &modes_run(&a))?;
         dir.write("modes.json", json.as_bytes())?;
         let ss = serde_json::to_string_pretty(&lin.state_space).expect("serialises");
         dir.write("state_space.json", ss.as_bytes())?;
@@ -526,7 +560,7 @@ pub fn sensitivity_command(a: SensitivityArgs) -> Result<ExitCode, Error> {
     };
     let s = launcher::launch::sensitivities(&case, model, &settings)?;
     if let Some(dir) = &dir {
-        write_case(dir, &case, &a.case, model)?;
+        write_case(dir, &case, &a.case, model, &a.solver.run_options())?;
         dir.write("sensitivity.json", json(&s).as_bytes())?;
         dir.write("derivatives.csv", csv(&s, false).as_bytes())?;
         dir.write("elasticities.csv", csv(&s, true).as_bytes())?;

@@ -2,5 +2,6 @@
 
 pub mod args;
 pub mod commands;
+pub mod config;
 pub mod salvo;
 pub mod uncertainty;

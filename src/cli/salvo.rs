@@ -89,7 +89,7 @@ pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
         let periods: Vec<f64> = lin.modes.frequencies_hz.iter().map(|f| 1.0 / f).collect();
         let text = scan_text(&points, &periods);
         if let Some(dir) = &dir {
-            write_case(dir, &case, &a.case, model)?;
+            write_case(dir, &case, &a.case, model, &a.solver.run_options())?;
             dir.write("interval_scan.csv", scan_csv(&points).as_bytes())?;
             scan_figure(dir, &points, &periods)?;
         }
@@ -150,7 +150,7 @@ pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
     let json = serde_json::to_string_pretty(&s).expect("serialises");
     let text = salvo_text(&s);
     if let Some(dir) = &dir {
-        write_case(dir, &case, &a.case, model)?;
+        write_case(dir, &case, &a.case, model, &a.solver.run_options())?;
         dir.write("salvo.json", json.as_bytes())?;
         dir.write("salvo.txt", text.as_bytes())?;
         dir.write("series.csv", series_csv(&s.series)?.as_bytes())?;

@@ -89,7 +89,7 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
         "seed": a.seed,
         "importance": importance.map(|c| c.key),
         "settings": format!("{settings:?}"),
-        "launcher": launcher_file(&case, &a.case, model)?,
+        "launcher": launcher_file(&case, &a.case, model, Some(&a.solver.run_options()))?,
         "thrust_table": thrust_table,
     });
     let plain = MonteCarlo {
@@ -139,7 +139,7 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
         (dir, design)
     } else {
         let dir = OutputDir::create(&a.out)?;
-        write_case(&dir, &case, &a.case, model)?;
+        write_case(&dir, &case, &a.case, model, &a.solver.run_options())?;
         let design = match importance {
             Some(c) => {
                 eprintln!("searching the design point of `{}` ...", c.key);
@@ -159,6 +159,7 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
     let layout = Layout {
         keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
         weighted: design.is_some(),
+        failed_runs: a.failed_runs,
     };
     let run = MonteCarlo {
         shift: design.as_ref().map(|d| d.scores.as_slice()),
@@ -171,7 +172,7 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
         path: path.display().to_string(),
         reason: e.to_string(),
     };
-    let mut live = Tally::new(layout.weighted, 0, u64::MAX);
+    let mut live = Tally::new(layout.weighted, 0, u64::MAX, layout.failed_runs);
     let done = if resuming && path.exists() {
         let text = read_text(&path)?;
         let (rows, length) = layout.complete_rows(&text, &path.display().to_string())?;
@@ -254,6 +255,22 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
             String::new()
         }
     );
+    if tally.counted() == 0 {
+        // The files are written (nothing lost), but there is no probability to report.
+        let reasons: Vec<String> = tally
+            .reasons
+            .iter()
+            .map(|(r, n)| format!("{n} × {r}"))
+            .collect();
+        return Err(Error::NothingRan {
+            reason: format!(
+                "none of the {} cases could run, so there is no probability to report ({}); the cases are in {}",
+                tally.cases,
+                reasons.join("; "),
+                dir.path().join("cases.csv").display()
+            ),
+        });
+    }
     if a.json {
         print(&format!("{summary_json}\n"))?;
         eprintln!("{speed}");
@@ -330,7 +347,7 @@ pub fn limit_command(a: LimitArgs) -> Result<ExitCode, Error> {
         ));
     }
     if let Some(dir) = &dir {
-        write_case(dir, &case, &a.case, model)?;
+        write_case(dir, &case, &a.case, model, &a.solver.run_options())?;
         dir.write("limit.json", json.as_bytes())?;
         let mut csv = format!("{key},margin_{},error\n", criterion.key);
         for (x, m, e) in &limit.grid {

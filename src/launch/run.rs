@@ -667,8 +667,9 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
             if t_end > valid {
                 summary.thrust_beyond_range_after_s = Some(valid);
                 summary.warnings.push(format!(
-                    "the launch lasts {t_end:.3} s, past the {valid} s the thrust history describes ({}): the thrust after it is extrapolated",
-                    case.thrust.describe()
+                    "the launch lasts {t_end:.3} s, past the {valid} s the thrust history describes ({}): {}",
+                    case.thrust.describe(),
+                    case.thrust.after_end()
                 ));
             }
         }

@@ -18,7 +18,7 @@ use super::tables::csv_line;
 use crate::error::Error;
 use crate::studies::criteria::{CRITERIA, EVENTS};
 use crate::studies::distributions::Sampler;
-use crate::studies::montecarlo::{DesignPoint, Drawn, Estimate, Tally, QUANTILES};
+use crate::studies::montecarlo::{DesignPoint, Drawn, Estimate, FailedRuns, Tally, QUANTILES};
 
 /// The columns of `cases.csv`.
 pub struct Layout {
@@ -26,6 +26,8 @@ pub struct Layout {
     pub keys: Vec<String>,
     /// Whether the cases carry importance weights.
     pub weighted: bool,
+    /// How the cases that cannot run count.
+    pub failed_runs: FailedRuns,
 }
 
 fn margin_column(key: &str) -> String {
@@ -143,7 +145,7 @@ impl Layout {
         let error = at("error").unwrap_or(header.len() - 1);
         let events: Vec<usize> = EVENTS.iter().filter_map(|e| at(e.key)).collect();
         let outcomes: Vec<usize> = self.outcomes().iter().filter_map(|k| at(k)).collect();
-        let mut tally = Tally::new(self.weighted, outcomes.len(), every);
+        let mut tally = Tally::new(self.weighted, outcomes.len(), every, self.failed_runs);
         for record in reader.records() {
             let r = record.map_err(bad)?;
             let w = weight
@@ -153,8 +155,8 @@ impl Layout {
                 .iter()
                 .map(|&i| r.get(i).and_then(|v| v.parse().ok()))
                 .collect();
-            if r.get(error).is_some_and(|e| !e.is_empty()) {
-                tally.add(w, None, &values);
+            if let Some(e) = r.get(error).filter(|e| !e.is_empty()) {
+                tally.add_failed(w, e);
             } else {
                 let flags: Vec<bool> = events.iter().map(|&i| r.get(i) == Some("true")).collect();
                 tally.add(w, Some(&flags), &values);
@@ -314,6 +316,9 @@ pub fn summary(
         "method": if design.is_some() { "importance" } else { "plain" },
         "completed": tally.cases,
         "errors": tally.errors,
+        "failed_runs": tally.failed_runs,
+        "counted": tally.counted(),
+        "error_reasons": tally.reasons,
         "distributions": sampler.keys.iter()
             .map(|k| (k.key.clone(), json!(k.distribution.text())))
             .collect::<serde_json::Map<_, _>>(),
@@ -341,13 +346,27 @@ pub fn summary_text(
     design: Option<&DesignPoint>,
 ) -> String {
     let mut o = format!(
-        "Monte Carlo: {} cases of the {} model, seed {}, {} sampling ({} launches failed)\n",
+        "Monte Carlo: {} cases of the {} model, seed {}, {} sampling ({} launches could not run)\n",
         tally.cases,
         summary["model"].as_str().unwrap_or_default(),
         summary["seed"],
         summary["method"].as_str().unwrap_or_default(),
         tally.errors
     );
+    if tally.errors > 0 {
+        o.push_str(&format!(
+            "  {} (--failed-runs {}): the probabilities are over {} cases\n",
+            match tally.failed_runs {
+                FailedRuns::Exclude => "they are left out",
+                FailedRuns::Fail => "they count as failing every event",
+            },
+            tally.failed_runs.name(),
+            tally.counted()
+        ));
+        for (reason, count) in &tally.reasons {
+            o.push_str(&format!("  {count} cases: {reason}\n"));
+        }
+    }
     for (key, d) in summary["distributions"].as_object().into_iter().flatten() {
         o.push_str(&format!("  {key} ~ {}\n", d.as_str().unwrap_or_default()));
     }

@@ -244,6 +244,24 @@ pub struct Estimate {
 
 /// The Wilson score interval of `k` failures in `n` cases: good for small k, never outside
 /// [0, 1], and not empty at k = 0.
+/// A failure's reason with its numbers masked, so that cases failing alike count together.
+fn masked(reason: &str) -> String {
+    let mut out = String::new();
+    let mut in_number = false;
+    for c in reason.chars() {
+        let digit = c.is_ascii_digit() || (in_number && matches!(c, '.' | 'e' | '-' | '+'));
+        if digit {
+            if !in_number {
+                out.push('#');
+            }
+        } else {
+            out.push(c);
+        }
+        in_number = digit;
+    }
+    out
+}
+
 pub fn wilson(k: u64, n: u64) -> Estimate {
     if n == 0 {
         return Estimate {
@@ -304,6 +322,43 @@ pub struct Running {
     pub estimates: Vec<Estimate>,
 }
 
+/// How the cases whose launch cannot run (a sampled mass below zero, a launch that does not
+/// leave the ramp) count in the probabilities.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FailedRuns {
+    /// Left out: the probabilities are over the launches that ran (the default).
+    #[default]
+    Exclude,
+    /// Counted as failing every event (the conservative reading).
+    Fail,
+}
+
+impl FailedRuns {
+    /// Each policy by its name.
+    pub const NAMES: [(&'static str, FailedRuns); 2] =
+        [("exclude", FailedRuns::Exclude), ("fail", FailedRuns::Fail)];
+
+    /// Its name.
+    pub fn name(self) -> &'static str {
+        Self::NAMES
+            .iter()
+            .find(|(_, p)| *p == self)
+            .map_or("exclude", |(n, _)| n)
+    }
+}
+
+impl std::str::FromStr for FailedRuns {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::NAMES
+            .iter()
+            .find(|(n, _)| *n == s)
+            .map(|(_, p)| *p)
+            .ok_or_else(|| format!("`{s}`: expected exclude or fail"))
+    }
+}
+
 /// The tally of a run, case by case in case order.
 #[derive(Clone, Debug, Default)]
 pub struct Tally {
@@ -313,6 +368,10 @@ pub struct Tally {
     pub cases: u64,
     /// Cases whose launch failed.
     pub errors: u64,
+    /// How they count.
+    pub failed_runs: FailedRuns,
+    /// Why they failed: each reason (its numbers masked) with how many cases.
+    pub reasons: std::collections::BTreeMap<String, u64>,
     /// Per event: failures.
     failures: Vec<u64>,
     /// Per event: Σ w·1(fail) and Σ (w·1(fail))².
@@ -327,9 +386,10 @@ pub struct Tally {
 
 impl Tally {
     /// A tally of `outcomes` outcomes, recording the running estimate every `every` cases.
-    pub fn new(weighted: bool, outcomes: usize, every: u64) -> Tally {
+    pub fn new(weighted: bool, outcomes: usize, every: u64, failed_runs: FailedRuns) -> Tally {
         Tally {
             weighted,
+            failed_runs,
             failures: vec![0; EVENTS.len()],
             sums: vec![(0.0, 0.0); EVENTS.len()],
             outcomes: vec![vec![]; outcomes],
@@ -338,11 +398,29 @@ impl Tally {
         }
     }
 
+    /// Count a case that could not run, with why.
+    pub fn add_failed(&mut self, weight: f64, reason: &str) {
+        *self.reasons.entry(masked(reason)).or_default() += 1;
+        self.add(weight, None, &[]);
+    }
+
     /// Count a case: its weight, its events (None for a failed launch) and its outcomes.
     pub fn add(&mut self, weight: f64, events: Option<&[bool]>, outcomes: &[Option<f64>]) {
         self.cases += 1;
+        let every_event = vec![true; EVENTS.len()];
+        let events = match (events, self.failed_runs) {
+            (Some(events), _) => Some(events),
+            (None, FailedRuns::Fail) => {
+                self.errors += 1;
+                Some(&every_event[..])
+            }
+            (None, FailedRuns::Exclude) => {
+                self.errors += 1;
+                None
+            }
+        };
         match events {
-            None => self.errors += 1,
+            None => {}
             Some(events) => {
                 for (i, &e) in events.iter().enumerate() {
                     if e {
@@ -366,9 +444,17 @@ impl Tally {
         }
     }
 
-    /// Each event's estimate over the launches that ran.
+    /// The cases the probabilities are over: those that ran, or all with `FailedRuns::Fail`.
+    pub fn counted(&self) -> u64 {
+        match self.failed_runs {
+            FailedRuns::Exclude => self.cases - self.errors,
+            FailedRuns::Fail => self.cases,
+        }
+    }
+
+    /// Each event's estimate over the counted cases.
     pub fn estimates(&self) -> Vec<Estimate> {
-        let n = self.cases - self.errors;
+        let n = self.counted();
         (0..EVENTS.len())
             .map(|i| {
                 if !self.weighted {
