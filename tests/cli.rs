@@ -868,6 +868,54 @@ fn bad_thrust_tables_are_refused_with_their_line() {
     }
 }
 
+/// A sweep killed part way resumes from the cases it kept, to the table an uninterrupted run
+/// writes; a finished run is not overwritten unless asked, and a resume with another case is
+/// refused.
+#[test]
+fn a_killed_sweep_resumes_and_a_finished_one_is_kept() {
+    let dir = temp_dir("sweep-resume");
+    let args = |extra: &[&str]| {
+        let mut v = vec![
+            "sweep",
+            "--vary",
+            "rocket_mass=250:650:9",
+            "--vary",
+            "friction=0.02,0.08",
+            "--out",
+        ];
+        v.push(p(&dir));
+        v.extend_from_slice(extra);
+        launcher(&v)
+    };
+    let full = args(&[]);
+    assert!(full.status.success(), "{}", stderr(&full));
+    let path = dir.join("summary.csv");
+    let whole = std::fs::read_to_string(&path).unwrap();
+    assert_eq!(whole.lines().count(), 19);
+    // A second run into the folder is refused: the results are kept.
+    let again = args(&[]);
+    assert!(!again.status.success());
+    assert!(stderr(&again).contains("--overwrite"), "{}", stderr(&again));
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), whole);
+    // As a kill leaves it: seven cases and a torn eighth line.
+    let lines: Vec<&str> = whole.lines().collect();
+    let torn = format!("{}\n{}", lines[..8].join("\n"), &lines[8][..10]);
+    std::fs::write(&path, torn).unwrap();
+    let resumed = args(&["--resume"]);
+    assert!(resumed.status.success(), "{}", stderr(&resumed));
+    assert!(
+        stdout(&resumed).contains("after the 7 of the earlier run"),
+        "{}",
+        stdout(&resumed)
+    );
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), whole);
+    // Another case is not this run.
+    let other = args(&["--resume", "--set", "gravity=9.7"]);
+    assert!(!other.status.success());
+    assert!(stderr(&other).contains("--resume"), "{}", stderr(&other));
+    assert!(args(&["--overwrite"]).status.success());
+}
+
 #[test]
 fn sweep_writes_one_row_per_case_with_its_index() {
     let dir = temp_dir("sweep").join("not").join("yet");
@@ -894,7 +942,14 @@ fn sweep_writes_one_row_per_case_with_its_index() {
         assert!(dir.join(format!("case-{i:05}.csv")).exists());
     }
     // Tiny values print as themselves, not as 300 digits.
-    let small = launcher(&["sweep", "--vary", "friction=1e-300", "--out", p(&dir)]);
+    let small = launcher(&[
+        "sweep",
+        "--vary",
+        "friction=1e-300",
+        "--out",
+        p(&dir),
+        "--overwrite",
+    ]);
     assert!(small.status.success());
     let csv = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
     assert!(
@@ -1198,6 +1253,29 @@ fn montecarlo_counts_the_cases_that_cannot_run_as_asked() {
     assert_eq!(f["counted"], 300);
     let lift = |v: &serde_json::Value| v["probabilities"]["lift_off"]["failures"].as_u64().unwrap();
     assert_eq!(lift(&f), lift(&s) + errors);
+    // A finished run is not overwritten unless asked.
+    let dir = temp_dir("mc-overwrite");
+    let into = |extra: &[&str]| {
+        let mut args = vec![
+            "montecarlo",
+            "--dist",
+            "rocket_mass=normal(274,10)",
+            "--n",
+            "20",
+        ];
+        args.extend_from_slice(&["--out", p(&dir)]);
+        args.extend_from_slice(extra);
+        launcher(&args)
+    };
+    assert!(into(&[]).status.success());
+    let again = into(&[]);
+    assert!(
+        !again.status.success() && stderr(&again).contains("--overwrite"),
+        "{}",
+        stderr(&again)
+    );
+    assert!(into(&["--overwrite"]).status.success());
+    assert!(into(&["--resume"]).status.success());
     // Nothing ran: an error, not NaN.
     let o = run("20", "rocket_mass=uniform(-20,-10)", &[]);
     assert_eq!(o.status.code(), Some(1));

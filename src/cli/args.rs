@@ -282,6 +282,12 @@ pub struct SweepArgs {
     /// Draw families of curves coloured by the first varied key.
     #[arg(long)]
     pub plot: bool,
+    /// Go on with the sweep in DIR (after a kill): the cases it has are kept, the rest run.
+    #[arg(long)]
+    pub resume: bool,
+    /// Replace the results of an earlier run in DIR.
+    #[arg(long)]
+    pub overwrite: bool,
 }
 
 /// `report`.
@@ -392,6 +398,9 @@ pub struct MonteCarloArgs {
     /// as an uninterrupted run's.
     #[arg(long)]
     pub resume: bool,
+    /// Replace the results of an earlier run in DIR.
+    #[arg(long)]
+    pub overwrite: bool,
     /// How cases whose launch cannot run count: `exclude` (left out of the probabilities,
     /// the default) or `fail` (as failing every event). Their number and reasons are reported.
     #[arg(long, default_value = "exclude", value_name = "exclude|fail", value_parser = str::parse::<FailedRuns>)]

@@ -13,10 +13,10 @@ use launcher::launch::rest::rest_inputs;
 use launcher::launch::{simulate, Launch};
 use launcher::model::{registry, Model, Visitor};
 use launcher::output::figures::time_histories;
-use launcher::output::files::{print, OutputDir};
+use launcher::output::files::{print, read_text, OutputDir};
 use launcher::output::plots::{save, Chart, Curve, Scale};
 use launcher::output::quantities::PLOTS;
-use launcher::output::tables::{csv_line, series_csv, summary_header, summary_row};
+use launcher::output::tables::{complete_rows, csv_line, series_csv, summary_header, summary_row};
 use launcher::output::text::summary_text;
 use launcher::studies::sweep::{Sweep, Vary};
 use launcher::Case;
@@ -28,6 +28,29 @@ pub(super) fn note_unused(case: &Case, model: &'static launcher::model::ModelInf
             eprintln!("{note}");
         }
     }
+}
+
+/// On Ctrl-C, say how many cases of a long run are kept in `file` and how to go on, then
+/// stop (exit code 130).
+pub(super) fn interrupted_note(
+    kept: &std::sync::Arc<std::sync::atomic::AtomicU64>,
+    total: u64,
+    file: &std::path::Path,
+    command: &str,
+) {
+    let (kept, file, command) = (
+        kept.clone(),
+        file.display().to_string(),
+        command.to_string(),
+    );
+    // Only the first handler of a process is set; a second run in one process has none.
+    let _ = ctrlc::set_handler(move || {
+        let n = kept.load(std::sync::atomic::Ordering::SeqCst);
+        eprintln!(
+            "\ninterrupted: {n} of {total} cases are kept in {file}; run the same `{command}` with --resume to go on"
+        );
+        std::process::exit(130);
+    });
 }
 
 /// A progress bar on standard error when it is a terminal (hidden otherwise, so that logs
@@ -330,32 +353,78 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     let total = sweep.check()?;
     settings.check()?;
     case.for_model(model)?;
-    let dir = OutputDir::create(&a.out)?;
-    write_case(&dir, &case, &a.case, model, &a.solver.run_options())?;
+    let keys: Vec<String> = varies.iter().map(|v| v.key.clone()).collect();
+    let header = summary_header(&keys);
+    let summary_path = a.out.join("summary.csv");
+    let resuming = a.resume && summary_path.exists();
+    if a.resume && !resuming {
+        eprintln!(
+            "note: no earlier sweep in {}: starting afresh",
+            a.out.display()
+        );
+    }
+    let run_options = a.solver.run_options();
+    let dir = if resuming {
+        // The same case and options as the run it goes on with, or refused.
+        let wanted = launcher_file(&case, &a.case, model, Some(&run_options))?;
+        let had = read_text(&a.out.join("launcher.toml")).unwrap_or_default();
+        if had != wanted {
+            return Err(Error::usage(
+                "--resume",
+                format!(
+                    "--resume: the sweep in {} was run with another case or other options (its launcher.toml differs); give the same ones, or start afresh without --resume",
+                    a.out.display()
+                ),
+            ));
+        }
+        OutputDir::resume(&a.out)?
+    } else {
+        let dir = OutputDir::create_run(&a.out, "summary.csv", a.overwrite)?;
+        write_case(&dir, &case, &a.case, model, &run_options)?;
+        dir
+    };
     // The summary table grows as the cases finish, in case order.
     let summary_path = dir.claim("summary.csv")?;
-    let mut summary = std::io::BufWriter::new(std::fs::File::create(&summary_path).map_err(
-        |e| Error::File {
-            path: summary_path.display().to_string(),
-            reason: e.to_string(),
-        },
-    )?);
-    let keys: Vec<String> = varies.iter().map(|v| v.key.clone()).collect();
     let fail = |e: std::io::Error| Error::File {
         path: summary_path.display().to_string(),
         reason: e.to_string(),
     };
+    let done = if resuming {
+        let text = read_text(&summary_path)?;
+        let (rows, length) = complete_rows(
+            &text,
+            &header,
+            &summary_path.display().to_string(),
+            "--vary keys",
+        )?;
+        std::fs::OpenOptions::new()
+            .write(true)
+            .open(&summary_path)
+            .and_then(|f| f.set_len(length as u64))
+            .map_err(fail)?;
+        rows.min(total)
+    } else {
+        std::fs::write(&summary_path, csv_line(&header)).map_err(fail)?;
+        0
+    };
+    let mut summary = std::io::BufWriter::new(
+        std::fs::OpenOptions::new()
+            .append(true)
+            .open(&summary_path)
+            .map_err(fail)?,
+    );
     use std::io::Write as _;
-    summary
-        .write_all(csv_line(&summary_header(&keys)).as_bytes())
-        .map_err(fail)?;
+    // Ctrl-C: say what is kept and how to go on.
+    let kept = std::sync::Arc::new(std::sync::atomic::AtomicU64::new(done));
+    interrupted_note(&kept, total, &summary_path, "sweep");
     let bar = progress_bar(total, "{bar:40} {pos}/{len} launches, {per_sec}, eta {eta}");
     let every = (total as usize).div_ceil(MAX_CURVES).max(1) as u64;
     let mut curves: Vec<(u64, f64, Launch)> = vec![];
     let mut failed = 0u64;
     let start = std::time::Instant::now();
     let block = if want_series { 64 } else { 2048 };
-    sweep.run(block, |i, point, result| {
+    bar.set_position(done);
+    sweep.run((done, block), |i, point, result| {
         let values: Vec<f64> = point.iter().map(|p| p.1).collect();
         summary
             .write_all(
@@ -381,6 +450,11 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
             }
             Err(_) => failed += 1,
         }
+        // Whole blocks on disk: what a kill keeps.
+        if (i + 1) % block == 0 || i + 1 == total {
+            summary.flush().map_err(fail)?;
+            kept.store(i + 1, std::sync::atomic::Ordering::SeqCst);
+        }
         bar.inc(1);
         Ok(())
     })?;
@@ -390,8 +464,14 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     if a.plot {
         sweep_figures(&dir, &varies[0], &curves, total, every)?;
     }
+    let earlier = if done > 0 {
+        format!(" after the {done} of the earlier run")
+    } else {
+        String::new()
+    };
     print(&format!(
-        "{total} launches in {elapsed:.3} s ({failed} failed, see the error column); wrote {}\n",
+        "{} launches in {elapsed:.3} s{earlier} ({failed} failed, see the error column); wrote {}\n",
+        total - done,
         summary_path.display()
     ))?;
     Ok(ExitCode::SUCCESS)

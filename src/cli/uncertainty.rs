@@ -11,7 +11,7 @@ use std::process::ExitCode;
 use serde_json::{json, Value};
 
 use super::args::{LimitArgs, MonteCarloArgs};
-use super::commands::{launcher_file, note_unused, progress_bar, write_case};
+use super::commands::{interrupted_note, launcher_file, note_unused, progress_bar, write_case};
 use launcher::case::keys::{check_used, describe};
 use launcher::error::Error;
 use launcher::output::files::{print, read_text, OutputDir};
@@ -138,7 +138,7 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
             })?;
         (dir, design)
     } else {
-        let dir = OutputDir::create(&a.out)?;
+        let dir = OutputDir::create_run(&a.out, "cases.csv", a.overwrite)?;
         write_case(&dir, &case, &a.case, model, &a.solver.run_options())?;
         let design = match importance {
             Some(c) => {
@@ -202,6 +202,8 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
         .append(true)
         .open(&path)
         .map_err(file_error)?;
+    let kept = std::sync::Arc::new(std::sync::atomic::AtomicU64::new(done));
+    interrupted_note(&kept, a.n, &path, "montecarlo");
     let bar = progress_bar(
         a.n,
         "{bar:30} {pos}/{len} cases, {per_sec}, eta {eta}  {msg}",
@@ -221,6 +223,9 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
         }
         // One write per block: a kill leaves whole blocks and at most one torn line.
         file.write_all(text.as_bytes()).map_err(file_error)?;
+        if let Some(last) = block.last() {
+            kept.store(last.index + 1, std::sync::atomic::Ordering::SeqCst);
+        }
         bar.inc(block.len() as u64);
         let any = &live.estimates()[EVENTS.len() - 1];
         bar.set_message(format!(

@@ -45,6 +45,23 @@ impl OutputDir {
         })
     }
 
+    /// Open a folder for a study whose results are in `results` (`cases.csv`): refused when
+    /// it holds an earlier run's, unless `overwrite` (or a resume goes on with them).
+    pub fn create_run(path: &Path, results: &str, overwrite: bool) -> Result<OutputDir, Error> {
+        let listed = std::fs::read_to_string(path.join(MANIFEST))
+            .is_ok_and(|list| list.lines().any(|l| l == results));
+        if listed && path.join(results).exists() && !overwrite {
+            return Err(Error::usage(
+                "--out",
+                format!(
+                    "{} holds the results of an earlier run ({results}): --resume goes on with it, --overwrite replaces it",
+                    path.display()
+                ),
+            ));
+        }
+        OutputDir::create(path)
+    }
+
     /// Open a folder to go on with an earlier run's files (a resume): nothing is removed.
     pub fn resume(path: &Path) -> Result<OutputDir, Error> {
         if path.exists() && !path.is_dir() {

@@ -14,7 +14,7 @@ use serde_json::{json, Value};
 use super::files::OutputDir;
 use super::plots::{save, save_histogram, Chart, Curve, Histogram, Mark};
 use super::quantities::{cell, SUMMARY, VERDICTS};
-use super::tables::csv_line;
+use super::tables::{complete_rows, csv_line};
 use crate::error::Error;
 use crate::studies::criteria::{CRITERIA, EVENTS};
 use crate::studies::distributions::Sampler;
@@ -88,43 +88,9 @@ impl Layout {
         csv_line(&row)
     }
 
-    /// Check the text of an earlier run's `cases.csv`: its header, and its rows numbered
-    /// 0, 1, 2, … Returns how many complete rows it holds and the length in bytes they take
-    /// (a torn last line, from a killed run, is left out).
+    /// Check the text of an earlier run's `cases.csv` (see [`complete_rows`]).
     pub fn complete_rows(&self, text: &str, path: &str) -> Result<(u64, usize), Error> {
-        let damaged = |reason: String| Error::File {
-            path: path.to_string(),
-            reason,
-        };
-        let columns = self.header();
-        let header = csv_line(&columns);
-        if !text.starts_with(&header) {
-            return Err(damaged(
-                "its columns are not those of this run: resume with the same --dist, --importance and model".into(),
-            ));
-        }
-        // Rows never hold a newline, so the complete ones end at the last; what follows it
-        // was torn by a kill.
-        let end = text.rfind('\n').map_or(0, |i| i + 1).max(header.len());
-        let width = columns.len();
-        let mut rows = 0u64;
-        let mut reader = csv::ReaderBuilder::new()
-            .has_headers(false)
-            .flexible(true)
-            .from_reader(&text.as_bytes()[header.len()..end]);
-        for record in reader.records() {
-            let ok = record.ok().is_some_and(|r| {
-                r.len() == width && r.get(0).and_then(|f| f.parse::<u64>().ok()) == Some(rows)
-            });
-            if !ok {
-                return Err(damaged(format!(
-                    "row {} is not case {rows} of this run; start afresh without --resume",
-                    rows + 1
-                )));
-            }
-            rows += 1;
-        }
-        Ok((rows, end))
+        complete_rows(text, &self.header(), path, "--dist, --importance and model")
     }
 
     /// Tally a complete `cases.csv`.

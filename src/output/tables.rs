@@ -64,6 +64,50 @@ pub fn summary_row(
 }
 
 /// A CSV line of fields, quoted where needed.
+/// Check the text of an earlier run's table (`cases.csv`, a sweep's `summary.csv`) before it
+/// is resumed: its header must be `columns`, its rows numbered 0, 1, 2, … in the first
+/// column. Returns how many complete rows it holds and the length in bytes they take (a torn
+/// last line, from a killed run, is left out). `same` says what a resume must repeat.
+pub fn complete_rows(
+    text: &str,
+    columns: &[String],
+    path: &str,
+    same: &str,
+) -> Result<(u64, usize), Error> {
+    let damaged = |reason: String| Error::File {
+        path: path.to_string(),
+        reason,
+    };
+    let header = csv_line(columns);
+    if !text.starts_with(&header) {
+        return Err(damaged(format!(
+            "its columns are not those of this run: resume with the same {same}"
+        )));
+    }
+    // Rows never hold a newline, so the complete ones end at the last; what follows it was
+    // torn by a kill.
+    let end = text.rfind('\n').map_or(0, |i| i + 1).max(header.len());
+    let width = columns.len();
+    let mut rows = 0u64;
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(&text.as_bytes()[header.len()..end]);
+    for record in reader.records() {
+        let ok = record.ok().is_some_and(|r| {
+            r.len() == width && r.get(0).and_then(|f| f.parse::<u64>().ok()) == Some(rows)
+        });
+        if !ok {
+            return Err(damaged(format!(
+                "row {} is not case {rows} of this run; start afresh without --resume",
+                rows + 1
+            )));
+        }
+        rows += 1;
+    }
+    Ok((rows, end))
+}
+
 pub fn csv_line(fields: &[String]) -> String {
     let mut w = csv::Writer::from_writer(vec![]);
     let _ = w.write_record(fields);

@@ -144,14 +144,15 @@ impl Sweep<'_> {
         (point, result)
     }
 
-    /// Launch every case in parallel, in blocks, handing each to `sink` in case order.
+    /// Launch the cases from `from` on in parallel, in blocks, handing each to `sink` in case
+    /// order (a resumed sweep starts after the cases it has).
     pub fn run(
         &self,
-        block: u64,
+        (from, block): (u64, u64),
         mut sink: impl FnMut(u64, Vec<(String, f64)>, Result<Launch, Error>) -> Result<(), Error>,
     ) -> Result<u64, Error> {
         let total = self.check()?;
-        let mut start = 0;
+        let mut start = from;
         while start < total {
             let end = (start + block.max(1)).min(total);
             let done: Vec<_> = (start..end)
