@@ -351,7 +351,7 @@ fn plan(
     let layout = Layout {
         keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
         weighted: design.is_some(),
-        failed_runs: Default::default(),
+        failed_runs: launcher::studies::montecarlo::FailedRuns::Exclude,
     };
     Ok((inputs, sampler, design, layout))
 }
