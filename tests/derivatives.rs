@@ -620,3 +620,37 @@ fn one_dof_sensitivities_match_the_closed_form_under_constant_thrust() {
     // Released at ignition: the release time does not move.
     assert_eq!(s.derivative("release_time_s", "rocket_mass"), Some(0.0));
 }
+
+/// A thrust that overcomes the rocket at ignition releases it at once, and where the
+/// launcher's reaction makes it slide back at once too, that event sits at t = 0: it does not
+/// move with the keys, and the derivatives stay finite and agree with differences.
+#[test]
+fn a_rocket_released_and_held_at_ignition_has_finite_sensitivities() {
+    let case = Case::reference()
+        .with("rocket_mass", 5000.0)
+        .unwrap()
+        .with("thrust_scale", 60.0)
+        .unwrap()
+        .with("elevation_deg", 30.0)
+        .unwrap();
+    let model = registry::info("paper").unwrap();
+    let settings = Settings {
+        rtol: 1e-12,
+        atol: 1e-14,
+        ..Settings::default()
+    };
+    let s = sensitivities(&case, model, &settings).unwrap();
+    assert_eq!(s.outcome("release_time_s").unwrap().value, 0.0);
+    let keys = vec!["exit_time_s".to_string(), "exit_speed_m_s".to_string()];
+    for key in ["thrust_scale", "rocket_mass"] {
+        let k = s.parameters.iter().position(|p| p == key).unwrap();
+        let d = launch_difference(&case, model, &settings, key, s.values[k], &keys).unwrap();
+        for (o, fd) in keys.iter().zip(&d) {
+            let exact = s.derivative(o, key).unwrap();
+            assert!(
+                (exact - fd).abs() < 1e-5 * fd.abs(),
+                "d{o}/d{key}: {exact:e} exact, {fd:e} differences"
+            );
+        }
+    }
+}

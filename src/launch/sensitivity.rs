@@ -642,7 +642,26 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
                 });
                 let s = x0 + h;
                 let before = ctx.rate(s, y, &mode);
-                let ds = replay.event_motion(case, *event, s, y, &mode, &columns, &before);
+                // An event at ignition (a rocket released at once that slides back at once)
+                // stays there: the launch cannot start earlier. Elsewhere its motion needs a
+                // crossing with a rate.
+                let ds = if s == 0.0 {
+                    vec![0.0; np + 1]
+                } else {
+                    replay.event_motion(case, *event, s, y, &mode, &columns, &before)
+                };
+                if ds.iter().any(|d| !d.is_finite()) {
+                    return Err(Error::Integration {
+                        failure: Failure::NonFinite,
+                        time: s * s,
+                        step: None,
+                        reason: format!(
+                            "the {} at t = {:.9} s is a touch, not a crossing (its event function has no rate there), so its motion with the keys is not defined",
+                            event_name(*event, &roles),
+                            s * s
+                        ),
+                    });
+                }
                 // y(s_e(p); p): the state at the event, moving with it.
                 let total: Vec<State<N>> = columns
                     .iter()
