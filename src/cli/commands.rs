@@ -11,7 +11,8 @@ use launcher::case::values::unused_note;
 use launcher::error::Error;
 use launcher::launch::rest::rest_inputs;
 use launcher::launch::{simulate, Launch};
-use launcher::model::{registry, Model, Visitor};
+use launcher::model::dynamic::equations;
+use launcher::model::registry;
 use launcher::output::figures::time_histories;
 use launcher::output::files::{print, read_text, OutputDir};
 use launcher::output::plots::{save, Chart, Curve, Scale};
@@ -253,65 +254,50 @@ pub fn eval_command(a: EvalArgs) -> Result<ExitCode, Error> {
             ));
         }
     }
-    struct Eval<'a> {
-        mc: &'a launcher::case::ModelCase,
-        values: &'a [f64],
+    // Through the model as one object (`model::dynamic`): the lib holds its code, so this
+    // binary compiles none of the models again.
+    let info = model;
+    let eq = equations(info.name, &mc.resolved.parameters)?;
+    let n = info.coordinates.len();
+    let (q, v, t) = (&values[..n], &values[n..2 * n], values[2 * n]);
+    let mut u = rest_inputs(info)[..info.inputs.len()].to_vec();
+    let thrust = mc.resolved.thrust_scale * mc.thrust.at(t);
+    if let Some(k) = info.input("thrust") {
+        u[k] = thrust;
     }
-    impl Visitor for Eval<'_> {
-        type Output = Result<serde_json::Value, Error>;
-        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            let info = M::INFO;
-            let pre = M::prepare::<f64>(&self.mc.resolved.parameters);
-            let q: [f64; N] = std::array::from_fn(|i| self.values[i]);
-            let v: [f64; N] = std::array::from_fn(|i| self.values[N + i]);
-            let t = self.values[2 * N];
-            let mut u = rest_inputs(info);
-            let thrust = self.mc.resolved.thrust_scale * self.mc.thrust.at(t);
-            if let Some(k) = info.input("thrust") {
-                u[k] = thrust;
-            }
-            let sliding = info.coordinate("xi2").is_some_and(|i| v[i] > 0.0);
-            if let Some(k) = info.input("sliding") {
-                u[k] = if sliding { 1.0 } else { 0.0 };
-            }
-            let (m, f) = M::dynamics(&pre, &q, &v, &u);
-            let acc = launcher::numerics::linalg::solve_spd(&m, &f).ok_or_else(|| {
-                Error::Implausible {
-                    reason: "the mass matrix is not positive definite at this state".into(),
-                    keys: vec![],
-                }
-            })?;
-            let [kinetic, potential, dissipation] = M::energies(&pre, &q, &v, &u);
-            let mut out = vec![0.0; 2 * info.outputs.len()];
-            M::outputs(&pre, &q, &v, &u, &mut out);
-            let outputs: serde_json::Map<String, serde_json::Value> = info
-                .outputs
-                .iter()
-                .zip(&out)
-                .map(|(o, x)| (o.key.to_string(), serde_json::json!(x)))
-                .collect();
-            Ok(serde_json::json!({
-                "model": info.name,
-                "coordinates": info.coordinates.iter().map(|c| c.key).collect::<Vec<_>>(),
-                "thrust_n": thrust,
-                "sliding": sliding,
-                "mass_matrix": m.iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
-                "rhs": f.to_vec(),
-                "accelerations": acc.to_vec(),
-                "kinetic_energy_j": kinetic,
-                "potential_energy_j": potential,
-                "dissipation_w": dissipation,
-                "outputs": outputs,
-            }))
-        }
+    let sliding = info.coordinate("xi2").is_some_and(|i| v[i] > 0.0);
+    if let Some(k) = info.input("sliding") {
+        u[k] = if sliding { 1.0 } else { 0.0 };
     }
-    let out = registry::visit(
-        model.name,
-        Eval {
-            mc: &mc,
-            values: &values,
-        },
-    )??;
+    let (m, f) = eq.dynamics(q, v, &u);
+    let acc = nalgebra::DMatrix::from_fn(n, n, |i, j| m[i][j])
+        .cholesky()
+        .map(|l| l.solve(&nalgebra::DVector::from_column_slice(&f)))
+        .ok_or_else(|| Error::Implausible {
+            reason: "the mass matrix is not positive definite at this state".into(),
+            keys: vec![],
+        })?;
+    let [kinetic, potential, dissipation] = eq.energies(q, v, &u);
+    let out = eq.outputs(q, v, &u);
+    let outputs: serde_json::Map<String, serde_json::Value> = info
+        .outputs
+        .iter()
+        .zip(&out)
+        .map(|(o, x)| (o.key.to_string(), serde_json::json!(x)))
+        .collect();
+    let out = serde_json::json!({
+        "model": info.name,
+        "coordinates": info.coordinates.iter().map(|c| c.key).collect::<Vec<_>>(),
+        "thrust_n": thrust,
+        "sliding": sliding,
+        "mass_matrix": m,
+        "rhs": f,
+        "accelerations": acc.iter().copied().collect::<Vec<f64>>(),
+        "kinetic_energy_j": kinetic,
+        "potential_energy_j": potential,
+        "dissipation_w": dissipation,
+        "outputs": outputs,
+    });
     let _ = a.json;
     print(&format!(
         "{}\n",
