@@ -320,19 +320,7 @@ fn static_state_is_an_equilibrium_to_machine_precision() {
     for name in ["paper", "complete", "complete_4"] {
         let (eq, params) = model_equations(name, &case);
         let info = eq.info();
-        let pre_q = {
-            struct Rest<'a>(&'a [f64]);
-            impl launcher::model::Visitor for Rest<'_> {
-                type Output = Vec<f64>;
-                fn visit<const N: usize, M: launcher::model::Model<N>>(self) -> Vec<f64> {
-                    let pre = M::prepare::<f64>(self.0);
-                    launcher::launch::rest::static_state::<N, M>(&pre, M::INFO.coordinate("xi2"))
-                        .unwrap()
-                        .to_vec()
-                }
-            }
-            registry::visit(name, Rest(&params)).unwrap()
-        };
+        let pre_q = launcher::launch::rest::resting_state(name, &params).unwrap();
         let n = pre_q.len();
         let (_, f) = eq.dynamics(&pre_q, &vec![0.0; n], &rest_inputs(info));
         // Residual forces against the weights they balance (~2e5 N).

@@ -24,6 +24,23 @@ pub fn static_state<const N: usize, M: Model<N>>(
     static_state_at::<N, M>(pre, travel.map(|t| (t, 0.0)))
 }
 
+/// The resting coordinates of the model called `name` at parameters `p` (in its order),
+/// the travel at 0: for callers that know the model by name only.
+pub fn resting_state(name: &str, p: &[f64]) -> Result<Vec<f64>, Error> {
+    struct Rest<'a>(&'a [f64]);
+    impl crate::model::Visitor for Rest<'_> {
+        type Output = Result<Vec<f64>, String>;
+        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+            let pre = M::prepare::<f64>(self.0);
+            static_state::<N, M>(&pre, M::INFO.coordinate("xi2")).map(|q| q.to_vec())
+        }
+    }
+    crate::model::registry::visit(name, Rest(p))?.map_err(|reason| Error::Implausible {
+        reason,
+        keys: vec![],
+    })
+}
+
 /// The static coordinates with the rocket held at a travel (index, value) along the ramp.
 pub fn static_state_at<const N: usize, M: Model<N>>(
     pre: &M::Prepared<f64>,
