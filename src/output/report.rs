@@ -266,17 +266,21 @@ fn figures(dir: &OutputDir, st: &Studies, entry: &Entry) -> Result<(), Error> {
     figure_file(dir, &format!("fig05-one-dof-error{sfx}"), &chart)
 }
 
+/// A verdict in a table: yes, **no**, or – where the model cannot judge it.
+fn yes(v: Option<bool>) -> &'static str {
+    match v {
+        Some(true) => "yes",
+        Some(false) => "**no**",
+        None => "–",
+    }
+}
+
 /// The design loads of a study's launches (docs/model.md, "Loads").
 fn loads_table(title: &str, label: fn(f64) -> String, launches: &[(f64, &Launch)]) -> String {
     let mut o = format!(
         "\n#### {title}: design loads\n\n| case | F_A min–max [kN] | F_D min–max [kN] | max \\|girder\\| [kN] | max cylinder [kN] | max \\|M\\| [kN m] | at λ [m] | max σ [MPa] | stress within allowable |\n|---|---|---|---|---|---|---|---|---|\n"
     );
     let kilo = |v: Option<f64>| v.map_or("–".into(), |x| format!("{:.2}", x * 1e-3));
-    let yes = |v: Option<bool>| match v {
-        Some(true) => "yes",
-        Some(false) => "**no**",
-        None => "–",
-    };
     for (value, l) in launches {
         let s = &l.summary;
         let get = |k: &str| s.extremes.loads.get(k);
@@ -304,11 +308,6 @@ fn table(title: &str, label: fn(f64) -> String, launches: &[(f64, &Launch)]) -> 
         "\n#### {title}\n\n| case | exit time [s] | exit speed [m/s] | min Δ_A [mm] | min Δ_D [mm] | max abs ξ3 [mm] | ξ3 at exit [mm] | dξ3/dt at exit [m/s] | stable | ramp within allowable |\n|---|---|---|---|---|---|---|---|---|---|\n"
     );
     let mm = |v: Option<f64>| v.map_or("–".into(), |x| format!("{:.4}", x * 1e3));
-    let yes = |v: Option<bool>| match v {
-        Some(true) => "yes",
-        Some(false) => "**no**",
-        None => "–",
-    };
     for (value, l) in launches {
         let s = &l.summary;
         let e = &s.extremes;
