@@ -21,7 +21,25 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let cli = Cli::parse_from(args);
+    let cli = match Cli::try_parse_from(&args) {
+        Ok(cli) => cli,
+        // A malformed command line (exit 2); with --json also as a JSON error object.
+        Err(e) if e.use_stderr() && args.iter().any(|a| a == "--json") => {
+            let text = e.to_string();
+            let first = text.lines().next().unwrap_or_default();
+            let message = first.strip_prefix("error: ").unwrap_or(first);
+            let key = e
+                .get(clap::error::ContextKind::InvalidArg)
+                .map(|v| v.to_string());
+            let v = serde_json::json!({ "error": {
+                "kind": "usage", "message": message, "key": key, "text": text,
+            }});
+            println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+            let _ = e.print();
+            return ExitCode::from(2);
+        }
+        Err(e) => e.exit(),
+    };
     let json = match &cli.command {
         Command::Simulate(a) => a.json,
         Command::Modes(a) => a.json,
@@ -47,6 +65,12 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(code) => code,
+        // The reader went away (`| head`): nothing more to say, to anyone.
+        Err(launcher::Error::File { path, reason })
+            if path == "standard output" && reason.contains("Broken pipe") =>
+        {
+            ExitCode::from(141)
+        }
         Err(e) => {
             use std::io::Write as _;
             // Reporting must not panic on a closed or full stream.

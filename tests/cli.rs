@@ -724,6 +724,10 @@ fn the_launcher_file_a_run_writes_reruns_it() {
     assert_eq!(json(&first), json(&again));
     let series = |d: &Path| std::fs::read_to_string(d.join("series.csv")).unwrap();
     assert_eq!(series(&dir), series(&again_dir));
+    // Without a folder the series step is not asked for, and the summary is the same.
+    let bare = launcher(&["simulate", "--json", "--config", p(&config)]);
+    assert!(bare.status.success(), "{}", stderr(&bare));
+    assert_eq!(json(&bare), json(&first));
     // The command line wins over the file.
     let other = json(&launcher(&[
         "simulate",
@@ -1766,6 +1770,19 @@ fn bad_salvos_are_refused_by_option() {
             "launcher-only twin",
         ),
         (
+            &[
+                "salvo",
+                "--rockets",
+                "2",
+                "--interval",
+                "1",
+                "--model",
+                "complete_free",
+            ],
+            "complete_free",
+            "no sliding rocket",
+        ),
+        (
             &["salvo", "--rockets", "2", "--interval-scan", "0.5:0.3:10"],
             "--interval-scan",
             "0 < A < B",
@@ -1800,5 +1817,39 @@ fn both_methods_agree_and_an_unknown_one_is_refused() {
         stderr(&o).contains("--method") && stderr(&o).contains("one of dopri5, dop853"),
         "{}",
         stderr(&o)
+    );
+}
+
+/// Models of different coordinates agree only where the coordinates one lacks are zero, and
+/// the summary says so instead of calling the terms the same.
+#[test]
+fn diff_models_says_where_models_of_different_coordinates_agree() {
+    let o = launcher(&["diff-models", "complete", "complete_4"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains("agree where xi4, xi5, xi6 (only in complete_4) are zero"),
+        "{out}"
+    );
+    assert!(!out.contains("are the same"), "{out}");
+    let o = launcher(&["diff-models", "paper", "complete"]);
+    let out = stdout(&o);
+    assert!(
+        out.contains("terms differ;") && out.contains("are the same"),
+        "{out}"
+    );
+}
+
+/// A malformed command line with --json prints its error as JSON too (exit 2).
+#[test]
+fn json_command_line_errors_are_json() {
+    let o = launcher(&["simulate", "--json", "--rtoll", "1"]);
+    assert_eq!(o.status.code(), Some(2));
+    let v = json(&o);
+    assert_eq!(v["error"]["kind"], "usage");
+    assert_eq!(v["error"]["key"], "--rtoll");
+    assert!(
+        v["error"]["message"].as_str().unwrap().contains("--rtoll"),
+        "{v}"
     );
 }

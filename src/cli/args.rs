@@ -220,8 +220,13 @@ pub struct SimulateArgs {
     /// Write `series.csv`, `summary.json`, `summary.txt`, `launcher.toml` into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Time step of the written series [s].
-    #[arg(long, default_value_t = 1e-4, allow_hyphen_values = true)]
+    /// Time step of the written series [s] (with --out).
+    #[arg(
+        long,
+        default_value_t = 1e-4,
+        allow_hyphen_values = true,
+        requires = "out"
+    )]
     pub output_step: f64,
     /// Print the summary as one JSON object (and errors as a JSON object too).
     #[arg(long)]

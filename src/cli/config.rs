@@ -84,7 +84,9 @@ pub fn with_run(args: Vec<OsString>) -> Result<Vec<OsString>, Error> {
         if !all.get_subcommands().any(option_of) {
             return Err(bad("not an option of any command"));
         }
-        if !option_of(&command) || given(&long) {
+        // The series step only with a folder to write the series into.
+        let needs_out = long == "output-step" && !given("out");
+        if !option_of(&command) || given(&long) || needs_out {
             continue;
         }
         match value {

@@ -242,10 +242,36 @@ pub fn diff(
             "(the models' coordinates differ: M, f and Q are not compared entry by entry)"
         );
     }
+    // Coordinates one model has and the other lacks: the states compared hold them at zero,
+    // so terms that agree there agree only on the states both models share.
+    let only = |x: &ModelInfo, y: &ModelInfo| -> Vec<&str> {
+        x.coordinates
+            .iter()
+            .filter(|c| y.coordinate(c.key).is_none())
+            .map(|c| c.key)
+            .collect()
+    };
+    let extra: Vec<String> = [(a, only(a, b)), (b, only(b, a))]
+        .iter()
+        .filter(|(_, keys)| !keys.is_empty())
+        .map(|(m, keys)| format!("{} (only in {})", keys.join(", "), m.name))
+        .collect();
+    let verb = |n: usize| if n == 1 { "is" } else { "are" };
+    let agree = if extra.is_empty() {
+        format!("{} {} the same", same_terms.len(), verb(same_terms.len()))
+    } else {
+        format!(
+            "{} agree where {} {} zero, the states both models have; they are not compared beyond them",
+            same_terms.len(),
+            extra.join(" and "),
+            verb(2)
+        )
+    };
     let _ = writeln!(
         o,
-        "\n{changed} terms differ; {} are the same: {}",
-        same_terms.len(),
+        "\n{changed} term{} differ{}; {agree}: {}",
+        if changed == 1 { "" } else { "s" },
+        if changed == 1 { "s" } else { "" },
         same_terms.join(", ")
     );
     if !expressions {

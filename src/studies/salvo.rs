@@ -109,6 +109,15 @@ pub struct Salvo {
 
 /// The model a launch model's launcher uses between rockets: its family's `…_free` twin.
 pub fn free_twin(model: &'static ModelInfo) -> Result<&'static ModelInfo, Error> {
+    if model.coordinate("xi2").is_none() {
+        return Err(Error::usage(
+            "--model",
+            format!(
+                "{} has no sliding rocket (it is the launcher between rockets): a salvo fires from a launch model, use --model complete (any --ramp-modes)",
+                model.name
+            ),
+        ));
+    }
     let family = format!("{}_free", model.family);
     registry::models()
         .iter()
