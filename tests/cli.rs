@@ -628,7 +628,8 @@ fn thrust_tables_honour_their_units_ignition_and_end() {
         "{}",
         stderr(&o)
     );
-    // Ignition 50 ms late: nothing moves the rocket before, and the exit is 50 ms later.
+    // Before its first time a table holds its first value (here zero: an ignition delay),
+    // and says so.
     let late = json(&run(
         "late.csv",
         "t,F\n0.05,0\n0.06,30000\n0.35,30000\n",
@@ -640,7 +641,7 @@ fn thrust_tables_honour_their_units_ignition_and_end() {
     assert!(late["thrust"]
         .as_str()
         .unwrap()
-        .contains("no thrust before 0.05 s"));
+        .contains("0 N before its first time 0.05 s"));
     // A table that ends before the exit: zero thrust after it, and said so.
     let short = json(&run("short-burn.csv", "t,F\n0,60000\n0.05,60000\n", &[]));
     let warned = short["warnings"].as_array().unwrap().iter().any(|w| {

@@ -24,8 +24,8 @@ pub enum Thrust {
         /// Coefficients of 1, t, t^1.5, t³, t^0.5.
         coefficients: [f64; 5],
     },
-    /// A table of (t [s], F [N]), linearly interpolated; zero before its first time (an
-    /// ignition delay) and after its last; with the units its header named.
+    /// A table of (t [s], F [N]), linearly interpolated; its first value before its first
+    /// time, zero after its last; with the units its header named.
     Table(Vec<(f64, f64)>, Units),
 }
 
@@ -302,7 +302,7 @@ impl Thrust {
                     format!(", read in {} and {}", units.time, units.force)
                 };
                 let delay = if p[0].0 > 0.0 {
-                    format!(", no thrust before {} s", p[0].0)
+                    format!(", {} N before its first time {} s", p[0].1, p[0].0)
                 } else {
                     String::new()
                 };
@@ -321,11 +321,9 @@ fn interpolate(points: &[(f64, f64)], t: f64) -> f64 {
     if t >= last.0 {
         return if t == last.0 { last.1 } else { 0.0 };
     }
-    // Before the table's first time the motor has not ignited.
-    if t < points[0].0 {
-        return 0.0;
-    }
-    if t == points[0].0 {
+    // Before the table's first time: its first value (a jump from zero there would be a
+    // discontinuity the integrator crawls over; an ignition delay is a first row of zero).
+    if t <= points[0].0 {
         return points[0].1;
     }
     let i = points.partition_point(|p| p.0 <= t);
