@@ -440,6 +440,23 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
     ],
+    accelerated: &[
+        OutputInfo {
+            key: "cylinder_force",
+            description: "force of the elevating cylinder on the ramp along the upper normal n, from the ramp's balance of the moment of momentum about P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_along_ramp",
+            description: "force of the top construction on the ramp at P along e, up the ramp (momentum balance)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_normal",
+            description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
+            unit: "N",
+        },
+    ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
@@ -592,7 +609,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1331 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1413 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -665,6 +682,7 @@ pub struct Prepared<T> {
     pub k_000dd5caf5: T,
     pub k_00173aa410: T,
     pub k_001bfcc451: T,
+    pub k_00a47f11bc: T,
     pub k_00ae1df1d9: T,
     pub k_00f132f3ba: T,
     pub k_013d960b9e: T,
@@ -673,6 +691,7 @@ pub struct Prepared<T> {
     pub k_01b780ed42: T,
     pub k_01d6dc1cc0: T,
     pub k_0200af6105: T,
+    pub k_0213a8f729: T,
     pub k_0265fcda91: T,
     pub k_027ff798bc: T,
     pub k_028a8bd8a0: T,
@@ -683,6 +702,7 @@ pub struct Prepared<T> {
     pub k_02e070710e: T,
     pub k_02e075710e: T,
     pub k_0334791b3d: T,
+    pub k_034577ff4f: T,
     pub k_0371ba7764: T,
     pub k_03cd25e58a: T,
     pub k_03e14ea735: T,
@@ -693,7 +713,7 @@ pub struct Prepared<T> {
     pub k_046fb40702: T,
     pub k_048712cbb0: T,
     pub k_04a6f17120: T,
-    pub k_04b0b7c286: T,
+    pub k_04abeb9806: T,
     pub k_04bedb568e: T,
     pub k_04cb4e0514: T,
     pub k_04f60f76bf: T,
@@ -703,12 +723,14 @@ pub struct Prepared<T> {
     pub k_0607320e6c: T,
     pub k_060ead1f6b: T,
     pub k_0643902347: T,
+    pub k_06b22a2039: T,
     pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
     pub k_070b5fa684: T,
     pub k_071ec94b82: T,
     pub k_073c9940a3: T,
     pub k_0764e04abb: T,
+    pub k_078b5aebb8: T,
     pub k_07b03028b3: T,
     pub k_07c5a709e0: T,
     pub k_081556eedb: T,
@@ -723,6 +745,7 @@ pub struct Prepared<T> {
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
     pub k_08f185a030: T,
+    pub k_094b6dd016: T,
     pub k_095d80ee9b: T,
     pub k_095d85ee9b: T,
     pub k_097d53c0ec: T,
@@ -737,8 +760,12 @@ pub struct Prepared<T> {
     pub k_0aa4a87167: T,
     pub k_0aaae8fcf8: T,
     pub k_0acf563111: T,
+    pub k_0aea3f7a4f: T,
     pub k_0b59f6af95: T,
+    pub k_0b9b4aca84: T,
     pub k_0ba4498729: T,
+    pub k_0bc377f994: T,
+    pub k_0c04be8406: T,
     pub k_0c1768a99f: T,
     pub k_0c258457c0: T,
     pub k_0c26eb8f9a: T,
@@ -747,6 +774,7 @@ pub struct Prepared<T> {
     pub k_0cc1480529: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
+    pub k_0d06ff24a4: T,
     pub k_0d073149cd: T,
     pub k_0d44b098ff: T,
     pub k_0d5232f899: T,
@@ -755,8 +783,10 @@ pub struct Prepared<T> {
     pub k_0df0afbf0d: T,
     pub k_0df5a0d53b: T,
     pub k_0e0196e318: T,
+    pub k_0e176262c6: T,
+    pub k_0e1bcd7465: T,
+    pub k_0eaacb2ee6: T,
     pub k_0eb6799831: T,
-    pub k_0ec8d59847: T,
     pub k_0f088dee7d: T,
     pub k_0f1ec55fc3: T,
     pub k_0f801711b1: T,
@@ -764,6 +794,7 @@ pub struct Prepared<T> {
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
     pub k_0fe2f9fe82: T,
+    pub k_0ff60e4db5: T,
     pub k_0ff7f05493: T,
     pub k_0ffb159d5a: T,
     pub k_10bb944029: T,
@@ -811,14 +842,12 @@ pub struct Prepared<T> {
     pub k_1821bbe64f: T,
     pub k_183cda642b: T,
     pub k_1848e5990d: T,
-    pub k_18c1570563: T,
     pub k_1975ece2f7: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19f4e40ce2: T,
     pub k_1a19dc0084: T,
     pub k_1a49ed3523: T,
-    pub k_1a7e25d6e5: T,
     pub k_1a90aecf12: T,
     pub k_1aa2d3b250: T,
     pub k_1b2fc87421: T,
@@ -831,6 +860,7 @@ pub struct Prepared<T> {
     pub k_1be2338f32: T,
     pub k_1be577c05e: T,
     pub k_1bf6c900c3: T,
+    pub k_1c12009700: T,
     pub k_1c27dc12a5: T,
     pub k_1c4046d2c4: T,
     pub k_1c4170b354: T,
@@ -838,9 +868,9 @@ pub struct Prepared<T> {
     pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
     pub k_1d0010ed76: T,
-    pub k_1d8483f946: T,
     pub k_1d9296dc30: T,
     pub k_1da995942e: T,
+    pub k_1de5bd8b0b: T,
     pub k_1e2fe1d0b6: T,
     pub k_1e36a14036: T,
     pub k_1e5dff9f40: T,
@@ -854,7 +884,6 @@ pub struct Prepared<T> {
     pub k_203b69e24c: T,
     pub k_207be83140: T,
     pub k_208d9998a2: T,
-    pub k_20c0beb545: T,
     pub k_20e0fc7ec2: T,
     pub k_20e57e535d: T,
     pub k_2101e95847: T,
@@ -862,15 +891,16 @@ pub struct Prepared<T> {
     pub k_210eb63f0c: T,
     pub k_21394f819f: T,
     pub k_21599d2509: T,
-    pub k_216904da69: T,
     pub k_21bf6c4350: T,
     pub k_21ea066c4e: T,
     pub k_22423e6478: T,
     pub k_225aa0637c: T,
+    pub k_2298ff7f80: T,
     pub k_22ca6de105: T,
+    pub k_22e9afdf08: T,
+    pub k_232451083e: T,
     pub k_23476a01ce: T,
     pub k_2366015b23: T,
-    pub k_2390c21c74: T,
     pub k_23a47b5aaf: T,
     pub k_240e212f54: T,
     pub k_244e63b195: T,
@@ -903,7 +933,9 @@ pub struct Prepared<T> {
     pub k_29b6447812: T,
     pub k_29f3329713: T,
     pub k_2a0dbdb68f: T,
+    pub k_2a3443b23b: T,
     pub k_2a6a576d20: T,
+    pub k_2a9289dd19: T,
     pub k_2aace1f58f: T,
     pub k_2ab1e2ea95: T,
     pub k_2adf09b331: T,
@@ -917,12 +949,16 @@ pub struct Prepared<T> {
     pub k_2cf5013fe1: T,
     pub k_2d4e48a5fb: T,
     pub k_2dea4fc621: T,
+    pub k_2e16a1c829: T,
     pub k_2e1ca87e88: T,
+    pub k_2ecbd302b3: T,
     pub k_2ed2b1127b: T,
     pub k_2ed91a8c2e: T,
     pub k_2f280a6086: T,
     pub k_2f93934ed3: T,
+    pub k_2fc1ade55b: T,
     pub k_3042464f80: T,
+    pub k_3058dbb804: T,
     pub k_30d9bc18fc: T,
     pub k_3104709fac: T,
     pub k_315a308706: T,
@@ -931,7 +967,6 @@ pub struct Prepared<T> {
     pub k_31808eec74: T,
     pub k_324f2004c7: T,
     pub k_32701ad5c4: T,
-    pub k_3273eeedf4: T,
     pub k_328873d9ea: T,
     pub k_32c6b88b36: T,
     pub k_33259c21d6: T,
@@ -940,13 +975,14 @@ pub struct Prepared<T> {
     pub k_3356e0aafd: T,
     pub k_33763013d6: T,
     pub k_338bfc7629: T,
+    pub k_339b588156: T,
     pub k_33b8b455b7: T,
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
     pub k_33e575d79f: T,
     pub k_33e586c05d: T,
     pub k_33fc703f67: T,
-    pub k_341af84493: T,
+    pub k_345f7d5052: T,
     pub k_348b9293e7: T,
     pub k_349ab16417: T,
     pub k_34a5f8cbaf: T,
@@ -954,17 +990,20 @@ pub struct Prepared<T> {
     pub k_34cfeafecf: T,
     pub k_3533d19351: T,
     pub k_35a787b21e: T,
+    pub k_363ad7b98f: T,
     pub k_36530a99fc: T,
     pub k_366f1cbeae: T,
     pub k_36b413b4a6: T,
-    pub k_3700a64555: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
     pub k_375673ee1f: T,
     pub k_37c308d35f: T,
     pub k_37dd80258d: T,
     pub k_37e5c1d372: T,
+    pub k_38274d5834: T,
+    pub k_382af64243: T,
     pub k_3847a33c15: T,
+    pub k_38a1af1e2d: T,
     pub k_395bf6b5cb: T,
     pub k_396fb08904: T,
     pub k_397d9cce37: T,
@@ -981,7 +1020,6 @@ pub struct Prepared<T> {
     pub k_3b58506788: T,
     pub k_3b5ba7f90f: T,
     pub k_3b71230985: T,
-    pub k_3c0bc60c4a: T,
     pub k_3c2e64d13d: T,
     pub k_3c55874bbb: T,
     pub k_3c5e5b2fb1: T,
@@ -991,32 +1029,39 @@ pub struct Prepared<T> {
     pub k_3d0b15d71b: T,
     pub k_3d1a72ab55: T,
     pub k_3d21fb4ad7: T,
+    pub k_3d8d04f017: T,
     pub k_3da685cb19: T,
     pub k_3e45914825: T,
+    pub k_3eb467cf7f: T,
     pub k_3ebb9b56fa: T,
     pub k_3f4152cd11: T,
     pub k_3fa550258a: T,
     pub k_3fc68cda2c: T,
     pub k_3fc7549631: T,
     pub k_3fc923d655: T,
+    pub k_3fce297e3e: T,
     pub k_3fdd470a88: T,
     pub k_3feb833930: T,
     pub k_3ffbdbf94c: T,
     pub k_40507d1059: T,
+    pub k_4084e373c0: T,
     pub k_40bd7814d1: T,
     pub k_410e6e735c: T,
     pub k_411519a67e: T,
     pub k_41872cfa58: T,
+    pub k_41cae533d1: T,
     pub k_420a789b31: T,
     pub k_421c9a74da: T,
     pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
     pub k_42a6eb8b78: T,
     pub k_42e18926ea: T,
+    pub k_42f5504b8e: T,
     pub k_42fffe9eee: T,
     pub k_435fa33984: T,
     pub k_4385b09649: T,
     pub k_438f04148a: T,
+    pub k_43b8584616: T,
     pub k_4411fc2e9d: T,
     pub k_441ab92f9c: T,
     pub k_442bfc4176: T,
@@ -1030,18 +1075,19 @@ pub struct Prepared<T> {
     pub k_45eaf43762: T,
     pub k_4609025da6: T,
     pub k_4611f1527b: T,
+    pub k_4619ba1fe5: T,
     pub k_4637c3ad6b: T,
     pub k_4637e05466: T,
-    pub k_46393eabee: T,
+    pub k_464cea289b: T,
     pub k_46810f59c0: T,
     pub k_468429211c: T,
     pub k_46863341fd: T,
-    pub k_46d0231654: T,
     pub k_46da5e665c: T,
     pub k_46e5c94bb9: T,
     pub k_4762ea9c10: T,
     pub k_477ec8959b: T,
     pub k_47a2756a64: T,
+    pub k_47d353b966: T,
     pub k_482e464ba4: T,
     pub k_484afa74d6: T,
     pub k_485a4fccb4: T,
@@ -1051,7 +1097,6 @@ pub struct Prepared<T> {
     pub k_49bf35fe87: T,
     pub k_49e31824a5: T,
     pub k_49eb898936: T,
-    pub k_49f4a4f6b6: T,
     pub k_4a5901f08f: T,
     pub k_4a8a767468: T,
     pub k_4ab23e2514: T,
@@ -1065,6 +1110,8 @@ pub struct Prepared<T> {
     pub k_4bd6c08d79: T,
     pub k_4c464fec0a: T,
     pub k_4c55fda490: T,
+    pub k_4c67920962: T,
+    pub k_4cbc4a5f04: T,
     pub k_4d39c7c488: T,
     pub k_4d47643868: T,
     pub k_4d497ffcc1: T,
@@ -1084,14 +1131,13 @@ pub struct Prepared<T> {
     pub k_4ea415d476: T,
     pub k_4ecd62a7b4: T,
     pub k_4ee2bf4931: T,
-    pub k_4ee3a65f19: T,
     pub k_4f1f8b2d3a: T,
     pub k_4f1f8e2d3a: T,
+    pub k_4f252f3cfb: T,
     pub k_4f37919e8a: T,
     pub k_4f6ca06adf: T,
     pub k_4f9105feed: T,
     pub k_4fa2a52961: T,
-    pub k_4fa845a6b4: T,
     pub k_4fc1ab325d: T,
     pub k_5016e89cae: T,
     pub k_50447b1f1b: T,
@@ -1109,8 +1155,8 @@ pub struct Prepared<T> {
     pub k_5183c858dd: T,
     pub k_5195d895df: T,
     pub k_51b13ec9ed: T,
-    pub k_51ce0931c4: T,
     pub k_51deb77c3b: T,
+    pub k_51f9d5c017: T,
     pub k_532ca8ebcf: T,
     pub k_5330672101: T,
     pub k_53af721c0f: T,
@@ -1130,6 +1176,7 @@ pub struct Prepared<T> {
     pub k_55dc07728d: T,
     pub k_561f396abd: T,
     pub k_5667732957: T,
+    pub k_567be10055: T,
     pub k_56a4c4562a: T,
     pub k_56a7679c41: T,
     pub k_56da3c9c18: T,
@@ -1138,15 +1185,11 @@ pub struct Prepared<T> {
     pub k_56fc76ab82: T,
     pub k_5702408fe1: T,
     pub k_571b4f93d3: T,
-    pub k_5735f342f9: T,
     pub k_575cece652: T,
-    pub k_579e22fcdc: T,
+    pub k_57bea0ee12: T,
     pub k_57c56a38a2: T,
-    pub k_58491316af: T,
     pub k_58bf854d3f: T,
-    pub k_5926f55465: T,
     pub k_5947e29709: T,
-    pub k_595f39f865: T,
     pub k_596914b3ce: T,
     pub k_5a12e65e2e: T,
     pub k_5a1e5410cc: T,
@@ -1177,6 +1220,7 @@ pub struct Prepared<T> {
     pub k_5cd3f6998c: T,
     pub k_5d38c995c2: T,
     pub k_5d4218d49e: T,
+    pub k_5d605ede3f: T,
     pub k_5d716373a6: T,
     pub k_5dcaf13574: T,
     pub k_5de0c2a633: T,
@@ -1193,22 +1237,26 @@ pub struct Prepared<T> {
     pub k_5f5a889a86: T,
     pub k_5f68f87ad4: T,
     pub k_5fed8347fd: T,
+    pub k_5ff5010676: T,
     pub k_600198aad7: T,
     pub k_604cf55790: T,
     pub k_6079034c78: T,
     pub k_60d42db0e5: T,
     pub k_60e5ca7a14: T,
     pub k_61767d7a8e: T,
+    pub k_618cd30063: T,
     pub k_61d2568a55: T,
     pub k_62028b53d4: T,
     pub k_62092a7191: T,
     pub k_6222e556cd: T,
+    pub k_6229212235: T,
     pub k_625f8f21c0: T,
     pub k_625f9021c0: T,
     pub k_62aba317d1: T,
     pub k_62aba417d1: T,
     pub k_62fa71db5f: T,
     pub k_63007344cc: T,
+    pub k_631e5a0302: T,
     pub k_6355159a8c: T,
     pub k_6359dcd9f7: T,
     pub k_63a169ad25: T,
@@ -1229,8 +1277,8 @@ pub struct Prepared<T> {
     pub k_659fd91b53: T,
     pub k_65a0dd5a56: T,
     pub k_65aaffecdd: T,
-    pub k_65bae96618: T,
     pub k_65ef75ff43: T,
+    pub k_66b2b7f031: T,
     pub k_67100fb6ea: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
@@ -1246,21 +1294,24 @@ pub struct Prepared<T> {
     pub k_68c5560fcd: T,
     pub k_68fa952416: T,
     pub k_6900000370: T,
-    pub k_69084496f0: T,
     pub k_690a8531f9: T,
-    pub k_69865e739b: T,
+    pub k_6928cd78f8: T,
+    pub k_6928cf78f8: T,
     pub k_699eb9280e: T,
     pub k_69c3d7dab4: T,
     pub k_6a325ff932: T,
+    pub k_6a57596339: T,
     pub k_6a5c34ec19: T,
     pub k_6ab423dceb: T,
     pub k_6ad68f5eb8: T,
     pub k_6adc632f4e: T,
     pub k_6aeef0126d: T,
+    pub k_6b3b72027e: T,
     pub k_6ba11d5a3c: T,
     pub k_6ba578bd70: T,
     pub k_6ba99c3cee: T,
     pub k_6bc39d48ad: T,
+    pub k_6bcef97916: T,
     pub k_6c150237ae: T,
     pub k_6c1df52d74: T,
     pub k_6c8153b728: T,
@@ -1273,11 +1324,14 @@ pub struct Prepared<T> {
     pub k_6d410a042b: T,
     pub k_6d410f042b: T,
     pub k_6d608cfb59: T,
+    pub k_6d70af6b53: T,
+    pub k_6db49f67de: T,
     pub k_6df68b5eb4: T,
     pub k_6e053c874c: T,
     pub k_6e20c9869a: T,
     pub k_6e341a79a9: T,
     pub k_6e3b2da709: T,
+    pub k_6e54a30748: T,
     pub k_6e6828019d: T,
     pub k_6e9060818a: T,
     pub k_6ec4627d78: T,
@@ -1285,12 +1339,14 @@ pub struct Prepared<T> {
     pub k_6edd494365: T,
     pub k_6ee2bf789c: T,
     pub k_6f13454894: T,
+    pub k_6f1b3480ce: T,
     pub k_6f37169f8c: T,
     pub k_6fa8ffa98e: T,
     pub k_70269c0525: T,
     pub k_702a22bc6d: T,
     pub k_70630e9c88: T,
     pub k_709ff636ba: T,
+    pub k_70ab5e977a: T,
     pub k_70b9437a3e: T,
     pub k_70c6ce0a64: T,
     pub k_70cfd4c719: T,
@@ -1305,9 +1361,9 @@ pub struct Prepared<T> {
     pub k_728035264e: T,
     pub k_72bfce801d: T,
     pub k_72cef182ed: T,
-    pub k_732e11a0ec: T,
-    pub k_735481e73e: T,
+    pub k_7351e95bc3: T,
     pub k_73b29c1a46: T,
+    pub k_73b9f5f132: T,
     pub k_73fd8765b8: T,
     pub k_741ffa8a45: T,
     pub k_744e9bff4e: T,
@@ -1322,15 +1378,18 @@ pub struct Prepared<T> {
     pub k_7600feb914: T,
     pub k_7603ab86ab: T,
     pub k_761b2ca8dd: T,
+    pub k_7623f2db45: T,
+    pub k_76263b9a16: T,
     pub k_7653d36ab4: T,
     pub k_775d134138: T,
     pub k_777493ba3b: T,
     pub k_779b6e5cf6: T,
     pub k_77f7679b02: T,
-    pub k_783e3818f8: T,
     pub k_78cc22e555: T,
     pub k_78ec0ac5dd: T,
+    pub k_7954ff1851: T,
     pub k_796870e5a7: T,
+    pub k_7988caf5b8: T,
     pub k_79a2058e6f: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
@@ -1344,7 +1403,6 @@ pub struct Prepared<T> {
     pub k_7b95632626: T,
     pub k_7b95682626: T,
     pub k_7bacfed138: T,
-    pub k_7bbc54274b: T,
     pub k_7bc00746e4: T,
     pub k_7c5e4d447a: T,
     pub k_7ccdf5a79d: T,
@@ -1353,10 +1411,8 @@ pub struct Prepared<T> {
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
     pub k_7d72795417: T,
-    pub k_7d75ca5424: T,
     pub k_7d77e2a5b2: T,
     pub k_7da943d889: T,
-    pub k_7dabd499a8: T,
     pub k_7dce4a6807: T,
     pub k_7dfcc0840c: T,
     pub k_7e1655206c: T,
@@ -1371,14 +1427,12 @@ pub struct Prepared<T> {
     pub k_7f61ff587c: T,
     pub k_7f8482e8ac: T,
     pub k_7f8c2cd7b2: T,
-    pub k_7fb6244dea: T,
     pub k_80236739c1: T,
     pub k_80236a39c1: T,
     pub k_802b29b762: T,
     pub k_8088ca704a: T,
-    pub k_80bc3f40d3: T,
     pub k_80e1548e51: T,
-    pub k_80f6abd740: T,
+    pub k_80f90c8389: T,
     pub k_8119cedc90: T,
     pub k_81d8e4e534: T,
     pub k_81ffff7ddf: T,
@@ -1394,6 +1448,8 @@ pub struct Prepared<T> {
     pub k_84aaffe701: T,
     pub k_84c467ffd4: T,
     pub k_84ff3aefcc: T,
+    pub k_8511a718c4: T,
+    pub k_85135d18da: T,
     pub k_85c3f62673: T,
     pub k_86d7a02c01: T,
     pub k_86eebb02f3: T,
@@ -1402,8 +1458,9 @@ pub struct Prepared<T> {
     pub k_8760396237: T,
     pub k_87e1409380: T,
     pub k_87e9f77da9: T,
+    pub k_87f5e61c00: T,
     pub k_87fa6fc948: T,
-    pub k_8862a20838: T,
+    pub k_881f6144d9: T,
     pub k_888c6673f5: T,
     pub k_888dc32991: T,
     pub k_888f90afa3: T,
@@ -1433,21 +1490,23 @@ pub struct Prepared<T> {
     pub k_8d731d9637: T,
     pub k_8dc344a247: T,
     pub k_8dc346a247: T,
+    pub k_8dc3920245: T,
     pub k_8dc68b5a9c: T,
     pub k_8df7c06d38: T,
     pub k_8e00fa01f1: T,
     pub k_8e0306e746: T,
     pub k_8ecf5cc22a: T,
-    pub k_8f34df3157: T,
     pub k_8f4ea1dac8: T,
     pub k_8f5fbf74fd: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
+    pub k_8fada04f8f: T,
     pub k_8fd497c83c: T,
-    pub k_9087c47036: T,
+    pub k_90c32ae5a7: T,
     pub k_90f85703b1: T,
     pub k_9178336308: T,
     pub k_919bd6bd5d: T,
+    pub k_91e26b9072: T,
     pub k_927f9ed8d6: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
@@ -1465,24 +1524,22 @@ pub struct Prepared<T> {
     pub k_95f19b9157: T,
     pub k_960bbb7bd1: T,
     pub k_960fae31ce: T,
-    pub k_96436c3188: T,
     pub k_9659f6859d: T,
     pub k_968ecb677c: T,
     pub k_96a68e2110: T,
     pub k_972420b7c3: T,
     pub k_974465025b: T,
     pub k_97b6bf7afc: T,
-    pub k_97d9b2c0bd: T,
     pub k_97f8acaf6e: T,
     pub k_9808560f21: T,
     pub k_98ae95fd7e: T,
     pub k_98dcb0c3d6: T,
+    pub k_98f090558e: T,
     pub k_990ef06524: T,
     pub k_991bdc86dd: T,
     pub k_991f207f7a: T,
     pub k_9965549067: T,
     pub k_999f43be20: T,
-    pub k_99dff20efa: T,
     pub k_99e3ae6a4d: T,
     pub k_99ef2ed39d: T,
     pub k_9a64ebc0c6: T,
@@ -1493,6 +1550,7 @@ pub struct Prepared<T> {
     pub k_9ad7293e30: T,
     pub k_9b0cee8cd1: T,
     pub k_9b117a0543: T,
+    pub k_9b809630c4: T,
     pub k_9b855da093: T,
     pub k_9bd4818bc0: T,
     pub k_9be8ab0bd1: T,
@@ -1506,6 +1564,7 @@ pub struct Prepared<T> {
     pub k_9c96366a29: T,
     pub k_9cac8777e5: T,
     pub k_9ce1d18d55: T,
+    pub k_9d33e15ea2: T,
     pub k_9d3b9e45f0: T,
     pub k_9d500bbf2b: T,
     pub k_9d58266edb: T,
@@ -1517,18 +1576,20 @@ pub struct Prepared<T> {
     pub k_9efe8eea3f: T,
     pub k_9f0f7284b6: T,
     pub k_9fad883c4e: T,
-    pub k_a059391c09: T,
+    pub k_9fb0f95be7: T,
     pub k_a12504dbf8: T,
     pub k_a15d31c1d8: T,
     pub k_a1a5e5fee9: T,
     pub k_a2359fe62d: T,
     pub k_a24bf3d10b: T,
     pub k_a26c1e41aa: T,
+    pub k_a2862971f6: T,
     pub k_a29db22f01: T,
     pub k_a2b0b166cf: T,
     pub k_a2f52f790a: T,
     pub k_a2f530790a: T,
     pub k_a30ca48eda: T,
+    pub k_a32de57d4c: T,
     pub k_a344ea744d: T,
     pub k_a3a34a006f: T,
     pub k_a3decc96cb: T,
@@ -1540,6 +1601,7 @@ pub struct Prepared<T> {
     pub k_a55a52bd5f: T,
     pub k_a57a481143: T,
     pub k_a59551a9ec: T,
+    pub k_a5c74aad29: T,
     pub k_a651fc757f: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
@@ -1548,16 +1610,17 @@ pub struct Prepared<T> {
     pub k_a72c9b3b2c: T,
     pub k_a75c481c62: T,
     pub k_a81b20b0ea: T,
+    pub k_a852593fbc: T,
     pub k_a865f5cd66: T,
     pub k_a882e90d13: T,
     pub k_a90a3b2457: T,
     pub k_a9cb45574e: T,
-    pub k_a9ea892cc9: T,
     pub k_a9f53044fc: T,
     pub k_aa3f85393a: T,
     pub k_aa6b42f245: T,
     pub k_aa759ab3cd: T,
     pub k_aa780ad772: T,
+    pub k_aa7ace174d: T,
     pub k_aa935793f8: T,
     pub k_aac43bd94f: T,
     pub k_aac76134ae: T,
@@ -1569,6 +1632,7 @@ pub struct Prepared<T> {
     pub k_ab7970653b: T,
     pub k_ab7ba30d1c: T,
     pub k_ac44f88863: T,
+    pub k_ac6727b06f: T,
     pub k_aca010a2fc: T,
     pub k_acc4b8ed38: T,
     pub k_ad17d30c7e: T,
@@ -1583,17 +1647,17 @@ pub struct Prepared<T> {
     pub k_addcb2737e: T,
     pub k_ae0f881cf2: T,
     pub k_ae4a09c340: T,
+    pub k_ae4ff9a6b4: T,
     pub k_ae6a82fd63: T,
     pub k_ae84804ede: T,
     pub k_aeb716359b: T,
     pub k_aeca1de599: T,
     pub k_aeda0001a8: T,
-    pub k_af314f9152: T,
     pub k_af3e07f479: T,
     pub k_af56822859: T,
     pub k_afef5f4ab1: T,
     pub k_afef644ab1: T,
-    pub k_b035ce70bd: T,
+    pub k_b0987840c2: T,
     pub k_b0a3d612cb: T,
     pub k_b1189d3b26: T,
     pub k_b14340b226: T,
@@ -1603,6 +1667,7 @@ pub struct Prepared<T> {
     pub k_b25c199109: T,
     pub k_b27be09434: T,
     pub k_b2a0e46813: T,
+    pub k_b3006f9b9f: T,
     pub k_b3018ebd1e: T,
     pub k_b33f61c544: T,
     pub k_b33f62c544: T,
@@ -1612,7 +1677,9 @@ pub struct Prepared<T> {
     pub k_b394c30367: T,
     pub k_b3b522e768: T,
     pub k_b3dff248c8: T,
+    pub k_b3f4cb8244: T,
     pub k_b44784086f: T,
+    pub k_b460f96965: T,
     pub k_b48dfd027d: T,
     pub k_b48dfe027d: T,
     pub k_b5031b94b5: T,
@@ -1625,6 +1692,7 @@ pub struct Prepared<T> {
     pub k_b61d7d3538: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
+    pub k_b6e0983bf6: T,
     pub k_b6e7dadfec: T,
     pub k_b6fe076277: T,
     pub k_b76498165a: T,
@@ -1632,7 +1700,6 @@ pub struct Prepared<T> {
     pub k_b7af367183: T,
     pub k_b82f97846f: T,
     pub k_b8b135a592: T,
-    pub k_b9201926cc: T,
     pub k_b93afd5c2c: T,
     pub k_b94b4a7120: T,
     pub k_b9a8fc355c: T,
@@ -1646,14 +1713,19 @@ pub struct Prepared<T> {
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
     pub k_bac6caf386: T,
+    pub k_bbb42b8260: T,
+    pub k_bbfd37f597: T,
+    pub k_bbfd39f597: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc1a008d48: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
     pub k_bc5612552c: T,
+    pub k_bc7961f750: T,
     pub k_bc977770f4: T,
     pub k_bc999acd42: T,
+    pub k_bc9cbac3a7: T,
     pub k_bcbcb8dbe1: T,
     pub k_bcf7bc5820: T,
     pub k_bcf9b8f7f0: T,
@@ -1666,6 +1738,7 @@ pub struct Prepared<T> {
     pub k_bda7e391fd: T,
     pub k_bdd509cf08: T,
     pub k_be3bf107be: T,
+    pub k_be41152d1f: T,
     pub k_be9c746199: T,
     pub k_bea01259cc: T,
     pub k_bea5afea2a: T,
@@ -1678,6 +1751,7 @@ pub struct Prepared<T> {
     pub k_bf6e2468cd: T,
     pub k_bf6f5e0e10: T,
     pub k_bf96d479d8: T,
+    pub k_bfb571e182: T,
     pub k_bfcc80a37c: T,
     pub k_bfccfa65a9: T,
     pub k_c00c21955f: T,
@@ -1694,8 +1768,8 @@ pub struct Prepared<T> {
     pub k_c161170bfe: T,
     pub k_c180c247f8: T,
     pub k_c1be1e3a4f: T,
-    pub k_c1c3c18969: T,
     pub k_c21836681c: T,
+    pub k_c223a56bbc: T,
     pub k_c24c7e89ef: T,
     pub k_c25849ed45: T,
     pub k_c279245b1f: T,
@@ -1705,21 +1779,25 @@ pub struct Prepared<T> {
     pub k_c2d545eae4: T,
     pub k_c2ea205e73: T,
     pub k_c387419dc6: T,
+    pub k_c403b10b41: T,
     pub k_c431804016: T,
     pub k_c43f863186: T,
     pub k_c4f911e7ba: T,
     pub k_c51d14f6dd: T,
+    pub k_c6158f0144: T,
     pub k_c62911f242: T,
+    pub k_c62af460d8: T,
     pub k_c63a606394: T,
     pub k_c65e243e6d: T,
     pub k_c682c7e7d8: T,
     pub k_c69049e39d: T,
     pub k_c6a2992f63: T,
     pub k_c6b0ca882d: T,
+    pub k_c6b598094d: T,
     pub k_c6c25611f1: T,
+    pub k_c6c578f328: T,
     pub k_c71ccc2d3c: T,
     pub k_c72a901a35: T,
-    pub k_c72f67dd97: T,
     pub k_c7763604f6: T,
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
@@ -1729,10 +1807,11 @@ pub struct Prepared<T> {
     pub k_c8fdae96ab: T,
     pub k_c96edd14e0: T,
     pub k_c977c8052f: T,
-    pub k_c9818de63b: T,
     pub k_c981b1acdf: T,
+    pub k_c9cf23d85f: T,
     pub k_ca48a0bf4f: T,
     pub k_ca4ef266d6: T,
+    pub k_ca594e6ee1: T,
     pub k_ca8b00e2bd: T,
     pub k_caa6095e52: T,
     pub k_cae9707f31: T,
@@ -1744,14 +1823,15 @@ pub struct Prepared<T> {
     pub k_cb914c31b3: T,
     pub k_cb949734d6: T,
     pub k_cbed83091f: T,
+    pub k_cbee9ca000: T,
     pub k_cc1efae432: T,
     pub k_cc5a7416c1: T,
-    pub k_cc6275ea65: T,
     pub k_cc79d7b14e: T,
     pub k_ccd3d96822: T,
     pub k_ccdc161cf5: T,
     pub k_cd32288ce2: T,
     pub k_cd8f8fb91c: T,
+    pub k_cda174ad43: T,
     pub k_cdabd7030d: T,
     pub k_cdc1970e08: T,
     pub k_cdc582cd45: T,
@@ -1759,22 +1839,25 @@ pub struct Prepared<T> {
     pub k_ce14e2a217: T,
     pub k_ce3e22bf59: T,
     pub k_ce5c222995: T,
-    pub k_ced685bf52: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
     pub k_cf11409ca0: T,
+    pub k_cf1675fb86: T,
     pub k_cf8edf42e4: T,
     pub k_cfa2dd89f9: T,
     pub k_cfb6379493: T,
+    pub k_cffa4fc8e0: T,
+    pub k_d02bf38ff0: T,
+    pub k_d0b7de2696: T,
     pub k_d0c6da59bf: T,
     pub k_d0ee29b348: T,
     pub k_d0f50feb5d: T,
     pub k_d163bf99ba: T,
     pub k_d1b39a560e: T,
-    pub k_d1ed0a2b6a: T,
     pub k_d22d0bf9ef: T,
     pub k_d22e313add: T,
     pub k_d24480db43: T,
+    pub k_d2568f37e1: T,
     pub k_d26a3ef2e6: T,
     pub k_d26d899153: T,
     pub k_d276797b97: T,
@@ -1808,10 +1891,8 @@ pub struct Prepared<T> {
     pub k_d977a7d022: T,
     pub k_d9e0d272e9: T,
     pub k_da2196dc10: T,
-    pub k_dae44599b9: T,
     pub k_db2075f090: T,
     pub k_dc298ede61: T,
-    pub k_dc385568ff: T,
     pub k_dc386dc513: T,
     pub k_dc3d909de6: T,
     pub k_dc62cc4f94: T,
@@ -1820,13 +1901,16 @@ pub struct Prepared<T> {
     pub k_dd33d4fa3d: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
+    pub k_dd741d5edf: T,
     pub k_dd80ce1297: T,
     pub k_dea334e33e: T,
     pub k_deb1e90583: T,
     pub k_deb73568ea: T,
     pub k_dec4c7a86d: T,
     pub k_df0b4e56dc: T,
+    pub k_df31990eb9: T,
     pub k_df49d426b2: T,
+    pub k_df74c04e59: T,
     pub k_dfa22d0317: T,
     pub k_e0079c992d: T,
     pub k_e008fdf413: T,
@@ -1843,7 +1927,6 @@ pub struct Prepared<T> {
     pub k_e2906ace47: T,
     pub k_e29de2d0a8: T,
     pub k_e2b688e85f: T,
-    pub k_e2df9f5156: T,
     pub k_e303dce52c: T,
     pub k_e32c75d357: T,
     pub k_e330be218f: T,
@@ -1868,6 +1951,7 @@ pub struct Prepared<T> {
     pub k_e545703fc9: T,
     pub k_e58701af95: T,
     pub k_e5c8c2988d: T,
+    pub k_e5e6e35422: T,
     pub k_e5eb0af87c: T,
     pub k_e5feaeeaca: T,
     pub k_e62889e57c: T,
@@ -1881,6 +1965,7 @@ pub struct Prepared<T> {
     pub k_e79fb463f2: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
+    pub k_e7c63cbcf3: T,
     pub k_e7d62a6cf3: T,
     pub k_e7f40bd470: T,
     pub k_e80e5fa598: T,
@@ -1888,16 +1973,19 @@ pub struct Prepared<T> {
     pub k_e91bccc471: T,
     pub k_e9c22e5aff: T,
     pub k_e9c933af67: T,
-    pub k_e9e77ca19f: T,
     pub k_ea2626b44b: T,
     pub k_ea45958062: T,
     pub k_ea53504dcc: T,
     pub k_ea80a59228: T,
     pub k_eab03e89c5: T,
     pub k_eab03f89c5: T,
+    pub k_eb051bef70: T,
+    pub k_eb4ce1d0eb: T,
     pub k_eb69de3ec0: T,
+    pub k_eb946c6997: T,
     pub k_eba0208398: T,
     pub k_ec3b1cb028: T,
+    pub k_ec6c2254d4: T,
     pub k_ec72075ab6: T,
     pub k_ecc58672f7: T,
     pub k_ed0984a74e: T,
@@ -1906,14 +1994,18 @@ pub struct Prepared<T> {
     pub k_ed6712da94: T,
     pub k_ed858bf8ac: T,
     pub k_ed88b83d99: T,
+    pub k_ed99bb34e7: T,
     pub k_edc9a314b2: T,
     pub k_ee5f802e8b: T,
     pub k_eeb39407cd: T,
+    pub k_eed4b9340a: T,
+    pub k_eee504ab8a: T,
     pub k_eeed68a406: T,
     pub k_ef3a37b3f5: T,
     pub k_ef839886a3: T,
     pub k_ef84e6b680: T,
     pub k_ef96fb666f: T,
+    pub k_efda349415: T,
     pub k_f012f97c48: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
@@ -1928,6 +2020,8 @@ pub struct Prepared<T> {
     pub k_f22dcca0a3: T,
     pub k_f256e709e3: T,
     pub k_f32fac1cbe: T,
+    pub k_f387805071: T,
+    pub k_f3c85d378d: T,
     pub k_f41070ea3a: T,
     pub k_f452d84cc4: T,
     pub k_f45f27a751: T,
@@ -1935,29 +2029,33 @@ pub struct Prepared<T> {
     pub k_f4789d183d: T,
     pub k_f4f0ad158e: T,
     pub k_f52e0ab92d: T,
+    pub k_f52e3684b8: T,
     pub k_f5b4fc9703: T,
     pub k_f697b3ee5e: T,
     pub k_f70e3de31a: T,
     pub k_f72814c9b8: T,
+    pub k_f73152cb03: T,
     pub k_f759ba06a1: T,
     pub k_f75c08eecb: T,
     pub k_f784cfb1a4: T,
     pub k_f7c61e6674: T,
     pub k_f7ff0ed6d4: T,
+    pub k_f85ca64384: T,
     pub k_f85d5bd4c0: T,
     pub k_f8905fc6d4: T,
     pub k_f89060c6d4: T,
     pub k_f8cf2ba40c: T,
     pub k_f8ee6b3ca6: T,
-    pub k_f95b2a3a96: T,
+    pub k_f919c572db: T,
     pub k_f99af24148: T,
-    pub k_f9d7c0f3e0: T,
+    pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_f9f086f221: T,
     pub k_fa2a67c523: T,
     pub k_fa2f8fc506: T,
     pub k_fa5a40e4c3: T,
     pub k_fa64295840: T,
+    pub k_fa731fc2bb: T,
     pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_faa54098a7: T,
@@ -1967,6 +2065,7 @@ pub struct Prepared<T> {
     pub k_fb1e14e2db: T,
     pub k_fb42f8e13a: T,
     pub k_fb51c6c610: T,
+    pub k_fba821110b: T,
     pub k_fbef89d92a: T,
     pub k_fc01e1d6d4: T,
     pub k_fce9a3caf5: T,
@@ -1994,7 +2093,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1361)
+        write!(f, "Prepared {{ {} values }}", 1443)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2090,6 +2189,10 @@ impl<T: Real> Prepared<T> {
         let h_1b203681d0 = T::c(0.016666666666666666) * h_4dd8f1a942;
         let k_00173aa410 = h_1b203681d0;
         let k_001bfcc451 = h_1fe9c8964e;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_5832317bce = h_aba9b8dc41 * rocket_mass;
+        let h_1da98d1ef8 = T::c(2.0) * h_5832317bce;
+        let k_00a47f11bc = h_1da98d1ef8;
         let k_00ae1df1d9 = h_0e81779363;
         let k_00f132f3ba = pivot_x;
         let h_ad72cd9084 = T::c(3.141592653589793) * rocket_mass;
@@ -2099,8 +2202,9 @@ impl<T: Real> Prepared<T> {
         let h_30681fcf3b = pivot_x * rocket_mass;
         let h_761aaae765 = -(h_30681fcf3b);
         let k_014a4e1fc7 = h_761aaae765;
-        let h_5978a12f0a = T::c(-0.5) * h_e440db9e8a;
-        let k_014d36ef04 = h_5978a12f0a;
+        let h_3a10d2f785 = T::c(-0.5) * friction;
+        let h_e13bded230 = h_3a10d2f785 * h_bcaa8d1793;
+        let k_014d36ef04 = h_e13bded230;
         let k_01b780ed42 = h_1fe9c8964e;
         let h_139461169d = T::c(-2.0) * ramp_length;
         let h_586c8d0d60 = h_139461169d * pivot_z;
@@ -2112,6 +2216,10 @@ impl<T: Real> Prepared<T> {
         let k_01d6dc1cc0 = h_d0e8e281b8;
         let h_a78c525189 = -(pivot_x);
         let k_0200af6105 = h_a78c525189;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
+        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
+        let k_0213a8f729 = h_f8304ce48d;
         let h_5865910d60 = h_139461169d * pivot_x;
         let h_96cc426318 = h_93ec445ea7 * pivot_x;
         let h_4e1aaf22ac = h_5865910d60 + h_96cc426318;
@@ -2141,20 +2249,22 @@ impl<T: Real> Prepared<T> {
         let k_02e075710e = h_fed14a3e65;
         let h_7aa874955a = -(h_bcaa8d1793);
         let k_0334791b3d = h_7aa874955a;
+        let h_97c4b5a00d = h_30681fcf3b * h_aba9b8dc41;
+        let k_034577ff4f = h_97c4b5a00d;
         let k_0371ba7764 = h_1fe9c8964e;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_966d7a9873 = -(support_d);
         let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
         let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_77872a87cf = carriage_mass + turret_mass;
         let h_ca1388b654 = h_77872a87cf * turret_x;
-        let h_ea5cbe66c0 = h_8cf89c6b89 + h_ca1388b654;
-        let h_58f74e0e2c = h_114e6d5141 + h_ea5cbe66c0;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_cdd4a034f8 = h_30681fcf3b + h_64a3138809;
-        let h_02fd34d3b9 = h_58f74e0e2c + h_cdd4a034f8;
-        let k_03cd25e58a = h_02fd34d3b9;
+        let h_3246101997 = h_114e6d5141 + h_ca1388b654;
+        let h_d4a60ba5da = h_243bfbaaed + h_3246101997;
+        let k_03cd25e58a = h_d4a60ba5da;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
@@ -2176,7 +2286,7 @@ impl<T: Real> Prepared<T> {
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_2301d60e2f = gravity * h_5043f15532;
         let k_04a6f17120 = h_2301d60e2f;
-        let k_04b0b7c286 = h_1fe9c8964e;
+        let k_04abeb9806 = h_5832317bce;
         let k_04bedb568e = rocket_mass;
         let k_04cb4e0514 = rocket_mass;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
@@ -2202,22 +2312,24 @@ impl<T: Real> Prepared<T> {
         let k_060ead1f6b = rocket_mass;
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
+        let k_06b22a2039 = h_1fe9c8964e;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_667959e847 = h_6d10f20001 * h_c0a22ca4b2;
         let k_06bd8b5fa6 = h_667959e847;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
-        let h_e7c0b8a717 = -(h_fc69cb6b99);
-        let k_070b5fa684 = h_e7c0b8a717;
+        let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
+        let k_070b5fa684 = h_eb53bbb13a;
         let k_071ec94b82 = pivot_z;
         let k_073c9940a3 = h_bcaa8d1793;
         let k_0764e04abb = rocket_mass;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_078b5aebb8 = h_43bde59b47;
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
         let h_38b9f384d2 = h_0beb55cc6b * pivot_x;
         let h_2a5d7c201b = h_10f37c7326 + h_38b9f384d2;
-        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
         let h_38915d8dc2 = h_2a5d7c201b * h_e816f7b1e2;
         let k_07b03028b3 = h_38915d8dc2;
         let k_07c5a709e0 = h_48de10cdb7;
@@ -2230,7 +2342,6 @@ impl<T: Real> Prepared<T> {
         let k_081ca9cc95 = h_0d65d033a4;
         let k_0822e36eb2 = h_5249c27cc6;
         let k_082784af7a = h_1fe9c8964e;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_9525088a27 = h_178f1a196c * h_41c798b6b4;
         let k_083236f49a = h_9525088a27;
         let h_697ee96594 = T::c(10.0) * h_77c8e3be9f;
@@ -2256,6 +2367,7 @@ impl<T: Real> Prepared<T> {
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
         let k_08f185a030 = h_5249c27cc6;
+        let k_094b6dd016 = h_1fe9c8964e;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
         let k_095d80ee9b = h_aa62610c86;
         let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
@@ -2279,14 +2391,28 @@ impl<T: Real> Prepared<T> {
         let k_0aa4a87167 = girder_damping;
         let k_0aaae8fcf8 = h_667959e847;
         let k_0acf563111 = h_9525088a27;
+        let k_0aea3f7a4f = rocket_mass;
         let k_0b59f6af95 = h_0e81779363;
+        let h_6de98724e1 = T::c(2.0) * ramp_length;
+        let h_65b918bc58 = h_6de98724e1 * h_7a402b5b5c;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_dd492801b5 = gravity * h_5b80f0e186;
+        let h_2a9959a98f = h_65b918bc58 + h_dd492801b5;
+        let h_084b96851c = h_aba9b8dc41 * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
+        let h_042eb2f8b6 = h_2a9959a98f * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_042eb2f8b6;
         let k_0ba4498729 = h_bf42b846d7;
-        let h_225734decc = T::c(-2.0) * gravity;
-        let h_95db367490 = h_1fee1cc90a * h_225734decc;
-        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
-        let h_eb699e3f39 = h_95db367490 + h_c12ed620de;
-        let h_f8356d6be8 = h_eb699e3f39 * h_f194c95f93;
-        let k_0c1768a99f = h_f8356d6be8;
+        let h_a7932e5189 = -(pivot_z);
+        let h_425cc2405d = h_5832317bce * h_a7932e5189;
+        let k_0bc377f994 = h_425cc2405d;
+        let k_0c04be8406 = rocket_mass;
+        let h_13a64ae49a = h_139461169d * h_7a402b5b5c;
+        let h_158992f1cb = gravity * h_0beb55cc6b;
+        let h_e15d44de4f = h_13a64ae49a + h_158992f1cb;
+        let h_fd05f5719f = h_e15d44de4f * h_f194c95f93;
+        let k_0c1768a99f = h_fd05f5719f;
         let k_0c258457c0 = pivot_z;
         let h_700148e033 = T::c(-0.06666666666666667) * h_4dd8f1a942;
         let k_0c26eb8f9a = h_700148e033;
@@ -2303,19 +2429,23 @@ impl<T: Real> Prepared<T> {
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
+        let k_0d06ff24a4 = h_36b281030b;
         let k_0d073149cd = h_fc69cb6b99;
         let k_0d44b098ff = support_d;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
         let k_0d62f03501 = h_14bd3e67c9;
         let k_0dc3157015 = h_0e81779363;
-        let h_11e022e735 = friction * rocket_mass;
-        let h_c1d6640ec3 = -(h_11e022e735);
-        let k_0df0afbf0d = h_c1d6640ec3;
-        let k_0df5a0d53b = h_e7c0b8a717;
+        let h_47cdd5f329 = friction * h_1fe9c8964e;
+        let k_0df0afbf0d = h_47cdd5f329;
+        let k_0df5a0d53b = h_eb53bbb13a;
         let k_0e0196e318 = h_4f6e71a2e4;
+        let h_efd80b25f5 = -(h_aba9b8dc41);
+        let h_73e3622eae = h_30681fcf3b * h_efd80b25f5;
+        let k_0e176262c6 = h_73e3622eae;
+        let k_0e1bcd7465 = h_1da98d1ef8;
+        let k_0eaacb2ee6 = h_761aaae765;
         let k_0eb6799831 = h_07988d776a;
-        let k_0ec8d59847 = h_1fe9c8964e;
         let h_027e423eda = h_445ac66ced * h_667959e847;
         let k_0f088dee7d = h_027e423eda;
         let h_6d6fef74a3 = h_68e780515a * pivot_z;
@@ -2327,7 +2457,6 @@ impl<T: Real> Prepared<T> {
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
-        let h_6de98724e1 = T::c(2.0) * ramp_length;
         let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
         let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
         let h_10abb4c9a9 = h_1b305fcb6e.recip();
@@ -2336,6 +2465,10 @@ impl<T: Real> Prepared<T> {
         let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
         let h_5bd34ec29d = T::c(-2.0) * h_7a47dcd8bb;
         let k_0fe2f9fe82 = h_5bd34ec29d;
+        let h_0dd9818383 = h_5b80f0e186 * pivot_x;
+        let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
+        let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_7ace489767;
         let h_827b024610 = h_bf42b846d7 * pivot_z;
         let k_0ff7f05493 = h_827b024610;
         let k_0ffb159d5a = h_0e81779363;
@@ -2349,20 +2482,17 @@ impl<T: Real> Prepared<T> {
         let h_102da10547 = h_00d6abf96c * h_6116794c7e;
         let k_1124d884a2 = h_102da10547;
         let k_1133063885 = h_0e81779363;
-        let h_331dda0d7b = T::c(-4.0) * ramp_support;
-        let h_106d37cb58 = h_331dda0d7b * h_7a402b5b5c;
-        let h_bfdfbec076 = T::c(2.0) * gravity;
-        let h_3e74a6246f = h_1fee1cc90a * h_bfdfbec076;
-        let h_b527d5b01d = h_106d37cb58 + h_3e74a6246f;
-        let h_e51b7f64ed = h_b527d5b01d * ramp_length;
+        let h_4ba4d9f00b = T::c(-4.0) * gravity;
+        let h_3d01351f9f = h_4ba4d9f00b * h_9dcd04426b;
+        let h_3f9c0026c8 = h_3d01351f9f + h_65b918bc58;
+        let h_4e340558ea = h_3f9c0026c8 * ramp_length;
         let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
-        let h_5868c035ed = h_e51b7f64ed + h_e740014ceb;
-        let h_122088ad34 = h_00d6abf96c * h_5868c035ed;
-        let k_118313e598 = h_122088ad34;
+        let h_ad4d15fb21 = h_4e340558ea + h_e740014ceb;
+        let h_12f5c8a8e7 = h_00d6abf96c * h_ad4d15fb21;
+        let k_118313e598 = h_12f5c8a8e7;
         let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_2faa928368 = T::c(2.0) * h_c2258727ec;
         let k_119bc7c4e3 = h_2faa928368;
-        let h_a7932e5189 = -(pivot_z);
         let k_11c8dfe53e = h_a7932e5189;
         let h_22be2febf0 = T::c(0.16666666666666666) * h_a4c113b7e6;
         let h_149cd765e5 = h_22be2febf0 * h_6116794c7e;
@@ -2372,21 +2502,19 @@ impl<T: Real> Prepared<T> {
         let k_123a4e28c6 = h_1fe9c8964e;
         let k_123e4cefa7 = h_0e81779363;
         let k_1260fca0b3 = h_827b024610;
-        let h_615a93b381 = h_bb9fa26f7c * pivot_z;
-        let h_efa71149ca = -(h_615a93b381);
-        let k_12b6eb606c = h_efa71149ca;
+        let h_7234d0f9e8 = h_a7932e5189 * h_bb9fa26f7c;
+        let k_12b6eb606c = h_7234d0f9e8;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
         let h_f9853fca37 = T::c(-0.08333333333333333) * h_0790dfbda5 * h_1e48256564;
         let k_12d7460700 = h_f9853fca37;
-        let h_ab1b26070f = h_8cf89c6b89 + h_cdd4a034f8;
-        let h_e4ecaac46a = T::c(-2.0) * h_ab1b26070f;
-        let k_139b7cbc77 = h_e4ecaac46a;
-        let h_245f147e9a = h_1fee1cc90a + rocket_mass;
-        let h_6f4ee9cd6b = h_245f147e9a + riding_mass;
-        let h_39ca0342b0 = -(h_6f4ee9cd6b);
-        let k_139b7dbc77 = h_39ca0342b0;
+        let h_bd74cc9561 = T::c(-2.0) * h_243bfbaaed;
+        let k_139b7cbc77 = h_bd74cc9561;
+        let h_a261b2e727 = riding_mass + rocket_mass;
+        let h_c79ef3b6eb = h_1fee1cc90a + h_a261b2e727;
+        let h_bf7f5de6f0 = -(h_c79ef3b6eb);
+        let k_139b7dbc77 = h_bf7f5de6f0;
         let k_13f04bf771 = h_38915d8dc2;
         let k_1413006073 = h_0d65d033a4;
         let h_079fa9776a = h_6116794c7e * pivot_x;
@@ -2425,7 +2553,6 @@ impl<T: Real> Prepared<T> {
         let k_1821bbe64f = h_f32cd54148;
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_7aa874955a;
-        let k_18c1570563 = rocket_mass;
         let h_b9cda87c02 = T::c(-4.0) * h_10abb4c9a9;
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
@@ -2436,7 +2563,6 @@ impl<T: Real> Prepared<T> {
         let k_19f4e40ce2 = h_149cd765e5;
         let k_1a19dc0084 = h_1fe9c8964e;
         let k_1a49ed3523 = h_0e81779363;
-        let k_1a7e25d6e5 = h_1fe9c8964e;
         let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1aa2d3b250 = h_1fe9c8964e;
         let k_1b2fc87421 = h_f49a799b3d;
@@ -2463,6 +2589,10 @@ impl<T: Real> Prepared<T> {
         let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
         let h_62ab13103e = gravity * h_32e5f1cb63;
         let k_1bf6c900c3 = h_62ab13103e;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_afc5290fb2 = gravity * h_6116794c7e;
+        let h_7d1c96ef7e = h_79f724e5af * h_afc5290fb2;
+        let k_1c12009700 = h_7d1c96ef7e;
         let k_1c27dc12a5 = h_1fe9c8964e;
         let k_1c4046d2c4 = h_0e81779363;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -2481,10 +2611,10 @@ impl<T: Real> Prepared<T> {
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
         let k_1d0010ed76 = ground_damping;
-        let k_1d8483f946 = h_1fe9c8964e;
         let h_95cebf10d5 = h_178f1a196c * h_2a5d7c201b;
         let k_1d9296dc30 = h_95cebf10d5;
         let k_1da995942e = pivot_x;
+        let k_1de5bd8b0b = h_c79ef3b6eb;
         let h_9a80fa65e5 = T::c(-0.001851851851851852) * h_b2fb01256c;
         let h_06477cfd9d = h_0cf30d6157 * h_3bf62ad014;
         let h_190f8fd468 = h_0beb55cc6b * h_0cf30d6157;
@@ -2499,8 +2629,9 @@ impl<T: Real> Prepared<T> {
         let k_1f4c2ab43d = h_c66ccfd1ff;
         let k_1f596b4fcd = h_7aa874955a;
         let k_20166b1629 = h_2301d60e2f;
-        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
-        let k_201a4ef488 = h_fa5a6f9328;
+        let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
+        let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
+        let k_201a4ef488 = h_defaf12507;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
         let h_7a2c43c0b8 = h_e4e1dfedef * ramp_damping;
@@ -2508,7 +2639,6 @@ impl<T: Real> Prepared<T> {
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
         let k_208d9998a2 = h_36b281030b;
-        let k_20c0beb545 = h_0e81779363;
         let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_cd3c155089 = cm_height * riding_mass;
         let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
@@ -2526,16 +2656,18 @@ impl<T: Real> Prepared<T> {
         let h_7c57e923e4 = h_f380db3b39 * h_f57905530d;
         let k_21394f819f = h_7c57e923e4;
         let k_21599d2509 = h_ed4a788427;
-        let k_216904da69 = h_0e81779363;
         let h_07539831b3 = h_4befd674b8 * h_f194c95f93;
         let k_21bf6c4350 = h_07539831b3;
         let k_21ea066c4e = h_07539831b3;
         let k_22423e6478 = h_9c57153ca8;
         let k_225aa0637c = h_1fe9c8964e;
+        let k_2298ff7f80 = h_0e81779363;
         let k_22ca6de105 = h_30681fcf3b;
+        let h_8ddbdcc1b5 = T::c(-2.0) * h_5832317bce;
+        let k_22e9afdf08 = h_8ddbdcc1b5;
+        let k_232451083e = h_5832317bce;
         let k_23476a01ce = h_0e81779363;
         let k_2366015b23 = h_fed14a3e65;
-        let k_2390c21c74 = h_1fe9c8964e;
         let k_23a47b5aaf = rocket_mass;
         let h_45ad47cda4 = T::c(2.0) * pivot_z;
         let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
@@ -2559,9 +2691,8 @@ impl<T: Real> Prepared<T> {
         let k_25632fe52f = h_1f4dd85d9e;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_ea62f82ea0 = gravity * pivot_x;
-        let h_35b1156087 = h_ea62f82ea0 * riding_mass;
-        let k_25aeb28550 = h_35b1156087;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
+        let k_25aeb28550 = h_875ef1f1d0;
         let k_25ed17cc3b = h_e14fd72b95;
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
@@ -2587,8 +2718,11 @@ impl<T: Real> Prepared<T> {
         let k_29b6447812 = h_5b33205e20;
         let k_29f3329713 = h_30681fcf3b;
         let k_2a0dbdb68f = h_827b024610;
+        let k_2a3443b23b = rocket_mass;
         let h_345c148df7 = -(stabilizer_mass);
         let k_2a6a576d20 = h_345c148df7;
+        let h_6881798312 = -(h_5832317bce);
+        let k_2a9289dd19 = h_6881798312;
         let h_d8c73dde41 = h_2a5d7c201b * h_f194c95f93;
         let k_2aace1f58f = h_d8c73dde41;
         let k_2ab1e2ea95 = h_abbe452a97;
@@ -2605,27 +2739,34 @@ impl<T: Real> Prepared<T> {
         let h_f9c32c44b4 = T::c(0.011111111111111112) * h_a5b62e3766;
         let k_2d4e48a5fb = h_f9c32c44b4;
         let k_2dea4fc621 = h_4f6e71a2e4;
+        let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
+        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
+        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
+        let k_2e16a1c829 = h_7b29504937;
+        let h_bfdfbec076 = T::c(2.0) * gravity;
         let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
         let h_f067f671f1 = cm_height * h_2d9b982833;
         let k_2e1ca87e88 = h_f067f671f1;
+        let k_2ecbd302b3 = h_1da98d1ef8;
         let h_62b84c1d4d = h_25dd36e71e * h_6116794c7e;
         let k_2ed2b1127b = h_62b84c1d4d;
         let k_2ed91a8c2e = h_fc69cb6b99;
         let k_2f280a6086 = h_ed4a788427;
         let k_2f93934ed3 = h_fc69cb6b99;
+        let k_2fc1ade55b = h_6881798312;
         let k_3042464f80 = h_14bd3e67c9;
-        let k_30d9bc18fc = h_122088ad34;
+        let k_3058dbb804 = h_1fe9c8964e;
+        let k_30d9bc18fc = h_12f5c8a8e7;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
         let h_68f59ab76e = h_e82a107114 * ramp_damping;
         let k_315a308706 = h_68f59ab76e;
         let k_316277ccee = h_0e81779363;
-        let k_31778998b7 = h_c1d6640ec3;
+        let k_31778998b7 = h_47cdd5f329;
         let h_d632ecebbf = h_22be2febf0 * h_5caebc85fb;
         let k_31808eec74 = h_d632ecebbf;
         let k_324f2004c7 = h_1fe9c8964e;
         let k_32701ad5c4 = h_fc69cb6b99;
-        let k_3273eeedf4 = h_1fe9c8964e;
         let k_328873d9ea = h_49694d9b9c;
         let k_32c6b88b36 = h_e4e1dfedef;
         let k_33259c21d6 = h_14bd3e67c9;
@@ -2636,7 +2777,8 @@ impl<T: Real> Prepared<T> {
         let k_3341ff912e = h_36b281030b;
         let k_3356e0aafd = h_7aa874955a;
         let k_33763013d6 = h_0e81779363;
-        let k_338bfc7629 = h_fa5a6f9328;
+        let k_338bfc7629 = h_defaf12507;
+        let k_339b588156 = h_1fe9c8964e;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
@@ -2647,7 +2789,7 @@ impl<T: Real> Prepared<T> {
         let k_33e575d79f = h_502089d2c6;
         let k_33e586c05d = h_7aa874955a;
         let k_33fc703f67 = support_d;
-        let k_341af84493 = h_fc69cb6b99;
+        let k_345f7d5052 = h_0e81779363;
         let h_680523816a = T::c(3.141592653589793) * T::c(-0.005555555555555556);
         let k_348b9293e7 = h_680523816a;
         let k_349ab16417 = h_fc69cb6b99;
@@ -2661,11 +2803,11 @@ impl<T: Real> Prepared<T> {
         let h_f7f201b864 = T::c(-2.0) * h_50ff316469 * h_c0a22ca4b2 * h_e3d49f066c;
         let k_3533d19351 = h_f7f201b864;
         let k_35a787b21e = h_9f6c29308b;
+        let k_363ad7b98f = h_73e3622eae;
         let k_36530a99fc = rocket_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
         let k_366f1cbeae = h_fbc7554c3c;
         let k_36b413b4a6 = ground_damping;
-        let k_3700a64555 = h_0e81779363;
         let h_efef0c6928 = gravity * h_114e6d5141;
         let k_3755bf0b4b = h_efef0c6928;
         let k_3755c00b4b = h_2d9b982833;
@@ -2674,15 +2816,19 @@ impl<T: Real> Prepared<T> {
         let h_ca4231b082 = h_0f9f6e7f34 * h_37c75d0421;
         let k_37dd80258d = h_ca4231b082;
         let k_37e5c1d372 = h_30681fcf3b;
+        let k_38274d5834 = rocket_mass;
+        let k_382af64243 = h_fc69cb6b99;
         let k_3847a33c15 = h_f0ab53e620;
+        let k_38a1af1e2d = h_6881798312;
         let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
         let h_b008508fae = h_3e2429f370 * ramp_damping;
         let k_395bf6b5cb = h_b008508fae;
         let k_396fb08904 = h_1fe9c8964e;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
-        let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
-        let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
-        let k_397d9cce37 = h_1ce1912159;
+        let h_aee694d244 = h_78aa5ab5a7 + h_fc69cb6b99;
+        let h_dd86d292f5 = h_64aa0f8809 + h_aee694d244;
+        let h_6ed0ac0248 = T::c(-2.0) * h_dd86d292f5;
+        let k_397d9cce37 = h_6ed0ac0248;
         let k_3982d2f238 = h_f9c32c44b4;
         let k_39fc34877b = h_bcaa8d1793;
         let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
@@ -2700,48 +2846,51 @@ impl<T: Real> Prepared<T> {
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3b58506788 = h_7aa874955a;
-        let h_f14d3853ae = gravity * ramp_support;
-        let h_b29373f2bb = T::c(-4.0) * h_f14d3853ae;
-        let h_dfdd2484cc = gravity * h_6de98724e1;
-        let h_1207418c0e = h_b29373f2bb + h_dfdd2484cc;
-        let h_7bd4dafb89 = h_1207418c0e * ramp_length;
+        let h_c75c015ba4 = gravity * ramp_length;
+        let h_3b77b1de26 = T::c(2.0) * h_c75c015ba4;
+        let h_c5765ba6d1 = h_4ba4d9f00b * ramp_support;
+        let h_72b531f004 = h_3b77b1de26 + h_c5765ba6d1;
+        let h_bb43844753 = h_72b531f004 * ramp_length;
         let h_da25e11ca6 = gravity * h_49de9da116;
-        let h_f3f1a0162a = h_7bd4dafb89 + h_da25e11ca6;
-        let h_4397018125 = h_22be2febf0 * h_f3f1a0162a;
-        let k_3b5ba7f90f = h_4397018125;
+        let h_2e632ce946 = h_bb43844753 + h_da25e11ca6;
+        let h_4987f0ca7a = h_22be2febf0 * h_2e632ce946;
+        let k_3b5ba7f90f = h_4987f0ca7a;
         let k_3b71230985 = h_827b024610;
-        let k_3c0bc60c4a = h_fc69cb6b99;
         let k_3c2e64d13d = h_07915b0ca8;
         let k_3c55874bbb = rocket_mass;
         let k_3c5e5b2fb1 = h_4f6e71a2e4;
         let h_41a4f0591f = h_01fd901f6e * h_178f1a196c;
         let k_3c67163297 = h_41a4f0591f;
-        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
         let k_3c6d11f668 = h_f8304ce48d;
         let k_3ca3d7ece4 = h_bcaa8d1793;
         let k_3d0b15d71b = h_079fa9776a;
         let k_3d1a72ab55 = h_1fe9c8964e;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
+        let k_3d8d04f017 = h_07915b0ca8;
         let k_3da685cb19 = h_14bd3e67c9;
         let h_5cddc9aadd = h_00d6abf96c * h_4d2ab8ae1e;
         let k_3e45914825 = h_5cddc9aadd;
+        let h_532b717602 = h_5832317bce * pivot_z;
+        let k_3eb467cf7f = h_532b717602;
         let k_3ebb9b56fa = rocket_mass;
         let k_3f4152cd11 = h_fed14a3e65;
-        let k_3fa550258a = h_f8356d6be8;
+        let k_3fa550258a = h_fd05f5719f;
         let k_3fc68cda2c = h_e440db9e8a;
         let k_3fc7549631 = h_bf42b846d7;
         let k_3fc923d655 = h_680523816a;
+        let k_3fce297e3e = h_fc69cb6b99;
         let k_3fdd470a88 = h_4f6e71a2e4;
         let h_ed8e1d393f = T::c(0.5) * h_079fa9776a;
         let k_3feb833930 = h_ed8e1d393f;
         let k_3ffbdbf94c = rocket_mass;
         let k_40507d1059 = h_68e780515a;
+        let k_4084e373c0 = h_1da98d1ef8;
         let k_40bd7814d1 = h_5361d08556;
         let k_410e6e735c = h_fed14a3e65;
-        let h_76544d33c9 = h_22be2febf0 * h_5868c035ed;
-        let k_411519a67e = h_76544d33c9;
+        let h_ac659bcf2b = h_22be2febf0 * h_ad4d15fb21;
+        let k_411519a67e = h_ac659bcf2b;
         let k_41872cfa58 = h_a7932e5189;
+        let k_41cae533d1 = rocket_mass;
         let k_420a789b31 = h_1fe9c8964e;
         let h_8fea680598 = gravity * h_149cd765e5;
         let k_421c9a74da = h_8fea680598;
@@ -2750,12 +2899,15 @@ impl<T: Real> Prepared<T> {
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42a6eb8b78 = h_bcaa8d1793;
         let k_42e18926ea = h_fcc68df7f1;
+        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
+        let k_42f5504b8e = h_afdb3899f9;
         let k_42fffe9eee = h_ed4a788427;
-        let k_4385b09649 = h_fa5a6f9328;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let k_4385b09649 = h_defaf12507;
         let h_813c2804ce = cm_height + pivot_z;
-        let h_986b306633 = h_2d68f0464a * h_813c2804ce;
-        let k_438f04148a = h_986b306633;
+        let h_98215528fe = h_7a402b5b5c * ramp_length;
+        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
+        let k_438f04148a = h_fd74b42291;
+        let k_43b8584616 = h_1fe9c8964e;
         let k_4411fc2e9d = h_68e780515a;
         let k_441ab92f9c = h_1fe9c8964e;
         let k_442bfc4176 = h_07915b0ca8;
@@ -2768,8 +2920,8 @@ impl<T: Real> Prepared<T> {
         let k_44e2a3c291 = h_cbba484488;
         let k_44e2a4c291 = h_a78c525189;
         let k_455199191d = h_0d65d033a4;
-        let h_c01c79368a = -(h_02fd34d3b9);
-        let k_4568c5f441 = h_c01c79368a;
+        let h_2d87da0918 = -(h_d4a60ba5da);
+        let k_4568c5f441 = h_2d87da0918;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
         let h_6ae3174ffe = -(h_941a97c971);
         let h_e50bf6c17f = h_139461169d * ramp_support;
@@ -2779,26 +2931,28 @@ impl<T: Real> Prepared<T> {
         let k_45eaf43762 = pivot_z;
         let k_4609025da6 = h_14bd3e67c9;
         let k_4611f1527b = rocket_mass;
+        let k_4619ba1fe5 = h_defaf12507;
         let k_4637c3ad6b = h_7aa874955a;
         let k_4637e05466 = support_d;
-        let k_46393eabee = h_36b281030b;
+        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
+        let h_003e3c4a89 = h_07988d776a * h_35f8ad207f;
+        let k_464cea289b = h_003e3c4a89;
         let h_9f4085c9c1 = T::c(-0.08333333333333333) * h_a4c113b7e6;
-        let h_3b88f7e595 = h_9f4085c9c1 * h_f3f1a0162a;
-        let k_46810f59c0 = h_3b88f7e595;
+        let h_5f32bd002b = h_2e632ce946 * h_9f4085c9c1;
+        let k_46810f59c0 = h_5f32bd002b;
         let k_468429211c = rocket_mass;
         let k_46863341fd = h_48de10cdb7;
-        let k_46d0231654 = h_1fe9c8964e;
-        let h_988058fb41 = T::c(3.141592653589793) * gravity;
-        let h_223e3dffe5 = h_988058fb41 * h_faf6b1db63;
         let h_f5407d007e = T::c(3.141592653589793) * h_7a402b5b5c;
-        let h_d4cd4a0c97 = h_331dda0d7b * h_f5407d007e;
-        let h_de35e31e26 = h_223e3dffe5 + h_d4cd4a0c97;
-        let h_0a7cc0c4cb = h_de35e31e26 * ramp_length;
         let h_935830ed2d = h_49de9da116 * h_f5407d007e;
-        let h_0a1b424573 = h_0a7cc0c4cb + h_935830ed2d;
-        let h_3a3329e95e = h_0a1b424573 * h_a4c113b7e6;
-        let h_6f4168326a = T::c(0.000462962962962963) * h_3a3329e95e;
-        let k_46da5e665c = h_6f4168326a;
+        let h_ee43d82250 = h_6de98724e1 * h_f5407d007e;
+        let h_988058fb41 = T::c(3.141592653589793) * gravity;
+        let h_f4b5842910 = h_988058fb41 * h_a00776857f;
+        let h_1edabc90cc = h_ee43d82250 + h_f4b5842910;
+        let h_a9d32dcfae = h_1edabc90cc * ramp_length;
+        let h_d993a09890 = h_935830ed2d + h_a9d32dcfae;
+        let h_cb22fdf96c = h_a4c113b7e6 * h_d993a09890;
+        let h_c8bc2257fc = T::c(0.000462962962962963) * h_cb22fdf96c;
+        let k_46da5e665c = h_c8bc2257fc;
         let k_46e5c94bb9 = h_86485119de;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
@@ -2806,6 +2960,7 @@ impl<T: Real> Prepared<T> {
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_477ec8959b = h_d292020d06;
         let k_47a2756a64 = h_680523816a;
+        let k_47d353b966 = h_6881798312;
         let h_97db7ce060 = T::c(-0.011111111111111112) * h_a5b62e3766;
         let k_482e464ba4 = h_97db7ce060;
         let k_484afa74d6 = h_95cebf10d5;
@@ -2819,10 +2974,9 @@ impl<T: Real> Prepared<T> {
         let k_496fe928dc = h_1df1a38cfe;
         let k_49bf35fe87 = rocket_mass;
         let k_49e31824a5 = h_bf42b846d7;
-        let k_49eb898936 = h_f8356d6be8;
-        let k_49f4a4f6b6 = h_fc69cb6b99;
+        let k_49eb898936 = h_fd05f5719f;
         let k_4a5901f08f = pivot_x;
-        let k_4a8a767468 = h_e7c0b8a717;
+        let k_4a8a767468 = h_eb53bbb13a;
         let k_4ab23e2514 = h_0e81779363;
         let k_4abfcdfae6 = h_0e81779363;
         let k_4ac09ea3a9 = h_0e81779363;
@@ -2830,11 +2984,14 @@ impl<T: Real> Prepared<T> {
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
         let k_4ba9951d21 = h_45ad47cda4;
-        let h_cddd5a844d = h_485af2e952 * pivot_x;
-        let k_4bc363dc85 = h_cddd5a844d;
+        let h_29732ea92d = pivot_x * ramp_length;
+        let h_e4cc4e0d0a = h_29732ea92d * h_ed4a788427;
+        let k_4bc363dc85 = h_e4cc4e0d0a;
         let k_4bd6c08d79 = h_1fee1cc90a;
         let k_4c464fec0a = h_761aaae765;
         let k_4c55fda490 = h_14bd3e67c9;
+        let k_4c67920962 = h_14bd3e67c9;
+        let k_4cbc4a5f04 = h_14bd3e67c9;
         let k_4d39c7c488 = h_36b281030b;
         let k_4d47643868 = h_761aaae765;
         let k_4d497ffcc1 = h_967e269873;
@@ -2848,7 +3005,7 @@ impl<T: Real> Prepared<T> {
         let h_2f576aa74f = h_878515651a * h_de87160fef;
         let k_4d8e31e612 = h_2f576aa74f;
         let k_4d97d6cd59 = h_761aaae765;
-        let k_4dcaed4fc1 = h_c1d6640ec3;
+        let k_4dcaed4fc1 = h_47cdd5f329;
         let k_4de39f6dfb = h_827b024610;
         let k_4de704b7aa = h_320757b3ce;
         let k_4df8850817 = h_4d007922bb;
@@ -2863,15 +3020,23 @@ impl<T: Real> Prepared<T> {
         let k_4ecd62a7b4 = h_0e81779363;
         let h_4690ff638e = h_4e1aaf22ac * h_f194c95f93;
         let k_4ee2bf4931 = h_4690ff638e;
-        let k_4ee3a65f19 = h_1fe9c8964e;
         let k_4f1f8b2d3a = support_d;
         let k_4f1f8e2d3a = h_967e269873;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_ee120f8c42 = h_7ac7375462 + h_98215528fe;
+        let h_839df95eff = h_ee120f8c42 * ramp_length;
+        let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_b24c9d7a41 = h_5590ed627d * h_a272403f70;
+        let h_dd187ec06e = h_839df95eff + h_b24c9d7a41;
+        let h_c253d04f0c = h_35f8ad207f * h_dd187ec06e;
+        let k_4f252f3cfb = h_c253d04f0c;
         let k_4f37919e8a = h_9525088a27;
         let k_4f6ca06adf = h_14bd3e67c9;
         let h_6a509fe0a2 = h_2a5d7c201b * h_37c75d0421;
         let k_4f9105feed = h_6a509fe0a2;
         let k_4fa2a52961 = h_3b5e04de96;
-        let k_4fa845a6b4 = h_1fe9c8964e;
         let h_7878ce3508 = h_f05fbbf7fd * h_f380db3b39;
         let k_4fc1ab325d = h_7878ce3508;
         let k_5016e89cae = rocket_mass;
@@ -2890,23 +3055,24 @@ impl<T: Real> Prepared<T> {
         let k_50e36b2de4 = h_f885d47945;
         let k_51059c8b6a = h_82818e4610;
         let k_512f03ca7c = h_1fe9c8964e;
-        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
-        let h_cc6fa2e73c = gravity * h_58f74e0e2c;
-        let h_4a2c720e93 = h_80f4b1769f + h_8bf1641a10 + h_cc6fa2e73c;
-        let k_5183c758dd = h_4a2c720e93;
+        let h_38af51c8b8 = h_3246101997 + h_8cf89c6b89;
+        let h_5abfbb9235 = gravity * h_38af51c8b8;
+        let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
+        let h_33d9a43d9b = h_5abfbb9235 + h_80f4b1769f + h_c0d7fc20c4;
+        let k_5183c758dd = h_33d9a43d9b;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_9da521caa3 = carriage_mass + riding_mass;
-        let h_3ee640e167 = h_45f6bfaaf1 + h_9da521caa3;
-        let h_db2b5993b1 = h_15baeaf1c7 + h_3ee640e167;
-        let h_03bd009e8e = gravity * h_db2b5993b1;
-        let h_9ce77a9969 = h_2d68f0464a + h_bcaa8d1793;
-        let h_03277dbdea = h_03bd009e8e + h_9ce77a9969;
-        let k_5183c858dd = h_03277dbdea;
+        let h_888e3e9b3d = h_15baeaf1c7 + h_77872a87cf;
+        let h_1ed0257bd2 = chassis_mass + h_888e3e9b3d + riding_mass;
+        let h_0379d4b20a = gravity * h_1ed0257bd2;
+        let h_d94d2f5a6e = h_0379d4b20a + h_98215528fe + h_bcaa8d1793;
+        let k_5183c858dd = h_d94d2f5a6e;
         let k_5195d895df = h_fc69cb6b99;
         let k_51b13ec9ed = h_9525088a27;
-        let k_51ce0931c4 = h_1fe9c8964e;
         let k_51deb77c3b = h_0e81779363;
+        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
+        let h_a449c209b9 = h_0de07d8383 + h_99358b28ec;
+        let h_117249cd2e = h_a449c209b9 * h_fe6ec723d9;
+        let k_51f9d5c017 = h_117249cd2e;
         let k_532ca8ebcf = rocket_mass;
         let k_5330672101 = h_bf42b846d7;
         let k_53af721c0f = h_5361d08556;
@@ -2915,7 +3081,7 @@ impl<T: Real> Prepared<T> {
         let k_543a5709f6 = h_1fe9c8964e;
         let k_544096987a = h_1fe9c8964e;
         let k_548c054504 = h_5249c27cc6;
-        let k_5496aa322f = h_e7c0b8a717;
+        let k_5496aa322f = h_eb53bbb13a;
         let k_54b0ad65d6 = h_0e81779363;
         let k_54f2d0651d = h_0e81779363;
         let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
@@ -2944,6 +3110,7 @@ impl<T: Real> Prepared<T> {
         let h_ce5a79d32c = h_16bb0c2146 * h_5538f481f3;
         let h_6b6c7b45f4 = T::c(-0.13333333333333333) * h_ce5a79d32c;
         let k_5667732957 = h_6b6c7b45f4;
+        let k_567be10055 = rocket_mass;
         let k_56a4c4562a = h_1fe9c8964e;
         let k_56a7679c41 = h_0e81779363;
         let k_56da3c9c18 = h_7a2c43c0b8;
@@ -2962,22 +3129,21 @@ impl<T: Real> Prepared<T> {
         let k_56fc76ab82 = h_2ff981f549;
         let k_5702408fe1 = rocket_mass;
         let k_571b4f93d3 = h_6e328098a7;
-        let k_5735f342f9 = rocket_mass;
         let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
         let k_575cece652 = h_f91dbb0a8f;
-        let k_579e22fcdc = rocket_mass;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
+        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
+        let k_57bea0ee12 = h_f699da74f9;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
         let h_f8cda963ac = h_8848f41800 * h_cbbe44997f;
         let k_57c56a38a2 = h_f8cda963ac;
-        let k_58491316af = h_1fe9c8964e;
         let k_58bf854d3f = h_07915b0ca8;
-        let k_5926f55465 = h_fc69cb6b99;
         let k_5947e29709 = h_7aa874955a;
-        let k_595f39f865 = h_1fe9c8964e;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_5a12e65e2e = h_7aa874955a;
         let k_5a1e5410cc = h_6d6fef74a3;
@@ -2993,7 +3159,7 @@ impl<T: Real> Prepared<T> {
         let k_5aaf9be3ef = h_1fe9c8964e;
         let k_5ac37c3d00 = h_7c57e923e4;
         let k_5ad8f6d92c = h_ba7a1a7754;
-        let k_5ae6e86557 = h_76544d33c9;
+        let k_5ae6e86557 = h_ac659bcf2b;
         let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_0b22b51638 = gravity * turret_x;
@@ -3016,41 +3182,47 @@ impl<T: Real> Prepared<T> {
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
         let k_5d4218d49e = h_667959e847;
+        let k_5d605ede3f = h_761aaae765;
         let h_2af9a8ddbd = h_ad72cd9084 * h_ee12c7eebc;
         let h_16c5dcc0aa = T::c(-0.002777777777777778) * h_2af9a8ddbd;
         let k_5d716373a6 = h_16c5dcc0aa;
         let h_c7ed5ae061 = h_9cf355f44e * h_f57905530d;
         let k_5dcaf13574 = h_c7ed5ae061;
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_0c6287b0c1 = h_9f4085c9c1 * h_dcc9016816 * ramp_mass_per_length;
-        let k_5de0c2a633 = h_0c6287b0c1;
+        let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
+        let h_3dd3793987 = h_9f4085c9c1 * h_d3d9e918be;
+        let k_5de0c2a633 = h_3dd3793987;
         let h_e0b5535004 = T::c(0.03333333333333333) * h_4ac1a67322;
         let k_5de0c4a633 = h_e0b5535004;
         let h_a31b5c3f1c = T::c(0.03333333333333333) * h_4dd8f1a942;
         let k_5debd67161 = h_a31b5c3f1c;
-        let k_5e2078b98f = h_fa5a6f9328;
+        let k_5e2078b98f = h_defaf12507;
         let k_5e27398f0c = pivot_x;
         let k_5e4eec0a66 = h_0e81779363;
         let k_5e656c378b = h_07915b0ca8;
         let k_5ef280ec5c = h_7aa874955a;
         let k_5f373a5cb0 = rocket_mass;
-        let k_5f3bd96891 = h_e7c0b8a717;
+        let k_5f3bd96891 = h_eb53bbb13a;
         let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f5a889a86 = h_1fe9c8964e;
         let k_5f68f87ad4 = h_4f6e71a2e4;
         let k_5fed8347fd = h_0e81779363;
+        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
+        let k_5ff5010676 = h_8aefc886e9;
         let k_600198aad7 = girder_arm;
         let k_604cf55790 = h_f32cd54148;
         let k_6079034c78 = h_761aaae765;
         let k_60d42db0e5 = h_07988d776a;
         let k_60e5ca7a14 = h_07539831b3;
         let k_61767d7a8e = h_a7932e5189;
+        let k_618cd30063 = rocket_mass;
         let k_61d2568a55 = h_700148e033;
         let k_62028b53d4 = h_38915d8dc2;
         let h_a0148fda52 = h_0cf30d6157 * h_6116794c7e;
         let h_9f02174d0c = T::c(-0.005555555555555556) * h_a0148fda52;
         let k_62092a7191 = h_9f02174d0c;
         let k_6222e556cd = h_bcaa8d1793;
+        let k_6229212235 = h_aba9b8dc41;
         let h_eae546725c = h_2bd48e67af * stabilizer_mass;
         let k_625f8f21c0 = h_eae546725c;
         let k_625f9021c0 = h_345c148df7;
@@ -3060,10 +3232,14 @@ impl<T: Real> Prepared<T> {
         let h_5674751183 = h_ed4a788427 * pivot_x;
         let k_62fa71db5f = h_5674751183;
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_7551a30ae3 = h_245f147e9a + h_3ee640e167;
-        let h_d4047ab83d = -(h_7551a30ae3);
-        let h_0a2fce4617 = h_42d3ff96dd + h_d4047ab83d;
-        let k_63007344cc = h_0a2fce4617;
+        let h_05a50a2177 = chassis_mass + h_1fee1cc90a;
+        let h_86aca70a77 = h_05a50a2177 + h_a261b2e727;
+        let h_06c5872844 = h_77872a87cf + h_86aca70a77;
+        let h_faef0f8ed6 = -(h_06c5872844);
+        let h_9a6c0b6ec2 = h_42d3ff96dd + h_faef0f8ed6;
+        let k_63007344cc = h_9a6c0b6ec2;
+        let h_b0a395efea = h_5590ed627d + h_98215528fe;
+        let k_631e5a0302 = h_b0a395efea;
         let k_6355159a8c = h_fc69cb6b99;
         let k_6359dcd9f7 = h_6a509fe0a2;
         let k_63a169ad25 = h_2d778736f7;
@@ -3080,18 +3256,18 @@ impl<T: Real> Prepared<T> {
         let k_6516e4e643 = h_2d778736f7;
         let k_6533460638 = h_967e269873;
         let k_655b6214b4 = rocket_mass;
-        let k_65840a01ef = h_e7c0b8a717;
+        let k_65840a01ef = h_eb53bbb13a;
         let k_659fd91b53 = h_ec55c4115e;
         let k_65a0dd5a56 = h_48de10cdb7;
         let k_65aaffecdd = h_50ff316469;
-        let k_65bae96618 = h_1fe9c8964e;
         let k_65ef75ff43 = h_14bd3e67c9;
+        let k_66b2b7f031 = h_fc69cb6b99;
         let k_67100fb6ea = rocket_mass;
-        let k_672b28d3ba = h_02fd34d3b9;
+        let k_672b28d3ba = h_d4a60ba5da;
         let h_bbc8d1d173 = h_16bb0c2146 * h_9ffefc4aa0 * h_a272403f70;
         let k_6733ea8ba6 = h_bbc8d1d173;
         let k_6736d69731 = h_667959e847;
-        let k_679065762a = h_e7c0b8a717;
+        let k_679065762a = h_eb53bbb13a;
         let k_6795ad9df9 = h_0e81779363;
         let k_67c373c40b = h_9f6c29308b;
         let k_67c864ff86 = h_0e81779363;
@@ -3105,9 +3281,19 @@ impl<T: Real> Prepared<T> {
         let k_68fa952416 = h_7b81e1831f;
         let h_6b3c032769 = T::c(0.06666666666666667) * h_ce5a79d32c;
         let k_6900000370 = h_6b3c032769;
-        let k_69084496f0 = h_1fe9c8964e;
         let k_690a8531f9 = h_a103bf06df;
-        let k_69865e739b = h_761aaae765;
+        let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
+        let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
+        let k_6928cd78f8 = h_5fd51aeaa6;
+        let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
+        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
+        let h_259c9bd437 = h_62638cbbdb * ramp_length;
+        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
+        let h_27dfd09205 = T::c(0.08333333333333333) * h_5dd2bb53b6 * h_aba9b8dc41
+            * h_b2fb01256c;
+        let k_6928cf78f8 = h_27dfd09205;
         let k_699eb9280e = h_7aa874955a;
         let k_69c3d7dab4 = h_82818e4610;
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
@@ -3117,6 +3303,7 @@ impl<T: Real> Prepared<T> {
         let h_dcab1e5d67 = h_23c00a2b54 + h_6aa64b5f4a;
         let h_e86060a0da = T::c(-2.0) * h_dcab1e5d67;
         let k_6a325ff932 = h_e86060a0da;
+        let k_6a57596339 = h_8ddbdcc1b5;
         let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6ab423dceb = h_0e81779363;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
@@ -3125,10 +3312,18 @@ impl<T: Real> Prepared<T> {
         let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6adc632f4e = h_761aaae765;
         let k_6aeef0126d = h_7aa874955a;
+        let h_3d31921dec = h_a272403f70 * h_aee694d244;
+        let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
+        let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
+        let h_ce10146329 = h_119153e2dd * ramp_length;
+        let h_654a95e53a = h_3d31921dec + h_ce10146329;
+        let h_333da6aeb7 = h_654a95e53a * h_79f724e5af;
+        let k_6b3b72027e = h_333da6aeb7;
         let k_6ba11d5a3c = h_1fe9c8964e;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_49694d9b9c;
         let k_6bc39d48ad = h_a78c525189;
+        let k_6bcef97916 = h_1fe9c8964e;
         let k_6c150237ae = h_6c27192ff3;
         let k_6c1df52d74 = h_1fe9c8964e;
         let h_19e77c46ad = h_a78c525189 * ramp_length;
@@ -3146,27 +3341,32 @@ impl<T: Real> Prepared<T> {
         let k_6caee44132 = h_84a11e5f05;
         let k_6d410a042b = support_d;
         let k_6d410f042b = h_967e269873;
-        let h_b61587713f = h_37c75d0421 * h_eb699e3f39;
-        let k_6d608cfb59 = h_b61587713f;
+        let h_c61eefda1c = h_37c75d0421 * h_e15d44de4f;
+        let k_6d608cfb59 = h_c61eefda1c;
+        let k_6d70af6b53 = h_5832317bce;
+        let k_6db49f67de = h_1fe9c8964e;
         let k_6df68b5eb4 = rocket_mass;
         let k_6e053c874c = h_0d65d033a4;
         let k_6e20c9869a = pivot_z;
         let k_6e341a79a9 = ground_stiffness;
         let k_6e3b2da709 = h_4f6e71a2e4;
+        let k_6e54a30748 = h_4f6e71a2e4;
         let k_6e6828019d = h_43bde59b47;
         let k_6e9060818a = pivot_z;
         let k_6ec4627d78 = h_7878ce3508;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
-        let k_6f13454894 = h_e7c0b8a717;
+        let k_6f13454894 = h_eb53bbb13a;
+        let k_6f1b3480ce = h_0e81779363;
         let k_6f37169f8c = h_c02b9b7745;
         let k_6fa8ffa98e = h_9f6c29308b;
-        let k_70269c0525 = h_122088ad34;
+        let k_70269c0525 = h_12f5c8a8e7;
         let k_702a22bc6d = h_9f6c29308b;
         let h_4909537e38 = h_d292020d06 * ramp_damping;
         let k_70630e9c88 = h_4909537e38;
         let k_709ff636ba = pivot_x;
+        let k_70ab5e977a = h_1fe9c8964e;
         let k_70b9437a3e = h_2d778736f7;
         let k_70c6ce0a64 = rocket_mass;
         let k_70cfd4c719 = h_3e2429f370;
@@ -3183,36 +3383,40 @@ impl<T: Real> Prepared<T> {
         let k_728035264e = h_f333e14148;
         let k_72bfce801d = h_1fe9c8964e;
         let k_72cef182ed = h_761aaae765;
-        let k_732e11a0ec = h_1fe9c8964e;
-        let k_735481e73e = h_1fe9c8964e;
+        let k_7351e95bc3 = h_4f6e71a2e4;
         let k_73b29c1a46 = h_761aaae765;
+        let k_73b9f5f132 = h_5832317bce;
         let k_73fd8765b8 = rocket_mass;
         let h_ee58176f7c = h_00d6abf96c * h_079fa9776a;
         let k_741ffa8a45 = h_ee58176f7c;
         let k_744e9bff4e = h_1fe9c8964e;
-        let h_d7b8f0a90f = gravity * h_43bde59b47;
-        let k_745805888e = h_d7b8f0a90f;
+        let h_3a51d1cd1d = T::c(-0.5) * h_afc5290fb2;
+        let k_745805888e = h_3a51d1cd1d;
         let k_748434298a = h_e8a528315a;
         let k_74d9406e2c = h_ce04c7e55e;
         let k_74d9416e2c = h_5361d08556;
-        let k_75808391e9 = h_39ca0342b0;
+        let k_75808391e9 = h_bf7f5de6f0;
         let k_75ceaccb3f = rocket_mass;
         let k_75d5bfdfbf = h_9f6c29308b;
-        let k_75dba71b5a = h_e7c0b8a717;
-        let k_7600feb914 = h_b61587713f;
+        let k_75dba71b5a = h_eb53bbb13a;
+        let k_7600feb914 = h_c61eefda1c;
         let h_966cd49fa8 = h_9cf355f44e * h_f7fd6ec115;
         let k_7603ab86ab = h_966cd49fa8;
         let k_761b2ca8dd = h_6a509fe0a2;
+        let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
+        let k_7623f2db45 = h_5c9a2d12c3;
+        let k_76263b9a16 = h_36b281030b;
         let k_7653d36ab4 = h_827b024610;
         let k_775d134138 = h_fcc68df7f1;
         let k_777493ba3b = h_0e81779363;
         let k_779b6e5cf6 = h_667959e847;
         let h_3125f8b96b = T::c(-0.08333333333333333) * h_ea9e0ac2ac;
         let k_77f7679b02 = h_3125f8b96b;
-        let k_783e3818f8 = h_36b281030b;
         let k_78cc22e555 = h_1fe9c8964e;
         let k_78ec0ac5dd = h_fed14a3e65;
-        let k_796870e5a7 = h_5978a12f0a;
+        let k_7954ff1851 = h_8ddbdcc1b5;
+        let k_796870e5a7 = h_e13bded230;
+        let k_7988caf5b8 = h_5832317bce;
         let k_79a2058e6f = h_4f6e71a2e4;
         let k_79ac8fede4 = h_8f469a9529;
         let k_79af5efc44 = h_07915b0ca8;
@@ -3220,13 +3424,12 @@ impl<T: Real> Prepared<T> {
         let k_79dd24fba2 = h_49694d9b9c;
         let k_7a4fd1a7a4 = rocket_mass;
         let k_7a8234bc50 = h_1fe9c8964e;
-        let k_7aaf17349e = h_122088ad34;
+        let k_7aaf17349e = h_12f5c8a8e7;
         let k_7b22dced88 = h_a31b5c3f1c;
         let k_7b33918559 = rocket_mass;
         let k_7b95632626 = h_3a06a777b5;
         let k_7b95682626 = h_aa62610c86;
         let k_7bacfed138 = h_1fe9c8964e;
-        let k_7bbc54274b = rocket_mass;
         let k_7bc00746e4 = h_01c87a494a;
         let k_7c5e4d447a = h_0e81779363;
         let k_7ccdf5a79d = h_4f6e71a2e4;
@@ -3235,10 +3438,8 @@ impl<T: Real> Prepared<T> {
         let k_7d51887a5e = h_e14fd72b95;
         let k_7d518d7a5e = h_5361d08556;
         let k_7d72795417 = pivot_z;
-        let k_7d75ca5424 = h_761aaae765;
         let k_7d77e2a5b2 = h_4f6e71a2e4;
         let k_7da943d889 = h_30681fcf3b;
-        let k_7dabd499a8 = h_761aaae765;
         let k_7dce4a6807 = h_f8304ce48d;
         let k_7dfcc0840c = h_0d65d033a4;
         let k_7e1655206c = h_0e81779363;
@@ -3259,21 +3460,19 @@ impl<T: Real> Prepared<T> {
         let h_351efbea5e = girder_damping * h_8925896125;
         let k_7f8482e8ac = h_351efbea5e;
         let k_7f8c2cd7b2 = h_9f6c29308b;
-        let k_7fb6244dea = h_761aaae765;
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802b29b762 = h_c7ed5ae061;
         let k_8088ca704a = h_761aaae765;
-        let k_80bc3f40d3 = rocket_mass;
-        let k_80e1548e51 = h_5978a12f0a;
-        let k_80f6abd740 = rocket_mass;
+        let k_80e1548e51 = h_e13bded230;
+        let k_80f90c8389 = h_5832317bce;
         let k_8119cedc90 = h_68e780515a;
         let k_81d8e4e534 = rocket_mass;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_82789fed8c = rocket_mass;
-        let k_8298aa5eba = h_e7c0b8a717;
+        let k_8298aa5eba = h_eb53bbb13a;
         let k_82e80939a2 = h_bcaa8d1793;
-        let k_82ffbb9617 = h_e7c0b8a717;
+        let k_82ffbb9617 = h_eb53bbb13a;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_36281abd82 = h_0b22b51638 * turret_mass;
@@ -3281,10 +3480,24 @@ impl<T: Real> Prepared<T> {
         let k_838bc06adb = h_a78c525189;
         let k_83aebaf72f = h_43bde59b47;
         let k_841e94b5d9 = h_ecca7eefb6;
-        let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
-        let k_84aaffe701 = h_abb1cc3518;
+        let h_8bbd2a361a = h_3a10d2f785 * rocket_mass;
+        let k_84aaffe701 = h_8bbd2a361a;
         let k_84c467ffd4 = rocket_mass;
-        let k_84ff3aefcc = h_5978a12f0a;
+        let k_84ff3aefcc = h_e13bded230;
+        let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
+        let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
+        let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
+        let h_eca9940c9a = h_269203f3d2 * h_a272403f70;
+        let h_0c0f940146 = h_5804fcc1a5 + h_eca9940c9a;
+        let h_f2b5e7c0db = h_0c0f940146 * h_35f8ad207f;
+        let k_8511a718c4 = h_f2b5e7c0db;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_eddc8b545e = h_a261b2e727 * h_a272403f70;
+        let h_a256869019 = h_7e3b695fcd + h_eddc8b545e;
+        let h_40f3b7c96e = h_35f8ad207f * h_a256869019;
+        let k_85135d18da = h_40f3b7c96e;
         let k_85c3f62673 = h_0d65d033a4;
         let k_86d7a02c01 = h_68e780515a;
         let h_1963fd2293 = h_6de98724e1 + h_a272403f70;
@@ -3296,13 +3509,16 @@ impl<T: Real> Prepared<T> {
         let k_872cc65bea = h_30681fcf3b;
         let k_8760396237 = rocket_mass;
         let k_87e1409380 = pivot_z;
-        let k_87e9f77da9 = h_2d68f0464a;
+        let k_87e9f77da9 = h_98215528fe;
+        let k_87f5e61c00 = h_1fe9c8964e;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let k_87fa6fc948 = h_7e2b8bbce4;
-        let k_8862a20838 = h_761aaae765;
+        let h_bdcd687911 = h_bcaa8d1793 * h_efd80b25f5;
+        let k_881f6144d9 = h_bdcd687911;
         let k_888c6673f5 = rocket_mass;
-        let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
-        let k_888dc32991 = h_8bd9ef57a1;
+        let h_56bd678d62 = turret_mass * turret_z;
+        let h_09db680b86 = T::c(-2.0) * h_56bd678d62;
+        let k_888dc32991 = h_09db680b86;
         let k_888f90afa3 = h_0d65d033a4;
         let k_88a9f0a3e0 = rocket_mass;
         let k_88e67c5112 = h_48de10cdb7;
@@ -3317,9 +3533,10 @@ impl<T: Real> Prepared<T> {
         let k_8b0c54fb19 = h_57fce834e1;
         let k_8b27276ba3 = h_c66ccfd1ff;
         let k_8b272a6ba3 = h_c66ccfd1ff;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
-        let k_8b29212920 = h_77d7539ee5;
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
+        let k_8b29212920 = h_86c0c2746a;
         let k_8b6802993f = h_7aa874955a;
         let k_8b70eee9e8 = h_0e81779363;
         let k_8b84ca3749 = pivot_x;
@@ -3334,38 +3551,40 @@ impl<T: Real> Prepared<T> {
         let h_54b6f9a155 = T::c(-0.06666666666666667) * h_ce5a79d32c;
         let k_8dc344a247 = h_54b6f9a155;
         let k_8dc346a247 = h_2ff981f549;
+        let k_8dc3920245 = h_761aaae765;
         let k_8dc68b5a9c = h_a7932e5189;
         let k_8df7c06d38 = h_bcaa8d1793;
         let k_8e00fa01f1 = h_0e81779363;
         let k_8e0306e746 = h_5043f15532;
         let k_8ecf5cc22a = h_a31b5c3f1c;
-        let k_8f34df3157 = h_fc69cb6b99;
         let k_8f4ea1dac8 = h_315f810e81;
         let k_8f5fbf74fd = h_55eebc20fd;
-        let h_1ede72f701 = h_15baeaf1c7 + h_7551a30ae3;
-        let k_8f8d6f1dec = h_1ede72f701;
+        let h_def39886d1 = h_86aca70a77 + h_888e3e9b3d;
+        let k_8f8d6f1dec = h_def39886d1;
         let k_8fac629698 = h_6a509fe0a2;
+        let k_8fada04f8f = h_1fe9c8964e;
         let k_8fd497c83c = h_5b33205e20;
-        let k_9087c47036 = h_fc69cb6b99;
+        let k_90c32ae5a7 = h_243bfbaaed;
         let h_ec0a077e3d = T::c(-0.5) * h_ee12c7eebc;
         let k_90f85703b1 = h_ec0a077e3d;
         let k_9178336308 = h_8db51cdd4f;
-        let k_919bd6bd5d = h_e7c0b8a717;
+        let k_919bd6bd5d = h_eb53bbb13a;
+        let k_91e26b9072 = h_efd80b25f5;
         let k_927f9ed8d6 = h_667959e847;
-        let k_928dec0cf9 = h_5978a12f0a;
+        let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_18acbfeee6;
         let k_92a3bd3a48 = h_5043f15532;
         let k_934e43ed29 = rocket_mass;
         let k_93544b169d = h_0e81779363;
         let k_9385deea94 = h_0e81779363;
         let k_944b8e1c8e = h_1fe9c8964e;
-        let h_040febac6a = h_93ec445ea7 * h_f5407d007e;
-        let h_c94401e3f6 = h_3bf62ad014 * h_988058fb41;
-        let h_260156174b = h_040febac6a + h_c94401e3f6;
-        let h_af9aebecaf = h_260156174b * h_f380db3b39;
-        let k_948bcc3c69 = h_af9aebecaf;
+        let h_1cd969863a = h_0beb55cc6b * h_988058fb41;
+        let h_ebb633b711 = h_139461169d * h_f5407d007e;
+        let h_fa172db01a = h_1cd969863a + h_ebb633b711;
+        let h_7740606e3a = h_f380db3b39 * h_fa172db01a;
+        let k_948bcc3c69 = h_7740606e3a;
         let k_94fd58bfc5 = h_30681fcf3b;
-        let k_9521fb7599 = h_fa5a6f9328;
+        let k_9521fb7599 = h_defaf12507;
         let k_956b2fce2c = h_14bd3e67c9;
         let k_95a811e614 = h_82818e4610;
         let k_95c7d497b5 = h_7aa874955a;
@@ -3373,26 +3592,25 @@ impl<T: Real> Prepared<T> {
         let k_960bbb7bd1 = h_a7932e5189;
         let h_7e27e4f907 = h_22be2febf0 * h_e1bfeef53c;
         let k_960fae31ce = h_7e27e4f907;
-        let k_96436c3188 = h_1fe9c8964e;
         let k_9659f6859d = h_a78c525189;
         let k_968ecb677c = h_30681fcf3b;
         let k_96a68e2110 = h_4f6e71a2e4;
         let k_972420b7c3 = h_fed14a3e65;
         let k_974465025b = h_027e423eda;
         let k_97b6bf7afc = h_01c87a494a;
-        let k_97d9b2c0bd = h_fc69cb6b99;
         let k_97f8acaf6e = h_1fe9c8964e;
         let k_9808560f21 = h_14bd3e67c9;
         let k_98ae95fd7e = h_36b281030b;
         let k_98dcb0c3d6 = h_4f6e71a2e4;
-        let h_16bfd5d775 = h_5868c035ed * h_a4c113b7e6;
-        let h_29df389ef4 = T::c(-0.08333333333333333) * h_16bfd5d775;
-        let k_990ef06524 = h_29df389ef4;
+        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
+        let k_98f090558e = h_4865638e11;
+        let h_ec3b5ff4e7 = h_a4c113b7e6 * h_ad4d15fb21;
+        let h_654c919a1e = T::c(-0.08333333333333333) * h_ec3b5ff4e7;
+        let k_990ef06524 = h_654c919a1e;
         let k_991bdc86dd = h_a78c525189;
         let k_991f207f7a = h_36b281030b;
         let k_9965549067 = h_6a509fe0a2;
         let k_999f43be20 = h_761aaae765;
-        let k_99dff20efa = h_1fe9c8964e;
         let k_99e3ae6a4d = h_07915b0ca8;
         let h_4d2c059b5c = h_139461169d * h_77c8e3be9f;
         let h_33c701d0f8 = h_43138696bd + h_4d2c059b5c;
@@ -3410,6 +3628,7 @@ impl<T: Real> Prepared<T> {
         let k_9ad7293e30 = h_36b281030b;
         let k_9b0cee8cd1 = h_a103bf06df;
         let k_9b117a0543 = h_0e81779363;
+        let k_9b809630c4 = h_761aaae765;
         let k_9b855da093 = h_3e90b964c2;
         let k_9bd4818bc0 = h_bcaa8d1793;
         let k_9be8ab0bd1 = h_f490559b3d;
@@ -3419,11 +3638,13 @@ impl<T: Real> Prepared<T> {
         let k_9c1ffaa0e1 = h_14bd3e67c9;
         let k_9c446dbcd8 = h_761aaae765;
         let k_9c488434c3 = rocket_mass;
-        let h_3fe9cc5d38 = T::c(0.08333333333333333) * h_16bfd5d775;
-        let k_9c58f905ed = h_3fe9cc5d38;
+        let h_be4d94477f = T::c(0.08333333333333333) * h_ec3b5ff4e7;
+        let k_9c58f905ed = h_be4d94477f;
         let k_9c96366a29 = h_fc69cb6b99;
         let k_9cac8777e5 = h_36b281030b;
         let k_9ce1d18d55 = h_c66ccfd1ff;
+        let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
+        let k_9d33e15ea2 = h_8699bac49c;
         let k_9d3b9e45f0 = ground_stiffness;
         let k_9d500bbf2b = h_700148e033;
         let k_9d58266edb = h_0e81779363;
@@ -3436,7 +3657,7 @@ impl<T: Real> Prepared<T> {
         let k_9efe8eea3f = h_9f6c29308b;
         let k_9f0f7284b6 = h_5cddc9aadd;
         let k_9fad883c4e = h_45b443cda4;
-        let k_a059391c09 = h_14bd3e67c9;
+        let k_9fb0f95be7 = h_6881798312;
         let k_a12504dbf8 = h_0e81779363;
         let k_a15d31c1d8 = h_0e81779363;
         let h_63863decd9 = h_37c75d0421 * h_4e1aaf22ac;
@@ -3444,7 +3665,8 @@ impl<T: Real> Prepared<T> {
         let k_a2359fe62d = h_0e81779363;
         let k_a24bf3d10b = h_2d778736f7;
         let k_a26c1e41aa = h_30681fcf3b;
-        let k_a29db22f01 = h_f8356d6be8;
+        let k_a2862971f6 = h_1fe9c8964e;
+        let k_a29db22f01 = h_fd05f5719f;
         let k_a2b0b166cf = h_5cddc9aadd;
         let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
@@ -3452,9 +3674,9 @@ impl<T: Real> Prepared<T> {
         let h_9d1af5427a = -(h_d55097e327);
         let k_a2f52f790a = h_9d1af5427a;
         let k_a2f530790a = h_c6dfa486a3;
-        let h_dc0b45988e = h_5e862e711c + h_9ce77a9969;
-        let h_b12962dd62 = -(h_dc0b45988e);
-        let k_a30ca48eda = h_b12962dd62;
+        let h_84e5472543 = -(h_b0a395efea);
+        let k_a30ca48eda = h_84e5472543;
+        let k_a32de57d4c = h_6881798312;
         let k_a344ea744d = h_36b281030b;
         let k_a3a34a006f = h_c62ee47af7;
         let k_a3decc96cb = h_bcaa8d1793;
@@ -3463,9 +3685,10 @@ impl<T: Real> Prepared<T> {
         let k_a4b5e5727a = h_2d778736f7;
         let k_a544fc8b6a = h_680523816a;
         let k_a54c2fa192 = h_8793907c2c;
-        let k_a55a52bd5f = h_b61587713f;
+        let k_a55a52bd5f = h_c61eefda1c;
         let k_a57a481143 = h_c66ccfd1ff;
-        let k_a59551a9ec = h_fa5a6f9328;
+        let k_a59551a9ec = h_defaf12507;
+        let k_a5c74aad29 = rocket_mass;
         let k_a651fc757f = h_0e81779363;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
@@ -3476,18 +3699,19 @@ impl<T: Real> Prepared<T> {
         let k_a72c9b3b2c = h_0d65d033a4;
         let k_a75c481c62 = h_1fe9c8964e;
         let k_a81b20b0ea = h_0e81779363;
+        let k_a852593fbc = h_0e81779363;
         let k_a865f5cd66 = h_d292020d06;
         let k_a882e90d13 = h_9f6c29308b;
         let k_a90a3b2457 = h_0e81779363;
         let h_5831cbe380 = T::c(-0.002777777777777778) * h_6116794c7e;
         let h_3bc1b596f4 = h_5831cbe380 * h_988058fb41;
         let k_a9cb45574e = h_3bc1b596f4;
-        let k_a9ea892cc9 = h_761aaae765;
         let k_a9f53044fc = h_667959e847;
         let k_aa3f85393a = h_1fe9c8964e;
         let k_aa6b42f245 = h_07915b0ca8;
         let k_aa759ab3cd = rocket_mass;
         let k_aa780ad772 = h_38915d8dc2;
+        let k_aa7ace174d = h_1fe9c8964e;
         let k_aa935793f8 = h_d0e8e281b8;
         let k_aac43bd94f = h_1fe9c8964e;
         let k_aac76134ae = h_967e269873;
@@ -3501,15 +3725,16 @@ impl<T: Real> Prepared<T> {
         let k_ab7970653b = h_700148e033;
         let k_ab7ba30d1c = h_667959e847;
         let k_ac44f88863 = h_667959e847;
+        let k_ac6727b06f = h_1fe9c8964e;
         let k_aca010a2fc = rocket_mass;
         let k_acc4b8ed38 = h_fc69cb6b99;
         let h_2b7c360f8f = h_07988d776a * h_22be2febf0;
         let k_ad17d30c7e = h_2b7c360f8f;
         let k_ad2f047c1d = h_5043f15532;
-        let k_ad58bc26e6 = h_29df389ef4;
+        let k_ad58bc26e6 = h_654c919a1e;
         let k_ad6426c1a2 = h_4f6e71a2e4;
         let k_ad80eddc1c = h_7aa874955a;
-        let k_ad8558dcf3 = h_f8356d6be8;
+        let k_ad8558dcf3 = h_fd05f5719f;
         let k_ada9c26f93 = h_fcc68df7f1;
         let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
@@ -3517,17 +3742,17 @@ impl<T: Real> Prepared<T> {
         let k_addcb2737e = h_667959e847;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_ae4a09c340 = h_4f6e71a2e4;
+        let k_ae4ff9a6b4 = h_1fe9c8964e;
         let k_ae6a82fd63 = h_2d778736f7;
         let k_ae84804ede = h_5043f15532;
         let k_aeb716359b = rocket_mass;
         let k_aeca1de599 = h_0d65d033a4;
         let k_aeda0001a8 = h_5249c27cc6;
-        let k_af314f9152 = rocket_mass;
         let k_af3e07f479 = h_ed4a788427;
-        let k_af56822859 = h_0c6287b0c1;
+        let k_af56822859 = h_3dd3793987;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
-        let k_b035ce70bd = h_761aaae765;
+        let k_b0987840c2 = h_1fe9c8964e;
         let k_b0a3d612cb = h_0e81779363;
         let k_b1189d3b26 = girder_arm;
         let k_b14340b226 = h_0d65d033a4;
@@ -3556,6 +3781,7 @@ impl<T: Real> Prepared<T> {
         let h_be9c4a0391 = h_34c9c8f306 + h_b538b7e0f5;
         let h_8c7bb38451 = T::c(0.16666666666666666) * h_be9c4a0391;
         let k_b2a0e46813 = h_8c7bb38451;
+        let k_b3006f9b9f = rocket_mass;
         let k_b3018ebd1e = h_3e90b964c2;
         let k_b33f61c544 = h_19e77c46ad;
         let k_b33f62c544 = h_a1b561a869;
@@ -3564,8 +3790,10 @@ impl<T: Real> Prepared<T> {
         let k_b3939803c5 = h_6d697374a3;
         let k_b394c30367 = h_0d65d033a4;
         let k_b3b522e768 = h_44ebc89c58;
-        let k_b3dff248c8 = h_e7c0b8a717;
+        let k_b3dff248c8 = h_eb53bbb13a;
+        let k_b3f4cb8244 = h_fc69cb6b99;
         let k_b44784086f = h_95cebf10d5;
+        let k_b460f96965 = h_1fe9c8964e;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_b48dfd027d = h_b6b2d69505;
         let h_4f8333164d = h_941a97c971 * h_a272403f70;
@@ -3580,21 +3808,21 @@ impl<T: Real> Prepared<T> {
         let k_b61d7d3538 = h_0e81779363;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
+        let k_b6e0983bf6 = rocket_mass;
         let k_b6e7dadfec = rocket_mass;
         let h_ac9096ccbb = T::c(-0.03333333333333333) * h_4ac1a67322;
         let k_b6fe076277 = h_ac9096ccbb;
-        let k_b76498165a = h_e7c0b8a717;
+        let k_b76498165a = h_eb53bbb13a;
         let k_b7740274c3 = h_36b281030b;
         let k_b7af367183 = h_07915b0ca8;
         let k_b82f97846f = rocket_mass;
         let k_b8b135a592 = h_1fe9c8964e;
-        let k_b9201926cc = h_0e81779363;
         let k_b93afd5c2c = h_33752465ee;
         let h_bad35299de = h_9a80fa65e5 * h_f57905530d;
         let k_b94b4a7120 = h_bad35299de;
-        let k_b9a8fc355c = h_e7c0b8a717;
-        let h_c290ab93ed = T::c(0.5) * h_1ede72f701;
-        let k_b9f6876817 = h_c290ab93ed;
+        let k_b9a8fc355c = h_eb53bbb13a;
+        let h_9a5a1fe91f = T::c(0.5) * h_def39886d1;
+        let k_b9f6876817 = h_9a5a1fe91f;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba234264db = h_1fe9c8964e;
         let k_ba53cbb857 = h_667959e847;
@@ -3606,6 +3834,12 @@ impl<T: Real> Prepared<T> {
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
         let k_bac6caf386 = h_fcc68df7f1;
+        let k_bbb42b8260 = h_1fe9c8964e;
+        let h_0bf0cd79f0 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_d3d9e918be;
+        let k_bbfd37f597 = h_0bf0cd79f0;
+        let h_3bebd6aba7 = T::c(0.08333333333333333) * h_0790dfbda5 * h_17e1e99b4e
+            * h_b24bae4b43;
+        let k_bbfd39f597 = h_3bebd6aba7;
         let h_280e070f6d = h_dd98c53862 * turret_mass;
         let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
@@ -3618,8 +3852,10 @@ impl<T: Real> Prepared<T> {
         let h_4edf1a2272 = T::c(-2.6666666666666665) * h_02e55d5bc1 * h_e283b5818b;
         let k_bc461986ba = h_4edf1a2272;
         let k_bc5612552c = ground_damping;
+        let k_bc7961f750 = h_dd86d292f5;
         let k_bc977770f4 = rocket_mass;
         let k_bc999acd42 = h_1f4dd85d9e;
+        let k_bc9cbac3a7 = h_fc69cb6b99;
         let k_bcbcb8dbe1 = h_ca4231b082;
         let k_bcf7bc5820 = h_48de10cdb7;
         let k_bcf9b8f7f0 = h_0e81779363;
@@ -3628,16 +3864,17 @@ impl<T: Real> Prepared<T> {
         let h_2be58a67af = T::c(-2.0) * support_d;
         let h_f01ee52936 = h_2be58a67af * stabilizer_mass;
         let k_bd270904e8 = h_f01ee52936;
-        let k_bd49000970 = h_29df389ef4;
+        let k_bd49000970 = h_654c919a1e;
         let k_bd53f8bd2c = h_fcc68df7f1;
         let k_bd8d333784 = h_1fe9c8964e;
         let k_bda7e391fd = h_1fe9c8964e;
         let k_bdd509cf08 = h_5249c27cc6;
         let h_54692445dc = T::c(-0.005555555555555556) * h_0cec116157;
         let k_be3bf107be = h_54692445dc;
+        let k_be41152d1f = h_761aaae765;
         let k_be9c746199 = h_f490559b3d;
         let k_bea01259cc = h_1fe9c8964e;
-        let k_bea5afea2a = h_e7c0b8a717;
+        let k_bea5afea2a = h_eb53bbb13a;
         let k_beb9af18ed = h_1fe9c8964e;
         let k_bed8831e1b = h_36b281030b;
         let k_bf4b77373c = h_667959e847;
@@ -3647,6 +3884,7 @@ impl<T: Real> Prepared<T> {
         let k_bf6e2468cd = h_f490559b3d;
         let k_bf6f5e0e10 = h_225734decc;
         let k_bf96d479d8 = h_e14fd72b95;
+        let k_bfb571e182 = h_1fe9c8964e;
         let k_bfcc80a37c = h_1fee1cc90a;
         let k_bfccfa65a9 = h_0e81779363;
         let k_c00c21955f = h_c6164e632f;
@@ -3663,8 +3901,8 @@ impl<T: Real> Prepared<T> {
         let k_c161170bfe = h_14bd3e67c9;
         let k_c180c247f8 = h_07539831b3;
         let k_c1be1e3a4f = h_fc69cb6b99;
-        let k_c1c3c18969 = h_1fe9c8964e;
         let k_c21836681c = h_1b203681d0;
+        let k_c223a56bbc = rocket_mass;
         let k_c24c7e89ef = h_c02b9b7745;
         let k_c25849ed45 = h_3e90b964c2;
         let k_c279245b1f = h_1fe9c8964e;
@@ -3674,22 +3912,26 @@ impl<T: Real> Prepared<T> {
         let k_c2d545eae4 = rocket_mass;
         let k_c2ea205e73 = h_3e90b964c2;
         let k_c387419dc6 = rocket_mass;
+        let k_c403b10b41 = h_1fe9c8964e;
         let k_c431804016 = h_5674751183;
         let k_c43f863186 = h_ed4a788427;
-        let k_c4f911e7ba = h_5978a12f0a;
+        let k_c4f911e7ba = h_e13bded230;
         let k_c51d14f6dd = rocket_mass;
+        let k_c6158f0144 = h_1fe9c8964e;
         let k_c62911f242 = h_0e81779363;
+        let k_c62af460d8 = h_5832317bce;
         let k_c63a606394 = h_bcaa8d1793;
         let k_c65e243e6d = h_54b6f9a155;
         let k_c682c7e7d8 = h_e440db9e8a;
         let k_c69049e39d = h_0d65d033a4;
         let k_c6a2992f63 = h_68e780515a;
-        let k_c6b0ca882d = h_76544d33c9;
+        let k_c6b0ca882d = h_ac659bcf2b;
+        let k_c6b598094d = h_bdcd687911;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
+        let k_c6c578f328 = h_761aaae765;
         let k_c71ccc2d3c = h_4f6e71a2e4;
         let k_c72a901a35 = h_f9c32c44b4;
-        let k_c72f67dd97 = h_0e81779363;
         let h_322d903dd9 = T::c(-0.06666666666666667) * h_bf9b8d6531;
         let k_c7763604f6 = h_322d903dd9;
         let k_c83a573deb = h_c66ccfd1ff;
@@ -3699,15 +3941,17 @@ impl<T: Real> Prepared<T> {
         let k_c864c5bdd1 = h_967e269873;
         let k_c8fdae96ab = h_fc69cb6b99;
         let k_c96edd14e0 = h_1b203681d0;
-        let k_c977c8052f = h_fa5a6f9328;
-        let k_c9818de63b = h_1fe9c8964e;
+        let k_c977c8052f = h_defaf12507;
         let k_c981b1acdf = rocket_mass;
+        let k_c9cf23d85f = h_1fe9c8964e;
         let k_ca48a0bf4f = h_fed14a3e65;
         let k_ca4ef266d6 = rocket_mass;
+        let h_2c19ec5aaa = h_079fa9776a * h_79f724e5af;
+        let k_ca594e6ee1 = h_2c19ec5aaa;
         let h_e86751510a = T::c(-0.5) * h_bcaa8d1793;
         let k_ca8b00e2bd = h_e86751510a;
         let k_caa6095e52 = h_14bd3e67c9;
-        let k_cae9707f31 = h_e7c0b8a717;
+        let k_cae9707f31 = h_eb53bbb13a;
         let k_cb2498d717 = h_30681fcf3b;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
@@ -3726,14 +3970,15 @@ impl<T: Real> Prepared<T> {
         let k_cb949734d6 = h_6e26e459c7;
         let h_d6c42fc410 = h_07988d776a * h_25dd36e71e;
         let k_cbed83091f = h_d6c42fc410;
+        let k_cbee9ca000 = h_1fe9c8964e;
         let k_cc1efae432 = h_0e81779363;
         let k_cc5a7416c1 = h_1fe9c8964e;
-        let k_cc6275ea65 = h_fc69cb6b99;
         let k_cc79d7b14e = h_9525088a27;
         let k_ccd3d96822 = h_fcc68df7f1;
         let k_ccdc161cf5 = h_30681fcf3b;
         let k_cd32288ce2 = h_a78c525189;
         let k_cd8f8fb91c = h_fcc68df7f1;
+        let k_cda174ad43 = h_1fe9c8964e;
         let k_cdabd7030d = h_813c2804ce;
         let h_f4b84ff039 = h_05217b6b53 * h_5caebc85fb;
         let k_cdc1970e08 = h_f4b84ff039;
@@ -3742,28 +3987,31 @@ impl<T: Real> Prepared<T> {
         let k_ce14e2a217 = h_607b696390;
         let k_ce3e22bf59 = rocket_mass;
         let k_ce5c222995 = h_7aa874955a;
-        let k_ced685bf52 = rocket_mass;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
         let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
         let k_cf11409ca0 = h_f86299734c;
+        let k_cf1675fb86 = h_0e81779363;
         let k_cf8edf42e4 = rocket_mass;
         let k_cfa2dd89f9 = stabilizer_mass;
-        let h_884585b5e5 = T::c(0.000925925925925926) * h_3a3329e95e;
-        let k_cfb6379493 = h_884585b5e5;
+        let h_e46905217c = T::c(0.000925925925925926) * h_cb22fdf96c;
+        let k_cfb6379493 = h_e46905217c;
+        let k_cffa4fc8e0 = h_4f6e71a2e4;
+        let k_d02bf38ff0 = h_fc69cb6b99;
+        let k_d0b7de2696 = h_97c4b5a00d;
         let k_d0c6da59bf = h_0d65d033a4;
         let k_d0ee29b348 = rocket_mass;
         let k_d0f50feb5d = h_1fe9c8964e;
         let k_d163bf99ba = h_7aa874955a;
         let k_d1b39a560e = h_4f6e71a2e4;
-        let k_d1ed0a2b6a = h_1fe9c8964e;
         let k_d22d0bf9ef = h_5cddc9aadd;
         let k_d22e313add = h_7e2b8bbce4;
         let k_d24480db43 = h_2d778736f7;
+        let k_d2568f37e1 = h_fc69cb6b99;
         let k_d26a3ef2e6 = h_667959e847;
-        let h_0772c48a25 = h_260156174b * h_9cf355f44e;
-        let k_d26d899153 = h_0772c48a25;
-        let k_d276797b97 = h_e7c0b8a717;
+        let h_4bdf9af696 = h_9cf355f44e * h_fa172db01a;
+        let k_d26d899153 = h_4bdf9af696;
+        let k_d276797b97 = h_eb53bbb13a;
         let k_d288527815 = h_761aaae765;
         let k_d2cbba1fe4 = h_0e81779363;
         let k_d2cfab1501 = support_d;
@@ -3804,11 +4052,9 @@ impl<T: Real> Prepared<T> {
         let k_d977a7d022 = h_36b281030b;
         let k_d9e0d272e9 = h_1fe9c8964e;
         let k_da2196dc10 = h_6e328098a7;
-        let k_dae44599b9 = h_1fe9c8964e;
         let h_56b66b8d62 = turret_mass * turret_x;
         let k_db2075f090 = h_56b66b8d62;
         let k_dc298ede61 = h_1fe9c8964e;
-        let k_dc385568ff = h_1fe9c8964e;
         let k_dc386dc513 = h_14bd3e67c9;
         let k_dc3d909de6 = h_0e81779363;
         let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
@@ -3820,6 +4066,7 @@ impl<T: Real> Prepared<T> {
         let k_dd33d4fa3d = h_5896c781ef;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
+        let k_dd741d5edf = h_1fe9c8964e;
         let k_dd80ce1297 = h_3b5e04de96;
         let k_dea334e33e = h_6d697374a3;
         let k_deb1e90583 = h_a4c113b7e6;
@@ -3827,8 +4074,10 @@ impl<T: Real> Prepared<T> {
         let k_deb73568ea = h_09400ef8d1;
         let k_dec4c7a86d = h_f9b2bf4a2a;
         let k_df0b4e56dc = h_30681fcf3b;
+        let k_df31990eb9 = rocket_mass;
         let h_bc874d6a2f = h_203ff57a59 * h_ed4a788427;
         let k_df49d426b2 = h_bc874d6a2f;
+        let k_df74c04e59 = h_8ddbdcc1b5;
         let k_dfa22d0317 = pivot_x;
         let k_e0079c992d = h_acc2a6b569;
         let k_e008fdf413 = h_a31b5c3f1c;
@@ -3844,9 +4093,8 @@ impl<T: Real> Prepared<T> {
         let k_e2608c774d = h_07988d776a;
         let k_e283b1b900 = h_4690ff638e;
         let k_e2906ace47 = h_01c87a494a;
-        let k_e29de2d0a8 = h_5978a12f0a;
+        let k_e29de2d0a8 = h_e13bded230;
         let k_e2b688e85f = h_fc69cb6b99;
-        let k_e2df9f5156 = h_761aaae765;
         let k_e303dce52c = h_3b8338b74e;
         let k_e32c75d357 = h_f32cd54148;
         let k_e330be218f = h_f4b84ff039;
@@ -3873,40 +4121,45 @@ impl<T: Real> Prepared<T> {
         let k_e508d8a242 = h_fc69cb6b99;
         let k_e545703fc9 = h_7aa874955a;
         let k_e58701af95 = h_5043f15532;
-        let k_e5c8c2988d = h_5978a12f0a;
-        let h_d003a2208e = -(h_4a2c720e93);
-        let k_e5eb0af87c = h_d003a2208e;
+        let k_e5c8c2988d = h_e13bded230;
+        let k_e5e6e35422 = h_532b717602;
+        let h_11920f9e52 = -(h_33d9a43d9b);
+        let k_e5eb0af87c = h_11920f9e52;
         let k_e5feaeeaca = h_82818e4610;
         let k_e62889e57c = h_2301d60e2f;
         let k_e63c9d814c = pivot_x;
-        let k_e660b975aa = h_5978a12f0a;
+        let k_e660b975aa = h_e13bded230;
         let k_e6dbc866f6 = h_6a509fe0a2;
-        let k_e6de8be0db = h_29df389ef4;
+        let k_e6de8be0db = h_654c919a1e;
         let k_e73df69bca = h_0e81779363;
         let k_e748e630f6 = h_1fe9c8964e;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
-        let h_dd647669c2 = T::c(0.5) * h_615a93b381;
-        let k_e7d62a6cf3 = h_dd647669c2;
+        let k_e7c63cbcf3 = h_761aaae765;
+        let h_1d8ad47dec = h_3b5e04de96 * pivot_z;
+        let k_e7d62a6cf3 = h_1d8ad47dec;
         let k_e7f40bd470 = rocket_mass;
         let k_e80e5fa598 = h_7e2b8bbce4;
         let k_e8f1d893bd = girder_stiffness;
         let k_e91bccc471 = h_e0b5535004;
         let k_e9c22e5aff = h_14bd3e67c9;
         let k_e9c933af67 = h_36b281030b;
-        let k_e9e77ca19f = h_1fe9c8964e;
         let k_ea2626b44b = rocket_mass;
         let k_ea45958062 = h_5043f15532;
         let k_ea53504dcc = h_e4e1dfedef;
         let k_ea80a59228 = h_0e81779363;
         let k_eab03e89c5 = h_fed14a3e65;
         let k_eab03f89c5 = h_f490559b3d;
+        let k_eb051bef70 = h_6881798312;
+        let k_eb4ce1d0eb = h_761aaae765;
         let k_eb69de3ec0 = h_027e423eda;
-        let k_eba0208398 = h_fa5a6f9328;
+        let k_eb946c6997 = h_5832317bce;
+        let k_eba0208398 = h_defaf12507;
         let h_f2339c9cdb = cm_height * h_8f21f83c47;
         let k_ec3b1cb028 = h_f2339c9cdb;
+        let k_ec6c2254d4 = h_fc69cb6b99;
         let k_ec72075ab6 = h_07915b0ca8;
         let h_3972cf04f9 = h_445ac66ced * h_ec55c4115e;
         let k_ecc58672f7 = h_3972cf04f9;
@@ -3917,18 +4170,24 @@ impl<T: Real> Prepared<T> {
         let k_ed6712da94 = h_1fe9c8964e;
         let k_ed858bf8ac = h_fc69cb6b99;
         let k_ed88b83d99 = h_149cd765e5;
+        let k_ed99bb34e7 = rocket_mass;
         let k_edc9a314b2 = h_1fe9c8964e;
         let k_ee5f802e8b = pivot_z;
-        let k_eeb39407cd = h_b61587713f;
-        let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
-        let k_eeed68a406 = h_0f1dc08e02;
+        let k_eeb39407cd = h_c61eefda1c;
+        let h_c27bbaa631 = h_aba9b8dc41 * h_bcaa8d1793;
+        let k_eed4b9340a = h_c27bbaa631;
+        let k_eee504ab8a = h_425cc2405d;
+        let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
+        let h_98a38ccdff = h_02a763fc32 * h_09a3d12339;
+        let k_eeed68a406 = h_98a38ccdff;
         let k_ef3a37b3f5 = h_abbe452a97;
         let k_ef839886a3 = h_f9853fca37;
         let k_ef84e6b680 = h_0e81779363;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
+        let k_efda349415 = h_1fe9c8964e;
         let k_f012f97c48 = h_1fe9c8964e;
-        let k_f02511b46a = h_abb1cc3518;
+        let k_f02511b46a = h_8bbd2a361a;
         let k_f025c14170 = h_a4c113b7e6;
         let k_f0d2b85be1 = h_ed4a788427;
         let k_f0ec9c1c57 = h_45b443cda4;
@@ -3939,11 +4198,12 @@ impl<T: Real> Prepared<T> {
         let k_f1ddaf6670 = h_e440db9e8a;
         let k_f21c74fcf0 = h_967e269873;
         let k_f22dcca0a3 = h_c7ed5ae061;
-        let h_a14225111a = h_16bb0c2146 * h_f14d3853ae;
-        let h_2e6fd97cfd = h_1fee1cc90a * h_a14225111a;
-        let h_de9c4edda0 = T::c(0.16666666666666666) * h_2e6fd97cfd;
-        let k_f256e709e3 = h_de9c4edda0;
+        let h_8c3b5bbe17 = h_16bb0c2146 * h_9dcd04426b;
+        let h_8b65c0fe6d = gravity * h_02a763fc32 * h_8c3b5bbe17;
+        let k_f256e709e3 = h_8b65c0fe6d;
         let k_f32fac1cbe = h_36b281030b;
+        let k_f387805071 = h_c27bbaa631;
+        let k_f3c85d378d = h_0e81779363;
         let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
         let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
@@ -3955,44 +4215,50 @@ impl<T: Real> Prepared<T> {
         let k_f4789d183d = h_6f544dba58;
         let k_f4f0ad158e = h_e14fd72b95;
         let k_f52e0ab92d = h_0e81779363;
+        let k_f52e3684b8 = h_6881798312;
         let h_2b3e18ea8a = T::c(0.03333333333333333) * h_bf9b8d6531;
         let k_f5b4fc9703 = h_2b3e18ea8a;
         let k_f697b3ee5e = h_fed14a3e65;
         let k_f70e3de31a = h_5249c27cc6;
         let k_f72814c9b8 = h_0e81779363;
-        let k_f759ba06a1 = h_fa5a6f9328;
+        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
+        let k_f73152cb03 = h_c2add4bcfd;
+        let k_f759ba06a1 = h_defaf12507;
         let k_f75c08eecb = h_a78c525189;
         let k_f784cfb1a4 = rocket_mass;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f7ff0ed6d4 = h_1fe9c8964e;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_f85ca64384 = h_4f59b373c5;
         let k_f85d5bd4c0 = h_ec0a077e3d;
-        let k_f8905fc6d4 = h_2d68f0464a;
-        let k_f89060c6d4 = h_8bf1641a10;
+        let k_f8905fc6d4 = h_98215528fe;
+        let k_f89060c6d4 = h_c0d7fc20c4;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
         let h_e68e7be7d3 = T::c(0.06666666666666667) * h_4dd8f1a942;
         let k_f8ee6b3ca6 = h_e68e7be7d3;
-        let k_f95b2a3a96 = h_14bd3e67c9;
+        let k_f919c572db = h_1fe9c8964e;
         let k_f99af24148 = h_079fa9776a;
-        let k_f9d7c0f3e0 = h_0e81779363;
+        let h_34358f8370 = h_2a9959a98f * h_a6d6f77c49;
+        let k_f9d0b2299f = h_34358f8370;
+        let h_f340b20428 = chassis_mass + h_77872a87cf;
+        let h_13f2f51ca4 = cm_height * h_f340b20428;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_8522633156 = chassis_mass + h_9da521caa3;
-        let h_e1928410b8 = cm_height * h_8522633156;
-        let h_b725d7936b = h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3 + h_a8f5659d33
-            + h_e1928410b8;
-        let h_f6852906b7 = gravity * h_b725d7936b;
-        let h_23ccea8156 = h_986b306633 + h_a8095d87f3 + h_f6852906b7;
-        let k_f9d9faa03c = h_23ccea8156;
+        let h_0844ddde1d = h_13f2f51ca4 + h_56bd678d62 + h_7f4812e227 + h_a1b083d044
+            + h_a8f5659d33;
+        let h_0e96eaab55 = gravity * h_0844ddde1d;
+        let h_a2ab47c526 = h_0e96eaab55 + h_a8095d87f3 + h_fd74b42291;
+        let k_f9d9faa03c = h_a2ab47c526;
         let k_f9f086f221 = h_0d65d033a4;
         let k_fa2a67c523 = h_700148e033;
         let k_fa2f8fc506 = h_4f6e71a2e4;
         let k_fa5a40e4c3 = h_0e81779363;
         let k_fa64295840 = h_4f6e71a2e4;
+        let k_fa731fc2bb = h_0e81779363;
         let k_fa83c012d4 = h_667959e847;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let k_faa54098a7 = h_122088ad34;
+        let k_faa54098a7 = h_12f5c8a8e7;
         let k_fab6348500 = h_e09904d166;
         let k_fad4ca977b = h_1fe9c8964e;
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
@@ -4000,8 +4266,9 @@ impl<T: Real> Prepared<T> {
         let k_fb1e14e2db = h_f333e14148;
         let k_fb42f8e13a = h_30681fcf3b;
         let k_fb51c6c610 = h_7aa874955a;
-        let h_07815dd48b = -(h_03277dbdea);
-        let k_fbef89d92a = h_07815dd48b;
+        let k_fba821110b = h_1fe9c8964e;
+        let h_20c9730e86 = -(h_d94d2f5a6e);
+        let k_fbef89d92a = h_20c9730e86;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fce9a3caf5 = rocket_mass;
         let k_fd84ac5df1 = h_c51b06fcd5;
@@ -4010,8 +4277,8 @@ impl<T: Real> Prepared<T> {
         let k_fddf88ba2f = h_0d65d033a4;
         let k_fe28700303 = h_07539831b3;
         let k_fe4d9b69f3 = h_36b281030b;
-        let h_6171d31be9 = T::c(-0.3333333333333333) * h_2e6fd97cfd;
-        let k_fe52e33fb0 = h_6171d31be9;
+        let h_55c0ed7d9a = T::c(-0.3333333333333333) * h_8c3b5bbe17 * h_c75c015ba4;
+        let k_fe52e33fb0 = h_55c0ed7d9a;
         let k_fe87189fed = h_667959e847;
         let k_fecb119054 = h_0e81779363;
         let k_ff2909e3f6 = h_6d10f20001;
@@ -4065,6 +4332,7 @@ impl<T: Real> Prepared<T> {
             k_000dd5caf5,
             k_00173aa410,
             k_001bfcc451,
+            k_00a47f11bc,
             k_00ae1df1d9,
             k_00f132f3ba,
             k_013d960b9e,
@@ -4073,6 +4341,7 @@ impl<T: Real> Prepared<T> {
             k_01b780ed42,
             k_01d6dc1cc0,
             k_0200af6105,
+            k_0213a8f729,
             k_0265fcda91,
             k_027ff798bc,
             k_028a8bd8a0,
@@ -4083,6 +4352,7 @@ impl<T: Real> Prepared<T> {
             k_02e070710e,
             k_02e075710e,
             k_0334791b3d,
+            k_034577ff4f,
             k_0371ba7764,
             k_03cd25e58a,
             k_03e14ea735,
@@ -4093,7 +4363,7 @@ impl<T: Real> Prepared<T> {
             k_046fb40702,
             k_048712cbb0,
             k_04a6f17120,
-            k_04b0b7c286,
+            k_04abeb9806,
             k_04bedb568e,
             k_04cb4e0514,
             k_04f60f76bf,
@@ -4103,12 +4373,14 @@ impl<T: Real> Prepared<T> {
             k_0607320e6c,
             k_060ead1f6b,
             k_0643902347,
+            k_06b22a2039,
             k_06bd8b5fa6,
             k_06c38d7605,
             k_070b5fa684,
             k_071ec94b82,
             k_073c9940a3,
             k_0764e04abb,
+            k_078b5aebb8,
             k_07b03028b3,
             k_07c5a709e0,
             k_081556eedb,
@@ -4123,6 +4395,7 @@ impl<T: Real> Prepared<T> {
             k_08cd940edb,
             k_08cd970edb,
             k_08f185a030,
+            k_094b6dd016,
             k_095d80ee9b,
             k_095d85ee9b,
             k_097d53c0ec,
@@ -4137,8 +4410,12 @@ impl<T: Real> Prepared<T> {
             k_0aa4a87167,
             k_0aaae8fcf8,
             k_0acf563111,
+            k_0aea3f7a4f,
             k_0b59f6af95,
+            k_0b9b4aca84,
             k_0ba4498729,
+            k_0bc377f994,
+            k_0c04be8406,
             k_0c1768a99f,
             k_0c258457c0,
             k_0c26eb8f9a,
@@ -4147,6 +4424,7 @@ impl<T: Real> Prepared<T> {
             k_0cc1480529,
             k_0cdea79358,
             k_0cdeaa9358,
+            k_0d06ff24a4,
             k_0d073149cd,
             k_0d44b098ff,
             k_0d5232f899,
@@ -4155,8 +4433,10 @@ impl<T: Real> Prepared<T> {
             k_0df0afbf0d,
             k_0df5a0d53b,
             k_0e0196e318,
+            k_0e176262c6,
+            k_0e1bcd7465,
+            k_0eaacb2ee6,
             k_0eb6799831,
-            k_0ec8d59847,
             k_0f088dee7d,
             k_0f1ec55fc3,
             k_0f801711b1,
@@ -4164,6 +4444,7 @@ impl<T: Real> Prepared<T> {
             k_0fd4641968,
             k_0fd4671968,
             k_0fe2f9fe82,
+            k_0ff60e4db5,
             k_0ff7f05493,
             k_0ffb159d5a,
             k_10bb944029,
@@ -4211,14 +4492,12 @@ impl<T: Real> Prepared<T> {
             k_1821bbe64f,
             k_183cda642b,
             k_1848e5990d,
-            k_18c1570563,
             k_1975ece2f7,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19f4e40ce2,
             k_1a19dc0084,
             k_1a49ed3523,
-            k_1a7e25d6e5,
             k_1a90aecf12,
             k_1aa2d3b250,
             k_1b2fc87421,
@@ -4231,6 +4510,7 @@ impl<T: Real> Prepared<T> {
             k_1be2338f32,
             k_1be577c05e,
             k_1bf6c900c3,
+            k_1c12009700,
             k_1c27dc12a5,
             k_1c4046d2c4,
             k_1c4170b354,
@@ -4238,9 +4518,9 @@ impl<T: Real> Prepared<T> {
             k_1c9ecd1ce8,
             k_1c9f112294,
             k_1d0010ed76,
-            k_1d8483f946,
             k_1d9296dc30,
             k_1da995942e,
+            k_1de5bd8b0b,
             k_1e2fe1d0b6,
             k_1e36a14036,
             k_1e5dff9f40,
@@ -4254,7 +4534,6 @@ impl<T: Real> Prepared<T> {
             k_203b69e24c,
             k_207be83140,
             k_208d9998a2,
-            k_20c0beb545,
             k_20e0fc7ec2,
             k_20e57e535d,
             k_2101e95847,
@@ -4262,15 +4541,16 @@ impl<T: Real> Prepared<T> {
             k_210eb63f0c,
             k_21394f819f,
             k_21599d2509,
-            k_216904da69,
             k_21bf6c4350,
             k_21ea066c4e,
             k_22423e6478,
             k_225aa0637c,
+            k_2298ff7f80,
             k_22ca6de105,
+            k_22e9afdf08,
+            k_232451083e,
             k_23476a01ce,
             k_2366015b23,
-            k_2390c21c74,
             k_23a47b5aaf,
             k_240e212f54,
             k_244e63b195,
@@ -4303,7 +4583,9 @@ impl<T: Real> Prepared<T> {
             k_29b6447812,
             k_29f3329713,
             k_2a0dbdb68f,
+            k_2a3443b23b,
             k_2a6a576d20,
+            k_2a9289dd19,
             k_2aace1f58f,
             k_2ab1e2ea95,
             k_2adf09b331,
@@ -4317,12 +4599,16 @@ impl<T: Real> Prepared<T> {
             k_2cf5013fe1,
             k_2d4e48a5fb,
             k_2dea4fc621,
+            k_2e16a1c829,
             k_2e1ca87e88,
+            k_2ecbd302b3,
             k_2ed2b1127b,
             k_2ed91a8c2e,
             k_2f280a6086,
             k_2f93934ed3,
+            k_2fc1ade55b,
             k_3042464f80,
+            k_3058dbb804,
             k_30d9bc18fc,
             k_3104709fac,
             k_315a308706,
@@ -4331,7 +4617,6 @@ impl<T: Real> Prepared<T> {
             k_31808eec74,
             k_324f2004c7,
             k_32701ad5c4,
-            k_3273eeedf4,
             k_328873d9ea,
             k_32c6b88b36,
             k_33259c21d6,
@@ -4340,13 +4625,14 @@ impl<T: Real> Prepared<T> {
             k_3356e0aafd,
             k_33763013d6,
             k_338bfc7629,
+            k_339b588156,
             k_33b8b455b7,
             k_33b8b755b7,
             k_33c535b19d,
             k_33e575d79f,
             k_33e586c05d,
             k_33fc703f67,
-            k_341af84493,
+            k_345f7d5052,
             k_348b9293e7,
             k_349ab16417,
             k_34a5f8cbaf,
@@ -4354,17 +4640,20 @@ impl<T: Real> Prepared<T> {
             k_34cfeafecf,
             k_3533d19351,
             k_35a787b21e,
+            k_363ad7b98f,
             k_36530a99fc,
             k_366f1cbeae,
             k_36b413b4a6,
-            k_3700a64555,
             k_3755bf0b4b,
             k_3755c00b4b,
             k_375673ee1f,
             k_37c308d35f,
             k_37dd80258d,
             k_37e5c1d372,
+            k_38274d5834,
+            k_382af64243,
             k_3847a33c15,
+            k_38a1af1e2d,
             k_395bf6b5cb,
             k_396fb08904,
             k_397d9cce37,
@@ -4381,7 +4670,6 @@ impl<T: Real> Prepared<T> {
             k_3b58506788,
             k_3b5ba7f90f,
             k_3b71230985,
-            k_3c0bc60c4a,
             k_3c2e64d13d,
             k_3c55874bbb,
             k_3c5e5b2fb1,
@@ -4391,32 +4679,39 @@ impl<T: Real> Prepared<T> {
             k_3d0b15d71b,
             k_3d1a72ab55,
             k_3d21fb4ad7,
+            k_3d8d04f017,
             k_3da685cb19,
             k_3e45914825,
+            k_3eb467cf7f,
             k_3ebb9b56fa,
             k_3f4152cd11,
             k_3fa550258a,
             k_3fc68cda2c,
             k_3fc7549631,
             k_3fc923d655,
+            k_3fce297e3e,
             k_3fdd470a88,
             k_3feb833930,
             k_3ffbdbf94c,
             k_40507d1059,
+            k_4084e373c0,
             k_40bd7814d1,
             k_410e6e735c,
             k_411519a67e,
             k_41872cfa58,
+            k_41cae533d1,
             k_420a789b31,
             k_421c9a74da,
             k_4283d603a8,
             k_42a4ad89b5,
             k_42a6eb8b78,
             k_42e18926ea,
+            k_42f5504b8e,
             k_42fffe9eee,
             k_435fa33984,
             k_4385b09649,
             k_438f04148a,
+            k_43b8584616,
             k_4411fc2e9d,
             k_441ab92f9c,
             k_442bfc4176,
@@ -4430,18 +4725,19 @@ impl<T: Real> Prepared<T> {
             k_45eaf43762,
             k_4609025da6,
             k_4611f1527b,
+            k_4619ba1fe5,
             k_4637c3ad6b,
             k_4637e05466,
-            k_46393eabee,
+            k_464cea289b,
             k_46810f59c0,
             k_468429211c,
             k_46863341fd,
-            k_46d0231654,
             k_46da5e665c,
             k_46e5c94bb9,
             k_4762ea9c10,
             k_477ec8959b,
             k_47a2756a64,
+            k_47d353b966,
             k_482e464ba4,
             k_484afa74d6,
             k_485a4fccb4,
@@ -4451,7 +4747,6 @@ impl<T: Real> Prepared<T> {
             k_49bf35fe87,
             k_49e31824a5,
             k_49eb898936,
-            k_49f4a4f6b6,
             k_4a5901f08f,
             k_4a8a767468,
             k_4ab23e2514,
@@ -4465,6 +4760,8 @@ impl<T: Real> Prepared<T> {
             k_4bd6c08d79,
             k_4c464fec0a,
             k_4c55fda490,
+            k_4c67920962,
+            k_4cbc4a5f04,
             k_4d39c7c488,
             k_4d47643868,
             k_4d497ffcc1,
@@ -4484,14 +4781,13 @@ impl<T: Real> Prepared<T> {
             k_4ea415d476,
             k_4ecd62a7b4,
             k_4ee2bf4931,
-            k_4ee3a65f19,
             k_4f1f8b2d3a,
             k_4f1f8e2d3a,
+            k_4f252f3cfb,
             k_4f37919e8a,
             k_4f6ca06adf,
             k_4f9105feed,
             k_4fa2a52961,
-            k_4fa845a6b4,
             k_4fc1ab325d,
             k_5016e89cae,
             k_50447b1f1b,
@@ -4509,8 +4805,8 @@ impl<T: Real> Prepared<T> {
             k_5183c858dd,
             k_5195d895df,
             k_51b13ec9ed,
-            k_51ce0931c4,
             k_51deb77c3b,
+            k_51f9d5c017,
             k_532ca8ebcf,
             k_5330672101,
             k_53af721c0f,
@@ -4530,6 +4826,7 @@ impl<T: Real> Prepared<T> {
             k_55dc07728d,
             k_561f396abd,
             k_5667732957,
+            k_567be10055,
             k_56a4c4562a,
             k_56a7679c41,
             k_56da3c9c18,
@@ -4538,15 +4835,11 @@ impl<T: Real> Prepared<T> {
             k_56fc76ab82,
             k_5702408fe1,
             k_571b4f93d3,
-            k_5735f342f9,
             k_575cece652,
-            k_579e22fcdc,
+            k_57bea0ee12,
             k_57c56a38a2,
-            k_58491316af,
             k_58bf854d3f,
-            k_5926f55465,
             k_5947e29709,
-            k_595f39f865,
             k_596914b3ce,
             k_5a12e65e2e,
             k_5a1e5410cc,
@@ -4577,6 +4870,7 @@ impl<T: Real> Prepared<T> {
             k_5cd3f6998c,
             k_5d38c995c2,
             k_5d4218d49e,
+            k_5d605ede3f,
             k_5d716373a6,
             k_5dcaf13574,
             k_5de0c2a633,
@@ -4593,22 +4887,26 @@ impl<T: Real> Prepared<T> {
             k_5f5a889a86,
             k_5f68f87ad4,
             k_5fed8347fd,
+            k_5ff5010676,
             k_600198aad7,
             k_604cf55790,
             k_6079034c78,
             k_60d42db0e5,
             k_60e5ca7a14,
             k_61767d7a8e,
+            k_618cd30063,
             k_61d2568a55,
             k_62028b53d4,
             k_62092a7191,
             k_6222e556cd,
+            k_6229212235,
             k_625f8f21c0,
             k_625f9021c0,
             k_62aba317d1,
             k_62aba417d1,
             k_62fa71db5f,
             k_63007344cc,
+            k_631e5a0302,
             k_6355159a8c,
             k_6359dcd9f7,
             k_63a169ad25,
@@ -4629,8 +4927,8 @@ impl<T: Real> Prepared<T> {
             k_659fd91b53,
             k_65a0dd5a56,
             k_65aaffecdd,
-            k_65bae96618,
             k_65ef75ff43,
+            k_66b2b7f031,
             k_67100fb6ea,
             k_672b28d3ba,
             k_6733ea8ba6,
@@ -4646,21 +4944,24 @@ impl<T: Real> Prepared<T> {
             k_68c5560fcd,
             k_68fa952416,
             k_6900000370,
-            k_69084496f0,
             k_690a8531f9,
-            k_69865e739b,
+            k_6928cd78f8,
+            k_6928cf78f8,
             k_699eb9280e,
             k_69c3d7dab4,
             k_6a325ff932,
+            k_6a57596339,
             k_6a5c34ec19,
             k_6ab423dceb,
             k_6ad68f5eb8,
             k_6adc632f4e,
             k_6aeef0126d,
+            k_6b3b72027e,
             k_6ba11d5a3c,
             k_6ba578bd70,
             k_6ba99c3cee,
             k_6bc39d48ad,
+            k_6bcef97916,
             k_6c150237ae,
             k_6c1df52d74,
             k_6c8153b728,
@@ -4673,11 +4974,14 @@ impl<T: Real> Prepared<T> {
             k_6d410a042b,
             k_6d410f042b,
             k_6d608cfb59,
+            k_6d70af6b53,
+            k_6db49f67de,
             k_6df68b5eb4,
             k_6e053c874c,
             k_6e20c9869a,
             k_6e341a79a9,
             k_6e3b2da709,
+            k_6e54a30748,
             k_6e6828019d,
             k_6e9060818a,
             k_6ec4627d78,
@@ -4685,12 +4989,14 @@ impl<T: Real> Prepared<T> {
             k_6edd494365,
             k_6ee2bf789c,
             k_6f13454894,
+            k_6f1b3480ce,
             k_6f37169f8c,
             k_6fa8ffa98e,
             k_70269c0525,
             k_702a22bc6d,
             k_70630e9c88,
             k_709ff636ba,
+            k_70ab5e977a,
             k_70b9437a3e,
             k_70c6ce0a64,
             k_70cfd4c719,
@@ -4705,9 +5011,9 @@ impl<T: Real> Prepared<T> {
             k_728035264e,
             k_72bfce801d,
             k_72cef182ed,
-            k_732e11a0ec,
-            k_735481e73e,
+            k_7351e95bc3,
             k_73b29c1a46,
+            k_73b9f5f132,
             k_73fd8765b8,
             k_741ffa8a45,
             k_744e9bff4e,
@@ -4722,15 +5028,18 @@ impl<T: Real> Prepared<T> {
             k_7600feb914,
             k_7603ab86ab,
             k_761b2ca8dd,
+            k_7623f2db45,
+            k_76263b9a16,
             k_7653d36ab4,
             k_775d134138,
             k_777493ba3b,
             k_779b6e5cf6,
             k_77f7679b02,
-            k_783e3818f8,
             k_78cc22e555,
             k_78ec0ac5dd,
+            k_7954ff1851,
             k_796870e5a7,
+            k_7988caf5b8,
             k_79a2058e6f,
             k_79ac8fede4,
             k_79af5efc44,
@@ -4744,7 +5053,6 @@ impl<T: Real> Prepared<T> {
             k_7b95632626,
             k_7b95682626,
             k_7bacfed138,
-            k_7bbc54274b,
             k_7bc00746e4,
             k_7c5e4d447a,
             k_7ccdf5a79d,
@@ -4753,10 +5061,8 @@ impl<T: Real> Prepared<T> {
             k_7d51887a5e,
             k_7d518d7a5e,
             k_7d72795417,
-            k_7d75ca5424,
             k_7d77e2a5b2,
             k_7da943d889,
-            k_7dabd499a8,
             k_7dce4a6807,
             k_7dfcc0840c,
             k_7e1655206c,
@@ -4771,14 +5077,12 @@ impl<T: Real> Prepared<T> {
             k_7f61ff587c,
             k_7f8482e8ac,
             k_7f8c2cd7b2,
-            k_7fb6244dea,
             k_80236739c1,
             k_80236a39c1,
             k_802b29b762,
             k_8088ca704a,
-            k_80bc3f40d3,
             k_80e1548e51,
-            k_80f6abd740,
+            k_80f90c8389,
             k_8119cedc90,
             k_81d8e4e534,
             k_81ffff7ddf,
@@ -4794,6 +5098,8 @@ impl<T: Real> Prepared<T> {
             k_84aaffe701,
             k_84c467ffd4,
             k_84ff3aefcc,
+            k_8511a718c4,
+            k_85135d18da,
             k_85c3f62673,
             k_86d7a02c01,
             k_86eebb02f3,
@@ -4802,8 +5108,9 @@ impl<T: Real> Prepared<T> {
             k_8760396237,
             k_87e1409380,
             k_87e9f77da9,
+            k_87f5e61c00,
             k_87fa6fc948,
-            k_8862a20838,
+            k_881f6144d9,
             k_888c6673f5,
             k_888dc32991,
             k_888f90afa3,
@@ -4833,21 +5140,23 @@ impl<T: Real> Prepared<T> {
             k_8d731d9637,
             k_8dc344a247,
             k_8dc346a247,
+            k_8dc3920245,
             k_8dc68b5a9c,
             k_8df7c06d38,
             k_8e00fa01f1,
             k_8e0306e746,
             k_8ecf5cc22a,
-            k_8f34df3157,
             k_8f4ea1dac8,
             k_8f5fbf74fd,
             k_8f8d6f1dec,
             k_8fac629698,
+            k_8fada04f8f,
             k_8fd497c83c,
-            k_9087c47036,
+            k_90c32ae5a7,
             k_90f85703b1,
             k_9178336308,
             k_919bd6bd5d,
+            k_91e26b9072,
             k_927f9ed8d6,
             k_928dec0cf9,
             k_928f4ea967,
@@ -4865,24 +5174,22 @@ impl<T: Real> Prepared<T> {
             k_95f19b9157,
             k_960bbb7bd1,
             k_960fae31ce,
-            k_96436c3188,
             k_9659f6859d,
             k_968ecb677c,
             k_96a68e2110,
             k_972420b7c3,
             k_974465025b,
             k_97b6bf7afc,
-            k_97d9b2c0bd,
             k_97f8acaf6e,
             k_9808560f21,
             k_98ae95fd7e,
             k_98dcb0c3d6,
+            k_98f090558e,
             k_990ef06524,
             k_991bdc86dd,
             k_991f207f7a,
             k_9965549067,
             k_999f43be20,
-            k_99dff20efa,
             k_99e3ae6a4d,
             k_99ef2ed39d,
             k_9a64ebc0c6,
@@ -4893,6 +5200,7 @@ impl<T: Real> Prepared<T> {
             k_9ad7293e30,
             k_9b0cee8cd1,
             k_9b117a0543,
+            k_9b809630c4,
             k_9b855da093,
             k_9bd4818bc0,
             k_9be8ab0bd1,
@@ -4906,6 +5214,7 @@ impl<T: Real> Prepared<T> {
             k_9c96366a29,
             k_9cac8777e5,
             k_9ce1d18d55,
+            k_9d33e15ea2,
             k_9d3b9e45f0,
             k_9d500bbf2b,
             k_9d58266edb,
@@ -4917,18 +5226,20 @@ impl<T: Real> Prepared<T> {
             k_9efe8eea3f,
             k_9f0f7284b6,
             k_9fad883c4e,
-            k_a059391c09,
+            k_9fb0f95be7,
             k_a12504dbf8,
             k_a15d31c1d8,
             k_a1a5e5fee9,
             k_a2359fe62d,
             k_a24bf3d10b,
             k_a26c1e41aa,
+            k_a2862971f6,
             k_a29db22f01,
             k_a2b0b166cf,
             k_a2f52f790a,
             k_a2f530790a,
             k_a30ca48eda,
+            k_a32de57d4c,
             k_a344ea744d,
             k_a3a34a006f,
             k_a3decc96cb,
@@ -4940,6 +5251,7 @@ impl<T: Real> Prepared<T> {
             k_a55a52bd5f,
             k_a57a481143,
             k_a59551a9ec,
+            k_a5c74aad29,
             k_a651fc757f,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
@@ -4948,16 +5260,17 @@ impl<T: Real> Prepared<T> {
             k_a72c9b3b2c,
             k_a75c481c62,
             k_a81b20b0ea,
+            k_a852593fbc,
             k_a865f5cd66,
             k_a882e90d13,
             k_a90a3b2457,
             k_a9cb45574e,
-            k_a9ea892cc9,
             k_a9f53044fc,
             k_aa3f85393a,
             k_aa6b42f245,
             k_aa759ab3cd,
             k_aa780ad772,
+            k_aa7ace174d,
             k_aa935793f8,
             k_aac43bd94f,
             k_aac76134ae,
@@ -4969,6 +5282,7 @@ impl<T: Real> Prepared<T> {
             k_ab7970653b,
             k_ab7ba30d1c,
             k_ac44f88863,
+            k_ac6727b06f,
             k_aca010a2fc,
             k_acc4b8ed38,
             k_ad17d30c7e,
@@ -4983,17 +5297,17 @@ impl<T: Real> Prepared<T> {
             k_addcb2737e,
             k_ae0f881cf2,
             k_ae4a09c340,
+            k_ae4ff9a6b4,
             k_ae6a82fd63,
             k_ae84804ede,
             k_aeb716359b,
             k_aeca1de599,
             k_aeda0001a8,
-            k_af314f9152,
             k_af3e07f479,
             k_af56822859,
             k_afef5f4ab1,
             k_afef644ab1,
-            k_b035ce70bd,
+            k_b0987840c2,
             k_b0a3d612cb,
             k_b1189d3b26,
             k_b14340b226,
@@ -5003,6 +5317,7 @@ impl<T: Real> Prepared<T> {
             k_b25c199109,
             k_b27be09434,
             k_b2a0e46813,
+            k_b3006f9b9f,
             k_b3018ebd1e,
             k_b33f61c544,
             k_b33f62c544,
@@ -5012,7 +5327,9 @@ impl<T: Real> Prepared<T> {
             k_b394c30367,
             k_b3b522e768,
             k_b3dff248c8,
+            k_b3f4cb8244,
             k_b44784086f,
+            k_b460f96965,
             k_b48dfd027d,
             k_b48dfe027d,
             k_b5031b94b5,
@@ -5025,6 +5342,7 @@ impl<T: Real> Prepared<T> {
             k_b61d7d3538,
             k_b659068b42,
             k_b6590b8b42,
+            k_b6e0983bf6,
             k_b6e7dadfec,
             k_b6fe076277,
             k_b76498165a,
@@ -5032,7 +5350,6 @@ impl<T: Real> Prepared<T> {
             k_b7af367183,
             k_b82f97846f,
             k_b8b135a592,
-            k_b9201926cc,
             k_b93afd5c2c,
             k_b94b4a7120,
             k_b9a8fc355c,
@@ -5046,14 +5363,19 @@ impl<T: Real> Prepared<T> {
             k_bab2667272,
             k_bab26b7272,
             k_bac6caf386,
+            k_bbb42b8260,
+            k_bbfd37f597,
+            k_bbfd39f597,
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc1a008d48,
             k_bc461886ba,
             k_bc461986ba,
             k_bc5612552c,
+            k_bc7961f750,
             k_bc977770f4,
             k_bc999acd42,
+            k_bc9cbac3a7,
             k_bcbcb8dbe1,
             k_bcf7bc5820,
             k_bcf9b8f7f0,
@@ -5066,6 +5388,7 @@ impl<T: Real> Prepared<T> {
             k_bda7e391fd,
             k_bdd509cf08,
             k_be3bf107be,
+            k_be41152d1f,
             k_be9c746199,
             k_bea01259cc,
             k_bea5afea2a,
@@ -5078,6 +5401,7 @@ impl<T: Real> Prepared<T> {
             k_bf6e2468cd,
             k_bf6f5e0e10,
             k_bf96d479d8,
+            k_bfb571e182,
             k_bfcc80a37c,
             k_bfccfa65a9,
             k_c00c21955f,
@@ -5094,8 +5418,8 @@ impl<T: Real> Prepared<T> {
             k_c161170bfe,
             k_c180c247f8,
             k_c1be1e3a4f,
-            k_c1c3c18969,
             k_c21836681c,
+            k_c223a56bbc,
             k_c24c7e89ef,
             k_c25849ed45,
             k_c279245b1f,
@@ -5105,21 +5429,25 @@ impl<T: Real> Prepared<T> {
             k_c2d545eae4,
             k_c2ea205e73,
             k_c387419dc6,
+            k_c403b10b41,
             k_c431804016,
             k_c43f863186,
             k_c4f911e7ba,
             k_c51d14f6dd,
+            k_c6158f0144,
             k_c62911f242,
+            k_c62af460d8,
             k_c63a606394,
             k_c65e243e6d,
             k_c682c7e7d8,
             k_c69049e39d,
             k_c6a2992f63,
             k_c6b0ca882d,
+            k_c6b598094d,
             k_c6c25611f1,
+            k_c6c578f328,
             k_c71ccc2d3c,
             k_c72a901a35,
-            k_c72f67dd97,
             k_c7763604f6,
             k_c83a573deb,
             k_c83a583deb,
@@ -5129,10 +5457,11 @@ impl<T: Real> Prepared<T> {
             k_c8fdae96ab,
             k_c96edd14e0,
             k_c977c8052f,
-            k_c9818de63b,
             k_c981b1acdf,
+            k_c9cf23d85f,
             k_ca48a0bf4f,
             k_ca4ef266d6,
+            k_ca594e6ee1,
             k_ca8b00e2bd,
             k_caa6095e52,
             k_cae9707f31,
@@ -5144,14 +5473,15 @@ impl<T: Real> Prepared<T> {
             k_cb914c31b3,
             k_cb949734d6,
             k_cbed83091f,
+            k_cbee9ca000,
             k_cc1efae432,
             k_cc5a7416c1,
-            k_cc6275ea65,
             k_cc79d7b14e,
             k_ccd3d96822,
             k_ccdc161cf5,
             k_cd32288ce2,
             k_cd8f8fb91c,
+            k_cda174ad43,
             k_cdabd7030d,
             k_cdc1970e08,
             k_cdc582cd45,
@@ -5159,22 +5489,25 @@ impl<T: Real> Prepared<T> {
             k_ce14e2a217,
             k_ce3e22bf59,
             k_ce5c222995,
-            k_ced685bf52,
             k_cee3c361fb,
             k_cef7ffb517,
             k_cf11409ca0,
+            k_cf1675fb86,
             k_cf8edf42e4,
             k_cfa2dd89f9,
             k_cfb6379493,
+            k_cffa4fc8e0,
+            k_d02bf38ff0,
+            k_d0b7de2696,
             k_d0c6da59bf,
             k_d0ee29b348,
             k_d0f50feb5d,
             k_d163bf99ba,
             k_d1b39a560e,
-            k_d1ed0a2b6a,
             k_d22d0bf9ef,
             k_d22e313add,
             k_d24480db43,
+            k_d2568f37e1,
             k_d26a3ef2e6,
             k_d26d899153,
             k_d276797b97,
@@ -5208,10 +5541,8 @@ impl<T: Real> Prepared<T> {
             k_d977a7d022,
             k_d9e0d272e9,
             k_da2196dc10,
-            k_dae44599b9,
             k_db2075f090,
             k_dc298ede61,
-            k_dc385568ff,
             k_dc386dc513,
             k_dc3d909de6,
             k_dc62cc4f94,
@@ -5220,13 +5551,16 @@ impl<T: Real> Prepared<T> {
             k_dd33d4fa3d,
             k_dd61f9107f,
             k_dd61fc107f,
+            k_dd741d5edf,
             k_dd80ce1297,
             k_dea334e33e,
             k_deb1e90583,
             k_deb73568ea,
             k_dec4c7a86d,
             k_df0b4e56dc,
+            k_df31990eb9,
             k_df49d426b2,
+            k_df74c04e59,
             k_dfa22d0317,
             k_e0079c992d,
             k_e008fdf413,
@@ -5243,7 +5577,6 @@ impl<T: Real> Prepared<T> {
             k_e2906ace47,
             k_e29de2d0a8,
             k_e2b688e85f,
-            k_e2df9f5156,
             k_e303dce52c,
             k_e32c75d357,
             k_e330be218f,
@@ -5268,6 +5601,7 @@ impl<T: Real> Prepared<T> {
             k_e545703fc9,
             k_e58701af95,
             k_e5c8c2988d,
+            k_e5e6e35422,
             k_e5eb0af87c,
             k_e5feaeeaca,
             k_e62889e57c,
@@ -5281,6 +5615,7 @@ impl<T: Real> Prepared<T> {
             k_e79fb463f2,
             k_e7b6c2620d,
             k_e7b6c5620d,
+            k_e7c63cbcf3,
             k_e7d62a6cf3,
             k_e7f40bd470,
             k_e80e5fa598,
@@ -5288,16 +5623,19 @@ impl<T: Real> Prepared<T> {
             k_e91bccc471,
             k_e9c22e5aff,
             k_e9c933af67,
-            k_e9e77ca19f,
             k_ea2626b44b,
             k_ea45958062,
             k_ea53504dcc,
             k_ea80a59228,
             k_eab03e89c5,
             k_eab03f89c5,
+            k_eb051bef70,
+            k_eb4ce1d0eb,
             k_eb69de3ec0,
+            k_eb946c6997,
             k_eba0208398,
             k_ec3b1cb028,
+            k_ec6c2254d4,
             k_ec72075ab6,
             k_ecc58672f7,
             k_ed0984a74e,
@@ -5306,14 +5644,18 @@ impl<T: Real> Prepared<T> {
             k_ed6712da94,
             k_ed858bf8ac,
             k_ed88b83d99,
+            k_ed99bb34e7,
             k_edc9a314b2,
             k_ee5f802e8b,
             k_eeb39407cd,
+            k_eed4b9340a,
+            k_eee504ab8a,
             k_eeed68a406,
             k_ef3a37b3f5,
             k_ef839886a3,
             k_ef84e6b680,
             k_ef96fb666f,
+            k_efda349415,
             k_f012f97c48,
             k_f02511b46a,
             k_f025c14170,
@@ -5328,6 +5670,8 @@ impl<T: Real> Prepared<T> {
             k_f22dcca0a3,
             k_f256e709e3,
             k_f32fac1cbe,
+            k_f387805071,
+            k_f3c85d378d,
             k_f41070ea3a,
             k_f452d84cc4,
             k_f45f27a751,
@@ -5335,29 +5679,33 @@ impl<T: Real> Prepared<T> {
             k_f4789d183d,
             k_f4f0ad158e,
             k_f52e0ab92d,
+            k_f52e3684b8,
             k_f5b4fc9703,
             k_f697b3ee5e,
             k_f70e3de31a,
             k_f72814c9b8,
+            k_f73152cb03,
             k_f759ba06a1,
             k_f75c08eecb,
             k_f784cfb1a4,
             k_f7c61e6674,
             k_f7ff0ed6d4,
+            k_f85ca64384,
             k_f85d5bd4c0,
             k_f8905fc6d4,
             k_f89060c6d4,
             k_f8cf2ba40c,
             k_f8ee6b3ca6,
-            k_f95b2a3a96,
+            k_f919c572db,
             k_f99af24148,
-            k_f9d7c0f3e0,
+            k_f9d0b2299f,
             k_f9d9faa03c,
             k_f9f086f221,
             k_fa2a67c523,
             k_fa2f8fc506,
             k_fa5a40e4c3,
             k_fa64295840,
+            k_fa731fc2bb,
             k_fa83c012d4,
             k_fa8c33ea3d,
             k_faa54098a7,
@@ -5367,6 +5715,7 @@ impl<T: Real> Prepared<T> {
             k_fb1e14e2db,
             k_fb42f8e13a,
             k_fb51c6c610,
+            k_fba821110b,
             k_fbef89d92a,
             k_fc01e1d6d4,
             k_fce9a3caf5,
@@ -5406,7 +5755,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi2)
 ///- `13`: f[3] (equation of xi3)
 ///
-///Total ops: 316 per call (198 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
+///Total ops: 316 per call (199 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5687,7 +6036,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 174 per call (201 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
+///Total ops: 174 per call (202 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5864,7 +6213,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 242 per call (194 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+///Total ops: 242 per call (196 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6155,7 +6504,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi2dxi3
 ///- `9`: K[3][3] = d2V/dxi3dxi3
 ///
-///Total ops: 75 per call (75 hoisted to `Prepared::new`; 427 in the expression trees before elimination).
+///Total ops: 75 per call (76 hoisted to `Prepared::new`; 427 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6466,6 +6815,199 @@ pub fn observed_rates<T: Real>(
     let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
     [t_0edc3e2003, t_acef1afb4d, t_dded330566, t_36382557f6, t_a4d3470e40, t_4c94ff2e1c]
 }
+///The quantities that read the accelerations (reactions from momentum balances).
+///
+///Outputs, by index:
+///- `0`: cylinder_force
+///- `1`: pivot_force_along_ramp
+///- `2`: pivot_force_normal
+///
+///Total ops: 202 per call (165 hoisted to `Prepared::new`; 1337 in the expression trees before elimination).
+pub fn accelerated<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 3] {
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let thrust = u[0];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
+    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
+    let t_d7caa5045e = t_6bf0829d5d * xi2;
+    let t_49f54f8252 = pre.k_1c12009700 + t_9be307c619 + t_d7caa5045e;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_04029d9d3c = t_49f54f8252 * t_8693a5ec29;
+    let t_f3b4f039d7 = pre.k_034577ff4f * xi2;
+    let t_0c7b9196f2 = pre.k_ca594e6ee1 + t_f3b4f039d7;
+    let t_0122e5a01a = t_0c7b9196f2 * t_8693a5ec29;
+    let t_5d5bf8c6ce = pre.k_0bc377f994 * t_609dea5a76;
+    let t_80ec44a7c8 = pre.k_9fb0f95be7 * xi2;
+    let t_6646b9b466 = t_5d5bf8c6ce + t_80ec44a7c8;
+    let t_2afb8439e3 = t_6646b9b466 * xi2;
+    let t_5d3a200cc1 = pre.k_464cea289b * t_609dea5a76;
+    let t_6935ddee43 = pre.k_bbfd37f597 + t_0122e5a01a + t_2afb8439e3 + t_5d3a200cc1;
+    let t_07e3068b4f = a1 * t_6935ddee43;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_760ddde269 = t_0737af42d9 * xi2;
+    let t_52bfd5b144 = dxi3 * pre.k_0e1bcd7465 * t_760ddde269;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_35b83fb93a = pre.k_eee504ab8a * t_511e3bff32;
+    let t_b182ec0418 = pre.k_7623f2db45 + t_35b83fb93a;
+    let t_b316472f6b = t_8693a5ec29 * t_b182ec0418;
+    let t_b71e9e4eb2 = pre.k_9d33e15ea2 * t_609dea5a76;
+    let t_f4f6cdc134 = t_511e3bff32 * t_609dea5a76;
+    let t_c783f3f545 = pre.k_0e176262c6 * t_f4f6cdc134;
+    let t_fc8e53a2f7 = t_b316472f6b + t_b71e9e4eb2 + t_c783f3f545;
+    let t_13e2df6ac3 = a1 * t_fc8e53a2f7;
+    let t_2098bdff78 = dxi1 * t_511e3bff32;
+    let t_bfa813c694 = t_0737af42d9 * t_2098bdff78;
+    let t_ac88f906e6 = pre.k_7954ff1851 * t_bfa813c694;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_bb269ea87d = pre.k_2a9289dd19 * t_eb103ff6da;
+    let t_8a1d22df33 = pre.k_98f090558e + t_bb269ea87d;
+    let t_e3bc4b460d = a1 * t_8a1d22df33;
+    let t_c8c6635243 = t_ac88f906e6 + t_e3bc4b460d;
+    let t_3c8639ea78 = t_c8c6635243 * xi3;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_5d764c5c33 = pre.k_f9d0b2299f + t_1a39f2134f;
+    let t_63da047078 = t_5d764c5c33 * t_609dea5a76;
+    let t_16a176ef0e = a2 * t_72f1a8122e;
+    let t_38fe0b89fc = pre.k_232451083e * t_16a176ef0e;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
+    let t_edfe25ab8a = pre.k_7988caf5b8 * t_5adf8a1a4c;
+    let t_67bee8c603 = t_38fe0b89fc + t_edfe25ab8a;
+    let t_9fe8d806fd = t_67bee8c603 * xi2;
+    let t_016a311590 = pre.k_df74c04e59 * t_eb103ff6da;
+    let t_2170ff744a = pre.k_2e16a1c829 + t_016a311590;
+    let t_4162dee1ff = dxi1 * dxi3;
+    let t_b532d36a43 = t_2170ff744a * t_4162dee1ff;
+    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
+    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
+    let t_a05803875c = t_0881690747 * t_609dea5a76;
+    let t_b7687cc4ac = a2 * pre.k_47d353b966;
+    let t_f0f318ec62 = pre.k_6229212235 * thrust;
+    let t_c77fd21541 = t_a05803875c + t_b7687cc4ac + t_f0f318ec62;
+    let t_e67a319529 = t_511e3bff32 * t_c77fd21541;
+    let t_d8c459cfa3 = t_13e2df6ac3 + t_3c8639ea78 + t_63da047078 + t_9fe8d806fd
+        + t_b532d36a43 + t_e67a319529;
+    let t_9e16e68182 = t_d8c459cfa3 * xi3;
+    let t_7062ff68c5 = a3 * t_511e3bff32;
+    let t_91342d9550 = pre.k_04abeb9806 * t_7062ff68c5;
+    let t_415fbae1ff = dxi1 * dxi2;
+    let t_f0db62bbac = pre.k_6a57596339 * t_415fbae1ff;
+    let t_d5663a1334 = t_91342d9550 + t_f0db62bbac;
+    let t_b542986726 = t_d5663a1334 * xi2;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_2a3aee51b7 = t_04029d9d3c + t_07e3068b4f + t_52bfd5b144 + t_9e16e68182
+        + t_b542986726 + t_e1be7718be;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_130b2b3910 = pre.k_8fada04f8f * t_4169bae1ff * xi2;
+    let t_2267246e6d = pre.k_078b5aebb8 * t_4169bae1ff;
+    let t_df18bc33b1 = pre.k_90c32ae5a7 * t_609dea5a76;
+    let t_ef351dc919 = pre.k_bc7961f750 * t_8693a5ec29;
+    let t_ca66dc96c9 = t_df18bc33b1 + t_ef351dc919;
+    let t_30dceeeedc = a1 * t_ca66dc96c9;
+    let t_4481b03e6b = a2 * pre.k_c223a56bbc;
+    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
+    let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
+    let t_a31745ec82 = t_21034089db * t_609dea5a76;
+    let t_6cb1806b4b = pre.k_cffa4fc8e0 * t_511e3bff32;
+    let t_53249447bc = pre.k_0213a8f729 + t_6cb1806b4b;
+    let t_b94a551fd4 = t_4162dee1ff * t_53249447bc;
+    let t_47d8d9459f = pre.k_0c04be8406 * t_511e3bff32;
+    let t_edbb0114e1 = pre.k_3d8d04f017 + t_47d8d9459f;
+    let t_75a8f45614 = a1 * t_edbb0114e1;
+    let t_7caced1f2b = dxi1 * pre.k_7351e95bc3 * t_0737af42d9;
+    let t_ec519957ca = t_75a8f45614 + t_7caced1f2b;
+    let t_fcfc1c5a0c = t_ec519957ca * xi3;
+    let t_f0e0e43305 = t_130b2b3910 + t_2267246e6d + t_30dceeeedc + t_4481b03e6b
+        + t_a31745ec82 + t_b94a551fd4 + t_fcfc1c5a0c - thrust;
+    let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
+    let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
+    let t_7183f66dba = t_f2622b736e * xi2;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_60e74a9a49 = pre.k_4f252f3cfb + t_7183f66dba + t_80a36aa460;
+    let t_070b73076f = t_60e74a9a49 * t_8693a5ec29;
+    let t_1b71fd6b59 = pre.k_2298ff7f80 * t_415fbae1ff;
+    let t_42adefeca3 = pre.k_ed99bb34e7 * t_7062ff68c5;
+    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_17069670d1 = pre.k_4084e373c0 * t_415fbae1ff;
+    let t_9c93250257 = pre.k_eb051bef70 * t_7062ff68c5;
+    let t_0d68a0d4ba = t_17069670d1 + t_9c93250257;
+    let t_afce4927c6 = t_0d68a0d4ba * xi2;
+    let t_17ac53f254 = pre.k_22e9afdf08 * t_760ddde269;
+    let t_74e2d82aa6 = pre.k_6e54a30748 * t_0737af42d9;
+    let t_1449cf001e = t_17ac53f254 + t_74e2d82aa6;
+    let t_c0446b1a0b = dxi3 * t_1449cf001e;
+    let t_8e306b28a6 = pre.k_363ad7b98f * xi2;
+    let t_0922eda843 = pre.k_8511a718c4 + t_8e306b28a6;
+    let t_2df1b1bbe5 = t_0922eda843 * t_8693a5ec29;
+    let t_4c67a18101 = pre.k_6b3b72027e * t_609dea5a76;
+    let t_42b047cb6f = pre.k_e5e6e35422 * t_609dea5a76;
+    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
+    let t_c6a7d2c0a5 = pre.k_6bcef97916 + t_42b047cb6f + t_4b238cf844;
+    let t_dbda265702 = t_c6a7d2c0a5 * xi2;
+    let t_a76b8189af = pre.k_6928cd78f8 + t_2df1b1bbe5 + t_4c67a18101 + t_dbda265702;
+    let t_cbfa4279d6 = a1 * t_a76b8189af;
+    let t_177fcef9e9 = pre.k_b460f96965 * t_511e3bff32;
+    let t_2c2b1316cf = pre.k_4619ba1fe5 + t_177fcef9e9;
+    let t_25e796cb4c = t_2c2b1316cf * t_4169bae1ff;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_6c0807857c = pre.k_0b9b4aca84 + t_6216d3a3c7;
+    let t_292f475690 = t_609dea5a76 * t_6c0807857c;
+    let t_3b303ade1f = a2 * pre.k_eb946c6997;
+    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
+    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
+    let t_735dae3828 = t_27ebdc5b96 * t_609dea5a76;
+    let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
+    let t_7e3dde48a8 = t_3b303ade1f + t_735dae3828 + t_fe6f6a2509;
+    let t_2cc877e1a0 = t_511e3bff32 * t_7e3dde48a8;
+    let t_7ca83f6601 = pre.k_3eb467cf7f * t_511e3bff32;
+    let t_222a992773 = pre.k_51f9d5c017 + t_7ca83f6601;
+    let t_7a597253de = t_222a992773 * t_8693a5ec29;
+    let t_8a5ee6b3b8 = pre.k_0ff60e4db5 * t_609dea5a76;
+    let t_b188aca6b0 = pre.k_d0b7de2696 * t_f4f6cdc134;
+    let t_07dfde9b24 = t_7a597253de + t_8a5ee6b3b8 + t_b188aca6b0;
+    let t_4a5cbbe609 = a1 * t_07dfde9b24;
+    let t_6305f84c82 = pre.k_a32de57d4c * t_5adf8a1a4c;
+    let t_f50ddf4d97 = pre.k_2fc1ade55b * t_16a176ef0e;
+    let t_d7b170629e = t_6305f84c82 + t_f50ddf4d97;
+    let t_618ceb832e = t_d7b170629e * xi2;
+    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
+    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
+    let t_a80003538f = a1 * t_c7790ba50a;
+    let t_ff7dbacbe2 = pre.k_00a47f11bc * t_bfa813c694;
+    let t_1358e9340a = t_a80003538f + t_ff7dbacbe2;
+    let t_71417c0831 = t_1358e9340a * xi3;
+    let t_b07f5b00e7 = pre.k_2ecbd302b3 * t_eb103ff6da;
+    let t_aeafe1c9e3 = pre.k_42f5504b8e + t_b07f5b00e7;
+    let t_bf5eaa16dd = t_4162dee1ff * t_aeafe1c9e3;
+    let t_e3bc3669f4 = pre.k_df31990eb9 * t_5adf8a1a4c;
+    let t_e976ba40aa = pre.k_38274d5834 * t_16a176ef0e;
+    let t_5ec6bedf0f = t_25e796cb4c + t_292f475690 + t_2cc877e1a0 + t_4a5cbbe609
+        + t_618ceb832e + t_71417c0831 + t_bf5eaa16dd + t_e3bc3669f4 + t_e976ba40aa;
+    let t_cd802aac29 = t_5ec6bedf0f * xi3;
+    let t_a029863966 = t_070b73076f + t_1b71fd6b59 + t_42adefeca3 + t_75d28f5fe9
+        + t_afce4927c6 + t_c0446b1a0b + t_cbfa4279d6 + t_cd802aac29;
+    [t_2a3aee51b7, t_f0e0e43305, t_a029863966]
+}
 ///The values of every field at its stations, field by field.
 ///
 ///Outputs, by index:
@@ -6665,7 +7207,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `30`: dr[3]/ddxi2
 ///- `31`: dr[3]/ddxi3
 ///
-///Total ops: 758 per call (147 hoisted to `Prepared::new`; 3998 in the expression trees before elimination).
+///Total ops: 758 per call (148 hoisted to `Prepared::new`; 3998 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7334,7 +7876,7 @@ pub fn jacobians<T: Real>(
 ///- `14`: dr[3]/dcontact_a
 ///- `15`: dr[3]/dcontact_d
 ///
-///Total ops: 63 per call (43 hoisted to `Prepared::new`; 140 in the expression trees before elimination).
+///Total ops: 63 per call (44 hoisted to `Prepared::new`; 140 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7690,53 +8232,43 @@ pub fn parameter_jacobian<T: Real>(
     let t_2c9a7f911d = pre.k_2adf09b331 * t_d3b6c91fb7;
     let t_ff431fa9bb = a1 * pre.k_cfa2dd89f9;
     let t_3f340a3fdf = t_2055c8ca83 + t_2c9a7f911d + t_ff431fa9bb;
-    let t_9316f87f1b = pre.k_57c56a38a2 * t_cf5445d804;
-    let t_3dd354bcd3 = pre.k_944b8e1c8e * t_9316f87f1b;
-    let t_bb9b4aaa0a = pre.k_119bc7c4e3 * xi2;
-    let t_6587b5dba6 = pre.k_25632fe52f + t_bb9b4aaa0a;
-    let t_0a33dafe5b = a2 * t_6587b5dba6;
-    let t_7f8fd0f5f2 = pre.k_3273eeedf4 * t_0a33dafe5b;
     let t_0bafecb1ca = pre.k_87228606a6 * xi2;
     let t_ebc33845b2 = pre.k_bc999acd42 + t_0bafecb1ca;
     let t_1413dd1c3c = t_ebc33845b2 * xi2;
-    let t_08f1c66415 = pre.k_14c00edfc6 * t_1413dd1c3c;
-    let t_bc751ab322 = pre.k_1124d884a2 + t_08f1c66415;
-    let t_c1119879c1 = t_4169bae1ff * t_bc751ab322;
-    let t_d1fa5778a5 = t_3dd354bcd3 + t_7f8fd0f5f2 + t_c1119879c1;
-    let t_c2950ada37 = t_8693a5ec29 * t_d1fa5778a5;
-    let t_e22595f7cc = pre.k_69084496f0 * t_1413dd1c3c;
-    let t_6093c0bf8e = pre.k_19f4e40ce2 + t_e22595f7cc;
-    let t_0e34bf8d29 = a1 * t_6093c0bf8e;
-    let t_986e6522cf = pre.k_2963e4f124 * t_415fbae1ff * t_6587b5dba6;
-    let t_ca1540356c = t_0e34bf8d29 + t_986e6522cf;
-    let t_d29334431e = t_609dea5a76 * t_ca1540356c;
-    let t_b150b1660c = t_c2950ada37 + t_d29334431e;
-    let t_83e95b2417 = t_b150b1660c * xi3;
-    let t_0a07534bbf = pre.k_51ce0931c4 * t_1413dd1c3c;
-    let t_0d620821f5 = pre.k_11f0c4f9bd + t_0a07534bbf;
-    let t_073686633c = a3 * t_0d620821f5;
+    let t_5c4d89dae2 = pre.k_b0987840c2 * t_1413dd1c3c;
+    let t_ae0e4c7960 = pre.k_11f0c4f9bd + t_5c4d89dae2;
+    let t_4005f3f835 = a3 * t_ae0e4c7960;
+    let t_bb9b4aaa0a = pre.k_119bc7c4e3 * xi2;
+    let t_6587b5dba6 = pre.k_25632fe52f + t_bb9b4aaa0a;
     let t_c7e5191735 = t_6587b5dba6 * t_cf50e1d804;
     let t_5469d1ffdd = pre.k_bfccfa65a9 * t_c7e5191735;
-    let t_330c3b1b66 = t_073686633c + t_5469d1ffdd;
-    let t_93e4b1862b = t_330c3b1b66 * t_8693a5ec29;
+    let t_172793ceb7 = t_4005f3f835 + t_5469d1ffdd;
+    let t_0850141ac5 = t_172793ceb7 * t_8693a5ec29;
     let t_4162dee1ff = dxi1 * dxi3;
     let t_dc7d3e78fa = pre.k_f52e0ab92d * t_1413dd1c3c;
     let t_582914a39f = pre.k_2ed2b1127b + t_dc7d3e78fa;
     let t_a2c2b04f03 = t_4162dee1ff * t_582914a39f * t_609dea5a76;
-    let t_1db96e9722 = t_83e95b2417 + t_93e4b1862b + t_a2c2b04f03;
+    let t_2605e14059 = pre.k_f919c572db * t_1413dd1c3c;
+    let t_cc58b8bae5 = pre.k_19f4e40ce2 + t_2605e14059;
+    let t_64353108d3 = a1 * t_cc58b8bae5;
+    let t_986e6522cf = pre.k_2963e4f124 * t_415fbae1ff * t_6587b5dba6;
+    let t_228a4175f0 = t_64353108d3 + t_986e6522cf;
+    let t_1cef452aba = t_228a4175f0 * t_609dea5a76;
+    let t_9316f87f1b = pre.k_57c56a38a2 * t_cf5445d804;
+    let t_3dd354bcd3 = pre.k_944b8e1c8e * t_9316f87f1b;
+    let t_0a33dafe5b = a2 * t_6587b5dba6;
+    let t_945ff6e85f = pre.k_fba821110b * t_0a33dafe5b;
+    let t_08f1c66415 = pre.k_14c00edfc6 * t_1413dd1c3c;
+    let t_bc751ab322 = pre.k_1124d884a2 + t_08f1c66415;
+    let t_c1119879c1 = t_4169bae1ff * t_bc751ab322;
+    let t_4070dd7aef = t_3dd354bcd3 + t_945ff6e85f + t_c1119879c1;
+    let t_5de52be0b3 = t_4070dd7aef * t_8693a5ec29;
+    let t_a2ccc33330 = t_1cef452aba + t_5de52be0b3;
+    let t_d88ca450a6 = t_a2ccc33330 * xi3;
+    let t_a60d6ae26a = t_0850141ac5 + t_a2c2b04f03 + t_d88ca450a6;
     let t_0bb2087e32 = pre.k_e4603299e2 * xi2;
     let t_c3123e4822 = pre.k_45ab245809 + t_0bb2087e32;
     let t_f3658f3d18 = t_c3123e4822 * xi2;
-    let t_851a5044c6 = pre.k_732e11a0ec * t_f3658f3d18;
-    let t_3956fec2e3 = pre.k_3e45914825 + t_851a5044c6;
-    let t_67087049cc = a3 * t_3956fec2e3;
-    let t_a5a58c9d96 = a1 * pre.k_bfcc80a37c;
-    let t_2f537e9270 = t_67087049cc + t_a5a58c9d96;
-    let t_5667d5be05 = t_2f537e9270 * t_8693a5ec29;
-    let t_1de9ae31ae = t_8693a5ec29 * t_cf50e1d804;
-    let t_4b11483c86 = pre.k_0fe2f9fe82 * xi2;
-    let t_a35ae4f56e = pre.k_4e10a6b380 + t_4b11483c86;
-    let t_660afbfb3b = pre.k_fa5a40e4c3 * t_1de9ae31ae * t_a35ae4f56e;
     let t_eed676ef52 = pre.k_1b9f444978 * t_f3658f3d18;
     let t_eb2761bb14 = pre.k_29b6447812 + t_eed676ef52;
     let t_1b65c014ed = t_4169bae1ff * t_eb2761bb14;
@@ -7744,15 +8276,25 @@ pub fn parameter_jacobian<T: Real>(
     let t_bc48183fb5 = pre.k_aac43bd94f * t_541fef862d;
     let t_de1740783d = t_1b65c014ed + t_bc48183fb5;
     let t_74495b3245 = t_8693a5ec29 * t_de1740783d;
-    let t_b344505c30 = pre.k_4fa845a6b4 * t_f3658f3d18;
-    let t_063e9b93b4 = pre.k_9f0f7284b6 + t_b344505c30;
-    let t_c8a559a369 = t_063e9b93b4 * t_34242a668f;
-    let t_843d4fc9e1 = a2 * pre.k_e9e77ca19f * t_8693a5ec29;
+    let t_76607a02c0 = a2 * pre.k_ae4ff9a6b4 * t_8693a5ec29;
     let t_cd77b84378 = pre.k_0b59f6af95 * t_415fbae1ff * t_609dea5a76;
-    let t_4767943ffd = t_843d4fc9e1 + t_cd77b84378;
-    let t_eff94bafca = t_4767943ffd * t_a35ae4f56e;
-    let t_6d2c79f53e = t_74495b3245 + t_c8a559a369 + t_eff94bafca;
-    let t_8812b2f0a6 = t_6d2c79f53e * xi3;
+    let t_2bc4919a1d = t_76607a02c0 + t_cd77b84378;
+    let t_4b11483c86 = pre.k_0fe2f9fe82 * xi2;
+    let t_a35ae4f56e = pre.k_4e10a6b380 + t_4b11483c86;
+    let t_b2eca3afdb = t_2bc4919a1d * t_a35ae4f56e;
+    let t_5731a4db4c = pre.k_aa7ace174d * t_f3658f3d18;
+    let t_b79b0bd989 = pre.k_9f0f7284b6 + t_5731a4db4c;
+    let t_dbcc711c8f = t_34242a668f * t_b79b0bd989;
+    let t_e8b6e89832 = t_74495b3245 + t_b2eca3afdb + t_dbcc711c8f;
+    let t_1f77a13fb2 = t_e8b6e89832 * xi3;
+    let t_4187e273eb = pre.k_06b22a2039 * t_f3658f3d18;
+    let t_876ff613fa = pre.k_3e45914825 + t_4187e273eb;
+    let t_09a84ac81b = a3 * t_876ff613fa;
+    let t_a5a58c9d96 = a1 * pre.k_bfcc80a37c;
+    let t_c31cf98cc7 = t_09a84ac81b + t_a5a58c9d96;
+    let t_323a2470aa = t_8693a5ec29 * t_c31cf98cc7;
+    let t_1de9ae31ae = t_8693a5ec29 * t_cf50e1d804;
+    let t_660afbfb3b = pre.k_fa5a40e4c3 * t_1de9ae31ae * t_a35ae4f56e;
     let t_1f9b9d5eb7 = dxi1 * pre.k_2cb959a95c;
     let t_0ef60926cf = pre.k_51deb77c3b * t_f3658f3d18;
     let t_f5c19903c5 = pre.k_1be577c05e + t_0ef60926cf;
@@ -7761,7 +8303,7 @@ pub fn parameter_jacobian<T: Real>(
     let t_ddad9fca24 = t_87d0b66e38 * t_c9655670e8;
     let t_ec33c79478 = a0 * pre.k_adc8cf0794;
     let t_f47234909c = a1 * pre.k_adc8d00794;
-    let t_76b0cebec2 = pre.k_7e5d74e03c + t_5667d5be05 + t_660afbfb3b + t_8812b2f0a6
+    let t_e7fb908be0 = pre.k_7e5d74e03c + t_1f77a13fb2 + t_323a2470aa + t_660afbfb3b
         + t_ddad9fca24 + t_ec33c79478 + t_f47234909c;
     let t_3035f2a6a0 = contact_a * dxi0;
     let t_e495e7d356 = contact_d * dxi0;
@@ -8110,57 +8652,38 @@ pub fn parameter_jacobian<T: Real>(
     let t_d49aa7fe71 = a1 * pre.k_bd270904e8;
     let t_d8acc9cc0f = pre.k_046a533efb + t_10cbf59005 + t_2d1c82969c + t_58a1ae6fce
         + t_a8162ab443 + t_d49aa7fe71;
+    let t_d35b63215d = pre.k_d02bf38ff0 * t_1413dd1c3c;
+    let t_9c98c8f6e2 = pre.k_fab6348500 + t_d35b63215d;
+    let t_5d7f02a04b = a3 * t_9c98c8f6e2;
     let t_94c3b3663c = pre.k_9efe8eea3f * t_c7e5191735;
     let t_91b25619ed = pre.k_02b6a0abc5 * t_1413dd1c3c;
     let t_9f36402795 = pre.k_142f4f076c + t_91b25619ed;
     let t_aad5ea6af4 = t_4162dee1ff * t_9f36402795;
-    let t_a8637af595 = pre.k_49f4a4f6b6 * t_1413dd1c3c;
-    let t_fefb790fe3 = pre.k_fab6348500 + t_a8637af595;
-    let t_bd81f04dd4 = a3 * t_fefb790fe3;
-    let t_a9702289c4 = t_94c3b3663c + t_aad5ea6af4 + t_bd81f04dd4;
-    let t_14622fcba8 = t_609dea5a76 * t_a9702289c4;
+    let t_c24c59a0f3 = t_5d7f02a04b + t_94c3b3663c + t_aad5ea6af4;
+    let t_1aad72d0bc = t_609dea5a76 * t_c24c59a0f3;
+    let t_299d86b0d4 = pre.k_98ae95fd7e * t_c7e5191735;
+    let t_0ae31db575 = pre.k_3042464f80 * t_1413dd1c3c;
+    let t_e8f695a85d = pre.k_cdf34a7588 + t_0ae31db575;
+    let t_54051b97c0 = t_4162dee1ff * t_e8f695a85d;
+    let t_2fccd277ba = pre.k_c6c578f328 * t_1413dd1c3c;
+    let t_d7734dcf2a = pre.k_7ec298cb46 + t_2fccd277ba;
+    let t_930d8fe6a2 = a3 * t_d7734dcf2a;
+    let t_3a4dd6bb54 = t_299d86b0d4 + t_54051b97c0 + t_930d8fe6a2;
+    let t_276ac72b1c = t_3a4dd6bb54 * t_8693a5ec29;
+    let t_cca6529c58 = t_1413dd1c3c * xi2;
+    let t_8ecee5ff64 = pre.k_2a3443b23b * t_cca6529c58;
+    let t_d4f2699fc9 = pre.k_af56822859 + t_8ecee5ff64;
+    let t_6b23c36e43 = a3 * t_d4f2699fc9;
     let t_1396f2b444 = pre.k_bc977770f4 * t_9316f87f1b * xi2;
-    let t_3246d50a15 = pre.k_4d97d6cd59 * t_9316f87f1b;
-    let t_d3dddbe190 = pre.k_a059391c09 * t_1413dd1c3c;
-    let t_38e9eb38b5 = pre.k_cbed83091f + t_d3dddbe190;
-    let t_4ec8d142cd = a1 * t_38e9eb38b5;
-    let t_5968a6b8ed = pre.k_69865e739b * t_0a33dafe5b;
-    let t_701bce1e51 = pre.k_ccdc161cf5 * t_1413dd1c3c;
-    let t_38c4824100 = pre.k_741ffa8a45 + t_701bce1e51;
-    let t_8d84a354bf = dxi1 * t_38c4824100;
-    let t_0732d4be05 = dxi2 * t_6587b5dba6;
-    let t_93101e33f0 = pre.k_0d62f03501 * t_0732d4be05;
-    let t_467557b90a = t_8d84a354bf + t_93101e33f0;
-    let t_e9b21451ca = dxi1 * t_467557b90a;
-    let t_977f044933 = t_3246d50a15 + t_4ec8d142cd + t_5968a6b8ed + t_e9b21451ca;
-    let t_201dbcc9af = t_8693a5ec29 * t_977f044933;
-    let t_3c11f1c19a = pre.k_783e3818f8 * t_1413dd1c3c;
-    let t_e0c8eff526 = pre.k_b57059a22e + t_3c11f1c19a;
-    let t_02ef85be65 = a1 * t_e0c8eff526;
-    let t_22ca603848 = pre.k_294e6363a5 * t_9316f87f1b;
-    let t_94197d9b1b = pre.k_1a7e25d6e5 * t_1413dd1c3c;
-    let t_3f768e4cd1 = pre.k_ed88b83d99 + t_94197d9b1b;
-    let t_53ead0e9b5 = a0 * t_3f768e4cd1;
-    let t_6e4c5667be = pre.k_bd0efbcf93 * t_0732d4be05;
-    let t_db03bbc98d = pre.k_82ffbb9617 * t_1413dd1c3c;
-    let t_287040e7d2 = pre.k_ad17d30c7e + t_db03bbc98d;
-    let t_f245505f4d = dxi1 * t_287040e7d2;
-    let t_76c96b167d = t_6e4c5667be + t_f245505f4d;
-    let t_68451fe4ca = dxi1 * t_76c96b167d;
-    let t_96cf577923 = pre.k_6aeef0126d * t_1413dd1c3c;
-    let t_a724628991 = pre.k_341af84493 * t_0a33dafe5b;
-    let t_a3339dc035 = pre.k_421c9a74da + t_02ef85be65 + t_22ca603848 + t_53ead0e9b5
-        + t_68451fe4ca + t_96cf577923 + t_a724628991;
-    let t_44ab0beff5 = t_609dea5a76 * t_a3339dc035;
-    let t_8e2838dca9 = t_1413dd1c3c * thrust;
     let t_89ff104027 = pre.k_9385deea94 * t_0737af42d9 * t_1413dd1c3c;
+    let t_0732d4be05 = dxi2 * t_6587b5dba6;
     let t_e202c3db17 = pre.k_5e4eec0a66 * t_0732d4be05 * t_511e3bff32;
     let t_b336934e45 = t_89ff104027 + t_e202c3db17;
     let t_30673105ab = dxi1 * t_b336934e45;
     let t_ae7be5982e = t_1413dd1c3c * t_511e3bff32;
-    let t_e81026aead = pre.k_216904da69 * t_ae7be5982e;
-    let t_812f83d3a5 = pre.k_e91bccc471 + t_e81026aead;
-    let t_aa350ec056 = a1 * t_812f83d3a5;
+    let t_d9f4922648 = pre.k_fa731fc2bb * t_ae7be5982e;
+    let t_3e64329b17 = pre.k_e91bccc471 + t_d9f4922648;
+    let t_ad11ba0ed8 = a1 * t_3e64329b17;
     let t_ae072af87e = pre.k_f256e709e3 * t_8693a5ec29;
     let t_9da1b15ba3 = pre.k_d7aa659f92 * xi2;
     let t_725bb33ddf = pre.k_d7aa649f92 + t_9da1b15ba3;
@@ -8168,72 +8691,63 @@ pub fn parameter_jacobian<T: Real>(
     let t_98b56a2f4b = pre.k_6733ea8ba6 + t_3405e76005;
     let t_6f90de2d99 = t_98b56a2f4b * xi2;
     let t_c6d1070a2d = pre.k_80e1548e51 * t_6f90de2d99 * t_db3dd289ea;
-    let t_a73a2dba6b = t_30673105ab + t_aa350ec056 + t_ae072af87e + t_c6d1070a2d;
-    let t_a3d2ff8d72 = t_a73a2dba6b * xi3;
+    let t_22877180f2 = t_30673105ab + t_ad11ba0ed8 + t_ae072af87e + t_c6d1070a2d;
+    let t_17652de211 = t_22877180f2 * xi3;
+    let t_05455b87d2 = pre.k_339b588156 * t_1413dd1c3c;
+    let t_d580de6ce2 = t_6587b5dba6 * xi2;
+    let t_2efcff6227 = pre.k_b3006f9b9f * t_d580de6ce2;
+    let t_75097a3f77 = t_05455b87d2 + t_2efcff6227;
+    let t_473513dcb5 = a2 * t_75097a3f77;
+    let t_3246d50a15 = pre.k_4d97d6cd59 * t_9316f87f1b;
+    let t_3af2fe0b75 = pre.k_eb4ce1d0eb * t_0a33dafe5b;
+    let t_e1c5ea396a = pre.k_4c67920962 * t_1413dd1c3c;
+    let t_e2f36f092d = pre.k_cbed83091f + t_e1c5ea396a;
+    let t_7c4cdcb2bf = a1 * t_e2f36f092d;
+    let t_701bce1e51 = pre.k_ccdc161cf5 * t_1413dd1c3c;
+    let t_38c4824100 = pre.k_741ffa8a45 + t_701bce1e51;
+    let t_8d84a354bf = dxi1 * t_38c4824100;
+    let t_93101e33f0 = pre.k_0d62f03501 * t_0732d4be05;
+    let t_467557b90a = t_8d84a354bf + t_93101e33f0;
+    let t_e9b21451ca = dxi1 * t_467557b90a;
+    let t_66ddccf965 = t_3246d50a15 + t_3af2fe0b75 + t_7c4cdcb2bf + t_e9b21451ca;
+    let t_5116fc3d7b = t_66ddccf965 * t_8693a5ec29;
+    let t_8e2838dca9 = t_1413dd1c3c * thrust;
+    let t_bf05e0e03c = pre.k_0d06ff24a4 * t_1413dd1c3c;
+    let t_ba5990c9db = pre.k_b57059a22e + t_bf05e0e03c;
+    let t_114baa7afc = a1 * t_ba5990c9db;
+    let t_22ca603848 = pre.k_294e6363a5 * t_9316f87f1b;
+    let t_6e4c5667be = pre.k_bd0efbcf93 * t_0732d4be05;
+    let t_db03bbc98d = pre.k_82ffbb9617 * t_1413dd1c3c;
+    let t_287040e7d2 = pre.k_ad17d30c7e + t_db03bbc98d;
+    let t_f245505f4d = dxi1 * t_287040e7d2;
+    let t_76c96b167d = t_6e4c5667be + t_f245505f4d;
+    let t_68451fe4ca = dxi1 * t_76c96b167d;
+    let t_7887e26ff2 = pre.k_382af64243 * t_0a33dafe5b;
+    let t_96cf577923 = pre.k_6aeef0126d * t_1413dd1c3c;
+    let t_a17bd403d3 = pre.k_87f5e61c00 * t_1413dd1c3c;
+    let t_53b62a7d7d = pre.k_ed88b83d99 + t_a17bd403d3;
+    let t_aaf97149cb = a0 * t_53b62a7d7d;
+    let t_2f5e4ab8ec = pre.k_421c9a74da + t_114baa7afc + t_22ca603848 + t_68451fe4ca
+        + t_7887e26ff2 + t_96cf577923 + t_aaf97149cb;
+    let t_a8ccda4d1a = t_2f5e4ab8ec * t_609dea5a76;
     let t_5a3a642c5e = dxi3 * pre.k_551002d3be;
     let t_cf827dbfb4 = pre.k_c2ea205e73 * t_1413dd1c3c * t_d0d3e2ca51;
     let t_9f63e6e7bb = t_5a3a642c5e + t_cf827dbfb4;
     let t_b0432f5815 = dxi1 * t_9f63e6e7bb;
-    let t_d580de6ce2 = t_6587b5dba6 * xi2;
-    let t_8bc6369c96 = pre.k_80f6abd740 * t_d580de6ce2;
-    let t_d2b90b1285 = pre.k_99dff20efa * t_1413dd1c3c;
-    let t_4e27ed5803 = t_8bc6369c96 + t_d2b90b1285;
-    let t_e6fc907f78 = a2 * t_4e27ed5803;
-    let t_247d50d068 = t_1396f2b444 + t_201dbcc9af + t_44ab0beff5 + t_8e2838dca9
-        + t_a3d2ff8d72 + t_b0432f5815 + t_e6fc907f78;
-    let t_825d999a89 = t_247d50d068 * xi3;
-    let t_299d86b0d4 = pre.k_98ae95fd7e * t_c7e5191735;
-    let t_0ae31db575 = pre.k_3042464f80 * t_1413dd1c3c;
-    let t_e8f695a85d = pre.k_cdf34a7588 + t_0ae31db575;
-    let t_54051b97c0 = t_4162dee1ff * t_e8f695a85d;
-    let t_c5ffd8f78f = pre.k_7fb6244dea * t_1413dd1c3c;
-    let t_efc78c2e16 = pre.k_7ec298cb46 + t_c5ffd8f78f;
-    let t_9f54ab7501 = a3 * t_efc78c2e16;
-    let t_b5a2745769 = t_299d86b0d4 + t_54051b97c0 + t_9f54ab7501;
-    let t_846edf8bc1 = t_8693a5ec29 * t_b5a2745769;
-    let t_cca6529c58 = t_1413dd1c3c * xi2;
-    let t_00607c3c18 = pre.k_7bbc54274b * t_cca6529c58;
-    let t_35698935cd = pre.k_af56822859 + t_00607c3c18;
-    let t_e35f96ce29 = a3 * t_35698935cd;
+    let t_aa5f6b5e8a = t_1396f2b444 + t_17652de211 + t_473513dcb5 + t_5116fc3d7b
+        + t_8e2838dca9 + t_a8ccda4d1a + t_b0432f5815;
+    let t_9c7b439cb7 = t_aa5f6b5e8a * xi3;
     let t_e6aafe1a6f = pre.k_98dcb0c3d6 * t_cf50e1d804 * t_d580de6ce2;
-    let t_1607fa7162 = t_14622fcba8 + t_825d999a89 + t_846edf8bc1 + t_e35f96ce29
+    let t_8c80e897cb = t_1aad72d0bc + t_276ac72b1c + t_6b23c36e43 + t_9c7b439cb7
         + t_e6aafe1a6f;
     let t_0216ca17df = a0 * pre.k_56fc75ab82;
     let t_1335effd35 = a1 * pre.k_56fc74ab82;
-    let t_781106e459 = a2 * pre.k_579e22fcdc * xi2;
-    let t_a20ae00d28 = a2 * pre.k_7dabd499a8;
-    let t_d1f36dff22 = pre.k_e9c22e5aff * t_415fbae1ff;
-    let t_4479ddee30 = t_a20ae00d28 + t_d1f36dff22;
-    let t_97cdb84205 = t_4479ddee30 * t_8693a5ec29;
-    let t_3b30dc16a8 = a2 * pre.k_97d9b2c0bd;
-    let t_5678543a48 = pre.k_a344ea744d * t_415fbae1ff;
-    let t_375c3a7cda = t_3b30dc16a8 + t_5678543a48;
-    let t_ddf9d24c18 = t_375c3a7cda * t_609dea5a76;
-    let t_1215ff3f9c = t_781106e459 + t_97cdb84205 + t_ddf9d24c18;
-    let t_2226a3ba41 = t_1215ff3f9c * t_a35ae4f56e;
-    let t_288deb25a4 = pre.k_37c308d35f * t_f3658f3d18;
-    let t_3dd3514782 = pre.k_919bd6bd5d * t_f3658f3d18;
-    let t_c8f59fea1c = pre.k_240e212f54 + t_3dd3514782;
-    let t_2bd9fd1293 = t_4169bae1ff * t_c8f59fea1c;
-    let t_b8cc6029e3 = pre.k_46393eabee * t_f3658f3d18;
-    let t_8c95a14d6b = pre.k_e330be218f + t_b8cc6029e3;
-    let t_8676be51e4 = a1 * t_8c95a14d6b;
-    let t_faea3ff6f2 = pre.k_4ee3a65f19 * t_f3658f3d18;
-    let t_30da5ac09c = pre.k_d22d0bf9ef + t_faea3ff6f2;
-    let t_cf92fb4619 = a0 * t_30da5ac09c;
-    let t_cf9dd5509e = pre.k_32701ad5c4 * t_541fef862d;
-    let t_c5d134f280 = pre.k_faa54098a7 + t_288deb25a4 + t_2bd9fd1293 + t_8676be51e4
-        + t_cf92fb4619 + t_cf9dd5509e;
-    let t_40d38dd47a = t_609dea5a76 * t_c5d134f280;
+    let t_37f6ed166a = a2 * pre.k_43b8584616 * t_f3658f3d18;
     let t_825be05c57 = dxi3 * pre.k_5667732957;
     let t_c594728f5b = pre.k_b58274e53c * t_d0d3e2ca51 * t_f3658f3d18;
     let t_a690140bc4 = t_825be05c57 + t_c594728f5b;
     let t_9b83c0d3bb = dxi1 * t_a690140bc4;
     let t_2a0f45c2a0 = pre.k_688fb4ae0a * t_8693a5ec29;
-    let t_a6994ca40e = t_511e3bff32 * t_f3658f3d18;
-    let t_507bdaa848 = pre.k_b9201926cc * t_a6994ca40e;
-    let t_6b9206e12f = pre.k_c65e243e6d + t_507bdaa848;
-    let t_588de4e019 = a1 * t_6b9206e12f;
     let t_b9a395f1e3 = pre.k_bc461986ba * xi2;
     let t_832d7673c9 = pre.k_bc461886ba + t_b9a395f1e3;
     let t_5e5e870351 = t_832d7673c9 * xi2;
@@ -8243,61 +8757,89 @@ pub fn parameter_jacobian<T: Real>(
     let t_bafc2e9351 = t_511e3bff32 * t_a35ae4f56e;
     let t_812000913e = pre.k_1217365f8e * t_415fbae1ff * t_bafc2e9351;
     let t_c143569cdf = pre.k_7e1655206c * t_849b300f74 * t_f3658f3d18;
-    let t_2a21d76597 = t_2a0f45c2a0 + t_588de4e019 + t_6f6798eca6 + t_812000913e
-        + t_c143569cdf;
-    let t_bc8991e6ec = t_2a21d76597 * xi3;
-    let t_41eaf84c49 = pre.k_f95b2a3a96 * t_f3658f3d18;
-    let t_829062b107 = pre.k_7f51f3b732 + t_41eaf84c49;
-    let t_20d9cb693b = a1 * t_829062b107;
+    let t_a6994ca40e = t_511e3bff32 * t_f3658f3d18;
+    let t_5635753b6c = pre.k_f3c85d378d * t_a6994ca40e;
+    let t_618adb0af5 = pre.k_c65e243e6d + t_5635753b6c;
+    let t_e416f7e07e = a1 * t_618adb0af5;
+    let t_37d116112c = t_2a0f45c2a0 + t_6f6798eca6 + t_812000913e + t_c143569cdf
+        + t_e416f7e07e;
+    let t_9de9b56a67 = t_37d116112c * xi3;
     let t_76af89f0b1 = pre.k_4c464fec0a * t_541fef862d;
+    let t_08f99cb0e6 = pre.k_4cbc4a5f04 * t_f3658f3d18;
+    let t_5895b035ea = pre.k_7f51f3b732 + t_08f99cb0e6;
+    let t_ae2f81633e = a1 * t_5895b035ea;
     let t_7b8af2f732 = pre.k_7da943d889 * t_f3658f3d18;
     let t_e992398cb2 = pre.k_31808eec74 + t_7b8af2f732;
     let t_cd3c5029db = t_4169bae1ff * t_e992398cb2;
-    let t_bd1b13ff6d = t_20d9cb693b + t_76af89f0b1 + t_cd3c5029db;
-    let t_c0800d6ba9 = t_8693a5ec29 * t_bd1b13ff6d;
-    let t_d0871a7679 = a2 * pre.k_1d8483f946 * t_f3658f3d18;
+    let t_cdbc2e6b56 = t_76af89f0b1 + t_ae2f81633e + t_cd3c5029db;
+    let t_9fda8a7bec = t_8693a5ec29 * t_cdbc2e6b56;
+    let t_288deb25a4 = pre.k_37c308d35f * t_f3658f3d18;
+    let t_3dd3514782 = pre.k_919bd6bd5d * t_f3658f3d18;
+    let t_c8f59fea1c = pre.k_240e212f54 + t_3dd3514782;
+    let t_2bd9fd1293 = t_4169bae1ff * t_c8f59fea1c;
+    let t_b885cf3f5c = pre.k_c9cf23d85f * t_f3658f3d18;
+    let t_695c892d65 = pre.k_d22d0bf9ef + t_b885cf3f5c;
+    let t_510d0f7023 = a0 * t_695c892d65;
+    let t_7461caafd9 = pre.k_76263b9a16 * t_f3658f3d18;
+    let t_369eedb202 = pre.k_e330be218f + t_7461caafd9;
+    let t_ae8a737c68 = a1 * t_369eedb202;
+    let t_cf9dd5509e = pre.k_32701ad5c4 * t_541fef862d;
+    let t_05c3ac8548 = pre.k_faa54098a7 + t_288deb25a4 + t_2bd9fd1293 + t_510d0f7023
+        + t_ae8a737c68 + t_cf9dd5509e;
+    let t_b3863f377b = t_05c3ac8548 * t_609dea5a76;
     let t_de2a2ef851 = pre.k_6df68b5eb4 * t_541fef862d * xi2;
     let t_de77f77c18 = t_f3658f3d18 * thrust;
-    let t_b288dd1ee3 = t_2226a3ba41 + t_40d38dd47a + t_9b83c0d3bb + t_bc8991e6ec
-        + t_c0800d6ba9 + t_d0871a7679 + t_de2a2ef851 + t_de77f77c18;
-    let t_38cc7ff539 = t_b288dd1ee3 * xi3;
+    let t_5678543a48 = pre.k_a344ea744d * t_415fbae1ff;
+    let t_f824c69d64 = a2 * pre.k_bc9cbac3a7;
+    let t_1898c1d5f8 = t_5678543a48 + t_f824c69d64;
+    let t_8b315c9727 = t_1898c1d5f8 * t_609dea5a76;
+    let t_06e0bb3c41 = a2 * pre.k_9b809630c4;
+    let t_d1f36dff22 = pre.k_e9c22e5aff * t_415fbae1ff;
+    let t_f49911ef69 = t_06e0bb3c41 + t_d1f36dff22;
+    let t_b5b1d71a62 = t_8693a5ec29 * t_f49911ef69;
+    let t_eb128fbd3e = a2 * pre.k_567be10055 * xi2;
+    let t_da9e9db921 = t_8b315c9727 + t_b5b1d71a62 + t_eb128fbd3e;
+    let t_f58006f32b = t_a35ae4f56e * t_da9e9db921;
+    let t_6cf0812bc1 = t_37f6ed166a + t_9b83c0d3bb + t_9de9b56a67 + t_9fda8a7bec
+        + t_b3863f377b + t_de2a2ef851 + t_de77f77c18 + t_f58006f32b;
+    let t_204bebfa6b = t_6cf0812bc1 * xi3;
+    let t_ab82335b28 = t_f3658f3d18 * xi2;
+    let t_5e28bd18ea = pre.k_a5c74aad29 * t_ab82335b28;
+    let t_4178bc6568 = pre.k_56fc76ab82 + t_5e28bd18ea;
+    let t_462473613f = a3 * t_4178bc6568;
     let t_73bb4e3a3a = pre.k_f32fac1cbe * t_1de9ae31ae;
     let t_b22f2613b5 = pre.k_6fa8ffa98e * t_609dea5a76 * t_cf50e1d804;
     let t_b2b2eb9dfd = pre.k_ae4a09c340 * t_cf50e1d804 * xi2;
     let t_ba779b9d98 = t_73bb4e3a3a + t_b22f2613b5 + t_b2b2eb9dfd;
     let t_51d02785e5 = t_a35ae4f56e * t_ba779b9d98;
-    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
-    let t_71bd35df5b = pre.k_8862a20838 * t_f3658f3d18;
-    let t_e950e8bc1b = pre.k_05b47b26c1 + t_71bd35df5b;
-    let t_849bb34692 = a3 * t_e950e8bc1b;
-    let t_c7e3ac70c4 = a1 * pre.k_496fe928dc;
-    let t_6ea1479358 = dxi1 * pre.k_d53285e119;
-    let t_fa3409c128 = pre.k_9c1ffaa0e1 * t_f3658f3d18;
-    let t_73c4886efa = pre.k_b3b522e768 + t_fa3409c128;
-    let t_e4cdc5c482 = dxi3 * t_73c4886efa;
-    let t_a0104540cd = t_6ea1479358 + t_e4cdc5c482;
-    let t_f1d9ef6d34 = dxi1 * t_a0104540cd;
-    let t_9779a21efd = pre.k_87e9f77da9 + t_545fbfda20 + t_849bb34692 + t_c7e3ac70c4
-        + t_f1d9ef6d34;
-    let t_bca4ee3d4f = t_8693a5ec29 * t_9779a21efd;
     let t_69153e721b = pre.k_fe4d9b69f3 * t_f3658f3d18;
     let t_f4ec7e60a8 = pre.k_cdc1970e08 + t_69153e721b;
     let t_dff01c74d3 = dxi3 * t_f4ec7e60a8;
     let t_fdee7e447e = dxi1 * pre.k_6c83aff199;
     let t_cae1811268 = t_dff01c74d3 + t_fdee7e447e;
     let t_3e4c0de342 = dxi1 * t_cae1811268;
+    let t_5943744929 = pre.k_66b2b7f031 * t_f3658f3d18;
+    let t_b03732708c = pre.k_960fae31ce + t_5943744929;
+    let t_6a4578afbe = a3 * t_b03732708c;
     let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
-    let t_71a16fa753 = pre.k_5926f55465 * t_f3658f3d18;
-    let t_c24b2cd2cb = pre.k_960fae31ce + t_71a16fa753;
-    let t_bb6ae0b252 = a3 * t_c24b2cd2cb;
-    let t_ce24f78f99 = t_3e4c0de342 + t_a823456b69 + t_bb6ae0b252;
-    let t_f096740a72 = t_609dea5a76 * t_ce24f78f99;
-    let t_ab82335b28 = t_f3658f3d18 * xi2;
-    let t_bf6a33a510 = pre.k_5735f342f9 * t_ab82335b28;
-    let t_65dd98244e = pre.k_56fc76ab82 + t_bf6a33a510;
-    let t_fbe8aad4d7 = a3 * t_65dd98244e;
-    let t_427ab25b15 = pre.k_14c2ede2f8 + t_0216ca17df + t_1335effd35 + t_38cc7ff539
-        + t_51d02785e5 + t_bca4ee3d4f + t_f096740a72 + t_fbe8aad4d7;
+    let t_9acbbe3440 = t_3e4c0de342 + t_6a4578afbe + t_a823456b69;
+    let t_8512b3cbb1 = t_609dea5a76 * t_9acbbe3440;
+    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
+    let t_c7e3ac70c4 = a1 * pre.k_496fe928dc;
+    let t_d76396236a = pre.k_0eaacb2ee6 * t_f3658f3d18;
+    let t_367040b37e = pre.k_05b47b26c1 + t_d76396236a;
+    let t_e00eb97cce = a3 * t_367040b37e;
+    let t_6ea1479358 = dxi1 * pre.k_d53285e119;
+    let t_fa3409c128 = pre.k_9c1ffaa0e1 * t_f3658f3d18;
+    let t_73c4886efa = pre.k_b3b522e768 + t_fa3409c128;
+    let t_e4cdc5c482 = dxi3 * t_73c4886efa;
+    let t_a0104540cd = t_6ea1479358 + t_e4cdc5c482;
+    let t_f1d9ef6d34 = dxi1 * t_a0104540cd;
+    let t_6848983f23 = pre.k_87e9f77da9 + t_545fbfda20 + t_c7e3ac70c4 + t_e00eb97cce
+        + t_f1d9ef6d34;
+    let t_9250639b0b = t_6848983f23 * t_8693a5ec29;
+    let t_9e8c47315a = pre.k_14c2ede2f8 + t_0216ca17df + t_1335effd35 + t_204bebfa6b
+        + t_462473613f + t_51d02785e5 + t_8512b3cbb1 + t_9250639b0b;
     let t_22f801b6b1 = pre.k_2101ec5847 * t_3035f2a6a0;
     let t_6afa4c05fa = pre.k_2101e95847 * t_e495e7d356;
     let t_085e280676 = contact_a * pre.k_5a80e1380f;
@@ -8392,20 +8934,13 @@ pub fn parameter_jacobian<T: Real>(
     let t_81b113fb01 = pre.k_3ebb9b56fa * t_517e59471d * xi3;
     let t_b9f8f6253a = t_1a9cf4fef4 + t_81b113fb01;
     let t_1ec66fd438 = pre.k_fc01e1d6d4 * t_1413dd1c3c * t_4162dee1ff;
+    let t_0bb38c59b4 = pre.k_d2568f37e1 * t_34242a668f * t_6587b5dba6;
+    let t_427b0b9644 = pre.k_dd741d5edf * t_6587b5dba6 * t_7062ff68c5;
     let t_0d6caf27e6 = pre.k_b3018ebd1e * t_c7e5191735;
     let t_4ca9ca04d3 = a3 * t_1413dd1c3c;
-    let t_5b235973a7 = pre.k_735481e73e * t_4ca9ca04d3;
-    let t_4ee6781c43 = t_0d6caf27e6 + t_5b235973a7;
-    let t_48eace1429 = t_4ee6781c43 * t_72f1a8122e;
-    let t_622734a0ce = pre.k_0334791b3d * t_6587b5dba6;
-    let t_8034fe5a87 = a0 * pre.k_d1ed0a2b6a * t_6587b5dba6;
-    let t_8a0d96754a = a1 * pre.k_b035ce70bd * t_6587b5dba6;
-    let t_8743432479 = t_622734a0ce + t_8034fe5a87 + t_8a0d96754a;
-    let t_59957834cb = t_8693a5ec29 * t_8743432479;
-    let t_3a756c3ca2 = pre.k_18c1570563 * t_d580de6ce2;
-    let t_f04690cffb = pre.k_0ec8d59847 * t_1413dd1c3c;
-    let t_044e2c4e59 = t_3a756c3ca2 + t_f04690cffb;
-    let t_7adcbc4b73 = a1 * t_044e2c4e59;
+    let t_3bf624fe1c = pre.k_bfb571e182 * t_4ca9ca04d3;
+    let t_5072d6109a = t_0d6caf27e6 + t_3bf624fe1c;
+    let t_4e3c044ba2 = t_5072d6109a * t_72f1a8122e;
     let t_0dcdaf5e35 = pre.k_d89a560e09 * t_5adf8a1a4c * t_6587b5dba6;
     let t_232602b186 = pre.k_72bfce801d * t_72f1a8122e * t_9316f87f1b;
     let t_2a53983ed3 = t_155a9713e6 * t_72f1a8122e;
@@ -8415,44 +8950,51 @@ pub fn parameter_jacobian<T: Real>(
     let t_20a86c386e = pre.k_0764e04abb * t_511e3bff32 * t_6587b5dba6;
     let t_a84342844a = t_047cfb877e + t_20a86c386e;
     let t_ae0bae74f8 = t_4169bae1ff * t_a84342844a;
-    let t_bc56e0c527 = pre.k_f9d7c0f3e0 * t_16a176ef0e * t_6587b5dba6;
-    let t_2c2091f1b4 = t_0dcdaf5e35 + t_232602b186 + t_95021eadac + t_ae0bae74f8
-        + t_bc56e0c527;
-    let t_988b48ede6 = t_2c2091f1b4 * xi3;
-    let t_b6dc332503 = pre.k_46d0231654 * t_6587b5dba6 * t_7062ff68c5;
-    let t_d73cb1aa65 = pre.k_8f34df3157 * t_34242a668f * t_6587b5dba6;
-    let t_2c7792bccc = t_48eace1429 + t_59957834cb + t_7adcbc4b73 + t_988b48ede6
-        + t_b6dc332503 + t_d73cb1aa65;
-    let t_d3d43970a7 = t_2c7792bccc * xi3;
-    let t_73e5a99efb = t_1ec66fd438 + t_d3d43970a7;
-    let t_87859383eb = t_72f1a8122e * t_f3658f3d18;
-    let t_0a1cdc4618 = a3 * pre.k_c9818de63b * t_87859383eb;
-    let t_32e2d9f193 = a1 * pre.k_c1c3c18969 * t_f3658f3d18;
+    let t_f11b5439a0 = pre.k_a852593fbc * t_16a176ef0e * t_6587b5dba6;
+    let t_4577ac3e51 = t_0dcdaf5e35 + t_232602b186 + t_95021eadac + t_ae0bae74f8
+        + t_f11b5439a0;
+    let t_51e8b2e78f = t_4577ac3e51 * xi3;
+    let t_1e31e8102d = a0 * pre.k_6db49f67de * t_6587b5dba6;
+    let t_622734a0ce = pre.k_0334791b3d * t_6587b5dba6;
+    let t_9b211f097a = a1 * pre.k_5d605ede3f * t_6587b5dba6;
+    let t_0374bb3ad3 = t_1e31e8102d + t_622734a0ce + t_9b211f097a;
+    let t_b3b49e7057 = t_0374bb3ad3 * t_8693a5ec29;
+    let t_355c90c00e = pre.k_a2862971f6 * t_1413dd1c3c;
+    let t_b015739a52 = pre.k_b6e0983bf6 * t_d580de6ce2;
+    let t_5e87e0aaa7 = t_355c90c00e + t_b015739a52;
+    let t_dd1215bdbd = a1 * t_5e87e0aaa7;
+    let t_95f18a6595 = t_0bb38c59b4 + t_427b0b9644 + t_4e3c044ba2 + t_51e8b2e78f
+        + t_b3b49e7057 + t_dd1215bdbd;
+    let t_e4c1f4839e = t_95f18a6595 * xi3;
+    let t_27161dcabf = t_1ec66fd438 + t_e4c1f4839e;
+    let t_8ab7d38abb = a1 * pre.k_c403b10b41 * t_f3658f3d18;
+    let t_0f22270ac9 = pre.k_345f7d5052 * t_16a176ef0e;
     let t_49fa4b311f = pre.k_512f03ca7c * t_5adf8a1a4c;
-    let t_9750316d29 = pre.k_3700a64555 * t_16a176ef0e;
     let t_e34aaf4c06 = pre.k_81d8e4e534 * t_72e809fd34;
     let t_f6d312b6ce = pre.k_b394c30367 * t_2a53983ed3;
-    let t_02ada0f8bf = t_49fa4b311f + t_9750316d29 + t_e34aaf4c06 + t_f6d312b6ce;
-    let t_4fcd671913 = t_02ada0f8bf * t_a35ae4f56e;
+    let t_5f4acd3855 = t_0f22270ac9 + t_49fa4b311f + t_e34aaf4c06 + t_f6d312b6ce;
+    let t_b788cb2630 = t_5f4acd3855 * t_a35ae4f56e;
+    let t_87859383eb = t_72f1a8122e * t_f3658f3d18;
     let t_cc673545bd = pre.k_d0ee29b348 * t_4169bae1ff * t_87859383eb;
     let t_e1ab72449f = pre.k_bea01259cc * t_541fef862d * t_72f1a8122e;
-    let t_02524f58c7 = t_4fcd671913 + t_cc673545bd + t_e1ab72449f;
-    let t_4660b27f39 = t_02524f58c7 * xi3;
+    let t_d2848886b1 = t_b788cb2630 + t_cc673545bd + t_e1ab72449f;
+    let t_9e2e6cdda5 = t_d2848886b1 * xi3;
+    let t_c73c41b96e = a3 * pre.k_70ab5e977a * t_87859383eb;
+    let t_379e2fab09 = pre.k_b3f4cb8244 * t_34242a668f;
     let t_3d5efaa4ac = pre.k_9b855da093 * t_8a4f2bb149;
-    let t_6b39dd7770 = pre.k_cc6275ea65 * t_34242a668f;
-    let t_977347294b = pre.k_80bc3f40d3 * t_d308c8d9bd;
-    let t_015b46a59a = a0 * pre.k_dc385568ff;
-    let t_dc67b3c4c2 = a1 * pre.k_e2df9f5156;
-    let t_61ffabf6e5 = pre.k_fb51c6c610 + t_015b46a59a + t_dc67b3c4c2;
-    let t_b5ca365546 = t_61ffabf6e5 * t_8693a5ec29;
-    let t_ef7a74fcb4 = pre.k_dae44599b9 * t_7062ff68c5;
-    let t_3c5bec6049 = t_3d5efaa4ac + t_6b39dd7770 + t_977347294b + t_b5ca365546
-        + t_ef7a74fcb4;
-    let t_9be71527bc = t_3c5bec6049 * t_a35ae4f56e;
-    let t_64fba45945 = t_0a1cdc4618 + t_32e2d9f193 + t_4660b27f39 + t_9be71527bc;
-    let t_35bced935b = t_64fba45945 * xi3;
+    let t_42710221b0 = pre.k_3058dbb804 * t_7062ff68c5;
+    let t_52465f3a15 = pre.k_618cd30063 * t_d308c8d9bd;
+    let t_1390aee914 = a1 * pre.k_be41152d1f;
+    let t_a04454f5ad = a0 * pre.k_cda174ad43;
+    let t_540011f659 = pre.k_fb51c6c610 + t_1390aee914 + t_a04454f5ad;
+    let t_92e5e9120e = t_540011f659 * t_8693a5ec29;
+    let t_a04dae8e23 = t_379e2fab09 + t_3d5efaa4ac + t_42710221b0 + t_52465f3a15
+        + t_92e5e9120e;
+    let t_c82f2b2125 = t_a04dae8e23 * t_a35ae4f56e;
+    let t_f2304586b2 = t_8ab7d38abb + t_9e2e6cdda5 + t_c73c41b96e + t_c82f2b2125;
+    let t_772616ca98 = t_f2304586b2 * xi3;
     let t_ac2629f8e7 = pre.k_54f2d0651d * t_4162dee1ff * t_f3658f3d18;
-    let t_cfd637a82c = t_35bced935b + t_ac2629f8e7;
+    let t_e94fed4ce5 = t_772616ca98 + t_ac2629f8e7;
     let t_8397a371eb = pre.k_97f8acaf6e * t_511e3bff32;
     let t_a31c4d67c6 = pre.k_c977c8052f + t_8397a371eb;
     let t_5a142a301f = t_8693a5ec29 * t_a31c4d67c6;
@@ -8520,81 +9062,81 @@ pub fn parameter_jacobian<T: Real>(
     let t_d1d8808b3f = pre.k_0fc4ac8521 * t_511e3bff32;
     let t_4b20bc2f42 = pre.k_aa6b42f245 + t_d1d8808b3f;
     let t_964a61ad81 = t_34242a668f * t_4b20bc2f42;
+    let t_87f92379ad = pre.k_0aea3f7a4f * t_cca6529c58;
+    let t_435ae3acda = pre.k_5de0c2a633 + t_87f92379ad;
+    let t_26f926b28c = a1 * t_435ae3acda;
     let t_308c0f3d6e = pre.k_fa64295840 * t_1413dd1c3c * t_415fbae1ff;
     let t_381ab7d931 = dxi3 * pre.k_4d8e31e612;
-    let t_244901f8f6 = pre.k_65bae96618 * t_0a33dafe5b;
-    let t_9dd45b110b = pre.k_fad4ca977b * t_9316f87f1b;
-    let t_f98170441a = t_244901f8f6 + t_9dd45b110b;
-    let t_11a8ffafe3 = t_511e3bff32 * t_f98170441a;
+    let t_513fd84fdf = pre.k_cf1675fb86 * t_4ca9ca04d3;
+    let t_8205557735 = pre.k_e446bed51d * t_c7e5191735;
+    let t_b24854c3cf = t_513fd84fdf + t_8205557735;
+    let t_5b3cdd02f2 = t_511e3bff32 * t_b24854c3cf;
+    let t_4e99b8950a = pre.k_ec6c2254d4 * t_1413dd1c3c;
+    let t_6c5fae5433 = pre.k_5b9a5e363e + t_4e99b8950a;
+    let t_640cc7da1b = t_34242a668f * t_6c5fae5433;
+    let t_06c56f7e4f = pre.k_ce5c222995 * t_1413dd1c3c;
+    let t_d69b03d021 = pre.k_8dc3920245 * t_1413dd1c3c;
+    let t_95b14173d8 = pre.k_841e94b5d9 + t_d69b03d021;
+    let t_07c9848f7b = a1 * t_95b14173d8;
+    let t_245824fd1b = pre.k_c6158f0144 * t_1413dd1c3c;
+    let t_b2b7d09e6f = pre.k_d4d6b66705 + t_245824fd1b;
+    let t_7ff18e9e3d = a0 * t_b2b7d09e6f;
+    let t_a315fe4f58 = pre.k_d91bcf94ed + t_06c56f7e4f + t_07c9848f7b + t_7ff18e9e3d;
+    let t_68cdabb223 = t_8693a5ec29 * t_a315fe4f58;
     let t_a7ddc9da8b = pre.k_55b1f1be52 * t_ae7be5982e;
     let t_13f1d853eb = pre.k_b6fe076277 + t_a7ddc9da8b;
     let t_1233544bef = t_13f1d853eb * t_4169bae1ff;
+    let t_01ad882539 = pre.k_efda349415 * t_0a33dafe5b;
+    let t_9dd45b110b = pre.k_fad4ca977b * t_9316f87f1b;
+    let t_c71da9075b = t_01ad882539 + t_9dd45b110b;
+    let t_576e903b61 = t_511e3bff32 * t_c71da9075b;
+    let t_68b2ef6c7c = pre.k_ac6727b06f * t_1413dd1c3c * t_16a176ef0e;
     let t_a692ebc94d = pre.k_3d1a72ab55 * t_1413dd1c3c * t_5adf8a1a4c;
     let t_ada1c6096d = pre.k_6e053c874c * t_155a9713e6 * t_6f90de2d99;
     let t_ae75119610 = pre.k_fe52e33fb0 * t_609dea5a76;
-    let t_c13851462b = pre.k_04b0b7c286 * t_1413dd1c3c * t_16a176ef0e;
-    let t_7dfc5af622 = pre.k_deb73568ea + t_11a8ffafe3 + t_1233544bef + t_a692ebc94d
-        + t_ada1c6096d + t_ae75119610 + t_c13851462b;
-    let t_4fe5db77e3 = t_7dfc5af622 * xi3;
-    let t_811a823092 = pre.k_ced685bf52 * t_cca6529c58;
-    let t_0a55b71999 = pre.k_5de0c2a633 + t_811a823092;
-    let t_819fc9f951 = a1 * t_0a55b71999;
+    let t_4b7c8ad901 = pre.k_deb73568ea + t_1233544bef + t_576e903b61 + t_68b2ef6c7c
+        + t_a692ebc94d + t_ada1c6096d + t_ae75119610;
+    let t_913bf0302e = t_4b7c8ad901 * xi3;
     let t_a3d7c6531e = pre.k_5fed8347fd * t_abc397e802 * t_cf50e1d804;
-    let t_d8db68bf3f = pre.k_9087c47036 * t_1413dd1c3c;
-    let t_54d2e00af9 = pre.k_5b9a5e363e + t_d8db68bf3f;
-    let t_bc6d986298 = t_34242a668f * t_54d2e00af9;
-    let t_06c56f7e4f = pre.k_ce5c222995 * t_1413dd1c3c;
-    let t_4501bf5e23 = pre.k_96436c3188 * t_1413dd1c3c;
-    let t_3b56e65e84 = pre.k_d4d6b66705 + t_4501bf5e23;
-    let t_3e9050305e = a0 * t_3b56e65e84;
-    let t_5238cad417 = pre.k_7d75ca5424 * t_1413dd1c3c;
-    let t_0f4a126dd6 = pre.k_841e94b5d9 + t_5238cad417;
-    let t_e53b9936fd = a1 * t_0f4a126dd6;
-    let t_0b40138b74 = pre.k_d91bcf94ed + t_06c56f7e4f + t_3e9050305e + t_e53b9936fd;
-    let t_cff8188010 = t_0b40138b74 * t_8693a5ec29;
-    let t_8205557735 = pre.k_e446bed51d * t_c7e5191735;
-    let t_dfea872a7e = pre.k_c72f67dd97 * t_4ca9ca04d3;
-    let t_a31c3b7309 = t_8205557735 + t_dfea872a7e;
-    let t_e79425d003 = t_511e3bff32 * t_a31c3b7309;
     let t_f05c2ba4c4 = a3 * pre.k_5de0c4a633;
-    let t_bb0d9d3b33 = t_308c0f3d6e + t_381ab7d931 + t_4fe5db77e3 + t_819fc9f951
-        + t_a3d7c6531e + t_bc6d986298 + t_cff8188010 + t_e79425d003 + t_f05c2ba4c4;
+    let t_807337f431 = t_26f926b28c + t_308c0f3d6e + t_381ab7d931 + t_5b3cdd02f2
+        + t_640cc7da1b + t_68cdabb223 + t_913bf0302e + t_a3d7c6531e + t_f05c2ba4c4;
     let t_0494ded3a6 = pre.k_ba0979ae78 * t_87859383eb * t_cf50e1d804;
     let t_1d35eaae0b = pre.k_3c5e5b2fb1 * t_415fbae1ff * t_f3658f3d18;
-    let t_7e1c8eeccc = pre.k_1f596b4fcd * t_f3658f3d18;
-    let t_65bde040e2 = pre.k_2390c21c74 * t_f3658f3d18;
-    let t_ebced45194 = pre.k_a2b0b166cf + t_65bde040e2;
-    let t_b0965e681e = a0 * t_ebced45194;
-    let t_62df46bd13 = pre.k_a9ea892cc9 * t_f3658f3d18;
-    let t_3996ee6437 = pre.k_46e5c94bb9 + t_62df46bd13;
-    let t_dafad7244a = a1 * t_3996ee6437;
-    let t_cc0bcacece = pre.k_118313e598 + t_7e1c8eeccc + t_b0965e681e + t_dafad7244a;
-    let t_23a8fca5bf = t_8693a5ec29 * t_cc0bcacece;
     let t_2adfc7a5df = dxi3 * pre.k_cb34594d43;
-    let t_3efbcc9fb3 = pre.k_3c0bc60c4a * t_f3658f3d18;
-    let t_644a65ac70 = pre.k_d740fc56c6 + t_3efbcc9fb3;
-    let t_39362706ab = t_34242a668f * t_644a65ac70;
-    let t_54d5b07d8b = pre.k_20c0beb545 * t_7062ff68c5 * t_f3658f3d18;
+    let t_7e1c8eeccc = pre.k_1f596b4fcd * t_f3658f3d18;
+    let t_3eab48bc57 = pre.k_e7c63cbcf3 * t_f3658f3d18;
+    let t_ca917cd86d = pre.k_46e5c94bb9 + t_3eab48bc57;
+    let t_cfdf271686 = a1 * t_ca917cd86d;
+    let t_dacb6f253e = pre.k_094b6dd016 * t_f3658f3d18;
+    let t_f4a2332668 = pre.k_a2b0b166cf + t_dacb6f253e;
+    let t_d68def0140 = a0 * t_f4a2332668;
+    let t_9dd334c376 = pre.k_118313e598 + t_7e1c8eeccc + t_cfdf271686 + t_d68def0140;
+    let t_945cc3da94 = t_8693a5ec29 * t_9dd334c376;
+    let t_9b4128aebb = a3 * pre.k_8dc344a247;
+    let t_b754cb57ac = pre.k_3fce297e3e * t_f3658f3d18;
+    let t_7db4937453 = pre.k_d740fc56c6 + t_b754cb57ac;
+    let t_bd5734e692 = t_34242a668f * t_7db4937453;
     let t_0bc0e2a2ba = pre.k_b14340b226 * t_155a9713e6 * t_ca035cf483;
-    let t_69bace2606 = pre.k_58491316af * t_16a176ef0e * t_f3658f3d18;
+    let t_1d85081bb2 = a2 * pre.k_bbb42b8260 * t_bafc2e9351;
+    let t_5e84f11aec = pre.k_cbee9ca000 * t_16a176ef0e * t_f3658f3d18;
     let t_b40ee3ec4b = pre.k_3fdd470a88 * t_a6994ca40e;
     let t_b70f455edf = pre.k_6900000370 + t_b40ee3ec4b;
     let t_a6497ef3de = t_4169bae1ff * t_b70f455edf;
     let t_ce0b701435 = pre.k_744e9bff4e * t_5adf8a1a4c * t_f3658f3d18;
     let t_d988abd209 = pre.k_029796025e * t_609dea5a76;
-    let t_ea28e9657e = a2 * pre.k_595f39f865 * t_bafc2e9351;
     let t_ed0c5b6513 = pre.k_2b615467cf * t_511e3bff32 * t_541fef862d;
-    let t_973b5f7564 = pre.k_d80845bf63 + t_0bc0e2a2ba + t_69bace2606 + t_a6497ef3de
-        + t_ce0b701435 + t_d988abd209 + t_ea28e9657e + t_ed0c5b6513;
-    let t_5e721eab8f = t_973b5f7564 * xi3;
-    let t_9b4128aebb = a3 * pre.k_8dc344a247;
-    let t_044fe26fe3 = pre.k_af314f9152 * t_ab82335b28;
-    let t_132bcdaa61 = pre.k_8dc346a247 + t_044fe26fe3;
-    let t_9b60ca6d13 = a1 * t_132bcdaa61;
+    let t_d373213ac1 = pre.k_d80845bf63 + t_0bc0e2a2ba + t_1d85081bb2 + t_5e84f11aec
+        + t_a6497ef3de + t_ce0b701435 + t_d988abd209 + t_ed0c5b6513;
+    let t_c59a57dec4 = t_d373213ac1 * xi3;
+    let t_da28957444 = pre.k_6f1b3480ce * t_7062ff68c5 * t_f3658f3d18;
     let t_f776c0d2d8 = pre.k_777493ba3b * t_bafc2e9351 * t_cf50e1d804;
-    let t_3957261f9a = t_0494ded3a6 + t_1d35eaae0b + t_23a8fca5bf + t_2adfc7a5df
-        + t_39362706ab + t_54d5b07d8b + t_5e721eab8f + t_9b4128aebb + t_9b60ca6d13
-        + t_f776c0d2d8;
+    let t_475be6fb61 = pre.k_41cae533d1 * t_ab82335b28;
+    let t_009ca4e13c = pre.k_8dc346a247 + t_475be6fb61;
+    let t_ffcd1363c1 = a1 * t_009ca4e13c;
+    let t_7908bc595d = t_0494ded3a6 + t_1d35eaae0b + t_2adfc7a5df + t_945cc3da94
+        + t_9b4128aebb + t_bd5734e692 + t_c59a57dec4 + t_da28957444 + t_f776c0d2d8
+        + t_ffcd1363c1;
     let t_73105771d5 = dxi3 * pre.k_a865f5cd66;
     [
         pre.k_63007344cc,
@@ -8620,8 +9162,8 @@ pub fn parameter_jacobian<T: Real>(
         t_1802ac4c9d,
         t_3f340a3fdf,
         T::c(0.0),
-        t_1db96e9722,
-        t_76b0cebec2,
+        t_a60d6ae26a,
+        t_e7fb908be0,
         T::c(0.0),
         t_3ee0bb10cc,
         T::c(0.0),
@@ -8650,8 +9192,8 @@ pub fn parameter_jacobian<T: Real>(
         t_4291345787,
         t_d8acc9cc0f,
         T::c(0.0),
-        t_1607fa7162,
-        t_427ab25b15,
+        t_8c80e897cb,
+        t_9e8c47315a,
         (-a1),
         t_c99a97fdbb,
         t_31e0f873fa,
@@ -8680,8 +9222,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_73e5a99efb,
-        t_cfd637a82c,
+        t_27161dcabf,
+        t_e94fed4ce5,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -8710,8 +9252,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_bb0d9d3b33,
-        t_3957261f9a,
+        t_807337f431,
+        t_7908bc595d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -10581,6 +11123,17 @@ impl crate::model::Model<4> for Equations {
         out: &mut [T],
     ) {
         let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = accelerated(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_values<T: Real>(

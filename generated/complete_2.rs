@@ -460,8 +460,25 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
+            key: "ramp_shear_jump_at_support",
+            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
+            unit: "N",
+        },
+    ],
+    accelerated: &[
+        OutputInfo {
             key: "cylinder_force",
-            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            description: "force of the elevating cylinder on the ramp along the upper normal n, from the ramp's balance of the moment of momentum about P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_along_ramp",
+            description: "force of the top construction on the ramp at P along e, up the ramp (momentum balance)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_normal",
+            description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
     ],
@@ -617,7 +634,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 2598 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 2747 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -701,14 +718,17 @@ pub struct Prepared<T> {
     pub h_93bb5f8564: T,
     pub h_949e51c7c5: T,
     pub h_9b31dcb631: T,
+    pub h_9df70426c7: T,
     pub h_9e6372a7e8: T,
     pub h_9e6a3dfc18: T,
     pub h_a2ebe9b05c: T,
     pub h_a4ce078f53: T,
+    pub h_a6e3af02b0: T,
     pub h_a724b6059b: T,
     pub h_affcc40b0e: T,
     pub h_d8ef036283: T,
     pub h_d921ae034d: T,
+    pub h_dbb4324dbb: T,
     pub h_de8dd9a707: T,
     pub h_def91b8431: T,
     pub h_e913e56c6b: T,
@@ -725,20 +745,23 @@ pub struct Prepared<T> {
     pub k_00173aa410: T,
     pub k_001bfcc451: T,
     pub k_00478e1803: T,
+    pub k_00a47f11bc: T,
     pub k_00ae1df1d9: T,
     pub k_00c3399db2: T,
+    pub k_00eb265587: T,
     pub k_00f132f3ba: T,
     pub k_013d960b9e: T,
     pub k_014371512a: T,
     pub k_014a4e1fc7: T,
     pub k_014d36ef04: T,
     pub k_018cd78560: T,
-    pub k_01ae104cf2: T,
     pub k_01b0ceb9d6: T,
     pub k_01b780ed42: T,
     pub k_01d584e21d: T,
     pub k_01d6dc1cc0: T,
     pub k_0200af6105: T,
+    pub k_0213a3f729: T,
+    pub k_0213a8f729: T,
     pub k_02465a862a: T,
     pub k_0265fcda91: T,
     pub k_026ac83283: T,
@@ -756,6 +779,7 @@ pub struct Prepared<T> {
     pub k_03164d22fa: T,
     pub k_0330bf5cc1: T,
     pub k_0334791b3d: T,
+    pub k_034577ff4f: T,
     pub k_0371ba7764: T,
     pub k_0395389179: T,
     pub k_039a36de9c: T,
@@ -763,6 +787,7 @@ pub struct Prepared<T> {
     pub k_03c1092c73: T,
     pub k_03c84fac75: T,
     pub k_03cd25e58a: T,
+    pub k_03d14dc369: T,
     pub k_03e14ea735: T,
     pub k_03e153a735: T,
     pub k_0408e2364e: T,
@@ -772,22 +797,22 @@ pub struct Prepared<T> {
     pub k_045e9572d8: T,
     pub k_0463fcf231: T,
     pub k_046a533efb: T,
+    pub k_046a9ab027: T,
     pub k_046fb40702: T,
     pub k_048712cbb0: T,
     pub k_04a6f17120: T,
+    pub k_04abeb9806: T,
     pub k_04af3252f2: T,
-    pub k_04b0b7c286: T,
     pub k_04bedb568e: T,
     pub k_04cb4e0514: T,
     pub k_04db88089a: T,
     pub k_04ec60aa25: T,
     pub k_04f60f76bf: T,
-    pub k_050509afc8: T,
     pub k_0528dcc528: T,
-    pub k_0541770d8a: T,
     pub k_057262a9c0: T,
     pub k_05834a33af: T,
     pub k_058a6f5dd3: T,
+    pub k_059727736b: T,
     pub k_0599e1829e: T,
     pub k_05b47b26c1: T,
     pub k_05f2150dfd: T,
@@ -800,6 +825,7 @@ pub struct Prepared<T> {
     pub k_069f9c4f71: T,
     pub k_06a339b8f7: T,
     pub k_06aedbb2ab: T,
+    pub k_06b22a2039: T,
     pub k_06bd8b5fa6: T,
     pub k_06bd905fa6: T,
     pub k_06c38d7605: T,
@@ -810,9 +836,12 @@ pub struct Prepared<T> {
     pub k_07430d622b: T,
     pub k_076322f28e: T,
     pub k_0764e04abb: T,
+    pub k_078b5aebb8: T,
     pub k_07b03028b3: T,
     pub k_07bb5ce23e: T,
     pub k_07c5a709e0: T,
+    pub k_07c9f80089: T,
+    pub k_07d3d9958d: T,
     pub k_07e7673a7c: T,
     pub k_07ed7561b8: T,
     pub k_07fe6dc695: T,
@@ -833,6 +862,7 @@ pub struct Prepared<T> {
     pub k_090f6ee3e8: T,
     pub k_092048bd95: T,
     pub k_09234c6c3a: T,
+    pub k_094b6dd016: T,
     pub k_095b4970cd: T,
     pub k_095d80ee9b: T,
     pub k_095d85ee9b: T,
@@ -845,9 +875,9 @@ pub struct Prepared<T> {
     pub k_09fbdbfa54: T,
     pub k_09fbdcfa54: T,
     pub k_09fde0b9b7: T,
-    pub k_09fea8b56d: T,
     pub k_0a18008f52: T,
     pub k_0a36033322: T,
+    pub k_0a4299c152: T,
     pub k_0a56bd32b9: T,
     pub k_0a592c8108: T,
     pub k_0a5be5937a: T,
@@ -856,16 +886,21 @@ pub struct Prepared<T> {
     pub k_0aa760376e: T,
     pub k_0aaae8fcf8: T,
     pub k_0aaaeffcf8: T,
+    pub k_0abad05e6f: T,
     pub k_0acf563111: T,
     pub k_0ad65466bc: T,
     pub k_0ad65b66bc: T,
+    pub k_0aea3f7a4f: T,
     pub k_0b12778584: T,
     pub k_0b24ac7dba: T,
     pub k_0b293ea0c6: T,
     pub k_0b59f6af95: T,
+    pub k_0b9b4aca84: T,
     pub k_0b9bda0c4c: T,
     pub k_0ba4498729: T,
+    pub k_0bc377f994: T,
     pub k_0bc77d145a: T,
+    pub k_0c04be8406: T,
     pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c258457c0: T,
@@ -875,6 +910,7 @@ pub struct Prepared<T> {
     pub k_0c3d0259b3: T,
     pub k_0c3d0359b3: T,
     pub k_0c3d0459b3: T,
+    pub k_0c3f741425: T,
     pub k_0c8f3663a8: T,
     pub k_0c8f3d63a9: T,
     pub k_0cb0ac5000: T,
@@ -885,6 +921,7 @@ pub struct Prepared<T> {
     pub k_0cd03d855c: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
+    pub k_0d06ff24a4: T,
     pub k_0d073149cd: T,
     pub k_0d44b098ff: T,
     pub k_0d5232f899: T,
@@ -896,9 +933,12 @@ pub struct Prepared<T> {
     pub k_0df5a0d53b: T,
     pub k_0e0196e318: T,
     pub k_0e12852ebf: T,
+    pub k_0e176262c6: T,
+    pub k_0e1bcd7465: T,
+    pub k_0e5af2e428: T,
     pub k_0e5baa7387: T,
+    pub k_0eaacb2ee6: T,
     pub k_0eb6799831: T,
-    pub k_0ec8d59847: T,
     pub k_0f08144c4a: T,
     pub k_0f088dee7d: T,
     pub k_0f0894ee7d: T,
@@ -913,8 +953,10 @@ pub struct Prepared<T> {
     pub k_0fd4671968: T,
     pub k_0fdc8e5768: T,
     pub k_0fe2f9fe82: T,
+    pub k_0ff60e4db5: T,
     pub k_0ff7f05493: T,
     pub k_0ffb159d5a: T,
+    pub k_10021b9b26: T,
     pub k_1061b7e908: T,
     pub k_108308b645: T,
     pub k_10bb944029: T,
@@ -926,7 +968,6 @@ pub struct Prepared<T> {
     pub k_110e3dd3c1: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
-    pub k_111f8b2cba: T,
     pub k_1123eaf2b7: T,
     pub k_1124d884a2: T,
     pub k_1125f1fde6: T,
@@ -937,7 +978,6 @@ pub struct Prepared<T> {
     pub k_11c8dfe53e: T,
     pub k_11e2e6bb05: T,
     pub k_11f0c4f9bd: T,
-    pub k_121730c028: T,
     pub k_1217365f8e: T,
     pub k_121776011a: T,
     pub k_121d1862ff: T,
@@ -960,6 +1000,7 @@ pub struct Prepared<T> {
     pub k_1413006073: T,
     pub k_141bdaae0f: T,
     pub k_141be1ae0f: T,
+    pub k_142370451a: T,
     pub k_142f4f076c: T,
     pub k_1453737f57: T,
     pub k_1456abc3dc: T,
@@ -990,7 +1031,6 @@ pub struct Prepared<T> {
     pub k_16e1282e29: T,
     pub k_17124f2f18: T,
     pub k_174eaa7862: T,
-    pub k_1762eaaaaa: T,
     pub k_176c69719a: T,
     pub k_176eb4eba2: T,
     pub k_1815898938: T,
@@ -1001,8 +1041,6 @@ pub struct Prepared<T> {
     pub k_187608de3d: T,
     pub k_1881be8d09: T,
     pub k_18ab46a798: T,
-    pub k_18c1570563: T,
-    pub k_18dfd96427: T,
     pub k_190c705fdc: T,
     pub k_1975ece2f7: T,
     pub k_1975ede2f7: T,
@@ -1017,11 +1055,11 @@ pub struct Prepared<T> {
     pub k_1a4b76a96b: T,
     pub k_1a6162effa: T,
     pub k_1a6bc1197b: T,
-    pub k_1a7e25d6e5: T,
+    pub k_1a6f7a6274: T,
     pub k_1a90aecf12: T,
-    pub k_1a92bb7e81: T,
     pub k_1a95f027f3: T,
     pub k_1aa2d3b250: T,
+    pub k_1ac80dcdd5: T,
     pub k_1b25e16160: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
@@ -1033,12 +1071,14 @@ pub struct Prepared<T> {
     pub k_1b98c8316e: T,
     pub k_1b9f444978: T,
     pub k_1ba676cef9: T,
+    pub k_1bca2870fa: T,
     pub k_1be13c8045: T,
     pub k_1be2338f32: T,
     pub k_1be577c05e: T,
     pub k_1bf6c900c3: T,
     pub k_1c047117db: T,
     pub k_1c0a7fd5e9: T,
+    pub k_1c12009700: T,
     pub k_1c236563ba: T,
     pub k_1c27dc12a5: T,
     pub k_1c32eaffad: T,
@@ -1049,13 +1089,12 @@ pub struct Prepared<T> {
     pub k_1c9eca1ce8: T,
     pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
-    pub k_1cba38dd21: T,
     pub k_1d0010ed76: T,
     pub k_1d5994c7a0: T,
-    pub k_1d8483f946: T,
     pub k_1d9296dc30: T,
     pub k_1d9cca25f0: T,
     pub k_1da995942e: T,
+    pub k_1de5bd8b0b: T,
     pub k_1df459afe8: T,
     pub k_1e2ca07e11: T,
     pub k_1e2fe1d0b6: T,
@@ -1068,11 +1107,12 @@ pub struct Prepared<T> {
     pub k_1eec231cb0: T,
     pub k_1ef4c630d1: T,
     pub k_1f0ee98f34: T,
-    pub k_1f3efaba4a: T,
     pub k_1f4c2ab43d: T,
+    pub k_1f53dec66a: T,
     pub k_1f596b4fcd: T,
     pub k_1f5cc71c0c: T,
     pub k_1f758b21ac: T,
+    pub k_1fb126ac33: T,
     pub k_1fdd9aa469: T,
     pub k_1fdd9da469: T,
     pub k_1fe5ebac43: T,
@@ -1083,18 +1123,16 @@ pub struct Prepared<T> {
     pub k_208d9998a2: T,
     pub k_209694ef51: T,
     pub k_20b11e9a57: T,
-    pub k_20c0beb545: T,
     pub k_20e0fc7ec2: T,
     pub k_20e57e535d: T,
-    pub k_20f4b0fa35: T,
     pub k_20f9c132fa: T,
     pub k_2101e95847: T,
     pub k_2101ec5847: T,
     pub k_21021fe33c: T,
+    pub k_2106eed843: T,
     pub k_210eb63f0c: T,
     pub k_21394f819f: T,
     pub k_21599d2509: T,
-    pub k_216904da69: T,
     pub k_21989fa62a: T,
     pub k_21b0203a2b: T,
     pub k_21bf6c4350: T,
@@ -1104,25 +1142,32 @@ pub struct Prepared<T> {
     pub k_21e437151c: T,
     pub k_21ea066c4e: T,
     pub k_220145937b: T,
+    pub k_2201b7bca1: T,
     pub k_22098bbf9a: T,
     pub k_220bd00eb6: T,
     pub k_22423e6478: T,
     pub k_225aa0637c: T,
     pub k_22935ffbe6: T,
+    pub k_2298ff7f80: T,
     pub k_22ca6de105: T,
     pub k_22cc107304: T,
+    pub k_22e9afdf08: T,
     pub k_22f858ecbc: T,
+    pub k_232451083e: T,
     pub k_23476a01ce: T,
     pub k_2366015b23: T,
-    pub k_2390c21c74: T,
     pub k_23a47b5aaf: T,
     pub k_240e212f54: T,
     pub k_244b75dfed: T,
     pub k_244e63b195: T,
+    pub k_247db316cd: T,
     pub k_24830e6dfc: T,
     pub k_248f64c65d: T,
+    pub k_2492f5037d: T,
     pub k_249b8e671f: T,
     pub k_24b9069714: T,
+    pub k_24c6d1defd: T,
+    pub k_24d5a458a3: T,
     pub k_24ff28798e: T,
     pub k_25020543cc: T,
     pub k_250818e4da: T,
@@ -1133,7 +1178,6 @@ pub struct Prepared<T> {
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
     pub k_25b1ff1f40: T,
-    pub k_25c01a23ae: T,
     pub k_25e1722a28: T,
     pub k_25ed17cc3b: T,
     pub k_25ed18cc3b: T,
@@ -1150,9 +1194,7 @@ pub struct Prepared<T> {
     pub k_26a59c0061: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
-    pub k_2704c67c20: T,
     pub k_271701366f: T,
-    pub k_2722b244a3: T,
     pub k_2766ef319f: T,
     pub k_2782e672b6: T,
     pub k_2782e972b6: T,
@@ -1170,32 +1212,37 @@ pub struct Prepared<T> {
     pub k_28ca603269: T,
     pub k_28d36c8c0d: T,
     pub k_28ecc33d88: T,
+    pub k_2900de5e76: T,
     pub k_290990e999: T,
     pub k_294e6363a5: T,
     pub k_2963e4f124: T,
     pub k_29644f966c: T,
+    pub k_297af3de97: T,
     pub k_29b6447812: T,
     pub k_29f3329713: T,
     pub k_2a0dbdb68f: T,
+    pub k_2a3443b23b: T,
     pub k_2a54901bc7: T,
     pub k_2a58355157: T,
     pub k_2a593de77b: T,
     pub k_2a6a576d20: T,
     pub k_2a917415a4: T,
+    pub k_2a9289dd19: T,
     pub k_2aace1f58f: T,
     pub k_2ab1e2ea95: T,
     pub k_2abec511bb: T,
+    pub k_2ad0c972c7: T,
     pub k_2adf09b331: T,
     pub k_2ae4c16391: T,
     pub k_2af31df35d: T,
     pub k_2b087e202e: T,
-    pub k_2b21902757: T,
     pub k_2b2a65491b: T,
     pub k_2b8af19c00: T,
     pub k_2b907a6943: T,
     pub k_2bce937c8c: T,
     pub k_2be595a86d: T,
-    pub k_2bebb59f16: T,
+    pub k_2be6eb01a4: T,
+    pub k_2bf1411903: T,
     pub k_2c13cf9cb1: T,
     pub k_2c81988852: T,
     pub k_2cb959a95c: T,
@@ -1203,31 +1250,34 @@ pub struct Prepared<T> {
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
     pub k_2cf5013fe1: T,
-    pub k_2d05b3c5c6: T,
-    pub k_2d39e83db4: T,
     pub k_2d4797f6bb: T,
     pub k_2d4e48a5fb: T,
     pub k_2d8cd6c571: T,
     pub k_2dea4fc621: T,
+    pub k_2e16a1c829: T,
+    pub k_2e16a2c829: T,
     pub k_2e1ca87e88: T,
     pub k_2e36769400: T,
     pub k_2e4e8ec646: T,
     pub k_2e5bc4a300: T,
     pub k_2e621ca3fb: T,
     pub k_2e88e27965: T,
+    pub k_2ecbd302b3: T,
     pub k_2ed2b1127b: T,
     pub k_2ed91a8c2e: T,
     pub k_2ee870ca91: T,
     pub k_2ef28ec7c7: T,
     pub k_2f01e83c4d: T,
     pub k_2f280a6086: T,
+    pub k_2f37defc73: T,
     pub k_2f53519537: T,
     pub k_2f5d8c88fa: T,
     pub k_2f724773fe: T,
     pub k_2f93934ed3: T,
-    pub k_2fc86fc87a: T,
+    pub k_2fc1ade55b: T,
     pub k_3042464f80: T,
     pub k_30567898ce: T,
+    pub k_3058dbb804: T,
     pub k_305bb10919: T,
     pub k_30865bdc33: T,
     pub k_30d9bc18fc: T,
@@ -1239,10 +1289,11 @@ pub struct Prepared<T> {
     pub k_31778998b7: T,
     pub k_31808eec74: T,
     pub k_31a12b8250: T,
+    pub k_31be98558e: T,
+    pub k_31ea8183bd: T,
     pub k_31fd275254: T,
     pub k_324f2004c7: T,
     pub k_32701ad5c4: T,
-    pub k_3273eeedf4: T,
     pub k_328873d9ea: T,
     pub k_32c6b38b36: T,
     pub k_32c6b88b36: T,
@@ -1258,14 +1309,17 @@ pub struct Prepared<T> {
     pub k_33763013d6: T,
     pub k_338136a1d8: T,
     pub k_338bfc7629: T,
+    pub k_339b588156: T,
     pub k_33b8b455b7: T,
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
     pub k_33e575d79f: T,
     pub k_33e586c05d: T,
     pub k_33fc703f67: T,
-    pub k_341af84493: T,
     pub k_342fe2dfed: T,
+    pub k_345f7d5052: T,
+    pub k_3463f7698a: T,
+    pub k_347a893a33: T,
     pub k_348b9293e7: T,
     pub k_349ab16417: T,
     pub k_34a5f8cbaf: T,
@@ -1276,31 +1330,37 @@ pub struct Prepared<T> {
     pub k_34e7c329db: T,
     pub k_3533ca9351: T,
     pub k_3533d19351: T,
-    pub k_353604766c: T,
     pub k_3561d0bd0f: T,
     pub k_3561d5bd0f: T,
     pub k_35a787b21e: T,
     pub k_35db7eb87c: T,
+    pub k_363ad7b98f: T,
     pub k_36454988c1: T,
     pub k_364855bf4e: T,
     pub k_36530a99fc: T,
     pub k_366f1cbeae: T,
     pub k_36825befcc: T,
     pub k_36b413b4a6: T,
-    pub k_3700a64555: T,
     pub k_3735c4e2cd: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
     pub k_375673ee1f: T,
     pub k_37814609ee: T,
+    pub k_37a4f0bd21: T,
     pub k_37c308d35f: T,
     pub k_37d79fcc36: T,
+    pub k_37d84ee589: T,
     pub k_37dd80258d: T,
     pub k_37e5c1d372: T,
+    pub k_37f0e6ce6f: T,
     pub k_37f7890b32: T,
     pub k_3817bf7ea4: T,
+    pub k_38274d5834: T,
+    pub k_382af64243: T,
     pub k_3838c8673e: T,
     pub k_3847a33c15: T,
+    pub k_388cee17de: T,
+    pub k_38a1af1e2d: T,
     pub k_38da1d1f43: T,
     pub k_391f6a2c08: T,
     pub k_3927b7b5da: T,
@@ -1309,7 +1369,6 @@ pub struct Prepared<T> {
     pub k_396fb08904: T,
     pub k_397d9cce37: T,
     pub k_3982d2f238: T,
-    pub k_399a461973: T,
     pub k_39c2dc789d: T,
     pub k_39fc34877b: T,
     pub k_3a207400d8: T,
@@ -1320,12 +1379,15 @@ pub struct Prepared<T> {
     pub k_3a7213fa5e: T,
     pub k_3a840a77ef: T,
     pub k_3a85fcf407: T,
+    pub k_3a87e4b09c: T,
     pub k_3a8d7fbb18: T,
     pub k_3a968516d6: T,
     pub k_3a9a0dbf42: T,
     pub k_3abd0283fd: T,
     pub k_3ac329ec0f: T,
+    pub k_3adfd816fd: T,
     pub k_3aebc0a07f: T,
+    pub k_3aeea99f36: T,
     pub k_3b4eea89b2: T,
     pub k_3b58506788: T,
     pub k_3b5ba7f90f: T,
@@ -1333,7 +1395,6 @@ pub struct Prepared<T> {
     pub k_3bb06de67d: T,
     pub k_3bb072e67d: T,
     pub k_3bfbc12419: T,
-    pub k_3c0bc60c4a: T,
     pub k_3c2e64d13d: T,
     pub k_3c3b1c26bb: T,
     pub k_3c55874bbb: T,
@@ -1348,6 +1409,7 @@ pub struct Prepared<T> {
     pub k_3d0b15d71b: T,
     pub k_3d21fb4ad7: T,
     pub k_3d82a786bc: T,
+    pub k_3d8d04f017: T,
     pub k_3da685cb19: T,
     pub k_3dabeb7d02: T,
     pub k_3de2242057: T,
@@ -1358,20 +1420,26 @@ pub struct Prepared<T> {
     pub k_3e45914825: T,
     pub k_3e4f0fc967: T,
     pub k_3e5dc1e3a9: T,
+    pub k_3e91f32cb6: T,
+    pub k_3eb467cf7f: T,
     pub k_3ebb9b56fa: T,
     pub k_3eed8f871c: T,
-    pub k_3efa4d43b0: T,
     pub k_3f04b8b4f5: T,
+    pub k_3f39e4e63d: T,
     pub k_3f4152cd11: T,
+    pub k_3f8c9f5d39: T,
     pub k_3fa550258a: T,
     pub k_3fc68cda2c: T,
     pub k_3fc7549631: T,
     pub k_3fc923d655: T,
+    pub k_3fce297e3e: T,
     pub k_3fd475cb2d: T,
     pub k_3fdd470a88: T,
+    pub k_3fe2a58b14: T,
     pub k_3feb833930: T,
     pub k_3ffbdbf94c: T,
     pub k_40507d1059: T,
+    pub k_4084e373c0: T,
     pub k_409629a5e8: T,
     pub k_409dc8dd46: T,
     pub k_40b9b0d3a1: T,
@@ -1387,7 +1455,7 @@ pub struct Prepared<T> {
     pub k_41872cfa58: T,
     pub k_4196e88ddf: T,
     pub k_4196e98ddf: T,
-    pub k_41ad4cac2b: T,
+    pub k_41cae533d1: T,
     pub k_41d32b95b6: T,
     pub k_41f553c8b9: T,
     pub k_420a789b31: T,
@@ -1400,16 +1468,20 @@ pub struct Prepared<T> {
     pub k_42da32782c: T,
     pub k_42db836492: T,
     pub k_42e18926ea: T,
+    pub k_42f5494b8e: T,
+    pub k_42f5504b8e: T,
     pub k_42fffe9eee: T,
     pub k_4340df1e03: T,
     pub k_435fa33984: T,
     pub k_4385b09649: T,
     pub k_438f04148a: T,
+    pub k_43b8584616: T,
     pub k_43d4d53c9b: T,
     pub k_440ff6a34f: T,
     pub k_4411fc2e9d: T,
     pub k_441ab92f9c: T,
     pub k_442bfc4176: T,
+    pub k_4444283270: T,
     pub k_4449d63c79: T,
     pub k_44a1c63e79: T,
     pub k_44a4b0a4ad: T,
@@ -1419,6 +1491,7 @@ pub struct Prepared<T> {
     pub k_455199191d: T,
     pub k_4568c5f441: T,
     pub k_456b6690c7: T,
+    pub k_457b07b295: T,
     pub k_45ab245809: T,
     pub k_45c458ed2f: T,
     pub k_45eaf43762: T,
@@ -1427,15 +1500,15 @@ pub struct Prepared<T> {
     pub k_45fa9bbe5f: T,
     pub k_4609025da6: T,
     pub k_4611f1527b: T,
+    pub k_4619b31fe5: T,
+    pub k_4619ba1fe5: T,
     pub k_4637c3ad6b: T,
     pub k_4637e05466: T,
-    pub k_46393eabee: T,
-    pub k_46555bde1a: T,
+    pub k_464cea289b: T,
     pub k_46792cad53: T,
     pub k_46810f59c0: T,
     pub k_468429211c: T,
     pub k_46863341fd: T,
-    pub k_46d0231654: T,
     pub k_46da5e665c: T,
     pub k_46e5c94bb9: T,
     pub k_46ec6ced32: T,
@@ -1443,15 +1516,15 @@ pub struct Prepared<T> {
     pub k_477bcbdb2e: T,
     pub k_477ec8959b: T,
     pub k_477ec9959b: T,
-    pub k_4786d7a738: T,
     pub k_47a2756a64: T,
     pub k_47c2c5f907: T,
     pub k_47cae5edfd: T,
     pub k_47ccc1a20a: T,
+    pub k_47d353b966: T,
     pub k_482e464ba4: T,
     pub k_484afa74d6: T,
     pub k_485a4fccb4: T,
-    pub k_489450d390: T,
+    pub k_485fe8249a: T,
     pub k_48d3283529: T,
     pub k_490544372e: T,
     pub k_4913e86dad: T,
@@ -1462,14 +1535,11 @@ pub struct Prepared<T> {
     pub k_49bad45884: T,
     pub k_49bcd67d70: T,
     pub k_49bf35fe87: T,
-    pub k_49de528eb0: T,
     pub k_49e31824a5: T,
     pub k_49eb898936: T,
-    pub k_49f4a4f6b6: T,
     pub k_4a185fda1e: T,
     pub k_4a33005fe7: T,
     pub k_4a5901f08f: T,
-    pub k_4a724cc60e: T,
     pub k_4a8a767468: T,
     pub k_4a98cb6325: T,
     pub k_4ab23e2514: T,
@@ -1483,10 +1553,14 @@ pub struct Prepared<T> {
     pub k_4ba9951d21: T,
     pub k_4bc363dc85: T,
     pub k_4bd6c08d79: T,
+    pub k_4bfbcc673b: T,
     pub k_4c32be05b9: T,
     pub k_4c464fec0a: T,
+    pub k_4c4f29208a: T,
     pub k_4c55fda490: T,
+    pub k_4c67920962: T,
     pub k_4c90ef0e74: T,
+    pub k_4cbc4a5f04: T,
     pub k_4cf5f2a450: T,
     pub k_4cf9bc58cf: T,
     pub k_4d39c7c488: T,
@@ -1506,6 +1580,7 @@ pub struct Prepared<T> {
     pub k_4df8850817: T,
     pub k_4e0802f7cd: T,
     pub k_4e10a6b380: T,
+    pub k_4e2c61c840: T,
     pub k_4e2cd504cf: T,
     pub k_4e5d2de537: T,
     pub k_4e828a0eea: T,
@@ -1513,18 +1588,16 @@ pub struct Prepared<T> {
     pub k_4eb9d3de06: T,
     pub k_4ecd62a7b4: T,
     pub k_4ee2bf4931: T,
-    pub k_4ee3a65f19: T,
     pub k_4ee5c6bf08: T,
-    pub k_4f06c1a792: T,
     pub k_4f16b0106e: T,
     pub k_4f1f8b2d3a: T,
     pub k_4f1f8e2d3a: T,
+    pub k_4f252f3cfb: T,
     pub k_4f37919e8a: T,
     pub k_4f6ca06adf: T,
     pub k_4f6f5dbad0: T,
     pub k_4f9105feed: T,
     pub k_4fa2a52961: T,
-    pub k_4fa845a6b4: T,
     pub k_4fc1ab325d: T,
     pub k_4fc5f81526: T,
     pub k_4fd0589f7d: T,
@@ -1535,6 +1608,7 @@ pub struct Prepared<T> {
     pub k_5020ced537: T,
     pub k_50447b1f1b: T,
     pub k_5046052a84: T,
+    pub k_5047ff4bee: T,
     pub k_505110ae66: T,
     pub k_50577989c3: T,
     pub k_505a318f15: T,
@@ -1545,22 +1619,22 @@ pub struct Prepared<T> {
     pub k_50a048898c: T,
     pub k_50b15711e6: T,
     pub k_50c4406edd: T,
+    pub k_50cba0bb55: T,
     pub k_50d3e527a5: T,
     pub k_50e36b2de4: T,
     pub k_50e390151c: T,
     pub k_51059c8b6a: T,
     pub k_511e4cceaa: T,
     pub k_51219514f2: T,
-    pub k_516a4d2252: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5186b7ebb5: T,
     pub k_5195d895df: T,
-    pub k_51ac1960c7: T,
     pub k_51b13ec9ed: T,
-    pub k_51ce0931c4: T,
     pub k_51dd838e1a: T,
     pub k_51deb77c3b: T,
+    pub k_51dfe0601b: T,
+    pub k_51f9d5c017: T,
     pub k_5229b6b3ed: T,
     pub k_52795b376f: T,
     pub k_5298dc76bb: T,
@@ -1569,7 +1643,7 @@ pub struct Prepared<T> {
     pub k_5327328cda: T,
     pub k_532ca8ebcf: T,
     pub k_5330672101: T,
-    pub k_5340ab7ac3: T,
+    pub k_5396af98b6: T,
     pub k_53af721c0f: T,
     pub k_53b47fd103: T,
     pub k_53cfebd969: T,
@@ -1590,15 +1664,17 @@ pub struct Prepared<T> {
     pub k_54c24b8ce3: T,
     pub k_54f2d0651d: T,
     pub k_54f660ba2e: T,
+    pub k_54f7120ff7: T,
     pub k_551002d3be: T,
     pub k_551007d3be: T,
     pub k_5524423938: T,
+    pub k_553b3f421c: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
+    pub k_555a8dab6d: T,
     pub k_55818fb105: T,
     pub k_558da3b62f: T,
     pub k_55b1f1be52: T,
-    pub k_55d3286d6e: T,
     pub k_55dc07728d: T,
     pub k_5607ab6121: T,
     pub k_560dafe499: T,
@@ -1608,6 +1684,7 @@ pub struct Prepared<T> {
     pub k_566b0d13a0: T,
     pub k_566b0e13a0: T,
     pub k_5672f05a11: T,
+    pub k_567be10055: T,
     pub k_56a4c4562a: T,
     pub k_56a7679c41: T,
     pub k_56ac3c52a6: T,
@@ -1620,11 +1697,10 @@ pub struct Prepared<T> {
     pub k_56fc76ab82: T,
     pub k_5702408fe1: T,
     pub k_571b4f93d3: T,
-    pub k_5735f342f9: T,
     pub k_574c9580cb: T,
     pub k_575ce5e652: T,
     pub k_575cece652: T,
-    pub k_579e22fcdc: T,
+    pub k_57bea0ee12: T,
     pub k_57c546ffbe: T,
     pub k_57c56a38a2: T,
     pub k_57cbf2769e: T,
@@ -1632,17 +1708,15 @@ pub struct Prepared<T> {
     pub k_57f2eedef9: T,
     pub k_580851470b: T,
     pub k_581520c282: T,
-    pub k_58491316af: T,
     pub k_5890920658: T,
     pub k_58a81d85e2: T,
+    pub k_58be7abe74: T,
     pub k_58bf854d3f: T,
     pub k_58eae36bbd: T,
-    pub k_5926f55465: T,
     pub k_5938b4d70c: T,
     pub k_5944ddfc30: T,
     pub k_5947e29709: T,
     pub k_595d0b0707: T,
-    pub k_595f39f865: T,
     pub k_596914b3ce: T,
     pub k_599d2d3858: T,
     pub k_59c5f1aebc: T,
@@ -1659,6 +1733,7 @@ pub struct Prepared<T> {
     pub k_5a80e1380f: T,
     pub k_5a80e4380f: T,
     pub k_5a8a309796: T,
+    pub k_5a8f78fde0: T,
     pub k_5a9b5f3856: T,
     pub k_5a9c457388: T,
     pub k_5ac37c3d00: T,
@@ -1668,7 +1743,6 @@ pub struct Prepared<T> {
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
     pub k_5b0cdd82f3: T,
-    pub k_5b18a19699: T,
     pub k_5b2850e138: T,
     pub k_5b6fdb91ca: T,
     pub k_5b841c04a6: T,
@@ -1676,6 +1750,7 @@ pub struct Prepared<T> {
     pub k_5bd351b7ae: T,
     pub k_5be02cf540: T,
     pub k_5be0e50aa6: T,
+    pub k_5c062c1784: T,
     pub k_5c101be8c2: T,
     pub k_5c111de8e9: T,
     pub k_5c37527d04: T,
@@ -1694,6 +1769,7 @@ pub struct Prepared<T> {
     pub k_5d38c995c2: T,
     pub k_5d4218d49e: T,
     pub k_5d421dd49e: T,
+    pub k_5d605ede3f: T,
     pub k_5d61629a6f: T,
     pub k_5d716373a6: T,
     pub k_5d8690a0e5: T,
@@ -1715,24 +1791,25 @@ pub struct Prepared<T> {
     pub k_5f3bd96891: T,
     pub k_5f4aa876e5: T,
     pub k_5f5a889a86: T,
-    pub k_5f5e8ebaa1: T,
     pub k_5f650b569e: T,
     pub k_5f68f87ad4: T,
     pub k_5f8bcf3eb5: T,
     pub k_5f8efd8a90: T,
     pub k_5fed8347fd: T,
+    pub k_5ff5010676: T,
     pub k_600198aad7: T,
     pub k_60090b80b5: T,
     pub k_6028825eb1: T,
+    pub k_60445aabcc: T,
     pub k_604cf55790: T,
     pub k_6079034c78: T,
-    pub k_609dc78ae4: T,
     pub k_60a2cec9eb: T,
     pub k_60d42db0e5: T,
     pub k_60e5ca7a14: T,
     pub k_60e5e211ae: T,
     pub k_6129e058ff: T,
     pub k_61767d7a8e: T,
+    pub k_618cd30063: T,
     pub k_61a63ffe87: T,
     pub k_61d2568a55: T,
     pub k_61d25d8a55: T,
@@ -1740,6 +1817,7 @@ pub struct Prepared<T> {
     pub k_62092a7191: T,
     pub k_62175b0e93: T,
     pub k_6222e556cd: T,
+    pub k_6229212235: T,
     pub k_62408605fd: T,
     pub k_624e56aa62: T,
     pub k_625f8f21c0: T,
@@ -1754,20 +1832,20 @@ pub struct Prepared<T> {
     pub k_62fa71db5f: T,
     pub k_62fb838068: T,
     pub k_63007344cc: T,
+    pub k_631e5a0302: T,
     pub k_6355159a8c: T,
     pub k_6359dcd9f7: T,
+    pub k_638a0bc645: T,
     pub k_6392e76444: T,
     pub k_63a169ad25: T,
     pub k_63a6059774: T,
     pub k_63a903dd21: T,
     pub k_63ac459b54: T,
-    pub k_63e509ca0c: T,
     pub k_640ebbeea6: T,
     pub k_640eccf023: T,
     pub k_6428064f87: T,
     pub k_6465d9e517: T,
     pub k_6477632314: T,
-    pub k_647f1c3361: T,
     pub k_647fc1412d: T,
     pub k_648a09f49c: T,
     pub k_648a57f7f6: T,
@@ -1786,6 +1864,7 @@ pub struct Prepared<T> {
     pub k_6540907dce: T,
     pub k_6552b1ade0: T,
     pub k_655b6214b4: T,
+    pub k_65839f3cdc: T,
     pub k_65840a01ef: T,
     pub k_659fd91b53: T,
     pub k_659fe01b53: T,
@@ -1793,12 +1872,13 @@ pub struct Prepared<T> {
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
     pub k_65aaffecdd: T,
-    pub k_65bae96618: T,
     pub k_65de8cc44d: T,
     pub k_65ef75ff43: T,
     pub k_6644adfb50: T,
     pub k_6668ffc8a6: T,
     pub k_668181fe82: T,
+    pub k_66b2b7f031: T,
+    pub k_66ca0b2a61: T,
     pub k_66f76f9d98: T,
     pub k_67100fb6ea: T,
     pub k_672b28d3ba: T,
@@ -1826,14 +1906,17 @@ pub struct Prepared<T> {
     pub k_68fa952416: T,
     pub k_68ffff0370: T,
     pub k_6900000370: T,
-    pub k_69084496f0: T,
     pub k_690a8531f9: T,
     pub k_6924510c99: T,
+    pub k_6928c878f8: T,
+    pub k_6928cd78f8: T,
+    pub k_6928cf78f8: T,
     pub k_692ba0ce46: T,
-    pub k_69865e739b: T,
     pub k_699eb9280e: T,
     pub k_69c3d7dab4: T,
+    pub k_6a2f8f28d2: T,
     pub k_6a325ff932: T,
+    pub k_6a57596339: T,
     pub k_6a5c34ec19: T,
     pub k_6a71aacf42: T,
     pub k_6a7e32629b: T,
@@ -1844,14 +1927,16 @@ pub struct Prepared<T> {
     pub k_6ad68f5eb8: T,
     pub k_6adc632f4e: T,
     pub k_6aeef0126d: T,
-    pub k_6b01cee5fc: T,
     pub k_6b1d860206: T,
     pub k_6b20bb0152: T,
+    pub k_6b3b72027e: T,
     pub k_6b7e57c305: T,
+    pub k_6b932884b6: T,
     pub k_6ba11d5a3c: T,
     pub k_6ba578bd70: T,
     pub k_6ba99c3cee: T,
     pub k_6bc39d48ad: T,
+    pub k_6bcef97916: T,
     pub k_6c150237ae: T,
     pub k_6c1df52d74: T,
     pub k_6c33cc031e: T,
@@ -1870,17 +1955,18 @@ pub struct Prepared<T> {
     pub k_6d410a042b: T,
     pub k_6d410f042b: T,
     pub k_6d608cfb59: T,
+    pub k_6d70af6b53: T,
     pub k_6d7e0fee99: T,
+    pub k_6db49f67de: T,
     pub k_6dd3d8ea30: T,
     pub k_6e053c874c: T,
     pub k_6e20c9869a: T,
-    pub k_6e2b64f99b: T,
     pub k_6e341a79a9: T,
     pub k_6e3b2da709: T,
+    pub k_6e54a30748: T,
     pub k_6e55723739: T,
     pub k_6e63b7da21: T,
     pub k_6e6828019d: T,
-    pub k_6e8ae4a0c0: T,
     pub k_6e8c151b16: T,
     pub k_6e9060818a: T,
     pub k_6e93a3c0bf: T,
@@ -1891,11 +1977,13 @@ pub struct Prepared<T> {
     pub k_6ee2bf789c: T,
     pub k_6ee492f50a: T,
     pub k_6eea2d76ad: T,
+    pub k_6f042f9e04: T,
     pub k_6f13454894: T,
-    pub k_6f280b5413: T,
+    pub k_6f1b3480ce: T,
     pub k_6f37169f8c: T,
     pub k_6f5f60d382: T,
     pub k_6f8beb77ed: T,
+    pub k_6f91a5f40f: T,
     pub k_6fa8ffa98e: T,
     pub k_6fd08f6409: T,
     pub k_6fe0e2cbc9: T,
@@ -1905,6 +1993,7 @@ pub struct Prepared<T> {
     pub k_705129ac65: T,
     pub k_70630e9c88: T,
     pub k_709ff636ba: T,
+    pub k_70ab5e977a: T,
     pub k_70b9437a3e: T,
     pub k_70c6ce0a64: T,
     pub k_70cfcfc719: T,
@@ -1930,12 +2019,13 @@ pub struct Prepared<T> {
     pub k_72a4639af0: T,
     pub k_72a4e1b6e7: T,
     pub k_72a721ff05: T,
+    pub k_72b5cbfdd1: T,
     pub k_72bdbeecaf: T,
     pub k_72cef182ed: T,
     pub k_72d4a81f63: T,
-    pub k_732e11a0ec: T,
-    pub k_735481e73e: T,
+    pub k_7351e95bc3: T,
     pub k_73b29c1a46: T,
+    pub k_73b9f5f132: T,
     pub k_73f08761f3: T,
     pub k_73fd8765b8: T,
     pub k_741ffa8a45: T,
@@ -1957,12 +2047,16 @@ pub struct Prepared<T> {
     pub k_7611f70bf4: T,
     pub k_761b2ca8dd: T,
     pub k_761f0d43b2: T,
+    pub k_7623f2db45: T,
+    pub k_76263b9a16: T,
     pub k_76322cf6ef: T,
+    pub k_763917500b: T,
     pub k_7653d36ab4: T,
     pub k_76f4118959: T,
     pub k_76fa958393: T,
     pub k_7717253d83: T,
     pub k_772ae85a57: T,
+    pub k_7757d3408c: T,
     pub k_775d134138: T,
     pub k_777493ba3b: T,
     pub k_778fe532e9: T,
@@ -1971,7 +2065,6 @@ pub struct Prepared<T> {
     pub k_77d20f8ce2: T,
     pub k_77f2e9b05d: T,
     pub k_77f7679b02: T,
-    pub k_783e3818f8: T,
     pub k_78ad321986: T,
     pub k_78c90a4e20: T,
     pub k_78cc22e555: T,
@@ -1981,13 +2074,13 @@ pub struct Prepared<T> {
     pub k_78ec0ac5dd: T,
     pub k_79478fc3a0: T,
     pub k_794da9b6b7: T,
+    pub k_7954ff1851: T,
     pub k_796870e5a7: T,
     pub k_7968de83ab: T,
-    pub k_797809a2c7: T,
     pub k_79954e5e92: T,
+    pub k_799debf4b0: T,
     pub k_79a2058e6f: T,
     pub k_79ac8fede4: T,
-    pub k_79ae375512: T,
     pub k_79af5efc44: T,
     pub k_79c05f6343: T,
     pub k_79c87d766f: T,
@@ -1999,32 +2092,34 @@ pub struct Prepared<T> {
     pub k_7aaf17349e: T,
     pub k_7ad19b3750: T,
     pub k_7af5116df6: T,
+    pub k_7b0636679c: T,
     pub k_7b22dced88: T,
     pub k_7b2fe9f459: T,
     pub k_7b33918559: T,
     pub k_7b49ec6f09: T,
     pub k_7b95632626: T,
     pub k_7b95682626: T,
-    pub k_7bbc54274b: T,
     pub k_7bc00746e4: T,
     pub k_7be4773610: T,
     pub k_7be4bf5857: T,
+    pub k_7c0247b48c: T,
     pub k_7c08c75eec: T,
     pub k_7c5e4d447a: T,
     pub k_7c8a96840b: T,
     pub k_7cb1336567: T,
+    pub k_7cc0285a2b: T,
     pub k_7ccdf5a79d: T,
     pub k_7ce58f6050: T,
     pub k_7d07bfdfcb: T,
     pub k_7d28a57c4a: T,
+    pub k_7d2c30c997: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
     pub k_7d72795417: T,
-    pub k_7d75ca5424: T,
     pub k_7d77e2a5b2: T,
     pub k_7da943d889: T,
-    pub k_7dabd499a8: T,
     pub k_7dce4a6807: T,
+    pub k_7de7781730: T,
     pub k_7dfcc0840c: T,
     pub k_7e1655206c: T,
     pub k_7e20810712: T,
@@ -2033,9 +2128,11 @@ pub struct Prepared<T> {
     pub k_7ea83b89d7: T,
     pub k_7ec298cb46: T,
     pub k_7ed7d789bb: T,
+    pub k_7edc9b06be: T,
     pub k_7f02517671: T,
     pub k_7f312b4642: T,
     pub k_7f3f344fd7: T,
+    pub k_7f446e925c: T,
     pub k_7f51f3b732: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
@@ -2044,7 +2141,6 @@ pub struct Prepared<T> {
     pub k_7f8482e8ac: T,
     pub k_7f8c2cd7b2: T,
     pub k_7f9593a441: T,
-    pub k_7fb6244dea: T,
     pub k_7fbd6549d3: T,
     pub k_7fe2ee826a: T,
     pub k_80236739c1: T,
@@ -2055,14 +2151,16 @@ pub struct Prepared<T> {
     pub k_8088ca704a: T,
     pub k_808b91aab2: T,
     pub k_80b4e729a2: T,
-    pub k_80bc3f40d3: T,
+    pub k_80cb221df3: T,
     pub k_80e1548e51: T,
     pub k_80e395f7fd: T,
-    pub k_80f6abd740: T,
+    pub k_80f90c8389: T,
     pub k_80fcbfe50d: T,
     pub k_811658a924: T,
     pub k_8119cedc90: T,
+    pub k_814c6ed3e0: T,
     pub k_817d246ba9: T,
+    pub k_81b128f6dc: T,
     pub k_81bdd02c93: T,
     pub k_81d8e4e534: T,
     pub k_81f534afe3: T,
@@ -2083,9 +2181,10 @@ pub struct Prepared<T> {
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
     pub k_83759876da: T,
+    pub k_83841e47df: T,
+    pub k_8386dc0d0f: T,
     pub k_838bc06adb: T,
     pub k_83919bb631: T,
-    pub k_83abaa62d2: T,
     pub k_83aebaf72f: T,
     pub k_83e3a34f10: T,
     pub k_83fad3fea5: T,
@@ -2096,6 +2195,8 @@ pub struct Prepared<T> {
     pub k_84c467ffd4: T,
     pub k_84ff3aefcc: T,
     pub k_8508dbf0c2: T,
+    pub k_8511a718c4: T,
+    pub k_85135d18da: T,
     pub k_8533460d38: T,
     pub k_853b28dde0: T,
     pub k_857522c2a9: T,
@@ -2128,9 +2229,12 @@ pub struct Prepared<T> {
     pub k_87e1409380: T,
     pub k_87e9f77da9: T,
     pub k_87f4285550: T,
+    pub k_87f5e61c00: T,
     pub k_87fa6fc948: T,
+    pub k_87fe2fe885: T,
     pub k_8811815488: T,
-    pub k_8862a20838: T,
+    pub k_881f6144d9: T,
+    pub k_886def8bc6: T,
     pub k_888c6673f5: T,
     pub k_888dc32991: T,
     pub k_888f90afa3: T,
@@ -2142,9 +2246,11 @@ pub struct Prepared<T> {
     pub k_893b29d0ba: T,
     pub k_89530e7ebc: T,
     pub k_8954e53031: T,
+    pub k_8957a68f71: T,
     pub k_8980c69e7b: T,
     pub k_89a01cdc63: T,
     pub k_89bc7d9c96: T,
+    pub k_89e426098c: T,
     pub k_89ef25d351: T,
     pub k_89f93464f4: T,
     pub k_8a0ec0f2de: T,
@@ -2152,6 +2258,7 @@ pub struct Prepared<T> {
     pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a98266eaf: T,
+    pub k_8a993ce5bb: T,
     pub k_8ad48da548: T,
     pub k_8ad85435e5: T,
     pub k_8aff880474: T,
@@ -2160,6 +2267,7 @@ pub struct Prepared<T> {
     pub k_8b27276ba3: T,
     pub k_8b272a6ba3: T,
     pub k_8b29212920: T,
+    pub k_8b2faf857f: T,
     pub k_8b6802993f: T,
     pub k_8b70eee9e8: T,
     pub k_8b84ca3749: T,
@@ -2183,32 +2291,35 @@ pub struct Prepared<T> {
     pub k_8d080f6cb7: T,
     pub k_8d1671bd3a: T,
     pub k_8d1b17e257: T,
+    pub k_8d674e5b99: T,
     pub k_8d731d9637: T,
     pub k_8dc343a247: T,
     pub k_8dc344a247: T,
     pub k_8dc346a247: T,
+    pub k_8dc3920245: T,
     pub k_8dc68b5a9c: T,
     pub k_8dd5a44439: T,
     pub k_8df1add1d8: T,
     pub k_8df7c06d38: T,
     pub k_8e00fa01f1: T,
     pub k_8e0306e746: T,
+    pub k_8e05386d9f: T,
     pub k_8ea2adf587: T,
     pub k_8ecf5cc22a: T,
     pub k_8ecf61c22a: T,
     pub k_8ed5a64fc0: T,
     pub k_8eda361751: T,
     pub k_8f09513e65: T,
-    pub k_8f34df3157: T,
     pub k_8f4ea1dac8: T,
     pub k_8f4ea4dac8: T,
     pub k_8f5fbf74fd: T,
     pub k_8f80e97aad: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
+    pub k_8fada04f8f: T,
     pub k_8fd497c83c: T,
-    pub k_9087c47036: T,
-    pub k_90ed428cd7: T,
+    pub k_90c32ae5a7: T,
+    pub k_90e9d4b70c: T,
     pub k_90f85703b1: T,
     pub k_9101dcce3d: T,
     pub k_915e2ae0ef: T,
@@ -2216,7 +2327,9 @@ pub struct Prepared<T> {
     pub k_919bd6bd5d: T,
     pub k_91a68c8062: T,
     pub k_91bb5a3eb9: T,
+    pub k_91e26b9072: T,
     pub k_91e645e5d9: T,
+    pub k_91fdac58a6: T,
     pub k_927f9dd8d6: T,
     pub k_927f9ed8d6: T,
     pub k_928dec0cf9: T,
@@ -2228,8 +2341,9 @@ pub struct Prepared<T> {
     pub k_93544b169d: T,
     pub k_936c29d8b1: T,
     pub k_9385deea94: T,
-    pub k_939c2e43a7: T,
+    pub k_93993fb1d1: T,
     pub k_943a7b7377: T,
+    pub k_943c139f12: T,
     pub k_9449b81249: T,
     pub k_944b8e1c8e: T,
     pub k_948bcc3c69: T,
@@ -2241,6 +2355,7 @@ pub struct Prepared<T> {
     pub k_955bde5399: T,
     pub k_955dac3d52: T,
     pub k_956b2fce2c: T,
+    pub k_957d9e0a5a: T,
     pub k_959c31460a: T,
     pub k_95a811e614: T,
     pub k_95c7d497b5: T,
@@ -2249,8 +2364,8 @@ pub struct Prepared<T> {
     pub k_960bbb7bd1: T,
     pub k_960d81924f: T,
     pub k_960fae31ce: T,
+    pub k_9621ba98fa: T,
     pub k_962eda9e62: T,
-    pub k_96436c3188: T,
     pub k_965699230b: T,
     pub k_9659f6859d: T,
     pub k_966a1a361a: T,
@@ -2260,30 +2375,33 @@ pub struct Prepared<T> {
     pub k_96b2aed6ad: T,
     pub k_96c8eb6803: T,
     pub k_96cbf56993: T,
+    pub k_96d1b017b2: T,
     pub k_972420b7c3: T,
     pub k_974465025b: T,
     pub k_97446a025b: T,
-    pub k_9751aed636: T,
     pub k_9757e6d817: T,
     pub k_97b6bf7afc: T,
     pub k_97b778b31d: T,
-    pub k_97d9b2c0bd: T,
     pub k_97f8acaf6e: T,
     pub k_98049da6d1: T,
     pub k_9808560f21: T,
     pub k_982e740df1: T,
+    pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
     pub k_98ae95fd7e: T,
     pub k_98dcb0c3d6: T,
+    pub k_98f090558e: T,
+    pub k_990c27f69a: T,
     pub k_990ef06524: T,
     pub k_9913799979: T,
     pub k_991bdc86dd: T,
     pub k_991f207f7a: T,
     pub k_9965549067: T,
     pub k_999f43be20: T,
-    pub k_99dff20efa: T,
     pub k_99e3ae6a4d: T,
     pub k_99ef2ed39d: T,
+    pub k_9a16636162: T,
+    pub k_9a4fa864d1: T,
     pub k_9a64ebc0c6: T,
     pub k_9a64ecc0c6: T,
     pub k_9a9ed4cb29: T,
@@ -2294,6 +2412,9 @@ pub struct Prepared<T> {
     pub k_9ad7293e30: T,
     pub k_9b0cee8cd1: T,
     pub k_9b117a0543: T,
+    pub k_9b200609ab: T,
+    pub k_9b522c06d5: T,
+    pub k_9b809630c4: T,
     pub k_9b855da093: T,
     pub k_9bd4818bc0: T,
     pub k_9be8ab0bd1: T,
@@ -2306,17 +2427,19 @@ pub struct Prepared<T> {
     pub k_9c488434c3: T,
     pub k_9c58f905ed: T,
     pub k_9c59fe39e1: T,
+    pub k_9c7ff1671e: T,
     pub k_9c96366a29: T,
     pub k_9ca62317d2: T,
     pub k_9cac8777e5: T,
     pub k_9cb78e4c62: T,
     pub k_9ce1d18d55: T,
     pub k_9d0d029147: T,
+    pub k_9d33e15ea2: T,
     pub k_9d3b9e45f0: T,
     pub k_9d500bbf2b: T,
     pub k_9d58266edb: T,
     pub k_9d5a1a9978: T,
-    pub k_9db4b0ebc5: T,
+    pub k_9d5c239262: T,
     pub k_9dbf433887: T,
     pub k_9dd8d79f57: T,
     pub k_9dea713861: T,
@@ -2330,17 +2453,13 @@ pub struct Prepared<T> {
     pub k_9ee4fb3a23: T,
     pub k_9ee4fe3a23: T,
     pub k_9ef670b76f: T,
-    pub k_9ef8d0f3d6: T,
     pub k_9efe8eea3f: T,
     pub k_9f0f7284b6: T,
-    pub k_9f34b92b01: T,
     pub k_9f4c7e5be1: T,
     pub k_9f63728639: T,
     pub k_9f9b3e5cf2: T,
     pub k_9fad883c4e: T,
-    pub k_a059391c09: T,
-    pub k_a0940bbd81: T,
-    pub k_a0d7c7325e: T,
+    pub k_9fb0f95be7: T,
     pub k_a12504dbf8: T,
     pub k_a1a5d0597f: T,
     pub k_a1a5e5fee9: T,
@@ -2350,6 +2469,7 @@ pub struct Prepared<T> {
     pub k_a2359fe62d: T,
     pub k_a24bf3d10b: T,
     pub k_a26c1e41aa: T,
+    pub k_a2862971f6: T,
     pub k_a28f383c37: T,
     pub k_a29db22f01: T,
     pub k_a2b0b166cf: T,
@@ -2366,8 +2486,8 @@ pub struct Prepared<T> {
     pub k_a3615b1cec: T,
     pub k_a3652b37a6: T,
     pub k_a36f8056d8: T,
+    pub k_a38db47a41: T,
     pub k_a3a34a006f: T,
-    pub k_a3bd8a6a3f: T,
     pub k_a3decc96cb: T,
     pub k_a3e79f6b13: T,
     pub k_a3e7a06b13: T,
@@ -2377,6 +2497,7 @@ pub struct Prepared<T> {
     pub k_a476e073a0: T,
     pub k_a4b5e5727a: T,
     pub k_a4c911503b: T,
+    pub k_a4e43e02d3: T,
     pub k_a4eb2bcb16: T,
     pub k_a4eb32cb16: T,
     pub k_a500a3b0bf: T,
@@ -2389,8 +2510,8 @@ pub struct Prepared<T> {
     pub k_a5938d97f0: T,
     pub k_a59551a9ec: T,
     pub k_a59a6a547a: T,
+    pub k_a5c74aad29: T,
     pub k_a5d40d350a: T,
-    pub k_a63e287564: T,
     pub k_a651fc757f: T,
     pub k_a65dd8ca86: T,
     pub k_a667a3bc01: T,
@@ -2404,8 +2525,8 @@ pub struct Prepared<T> {
     pub k_a7ea1e8c74: T,
     pub k_a7f0c15840: T,
     pub k_a80953e13f: T,
-    pub k_a819444067: T,
     pub k_a81b20b0ea: T,
+    pub k_a852593fbc: T,
     pub k_a858b9beed: T,
     pub k_a865f0cd66: T,
     pub k_a865f5cd66: T,
@@ -2416,10 +2537,10 @@ pub struct Prepared<T> {
     pub k_a9957defa4: T,
     pub k_a9ad5181a8: T,
     pub k_a9cb45574e: T,
-    pub k_a9ea892cc9: T,
     pub k_a9f52f44fc: T,
     pub k_a9f53044fc: T,
     pub k_aa0dd07922: T,
+    pub k_aa1e31bac0: T,
     pub k_aa3f85393a: T,
     pub k_aa424611b7: T,
     pub k_aa424911b7: T,
@@ -2429,11 +2550,11 @@ pub struct Prepared<T> {
     pub k_aa6b42f245: T,
     pub k_aa759ab3cd: T,
     pub k_aa780ad772: T,
+    pub k_aa7ace174d: T,
     pub k_aa935793f8: T,
     pub k_aac43bd94f: T,
     pub k_aac76134ae: T,
     pub k_ab14868754: T,
-    pub k_ab294a0c35: T,
     pub k_ab430e6b6b: T,
     pub k_ab4976a7c4: T,
     pub k_ab60cfeb1f: T,
@@ -2453,7 +2574,7 @@ pub struct Prepared<T> {
     pub k_ac2f72ebed: T,
     pub k_ac44f88863: T,
     pub k_ac44fb8863: T,
-    pub k_ac9e9a7777: T,
+    pub k_ac6727b06f: T,
     pub k_aca010a2fc: T,
     pub k_acc4b8ed38: T,
     pub k_acc842125c: T,
@@ -2474,28 +2595,30 @@ pub struct Prepared<T> {
     pub k_ae0f881cf2: T,
     pub k_ae13c8e49f: T,
     pub k_ae4a09c340: T,
+    pub k_ae4ff9a6b4: T,
     pub k_ae6a82fd63: T,
     pub k_ae84804ede: T,
     pub k_aeb716359b: T,
     pub k_aeca1de599: T,
     pub k_aeda0001a8: T,
     pub k_af0fabf35a: T,
-    pub k_af314f9152: T,
     pub k_af3e07f479: T,
     pub k_af4159f853: T,
     pub k_af56822859: T,
     pub k_af56872859: T,
-    pub k_af62244adf: T,
+    pub k_af69481377: T,
     pub k_af6aca5771: T,
     pub k_af81cad6bf: T,
     pub k_afb337c838: T,
     pub k_afef5f4ab1: T,
     pub k_afef644ab1: T,
     pub k_aff469f90d: T,
-    pub k_b035ce70bd: T,
+    pub k_b051651787: T,
     pub k_b05592f1bf: T,
+    pub k_b05ebcc00c: T,
     pub k_b070ea2527: T,
     pub k_b08b8d95c8: T,
+    pub k_b0987840c2: T,
     pub k_b0a3d612cb: T,
     pub k_b0a6a2b435: T,
     pub k_b0c0c37cc4: T,
@@ -2520,6 +2643,7 @@ pub struct Prepared<T> {
     pub k_b2ecc0542e: T,
     pub k_b2fc8eb1c2: T,
     pub k_b2fed9c954: T,
+    pub k_b3006f9b9f: T,
     pub k_b3018ebd1e: T,
     pub k_b33f61c544: T,
     pub k_b33f62c544: T,
@@ -2532,14 +2656,15 @@ pub struct Prepared<T> {
     pub k_b3bb02e25b: T,
     pub k_b3c33b4719: T,
     pub k_b3dff248c8: T,
+    pub k_b3f4cb8244: T,
     pub k_b4005776e8: T,
     pub k_b411686d12: T,
     pub k_b44784086f: T,
+    pub k_b460f96965: T,
     pub k_b477aa98a0: T,
     pub k_b48dfd027d: T,
     pub k_b48dfe027d: T,
     pub k_b4eb5caedf: T,
-    pub k_b4f37a817e: T,
     pub k_b5031b94b5: T,
     pub k_b50a769d57: T,
     pub k_b5212707a8: T,
@@ -2557,6 +2682,7 @@ pub struct Prepared<T> {
     pub k_b6590b8b42: T,
     pub k_b6d0dcbf00: T,
     pub k_b6d0e1bf00: T,
+    pub k_b6e0983bf6: T,
     pub k_b6e7dadfec: T,
     pub k_b6ec00af4a: T,
     pub k_b6fe006277: T,
@@ -2580,8 +2706,8 @@ pub struct Prepared<T> {
     pub k_b878527f91: T,
     pub k_b8b135a592: T,
     pub k_b911a908f2: T,
-    pub k_b9201926cc: T,
     pub k_b93afd5c2c: T,
+    pub k_b93f3f1bfc: T,
     pub k_b94b4a7120: T,
     pub k_b9a8fc355c: T,
     pub k_b9c39c1b47: T,
@@ -2599,11 +2725,17 @@ pub struct Prepared<T> {
     pub k_ba75ef5f76: T,
     pub k_ba76185ddc: T,
     pub k_ba862a7d80: T,
+    pub k_ba8997d840: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
     pub k_bac6caf386: T,
+    pub k_baee31b726: T,
+    pub k_bbb42b8260: T,
     pub k_bbd1a1bfcc: T,
-    pub k_bbdc2dd756: T,
+    pub k_bbf7e2b3ef: T,
+    pub k_bbfd37f597: T,
+    pub k_bbfd39f597: T,
+    pub k_bbfd3af597: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc1a008d48: T,
@@ -2611,17 +2743,20 @@ pub struct Prepared<T> {
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
     pub k_bc5612552c: T,
+    pub k_bc7961f750: T,
+    pub k_bc7f8d4a9c: T,
     pub k_bc8252beea: T,
     pub k_bc999acd42: T,
+    pub k_bc9cbac3a7: T,
     pub k_bcbcb8dbe1: T,
     pub k_bcf7bc5820: T,
     pub k_bcf9b8f7f0: T,
     pub k_bd0efbcf93: T,
-    pub k_bd12b4ef44: T,
     pub k_bd166a81f9: T,
     pub k_bd17017390: T,
     pub k_bd270804e8: T,
     pub k_bd270904e8: T,
+    pub k_bd382a8d35: T,
     pub k_bd3fec9447: T,
     pub k_bd49000970: T,
     pub k_bd50b31916: T,
@@ -2635,17 +2770,17 @@ pub struct Prepared<T> {
     pub k_bdfd1a87fa: T,
     pub k_be29e08301: T,
     pub k_be2e799bfc: T,
-    pub k_be33c227a8: T,
     pub k_be3bf107be: T,
+    pub k_be41152d1f: T,
     pub k_be423dce0a: T,
     pub k_be5f4cf5cf: T,
-    pub k_be6e527083: T,
     pub k_be88c0a73c: T,
     pub k_be9c746199: T,
     pub k_bea5afea2a: T,
     pub k_beb1f3b439: T,
     pub k_beb9af18ed: T,
     pub k_bed8831e1b: T,
+    pub k_bee9fb6cb7: T,
     pub k_bf32bd6b4f: T,
     pub k_bf3ecbe881: T,
     pub k_bf4b77373c: T,
@@ -2656,6 +2791,7 @@ pub struct Prepared<T> {
     pub k_bf6e2468cd: T,
     pub k_bf6f5e0e10: T,
     pub k_bf96d479d8: T,
+    pub k_bfb571e182: T,
     pub k_bfcc80a37c: T,
     pub k_bfccfa65a9: T,
     pub k_c00c21955f: T,
@@ -2682,14 +2818,11 @@ pub struct Prepared<T> {
     pub k_c19cd6e352: T,
     pub k_c1ba39a735: T,
     pub k_c1be1e3a4f: T,
-    pub k_c1c3c18969: T,
-    pub k_c1c5c6caf5: T,
-    pub k_c1d139ebd1: T,
-    pub k_c1d3a97da1: T,
     pub k_c1e1cf37fd: T,
     pub k_c1e1d137fd: T,
     pub k_c1e1d237fd: T,
     pub k_c21836681c: T,
+    pub k_c223a56bbc: T,
     pub k_c2274b5017: T,
     pub k_c24c7e89ef: T,
     pub k_c25849ed45: T,
@@ -2703,8 +2836,10 @@ pub struct Prepared<T> {
     pub k_c2bc89e0aa: T,
     pub k_c2d545eae4: T,
     pub k_c2ea205e73: T,
-    pub k_c331f84920: T,
+    pub k_c3269b9476: T,
     pub k_c387419dc6: T,
+    pub k_c39a546afd: T,
+    pub k_c403b10b41: T,
     pub k_c42230ca58: T,
     pub k_c427c54f13: T,
     pub k_c431804016: T,
@@ -2712,8 +2847,8 @@ pub struct Prepared<T> {
     pub k_c43f863186: T,
     pub k_c44367a91b: T,
     pub k_c44fe5b8d4: T,
-    pub k_c45d23974b: T,
     pub k_c47c2b563a: T,
+    pub k_c48eb91230: T,
     pub k_c4e21f1295: T,
     pub k_c4f911e7ba: T,
     pub k_c51d14f6dd: T,
@@ -2721,7 +2856,9 @@ pub struct Prepared<T> {
     pub k_c548c2e50c: T,
     pub k_c56806b750: T,
     pub k_c5a4c8ac92: T,
+    pub k_c6158f0144: T,
     pub k_c62911f242: T,
+    pub k_c62af460d8: T,
     pub k_c63a606394: T,
     pub k_c65e243e6d: T,
     pub k_c660deeb5c: T,
@@ -2729,7 +2866,10 @@ pub struct Prepared<T> {
     pub k_c69f099633: T,
     pub k_c6a2992f63: T,
     pub k_c6b0ca882d: T,
+    pub k_c6b598094d: T,
     pub k_c6c25611f1: T,
+    pub k_c6c578f328: T,
+    pub k_c6ca878ff5: T,
     pub k_c6d3e8fb59: T,
     pub k_c6df4f8f74: T,
     pub k_c6ec790657: T,
@@ -2737,7 +2877,6 @@ pub struct Prepared<T> {
     pub k_c7085b9f76: T,
     pub k_c71ccc2d3c: T,
     pub k_c72a901a35: T,
-    pub k_c72f67dd97: T,
     pub k_c732a9e46b: T,
     pub k_c7762f04f6: T,
     pub k_c7763604f6: T,
@@ -2755,15 +2894,16 @@ pub struct Prepared<T> {
     pub k_c8fdae96ab: T,
     pub k_c96edd14e0: T,
     pub k_c977c8052f: T,
-    pub k_c9818de63b: T,
     pub k_c981b1acdf: T,
     pub k_c9a52b37b2: T,
+    pub k_c9cf23d85f: T,
     pub k_c9e4418fde: T,
     pub k_c9e7d2f2f3: T,
     pub k_ca23e955af: T,
     pub k_ca48a0bf4f: T,
     pub k_ca4d613a4b: T,
     pub k_ca4ef266d6: T,
+    pub k_ca594e6ee1: T,
     pub k_ca68ec3f3e: T,
     pub k_ca8b00e2bd: T,
     pub k_caa6095e52: T,
@@ -2781,7 +2921,9 @@ pub struct Prepared<T> {
     pub k_cb77e50c3a: T,
     pub k_cb914c31b3: T,
     pub k_cb949734d6: T,
+    pub k_cbbb9e42f4: T,
     pub k_cbed83091f: T,
+    pub k_cbee9ca000: T,
     pub k_cc07ce4e27: T,
     pub k_cc1cfa5aee: T,
     pub k_cc1efae432: T,
@@ -2790,39 +2932,37 @@ pub struct Prepared<T> {
     pub k_cc4adda2a1: T,
     pub k_cc4f31d2b6: T,
     pub k_cc5a7416c1: T,
-    pub k_cc6275ea65: T,
     pub k_cc66a13181: T,
     pub k_cc79d7b14e: T,
-    pub k_ccd223ca26: T,
     pub k_ccd3d96822: T,
     pub k_ccdc161cf5: T,
     pub k_cce0b22ed8: T,
     pub k_cd00ac04dc: T,
     pub k_cd0d81a1ea: T,
     pub k_cd32288ce2: T,
-    pub k_cd5d4d8c7a: T,
     pub k_cd649e1d19: T,
     pub k_cd67c672d8: T,
-    pub k_cd8817be5e: T,
     pub k_cd8f8fb91c: T,
     pub k_cd9a9566d6: T,
+    pub k_cda174ad43: T,
     pub k_cdabd7030d: T,
     pub k_cdc1970e08: T,
     pub k_cdc582cd45: T,
+    pub k_cdd61b64e3: T,
     pub k_cdf34a7588: T,
     pub k_ce01f6ceae: T,
-    pub k_ce06ebf7bd: T,
     pub k_ce14e2a217: T,
     pub k_ce2e030122: T,
     pub k_ce3e22bf59: T,
     pub k_ce4a4f0086: T,
     pub k_ce5c222995: T,
     pub k_ce9fe6f1a0: T,
-    pub k_ced685bf52: T,
+    pub k_cec9ca93de: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
     pub k_cf11399ca0: T,
     pub k_cf11409ca0: T,
+    pub k_cf1675fb86: T,
     pub k_cf1a7206bc: T,
     pub k_cf2862ad59: T,
     pub k_cf33f712bc: T,
@@ -2830,12 +2970,13 @@ pub struct Prepared<T> {
     pub k_cf8edf42e4: T,
     pub k_cfa2dd89f9: T,
     pub k_cfb6379493: T,
-    pub k_cfd9b09b92: T,
     pub k_cff575443a: T,
+    pub k_cffa4fc8e0: T,
+    pub k_d02bf38ff0: T,
     pub k_d04683336b: T,
     pub k_d0b2493983: T,
+    pub k_d0b7de2696: T,
     pub k_d0c6da59bf: T,
-    pub k_d0d5c99410: T,
     pub k_d0e9f92459: T,
     pub k_d0ee29b348: T,
     pub k_d0f50feb5d: T,
@@ -2845,18 +2986,17 @@ pub struct Prepared<T> {
     pub k_d1be257e0f: T,
     pub k_d1c27f0282: T,
     pub k_d1e155618f: T,
-    pub k_d1ed0a2b6a: T,
     pub k_d2179397a1: T,
     pub k_d22d0bf9ef: T,
     pub k_d22e313add: T,
     pub k_d24480db43: T,
+    pub k_d2568f37e1: T,
     pub k_d26a3ef2e6: T,
     pub k_d26a43f2e6: T,
     pub k_d26d899153: T,
     pub k_d276797b97: T,
     pub k_d2864a8dc0: T,
     pub k_d288527815: T,
-    pub k_d2933c1fe1: T,
     pub k_d2cbba1fe4: T,
     pub k_d2cfab1501: T,
     pub k_d2db3fe0f2: T,
@@ -2867,7 +3007,7 @@ pub struct Prepared<T> {
     pub k_d395e8e459: T,
     pub k_d3a41963e0: T,
     pub k_d3b2561438: T,
-    pub k_d3d89a316a: T,
+    pub k_d3d58bf836: T,
     pub k_d3df16d6af: T,
     pub k_d41ca6e27e: T,
     pub k_d424025e9b: T,
@@ -2879,7 +3019,7 @@ pub struct Prepared<T> {
     pub k_d4d9ba9299: T,
     pub k_d4e8d5f242: T,
     pub k_d4e8d8f242: T,
-    pub k_d50e03bc66: T,
+    pub k_d501e8d5ef: T,
     pub k_d51859db22: T,
     pub k_d53285e119: T,
     pub k_d552f38d08: T,
@@ -2903,6 +3043,7 @@ pub struct Prepared<T> {
     pub k_d7a7154e48: T,
     pub k_d7aa649f92: T,
     pub k_d7aa659f92: T,
+    pub k_d7c04e9b92: T,
     pub k_d7df7353a9: T,
     pub k_d7df7653a9: T,
     pub k_d80844bf63: T,
@@ -2916,6 +3057,7 @@ pub struct Prepared<T> {
     pub k_d8e8c2bc47: T,
     pub k_d8f0e42824: T,
     pub k_d91bcf94ed: T,
+    pub k_d9242df41a: T,
     pub k_d9383e194c: T,
     pub k_d95febe5ad: T,
     pub k_d97170112b: T,
@@ -2925,46 +3067,51 @@ pub struct Prepared<T> {
     pub k_da2196dc10: T,
     pub k_da3c2518dc: T,
     pub k_da44beeaa2: T,
+    pub k_da9269dcbb: T,
     pub k_dab9208fce: T,
-    pub k_dae44599b9: T,
-    pub k_daf9189521: T,
     pub k_db2075f090: T,
-    pub k_db364cc026: T,
     pub k_db7b3e3ba7: T,
     pub k_db7f6af870: T,
     pub k_db899e5bcf: T,
     pub k_dc00b01819: T,
     pub k_dc298ede61: T,
-    pub k_dc385568ff: T,
     pub k_dc386dc513: T,
     pub k_dc3c867c4c: T,
     pub k_dc3d909de6: T,
     pub k_dc5cbad81f: T,
+    pub k_dc5d948de2: T,
     pub k_dc62cc4f94: T,
     pub k_dc62cd4f94: T,
     pub k_dcb1e688bf: T,
-    pub k_dcc976a6de: T,
     pub k_dccc83ccbd: T,
     pub k_dce5944898: T,
     pub k_dd27d4a3e5: T,
+    pub k_dd2844826c: T,
     pub k_dd33d4fa3d: T,
     pub k_dd481bc6d2: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
+    pub k_dd741d5edf: T,
     pub k_dd80ce1297: T,
     pub k_dd9c545c97: T,
     pub k_dd9d8b9d20: T,
+    pub k_dd9fc9edfc: T,
     pub k_ddaf6b314a: T,
+    pub k_de1de12624: T,
     pub k_dea334e33e: T,
     pub k_deb1e60583: T,
     pub k_deb1e90583: T,
     pub k_deb73568ea: T,
     pub k_deb73a68ea: T,
     pub k_dec4c7a86d: T,
+    pub k_deccd785d7: T,
     pub k_ded7b97cae: T,
+    pub k_dee2608b1b: T,
+    pub k_defabd46fb: T,
     pub k_df0b4e56dc: T,
     pub k_df49d426b2: T,
     pub k_df65dd6e54: T,
+    pub k_df74c04e59: T,
     pub k_dfa22d0317: T,
     pub k_dfaa7a06f6: T,
     pub k_dfb2632624: T,
@@ -2974,11 +3121,11 @@ pub struct Prepared<T> {
     pub k_e008fdf413: T,
     pub k_e0bf581901: T,
     pub k_e0dd15f323: T,
-    pub k_e1125e5175: T,
     pub k_e138d48de0: T,
     pub k_e140668402: T,
     pub k_e166a2fc2b: T,
     pub k_e1763dca8a: T,
+    pub k_e1a8e42ad0: T,
     pub k_e1b4115480: T,
     pub k_e1bdb48d79: T,
     pub k_e1bf62cdb8: T,
@@ -2989,10 +3136,8 @@ pub struct Prepared<T> {
     pub k_e283b1b900: T,
     pub k_e2906ace47: T,
     pub k_e29de2d0a8: T,
-    pub k_e2a0ee456a: T,
     pub k_e2b688e85f: T,
     pub k_e2c7ca14ee: T,
-    pub k_e2df9f5156: T,
     pub k_e303dce52c: T,
     pub k_e30e3699dd: T,
     pub k_e31b57363f: T,
@@ -3007,10 +3152,12 @@ pub struct Prepared<T> {
     pub k_e38b61a01e: T,
     pub k_e38f303506: T,
     pub k_e3abd5b0d7: T,
+    pub k_e3b0f4b20e: T,
     pub k_e3d160843c: T,
     pub k_e3d163843c: T,
     pub k_e3d4560fb4: T,
     pub k_e3eed316fa: T,
+    pub k_e40846138f: T,
     pub k_e408dc9d59: T,
     pub k_e40900c3e7: T,
     pub k_e42e30d656: T,
@@ -3025,13 +3172,17 @@ pub struct Prepared<T> {
     pub k_e4c7ca6ad2: T,
     pub k_e4d556fcf9: T,
     pub k_e4e2b0e837: T,
+    pub k_e4eff65be1: T,
     pub k_e4f0648dc7: T,
     pub k_e508d8a242: T,
     pub k_e545703fc9: T,
+    pub k_e55d9d430b: T,
+    pub k_e568c9494f: T,
+    pub k_e578e2fd4c: T,
     pub k_e58701af95: T,
-    pub k_e5bee10670: T,
     pub k_e5c8c2988d: T,
     pub k_e5dccff5ab: T,
+    pub k_e5e6e35422: T,
     pub k_e5eb0af87c: T,
     pub k_e5feaeeaca: T,
     pub k_e62889e57c: T,
@@ -3051,20 +3202,22 @@ pub struct Prepared<T> {
     pub k_e7a66c54e1: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
+    pub k_e7c63cbcf3: T,
     pub k_e7d62a6cf3: T,
-    pub k_e7dfc40726: T,
     pub k_e7f40bd470: T,
     pub k_e80e5fa598: T,
+    pub k_e81dcc1f3d: T,
+    pub k_e85c4adfbc: T,
     pub k_e884b2daf9: T,
     pub k_e8adafc70a: T,
     pub k_e8f1d893bd: T,
     pub k_e91bccc471: T,
     pub k_e94f56549f: T,
+    pub k_e973b51657: T,
     pub k_e97ab564ec: T,
     pub k_e9bbf633d0: T,
     pub k_e9c22e5aff: T,
     pub k_e9c933af67: T,
-    pub k_e9e77ca19f: T,
     pub k_ea2626b44b: T,
     pub k_ea45958062: T,
     pub k_ea534d4dcc: T,
@@ -3076,21 +3229,23 @@ pub struct Prepared<T> {
     pub k_eab03f89c5: T,
     pub k_eab0b97970: T,
     pub k_eacfc2738a: T,
+    pub k_eb051bef70: T,
+    pub k_eb4ce1d0eb: T,
     pub k_eb69de3ec0: T,
     pub k_eb9305c829: T,
+    pub k_eb946c6997: T,
     pub k_eba0208398: T,
     pub k_ebc20cb9eb: T,
     pub k_ebd5db744d: T,
     pub k_ebe1acacfa: T,
     pub k_ec1705d039: T,
-    pub k_ec1be793cd: T,
     pub k_ec3b1cb028: T,
     pub k_ec3b809b60: T,
     pub k_ec4f0a3eca: T,
+    pub k_ec6c2254d4: T,
     pub k_ec72075ab6: T,
     pub k_ec74b136a5: T,
     pub k_ec8601cdfa: T,
-    pub k_ecbcc6884d: T,
     pub k_ecc58672f7: T,
     pub k_ecc58d72f7: T,
     pub k_ecd77f1e09: T,
@@ -3104,6 +3259,7 @@ pub struct Prepared<T> {
     pub k_ed858bf8ac: T,
     pub k_ed88b83d99: T,
     pub k_ed932b081a: T,
+    pub k_ed99bb34e7: T,
     pub k_edc9a314b2: T,
     pub k_edff65351f: T,
     pub k_ee1c099e89: T,
@@ -3112,20 +3268,24 @@ pub struct Prepared<T> {
     pub k_eeaabe681d: T,
     pub k_eeb39407cd: T,
     pub k_eebf6a37e6: T,
+    pub k_eed4b9340a: T,
+    pub k_eee504ab8a: T,
     pub k_eeed68a406: T,
     pub k_ef0ef0cad8: T,
     pub k_ef3a37b3f5: T,
+    pub k_ef5c0d6281: T,
+    pub k_ef72d10522: T,
     pub k_ef839386a3: T,
     pub k_ef839886a3: T,
     pub k_ef84e6b680: T,
     pub k_ef90237ced: T,
     pub k_ef96fb666f: T,
     pub k_efa004798a: T,
+    pub k_efda349415: T,
     pub k_f012f97c48: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
     pub k_f025c84170: T,
-    pub k_f03d900466: T,
     pub k_f05ee748f2: T,
     pub k_f06c0e2337: T,
     pub k_f0c1eba77f: T,
@@ -3137,28 +3297,31 @@ pub struct Prepared<T> {
     pub k_f12d728d91: T,
     pub k_f1334615f7: T,
     pub k_f163d2ea91: T,
+    pub k_f16e1dc9e2: T,
     pub k_f1ab2ce7c8: T,
     pub k_f1ab2de7c8: T,
     pub k_f1bf398ecd: T,
     pub k_f1cd1bdf1e: T,
     pub k_f1ddaf6670: T,
-    pub k_f1e7febc43: T,
-    pub k_f21b7cc79c: T,
     pub k_f21c74fcf0: T,
     pub k_f22dcca0a3: T,
     pub k_f24572edfa: T,
     pub k_f256e709e3: T,
+    pub k_f2684bba6c: T,
     pub k_f29ef41453: T,
     pub k_f2accf0b2a: T,
     pub k_f2b1eb3ec4: T,
     pub k_f2d5fb9113: T,
     pub k_f2ded64376: T,
+    pub k_f3094ea7a2: T,
     pub k_f32fac1cbe: T,
     pub k_f3490587d4: T,
+    pub k_f387805071: T,
     pub k_f39f1d2b94: T,
     pub k_f3a75ed9ea: T,
     pub k_f3aa530bae: T,
     pub k_f3b11d9553: T,
+    pub k_f3c85d378d: T,
     pub k_f41070ea3a: T,
     pub k_f43fc76890: T,
     pub k_f452d84cc4: T,
@@ -3171,7 +3334,7 @@ pub struct Prepared<T> {
     pub k_f4f0ad158e: T,
     pub k_f51b9fc17d: T,
     pub k_f52e0ab92d: T,
-    pub k_f5501562dc: T,
+    pub k_f52e3684b8: T,
     pub k_f5b4fc9703: T,
     pub k_f5b5019703: T,
     pub k_f5beb7a170: T,
@@ -3185,11 +3348,10 @@ pub struct Prepared<T> {
     pub k_f6fadc8113: T,
     pub k_f704acaae4: T,
     pub k_f70e3de31a: T,
-    pub k_f71871217d: T,
     pub k_f72814c9b8: T,
+    pub k_f73152cb03: T,
     pub k_f759ba06a1: T,
     pub k_f75c08eecb: T,
-    pub k_f76d65527f: T,
     pub k_f775dfb9f5: T,
     pub k_f784cfb1a4: T,
     pub k_f7c61e6674: T,
@@ -3199,6 +3361,8 @@ pub struct Prepared<T> {
     pub k_f7ff0ed6d4: T,
     pub k_f80ecbd993: T,
     pub k_f83fd658f4: T,
+    pub k_f85ba14577: T,
+    pub k_f85ca64384: T,
     pub k_f85d5bd4c0: T,
     pub k_f8905fc6d4: T,
     pub k_f89060c6d4: T,
@@ -3206,15 +3370,15 @@ pub struct Prepared<T> {
     pub k_f8cf2ba40c: T,
     pub k_f8ee6a3ca6: T,
     pub k_f8ee6b3ca6: T,
+    pub k_f919c572db: T,
+    pub k_f92ea2ce28: T,
     pub k_f9445c85c9: T,
-    pub k_f95b2a3a96: T,
     pub k_f9755d8bf9: T,
     pub k_f9907e9651: T,
-    pub k_f991329d4c: T,
     pub k_f991a64ad5: T,
     pub k_f994c7e8ab: T,
     pub k_f99af24148: T,
-    pub k_f9d7c0f3e0: T,
+    pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_f9f086f221: T,
     pub k_fa2a64c523: T,
@@ -3224,6 +3388,7 @@ pub struct Prepared<T> {
     pub k_fa64295840: T,
     pub k_fa6d4c7a5e: T,
     pub k_fa71d956a7: T,
+    pub k_fa731fc2bb: T,
     pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa9cfebb16: T,
@@ -3236,6 +3401,7 @@ pub struct Prepared<T> {
     pub k_fb51c6c610: T,
     pub k_fb91d3a513: T,
     pub k_fb92e67597: T,
+    pub k_fba821110b: T,
     pub k_fbb6390319: T,
     pub k_fbc055063c: T,
     pub k_fbc8c1a092: T,
@@ -3245,8 +3411,10 @@ pub struct Prepared<T> {
     pub k_fc6773776b: T,
     pub k_fc6ad19de7: T,
     pub k_fc75089655: T,
+    pub k_fcad41605f: T,
     pub k_fcdc284585: T,
     pub k_fce9a3caf5: T,
+    pub k_fd11410ac0: T,
     pub k_fd2d014617: T,
     pub k_fd412c4015: T,
     pub k_fd41334015: T,
@@ -3254,7 +3422,6 @@ pub struct Prepared<T> {
     pub k_fd97c65bf5: T,
     pub k_fdb1f61933: T,
     pub k_fdc53046ce: T,
-    pub k_fdcbffc915: T,
     pub k_fddf88ba2f: T,
     pub k_fe04a8f195: T,
     pub k_fe195047fb: T,
@@ -3263,7 +3430,6 @@ pub struct Prepared<T> {
     pub k_fe28700303: T,
     pub k_fe4d9b69f3: T,
     pub k_fe52e33fb0: T,
-    pub k_fe7d219df6: T,
     pub k_fe87119fed: T,
     pub k_fe87189fed: T,
     pub k_febcb53f18: T,
@@ -3286,7 +3452,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 2628)
+        write!(f, "Prepared {{ {} values }}", 2777)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -3401,6 +3567,11 @@ impl<T: Real> Prepared<T> {
         let h_949e51c7c5 = h_5570603bad * k_369383d67f;
         let k_bea01259cc = h_1fe9c8964e;
         let h_9b31dcb631 = k_6a325ff932 * k_bea01259cc;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_5832317bce = h_aba9b8dc41 * rocket_mass;
+        let h_6881798312 = -(h_5832317bce);
+        let k_a32de57d4c = h_6881798312;
+        let h_9df70426c7 = k_435fa33984 * k_a32de57d4c;
         let h_0e81779363 = T::c(-2.0) * rocket_mass;
         let k_a15d31c1d8 = h_0e81779363;
         let h_9e6372a7e8 = k_435fa33984 * k_a15d31c1d8;
@@ -3410,6 +3581,8 @@ impl<T: Real> Prepared<T> {
         let h_a2ebe9b05c = k_435fa33984 * k_903e1fdd9f;
         let k_07ab11085a = h_1fe9c8964e;
         let h_a4ce078f53 = T::c(0.0) * k_07ab11085a;
+        let k_7988caf5b8 = h_5832317bce;
+        let h_a6e3af02b0 = k_435fa33984 * k_7988caf5b8;
         let k_a0a3083e9d = h_1fe9c8964e;
         let h_a724b6059b = k_435fa33984 * k_a0a3083e9d;
         let k_6df68b5eb4 = rocket_mass;
@@ -3418,6 +3591,8 @@ impl<T: Real> Prepared<T> {
         let h_d8ef036283 = k_0755a01802 * k_435fa33984;
         let k_11f670867b = h_1fe9c8964e;
         let h_d921ae034d = T::c(0.0) * k_11f670867b;
+        let k_df31990eb9 = rocket_mass;
+        let h_dbb4324dbb = k_435fa33984 * k_df31990eb9;
         let k_a22e611e39 = h_0e81779363;
         let h_de8dd9a707 = k_435fa33984 * k_a22e611e39;
         let k_744e9bff4e = h_1fe9c8964e;
@@ -3438,27 +3613,26 @@ impl<T: Real> Prepared<T> {
         let h_fcc87be8ac = k_3d1a72ab55 * k_435fa33984;
         let k_2857926bf0 = h_0e81779363;
         let h_fdf7bbe19c = k_2857926bf0 * k_435fa33984;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_0cec116157 = T::c(3.141592653589793) * pivot_z;
-        let h_38d0db9cbd = h_0beb55cc6b * h_0cec116157;
-        let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
-        let h_a8e782c236 = h_139461169d * h_a34c409534;
-        let h_d79d086cbf = h_a8e782c236 * pivot_z;
-        let h_2889046f33 = h_38d0db9cbd + h_d79d086cbf;
         let h_a1b561a869 = -(ramp_length);
         let h_b65a71107e = h_a1b561a869 + ramp_support;
         let h_17e1e99b4e = h_b65a71107e.recip();
         let h_b2fb01256c = h_17e1e99b4e * ramp_length;
         let h_f380db3b39 = T::c(0.000925925925925926) * h_b2fb01256c;
-        let h_307831ea1f = h_2889046f33 * h_f380db3b39;
-        let k_000dd5caf5 = h_307831ea1f;
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_0cec116157 = T::c(3.141592653589793) * pivot_z;
+        let h_38d0db9cbd = h_0beb55cc6b * h_0cec116157;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_47acca35f9 = h_0cec116157 * h_3bf62ad014;
+        let h_f7fd6ec115 = h_38d0db9cbd + h_47acca35f9;
+        let h_1a3162ccbf = h_f380db3b39 * h_f7fd6ec115;
+        let k_000dd5caf5 = h_1a3162ccbf;
         let k_00136c2002 = h_0e81779363;
         let k_00138dbb97 = h_0e81779363;
         let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
         let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
         let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
         let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
         let h_ab36316764 = h_a69a30e1a3 * ramp_length;
@@ -3471,9 +3645,12 @@ impl<T: Real> Prepared<T> {
         let k_00173aa410 = h_1b203681d0;
         let k_001bfcc451 = h_1fe9c8964e;
         let k_00478e1803 = h_1fe9c8964e;
+        let h_1da98d1ef8 = T::c(2.0) * h_5832317bce;
+        let k_00a47f11bc = h_1da98d1ef8;
         let k_00ae1df1d9 = h_0e81779363;
         let h_21e4471d26 = h_ed4a788427 * rocket_mass;
         let k_00c3399db2 = h_21e4471d26;
+        let k_00eb265587 = h_1fe9c8964e;
         let k_00f132f3ba = pivot_x;
         let h_ad72cd9084 = T::c(3.141592653589793) * rocket_mass;
         let h_68e780515a = T::c(-0.005555555555555556) * h_ad72cd9084;
@@ -3493,10 +3670,8 @@ impl<T: Real> Prepared<T> {
         let k_014a4e1fc7 = h_35ac32db74;
         let h_5978a12f0a = T::c(-0.5) * h_e440db9e8a;
         let k_014d36ef04 = h_5978a12f0a;
-        let h_fc69cb6b99 = pivot_z * rocket_mass;
-        let h_e7c0b8a717 = -(h_fc69cb6b99);
-        let k_018cd78560 = h_e7c0b8a717;
-        let k_01ae104cf2 = h_fc69cb6b99;
+        let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
+        let k_018cd78560 = h_eb53bbb13a;
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
         let k_01b0ceb9d6 = h_fcc68df7f1;
         let k_01b780ed42 = h_1fe9c8964e;
@@ -3513,6 +3688,13 @@ impl<T: Real> Prepared<T> {
         let h_d0e8e281b8 = h_0f9f6e7f34 * h_178f1a196c;
         let k_01d6dc1cc0 = h_d0e8e281b8;
         let k_0200af6105 = h_a78c525189;
+        let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
+        let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
+        let k_0213a3f729 = h_4d4e096633;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
+        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
+        let k_0213a8f729 = h_f8304ce48d;
         let k_02465a862a = h_0e81779363;
         let h_5865910d60 = h_139461169d * pivot_x;
         let h_96cc426318 = h_93ec445ea7 * pivot_x;
@@ -3556,7 +3738,10 @@ impl<T: Real> Prepared<T> {
         let k_03164d22fa = h_30681fcf3b;
         let k_0330bf5cc1 = rocket_mass;
         let k_0334791b3d = h_21e4471d26;
+        let h_97c4b5a00d = h_30681fcf3b * h_aba9b8dc41;
+        let k_034577ff4f = h_97c4b5a00d;
         let k_0371ba7764 = h_1fe9c8964e;
+        let h_fc69cb6b99 = pivot_z * rocket_mass;
         let h_9f6c29308b = T::c(2.0) * h_fc69cb6b99;
         let k_0395389179 = h_9f6c29308b;
         let h_9f4085c9c1 = T::c(-0.08333333333333333) * h_a4c113b7e6;
@@ -3589,19 +3774,21 @@ impl<T: Real> Prepared<T> {
         let h_01921624db = T::c(0.06666666666666667) * h_df39e3fd11;
         let k_03c1092c73 = h_01921624db;
         let k_03c84fac75 = h_0e81779363;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_966d7a9873 = -(support_d);
         let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
         let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_ca1388b654 = h_77872a87cf * turret_x;
-        let h_ea5cbe66c0 = h_8cf89c6b89 + h_ca1388b654;
-        let h_58f74e0e2c = h_114e6d5141 + h_ea5cbe66c0;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_cdd4a034f8 = h_30681fcf3b + h_64a3138809;
-        let h_02fd34d3b9 = h_58f74e0e2c + h_cdd4a034f8;
-        let k_03cd25e58a = h_02fd34d3b9;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
+        let h_9cf85dee20 = h_243bfbaaed + h_4eaa8af9f4;
+        let k_03cd25e58a = h_9cf85dee20;
+        let k_03d14dc369 = h_fc69cb6b99;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
@@ -3615,6 +3802,7 @@ impl<T: Real> Prepared<T> {
         let k_0463fcf231 = h_1fe9c8964e;
         let h_ad42af8da6 = gravity * stabilizer_mass;
         let k_046a533efb = h_ad42af8da6;
+        let k_046a9ab027 = h_6881798312;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let h_49694d9b9c = T::c(0.5) * h_07988d776a;
         let k_046fb40702 = h_49694d9b9c;
@@ -3624,8 +3812,8 @@ impl<T: Real> Prepared<T> {
         let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
         let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
         let k_04a6f17120 = h_aa3c533991;
+        let k_04abeb9806 = h_5832317bce;
         let k_04af3252f2 = h_1fe9c8964e;
-        let k_04b0b7c286 = h_1fe9c8964e;
         let k_04bedb568e = rocket_mass;
         let k_04cb4e0514 = rocket_mass;
         let k_04db88089a = h_30681fcf3b;
@@ -3633,12 +3821,11 @@ impl<T: Real> Prepared<T> {
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_d2cf5937f4 = h_37c75d0421 * h_ee4c9c1646;
         let k_04f60f76bf = h_d2cf5937f4;
-        let k_050509afc8 = h_0e81779363;
         let k_0528dcc528 = h_0e81779363;
-        let k_0541770d8a = h_1fe9c8964e;
         let k_057262a9c0 = h_7b40b2fdf4;
         let k_05834a33af = h_0e81779363;
         let k_058a6f5dd3 = h_0e81779363;
+        let k_059727736b = rocket_mass;
         let h_8efe8e27ce = T::c(3.0) * h_43138696bd;
         let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
         let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
@@ -3657,15 +3844,16 @@ impl<T: Real> Prepared<T> {
         let h_00d6abf96c = T::c(-0.16666666666666666) * h_a4c113b7e6;
         let h_45b443cda4 = T::c(2.0) * pivot_x;
         let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
-        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
-        let h_fadb135daf = h_a00776857f * pivot_x;
-        let h_948b808f83 = h_1df1a38cfe + h_fadb135daf;
-        let h_05de17c832 = h_948b808f83 * ramp_length;
-        let h_129669949c = T::c(3.0) * pivot_x;
-        let h_d0a5de9b47 = h_129669949c * h_b04482ee9e;
-        let h_d4a00af49a = h_05de17c832 + h_d0a5de9b47;
-        let h_9c5d099a67 = h_00d6abf96c * h_d4a00af49a;
-        let k_05b47b26c1 = h_9c5d099a67;
+        let h_36da30f946 = h_9dcd04426b * pivot_x;
+        let h_bef17267b0 = T::c(-4.0) * h_36da30f946;
+        let h_f804357255 = h_1df1a38cfe + h_bef17267b0;
+        let h_75b6f79e83 = h_f804357255 * ramp_length;
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
+        let h_89e613965b = pivot_x * ramp_mass_per_length;
+        let h_ffa158d72f = h_49de9da116 * h_89e613965b;
+        let h_6755412b9a = h_75b6f79e83 + h_ffa158d72f;
+        let h_440f3496c7 = h_00d6abf96c * h_6755412b9a;
+        let k_05b47b26c1 = h_440f3496c7;
         let k_05f2150dfd = h_fc69cb6b99;
         let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
         let k_0607320e6c = h_4f6e71a2e4;
@@ -3706,6 +3894,7 @@ impl<T: Real> Prepared<T> {
         let h_844f0b4991 = h_3133b7405f * h_baadce3333;
         let h_4f78e992d4 = T::c(-0.016666666666666666) * h_844f0b4991;
         let k_06aedbb2ab = h_4f78e992d4;
+        let k_06b22a2039 = h_1fe9c8964e;
         let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
         let k_06bd8b5fa6 = h_0755ca5e96;
@@ -3722,7 +3911,7 @@ impl<T: Real> Prepared<T> {
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
         let k_07014ced3e = h_1fe9c8964e;
-        let k_070b5fa684 = h_e7c0b8a717;
+        let k_070b5fa684 = h_eb53bbb13a;
         let k_071ec94b82 = pivot_z;
         let k_073c9940a3 = h_bcaa8d1793;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
@@ -3730,21 +3919,25 @@ impl<T: Real> Prepared<T> {
         let h_680523816a = T::c(3.141592653589793) * T::c(-0.005555555555555556);
         let k_076322f28e = h_680523816a;
         let k_0764e04abb = rocket_mass;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_078b5aebb8 = h_43bde59b47;
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
-        let h_dfa985b171 = h_129669949c * h_9dcd04426b;
-        let h_5cdbed7605 = h_10f37c7326 + h_dfa985b171;
-        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
-        let h_75373af58b = h_5cdbed7605 * h_e816f7b1e2;
-        let k_07b03028b3 = h_75373af58b;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_0398dacfca = h_a09ea164a6 * h_f8cff2ec95;
+        let h_38b9f384d2 = h_0beb55cc6b * pivot_x;
+        let h_2a5d7c201b = h_10f37c7326 + h_38b9f384d2;
+        let h_38915d8dc2 = h_2a5d7c201b * h_e816f7b1e2;
+        let k_07b03028b3 = h_38915d8dc2;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
-        let h_61a8278de5 = h_0398dacfca + h_5a70fe5dde;
-        let h_fdee96c543 = T::c(-2.0) * h_3133b7405f * h_61a8278de5;
-        let k_07bb5ce23e = h_fdee96c543;
+        let h_ccbd12e321 = ramp_damping * ramp_support;
+        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
+        let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
+        let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
+        let h_36b1baa26d = T::c(-2.0) * h_3133b7405f * h_3ef48005f1;
+        let k_07bb5ce23e = h_36b1baa26d;
         let k_07c5a709e0 = h_32bbf3d76a;
+        let k_07c9f80089 = h_35ac32db74;
+        let k_07d3d9958d = h_35ac32db74;
         let k_07e7673a7c = h_0e81779363;
         let k_07ed7561b8 = h_aa8d9a0527;
         let k_07fe6dc695 = h_c57e2a933e;
@@ -3757,8 +3950,6 @@ impl<T: Real> Prepared<T> {
         let k_081ca9cc95 = h_c57e2a933e;
         let k_0822e36eb2 = h_5249c27cc6;
         let k_082784af7a = h_1fe9c8964e;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_9525088a27 = h_178f1a196c * h_41c798b6b4;
         let k_083236f49a = h_9525088a27;
         let h_84d50b02fd = T::c(-2.0) * h_77c8e3be9f;
@@ -3799,11 +3990,11 @@ impl<T: Real> Prepared<T> {
         let k_090f6ee3e8 = h_e440db9e8a;
         let h_66fb5c79bb = -(h_bb9fa26f7c);
         let h_bbf23e6754 = h_66fb5c79bb * h_7a402b5b5c;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
         let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
         let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
         let k_092048bd95 = h_c53a5efe87;
+        let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
         let h_ce7dc3e231 = h_49de9da116 * h_a34c409534;
         let h_d6f93ad734 = h_ce7dc3e231 * pivot_z;
         let h_f90ba8dac0 = h_0cec116157 * h_a4d1a10909;
@@ -3811,6 +4002,7 @@ impl<T: Real> Prepared<T> {
         let h_ee4152ec61 = T::c(0.000462962962962963) * h_17e1e99b4e;
         let h_f08ec1ecd4 = h_5b91cedd28 * h_ee4152ec61;
         let k_09234c6c3a = h_f08ec1ecd4;
+        let k_094b6dd016 = h_1fe9c8964e;
         let k_095b4970cd = h_0e81779363;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
         let k_095d80ee9b = h_aa62610c86;
@@ -3830,9 +4022,22 @@ impl<T: Real> Prepared<T> {
         let k_09fbdcfa54 = h_80f4b1769f;
         let h_63b5eb2c37 = gravity * h_bf42b846d7;
         let k_09fde0b9b7 = h_63b5eb2c37;
-        let k_09fea8b56d = h_1fe9c8964e;
         let k_0a18008f52 = h_1fe9c8964e;
         let k_0a36033322 = h_51d0331a2c;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
+        let h_d0537fdf06 = -(h_9dcd04426b);
+        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
+        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
+        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
+        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
+        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
+        let h_b267d1b159 = h_47be91c93e * ramp_length;
+        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
+        let h_a04e85ce7c = h_867a4d325d * h_aba9b8dc41;
+        let h_fe771a16fa = h_a04e85ce7c * h_c1578ba6c4;
+        let h_1aca25bf5c = T::c(-0.06666666666666667) * h_fe771a16fa;
+        let k_0a4299c152 = h_1aca25bf5c;
         let k_0a56bd32b9 = rocket_mass;
         let k_0a592c8108 = h_14bd3e67c9;
         let h_82818e4610 = h_bf42b846d7 * pivot_x;
@@ -3842,13 +4047,14 @@ impl<T: Real> Prepared<T> {
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
         let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
-        let h_4d7ffe83cc = h_5804fcc1a5 + h_d0a5de9b47;
-        let h_40eafb9ad7 = h_10abb4c9a9 * h_4d7ffe83cc;
-        let h_0f18f7e555 = T::c(0.16666666666666666) * h_40eafb9ad7;
-        let k_0aa760376e = h_0f18f7e555;
+        let h_ded0858604 = h_5804fcc1a5 + h_ffa158d72f;
+        let h_ffa76d528b = h_10abb4c9a9 * h_ded0858604;
+        let h_cf02febfe8 = T::c(0.16666666666666666) * h_ffa76d528b;
+        let k_0aa760376e = h_cf02febfe8;
         let k_0aaae8fcf8 = h_0755ca5e96;
         let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
         let k_0aaaeffcf8 = h_265848e8ff;
+        let k_0abad05e6f = rocket_mass;
         let k_0acf563111 = h_9525088a27;
         let h_597a6f0d51 = h_77c8e3be9f * h_e48946fd32;
         let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
@@ -3873,6 +4079,7 @@ impl<T: Real> Prepared<T> {
         let h_dff45be8e1 = h_2d151e832d + h_39b9c42210;
         let h_db6d2f8c2c = h_17784e0712 * h_dff45be8e1;
         let k_0ad65b66bc = h_db6d2f8c2c;
+        let k_0aea3f7a4f = rocket_mass;
         let h_e5a7365e37 = T::c(3.141592653589793) * h_a4d1a10909;
         let h_739c3b14c0 = h_ce7dc3e231 + h_e5a7365e37;
         let h_83be625b67 = T::c(0.000925925925925926) * h_17e1e99b4e;
@@ -3883,10 +4090,20 @@ impl<T: Real> Prepared<T> {
         let k_0b24ac7dba = h_c18055ba6b;
         let k_0b293ea0c6 = h_1fe9c8964e;
         let k_0b59f6af95 = h_0e81779363;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
+        let h_ec1499c575 = h_65b918bc58 + h_a5b2328583;
+        let h_084b96851c = h_aba9b8dc41 * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
+        let h_db80994c10 = h_ec1499c575 * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_db80994c10;
         let k_0b9bda0c4c = h_21e4471d26;
         let k_0ba4498729 = h_bf42b846d7;
+        let h_425cc2405d = h_5832317bce * h_a7932e5189;
+        let k_0bc377f994 = h_425cc2405d;
         let k_0bc77d145a = h_30681fcf3b;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let k_0c04be8406 = rocket_mass;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
         let h_98704c943d = h_5508b30e94 * ramp_length;
         let h_000ae8d525 = h_49de9da116 + h_98704c943d;
@@ -3902,16 +4119,6 @@ impl<T: Real> Prepared<T> {
         let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
         let k_0c1768a99f = h_c0f962fffc;
         let k_0c258457c0 = pivot_z;
-        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
-        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
-        let h_d0537fdf06 = -(h_9dcd04426b);
-        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
-        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
-        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
-        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
-        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
-        let h_b267d1b159 = h_47be91c93e * ramp_length;
-        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
         let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
         let k_0c26ea8f9a = h_2986915827;
@@ -3933,6 +4140,7 @@ impl<T: Real> Prepared<T> {
         let k_0c3d0359b3 = h_12c4afb89f;
         let h_4771ed1b8c = T::c(-6.0) * h_9ffefc4aa0 * h_ac02f939ff;
         let k_0c3d0459b3 = h_4771ed1b8c;
+        let k_0c3f741425 = h_0e81779363;
         let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
         let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
         let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
@@ -3958,6 +4166,7 @@ impl<T: Real> Prepared<T> {
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
+        let k_0d06ff24a4 = h_36b281030b;
         let k_0d073149cd = h_fc69cb6b99;
         let k_0d44b098ff = support_d;
         let h_8f21f83c47 = chassis_mass * gravity;
@@ -3972,14 +4181,18 @@ impl<T: Real> Prepared<T> {
         let h_29463ef57e = h_88cb22ac09 * h_9f4085c9c1;
         let k_0db3d30089 = h_29463ef57e;
         let k_0dc3157015 = h_0e81779363;
-        let h_c1d6640ec3 = -(h_11e022e735);
-        let k_0df0afbf0d = h_c1d6640ec3;
-        let k_0df5a0d53b = h_e7c0b8a717;
+        let h_47cdd5f329 = friction * h_1fe9c8964e;
+        let k_0df0afbf0d = h_47cdd5f329;
+        let k_0df5a0d53b = h_eb53bbb13a;
         let k_0e0196e318 = h_4f6e71a2e4;
         let k_0e12852ebf = rocket_mass;
+        let h_e2f9d62768 = h_5832317bce * h_a78c525189;
+        let k_0e176262c6 = h_e2f9d62768;
+        let k_0e1bcd7465 = h_1da98d1ef8;
+        let k_0e5af2e428 = h_5832317bce;
         let k_0e5baa7387 = h_4f6e71a2e4;
+        let k_0eaacb2ee6 = h_35ac32db74;
         let k_0eb6799831 = h_07988d776a;
-        let k_0ec8d59847 = h_1fe9c8964e;
         let k_0f08144c4a = rocket_mass;
         let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
         let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
@@ -3999,9 +4212,9 @@ impl<T: Real> Prepared<T> {
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
         let h_06ce18c71f = h_6116794c7e * h_a78c525189;
-        let h_31df8b4f21 = h_06ce18c71f + h_d0a5de9b47;
-        let h_1fa89cd628 = h_31df8b4f21 * h_85f032b2d2;
-        let k_0f83689d96 = h_1fa89cd628;
+        let h_8bebc368b4 = h_06ce18c71f + h_ffa158d72f;
+        let h_72201264ce = h_85f032b2d2 * h_8bebc368b4;
+        let k_0f83689d96 = h_72201264ce;
         let k_0fa7cfc20f = rocket_mass;
         let k_0fc4ac8521 = rocket_mass;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
@@ -4014,16 +4227,21 @@ impl<T: Real> Prepared<T> {
         let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
         let h_5bd34ec29d = T::c(-2.0) * h_7a47dcd8bb;
         let k_0fe2f9fe82 = h_5bd34ec29d;
+        let h_9ba205ccca = T::c(-3.0) * h_36da30f946;
+        let h_197dedff3a = h_1df1a38cfe + h_9ba205ccca;
+        let h_b114da9227 = h_197dedff3a * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_b114da9227;
         let h_827b024610 = h_bf42b846d7 * pivot_z;
         let k_0ff7f05493 = h_827b024610;
         let k_0ffb159d5a = h_0e81779363;
+        let k_10021b9b26 = h_1fe9c8964e;
         let k_1061b7e908 = h_bcaa8d1793;
         let h_17b0f35230 = T::c(-0.03333333333333333) * h_f91f79db02;
         let k_108308b645 = h_17b0f35230;
         let k_10bb944029 = h_14bd3e67c9;
         let h_160e238d22 = T::c(0.08333333333333333) * h_10abb4c9a9;
-        let h_f01ea38d07 = h_160e238d22 * h_4d7ffe83cc;
-        let k_10d2fabb46 = h_f01ea38d07;
+        let h_d1164c8c36 = h_160e238d22 * h_ded0858604;
+        let k_10d2fabb46 = h_d1164c8c36;
         let k_10eb03e53d = h_4f6e71a2e4;
         let k_10f0915e61 = h_9f6c29308b;
         let k_10f799584f = h_ed4a788427;
@@ -4034,7 +4252,6 @@ impl<T: Real> Prepared<T> {
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
-        let k_111f8b2cba = rocket_mass;
         let k_1123eaf2b7 = h_14bd3e67c9;
         let h_102da10547 = h_00d6abf96c * h_6116794c7e;
         let k_1124d884a2 = h_102da10547;
@@ -4054,11 +4271,8 @@ impl<T: Real> Prepared<T> {
         let h_22be2febf0 = T::c(0.16666666666666666) * h_a4c113b7e6;
         let h_149cd765e5 = h_22be2febf0 * h_6116794c7e;
         let k_11f0c4f9bd = h_149cd765e5;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
-        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
-        let k_121730c028 = h_9f34d173f1;
         let k_1217365f8e = h_0e81779363;
-        let k_121776011a = h_e7c0b8a717;
+        let k_121776011a = h_eb53bbb13a;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
         let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
         let h_ce10146329 = h_119153e2dd * ramp_length;
@@ -4094,19 +4308,18 @@ impl<T: Real> Prepared<T> {
         let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
         let h_6f434fb280 = h_4474594de3 * h_adce86f527;
         let k_137c953399 = h_6f434fb280;
-        let h_ab1b26070f = h_8cf89c6b89 + h_cdd4a034f8;
-        let h_e4ecaac46a = T::c(-2.0) * h_ab1b26070f;
-        let k_139b7cbc77 = h_e4ecaac46a;
-        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
-        let h_e41728780e = h_69ca79d154 + rocket_mass;
-        let h_80b6c37a07 = -(h_e41728780e);
-        let k_139b7dbc77 = h_80b6c37a07;
+        let h_bd74cc9561 = T::c(-2.0) * h_243bfbaaed;
+        let k_139b7cbc77 = h_bd74cc9561;
+        let h_a261b2e727 = riding_mass + rocket_mass;
+        let h_c79ef3b6eb = h_1fee1cc90a + h_a261b2e727;
+        let h_bf7f5de6f0 = -(h_c79ef3b6eb);
+        let k_139b7dbc77 = h_bf7f5de6f0;
         let k_13aee0cfba = rocket_mass;
         let h_9e24b3ee2b = h_49de9da116 * pivot_z;
         let h_b015d93afc = h_311e3dfd9c + h_9e24b3ee2b;
         let h_6c33d35b11 = h_b015d93afc * h_b3859a9f25;
         let k_13c6d893bd = h_6c33d35b11;
-        let k_13f04bf771 = h_75373af58b;
+        let k_13f04bf771 = h_38915d8dc2;
         let k_1413006073 = h_c57e2a933e;
         let h_4801e47d3d = T::c(-0.03333333333333333) * h_df39e3fd11;
         let k_141bdaae0f = h_4801e47d3d;
@@ -4124,14 +4337,16 @@ impl<T: Real> Prepared<T> {
         let h_e86efbc726 = h_1e08af8347 * h_3133b7405f;
         let h_b9ae0b6c36 = T::c(0.004761904761904762) * h_e86efbc726;
         let k_141be1ae0f = h_b9ae0b6c36;
+        let h_532b717602 = h_5832317bce * pivot_z;
+        let k_142370451a = h_532b717602;
         let h_079fa9776a = h_6116794c7e * pivot_x;
         let h_25dd36e71e = T::c(0.3333333333333333) * h_a4c113b7e6;
         let h_331fca0a92 = h_079fa9776a * h_25dd36e71e;
         let k_142f4f076c = h_331fca0a92;
         let k_1453737f57 = h_5249c27cc6;
         let k_1456abc3dc = h_4f78e992d4;
-        let h_dbe5653882 = h_31df8b4f21 * h_fd98ba20ee;
-        let k_14a9197163 = h_dbe5653882;
+        let h_85c74c259b = h_8bebc368b4 * h_fd98ba20ee;
+        let k_14a9197163 = h_85c74c259b;
         let k_14ba9ed122 = h_35ac32db74;
         let k_14c00edfc6 = rocket_mass;
         let h_c1355095a0 = h_7a402b5b5c * h_a78c525189;
@@ -4183,7 +4398,6 @@ impl<T: Real> Prepared<T> {
         let h_01fd901f6e = h_139461169d + h_93ec445ea7;
         let h_7864504653 = h_01fd901f6e * h_37c75d0421;
         let k_174eaa7862 = h_7864504653;
-        let k_1762eaaaaa = h_fc69cb6b99;
         let k_176c69719a = h_1fe9c8964e;
         let k_176eb4eba2 = h_f9b2bf4a2a;
         let h_0b606b693e = ground_stiffness * support_d;
@@ -4199,8 +4413,6 @@ impl<T: Real> Prepared<T> {
         let h_84b385be61 = h_0849bd5beb + h_9e2b8fee2b;
         let h_593714ee45 = h_84b385be61 * h_fd98ba20ee;
         let k_18ab46a798 = h_593714ee45;
-        let k_18c1570563 = rocket_mass;
-        let k_18dfd96427 = h_1fe9c8964e;
         let k_190c705fdc = h_0e81779363;
         let h_b9cda87c02 = T::c(-4.0) * h_10abb4c9a9;
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
@@ -4222,11 +4434,11 @@ impl<T: Real> Prepared<T> {
         let k_1a4b76a96b = h_1fe9c8964e;
         let k_1a6162effa = h_680523816a;
         let k_1a6bc1197b = h_30681fcf3b;
-        let k_1a7e25d6e5 = h_1fe9c8964e;
+        let k_1a6f7a6274 = h_1fe9c8964e;
         let k_1a90aecf12 = h_c66ccfd1ff;
-        let k_1a92bb7e81 = h_1fe9c8964e;
         let k_1a95f027f3 = h_0e81779363;
         let k_1aa2d3b250 = h_1fe9c8964e;
+        let k_1ac80dcdd5 = h_35ac32db74;
         let k_1b25e16160 = h_0e81779363;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
@@ -4241,9 +4453,11 @@ impl<T: Real> Prepared<T> {
         let k_1b98c8316e = h_14c090ac45;
         let k_1b9f444978 = rocket_mass;
         let k_1ba676cef9 = rocket_mass;
+        let k_1bca2870fa = rocket_mass;
         let k_1be13c8045 = h_0e81779363;
         let k_1be2338f32 = h_4f6e71a2e4;
         let h_05217b6b53 = T::c(-0.3333333333333333) * h_a4c113b7e6;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
         let h_3371ff2c64 = h_a00776857f + h_faf6b1db63;
         let h_e7ab46a361 = h_3371ff2c64 * ramp_length;
         let h_5f9339fb0f = h_432148da56 + h_e7ab46a361;
@@ -4262,6 +4476,8 @@ impl<T: Real> Prepared<T> {
         let k_1c047117db = h_5912a2e5e6;
         let h_684ccccb80 = h_84b385be61 * h_b3859a9f25;
         let k_1c0a7fd5e9 = h_684ccccb80;
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1c12009700 = h_132321b231;
         let k_1c236563ba = h_1fe9c8964e;
         let k_1c27dc12a5 = h_1fe9c8964e;
         let k_1c32eaffad = h_684ccccb80;
@@ -4282,39 +4498,37 @@ impl<T: Real> Prepared<T> {
         let k_1c9ecd1ce8 = h_99df8dd0e0;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
-        let k_1cba38dd21 = h_1fe9c8964e;
         let k_1d0010ed76 = ground_damping;
         let k_1d5994c7a0 = h_1fe9c8964e;
-        let k_1d8483f946 = h_1fe9c8964e;
-        let h_32fb570c91 = h_178f1a196c * h_5cdbed7605;
-        let k_1d9296dc30 = h_32fb570c91;
+        let h_95cebf10d5 = h_178f1a196c * h_2a5d7c201b;
+        let k_1d9296dc30 = h_95cebf10d5;
         let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
         let k_1d9cca25f0 = h_92255d1201;
         let k_1da995942e = pivot_x;
-        let k_1df459afe8 = h_1fa89cd628;
+        let k_1de5bd8b0b = h_c79ef3b6eb;
+        let k_1df459afe8 = h_72201264ce;
         let k_1e2ca07e11 = h_c57e2a933e;
         let h_9a80fa65e5 = T::c(-0.001851851851851852) * h_b2fb01256c;
+        let h_06477cfd9d = h_0cf30d6157 * h_3bf62ad014;
         let h_190f8fd468 = h_0beb55cc6b * h_0cf30d6157;
-        let h_d7a3946cbf = h_a8e782c236 * pivot_x;
-        let h_e6d4910e75 = h_190f8fd468 + h_d7a3946cbf;
-        let h_0bce4a7056 = h_9a80fa65e5 * h_e6d4910e75;
-        let k_1e2fe1d0b6 = h_0bce4a7056;
+        let h_f05fbbf7fd = h_06477cfd9d + h_190f8fd468;
+        let h_3b8338b74e = h_9a80fa65e5 * h_f05fbbf7fd;
+        let k_1e2fe1d0b6 = h_3b8338b74e;
         let k_1e36a14036 = h_68e780515a;
         let k_1e5dfc9f40 = h_f703b2a959;
         let k_1e5dff9f40 = h_ba7a1a7754;
-        let k_1e70b09540 = h_f01ea38d07;
+        let k_1e70b09540 = h_d1164c8c36;
         let k_1eb478e84d = h_827b024610;
         let k_1ee6a44710 = h_0e81779363;
         let k_1eec231cb0 = h_0755ca5e96;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f0ee98f34 = h_1fe9c8964e;
-        let k_1f3efaba4a = h_0e81779363;
         let k_1f4c2ab43d = h_c66ccfd1ff;
+        let k_1f53dec66a = h_7b40b2fdf4;
         let k_1f596b4fcd = h_21e4471d26;
         let k_1f5cc71c0c = h_0e81779363;
         let k_1f758b21ac = h_36b281030b;
-        let h_ccbd12e321 = ramp_damping * ramp_support;
-        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
+        let k_1fb126ac33 = h_1fe9c8964e;
         let h_862b2017b9 = T::c(-8.0) * h_6470360c92;
         let h_e739aa12fa = T::c(-3.0) * h_5a70fe5dde;
         let h_c995046c58 = h_862b2017b9 + h_e739aa12fa;
@@ -4324,19 +4538,21 @@ impl<T: Real> Prepared<T> {
         let h_f4e1ef7f80 = h_07e4012d13 * h_c51166ccb2;
         let k_1fdd9aa469 = h_f4e1ef7f80;
         let h_4f436f5481 = T::c(3.0) * h_5a70fe5dde;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
         let h_a6859c06a5 = h_4f436f5481 + h_8cce935f8e;
         let h_91347ccc5d = h_17784e0712 * h_a6859c06a5;
         let k_1fdd9da469 = h_91347ccc5d;
-        let h_07ada28e23 = h_2ad4afc362 * pivot_x;
-        let h_0ba8876b83 = h_07ada28e23 + h_64a3138809;
-        let h_b073b14da0 = h_0ba8876b83 * ramp_length;
-        let h_0fe214cc14 = h_b073b14da0 + h_d0a5de9b47;
-        let h_32559509a8 = h_0fe214cc14 * h_c51d3c1730;
-        let k_1fe5ebac43 = h_32559509a8;
+        let h_8d2fc76a47 = T::c(-6.0) * h_36da30f946;
+        let h_cb2481ba51 = h_64a3138809 + h_8d2fc76a47;
+        let h_81ec5f23b0 = h_cb2481ba51 * ramp_length;
+        let h_ab99361c04 = h_81ec5f23b0 + h_ffa158d72f;
+        let h_7f0606c708 = h_ab99361c04 * h_c51d3c1730;
+        let k_1fe5ebac43 = h_7f0606c708;
         let k_20166b1629 = h_aa3c533991;
-        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
-        let k_201a4ef488 = h_fa5a6f9328;
+        let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
+        let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
+        let k_201a4ef488 = h_defaf12507;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
         let k_203b69e24c = h_075c81b6e7;
@@ -4346,48 +4562,47 @@ impl<T: Real> Prepared<T> {
         let k_209694ef51 = h_17b0f35230;
         let h_aa2ab089c3 = h_5e74aa1949 * h_af06ddaa11;
         let k_20b11e9a57 = h_aa2ab089c3;
-        let k_20c0beb545 = h_0e81779363;
         let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_cd3c155089 = cm_height * riding_mass;
         let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
         let h_334b2f8871 = gravity * h_a1b083d044;
         let k_20e0fc7ec2 = h_334b2f8871;
         let k_20e57e535d = h_fcc68df7f1;
-        let k_20f4b0fa35 = h_1fe9c8964e;
         let k_20f9c132fa = h_fc69cb6b99;
         let k_2101e95847 = support_d;
         let k_2101ec5847 = h_967e269873;
         let k_21021fe33c = h_aa8d9a0527;
+        let k_2106eed843 = h_35ac32db74;
         let h_965ef3fdd8 = h_ed4a788427 * stabilizer_mass;
         let k_210eb63f0c = h_965ef3fdd8;
         let h_ebc5612be1 = T::c(3.0) * T::c(3.141592653589793);
         let h_4c3de76e17 = h_9dcd04426b * h_ebc5612be1;
-        let h_40533c8afc = h_4c3de76e17 + h_a8e782c236;
-        let h_34d80ee1b5 = h_40533c8afc * h_f380db3b39;
-        let k_21394f819f = h_34d80ee1b5;
+        let h_a887317cc4 = T::c(3.141592653589793) * h_3bf62ad014;
+        let h_51e4ba3059 = h_4c3de76e17 + h_a887317cc4;
+        let h_a58c139504 = h_51e4ba3059 * h_f380db3b39;
+        let k_21394f819f = h_a58c139504;
         let k_21599d2509 = h_ed4a788427;
-        let k_216904da69 = h_0e81779363;
         let h_95a2a4291a = h_457aa56d0c * h_c1578ba6c4;
         let h_504ee078ce = T::c(0.016666666666666666) * h_95a2a4291a;
         let k_21989fa62a = h_504ee078ce;
         let k_21b0203a2b = rocket_mass;
         let h_e12c88439f = h_ee4c9c1646 * h_f194c95f93;
         let k_21bf6c4350 = h_e12c88439f;
+        let h_58bbeb3755 = T::c(3.0) * h_5175444006 * h_7a402b5b5c;
         let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
         let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
+        let h_6973853be1 = h_3306d3d848 * h_98215528fe;
         let h_6caf145e88 = -(h_77c8e3be9f);
         let h_82eb73cf89 = h_6caf145e88 * h_7a402b5b5c;
-        let h_de84839806 = h_af693278f2 * h_f4a43e6de7;
-        let h_ce6d356b4a = h_82eb73cf89 + h_de84839806;
-        let h_7329a49f1a = h_ce6d356b4a * ramp_length;
-        let h_ea05eefd3a = h_3b264f63c1 + h_7329a49f1a;
-        let h_154bd1dec1 = h_ea05eefd3a * ramp_length;
-        let h_58bbeb3755 = T::c(3.0) * h_5175444006 * h_7a402b5b5c;
-        let h_bb9aacadea = h_154bd1dec1 + h_58bbeb3755;
+        let h_2487440209 = h_6973853be1 + h_82eb73cf89;
+        let h_ce02e1d159 = h_2487440209 * ramp_length;
+        let h_40a177c999 = h_3b264f63c1 + h_ce02e1d159;
+        let h_754e310493 = h_40a177c999 * ramp_length;
+        let h_b864fa2ef4 = h_58bbeb3755 + h_754e310493;
         let h_e7de4569a5 = h_16bb0c2146 * h_adf94cd3c4;
-        let h_d073bc77ec = h_bb9aacadea * h_e7de4569a5;
-        let h_bca413e0ea = T::c(0.016666666666666666) * h_d073bc77ec;
-        let k_21c2bdaf8b = h_bca413e0ea;
+        let h_87b88749ca = h_b864fa2ef4 * h_e7de4569a5;
+        let h_03b8ef7da4 = T::c(0.016666666666666666) * h_87b88749ca;
+        let k_21c2bdaf8b = h_03b8ef7da4;
         let k_21e2a01ad8 = h_82818e4610;
         let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
         let k_21e436151c = h_056388997e;
@@ -4408,6 +4623,7 @@ impl<T: Real> Prepared<T> {
         let h_cc0e1fd845 = h_a7c3286ecc * h_c1578ba6c4;
         let h_4b5c13303a = T::c(0.00018518518518518518) * h_cc0e1fd845;
         let k_220145937b = h_4b5c13303a;
+        let k_2201b7bca1 = h_fc69cb6b99;
         let k_22098bbf9a = h_6d697374a3;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
         let h_911339e16e = h_77c8e3be9f * h_941a97c971;
@@ -4419,12 +4635,15 @@ impl<T: Real> Prepared<T> {
         let h_8abf8dfe97 = h_03c74f7c48 + h_6097083fa8;
         let h_bf28069bf5 = h_8abf8dfe97 * h_fbaffa06c3;
         let k_22935ffbe6 = h_bf28069bf5;
+        let k_2298ff7f80 = h_0e81779363;
         let k_22ca6de105 = h_30681fcf3b;
         let k_22cc107304 = h_4f6e71a2e4;
+        let h_8ddbdcc1b5 = T::c(-2.0) * h_5832317bce;
+        let k_22e9afdf08 = h_8ddbdcc1b5;
         let k_22f858ecbc = h_92255d1201;
+        let k_232451083e = h_5832317bce;
         let k_23476a01ce = h_0e81779363;
         let k_2366015b23 = h_fed14a3e65;
-        let k_2390c21c74 = h_1fe9c8964e;
         let k_23a47b5aaf = rocket_mass;
         let h_45ad47cda4 = T::c(2.0) * pivot_z;
         let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
@@ -4437,10 +4656,17 @@ impl<T: Real> Prepared<T> {
         let k_244b75dfed = rocket_mass;
         let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
         let k_244e63b195 = h_e4e1dfedef;
+        let h_9f1044fcbf = T::c(0.06666666666666667) * h_fe771a16fa;
+        let k_247db316cd = h_9f1044fcbf;
         let k_24830e6dfc = h_2d778736f7;
         let k_248f64c65d = h_aa3c533991;
+        let k_2492f5037d = rocket_mass;
         let k_249b8e671f = h_01c87a494a;
         let k_24b9069714 = h_2d778736f7;
+        let k_24c6d1defd = h_0e81779363;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
+        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
+        let k_24d5a458a3 = h_48ed08adf3;
         let k_24ff28798e = h_29463ef57e;
         let k_25020543cc = h_21e4471d26;
         let h_f14d3853ae = gravity * ramp_support;
@@ -4462,7 +4688,6 @@ impl<T: Real> Prepared<T> {
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let k_25aeb28550 = h_875ef1f1d0;
         let k_25b1ff1f40 = h_0e81779363;
-        let k_25c01a23ae = h_fc69cb6b99;
         let k_25e1722a28 = h_fc69cb6b99;
         let k_25ed17cc3b = h_e14fd72b95;
         let k_25ed18cc3b = h_c6164e632f;
@@ -4487,9 +4712,7 @@ impl<T: Real> Prepared<T> {
         let k_26a59c0061 = h_0e81779363;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
-        let k_2704c67c20 = h_1fe9c8964e;
         let k_271701366f = support_d;
-        let k_2722b244a3 = h_0e81779363;
         let k_2766ef319f = h_827b024610;
         let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
         let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
@@ -4499,14 +4722,14 @@ impl<T: Real> Prepared<T> {
         let k_27a0a2f1c4 = h_36b281030b;
         let k_27a207a768 = h_aa8d9a0527;
         let h_a5b7fcef49 = T::c(-11.0) * h_5259e7fcd5;
-        let h_432ff993c2 = h_a5b7fcef49 + h_de84839806;
-        let h_c01e71bc47 = h_432ff993c2 * ramp_length;
-        let h_56d4f620e7 = h_3b264f63c1 + h_c01e71bc47;
-        let h_7e5e6dc7ec = h_56d4f620e7 * ramp_length;
-        let h_d817277871 = h_58bbeb3755 + h_7e5e6dc7ec;
-        let h_c5a7ae2100 = h_d817277871 * h_e7de4569a5;
-        let h_ad1dc5649f = T::c(-0.016666666666666666) * h_c5a7ae2100;
-        let k_27d0941cac = h_ad1dc5649f;
+        let h_7f3e2581ff = h_6973853be1 + h_a5b7fcef49;
+        let h_4e918d0b22 = h_7f3e2581ff * ramp_length;
+        let h_9c5f59f98b = h_3b264f63c1 + h_4e918d0b22;
+        let h_ffdeccebc7 = h_9c5f59f98b * ramp_length;
+        let h_62d17b1bb3 = h_58bbeb3755 + h_ffdeccebc7;
+        let h_c8833a1e64 = h_62d17b1bb3 * h_e7de4569a5;
+        let h_3c1cf9067f = T::c(-0.016666666666666666) * h_c8833a1e64;
+        let k_27d0941cac = h_3c1cf9067f;
         let k_27f3c2dcd7 = h_5978a12f0a;
         let h_c6dfa486a3 = -(turret_x);
         let k_2809d02891 = h_c6dfa486a3;
@@ -4522,39 +4745,45 @@ impl<T: Real> Prepared<T> {
         let k_28ca603269 = h_fed14a3e65;
         let k_28d36c8c0d = h_5978a12f0a;
         let k_28ecc33d88 = h_fcc68df7f1;
+        let k_2900de5e76 = h_36b281030b;
         let k_290990e999 = h_6116794c7e;
         let k_294e6363a5 = h_fc69cb6b99;
         let k_2963e4f124 = h_0e81779363;
         let k_29644f966c = h_0e81779363;
+        let k_297af3de97 = h_1da98d1ef8;
         let h_577813e658 = h_22be2febf0 * h_5f9339fb0f;
         let k_29b6447812 = h_577813e658;
         let k_29f3329713 = h_30681fcf3b;
         let k_2a0dbdb68f = h_827b024610;
+        let k_2a3443b23b = rocket_mass;
         let k_2a54901bc7 = pivot_z;
         let k_2a58355157 = h_5978a12f0a;
         let k_2a593de77b = h_0e81779363;
         let h_345c148df7 = -(stabilizer_mass);
         let k_2a6a576d20 = h_345c148df7;
-        let k_2a917415a4 = h_1fa89cd628;
-        let h_e5012bf9de = h_5cdbed7605 * h_f194c95f93;
-        let k_2aace1f58f = h_e5012bf9de;
+        let k_2a917415a4 = h_72201264ce;
+        let k_2a9289dd19 = h_6881798312;
+        let h_d8c73dde41 = h_2a5d7c201b * h_f194c95f93;
+        let k_2aace1f58f = h_d8c73dde41;
         let k_2ab1e2ea95 = h_d2cf5937f4;
         let k_2abec511bb = rocket_mass;
+        let k_2ad0c972c7 = h_35ac32db74;
         let k_2adf09b331 = ground_stiffness;
         let k_2ae4c16391 = h_c57e2a933e;
         let h_ad01d08cae = -(h_8d66c81180);
         let k_2af31df35d = h_ad01d08cae;
         let k_2b087e202e = h_63b5eb2c37;
-        let k_2b21902757 = h_fc69cb6b99;
         let k_2b2a65491b = h_0e81779363;
-        let k_2b8af19c00 = h_fdee96c543;
+        let k_2b8af19c00 = h_36b1baa26d;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2bce937c8c = h_0e81779363;
         let h_2af9a8ddbd = h_ad72cd9084 * h_ee12c7eebc;
         let h_16c5dcc0aa = T::c(-0.002777777777777778) * h_2af9a8ddbd;
         let k_2be595a86d = h_16c5dcc0aa;
-        let k_2bebb59f16 = h_0e81779363;
+        let h_efd80b25f5 = -(h_aba9b8dc41);
+        let k_2be6eb01a4 = h_efd80b25f5;
+        let k_2bf1411903 = h_e2f9d62768;
         let h_0efcf7f69f = gravity * h_8efe8e27ce;
         let h_529d61e61f = gravity * h_a46c279bd9;
         let h_04abeaae1e = h_ed4a788427 * ramp_support;
@@ -4576,14 +4805,17 @@ impl<T: Real> Prepared<T> {
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
         let k_2cf5013fe1 = pivot_z;
-        let k_2d05b3c5c6 = h_1fe9c8964e;
-        let k_2d39e83db4 = h_1fe9c8964e;
         let k_2d4797f6bb = h_1fe9c8964e;
         let h_a5b62e3766 = h_ad72cd9084 * pivot_z;
         let h_f9c32c44b4 = T::c(0.011111111111111112) * h_a5b62e3766;
         let k_2d4e48a5fb = h_f9c32c44b4;
         let k_2d8cd6c571 = h_7b40b2fdf4;
         let k_2dea4fc621 = h_4f6e71a2e4;
+        let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
+        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
+        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
+        let k_2e16a1c829 = h_7b29504937;
+        let k_2e16a2c829 = h_9f1044fcbf;
         let h_bfdfbec076 = T::c(2.0) * gravity;
         let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
         let h_f067f671f1 = cm_height * h_2d9b982833;
@@ -4592,25 +4824,28 @@ impl<T: Real> Prepared<T> {
         let k_2e4e8ec646 = h_1fe9c8964e;
         let k_2e5bc4a300 = h_14bd3e67c9;
         let k_2e621ca3fb = h_044b63e788;
-        let h_954820f756 = h_31df8b4f21 * h_b3859a9f25;
-        let k_2e88e27965 = h_954820f756;
+        let h_180f794517 = h_8bebc368b4 * h_b3859a9f25;
+        let k_2e88e27965 = h_180f794517;
+        let k_2ecbd302b3 = h_1da98d1ef8;
         let h_62b84c1d4d = h_25dd36e71e * h_6116794c7e;
         let k_2ed2b1127b = h_62b84c1d4d;
         let k_2ed91a8c2e = h_fc69cb6b99;
         let k_2ee870ca91 = h_1fe9c8964e;
-        let h_e2153043f3 = T::c(-0.08333333333333333) * h_40eafb9ad7;
-        let k_2ef28ec7c7 = h_e2153043f3;
+        let h_a0de880720 = T::c(-0.08333333333333333) * h_ffa76d528b;
+        let k_2ef28ec7c7 = h_a0de880720;
         let h_ded2308648 = T::c(0.011111111111111112) * h_a5af523766;
         let k_2f01e83c4d = h_ded2308648;
         let k_2f280a6086 = h_ed4a788427;
+        let k_2f37defc73 = h_1fe9c8964e;
         let k_2f53519537 = h_36b281030b;
         let k_2f5d8c88fa = h_e440db9e8a;
         let h_a2f6b12253 = T::c(0.00009259259259259259) * h_cc0e1fd845;
         let k_2f724773fe = h_a2f6b12253;
         let k_2f93934ed3 = h_fc69cb6b99;
-        let k_2fc86fc87a = h_1fe9c8964e;
+        let k_2fc1ade55b = h_6881798312;
         let k_3042464f80 = h_14bd3e67c9;
         let k_30567898ce = h_1fe9c8964e;
+        let k_3058dbb804 = h_1fe9c8964e;
         let k_305bb10919 = h_14bd3e67c9;
         let k_30865bdc33 = h_14bd3e67c9;
         let k_30d9bc18fc = h_0337a62245;
@@ -4622,14 +4857,15 @@ impl<T: Real> Prepared<T> {
         let h_dea139e9ad = h_d4f37f5c2b * ramp_damping;
         let k_315a358706 = h_dea139e9ad;
         let k_316277ccee = h_0e81779363;
-        let k_31778998b7 = h_c1d6640ec3;
-        let h_5fff6fb697 = h_22be2febf0 * h_d4a00af49a;
-        let k_31808eec74 = h_5fff6fb697;
+        let k_31778998b7 = h_47cdd5f329;
+        let h_84f59c6f6f = h_22be2febf0 * h_6755412b9a;
+        let k_31808eec74 = h_84f59c6f6f;
         let k_31a12b8250 = h_e440db9e8a;
+        let k_31be98558e = rocket_mass;
+        let k_31ea8183bd = h_fc69cb6b99;
         let k_31fd275254 = h_21e4471d26;
         let k_324f2004c7 = h_1fe9c8964e;
         let k_32701ad5c4 = h_fc69cb6b99;
-        let k_3273eeedf4 = h_1fe9c8964e;
         let k_328873d9ea = h_49694d9b9c;
         let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
         let k_32c6b38b36 = h_a5d0dc9a0a;
@@ -4648,7 +4884,8 @@ impl<T: Real> Prepared<T> {
         let k_335dc18945 = h_0e81779363;
         let k_33763013d6 = h_0e81779363;
         let k_338136a1d8 = h_7e2b8bbce4;
-        let k_338bfc7629 = h_fa5a6f9328;
+        let k_338bfc7629 = h_defaf12507;
+        let k_339b588156 = h_1fe9c8964e;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
@@ -4658,8 +4895,13 @@ impl<T: Real> Prepared<T> {
         let k_33e575d79f = h_502089d2c6;
         let k_33e586c05d = h_21e4471d26;
         let k_33fc703f67 = support_d;
-        let k_341af84493 = h_fc69cb6b99;
         let k_342fe2dfed = h_35ac32db74;
+        let k_345f7d5052 = h_0e81779363;
+        let h_313da602d5 = h_3e85734f2d * h_aba9b8dc41;
+        let h_a44b44ccd4 = h_313da602d5 * h_c1578ba6c4;
+        let h_f7cd769f6f = T::c(0.009523809523809525) * h_a44b44ccd4;
+        let k_3463f7698a = h_f7cd769f6f;
+        let k_347a893a33 = h_0e81779363;
         let k_348b9293e7 = h_680523816a;
         let k_349ab16417 = h_fc69cb6b99;
         let k_34a5f8cbaf = h_06ce18c71f;
@@ -4676,7 +4918,6 @@ impl<T: Real> Prepared<T> {
         let k_3533ca9351 = h_73786a6ae2;
         let h_cbd3d26e9e = T::c(-2.0) * h_965e264039;
         let k_3533d19351 = h_cbd3d26e9e;
-        let k_353604766c = h_1fe9c8964e;
         let h_1913d6c0a6 = h_056388997e * ramp_damping;
         let k_3561d0bd0f = h_1913d6c0a6;
         let h_999890b5ab = ramp_damping * ramp_modulus;
@@ -4687,9 +4928,11 @@ impl<T: Real> Prepared<T> {
         let k_3561d5bd0f = h_5fcf1ff9c5;
         let k_35a787b21e = h_9f6c29308b;
         let k_35db7eb87c = h_35ac32db74;
+        let k_363ad7b98f = h_e2f9d62768;
         let k_36454988c1 = h_1fe9c8964e;
         let k_364855bf4e = h_21e4471d26;
         let k_36530a99fc = rocket_mass;
+        let h_77872a87cf = carriage_mass + turret_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
         let k_366f1cbeae = h_fbc7554c3c;
         let h_a86135c5da = h_5175444006 * ramp_support;
@@ -4711,24 +4954,32 @@ impl<T: Real> Prepared<T> {
         let h_0ad1d91ecf = T::c(0.01904761904761905) * h_195c0c4fcc;
         let k_36825befcc = h_0ad1d91ecf;
         let k_36b413b4a6 = ground_damping;
-        let k_3700a64555 = h_0e81779363;
         let k_3735c4e2cd = rocket_mass;
         let h_efef0c6928 = gravity * h_114e6d5141;
         let k_3755bf0b4b = h_efef0c6928;
         let k_3755c00b4b = h_2d9b982833;
         let k_375673ee1f = h_bf42b846d7;
         let k_37814609ee = h_c57e2a933e;
+        let k_37a4f0bd21 = h_1fe9c8964e;
         let k_37c308d35f = h_21e4471d26;
-        let k_37d79fcc36 = h_c1d6640ec3;
+        let k_37d79fcc36 = h_47cdd5f329;
+        let k_37d84ee589 = h_8ddbdcc1b5;
         let h_ca4231b082 = h_0f9f6e7f34 * h_37c75d0421;
         let k_37dd80258d = h_ca4231b082;
         let k_37e5c1d372 = h_30681fcf3b;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
+        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
+        let k_37f0e6ce6f = h_9f34d173f1;
         let k_37f7890b32 = h_35ac32db74;
         let k_3817bf7ea4 = h_0e81779363;
+        let k_38274d5834 = rocket_mass;
+        let k_382af64243 = h_fc69cb6b99;
         let k_3838c8673e = h_0e81779363;
         let k_3847a33c15 = h_f0ab53e620;
-        let h_95336ca7c9 = h_61a8278de5 * h_9924183727;
-        let k_38da1d1f43 = h_95336ca7c9;
+        let k_388cee17de = h_1fe9c8964e;
+        let k_38a1af1e2d = h_6881798312;
+        let h_a51ab6fdda = h_3ef48005f1 * h_9924183727;
+        let k_38da1d1f43 = h_a51ab6fdda;
         let h_4d2c059b5c = h_139461169d * h_77c8e3be9f;
         let h_33c701d0f8 = h_43138696bd + h_4d2c059b5c;
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
@@ -4743,11 +4994,11 @@ impl<T: Real> Prepared<T> {
         let h_b008508fae = h_3e2429f370 * ramp_damping;
         let k_395bf6b5cb = h_b008508fae;
         let k_396fb08904 = h_1fe9c8964e;
-        let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
-        let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
-        let k_397d9cce37 = h_1ce1912159;
+        let h_aee694d244 = h_78aa5ab5a7 + h_fc69cb6b99;
+        let h_dd86d292f5 = h_64aa0f8809 + h_aee694d244;
+        let h_6ed0ac0248 = T::c(-2.0) * h_dd86d292f5;
+        let k_397d9cce37 = h_6ed0ac0248;
         let k_3982d2f238 = h_f9c32c44b4;
-        let k_399a461973 = h_35ac32db74;
         let k_39c2dc789d = rocket_mass;
         let k_39fc34877b = h_bcaa8d1793;
         let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
@@ -4765,11 +5016,16 @@ impl<T: Real> Prepared<T> {
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
         let k_3a840a77ef = h_88368562fd;
         let k_3a85fcf407 = h_f9c32c44b4;
+        let h_2e86dd6936 = T::c(-0.009523809523809525) * h_a44b44ccd4;
+        let k_3a87e4b09c = h_2e86dd6936;
         let k_3a8d7fbb18 = h_1fe9c8964e;
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
+        let h_1342aa20a7 = h_8446ce24de * h_ca7438a34b;
+        let h_02793985f5 = T::c(-4.0) * h_1342aa20a7;
         let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
-        let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
-        let h_b8c7de4afe = h_12e32dc9ae * h_8446ce24de;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_18648e4343 = h_47af4780a6 * h_812ea82cd7 * h_f8cff2ec95;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
@@ -4777,23 +5033,28 @@ impl<T: Real> Prepared<T> {
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_3f90bfa93b = T::c(6.0) * h_b425e71853 * h_c538eca1d5;
+        let h_159c7d8ea9 = T::c(6.0) * h_6355f83c98 * h_c538eca1d5 * h_ccbd12e321;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
-        let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_67bba4a815 = T::c(-12.0) * h_42362561ea;
-        let h_bb2fa4cfed = h_3f90bfa93b + h_67bba4a815;
-        let h_e7ef6b2330 = h_bb2fa4cfed * ramp_support;
-        let h_e80bd771f8 = h_b8c7de4afe + h_e7ef6b2330;
-        let h_c8637da4a1 = h_e80bd771f8 * h_f8cff2ec95;
-        let h_eae9def468 = h_0351b18fda + h_c8637da4a1;
-        let k_3a968516d6 = h_eae9def468;
+        let h_3127e23f74 = h_c0a22ca4b2 * h_c5e9027b04;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_99708bd2c0 = h_3127e23f74 * h_3bd3b66b4b;
+        let h_4ff3cc4289 = T::c(-12.0) * h_99708bd2c0;
+        let h_21dc2dffa6 = h_159c7d8ea9 + h_4ff3cc4289;
+        let h_6f7e64d81b = h_21dc2dffa6 * ramp_support;
+        let h_abb1ed66a8 = h_02793985f5 + h_18648e4343 + h_6f7e64d81b;
+        let k_3a968516d6 = h_abb1ed66a8;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let k_3abd0283fd = h_044b63e788;
         let k_3ac329ec0f = h_e440db9e8a;
+        let k_3adfd816fd = rocket_mass;
         let k_3aebc0a07f = h_5249c27cc6;
+        let h_d8b1c5eb64 = h_17e1e99b4e * h_aba9b8dc41;
+        let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
+        let h_98f539d546 = h_589a7f8b25 * h_8bebc368b4;
+        let k_3aeea99f36 = h_98f539d546;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3b58506788 = h_21e4471d26;
@@ -4808,7 +5069,6 @@ impl<T: Real> Prepared<T> {
         let k_3bb06de67d = h_2986915827;
         let k_3bb072e67d = h_5b5573dfce;
         let k_3bfbc12419 = h_0e81779363;
-        let k_3c0bc60c4a = h_fc69cb6b99;
         let k_3c2e64d13d = h_07915b0ca8;
         let k_3c3b1c26bb = h_0e81779363;
         let k_3c55874bbb = rocket_mass;
@@ -4816,16 +5076,15 @@ impl<T: Real> Prepared<T> {
         let k_3c659976ae = h_c57e2a933e;
         let h_41a4f0591f = h_01fd901f6e * h_178f1a196c;
         let k_3c67163297 = h_41a4f0591f;
-        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
         let k_3c6d11f668 = h_f8304ce48d;
         let k_3c8f3f434a = h_c57e2a933e;
         let k_3c9afb0d24 = h_f333e14148;
         let k_3ca3d7ece4 = h_bcaa8d1793;
         let k_3cc59311c5 = h_30681fcf3b;
         let k_3d0b15d71b = h_079fa9776a;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
         let k_3d82a786bc = rocket_mass;
+        let k_3d8d04f017 = h_07915b0ca8;
         let k_3da685cb19 = h_14bd3e67c9;
         let k_3dabeb7d02 = h_36b281030b;
         let h_47cd09d429 = h_0c189f0464 * h_4e2ddbc141;
@@ -4848,21 +5107,27 @@ impl<T: Real> Prepared<T> {
         let k_3e45914825 = h_dd81eee3a6;
         let k_3e4f0fc967 = h_0e81779363;
         let k_3e5dc1e3a9 = h_30681fcf3b;
+        let k_3e91f32cb6 = h_1fe9c8964e;
+        let k_3eb467cf7f = h_532b717602;
         let k_3ebb9b56fa = rocket_mass;
         let k_3eed8f871c = h_044b63e788;
-        let k_3efa4d43b0 = h_1fe9c8964e;
         let k_3f04b8b4f5 = rocket_mass;
+        let k_3f39e4e63d = h_1fe9c8964e;
         let k_3f4152cd11 = h_fed14a3e65;
+        let k_3f8c9f5d39 = h_0e81779363;
         let k_3fa550258a = h_c0f962fffc;
         let k_3fc68cda2c = h_e440db9e8a;
         let k_3fc7549631 = h_bf42b846d7;
         let k_3fc923d655 = h_680523816a;
+        let k_3fce297e3e = h_fc69cb6b99;
         let k_3fd475cb2d = rocket_mass;
         let k_3fdd470a88 = h_4f6e71a2e4;
+        let k_3fe2a58b14 = rocket_mass;
         let h_ed8e1d393f = T::c(0.5) * h_079fa9776a;
         let k_3feb833930 = h_ed8e1d393f;
         let k_3ffbdbf94c = rocket_mass;
         let k_40507d1059 = h_68e780515a;
+        let k_4084e373c0 = h_1da98d1ef8;
         let k_409629a5e8 = h_35ac32db74;
         let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
         let k_409dc8dd46 = h_fc2412e012;
@@ -4888,7 +5153,7 @@ impl<T: Real> Prepared<T> {
         let h_5982066dff = h_ccb440cb18 * h_e283b5818b;
         let h_4ef4bba49e = T::c(-4.0) * h_5982066dff;
         let k_4196e98ddf = h_4ef4bba49e;
-        let k_41ad4cac2b = h_1fe9c8964e;
+        let k_41cae533d1 = rocket_mass;
         let k_41d32b95b6 = h_c57e2a933e;
         let k_41f553c8b9 = h_1fe9c8964e;
         let k_420a789b31 = h_1fe9c8964e;
@@ -4896,7 +5161,7 @@ impl<T: Real> Prepared<T> {
         let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
         let h_b791d59587 = h_22be2febf0 * h_fb99ddbe5c;
         let k_421c9a74da = h_b791d59587;
-        let k_4243d2b60c = h_e7c0b8a717;
+        let k_4243d2b60c = h_eb53bbb13a;
         let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
@@ -4904,12 +5169,16 @@ impl<T: Real> Prepared<T> {
         let k_42da32782c = pivot_z;
         let k_42db836492 = h_0e81779363;
         let k_42e18926ea = h_fcc68df7f1;
+        let k_42f5494b8e = h_1aca25bf5c;
+        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
+        let k_42f5504b8e = h_afdb3899f9;
         let k_42fffe9eee = h_ed4a788427;
         let k_4340df1e03 = h_21e4471d26;
-        let k_4385b09649 = h_fa5a6f9328;
+        let k_4385b09649 = h_defaf12507;
         let h_813c2804ce = cm_height + pivot_z;
         let h_fd74b42291 = h_813c2804ce * h_98215528fe;
         let k_438f04148a = h_fd74b42291;
+        let k_43b8584616 = h_1fe9c8964e;
         let h_56ee54571e = h_49de9da116 + h_66fb5c79bb;
         let h_143c4df0b0 = h_56ee54571e * h_fd98ba20ee;
         let k_43d4d53c9b = h_143c4df0b0;
@@ -4924,6 +5193,7 @@ impl<T: Real> Prepared<T> {
         let k_4411fc2e9d = h_68e780515a;
         let k_441ab92f9c = h_1fe9c8964e;
         let k_442bfc4176 = h_07915b0ca8;
+        let k_4444283270 = h_8ddbdcc1b5;
         let k_4449d63c79 = h_0e81779363;
         let k_44a1c63e79 = h_4f6e71a2e4;
         let k_44a4b0a4ad = rocket_mass;
@@ -4937,9 +5207,11 @@ impl<T: Real> Prepared<T> {
         let h_e73ffe88d5 = h_739c3b14c0 * h_9fbc8db05c;
         let k_454ba65471 = h_e73ffe88d5;
         let k_455199191d = h_c57e2a933e;
-        let h_c01c79368a = -(h_02fd34d3b9);
-        let k_4568c5f441 = h_c01c79368a;
+        let h_894acbb4d8 = -(h_9cf85dee20);
+        let k_4568c5f441 = h_894acbb4d8;
         let k_456b6690c7 = h_f9b2bf4a2a;
+        let h_c27bbaa631 = h_aba9b8dc41 * h_bcaa8d1793;
+        let k_457b07b295 = h_c27bbaa631;
         let h_14e85f0851 = h_941a97c971 * h_ccb440cb18;
         let h_99e761ecbf = -(h_14e85f0851);
         let k_45ab245809 = h_99e761ecbf;
@@ -4962,16 +5234,18 @@ impl<T: Real> Prepared<T> {
         let k_45fa9bbe5f = h_82fae38e37;
         let k_4609025da6 = h_14bd3e67c9;
         let k_4611f1527b = rocket_mass;
+        let k_4619b31fe5 = h_aa8d9a0527;
+        let k_4619ba1fe5 = h_defaf12507;
         let k_4637c3ad6b = h_21e4471d26;
         let k_4637e05466 = support_d;
-        let k_46393eabee = h_36b281030b;
-        let k_46555bde1a = h_1fe9c8964e;
+        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
+        let h_003e3c4a89 = h_07988d776a * h_35f8ad207f;
+        let k_464cea289b = h_003e3c4a89;
         let k_46792cad53 = h_bf42b846d7;
         let h_550f02f600 = h_41fe870490 * h_9f4085c9c1;
         let k_46810f59c0 = h_550f02f600;
         let k_468429211c = rocket_mass;
         let k_46863341fd = h_32bbf3d76a;
-        let k_46d0231654 = h_1fe9c8964e;
         let h_935830ed2d = h_49de9da116 * h_f5407d007e;
         let h_1f806be38d = T::c(-4.0) * h_4caf691911;
         let h_ee43d82250 = h_6de98724e1 * h_f5407d007e;
@@ -4981,7 +5255,7 @@ impl<T: Real> Prepared<T> {
         let h_6672049017 = h_4f6a859b04 * h_a4c113b7e6;
         let h_8ba4d02686 = T::c(0.000462962962962963) * h_6672049017;
         let k_46da5e665c = h_8ba4d02686;
-        let k_46e5c94bb9 = h_9c5d099a67;
+        let k_46e5c94bb9 = h_440f3496c7;
         let h_3eb93a0465 = h_bb9fa26f7c * h_ed4a788427;
         let h_0d773cbb50 = h_3eb93a0465 + h_da25e11ca6;
         let h_fa64986bbc = h_0d773cbb50 * h_fd98ba20ee;
@@ -4989,23 +5263,23 @@ impl<T: Real> Prepared<T> {
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
-        let k_477bcbdb2e = h_e7c0b8a717;
+        let k_477bcbdb2e = h_eb53bbb13a;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_477ec8959b = h_d292020d06;
         let k_477ec9959b = h_f73e90d628;
-        let k_4786d7a738 = h_1fe9c8964e;
         let k_47a2756a64 = h_680523816a;
         let k_47c2c5f907 = h_14bd3e67c9;
         let h_466f6fb41d = T::c(-2.0) * h_1861b4d00f;
         let k_47cae5edfd = h_466f6fb41d;
         let k_47ccc1a20a = h_0e81779363;
+        let k_47d353b966 = h_6881798312;
         let h_97db7ce060 = T::c(-0.011111111111111112) * h_a5b62e3766;
         let k_482e464ba4 = h_97db7ce060;
-        let k_484afa74d6 = h_32fb570c91;
+        let k_484afa74d6 = h_95cebf10d5;
         let h_9cf355f44e = T::c(-0.000925925925925926) * h_b2fb01256c;
-        let h_8313704ad7 = h_9cf355f44e * h_e6d4910e75;
-        let k_485a4fccb4 = h_8313704ad7;
-        let k_489450d390 = h_1fe9c8964e;
+        let h_2bdfd2c093 = h_9cf355f44e * h_f05fbbf7fd;
+        let k_485a4fccb4 = h_2bdfd2c093;
+        let k_485fe8249a = h_35ac32db74;
         let h_2bd48e67af = T::c(-2.0) * support_a;
         let h_43ac229dfc = ground_damping * h_2bd48e67af;
         let k_48d3283529 = h_43ac229dfc;
@@ -5018,15 +5292,12 @@ impl<T: Real> Prepared<T> {
         let k_49bad45884 = h_1fe9c8964e;
         let k_49bcd67d70 = h_1fe9c8964e;
         let k_49bf35fe87 = rocket_mass;
-        let k_49de528eb0 = rocket_mass;
         let k_49e31824a5 = h_bf42b846d7;
         let k_49eb898936 = h_c0f962fffc;
-        let k_49f4a4f6b6 = h_fc69cb6b99;
         let k_4a185fda1e = h_21e4471d26;
         let k_4a33005fe7 = h_0e81779363;
         let k_4a5901f08f = pivot_x;
-        let k_4a724cc60e = rocket_mass;
-        let k_4a8a767468 = h_e7c0b8a717;
+        let k_4a8a767468 = h_eb53bbb13a;
         let k_4a98cb6325 = h_14bd3e67c9;
         let k_4ab23e2514 = h_0e81779363;
         let k_4abfcdfae6 = h_0e81779363;
@@ -5048,11 +5319,16 @@ impl<T: Real> Prepared<T> {
         let h_e4cc4e0d0a = h_29732ea92d * h_ed4a788427;
         let k_4bc363dc85 = h_e4cc4e0d0a;
         let k_4bd6c08d79 = h_1fee1cc90a;
+        let h_56bb665b96 = h_5832317bce * h_ed4a788427;
+        let k_4bfbcc673b = h_56bb665b96;
         let k_4c32be05b9 = h_6e328098a7;
         let k_4c464fec0a = h_35ac32db74;
+        let k_4c4f29208a = h_1da98d1ef8;
         let k_4c55fda490 = h_14bd3e67c9;
+        let k_4c67920962 = h_14bd3e67c9;
         let h_5cf094452b = h_a84415d2f9 * h_fd98ba20ee;
         let k_4c90ef0e74 = h_5cf094452b;
+        let k_4cbc4a5f04 = h_14bd3e67c9;
         let k_4cf5f2a450 = h_0e81779363;
         let k_4cf9bc58cf = rocket_mass;
         let k_4d39c7c488 = h_36b281030b;
@@ -5064,20 +5340,18 @@ impl<T: Real> Prepared<T> {
         let k_4d689e068e = h_1fe9c8964e;
         let k_4d813f5f4d = h_0e81779363;
         let h_a87a92ea5d = T::c(-8.0) * h_5b5b6c174c;
-        let h_878515651a = h_a87a92ea5d * h_c0a22ca4b2;
-        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_2f576aa74f = h_878515651a * h_de87160fef;
-        let k_4d8e31e612 = h_2f576aa74f;
-        let h_3079831a13 = h_12e32dc9ae * h_5b5b6c174c;
-        let h_e58a187c9e = h_3079831a13 * h_f8cff2ec95;
-        let k_4d8e32e612 = h_e58a187c9e;
+        let h_083808a2e4 = h_a87a92ea5d * h_ca7438a34b;
+        let k_4d8e31e612 = h_083808a2e4;
+        let h_83707c6a2d = T::c(-4.0) * h_5b5b6c174c * h_ca7438a34b;
+        let k_4d8e32e612 = h_83707c6a2d;
         let k_4d97d6cd59 = h_35ac32db74;
-        let k_4dcaed4fc1 = h_c1d6640ec3;
+        let k_4dcaed4fc1 = h_47cdd5f329;
         let k_4de39f6dfb = h_827b024610;
         let k_4de704b7aa = h_25453806ba;
         let k_4df8850817 = h_4d007922bb;
         let k_4e0802f7cd = h_07915b0ca8;
         let k_4e10a6b380 = h_99e761ecbf;
+        let k_4e2c61c840 = h_36b281030b;
         let k_4e2cd504cf = h_30681fcf3b;
         let h_203ff57a59 = h_966d7a9873 + support_a;
         let h_d3683a395c = -(h_203ff57a59);
@@ -5088,21 +5362,26 @@ impl<T: Real> Prepared<T> {
         let k_4ecd62a7b4 = h_0e81779363;
         let h_4690ff638e = h_4e1aaf22ac * h_f194c95f93;
         let k_4ee2bf4931 = h_4690ff638e;
-        let k_4ee3a65f19 = h_1fe9c8964e;
         let k_4ee5c6bf08 = h_f9b2bf4a2a;
-        let k_4f06c1a792 = h_1fe9c8964e;
         let k_4f16b0106e = rocket_mass;
         let k_4f1f8b2d3a = support_d;
         let k_4f1f8e2d3a = h_967e269873;
+        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
+        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
+        let h_138d029816 = h_ef2b4cc405 * ramp_length;
+        let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
+        let h_b24c9d7a41 = h_5590ed627d * h_a272403f70;
+        let h_781b9982ba = h_138d029816 + h_b24c9d7a41;
+        let h_ec6b490786 = h_35f8ad207f * h_781b9982ba;
+        let k_4f252f3cfb = h_ec6b490786;
         let k_4f37919e8a = h_9525088a27;
         let k_4f6ca06adf = h_14bd3e67c9;
         let k_4f6f5dbad0 = h_45ad47cda4;
-        let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
-        let k_4f9105feed = h_efe7cf7d7a;
+        let h_6a509fe0a2 = h_2a5d7c201b * h_37c75d0421;
+        let k_4f9105feed = h_6a509fe0a2;
         let k_4fa2a52961 = h_3b5e04de96;
-        let k_4fa845a6b4 = h_1fe9c8964e;
-        let h_d4ae6b4f7b = h_e6d4910e75 * h_f380db3b39;
-        let k_4fc1ab325d = h_d4ae6b4f7b;
+        let h_7878ce3508 = h_f05fbbf7fd * h_f380db3b39;
+        let k_4fc1ab325d = h_7878ce3508;
         let k_4fc5f81526 = h_36b281030b;
         let k_4fd0589f7d = h_c57e2a933e;
         let k_4ff01ec871 = rocket_mass;
@@ -5112,18 +5391,20 @@ impl<T: Real> Prepared<T> {
         let k_5020ced537 = h_4f6e71a2e4;
         let k_50447b1f1b = rocket_mass;
         let k_5046052a84 = h_044b63e788;
+        let k_5047ff4bee = h_1da98d1ef8;
         let k_505110ae66 = h_1fe9c8964e;
         let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
         let k_50577989c3 = h_58b8d9c32e;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a85066c = h_1fe9c8964e;
         let k_505db2a7d1 = h_4f6e71a2e4;
-        let h_10c6cf4f18 = T::c(0.001851851851851852) * h_2889046f33 * h_b2fb01256c;
-        let k_507ba9f226 = h_10c6cf4f18;
+        let h_c62ee47af7 = T::c(0.001851851851851852) * h_b2fb01256c * h_f7fd6ec115;
+        let k_507ba9f226 = h_c62ee47af7;
         let k_50953112eb = h_36b281030b;
         let k_50a048898c = h_9525088a27;
         let k_50b15711e6 = h_c57e2a933e;
         let k_50c4406edd = h_21e4471d26;
+        let k_50cba0bb55 = h_1fe9c8964e;
         let k_50d3e527a5 = h_0e81779363;
         let h_8925896125 = T::c(-2.0) * girder_arm;
         let h_f885d47945 = girder_stiffness * h_8925896125;
@@ -5133,37 +5414,37 @@ impl<T: Real> Prepared<T> {
         let k_511e4cceaa = h_827b024610;
         let h_16acf1b3d3 = T::c(0.03333333333333333) * h_95a2a4291a;
         let k_51219514f2 = h_16acf1b3d3;
-        let k_516a4d2252 = h_0e81779363;
+        let h_3ac634f3fd = h_4eaa8af9f4 + h_8cf89c6b89;
+        let h_605d3a36f3 = gravity * h_3ac634f3fd;
         let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_cc6fa2e73c = gravity * h_58f74e0e2c;
-        let h_d87dead1b2 = h_80f4b1769f + h_c0d7fc20c4 + h_cc6fa2e73c;
-        let k_5183c758dd = h_d87dead1b2;
-        let h_994cd6d45d = h_98215528fe + h_bcaa8d1793;
+        let h_4f2d93c9d5 = h_605d3a36f3 + h_80f4b1769f + h_c0d7fc20c4;
+        let k_5183c758dd = h_4f2d93c9d5;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
-        let h_556fc126fb = h_5014c7988d + riding_mass;
-        let h_b9b9bf9313 = gravity * h_556fc126fb;
-        let h_61faa330d1 = h_994cd6d45d + h_b9b9bf9313;
-        let k_5183c858dd = h_61faa330d1;
+        let h_e340de7898 = chassis_mass + h_15baeaf1c7 + h_77872a87cf + riding_mass;
+        let h_43367447ff = gravity * h_e340de7898;
+        let h_4d55fbb57c = h_43367447ff + h_98215528fe + h_bcaa8d1793;
+        let k_5183c858dd = h_4d55fbb57c;
         let k_5186b7ebb5 = h_9b5e1a4152;
         let k_5195d895df = h_fc69cb6b99;
-        let k_51ac1960c7 = h_fc69cb6b99;
         let k_51b13ec9ed = h_9525088a27;
-        let k_51ce0931c4 = h_1fe9c8964e;
         let k_51dd838e1a = h_63b5eb2c37;
         let k_51deb77c3b = h_0e81779363;
+        let k_51dfe0601b = h_1fe9c8964e;
+        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
+        let h_a449c209b9 = h_0de07d8383 + h_99358b28ec;
+        let h_117249cd2e = h_a449c209b9 * h_fe6ec723d9;
+        let k_51f9d5c017 = h_117249cd2e;
         let k_5229b6b3ed = h_1fe9c8964e;
         let k_52795b376f = h_17b0f35230;
         let k_5298dc76bb = h_1fe9c8964e;
         let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
         let k_5304431e89 = h_267e7ec33e;
-        let k_53048928b5 = h_e7c0b8a717;
+        let k_53048928b5 = h_eb53bbb13a;
         let k_5327328cda = h_0e81779363;
         let k_532ca8ebcf = rocket_mass;
         let k_5330672101 = h_bf42b846d7;
-        let k_5340ab7ac3 = rocket_mass;
+        let k_5396af98b6 = h_1fe9c8964e;
         let k_53af721c0f = h_5361d08556;
         let k_53b47fd103 = h_f333e14148;
         let k_53cfebd969 = h_8cf89c6b89;
@@ -5181,11 +5462,13 @@ impl<T: Real> Prepared<T> {
         let k_545ddab668 = h_1fe9c8964e;
         let k_5488bc8abc = h_fc69cb6b99;
         let k_548c054504 = h_5249c27cc6;
-        let k_5496aa322f = h_e7c0b8a717;
+        let k_5496aa322f = h_eb53bbb13a;
         let k_54b0ad65d6 = h_0e81779363;
         let k_54c24b8ce3 = h_680523816a;
         let k_54f2d0651d = h_0e81779363;
         let k_54f660ba2e = h_35ac32db74;
+        let h_4b5c8120a2 = h_589a7f8b25 * h_f89e6fc9b3;
+        let k_54f7120ff7 = h_4b5c8120a2;
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
         let h_b860279f08 = h_16bb0c2146 * h_f477800bd7;
         let h_4ac1a67322 = h_b860279f08 * h_bb9fa26f7c;
@@ -5193,13 +5476,14 @@ impl<T: Real> Prepared<T> {
         let k_551002d3be = h_2a484183a0;
         let k_551007d3be = h_01921624db;
         let k_5524423938 = h_c57e2a933e;
+        let k_553b3f421c = h_1fe9c8964e;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
-        let k_55818fb105 = h_efe7cf7d7a;
+        let k_555a8dab6d = h_1fe9c8964e;
+        let k_55818fb105 = h_6a509fe0a2;
         let k_558da3b62f = h_0e81779363;
         let k_55b1f1be52 = h_4f6e71a2e4;
-        let k_55d3286d6e = h_1fe9c8964e;
         let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
         let k_55dc07728d = h_a3a3ed8668;
         let k_5607ab6121 = h_0e81779363;
@@ -5241,6 +5525,7 @@ impl<T: Real> Prepared<T> {
         let h_934b3327a5 = h_03ab05a43e + h_ce61c25fee;
         let h_1df83cc514 = T::c(-0.00009259259259259259) * h_934b3327a5 * h_c1578ba6c4;
         let k_5672f05a11 = h_1df83cc514;
+        let k_567be10055 = rocket_mass;
         let k_56a4c4562a = h_1fe9c8964e;
         let k_56a7679c41 = h_0e81779363;
         let k_56ac3c52a6 = rocket_mass;
@@ -5260,9 +5545,8 @@ impl<T: Real> Prepared<T> {
         let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
         let h_60bafea0a7 = -(h_84b80ae7c3);
         let k_56fc74ab82 = h_60bafea0a7;
-        let h_03495b2f75 = -(ramp_mass_per_length);
-        let h_96ff7f495a = h_03495b2f75 * pivot_x;
-        let k_56fc75ab82 = h_96ff7f495a;
+        let h_741c1fcbe4 = -(h_89e613965b);
+        let k_56fc75ab82 = h_741c1fcbe4;
         let h_13fd4e017b = T::c(-13.0) * h_9dcd04426b;
         let h_776136fbc7 = h_13fd4e017b + h_9b8fcf6c6a;
         let h_a2e5f3b451 = h_776136fbc7 * ramp_length;
@@ -5272,41 +5556,39 @@ impl<T: Real> Prepared<T> {
         let k_56fc76ab82 = h_2ff981f549;
         let k_5702408fe1 = rocket_mass;
         let k_571b4f93d3 = h_6e328098a7;
-        let k_5735f342f9 = rocket_mass;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
         let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
         let k_575ce5e652 = h_f07bf053a0;
         let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
         let k_575cece652 = h_f91dbb0a8f;
-        let k_579e22fcdc = rocket_mass;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
+        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
+        let k_57bea0ee12 = h_f699da74f9;
         let k_57c546ffbe = h_30681fcf3b;
         let k_57cbf2769e = h_0e81779363;
         let k_57f2eddef9 = h_f73e90d628;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_580851470b = h_652e9ea77f;
-        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
-        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
-        let h_138d029816 = h_ef2b4cc405 * ramp_length;
         let h_e67c716774 = h_138d029816 + h_e740014ceb;
         let h_7a5d5da37c = h_160e238d22 * h_e67c716774;
         let k_581520c282 = h_7a5d5da37c;
-        let k_58491316af = h_1fe9c8964e;
         let k_5890920658 = h_c57e2a933e;
         let k_58a81d85e2 = h_0e81779363;
+        let k_58be7abe74 = h_0e81779363;
         let k_58bf854d3f = h_07915b0ca8;
         let k_58eae36bbd = h_0e81779363;
-        let k_5926f55465 = h_fc69cb6b99;
         let k_5938b4d70c = h_7b40b2fdf4;
         let k_5944ddfc30 = h_0d574c00b7;
         let k_5947e29709 = h_21e4471d26;
-        let k_595d0b0707 = h_954820f756;
-        let k_595f39f865 = h_1fe9c8964e;
+        let k_595d0b0707 = h_180f794517;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_599d2d3858 = h_0e81779363;
         let k_59c5f1aebc = h_1fe9c8964e;
-        let h_763baa1278 = h_0fe214cc14 * h_22be2febf0;
-        let k_59cc640dd0 = h_763baa1278;
+        let h_a0b9b94b3d = h_22be2febf0 * h_ab99361c04;
+        let k_59cc640dd0 = h_a0b9b94b3d;
         let k_59e8e68344 = h_82818e4610;
         let k_59fda21251 = h_4f6e71a2e4;
         let k_5a12e65e2e = h_21e4471d26;
@@ -5321,9 +5603,10 @@ impl<T: Real> Prepared<T> {
         let h_9bbe20fdc1 = -(h_757b781cd7);
         let k_5a80e4380f = h_9bbe20fdc1;
         let k_5a8a309796 = h_35ac32db74;
+        let k_5a8f78fde0 = rocket_mass;
         let k_5a9b5f3856 = h_30681fcf3b;
         let k_5a9c457388 = h_fc69cb6b99;
-        let k_5ac37c3d00 = h_34d80ee1b5;
+        let k_5ac37c3d00 = h_a58c139504;
         let k_5ad8f6d92c = h_ba7a1a7754;
         let k_5ad8f9d92c = h_f703b2a959;
         let k_5ae6e86557 = h_56efcfdcad;
@@ -5333,7 +5616,6 @@ impl<T: Real> Prepared<T> {
         let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0cdd82f3 = h_827b024610;
-        let k_5b18a19699 = h_35ac32db74;
         let k_5b2850e138 = h_e440db9e8a;
         let k_5b6fdb91ca = h_2d778736f7;
         let k_5b841c04a6 = h_21e4471d26;
@@ -5342,6 +5624,8 @@ impl<T: Real> Prepared<T> {
         let k_5bd351b7ae = h_1fe9c8964e;
         let k_5be02cf540 = rocket_mass;
         let k_5be0e50aa6 = h_5912a2e5e6;
+        let h_88938a342d = h_638d85818b * ramp_modulus;
+        let k_5c062c1784 = h_88938a342d;
         let k_5c101be8c2 = h_21e4471d26;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c37527d04 = h_0e81779363;
@@ -5362,15 +5646,17 @@ impl<T: Real> Prepared<T> {
         let k_5d38c995c2 = h_fa7e32e61d;
         let k_5d4218d49e = h_0755ca5e96;
         let k_5d421dd49e = h_265848e8ff;
+        let k_5d605ede3f = h_35ac32db74;
         let k_5d61629a6f = h_5249c27cc6;
         let k_5d716373a6 = h_16c5dcc0aa;
         let h_445dcf85c3 = T::c(-3.0) * h_16bb0c2146;
         let k_5d8690a0e5 = h_445dcf85c3;
-        let h_30e1cc8f5e = h_40533c8afc * h_9cf355f44e;
-        let k_5dcaf13574 = h_30e1cc8f5e;
+        let h_3e8d6f6ab0 = h_51e4ba3059 * h_9cf355f44e;
+        let k_5dcaf13574 = h_3e8d6f6ab0;
         let k_5de0bda633 = h_4cb865d2eb;
-        let h_0c6287b0c1 = h_9f4085c9c1 * h_dcc9016816 * ramp_mass_per_length;
-        let k_5de0c2a633 = h_0c6287b0c1;
+        let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
+        let h_3dd3793987 = h_9f4085c9c1 * h_d3d9e918be;
+        let k_5de0c2a633 = h_3dd3793987;
         let h_e0b5535004 = T::c(0.03333333333333333) * h_4ac1a67322;
         let k_5de0c4a633 = h_e0b5535004;
         let h_a31b5c3f1c = T::c(0.03333333333333333) * h_4dd8f1a942;
@@ -5378,7 +5664,7 @@ impl<T: Real> Prepared<T> {
         let h_7d8b9a1c44 = -(h_16bb0c2146);
         let k_5dee3b7a5d = h_7d8b9a1c44;
         let k_5e197795b5 = h_1fe9c8964e;
-        let k_5e2078b98f = h_fa5a6f9328;
+        let k_5e2078b98f = h_defaf12507;
         let k_5e27398f0c = pivot_x;
         let k_5e2d8e477a = h_1fe9c8964e;
         let k_5e4eec0a66 = h_0e81779363;
@@ -5388,39 +5674,42 @@ impl<T: Real> Prepared<T> {
         let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
         let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f373a5cb0 = rocket_mass;
-        let k_5f3bd96891 = h_e7c0b8a717;
+        let k_5f3bd96891 = h_eb53bbb13a;
         let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f5a889a86 = h_1fe9c8964e;
-        let k_5f5e8ebaa1 = h_1fe9c8964e;
         let k_5f650b569e = rocket_mass;
         let k_5f68f87ad4 = h_4f6e71a2e4;
         let k_5f8bcf3eb5 = h_827b024610;
         let k_5f8efd8a90 = h_4f6e71a2e4;
         let k_5fed8347fd = h_0e81779363;
+        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
+        let k_5ff5010676 = h_8aefc886e9;
         let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
+        let h_24b1f7082b = -(h_812ea82cd7);
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
-        let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
-        let k_6028825eb1 = h_91dc6af96d;
+        let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
+        let k_6028825eb1 = h_1dbcc7aeef;
+        let k_60445aabcc = h_267e7ec33e;
         let k_604cf55790 = h_f32cd54148;
         let k_6079034c78 = h_35ac32db74;
-        let k_609dc78ae4 = h_1fe9c8964e;
         let k_60a2cec9eb = rocket_mass;
         let k_60d42db0e5 = h_07988d776a;
         let k_60e5ca7a14 = h_e12c88439f;
         let k_60e5e211ae = h_0e81779363;
         let k_6129e058ff = h_1fe9c8964e;
         let k_61767d7a8e = h_a7932e5189;
+        let k_618cd30063 = rocket_mass;
         let k_61a63ffe87 = h_c53a5efe87;
         let k_61d2568a55 = h_700148e033;
         let k_61d25d8a55 = h_2986915827;
-        let k_62028b53d4 = h_75373af58b;
+        let k_62028b53d4 = h_38915d8dc2;
         let h_a0148fda52 = h_0cf30d6157 * h_6116794c7e;
         let h_9f02174d0c = T::c(-0.005555555555555556) * h_a0148fda52;
         let k_62092a7191 = h_9f02174d0c;
         let k_62175b0e93 = h_0e81779363;
         let k_6222e556cd = h_bcaa8d1793;
+        let k_6229212235 = h_aba9b8dc41;
         let k_62408605fd = h_0c9c2fbe2b;
         let k_624e56aa62 = h_17b0f35230;
         let h_eae546725c = h_2bd48e67af * stabilizer_mass;
@@ -5430,8 +5719,8 @@ impl<T: Real> Prepared<T> {
         let k_62716a4367 = h_adf01fc1de;
         let k_6289cf7ead = rocket_mass;
         let k_628c68eee9 = h_35ac32db74;
-        let h_ea2e28c85b = T::c(-2.0) * h_ca1388b654;
-        let k_62aba317d1 = h_ea2e28c85b;
+        let h_c9fa04dd50 = T::c(-2.0) * h_e0a3ef142e;
+        let k_62aba317d1 = h_c9fa04dd50;
         let k_62aba417d1 = h_fbc7554c3c;
         let k_62c12cfdfb = h_4f6e71a2e4;
         let k_62d5db89aa = h_c57e2a933e;
@@ -5439,26 +5728,28 @@ impl<T: Real> Prepared<T> {
         let k_62fa71db5f = h_5674751183;
         let k_62fb838068 = h_5912a2e5e6;
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_1dcbdce02b = chassis_mass + h_77872a87cf + h_e41728780e;
-        let h_6735c3c890 = -(h_1dcbdce02b);
-        let h_ccd5d68ec4 = h_42d3ff96dd + h_6735c3c890;
-        let k_63007344cc = h_ccd5d68ec4;
+        let h_05a50a2177 = chassis_mass + h_1fee1cc90a;
+        let h_940bddb345 = h_05a50a2177 + h_77872a87cf;
+        let h_3195f8e6d1 = h_940bddb345 + h_a261b2e727;
+        let h_61135a8c27 = -(h_3195f8e6d1);
+        let h_13ff43d517 = h_42d3ff96dd + h_61135a8c27;
+        let k_63007344cc = h_13ff43d517;
+        let h_b0a395efea = h_5590ed627d + h_98215528fe;
+        let k_631e5a0302 = h_b0a395efea;
         let k_6355159a8c = h_fc69cb6b99;
-        let k_6359dcd9f7 = h_efe7cf7d7a;
+        let k_6359dcd9f7 = h_6a509fe0a2;
+        let k_638a0bc645 = h_1fe9c8964e;
         let k_6392e76444 = rocket_mass;
         let k_63a169ad25 = h_2d778736f7;
         let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_63e509ca0c = h_4f821bc036;
         let k_640ebbeea6 = h_f333e14148;
         let k_640eccf023 = h_14bd3e67c9;
         let k_6428064f87 = h_4f6e71a2e4;
         let h_b94cc87b38 = -(h_c2258727ec);
         let k_6465d9e517 = h_b94cc87b38;
         let k_6477632314 = h_0e81779363;
-        let k_647f1c3361 = h_fc69cb6b99;
         let k_647fc1412d = h_fcc68df7f1;
         let k_648a09f49c = h_1fe9c8964e;
         let k_648a57f7f6 = h_0c9c2fbe2b;
@@ -5475,25 +5766,27 @@ impl<T: Real> Prepared<T> {
         let h_5896c781ef = T::c(0.002777777777777778) * h_2af9a8ddbd;
         let k_652fb87bd5 = h_5896c781ef;
         let k_6533460638 = h_967e269873;
-        let k_6540907dce = h_91dc6af96d;
+        let k_6540907dce = h_1dbcc7aeef;
         let k_6552b1ade0 = h_c57e2a933e;
         let k_655b6214b4 = rocket_mass;
-        let k_65840a01ef = h_e7c0b8a717;
+        let k_65839f3cdc = h_6881798312;
+        let k_65840a01ef = h_eb53bbb13a;
         let k_659fd91b53 = h_99df8dd0e0;
         let k_659fe01b53 = h_f92a875391;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_5978a12f0a;
         let k_65aaffecdd = h_50ff316469;
-        let k_65bae96618 = h_1fe9c8964e;
-        let k_65de8cc44d = h_1fa89cd628;
+        let k_65de8cc44d = h_72201264ce;
         let k_65ef75ff43 = h_14bd3e67c9;
         let k_6644adfb50 = h_4f6e71a2e4;
         let k_6668ffc8a6 = h_0e81779363;
         let k_668181fe82 = h_c53a5efe87;
+        let k_66b2b7f031 = h_fc69cb6b99;
+        let k_66ca0b2a61 = h_6881798312;
         let k_66f76f9d98 = h_21e4471d26;
         let k_67100fb6ea = rocket_mass;
-        let k_672b28d3ba = h_02fd34d3b9;
+        let k_672b28d3ba = h_9cf85dee20;
         let h_2a28717d63 = h_3133b7405f * h_a272403f70;
         let k_6733ea8ba6 = h_2a28717d63;
         let k_6736d69731 = h_0755ca5e96;
@@ -5502,7 +5795,7 @@ impl<T: Real> Prepared<T> {
         let k_6736d79731 = h_f5f936772f;
         let k_675f477a7b = h_0e81779363;
         let k_678d0954a5 = rocket_mass;
-        let k_679065762a = h_e7c0b8a717;
+        let k_679065762a = h_eb53bbb13a;
         let k_6795ad9df9 = h_0e81779363;
         let k_6797aecfe5 = h_4f6e71a2e4;
         let k_67c373c40b = h_9f6c29308b;
@@ -5517,8 +5810,8 @@ impl<T: Real> Prepared<T> {
         let k_68b91417ff = h_14bd3e67c9;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let h_e602e8b4b2 = T::c(0.016666666666666666) * h_c5a7ae2100;
-        let k_68d0619562 = h_e602e8b4b2;
+        let h_220b8c57c9 = T::c(0.016666666666666666) * h_c8833a1e64;
+        let k_68d0619562 = h_220b8c57c9;
         let k_68e9e089ca = h_ed4a788427;
         let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
         let k_68fa922416 = h_46e0128d6d;
@@ -5528,13 +5821,32 @@ impl<T: Real> Prepared<T> {
         let k_68ffff0370 = h_e5267c3834;
         let h_c99d762f86 = T::c(0.06666666666666667) * h_b51f3e5139;
         let k_6900000370 = h_c99d762f86;
-        let k_69084496f0 = h_1fe9c8964e;
         let k_690a8531f9 = h_a103bf06df;
         let k_6924510c99 = h_c57e2a933e;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_33dcae4e75 = h_a24b98287a * ramp_length;
+        let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
+        let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
+        let h_b34751a395 = h_68b8bf0757 + h_f2dcd0c209;
+        let h_bb492bcc7a = T::c(-0.016666666666666666) * h_d8b1c5eb64;
+        let h_d418afe3c6 = h_b34751a395 * h_bb492bcc7a;
+        let k_6928c878f8 = h_d418afe3c6;
+        let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
+        let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
+        let k_6928cd78f8 = h_5fd51aeaa6;
+        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
+        let h_259c9bd437 = h_62638cbbdb * ramp_length;
+        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
+        let h_27dfd09205 = T::c(0.08333333333333333) * h_5dd2bb53b6 * h_aba9b8dc41
+            * h_b2fb01256c;
+        let k_6928cf78f8 = h_27dfd09205;
         let k_692ba0ce46 = rocket_mass;
-        let k_69865e739b = h_35ac32db74;
         let k_699eb9280e = h_21e4471d26;
         let k_69c3d7dab4 = h_82818e4610;
+        let k_6a2f8f28d2 = h_1fe9c8964e;
+        let k_6a57596339 = h_8ddbdcc1b5;
         let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6a71aacf42 = h_3e90b964c2;
         let k_6a7e32629b = rocket_mass;
@@ -5545,22 +5857,25 @@ impl<T: Real> Prepared<T> {
         let k_6ab423dceb = h_0e81779363;
         let k_6ab585fc33 = h_4f6e71a2e4;
         let k_6ac6eca75b = h_c57e2a933e;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6adc632f4e = h_35ac32db74;
         let k_6aeef0126d = h_21e4471d26;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
-        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
-        let k_6b01cee5fc = h_48ed08adf3;
         let k_6b1d860206 = h_36b281030b;
         let k_6b20bb0152 = h_0e81779363;
+        let h_3d31921dec = h_a272403f70 * h_aee694d244;
+        let h_654a95e53a = h_3d31921dec + h_ce10146329;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_333da6aeb7 = h_654a95e53a * h_79f724e5af;
+        let k_6b3b72027e = h_333da6aeb7;
         let k_6b7e57c305 = h_6e328098a7;
+        let k_6b932884b6 = h_1fe9c8964e;
         let k_6ba11d5a3c = h_1fe9c8964e;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_49694d9b9c;
         let k_6bc39d48ad = h_a78c525189;
+        let k_6bcef97916 = h_1fe9c8964e;
         let k_6c150237ae = h_6c27192ff3;
         let k_6c1df52d74 = h_1fe9c8964e;
         let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
@@ -5596,35 +5911,38 @@ impl<T: Real> Prepared<T> {
         let k_6d410f042b = h_967e269873;
         let h_d70c16d9fd = h_37c75d0421 * h_d56dbb1591;
         let k_6d608cfb59 = h_d70c16d9fd;
+        let k_6d70af6b53 = h_5832317bce;
         let k_6d7e0fee99 = h_c57e2a933e;
-        let k_6dd3d8ea30 = h_1fa89cd628;
+        let k_6db49f67de = h_1fe9c8964e;
+        let k_6dd3d8ea30 = h_72201264ce;
         let k_6e053c874c = h_c57e2a933e;
         let k_6e20c9869a = pivot_z;
-        let k_6e2b64f99b = h_14bd3e67c9;
         let k_6e341a79a9 = ground_stiffness;
         let k_6e3b2da709 = h_4f6e71a2e4;
+        let k_6e54a30748 = h_4f6e71a2e4;
         let k_6e55723739 = h_30681fcf3b;
         let k_6e63b7da21 = h_4f6e71a2e4;
         let k_6e6828019d = h_43bde59b47;
-        let k_6e8ae4a0c0 = h_1fe9c8964e;
         let k_6e8c151b16 = h_3e90b964c2;
         let k_6e9060818a = pivot_z;
         let k_6e93a3c0bf = h_0e81779363;
-        let k_6ec4627d78 = h_d4ae6b4f7b;
+        let k_6ec4627d78 = h_7878ce3508;
         let k_6ed44fe8eb = h_0e81779363;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
-        let k_6ee492f50a = h_e7c0b8a717;
+        let k_6ee492f50a = h_eb53bbb13a;
         let k_6eea2d76ad = h_1fe9c8964e;
-        let k_6f13454894 = h_e7c0b8a717;
-        let k_6f280b5413 = h_1fe9c8964e;
+        let k_6f042f9e04 = h_6881798312;
+        let k_6f13454894 = h_eb53bbb13a;
+        let k_6f1b3480ce = h_0e81779363;
         let k_6f37169f8c = h_c02b9b7745;
         let k_6f5f60d382 = h_4f6e71a2e4;
         let k_6f8beb77ed = h_0e81779363;
+        let k_6f91a5f40f = h_425cc2405d;
         let k_6fa8ffa98e = h_9f6c29308b;
         let k_6fd08f6409 = h_6f434fb280;
-        let k_6fe0e2cbc9 = h_1fa89cd628;
+        let k_6fe0e2cbc9 = h_72201264ce;
         let k_70269c0525 = h_0337a62245;
         let k_702a22bc6d = h_9f6c29308b;
         let k_7037c287cc = rocket_mass;
@@ -5632,12 +5950,13 @@ impl<T: Real> Prepared<T> {
         let h_4909537e38 = h_d292020d06 * ramp_damping;
         let k_70630e9c88 = h_4909537e38;
         let k_709ff636ba = pivot_x;
+        let k_70ab5e977a = h_1fe9c8964e;
         let k_70b9437a3e = h_2d778736f7;
         let k_70c6ce0a64 = rocket_mass;
         let k_70cfcfc719 = h_056388997e;
         let k_70cfd4c719 = h_3e2429f370;
-        let h_177cc93032 = T::c(-2.0) * h_9aced1a6b0;
-        let k_70f0f40fed = h_177cc93032;
+        let h_de06e4ef7b = h_8d11b9362b * h_9ffefc4aa0 * h_a272403f70;
+        let k_70f0f40fed = h_de06e4ef7b;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
         let k_70f0f50fed = h_5f64975815;
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
@@ -5655,21 +5974,22 @@ impl<T: Real> Prepared<T> {
         let k_7217da1f72 = rocket_mass;
         let k_721e0cdbcc = h_0e81779363;
         let k_7221fc88f3 = h_35ac32db74;
-        let k_7248152905 = h_e5012bf9de;
+        let k_7248152905 = h_d8c73dde41;
         let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_728035264e = h_f333e14148;
-        let k_72a4639af0 = h_e7c0b8a717;
+        let k_72a4639af0 = h_eb53bbb13a;
         let h_b28e3eec93 = h_85f032b2d2 * h_b015d93afc;
         let k_72a4e1b6e7 = h_b28e3eec93;
         let k_72a721ff05 = h_aa8d9a0527;
+        let k_72b5cbfdd1 = h_1aca25bf5c;
         let k_72bdbeecaf = h_5b5573dfce;
         let k_72cef182ed = h_35ac32db74;
         let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
         let k_72d4a81f63 = h_20e3966df1;
-        let k_732e11a0ec = h_1fe9c8964e;
-        let k_735481e73e = h_1fe9c8964e;
+        let k_7351e95bc3 = h_4f6e71a2e4;
         let k_73b29c1a46 = h_35ac32db74;
+        let k_73b9f5f132 = h_5832317bce;
         let k_73f08761f3 = h_1fe9c8964e;
         let k_73fd8765b8 = rocket_mass;
         let h_ee58176f7c = h_00d6abf96c * h_079fa9776a;
@@ -5681,27 +6001,31 @@ impl<T: Real> Prepared<T> {
         let k_74a5cfdcd4 = h_0e81779363;
         let k_74d9406e2c = h_ce04c7e55e;
         let k_74d9416e2c = h_5361d08556;
-        let k_74e44dbb7a = h_c1d6640ec3;
+        let k_74e44dbb7a = h_47cdd5f329;
         let k_7508d3d5eb = h_3e90b964c2;
-        let k_75808391e9 = h_80b6c37a07;
+        let k_75808391e9 = h_bf7f5de6f0;
         let k_75ceaccb3f = rocket_mass;
         let k_75d5bfdfbf = h_9f6c29308b;
-        let k_75dba71b5a = h_e7c0b8a717;
-        let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
-        let h_8e401a94dd = h_31df8b4f21 * h_7d927b1364;
-        let k_75f56c67b6 = h_8e401a94dd;
+        let k_75dba71b5a = h_eb53bbb13a;
+        let h_f29bc49f4e = h_7d927b1364 * h_8bebc368b4;
+        let k_75f56c67b6 = h_f29bc49f4e;
         let k_7600feb914 = h_d70c16d9fd;
-        let h_e8b40abb71 = h_2889046f33 * h_9cf355f44e;
-        let k_7603ab86ab = h_e8b40abb71;
+        let h_966cd49fa8 = h_9cf355f44e * h_f7fd6ec115;
+        let k_7603ab86ab = h_966cd49fa8;
         let k_7611f70bf4 = h_a7932e5189;
-        let k_761b2ca8dd = h_efe7cf7d7a;
+        let k_761b2ca8dd = h_6a509fe0a2;
         let k_761f0d43b2 = h_2d778736f7;
+        let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
+        let k_7623f2db45 = h_5c9a2d12c3;
+        let k_76263b9a16 = h_36b281030b;
         let k_76322cf6ef = h_0e81779363;
+        let k_763917500b = h_1fe9c8964e;
         let k_7653d36ab4 = h_827b024610;
         let k_76f4118959 = h_0e81779363;
         let k_76fa958393 = h_747557162b;
         let k_7717253d83 = h_1fe9c8964e;
         let k_772ae85a57 = h_0e81779363;
+        let k_7757d3408c = h_1fe9c8964e;
         let k_775d134138 = h_fcc68df7f1;
         let k_777493ba3b = h_0e81779363;
         let k_778fe532e9 = h_0e81779363;
@@ -5711,8 +6035,7 @@ impl<T: Real> Prepared<T> {
         let k_77f2e9b05d = rocket_mass;
         let h_327358b16f = h_5f9339fb0f * h_9f4085c9c1;
         let k_77f7679b02 = h_327358b16f;
-        let k_783e3818f8 = h_36b281030b;
-        let k_78ad321986 = h_c1d6640ec3;
+        let k_78ad321986 = h_47cdd5f329;
         let k_78c90a4e20 = h_3e90b964c2;
         let k_78cc22e555 = h_1fe9c8964e;
         let k_78d92c65a4 = h_6ff3228ec8;
@@ -5733,13 +6056,14 @@ impl<T: Real> Prepared<T> {
         let k_78ec0ac5dd = h_fed14a3e65;
         let k_79478fc3a0 = h_c57e2a933e;
         let k_794da9b6b7 = h_c57e2a933e;
+        let k_7954ff1851 = h_8ddbdcc1b5;
         let k_796870e5a7 = h_5978a12f0a;
         let k_7968de83ab = rocket_mass;
-        let k_797809a2c7 = h_1fe9c8964e;
         let k_79954e5e92 = rocket_mass;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_799debf4b0 = h_4f821bc036;
         let k_79a2058e6f = h_4f6e71a2e4;
         let k_79ac8fede4 = h_8f469a9529;
-        let k_79ae375512 = rocket_mass;
         let k_79af5efc44 = h_07915b0ca8;
         let k_79c05f6343 = h_6116794c7e;
         let k_79c87d766f = h_0e81779363;
@@ -5755,6 +6079,7 @@ impl<T: Real> Prepared<T> {
         let k_7aaf17349e = h_0337a62245;
         let k_7ad19b3750 = h_fc69cb6b99;
         let k_7af5116df6 = h_1fe9c8964e;
+        let k_7b0636679c = h_1fe9c8964e;
         let k_7b22dced88 = h_a31b5c3f1c;
         let h_24d54b1a11 = h_84b385be61 * h_85f032b2d2;
         let k_7b2fe9f459 = h_24d54b1a11;
@@ -5762,26 +6087,27 @@ impl<T: Real> Prepared<T> {
         let k_7b49ec6f09 = h_0e81779363;
         let k_7b95632626 = h_3a06a777b5;
         let k_7b95682626 = h_aa62610c86;
-        let k_7bbc54274b = rocket_mass;
         let k_7bc00746e4 = h_01c87a494a;
         let k_7be4773610 = h_36b281030b;
         let k_7be4bf5857 = h_7b40b2fdf4;
+        let k_7c0247b48c = h_1fe9c8964e;
         let k_7c08c75eec = h_0e81779363;
         let k_7c5e4d447a = h_0e81779363;
         let k_7c8a96840b = h_c57e2a933e;
         let k_7cb1336567 = h_0e81779363;
+        let k_7cc0285a2b = h_fc69cb6b99;
         let k_7ccdf5a79d = h_4f6e71a2e4;
         let k_7ce58f6050 = rocket_mass;
         let k_7d07bfdfcb = h_bf42b846d7;
         let k_7d28a57c4a = rocket_mass;
+        let k_7d2c30c997 = h_1fe9c8964e;
         let k_7d51887a5e = h_e14fd72b95;
         let k_7d518d7a5e = h_5361d08556;
         let k_7d72795417 = pivot_z;
-        let k_7d75ca5424 = h_35ac32db74;
         let k_7d77e2a5b2 = h_4f6e71a2e4;
         let k_7da943d889 = h_30681fcf3b;
-        let k_7dabd499a8 = h_35ac32db74;
         let k_7dce4a6807 = h_f8304ce48d;
+        let k_7de7781730 = h_1fe9c8964e;
         let k_7dfcc0840c = h_c57e2a933e;
         let k_7e1655206c = h_0e81779363;
         let k_7e20810712 = h_0e81779363;
@@ -5792,9 +6118,11 @@ impl<T: Real> Prepared<T> {
         let h_ecca7eefb6 = h_079fa9776a * h_22be2febf0;
         let k_7ec298cb46 = h_ecca7eefb6;
         let k_7ed7d789bb = h_3e90b964c2;
+        let k_7edc9b06be = h_6881798312;
         let k_7f02517671 = h_9f6c29308b;
         let k_7f312b4642 = h_fc69cb6b99;
         let k_7f3f344fd7 = h_35ac32db74;
+        let k_7f446e925c = h_1da98d1ef8;
         let h_a062509cc6 = h_05217b6b53 * h_cdf122d455;
         let k_7f51f3b732 = h_a062509cc6;
         let k_7f61fa587c = h_f49a799b3d;
@@ -5805,28 +6133,30 @@ impl<T: Real> Prepared<T> {
         let k_7f8482e8ac = h_351efbea5e;
         let k_7f8c2cd7b2 = h_9f6c29308b;
         let k_7f9593a441 = rocket_mass;
-        let k_7fb6244dea = h_35ac32db74;
         let k_7fbd6549d3 = h_9b5e1a4152;
         let k_7fe2ee826a = rocket_mass;
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802587898f = h_21e4471d26;
-        let k_802b29b762 = h_30e1cc8f5e;
-        let h_def27903ac = h_0fe214cc14 * h_9f4085c9c1;
-        let k_805fe56cce = h_def27903ac;
+        let k_802b29b762 = h_3e8d6f6ab0;
+        let h_42ac7043e6 = h_9f4085c9c1 * h_ab99361c04;
+        let k_805fe56cce = h_42ac7043e6;
         let k_8088ca704a = h_35ac32db74;
         let k_808b91aab2 = h_0e81779363;
         let h_6fb8dd32bf = T::c(0.011111111111111112) * h_ad72cd9084;
         let k_80b4e729a2 = h_6fb8dd32bf;
-        let k_80bc3f40d3 = rocket_mass;
+        let k_80cb221df3 = h_1fe9c8964e;
         let k_80e1548e51 = h_5978a12f0a;
         let k_80e395f7fd = h_36b281030b;
-        let k_80f6abd740 = rocket_mass;
-        let k_80fcbfe50d = h_dbe5653882;
+        let k_80f90c8389 = h_5832317bce;
+        let k_80fcbfe50d = h_85c74c259b;
         let k_811658a924 = h_0e81779363;
         let k_8119cedc90 = h_68e780515a;
+        let k_814c6ed3e0 = h_1fe9c8964e;
         let h_0022e1cc36 = h_56ee54571e * h_b3859a9f25;
         let k_817d246ba9 = h_0022e1cc36;
+        let h_4f6c889f9d = T::c(-0.004761904761904762) * h_a44b44ccd4;
+        let k_81b128f6dc = h_4f6c889f9d;
         let k_81bdd02c93 = h_1fe9c8964e;
         let k_81d8e4e534 = rocket_mass;
         let k_81f534afe3 = h_d222732a69;
@@ -5835,23 +6165,24 @@ impl<T: Real> Prepared<T> {
         let k_827bc0093a = h_fcc68df7f1;
         let k_828f3d918b = h_0e81779363;
         let k_8293af5d9c = rocket_mass;
-        let k_8298aa5eba = h_e7c0b8a717;
+        let k_8298aa5eba = h_eb53bbb13a;
         let k_82a05949cb = h_1fe9c8964e;
         let k_82b06243fb = h_1fe9c8964e;
         let k_82c296243e = h_1fe9c8964e;
         let k_82d76b6b28 = h_21e4471d26;
         let k_82e80939a2 = h_bcaa8d1793;
         let k_82eb5d46b0 = h_35ac32db74;
-        let k_82ffbb9617 = h_e7c0b8a717;
+        let k_82ffbb9617 = h_eb53bbb13a;
         let k_832f592b8f = h_c57e2a933e;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
         let k_83759876da = h_0e81779363;
+        let k_83841e47df = h_14bd3e67c9;
+        let k_8386dc0d0f = h_1fe9c8964e;
         let k_838bc06adb = h_a78c525189;
         let k_83919bb631 = h_5978a12f0a;
-        let k_83abaa62d2 = h_1fe9c8964e;
         let k_83aebaf72f = h_43bde59b47;
         let k_83e3a34f10 = h_0e81779363;
         let k_83fad3fea5 = h_1fe9c8964e;
@@ -5862,6 +6193,14 @@ impl<T: Real> Prepared<T> {
         let k_84c467ffd4 = rocket_mass;
         let k_84ff3aefcc = h_5978a12f0a;
         let k_8508dbf0c2 = h_36b281030b;
+        let h_eca9940c9a = h_269203f3d2 * h_a272403f70;
+        let h_0c0f940146 = h_5804fcc1a5 + h_eca9940c9a;
+        let h_f2b5e7c0db = h_0c0f940146 * h_35f8ad207f;
+        let k_8511a718c4 = h_f2b5e7c0db;
+        let h_eddc8b545e = h_a261b2e727 * h_a272403f70;
+        let h_a256869019 = h_7e3b695fcd + h_eddc8b545e;
+        let h_40f3b7c96e = h_35f8ad207f * h_a256869019;
+        let k_85135d18da = h_40f3b7c96e;
         let k_8533460d38 = h_c57e2a933e;
         let k_853b28dde0 = h_0e81779363;
         let k_857522c2a9 = h_ebf8fa9cc7;
@@ -5904,13 +6243,16 @@ impl<T: Real> Prepared<T> {
         let k_87e1409380 = pivot_z;
         let k_87e9f77da9 = h_98215528fe;
         let k_87f4285550 = h_652e9ea77f;
+        let k_87f5e61c00 = h_1fe9c8964e;
         let k_87fa6fc948 = h_7e2b8bbce4;
+        let k_87fe2fe885 = h_4f6e71a2e4;
         let k_8811815488 = h_9f6c29308b;
-        let k_8862a20838 = h_35ac32db74;
+        let k_881f6144d9 = h_56bb665b96;
+        let h_c4d6cb3691 = h_638d85818b * ramp_area_moment;
+        let k_886def8bc6 = h_c4d6cb3691;
         let k_888c6673f5 = rocket_mass;
-        let h_56bd678d62 = turret_mass * turret_z;
-        let h_09db680b86 = T::c(-2.0) * h_56bd678d62;
-        let k_888dc32991 = h_09db680b86;
+        let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
+        let k_888dc32991 = h_8bd9ef57a1;
         let k_888f90afa3 = h_c57e2a933e;
         let k_88a9f0a3e0 = rocket_mass;
         let k_88d3e3da30 = rocket_mass;
@@ -5920,9 +6262,11 @@ impl<T: Real> Prepared<T> {
         let k_893b29d0ba = h_1fe9c8964e;
         let k_89530e7ebc = h_0e81779363;
         let k_8954e53031 = h_0d574c00b7;
+        let k_8957a68f71 = h_1fe9c8964e;
         let k_8980c69e7b = h_9f6c29308b;
         let k_89a01cdc63 = h_0e81779363;
         let k_89bc7d9c96 = h_20e3966df1;
+        let k_89e426098c = h_1fe9c8964e;
         let k_89ef25d351 = h_c51b06fcd5;
         let k_89f93464f4 = h_4f6e71a2e4;
         let k_8a0ec0f2de = h_5cf094452b;
@@ -5930,20 +6274,20 @@ impl<T: Real> Prepared<T> {
         let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a98266eaf = h_35ac32db74;
+        let k_8a993ce5bb = h_5832317bce;
         let k_8ad48da548 = h_bcaa8d1793;
         let k_8ad85435e5 = h_f490559b3d;
         let h_e4e400074a = h_3133b7405f * h_a09ea164a6;
         let k_8aff880474 = h_e4e400074a;
-        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
-        let h_c434bc366b = h_8848f41800 * h_943f5160f8 * h_de87160fef;
-        let k_8b0c54fb19 = h_c434bc366b;
+        let h_8626064983 = T::c(4.0) * h_8848f41800 * h_ca7438a34b;
+        let k_8b0c54fb19 = h_8626064983;
         let k_8b1e4a538e = h_143c4df0b0;
         let k_8b27276ba3 = h_c66ccfd1ff;
         let k_8b272a6ba3 = h_c66ccfd1ff;
-        let h_f7ac1ce745 = cm_height * turret_mass;
-        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
-        let h_86c0c2746a = gravity * h_c20fe208e3;
-        let k_8b29212920 = h_86c0c2746a;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let k_8b29212920 = h_77d7539ee5;
+        let k_8b2faf857f = h_1fe9c8964e;
         let k_8b6802993f = h_21e4471d26;
         let k_8b70eee9e8 = h_0e81779363;
         let k_8b84ca3749 = pivot_x;
@@ -5973,11 +6317,13 @@ impl<T: Real> Prepared<T> {
         let k_8d080f6cb7 = h_c02b9b7745;
         let k_8d1671bd3a = h_0e81779363;
         let k_8d1b17e257 = h_0e81779363;
+        let k_8d674e5b99 = h_0e81779363;
         let k_8d731d9637 = h_1fe9c8964e;
         let k_8dc343a247 = h_b35f94da2a;
         let h_5c69c7e289 = T::c(-0.06666666666666667) * h_b51f3e5139;
         let k_8dc344a247 = h_5c69c7e289;
         let k_8dc346a247 = h_2ff981f549;
+        let k_8dc3920245 = h_35ac32db74;
         let k_8dc68b5a9c = h_a7932e5189;
         let k_8dd5a44439 = h_92255d1201;
         let k_8df1add1d8 = h_9f6c29308b;
@@ -5985,6 +6331,8 @@ impl<T: Real> Prepared<T> {
         let k_8e00fa01f1 = h_0e81779363;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_8e0306e746 = h_5043f15532;
+        let h_3afa220378 = h_589a7f8b25 * h_a84415d2f9;
+        let k_8e05386d9f = h_3afa220378;
         let h_e86751510a = T::c(-0.5) * h_bcaa8d1793;
         let k_8ea2adf587 = h_e86751510a;
         let k_8ecf5cc22a = h_a31b5c3f1c;
@@ -5993,26 +6341,28 @@ impl<T: Real> Prepared<T> {
         let h_b6ee467c61 = h_5b91cedd28 * h_9fbc8db05c;
         let k_8eda361751 = h_b6ee467c61;
         let k_8f09513e65 = h_0e81779363;
-        let k_8f34df3157 = h_fc69cb6b99;
         let k_8f4ea1dac8 = h_12f98735a8;
         let k_8f4ea4dac8 = h_be2fe573ce;
         let k_8f5fbf74fd = h_55eebc20fd;
-        let k_8f80e97aad = h_e7c0b8a717;
-        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
-        let k_8f8d6f1dec = h_442a4a8258;
-        let k_8fac629698 = h_efe7cf7d7a;
+        let k_8f80e97aad = h_eb53bbb13a;
+        let h_7c55ea4916 = h_15baeaf1c7 + h_3195f8e6d1;
+        let k_8f8d6f1dec = h_7c55ea4916;
+        let k_8fac629698 = h_6a509fe0a2;
+        let k_8fada04f8f = h_1fe9c8964e;
         let k_8fd497c83c = h_577813e658;
-        let k_9087c47036 = h_fc69cb6b99;
-        let k_90ed428cd7 = h_267e7ec33e;
+        let k_90c32ae5a7 = h_243bfbaaed;
+        let k_90e9d4b70c = h_0e81779363;
         let h_ec0a077e3d = T::c(-0.5) * h_ee12c7eebc;
         let k_90f85703b1 = h_ec0a077e3d;
         let k_9101dcce3d = h_21e4471d26;
         let k_915e2ae0ef = rocket_mass;
         let k_9178336308 = h_8db51cdd4f;
-        let k_919bd6bd5d = h_e7c0b8a717;
+        let k_919bd6bd5d = h_eb53bbb13a;
         let k_91a68c8062 = h_16acf1b3d3;
         let k_91bb5a3eb9 = pivot_x;
+        let k_91e26b9072 = h_efd80b25f5;
         let k_91e645e5d9 = h_4f6e71a2e4;
+        let k_91fdac58a6 = h_fc69cb6b99;
         let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
         let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
         let k_927f9dd8d6 = h_8226bf13d2;
@@ -6027,8 +6377,11 @@ impl<T: Real> Prepared<T> {
         let k_93544b169d = h_0e81779363;
         let k_936c29d8b1 = h_0e81779363;
         let k_9385deea94 = h_0e81779363;
-        let k_939c2e43a7 = h_0e81779363;
+        let h_cec56b042c = h_aba9b8dc41 * h_fd98ba20ee;
+        let h_1939c175df = h_8bebc368b4 * h_cec56b042c;
+        let k_93993fb1d1 = h_1939c175df;
         let k_943a7b7377 = h_36b281030b;
+        let k_943c139f12 = h_0e81779363;
         let k_9449b81249 = h_143c4df0b0;
         let k_944b8e1c8e = h_1fe9c8964e;
         let h_040febac6a = h_93ec445ea7 * h_f5407d007e;
@@ -6038,17 +6391,19 @@ impl<T: Real> Prepared<T> {
         let k_948bcc3c69 = h_bf2cc6db10;
         let k_94b13b2ef1 = h_0e81779363;
         let k_94fd58bfc5 = h_30681fcf3b;
-        let k_9521fb7599 = h_fa5a6f9328;
-        let h_bf049dc626 = h_943f5160f8 * h_ccbd12e321;
+        let k_9521fb7599 = h_defaf12507;
+        let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
-        let h_63b3cbf403 = h_bf049dc626 + h_f78880a7df;
+        let h_260338cd1d = h_51047234fc + h_f78880a7df;
+        let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
         let h_f21435e29b = h_12e32dc9ae * h_8d11b9362b;
-        let h_8fbf671eaa = h_63b3cbf403 * h_f21435e29b;
-        let k_95477e155b = h_8fbf671eaa;
-        let k_95477f155b = h_e58a187c9e;
+        let h_edce6fcf46 = h_260338cd1d * h_f21435e29b;
+        let k_95477e155b = h_edce6fcf46;
+        let k_95477f155b = h_83707c6a2d;
         let k_955bde5399 = h_bcaa8d1793;
         let k_955dac3d52 = h_5249c27cc6;
         let k_956b2fce2c = h_14bd3e67c9;
+        let k_957d9e0a5a = h_8ddbdcc1b5;
         let k_959c31460a = h_1fe9c8964e;
         let k_95a811e614 = h_82818e4610;
         let k_95c7d497b5 = h_21e4471d26;
@@ -6058,8 +6413,8 @@ impl<T: Real> Prepared<T> {
         let k_960d81924f = rocket_mass;
         let h_0b5c65a49b = h_22be2febf0 * h_cdf122d455;
         let k_960fae31ce = h_0b5c65a49b;
+        let k_9621ba98fa = h_aba9b8dc41;
         let k_962eda9e62 = h_f32cd54148;
-        let k_96436c3188 = h_1fe9c8964e;
         let k_965699230b = h_0e81779363;
         let k_9659f6859d = h_a78c525189;
         let k_966a1a361a = rocket_mass;
@@ -6069,37 +6424,41 @@ impl<T: Real> Prepared<T> {
         let k_96b2aed6ad = h_c57e2a933e;
         let k_96c8eb6803 = h_d1359c9968;
         let k_96cbf56993 = h_0e81779363;
+        let k_96d1b017b2 = h_35ac32db74;
         let k_972420b7c3 = h_fed14a3e65;
         let k_974465025b = h_42160b0de1;
         let k_97446a025b = h_dbe7390e2b;
-        let k_9751aed636 = h_1fe9c8964e;
         let k_9757e6d817 = h_14bd3e67c9;
         let k_97b6bf7afc = h_01c87a494a;
         let k_97b778b31d = h_1fe9c8964e;
-        let k_97d9b2c0bd = h_fc69cb6b99;
         let k_97f8acaf6e = h_1fe9c8964e;
         let k_98049da6d1 = rocket_mass;
         let k_9808560f21 = h_14bd3e67c9;
         let k_982e740df1 = h_4f6e71a2e4;
+        let k_985b3ddcb1 = h_9f1044fcbf;
         let h_0fc17016f9 = h_7d927b1364 * h_a84415d2f9;
         let k_986fdf9086 = h_0fc17016f9;
         let k_98ae95fd7e = h_36b281030b;
         let k_98dcb0c3d6 = h_4f6e71a2e4;
+        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
+        let k_98f090558e = h_4865638e11;
+        let k_990c27f69a = h_14bd3e67c9;
         let h_c115fc9d29 = h_49ff8a82f2 * h_9f4085c9c1;
         let k_990ef06524 = h_c115fc9d29;
-        let k_9913799979 = h_1fa89cd628;
+        let k_9913799979 = h_72201264ce;
         let k_991bdc86dd = h_a78c525189;
         let k_991f207f7a = h_36b281030b;
-        let k_9965549067 = h_efe7cf7d7a;
+        let k_9965549067 = h_6a509fe0a2;
         let k_999f43be20 = h_35ac32db74;
-        let k_99dff20efa = h_1fe9c8964e;
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99ef2ed39d = h_466f6fb41d;
+        let k_9a16636162 = h_1fe9c8964e;
+        let k_9a4fa864d1 = h_fc69cb6b99;
         let k_9a64ebc0c6 = h_d3683a395c;
         let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
         let h_53c4d87414 = -(h_3d9ded0c16);
         let k_9a64ecc0c6 = h_53c4d87414;
-        let k_9a9ed4cb29 = h_efe7cf7d7a;
+        let k_9a9ed4cb29 = h_6a509fe0a2;
         let k_9aa0b9ea96 = h_9f6c29308b;
         let k_9ab67b1678 = h_e440db9e8a;
         let k_9ab8520f23 = h_c57e2a933e;
@@ -6107,6 +6466,9 @@ impl<T: Real> Prepared<T> {
         let k_9ad7293e30 = h_36b281030b;
         let k_9b0cee8cd1 = h_a103bf06df;
         let k_9b117a0543 = h_0e81779363;
+        let k_9b200609ab = h_1fe9c8964e;
+        let k_9b522c06d5 = h_5832317bce;
+        let k_9b809630c4 = h_35ac32db74;
         let k_9b855da093 = h_3e90b964c2;
         let k_9bd4818bc0 = h_bcaa8d1793;
         let k_9be8ab0bd1 = h_f490559b3d;
@@ -6120,20 +6482,22 @@ impl<T: Real> Prepared<T> {
         let h_3eda8effb1 = h_49ff8a82f2 * h_c51d3c1730;
         let k_9c58f905ed = h_3eda8effb1;
         let k_9c59fe39e1 = h_b28e3eec93;
+        let k_9c7ff1671e = h_8ddbdcc1b5;
         let k_9c96366a29 = h_fc69cb6b99;
         let k_9ca62317d2 = h_5cf094452b;
         let k_9cac8777e5 = h_36b281030b;
         let k_9cb78e4c62 = h_0e81779363;
         let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d0d029147 = h_82fae38e37;
+        let h_71f73ff662 = h_197dedff3a * h_a6d6f77c49;
+        let k_9d33e15ea2 = h_71f73ff662;
         let k_9d3b9e45f0 = ground_stiffness;
         let k_9d500bbf2b = h_700148e033;
         let k_9d58266edb = h_0e81779363;
         let k_9d5a1a9978 = rocket_mass;
-        let k_9db4b0ebc5 = h_0e81779363;
+        let k_9d5c239262 = h_5832317bce;
         let k_9dbf433887 = h_e440db9e8a;
         let k_9dd8d79f57 = rocket_mass;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e219ee5cc = h_a78c525189;
         let k_9e219fe5cc = h_cbba484488;
@@ -6149,17 +6513,13 @@ impl<T: Real> Prepared<T> {
         let h_f58820e2db = h_48f5525a77 * h_9924183727;
         let k_9ee4fe3a23 = h_f58820e2db;
         let k_9ef670b76f = h_60480b58e3;
-        let k_9ef8d0f3d6 = h_1fe9c8964e;
         let k_9efe8eea3f = h_9f6c29308b;
         let k_9f0f7284b6 = h_dd81eee3a6;
-        let k_9f34b92b01 = h_1fe9c8964e;
         let k_9f4c7e5be1 = h_0e81779363;
         let k_9f63728639 = h_5cf094452b;
         let k_9f9b3e5cf2 = h_c57e2a933e;
         let k_9fad883c4e = h_45b443cda4;
-        let k_a059391c09 = h_14bd3e67c9;
-        let k_a0940bbd81 = h_fc69cb6b99;
-        let k_a0d7c7325e = h_35ac32db74;
+        let k_9fb0f95be7 = h_6881798312;
         let k_a12504dbf8 = h_0e81779363;
         let k_a1a5d0597f = rocket_mass;
         let h_63863decd9 = h_37c75d0421 * h_4e1aaf22ac;
@@ -6170,12 +6530,13 @@ impl<T: Real> Prepared<T> {
         let k_a2359fe62d = h_0e81779363;
         let k_a24bf3d10b = h_2d778736f7;
         let k_a26c1e41aa = h_30681fcf3b;
+        let k_a2862971f6 = h_1fe9c8964e;
         let k_a28f383c37 = h_5978a12f0a;
         let k_a29db22f01 = h_c0f962fffc;
         let k_a2b0b166cf = h_dd81eee3a6;
         let k_a2b847bb21 = h_c18055ba6b;
-        let h_7cf8415399 = T::c(-0.03333333333333333) * h_d073bc77ec;
-        let k_a2db053f7d = h_7cf8415399;
+        let h_20571cfe48 = T::c(-0.03333333333333333) * h_87b88749ca;
+        let k_a2db053f7d = h_20571cfe48;
         let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
@@ -6185,16 +6546,15 @@ impl<T: Real> Prepared<T> {
         let k_a2fa4cf408 = h_30681fcf3b;
         let k_a2fb8d8223 = h_1fe9c8964e;
         let k_a309f2331c = h_a78c525189;
-        let h_301c50edc3 = h_5e862e711c + h_994cd6d45d;
-        let h_2acdba3aa5 = -(h_301c50edc3);
-        let k_a30ca48eda = h_2acdba3aa5;
+        let h_84e5472543 = -(h_b0a395efea);
+        let k_a30ca48eda = h_84e5472543;
         let k_a31f1319fb = h_36b281030b;
         let k_a344ea744d = h_36b281030b;
         let k_a3615b1cec = h_88368562fd;
         let k_a3652b37a6 = h_60480b58e3;
         let k_a36f8056d8 = h_3e90b964c2;
-        let k_a3a34a006f = h_10c6cf4f18;
-        let k_a3bd8a6a3f = h_36b281030b;
+        let k_a38db47a41 = h_1fe9c8964e;
+        let k_a3a34a006f = h_c62ee47af7;
         let k_a3decc96cb = h_bcaa8d1793;
         let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
         let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
@@ -6206,9 +6566,10 @@ impl<T: Real> Prepared<T> {
         let h_6a29700c39 = T::c(0.06666666666666667) * h_69fa9a5914;
         let k_a3ff2d8f89 = h_6a29700c39;
         let k_a40beeab74 = h_1fe9c8964e;
-        let k_a476e073a0 = h_32fb570c91;
+        let k_a476e073a0 = h_95cebf10d5;
         let k_a4b5e5727a = h_2d778736f7;
         let k_a4c911503b = h_1fe9c8964e;
+        let k_a4e43e02d3 = h_1da98d1ef8;
         let h_4672e4b423 = T::c(0.009523809523809525) * h_8e029e45ee;
         let k_a4eb2bcb16 = h_4672e4b423;
         let h_d1e26f7af6 = T::c(-0.06666666666666667) * h_f91f79db02;
@@ -6222,10 +6583,10 @@ impl<T: Real> Prepared<T> {
         let k_a57efde10c = h_1df83cc514;
         let h_860b05e4a5 = T::c(-9.0) * h_8d11b9362b;
         let k_a5938d97f0 = h_860b05e4a5;
-        let k_a59551a9ec = h_fa5a6f9328;
+        let k_a59551a9ec = h_defaf12507;
         let k_a59a6a547a = h_0e81779363;
+        let k_a5c74aad29 = rocket_mass;
         let k_a5d40d350a = h_7b40b2fdf4;
-        let k_a63e287564 = h_0e81779363;
         let k_a651fc757f = h_0e81779363;
         let k_a65dd8ca86 = h_5978a12f0a;
         let k_a667a3bc01 = rocket_mass;
@@ -6241,8 +6602,8 @@ impl<T: Real> Prepared<T> {
         let k_a7ea1e8c74 = h_ad01d08cae;
         let k_a7f0c15840 = h_36b281030b;
         let k_a80953e13f = h_e440db9e8a;
-        let k_a819444067 = h_35ac32db74;
         let k_a81b20b0ea = h_0e81779363;
+        let k_a852593fbc = h_0e81779363;
         let k_a858b9beed = h_0e81779363;
         let k_a865f0cd66 = h_a5d0dc9a0a;
         let k_a865f5cd66 = h_d292020d06;
@@ -6256,25 +6617,25 @@ impl<T: Real> Prepared<T> {
         let h_63888e0620 = T::c(3.141592653589793) * T::c(-0.002777777777777778);
         let h_b69dc81239 = h_63888e0620 * h_fb99ddbe5c;
         let k_a9cb45574e = h_b69dc81239;
-        let k_a9ea892cc9 = h_35ac32db74;
         let k_a9f52f44fc = h_265848e8ff;
         let k_a9f53044fc = h_0755ca5e96;
         let k_aa0dd07922 = h_1fe9c8964e;
+        let k_aa1e31bac0 = h_8ddbdcc1b5;
         let k_aa3f85393a = h_1fe9c8964e;
         let h_865ab0b9fd = T::c(-0.009523809523809525) * h_195c0c4fcc;
         let k_aa424611b7 = h_865ab0b9fd;
         let k_aa424911b7 = h_e5267c3834;
         let k_aa5791fe65 = h_0e81779363;
-        let k_aa60778157 = h_e7c0b8a717;
+        let k_aa60778157 = h_eb53bbb13a;
         let k_aa6afb13ee = h_f9c32c44b4;
         let k_aa6b42f245 = h_07915b0ca8;
         let k_aa759ab3cd = rocket_mass;
-        let k_aa780ad772 = h_75373af58b;
+        let k_aa780ad772 = h_38915d8dc2;
+        let k_aa7ace174d = h_1fe9c8964e;
         let k_aa935793f8 = h_d0e8e281b8;
         let k_aac43bd94f = h_1fe9c8964e;
         let k_aac76134ae = h_967e269873;
         let k_ab14868754 = h_c66ccfd1ff;
-        let k_ab294a0c35 = rocket_mass;
         let k_ab430e6b6b = h_4f6e71a2e4;
         let k_ab4976a7c4 = h_43bde59b47;
         let k_ab60cfeb1f = h_6fb8dd32bf;
@@ -6301,7 +6662,7 @@ impl<T: Real> Prepared<T> {
         let k_ac2f72ebed = h_c5b53f9080;
         let k_ac44f88863 = h_0755ca5e96;
         let k_ac44fb8863 = h_265848e8ff;
-        let k_ac9e9a7777 = h_48ed08adf3;
+        let k_ac6727b06f = h_1fe9c8964e;
         let k_aca010a2fc = rocket_mass;
         let k_acc4b8ed38 = h_fc69cb6b99;
         let k_acc842125c = h_f9c32c44b4;
@@ -6317,35 +6678,38 @@ impl<T: Real> Prepared<T> {
         let k_ada9c26f93 = h_fcc68df7f1;
         let h_0d2363c37d = T::c(9.0) * h_8d11b9362b;
         let k_adb7d457ce = h_0d2363c37d;
+        let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
-        let k_adc8d00794 = h_96ff7f495a;
+        let k_adc8d00794 = h_741c1fcbe4;
         let k_addcb2737e = h_0755ca5e96;
         let k_addcb9737e = h_265848e8ff;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_ae13c8e49f = h_c57e2a933e;
         let k_ae4a09c340 = h_4f6e71a2e4;
+        let k_ae4ff9a6b4 = h_1fe9c8964e;
         let k_ae6a82fd63 = h_2d778736f7;
         let k_ae84804ede = h_5043f15532;
         let k_aeb716359b = rocket_mass;
         let k_aeca1de599 = h_c57e2a933e;
         let k_aeda0001a8 = h_5249c27cc6;
         let k_af0fabf35a = h_82818e4610;
-        let k_af314f9152 = rocket_mass;
         let k_af3e07f479 = h_ed4a788427;
         let k_af4159f853 = h_21e4471d26;
-        let k_af56822859 = h_0c6287b0c1;
+        let k_af56822859 = h_3dd3793987;
         let k_af56872859 = h_e26d0e5851;
-        let k_af62244adf = h_0e81779363;
-        let k_af6aca5771 = h_e7c0b8a717;
+        let k_af69481377 = h_1fe9c8964e;
+        let k_af6aca5771 = h_eb53bbb13a;
         let k_af81cad6bf = h_aa2ab089c3;
         let k_afb337c838 = h_a103bf06df;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
         let k_aff469f90d = h_21e4471d26;
-        let k_b035ce70bd = h_35ac32db74;
-        let k_b05592f1bf = h_0f18f7e555;
+        let k_b051651787 = h_1fe9c8964e;
+        let k_b05592f1bf = h_cf02febfe8;
+        let k_b05ebcc00c = h_1fe9c8964e;
         let k_b070ea2527 = h_2986915827;
         let k_b08b8d95c8 = h_abb1cc3518;
+        let k_b0987840c2 = h_1fe9c8964e;
         let k_b0a3d612cb = h_0e81779363;
         let h_6aebe60de3 = T::c(-0.000925925925925926) * h_17e1e99b4e * h_5b91cedd28;
         let k_b0a6a2b435 = h_6aebe60de3;
@@ -6353,8 +6717,8 @@ impl<T: Real> Prepared<T> {
         let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
         let k_b14340b226 = h_c57e2a933e;
-        let h_2371b6781a = h_3079831a13 * h_c0a22ca4b2;
-        let k_b14b717b67 = h_2371b6781a;
+        let h_1a5cd2d1bb = h_12e32dc9ae * h_5b5b6c174c * h_c0a22ca4b2;
+        let k_b14b717b67 = h_1a5cd2d1bb;
         let h_8d5876792d = T::c(5.0) * h_1fe61274c2;
         let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
         let h_7bf554bcae = h_8d5876792d + h_a6b5d2e3ee;
@@ -6375,26 +6739,28 @@ impl<T: Real> Prepared<T> {
         let k_b25c199109 = h_30681fcf3b;
         let k_b27be09434 = h_07915b0ca8;
         let k_b284f9b4f6 = h_652e9ea77f;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
+        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_8ada4f61f5 = h_77872a87cf * h_dd98c53862;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_5441570628 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_653e6e7365 + h_8ada4f61f5 + h_c46e96cf7f + h_d74796b8a0;
-        let h_b538b7e0f5 = T::c(3.0) * h_5441570628;
-        let h_be9c4a0391 = h_34c9c8f306 + h_b538b7e0f5;
-        let h_8c7bb38451 = T::c(0.16666666666666666) * h_be9c4a0391;
-        let k_b2a0e46813 = h_8c7bb38451;
+        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
+        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
+        let k_b2a0e46813 = h_b13fc5f0e1;
         let k_b2da3ae6e5 = h_6a29700c39;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2fc8eb1c2 = h_4f6e71a2e4;
         let k_b2fed9c954 = h_5978a12f0a;
+        let k_b3006f9b9f = rocket_mass;
         let k_b3018ebd1e = h_3e90b964c2;
         let k_b33f61c544 = h_19e77c46ad;
         let k_b33f62c544 = h_a1b561a869;
@@ -6406,16 +6772,17 @@ impl<T: Real> Prepared<T> {
         let k_b3b522e768 = h_a062509cc6;
         let k_b3bb02e25b = h_c53a5efe87;
         let k_b3c33b4719 = h_0e81779363;
-        let k_b3dff248c8 = h_e7c0b8a717;
+        let k_b3dff248c8 = h_eb53bbb13a;
+        let k_b3f4cb8244 = h_fc69cb6b99;
         let k_b4005776e8 = h_4f6e71a2e4;
         let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
         let k_b411686d12 = h_a5e911a62e;
-        let k_b44784086f = h_32fb570c91;
+        let k_b44784086f = h_95cebf10d5;
+        let k_b460f96965 = h_1fe9c8964e;
         let k_b477aa98a0 = h_bcaa8d1793;
         let k_b48dfd027d = h_b6b2d69505;
         let k_b48dfe027d = h_4f8333164d;
         let k_b4eb5caedf = h_aa8d9a0527;
-        let k_b4f37a817e = h_35ac32db74;
         let k_b5031b94b5 = h_35ac32db74;
         let k_b50a769d57 = h_638d85818b;
         let k_b5212707a8 = h_aa8d9a0527;
@@ -6432,7 +6799,8 @@ impl<T: Real> Prepared<T> {
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let k_b6d0dcbf00 = h_20e3966df1;
-        let k_b6d0e1bf00 = h_95336ca7c9;
+        let k_b6d0e1bf00 = h_a51ab6fdda;
+        let k_b6e0983bf6 = rocket_mass;
         let k_b6e7dadfec = rocket_mass;
         let k_b6ec00af4a = h_2d778736f7;
         let k_b6fe006277 = h_4801e47d3d;
@@ -6444,7 +6812,7 @@ impl<T: Real> Prepared<T> {
         let k_b7640b19ed = h_6006ac4f0e;
         let h_badd8a701d = T::c(-1.3333333333333333) * h_eda61e6660;
         let k_b7640c19ed = h_badd8a701d;
-        let k_b76498165a = h_e7c0b8a717;
+        let k_b76498165a = h_eb53bbb13a;
         let k_b7740274c3 = h_36b281030b;
         let k_b77bd5c1ad = h_fc69cb6b99;
         let k_b7aa0dedaa = h_51d0331a2c;
@@ -6459,39 +6827,47 @@ impl<T: Real> Prepared<T> {
         let k_b878527f91 = rocket_mass;
         let k_b8b135a592 = h_1fe9c8964e;
         let k_b911a908f2 = h_7a5d5da37c;
-        let k_b9201926cc = h_0e81779363;
         let k_b93afd5c2c = h_33752465ee;
-        let h_a1ea1c02bb = h_40533c8afc * h_9a80fa65e5;
-        let k_b94b4a7120 = h_a1ea1c02bb;
-        let k_b9a8fc355c = h_e7c0b8a717;
-        let k_b9c39c1b47 = h_c1d6640ec3;
+        let h_657f9fedc4 = T::c(0.004761904761904762) * h_a44b44ccd4;
+        let k_b93f3f1bfc = h_657f9fedc4;
+        let h_41ae00bbaa = h_51e4ba3059 * h_9a80fa65e5;
+        let k_b94b4a7120 = h_41ae00bbaa;
+        let k_b9a8fc355c = h_eb53bbb13a;
+        let k_b9c39c1b47 = h_47cdd5f329;
         let h_3d1b438b3d = h_02a25c8028 * h_9b2d60f1ed;
         let k_b9ce2af0b6 = h_3d1b438b3d;
         let k_b9d8adaac8 = rocket_mass;
         let k_b9e6c50ce9 = h_01921624db;
-        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
-        let k_b9f6876817 = h_6d0a480813;
+        let h_1ca0c9cd7c = T::c(0.5) * h_7c55ea4916;
+        let k_b9f6876817 = h_1ca0c9cd7c;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba1d8bbcc9 = h_14c090ac45;
         let k_ba234264db = h_1fe9c8964e;
         let k_ba53cab857 = h_265848e8ff;
         let k_ba53cbb857 = h_0755ca5e96;
-        let k_ba56a25ebd = h_8e401a94dd;
+        let k_ba56a25ebd = h_f29bc49f4e;
         let k_ba6099f212 = h_0e81779363;
         let k_ba75ef5f76 = h_7e2b8bbce4;
         let k_ba76185ddc = h_163daefc3b;
         let k_ba862a7d80 = h_5cf094452b;
+        let k_ba8997d840 = h_1fe9c8964e;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
         let k_bac6caf386 = h_fcc68df7f1;
+        let k_baee31b726 = h_0e81779363;
+        let k_bbb42b8260 = h_1fe9c8964e;
         let k_bbd1a1bfcc = rocket_mass;
-        let k_bbdc2dd756 = h_1fe9c8964e;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
-        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
-        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
-        let k_bc06b311ea = h_e998cb6d91;
+        let k_bbf7e2b3ef = h_1fe9c8964e;
+        let h_0bf0cd79f0 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_d3d9e918be;
+        let k_bbfd37f597 = h_0bf0cd79f0;
+        let h_c3bcdf190d = h_0790dfbda5 * h_b24bae4b43 * h_fd98ba20ee;
+        let k_bbfd39f597 = h_c3bcdf190d;
+        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
+        let k_bbfd3af597 = h_5237b48b72;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
         let h_05766642f1 = h_e816f7b1e2 * h_ee4c9c1646;
         let k_bc0b12be1a = h_05766642f1;
         let k_bc1a008d48 = rocket_mass;
@@ -6499,19 +6875,23 @@ impl<T: Real> Prepared<T> {
         let k_bc461886ba = h_e6b55cd420;
         let k_bc461986ba = h_831e96cef2;
         let k_bc5612552c = ground_damping;
+        let k_bc7961f750 = h_dd86d292f5;
+        let k_bc7f8d4a9c = h_fc69cb6b99;
         let k_bc8252beea = h_1fe9c8964e;
         let k_bc999acd42 = h_1f4dd85d9e;
+        let k_bc9cbac3a7 = h_fc69cb6b99;
         let k_bcbcb8dbe1 = h_ca4231b082;
         let k_bcf7bc5820 = h_32bbf3d76a;
         let k_bcf9b8f7f0 = h_0e81779363;
         let k_bd0efbcf93 = h_36b281030b;
-        let k_bd12b4ef44 = h_1fe9c8964e;
         let k_bd166a81f9 = h_4f6e71a2e4;
         let k_bd17017390 = h_c57e2a933e;
         let k_bd270804e8 = stabilizer_mass;
         let h_2be58a67af = T::c(-2.0) * support_d;
         let h_f01ee52936 = h_2be58a67af * stabilizer_mass;
         let k_bd270904e8 = h_f01ee52936;
+        let h_26a3718e33 = h_1ffe9589a5 * h_589a7f8b25;
+        let k_bd382a8d35 = h_26a3718e33;
         let k_bd3fec9447 = h_f32cd54148;
         let k_bd49000970 = h_c115fc9d29;
         let k_bd50b31916 = h_264fbe2826;
@@ -6525,20 +6905,20 @@ impl<T: Real> Prepared<T> {
         let k_bdfd1a87fa = rocket_mass;
         let k_be29e08301 = rocket_mass;
         let k_be2e799bfc = rocket_mass;
-        let k_be33c227a8 = h_0e81779363;
         let h_54692445dc = T::c(-0.005555555555555556) * h_0cec116157;
         let k_be3bf107be = h_54692445dc;
+        let k_be41152d1f = h_35ac32db74;
         let k_be423dce0a = h_6c33d35b11;
         let k_be5f4cf5cf = h_14bd3e67c9;
-        let k_be6e527083 = h_1fe9c8964e;
         let k_be88c0a73c = h_532f78df3b;
         let k_be9c746199 = h_f490559b3d;
-        let k_bea5afea2a = h_e7c0b8a717;
+        let k_bea5afea2a = h_eb53bbb13a;
         let k_beb1f3b439 = h_0e81779363;
         let k_beb9af18ed = h_1fe9c8964e;
         let k_bed8831e1b = h_36b281030b;
-        let k_bf32bd6b4f = h_e7c0b8a717;
-        let k_bf3ecbe881 = h_954820f756;
+        let k_bee9fb6cb7 = h_1fe9c8964e;
+        let k_bf32bd6b4f = h_eb53bbb13a;
+        let k_bf3ecbe881 = h_180f794517;
         let k_bf4b77373c = h_0755ca5e96;
         let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
         let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
@@ -6550,6 +6930,7 @@ impl<T: Real> Prepared<T> {
         let h_225734decc = T::c(-2.0) * gravity;
         let k_bf6f5e0e10 = h_225734decc;
         let k_bf96d479d8 = h_e14fd72b95;
+        let k_bfb571e182 = h_1fe9c8964e;
         let k_bfcc80a37c = h_1fee1cc90a;
         let k_bfccfa65a9 = h_0e81779363;
         let k_c00c21955f = h_c6164e632f;
@@ -6576,11 +6957,6 @@ impl<T: Real> Prepared<T> {
         let k_c19cd6e352 = h_1fe9c8964e;
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1be1e3a4f = h_fc69cb6b99;
-        let k_c1c3c18969 = h_1fe9c8964e;
-        let h_88938a342d = h_638d85818b * ramp_modulus;
-        let k_c1c5c6caf5 = h_88938a342d;
-        let k_c1d139ebd1 = h_0e81779363;
-        let k_c1d3a97da1 = h_0e81779363;
         let h_462a11b696 = h_a0d06fdb3a * h_aaa856d68a * h_ac02f939ff;
         let k_c1e1cf37fd = h_462a11b696;
         let h_0095e32c81 = T::c(10.8) * h_3f10d1ee41;
@@ -6588,6 +6964,7 @@ impl<T: Real> Prepared<T> {
         let h_54e635adb8 = T::c(3.0) * h_ef528c0b5c;
         let k_c1e1d237fd = h_54e635adb8;
         let k_c21836681c = h_1b203681d0;
+        let k_c223a56bbc = rocket_mass;
         let k_c2274b5017 = rocket_mass;
         let k_c24c7e89ef = h_c02b9b7745;
         let k_c25849ed45 = h_3e90b964c2;
@@ -6601,8 +6978,10 @@ impl<T: Real> Prepared<T> {
         let k_c2bc89e0aa = h_fc69cb6b99;
         let k_c2d545eae4 = rocket_mass;
         let k_c2ea205e73 = h_3e90b964c2;
-        let k_c331f84920 = h_1fe9c8964e;
+        let k_c3269b9476 = rocket_mass;
         let k_c387419dc6 = rocket_mass;
+        let k_c39a546afd = h_1fe9c8964e;
+        let k_c403b10b41 = h_1fe9c8964e;
         let k_c42230ca58 = h_1fe9c8964e;
         let k_c427c54f13 = h_f9c32c44b4;
         let k_c431804016 = h_5674751183;
@@ -6611,17 +6990,19 @@ impl<T: Real> Prepared<T> {
         let h_9ade019487 = h_22be2febf0 * h_88cb22ac09;
         let k_c44367a91b = h_9ade019487;
         let k_c44fe5b8d4 = h_c57e2a933e;
-        let k_c45d23974b = h_35ac32db74;
         let k_c47c2b563a = h_c18055ba6b;
+        let h_b3c0772953 = h_a84415d2f9 * h_cec56b042c;
+        let k_c48eb91230 = h_b3c0772953;
         let k_c4e21f1295 = h_30681fcf3b;
         let k_c4f911e7ba = h_5978a12f0a;
         let k_c51d14f6dd = rocket_mass;
         let k_c532b9346b = h_1fe9c8964e;
         let k_c548c2e50c = h_14bd3e67c9;
         let k_c56806b750 = h_1fe9c8964e;
-        let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
         let k_c5a4c8ac92 = h_4d4e096633;
+        let k_c6158f0144 = h_1fe9c8964e;
         let k_c62911f242 = h_0e81779363;
+        let k_c62af460d8 = h_5832317bce;
         let k_c63a606394 = h_bcaa8d1793;
         let k_c65e243e6d = h_5c69c7e289;
         let k_c660deeb5c = h_a78c525189;
@@ -6629,8 +7010,11 @@ impl<T: Real> Prepared<T> {
         let k_c69f099633 = h_e440db9e8a;
         let k_c6a2992f63 = h_68e780515a;
         let k_c6b0ca882d = h_56efcfdcad;
+        let k_c6b598094d = h_56bb665b96;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
+        let k_c6c578f328 = h_35ac32db74;
+        let k_c6ca878ff5 = h_1fe9c8964e;
         let k_c6d3e8fb59 = h_bcaa8d1793;
         let k_c6df4f8f74 = h_36b281030b;
         let k_c6ec790657 = h_21e4471d26;
@@ -6638,7 +7022,6 @@ impl<T: Real> Prepared<T> {
         let k_c7085b9f76 = h_5cf094452b;
         let k_c71ccc2d3c = h_4f6e71a2e4;
         let k_c72a901a35 = h_f9c32c44b4;
-        let k_c72f67dd97 = h_0e81779363;
         let k_c732a9e46b = rocket_mass;
         let k_c7762f04f6 = h_6a29700c39;
         let h_322d903dd9 = T::c(-0.06666666666666667) * h_bf9b8d6531;
@@ -6656,20 +7039,22 @@ impl<T: Real> Prepared<T> {
         let k_c864c5bdd1 = h_967e269873;
         let k_c8fdae96ab = h_fc69cb6b99;
         let k_c96edd14e0 = h_1b203681d0;
-        let k_c977c8052f = h_fa5a6f9328;
-        let k_c9818de63b = h_1fe9c8964e;
+        let k_c977c8052f = h_defaf12507;
         let k_c981b1acdf = rocket_mass;
         let k_c9a52b37b2 = rocket_mass;
+        let k_c9cf23d85f = h_1fe9c8964e;
         let k_c9e4418fde = rocket_mass;
         let k_c9e7d2f2f3 = h_4f6e71a2e4;
         let k_ca23e955af = h_e440db9e8a;
         let k_ca48a0bf4f = h_fed14a3e65;
         let k_ca4d613a4b = h_9f6c29308b;
         let k_ca4ef266d6 = rocket_mass;
+        let h_2c19ec5aaa = h_079fa9776a * h_79f724e5af;
+        let k_ca594e6ee1 = h_2c19ec5aaa;
         let k_ca68ec3f3e = h_17b0f35230;
         let k_ca8b00e2bd = h_e86751510a;
         let k_caa6095e52 = h_14bd3e67c9;
-        let k_cae9707f31 = h_e7c0b8a717;
+        let k_cae9707f31 = h_eb53bbb13a;
         let k_cb2498d717 = h_30681fcf3b;
         let k_cb3456fa37 = h_0e81779363;
         let h_be8f6bdbae = h_5b5b6c174c * h_adf94cd3c4;
@@ -6689,8 +7074,10 @@ impl<T: Real> Prepared<T> {
         let h_adfd508357 = h_0cec116157 * h_6116794c7e;
         let h_3d0ee852bb = T::c(-0.005555555555555556) * h_adfd508357;
         let k_cb949734d6 = h_3d0ee852bb;
+        let k_cbbb9e42f4 = h_1fe9c8964e;
         let h_d6c42fc410 = h_07988d776a * h_25dd36e71e;
         let k_cbed83091f = h_d6c42fc410;
+        let k_cbee9ca000 = h_1fe9c8964e;
         let k_cc07ce4e27 = h_1fe9c8964e;
         let k_cc1cfa5aee = h_1fe9c8964e;
         let k_cc1efae432 = h_0e81779363;
@@ -6704,43 +7091,40 @@ impl<T: Real> Prepared<T> {
         let k_cc4adda2a1 = h_9ade019487;
         let k_cc4f31d2b6 = h_1fe9c8964e;
         let k_cc5a7416c1 = h_1fe9c8964e;
-        let k_cc6275ea65 = h_fc69cb6b99;
         let k_cc66a13181 = h_21e4471d26;
         let k_cc79d7b14e = h_9525088a27;
-        let k_ccd223ca26 = h_1fe9c8964e;
         let k_ccd3d96822 = h_fcc68df7f1;
         let k_ccdc161cf5 = h_30681fcf3b;
         let k_cce0b22ed8 = h_a78c525189;
         let k_cd00ac04dc = h_0e81779363;
         let k_cd0d81a1ea = h_fa64986bbc;
         let k_cd32288ce2 = h_a78c525189;
-        let k_cd5d4d8c7a = h_1fe9c8964e;
         let k_cd649e1d19 = h_0e81779363;
         let k_cd67c672d8 = h_16acf1b3d3;
-        let k_cd8817be5e = h_1fe9c8964e;
         let k_cd8f8fb91c = h_fcc68df7f1;
         let k_cd9a9566d6 = h_0e81779363;
+        let k_cda174ad43 = h_1fe9c8964e;
         let k_cdabd7030d = h_813c2804ce;
-        let h_db4f3997c5 = h_05217b6b53 * h_d4a00af49a;
-        let k_cdc1970e08 = h_db4f3997c5;
+        let h_ea91d61e5c = h_05217b6b53 * h_6755412b9a;
+        let k_cdc1970e08 = h_ea91d61e5c;
         let k_cdc582cd45 = h_35ac32db74;
+        let k_cdd61b64e3 = h_1da98d1ef8;
         let k_cdf34a7588 = h_d6c42fc410;
         let k_ce01f6ceae = h_0e81779363;
-        let h_c4d6cb3691 = h_638d85818b * ramp_area_moment;
-        let k_ce06ebf7bd = h_c4d6cb3691;
         let k_ce14e2a217 = h_607b696390;
         let k_ce2e030122 = h_21e4471d26;
         let k_ce3e22bf59 = rocket_mass;
         let k_ce4a4f0086 = h_c57e2a933e;
         let k_ce5c222995 = h_21e4471d26;
         let k_ce9fe6f1a0 = rocket_mass;
-        let k_ced685bf52 = rocket_mass;
+        let k_cec9ca93de = h_97c4b5a00d;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
         let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
         let k_cf11399ca0 = h_79ad2fc9a5;
         let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
         let k_cf11409ca0 = h_f86299734c;
+        let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf2862ad59 = h_0e81779363;
         let k_cf33f712bc = h_265848e8ff;
@@ -6749,12 +7133,13 @@ impl<T: Real> Prepared<T> {
         let k_cfa2dd89f9 = stabilizer_mass;
         let h_aa3a5d50dd = T::c(0.000925925925925926) * h_6672049017;
         let k_cfb6379493 = h_aa3a5d50dd;
-        let k_cfd9b09b92 = h_35ac32db74;
         let k_cff575443a = h_36b281030b;
+        let k_cffa4fc8e0 = h_4f6e71a2e4;
+        let k_d02bf38ff0 = h_fc69cb6b99;
         let k_d04683336b = h_14e85f0851;
         let k_d0b2493983 = h_4d4e096633;
+        let k_d0b7de2696 = h_97c4b5a00d;
         let k_d0c6da59bf = h_c57e2a933e;
-        let k_d0d5c99410 = h_1fe9c8964e;
         let k_d0e9f92459 = h_e86751510a;
         let k_d0ee29b348 = rocket_mass;
         let k_d0f50feb5d = h_1fe9c8964e;
@@ -6765,19 +7150,18 @@ impl<T: Real> Prepared<T> {
         let k_d1c27f0282 = h_1fe9c8964e;
         let h_6604856532 = h_b097c98b2a * h_ee4152ec61;
         let k_d1e155618f = h_6604856532;
-        let k_d1ed0a2b6a = h_1fe9c8964e;
         let k_d2179397a1 = h_35ac32db74;
         let k_d22d0bf9ef = h_dd81eee3a6;
         let k_d22e313add = h_7e2b8bbce4;
         let k_d24480db43 = h_2d778736f7;
+        let k_d2568f37e1 = h_fc69cb6b99;
         let k_d26a3ef2e6 = h_0755ca5e96;
         let k_d26a43f2e6 = h_265848e8ff;
         let h_a78d88f47d = h_9cf355f44e * h_c033ca698f;
         let k_d26d899153 = h_a78d88f47d;
-        let k_d276797b97 = h_e7c0b8a717;
+        let k_d276797b97 = h_eb53bbb13a;
         let k_d2864a8dc0 = h_0e81779363;
         let k_d288527815 = h_35ac32db74;
-        let k_d2933c1fe1 = h_36b281030b;
         let k_d2cbba1fe4 = h_0e81779363;
         let k_d2cfab1501 = support_d;
         let k_d2db3fe0f2 = h_1fe9c8964e;
@@ -6788,7 +7172,7 @@ impl<T: Real> Prepared<T> {
         let k_d395e8e459 = h_2986915827;
         let k_d3a41963e0 = h_532f78df3b;
         let k_d3b2561438 = h_1fe9c8964e;
-        let k_d3d89a316a = h_1fe9c8964e;
+        let k_d3d58bf836 = h_1fe9c8964e;
         let k_d3df16d6af = h_0e81779363;
         let k_d41ca6e27e = h_bcaa8d1793;
         let k_d424025e9b = h_aa2ab089c3;
@@ -6800,7 +7184,7 @@ impl<T: Real> Prepared<T> {
         let k_d4d9ba9299 = h_1fe9c8964e;
         let k_d4e8d5f242 = h_dbd4cb59a8;
         let k_d4e8d8f242 = h_a5d0dc9a0a;
-        let k_d50e03bc66 = rocket_mass;
+        let k_d501e8d5ef = h_1fe9c8964e;
         let k_d51859db22 = h_0e81779363;
         let k_d53285e119 = h_64aa0f8809;
         let h_9372c77e38 = h_56ee54571e * h_85f032b2d2;
@@ -6811,22 +7195,23 @@ impl<T: Real> Prepared<T> {
         let h_d9ca658bc4 = T::c(-0.016666666666666666) * h_8b0d47c3ed;
         let k_d5a7b45c0b = h_d9ca658bc4;
         let k_d5ec1792b9 = h_0e81779363;
-        let k_d5f6a91a70 = h_e602e8b4b2;
+        let k_d5f6a91a70 = h_220b8c57c9;
         let k_d5fd27f1af = h_0b606b693e;
         let k_d6177b1277 = h_1fe9c8964e;
         let k_d6300533bd = h_0e81779363;
         let k_d676156c0b = h_f32cd54148;
         let k_d6a7853a78 = h_82818e4610;
-        let k_d6c3e8bdf7 = h_8e401a94dd;
+        let k_d6c3e8bdf7 = h_f29bc49f4e;
         let h_9f9fb13c17 = ground_damping * h_2be58a67af;
         let k_d6e79dcf08 = h_9f9fb13c17;
         let k_d71e211644 = h_1fe9c8964e;
         let k_d740fc56c6 = h_0b5c65a49b;
-        let k_d74bbe3c68 = h_1fa89cd628;
+        let k_d74bbe3c68 = h_72201264ce;
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
         let k_d7aa649f92 = h_bae278a028;
         let k_d7aa659f92 = h_6c9d228ea6;
+        let k_d7c04e9b92 = h_0e81779363;
         let k_d7df7353a9 = h_f490559b3d;
         let k_d7df7653a9 = h_0b606b693e;
         let k_d80844bf63 = h_db6d2f8c2c;
@@ -6843,63 +7228,68 @@ impl<T: Real> Prepared<T> {
         let h_4388d3421e = h_6116794c7e * h_63888e0620;
         let k_d8f0e42824 = h_4388d3421e;
         let k_d91bcf94ed = h_b791d59587;
+        let k_d9242df41a = h_1fe9c8964e;
         let k_d9383e194c = rocket_mass;
-        let k_d95febe5ad = h_307831ea1f;
+        let k_d95febe5ad = h_1a3162ccbf;
         let k_d97170112b = h_1fe9c8964e;
         let k_d977a7d022 = h_36b281030b;
         let k_d9e0d272e9 = h_1fe9c8964e;
-        let k_d9eb3327ea = h_954820f756;
+        let k_d9eb3327ea = h_180f794517;
         let k_da2196dc10 = h_6e328098a7;
         let k_da3c2518dc = h_638d85818b;
         let h_9f2672b87a = h_9fbc8db05c * h_ba512ba294;
         let k_da44beeaa2 = h_9f2672b87a;
+        let k_da9269dcbb = rocket_mass;
         let k_dab9208fce = h_4f6e71a2e4;
-        let k_dae44599b9 = h_1fe9c8964e;
-        let k_daf9189521 = h_fc69cb6b99;
-        let h_56b66b8d62 = turret_mass * turret_x;
         let k_db2075f090 = h_56b66b8d62;
-        let k_db364cc026 = h_1fe9c8964e;
         let k_db7b3e3ba7 = h_c7d3d2ba7f;
         let k_db7f6af870 = h_82818e4610;
         let k_db899e5bcf = h_0e81779363;
         let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
         let k_dc00b01819 = h_202eddb9b7;
         let k_dc298ede61 = h_1fe9c8964e;
-        let k_dc385568ff = h_1fe9c8964e;
         let k_dc386dc513 = h_14bd3e67c9;
         let k_dc3c867c4c = h_4f6e71a2e4;
         let k_dc3d909de6 = h_0e81779363;
         let k_dc5cbad81f = h_3e90b964c2;
+        let k_dc5d948de2 = h_0e81779363;
         let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
         let k_dcb1e688bf = h_0e81779363;
-        let k_dcc976a6de = h_1fe9c8964e;
         let k_dccc83ccbd = h_1fe9c8964e;
         let k_dce5944898 = h_35ac32db74;
         let k_dd27d4a3e5 = h_21e4471d26;
+        let k_dd2844826c = h_0e81779363;
         let k_dd33d4fa3d = h_5896c781ef;
         let k_dd481bc6d2 = h_21e4471d26;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
+        let k_dd741d5edf = h_1fe9c8964e;
         let k_dd80ce1297 = h_3b5e04de96;
         let k_dd9c545c97 = h_1fe9c8964e;
         let k_dd9d8b9d20 = h_319d69cd7a;
-        let k_ddaf6b314a = h_e7c0b8a717;
+        let k_dd9fc9edfc = h_fc69cb6b99;
+        let k_ddaf6b314a = h_eb53bbb13a;
+        let k_de1de12624 = h_4f6e71a2e4;
         let k_dea334e33e = h_6d697374a3;
         let h_6edc89f021 = T::c(2.0) * h_a4c113b7e6;
         let k_deb1e60583 = h_6edc89f021;
         let k_deb1e90583 = h_a4c113b7e6;
-        let h_09400ef8d1 = h_878515651a * h_9ffefc4aa0;
-        let k_deb73568ea = h_09400ef8d1;
-        let k_deb73a68ea = h_2371b6781a;
+        let h_8eb0a75250 = h_9ffefc4aa0 * h_a87a92ea5d * h_c0a22ca4b2;
+        let k_deb73568ea = h_8eb0a75250;
+        let k_deb73a68ea = h_1a5cd2d1bb;
         let k_dec4c7a86d = h_f9b2bf4a2a;
+        let k_deccd785d7 = h_1da98d1ef8;
         let k_ded7b97cae = rocket_mass;
+        let k_dee2608b1b = h_1fe9c8964e;
+        let k_defabd46fb = rocket_mass;
         let k_df0b4e56dc = h_30681fcf3b;
         let h_bc874d6a2f = h_203ff57a59 * h_ed4a788427;
         let k_df49d426b2 = h_bc874d6a2f;
         let k_df65dd6e54 = h_68e780515a;
+        let k_df74c04e59 = h_8ddbdcc1b5;
         let k_dfa22d0317 = pivot_x;
         let k_dfaa7a06f6 = h_9f6c29308b;
         let k_dfb2632624 = h_bf42b846d7;
@@ -6909,12 +7299,12 @@ impl<T: Real> Prepared<T> {
         let k_e008fdf413 = h_a31b5c3f1c;
         let k_e0bf581901 = h_6e328098a7;
         let k_e0dd15f323 = h_c57e2a933e;
-        let k_e1125e5175 = h_1fe9c8964e;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e140668402 = h_fa7e32e61d;
         let h_e9ebf668bc = T::c(0.002777777777777778) * h_a0148fda52;
         let k_e166a2fc2b = h_e9ebf668bc;
         let k_e1763dca8a = h_ed4a788427;
+        let k_e1a8e42ad0 = h_1fe9c8964e;
         let k_e1b4115480 = h_f32cd54148;
         let k_e1bdb48d79 = rocket_mass;
         let k_e1bf62cdb8 = h_30681fcf3b;
@@ -6925,15 +7315,13 @@ impl<T: Real> Prepared<T> {
         let k_e283b1b900 = h_4690ff638e;
         let k_e2906ace47 = h_01c87a494a;
         let k_e29de2d0a8 = h_5978a12f0a;
-        let k_e2a0ee456a = h_1fe9c8964e;
         let k_e2b688e85f = h_fc69cb6b99;
         let k_e2c7ca14ee = h_d1359c9968;
-        let k_e2df9f5156 = h_35ac32db74;
-        let k_e303dce52c = h_0bce4a7056;
+        let k_e303dce52c = h_3b8338b74e;
         let k_e30e3699dd = h_14bd3e67c9;
         let k_e31b57363f = h_bf42b846d7;
         let k_e32c75d357 = h_f32cd54148;
-        let k_e330be218f = h_db4f3997c5;
+        let k_e330be218f = h_ea91d61e5c;
         let k_e33915b3b4 = h_fc69cb6b99;
         let k_e339e0baa8 = h_0b606b693e;
         let k_e339e1baa8 = h_3a06a777b5;
@@ -6943,10 +7331,12 @@ impl<T: Real> Prepared<T> {
         let k_e38b61a01e = h_e440db9e8a;
         let k_e38f303506 = h_fc69cb6b99;
         let k_e3abd5b0d7 = h_0173152e12;
+        let k_e3b0f4b20e = h_1fe9c8964e;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
         let k_e3d4560fb4 = h_0e81779363;
         let k_e3eed316fa = h_5249c27cc6;
+        let k_e40846138f = h_5832317bce;
         let k_e408dc9d59 = h_0e81779363;
         let k_e40900c3e7 = h_32bbf3d76a;
         let k_e42e30d656 = h_1fe9c8964e;
@@ -6959,19 +7349,24 @@ impl<T: Real> Prepared<T> {
         let k_e4603299e2 = h_0b6572ab5d;
         let k_e476be9011 = h_4f6e71a2e4;
         let k_e4a0171872 = h_36b281030b;
-        let h_d00db693dc = T::c(0.3333333333333333) * h_be9c4a0391;
-        let k_e4c7ca6ad2 = h_d00db693dc;
+        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
+        let k_e4c7ca6ad2 = h_127c8a6524;
         let k_e4d556fcf9 = h_82818e4610;
         let k_e4e2b0e837 = h_30681fcf3b;
+        let h_9c9734e823 = h_cec56b042c * h_f89e6fc9b3;
+        let k_e4eff65be1 = h_9c9734e823;
         let k_e4f0648dc7 = h_a78c525189;
         let k_e508d8a242 = h_fc69cb6b99;
         let k_e545703fc9 = h_21e4471d26;
+        let k_e55d9d430b = h_1da98d1ef8;
+        let k_e568c9494f = h_0e81779363;
+        let k_e578e2fd4c = h_35ac32db74;
         let k_e58701af95 = h_5043f15532;
-        let k_e5bee10670 = h_0e81779363;
         let k_e5c8c2988d = h_5978a12f0a;
         let k_e5dccff5ab = h_e3a5ff66aa;
-        let h_402a7237f4 = -(h_d87dead1b2);
-        let k_e5eb0af87c = h_402a7237f4;
+        let k_e5e6e35422 = h_532b717602;
+        let h_6db3e01be0 = -(h_4f2d93c9d5);
+        let k_e5eb0af87c = h_6db3e01be0;
         let k_e5feaeeaca = h_82818e4610;
         let k_e62889e57c = h_aa3c533991;
         let k_e63a7756ee = h_044b63e788;
@@ -6981,7 +7376,7 @@ impl<T: Real> Prepared<T> {
         let k_e67781c9a7 = h_0dc425f324;
         let k_e6905b98f7 = h_35ac32db74;
         let k_e6d097d319 = h_e440db9e8a;
-        let k_e6dbc866f6 = h_efe7cf7d7a;
+        let k_e6dbc866f6 = h_6a509fe0a2;
         let k_e6de8be0db = h_c115fc9d29;
         let k_e6fdc902ee = h_b6ee467c61;
         let k_e73df69bca = h_0e81779363;
@@ -6991,21 +7386,24 @@ impl<T: Real> Prepared<T> {
         let k_e7a66c54e1 = h_0e81779363;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
+        let k_e7c63cbcf3 = h_35ac32db74;
         let h_1d8ad47dec = h_3b5e04de96 * pivot_z;
         let k_e7d62a6cf3 = h_1d8ad47dec;
-        let k_e7dfc40726 = h_1fe9c8964e;
         let k_e7f40bd470 = rocket_mass;
         let k_e80e5fa598 = h_7e2b8bbce4;
+        let k_e81dcc1f3d = h_0e81779363;
+        let k_e85c4adfbc = h_6881798312;
         let k_e884b2daf9 = h_e73ffe88d5;
         let k_e8adafc70a = h_c57e2a933e;
         let k_e8f1d893bd = girder_stiffness;
         let k_e91bccc471 = h_e0b5535004;
         let k_e94f56549f = rocket_mass;
+        let h_4a5a3d5dab = h_1ffe9589a5 * h_cec56b042c;
+        let k_e973b51657 = h_4a5a3d5dab;
         let k_e97ab564ec = h_1fe9c8964e;
         let k_e9bbf633d0 = rocket_mass;
         let k_e9c22e5aff = h_14bd3e67c9;
         let k_e9c933af67 = h_36b281030b;
-        let k_e9e77ca19f = h_1fe9c8964e;
         let k_ea2626b44b = rocket_mass;
         let k_ea45958062 = h_5043f15532;
         let k_ea534d4dcc = h_a5d0dc9a0a;
@@ -7017,27 +7415,30 @@ impl<T: Real> Prepared<T> {
         let k_eab03f89c5 = h_f490559b3d;
         let k_eab0b97970 = h_7b40b2fdf4;
         let k_eacfc2738a = h_a103bf06df;
+        let k_eb051bef70 = h_6881798312;
+        let k_eb4ce1d0eb = h_35ac32db74;
         let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9305c829 = rocket_mass;
-        let k_eba0208398 = h_fa5a6f9328;
-        let k_ebc20cb9eb = h_e7c0b8a717;
+        let k_eb946c6997 = h_5832317bce;
+        let k_eba0208398 = h_defaf12507;
+        let k_ebc20cb9eb = h_eb53bbb13a;
         let k_ebd5db744d = h_fcc68df7f1;
         let k_ebe1acacfa = h_0e81779363;
         let k_ec1705d039 = h_9f2672b87a;
-        let k_ec1be793cd = h_1fe9c8964e;
-        let h_f2339c9cdb = cm_height * h_8f21f83c47;
-        let k_ec3b1cb028 = h_f2339c9cdb;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
+        let k_ec3b1cb028 = h_edab4337ca;
         let k_ec3b809b60 = h_36b281030b;
         let k_ec4f0a3eca = h_652e9ea77f;
+        let k_ec6c2254d4 = h_fc69cb6b99;
         let k_ec72075ab6 = h_07915b0ca8;
         let k_ec74b136a5 = h_36b281030b;
         let k_ec8601cdfa = rocket_mass;
-        let k_ecbcc6884d = h_1fe9c8964e;
         let h_7c2740a003 = h_2b1907e7ee * h_47e3063220;
         let k_ecc58672f7 = h_7c2740a003;
         let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
         let k_ecc58d72f7 = h_8218cd2577;
-        let k_ecd77f1e09 = h_e7c0b8a717;
+        let k_ecd77f1e09 = h_eb53bbb13a;
         let k_ecf9208f83 = h_c57e2a933e;
         let k_ed0984a74e = h_1b203681d0;
         let k_ed17c00778 = h_e86751510a;
@@ -7049,19 +7450,24 @@ impl<T: Real> Prepared<T> {
         let k_ed858bf8ac = h_fc69cb6b99;
         let k_ed88b83d99 = h_149cd765e5;
         let k_ed932b081a = h_0e81779363;
+        let k_ed99bb34e7 = rocket_mass;
         let k_edc9a314b2 = h_1fe9c8964e;
-        let k_edff65351f = h_e7c0b8a717;
+        let k_edff65351f = h_eb53bbb13a;
         let k_ee1c099e89 = h_14bd3e67c9;
         let k_ee5f802e8b = pivot_z;
         let k_ee621a7f93 = h_0e81779363;
         let k_eeaabe681d = h_35ac32db74;
         let k_eeb39407cd = h_d70c16d9fd;
         let k_eebf6a37e6 = h_c57e2a933e;
+        let k_eed4b9340a = h_c27bbaa631;
+        let k_eee504ab8a = h_425cc2405d;
         let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
         let h_98a38ccdff = h_02a763fc32 * h_09a3d12339;
         let k_eeed68a406 = h_98a38ccdff;
         let k_ef0ef0cad8 = h_0e81779363;
         let k_ef3a37b3f5 = h_d2cf5937f4;
+        let k_ef5c0d6281 = h_5832317bce;
+        let k_ef72d10522 = h_1fe9c8964e;
         let k_ef839386a3 = h_ddeff436aa;
         let k_ef839886a3 = h_163daefc3b;
         let k_ef84e6b680 = h_0e81779363;
@@ -7069,15 +7475,15 @@ impl<T: Real> Prepared<T> {
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
         let k_efa004798a = h_be97b72d33;
+        let k_efda349415 = h_1fe9c8964e;
         let k_f012f97c48 = h_1fe9c8964e;
         let k_f02511b46a = h_abb1cc3518;
         let k_f025c14170 = h_a4c113b7e6;
         let k_f025c84170 = h_6edc89f021;
-        let k_f03d900466 = h_1fe9c8964e;
         let k_f05ee748f2 = h_bcaa8d1793;
         let k_f06c0e2337 = h_0e81779363;
         let k_f0c1eba77f = h_1fe9c8964e;
-        let k_f0cb11ec58 = h_8e401a94dd;
+        let k_f0cb11ec58 = h_f29bc49f4e;
         let k_f0d2b85be1 = h_ed4a788427;
         let k_f0d8299a92 = h_bf42b846d7;
         let k_f0ec9c1c57 = h_45b443cda4;
@@ -7085,33 +7491,34 @@ impl<T: Real> Prepared<T> {
         let k_f12d728d91 = h_0755ca5e96;
         let k_f1334615f7 = pivot_z;
         let k_f163d2ea91 = h_0d574c00b7;
+        let k_f16e1dc9e2 = h_8ddbdcc1b5;
         let k_f1ab2ce7c8 = h_0755ca5e96;
         let k_f1ab2de7c8 = h_265848e8ff;
         let k_f1bf398ecd = h_1fe9c8964e;
         let k_f1cd1bdf1e = h_14bd3e67c9;
         let k_f1ddaf6670 = h_e440db9e8a;
-        let k_f1e7febc43 = rocket_mass;
-        let k_f21b7cc79c = h_0e81779363;
         let k_f21c74fcf0 = h_967e269873;
-        let k_f22dcca0a3 = h_30e1cc8f5e;
+        let k_f22dcca0a3 = h_3e8d6f6ab0;
         let k_f24572edfa = h_0e81779363;
         let h_08dd137ca8 = h_16bb0c2146 * ramp_support;
         let h_a8745ea50f = h_08dd137ca8 * h_7a402b5b5c;
         let h_8a66f3595c = h_02a763fc32 * h_a8745ea50f;
         let k_f256e709e3 = h_8a66f3595c;
+        let k_f2684bba6c = h_4f6e71a2e4;
         let k_f29ef41453 = rocket_mass;
         let k_f2accf0b2a = h_14e85f0851;
         let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2ded64376 = h_5978a12f0a;
+        let k_f3094ea7a2 = rocket_mass;
         let k_f32fac1cbe = h_36b281030b;
         let k_f3490587d4 = h_21e4471d26;
+        let k_f387805071 = h_c27bbaa631;
         let k_f39f1d2b94 = h_f32cd54148;
-        let k_f3a75ed9ea = h_32559509a8;
+        let k_f3a75ed9ea = h_7f0606c708;
         let k_f3aa530bae = h_0d574c00b7;
         let k_f3b11d9553 = h_7b40b2fdf4;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let k_f3c85d378d = h_0e81779363;
         let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
         let k_f41070ea3a = h_5ca9f02105;
         let k_f43fc76890 = rocket_mass;
@@ -7121,12 +7528,12 @@ impl<T: Real> Prepared<T> {
         let h_d95f3a8051 = T::c(-0.002777777777777778) * h_adfd508357;
         let k_f4789d183d = h_d95f3a8051;
         let k_f481f16c4c = h_0e81779363;
-        let k_f48d5cbf71 = h_763baa1278;
+        let k_f48d5cbf71 = h_a0b9b94b3d;
         let k_f4d9b47510 = rocket_mass;
         let k_f4f0ad158e = h_e14fd72b95;
         let k_f51b9fc17d = rocket_mass;
         let k_f52e0ab92d = h_0e81779363;
-        let k_f5501562dc = h_1fe9c8964e;
+        let k_f52e3684b8 = h_6881798312;
         let h_2b3e18ea8a = T::c(0.03333333333333333) * h_bf9b8d6531;
         let k_f5b4fc9703 = h_2b3e18ea8a;
         let h_9c4d745103 = T::c(-0.03333333333333333) * h_69fa9a5914;
@@ -7135,18 +7542,18 @@ impl<T: Real> Prepared<T> {
         let k_f5f82dd17b = h_c57e2a933e;
         let k_f615dd67d4 = h_010d0f7df8;
         let k_f65623323c = h_a5e911a62e;
-        let k_f691c09c70 = h_c1d6640ec3;
+        let k_f691c09c70 = h_47cdd5f329;
         let k_f697b3ee5e = h_fed14a3e65;
         let k_f69c05683b = h_2a28717d63;
         let k_f6acb112eb = h_1fe9c8964e;
         let k_f6fadc8113 = h_0e81779363;
         let k_f704acaae4 = h_1fe9c8964e;
         let k_f70e3de31a = h_5249c27cc6;
-        let k_f71871217d = h_1fe9c8964e;
         let k_f72814c9b8 = h_0e81779363;
-        let k_f759ba06a1 = h_fa5a6f9328;
+        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
+        let k_f73152cb03 = h_c2add4bcfd;
+        let k_f759ba06a1 = h_defaf12507;
         let k_f75c08eecb = h_a78c525189;
-        let k_f76d65527f = h_35ac32db74;
         let k_f775dfb9f5 = h_0e81779363;
         let k_f784cfb1a4 = rocket_mass;
         let k_f7c61e6674 = h_3b03d724de;
@@ -7162,6 +7569,9 @@ impl<T: Real> Prepared<T> {
         let k_f7ff0ed6d4 = h_1fe9c8964e;
         let k_f80ecbd993 = h_0e81779363;
         let k_f83fd658f4 = h_0e81779363;
+        let k_f85ba14577 = h_1fe9c8964e;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_f85ca64384 = h_4f59b373c5;
         let k_f85d5bd4c0 = h_ec0a077e3d;
         let k_f8905fc6d4 = h_98215528fe;
         let k_f89060c6d4 = h_c0d7fc20c4;
@@ -7171,23 +7581,23 @@ impl<T: Real> Prepared<T> {
         let k_f8ee6a3ca6 = h_d1e26f7af6;
         let h_e68e7be7d3 = T::c(0.06666666666666667) * h_4dd8f1a942;
         let k_f8ee6b3ca6 = h_e68e7be7d3;
+        let k_f919c572db = h_1fe9c8964e;
+        let k_f92ea2ce28 = h_8ddbdcc1b5;
         let k_f9445c85c9 = h_6e328098a7;
-        let k_f95b2a3a96 = h_14bd3e67c9;
         let k_f9755d8bf9 = h_5249c27cc6;
         let k_f9907e9651 = rocket_mass;
-        let k_f991329d4c = h_1fe9c8964e;
         let k_f991a64ad5 = h_1fe9c8964e;
         let k_f994c7e8ab = h_6aebe60de3;
         let k_f99af24148 = h_079fa9776a;
-        let k_f9d7c0f3e0 = h_0e81779363;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
+        let h_fcd56182da = h_a6d6f77c49 * h_ec1499c575;
+        let k_f9d0b2299f = h_fcd56182da;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_b263e5fc9b = h_32e5f1cb63 + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_da472db1b0 = h_32e5f1cb63 + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
             + h_a1b083d044;
-        let h_97d2135d05 = gravity * h_b263e5fc9b;
-        let h_1bf965bb80 = h_97d2135d05 + h_a8095d87f3 + h_fd74b42291;
-        let k_f9d9faa03c = h_1bf965bb80;
+        let h_df0d2e26b5 = gravity * h_da472db1b0;
+        let h_5bf8231b05 = h_a8095d87f3 + h_df0d2e26b5 + h_fd74b42291;
+        let k_f9d9faa03c = h_5bf8231b05;
         let k_f9f086f221 = h_c57e2a933e;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a67c523 = h_700148e033;
@@ -7195,7 +7605,8 @@ impl<T: Real> Prepared<T> {
         let k_fa5a40e4c3 = h_0e81779363;
         let k_fa64295840 = h_4f6e71a2e4;
         let k_fa6d4c7a5e = h_a4c113b7e6;
-        let k_fa71d956a7 = h_e7c0b8a717;
+        let k_fa71d956a7 = h_eb53bbb13a;
+        let k_fa731fc2bb = h_0e81779363;
         let k_fa83c012d4 = h_0755ca5e96;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
@@ -7210,19 +7621,24 @@ impl<T: Real> Prepared<T> {
         let k_fb51c6c610 = h_21e4471d26;
         let k_fb91d3a513 = h_1fe9c8964e;
         let k_fb92e67597 = h_0e81779363;
+        let k_fba821110b = h_1fe9c8964e;
         let k_fbb6390319 = h_6e328098a7;
         let k_fbc055063c = rocket_mass;
         let k_fbc8c1a092 = h_0e81779363;
         let h_cb8ea66141 = T::c(0.16666666666666666) * h_4ca12678c0;
         let k_fbcc1c0f32 = h_cb8ea66141;
-        let h_239be4da9d = -(h_61faa330d1);
-        let k_fbef89d92a = h_239be4da9d;
+        let h_03fed0f8c2 = -(h_4d55fbb57c);
+        let k_fbef89d92a = h_03fed0f8c2;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc6773776b = h_0e81779363;
         let k_fc6ad19de7 = h_c57e2a933e;
         let k_fc75089655 = h_827b024610;
+        let k_fcad41605f = h_48ed08adf3;
         let k_fcdc284585 = h_14bd3e67c9;
         let k_fce9a3caf5 = rocket_mass;
+        let k_fd11410ac0 = h_8ddbdcc1b5;
+        let h_0625a93bb2 = T::c(24.0) * h_99708bd2c0;
+        let h_361881e926 = h_6355f83c98 * h_c5e9027b04 * ramp_damping;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
@@ -7243,10 +7659,13 @@ impl<T: Real> Prepared<T> {
         let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_f00813c98d = T::c(36.0) * h_0735d39b9b * h_77c8e3be9f;
-        let h_57b9b45cd6 = h_67bba4a815 + h_f00813c98d;
-        let h_3ed82aa963 = h_57b9b45cd6 * h_f8cff2ec95;
-        let h_58059e9f8a = T::c(-36.0) * h_0735d39b9b * h_6470360c92;
+        let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
+        let h_55e617c069 = h_361881e926 + h_c4d4f1ae84;
+        let h_6468f6eb24 = T::c(-12.0) * h_55e617c069 * ramp_support;
+        let h_e91d7ed6ff = h_0625a93bb2 + h_6468f6eb24;
+        let h_4cda9c1291 = h_e91d7ed6ff * ramp_support;
+        let h_6c115c89a7 = T::c(4.0) * h_1342aa20a7;
+        let h_326af0b178 = T::c(36.0) * h_0735d39b9b * h_77c8e3be9f * h_f8cff2ec95;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
@@ -7265,29 +7684,19 @@ impl<T: Real> Prepared<T> {
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
-        let h_c61a0cbea9 = h_58059e9f8a + h_6e9e388f2b;
-        let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
-        let h_7f8e54a92d = h_3ed82aa963 + h_b8d388ec50;
-        let h_be8783ffec = h_7f8e54a92d * ramp_length;
-        let h_a0ee69735c = T::c(4.0) * h_6aa64b5f4a;
-        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
-        let h_0f77864f21 = h_4d447ee8fd + h_5c4f044d50;
-        let h_72940702b5 = T::c(-12.0) * h_0f77864f21 * ramp_support;
-        let h_976271dd41 = T::c(24.0) * h_42362561ea;
-        let h_5281a066ab = h_72940702b5 + h_976271dd41;
-        let h_f80ff86074 = h_5281a066ab * ramp_support;
-        let h_1b2d3ca7e3 = h_a0ee69735c + h_f80ff86074;
-        let h_cfc49ab674 = h_1b2d3ca7e3 * h_f8cff2ec95;
-        let h_6ab41bc449 = h_be8783ffec + h_cfc49ab674;
-        let k_fd2d014617 = h_6ab41bc449;
+        let h_7de60c548b = T::c(-36.0) * h_c4d4f1ae84;
+        let h_4f5aa078bf = h_6e9e388f2b + h_7de60c548b;
+        let h_db4686ae44 = h_4f5aa078bf * ramp_length;
+        let h_dc8945ffa4 = h_326af0b178 + h_4ff3cc4289 + h_db4686ae44;
+        let h_fa831c9020 = h_dc8945ffa4 * ramp_length;
+        let h_cceadd0030 = h_4cda9c1291 + h_6c115c89a7 + h_fa831c9020;
+        let k_fd2d014617 = h_cceadd0030;
         let k_fd412c4015 = h_5b5573dfce;
         let k_fd41334015 = h_2986915827;
         let k_fd84ac5df1 = h_c51b06fcd5;
         let k_fd97c65bf5 = h_4f6e71a2e4;
         let k_fdb1f61933 = h_fc69cb6b99;
         let k_fdc53046ce = h_4f6e71a2e4;
-        let k_fdcbffc915 = h_1fe9c8964e;
         let k_fddf88ba2f = h_c57e2a933e;
         let k_fe04a8f195 = h_fc69cb6b99;
         let h_c895c9472a = T::c(0.004761904761904762) * h_7a2d8bcca2;
@@ -7298,7 +7707,6 @@ impl<T: Real> Prepared<T> {
         let k_fe4d9b69f3 = h_36b281030b;
         let h_583f2b36bb = h_a8745ea50f * h_b13fe5c8ea;
         let k_fe52e33fb0 = h_583f2b36bb;
-        let k_fe7d219df6 = h_14bd3e67c9;
         let k_fe87119fed = h_265848e8ff;
         let k_fe87189fed = h_0755ca5e96;
         let k_febcb53f18 = h_2986915827;
@@ -7367,14 +7775,17 @@ impl<T: Real> Prepared<T> {
             h_93bb5f8564,
             h_949e51c7c5,
             h_9b31dcb631,
+            h_9df70426c7,
             h_9e6372a7e8,
             h_9e6a3dfc18,
             h_a2ebe9b05c,
             h_a4ce078f53,
+            h_a6e3af02b0,
             h_a724b6059b,
             h_affcc40b0e,
             h_d8ef036283,
             h_d921ae034d,
+            h_dbb4324dbb,
             h_de8dd9a707,
             h_def91b8431,
             h_e913e56c6b,
@@ -7391,20 +7802,23 @@ impl<T: Real> Prepared<T> {
             k_00173aa410,
             k_001bfcc451,
             k_00478e1803,
+            k_00a47f11bc,
             k_00ae1df1d9,
             k_00c3399db2,
+            k_00eb265587,
             k_00f132f3ba,
             k_013d960b9e,
             k_014371512a,
             k_014a4e1fc7,
             k_014d36ef04,
             k_018cd78560,
-            k_01ae104cf2,
             k_01b0ceb9d6,
             k_01b780ed42,
             k_01d584e21d,
             k_01d6dc1cc0,
             k_0200af6105,
+            k_0213a3f729,
+            k_0213a8f729,
             k_02465a862a,
             k_0265fcda91,
             k_026ac83283,
@@ -7422,6 +7836,7 @@ impl<T: Real> Prepared<T> {
             k_03164d22fa,
             k_0330bf5cc1,
             k_0334791b3d,
+            k_034577ff4f,
             k_0371ba7764,
             k_0395389179,
             k_039a36de9c,
@@ -7429,6 +7844,7 @@ impl<T: Real> Prepared<T> {
             k_03c1092c73,
             k_03c84fac75,
             k_03cd25e58a,
+            k_03d14dc369,
             k_03e14ea735,
             k_03e153a735,
             k_0408e2364e,
@@ -7438,22 +7854,22 @@ impl<T: Real> Prepared<T> {
             k_045e9572d8,
             k_0463fcf231,
             k_046a533efb,
+            k_046a9ab027,
             k_046fb40702,
             k_048712cbb0,
             k_04a6f17120,
+            k_04abeb9806,
             k_04af3252f2,
-            k_04b0b7c286,
             k_04bedb568e,
             k_04cb4e0514,
             k_04db88089a,
             k_04ec60aa25,
             k_04f60f76bf,
-            k_050509afc8,
             k_0528dcc528,
-            k_0541770d8a,
             k_057262a9c0,
             k_05834a33af,
             k_058a6f5dd3,
+            k_059727736b,
             k_0599e1829e,
             k_05b47b26c1,
             k_05f2150dfd,
@@ -7466,6 +7882,7 @@ impl<T: Real> Prepared<T> {
             k_069f9c4f71,
             k_06a339b8f7,
             k_06aedbb2ab,
+            k_06b22a2039,
             k_06bd8b5fa6,
             k_06bd905fa6,
             k_06c38d7605,
@@ -7476,9 +7893,12 @@ impl<T: Real> Prepared<T> {
             k_07430d622b,
             k_076322f28e,
             k_0764e04abb,
+            k_078b5aebb8,
             k_07b03028b3,
             k_07bb5ce23e,
             k_07c5a709e0,
+            k_07c9f80089,
+            k_07d3d9958d,
             k_07e7673a7c,
             k_07ed7561b8,
             k_07fe6dc695,
@@ -7499,6 +7919,7 @@ impl<T: Real> Prepared<T> {
             k_090f6ee3e8,
             k_092048bd95,
             k_09234c6c3a,
+            k_094b6dd016,
             k_095b4970cd,
             k_095d80ee9b,
             k_095d85ee9b,
@@ -7511,9 +7932,9 @@ impl<T: Real> Prepared<T> {
             k_09fbdbfa54,
             k_09fbdcfa54,
             k_09fde0b9b7,
-            k_09fea8b56d,
             k_0a18008f52,
             k_0a36033322,
+            k_0a4299c152,
             k_0a56bd32b9,
             k_0a592c8108,
             k_0a5be5937a,
@@ -7522,16 +7943,21 @@ impl<T: Real> Prepared<T> {
             k_0aa760376e,
             k_0aaae8fcf8,
             k_0aaaeffcf8,
+            k_0abad05e6f,
             k_0acf563111,
             k_0ad65466bc,
             k_0ad65b66bc,
+            k_0aea3f7a4f,
             k_0b12778584,
             k_0b24ac7dba,
             k_0b293ea0c6,
             k_0b59f6af95,
+            k_0b9b4aca84,
             k_0b9bda0c4c,
             k_0ba4498729,
+            k_0bc377f994,
             k_0bc77d145a,
+            k_0c04be8406,
             k_0c14d04b3b,
             k_0c1768a99f,
             k_0c258457c0,
@@ -7541,6 +7967,7 @@ impl<T: Real> Prepared<T> {
             k_0c3d0259b3,
             k_0c3d0359b3,
             k_0c3d0459b3,
+            k_0c3f741425,
             k_0c8f3663a8,
             k_0c8f3d63a9,
             k_0cb0ac5000,
@@ -7551,6 +7978,7 @@ impl<T: Real> Prepared<T> {
             k_0cd03d855c,
             k_0cdea79358,
             k_0cdeaa9358,
+            k_0d06ff24a4,
             k_0d073149cd,
             k_0d44b098ff,
             k_0d5232f899,
@@ -7562,9 +7990,12 @@ impl<T: Real> Prepared<T> {
             k_0df5a0d53b,
             k_0e0196e318,
             k_0e12852ebf,
+            k_0e176262c6,
+            k_0e1bcd7465,
+            k_0e5af2e428,
             k_0e5baa7387,
+            k_0eaacb2ee6,
             k_0eb6799831,
-            k_0ec8d59847,
             k_0f08144c4a,
             k_0f088dee7d,
             k_0f0894ee7d,
@@ -7579,8 +8010,10 @@ impl<T: Real> Prepared<T> {
             k_0fd4671968,
             k_0fdc8e5768,
             k_0fe2f9fe82,
+            k_0ff60e4db5,
             k_0ff7f05493,
             k_0ffb159d5a,
+            k_10021b9b26,
             k_1061b7e908,
             k_108308b645,
             k_10bb944029,
@@ -7592,7 +8025,6 @@ impl<T: Real> Prepared<T> {
             k_110e3dd3c1,
             k_11175297e3,
             k_11175797e3,
-            k_111f8b2cba,
             k_1123eaf2b7,
             k_1124d884a2,
             k_1125f1fde6,
@@ -7603,7 +8035,6 @@ impl<T: Real> Prepared<T> {
             k_11c8dfe53e,
             k_11e2e6bb05,
             k_11f0c4f9bd,
-            k_121730c028,
             k_1217365f8e,
             k_121776011a,
             k_121d1862ff,
@@ -7626,6 +8057,7 @@ impl<T: Real> Prepared<T> {
             k_1413006073,
             k_141bdaae0f,
             k_141be1ae0f,
+            k_142370451a,
             k_142f4f076c,
             k_1453737f57,
             k_1456abc3dc,
@@ -7656,7 +8088,6 @@ impl<T: Real> Prepared<T> {
             k_16e1282e29,
             k_17124f2f18,
             k_174eaa7862,
-            k_1762eaaaaa,
             k_176c69719a,
             k_176eb4eba2,
             k_1815898938,
@@ -7667,8 +8098,6 @@ impl<T: Real> Prepared<T> {
             k_187608de3d,
             k_1881be8d09,
             k_18ab46a798,
-            k_18c1570563,
-            k_18dfd96427,
             k_190c705fdc,
             k_1975ece2f7,
             k_1975ede2f7,
@@ -7683,11 +8112,11 @@ impl<T: Real> Prepared<T> {
             k_1a4b76a96b,
             k_1a6162effa,
             k_1a6bc1197b,
-            k_1a7e25d6e5,
+            k_1a6f7a6274,
             k_1a90aecf12,
-            k_1a92bb7e81,
             k_1a95f027f3,
             k_1aa2d3b250,
+            k_1ac80dcdd5,
             k_1b25e16160,
             k_1b2fc87421,
             k_1b2fcd7421,
@@ -7699,12 +8128,14 @@ impl<T: Real> Prepared<T> {
             k_1b98c8316e,
             k_1b9f444978,
             k_1ba676cef9,
+            k_1bca2870fa,
             k_1be13c8045,
             k_1be2338f32,
             k_1be577c05e,
             k_1bf6c900c3,
             k_1c047117db,
             k_1c0a7fd5e9,
+            k_1c12009700,
             k_1c236563ba,
             k_1c27dc12a5,
             k_1c32eaffad,
@@ -7715,13 +8146,12 @@ impl<T: Real> Prepared<T> {
             k_1c9eca1ce8,
             k_1c9ecd1ce8,
             k_1c9f112294,
-            k_1cba38dd21,
             k_1d0010ed76,
             k_1d5994c7a0,
-            k_1d8483f946,
             k_1d9296dc30,
             k_1d9cca25f0,
             k_1da995942e,
+            k_1de5bd8b0b,
             k_1df459afe8,
             k_1e2ca07e11,
             k_1e2fe1d0b6,
@@ -7734,11 +8164,12 @@ impl<T: Real> Prepared<T> {
             k_1eec231cb0,
             k_1ef4c630d1,
             k_1f0ee98f34,
-            k_1f3efaba4a,
             k_1f4c2ab43d,
+            k_1f53dec66a,
             k_1f596b4fcd,
             k_1f5cc71c0c,
             k_1f758b21ac,
+            k_1fb126ac33,
             k_1fdd9aa469,
             k_1fdd9da469,
             k_1fe5ebac43,
@@ -7749,18 +8180,16 @@ impl<T: Real> Prepared<T> {
             k_208d9998a2,
             k_209694ef51,
             k_20b11e9a57,
-            k_20c0beb545,
             k_20e0fc7ec2,
             k_20e57e535d,
-            k_20f4b0fa35,
             k_20f9c132fa,
             k_2101e95847,
             k_2101ec5847,
             k_21021fe33c,
+            k_2106eed843,
             k_210eb63f0c,
             k_21394f819f,
             k_21599d2509,
-            k_216904da69,
             k_21989fa62a,
             k_21b0203a2b,
             k_21bf6c4350,
@@ -7770,25 +8199,32 @@ impl<T: Real> Prepared<T> {
             k_21e437151c,
             k_21ea066c4e,
             k_220145937b,
+            k_2201b7bca1,
             k_22098bbf9a,
             k_220bd00eb6,
             k_22423e6478,
             k_225aa0637c,
             k_22935ffbe6,
+            k_2298ff7f80,
             k_22ca6de105,
             k_22cc107304,
+            k_22e9afdf08,
             k_22f858ecbc,
+            k_232451083e,
             k_23476a01ce,
             k_2366015b23,
-            k_2390c21c74,
             k_23a47b5aaf,
             k_240e212f54,
             k_244b75dfed,
             k_244e63b195,
+            k_247db316cd,
             k_24830e6dfc,
             k_248f64c65d,
+            k_2492f5037d,
             k_249b8e671f,
             k_24b9069714,
+            k_24c6d1defd,
+            k_24d5a458a3,
             k_24ff28798e,
             k_25020543cc,
             k_250818e4da,
@@ -7799,7 +8235,6 @@ impl<T: Real> Prepared<T> {
             k_25aeb18550,
             k_25aeb28550,
             k_25b1ff1f40,
-            k_25c01a23ae,
             k_25e1722a28,
             k_25ed17cc3b,
             k_25ed18cc3b,
@@ -7816,9 +8251,7 @@ impl<T: Real> Prepared<T> {
             k_26a59c0061,
             k_26dd7d0c31,
             k_26dd800c31,
-            k_2704c67c20,
             k_271701366f,
-            k_2722b244a3,
             k_2766ef319f,
             k_2782e672b6,
             k_2782e972b6,
@@ -7836,32 +8269,37 @@ impl<T: Real> Prepared<T> {
             k_28ca603269,
             k_28d36c8c0d,
             k_28ecc33d88,
+            k_2900de5e76,
             k_290990e999,
             k_294e6363a5,
             k_2963e4f124,
             k_29644f966c,
+            k_297af3de97,
             k_29b6447812,
             k_29f3329713,
             k_2a0dbdb68f,
+            k_2a3443b23b,
             k_2a54901bc7,
             k_2a58355157,
             k_2a593de77b,
             k_2a6a576d20,
             k_2a917415a4,
+            k_2a9289dd19,
             k_2aace1f58f,
             k_2ab1e2ea95,
             k_2abec511bb,
+            k_2ad0c972c7,
             k_2adf09b331,
             k_2ae4c16391,
             k_2af31df35d,
             k_2b087e202e,
-            k_2b21902757,
             k_2b2a65491b,
             k_2b8af19c00,
             k_2b907a6943,
             k_2bce937c8c,
             k_2be595a86d,
-            k_2bebb59f16,
+            k_2be6eb01a4,
+            k_2bf1411903,
             k_2c13cf9cb1,
             k_2c81988852,
             k_2cb959a95c,
@@ -7869,31 +8307,34 @@ impl<T: Real> Prepared<T> {
             k_2cce799636,
             k_2cce7c9636,
             k_2cf5013fe1,
-            k_2d05b3c5c6,
-            k_2d39e83db4,
             k_2d4797f6bb,
             k_2d4e48a5fb,
             k_2d8cd6c571,
             k_2dea4fc621,
+            k_2e16a1c829,
+            k_2e16a2c829,
             k_2e1ca87e88,
             k_2e36769400,
             k_2e4e8ec646,
             k_2e5bc4a300,
             k_2e621ca3fb,
             k_2e88e27965,
+            k_2ecbd302b3,
             k_2ed2b1127b,
             k_2ed91a8c2e,
             k_2ee870ca91,
             k_2ef28ec7c7,
             k_2f01e83c4d,
             k_2f280a6086,
+            k_2f37defc73,
             k_2f53519537,
             k_2f5d8c88fa,
             k_2f724773fe,
             k_2f93934ed3,
-            k_2fc86fc87a,
+            k_2fc1ade55b,
             k_3042464f80,
             k_30567898ce,
+            k_3058dbb804,
             k_305bb10919,
             k_30865bdc33,
             k_30d9bc18fc,
@@ -7905,10 +8346,11 @@ impl<T: Real> Prepared<T> {
             k_31778998b7,
             k_31808eec74,
             k_31a12b8250,
+            k_31be98558e,
+            k_31ea8183bd,
             k_31fd275254,
             k_324f2004c7,
             k_32701ad5c4,
-            k_3273eeedf4,
             k_328873d9ea,
             k_32c6b38b36,
             k_32c6b88b36,
@@ -7924,14 +8366,17 @@ impl<T: Real> Prepared<T> {
             k_33763013d6,
             k_338136a1d8,
             k_338bfc7629,
+            k_339b588156,
             k_33b8b455b7,
             k_33b8b755b7,
             k_33c535b19d,
             k_33e575d79f,
             k_33e586c05d,
             k_33fc703f67,
-            k_341af84493,
             k_342fe2dfed,
+            k_345f7d5052,
+            k_3463f7698a,
+            k_347a893a33,
             k_348b9293e7,
             k_349ab16417,
             k_34a5f8cbaf,
@@ -7942,31 +8387,37 @@ impl<T: Real> Prepared<T> {
             k_34e7c329db,
             k_3533ca9351,
             k_3533d19351,
-            k_353604766c,
             k_3561d0bd0f,
             k_3561d5bd0f,
             k_35a787b21e,
             k_35db7eb87c,
+            k_363ad7b98f,
             k_36454988c1,
             k_364855bf4e,
             k_36530a99fc,
             k_366f1cbeae,
             k_36825befcc,
             k_36b413b4a6,
-            k_3700a64555,
             k_3735c4e2cd,
             k_3755bf0b4b,
             k_3755c00b4b,
             k_375673ee1f,
             k_37814609ee,
+            k_37a4f0bd21,
             k_37c308d35f,
             k_37d79fcc36,
+            k_37d84ee589,
             k_37dd80258d,
             k_37e5c1d372,
+            k_37f0e6ce6f,
             k_37f7890b32,
             k_3817bf7ea4,
+            k_38274d5834,
+            k_382af64243,
             k_3838c8673e,
             k_3847a33c15,
+            k_388cee17de,
+            k_38a1af1e2d,
             k_38da1d1f43,
             k_391f6a2c08,
             k_3927b7b5da,
@@ -7975,7 +8426,6 @@ impl<T: Real> Prepared<T> {
             k_396fb08904,
             k_397d9cce37,
             k_3982d2f238,
-            k_399a461973,
             k_39c2dc789d,
             k_39fc34877b,
             k_3a207400d8,
@@ -7986,12 +8436,15 @@ impl<T: Real> Prepared<T> {
             k_3a7213fa5e,
             k_3a840a77ef,
             k_3a85fcf407,
+            k_3a87e4b09c,
             k_3a8d7fbb18,
             k_3a968516d6,
             k_3a9a0dbf42,
             k_3abd0283fd,
             k_3ac329ec0f,
+            k_3adfd816fd,
             k_3aebc0a07f,
+            k_3aeea99f36,
             k_3b4eea89b2,
             k_3b58506788,
             k_3b5ba7f90f,
@@ -7999,7 +8452,6 @@ impl<T: Real> Prepared<T> {
             k_3bb06de67d,
             k_3bb072e67d,
             k_3bfbc12419,
-            k_3c0bc60c4a,
             k_3c2e64d13d,
             k_3c3b1c26bb,
             k_3c55874bbb,
@@ -8014,6 +8466,7 @@ impl<T: Real> Prepared<T> {
             k_3d0b15d71b,
             k_3d21fb4ad7,
             k_3d82a786bc,
+            k_3d8d04f017,
             k_3da685cb19,
             k_3dabeb7d02,
             k_3de2242057,
@@ -8024,20 +8477,26 @@ impl<T: Real> Prepared<T> {
             k_3e45914825,
             k_3e4f0fc967,
             k_3e5dc1e3a9,
+            k_3e91f32cb6,
+            k_3eb467cf7f,
             k_3ebb9b56fa,
             k_3eed8f871c,
-            k_3efa4d43b0,
             k_3f04b8b4f5,
+            k_3f39e4e63d,
             k_3f4152cd11,
+            k_3f8c9f5d39,
             k_3fa550258a,
             k_3fc68cda2c,
             k_3fc7549631,
             k_3fc923d655,
+            k_3fce297e3e,
             k_3fd475cb2d,
             k_3fdd470a88,
+            k_3fe2a58b14,
             k_3feb833930,
             k_3ffbdbf94c,
             k_40507d1059,
+            k_4084e373c0,
             k_409629a5e8,
             k_409dc8dd46,
             k_40b9b0d3a1,
@@ -8053,7 +8512,7 @@ impl<T: Real> Prepared<T> {
             k_41872cfa58,
             k_4196e88ddf,
             k_4196e98ddf,
-            k_41ad4cac2b,
+            k_41cae533d1,
             k_41d32b95b6,
             k_41f553c8b9,
             k_420a789b31,
@@ -8066,16 +8525,20 @@ impl<T: Real> Prepared<T> {
             k_42da32782c,
             k_42db836492,
             k_42e18926ea,
+            k_42f5494b8e,
+            k_42f5504b8e,
             k_42fffe9eee,
             k_4340df1e03,
             k_435fa33984,
             k_4385b09649,
             k_438f04148a,
+            k_43b8584616,
             k_43d4d53c9b,
             k_440ff6a34f,
             k_4411fc2e9d,
             k_441ab92f9c,
             k_442bfc4176,
+            k_4444283270,
             k_4449d63c79,
             k_44a1c63e79,
             k_44a4b0a4ad,
@@ -8085,6 +8548,7 @@ impl<T: Real> Prepared<T> {
             k_455199191d,
             k_4568c5f441,
             k_456b6690c7,
+            k_457b07b295,
             k_45ab245809,
             k_45c458ed2f,
             k_45eaf43762,
@@ -8093,15 +8557,15 @@ impl<T: Real> Prepared<T> {
             k_45fa9bbe5f,
             k_4609025da6,
             k_4611f1527b,
+            k_4619b31fe5,
+            k_4619ba1fe5,
             k_4637c3ad6b,
             k_4637e05466,
-            k_46393eabee,
-            k_46555bde1a,
+            k_464cea289b,
             k_46792cad53,
             k_46810f59c0,
             k_468429211c,
             k_46863341fd,
-            k_46d0231654,
             k_46da5e665c,
             k_46e5c94bb9,
             k_46ec6ced32,
@@ -8109,15 +8573,15 @@ impl<T: Real> Prepared<T> {
             k_477bcbdb2e,
             k_477ec8959b,
             k_477ec9959b,
-            k_4786d7a738,
             k_47a2756a64,
             k_47c2c5f907,
             k_47cae5edfd,
             k_47ccc1a20a,
+            k_47d353b966,
             k_482e464ba4,
             k_484afa74d6,
             k_485a4fccb4,
-            k_489450d390,
+            k_485fe8249a,
             k_48d3283529,
             k_490544372e,
             k_4913e86dad,
@@ -8128,14 +8592,11 @@ impl<T: Real> Prepared<T> {
             k_49bad45884,
             k_49bcd67d70,
             k_49bf35fe87,
-            k_49de528eb0,
             k_49e31824a5,
             k_49eb898936,
-            k_49f4a4f6b6,
             k_4a185fda1e,
             k_4a33005fe7,
             k_4a5901f08f,
-            k_4a724cc60e,
             k_4a8a767468,
             k_4a98cb6325,
             k_4ab23e2514,
@@ -8149,10 +8610,14 @@ impl<T: Real> Prepared<T> {
             k_4ba9951d21,
             k_4bc363dc85,
             k_4bd6c08d79,
+            k_4bfbcc673b,
             k_4c32be05b9,
             k_4c464fec0a,
+            k_4c4f29208a,
             k_4c55fda490,
+            k_4c67920962,
             k_4c90ef0e74,
+            k_4cbc4a5f04,
             k_4cf5f2a450,
             k_4cf9bc58cf,
             k_4d39c7c488,
@@ -8172,6 +8637,7 @@ impl<T: Real> Prepared<T> {
             k_4df8850817,
             k_4e0802f7cd,
             k_4e10a6b380,
+            k_4e2c61c840,
             k_4e2cd504cf,
             k_4e5d2de537,
             k_4e828a0eea,
@@ -8179,18 +8645,16 @@ impl<T: Real> Prepared<T> {
             k_4eb9d3de06,
             k_4ecd62a7b4,
             k_4ee2bf4931,
-            k_4ee3a65f19,
             k_4ee5c6bf08,
-            k_4f06c1a792,
             k_4f16b0106e,
             k_4f1f8b2d3a,
             k_4f1f8e2d3a,
+            k_4f252f3cfb,
             k_4f37919e8a,
             k_4f6ca06adf,
             k_4f6f5dbad0,
             k_4f9105feed,
             k_4fa2a52961,
-            k_4fa845a6b4,
             k_4fc1ab325d,
             k_4fc5f81526,
             k_4fd0589f7d,
@@ -8201,6 +8665,7 @@ impl<T: Real> Prepared<T> {
             k_5020ced537,
             k_50447b1f1b,
             k_5046052a84,
+            k_5047ff4bee,
             k_505110ae66,
             k_50577989c3,
             k_505a318f15,
@@ -8211,22 +8676,22 @@ impl<T: Real> Prepared<T> {
             k_50a048898c,
             k_50b15711e6,
             k_50c4406edd,
+            k_50cba0bb55,
             k_50d3e527a5,
             k_50e36b2de4,
             k_50e390151c,
             k_51059c8b6a,
             k_511e4cceaa,
             k_51219514f2,
-            k_516a4d2252,
             k_5183c758dd,
             k_5183c858dd,
             k_5186b7ebb5,
             k_5195d895df,
-            k_51ac1960c7,
             k_51b13ec9ed,
-            k_51ce0931c4,
             k_51dd838e1a,
             k_51deb77c3b,
+            k_51dfe0601b,
+            k_51f9d5c017,
             k_5229b6b3ed,
             k_52795b376f,
             k_5298dc76bb,
@@ -8235,7 +8700,7 @@ impl<T: Real> Prepared<T> {
             k_5327328cda,
             k_532ca8ebcf,
             k_5330672101,
-            k_5340ab7ac3,
+            k_5396af98b6,
             k_53af721c0f,
             k_53b47fd103,
             k_53cfebd969,
@@ -8256,15 +8721,17 @@ impl<T: Real> Prepared<T> {
             k_54c24b8ce3,
             k_54f2d0651d,
             k_54f660ba2e,
+            k_54f7120ff7,
             k_551002d3be,
             k_551007d3be,
             k_5524423938,
+            k_553b3f421c,
             k_553fd90650,
             k_553fde0650,
+            k_555a8dab6d,
             k_55818fb105,
             k_558da3b62f,
             k_55b1f1be52,
-            k_55d3286d6e,
             k_55dc07728d,
             k_5607ab6121,
             k_560dafe499,
@@ -8274,6 +8741,7 @@ impl<T: Real> Prepared<T> {
             k_566b0d13a0,
             k_566b0e13a0,
             k_5672f05a11,
+            k_567be10055,
             k_56a4c4562a,
             k_56a7679c41,
             k_56ac3c52a6,
@@ -8286,11 +8754,10 @@ impl<T: Real> Prepared<T> {
             k_56fc76ab82,
             k_5702408fe1,
             k_571b4f93d3,
-            k_5735f342f9,
             k_574c9580cb,
             k_575ce5e652,
             k_575cece652,
-            k_579e22fcdc,
+            k_57bea0ee12,
             k_57c546ffbe,
             k_57c56a38a2,
             k_57cbf2769e,
@@ -8298,17 +8765,15 @@ impl<T: Real> Prepared<T> {
             k_57f2eedef9,
             k_580851470b,
             k_581520c282,
-            k_58491316af,
             k_5890920658,
             k_58a81d85e2,
+            k_58be7abe74,
             k_58bf854d3f,
             k_58eae36bbd,
-            k_5926f55465,
             k_5938b4d70c,
             k_5944ddfc30,
             k_5947e29709,
             k_595d0b0707,
-            k_595f39f865,
             k_596914b3ce,
             k_599d2d3858,
             k_59c5f1aebc,
@@ -8325,6 +8790,7 @@ impl<T: Real> Prepared<T> {
             k_5a80e1380f,
             k_5a80e4380f,
             k_5a8a309796,
+            k_5a8f78fde0,
             k_5a9b5f3856,
             k_5a9c457388,
             k_5ac37c3d00,
@@ -8334,7 +8800,6 @@ impl<T: Real> Prepared<T> {
             k_5b05b96a2c,
             k_5b05ba6a2c,
             k_5b0cdd82f3,
-            k_5b18a19699,
             k_5b2850e138,
             k_5b6fdb91ca,
             k_5b841c04a6,
@@ -8342,6 +8807,7 @@ impl<T: Real> Prepared<T> {
             k_5bd351b7ae,
             k_5be02cf540,
             k_5be0e50aa6,
+            k_5c062c1784,
             k_5c101be8c2,
             k_5c111de8e9,
             k_5c37527d04,
@@ -8360,6 +8826,7 @@ impl<T: Real> Prepared<T> {
             k_5d38c995c2,
             k_5d4218d49e,
             k_5d421dd49e,
+            k_5d605ede3f,
             k_5d61629a6f,
             k_5d716373a6,
             k_5d8690a0e5,
@@ -8381,24 +8848,25 @@ impl<T: Real> Prepared<T> {
             k_5f3bd96891,
             k_5f4aa876e5,
             k_5f5a889a86,
-            k_5f5e8ebaa1,
             k_5f650b569e,
             k_5f68f87ad4,
             k_5f8bcf3eb5,
             k_5f8efd8a90,
             k_5fed8347fd,
+            k_5ff5010676,
             k_600198aad7,
             k_60090b80b5,
             k_6028825eb1,
+            k_60445aabcc,
             k_604cf55790,
             k_6079034c78,
-            k_609dc78ae4,
             k_60a2cec9eb,
             k_60d42db0e5,
             k_60e5ca7a14,
             k_60e5e211ae,
             k_6129e058ff,
             k_61767d7a8e,
+            k_618cd30063,
             k_61a63ffe87,
             k_61d2568a55,
             k_61d25d8a55,
@@ -8406,6 +8874,7 @@ impl<T: Real> Prepared<T> {
             k_62092a7191,
             k_62175b0e93,
             k_6222e556cd,
+            k_6229212235,
             k_62408605fd,
             k_624e56aa62,
             k_625f8f21c0,
@@ -8420,20 +8889,20 @@ impl<T: Real> Prepared<T> {
             k_62fa71db5f,
             k_62fb838068,
             k_63007344cc,
+            k_631e5a0302,
             k_6355159a8c,
             k_6359dcd9f7,
+            k_638a0bc645,
             k_6392e76444,
             k_63a169ad25,
             k_63a6059774,
             k_63a903dd21,
             k_63ac459b54,
-            k_63e509ca0c,
             k_640ebbeea6,
             k_640eccf023,
             k_6428064f87,
             k_6465d9e517,
             k_6477632314,
-            k_647f1c3361,
             k_647fc1412d,
             k_648a09f49c,
             k_648a57f7f6,
@@ -8452,6 +8921,7 @@ impl<T: Real> Prepared<T> {
             k_6540907dce,
             k_6552b1ade0,
             k_655b6214b4,
+            k_65839f3cdc,
             k_65840a01ef,
             k_659fd91b53,
             k_659fe01b53,
@@ -8459,12 +8929,13 @@ impl<T: Real> Prepared<T> {
             k_65a2dbd5de,
             k_65a31a6ad7,
             k_65aaffecdd,
-            k_65bae96618,
             k_65de8cc44d,
             k_65ef75ff43,
             k_6644adfb50,
             k_6668ffc8a6,
             k_668181fe82,
+            k_66b2b7f031,
+            k_66ca0b2a61,
             k_66f76f9d98,
             k_67100fb6ea,
             k_672b28d3ba,
@@ -8492,14 +8963,17 @@ impl<T: Real> Prepared<T> {
             k_68fa952416,
             k_68ffff0370,
             k_6900000370,
-            k_69084496f0,
             k_690a8531f9,
             k_6924510c99,
+            k_6928c878f8,
+            k_6928cd78f8,
+            k_6928cf78f8,
             k_692ba0ce46,
-            k_69865e739b,
             k_699eb9280e,
             k_69c3d7dab4,
+            k_6a2f8f28d2,
             k_6a325ff932,
+            k_6a57596339,
             k_6a5c34ec19,
             k_6a71aacf42,
             k_6a7e32629b,
@@ -8510,14 +8984,16 @@ impl<T: Real> Prepared<T> {
             k_6ad68f5eb8,
             k_6adc632f4e,
             k_6aeef0126d,
-            k_6b01cee5fc,
             k_6b1d860206,
             k_6b20bb0152,
+            k_6b3b72027e,
             k_6b7e57c305,
+            k_6b932884b6,
             k_6ba11d5a3c,
             k_6ba578bd70,
             k_6ba99c3cee,
             k_6bc39d48ad,
+            k_6bcef97916,
             k_6c150237ae,
             k_6c1df52d74,
             k_6c33cc031e,
@@ -8536,17 +9012,18 @@ impl<T: Real> Prepared<T> {
             k_6d410a042b,
             k_6d410f042b,
             k_6d608cfb59,
+            k_6d70af6b53,
             k_6d7e0fee99,
+            k_6db49f67de,
             k_6dd3d8ea30,
             k_6e053c874c,
             k_6e20c9869a,
-            k_6e2b64f99b,
             k_6e341a79a9,
             k_6e3b2da709,
+            k_6e54a30748,
             k_6e55723739,
             k_6e63b7da21,
             k_6e6828019d,
-            k_6e8ae4a0c0,
             k_6e8c151b16,
             k_6e9060818a,
             k_6e93a3c0bf,
@@ -8557,11 +9034,13 @@ impl<T: Real> Prepared<T> {
             k_6ee2bf789c,
             k_6ee492f50a,
             k_6eea2d76ad,
+            k_6f042f9e04,
             k_6f13454894,
-            k_6f280b5413,
+            k_6f1b3480ce,
             k_6f37169f8c,
             k_6f5f60d382,
             k_6f8beb77ed,
+            k_6f91a5f40f,
             k_6fa8ffa98e,
             k_6fd08f6409,
             k_6fe0e2cbc9,
@@ -8571,6 +9050,7 @@ impl<T: Real> Prepared<T> {
             k_705129ac65,
             k_70630e9c88,
             k_709ff636ba,
+            k_70ab5e977a,
             k_70b9437a3e,
             k_70c6ce0a64,
             k_70cfcfc719,
@@ -8596,12 +9076,13 @@ impl<T: Real> Prepared<T> {
             k_72a4639af0,
             k_72a4e1b6e7,
             k_72a721ff05,
+            k_72b5cbfdd1,
             k_72bdbeecaf,
             k_72cef182ed,
             k_72d4a81f63,
-            k_732e11a0ec,
-            k_735481e73e,
+            k_7351e95bc3,
             k_73b29c1a46,
+            k_73b9f5f132,
             k_73f08761f3,
             k_73fd8765b8,
             k_741ffa8a45,
@@ -8623,12 +9104,16 @@ impl<T: Real> Prepared<T> {
             k_7611f70bf4,
             k_761b2ca8dd,
             k_761f0d43b2,
+            k_7623f2db45,
+            k_76263b9a16,
             k_76322cf6ef,
+            k_763917500b,
             k_7653d36ab4,
             k_76f4118959,
             k_76fa958393,
             k_7717253d83,
             k_772ae85a57,
+            k_7757d3408c,
             k_775d134138,
             k_777493ba3b,
             k_778fe532e9,
@@ -8637,7 +9122,6 @@ impl<T: Real> Prepared<T> {
             k_77d20f8ce2,
             k_77f2e9b05d,
             k_77f7679b02,
-            k_783e3818f8,
             k_78ad321986,
             k_78c90a4e20,
             k_78cc22e555,
@@ -8647,13 +9131,13 @@ impl<T: Real> Prepared<T> {
             k_78ec0ac5dd,
             k_79478fc3a0,
             k_794da9b6b7,
+            k_7954ff1851,
             k_796870e5a7,
             k_7968de83ab,
-            k_797809a2c7,
             k_79954e5e92,
+            k_799debf4b0,
             k_79a2058e6f,
             k_79ac8fede4,
-            k_79ae375512,
             k_79af5efc44,
             k_79c05f6343,
             k_79c87d766f,
@@ -8665,32 +9149,34 @@ impl<T: Real> Prepared<T> {
             k_7aaf17349e,
             k_7ad19b3750,
             k_7af5116df6,
+            k_7b0636679c,
             k_7b22dced88,
             k_7b2fe9f459,
             k_7b33918559,
             k_7b49ec6f09,
             k_7b95632626,
             k_7b95682626,
-            k_7bbc54274b,
             k_7bc00746e4,
             k_7be4773610,
             k_7be4bf5857,
+            k_7c0247b48c,
             k_7c08c75eec,
             k_7c5e4d447a,
             k_7c8a96840b,
             k_7cb1336567,
+            k_7cc0285a2b,
             k_7ccdf5a79d,
             k_7ce58f6050,
             k_7d07bfdfcb,
             k_7d28a57c4a,
+            k_7d2c30c997,
             k_7d51887a5e,
             k_7d518d7a5e,
             k_7d72795417,
-            k_7d75ca5424,
             k_7d77e2a5b2,
             k_7da943d889,
-            k_7dabd499a8,
             k_7dce4a6807,
+            k_7de7781730,
             k_7dfcc0840c,
             k_7e1655206c,
             k_7e20810712,
@@ -8699,9 +9185,11 @@ impl<T: Real> Prepared<T> {
             k_7ea83b89d7,
             k_7ec298cb46,
             k_7ed7d789bb,
+            k_7edc9b06be,
             k_7f02517671,
             k_7f312b4642,
             k_7f3f344fd7,
+            k_7f446e925c,
             k_7f51f3b732,
             k_7f61fa587c,
             k_7f61ff587c,
@@ -8710,7 +9198,6 @@ impl<T: Real> Prepared<T> {
             k_7f8482e8ac,
             k_7f8c2cd7b2,
             k_7f9593a441,
-            k_7fb6244dea,
             k_7fbd6549d3,
             k_7fe2ee826a,
             k_80236739c1,
@@ -8721,14 +9208,16 @@ impl<T: Real> Prepared<T> {
             k_8088ca704a,
             k_808b91aab2,
             k_80b4e729a2,
-            k_80bc3f40d3,
+            k_80cb221df3,
             k_80e1548e51,
             k_80e395f7fd,
-            k_80f6abd740,
+            k_80f90c8389,
             k_80fcbfe50d,
             k_811658a924,
             k_8119cedc90,
+            k_814c6ed3e0,
             k_817d246ba9,
+            k_81b128f6dc,
             k_81bdd02c93,
             k_81d8e4e534,
             k_81f534afe3,
@@ -8749,9 +9238,10 @@ impl<T: Real> Prepared<T> {
             k_83707ffca4,
             k_837080fca4,
             k_83759876da,
+            k_83841e47df,
+            k_8386dc0d0f,
             k_838bc06adb,
             k_83919bb631,
-            k_83abaa62d2,
             k_83aebaf72f,
             k_83e3a34f10,
             k_83fad3fea5,
@@ -8762,6 +9252,8 @@ impl<T: Real> Prepared<T> {
             k_84c467ffd4,
             k_84ff3aefcc,
             k_8508dbf0c2,
+            k_8511a718c4,
+            k_85135d18da,
             k_8533460d38,
             k_853b28dde0,
             k_857522c2a9,
@@ -8794,9 +9286,12 @@ impl<T: Real> Prepared<T> {
             k_87e1409380,
             k_87e9f77da9,
             k_87f4285550,
+            k_87f5e61c00,
             k_87fa6fc948,
+            k_87fe2fe885,
             k_8811815488,
-            k_8862a20838,
+            k_881f6144d9,
+            k_886def8bc6,
             k_888c6673f5,
             k_888dc32991,
             k_888f90afa3,
@@ -8808,9 +9303,11 @@ impl<T: Real> Prepared<T> {
             k_893b29d0ba,
             k_89530e7ebc,
             k_8954e53031,
+            k_8957a68f71,
             k_8980c69e7b,
             k_89a01cdc63,
             k_89bc7d9c96,
+            k_89e426098c,
             k_89ef25d351,
             k_89f93464f4,
             k_8a0ec0f2de,
@@ -8818,6 +9315,7 @@ impl<T: Real> Prepared<T> {
             k_8a3ed96f2b,
             k_8a4db29350,
             k_8a98266eaf,
+            k_8a993ce5bb,
             k_8ad48da548,
             k_8ad85435e5,
             k_8aff880474,
@@ -8826,6 +9324,7 @@ impl<T: Real> Prepared<T> {
             k_8b27276ba3,
             k_8b272a6ba3,
             k_8b29212920,
+            k_8b2faf857f,
             k_8b6802993f,
             k_8b70eee9e8,
             k_8b84ca3749,
@@ -8849,32 +9348,35 @@ impl<T: Real> Prepared<T> {
             k_8d080f6cb7,
             k_8d1671bd3a,
             k_8d1b17e257,
+            k_8d674e5b99,
             k_8d731d9637,
             k_8dc343a247,
             k_8dc344a247,
             k_8dc346a247,
+            k_8dc3920245,
             k_8dc68b5a9c,
             k_8dd5a44439,
             k_8df1add1d8,
             k_8df7c06d38,
             k_8e00fa01f1,
             k_8e0306e746,
+            k_8e05386d9f,
             k_8ea2adf587,
             k_8ecf5cc22a,
             k_8ecf61c22a,
             k_8ed5a64fc0,
             k_8eda361751,
             k_8f09513e65,
-            k_8f34df3157,
             k_8f4ea1dac8,
             k_8f4ea4dac8,
             k_8f5fbf74fd,
             k_8f80e97aad,
             k_8f8d6f1dec,
             k_8fac629698,
+            k_8fada04f8f,
             k_8fd497c83c,
-            k_9087c47036,
-            k_90ed428cd7,
+            k_90c32ae5a7,
+            k_90e9d4b70c,
             k_90f85703b1,
             k_9101dcce3d,
             k_915e2ae0ef,
@@ -8882,7 +9384,9 @@ impl<T: Real> Prepared<T> {
             k_919bd6bd5d,
             k_91a68c8062,
             k_91bb5a3eb9,
+            k_91e26b9072,
             k_91e645e5d9,
+            k_91fdac58a6,
             k_927f9dd8d6,
             k_927f9ed8d6,
             k_928dec0cf9,
@@ -8894,8 +9398,9 @@ impl<T: Real> Prepared<T> {
             k_93544b169d,
             k_936c29d8b1,
             k_9385deea94,
-            k_939c2e43a7,
+            k_93993fb1d1,
             k_943a7b7377,
+            k_943c139f12,
             k_9449b81249,
             k_944b8e1c8e,
             k_948bcc3c69,
@@ -8907,6 +9412,7 @@ impl<T: Real> Prepared<T> {
             k_955bde5399,
             k_955dac3d52,
             k_956b2fce2c,
+            k_957d9e0a5a,
             k_959c31460a,
             k_95a811e614,
             k_95c7d497b5,
@@ -8915,8 +9421,8 @@ impl<T: Real> Prepared<T> {
             k_960bbb7bd1,
             k_960d81924f,
             k_960fae31ce,
+            k_9621ba98fa,
             k_962eda9e62,
-            k_96436c3188,
             k_965699230b,
             k_9659f6859d,
             k_966a1a361a,
@@ -8926,30 +9432,33 @@ impl<T: Real> Prepared<T> {
             k_96b2aed6ad,
             k_96c8eb6803,
             k_96cbf56993,
+            k_96d1b017b2,
             k_972420b7c3,
             k_974465025b,
             k_97446a025b,
-            k_9751aed636,
             k_9757e6d817,
             k_97b6bf7afc,
             k_97b778b31d,
-            k_97d9b2c0bd,
             k_97f8acaf6e,
             k_98049da6d1,
             k_9808560f21,
             k_982e740df1,
+            k_985b3ddcb1,
             k_986fdf9086,
             k_98ae95fd7e,
             k_98dcb0c3d6,
+            k_98f090558e,
+            k_990c27f69a,
             k_990ef06524,
             k_9913799979,
             k_991bdc86dd,
             k_991f207f7a,
             k_9965549067,
             k_999f43be20,
-            k_99dff20efa,
             k_99e3ae6a4d,
             k_99ef2ed39d,
+            k_9a16636162,
+            k_9a4fa864d1,
             k_9a64ebc0c6,
             k_9a64ecc0c6,
             k_9a9ed4cb29,
@@ -8960,6 +9469,9 @@ impl<T: Real> Prepared<T> {
             k_9ad7293e30,
             k_9b0cee8cd1,
             k_9b117a0543,
+            k_9b200609ab,
+            k_9b522c06d5,
+            k_9b809630c4,
             k_9b855da093,
             k_9bd4818bc0,
             k_9be8ab0bd1,
@@ -8972,17 +9484,19 @@ impl<T: Real> Prepared<T> {
             k_9c488434c3,
             k_9c58f905ed,
             k_9c59fe39e1,
+            k_9c7ff1671e,
             k_9c96366a29,
             k_9ca62317d2,
             k_9cac8777e5,
             k_9cb78e4c62,
             k_9ce1d18d55,
             k_9d0d029147,
+            k_9d33e15ea2,
             k_9d3b9e45f0,
             k_9d500bbf2b,
             k_9d58266edb,
             k_9d5a1a9978,
-            k_9db4b0ebc5,
+            k_9d5c239262,
             k_9dbf433887,
             k_9dd8d79f57,
             k_9dea713861,
@@ -8996,17 +9510,13 @@ impl<T: Real> Prepared<T> {
             k_9ee4fb3a23,
             k_9ee4fe3a23,
             k_9ef670b76f,
-            k_9ef8d0f3d6,
             k_9efe8eea3f,
             k_9f0f7284b6,
-            k_9f34b92b01,
             k_9f4c7e5be1,
             k_9f63728639,
             k_9f9b3e5cf2,
             k_9fad883c4e,
-            k_a059391c09,
-            k_a0940bbd81,
-            k_a0d7c7325e,
+            k_9fb0f95be7,
             k_a12504dbf8,
             k_a1a5d0597f,
             k_a1a5e5fee9,
@@ -9016,6 +9526,7 @@ impl<T: Real> Prepared<T> {
             k_a2359fe62d,
             k_a24bf3d10b,
             k_a26c1e41aa,
+            k_a2862971f6,
             k_a28f383c37,
             k_a29db22f01,
             k_a2b0b166cf,
@@ -9032,8 +9543,8 @@ impl<T: Real> Prepared<T> {
             k_a3615b1cec,
             k_a3652b37a6,
             k_a36f8056d8,
+            k_a38db47a41,
             k_a3a34a006f,
-            k_a3bd8a6a3f,
             k_a3decc96cb,
             k_a3e79f6b13,
             k_a3e7a06b13,
@@ -9043,6 +9554,7 @@ impl<T: Real> Prepared<T> {
             k_a476e073a0,
             k_a4b5e5727a,
             k_a4c911503b,
+            k_a4e43e02d3,
             k_a4eb2bcb16,
             k_a4eb32cb16,
             k_a500a3b0bf,
@@ -9055,8 +9567,8 @@ impl<T: Real> Prepared<T> {
             k_a5938d97f0,
             k_a59551a9ec,
             k_a59a6a547a,
+            k_a5c74aad29,
             k_a5d40d350a,
-            k_a63e287564,
             k_a651fc757f,
             k_a65dd8ca86,
             k_a667a3bc01,
@@ -9070,8 +9582,8 @@ impl<T: Real> Prepared<T> {
             k_a7ea1e8c74,
             k_a7f0c15840,
             k_a80953e13f,
-            k_a819444067,
             k_a81b20b0ea,
+            k_a852593fbc,
             k_a858b9beed,
             k_a865f0cd66,
             k_a865f5cd66,
@@ -9082,10 +9594,10 @@ impl<T: Real> Prepared<T> {
             k_a9957defa4,
             k_a9ad5181a8,
             k_a9cb45574e,
-            k_a9ea892cc9,
             k_a9f52f44fc,
             k_a9f53044fc,
             k_aa0dd07922,
+            k_aa1e31bac0,
             k_aa3f85393a,
             k_aa424611b7,
             k_aa424911b7,
@@ -9095,11 +9607,11 @@ impl<T: Real> Prepared<T> {
             k_aa6b42f245,
             k_aa759ab3cd,
             k_aa780ad772,
+            k_aa7ace174d,
             k_aa935793f8,
             k_aac43bd94f,
             k_aac76134ae,
             k_ab14868754,
-            k_ab294a0c35,
             k_ab430e6b6b,
             k_ab4976a7c4,
             k_ab60cfeb1f,
@@ -9119,7 +9631,7 @@ impl<T: Real> Prepared<T> {
             k_ac2f72ebed,
             k_ac44f88863,
             k_ac44fb8863,
-            k_ac9e9a7777,
+            k_ac6727b06f,
             k_aca010a2fc,
             k_acc4b8ed38,
             k_acc842125c,
@@ -9140,28 +9652,30 @@ impl<T: Real> Prepared<T> {
             k_ae0f881cf2,
             k_ae13c8e49f,
             k_ae4a09c340,
+            k_ae4ff9a6b4,
             k_ae6a82fd63,
             k_ae84804ede,
             k_aeb716359b,
             k_aeca1de599,
             k_aeda0001a8,
             k_af0fabf35a,
-            k_af314f9152,
             k_af3e07f479,
             k_af4159f853,
             k_af56822859,
             k_af56872859,
-            k_af62244adf,
+            k_af69481377,
             k_af6aca5771,
             k_af81cad6bf,
             k_afb337c838,
             k_afef5f4ab1,
             k_afef644ab1,
             k_aff469f90d,
-            k_b035ce70bd,
+            k_b051651787,
             k_b05592f1bf,
+            k_b05ebcc00c,
             k_b070ea2527,
             k_b08b8d95c8,
+            k_b0987840c2,
             k_b0a3d612cb,
             k_b0a6a2b435,
             k_b0c0c37cc4,
@@ -9186,6 +9700,7 @@ impl<T: Real> Prepared<T> {
             k_b2ecc0542e,
             k_b2fc8eb1c2,
             k_b2fed9c954,
+            k_b3006f9b9f,
             k_b3018ebd1e,
             k_b33f61c544,
             k_b33f62c544,
@@ -9198,14 +9713,15 @@ impl<T: Real> Prepared<T> {
             k_b3bb02e25b,
             k_b3c33b4719,
             k_b3dff248c8,
+            k_b3f4cb8244,
             k_b4005776e8,
             k_b411686d12,
             k_b44784086f,
+            k_b460f96965,
             k_b477aa98a0,
             k_b48dfd027d,
             k_b48dfe027d,
             k_b4eb5caedf,
-            k_b4f37a817e,
             k_b5031b94b5,
             k_b50a769d57,
             k_b5212707a8,
@@ -9223,6 +9739,7 @@ impl<T: Real> Prepared<T> {
             k_b6590b8b42,
             k_b6d0dcbf00,
             k_b6d0e1bf00,
+            k_b6e0983bf6,
             k_b6e7dadfec,
             k_b6ec00af4a,
             k_b6fe006277,
@@ -9246,8 +9763,8 @@ impl<T: Real> Prepared<T> {
             k_b878527f91,
             k_b8b135a592,
             k_b911a908f2,
-            k_b9201926cc,
             k_b93afd5c2c,
+            k_b93f3f1bfc,
             k_b94b4a7120,
             k_b9a8fc355c,
             k_b9c39c1b47,
@@ -9265,11 +9782,17 @@ impl<T: Real> Prepared<T> {
             k_ba75ef5f76,
             k_ba76185ddc,
             k_ba862a7d80,
+            k_ba8997d840,
             k_bab2667272,
             k_bab26b7272,
             k_bac6caf386,
+            k_baee31b726,
+            k_bbb42b8260,
             k_bbd1a1bfcc,
-            k_bbdc2dd756,
+            k_bbf7e2b3ef,
+            k_bbfd37f597,
+            k_bbfd39f597,
+            k_bbfd3af597,
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc1a008d48,
@@ -9277,17 +9800,20 @@ impl<T: Real> Prepared<T> {
             k_bc461886ba,
             k_bc461986ba,
             k_bc5612552c,
+            k_bc7961f750,
+            k_bc7f8d4a9c,
             k_bc8252beea,
             k_bc999acd42,
+            k_bc9cbac3a7,
             k_bcbcb8dbe1,
             k_bcf7bc5820,
             k_bcf9b8f7f0,
             k_bd0efbcf93,
-            k_bd12b4ef44,
             k_bd166a81f9,
             k_bd17017390,
             k_bd270804e8,
             k_bd270904e8,
+            k_bd382a8d35,
             k_bd3fec9447,
             k_bd49000970,
             k_bd50b31916,
@@ -9301,17 +9827,17 @@ impl<T: Real> Prepared<T> {
             k_bdfd1a87fa,
             k_be29e08301,
             k_be2e799bfc,
-            k_be33c227a8,
             k_be3bf107be,
+            k_be41152d1f,
             k_be423dce0a,
             k_be5f4cf5cf,
-            k_be6e527083,
             k_be88c0a73c,
             k_be9c746199,
             k_bea5afea2a,
             k_beb1f3b439,
             k_beb9af18ed,
             k_bed8831e1b,
+            k_bee9fb6cb7,
             k_bf32bd6b4f,
             k_bf3ecbe881,
             k_bf4b77373c,
@@ -9322,6 +9848,7 @@ impl<T: Real> Prepared<T> {
             k_bf6e2468cd,
             k_bf6f5e0e10,
             k_bf96d479d8,
+            k_bfb571e182,
             k_bfcc80a37c,
             k_bfccfa65a9,
             k_c00c21955f,
@@ -9348,14 +9875,11 @@ impl<T: Real> Prepared<T> {
             k_c19cd6e352,
             k_c1ba39a735,
             k_c1be1e3a4f,
-            k_c1c3c18969,
-            k_c1c5c6caf5,
-            k_c1d139ebd1,
-            k_c1d3a97da1,
             k_c1e1cf37fd,
             k_c1e1d137fd,
             k_c1e1d237fd,
             k_c21836681c,
+            k_c223a56bbc,
             k_c2274b5017,
             k_c24c7e89ef,
             k_c25849ed45,
@@ -9369,8 +9893,10 @@ impl<T: Real> Prepared<T> {
             k_c2bc89e0aa,
             k_c2d545eae4,
             k_c2ea205e73,
-            k_c331f84920,
+            k_c3269b9476,
             k_c387419dc6,
+            k_c39a546afd,
+            k_c403b10b41,
             k_c42230ca58,
             k_c427c54f13,
             k_c431804016,
@@ -9378,8 +9904,8 @@ impl<T: Real> Prepared<T> {
             k_c43f863186,
             k_c44367a91b,
             k_c44fe5b8d4,
-            k_c45d23974b,
             k_c47c2b563a,
+            k_c48eb91230,
             k_c4e21f1295,
             k_c4f911e7ba,
             k_c51d14f6dd,
@@ -9387,7 +9913,9 @@ impl<T: Real> Prepared<T> {
             k_c548c2e50c,
             k_c56806b750,
             k_c5a4c8ac92,
+            k_c6158f0144,
             k_c62911f242,
+            k_c62af460d8,
             k_c63a606394,
             k_c65e243e6d,
             k_c660deeb5c,
@@ -9395,7 +9923,10 @@ impl<T: Real> Prepared<T> {
             k_c69f099633,
             k_c6a2992f63,
             k_c6b0ca882d,
+            k_c6b598094d,
             k_c6c25611f1,
+            k_c6c578f328,
+            k_c6ca878ff5,
             k_c6d3e8fb59,
             k_c6df4f8f74,
             k_c6ec790657,
@@ -9403,7 +9934,6 @@ impl<T: Real> Prepared<T> {
             k_c7085b9f76,
             k_c71ccc2d3c,
             k_c72a901a35,
-            k_c72f67dd97,
             k_c732a9e46b,
             k_c7762f04f6,
             k_c7763604f6,
@@ -9421,15 +9951,16 @@ impl<T: Real> Prepared<T> {
             k_c8fdae96ab,
             k_c96edd14e0,
             k_c977c8052f,
-            k_c9818de63b,
             k_c981b1acdf,
             k_c9a52b37b2,
+            k_c9cf23d85f,
             k_c9e4418fde,
             k_c9e7d2f2f3,
             k_ca23e955af,
             k_ca48a0bf4f,
             k_ca4d613a4b,
             k_ca4ef266d6,
+            k_ca594e6ee1,
             k_ca68ec3f3e,
             k_ca8b00e2bd,
             k_caa6095e52,
@@ -9447,7 +9978,9 @@ impl<T: Real> Prepared<T> {
             k_cb77e50c3a,
             k_cb914c31b3,
             k_cb949734d6,
+            k_cbbb9e42f4,
             k_cbed83091f,
+            k_cbee9ca000,
             k_cc07ce4e27,
             k_cc1cfa5aee,
             k_cc1efae432,
@@ -9456,39 +9989,37 @@ impl<T: Real> Prepared<T> {
             k_cc4adda2a1,
             k_cc4f31d2b6,
             k_cc5a7416c1,
-            k_cc6275ea65,
             k_cc66a13181,
             k_cc79d7b14e,
-            k_ccd223ca26,
             k_ccd3d96822,
             k_ccdc161cf5,
             k_cce0b22ed8,
             k_cd00ac04dc,
             k_cd0d81a1ea,
             k_cd32288ce2,
-            k_cd5d4d8c7a,
             k_cd649e1d19,
             k_cd67c672d8,
-            k_cd8817be5e,
             k_cd8f8fb91c,
             k_cd9a9566d6,
+            k_cda174ad43,
             k_cdabd7030d,
             k_cdc1970e08,
             k_cdc582cd45,
+            k_cdd61b64e3,
             k_cdf34a7588,
             k_ce01f6ceae,
-            k_ce06ebf7bd,
             k_ce14e2a217,
             k_ce2e030122,
             k_ce3e22bf59,
             k_ce4a4f0086,
             k_ce5c222995,
             k_ce9fe6f1a0,
-            k_ced685bf52,
+            k_cec9ca93de,
             k_cee3c361fb,
             k_cef7ffb517,
             k_cf11399ca0,
             k_cf11409ca0,
+            k_cf1675fb86,
             k_cf1a7206bc,
             k_cf2862ad59,
             k_cf33f712bc,
@@ -9496,12 +10027,13 @@ impl<T: Real> Prepared<T> {
             k_cf8edf42e4,
             k_cfa2dd89f9,
             k_cfb6379493,
-            k_cfd9b09b92,
             k_cff575443a,
+            k_cffa4fc8e0,
+            k_d02bf38ff0,
             k_d04683336b,
             k_d0b2493983,
+            k_d0b7de2696,
             k_d0c6da59bf,
-            k_d0d5c99410,
             k_d0e9f92459,
             k_d0ee29b348,
             k_d0f50feb5d,
@@ -9511,18 +10043,17 @@ impl<T: Real> Prepared<T> {
             k_d1be257e0f,
             k_d1c27f0282,
             k_d1e155618f,
-            k_d1ed0a2b6a,
             k_d2179397a1,
             k_d22d0bf9ef,
             k_d22e313add,
             k_d24480db43,
+            k_d2568f37e1,
             k_d26a3ef2e6,
             k_d26a43f2e6,
             k_d26d899153,
             k_d276797b97,
             k_d2864a8dc0,
             k_d288527815,
-            k_d2933c1fe1,
             k_d2cbba1fe4,
             k_d2cfab1501,
             k_d2db3fe0f2,
@@ -9533,7 +10064,7 @@ impl<T: Real> Prepared<T> {
             k_d395e8e459,
             k_d3a41963e0,
             k_d3b2561438,
-            k_d3d89a316a,
+            k_d3d58bf836,
             k_d3df16d6af,
             k_d41ca6e27e,
             k_d424025e9b,
@@ -9545,7 +10076,7 @@ impl<T: Real> Prepared<T> {
             k_d4d9ba9299,
             k_d4e8d5f242,
             k_d4e8d8f242,
-            k_d50e03bc66,
+            k_d501e8d5ef,
             k_d51859db22,
             k_d53285e119,
             k_d552f38d08,
@@ -9569,6 +10100,7 @@ impl<T: Real> Prepared<T> {
             k_d7a7154e48,
             k_d7aa649f92,
             k_d7aa659f92,
+            k_d7c04e9b92,
             k_d7df7353a9,
             k_d7df7653a9,
             k_d80844bf63,
@@ -9582,6 +10114,7 @@ impl<T: Real> Prepared<T> {
             k_d8e8c2bc47,
             k_d8f0e42824,
             k_d91bcf94ed,
+            k_d9242df41a,
             k_d9383e194c,
             k_d95febe5ad,
             k_d97170112b,
@@ -9591,46 +10124,51 @@ impl<T: Real> Prepared<T> {
             k_da2196dc10,
             k_da3c2518dc,
             k_da44beeaa2,
+            k_da9269dcbb,
             k_dab9208fce,
-            k_dae44599b9,
-            k_daf9189521,
             k_db2075f090,
-            k_db364cc026,
             k_db7b3e3ba7,
             k_db7f6af870,
             k_db899e5bcf,
             k_dc00b01819,
             k_dc298ede61,
-            k_dc385568ff,
             k_dc386dc513,
             k_dc3c867c4c,
             k_dc3d909de6,
             k_dc5cbad81f,
+            k_dc5d948de2,
             k_dc62cc4f94,
             k_dc62cd4f94,
             k_dcb1e688bf,
-            k_dcc976a6de,
             k_dccc83ccbd,
             k_dce5944898,
             k_dd27d4a3e5,
+            k_dd2844826c,
             k_dd33d4fa3d,
             k_dd481bc6d2,
             k_dd61f9107f,
             k_dd61fc107f,
+            k_dd741d5edf,
             k_dd80ce1297,
             k_dd9c545c97,
             k_dd9d8b9d20,
+            k_dd9fc9edfc,
             k_ddaf6b314a,
+            k_de1de12624,
             k_dea334e33e,
             k_deb1e60583,
             k_deb1e90583,
             k_deb73568ea,
             k_deb73a68ea,
             k_dec4c7a86d,
+            k_deccd785d7,
             k_ded7b97cae,
+            k_dee2608b1b,
+            k_defabd46fb,
             k_df0b4e56dc,
             k_df49d426b2,
             k_df65dd6e54,
+            k_df74c04e59,
             k_dfa22d0317,
             k_dfaa7a06f6,
             k_dfb2632624,
@@ -9640,11 +10178,11 @@ impl<T: Real> Prepared<T> {
             k_e008fdf413,
             k_e0bf581901,
             k_e0dd15f323,
-            k_e1125e5175,
             k_e138d48de0,
             k_e140668402,
             k_e166a2fc2b,
             k_e1763dca8a,
+            k_e1a8e42ad0,
             k_e1b4115480,
             k_e1bdb48d79,
             k_e1bf62cdb8,
@@ -9655,10 +10193,8 @@ impl<T: Real> Prepared<T> {
             k_e283b1b900,
             k_e2906ace47,
             k_e29de2d0a8,
-            k_e2a0ee456a,
             k_e2b688e85f,
             k_e2c7ca14ee,
-            k_e2df9f5156,
             k_e303dce52c,
             k_e30e3699dd,
             k_e31b57363f,
@@ -9673,10 +10209,12 @@ impl<T: Real> Prepared<T> {
             k_e38b61a01e,
             k_e38f303506,
             k_e3abd5b0d7,
+            k_e3b0f4b20e,
             k_e3d160843c,
             k_e3d163843c,
             k_e3d4560fb4,
             k_e3eed316fa,
+            k_e40846138f,
             k_e408dc9d59,
             k_e40900c3e7,
             k_e42e30d656,
@@ -9691,13 +10229,17 @@ impl<T: Real> Prepared<T> {
             k_e4c7ca6ad2,
             k_e4d556fcf9,
             k_e4e2b0e837,
+            k_e4eff65be1,
             k_e4f0648dc7,
             k_e508d8a242,
             k_e545703fc9,
+            k_e55d9d430b,
+            k_e568c9494f,
+            k_e578e2fd4c,
             k_e58701af95,
-            k_e5bee10670,
             k_e5c8c2988d,
             k_e5dccff5ab,
+            k_e5e6e35422,
             k_e5eb0af87c,
             k_e5feaeeaca,
             k_e62889e57c,
@@ -9717,20 +10259,22 @@ impl<T: Real> Prepared<T> {
             k_e7a66c54e1,
             k_e7b6c2620d,
             k_e7b6c5620d,
+            k_e7c63cbcf3,
             k_e7d62a6cf3,
-            k_e7dfc40726,
             k_e7f40bd470,
             k_e80e5fa598,
+            k_e81dcc1f3d,
+            k_e85c4adfbc,
             k_e884b2daf9,
             k_e8adafc70a,
             k_e8f1d893bd,
             k_e91bccc471,
             k_e94f56549f,
+            k_e973b51657,
             k_e97ab564ec,
             k_e9bbf633d0,
             k_e9c22e5aff,
             k_e9c933af67,
-            k_e9e77ca19f,
             k_ea2626b44b,
             k_ea45958062,
             k_ea534d4dcc,
@@ -9742,21 +10286,23 @@ impl<T: Real> Prepared<T> {
             k_eab03f89c5,
             k_eab0b97970,
             k_eacfc2738a,
+            k_eb051bef70,
+            k_eb4ce1d0eb,
             k_eb69de3ec0,
             k_eb9305c829,
+            k_eb946c6997,
             k_eba0208398,
             k_ebc20cb9eb,
             k_ebd5db744d,
             k_ebe1acacfa,
             k_ec1705d039,
-            k_ec1be793cd,
             k_ec3b1cb028,
             k_ec3b809b60,
             k_ec4f0a3eca,
+            k_ec6c2254d4,
             k_ec72075ab6,
             k_ec74b136a5,
             k_ec8601cdfa,
-            k_ecbcc6884d,
             k_ecc58672f7,
             k_ecc58d72f7,
             k_ecd77f1e09,
@@ -9770,6 +10316,7 @@ impl<T: Real> Prepared<T> {
             k_ed858bf8ac,
             k_ed88b83d99,
             k_ed932b081a,
+            k_ed99bb34e7,
             k_edc9a314b2,
             k_edff65351f,
             k_ee1c099e89,
@@ -9778,20 +10325,24 @@ impl<T: Real> Prepared<T> {
             k_eeaabe681d,
             k_eeb39407cd,
             k_eebf6a37e6,
+            k_eed4b9340a,
+            k_eee504ab8a,
             k_eeed68a406,
             k_ef0ef0cad8,
             k_ef3a37b3f5,
+            k_ef5c0d6281,
+            k_ef72d10522,
             k_ef839386a3,
             k_ef839886a3,
             k_ef84e6b680,
             k_ef90237ced,
             k_ef96fb666f,
             k_efa004798a,
+            k_efda349415,
             k_f012f97c48,
             k_f02511b46a,
             k_f025c14170,
             k_f025c84170,
-            k_f03d900466,
             k_f05ee748f2,
             k_f06c0e2337,
             k_f0c1eba77f,
@@ -9803,28 +10354,31 @@ impl<T: Real> Prepared<T> {
             k_f12d728d91,
             k_f1334615f7,
             k_f163d2ea91,
+            k_f16e1dc9e2,
             k_f1ab2ce7c8,
             k_f1ab2de7c8,
             k_f1bf398ecd,
             k_f1cd1bdf1e,
             k_f1ddaf6670,
-            k_f1e7febc43,
-            k_f21b7cc79c,
             k_f21c74fcf0,
             k_f22dcca0a3,
             k_f24572edfa,
             k_f256e709e3,
+            k_f2684bba6c,
             k_f29ef41453,
             k_f2accf0b2a,
             k_f2b1eb3ec4,
             k_f2d5fb9113,
             k_f2ded64376,
+            k_f3094ea7a2,
             k_f32fac1cbe,
             k_f3490587d4,
+            k_f387805071,
             k_f39f1d2b94,
             k_f3a75ed9ea,
             k_f3aa530bae,
             k_f3b11d9553,
+            k_f3c85d378d,
             k_f41070ea3a,
             k_f43fc76890,
             k_f452d84cc4,
@@ -9837,7 +10391,7 @@ impl<T: Real> Prepared<T> {
             k_f4f0ad158e,
             k_f51b9fc17d,
             k_f52e0ab92d,
-            k_f5501562dc,
+            k_f52e3684b8,
             k_f5b4fc9703,
             k_f5b5019703,
             k_f5beb7a170,
@@ -9851,11 +10405,10 @@ impl<T: Real> Prepared<T> {
             k_f6fadc8113,
             k_f704acaae4,
             k_f70e3de31a,
-            k_f71871217d,
             k_f72814c9b8,
+            k_f73152cb03,
             k_f759ba06a1,
             k_f75c08eecb,
-            k_f76d65527f,
             k_f775dfb9f5,
             k_f784cfb1a4,
             k_f7c61e6674,
@@ -9865,6 +10418,8 @@ impl<T: Real> Prepared<T> {
             k_f7ff0ed6d4,
             k_f80ecbd993,
             k_f83fd658f4,
+            k_f85ba14577,
+            k_f85ca64384,
             k_f85d5bd4c0,
             k_f8905fc6d4,
             k_f89060c6d4,
@@ -9872,15 +10427,15 @@ impl<T: Real> Prepared<T> {
             k_f8cf2ba40c,
             k_f8ee6a3ca6,
             k_f8ee6b3ca6,
+            k_f919c572db,
+            k_f92ea2ce28,
             k_f9445c85c9,
-            k_f95b2a3a96,
             k_f9755d8bf9,
             k_f9907e9651,
-            k_f991329d4c,
             k_f991a64ad5,
             k_f994c7e8ab,
             k_f99af24148,
-            k_f9d7c0f3e0,
+            k_f9d0b2299f,
             k_f9d9faa03c,
             k_f9f086f221,
             k_fa2a64c523,
@@ -9890,6 +10445,7 @@ impl<T: Real> Prepared<T> {
             k_fa64295840,
             k_fa6d4c7a5e,
             k_fa71d956a7,
+            k_fa731fc2bb,
             k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa9cfebb16,
@@ -9902,6 +10458,7 @@ impl<T: Real> Prepared<T> {
             k_fb51c6c610,
             k_fb91d3a513,
             k_fb92e67597,
+            k_fba821110b,
             k_fbb6390319,
             k_fbc055063c,
             k_fbc8c1a092,
@@ -9911,8 +10468,10 @@ impl<T: Real> Prepared<T> {
             k_fc6773776b,
             k_fc6ad19de7,
             k_fc75089655,
+            k_fcad41605f,
             k_fcdc284585,
             k_fce9a3caf5,
+            k_fd11410ac0,
             k_fd2d014617,
             k_fd412c4015,
             k_fd41334015,
@@ -9920,7 +10479,6 @@ impl<T: Real> Prepared<T> {
             k_fd97c65bf5,
             k_fdb1f61933,
             k_fdc53046ce,
-            k_fdcbffc915,
             k_fddf88ba2f,
             k_fe04a8f195,
             k_fe195047fb,
@@ -9929,7 +10487,6 @@ impl<T: Real> Prepared<T> {
             k_fe28700303,
             k_fe4d9b69f3,
             k_fe52e33fb0,
-            k_fe7d219df6,
             k_fe87119fed,
             k_fe87189fed,
             k_febcb53f18,
@@ -9970,7 +10527,7 @@ impl<T: Real> Prepared<T> {
 ///- `18`: f[3] (equation of xi3)
 ///- `19`: f[4] (equation of xi4)
 ///
-///Total ops: 633 per call (329 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
+///Total ops: 633 per call (338 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -10500,7 +11057,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 312 per call (322 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
+///Total ops: 312 per call (330 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -11239,7 +11796,7 @@ pub fn forces<T: Real>(
 ///- `13`: K[3][4] = d2V/dxi3dxi4
 ///- `14`: K[4][4] = d2V/dxi4dxi4
 ///
-///Total ops: 190 per call (142 hoisted to `Prepared::new`; 3874 in the expression trees before elimination).
+///Total ops: 190 per call (143 hoisted to `Prepared::new`; 3874 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -11453,7 +12010,7 @@ pub fn stiffness<T: Real>(
 ///- `13`: C[3][4]
 ///- `14`: C[4][4]
 ///
-///Total ops: 10 per call (141 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
+///Total ops: 10 per call (142 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -11609,7 +12166,7 @@ pub fn outputs<T: Real>(
 ///- `6`: ramp_shear_force_at_pivot
 ///- `7`: ramp_shear_force_below_support
 ///- `8`: ramp_shear_force_above_support
-///- `9`: cylinder_force
+///- `9`: ramp_shear_jump_at_support
 ///
 ///Total ops: 30 per call (31 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
 pub fn observed<T: Real>(
@@ -11651,7 +12208,7 @@ pub fn observed<T: Real>(
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_cbc8f0ec78 = t_691ce00b0a + t_fc7620161a;
     let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     [
         t_7cd5f6177a,
         t_688193caa1,
@@ -11662,7 +12219,7 @@ pub fn observed<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_37788ab023,
-        t_ee1de1aaed,
+        t_f0fda24940,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -11677,7 +12234,7 @@ pub fn observed<T: Real>(
 ///- `6`: d/dt ramp_shear_force_at_pivot
 ///- `7`: d/dt ramp_shear_force_below_support
 ///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt cylinder_force
+///- `9`: d/dt ramp_shear_jump_at_support
 ///
 ///Total ops: 30 per call (31 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
@@ -11720,7 +12277,7 @@ pub fn observed_rates<T: Real>(
     let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
     let t_dd6c063510 = t_4c94ff2e1c + t_a089d9086a;
     let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     [
         t_0edc3e2003,
         t_acef1afb4d,
@@ -11731,8 +12288,361 @@ pub fn observed_rates<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_3bc7b321b2,
-        t_f705514ebd,
+        t_ee9ce559d7,
     ]
+}
+///The quantities that read the accelerations (reactions from momentum balances).
+///
+///Outputs, by index:
+///- `0`: cylinder_force
+///- `1`: pivot_force_along_ramp
+///- `2`: pivot_force_normal
+///
+///Total ops: 393 per call (264 hoisted to `Prepared::new`; 6912 in the expression trees before elimination).
+pub fn accelerated<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 3] {
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let thrust = u[0];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
+    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
+    let t_d7caa5045e = t_6bf0829d5d * xi2;
+    let t_49f54f8252 = pre.k_1c12009700 + t_9be307c619 + t_d7caa5045e;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_04029d9d3c = t_49f54f8252 * t_8693a5ec29;
+    let t_00217bff11 = a3 * xi2;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_35cd161690 = pre.k_04abeb9806 * t_00217bff11 * t_511e3bff32;
+    let t_077fad10b4 = a4 * xi2;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_3ded0ea305 = pre.k_9b522c06d5 * t_077fad10b4 * t_2f5ada800b;
+    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_00a37e1090 = t_2f5ada800b * t_d0d3e2ca51;
+    let t_2ffd3693b0 = pre.k_957d9e0a5a * t_00a37e1090;
+    let t_5383f93f70 = dxi3 * pre.k_247db316cd;
+    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
+    let t_dc26e2155d = dxi4 * t_57f7a72d21;
+    let t_6078bf84ca = pre.k_f92ea2ce28 * t_dc26e2155d;
+    let t_fc6360faff = t_0779963e89 + t_2ffd3693b0 + t_5383f93f70 + t_6078bf84ca;
+    let t_3e689aeb94 = dxi1 * t_fc6360faff;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_5b5b10413b = pre.k_9d5c239262 * t_7f7d139370 * t_8f57f52af0;
+    let t_649e4ebb66 = pre.k_65839f3cdc * t_57f7a72d21;
+    let t_b03d64ae98 = pre.k_81b128f6dc + t_649e4ebb66;
+    let t_4875f147cf = a1 * t_b03d64ae98;
+    let t_415fbae1ff = dxi1 * dxi2;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_ab3b59087c = t_28e37b45cc * t_2f5ada800b;
+    let t_41bb838708 = t_415fbae1ff * t_ab3b59087c;
+    let t_85b6599d4c = pre.k_4444283270 * t_41bb838708;
+    let t_b5944526a4 = t_4875f147cf + t_85b6599d4c;
+    let t_811def0e53 = t_b5944526a4 * xi4;
+    let t_deb19c3f21 = a0 * pre.k_66ca0b2a61;
+    let t_6a4c456c1a = pre.k_4bfbcc673b + t_deb19c3f21;
+    let t_1ec5f29ab0 = t_609dea5a76 * t_6a4c456c1a;
+    let t_439dfbeff2 = a2 * pre.k_e85c4adfbc;
+    let t_7d128f6089 = pre.k_9621ba98fa * thrust;
+    let t_3b18ae2d28 = t_1ec5f29ab0 + t_439dfbeff2 + t_7d128f6089;
+    let t_a9d24c183c = t_2f5ada800b * t_3b18ae2d28;
+    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
+    let t_ce484a6aa8 = pre.k_e973b51657 + t_8d2b773aac;
+    let t_bfcd641c15 = t_609dea5a76 * t_ce484a6aa8;
+    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
+    let t_9c9313fa32 = pre.k_2bf1411903 * t_609dea5a76;
+    let t_b9f949f531 = pre.k_6f91a5f40f * t_8693a5ec29;
+    let t_c818ce202e = t_9c9313fa32 + t_b9f949f531;
+    let t_9327dae451 = t_2f5ada800b * t_c818ce202e;
+    let t_f3e862f44b = pre.k_93993fb1d1 * t_609dea5a76;
+    let t_06b7d5d695 = t_511ef478fe + t_9327dae451 + t_f3e862f44b;
+    let t_cfed8b7788 = a1 * t_06b7d5d695;
+    let t_6ba42f9bc5 = a2 * xi2;
+    let t_a73ab83ab3 = t_28e37b45cc * t_6ba42f9bc5;
+    let t_dea2a16646 = pre.k_0e5af2e428 * t_a73ab83ab3;
+    let t_0825315cd2 = t_3e689aeb94 + t_5b5b10413b + t_811def0e53 + t_a9d24c183c
+        + t_bfcd641c15 + t_cfed8b7788 + t_dea2a16646;
+    let t_5b08be01b6 = t_0825315cd2 * xi4;
+    let t_ad8015bbfa = pre.k_6a57596339 * t_415fbae1ff * xi2;
+    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
+    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
+    let t_4d68606831 = pre.k_297af3de97 * t_28d52c0f84;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
+    let t_8a2ee4efe1 = pre.k_0e1bcd7465 * t_106d3bf6b6;
+    let t_e4dd201b5d = t_4d68606831 + t_8a2ee4efe1;
+    let t_df048ab9de = dxi2 * t_e4dd201b5d * xi2;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_192316313a = pre.h_a6e3af02b0 * t_8f57f52af0;
+    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
+    let t_b71e9e4eb2 = pre.k_9d33e15ea2 * t_609dea5a76;
+    let t_49b3c433e2 = pre.k_0e176262c6 * t_609dea5a76;
+    let t_5503c8e6e5 = pre.k_eee504ab8a * t_8693a5ec29;
+    let t_d355fe2aae = t_49b3c433e2 + t_5503c8e6e5;
+    let t_e12cd77ba1 = t_511e3bff32 * t_d355fe2aae;
+    let t_e7d352993c = t_7c96b6a1a8 + t_b71e9e4eb2 + t_e12cd77ba1;
+    let t_33baf1480c = a1 * t_e7d352993c;
+    let t_91451cf4af = dxi2 * t_28e37b45cc;
+    let t_406b752b2b = t_511e3bff32 * t_91451cf4af;
+    let t_1ecb6cbf20 = pre.k_37d84ee589 * t_406b752b2b;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_1f2020c486 = t_0737af42d9 * t_2f5ada800b;
+    let t_39917c4a57 = pre.k_aa1e31bac0 * t_1f2020c486;
+    let t_be0b14dce0 = t_1ecb6cbf20 + t_39917c4a57;
+    let t_a59da1f106 = dxi1 * t_be0b14dce0;
+    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
+    let t_527e437073 = pre.k_fd11410ac0 * t_01acb724ac;
+    let t_a9784c4ba5 = pre.k_985b3ddcb1 + t_527e437073;
+    let t_ecb07050c3 = a1 * t_a9784c4ba5;
+    let t_865f19b7e8 = t_a59da1f106 + t_ecb07050c3;
+    let t_58909c4c78 = t_865f19b7e8 * xi4;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_5d764c5c33 = pre.k_f9d0b2299f + t_1a39f2134f;
+    let t_63da047078 = t_5d764c5c33 * t_609dea5a76;
+    let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
+    let t_3b2318bc96 = dxi4 * pre.k_2e16a2c829;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_64f59c5252 = pre.k_f16e1dc9e2 * t_4a58e5b87f;
+    let t_cf0d46eed2 = pre.k_df74c04e59 * t_d0d3e2ca51;
+    let t_eb05042f22 = t_64f59c5252 + t_cf0d46eed2;
+    let t_90810e6719 = t_511e3bff32 * t_eb05042f22;
+    let t_6d1dfef6d1 = t_1aab31387d + t_3b2318bc96 + t_90810e6719;
+    let t_7330899b10 = dxi1 * t_6d1dfef6d1;
+    let t_ef19cbf314 = t_6ba42f9bc5 * t_72f1a8122e;
+    let t_85e73222a1 = pre.k_232451083e * t_ef19cbf314;
+    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
+    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
+    let t_a05803875c = t_0881690747 * t_609dea5a76;
+    let t_b7687cc4ac = a2 * pre.k_47d353b966;
+    let t_f0f318ec62 = pre.k_6229212235 * thrust;
+    let t_c77fd21541 = t_a05803875c + t_b7687cc4ac + t_f0f318ec62;
+    let t_e67a319529 = t_511e3bff32 * t_c77fd21541;
+    let t_0ef2511f1b = t_511e3bff32 * t_72f1a8122e;
+    let t_bc782a151e = t_0ef2511f1b * t_415fbae1ff;
+    let t_4d422764b5 = pre.k_7954ff1851 * t_bc782a151e;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_bb269ea87d = pre.k_2a9289dd19 * t_eb103ff6da;
+    let t_8a1d22df33 = pre.k_98f090558e + t_bb269ea87d;
+    let t_e3bc4b460d = a1 * t_8a1d22df33;
+    let t_51d53b5825 = t_4d422764b5 + t_e3bc4b460d;
+    let t_fe66c871a2 = t_51d53b5825 * xi3;
+    let t_e1995f1990 = t_192316313a + t_33baf1480c + t_58909c4c78 + t_63da047078
+        + t_7330899b10 + t_85e73222a1 + t_e67a319529 + t_fe66c871a2;
+    let t_fcb933b68d = t_e1995f1990 * xi3;
+    let t_f3b4f039d7 = pre.k_034577ff4f * xi2;
+    let t_0c7b9196f2 = pre.k_ca594e6ee1 + t_f3b4f039d7;
+    let t_0122e5a01a = t_0c7b9196f2 * t_8693a5ec29;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_53a159f0b1 = pre.k_9fb0f95be7 * t_8c4cff8eae;
+    let t_7b736f875e = pre.k_0bc377f994 * xi2;
+    let t_cdaab6cd51 = pre.k_464cea289b + t_7b736f875e;
+    let t_f5bafefbed = t_609dea5a76 * t_cdaab6cd51;
+    let t_5f78a70a5b = pre.k_bbfd37f597 + t_0122e5a01a + t_53a159f0b1 + t_f5bafefbed;
+    let t_fd8dc7be03 = a1 * t_5f78a70a5b;
+    let t_e582ea6dc2 = t_04029d9d3c + t_35cd161690 + t_3ded0ea305 + t_5b08be01b6
+        + t_ad8015bbfa + t_dcbb738c69 + t_df048ab9de + t_e1be7718be + t_fcb933b68d
+        + t_fd8dc7be03;
+    let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
+    let t_2dc999df28 = pre.k_cffa4fc8e0 * t_d0d3e2ca51;
+    let t_56650b258f = pre.k_87fe2fe885 * t_4a58e5b87f;
+    let t_22ae316894 = pre.k_8fada04f8f * xi2;
+    let t_23375ed15b = pre.k_078b5aebb8 + t_22ae316894;
+    let t_cdccbe9f9a = dxi1 * t_23375ed15b;
+    let t_2105505a36 = t_17c30219b8 + t_29e54b96ce + t_2dc999df28 + t_56650b258f
+        + t_cdccbe9f9a;
+    let t_12cfba5e4a = dxi1 * t_2105505a36;
+    let t_1a773169f3 = pre.k_7351e95bc3 * t_415fbae1ff * t_72f1a8122e;
+    let t_47d8d9459f = pre.k_0c04be8406 * t_511e3bff32;
+    let t_edbb0114e1 = pre.k_3d8d04f017 + t_47d8d9459f;
+    let t_75a8f45614 = a1 * t_edbb0114e1;
+    let t_0030fba0c2 = t_1a773169f3 + t_75a8f45614;
+    let t_13cad15305 = t_0030fba0c2 * xi3;
+    let t_df18bc33b1 = pre.k_90c32ae5a7 * t_609dea5a76;
+    let t_ef351dc919 = pre.k_bc7961f750 * t_8693a5ec29;
+    let t_ca66dc96c9 = t_df18bc33b1 + t_ef351dc919;
+    let t_30dceeeedc = a1 * t_ca66dc96c9;
+    let t_4481b03e6b = a2 * pre.k_c223a56bbc;
+    let t_c2d4034d6e = pre.k_2492f5037d * t_2f5ada800b;
+    let t_7d5fc4eaad = pre.k_1f53dec66a + t_c2d4034d6e;
+    let t_6dccbe16a2 = a1 * t_7d5fc4eaad;
+    let t_7ec219ad2a = pre.k_f2684bba6c * t_28e37b45cc * t_415fbae1ff;
+    let t_4958e3b534 = t_6dccbe16a2 + t_7ec219ad2a;
+    let t_9acbf6351f = t_4958e3b534 * xi4;
+    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
+    let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
+    let t_a31745ec82 = t_21034089db * t_609dea5a76;
+    let t_2de173b56f = t_12cfba5e4a + t_13cad15305 + t_30dceeeedc + t_4481b03e6b
+        + t_9acbf6351f + t_a31745ec82 - thrust;
+    let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
+    let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
+    let t_7183f66dba = t_f2622b736e * xi2;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_60e74a9a49 = pre.k_4f252f3cfb + t_7183f66dba + t_80a36aa460;
+    let t_070b73076f = t_60e74a9a49 * t_8693a5ec29;
+    let t_a354abb8d8 = pre.k_00a47f11bc * t_bc782a151e;
+    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
+    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
+    let t_a80003538f = a1 * t_c7790ba50a;
+    let t_dd6413e54e = t_a354abb8d8 + t_a80003538f;
+    let t_04c1aebeaf = t_dd6413e54e * xi3;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_6c0807857c = pre.k_0b9b4aca84 + t_6216d3a3c7;
+    let t_292f475690 = t_609dea5a76 * t_6c0807857c;
+    let t_3b303ade1f = a2 * pre.k_eb946c6997;
+    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
+    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
+    let t_735dae3828 = t_27ebdc5b96 * t_609dea5a76;
+    let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
+    let t_7e3dde48a8 = t_3b303ade1f + t_735dae3828 + t_fe6f6a2509;
+    let t_2cc877e1a0 = t_511e3bff32 * t_7e3dde48a8;
+    let t_d8a908a135 = pre.h_9df70426c7 * xi2;
+    let t_254a61ccf9 = pre.h_dbb4324dbb + t_d8a908a135;
+    let t_49a6683b1a = t_254a61ccf9 * t_cf5445d804;
+    let t_911ab92a42 = pre.k_2fc1ade55b * t_ef19cbf314;
+    let t_06fdb2efa8 = pre.k_d0b7de2696 * t_609dea5a76;
+    let t_cabad9353e = pre.k_3eb467cf7f * t_8693a5ec29;
+    let t_63be02cf9b = t_06fdb2efa8 + t_cabad9353e;
+    let t_0869e77bc9 = t_511e3bff32 * t_63be02cf9b;
+    let t_8a5ee6b3b8 = pre.k_0ff60e4db5 * t_609dea5a76;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_c8dc82a489 = t_0869e77bc9 + t_8a5ee6b3b8 + t_ba0a894aac;
+    let t_a0cd81e622 = a1 * t_c8dc82a489;
+    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
+    let t_177fcef9e9 = pre.k_b460f96965 * t_511e3bff32;
+    let t_2c2b1316cf = pre.k_4619ba1fe5 + t_177fcef9e9;
+    let t_578fd984a1 = dxi1 * t_2c2b1316cf;
+    let t_779fe1a0b5 = pre.k_deccd785d7 * t_4a58e5b87f;
+    let t_7f0d192e64 = pre.k_2ecbd302b3 * t_d0d3e2ca51;
+    let t_83785b83e3 = t_779fe1a0b5 + t_7f0d192e64;
+    let t_c39870ab80 = t_511e3bff32 * t_83785b83e3;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_797118da0c = t_249d2a31f1 + t_578fd984a1 + t_c39870ab80 + t_e0eaa11971;
+    let t_a9de7be6b5 = dxi1 * t_797118da0c;
+    let t_c220935709 = a2 * pre.k_38274d5834 * t_72f1a8122e;
+    let t_7271275133 = pre.k_a4e43e02d3 * t_1f2020c486;
+    let t_9393f99fff = pre.k_cdd61b64e3 * t_406b752b2b;
+    let t_556f3e9e69 = t_7271275133 + t_9393f99fff;
+    let t_302ecc6e42 = dxi1 * t_556f3e9e69;
+    let t_a8ffd2981f = pre.k_e55d9d430b * t_01acb724ac;
+    let t_d28f868e71 = pre.k_72b5cbfdd1 + t_a8ffd2981f;
+    let t_7cdd2d25e1 = a1 * t_d28f868e71;
+    let t_1fe5eb231f = t_302ecc6e42 + t_7cdd2d25e1;
+    let t_eddc0a5161 = t_1fe5eb231f * xi4;
+    let t_76b0300001 = t_04c1aebeaf + t_292f475690 + t_2cc877e1a0 + t_49a6683b1a
+        + t_911ab92a42 + t_a0cd81e622 + t_a9de7be6b5 + t_c220935709 + t_eddc0a5161;
+    let t_0be28ef708 = t_76b0300001 * xi3;
+    let t_8e053bc0ff = pre.k_eb051bef70 * t_00217bff11;
+    let t_d0d031e653 = a3 * pre.k_ed99bb34e7;
+    let t_7a5eb0d342 = t_8e053bc0ff + t_d0d031e653;
+    let t_226ea1dbd3 = t_511e3bff32 * t_7a5eb0d342;
+    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
+    let t_787b8074b8 = pre.k_6bcef97916 + t_4b238cf844;
+    let t_22f9ddbb4f = t_787b8074b8 * xi2;
+    let t_8e306b28a6 = pre.k_363ad7b98f * xi2;
+    let t_0922eda843 = pre.k_8511a718c4 + t_8e306b28a6;
+    let t_2df1b1bbe5 = t_0922eda843 * t_8693a5ec29;
+    let t_0a604b562b = pre.k_e5e6e35422 * xi2;
+    let t_ad112f6812 = pre.k_6b3b72027e + t_0a604b562b;
+    let t_df8f8119bb = t_609dea5a76 * t_ad112f6812;
+    let t_1bf6ac0e35 = pre.k_6928cd78f8 + t_22f9ddbb4f + t_2df1b1bbe5 + t_df8f8119bb;
+    let t_34ac34b479 = a1 * t_1bf6ac0e35;
+    let t_40a0b43001 = pre.k_046a9ab027 * t_077fad10b4;
+    let t_e2223fa882 = a4 * pre.k_c3269b9476;
+    let t_c893065054 = t_40a0b43001 + t_e2223fa882;
+    let t_674c22a40f = t_2f5ada800b * t_c893065054;
+    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_36f879bebb = pre.k_6e54a30748 * t_106d3bf6b6;
+    let t_ce82c3f3f6 = pre.k_de1de12624 * t_28d52c0f84;
+    let t_ead51ca75f = pre.k_9c7ff1671e * t_28d52c0f84;
+    let t_ff4ddf4ceb = pre.k_22e9afdf08 * t_106d3bf6b6;
+    let t_912e1dc9f1 = t_ead51ca75f + t_ff4ddf4ceb;
+    let t_f7eb89032e = t_912e1dc9f1 * xi2;
+    let t_ee3868410b = t_36f879bebb + t_ce82c3f3f6 + t_f7eb89032e;
+    let t_800c95a6a1 = dxi2 * t_ee3868410b;
+    let t_dbd41c1e05 = pre.k_4084e373c0 * xi2;
+    let t_2922b3b1bf = pre.k_2298ff7f80 + t_dbd41c1e05;
+    let t_9c163bc524 = t_2922b3b1bf * t_415fbae1ff;
+    let t_6788b06c8a = pre.k_6f042f9e04 * t_7f7d139370 * xi2;
+    let t_850e7f2ea0 = pre.k_059727736b * t_7f7d139370;
+    let t_f35f0e94ea = t_6788b06c8a + t_850e7f2ea0;
+    let t_0d6caa5bda = t_cf5445d804 * t_f35f0e94ea;
+    let t_6ad9586cc8 = pre.k_142370451a * t_8693a5ec29;
+    let t_7927debae6 = pre.k_cec9ca93de * t_609dea5a76;
+    let t_3ddc96734a = t_6ad9586cc8 + t_7927debae6;
+    let t_0962f9436b = t_2f5ada800b * t_3ddc96734a;
+    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
+    let t_f8df8d232e = pre.k_3aeea99f36 * t_609dea5a76;
+    let t_34bdac5009 = t_0962f9436b + t_64a15e64dc + t_f8df8d232e;
+    let t_3bc633b454 = a1 * t_34bdac5009;
+    let t_7c470e4607 = a2 * pre.k_e40846138f;
+    let t_3ce7da5a89 = a0 * pre.k_8a993ce5bb;
+    let t_1777aa144b = pre.k_457b07b295 + t_3ce7da5a89;
+    let t_b8fe18f9f5 = t_1777aa144b * t_609dea5a76;
+    let t_c95e777eb0 = pre.k_2be6eb01a4 * thrust;
+    let t_ffbc45f79b = t_7c470e4607 + t_b8fe18f9f5 + t_c95e777eb0;
+    let t_4812ad88a8 = t_2f5ada800b * t_ffbc45f79b;
+    let t_60651e832f = a2 * pre.k_defabd46fb * t_28e37b45cc;
+    let t_6db14e5030 = pre.k_7edc9b06be * t_a73ab83ab3;
+    let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
+    let t_86468f8dc6 = pre.k_37a4f0bd21 * t_2f5ada800b;
+    let t_c930a12401 = pre.k_4619b31fe5 + t_86468f8dc6;
+    let t_13bdd74249 = dxi1 * t_c930a12401;
+    let t_32ba7d0fa0 = pre.k_4c4f29208a * t_dc26e2155d;
+    let t_7fabbaf34b = pre.k_5047ff4bee * t_00a37e1090;
+    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
+    let t_8d594d3799 = t_05c3ca22e4 + t_13bdd74249 + t_32ba7d0fa0 + t_7fabbaf34b
+        + t_b77c9664f7;
+    let t_8964e295ed = dxi1 * t_8d594d3799;
+    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
+    let t_077fa2b663 = pre.k_bd382a8d35 + t_cc46aa9f2d;
+    let t_c6b0d8f803 = t_077fa2b663 * t_609dea5a76;
+    let t_7f6352a1cc = pre.k_7f446e925c * t_41bb838708;
+    let t_701d1741b5 = pre.k_ef5c0d6281 * t_57f7a72d21;
+    let t_09812b8cca = pre.k_b93f3f1bfc + t_701d1741b5;
+    let t_fe4c3cbad4 = a1 * t_09812b8cca;
+    let t_ce45666236 = t_7f6352a1cc + t_fe4c3cbad4;
+    let t_f28284373a = t_ce45666236 * xi4;
+    let t_1b50fb136f = t_0d6caa5bda + t_3bc633b454 + t_4812ad88a8 + t_60651e832f
+        + t_6db14e5030 + t_8964e295ed + t_c6b0d8f803 + t_f28284373a;
+    let t_ad7069f291 = t_1b50fb136f * xi4;
+    let t_e434669e16 = a4 * pre.k_6928c878f8;
+    let t_41f0236d7a = t_070b73076f + t_0be28ef708 + t_226ea1dbd3 + t_34ac34b479
+        + t_674c22a40f + t_75d28f5fe9 + t_800c95a6a1 + t_9c163bc524 + t_ad7069f291
+        + t_e434669e16;
+    [t_e582ea6dc2, t_2de173b56f, t_41f0236d7a]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -11996,7 +12906,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `48`: dr[4]/ddxi3
 ///- `49`: dr[4]/ddxi4
 ///
-///Total ops: 1708 per call (288 hoisted to `Prepared::new`; 22243 in the expression trees before elimination).
+///Total ops: 1708 per call (292 hoisted to `Prepared::new`; 22243 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -13442,7 +14352,7 @@ pub fn jacobians<T: Real>(
 ///- `18`: dr[4]/dcontact_a
 ///- `19`: dr[4]/dcontact_d
 ///
-///Total ops: 119 per call (68 hoisted to `Prepared::new`; 231 in the expression trees before elimination).
+///Total ops: 119 per call (69 hoisted to `Prepared::new`; 231 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -13733,7 +14643,7 @@ pub fn input_jacobian<T: Real>(
 ///- `148`: dr[4]/dramp_damping
 ///- `149`: dr[4]/driding_mass
 ///
-///Total ops: 2844 per call (964 hoisted to `Prepared::new`; 24586 in the expression trees before elimination).
+///Total ops: 2844 per call (971 hoisted to `Prepared::new`; 24586 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -13942,6 +14852,17 @@ pub fn parameter_jacobian<T: Real>(
     let t_2c9a7f911d = pre.k_2adf09b331 * t_d3b6c91fb7;
     let t_ff431fa9bb = a1 * pre.k_cfa2dd89f9;
     let t_3f340a3fdf = t_2055c8ca83 + t_2c9a7f911d + t_ff431fa9bb;
+    let t_0bafecb1ca = pre.k_87228606a6 * xi2;
+    let t_ebc33845b2 = pre.k_bc999acd42 + t_0bafecb1ca;
+    let t_1413dd1c3c = t_ebc33845b2 * xi2;
+    let t_2605e14059 = pre.k_f919c572db * t_1413dd1c3c;
+    let t_cc58b8bae5 = pre.k_19f4e40ce2 + t_2605e14059;
+    let t_64353108d3 = a1 * t_cc58b8bae5;
+    let t_bb9b4aaa0a = pre.k_119bc7c4e3 * xi2;
+    let t_6587b5dba6 = pre.k_25632fe52f + t_bb9b4aaa0a;
+    let t_986e6522cf = pre.k_2963e4f124 * t_415fbae1ff * t_6587b5dba6;
+    let t_228a4175f0 = t_64353108d3 + t_986e6522cf;
+    let t_14a929be61 = t_144ef0724e * t_228a4175f0;
     let t_b997a1ef7d = pre.k_28414f30d1 * xi2_past_support;
     let t_572e1f9826 = pre.k_28415030d1 + t_b997a1ef7d;
     let t_2ce2efde47 = t_572e1f9826 * t_9af291c0e9;
@@ -13949,51 +14870,31 @@ pub fn parameter_jacobian<T: Real>(
     let t_f66aead526 = pre.k_d101954a8a + t_4aa000afd1;
     let t_bf205f8a6d = t_f66aead526 * xi2;
     let t_2ace24ba09 = t_2ce2efde47 + t_bf205f8a6d;
-    let t_98f5045406 = pre.k_e7dfc40726 * t_2ace24ba09;
-    let t_9c4e5d9fa5 = pre.k_dff1810f53 + t_98f5045406;
-    let t_a39046b2cd = a1 * t_9c4e5d9fa5;
+    let t_fcd7343ab1 = pre.k_bbf7e2b3ef * t_2ace24ba09;
+    let t_1047796ef2 = pre.k_dff1810f53 + t_fcd7343ab1;
+    let t_52aeb1d146 = a1 * t_1047796ef2;
     let t_326d534bec = pre.k_e5dccff5ab * xi2;
     let t_55305ea5f0 = pre.k_adb7d457ce * xi2_past_support;
     let t_9d17aa24cd = pre.k_282a5c8aab + t_55305ea5f0;
     let t_be624fadbe = t_9d17aa24cd * xi2_past_support;
     let t_5f84814bef = pre.k_fa6d4c7a5e + t_326d534bec + t_be624fadbe;
     let t_d20287b24e = pre.k_675f477a7b * t_415fbae1ff * t_5f84814bef;
-    let t_9e2e7a583f = t_a39046b2cd + t_d20287b24e;
-    let t_0cdd49a122 = t_146678724e * t_9e2e7a583f;
+    let t_8a1f613fbf = t_52aeb1d146 + t_d20287b24e;
+    let t_46c39787d3 = t_146678724e * t_8a1f613fbf;
     let t_a3b50b57e6 = pre.k_31554978b8 * t_2ace24ba09;
     let t_93ec9f34cd = pre.k_6c33cc031e + t_a3b50b57e6;
     let t_ed77e928c8 = dxi4 * t_93ec9f34cd;
-    let t_0bafecb1ca = pre.k_87228606a6 * xi2;
-    let t_ebc33845b2 = pre.k_bc999acd42 + t_0bafecb1ca;
-    let t_1413dd1c3c = t_ebc33845b2 * xi2;
     let t_dc7d3e78fa = pre.k_f52e0ab92d * t_1413dd1c3c;
     let t_582914a39f = pre.k_2ed2b1127b + t_dc7d3e78fa;
     let t_fb2bcf7192 = dxi3 * t_582914a39f;
     let t_2efcbe4e81 = t_ed77e928c8 + t_fb2bcf7192;
     let t_4d78488428 = t_2efcbe4e81 * t_c9655670e8;
-    let t_e22595f7cc = pre.k_69084496f0 * t_1413dd1c3c;
-    let t_6093c0bf8e = pre.k_19f4e40ce2 + t_e22595f7cc;
-    let t_0e34bf8d29 = a1 * t_6093c0bf8e;
-    let t_bb9b4aaa0a = pre.k_119bc7c4e3 * xi2;
-    let t_6587b5dba6 = pre.k_25632fe52f + t_bb9b4aaa0a;
-    let t_986e6522cf = pre.k_2963e4f124 * t_415fbae1ff * t_6587b5dba6;
-    let t_ca1540356c = t_0e34bf8d29 + t_986e6522cf;
-    let t_8d9869b124 = t_144ef0724e * t_ca1540356c;
-    let t_0a07534bbf = pre.k_51ce0931c4 * t_1413dd1c3c;
-    let t_0d620821f5 = pre.k_11f0c4f9bd + t_0a07534bbf;
-    let t_073686633c = a3 * t_0d620821f5;
-    let t_9316f87f1b = pre.k_57c56a38a2 * t_cf5445d804;
-    let t_3dd354bcd3 = pre.k_944b8e1c8e * t_9316f87f1b;
-    let t_0a33dafe5b = a2 * t_6587b5dba6;
-    let t_7f8fd0f5f2 = pre.k_3273eeedf4 * t_0a33dafe5b;
-    let t_08f1c66415 = pre.k_14c00edfc6 * t_1413dd1c3c;
-    let t_bc751ab322 = pre.k_1124d884a2 + t_08f1c66415;
-    let t_c1119879c1 = t_4169bae1ff * t_bc751ab322;
-    let t_d1fa5778a5 = t_3dd354bcd3 + t_7f8fd0f5f2 + t_c1119879c1;
-    let t_2a08017f5b = t_d1fa5778a5 * xi3;
-    let t_f40e9ade8c = pre.k_9ef8d0f3d6 * t_2ace24ba09;
-    let t_134a906e0e = pre.k_0b24ac7dba + t_f40e9ade8c;
-    let t_acd4b1d921 = a4 * t_134a906e0e;
+    let t_794c4bd6a8 = pre.k_3f39e4e63d * t_2ace24ba09;
+    let t_48c952ec2c = pre.k_0b24ac7dba + t_794c4bd6a8;
+    let t_05f9ad63ef = a4 * t_48c952ec2c;
+    let t_5c4d89dae2 = pre.k_b0987840c2 * t_1413dd1c3c;
+    let t_ae0e4c7960 = pre.k_11f0c4f9bd + t_5c4d89dae2;
+    let t_4005f3f835 = a3 * t_ae0e4c7960;
     let t_80e4ddcedc = pre.k_6c77e94c7f * xi2_past_support_step;
     let t_cf912a0574 = pre.k_b2ecc0542e * xi2_past_support;
     let t_6ac6279cf9 = pre.k_41629608af + t_80e4ddcedc + t_cf912a0574;
@@ -14003,68 +14904,77 @@ pub fn parameter_jacobian<T: Real>(
     let t_c6acc784d6 = pre.k_039a36de9c + t_e923a67aa5;
     let t_61224d631c = t_4169bae1ff * t_c6acc784d6;
     let t_32ce627b74 = a2 * t_5f84814bef;
-    let t_88c0f2ea11 = pre.k_f991329d4c * t_32ce627b74;
-    let t_6bc5411c01 = t_0941967544 + t_61224d631c + t_88c0f2ea11;
-    let t_ebb7ebd7e0 = t_6bc5411c01 * xi4;
+    let t_d3f2d51491 = pre.k_a38db47a41 * t_32ce627b74;
+    let t_3c2e1ad5a7 = t_0941967544 + t_61224d631c + t_d3f2d51491;
+    let t_6e4c65391a = t_3c2e1ad5a7 * xi4;
+    let t_9316f87f1b = pre.k_57c56a38a2 * t_cf5445d804;
+    let t_3dd354bcd3 = pre.k_944b8e1c8e * t_9316f87f1b;
+    let t_0a33dafe5b = a2 * t_6587b5dba6;
+    let t_945ff6e85f = pre.k_fba821110b * t_0a33dafe5b;
+    let t_08f1c66415 = pre.k_14c00edfc6 * t_1413dd1c3c;
+    let t_bc751ab322 = pre.k_1124d884a2 + t_08f1c66415;
+    let t_c1119879c1 = t_4169bae1ff * t_bc751ab322;
+    let t_4070dd7aef = t_3dd354bcd3 + t_945ff6e85f + t_c1119879c1;
+    let t_7f6576077e = t_4070dd7aef * xi3;
     let t_16130176ae = dxi3 * t_6587b5dba6;
     let t_0bce450222 = pre.k_bfccfa65a9 * t_16130176ae;
     let t_01bf92e144 = dxi4 * t_5f84814bef;
     let t_e3de069923 = pre.k_c126a21d62 * t_01bf92e144;
     let t_01dd96d3ee = t_0bce450222 + t_e3de069923;
     let t_eebbd6d596 = dxi2 * t_01dd96d3ee;
-    let t_fe33e728c9 = t_073686633c + t_2a08017f5b + t_acd4b1d921 + t_ebb7ebd7e0
+    let t_8fa06ff7e8 = t_05f9ad63ef + t_4005f3f835 + t_6e4c65391a + t_7f6576077e
         + t_eebbd6d596;
-    let t_90f1fa2746 = t_8693a5ec29 * t_fe33e728c9;
-    let t_be2f23bd28 = t_0cdd49a122 + t_4d78488428 + t_8d9869b124 + t_90f1fa2746;
-    let t_110043eea7 = pre.k_81f534afe3 * xi2_past_support;
-    let t_0a07ed163a = pre.k_a9ad5181a8 + t_110043eea7;
-    let t_4e9e3db037 = t_0a07ed163a * t_cf5445d804;
-    let t_177418526f = pre.k_1c236563ba * t_4e9e3db037;
-    let t_010b24c8a6 = pre.k_a5938d97f0 * t_9af291c0e9;
-    let t_4ce247a1f0 = pre.k_f615dd67d4 * xi2;
-    let t_c2c9e06397 = pre.k_d04683336b + t_010b24c8a6 + t_4ce247a1f0;
-    let t_76e5c0ceea = a2 * t_c2c9e06397;
-    let t_5c3f0673e7 = pre.k_e1125e5175 * t_76e5c0ceea;
+    let t_8d93c4ae29 = t_8693a5ec29 * t_8fa06ff7e8;
+    let t_afae2bc224 = t_14a929be61 + t_46c39787d3 + t_4d78488428 + t_8d93c4ae29;
+    let t_0bb2087e32 = pre.k_e4603299e2 * xi2;
+    let t_c3123e4822 = pre.k_45ab245809 + t_0bb2087e32;
+    let t_f3658f3d18 = t_c3123e4822 * xi2;
+    let t_4187e273eb = pre.k_06b22a2039 * t_f3658f3d18;
+    let t_876ff613fa = pre.k_3e45914825 + t_4187e273eb;
+    let t_09a84ac81b = a3 * t_876ff613fa;
     let t_10dbd36350 = pre.k_b5789f5119 * xi2;
     let t_bc9defa5a1 = pre.k_f2accf0b2a + t_10dbd36350;
     let t_75aa8647f1 = t_bc9defa5a1 * xi2;
     let t_bdd2cf6ab5 = pre.k_5a28f315e9 * t_2057b5de49;
     let t_344f1174a5 = t_75aa8647f1 + t_bdd2cf6ab5;
-    let t_804120bc80 = pre.k_b9d8adaac8 * t_344f1174a5;
-    let t_ab18829b57 = pre.k_7a8fd201c3 + t_804120bc80;
-    let t_8023fbbde5 = t_4169bae1ff * t_ab18829b57;
-    let t_fe99a4ee4e = t_177418526f + t_5c3f0673e7 + t_8023fbbde5;
-    let t_2fe635ff33 = t_fe99a4ee4e * xi4;
-    let t_0bb2087e32 = pre.k_e4603299e2 * xi2;
-    let t_c3123e4822 = pre.k_45ab245809 + t_0bb2087e32;
-    let t_f3658f3d18 = t_c3123e4822 * xi2;
+    let t_895771d4b5 = pre.k_8b2faf857f * t_344f1174a5;
+    let t_c349119c46 = pre.k_62fb838068 + t_895771d4b5;
+    let t_1f789ee5fd = a4 * t_c349119c46;
     let t_eed676ef52 = pre.k_1b9f444978 * t_f3658f3d18;
     let t_eb2761bb14 = pre.k_29b6447812 + t_eed676ef52;
     let t_1b65c014ed = t_4169bae1ff * t_eb2761bb14;
     let t_4b11483c86 = pre.k_0fe2f9fe82 * xi2;
     let t_a35ae4f56e = pre.k_4e10a6b380 + t_4b11483c86;
     let t_9452ee3dfa = a2 * t_a35ae4f56e;
-    let t_5fd35b2300 = pre.k_e9e77ca19f * t_9452ee3dfa;
+    let t_797e9892db = pre.k_ae4ff9a6b4 * t_9452ee3dfa;
     let t_541fef862d = pre.k_6a325ff932 * t_cf5445d804;
     let t_bc48183fb5 = pre.k_aac43bd94f * t_541fef862d;
-    let t_aee274f414 = t_1b65c014ed + t_5fd35b2300 + t_bc48183fb5;
-    let t_46baf4d731 = t_aee274f414 * xi3;
-    let t_851a5044c6 = pre.k_732e11a0ec * t_f3658f3d18;
-    let t_3956fec2e3 = pre.k_3e45914825 + t_851a5044c6;
-    let t_67087049cc = a3 * t_3956fec2e3;
+    let t_d4ea4ed40c = t_1b65c014ed + t_797e9892db + t_bc48183fb5;
+    let t_2825eb6299 = t_d4ea4ed40c * xi3;
     let t_fb1da4a6c2 = dxi3 * t_a35ae4f56e;
     let t_56e2fc0bc3 = pre.k_fa5a40e4c3 * t_fb1da4a6c2;
+    let t_010b24c8a6 = pre.k_a5938d97f0 * t_9af291c0e9;
+    let t_4ce247a1f0 = pre.k_f615dd67d4 * xi2;
+    let t_c2c9e06397 = pre.k_d04683336b + t_010b24c8a6 + t_4ce247a1f0;
     let t_c4a99696dc = dxi4 * t_c2c9e06397;
     let t_e0a9ac5b35 = pre.k_12b407fbe0 * t_c4a99696dc;
     let t_28a52fab31 = t_56e2fc0bc3 + t_e0a9ac5b35;
     let t_7216a48f62 = dxi2 * t_28a52fab31;
+    let t_110043eea7 = pre.k_81f534afe3 * xi2_past_support;
+    let t_0a07ed163a = pre.k_a9ad5181a8 + t_110043eea7;
+    let t_4e9e3db037 = t_0a07ed163a * t_cf5445d804;
+    let t_177418526f = pre.k_1c236563ba * t_4e9e3db037;
+    let t_804120bc80 = pre.k_b9d8adaac8 * t_344f1174a5;
+    let t_ab18829b57 = pre.k_7a8fd201c3 + t_804120bc80;
+    let t_8023fbbde5 = t_4169bae1ff * t_ab18829b57;
+    let t_76e5c0ceea = a2 * t_c2c9e06397;
+    let t_dfab5e39ae = pre.k_10021b9b26 * t_76e5c0ceea;
+    let t_49950216db = t_177418526f + t_8023fbbde5 + t_dfab5e39ae;
+    let t_9e2b1327b3 = t_49950216db * xi4;
     let t_a5a58c9d96 = a1 * pre.k_bfcc80a37c;
-    let t_c2f64baf37 = pre.k_6e8ae4a0c0 * t_344f1174a5;
-    let t_e5842536f2 = pre.k_62fb838068 + t_c2f64baf37;
-    let t_cd53e992ff = a4 * t_e5842536f2;
-    let t_b8b1996ae9 = t_2fe635ff33 + t_46baf4d731 + t_67087049cc + t_7216a48f62
-        + t_a5a58c9d96 + t_cd53e992ff;
-    let t_345be7f607 = t_8693a5ec29 * t_b8b1996ae9;
+    let t_5ee5bc6cb5 = t_09a84ac81b + t_1f789ee5fd + t_2825eb6299 + t_7216a48f62
+        + t_9e2b1327b3 + t_a5a58c9d96;
+    let t_35564a1b34 = t_5ee5bc6cb5 * t_8693a5ec29;
     let t_1f9b9d5eb7 = dxi1 * pre.k_2cb959a95c;
     let t_9bfd5d6dad = pre.k_f6fadc8113 * t_344f1174a5;
     let t_31b8a35b28 = pre.k_fbcc1c0f32 + t_9bfd5d6dad;
@@ -14074,22 +14984,22 @@ pub fn parameter_jacobian<T: Real>(
     let t_98c6ba2c90 = dxi3 * t_f5c19903c5;
     let t_d9239a8176 = t_1f9b9d5eb7 + t_45ae61ca17 + t_98c6ba2c90;
     let t_763eefef0c = t_c9655670e8 * t_d9239a8176;
-    let t_fff3eb4a89 = pre.k_f5501562dc * t_344f1174a5;
-    let t_972b4c7fdf = pre.k_5be0e50aa6 + t_fff3eb4a89;
-    let t_53f6513077 = a1 * t_972b4c7fdf;
     let t_8532cd42cb = pre.k_fbc8c1a092 * t_415fbae1ff * t_c2c9e06397;
-    let t_37c7365dec = t_53f6513077 + t_8532cd42cb;
-    let t_8b27a275c7 = t_146678724e * t_37c7365dec;
-    let t_b344505c30 = pre.k_4fa845a6b4 * t_f3658f3d18;
-    let t_063e9b93b4 = pre.k_9f0f7284b6 + t_b344505c30;
-    let t_b35d5221ca = a1 * t_063e9b93b4;
+    let t_b941fa09b9 = pre.k_bee9fb6cb7 * t_344f1174a5;
+    let t_186de6e275 = pre.k_5be0e50aa6 + t_b941fa09b9;
+    let t_c43f88a906 = a1 * t_186de6e275;
+    let t_806373ca38 = t_8532cd42cb + t_c43f88a906;
+    let t_7e790c3477 = t_146678724e * t_806373ca38;
     let t_b92bdae0c6 = pre.k_0b59f6af95 * t_415fbae1ff * t_a35ae4f56e;
-    let t_f5f505b718 = t_b35d5221ca + t_b92bdae0c6;
-    let t_8fae1a1020 = t_144ef0724e * t_f5f505b718;
+    let t_5731a4db4c = pre.k_aa7ace174d * t_f3658f3d18;
+    let t_b79b0bd989 = pre.k_9f0f7284b6 + t_5731a4db4c;
+    let t_ee37686715 = a1 * t_b79b0bd989;
+    let t_1349d1b6bd = t_b92bdae0c6 + t_ee37686715;
+    let t_e2eecb8b23 = t_1349d1b6bd * t_144ef0724e;
     let t_ec33c79478 = a0 * pre.k_adc8cf0794;
     let t_f47234909c = a1 * pre.k_adc8d00794;
-    let t_4b675c80a4 = pre.k_7e5d74e03c + t_345be7f607 + t_763eefef0c + t_8b27a275c7
-        + t_8fae1a1020 + t_ec33c79478 + t_f47234909c;
+    let t_f5162cdba4 = pre.k_7e5d74e03c + t_35564a1b34 + t_763eefef0c + t_7e790c3477
+        + t_e2eecb8b23 + t_ec33c79478 + t_f47234909c;
     let t_3035f2a6a0 = contact_a * dxi0;
     let t_e495e7d356 = contact_d * dxi0;
     let t_07eecd2e9f = t_3035f2a6a0 + t_e495e7d356;
@@ -14666,11 +15576,22 @@ pub fn parameter_jacobian<T: Real>(
     let t_d49aa7fe71 = a1 * pre.k_bd270904e8;
     let t_d8acc9cc0f = pre.k_046a533efb + t_10cbf59005 + t_2d1c82969c + t_58a1ae6fce
         + t_a8162ab443 + t_d49aa7fe71;
+    let t_77451dca45 = a3 * pre.k_af56822859;
+    let t_baf0d2dcff = a4 * t_2ace24ba09;
+    let t_5b72f1b4f5 = pre.k_1bca2870fa * t_baf0d2dcff;
+    let t_4ca9ca04d3 = a3 * t_1413dd1c3c;
+    let t_f5abaab833 = pre.k_2a3443b23b * t_4ca9ca04d3;
+    let t_3853f55d61 = t_5b72f1b4f5 + t_f5abaab833;
+    let t_7f68ad7589 = t_3853f55d61 * xi2;
+    let t_966083a34c = a4 * pre.k_af56872859;
+    let t_f246da271b = pre.k_96d1b017b2 * t_2ace24ba09;
+    let t_7f461803b5 = pre.k_1fe5ebac43 + t_f246da271b;
+    let t_2e9e40f167 = a4 * t_7f461803b5;
+    let t_21b0325663 = pre.k_98ae95fd7e * t_16130176ae;
+    let t_9fdf73325b = pre.k_e4a0171872 * t_01bf92e144;
+    let t_dfb1cd7462 = t_21b0325663 + t_9fdf73325b;
+    let t_7416df37b4 = dxi2 * t_dfb1cd7462;
     let t_1e212f6de4 = pre.k_eeaabe681d * t_d8b1451cb0;
-    let t_3a9b3b1e69 = pre.k_fe7d219df6 * t_2ace24ba09;
-    let t_ba80f7c295 = pre.k_c44367a91b + t_3a9b3b1e69;
-    let t_8a7018a41c = a1 * t_ba80f7c295;
-    let t_8ea0cb3d53 = pre.k_f76d65527f * t_32ce627b74;
     let t_351b952d99 = dxi2 * t_5f84814bef;
     let t_62b374f682 = pre.k_305bb10919 * t_351b952d99;
     let t_8fc1ae5a75 = pre.k_57c546ffbe * t_2ace24ba09;
@@ -14678,37 +15599,17 @@ pub fn parameter_jacobian<T: Real>(
     let t_661d974b6d = dxi1 * t_50c2b37fad;
     let t_884f79752d = t_62b374f682 + t_661d974b6d;
     let t_a78ca28470 = dxi1 * t_884f79752d;
+    let t_28365e5c25 = pre.k_83841e47df * t_2ace24ba09;
+    let t_07bb894123 = pre.k_c44367a91b + t_28365e5c25;
+    let t_a7f40fa012 = a1 * t_07bb894123;
+    let t_e40a622746 = pre.k_2106eed843 * t_32ce627b74;
     let t_e6fbac89a0 = pre.k_d5a7b45c0b * xi4;
-    let t_d0ebbc1d28 = t_1e212f6de4 + t_8a7018a41c + t_8ea0cb3d53 + t_a78ca28470
+    let t_aed368006f = t_1e212f6de4 + t_a78ca28470 + t_a7f40fa012 + t_e40a622746
         + t_e6fbac89a0;
-    let t_1734ca8c7a = t_d0ebbc1d28 * xi4;
-    let t_3246d50a15 = pre.k_4d97d6cd59 * t_9316f87f1b;
-    let t_36f69494bf = pre.k_f256e709e3 * xi3;
-    let t_d3dddbe190 = pre.k_a059391c09 * t_1413dd1c3c;
-    let t_38e9eb38b5 = pre.k_cbed83091f + t_d3dddbe190;
-    let t_4ec8d142cd = a1 * t_38e9eb38b5;
-    let t_5968a6b8ed = pre.k_69865e739b * t_0a33dafe5b;
-    let t_701bce1e51 = pre.k_ccdc161cf5 * t_1413dd1c3c;
-    let t_38c4824100 = pre.k_741ffa8a45 + t_701bce1e51;
-    let t_8d84a354bf = dxi1 * t_38c4824100;
-    let t_0732d4be05 = dxi2 * t_6587b5dba6;
-    let t_93101e33f0 = pre.k_0d62f03501 * t_0732d4be05;
-    let t_467557b90a = t_8d84a354bf + t_93101e33f0;
-    let t_e9b21451ca = dxi1 * t_467557b90a;
-    let t_f3bb335b24 = pre.k_7aa6c5e9f6 * xi4;
-    let t_24ad235e0a = t_3246d50a15 + t_36f69494bf + t_4ec8d142cd + t_5968a6b8ed
-        + t_e9b21451ca + t_f3bb335b24;
-    let t_24c53e8b1f = t_24ad235e0a * xi3;
-    let t_465c8448da = pre.k_5b18a19699 * t_2ace24ba09;
-    let t_0f61f74b47 = pre.k_1fe5ebac43 + t_465c8448da;
-    let t_412ae17338 = a4 * t_0f61f74b47;
-    let t_21b0325663 = pre.k_98ae95fd7e * t_16130176ae;
-    let t_9fdf73325b = pre.k_e4a0171872 * t_01bf92e144;
-    let t_dfb1cd7462 = t_21b0325663 + t_9fdf73325b;
-    let t_7416df37b4 = dxi2 * t_dfb1cd7462;
-    let t_c5ffd8f78f = pre.k_7fb6244dea * t_1413dd1c3c;
-    let t_efc78c2e16 = pre.k_7ec298cb46 + t_c5ffd8f78f;
-    let t_9f54ab7501 = a3 * t_efc78c2e16;
+    let t_92846f7cd5 = t_aed368006f * xi4;
+    let t_2fccd277ba = pre.k_c6c578f328 * t_1413dd1c3c;
+    let t_d7734dcf2a = pre.k_7ec298cb46 + t_2fccd277ba;
+    let t_930d8fe6a2 = a3 * t_d7734dcf2a;
     let t_0ae31db575 = pre.k_3042464f80 * t_1413dd1c3c;
     let t_e8f695a85d = pre.k_cdf34a7588 + t_0ae31db575;
     let t_2203177b43 = dxi3 * t_e8f695a85d;
@@ -14717,27 +15618,173 @@ pub fn parameter_jacobian<T: Real>(
     let t_53f4641527 = dxi4 * t_cc2416518a;
     let t_6809502833 = t_2203177b43 + t_53f4641527;
     let t_b4f0965a56 = dxi1 * t_6809502833;
-    let t_955ea16b7b = t_1734ca8c7a + t_24c53e8b1f + t_412ae17338 + t_7416df37b4
-        + t_9f54ab7501 + t_b4f0965a56;
-    let t_38b9120903 = t_8693a5ec29 * t_955ea16b7b;
-    let t_77451dca45 = a3 * pre.k_af56822859;
-    let t_baf0d2dcff = a4 * t_2ace24ba09;
-    let t_9c258df4b3 = pre.k_d50e03bc66 * t_baf0d2dcff;
-    let t_4ca9ca04d3 = a3 * t_1413dd1c3c;
-    let t_de9fba9e3d = pre.k_7bbc54274b * t_4ca9ca04d3;
-    let t_4a36c983ce = t_9c258df4b3 + t_de9fba9e3d;
-    let t_8227bc48df = t_4a36c983ce * xi2;
-    let t_966083a34c = a4 * pre.k_af56872859;
+    let t_3246d50a15 = pre.k_4d97d6cd59 * t_9316f87f1b;
+    let t_36f69494bf = pre.k_f256e709e3 * xi3;
+    let t_3af2fe0b75 = pre.k_eb4ce1d0eb * t_0a33dafe5b;
+    let t_e1c5ea396a = pre.k_4c67920962 * t_1413dd1c3c;
+    let t_e2f36f092d = pre.k_cbed83091f + t_e1c5ea396a;
+    let t_7c4cdcb2bf = a1 * t_e2f36f092d;
+    let t_701bce1e51 = pre.k_ccdc161cf5 * t_1413dd1c3c;
+    let t_38c4824100 = pre.k_741ffa8a45 + t_701bce1e51;
+    let t_8d84a354bf = dxi1 * t_38c4824100;
+    let t_0732d4be05 = dxi2 * t_6587b5dba6;
+    let t_93101e33f0 = pre.k_0d62f03501 * t_0732d4be05;
+    let t_467557b90a = t_8d84a354bf + t_93101e33f0;
+    let t_e9b21451ca = dxi1 * t_467557b90a;
+    let t_f3bb335b24 = pre.k_7aa6c5e9f6 * xi4;
+    let t_7258d51704 = t_3246d50a15 + t_36f69494bf + t_3af2fe0b75 + t_7c4cdcb2bf
+        + t_e9b21451ca + t_f3bb335b24;
+    let t_fdb1bf403c = t_7258d51704 * xi3;
+    let t_6f6d18b3d3 = t_2e9e40f167 + t_7416df37b4 + t_92846f7cd5 + t_930d8fe6a2
+        + t_b4f0965a56 + t_fdb1bf403c;
+    let t_9d30cc269a = t_6f6d18b3d3 * t_8693a5ec29;
     let t_6fe5450953 = pre.k_98dcb0c3d6 * t_16130176ae * xi2;
     let t_e39cb9d18c = pre.k_540d67539c * t_01bf92e144 * xi2;
     let t_36c2c183ae = t_6fe5450953 + t_e39cb9d18c;
     let t_a878a7ab7b = dxi2 * t_36c2c183ae;
-    let t_2ffdc5d8b5 = t_1413dd1c3c * t_2f5ada800b;
-    let t_3bdb07bb18 = pre.k_af62244adf * t_2ffdc5d8b5;
+    let t_d35b63215d = pre.k_d02bf38ff0 * t_1413dd1c3c;
+    let t_9c98c8f6e2 = pre.k_fab6348500 + t_d35b63215d;
+    let t_5d7f02a04b = a3 * t_9c98c8f6e2;
+    let t_c8de9f803d = pre.k_31ea8183bd * t_2ace24ba09;
+    let t_d76e45fa5c = pre.k_24ff28798e + t_c8de9f803d;
+    let t_6f070df872 = a4 * t_d76e45fa5c;
+    let t_13a32c98c2 = pre.k_9efe8eea3f * t_16130176ae;
+    let t_c3b8d3e528 = pre.k_1c5102aa7d * t_01bf92e144;
+    let t_78df255148 = t_13a32c98c2 + t_c3b8d3e528;
+    let t_714ac339e1 = dxi2 * t_78df255148;
+    let t_bf356ebd7c = pre.k_a7f0c15840 * t_2ace24ba09;
+    let t_d15e31b6b5 = pre.k_f48d5cbf71 + t_bf356ebd7c;
+    let t_6b78d80e6a = dxi4 * t_d15e31b6b5;
+    let t_91b25619ed = pre.k_02b6a0abc5 * t_1413dd1c3c;
+    let t_9f36402795 = pre.k_142f4f076c + t_91b25619ed;
+    let t_a5827d4e64 = dxi3 * t_9f36402795;
+    let t_228f1d270a = t_6b78d80e6a + t_a5827d4e64;
+    let t_bb48ec1ebb = dxi1 * t_228f1d270a;
+    let t_26737352f4 = t_5d7f02a04b + t_6f070df872 + t_714ac339e1 + t_bb48ec1ebb;
+    let t_af078dad17 = t_26737352f4 * t_609dea5a76;
+    let t_d5574fd326 = t_2ace24ba09 * t_2f5ada800b;
+    let t_52a7c4b63c = pre.k_dc5d948de2 * t_d5574fd326;
+    let t_52a4bdcfac = pre.k_9d0d029147 + t_52a7c4b63c;
+    let t_a8c472ae45 = a1 * t_52a4bdcfac;
+    let t_c245f67bb4 = pre.k_3de2242057 * xi2_past_support;
+    let t_583d2f0561 = pre.k_3de2252057 + t_c245f67bb4;
+    let t_5673bc2407 = t_583d2f0561 * xi2_past_support;
+    let t_dabb77cf9e = pre.k_3de2262057 + t_5673bc2407;
+    let t_f4c60aed08 = t_dabb77cf9e * xi2_past_support;
+    let t_e7ccba2a95 = pre.k_3de2272057 + t_f4c60aed08;
+    let t_c490b58a22 = t_9af291c0e9 * t_e7ccba2a95;
+    let t_9f6df3bcb2 = pre.k_ac1e7db866 * xi2;
+    let t_cac66c4f49 = pre.k_ac1e7cb866 + t_9f6df3bcb2;
+    let t_3bdbf0eef4 = t_cac66c4f49 * xi2;
+    let t_0082cb54b6 = pre.k_f69c05683b + t_3bdbf0eef4;
+    let t_c5bd541d6b = t_0082cb54b6 * xi2;
+    let t_8e34807630 = t_c490b58a22 + t_c5bd541d6b;
+    let t_c13b99db12 = pre.k_27f3c2dcd7 * t_8e34807630 * t_db3dd289ea;
+    let t_2f38178609 = t_2f5ada800b * t_5f84814bef;
+    let t_0a15b10625 = pre.k_e7a66c54e1 * t_2f38178609;
+    let t_b501268e60 = t_28e37b45cc * t_2ace24ba09;
+    let t_887791ff4e = pre.k_f80ecbd993 * t_b501268e60;
+    let t_92456ec1dc = t_0a15b10625 + t_887791ff4e;
+    let t_e988794f53 = t_415fbae1ff * t_92456ec1dc;
+    let t_1d15f88621 = t_a8c472ae45 + t_c13b99db12 + t_e988794f53;
+    let t_135999024e = t_1d15f88621 * xi4;
+    let t_09659563e3 = pre.k_9a4fa864d1 * t_32ce627b74;
+    let t_1135e20095 = pre.k_4e2c61c840 * t_2ace24ba09;
+    let t_8323c669c8 = pre.k_59cc640dd0 + t_1135e20095;
+    let t_53580db94e = a1 * t_8323c669c8;
+    let t_6433e66744 = pre.k_0b9bda0c4c * t_2ace24ba09;
+    let t_5e4bb1d9a7 = pre.k_b05ebcc00c * t_2ace24ba09;
+    let t_c0cd57dc7b = pre.k_c47c2b563a + t_5e4bb1d9a7;
+    let t_7bdf271abf = a0 * t_c0cd57dc7b;
+    let t_372e485685 = pre.k_ddaf6b314a * t_2ace24ba09;
+    let t_e1d8d80394 = pre.k_62716a4367 + t_372e485685;
+    let t_7a3db717fa = dxi1 * t_e1d8d80394;
+    let t_ff88896ff6 = pre.k_943a7b7377 * t_351b952d99;
+    let t_234fc9e402 = t_7a3db717fa + t_ff88896ff6;
+    let t_98b77c4dc9 = dxi1 * t_234fc9e402;
+    let t_99c9057e8c = pre.k_67f377f4ac * t_d8b1451cb0;
+    let t_38afc35ed2 = pre.k_fff80ac497 + t_09659563e3 + t_53580db94e + t_6433e66744
+        + t_7bdf271abf + t_98b77c4dc9 + t_99c9057e8c;
+    let t_40b1079dc9 = t_38afc35ed2 * t_609dea5a76;
+    let t_4e92b3fc64 = dxi3 * pre.k_b9e6c50ce9;
+    let t_caf98e4b25 = dxi4 * pre.k_ac2f72ebed;
+    let t_420128b508 = dxi3 * t_1413dd1c3c;
+    let t_884587cf07 = pre.k_335dc18945 * t_420128b508;
+    let t_ec0aa2efa8 = dxi4 * t_2ace24ba09;
+    let t_e2558963fa = pre.k_6a71aacf42 * t_ec0aa2efa8;
+    let t_3cff0c1aab = t_884587cf07 + t_e2558963fa;
+    let t_e6c154d273 = t_2f5ada800b * t_3cff0c1aab;
+    let t_f44111f631 = pre.k_cd00ac04dc * t_2ace24ba09 * t_d0d3e2ca51;
+    let t_2c673ed768 = t_4e92b3fc64 + t_caf98e4b25 + t_e6c154d273 + t_f44111f631;
+    let t_a4feeefa98 = dxi1 * t_2c673ed768;
+    let t_abbb31445c = t_2ace24ba09 * thrust;
+    let t_d3a0d4e768 = t_5f84814bef * xi2;
+    let t_00eb1792dc = pre.k_f3094ea7a2 * t_d3a0d4e768;
+    let t_09e8999af8 = pre.k_7c0247b48c * t_2ace24ba09;
+    let t_f3cb88b41a = t_00eb1792dc + t_09e8999af8;
+    let t_b10ebc4e11 = a2 * t_f3cb88b41a;
+    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_df720eab1d = pre.k_21b0203a2b * t_6ac6279cf9 * t_8f57f52af0;
+    let t_782eb4e251 = t_135999024e + t_40b1079dc9 + t_a4feeefa98 + t_abbb31445c
+        + t_b10ebc4e11 + t_df720eab1d;
+    let t_c4b3dafd85 = t_782eb4e251 * xi4;
+    let t_05455b87d2 = pre.k_339b588156 * t_1413dd1c3c;
+    let t_d580de6ce2 = t_6587b5dba6 * xi2;
+    let t_2efcff6227 = pre.k_b3006f9b9f * t_d580de6ce2;
+    let t_75097a3f77 = t_05455b87d2 + t_2efcff6227;
+    let t_473513dcb5 = a2 * t_75097a3f77;
+    let t_5a3a642c5e = dxi3 * pre.k_551002d3be;
+    let t_87e526927d = pre.k_721e0cdbcc * t_1413dd1c3c * t_4a58e5b87f;
+    let t_c0f96470c5 = dxi4 * pre.k_551007d3be;
+    let t_d884511227 = pre.k_c2ea205e73 * t_420128b508;
+    let t_ef6743b77c = pre.k_f775dfb9f5 * t_ec0aa2efa8;
+    let t_288b53b1bf = t_d884511227 + t_ef6743b77c;
+    let t_f2e68f0028 = t_288b53b1bf * t_511e3bff32;
+    let t_4d612d117b = t_5a3a642c5e + t_87e526927d + t_c0f96470c5 + t_f2e68f0028;
+    let t_796e674818 = dxi1 * t_4d612d117b;
+    let t_8e2838dca9 = t_1413dd1c3c * thrust;
+    let t_bf05e0e03c = pre.k_0d06ff24a4 * t_1413dd1c3c;
+    let t_ba5990c9db = pre.k_b57059a22e + t_bf05e0e03c;
+    let t_114baa7afc = a1 * t_ba5990c9db;
+    let t_22ca603848 = pre.k_294e6363a5 * t_9316f87f1b;
+    let t_6e4c5667be = pre.k_bd0efbcf93 * t_0732d4be05;
+    let t_db03bbc98d = pre.k_82ffbb9617 * t_1413dd1c3c;
+    let t_287040e7d2 = pre.k_ad17d30c7e + t_db03bbc98d;
+    let t_f245505f4d = dxi1 * t_287040e7d2;
+    let t_76c96b167d = t_6e4c5667be + t_f245505f4d;
+    let t_68451fe4ca = dxi1 * t_76c96b167d;
+    let t_7887e26ff2 = pre.k_382af64243 * t_0a33dafe5b;
+    let t_96cf577923 = pre.k_6aeef0126d * t_1413dd1c3c;
+    let t_a17bd403d3 = pre.k_87f5e61c00 * t_1413dd1c3c;
+    let t_53b62a7d7d = pre.k_ed88b83d99 + t_a17bd403d3;
+    let t_aaf97149cb = a0 * t_53b62a7d7d;
+    let t_2f5e4ab8ec = pre.k_421c9a74da + t_114baa7afc + t_22ca603848 + t_68451fe4ca
+        + t_7887e26ff2 + t_96cf577923 + t_aaf97149cb;
+    let t_a8ccda4d1a = t_2f5e4ab8ec * t_609dea5a76;
+    let t_ae7be5982e = t_1413dd1c3c * t_511e3bff32;
+    let t_d9f4922648 = pre.k_fa731fc2bb * t_ae7be5982e;
+    let t_3e64329b17 = pre.k_e91bccc471 + t_d9f4922648;
+    let t_ad11ba0ed8 = a1 * t_3e64329b17;
+    let t_9da1b15ba3 = pre.k_d7aa659f92 * xi2;
+    let t_725bb33ddf = pre.k_d7aa649f92 + t_9da1b15ba3;
+    let t_3405e76005 = t_725bb33ddf * xi2;
+    let t_98b56a2f4b = pre.k_6733ea8ba6 + t_3405e76005;
+    let t_6f90de2d99 = t_98b56a2f4b * xi2;
+    let t_c6d1070a2d = pre.k_80e1548e51 * t_6f90de2d99 * t_db3dd289ea;
+    let t_abc397e802 = t_1413dd1c3c * t_72f1a8122e;
+    let t_30decbf6d5 = pre.k_9385deea94 * t_abc397e802;
+    let t_e2c49e5128 = t_511e3bff32 * t_6587b5dba6;
+    let t_d3dcbb3368 = pre.k_5e4eec0a66 * t_e2c49e5128;
+    let t_617c85e606 = t_30decbf6d5 + t_d3dcbb3368;
+    let t_ff5c53e94d = t_415fbae1ff * t_617c85e606;
+    let t_4c5db9773c = t_ad11ba0ed8 + t_c6d1070a2d + t_ff5c53e94d;
+    let t_e1b1c3c206 = t_4c5db9773c * xi3;
     let t_2c94d9ad66 = t_2ace24ba09 * t_511e3bff32;
-    let t_b1500bf8be = pre.k_939c2e43a7 * t_2c94d9ad66;
-    let t_dc607f4368 = pre.k_03c1092c73 + t_3bdb07bb18 + t_b1500bf8be;
-    let t_3d21fd76f5 = a1 * t_dc607f4368;
+    let t_14d2327e5c = pre.k_3f8c9f5d39 * t_2c94d9ad66;
+    let t_2ffdc5d8b5 = t_1413dd1c3c * t_2f5ada800b;
+    let t_6c7174473a = pre.k_8d674e5b99 * t_2ffdc5d8b5;
+    let t_0174100294 = pre.k_03c1092c73 + t_14d2327e5c + t_6c7174473a;
+    let t_1c989a70f7 = a1 * t_0174100294;
     let t_4528daa20d = pre.k_0c3d0459b3 * xi2_past_support;
     let t_49b047150a = pre.k_0c3d0359b3 + t_4528daa20d;
     let t_78ebe38542 = t_49b047150a * xi2_past_support;
@@ -14760,177 +15807,42 @@ pub fn parameter_jacobian<T: Real>(
     let t_9bd843d644 = pre.k_136b398ee7 * t_0a006e1e09;
     let t_2b888c6bf6 = t_32fea2fb5e + t_8e25706280 + t_9ab232f9ae + t_9bd843d644;
     let t_fa57afd23f = t_2b888c6bf6 * t_415fbae1ff;
-    let t_52251ce97f = t_3d21fd76f5 + t_78b6bc9dd7 + t_fa57afd23f;
-    let t_2f59d8760c = t_52251ce97f * xi4;
-    let t_3c11f1c19a = pre.k_783e3818f8 * t_1413dd1c3c;
-    let t_e0c8eff526 = pre.k_b57059a22e + t_3c11f1c19a;
-    let t_02ef85be65 = a1 * t_e0c8eff526;
-    let t_22ca603848 = pre.k_294e6363a5 * t_9316f87f1b;
-    let t_94197d9b1b = pre.k_1a7e25d6e5 * t_1413dd1c3c;
-    let t_3f768e4cd1 = pre.k_ed88b83d99 + t_94197d9b1b;
-    let t_53ead0e9b5 = a0 * t_3f768e4cd1;
-    let t_6e4c5667be = pre.k_bd0efbcf93 * t_0732d4be05;
-    let t_db03bbc98d = pre.k_82ffbb9617 * t_1413dd1c3c;
-    let t_287040e7d2 = pre.k_ad17d30c7e + t_db03bbc98d;
-    let t_f245505f4d = dxi1 * t_287040e7d2;
-    let t_76c96b167d = t_6e4c5667be + t_f245505f4d;
-    let t_68451fe4ca = dxi1 * t_76c96b167d;
-    let t_96cf577923 = pre.k_6aeef0126d * t_1413dd1c3c;
-    let t_a724628991 = pre.k_341af84493 * t_0a33dafe5b;
-    let t_a3339dc035 = pre.k_421c9a74da + t_02ef85be65 + t_22ca603848 + t_53ead0e9b5
-        + t_68451fe4ca + t_96cf577923 + t_a724628991;
-    let t_44ab0beff5 = t_609dea5a76 * t_a3339dc035;
-    let t_5a3a642c5e = dxi3 * pre.k_551002d3be;
-    let t_87e526927d = pre.k_721e0cdbcc * t_1413dd1c3c * t_4a58e5b87f;
-    let t_c0f96470c5 = dxi4 * pre.k_551007d3be;
-    let t_420128b508 = dxi3 * t_1413dd1c3c;
-    let t_d884511227 = pre.k_c2ea205e73 * t_420128b508;
-    let t_ec0aa2efa8 = dxi4 * t_2ace24ba09;
-    let t_ef6743b77c = pre.k_f775dfb9f5 * t_ec0aa2efa8;
-    let t_288b53b1bf = t_d884511227 + t_ef6743b77c;
-    let t_f2e68f0028 = t_288b53b1bf * t_511e3bff32;
-    let t_4d612d117b = t_5a3a642c5e + t_87e526927d + t_c0f96470c5 + t_f2e68f0028;
-    let t_796e674818 = dxi1 * t_4d612d117b;
-    let t_8e2838dca9 = t_1413dd1c3c * thrust;
-    let t_ae7be5982e = t_1413dd1c3c * t_511e3bff32;
-    let t_e81026aead = pre.k_216904da69 * t_ae7be5982e;
-    let t_812f83d3a5 = pre.k_e91bccc471 + t_e81026aead;
-    let t_aa350ec056 = a1 * t_812f83d3a5;
-    let t_9da1b15ba3 = pre.k_d7aa659f92 * xi2;
-    let t_725bb33ddf = pre.k_d7aa649f92 + t_9da1b15ba3;
-    let t_3405e76005 = t_725bb33ddf * xi2;
-    let t_98b56a2f4b = pre.k_6733ea8ba6 + t_3405e76005;
-    let t_6f90de2d99 = t_98b56a2f4b * xi2;
-    let t_c6d1070a2d = pre.k_80e1548e51 * t_6f90de2d99 * t_db3dd289ea;
-    let t_abc397e802 = t_1413dd1c3c * t_72f1a8122e;
-    let t_30decbf6d5 = pre.k_9385deea94 * t_abc397e802;
-    let t_e2c49e5128 = t_511e3bff32 * t_6587b5dba6;
-    let t_d3dcbb3368 = pre.k_5e4eec0a66 * t_e2c49e5128;
-    let t_617c85e606 = t_30decbf6d5 + t_d3dcbb3368;
-    let t_ff5c53e94d = t_415fbae1ff * t_617c85e606;
-    let t_f5b6a8c9a1 = t_aa350ec056 + t_c6d1070a2d + t_ff5c53e94d;
-    let t_deafc1b700 = t_f5b6a8c9a1 * xi3;
-    let t_d580de6ce2 = t_6587b5dba6 * xi2;
-    let t_8bc6369c96 = pre.k_80f6abd740 * t_d580de6ce2;
-    let t_d2b90b1285 = pre.k_99dff20efa * t_1413dd1c3c;
-    let t_4e27ed5803 = t_8bc6369c96 + t_d2b90b1285;
-    let t_e6fc907f78 = a2 * t_4e27ed5803;
-    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_6e3823e46a = t_1c989a70f7 + t_78b6bc9dd7 + t_fa57afd23f;
+    let t_f1fe3d8e71 = t_6e3823e46a * xi4;
     let t_fc037c2a95 = pre.h_5b3cc9a21c * t_8f57f52af0;
-    let t_ad797d3881 = t_2f59d8760c + t_44ab0beff5 + t_796e674818 + t_8e2838dca9
-        + t_deafc1b700 + t_e6fc907f78 + t_fc037c2a95;
-    let t_b9627b33bd = t_ad797d3881 * xi3;
-    let t_13a32c98c2 = pre.k_9efe8eea3f * t_16130176ae;
-    let t_c3b8d3e528 = pre.k_1c5102aa7d * t_01bf92e144;
-    let t_78df255148 = t_13a32c98c2 + t_c3b8d3e528;
-    let t_714ac339e1 = dxi2 * t_78df255148;
-    let t_9584904cff = pre.k_647f1c3361 * t_2ace24ba09;
-    let t_465d149ca2 = pre.k_24ff28798e + t_9584904cff;
-    let t_77a085e3c6 = a4 * t_465d149ca2;
-    let t_bf356ebd7c = pre.k_a7f0c15840 * t_2ace24ba09;
-    let t_d15e31b6b5 = pre.k_f48d5cbf71 + t_bf356ebd7c;
-    let t_6b78d80e6a = dxi4 * t_d15e31b6b5;
-    let t_91b25619ed = pre.k_02b6a0abc5 * t_1413dd1c3c;
-    let t_9f36402795 = pre.k_142f4f076c + t_91b25619ed;
-    let t_a5827d4e64 = dxi3 * t_9f36402795;
-    let t_228f1d270a = t_6b78d80e6a + t_a5827d4e64;
-    let t_bb48ec1ebb = dxi1 * t_228f1d270a;
-    let t_a8637af595 = pre.k_49f4a4f6b6 * t_1413dd1c3c;
-    let t_fefb790fe3 = pre.k_fab6348500 + t_a8637af595;
-    let t_bd81f04dd4 = a3 * t_fefb790fe3;
-    let t_19eaee53f6 = t_714ac339e1 + t_77a085e3c6 + t_bb48ec1ebb + t_bd81f04dd4;
-    let t_e93a22ce1c = t_19eaee53f6 * t_609dea5a76;
-    let t_4691be9b9b = pre.k_d2933c1fe1 * t_2ace24ba09;
-    let t_455a02c07a = pre.k_59cc640dd0 + t_4691be9b9b;
-    let t_400053d2de = a1 * t_455a02c07a;
-    let t_6433e66744 = pre.k_0b9bda0c4c * t_2ace24ba09;
-    let t_83ce55d301 = pre.k_25c01a23ae * t_32ce627b74;
-    let t_372e485685 = pre.k_ddaf6b314a * t_2ace24ba09;
-    let t_e1d8d80394 = pre.k_62716a4367 + t_372e485685;
-    let t_7a3db717fa = dxi1 * t_e1d8d80394;
-    let t_ff88896ff6 = pre.k_943a7b7377 * t_351b952d99;
-    let t_234fc9e402 = t_7a3db717fa + t_ff88896ff6;
-    let t_98b77c4dc9 = dxi1 * t_234fc9e402;
-    let t_99c9057e8c = pre.k_67f377f4ac * t_d8b1451cb0;
-    let t_2f27d584d8 = pre.k_6f280b5413 * t_2ace24ba09;
-    let t_bf11caa5bb = pre.k_c47c2b563a + t_2f27d584d8;
-    let t_f6cafbba84 = a0 * t_bf11caa5bb;
-    let t_b1d33ba0a2 = pre.k_fff80ac497 + t_400053d2de + t_6433e66744 + t_83ce55d301
-        + t_98b77c4dc9 + t_99c9057e8c + t_f6cafbba84;
-    let t_04c2421f69 = t_609dea5a76 * t_b1d33ba0a2;
-    let t_c245f67bb4 = pre.k_3de2242057 * xi2_past_support;
-    let t_583d2f0561 = pre.k_3de2252057 + t_c245f67bb4;
-    let t_5673bc2407 = t_583d2f0561 * xi2_past_support;
-    let t_dabb77cf9e = pre.k_3de2262057 + t_5673bc2407;
-    let t_f4c60aed08 = t_dabb77cf9e * xi2_past_support;
-    let t_e7ccba2a95 = pre.k_3de2272057 + t_f4c60aed08;
-    let t_c490b58a22 = t_9af291c0e9 * t_e7ccba2a95;
-    let t_9f6df3bcb2 = pre.k_ac1e7db866 * xi2;
-    let t_cac66c4f49 = pre.k_ac1e7cb866 + t_9f6df3bcb2;
-    let t_3bdbf0eef4 = t_cac66c4f49 * xi2;
-    let t_0082cb54b6 = pre.k_f69c05683b + t_3bdbf0eef4;
-    let t_c5bd541d6b = t_0082cb54b6 * xi2;
-    let t_8e34807630 = t_c490b58a22 + t_c5bd541d6b;
-    let t_c13b99db12 = pre.k_27f3c2dcd7 * t_8e34807630 * t_db3dd289ea;
-    let t_d5574fd326 = t_2ace24ba09 * t_2f5ada800b;
-    let t_b01b7b03c5 = pre.k_1f3efaba4a * t_d5574fd326;
-    let t_21c661ed5b = pre.k_9d0d029147 + t_b01b7b03c5;
-    let t_c84673ea5d = a1 * t_21c661ed5b;
-    let t_2f38178609 = t_2f5ada800b * t_5f84814bef;
-    let t_0a15b10625 = pre.k_e7a66c54e1 * t_2f38178609;
-    let t_b501268e60 = t_28e37b45cc * t_2ace24ba09;
-    let t_887791ff4e = pre.k_f80ecbd993 * t_b501268e60;
-    let t_92456ec1dc = t_0a15b10625 + t_887791ff4e;
-    let t_e988794f53 = t_415fbae1ff * t_92456ec1dc;
-    let t_1fa298991d = t_c13b99db12 + t_c84673ea5d + t_e988794f53;
-    let t_63d388e2d3 = t_1fa298991d * xi4;
-    let t_4e92b3fc64 = dxi3 * pre.k_b9e6c50ce9;
-    let t_caf98e4b25 = dxi4 * pre.k_ac2f72ebed;
-    let t_884587cf07 = pre.k_335dc18945 * t_420128b508;
-    let t_e2558963fa = pre.k_6a71aacf42 * t_ec0aa2efa8;
-    let t_3cff0c1aab = t_884587cf07 + t_e2558963fa;
-    let t_e6c154d273 = t_2f5ada800b * t_3cff0c1aab;
-    let t_f44111f631 = pre.k_cd00ac04dc * t_2ace24ba09 * t_d0d3e2ca51;
-    let t_2c673ed768 = t_4e92b3fc64 + t_caf98e4b25 + t_e6c154d273 + t_f44111f631;
-    let t_a4feeefa98 = dxi1 * t_2c673ed768;
-    let t_abbb31445c = t_2ace24ba09 * thrust;
-    let t_13ef289334 = pre.k_18dfd96427 * t_2ace24ba09;
-    let t_d3a0d4e768 = t_5f84814bef * xi2;
-    let t_6e9be71f36 = pre.k_111f8b2cba * t_d3a0d4e768;
-    let t_5a6cdd4aad = t_13ef289334 + t_6e9be71f36;
-    let t_dcf7cf887e = a2 * t_5a6cdd4aad;
-    let t_df720eab1d = pre.k_21b0203a2b * t_6ac6279cf9 * t_8f57f52af0;
-    let t_4d23c719a6 = t_04c2421f69 + t_63d388e2d3 + t_a4feeefa98 + t_abbb31445c
-        + t_dcf7cf887e + t_df720eab1d;
-    let t_f66d3763fb = t_4d23c719a6 * xi4;
-    let t_ee822a886e = t_38b9120903 + t_77451dca45 + t_8227bc48df + t_966083a34c
-        + t_a878a7ab7b + t_b9627b33bd + t_e93a22ce1c + t_f66d3763fb;
+    let t_1af84e16d1 = t_473513dcb5 + t_796e674818 + t_8e2838dca9 + t_a8ccda4d1a
+        + t_e1b1c3c206 + t_f1fe3d8e71 + t_fc037c2a95;
+    let t_d3f1019f98 = t_1af84e16d1 * xi3;
+    let t_290f453940 = t_77451dca45 + t_7f68ad7589 + t_966083a34c + t_9d30cc269a
+        + t_a878a7ab7b + t_af078dad17 + t_c4b3dafd85 + t_d3f1019f98;
     let t_0216ca17df = a0 * pre.k_56fc75ab82;
     let t_1335effd35 = a1 * pre.k_56fc74ab82;
-    let t_63f540aa41 = pre.k_1762eaaaaa * t_344f1174a5;
-    let t_1d12658724 = pre.k_db7b3e3ba7 + t_63f540aa41;
-    let t_18d83adccb = a4 * t_1d12658724;
-    let t_69153e721b = pre.k_fe4d9b69f3 * t_f3658f3d18;
-    let t_f4ec7e60a8 = pre.k_cdc1970e08 + t_69153e721b;
-    let t_dff01c74d3 = dxi3 * t_f4ec7e60a8;
-    let t_775e6917c2 = pre.k_c6df4f8f74 * t_344f1174a5;
-    let t_c2558cf442 = pre.k_b05592f1bf + t_775e6917c2;
-    let t_ed50b7da5a = dxi4 * t_c2558cf442;
-    let t_fdee7e447e = dxi1 * pre.k_6c83aff199;
-    let t_c8d292a220 = t_dff01c74d3 + t_ed50b7da5a + t_fdee7e447e;
-    let t_561da0ac06 = dxi1 * t_c8d292a220;
-    let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
-    let t_71a16fa753 = pre.k_5926f55465 * t_f3658f3d18;
-    let t_c24b2cd2cb = pre.k_960fae31ce + t_71a16fa753;
-    let t_bb6ae0b252 = a3 * t_c24b2cd2cb;
-    let t_6833877233 = pre.k_9aa0b9ea96 * t_c4a99696dc;
-    let t_92ae4e56e2 = pre.k_6fa8ffa98e * t_fb1da4a6c2;
-    let t_6027401454 = t_6833877233 + t_92ae4e56e2;
-    let t_f4e9c256f2 = dxi2 * t_6027401454;
-    let t_5826f4d923 = t_18d83adccb + t_561da0ac06 + t_a823456b69 + t_bb6ae0b252
-        + t_f4e9c256f2;
-    let t_2fc6e762b6 = t_5826f4d923 * t_609dea5a76;
+    let t_ce7d5d7042 = a4 * t_344f1174a5;
+    let t_0d37da0e03 = pre.k_0abad05e6f * t_ce7d5d7042;
+    let t_dda098e95c = a3 * t_f3658f3d18;
+    let t_ecba0ba266 = pre.k_a5c74aad29 * t_dda098e95c;
+    let t_f1d6d2ea87 = t_0d37da0e03 + t_ecba0ba266;
+    let t_4032e5f303 = t_f1d6d2ea87 * xi2;
     let t_280b1f346a = pre.k_f9907e9651 * t_0a07ed163a * t_8f57f52af0;
+    let t_42cc111a76 = pre.k_018cd78560 * t_344f1174a5;
+    let t_caada97a87 = pre.k_e67781c9a7 + t_42cc111a76;
+    let t_6e47523ded = dxi1 * t_caada97a87;
+    let t_7da985c11e = dxi2 * t_c2c9e06397;
+    let t_df50b204f4 = pre.k_34c59f96a1 * t_7da985c11e;
+    let t_b2c4798de2 = t_6e47523ded + t_df50b204f4;
+    let t_38fa0dd79f = dxi1 * t_b2c4798de2;
+    let t_602be78bfa = pre.k_00c3399db2 * t_344f1174a5;
+    let t_430c5cb663 = pre.k_cbbb9e42f4 * t_344f1174a5;
+    let t_873caedd23 = pre.k_2e36769400 + t_430c5cb663;
+    let t_9fff412500 = a0 * t_873caedd23;
+    let t_b189c0cacc = pre.k_91fdac58a6 * t_76e5c0ceea;
+    let t_c1ca8fc36f = pre.k_b1cd4638a8 * t_4e9e3db037;
+    let t_9fd1e2c03a = pre.k_2900de5e76 * t_344f1174a5;
+    let t_f99a856124 = pre.k_0aa760376e + t_9fd1e2c03a;
+    let t_c41655abdb = a1 * t_f99a856124;
+    let t_54e6633370 = pre.k_581520c282 + t_38fa0dd79f + t_602be78bfa + t_9fff412500
+        + t_b189c0cacc + t_c1ca8fc36f + t_c41655abdb;
+    let t_34ed0f5139 = t_54e6633370 * t_609dea5a76;
     let t_30fe053c43 = dxi4 * pre.k_36825befcc;
     let t_558fa9f7c0 = pre.k_1590ba15fe * t_344f1174a5 * t_d0d3e2ca51;
     let t_e5560c2c22 = dxi3 * t_f3658f3d18;
@@ -14942,41 +15854,22 @@ pub fn parameter_jacobian<T: Real>(
     let t_9c06c8ebb9 = dxi3 * pre.k_d3a41963e0;
     let t_a87eb1678d = t_30fe053c43 + t_558fa9f7c0 + t_822d8cde15 + t_9c06c8ebb9;
     let t_54b2798820 = dxi1 * t_a87eb1678d;
-    let t_42cc111a76 = pre.k_018cd78560 * t_344f1174a5;
-    let t_caada97a87 = pre.k_e67781c9a7 + t_42cc111a76;
-    let t_6e47523ded = dxi1 * t_caada97a87;
-    let t_7da985c11e = dxi2 * t_c2c9e06397;
-    let t_df50b204f4 = pre.k_34c59f96a1 * t_7da985c11e;
-    let t_b2c4798de2 = t_6e47523ded + t_df50b204f4;
-    let t_38fa0dd79f = dxi1 * t_b2c4798de2;
-    let t_4c895ee54b = pre.k_daf9189521 * t_76e5c0ceea;
-    let t_602be78bfa = pre.k_00c3399db2 * t_344f1174a5;
-    let t_e3b90b601d = pre.k_a3bd8a6a3f * t_344f1174a5;
-    let t_e8e7ee9888 = pre.k_0aa760376e + t_e3b90b601d;
-    let t_96a0b23b21 = a1 * t_e8e7ee9888;
-    let t_79aa8f6e4f = pre.k_353604766c * t_344f1174a5;
-    let t_734cdf1005 = pre.k_2e36769400 + t_79aa8f6e4f;
-    let t_99efb207ec = a0 * t_734cdf1005;
-    let t_c1ca8fc36f = pre.k_b1cd4638a8 * t_4e9e3db037;
-    let t_df533f7543 = pre.k_581520c282 + t_38fa0dd79f + t_4c895ee54b + t_602be78bfa
-        + t_96a0b23b21 + t_99efb207ec + t_c1ca8fc36f;
-    let t_ae4d7499a5 = t_609dea5a76 * t_df533f7543;
-    let t_6856395cd5 = pre.k_4f06c1a792 * t_344f1174a5;
-    let t_ec854b2772 = t_c2c9e06397 * xi2;
-    let t_97b2ff8b9f = pre.k_ab294a0c35 * t_ec854b2772;
-    let t_164d952ece = t_6856395cd5 + t_97b2ff8b9f;
-    let t_cbf00bb2a7 = a2 * t_164d952ece;
     let t_cf3afd234e = t_344f1174a5 * thrust;
-    let t_2f7763f4ca = t_2f5ada800b * t_344f1174a5;
-    let t_417e947470 = pre.k_e5bee10670 * t_2f7763f4ca;
-    let t_1125d55266 = pre.k_dd9d8b9d20 + t_417e947470;
-    let t_09dc61834f = a1 * t_1125d55266;
+    let t_a07407bee0 = pre.k_d9242df41a * t_344f1174a5;
+    let t_ec854b2772 = t_c2c9e06397 * xi2;
+    let t_ee40e2cb46 = pre.k_5a8f78fde0 * t_ec854b2772;
+    let t_8e8a508269 = t_a07407bee0 + t_ee40e2cb46;
+    let t_dcd5da0e0a = a2 * t_8e8a508269;
     let t_303e634e97 = t_2f5ada800b * t_c2c9e06397;
     let t_65a9da074b = pre.k_26008cda10 * t_303e634e97;
     let t_aed107637c = t_28e37b45cc * t_344f1174a5;
     let t_682fb3b2f4 = pre.k_1a0b423731 * t_aed107637c;
     let t_54756e30d8 = t_65a9da074b + t_682fb3b2f4;
     let t_732c9d7be6 = t_415fbae1ff * t_54756e30d8;
+    let t_2f7763f4ca = t_2f5ada800b * t_344f1174a5;
+    let t_c4eb39faa6 = pre.k_dd2844826c * t_2f7763f4ca;
+    let t_97f7ea89e1 = pre.k_dd9d8b9d20 + t_c4eb39faa6;
+    let t_a9dd88bf99 = a1 * t_97f7ea89e1;
     let t_6c3b49dd81 = pre.k_c1e1d137fd * xi2_past_support;
     let t_c87684d4eb = pre.k_c1e1d237fd + t_6c3b49dd81;
     let t_5104f73a67 = t_c87684d4eb * xi2_past_support;
@@ -14989,50 +15882,17 @@ pub fn parameter_jacobian<T: Real>(
     let t_fcc0169670 = t_9bd5cdd59c * xi2;
     let t_a13e613915 = t_dfd34cf61d + t_fcc0169670;
     let t_e5d7c6666d = pre.k_83919bb631 * t_a13e613915 * t_db3dd289ea;
-    let t_3af3523a66 = t_09dc61834f + t_732c9d7be6 + t_e5d7c6666d;
-    let t_e0551c4908 = t_3af3523a66 * xi4;
-    let t_3072e39a03 = t_280b1f346a + t_54b2798820 + t_ae4d7499a5 + t_cbf00bb2a7
-        + t_cf3afd234e + t_e0551c4908;
-    let t_5bb407bf15 = t_3072e39a03 * xi4;
-    let t_687b02fdc5 = a3 * pre.k_56fc76ab82;
-    let t_dda098e95c = a3 * t_f3658f3d18;
-    let t_644a731e8e = pre.k_5735f342f9 * t_dda098e95c;
-    let t_ce7d5d7042 = a4 * t_344f1174a5;
-    let t_fb2fe7fc4d = pre.k_49de528eb0 * t_ce7d5d7042;
-    let t_b86dfe2a01 = t_644a731e8e + t_fb2fe7fc4d;
-    let t_82c24d570c = t_b86dfe2a01 * xi2;
-    let t_a6994ca40e = t_511e3bff32 * t_f3658f3d18;
-    let t_507bdaa848 = pre.k_b9201926cc * t_a6994ca40e;
-    let t_6b9206e12f = pre.k_c65e243e6d + t_507bdaa848;
-    let t_588de4e019 = a1 * t_6b9206e12f;
-    let t_b9a395f1e3 = pre.k_bc461986ba * xi2;
-    let t_832d7673c9 = pre.k_bc461886ba + t_b9a395f1e3;
-    let t_5e5e870351 = t_832d7673c9 * xi2;
-    let t_320984b72a = pre.k_99ef2ed39d + t_5e5e870351;
-    let t_ca035cf483 = t_320984b72a * xi2;
-    let t_6f6798eca6 = pre.k_e660b975aa * t_ca035cf483 * t_db3dd289ea;
-    let t_87859383eb = t_72f1a8122e * t_f3658f3d18;
-    let t_6923a4f321 = pre.k_7e1655206c * t_87859383eb;
-    let t_bafc2e9351 = t_511e3bff32 * t_a35ae4f56e;
-    let t_87cdd11f01 = pre.k_1217365f8e * t_bafc2e9351;
-    let t_1283219144 = t_6923a4f321 + t_87cdd11f01;
-    let t_a3cde3201b = t_1283219144 * t_415fbae1ff;
-    let t_fe09f64af4 = t_588de4e019 + t_6f6798eca6 + t_a3cde3201b;
-    let t_48096065f0 = t_fe09f64af4 * xi3;
-    let t_825be05c57 = dxi3 * pre.k_5667732957;
-    let t_96349efa71 = pre.k_0fdc8e5768 * t_17fd686062;
-    let t_f8fd28c5d0 = pre.k_b58274e53c * t_e5560c2c22;
-    let t_047e56aa99 = t_96349efa71 + t_f8fd28c5d0;
-    let t_ca63bf36a3 = t_047e56aa99 * t_511e3bff32;
-    let t_db9755225c = pre.k_60e5e211ae * t_4a58e5b87f * t_f3658f3d18;
-    let t_ea5436d9cb = dxi4 * pre.k_56677a2957;
-    let t_2d69abb0e5 = t_825be05c57 + t_ca63bf36a3 + t_db9755225c + t_ea5436d9cb;
-    let t_5f2725b941 = dxi1 * t_2d69abb0e5;
-    let t_10ba1bae56 = pre.k_1d8483f946 * t_f3658f3d18;
-    let t_5dd79aa596 = t_a35ae4f56e * xi2;
-    let t_5f4d88e7af = pre.k_579e22fcdc * t_5dd79aa596;
-    let t_8b120de4f4 = t_10ba1bae56 + t_5f4d88e7af;
-    let t_632246acd7 = a2 * t_8b120de4f4;
+    let t_ab261edc30 = t_732c9d7be6 + t_a9dd88bf99 + t_e5d7c6666d;
+    let t_f73f2ba47e = t_ab261edc30 * xi4;
+    let t_86398c56ef = t_280b1f346a + t_34ed0f5139 + t_54b2798820 + t_cf3afd234e
+        + t_dcd5da0e0a + t_f73f2ba47e;
+    let t_4c8335bab1 = t_86398c56ef * xi4;
+    let t_b03e991048 = t_2f5ada800b * t_f3658f3d18;
+    let t_dd43bb9086 = pre.k_0c3f741425 * t_b03e991048;
+    let t_980c5e4ee2 = t_344f1174a5 * t_511e3bff32;
+    let t_ee97e0c6ec = pre.k_347a893a33 * t_980c5e4ee2;
+    let t_477a2030ef = pre.k_be88c0a73c + t_dd43bb9086 + t_ee97e0c6ec;
+    let t_29514a2263 = a1 * t_477a2030ef;
     let t_e41456a9b4 = pre.k_4196e88ddf * xi2;
     let t_9774712437 = pre.k_4196e98ddf + t_e41456a9b4;
     let t_f0f41c25bd = t_9774712437 * xi2;
@@ -15053,15 +15913,8 @@ pub fn parameter_jacobian<T: Real>(
     let t_edbc9bf483 = pre.k_29644f966c * t_c82b776944;
     let t_a24aea82da = t_002566576f + t_850b91aae1 + t_aa59964c56 + t_edbc9bf483;
     let t_8df26a4bcc = t_415fbae1ff * t_a24aea82da;
-    let t_980c5e4ee2 = t_344f1174a5 * t_511e3bff32;
-    let t_0d5e01542f = pre.k_050509afc8 * t_980c5e4ee2;
-    let t_b03e991048 = t_2f5ada800b * t_f3658f3d18;
-    let t_e48b8da2cb = pre.k_c1d139ebd1 * t_b03e991048;
-    let t_6080ac48a7 = pre.k_be88c0a73c + t_0d5e01542f + t_e48b8da2cb;
-    let t_c0e8b2d41c = a1 * t_6080ac48a7;
-    let t_9e10d309bb = t_662415f78e + t_8df26a4bcc + t_c0e8b2d41c;
-    let t_9f25e603df = t_9e10d309bb * xi4;
-    let t_c970aacd7f = pre.h_affcc40b0e * t_8f57f52af0;
+    let t_aa75327335 = t_29514a2263 + t_662415f78e + t_8df26a4bcc;
+    let t_0d4d945e9e = t_aa75327335 * xi4;
     let t_288deb25a4 = pre.k_37c308d35f * t_f3658f3d18;
     let t_3dd3514782 = pre.k_919bd6bd5d * t_f3658f3d18;
     let t_c8f59fea1c = pre.k_240e212f54 + t_3dd3514782;
@@ -15070,26 +15923,59 @@ pub fn parameter_jacobian<T: Real>(
     let t_5613c54a00 = pre.k_a344ea744d * t_8decedbadb;
     let t_5abe1eff20 = t_319af020b9 + t_5613c54a00;
     let t_45bc3d7849 = dxi1 * t_5abe1eff20;
-    let t_4deedc0d89 = pre.k_97d9b2c0bd * t_9452ee3dfa;
-    let t_b8cc6029e3 = pre.k_46393eabee * t_f3658f3d18;
-    let t_8c95a14d6b = pre.k_e330be218f + t_b8cc6029e3;
-    let t_8676be51e4 = a1 * t_8c95a14d6b;
-    let t_faea3ff6f2 = pre.k_4ee3a65f19 * t_f3658f3d18;
-    let t_30da5ac09c = pre.k_d22d0bf9ef + t_faea3ff6f2;
-    let t_cf92fb4619 = a0 * t_30da5ac09c;
+    let t_b885cf3f5c = pre.k_c9cf23d85f * t_f3658f3d18;
+    let t_695c892d65 = pre.k_d22d0bf9ef + t_b885cf3f5c;
+    let t_510d0f7023 = a0 * t_695c892d65;
+    let t_8554963cbc = pre.k_bc9cbac3a7 * t_9452ee3dfa;
+    let t_7461caafd9 = pre.k_76263b9a16 * t_f3658f3d18;
+    let t_369eedb202 = pre.k_e330be218f + t_7461caafd9;
+    let t_ae8a737c68 = a1 * t_369eedb202;
     let t_cf9dd5509e = pre.k_32701ad5c4 * t_541fef862d;
-    let t_971a605e14 = pre.k_faa54098a7 + t_288deb25a4 + t_45bc3d7849 + t_4deedc0d89
-        + t_8676be51e4 + t_cf92fb4619 + t_cf9dd5509e;
-    let t_ce272d47fa = t_609dea5a76 * t_971a605e14;
+    let t_9e82c6140e = pre.k_faa54098a7 + t_288deb25a4 + t_45bc3d7849 + t_510d0f7023
+        + t_8554963cbc + t_ae8a737c68 + t_cf9dd5509e;
+    let t_5678e1685c = t_609dea5a76 * t_9e82c6140e;
+    let t_825be05c57 = dxi3 * pre.k_5667732957;
+    let t_96349efa71 = pre.k_0fdc8e5768 * t_17fd686062;
+    let t_f8fd28c5d0 = pre.k_b58274e53c * t_e5560c2c22;
+    let t_047e56aa99 = t_96349efa71 + t_f8fd28c5d0;
+    let t_ca63bf36a3 = t_047e56aa99 * t_511e3bff32;
+    let t_db9755225c = pre.k_60e5e211ae * t_4a58e5b87f * t_f3658f3d18;
+    let t_ea5436d9cb = dxi4 * pre.k_56677a2957;
+    let t_2d69abb0e5 = t_825be05c57 + t_ca63bf36a3 + t_db9755225c + t_ea5436d9cb;
+    let t_5f2725b941 = dxi1 * t_2d69abb0e5;
+    let t_5dd79aa596 = t_a35ae4f56e * xi2;
+    let t_c957dfa2af = pre.k_567be10055 * t_5dd79aa596;
+    let t_f568fd0eba = pre.k_43b8584616 * t_f3658f3d18;
+    let t_15439ace2b = t_c957dfa2af + t_f568fd0eba;
+    let t_771a7dca3c = a2 * t_15439ace2b;
+    let t_b9a395f1e3 = pre.k_bc461986ba * xi2;
+    let t_832d7673c9 = pre.k_bc461886ba + t_b9a395f1e3;
+    let t_5e5e870351 = t_832d7673c9 * xi2;
+    let t_320984b72a = pre.k_99ef2ed39d + t_5e5e870351;
+    let t_ca035cf483 = t_320984b72a * xi2;
+    let t_6f6798eca6 = pre.k_e660b975aa * t_ca035cf483 * t_db3dd289ea;
+    let t_87859383eb = t_72f1a8122e * t_f3658f3d18;
+    let t_6923a4f321 = pre.k_7e1655206c * t_87859383eb;
+    let t_bafc2e9351 = t_511e3bff32 * t_a35ae4f56e;
+    let t_87cdd11f01 = pre.k_1217365f8e * t_bafc2e9351;
+    let t_1283219144 = t_6923a4f321 + t_87cdd11f01;
+    let t_a3cde3201b = t_1283219144 * t_415fbae1ff;
+    let t_a6994ca40e = t_511e3bff32 * t_f3658f3d18;
+    let t_5635753b6c = pre.k_f3c85d378d * t_a6994ca40e;
+    let t_618adb0af5 = pre.k_c65e243e6d + t_5635753b6c;
+    let t_e416f7e07e = a1 * t_618adb0af5;
+    let t_b2a3ad12bb = t_6f6798eca6 + t_a3cde3201b + t_e416f7e07e;
+    let t_a1b83f468d = t_b2a3ad12bb * xi3;
+    let t_c970aacd7f = pre.h_affcc40b0e * t_8f57f52af0;
     let t_de77f77c18 = t_f3658f3d18 * thrust;
-    let t_47dfbfd4a0 = t_48096065f0 + t_5f2725b941 + t_632246acd7 + t_9f25e603df
-        + t_c970aacd7f + t_ce272d47fa + t_de77f77c18;
-    let t_8964fdfbc8 = t_47dfbfd4a0 * xi3;
+    let t_32b2f4df3e = t_0d4d945e9e + t_5678e1685c + t_5f2725b941 + t_771a7dca3c
+        + t_a1b83f468d + t_c970aacd7f + t_de77f77c18;
+    let t_670f986723 = t_32b2f4df3e * xi3;
+    let t_687b02fdc5 = a3 * pre.k_56fc76ab82;
+    let t_c4aedb8f87 = pre.k_e578e2fd4c * t_344f1174a5;
+    let t_00483f57b2 = pre.k_10d2fabb46 + t_c4aedb8f87;
+    let t_06e180faf1 = a4 * t_00483f57b2;
     let t_09ffc48cf3 = pre.k_688fb4ae0a * xi3;
-    let t_41eaf84c49 = pre.k_f95b2a3a96 * t_f3658f3d18;
-    let t_829062b107 = pre.k_7f51f3b732 + t_41eaf84c49;
-    let t_20d9cb693b = a1 * t_829062b107;
-    let t_4d65443bdf = pre.k_7dabd499a8 * t_9452ee3dfa;
     let t_76af89f0b1 = pre.k_4c464fec0a * t_541fef862d;
     let t_7b8af2f732 = pre.k_7da943d889 * t_f3658f3d18;
     let t_e992398cb2 = pre.k_31808eec74 + t_7b8af2f732;
@@ -15097,21 +15983,18 @@ pub fn parameter_jacobian<T: Real>(
     let t_bf7990167a = pre.k_e9c22e5aff * t_8decedbadb;
     let t_6b94212351 = t_24678a1a3b + t_bf7990167a;
     let t_99bc04a1aa = dxi1 * t_6b94212351;
+    let t_08f99cb0e6 = pre.k_4cbc4a5f04 * t_f3658f3d18;
+    let t_5895b035ea = pre.k_7f51f3b732 + t_08f99cb0e6;
+    let t_ae2f81633e = a1 * t_5895b035ea;
     let t_ee0cdc6056 = pre.k_27d0941cac * xi4;
-    let t_fe32236611 = t_09ffc48cf3 + t_20d9cb693b + t_4d65443bdf + t_76af89f0b1
-        + t_99bc04a1aa + t_ee0cdc6056;
-    let t_095031d110 = t_fe32236611 * xi3;
-    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
-    let t_8a6866d7b6 = pre.k_a0d7c7325e * t_344f1174a5;
-    let t_4f2566b8b7 = pre.k_10d2fabb46 + t_8a6866d7b6;
-    let t_57b17c7eb5 = a4 * t_4f2566b8b7;
-    let t_71bd35df5b = pre.k_8862a20838 * t_f3658f3d18;
-    let t_e950e8bc1b = pre.k_05b47b26c1 + t_71bd35df5b;
-    let t_849bb34692 = a3 * t_e950e8bc1b;
-    let t_2c1f401254 = pre.k_6e2b64f99b * t_344f1174a5;
-    let t_e84d28b29d = pre.k_76fa958393 + t_2c1f401254;
-    let t_2e4d6a0041 = a1 * t_e84d28b29d;
+    let t_eef42e45e6 = pre.k_9b809630c4 * t_9452ee3dfa;
+    let t_53cc5c918b = t_09ffc48cf3 + t_76af89f0b1 + t_99bc04a1aa + t_ae2f81633e
+        + t_ee0cdc6056 + t_eef42e45e6;
+    let t_395af97a26 = t_53cc5c918b * xi3;
     let t_47499b764a = pre.k_21c2bdaf8b * xi4;
+    let t_bb2384158c = pre.k_990c27f69a * t_344f1174a5;
+    let t_eb5e94ada4 = pre.k_76fa958393 + t_bb2384158c;
+    let t_5a2700b7c6 = a1 * t_eb5e94ada4;
     let t_363b46761b = pre.k_aba31e26d0 * t_344f1174a5;
     let t_1f1f243ab5 = pre.k_2ef28ec7c7 + t_363b46761b;
     let t_297ee32f82 = dxi1 * t_1f1f243ab5;
@@ -15119,10 +16002,11 @@ pub fn parameter_jacobian<T: Real>(
     let t_8ef8b4769d = t_297ee32f82 + t_5c4c8c2521;
     let t_779883f433 = dxi1 * t_8ef8b4769d;
     let t_8ff1459be7 = pre.k_8a98266eaf * t_4e9e3db037;
-    let t_e2b1658ff2 = pre.k_a819444067 * t_76e5c0ceea;
-    let t_d76cb77842 = t_2e4d6a0041 + t_47499b764a + t_779883f433 + t_8ff1459be7
-        + t_e2b1658ff2;
-    let t_b189881019 = t_d76cb77842 * xi4;
+    let t_b07b8e7e21 = pre.k_1ac80dcdd5 * t_76e5c0ceea;
+    let t_a6c96abd8e = t_47499b764a + t_5a2700b7c6 + t_779883f433 + t_8ff1459be7
+        + t_b07b8e7e21;
+    let t_3c005f75c5 = t_a6c96abd8e * xi4;
+    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
     let t_8c8db9870a = pre.k_c82c5f8e51 * t_c4a99696dc;
     let t_b25968686b = pre.k_f32fac1cbe * t_fb1da4a6c2;
     let t_3d1b6a78bc = t_8c8db9870a + t_b25968686b;
@@ -15137,16 +16021,42 @@ pub fn parameter_jacobian<T: Real>(
     let t_f169270b38 = dxi4 * t_f89b29401d;
     let t_559f4924cb = t_6ea1479358 + t_e4cdc5c482 + t_f169270b38;
     let t_d63609ec0b = dxi1 * t_559f4924cb;
-    let t_9a7059585a = pre.k_87e9f77da9 + t_095031d110 + t_545fbfda20 + t_57b17c7eb5
-        + t_849bb34692 + t_b189881019 + t_c39eeeb39b + t_c7e3ac70c4 + t_d63609ec0b;
-    let t_bd46c6af01 = t_8693a5ec29 * t_9a7059585a;
+    let t_d76396236a = pre.k_0eaacb2ee6 * t_f3658f3d18;
+    let t_367040b37e = pre.k_05b47b26c1 + t_d76396236a;
+    let t_e00eb97cce = a3 * t_367040b37e;
+    let t_a8915d8157 = pre.k_87e9f77da9 + t_06e180faf1 + t_395af97a26 + t_3c005f75c5
+        + t_545fbfda20 + t_c39eeeb39b + t_c7e3ac70c4 + t_d63609ec0b + t_e00eb97cce;
+    let t_6e4c937a73 = t_8693a5ec29 * t_a8915d8157;
+    let t_69153e721b = pre.k_fe4d9b69f3 * t_f3658f3d18;
+    let t_f4ec7e60a8 = pre.k_cdc1970e08 + t_69153e721b;
+    let t_dff01c74d3 = dxi3 * t_f4ec7e60a8;
+    let t_775e6917c2 = pre.k_c6df4f8f74 * t_344f1174a5;
+    let t_c2558cf442 = pre.k_b05592f1bf + t_775e6917c2;
+    let t_ed50b7da5a = dxi4 * t_c2558cf442;
+    let t_fdee7e447e = dxi1 * pre.k_6c83aff199;
+    let t_c8d292a220 = t_dff01c74d3 + t_ed50b7da5a + t_fdee7e447e;
+    let t_561da0ac06 = dxi1 * t_c8d292a220;
+    let t_5943744929 = pre.k_66b2b7f031 * t_f3658f3d18;
+    let t_b03732708c = pre.k_960fae31ce + t_5943744929;
+    let t_6a4578afbe = a3 * t_b03732708c;
+    let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
+    let t_0ad79eebb5 = pre.k_03d14dc369 * t_344f1174a5;
+    let t_b8df291ac7 = pre.k_db7b3e3ba7 + t_0ad79eebb5;
+    let t_ebe62912d8 = a4 * t_b8df291ac7;
+    let t_6833877233 = pre.k_9aa0b9ea96 * t_c4a99696dc;
+    let t_92ae4e56e2 = pre.k_6fa8ffa98e * t_fb1da4a6c2;
+    let t_6027401454 = t_6833877233 + t_92ae4e56e2;
+    let t_f4e9c256f2 = dxi2 * t_6027401454;
+    let t_26442e791b = t_561da0ac06 + t_6a4578afbe + t_a823456b69 + t_ebe62912d8
+        + t_f4e9c256f2;
+    let t_7bc3cae205 = t_26442e791b * t_609dea5a76;
     let t_c0f0a1d0d6 = a4 * pre.k_56fc71ab82;
     let t_85856aa7c6 = pre.k_ae4a09c340 * t_fb1da4a6c2 * xi2;
     let t_edf075a78d = pre.k_62c12cfdfb * t_c4a99696dc * xi2;
     let t_d6d259302e = t_85856aa7c6 + t_edf075a78d;
     let t_c8baa4ec32 = dxi2 * t_d6d259302e;
-    let t_df4dc48f99 = pre.k_14c2ede2f8 + t_0216ca17df + t_1335effd35 + t_2fc6e762b6
-        + t_5bb407bf15 + t_687b02fdc5 + t_82c24d570c + t_8964fdfbc8 + t_bd46c6af01
+    let t_b4efc61da6 = pre.k_14c2ede2f8 + t_0216ca17df + t_1335effd35 + t_4032e5f303
+        + t_4c8335bab1 + t_670f986723 + t_687b02fdc5 + t_6e4c937a73 + t_7bc3cae205
         + t_c0f0a1d0d6 + t_c8baa4ec32;
     let t_22f801b6b1 = pre.k_2101ec5847 * t_3035f2a6a0;
     let t_6afa4c05fa = pre.k_2101e95847 * t_e495e7d356;
@@ -15315,83 +16225,36 @@ pub fn parameter_jacobian<T: Real>(
     let t_f65441f269 = pre.k_fc01e1d6d4 * t_420128b508;
     let t_ac3565bfbc = t_74de9c703f + t_f65441f269;
     let t_47614307e6 = dxi1 * t_ac3565bfbc;
-    let t_17aa445833 = pre.k_86525b2420 * t_5f84814bef;
-    let t_736a0faad6 = a1 * pre.k_c45d23974b * t_5f84814bef;
-    let t_acbae9cfe3 = a0 * pre.k_489450d390 * t_5f84814bef;
-    let t_99d3f4fe29 = t_28e37b45cc * t_fc9e4b8cca;
-    let t_e8396c10e2 = pre.k_e0dd15f323 * t_5f84814bef * t_99d3f4fe29;
-    let t_3a8c569353 = t_17aa445833 + t_736a0faad6 + t_acbae9cfe3 + t_e8396c10e2;
-    let t_19728e4ca1 = t_3a8c569353 * xi4;
     let t_363891f9a3 = sliding * t_72f1a8122e;
     let t_97117b19cd = pre.k_79478fc3a0 * t_363891f9a3 * t_5f84814bef;
     let t_6063a21fdf = sliding * t_28e37b45cc;
     let t_fc416d3525 = pre.k_6ac6eca75b * t_6063a21fdf * t_6587b5dba6;
     let t_b1892414ab = t_97117b19cd + t_fc416d3525;
     let t_0046c91277 = t_b1892414ab * xi4;
+    let t_1e31e8102d = a0 * pre.k_6db49f67de * t_6587b5dba6;
     let t_622734a0ce = pre.k_0334791b3d * t_6587b5dba6;
     let t_976ade9bf5 = t_72f1a8122e * t_fca8cb8cca;
     let t_7cf3eb9c61 = pre.k_f9f086f221 * t_6587b5dba6 * t_976ade9bf5;
-    let t_8034fe5a87 = a0 * pre.k_d1ed0a2b6a * t_6587b5dba6;
-    let t_8a0d96754a = a1 * pre.k_b035ce70bd * t_6587b5dba6;
-    let t_109a33488b = t_0046c91277 + t_622734a0ce + t_7cf3eb9c61 + t_8034fe5a87
-        + t_8a0d96754a;
-    let t_47ea165c2a = t_109a33488b * xi3;
-    let t_263a350f91 = t_19728e4ca1 + t_47ea165c2a;
-    let t_5fc162a155 = t_263a350f91 * t_8693a5ec29;
-    let t_047cfb877e = pre.k_36530a99fc * t_abc397e802;
-    let t_09dfba3e6e = pre.k_0764e04abb * t_e2c49e5128;
-    let t_43188b6a75 = t_047cfb877e + t_09dfba3e6e;
-    let t_ba6c626153 = t_4169bae1ff * t_43188b6a75;
-    let t_bc56e0c527 = pre.k_f9d7c0f3e0 * t_16a176ef0e * t_6587b5dba6;
-    let t_5cb0b81900 = pre.h_5d794f8f3e * t_72f1a8122e;
-    let t_f6cc5deb0a = pre.h_3de501d167 * t_6587b5dba6;
-    let t_0a3f9c4a88 = t_5cb0b81900 + t_f6cc5deb0a;
-    let t_e716bd6bb5 = t_0a3f9c4a88 * t_cf5445d804;
-    let t_1ab9b64092 = t_ba6c626153 + t_bc56e0c527 + t_e716bd6bb5;
-    let t_1bf82d03b6 = t_1ab9b64092 * xi3;
-    let t_4404d89924 = pre.k_f83fd658f4 * t_28d52c0f84 * t_6587b5dba6;
-    let t_73b9c08148 = pre.k_02465a862a * t_01bf92e144;
-    let t_cee647503a = pre.k_b3018ebd1e * t_16130176ae;
-    let t_38e9067647 = t_73b9c08148 + t_cee647503a;
-    let t_c0e166d5f7 = t_38e9067647 * t_72f1a8122e;
-    let t_91c369a32b = t_4404d89924 + t_c0e166d5f7;
-    let t_1bfcd45561 = dxi2 * t_91c369a32b;
-    let t_3a756c3ca2 = pre.k_18c1570563 * t_d580de6ce2;
-    let t_f04690cffb = pre.k_0ec8d59847 * t_1413dd1c3c;
-    let t_044e2c4e59 = t_3a756c3ca2 + t_f04690cffb;
-    let t_7adcbc4b73 = a1 * t_044e2c4e59;
-    let t_b6dc332503 = pre.k_46d0231654 * t_6587b5dba6 * t_7062ff68c5;
-    let t_5b235973a7 = pre.k_735481e73e * t_4ca9ca04d3;
-    let t_f81dde5aa0 = pre.k_f71871217d * t_baf0d2dcff;
-    let t_bf2041be76 = t_5b235973a7 + t_f81dde5aa0;
-    let t_c548160b30 = t_72f1a8122e * t_bf2041be76;
-    let t_d73cb1aa65 = pre.k_8f34df3157 * t_34242a668f * t_6587b5dba6;
-    let t_1cadc84daf = pre.k_0b293ea0c6 * t_6ac6279cf9 * t_72f1a8122e;
-    let t_72ca7b1918 = pre.h_0f0f88ee2f * t_5f84814bef;
-    let t_b4a583685f = pre.h_4180c80eed * t_28e37b45cc;
-    let t_d2ceb9a525 = pre.k_34c11ee3e2 * t_6587b5dba6 * t_7f7d139370;
-    let t_9c42d1a643 = t_1cadc84daf + t_72ca7b1918 + t_b4a583685f + t_d2ceb9a525;
-    let t_6f53dffd3c = t_9c42d1a643 * t_cf5445d804;
-    let t_8c026d3de4 = pre.k_9db4b0ebc5 * t_6587b5dba6 * t_9ed8d4f1bc;
-    let t_b95c6c9d84 = pre.k_2bebb59f16 * t_16a176ef0e * t_5f84814bef;
-    let t_2df7d495c7 = pre.k_a1a5d0597f * t_859b69f4bb;
-    let t_542900ed71 = pre.k_98049da6d1 * t_6161a8c5da;
-    let t_7eb3475690 = pre.k_c2274b5017 * t_3232f5d2e1;
-    let t_e72b14c2f3 = pre.k_0e12852ebf * t_0a006e1e09;
-    let t_25d1c5ddd3 = t_2df7d495c7 + t_542900ed71 + t_7eb3475690 + t_e72b14c2f3;
-    let t_bee13585b3 = t_25d1c5ddd3 * t_4169bae1ff;
-    let t_0d6b86ff13 = t_6f53dffd3c + t_8c026d3de4 + t_b95c6c9d84 + t_bee13585b3;
-    let t_d87f53903f = t_0d6b86ff13 * xi4;
-    let t_ff6bb19bf7 = pre.k_46555bde1a * t_6587b5dba6 * t_e221affcd3;
-    let t_42b5bba455 = t_1bf82d03b6 + t_1bfcd45561 + t_7adcbc4b73 + t_b6dc332503
-        + t_c548160b30 + t_d73cb1aa65 + t_d87f53903f + t_ff6bb19bf7;
-    let t_db8030b412 = t_42b5bba455 * xi3;
-    let t_202e714516 = pre.k_f03d900466 * t_baf0d2dcff;
-    let t_fef56000c7 = pre.k_55d3286d6e * t_4ca9ca04d3;
-    let t_71f638a780 = t_202e714516 + t_fef56000c7;
-    let t_41ecbba7df = t_28e37b45cc * t_71f638a780;
-    let t_6373e564e9 = pre.k_a0940bbd81 * t_34242a668f * t_5f84814bef;
-    let t_7e7b5a09cf = pre.k_2d39e83db4 * t_5f84814bef * t_7062ff68c5;
+    let t_9b211f097a = a1 * pre.k_5d605ede3f * t_6587b5dba6;
+    let t_21533dadce = t_0046c91277 + t_1e31e8102d + t_622734a0ce + t_7cf3eb9c61
+        + t_9b211f097a;
+    let t_972f9ecf23 = t_21533dadce * xi3;
+    let t_17aa445833 = pre.k_86525b2420 * t_5f84814bef;
+    let t_989156ad5f = a1 * pre.k_07c9f80089 * t_5f84814bef;
+    let t_99d3f4fe29 = t_28e37b45cc * t_fc9e4b8cca;
+    let t_e8396c10e2 = pre.k_e0dd15f323 * t_5f84814bef * t_99d3f4fe29;
+    let t_f31ac0f43c = a0 * pre.k_1a6f7a6274 * t_5f84814bef;
+    let t_36ee92f927 = t_17aa445833 + t_989156ad5f + t_e8396c10e2 + t_f31ac0f43c;
+    let t_e6c382655c = t_36ee92f927 * xi4;
+    let t_84af3f16f2 = t_972f9ecf23 + t_e6c382655c;
+    let t_84e98983d0 = t_84af3f16f2 * t_8693a5ec29;
+    let t_3ad7d134bf = pre.k_7d2c30c997 * t_5f84814bef * t_e221affcd3;
+    let t_505557078e = pre.k_3e91f32cb6 * t_5f84814bef * t_7062ff68c5;
+    let t_73f06603d1 = pre.k_7cc0285a2b * t_34242a668f * t_5f84814bef;
+    let t_333527ccbd = pre.k_814c6ed3e0 * t_2ace24ba09;
+    let t_752c33f9b7 = pre.k_3adfd816fd * t_d3a0d4e768;
+    let t_f248911a33 = t_333527ccbd + t_752c33f9b7;
+    let t_8bcd49b2ab = a1 * t_f248911a33;
     let t_8ca6ae6ff9 = pre.k_6e8c151b16 * t_01bf92e144;
     let t_a2e2cb93d7 = pre.k_6f8beb77ed * t_16130176ae;
     let t_87c61708c5 = t_8ca6ae6ff9 + t_a2e2cb93d7;
@@ -15399,7 +16262,10 @@ pub fn parameter_jacobian<T: Real>(
     let t_ebcee56ad8 = pre.k_ed932b081a * t_106d3bf6b6 * t_5f84814bef;
     let t_41d489de8a = t_69339a48b0 + t_ebcee56ad8;
     let t_8c273c5383 = dxi2 * t_41d489de8a;
-    let t_007ce7c72e = pre.k_516a4d2252 * t_5f84814bef * t_9ed8d4f1bc;
+    let t_70cdfa6812 = pre.k_7de7781730 * t_baf0d2dcff;
+    let t_e38e607fa1 = pre.k_ef72d10522 * t_4ca9ca04d3;
+    let t_596d2a3466 = t_70cdfa6812 + t_e38e607fa1;
+    let t_c4bae7c00f = t_28e37b45cc * t_596d2a3466;
     let t_13e0edba03 = pre.k_e379a5974d * t_b501268e60;
     let t_8713f8f403 = pre.k_f2d5fb9113 * t_2f38178609;
     let t_de435e393c = t_13e0edba03 + t_8713f8f403;
@@ -15408,45 +16274,113 @@ pub fn parameter_jacobian<T: Real>(
     let t_ca3be58e5f = pre.k_5bd351b7ae * t_28e37b45cc * t_6ac6279cf9;
     let t_8b0dbc1a9b = t_04bec3a3cd + t_ca3be58e5f;
     let t_7093669f6d = t_8b0dbc1a9b * t_cf5445d804;
-    let t_a90450a39c = t_007ce7c72e + t_4e87feeb71 + t_7093669f6d;
-    let t_a33e1747a9 = t_a90450a39c * xi4;
-    let t_c9a4da4b4d = pre.k_d0d5c99410 * t_5f84814bef * t_e221affcd3;
-    let t_756adec3fb = pre.k_fdcbffc915 * t_2ace24ba09;
-    let t_a595ac1469 = pre.k_5340ab7ac3 * t_d3a0d4e768;
-    let t_ba45d15fa1 = t_756adec3fb + t_a595ac1469;
-    let t_d21e6a1192 = a1 * t_ba45d15fa1;
-    let t_305e64d477 = t_41ecbba7df + t_6373e564e9 + t_7e7b5a09cf + t_8c273c5383
-        + t_a33e1747a9 + t_c9a4da4b4d + t_d21e6a1192;
-    let t_fb46ee5d83 = t_305e64d477 * xi4;
-    let t_433948e8ef = t_47614307e6 + t_5fc162a155 + t_db8030b412 + t_fb46ee5d83;
-    let t_02efabfe6f = pre.k_c1d3a97da1 * t_9ed8d4f1bc * t_a35ae4f56e;
-    let t_107951f301 = pre.h_0ddc44d2fd * t_28e37b45cc;
-    let t_163ffe0fd2 = pre.k_2d4797f6bb * t_0a07ed163a * t_72f1a8122e;
-    let t_e09e19ca21 = pre.h_7d41df5a06 * t_c2c9e06397;
-    let t_ff55f8cba2 = pre.k_1a4b76a96b * t_7f7d139370 * t_a35ae4f56e;
-    let t_d94cca2904 = t_107951f301 + t_163ffe0fd2 + t_e09e19ca21 + t_ff55f8cba2;
-    let t_1bc3579f91 = t_cf5445d804 * t_d94cca2904;
-    let t_1e1fe78929 = pre.k_a63e287564 * t_16a176ef0e * t_c2c9e06397;
-    let t_1ff4610e2c = pre.k_501077c315 * t_dd53b66b9f;
-    let t_5ee64de646 = pre.k_f4d9b47510 * t_e6966cc8e6;
-    let t_7bbd202430 = pre.k_0fa7cfc20f * t_c82b776944;
-    let t_d8b81e1f88 = pre.k_eb9305c829 * t_d9f6c12f7c;
-    let t_d445c33b17 = t_1ff4610e2c + t_5ee64de646 + t_7bbd202430 + t_d8b81e1f88;
-    let t_e8bdc7ae59 = t_4169bae1ff * t_d445c33b17;
-    let t_b21812b6d5 = t_02efabfe6f + t_1bc3579f91 + t_1e1fe78929 + t_e8bdc7ae59;
-    let t_3bb036fe41 = t_b21812b6d5 * xi4;
-    let t_0c784ea2c0 = pre.k_57cbf2769e * t_28d52c0f84 * t_a35ae4f56e;
-    let t_1406ef9dcc = pre.k_9b855da093 * t_fb1da4a6c2;
-    let t_f3c42ea8a2 = pre.k_ee621a7f93 * t_c4a99696dc;
-    let t_ca35e3c81e = t_1406ef9dcc + t_f3c42ea8a2;
-    let t_6d916a5cea = t_72f1a8122e * t_ca35e3c81e;
-    let t_5f15bc1257 = t_0c784ea2c0 + t_6d916a5cea;
-    let t_47f5bfe5b2 = dxi2 * t_5f15bc1257;
-    let t_0a8a4ce69c = pre.k_80bc3f40d3 * t_5dd79aa596;
-    let t_3783e9a3c8 = pre.k_c1c3c18969 * t_f3658f3d18;
-    let t_9f7ddc5a2d = t_0a8a4ce69c + t_3783e9a3c8;
-    let t_8159cce8da = a1 * t_9f7ddc5a2d;
-    let t_3709563496 = pre.k_3700a64555 * t_16a176ef0e * t_a35ae4f56e;
+    let t_fd3d9ce576 = pre.k_baee31b726 * t_5f84814bef * t_9ed8d4f1bc;
+    let t_d71d9693e9 = t_4e87feeb71 + t_7093669f6d + t_fd3d9ce576;
+    let t_d04e0b8689 = t_d71d9693e9 * xi4;
+    let t_511eff1b2a = t_3ad7d134bf + t_505557078e + t_73f06603d1 + t_8bcd49b2ab
+        + t_8c273c5383 + t_c4bae7c00f + t_d04e0b8689;
+    let t_8fb1e4dfdf = t_511eff1b2a * xi4;
+    let t_0bb38c59b4 = pre.k_d2568f37e1 * t_34242a668f * t_6587b5dba6;
+    let t_1be955e044 = pre.k_553b3f421c * t_6587b5dba6 * t_e221affcd3;
+    let t_4404d89924 = pre.k_f83fd658f4 * t_28d52c0f84 * t_6587b5dba6;
+    let t_73b9c08148 = pre.k_02465a862a * t_01bf92e144;
+    let t_cee647503a = pre.k_b3018ebd1e * t_16130176ae;
+    let t_38e9067647 = t_73b9c08148 + t_cee647503a;
+    let t_c0e166d5f7 = t_38e9067647 * t_72f1a8122e;
+    let t_91c369a32b = t_4404d89924 + t_c0e166d5f7;
+    let t_1bfcd45561 = dxi2 * t_91c369a32b;
+    let t_427b0b9644 = pre.k_dd741d5edf * t_6587b5dba6 * t_7062ff68c5;
+    let t_3bf624fe1c = pre.k_bfb571e182 * t_4ca9ca04d3;
+    let t_89682e9ea2 = pre.k_80cb221df3 * t_baf0d2dcff;
+    let t_dda47dc904 = t_3bf624fe1c + t_89682e9ea2;
+    let t_91d061ed6c = t_72f1a8122e * t_dda47dc904;
+    let t_09a19a7da4 = pre.k_24c6d1defd * t_16a176ef0e * t_5f84814bef;
+    let t_1cadc84daf = pre.k_0b293ea0c6 * t_6ac6279cf9 * t_72f1a8122e;
+    let t_72ca7b1918 = pre.h_0f0f88ee2f * t_5f84814bef;
+    let t_b4a583685f = pre.h_4180c80eed * t_28e37b45cc;
+    let t_d2ceb9a525 = pre.k_34c11ee3e2 * t_6587b5dba6 * t_7f7d139370;
+    let t_9c42d1a643 = t_1cadc84daf + t_72ca7b1918 + t_b4a583685f + t_d2ceb9a525;
+    let t_6f53dffd3c = t_9c42d1a643 * t_cf5445d804;
+    let t_843d7662f0 = pre.k_e568c9494f * t_6587b5dba6 * t_9ed8d4f1bc;
+    let t_2df7d495c7 = pre.k_a1a5d0597f * t_859b69f4bb;
+    let t_542900ed71 = pre.k_98049da6d1 * t_6161a8c5da;
+    let t_7eb3475690 = pre.k_c2274b5017 * t_3232f5d2e1;
+    let t_e72b14c2f3 = pre.k_0e12852ebf * t_0a006e1e09;
+    let t_25d1c5ddd3 = t_2df7d495c7 + t_542900ed71 + t_7eb3475690 + t_e72b14c2f3;
+    let t_bee13585b3 = t_25d1c5ddd3 * t_4169bae1ff;
+    let t_4ff8e741de = t_09a19a7da4 + t_6f53dffd3c + t_843d7662f0 + t_bee13585b3;
+    let t_920a6dccad = t_4ff8e741de * xi4;
+    let t_355c90c00e = pre.k_a2862971f6 * t_1413dd1c3c;
+    let t_b015739a52 = pre.k_b6e0983bf6 * t_d580de6ce2;
+    let t_5e87e0aaa7 = t_355c90c00e + t_b015739a52;
+    let t_dd1215bdbd = a1 * t_5e87e0aaa7;
+    let t_047cfb877e = pre.k_36530a99fc * t_abc397e802;
+    let t_09dfba3e6e = pre.k_0764e04abb * t_e2c49e5128;
+    let t_43188b6a75 = t_047cfb877e + t_09dfba3e6e;
+    let t_ba6c626153 = t_4169bae1ff * t_43188b6a75;
+    let t_5cb0b81900 = pre.h_5d794f8f3e * t_72f1a8122e;
+    let t_f6cc5deb0a = pre.h_3de501d167 * t_6587b5dba6;
+    let t_0a3f9c4a88 = t_5cb0b81900 + t_f6cc5deb0a;
+    let t_e716bd6bb5 = t_0a3f9c4a88 * t_cf5445d804;
+    let t_f11b5439a0 = pre.k_a852593fbc * t_16a176ef0e * t_6587b5dba6;
+    let t_6232c002fc = t_ba6c626153 + t_e716bd6bb5 + t_f11b5439a0;
+    let t_f746c2a2f5 = t_6232c002fc * xi3;
+    let t_413dd73522 = t_0bb38c59b4 + t_1be955e044 + t_1bfcd45561 + t_427b0b9644
+        + t_91d061ed6c + t_920a6dccad + t_dd1215bdbd + t_f746c2a2f5;
+    let t_e055843361 = t_413dd73522 * xi3;
+    let t_95b0328b08 = t_47614307e6 + t_84e98983d0 + t_8fb1e4dfdf + t_e055843361;
+    let t_1100d9b88f = a0 * pre.k_cda174ad43 * t_a35ae4f56e;
+    let t_13a6e82625 = a1 * pre.k_be41152d1f * t_a35ae4f56e;
+    let t_4a88f8fc70 = pre.k_fb51c6c610 * t_a35ae4f56e;
+    let t_7bfe22c5de = pre.k_b394c30367 * t_976ade9bf5 * t_a35ae4f56e;
+    let t_7f67e5fd00 = pre.k_6924510c99 * t_363891f9a3 * t_c2c9e06397;
+    let t_ebe586141f = pre.k_41d32b95b6 * t_6063a21fdf * t_a35ae4f56e;
+    let t_cb9a5cab8c = t_7f67e5fd00 + t_ebe586141f;
+    let t_9d2f3dd207 = t_cb9a5cab8c * xi4;
+    let t_d9e82cb151 = t_1100d9b88f + t_13a6e82625 + t_4a88f8fc70 + t_7bfe22c5de
+        + t_9d2f3dd207;
+    let t_4f813c0944 = t_d9e82cb151 * xi3;
+    let t_1f7fb6bd50 = a0 * pre.k_b051651787 * t_c2c9e06397;
+    let t_412837738d = pre.k_31fd275254 * t_c2c9e06397;
+    let t_a25d589657 = pre.k_794da9b6b7 * t_99d3f4fe29 * t_c2c9e06397;
+    let t_d8179d5dab = a1 * pre.k_07d3d9958d * t_c2c9e06397;
+    let t_347645eec8 = t_1f7fb6bd50 + t_412837738d + t_a25d589657 + t_d8179d5dab;
+    let t_b1ab185441 = t_347645eec8 * xi4;
+    let t_663b39d2e5 = t_4f813c0944 + t_b1ab185441;
+    let t_4440d245d7 = t_663b39d2e5 * t_8693a5ec29;
+    let t_6310e8cd94 = pre.k_a36f8056d8 * t_c4a99696dc;
+    let t_9587b2a042 = pre.k_04ec60aa25 * t_fb1da4a6c2;
+    let t_d48ed2f55e = t_6310e8cd94 + t_9587b2a042;
+    let t_0cc64f9ff6 = t_28e37b45cc * t_d48ed2f55e;
+    let t_e93c0e6cf0 = pre.k_5c37527d04 * t_106d3bf6b6 * t_c2c9e06397;
+    let t_27e6ff97c6 = t_0cc64f9ff6 + t_e93c0e6cf0;
+    let t_2828e4a536 = dxi2 * t_27e6ff97c6;
+    let t_2aa5ae8e66 = pre.k_2201b7bca1 * t_34242a668f * t_c2c9e06397;
+    let t_7b9d77a8f2 = pre.k_9b200609ab * t_344f1174a5;
+    let t_e5a454898d = pre.k_da9269dcbb * t_ec854b2772;
+    let t_73007a16a4 = t_7b9d77a8f2 + t_e5a454898d;
+    let t_76d3b7706e = a1 * t_73007a16a4;
+    let t_0ee0154c52 = pre.k_af69481377 * t_dda098e95c;
+    let t_72b6c0bca3 = pre.k_50cba0bb55 * t_ce7d5d7042;
+    let t_2b5da54487 = t_0ee0154c52 + t_72b6c0bca3;
+    let t_b42e1dd164 = t_28e37b45cc * t_2b5da54487;
+    let t_e7044c830a = pre.k_5396af98b6 * t_7062ff68c5 * t_c2c9e06397;
+    let t_edfe05c202 = pre.k_e3b0f4b20e * t_c2c9e06397 * t_e221affcd3;
+    let t_d6e08ff633 = pre.k_fa9cfebb16 * t_303e634e97;
+    let t_f0995d5463 = pre.k_e94f56549f * t_aed107637c;
+    let t_07b0e8e91e = t_d6e08ff633 + t_f0995d5463;
+    let t_3cce042831 = t_07b0e8e91e * t_4169bae1ff;
+    let t_0b7ed7452c = pre.k_dccc83ccbd * t_0a07ed163a * t_28e37b45cc;
+    let t_fb99c874b2 = pre.k_16e1282e29 * t_7f7d139370 * t_c2c9e06397;
+    let t_52590b7741 = t_0b7ed7452c + t_fb99c874b2;
+    let t_904a74f81e = t_52590b7741 * t_cf5445d804;
+    let t_9aac8611ea = pre.k_943c139f12 * t_9ed8d4f1bc * t_c2c9e06397;
+    let t_04c25933b1 = t_3cce042831 + t_904a74f81e + t_9aac8611ea;
+    let t_f39d3dd72b = t_04c25933b1 * xi4;
+    let t_85ef62fd63 = t_2828e4a536 + t_2aa5ae8e66 + t_76d3b7706e + t_b42e1dd164
+        + t_e7044c830a + t_edfe05c202 + t_f39d3dd72b;
+    let t_84a64a71e3 = t_85ef62fd63 * xi4;
+    let t_5e60c17f73 = pre.k_345f7d5052 * t_16a176ef0e * t_a35ae4f56e;
     let t_c6368dd3cc = pre.h_3369046376 * t_a35ae4f56e;
     let t_f455410b4b = pre.h_9b31dcb631 * t_72f1a8122e;
     let t_321629f763 = t_c6368dd3cc + t_f455410b4b;
@@ -15455,74 +16389,50 @@ pub fn parameter_jacobian<T: Real>(
     let t_c2d4ae3d1d = pre.k_d0ee29b348 * t_87859383eb;
     let t_342100005f = t_9036e8e75b + t_c2d4ae3d1d;
     let t_fb443a3e51 = t_342100005f * t_4169bae1ff;
-    let t_1e9c4b2e91 = t_3709563496 + t_6bba76f9bf + t_fb443a3e51;
-    let t_8d3115e37a = t_1e9c4b2e91 * xi3;
-    let t_909a00b2b9 = pre.k_cc6275ea65 * t_34242a668f * t_a35ae4f56e;
-    let t_c9e147cd69 = pre.k_20f4b0fa35 * t_a35ae4f56e * t_e221affcd3;
-    let t_aa1c90e131 = pre.k_1cba38dd21 * t_ce7d5d7042;
-    let t_b19a0f8642 = pre.k_c9818de63b * t_dda098e95c;
-    let t_94ef6c59d2 = t_aa1c90e131 + t_b19a0f8642;
-    let t_d7ecd8d598 = t_72f1a8122e * t_94ef6c59d2;
-    let t_e369620b88 = pre.k_dae44599b9 * t_7062ff68c5 * t_a35ae4f56e;
-    let t_de3faf5f40 = t_3bb036fe41 + t_47f5bfe5b2 + t_8159cce8da + t_8d3115e37a
-        + t_909a00b2b9 + t_c9e147cd69 + t_d7ecd8d598 + t_e369620b88;
-    let t_44a9a24701 = t_de3faf5f40 * xi3;
-    let t_412837738d = pre.k_31fd275254 * t_c2c9e06397;
-    let t_a25d589657 = pre.k_794da9b6b7 * t_99d3f4fe29 * t_c2c9e06397;
-    let t_d3eff48547 = a0 * pre.k_db364cc026 * t_c2c9e06397;
-    let t_d7305b3dad = a1 * pre.k_b4f37a817e * t_c2c9e06397;
-    let t_281a9d52f7 = t_412837738d + t_a25d589657 + t_d3eff48547 + t_d7305b3dad;
-    let t_13f3486866 = t_281a9d52f7 * xi4;
-    let t_491440c4ef = a1 * pre.k_e2df9f5156 * t_a35ae4f56e;
-    let t_4a88f8fc70 = pre.k_fb51c6c610 * t_a35ae4f56e;
-    let t_7bfe22c5de = pre.k_b394c30367 * t_976ade9bf5 * t_a35ae4f56e;
-    let t_7f67e5fd00 = pre.k_6924510c99 * t_363891f9a3 * t_c2c9e06397;
-    let t_ebe586141f = pre.k_41d32b95b6 * t_6063a21fdf * t_a35ae4f56e;
-    let t_cb9a5cab8c = t_7f67e5fd00 + t_ebe586141f;
-    let t_9d2f3dd207 = t_cb9a5cab8c * xi4;
-    let t_e29eb4c638 = a0 * pre.k_dc385568ff * t_a35ae4f56e;
-    let t_e66597e60a = t_491440c4ef + t_4a88f8fc70 + t_7bfe22c5de + t_9d2f3dd207
-        + t_e29eb4c638;
-    let t_f506c10d9e = t_e66597e60a * xi3;
-    let t_133cd74930 = t_13f3486866 + t_f506c10d9e;
-    let t_70d061e66c = t_133cd74930 * t_8693a5ec29;
-    let t_1864e5cd00 = pre.k_2704c67c20 * t_c2c9e06397 * t_e221affcd3;
-    let t_2307f93226 = pre.k_51ac1960c7 * t_34242a668f * t_c2c9e06397;
-    let t_6310e8cd94 = pre.k_a36f8056d8 * t_c4a99696dc;
-    let t_9587b2a042 = pre.k_04ec60aa25 * t_fb1da4a6c2;
-    let t_d48ed2f55e = t_6310e8cd94 + t_9587b2a042;
-    let t_0cc64f9ff6 = t_28e37b45cc * t_d48ed2f55e;
-    let t_e93c0e6cf0 = pre.k_5c37527d04 * t_106d3bf6b6 * t_c2c9e06397;
-    let t_27e6ff97c6 = t_0cc64f9ff6 + t_e93c0e6cf0;
-    let t_2828e4a536 = dxi2 * t_27e6ff97c6;
-    let t_4dee761d04 = pre.k_2fc86fc87a * t_344f1174a5;
-    let t_c3630bcc4a = pre.k_4a724cc60e * t_ec854b2772;
-    let t_7efc2bb4f2 = t_4dee761d04 + t_c3630bcc4a;
-    let t_61e06c1d57 = a1 * t_7efc2bb4f2;
-    let t_8f7fa310dd = pre.k_09fea8b56d * t_7062ff68c5 * t_c2c9e06397;
-    let t_a96c03cfa7 = pre.k_9751aed636 * t_ce7d5d7042;
-    let t_c2ce2beea6 = pre.k_797809a2c7 * t_dda098e95c;
-    let t_236dfa3041 = t_a96c03cfa7 + t_c2ce2beea6;
-    let t_da01981724 = t_236dfa3041 * t_28e37b45cc;
-    let t_d6e08ff633 = pre.k_fa9cfebb16 * t_303e634e97;
-    let t_f0995d5463 = pre.k_e94f56549f * t_aed107637c;
-    let t_07b0e8e91e = t_d6e08ff633 + t_f0995d5463;
-    let t_3cce042831 = t_07b0e8e91e * t_4169bae1ff;
-    let t_8ef7948227 = pre.k_be33c227a8 * t_9ed8d4f1bc * t_c2c9e06397;
-    let t_0b7ed7452c = pre.k_dccc83ccbd * t_0a07ed163a * t_28e37b45cc;
-    let t_fb99c874b2 = pre.k_16e1282e29 * t_7f7d139370 * t_c2c9e06397;
-    let t_52590b7741 = t_0b7ed7452c + t_fb99c874b2;
-    let t_904a74f81e = t_52590b7741 * t_cf5445d804;
-    let t_690d8940ba = t_3cce042831 + t_8ef7948227 + t_904a74f81e;
-    let t_fe628d6fe2 = t_690d8940ba * xi4;
-    let t_ec2fc974fa = t_1864e5cd00 + t_2307f93226 + t_2828e4a536 + t_61e06c1d57
-        + t_8f7fa310dd + t_da01981724 + t_fe628d6fe2;
-    let t_c5ad0759d2 = t_ec2fc974fa * xi4;
+    let t_88eb1e3637 = t_5e60c17f73 + t_6bba76f9bf + t_fb443a3e51;
+    let t_024961766e = t_88eb1e3637 * xi3;
+    let t_16958cc81d = pre.k_9a16636162 * t_a35ae4f56e * t_e221affcd3;
+    let t_107951f301 = pre.h_0ddc44d2fd * t_28e37b45cc;
+    let t_163ffe0fd2 = pre.k_2d4797f6bb * t_0a07ed163a * t_72f1a8122e;
+    let t_e09e19ca21 = pre.h_7d41df5a06 * t_c2c9e06397;
+    let t_ff55f8cba2 = pre.k_1a4b76a96b * t_7f7d139370 * t_a35ae4f56e;
+    let t_d94cca2904 = t_107951f301 + t_163ffe0fd2 + t_e09e19ca21 + t_ff55f8cba2;
+    let t_1bc3579f91 = t_cf5445d804 * t_d94cca2904;
+    let t_3014ffdf6e = pre.k_d7c04e9b92 * t_9ed8d4f1bc * t_a35ae4f56e;
+    let t_b070b765ae = pre.k_58be7abe74 * t_16a176ef0e * t_c2c9e06397;
+    let t_1ff4610e2c = pre.k_501077c315 * t_dd53b66b9f;
+    let t_5ee64de646 = pre.k_f4d9b47510 * t_e6966cc8e6;
+    let t_7bbd202430 = pre.k_0fa7cfc20f * t_c82b776944;
+    let t_d8b81e1f88 = pre.k_eb9305c829 * t_d9f6c12f7c;
+    let t_d445c33b17 = t_1ff4610e2c + t_5ee64de646 + t_7bbd202430 + t_d8b81e1f88;
+    let t_e8bdc7ae59 = t_4169bae1ff * t_d445c33b17;
+    let t_dfcd4af2ad = t_1bc3579f91 + t_3014ffdf6e + t_b070b765ae + t_e8bdc7ae59;
+    let t_38bf518719 = t_dfcd4af2ad * xi4;
+    let t_0c784ea2c0 = pre.k_57cbf2769e * t_28d52c0f84 * t_a35ae4f56e;
+    let t_1406ef9dcc = pre.k_9b855da093 * t_fb1da4a6c2;
+    let t_f3c42ea8a2 = pre.k_ee621a7f93 * t_c4a99696dc;
+    let t_ca35e3c81e = t_1406ef9dcc + t_f3c42ea8a2;
+    let t_6d916a5cea = t_72f1a8122e * t_ca35e3c81e;
+    let t_5f15bc1257 = t_0c784ea2c0 + t_6d916a5cea;
+    let t_47f5bfe5b2 = dxi2 * t_5f15bc1257;
+    let t_2823b4b00e = pre.k_70ab5e977a * t_dda098e95c;
+    let t_ec3be87835 = pre.k_6a2f8f28d2 * t_ce7d5d7042;
+    let t_33b78880a2 = t_2823b4b00e + t_ec3be87835;
+    let t_69144db2c5 = t_33b78880a2 * t_72f1a8122e;
+    let t_7f3174a884 = pre.k_b3f4cb8244 * t_34242a668f * t_a35ae4f56e;
+    let t_3ead60669e = pre.k_c403b10b41 * t_f3658f3d18;
+    let t_6fe7ec0328 = pre.k_618cd30063 * t_5dd79aa596;
+    let t_0e1ca97efc = t_3ead60669e + t_6fe7ec0328;
+    let t_c5aee0913c = a1 * t_0e1ca97efc;
+    let t_c73892fce8 = pre.k_3058dbb804 * t_7062ff68c5 * t_a35ae4f56e;
+    let t_d30117215d = t_024961766e + t_16958cc81d + t_38bf518719 + t_47f5bfe5b2
+        + t_69144db2c5 + t_7f3174a884 + t_c5aee0913c + t_c73892fce8;
+    let t_b6bb97bce2 = t_d30117215d * xi3;
     let t_23fea88e7e = pre.k_54f2d0651d * t_e5560c2c22;
     let t_8c2f098ea8 = pre.k_808b91aab2 * t_17fd686062;
     let t_398ee80278 = t_23fea88e7e + t_8c2f098ea8;
     let t_ef62835173 = dxi1 * t_398ee80278;
-    let t_c907a612ff = t_44a9a24701 + t_70d061e66c + t_c5ad0759d2 + t_ef62835173;
+    let t_781ca6450f = t_4440d245d7 + t_84a64a71e3 + t_b6bb97bce2 + t_ef62835173;
     let t_8f2740f972 = pre.k_8fd497c83c * t_144ef0724e;
     let t_8397a371eb = pre.k_97f8acaf6e * t_511e3bff32;
     let t_a69b2cf01d = pre.k_4dcaed4fc1 * t_afea73dfc8;
@@ -15614,10 +16524,28 @@ pub fn parameter_jacobian<T: Real>(
     let t_d1d8808b3f = pre.k_0fc4ac8521 * t_511e3bff32;
     let t_4b20bc2f42 = pre.k_aa6b42f245 + t_d1d8808b3f;
     let t_964a61ad81 = t_34242a668f * t_4b20bc2f42;
+    let t_c7e9ddd571 = pre.k_0aea3f7a4f * t_1413dd1c3c * xi2;
+    let t_19dbcee047 = pre.k_5de0c2a633 + t_c7e9ddd571;
+    let t_09eab3d1fa = a1 * t_19dbcee047;
     let t_101f52de3e = dxi4 * pre.k_4d8e32e612;
-    let t_828de401c6 = pre.k_ced685bf52 * t_1413dd1c3c * xi2;
-    let t_a92c21f419 = pre.k_5de0c2a633 + t_828de401c6;
-    let t_1c536b7280 = a1 * t_a92c21f419;
+    let t_513fd84fdf = pre.k_cf1675fb86 * t_4ca9ca04d3;
+    let t_ffc7630396 = pre.k_1fb126ac33 * t_baf0d2dcff;
+    let t_ce560eab1e = t_513fd84fdf + t_ffc7630396;
+    let t_1458058598 = t_511e3bff32 * t_ce560eab1e;
+    let t_a7ddc9da8b = pre.k_55b1f1be52 * t_ae7be5982e;
+    let t_13f1d853eb = pre.k_b6fe076277 + t_a7ddc9da8b;
+    let t_1233544bef = t_13f1d853eb * t_4169bae1ff;
+    let t_524f62731e = pre.k_efda349415 * t_0a33dafe5b * t_511e3bff32;
+    let t_68b2ef6c7c = pre.k_ac6727b06f * t_1413dd1c3c * t_16a176ef0e;
+    let t_385bac886d = pre.h_9e6a3dfc18 * t_511e3bff32;
+    let t_6378cae657 = pre.h_fcc87be8ac * t_1413dd1c3c;
+    let t_770f47a43e = t_385bac886d + t_6378cae657;
+    let t_813344fb95 = t_770f47a43e * t_cf5445d804;
+    let t_ae75119610 = pre.k_fe52e33fb0 * t_609dea5a76;
+    let t_4cc5b30010 = pre.k_deb73568ea + t_1233544bef + t_524f62731e + t_68b2ef6c7c
+        + t_813344fb95 + t_ae75119610;
+    let t_1e06dab189 = t_4cc5b30010 * xi3;
+    let t_27e9d9523d = pre.k_555a8dab6d * t_1413dd1c3c * t_e221affcd3;
     let t_308c0f3d6e = pre.k_fa64295840 * t_1413dd1c3c * t_415fbae1ff;
     let t_381ab7d931 = dxi3 * pre.k_4d8e31e612;
     let t_1bb5c82385 = pre.k_878129b2ae * t_1413dd1c3c * t_28d52c0f84;
@@ -15628,8 +16556,7 @@ pub fn parameter_jacobian<T: Real>(
     let t_c1a8449281 = t_3b27a12a83 * t_511e3bff32;
     let t_4812dcbf42 = t_1bb5c82385 + t_b01023c1cc + t_c1a8449281;
     let t_5c6f5fc6b9 = dxi2 * t_4812dcbf42;
-    let t_14f0ad254c = pre.k_c331f84920 * t_1413dd1c3c * t_9ed8d4f1bc;
-    let t_499c344926 = pre.k_5f5e8ebaa1 * t_32ce627b74 * t_511e3bff32;
+    let t_559d9a1cbe = pre.k_51dfe0601b * t_32ce627b74 * t_511e3bff32;
     let t_64dfef6eed = pre.k_1456abc3dc * t_609dea5a76;
     let t_50a316dae4 = pre.k_4ff3b0cec7 * t_511e3bff32 * t_6ac6279cf9;
     let t_85816614ad = pre.k_a500a3b0bf * t_1413dd1c3c * t_7f7d139370;
@@ -15639,48 +16566,49 @@ pub fn parameter_jacobian<T: Real>(
     let t_a9063e5a35 = pre.k_8ed5a64fc0 * t_2ffdc5d8b5;
     let t_6b35b60170 = pre.k_b6fe006277 + t_22b1b28b82 + t_a9063e5a35;
     let t_de33f7f00b = t_4169bae1ff * t_6b35b60170;
-    let t_b02160d012 = pre.k_deb73a68ea + t_14f0ad254c + t_499c344926 + t_64dfef6eed
-        + t_9106792689 + t_de33f7f00b;
-    let t_65f8f09b19 = t_b02160d012 * xi4;
-    let t_a7ddc9da8b = pre.k_55b1f1be52 * t_ae7be5982e;
-    let t_13f1d853eb = pre.k_b6fe076277 + t_a7ddc9da8b;
-    let t_1233544bef = t_13f1d853eb * t_4169bae1ff;
-    let t_385bac886d = pre.h_9e6a3dfc18 * t_511e3bff32;
-    let t_6378cae657 = pre.h_fcc87be8ac * t_1413dd1c3c;
-    let t_770f47a43e = t_385bac886d + t_6378cae657;
-    let t_813344fb95 = t_770f47a43e * t_cf5445d804;
-    let t_837e948f09 = pre.k_65bae96618 * t_0a33dafe5b * t_511e3bff32;
-    let t_ae75119610 = pre.k_fe52e33fb0 * t_609dea5a76;
-    let t_c13851462b = pre.k_04b0b7c286 * t_1413dd1c3c * t_16a176ef0e;
-    let t_91a44ca978 = pre.k_deb73568ea + t_1233544bef + t_813344fb95 + t_837e948f09
-        + t_ae75119610 + t_c13851462b;
-    let t_7015e154f6 = t_91a44ca978 * xi3;
+    let t_e6f22e6b08 = pre.k_8957a68f71 * t_1413dd1c3c * t_9ed8d4f1bc;
+    let t_8f6d93fb11 = pre.k_deb73a68ea + t_559d9a1cbe + t_64dfef6eed + t_9106792689
+        + t_de33f7f00b + t_e6f22e6b08;
+    let t_62dcb3bf3a = t_8f6d93fb11 * xi4;
+    let t_4e99b8950a = pre.k_ec6c2254d4 * t_1413dd1c3c;
+    let t_6c5fae5433 = pre.k_5b9a5e363e + t_4e99b8950a;
+    let t_640cc7da1b = t_34242a668f * t_6c5fae5433;
+    let t_8a0d79c9d7 = a4 * pre.k_5de0bda633;
     let t_06c56f7e4f = pre.k_ce5c222995 * t_1413dd1c3c;
     let t_07403ba177 = pre.k_5524423938 * t_599dfa4eaa * t_fc9e4b8cca;
-    let t_4501bf5e23 = pre.k_96436c3188 * t_1413dd1c3c;
-    let t_3b56e65e84 = pre.k_d4d6b66705 + t_4501bf5e23;
-    let t_3e9050305e = a0 * t_3b56e65e84;
+    let t_d69b03d021 = pre.k_8dc3920245 * t_1413dd1c3c;
+    let t_95b14173d8 = pre.k_841e94b5d9 + t_d69b03d021;
+    let t_07c9848f7b = a1 * t_95b14173d8;
+    let t_245824fd1b = pre.k_c6158f0144 * t_1413dd1c3c;
+    let t_b2b7d09e6f = pre.k_d4d6b66705 + t_245824fd1b;
+    let t_7ff18e9e3d = a0 * t_b2b7d09e6f;
     let t_e0242608b6 = pre.k_6e053c874c * t_6f90de2d99 * t_fca8cb8cca;
-    let t_5238cad417 = pre.k_7d75ca5424 * t_1413dd1c3c;
-    let t_0f4a126dd6 = pre.k_841e94b5d9 + t_5238cad417;
-    let t_e53b9936fd = a1 * t_0f4a126dd6;
-    let t_7d1b9f0b38 = pre.k_d91bcf94ed + t_06c56f7e4f + t_07403ba177 + t_3e9050305e
-        + t_e0242608b6 + t_e53b9936fd;
-    let t_84fb246e5b = t_7d1b9f0b38 * t_8693a5ec29;
-    let t_8a0d79c9d7 = a4 * pre.k_5de0bda633;
-    let t_993af3e4f1 = pre.k_41ad4cac2b * t_1413dd1c3c * t_e221affcd3;
-    let t_d8db68bf3f = pre.k_9087c47036 * t_1413dd1c3c;
-    let t_54d2e00af9 = pre.k_5b9a5e363e + t_d8db68bf3f;
-    let t_bc6d986298 = t_34242a668f * t_54d2e00af9;
-    let t_dfea872a7e = pre.k_c72f67dd97 * t_4ca9ca04d3;
-    let t_eae534b9d1 = pre.k_cd5d4d8c7a * t_baf0d2dcff;
-    let t_6cc1c6ae6e = t_dfea872a7e + t_eae534b9d1;
-    let t_ef716ac1f8 = t_511e3bff32 * t_6cc1c6ae6e;
+    let t_132aa9290f = pre.k_d91bcf94ed + t_06c56f7e4f + t_07403ba177 + t_07c9848f7b
+        + t_7ff18e9e3d + t_e0242608b6;
+    let t_e044f9752b = t_132aa9290f * t_8693a5ec29;
     let t_f05c2ba4c4 = a3 * pre.k_5de0c4a633;
-    let t_1fd258b877 = t_101f52de3e + t_1c536b7280 + t_308c0f3d6e + t_381ab7d931
-        + t_5c6f5fc6b9 + t_65f8f09b19 + t_7015e154f6 + t_84fb246e5b + t_8a0d79c9d7
-        + t_993af3e4f1 + t_bc6d986298 + t_ef716ac1f8 + t_f05c2ba4c4;
-    let t_522a7c011d = pre.k_0541770d8a * t_511e3bff32 * t_76e5c0ceea;
+    let t_615c8f9c48 = t_09eab3d1fa + t_101f52de3e + t_1458058598 + t_1e06dab189
+        + t_27e9d9523d + t_308c0f3d6e + t_381ab7d931 + t_5c6f5fc6b9 + t_62dcb3bf3a
+        + t_640cc7da1b + t_8a0d79c9d7 + t_e044f9752b + t_f05c2ba4c4;
+    let t_3ba5475c0f = pre.k_763917500b * t_ce7d5d7042;
+    let t_3ba97e164d = pre.k_6f1b3480ce * t_dda098e95c;
+    let t_793438cb9d = t_3ba5475c0f + t_3ba97e164d;
+    let t_16b05cc6a9 = t_511e3bff32 * t_793438cb9d;
+    let t_1d35eaae0b = pre.k_3c5e5b2fb1 * t_415fbae1ff * t_f3658f3d18;
+    let t_181baf4a0c = pre.k_bbb42b8260 * t_511e3bff32 * t_9452ee3dfa;
+    let t_3c26e9eb72 = pre.h_609791f9bb * t_511e3bff32;
+    let t_f6d8ea0d1f = pre.h_def91b8431 * t_f3658f3d18;
+    let t_f898b65d26 = t_3c26e9eb72 + t_f6d8ea0d1f;
+    let t_2c57f2b531 = t_cf5445d804 * t_f898b65d26;
+    let t_5e84f11aec = pre.k_cbee9ca000 * t_16a176ef0e * t_f3658f3d18;
+    let t_b40ee3ec4b = pre.k_3fdd470a88 * t_a6994ca40e;
+    let t_b70f455edf = pre.k_6900000370 + t_b40ee3ec4b;
+    let t_a6497ef3de = t_4169bae1ff * t_b70f455edf;
+    let t_d988abd209 = pre.k_029796025e * t_609dea5a76;
+    let t_38896bb58a = pre.k_d80845bf63 + t_181baf4a0c + t_2c57f2b531 + t_5e84f11aec
+        + t_a6497ef3de + t_d988abd209;
+    let t_1f249fdbe7 = t_38896bb58a * xi3;
+    let t_2adfc7a5df = dxi3 * pre.k_cb34594d43;
     let t_98eebff389 = pre.k_09d761f959 * t_b03e991048;
     let t_ddba0b8925 = pre.k_f7e0626ca5 * t_980c5e4ee2;
     let t_4572b0a0db = pre.k_68ffff0370 + t_98eebff389 + t_ddba0b8925;
@@ -15689,52 +16617,34 @@ pub fn parameter_jacobian<T: Real>(
     let t_d1bd07de13 = pre.k_959c31460a * t_7f7d139370 * t_f3658f3d18;
     let t_0fd497598a = t_3ced03d878 + t_d1bd07de13;
     let t_6185c7be9c = t_0fd497598a * t_cf5445d804;
+    let t_a8d7239a0a = pre.k_638a0bc645 * t_9ed8d4f1bc * t_f3658f3d18;
+    let t_b2c0336724 = pre.k_e1a8e42ad0 * t_511e3bff32 * t_76e5c0ceea;
     let t_c2aa6b9845 = pre.k_68d0619562 * t_609dea5a76;
-    let t_d5adca53b7 = pre.k_d3d89a316a * t_9ed8d4f1bc * t_f3658f3d18;
-    let t_cb611d4c83 = pre.k_d80844bf63 + t_522a7c011d + t_5fd8386184 + t_6185c7be9c
-        + t_c2aa6b9845 + t_d5adca53b7;
-    let t_154b9a98c7 = t_cb611d4c83 * xi4;
-    let t_1d35eaae0b = pre.k_3c5e5b2fb1 * t_415fbae1ff * t_f3658f3d18;
-    let t_26de26c026 = pre.k_1a92bb7e81 * t_e221affcd3 * t_f3658f3d18;
-    let t_2adfc7a5df = dxi3 * pre.k_cb34594d43;
-    let t_b7edf65dbf = pre.k_af314f9152 * t_f3658f3d18 * xi2;
-    let t_ff198bfc54 = pre.k_8dc346a247 + t_b7edf65dbf;
-    let t_3044dce975 = a1 * t_ff198bfc54;
-    let t_3efbcc9fb3 = pre.k_3c0bc60c4a * t_f3658f3d18;
-    let t_644a65ac70 = pre.k_d740fc56c6 + t_3efbcc9fb3;
-    let t_39362706ab = t_34242a668f * t_644a65ac70;
-    let t_42e27718f6 = pre.k_e8adafc70a * t_0bbf06129f * t_fc9e4b8cca;
-    let t_7e1c8eeccc = pre.k_1f596b4fcd * t_f3658f3d18;
-    let t_65bde040e2 = pre.k_2390c21c74 * t_f3658f3d18;
-    let t_ebced45194 = pre.k_a2b0b166cf + t_65bde040e2;
-    let t_b0965e681e = a0 * t_ebced45194;
-    let t_b6d5ad36d1 = pre.k_b14340b226 * t_ca035cf483 * t_fca8cb8cca;
-    let t_62df46bd13 = pre.k_a9ea892cc9 * t_f3658f3d18;
-    let t_3996ee6437 = pre.k_46e5c94bb9 + t_62df46bd13;
-    let t_dafad7244a = a1 * t_3996ee6437;
-    let t_fdb3258103 = pre.k_118313e598 + t_42e27718f6 + t_7e1c8eeccc + t_b0965e681e
-        + t_b6d5ad36d1 + t_dafad7244a;
-    let t_3eb58bdb97 = t_8693a5ec29 * t_fdb3258103;
+    let t_67460b0525 = pre.k_d80844bf63 + t_5fd8386184 + t_6185c7be9c + t_a8d7239a0a
+        + t_b2c0336724 + t_c2aa6b9845;
+    let t_3dd9a06163 = t_67460b0525 * xi4;
     let t_48b09417cb = dxi4 * pre.k_cb34604d43;
     let t_520aa094ce = a4 * pre.k_8dc343a247;
+    let t_5e04d51f0e = pre.k_7757d3408c * t_e221affcd3 * t_f3658f3d18;
     let t_9b4128aebb = a3 * pre.k_8dc344a247;
-    let t_5b4a7d5bda = pre.k_cd8817be5e * t_ce7d5d7042;
-    let t_aeba08320b = pre.k_20c0beb545 * t_dda098e95c;
-    let t_f145481afa = t_5b4a7d5bda + t_aeba08320b;
-    let t_aa17331148 = t_511e3bff32 * t_f145481afa;
-    let t_3c26e9eb72 = pre.h_609791f9bb * t_511e3bff32;
-    let t_f6d8ea0d1f = pre.h_def91b8431 * t_f3658f3d18;
-    let t_f898b65d26 = t_3c26e9eb72 + t_f6d8ea0d1f;
-    let t_2c57f2b531 = t_cf5445d804 * t_f898b65d26;
-    let t_69bace2606 = pre.k_58491316af * t_16a176ef0e * t_f3658f3d18;
-    let t_b40ee3ec4b = pre.k_3fdd470a88 * t_a6994ca40e;
-    let t_b70f455edf = pre.k_6900000370 + t_b40ee3ec4b;
-    let t_a6497ef3de = t_4169bae1ff * t_b70f455edf;
-    let t_d988abd209 = pre.k_029796025e * t_609dea5a76;
-    let t_fe7d10e95b = pre.k_595f39f865 * t_511e3bff32 * t_9452ee3dfa;
-    let t_8de82300a3 = pre.k_d80845bf63 + t_2c57f2b531 + t_69bace2606 + t_a6497ef3de
-        + t_d988abd209 + t_fe7d10e95b;
-    let t_ec82d7f15a = t_8de82300a3 * xi3;
+    let t_b754cb57ac = pre.k_3fce297e3e * t_f3658f3d18;
+    let t_7db4937453 = pre.k_d740fc56c6 + t_b754cb57ac;
+    let t_bd5734e692 = t_34242a668f * t_7db4937453;
+    let t_ff9e949d4f = pre.k_41cae533d1 * t_f3658f3d18 * xi2;
+    let t_ff92d9ccbc = pre.k_8dc346a247 + t_ff9e949d4f;
+    let t_f49200da68 = a1 * t_ff92d9ccbc;
+    let t_42e27718f6 = pre.k_e8adafc70a * t_0bbf06129f * t_fc9e4b8cca;
+    let t_7e1c8eeccc = pre.k_1f596b4fcd * t_f3658f3d18;
+    let t_b6d5ad36d1 = pre.k_b14340b226 * t_ca035cf483 * t_fca8cb8cca;
+    let t_3eab48bc57 = pre.k_e7c63cbcf3 * t_f3658f3d18;
+    let t_ca917cd86d = pre.k_46e5c94bb9 + t_3eab48bc57;
+    let t_cfdf271686 = a1 * t_ca917cd86d;
+    let t_dacb6f253e = pre.k_094b6dd016 * t_f3658f3d18;
+    let t_f4a2332668 = pre.k_a2b0b166cf + t_dacb6f253e;
+    let t_d68def0140 = a0 * t_f4a2332668;
+    let t_56611ccd03 = pre.k_118313e598 + t_42e27718f6 + t_7e1c8eeccc + t_b6d5ad36d1
+        + t_cfdf271686 + t_d68def0140;
+    let t_f5042243c4 = t_56611ccd03 * t_8693a5ec29;
     let t_09d50b8da6 = pre.k_ba0979ae78 * t_106d3bf6b6 * t_f3658f3d18;
     let t_260aa8ab35 = pre.k_f06c0e2337 * t_c4a99696dc;
     let t_7efd5988c4 = pre.k_777493ba3b * t_fb1da4a6c2;
@@ -15743,9 +16653,9 @@ pub fn parameter_jacobian<T: Real>(
     let t_e8790ee7e2 = pre.k_d7a19167bf * t_28d52c0f84 * t_f3658f3d18;
     let t_b30ce376e3 = t_09d50b8da6 + t_277193e3c8 + t_e8790ee7e2;
     let t_ff008580be = dxi2 * t_b30ce376e3;
-    let t_eba105d5ac = t_154b9a98c7 + t_1d35eaae0b + t_26de26c026 + t_2adfc7a5df
-        + t_3044dce975 + t_39362706ab + t_3eb58bdb97 + t_48b09417cb + t_520aa094ce
-        + t_9b4128aebb + t_aa17331148 + t_ec82d7f15a + t_ff008580be;
+    let t_57810c7cf5 = t_16b05cc6a9 + t_1d35eaae0b + t_1f249fdbe7 + t_2adfc7a5df
+        + t_3dd9a06163 + t_48b09417cb + t_520aa094ce + t_5e04d51f0e + t_9b4128aebb
+        + t_bd5734e692 + t_f49200da68 + t_f5042243c4 + t_ff008580be;
     let t_73105771d5 = dxi3 * pre.k_a865f5cd66;
     let t_8ae9f992ad = dxi4 * pre.k_a865f0cd66;
     let t_120cf1b189 = t_73105771d5 + t_8ae9f992ad;
@@ -15842,42 +16752,42 @@ pub fn parameter_jacobian<T: Real>(
     let t_4ebfdfdd80 = pre.k_3f04b8b4f5 * t_2f5ada800b;
     let t_66c3d392b8 = pre.k_968967d51d + t_4ebfdfdd80;
     let t_07a46d9398 = t_34242a668f * t_66c3d392b8;
-    let t_e190be24de = pre.k_f1e7febc43 * t_2ace24ba09 * xi2;
-    let t_8449f3057e = pre.k_45fa96be5f + t_e190be24de;
-    let t_2615def1d0 = a1 * t_8449f3057e;
     let t_7bb2fba2d1 = pre.h_2ee8a1fd89 * t_2ace24ba09;
     let t_9cc9a86f2b = pre.h_fc49a76425 * t_2f5ada800b;
     let t_8f55ec4281 = t_7bb2fba2d1 + t_9cc9a86f2b;
     let t_2b8e9ee895 = t_8f55ec4281 * t_cf5445d804;
+    let t_6d9693c4be = pre.k_d3d58bf836 * t_0a33dafe5b * t_2f5ada800b;
     let t_75a30c5a82 = pre.k_06aedbb2ab * t_609dea5a76;
-    let t_9d6824f631 = pre.k_9f34b92b01 * t_16a176ef0e * t_2ace24ba09;
-    let t_b2582b747f = pre.k_ec1be793cd * t_0a33dafe5b * t_2f5ada800b;
+    let t_a5571a993e = pre.k_8386dc0d0f * t_16a176ef0e * t_2ace24ba09;
     let t_1b2f9c751a = pre.k_bbd1a1bfcc * t_2c94d9ad66;
     let t_48de75ff67 = pre.k_678d0954a5 * t_2ffdc5d8b5;
     let t_7ab4fe95b0 = pre.k_141bdaae0f + t_1b2f9c751a + t_48de75ff67;
     let t_f475331420 = t_4169bae1ff * t_7ab4fe95b0;
-    let t_51d4da5624 = pre.k_b14b717b67 + t_2b8e9ee895 + t_75a30c5a82 + t_9d6824f631
-        + t_b2582b747f + t_f475331420;
-    let t_3591343464 = t_51d4da5624 * xi3;
-    let t_3c72f9de6f = pre.k_f21b7cc79c * t_baf0d2dcff;
-    let t_888dce7978 = pre.k_609dc78ae4 * t_4ca9ca04d3;
-    let t_46a9eb4de6 = t_3c72f9de6f + t_888dce7978;
-    let t_57228029c5 = t_2f5ada800b * t_46a9eb4de6;
-    let t_5afb231713 = pre.k_5cc7c0dc49 * t_2ace24ba09 * t_415fbae1ff;
+    let t_e6e06ac8dd = pre.k_b14b717b67 + t_2b8e9ee895 + t_6d9693c4be + t_75a30c5a82
+        + t_a5571a993e + t_f475331420;
+    let t_0314ed17dd = t_e6e06ac8dd * xi3;
+    let t_0b3490b5c5 = pre.k_c39a546afd * t_2ace24ba09 * t_7062ff68c5;
+    let t_4e72b271f1 = pre.k_2f37defc73 * t_2ace24ba09;
+    let t_c8b09fafeb = pre.k_a2b847bb21 + t_4e72b271f1;
+    let t_0a49ac2b1e = a0 * t_c8b09fafeb;
     let t_312d9a4166 = pre.k_07fe6dc695 * t_8e34807630 * t_fc9e4b8cca;
     let t_6affa6777f = pre.k_c6ec790657 * t_2ace24ba09;
-    let t_67672a92bc = pre.k_ccd223ca26 * t_2ace24ba09;
-    let t_eee039d358 = pre.k_a2b847bb21 + t_67672a92bc;
-    let t_7c6fe5f698 = a0 * t_eee039d358;
     let t_91be3507da = pre.k_3c659976ae * t_599dfa4eaa * t_fca8cb8cca;
-    let t_118a369e3a = pre.k_cfd9b09b92 * t_2ace24ba09;
-    let t_9215982119 = pre.k_f3a75ed9ea + t_118a369e3a;
-    let t_e363db6dfb = a1 * t_9215982119;
-    let t_5fc52f00ca = pre.k_f7e7c13d59 + t_312d9a4166 + t_6affa6777f + t_7c6fe5f698
-        + t_91be3507da + t_e363db6dfb;
-    let t_6bbd747901 = t_5fc52f00ca * t_8693a5ec29;
+    let t_d3a857739b = pre.k_2ad0c972c7 * t_2ace24ba09;
+    let t_70988b3b9a = pre.k_f3a75ed9ea + t_d3a857739b;
+    let t_b0849649fe = a1 * t_70988b3b9a;
+    let t_83c0aade90 = pre.k_f7e7c13d59 + t_0a49ac2b1e + t_312d9a4166 + t_6affa6777f
+        + t_91be3507da + t_b0849649fe;
+    let t_3089d02157 = t_83c0aade90 * t_8693a5ec29;
+    let t_150735c02a = pre.k_dd9fc9edfc * t_2ace24ba09;
+    let t_8eace3f338 = pre.k_0db3d30089 + t_150735c02a;
+    let t_3c558ed6ef = t_34242a668f * t_8eace3f338;
+    let t_46b670da74 = pre.k_90e9d4b70c * t_baf0d2dcff;
+    let t_7824c7e108 = pre.k_c6ca878ff5 * t_4ca9ca04d3;
+    let t_a1770767a4 = t_46b670da74 + t_7824c7e108;
+    let t_4e44a63179 = t_2f5ada800b * t_a1770767a4;
+    let t_5afb231713 = pre.k_5cc7c0dc49 * t_2ace24ba09 * t_415fbae1ff;
     let t_7407d4dacf = dxi3 * pre.k_95477f155b;
-    let t_759ba249bb = pre.k_3efa4d43b0 * t_2ace24ba09 * t_7062ff68c5;
     let t_4424eeb15d = pre.k_42db836492 * t_106d3bf6b6 * t_2ace24ba09;
     let t_b19e518435 = pre.k_558da3b62f * t_01bf92e144;
     let t_f9a6d27dae = pre.k_d6300533bd * t_16130176ae;
@@ -15887,8 +16797,10 @@ pub fn parameter_jacobian<T: Real>(
     let t_8444d2c585 = t_4424eeb15d + t_94b46a4d20 + t_f38a82c343;
     let t_79724fd964 = dxi2 * t_8444d2c585;
     let t_7998395506 = dxi4 * pre.k_95477e155b;
+    let t_817fa952d6 = pre.k_3fe2a58b14 * t_2ace24ba09 * xi2;
+    let t_91772c63b8 = pre.k_45fa96be5f + t_817fa952d6;
+    let t_9752027772 = a1 * t_91772c63b8;
     let t_a2ae0dff20 = a3 * pre.k_45fa94be5f;
-    let t_ba78f14acc = a4 * pre.k_45fa9bbe5f;
     let t_02d347b846 = pre.k_505a85066c * t_2ace24ba09 * t_7f7d139370;
     let t_3325fe83f2 = pre.k_d3b2561438 * t_2f5ada800b * t_6ac6279cf9;
     let t_195b46cac0 = t_02d347b846 + t_3325fe83f2;
@@ -15896,19 +16808,29 @@ pub fn parameter_jacobian<T: Real>(
     let t_cc3ec8c102 = pre.k_063ecac384 * t_d5574fd326;
     let t_ffd5e71957 = pre.k_141be1ae0f + t_cc3ec8c102;
     let t_a6103eec6d = t_4169bae1ff * t_ffd5e71957;
+    let t_bfc2cc1ae7 = pre.k_f85ba14577 * t_2f5ada800b * t_32ce627b74;
     let t_d104852211 = pre.k_440ff6a34f * t_609dea5a76;
-    let t_d5e2a15877 = pre.k_4786d7a738 * t_2f5ada800b * t_32ce627b74;
-    let t_da2bd3f83d = pre.k_ecbcc6884d * t_2ace24ba09 * t_9ed8d4f1bc;
-    let t_8b39595f9e = pre.k_b14b787b67 + t_264a32637b + t_a6103eec6d + t_d104852211
-        + t_d5e2a15877 + t_da2bd3f83d;
-    let t_bb7e7ef848 = t_8b39595f9e * xi4;
-    let t_e57685c417 = pre.k_01ae104cf2 * t_2ace24ba09;
-    let t_4bab4596ec = pre.k_0db3d30089 + t_e57685c417;
-    let t_fc896c66d1 = t_34242a668f * t_4bab4596ec;
-    let t_249682b24f = t_2615def1d0 + t_3591343464 + t_57228029c5 + t_5afb231713
-        + t_6bbd747901 + t_7407d4dacf + t_759ba249bb + t_79724fd964 + t_7998395506
-        + t_a2ae0dff20 + t_ba78f14acc + t_bb7e7ef848 + t_fc896c66d1;
-    let t_0b981cf056 = pre.k_83abaa62d2 * t_344f1174a5 * t_7062ff68c5;
+    let t_d32b7ebcb3 = pre.k_00eb265587 * t_2ace24ba09 * t_9ed8d4f1bc;
+    let t_ec3bccf56b = pre.k_b14b787b67 + t_264a32637b + t_a6103eec6d + t_bfc2cc1ae7
+        + t_d104852211 + t_d32b7ebcb3;
+    let t_b7b3e4680b = t_ec3bccf56b * xi4;
+    let t_ba78f14acc = a4 * pre.k_45fa9bbe5f;
+    let t_41e42a9abd = t_0314ed17dd + t_0b3490b5c5 + t_3089d02157 + t_3c558ed6ef
+        + t_4e44a63179 + t_5afb231713 + t_7407d4dacf + t_79724fd964 + t_7998395506
+        + t_9752027772 + t_a2ae0dff20 + t_b7b3e4680b + t_ba78f14acc;
+    let t_670d5ef230 = pre.k_5020ced537 * t_2f7763f4ca;
+    let t_55007e70b5 = pre.k_aa424611b7 + t_670d5ef230;
+    let t_0a68f6f981 = t_4169bae1ff * t_55007e70b5;
+    let t_1d13006ca1 = pre.k_a2db053f7d * t_609dea5a76;
+    let t_21adc51171 = pre.k_d501e8d5ef * t_2f5ada800b * t_76e5c0ceea;
+    let t_87844a20fb = pre.k_505110ae66 * t_344f1174a5 * t_7f7d139370;
+    let t_8b27921dde = pre.k_e97ab564ec * t_0a07ed163a * t_2f5ada800b;
+    let t_c12a571aa0 = t_87844a20fb + t_8b27921dde;
+    let t_50104f55b4 = t_c12a571aa0 * t_cf5445d804;
+    let t_baf462b49c = pre.k_388cee17de * t_344f1174a5 * t_9ed8d4f1bc;
+    let t_477360d9a7 = pre.k_0ad65466bc + t_0a68f6f981 + t_1d13006ca1 + t_21adc51171
+        + t_50104f55b4 + t_baf462b49c;
+    let t_0b1c199d26 = t_477360d9a7 * xi4;
     let t_6fa11bdb06 = pre.k_74a5cfdcd4 * t_106d3bf6b6 * t_344f1174a5;
     let t_0c6ed3a6b4 = pre.k_3817bf7ea4 * t_c4a99696dc;
     let t_e5e9a04e4d = pre.k_1b25e16160 * t_fb1da4a6c2;
@@ -15917,63 +16839,51 @@ pub fn parameter_jacobian<T: Real>(
     let t_ed8e5a725c = pre.k_a7b6946697 * t_28d52c0f84 * t_344f1174a5;
     let t_fab7c5bba0 = t_6fa11bdb06 + t_d01ae2ca14 + t_ed8e5a725c;
     let t_1d8339f4ce = dxi2 * t_fab7c5bba0;
-    let t_0f905db96c = pre.k_b0c0c37cc4 * t_0bbf06129f * t_fca8cb8cca;
-    let t_1330c943ee = pre.k_5c101be8c2 * t_344f1174a5;
-    let t_388d43e412 = pre.k_6d7e0fee99 * t_a13e613915 * t_fc9e4b8cca;
-    let t_2ac9793415 = pre.k_399a461973 * t_344f1174a5;
-    let t_6d9eac2e04 = pre.k_1e70b09540 + t_2ac9793415;
-    let t_48e15eaac0 = a1 * t_6d9eac2e04;
-    let t_47ae9fd98a = pre.k_dcc976a6de * t_344f1174a5;
-    let t_93082fde4a = pre.k_1c047117db + t_47ae9fd98a;
-    let t_5920333cd0 = a0 * t_93082fde4a;
-    let t_70695aa643 = pre.k_b911a908f2 + t_0f905db96c + t_1330c943ee + t_388d43e412
-        + t_48e15eaac0 + t_5920333cd0;
-    let t_25383d52c9 = t_70695aa643 * t_8693a5ec29;
     let t_2a0b2f3c70 = pre.k_0e5baa7387 * t_344f1174a5 * t_415fbae1ff;
     let t_2da3d5dda6 = a3 * pre.k_85ca2fbf7f;
-    let t_7761d7c2de = pre.k_79ae375512 * t_344f1174a5 * xi2;
-    let t_4fb24c9d36 = pre.k_85ca31bf7f + t_7761d7c2de;
-    let t_4a49674d40 = a1 * t_4fb24c9d36;
+    let t_bd8f47877f = pre.k_31be98558e * t_344f1174a5 * xi2;
+    let t_308a626010 = pre.k_85ca31bf7f + t_bd8f47877f;
+    let t_6f4f5bab6b = a1 * t_308a626010;
     let t_7a0c6d047e = dxi3 * pre.k_1fdd9da469;
     let t_80c666cbd3 = a4 * pre.k_85ca34bf7f;
-    let t_670d5ef230 = pre.k_5020ced537 * t_2f7763f4ca;
-    let t_55007e70b5 = pre.k_aa424611b7 + t_670d5ef230;
-    let t_0a68f6f981 = t_4169bae1ff * t_55007e70b5;
-    let t_1899524d4a = pre.k_be6e527083 * t_2f5ada800b * t_76e5c0ceea;
-    let t_1d13006ca1 = pre.k_a2db053f7d * t_609dea5a76;
-    let t_87844a20fb = pre.k_505110ae66 * t_344f1174a5 * t_7f7d139370;
-    let t_8b27921dde = pre.k_e97ab564ec * t_0a07ed163a * t_2f5ada800b;
-    let t_c12a571aa0 = t_87844a20fb + t_8b27921dde;
-    let t_50104f55b4 = t_c12a571aa0 * t_cf5445d804;
-    let t_5c78b4141a = pre.k_e2a0ee456a * t_344f1174a5 * t_9ed8d4f1bc;
-    let t_9800d1a374 = pre.k_0ad65466bc + t_0a68f6f981 + t_1899524d4a + t_1d13006ca1
-        + t_50104f55b4 + t_5c78b4141a;
-    let t_8ff22a1d0c = t_9800d1a374 * xi4;
-    let t_4c3870cbe6 = pre.k_2722b244a3 * t_ce7d5d7042;
-    let t_7d54da443e = pre.k_bbdc2dd756 * t_dda098e95c;
-    let t_65caab2ddf = t_4c3870cbe6 + t_7d54da443e;
-    let t_9144d95f2c = t_2f5ada800b * t_65caab2ddf;
     let t_960bdefcbc = dxi4 * pre.k_1fdd9aa469;
-    let t_11598679df = pre.k_2d05b3c5c6 * t_2f5ada800b * t_9452ee3dfa;
+    let t_0f905db96c = pre.k_b0c0c37cc4 * t_0bbf06129f * t_fca8cb8cca;
+    let t_1330c943ee = pre.k_5c101be8c2 * t_344f1174a5;
+    let t_65b68fab03 = pre.k_dee2608b1b * t_344f1174a5;
+    let t_f023b0e8da = pre.k_1c047117db + t_65b68fab03;
+    let t_184b1ed2f4 = a0 * t_f023b0e8da;
+    let t_388d43e412 = pre.k_6d7e0fee99 * t_a13e613915 * t_fc9e4b8cca;
+    let t_3bf6c01e40 = pre.k_485fe8249a * t_344f1174a5;
+    let t_272f83eb31 = pre.k_1e70b09540 + t_3bf6c01e40;
+    let t_5e6bf72e67 = a1 * t_272f83eb31;
+    let t_55a9fd5e90 = pre.k_b911a908f2 + t_0f905db96c + t_1330c943ee + t_184b1ed2f4
+        + t_388d43e412 + t_5e6bf72e67;
+    let t_c4e9e60a37 = t_55a9fd5e90 * t_8693a5ec29;
+    let t_a1dd7447d5 = pre.k_e81dcc1f3d * t_ce7d5d7042;
+    let t_cfa9fffb1b = pre.k_ba8997d840 * t_dda098e95c;
+    let t_602cfe8210 = t_a1dd7447d5 + t_cfa9fffb1b;
+    let t_d56f971ad6 = t_2f5ada800b * t_602cfe8210;
+    let t_456dcf02f2 = pre.k_6b932884b6 * t_16a176ef0e * t_344f1174a5;
     let t_5b7ba96ed2 = pre.k_421af73b33 * t_980c5e4ee2;
     let t_d45cc6f3e0 = pre.k_0f08144c4a * t_b03e991048;
     let t_01e3efa7c9 = pre.k_aa424911b7 + t_5b7ba96ed2 + t_d45cc6f3e0;
     let t_7d9a0b9de1 = t_01e3efa7c9 * t_4169bae1ff;
     let t_82d0230287 = pre.k_d5f6a91a70 * t_609dea5a76;
-    let t_a011ea7640 = pre.k_bd12b4ef44 * t_16a176ef0e * t_344f1174a5;
     let t_65fc757d38 = pre.h_01f6ef0f22 * t_2f5ada800b;
     let t_a8450d33ef = pre.h_35e0007cb8 * t_344f1174a5;
     let t_740f93414d = t_65fc757d38 + t_a8450d33ef;
     let t_b25ab7371c = t_740f93414d * t_cf5445d804;
-    let t_edb50c7af7 = pre.k_0ad65b66bc + t_11598679df + t_7d9a0b9de1 + t_82d0230287
-        + t_a011ea7640 + t_b25ab7371c;
-    let t_e05459f534 = t_edb50c7af7 * xi3;
-    let t_7c88865552 = pre.k_2b21902757 * t_344f1174a5;
-    let t_b5cd801230 = pre.k_121d1862ff + t_7c88865552;
-    let t_f22f009646 = t_34242a668f * t_b5cd801230;
-    let t_91cfe5dbf1 = t_0b981cf056 + t_1d8339f4ce + t_25383d52c9 + t_2a0b2f3c70
-        + t_2da3d5dda6 + t_4a49674d40 + t_7a0c6d047e + t_80c666cbd3 + t_8ff22a1d0c
-        + t_9144d95f2c + t_960bdefcbc + t_e05459f534 + t_f22f009646;
+    let t_d851052475 = pre.k_89e426098c * t_2f5ada800b * t_9452ee3dfa;
+    let t_d818fd0d22 = pre.k_0ad65b66bc + t_456dcf02f2 + t_7d9a0b9de1 + t_82d0230287
+        + t_b25ab7371c + t_d851052475;
+    let t_d8101dd934 = t_d818fd0d22 * xi3;
+    let t_e1b4bafa27 = pre.k_7b0636679c * t_344f1174a5 * t_7062ff68c5;
+    let t_dd04d44656 = pre.k_bc7f8d4a9c * t_344f1174a5;
+    let t_c4dd8150cf = pre.k_121d1862ff + t_dd04d44656;
+    let t_ed18cd637a = t_34242a668f * t_c4dd8150cf;
+    let t_40759d03c8 = t_0b1c199d26 + t_1d8339f4ce + t_2a0b2f3c70 + t_2da3d5dda6
+        + t_6f4f5bab6b + t_7a0c6d047e + t_80c666cbd3 + t_960bdefcbc + t_c4e9e60a37
+        + t_d56f971ad6 + t_d8101dd934 + t_e1b4bafa27 + t_ed18cd637a;
     let t_63654db038 = dxi3 * pre.k_d4e8d8f242;
     let t_b4428daad5 = dxi4 * pre.k_d4e8d5f242;
     let t_f3b9b50823 = t_63654db038 + t_b4428daad5;
@@ -16001,8 +16911,8 @@ pub fn parameter_jacobian<T: Real>(
         t_1802ac4c9d,
         t_3f340a3fdf,
         T::c(0.0),
-        t_be2f23bd28,
-        t_4b675c80a4,
+        t_afae2bc224,
+        t_f5162cdba4,
         T::c(0.0),
         t_3ee0bb10cc,
         T::c(0.0),
@@ -16031,8 +16941,8 @@ pub fn parameter_jacobian<T: Real>(
         t_4291345787,
         t_d8acc9cc0f,
         T::c(0.0),
-        t_ee822a886e,
-        t_df4dc48f99,
+        t_290f453940,
+        t_b4efc61da6,
         (-a1),
         t_c99a97fdbb,
         t_31e0f873fa,
@@ -16061,8 +16971,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_433948e8ef,
-        t_c907a612ff,
+        t_95b0328b08,
+        t_781ca6450f,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -16091,8 +17001,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_1fd258b877,
-        t_eba105d5ac,
+        t_615c8f9c48,
+        t_57810c7cf5,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -16121,8 +17031,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_249682b24f,
-        t_91cfe5dbf1,
+        t_41e42a9abd,
+        t_40759d03c8,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -17468,16 +18378,16 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `87`: d(ramp_shear_force_above_support)/ddxi2
 ///- `88`: d(ramp_shear_force_above_support)/ddxi3
 ///- `89`: d(ramp_shear_force_above_support)/ddxi4
-///- `90`: d(cylinder_force)/dxi0
-///- `91`: d(cylinder_force)/dxi1
-///- `92`: d(cylinder_force)/dxi2
-///- `93`: d(cylinder_force)/dxi3
-///- `94`: d(cylinder_force)/dxi4
-///- `95`: d(cylinder_force)/ddxi0
-///- `96`: d(cylinder_force)/ddxi1
-///- `97`: d(cylinder_force)/ddxi2
-///- `98`: d(cylinder_force)/ddxi3
-///- `99`: d(cylinder_force)/ddxi4
+///- `90`: d(ramp_shear_jump_at_support)/dxi0
+///- `91`: d(ramp_shear_jump_at_support)/dxi1
+///- `92`: d(ramp_shear_jump_at_support)/dxi2
+///- `93`: d(ramp_shear_jump_at_support)/dxi3
+///- `94`: d(ramp_shear_jump_at_support)/dxi4
+///- `95`: d(ramp_shear_jump_at_support)/ddxi0
+///- `96`: d(ramp_shear_jump_at_support)/ddxi1
+///- `97`: d(ramp_shear_jump_at_support)/ddxi2
+///- `98`: d(ramp_shear_jump_at_support)/ddxi3
+///- `99`: d(ramp_shear_jump_at_support)/ddxi4
 ///
 ///Total ops: 8 per call (37 hoisted to `Prepared::new`; 104 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
@@ -17591,7 +18501,7 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_63e509ca0c,
+        pre.k_799debf4b0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -17872,36 +18782,36 @@ pub fn observed_jacobian<T: Real>(
 ///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
 ///- `268`: d(ramp_shear_force_above_support)/dramp_damping
 ///- `269`: d(ramp_shear_force_above_support)/driding_mass
-///- `270`: d(cylinder_force)/dgravity
-///- `271`: d(cylinder_force)/dchassis_mass
-///- `272`: d(cylinder_force)/dstabilizer_mass
-///- `273`: d(cylinder_force)/dturret_mass
-///- `274`: d(cylinder_force)/dcarriage_mass
-///- `275`: d(cylinder_force)/dramp_mass_per_length
-///- `276`: d(cylinder_force)/drocket_mass
-///- `277`: d(cylinder_force)/dground_stiffness
-///- `278`: d(cylinder_force)/dgirder_stiffness
-///- `279`: d(cylinder_force)/dgirder_arm
-///- `280`: d(cylinder_force)/dramp_modulus
-///- `281`: d(cylinder_force)/dramp_area_moment
-///- `282`: d(cylinder_force)/dramp_section_modulus
-///- `283`: d(cylinder_force)/dfriction
-///- `284`: d(cylinder_force)/delevation_deg
-///- `285`: d(cylinder_force)/dpivot_x
-///- `286`: d(cylinder_force)/dpivot_z
-///- `287`: d(cylinder_force)/dturret_x
-///- `288`: d(cylinder_force)/dturret_z
-///- `289`: d(cylinder_force)/dcarriage_z
-///- `290`: d(cylinder_force)/dsupport_a
-///- `291`: d(cylinder_force)/dsupport_d
-///- `292`: d(cylinder_force)/dcm_height
-///- `293`: d(cylinder_force)/dramp_support
-///- `294`: d(cylinder_force)/dramp_length
-///- `295`: d(cylinder_force)/dchassis_pitch_inertia
-///- `296`: d(cylinder_force)/dground_damping
-///- `297`: d(cylinder_force)/dgirder_damping
-///- `298`: d(cylinder_force)/dramp_damping
-///- `299`: d(cylinder_force)/driding_mass
+///- `270`: d(ramp_shear_jump_at_support)/dgravity
+///- `271`: d(ramp_shear_jump_at_support)/dchassis_mass
+///- `272`: d(ramp_shear_jump_at_support)/dstabilizer_mass
+///- `273`: d(ramp_shear_jump_at_support)/dturret_mass
+///- `274`: d(ramp_shear_jump_at_support)/dcarriage_mass
+///- `275`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
+///- `276`: d(ramp_shear_jump_at_support)/drocket_mass
+///- `277`: d(ramp_shear_jump_at_support)/dground_stiffness
+///- `278`: d(ramp_shear_jump_at_support)/dgirder_stiffness
+///- `279`: d(ramp_shear_jump_at_support)/dgirder_arm
+///- `280`: d(ramp_shear_jump_at_support)/dramp_modulus
+///- `281`: d(ramp_shear_jump_at_support)/dramp_area_moment
+///- `282`: d(ramp_shear_jump_at_support)/dramp_section_modulus
+///- `283`: d(ramp_shear_jump_at_support)/dfriction
+///- `284`: d(ramp_shear_jump_at_support)/delevation_deg
+///- `285`: d(ramp_shear_jump_at_support)/dpivot_x
+///- `286`: d(ramp_shear_jump_at_support)/dpivot_z
+///- `287`: d(ramp_shear_jump_at_support)/dturret_x
+///- `288`: d(ramp_shear_jump_at_support)/dturret_z
+///- `289`: d(ramp_shear_jump_at_support)/dcarriage_z
+///- `290`: d(ramp_shear_jump_at_support)/dsupport_a
+///- `291`: d(ramp_shear_jump_at_support)/dsupport_d
+///- `292`: d(ramp_shear_jump_at_support)/dcm_height
+///- `293`: d(ramp_shear_jump_at_support)/dramp_support
+///- `294`: d(ramp_shear_jump_at_support)/dramp_length
+///- `295`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
+///- `296`: d(ramp_shear_jump_at_support)/dground_damping
+///- `297`: d(ramp_shear_jump_at_support)/dgirder_damping
+///- `298`: d(ramp_shear_jump_at_support)/dramp_damping
+///- `299`: d(ramp_shear_jump_at_support)/driding_mass
 ///
 ///Total ops: 73 per call (67 hoisted to `Prepared::new`; 548 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
@@ -17987,10 +18897,10 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
     let t_4e409676eb = pre.k_5304431e89 * xi4;
     let t_4031a49ace = pre.k_d1be257e0f * xi4;
-    let t_a63b29c7a9 = pre.k_ce06ebf7bd * xi4;
-    let t_840d4ef880 = pre.k_c1c5c6caf5 * xi4;
-    let t_4e15b6caf1 = pre.k_121730c028 * xi4;
-    let t_12a0474e31 = pre.k_90ed428cd7 * xi4;
+    let t_220985cb6b = pre.k_886def8bc6 * xi4;
+    let t_ee2bc6a10e = pre.k_5c062c1784 * xi4;
+    let t_f85d9eb5e2 = pre.k_37f0e6ce6f * xi4;
+    let t_c9671e8b0d = pre.k_60445aabcc * xi4;
     [
         T::c(0.0),
         T::c(0.0),
@@ -18272,8 +19182,8 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_a63b29c7a9,
-        t_840d4ef880,
+        t_220985cb6b,
+        t_ee2bc6a10e,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -18285,8 +19195,8 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_4e15b6caf1,
-        t_12a0474e31,
+        t_f85d9eb5e2,
+        t_c9671e8b0d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -18528,6 +19438,17 @@ impl crate::model::Model<5> for Equations {
         out: &mut [T],
     ) {
         let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = accelerated(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_values<T: Real>(

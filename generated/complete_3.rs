@@ -465,8 +465,25 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
+            key: "ramp_shear_jump_at_support",
+            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
+            unit: "N",
+        },
+    ],
+    accelerated: &[
+        OutputInfo {
             key: "cylinder_force",
-            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            description: "force of the elevating cylinder on the ramp along the upper normal n, from the ramp's balance of the moment of momentum about P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_along_ramp",
+            description: "force of the top construction on the ramp at P along e, up the ramp (momentum balance)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_normal",
+            description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
     ],
@@ -622,7 +639,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_3.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 4264 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 4496 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -725,10 +742,12 @@ pub struct Prepared<T> {
     pub h_9b31dcb631: T,
     pub h_9b39c611b8: T,
     pub h_9df3c6634c: T,
+    pub h_9df70426c7: T,
     pub h_9e6a3dfc18: T,
     pub h_9fbe2853db: T,
     pub h_a2ebe9b05c: T,
     pub h_a4ce078f53: T,
+    pub h_a6e3af02b0: T,
     pub h_a724b6059b: T,
     pub h_abba4aff0d: T,
     pub h_affcc40b0e: T,
@@ -742,6 +761,7 @@ pub struct Prepared<T> {
     pub h_d8d739e61e: T,
     pub h_d8ef036283: T,
     pub h_d921ae034d: T,
+    pub h_dbb4324dbb: T,
     pub h_de8dd9a707: T,
     pub h_deaef34fab: T,
     pub h_def91b8431: T,
@@ -770,18 +790,21 @@ pub struct Prepared<T> {
     pub k_00478e1803: T,
     pub k_004a09d8ce: T,
     pub k_00768154d9: T,
+    pub k_00a47f11bc: T,
     pub k_00ae1df1d9: T,
     pub k_00c3399db2: T,
     pub k_00c54c57ac: T,
+    pub k_00eb265587: T,
     pub k_00f132f3ba: T,
     pub k_00fae5c0c0: T,
     pub k_011e66f955: T,
     pub k_013d960b9e: T,
+    pub k_0141eb0b7c: T,
     pub k_014371512a: T,
     pub k_014a4e1fc7: T,
     pub k_014d36ef04: T,
+    pub k_015fd9d7db: T,
     pub k_018cd78560: T,
-    pub k_01ae104cf2: T,
     pub k_01b0ceb9d6: T,
     pub k_01b3769bef: T,
     pub k_01b780ed42: T,
@@ -790,6 +813,9 @@ pub struct Prepared<T> {
     pub k_01d6dc1cc0: T,
     pub k_0200af6105: T,
     pub k_0201bc30d3: T,
+    pub k_0213a2f729: T,
+    pub k_0213a3f729: T,
+    pub k_0213a8f729: T,
     pub k_02465a862a: T,
     pub k_0249b2d8c2: T,
     pub k_0249b3d8c2: T,
@@ -800,7 +826,6 @@ pub struct Prepared<T> {
     pub k_0265fcda91: T,
     pub k_026ac83283: T,
     pub k_026cbc7612: T,
-    pub k_027732fe9f: T,
     pub k_027ff798bc: T,
     pub k_028a8bd8a0: T,
     pub k_029796025e: T,
@@ -816,6 +841,7 @@ pub struct Prepared<T> {
     pub k_03164d22fa: T,
     pub k_0330bf5cc1: T,
     pub k_0334791b3d: T,
+    pub k_034577ff4f: T,
     pub k_034fd9392c: T,
     pub k_0350dca0d2: T,
     pub k_0371ba7764: T,
@@ -823,9 +849,9 @@ pub struct Prepared<T> {
     pub k_039a36de9c: T,
     pub k_03aff7b719: T,
     pub k_03c1092c73: T,
-    pub k_03c6486c34: T,
     pub k_03c84fac75: T,
     pub k_03cd25e58a: T,
+    pub k_03d14dc369: T,
     pub k_03e14ea735: T,
     pub k_03e153a735: T,
     pub k_03e85a826f: T,
@@ -837,13 +863,13 @@ pub struct Prepared<T> {
     pub k_045e9572d8: T,
     pub k_0463fcf231: T,
     pub k_04657939f7: T,
-    pub k_0469f6c56f: T,
     pub k_046a533efb: T,
+    pub k_046a9ab027: T,
     pub k_046fb40702: T,
     pub k_048712cbb0: T,
     pub k_04a6f17120: T,
+    pub k_04abeb9806: T,
     pub k_04af3252f2: T,
-    pub k_04b0b7c286: T,
     pub k_04bedb568e: T,
     pub k_04cb4e0514: T,
     pub k_04cca74b37: T,
@@ -852,14 +878,13 @@ pub struct Prepared<T> {
     pub k_04dec5490a: T,
     pub k_04ec60aa25: T,
     pub k_04f60f76bf: T,
-    pub k_050509afc8: T,
     pub k_0528dcc528: T,
     pub k_053889e3d8: T,
-    pub k_0541770d8a: T,
+    pub k_055d53e2e6: T,
     pub k_057262a9c0: T,
     pub k_05834a33af: T,
-    pub k_05863c4fc3: T,
     pub k_058a6f5dd3: T,
+    pub k_059727736b: T,
     pub k_0597f808ee: T,
     pub k_0599e1829e: T,
     pub k_059c129695: T,
@@ -882,24 +907,28 @@ pub struct Prepared<T> {
     pub k_069f9c4f71: T,
     pub k_06a339b8f7: T,
     pub k_06aedbb2ab: T,
+    pub k_06b22a2039: T,
     pub k_06bd8b5fa6: T,
     pub k_06bd905fa6: T,
     pub k_06bd915fa6: T,
     pub k_06c38d7605: T,
-    pub k_06fd26d498: T,
     pub k_07014ced3e: T,
     pub k_070b5fa684: T,
     pub k_071ec94b82: T,
+    pub k_07296c7873: T,
     pub k_073c9940a3: T,
     pub k_07430d622b: T,
     pub k_076322f28e: T,
     pub k_0764e04abb: T,
+    pub k_078b5aebb8: T,
     pub k_07a05452a2: T,
     pub k_07a05552a2: T,
     pub k_07a05652a2: T,
     pub k_07b03028b3: T,
     pub k_07bb5ce23e: T,
     pub k_07c5a709e0: T,
+    pub k_07c9f80089: T,
+    pub k_07d3d9958d: T,
     pub k_07e7673a7c: T,
     pub k_07ed7561b8: T,
     pub k_07fe6dc695: T,
@@ -932,6 +961,7 @@ pub struct Prepared<T> {
     pub k_0932dd4cc3: T,
     pub k_093c6c4cd8: T,
     pub k_0942cea0b0: T,
+    pub k_094b6dd016: T,
     pub k_095a174b63: T,
     pub k_095b4970cd: T,
     pub k_095d80ee9b: T,
@@ -948,10 +978,11 @@ pub struct Prepared<T> {
     pub k_09fbdbfa54: T,
     pub k_09fbdcfa54: T,
     pub k_09fde0b9b7: T,
-    pub k_09fea8b56d: T,
     pub k_0a18008f52: T,
     pub k_0a36033322: T,
     pub k_0a36da91c5: T,
+    pub k_0a4299c152: T,
+    pub k_0a429ac152: T,
     pub k_0a442c1e9f: T,
     pub k_0a56bd32b9: T,
     pub k_0a592c8108: T,
@@ -963,21 +994,28 @@ pub struct Prepared<T> {
     pub k_0aaae8fcf8: T,
     pub k_0aaaeefcf8: T,
     pub k_0aaaeffcf8: T,
+    pub k_0abad05e6f: T,
     pub k_0acf563111: T,
     pub k_0ad65466bc: T,
     pub k_0ad65566bc: T,
     pub k_0ad65b66bc: T,
+    pub k_0aea3f7a4f: T,
     pub k_0b12778584: T,
     pub k_0b24ac7dba: T,
     pub k_0b24ed0bec: T,
     pub k_0b293ea0c6: T,
+    pub k_0b2add4344: T,
+    pub k_0b43fc3347: T,
     pub k_0b59f6af95: T,
     pub k_0b60f403fa: T,
     pub k_0b721fd8a8: T,
+    pub k_0b9b4aca84: T,
     pub k_0b9bda0c4c: T,
     pub k_0ba4498729: T,
+    pub k_0bc377f994: T,
     pub k_0bc77d145a: T,
-    pub k_0bce8364ec: T,
+    pub k_0be5982127: T,
+    pub k_0c04be8406: T,
     pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c1b7b29e6: T,
@@ -989,7 +1027,10 @@ pub struct Prepared<T> {
     pub k_0c3d0259b3: T,
     pub k_0c3d0359b3: T,
     pub k_0c3d0459b3: T,
+    pub k_0c3f741425: T,
+    pub k_0c3f98a9a7: T,
     pub k_0c476d9f17: T,
+    pub k_0c4c659bb3: T,
     pub k_0c575ac085: T,
     pub k_0c8f3663a8: T,
     pub k_0c8f3763a8: T,
@@ -1003,13 +1044,14 @@ pub struct Prepared<T> {
     pub k_0cc14b0529: T,
     pub k_0ccde6447c: T,
     pub k_0cd03d855c: T,
+    pub k_0cd2d750de: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
     pub k_0d02ed1ef3: T,
+    pub k_0d06ff24a4: T,
     pub k_0d4188b6c1: T,
     pub k_0d44b098ff: T,
     pub k_0d5232f899: T,
-    pub k_0d52aad98d: T,
     pub k_0d62f03501: T,
     pub k_0da862b44f: T,
     pub k_0db3d30089: T,
@@ -1020,12 +1062,14 @@ pub struct Prepared<T> {
     pub k_0df5a0d53b: T,
     pub k_0e0196e318: T,
     pub k_0e12852ebf: T,
+    pub k_0e176262c6: T,
+    pub k_0e1bcd7465: T,
     pub k_0e3124d0cd: T,
-    pub k_0e432b5c82: T,
-    pub k_0e51a0204e: T,
+    pub k_0e5af2e428: T,
     pub k_0e5baa7387: T,
+    pub k_0e6b449f56: T,
+    pub k_0eaacb2ee6: T,
     pub k_0eb6799831: T,
-    pub k_0ec8d59847: T,
     pub k_0f08144c4a: T,
     pub k_0f088dee7d: T,
     pub k_0f0893ee7d: T,
@@ -1039,6 +1083,7 @@ pub struct Prepared<T> {
     pub k_0f6a413c6a: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
+    pub k_0f91739310: T,
     pub k_0f9f960998: T,
     pub k_0fa7cfc20f: T,
     pub k_0fc4ac8521: T,
@@ -1046,13 +1091,13 @@ pub struct Prepared<T> {
     pub k_0fd4671968: T,
     pub k_0fdc8e5768: T,
     pub k_0fe2f9fe82: T,
-    pub k_0fea34d5dc: T,
     pub k_0ff36ff839: T,
+    pub k_0ff60e4db5: T,
     pub k_0ff7f05493: T,
     pub k_0ffb159d5a: T,
+    pub k_10021b9b26: T,
     pub k_10055fb344: T,
     pub k_10123d71d6: T,
-    pub k_10611b2310: T,
     pub k_1061b7e908: T,
     pub k_1067780808: T,
     pub k_106e0464fd: T,
@@ -1068,7 +1113,6 @@ pub struct Prepared<T> {
     pub k_11175297e3: T,
     pub k_11175797e3: T,
     pub k_111aadefbf: T,
-    pub k_111f8b2cba: T,
     pub k_1123eaf2b7: T,
     pub k_1124d884a2: T,
     pub k_1125f1fde6: T,
@@ -1086,7 +1130,6 @@ pub struct Prepared<T> {
     pub k_1208bdbab5: T,
     pub k_1209f868cf: T,
     pub k_120a8006f9: T,
-    pub k_121730c028: T,
     pub k_1217365f8e: T,
     pub k_121776011a: T,
     pub k_121d1862ff: T,
@@ -1107,8 +1150,8 @@ pub struct Prepared<T> {
     pub k_12d7490700: T,
     pub k_12f0b4fc84: T,
     pub k_12f4a4a41b: T,
-    pub k_12f8aa0ce3: T,
     pub k_13056e5873: T,
+    pub k_131765f6c5: T,
     pub k_133170a96f: T,
     pub k_13522c4101: T,
     pub k_135928b3a2: T,
@@ -1127,6 +1170,7 @@ pub struct Prepared<T> {
     pub k_141bdaae0f: T,
     pub k_141be0ae0f: T,
     pub k_141be1ae0f: T,
+    pub k_142370451a: T,
     pub k_1427f4f11d: T,
     pub k_142f4f076c: T,
     pub k_143f9f3f86: T,
@@ -1146,8 +1190,10 @@ pub struct Prepared<T> {
     pub k_15264fc4a9: T,
     pub k_152650c4a9: T,
     pub k_152656c4a9: T,
-    pub k_15394c8d76: T,
+    pub k_1537709b59: T,
+    pub k_153bcedab1: T,
     pub k_153eabf1c2: T,
+    pub k_154f7fbe6e: T,
     pub k_155c5aa52c: T,
     pub k_155cf9c2b5: T,
     pub k_156e5de194: T,
@@ -1161,34 +1207,37 @@ pub struct Prepared<T> {
     pub k_16362a0947: T,
     pub k_163dd48aff: T,
     pub k_1651644750: T,
+    pub k_1653553140: T,
     pub k_165cc86c5d: T,
-    pub k_1663dee914: T,
+    pub k_166ccb116c: T,
     pub k_167be61a85: T,
     pub k_1682b10a04: T,
     pub k_1682cec939: T,
     pub k_168532cabb: T,
+    pub k_1685955b16: T,
     pub k_16cebe4670: T,
     pub k_16e1282e29: T,
     pub k_1705f5863c: T,
     pub k_17124f2f18: T,
     pub k_173fff2185: T,
+    pub k_174360b86a: T,
     pub k_174eaa7862: T,
-    pub k_1762eaaaaa: T,
     pub k_1769b16a3b: T,
     pub k_176c69719a: T,
     pub k_176eb4eba2: T,
     pub k_1815898938: T,
     pub k_18158a8938: T,
+    pub k_181b7c15ba: T,
     pub k_1821bbe64f: T,
     pub k_1823ac25dc: T,
     pub k_183cda642b: T,
     pub k_1848e5990d: T,
-    pub k_184db5dfae: T,
     pub k_187608de3d: T,
     pub k_1881be8d09: T,
+    pub k_188b734818: T,
+    pub k_188f04edb4: T,
     pub k_18ab46a798: T,
-    pub k_18c1570563: T,
-    pub k_18dfd96427: T,
+    pub k_18f4397d25: T,
     pub k_190c705fdc: T,
     pub k_191fc8905c: T,
     pub k_194a59dfe7: T,
@@ -1207,6 +1256,7 @@ pub struct Prepared<T> {
     pub k_1a0b423731: T,
     pub k_1a19dc0084: T,
     pub k_1a38c96dda: T,
+    pub k_1a3a8d2f54: T,
     pub k_1a49ed3523: T,
     pub k_1a4a47a41f: T,
     pub k_1a4afad0a2: T,
@@ -1218,14 +1268,14 @@ pub struct Prepared<T> {
     pub k_1a57137124: T,
     pub k_1a6162effa: T,
     pub k_1a6bc1197b: T,
-    pub k_1a7e25d6e5: T,
+    pub k_1a6f7a6274: T,
     pub k_1a80ee89ed: T,
     pub k_1a81568622: T,
     pub k_1a90aecf12: T,
-    pub k_1a92bb7e81: T,
     pub k_1a95f027f3: T,
     pub k_1aa2d3b250: T,
     pub k_1ac092b00c: T,
+    pub k_1ac80dcdd5: T,
     pub k_1b203f5ad1: T,
     pub k_1b25e16160: T,
     pub k_1b2fc87421: T,
@@ -1241,6 +1291,7 @@ pub struct Prepared<T> {
     pub k_1b98c8316e: T,
     pub k_1b9f444978: T,
     pub k_1ba676cef9: T,
+    pub k_1bca2870fa: T,
     pub k_1be13c8045: T,
     pub k_1be2338f32: T,
     pub k_1be577c05e: T,
@@ -1249,13 +1300,13 @@ pub struct Prepared<T> {
     pub k_1c047117db: T,
     pub k_1c0a7fd5e9: T,
     pub k_1c0f9c2bdd: T,
+    pub k_1c12009700: T,
     pub k_1c236563ba: T,
     pub k_1c27dc12a5: T,
     pub k_1c32eaffad: T,
     pub k_1c4046d2c4: T,
     pub k_1c4170b354: T,
     pub k_1c5102aa7d: T,
-    pub k_1c57c32623: T,
     pub k_1c8eeb41e5: T,
     pub k_1c8f8ea511: T,
     pub k_1c92327cd8: T,
@@ -1263,19 +1314,18 @@ pub struct Prepared<T> {
     pub k_1c9ecb1ce8: T,
     pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
-    pub k_1cba38dd21: T,
     pub k_1cdfb4b79b: T,
     pub k_1d0010ed76: T,
-    pub k_1d04107c5c: T,
+    pub k_1d399aedce: T,
     pub k_1d3f1b4f73: T,
     pub k_1d4c8d810d: T,
     pub k_1d5994c7a0: T,
-    pub k_1d8483f946: T,
     pub k_1d9296dc30: T,
     pub k_1d94126f21: T,
     pub k_1d9cca25f0: T,
     pub k_1da995942e: T,
     pub k_1dabc19d80: T,
+    pub k_1de5bd8b0b: T,
     pub k_1df459afe8: T,
     pub k_1e071ba427: T,
     pub k_1e2ca07e11: T,
@@ -1289,19 +1339,19 @@ pub struct Prepared<T> {
     pub k_1e70b09540: T,
     pub k_1e7a34baed: T,
     pub k_1eb478e84d: T,
-    pub k_1ee2abe0b7: T,
     pub k_1ee6a44710: T,
     pub k_1eec231cb0: T,
     pub k_1ef3401998: T,
     pub k_1ef4c630d1: T,
     pub k_1f09ed1206: T,
     pub k_1f0ee98f34: T,
-    pub k_1f3efaba4a: T,
     pub k_1f4c2ab43d: T,
+    pub k_1f53dec66a: T,
     pub k_1f596b4fcd: T,
     pub k_1f5cc71c0c: T,
     pub k_1f758b21ac: T,
     pub k_1f941fe7ed: T,
+    pub k_1fb126ac33: T,
     pub k_1fd32e2dde: T,
     pub k_1fdb753509: T,
     pub k_1fdd9aa469: T,
@@ -1317,15 +1367,14 @@ pub struct Prepared<T> {
     pub k_207be83140: T,
     pub k_208d9998a2: T,
     pub k_209694ef51: T,
+    pub k_209fcc3a34: T,
     pub k_20ab6e17c8: T,
     pub k_20b11e9a57: T,
-    pub k_20c0beb545: T,
     pub k_20c4b7e1ef: T,
     pub k_20c4b9e1ef: T,
     pub k_20c4bae1ef: T,
     pub k_20e0fc7ec2: T,
     pub k_20e57e535d: T,
-    pub k_20f4b0fa35: T,
     pub k_20f9c132fa: T,
     pub k_21010904ca: T,
     pub k_2101e95847: T,
@@ -1333,6 +1382,7 @@ pub struct Prepared<T> {
     pub k_21021fe33c: T,
     pub k_210534b3b9: T,
     pub k_2106b3ffd5: T,
+    pub k_2106eed843: T,
     pub k_210eb63f0c: T,
     pub k_212fdbf60b: T,
     pub k_21394f819f: T,
@@ -1340,8 +1390,9 @@ pub struct Prepared<T> {
     pub k_214e6c1d63: T,
     pub k_21594bbb94: T,
     pub k_21599d2509: T,
-    pub k_216904da69: T,
     pub k_216cefe697: T,
+    pub k_21963ada52: T,
+    pub k_219666fafb: T,
     pub k_21989fa62a: T,
     pub k_21a24f16da: T,
     pub k_21b0203a2b: T,
@@ -1357,25 +1408,31 @@ pub struct Prepared<T> {
     pub k_21e438151c: T,
     pub k_21ea066c4e: T,
     pub k_220145937b: T,
+    pub k_2201b7bca1: T,
+    pub k_22022eb9ab: T,
     pub k_22098bbf9a: T,
     pub k_220bd00eb6: T,
     pub k_223212403f: T,
+    pub k_223e703e69: T,
     pub k_22423e6478: T,
-    pub k_22534cfd03: T,
     pub k_225aa0637c: T,
+    pub k_22776cd789: T,
     pub k_22935ffbe6: T,
+    pub k_2298ff7f80: T,
     pub k_22ca6de105: T,
     pub k_22cc107304: T,
+    pub k_22d202062d: T,
     pub k_22e20fe13f: T,
+    pub k_22e9afdf08: T,
     pub k_22ec0096a7: T,
     pub k_22f858ecbc: T,
     pub k_23171d3436: T,
     pub k_2320a744a4: T,
+    pub k_232451083e: T,
     pub k_2347087ace: T,
     pub k_23476a01ce: T,
     pub k_2366015b23: T,
     pub k_236df3f6e2: T,
-    pub k_2390c21c74: T,
     pub k_23a0972521: T,
     pub k_23a2a30c80: T,
     pub k_23a47b5aaf: T,
@@ -1383,18 +1440,24 @@ pub struct Prepared<T> {
     pub k_23ddc6cc94: T,
     pub k_240e212f54: T,
     pub k_240e3c43b7: T,
+    pub k_24168373b8: T,
     pub k_24352e9bfc: T,
     pub k_244b75dfed: T,
     pub k_244e63b195: T,
-    pub k_245472176b: T,
     pub k_2463e4dc11: T,
     pub k_246a5b03c4: T,
     pub k_2476bfc7d1: T,
+    pub k_247db316cd: T,
+    pub k_247db416cd: T,
     pub k_24830e6dfc: T,
     pub k_248f64c65d: T,
+    pub k_2492f5037d: T,
     pub k_249b8e671f: T,
     pub k_24b9069714: T,
+    pub k_24c6d1defd: T,
+    pub k_24d5a458a3: T,
     pub k_24e68405d8: T,
+    pub k_24edad0b6d: T,
     pub k_24fad3216b: T,
     pub k_24fcf1a2ea: T,
     pub k_24ff28798e: T,
@@ -1410,7 +1473,6 @@ pub struct Prepared<T> {
     pub k_25aeb28550: T,
     pub k_25b1ff1f40: T,
     pub k_25bc7fa004: T,
-    pub k_25c01a23ae: T,
     pub k_25e03bc0f1: T,
     pub k_25e1722a28: T,
     pub k_25ed17cc3b: T,
@@ -1431,16 +1493,13 @@ pub struct Prepared<T> {
     pub k_26a59c0061: T,
     pub k_26a63e8323: T,
     pub k_26bb71ee09: T,
-    pub k_26cbafca28: T,
+    pub k_26d4b9be10: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
-    pub k_2704c67c20: T,
     pub k_271701366f: T,
-    pub k_2722b244a3: T,
     pub k_2766ef319f: T,
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
-    pub k_277320e22f: T,
     pub k_2782e672b6: T,
     pub k_2782e772b6: T,
     pub k_2782e972b6: T,
@@ -1450,7 +1509,6 @@ pub struct Prepared<T> {
     pub k_27b4b1c50a: T,
     pub k_27c344d51c: T,
     pub k_27d0941cac: T,
-    pub k_27e23956e8: T,
     pub k_27eb48d31a: T,
     pub k_27f2c53d7d: T,
     pub k_27f3c2dcd7: T,
@@ -1466,36 +1524,43 @@ pub struct Prepared<T> {
     pub k_28569d52f8: T,
     pub k_2857926bf0: T,
     pub k_289fe7f252: T,
+    pub k_28c10a8280: T,
     pub k_28c1a947aa: T,
     pub k_28ca603269: T,
     pub k_28d36c8c0d: T,
     pub k_28ecc33d88: T,
     pub k_28ff9a505d: T,
+    pub k_2900de5e76: T,
     pub k_290990e999: T,
+    pub k_294461205d: T,
     pub k_294e6363a5: T,
     pub k_2963e4f124: T,
     pub k_29644f966c: T,
+    pub k_297af3de97: T,
     pub k_29807c8175: T,
     pub k_29a4eaa429: T,
     pub k_29b6447812: T,
+    pub k_29f08d378d: T,
     pub k_29f3329713: T,
     pub k_2a0dbdb68f: T,
     pub k_2a3178b4aa: T,
+    pub k_2a3443b23b: T,
     pub k_2a54901bc7: T,
     pub k_2a58355157: T,
     pub k_2a593de77b: T,
     pub k_2a6a576d20: T,
     pub k_2a917415a4: T,
+    pub k_2a9289dd19: T,
     pub k_2aace1f58f: T,
     pub k_2ab1e2ea95: T,
     pub k_2abec511bb: T,
     pub k_2abfbd20b5: T,
+    pub k_2ad0c972c7: T,
     pub k_2adad58a78: T,
     pub k_2adf09b331: T,
     pub k_2ae4c16391: T,
     pub k_2af31df35d: T,
     pub k_2b087e202e: T,
-    pub k_2b21902757: T,
     pub k_2b28ed4b02: T,
     pub k_2b2a65491b: T,
     pub k_2b63516610: T,
@@ -1503,7 +1568,8 @@ pub struct Prepared<T> {
     pub k_2b907a6943: T,
     pub k_2bce937c8c: T,
     pub k_2be595a86d: T,
-    pub k_2bebb59f16: T,
+    pub k_2be6eb01a4: T,
+    pub k_2bf1411903: T,
     pub k_2c13cf9cb1: T,
     pub k_2c5d6d499f: T,
     pub k_2c81988852: T,
@@ -1512,26 +1578,27 @@ pub struct Prepared<T> {
     pub k_2c9e7832e0: T,
     pub k_2c9ee1100e: T,
     pub k_2cb4d1e6cb: T,
+    pub k_2cb6153182: T,
     pub k_2cb959a95c: T,
     pub k_2cb9cd8aa1: T,
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
     pub k_2ce45ad698: T,
     pub k_2cf5013fe1: T,
-    pub k_2d05b3c5c6: T,
+    pub k_2cf63e7c4b: T,
     pub k_2d19bcbe1b: T,
-    pub k_2d39e83db4: T,
     pub k_2d4797f6bb: T,
     pub k_2d4e48a5fb: T,
     pub k_2d62160ac3: T,
-    pub k_2d6bf22937: T,
-    pub k_2d83244a98: T,
     pub k_2d8cd6c571: T,
     pub k_2da9eec0d6: T,
     pub k_2dea4fc621: T,
     pub k_2def1c8923: T,
     pub k_2dfdbeaf61: T,
     pub k_2e03c13bfe: T,
+    pub k_2e16a1c829: T,
+    pub k_2e16a2c829: T,
+    pub k_2e16a3c829: T,
     pub k_2e1ca87e88: T,
     pub k_2e2f55c0e7: T,
     pub k_2e36769400: T,
@@ -1541,16 +1608,19 @@ pub struct Prepared<T> {
     pub k_2e621ca3fb: T,
     pub k_2e88e27965: T,
     pub k_2ea1ce9121: T,
+    pub k_2ecbd302b3: T,
     pub k_2ed2b1127b: T,
     pub k_2ed91a8c2e: T,
     pub k_2ee870ca91: T,
     pub k_2ef28ec7c7: T,
     pub k_2f01e83c4d: T,
     pub k_2f1345b753: T,
+    pub k_2f212534e8: T,
     pub k_2f280a6086: T,
     pub k_2f34d36f69: T,
     pub k_2f34d46f69: T,
     pub k_2f34d56f69: T,
+    pub k_2f37defc73: T,
     pub k_2f41c5ff15: T,
     pub k_2f53519537: T,
     pub k_2f5d8c88fa: T,
@@ -1558,14 +1628,19 @@ pub struct Prepared<T> {
     pub k_2f724773fe: T,
     pub k_2f93934ed3: T,
     pub k_2fac7e9c16: T,
-    pub k_2fc86fc87a: T,
+    pub k_2fc1ade55b: T,
     pub k_2fd9505c74: T,
+    pub k_2fdd4d40e8: T,
     pub k_2fe35358dd: T,
     pub k_302d536097: T,
     pub k_3042464f80: T,
+    pub k_3047b91332: T,
     pub k_30567898ce: T,
+    pub k_3058dbb804: T,
     pub k_305bb10919: T,
+    pub k_306298ebff: T,
     pub k_3079ef3f43: T,
+    pub k_30825c55a2: T,
     pub k_30865bdc33: T,
     pub k_308e9dc2b6: T,
     pub k_30a6b78b31: T,
@@ -1592,19 +1667,21 @@ pub struct Prepared<T> {
     pub k_31808eec74: T,
     pub k_318b6f774a: T,
     pub k_31a12b8250: T,
+    pub k_31be98558e: T,
     pub k_31c91a390f: T,
     pub k_31d6f66291: T,
+    pub k_31ea8183bd: T,
     pub k_31fcd3cbb7: T,
     pub k_31fd275254: T,
     pub k_320cdec67b: T,
     pub k_320ff5bd2f: T,
     pub k_3227e1c295: T,
     pub k_322fdb6ff4: T,
+    pub k_3249e51a92: T,
     pub k_324f2004c7: T,
     pub k_326aecad49: T,
     pub k_326c79be54: T,
     pub k_32701ad5c4: T,
-    pub k_3273eeedf4: T,
     pub k_3280c05592: T,
     pub k_328873d9ea: T,
     pub k_32c6b28b36: T,
@@ -1612,7 +1689,6 @@ pub struct Prepared<T> {
     pub k_32c6b88b36: T,
     pub k_32ec025ff8: T,
     pub k_32ff832450: T,
-    pub k_33097c2899: T,
     pub k_331a33c4db: T,
     pub k_331a9724b8: T,
     pub k_33259c21d6: T,
@@ -1626,6 +1702,7 @@ pub struct Prepared<T> {
     pub k_338136a1d8: T,
     pub k_338579245b: T,
     pub k_338bfc7629: T,
+    pub k_339b588156: T,
     pub k_33b8b455b7: T,
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
@@ -1634,11 +1711,14 @@ pub struct Prepared<T> {
     pub k_33fc703f67: T,
     pub k_3401470164: T,
     pub k_340f56a5ad: T,
-    pub k_341af84493: T,
     pub k_342fe2dfed: T,
     pub k_3436daacc6: T,
     pub k_345410d3dc: T,
+    pub k_345f7d5052: T,
+    pub k_3463f6698a: T,
+    pub k_3463f7698a: T,
     pub k_34729099e5: T,
+    pub k_347a893a33: T,
     pub k_348b9293e7: T,
     pub k_349ab16417: T,
     pub k_34a5f8cbaf: T,
@@ -1651,11 +1731,11 @@ pub struct Prepared<T> {
     pub k_3533ca9351: T,
     pub k_3533cb9351: T,
     pub k_3533d19351: T,
-    pub k_353604766c: T,
     pub k_354770734a: T,
     pub k_3561d0bd0f: T,
     pub k_3561d5bd0f: T,
     pub k_3561d6bd0f: T,
+    pub k_3565e1c7ea: T,
     pub k_35665a88ed: T,
     pub k_3570ae6b46: T,
     pub k_357aca2629: T,
@@ -1667,6 +1747,7 @@ pub struct Prepared<T> {
     pub k_35b89e1725: T,
     pub k_35db7eb87c: T,
     pub k_3634ac5969: T,
+    pub k_363ad7b98f: T,
     pub k_364053f10c: T,
     pub k_36454988c1: T,
     pub k_364855bf4e: T,
@@ -1687,34 +1768,40 @@ pub struct Prepared<T> {
     pub k_36a8557cd8: T,
     pub k_36b413b4a6: T,
     pub k_36c43a6749: T,
-    pub k_3700a64555: T,
+    pub k_36d7164cd5: T,
     pub k_37061cb482: T,
     pub k_3735c4e2cd: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
     pub k_375673ee1f: T,
+    pub k_375f16dc19: T,
     pub k_37814609ee: T,
     pub k_3790e506f2: T,
+    pub k_37a4f0bd21: T,
     pub k_37c308d35f: T,
     pub k_37d79fcc36: T,
+    pub k_37d84ee589: T,
     pub k_37dd80258d: T,
     pub k_37e5c1d372: T,
     pub k_37e6896b11: T,
     pub k_37e882f97c: T,
+    pub k_37f0e6ce6f: T,
     pub k_37f7890b32: T,
     pub k_3805a54b34: T,
     pub k_380dadc250: T,
     pub k_38156b8ea2: T,
     pub k_3817bf7ea4: T,
     pub k_38247d0485: T,
+    pub k_38274d5834: T,
     pub k_38285cdeae: T,
+    pub k_382af64243: T,
     pub k_3838c8673e: T,
     pub k_383fd49b47: T,
     pub k_3842eb3abf: T,
     pub k_3847a33c15: T,
     pub k_387787d1ee: T,
-    pub k_389c80486e: T,
-    pub k_38b2a3d256: T,
+    pub k_388cee17de: T,
+    pub k_38a1af1e2d: T,
     pub k_38da1d1f43: T,
     pub k_38edd9afb7: T,
     pub k_39158fad07: T,
@@ -1728,7 +1815,6 @@ pub struct Prepared<T> {
     pub k_396fb08904: T,
     pub k_397d9cce37: T,
     pub k_3982d2f238: T,
-    pub k_399a461973: T,
     pub k_399bb5cfa6: T,
     pub k_39c2dc789d: T,
     pub k_39fc34877b: T,
@@ -1742,8 +1828,12 @@ pub struct Prepared<T> {
     pub k_3a50f593c0: T,
     pub k_3a6cc92ae7: T,
     pub k_3a7213fa5e: T,
+    pub k_3a79e1afa6: T,
+    pub k_3a7bdd3c5e: T,
     pub k_3a840a77ef: T,
     pub k_3a85fcf407: T,
+    pub k_3a87e3b09c: T,
+    pub k_3a87e4b09c: T,
     pub k_3a8d7fbb18: T,
     pub k_3a968516d6: T,
     pub k_3a9a0dbf42: T,
@@ -1755,7 +1845,9 @@ pub struct Prepared<T> {
     pub k_3abc7ee940: T,
     pub k_3abd0283fd: T,
     pub k_3ac329ec0f: T,
+    pub k_3adfd816fd: T,
     pub k_3aebc0a07f: T,
+    pub k_3aeea99f36: T,
     pub k_3af2252bbd: T,
     pub k_3b4eea89b2: T,
     pub k_3b58506788: T,
@@ -1764,10 +1856,10 @@ pub struct Prepared<T> {
     pub k_3bb06de67d: T,
     pub k_3bb072e67d: T,
     pub k_3bb073e67d: T,
+    pub k_3bbf8353d6: T,
     pub k_3bdb159b00: T,
     pub k_3be4acb9e5: T,
     pub k_3bfbc12419: T,
-    pub k_3c0bc60c4a: T,
     pub k_3c21b953e6: T,
     pub k_3c2e64d13d: T,
     pub k_3c3b1c26bb: T,
@@ -1786,10 +1878,12 @@ pub struct Prepared<T> {
     pub k_3cc59311c5: T,
     pub k_3d0b15d71b: T,
     pub k_3d21fb4ad7: T,
+    pub k_3d3f508340: T,
     pub k_3d560f713e: T,
     pub k_3d60021b81: T,
     pub k_3d6ec7a680: T,
     pub k_3d82a786bc: T,
+    pub k_3d8d04f017: T,
     pub k_3da685cb19: T,
     pub k_3dabeb7d02: T,
     pub k_3de2242057: T,
@@ -1807,25 +1901,28 @@ pub struct Prepared<T> {
     pub k_3e6f69d30f: T,
     pub k_3e6f6ad30f: T,
     pub k_3e6f6bd30f: T,
+    pub k_3e91f32cb6: T,
+    pub k_3e95cb7cd3: T,
     pub k_3eab7f127c: T,
+    pub k_3eb467cf7f: T,
     pub k_3ebb9b56fa: T,
     pub k_3ebffc3af9: T,
     pub k_3eed8f871c: T,
     pub k_3ef7e4be2d: T,
-    pub k_3efa4d43b0: T,
     pub k_3f04b8b4f5: T,
-    pub k_3f0bb6da0c: T,
-    pub k_3f2aeb017f: T,
+    pub k_3f2eb3e62c: T,
+    pub k_3f39e4e63d: T,
     pub k_3f4152cd11: T,
     pub k_3f62725a23: T,
-    pub k_3f876400ed: T,
+    pub k_3f8c9f5d39: T,
     pub k_3fa550258a: T,
-    pub k_3fb2063671: T,
     pub k_3fc68cda2c: T,
     pub k_3fc7549631: T,
     pub k_3fc923d655: T,
+    pub k_3fce297e3e: T,
     pub k_3fd475cb2d: T,
     pub k_3fdd470a88: T,
+    pub k_3fe2a58b14: T,
     pub k_3fe5bbad04: T,
     pub k_3feb833930: T,
     pub k_3ff490eb1a: T,
@@ -1834,6 +1931,7 @@ pub struct Prepared<T> {
     pub k_403d361f46: T,
     pub k_40507d1059: T,
     pub k_405639035a: T,
+    pub k_4084e373c0: T,
     pub k_409629a5e8: T,
     pub k_409dc7dd46: T,
     pub k_409dc8dd46: T,
@@ -1855,32 +1953,35 @@ pub struct Prepared<T> {
     pub k_41872cfa58: T,
     pub k_4196e88ddf: T,
     pub k_4196e98ddf: T,
-    pub k_419f829482: T,
-    pub k_41ad4cac2b: T,
     pub k_41b4b69b72: T,
     pub k_41b7b07746: T,
+    pub k_41cae533d1: T,
     pub k_41d32b95b6: T,
     pub k_41f553c8b9: T,
     pub k_420a789b31: T,
     pub k_421af73b33: T,
     pub k_421c9a74da: T,
     pub k_4243d2b60c: T,
+    pub k_425a3b7c1b: T,
     pub k_4283d603a8: T,
+    pub k_429b0e3ba4: T,
     pub k_42a4ad89b5: T,
     pub k_42b969de7f: T,
     pub k_42cce940a8: T,
     pub k_42da32782c: T,
     pub k_42db836492: T,
     pub k_42e18926ea: T,
-    pub k_42e63b04a8: T,
+    pub k_42f5494b8e: T,
+    pub k_42f54a4b8e: T,
+    pub k_42f5504b8e: T,
     pub k_42f5512cb9: T,
     pub k_42fffe9eee: T,
-    pub k_43322eb54a: T,
     pub k_4340df1e03: T,
     pub k_4341754577: T,
     pub k_435fa33984: T,
     pub k_4385b09649: T,
     pub k_438f04148a: T,
+    pub k_43b8584616: T,
     pub k_43d4d53c9b: T,
     pub k_43e9376760: T,
     pub k_43f0758458: T,
@@ -1889,9 +1990,11 @@ pub struct Prepared<T> {
     pub k_441ab92f9c: T,
     pub k_442bfc4176: T,
     pub k_4439aaec7f: T,
+    pub k_4444283270: T,
     pub k_4449d63c79: T,
     pub k_445c3770fc: T,
     pub k_445fafa6e5: T,
+    pub k_446da52a1e: T,
     pub k_44a1c63e79: T,
     pub k_44a4b0a4ad: T,
     pub k_44b4fe1210: T,
@@ -1903,17 +2006,18 @@ pub struct Prepared<T> {
     pub k_44f056d830: T,
     pub k_44f05bd830: T,
     pub k_44f05cd830: T,
+    pub k_4514d889e8: T,
     pub k_453d5ae1b6: T,
     pub k_454ba65471: T,
     pub k_454d4377f6: T,
     pub k_455199191d: T,
     pub k_4568c5f441: T,
     pub k_456b6690c7: T,
+    pub k_457b07b295: T,
     pub k_459827537f: T,
     pub k_459828537f: T,
     pub k_459829537f: T,
     pub k_45ab245809: T,
-    pub k_45bb525d76: T,
     pub k_45c458ed2f: T,
     pub k_45d527186d: T,
     pub k_45eaf43762: T,
@@ -1923,24 +2027,25 @@ pub struct Prepared<T> {
     pub k_45fa9bbe5f: T,
     pub k_4609025da6: T,
     pub k_4611f1527b: T,
-    pub k_46226ef611: T,
+    pub k_4619b31fe5: T,
+    pub k_4619b41fe5: T,
+    pub k_4619ba1fe5: T,
     pub k_4623072c6f: T,
     pub k_4627ecea1d: T,
     pub k_4637c3ad6b: T,
     pub k_4637e05466: T,
-    pub k_46393eabee: T,
-    pub k_46555bde1a: T,
+    pub k_464cea289b: T,
     pub k_46792cad53: T,
     pub k_46810f59c0: T,
     pub k_468429211c: T,
     pub k_46863341fd: T,
     pub k_46a021f0a5: T,
     pub k_46b43f7863: T,
-    pub k_46d0231654: T,
     pub k_46da5e665c: T,
     pub k_46e5c94bb9: T,
     pub k_46ec6ced32: T,
     pub k_470d257eba: T,
+    pub k_471653f7be: T,
     pub k_4749885c81: T,
     pub k_4762ea9c10: T,
     pub k_477784777e: T,
@@ -1948,7 +2053,7 @@ pub struct Prepared<T> {
     pub k_477ec8959b: T,
     pub k_477ec9959b: T,
     pub k_477eca959b: T,
-    pub k_4786d7a738: T,
+    pub k_4782ac297b: T,
     pub k_4788dc8f18: T,
     pub k_47a2756a64: T,
     pub k_47a6cbccb3: T,
@@ -1957,6 +2062,7 @@ pub struct Prepared<T> {
     pub k_47cae5edfd: T,
     pub k_47ccc1a20a: T,
     pub k_47cd7f3707: T,
+    pub k_47d353b966: T,
     pub k_47e33b7dac: T,
     pub k_47ea8c388e: T,
     pub k_47ec636d8c: T,
@@ -1964,7 +2070,8 @@ pub struct Prepared<T> {
     pub k_484afa74d6: T,
     pub k_484b2f228a: T,
     pub k_485a4fccb4: T,
-    pub k_489450d390: T,
+    pub k_485fe8249a: T,
+    pub k_488665ecbf: T,
     pub k_48a394f2d2: T,
     pub k_48d3283529: T,
     pub k_48dc84568a: T,
@@ -1972,8 +2079,8 @@ pub struct Prepared<T> {
     pub k_490544372e: T,
     pub k_4913e86dad: T,
     pub k_49195d9173: T,
-    pub k_491a7460c1: T,
     pub k_4920df6108: T,
+    pub k_492ce876d0: T,
     pub k_4934a50b2b: T,
     pub k_493dfe51d1: T,
     pub k_496088045e: T,
@@ -1982,10 +2089,9 @@ pub struct Prepared<T> {
     pub k_49bad45884: T,
     pub k_49bcd67d70: T,
     pub k_49bf35fe87: T,
-    pub k_49de528eb0: T,
+    pub k_49c94cdece: T,
     pub k_49e31824a5: T,
     pub k_49eb898936: T,
-    pub k_49f4a4f6b6: T,
     pub k_4a14f2cbde: T,
     pub k_4a185fda1e: T,
     pub k_4a23a4280f: T,
@@ -1993,8 +2099,9 @@ pub struct Prepared<T> {
     pub k_4a46871f21: T,
     pub k_4a5901f08f: T,
     pub k_4a59d22fc6: T,
-    pub k_4a724cc60e: T,
+    pub k_4a85205f2a: T,
     pub k_4a8a767468: T,
+    pub k_4a90131bcd: T,
     pub k_4a98cb6325: T,
     pub k_4aaf6c9642: T,
     pub k_4ab23e2514: T,
@@ -2009,7 +2116,6 @@ pub struct Prepared<T> {
     pub k_4b52294c8c: T,
     pub k_4b64f82da2: T,
     pub k_4b693bbd03: T,
-    pub k_4b79484b14: T,
     pub k_4ba9951d21: T,
     pub k_4baecd011d: T,
     pub k_4bb8ad47dc: T,
@@ -2017,20 +2123,25 @@ pub struct Prepared<T> {
     pub k_4bc56f7c79: T,
     pub k_4bd6c08d79: T,
     pub k_4be800dc55: T,
+    pub k_4bf3339250: T,
+    pub k_4bfbcc673b: T,
     pub k_4c32be05b9: T,
     pub k_4c464fec0a: T,
+    pub k_4c4f29208a: T,
     pub k_4c543c3d78: T,
     pub k_4c55fda490: T,
-    pub k_4c90d8e96b: T,
+    pub k_4c67920962: T,
     pub k_4c90ef0e74: T,
+    pub k_4c991c5c39: T,
+    pub k_4cbc4a5f04: T,
     pub k_4cf219333e: T,
     pub k_4cf5f2a450: T,
     pub k_4cf9bc58cf: T,
-    pub k_4d004959bf: T,
     pub k_4d39c7c488: T,
     pub k_4d3cb5b70a: T,
     pub k_4d3e8d9b01: T,
     pub k_4d4163ce39: T,
+    pub k_4d4260022d: T,
     pub k_4d46bb49b8: T,
     pub k_4d47643868: T,
     pub k_4d497ffcc1: T,
@@ -2043,34 +2154,36 @@ pub struct Prepared<T> {
     pub k_4d8e33e612: T,
     pub k_4d97d6cd59: T,
     pub k_4dcaed4fc1: T,
+    pub k_4dd9dc0d4e: T,
     pub k_4de39f6dfb: T,
     pub k_4de704b7aa: T,
     pub k_4df8850817: T,
     pub k_4e0802f7cd: T,
     pub k_4e10a6b380: T,
+    pub k_4e2c61c840: T,
     pub k_4e2cd504cf: T,
     pub k_4e38239908: T,
     pub k_4e5d2de537: T,
     pub k_4e7e237ddd: T,
     pub k_4e828a0eea: T,
-    pub k_4e96651178: T,
     pub k_4ea415d476: T,
     pub k_4ea9023746: T,
     pub k_4ea98d856c: T,
     pub k_4eb9d3de06: T,
     pub k_4ecd62a7b4: T,
+    pub k_4edca52849: T,
     pub k_4ee2bf4931: T,
-    pub k_4ee3a65f19: T,
     pub k_4ee5c6bf08: T,
     pub k_4ee869d24e: T,
     pub k_4efb5c028b: T,
     pub k_4f0225139e: T,
-    pub k_4f06c1a792: T,
     pub k_4f0b7176dd: T,
     pub k_4f13c3cd51: T,
     pub k_4f16b0106e: T,
     pub k_4f1f8b2d3a: T,
     pub k_4f1f8e2d3a: T,
+    pub k_4f241b0df4: T,
+    pub k_4f252f3cfb: T,
     pub k_4f37919e8a: T,
     pub k_4f37edc2d6: T,
     pub k_4f6ca06adf: T,
@@ -2078,14 +2191,11 @@ pub struct Prepared<T> {
     pub k_4f9105feed: T,
     pub k_4fa1bfa08e: T,
     pub k_4fa2a52961: T,
-    pub k_4fa845a6b4: T,
     pub k_4fc1ab325d: T,
-    pub k_4fc3334c7a: T,
     pub k_4fc5f81526: T,
     pub k_4fd0589f7d: T,
     pub k_4fdcd1ff31: T,
     pub k_4ff01ec871: T,
-    pub k_4ff23581c4: T,
     pub k_4ff3b0cec7: T,
     pub k_5002327fc2: T,
     pub k_501077c315: T,
@@ -2093,6 +2203,7 @@ pub struct Prepared<T> {
     pub k_5020ced537: T,
     pub k_50447b1f1b: T,
     pub k_5046052a84: T,
+    pub k_5047ff4bee: T,
     pub k_505110ae66: T,
     pub k_50577989c3: T,
     pub k_505a318f15: T,
@@ -2105,6 +2216,7 @@ pub struct Prepared<T> {
     pub k_50a048898c: T,
     pub k_50b15711e6: T,
     pub k_50c4406edd: T,
+    pub k_50cba0bb55: T,
     pub k_50d3e527a5: T,
     pub k_50e36b2de4: T,
     pub k_50e390151c: T,
@@ -2112,34 +2224,34 @@ pub struct Prepared<T> {
     pub k_511e4cceaa: T,
     pub k_51219514f2: T,
     pub k_515748892a: T,
-    pub k_516a4d2252: T,
+    pub k_517f91c5b8: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5186b7ebb5: T,
     pub k_5195d895df: T,
-    pub k_51ac1960c7: T,
     pub k_51b13ec9ed: T,
-    pub k_51ce0931c4: T,
+    pub k_51d602a284: T,
     pub k_51dd838e1a: T,
     pub k_51deb77c3b: T,
-    pub k_520c3658f8: T,
+    pub k_51dfe0601b: T,
+    pub k_51f9d5c017: T,
     pub k_52153c95e4: T,
     pub k_5224d9da5a: T,
     pub k_5229b6b3ed: T,
     pub k_5234902b7c: T,
+    pub k_526a513c59: T,
     pub k_52795a376f: T,
     pub k_52795b376f: T,
-    pub k_52849191fd: T,
     pub k_5298dc76bb: T,
     pub k_52b4c812bc: T,
+    pub k_52c0405631: T,
     pub k_5304431e89: T,
     pub k_53048928b5: T,
     pub k_5327328cda: T,
     pub k_532780d50c: T,
-    pub k_5328a1a375: T,
     pub k_532ca8ebcf: T,
     pub k_5330672101: T,
-    pub k_5340ab7ac3: T,
+    pub k_5396af98b6: T,
     pub k_53af721c0f: T,
     pub k_53b47fd103: T,
     pub k_53c303a22a: T,
@@ -2157,7 +2269,6 @@ pub struct Prepared<T> {
     pub k_545ddab668: T,
     pub k_546bf4f93f: T,
     pub k_5488bc8abc: T,
-    pub k_5489922e7c: T,
     pub k_548c054504: T,
     pub k_5496aa322f: T,
     pub k_54b0ad65d6: T,
@@ -2167,39 +2278,42 @@ pub struct Prepared<T> {
     pub k_54f2ed986c: T,
     pub k_54f625af1e: T,
     pub k_54f660ba2e: T,
+    pub k_54f7120ff7: T,
     pub k_54fce9829c: T,
     pub k_551002d3be: T,
     pub k_551007d3be: T,
     pub k_551008d3be: T,
     pub k_5521b37c81: T,
     pub k_5524423938: T,
+    pub k_553b3f421c: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
+    pub k_555a8dab6d: T,
     pub k_55818fb105: T,
     pub k_558da3b62f: T,
     pub k_55b1f1be52: T,
-    pub k_55b4c1fd9d: T,
     pub k_55b7eafe6d: T,
-    pub k_55d3286d6e: T,
     pub k_55dc07728d: T,
+    pub k_55f9279529: T,
     pub k_55fcb1e8f7: T,
     pub k_5607ab6121: T,
     pub k_560daee499: T,
     pub k_560dafe499: T,
     pub k_561ca6d6d9: T,
     pub k_561f396abd: T,
-    pub k_56529c8af6: T,
     pub k_5667732957: T,
     pub k_5667792957: T,
     pub k_56677a2957: T,
     pub k_566b0d13a0: T,
     pub k_566b0e13a0: T,
     pub k_5672f05a11: T,
+    pub k_567be10055: T,
     pub k_5692d97a86: T,
     pub k_56a4c4562a: T,
     pub k_56a7679c41: T,
     pub k_56ac3c52a6: T,
     pub k_56da3c9c18: T,
+    pub k_56e359c716: T,
     pub k_56e3d5025c: T,
     pub k_56ecdbedbc: T,
     pub k_56f351b1b1: T,
@@ -2212,13 +2326,12 @@ pub struct Prepared<T> {
     pub k_5702408fe1: T,
     pub k_571b4f93d3: T,
     pub k_5734e7f6c4: T,
-    pub k_5735f342f9: T,
     pub k_573e644831: T,
     pub k_574c9580cb: T,
     pub k_575ce5e652: T,
     pub k_575ce6e652: T,
     pub k_575cece652: T,
-    pub k_579e22fcdc: T,
+    pub k_57bea0ee12: T,
     pub k_57c546ffbe: T,
     pub k_57c56a38a2: T,
     pub k_57cbf2769e: T,
@@ -2229,32 +2342,30 @@ pub struct Prepared<T> {
     pub k_57fbd1f1c4: T,
     pub k_580851470b: T,
     pub k_581520c282: T,
-    pub k_58491316af: T,
     pub k_585bfac364: T,
     pub k_585bffc364: T,
     pub k_585c00c364: T,
-    pub k_5865d69c8b: T,
-    pub k_5869ad114c: T,
     pub k_5890920658: T,
     pub k_5893de6b78: T,
     pub k_58a81d85e2: T,
     pub k_58aad3488e: T,
+    pub k_58be7abe74: T,
     pub k_58bf854d3f: T,
     pub k_58eae36bbd: T,
     pub k_58efbbb050: T,
     pub k_58f027b38f: T,
     pub k_5902cd1ab8: T,
-    pub k_5926f55465: T,
+    pub k_5909722f5e: T,
     pub k_5938b4d70c: T,
     pub k_5944ddfc30: T,
     pub k_5947e29709: T,
     pub k_595d0b0707: T,
-    pub k_595f39f865: T,
     pub k_59654099b2: T,
     pub k_596914b3ce: T,
     pub k_596bcf9b1a: T,
     pub k_5993664321: T,
     pub k_599d2d3858: T,
+    pub k_59b10a60dc: T,
     pub k_59b16be2d4: T,
     pub k_59c5f1aebc: T,
     pub k_59cc640dd0: T,
@@ -2271,10 +2382,10 @@ pub struct Prepared<T> {
     pub k_5a449d7d1f: T,
     pub k_5a470ac555: T,
     pub k_5a4caae0f8: T,
-    pub k_5a5631cfeb: T,
     pub k_5a80e1380f: T,
     pub k_5a80e4380f: T,
     pub k_5a8a309796: T,
+    pub k_5a8f78fde0: T,
     pub k_5a909cc9bc: T,
     pub k_5a932017c9: T,
     pub k_5a936d0994: T,
@@ -2290,7 +2401,6 @@ pub struct Prepared<T> {
     pub k_5b05ba6a2c: T,
     pub k_5b0b02826d: T,
     pub k_5b0cdd82f3: T,
-    pub k_5b18a19699: T,
     pub k_5b2850e138: T,
     pub k_5b6fdb91ca: T,
     pub k_5b7494873e: T,
@@ -2304,6 +2414,7 @@ pub struct Prepared<T> {
     pub k_5be02cf540: T,
     pub k_5be0e50aa6: T,
     pub k_5bfe977bd4: T,
+    pub k_5c062c1784: T,
     pub k_5c101be8c2: T,
     pub k_5c111de8e9: T,
     pub k_5c37527d04: T,
@@ -2332,6 +2443,7 @@ pub struct Prepared<T> {
     pub k_5d4218d49e: T,
     pub k_5d421dd49e: T,
     pub k_5d421ed49e: T,
+    pub k_5d605ede3f: T,
     pub k_5d61629a6f: T,
     pub k_5d716373a6: T,
     pub k_5d798c382a: T,
@@ -2364,7 +2476,6 @@ pub struct Prepared<T> {
     pub k_5f44c1019f: T,
     pub k_5f4aa876e5: T,
     pub k_5f5a889a86: T,
-    pub k_5f5e8ebaa1: T,
     pub k_5f650b569e: T,
     pub k_5f68f87ad4: T,
     pub k_5f8570e9a6: T,
@@ -2376,21 +2487,21 @@ pub struct Prepared<T> {
     pub k_5fdaf46d9c: T,
     pub k_5fed8347fd: T,
     pub k_5feeacf18c: T,
+    pub k_5ff5010676: T,
     pub k_5fff2dc21c: T,
     pub k_600198aad7: T,
     pub k_60090b80b5: T,
     pub k_6013f2355f: T,
     pub k_6028825eb1: T,
-    pub k_6034dee085: T,
     pub k_6042ed9fef: T,
+    pub k_60445aabcc: T,
     pub k_604cf55790: T,
     pub k_6067f06980: T,
     pub k_6079034c78: T,
-    pub k_609dc78ae4: T,
     pub k_60a2cec9eb: T,
-    pub k_60a5dfea82: T,
     pub k_60aa4b0428: T,
     pub k_60b17fa53c: T,
+    pub k_60b330ed54: T,
     pub k_60c78afe94: T,
     pub k_60cb915bba: T,
     pub k_60d42db0e5: T,
@@ -2407,7 +2518,9 @@ pub struct Prepared<T> {
     pub k_6129e058ff: T,
     pub k_61767d7a8e: T,
     pub k_617dd2621c: T,
+    pub k_618cd30063: T,
     pub k_61a63ffe87: T,
+    pub k_61cc6ef222: T,
     pub k_61d2568a55: T,
     pub k_61d25c8a55: T,
     pub k_61d25d8a55: T,
@@ -2422,6 +2535,7 @@ pub struct Prepared<T> {
     pub k_620bff1d93: T,
     pub k_62175b0e93: T,
     pub k_6222e556cd: T,
+    pub k_6229212235: T,
     pub k_62303ac057: T,
     pub k_6237f45e57: T,
     pub k_6238417764: T,
@@ -2437,7 +2551,6 @@ pub struct Prepared<T> {
     pub k_62716c71b6: T,
     pub k_6289cf7ead: T,
     pub k_628c68eee9: T,
-    pub k_629098cf6b: T,
     pub k_62aba317d1: T,
     pub k_62aba417d1: T,
     pub k_62ae6e63a3: T,
@@ -2447,26 +2560,26 @@ pub struct Prepared<T> {
     pub k_62fa71db5f: T,
     pub k_62fb838068: T,
     pub k_63007344cc: T,
+    pub k_631e5a0302: T,
     pub k_631e5de06a: T,
     pub k_6321a5877a: T,
     pub k_632e224fed: T,
+    pub k_6340466247: T,
     pub k_6350f6e2f5: T,
     pub k_6355159a8c: T,
     pub k_6359dcd9f7: T,
+    pub k_638a0bc645: T,
     pub k_6392e76444: T,
     pub k_63a0f8a0a5: T,
     pub k_63a169ad25: T,
     pub k_63a6059774: T,
     pub k_63a903dd21: T,
     pub k_63ac459b54: T,
-    pub k_63e509ca0c: T,
     pub k_640ebbeea6: T,
     pub k_640eccf023: T,
     pub k_6428064f87: T,
     pub k_6465d9e517: T,
-    pub k_6476ab0201: T,
     pub k_6477632314: T,
-    pub k_647f1c3361: T,
     pub k_647fc1412d: T,
     pub k_648a09f49c: T,
     pub k_648a57f7f6: T,
@@ -2494,6 +2607,7 @@ pub struct Prepared<T> {
     pub k_655c8219e0: T,
     pub k_65631e3a82: T,
     pub k_65723fe20c: T,
+    pub k_65839f3cdc: T,
     pub k_65840a01ef: T,
     pub k_659fd91b53: T,
     pub k_659fdf1b53: T,
@@ -2502,17 +2616,18 @@ pub struct Prepared<T> {
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
     pub k_65aaffecdd: T,
-    pub k_65bae96618: T,
     pub k_65cd7acdb0: T,
-    pub k_65cf33d65c: T,
     pub k_65de8cc44d: T,
     pub k_65e2120ede: T,
     pub k_65ef75ff43: T,
+    pub k_66304f0099: T,
     pub k_6644adfb50: T,
     pub k_6662efc830: T,
     pub k_6668ffc8a6: T,
     pub k_668181fe82: T,
     pub k_66ad9d435d: T,
+    pub k_66b2b7f031: T,
+    pub k_66ca0b2a61: T,
     pub k_66eaa23f00: T,
     pub k_66f76f9d98: T,
     pub k_67100fb6ea: T,
@@ -2524,7 +2639,6 @@ pub struct Prepared<T> {
     pub k_6736d79731: T,
     pub k_6736d89731: T,
     pub k_675f477a7b: T,
-    pub k_6763f8210f: T,
     pub k_67804c3a59: T,
     pub k_678353d9bb: T,
     pub k_678d0954a5: T,
@@ -2532,16 +2646,13 @@ pub struct Prepared<T> {
     pub k_6795ad9df9: T,
     pub k_6797aecfe5: T,
     pub k_67aef7b4db: T,
-    pub k_67bbe387b7: T,
     pub k_67c373c40b: T,
     pub k_67c864ff86: T,
     pub k_67cae13cda: T,
     pub k_67da040f7d: T,
     pub k_67e027abcc: T,
     pub k_67f377f4ac: T,
-    pub k_67fe9ba561: T,
     pub k_680af0407c: T,
-    pub k_681b0416f1: T,
     pub k_6875f629f4: T,
     pub k_688250043f: T,
     pub k_688fb4ae0a: T,
@@ -2556,12 +2667,14 @@ pub struct Prepared<T> {
     pub k_68fffe0370: T,
     pub k_68ffff0370: T,
     pub k_6900000370: T,
-    pub k_69084496f0: T,
     pub k_690a8531f9: T,
     pub k_6910525cea: T,
     pub k_6924510c99: T,
+    pub k_6928c878f8: T,
+    pub k_6928c978f8: T,
+    pub k_6928cd78f8: T,
+    pub k_6928cf78f8: T,
     pub k_692ba0ce46: T,
-    pub k_69865e739b: T,
     pub k_6997fdf9c6: T,
     pub k_699eb9280e: T,
     pub k_69ac69f511: T,
@@ -2570,7 +2683,9 @@ pub struct Prepared<T> {
     pub k_6a0a5ddb40: T,
     pub k_6a1d1ba1fe: T,
     pub k_6a272ea8c9: T,
+    pub k_6a2f8f28d2: T,
     pub k_6a325ff932: T,
+    pub k_6a57596339: T,
     pub k_6a5c34ec19: T,
     pub k_6a6aa25799: T,
     pub k_6a71aacf42: T,
@@ -2585,16 +2700,19 @@ pub struct Prepared<T> {
     pub k_6ad68f5eb8: T,
     pub k_6adc632f4e: T,
     pub k_6aeef0126d: T,
-    pub k_6b01cee5fc: T,
+    pub k_6b167c67cd: T,
     pub k_6b1d860206: T,
     pub k_6b20bb0152: T,
     pub k_6b36d47439: T,
+    pub k_6b3b72027e: T,
     pub k_6b7e57c305: T,
+    pub k_6b932884b6: T,
     pub k_6ba11d5a3c: T,
     pub k_6ba29d0cb2: T,
     pub k_6ba578bd70: T,
     pub k_6ba99c3cee: T,
     pub k_6bc39d48ad: T,
+    pub k_6bcef97916: T,
     pub k_6c150237ae: T,
     pub k_6c1714d0e6: T,
     pub k_6c1a47e350: T,
@@ -2621,26 +2739,28 @@ pub struct Prepared<T> {
     pub k_6d410a042b: T,
     pub k_6d410f042b: T,
     pub k_6d608cfb59: T,
+    pub k_6d70af6b53: T,
     pub k_6d7e0fee99: T,
     pub k_6d92158c14: T,
     pub k_6dacf967ee: T,
+    pub k_6db49f67de: T,
     pub k_6dc28f877e: T,
     pub k_6dc4353724: T,
     pub k_6dd3d8ea30: T,
     pub k_6e042d55ff: T,
     pub k_6e053c874c: T,
+    pub k_6e0b20b412: T,
     pub k_6e12e08e64: T,
     pub k_6e12e97333: T,
     pub k_6e20c9869a: T,
-    pub k_6e2b64f99b: T,
     pub k_6e341a79a9: T,
     pub k_6e3b2da709: T,
+    pub k_6e54a30748: T,
     pub k_6e55723739: T,
     pub k_6e559e420b: T,
     pub k_6e63b7da21: T,
     pub k_6e6828019d: T,
     pub k_6e6f7273ff: T,
-    pub k_6e8ae4a0c0: T,
     pub k_6e8c151b16: T,
     pub k_6e9060818a: T,
     pub k_6e93a3c0bf: T,
@@ -2654,15 +2774,17 @@ pub struct Prepared<T> {
     pub k_6ee492f50a: T,
     pub k_6eea2d76ad: T,
     pub k_6efa209583: T,
+    pub k_6f042f9e04: T,
     pub k_6f08e521f2: T,
     pub k_6f13454894: T,
     pub k_6f15c492ae: T,
-    pub k_6f280b5413: T,
+    pub k_6f1b3480ce: T,
     pub k_6f2ba9ccc5: T,
     pub k_6f37169f8c: T,
     pub k_6f5f60d382: T,
     pub k_6f83639b43: T,
     pub k_6f8beb77ed: T,
+    pub k_6f91a5f40f: T,
     pub k_6fa8ffa98e: T,
     pub k_6fc711ef18: T,
     pub k_6fc81ca01d: T,
@@ -2682,6 +2804,7 @@ pub struct Prepared<T> {
     pub k_70630e9c88: T,
     pub k_706c891809: T,
     pub k_709ff636ba: T,
+    pub k_70ab5e977a: T,
     pub k_70b9437a3e: T,
     pub k_70c4c91480: T,
     pub k_70c6ce0a64: T,
@@ -2692,14 +2815,12 @@ pub struct Prepared<T> {
     pub k_70e618853d: T,
     pub k_70e619853d: T,
     pub k_70e65eedaa: T,
-    pub k_70eff6e225: T,
     pub k_70f0f40fed: T,
     pub k_70f0f50fed: T,
     pub k_70f0f60fed: T,
     pub k_70feb17777: T,
     pub k_710bdd553b: T,
     pub k_713ca937c2: T,
-    pub k_7140c5933e: T,
     pub k_715e29891b: T,
     pub k_715f672e7e: T,
     pub k_71616ef688: T,
@@ -2714,29 +2835,32 @@ pub struct Prepared<T> {
     pub k_7217da1f72: T,
     pub k_721e0cdbcc: T,
     pub k_7221fc88f3: T,
-    pub k_72418dead3: T,
+    pub k_7232b611db: T,
     pub k_7248152905: T,
+    pub k_72663a025c: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
     pub k_728035264e: T,
+    pub k_728073ea93: T,
     pub k_729532659e: T,
     pub k_72a38f4d91: T,
     pub k_72a4639af0: T,
     pub k_72a4e1b6e7: T,
     pub k_72a721ff05: T,
+    pub k_72b5cbfdd1: T,
     pub k_72bdbeecaf: T,
     pub k_72d4a81f63: T,
+    pub k_72d753bbff: T,
     pub k_72d8e6b3f4: T,
     pub k_731cf06195: T,
-    pub k_732e11a0ec: T,
     pub k_7336e72b4a: T,
-    pub k_735481e73e: T,
+    pub k_7351e95bc3: T,
     pub k_735ac2dba0: T,
     pub k_7367ecc861: T,
     pub k_7378362581: T,
     pub k_73b29c1a46: T,
     pub k_73b7f92bd5: T,
-    pub k_73c6f0991e: T,
+    pub k_73b9f5f132: T,
     pub k_73f08761f3: T,
     pub k_73fb6bc900: T,
     pub k_73fd8765b8: T,
@@ -2747,6 +2871,7 @@ pub struct Prepared<T> {
     pub k_7463a7dbbc: T,
     pub k_748434298a: T,
     pub k_749080e552: T,
+    pub k_749ca31101: T,
     pub k_74a5cfdcd4: T,
     pub k_74be24f3f9: T,
     pub k_74d9406e2c: T,
@@ -2767,17 +2892,23 @@ pub struct Prepared<T> {
     pub k_7611f70bf4: T,
     pub k_761b2ca8dd: T,
     pub k_761f0d43b2: T,
+    pub k_7623f2db45: T,
+    pub k_76263b9a16: T,
     pub k_76322cf6ef: T,
+    pub k_763917500b: T,
     pub k_7653d36ab4: T,
     pub k_7668039cf1: T,
     pub k_766c277290: T,
     pub k_769c8d3e69: T,
+    pub k_76b01d5bf8: T,
     pub k_76e64162b7: T,
     pub k_76f4118959: T,
     pub k_76fa958393: T,
     pub k_7717253d83: T,
     pub k_772ae85a57: T,
+    pub k_7757d3408c: T,
     pub k_775d134138: T,
+    pub k_7763e85a9c: T,
     pub k_776af80937: T,
     pub k_777493ba3b: T,
     pub k_778fe532e9: T,
@@ -2794,7 +2925,6 @@ pub struct Prepared<T> {
     pub k_77f7679b02: T,
     pub k_78394a9829: T,
     pub k_783ae62d7f: T,
-    pub k_783e3818f8: T,
     pub k_786c50beee: T,
     pub k_78ad321986: T,
     pub k_78c90a4e20: T,
@@ -2811,13 +2941,13 @@ pub struct Prepared<T> {
     pub k_79478fc3a0: T,
     pub k_794c729db1: T,
     pub k_794da9b6b7: T,
+    pub k_7954ff1851: T,
     pub k_796870e5a7: T,
     pub k_7968de83ab: T,
-    pub k_797809a2c7: T,
     pub k_79954e5e92: T,
+    pub k_799debf4b0: T,
     pub k_79a2058e6f: T,
     pub k_79ac8fede4: T,
-    pub k_79ae375512: T,
     pub k_79af5efc44: T,
     pub k_79c05f6343: T,
     pub k_79c87d766f: T,
@@ -2830,13 +2960,13 @@ pub struct Prepared<T> {
     pub k_7aaf17349e: T,
     pub k_7ad19b3750: T,
     pub k_7af5116df6: T,
+    pub k_7b0636679c: T,
     pub k_7b22dced88: T,
     pub k_7b2fe9f459: T,
     pub k_7b33918559: T,
     pub k_7b49ec6f09: T,
     pub k_7b95632626: T,
     pub k_7b95682626: T,
-    pub k_7bbc54274b: T,
     pub k_7bc00746e4: T,
     pub k_7bdb764aa3: T,
     pub k_7be4773610: T,
@@ -2845,32 +2975,36 @@ pub struct Prepared<T> {
     pub k_7bfed84515: T,
     pub k_7bfed94515: T,
     pub k_7bfede4515: T,
+    pub k_7c0247b48c: T,
     pub k_7c03adb404: T,
     pub k_7c08c75eec: T,
     pub k_7c3e93c09b: T,
+    pub k_7c561ba988: T,
     pub k_7c5e4d447a: T,
+    pub k_7c7dddd18f: T,
     pub k_7c8362f115: T,
     pub k_7c8a96840b: T,
     pub k_7c9c35265a: T,
     pub k_7cb1336567: T,
     pub k_7cbca265e4: T,
+    pub k_7cc01269c8: T,
+    pub k_7cc0285a2b: T,
     pub k_7ccdf5a79d: T,
     pub k_7cd3a30538: T,
     pub k_7ce58f6050: T,
     pub k_7d07bfdfcb: T,
     pub k_7d28a57c4a: T,
+    pub k_7d2c30c997: T,
     pub k_7d36791c3b: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
     pub k_7d5bea5a1c: T,
     pub k_7d72795417: T,
-    pub k_7d75ca5424: T,
     pub k_7d77e2a5b2: T,
     pub k_7d9e9ad51c: T,
     pub k_7da943d889: T,
-    pub k_7dabd499a8: T,
     pub k_7dce4a6807: T,
-    pub k_7defa86dcd: T,
+    pub k_7de7781730: T,
     pub k_7dfcc0840c: T,
     pub k_7e048d249c: T,
     pub k_7e1655206c: T,
@@ -2878,18 +3012,22 @@ pub struct Prepared<T> {
     pub k_7e33c8fdc5: T,
     pub k_7e5d74e03c: T,
     pub k_7e8e424097: T,
+    pub k_7ea0fabdfd: T,
     pub k_7ea83b89d7: T,
     pub k_7ebf9890ef: T,
     pub k_7ec298cb46: T,
     pub k_7ed7d789bb: T,
+    pub k_7edc9b06be: T,
     pub k_7ef3449c8f: T,
+    pub k_7ef40fb241: T,
     pub k_7f02517671: T,
     pub k_7f153733b2: T,
     pub k_7f1a1a68ce: T,
     pub k_7f312b4642: T,
     pub k_7f3f344fd7: T,
-    pub k_7f4406cdf2: T,
+    pub k_7f446e925c: T,
     pub k_7f51f3b732: T,
+    pub k_7f56793d0d: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
     pub k_7f68935792: T,
@@ -2901,7 +3039,6 @@ pub struct Prepared<T> {
     pub k_7f8c2cd7b2: T,
     pub k_7f90cbc6e1: T,
     pub k_7f9593a441: T,
-    pub k_7fb6244dea: T,
     pub k_7fbb6e7a9e: T,
     pub k_7fbd6549d3: T,
     pub k_7fe2ee826a: T,
@@ -2918,19 +3055,21 @@ pub struct Prepared<T> {
     pub k_808b91aab2: T,
     pub k_80902114d4: T,
     pub k_80b4e729a2: T,
-    pub k_80bc3f40d3: T,
+    pub k_80cb221df3: T,
+    pub k_80dbd095a5: T,
     pub k_80e1548e51: T,
     pub k_80e395f7fd: T,
-    pub k_80eb8d578d: T,
-    pub k_80f6abd740: T,
+    pub k_80f90c8389: T,
     pub k_80fcbfe50d: T,
     pub k_810148dc5d: T,
     pub k_811658a924: T,
     pub k_81184e5af8: T,
     pub k_8119cedc90: T,
-    pub k_8158fe56f8: T,
+    pub k_813449c439: T,
+    pub k_814c6ed3e0: T,
     pub k_815fd806c2: T,
     pub k_817d246ba9: T,
+    pub k_81b128f6dc: T,
     pub k_81bd78f7d6: T,
     pub k_81bdd02c93: T,
     pub k_81d8e4e534: T,
@@ -2940,11 +3079,11 @@ pub struct Prepared<T> {
     pub k_822cbc9cec: T,
     pub k_82789fed8c: T,
     pub k_827bc0093a: T,
+    pub k_828d0543b9: T,
     pub k_828f3d918b: T,
     pub k_8293af5d9c: T,
     pub k_8298aa5eba: T,
     pub k_82a05949cb: T,
-    pub k_82a48adf8c: T,
     pub k_82b06243fb: T,
     pub k_82c296243e: T,
     pub k_82d37054c2: T,
@@ -2958,11 +3097,12 @@ pub struct Prepared<T> {
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
     pub k_83759876da: T,
+    pub k_83841e47df: T,
+    pub k_8386dc0d0f: T,
     pub k_838bc06adb: T,
     pub k_83919bb631: T,
     pub k_839212a019: T,
     pub k_839ff9ad15: T,
-    pub k_83abaa62d2: T,
     pub k_83aebaf72f: T,
     pub k_83b4f9aa83: T,
     pub k_83c7a4ee3d: T,
@@ -2982,10 +3122,13 @@ pub struct Prepared<T> {
     pub k_84c467ffd4: T,
     pub k_84ff3aefcc: T,
     pub k_8508dbf0c2: T,
+    pub k_8511a718c4: T,
+    pub k_85135d18da: T,
     pub k_8533460d38: T,
     pub k_853b28dde0: T,
     pub k_853ed0dbaf: T,
     pub k_855ed42bae: T,
+    pub k_856faf3459: T,
     pub k_8571e357fe: T,
     pub k_857522c2a9: T,
     pub k_859b1f28f9: T,
@@ -3016,9 +3159,11 @@ pub struct Prepared<T> {
     pub k_86fad0d610: T,
     pub k_870574434a: T,
     pub k_87228606a6: T,
+    pub k_872b0dd4dc: T,
     pub k_872cc65bea: T,
     pub k_8731e5ab6e: T,
     pub k_873252be33: T,
+    pub k_8738dea845: T,
     pub k_875d632203: T,
     pub k_875d642203: T,
     pub k_8760396237: T,
@@ -3029,14 +3174,17 @@ pub struct Prepared<T> {
     pub k_87e1409380: T,
     pub k_87e9f77da9: T,
     pub k_87f4285550: T,
+    pub k_87f5e61c00: T,
     pub k_87fa6fc948: T,
+    pub k_87fe2fe885: T,
     pub k_8802a907cf: T,
     pub k_8811815488: T,
     pub k_8816bd8222: T,
+    pub k_881f6144d9: T,
     pub k_8824f34c5b: T,
     pub k_8839e29f22: T,
     pub k_8839e7517f: T,
-    pub k_8862a20838: T,
+    pub k_886def8bc6: T,
     pub k_88885da81a: T,
     pub k_888862a81a: T,
     pub k_888863a81a: T,
@@ -3049,14 +3197,18 @@ pub struct Prepared<T> {
     pub k_88e9e1c57c: T,
     pub k_8915ac3eb0: T,
     pub k_891f82bdba: T,
+    pub k_8935a922d0: T,
     pub k_893b29d0ba: T,
     pub k_89530e7ebc: T,
     pub k_8954e53031: T,
+    pub k_8957a68f71: T,
+    pub k_897854979c: T,
     pub k_8980c69e7b: T,
     pub k_8990c5c4bc: T,
     pub k_89a01cdc63: T,
     pub k_89b627dc80: T,
     pub k_89bc7d9c96: T,
+    pub k_89e426098c: T,
     pub k_89ef25d351: T,
     pub k_89f93464f4: T,
     pub k_8a0ec0f2de: T,
@@ -3064,16 +3216,15 @@ pub struct Prepared<T> {
     pub k_8a3ed36f2b: T,
     pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
-    pub k_8a750baa85: T,
     pub k_8a85e89091: T,
     pub k_8a8c907560: T,
     pub k_8a98266eaf: T,
+    pub k_8a993ce5bb: T,
     pub k_8aa516858b: T,
     pub k_8ac3621ba3: T,
     pub k_8ac61c88dc: T,
     pub k_8ad48da548: T,
     pub k_8ad85435e5: T,
-    pub k_8aedcd0a46: T,
     pub k_8af8367f96: T,
     pub k_8aff880474: T,
     pub k_8b0c54fb19: T,
@@ -3083,6 +3234,7 @@ pub struct Prepared<T> {
     pub k_8b27276ba3: T,
     pub k_8b272a6ba3: T,
     pub k_8b29212920: T,
+    pub k_8b2faf857f: T,
     pub k_8b334c4892: T,
     pub k_8b334d4892: T,
     pub k_8b33524892: T,
@@ -3111,8 +3263,8 @@ pub struct Prepared<T> {
     pub k_8cb094992c: T,
     pub k_8cba84dc11: T,
     pub k_8cd81fdc15: T,
-    pub k_8ce54b5d51: T,
     pub k_8cf8584ac3: T,
+    pub k_8cfcba4c9e: T,
     pub k_8cffe60660: T,
     pub k_8d0041e06a: T,
     pub k_8d07713bc2: T,
@@ -3122,6 +3274,7 @@ pub struct Prepared<T> {
     pub k_8d1671bd3a: T,
     pub k_8d1b17e257: T,
     pub k_8d5f013313: T,
+    pub k_8d674e5b99: T,
     pub k_8d731d9637: T,
     pub k_8d86c8f7bc: T,
     pub k_8d8a9e6275: T,
@@ -3129,6 +3282,7 @@ pub struct Prepared<T> {
     pub k_8dc343a247: T,
     pub k_8dc344a247: T,
     pub k_8dc346a247: T,
+    pub k_8dc3920245: T,
     pub k_8dc68b5a9c: T,
     pub k_8dd31a0304: T,
     pub k_8dd5a44439: T,
@@ -3136,6 +3290,7 @@ pub struct Prepared<T> {
     pub k_8df7c06d38: T,
     pub k_8e00fa01f1: T,
     pub k_8e0306e746: T,
+    pub k_8e05386d9f: T,
     pub k_8e2e7765ad: T,
     pub k_8e598eb227: T,
     pub k_8e797e3456: T,
@@ -3152,9 +3307,9 @@ pub struct Prepared<T> {
     pub k_8ee98c89aa: T,
     pub k_8ef9f05313: T,
     pub k_8efb84abdb: T,
+    pub k_8f00dc2736: T,
     pub k_8f09513e65: T,
     pub k_8f272e1c14: T,
-    pub k_8f34df3157: T,
     pub k_8f3f129151: T,
     pub k_8f4ea1dac8: T,
     pub k_8f4ea3dac8: T,
@@ -3165,7 +3320,7 @@ pub struct Prepared<T> {
     pub k_8f854b01f5: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
-    pub k_8fb73d7e7d: T,
+    pub k_8fada04f8f: T,
     pub k_8fd497c83c: T,
     pub k_8febd10bf9: T,
     pub k_8fee707ae3: T,
@@ -3173,9 +3328,9 @@ pub struct Prepared<T> {
     pub k_9024657ed2: T,
     pub k_907c771e10: T,
     pub k_907f348656: T,
-    pub k_9087c47036: T,
+    pub k_90c32ae5a7: T,
     pub k_90d1ff6969: T,
-    pub k_90ed428cd7: T,
+    pub k_90e9d4b70c: T,
     pub k_90f85703b1: T,
     pub k_9101dcce3d: T,
     pub k_9102e42528: T,
@@ -3186,13 +3341,16 @@ pub struct Prepared<T> {
     pub k_919bd6bd5d: T,
     pub k_91a68c8062: T,
     pub k_91bb5a3eb9: T,
+    pub k_91e26b9072: T,
     pub k_91e645e5d9: T,
     pub k_91f37dde32: T,
+    pub k_91fdac58a6: T,
     pub k_9209033c11: T,
     pub k_921b3212fd: T,
     pub k_923a6f2ab6: T,
     pub k_923a752ab6: T,
     pub k_923a762ab6: T,
+    pub k_92400627fb: T,
     pub k_924eb336c1: T,
     pub k_927f9cd8d6: T,
     pub k_927f9dd8d6: T,
@@ -3204,27 +3362,29 @@ pub struct Prepared<T> {
     pub k_92acb52c64: T,
     pub k_92e5cab0d5: T,
     pub k_92ef11e54e: T,
+    pub k_92f04f66a3: T,
     pub k_93039ce287: T,
     pub k_9335487bdc: T,
     pub k_934e43ed29: T,
     pub k_9350bf0f58: T,
     pub k_93544b169d: T,
     pub k_936c29d8b1: T,
+    pub k_937889bb46: T,
     pub k_9385deea94: T,
-    pub k_939c2e43a7: T,
+    pub k_93993fb1d1: T,
     pub k_93d1de6b2f: T,
     pub k_94024ed68a: T,
     pub k_94024fd68a: T,
     pub k_940250d68a: T,
     pub k_943a7b7377: T,
+    pub k_943c139f12: T,
     pub k_9449b81249: T,
     pub k_944b8e1c8e: T,
     pub k_947d7b5a2b: T,
     pub k_94853af4e7: T,
     pub k_948bcc3c69: T,
-    pub k_94a70b41bc: T,
+    pub k_9495965cfd: T,
     pub k_94b13b2ef1: T,
-    pub k_94c029eb76: T,
     pub k_94fd58bfc5: T,
     pub k_951041da03: T,
     pub k_95140f1bab: T,
@@ -3238,6 +3398,7 @@ pub struct Prepared<T> {
     pub k_955bde5399: T,
     pub k_955dac3d52: T,
     pub k_956b2fce2c: T,
+    pub k_957d9e0a5a: T,
     pub k_958d047d98: T,
     pub k_95921099a6: T,
     pub k_959275292f: T,
@@ -3253,9 +3414,9 @@ pub struct Prepared<T> {
     pub k_960fae31ce: T,
     pub k_961083e25c: T,
     pub k_96181dabd2: T,
+    pub k_9621ba98fa: T,
     pub k_962eda9e62: T,
     pub k_963502e527: T,
-    pub k_96436c3188: T,
     pub k_965699230b: T,
     pub k_9659f6859d: T,
     pub k_966a1a361a: T,
@@ -3268,7 +3429,9 @@ pub struct Prepared<T> {
     pub k_96a68e2110: T,
     pub k_96b2aed6ad: T,
     pub k_96c8eb6803: T,
+    pub k_96cb26e5e5: T,
     pub k_96cbf56993: T,
+    pub k_96d1b017b2: T,
     pub k_96e10c74c4: T,
     pub k_9715c40eca: T,
     pub k_9715ca0eca: T,
@@ -3278,7 +3441,6 @@ pub struct Prepared<T> {
     pub k_97446a025b: T,
     pub k_97446b025b: T,
     pub k_974bb3a085: T,
-    pub k_9751aed636: T,
     pub k_9757e6d817: T,
     pub k_97601b3022: T,
     pub k_97acd552e4: T,
@@ -3286,17 +3448,18 @@ pub struct Prepared<T> {
     pub k_97b6bf7afc: T,
     pub k_97b778b31d: T,
     pub k_97c3e5c8b9: T,
-    pub k_97d9b2c0bd: T,
     pub k_97f8acaf6e: T,
     pub k_98049da6d1: T,
     pub k_9808560f21: T,
     pub k_981865d0af: T,
     pub k_982c00b9f9: T,
     pub k_982e740df1: T,
-    pub k_9846abffc7: T,
+    pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
     pub k_98ae95fd7e: T,
     pub k_98dcb0c3d6: T,
+    pub k_98f090558e: T,
+    pub k_990c27f69a: T,
     pub k_990ef06524: T,
     pub k_9913799979: T,
     pub k_9916e36f1f: T,
@@ -3305,14 +3468,14 @@ pub struct Prepared<T> {
     pub k_99322de40e: T,
     pub k_995099bbb3: T,
     pub k_9965549067: T,
-    pub k_9972e14940: T,
     pub k_99b06ad861: T,
-    pub k_99db9b727a: T,
-    pub k_99dff20efa: T,
+    pub k_99c1491a84: T,
     pub k_99e3ae6a4d: T,
     pub k_99e4e9a1ec: T,
     pub k_99e626bcf2: T,
     pub k_99ef2ed39d: T,
+    pub k_9a16636162: T,
+    pub k_9a4fa864d1: T,
     pub k_9a64ebc0c6: T,
     pub k_9a64ecc0c6: T,
     pub k_9a9ed4cb29: T,
@@ -3327,12 +3490,15 @@ pub struct Prepared<T> {
     pub k_9b0cee8cd1: T,
     pub k_9b117a0543: T,
     pub k_9b19e8f160: T,
+    pub k_9b200609ab: T,
+    pub k_9b522c06d5: T,
     pub k_9b565521e5: T,
     pub k_9b672dd757: T,
-    pub k_9b69c5571a: T,
+    pub k_9b809630c4: T,
     pub k_9b855da093: T,
     pub k_9bb1f3422e: T,
     pub k_9bba161362: T,
+    pub k_9bc84fc0c3: T,
     pub k_9bd3fa516d: T,
     pub k_9bd4818bc0: T,
     pub k_9be8ab0bd1: T,
@@ -3351,6 +3517,7 @@ pub struct Prepared<T> {
     pub k_9c7da379b7: T,
     pub k_9c7da479b7: T,
     pub k_9c7da579b7: T,
+    pub k_9c7ff1671e: T,
     pub k_9c911ebd7b: T,
     pub k_9c96366a29: T,
     pub k_9ca62317d2: T,
@@ -3360,6 +3527,7 @@ pub struct Prepared<T> {
     pub k_9d0d029147: T,
     pub k_9d0d0907f6: T,
     pub k_9d3358e44a: T,
+    pub k_9d33e15ea2: T,
     pub k_9d35199a61: T,
     pub k_9d3b9e45f0: T,
     pub k_9d41110090: T,
@@ -3367,19 +3535,18 @@ pub struct Prepared<T> {
     pub k_9d500bbf2b: T,
     pub k_9d58266edb: T,
     pub k_9d5a1a9978: T,
+    pub k_9d5c239262: T,
     pub k_9d7c1f009f: T,
     pub k_9d9bfb1304: T,
-    pub k_9d9ca19590: T,
-    pub k_9db4b0ebc5: T,
     pub k_9db818a3af: T,
     pub k_9dbf433887: T,
     pub k_9dd8d79f57: T,
     pub k_9dea713861: T,
     pub k_9e219ee5cc: T,
     pub k_9e219fe5cc: T,
-    pub k_9e3693bee0: T,
     pub k_9e3c9e1046: T,
     pub k_9e760391cd: T,
+    pub k_9e84a0e1e7: T,
     pub k_9eafb99d04: T,
     pub k_9eafbe9d04: T,
     pub k_9eafbf9d04: T,
@@ -3391,11 +3558,9 @@ pub struct Prepared<T> {
     pub k_9ee4fe3a23: T,
     pub k_9ef3e2a5a9: T,
     pub k_9ef670b76f: T,
-    pub k_9ef8d0f3d6: T,
     pub k_9efe8eea3f: T,
     pub k_9f0f7284b6: T,
     pub k_9f293ed4fe: T,
-    pub k_9f34b92b01: T,
     pub k_9f34e102c5: T,
     pub k_9f4c7e5be1: T,
     pub k_9f63728639: T,
@@ -3403,19 +3568,17 @@ pub struct Prepared<T> {
     pub k_9fa2a6d953: T,
     pub k_9fa71250a8: T,
     pub k_9fad883c4e: T,
+    pub k_9fb0f95be7: T,
     pub k_9fbd790c17: T,
     pub k_a003432774: T,
     pub k_a00bf08e2d: T,
-    pub k_a0174b9b24: T,
     pub k_a044c93249: T,
-    pub k_a059391c09: T,
     pub k_a05d7c2251: T,
     pub k_a06a08a48f: T,
-    pub k_a0940bbd81: T,
-    pub k_a0d7c7325e: T,
     pub k_a0de4ad0e3: T,
     pub k_a10647e96a: T,
     pub k_a12504dbf8: T,
+    pub k_a12ca8be27: T,
     pub k_a134174229: T,
     pub k_a15d31c1d8: T,
     pub k_a1629409ed: T,
@@ -3433,9 +3596,12 @@ pub struct Prepared<T> {
     pub k_a2359fe62d: T,
     pub k_a24bf3d10b: T,
     pub k_a26c1e41aa: T,
+    pub k_a272aed1a6: T,
+    pub k_a2862971f6: T,
     pub k_a28f383c37: T,
     pub k_a29db22f01: T,
     pub k_a2b0b166cf: T,
+    pub k_a2b797557f: T,
     pub k_a2b847bb21: T,
     pub k_a2db053f7d: T,
     pub k_a2ef567158: T,
@@ -3451,9 +3617,9 @@ pub struct Prepared<T> {
     pub k_a3615b1cec: T,
     pub k_a3652b37a6: T,
     pub k_a36f8056d8: T,
+    pub k_a38db47a41: T,
     pub k_a3a34a006f: T,
     pub k_a3ac551105: T,
-    pub k_a3bd8a6a3f: T,
     pub k_a3decc96cb: T,
     pub k_a3e212a7b7: T,
     pub k_a3e79e6b13: T,
@@ -3469,9 +3635,11 @@ pub struct Prepared<T> {
     pub k_a47d1d0c38: T,
     pub k_a4a1e3206e: T,
     pub k_a4af3c4b4f: T,
+    pub k_a4b5a1dabe: T,
     pub k_a4b5e5727a: T,
     pub k_a4beb3e975: T,
     pub k_a4c911503b: T,
+    pub k_a4e43e02d3: T,
     pub k_a4eb2bcb16: T,
     pub k_a4eb2ccb16: T,
     pub k_a4eb32cb16: T,
@@ -3481,7 +3649,6 @@ pub struct Prepared<T> {
     pub k_a54f3bba28: T,
     pub k_a551d364a7: T,
     pub k_a55a52bd5f: T,
-    pub k_a56804bc0b: T,
     pub k_a57566d6b8: T,
     pub k_a57567d6b8: T,
     pub k_a5756cd6b8: T,
@@ -3492,12 +3659,12 @@ pub struct Prepared<T> {
     pub k_a59a6a547a: T,
     pub k_a59da12834: T,
     pub k_a5ba54a86e: T,
+    pub k_a5c74aad29: T,
     pub k_a5cc029c43: T,
     pub k_a5d40d350a: T,
     pub k_a5db176bd8: T,
     pub k_a6261c0cd6: T,
     pub k_a6281b3e73: T,
-    pub k_a63e287564: T,
     pub k_a6457b14de: T,
     pub k_a651fc757f: T,
     pub k_a65dd8ca86: T,
@@ -3517,6 +3684,7 @@ pub struct Prepared<T> {
     pub k_a72c9b3b2c: T,
     pub k_a73ef9898f: T,
     pub k_a75c481c62: T,
+    pub k_a7717a401e: T,
     pub k_a788208f9c: T,
     pub k_a7a124a1b3: T,
     pub k_a7b6946697: T,
@@ -3524,9 +3692,10 @@ pub struct Prepared<T> {
     pub k_a7ea1e8c74: T,
     pub k_a7f0c15840: T,
     pub k_a80953e13f: T,
-    pub k_a819444067: T,
     pub k_a81b20b0ea: T,
     pub k_a81fdd5473: T,
+    pub k_a8210fffd2: T,
+    pub k_a852593fbc: T,
     pub k_a858b9beed: T,
     pub k_a865efcd66: T,
     pub k_a865f0cd66: T,
@@ -3539,15 +3708,14 @@ pub struct Prepared<T> {
     pub k_a95884a674: T,
     pub k_a959f209c4: T,
     pub k_a9957defa4: T,
-    pub k_a996ce5b8a: T,
     pub k_a9ad5181a8: T,
     pub k_a9cb45574e: T,
-    pub k_a9ea892cc9: T,
     pub k_a9ee9df062: T,
     pub k_a9f52e44fc: T,
     pub k_a9f52f44fc: T,
     pub k_a9f53044fc: T,
     pub k_aa0dd07922: T,
+    pub k_aa1e31bac0: T,
     pub k_aa3be63ba5: T,
     pub k_aa3dd9a907: T,
     pub k_aa3f85393a: T,
@@ -3556,12 +3724,11 @@ pub struct Prepared<T> {
     pub k_aa424911b7: T,
     pub k_aa5791fe65: T,
     pub k_aa60778157: T,
-    pub k_aa61691eaf: T,
     pub k_aa6afb13ee: T,
     pub k_aa6b42f245: T,
     pub k_aa759ab3cd: T,
-    pub k_aa76902c05: T,
     pub k_aa780ad772: T,
+    pub k_aa7ace174d: T,
     pub k_aa935793f8: T,
     pub k_aa9a7b8c18: T,
     pub k_aac43bd94f: T,
@@ -3569,13 +3736,12 @@ pub struct Prepared<T> {
     pub k_ab06e87716: T,
     pub k_ab14868754: T,
     pub k_ab20e4ba2c: T,
-    pub k_ab294a0c35: T,
     pub k_ab40e91e4d: T,
     pub k_ab430e6b6b: T,
     pub k_ab4976a7c4: T,
+    pub k_ab55827406: T,
     pub k_ab60cfeb1f: T,
     pub k_ab69ee75a8: T,
-    pub k_ab6e03d311: T,
     pub k_ab790062cf: T,
     pub k_ab7970653b: T,
     pub k_ab7976653b: T,
@@ -3597,7 +3763,7 @@ pub struct Prepared<T> {
     pub k_ac44f88863: T,
     pub k_ac44fa8863: T,
     pub k_ac44fb8863: T,
-    pub k_ac9e9a7777: T,
+    pub k_ac6727b06f: T,
     pub k_acc4b8ed38: T,
     pub k_acc842125c: T,
     pub k_acd9278585: T,
@@ -3630,7 +3796,11 @@ pub struct Prepared<T> {
     pub k_ae23e22f04: T,
     pub k_ae35e6ee75: T,
     pub k_ae4a09c340: T,
+    pub k_ae4bea7280: T,
+    pub k_ae4ff9a6b4: T,
+    pub k_ae502f5409: T,
     pub k_ae6a82fd63: T,
+    pub k_ae7494244f: T,
     pub k_ae84804ede: T,
     pub k_ae9966fcf9: T,
     pub k_aea76c2db4: T,
@@ -3641,7 +3811,6 @@ pub struct Prepared<T> {
     pub k_aeda0001a8: T,
     pub k_af0fabf35a: T,
     pub k_af263e86dc: T,
-    pub k_af314f9152: T,
     pub k_af3707af00: T,
     pub k_af3708af00: T,
     pub k_af370eaf00: T,
@@ -3651,7 +3820,8 @@ pub struct Prepared<T> {
     pub k_af56822859: T,
     pub k_af56872859: T,
     pub k_af56882859: T,
-    pub k_af62244adf: T,
+    pub k_af69481377: T,
+    pub k_af6953d1c7: T,
     pub k_af6aca5771: T,
     pub k_af81cad6bf: T,
     pub k_afb337c838: T,
@@ -3663,12 +3833,14 @@ pub struct Prepared<T> {
     pub k_b00acc8507: T,
     pub k_b017e92b79: T,
     pub k_b01f20f47b: T,
-    pub k_b035ce70bd: T,
     pub k_b04be8a450: T,
+    pub k_b051651787: T,
     pub k_b05592f1bf: T,
+    pub k_b05ebcc00c: T,
     pub k_b070ea2527: T,
     pub k_b070eb2527: T,
     pub k_b08b8d95c8: T,
+    pub k_b0987840c2: T,
     pub k_b0a3d612cb: T,
     pub k_b0a6a2b435: T,
     pub k_b0b9045605: T,
@@ -3681,7 +3853,9 @@ pub struct Prepared<T> {
     pub k_b14b787b67: T,
     pub k_b14e76a3af: T,
     pub k_b15b82f186: T,
+    pub k_b174207e1b: T,
     pub k_b1769ca6b3: T,
+    pub k_b17c2c2b2a: T,
     pub k_b1a4f32f63: T,
     pub k_b1b8517f26: T,
     pub k_b1ba48e15a: T,
@@ -3710,6 +3884,7 @@ pub struct Prepared<T> {
     pub k_b2ecc0542e: T,
     pub k_b2fc8eb1c2: T,
     pub k_b2fed9c954: T,
+    pub k_b3006f9b9f: T,
     pub k_b3018ebd1e: T,
     pub k_b3168942e0: T,
     pub k_b325a301d2: T,
@@ -3729,18 +3904,23 @@ pub struct Prepared<T> {
     pub k_b3c33b4719: T,
     pub k_b3ca1ad6ac: T,
     pub k_b3dff248c8: T,
+    pub k_b3f4cb8244: T,
     pub k_b4005776e8: T,
     pub k_b408d111d2: T,
     pub k_b411686d12: T,
     pub k_b411696d12: T,
     pub k_b44784086f: T,
     pub k_b449bd4ec0: T,
+    pub k_b460f96965: T,
+    pub k_b4617656b0: T,
+    pub k_b464a6c4b7: T,
+    pub k_b4733da473: T,
     pub k_b47659a66e: T,
     pub k_b477aa98a0: T,
+    pub k_b48c7dbd98: T,
     pub k_b48dfd027d: T,
     pub k_b48dfe027d: T,
     pub k_b4eb5caedf: T,
-    pub k_b4f37a817e: T,
     pub k_b5031b94b5: T,
     pub k_b50a769d57: T,
     pub k_b5212707a8: T,
@@ -3752,8 +3932,6 @@ pub struct Prepared<T> {
     pub k_b57059a22e: T,
     pub k_b5789f5119: T,
     pub k_b58274e53c: T,
-    pub k_b5a4cbaf4f: T,
-    pub k_b5cd8fc923: T,
     pub k_b5d9077fa6: T,
     pub k_b5de607c06: T,
     pub k_b5de657c06: T,
@@ -3772,6 +3950,7 @@ pub struct Prepared<T> {
     pub k_b6d0dcbf00: T,
     pub k_b6d0e1bf00: T,
     pub k_b6d0e2bf00: T,
+    pub k_b6e0983bf6: T,
     pub k_b6e7dadfec: T,
     pub k_b6ec00af4a: T,
     pub k_b6fe006277: T,
@@ -3783,13 +3962,13 @@ pub struct Prepared<T> {
     pub k_b7640b19ed: T,
     pub k_b7640c19ed: T,
     pub k_b76498165a: T,
+    pub k_b769572792: T,
     pub k_b7740274c3: T,
     pub k_b77bd5c1ad: T,
     pub k_b77d4da5c2: T,
     pub k_b79e36301a: T,
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
-    pub k_b7be39eaa4: T,
     pub k_b7c8a45fb1: T,
     pub k_b7df8411a7: T,
     pub k_b7e4a75c1f: T,
@@ -3802,15 +3981,16 @@ pub struct Prepared<T> {
     pub k_b857e3ab1b: T,
     pub k_b858d6177d: T,
     pub k_b878527f91: T,
+    pub k_b896700b80: T,
     pub k_b8a475a34e: T,
     pub k_b8b135a592: T,
     pub k_b8bc2d579a: T,
     pub k_b8fd3a372c: T,
     pub k_b911a908f2: T,
-    pub k_b9201926cc: T,
     pub k_b9248aafaf: T,
     pub k_b9361604ea: T,
     pub k_b93afd5c2c: T,
+    pub k_b93f3f1bfc: T,
     pub k_b9481a72ff: T,
     pub k_b94b4a7120: T,
     pub k_b94d6e571c: T,
@@ -3819,6 +3999,7 @@ pub struct Prepared<T> {
     pub k_b9a8fc355c: T,
     pub k_b9c39c1b47: T,
     pub k_b9ce2af0b6: T,
+    pub k_b9d6105b94: T,
     pub k_b9d8adaac8: T,
     pub k_b9e12f3e3e: T,
     pub k_b9e6c50ce9: T,
@@ -3837,19 +4018,26 @@ pub struct Prepared<T> {
     pub k_ba75ef5f76: T,
     pub k_ba76185ddc: T,
     pub k_ba862a7d80: T,
+    pub k_ba8997d840: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
     pub k_bac6caf386: T,
     pub k_bad9f14e0d: T,
     pub k_bae2a756d9: T,
+    pub k_baee31b726: T,
     pub k_baf1633772: T,
     pub k_baf9ecab50: T,
     pub k_bba49f18e7: T,
     pub k_bbadfcec44: T,
+    pub k_bbb42b8260: T,
     pub k_bbd1a1bfcc: T,
     pub k_bbd3020196: T,
-    pub k_bbdc2dd756: T,
     pub k_bbe27be5aa: T,
+    pub k_bbf7e2b3ef: T,
+    pub k_bbfd37f597: T,
+    pub k_bbfd39f597: T,
+    pub k_bbfd3af597: T,
+    pub k_bbfd3bf597: T,
     pub k_bc03de2f6d: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
@@ -3859,21 +4047,23 @@ pub struct Prepared<T> {
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
     pub k_bc5612552c: T,
-    pub k_bc6a68847d: T,
     pub k_bc74fe2407: T,
+    pub k_bc7961f750: T,
+    pub k_bc7f8d4a9c: T,
     pub k_bc8252beea: T,
     pub k_bc999acd42: T,
+    pub k_bc9cbac3a7: T,
     pub k_bcbcb8dbe1: T,
     pub k_bcf7bc5820: T,
     pub k_bcf9b8f7f0: T,
     pub k_bd0a433ac7: T,
     pub k_bd0efbcf93: T,
-    pub k_bd12b4ef44: T,
     pub k_bd166a81f9: T,
     pub k_bd17017390: T,
     pub k_bd23cfc33a: T,
     pub k_bd270804e8: T,
     pub k_bd270904e8: T,
+    pub k_bd382a8d35: T,
     pub k_bd3fec9447: T,
     pub k_bd49000970: T,
     pub k_bd4df2e564: T,
@@ -3882,9 +4072,7 @@ pub struct Prepared<T> {
     pub k_bd6299145d: T,
     pub k_bd68a13294: T,
     pub k_bd7695a100: T,
-    pub k_bd7847e4df: T,
     pub k_bd886bee2f: T,
-    pub k_bd891d3e2f: T,
     pub k_bd8d333784: T,
     pub k_bd96c09a05: T,
     pub k_bd972069c9: T,
@@ -3895,14 +4083,12 @@ pub struct Prepared<T> {
     pub k_bdfd1a87fa: T,
     pub k_be29e08301: T,
     pub k_be2e799bfc: T,
-    pub k_be33c227a8: T,
     pub k_be38b651e2: T,
     pub k_be3bf107be: T,
+    pub k_be41152d1f: T,
     pub k_be423dce0a: T,
     pub k_be5f12df10: T,
     pub k_be5f4cf5cf: T,
-    pub k_be6786e552: T,
-    pub k_be6e527083: T,
     pub k_be7a5c679a: T,
     pub k_be88c0a73c: T,
     pub k_be8aa91207: T,
@@ -3914,7 +4100,7 @@ pub struct Prepared<T> {
     pub k_bed8831e1b: T,
     pub k_bedc072e96: T,
     pub k_bee2c8908f: T,
-    pub k_bf0c30a4ae: T,
+    pub k_bee9fb6cb7: T,
     pub k_bf2fda5c4c: T,
     pub k_bf32bd6b4f: T,
     pub k_bf3eb1cbc9: T,
@@ -3929,6 +4115,8 @@ pub struct Prepared<T> {
     pub k_bf6e2468cd: T,
     pub k_bf6f5e0e10: T,
     pub k_bf96d479d8: T,
+    pub k_bfb1f1a8be: T,
+    pub k_bfb571e182: T,
     pub k_bfcc80a37c: T,
     pub k_bfccfa65a9: T,
     pub k_bfda18f5a1: T,
@@ -3940,6 +4128,7 @@ pub struct Prepared<T> {
     pub k_c021472688: T,
     pub k_c037323efd: T,
     pub k_c037353efd: T,
+    pub k_c04057bf50: T,
     pub k_c06dd1577b: T,
     pub k_c07800f144: T,
     pub k_c081cb104f: T,
@@ -3953,7 +4142,6 @@ pub struct Prepared<T> {
     pub k_c0bb927ef3: T,
     pub k_c0c4181cf3: T,
     pub k_c0d12ba986: T,
-    pub k_c0d1cfc5dc: T,
     pub k_c0e0e914ce: T,
     pub k_c0e2d36f33: T,
     pub k_c0e6b9da48: T,
@@ -3972,14 +4160,12 @@ pub struct Prepared<T> {
     pub k_c1adcf2c5f: T,
     pub k_c1ba39a735: T,
     pub k_c1be1e3a4f: T,
-    pub k_c1c3c18969: T,
-    pub k_c1c5c6caf5: T,
-    pub k_c1d139ebd1: T,
-    pub k_c1d3a97da1: T,
+    pub k_c1ce88bd77: T,
     pub k_c1e1cf37fd: T,
     pub k_c1e1d137fd: T,
     pub k_c1e1d237fd: T,
     pub k_c21836681c: T,
+    pub k_c223a56bbc: T,
     pub k_c2274b5017: T,
     pub k_c22c2550c1: T,
     pub k_c24c7e89ef: T,
@@ -3999,12 +4185,13 @@ pub struct Prepared<T> {
     pub k_c2d545eae4: T,
     pub k_c2ea205e73: T,
     pub k_c2f178c253: T,
-    pub k_c331f84920: T,
+    pub k_c3269b9476: T,
     pub k_c3672633e6: T,
     pub k_c387419dc6: T,
     pub k_c38800d215: T,
+    pub k_c39a546afd: T,
     pub k_c3cc2e173f: T,
-    pub k_c3f995597c: T,
+    pub k_c403b10b41: T,
     pub k_c42230ca58: T,
     pub k_c427c54f13: T,
     pub k_c431804016: T,
@@ -4014,12 +4201,13 @@ pub struct Prepared<T> {
     pub k_c44fe5b8d4: T,
     pub k_c456716bb1: T,
     pub k_c457899c50: T,
-    pub k_c45d23974b: T,
     pub k_c47c2b563a: T,
+    pub k_c48eb91230: T,
     pub k_c4d9a7094a: T,
     pub k_c4e21f1295: T,
     pub k_c4f911e7ba: T,
     pub k_c50765727f: T,
+    pub k_c51a55ba65: T,
     pub k_c51d14f6dd: T,
     pub k_c532b9346b: T,
     pub k_c548c2e50c: T,
@@ -4028,9 +4216,12 @@ pub struct Prepared<T> {
     pub k_c59ea3cf16: T,
     pub k_c5a4c8ac92: T,
     pub k_c5bf4c64dc: T,
+    pub k_c60bdbd380: T,
+    pub k_c6158f0144: T,
     pub k_c6187fd2e0: T,
     pub k_c62221b735: T,
     pub k_c62911f242: T,
+    pub k_c62af460d8: T,
     pub k_c63a606394: T,
     pub k_c65e243e6d: T,
     pub k_c660deeb5c: T,
@@ -4040,7 +4231,10 @@ pub struct Prepared<T> {
     pub k_c69f099633: T,
     pub k_c6a2992f63: T,
     pub k_c6b0ca882d: T,
+    pub k_c6b598094d: T,
     pub k_c6c25611f1: T,
+    pub k_c6c578f328: T,
+    pub k_c6ca878ff5: T,
     pub k_c6d3e8fb59: T,
     pub k_c6df4f8f74: T,
     pub k_c6ec790657: T,
@@ -4049,11 +4243,11 @@ pub struct Prepared<T> {
     pub k_c7085b9f76: T,
     pub k_c71ccc2d3c: T,
     pub k_c72a901a35: T,
-    pub k_c72f67dd97: T,
     pub k_c732a9e46b: T,
     pub k_c742378302: T,
     pub k_c7433b7812: T,
     pub k_c7620c139f: T,
+    pub k_c76d9d81be: T,
     pub k_c7762f04f6: T,
     pub k_c7763004f6: T,
     pub k_c7763604f6: T,
@@ -4069,6 +4263,7 @@ pub struct Prepared<T> {
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
+    pub k_c83eaa6616: T,
     pub k_c84542ec11: T,
     pub k_c84543ec11: T,
     pub k_c84544ec11: T,
@@ -4083,20 +4278,21 @@ pub struct Prepared<T> {
     pub k_c917374414: T,
     pub k_c96edd14e0: T,
     pub k_c977c8052f: T,
-    pub k_c9818de63b: T,
     pub k_c981b1acdf: T,
-    pub k_c98a42a882: T,
+    pub k_c992a88c21: T,
     pub k_c9a52b37b2: T,
+    pub k_c9cf23d85f: T,
     pub k_c9e3fe7d08: T,
     pub k_c9e4418fde: T,
     pub k_c9e7d2f2f3: T,
-    pub k_ca102f51b2: T,
+    pub k_ca1bdd7706: T,
     pub k_ca1d341608: T,
     pub k_ca23c1be3c: T,
     pub k_ca23e955af: T,
     pub k_ca48a0bf4f: T,
     pub k_ca4d613a4b: T,
     pub k_ca4ef266d6: T,
+    pub k_ca594e6ee1: T,
     pub k_ca68ec3f3e: T,
     pub k_ca8b00e2bd: T,
     pub k_caa0ee8aa4: T,
@@ -4113,6 +4309,7 @@ pub struct Prepared<T> {
     pub k_cb345f4d43: T,
     pub k_cb34604d43: T,
     pub k_cb3bf594ea: T,
+    pub k_cb40289f33: T,
     pub k_cb40d305a8: T,
     pub k_cb486d6210: T,
     pub k_cb5e0206f7: T,
@@ -4120,15 +4317,18 @@ pub struct Prepared<T> {
     pub k_cb733d7d20: T,
     pub k_cb77e50c3a: T,
     pub k_cb82dc8f0b: T,
+    pub k_cb8b8e9e5d: T,
     pub k_cb914c31b3: T,
     pub k_cb949734d6: T,
     pub k_cb98df3542: T,
+    pub k_cbbb9e42f4: T,
     pub k_cbed83091f: T,
+    pub k_cbee9ca000: T,
     pub k_cbf9cd1c1a: T,
     pub k_cc07ce4e27: T,
     pub k_cc1cfa5aee: T,
     pub k_cc1efae432: T,
-    pub k_cc38b34956: T,
+    pub k_cc1f76483e: T,
     pub k_cc3c3f6582: T,
     pub k_cc3c416582: T,
     pub k_cc3c426582: T,
@@ -4136,13 +4336,11 @@ pub struct Prepared<T> {
     pub k_cc4adda2a1: T,
     pub k_cc4f31d2b6: T,
     pub k_cc5a7416c1: T,
-    pub k_cc6275ea65: T,
     pub k_cc66a13181: T,
     pub k_cc79d7b14e: T,
     pub k_cc91aca470: T,
     pub k_cca7088a18: T,
     pub k_cca81ca725: T,
-    pub k_ccd223ca26: T,
     pub k_ccd3d96822: T,
     pub k_ccd6a7b1b7: T,
     pub k_ccdc161cf5: T,
@@ -4154,42 +4352,45 @@ pub struct Prepared<T> {
     pub k_cd1398fe02: T,
     pub k_cd32288ce2: T,
     pub k_cd411eb388: T,
-    pub k_cd5d4d8c7a: T,
     pub k_cd649e1d19: T,
     pub k_cd67c672d8: T,
-    pub k_cd8817be5e: T,
     pub k_cd8f8fb91c: T,
     pub k_cd9a9566d6: T,
     pub k_cd9cf6566a: T,
+    pub k_cda174ad43: T,
     pub k_cdabd7030d: T,
     pub k_cdc1970e08: T,
     pub k_cdc582cd45: T,
     pub k_cdd18f043c: T,
+    pub k_cdd61b64e3: T,
     pub k_cdf34a7588: T,
     pub k_ce01f6ceae: T,
-    pub k_ce06ebf7bd: T,
     pub k_ce14e2a217: T,
     pub k_ce20c154e4: T,
     pub k_ce2e030122: T,
     pub k_ce3e22bf59: T,
     pub k_ce4a4f0086: T,
+    pub k_ce4b31c16c: T,
     pub k_ce5c222995: T,
     pub k_ce72f9f334: T,
     pub k_ce9951b366: T,
     pub k_ce9fe6f1a0: T,
     pub k_ceb1385d0b: T,
     pub k_cec09c35b4: T,
-    pub k_ced685bf52: T,
+    pub k_cec9ca93de: T,
     pub k_cedd477af5: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
     pub k_cf11399ca0: T,
     pub k_cf113a9ca0: T,
     pub k_cf11409ca0: T,
+    pub k_cf1675fb86: T,
     pub k_cf1a7206bc: T,
     pub k_cf1f7feeb4: T,
     pub k_cf2862ad59: T,
     pub k_cf33f712bc: T,
+    pub k_cf48525c82: T,
+    pub k_cf4d2fc7b9: T,
     pub k_cf4feac765: T,
     pub k_cf6b891729: T,
     pub k_cf71f1f85c: T,
@@ -4198,19 +4399,21 @@ pub struct Prepared<T> {
     pub k_cfa2dd89f9: T,
     pub k_cfb6379493: T,
     pub k_cfc292a7e3: T,
-    pub k_cfd9b09b92: T,
     pub k_cfe65511c4: T,
     pub k_cff575443a: T,
+    pub k_cffa4fc8e0: T,
     pub k_d0118225e2: T,
     pub k_d028e088a7: T,
+    pub k_d02bf38ff0: T,
     pub k_d04683336b: T,
+    pub k_d06b1d65a9: T,
     pub k_d079dca13f: T,
     pub k_d08498f10d: T,
     pub k_d0a5bb1623: T,
     pub k_d0b2493983: T,
+    pub k_d0b7de2696: T,
     pub k_d0c4289124: T,
     pub k_d0c6da59bf: T,
-    pub k_d0d5c99410: T,
     pub k_d0e9f92459: T,
     pub k_d0ee29b348: T,
     pub k_d0f50feb5d: T,
@@ -4226,9 +4429,7 @@ pub struct Prepared<T> {
     pub k_d1be257e0f: T,
     pub k_d1be267e0f: T,
     pub k_d1c27f0282: T,
-    pub k_d1d17ff404: T,
     pub k_d1e155618f: T,
-    pub k_d1ed0a2b6a: T,
     pub k_d2179397a1: T,
     pub k_d22d0bf9ef: T,
     pub k_d22e313add: T,
@@ -4238,28 +4439,27 @@ pub struct Prepared<T> {
     pub k_d23f061c01: T,
     pub k_d24480db43: T,
     pub k_d24dfdb2ee: T,
+    pub k_d2568f37e1: T,
+    pub k_d25dec0b86: T,
     pub k_d2683e73d0: T,
     pub k_d26a3ef2e6: T,
     pub k_d26a43f2e6: T,
     pub k_d26a44f2e6: T,
     pub k_d26d899153: T,
     pub k_d276797b97: T,
-    pub k_d280642803: T,
     pub k_d2864a8dc0: T,
     pub k_d288527815: T,
-    pub k_d2933c1fe1: T,
     pub k_d2b46863a7: T,
     pub k_d2cbba1fe4: T,
-    pub k_d2cc4e3851: T,
     pub k_d2cfab1501: T,
     pub k_d2db3fe0f2: T,
     pub k_d2e79daee7: T,
     pub k_d2f2278af8: T,
     pub k_d31a1be364: T,
+    pub k_d31defcb1e: T,
     pub k_d357e34cbf: T,
     pub k_d368dca297: T,
     pub k_d369aea374: T,
-    pub k_d3747d6510: T,
     pub k_d38371205f: T,
     pub k_d3931b61f1: T,
     pub k_d395e8e459: T,
@@ -4267,12 +4467,13 @@ pub struct Prepared<T> {
     pub k_d3a41963e0: T,
     pub k_d3b2561438: T,
     pub k_d3b9785d47: T,
-    pub k_d3d89a316a: T,
+    pub k_d3d58bf836: T,
     pub k_d3df16d6af: T,
     pub k_d41b6ad18f: T,
     pub k_d41ca6e27e: T,
     pub k_d424025e9b: T,
     pub k_d476ee77a3: T,
+    pub k_d482725d39: T,
     pub k_d4a8e848be: T,
     pub k_d4ac2ac62e: T,
     pub k_d4ba4f1c86: T,
@@ -4284,7 +4485,8 @@ pub struct Prepared<T> {
     pub k_d4e8d6f242: T,
     pub k_d4e8d8f242: T,
     pub k_d4ffe706c0: T,
-    pub k_d50e03bc66: T,
+    pub k_d501e8d5ef: T,
+    pub k_d50d4350ce: T,
     pub k_d51859db22: T,
     pub k_d51c31d281: T,
     pub k_d53285e119: T,
@@ -4308,6 +4510,7 @@ pub struct Prepared<T> {
     pub k_d668006fef: T,
     pub k_d676156c0b: T,
     pub k_d6a7853a78: T,
+    pub k_d6ae298131: T,
     pub k_d6b4997696: T,
     pub k_d6c3e8bdf7: T,
     pub k_d6c649c0ad: T,
@@ -4321,8 +4524,10 @@ pub struct Prepared<T> {
     pub k_d7a7154e48: T,
     pub k_d7aa649f92: T,
     pub k_d7aa659f92: T,
+    pub k_d7c04e9b92: T,
     pub k_d7df7353a9: T,
     pub k_d7df7653a9: T,
+    pub k_d7f672e7c3: T,
     pub k_d7f8c459d9: T,
     pub k_d80843bf63: T,
     pub k_d80844bf63: T,
@@ -4343,6 +4548,7 @@ pub struct Prepared<T> {
     pub k_d8f0e42824: T,
     pub k_d9061e8856: T,
     pub k_d91bcf94ed: T,
+    pub k_d9242df41a: T,
     pub k_d92ee356d7: T,
     pub k_d9383e194c: T,
     pub k_d95a30b9e4: T,
@@ -4353,63 +4559,59 @@ pub struct Prepared<T> {
     pub k_d99e768940: T,
     pub k_d9e0d272e9: T,
     pub k_d9eb3327ea: T,
-    pub k_d9f300c029: T,
     pub k_da08c8180f: T,
     pub k_da2196dc10: T,
+    pub k_da258d82f2: T,
     pub k_da3c2518dc: T,
     pub k_da44beeaa2: T,
     pub k_da50f96810: T,
     pub k_da67be2e5d: T,
     pub k_da752a3381: T,
-    pub k_da9df37cec: T,
+    pub k_da9269dcbb: T,
     pub k_daa6364383: T,
     pub k_dab9208fce: T,
-    pub k_dae44599b9: T,
-    pub k_daf9189521: T,
     pub k_db0092bcec: T,
     pub k_db2075f090: T,
     pub k_db20bae850: T,
-    pub k_db364cc026: T,
-    pub k_db4fe6e837: T,
     pub k_db7b3e3ba7: T,
     pub k_db7f6af870: T,
     pub k_db899e5bcf: T,
     pub k_dba7b49ec9: T,
-    pub k_dbccfaae18: T,
     pub k_dbd925e098: T,
     pub k_dc00b01819: T,
     pub k_dc298ede61: T,
-    pub k_dc385568ff: T,
     pub k_dc386dc513: T,
     pub k_dc3c867c4c: T,
     pub k_dc3d909de6: T,
     pub k_dc4ba714eb: T,
     pub k_dc5cbad81f: T,
+    pub k_dc5d948de2: T,
     pub k_dc62cc4f94: T,
     pub k_dc62cd4f94: T,
     pub k_dc9f4c79f4: T,
     pub k_dca63d509d: T,
     pub k_dcb1e688bf: T,
-    pub k_dcc976a6de: T,
     pub k_dccc83ccbd: T,
     pub k_dce5944898: T,
     pub k_dd27d4a3e5: T,
+    pub k_dd2844826c: T,
     pub k_dd33d4fa3d: T,
-    pub k_dd3f5e0e98: T,
     pub k_dd481bc6d2: T,
     pub k_dd61a1502e: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
     pub k_dd6abdbb8e: T,
+    pub k_dd741d5edf: T,
     pub k_dd80ce1297: T,
     pub k_dd9c545c97: T,
     pub k_dd9d8b9d20: T,
+    pub k_dd9fc9edfc: T,
     pub k_ddaf6b314a: T,
-    pub k_ddbd6f64f1: T,
     pub k_ddd3939b73: T,
     pub k_dddbb7918a: T,
     pub k_dde3f6921a: T,
     pub k_de1c302402: T,
+    pub k_de1de12624: T,
     pub k_de1f81b004: T,
     pub k_de4f29e4cc: T,
     pub k_de68cd0999: T,
@@ -4424,8 +4626,11 @@ pub struct Prepared<T> {
     pub k_deb73a68ea: T,
     pub k_deb73b68ea: T,
     pub k_dec4c7a86d: T,
+    pub k_deccd785d7: T,
     pub k_ded7b97cae: T,
     pub k_dee04eaf82: T,
+    pub k_dee2608b1b: T,
+    pub k_defabd46fb: T,
     pub k_df0b4e56dc: T,
     pub k_df1842fdb3: T,
     pub k_df49d426b2: T,
@@ -4433,6 +4638,7 @@ pub struct Prepared<T> {
     pub k_df504da996: T,
     pub k_df65dd6e54: T,
     pub k_df720efe9d: T,
+    pub k_df74c04e59: T,
     pub k_df8081d610: T,
     pub k_dfa22d0317: T,
     pub k_dfaa7a06f6: T,
@@ -4449,15 +4655,17 @@ pub struct Prepared<T> {
     pub k_e0bf581901: T,
     pub k_e0dd15f323: T,
     pub k_e0f698c254: T,
-    pub k_e1125e5175: T,
     pub k_e138d48de0: T,
     pub k_e13d2f506d: T,
     pub k_e140668402: T,
+    pub k_e143f796ce: T,
     pub k_e166a2fc2b: T,
     pub k_e1763dca8a: T,
+    pub k_e1a8e42ad0: T,
     pub k_e1b4115480: T,
     pub k_e1bdb48d79: T,
     pub k_e1bf62cdb8: T,
+    pub k_e1c7af63cf: T,
     pub k_e1d2c393a0: T,
     pub k_e1e3a0f7ab: T,
     pub k_e20935f056: T,
@@ -4474,11 +4682,9 @@ pub struct Prepared<T> {
     pub k_e2922d2bf1: T,
     pub k_e296ed8867: T,
     pub k_e29de2d0a8: T,
-    pub k_e2a0ee456a: T,
     pub k_e2af377157: T,
     pub k_e2b688e85f: T,
     pub k_e2c7ca14ee: T,
-    pub k_e2df9f5156: T,
     pub k_e303dce52c: T,
     pub k_e30e3699dd: T,
     pub k_e31b57363f: T,
@@ -4494,16 +4700,17 @@ pub struct Prepared<T> {
     pub k_e37144836d: T,
     pub k_e3774ad9da: T,
     pub k_e379a5974d: T,
-    pub k_e37dac162d: T,
     pub k_e386beea4d: T,
     pub k_e387291aaf: T,
     pub k_e38b61a01e: T,
     pub k_e38f303506: T,
     pub k_e3abd5b0d7: T,
+    pub k_e3b0f4b20e: T,
     pub k_e3d160843c: T,
     pub k_e3d163843c: T,
     pub k_e3d4560fb4: T,
     pub k_e3eed316fa: T,
+    pub k_e40846138f: T,
     pub k_e408dc9d59: T,
     pub k_e40900c3e7: T,
     pub k_e42e30d656: T,
@@ -4521,19 +4728,27 @@ pub struct Prepared<T> {
     pub k_e4d556fcf9: T,
     pub k_e4d91fefb7: T,
     pub k_e4e2b0e837: T,
+    pub k_e4eff65be1: T,
     pub k_e4f0648dc7: T,
+    pub k_e4f1d2c74b: T,
     pub k_e4ff1c8230: T,
     pub k_e508d8a242: T,
+    pub k_e53641f788: T,
+    pub k_e53f940051: T,
     pub k_e545703fc9: T,
+    pub k_e55d9d430b: T,
+    pub k_e568c9494f: T,
+    pub k_e578e2fd4c: T,
     pub k_e58701af95: T,
     pub k_e598cd0b3b: T,
-    pub k_e5bee10670: T,
     pub k_e5c8c2988d: T,
     pub k_e5dccff5ab: T,
+    pub k_e5e6e35422: T,
     pub k_e5eb0af87c: T,
     pub k_e5feaeeaca: T,
     pub k_e62889e57c: T,
     pub k_e62e1a13f0: T,
+    pub k_e633553e21: T,
     pub k_e63a7756ee: T,
     pub k_e63c9d814c: T,
     pub k_e660b975aa: T,
@@ -4554,19 +4769,25 @@ pub struct Prepared<T> {
     pub k_e79fb363f2: T,
     pub k_e79fb463f2: T,
     pub k_e7a66c54e1: T,
+    pub k_e7ac8338a8: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
+    pub k_e7c63cbcf3: T,
     pub k_e7c79ae598: T,
     pub k_e7d62a6cf3: T,
-    pub k_e7dfc40726: T,
     pub k_e7e2484dc7: T,
     pub k_e7f40bd470: T,
     pub k_e7fea051ee: T,
+    pub k_e808864492: T,
     pub k_e80e5fa598: T,
+    pub k_e81dcc1f3d: T,
     pub k_e82f9a1e9f: T,
     pub k_e83197e800: T,
+    pub k_e85c4adfbc: T,
     pub k_e87533c9ed: T,
+    pub k_e87b540aee: T,
     pub k_e884b2daf9: T,
+    pub k_e89b7e3dba: T,
     pub k_e8adafc70a: T,
     pub k_e8cc2ab789: T,
     pub k_e8d870733c: T,
@@ -4575,13 +4796,12 @@ pub struct Prepared<T> {
     pub k_e91bccc471: T,
     pub k_e94f56549f: T,
     pub k_e95148a132: T,
+    pub k_e973b51657: T,
     pub k_e97ab564ec: T,
     pub k_e98e77af89: T,
     pub k_e9bbf633d0: T,
     pub k_e9c22e5aff: T,
     pub k_e9c933af67: T,
-    pub k_e9cc17c54e: T,
-    pub k_e9e77ca19f: T,
     pub k_ea172390fe: T,
     pub k_ea2626b44b: T,
     pub k_ea3be3144e: T,
@@ -4600,11 +4820,14 @@ pub struct Prepared<T> {
     pub k_eacfc2738a: T,
     pub k_eaf0639f50: T,
     pub k_eaf179f60e: T,
+    pub k_eb051bef70: T,
+    pub k_eb4ce1d0eb: T,
     pub k_eb509e625d: T,
     pub k_eb5b894048: T,
     pub k_eb62bdae09: T,
     pub k_eb69de3ec0: T,
     pub k_eb9305c829: T,
+    pub k_eb946c6997: T,
     pub k_eb9b3c3fef: T,
     pub k_eb9bc41a2a: T,
     pub k_eba0208398: T,
@@ -4615,16 +4838,14 @@ pub struct Prepared<T> {
     pub k_ebe1acacfa: T,
     pub k_ebff698ec5: T,
     pub k_ec1705d039: T,
-    pub k_ec1be793cd: T,
     pub k_ec3b1cb028: T,
     pub k_ec3b809b60: T,
-    pub k_ec4eb90a06: T,
     pub k_ec4f0a3eca: T,
     pub k_ec631b6ac9: T,
+    pub k_ec6c2254d4: T,
     pub k_ec72075ab6: T,
     pub k_ec74b136a5: T,
     pub k_ec8601cdfa: T,
-    pub k_ecbcc6884d: T,
     pub k_ecc58672f7: T,
     pub k_ecc58c72f7: T,
     pub k_ecc58d72f7: T,
@@ -4635,12 +4856,16 @@ pub struct Prepared<T> {
     pub k_ed1a4f1006: T,
     pub k_ed3426c91d: T,
     pub k_ed4b9d49c9: T,
+    pub k_ed51adb9aa: T,
     pub k_ed65c645eb: T,
     pub k_ed6712da94: T,
     pub k_ed7f2b37fb: T,
     pub k_ed858bf8ac: T,
     pub k_ed88b83d99: T,
     pub k_ed932b081a: T,
+    pub k_ed972f1922: T,
+    pub k_ed99bb34e7: T,
+    pub k_ed9c032ac9: T,
     pub k_edc809c9ce: T,
     pub k_edea53e326: T,
     pub k_edfc936ab8: T,
@@ -4648,7 +4873,6 @@ pub struct Prepared<T> {
     pub k_ee0501b637: T,
     pub k_ee1c099e89: T,
     pub k_ee3e0eaf51: T,
-    pub k_ee5d4536c5: T,
     pub k_ee5f802e8b: T,
     pub k_ee621a7f93: T,
     pub k_ee643a87ba: T,
@@ -4659,12 +4883,14 @@ pub struct Prepared<T> {
     pub k_eeb39407cd: T,
     pub k_eebf6a37e6: T,
     pub k_eec627c560: T,
-    pub k_eede404e07: T,
+    pub k_eed4b9340a: T,
+    pub k_eee504ab8a: T,
     pub k_eeed68a406: T,
     pub k_ef0ef0cad8: T,
     pub k_ef3a37b3f5: T,
     pub k_ef3a8783ad: T,
-    pub k_ef51d518d5: T,
+    pub k_ef5c0d6281: T,
+    pub k_ef72d10522: T,
     pub k_ef839286a3: T,
     pub k_ef839386a3: T,
     pub k_ef839886a3: T,
@@ -4676,6 +4902,7 @@ pub struct Prepared<T> {
     pub k_efabf9df4b: T,
     pub k_efbd0ffb3c: T,
     pub k_efc6c1d934: T,
+    pub k_efda349415: T,
     pub k_efdfd73616: T,
     pub k_f012f97c48: T,
     pub k_f01529cf37: T,
@@ -4683,7 +4910,6 @@ pub struct Prepared<T> {
     pub k_f025c14170: T,
     pub k_f025c74170: T,
     pub k_f025c84170: T,
-    pub k_f03d900466: T,
     pub k_f05310ec05: T,
     pub k_f05ee748f2: T,
     pub k_f06c0e2337: T,
@@ -4691,6 +4917,7 @@ pub struct Prepared<T> {
     pub k_f0c1eba77f: T,
     pub k_f0cb11ec58: T,
     pub k_f0d2b85be1: T,
+    pub k_f0d2dd7844: T,
     pub k_f0d6a4af8d: T,
     pub k_f0d8299a92: T,
     pub k_f0ec9c1c57: T,
@@ -4702,26 +4929,28 @@ pub struct Prepared<T> {
     pub k_f1334615f7: T,
     pub k_f159c4c1ca: T,
     pub k_f163d2ea91: T,
+    pub k_f16e1dc9e2: T,
     pub k_f1ab2ce7c8: T,
     pub k_f1ab2de7c8: T,
     pub k_f1ab2ee7c8: T,
     pub k_f1b5272bd4: T,
+    pub k_f1b6820615: T,
     pub k_f1bf398ecd: T,
     pub k_f1cd1bdf1e: T,
     pub k_f1ddaf6670: T,
-    pub k_f1e0cc4507: T,
     pub k_f1e4744bf1: T,
-    pub k_f1e7febc43: T,
+    pub k_f1f04a360b: T,
     pub k_f1fc5cc384: T,
     pub k_f212649628: T,
     pub k_f2169f5471: T,
-    pub k_f21b7cc79c: T,
     pub k_f21c74fcf0: T,
+    pub k_f22730f249: T,
     pub k_f22dcca0a3: T,
     pub k_f234a96ec0: T,
     pub k_f236888382: T,
     pub k_f24572edfa: T,
     pub k_f256e709e3: T,
+    pub k_f2684bba6c: T,
     pub k_f29658d3ee: T,
     pub k_f29659d3ee: T,
     pub k_f2965ed3ee: T,
@@ -4732,34 +4961,40 @@ pub struct Prepared<T> {
     pub k_f2ded64376: T,
     pub k_f2e145e6bf: T,
     pub k_f2e7ccb2fc: T,
+    pub k_f2ebb30610: T,
     pub k_f2fdd562ff: T,
+    pub k_f3094ea7a2: T,
     pub k_f32fac1cbe: T,
     pub k_f3490587d4: T,
+    pub k_f387805071: T,
     pub k_f39f1d2b94: T,
     pub k_f3a75ed9ea: T,
     pub k_f3aa530bae: T,
     pub k_f3ad04e328: T,
     pub k_f3b11d9553: T,
-    pub k_f4074546b6: T,
+    pub k_f3c85d378d: T,
+    pub k_f3ebca7687: T,
     pub k_f41070ea3a: T,
     pub k_f43fc76890: T,
     pub k_f452d84cc4: T,
     pub k_f45f27a751: T,
     pub k_f462dc8db5: T,
+    pub k_f4741528f2: T,
     pub k_f4789d183d: T,
     pub k_f481f16c4c: T,
     pub k_f489a7fecd: T,
     pub k_f48d5cbf71: T,
+    pub k_f492ffefd3: T,
+    pub k_f49d3a4b05: T,
     pub k_f4abb0fbec: T,
     pub k_f4d9b47510: T,
     pub k_f4f0ad158e: T,
     pub k_f51b9fc17d: T,
     pub k_f521aca280: T,
     pub k_f52e0ab92d: T,
+    pub k_f52e3684b8: T,
     pub k_f544644dba: T,
     pub k_f544b53840: T,
-    pub k_f5501562dc: T,
-    pub k_f5808abbe2: T,
     pub k_f597bf05d2: T,
     pub k_f59b31588e: T,
     pub k_f5aef497be: T,
@@ -4772,12 +5007,14 @@ pub struct Prepared<T> {
     pub k_f5f82dd17b: T,
     pub k_f60bc46601: T,
     pub k_f615dd67d4: T,
+    pub k_f6270e5959: T,
     pub k_f63f0909ad: T,
     pub k_f63f710f01: T,
     pub k_f65622323c: T,
     pub k_f65623323c: T,
     pub k_f65d1a7d03: T,
     pub k_f66ae28846: T,
+    pub k_f66cbe46fe: T,
     pub k_f6756442d2: T,
     pub k_f68889ed2a: T,
     pub k_f68ac15c0e: T,
@@ -4786,18 +5023,17 @@ pub struct Prepared<T> {
     pub k_f697b3ee5e: T,
     pub k_f69c05683b: T,
     pub k_f69e8528a9: T,
-    pub k_f6ac9d3d51: T,
     pub k_f6acb112eb: T,
     pub k_f6fadc8113: T,
     pub k_f704acaae4: T,
     pub k_f70b304e93: T,
     pub k_f70e3de31a: T,
-    pub k_f71871217d: T,
     pub k_f72814c9b8: T,
+    pub k_f72b528ad8: T,
+    pub k_f73152cb03: T,
     pub k_f759ba06a1: T,
     pub k_f75c08eecb: T,
     pub k_f76aff82d6: T,
-    pub k_f76d65527f: T,
     pub k_f775dfb9f5: T,
     pub k_f784cfb1a4: T,
     pub k_f7c61e6674: T,
@@ -4808,7 +5044,10 @@ pub struct Prepared<T> {
     pub k_f7ff0ed6d4: T,
     pub k_f808521d7e: T,
     pub k_f80ecbd993: T,
+    pub k_f81ce8b352: T,
     pub k_f83fd658f4: T,
+    pub k_f85ba14577: T,
+    pub k_f85ca64384: T,
     pub k_f85d5bd4c0: T,
     pub k_f869bcee21: T,
     pub k_f8905fc6d4: T,
@@ -4825,20 +5064,20 @@ pub struct Prepared<T> {
     pub k_f8ee6b3ca6: T,
     pub k_f90476c72b: T,
     pub k_f904b58ad2: T,
+    pub k_f919c572db: T,
     pub k_f929d4d602: T,
+    pub k_f92ea2ce28: T,
     pub k_f9445c85c9: T,
     pub k_f958f83b53: T,
-    pub k_f95b2a3a96: T,
     pub k_f96a108e72: T,
     pub k_f9755d8bf9: T,
     pub k_f9907e9651: T,
-    pub k_f991329d4c: T,
     pub k_f991a64ad5: T,
     pub k_f994c7e8ab: T,
     pub k_f99af24148: T,
     pub k_f9b8b5aeb8: T,
     pub k_f9be483684: T,
-    pub k_f9d7c0f3e0: T,
+    pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_f9f086f221: T,
     pub k_fa15243ec8: T,
@@ -4855,6 +5094,7 @@ pub struct Prepared<T> {
     pub k_fa6d4c7a5e: T,
     pub k_fa71d956a7: T,
     pub k_fa7256cd20: T,
+    pub k_fa731fc2bb: T,
     pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa963d27d2: T,
@@ -4876,6 +5116,9 @@ pub struct Prepared<T> {
     pub k_fb76eb143b: T,
     pub k_fb91d3a513: T,
     pub k_fb92e67597: T,
+    pub k_fba044a699: T,
+    pub k_fba821110b: T,
+    pub k_fbabd6c75e: T,
     pub k_fbb6390319: T,
     pub k_fbc055063c: T,
     pub k_fbc8c1a092: T,
@@ -4889,24 +5132,29 @@ pub struct Prepared<T> {
     pub k_fc75089655: T,
     pub k_fc7a5c9c21: T,
     pub k_fc83e03a0e: T,
+    pub k_fcad41605f: T,
     pub k_fcd3594a39: T,
     pub k_fcdc284585: T,
     pub k_fce583dcb4: T,
     pub k_fce9a3caf5: T,
+    pub k_fcf17285ff: T,
+    pub k_fd11410ac0: T,
     pub k_fd2d014617: T,
     pub k_fd412c4015: T,
     pub k_fd412d4015: T,
     pub k_fd41334015: T,
+    pub k_fd4a454024: T,
     pub k_fd5a1a1a4d: T,
     pub k_fd6779bc32: T,
+    pub k_fd83689b5f: T,
     pub k_fd84ac5df1: T,
     pub k_fd97c65bf5: T,
     pub k_fda2d8f8cf: T,
+    pub k_fda785b6c3: T,
     pub k_fda7bbf1cb: T,
     pub k_fdb1f61933: T,
     pub k_fdb41e86d6: T,
     pub k_fdc53046ce: T,
-    pub k_fdcbffc915: T,
     pub k_fddf88ba2f: T,
     pub k_fe04a8f195: T,
     pub k_fe194f47fb: T,
@@ -4920,7 +5168,6 @@ pub struct Prepared<T> {
     pub k_fe75595b7c: T,
     pub k_fe755e5b7c: T,
     pub k_fe755f5b7c: T,
-    pub k_fe7d219df6: T,
     pub k_fe83e9a86f: T,
     pub k_fe87119fed: T,
     pub k_fe87129fed: T,
@@ -4942,10 +5189,12 @@ pub struct Prepared<T> {
     pub k_ff6ca828ed: T,
     pub k_ff6ca928ed: T,
     pub k_ff6cae28ed: T,
+    pub k_ff78e3ab83: T,
     pub k_ff950adfe3: T,
     pub k_ff9e007648: T,
     pub k_ffc2a30240: T,
     pub k_ffddcea2f1: T,
+    pub k_fff1931f8c: T,
     pub k_fff80ac497: T,
     pub k_fffb1deb41: T,
 }
@@ -4957,7 +5206,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 4294)
+        write!(f, "Prepared {{ {} values }}", 4526)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -5116,6 +5365,11 @@ impl<T: Real> Prepared<T> {
         let h_9b39c611b8 = k_435fa33984 * k_aca010a2fc;
         let k_cbf99c5853 = h_1fe9c8964e;
         let h_9df3c6634c = k_435fa33984 * k_cbf99c5853;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_5832317bce = h_aba9b8dc41 * rocket_mass;
+        let h_6881798312 = -(h_5832317bce);
+        let k_a32de57d4c = h_6881798312;
+        let h_9df70426c7 = k_435fa33984 * k_a32de57d4c;
         let k_fad4ca977b = h_1fe9c8964e;
         let h_9e6a3dfc18 = k_57c56a38a2 * k_fad4ca977b;
         let h_fc69cb6b99 = pivot_z * rocket_mass;
@@ -5125,6 +5379,8 @@ impl<T: Real> Prepared<T> {
         let h_a2ebe9b05c = k_435fa33984 * k_903e1fdd9f;
         let k_07ab11085a = h_1fe9c8964e;
         let h_a4ce078f53 = T::c(0.0) * k_07ab11085a;
+        let k_7988caf5b8 = h_5832317bce;
+        let h_a6e3af02b0 = k_435fa33984 * k_7988caf5b8;
         let k_a0a3083e9d = h_1fe9c8964e;
         let h_a724b6059b = k_435fa33984 * k_a0a3083e9d;
         let k_adb40336c7 = h_1fe9c8964e;
@@ -5151,6 +5407,8 @@ impl<T: Real> Prepared<T> {
         let h_d8ef036283 = k_0755a01802 * k_435fa33984;
         let k_11f670867b = h_1fe9c8964e;
         let h_d921ae034d = T::c(0.0) * k_11f670867b;
+        let k_df31990eb9 = rocket_mass;
+        let h_dbb4324dbb = k_435fa33984 * k_df31990eb9;
         let k_a22e611e39 = h_0e81779363;
         let h_de8dd9a707 = k_435fa33984 * k_a22e611e39;
         let k_dd2a46efe2 = h_e440db9e8a;
@@ -5218,9 +5476,10 @@ impl<T: Real> Prepared<T> {
         let h_782daa6ceb = h_6e3c7a29f3 + h_ab36316764;
         let h_17e0a4b661 = h_b65a71107e * h_b65a71107e;
         let h_a4c113b7e6 = h_17e0a4b661.recip();
-        let h_e7eea91ef4 = T::c(0.016666666666666666) * h_a4c113b7e6;
-        let h_63849d1cab = h_782daa6ceb * h_e7eea91ef4 * ramp_length;
-        let k_00173aa410 = h_63849d1cab;
+        let h_da1cccaed5 = h_a4c113b7e6 * ramp_length;
+        let h_4dd8f1a942 = h_782daa6ceb * h_da1cccaed5;
+        let h_1b203681d0 = T::c(0.016666666666666666) * h_4dd8f1a942;
+        let k_00173aa410 = h_1b203681d0;
         let k_001bfcc451 = h_1fe9c8964e;
         let k_00402d2457 = h_c57e2a933e;
         let k_00478e1803 = h_1fe9c8964e;
@@ -5250,10 +5509,13 @@ impl<T: Real> Prepared<T> {
         let h_15e663fca2 = T::c(0.00009259259259259259) * h_d3b07c2212 * h_f7ee4058fc;
         let k_004a09d8ce = h_15e663fca2;
         let k_00768154d9 = h_c57e2a933e;
+        let h_1da98d1ef8 = T::c(2.0) * h_5832317bce;
+        let k_00a47f11bc = h_1da98d1ef8;
         let k_00ae1df1d9 = h_0e81779363;
         let h_21e4471d26 = h_ed4a788427 * rocket_mass;
         let k_00c3399db2 = h_21e4471d26;
         let k_00c54c57ac = h_c57e2a933e;
+        let k_00eb265587 = h_1fe9c8964e;
         let k_00f132f3ba = pivot_x;
         let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
         let k_00fae5c0c0 = h_3e90b964c2;
@@ -5262,6 +5524,8 @@ impl<T: Real> Prepared<T> {
         let h_08fc8e5ddb = h_988058fb41 * rocket_mass;
         let h_045ecb5c74 = T::c(-0.005555555555555556) * h_08fc8e5ddb;
         let k_013d960b9e = h_045ecb5c74;
+        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
+        let k_0141eb0b7c = h_4f6e71a2e4;
         let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
         let h_128f8d949c = T::c(3.0) * pivot_z;
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
@@ -5275,9 +5539,9 @@ impl<T: Real> Prepared<T> {
         let h_3a10d2f785 = T::c(-0.5) * friction;
         let h_e13bded230 = h_3a10d2f785 * h_bcaa8d1793;
         let k_014d36ef04 = h_e13bded230;
-        let h_35a805d968 = h_a7932e5189 * rocket_mass;
-        let k_018cd78560 = h_35a805d968;
-        let k_01ae104cf2 = h_fc69cb6b99;
+        let k_015fd9d7db = h_1fe9c8964e;
+        let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
+        let k_018cd78560 = h_eb53bbb13a;
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
         let k_01b0ceb9d6 = h_fcc68df7f1;
         let h_30681fcf3b = pivot_x * rocket_mass;
@@ -5303,6 +5567,16 @@ impl<T: Real> Prepared<T> {
         let h_544aa7e4c7 = h_04ea829e61 + h_deedda7570;
         let h_2e8bc669e9 = T::c(0.08333333333333333) * h_544aa7e4c7;
         let k_0201bc30d3 = h_2e8bc669e9;
+        let h_e073948109 = T::c(0.16666666666666666) * h_544aa7e4c7;
+        let k_0213a2f729 = h_e073948109;
+        let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
+        let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
+        let k_0213a3f729 = h_4d4e096633;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
+        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
+        let k_0213a8f729 = h_f8304ce48d;
         let k_02465a862a = h_0e81779363;
         let h_4f37355a0a = h_a4c113b7e6 * h_d16e7331ff;
         let h_a86135c5da = h_5175444006 * ramp_support;
@@ -5311,7 +5585,6 @@ impl<T: Real> Prepared<T> {
         let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
         let h_4fb904898f = T::c(-8.0) * h_29f88c6087;
         let h_3f791a7483 = T::c(57.0) * h_b04482ee9e;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
         let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
         let h_ab0114e29e = h_3bf62ad014 + h_a73bf18c01;
         let h_c7ff59ec23 = h_ab0114e29e * ramp_length;
@@ -5355,7 +5628,6 @@ impl<T: Real> Prepared<T> {
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_026ac83283 = h_557d1a4f1d;
         let k_026cbc7612 = rocket_mass;
-        let k_027732fe9f = h_1fe9c8964e;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_9aacbe9dbb = h_128f8d949c * h_9dcd04426b;
@@ -5387,6 +5659,8 @@ impl<T: Real> Prepared<T> {
         let k_03164d22fa = h_30681fcf3b;
         let k_0330bf5cc1 = rocket_mass;
         let k_0334791b3d = h_21e4471d26;
+        let h_97c4b5a00d = h_30681fcf3b * h_aba9b8dc41;
+        let k_034577ff4f = h_97c4b5a00d;
         let k_034fd9392c = h_21e4471d26;
         let k_0350dca0d2 = h_1fe9c8964e;
         let k_0371ba7764 = h_1fe9c8964e;
@@ -5415,21 +5689,22 @@ impl<T: Real> Prepared<T> {
         let h_df39e3fd11 = h_3133b7405f * h_f830adc5bc;
         let h_01921624db = T::c(0.06666666666666667) * h_df39e3fd11;
         let k_03c1092c73 = h_01921624db;
-        let k_03c6486c34 = h_1fe9c8964e;
         let k_03c84fac75 = h_0e81779363;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_966d7a9873 = -(support_d);
         let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
         let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_ca1388b654 = h_77872a87cf * turret_x;
-        let h_ea5cbe66c0 = h_8cf89c6b89 + h_ca1388b654;
-        let h_58f74e0e2c = h_114e6d5141 + h_ea5cbe66c0;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_cdd4a034f8 = h_30681fcf3b + h_64a3138809;
-        let h_02fd34d3b9 = h_58f74e0e2c + h_cdd4a034f8;
-        let k_03cd25e58a = h_02fd34d3b9;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
+        let h_9cf85dee20 = h_243bfbaaed + h_4eaa8af9f4;
+        let k_03cd25e58a = h_9cf85dee20;
+        let k_03d14dc369 = h_fc69cb6b99;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
@@ -5445,9 +5720,9 @@ impl<T: Real> Prepared<T> {
         let k_0463fcf231 = h_1fe9c8964e;
         let h_2dc471b366 = T::c(-0.16666666666666666) * ramp_mass_per_length;
         let k_04657939f7 = h_2dc471b366;
-        let k_0469f6c56f = h_35ac32db74;
         let h_ad42af8da6 = gravity * stabilizer_mass;
         let k_046a533efb = h_ad42af8da6;
+        let k_046a9ab027 = h_6881798312;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let h_49694d9b9c = T::c(0.5) * h_07988d776a;
         let k_046fb40702 = h_49694d9b9c;
@@ -5457,8 +5732,8 @@ impl<T: Real> Prepared<T> {
         let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
         let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
         let k_04a6f17120 = h_aa3c533991;
+        let k_04abeb9806 = h_5832317bce;
         let k_04af3252f2 = h_1fe9c8964e;
-        let k_04b0b7c286 = h_1fe9c8964e;
         let k_04bedb568e = rocket_mass;
         let k_04cb4e0514 = rocket_mass;
         let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
@@ -5471,14 +5746,13 @@ impl<T: Real> Prepared<T> {
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_d2cf5937f4 = h_37c75d0421 * h_ee4c9c1646;
         let k_04f60f76bf = h_d2cf5937f4;
-        let k_050509afc8 = h_0e81779363;
         let k_0528dcc528 = h_0e81779363;
         let k_053889e3d8 = rocket_mass;
-        let k_0541770d8a = h_1fe9c8964e;
+        let k_055d53e2e6 = h_1fe9c8964e;
         let k_057262a9c0 = h_7b40b2fdf4;
         let k_05834a33af = h_0e81779363;
-        let k_05863c4fc3 = h_36b281030b;
         let k_058a6f5dd3 = h_0e81779363;
+        let k_059727736b = rocket_mass;
         let k_0597f808ee = h_36b281030b;
         let h_8efe8e27ce = T::c(3.0) * h_43138696bd;
         let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
@@ -5550,7 +5824,6 @@ impl<T: Real> Prepared<T> {
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let k_05e89ef70f = h_7e2b8bbce4;
         let k_05f2150dfd = h_fc69cb6b99;
-        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
         let k_0607320e6c = h_4f6e71a2e4;
         let k_060ead1f6b = rocket_mass;
         let k_063a0faecf = h_c57e2a933e;
@@ -5589,6 +5862,7 @@ impl<T: Real> Prepared<T> {
         let h_844f0b4991 = h_3133b7405f * h_baadce3333;
         let h_4f78e992d4 = T::c(-0.016666666666666666) * h_844f0b4991;
         let k_06aedbb2ab = h_4f78e992d4;
+        let k_06b22a2039 = h_1fe9c8964e;
         let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
         let k_06bd8b5fa6 = h_0755ca5e96;
@@ -5607,15 +5881,17 @@ impl<T: Real> Prepared<T> {
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
-        let k_06fd26d498 = h_1fe9c8964e;
         let k_07014ced3e = h_1fe9c8964e;
-        let k_070b5fa684 = h_35a805d968;
+        let k_070b5fa684 = h_eb53bbb13a;
         let k_071ec94b82 = pivot_z;
+        let k_07296c7873 = h_1da98d1ef8;
         let k_073c9940a3 = h_bcaa8d1793;
         let k_07430d622b = h_7e2b8bbce4;
         let h_680523816a = T::c(3.141592653589793) * T::c(-0.005555555555555556);
         let k_076322f28e = h_680523816a;
         let k_0764e04abb = rocket_mass;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_078b5aebb8 = h_43bde59b47;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
         let h_99c1ec8b0a = h_941a97c971 * h_e48946fd32;
         let k_07a05452a2 = h_99c1ec8b0a;
@@ -5634,7 +5910,6 @@ impl<T: Real> Prepared<T> {
         let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
         let h_dfa985b171 = h_129669949c * h_9dcd04426b;
         let h_5cdbed7605 = h_10f37c7326 + h_dfa985b171;
-        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
         let h_75373af58b = h_5cdbed7605 * h_e816f7b1e2;
         let k_07b03028b3 = h_75373af58b;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
@@ -5645,6 +5920,8 @@ impl<T: Real> Prepared<T> {
         let h_fdee96c543 = T::c(-2.0) * h_3133b7405f * h_61a8278de5;
         let k_07bb5ce23e = h_fdee96c543;
         let k_07c5a709e0 = h_32bbf3d76a;
+        let k_07c9f80089 = h_35ac32db74;
+        let k_07d3d9958d = h_35ac32db74;
         let k_07e7673a7c = h_0e81779363;
         let k_07ed7561b8 = h_aa8d9a0527;
         let k_07fe6dc695 = h_c57e2a933e;
@@ -5658,7 +5935,6 @@ impl<T: Real> Prepared<T> {
         let k_081ca9cc95 = h_c57e2a933e;
         let k_0822e36eb2 = h_5249c27cc6;
         let k_082784af7a = h_1fe9c8964e;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_9525088a27 = h_178f1a196c * h_41c798b6b4;
         let k_083236f49a = h_9525088a27;
         let h_84d50b02fd = T::c(-2.0) * h_77c8e3be9f;
@@ -5686,7 +5962,6 @@ impl<T: Real> Prepared<T> {
         let h_1b1dc2265c = h_6e33a779b9 + h_fa34e6e334;
         let h_afd655d066 = h_1b1dc2265c * ramp_length;
         let h_6b6d5c5e2a = h_697ee96594 + h_afd655d066;
-        let h_da1cccaed5 = h_a4c113b7e6 * ramp_length;
         let h_bf9b8d6531 = h_6b6d5c5e2a * h_da1cccaed5;
         let h_6c27192ff3 = T::c(-0.03333333333333333) * h_bf9b8d6531;
         let k_086ac414e7 = h_6c27192ff3;
@@ -5738,6 +6013,7 @@ impl<T: Real> Prepared<T> {
         let k_0932dd4cc3 = h_fcc68df7f1;
         let k_093c6c4cd8 = h_c57e2a933e;
         let k_0942cea0b0 = h_1fe9c8964e;
+        let k_094b6dd016 = h_1fe9c8964e;
         let k_095a174b63 = h_0e81779363;
         let k_095b4970cd = h_0e81779363;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
@@ -5778,10 +6054,30 @@ impl<T: Real> Prepared<T> {
         let k_09fbdcfa54 = h_80f4b1769f;
         let h_f0eea8786f = T::c(0.005555555555555556) * h_08fc8e5ddb;
         let k_09fde0b9b7 = h_f0eea8786f;
-        let k_09fea8b56d = h_1fe9c8964e;
         let k_0a18008f52 = h_1fe9c8964e;
         let k_0a36033322 = h_51d0331a2c;
         let k_0a36da91c5 = h_0e81779363;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
+        let h_d0537fdf06 = -(h_9dcd04426b);
+        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
+        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
+        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
+        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
+        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
+        let h_b267d1b159 = h_47be91c93e * ramp_length;
+        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
+        let h_a04e85ce7c = h_867a4d325d * h_aba9b8dc41;
+        let h_fe771a16fa = h_a04e85ce7c * h_c1578ba6c4;
+        let h_1aca25bf5c = T::c(-0.06666666666666667) * h_fe771a16fa;
+        let k_0a4299c152 = h_1aca25bf5c;
+        let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
+        let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
+        let h_d28828e8e5 = h_8d6f3ced14 + h_ea4ca24eeb;
+        let h_d8b1c5eb64 = h_17e1e99b4e * h_aba9b8dc41;
+        let h_1dcfe6835d = h_d28828e8e5 * h_d8b1c5eb64;
+        let h_ae8d9da7a4 = T::c(0.03333333333333333) * h_1dcfe6835d;
+        let k_0a429ac152 = h_ae8d9da7a4;
         let k_0a442c1e9f = h_0e81779363;
         let k_0a56bd32b9 = rocket_mass;
         let k_0a592c8108 = h_14bd3e67c9;
@@ -5802,9 +6098,9 @@ impl<T: Real> Prepared<T> {
         let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
         let h_60ff22d6da = h_446a32e2b9 * h_f95a41e4f7;
         let k_0aaaeefcf8 = h_60ff22d6da;
-        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
-        let h_743bc58505 = h_2d571e0cfe * h_50ff316469;
-        let k_0aaaeffcf8 = h_743bc58505;
+        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
+        let k_0aaaeffcf8 = h_265848e8ff;
+        let k_0abad05e6f = rocket_mass;
         let k_0acf563111 = h_9525088a27;
         let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
         let h_e69958d170 = T::c(-8.0) * h_2b062210a1;
@@ -5837,6 +6133,7 @@ impl<T: Real> Prepared<T> {
         let h_dff45be8e1 = h_2d151e832d + h_39b9c42210;
         let h_db6d2f8c2c = h_17784e0712 * h_dff45be8e1;
         let k_0ad65b66bc = h_db6d2f8c2c;
+        let k_0aea3f7a4f = rocket_mass;
         let h_83be625b67 = T::c(0.000925925925925926) * h_17e1e99b4e;
         let h_400eea56c3 = h_66fb5c79bb * h_a34c409534;
         let h_ce7dc3e231 = h_49de9da116 * h_a34c409534;
@@ -5848,14 +6145,27 @@ impl<T: Real> Prepared<T> {
         let k_0b24ac7dba = h_c18055ba6b;
         let k_0b24ed0bec = h_1fe9c8964e;
         let k_0b293ea0c6 = h_1fe9c8964e;
+        let h_8ddbdcc1b5 = T::c(-2.0) * h_5832317bce;
+        let k_0b2add4344 = h_8ddbdcc1b5;
+        let k_0b43fc3347 = h_4f6e71a2e4;
         let k_0b59f6af95 = h_0e81779363;
         let k_0b60f403fa = rocket_mass;
         let k_0b721fd8a8 = h_36b281030b;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
+        let h_ec1499c575 = h_65b918bc58 + h_a5b2328583;
+        let h_084b96851c = h_aba9b8dc41 * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
+        let h_db80994c10 = h_ec1499c575 * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_db80994c10;
         let k_0b9bda0c4c = h_21e4471d26;
         let k_0ba4498729 = h_bf42b846d7;
+        let h_425cc2405d = h_5832317bce * h_a7932e5189;
+        let k_0bc377f994 = h_425cc2405d;
         let k_0bc77d145a = h_30681fcf3b;
-        let k_0bce8364ec = h_0e81779363;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let k_0be5982127 = h_1da98d1ef8;
+        let k_0c04be8406 = rocket_mass;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
         let h_98704c943d = h_5508b30e94 * ramp_length;
         let h_000ae8d525 = h_49de9da116 + h_98704c943d;
@@ -5871,26 +6181,12 @@ impl<T: Real> Prepared<T> {
         let k_0c1768a99f = h_c0f962fffc;
         let k_0c1b7b29e6 = h_4f6e71a2e4;
         let k_0c258457c0 = pivot_z;
-        let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
-        let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
-        let h_d28828e8e5 = h_8d6f3ced14 + h_ea4ca24eeb;
         let h_136c0b9d52 = h_17e1e99b4e * h_d28828e8e5;
         let h_7833f6f99f = T::c(-0.03333333333333333) * h_136c0b9d52;
         let k_0c26e98f9a = h_7833f6f99f;
-        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
-        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
-        let h_d0537fdf06 = -(h_9dcd04426b);
-        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
-        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
-        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
-        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
-        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
-        let h_b267d1b159 = h_47be91c93e * ramp_length;
-        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
         let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
         let k_0c26ea8f9a = h_2986915827;
-        let h_4dd8f1a942 = h_782daa6ceb * h_da1cccaed5;
         let h_700148e033 = T::c(-0.06666666666666667) * h_4dd8f1a942;
         let k_0c26eb8f9a = h_700148e033;
         let h_9947b1ccbb = T::c(-0.005555555555555556) * h_a5af523766;
@@ -5909,7 +6205,10 @@ impl<T: Real> Prepared<T> {
         let k_0c3d0359b3 = h_59d46b39be;
         let h_46dd568908 = T::c(-6.0) * h_a2bec7c48e;
         let k_0c3d0459b3 = h_46dd568908;
+        let k_0c3f741425 = h_0e81779363;
+        let k_0c3f98a9a7 = h_0e81779363;
         let k_0c476d9f17 = h_1fe9c8964e;
+        let k_0c4c659bb3 = h_1fe9c8964e;
         let k_0c575ac085 = h_1fe9c8964e;
         let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
         let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
@@ -5948,23 +6247,23 @@ impl<T: Real> Prepared<T> {
         let k_0cc14b0529 = h_d4e41629bf;
         let k_0ccde6447c = h_2e8bc669e9;
         let k_0cd03d855c = h_0e81779363;
+        let k_0cd2d750de = h_1fe9c8964e;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
         let h_0c655f17ba = T::c(-0.016666666666666666) * h_adf94cd3c4;
-        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
         let h_51f8b240c8 = h_98215528fe + h_a5b2328583;
         let h_307a72821a = h_51f8b240c8 * ramp_length;
         let h_d8a267de02 = h_7a402b5b5c * h_fec6234107;
         let h_e3d9a13f18 = h_307a72821a + h_d8a267de02;
         let h_135b432026 = h_0c655f17ba * h_e3d9a13f18;
         let k_0d02ed1ef3 = h_135b432026;
+        let k_0d06ff24a4 = h_36b281030b;
         let k_0d4188b6c1 = h_bf42b846d7;
         let k_0d44b098ff = support_d;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
-        let k_0d52aad98d = h_0e81779363;
         let k_0d62f03501 = h_14bd3e67c9;
         let k_0da862b44f = h_0e81779363;
         let h_07a7068e23 = h_2ad4afc362 * pivot_z;
@@ -5979,17 +6278,20 @@ impl<T: Real> Prepared<T> {
         let h_19a048e002 = h_7fe5bc33dc * h_e3d9a13f18;
         let k_0dd9d9bbda = h_19a048e002;
         let k_0ddfbe5558 = rocket_mass;
-        let h_c1d6640ec3 = -(h_11e022e735);
-        let k_0df0afbf0d = h_c1d6640ec3;
-        let k_0df5a0d53b = h_35a805d968;
+        let h_47cdd5f329 = friction * h_1fe9c8964e;
+        let k_0df0afbf0d = h_47cdd5f329;
+        let k_0df5a0d53b = h_eb53bbb13a;
         let k_0e0196e318 = h_4f6e71a2e4;
         let k_0e12852ebf = rocket_mass;
+        let h_e2f9d62768 = h_5832317bce * h_a78c525189;
+        let k_0e176262c6 = h_e2f9d62768;
+        let k_0e1bcd7465 = h_1da98d1ef8;
         let k_0e3124d0cd = h_1fe9c8964e;
-        let k_0e432b5c82 = h_0e81779363;
-        let k_0e51a0204e = h_0e81779363;
+        let k_0e5af2e428 = h_5832317bce;
         let k_0e5baa7387 = h_4f6e71a2e4;
+        let k_0e6b449f56 = h_0e81779363;
+        let k_0eaacb2ee6 = h_35ac32db74;
         let k_0eb6799831 = h_07988d776a;
-        let k_0ec8d59847 = h_1fe9c8964e;
         let k_0f08144c4a = rocket_mass;
         let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
         let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
@@ -5999,14 +6301,16 @@ impl<T: Real> Prepared<T> {
         let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
         let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
         let k_0f0894ee7d = h_dbe7390e2b;
+        let h_ccbd12e321 = ramp_damping * ramp_support;
+        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
+        let h_89f62efe6c = -(h_6470360c92);
+        let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
+        let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
         let h_d3cc5df23c = h_77c8e3be9f * ramp_damping;
         let h_bfff1cbed3 = h_c0a22ca4b2 * h_d3cc5df23c;
-        let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
-        let h_f8243c2716 = h_5a70fe5dde + h_8cce935f8e;
-        let h_fa4eb678e9 = h_f8243c2716 * ramp_length;
-        let h_87861b4fad = h_bfff1cbed3 + h_fa4eb678e9;
-        let h_545069e2d0 = T::c(2.0) * h_50af629c46 * h_87861b4fad;
-        let k_0f111fe242 = h_545069e2d0;
+        let h_0f7766c036 = h_3b0b8507ae + h_bfff1cbed3;
+        let h_56737f911e = T::c(2.0) * h_0f7766c036 * h_50af629c46;
+        let k_0f111fe242 = h_56737f911e;
         let h_a5b62e3766 = h_ad72cd9084 * pivot_z;
         let h_ce571e84b6 = T::c(-0.005555555555555556) * h_a5b62e3766;
         let k_0f1ec55fc3 = h_ce571e84b6;
@@ -6026,6 +6330,15 @@ impl<T: Real> Prepared<T> {
         let h_31df8b4f21 = h_06ce18c71f + h_d0a5de9b47;
         let h_1fa89cd628 = h_31df8b4f21 * h_85f032b2d2;
         let k_0f83689d96 = h_1fa89cd628;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
+        let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
+        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
+        let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
+        let h_2bba8006ff = h_9ffefc4aa0 * h_aba9b8dc41;
+        let h_c8789e46c4 = h_18bdeb0a42 * h_2bba8006ff;
+        let h_9a66ca9b61 = T::c(-0.009523809523809525) * h_c8789e46c4;
+        let k_0f91739310 = h_9a66ca9b61;
         let k_0f9f960998 = h_0e81779363;
         let k_0fa7cfc20f = rocket_mass;
         let k_0fc4ac8521 = rocket_mass;
@@ -6039,14 +6352,18 @@ impl<T: Real> Prepared<T> {
         let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
         let h_5bd34ec29d = T::c(-2.0) * h_7a47dcd8bb;
         let k_0fe2f9fe82 = h_5bd34ec29d;
-        let k_0fea34d5dc = h_1fe9c8964e;
         let k_0ff36ff839 = h_c57e2a933e;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_0dd9818383 = h_5b80f0e186 * pivot_x;
+        let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
+        let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_7ace489767;
         let h_f723d41944 = T::c(0.005555555555555556) * h_a5b62e3766;
         let k_0ff7f05493 = h_f723d41944;
         let k_0ffb159d5a = h_0e81779363;
+        let k_10021b9b26 = h_1fe9c8964e;
         let k_10055fb344 = h_1efb3678e6;
         let k_10123d71d6 = h_3e90b964c2;
-        let k_10611b2310 = h_1fe9c8964e;
         let k_1061b7e908 = h_bcaa8d1793;
         let k_1067780808 = h_0e81779363;
         let k_106e0464fd = h_36b281030b;
@@ -6068,7 +6385,6 @@ impl<T: Real> Prepared<T> {
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
         let k_111aadefbf = h_0e81779363;
-        let k_111f8b2cba = rocket_mass;
         let k_1123eaf2b7 = h_14bd3e67c9;
         let h_102da10547 = h_00d6abf96c * h_6116794c7e;
         let k_1124d884a2 = h_102da10547;
@@ -6108,11 +6424,8 @@ impl<T: Real> Prepared<T> {
         let k_1208bdbab5 = h_6d86ecf403;
         let k_1209f868cf = h_0e81779363;
         let k_120a8006f9 = h_1fe9c8964e;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
-        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
-        let k_121730c028 = h_9f34d173f1;
         let k_1217365f8e = h_0e81779363;
-        let k_121776011a = h_35a805d968;
+        let k_121776011a = h_eb53bbb13a;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
         let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
         let h_ce10146329 = h_119153e2dd * ramp_length;
@@ -6143,8 +6456,9 @@ impl<T: Real> Prepared<T> {
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_163daefc3b = h_0790dfbda5 * h_85f032b2d2 * h_bb9fa26f7c;
-        let k_12d7460700 = h_163daefc3b;
+        let h_b37449ca80 = h_0790dfbda5 * h_bb9fa26f7c;
+        let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
+        let k_12d7460700 = h_297b7aeb3b;
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
         let h_41b74347bf = T::c(-0.016666666666666666) * h_f477800bd7 * ramp_length;
         let k_12d7480700 = h_41b74347bf;
@@ -6160,16 +6474,11 @@ impl<T: Real> Prepared<T> {
         let h_ae24faad01 = h_109c279592 * h_7e8987e6a7;
         let k_12d7490700 = h_ae24faad01;
         let k_12f0b4fc84 = h_e13bded230;
-        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
-        let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
-        let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
-        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
-        let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
         let h_4f998bcb15 = h_18bdeb0a42 * h_9ffefc4aa0;
         let h_c19c48c54a = T::c(0.002380952380952381) * h_4f998bcb15;
         let k_12f4a4a41b = h_c19c48c54a;
-        let k_12f8aa0ce3 = h_14bd3e67c9;
         let k_13056e5873 = h_7b40b2fdf4;
+        let k_131765f6c5 = h_36b281030b;
         let h_ee448f11f7 = T::c(4.0) * h_d3b07c2212;
         let h_7e0c3383e6 = h_34945d8a3a * h_ee448f11f7;
         let k_133170a96f = h_7e0c3383e6;
@@ -6187,20 +6496,20 @@ impl<T: Real> Prepared<T> {
         let k_1359f2b5fb = h_36b281030b;
         let k_136b398ee7 = h_0e81779363;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_a140bdf107 = h_4474594de3 * h_c0a22ca4b2 * h_c1578ba6c4;
-        let k_137c953399 = h_a140bdf107;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
+        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
+        let k_137c953399 = h_6f434fb280;
         let h_23f4664f87 = T::c(2.0) * h_d3b07c2212;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
         let h_7b93f58367 = h_0398dacfca + h_2335a33710;
         let h_82ff04d8e4 = h_23f4664f87 * h_7b93f58367;
         let k_137c963399 = h_82ff04d8e4;
-        let h_ab1b26070f = h_8cf89c6b89 + h_cdd4a034f8;
-        let h_e4ecaac46a = T::c(-2.0) * h_ab1b26070f;
-        let k_139b7cbc77 = h_e4ecaac46a;
-        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
-        let h_e41728780e = h_69ca79d154 + rocket_mass;
-        let h_80b6c37a07 = -(h_e41728780e);
-        let k_139b7dbc77 = h_80b6c37a07;
+        let h_bd74cc9561 = T::c(-2.0) * h_243bfbaaed;
+        let k_139b7cbc77 = h_bd74cc9561;
+        let h_a261b2e727 = riding_mass + rocket_mass;
+        let h_c79ef3b6eb = h_1fee1cc90a + h_a261b2e727;
+        let h_bf7f5de6f0 = -(h_c79ef3b6eb);
+        let k_139b7dbc77 = h_bf7f5de6f0;
         let k_13aee0cfba = rocket_mass;
         let k_13bc58a2d2 = h_9f5de77dd2;
         let h_9e24b3ee2b = h_49de9da116 * pivot_z;
@@ -6228,6 +6537,8 @@ impl<T: Real> Prepared<T> {
         let h_e86efbc726 = h_1e08af8347 * h_3133b7405f;
         let h_b9ae0b6c36 = T::c(0.004761904761904762) * h_e86efbc726;
         let k_141be1ae0f = h_b9ae0b6c36;
+        let h_532b717602 = h_5832317bce * pivot_z;
+        let k_142370451a = h_532b717602;
         let k_1427f4f11d = rocket_mass;
         let h_079fa9776a = h_6116794c7e * pivot_x;
         let h_25dd36e71e = T::c(0.3333333333333333) * h_a4c113b7e6;
@@ -6267,13 +6578,15 @@ impl<T: Real> Prepared<T> {
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_002ca46d64 = h_02e55d5bc1 * h_41dd8d5c20;
         let k_152656c4a9 = h_002ca46d64;
-        let k_15394c8d76 = h_1fe9c8964e;
+        let k_1537709b59 = h_36b281030b;
+        let k_153bcedab1 = h_1fe9c8964e;
         let h_ae146feff6 = h_615397b381 * h_a34c409534;
         let h_783f871956 = -(h_ae146feff6);
         let h_d6f21ed734 = h_ce7dc3e231 * pivot_x;
         let h_7519969d8d = h_783f871956 + h_d6f21ed734;
         let h_2e2c4892cb = h_7519969d8d * h_ee4152ec61;
         let k_153eabf1c2 = h_2e2c4892cb;
+        let k_154f7fbe6e = h_4f6e71a2e4;
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
         let h_c37c77bfb5 = h_98215528fe + h_af693278f2;
@@ -6283,7 +6596,7 @@ impl<T: Real> Prepared<T> {
         let k_156e5de194 = h_ebec85abef;
         let k_1583826d21 = h_0e81779363;
         let k_1590ba15fe = h_0e81779363;
-        let k_15fca30c13 = h_743bc58505;
+        let k_15fca30c13 = h_265848e8ff;
         let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
         let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
         let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
@@ -6302,8 +6615,13 @@ impl<T: Real> Prepared<T> {
         let h_f2593d8f88 = h_af06ddaa11 * h_d9ef7c7f6b;
         let k_163dd48aff = h_f2593d8f88;
         let k_1651644750 = h_a7932e5189;
+        let k_1653553140 = h_1da98d1ef8;
         let k_165cc86c5d = rocket_mass;
-        let k_1663dee914 = h_1fe9c8964e;
+        let h_5ee1b0c47d = h_7a402b5b5c * h_a1b561a869;
+        let h_2eebbc5e86 = h_48e4bf45cc + h_5ee1b0c47d;
+        let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
+        let h_c046d31b0c = h_2eebbc5e86 * h_55e9c689fb;
+        let k_166ccb116c = h_c046d31b0c;
         let k_167be61a85 = h_fc69cb6b99;
         let k_1682b10a04 = h_1fe9c8964e;
         let h_5c4596753e = h_a1b561a869 * h_f5407d007e;
@@ -6311,35 +6629,37 @@ impl<T: Real> Prepared<T> {
         let h_fa37882781 = T::c(0.000462962962962963) * h_83b552b492;
         let k_1682cec939 = h_fa37882781;
         let k_168532cabb = rocket_mass;
+        let k_1685955b16 = h_1fe9c8964e;
         let k_16cebe4670 = h_c57e2a933e;
         let k_16e1282e29 = h_1fe9c8964e;
         let k_1705f5863c = h_19a048e002;
         let k_17124f2f18 = h_35ac32db74;
         let k_173fff2185 = h_86422b7cd6;
+        let k_174360b86a = h_1fe9c8964e;
         let h_01fd901f6e = h_139461169d + h_93ec445ea7;
         let h_7864504653 = h_01fd901f6e * h_37c75d0421;
         let k_174eaa7862 = h_7864504653;
-        let k_1762eaaaaa = h_fc69cb6b99;
         let k_1769b16a3b = h_4f6e71a2e4;
         let k_176c69719a = h_1fe9c8964e;
         let k_176eb4eba2 = h_db941e9a01;
         let h_0b606b693e = ground_stiffness * support_d;
         let k_1815898938 = h_0b606b693e;
         let k_18158a8938 = h_fed14a3e65;
+        let k_181b7c15ba = h_1da98d1ef8;
         let k_1821bbe64f = h_f32cd54148;
         let k_1823ac25dc = h_1fe9c8964e;
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_21e4471d26;
-        let k_184db5dfae = h_1fe9c8964e;
         let k_187608de3d = h_5249c27cc6;
         let k_1881be8d09 = rocket_mass;
+        let k_188b734818 = h_35ac32db74;
+        let k_188f04edb4 = h_1fe9c8964e;
         let h_0849bd5beb = -(h_615397b381);
         let h_9e2b8fee2b = h_49de9da116 * pivot_x;
         let h_84b385be61 = h_0849bd5beb + h_9e2b8fee2b;
         let h_593714ee45 = h_84b385be61 * h_fd98ba20ee;
         let k_18ab46a798 = h_593714ee45;
-        let k_18c1570563 = rocket_mass;
-        let k_18dfd96427 = h_1fe9c8964e;
+        let k_18f4397d25 = h_1fe9c8964e;
         let k_190c705fdc = h_0e81779363;
         let k_191fc8905c = h_0e81779363;
         let k_194a59dfe7 = rocket_mass;
@@ -6364,8 +6684,9 @@ impl<T: Real> Prepared<T> {
         let h_6524a7f4ba = T::c(-4.0) * h_d3b07c2212;
         let h_a433cd5aea = h_34945d8a3a * h_6524a7f4ba;
         let k_19e2f34dbb = h_a433cd5aea;
-        let h_33490cc9f4 = T::c(18.0) * h_919cbba54a * h_c0a22ca4b2;
-        let k_19ea4d0fba = h_33490cc9f4;
+        let h_f2c03e2da9 = h_919cbba54a * h_c0a22ca4b2;
+        let h_62ae1d8637 = T::c(18.0) * h_f2c03e2da9;
+        let k_19ea4d0fba = h_62ae1d8637;
         let k_19ec1b4775 = h_bcaa8d1793;
         let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
         let k_19ece3fdb3 = h_a103bf06df;
@@ -6374,6 +6695,8 @@ impl<T: Real> Prepared<T> {
         let k_1a0b423731 = h_0e81779363;
         let k_1a19dc0084 = h_1fe9c8964e;
         let k_1a38c96dda = h_1fe9c8964e;
+        let h_1789bd1dc5 = T::c(-0.004761904761904762) * h_c8789e46c4;
+        let k_1a3a8d2f54 = h_1789bd1dc5;
         let k_1a49ed3523 = h_0e81779363;
         let h_d1359c9968 = T::c(0.002380952380952381) * h_8e029e45ee;
         let k_1a4a47a41f = h_d1359c9968;
@@ -6397,20 +6720,18 @@ impl<T: Real> Prepared<T> {
         let k_1a57137124 = h_b02c5271be;
         let k_1a6162effa = h_680523816a;
         let k_1a6bc1197b = h_30681fcf3b;
-        let k_1a7e25d6e5 = h_1fe9c8964e;
+        let k_1a6f7a6274 = h_1fe9c8964e;
         let k_1a80ee89ed = h_1fe9c8964e;
         let k_1a81568622 = h_0e81779363;
         let k_1a90aecf12 = h_c66ccfd1ff;
-        let k_1a92bb7e81 = h_1fe9c8964e;
         let k_1a95f027f3 = h_0e81779363;
         let k_1aa2d3b250 = h_1fe9c8964e;
         let k_1ac092b00c = h_a78c525189;
+        let k_1ac80dcdd5 = h_35ac32db74;
         let k_1b203f5ad1 = h_1fe9c8964e;
         let k_1b25e16160 = h_0e81779363;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_5ee1b0c47d = h_7a402b5b5c * h_a1b561a869;
-        let h_2eebbc5e86 = h_48e4bf45cc + h_5ee1b0c47d;
         let h_5127725d6d = T::c(0.08333333333333333) * h_2eebbc5e86;
         let k_1b35f2c152 = h_5127725d6d;
         let k_1b5300ffd6 = h_36b281030b;
@@ -6437,11 +6758,12 @@ impl<T: Real> Prepared<T> {
         let h_e9495ca5b0 = h_4feae053d4 * h_d3b07c2212;
         let h_2eb53b7af0 = T::c(-0.004761904761904762) * h_e9495ca5b0;
         let k_1b8264ca62 = h_2eb53b7af0;
-        let k_1b8f850fb7 = h_c1d6640ec3;
+        let k_1b8f850fb7 = h_47cdd5f329;
         let h_14c090ac45 = h_9b2d60f1ed * h_d9ef7c7f6b;
         let k_1b98c8316e = h_14c090ac45;
         let k_1b9f444978 = rocket_mass;
         let k_1ba676cef9 = rocket_mass;
+        let k_1bca2870fa = rocket_mass;
         let k_1be13c8045 = h_0e81779363;
         let k_1be2338f32 = h_4f6e71a2e4;
         let h_05217b6b53 = T::c(-0.3333333333333333) * h_a4c113b7e6;
@@ -6465,6 +6787,8 @@ impl<T: Real> Prepared<T> {
         let h_684ccccb80 = h_84b385be61 * h_b3859a9f25;
         let k_1c0a7fd5e9 = h_684ccccb80;
         let k_1c0f9c2bdd = rocket_mass;
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1c12009700 = h_132321b231;
         let k_1c236563ba = h_1fe9c8964e;
         let k_1c27dc12a5 = h_1fe9c8964e;
         let k_1c32eaffad = h_684ccccb80;
@@ -6474,7 +6798,6 @@ impl<T: Real> Prepared<T> {
         let h_33752465ee = girder_damping * h_9c57153ca8;
         let k_1c4170b354 = h_33752465ee;
         let k_1c5102aa7d = h_9f6c29308b;
-        let k_1c57c32623 = h_1fe9c8964e;
         let k_1c8eeb41e5 = h_1fe9c8964e;
         let k_1c8f8ea511 = h_0e81779363;
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
@@ -6494,16 +6817,14 @@ impl<T: Real> Prepared<T> {
         let k_1c9ecd1ce8 = h_99df8dd0e0;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
-        let k_1cba38dd21 = h_1fe9c8964e;
         let k_1cdfb4b79b = h_c57e2a933e;
         let k_1d0010ed76 = ground_damping;
-        let k_1d04107c5c = h_fc69cb6b99;
+        let k_1d399aedce = h_0e81779363;
         let h_cb7bd1e5d8 = T::c(-6.0) * ramp_area_moment;
         let h_5368f03341 = h_cb7bd1e5d8 * h_d16e7331ff;
         let k_1d3f1b4f73 = h_5368f03341;
         let k_1d4c8d810d = h_2d778736f7;
         let k_1d5994c7a0 = h_1fe9c8964e;
-        let k_1d8483f946 = h_1fe9c8964e;
         let h_32fb570c91 = h_178f1a196c * h_5cdbed7605;
         let k_1d9296dc30 = h_32fb570c91;
         let h_54087dfc4e = ramp_length * ramp_support;
@@ -6517,6 +6838,7 @@ impl<T: Real> Prepared<T> {
         let k_1d9cca25f0 = h_92255d1201;
         let k_1da995942e = pivot_x;
         let k_1dabc19d80 = h_1fe9c8964e;
+        let k_1de5bd8b0b = h_c79ef3b6eb;
         let k_1df459afe8 = h_1fa89cd628;
         let k_1e071ba427 = h_0e81779363;
         let k_1e2ca07e11 = h_c57e2a933e;
@@ -6546,15 +6868,14 @@ impl<T: Real> Prepared<T> {
         let k_1e70b09540 = h_f01ea38d07;
         let k_1e7a34baed = h_6d86ecf403;
         let k_1eb478e84d = h_f723d41944;
-        let k_1ee2abe0b7 = h_1fe9c8964e;
         let k_1ee6a44710 = h_0e81779363;
         let k_1eec231cb0 = h_0755ca5e96;
         let k_1ef3401998 = h_0c6601f26d;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f09ed1206 = rocket_mass;
         let k_1f0ee98f34 = h_1fe9c8964e;
-        let k_1f3efaba4a = h_0e81779363;
         let k_1f4c2ab43d = h_c66ccfd1ff;
+        let k_1f53dec66a = h_7b40b2fdf4;
         let k_1f596b4fcd = h_21e4471d26;
         let k_1f5cc71c0c = h_0e81779363;
         let k_1f758b21ac = h_36b281030b;
@@ -6562,12 +6883,11 @@ impl<T: Real> Prepared<T> {
         let h_0f5a6edc7a = h_17e1e99b4e * h_a7531fa053;
         let h_993debab13 = h_0f5a6edc7a * h_5a4416a23c;
         let k_1f941fe7ed = h_993debab13;
+        let k_1fb126ac33 = h_1fe9c8964e;
         let k_1fd32e2dde = h_db941e9a01;
         let h_d73df65a3f = -(h_d16e7331ff);
         let k_1fdb753509 = h_d73df65a3f;
         let h_a7eca6c93b = h_d3cc5df23c * h_e48946fd32;
-        let h_ccbd12e321 = ramp_damping * ramp_support;
-        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_862b2017b9 = T::c(-8.0) * h_6470360c92;
         let h_e739aa12fa = T::c(-3.0) * h_5a70fe5dde;
         let h_c995046c58 = h_862b2017b9 + h_e739aa12fa;
@@ -6583,9 +6903,9 @@ impl<T: Real> Prepared<T> {
         let h_2072a33c0f = h_a685a0e787 * h_db7124dfb0;
         let k_1fdd9ba469 = h_2072a33c0f;
         let h_4f436f5481 = T::c(3.0) * h_5a70fe5dde;
-        let h_a6859c06a5 = h_4f436f5481 + h_8cce935f8e;
-        let h_91347ccc5d = h_17784e0712 * h_a6859c06a5;
-        let k_1fdd9da469 = h_91347ccc5d;
+        let h_70e732b78f = h_4f436f5481 + h_89f62efe6c;
+        let h_2807e1de56 = h_17784e0712 * h_70e732b78f;
+        let k_1fdd9da469 = h_2807e1de56;
         let k_1fe4449867 = rocket_mass;
         let h_07ada28e23 = h_2ad4afc362 * pivot_x;
         let h_0ba8876b83 = h_07ada28e23 + h_64a3138809;
@@ -6594,8 +6914,9 @@ impl<T: Real> Prepared<T> {
         let h_32559509a8 = h_0fe214cc14 * h_c51d3c1730;
         let k_1fe5ebac43 = h_32559509a8;
         let k_20166b1629 = h_aa3c533991;
-        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
-        let k_201a4ef488 = h_fa5a6f9328;
+        let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
+        let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
+        let k_201a4ef488 = h_defaf12507;
         let k_201afd1769 = rocket_mass;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
@@ -6605,10 +6926,11 @@ impl<T: Real> Prepared<T> {
         let k_207be83140 = h_07915b0ca8;
         let k_208d9998a2 = h_36b281030b;
         let k_209694ef51 = h_17b0f35230;
+        let h_23cdfdd192 = T::c(0.009523809523809525) * h_c8789e46c4;
+        let k_209fcc3a34 = h_23cdfdd192;
         let k_20ab6e17c8 = h_0e81779363;
         let h_aa2ab089c3 = h_5e74aa1949 * h_af06ddaa11;
         let k_20b11e9a57 = h_aa2ab089c3;
-        let k_20c0beb545 = h_0e81779363;
         let h_05d45b7d23 = h_6a512a8187 * h_cb8edf91ab;
         let k_20c4b7e1ef = h_05d45b7d23;
         let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
@@ -6628,7 +6950,6 @@ impl<T: Real> Prepared<T> {
         let h_334b2f8871 = gravity * h_a1b083d044;
         let k_20e0fc7ec2 = h_334b2f8871;
         let k_20e57e535d = h_fcc68df7f1;
-        let k_20f4b0fa35 = h_1fe9c8964e;
         let k_20f9c132fa = h_fc69cb6b99;
         let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
         let h_3d59982108 = T::c(0.08333333333333333) * h_475b0c0bd9;
@@ -6638,6 +6959,7 @@ impl<T: Real> Prepared<T> {
         let k_21021fe33c = h_aa8d9a0527;
         let k_210534b3b9 = h_0e81779363;
         let k_2106b3ffd5 = h_35ac32db74;
+        let k_2106eed843 = h_35ac32db74;
         let h_965ef3fdd8 = h_ed4a788427 * stabilizer_mass;
         let k_210eb63f0c = h_965ef3fdd8;
         let k_212fdbf60b = h_1fe9c8964e;
@@ -6650,8 +6972,10 @@ impl<T: Real> Prepared<T> {
         let k_214e6c1d63 = h_e13bded230;
         let k_21594bbb94 = rocket_mass;
         let k_21599d2509 = h_ed4a788427;
-        let k_216904da69 = h_0e81779363;
         let k_216cefe697 = h_0e81779363;
+        let k_21963ada52 = rocket_mass;
+        let h_7484a80747 = h_544aa7e4c7 * h_55e9c689fb;
+        let k_219666fafb = h_7484a80747;
         let h_ff3f4481ef = h_457aa56d0c * h_af06ddaa11;
         let k_21989fa62a = h_ff3f4481ef;
         let k_21a24f16da = rocket_mass;
@@ -6687,32 +7011,38 @@ impl<T: Real> Prepared<T> {
         let h_cc0e1fd845 = h_a7c3286ecc * h_c1578ba6c4;
         let h_4b5c13303a = T::c(0.00018518518518518518) * h_cc0e1fd845;
         let k_220145937b = h_4b5c13303a;
+        let k_2201b7bca1 = h_fc69cb6b99;
+        let k_22022eb9ab = h_1fe9c8964e;
         let k_22098bbf9a = h_9947b1ccbb;
         let h_911339e16e = h_77c8e3be9f * h_941a97c971;
         let k_220bd00eb6 = h_911339e16e;
         let h_e1441578ff = h_7b93f58367 * h_dd4e3fdbc6;
         let k_223212403f = h_e1441578ff;
+        let k_223e703e69 = h_1da98d1ef8;
         let k_22423e6478 = h_9c57153ca8;
-        let k_22534cfd03 = rocket_mass;
         let k_225aa0637c = h_1fe9c8964e;
+        let k_22776cd789 = h_35ac32db74;
         let h_5d0158f431 = h_1fee1cc90a + h_9dcd04426b;
         let h_6097083fa8 = h_5d0158f431 * h_bb9fa26f7c;
         let h_8abf8dfe97 = h_03c74f7c48 + h_6097083fa8;
         let h_bf28069bf5 = h_8abf8dfe97 * h_fbaffa06c3;
         let k_22935ffbe6 = h_bf28069bf5;
+        let k_2298ff7f80 = h_0e81779363;
         let k_22ca6de105 = h_30681fcf3b;
         let k_22cc107304 = h_4f6e71a2e4;
+        let k_22d202062d = rocket_mass;
         let k_22e20fe13f = h_0e81779363;
+        let k_22e9afdf08 = h_8ddbdcc1b5;
         let k_22ec0096a7 = rocket_mass;
         let k_22f858ecbc = h_92255d1201;
         let k_23171d3436 = h_4f6e71a2e4;
         let k_2320a744a4 = rocket_mass;
+        let k_232451083e = h_5832317bce;
         let k_2347087ace = rocket_mass;
         let k_23476a01ce = h_0e81779363;
         let k_2366015b23 = h_fed14a3e65;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
         let k_236df3f6e2 = h_072857ccf1;
-        let k_2390c21c74 = h_1fe9c8964e;
         let k_23a0972521 = h_f723d41944;
         let k_23a2a30c80 = rocket_mass;
         let k_23a47b5aaf = rocket_mass;
@@ -6727,19 +7057,29 @@ impl<T: Real> Prepared<T> {
         let h_6c246b0ae5 = h_00d6abf96c * h_cdf122d455;
         let k_240e212f54 = h_6c246b0ae5;
         let k_240e3c43b7 = h_14bd3e67c9;
-        let k_24352e9bfc = h_545069e2d0;
+        let k_24168373b8 = h_0e81779363;
+        let k_24352e9bfc = h_56737f911e;
         let k_244b75dfed = rocket_mass;
         let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
         let k_244e63b195 = h_e4e1dfedef;
-        let k_245472176b = h_1fe9c8964e;
         let k_2463e4dc11 = h_bcaa8d1793;
         let k_246a5b03c4 = h_c57e2a933e;
         let k_2476bfc7d1 = h_1fe9c8964e;
+        let h_9f1044fcbf = T::c(0.06666666666666667) * h_fe771a16fa;
+        let k_247db316cd = h_9f1044fcbf;
+        let h_8665c610d0 = T::c(-0.03333333333333333) * h_1dcfe6835d;
+        let k_247db416cd = h_8665c610d0;
         let k_24830e6dfc = h_2d778736f7;
         let k_248f64c65d = h_aa3c533991;
+        let k_2492f5037d = rocket_mass;
         let k_249b8e671f = h_01c87a494a;
         let k_24b9069714 = h_2d778736f7;
+        let k_24c6d1defd = h_0e81779363;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
+        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
+        let k_24d5a458a3 = h_48ed08adf3;
         let k_24e68405d8 = h_0e81779363;
+        let k_24edad0b6d = h_fc69cb6b99;
         let k_24fad3216b = h_c57e2a933e;
         let h_b8ed734579 = T::c(-0.16666666666666666) * h_475b0c0bd9;
         let k_24fcf1a2ea = h_b8ed734579;
@@ -6754,8 +7094,8 @@ impl<T: Real> Prepared<T> {
         let k_250818e4da = h_25453806ba;
         let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
         let k_253df32616 = h_c33ebdcc09;
-        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
-        let k_2542b6a979 = h_e9efda2a65;
+        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
+        let k_2542b6a979 = h_f73e90d628;
         let k_254589b06a = h_5249c27cc6;
         let h_5d0e107860 = T::c(-0.000925925925925926) * h_203d52fec6;
         let k_255e6ec4da = h_5d0e107860;
@@ -6768,7 +7108,6 @@ impl<T: Real> Prepared<T> {
         let k_25aeb28550 = h_875ef1f1d0;
         let k_25b1ff1f40 = h_0e81779363;
         let k_25bc7fa004 = h_1fe9c8964e;
-        let k_25c01a23ae = h_fc69cb6b99;
         let k_25e03bc0f1 = rocket_mass;
         let k_25e1722a28 = h_fc69cb6b99;
         let k_25ed17cc3b = h_e14fd72b95;
@@ -6789,7 +7128,7 @@ impl<T: Real> Prepared<T> {
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
-        let k_2633d01cb4 = h_743bc58505;
+        let k_2633d01cb4 = h_265848e8ff;
         let k_263907c8af = pivot_x;
         let k_263b762468 = h_c57e2a933e;
         let k_267c625571 = h_36b281030b;
@@ -6801,16 +7140,13 @@ impl<T: Real> Prepared<T> {
         let k_26a59c0061 = h_0e81779363;
         let k_26a63e8323 = rocket_mass;
         let k_26bb71ee09 = h_9f6c29308b;
-        let k_26cbafca28 = h_1fe9c8964e;
+        let k_26d4b9be10 = h_1fe9c8964e;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
-        let k_2704c67c20 = h_1fe9c8964e;
         let k_271701366f = support_d;
-        let k_2722b244a3 = h_0e81779363;
         let k_2766ef319f = h_f723d41944;
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
-        let k_277320e22f = rocket_mass;
         let h_7f3adc5b60 = T::c(7.0) * ramp_length;
         let h_ef92869843 = h_7f3adc5b60 * h_c0a22ca4b2;
         let h_0b4f74fb47 = h_cda5bd7a30 + h_ef92869843;
@@ -6849,7 +7185,6 @@ impl<T: Real> Prepared<T> {
         let h_8088e9d332 = h_bed8e2f8b3 * h_e7de4569a5;
         let h_2ddd8951ae = T::c(-0.016666666666666666) * h_8088e9d332;
         let k_27d0941cac = h_2ddd8951ae;
-        let k_27e23956e8 = h_1fe9c8964e;
         let h_f9c32c44b4 = T::c(0.011111111111111112) * h_a5b62e3766;
         let k_27eb48d31a = h_f9c32c44b4;
         let k_27f2c53d7d = h_21e4471d26;
@@ -6865,7 +7200,7 @@ impl<T: Real> Prepared<T> {
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
         let k_282e0b39c0 = h_0755ca5e96;
-        let k_282e0c39c0 = h_743bc58505;
+        let k_282e0c39c0 = h_265848e8ff;
         let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
         let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
         let h_c9f26efbce = h_ae57018186 * h_aff3865675;
@@ -6878,6 +7213,7 @@ impl<T: Real> Prepared<T> {
         let k_2857926bf0 = h_0e81779363;
         let h_0d5f108a02 = h_abb6f94819 * h_baf1809a5e;
         let k_289fe7f252 = h_0d5f108a02;
+        let k_28c10a8280 = h_1fe9c8964e;
         let k_28c1a947aa = h_5368f03341;
         let k_28ca603269 = h_fed14a3e65;
         let k_28d36c8c0d = h_e13bded230;
@@ -6886,36 +7222,42 @@ impl<T: Real> Prepared<T> {
         let h_50e8e5395a = h_01fb7fc044 + h_9ef168d7a5;
         let h_df2806b137 = T::c(-0.000925925925925926) * h_50e8e5395a;
         let k_28ff9a505d = h_df2806b137;
+        let k_2900de5e76 = h_36b281030b;
         let k_290990e999 = h_6116794c7e;
+        let k_294461205d = rocket_mass;
         let k_294e6363a5 = h_fc69cb6b99;
         let k_2963e4f124 = h_0e81779363;
         let k_29644f966c = h_0e81779363;
+        let k_297af3de97 = h_1da98d1ef8;
         let k_29807c8175 = rocket_mass;
         let k_29a4eaa429 = h_21e4471d26;
         let h_577813e658 = h_22be2febf0 * h_5f9339fb0f;
         let k_29b6447812 = h_577813e658;
+        let k_29f08d378d = rocket_mass;
         let k_29f3329713 = h_30681fcf3b;
         let k_2a0dbdb68f = h_f723d41944;
         let k_2a3178b4aa = h_0e81779363;
+        let k_2a3443b23b = rocket_mass;
         let k_2a54901bc7 = pivot_z;
         let k_2a58355157 = h_e13bded230;
         let k_2a593de77b = h_0e81779363;
         let h_345c148df7 = -(stabilizer_mass);
         let k_2a6a576d20 = h_345c148df7;
         let k_2a917415a4 = h_1fa89cd628;
+        let k_2a9289dd19 = h_6881798312;
         let h_e5012bf9de = h_5cdbed7605 * h_f194c95f93;
         let k_2aace1f58f = h_e5012bf9de;
         let k_2ab1e2ea95 = h_d2cf5937f4;
         let k_2abec511bb = rocket_mass;
         let h_55dc08d122 = T::c(0.08333333333333333) * ramp_mass_per_length;
         let k_2abfbd20b5 = h_55dc08d122;
+        let k_2ad0c972c7 = h_35ac32db74;
         let k_2adad58a78 = h_1fe9c8964e;
         let k_2adf09b331 = ground_stiffness;
         let k_2ae4c16391 = h_c57e2a933e;
         let h_cc519a9a86 = h_3d4163b9a1 * h_41dd8d5c20;
         let k_2af31df35d = h_cc519a9a86;
         let k_2b087e202e = h_f0eea8786f;
-        let k_2b21902757 = h_fc69cb6b99;
         let k_2b28ed4b02 = h_0e81779363;
         let k_2b2a65491b = h_0e81779363;
         let k_2b63516610 = h_c57e2a933e;
@@ -6925,7 +7267,9 @@ impl<T: Real> Prepared<T> {
         let k_2bce937c8c = h_0e81779363;
         let h_81bd18424b = T::c(-0.002777777777777778) * h_ed43358772;
         let k_2be595a86d = h_81bd18424b;
-        let k_2bebb59f16 = h_0e81779363;
+        let h_efd80b25f5 = -(h_aba9b8dc41);
+        let k_2be6eb01a4 = h_efd80b25f5;
+        let k_2bf1411903 = h_e2f9d62768;
         let h_e295471e08 = T::c(3.0) * gravity;
         let h_2bfe133e2c = h_43138696bd * h_e295471e08;
         let h_612ba13bbd = gravity * h_77c8e3be9f;
@@ -6970,20 +7314,18 @@ impl<T: Real> Prepared<T> {
         let k_2c9e7832e0 = h_f30dcc7122;
         let k_2c9ee1100e = h_86422b7cd6;
         let k_2cb4d1e6cb = h_1fe9c8964e;
+        let k_2cb6153182 = h_fc69cb6b99;
         let k_2cb959a95c = h_1fee1cc90a;
         let k_2cb9cd8aa1 = h_db941e9a01;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
         let k_2ce45ad698 = h_0e81779363;
         let k_2cf5013fe1 = pivot_z;
-        let k_2d05b3c5c6 = h_1fe9c8964e;
+        let k_2cf63e7c4b = h_14bd3e67c9;
         let k_2d19bcbe1b = h_0e81779363;
-        let k_2d39e83db4 = h_1fe9c8964e;
         let k_2d4797f6bb = h_1fe9c8964e;
         let k_2d4e48a5fb = h_f9c32c44b4;
         let k_2d62160ac3 = h_0e81779363;
-        let k_2d6bf22937 = h_1fe9c8964e;
-        let k_2d83244a98 = h_1fe9c8964e;
         let k_2d8cd6c571 = h_7b40b2fdf4;
         let k_2da9eec0d6 = h_1fe9c8964e;
         let k_2dea4fc621 = h_4f6e71a2e4;
@@ -6991,6 +7333,12 @@ impl<T: Real> Prepared<T> {
         let h_f29c47842f = T::c(-0.3333333333333333) * ramp_mass_per_length;
         let k_2dfdbeaf61 = h_f29c47842f;
         let k_2e03c13bfe = rocket_mass;
+        let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
+        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
+        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
+        let k_2e16a1c829 = h_7b29504937;
+        let k_2e16a2c829 = h_9f1044fcbf;
+        let k_2e16a3c829 = h_8665c610d0;
         let h_bfdfbec076 = T::c(2.0) * gravity;
         let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
         let h_f067f671f1 = cm_height * h_2d9b982833;
@@ -7004,6 +7352,7 @@ impl<T: Real> Prepared<T> {
         let h_954820f756 = h_31df8b4f21 * h_b3859a9f25;
         let k_2e88e27965 = h_954820f756;
         let k_2ea1ce9121 = rocket_mass;
+        let k_2ecbd302b3 = h_1da98d1ef8;
         let h_62b84c1d4d = h_25dd36e71e * h_6116794c7e;
         let k_2ed2b1127b = h_62b84c1d4d;
         let k_2ed91a8c2e = h_fc69cb6b99;
@@ -7013,6 +7362,7 @@ impl<T: Real> Prepared<T> {
         let h_ded2308648 = T::c(0.011111111111111112) * h_a5af523766;
         let k_2f01e83c4d = h_ded2308648;
         let k_2f1345b753 = h_c57e2a933e;
+        let k_2f212534e8 = h_1fe9c8964e;
         let k_2f280a6086 = h_ed4a788427;
         let h_e9749bbabc = h_dd4e3fdbc6 * h_f95a41e4f7;
         let k_2f34d36f69 = h_e9749bbabc;
@@ -7023,6 +7373,7 @@ impl<T: Real> Prepared<T> {
         let h_ed2d883284 = h_eb4847d457 + h_edcf68b115;
         let h_e815a9d4b0 = h_e004a6fd8f * h_ed2d883284;
         let k_2f34d56f69 = h_e815a9d4b0;
+        let k_2f37defc73 = h_1fe9c8964e;
         let k_2f41c5ff15 = h_c57e2a933e;
         let k_2f53519537 = h_36b281030b;
         let k_2f5d8c88fa = h_e440db9e8a;
@@ -7033,14 +7384,19 @@ impl<T: Real> Prepared<T> {
         let k_2f93934ed3 = h_fc69cb6b99;
         let h_0560d9258f = T::c(-0.16666666666666666) * h_25c7577e74;
         let k_2fac7e9c16 = h_0560d9258f;
-        let k_2fc86fc87a = h_1fe9c8964e;
+        let k_2fc1ade55b = h_6881798312;
         let k_2fd9505c74 = h_1fe9c8964e;
+        let k_2fdd4d40e8 = h_5832317bce;
         let k_2fe35358dd = h_0e81779363;
         let k_302d536097 = h_0e81779363;
         let k_3042464f80 = h_14bd3e67c9;
+        let k_3047b91332 = h_1fe9c8964e;
         let k_30567898ce = h_1fe9c8964e;
+        let k_3058dbb804 = h_1fe9c8964e;
         let k_305bb10919 = h_14bd3e67c9;
+        let k_306298ebff = h_14bd3e67c9;
         let k_3079ef3f43 = h_c57e2a933e;
+        let k_30825c55a2 = h_1fe9c8964e;
         let k_30865bdc33 = h_14bd3e67c9;
         let k_308e9dc2b6 = h_9f6c29308b;
         let k_30a6b78b31 = h_0e81779363;
@@ -7051,11 +7407,11 @@ impl<T: Real> Prepared<T> {
         let k_30d9bc18fc = h_c7eedebe8e;
         let k_30dedfde94 = h_1fe9c8964e;
         let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
-        let h_a5d5bb5252 = h_c1c5c3a5ac * ramp_support;
+        let h_0dfa16bbbd = h_2b062210a1 * h_c1c5c3a5ac;
         let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
-        let h_78d0a515b6 = h_a5d5bb5252 + h_e6378fb974;
-        let h_7168bb12f2 = h_78d0a515b6 * h_c0a22ca4b2;
-        let k_30fd691cbb = h_7168bb12f2;
+        let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
+        let h_4d732d10ea = h_0dfa16bbbd + h_a6ac2f6747;
+        let k_30fd691cbb = h_4d732d10ea;
         let h_87d2343fff = h_adf94cd3c4 * ramp_support;
         let k_3103f13905 = h_87d2343fff;
         let h_0ae4fcfdac = girder_arm * girder_damping;
@@ -7085,27 +7441,32 @@ impl<T: Real> Prepared<T> {
         let h_2fa6b71d9c = h_adf94cd3c4 * h_e3d9a13f18;
         let h_0f4868dca8 = T::c(0.016666666666666666) * h_2fa6b71d9c;
         let k_316c901042 = h_0f4868dca8;
-        let k_31778998b7 = h_c1d6640ec3;
+        let k_31778998b7 = h_47cdd5f329;
         let k_317aabca81 = h_2dc471b366;
         let h_5fff6fb697 = h_22be2febf0 * h_d4a00af49a;
         let k_31808eec74 = h_5fff6fb697;
         let k_318b6f774a = h_c57e2a933e;
         let k_31a12b8250 = h_e440db9e8a;
+        let k_31be98558e = rocket_mass;
         let h_89e613965b = pivot_x * ramp_mass_per_length;
         let h_babb3532a2 = T::c(-0.3333333333333333) * h_89e613965b;
         let k_31c91a390f = h_babb3532a2;
         let k_31d6f66291 = h_9f5de77dd2;
+        let k_31ea8183bd = h_fc69cb6b99;
         let k_31fcd3cbb7 = h_14bd3e67c9;
         let k_31fd275254 = h_21e4471d26;
         let k_320cdec67b = h_c57e2a933e;
         let k_320ff5bd2f = h_2eb53b7af0;
         let k_3227e1c295 = rocket_mass;
         let k_322fdb6ff4 = h_e0dc533c25;
+        let h_9e130cd9d0 = h_aba9b8dc41 * h_ade87045f2;
+        let h_2d5a9a4c38 = h_9e130cd9d0 * h_d3b07c2212;
+        let h_c7c4caf042 = T::c(-0.004761904761904762) * h_2d5a9a4c38;
+        let k_3249e51a92 = h_c7c4caf042;
         let k_324f2004c7 = h_1fe9c8964e;
         let k_326aecad49 = h_0e81779363;
         let k_326c79be54 = h_3e90b964c2;
         let k_32701ad5c4 = h_fc69cb6b99;
-        let k_3273eeedf4 = h_1fe9c8964e;
         let k_3280c05592 = h_bf42b846d7;
         let k_328873d9ea = h_49694d9b9c;
         let h_e1f299d205 = h_c0a22ca4b2 * h_c5fef3dd1e;
@@ -7117,7 +7478,6 @@ impl<T: Real> Prepared<T> {
         let h_95a2a4291a = h_457aa56d0c * h_c1578ba6c4;
         let h_60480b58e3 = T::c(-0.03333333333333333) * h_95a2a4291a;
         let k_32ff832450 = h_60480b58e3;
-        let k_33097c2899 = h_0e81779363;
         let k_331a33c4db = h_ce571e84b6;
         let k_331a9724b8 = rocket_mass;
         let k_33259c21d6 = h_14bd3e67c9;
@@ -7133,7 +7493,8 @@ impl<T: Real> Prepared<T> {
         let k_338136a1d8 = h_7e2b8bbce4;
         let h_ecefdf1771 = h_0d7af4016f * h_1295dfdc38;
         let k_338579245b = h_ecefdf1771;
-        let k_338bfc7629 = h_fa5a6f9328;
+        let k_338bfc7629 = h_defaf12507;
+        let k_339b588156 = h_1fe9c8964e;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
@@ -7145,11 +7506,18 @@ impl<T: Real> Prepared<T> {
         let k_33fc703f67 = support_d;
         let k_3401470164 = h_68e780515a;
         let k_340f56a5ad = h_81bd18424b;
-        let k_341af84493 = h_fc69cb6b99;
         let k_342fe2dfed = h_35ac32db74;
         let k_3436daacc6 = h_0e81779363;
         let k_345410d3dc = h_0560d9258f;
+        let k_345f7d5052 = h_0e81779363;
+        let h_5b85b2f814 = T::c(0.004761904761904762) * h_2d5a9a4c38;
+        let k_3463f6698a = h_5b85b2f814;
+        let h_313da602d5 = h_3e85734f2d * h_aba9b8dc41;
+        let h_a44b44ccd4 = h_313da602d5 * h_c1578ba6c4;
+        let h_f7cd769f6f = T::c(0.009523809523809525) * h_a44b44ccd4;
+        let k_3463f7698a = h_f7cd769f6f;
         let k_34729099e5 = rocket_mass;
+        let k_347a893a33 = h_0e81779363;
         let k_348b9293e7 = h_680523816a;
         let k_349ab16417 = h_fc69cb6b99;
         let k_34a5f8cbaf = h_06ce18c71f;
@@ -7162,13 +7530,13 @@ impl<T: Real> Prepared<T> {
         let k_34e7c329db = h_044b63e788;
         let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
         let h_e3d49f066c = h_3570d9021c.recip();
-        let h_f305ca63e9 = h_0755ca5e96 * h_e3d49f066c;
-        let k_3533ca9351 = h_f305ca63e9;
+        let h_965e264039 = h_6355f83c98 * h_e3d49f066c;
+        let h_73786a6ae2 = T::c(2.0) * h_965e264039;
+        let k_3533ca9351 = h_73786a6ae2;
         let h_8ce775b34d = h_c5fef3dd1e * h_e3d49f066c * h_f95a41e4f7;
         let k_3533cb9351 = h_8ce775b34d;
-        let h_8c0f8f59fa = h_743bc58505 * h_e3d49f066c;
-        let k_3533d19351 = h_8c0f8f59fa;
-        let k_353604766c = h_1fe9c8964e;
+        let h_cbd3d26e9e = T::c(-2.0) * h_965e264039;
+        let k_3533d19351 = h_cbd3d26e9e;
         let k_354770734a = h_4f6e71a2e4;
         let h_999890b5ab = ramp_damping * ramp_modulus;
         let h_1add7561b6 = h_999890b5ab * h_e3a5ff66aa;
@@ -7182,6 +7550,7 @@ impl<T: Real> Prepared<T> {
         let h_40532ea101 = h_a53af1bfef + h_dd6083bd1a;
         let h_9538044534 = h_40532ea101 * h_ee448f11f7;
         let k_3561d6bd0f = h_9538044534;
+        let k_3565e1c7ea = h_5832317bce;
         let k_35665a88ed = h_ecefdf1771;
         let k_3570ae6b46 = h_0c6601f26d;
         let h_a49b9654c7 = T::c(-2.0) * h_6116794c7e;
@@ -7197,6 +7566,7 @@ impl<T: Real> Prepared<T> {
         let k_35b89e1725 = h_c57e2a933e;
         let k_35db7eb87c = h_35ac32db74;
         let k_3634ac5969 = h_c57e2a933e;
+        let k_363ad7b98f = h_e2f9d62768;
         let k_364053f10c = h_0e81779363;
         let k_36454988c1 = h_1fe9c8964e;
         let k_364855bf4e = h_21e4471d26;
@@ -7219,19 +7589,19 @@ impl<T: Real> Prepared<T> {
         let h_75a2153f19 = T::c(2.0) * h_4a62741d6a;
         let h_61d26fa062 = h_44e0ea4ccd * h_75a2153f19;
         let k_36536b52cf = h_61d26fa062;
+        let h_77872a87cf = carriage_mass + turret_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
         let k_366f1cbeae = h_fbc7554c3c;
         let k_3676623819 = h_e1441578ff;
         let h_1bda734516 = h_5a70fe5dde + h_6470360c92;
         let h_543772df30 = h_1bda734516 * h_ee448f11f7;
         let k_3676673819 = h_543772df30;
-        let h_510caaf507 = h_87861b4fad * h_e004a6fd8f;
-        let k_3676683819 = h_510caaf507;
+        let h_7a47a2581c = h_0f7766c036 * h_e004a6fd8f;
+        let k_3676683819 = h_7a47a2581c;
         let h_e14b49c7c3 = T::c(-0.08333333333333333) * h_475b0c0bd9;
         let k_367b2eaf66 = h_e14b49c7c3;
         let k_367dcfa83b = h_0e81779363;
         let h_0c76a4e99f = T::c(7.0) * h_815b3cd6b2;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_7ca6f0fdd2 = h_1fee1cc90a + h_5b80f0e186;
         let h_412a4b24c8 = h_7ca6f0fdd2 * ramp_length;
         let h_13d495b529 = h_412a4b24c8 + h_432148da56;
@@ -7271,23 +7641,29 @@ impl<T: Real> Prepared<T> {
         let k_36a8557cd8 = h_1fe9c8964e;
         let k_36b413b4a6 = ground_damping;
         let k_36c43a6749 = h_14bd3e67c9;
-        let k_3700a64555 = h_0e81779363;
+        let k_36d7164cd5 = h_1fe9c8964e;
         let k_37061cb482 = h_0e81779363;
         let k_3735c4e2cd = rocket_mass;
         let h_efef0c6928 = gravity * h_114e6d5141;
         let k_3755bf0b4b = h_efef0c6928;
         let k_3755c00b4b = h_2d9b982833;
         let k_375673ee1f = h_bf42b846d7;
+        let k_375f16dc19 = h_1fe9c8964e;
         let k_37814609ee = h_c57e2a933e;
         let k_3790e506f2 = h_c57e2a933e;
+        let k_37a4f0bd21 = h_1fe9c8964e;
         let k_37c308d35f = h_21e4471d26;
-        let k_37d79fcc36 = h_c1d6640ec3;
+        let k_37d79fcc36 = h_47cdd5f329;
+        let k_37d84ee589 = h_8ddbdcc1b5;
         let h_ca4231b082 = h_0f9f6e7f34 * h_37c75d0421;
         let k_37dd80258d = h_ca4231b082;
         let k_37e5c1d372 = h_30681fcf3b;
         let h_58165d7c98 = T::c(-0.08333333333333333) * h_a7e676ea88;
         let k_37e6896b11 = h_58165d7c98;
         let k_37e882f97c = rocket_mass;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
+        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
+        let k_37f0e6ce6f = h_9f34d173f1;
         let k_37f7890b32 = h_35ac32db74;
         let k_3805a54b34 = h_7833f6f99f;
         let k_380dadc250 = h_1fe9c8964e;
@@ -7295,14 +7671,16 @@ impl<T: Real> Prepared<T> {
         let k_3817bf7ea4 = h_0e81779363;
         let h_aff84f78ea = T::c(0.08333333333333333) * h_7a402b5b5c;
         let k_38247d0485 = h_aff84f78ea;
+        let k_38274d5834 = rocket_mass;
         let k_38285cdeae = h_0560d9258f;
+        let k_382af64243 = h_fc69cb6b99;
         let k_3838c8673e = h_0e81779363;
         let k_383fd49b47 = h_c57e2a933e;
         let k_3842eb3abf = h_8a5d9741b8;
         let k_3847a33c15 = h_f0ab53e620;
         let k_387787d1ee = h_4f6e71a2e4;
-        let k_389c80486e = h_1fe9c8964e;
-        let k_38b2a3d256 = h_0e81779363;
+        let k_388cee17de = h_1fe9c8964e;
+        let k_38a1af1e2d = h_6881798312;
         let h_95336ca7c9 = h_61a8278de5 * h_9924183727;
         let k_38da1d1f43 = h_95336ca7c9;
         let h_a8863a77ea = h_7e8987e6a7 * h_d28828e8e5;
@@ -7324,11 +7702,11 @@ impl<T: Real> Prepared<T> {
         let h_0da0f1fac7 = h_2194cd03a3 * h_999890b5ab;
         let k_395bf6b5cb = h_0da0f1fac7;
         let k_396fb08904 = h_1fe9c8964e;
-        let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
-        let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
-        let k_397d9cce37 = h_1ce1912159;
+        let h_aee694d244 = h_78aa5ab5a7 + h_fc69cb6b99;
+        let h_dd86d292f5 = h_64aa0f8809 + h_aee694d244;
+        let h_6ed0ac0248 = T::c(-2.0) * h_dd86d292f5;
+        let k_397d9cce37 = h_6ed0ac0248;
         let k_3982d2f238 = h_f9c32c44b4;
-        let k_399a461973 = h_35ac32db74;
         let k_399bb5cfa6 = h_6d86ecf403;
         let k_39c2dc789d = rocket_mass;
         let k_39fc34877b = h_bcaa8d1793;
@@ -7346,19 +7724,23 @@ impl<T: Real> Prepared<T> {
         let k_3a50f593c0 = h_0e81779363;
         let k_3a6cc92ae7 = h_4f6e71a2e4;
         let k_3a7213fa5e = h_0e81779363;
+        let k_3a79e1afa6 = h_0e81779363;
+        let k_3a7bdd3c5e = h_1fe9c8964e;
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
         let k_3a840a77ef = h_88368562fd;
         let k_3a85fcf407 = h_f9c32c44b4;
+        let k_3a87e3b09c = h_c7c4caf042;
+        let h_2e86dd6936 = T::c(-0.009523809523809525) * h_a44b44ccd4;
+        let k_3a87e4b09c = h_2e86dd6936;
         let k_3a8d7fbb18 = h_1fe9c8964e;
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
+        let h_1342aa20a7 = h_8446ce24de * h_ca7438a34b;
+        let h_02793985f5 = T::c(-4.0) * h_1342aa20a7;
         let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
-        let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
-        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
-        let h_c5e9027b04 = h_38de96e8ff.recip();
-        let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_67bba4a815 = T::c(-12.0) * h_42362561ea;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_18648e4343 = h_47af4780a6 * h_812ea82cd7 * h_f8cff2ec95;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
@@ -7366,15 +7748,21 @@ impl<T: Real> Prepared<T> {
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_be09d56b89 = h_50ff316469 * h_85e4153a4d * h_c538eca1d5;
-        let h_422bd12dcc = h_67bba4a815 + h_be09d56b89;
-        let h_4f3f1e8b7e = h_422bd12dcc * ramp_support;
-        let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
-        let h_b8c7de4afe = h_12e32dc9ae * h_8446ce24de;
-        let h_113e29f3d8 = h_4f3f1e8b7e + h_b8c7de4afe;
-        let h_af5cc323be = h_113e29f3d8 * h_f8cff2ec95;
-        let h_2bd0a0762b = h_0351b18fda + h_af5cc323be;
-        let k_3a968516d6 = h_2bd0a0762b;
+        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
+        let h_45037d739d = h_6470360c92 * h_bc73c02096;
+        let h_70f124f8e1 = h_45037d739d * h_50ff316469;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
+        let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
+        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
+        let h_c5e9027b04 = h_38de96e8ff.recip();
+        let h_6916c0587d = T::c(-12.0) * h_c5e9027b04;
+        let h_b5d24255d9 = h_09e041aa96 * h_6916c0587d;
+        let h_d8d14cc00e = h_70f124f8e1 + h_b5d24255d9;
+        let h_7b1d3e9520 = h_d8d14cc00e * ramp_support;
+        let h_a6512588dd = h_02793985f5 + h_18648e4343 + h_7b1d3e9520;
+        let k_3a968516d6 = h_a6512588dd;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let h_e8369eb713 = h_a862679693 * h_dcc9016816;
         let h_7755beb370 = h_e8369eb713.recip();
@@ -7399,7 +7787,11 @@ impl<T: Real> Prepared<T> {
         let k_3abc7ee940 = h_0e81779363;
         let k_3abd0283fd = h_044b63e788;
         let k_3ac329ec0f = h_e440db9e8a;
+        let k_3adfd816fd = rocket_mass;
         let k_3aebc0a07f = h_5249c27cc6;
+        let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
+        let h_d3f5903eea = h_31df8b4f21 * h_589a7f8b25;
+        let k_3aeea99f36 = h_d3f5903eea;
         let h_e86751510a = T::c(-0.5) * h_bcaa8d1793;
         let k_3af2252bbd = h_e86751510a;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
@@ -7416,10 +7808,11 @@ impl<T: Real> Prepared<T> {
         let k_3bb06de67d = h_2986915827;
         let k_3bb072e67d = h_5b5573dfce;
         let k_3bb073e67d = h_86422b7cd6;
+        let h_c6b1f401ab = T::c(0.004761904761904762) * h_c8789e46c4;
+        let k_3bbf8353d6 = h_c6b1f401ab;
         let k_3bdb159b00 = rocket_mass;
         let k_3be4acb9e5 = h_ded2308648;
         let k_3bfbc12419 = h_0e81779363;
-        let k_3c0bc60c4a = h_fc69cb6b99;
         let k_3c21b953e6 = h_0e81779363;
         let k_3c2e64d13d = h_07915b0ca8;
         let k_3c3b1c26bb = h_0e81779363;
@@ -7434,7 +7827,6 @@ impl<T: Real> Prepared<T> {
         let k_3c6bc45a82 = h_ac4394603e;
         let h_a1dc5b8c56 = T::c(0.004761904761904762) * h_a9383bb7bf;
         let k_3c6bc55a82 = h_a1dc5b8c56;
-        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
         let k_3c6d11f668 = h_f8304ce48d;
         let k_3c8f3f434a = h_c57e2a933e;
         let k_3c9afb0d24 = h_f333e14148;
@@ -7442,12 +7834,13 @@ impl<T: Real> Prepared<T> {
         let k_3cabddf85a = h_1fe9c8964e;
         let k_3cc59311c5 = h_30681fcf3b;
         let k_3d0b15d71b = h_079fa9776a;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
+        let k_3d3f508340 = h_aba9b8dc41;
         let k_3d560f713e = h_fc69cb6b99;
         let k_3d60021b81 = h_4f6e71a2e4;
         let k_3d6ec7a680 = h_993debab13;
         let k_3d82a786bc = rocket_mass;
+        let k_3d8d04f017 = h_07915b0ca8;
         let k_3da685cb19 = h_14bd3e67c9;
         let k_3dabeb7d02 = h_36b281030b;
         let h_47cd09d429 = h_0c189f0464 * h_4e2ddbc141;
@@ -7468,13 +7861,15 @@ impl<T: Real> Prepared<T> {
         let k_3e40f4e4d3 = h_e440db9e8a;
         let h_dd81eee3a6 = h_00d6abf96c * h_5f9339fb0f;
         let k_3e45914825 = h_dd81eee3a6;
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
-        let h_61a81bfdbd = h_46faab9065 * h_50af629c46;
-        let h_ae9a607b5c = h_3f5f94e20c + h_61a81bfdbd;
-        let h_3acb736723 = h_ae9a607b5c * ramp_support;
-        let h_fdbdda8d3d = h_3acb736723 + h_c1c5c3a5ac;
-        let h_f17d8455e8 = h_f8cff2ec95 * h_fdbdda8d3d;
-        let k_3e4a3d2f16 = h_f17d8455e8;
+        let h_51047234fc = T::c(4.0) * h_6470360c92;
+        let h_08b59e6340 = h_50af629c46 * h_51047234fc;
+        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
+        let h_5377497d2c = h_a2c1ecc6d4 * h_f2c03e2da9;
+        let h_c38306a6c2 = h_08b59e6340 + h_5377497d2c;
+        let h_a162487c2a = h_c38306a6c2 * ramp_support;
+        let h_b729fd3e64 = h_c1c5c3a5ac * h_f8cff2ec95;
+        let h_19fd3ed548 = h_a162487c2a + h_b729fd3e64;
+        let k_3e4a3d2f16 = h_19fd3ed548;
         let k_3e4f0fc967 = h_0e81779363;
         let k_3e4f98495b = rocket_mass;
         let k_3e5dc1e3a9 = h_30681fcf3b;
@@ -7490,28 +7885,32 @@ impl<T: Real> Prepared<T> {
         let h_35898afae5 = h_57ece896d8 + h_6de98724e1;
         let h_c20fb5f417 = h_35898afae5 * ramp_length;
         let h_3dd8eb6759 = h_8755c0159e + h_c20fb5f417;
-        let h_c22dc3f057 = T::c(-0.004761904761904762) * h_3dd8eb6759 * h_9ffefc4aa0;
-        let k_3e6f6bd30f = h_c22dc3f057;
-        let k_3eab7f127c = h_35a805d968;
+        let h_aea3679a01 = h_3dd8eb6759 * h_9ffefc4aa0;
+        let h_ba5c9dbf29 = T::c(-0.004761904761904762) * h_aea3679a01;
+        let k_3e6f6bd30f = h_ba5c9dbf29;
+        let k_3e91f32cb6 = h_1fe9c8964e;
+        let k_3e95cb7cd3 = h_1fe9c8964e;
+        let k_3eab7f127c = h_eb53bbb13a;
+        let k_3eb467cf7f = h_532b717602;
         let k_3ebb9b56fa = rocket_mass;
         let k_3ebffc3af9 = h_0e81779363;
         let k_3eed8f871c = h_044b63e788;
         let k_3ef7e4be2d = h_fcc68df7f1;
-        let k_3efa4d43b0 = h_1fe9c8964e;
         let k_3f04b8b4f5 = rocket_mass;
-        let k_3f0bb6da0c = h_1fe9c8964e;
-        let k_3f2aeb017f = h_1fe9c8964e;
+        let k_3f2eb3e62c = h_8665c610d0;
+        let k_3f39e4e63d = h_1fe9c8964e;
         let k_3f4152cd11 = h_fed14a3e65;
         let h_2cb0b23365 = T::c(-0.03333333333333333) * h_2fa6b71d9c;
         let k_3f62725a23 = h_2cb0b23365;
-        let k_3f876400ed = h_1fe9c8964e;
+        let k_3f8c9f5d39 = h_0e81779363;
         let k_3fa550258a = h_c0f962fffc;
-        let k_3fb2063671 = h_1fe9c8964e;
         let k_3fc68cda2c = h_e440db9e8a;
         let k_3fc7549631 = h_bf42b846d7;
         let k_3fc923d655 = h_680523816a;
+        let k_3fce297e3e = h_fc69cb6b99;
         let k_3fd475cb2d = rocket_mass;
         let k_3fdd470a88 = h_4f6e71a2e4;
+        let k_3fe2a58b14 = rocket_mass;
         let h_a96b988f67 = T::c(5.0) * h_612ba13bbd;
         let h_4eced41bd8 = T::c(-3.0) * h_f14d3853ae;
         let h_a72d56934a = h_4eced41bd8 + h_c75c015ba4;
@@ -7527,6 +7926,7 @@ impl<T: Real> Prepared<T> {
         let k_403d361f46 = h_543772df30;
         let k_40507d1059 = h_68e780515a;
         let k_405639035a = h_135b432026;
+        let k_4084e373c0 = h_1da98d1ef8;
         let k_409629a5e8 = h_35ac32db74;
         let k_409dc7dd46 = h_5368f03341;
         let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
@@ -7544,7 +7944,7 @@ impl<T: Real> Prepared<T> {
         let h_a0aed43cf9 = h_22be2febf0 * h_939dadbae1;
         let k_411519a67e = h_a0aed43cf9;
         let k_41275cc5db = rocket_mass;
-        let k_41554e4fb9 = h_c1d6640ec3;
+        let k_41554e4fb9 = h_47cdd5f329;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_415df3f155 = h_abb1cc3518;
         let k_41629608af = h_e3a5ff66aa;
@@ -7556,10 +7956,9 @@ impl<T: Real> Prepared<T> {
         let k_4196e88ddf = h_46953f097e;
         let h_c0177a6f22 = T::c(-4.0) * h_ccb440cb18 * h_e283b5818b;
         let k_4196e98ddf = h_c0177a6f22;
-        let k_419f829482 = h_1fe9c8964e;
-        let k_41ad4cac2b = h_1fe9c8964e;
         let k_41b4b69b72 = rocket_mass;
         let k_41b7b07746 = rocket_mass;
+        let k_41cae533d1 = rocket_mass;
         let k_41d32b95b6 = h_c57e2a933e;
         let k_41f553c8b9 = h_1fe9c8964e;
         let k_420a789b31 = h_1fe9c8964e;
@@ -7567,8 +7966,10 @@ impl<T: Real> Prepared<T> {
         let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
         let h_b791d59587 = h_22be2febf0 * h_fb99ddbe5c;
         let k_421c9a74da = h_b791d59587;
-        let k_4243d2b60c = h_35a805d968;
+        let k_4243d2b60c = h_eb53bbb13a;
+        let k_425a3b7c1b = h_1fe9c8964e;
         let k_4283d603a8 = h_0ae4fcfdac;
+        let k_429b0e3ba4 = h_1fe9c8964e;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42b969de7f = h_30681fcf3b;
@@ -7576,16 +7977,19 @@ impl<T: Real> Prepared<T> {
         let k_42da32782c = pivot_z;
         let k_42db836492 = h_0e81779363;
         let k_42e18926ea = h_fcc68df7f1;
-        let k_42e63b04a8 = h_1fe9c8964e;
+        let k_42f5494b8e = h_1aca25bf5c;
+        let k_42f54a4b8e = h_ae8d9da7a4;
+        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
+        let k_42f5504b8e = h_afdb3899f9;
         let k_42f5512cb9 = h_e440db9e8a;
         let k_42fffe9eee = h_ed4a788427;
-        let k_43322eb54a = h_1fe9c8964e;
         let k_4340df1e03 = h_21e4471d26;
         let k_4341754577 = h_30681fcf3b;
-        let k_4385b09649 = h_fa5a6f9328;
+        let k_4385b09649 = h_defaf12507;
         let h_813c2804ce = cm_height + pivot_z;
         let h_fd74b42291 = h_813c2804ce * h_98215528fe;
         let k_438f04148a = h_fd74b42291;
+        let k_43b8584616 = h_1fe9c8964e;
         let h_56ee54571e = h_49de9da116 + h_66fb5c79bb;
         let h_143c4df0b0 = h_56ee54571e * h_fd98ba20ee;
         let k_43d4d53c9b = h_143c4df0b0;
@@ -7604,12 +8008,14 @@ impl<T: Real> Prepared<T> {
         let k_441ab92f9c = h_1fe9c8964e;
         let k_442bfc4176 = h_07915b0ca8;
         let k_4439aaec7f = h_26aa5a91c1;
+        let k_4444283270 = h_8ddbdcc1b5;
         let k_4449d63c79 = h_0e81779363;
         let k_445c3770fc = rocket_mass;
         let k_445fafa6e5 = h_bf42b846d7;
+        let k_446da52a1e = h_1fe9c8964e;
         let k_44a1c63e79 = h_4f6e71a2e4;
         let k_44a4b0a4ad = rocket_mass;
-        let k_44b4fe1210 = h_c22dc3f057;
+        let k_44b4fe1210 = h_ba5c9dbf29;
         let k_44c09990ca = h_1fe9c8964e;
         let h_42f2602eec = pivot_x * pivot_x;
         let h_5971121d5f = pivot_z * pivot_z;
@@ -7633,6 +8039,7 @@ impl<T: Real> Prepared<T> {
         let h_f3d6ff4a5a = T::c(-3.0) * h_79f1264f85;
         let h_be3489bd33 = h_be24ddf8f3 * h_f3d6ff4a5a;
         let k_44f05cd830 = h_be3489bd33;
+        let k_4514d889e8 = h_1fe9c8964e;
         let k_453d5ae1b6 = h_c57e2a933e;
         let h_9fbc8db05c = T::c(-0.000462962962962963) * h_17e1e99b4e;
         let h_d17cff98a2 = h_9fbc8db05c * h_d4f124aa2e;
@@ -7641,9 +8048,11 @@ impl<T: Real> Prepared<T> {
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
         let k_455199191d = h_c57e2a933e;
-        let h_c01c79368a = -(h_02fd34d3b9);
-        let k_4568c5f441 = h_c01c79368a;
+        let h_894acbb4d8 = -(h_9cf85dee20);
+        let k_4568c5f441 = h_894acbb4d8;
         let k_456b6690c7 = h_db941e9a01;
+        let h_c27bbaa631 = h_aba9b8dc41 * h_bcaa8d1793;
+        let k_457b07b295 = h_c27bbaa631;
         let h_0ea873354c = -(h_f5b612bf1d);
         let h_cb7d37c4ee = h_0ea873354c + h_21ec125b0d;
         let h_2582841013 = h_cb7d37c4ee * ramp_length;
@@ -7657,7 +8066,6 @@ impl<T: Real> Prepared<T> {
         let h_1014af7b72 = -(h_ccb440cb18);
         let h_a545e49ba6 = h_1014af7b72 * h_941a97c971;
         let k_45ab245809 = h_a545e49ba6;
-        let k_45bb525d76 = h_0e81779363;
         let k_45c458ed2f = h_0e81779363;
         let k_45d527186d = h_35ac32db74;
         let k_45eaf43762 = pivot_z;
@@ -7677,13 +8085,16 @@ impl<T: Real> Prepared<T> {
         let k_45fa9bbe5f = h_82fae38e37;
         let k_4609025da6 = h_14bd3e67c9;
         let k_4611f1527b = rocket_mass;
-        let k_46226ef611 = rocket_mass;
+        let k_4619b31fe5 = h_aa8d9a0527;
+        let k_4619b41fe5 = h_072857ccf1;
+        let k_4619ba1fe5 = h_defaf12507;
         let k_4623072c6f = h_1fe9c8964e;
         let k_4627ecea1d = h_21e4471d26;
         let k_4637c3ad6b = h_21e4471d26;
         let k_4637e05466 = support_d;
-        let k_46393eabee = h_36b281030b;
-        let k_46555bde1a = h_1fe9c8964e;
+        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
+        let h_003e3c4a89 = h_07988d776a * h_35f8ad207f;
+        let k_464cea289b = h_003e3c4a89;
         let k_46792cad53 = h_bf42b846d7;
         let h_915ef979d2 = h_9f4085c9c1 * h_a84eafc22b;
         let k_46810f59c0 = h_915ef979d2;
@@ -7691,7 +8102,6 @@ impl<T: Real> Prepared<T> {
         let k_46863341fd = h_32bbf3d76a;
         let k_46a021f0a5 = rocket_mass;
         let k_46b43f7863 = h_a433cd5aea;
-        let k_46d0231654 = h_1fe9c8964e;
         let h_935830ed2d = h_49de9da116 * h_f5407d007e;
         let h_1f806be38d = T::c(-4.0) * h_4caf691911;
         let h_4f6470db36 = h_1f806be38d + h_ee43d82250;
@@ -7708,17 +8118,20 @@ impl<T: Real> Prepared<T> {
         let h_3cffaafd0c = h_6de98724e1 + h_93ec445ea7;
         let h_5e1d99ca6d = h_16bf5b07a1 * h_3cffaafd0c;
         let k_470d257eba = h_5e1d99ca6d;
+        let k_471653f7be = h_5832317bce;
         let k_4749885c81 = h_9f5de77dd2;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
         let k_477784777e = h_c57e2a933e;
-        let k_477bcbdb2e = h_35a805d968;
+        let k_477bcbdb2e = h_eb53bbb13a;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_477ec8959b = h_d292020d06;
-        let k_477ec9959b = h_e9efda2a65;
+        let k_477ec9959b = h_f73e90d628;
         let k_477eca959b = h_e9749bbabc;
-        let k_4786d7a738 = h_1fe9c8964e;
+        let h_81863e3c45 = T::c(-0.08333333333333333) * h_aba9b8dc41;
+        let h_26e9bf9582 = h_544aa7e4c7 * h_81863e3c45;
+        let k_4782ac297b = h_26e9bf9582;
         let k_4788dc8f18 = h_0e81779363;
         let k_47a2756a64 = h_680523816a;
         let k_47a6cbccb3 = h_c57e2a933e;
@@ -7728,6 +8141,7 @@ impl<T: Real> Prepared<T> {
         let k_47cae5edfd = h_9c71a8630f;
         let k_47ccc1a20a = h_0e81779363;
         let k_47cd7f3707 = h_0e81779363;
+        let k_47d353b966 = h_6881798312;
         let k_47e33b7dac = h_0e81779363;
         let k_47ea8c388e = h_2e8bc669e9;
         let k_47ec636d8c = rocket_mass;
@@ -7739,7 +8153,8 @@ impl<T: Real> Prepared<T> {
         let h_9cf355f44e = T::c(-0.000925925925925926) * h_b2fb01256c;
         let h_8313704ad7 = h_9cf355f44e * h_e6d4910e75;
         let k_485a4fccb4 = h_8313704ad7;
-        let k_489450d390 = h_1fe9c8964e;
+        let k_485fe8249a = h_35ac32db74;
+        let k_488665ecbf = h_1fe9c8964e;
         let k_48a394f2d2 = h_0e81779363;
         let h_2bd48e67af = T::c(-2.0) * support_a;
         let h_43ac229dfc = ground_damping * h_2bd48e67af;
@@ -7749,11 +8164,10 @@ impl<T: Real> Prepared<T> {
         let k_490544372e = h_0e81779363;
         let k_4913e86dad = h_4f6e71a2e4;
         let k_49195d9173 = h_1fe9c8964e;
-        let k_491a7460c1 = h_1fe9c8964e;
         let k_4920df6108 = h_97db7ce060;
-        let h_bf76d2016b = T::c(-0.009523809523809525) * h_9ffefc4aa0;
-        let h_6489f3991f = h_3dd8eb6759 * h_bf76d2016b;
-        let k_4934a50b2b = h_6489f3991f;
+        let k_492ce876d0 = h_fc69cb6b99;
+        let h_056a561852 = T::c(-0.009523809523809525) * h_aea3679a01;
+        let k_4934a50b2b = h_056a561852;
         let h_cd142cb538 = h_1bda734516 * h_6524a7f4ba;
         let k_493dfe51d1 = h_cd142cb538;
         let k_496088045e = h_1fe9c8964e;
@@ -7762,10 +8176,9 @@ impl<T: Real> Prepared<T> {
         let k_49bad45884 = h_1fe9c8964e;
         let k_49bcd67d70 = h_1fe9c8964e;
         let k_49bf35fe87 = rocket_mass;
-        let k_49de528eb0 = rocket_mass;
+        let k_49c94cdece = h_1fe9c8964e;
         let k_49e31824a5 = h_bf42b846d7;
         let k_49eb898936 = h_c0f962fffc;
-        let k_49f4a4f6b6 = h_fc69cb6b99;
         let k_4a14f2cbde = h_4f6e71a2e4;
         let k_4a185fda1e = h_21e4471d26;
         let k_4a23a4280f = h_0e81779363;
@@ -7774,8 +8187,9 @@ impl<T: Real> Prepared<T> {
         let k_4a46871f21 = h_e315825e32;
         let k_4a5901f08f = pivot_x;
         let k_4a59d22fc6 = h_1fe9c8964e;
-        let k_4a724cc60e = rocket_mass;
-        let k_4a8a767468 = h_35a805d968;
+        let k_4a85205f2a = h_1fe9c8964e;
+        let k_4a8a767468 = h_eb53bbb13a;
+        let k_4a90131bcd = h_1fe9c8964e;
         let k_4a98cb6325 = h_14bd3e67c9;
         let k_4aaf6c9642 = h_4f6e71a2e4;
         let k_4ab23e2514 = h_0e81779363;
@@ -7797,17 +8211,19 @@ impl<T: Real> Prepared<T> {
         let k_4b26189766 = h_e4e1dfedef;
         let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
         let h_b77c4c7fec = h_725fd782fd * h_adf94cd3c4;
-        let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
+        let h_ae8d7afb50 = h_5a62e50026 + h_b77c4c7fec;
+        let h_355f67a4aa = h_ae8d7afb50 * h_f8cff2ec95;
+        let h_18e5bc8389 = h_6916c0587d * h_9ffefc4aa0;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
-        let h_df6153d4bf = T::c(6.0) * h_87d2343fff * h_c538eca1d5;
-        let h_93328ac0aa = h_a60928d56e + h_b341cf0263 + h_df6153d4bf;
-        let h_d23ceb5a7f = h_93328ac0aa * ramp_support;
-        let h_9cc9eed43f = h_5a62e50026 + h_b77c4c7fec + h_d23ceb5a7f;
-        let h_7144a91cb8 = h_9cc9eed43f * h_f8cff2ec95;
-        let k_4b52294c8c = h_7144a91cb8;
+        let h_0a197c0210 = h_18e5bc8389 + h_b341cf0263;
+        let h_5912bbc042 = h_0a197c0210 * h_f8cff2ec95;
+        let h_63d148f2fe = h_45037d739d * h_adf94cd3c4;
+        let h_1cc2914994 = h_5912bbc042 + h_63d148f2fe;
+        let h_f4770f41ef = h_1cc2914994 * ramp_support;
+        let h_01fbdc5f69 = h_355f67a4aa + h_f4770f41ef;
+        let k_4b52294c8c = h_01fbdc5f69;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
-        let k_4b79484b14 = h_1fe9c8964e;
         let k_4ba9951d21 = h_45ad47cda4;
         let k_4baecd011d = h_bcaa8d1793;
         let h_1a8aecdaff = T::c(0.08333333333333333) * h_89e613965b;
@@ -7819,21 +8235,27 @@ impl<T: Real> Prepared<T> {
         let k_4bd6c08d79 = h_1fee1cc90a;
         let h_1a41d6acf6 = T::c(-0.16666666666666666) * h_89e613965b;
         let k_4be800dc55 = h_1a41d6acf6;
+        let k_4bf3339250 = h_0e81779363;
+        let h_56bb665b96 = h_5832317bce * h_ed4a788427;
+        let k_4bfbcc673b = h_56bb665b96;
         let k_4c32be05b9 = h_6e328098a7;
         let k_4c464fec0a = h_35ac32db74;
+        let k_4c4f29208a = h_1da98d1ef8;
         let k_4c543c3d78 = h_db941e9a01;
         let k_4c55fda490 = h_14bd3e67c9;
-        let k_4c90d8e96b = rocket_mass;
+        let k_4c67920962 = h_14bd3e67c9;
         let h_5cf094452b = h_a84415d2f9 * h_fd98ba20ee;
         let k_4c90ef0e74 = h_5cf094452b;
+        let k_4c991c5c39 = h_1da98d1ef8;
+        let k_4cbc4a5f04 = h_14bd3e67c9;
         let k_4cf219333e = h_0e81779363;
         let k_4cf5f2a450 = h_0e81779363;
         let k_4cf9bc58cf = rocket_mass;
-        let k_4d004959bf = h_fc69cb6b99;
         let k_4d39c7c488 = h_36b281030b;
         let k_4d3cb5b70a = h_c57e2a933e;
         let k_4d3e8d9b01 = h_0e81779363;
         let k_4d4163ce39 = h_2d778736f7;
+        let k_4d4260022d = rocket_mass;
         let k_4d46bb49b8 = h_aa2ab089c3;
         let k_4d47643868 = h_35ac32db74;
         let k_4d497ffcc1 = h_967e269873;
@@ -7842,22 +8264,21 @@ impl<T: Real> Prepared<T> {
         let k_4d74b755d8 = h_f723d41944;
         let k_4d813f5f4d = h_0e81779363;
         let h_a87a92ea5d = T::c(-8.0) * h_5b5b6c174c;
-        let h_878515651a = h_a87a92ea5d * h_c0a22ca4b2;
-        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_2f576aa74f = h_878515651a * h_de87160fef;
-        let k_4d8e31e612 = h_2f576aa74f;
-        let h_3079831a13 = h_12e32dc9ae * h_5b5b6c174c;
-        let h_e58a187c9e = h_3079831a13 * h_f8cff2ec95;
-        let k_4d8e32e612 = h_e58a187c9e;
+        let h_083808a2e4 = h_a87a92ea5d * h_ca7438a34b;
+        let k_4d8e31e612 = h_083808a2e4;
+        let h_83707c6a2d = T::c(-4.0) * h_5b5b6c174c * h_ca7438a34b;
+        let k_4d8e32e612 = h_83707c6a2d;
         let h_4d1b2a4d84 = h_4474594de3 * h_6535637338;
         let k_4d8e33e612 = h_4d1b2a4d84;
         let k_4d97d6cd59 = h_35ac32db74;
-        let k_4dcaed4fc1 = h_c1d6640ec3;
+        let k_4dcaed4fc1 = h_47cdd5f329;
+        let k_4dd9dc0d4e = h_35ac32db74;
         let k_4de39f6dfb = h_f723d41944;
         let k_4de704b7aa = h_25453806ba;
         let k_4df8850817 = h_4d007922bb;
         let k_4e0802f7cd = h_07915b0ca8;
         let k_4e10a6b380 = h_a545e49ba6;
+        let k_4e2c61c840 = h_36b281030b;
         let k_4e2cd504cf = h_30681fcf3b;
         let h_9d54cd2822 = T::c(-0.03333333333333333) * h_17e1e99b4e * h_58d8d3af45;
         let k_4e38239908 = h_9d54cd2822;
@@ -7866,15 +8287,14 @@ impl<T: Real> Prepared<T> {
         let k_4e5d2de537 = h_d3683a395c;
         let k_4e7e237ddd = h_072857ccf1;
         let k_4e828a0eea = h_35ac32db74;
-        let k_4e96651178 = h_1fe9c8964e;
         let k_4ea415d476 = h_36b281030b;
         let k_4ea9023746 = h_c57e2a933e;
         let k_4ea98d856c = h_c57e2a933e;
         let k_4eb9d3de06 = rocket_mass;
         let k_4ecd62a7b4 = h_0e81779363;
+        let k_4edca52849 = h_1fe9c8964e;
         let h_4690ff638e = h_4e1aaf22ac * h_f194c95f93;
         let k_4ee2bf4931 = h_4690ff638e;
-        let k_4ee3a65f19 = h_1fe9c8964e;
         let k_4ee5c6bf08 = h_db941e9a01;
         let k_4ee869d24e = h_abb1cc3518;
         let k_4efb5c028b = rocket_mass;
@@ -7891,12 +8311,20 @@ impl<T: Real> Prepared<T> {
         let h_e31dda8c20 = h_b0c554fd25 + h_b9d3b80ab8;
         let h_3226ec5dfb = h_0d7af4016f * h_e31dda8c20;
         let k_4f0225139e = h_3226ec5dfb;
-        let k_4f06c1a792 = h_1fe9c8964e;
         let k_4f0b7176dd = h_2e8bc669e9;
         let k_4f13c3cd51 = h_0e81779363;
         let k_4f16b0106e = rocket_mass;
         let k_4f1f8b2d3a = support_d;
         let k_4f1f8e2d3a = h_967e269873;
+        let k_4f241b0df4 = h_1fe9c8964e;
+        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
+        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
+        let h_138d029816 = h_ef2b4cc405 * ramp_length;
+        let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
+        let h_b24c9d7a41 = h_5590ed627d * h_a272403f70;
+        let h_781b9982ba = h_138d029816 + h_b24c9d7a41;
+        let h_ec6b490786 = h_35f8ad207f * h_781b9982ba;
+        let k_4f252f3cfb = h_ec6b490786;
         let k_4f37919e8a = h_9525088a27;
         let k_4f37edc2d6 = h_0e81779363;
         let k_4f6ca06adf = h_14bd3e67c9;
@@ -7905,15 +8333,12 @@ impl<T: Real> Prepared<T> {
         let k_4f9105feed = h_efe7cf7d7a;
         let k_4fa1bfa08e = h_0560d9258f;
         let k_4fa2a52961 = h_3b5e04de96;
-        let k_4fa845a6b4 = h_1fe9c8964e;
         let h_d4ae6b4f7b = h_e6d4910e75 * h_f380db3b39;
         let k_4fc1ab325d = h_d4ae6b4f7b;
-        let k_4fc3334c7a = h_1fe9c8964e;
         let k_4fc5f81526 = h_36b281030b;
         let k_4fd0589f7d = h_c57e2a933e;
         let k_4fdcd1ff31 = rocket_mass;
         let k_4ff01ec871 = rocket_mass;
-        let k_4ff23581c4 = h_35ac32db74;
         let k_4ff3b0cec7 = h_1fe9c8964e;
         let k_5002327fc2 = h_0e81779363;
         let k_501077c315 = rocket_mass;
@@ -7921,6 +8346,7 @@ impl<T: Real> Prepared<T> {
         let k_5020ced537 = h_4f6e71a2e4;
         let k_50447b1f1b = rocket_mass;
         let k_5046052a84 = h_044b63e788;
+        let k_5047ff4bee = h_1da98d1ef8;
         let k_505110ae66 = h_1fe9c8964e;
         let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
         let k_50577989c3 = h_58b8d9c32e;
@@ -7935,6 +8361,7 @@ impl<T: Real> Prepared<T> {
         let k_50a048898c = h_9525088a27;
         let k_50b15711e6 = h_c57e2a933e;
         let k_50c4406edd = h_21e4471d26;
+        let k_50cba0bb55 = h_1fe9c8964e;
         let k_50d3e527a5 = h_0e81779363;
         let h_8925896125 = T::c(-2.0) * girder_arm;
         let h_f885d47945 = girder_stiffness * h_8925896125;
@@ -7945,46 +8372,47 @@ impl<T: Real> Prepared<T> {
         let h_16acf1b3d3 = T::c(0.03333333333333333) * h_95a2a4291a;
         let k_51219514f2 = h_16acf1b3d3;
         let k_515748892a = h_e440db9e8a;
-        let k_516a4d2252 = h_0e81779363;
+        let k_517f91c5b8 = h_fc69cb6b99;
+        let h_3ac634f3fd = h_4eaa8af9f4 + h_8cf89c6b89;
+        let h_605d3a36f3 = gravity * h_3ac634f3fd;
         let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_cc6fa2e73c = gravity * h_58f74e0e2c;
-        let h_d87dead1b2 = h_80f4b1769f + h_c0d7fc20c4 + h_cc6fa2e73c;
-        let k_5183c758dd = h_d87dead1b2;
-        let h_994cd6d45d = h_98215528fe + h_bcaa8d1793;
+        let h_4f2d93c9d5 = h_605d3a36f3 + h_80f4b1769f + h_c0d7fc20c4;
+        let k_5183c758dd = h_4f2d93c9d5;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
-        let h_556fc126fb = h_5014c7988d + riding_mass;
-        let h_b9b9bf9313 = gravity * h_556fc126fb;
-        let h_61faa330d1 = h_994cd6d45d + h_b9b9bf9313;
-        let k_5183c858dd = h_61faa330d1;
+        let h_e340de7898 = chassis_mass + h_15baeaf1c7 + h_77872a87cf + riding_mass;
+        let h_43367447ff = gravity * h_e340de7898;
+        let h_4d55fbb57c = h_43367447ff + h_98215528fe + h_bcaa8d1793;
+        let k_5183c858dd = h_4d55fbb57c;
         let k_5186b7ebb5 = h_9b5e1a4152;
         let k_5195d895df = h_fc69cb6b99;
-        let k_51ac1960c7 = h_fc69cb6b99;
         let k_51b13ec9ed = h_9525088a27;
-        let k_51ce0931c4 = h_1fe9c8964e;
+        let k_51d602a284 = h_c7c4caf042;
         let k_51dd838e1a = h_f0eea8786f;
         let k_51deb77c3b = h_0e81779363;
-        let k_520c3658f8 = h_1fe9c8964e;
+        let k_51dfe0601b = h_1fe9c8964e;
+        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
+        let h_a449c209b9 = h_0de07d8383 + h_99358b28ec;
+        let h_117249cd2e = h_a449c209b9 * h_fe6ec723d9;
+        let k_51f9d5c017 = h_117249cd2e;
         let k_52153c95e4 = h_1fe9c8964e;
         let k_5224d9da5a = h_0e81779363;
         let k_5229b6b3ed = h_1fe9c8964e;
         let k_5234902b7c = h_0e81779363;
+        let k_526a513c59 = h_1fe9c8964e;
         let k_52795a376f = h_a8863a77ea;
         let k_52795b376f = h_17b0f35230;
-        let k_52849191fd = h_1fe9c8964e;
         let k_5298dc76bb = h_1fe9c8964e;
         let k_52b4c812bc = h_0e81779363;
+        let k_52c0405631 = h_425cc2405d;
         let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
         let k_5304431e89 = h_267e7ec33e;
-        let k_53048928b5 = h_35a805d968;
+        let k_53048928b5 = h_eb53bbb13a;
         let k_5327328cda = h_0e81779363;
         let k_532780d50c = h_5249c27cc6;
-        let k_5328a1a375 = h_0e81779363;
         let k_532ca8ebcf = rocket_mass;
         let k_5330672101 = h_bf42b846d7;
-        let k_5340ab7ac3 = rocket_mass;
+        let k_5396af98b6 = h_1fe9c8964e;
         let k_53af721c0f = h_5361d08556;
         let k_53b47fd103 = h_f333e14148;
         let k_53c303a22a = h_1fe9c8964e;
@@ -8004,16 +8432,17 @@ impl<T: Real> Prepared<T> {
         let k_545ddab668 = h_1fe9c8964e;
         let k_546bf4f93f = h_1fe9c8964e;
         let k_5488bc8abc = h_fc69cb6b99;
-        let k_5489922e7c = h_1fe9c8964e;
         let k_548c054504 = h_5249c27cc6;
-        let k_5496aa322f = h_35a805d968;
+        let k_5496aa322f = h_eb53bbb13a;
         let k_54b0ad65d6 = h_0e81779363;
         let k_54c24b8ce3 = h_680523816a;
-        let k_54e474405c = h_510caaf507;
+        let k_54e474405c = h_7a47a2581c;
         let k_54f2d0651d = h_0e81779363;
         let k_54f2ed986c = h_c57e2a933e;
         let k_54f625af1e = h_0e81779363;
         let k_54f660ba2e = h_35ac32db74;
+        let h_4b5c8120a2 = h_589a7f8b25 * h_f89e6fc9b3;
+        let k_54f7120ff7 = h_4b5c8120a2;
         let h_8e2237d20a = T::c(26.0) * h_35043c5da3;
         let h_a86a216135 = h_5259e7fcd5 * h_6de98724e1;
         let h_aaf6da844f = h_8e2237d20a + h_a86a216135;
@@ -8034,24 +8463,24 @@ impl<T: Real> Prepared<T> {
         let k_551008d3be = h_b20aad09fe;
         let k_5521b37c81 = h_1fe9c8964e;
         let k_5524423938 = h_c57e2a933e;
+        let k_553b3f421c = h_1fe9c8964e;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
+        let k_555a8dab6d = h_1fe9c8964e;
         let k_55818fb105 = h_efe7cf7d7a;
         let k_558da3b62f = h_0e81779363;
         let k_55b1f1be52 = h_4f6e71a2e4;
-        let k_55b4c1fd9d = h_0e81779363;
         let k_55b7eafe6d = h_1fe9c8964e;
-        let k_55d3286d6e = h_1fe9c8964e;
         let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
         let k_55dc07728d = h_a3a3ed8668;
+        let k_55f9279529 = h_8ddbdcc1b5;
         let k_55fcb1e8f7 = h_0e81779363;
         let k_5607ab6121 = h_0e81779363;
         let k_560daee499 = h_a8863a77ea;
         let k_560dafe499 = h_17b0f35230;
         let k_561ca6d6d9 = h_1fe9c8964e;
         let k_561f396abd = h_c57e2a933e;
-        let k_56529c8af6 = h_14bd3e67c9;
         let h_2342d09f3c = T::c(9.0) * h_9dcd04426b;
         let h_b45a5b056e = h_215294c4c8 + h_2342d09f3c;
         let h_0a2037aee7 = h_b45a5b056e * ramp_length;
@@ -8091,12 +8520,14 @@ impl<T: Real> Prepared<T> {
         let h_64024370ec = h_03ab05a43e + h_cb80964b07;
         let h_a9cea267ae = T::c(-0.00009259259259259259) * h_64024370ec * h_c1578ba6c4;
         let k_5672f05a11 = h_a9cea267ae;
+        let k_567be10055 = rocket_mass;
         let h_9131c2793d = h_77c8e3be9f * h_e004a6fd8f;
         let k_5692d97a86 = h_9131c2793d;
         let k_56a4c4562a = h_1fe9c8964e;
         let k_56a7679c41 = h_0e81779363;
         let k_56ac3c52a6 = rocket_mass;
         let k_56da3c9c18 = h_075c81b6e7;
+        let k_56e359c716 = h_1fe9c8964e;
         let k_56e3d5025c = h_21e4471d26;
         let k_56ecdbedbc = h_0e81779363;
         let h_1ff7ca02e4 = h_50af629c46 * h_ed2d883284;
@@ -8132,7 +8563,6 @@ impl<T: Real> Prepared<T> {
         let k_5702408fe1 = rocket_mass;
         let k_571b4f93d3 = h_6e328098a7;
         let k_5734e7f6c4 = h_35ac32db74;
-        let k_5735f342f9 = rocket_mass;
         let k_573e644831 = h_0e81779363;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
@@ -8142,11 +8572,15 @@ impl<T: Real> Prepared<T> {
         let k_575ce6e652 = h_80964c2109;
         let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
         let k_575cece652 = h_f91dbb0a8f;
-        let k_579e22fcdc = rocket_mass;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
+        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
+        let k_57bea0ee12 = h_f699da74f9;
         let k_57c546ffbe = h_30681fcf3b;
         let k_57cbf2769e = h_0e81779363;
         let k_57dff443ee = h_0e81779363;
-        let k_57f2eddef9 = h_e9efda2a65;
+        let k_57f2eddef9 = h_f73e90d628;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
         let h_a009573cd8 = T::c(-5.0) * h_f14d3853ae;
@@ -8157,41 +8591,36 @@ impl<T: Real> Prepared<T> {
         let h_78caf03d7a = h_80dc25f3a1 * h_fb9e80ee41;
         let k_57fbd1f1c4 = h_78caf03d7a;
         let k_580851470b = h_652e9ea77f;
-        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
-        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
-        let h_138d029816 = h_ef2b4cc405 * ramp_length;
         let h_e67c716774 = h_138d029816 + h_e740014ceb;
         let h_7a5d5da37c = h_160e238d22 * h_e67c716774;
         let k_581520c282 = h_7a5d5da37c;
-        let k_58491316af = h_1fe9c8964e;
         let k_585bfac364 = h_4d1b2a4d84;
         let h_0f5ce05147 = T::c(-8.0) * h_941a97c971 * h_f8cff2ec95;
         let k_585bffc364 = h_0f5ce05147;
         let h_e7b9e54a82 = h_7b93f58367 * h_e004a6fd8f;
         let k_585c00c364 = h_e7b9e54a82;
-        let k_5865d69c8b = rocket_mass;
-        let k_5869ad114c = h_35ac32db74;
         let k_5890920658 = h_c57e2a933e;
         let k_5893de6b78 = h_21e4471d26;
         let k_58a81d85e2 = h_0e81779363;
         let k_58aad3488e = rocket_mass;
+        let k_58be7abe74 = h_0e81779363;
         let k_58bf854d3f = h_07915b0ca8;
         let k_58eae36bbd = h_0e81779363;
         let k_58efbbb050 = h_1fe9c8964e;
         let k_58f027b38f = h_0e81779363;
         let k_5902cd1ab8 = h_c57e2a933e;
-        let k_5926f55465 = h_fc69cb6b99;
+        let k_5909722f5e = h_6881798312;
         let k_5938b4d70c = h_7b40b2fdf4;
         let k_5944ddfc30 = h_0d574c00b7;
         let k_5947e29709 = h_21e4471d26;
         let k_595d0b0707 = h_954820f756;
-        let k_595f39f865 = h_1fe9c8964e;
         let h_2199a9c853 = h_c5fef3dd1e * ramp_support;
         let k_59654099b2 = h_2199a9c853;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_596bcf9b1a = rocket_mass;
         let k_5993664321 = h_26aa5a91c1;
         let k_599d2d3858 = h_0e81779363;
+        let k_59b10a60dc = h_1fe9c8964e;
         let k_59b16be2d4 = h_c57e2a933e;
         let k_59c5f1aebc = h_1fe9c8964e;
         let h_763baa1278 = h_0fe214cc14 * h_22be2febf0;
@@ -8215,12 +8644,12 @@ impl<T: Real> Prepared<T> {
         let k_5a449d7d1f = h_07915b0ca8;
         let k_5a470ac555 = h_0e81779363;
         let k_5a4caae0f8 = h_4d007922bb;
-        let k_5a5631cfeb = h_fc69cb6b99;
         let h_513145bb64 = -(h_77c7027acc);
         let k_5a80e1380f = h_513145bb64;
         let h_9bbe20fdc1 = -(h_757b781cd7);
         let k_5a80e4380f = h_9bbe20fdc1;
         let k_5a8a309796 = h_35ac32db74;
+        let k_5a8f78fde0 = rocket_mass;
         let k_5a909cc9bc = h_c57e2a933e;
         let k_5a932017c9 = h_0e81779363;
         let k_5a936d0994 = h_fcc68df7f1;
@@ -8240,7 +8669,6 @@ impl<T: Real> Prepared<T> {
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0b02826d = h_0e81779363;
         let k_5b0cdd82f3 = h_f723d41944;
-        let k_5b18a19699 = h_35ac32db74;
         let k_5b2850e138 = h_e440db9e8a;
         let k_5b6fdb91ca = h_2d778736f7;
         let k_5b7494873e = rocket_mass;
@@ -8256,6 +8684,9 @@ impl<T: Real> Prepared<T> {
         let k_5be0e50aa6 = h_5912a2e5e6;
         let h_f8ea421f25 = h_0f5a6edc7a * h_80dc25f3a1;
         let k_5bfe977bd4 = h_f8ea421f25;
+        let h_184821f600 = T::c(-6.0) * ramp_modulus;
+        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
+        let k_5c062c1784 = h_69d7c943b6;
         let k_5c101be8c2 = h_21e4471d26;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c37527d04 = h_0e81779363;
@@ -8285,8 +8716,9 @@ impl<T: Real> Prepared<T> {
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
         let k_5d4218d49e = h_0755ca5e96;
-        let k_5d421dd49e = h_743bc58505;
+        let k_5d421dd49e = h_265848e8ff;
         let k_5d421ed49e = h_60ff22d6da;
+        let k_5d605ede3f = h_35ac32db74;
         let k_5d61629a6f = h_5249c27cc6;
         let k_5d716373a6 = h_81bd18424b;
         let k_5d798c382a = rocket_mass;
@@ -8306,7 +8738,7 @@ impl<T: Real> Prepared<T> {
         let h_7d8b9a1c44 = -(h_16bb0c2146);
         let k_5dee3b7a5d = h_7d8b9a1c44;
         let k_5e197795b5 = h_1fe9c8964e;
-        let k_5e2078b98f = h_fa5a6f9328;
+        let k_5e2078b98f = h_defaf12507;
         let k_5e24fddd26 = h_35ac32db74;
         let k_5e27398f0c = pivot_x;
         let k_5e2d8e477a = h_1fe9c8964e;
@@ -8320,18 +8752,17 @@ impl<T: Real> Prepared<T> {
         let h_74465f55f5 = T::c(1.5) * h_919cbba54a;
         let h_d1365ab4df = h_6a512a8187 * h_74465f55f5;
         let k_5ed2454fd4 = h_d1365ab4df;
-        let k_5ed31b8a0a = h_35a805d968;
+        let k_5ed31b8a0a = h_eb53bbb13a;
         let k_5ef280ec5c = h_21e4471d26;
         let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
         let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
         let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f382d36fa = h_072857ccf1;
-        let k_5f3bd96891 = h_35a805d968;
+        let k_5f3bd96891 = h_eb53bbb13a;
         let k_5f44c1019f = rocket_mass;
         let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f5a889a86 = h_1fe9c8964e;
-        let k_5f5e8ebaa1 = h_1fe9c8964e;
         let k_5f650b569e = rocket_mass;
         let k_5f68f87ad4 = h_4f6e71a2e4;
         let h_8ba91d6c90 = h_39c6e2200f * h_af06ddaa11;
@@ -8344,6 +8775,8 @@ impl<T: Real> Prepared<T> {
         let k_5fdaf46d9c = rocket_mass;
         let k_5fed8347fd = h_0e81779363;
         let k_5feeacf18c = h_0e81779363;
+        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
+        let k_5ff5010676 = h_8aefc886e9;
         let k_5fff2dc21c = h_26aa5a91c1;
         let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
@@ -8352,16 +8785,15 @@ impl<T: Real> Prepared<T> {
         let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
         let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
         let k_6028825eb1 = h_91dc6af96d;
-        let k_6034dee085 = h_1fe9c8964e;
         let k_6042ed9fef = h_0e81779363;
+        let k_60445aabcc = h_267e7ec33e;
         let k_604cf55790 = h_f32cd54148;
         let k_6067f06980 = h_1fe9c8964e;
         let k_6079034c78 = h_35ac32db74;
-        let k_609dc78ae4 = h_1fe9c8964e;
         let k_60a2cec9eb = rocket_mass;
-        let k_60a5dfea82 = h_1fe9c8964e;
         let k_60aa4b0428 = h_0e81779363;
         let k_60b17fa53c = h_6d86ecf403;
+        let k_60b330ed54 = h_1fe9c8964e;
         let h_273588e5c9 = T::c(0.00009259259259259259) * h_15a189ef43;
         let k_60c78afe94 = h_273588e5c9;
         let k_60cb915bba = h_0e81779363;
@@ -8373,6 +8805,7 @@ impl<T: Real> Prepared<T> {
         let k_6108fe425c = h_30681fcf3b;
         let k_6111f5a56f = h_0e81779363;
         let k_612608d959 = h_d6b767e767;
+        let h_e7eea91ef4 = T::c(0.016666666666666666) * h_a4c113b7e6;
         let h_e48e5f20cb = h_68621a323f * h_e7eea91ef4;
         let k_61260ad959 = h_e48e5f20cb;
         let k_61260cd959 = h_3883fb292c;
@@ -8381,7 +8814,9 @@ impl<T: Real> Prepared<T> {
         let k_6129e058ff = h_1fe9c8964e;
         let k_61767d7a8e = h_a7932e5189;
         let k_617dd2621c = h_2d778736f7;
+        let k_618cd30063 = rocket_mass;
         let k_61a63ffe87 = h_c53a5efe87;
+        let k_61cc6ef222 = h_fc69cb6b99;
         let k_61d2568a55 = h_700148e033;
         let k_61d25c8a55 = h_7833f6f99f;
         let k_61d25d8a55 = h_2986915827;
@@ -8400,6 +8835,7 @@ impl<T: Real> Prepared<T> {
         let k_620bff1d93 = h_a8bb552b1a;
         let k_62175b0e93 = h_0e81779363;
         let k_6222e556cd = h_bcaa8d1793;
+        let k_6229212235 = h_aba9b8dc41;
         let k_62303ac057 = h_0e81779363;
         let k_6237f45e57 = h_5d0e107860;
         let k_6238417764 = h_c5fef3dd1e;
@@ -8418,9 +8854,8 @@ impl<T: Real> Prepared<T> {
         let k_62716c71b6 = h_15d1e0a303;
         let k_6289cf7ead = rocket_mass;
         let k_628c68eee9 = h_35ac32db74;
-        let k_629098cf6b = h_1fe9c8964e;
-        let h_ea2e28c85b = T::c(-2.0) * h_ca1388b654;
-        let k_62aba317d1 = h_ea2e28c85b;
+        let h_c9fa04dd50 = T::c(-2.0) * h_e0a3ef142e;
+        let k_62aba317d1 = h_c9fa04dd50;
         let k_62aba417d1 = h_fbc7554c3c;
         let k_62ae6e63a3 = h_6d86ecf403;
         let k_62c12cfdfb = h_4f6e71a2e4;
@@ -8430,33 +8865,35 @@ impl<T: Real> Prepared<T> {
         let k_62fa71db5f = h_5674751183;
         let k_62fb838068 = h_5912a2e5e6;
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_1dcbdce02b = chassis_mass + h_77872a87cf + h_e41728780e;
-        let h_6735c3c890 = -(h_1dcbdce02b);
-        let h_ccd5d68ec4 = h_42d3ff96dd + h_6735c3c890;
-        let k_63007344cc = h_ccd5d68ec4;
-        let k_631e5de06a = h_35a805d968;
+        let h_05a50a2177 = chassis_mass + h_1fee1cc90a;
+        let h_940bddb345 = h_05a50a2177 + h_77872a87cf;
+        let h_3195f8e6d1 = h_940bddb345 + h_a261b2e727;
+        let h_61135a8c27 = -(h_3195f8e6d1);
+        let h_13ff43d517 = h_42d3ff96dd + h_61135a8c27;
+        let k_63007344cc = h_13ff43d517;
+        let h_b0a395efea = h_5590ed627d + h_98215528fe;
+        let k_631e5a0302 = h_b0a395efea;
+        let k_631e5de06a = h_eb53bbb13a;
         let k_6321a5877a = h_0b5ca45f63;
         let k_632e224fed = h_1fe9c8964e;
+        let k_6340466247 = h_8ddbdcc1b5;
         let h_3de849288f = T::c(-0.004761904761904762) * h_8e9e5f4f1c;
         let k_6350f6e2f5 = h_3de849288f;
         let k_6355159a8c = h_fc69cb6b99;
         let k_6359dcd9f7 = h_efe7cf7d7a;
+        let k_638a0bc645 = h_1fe9c8964e;
         let k_6392e76444 = rocket_mass;
         let k_63a0f8a0a5 = h_993debab13;
         let k_63a169ad25 = h_2d778736f7;
         let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_63e509ca0c = h_4f821bc036;
         let k_640ebbeea6 = h_f333e14148;
         let k_640eccf023 = h_14bd3e67c9;
         let k_6428064f87 = h_4f6e71a2e4;
         let h_b94cc87b38 = -(h_c2258727ec);
         let k_6465d9e517 = h_b94cc87b38;
-        let k_6476ab0201 = h_1fe9c8964e;
         let k_6477632314 = h_0e81779363;
-        let k_647f1c3361 = h_fc69cb6b99;
         let k_647fc1412d = h_fcc68df7f1;
         let k_648a09f49c = h_1fe9c8964e;
         let k_648a57f7f6 = h_c33ebdcc09;
@@ -8473,7 +8910,7 @@ impl<T: Real> Prepared<T> {
         let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
         let h_b413792d78 = h_584d2f45dd * h_dcda773cf9;
         let k_64ded30da2 = h_b413792d78;
-        let k_64ded40da2 = h_743bc58505;
+        let k_64ded40da2 = h_265848e8ff;
         let k_64ded50da2 = h_0755ca5e96;
         let k_64e1ac487a = h_993debab13;
         let k_64e4cdd727 = h_0e81779363;
@@ -8491,8 +8928,10 @@ impl<T: Real> Prepared<T> {
         let k_655c8219e0 = h_c57e2a933e;
         let k_65631e3a82 = rocket_mass;
         let k_65723fe20c = h_1fe9c8964e;
-        let k_65840a01ef = h_35a805d968;
+        let k_65839f3cdc = h_6881798312;
+        let k_65840a01ef = h_eb53bbb13a;
         let k_659fd91b53 = h_99df8dd0e0;
+        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
         let h_a7f388634c = h_3261eb91fd + h_ec0745ffa8;
         let h_a49ed7322c = h_3f5f94e20c * h_a7f388634c;
         let k_659fdf1b53 = h_a49ed7322c;
@@ -8501,23 +8940,24 @@ impl<T: Real> Prepared<T> {
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_e13bded230;
         let k_65aaffecdd = h_50ff316469;
-        let k_65bae96618 = h_1fe9c8964e;
         let k_65cd7acdb0 = rocket_mass;
-        let k_65cf33d65c = h_0e81779363;
         let k_65de8cc44d = h_1fa89cd628;
         let k_65e2120ede = rocket_mass;
         let k_65ef75ff43 = h_14bd3e67c9;
+        let k_66304f0099 = h_1fe9c8964e;
         let k_6644adfb50 = h_4f6e71a2e4;
         let k_6662efc830 = h_0e81779363;
         let k_6668ffc8a6 = h_0e81779363;
         let k_668181fe82 = h_c53a5efe87;
-        let k_66ad9d435d = h_35a805d968;
+        let k_66ad9d435d = h_eb53bbb13a;
+        let k_66b2b7f031 = h_fc69cb6b99;
+        let k_66ca0b2a61 = h_6881798312;
         let k_66eaa23f00 = h_680523816a;
         let k_66f76f9d98 = h_21e4471d26;
         let k_67100fb6ea = rocket_mass;
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
-        let k_672b28d3ba = h_02fd34d3b9;
+        let k_672b28d3ba = h_9cf85dee20;
         let h_2a28717d63 = h_3133b7405f * h_a272403f70;
         let k_6733ea8ba6 = h_2a28717d63;
         let k_6736d69731 = h_0755ca5e96;
@@ -8527,15 +8967,13 @@ impl<T: Real> Prepared<T> {
         let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
         let k_6736d89731 = h_1b8d31875a;
         let k_675f477a7b = h_0e81779363;
-        let k_6763f8210f = rocket_mass;
         let k_67804c3a59 = h_0e81779363;
         let k_678353d9bb = h_30681fcf3b;
         let k_678d0954a5 = rocket_mass;
-        let k_679065762a = h_35a805d968;
+        let k_679065762a = h_eb53bbb13a;
         let k_6795ad9df9 = h_0e81779363;
         let k_6797aecfe5 = h_4f6e71a2e4;
         let k_67aef7b4db = h_0e81779363;
-        let k_67bbe387b7 = h_1fe9c8964e;
         let k_67c373c40b = h_9f6c29308b;
         let k_67c864ff86 = h_0e81779363;
         let h_86a280f72c = h_8abf8dfe97 * h_9b2d60f1ed;
@@ -8543,10 +8981,8 @@ impl<T: Real> Prepared<T> {
         let k_67da040f7d = h_1fe9c8964e;
         let k_67e027abcc = rocket_mass;
         let k_67f377f4ac = h_fc69cb6b99;
-        let k_67fe9ba561 = h_1fe9c8964e;
         let h_30e3c9f6a2 = T::c(0.000462962962962963) * h_50e8e5395a;
         let k_680af0407c = h_30e3c9f6a2;
-        let k_681b0416f1 = h_1fe9c8964e;
         let k_6875f629f4 = h_30681fcf3b;
         let k_688250043f = h_0e81779363;
         let h_56ee95ffaa = T::c(-0.16666666666666666) * h_c657824129;
@@ -8559,9 +8995,9 @@ impl<T: Real> Prepared<T> {
         let k_68e9e089ca = h_ed4a788427;
         let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
         let k_68fa922416 = h_46e0128d6d;
-        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
-        let h_cd92ba0038 = h_16ba14c4a8 * h_c0a22ca4b2;
-        let k_68fa932416 = h_cd92ba0038;
+        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
+        let h_e59b06cad0 = h_445ac66ced * h_a56d6eca29;
+        let k_68fa932416 = h_e59b06cad0;
         let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
         let k_68fa952416 = h_f927caf680;
         let h_8aa179327b = h_68621a323f * h_9dd13e57af;
@@ -8570,12 +9006,32 @@ impl<T: Real> Prepared<T> {
         let k_68ffff0370 = h_e5267c3834;
         let h_c99d762f86 = T::c(0.06666666666666667) * h_b51f3e5139;
         let k_6900000370 = h_c99d762f86;
-        let k_69084496f0 = h_1fe9c8964e;
         let k_690a8531f9 = h_a103bf06df;
         let k_6910525cea = h_a78c525189;
         let k_6924510c99 = h_c57e2a933e;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_33dcae4e75 = h_a24b98287a * ramp_length;
+        let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
+        let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
+        let h_b34751a395 = h_68b8bf0757 + h_f2dcd0c209;
+        let h_bb492bcc7a = T::c(-0.016666666666666666) * h_d8b1c5eb64;
+        let h_d418afe3c6 = h_b34751a395 * h_bb492bcc7a;
+        let k_6928c878f8 = h_d418afe3c6;
+        let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
+        let h_27108d7381 = h_37767c58ea * ramp_length;
+        let h_fcc8e4ecbd = h_27108d7381 + h_6e3c7a29f3;
+        let h_225b87d640 = T::c(0.016666666666666666) * h_aba9b8dc41 * h_fcc8e4ecbd;
+        let k_6928c978f8 = h_225b87d640;
+        let h_9ae7877ad4 = h_aba9b8dc41 * h_aed5e82b1b * h_bb9fa26f7c;
+        let k_6928cd78f8 = h_9ae7877ad4;
+        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
+        let h_259c9bd437 = h_62638cbbdb * ramp_length;
+        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
+        let h_7902829a57 = h_55e9c689fb * h_5dd2bb53b6 * h_b2fb01256c;
+        let k_6928cf78f8 = h_7902829a57;
         let k_692ba0ce46 = rocket_mass;
-        let k_69865e739b = h_35ac32db74;
         let k_6997fdf9c6 = h_fc69cb6b99;
         let k_699eb9280e = h_21e4471d26;
         let k_69ac69f511 = h_ef8c7c7b82;
@@ -8587,6 +9043,8 @@ impl<T: Real> Prepared<T> {
         let k_6a0a5ddb40 = h_0e81779363;
         let k_6a1d1ba1fe = h_c57e2a933e;
         let k_6a272ea8c9 = h_0e81779363;
+        let k_6a2f8f28d2 = h_1fe9c8964e;
+        let k_6a57596339 = h_8ddbdcc1b5;
         let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6a6aa25799 = rocket_mass;
         let k_6a71aacf42 = h_3e90b964c2;
@@ -8601,28 +9059,32 @@ impl<T: Real> Prepared<T> {
         let k_6ab585fc33 = h_4f6e71a2e4;
         let k_6ab5fa48ee = h_bf42b846d7;
         let k_6ac6eca75b = h_c57e2a933e;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6adc632f4e = h_35ac32db74;
         let k_6aeef0126d = h_21e4471d26;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
-        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
-        let k_6b01cee5fc = h_48ed08adf3;
+        let k_6b167c67cd = h_1fe9c8964e;
         let k_6b1d860206 = h_36b281030b;
         let k_6b20bb0152 = h_0e81779363;
         let k_6b36d47439 = pivot_z;
+        let h_3d31921dec = h_a272403f70 * h_aee694d244;
+        let h_654a95e53a = h_3d31921dec + h_ce10146329;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_333da6aeb7 = h_654a95e53a * h_79f724e5af;
+        let k_6b3b72027e = h_333da6aeb7;
         let k_6b7e57c305 = h_6e328098a7;
+        let k_6b932884b6 = h_1fe9c8964e;
         let k_6ba11d5a3c = h_1fe9c8964e;
-        let h_63b65cae26 = h_6a512a8187 * h_aaa856d68a;
-        let h_7c97e4f304 = h_331dda0d7b * h_6a512a8187 * h_d16e7331ff;
-        let h_1da1f772c1 = h_63b65cae26 + h_7c97e4f304;
-        let h_d08464d0e4 = h_1da1f772c1 * h_f8cff2ec95;
-        let k_6ba29d0cb2 = h_d08464d0e4;
+        let h_dfb111451e = T::c(-4.0) * h_6470360c92;
+        let h_76d1c90445 = h_6a512a8187 * h_d16e7331ff * h_dfb111451e;
+        let h_8150e1b2f8 = h_09e041aa96 * h_aaa856d68a;
+        let h_ec8d6e805c = h_76d1c90445 + h_8150e1b2f8;
+        let k_6ba29d0cb2 = h_ec8d6e805c;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_49694d9b9c;
         let k_6bc39d48ad = h_a78c525189;
+        let k_6bcef97916 = h_1fe9c8964e;
         let k_6c150237ae = h_6c27192ff3;
         let k_6c1714d0e6 = h_3e90b964c2;
         let k_6c1a47e350 = h_21e4471d26;
@@ -8631,7 +9093,6 @@ impl<T: Real> Prepared<T> {
         let k_6c33cc031e = h_9660b1c42b;
         let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
         let k_6c3e37b6f5 = h_3728b8ff5b;
-        let h_184821f600 = T::c(-6.0) * ramp_modulus;
         let h_d55def9027 = h_184821f600 * h_d16e7331ff;
         let k_6c3e38b6f5 = h_d55def9027;
         let k_6c5a97e13b = h_f0eea8786f;
@@ -8666,26 +9127,28 @@ impl<T: Real> Prepared<T> {
         let k_6d410f042b = h_967e269873;
         let h_d70c16d9fd = h_37c75d0421 * h_d56dbb1591;
         let k_6d608cfb59 = h_d70c16d9fd;
+        let k_6d70af6b53 = h_5832317bce;
         let k_6d7e0fee99 = h_c57e2a933e;
         let k_6d92158c14 = h_0e81779363;
-        let k_6dacf967ee = h_35a805d968;
+        let k_6dacf967ee = h_eb53bbb13a;
+        let k_6db49f67de = h_1fe9c8964e;
         let k_6dc28f877e = h_30681fcf3b;
         let k_6dc4353724 = h_1fe9c8964e;
         let k_6dd3d8ea30 = h_1fa89cd628;
         let k_6e042d55ff = h_1fe9c8964e;
         let k_6e053c874c = h_c57e2a933e;
+        let k_6e0b20b412 = h_0e81779363;
         let k_6e12e08e64 = h_c57e2a933e;
         let k_6e12e97333 = h_409d06660d;
         let k_6e20c9869a = pivot_z;
-        let k_6e2b64f99b = h_14bd3e67c9;
         let k_6e341a79a9 = ground_stiffness;
         let k_6e3b2da709 = h_4f6e71a2e4;
+        let k_6e54a30748 = h_4f6e71a2e4;
         let k_6e55723739 = h_30681fcf3b;
         let k_6e559e420b = h_1fe9c8964e;
         let k_6e63b7da21 = h_4f6e71a2e4;
         let k_6e6828019d = h_43bde59b47;
         let k_6e6f7273ff = h_f333e14148;
-        let k_6e8ae4a0c0 = h_1fe9c8964e;
         let k_6e8c151b16 = h_3e90b964c2;
         let k_6e9060818a = pivot_z;
         let k_6e93a3c0bf = h_0e81779363;
@@ -8696,24 +9159,26 @@ impl<T: Real> Prepared<T> {
         let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
         let k_6ee3ae054d = h_ecefdf1771;
-        let k_6ee492f50a = h_35a805d968;
+        let k_6ee492f50a = h_eb53bbb13a;
         let k_6eea2d76ad = h_1fe9c8964e;
         let k_6efa209583 = h_abb1cc3518;
+        let k_6f042f9e04 = h_6881798312;
         let k_6f08e521f2 = h_4f6e71a2e4;
-        let k_6f13454894 = h_35a805d968;
+        let k_6f13454894 = h_eb53bbb13a;
         let h_fcc7898dfa = T::c(-0.16666666666666666) * h_3bb29e6456;
         let k_6f15c492ae = h_fcc7898dfa;
-        let k_6f280b5413 = h_1fe9c8964e;
+        let k_6f1b3480ce = h_0e81779363;
         let k_6f2ba9ccc5 = pivot_x;
         let k_6f37169f8c = h_045ecb5c74;
         let k_6f5f60d382 = h_4f6e71a2e4;
         let k_6f83639b43 = rocket_mass;
         let k_6f8beb77ed = h_0e81779363;
+        let k_6f91a5f40f = h_425cc2405d;
         let k_6fa8ffa98e = h_9f6c29308b;
         let k_6fc711ef18 = h_e440db9e8a;
         let k_6fc81ca01d = h_4f6e71a2e4;
         let k_6fd08e6409 = h_82ff04d8e4;
-        let k_6fd08f6409 = h_a140bdf107;
+        let k_6fd08f6409 = h_6f434fb280;
         let k_6fe0e2cbc9 = h_1fa89cd628;
         let k_6ff51589ca = rocket_mass;
         let k_70057edc7a = h_a103bf06df;
@@ -8731,11 +9196,12 @@ impl<T: Real> Prepared<T> {
         let h_b59d0b8fa0 = h_cdd33ea4c0 * h_e004a6fd8f;
         let k_705f8c7bec = h_b59d0b8fa0;
         let k_705f8d7bec = h_9538044534;
-        let h_27764bab11 = h_2194cd03a3 * h_f8cff2ec95;
-        let k_70630e9c88 = h_27764bab11;
-        let h_84d361f065 = h_18bdeb0a42 * h_bf76d2016b;
-        let k_706c891809 = h_84d361f065;
+        let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
+        let k_70630e9c88 = h_d68520fedd;
+        let h_76ed16e3d7 = T::c(-0.009523809523809525) * h_4f998bcb15;
+        let k_706c891809 = h_76ed16e3d7;
         let k_709ff636ba = pivot_x;
+        let k_70ab5e977a = h_1fe9c8964e;
         let k_70b9437a3e = h_2d778736f7;
         let k_70c4c91480 = rocket_mass;
         let k_70c6ce0a64 = rocket_mass;
@@ -8756,7 +9222,6 @@ impl<T: Real> Prepared<T> {
         let k_70e619853d = h_a89b71ede9;
         let h_9ffe4d7c86 = T::c(0.002380952380952381) * h_a9383bb7bf;
         let k_70e65eedaa = h_9ffe4d7c86;
-        let k_70eff6e225 = h_1fe9c8964e;
         let h_de06e4ef7b = h_8d11b9362b * h_9ffefc4aa0 * h_a272403f70;
         let k_70f0f40fed = h_de06e4ef7b;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
@@ -8767,7 +9232,6 @@ impl<T: Real> Prepared<T> {
         let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
         let k_710bdd553b = h_3d7cf63044;
         let k_713ca937c2 = h_0e81779363;
-        let k_7140c5933e = h_35ac32db74;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let k_715e29891b = h_607b696390;
         let k_715f672e7e = h_36b281030b;
@@ -8780,40 +9244,42 @@ impl<T: Real> Prepared<T> {
         let h_dc67f69fea = h_1c2c68bd0b + h_a6b5d2e3ee;
         let h_53fb984141 = h_dc67f69fea * h_dcda773cf9;
         let k_71d458f691 = h_53fb984141;
-        let k_71d459f691 = h_743bc58505;
+        let k_71d459f691 = h_265848e8ff;
         let k_71d45ef691 = h_0755ca5e96;
         let k_71d823114c = h_1fe9c8964e;
         let k_7217da1f72 = rocket_mass;
         let k_721e0cdbcc = h_0e81779363;
         let k_7221fc88f3 = h_35ac32db74;
-        let k_72418dead3 = h_fc69cb6b99;
+        let k_7232b611db = h_35ac32db74;
         let k_7248152905 = h_e5012bf9de;
+        let k_72663a025c = h_35ac32db74;
         let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_728035264e = h_f333e14148;
+        let k_728073ea93 = rocket_mass;
         let k_729532659e = h_1fe9c8964e;
         let k_72a38f4d91 = rocket_mass;
-        let k_72a4639af0 = h_35a805d968;
+        let k_72a4639af0 = h_eb53bbb13a;
         let h_b28e3eec93 = h_85f032b2d2 * h_b015d93afc;
         let k_72a4e1b6e7 = h_b28e3eec93;
         let k_72a721ff05 = h_aa8d9a0527;
+        let k_72b5cbfdd1 = h_1aca25bf5c;
         let k_72bdbeecaf = h_5b5573dfce;
         let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
         let k_72d4a81f63 = h_20e3966df1;
-        let h_73d5722f6c = T::c(0.004761904761904762) * h_9ffefc4aa0;
-        let h_9c01034b72 = h_18bdeb0a42 * h_73d5722f6c;
-        let k_72d8e6b3f4 = h_9c01034b72;
+        let k_72d753bbff = h_8ddbdcc1b5;
+        let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
+        let k_72d8e6b3f4 = h_d8a5cb378c;
         let h_64aa105d1b = T::c(0.16666666666666666) * ramp_mass_per_length;
         let k_731cf06195 = h_64aa105d1b;
-        let k_732e11a0ec = h_1fe9c8964e;
         let k_7336e72b4a = h_0e81779363;
-        let k_735481e73e = h_1fe9c8964e;
+        let k_7351e95bc3 = h_4f6e71a2e4;
         let k_735ac2dba0 = h_3e90b964c2;
         let k_7367ecc861 = h_680523816a;
         let k_7378362581 = h_135b432026;
         let k_73b29c1a46 = h_35ac32db74;
         let k_73b7f92bd5 = h_2e8bc669e9;
-        let k_73c6f0991e = h_1fe9c8964e;
+        let k_73b9f5f132 = h_5832317bce;
         let k_73f08761f3 = h_1fe9c8964e;
         let k_73fb6bc900 = h_c57e2a933e;
         let k_73fd8765b8 = rocket_mass;
@@ -8826,20 +9292,20 @@ impl<T: Real> Prepared<T> {
         let k_7463a7dbbc = h_36b281030b;
         let k_748434298a = h_e8a528315a;
         let k_749080e552 = h_0e81779363;
+        let k_749ca31101 = h_1fe9c8964e;
         let k_74a5cfdcd4 = h_0e81779363;
         let k_74be24f3f9 = h_36b281030b;
         let k_74d9406e2c = h_ce04c7e55e;
         let k_74d9416e2c = h_5361d08556;
-        let k_74e44dbb7a = h_c1d6640ec3;
+        let k_74e44dbb7a = h_47cdd5f329;
         let k_74fde67e57 = h_c57e2a933e;
         let k_74ff56cb8f = rocket_mass;
         let k_7508d3d5eb = h_3e90b964c2;
-        let k_75808391e9 = h_80b6c37a07;
+        let k_75808391e9 = h_bf7f5de6f0;
         let k_75ae2d1b1a = h_f333e14148;
         let k_75ceaccb3f = rocket_mass;
         let k_75d5bfdfbf = h_9f6c29308b;
-        let k_75dba71b5a = h_35a805d968;
-        let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
+        let k_75dba71b5a = h_eb53bbb13a;
         let h_8e401a94dd = h_31df8b4f21 * h_7d927b1364;
         let k_75f56c67b6 = h_8e401a94dd;
         let k_75fd5733e6 = h_1fe9c8964e;
@@ -8849,17 +9315,24 @@ impl<T: Real> Prepared<T> {
         let k_7611f70bf4 = h_a7932e5189;
         let k_761b2ca8dd = h_efe7cf7d7a;
         let k_761f0d43b2 = h_2d778736f7;
+        let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
+        let k_7623f2db45 = h_5c9a2d12c3;
+        let k_76263b9a16 = h_36b281030b;
         let k_76322cf6ef = h_0e81779363;
+        let k_763917500b = h_1fe9c8964e;
         let k_7653d36ab4 = h_f723d41944;
         let k_7668039cf1 = h_1fe9c8964e;
         let k_766c277290 = h_1fe9c8964e;
         let k_769c8d3e69 = h_0e81779363;
+        let k_76b01d5bf8 = rocket_mass;
         let k_76e64162b7 = h_2dc471b366;
         let k_76f4118959 = h_0e81779363;
         let k_76fa958393 = h_747557162b;
         let k_7717253d83 = h_1fe9c8964e;
         let k_772ae85a57 = h_0e81779363;
+        let k_7757d3408c = h_1fe9c8964e;
         let k_775d134138 = h_fcc68df7f1;
+        let k_7763e85a9c = h_0e81779363;
         let k_776af80937 = h_e13bded230;
         let k_777493ba3b = h_0e81779363;
         let k_778fe532e9 = h_0e81779363;
@@ -8867,7 +9340,7 @@ impl<T: Real> Prepared<T> {
         let h_24b6c807e5 = h_1c2c68bd0b + h_2b062210a1;
         let h_f3e20405b5 = h_24b6c807e5 * h_dcda773cf9;
         let k_779b745cf6 = h_f3e20405b5;
-        let k_779b755cf6 = h_743bc58505;
+        let k_779b755cf6 = h_265848e8ff;
         let k_77a3e02774 = h_0e81779363;
         let k_77a768a86d = h_21e4471d26;
         let k_77bd1b4803 = h_0c6601f26d;
@@ -8887,9 +9360,8 @@ impl<T: Real> Prepared<T> {
         let h_1892f58836 = h_0216ead0df * h_941a97c971;
         let h_67cc7bcc87 = T::c(0.016666666666666666) * h_1892f58836;
         let k_783ae62d7f = h_67cc7bcc87;
-        let k_783e3818f8 = h_36b281030b;
-        let k_786c50beee = h_84d361f065;
-        let k_78ad321986 = h_c1d6640ec3;
+        let k_786c50beee = h_76ed16e3d7;
+        let k_78ad321986 = h_47cdd5f329;
         let k_78c90a4e20 = h_3e90b964c2;
         let k_78cc22e555 = h_1fe9c8964e;
         let k_78d056e449 = h_0e81779363;
@@ -8917,13 +9389,14 @@ impl<T: Real> Prepared<T> {
         let h_936623ed31 = h_77c8e3be9f * h_919cbba54a;
         let k_794c729db1 = h_936623ed31;
         let k_794da9b6b7 = h_c57e2a933e;
+        let k_7954ff1851 = h_8ddbdcc1b5;
         let k_796870e5a7 = h_e13bded230;
         let k_7968de83ab = rocket_mass;
-        let k_797809a2c7 = h_1fe9c8964e;
         let k_79954e5e92 = rocket_mass;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_799debf4b0 = h_4f821bc036;
         let k_79a2058e6f = h_4f6e71a2e4;
         let k_79ac8fede4 = h_8f469a9529;
-        let k_79ae375512 = rocket_mass;
         let k_79af5efc44 = h_07915b0ca8;
         let k_79c05f6343 = h_6116794c7e;
         let k_79c87d766f = h_0e81779363;
@@ -8940,6 +9413,7 @@ impl<T: Real> Prepared<T> {
         let k_7aaf17349e = h_c7eedebe8e;
         let k_7ad19b3750 = h_fc69cb6b99;
         let k_7af5116df6 = h_1fe9c8964e;
+        let k_7b0636679c = h_1fe9c8964e;
         let k_7b22dced88 = h_a31b5c3f1c;
         let h_24d54b1a11 = h_84b385be61 * h_85f032b2d2;
         let k_7b2fe9f459 = h_24d54b1a11;
@@ -8947,7 +9421,6 @@ impl<T: Real> Prepared<T> {
         let k_7b49ec6f09 = h_0e81779363;
         let k_7b95632626 = h_3a06a777b5;
         let k_7b95682626 = h_aa62610c86;
-        let k_7bbc54274b = rocket_mass;
         let k_7bc00746e4 = h_01c87a494a;
         let k_7bdb764aa3 = h_072857ccf1;
         let k_7be4773610 = h_36b281030b;
@@ -8959,32 +9432,36 @@ impl<T: Real> Prepared<T> {
         let k_7bfed94515 = h_402d7b6e4f;
         let h_a50ca59213 = T::c(-1.5) * h_b86b26b6d5;
         let k_7bfede4515 = h_a50ca59213;
+        let k_7c0247b48c = h_1fe9c8964e;
         let k_7c03adb404 = rocket_mass;
         let k_7c08c75eec = h_0e81779363;
         let k_7c3e93c09b = h_1fe9c8964e;
+        let k_7c561ba988 = h_8ddbdcc1b5;
         let k_7c5e4d447a = h_0e81779363;
+        let k_7c7dddd18f = h_1fe9c8964e;
         let k_7c8362f115 = h_4f6e71a2e4;
         let k_7c8a96840b = h_c57e2a933e;
         let k_7c9c35265a = h_14bd3e67c9;
         let k_7cb1336567 = h_0e81779363;
         let k_7cbca265e4 = h_4f6e71a2e4;
+        let k_7cc01269c8 = h_1fe9c8964e;
+        let k_7cc0285a2b = h_fc69cb6b99;
         let k_7ccdf5a79d = h_4f6e71a2e4;
         let k_7cd3a30538 = h_e440db9e8a;
         let k_7ce58f6050 = rocket_mass;
         let k_7d07bfdfcb = h_bf42b846d7;
         let k_7d28a57c4a = rocket_mass;
+        let k_7d2c30c997 = h_1fe9c8964e;
         let k_7d36791c3b = h_4604118f2b;
         let k_7d51887a5e = h_e14fd72b95;
         let k_7d518d7a5e = h_5361d08556;
-        let k_7d5bea5a1c = h_35a805d968;
+        let k_7d5bea5a1c = h_eb53bbb13a;
         let k_7d72795417 = pivot_z;
-        let k_7d75ca5424 = h_35ac32db74;
         let k_7d77e2a5b2 = h_4f6e71a2e4;
         let k_7d9e9ad51c = h_c57e2a933e;
         let k_7da943d889 = h_30681fcf3b;
-        let k_7dabd499a8 = h_35ac32db74;
         let k_7dce4a6807 = h_f8304ce48d;
-        let k_7defa86dcd = h_0e81779363;
+        let k_7de7781730 = h_1fe9c8964e;
         let k_7dfcc0840c = h_c57e2a933e;
         let k_7e048d249c = h_0e81779363;
         let k_7e1655206c = h_0e81779363;
@@ -8994,20 +9471,26 @@ impl<T: Real> Prepared<T> {
         let h_9611d79949 = -(h_7a402b5b5c);
         let k_7e5d74e03c = h_9611d79949;
         let k_7e8e424097 = h_0e81779363;
+        let h_d4c22c60fa = h_25c7577e74 * h_81863e3c45;
+        let k_7ea0fabdfd = h_d4c22c60fa;
         let k_7ea83b89d7 = h_615397b381;
         let k_7ebf9890ef = h_36b281030b;
         let h_ecca7eefb6 = h_079fa9776a * h_22be2febf0;
         let k_7ec298cb46 = h_ecca7eefb6;
         let k_7ed7d789bb = h_3e90b964c2;
+        let k_7edc9b06be = h_6881798312;
         let k_7ef3449c8f = h_e1441578ff;
+        let k_7ef40fb241 = h_0e81779363;
         let k_7f02517671 = h_9f6c29308b;
         let k_7f153733b2 = h_0e81779363;
         let k_7f1a1a68ce = h_86422b7cd6;
         let k_7f312b4642 = h_fc69cb6b99;
         let k_7f3f344fd7 = h_35ac32db74;
-        let k_7f4406cdf2 = h_1fe9c8964e;
+        let k_7f446e925c = h_1da98d1ef8;
         let h_a062509cc6 = h_05217b6b53 * h_cdf122d455;
         let k_7f51f3b732 = h_a062509cc6;
+        let h_9976434df8 = h_55e9c689fb * h_a7e676ea88;
+        let k_7f56793d0d = h_9976434df8;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f68935792 = h_e440db9e8a;
@@ -9021,7 +9504,6 @@ impl<T: Real> Prepared<T> {
         let k_7f8c2cd7b2 = h_9f6c29308b;
         let k_7f90cbc6e1 = h_072857ccf1;
         let k_7f9593a441 = rocket_mass;
-        let k_7fb6244dea = h_35ac32db74;
         let k_7fbb6e7a9e = rocket_mass;
         let k_7fbd6549d3 = h_9b5e1a4152;
         let k_7fe2ee826a = rocket_mass;
@@ -9039,20 +9521,23 @@ impl<T: Real> Prepared<T> {
         let k_808b91aab2 = h_0e81779363;
         let k_80902114d4 = rocket_mass;
         let k_80b4e729a2 = h_6fb8dd32bf;
-        let k_80bc3f40d3 = rocket_mass;
+        let k_80cb221df3 = h_1fe9c8964e;
+        let k_80dbd095a5 = h_1fe9c8964e;
         let k_80e1548e51 = h_e13bded230;
         let k_80e395f7fd = h_36b281030b;
-        let k_80eb8d578d = h_0e81779363;
-        let k_80f6abd740 = rocket_mass;
+        let k_80f90c8389 = h_5832317bce;
         let k_80fcbfe50d = h_dbe5653882;
-        let k_810148dc5d = h_35a805d968;
+        let k_810148dc5d = h_eb53bbb13a;
         let k_811658a924 = h_0e81779363;
         let k_81184e5af8 = h_0e81779363;
         let k_8119cedc90 = h_68e780515a;
-        let k_8158fe56f8 = h_1fe9c8964e;
+        let k_813449c439 = h_1fe9c8964e;
+        let k_814c6ed3e0 = h_1fe9c8964e;
         let k_815fd806c2 = h_21e4471d26;
         let h_0022e1cc36 = h_56ee54571e * h_b3859a9f25;
         let k_817d246ba9 = h_0022e1cc36;
+        let h_4f6c889f9d = T::c(-0.004761904761904762) * h_a44b44ccd4;
+        let k_81b128f6dc = h_4f6c889f9d;
         let k_81bd78f7d6 = h_1fe9c8964e;
         let k_81bdd02c93 = h_1fe9c8964e;
         let k_81d8e4e534 = rocket_mass;
@@ -9062,11 +9547,11 @@ impl<T: Real> Prepared<T> {
         let k_822cbc9cec = h_c57e2a933e;
         let k_82789fed8c = rocket_mass;
         let k_827bc0093a = h_fcc68df7f1;
+        let k_828d0543b9 = h_6881798312;
         let k_828f3d918b = h_0e81779363;
         let k_8293af5d9c = rocket_mass;
-        let k_8298aa5eba = h_35a805d968;
+        let k_8298aa5eba = h_eb53bbb13a;
         let k_82a05949cb = h_1fe9c8964e;
-        let k_82a48adf8c = h_1fe9c8964e;
         let k_82b06243fb = h_1fe9c8964e;
         let k_82c296243e = h_1fe9c8964e;
         let k_82d37054c2 = h_9f6c29308b;
@@ -9074,7 +9559,7 @@ impl<T: Real> Prepared<T> {
         let k_82e80939a2 = h_bcaa8d1793;
         let k_82eb5d46b0 = h_35ac32db74;
         let k_82f8571042 = h_1fe9c8964e;
-        let k_82ffbb9617 = h_35a805d968;
+        let k_82ffbb9617 = h_eb53bbb13a;
         let k_83044f28bd = h_1fe9c8964e;
         let k_831dd23722 = h_fc69cb6b99;
         let h_21b536a3ca = gravity * turret_mass;
@@ -9082,11 +9567,12 @@ impl<T: Real> Prepared<T> {
         let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
         let k_83759876da = h_0e81779363;
+        let k_83841e47df = h_14bd3e67c9;
+        let k_8386dc0d0f = h_1fe9c8964e;
         let k_838bc06adb = h_a78c525189;
         let k_83919bb631 = h_e13bded230;
         let k_839212a019 = h_fcc68df7f1;
         let k_839ff9ad15 = h_1fe9c8964e;
-        let k_83abaa62d2 = h_1fe9c8964e;
         let k_83aebaf72f = h_43bde59b47;
         let k_83b4f9aa83 = h_68e780515a;
         let h_047cc08fa0 = -(h_a8bb552b1a);
@@ -9109,10 +9595,19 @@ impl<T: Real> Prepared<T> {
         let k_84c467ffd4 = rocket_mass;
         let k_84ff3aefcc = h_e13bded230;
         let k_8508dbf0c2 = h_36b281030b;
+        let h_eca9940c9a = h_269203f3d2 * h_a272403f70;
+        let h_0c0f940146 = h_5804fcc1a5 + h_eca9940c9a;
+        let h_f2b5e7c0db = h_0c0f940146 * h_35f8ad207f;
+        let k_8511a718c4 = h_f2b5e7c0db;
+        let h_eddc8b545e = h_a261b2e727 * h_a272403f70;
+        let h_a256869019 = h_7e3b695fcd + h_eddc8b545e;
+        let h_40f3b7c96e = h_35f8ad207f * h_a256869019;
+        let k_85135d18da = h_40f3b7c96e;
         let k_8533460d38 = h_c57e2a933e;
         let k_853b28dde0 = h_0e81779363;
         let k_853ed0dbaf = rocket_mass;
         let k_855ed42bae = rocket_mass;
+        let k_856faf3459 = h_97c4b5a00d;
         let k_8571e357fe = h_0e81779363;
         let k_857522c2a9 = h_a0c9da60ba;
         let k_859b1f28f9 = h_0e81779363;
@@ -9155,9 +9650,11 @@ impl<T: Real> Prepared<T> {
         let k_86fad0d610 = h_6e328098a7;
         let k_870574434a = h_0e81779363;
         let k_87228606a6 = h_c2258727ec;
+        let k_872b0dd4dc = h_1fe9c8964e;
         let k_872cc65bea = h_30681fcf3b;
         let k_8731e5ab6e = h_0e81779363;
         let k_873252be33 = h_0e81779363;
+        let k_8738dea845 = h_0e81779363;
         let k_875d632203 = h_86422b7cd6;
         let k_875d642203 = h_5b5573dfce;
         let k_8760396237 = rocket_mass;
@@ -9168,77 +9665,83 @@ impl<T: Real> Prepared<T> {
         let k_87e1409380 = pivot_z;
         let k_87e9f77da9 = h_98215528fe;
         let k_87f4285550 = h_652e9ea77f;
+        let k_87f5e61c00 = h_1fe9c8964e;
         let k_87fa6fc948 = h_7e2b8bbce4;
+        let k_87fe2fe885 = h_4f6e71a2e4;
         let k_8802a907cf = h_1fe9c8964e;
         let k_8811815488 = h_9f6c29308b;
         let h_5770be6412 = T::c(-0.08333333333333333) * h_6b2b0b1f89;
         let k_8816bd8222 = h_5770be6412;
+        let k_881f6144d9 = h_56bb665b96;
         let k_8824f34c5b = h_1fe9c8964e;
         let k_8839e29f22 = h_a08f3f492b;
         let k_8839e7517f = rocket_mass;
-        let k_8862a20838 = h_35ac32db74;
+        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
+        let k_886def8bc6 = h_980e4b6c77;
         let k_88885da81a = h_a8863a77ea;
         let k_888862a81a = h_9ffe4d7c86;
-        let k_888863a81a = h_9c01034b72;
+        let k_888863a81a = h_d8a5cb378c;
         let k_888c6673f5 = rocket_mass;
-        let h_56bd678d62 = turret_mass * turret_z;
-        let h_09db680b86 = T::c(-2.0) * h_56bd678d62;
-        let k_888dc32991 = h_09db680b86;
+        let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
+        let k_888dc32991 = h_8bd9ef57a1;
         let k_888f90afa3 = h_c57e2a933e;
-        let k_88bafb0ecf = h_9c01034b72;
+        let k_88bafb0ecf = h_d8a5cb378c;
         let k_88d3e3da30 = rocket_mass;
         let k_88e67c5112 = h_32bbf3d76a;
         let k_88e9e1c57c = h_967e269873;
         let k_8915ac3eb0 = h_f9c32c44b4;
         let k_891f82bdba = h_1fe9c8964e;
+        let k_8935a922d0 = h_1da98d1ef8;
         let k_893b29d0ba = h_1fe9c8964e;
         let k_89530e7ebc = h_0e81779363;
         let k_8954e53031 = h_0d574c00b7;
+        let k_8957a68f71 = h_1fe9c8964e;
+        let k_897854979c = h_5b85b2f814;
         let k_8980c69e7b = h_9f6c29308b;
         let k_8990c5c4bc = rocket_mass;
         let k_89a01cdc63 = h_0e81779363;
         let k_89b627dc80 = h_db941e9a01;
         let k_89bc7d9c96 = h_20e3966df1;
+        let k_89e426098c = h_1fe9c8964e;
         let k_89ef25d351 = h_c51b06fcd5;
         let k_89f93464f4 = h_4f6e71a2e4;
         let k_8a0ec0f2de = h_5cf094452b;
-        let k_8a3ed26f2b = h_743bc58505;
+        let k_8a3ed26f2b = h_265848e8ff;
         let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
         let k_8a3ed36f2b = h_4907387f8b;
         let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a4db29350 = h_7e2b8bbce4;
-        let k_8a750baa85 = h_1fe9c8964e;
         let k_8a85e89091 = h_6e328098a7;
         let k_8a8c907560 = h_2e8bc669e9;
         let k_8a98266eaf = h_35ac32db74;
+        let k_8a993ce5bb = h_5832317bce;
         let k_8aa516858b = h_e440db9e8a;
         let h_faf5cc7876 = h_6caf145e88 * h_d3b07c2212;
         let k_8ac3621ba3 = h_faf5cc7876;
         let k_8ac61c88dc = h_e13bded230;
         let k_8ad48da548 = h_bcaa8d1793;
         let k_8ad85435e5 = h_f490559b3d;
-        let k_8aedcd0a46 = h_35ac32db74;
         let k_8af8367f96 = h_0560d9258f;
         let h_e4e400074a = h_3133b7405f * h_a09ea164a6;
         let k_8aff880474 = h_e4e400074a;
-        let h_57fce834e1 = T::c(4.0) * h_8848f41800 * h_c0a22ca4b2 * h_de87160fef;
-        let k_8b0c54fb19 = h_57fce834e1;
+        let h_8626064983 = T::c(4.0) * h_8848f41800 * h_ca7438a34b;
+        let k_8b0c54fb19 = h_8626064983;
         let k_8b1aafea65 = h_bcaa8d1793;
         let k_8b1e4a538e = h_143c4df0b0;
         let k_8b268713be = h_14bd3e67c9;
         let k_8b27276ba3 = h_c66ccfd1ff;
         let k_8b272a6ba3 = h_c66ccfd1ff;
-        let h_f7ac1ce745 = cm_height * turret_mass;
-        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
-        let h_86c0c2746a = gravity * h_c20fe208e3;
-        let k_8b29212920 = h_86c0c2746a;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let k_8b29212920 = h_77d7539ee5;
+        let k_8b2faf857f = h_1fe9c8964e;
         let h_999ef8c39d = T::c(1.8) * h_5b5b6c174c * h_d16e7331ff;
         let k_8b334c4892 = h_999ef8c39d;
         let h_6dcc6608a2 = T::c(-1.5) * h_6b2b0b1f89 * h_e283b5818b;
         let k_8b334d4892 = h_6dcc6608a2;
         let h_1f39c27a09 = h_3d4163b9a1 * h_4f37355a0a;
         let k_8b33524892 = h_1f39c27a09;
-        let k_8b5dd00231 = h_35a805d968;
+        let k_8b5dd00231 = h_eb53bbb13a;
         let k_8b6802993f = h_21e4471d26;
         let k_8b70eee9e8 = h_0e81779363;
         let k_8b78cacb3f = h_a7932e5189;
@@ -9271,8 +9774,8 @@ impl<T: Real> Prepared<T> {
         let k_8cb094992c = h_863e4fe176;
         let k_8cba84dc11 = h_a78c525189;
         let k_8cd81fdc15 = h_01c87a494a;
-        let k_8ce54b5d51 = h_1fe9c8964e;
         let k_8cf8584ac3 = h_0e81779363;
+        let k_8cfcba4c9e = h_1fe9c8964e;
         let k_8cffe60660 = h_1fe9c8964e;
         let k_8d0041e06a = h_0b5ca45f63;
         let k_8d07713bc2 = h_30681fcf3b;
@@ -9282,6 +9785,7 @@ impl<T: Real> Prepared<T> {
         let k_8d1671bd3a = h_0e81779363;
         let k_8d1b17e257 = h_0e81779363;
         let k_8d5f013313 = rocket_mass;
+        let k_8d674e5b99 = h_0e81779363;
         let k_8d731d9637 = h_1fe9c8964e;
         let h_aaa3b5be46 = h_0f5a6edc7a * h_324a152a3d;
         let k_8d86c8f7bc = h_aaa3b5be46;
@@ -9291,6 +9795,7 @@ impl<T: Real> Prepared<T> {
         let h_5c69c7e289 = T::c(-0.06666666666666667) * h_b51f3e5139;
         let k_8dc344a247 = h_5c69c7e289;
         let k_8dc346a247 = h_2ff981f549;
+        let k_8dc3920245 = h_35ac32db74;
         let k_8dc68b5a9c = h_a7932e5189;
         let k_8dd31a0304 = h_7e2b8bbce4;
         let k_8dd5a44439 = h_92255d1201;
@@ -9299,9 +9804,11 @@ impl<T: Real> Prepared<T> {
         let k_8e00fa01f1 = h_0e81779363;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_8e0306e746 = h_5043f15532;
+        let h_3afa220378 = h_589a7f8b25 * h_a84415d2f9;
+        let k_8e05386d9f = h_3afa220378;
         let h_8e31173c5d = h_baf1809a5e * h_e31dda8c20;
         let k_8e598eb227 = h_8e31173c5d;
-        let k_8e797e3456 = h_c1d6640ec3;
+        let k_8e797e3456 = h_47cdd5f329;
         let k_8e922d7189 = h_9df60e108d;
         let k_8e99a867ff = h_c19c48c54a;
         let k_8ea2adf587 = h_e86751510a;
@@ -9317,23 +9824,24 @@ impl<T: Real> Prepared<T> {
         let k_8ef9f05313 = h_c57e2a933e;
         let h_dab5a35bb7 = T::c(-0.08333333333333333) * h_89e613965b;
         let k_8efb84abdb = h_dab5a35bb7;
+        let h_72abeaa947 = h_2eebbc5e86 * h_81863e3c45;
+        let k_8f00dc2736 = h_72abeaa947;
         let k_8f09513e65 = h_0e81779363;
         let k_8f272e1c14 = h_9f6c29308b;
-        let k_8f34df3157 = h_fc69cb6b99;
         let k_8f3f129151 = rocket_mass;
         let k_8f4ea1dac8 = h_12f98735a8;
         let k_8f4ea3dac8 = h_2fd154b1d3;
         let k_8f4ea4dac8 = h_be2fe573ce;
         let k_8f5fbf74fd = h_55eebc20fd;
         let k_8f77818767 = h_21fec26ceb;
-        let k_8f80e97aad = h_35a805d968;
+        let k_8f80e97aad = h_eb53bbb13a;
         let h_578078bf3a = h_412a4b24c8 + h_ea4ca24eeb;
         let h_301c33e5b9 = h_578078bf3a * h_7fe5bc33dc;
         let k_8f854b01f5 = h_301c33e5b9;
-        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
-        let k_8f8d6f1dec = h_442a4a8258;
+        let h_7c55ea4916 = h_15baeaf1c7 + h_3195f8e6d1;
+        let k_8f8d6f1dec = h_7c55ea4916;
         let k_8fac629698 = h_efe7cf7d7a;
-        let k_8fb73d7e7d = h_1fe9c8964e;
+        let k_8fada04f8f = h_1fe9c8964e;
         let k_8fd497c83c = h_577813e658;
         let k_8febd10bf9 = h_f723d41944;
         let k_8fee707ae3 = h_5249c27cc6;
@@ -9341,9 +9849,9 @@ impl<T: Real> Prepared<T> {
         let k_9024657ed2 = h_0e81779363;
         let k_907c771e10 = h_5770be6412;
         let k_907f348656 = h_1fe9c8964e;
-        let k_9087c47036 = h_fc69cb6b99;
+        let k_90c32ae5a7 = h_243bfbaaed;
         let k_90d1ff6969 = h_36b281030b;
-        let k_90ed428cd7 = h_267e7ec33e;
+        let k_90e9d4b70c = h_0e81779363;
         let k_90f85703b1 = h_15d1e0a303;
         let k_9101dcce3d = h_21e4471d26;
         let k_9102e42528 = h_3e90b964c2;
@@ -9351,11 +9859,13 @@ impl<T: Real> Prepared<T> {
         let k_915e2ae0ef = rocket_mass;
         let k_9178336308 = h_8db51cdd4f;
         let k_91982f4f3b = h_0e81779363;
-        let k_919bd6bd5d = h_35a805d968;
+        let k_919bd6bd5d = h_eb53bbb13a;
         let k_91a68c8062 = h_16acf1b3d3;
         let k_91bb5a3eb9 = pivot_x;
+        let k_91e26b9072 = h_efd80b25f5;
         let k_91e645e5d9 = h_4f6e71a2e4;
         let k_91f37dde32 = h_35ac32db74;
+        let k_91fdac58a6 = h_fc69cb6b99;
         let k_9209033c11 = rocket_mass;
         let h_6bbdf9a8f7 = h_485af2e952 + h_4bc62feace;
         let h_22dd70f0ee = T::c(-0.08333333333333333) * h_6bbdf9a8f7;
@@ -9363,6 +9873,7 @@ impl<T: Real> Prepared<T> {
         let k_923a6f2ab6 = h_e9749bbabc;
         let k_923a752ab6 = h_e815a9d4b0;
         let k_923a762ab6 = h_7e0c3383e6;
+        let k_92400627fb = h_1fe9c8964e;
         let k_924eb336c1 = rocket_mass;
         let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
         let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
@@ -9379,22 +9890,27 @@ impl<T: Real> Prepared<T> {
         let h_0173152e12 = T::c(-2.0) * h_50ff316469;
         let k_92e5cab0d5 = h_0173152e12;
         let k_92ef11e54e = h_0e81779363;
+        let k_92f04f66a3 = h_8ddbdcc1b5;
         let k_93039ce287 = h_0e81779363;
         let k_9335487bdc = rocket_mass;
         let k_934e43ed29 = rocket_mass;
         let k_9350bf0f58 = h_5127725d6d;
         let k_93544b169d = h_0e81779363;
         let k_936c29d8b1 = h_0e81779363;
+        let k_937889bb46 = h_1fe9c8964e;
         let k_9385deea94 = h_0e81779363;
-        let k_939c2e43a7 = h_0e81779363;
+        let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
+        let h_f62bcdd67d = h_31df8b4f21 * h_fcb326f179;
+        let k_93993fb1d1 = h_f62bcdd67d;
         let k_93d1de6b2f = rocket_mass;
         let h_3508bd028b = h_58d8d3af45 * h_7e8987e6a7;
         let k_94024ed68a = h_3508bd028b;
         let h_2609da9459 = T::c(0.002380952380952381) * h_e9495ca5b0;
         let k_94024fd68a = h_2609da9459;
-        let h_0be594ff89 = h_3dd8eb6759 * h_73d5722f6c;
-        let k_940250d68a = h_0be594ff89;
+        let h_a7a7c7a4c4 = T::c(0.004761904761904762) * h_aea3679a01;
+        let k_940250d68a = h_a7a7c7a4c4;
         let k_943a7b7377 = h_36b281030b;
+        let k_943c139f12 = h_0e81779363;
         let k_9449b81249 = h_143c4df0b0;
         let k_944b8e1c8e = h_1fe9c8964e;
         let k_947d7b5a2b = h_21e4471d26;
@@ -9403,34 +9919,34 @@ impl<T: Real> Prepared<T> {
         let h_c033ca698f = h_040febac6a + h_ebb633b711;
         let h_bf2cc6db10 = h_c033ca698f * h_f380db3b39;
         let k_948bcc3c69 = h_bf2cc6db10;
-        let k_94a70b41bc = h_1fe9c8964e;
+        let k_9495965cfd = h_c27bbaa631;
         let k_94b13b2ef1 = h_0e81779363;
-        let k_94c029eb76 = h_1fe9c8964e;
         let k_94fd58bfc5 = h_30681fcf3b;
         let k_951041da03 = h_4f6e71a2e4;
         let k_95140f1bab = h_0e81779363;
-        let k_9521fb7599 = h_fa5a6f9328;
+        let k_9521fb7599 = h_defaf12507;
         let k_95330138b6 = h_e440db9e8a;
         let k_95477d155b = h_0f5ce05147;
-        let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
         let h_260338cd1d = h_51047234fc + h_f78880a7df;
+        let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
         let h_f21435e29b = h_12e32dc9ae * h_8d11b9362b;
         let h_edce6fcf46 = h_260338cd1d * h_f21435e29b;
         let k_95477e155b = h_edce6fcf46;
-        let k_95477f155b = h_e58a187c9e;
+        let k_95477f155b = h_83707c6a2d;
         let k_9547d48ded = h_9947b1ccbb;
         let k_9551fdc2a8 = h_30681fcf3b;
         let k_955bde5399 = h_bcaa8d1793;
         let k_955dac3d52 = h_5249c27cc6;
         let k_956b2fce2c = h_14bd3e67c9;
+        let k_957d9e0a5a = h_8ddbdcc1b5;
         let k_958d047d98 = h_0e81779363;
         let k_95921099a6 = h_c57e2a933e;
         let k_959275292f = h_36b281030b;
         let k_959c31460a = h_1fe9c8964e;
-        let k_95a12325e2 = h_35a805d968;
+        let k_95a12325e2 = h_eb53bbb13a;
         let k_95a811e614 = h_0c6601f26d;
-        let k_95b1c82ee3 = h_33490cc9f4;
+        let k_95b1c82ee3 = h_62ae1d8637;
         let k_95c7d497b5 = h_21e4471d26;
         let k_95f19b9157 = h_1fe9c8964e;
         let k_95f44aef93 = h_68e780515a;
@@ -9440,9 +9956,9 @@ impl<T: Real> Prepared<T> {
         let k_960fae31ce = h_0b5c65a49b;
         let k_961083e25c = h_36b281030b;
         let k_96181dabd2 = h_1fe9c8964e;
+        let k_9621ba98fa = h_aba9b8dc41;
         let k_962eda9e62 = h_f32cd54148;
         let k_963502e527 = h_bf42b846d7;
-        let k_96436c3188 = h_1fe9c8964e;
         let k_965699230b = h_0e81779363;
         let k_9659f6859d = h_a78c525189;
         let k_966a1a361a = rocket_mass;
@@ -9455,7 +9971,9 @@ impl<T: Real> Prepared<T> {
         let k_96a68e2110 = h_4f6e71a2e4;
         let k_96b2aed6ad = h_c57e2a933e;
         let k_96c8eb6803 = h_d1359c9968;
+        let k_96cb26e5e5 = h_1fe9c8964e;
         let k_96cbf56993 = h_0e81779363;
+        let k_96d1b017b2 = h_35ac32db74;
         let k_96e10c74c4 = h_0e81779363;
         let h_4f303e8faf = h_10abb4c9a9 * h_74465f55f5;
         let k_9715c40eca = h_4f303e8faf;
@@ -9468,7 +9986,6 @@ impl<T: Real> Prepared<T> {
         let k_97446a025b = h_dbe7390e2b;
         let k_97446b025b = h_41f604d4db;
         let k_974bb3a085 = h_0e81779363;
-        let k_9751aed636 = h_1fe9c8964e;
         let k_9757e6d817 = h_14bd3e67c9;
         let k_97601b3022 = h_0e81779363;
         let k_97acd552e4 = h_bca96e44b7;
@@ -9476,18 +9993,20 @@ impl<T: Real> Prepared<T> {
         let k_97b6bf7afc = h_01c87a494a;
         let k_97b778b31d = h_1fe9c8964e;
         let k_97c3e5c8b9 = h_1fe9c8964e;
-        let k_97d9b2c0bd = h_fc69cb6b99;
         let k_97f8acaf6e = h_1fe9c8964e;
         let k_98049da6d1 = rocket_mass;
         let k_9808560f21 = h_14bd3e67c9;
         let k_981865d0af = h_0e81779363;
         let k_982c00b9f9 = h_2e8bc669e9;
         let k_982e740df1 = h_4f6e71a2e4;
-        let k_9846abffc7 = h_0e81779363;
+        let k_985b3ddcb1 = h_9f1044fcbf;
         let h_0fc17016f9 = h_7d927b1364 * h_a84415d2f9;
         let k_986fdf9086 = h_0fc17016f9;
         let k_98ae95fd7e = h_36b281030b;
         let k_98dcb0c3d6 = h_4f6e71a2e4;
+        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
+        let k_98f090558e = h_4865638e11;
+        let k_990c27f69a = h_14bd3e67c9;
         let h_dffc74d225 = h_939dadbae1 * h_9f4085c9c1;
         let k_990ef06524 = h_dffc74d225;
         let k_9913799979 = h_1fa89cd628;
@@ -9497,14 +10016,14 @@ impl<T: Real> Prepared<T> {
         let k_99322de40e = h_0e81779363;
         let k_995099bbb3 = h_36b281030b;
         let k_9965549067 = h_efe7cf7d7a;
-        let k_9972e14940 = h_0e81779363;
         let k_99b06ad861 = rocket_mass;
-        let k_99db9b727a = h_1fe9c8964e;
-        let k_99dff20efa = h_1fe9c8964e;
+        let k_99c1491a84 = rocket_mass;
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99e4e9a1ec = h_1fe9c8964e;
         let k_99e626bcf2 = h_1fe9c8964e;
         let k_99ef2ed39d = h_9c71a8630f;
+        let k_9a16636162 = h_1fe9c8964e;
+        let k_9a4fa864d1 = h_fc69cb6b99;
         let k_9a64ebc0c6 = h_d3683a395c;
         let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
         let h_53c4d87414 = -(h_3d9ded0c16);
@@ -9520,13 +10039,16 @@ impl<T: Real> Prepared<T> {
         let k_9afdafc526 = h_8a5d9741b8;
         let k_9b0cee8cd1 = h_a103bf06df;
         let k_9b117a0543 = h_0e81779363;
-        let k_9b19e8f160 = h_c1d6640ec3;
+        let k_9b19e8f160 = h_47cdd5f329;
+        let k_9b200609ab = h_1fe9c8964e;
+        let k_9b522c06d5 = h_5832317bce;
         let k_9b565521e5 = h_30681fcf3b;
         let k_9b672dd757 = h_1fe9c8964e;
-        let k_9b69c5571a = h_0e81779363;
+        let k_9b809630c4 = h_35ac32db74;
         let k_9b855da093 = h_3e90b964c2;
         let k_9bb1f3422e = h_68e780515a;
         let k_9bba161362 = h_0e81779363;
+        let k_9bc84fc0c3 = h_8ddbdcc1b5;
         let k_9bd3fa516d = h_0e81779363;
         let k_9bd4818bc0 = h_bcaa8d1793;
         let k_9be8ab0bd1 = h_f490559b3d;
@@ -9556,6 +10078,7 @@ impl<T: Real> Prepared<T> {
         let h_7e521c1205 = h_2fe6e23a5d + h_ca20990443;
         let h_4f1b5a5914 = h_7e521c1205 * h_e004a6fd8f;
         let k_9c7da579b7 = h_4f1b5a5914;
+        let k_9c7ff1671e = h_8ddbdcc1b5;
         let k_9c911ebd7b = h_0e81779363;
         let k_9c96366a29 = h_fc69cb6b99;
         let k_9ca62317d2 = h_5cf094452b;
@@ -9565,6 +10088,8 @@ impl<T: Real> Prepared<T> {
         let k_9d0d029147 = h_82fae38e37;
         let k_9d0d0907f6 = h_db941e9a01;
         let k_9d3358e44a = h_1fe9c8964e;
+        let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
+        let k_9d33e15ea2 = h_8699bac49c;
         let k_9d35199a61 = h_0e81779363;
         let k_9d3b9e45f0 = ground_stiffness;
         let k_9d41110090 = h_c57e2a933e;
@@ -9572,21 +10097,19 @@ impl<T: Real> Prepared<T> {
         let k_9d500bbf2b = h_700148e033;
         let k_9d58266edb = h_0e81779363;
         let k_9d5a1a9978 = rocket_mass;
+        let k_9d5c239262 = h_5832317bce;
         let k_9d7c1f009f = h_0e81779363;
         let k_9d9bfb1304 = h_2e8bc669e9;
-        let k_9d9ca19590 = h_1fe9c8964e;
-        let k_9db4b0ebc5 = h_0e81779363;
         let k_9db818a3af = h_0e81779363;
         let k_9dbf433887 = h_e440db9e8a;
         let k_9dd8d79f57 = rocket_mass;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e219ee5cc = h_a78c525189;
         let k_9e219fe5cc = h_cbba484488;
-        let k_9e3693bee0 = h_fc69cb6b99;
         let k_9e3c9e1046 = h_14bd3e67c9;
         let k_9e760391cd = h_ebec85abef;
-        let k_9eafb99d04 = h_27764bab11;
+        let k_9e84a0e1e7 = h_fc69cb6b99;
+        let k_9eafb99d04 = h_d68520fedd;
         let k_9eafbe9d04 = h_20e3966df1;
         let k_9eafbf9d04 = h_e1441578ff;
         let k_9ece33d9ce = h_64aa105d1b;
@@ -9599,11 +10122,9 @@ impl<T: Real> Prepared<T> {
         let k_9ee4fe3a23 = h_e82dcb1423;
         let k_9ef3e2a5a9 = h_0e81779363;
         let k_9ef670b76f = h_60480b58e3;
-        let k_9ef8d0f3d6 = h_1fe9c8964e;
         let k_9efe8eea3f = h_9f6c29308b;
         let k_9f0f7284b6 = h_dd81eee3a6;
         let k_9f293ed4fe = h_198e0303bc;
-        let k_9f34b92b01 = h_1fe9c8964e;
         let k_9f34e102c5 = h_0e81779363;
         let k_9f4c7e5be1 = h_0e81779363;
         let k_9f63728639 = h_5cf094452b;
@@ -9611,20 +10132,18 @@ impl<T: Real> Prepared<T> {
         let k_9fa2a6d953 = h_e440db9e8a;
         let k_9fa71250a8 = h_26aa5a91c1;
         let k_9fad883c4e = h_45b443cda4;
+        let k_9fb0f95be7 = h_6881798312;
         let k_9fbd790c17 = h_c4fa5376f2;
         let h_feae4b445b = T::c(0.08333333333333333) * h_3bb29e6456;
         let k_a003432774 = h_feae4b445b;
         let k_a00bf08e2d = rocket_mass;
-        let k_a0174b9b24 = h_1fe9c8964e;
         let k_a044c93249 = h_0e81779363;
-        let k_a059391c09 = h_14bd3e67c9;
         let k_a05d7c2251 = h_4f6e71a2e4;
         let k_a06a08a48f = h_14bd3e67c9;
-        let k_a0940bbd81 = h_fc69cb6b99;
-        let k_a0d7c7325e = h_35ac32db74;
         let k_a0de4ad0e3 = h_0e81779363;
         let k_a10647e96a = h_35ac32db74;
         let k_a12504dbf8 = h_0e81779363;
+        let k_a12ca8be27 = h_2e8bc669e9;
         let k_a134174229 = h_b02c5271be;
         let k_a15d31c1d8 = h_0e81779363;
         let k_a1629409ed = rocket_mass;
@@ -9643,9 +10162,12 @@ impl<T: Real> Prepared<T> {
         let k_a2359fe62d = h_0e81779363;
         let k_a24bf3d10b = h_2d778736f7;
         let k_a26c1e41aa = h_30681fcf3b;
+        let k_a272aed1a6 = h_0e81779363;
+        let k_a2862971f6 = h_1fe9c8964e;
         let k_a28f383c37 = h_e13bded230;
         let k_a29db22f01 = h_c0f962fffc;
         let k_a2b0b166cf = h_dd81eee3a6;
+        let k_a2b797557f = h_0e81779363;
         let k_a2b847bb21 = h_c18055ba6b;
         let h_7ad0280c0c = T::c(-0.03333333333333333) * h_a1623482ca;
         let k_a2db053f7d = h_7ad0280c0c;
@@ -9659,18 +10181,17 @@ impl<T: Real> Prepared<T> {
         let k_a2fa4cf408 = h_30681fcf3b;
         let k_a2fb8d8223 = h_1fe9c8964e;
         let k_a309f2331c = h_a78c525189;
-        let h_301c50edc3 = h_5e862e711c + h_994cd6d45d;
-        let h_2acdba3aa5 = -(h_301c50edc3);
-        let k_a30ca48eda = h_2acdba3aa5;
+        let h_84e5472543 = -(h_b0a395efea);
+        let k_a30ca48eda = h_84e5472543;
         let k_a31f1319fb = h_36b281030b;
         let k_a33071f1c0 = h_1fe9c8964e;
         let k_a344ea744d = h_36b281030b;
         let k_a3615b1cec = h_88368562fd;
         let k_a3652b37a6 = h_60480b58e3;
         let k_a36f8056d8 = h_3e90b964c2;
+        let k_a38db47a41 = h_1fe9c8964e;
         let k_a3a34a006f = h_10a6d356c8;
         let k_a3ac551105 = h_0e81779363;
-        let k_a3bd8a6a3f = h_36b281030b;
         let k_a3decc96cb = h_bcaa8d1793;
         let k_a3e212a7b7 = h_0e81779363;
         let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
@@ -9694,9 +10215,11 @@ impl<T: Real> Prepared<T> {
         let k_a47d1d0c38 = h_8a5d9741b8;
         let k_a4a1e3206e = h_8e31173c5d;
         let k_a4af3c4b4f = h_0e81779363;
+        let k_a4b5a1dabe = h_1da98d1ef8;
         let k_a4b5e5727a = h_2d778736f7;
         let k_a4beb3e975 = h_36b281030b;
         let k_a4c911503b = h_1fe9c8964e;
+        let k_a4e43e02d3 = h_1da98d1ef8;
         let h_4672e4b423 = T::c(0.009523809523809525) * h_8e029e45ee;
         let k_a4eb2bcb16 = h_4672e4b423;
         let k_a4eb2ccb16 = h_a1dc5b8c56;
@@ -9708,7 +10231,6 @@ impl<T: Real> Prepared<T> {
         let k_a54f3bba28 = h_15d1e0a303;
         let k_a551d364a7 = h_e440db9e8a;
         let k_a55a52bd5f = h_d70c16d9fd;
-        let k_a56804bc0b = h_1fe9c8964e;
         let h_8eaa628a93 = T::c(-0.004761904761904762) * h_ccc95b9d68;
         let k_a57566d6b8 = h_8eaa628a93;
         let h_64438cf5ff = T::c(-0.002380952380952381) * h_91fec55cfb;
@@ -9718,16 +10240,16 @@ impl<T: Real> Prepared<T> {
         let k_a57efde10c = h_a9cea267ae;
         let h_860b05e4a5 = T::c(-9.0) * h_8d11b9362b;
         let k_a5938d97f0 = h_860b05e4a5;
-        let k_a59551a9ec = h_fa5a6f9328;
+        let k_a59551a9ec = h_defaf12507;
         let k_a59a6a547a = h_0e81779363;
         let k_a59da12834 = h_fc69cb6b99;
         let k_a5ba54a86e = h_1fe9c8964e;
+        let k_a5c74aad29 = rocket_mass;
         let k_a5cc029c43 = h_ecefdf1771;
         let k_a5d40d350a = h_7b40b2fdf4;
         let k_a5db176bd8 = h_0e81779363;
         let k_a6261c0cd6 = h_55dc08d122;
         let k_a6281b3e73 = h_0e81779363;
-        let k_a63e287564 = h_0e81779363;
         let k_a6457b14de = h_0b5ca45f63;
         let k_a651fc757f = h_0e81779363;
         let k_a65dd8ca86 = h_e13bded230;
@@ -9749,6 +10271,8 @@ impl<T: Real> Prepared<T> {
         let k_a72c9b3b2c = h_c57e2a933e;
         let k_a73ef9898f = pivot_z;
         let k_a75c481c62 = h_1fe9c8964e;
+        let h_6972e35221 = h_25c7577e74 * h_55e9c689fb;
+        let k_a7717a401e = h_6972e35221;
         let k_a788208f9c = h_1fe9c8964e;
         let k_a7a124a1b3 = h_9ffe4d7c86;
         let k_a7b6946697 = h_0e81779363;
@@ -9756,9 +10280,10 @@ impl<T: Real> Prepared<T> {
         let k_a7ea1e8c74 = h_cc519a9a86;
         let k_a7f0c15840 = h_36b281030b;
         let k_a80953e13f = h_e440db9e8a;
-        let k_a819444067 = h_35ac32db74;
         let k_a81b20b0ea = h_0e81779363;
         let k_a81fdd5473 = h_1fe9c8964e;
+        let k_a8210fffd2 = h_1fe9c8964e;
+        let k_a852593fbc = h_0e81779363;
         let k_a858b9beed = h_0e81779363;
         let k_a865efcd66 = h_e9749bbabc;
         let k_a865f0cd66 = h_a5d0dc9a0a;
@@ -9771,18 +10296,17 @@ impl<T: Real> Prepared<T> {
         let k_a95884a674 = h_0e81779363;
         let k_a959f209c4 = rocket_mass;
         let k_a9957defa4 = h_0d574c00b7;
-        let k_a996ce5b8a = h_0e81779363;
         let h_21e7844537 = h_10abb4c9a9 * h_aaa856d68a * h_e7cfdfc78c;
         let k_a9ad5181a8 = h_21e7844537;
         let h_5a84e09532 = T::c(-0.002777777777777778) * h_bb9fa26f7c;
         let h_79ec2057e5 = h_5a84e09532 * h_f5407d007e;
         let k_a9cb45574e = h_79ec2057e5;
-        let k_a9ea892cc9 = h_35ac32db74;
         let k_a9ee9df062 = h_8a5d9741b8;
         let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_743bc58505;
+        let k_a9f52f44fc = h_265848e8ff;
         let k_a9f53044fc = h_0755ca5e96;
         let k_aa0dd07922 = h_1fe9c8964e;
+        let k_aa1e31bac0 = h_8ddbdcc1b5;
         let k_aa3be63ba5 = h_0e81779363;
         let k_aa3dd9a907 = h_1fe9c8964e;
         let k_aa3f85393a = h_1fe9c8964e;
@@ -9791,13 +10315,12 @@ impl<T: Real> Prepared<T> {
         let k_aa424711b7 = h_64438cf5ff;
         let k_aa424911b7 = h_e5267c3834;
         let k_aa5791fe65 = h_0e81779363;
-        let k_aa60778157 = h_35a805d968;
-        let k_aa61691eaf = h_1fe9c8964e;
+        let k_aa60778157 = h_eb53bbb13a;
         let k_aa6afb13ee = h_f9c32c44b4;
         let k_aa6b42f245 = h_07915b0ca8;
         let k_aa759ab3cd = rocket_mass;
-        let k_aa76902c05 = h_1fe9c8964e;
         let k_aa780ad772 = h_75373af58b;
+        let k_aa7ace174d = h_1fe9c8964e;
         let k_aa935793f8 = h_d0e8e281b8;
         let k_aa9a7b8c18 = h_4f6e71a2e4;
         let k_aac43bd94f = h_1fe9c8964e;
@@ -9805,13 +10328,12 @@ impl<T: Real> Prepared<T> {
         let k_ab06e87716 = rocket_mass;
         let k_ab14868754 = h_c66ccfd1ff;
         let k_ab20e4ba2c = h_1a41d6acf6;
-        let k_ab294a0c35 = rocket_mass;
         let k_ab40e91e4d = h_0e81779363;
         let k_ab430e6b6b = h_4f6e71a2e4;
         let k_ab4976a7c4 = h_43bde59b47;
+        let k_ab55827406 = h_1fe9c8964e;
         let k_ab60cfeb1f = h_6fb8dd32bf;
         let k_ab69ee75a8 = h_35ac32db74;
-        let k_ab6e03d311 = h_0e81779363;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let k_ab7970653b = h_700148e033;
@@ -9845,8 +10367,8 @@ impl<T: Real> Prepared<T> {
         let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
         let h_726a966c21 = h_08314e5212 * h_1015bd0f3d;
         let k_ac44fa8863 = h_726a966c21;
-        let k_ac44fb8863 = h_743bc58505;
-        let k_ac9e9a7777 = h_48ed08adf3;
+        let k_ac44fb8863 = h_265848e8ff;
+        let k_ac6727b06f = h_1fe9c8964e;
         let k_acc4b8ed38 = h_fc69cb6b99;
         let k_acc842125c = h_f9c32c44b4;
         let k_acd9278585 = h_4f6e71a2e4;
@@ -9869,13 +10391,13 @@ impl<T: Real> Prepared<T> {
         let k_adab586488 = h_c57e2a933e;
         let h_0d2363c37d = T::c(9.0) * h_8d11b9362b;
         let k_adb7d457ce = h_0d2363c37d;
-        let k_adc7eaeda4 = h_9c01034b72;
+        let k_adc7eaeda4 = h_d8a5cb378c;
         let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
         let k_addcb2737e = h_0755ca5e96;
         let k_addcb8737e = h_60ff22d6da;
-        let k_addcb9737e = h_743bc58505;
+        let k_addcb9737e = h_265848e8ff;
         let k_adfede41b8 = h_e9749bbabc;
         let k_ae00c508a5 = h_ed4a788427;
         let k_ae0f881cf2 = h_dfefcad078;
@@ -9884,7 +10406,11 @@ impl<T: Real> Prepared<T> {
         let k_ae23e22f04 = h_df963dd87c;
         let k_ae35e6ee75 = h_fc69cb6b99;
         let k_ae4a09c340 = h_4f6e71a2e4;
+        let k_ae4bea7280 = rocket_mass;
+        let k_ae4ff9a6b4 = h_1fe9c8964e;
+        let k_ae502f5409 = h_1fe9c8964e;
         let k_ae6a82fd63 = h_2d778736f7;
+        let k_ae7494244f = h_fc69cb6b99;
         let k_ae84804ede = h_5043f15532;
         let k_ae9966fcf9 = h_1fe9c8964e;
         let k_aea76c2db4 = h_6e328098a7;
@@ -9895,7 +10421,6 @@ impl<T: Real> Prepared<T> {
         let k_aeda0001a8 = h_5249c27cc6;
         let k_af0fabf35a = h_0c6601f26d;
         let k_af263e86dc = rocket_mass;
-        let k_af314f9152 = rocket_mass;
         let h_71dac20658 = T::c(-14.0) * ramp_support;
         let h_93f9b74772 = h_71dac20658 + h_7def8dbfb7;
         let h_2b99c5d516 = h_93f9b74772 * ramp_length;
@@ -9913,8 +10438,9 @@ impl<T: Real> Prepared<T> {
         let k_af56822859 = h_0c6287b0c1;
         let k_af56872859 = h_e26d0e5851;
         let k_af56882859 = h_acbc9f70b9;
-        let k_af62244adf = h_0e81779363;
-        let k_af6aca5771 = h_35a805d968;
+        let k_af69481377 = h_1fe9c8964e;
+        let k_af6953d1c7 = h_1fe9c8964e;
+        let k_af6aca5771 = h_eb53bbb13a;
         let k_af81cad6bf = h_aa2ab089c3;
         let k_afb337c838 = h_a103bf06df;
         let k_afb85af5ce = rocket_mass;
@@ -9925,12 +10451,14 @@ impl<T: Real> Prepared<T> {
         let k_b00acc8507 = h_5e1d99ca6d;
         let k_b017e92b79 = h_1fe9c8964e;
         let k_b01f20f47b = h_8a5d9741b8;
-        let k_b035ce70bd = h_35ac32db74;
         let k_b04be8a450 = h_fc69cb6b99;
+        let k_b051651787 = h_1fe9c8964e;
         let k_b05592f1bf = h_0f18f7e555;
+        let k_b05ebcc00c = h_1fe9c8964e;
         let k_b070ea2527 = h_2986915827;
         let k_b070eb2527 = h_7833f6f99f;
         let k_b08b8d95c8 = h_abb1cc3518;
+        let k_b0987840c2 = h_1fe9c8964e;
         let k_b0a3d612cb = h_0e81779363;
         let h_0be27f79af = T::c(-0.000925925925925926) * h_17e1e99b4e * h_52aaf38aaa;
         let k_b0a6a2b435 = h_0be27f79af;
@@ -9939,15 +10467,17 @@ impl<T: Real> Prepared<T> {
         let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
         let k_b14340b226 = h_c57e2a933e;
-        let h_2371b6781a = h_3079831a13 * h_c0a22ca4b2;
-        let k_b14b717b67 = h_2371b6781a;
+        let h_1a5cd2d1bb = h_12e32dc9ae * h_5b5b6c174c * h_c0a22ca4b2;
+        let k_b14b717b67 = h_1a5cd2d1bb;
         let k_b14b777b67 = h_52f256f0bd;
         let h_df07babbef = h_5aefd6722e + h_a6b5d2e3ee;
         let h_4d2352093c = h_df07babbef * h_f21435e29b;
         let k_b14b787b67 = h_4d2352093c;
         let k_b14e76a3af = h_3e90b964c2;
         let k_b15b82f186 = rocket_mass;
+        let k_b174207e1b = h_0e81779363;
         let k_b1769ca6b3 = h_9f6c29308b;
+        let k_b17c2c2b2a = h_1fe9c8964e;
         let k_b1a4f32f63 = h_1fe9c8964e;
         let k_b1b8517f26 = h_01c87a494a;
         let k_b1ba48e15a = h_15e663fca2;
@@ -9977,27 +10507,29 @@ impl<T: Real> Prepared<T> {
         let h_f63ed7f01d = h_7fe5bc33dc * h_f950388be1;
         let k_b286fcb97d = h_f63ed7f01d;
         let k_b288980a17 = h_0e81779363;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
+        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_8ada4f61f5 = h_77872a87cf * h_dd98c53862;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_5441570628 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_653e6e7365 + h_8ada4f61f5 + h_c46e96cf7f + h_d74796b8a0;
-        let h_b538b7e0f5 = T::c(3.0) * h_5441570628;
-        let h_be9c4a0391 = h_34c9c8f306 + h_b538b7e0f5;
-        let h_8c7bb38451 = T::c(0.16666666666666666) * h_be9c4a0391;
-        let k_b2a0e46813 = h_8c7bb38451;
+        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
+        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
+        let k_b2a0e46813 = h_b13fc5f0e1;
         let k_b2da3ae6e5 = h_6a29700c39;
         let k_b2da3be6e5 = h_9d54cd2822;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2fc8eb1c2 = h_4f6e71a2e4;
         let k_b2fed9c954 = h_e13bded230;
+        let k_b3006f9b9f = rocket_mass;
         let k_b3018ebd1e = h_3e90b964c2;
         let k_b3168942e0 = h_c57e2a933e;
         let k_b325a301d2 = h_0e81779363;
@@ -10016,20 +10548,25 @@ impl<T: Real> Prepared<T> {
         let k_b3bb02e25b = h_c53a5efe87;
         let k_b3c33b4719 = h_0e81779363;
         let k_b3ca1ad6ac = rocket_mass;
-        let k_b3dff248c8 = h_35a805d968;
+        let k_b3dff248c8 = h_eb53bbb13a;
+        let k_b3f4cb8244 = h_fc69cb6b99;
         let k_b4005776e8 = h_4f6e71a2e4;
         let k_b408d111d2 = h_fcc7898dfa;
         let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
         let k_b411686d12 = h_a5e911a62e;
         let k_b411696d12 = h_4604118f2b;
         let k_b44784086f = h_32fb570c91;
-        let k_b449bd4ec0 = h_84d361f065;
+        let k_b449bd4ec0 = h_76ed16e3d7;
+        let k_b460f96965 = h_1fe9c8964e;
+        let k_b4617656b0 = h_0e81779363;
+        let k_b464a6c4b7 = h_1da98d1ef8;
+        let k_b4733da473 = h_0e81779363;
         let k_b47659a66e = h_c57e2a933e;
         let k_b477aa98a0 = h_bcaa8d1793;
+        let k_b48c7dbd98 = h_1fe9c8964e;
         let k_b48dfd027d = h_b6b2d69505;
         let k_b48dfe027d = h_4f8333164d;
         let k_b4eb5caedf = h_aa8d9a0527;
-        let k_b4f37a817e = h_35ac32db74;
         let k_b5031b94b5 = h_35ac32db74;
         let k_b50a769d57 = h_638d85818b;
         let k_b5212707a8 = h_aa8d9a0527;
@@ -10038,13 +10575,11 @@ impl<T: Real> Prepared<T> {
         let h_0766cc177e = h_3cffaafd0c * h_919cbba54a;
         let k_b525ba507e = h_0766cc177e;
         let k_b556a6c941 = h_e13bded230;
-        let k_b5621741bc = h_e9efda2a65;
+        let k_b5621741bc = h_f73e90d628;
         let k_b56ca77443 = h_0e81779363;
         let k_b57059a22e = h_331fca0a92;
         let k_b5789f5119 = h_7a47dcd8bb;
         let k_b58274e53c = h_3e90b964c2;
-        let k_b5a4cbaf4f = h_1fe9c8964e;
-        let k_b5cd8fc923 = h_36b281030b;
         let k_b5d9077fa6 = h_0e81779363;
         let k_b5de607c06 = h_e14fd72b95;
         let k_b5de657c06 = h_5361d08556;
@@ -10063,6 +10598,7 @@ impl<T: Real> Prepared<T> {
         let k_b6d0dcbf00 = h_20e3966df1;
         let k_b6d0e1bf00 = h_95336ca7c9;
         let k_b6d0e2bf00 = h_543772df30;
+        let k_b6e0983bf6 = rocket_mass;
         let k_b6e7dadfec = rocket_mass;
         let k_b6ec00af4a = h_2d778736f7;
         let k_b6fe006277 = h_4801e47d3d;
@@ -10077,17 +10613,16 @@ impl<T: Real> Prepared<T> {
         let k_b7640b19ed = h_6006ac4f0e;
         let h_badd8a701d = T::c(-1.3333333333333333) * h_eda61e6660;
         let k_b7640c19ed = h_badd8a701d;
-        let k_b76498165a = h_35a805d968;
+        let k_b76498165a = h_eb53bbb13a;
+        let k_b769572792 = h_1fe9c8964e;
         let k_b7740274c3 = h_36b281030b;
         let k_b77bd5c1ad = h_fc69cb6b99;
         let k_b77d4da5c2 = h_2e8bc669e9;
         let k_b79e36301a = h_0e81779363;
         let k_b7aa0dedaa = h_51d0331a2c;
         let k_b7af367183 = h_07915b0ca8;
-        let k_b7be39eaa4 = h_1fe9c8964e;
         let k_b7c8a45fb1 = h_35ac32db74;
         let k_b7df8411a7 = h_35ac32db74;
-        let h_e073948109 = T::c(0.16666666666666666) * h_544aa7e4c7;
         let k_b7e4a75c1f = h_e073948109;
         let k_b7f07e0795 = h_4f6e71a2e4;
         let k_b811e60cb3 = h_1fe9c8964e;
@@ -10098,46 +10633,50 @@ impl<T: Real> Prepared<T> {
         let k_b857e3ab1b = h_1fe9c8964e;
         let k_b858d6177d = h_2d778736f7;
         let k_b878527f91 = rocket_mass;
+        let k_b896700b80 = h_35ac32db74;
         let h_e5f1097068 = T::c(0.16666666666666666) * h_89e613965b;
         let k_b8a475a34e = h_e5f1097068;
         let k_b8b135a592 = h_1fe9c8964e;
         let k_b8bc2d579a = h_0e81779363;
         let k_b8fd3a372c = rocket_mass;
         let k_b911a908f2 = h_7a5d5da37c;
-        let k_b9201926cc = h_0e81779363;
         let h_06733c8f45 = T::c(-9.0) * h_919cbba54a;
         let k_b9248aafaf = h_06733c8f45;
         let k_b9361604ea = h_c57e2a933e;
         let k_b93afd5c2c = h_33752465ee;
+        let h_657f9fedc4 = T::c(0.004761904761904762) * h_a44b44ccd4;
+        let k_b93f3f1bfc = h_657f9fedc4;
         let k_b9481a72ff = h_c57e2a933e;
         let h_a1ea1c02bb = h_40533c8afc * h_9a80fa65e5;
         let k_b94b4a7120 = h_a1ea1c02bb;
         let k_b94d6e571c = h_1fe9c8964e;
         let k_b96057a6ac = h_14bd3e67c9;
         let k_b98af6a731 = h_c19c48c54a;
-        let k_b9a8fc355c = h_35a805d968;
-        let k_b9c39c1b47 = h_c1d6640ec3;
+        let k_b9a8fc355c = h_eb53bbb13a;
+        let k_b9c39c1b47 = h_47cdd5f329;
         let h_c67e9a1ad7 = h_9b2d60f1ed * h_dfe15afa2a;
         let k_b9ce2af0b6 = h_c67e9a1ad7;
+        let k_b9d6105b94 = h_1fe9c8964e;
         let k_b9d8adaac8 = rocket_mass;
         let k_b9e12f3e3e = h_0e81779363;
         let k_b9e6c50ce9 = h_01921624db;
         let k_b9e6c60ce9 = h_b20aad09fe;
         let k_b9ec85ca5e = h_36b281030b;
-        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
-        let k_b9f6876817 = h_6d0a480813;
+        let h_1ca0c9cd7c = T::c(0.5) * h_7c55ea4916;
+        let k_b9f6876817 = h_1ca0c9cd7c;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba1d8bbcc9 = h_14c090ac45;
         let k_ba234264db = h_1fe9c8964e;
         let k_ba4022b846 = h_c57e2a933e;
         let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_743bc58505;
+        let k_ba53cab857 = h_265848e8ff;
         let k_ba53cbb857 = h_0755ca5e96;
         let k_ba56a25ebd = h_8e401a94dd;
         let k_ba6099f212 = h_0e81779363;
         let k_ba75ef5f76 = h_7e2b8bbce4;
-        let k_ba76185ddc = h_163daefc3b;
+        let k_ba76185ddc = h_297b7aeb3b;
         let k_ba862a7d80 = h_5cf094452b;
+        let k_ba8997d840 = h_1fe9c8964e;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
@@ -10145,20 +10684,29 @@ impl<T: Real> Prepared<T> {
         let k_bac6caf386 = h_fcc68df7f1;
         let k_bad9f14e0d = h_409d06660d;
         let k_bae2a756d9 = h_c57e2a933e;
+        let k_baee31b726 = h_0e81779363;
         let k_baf1633772 = h_07ac98759b;
         let k_baf9ecab50 = h_21e4471d26;
         let k_bba49f18e7 = h_1fe9c8964e;
         let k_bbadfcec44 = h_0d5f108a02;
+        let k_bbb42b8260 = h_1fe9c8964e;
         let k_bbd1a1bfcc = rocket_mass;
         let h_acb7786345 = T::c(0.000925925925925926) * h_5410be79a7;
         let k_bbd3020196 = h_acb7786345;
-        let k_bbdc2dd756 = h_1fe9c8964e;
         let k_bbe27be5aa = h_0e81779363;
+        let k_bbf7e2b3ef = h_1fe9c8964e;
+        let h_937a82151f = h_aba9b8dc41 * h_dcc9016816 * h_f29c47842f;
+        let k_bbfd37f597 = h_937a82151f;
+        let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
+        let k_bbfd39f597 = h_d0ef3837a6;
+        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
+        let k_bbfd3af597 = h_5237b48b72;
+        let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
+        let h_96c51c4b14 = T::c(-0.016666666666666666) * h_084b96851c * h_b561e7ddb4;
+        let k_bbfd3bf597 = h_96c51c4b14;
         let k_bc03de2f6d = h_0e81779363;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
-        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
-        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
-        let k_bc06b311ea = h_e998cb6d91;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
         let h_05766642f1 = h_e816f7b1e2 * h_ee4c9c1646;
         let k_bc0b12be1a = h_05766642f1;
         let k_bc1a008d48 = rocket_mass;
@@ -10167,16 +10715,17 @@ impl<T: Real> Prepared<T> {
         let k_bc461886ba = h_46d2d0ad7f;
         let k_bc461986ba = h_831e96cef2;
         let k_bc5612552c = ground_damping;
-        let k_bc6a68847d = h_1fe9c8964e;
         let k_bc74fe2407 = h_babb3532a2;
+        let k_bc7961f750 = h_dd86d292f5;
+        let k_bc7f8d4a9c = h_fc69cb6b99;
         let k_bc8252beea = h_1fe9c8964e;
         let k_bc999acd42 = h_1f4dd85d9e;
+        let k_bc9cbac3a7 = h_fc69cb6b99;
         let k_bcbcb8dbe1 = h_ca4231b082;
         let k_bcf7bc5820 = h_32bbf3d76a;
         let k_bcf9b8f7f0 = h_0e81779363;
         let k_bd0a433ac7 = h_3de849288f;
         let k_bd0efbcf93 = h_36b281030b;
-        let k_bd12b4ef44 = h_1fe9c8964e;
         let k_bd166a81f9 = h_4f6e71a2e4;
         let k_bd17017390 = h_c57e2a933e;
         let k_bd23cfc33a = rocket_mass;
@@ -10184,6 +10733,8 @@ impl<T: Real> Prepared<T> {
         let h_2be58a67af = T::c(-2.0) * support_d;
         let h_f01ee52936 = h_2be58a67af * stabilizer_mass;
         let k_bd270904e8 = h_f01ee52936;
+        let h_26a3718e33 = h_1ffe9589a5 * h_589a7f8b25;
+        let k_bd382a8d35 = h_26a3718e33;
         let k_bd3fec9447 = h_f32cd54148;
         let k_bd49000970 = h_dffc74d225;
         let k_bd4df2e564 = h_4f6e71a2e4;
@@ -10192,9 +10743,7 @@ impl<T: Real> Prepared<T> {
         let k_bd6299145d = h_0e81779363;
         let k_bd68a13294 = h_0e81779363;
         let k_bd7695a100 = rocket_mass;
-        let k_bd7847e4df = rocket_mass;
         let k_bd886bee2f = h_0e81779363;
-        let k_bd891d3e2f = h_35ac32db74;
         let k_bd8d333784 = h_1fe9c8964e;
         let k_bd96c09a05 = h_0b5ca45f63;
         let k_bd972069c9 = rocket_mass;
@@ -10205,29 +10754,27 @@ impl<T: Real> Prepared<T> {
         let k_bdfd1a87fa = rocket_mass;
         let k_be29e08301 = rocket_mass;
         let k_be2e799bfc = rocket_mass;
-        let k_be33c227a8 = h_0e81779363;
         let k_be38b651e2 = h_c57e2a933e;
         let h_54692445dc = T::c(-0.005555555555555556) * h_0cec116157;
         let k_be3bf107be = h_54692445dc;
+        let k_be41152d1f = h_35ac32db74;
         let k_be423dce0a = h_6c33d35b11;
         let k_be5f12df10 = h_a8863a77ea;
         let k_be5f4cf5cf = h_14bd3e67c9;
-        let k_be6786e552 = h_1fe9c8964e;
-        let k_be6e527083 = h_1fe9c8964e;
         let k_be7a5c679a = h_35ac32db74;
         let k_be88c0a73c = h_532f78df3b;
         let k_be8aa91207 = h_0e81779363;
         let k_be9c746199 = h_f490559b3d;
-        let k_bea5afea2a = h_35a805d968;
+        let k_bea5afea2a = h_eb53bbb13a;
         let k_beb1f3b439 = h_0e81779363;
         let k_beb9af18ed = h_1fe9c8964e;
         let k_bec7ffdb77 = h_a78c525189;
         let k_bed8831e1b = h_36b281030b;
         let k_bedc072e96 = h_4f6e71a2e4;
         let k_bee2c8908f = h_0e81779363;
-        let k_bf0c30a4ae = h_0e81779363;
+        let k_bee9fb6cb7 = h_1fe9c8964e;
         let k_bf2fda5c4c = h_14bd3e67c9;
-        let k_bf32bd6b4f = h_35a805d968;
+        let k_bf32bd6b4f = h_eb53bbb13a;
         let k_bf3eb1cbc9 = h_1fe9c8964e;
         let k_bf3ecbe881 = h_954820f756;
         let k_bf4b77373c = h_0755ca5e96;
@@ -10245,6 +10792,8 @@ impl<T: Real> Prepared<T> {
         let h_225734decc = T::c(-2.0) * gravity;
         let k_bf6f5e0e10 = h_225734decc;
         let k_bf96d479d8 = h_e14fd72b95;
+        let k_bfb1f1a8be = h_1fe9c8964e;
+        let k_bfb571e182 = h_1fe9c8964e;
         let k_bfcc80a37c = h_1fee1cc90a;
         let k_bfccfa65a9 = h_0e81779363;
         let k_bfda18f5a1 = h_c57e2a933e;
@@ -10256,6 +10805,7 @@ impl<T: Real> Prepared<T> {
         let k_c021472688 = h_0e81779363;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
+        let k_c04057bf50 = h_1da98d1ef8;
         let k_c06dd1577b = h_fc69cb6b99;
         let k_c07800f144 = h_f333e14148;
         let k_c081cb104f = h_2d778736f7;
@@ -10269,7 +10819,6 @@ impl<T: Real> Prepared<T> {
         let k_c0bb927ef3 = rocket_mass;
         let k_c0c4181cf3 = rocket_mass;
         let k_c0d12ba986 = h_ebec85abef;
-        let k_c0d1cfc5dc = h_1fe9c8964e;
         let k_c0e0e914ce = h_c57e2a933e;
         let k_c0e2d36f33 = h_14bd3e67c9;
         let k_c0e6b9da48 = h_0e81779363;
@@ -10288,18 +10837,15 @@ impl<T: Real> Prepared<T> {
         let k_c1adcf2c5f = h_5249c27cc6;
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1be1e3a4f = h_fc69cb6b99;
-        let k_c1c3c18969 = h_1fe9c8964e;
-        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
-        let k_c1c5c6caf5 = h_69d7c943b6;
-        let k_c1d139ebd1 = h_0e81779363;
-        let k_c1d3a97da1 = h_0e81779363;
+        let k_c1ce88bd77 = h_1fe9c8964e;
         let h_4ff8261f69 = h_aaa856d68a * h_acb958e094;
         let k_c1e1cf37fd = h_4ff8261f69;
         let h_0095e32c81 = T::c(10.8) * h_3f10d1ee41;
         let k_c1e1d137fd = h_0095e32c81;
         let h_54e635adb8 = T::c(3.0) * h_ef528c0b5c;
         let k_c1e1d237fd = h_54e635adb8;
-        let k_c21836681c = h_63849d1cab;
+        let k_c21836681c = h_1b203681d0;
+        let k_c223a56bbc = rocket_mass;
         let k_c2274b5017 = rocket_mass;
         let k_c22c2550c1 = h_cd142cb538;
         let k_c24c7e89ef = h_045ecb5c74;
@@ -10320,12 +10866,13 @@ impl<T: Real> Prepared<T> {
         let k_c2d545eae4 = rocket_mass;
         let k_c2ea205e73 = h_3e90b964c2;
         let k_c2f178c253 = rocket_mass;
-        let k_c331f84920 = h_1fe9c8964e;
+        let k_c3269b9476 = rocket_mass;
         let k_c3672633e6 = h_21e4471d26;
         let k_c387419dc6 = rocket_mass;
         let k_c38800d215 = rocket_mass;
+        let k_c39a546afd = h_1fe9c8964e;
         let k_c3cc2e173f = h_0e81779363;
-        let k_c3f995597c = h_1fe9c8964e;
+        let k_c403b10b41 = h_1fe9c8964e;
         let k_c42230ca58 = h_1fe9c8964e;
         let k_c427c54f13 = h_f9c32c44b4;
         let k_c431804016 = h_5674751183;
@@ -10336,12 +10883,14 @@ impl<T: Real> Prepared<T> {
         let k_c44fe5b8d4 = h_c57e2a933e;
         let k_c456716bb1 = h_0e81779363;
         let k_c457899c50 = h_1fe9c8964e;
-        let k_c45d23974b = h_35ac32db74;
         let k_c47c2b563a = h_c18055ba6b;
+        let h_38cb67097e = h_a84415d2f9 * h_fcb326f179;
+        let k_c48eb91230 = h_38cb67097e;
         let k_c4d9a7094a = h_0e81779363;
         let k_c4e21f1295 = h_30681fcf3b;
         let k_c4f911e7ba = h_e13bded230;
         let k_c50765727f = h_fc69cb6b99;
+        let k_c51a55ba65 = h_0e81779363;
         let k_c51d14f6dd = rocket_mass;
         let k_c532b9346b = h_1fe9c8964e;
         let k_c548c2e50c = h_14bd3e67c9;
@@ -10350,23 +10899,28 @@ impl<T: Real> Prepared<T> {
         let k_c56806b750 = h_1fe9c8964e;
         let h_fe68d6ab61 = T::c(-0.06666666666666667) * h_17bb9d619b;
         let k_c59ea3cf16 = h_fe68d6ab61;
-        let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
         let k_c5a4c8ac92 = h_4d4e096633;
-        let k_c5bf4c64dc = h_c1d6640ec3;
+        let k_c5bf4c64dc = h_47cdd5f329;
+        let k_c60bdbd380 = rocket_mass;
+        let k_c6158f0144 = h_1fe9c8964e;
         let k_c6187fd2e0 = h_4f6e71a2e4;
         let k_c62221b735 = h_072857ccf1;
         let k_c62911f242 = h_0e81779363;
+        let k_c62af460d8 = h_5832317bce;
         let k_c63a606394 = h_bcaa8d1793;
         let k_c65e243e6d = h_5c69c7e289;
         let k_c660deeb5c = h_a78c525189;
         let k_c68d38ce00 = h_e0dc533c25;
         let k_c69049e39d = h_c57e2a933e;
-        let k_c699fbb2cc = h_c1d6640ec3;
+        let k_c699fbb2cc = h_47cdd5f329;
         let k_c69f099633 = h_e440db9e8a;
         let k_c6a2992f63 = h_68e780515a;
         let k_c6b0ca882d = h_a0aed43cf9;
+        let k_c6b598094d = h_56bb665b96;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
+        let k_c6c578f328 = h_35ac32db74;
+        let k_c6ca878ff5 = h_1fe9c8964e;
         let k_c6d3e8fb59 = h_bcaa8d1793;
         let k_c6df4f8f74 = h_36b281030b;
         let k_c6ec790657 = h_21e4471d26;
@@ -10375,22 +10929,23 @@ impl<T: Real> Prepared<T> {
         let k_c7085b9f76 = h_5cf094452b;
         let k_c71ccc2d3c = h_4f6e71a2e4;
         let k_c72a901a35 = h_f9c32c44b4;
-        let k_c72f67dd97 = h_0e81779363;
         let k_c732a9e46b = rocket_mass;
-        let k_c742378302 = h_c1d6640ec3;
+        let k_c742378302 = h_47cdd5f329;
         let k_c7433b7812 = h_1fe9c8964e;
         let h_6018c52e32 = T::c(0.08333333333333333) * h_6b2b0b1f89;
         let k_c7620c139f = h_6018c52e32;
+        let k_c76d9d81be = h_8ddbdcc1b5;
         let k_c7762f04f6 = h_6a29700c39;
         let k_c7763004f6 = h_9d54cd2822;
         let h_322d903dd9 = T::c(-0.06666666666666667) * h_bf9b8d6531;
         let k_c7763604f6 = h_322d903dd9;
         let k_c790f5df64 = pivot_z;
         let k_c7c86c3066 = h_2199a9c853;
-        let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
-        let h_89ad03efee = h_69f5aeaa97 + h_adf94cd3c4;
-        let h_594effb15b = h_2d571e0cfe * h_89ad03efee;
-        let k_c7d0be12b8 = h_594effb15b;
+        let h_a6ffbf8a4a = h_2b062210a1 * h_d16e7331ff;
+        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
+        let h_67c544e729 = h_a6ffbf8a4a + h_f27d631fbf;
+        let h_e6e8362778 = T::c(-2.0) * h_67c544e729;
+        let k_c7d0be12b8 = h_e6e8362778;
         let k_c7da0162eb = rocket_mass;
         let k_c7e9a292ac = h_2e8bc669e9;
         let k_c7ec6c175d = h_0e81779363;
@@ -10400,6 +10955,7 @@ impl<T: Real> Prepared<T> {
         let k_c83a573deb = h_c66ccfd1ff;
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
+        let k_c83eaa6616 = rocket_mass;
         let h_c42244ec06 = h_c5fef3dd1e * h_d0bbe617b5;
         let k_c84542ec11 = h_c42244ec06;
         let k_c84543ec11 = h_f07bf053a0;
@@ -10413,16 +10969,16 @@ impl<T: Real> Prepared<T> {
         let k_c8d8f6a644 = h_4f6e71a2e4;
         let k_c8fdae96ab = h_fc69cb6b99;
         let k_c917374414 = h_0e81779363;
-        let k_c96edd14e0 = h_63849d1cab;
-        let k_c977c8052f = h_fa5a6f9328;
-        let k_c9818de63b = h_1fe9c8964e;
+        let k_c96edd14e0 = h_1b203681d0;
+        let k_c977c8052f = h_defaf12507;
         let k_c981b1acdf = rocket_mass;
-        let k_c98a42a882 = h_fc69cb6b99;
+        let k_c992a88c21 = h_56bb665b96;
         let k_c9a52b37b2 = rocket_mass;
+        let k_c9cf23d85f = h_1fe9c8964e;
         let k_c9e3fe7d08 = h_1fe9c8964e;
         let k_c9e4418fde = rocket_mass;
         let k_c9e7d2f2f3 = h_4f6e71a2e4;
-        let k_ca102f51b2 = h_0e81779363;
+        let k_ca1bdd7706 = h_1fe9c8964e;
         let h_19c8976602 = h_0c655f17ba * h_578078bf3a;
         let k_ca1d341608 = h_19c8976602;
         let k_ca23c1be3c = h_1fe9c8964e;
@@ -10430,6 +10986,8 @@ impl<T: Real> Prepared<T> {
         let k_ca48a0bf4f = h_fed14a3e65;
         let k_ca4d613a4b = h_9f6c29308b;
         let k_ca4ef266d6 = rocket_mass;
+        let h_2c19ec5aaa = h_079fa9776a * h_79f724e5af;
+        let k_ca594e6ee1 = h_2c19ec5aaa;
         let k_ca68ec3f3e = h_17b0f35230;
         let k_ca8b00e2bd = h_e86751510a;
         let k_caa0ee8aa4 = h_fc69cb6b99;
@@ -10437,24 +10995,25 @@ impl<T: Real> Prepared<T> {
         let k_cacdf32f52 = h_9f6c29308b;
         let k_cad26355ee = h_acb7786345;
         let k_cae03273a6 = h_bcaa8d1793;
-        let k_cae9707f31 = h_35a805d968;
+        let k_cae9707f31 = h_eb53bbb13a;
         let k_cb04da0ef9 = h_1fe9c8964e;
         let k_cb11aa7d89 = h_e13bded230;
         let k_cb2498d717 = h_30681fcf3b;
         let k_cb3456fa37 = h_0e81779363;
         let h_be8f6bdbae = h_5b5b6c174c * h_adf94cd3c4;
         let h_f5a50bb395 = T::c(4.0) * h_be8f6bdbae;
-        let h_d6d1956f90 = h_a6859c06a5 * h_f5a50bb395;
-        let k_cb34594d43 = h_d6d1956f90;
-        let h_b44e331b89 = h_a46c279bd9 * h_f8cff2ec95;
+        let h_1ed075bfe9 = h_70e732b78f * h_f5a50bb395;
+        let k_cb34594d43 = h_1ed075bfe9;
+        let h_8545ef2f41 = T::c(6.0) * h_bfff1cbed3;
         let h_91b71f1554 = T::c(-10.0) * h_6470360c92;
         let h_6d4611a985 = h_4f436f5481 + h_91b71f1554;
         let h_b9edea7d22 = h_6d4611a985 * ramp_length;
-        let h_27caf8cb2a = h_b44e331b89 + h_b9edea7d22;
-        let h_5fa7e3f4d4 = h_27caf8cb2a * h_75a2153f19;
-        let k_cb345f4d43 = h_5fa7e3f4d4;
-        let k_cb34604d43 = h_91347ccc5d;
+        let h_331fae9d67 = h_8545ef2f41 + h_b9edea7d22;
+        let h_8c88a9d8b8 = h_331fae9d67 * h_75a2153f19;
+        let k_cb345f4d43 = h_8c88a9d8b8;
+        let k_cb34604d43 = h_2807e1de56;
         let k_cb3bf594ea = h_143c4df0b0;
+        let k_cb40289f33 = h_0e81779363;
         let h_7b0b127f90 = h_b015d93afc * h_fd98ba20ee;
         let k_cb40d305a8 = h_7b0b127f90;
         let k_cb486d6210 = h_db941e9a01;
@@ -10463,19 +11022,22 @@ impl<T: Real> Prepared<T> {
         let k_cb733d7d20 = h_14bd3e67c9;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let k_cb82dc8f0b = h_35ac32db74;
+        let k_cb8b8e9e5d = rocket_mass;
         let k_cb914c31b3 = h_c51b06fcd5;
         let h_615a93b381 = h_bb9fa26f7c * pivot_z;
         let h_6e70773044 = h_615a93b381 * h_a34c409534;
         let h_384b3bbf1a = T::c(-0.005555555555555556) * h_6e70773044;
         let k_cb949734d6 = h_384b3bbf1a;
         let k_cb98df3542 = h_35ac32db74;
+        let k_cbbb9e42f4 = h_1fe9c8964e;
         let h_d6c42fc410 = h_07988d776a * h_25dd36e71e;
         let k_cbed83091f = h_d6c42fc410;
+        let k_cbee9ca000 = h_1fe9c8964e;
         let k_cbf9cd1c1a = h_0e81779363;
         let k_cc07ce4e27 = h_1fe9c8964e;
         let k_cc1cfa5aee = h_1fe9c8964e;
         let k_cc1efae432 = h_0e81779363;
-        let k_cc38b34956 = h_1fe9c8964e;
+        let k_cc1f76483e = h_1da98d1ef8;
         let k_cc3c3f6582 = h_6be5516bf1;
         let k_cc3c416582 = h_e494f068b7;
         let h_db81e49321 = h_6c61c495a9 + h_8aca47b026;
@@ -10485,14 +11047,12 @@ impl<T: Real> Prepared<T> {
         let k_cc4adda2a1 = h_9ade019487;
         let k_cc4f31d2b6 = h_1fe9c8964e;
         let k_cc5a7416c1 = h_1fe9c8964e;
-        let k_cc6275ea65 = h_fc69cb6b99;
         let k_cc66a13181 = h_21e4471d26;
         let k_cc79d7b14e = h_9525088a27;
         let k_cc91aca470 = h_1fe9c8964e;
         let k_cca7088a18 = h_7e2b8bbce4;
         let h_2bcae4ae02 = T::c(-0.08333333333333333) * ramp_mass_per_length;
         let k_cca81ca725 = h_2bcae4ae02;
-        let k_ccd223ca26 = h_1fe9c8964e;
         let k_ccd3d96822 = h_fcc68df7f1;
         let k_ccd6a7b1b7 = h_0e81779363;
         let k_ccdc161cf5 = h_30681fcf3b;
@@ -10504,34 +11064,33 @@ impl<T: Real> Prepared<T> {
         let k_cd1398fe02 = h_0e81779363;
         let k_cd32288ce2 = h_a78c525189;
         let k_cd411eb388 = rocket_mass;
-        let k_cd5d4d8c7a = h_1fe9c8964e;
         let k_cd649e1d19 = h_0e81779363;
         let k_cd67c672d8 = h_16acf1b3d3;
-        let k_cd8817be5e = h_1fe9c8964e;
         let k_cd8f8fb91c = h_fcc68df7f1;
         let k_cd9a9566d6 = h_0e81779363;
         let k_cd9cf6566a = rocket_mass;
+        let k_cda174ad43 = h_1fe9c8964e;
         let k_cdabd7030d = h_813c2804ce;
         let h_db4f3997c5 = h_05217b6b53 * h_d4a00af49a;
         let k_cdc1970e08 = h_db4f3997c5;
         let k_cdc582cd45 = h_35ac32db74;
         let k_cdd18f043c = h_0e81779363;
+        let k_cdd61b64e3 = h_1da98d1ef8;
         let k_cdf34a7588 = h_d6c42fc410;
         let k_ce01f6ceae = h_0e81779363;
-        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
-        let k_ce06ebf7bd = h_980e4b6c77;
         let k_ce14e2a217 = h_607b696390;
         let k_ce20c154e4 = h_0e81779363;
         let k_ce2e030122 = h_21e4471d26;
         let k_ce3e22bf59 = rocket_mass;
         let k_ce4a4f0086 = h_c57e2a933e;
+        let k_ce4b31c16c = h_1fe9c8964e;
         let k_ce5c222995 = h_21e4471d26;
         let k_ce72f9f334 = h_1fe9c8964e;
         let k_ce9951b366 = h_c57e2a933e;
         let k_ce9fe6f1a0 = rocket_mass;
         let k_ceb1385d0b = h_0e81779363;
         let k_cec09c35b4 = h_45ad47cda4;
-        let k_ced685bf52 = rocket_mass;
+        let k_cec9ca93de = h_97c4b5a00d;
         let k_cedd477af5 = h_1fe9c8964e;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
@@ -10541,10 +11100,13 @@ impl<T: Real> Prepared<T> {
         let k_cf113a9ca0 = h_9eb6a2d26b;
         let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
         let k_cf11409ca0 = h_f86299734c;
+        let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1f7feeb4 = rocket_mass;
         let k_cf2862ad59 = h_0e81779363;
-        let k_cf33f712bc = h_743bc58505;
+        let k_cf33f712bc = h_265848e8ff;
+        let k_cf48525c82 = h_1fe9c8964e;
+        let k_cf4d2fc7b9 = h_8ddbdcc1b5;
         let k_cf4feac765 = h_15d1e0a303;
         let k_cf6b891729 = h_4604118f2b;
         let k_cf71f1f85c = h_0e81779363;
@@ -10554,20 +11116,22 @@ impl<T: Real> Prepared<T> {
         let h_aa3a5d50dd = T::c(0.000925925925925926) * h_6672049017;
         let k_cfb6379493 = h_aa3a5d50dd;
         let k_cfc292a7e3 = h_cc6cb284d7;
-        let k_cfd9b09b92 = h_35ac32db74;
         let k_cfe65511c4 = h_0e81779363;
         let k_cff575443a = h_36b281030b;
+        let k_cffa4fc8e0 = h_4f6e71a2e4;
         let k_d0118225e2 = h_0e81779363;
         let k_d028e088a7 = h_ca6dec049c;
+        let k_d02bf38ff0 = h_fc69cb6b99;
         let h_14e85f0851 = h_941a97c971 * h_ccb440cb18;
         let k_d04683336b = h_14e85f0851;
+        let k_d06b1d65a9 = h_5832317bce;
         let k_d079dca13f = h_bcaa8d1793;
         let k_d08498f10d = rocket_mass;
         let k_d0a5bb1623 = h_55dc08d122;
         let k_d0b2493983 = h_4d4e096633;
+        let k_d0b7de2696 = h_97c4b5a00d;
         let k_d0c4289124 = h_0e81779363;
         let k_d0c6da59bf = h_c57e2a933e;
-        let k_d0d5c99410 = h_1fe9c8964e;
         let k_d0e9f92459 = h_e86751510a;
         let k_d0ee29b348 = rocket_mass;
         let k_d0f50feb5d = h_1fe9c8964e;
@@ -10581,53 +11145,49 @@ impl<T: Real> Prepared<T> {
         let k_d1b39a560e = h_4f6e71a2e4;
         let k_d1b5f461c7 = h_0e81779363;
         let k_d1be257e0f = h_9f34d173f1;
-        let k_d1be267e0f = h_33490cc9f4;
+        let k_d1be267e0f = h_62ae1d8637;
         let k_d1c27f0282 = h_1fe9c8964e;
-        let k_d1d17ff404 = h_35ac32db74;
         let h_6604856532 = h_b097c98b2a * h_ee4152ec61;
         let k_d1e155618f = h_6604856532;
-        let k_d1ed0a2b6a = h_1fe9c8964e;
         let k_d2179397a1 = h_35ac32db74;
         let k_d22d0bf9ef = h_dd81eee3a6;
         let k_d22e313add = h_7e2b8bbce4;
         let k_d23e885fda = rocket_mass;
-        let h_dfb111451e = T::c(-4.0) * h_6470360c92;
+        let h_1ccb522595 = T::c(5.0) * h_bfff1cbed3;
         let h_9b8a8fa678 = h_4f436f5481 + h_dfb111451e;
         let h_6c81ea3145 = h_9b8a8fa678 * ramp_length;
-        let h_e20b60f01e = h_f8cff2ec95 * h_fec6234107;
-        let h_35be3f81d5 = h_6c81ea3145 + h_e20b60f01e;
-        let h_b2801b3d7a = h_35be3f81d5 * h_c258145860;
-        let k_d23f001c01 = h_b2801b3d7a;
+        let h_9ce4f98591 = h_1ccb522595 + h_6c81ea3145;
+        let h_86ae7d6203 = h_9ce4f98591 * h_c258145860;
+        let k_d23f001c01 = h_86ae7d6203;
         let k_d23f011c01 = h_2072a33c0f;
-        let k_d23f061c01 = h_5fa7e3f4d4;
+        let k_d23f061c01 = h_8c88a9d8b8;
         let k_d24480db43 = h_2d778736f7;
         let k_d24dfdb2ee = h_c57e2a933e;
+        let k_d2568f37e1 = h_fc69cb6b99;
+        let k_d25dec0b86 = h_5832317bce;
         let k_d2683e73d0 = h_9f5de77dd2;
         let k_d26a3ef2e6 = h_0755ca5e96;
-        let k_d26a43f2e6 = h_743bc58505;
+        let k_d26a43f2e6 = h_265848e8ff;
         let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
         let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
         let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
         let k_d26a44f2e6 = h_124fef32b1;
         let h_a78d88f47d = h_9cf355f44e * h_c033ca698f;
         let k_d26d899153 = h_a78d88f47d;
-        let k_d276797b97 = h_35a805d968;
-        let k_d280642803 = rocket_mass;
+        let k_d276797b97 = h_eb53bbb13a;
         let k_d2864a8dc0 = h_0e81779363;
         let k_d288527815 = h_35ac32db74;
-        let k_d2933c1fe1 = h_36b281030b;
         let k_d2b46863a7 = h_993debab13;
         let k_d2cbba1fe4 = h_0e81779363;
-        let k_d2cc4e3851 = h_1fe9c8964e;
         let k_d2cfab1501 = support_d;
         let k_d2db3fe0f2 = h_1fe9c8964e;
         let k_d2e79daee7 = h_993debab13;
         let k_d2f2278af8 = h_e3d4e5356c;
         let k_d31a1be364 = h_6e328098a7;
+        let k_d31defcb1e = h_8ddbdcc1b5;
         let k_d357e34cbf = h_aa2ab089c3;
         let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
-        let k_d3747d6510 = h_fc69cb6b99;
         let k_d38371205f = h_c6dfa486a3;
         let k_d3931b61f1 = h_21e4471d26;
         let k_d395e8e459 = h_2986915827;
@@ -10635,13 +11195,14 @@ impl<T: Real> Prepared<T> {
         let k_d3a41963e0 = h_532f78df3b;
         let k_d3b2561438 = h_1fe9c8964e;
         let k_d3b9785d47 = h_e1f2c1f66e;
-        let k_d3d89a316a = h_1fe9c8964e;
+        let k_d3d58bf836 = h_1fe9c8964e;
         let k_d3df16d6af = h_0e81779363;
         let k_d41b6ad18f = h_e13bded230;
         let k_d41ca6e27e = h_bcaa8d1793;
         let k_d424025e9b = h_aa2ab089c3;
         let h_d14667496f = h_6257d44d86 * h_9dd13e57af * h_d16e7331ff;
         let k_d476ee77a3 = h_d14667496f;
+        let k_d482725d39 = h_1fe9c8964e;
         let k_d4a8e848be = h_aa2ab089c3;
         let k_d4ac2ac62e = h_c53a5efe87;
         let k_d4ba4f1c86 = h_a3a3ed8668;
@@ -10653,7 +11214,8 @@ impl<T: Real> Prepared<T> {
         let k_d4e8d6f242 = h_7e0c3383e6;
         let k_d4e8d8f242 = h_a5d0dc9a0a;
         let k_d4ffe706c0 = h_f32cd54148;
-        let k_d50e03bc66 = rocket_mass;
+        let k_d501e8d5ef = h_1fe9c8964e;
+        let k_d50d4350ce = h_35ac32db74;
         let k_d51859db22 = h_0e81779363;
         let k_d51c31d281 = h_14bd3e67c9;
         let k_d53285e119 = h_64aa0f8809;
@@ -10672,14 +11234,15 @@ impl<T: Real> Prepared<T> {
         let k_d6149977ee = h_b69a26561a;
         let k_d6177b1277 = h_1fe9c8964e;
         let k_d6300533bd = h_0e81779363;
-        let k_d63479605e = h_35a805d968;
+        let k_d63479605e = h_eb53bbb13a;
         let k_d646a9e256 = h_1fe9c8964e;
         let k_d66340e752 = h_7833f6f99f;
-        let k_d66342e752 = h_84d361f065;
+        let k_d66342e752 = h_76ed16e3d7;
         let k_d66343e752 = h_86422b7cd6;
         let k_d668006fef = h_0e81779363;
         let k_d676156c0b = h_f32cd54148;
         let k_d6a7853a78 = h_0c6601f26d;
+        let k_d6ae298131 = h_35ac32db74;
         let k_d6b4997696 = rocket_mass;
         let k_d6c3e8bdf7 = h_8e401a94dd;
         let k_d6c649c0ad = h_9ffe4d7c86;
@@ -10694,8 +11257,10 @@ impl<T: Real> Prepared<T> {
         let k_d7a7154e48 = h_c66ccfd1ff;
         let k_d7aa649f92 = h_bae278a028;
         let k_d7aa659f92 = h_6c9d228ea6;
+        let k_d7c04e9b92 = h_0e81779363;
         let k_d7df7353a9 = h_f490559b3d;
         let k_d7df7653a9 = h_0b606b693e;
+        let k_d7f672e7c3 = h_1da98d1ef8;
         let k_d7f8c459d9 = h_4604118f2b;
         let k_d80843bf63 = h_61d26fa062;
         let k_d80844bf63 = h_db6d2f8c2c;
@@ -10719,6 +11284,7 @@ impl<T: Real> Prepared<T> {
         let k_d8f0e42824 = h_ba593ba890;
         let k_d9061e8856 = h_0e81779363;
         let k_d91bcf94ed = h_b791d59587;
+        let k_d9242df41a = h_1fe9c8964e;
         let k_d92ee356d7 = h_6d86ecf403;
         let k_d9383e194c = rocket_mass;
         let k_d95a30b9e4 = rocket_mass;
@@ -10729,41 +11295,35 @@ impl<T: Real> Prepared<T> {
         let k_d99e768940 = h_072857ccf1;
         let k_d9e0d272e9 = h_1fe9c8964e;
         let k_d9eb3327ea = h_954820f756;
-        let k_d9f300c029 = h_0e81779363;
         let k_da08c8180f = rocket_mass;
         let k_da2196dc10 = h_6e328098a7;
+        let k_da258d82f2 = h_0e81779363;
         let k_da3c2518dc = h_638d85818b;
         let h_6f06764a07 = h_7519969d8d * h_9fbc8db05c;
         let k_da44beeaa2 = h_6f06764a07;
         let k_da50f96810 = h_c57e2a933e;
         let k_da67be2e5d = h_21fec26ceb;
         let k_da752a3381 = h_94065be6a9;
-        let k_da9df37cec = h_1fe9c8964e;
+        let k_da9269dcbb = rocket_mass;
         let k_daa6364383 = rocket_mass;
         let k_dab9208fce = h_4f6e71a2e4;
-        let k_dae44599b9 = h_1fe9c8964e;
-        let k_daf9189521 = h_fc69cb6b99;
         let k_db0092bcec = h_0e81779363;
-        let h_56b66b8d62 = turret_mass * turret_x;
         let k_db2075f090 = h_56b66b8d62;
         let k_db20bae850 = h_e0dc533c25;
-        let k_db364cc026 = h_1fe9c8964e;
-        let k_db4fe6e837 = h_1fe9c8964e;
         let k_db7b3e3ba7 = h_c7d3d2ba7f;
         let k_db7f6af870 = h_0c6601f26d;
         let k_db899e5bcf = h_0e81779363;
-        let k_dba7b49ec9 = h_c1d6640ec3;
-        let k_dbccfaae18 = h_35ac32db74;
+        let k_dba7b49ec9 = h_47cdd5f329;
         let k_dbd925e098 = h_0e81779363;
         let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
         let k_dc00b01819 = h_202eddb9b7;
         let k_dc298ede61 = h_1fe9c8964e;
-        let k_dc385568ff = h_1fe9c8964e;
         let k_dc386dc513 = h_14bd3e67c9;
         let k_dc3c867c4c = h_4f6e71a2e4;
         let k_dc3d909de6 = h_0e81779363;
         let k_dc4ba714eb = h_c19c48c54a;
         let k_dc5cbad81f = h_3e90b964c2;
+        let k_dc5d948de2 = h_0e81779363;
         let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
@@ -10771,26 +11331,27 @@ impl<T: Real> Prepared<T> {
         let k_dc9f4c79f4 = h_14bd3e67c9;
         let k_dca63d509d = h_1fe9c8964e;
         let k_dcb1e688bf = h_0e81779363;
-        let k_dcc976a6de = h_1fe9c8964e;
         let k_dccc83ccbd = h_1fe9c8964e;
         let k_dce5944898 = h_35ac32db74;
         let k_dd27d4a3e5 = h_21e4471d26;
+        let k_dd2844826c = h_0e81779363;
         let k_dd33d4fa3d = h_bca96e44b7;
-        let k_dd3f5e0e98 = h_0e81779363;
         let k_dd481bc6d2 = h_21e4471d26;
         let k_dd61a1502e = h_0e81779363;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
         let k_dd6abdbb8e = h_0e81779363;
+        let k_dd741d5edf = h_1fe9c8964e;
         let k_dd80ce1297 = h_3b5e04de96;
         let k_dd9c545c97 = h_1fe9c8964e;
         let k_dd9d8b9d20 = h_319d69cd7a;
-        let k_ddaf6b314a = h_35a805d968;
-        let k_ddbd6f64f1 = h_1fe9c8964e;
+        let k_dd9fc9edfc = h_fc69cb6b99;
+        let k_ddaf6b314a = h_eb53bbb13a;
         let k_ddd3939b73 = h_35ac32db74;
         let k_dddbb7918a = rocket_mass;
         let k_dde3f6921a = rocket_mass;
         let k_de1c302402 = h_30681fcf3b;
+        let k_de1de12624 = h_4f6e71a2e4;
         let k_de1f81b004 = h_36b281030b;
         let k_de4f29e4cc = h_14bd3e67c9;
         let k_de68cd0999 = h_0e81779363;
@@ -10802,13 +11363,16 @@ impl<T: Real> Prepared<T> {
         let k_deb1e60583 = h_6edc89f021;
         let k_deb1e70583 = h_024bef8227;
         let k_deb1e90583 = h_a4c113b7e6;
-        let h_09400ef8d1 = h_878515651a * h_9ffefc4aa0;
-        let k_deb73568ea = h_09400ef8d1;
-        let k_deb73a68ea = h_2371b6781a;
+        let h_8eb0a75250 = h_9ffefc4aa0 * h_a87a92ea5d * h_c0a22ca4b2;
+        let k_deb73568ea = h_8eb0a75250;
+        let k_deb73a68ea = h_1a5cd2d1bb;
         let k_deb73b68ea = h_99c1ec8b0a;
         let k_dec4c7a86d = h_db941e9a01;
+        let k_deccd785d7 = h_1da98d1ef8;
         let k_ded7b97cae = rocket_mass;
         let k_dee04eaf82 = h_e815a9d4b0;
+        let k_dee2608b1b = h_1fe9c8964e;
+        let k_defabd46fb = rocket_mass;
         let k_df0b4e56dc = h_30681fcf3b;
         let h_f8b3e6ab7d = T::c(-0.000462962962962963) * h_50e8e5395a;
         let k_df1842fdb3 = h_f8b3e6ab7d;
@@ -10818,6 +11382,7 @@ impl<T: Real> Prepared<T> {
         let k_df504da996 = h_c57e2a933e;
         let k_df65dd6e54 = h_68e780515a;
         let k_df720efe9d = h_0e81779363;
+        let k_df74c04e59 = h_8ddbdcc1b5;
         let k_df8081d610 = h_e0dc533c25;
         let k_dfa22d0317 = pivot_x;
         let k_dfaa7a06f6 = h_9f6c29308b;
@@ -10834,16 +11399,18 @@ impl<T: Real> Prepared<T> {
         let k_e0bf581901 = h_6e328098a7;
         let k_e0dd15f323 = h_c57e2a933e;
         let k_e0f698c254 = h_1fe9c8964e;
-        let k_e1125e5175 = h_1fe9c8964e;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e13d2f506d = h_fc69cb6b99;
         let k_e140668402 = h_fa7e32e61d;
+        let k_e143f796ce = h_8ddbdcc1b5;
         let h_7060f13f66 = T::c(0.002777777777777778) * h_ae146feff6;
         let k_e166a2fc2b = h_7060f13f66;
         let k_e1763dca8a = h_ed4a788427;
+        let k_e1a8e42ad0 = h_1fe9c8964e;
         let k_e1b4115480 = h_f32cd54148;
         let k_e1bdb48d79 = rocket_mass;
         let k_e1bf62cdb8 = h_30681fcf3b;
+        let k_e1c7af63cf = h_e2f9d62768;
         let k_e1d2c393a0 = h_0e81779363;
         let k_e1e3a0f7ab = h_0e81779363;
         let k_e20935f056 = rocket_mass;
@@ -10861,11 +11428,9 @@ impl<T: Real> Prepared<T> {
         let k_e2922d2bf1 = rocket_mass;
         let k_e296ed8867 = h_4604118f2b;
         let k_e29de2d0a8 = h_e13bded230;
-        let k_e2a0ee456a = h_1fe9c8964e;
         let k_e2af377157 = h_0e81779363;
         let k_e2b688e85f = h_fc69cb6b99;
         let k_e2c7ca14ee = h_d1359c9968;
-        let k_e2df9f5156 = h_35ac32db74;
         let k_e303dce52c = h_0bce4a7056;
         let k_e30e3699dd = h_14bd3e67c9;
         let k_e31b57363f = h_bf42b846d7;
@@ -10881,16 +11446,17 @@ impl<T: Real> Prepared<T> {
         let k_e37144836d = h_c57e2a933e;
         let k_e3774ad9da = h_4f6e71a2e4;
         let k_e379a5974d = rocket_mass;
-        let k_e37dac162d = h_1fe9c8964e;
         let k_e386beea4d = h_fc69cb6b99;
         let k_e387291aaf = h_4f6e71a2e4;
         let k_e38b61a01e = h_e440db9e8a;
         let k_e38f303506 = h_fc69cb6b99;
         let k_e3abd5b0d7 = h_0173152e12;
+        let k_e3b0f4b20e = h_1fe9c8964e;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
         let k_e3d4560fb4 = h_0e81779363;
         let k_e3eed316fa = h_5249c27cc6;
+        let k_e40846138f = h_5832317bce;
         let k_e408dc9d59 = h_0e81779363;
         let k_e40900c3e7 = h_32bbf3d76a;
         let k_e42e30d656 = h_1fe9c8964e;
@@ -10905,25 +11471,34 @@ impl<T: Real> Prepared<T> {
         let k_e476be9011 = h_4f6e71a2e4;
         let k_e478d5dc55 = h_78caf03d7a;
         let k_e4a0171872 = h_36b281030b;
-        let h_d00db693dc = T::c(0.3333333333333333) * h_be9c4a0391;
-        let k_e4c7ca6ad2 = h_d00db693dc;
+        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
+        let k_e4c7ca6ad2 = h_127c8a6524;
         let k_e4d556fcf9 = h_0c6601f26d;
-        let k_e4d91fefb7 = h_35a805d968;
+        let k_e4d91fefb7 = h_eb53bbb13a;
         let k_e4e2b0e837 = h_30681fcf3b;
+        let h_c4d402a322 = h_f89e6fc9b3 * h_fcb326f179;
+        let k_e4eff65be1 = h_c4d402a322;
         let k_e4f0648dc7 = h_a78c525189;
+        let k_e4f1d2c74b = h_1fe9c8964e;
         let k_e4ff1c8230 = pivot_z;
         let k_e508d8a242 = h_fc69cb6b99;
+        let k_e53641f788 = h_6881798312;
+        let k_e53f940051 = h_5832317bce;
         let k_e545703fc9 = h_21e4471d26;
+        let k_e55d9d430b = h_1da98d1ef8;
+        let k_e568c9494f = h_0e81779363;
+        let k_e578e2fd4c = h_35ac32db74;
         let k_e58701af95 = h_5043f15532;
         let k_e598cd0b3b = h_0e81779363;
-        let k_e5bee10670 = h_0e81779363;
         let k_e5c8c2988d = h_e13bded230;
         let k_e5dccff5ab = h_e3a5ff66aa;
-        let h_402a7237f4 = -(h_d87dead1b2);
-        let k_e5eb0af87c = h_402a7237f4;
+        let k_e5e6e35422 = h_532b717602;
+        let h_6db3e01be0 = -(h_4f2d93c9d5);
+        let k_e5eb0af87c = h_6db3e01be0;
         let k_e5feaeeaca = h_0c6601f26d;
         let k_e62889e57c = h_aa3c533991;
         let k_e62e1a13f0 = h_9ffe4d7c86;
+        let k_e633553e21 = h_1fe9c8964e;
         let k_e63a7756ee = h_044b63e788;
         let k_e63c9d814c = pivot_x;
         let k_e660b975aa = h_e13bded230;
@@ -10944,20 +11519,26 @@ impl<T: Real> Prepared<T> {
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7a66c54e1 = h_0e81779363;
+        let k_e7ac8338a8 = h_5b85b2f814;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
+        let k_e7c63cbcf3 = h_35ac32db74;
         let k_e7c79ae598 = h_c4fa5376f2;
         let h_dd647669c2 = T::c(0.5) * h_615a93b381;
         let k_e7d62a6cf3 = h_dd647669c2;
-        let k_e7dfc40726 = h_1fe9c8964e;
         let k_e7e2484dc7 = h_87d2343fff;
         let k_e7f40bd470 = rocket_mass;
-        let k_e7fea051ee = h_35a805d968;
+        let k_e7fea051ee = h_eb53bbb13a;
+        let k_e808864492 = h_1da98d1ef8;
         let k_e80e5fa598 = h_7e2b8bbce4;
+        let k_e81dcc1f3d = h_0e81779363;
         let k_e82f9a1e9f = h_5770be6412;
         let k_e83197e800 = h_1fe9c8964e;
+        let k_e85c4adfbc = h_6881798312;
         let k_e87533c9ed = h_fcc68df7f1;
+        let k_e87b540aee = h_1fe9c8964e;
         let k_e884b2daf9 = h_d17cff98a2;
+        let k_e89b7e3dba = h_8ddbdcc1b5;
         let k_e8adafc70a = h_c57e2a933e;
         let k_e8cc2ab789 = h_f8b3e6ab7d;
         let k_e8d870733c = rocket_mass;
@@ -10966,21 +11547,20 @@ impl<T: Real> Prepared<T> {
         let k_e91bccc471 = h_e0b5535004;
         let k_e94f56549f = rocket_mass;
         let k_e95148a132 = h_e0dc533c25;
+        let h_c86d69b13d = h_1ffe9589a5 * h_fcb326f179;
+        let k_e973b51657 = h_c86d69b13d;
         let k_e97ab564ec = h_1fe9c8964e;
         let k_e98e77af89 = h_7e0c3383e6;
         let k_e9bbf633d0 = rocket_mass;
         let k_e9c22e5aff = h_14bd3e67c9;
         let k_e9c933af67 = h_36b281030b;
-        let k_e9cc17c54e = h_1fe9c8964e;
-        let k_e9e77ca19f = h_1fe9c8964e;
         let h_8f3cab74d6 = h_7fe5bc33dc * h_fadc29f1e4;
         let k_ea172390fe = h_8f3cab74d6;
         let k_ea2626b44b = rocket_mass;
-        let k_ea3be3144e = h_35a805d968;
+        let k_ea3be3144e = h_eb53bbb13a;
         let k_ea45958062 = h_5043f15532;
         let k_ea494d2ecb = h_55dc08d122;
         let k_ea534d4dcc = h_a5d0dc9a0a;
-        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
         let k_ea534e4dcc = h_a56d6eca29;
         let k_ea53504dcc = h_e4e1dfedef;
         let k_ea7379b339 = h_fcc68df7f1;
@@ -10993,15 +11573,18 @@ impl<T: Real> Prepared<T> {
         let k_eacfc2738a = h_a103bf06df;
         let k_eaf0639f50 = rocket_mass;
         let k_eaf179f60e = h_0e81779363;
+        let k_eb051bef70 = h_6881798312;
+        let k_eb4ce1d0eb = h_35ac32db74;
         let k_eb509e625d = h_4604118f2b;
         let k_eb5b894048 = h_2e8bc669e9;
         let k_eb62bdae09 = h_41b74347bf;
         let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9305c829 = rocket_mass;
+        let k_eb946c6997 = h_5832317bce;
         let k_eb9b3c3fef = h_c57e2a933e;
         let k_eb9bc41a2a = h_ecefdf1771;
-        let k_eba0208398 = h_fa5a6f9328;
-        let k_ebc20cb9eb = h_35a805d968;
+        let k_eba0208398 = h_defaf12507;
+        let k_ebc20cb9eb = h_eb53bbb13a;
         let k_ebccf7ab5b = h_e073948109;
         let k_ebd5db744d = h_fcc68df7f1;
         let h_47ae010715 = h_919cbba54a * h_9dd13e57af * h_d1bcb3ad8f;
@@ -11009,46 +11592,48 @@ impl<T: Real> Prepared<T> {
         let k_ebe1acacfa = h_0e81779363;
         let k_ebff698ec5 = h_1fe9c8964e;
         let k_ec1705d039 = h_6f06764a07;
-        let k_ec1be793cd = h_1fe9c8964e;
-        let h_f2339c9cdb = cm_height * h_8f21f83c47;
-        let k_ec3b1cb028 = h_f2339c9cdb;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
+        let k_ec3b1cb028 = h_edab4337ca;
         let k_ec3b809b60 = h_36b281030b;
-        let k_ec4eb90a06 = h_1fe9c8964e;
         let k_ec4f0a3eca = h_652e9ea77f;
         let k_ec631b6ac9 = h_adf94cd3c4;
+        let k_ec6c2254d4 = h_fc69cb6b99;
         let k_ec72075ab6 = h_07915b0ca8;
         let k_ec74b136a5 = h_36b281030b;
         let k_ec8601cdfa = rocket_mass;
-        let k_ecbcc6884d = h_1fe9c8964e;
         let h_7c2740a003 = h_2b1907e7ee * h_47e3063220;
         let k_ecc58672f7 = h_7c2740a003;
         let h_a5969a852c = h_445ac66ced * h_a49ed7322c;
         let k_ecc58c72f7 = h_a5969a852c;
         let h_ce932d8701 = h_445ac66ced * h_f3cc4d168e;
         let k_ecc58d72f7 = h_ce932d8701;
-        let k_ecd77f1e09 = h_35a805d968;
+        let k_ecd77f1e09 = h_eb53bbb13a;
         let k_ecf9208f83 = h_c57e2a933e;
-        let k_ed0984a74e = h_63849d1cab;
+        let k_ed0984a74e = h_1b203681d0;
         let k_ed17c00778 = h_e86751510a;
         let k_ed1a4f1006 = h_0e81779363;
         let h_218001fbea = ground_stiffness * h_2be58a67af;
         let k_ed3426c91d = h_218001fbea;
         let k_ed4b9d49c9 = h_a8863a77ea;
+        let k_ed51adb9aa = h_0e81779363;
         let k_ed65c645eb = h_1fe9c8964e;
         let k_ed6712da94 = h_1fe9c8964e;
         let k_ed7f2b37fb = h_0e81779363;
         let k_ed858bf8ac = h_fc69cb6b99;
         let k_ed88b83d99 = h_149cd765e5;
         let k_ed932b081a = h_0e81779363;
+        let k_ed972f1922 = h_efd80b25f5;
+        let k_ed99bb34e7 = rocket_mass;
+        let k_ed9c032ac9 = h_6881798312;
         let k_edc809c9ce = h_0e81779363;
         let k_edea53e326 = h_4f6e71a2e4;
         let k_edfc936ab8 = h_e440db9e8a;
-        let k_edff65351f = h_35a805d968;
+        let k_edff65351f = h_eb53bbb13a;
         let k_ee0501b637 = h_6e328098a7;
         let k_ee1c099e89 = h_14bd3e67c9;
         let h_657dddf532 = T::c(-0.016666666666666666) * h_1892f58836;
         let k_ee3e0eaf51 = h_657dddf532;
-        let k_ee5d4536c5 = h_0e81779363;
         let k_ee5f802e8b = pivot_z;
         let k_ee621a7f93 = h_0e81779363;
         let k_ee643a87ba = h_c4fa5376f2;
@@ -11060,16 +11645,19 @@ impl<T: Real> Prepared<T> {
         let k_eeb39407cd = h_d70c16d9fd;
         let k_eebf6a37e6 = h_c57e2a933e;
         let k_eec627c560 = h_4f6e71a2e4;
-        let k_eede404e07 = h_fc69cb6b99;
-        let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
-        let k_eeed68a406 = h_0f1dc08e02;
+        let k_eed4b9340a = h_c27bbaa631;
+        let k_eee504ab8a = h_425cc2405d;
+        let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
+        let h_98a38ccdff = h_02a763fc32 * h_09a3d12339;
+        let k_eeed68a406 = h_98a38ccdff;
         let k_ef0ef0cad8 = h_0e81779363;
         let k_ef3a37b3f5 = h_d2cf5937f4;
         let k_ef3a8783ad = h_c57e2a933e;
-        let k_ef51d518d5 = h_1fe9c8964e;
+        let k_ef5c0d6281 = h_5832317bce;
+        let k_ef72d10522 = h_1fe9c8964e;
         let k_ef839286a3 = h_41b74347bf;
         let k_ef839386a3 = h_ae24faad01;
-        let k_ef839886a3 = h_163daefc3b;
+        let k_ef839886a3 = h_297b7aeb3b;
         let k_ef84e6b680 = h_0e81779363;
         let k_ef90237ced = h_0e81779363;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
@@ -11079,6 +11667,7 @@ impl<T: Real> Prepared<T> {
         let k_efabf9df4b = rocket_mass;
         let k_efbd0ffb3c = h_c57e2a933e;
         let k_efc6c1d934 = h_14bd3e67c9;
+        let k_efda349415 = h_1fe9c8964e;
         let k_efdfd73616 = h_b20aad09fe;
         let k_f012f97c48 = h_1fe9c8964e;
         let k_f01529cf37 = h_d55def9027;
@@ -11086,20 +11675,20 @@ impl<T: Real> Prepared<T> {
         let k_f025c14170 = h_a4c113b7e6;
         let k_f025c74170 = h_024bef8227;
         let k_f025c84170 = h_6edc89f021;
-        let k_f03d900466 = h_1fe9c8964e;
         let k_f05310ec05 = rocket_mass;
         let k_f05ee748f2 = h_bcaa8d1793;
         let k_f06c0e2337 = h_0e81779363;
-        let k_f0b787d76d = h_c1d6640ec3;
+        let k_f0b787d76d = h_47cdd5f329;
         let k_f0c1eba77f = h_1fe9c8964e;
         let k_f0cb11ec58 = h_8e401a94dd;
         let k_f0d2b85be1 = h_ed4a788427;
+        let k_f0d2dd7844 = h_1fe9c8964e;
         let k_f0d6a4af8d = h_e9749bbabc;
         let k_f0d8299a92 = h_bf42b846d7;
         let k_f0ec9c1c57 = h_45b443cda4;
         let k_f0ef7cbdc9 = h_5770be6412;
         let k_f11fda3b15 = h_35ac32db74;
-        let k_f12d6f8d91 = h_743bc58505;
+        let k_f12d6f8d91 = h_265848e8ff;
         let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
         let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
         let k_f12d708d91 = h_a84f32ecbc;
@@ -11107,31 +11696,33 @@ impl<T: Real> Prepared<T> {
         let k_f1334615f7 = pivot_z;
         let k_f159c4c1ca = h_fc69cb6b99;
         let k_f163d2ea91 = h_0d574c00b7;
+        let k_f16e1dc9e2 = h_8ddbdcc1b5;
         let k_f1ab2ce7c8 = h_0755ca5e96;
-        let k_f1ab2de7c8 = h_743bc58505;
+        let k_f1ab2de7c8 = h_265848e8ff;
         let h_2a28b2f07e = h_0f46e84527 + h_5ee43fae43;
         let h_66f19ea279 = h_2a28b2f07e * h_9c6b370bd3;
         let k_f1ab2ee7c8 = h_66f19ea279;
         let k_f1b5272bd4 = h_ed4a788427;
+        let k_f1b6820615 = h_ae8d9da7a4;
         let k_f1bf398ecd = h_1fe9c8964e;
         let k_f1cd1bdf1e = h_14bd3e67c9;
         let k_f1ddaf6670 = h_e440db9e8a;
-        let k_f1e0cc4507 = h_1fe9c8964e;
         let k_f1e4744bf1 = h_0560d9258f;
-        let k_f1e7febc43 = rocket_mass;
+        let h_baa711eb30 = h_81863e3c45 * h_a7e676ea88;
+        let k_f1f04a360b = h_baa711eb30;
         let k_f1fc5cc384 = rocket_mass;
         let k_f212649628 = h_e440db9e8a;
         let k_f2169f5471 = h_657dddf532;
-        let k_f21b7cc79c = h_0e81779363;
         let k_f21c74fcf0 = h_967e269873;
+        let k_f22730f249 = h_1fe9c8964e;
         let k_f22dcca0a3 = h_30e1cc8f5e;
         let k_f234a96ec0 = h_47ae010715;
         let k_f236888382 = h_0e81779363;
         let k_f24572edfa = h_0e81779363;
-        let h_a93d74c9ca = h_16bb0c2146 * h_51b1c11da3;
-        let h_2f80d6f58c = T::c(0.16666666666666666) * h_a93d74c9ca;
-        let k_f256e709e3 = h_2f80d6f58c;
-        let k_f29658d3ee = h_84d361f065;
+        let h_57335451a9 = h_02a763fc32 * h_16bb0c2146 * h_af693278f2;
+        let k_f256e709e3 = h_57335451a9;
+        let k_f2684bba6c = h_4f6e71a2e4;
+        let k_f29658d3ee = h_76ed16e3d7;
         let k_f29659d3ee = h_86422b7cd6;
         let k_f2965ed3ee = h_7833f6f99f;
         let k_f29ef41453 = rocket_mass;
@@ -11141,38 +11732,42 @@ impl<T: Real> Prepared<T> {
         let k_f2ded64376 = h_e13bded230;
         let k_f2e145e6bf = h_1fe9c8964e;
         let k_f2e7ccb2fc = h_15e663fca2;
+        let k_f2ebb30610 = h_1fe9c8964e;
         let k_f2fdd562ff = rocket_mass;
+        let k_f3094ea7a2 = rocket_mass;
         let k_f32fac1cbe = h_36b281030b;
         let k_f3490587d4 = h_21e4471d26;
+        let k_f387805071 = h_c27bbaa631;
         let k_f39f1d2b94 = h_f32cd54148;
         let k_f3a75ed9ea = h_32559509a8;
         let k_f3aa530bae = h_0d574c00b7;
         let k_f3ad04e328 = h_e440db9e8a;
         let k_f3b11d9553 = h_7b40b2fdf4;
-        let k_f4074546b6 = h_1fe9c8964e;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let k_f3c85d378d = h_0e81779363;
+        let k_f3ebca7687 = h_1fe9c8964e;
         let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
         let k_f41070ea3a = h_5ca9f02105;
         let k_f43fc76890 = rocket_mass;
         let k_f452d84cc4 = h_9c57153ca8;
         let k_f45f27a751 = h_fcc68df7f1;
         let k_f462dc8db5 = h_36b281030b;
+        let k_f4741528f2 = h_1fe9c8964e;
         let h_b875096021 = T::c(-0.002777777777777778) * h_6e70773044;
         let k_f4789d183d = h_b875096021;
         let k_f481f16c4c = h_0e81779363;
         let k_f489a7fecd = h_993debab13;
         let k_f48d5cbf71 = h_763baa1278;
+        let k_f492ffefd3 = h_532b717602;
+        let k_f49d3a4b05 = h_6881798312;
         let k_f4abb0fbec = h_a78c525189;
         let k_f4d9b47510 = rocket_mass;
         let k_f4f0ad158e = h_e14fd72b95;
         let k_f51b9fc17d = rocket_mass;
         let k_f521aca280 = h_21e4471d26;
         let k_f52e0ab92d = h_0e81779363;
+        let k_f52e3684b8 = h_6881798312;
         let k_f544644dba = h_30681fcf3b;
         let k_f544b53840 = h_4f6e71a2e4;
-        let k_f5501562dc = h_1fe9c8964e;
-        let k_f5808abbe2 = h_1fe9c8964e;
         let k_f597bf05d2 = rocket_mass;
         let k_f59b31588e = h_0e81779363;
         let k_f5aef497be = h_0e81779363;
@@ -11187,6 +11782,7 @@ impl<T: Real> Prepared<T> {
         let k_f5f82dd17b = h_c57e2a933e;
         let k_f60bc46601 = h_0e81779363;
         let k_f615dd67d4 = h_21e7844537;
+        let k_f6270e5959 = h_1fe9c8964e;
         let k_f63f0909ad = h_1fe9c8964e;
         let h_bcf56426ce = T::c(-0.03333333333333333) * h_985fa0c763;
         let k_f63f710f01 = h_bcf56426ce;
@@ -11194,27 +11790,28 @@ impl<T: Real> Prepared<T> {
         let k_f65623323c = h_a5e911a62e;
         let k_f65d1a7d03 = h_0560d9258f;
         let k_f66ae28846 = h_f333e14148;
+        let k_f66cbe46fe = h_6881798312;
         let k_f6756442d2 = h_36b281030b;
-        let k_f68889ed2a = h_35a805d968;
+        let k_f68889ed2a = h_eb53bbb13a;
         let k_f68ac15c0e = h_14bd3e67c9;
-        let k_f691c09c70 = h_c1d6640ec3;
-        let k_f691faa711 = h_35a805d968;
+        let k_f691c09c70 = h_47cdd5f329;
+        let k_f691faa711 = h_eb53bbb13a;
         let k_f697b3ee5e = h_fed14a3e65;
         let k_f69c05683b = h_2a28717d63;
         let k_f69e8528a9 = h_c57e2a933e;
-        let k_f6ac9d3d51 = h_1fe9c8964e;
         let k_f6acb112eb = h_1fe9c8964e;
         let k_f6fadc8113 = h_0e81779363;
         let k_f704acaae4 = h_1fe9c8964e;
         let h_9d04a6d471 = h_77c8e3be9f * h_d3b07c2212;
         let k_f70b304e93 = h_9d04a6d471;
         let k_f70e3de31a = h_5249c27cc6;
-        let k_f71871217d = h_1fe9c8964e;
         let k_f72814c9b8 = h_0e81779363;
-        let k_f759ba06a1 = h_fa5a6f9328;
+        let k_f72b528ad8 = h_fc69cb6b99;
+        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
+        let k_f73152cb03 = h_c2add4bcfd;
+        let k_f759ba06a1 = h_defaf12507;
         let k_f75c08eecb = h_a78c525189;
         let k_f76aff82d6 = h_0e81779363;
-        let k_f76d65527f = h_35ac32db74;
         let k_f775dfb9f5 = h_0e81779363;
         let k_f784cfb1a4 = rocket_mass;
         let k_f7c61e6674 = h_3b03d724de;
@@ -11230,7 +11827,11 @@ impl<T: Real> Prepared<T> {
         let k_f7ff0ed6d4 = h_1fe9c8964e;
         let k_f808521d7e = h_9f6c29308b;
         let k_f80ecbd993 = h_0e81779363;
+        let k_f81ce8b352 = h_1fe9c8964e;
         let k_f83fd658f4 = h_0e81779363;
+        let k_f85ba14577 = h_1fe9c8964e;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_f85ca64384 = h_4f59b373c5;
         let k_f85d5bd4c0 = h_15d1e0a303;
         let k_f869bcee21 = h_0e81779363;
         let k_f8905fc6d4 = h_98215528fe;
@@ -11249,34 +11850,33 @@ impl<T: Real> Prepared<T> {
         let k_f8ee6b3ca6 = h_e68e7be7d3;
         let k_f90476c72b = h_0c6601f26d;
         let k_f904b58ad2 = rocket_mass;
+        let k_f919c572db = h_1fe9c8964e;
         let k_f929d4d602 = h_30681fcf3b;
+        let k_f92ea2ce28 = h_8ddbdcc1b5;
         let k_f9445c85c9 = h_6e328098a7;
         let k_f958f83b53 = h_bcaa8d1793;
-        let k_f95b2a3a96 = h_14bd3e67c9;
         let k_f96a108e72 = rocket_mass;
         let k_f9755d8bf9 = h_5249c27cc6;
         let k_f9907e9651 = rocket_mass;
-        let k_f991329d4c = h_1fe9c8964e;
         let k_f991a64ad5 = h_1fe9c8964e;
         let k_f994c7e8ab = h_0be27f79af;
         let k_f99af24148 = h_079fa9776a;
         let k_f9b8b5aeb8 = h_c57e2a933e;
         let k_f9be483684 = h_db941e9a01;
-        let k_f9d7c0f3e0 = h_0e81779363;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
+        let h_fcd56182da = h_a6d6f77c49 * h_ec1499c575;
+        let k_f9d0b2299f = h_fcd56182da;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_b263e5fc9b = h_32e5f1cb63 + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_da472db1b0 = h_32e5f1cb63 + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
             + h_a1b083d044;
-        let h_97d2135d05 = gravity * h_b263e5fc9b;
-        let h_1bf965bb80 = h_97d2135d05 + h_a8095d87f3 + h_fd74b42291;
-        let k_f9d9faa03c = h_1bf965bb80;
+        let h_df0d2e26b5 = gravity * h_da472db1b0;
+        let h_5bf8231b05 = h_a8095d87f3 + h_df0d2e26b5 + h_fd74b42291;
+        let k_f9d9faa03c = h_5bf8231b05;
         let k_f9f086f221 = h_c57e2a933e;
-        let h_0f03ee3125 = h_16ba14c4a8 * ramp_support;
-        let h_8946ccbffe = h_445ac66ced * h_e6378fb974;
-        let h_ba3739ba6c = h_0f03ee3125 + h_8946ccbffe;
-        let h_c6de6bb4e8 = h_ba3739ba6c * h_c0a22ca4b2;
-        let k_fa15243ec8 = h_c6de6bb4e8;
+        let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
+        let h_fb900d028e = h_0dfa16bbbd * h_445ac66ced;
+        let h_17e199c431 = h_c279506a9a + h_fb900d028e;
+        let k_fa15243ec8 = h_17e199c431;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
         let k_fa2a67c523 = h_700148e033;
@@ -11288,8 +11888,9 @@ impl<T: Real> Prepared<T> {
         let k_fa5a40e4c3 = h_0e81779363;
         let k_fa64295840 = h_4f6e71a2e4;
         let k_fa6d4c7a5e = h_a4c113b7e6;
-        let k_fa71d956a7 = h_35a805d968;
+        let k_fa71d956a7 = h_eb53bbb13a;
         let k_fa7256cd20 = h_0e81779363;
+        let k_fa731fc2bb = h_0e81779363;
         let k_fa83c012d4 = h_0755ca5e96;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
@@ -11313,14 +11914,17 @@ impl<T: Real> Prepared<T> {
         let k_fb76eb143b = h_4f6e71a2e4;
         let k_fb91d3a513 = h_1fe9c8964e;
         let k_fb92e67597 = h_0e81779363;
+        let k_fba044a699 = h_1fe9c8964e;
+        let k_fba821110b = h_1fe9c8964e;
+        let k_fbabd6c75e = h_1fe9c8964e;
         let k_fbb6390319 = h_6e328098a7;
         let k_fbc055063c = rocket_mass;
         let k_fbc8c1a092 = h_0e81779363;
         let h_cb8ea66141 = T::c(0.16666666666666666) * h_4ca12678c0;
         let k_fbcc1c0f32 = h_cb8ea66141;
         let k_fbcd0cb1c8 = h_0e81779363;
-        let h_239be4da9d = -(h_61faa330d1);
-        let k_fbef89d92a = h_239be4da9d;
+        let h_03fed0f8c2 = -(h_4d55fbb57c);
+        let k_fbef89d92a = h_03fed0f8c2;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc56f3c9e8 = h_c57e2a933e;
         let k_fc6773776b = h_0e81779363;
@@ -11328,10 +11932,13 @@ impl<T: Real> Prepared<T> {
         let k_fc75089655 = h_f723d41944;
         let k_fc7a5c9c21 = h_4f6e71a2e4;
         let k_fc83e03a0e = h_1fe9c8964e;
+        let k_fcad41605f = h_48ed08adf3;
         let k_fcd3594a39 = h_1fe9c8964e;
         let k_fcdc284585 = h_14bd3e67c9;
         let k_fce583dcb4 = rocket_mass;
         let k_fce9a3caf5 = rocket_mass;
+        let k_fcf17285ff = h_8ddbdcc1b5;
+        let k_fd11410ac0 = h_8ddbdcc1b5;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -11349,10 +11956,15 @@ impl<T: Real> Prepared<T> {
         let h_55c2bdae81 = h_3c1325540e * ramp_support;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_f00813c98d = T::c(36.0) * h_0735d39b9b * h_77c8e3be9f;
-        let h_57b9b45cd6 = h_67bba4a815 + h_f00813c98d;
-        let h_3ed82aa963 = h_57b9b45cd6 * h_f8cff2ec95;
-        let h_58059e9f8a = T::c(-36.0) * h_0735d39b9b * h_6470360c92;
+        let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
+        let h_fb74ef0b68 = h_50ff316469 * h_c5e9027b04 * h_f8cff2ec95;
+        let h_d8bf84b516 = h_c4d4f1ae84 + h_fb74ef0b68;
+        let h_95719cc76a = T::c(-12.0) * h_d8bf84b516 * ramp_support;
+        let h_b421313f79 = T::c(24.0) * h_09e041aa96 * h_c5e9027b04;
+        let h_ae09f2d9bd = h_95719cc76a + h_b421313f79;
+        let h_02861cb9da = h_ae09f2d9bd * ramp_support;
+        let h_6c115c89a7 = T::c(4.0) * h_1342aa20a7;
+        let h_5f781a704f = T::c(36.0) * h_0735d39b9b * h_bfff1cbed3;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
@@ -11370,35 +11982,28 @@ impl<T: Real> Prepared<T> {
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
-        let h_c61a0cbea9 = h_58059e9f8a + h_6e9e388f2b;
-        let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
-        let h_7f8e54a92d = h_3ed82aa963 + h_b8d388ec50;
-        let h_be8783ffec = h_7f8e54a92d * ramp_length;
-        let h_a0ee69735c = T::c(4.0) * h_6aa64b5f4a;
-        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
-        let h_0f77864f21 = h_4d447ee8fd + h_5c4f044d50;
-        let h_72940702b5 = T::c(-12.0) * h_0f77864f21 * ramp_support;
-        let h_976271dd41 = T::c(24.0) * h_42362561ea;
-        let h_5281a066ab = h_72940702b5 + h_976271dd41;
-        let h_f80ff86074 = h_5281a066ab * ramp_support;
-        let h_1b2d3ca7e3 = h_a0ee69735c + h_f80ff86074;
-        let h_cfc49ab674 = h_1b2d3ca7e3 * h_f8cff2ec95;
-        let h_6ab41bc449 = h_be8783ffec + h_cfc49ab674;
-        let k_fd2d014617 = h_6ab41bc449;
+        let h_7de60c548b = T::c(-36.0) * h_c4d4f1ae84;
+        let h_4f5aa078bf = h_6e9e388f2b + h_7de60c548b;
+        let h_db4686ae44 = h_4f5aa078bf * ramp_length;
+        let h_30590cfee9 = h_5f781a704f + h_b5d24255d9 + h_db4686ae44;
+        let h_cf401c5aa9 = h_30590cfee9 * ramp_length;
+        let h_e56f13e6bf = h_02861cb9da + h_6c115c89a7 + h_cf401c5aa9;
+        let k_fd2d014617 = h_e56f13e6bf;
         let k_fd412c4015 = h_5b5573dfce;
         let k_fd412d4015 = h_86422b7cd6;
         let k_fd41334015 = h_2986915827;
+        let k_fd4a454024 = h_1fe9c8964e;
         let k_fd5a1a1a4d = h_fc69cb6b99;
         let k_fd6779bc32 = h_c57e2a933e;
+        let k_fd83689b5f = h_0e81779363;
         let k_fd84ac5df1 = h_c51b06fcd5;
         let k_fd97c65bf5 = h_4f6e71a2e4;
         let k_fda2d8f8cf = h_0e81779363;
+        let k_fda785b6c3 = h_0e81779363;
         let k_fda7bbf1cb = h_1fe9c8964e;
         let k_fdb1f61933 = h_fc69cb6b99;
         let k_fdb41e86d6 = h_0e81779363;
         let k_fdc53046ce = h_4f6e71a2e4;
-        let k_fdcbffc915 = h_1fe9c8964e;
         let k_fddf88ba2f = h_c57e2a933e;
         let k_fe04a8f195 = h_fc69cb6b99;
         let k_fe194f47fb = h_2609da9459;
@@ -11408,16 +12013,15 @@ impl<T: Real> Prepared<T> {
         let k_fe2835b6d6 = h_2986915827;
         let k_fe28700303 = h_e12c88439f;
         let k_fe4d9b69f3 = h_36b281030b;
-        let h_463be35d61 = T::c(-0.3333333333333333) * h_a93d74c9ca;
-        let k_fe52e33fb0 = h_463be35d61;
+        let h_4c6c41ae4a = T::c(-0.3333333333333333) * h_16bb0c2146 * h_51b1c11da3;
+        let k_fe52e33fb0 = h_4c6c41ae4a;
         let k_fe5df774a2 = h_1fe9c8964e;
         let k_fe75595b7c = h_a1f1950ac2;
         let k_fe755e5b7c = h_e9f4143333;
         let h_a6cac82e16 = T::c(0.03333333333333333) * h_17bb9d619b;
         let k_fe755f5b7c = h_a6cac82e16;
-        let k_fe7d219df6 = h_14bd3e67c9;
         let k_fe83e9a86f = h_4604118f2b;
-        let k_fe87119fed = h_743bc58505;
+        let k_fe87119fed = h_265848e8ff;
         let k_fe87129fed = h_60ff22d6da;
         let k_fe87189fed = h_0755ca5e96;
         let k_fe96017ac4 = h_f9c32c44b4;
@@ -11426,7 +12030,7 @@ impl<T: Real> Prepared<T> {
         let k_febcb43f18 = h_7833f6f99f;
         let k_febcb53f18 = h_2986915827;
         let k_fecb119054 = h_0e81779363;
-        let k_fed482dad9 = h_35a805d968;
+        let k_fed482dad9 = h_eb53bbb13a;
         let k_fed995e669 = h_0e81779363;
         let k_fedae48d25 = h_0e81779363;
         let k_fef00d7018 = rocket_mass;
@@ -11442,11 +12046,13 @@ impl<T: Real> Prepared<T> {
         let h_5e29478f7d = h_8cdbb077fd * h_d7b5d75a1b;
         let k_ff6ca928ed = h_5e29478f7d;
         let k_ff6cae28ed = h_f3d6ff4a5a;
+        let k_ff78e3ab83 = h_0e81779363;
         let k_ff950adfe3 = h_ed4a788427;
         let h_16a6d10e3e = T::c(0.002777777777777778) * h_a34c409534 * h_bb9fa26f7c;
         let k_ff9e007648 = h_16a6d10e3e;
         let k_ffc2a30240 = h_ded2308648;
         let k_ffddcea2f1 = rocket_mass;
+        let k_fff1931f8c = h_1fe9c8964e;
         let k_fff80ac497 = h_b1fe0a3ebe;
         let k_fffb1deb41 = h_a78c525189;
         Prepared {
@@ -11521,10 +12127,12 @@ impl<T: Real> Prepared<T> {
             h_9b31dcb631,
             h_9b39c611b8,
             h_9df3c6634c,
+            h_9df70426c7,
             h_9e6a3dfc18,
             h_9fbe2853db,
             h_a2ebe9b05c,
             h_a4ce078f53,
+            h_a6e3af02b0,
             h_a724b6059b,
             h_abba4aff0d,
             h_affcc40b0e,
@@ -11538,6 +12146,7 @@ impl<T: Real> Prepared<T> {
             h_d8d739e61e,
             h_d8ef036283,
             h_d921ae034d,
+            h_dbb4324dbb,
             h_de8dd9a707,
             h_deaef34fab,
             h_def91b8431,
@@ -11566,18 +12175,21 @@ impl<T: Real> Prepared<T> {
             k_00478e1803,
             k_004a09d8ce,
             k_00768154d9,
+            k_00a47f11bc,
             k_00ae1df1d9,
             k_00c3399db2,
             k_00c54c57ac,
+            k_00eb265587,
             k_00f132f3ba,
             k_00fae5c0c0,
             k_011e66f955,
             k_013d960b9e,
+            k_0141eb0b7c,
             k_014371512a,
             k_014a4e1fc7,
             k_014d36ef04,
+            k_015fd9d7db,
             k_018cd78560,
-            k_01ae104cf2,
             k_01b0ceb9d6,
             k_01b3769bef,
             k_01b780ed42,
@@ -11586,6 +12198,9 @@ impl<T: Real> Prepared<T> {
             k_01d6dc1cc0,
             k_0200af6105,
             k_0201bc30d3,
+            k_0213a2f729,
+            k_0213a3f729,
+            k_0213a8f729,
             k_02465a862a,
             k_0249b2d8c2,
             k_0249b3d8c2,
@@ -11596,7 +12211,6 @@ impl<T: Real> Prepared<T> {
             k_0265fcda91,
             k_026ac83283,
             k_026cbc7612,
-            k_027732fe9f,
             k_027ff798bc,
             k_028a8bd8a0,
             k_029796025e,
@@ -11612,6 +12226,7 @@ impl<T: Real> Prepared<T> {
             k_03164d22fa,
             k_0330bf5cc1,
             k_0334791b3d,
+            k_034577ff4f,
             k_034fd9392c,
             k_0350dca0d2,
             k_0371ba7764,
@@ -11619,9 +12234,9 @@ impl<T: Real> Prepared<T> {
             k_039a36de9c,
             k_03aff7b719,
             k_03c1092c73,
-            k_03c6486c34,
             k_03c84fac75,
             k_03cd25e58a,
+            k_03d14dc369,
             k_03e14ea735,
             k_03e153a735,
             k_03e85a826f,
@@ -11633,13 +12248,13 @@ impl<T: Real> Prepared<T> {
             k_045e9572d8,
             k_0463fcf231,
             k_04657939f7,
-            k_0469f6c56f,
             k_046a533efb,
+            k_046a9ab027,
             k_046fb40702,
             k_048712cbb0,
             k_04a6f17120,
+            k_04abeb9806,
             k_04af3252f2,
-            k_04b0b7c286,
             k_04bedb568e,
             k_04cb4e0514,
             k_04cca74b37,
@@ -11648,14 +12263,13 @@ impl<T: Real> Prepared<T> {
             k_04dec5490a,
             k_04ec60aa25,
             k_04f60f76bf,
-            k_050509afc8,
             k_0528dcc528,
             k_053889e3d8,
-            k_0541770d8a,
+            k_055d53e2e6,
             k_057262a9c0,
             k_05834a33af,
-            k_05863c4fc3,
             k_058a6f5dd3,
+            k_059727736b,
             k_0597f808ee,
             k_0599e1829e,
             k_059c129695,
@@ -11678,24 +12292,28 @@ impl<T: Real> Prepared<T> {
             k_069f9c4f71,
             k_06a339b8f7,
             k_06aedbb2ab,
+            k_06b22a2039,
             k_06bd8b5fa6,
             k_06bd905fa6,
             k_06bd915fa6,
             k_06c38d7605,
-            k_06fd26d498,
             k_07014ced3e,
             k_070b5fa684,
             k_071ec94b82,
+            k_07296c7873,
             k_073c9940a3,
             k_07430d622b,
             k_076322f28e,
             k_0764e04abb,
+            k_078b5aebb8,
             k_07a05452a2,
             k_07a05552a2,
             k_07a05652a2,
             k_07b03028b3,
             k_07bb5ce23e,
             k_07c5a709e0,
+            k_07c9f80089,
+            k_07d3d9958d,
             k_07e7673a7c,
             k_07ed7561b8,
             k_07fe6dc695,
@@ -11728,6 +12346,7 @@ impl<T: Real> Prepared<T> {
             k_0932dd4cc3,
             k_093c6c4cd8,
             k_0942cea0b0,
+            k_094b6dd016,
             k_095a174b63,
             k_095b4970cd,
             k_095d80ee9b,
@@ -11744,10 +12363,11 @@ impl<T: Real> Prepared<T> {
             k_09fbdbfa54,
             k_09fbdcfa54,
             k_09fde0b9b7,
-            k_09fea8b56d,
             k_0a18008f52,
             k_0a36033322,
             k_0a36da91c5,
+            k_0a4299c152,
+            k_0a429ac152,
             k_0a442c1e9f,
             k_0a56bd32b9,
             k_0a592c8108,
@@ -11759,21 +12379,28 @@ impl<T: Real> Prepared<T> {
             k_0aaae8fcf8,
             k_0aaaeefcf8,
             k_0aaaeffcf8,
+            k_0abad05e6f,
             k_0acf563111,
             k_0ad65466bc,
             k_0ad65566bc,
             k_0ad65b66bc,
+            k_0aea3f7a4f,
             k_0b12778584,
             k_0b24ac7dba,
             k_0b24ed0bec,
             k_0b293ea0c6,
+            k_0b2add4344,
+            k_0b43fc3347,
             k_0b59f6af95,
             k_0b60f403fa,
             k_0b721fd8a8,
+            k_0b9b4aca84,
             k_0b9bda0c4c,
             k_0ba4498729,
+            k_0bc377f994,
             k_0bc77d145a,
-            k_0bce8364ec,
+            k_0be5982127,
+            k_0c04be8406,
             k_0c14d04b3b,
             k_0c1768a99f,
             k_0c1b7b29e6,
@@ -11785,7 +12412,10 @@ impl<T: Real> Prepared<T> {
             k_0c3d0259b3,
             k_0c3d0359b3,
             k_0c3d0459b3,
+            k_0c3f741425,
+            k_0c3f98a9a7,
             k_0c476d9f17,
+            k_0c4c659bb3,
             k_0c575ac085,
             k_0c8f3663a8,
             k_0c8f3763a8,
@@ -11799,13 +12429,14 @@ impl<T: Real> Prepared<T> {
             k_0cc14b0529,
             k_0ccde6447c,
             k_0cd03d855c,
+            k_0cd2d750de,
             k_0cdea79358,
             k_0cdeaa9358,
             k_0d02ed1ef3,
+            k_0d06ff24a4,
             k_0d4188b6c1,
             k_0d44b098ff,
             k_0d5232f899,
-            k_0d52aad98d,
             k_0d62f03501,
             k_0da862b44f,
             k_0db3d30089,
@@ -11816,12 +12447,14 @@ impl<T: Real> Prepared<T> {
             k_0df5a0d53b,
             k_0e0196e318,
             k_0e12852ebf,
+            k_0e176262c6,
+            k_0e1bcd7465,
             k_0e3124d0cd,
-            k_0e432b5c82,
-            k_0e51a0204e,
+            k_0e5af2e428,
             k_0e5baa7387,
+            k_0e6b449f56,
+            k_0eaacb2ee6,
             k_0eb6799831,
-            k_0ec8d59847,
             k_0f08144c4a,
             k_0f088dee7d,
             k_0f0893ee7d,
@@ -11835,6 +12468,7 @@ impl<T: Real> Prepared<T> {
             k_0f6a413c6a,
             k_0f801711b1,
             k_0f83689d96,
+            k_0f91739310,
             k_0f9f960998,
             k_0fa7cfc20f,
             k_0fc4ac8521,
@@ -11842,13 +12476,13 @@ impl<T: Real> Prepared<T> {
             k_0fd4671968,
             k_0fdc8e5768,
             k_0fe2f9fe82,
-            k_0fea34d5dc,
             k_0ff36ff839,
+            k_0ff60e4db5,
             k_0ff7f05493,
             k_0ffb159d5a,
+            k_10021b9b26,
             k_10055fb344,
             k_10123d71d6,
-            k_10611b2310,
             k_1061b7e908,
             k_1067780808,
             k_106e0464fd,
@@ -11864,7 +12498,6 @@ impl<T: Real> Prepared<T> {
             k_11175297e3,
             k_11175797e3,
             k_111aadefbf,
-            k_111f8b2cba,
             k_1123eaf2b7,
             k_1124d884a2,
             k_1125f1fde6,
@@ -11882,7 +12515,6 @@ impl<T: Real> Prepared<T> {
             k_1208bdbab5,
             k_1209f868cf,
             k_120a8006f9,
-            k_121730c028,
             k_1217365f8e,
             k_121776011a,
             k_121d1862ff,
@@ -11903,8 +12535,8 @@ impl<T: Real> Prepared<T> {
             k_12d7490700,
             k_12f0b4fc84,
             k_12f4a4a41b,
-            k_12f8aa0ce3,
             k_13056e5873,
+            k_131765f6c5,
             k_133170a96f,
             k_13522c4101,
             k_135928b3a2,
@@ -11923,6 +12555,7 @@ impl<T: Real> Prepared<T> {
             k_141bdaae0f,
             k_141be0ae0f,
             k_141be1ae0f,
+            k_142370451a,
             k_1427f4f11d,
             k_142f4f076c,
             k_143f9f3f86,
@@ -11942,8 +12575,10 @@ impl<T: Real> Prepared<T> {
             k_15264fc4a9,
             k_152650c4a9,
             k_152656c4a9,
-            k_15394c8d76,
+            k_1537709b59,
+            k_153bcedab1,
             k_153eabf1c2,
+            k_154f7fbe6e,
             k_155c5aa52c,
             k_155cf9c2b5,
             k_156e5de194,
@@ -11957,34 +12592,37 @@ impl<T: Real> Prepared<T> {
             k_16362a0947,
             k_163dd48aff,
             k_1651644750,
+            k_1653553140,
             k_165cc86c5d,
-            k_1663dee914,
+            k_166ccb116c,
             k_167be61a85,
             k_1682b10a04,
             k_1682cec939,
             k_168532cabb,
+            k_1685955b16,
             k_16cebe4670,
             k_16e1282e29,
             k_1705f5863c,
             k_17124f2f18,
             k_173fff2185,
+            k_174360b86a,
             k_174eaa7862,
-            k_1762eaaaaa,
             k_1769b16a3b,
             k_176c69719a,
             k_176eb4eba2,
             k_1815898938,
             k_18158a8938,
+            k_181b7c15ba,
             k_1821bbe64f,
             k_1823ac25dc,
             k_183cda642b,
             k_1848e5990d,
-            k_184db5dfae,
             k_187608de3d,
             k_1881be8d09,
+            k_188b734818,
+            k_188f04edb4,
             k_18ab46a798,
-            k_18c1570563,
-            k_18dfd96427,
+            k_18f4397d25,
             k_190c705fdc,
             k_191fc8905c,
             k_194a59dfe7,
@@ -12003,6 +12641,7 @@ impl<T: Real> Prepared<T> {
             k_1a0b423731,
             k_1a19dc0084,
             k_1a38c96dda,
+            k_1a3a8d2f54,
             k_1a49ed3523,
             k_1a4a47a41f,
             k_1a4afad0a2,
@@ -12014,14 +12653,14 @@ impl<T: Real> Prepared<T> {
             k_1a57137124,
             k_1a6162effa,
             k_1a6bc1197b,
-            k_1a7e25d6e5,
+            k_1a6f7a6274,
             k_1a80ee89ed,
             k_1a81568622,
             k_1a90aecf12,
-            k_1a92bb7e81,
             k_1a95f027f3,
             k_1aa2d3b250,
             k_1ac092b00c,
+            k_1ac80dcdd5,
             k_1b203f5ad1,
             k_1b25e16160,
             k_1b2fc87421,
@@ -12037,6 +12676,7 @@ impl<T: Real> Prepared<T> {
             k_1b98c8316e,
             k_1b9f444978,
             k_1ba676cef9,
+            k_1bca2870fa,
             k_1be13c8045,
             k_1be2338f32,
             k_1be577c05e,
@@ -12045,13 +12685,13 @@ impl<T: Real> Prepared<T> {
             k_1c047117db,
             k_1c0a7fd5e9,
             k_1c0f9c2bdd,
+            k_1c12009700,
             k_1c236563ba,
             k_1c27dc12a5,
             k_1c32eaffad,
             k_1c4046d2c4,
             k_1c4170b354,
             k_1c5102aa7d,
-            k_1c57c32623,
             k_1c8eeb41e5,
             k_1c8f8ea511,
             k_1c92327cd8,
@@ -12059,19 +12699,18 @@ impl<T: Real> Prepared<T> {
             k_1c9ecb1ce8,
             k_1c9ecd1ce8,
             k_1c9f112294,
-            k_1cba38dd21,
             k_1cdfb4b79b,
             k_1d0010ed76,
-            k_1d04107c5c,
+            k_1d399aedce,
             k_1d3f1b4f73,
             k_1d4c8d810d,
             k_1d5994c7a0,
-            k_1d8483f946,
             k_1d9296dc30,
             k_1d94126f21,
             k_1d9cca25f0,
             k_1da995942e,
             k_1dabc19d80,
+            k_1de5bd8b0b,
             k_1df459afe8,
             k_1e071ba427,
             k_1e2ca07e11,
@@ -12085,19 +12724,19 @@ impl<T: Real> Prepared<T> {
             k_1e70b09540,
             k_1e7a34baed,
             k_1eb478e84d,
-            k_1ee2abe0b7,
             k_1ee6a44710,
             k_1eec231cb0,
             k_1ef3401998,
             k_1ef4c630d1,
             k_1f09ed1206,
             k_1f0ee98f34,
-            k_1f3efaba4a,
             k_1f4c2ab43d,
+            k_1f53dec66a,
             k_1f596b4fcd,
             k_1f5cc71c0c,
             k_1f758b21ac,
             k_1f941fe7ed,
+            k_1fb126ac33,
             k_1fd32e2dde,
             k_1fdb753509,
             k_1fdd9aa469,
@@ -12113,15 +12752,14 @@ impl<T: Real> Prepared<T> {
             k_207be83140,
             k_208d9998a2,
             k_209694ef51,
+            k_209fcc3a34,
             k_20ab6e17c8,
             k_20b11e9a57,
-            k_20c0beb545,
             k_20c4b7e1ef,
             k_20c4b9e1ef,
             k_20c4bae1ef,
             k_20e0fc7ec2,
             k_20e57e535d,
-            k_20f4b0fa35,
             k_20f9c132fa,
             k_21010904ca,
             k_2101e95847,
@@ -12129,6 +12767,7 @@ impl<T: Real> Prepared<T> {
             k_21021fe33c,
             k_210534b3b9,
             k_2106b3ffd5,
+            k_2106eed843,
             k_210eb63f0c,
             k_212fdbf60b,
             k_21394f819f,
@@ -12136,8 +12775,9 @@ impl<T: Real> Prepared<T> {
             k_214e6c1d63,
             k_21594bbb94,
             k_21599d2509,
-            k_216904da69,
             k_216cefe697,
+            k_21963ada52,
+            k_219666fafb,
             k_21989fa62a,
             k_21a24f16da,
             k_21b0203a2b,
@@ -12153,25 +12793,31 @@ impl<T: Real> Prepared<T> {
             k_21e438151c,
             k_21ea066c4e,
             k_220145937b,
+            k_2201b7bca1,
+            k_22022eb9ab,
             k_22098bbf9a,
             k_220bd00eb6,
             k_223212403f,
+            k_223e703e69,
             k_22423e6478,
-            k_22534cfd03,
             k_225aa0637c,
+            k_22776cd789,
             k_22935ffbe6,
+            k_2298ff7f80,
             k_22ca6de105,
             k_22cc107304,
+            k_22d202062d,
             k_22e20fe13f,
+            k_22e9afdf08,
             k_22ec0096a7,
             k_22f858ecbc,
             k_23171d3436,
             k_2320a744a4,
+            k_232451083e,
             k_2347087ace,
             k_23476a01ce,
             k_2366015b23,
             k_236df3f6e2,
-            k_2390c21c74,
             k_23a0972521,
             k_23a2a30c80,
             k_23a47b5aaf,
@@ -12179,18 +12825,24 @@ impl<T: Real> Prepared<T> {
             k_23ddc6cc94,
             k_240e212f54,
             k_240e3c43b7,
+            k_24168373b8,
             k_24352e9bfc,
             k_244b75dfed,
             k_244e63b195,
-            k_245472176b,
             k_2463e4dc11,
             k_246a5b03c4,
             k_2476bfc7d1,
+            k_247db316cd,
+            k_247db416cd,
             k_24830e6dfc,
             k_248f64c65d,
+            k_2492f5037d,
             k_249b8e671f,
             k_24b9069714,
+            k_24c6d1defd,
+            k_24d5a458a3,
             k_24e68405d8,
+            k_24edad0b6d,
             k_24fad3216b,
             k_24fcf1a2ea,
             k_24ff28798e,
@@ -12206,7 +12858,6 @@ impl<T: Real> Prepared<T> {
             k_25aeb28550,
             k_25b1ff1f40,
             k_25bc7fa004,
-            k_25c01a23ae,
             k_25e03bc0f1,
             k_25e1722a28,
             k_25ed17cc3b,
@@ -12227,16 +12878,13 @@ impl<T: Real> Prepared<T> {
             k_26a59c0061,
             k_26a63e8323,
             k_26bb71ee09,
-            k_26cbafca28,
+            k_26d4b9be10,
             k_26dd7d0c31,
             k_26dd800c31,
-            k_2704c67c20,
             k_271701366f,
-            k_2722b244a3,
             k_2766ef319f,
             k_27676afdf8,
             k_2772e71809,
-            k_277320e22f,
             k_2782e672b6,
             k_2782e772b6,
             k_2782e972b6,
@@ -12246,7 +12894,6 @@ impl<T: Real> Prepared<T> {
             k_27b4b1c50a,
             k_27c344d51c,
             k_27d0941cac,
-            k_27e23956e8,
             k_27eb48d31a,
             k_27f2c53d7d,
             k_27f3c2dcd7,
@@ -12262,36 +12909,43 @@ impl<T: Real> Prepared<T> {
             k_28569d52f8,
             k_2857926bf0,
             k_289fe7f252,
+            k_28c10a8280,
             k_28c1a947aa,
             k_28ca603269,
             k_28d36c8c0d,
             k_28ecc33d88,
             k_28ff9a505d,
+            k_2900de5e76,
             k_290990e999,
+            k_294461205d,
             k_294e6363a5,
             k_2963e4f124,
             k_29644f966c,
+            k_297af3de97,
             k_29807c8175,
             k_29a4eaa429,
             k_29b6447812,
+            k_29f08d378d,
             k_29f3329713,
             k_2a0dbdb68f,
             k_2a3178b4aa,
+            k_2a3443b23b,
             k_2a54901bc7,
             k_2a58355157,
             k_2a593de77b,
             k_2a6a576d20,
             k_2a917415a4,
+            k_2a9289dd19,
             k_2aace1f58f,
             k_2ab1e2ea95,
             k_2abec511bb,
             k_2abfbd20b5,
+            k_2ad0c972c7,
             k_2adad58a78,
             k_2adf09b331,
             k_2ae4c16391,
             k_2af31df35d,
             k_2b087e202e,
-            k_2b21902757,
             k_2b28ed4b02,
             k_2b2a65491b,
             k_2b63516610,
@@ -12299,7 +12953,8 @@ impl<T: Real> Prepared<T> {
             k_2b907a6943,
             k_2bce937c8c,
             k_2be595a86d,
-            k_2bebb59f16,
+            k_2be6eb01a4,
+            k_2bf1411903,
             k_2c13cf9cb1,
             k_2c5d6d499f,
             k_2c81988852,
@@ -12308,26 +12963,27 @@ impl<T: Real> Prepared<T> {
             k_2c9e7832e0,
             k_2c9ee1100e,
             k_2cb4d1e6cb,
+            k_2cb6153182,
             k_2cb959a95c,
             k_2cb9cd8aa1,
             k_2cce799636,
             k_2cce7c9636,
             k_2ce45ad698,
             k_2cf5013fe1,
-            k_2d05b3c5c6,
+            k_2cf63e7c4b,
             k_2d19bcbe1b,
-            k_2d39e83db4,
             k_2d4797f6bb,
             k_2d4e48a5fb,
             k_2d62160ac3,
-            k_2d6bf22937,
-            k_2d83244a98,
             k_2d8cd6c571,
             k_2da9eec0d6,
             k_2dea4fc621,
             k_2def1c8923,
             k_2dfdbeaf61,
             k_2e03c13bfe,
+            k_2e16a1c829,
+            k_2e16a2c829,
+            k_2e16a3c829,
             k_2e1ca87e88,
             k_2e2f55c0e7,
             k_2e36769400,
@@ -12337,16 +12993,19 @@ impl<T: Real> Prepared<T> {
             k_2e621ca3fb,
             k_2e88e27965,
             k_2ea1ce9121,
+            k_2ecbd302b3,
             k_2ed2b1127b,
             k_2ed91a8c2e,
             k_2ee870ca91,
             k_2ef28ec7c7,
             k_2f01e83c4d,
             k_2f1345b753,
+            k_2f212534e8,
             k_2f280a6086,
             k_2f34d36f69,
             k_2f34d46f69,
             k_2f34d56f69,
+            k_2f37defc73,
             k_2f41c5ff15,
             k_2f53519537,
             k_2f5d8c88fa,
@@ -12354,14 +13013,19 @@ impl<T: Real> Prepared<T> {
             k_2f724773fe,
             k_2f93934ed3,
             k_2fac7e9c16,
-            k_2fc86fc87a,
+            k_2fc1ade55b,
             k_2fd9505c74,
+            k_2fdd4d40e8,
             k_2fe35358dd,
             k_302d536097,
             k_3042464f80,
+            k_3047b91332,
             k_30567898ce,
+            k_3058dbb804,
             k_305bb10919,
+            k_306298ebff,
             k_3079ef3f43,
+            k_30825c55a2,
             k_30865bdc33,
             k_308e9dc2b6,
             k_30a6b78b31,
@@ -12388,19 +13052,21 @@ impl<T: Real> Prepared<T> {
             k_31808eec74,
             k_318b6f774a,
             k_31a12b8250,
+            k_31be98558e,
             k_31c91a390f,
             k_31d6f66291,
+            k_31ea8183bd,
             k_31fcd3cbb7,
             k_31fd275254,
             k_320cdec67b,
             k_320ff5bd2f,
             k_3227e1c295,
             k_322fdb6ff4,
+            k_3249e51a92,
             k_324f2004c7,
             k_326aecad49,
             k_326c79be54,
             k_32701ad5c4,
-            k_3273eeedf4,
             k_3280c05592,
             k_328873d9ea,
             k_32c6b28b36,
@@ -12408,7 +13074,6 @@ impl<T: Real> Prepared<T> {
             k_32c6b88b36,
             k_32ec025ff8,
             k_32ff832450,
-            k_33097c2899,
             k_331a33c4db,
             k_331a9724b8,
             k_33259c21d6,
@@ -12422,6 +13087,7 @@ impl<T: Real> Prepared<T> {
             k_338136a1d8,
             k_338579245b,
             k_338bfc7629,
+            k_339b588156,
             k_33b8b455b7,
             k_33b8b755b7,
             k_33c535b19d,
@@ -12430,11 +13096,14 @@ impl<T: Real> Prepared<T> {
             k_33fc703f67,
             k_3401470164,
             k_340f56a5ad,
-            k_341af84493,
             k_342fe2dfed,
             k_3436daacc6,
             k_345410d3dc,
+            k_345f7d5052,
+            k_3463f6698a,
+            k_3463f7698a,
             k_34729099e5,
+            k_347a893a33,
             k_348b9293e7,
             k_349ab16417,
             k_34a5f8cbaf,
@@ -12447,11 +13116,11 @@ impl<T: Real> Prepared<T> {
             k_3533ca9351,
             k_3533cb9351,
             k_3533d19351,
-            k_353604766c,
             k_354770734a,
             k_3561d0bd0f,
             k_3561d5bd0f,
             k_3561d6bd0f,
+            k_3565e1c7ea,
             k_35665a88ed,
             k_3570ae6b46,
             k_357aca2629,
@@ -12463,6 +13132,7 @@ impl<T: Real> Prepared<T> {
             k_35b89e1725,
             k_35db7eb87c,
             k_3634ac5969,
+            k_363ad7b98f,
             k_364053f10c,
             k_36454988c1,
             k_364855bf4e,
@@ -12483,34 +13153,40 @@ impl<T: Real> Prepared<T> {
             k_36a8557cd8,
             k_36b413b4a6,
             k_36c43a6749,
-            k_3700a64555,
+            k_36d7164cd5,
             k_37061cb482,
             k_3735c4e2cd,
             k_3755bf0b4b,
             k_3755c00b4b,
             k_375673ee1f,
+            k_375f16dc19,
             k_37814609ee,
             k_3790e506f2,
+            k_37a4f0bd21,
             k_37c308d35f,
             k_37d79fcc36,
+            k_37d84ee589,
             k_37dd80258d,
             k_37e5c1d372,
             k_37e6896b11,
             k_37e882f97c,
+            k_37f0e6ce6f,
             k_37f7890b32,
             k_3805a54b34,
             k_380dadc250,
             k_38156b8ea2,
             k_3817bf7ea4,
             k_38247d0485,
+            k_38274d5834,
             k_38285cdeae,
+            k_382af64243,
             k_3838c8673e,
             k_383fd49b47,
             k_3842eb3abf,
             k_3847a33c15,
             k_387787d1ee,
-            k_389c80486e,
-            k_38b2a3d256,
+            k_388cee17de,
+            k_38a1af1e2d,
             k_38da1d1f43,
             k_38edd9afb7,
             k_39158fad07,
@@ -12524,7 +13200,6 @@ impl<T: Real> Prepared<T> {
             k_396fb08904,
             k_397d9cce37,
             k_3982d2f238,
-            k_399a461973,
             k_399bb5cfa6,
             k_39c2dc789d,
             k_39fc34877b,
@@ -12538,8 +13213,12 @@ impl<T: Real> Prepared<T> {
             k_3a50f593c0,
             k_3a6cc92ae7,
             k_3a7213fa5e,
+            k_3a79e1afa6,
+            k_3a7bdd3c5e,
             k_3a840a77ef,
             k_3a85fcf407,
+            k_3a87e3b09c,
+            k_3a87e4b09c,
             k_3a8d7fbb18,
             k_3a968516d6,
             k_3a9a0dbf42,
@@ -12551,7 +13230,9 @@ impl<T: Real> Prepared<T> {
             k_3abc7ee940,
             k_3abd0283fd,
             k_3ac329ec0f,
+            k_3adfd816fd,
             k_3aebc0a07f,
+            k_3aeea99f36,
             k_3af2252bbd,
             k_3b4eea89b2,
             k_3b58506788,
@@ -12560,10 +13241,10 @@ impl<T: Real> Prepared<T> {
             k_3bb06de67d,
             k_3bb072e67d,
             k_3bb073e67d,
+            k_3bbf8353d6,
             k_3bdb159b00,
             k_3be4acb9e5,
             k_3bfbc12419,
-            k_3c0bc60c4a,
             k_3c21b953e6,
             k_3c2e64d13d,
             k_3c3b1c26bb,
@@ -12582,10 +13263,12 @@ impl<T: Real> Prepared<T> {
             k_3cc59311c5,
             k_3d0b15d71b,
             k_3d21fb4ad7,
+            k_3d3f508340,
             k_3d560f713e,
             k_3d60021b81,
             k_3d6ec7a680,
             k_3d82a786bc,
+            k_3d8d04f017,
             k_3da685cb19,
             k_3dabeb7d02,
             k_3de2242057,
@@ -12603,25 +13286,28 @@ impl<T: Real> Prepared<T> {
             k_3e6f69d30f,
             k_3e6f6ad30f,
             k_3e6f6bd30f,
+            k_3e91f32cb6,
+            k_3e95cb7cd3,
             k_3eab7f127c,
+            k_3eb467cf7f,
             k_3ebb9b56fa,
             k_3ebffc3af9,
             k_3eed8f871c,
             k_3ef7e4be2d,
-            k_3efa4d43b0,
             k_3f04b8b4f5,
-            k_3f0bb6da0c,
-            k_3f2aeb017f,
+            k_3f2eb3e62c,
+            k_3f39e4e63d,
             k_3f4152cd11,
             k_3f62725a23,
-            k_3f876400ed,
+            k_3f8c9f5d39,
             k_3fa550258a,
-            k_3fb2063671,
             k_3fc68cda2c,
             k_3fc7549631,
             k_3fc923d655,
+            k_3fce297e3e,
             k_3fd475cb2d,
             k_3fdd470a88,
+            k_3fe2a58b14,
             k_3fe5bbad04,
             k_3feb833930,
             k_3ff490eb1a,
@@ -12630,6 +13316,7 @@ impl<T: Real> Prepared<T> {
             k_403d361f46,
             k_40507d1059,
             k_405639035a,
+            k_4084e373c0,
             k_409629a5e8,
             k_409dc7dd46,
             k_409dc8dd46,
@@ -12651,32 +13338,35 @@ impl<T: Real> Prepared<T> {
             k_41872cfa58,
             k_4196e88ddf,
             k_4196e98ddf,
-            k_419f829482,
-            k_41ad4cac2b,
             k_41b4b69b72,
             k_41b7b07746,
+            k_41cae533d1,
             k_41d32b95b6,
             k_41f553c8b9,
             k_420a789b31,
             k_421af73b33,
             k_421c9a74da,
             k_4243d2b60c,
+            k_425a3b7c1b,
             k_4283d603a8,
+            k_429b0e3ba4,
             k_42a4ad89b5,
             k_42b969de7f,
             k_42cce940a8,
             k_42da32782c,
             k_42db836492,
             k_42e18926ea,
-            k_42e63b04a8,
+            k_42f5494b8e,
+            k_42f54a4b8e,
+            k_42f5504b8e,
             k_42f5512cb9,
             k_42fffe9eee,
-            k_43322eb54a,
             k_4340df1e03,
             k_4341754577,
             k_435fa33984,
             k_4385b09649,
             k_438f04148a,
+            k_43b8584616,
             k_43d4d53c9b,
             k_43e9376760,
             k_43f0758458,
@@ -12685,9 +13375,11 @@ impl<T: Real> Prepared<T> {
             k_441ab92f9c,
             k_442bfc4176,
             k_4439aaec7f,
+            k_4444283270,
             k_4449d63c79,
             k_445c3770fc,
             k_445fafa6e5,
+            k_446da52a1e,
             k_44a1c63e79,
             k_44a4b0a4ad,
             k_44b4fe1210,
@@ -12699,17 +13391,18 @@ impl<T: Real> Prepared<T> {
             k_44f056d830,
             k_44f05bd830,
             k_44f05cd830,
+            k_4514d889e8,
             k_453d5ae1b6,
             k_454ba65471,
             k_454d4377f6,
             k_455199191d,
             k_4568c5f441,
             k_456b6690c7,
+            k_457b07b295,
             k_459827537f,
             k_459828537f,
             k_459829537f,
             k_45ab245809,
-            k_45bb525d76,
             k_45c458ed2f,
             k_45d527186d,
             k_45eaf43762,
@@ -12719,24 +13412,25 @@ impl<T: Real> Prepared<T> {
             k_45fa9bbe5f,
             k_4609025da6,
             k_4611f1527b,
-            k_46226ef611,
+            k_4619b31fe5,
+            k_4619b41fe5,
+            k_4619ba1fe5,
             k_4623072c6f,
             k_4627ecea1d,
             k_4637c3ad6b,
             k_4637e05466,
-            k_46393eabee,
-            k_46555bde1a,
+            k_464cea289b,
             k_46792cad53,
             k_46810f59c0,
             k_468429211c,
             k_46863341fd,
             k_46a021f0a5,
             k_46b43f7863,
-            k_46d0231654,
             k_46da5e665c,
             k_46e5c94bb9,
             k_46ec6ced32,
             k_470d257eba,
+            k_471653f7be,
             k_4749885c81,
             k_4762ea9c10,
             k_477784777e,
@@ -12744,7 +13438,7 @@ impl<T: Real> Prepared<T> {
             k_477ec8959b,
             k_477ec9959b,
             k_477eca959b,
-            k_4786d7a738,
+            k_4782ac297b,
             k_4788dc8f18,
             k_47a2756a64,
             k_47a6cbccb3,
@@ -12753,6 +13447,7 @@ impl<T: Real> Prepared<T> {
             k_47cae5edfd,
             k_47ccc1a20a,
             k_47cd7f3707,
+            k_47d353b966,
             k_47e33b7dac,
             k_47ea8c388e,
             k_47ec636d8c,
@@ -12760,7 +13455,8 @@ impl<T: Real> Prepared<T> {
             k_484afa74d6,
             k_484b2f228a,
             k_485a4fccb4,
-            k_489450d390,
+            k_485fe8249a,
+            k_488665ecbf,
             k_48a394f2d2,
             k_48d3283529,
             k_48dc84568a,
@@ -12768,8 +13464,8 @@ impl<T: Real> Prepared<T> {
             k_490544372e,
             k_4913e86dad,
             k_49195d9173,
-            k_491a7460c1,
             k_4920df6108,
+            k_492ce876d0,
             k_4934a50b2b,
             k_493dfe51d1,
             k_496088045e,
@@ -12778,10 +13474,9 @@ impl<T: Real> Prepared<T> {
             k_49bad45884,
             k_49bcd67d70,
             k_49bf35fe87,
-            k_49de528eb0,
+            k_49c94cdece,
             k_49e31824a5,
             k_49eb898936,
-            k_49f4a4f6b6,
             k_4a14f2cbde,
             k_4a185fda1e,
             k_4a23a4280f,
@@ -12789,8 +13484,9 @@ impl<T: Real> Prepared<T> {
             k_4a46871f21,
             k_4a5901f08f,
             k_4a59d22fc6,
-            k_4a724cc60e,
+            k_4a85205f2a,
             k_4a8a767468,
+            k_4a90131bcd,
             k_4a98cb6325,
             k_4aaf6c9642,
             k_4ab23e2514,
@@ -12805,7 +13501,6 @@ impl<T: Real> Prepared<T> {
             k_4b52294c8c,
             k_4b64f82da2,
             k_4b693bbd03,
-            k_4b79484b14,
             k_4ba9951d21,
             k_4baecd011d,
             k_4bb8ad47dc,
@@ -12813,20 +13508,25 @@ impl<T: Real> Prepared<T> {
             k_4bc56f7c79,
             k_4bd6c08d79,
             k_4be800dc55,
+            k_4bf3339250,
+            k_4bfbcc673b,
             k_4c32be05b9,
             k_4c464fec0a,
+            k_4c4f29208a,
             k_4c543c3d78,
             k_4c55fda490,
-            k_4c90d8e96b,
+            k_4c67920962,
             k_4c90ef0e74,
+            k_4c991c5c39,
+            k_4cbc4a5f04,
             k_4cf219333e,
             k_4cf5f2a450,
             k_4cf9bc58cf,
-            k_4d004959bf,
             k_4d39c7c488,
             k_4d3cb5b70a,
             k_4d3e8d9b01,
             k_4d4163ce39,
+            k_4d4260022d,
             k_4d46bb49b8,
             k_4d47643868,
             k_4d497ffcc1,
@@ -12839,34 +13539,36 @@ impl<T: Real> Prepared<T> {
             k_4d8e33e612,
             k_4d97d6cd59,
             k_4dcaed4fc1,
+            k_4dd9dc0d4e,
             k_4de39f6dfb,
             k_4de704b7aa,
             k_4df8850817,
             k_4e0802f7cd,
             k_4e10a6b380,
+            k_4e2c61c840,
             k_4e2cd504cf,
             k_4e38239908,
             k_4e5d2de537,
             k_4e7e237ddd,
             k_4e828a0eea,
-            k_4e96651178,
             k_4ea415d476,
             k_4ea9023746,
             k_4ea98d856c,
             k_4eb9d3de06,
             k_4ecd62a7b4,
+            k_4edca52849,
             k_4ee2bf4931,
-            k_4ee3a65f19,
             k_4ee5c6bf08,
             k_4ee869d24e,
             k_4efb5c028b,
             k_4f0225139e,
-            k_4f06c1a792,
             k_4f0b7176dd,
             k_4f13c3cd51,
             k_4f16b0106e,
             k_4f1f8b2d3a,
             k_4f1f8e2d3a,
+            k_4f241b0df4,
+            k_4f252f3cfb,
             k_4f37919e8a,
             k_4f37edc2d6,
             k_4f6ca06adf,
@@ -12874,14 +13576,11 @@ impl<T: Real> Prepared<T> {
             k_4f9105feed,
             k_4fa1bfa08e,
             k_4fa2a52961,
-            k_4fa845a6b4,
             k_4fc1ab325d,
-            k_4fc3334c7a,
             k_4fc5f81526,
             k_4fd0589f7d,
             k_4fdcd1ff31,
             k_4ff01ec871,
-            k_4ff23581c4,
             k_4ff3b0cec7,
             k_5002327fc2,
             k_501077c315,
@@ -12889,6 +13588,7 @@ impl<T: Real> Prepared<T> {
             k_5020ced537,
             k_50447b1f1b,
             k_5046052a84,
+            k_5047ff4bee,
             k_505110ae66,
             k_50577989c3,
             k_505a318f15,
@@ -12901,6 +13601,7 @@ impl<T: Real> Prepared<T> {
             k_50a048898c,
             k_50b15711e6,
             k_50c4406edd,
+            k_50cba0bb55,
             k_50d3e527a5,
             k_50e36b2de4,
             k_50e390151c,
@@ -12908,34 +13609,34 @@ impl<T: Real> Prepared<T> {
             k_511e4cceaa,
             k_51219514f2,
             k_515748892a,
-            k_516a4d2252,
+            k_517f91c5b8,
             k_5183c758dd,
             k_5183c858dd,
             k_5186b7ebb5,
             k_5195d895df,
-            k_51ac1960c7,
             k_51b13ec9ed,
-            k_51ce0931c4,
+            k_51d602a284,
             k_51dd838e1a,
             k_51deb77c3b,
-            k_520c3658f8,
+            k_51dfe0601b,
+            k_51f9d5c017,
             k_52153c95e4,
             k_5224d9da5a,
             k_5229b6b3ed,
             k_5234902b7c,
+            k_526a513c59,
             k_52795a376f,
             k_52795b376f,
-            k_52849191fd,
             k_5298dc76bb,
             k_52b4c812bc,
+            k_52c0405631,
             k_5304431e89,
             k_53048928b5,
             k_5327328cda,
             k_532780d50c,
-            k_5328a1a375,
             k_532ca8ebcf,
             k_5330672101,
-            k_5340ab7ac3,
+            k_5396af98b6,
             k_53af721c0f,
             k_53b47fd103,
             k_53c303a22a,
@@ -12953,7 +13654,6 @@ impl<T: Real> Prepared<T> {
             k_545ddab668,
             k_546bf4f93f,
             k_5488bc8abc,
-            k_5489922e7c,
             k_548c054504,
             k_5496aa322f,
             k_54b0ad65d6,
@@ -12963,39 +13663,42 @@ impl<T: Real> Prepared<T> {
             k_54f2ed986c,
             k_54f625af1e,
             k_54f660ba2e,
+            k_54f7120ff7,
             k_54fce9829c,
             k_551002d3be,
             k_551007d3be,
             k_551008d3be,
             k_5521b37c81,
             k_5524423938,
+            k_553b3f421c,
             k_553fd90650,
             k_553fde0650,
+            k_555a8dab6d,
             k_55818fb105,
             k_558da3b62f,
             k_55b1f1be52,
-            k_55b4c1fd9d,
             k_55b7eafe6d,
-            k_55d3286d6e,
             k_55dc07728d,
+            k_55f9279529,
             k_55fcb1e8f7,
             k_5607ab6121,
             k_560daee499,
             k_560dafe499,
             k_561ca6d6d9,
             k_561f396abd,
-            k_56529c8af6,
             k_5667732957,
             k_5667792957,
             k_56677a2957,
             k_566b0d13a0,
             k_566b0e13a0,
             k_5672f05a11,
+            k_567be10055,
             k_5692d97a86,
             k_56a4c4562a,
             k_56a7679c41,
             k_56ac3c52a6,
             k_56da3c9c18,
+            k_56e359c716,
             k_56e3d5025c,
             k_56ecdbedbc,
             k_56f351b1b1,
@@ -13008,13 +13711,12 @@ impl<T: Real> Prepared<T> {
             k_5702408fe1,
             k_571b4f93d3,
             k_5734e7f6c4,
-            k_5735f342f9,
             k_573e644831,
             k_574c9580cb,
             k_575ce5e652,
             k_575ce6e652,
             k_575cece652,
-            k_579e22fcdc,
+            k_57bea0ee12,
             k_57c546ffbe,
             k_57c56a38a2,
             k_57cbf2769e,
@@ -13025,32 +13727,30 @@ impl<T: Real> Prepared<T> {
             k_57fbd1f1c4,
             k_580851470b,
             k_581520c282,
-            k_58491316af,
             k_585bfac364,
             k_585bffc364,
             k_585c00c364,
-            k_5865d69c8b,
-            k_5869ad114c,
             k_5890920658,
             k_5893de6b78,
             k_58a81d85e2,
             k_58aad3488e,
+            k_58be7abe74,
             k_58bf854d3f,
             k_58eae36bbd,
             k_58efbbb050,
             k_58f027b38f,
             k_5902cd1ab8,
-            k_5926f55465,
+            k_5909722f5e,
             k_5938b4d70c,
             k_5944ddfc30,
             k_5947e29709,
             k_595d0b0707,
-            k_595f39f865,
             k_59654099b2,
             k_596914b3ce,
             k_596bcf9b1a,
             k_5993664321,
             k_599d2d3858,
+            k_59b10a60dc,
             k_59b16be2d4,
             k_59c5f1aebc,
             k_59cc640dd0,
@@ -13067,10 +13767,10 @@ impl<T: Real> Prepared<T> {
             k_5a449d7d1f,
             k_5a470ac555,
             k_5a4caae0f8,
-            k_5a5631cfeb,
             k_5a80e1380f,
             k_5a80e4380f,
             k_5a8a309796,
+            k_5a8f78fde0,
             k_5a909cc9bc,
             k_5a932017c9,
             k_5a936d0994,
@@ -13086,7 +13786,6 @@ impl<T: Real> Prepared<T> {
             k_5b05ba6a2c,
             k_5b0b02826d,
             k_5b0cdd82f3,
-            k_5b18a19699,
             k_5b2850e138,
             k_5b6fdb91ca,
             k_5b7494873e,
@@ -13100,6 +13799,7 @@ impl<T: Real> Prepared<T> {
             k_5be02cf540,
             k_5be0e50aa6,
             k_5bfe977bd4,
+            k_5c062c1784,
             k_5c101be8c2,
             k_5c111de8e9,
             k_5c37527d04,
@@ -13128,6 +13828,7 @@ impl<T: Real> Prepared<T> {
             k_5d4218d49e,
             k_5d421dd49e,
             k_5d421ed49e,
+            k_5d605ede3f,
             k_5d61629a6f,
             k_5d716373a6,
             k_5d798c382a,
@@ -13160,7 +13861,6 @@ impl<T: Real> Prepared<T> {
             k_5f44c1019f,
             k_5f4aa876e5,
             k_5f5a889a86,
-            k_5f5e8ebaa1,
             k_5f650b569e,
             k_5f68f87ad4,
             k_5f8570e9a6,
@@ -13172,21 +13872,21 @@ impl<T: Real> Prepared<T> {
             k_5fdaf46d9c,
             k_5fed8347fd,
             k_5feeacf18c,
+            k_5ff5010676,
             k_5fff2dc21c,
             k_600198aad7,
             k_60090b80b5,
             k_6013f2355f,
             k_6028825eb1,
-            k_6034dee085,
             k_6042ed9fef,
+            k_60445aabcc,
             k_604cf55790,
             k_6067f06980,
             k_6079034c78,
-            k_609dc78ae4,
             k_60a2cec9eb,
-            k_60a5dfea82,
             k_60aa4b0428,
             k_60b17fa53c,
+            k_60b330ed54,
             k_60c78afe94,
             k_60cb915bba,
             k_60d42db0e5,
@@ -13203,7 +13903,9 @@ impl<T: Real> Prepared<T> {
             k_6129e058ff,
             k_61767d7a8e,
             k_617dd2621c,
+            k_618cd30063,
             k_61a63ffe87,
+            k_61cc6ef222,
             k_61d2568a55,
             k_61d25c8a55,
             k_61d25d8a55,
@@ -13218,6 +13920,7 @@ impl<T: Real> Prepared<T> {
             k_620bff1d93,
             k_62175b0e93,
             k_6222e556cd,
+            k_6229212235,
             k_62303ac057,
             k_6237f45e57,
             k_6238417764,
@@ -13233,7 +13936,6 @@ impl<T: Real> Prepared<T> {
             k_62716c71b6,
             k_6289cf7ead,
             k_628c68eee9,
-            k_629098cf6b,
             k_62aba317d1,
             k_62aba417d1,
             k_62ae6e63a3,
@@ -13243,26 +13945,26 @@ impl<T: Real> Prepared<T> {
             k_62fa71db5f,
             k_62fb838068,
             k_63007344cc,
+            k_631e5a0302,
             k_631e5de06a,
             k_6321a5877a,
             k_632e224fed,
+            k_6340466247,
             k_6350f6e2f5,
             k_6355159a8c,
             k_6359dcd9f7,
+            k_638a0bc645,
             k_6392e76444,
             k_63a0f8a0a5,
             k_63a169ad25,
             k_63a6059774,
             k_63a903dd21,
             k_63ac459b54,
-            k_63e509ca0c,
             k_640ebbeea6,
             k_640eccf023,
             k_6428064f87,
             k_6465d9e517,
-            k_6476ab0201,
             k_6477632314,
-            k_647f1c3361,
             k_647fc1412d,
             k_648a09f49c,
             k_648a57f7f6,
@@ -13290,6 +13992,7 @@ impl<T: Real> Prepared<T> {
             k_655c8219e0,
             k_65631e3a82,
             k_65723fe20c,
+            k_65839f3cdc,
             k_65840a01ef,
             k_659fd91b53,
             k_659fdf1b53,
@@ -13298,17 +14001,18 @@ impl<T: Real> Prepared<T> {
             k_65a2dbd5de,
             k_65a31a6ad7,
             k_65aaffecdd,
-            k_65bae96618,
             k_65cd7acdb0,
-            k_65cf33d65c,
             k_65de8cc44d,
             k_65e2120ede,
             k_65ef75ff43,
+            k_66304f0099,
             k_6644adfb50,
             k_6662efc830,
             k_6668ffc8a6,
             k_668181fe82,
             k_66ad9d435d,
+            k_66b2b7f031,
+            k_66ca0b2a61,
             k_66eaa23f00,
             k_66f76f9d98,
             k_67100fb6ea,
@@ -13320,7 +14024,6 @@ impl<T: Real> Prepared<T> {
             k_6736d79731,
             k_6736d89731,
             k_675f477a7b,
-            k_6763f8210f,
             k_67804c3a59,
             k_678353d9bb,
             k_678d0954a5,
@@ -13328,16 +14031,13 @@ impl<T: Real> Prepared<T> {
             k_6795ad9df9,
             k_6797aecfe5,
             k_67aef7b4db,
-            k_67bbe387b7,
             k_67c373c40b,
             k_67c864ff86,
             k_67cae13cda,
             k_67da040f7d,
             k_67e027abcc,
             k_67f377f4ac,
-            k_67fe9ba561,
             k_680af0407c,
-            k_681b0416f1,
             k_6875f629f4,
             k_688250043f,
             k_688fb4ae0a,
@@ -13352,12 +14052,14 @@ impl<T: Real> Prepared<T> {
             k_68fffe0370,
             k_68ffff0370,
             k_6900000370,
-            k_69084496f0,
             k_690a8531f9,
             k_6910525cea,
             k_6924510c99,
+            k_6928c878f8,
+            k_6928c978f8,
+            k_6928cd78f8,
+            k_6928cf78f8,
             k_692ba0ce46,
-            k_69865e739b,
             k_6997fdf9c6,
             k_699eb9280e,
             k_69ac69f511,
@@ -13366,7 +14068,9 @@ impl<T: Real> Prepared<T> {
             k_6a0a5ddb40,
             k_6a1d1ba1fe,
             k_6a272ea8c9,
+            k_6a2f8f28d2,
             k_6a325ff932,
+            k_6a57596339,
             k_6a5c34ec19,
             k_6a6aa25799,
             k_6a71aacf42,
@@ -13381,16 +14085,19 @@ impl<T: Real> Prepared<T> {
             k_6ad68f5eb8,
             k_6adc632f4e,
             k_6aeef0126d,
-            k_6b01cee5fc,
+            k_6b167c67cd,
             k_6b1d860206,
             k_6b20bb0152,
             k_6b36d47439,
+            k_6b3b72027e,
             k_6b7e57c305,
+            k_6b932884b6,
             k_6ba11d5a3c,
             k_6ba29d0cb2,
             k_6ba578bd70,
             k_6ba99c3cee,
             k_6bc39d48ad,
+            k_6bcef97916,
             k_6c150237ae,
             k_6c1714d0e6,
             k_6c1a47e350,
@@ -13417,26 +14124,28 @@ impl<T: Real> Prepared<T> {
             k_6d410a042b,
             k_6d410f042b,
             k_6d608cfb59,
+            k_6d70af6b53,
             k_6d7e0fee99,
             k_6d92158c14,
             k_6dacf967ee,
+            k_6db49f67de,
             k_6dc28f877e,
             k_6dc4353724,
             k_6dd3d8ea30,
             k_6e042d55ff,
             k_6e053c874c,
+            k_6e0b20b412,
             k_6e12e08e64,
             k_6e12e97333,
             k_6e20c9869a,
-            k_6e2b64f99b,
             k_6e341a79a9,
             k_6e3b2da709,
+            k_6e54a30748,
             k_6e55723739,
             k_6e559e420b,
             k_6e63b7da21,
             k_6e6828019d,
             k_6e6f7273ff,
-            k_6e8ae4a0c0,
             k_6e8c151b16,
             k_6e9060818a,
             k_6e93a3c0bf,
@@ -13450,15 +14159,17 @@ impl<T: Real> Prepared<T> {
             k_6ee492f50a,
             k_6eea2d76ad,
             k_6efa209583,
+            k_6f042f9e04,
             k_6f08e521f2,
             k_6f13454894,
             k_6f15c492ae,
-            k_6f280b5413,
+            k_6f1b3480ce,
             k_6f2ba9ccc5,
             k_6f37169f8c,
             k_6f5f60d382,
             k_6f83639b43,
             k_6f8beb77ed,
+            k_6f91a5f40f,
             k_6fa8ffa98e,
             k_6fc711ef18,
             k_6fc81ca01d,
@@ -13478,6 +14189,7 @@ impl<T: Real> Prepared<T> {
             k_70630e9c88,
             k_706c891809,
             k_709ff636ba,
+            k_70ab5e977a,
             k_70b9437a3e,
             k_70c4c91480,
             k_70c6ce0a64,
@@ -13488,14 +14200,12 @@ impl<T: Real> Prepared<T> {
             k_70e618853d,
             k_70e619853d,
             k_70e65eedaa,
-            k_70eff6e225,
             k_70f0f40fed,
             k_70f0f50fed,
             k_70f0f60fed,
             k_70feb17777,
             k_710bdd553b,
             k_713ca937c2,
-            k_7140c5933e,
             k_715e29891b,
             k_715f672e7e,
             k_71616ef688,
@@ -13510,29 +14220,32 @@ impl<T: Real> Prepared<T> {
             k_7217da1f72,
             k_721e0cdbcc,
             k_7221fc88f3,
-            k_72418dead3,
+            k_7232b611db,
             k_7248152905,
+            k_72663a025c,
             k_726c3dafea,
             k_726ea85237,
             k_728035264e,
+            k_728073ea93,
             k_729532659e,
             k_72a38f4d91,
             k_72a4639af0,
             k_72a4e1b6e7,
             k_72a721ff05,
+            k_72b5cbfdd1,
             k_72bdbeecaf,
             k_72d4a81f63,
+            k_72d753bbff,
             k_72d8e6b3f4,
             k_731cf06195,
-            k_732e11a0ec,
             k_7336e72b4a,
-            k_735481e73e,
+            k_7351e95bc3,
             k_735ac2dba0,
             k_7367ecc861,
             k_7378362581,
             k_73b29c1a46,
             k_73b7f92bd5,
-            k_73c6f0991e,
+            k_73b9f5f132,
             k_73f08761f3,
             k_73fb6bc900,
             k_73fd8765b8,
@@ -13543,6 +14256,7 @@ impl<T: Real> Prepared<T> {
             k_7463a7dbbc,
             k_748434298a,
             k_749080e552,
+            k_749ca31101,
             k_74a5cfdcd4,
             k_74be24f3f9,
             k_74d9406e2c,
@@ -13563,17 +14277,23 @@ impl<T: Real> Prepared<T> {
             k_7611f70bf4,
             k_761b2ca8dd,
             k_761f0d43b2,
+            k_7623f2db45,
+            k_76263b9a16,
             k_76322cf6ef,
+            k_763917500b,
             k_7653d36ab4,
             k_7668039cf1,
             k_766c277290,
             k_769c8d3e69,
+            k_76b01d5bf8,
             k_76e64162b7,
             k_76f4118959,
             k_76fa958393,
             k_7717253d83,
             k_772ae85a57,
+            k_7757d3408c,
             k_775d134138,
+            k_7763e85a9c,
             k_776af80937,
             k_777493ba3b,
             k_778fe532e9,
@@ -13590,7 +14310,6 @@ impl<T: Real> Prepared<T> {
             k_77f7679b02,
             k_78394a9829,
             k_783ae62d7f,
-            k_783e3818f8,
             k_786c50beee,
             k_78ad321986,
             k_78c90a4e20,
@@ -13607,13 +14326,13 @@ impl<T: Real> Prepared<T> {
             k_79478fc3a0,
             k_794c729db1,
             k_794da9b6b7,
+            k_7954ff1851,
             k_796870e5a7,
             k_7968de83ab,
-            k_797809a2c7,
             k_79954e5e92,
+            k_799debf4b0,
             k_79a2058e6f,
             k_79ac8fede4,
-            k_79ae375512,
             k_79af5efc44,
             k_79c05f6343,
             k_79c87d766f,
@@ -13626,13 +14345,13 @@ impl<T: Real> Prepared<T> {
             k_7aaf17349e,
             k_7ad19b3750,
             k_7af5116df6,
+            k_7b0636679c,
             k_7b22dced88,
             k_7b2fe9f459,
             k_7b33918559,
             k_7b49ec6f09,
             k_7b95632626,
             k_7b95682626,
-            k_7bbc54274b,
             k_7bc00746e4,
             k_7bdb764aa3,
             k_7be4773610,
@@ -13641,32 +14360,36 @@ impl<T: Real> Prepared<T> {
             k_7bfed84515,
             k_7bfed94515,
             k_7bfede4515,
+            k_7c0247b48c,
             k_7c03adb404,
             k_7c08c75eec,
             k_7c3e93c09b,
+            k_7c561ba988,
             k_7c5e4d447a,
+            k_7c7dddd18f,
             k_7c8362f115,
             k_7c8a96840b,
             k_7c9c35265a,
             k_7cb1336567,
             k_7cbca265e4,
+            k_7cc01269c8,
+            k_7cc0285a2b,
             k_7ccdf5a79d,
             k_7cd3a30538,
             k_7ce58f6050,
             k_7d07bfdfcb,
             k_7d28a57c4a,
+            k_7d2c30c997,
             k_7d36791c3b,
             k_7d51887a5e,
             k_7d518d7a5e,
             k_7d5bea5a1c,
             k_7d72795417,
-            k_7d75ca5424,
             k_7d77e2a5b2,
             k_7d9e9ad51c,
             k_7da943d889,
-            k_7dabd499a8,
             k_7dce4a6807,
-            k_7defa86dcd,
+            k_7de7781730,
             k_7dfcc0840c,
             k_7e048d249c,
             k_7e1655206c,
@@ -13674,18 +14397,22 @@ impl<T: Real> Prepared<T> {
             k_7e33c8fdc5,
             k_7e5d74e03c,
             k_7e8e424097,
+            k_7ea0fabdfd,
             k_7ea83b89d7,
             k_7ebf9890ef,
             k_7ec298cb46,
             k_7ed7d789bb,
+            k_7edc9b06be,
             k_7ef3449c8f,
+            k_7ef40fb241,
             k_7f02517671,
             k_7f153733b2,
             k_7f1a1a68ce,
             k_7f312b4642,
             k_7f3f344fd7,
-            k_7f4406cdf2,
+            k_7f446e925c,
             k_7f51f3b732,
+            k_7f56793d0d,
             k_7f61fa587c,
             k_7f61ff587c,
             k_7f68935792,
@@ -13697,7 +14424,6 @@ impl<T: Real> Prepared<T> {
             k_7f8c2cd7b2,
             k_7f90cbc6e1,
             k_7f9593a441,
-            k_7fb6244dea,
             k_7fbb6e7a9e,
             k_7fbd6549d3,
             k_7fe2ee826a,
@@ -13714,19 +14440,21 @@ impl<T: Real> Prepared<T> {
             k_808b91aab2,
             k_80902114d4,
             k_80b4e729a2,
-            k_80bc3f40d3,
+            k_80cb221df3,
+            k_80dbd095a5,
             k_80e1548e51,
             k_80e395f7fd,
-            k_80eb8d578d,
-            k_80f6abd740,
+            k_80f90c8389,
             k_80fcbfe50d,
             k_810148dc5d,
             k_811658a924,
             k_81184e5af8,
             k_8119cedc90,
-            k_8158fe56f8,
+            k_813449c439,
+            k_814c6ed3e0,
             k_815fd806c2,
             k_817d246ba9,
+            k_81b128f6dc,
             k_81bd78f7d6,
             k_81bdd02c93,
             k_81d8e4e534,
@@ -13736,11 +14464,11 @@ impl<T: Real> Prepared<T> {
             k_822cbc9cec,
             k_82789fed8c,
             k_827bc0093a,
+            k_828d0543b9,
             k_828f3d918b,
             k_8293af5d9c,
             k_8298aa5eba,
             k_82a05949cb,
-            k_82a48adf8c,
             k_82b06243fb,
             k_82c296243e,
             k_82d37054c2,
@@ -13754,11 +14482,12 @@ impl<T: Real> Prepared<T> {
             k_83707ffca4,
             k_837080fca4,
             k_83759876da,
+            k_83841e47df,
+            k_8386dc0d0f,
             k_838bc06adb,
             k_83919bb631,
             k_839212a019,
             k_839ff9ad15,
-            k_83abaa62d2,
             k_83aebaf72f,
             k_83b4f9aa83,
             k_83c7a4ee3d,
@@ -13778,10 +14507,13 @@ impl<T: Real> Prepared<T> {
             k_84c467ffd4,
             k_84ff3aefcc,
             k_8508dbf0c2,
+            k_8511a718c4,
+            k_85135d18da,
             k_8533460d38,
             k_853b28dde0,
             k_853ed0dbaf,
             k_855ed42bae,
+            k_856faf3459,
             k_8571e357fe,
             k_857522c2a9,
             k_859b1f28f9,
@@ -13812,9 +14544,11 @@ impl<T: Real> Prepared<T> {
             k_86fad0d610,
             k_870574434a,
             k_87228606a6,
+            k_872b0dd4dc,
             k_872cc65bea,
             k_8731e5ab6e,
             k_873252be33,
+            k_8738dea845,
             k_875d632203,
             k_875d642203,
             k_8760396237,
@@ -13825,14 +14559,17 @@ impl<T: Real> Prepared<T> {
             k_87e1409380,
             k_87e9f77da9,
             k_87f4285550,
+            k_87f5e61c00,
             k_87fa6fc948,
+            k_87fe2fe885,
             k_8802a907cf,
             k_8811815488,
             k_8816bd8222,
+            k_881f6144d9,
             k_8824f34c5b,
             k_8839e29f22,
             k_8839e7517f,
-            k_8862a20838,
+            k_886def8bc6,
             k_88885da81a,
             k_888862a81a,
             k_888863a81a,
@@ -13845,14 +14582,18 @@ impl<T: Real> Prepared<T> {
             k_88e9e1c57c,
             k_8915ac3eb0,
             k_891f82bdba,
+            k_8935a922d0,
             k_893b29d0ba,
             k_89530e7ebc,
             k_8954e53031,
+            k_8957a68f71,
+            k_897854979c,
             k_8980c69e7b,
             k_8990c5c4bc,
             k_89a01cdc63,
             k_89b627dc80,
             k_89bc7d9c96,
+            k_89e426098c,
             k_89ef25d351,
             k_89f93464f4,
             k_8a0ec0f2de,
@@ -13860,16 +14601,15 @@ impl<T: Real> Prepared<T> {
             k_8a3ed36f2b,
             k_8a3ed96f2b,
             k_8a4db29350,
-            k_8a750baa85,
             k_8a85e89091,
             k_8a8c907560,
             k_8a98266eaf,
+            k_8a993ce5bb,
             k_8aa516858b,
             k_8ac3621ba3,
             k_8ac61c88dc,
             k_8ad48da548,
             k_8ad85435e5,
-            k_8aedcd0a46,
             k_8af8367f96,
             k_8aff880474,
             k_8b0c54fb19,
@@ -13879,6 +14619,7 @@ impl<T: Real> Prepared<T> {
             k_8b27276ba3,
             k_8b272a6ba3,
             k_8b29212920,
+            k_8b2faf857f,
             k_8b334c4892,
             k_8b334d4892,
             k_8b33524892,
@@ -13907,8 +14648,8 @@ impl<T: Real> Prepared<T> {
             k_8cb094992c,
             k_8cba84dc11,
             k_8cd81fdc15,
-            k_8ce54b5d51,
             k_8cf8584ac3,
+            k_8cfcba4c9e,
             k_8cffe60660,
             k_8d0041e06a,
             k_8d07713bc2,
@@ -13918,6 +14659,7 @@ impl<T: Real> Prepared<T> {
             k_8d1671bd3a,
             k_8d1b17e257,
             k_8d5f013313,
+            k_8d674e5b99,
             k_8d731d9637,
             k_8d86c8f7bc,
             k_8d8a9e6275,
@@ -13925,6 +14667,7 @@ impl<T: Real> Prepared<T> {
             k_8dc343a247,
             k_8dc344a247,
             k_8dc346a247,
+            k_8dc3920245,
             k_8dc68b5a9c,
             k_8dd31a0304,
             k_8dd5a44439,
@@ -13932,6 +14675,7 @@ impl<T: Real> Prepared<T> {
             k_8df7c06d38,
             k_8e00fa01f1,
             k_8e0306e746,
+            k_8e05386d9f,
             k_8e2e7765ad,
             k_8e598eb227,
             k_8e797e3456,
@@ -13948,9 +14692,9 @@ impl<T: Real> Prepared<T> {
             k_8ee98c89aa,
             k_8ef9f05313,
             k_8efb84abdb,
+            k_8f00dc2736,
             k_8f09513e65,
             k_8f272e1c14,
-            k_8f34df3157,
             k_8f3f129151,
             k_8f4ea1dac8,
             k_8f4ea3dac8,
@@ -13961,7 +14705,7 @@ impl<T: Real> Prepared<T> {
             k_8f854b01f5,
             k_8f8d6f1dec,
             k_8fac629698,
-            k_8fb73d7e7d,
+            k_8fada04f8f,
             k_8fd497c83c,
             k_8febd10bf9,
             k_8fee707ae3,
@@ -13969,9 +14713,9 @@ impl<T: Real> Prepared<T> {
             k_9024657ed2,
             k_907c771e10,
             k_907f348656,
-            k_9087c47036,
+            k_90c32ae5a7,
             k_90d1ff6969,
-            k_90ed428cd7,
+            k_90e9d4b70c,
             k_90f85703b1,
             k_9101dcce3d,
             k_9102e42528,
@@ -13982,13 +14726,16 @@ impl<T: Real> Prepared<T> {
             k_919bd6bd5d,
             k_91a68c8062,
             k_91bb5a3eb9,
+            k_91e26b9072,
             k_91e645e5d9,
             k_91f37dde32,
+            k_91fdac58a6,
             k_9209033c11,
             k_921b3212fd,
             k_923a6f2ab6,
             k_923a752ab6,
             k_923a762ab6,
+            k_92400627fb,
             k_924eb336c1,
             k_927f9cd8d6,
             k_927f9dd8d6,
@@ -14000,27 +14747,29 @@ impl<T: Real> Prepared<T> {
             k_92acb52c64,
             k_92e5cab0d5,
             k_92ef11e54e,
+            k_92f04f66a3,
             k_93039ce287,
             k_9335487bdc,
             k_934e43ed29,
             k_9350bf0f58,
             k_93544b169d,
             k_936c29d8b1,
+            k_937889bb46,
             k_9385deea94,
-            k_939c2e43a7,
+            k_93993fb1d1,
             k_93d1de6b2f,
             k_94024ed68a,
             k_94024fd68a,
             k_940250d68a,
             k_943a7b7377,
+            k_943c139f12,
             k_9449b81249,
             k_944b8e1c8e,
             k_947d7b5a2b,
             k_94853af4e7,
             k_948bcc3c69,
-            k_94a70b41bc,
+            k_9495965cfd,
             k_94b13b2ef1,
-            k_94c029eb76,
             k_94fd58bfc5,
             k_951041da03,
             k_95140f1bab,
@@ -14034,6 +14783,7 @@ impl<T: Real> Prepared<T> {
             k_955bde5399,
             k_955dac3d52,
             k_956b2fce2c,
+            k_957d9e0a5a,
             k_958d047d98,
             k_95921099a6,
             k_959275292f,
@@ -14049,9 +14799,9 @@ impl<T: Real> Prepared<T> {
             k_960fae31ce,
             k_961083e25c,
             k_96181dabd2,
+            k_9621ba98fa,
             k_962eda9e62,
             k_963502e527,
-            k_96436c3188,
             k_965699230b,
             k_9659f6859d,
             k_966a1a361a,
@@ -14064,7 +14814,9 @@ impl<T: Real> Prepared<T> {
             k_96a68e2110,
             k_96b2aed6ad,
             k_96c8eb6803,
+            k_96cb26e5e5,
             k_96cbf56993,
+            k_96d1b017b2,
             k_96e10c74c4,
             k_9715c40eca,
             k_9715ca0eca,
@@ -14074,7 +14826,6 @@ impl<T: Real> Prepared<T> {
             k_97446a025b,
             k_97446b025b,
             k_974bb3a085,
-            k_9751aed636,
             k_9757e6d817,
             k_97601b3022,
             k_97acd552e4,
@@ -14082,17 +14833,18 @@ impl<T: Real> Prepared<T> {
             k_97b6bf7afc,
             k_97b778b31d,
             k_97c3e5c8b9,
-            k_97d9b2c0bd,
             k_97f8acaf6e,
             k_98049da6d1,
             k_9808560f21,
             k_981865d0af,
             k_982c00b9f9,
             k_982e740df1,
-            k_9846abffc7,
+            k_985b3ddcb1,
             k_986fdf9086,
             k_98ae95fd7e,
             k_98dcb0c3d6,
+            k_98f090558e,
+            k_990c27f69a,
             k_990ef06524,
             k_9913799979,
             k_9916e36f1f,
@@ -14101,14 +14853,14 @@ impl<T: Real> Prepared<T> {
             k_99322de40e,
             k_995099bbb3,
             k_9965549067,
-            k_9972e14940,
             k_99b06ad861,
-            k_99db9b727a,
-            k_99dff20efa,
+            k_99c1491a84,
             k_99e3ae6a4d,
             k_99e4e9a1ec,
             k_99e626bcf2,
             k_99ef2ed39d,
+            k_9a16636162,
+            k_9a4fa864d1,
             k_9a64ebc0c6,
             k_9a64ecc0c6,
             k_9a9ed4cb29,
@@ -14123,12 +14875,15 @@ impl<T: Real> Prepared<T> {
             k_9b0cee8cd1,
             k_9b117a0543,
             k_9b19e8f160,
+            k_9b200609ab,
+            k_9b522c06d5,
             k_9b565521e5,
             k_9b672dd757,
-            k_9b69c5571a,
+            k_9b809630c4,
             k_9b855da093,
             k_9bb1f3422e,
             k_9bba161362,
+            k_9bc84fc0c3,
             k_9bd3fa516d,
             k_9bd4818bc0,
             k_9be8ab0bd1,
@@ -14147,6 +14902,7 @@ impl<T: Real> Prepared<T> {
             k_9c7da379b7,
             k_9c7da479b7,
             k_9c7da579b7,
+            k_9c7ff1671e,
             k_9c911ebd7b,
             k_9c96366a29,
             k_9ca62317d2,
@@ -14156,6 +14912,7 @@ impl<T: Real> Prepared<T> {
             k_9d0d029147,
             k_9d0d0907f6,
             k_9d3358e44a,
+            k_9d33e15ea2,
             k_9d35199a61,
             k_9d3b9e45f0,
             k_9d41110090,
@@ -14163,19 +14920,18 @@ impl<T: Real> Prepared<T> {
             k_9d500bbf2b,
             k_9d58266edb,
             k_9d5a1a9978,
+            k_9d5c239262,
             k_9d7c1f009f,
             k_9d9bfb1304,
-            k_9d9ca19590,
-            k_9db4b0ebc5,
             k_9db818a3af,
             k_9dbf433887,
             k_9dd8d79f57,
             k_9dea713861,
             k_9e219ee5cc,
             k_9e219fe5cc,
-            k_9e3693bee0,
             k_9e3c9e1046,
             k_9e760391cd,
+            k_9e84a0e1e7,
             k_9eafb99d04,
             k_9eafbe9d04,
             k_9eafbf9d04,
@@ -14187,11 +14943,9 @@ impl<T: Real> Prepared<T> {
             k_9ee4fe3a23,
             k_9ef3e2a5a9,
             k_9ef670b76f,
-            k_9ef8d0f3d6,
             k_9efe8eea3f,
             k_9f0f7284b6,
             k_9f293ed4fe,
-            k_9f34b92b01,
             k_9f34e102c5,
             k_9f4c7e5be1,
             k_9f63728639,
@@ -14199,19 +14953,17 @@ impl<T: Real> Prepared<T> {
             k_9fa2a6d953,
             k_9fa71250a8,
             k_9fad883c4e,
+            k_9fb0f95be7,
             k_9fbd790c17,
             k_a003432774,
             k_a00bf08e2d,
-            k_a0174b9b24,
             k_a044c93249,
-            k_a059391c09,
             k_a05d7c2251,
             k_a06a08a48f,
-            k_a0940bbd81,
-            k_a0d7c7325e,
             k_a0de4ad0e3,
             k_a10647e96a,
             k_a12504dbf8,
+            k_a12ca8be27,
             k_a134174229,
             k_a15d31c1d8,
             k_a1629409ed,
@@ -14229,9 +14981,12 @@ impl<T: Real> Prepared<T> {
             k_a2359fe62d,
             k_a24bf3d10b,
             k_a26c1e41aa,
+            k_a272aed1a6,
+            k_a2862971f6,
             k_a28f383c37,
             k_a29db22f01,
             k_a2b0b166cf,
+            k_a2b797557f,
             k_a2b847bb21,
             k_a2db053f7d,
             k_a2ef567158,
@@ -14247,9 +15002,9 @@ impl<T: Real> Prepared<T> {
             k_a3615b1cec,
             k_a3652b37a6,
             k_a36f8056d8,
+            k_a38db47a41,
             k_a3a34a006f,
             k_a3ac551105,
-            k_a3bd8a6a3f,
             k_a3decc96cb,
             k_a3e212a7b7,
             k_a3e79e6b13,
@@ -14265,9 +15020,11 @@ impl<T: Real> Prepared<T> {
             k_a47d1d0c38,
             k_a4a1e3206e,
             k_a4af3c4b4f,
+            k_a4b5a1dabe,
             k_a4b5e5727a,
             k_a4beb3e975,
             k_a4c911503b,
+            k_a4e43e02d3,
             k_a4eb2bcb16,
             k_a4eb2ccb16,
             k_a4eb32cb16,
@@ -14277,7 +15034,6 @@ impl<T: Real> Prepared<T> {
             k_a54f3bba28,
             k_a551d364a7,
             k_a55a52bd5f,
-            k_a56804bc0b,
             k_a57566d6b8,
             k_a57567d6b8,
             k_a5756cd6b8,
@@ -14288,12 +15044,12 @@ impl<T: Real> Prepared<T> {
             k_a59a6a547a,
             k_a59da12834,
             k_a5ba54a86e,
+            k_a5c74aad29,
             k_a5cc029c43,
             k_a5d40d350a,
             k_a5db176bd8,
             k_a6261c0cd6,
             k_a6281b3e73,
-            k_a63e287564,
             k_a6457b14de,
             k_a651fc757f,
             k_a65dd8ca86,
@@ -14313,6 +15069,7 @@ impl<T: Real> Prepared<T> {
             k_a72c9b3b2c,
             k_a73ef9898f,
             k_a75c481c62,
+            k_a7717a401e,
             k_a788208f9c,
             k_a7a124a1b3,
             k_a7b6946697,
@@ -14320,9 +15077,10 @@ impl<T: Real> Prepared<T> {
             k_a7ea1e8c74,
             k_a7f0c15840,
             k_a80953e13f,
-            k_a819444067,
             k_a81b20b0ea,
             k_a81fdd5473,
+            k_a8210fffd2,
+            k_a852593fbc,
             k_a858b9beed,
             k_a865efcd66,
             k_a865f0cd66,
@@ -14335,15 +15093,14 @@ impl<T: Real> Prepared<T> {
             k_a95884a674,
             k_a959f209c4,
             k_a9957defa4,
-            k_a996ce5b8a,
             k_a9ad5181a8,
             k_a9cb45574e,
-            k_a9ea892cc9,
             k_a9ee9df062,
             k_a9f52e44fc,
             k_a9f52f44fc,
             k_a9f53044fc,
             k_aa0dd07922,
+            k_aa1e31bac0,
             k_aa3be63ba5,
             k_aa3dd9a907,
             k_aa3f85393a,
@@ -14352,12 +15109,11 @@ impl<T: Real> Prepared<T> {
             k_aa424911b7,
             k_aa5791fe65,
             k_aa60778157,
-            k_aa61691eaf,
             k_aa6afb13ee,
             k_aa6b42f245,
             k_aa759ab3cd,
-            k_aa76902c05,
             k_aa780ad772,
+            k_aa7ace174d,
             k_aa935793f8,
             k_aa9a7b8c18,
             k_aac43bd94f,
@@ -14365,13 +15121,12 @@ impl<T: Real> Prepared<T> {
             k_ab06e87716,
             k_ab14868754,
             k_ab20e4ba2c,
-            k_ab294a0c35,
             k_ab40e91e4d,
             k_ab430e6b6b,
             k_ab4976a7c4,
+            k_ab55827406,
             k_ab60cfeb1f,
             k_ab69ee75a8,
-            k_ab6e03d311,
             k_ab790062cf,
             k_ab7970653b,
             k_ab7976653b,
@@ -14393,7 +15148,7 @@ impl<T: Real> Prepared<T> {
             k_ac44f88863,
             k_ac44fa8863,
             k_ac44fb8863,
-            k_ac9e9a7777,
+            k_ac6727b06f,
             k_acc4b8ed38,
             k_acc842125c,
             k_acd9278585,
@@ -14426,7 +15181,11 @@ impl<T: Real> Prepared<T> {
             k_ae23e22f04,
             k_ae35e6ee75,
             k_ae4a09c340,
+            k_ae4bea7280,
+            k_ae4ff9a6b4,
+            k_ae502f5409,
             k_ae6a82fd63,
+            k_ae7494244f,
             k_ae84804ede,
             k_ae9966fcf9,
             k_aea76c2db4,
@@ -14437,7 +15196,6 @@ impl<T: Real> Prepared<T> {
             k_aeda0001a8,
             k_af0fabf35a,
             k_af263e86dc,
-            k_af314f9152,
             k_af3707af00,
             k_af3708af00,
             k_af370eaf00,
@@ -14447,7 +15205,8 @@ impl<T: Real> Prepared<T> {
             k_af56822859,
             k_af56872859,
             k_af56882859,
-            k_af62244adf,
+            k_af69481377,
+            k_af6953d1c7,
             k_af6aca5771,
             k_af81cad6bf,
             k_afb337c838,
@@ -14459,12 +15218,14 @@ impl<T: Real> Prepared<T> {
             k_b00acc8507,
             k_b017e92b79,
             k_b01f20f47b,
-            k_b035ce70bd,
             k_b04be8a450,
+            k_b051651787,
             k_b05592f1bf,
+            k_b05ebcc00c,
             k_b070ea2527,
             k_b070eb2527,
             k_b08b8d95c8,
+            k_b0987840c2,
             k_b0a3d612cb,
             k_b0a6a2b435,
             k_b0b9045605,
@@ -14477,7 +15238,9 @@ impl<T: Real> Prepared<T> {
             k_b14b787b67,
             k_b14e76a3af,
             k_b15b82f186,
+            k_b174207e1b,
             k_b1769ca6b3,
+            k_b17c2c2b2a,
             k_b1a4f32f63,
             k_b1b8517f26,
             k_b1ba48e15a,
@@ -14506,6 +15269,7 @@ impl<T: Real> Prepared<T> {
             k_b2ecc0542e,
             k_b2fc8eb1c2,
             k_b2fed9c954,
+            k_b3006f9b9f,
             k_b3018ebd1e,
             k_b3168942e0,
             k_b325a301d2,
@@ -14525,18 +15289,23 @@ impl<T: Real> Prepared<T> {
             k_b3c33b4719,
             k_b3ca1ad6ac,
             k_b3dff248c8,
+            k_b3f4cb8244,
             k_b4005776e8,
             k_b408d111d2,
             k_b411686d12,
             k_b411696d12,
             k_b44784086f,
             k_b449bd4ec0,
+            k_b460f96965,
+            k_b4617656b0,
+            k_b464a6c4b7,
+            k_b4733da473,
             k_b47659a66e,
             k_b477aa98a0,
+            k_b48c7dbd98,
             k_b48dfd027d,
             k_b48dfe027d,
             k_b4eb5caedf,
-            k_b4f37a817e,
             k_b5031b94b5,
             k_b50a769d57,
             k_b5212707a8,
@@ -14548,8 +15317,6 @@ impl<T: Real> Prepared<T> {
             k_b57059a22e,
             k_b5789f5119,
             k_b58274e53c,
-            k_b5a4cbaf4f,
-            k_b5cd8fc923,
             k_b5d9077fa6,
             k_b5de607c06,
             k_b5de657c06,
@@ -14568,6 +15335,7 @@ impl<T: Real> Prepared<T> {
             k_b6d0dcbf00,
             k_b6d0e1bf00,
             k_b6d0e2bf00,
+            k_b6e0983bf6,
             k_b6e7dadfec,
             k_b6ec00af4a,
             k_b6fe006277,
@@ -14579,13 +15347,13 @@ impl<T: Real> Prepared<T> {
             k_b7640b19ed,
             k_b7640c19ed,
             k_b76498165a,
+            k_b769572792,
             k_b7740274c3,
             k_b77bd5c1ad,
             k_b77d4da5c2,
             k_b79e36301a,
             k_b7aa0dedaa,
             k_b7af367183,
-            k_b7be39eaa4,
             k_b7c8a45fb1,
             k_b7df8411a7,
             k_b7e4a75c1f,
@@ -14598,15 +15366,16 @@ impl<T: Real> Prepared<T> {
             k_b857e3ab1b,
             k_b858d6177d,
             k_b878527f91,
+            k_b896700b80,
             k_b8a475a34e,
             k_b8b135a592,
             k_b8bc2d579a,
             k_b8fd3a372c,
             k_b911a908f2,
-            k_b9201926cc,
             k_b9248aafaf,
             k_b9361604ea,
             k_b93afd5c2c,
+            k_b93f3f1bfc,
             k_b9481a72ff,
             k_b94b4a7120,
             k_b94d6e571c,
@@ -14615,6 +15384,7 @@ impl<T: Real> Prepared<T> {
             k_b9a8fc355c,
             k_b9c39c1b47,
             k_b9ce2af0b6,
+            k_b9d6105b94,
             k_b9d8adaac8,
             k_b9e12f3e3e,
             k_b9e6c50ce9,
@@ -14633,19 +15403,26 @@ impl<T: Real> Prepared<T> {
             k_ba75ef5f76,
             k_ba76185ddc,
             k_ba862a7d80,
+            k_ba8997d840,
             k_bab2667272,
             k_bab26b7272,
             k_bac6caf386,
             k_bad9f14e0d,
             k_bae2a756d9,
+            k_baee31b726,
             k_baf1633772,
             k_baf9ecab50,
             k_bba49f18e7,
             k_bbadfcec44,
+            k_bbb42b8260,
             k_bbd1a1bfcc,
             k_bbd3020196,
-            k_bbdc2dd756,
             k_bbe27be5aa,
+            k_bbf7e2b3ef,
+            k_bbfd37f597,
+            k_bbfd39f597,
+            k_bbfd3af597,
+            k_bbfd3bf597,
             k_bc03de2f6d,
             k_bc06b311ea,
             k_bc0b12be1a,
@@ -14655,21 +15432,23 @@ impl<T: Real> Prepared<T> {
             k_bc461886ba,
             k_bc461986ba,
             k_bc5612552c,
-            k_bc6a68847d,
             k_bc74fe2407,
+            k_bc7961f750,
+            k_bc7f8d4a9c,
             k_bc8252beea,
             k_bc999acd42,
+            k_bc9cbac3a7,
             k_bcbcb8dbe1,
             k_bcf7bc5820,
             k_bcf9b8f7f0,
             k_bd0a433ac7,
             k_bd0efbcf93,
-            k_bd12b4ef44,
             k_bd166a81f9,
             k_bd17017390,
             k_bd23cfc33a,
             k_bd270804e8,
             k_bd270904e8,
+            k_bd382a8d35,
             k_bd3fec9447,
             k_bd49000970,
             k_bd4df2e564,
@@ -14678,9 +15457,7 @@ impl<T: Real> Prepared<T> {
             k_bd6299145d,
             k_bd68a13294,
             k_bd7695a100,
-            k_bd7847e4df,
             k_bd886bee2f,
-            k_bd891d3e2f,
             k_bd8d333784,
             k_bd96c09a05,
             k_bd972069c9,
@@ -14691,14 +15468,12 @@ impl<T: Real> Prepared<T> {
             k_bdfd1a87fa,
             k_be29e08301,
             k_be2e799bfc,
-            k_be33c227a8,
             k_be38b651e2,
             k_be3bf107be,
+            k_be41152d1f,
             k_be423dce0a,
             k_be5f12df10,
             k_be5f4cf5cf,
-            k_be6786e552,
-            k_be6e527083,
             k_be7a5c679a,
             k_be88c0a73c,
             k_be8aa91207,
@@ -14710,7 +15485,7 @@ impl<T: Real> Prepared<T> {
             k_bed8831e1b,
             k_bedc072e96,
             k_bee2c8908f,
-            k_bf0c30a4ae,
+            k_bee9fb6cb7,
             k_bf2fda5c4c,
             k_bf32bd6b4f,
             k_bf3eb1cbc9,
@@ -14725,6 +15500,8 @@ impl<T: Real> Prepared<T> {
             k_bf6e2468cd,
             k_bf6f5e0e10,
             k_bf96d479d8,
+            k_bfb1f1a8be,
+            k_bfb571e182,
             k_bfcc80a37c,
             k_bfccfa65a9,
             k_bfda18f5a1,
@@ -14736,6 +15513,7 @@ impl<T: Real> Prepared<T> {
             k_c021472688,
             k_c037323efd,
             k_c037353efd,
+            k_c04057bf50,
             k_c06dd1577b,
             k_c07800f144,
             k_c081cb104f,
@@ -14749,7 +15527,6 @@ impl<T: Real> Prepared<T> {
             k_c0bb927ef3,
             k_c0c4181cf3,
             k_c0d12ba986,
-            k_c0d1cfc5dc,
             k_c0e0e914ce,
             k_c0e2d36f33,
             k_c0e6b9da48,
@@ -14768,14 +15545,12 @@ impl<T: Real> Prepared<T> {
             k_c1adcf2c5f,
             k_c1ba39a735,
             k_c1be1e3a4f,
-            k_c1c3c18969,
-            k_c1c5c6caf5,
-            k_c1d139ebd1,
-            k_c1d3a97da1,
+            k_c1ce88bd77,
             k_c1e1cf37fd,
             k_c1e1d137fd,
             k_c1e1d237fd,
             k_c21836681c,
+            k_c223a56bbc,
             k_c2274b5017,
             k_c22c2550c1,
             k_c24c7e89ef,
@@ -14795,12 +15570,13 @@ impl<T: Real> Prepared<T> {
             k_c2d545eae4,
             k_c2ea205e73,
             k_c2f178c253,
-            k_c331f84920,
+            k_c3269b9476,
             k_c3672633e6,
             k_c387419dc6,
             k_c38800d215,
+            k_c39a546afd,
             k_c3cc2e173f,
-            k_c3f995597c,
+            k_c403b10b41,
             k_c42230ca58,
             k_c427c54f13,
             k_c431804016,
@@ -14810,12 +15586,13 @@ impl<T: Real> Prepared<T> {
             k_c44fe5b8d4,
             k_c456716bb1,
             k_c457899c50,
-            k_c45d23974b,
             k_c47c2b563a,
+            k_c48eb91230,
             k_c4d9a7094a,
             k_c4e21f1295,
             k_c4f911e7ba,
             k_c50765727f,
+            k_c51a55ba65,
             k_c51d14f6dd,
             k_c532b9346b,
             k_c548c2e50c,
@@ -14824,9 +15601,12 @@ impl<T: Real> Prepared<T> {
             k_c59ea3cf16,
             k_c5a4c8ac92,
             k_c5bf4c64dc,
+            k_c60bdbd380,
+            k_c6158f0144,
             k_c6187fd2e0,
             k_c62221b735,
             k_c62911f242,
+            k_c62af460d8,
             k_c63a606394,
             k_c65e243e6d,
             k_c660deeb5c,
@@ -14836,7 +15616,10 @@ impl<T: Real> Prepared<T> {
             k_c69f099633,
             k_c6a2992f63,
             k_c6b0ca882d,
+            k_c6b598094d,
             k_c6c25611f1,
+            k_c6c578f328,
+            k_c6ca878ff5,
             k_c6d3e8fb59,
             k_c6df4f8f74,
             k_c6ec790657,
@@ -14845,11 +15628,11 @@ impl<T: Real> Prepared<T> {
             k_c7085b9f76,
             k_c71ccc2d3c,
             k_c72a901a35,
-            k_c72f67dd97,
             k_c732a9e46b,
             k_c742378302,
             k_c7433b7812,
             k_c7620c139f,
+            k_c76d9d81be,
             k_c7762f04f6,
             k_c7763004f6,
             k_c7763604f6,
@@ -14865,6 +15648,7 @@ impl<T: Real> Prepared<T> {
             k_c83a573deb,
             k_c83a583deb,
             k_c83e02c913,
+            k_c83eaa6616,
             k_c84542ec11,
             k_c84543ec11,
             k_c84544ec11,
@@ -14879,20 +15663,21 @@ impl<T: Real> Prepared<T> {
             k_c917374414,
             k_c96edd14e0,
             k_c977c8052f,
-            k_c9818de63b,
             k_c981b1acdf,
-            k_c98a42a882,
+            k_c992a88c21,
             k_c9a52b37b2,
+            k_c9cf23d85f,
             k_c9e3fe7d08,
             k_c9e4418fde,
             k_c9e7d2f2f3,
-            k_ca102f51b2,
+            k_ca1bdd7706,
             k_ca1d341608,
             k_ca23c1be3c,
             k_ca23e955af,
             k_ca48a0bf4f,
             k_ca4d613a4b,
             k_ca4ef266d6,
+            k_ca594e6ee1,
             k_ca68ec3f3e,
             k_ca8b00e2bd,
             k_caa0ee8aa4,
@@ -14909,6 +15694,7 @@ impl<T: Real> Prepared<T> {
             k_cb345f4d43,
             k_cb34604d43,
             k_cb3bf594ea,
+            k_cb40289f33,
             k_cb40d305a8,
             k_cb486d6210,
             k_cb5e0206f7,
@@ -14916,15 +15702,18 @@ impl<T: Real> Prepared<T> {
             k_cb733d7d20,
             k_cb77e50c3a,
             k_cb82dc8f0b,
+            k_cb8b8e9e5d,
             k_cb914c31b3,
             k_cb949734d6,
             k_cb98df3542,
+            k_cbbb9e42f4,
             k_cbed83091f,
+            k_cbee9ca000,
             k_cbf9cd1c1a,
             k_cc07ce4e27,
             k_cc1cfa5aee,
             k_cc1efae432,
-            k_cc38b34956,
+            k_cc1f76483e,
             k_cc3c3f6582,
             k_cc3c416582,
             k_cc3c426582,
@@ -14932,13 +15721,11 @@ impl<T: Real> Prepared<T> {
             k_cc4adda2a1,
             k_cc4f31d2b6,
             k_cc5a7416c1,
-            k_cc6275ea65,
             k_cc66a13181,
             k_cc79d7b14e,
             k_cc91aca470,
             k_cca7088a18,
             k_cca81ca725,
-            k_ccd223ca26,
             k_ccd3d96822,
             k_ccd6a7b1b7,
             k_ccdc161cf5,
@@ -14950,42 +15737,45 @@ impl<T: Real> Prepared<T> {
             k_cd1398fe02,
             k_cd32288ce2,
             k_cd411eb388,
-            k_cd5d4d8c7a,
             k_cd649e1d19,
             k_cd67c672d8,
-            k_cd8817be5e,
             k_cd8f8fb91c,
             k_cd9a9566d6,
             k_cd9cf6566a,
+            k_cda174ad43,
             k_cdabd7030d,
             k_cdc1970e08,
             k_cdc582cd45,
             k_cdd18f043c,
+            k_cdd61b64e3,
             k_cdf34a7588,
             k_ce01f6ceae,
-            k_ce06ebf7bd,
             k_ce14e2a217,
             k_ce20c154e4,
             k_ce2e030122,
             k_ce3e22bf59,
             k_ce4a4f0086,
+            k_ce4b31c16c,
             k_ce5c222995,
             k_ce72f9f334,
             k_ce9951b366,
             k_ce9fe6f1a0,
             k_ceb1385d0b,
             k_cec09c35b4,
-            k_ced685bf52,
+            k_cec9ca93de,
             k_cedd477af5,
             k_cee3c361fb,
             k_cef7ffb517,
             k_cf11399ca0,
             k_cf113a9ca0,
             k_cf11409ca0,
+            k_cf1675fb86,
             k_cf1a7206bc,
             k_cf1f7feeb4,
             k_cf2862ad59,
             k_cf33f712bc,
+            k_cf48525c82,
+            k_cf4d2fc7b9,
             k_cf4feac765,
             k_cf6b891729,
             k_cf71f1f85c,
@@ -14994,19 +15784,21 @@ impl<T: Real> Prepared<T> {
             k_cfa2dd89f9,
             k_cfb6379493,
             k_cfc292a7e3,
-            k_cfd9b09b92,
             k_cfe65511c4,
             k_cff575443a,
+            k_cffa4fc8e0,
             k_d0118225e2,
             k_d028e088a7,
+            k_d02bf38ff0,
             k_d04683336b,
+            k_d06b1d65a9,
             k_d079dca13f,
             k_d08498f10d,
             k_d0a5bb1623,
             k_d0b2493983,
+            k_d0b7de2696,
             k_d0c4289124,
             k_d0c6da59bf,
-            k_d0d5c99410,
             k_d0e9f92459,
             k_d0ee29b348,
             k_d0f50feb5d,
@@ -15022,9 +15814,7 @@ impl<T: Real> Prepared<T> {
             k_d1be257e0f,
             k_d1be267e0f,
             k_d1c27f0282,
-            k_d1d17ff404,
             k_d1e155618f,
-            k_d1ed0a2b6a,
             k_d2179397a1,
             k_d22d0bf9ef,
             k_d22e313add,
@@ -15034,28 +15824,27 @@ impl<T: Real> Prepared<T> {
             k_d23f061c01,
             k_d24480db43,
             k_d24dfdb2ee,
+            k_d2568f37e1,
+            k_d25dec0b86,
             k_d2683e73d0,
             k_d26a3ef2e6,
             k_d26a43f2e6,
             k_d26a44f2e6,
             k_d26d899153,
             k_d276797b97,
-            k_d280642803,
             k_d2864a8dc0,
             k_d288527815,
-            k_d2933c1fe1,
             k_d2b46863a7,
             k_d2cbba1fe4,
-            k_d2cc4e3851,
             k_d2cfab1501,
             k_d2db3fe0f2,
             k_d2e79daee7,
             k_d2f2278af8,
             k_d31a1be364,
+            k_d31defcb1e,
             k_d357e34cbf,
             k_d368dca297,
             k_d369aea374,
-            k_d3747d6510,
             k_d38371205f,
             k_d3931b61f1,
             k_d395e8e459,
@@ -15063,12 +15852,13 @@ impl<T: Real> Prepared<T> {
             k_d3a41963e0,
             k_d3b2561438,
             k_d3b9785d47,
-            k_d3d89a316a,
+            k_d3d58bf836,
             k_d3df16d6af,
             k_d41b6ad18f,
             k_d41ca6e27e,
             k_d424025e9b,
             k_d476ee77a3,
+            k_d482725d39,
             k_d4a8e848be,
             k_d4ac2ac62e,
             k_d4ba4f1c86,
@@ -15080,7 +15870,8 @@ impl<T: Real> Prepared<T> {
             k_d4e8d6f242,
             k_d4e8d8f242,
             k_d4ffe706c0,
-            k_d50e03bc66,
+            k_d501e8d5ef,
+            k_d50d4350ce,
             k_d51859db22,
             k_d51c31d281,
             k_d53285e119,
@@ -15104,6 +15895,7 @@ impl<T: Real> Prepared<T> {
             k_d668006fef,
             k_d676156c0b,
             k_d6a7853a78,
+            k_d6ae298131,
             k_d6b4997696,
             k_d6c3e8bdf7,
             k_d6c649c0ad,
@@ -15117,8 +15909,10 @@ impl<T: Real> Prepared<T> {
             k_d7a7154e48,
             k_d7aa649f92,
             k_d7aa659f92,
+            k_d7c04e9b92,
             k_d7df7353a9,
             k_d7df7653a9,
+            k_d7f672e7c3,
             k_d7f8c459d9,
             k_d80843bf63,
             k_d80844bf63,
@@ -15139,6 +15933,7 @@ impl<T: Real> Prepared<T> {
             k_d8f0e42824,
             k_d9061e8856,
             k_d91bcf94ed,
+            k_d9242df41a,
             k_d92ee356d7,
             k_d9383e194c,
             k_d95a30b9e4,
@@ -15149,63 +15944,59 @@ impl<T: Real> Prepared<T> {
             k_d99e768940,
             k_d9e0d272e9,
             k_d9eb3327ea,
-            k_d9f300c029,
             k_da08c8180f,
             k_da2196dc10,
+            k_da258d82f2,
             k_da3c2518dc,
             k_da44beeaa2,
             k_da50f96810,
             k_da67be2e5d,
             k_da752a3381,
-            k_da9df37cec,
+            k_da9269dcbb,
             k_daa6364383,
             k_dab9208fce,
-            k_dae44599b9,
-            k_daf9189521,
             k_db0092bcec,
             k_db2075f090,
             k_db20bae850,
-            k_db364cc026,
-            k_db4fe6e837,
             k_db7b3e3ba7,
             k_db7f6af870,
             k_db899e5bcf,
             k_dba7b49ec9,
-            k_dbccfaae18,
             k_dbd925e098,
             k_dc00b01819,
             k_dc298ede61,
-            k_dc385568ff,
             k_dc386dc513,
             k_dc3c867c4c,
             k_dc3d909de6,
             k_dc4ba714eb,
             k_dc5cbad81f,
+            k_dc5d948de2,
             k_dc62cc4f94,
             k_dc62cd4f94,
             k_dc9f4c79f4,
             k_dca63d509d,
             k_dcb1e688bf,
-            k_dcc976a6de,
             k_dccc83ccbd,
             k_dce5944898,
             k_dd27d4a3e5,
+            k_dd2844826c,
             k_dd33d4fa3d,
-            k_dd3f5e0e98,
             k_dd481bc6d2,
             k_dd61a1502e,
             k_dd61f9107f,
             k_dd61fc107f,
             k_dd6abdbb8e,
+            k_dd741d5edf,
             k_dd80ce1297,
             k_dd9c545c97,
             k_dd9d8b9d20,
+            k_dd9fc9edfc,
             k_ddaf6b314a,
-            k_ddbd6f64f1,
             k_ddd3939b73,
             k_dddbb7918a,
             k_dde3f6921a,
             k_de1c302402,
+            k_de1de12624,
             k_de1f81b004,
             k_de4f29e4cc,
             k_de68cd0999,
@@ -15220,8 +16011,11 @@ impl<T: Real> Prepared<T> {
             k_deb73a68ea,
             k_deb73b68ea,
             k_dec4c7a86d,
+            k_deccd785d7,
             k_ded7b97cae,
             k_dee04eaf82,
+            k_dee2608b1b,
+            k_defabd46fb,
             k_df0b4e56dc,
             k_df1842fdb3,
             k_df49d426b2,
@@ -15229,6 +16023,7 @@ impl<T: Real> Prepared<T> {
             k_df504da996,
             k_df65dd6e54,
             k_df720efe9d,
+            k_df74c04e59,
             k_df8081d610,
             k_dfa22d0317,
             k_dfaa7a06f6,
@@ -15245,15 +16040,17 @@ impl<T: Real> Prepared<T> {
             k_e0bf581901,
             k_e0dd15f323,
             k_e0f698c254,
-            k_e1125e5175,
             k_e138d48de0,
             k_e13d2f506d,
             k_e140668402,
+            k_e143f796ce,
             k_e166a2fc2b,
             k_e1763dca8a,
+            k_e1a8e42ad0,
             k_e1b4115480,
             k_e1bdb48d79,
             k_e1bf62cdb8,
+            k_e1c7af63cf,
             k_e1d2c393a0,
             k_e1e3a0f7ab,
             k_e20935f056,
@@ -15270,11 +16067,9 @@ impl<T: Real> Prepared<T> {
             k_e2922d2bf1,
             k_e296ed8867,
             k_e29de2d0a8,
-            k_e2a0ee456a,
             k_e2af377157,
             k_e2b688e85f,
             k_e2c7ca14ee,
-            k_e2df9f5156,
             k_e303dce52c,
             k_e30e3699dd,
             k_e31b57363f,
@@ -15290,16 +16085,17 @@ impl<T: Real> Prepared<T> {
             k_e37144836d,
             k_e3774ad9da,
             k_e379a5974d,
-            k_e37dac162d,
             k_e386beea4d,
             k_e387291aaf,
             k_e38b61a01e,
             k_e38f303506,
             k_e3abd5b0d7,
+            k_e3b0f4b20e,
             k_e3d160843c,
             k_e3d163843c,
             k_e3d4560fb4,
             k_e3eed316fa,
+            k_e40846138f,
             k_e408dc9d59,
             k_e40900c3e7,
             k_e42e30d656,
@@ -15317,19 +16113,27 @@ impl<T: Real> Prepared<T> {
             k_e4d556fcf9,
             k_e4d91fefb7,
             k_e4e2b0e837,
+            k_e4eff65be1,
             k_e4f0648dc7,
+            k_e4f1d2c74b,
             k_e4ff1c8230,
             k_e508d8a242,
+            k_e53641f788,
+            k_e53f940051,
             k_e545703fc9,
+            k_e55d9d430b,
+            k_e568c9494f,
+            k_e578e2fd4c,
             k_e58701af95,
             k_e598cd0b3b,
-            k_e5bee10670,
             k_e5c8c2988d,
             k_e5dccff5ab,
+            k_e5e6e35422,
             k_e5eb0af87c,
             k_e5feaeeaca,
             k_e62889e57c,
             k_e62e1a13f0,
+            k_e633553e21,
             k_e63a7756ee,
             k_e63c9d814c,
             k_e660b975aa,
@@ -15350,19 +16154,25 @@ impl<T: Real> Prepared<T> {
             k_e79fb363f2,
             k_e79fb463f2,
             k_e7a66c54e1,
+            k_e7ac8338a8,
             k_e7b6c2620d,
             k_e7b6c5620d,
+            k_e7c63cbcf3,
             k_e7c79ae598,
             k_e7d62a6cf3,
-            k_e7dfc40726,
             k_e7e2484dc7,
             k_e7f40bd470,
             k_e7fea051ee,
+            k_e808864492,
             k_e80e5fa598,
+            k_e81dcc1f3d,
             k_e82f9a1e9f,
             k_e83197e800,
+            k_e85c4adfbc,
             k_e87533c9ed,
+            k_e87b540aee,
             k_e884b2daf9,
+            k_e89b7e3dba,
             k_e8adafc70a,
             k_e8cc2ab789,
             k_e8d870733c,
@@ -15371,13 +16181,12 @@ impl<T: Real> Prepared<T> {
             k_e91bccc471,
             k_e94f56549f,
             k_e95148a132,
+            k_e973b51657,
             k_e97ab564ec,
             k_e98e77af89,
             k_e9bbf633d0,
             k_e9c22e5aff,
             k_e9c933af67,
-            k_e9cc17c54e,
-            k_e9e77ca19f,
             k_ea172390fe,
             k_ea2626b44b,
             k_ea3be3144e,
@@ -15396,11 +16205,14 @@ impl<T: Real> Prepared<T> {
             k_eacfc2738a,
             k_eaf0639f50,
             k_eaf179f60e,
+            k_eb051bef70,
+            k_eb4ce1d0eb,
             k_eb509e625d,
             k_eb5b894048,
             k_eb62bdae09,
             k_eb69de3ec0,
             k_eb9305c829,
+            k_eb946c6997,
             k_eb9b3c3fef,
             k_eb9bc41a2a,
             k_eba0208398,
@@ -15411,16 +16223,14 @@ impl<T: Real> Prepared<T> {
             k_ebe1acacfa,
             k_ebff698ec5,
             k_ec1705d039,
-            k_ec1be793cd,
             k_ec3b1cb028,
             k_ec3b809b60,
-            k_ec4eb90a06,
             k_ec4f0a3eca,
             k_ec631b6ac9,
+            k_ec6c2254d4,
             k_ec72075ab6,
             k_ec74b136a5,
             k_ec8601cdfa,
-            k_ecbcc6884d,
             k_ecc58672f7,
             k_ecc58c72f7,
             k_ecc58d72f7,
@@ -15431,12 +16241,16 @@ impl<T: Real> Prepared<T> {
             k_ed1a4f1006,
             k_ed3426c91d,
             k_ed4b9d49c9,
+            k_ed51adb9aa,
             k_ed65c645eb,
             k_ed6712da94,
             k_ed7f2b37fb,
             k_ed858bf8ac,
             k_ed88b83d99,
             k_ed932b081a,
+            k_ed972f1922,
+            k_ed99bb34e7,
+            k_ed9c032ac9,
             k_edc809c9ce,
             k_edea53e326,
             k_edfc936ab8,
@@ -15444,7 +16258,6 @@ impl<T: Real> Prepared<T> {
             k_ee0501b637,
             k_ee1c099e89,
             k_ee3e0eaf51,
-            k_ee5d4536c5,
             k_ee5f802e8b,
             k_ee621a7f93,
             k_ee643a87ba,
@@ -15455,12 +16268,14 @@ impl<T: Real> Prepared<T> {
             k_eeb39407cd,
             k_eebf6a37e6,
             k_eec627c560,
-            k_eede404e07,
+            k_eed4b9340a,
+            k_eee504ab8a,
             k_eeed68a406,
             k_ef0ef0cad8,
             k_ef3a37b3f5,
             k_ef3a8783ad,
-            k_ef51d518d5,
+            k_ef5c0d6281,
+            k_ef72d10522,
             k_ef839286a3,
             k_ef839386a3,
             k_ef839886a3,
@@ -15472,6 +16287,7 @@ impl<T: Real> Prepared<T> {
             k_efabf9df4b,
             k_efbd0ffb3c,
             k_efc6c1d934,
+            k_efda349415,
             k_efdfd73616,
             k_f012f97c48,
             k_f01529cf37,
@@ -15479,7 +16295,6 @@ impl<T: Real> Prepared<T> {
             k_f025c14170,
             k_f025c74170,
             k_f025c84170,
-            k_f03d900466,
             k_f05310ec05,
             k_f05ee748f2,
             k_f06c0e2337,
@@ -15487,6 +16302,7 @@ impl<T: Real> Prepared<T> {
             k_f0c1eba77f,
             k_f0cb11ec58,
             k_f0d2b85be1,
+            k_f0d2dd7844,
             k_f0d6a4af8d,
             k_f0d8299a92,
             k_f0ec9c1c57,
@@ -15498,26 +16314,28 @@ impl<T: Real> Prepared<T> {
             k_f1334615f7,
             k_f159c4c1ca,
             k_f163d2ea91,
+            k_f16e1dc9e2,
             k_f1ab2ce7c8,
             k_f1ab2de7c8,
             k_f1ab2ee7c8,
             k_f1b5272bd4,
+            k_f1b6820615,
             k_f1bf398ecd,
             k_f1cd1bdf1e,
             k_f1ddaf6670,
-            k_f1e0cc4507,
             k_f1e4744bf1,
-            k_f1e7febc43,
+            k_f1f04a360b,
             k_f1fc5cc384,
             k_f212649628,
             k_f2169f5471,
-            k_f21b7cc79c,
             k_f21c74fcf0,
+            k_f22730f249,
             k_f22dcca0a3,
             k_f234a96ec0,
             k_f236888382,
             k_f24572edfa,
             k_f256e709e3,
+            k_f2684bba6c,
             k_f29658d3ee,
             k_f29659d3ee,
             k_f2965ed3ee,
@@ -15528,34 +16346,40 @@ impl<T: Real> Prepared<T> {
             k_f2ded64376,
             k_f2e145e6bf,
             k_f2e7ccb2fc,
+            k_f2ebb30610,
             k_f2fdd562ff,
+            k_f3094ea7a2,
             k_f32fac1cbe,
             k_f3490587d4,
+            k_f387805071,
             k_f39f1d2b94,
             k_f3a75ed9ea,
             k_f3aa530bae,
             k_f3ad04e328,
             k_f3b11d9553,
-            k_f4074546b6,
+            k_f3c85d378d,
+            k_f3ebca7687,
             k_f41070ea3a,
             k_f43fc76890,
             k_f452d84cc4,
             k_f45f27a751,
             k_f462dc8db5,
+            k_f4741528f2,
             k_f4789d183d,
             k_f481f16c4c,
             k_f489a7fecd,
             k_f48d5cbf71,
+            k_f492ffefd3,
+            k_f49d3a4b05,
             k_f4abb0fbec,
             k_f4d9b47510,
             k_f4f0ad158e,
             k_f51b9fc17d,
             k_f521aca280,
             k_f52e0ab92d,
+            k_f52e3684b8,
             k_f544644dba,
             k_f544b53840,
-            k_f5501562dc,
-            k_f5808abbe2,
             k_f597bf05d2,
             k_f59b31588e,
             k_f5aef497be,
@@ -15568,12 +16392,14 @@ impl<T: Real> Prepared<T> {
             k_f5f82dd17b,
             k_f60bc46601,
             k_f615dd67d4,
+            k_f6270e5959,
             k_f63f0909ad,
             k_f63f710f01,
             k_f65622323c,
             k_f65623323c,
             k_f65d1a7d03,
             k_f66ae28846,
+            k_f66cbe46fe,
             k_f6756442d2,
             k_f68889ed2a,
             k_f68ac15c0e,
@@ -15582,18 +16408,17 @@ impl<T: Real> Prepared<T> {
             k_f697b3ee5e,
             k_f69c05683b,
             k_f69e8528a9,
-            k_f6ac9d3d51,
             k_f6acb112eb,
             k_f6fadc8113,
             k_f704acaae4,
             k_f70b304e93,
             k_f70e3de31a,
-            k_f71871217d,
             k_f72814c9b8,
+            k_f72b528ad8,
+            k_f73152cb03,
             k_f759ba06a1,
             k_f75c08eecb,
             k_f76aff82d6,
-            k_f76d65527f,
             k_f775dfb9f5,
             k_f784cfb1a4,
             k_f7c61e6674,
@@ -15604,7 +16429,10 @@ impl<T: Real> Prepared<T> {
             k_f7ff0ed6d4,
             k_f808521d7e,
             k_f80ecbd993,
+            k_f81ce8b352,
             k_f83fd658f4,
+            k_f85ba14577,
+            k_f85ca64384,
             k_f85d5bd4c0,
             k_f869bcee21,
             k_f8905fc6d4,
@@ -15621,20 +16449,20 @@ impl<T: Real> Prepared<T> {
             k_f8ee6b3ca6,
             k_f90476c72b,
             k_f904b58ad2,
+            k_f919c572db,
             k_f929d4d602,
+            k_f92ea2ce28,
             k_f9445c85c9,
             k_f958f83b53,
-            k_f95b2a3a96,
             k_f96a108e72,
             k_f9755d8bf9,
             k_f9907e9651,
-            k_f991329d4c,
             k_f991a64ad5,
             k_f994c7e8ab,
             k_f99af24148,
             k_f9b8b5aeb8,
             k_f9be483684,
-            k_f9d7c0f3e0,
+            k_f9d0b2299f,
             k_f9d9faa03c,
             k_f9f086f221,
             k_fa15243ec8,
@@ -15651,6 +16479,7 @@ impl<T: Real> Prepared<T> {
             k_fa6d4c7a5e,
             k_fa71d956a7,
             k_fa7256cd20,
+            k_fa731fc2bb,
             k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa963d27d2,
@@ -15672,6 +16501,9 @@ impl<T: Real> Prepared<T> {
             k_fb76eb143b,
             k_fb91d3a513,
             k_fb92e67597,
+            k_fba044a699,
+            k_fba821110b,
+            k_fbabd6c75e,
             k_fbb6390319,
             k_fbc055063c,
             k_fbc8c1a092,
@@ -15685,24 +16517,29 @@ impl<T: Real> Prepared<T> {
             k_fc75089655,
             k_fc7a5c9c21,
             k_fc83e03a0e,
+            k_fcad41605f,
             k_fcd3594a39,
             k_fcdc284585,
             k_fce583dcb4,
             k_fce9a3caf5,
+            k_fcf17285ff,
+            k_fd11410ac0,
             k_fd2d014617,
             k_fd412c4015,
             k_fd412d4015,
             k_fd41334015,
+            k_fd4a454024,
             k_fd5a1a1a4d,
             k_fd6779bc32,
+            k_fd83689b5f,
             k_fd84ac5df1,
             k_fd97c65bf5,
             k_fda2d8f8cf,
+            k_fda785b6c3,
             k_fda7bbf1cb,
             k_fdb1f61933,
             k_fdb41e86d6,
             k_fdc53046ce,
-            k_fdcbffc915,
             k_fddf88ba2f,
             k_fe04a8f195,
             k_fe194f47fb,
@@ -15716,7 +16553,6 @@ impl<T: Real> Prepared<T> {
             k_fe75595b7c,
             k_fe755e5b7c,
             k_fe755f5b7c,
-            k_fe7d219df6,
             k_fe83e9a86f,
             k_fe87119fed,
             k_fe87129fed,
@@ -15738,10 +16574,12 @@ impl<T: Real> Prepared<T> {
             k_ff6ca828ed,
             k_ff6ca928ed,
             k_ff6cae28ed,
+            k_ff78e3ab83,
             k_ff950adfe3,
             k_ff9e007648,
             k_ffc2a30240,
             k_ffddcea2f1,
+            k_fff1931f8c,
             k_fff80ac497,
             k_fffb1deb41,
         }
@@ -15778,7 +16616,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of xi4)
 ///- `26`: f[5] (equation of xi5)
 ///
-///Total ops: 1043 per call (528 hoisted to `Prepared::new`; 14354 in the expression trees before elimination).
+///Total ops: 1043 per call (533 hoisted to `Prepared::new`; 14354 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -16622,7 +17460,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 488 per call (500 hoisted to `Prepared::new`; 6995 in the expression trees before elimination).
+///Total ops: 488 per call (506 hoisted to `Prepared::new`; 6995 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17058,7 +17896,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 568 per call (494 hoisted to `Prepared::new`; 6980 in the expression trees before elimination).
+///Total ops: 568 per call (492 hoisted to `Prepared::new`; 6980 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17977,7 +18815,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 10 per call (175 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
+///Total ops: 10 per call (176 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18159,9 +18997,9 @@ pub fn outputs<T: Real>(
 ///- `6`: ramp_shear_force_at_pivot
 ///- `7`: ramp_shear_force_below_support
 ///- `8`: ramp_shear_force_above_support
-///- `9`: cylinder_force
+///- `9`: ramp_shear_jump_at_support
 ///
-///Total ops: 40 per call (50 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+///Total ops: 40 per call (49 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18209,7 +19047,7 @@ pub fn observed<T: Real>(
     let t_37788ab023 = pre.k_f65623323c * xi4;
     let t_bc7207f146 = pre.k_f65622323c * xi5;
     let t_2caaab2805 = t_37788ab023 + t_bc7207f146;
-    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     [
         t_7cd5f6177a,
         t_688193caa1,
@@ -18220,7 +19058,7 @@ pub fn observed<T: Real>(
         t_007aeb9e2c,
         t_30dbd71ed6,
         t_2caaab2805,
-        t_ee1de1aaed,
+        t_f0fda24940,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -18235,9 +19073,9 @@ pub fn observed<T: Real>(
 ///- `6`: d/dt ramp_shear_force_at_pivot
 ///- `7`: d/dt ramp_shear_force_below_support
 ///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt cylinder_force
+///- `9`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 40 per call (50 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+///Total ops: 40 per call (49 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18286,7 +19124,7 @@ pub fn observed_rates<T: Real>(
     let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
     let t_ec8517d277 = dxi5 * pre.k_b411696d12;
     let t_c08db90456 = t_3bc7b321b2 + t_ec8517d277;
-    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     [
         t_0edc3e2003,
         t_acef1afb4d,
@@ -18297,8 +19135,527 @@ pub fn observed_rates<T: Real>(
         t_03497074ea,
         t_8441c3fc88,
         t_c08db90456,
-        t_f705514ebd,
+        t_ee9ce559d7,
     ]
+}
+///The quantities that read the accelerations (reactions from momentum balances).
+///
+///Outputs, by index:
+///- `0`: cylinder_force
+///- `1`: pivot_force_along_ramp
+///- `2`: pivot_force_normal
+///
+///Total ops: 601 per call (349 hoisted to `Prepared::new`; 9042 in the expression trees before elimination).
+pub fn accelerated<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 3] {
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let dxi5 = v[5];
+    let thrust = u[0];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let t_00217bff11 = a3 * xi2;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_35cd161690 = pre.k_04abeb9806 * t_00217bff11 * t_511e3bff32;
+    let t_077fad10b4 = a4 * xi2;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_3ded0ea305 = pre.k_9b522c06d5 * t_077fad10b4 * t_2f5ada800b;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_baa6fe1035 = t_72f1a8122e * xi2;
+    let t_36d869c145 = dxi3 * pre.k_0e1bcd7465 * t_baa6fe1035;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
+    let t_4d68606831 = pre.k_297af3de97 * t_28d52c0f84;
+    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
+    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
+    let t_c9e5c82fce = t_e002a51ee7 * xi2;
+    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
+    let t_9808b6c99c = dxi5 * t_de331cf805;
+    let t_d500819505 = pre.k_8935a922d0 * t_9808b6c99c;
+    let t_023a51409f = t_4d68606831 + t_d500819505;
+    let t_7450bc9dee = t_023a51409f * xi2;
+    let t_a41f8098c6 = t_36d869c145 + t_7450bc9dee;
+    let t_4e1db1d8cb = dxi2 * t_a41f8098c6;
+    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_00a37e1090 = t_2f5ada800b * t_d0d3e2ca51;
+    let t_2ffd3693b0 = pre.k_957d9e0a5a * t_00a37e1090;
+    let t_5383f93f70 = dxi3 * pre.k_247db316cd;
+    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
+    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
+    let t_80adcf841f = t_0966627d89 * xi2;
+    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
+    let t_76dd43490b = t_b3f0d3388e * xi2;
+    let t_55b6e0efd5 = dxi5 * t_76dd43490b;
+    let t_3ce098c4b7 = pre.k_72d753bbff * t_55b6e0efd5;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_d329cba488 = pre.k_f92ea2ce28 * t_4a58e5b87f;
+    let t_b911124cef = t_3ce098c4b7 + t_d329cba488;
+    let t_9b4c6ae492 = t_2f5ada800b * t_b911124cef;
+    let t_a46cfaceb5 = dxi5 * pre.k_3a87e3b09c;
+    let t_16e26f6332 = dxi2 * xi5;
+    let t_5cedd1b435 = t_28e37b45cc * t_76dd43490b;
+    let t_0264212e15 = pre.k_cf4d2fc7b9 * t_5cedd1b435;
+    let t_c8802e183d = t_2f5ada800b * t_de331cf805;
+    let t_a1bd2210ee = pre.k_e143f796ce * t_c8802e183d;
+    let t_db1065179f = t_0264212e15 + t_a1bd2210ee;
+    let t_ede6e48993 = t_16e26f6332 * t_db1065179f;
+    let t_16e6036332 = dxi2 * xi4;
+    let t_ab3b59087c = t_28e37b45cc * t_2f5ada800b;
+    let t_33845286e0 = t_16e6036332 * t_ab3b59087c;
+    let t_f52291ab2d = pre.k_4444283270 * t_33845286e0;
+    let t_afc31626cc = t_0779963e89 + t_2ffd3693b0 + t_5383f93f70 + t_9b4c6ae492
+        + t_a46cfaceb5 + t_ede6e48993 + t_f52291ab2d;
+    let t_055ce59b99 = t_afc31626cc * xi4;
+    let t_3d4f2a175b = dxi2 * pre.k_6a57596339 * xi2;
+    let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
+    let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
+    let t_9779683534 = pre.k_aa1e31bac0 * t_d3e215357f;
+    let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
+    let t_c0d223fde3 = pre.k_37d84ee589 * t_17be75db08;
+    let t_dbf73f9cf4 = t_9779683534 + t_c0d223fde3;
+    let t_33868c6b37 = t_16e6036332 * t_dbf73f9cf4;
+    let t_3b2318bc96 = dxi4 * pre.k_2e16a2c829;
+    let t_5ac143620e = dxi5 * pre.k_2e16a3c829;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_6e17e32846 = t_0737af42d9 * t_a10ed5bcf8;
+    let t_767a8ef803 = pre.k_7954ff1851 * t_6e17e32846;
+    let t_534cc2d1dd = t_72f1a8122e * t_76dd43490b;
+    let t_55931d1d03 = pre.k_9bc84fc0c3 * t_534cc2d1dd;
+    let t_b2c50dc993 = t_511e3bff32 * t_de331cf805;
+    let t_6a1d304936 = pre.k_55f9279529 * t_b2c50dc993;
+    let t_57805bfb84 = t_55931d1d03 + t_6a1d304936;
+    let t_d73ebb8263 = t_16e26f6332 * t_57805bfb84;
+    let t_64f59c5252 = pre.k_f16e1dc9e2 * t_4a58e5b87f;
+    let t_cf0d46eed2 = pre.k_df74c04e59 * t_d0d3e2ca51;
+    let t_da47321066 = pre.k_0b2add4344 * t_55b6e0efd5;
+    let t_bcf4d5e69a = t_64f59c5252 + t_cf0d46eed2 + t_da47321066;
+    let t_d8738bea01 = t_511e3bff32 * t_bcf4d5e69a;
+    let t_880534be3f = t_1aab31387d + t_33868c6b37 + t_3b2318bc96 + t_5ac143620e
+        + t_767a8ef803 + t_d73ebb8263 + t_d8738bea01;
+    let t_b7811a0541 = t_880534be3f * xi3;
+    let t_2411c5bc7b = dxi3 * pre.k_247db416cd;
+    let t_2d33324185 = t_76dd43490b * t_d0d3e2ca51;
+    let t_622d0d67d9 = pre.k_d31defcb1e * t_2d33324185;
+    let t_f8f1374240 = t_76dd43490b * t_76dd43490b;
+    let t_6f997aadea = dxi5 * t_f8f1374240;
+    let t_650fc19afb = pre.k_92f04f66a3 * t_6f997aadea;
+    let t_9ebc242ebf = dxi4 * pre.k_3249e51a92;
+    let t_c557dea917 = dxi5 * pre.k_0f91739310;
+    let t_9e46080cfa = t_76dd43490b * t_de331cf805;
+    let t_234e2f9449 = t_16e26f6332 * t_9e46080cfa;
+    let t_cb84e0399e = pre.k_e89b7e3dba * t_234e2f9449;
+    let t_721bccc7d4 = t_4a58e5b87f * t_76dd43490b;
+    let t_f69b4841e2 = pre.k_fcf17285ff * t_721bccc7d4;
+    let t_ac653d6a85 = t_2411c5bc7b + t_622d0d67d9 + t_650fc19afb + t_9ebc242ebf
+        + t_c557dea917 + t_cb84e0399e + t_f69b4841e2;
+    let t_e65581bf97 = t_ac653d6a85 * xi5;
+    let t_fabecfa519 = t_055ce59b99 + t_3d4f2a175b + t_b7811a0541 + t_e65581bf97;
+    let t_58cbc541ae = dxi1 * t_fabecfa519;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_192316313a = pre.h_a6e3af02b0 * t_8f57f52af0;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
+    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
+    let t_58b2db4afa = t_0881690747 * t_511e3bff32;
+    let t_0cf1b46736 = pre.k_f9d0b2299f + t_1a39f2134f + t_58b2db4afa;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_1f3739b483 = t_0cf1b46736 * t_609dea5a76;
+    let t_b7687cc4ac = a2 * pre.k_47d353b966;
+    let t_f0f318ec62 = pre.k_6229212235 * thrust;
+    let t_e835863606 = t_b7687cc4ac + t_f0f318ec62;
+    let t_56132a2612 = t_511e3bff32 * t_e835863606;
+    let t_6ba42f9bc5 = a2 * xi2;
+    let t_ef19cbf314 = t_6ba42f9bc5 * t_72f1a8122e;
+    let t_85e73222a1 = pre.k_232451083e * t_ef19cbf314;
+    let t_1595ce546d = t_192316313a + t_1f3739b483 + t_56132a2612 + t_85e73222a1;
+    let t_6d2596fa5f = t_1595ce546d * xi3;
+    let t_439dfbeff2 = a2 * pre.k_e85c4adfbc;
+    let t_7d128f6089 = pre.k_9621ba98fa * thrust;
+    let t_7994b10e3c = t_439dfbeff2 + t_7d128f6089;
+    let t_48c7b6df95 = t_2f5ada800b * t_7994b10e3c;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_5b5b10413b = pre.k_9d5c239262 * t_7f7d139370 * t_8f57f52af0;
+    let t_deb19c3f21 = a0 * pre.k_66ca0b2a61;
+    let t_6a4c456c1a = pre.k_4bfbcc673b + t_deb19c3f21;
+    let t_38977c59e1 = t_2f5ada800b * t_6a4c456c1a;
+    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
+    let t_cb13359fb9 = pre.k_e973b51657 + t_38977c59e1 + t_8d2b773aac;
+    let t_d96142a96a = t_609dea5a76 * t_cb13359fb9;
+    let t_a73ab83ab3 = t_28e37b45cc * t_6ba42f9bc5;
+    let t_dea2a16646 = pre.k_0e5af2e428 * t_a73ab83ab3;
+    let t_ce0f0899aa = t_48c7b6df95 + t_5b5b10413b + t_d96142a96a + t_dea2a16646;
+    let t_712db9a02d = t_ce0f0899aa * xi4;
+    let t_b6980a308b = t_511e3bff32 * t_76dd43490b;
+    let t_df2199b68f = pre.k_c76d9d81be * t_b6980a308b;
+    let t_717ce1dd6b = pre.k_3f2eb3e62c + t_df2199b68f;
+    let t_24984ccc91 = t_717ce1dd6b * xi5;
+    let t_a647d4ce8b = t_511e3bff32 * t_8693a5ec29;
+    let t_3040566d8e = pre.k_eee504ab8a * t_a647d4ce8b;
+    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
+    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
+    let t_527e437073 = pre.k_fd11410ac0 * t_01acb724ac;
+    let t_a9784c4ba5 = pre.k_985b3ddcb1 + t_527e437073;
+    let t_815c16dd69 = t_a9784c4ba5 * xi4;
+    let t_f1e7ca071d = pre.k_0e176262c6 * t_511e3bff32;
+    let t_cccebf02a4 = pre.k_9d33e15ea2 + t_f1e7ca071d;
+    let t_b90a50655e = t_609dea5a76 * t_cccebf02a4;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_bb269ea87d = pre.k_2a9289dd19 * t_eb103ff6da;
+    let t_8a1d22df33 = pre.k_98f090558e + t_bb269ea87d;
+    let t_d59af695ce = t_8a1d22df33 * xi3;
+    let t_39e12aa0f3 = t_24984ccc91 + t_3040566d8e + t_7c96b6a1a8 + t_815c16dd69
+        + t_b90a50655e + t_d59af695ce;
+    let t_3e66ba53d8 = t_39e12aa0f3 * xi3;
+    let t_acc6922e35 = t_2f5ada800b * t_8693a5ec29;
+    let t_1ee4c12da7 = pre.k_6f91a5f40f * t_acc6922e35;
+    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
+    let t_cc46519fea = t_2f5ada800b * t_76dd43490b;
+    let t_3e640bf46b = pre.k_7c561ba988 * t_cc46519fea;
+    let t_42e40ff66a = pre.k_51d602a284 + t_3e640bf46b;
+    let t_9197b0af2b = t_42e40ff66a * xi5;
+    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
+    let t_649e4ebb66 = pre.k_65839f3cdc * t_57f7a72d21;
+    let t_b03d64ae98 = pre.k_81b128f6dc + t_649e4ebb66;
+    let t_92aa832849 = t_b03d64ae98 * xi4;
+    let t_73334b9938 = pre.k_2bf1411903 * t_2f5ada800b;
+    let t_735929aae4 = pre.k_93993fb1d1 + t_73334b9938;
+    let t_c5b3207a61 = t_609dea5a76 * t_735929aae4;
+    let t_6f82908b22 = t_1ee4c12da7 + t_511ef478fe + t_9197b0af2b + t_92aa832849
+        + t_c5b3207a61;
+    let t_a441c1120a = t_6f82908b22 * xi4;
+    let t_3fff19670c = pre.k_034577ff4f * t_8693a5ec29;
+    let t_80ec44a7c8 = pre.k_9fb0f95be7 * xi2;
+    let t_7396f80af3 = t_3fff19670c + t_80ec44a7c8;
+    let t_b1d54a6a50 = t_7396f80af3 * xi2;
+    let t_e536821252 = pre.k_e1c7af63cf * t_76dd43490b;
+    let t_fb254e02fe = pre.k_f1f04a360b + t_e536821252;
+    let t_6304354aaf = t_609dea5a76 * t_fb254e02fe;
+    let t_d2de9b71d8 = pre.k_f49d3a4b05 * t_f8f1374240;
+    let t_e8f223e28c = pre.k_1a3a8d2f54 + t_d2de9b71d8;
+    let t_f062836a07 = t_e8f223e28c * xi5;
+    let t_2df3b23730 = pre.k_52c0405631 * t_76dd43490b;
+    let t_6613582bd6 = pre.k_7ea0fabdfd + t_2df3b23730;
+    let t_f19cf47bf4 = t_6613582bd6 * t_8693a5ec29;
+    let t_75e48648b6 = t_6304354aaf + t_f062836a07 + t_f19cf47bf4;
+    let t_c7ef24e624 = t_75e48648b6 * xi5;
+    let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
+    let t_7b736f875e = pre.k_0bc377f994 * xi2;
+    let t_cdaab6cd51 = pre.k_464cea289b + t_7b736f875e;
+    let t_f5bafefbed = t_609dea5a76 * t_cdaab6cd51;
+    let t_1f3c45cbfd = pre.k_bbfd37f597 + t_3e66ba53d8 + t_a441c1120a + t_b1d54a6a50
+        + t_c7ef24e624 + t_d4517fb139 + t_f5bafefbed;
+    let t_7a797113d2 = a1 * t_1f3c45cbfd;
+    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
+    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
+    let t_230ade9b51 = t_6bf0829d5d * t_8693a5ec29;
+    let t_bfae35a592 = a5 * t_76dd43490b;
+    let t_7ce6523c0b = pre.k_3565e1c7ea * t_bfae35a592;
+    let t_c9f6950866 = t_230ade9b51 + t_7ce6523c0b;
+    let t_be89c0527f = t_c9f6950866 * xi2;
+    let t_640423a5af = pre.k_8e922d7189 * xi2;
+    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
+    let t_4c26bf2434 = pre.k_e53f940051 * t_57ff7ce83b * t_8f57f52af0;
+    let t_170442250e = a0 * pre.k_4782ac297b;
+    let t_13dd238261 = a0 * pre.k_5909722f5e;
+    let t_97e832c564 = pre.k_c992a88c21 + t_13dd238261;
+    let t_8b0b624e2f = t_76dd43490b * t_97e832c564;
+    let t_8f1fc9d690 = pre.k_8f00dc2736 + t_170442250e + t_8b0b624e2f;
+    let t_6519e471dc = t_609dea5a76 * t_8f1fc9d690;
+    let t_574c3cba54 = pre.k_3d3f508340 * thrust;
+    let t_cb805a1619 = a2 * pre.k_e53641f788;
+    let t_5677300c2d = t_574c3cba54 + t_cb805a1619;
+    let t_a7ca03c28a = t_5677300c2d * t_76dd43490b;
+    let t_4a5e92ccd4 = t_6ba42f9bc5 * t_de331cf805;
+    let t_fc57496c43 = pre.k_d25dec0b86 * t_4a5e92ccd4;
+    let t_3a1689c947 = t_4c26bf2434 + t_6519e471dc + t_a7ca03c28a + t_fc57496c43;
+    let t_ca01d8de0d = t_3a1689c947 * xi5;
+    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
+    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
+    let t_fe8caac76d = a5 * pre.k_bbfd3bf597;
+    let t_81ad4d8197 = t_35cd161690 + t_3ded0ea305 + t_4e1db1d8cb + t_58cbc541ae
+        + t_6d2596fa5f + t_712db9a02d + t_7a797113d2 + t_be89c0527f + t_ca01d8de0d
+        + t_dcbb738c69 + t_e1be7718be + t_ef6f53dca4 + t_fe8caac76d;
+    let t_4481b03e6b = a2 * pre.k_c223a56bbc;
+    let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
+    let t_2dc999df28 = pre.k_cffa4fc8e0 * t_d0d3e2ca51;
+    let t_32d5502eb4 = pre.k_f2684bba6c * t_16e6036332 * t_28e37b45cc;
+    let t_35fdb71c3f = pre.k_154f7fbe6e * t_16e26f6332 * t_de331cf805;
+    let t_56650b258f = pre.k_87fe2fe885 * t_4a58e5b87f;
+    let t_5e0183feb1 = pre.k_7351e95bc3 * t_0737af42d9 * xi3;
+    let t_90f945a5c9 = pre.k_0141eb0b7c * t_55b6e0efd5;
+    let t_9cba59b920 = dxi5 * pre.k_0213a2f729;
+    let t_22ae316894 = pre.k_8fada04f8f * xi2;
+    let t_23375ed15b = pre.k_078b5aebb8 + t_22ae316894;
+    let t_cdccbe9f9a = dxi1 * t_23375ed15b;
+    let t_c713922de8 = t_17c30219b8 + t_29e54b96ce + t_2dc999df28 + t_32d5502eb4
+        + t_35fdb71c3f + t_56650b258f + t_5e0183feb1 + t_90f945a5c9 + t_9cba59b920
+        + t_cdccbe9f9a;
+    let t_92f52e575d = dxi1 * t_c713922de8;
+    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
+    let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
+    let t_a31745ec82 = t_21034089db * t_609dea5a76;
+    let t_47d8d9459f = pre.k_0c04be8406 * t_511e3bff32;
+    let t_edbb0114e1 = pre.k_3d8d04f017 + t_47d8d9459f;
+    let t_0ab7c08823 = t_edbb0114e1 * xi3;
+    let t_65dcbcf6c4 = pre.k_76b01d5bf8 * t_76dd43490b;
+    let t_64f8970c42 = pre.k_a12ca8be27 + t_65dcbcf6c4;
+    let t_8c87c56064 = t_64f8970c42 * xi5;
+    let t_df18bc33b1 = pre.k_90c32ae5a7 * t_609dea5a76;
+    let t_c2d4034d6e = pre.k_2492f5037d * t_2f5ada800b;
+    let t_7d5fc4eaad = pre.k_1f53dec66a + t_c2d4034d6e;
+    let t_e7003b4b14 = t_7d5fc4eaad * xi4;
+    let t_ef351dc919 = pre.k_bc7961f750 * t_8693a5ec29;
+    let t_6e96ac821b = t_0ab7c08823 + t_8c87c56064 + t_df18bc33b1 + t_e7003b4b14
+        + t_ef351dc919;
+    let t_e27d21f9e4 = a1 * t_6e96ac821b;
+    let t_f96fda58d3 = t_4481b03e6b + t_92f52e575d + t_a31745ec82 + t_e27d21f9e4
+        - thrust;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
+    let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
+    let t_8e053bc0ff = pre.k_eb051bef70 * t_00217bff11;
+    let t_d0d031e653 = a3 * pre.k_ed99bb34e7;
+    let t_7a5eb0d342 = t_8e053bc0ff + t_d0d031e653;
+    let t_226ea1dbd3 = t_511e3bff32 * t_7a5eb0d342;
+    let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
+    let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
+    let t_8bf37f2d74 = t_8693a5ec29 * t_f2622b736e;
+    let t_d5eebb8eb8 = pre.k_828d0543b9 * t_bfae35a592;
+    let t_452613e516 = t_8bf37f2d74 + t_d5eebb8eb8;
+    let t_2288df3eb2 = t_452613e516 * xi2;
+    let t_6788b06c8a = pre.k_6f042f9e04 * t_7f7d139370 * xi2;
+    let t_850e7f2ea0 = pre.k_059727736b * t_7f7d139370;
+    let t_f35f0e94ea = t_6788b06c8a + t_850e7f2ea0;
+    let t_0d6caa5bda = t_cf5445d804 * t_f35f0e94ea;
+    let t_60651e832f = a2 * pre.k_defabd46fb * t_28e37b45cc;
+    let t_6db14e5030 = pre.k_7edc9b06be * t_a73ab83ab3;
+    let t_3ce7da5a89 = a0 * pre.k_8a993ce5bb;
+    let t_1777aa144b = pre.k_457b07b295 + t_3ce7da5a89;
+    let t_bb30d6c48f = t_1777aa144b * t_2f5ada800b;
+    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
+    let t_1b48236621 = pre.k_bd382a8d35 + t_bb30d6c48f + t_cc46aa9f2d;
+    let t_6fa9ba3f39 = t_1b48236621 * t_609dea5a76;
+    let t_7c470e4607 = a2 * pre.k_e40846138f;
+    let t_c95e777eb0 = pre.k_2be6eb01a4 * thrust;
+    let t_ab9bc94965 = t_7c470e4607 + t_c95e777eb0;
+    let t_ddb11e706c = t_2f5ada800b * t_ab9bc94965;
+    let t_4d0435c9fc = t_0d6caa5bda + t_60651e832f + t_6db14e5030 + t_6fa9ba3f39
+        + t_ddb11e706c;
+    let t_3c9491ffa8 = t_4d0435c9fc * xi4;
+    let t_50018b2327 = a5 * pre.k_6928c978f8;
+    let t_40a0b43001 = pre.k_046a9ab027 * t_077fad10b4;
+    let t_e2223fa882 = a4 * pre.k_c3269b9476;
+    let t_c893065054 = t_40a0b43001 + t_e2223fa882;
+    let t_674c22a40f = t_2f5ada800b * t_c893065054;
+    let t_72a111c31a = pre.k_4d4260022d * t_bfae35a592;
+    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_3b303ade1f = a2 * pre.k_eb946c6997;
+    let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
+    let t_5f52424450 = t_3b303ade1f + t_fe6f6a2509;
+    let t_171a2f788e = t_511e3bff32 * t_5f52424450;
+    let t_d8a908a135 = pre.h_9df70426c7 * xi2;
+    let t_254a61ccf9 = pre.h_dbb4324dbb + t_d8a908a135;
+    let t_49a6683b1a = t_254a61ccf9 * t_cf5445d804;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
+    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
+    let t_726d6db523 = t_27ebdc5b96 * t_511e3bff32;
+    let t_1f2c93b495 = pre.k_0b9b4aca84 + t_6216d3a3c7 + t_726d6db523;
+    let t_4e08e6ce1a = t_1f2c93b495 * t_609dea5a76;
+    let t_911ab92a42 = pre.k_2fc1ade55b * t_ef19cbf314;
+    let t_c220935709 = a2 * pre.k_38274d5834 * t_72f1a8122e;
+    let t_083c6b65d5 = t_171a2f788e + t_49a6683b1a + t_4e08e6ce1a + t_911ab92a42
+        + t_c220935709;
+    let t_810f03937f = t_083c6b65d5 * xi3;
+    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
+    let t_455acde4f1 = pre.k_1653553140 * t_b6980a308b;
+    let t_4a34ec7c2d = pre.k_f1b6820615 + t_455acde4f1;
+    let t_331870a1b0 = t_4a34ec7c2d * xi5;
+    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
+    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
+    let t_45498583f6 = t_c7790ba50a * xi3;
+    let t_c59e7712bf = pre.k_d0b7de2696 * t_511e3bff32;
+    let t_7ddaed4d1f = pre.k_0ff60e4db5 + t_c59e7712bf;
+    let t_4bdf82175c = t_609dea5a76 * t_7ddaed4d1f;
+    let t_7a8473c7a1 = pre.k_3eb467cf7f * t_a647d4ce8b;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_a8ffd2981f = pre.k_e55d9d430b * t_01acb724ac;
+    let t_d28f868e71 = pre.k_72b5cbfdd1 + t_a8ffd2981f;
+    let t_fbeccdbfdb = t_d28f868e71 * xi4;
+    let t_31cb69686c = t_331870a1b0 + t_45498583f6 + t_4bdf82175c + t_7a8473c7a1
+        + t_ba0a894aac + t_fbeccdbfdb;
+    let t_60b6a5bfb6 = t_31cb69686c * xi3;
+    let t_0c8cbff16e = pre.k_363ad7b98f * t_8693a5ec29;
+    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
+    let t_0d86ab1e0d = pre.k_6bcef97916 + t_0c8cbff16e + t_4b238cf844;
+    let t_7a7ce08560 = t_0d86ab1e0d * xi2;
+    let t_15ef27b71a = pre.k_471653f7be * t_f8f1374240;
+    let t_08ce1aeb28 = pre.k_3bbf8353d6 + t_15ef27b71a;
+    let t_000055329f = t_08ce1aeb28 * xi5;
+    let t_50963d324a = pre.k_f492ffefd3 * t_76dd43490b;
+    let t_9f28b25b6d = pre.k_a7717a401e + t_50963d324a;
+    let t_1e20237f23 = t_8693a5ec29 * t_9f28b25b6d;
+    let t_f9851298fa = pre.k_856faf3459 * t_76dd43490b;
+    let t_8f6ad10a8b = pre.k_7f56793d0d + t_f9851298fa;
+    let t_2bc94f1043 = t_609dea5a76 * t_8f6ad10a8b;
+    let t_20f5a89e61 = t_000055329f + t_1e20237f23 + t_2bc94f1043;
+    let t_d7856e05bd = t_20f5a89e61 * xi5;
+    let t_0a604b562b = pre.k_e5e6e35422 * xi2;
+    let t_ad112f6812 = pre.k_6b3b72027e + t_0a604b562b;
+    let t_df8f8119bb = t_609dea5a76 * t_ad112f6812;
+    let t_1315014d47 = pre.k_b464a6c4b7 * t_cc46519fea;
+    let t_fb1d5de7e0 = pre.k_e7ac8338a8 + t_1315014d47;
+    let t_3b4fc251a6 = t_fb1d5de7e0 * xi5;
+    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
+    let t_701d1741b5 = pre.k_ef5c0d6281 * t_57f7a72d21;
+    let t_09812b8cca = pre.k_b93f3f1bfc + t_701d1741b5;
+    let t_7894525506 = t_09812b8cca * xi4;
+    let t_f701bf0ba0 = pre.k_142370451a * t_acc6922e35;
+    let t_1e1d458a28 = pre.k_cec9ca93de * t_2f5ada800b;
+    let t_5ee82cc755 = pre.k_3aeea99f36 + t_1e1d458a28;
+    let t_f9bbb2deca = t_5ee82cc755 * t_609dea5a76;
+    let t_d3caa9b161 = t_3b4fc251a6 + t_64a15e64dc + t_7894525506 + t_f701bf0ba0
+        + t_f9bbb2deca;
+    let t_f90eb8bcef = t_d3caa9b161 * xi4;
+    let t_6781400bd6 = pre.k_6928cd78f8 + t_4c52e10641 + t_60b6a5bfb6 + t_7a7ce08560
+        + t_d7856e05bd + t_df8f8119bb + t_f90eb8bcef;
+    let t_a2a563920d = a1 * t_6781400bd6;
+    let t_a10d468890 = a2 * pre.k_d06b1d65a9;
+    let t_ae0f4b0e2f = pre.k_ed972f1922 * thrust;
+    let t_b33458e192 = t_a10d468890 + t_ae0f4b0e2f;
+    let t_21f6123ec0 = t_76dd43490b * t_b33458e192;
+    let t_5f64da727c = a0 * pre.k_219666fafb;
+    let t_5fd6c6099b = a0 * pre.k_2fdd4d40e8;
+    let t_92318a27b2 = pre.k_9495965cfd + t_5fd6c6099b;
+    let t_98811d6132 = t_76dd43490b * t_92318a27b2;
+    let t_44aa07604c = pre.k_166ccb116c + t_5f64da727c + t_98811d6132;
+    let t_4d8341ce60 = t_44aa07604c * t_609dea5a76;
+    let t_9113aa91dd = a2 * pre.k_22d202062d * t_de331cf805;
+    let t_0f1f1ba106 = pre.k_f66cbe46fe * t_57ff7ce83b * xi2;
+    let t_7fbec6a92e = pre.k_c83eaa6616 * t_57ff7ce83b;
+    let t_6d826009d9 = t_0f1f1ba106 + t_7fbec6a92e;
+    let t_958d2e9305 = t_6d826009d9 * t_cf5445d804;
+    let t_ec556e2368 = pre.k_ed9c032ac9 * t_4a5e92ccd4;
+    let t_498676c24d = t_21f6123ec0 + t_4d8341ce60 + t_9113aa91dd + t_958d2e9305
+        + t_ec556e2368;
+    let t_b3a4774e34 = t_498676c24d * xi5;
+    let t_0e4ccc4ec0 = pre.k_0b43fc3347 * t_9808b6c99c;
+    let t_3d2e5a5c1a = pre.k_6340466247 * t_9808b6c99c;
+    let t_ead51ca75f = pre.k_9c7ff1671e * t_28d52c0f84;
+    let t_37679b8ba5 = t_3d2e5a5c1a + t_ead51ca75f;
+    let t_124b601b2a = t_37679b8ba5 * xi2;
+    let t_ce82c3f3f6 = pre.k_de1de12624 * t_28d52c0f84;
+    let t_02241e7138 = pre.k_22e9afdf08 * t_baa6fe1035;
+    let t_ea90ce3774 = pre.k_6e54a30748 * t_72f1a8122e;
+    let t_305ebe9f5a = t_02241e7138 + t_ea90ce3774;
+    let t_deb731cab8 = dxi3 * t_305ebe9f5a;
+    let t_e63bb0559b = t_0e4ccc4ec0 + t_124b601b2a + t_ce82c3f3f6 + t_deb731cab8;
+    let t_bc5982d0bd = dxi2 * t_e63bb0559b;
+    let t_e434669e16 = a4 * pre.k_6928c878f8;
+    let t_314e2f2b2a = pre.k_4c991c5c39 * t_534cc2d1dd;
+    let t_e8dc84927b = pre.k_0be5982127 * t_b2c50dc993;
+    let t_c30ef28dad = t_314e2f2b2a + t_e8dc84927b;
+    let t_0547a8bb7e = t_16e26f6332 * t_c30ef28dad;
+    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
+    let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
+    let t_4d7289453c = pre.k_00a47f11bc * t_6e17e32846;
+    let t_159a0fe073 = pre.k_a4b5a1dabe * t_55b6e0efd5;
+    let t_779fe1a0b5 = pre.k_deccd785d7 * t_4a58e5b87f;
+    let t_7f0d192e64 = pre.k_2ecbd302b3 * t_d0d3e2ca51;
+    let t_c86cd8499b = t_159a0fe073 + t_779fe1a0b5 + t_7f0d192e64;
+    let t_81a00452c0 = t_511e3bff32 * t_c86cd8499b;
+    let t_03ac5c6349 = pre.k_a4e43e02d3 * t_d3e215357f;
+    let t_c1b4666ae8 = pre.k_cdd61b64e3 * t_17be75db08;
+    let t_e8968f9777 = t_03ac5c6349 + t_c1b4666ae8;
+    let t_c7fa87705e = t_16e6036332 * t_e8968f9777;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_64477bef8f = t_0547a8bb7e + t_249d2a31f1 + t_3d47587eef + t_4d7289453c
+        + t_81a00452c0 + t_c7fa87705e + t_e0eaa11971;
+    let t_00bcdc1097 = t_64477bef8f * xi3;
+    let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
+    let t_5bcae80dab = pre.k_e808864492 * t_5cedd1b435;
+    let t_e54d064712 = pre.k_cc1f76483e * t_c8802e183d;
+    let t_d00967ba88 = t_5bcae80dab + t_e54d064712;
+    let t_0622d728d9 = t_16e26f6332 * t_d00967ba88;
+    let t_cc81c44215 = pre.k_181b7c15ba * t_55b6e0efd5;
+    let t_e9f91d6175 = pre.k_4c4f29208a * t_4a58e5b87f;
+    let t_338df888d3 = t_cc81c44215 + t_e9f91d6175;
+    let t_357e1560eb = t_2f5ada800b * t_338df888d3;
+    let t_7fabbaf34b = pre.k_5047ff4bee * t_00a37e1090;
+    let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
+    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
+    let t_f4107b40f4 = pre.k_7f446e925c * t_33845286e0;
+    let t_f6ad66ce6d = t_05c3ca22e4 + t_0622d728d9 + t_357e1560eb + t_7fabbaf34b
+        + t_aef4370c5f + t_b77c9664f7 + t_f4107b40f4;
+    let t_556f35c8c9 = t_f6ad66ce6d * xi4;
+    let t_19c60da935 = dxi4 * pre.k_897854979c;
+    let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
+    let t_2e7470d44b = pre.k_07296c7873 * t_234e2f9449;
+    let t_31296ab6a6 = dxi3 * pre.k_0a429ac152;
+    let t_4b8f342cbc = pre.k_d7f672e7c3 * t_2d33324185;
+    let t_ad48bbf295 = pre.k_c04057bf50 * t_6f997aadea;
+    let t_e0958260ce = pre.k_223e703e69 * t_721bccc7d4;
+    let t_64abb0c7bb = t_19c60da935 + t_1ceb4ad76f + t_2e7470d44b + t_31296ab6a6
+        + t_4b8f342cbc + t_ad48bbf295 + t_e0958260ce;
+    let t_69aa576517 = t_64abb0c7bb * xi5;
+    let t_86468f8dc6 = pre.k_37a4f0bd21 * t_2f5ada800b;
+    let t_c930a12401 = pre.k_4619b31fe5 + t_86468f8dc6;
+    let t_31560a8072 = t_c930a12401 * xi4;
+    let t_e13f15f864 = pre.k_4edca52849 * t_76dd43490b;
+    let t_d51551e803 = pre.k_4619b41fe5 + t_e13f15f864;
+    let t_96eb979829 = t_d51551e803 * xi5;
+    let t_177fcef9e9 = pre.k_b460f96965 * t_511e3bff32;
+    let t_2c2b1316cf = pre.k_4619ba1fe5 + t_177fcef9e9;
+    let t_be580423d9 = t_2c2b1316cf * xi3;
+    let t_adc3b3cbf6 = t_31560a8072 + t_96eb979829 + t_be580423d9;
+    let t_7c15796ab4 = dxi1 * t_adc3b3cbf6;
+    let t_dbd41c1e05 = pre.k_4084e373c0 * xi2;
+    let t_2922b3b1bf = pre.k_2298ff7f80 + t_dbd41c1e05;
+    let t_c2fd513c52 = dxi2 * t_2922b3b1bf;
+    let t_eee4ceada2 = t_00bcdc1097 + t_556f35c8c9 + t_69aa576517 + t_7c15796ab4
+        + t_c2fd513c52;
+    let t_f8a3666250 = dxi1 * t_eee4ceada2;
+    let t_2526547625 = t_00fb5bcb94 + t_226ea1dbd3 + t_2288df3eb2 + t_3c9491ffa8
+        + t_50018b2327 + t_674c22a40f + t_72a111c31a + t_75d28f5fe9 + t_810f03937f
+        + t_a2a563920d + t_b3a4774e34 + t_bc5982d0bd + t_e434669e16 + t_f8a3666250;
+    [t_81ad4d8197, t_f96fda58d3, t_2526547625]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -18326,7 +19683,7 @@ pub fn observed_rates<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 110 per call (126 hoisted to `Prepared::new`; 821 in the expression trees before elimination).
+///Total ops: 110 per call (125 hoisted to `Prepared::new`; 821 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18607,7 +19964,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `70`: dr[5]/ddxi4
 ///- `71`: dr[5]/ddxi5
 ///
-///Total ops: 3030 per call (507 hoisted to `Prepared::new`; 31430 in the expression trees before elimination).
+///Total ops: 3030 per call (506 hoisted to `Prepared::new`; 31430 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -21441,7 +22798,7 @@ pub fn input_jacobian<T: Real>(
 ///- `178`: dr[5]/dramp_damping
 ///- `179`: dr[5]/driding_mass
 ///
-///Total ops: 4762 per call (1563 hoisted to `Prepared::new`; 38331 in the expression trees before elimination).
+///Total ops: 4762 per call (1569 hoisted to `Prepared::new`; 38331 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -21706,12 +23063,22 @@ pub fn parameter_jacobian<T: Real>(
     let t_2c9a7f911d = pre.k_2adf09b331 * t_d3b6c91fb7;
     let t_ff431fa9bb = a1 * pre.k_cfa2dd89f9;
     let t_3f340a3fdf = t_2055c8ca83 + t_2c9a7f911d + t_ff431fa9bb;
+    let t_b997a1ef7d = pre.k_28414f30d1 * xi2_past_support;
+    let t_572e1f9826 = pre.k_28415030d1 + t_b997a1ef7d;
+    let t_2ce2efde47 = t_572e1f9826 * t_9af291c0e9;
+    let t_4aa000afd1 = pre.k_6465d9e517 * xi2;
+    let t_f66aead526 = pre.k_d101954a8a + t_4aa000afd1;
+    let t_bf205f8a6d = t_f66aead526 * xi2;
+    let t_2ace24ba09 = t_2ce2efde47 + t_bf205f8a6d;
+    let t_794c4bd6a8 = pre.k_3f39e4e63d * t_2ace24ba09;
+    let t_48c952ec2c = pre.k_0b24ac7dba + t_794c4bd6a8;
+    let t_05f9ad63ef = a4 * t_48c952ec2c;
     let t_0bafecb1ca = pre.k_87228606a6 * xi2;
     let t_ebc33845b2 = pre.k_bc999acd42 + t_0bafecb1ca;
     let t_1413dd1c3c = t_ebc33845b2 * xi2;
-    let t_0a07534bbf = pre.k_51ce0931c4 * t_1413dd1c3c;
-    let t_0d620821f5 = pre.k_11f0c4f9bd + t_0a07534bbf;
-    let t_073686633c = a3 * t_0d620821f5;
+    let t_5c4d89dae2 = pre.k_b0987840c2 * t_1413dd1c3c;
+    let t_ae0e4c7960 = pre.k_11f0c4f9bd + t_5c4d89dae2;
+    let t_4005f3f835 = a3 * t_ae0e4c7960;
     let t_bb9b4aaa0a = pre.k_119bc7c4e3 * xi2;
     let t_6587b5dba6 = pre.k_25632fe52f + t_bb9b4aaa0a;
     let t_16130176ae = dxi3 * t_6587b5dba6;
@@ -21729,15 +23096,12 @@ pub fn parameter_jacobian<T: Real>(
     let t_e3de069923 = pre.k_c126a21d62 * t_01bf92e144;
     let t_d689fb5037 = t_0bce450222 + t_493baeddfe + t_e3de069923;
     let t_4612335fc8 = dxi2 * t_d689fb5037;
-    let t_80e4ddcedc = pre.k_6c77e94c7f * xi2_past_support_step;
-    let t_cf912a0574 = pre.k_b2ecc0542e * xi2_past_support;
-    let t_6ac6279cf9 = pre.k_41629608af + t_80e4ddcedc + t_cf912a0574;
-    let t_d8b1451cb0 = t_6ac6279cf9 * t_cf5445d804;
-    let t_0941967544 = pre.k_dd9c545c97 * t_d8b1451cb0;
-    let t_32ce627b74 = a2 * t_5f84814bef;
-    let t_88c0f2ea11 = pre.k_f991329d4c * t_32ce627b74;
-    let t_687bcb05af = t_0941967544 + t_88c0f2ea11;
-    let t_7658c23155 = t_687bcb05af * xi4;
+    let t_9316f87f1b = pre.k_57c56a38a2 * t_cf5445d804;
+    let t_3dd354bcd3 = pre.k_944b8e1c8e * t_9316f87f1b;
+    let t_0a33dafe5b = a2 * t_6587b5dba6;
+    let t_945ff6e85f = pre.k_fba821110b * t_0a33dafe5b;
+    let t_29851b9c25 = t_3dd354bcd3 + t_945ff6e85f;
+    let t_78803bef78 = t_29851b9c25 * xi3;
     let t_08f1c66415 = pre.k_14c00edfc6 * t_1413dd1c3c;
     let t_bc751ab322 = pre.k_1124d884a2 + t_08f1c66415;
     let t_4013bcf1c0 = t_bc751ab322 * xi3;
@@ -21747,50 +23111,32 @@ pub fn parameter_jacobian<T: Real>(
     let t_c6edd4944a = pre.k_f1fc5cc384 * t_4156dfc131;
     let t_cab21af833 = pre.k_731cf06195 + t_c6edd4944a;
     let t_7fb9a9d93b = t_cab21af833 * xi5;
-    let t_b997a1ef7d = pre.k_28414f30d1 * xi2_past_support;
-    let t_572e1f9826 = pre.k_28415030d1 + t_b997a1ef7d;
-    let t_2ce2efde47 = t_572e1f9826 * t_9af291c0e9;
-    let t_4aa000afd1 = pre.k_6465d9e517 * xi2;
-    let t_f66aead526 = pre.k_d101954a8a + t_4aa000afd1;
-    let t_bf205f8a6d = t_f66aead526 * xi2;
-    let t_2ace24ba09 = t_2ce2efde47 + t_bf205f8a6d;
     let t_e923a67aa5 = pre.k_8407c2edfe * t_2ace24ba09;
     let t_c6acc784d6 = pre.k_039a36de9c + t_e923a67aa5;
     let t_aea5c36cc2 = t_c6acc784d6 * xi4;
     let t_780d6a95ce = t_4013bcf1c0 + t_7fb9a9d93b + t_aea5c36cc2;
     let t_7ef9d6d3e6 = t_4169bae1ff * t_780d6a95ce;
-    let t_f40e9ade8c = pre.k_9ef8d0f3d6 * t_2ace24ba09;
-    let t_134a906e0e = pre.k_0b24ac7dba + t_f40e9ade8c;
-    let t_acd4b1d921 = a4 * t_134a906e0e;
     let t_f253bbc50c = a2 * t_2bfd4544d7;
-    let t_41dab5e58b = pre.k_82a48adf8c * t_f253bbc50c;
+    let t_1c25346cf3 = pre.k_015fd9d7db * t_f253bbc50c;
     let t_dcebe0935a = pre.k_e6c88f4889 * t_cf5445d804;
     let t_82e6bc3b79 = pre.k_aa3dd9a907 * t_dcebe0935a;
-    let t_0badfcffaf = t_41dab5e58b + t_82e6bc3b79;
-    let t_ea614c7f06 = t_0badfcffaf * xi5;
-    let t_9316f87f1b = pre.k_57c56a38a2 * t_cf5445d804;
-    let t_3dd354bcd3 = pre.k_944b8e1c8e * t_9316f87f1b;
-    let t_0a33dafe5b = a2 * t_6587b5dba6;
-    let t_7f8fd0f5f2 = pre.k_3273eeedf4 * t_0a33dafe5b;
-    let t_07833f8147 = t_3dd354bcd3 + t_7f8fd0f5f2;
-    let t_ef5a9753fc = t_07833f8147 * xi3;
-    let t_637d0498f8 = pre.k_6476ab0201 * t_4156dfc131;
-    let t_b3cf163820 = pre.k_ff453e0c94 + t_637d0498f8;
-    let t_f806e269a8 = a5 * t_b3cf163820;
-    let t_5c24f0d015 = t_073686633c + t_4612335fc8 + t_7658c23155 + t_7ef9d6d3e6
-        + t_acd4b1d921 + t_ea614c7f06 + t_ef5a9753fc + t_f806e269a8;
-    let t_0fde4f4f82 = t_5c24f0d015 * t_8693a5ec29;
-    let t_e22595f7cc = pre.k_69084496f0 * t_1413dd1c3c;
-    let t_6093c0bf8e = pre.k_19f4e40ce2 + t_e22595f7cc;
-    let t_21b42aab09 = t_6093c0bf8e * t_d30c3cd9bd;
-    let t_98f5045406 = pre.k_e7dfc40726 * t_2ace24ba09;
-    let t_9c4e5d9fa5 = pre.k_dff1810f53 + t_98f5045406;
-    let t_9a7c35b2ff = t_9c4e5d9fa5 * t_d30fa4d9bd;
-    let t_3ee8921287 = pre.k_0fea34d5dc * t_4156dfc131;
-    let t_b6ee099e3f = pre.k_04657939f7 + t_3ee8921287;
-    let t_9d11ac1183 = t_b6ee099e3f * t_d312c8d9bd;
-    let t_73c883cf21 = t_21b42aab09 + t_9a7c35b2ff + t_9d11ac1183;
-    let t_8c9a3d543d = t_609dea5a76 * t_73c883cf21;
+    let t_1c0ca3dec0 = t_1c25346cf3 + t_82e6bc3b79;
+    let t_9cdd05fdc8 = t_1c0ca3dec0 * xi5;
+    let t_80e4ddcedc = pre.k_6c77e94c7f * xi2_past_support_step;
+    let t_cf912a0574 = pre.k_b2ecc0542e * xi2_past_support;
+    let t_6ac6279cf9 = pre.k_41629608af + t_80e4ddcedc + t_cf912a0574;
+    let t_d8b1451cb0 = t_6ac6279cf9 * t_cf5445d804;
+    let t_0941967544 = pre.k_dd9c545c97 * t_d8b1451cb0;
+    let t_32ce627b74 = a2 * t_5f84814bef;
+    let t_d3f2d51491 = pre.k_a38db47a41 * t_32ce627b74;
+    let t_c475db6a3a = t_0941967544 + t_d3f2d51491;
+    let t_a205c132d5 = t_c475db6a3a * xi4;
+    let t_7b77736c0b = pre.k_b48c7dbd98 * t_4156dfc131;
+    let t_770df746df = pre.k_ff453e0c94 + t_7b77736c0b;
+    let t_ce863ad2e3 = a5 * t_770df746df;
+    let t_f38b2c0c5d = t_05f9ad63ef + t_4005f3f835 + t_4612335fc8 + t_78803bef78
+        + t_7ef9d6d3e6 + t_9cdd05fdc8 + t_a205c132d5 + t_ce863ad2e3;
+    let t_7947a2e1da = t_8693a5ec29 * t_f38b2c0c5d;
     let t_16e6036332 = dxi2 * xi4;
     let t_fe8398dec5 = t_16e6036332 * t_5f84814bef;
     let t_31a76c2956 = pre.k_675f477a7b * t_fe8398dec5;
@@ -21811,82 +23157,60 @@ pub fn parameter_jacobian<T: Real>(
     let t_fd10b2f642 = t_31a76c2956 + t_a5ca3e68a7 + t_a8f7ff7ffb + t_ece57b661e
         + t_ed77e928c8 + t_fb2bcf7192;
     let t_e0fbe99132 = t_c9655670e8 * t_fd10b2f642;
-    let t_e8c981fb42 = t_0fde4f4f82 + t_8c9a3d543d + t_e0fbe99132;
+    let t_7bd45ddd41 = pre.k_188f04edb4 * t_4156dfc131;
+    let t_1c09f8c374 = pre.k_04657939f7 + t_7bd45ddd41;
+    let t_434e668a45 = t_1c09f8c374 * t_d312c8d9bd;
+    let t_fcd7343ab1 = pre.k_bbf7e2b3ef * t_2ace24ba09;
+    let t_1047796ef2 = pre.k_dff1810f53 + t_fcd7343ab1;
+    let t_54aa28165f = t_1047796ef2 * t_d30fa4d9bd;
+    let t_2605e14059 = pre.k_f919c572db * t_1413dd1c3c;
+    let t_cc58b8bae5 = pre.k_19f4e40ce2 + t_2605e14059;
+    let t_7bdf8afc9b = t_cc58b8bae5 * t_d30c3cd9bd;
+    let t_e219ec395c = t_434e668a45 + t_54aa28165f + t_7bdf8afc9b;
+    let t_fc10bd162a = t_609dea5a76 * t_e219ec395c;
+    let t_2744ac775a = t_7947a2e1da + t_e0fbe99132 + t_fc10bd162a;
     let t_10dbd36350 = pre.k_b5789f5119 * xi2;
     let t_bc9defa5a1 = pre.k_f2accf0b2a + t_10dbd36350;
     let t_75aa8647f1 = t_bc9defa5a1 * xi2;
     let t_bdd2cf6ab5 = pre.k_5a28f315e9 * t_2057b5de49;
     let t_344f1174a5 = t_75aa8647f1 + t_bdd2cf6ab5;
-    let t_fff3eb4a89 = pre.k_f5501562dc * t_344f1174a5;
-    let t_972b4c7fdf = pre.k_5be0e50aa6 + t_fff3eb4a89;
-    let t_00534dbc80 = t_972b4c7fdf * t_d30fa4d9bd;
+    let t_b941fa09b9 = pre.k_bee9fb6cb7 * t_344f1174a5;
+    let t_186de6e275 = pre.k_5be0e50aa6 + t_b941fa09b9;
+    let t_2ce32a1b39 = t_186de6e275 * t_d30fa4d9bd;
+    let t_0bb2087e32 = pre.k_e4603299e2 * xi2;
+    let t_c3123e4822 = pre.k_45ab245809 + t_0bb2087e32;
+    let t_f3658f3d18 = t_c3123e4822 * xi2;
+    let t_5731a4db4c = pre.k_aa7ace174d * t_f3658f3d18;
+    let t_b79b0bd989 = pre.k_9f0f7284b6 + t_5731a4db4c;
+    let t_7fc6a083c6 = t_b79b0bd989 * t_d30c3cd9bd;
     let t_1330783483 = pre.k_b525b9507e * xi2;
     let t_2b4f8a134e = pre.k_b525ba507e + t_1330783483;
     let t_009f47aed5 = t_2b4f8a134e * xi2;
     let t_b1242cf6e2 = pre.k_59654099b2 + t_009f47aed5;
     let t_1770def27f = t_b1242cf6e2 * xi2;
-    let t_a459aa1df2 = pre.k_2d83244a98 * t_1770def27f;
-    let t_ef382a1720 = pre.k_ea494d2ecb + t_a459aa1df2;
-    let t_1d3e57f17f = t_d312c8d9bd * t_ef382a1720;
-    let t_0bb2087e32 = pre.k_e4603299e2 * xi2;
-    let t_c3123e4822 = pre.k_45ab245809 + t_0bb2087e32;
-    let t_f3658f3d18 = t_c3123e4822 * xi2;
-    let t_b344505c30 = pre.k_4fa845a6b4 * t_f3658f3d18;
-    let t_063e9b93b4 = pre.k_9f0f7284b6 + t_b344505c30;
-    let t_b18a3ced6b = t_063e9b93b4 * t_d30c3cd9bd;
-    let t_e8a0d38fa2 = t_00534dbc80 + t_1d3e57f17f + t_b18a3ced6b;
-    let t_a8ea17fd60 = t_609dea5a76 * t_e8a0d38fa2;
-    let t_9bfd5d6dad = pre.k_f6fadc8113 * t_344f1174a5;
-    let t_31b8a35b28 = pre.k_fbcc1c0f32 + t_9bfd5d6dad;
-    let t_45ae61ca17 = dxi4 * t_31b8a35b28;
-    let t_010b24c8a6 = pre.k_a5938d97f0 * t_9af291c0e9;
-    let t_4ce247a1f0 = pre.k_f615dd67d4 * xi2;
-    let t_c2c9e06397 = pre.k_d04683336b + t_010b24c8a6 + t_4ce247a1f0;
-    let t_ceaac12fc0 = t_16e6036332 * t_c2c9e06397;
-    let t_7c5ebf07bd = pre.k_fbc8c1a092 * t_ceaac12fc0;
-    let t_155e40821b = pre.k_d705f2d2bb * t_1770def27f;
-    let t_a76890dfae = pre.k_9ece33d9ce + t_155e40821b;
-    let t_85c30a2c68 = dxi5 * t_a76890dfae;
-    let t_0ef60926cf = pre.k_51deb77c3b * t_f3658f3d18;
-    let t_f5c19903c5 = pre.k_1be577c05e + t_0ef60926cf;
-    let t_98c6ba2c90 = dxi3 * t_f5c19903c5;
+    let t_406967a22e = pre.k_7cc01269c8 * t_1770def27f;
+    let t_8700b86122 = pre.k_ea494d2ecb + t_406967a22e;
+    let t_b9035aba31 = t_8700b86122 * t_d312c8d9bd;
+    let t_3eb30e55ea = t_2ce32a1b39 + t_7fc6a083c6 + t_b9035aba31;
+    let t_80d1acfff1 = t_3eb30e55ea * t_609dea5a76;
+    let t_4187e273eb = pre.k_06b22a2039 * t_f3658f3d18;
+    let t_876ff613fa = pre.k_3e45914825 + t_4187e273eb;
+    let t_09a84ac81b = a3 * t_876ff613fa;
+    let t_895771d4b5 = pre.k_8b2faf857f * t_344f1174a5;
+    let t_c349119c46 = pre.k_62fb838068 + t_895771d4b5;
+    let t_1f789ee5fd = a4 * t_c349119c46;
     let t_6a74f36094 = pre.k_b9248aafaf * xi2;
     let t_fc4a470508 = pre.k_470d257eba + t_6a74f36094;
     let t_9222450d42 = t_fc4a470508 * xi2;
     let t_185ebcf5c8 = pre.k_c7c86c3066 + t_9222450d42;
-    let t_81b9109066 = t_16e26f6332 * t_185ebcf5c8;
-    let t_9f5602f30f = pre.k_b9e12f3e3e * t_81b9109066;
-    let t_4b11483c86 = pre.k_0fe2f9fe82 * xi2;
-    let t_a35ae4f56e = pre.k_4e10a6b380 + t_4b11483c86;
-    let t_3a16d8ebb9 = t_16e96b6332 * t_a35ae4f56e;
-    let t_b58bce9ad5 = pre.k_0b59f6af95 * t_3a16d8ebb9;
-    let t_aaab4d5fa9 = t_45ae61ca17 + t_7c5ebf07bd + t_85c30a2c68 + t_98c6ba2c90
-        + t_9f5602f30f + t_b58bce9ad5;
-    let t_5be4433df8 = t_609dea5a76 * t_aaab4d5fa9;
-    let t_d80562753d = pre.k_2cb959a95c * t_c9655670e8;
-    let t_a9ac400d7a = t_5be4433df8 + t_d80562753d;
-    let t_c42a383dcb = dxi1 * t_a9ac400d7a;
-    let t_ec33c79478 = a0 * pre.k_adc8cf0794;
-    let t_49837ef411 = pre.k_419f829482 * t_1770def27f;
-    let t_1fa7c32933 = pre.k_d0a5bb1623 + t_49837ef411;
-    let t_0a6fa151a1 = a5 * t_1fa7c32933;
     let t_c4e881fe92 = a2 * t_185ebcf5c8;
-    let t_152d9d41cb = pre.k_73c6f0991e * t_c4e881fe92;
+    let t_e2d71c2925 = pre.k_28c10a8280 * t_c4e881fe92;
     let t_e0ecd0e391 = pre.k_ae23e22f04 * xi2;
     let t_9c4c143633 = pre.k_b00acc8507 + t_e0ecd0e391;
     let t_808d8d8e96 = t_9c4c143633 * t_cf5445d804;
     let t_fc8db83846 = pre.k_53c303a22a * t_808d8d8e96;
-    let t_c331c34191 = t_152d9d41cb + t_fc8db83846;
-    let t_3e533be9d5 = t_c331c34191 * xi5;
-    let t_9452ee3dfa = a2 * t_a35ae4f56e;
-    let t_5fd35b2300 = pre.k_e9e77ca19f * t_9452ee3dfa;
-    let t_541fef862d = pre.k_6a325ff932 * t_cf5445d804;
-    let t_bc48183fb5 = pre.k_aac43bd94f * t_541fef862d;
-    let t_e847082b31 = t_5fd35b2300 + t_bc48183fb5;
-    let t_4f2ece02a2 = t_e847082b31 * xi3;
-    let t_851a5044c6 = pre.k_732e11a0ec * t_f3658f3d18;
-    let t_3956fec2e3 = pre.k_3e45914825 + t_851a5044c6;
-    let t_67087049cc = a3 * t_3956fec2e3;
+    let t_c75794a5b8 = t_e2d71c2925 + t_fc8db83846;
+    let t_55b8878692 = t_c75794a5b8 * xi5;
     let t_804120bc80 = pre.k_b9d8adaac8 * t_344f1174a5;
     let t_ab18829b57 = pre.k_7a8fd201c3 + t_804120bc80;
     let t_00f23c6289 = t_ab18829b57 * xi4;
@@ -21898,7 +23222,20 @@ pub fn parameter_jacobian<T: Real>(
     let t_84c82c64e0 = t_eb2761bb14 * xi3;
     let t_0dcc703528 = t_00f23c6289 + t_670428d1b5 + t_84c82c64e0;
     let t_8d519442b7 = t_0dcc703528 * t_4169bae1ff;
+    let t_110043eea7 = pre.k_81f534afe3 * xi2_past_support;
+    let t_0a07ed163a = pre.k_a9ad5181a8 + t_110043eea7;
+    let t_4e9e3db037 = t_0a07ed163a * t_cf5445d804;
+    let t_177418526f = pre.k_1c236563ba * t_4e9e3db037;
+    let t_010b24c8a6 = pre.k_a5938d97f0 * t_9af291c0e9;
+    let t_4ce247a1f0 = pre.k_f615dd67d4 * xi2;
+    let t_c2c9e06397 = pre.k_d04683336b + t_010b24c8a6 + t_4ce247a1f0;
+    let t_76e5c0ceea = a2 * t_c2c9e06397;
+    let t_dfab5e39ae = pre.k_10021b9b26 * t_76e5c0ceea;
+    let t_6b4780e462 = t_177418526f + t_dfab5e39ae;
+    let t_8e1991a9da = t_6b4780e462 * xi4;
     let t_a5a58c9d96 = a1 * pre.k_bfcc80a37c;
+    let t_4b11483c86 = pre.k_0fe2f9fe82 * xi2;
+    let t_a35ae4f56e = pre.k_4e10a6b380 + t_4b11483c86;
     let t_fb1da4a6c2 = dxi3 * t_a35ae4f56e;
     let t_56e2fc0bc3 = pre.k_fa5a40e4c3 * t_fb1da4a6c2;
     let t_eabfb418d4 = dxi5 * t_185ebcf5c8;
@@ -21907,23 +23244,43 @@ pub fn parameter_jacobian<T: Real>(
     let t_e0a9ac5b35 = pre.k_12b407fbe0 * t_c4a99696dc;
     let t_ca6494b663 = t_56e2fc0bc3 + t_7f800e5bff + t_e0a9ac5b35;
     let t_c0cf59646b = dxi2 * t_ca6494b663;
-    let t_c2f64baf37 = pre.k_6e8ae4a0c0 * t_344f1174a5;
-    let t_e5842536f2 = pre.k_62fb838068 + t_c2f64baf37;
-    let t_cd53e992ff = a4 * t_e5842536f2;
-    let t_110043eea7 = pre.k_81f534afe3 * xi2_past_support;
-    let t_0a07ed163a = pre.k_a9ad5181a8 + t_110043eea7;
-    let t_4e9e3db037 = t_0a07ed163a * t_cf5445d804;
-    let t_177418526f = pre.k_1c236563ba * t_4e9e3db037;
-    let t_76e5c0ceea = a2 * t_c2c9e06397;
-    let t_5c3f0673e7 = pre.k_e1125e5175 * t_76e5c0ceea;
-    let t_64663d9dab = t_177418526f + t_5c3f0673e7;
-    let t_f57d4e82b5 = t_64663d9dab * xi4;
-    let t_f9a2b611aa = t_0a6fa151a1 + t_3e533be9d5 + t_4f2ece02a2 + t_67087049cc
-        + t_8d519442b7 + t_a5a58c9d96 + t_c0cf59646b + t_cd53e992ff + t_f57d4e82b5;
-    let t_f1bd44b958 = t_8693a5ec29 * t_f9a2b611aa;
+    let t_9452ee3dfa = a2 * t_a35ae4f56e;
+    let t_797e9892db = pre.k_ae4ff9a6b4 * t_9452ee3dfa;
+    let t_541fef862d = pre.k_6a325ff932 * t_cf5445d804;
+    let t_bc48183fb5 = pre.k_aac43bd94f * t_541fef862d;
+    let t_b927943ae8 = t_797e9892db + t_bc48183fb5;
+    let t_c75cba4253 = t_b927943ae8 * xi3;
+    let t_2685b4d4bb = pre.k_4514d889e8 * t_1770def27f;
+    let t_18faf579f2 = pre.k_d0a5bb1623 + t_2685b4d4bb;
+    let t_d321998066 = a5 * t_18faf579f2;
+    let t_31ead6da04 = t_09a84ac81b + t_1f789ee5fd + t_55b8878692 + t_8d519442b7
+        + t_8e1991a9da + t_a5a58c9d96 + t_c0cf59646b + t_c75cba4253 + t_d321998066;
+    let t_91fa635e07 = t_31ead6da04 * t_8693a5ec29;
+    let t_9bfd5d6dad = pre.k_f6fadc8113 * t_344f1174a5;
+    let t_31b8a35b28 = pre.k_fbcc1c0f32 + t_9bfd5d6dad;
+    let t_45ae61ca17 = dxi4 * t_31b8a35b28;
+    let t_ceaac12fc0 = t_16e6036332 * t_c2c9e06397;
+    let t_7c5ebf07bd = pre.k_fbc8c1a092 * t_ceaac12fc0;
+    let t_155e40821b = pre.k_d705f2d2bb * t_1770def27f;
+    let t_a76890dfae = pre.k_9ece33d9ce + t_155e40821b;
+    let t_85c30a2c68 = dxi5 * t_a76890dfae;
+    let t_0ef60926cf = pre.k_51deb77c3b * t_f3658f3d18;
+    let t_f5c19903c5 = pre.k_1be577c05e + t_0ef60926cf;
+    let t_98c6ba2c90 = dxi3 * t_f5c19903c5;
+    let t_81b9109066 = t_16e26f6332 * t_185ebcf5c8;
+    let t_9f5602f30f = pre.k_b9e12f3e3e * t_81b9109066;
+    let t_3a16d8ebb9 = t_16e96b6332 * t_a35ae4f56e;
+    let t_b58bce9ad5 = pre.k_0b59f6af95 * t_3a16d8ebb9;
+    let t_aaab4d5fa9 = t_45ae61ca17 + t_7c5ebf07bd + t_85c30a2c68 + t_98c6ba2c90
+        + t_9f5602f30f + t_b58bce9ad5;
+    let t_5be4433df8 = t_609dea5a76 * t_aaab4d5fa9;
+    let t_d80562753d = pre.k_2cb959a95c * t_c9655670e8;
+    let t_a9ac400d7a = t_5be4433df8 + t_d80562753d;
+    let t_c42a383dcb = dxi1 * t_a9ac400d7a;
+    let t_ec33c79478 = a0 * pre.k_adc8cf0794;
     let t_f47234909c = a1 * pre.k_adc8d00794;
-    let t_37ea45b571 = pre.k_7e5d74e03c + t_a8ea17fd60 + t_c42a383dcb + t_ec33c79478
-        + t_f1bd44b958 + t_f47234909c;
+    let t_bd3fa38bd3 = pre.k_7e5d74e03c + t_80d1acfff1 + t_91fa635e07 + t_c42a383dcb
+        + t_ec33c79478 + t_f47234909c;
     let t_3035f2a6a0 = contact_a * dxi0;
     let t_e495e7d356 = contact_d * dxi0;
     let t_07eecd2e9f = t_3035f2a6a0 + t_e495e7d356;
@@ -22706,74 +24063,67 @@ pub fn parameter_jacobian<T: Real>(
     let t_d8acc9cc0f = pre.k_046a533efb + t_10cbf59005 + t_2d1c82969c + t_58a1ae6fce
         + t_a8162ab443 + t_d49aa7fe71;
     let t_05d1d64de9 = a5 * pre.k_af56882859;
-    let t_000cf83129 = t_4156dfc131 * t_76dd43490b;
-    let t_82c9658bd7 = pre.k_9846abffc7 * t_000cf83129;
-    let t_c521fb55d7 = pre.k_10055fb344 + t_82c9658bd7;
-    let t_7b38d8ff95 = t_c521fb55d7 * t_d312c8d9bd;
+    let t_ae7be5982e = t_1413dd1c3c * t_511e3bff32;
+    let t_d9f4922648 = pre.k_fa731fc2bb * t_ae7be5982e;
+    let t_3e64329b17 = pre.k_e91bccc471 + t_d9f4922648;
+    let t_1a9528ae65 = t_3e64329b17 * t_d30c3cd9bd;
+    let t_2c94d9ad66 = t_2ace24ba09 * t_511e3bff32;
+    let t_14d2327e5c = pre.k_3f8c9f5d39 * t_2c94d9ad66;
+    let t_2ffdc5d8b5 = t_1413dd1c3c * t_2f5ada800b;
+    let t_6c7174473a = pre.k_8d674e5b99 * t_2ffdc5d8b5;
+    let t_0174100294 = pre.k_03c1092c73 + t_14d2327e5c + t_6c7174473a;
+    let t_3854803db5 = t_0174100294 * t_d30fa4d9bd;
+    let t_05455b87d2 = pre.k_339b588156 * t_1413dd1c3c;
+    let t_d580de6ce2 = t_6587b5dba6 * xi2;
+    let t_2efcff6227 = pre.k_b3006f9b9f * t_d580de6ce2;
+    let t_75097a3f77 = t_05455b87d2 + t_2efcff6227;
+    let t_473513dcb5 = a2 * t_75097a3f77;
+    let t_c18eb11dde = t_1413dd1c3c * t_76dd43490b;
+    let t_37b00e8aac = pre.k_7ef40fb241 * t_c18eb11dde;
+    let t_1b2f1a87cd = t_4156dfc131 * t_511e3bff32;
+    let t_c5dcb8109c = pre.k_cb40289f33 * t_1b2f1a87cd;
+    let t_400a91f467 = pre.k_efdfd73616 + t_37b00e8aac + t_c5dcb8109c;
+    let t_5cfab63b3b = t_400a91f467 * t_d312c8d9bd;
+    let t_8e2838dca9 = t_1413dd1c3c * thrust;
     let t_8f57f52af0 = t_cf5445d804 * xi2;
-    let t_d901593978 = pre.h_923746cbfd * t_8f57f52af0;
-    let t_d9fe95088b = t_4156dfc131 * thrust;
-    let t_7fc234cb41 = t_2bfd4544d7 * xi2;
-    let t_77e6dbf076 = pre.k_bd7847e4df * t_7fc234cb41;
-    let t_883922d212 = pre.k_67bbe387b7 * t_4156dfc131;
-    let t_57754a866c = t_77e6dbf076 + t_883922d212;
-    let t_f2b13e0202 = a2 * t_57754a866c;
-    let t_280f76c69e = t_7b38d8ff95 + t_d901593978 + t_d9fe95088b + t_f2b13e0202;
-    let t_0bd77c15d4 = t_280f76c69e * xi5;
-    let t_4691be9b9b = pre.k_d2933c1fe1 * t_2ace24ba09;
-    let t_455a02c07a = pre.k_59cc640dd0 + t_4691be9b9b;
-    let t_400053d2de = a1 * t_455a02c07a;
-    let t_cfcae63a57 = pre.k_08afa599f2 * xi2;
-    let t_25dcf7eea0 = pre.k_08afa299f2 + t_cfcae63a57;
-    let t_7775e758fc = t_25dcf7eea0 * xi2;
-    let t_37ad5a2162 = pre.k_08afa399f2 + t_7775e758fc;
-    let t_7a87337ba9 = t_37ad5a2162 * xi2;
-    let t_d68a5af88d = pre.k_c557b5a0db + t_7a87337ba9;
-    let t_c0f935010b = t_d68a5af88d * xi2;
-    let t_9b0b2be727 = pre.k_1a5235a64a * xi2_past_support;
-    let t_cae41fa65c = pre.k_1a5234a64a + t_9b0b2be727;
-    let t_99a9d6af7d = t_cae41fa65c * xi2_past_support;
-    let t_44bbe18414 = pre.k_1a5233a64a + t_99a9d6af7d;
-    let t_4ed9cefae6 = t_44bbe18414 * xi2_past_support;
-    let t_f4336b0ac2 = pre.k_1a5232a64a + t_4ed9cefae6;
-    let t_d0b96b215d = t_9af291c0e9 * t_f4336b0ac2;
-    let t_247a2ea608 = t_c0f935010b + t_d0b96b215d;
-    let t_6cc496a9ba = t_247a2ea608 * t_fca1bf8cca;
-    let t_49075ab39b = pre.k_7d9e9ad51c * t_6cc496a9ba;
-    let t_c245f67bb4 = pre.k_3de2242057 * xi2_past_support;
-    let t_583d2f0561 = pre.k_3de2252057 + t_c245f67bb4;
-    let t_5673bc2407 = t_583d2f0561 * xi2_past_support;
-    let t_dabb77cf9e = pre.k_3de2262057 + t_5673bc2407;
-    let t_f4c60aed08 = t_dabb77cf9e * xi2_past_support;
-    let t_e7ccba2a95 = pre.k_3de2272057 + t_f4c60aed08;
-    let t_c490b58a22 = t_9af291c0e9 * t_e7ccba2a95;
-    let t_9f6df3bcb2 = pre.k_ac1e7db866 * xi2;
-    let t_cac66c4f49 = pre.k_ac1e7cb866 + t_9f6df3bcb2;
-    let t_3bdbf0eef4 = t_cac66c4f49 * xi2;
-    let t_0082cb54b6 = pre.k_f69c05683b + t_3bdbf0eef4;
-    let t_c5bd541d6b = t_0082cb54b6 * xi2;
-    let t_8e34807630 = t_c490b58a22 + t_c5bd541d6b;
-    let t_2d878e0c95 = t_8e34807630 * t_fc9e4b8cca;
-    let t_5b66955dae = pre.k_27f3c2dcd7 * t_2d878e0c95;
-    let t_6433e66744 = pre.k_0b9bda0c4c * t_2ace24ba09;
-    let t_83ce55d301 = pre.k_25c01a23ae * t_32ce627b74;
-    let t_99c9057e8c = pre.k_67f377f4ac * t_d8b1451cb0;
-    let t_2f27d584d8 = pre.k_6f280b5413 * t_2ace24ba09;
-    let t_bf11caa5bb = pre.k_c47c2b563a + t_2f27d584d8;
-    let t_f6cafbba84 = a0 * t_bf11caa5bb;
-    let t_350ea4476a = pre.k_fff80ac497 + t_400053d2de + t_49075ab39b + t_5b66955dae
-        + t_6433e66744 + t_83ce55d301 + t_99c9057e8c + t_f6cafbba84;
-    let t_244b19165c = t_350ea4476a * xi4;
-    let t_9584904cff = pre.k_647f1c3361 * t_2ace24ba09;
-    let t_465d149ca2 = pre.k_24ff28798e + t_9584904cff;
-    let t_77a085e3c6 = a4 * t_465d149ca2;
-    let t_3c11f1c19a = pre.k_783e3818f8 * t_1413dd1c3c;
-    let t_e0c8eff526 = pre.k_b57059a22e + t_3c11f1c19a;
-    let t_02ef85be65 = a1 * t_e0c8eff526;
+    let t_fc037c2a95 = pre.h_5b3cc9a21c * t_8f57f52af0;
+    let t_b3d41f5e85 = t_1a9528ae65 + t_3854803db5 + t_473513dcb5 + t_5cfab63b3b
+        + t_8e2838dca9 + t_fc037c2a95;
+    let t_180ff6eb43 = t_b3d41f5e85 * xi3;
+    let t_a39d7cb20f = pre.k_f72b528ad8 * t_4156dfc131;
+    let t_3e0d3989e9 = pre.k_7e33c8fdc5 + t_a39d7cb20f;
+    let t_03594c96d2 = a5 * t_3e0d3989e9;
+    let t_d8ed954f9e = pre.k_131765f6c5 * t_4156dfc131;
+    let t_d66da57ff8 = pre.k_31c91a390f + t_d8ed954f9e;
+    let t_1857b80d61 = a1 * t_d66da57ff8;
+    let t_bc6529517e = pre.k_92400627fb * t_4156dfc131;
+    let t_e43b7bce02 = pre.k_76e64162b7 + t_bc6529517e;
+    let t_1e046a2321 = a0 * t_e43b7bce02;
+    let t_bf7dfea133 = pre.k_ff6cae28ed * xi2;
+    let t_c75f4e590b = pre.k_ff6ca928ed + t_bf7dfea133;
+    let t_03813a7c76 = t_c75f4e590b * xi2;
+    let t_4ba9e4281a = pre.k_ff6ca828ed + t_03813a7c76;
+    let t_1442a7ae50 = t_4ba9e4281a * xi2;
+    let t_8dcb5eebf0 = pre.k_5c96e98ae9 + t_1442a7ae50;
+    let t_88702b19a2 = t_8dcb5eebf0 * xi2;
+    let t_9866eaceb2 = t_88702b19a2 * t_fca1bf8cca;
+    let t_20fc8a01d8 = pre.k_b22c62dd5c * t_9866eaceb2;
+    let t_9fa44f54bb = pre.k_6c1a47e350 * t_4156dfc131;
+    let t_cb8214cb92 = pre.k_492ce876d0 * t_f253bbc50c;
+    let t_d532251e4e = pre.k_f159c4c1ca * t_dcebe0935a;
+    let t_60462ac68b = pre.k_87ad0ee9ab + t_1857b80d61 + t_1e046a2321 + t_20fc8a01d8
+        + t_9fa44f54bb + t_cb8214cb92 + t_d532251e4e;
+    let t_035b5f33bc = t_60462ac68b * xi5;
+    let t_d35b63215d = pre.k_d02bf38ff0 * t_1413dd1c3c;
+    let t_9c98c8f6e2 = pre.k_fab6348500 + t_d35b63215d;
+    let t_5d7f02a04b = a3 * t_9c98c8f6e2;
+    let t_c8de9f803d = pre.k_31ea8183bd * t_2ace24ba09;
+    let t_d76e45fa5c = pre.k_24ff28798e + t_c8de9f803d;
+    let t_6f070df872 = a4 * t_d76e45fa5c;
+    let t_bf05e0e03c = pre.k_0d06ff24a4 * t_1413dd1c3c;
+    let t_ba5990c9db = pre.k_b57059a22e + t_bf05e0e03c;
+    let t_114baa7afc = a1 * t_ba5990c9db;
     let t_22ca603848 = pre.k_294e6363a5 * t_9316f87f1b;
-    let t_94197d9b1b = pre.k_1a7e25d6e5 * t_1413dd1c3c;
-    let t_3f768e4cd1 = pre.k_ed88b83d99 + t_94197d9b1b;
-    let t_53ead0e9b5 = a0 * t_3f768e4cd1;
     let t_f8e0de713b = pre.k_9715c40eca * xi2;
     let t_838f517927 = pre.k_9715cb0eca + t_f8e0de713b;
     let t_a73d4f9827 = t_838f517927 * xi2;
@@ -22783,8 +24133,11 @@ pub fn parameter_jacobian<T: Real>(
     let t_7e776199e7 = t_f870f0fb9b * xi2;
     let t_0c88382816 = t_7e776199e7 * t_fca1bf8cca;
     let t_67f10df4cd = pre.k_3634ac5969 * t_0c88382816;
+    let t_7887e26ff2 = pre.k_382af64243 * t_0a33dafe5b;
     let t_96cf577923 = pre.k_6aeef0126d * t_1413dd1c3c;
-    let t_a724628991 = pre.k_341af84493 * t_0a33dafe5b;
+    let t_a17bd403d3 = pre.k_87f5e61c00 * t_1413dd1c3c;
+    let t_53b62a7d7d = pre.k_ed88b83d99 + t_a17bd403d3;
+    let t_aaf97149cb = a0 * t_53b62a7d7d;
     let t_9da1b15ba3 = pre.k_d7aa659f92 * xi2;
     let t_725bb33ddf = pre.k_d7aa649f92 + t_9da1b15ba3;
     let t_3405e76005 = t_725bb33ddf * xi2;
@@ -22805,79 +24158,131 @@ pub fn parameter_jacobian<T: Real>(
     let t_599dfa4eaa = t_25825d2abe + t_f150b301f9;
     let t_111b00eb73 = t_599dfa4eaa * t_fc9e4b8cca;
     let t_fbb15535a8 = pre.k_d8424b6c48 * t_111b00eb73;
-    let t_5c465b1538 = pre.k_421c9a74da + t_02ef85be65 + t_22ca603848 + t_53ead0e9b5
-        + t_67f10df4cd + t_96cf577923 + t_a724628991 + t_e51ecd32b3 + t_fbb15535a8;
-    let t_b26bdddb9a = t_5c465b1538 * xi3;
-    let t_a8637af595 = pre.k_49f4a4f6b6 * t_1413dd1c3c;
-    let t_fefb790fe3 = pre.k_fab6348500 + t_a8637af595;
-    let t_bd81f04dd4 = a3 * t_fefb790fe3;
-    let t_bf7dfea133 = pre.k_ff6cae28ed * xi2;
-    let t_c75f4e590b = pre.k_ff6ca928ed + t_bf7dfea133;
-    let t_03813a7c76 = t_c75f4e590b * xi2;
-    let t_4ba9e4281a = pre.k_ff6ca828ed + t_03813a7c76;
-    let t_1442a7ae50 = t_4ba9e4281a * xi2;
-    let t_8dcb5eebf0 = pre.k_5c96e98ae9 + t_1442a7ae50;
-    let t_88702b19a2 = t_8dcb5eebf0 * xi2;
-    let t_9866eaceb2 = t_88702b19a2 * t_fca1bf8cca;
-    let t_20fc8a01d8 = pre.k_b22c62dd5c * t_9866eaceb2;
-    let t_9b62614028 = pre.k_b5cd8fc923 * t_4156dfc131;
-    let t_6747591321 = pre.k_31c91a390f + t_9b62614028;
-    let t_5a7ba20f7d = a1 * t_6747591321;
-    let t_f4520b42d9 = pre.k_99db9b727a * t_4156dfc131;
-    let t_1303eeacc4 = pre.k_76e64162b7 + t_f4520b42d9;
-    let t_6d147a2a00 = a0 * t_1303eeacc4;
-    let t_9fa44f54bb = pre.k_6c1a47e350 * t_4156dfc131;
-    let t_c0c1d8efdc = pre.k_9e3693bee0 * t_f253bbc50c;
-    let t_d532251e4e = pre.k_f159c4c1ca * t_dcebe0935a;
-    let t_3b1170f7f6 = pre.k_87ad0ee9ab + t_20fc8a01d8 + t_5a7ba20f7d + t_6d147a2a00
-        + t_9fa44f54bb + t_c0c1d8efdc + t_d532251e4e;
-    let t_d8e5595c1a = t_3b1170f7f6 * xi5;
-    let t_4b60038176 = pre.k_1d04107c5c * t_4156dfc131;
-    let t_a2d390d208 = pre.k_7e33c8fdc5 + t_4b60038176;
-    let t_df4785c939 = a5 * t_a2d390d208;
+    let t_a5bc568105 = pre.k_421c9a74da + t_114baa7afc + t_22ca603848 + t_67f10df4cd
+        + t_7887e26ff2 + t_96cf577923 + t_aaf97149cb + t_e51ecd32b3 + t_fbb15535a8;
+    let t_a958e8ca55 = t_a5bc568105 * xi3;
+    let t_09659563e3 = pre.k_9a4fa864d1 * t_32ce627b74;
+    let t_cfcae63a57 = pre.k_08afa599f2 * xi2;
+    let t_25dcf7eea0 = pre.k_08afa299f2 + t_cfcae63a57;
+    let t_7775e758fc = t_25dcf7eea0 * xi2;
+    let t_37ad5a2162 = pre.k_08afa399f2 + t_7775e758fc;
+    let t_7a87337ba9 = t_37ad5a2162 * xi2;
+    let t_d68a5af88d = pre.k_c557b5a0db + t_7a87337ba9;
+    let t_c0f935010b = t_d68a5af88d * xi2;
+    let t_9b0b2be727 = pre.k_1a5235a64a * xi2_past_support;
+    let t_cae41fa65c = pre.k_1a5234a64a + t_9b0b2be727;
+    let t_99a9d6af7d = t_cae41fa65c * xi2_past_support;
+    let t_44bbe18414 = pre.k_1a5233a64a + t_99a9d6af7d;
+    let t_4ed9cefae6 = t_44bbe18414 * xi2_past_support;
+    let t_f4336b0ac2 = pre.k_1a5232a64a + t_4ed9cefae6;
+    let t_d0b96b215d = t_9af291c0e9 * t_f4336b0ac2;
+    let t_247a2ea608 = t_c0f935010b + t_d0b96b215d;
+    let t_6cc496a9ba = t_247a2ea608 * t_fca1bf8cca;
+    let t_49075ab39b = pre.k_7d9e9ad51c * t_6cc496a9ba;
+    let t_1135e20095 = pre.k_4e2c61c840 * t_2ace24ba09;
+    let t_8323c669c8 = pre.k_59cc640dd0 + t_1135e20095;
+    let t_53580db94e = a1 * t_8323c669c8;
+    let t_c245f67bb4 = pre.k_3de2242057 * xi2_past_support;
+    let t_583d2f0561 = pre.k_3de2252057 + t_c245f67bb4;
+    let t_5673bc2407 = t_583d2f0561 * xi2_past_support;
+    let t_dabb77cf9e = pre.k_3de2262057 + t_5673bc2407;
+    let t_f4c60aed08 = t_dabb77cf9e * xi2_past_support;
+    let t_e7ccba2a95 = pre.k_3de2272057 + t_f4c60aed08;
+    let t_c490b58a22 = t_9af291c0e9 * t_e7ccba2a95;
+    let t_9f6df3bcb2 = pre.k_ac1e7db866 * xi2;
+    let t_cac66c4f49 = pre.k_ac1e7cb866 + t_9f6df3bcb2;
+    let t_3bdbf0eef4 = t_cac66c4f49 * xi2;
+    let t_0082cb54b6 = pre.k_f69c05683b + t_3bdbf0eef4;
+    let t_c5bd541d6b = t_0082cb54b6 * xi2;
+    let t_8e34807630 = t_c490b58a22 + t_c5bd541d6b;
+    let t_2d878e0c95 = t_8e34807630 * t_fc9e4b8cca;
+    let t_5b66955dae = pre.k_27f3c2dcd7 * t_2d878e0c95;
+    let t_6433e66744 = pre.k_0b9bda0c4c * t_2ace24ba09;
+    let t_5e4bb1d9a7 = pre.k_b05ebcc00c * t_2ace24ba09;
+    let t_c0cd57dc7b = pre.k_c47c2b563a + t_5e4bb1d9a7;
+    let t_7bdf271abf = a0 * t_c0cd57dc7b;
+    let t_99c9057e8c = pre.k_67f377f4ac * t_d8b1451cb0;
+    let t_6bc340155e = pre.k_fff80ac497 + t_09659563e3 + t_49075ab39b + t_53580db94e
+        + t_5b66955dae + t_6433e66744 + t_7bdf271abf + t_99c9057e8c;
+    let t_f1e6cb9617 = t_6bc340155e * xi4;
     let t_13a32c98c2 = pre.k_9efe8eea3f * t_16130176ae;
     let t_a32442c9cc = pre.k_a1ccc7c170 * t_b21583e503;
     let t_c3b8d3e528 = pre.k_1c5102aa7d * t_01bf92e144;
     let t_e4c8fe0170 = t_13a32c98c2 + t_a32442c9cc + t_c3b8d3e528;
     let t_f2a161cc7a = dxi2 * t_e4c8fe0170;
-    let t_5e4aa046dc = t_244b19165c + t_77a085e3c6 + t_b26bdddb9a + t_bd81f04dd4
-        + t_d8e5595c1a + t_df4785c939 + t_f2a161cc7a;
-    let t_4d320da12f = t_5e4aa046dc * t_609dea5a76;
-    let t_77451dca45 = a3 * pre.k_af56822859;
-    let t_936ef99f36 = t_2ace24ba09 * t_76dd43490b;
-    let t_47332679f6 = pre.k_0e51a0204e * t_936ef99f36;
-    let t_c2d6c9f6a5 = t_2f5ada800b * t_4156dfc131;
-    let t_c3dce7fb72 = pre.k_d9f300c029 * t_c2d6c9f6a5;
-    let t_b1ed76ce12 = pre.k_6350f6e2f5 + t_47332679f6 + t_c3dce7fb72;
-    let t_65d285a4f1 = t_b1ed76ce12 * t_d312c8d9bd;
-    let t_abbb31445c = t_2ace24ba09 * thrust;
+    let t_dded6069a4 = t_03594c96d2 + t_035b5f33bc + t_5d7f02a04b + t_6f070df872
+        + t_a958e8ca55 + t_f1e6cb9617 + t_f2a161cc7a;
+    let t_3f7855ce86 = t_609dea5a76 * t_dded6069a4;
+    let t_baf0d2dcff = a4 * t_2ace24ba09;
+    let t_5b72f1b4f5 = pre.k_1bca2870fa * t_baf0d2dcff;
+    let t_9f3d0fa57c = a5 * t_4156dfc131;
+    let t_df0c3089ad = pre.k_21963ada52 * t_9f3d0fa57c;
+    let t_4ca9ca04d3 = a3 * t_1413dd1c3c;
+    let t_f5abaab833 = pre.k_2a3443b23b * t_4ca9ca04d3;
+    let t_b48f0cd689 = t_5b72f1b4f5 + t_df0c3089ad + t_f5abaab833;
+    let t_63f271c3c4 = t_b48f0cd689 * xi2;
     let t_d5574fd326 = t_2ace24ba09 * t_2f5ada800b;
-    let t_b01b7b03c5 = pre.k_1f3efaba4a * t_d5574fd326;
-    let t_21c661ed5b = pre.k_9d0d029147 + t_b01b7b03c5;
-    let t_b087571186 = t_21c661ed5b * t_d30fa4d9bd;
-    let t_13ef289334 = pre.k_18dfd96427 * t_2ace24ba09;
+    let t_52a7c4b63c = pre.k_dc5d948de2 * t_d5574fd326;
+    let t_52a4bdcfac = pre.k_9d0d029147 + t_52a7c4b63c;
+    let t_871fe4ee2a = t_52a4bdcfac * t_d30fa4d9bd;
+    let t_abbb31445c = t_2ace24ba09 * thrust;
     let t_d3a0d4e768 = t_5f84814bef * xi2;
-    let t_6e9be71f36 = pre.k_111f8b2cba * t_d3a0d4e768;
-    let t_5a6cdd4aad = t_13ef289334 + t_6e9be71f36;
-    let t_dcf7cf887e = a2 * t_5a6cdd4aad;
+    let t_00eb1792dc = pre.k_f3094ea7a2 * t_d3a0d4e768;
+    let t_09e8999af8 = pre.k_7c0247b48c * t_2ace24ba09;
+    let t_f3cb88b41a = t_00eb1792dc + t_09e8999af8;
+    let t_b10ebc4e11 = a2 * t_f3cb88b41a;
+    let t_936ef99f36 = t_2ace24ba09 * t_76dd43490b;
+    let t_386dca8f25 = pre.k_ed51adb9aa * t_936ef99f36;
+    let t_c2d6c9f6a5 = t_2f5ada800b * t_4156dfc131;
+    let t_81723c8eb5 = pre.k_24168373b8 * t_c2d6c9f6a5;
+    let t_b73d8da656 = pre.k_6350f6e2f5 + t_386dca8f25 + t_81723c8eb5;
+    let t_dce755168f = t_b73d8da656 * t_d312c8d9bd;
     let t_df720eab1d = pre.k_21b0203a2b * t_6ac6279cf9 * t_8f57f52af0;
-    let t_c9d5d74d3f = t_65d285a4f1 + t_abbb31445c + t_b087571186 + t_dcf7cf887e
+    let t_0a2763fd36 = t_871fe4ee2a + t_abbb31445c + t_b10ebc4e11 + t_dce755168f
         + t_df720eab1d;
-    let t_7c6aed1ade = t_c9d5d74d3f * xi4;
+    let t_6adc84b55a = t_0a2763fd36 * xi4;
+    let t_77451dca45 = a3 * pre.k_af56822859;
+    let t_966083a34c = a4 * pre.k_af56872859;
+    let t_5dfa3f689c = pre.k_1a4afad0a2 * t_b21583e503 * xi2;
+    let t_6fe5450953 = pre.k_98dcb0c3d6 * t_16130176ae * xi2;
+    let t_e39cb9d18c = pre.k_540d67539c * t_01bf92e144 * xi2;
+    let t_9b14175461 = t_5dfa3f689c + t_6fe5450953 + t_e39cb9d18c;
+    let t_a1393574ae = dxi2 * t_9b14175461;
+    let t_000cf83129 = t_4156dfc131 * t_76dd43490b;
+    let t_45d602ce59 = pre.k_7763e85a9c * t_000cf83129;
+    let t_add187b38d = pre.k_10055fb344 + t_45d602ce59;
+    let t_4d0b5cee07 = t_add187b38d * t_d312c8d9bd;
+    let t_c177e57916 = pre.k_f22730f249 * t_4156dfc131;
+    let t_7fc234cb41 = t_2bfd4544d7 * xi2;
+    let t_cd08ef9b50 = pre.k_294461205d * t_7fc234cb41;
+    let t_fbccb3254e = t_c177e57916 + t_cd08ef9b50;
+    let t_6d6786ed43 = a2 * t_fbccb3254e;
+    let t_d901593978 = pre.h_923746cbfd * t_8f57f52af0;
+    let t_d9fe95088b = t_4156dfc131 * thrust;
+    let t_59e63092b2 = t_4d0b5cee07 + t_6d6786ed43 + t_d901593978 + t_d9fe95088b;
+    let t_b1e0535888 = t_59e63092b2 * xi5;
     let t_3246d50a15 = pre.k_4d97d6cd59 * t_9316f87f1b;
     let t_36f69494bf = pre.k_f256e709e3 * xi3;
-    let t_d3dddbe190 = pre.k_a059391c09 * t_1413dd1c3c;
-    let t_38e9eb38b5 = pre.k_cbed83091f + t_d3dddbe190;
-    let t_4ec8d142cd = a1 * t_38e9eb38b5;
-    let t_5968a6b8ed = pre.k_69865e739b * t_0a33dafe5b;
+    let t_3af2fe0b75 = pre.k_eb4ce1d0eb * t_0a33dafe5b;
+    let t_e1c5ea396a = pre.k_4c67920962 * t_1413dd1c3c;
+    let t_e2f36f092d = pre.k_cbed83091f + t_e1c5ea396a;
+    let t_7c4cdcb2bf = a1 * t_e2f36f092d;
     let t_f3bb335b24 = pre.k_7aa6c5e9f6 * xi4;
     let t_f4cb2088e0 = pre.k_59eeda7737 * xi5;
-    let t_22c608d937 = t_3246d50a15 + t_36f69494bf + t_4ec8d142cd + t_5968a6b8ed
+    let t_eb59448e80 = t_3246d50a15 + t_36f69494bf + t_3af2fe0b75 + t_7c4cdcb2bf
         + t_f3bb335b24 + t_f4cb2088e0;
-    let t_280aba85e6 = t_22c608d937 * xi3;
-    let t_465c8448da = pre.k_5b18a19699 * t_2ace24ba09;
-    let t_0f61f74b47 = pre.k_1fe5ebac43 + t_465c8448da;
-    let t_412ae17338 = a4 * t_0f61f74b47;
+    let t_1cbbd95794 = t_eb59448e80 * xi3;
+    let t_f246da271b = pre.k_96d1b017b2 * t_2ace24ba09;
+    let t_7f461803b5 = pre.k_1fe5ebac43 + t_f246da271b;
+    let t_2e9e40f167 = a4 * t_7f461803b5;
+    let t_206df60875 = pre.k_ab69ee75a8 * t_dcebe0935a;
+    let t_1f4c34b13e = pre.k_2cf63e7c4b * t_4156dfc131;
+    let t_cbaf15c5f1 = pre.k_c2c1d8ba46 + t_1f4c34b13e;
+    let t_32293f611a = a1 * t_cbaf15c5f1;
+    let t_b363a84e71 = pre.k_69b6981328 * xi5;
+    let t_f2d2f4baee = pre.k_d50d4350ce * t_f253bbc50c;
+    let t_7a7985e244 = t_206df60875 + t_32293f611a + t_b363a84e71 + t_f2d2f4baee;
+    let t_3a051d1161 = t_7a7985e244 * xi5;
     let t_0ae31db575 = pre.k_3042464f80 * t_1413dd1c3c;
     let t_e8f695a85d = pre.k_cdf34a7588 + t_0ae31db575;
     let t_2203177b43 = dxi3 * t_e8f695a85d;
@@ -22904,70 +24309,30 @@ pub fn parameter_jacobian<T: Real>(
     let t_a3e7091491 = t_2203177b43 + t_4f70018b25 + t_53f4641527 + t_5e3de7269b
         + t_af52a56d6f + t_df48649a40 + t_fb6ef2348f;
     let t_6d65a8af46 = dxi1 * t_a3e7091491;
+    let t_8fa3dc48f5 = pre.k_72663a025c * t_4156dfc131;
+    let t_8345594bd2 = pre.k_4be800dc55 + t_8fa3dc48f5;
+    let t_8b8951ad8e = a5 * t_8345594bd2;
+    let t_2fccd277ba = pre.k_c6c578f328 * t_1413dd1c3c;
+    let t_d7734dcf2a = pre.k_7ec298cb46 + t_2fccd277ba;
+    let t_930d8fe6a2 = a3 * t_d7734dcf2a;
     let t_21b0325663 = pre.k_98ae95fd7e * t_16130176ae;
     let t_968416f089 = pre.k_a4beb3e975 * t_b21583e503;
     let t_9fdf73325b = pre.k_e4a0171872 * t_01bf92e144;
     let t_7a097349cf = t_21b0325663 + t_968416f089 + t_9fdf73325b;
     let t_999837f824 = dxi2 * t_7a097349cf;
-    let t_c5ffd8f78f = pre.k_7fb6244dea * t_1413dd1c3c;
-    let t_efc78c2e16 = pre.k_7ec298cb46 + t_c5ffd8f78f;
-    let t_9f54ab7501 = a3 * t_efc78c2e16;
-    let t_83d63e4933 = pre.k_bd891d3e2f * t_4156dfc131;
-    let t_c84b494740 = pre.k_4be800dc55 + t_83d63e4933;
-    let t_a1c84df69c = a5 * t_c84b494740;
-    let t_206df60875 = pre.k_ab69ee75a8 * t_dcebe0935a;
-    let t_a4c7772829 = pre.k_8aedcd0a46 * t_f253bbc50c;
-    let t_b363a84e71 = pre.k_69b6981328 * xi5;
-    let t_19ec10be7d = pre.k_56529c8af6 * t_4156dfc131;
-    let t_a7c2f821b9 = pre.k_c2c1d8ba46 + t_19ec10be7d;
-    let t_ef84e4da19 = a1 * t_a7c2f821b9;
-    let t_6ba2137d49 = t_206df60875 + t_a4c7772829 + t_b363a84e71 + t_ef84e4da19;
-    let t_ac24b00285 = t_6ba2137d49 * xi5;
     let t_1e212f6de4 = pre.k_eeaabe681d * t_d8b1451cb0;
-    let t_3a9b3b1e69 = pre.k_fe7d219df6 * t_2ace24ba09;
-    let t_ba80f7c295 = pre.k_c44367a91b + t_3a9b3b1e69;
-    let t_8a7018a41c = a1 * t_ba80f7c295;
-    let t_8ea0cb3d53 = pre.k_f76d65527f * t_32ce627b74;
     let t_9bf5f38d30 = pre.k_d476ee77a3 * xi5;
+    let t_28365e5c25 = pre.k_83841e47df * t_2ace24ba09;
+    let t_07bb894123 = pre.k_c44367a91b + t_28365e5c25;
+    let t_a7f40fa012 = a1 * t_07bb894123;
+    let t_e40a622746 = pre.k_2106eed843 * t_32ce627b74;
     let t_e6fbac89a0 = pre.k_d5a7b45c0b * xi4;
-    let t_84e048b603 = t_1e212f6de4 + t_8a7018a41c + t_8ea0cb3d53 + t_9bf5f38d30
+    let t_de38aaef05 = t_1e212f6de4 + t_9bf5f38d30 + t_a7f40fa012 + t_e40a622746
         + t_e6fbac89a0;
-    let t_ed860488ab = t_84e048b603 * xi4;
-    let t_e614840036 = t_280aba85e6 + t_412ae17338 + t_6d65a8af46 + t_999837f824
-        + t_9f54ab7501 + t_a1c84df69c + t_ac24b00285 + t_ed860488ab;
-    let t_7cc429dd67 = t_8693a5ec29 * t_e614840036;
-    let t_966083a34c = a4 * pre.k_af56872859;
-    let t_5dfa3f689c = pre.k_1a4afad0a2 * t_b21583e503 * xi2;
-    let t_6fe5450953 = pre.k_98dcb0c3d6 * t_16130176ae * xi2;
-    let t_e39cb9d18c = pre.k_540d67539c * t_01bf92e144 * xi2;
-    let t_9b14175461 = t_5dfa3f689c + t_6fe5450953 + t_e39cb9d18c;
-    let t_a1393574ae = dxi2 * t_9b14175461;
-    let t_ae7be5982e = t_1413dd1c3c * t_511e3bff32;
-    let t_e81026aead = pre.k_216904da69 * t_ae7be5982e;
-    let t_812f83d3a5 = pre.k_e91bccc471 + t_e81026aead;
-    let t_2cd0e5c1f8 = t_812f83d3a5 * t_d30c3cd9bd;
-    let t_2ffdc5d8b5 = t_1413dd1c3c * t_2f5ada800b;
-    let t_3bdb07bb18 = pre.k_af62244adf * t_2ffdc5d8b5;
-    let t_2c94d9ad66 = t_2ace24ba09 * t_511e3bff32;
-    let t_b1500bf8be = pre.k_939c2e43a7 * t_2c94d9ad66;
-    let t_dc607f4368 = pre.k_03c1092c73 + t_3bdb07bb18 + t_b1500bf8be;
-    let t_54de04b20b = t_d30fa4d9bd * t_dc607f4368;
-    let t_8e2838dca9 = t_1413dd1c3c * thrust;
-    let t_c18eb11dde = t_1413dd1c3c * t_76dd43490b;
-    let t_99e32a1297 = pre.k_33097c2899 * t_c18eb11dde;
-    let t_1b2f1a87cd = t_4156dfc131 * t_511e3bff32;
-    let t_a24b2d8cd6 = pre.k_65cf33d65c * t_1b2f1a87cd;
-    let t_4006476c80 = pre.k_efdfd73616 + t_99e32a1297 + t_a24b2d8cd6;
-    let t_b7c1e2acc1 = t_4006476c80 * t_d312c8d9bd;
-    let t_d580de6ce2 = t_6587b5dba6 * xi2;
-    let t_8bc6369c96 = pre.k_80f6abd740 * t_d580de6ce2;
-    let t_d2b90b1285 = pre.k_99dff20efa * t_1413dd1c3c;
-    let t_4e27ed5803 = t_8bc6369c96 + t_d2b90b1285;
-    let t_e6fc907f78 = a2 * t_4e27ed5803;
-    let t_fc037c2a95 = pre.h_5b3cc9a21c * t_8f57f52af0;
-    let t_56647f95b2 = t_2cd0e5c1f8 + t_54de04b20b + t_8e2838dca9 + t_b7c1e2acc1
-        + t_e6fc907f78 + t_fc037c2a95;
-    let t_b781400fb6 = t_56647f95b2 * xi3;
+    let t_bc27f1efda = t_de38aaef05 * xi4;
+    let t_728b8e1104 = t_1cbbd95794 + t_2e9e40f167 + t_3a051d1161 + t_6d65a8af46
+        + t_8b8951ad8e + t_930d8fe6a2 + t_999837f824 + t_bc27f1efda;
+    let t_e7aba6084f = t_728b8e1104 * t_8693a5ec29;
     let t_19722ad5e6 = pre.k_810148dc5d * t_4156dfc131;
     let t_a6ca88b5d7 = pre.k_24fcf1a2ea + t_19722ad5e6;
     let t_365ad347b8 = t_a6ca88b5d7 * xi5;
@@ -23090,92 +24455,119 @@ pub fn parameter_jacobian<T: Real>(
     let t_c72c2e0292 = t_1577da70c1 + t_6bcf55daee + t_c2bc372a22 + t_c777c7b129
         + t_dc6e9c428d;
     let t_fa56c28edd = dxi1 * t_c72c2e0292;
-    let t_9f3d0fa57c = a5 * t_4156dfc131;
-    let t_98c2eca735 = pre.k_4c90d8e96b * t_9f3d0fa57c;
-    let t_baf0d2dcff = a4 * t_2ace24ba09;
-    let t_9c258df4b3 = pre.k_d50e03bc66 * t_baf0d2dcff;
-    let t_4ca9ca04d3 = a3 * t_1413dd1c3c;
-    let t_de9fba9e3d = pre.k_7bbc54274b * t_4ca9ca04d3;
-    let t_4bf47afabd = t_98c2eca735 + t_9c258df4b3 + t_de9fba9e3d;
-    let t_ff6a5d1cfa = t_4bf47afabd * xi2;
-    let t_28d4a79c44 = t_05d1d64de9 + t_0bd77c15d4 + t_4d320da12f + t_77451dca45
-        + t_7c6aed1ade + t_7cc429dd67 + t_966083a34c + t_a1393574ae + t_b781400fb6
-        + t_fa56c28edd + t_ff6a5d1cfa;
+    let t_bb4ca7e11d = t_05d1d64de9 + t_180ff6eb43 + t_3f7855ce86 + t_63f271c3c4
+        + t_6adc84b55a + t_77451dca45 + t_966083a34c + t_a1393574ae + t_b1e0535888
+        + t_e7aba6084f + t_fa56c28edd;
     let t_0216ca17df = a0 * pre.k_56fc75ab82;
     let t_1bddca6cd2 = pre.k_e387291aaf * t_eabfb418d4 * xi2;
     let t_85856aa7c6 = pre.k_ae4a09c340 * t_fb1da4a6c2 * xi2;
     let t_edf075a78d = pre.k_62c12cfdfb * t_c4a99696dc * xi2;
     let t_c170a53750 = t_1bddca6cd2 + t_85856aa7c6 + t_edf075a78d;
     let t_0461923888 = dxi2 * t_c170a53750;
-    let t_7c720e4ce7 = a5 * t_1770def27f;
-    let t_0634c99504 = pre.k_6763f8210f * t_7c720e4ce7;
-    let t_dda098e95c = a3 * t_f3658f3d18;
-    let t_644a731e8e = pre.k_5735f342f9 * t_dda098e95c;
     let t_ce7d5d7042 = a4 * t_344f1174a5;
-    let t_fb2fe7fc4d = pre.k_49de528eb0 * t_ce7d5d7042;
-    let t_4c62a03257 = t_0634c99504 + t_644a731e8e + t_fb2fe7fc4d;
-    let t_0a18a64052 = t_4c62a03257 * xi2;
+    let t_0d37da0e03 = pre.k_0abad05e6f * t_ce7d5d7042;
+    let t_7c720e4ce7 = a5 * t_1770def27f;
+    let t_243585d176 = pre.k_99c1491a84 * t_7c720e4ce7;
+    let t_dda098e95c = a3 * t_f3658f3d18;
+    let t_ecba0ba266 = pre.k_a5c74aad29 * t_dda098e95c;
+    let t_a3dde03785 = t_0d37da0e03 + t_243585d176 + t_ecba0ba266;
+    let t_0f6088c29c = t_a3dde03785 * xi2;
     let t_1335effd35 = a1 * pre.k_56fc74ab82;
-    let t_06e211ef95 = pre.k_47ec636d8c * t_8f57f52af0 * t_9c4c143633;
-    let t_7a8c8e01c5 = t_1770def27f * thrust;
-    let t_4df191593c = t_185ebcf5c8 * xi2;
-    let t_f717603eb5 = pre.k_d280642803 * t_4df191593c;
-    let t_fb251db3eb = pre.k_4fc3334c7a * t_1770def27f;
-    let t_a94c72a3df = t_f717603eb5 + t_fb251db3eb;
-    let t_8818ac2001 = a2 * t_a94c72a3df;
-    let t_87cada3d85 = t_1770def27f * t_76dd43490b;
-    let t_a7dd4b0116 = pre.k_7defa86dcd * t_87cada3d85;
-    let t_b5edd3a35a = pre.k_357aca2629 + t_a7dd4b0116;
-    let t_ddcbb84834 = t_b5edd3a35a * t_d312c8d9bd;
-    let t_33dfc3b028 = t_06e211ef95 + t_7a8c8e01c5 + t_8818ac2001 + t_ddcbb84834;
-    let t_2dd25c13ce = t_33dfc3b028 * xi5;
     let t_280b1f346a = pre.k_f9907e9651 * t_0a07ed163a * t_8f57f52af0;
     let t_2f7763f4ca = t_2f5ada800b * t_344f1174a5;
-    let t_417e947470 = pre.k_e5bee10670 * t_2f7763f4ca;
-    let t_1125d55266 = pre.k_dd9d8b9d20 + t_417e947470;
-    let t_5d5f30c13e = t_1125d55266 * t_d30fa4d9bd;
-    let t_c22ed3fc06 = t_344f1174a5 * t_76dd43490b;
-    let t_61fc9bc217 = pre.k_0bce8364ec * t_c22ed3fc06;
+    let t_c4eb39faa6 = pre.k_dd2844826c * t_2f7763f4ca;
+    let t_97f7ea89e1 = pre.k_dd9d8b9d20 + t_c4eb39faa6;
+    let t_44b2ea4a58 = t_97f7ea89e1 * t_d30fa4d9bd;
     let t_c9b3307174 = t_1770def27f * t_2f5ada800b;
-    let t_ab81fa9fc2 = pre.k_0d52aad98d * t_c9b3307174;
-    let t_3063928fc6 = pre.k_bad9f14e0d + t_61fc9bc217 + t_ab81fa9fc2;
-    let t_b3519a8cfa = t_3063928fc6 * t_d312c8d9bd;
-    let t_6856395cd5 = pre.k_4f06c1a792 * t_344f1174a5;
-    let t_ec854b2772 = t_c2c9e06397 * xi2;
-    let t_97b2ff8b9f = pre.k_ab294a0c35 * t_ec854b2772;
-    let t_164d952ece = t_6856395cd5 + t_97b2ff8b9f;
-    let t_cbf00bb2a7 = a2 * t_164d952ece;
+    let t_12dcf862d0 = pre.k_a2b797557f * t_c9b3307174;
+    let t_c22ed3fc06 = t_344f1174a5 * t_76dd43490b;
+    let t_675b34657e = pre.k_c51a55ba65 * t_c22ed3fc06;
+    let t_d075bc9131 = pre.k_bad9f14e0d + t_12dcf862d0 + t_675b34657e;
+    let t_8673d23913 = t_d075bc9131 * t_d312c8d9bd;
     let t_cf3afd234e = t_344f1174a5 * thrust;
-    let t_fb8c5bc888 = t_280b1f346a + t_5d5f30c13e + t_b3519a8cfa + t_cbf00bb2a7
-        + t_cf3afd234e;
-    let t_429a5b222a = t_fb8c5bc888 * xi4;
-    let t_687b02fdc5 = a3 * pre.k_56fc76ab82;
-    let t_63f540aa41 = pre.k_1762eaaaaa * t_344f1174a5;
-    let t_1d12658724 = pre.k_db7b3e3ba7 + t_63f540aa41;
-    let t_18d83adccb = a4 * t_1d12658724;
-    let t_2fe1f1bb31 = pre.k_831dd23722 * t_808d8d8e96;
-    let t_69ae7b3567 = pre.k_eede404e07 * t_c4e881fe92;
-    let t_e411a69fff = pre.k_3a9c4c612a * xi2;
-    let t_b16b11a2c9 = pre.k_3a9c4b612a + t_e411a69fff;
-    let t_1e0c69601c = t_b16b11a2c9 * xi2;
-    let t_7af32031eb = pre.k_3a9c52612a + t_1e0c69601c;
-    let t_e79194e4ae = t_7af32031eb * xi2;
-    let t_9473b20273 = pre.k_3a9c51612a + t_e79194e4ae;
-    let t_3f27e29db3 = t_9473b20273 * xi2;
-    let t_df997f1429 = pre.k_5692d97a86 + t_3f27e29db3;
-    let t_5549c206db = t_df997f1429 * xi2;
-    let t_b0189df3a9 = t_5549c206db * t_fca1bf8cca;
-    let t_88203abefd = pre.k_b556a6c941 * t_b0189df3a9;
-    let t_6aa22e9fa9 = pre.k_05863c4fc3 * t_1770def27f;
-    let t_e75ef4563c = pre.k_f8c028f47a + t_6aa22e9fa9;
-    let t_a7556a82a3 = a1 * t_e75ef4563c;
-    let t_4a0c4b8815 = pre.k_06fd26d498 * t_1770def27f;
-    let t_dd81e156d0 = pre.k_2abfbd20b5 + t_4a0c4b8815;
-    let t_ce4ec42488 = a0 * t_dd81e156d0;
-    let t_fcdea265ff = pre.k_3ff490eb1a * t_1770def27f;
-    let t_bb5fed94c5 = pre.k_77f5e07890 + t_2fe1f1bb31 + t_69ae7b3567 + t_88203abefd
-        + t_a7556a82a3 + t_ce4ec42488 + t_fcdea265ff;
-    let t_2e86d660d0 = t_bb5fed94c5 * xi5;
+    let t_a07407bee0 = pre.k_d9242df41a * t_344f1174a5;
+    let t_ec854b2772 = t_c2c9e06397 * xi2;
+    let t_ee40e2cb46 = pre.k_5a8f78fde0 * t_ec854b2772;
+    let t_8e8a508269 = t_a07407bee0 + t_ee40e2cb46;
+    let t_dcd5da0e0a = a2 * t_8e8a508269;
+    let t_0546e4bee7 = t_280b1f346a + t_44b2ea4a58 + t_8673d23913 + t_cf3afd234e
+        + t_dcd5da0e0a;
+    let t_26a60cf510 = t_0546e4bee7 * xi4;
+    let t_c4aedb8f87 = pre.k_e578e2fd4c * t_344f1174a5;
+    let t_00483f57b2 = pre.k_10d2fabb46 + t_c4aedb8f87;
+    let t_06e180faf1 = a4 * t_00483f57b2;
+    let t_4c1da1ff5e = pre.k_7232b611db * t_c4e881fe92;
+    let t_63e99b93dd = pre.k_1d94126f21 * xi5;
+    let t_0f4f64944b = pre.k_306298ebff * t_1770def27f;
+    let t_22ccd1efac = pre.k_da67be2e5d + t_0f4f64944b;
+    let t_6ad4f07a87 = a1 * t_22ccd1efac;
+    let t_fbbc1b2916 = pre.k_cb98df3542 * t_808d8d8e96;
+    let t_47590fe40c = t_4c1da1ff5e + t_63e99b93dd + t_6ad4f07a87 + t_fbbc1b2916;
+    let t_10af486073 = t_47590fe40c * xi5;
+    let t_1985819cf8 = pre.k_b84c4c09d1 * t_ceaac12fc0;
+    let t_af98b63025 = pre.k_147b8e6878 * t_1770def27f;
+    let t_436a16243e = pre.k_e9090d1567 + t_af98b63025;
+    let t_426dc06d1c = dxi5 * t_436a16243e;
+    let t_99c47edc25 = pre.k_678353d9bb * t_1770def27f;
+    let t_fbc0487bb4 = pre.k_8efb84abdb + t_99c47edc25;
+    let t_2e18cad8ba = t_fbc0487bb4 * xi5;
+    let t_363b46761b = pre.k_aba31e26d0 * t_344f1174a5;
+    let t_1f1f243ab5 = pre.k_2ef28ec7c7 + t_363b46761b;
+    let t_3fc7b7cfb6 = t_1f1f243ab5 * xi4;
+    let t_7b8af2f732 = pre.k_7da943d889 * t_f3658f3d18;
+    let t_e992398cb2 = pre.k_31808eec74 + t_7b8af2f732;
+    let t_c85ddf1732 = t_e992398cb2 * xi3;
+    let t_981847ed47 = pre.k_d53285e119 + t_2e18cad8ba + t_3fc7b7cfb6 + t_c85ddf1732;
+    let t_5c6dee30b2 = dxi1 * t_981847ed47;
+    let t_fa3409c128 = pre.k_9c1ffaa0e1 * t_f3658f3d18;
+    let t_73c4886efa = pre.k_b3b522e768 + t_fa3409c128;
+    let t_e4cdc5c482 = dxi3 * t_73c4886efa;
+    let t_e8875c5770 = pre.k_a06a08a48f * t_81b9109066;
+    let t_ebc7cdd313 = pre.k_e9c22e5aff * t_3a16d8ebb9;
+    let t_297964128b = pre.k_c548c2e50c * t_344f1174a5;
+    let t_f89b29401d = pre.k_2b907a6943 + t_297964128b;
+    let t_f169270b38 = dxi4 * t_f89b29401d;
+    let t_1744377f78 = t_1985819cf8 + t_426dc06d1c + t_5c6dee30b2 + t_e4cdc5c482
+        + t_e8875c5770 + t_ebc7cdd313 + t_f169270b38;
+    let t_3c5d5b9538 = dxi1 * t_1744377f78;
+    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
+    let t_f1e4e54213 = pre.k_4dd9dc0d4e * t_1770def27f;
+    let t_0e5626c9e4 = pre.k_4bb8ad47dc + t_f1e4e54213;
+    let t_551c11da3e = a5 * t_0e5626c9e4;
+    let t_47499b764a = pre.k_21c2bdaf8b * xi4;
+    let t_bb2384158c = pre.k_990c27f69a * t_344f1174a5;
+    let t_eb5e94ada4 = pre.k_76fa958393 + t_bb2384158c;
+    let t_5a2700b7c6 = a1 * t_eb5e94ada4;
+    let t_8ff1459be7 = pre.k_8a98266eaf * t_4e9e3db037;
+    let t_b07b8e7e21 = pre.k_1ac80dcdd5 * t_76e5c0ceea;
+    let t_dc7c968e81 = pre.k_54fce9829c * xi5;
+    let t_1958f783b6 = t_47499b764a + t_5a2700b7c6 + t_8ff1459be7 + t_b07b8e7e21
+        + t_dc7c968e81;
+    let t_b7530ac627 = t_1958f783b6 * xi4;
+    let t_09ffc48cf3 = pre.k_688fb4ae0a * xi3;
+    let t_6270ae48a5 = pre.k_783ae62d7f * xi5;
+    let t_76af89f0b1 = pre.k_4c464fec0a * t_541fef862d;
+    let t_08f99cb0e6 = pre.k_4cbc4a5f04 * t_f3658f3d18;
+    let t_5895b035ea = pre.k_7f51f3b732 + t_08f99cb0e6;
+    let t_ae2f81633e = a1 * t_5895b035ea;
+    let t_ee0cdc6056 = pre.k_27d0941cac * xi4;
+    let t_eef42e45e6 = pre.k_9b809630c4 * t_9452ee3dfa;
+    let t_8ae8684631 = t_09ffc48cf3 + t_6270ae48a5 + t_76af89f0b1 + t_ae2f81633e
+        + t_ee0cdc6056 + t_eef42e45e6;
+    let t_c13d0cbb74 = t_8ae8684631 * xi3;
+    let t_c7e3ac70c4 = a1 * pre.k_496fe928dc;
+    let t_d76396236a = pre.k_0eaacb2ee6 * t_f3658f3d18;
+    let t_367040b37e = pre.k_05b47b26c1 + t_d76396236a;
+    let t_e00eb97cce = a3 * t_367040b37e;
+    let t_8c8db9870a = pre.k_c82c5f8e51 * t_c4a99696dc;
+    let t_b25968686b = pre.k_f32fac1cbe * t_fb1da4a6c2;
+    let t_dca5f579b6 = pre.k_90d1ff6969 * t_eabfb418d4;
+    let t_c35b2a43c5 = t_8c8db9870a + t_b25968686b + t_dca5f579b6;
+    let t_e7ad230ea5 = dxi2 * t_c35b2a43c5;
+    let t_1d1f6b3a66 = pre.k_87e9f77da9 + t_06e180faf1 + t_10af486073 + t_3c5d5b9538
+        + t_545fbfda20 + t_551c11da3e + t_b7530ac627 + t_c13d0cbb74 + t_c7e3ac70c4
+        + t_e00eb97cce + t_e7ad230ea5;
+    let t_2d7d94c42a = t_1d1f6b3a66 * t_8693a5ec29;
     let t_00f33be891 = pre.k_7bfede4515 * xi2;
     let t_90439824ac = pre.k_7bfed94515 + t_00f33be891;
     let t_16de43644e = t_90439824ac * xi2;
@@ -23204,18 +24596,47 @@ pub fn parameter_jacobian<T: Real>(
     let t_ca035cf483 = t_320984b72a * xi2;
     let t_9999f4659e = t_ca035cf483 * t_fca8cb8cca;
     let t_4b612a77ab = pre.k_e660b975aa * t_9999f4659e;
-    let t_4deedc0d89 = pre.k_97d9b2c0bd * t_9452ee3dfa;
-    let t_b8cc6029e3 = pre.k_46393eabee * t_f3658f3d18;
-    let t_8c95a14d6b = pre.k_e330be218f + t_b8cc6029e3;
-    let t_8676be51e4 = a1 * t_8c95a14d6b;
-    let t_faea3ff6f2 = pre.k_4ee3a65f19 * t_f3658f3d18;
-    let t_30da5ac09c = pre.k_d22d0bf9ef + t_faea3ff6f2;
-    let t_cf92fb4619 = a0 * t_30da5ac09c;
+    let t_b885cf3f5c = pre.k_c9cf23d85f * t_f3658f3d18;
+    let t_695c892d65 = pre.k_d22d0bf9ef + t_b885cf3f5c;
+    let t_510d0f7023 = a0 * t_695c892d65;
+    let t_8554963cbc = pre.k_bc9cbac3a7 * t_9452ee3dfa;
+    let t_7461caafd9 = pre.k_76263b9a16 * t_f3658f3d18;
+    let t_369eedb202 = pre.k_e330be218f + t_7461caafd9;
+    let t_ae8a737c68 = a1 * t_369eedb202;
     let t_cf9dd5509e = pre.k_32701ad5c4 * t_541fef862d;
-    let t_d130eee3a1 = pre.k_faa54098a7 + t_032d0fc3c7 + t_288deb25a4 + t_43dd9cec91
-        + t_4b612a77ab + t_4deedc0d89 + t_8676be51e4 + t_cf92fb4619 + t_cf9dd5509e;
-    let t_35a9f18622 = t_d130eee3a1 * xi3;
-    let t_4c895ee54b = pre.k_daf9189521 * t_76e5c0ceea;
+    let t_c6b7621bbc = pre.k_faa54098a7 + t_032d0fc3c7 + t_288deb25a4 + t_43dd9cec91
+        + t_4b612a77ab + t_510d0f7023 + t_8554963cbc + t_ae8a737c68 + t_cf9dd5509e;
+    let t_1846282e1a = t_c6b7621bbc * xi3;
+    let t_5943744929 = pre.k_66b2b7f031 * t_f3658f3d18;
+    let t_b03732708c = pre.k_960fae31ce + t_5943744929;
+    let t_6a4578afbe = a3 * t_b03732708c;
+    let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
+    let t_e79318e35c = pre.k_61cc6ef222 * t_1770def27f;
+    let t_56750992bb = pre.k_367b2eaf66 + t_e79318e35c;
+    let t_a9942b0cc9 = a5 * t_56750992bb;
+    let t_2fe1f1bb31 = pre.k_831dd23722 * t_808d8d8e96;
+    let t_e411a69fff = pre.k_3a9c4c612a * xi2;
+    let t_b16b11a2c9 = pre.k_3a9c4b612a + t_e411a69fff;
+    let t_1e0c69601c = t_b16b11a2c9 * xi2;
+    let t_7af32031eb = pre.k_3a9c52612a + t_1e0c69601c;
+    let t_e79194e4ae = t_7af32031eb * xi2;
+    let t_9473b20273 = pre.k_3a9c51612a + t_e79194e4ae;
+    let t_3f27e29db3 = t_9473b20273 * xi2;
+    let t_df997f1429 = pre.k_5692d97a86 + t_3f27e29db3;
+    let t_5549c206db = t_df997f1429 * xi2;
+    let t_b0189df3a9 = t_5549c206db * t_fca1bf8cca;
+    let t_88203abefd = pre.k_b556a6c941 * t_b0189df3a9;
+    let t_aa82ae9ac0 = pre.k_517f91c5b8 * t_c4e881fe92;
+    let t_4de6147469 = pre.k_ce4b31c16c * t_1770def27f;
+    let t_5e3117b91e = pre.k_2abfbd20b5 + t_4de6147469;
+    let t_d5bdcacd3f = a0 * t_5e3117b91e;
+    let t_6feae6a17a = pre.k_1537709b59 * t_1770def27f;
+    let t_257dba632e = pre.k_f8c028f47a + t_6feae6a17a;
+    let t_e912ea5d94 = a1 * t_257dba632e;
+    let t_fcdea265ff = pre.k_3ff490eb1a * t_1770def27f;
+    let t_597d337ccf = pre.k_77f5e07890 + t_2fe1f1bb31 + t_88203abefd + t_aa82ae9ac0
+        + t_d5bdcacd3f + t_e912ea5d94 + t_fcdea265ff;
+    let t_da61adb9c4 = t_597d337ccf * xi5;
     let t_602be78bfa = pre.k_00c3399db2 * t_344f1174a5;
     let t_1ced8574c3 = pre.k_2c9e7232e0 * xi2;
     let t_039eb85cf8 = pre.k_2c9e7732e0 + t_1ced8574c3;
@@ -23232,13 +24653,14 @@ pub fn parameter_jacobian<T: Real>(
     let t_6106fea840 = t_07b049e5f8 + t_6d7f6cf528;
     let t_d6dd8ee279 = t_6106fea840 * t_fca1bf8cca;
     let t_8e839c9a9c = pre.k_9d41110090 * t_d6dd8ee279;
-    let t_e3b90b601d = pre.k_a3bd8a6a3f * t_344f1174a5;
-    let t_e8e7ee9888 = pre.k_0aa760376e + t_e3b90b601d;
-    let t_96a0b23b21 = a1 * t_e8e7ee9888;
-    let t_79aa8f6e4f = pre.k_353604766c * t_344f1174a5;
-    let t_734cdf1005 = pre.k_2e36769400 + t_79aa8f6e4f;
-    let t_99efb207ec = a0 * t_734cdf1005;
+    let t_430c5cb663 = pre.k_cbbb9e42f4 * t_344f1174a5;
+    let t_873caedd23 = pre.k_2e36769400 + t_430c5cb663;
+    let t_9fff412500 = a0 * t_873caedd23;
+    let t_b189c0cacc = pre.k_91fdac58a6 * t_76e5c0ceea;
     let t_c1ca8fc36f = pre.k_b1cd4638a8 * t_4e9e3db037;
+    let t_9fd1e2c03a = pre.k_2900de5e76 * t_344f1174a5;
+    let t_f99a856124 = pre.k_0aa760376e + t_9fd1e2c03a;
+    let t_c41655abdb = a1 * t_f99a856124;
     let t_6c3b49dd81 = pre.k_c1e1d137fd * xi2_past_support;
     let t_c87684d4eb = pre.k_c1e1d237fd + t_6c3b49dd81;
     let t_5104f73a67 = t_c87684d4eb * xi2_past_support;
@@ -23252,125 +24674,47 @@ pub fn parameter_jacobian<T: Real>(
     let t_a13e613915 = t_dfd34cf61d + t_fcc0169670;
     let t_dff829c92c = t_a13e613915 * t_fc9e4b8cca;
     let t_ce87d3c8e5 = pre.k_83919bb631 * t_dff829c92c;
-    let t_3941e111be = pre.k_581520c282 + t_4c895ee54b + t_602be78bfa + t_8e839c9a9c
-        + t_96a0b23b21 + t_99efb207ec + t_c1ca8fc36f + t_ce87d3c8e5;
-    let t_6e3dc68e5a = t_3941e111be * xi4;
-    let t_d0b400af0d = pre.k_4d004959bf * t_1770def27f;
-    let t_f02df2d12a = pre.k_367b2eaf66 + t_d0b400af0d;
-    let t_99fdf23695 = a5 * t_f02df2d12a;
-    let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
-    let t_71a16fa753 = pre.k_5926f55465 * t_f3658f3d18;
-    let t_c24b2cd2cb = pre.k_960fae31ce + t_71a16fa753;
-    let t_bb6ae0b252 = a3 * t_c24b2cd2cb;
+    let t_6d16e55476 = pre.k_581520c282 + t_602be78bfa + t_8e839c9a9c + t_9fff412500
+        + t_b189c0cacc + t_c1ca8fc36f + t_c41655abdb + t_ce87d3c8e5;
+    let t_e20b0d39f8 = t_6d16e55476 * xi4;
     let t_4896a3f9e3 = pre.k_cacdf32f52 * t_eabfb418d4;
     let t_6833877233 = pre.k_9aa0b9ea96 * t_c4a99696dc;
     let t_92ae4e56e2 = pre.k_6fa8ffa98e * t_fb1da4a6c2;
     let t_32170dc7d0 = t_4896a3f9e3 + t_6833877233 + t_92ae4e56e2;
     let t_e47bdb8876 = dxi2 * t_32170dc7d0;
-    let t_9e62eaf048 = t_18d83adccb + t_2e86d660d0 + t_35a9f18622 + t_6e3dc68e5a
-        + t_99fdf23695 + t_a823456b69 + t_bb6ae0b252 + t_e47bdb8876;
-    let t_92f818947e = t_609dea5a76 * t_9e62eaf048;
-    let t_1985819cf8 = pre.k_b84c4c09d1 * t_ceaac12fc0;
-    let t_af98b63025 = pre.k_147b8e6878 * t_1770def27f;
-    let t_436a16243e = pre.k_e9090d1567 + t_af98b63025;
-    let t_426dc06d1c = dxi5 * t_436a16243e;
-    let t_99c47edc25 = pre.k_678353d9bb * t_1770def27f;
-    let t_fbc0487bb4 = pre.k_8efb84abdb + t_99c47edc25;
-    let t_2e18cad8ba = t_fbc0487bb4 * xi5;
-    let t_363b46761b = pre.k_aba31e26d0 * t_344f1174a5;
-    let t_1f1f243ab5 = pre.k_2ef28ec7c7 + t_363b46761b;
-    let t_3fc7b7cfb6 = t_1f1f243ab5 * xi4;
-    let t_7b8af2f732 = pre.k_7da943d889 * t_f3658f3d18;
-    let t_e992398cb2 = pre.k_31808eec74 + t_7b8af2f732;
-    let t_c85ddf1732 = t_e992398cb2 * xi3;
-    let t_981847ed47 = pre.k_d53285e119 + t_2e18cad8ba + t_3fc7b7cfb6 + t_c85ddf1732;
-    let t_5c6dee30b2 = dxi1 * t_981847ed47;
-    let t_fa3409c128 = pre.k_9c1ffaa0e1 * t_f3658f3d18;
-    let t_73c4886efa = pre.k_b3b522e768 + t_fa3409c128;
-    let t_e4cdc5c482 = dxi3 * t_73c4886efa;
-    let t_e8875c5770 = pre.k_a06a08a48f * t_81b9109066;
-    let t_ebc7cdd313 = pre.k_e9c22e5aff * t_3a16d8ebb9;
-    let t_297964128b = pre.k_c548c2e50c * t_344f1174a5;
-    let t_f89b29401d = pre.k_2b907a6943 + t_297964128b;
-    let t_f169270b38 = dxi4 * t_f89b29401d;
-    let t_1744377f78 = t_1985819cf8 + t_426dc06d1c + t_5c6dee30b2 + t_e4cdc5c482
-        + t_e8875c5770 + t_ebc7cdd313 + t_f169270b38;
-    let t_3c5d5b9538 = dxi1 * t_1744377f78;
-    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
-    let t_8a6866d7b6 = pre.k_a0d7c7325e * t_344f1174a5;
-    let t_4f2566b8b7 = pre.k_10d2fabb46 + t_8a6866d7b6;
-    let t_57b17c7eb5 = a4 * t_4f2566b8b7;
-    let t_2c1f401254 = pre.k_6e2b64f99b * t_344f1174a5;
-    let t_e84d28b29d = pre.k_76fa958393 + t_2c1f401254;
-    let t_2e4d6a0041 = a1 * t_e84d28b29d;
-    let t_47499b764a = pre.k_21c2bdaf8b * xi4;
-    let t_8ff1459be7 = pre.k_8a98266eaf * t_4e9e3db037;
-    let t_dc7c968e81 = pre.k_54fce9829c * xi5;
-    let t_e2b1658ff2 = pre.k_a819444067 * t_76e5c0ceea;
-    let t_0f30bc8c44 = t_2e4d6a0041 + t_47499b764a + t_8ff1459be7 + t_dc7c968e81
-        + t_e2b1658ff2;
-    let t_6016a97ef5 = t_0f30bc8c44 * xi4;
-    let t_71bd35df5b = pre.k_8862a20838 * t_f3658f3d18;
-    let t_e950e8bc1b = pre.k_05b47b26c1 + t_71bd35df5b;
-    let t_849bb34692 = a3 * t_e950e8bc1b;
-    let t_12f9e553f1 = pre.k_12f8aa0ce3 * t_1770def27f;
-    let t_d387b19288 = pre.k_da67be2e5d + t_12f9e553f1;
-    let t_2c52ddbb17 = a1 * t_d387b19288;
-    let t_63e99b93dd = pre.k_1d94126f21 * xi5;
-    let t_e601952099 = pre.k_5869ad114c * t_c4e881fe92;
-    let t_fbbc1b2916 = pre.k_cb98df3542 * t_808d8d8e96;
-    let t_29cc2340b6 = t_2c52ddbb17 + t_63e99b93dd + t_e601952099 + t_fbbc1b2916;
-    let t_8d88cfe6e3 = t_29cc2340b6 * xi5;
-    let t_09ffc48cf3 = pre.k_688fb4ae0a * xi3;
-    let t_41eaf84c49 = pre.k_f95b2a3a96 * t_f3658f3d18;
-    let t_829062b107 = pre.k_7f51f3b732 + t_41eaf84c49;
-    let t_20d9cb693b = a1 * t_829062b107;
-    let t_4d65443bdf = pre.k_7dabd499a8 * t_9452ee3dfa;
-    let t_6270ae48a5 = pre.k_783ae62d7f * xi5;
-    let t_76af89f0b1 = pre.k_4c464fec0a * t_541fef862d;
-    let t_ee0cdc6056 = pre.k_27d0941cac * xi4;
-    let t_d3689a288a = t_09ffc48cf3 + t_20d9cb693b + t_4d65443bdf + t_6270ae48a5
-        + t_76af89f0b1 + t_ee0cdc6056;
-    let t_9b960a46dc = t_d3689a288a * xi3;
-    let t_6b6643e872 = pre.k_4ff23581c4 * t_1770def27f;
-    let t_f8a98eb389 = pre.k_4bb8ad47dc + t_6b6643e872;
-    let t_c4c799df27 = a5 * t_f8a98eb389;
-    let t_c7e3ac70c4 = a1 * pre.k_496fe928dc;
-    let t_8c8db9870a = pre.k_c82c5f8e51 * t_c4a99696dc;
-    let t_b25968686b = pre.k_f32fac1cbe * t_fb1da4a6c2;
-    let t_dca5f579b6 = pre.k_90d1ff6969 * t_eabfb418d4;
-    let t_c35b2a43c5 = t_8c8db9870a + t_b25968686b + t_dca5f579b6;
-    let t_e7ad230ea5 = dxi2 * t_c35b2a43c5;
-    let t_88ca9327c5 = pre.k_87e9f77da9 + t_3c5d5b9538 + t_545fbfda20 + t_57b17c7eb5
-        + t_6016a97ef5 + t_849bb34692 + t_8d88cfe6e3 + t_9b960a46dc + t_c4c799df27
-        + t_c7e3ac70c4 + t_e7ad230ea5;
-    let t_9aadff4bd2 = t_8693a5ec29 * t_88ca9327c5;
-    let t_30b6cdc42d = t_76dd43490b * t_f3658f3d18;
-    let t_21ee7f7c1f = pre.k_0e432b5c82 * t_30b6cdc42d;
-    let t_20f0ba4bb5 = t_1770def27f * t_511e3bff32;
-    let t_824d12a5c2 = pre.k_ee5d4536c5 * t_20f0ba4bb5;
-    let t_a7e913eb9f = pre.k_8839e29f22 + t_21ee7f7c1f + t_824d12a5c2;
-    let t_14d09bb158 = t_a7e913eb9f * t_d312c8d9bd;
-    let t_10ba1bae56 = pre.k_1d8483f946 * t_f3658f3d18;
-    let t_5dd79aa596 = t_a35ae4f56e * xi2;
-    let t_5f4d88e7af = pre.k_579e22fcdc * t_5dd79aa596;
-    let t_8b120de4f4 = t_10ba1bae56 + t_5f4d88e7af;
-    let t_632246acd7 = a2 * t_8b120de4f4;
+    let t_0ad79eebb5 = pre.k_03d14dc369 * t_344f1174a5;
+    let t_b8df291ac7 = pre.k_db7b3e3ba7 + t_0ad79eebb5;
+    let t_ebe62912d8 = a4 * t_b8df291ac7;
+    let t_52c51ae5f3 = t_1846282e1a + t_6a4578afbe + t_a823456b69 + t_a9942b0cc9
+        + t_da61adb9c4 + t_e20b0d39f8 + t_e47bdb8876 + t_ebe62912d8;
+    let t_3a56e4675a = t_52c51ae5f3 * t_609dea5a76;
+    let t_687b02fdc5 = a3 * pre.k_56fc76ab82;
     let t_a6994ca40e = t_511e3bff32 * t_f3658f3d18;
-    let t_507bdaa848 = pre.k_b9201926cc * t_a6994ca40e;
-    let t_6b9206e12f = pre.k_c65e243e6d + t_507bdaa848;
-    let t_733147add6 = t_6b9206e12f * t_d30c3cd9bd;
-    let t_980c5e4ee2 = t_344f1174a5 * t_511e3bff32;
-    let t_0d5e01542f = pre.k_050509afc8 * t_980c5e4ee2;
+    let t_5635753b6c = pre.k_f3c85d378d * t_a6994ca40e;
+    let t_618adb0af5 = pre.k_c65e243e6d + t_5635753b6c;
+    let t_56ec4951d3 = t_618adb0af5 * t_d30c3cd9bd;
     let t_b03e991048 = t_2f5ada800b * t_f3658f3d18;
-    let t_e48b8da2cb = pre.k_c1d139ebd1 * t_b03e991048;
-    let t_6080ac48a7 = pre.k_be88c0a73c + t_0d5e01542f + t_e48b8da2cb;
-    let t_7db6869d9b = t_6080ac48a7 * t_d30fa4d9bd;
+    let t_dd43bb9086 = pre.k_0c3f741425 * t_b03e991048;
+    let t_980c5e4ee2 = t_344f1174a5 * t_511e3bff32;
+    let t_ee97e0c6ec = pre.k_347a893a33 * t_980c5e4ee2;
+    let t_477a2030ef = pre.k_be88c0a73c + t_dd43bb9086 + t_ee97e0c6ec;
+    let t_755a03a7df = t_477a2030ef * t_d30fa4d9bd;
+    let t_5dd79aa596 = t_a35ae4f56e * xi2;
+    let t_c957dfa2af = pre.k_567be10055 * t_5dd79aa596;
+    let t_f568fd0eba = pre.k_43b8584616 * t_f3658f3d18;
+    let t_15439ace2b = t_c957dfa2af + t_f568fd0eba;
+    let t_771a7dca3c = a2 * t_15439ace2b;
     let t_c970aacd7f = pre.h_affcc40b0e * t_8f57f52af0;
     let t_de77f77c18 = t_f3658f3d18 * thrust;
-    let t_e669efc007 = t_14d09bb158 + t_632246acd7 + t_733147add6 + t_7db6869d9b
-        + t_c970aacd7f + t_de77f77c18;
-    let t_c05e285222 = t_e669efc007 * xi3;
+    let t_20f0ba4bb5 = t_1770def27f * t_511e3bff32;
+    let t_83502b9c1d = pre.k_fd83689b5f * t_20f0ba4bb5;
+    let t_30b6cdc42d = t_76dd43490b * t_f3658f3d18;
+    let t_bc448677c1 = pre.k_8738dea845 * t_30b6cdc42d;
+    let t_58fd559995 = pre.k_8839e29f22 + t_83502b9c1d + t_bc448677c1;
+    let t_ea767ab87c = t_58fd559995 * t_d312c8d9bd;
+    let t_1a1aa0ff69 = t_56ec4951d3 + t_755a03a7df + t_771a7dca3c + t_c970aacd7f
+        + t_de77f77c18 + t_ea767ab87c;
+    let t_97838f9e85 = t_1a1aa0ff69 * xi3;
     let t_c0f0a1d0d6 = a4 * pre.k_56fc71ab82;
     let t_bd15266ba1 = dxi5 * t_1770def27f;
     let t_5718179655 = pre.k_e1e3a0f7ab * t_bd15266ba1;
@@ -23418,6 +24762,7 @@ pub fn parameter_jacobian<T: Real>(
     let t_34683a06d5 = pre.k_3abc7ee940 * t_30b6cdc42d;
     let t_7ce45d783c = pre.k_d3a41863e0 + t_34683a06d5;
     let t_6e058cbabb = dxi3 * t_7ce45d783c;
+    let t_87cada3d85 = t_1770def27f * t_76dd43490b;
     let t_b84ea0800d = pre.k_00fae5c0c0 * t_87cada3d85;
     let t_0f1f18bfae = pre.k_4a46871f21 + t_b84ea0800d;
     let t_8ba91e7182 = dxi5 * t_0f1f18bfae;
@@ -23494,10 +24839,22 @@ pub fn parameter_jacobian<T: Real>(
     let t_b670f1faa3 = t_3bc142d679 + t_4356f3c9b4 + t_4ed83261fa + t_5a7957deb0
         + t_e48fa7d8f6;
     let t_d641da2d68 = dxi1 * t_b670f1faa3;
+    let t_06e211ef95 = pre.k_47ec636d8c * t_8f57f52af0 * t_9c4c143633;
+    let t_079b10765a = pre.k_1d399aedce * t_87cada3d85;
+    let t_03ba2954c0 = pre.k_357aca2629 + t_079b10765a;
+    let t_6b78859e62 = t_03ba2954c0 * t_d312c8d9bd;
+    let t_7a8c8e01c5 = t_1770def27f * thrust;
+    let t_4df191593c = t_185ebcf5c8 * xi2;
+    let t_06854c2487 = pre.k_cb8b8e9e5d * t_4df191593c;
+    let t_51b6d2202b = pre.k_66304f0099 * t_1770def27f;
+    let t_b6fe71154e = t_06854c2487 + t_51b6d2202b;
+    let t_dd8cc1ba2d = a2 * t_b6fe71154e;
+    let t_dfc7fa1a11 = t_06e211ef95 + t_6b78859e62 + t_7a8c8e01c5 + t_dd8cc1ba2d;
+    let t_e3d1a2443d = t_dfc7fa1a11 * xi5;
     let t_e801916db7 = a5 * pre.k_56fc70ab82;
-    let t_c54f885e40 = pre.k_14c2ede2f8 + t_0216ca17df + t_0461923888 + t_0a18a64052
-        + t_1335effd35 + t_2dd25c13ce + t_429a5b222a + t_687b02fdc5 + t_92f818947e
-        + t_9aadff4bd2 + t_c05e285222 + t_c0f0a1d0d6 + t_d641da2d68 + t_e801916db7;
+    let t_e3099e5f31 = pre.k_14c2ede2f8 + t_0216ca17df + t_0461923888 + t_0f6088c29c
+        + t_1335effd35 + t_26a60cf510 + t_2d7d94c42a + t_3a56e4675a + t_687b02fdc5
+        + t_97838f9e85 + t_c0f0a1d0d6 + t_d641da2d68 + t_e3d1a2443d + t_e801916db7;
     let t_22f801b6b1 = pre.k_2101ec5847 * t_3035f2a6a0;
     let t_6afa4c05fa = pre.k_2101e95847 * t_e495e7d356;
     let t_085e280676 = contact_a * pre.k_5a80e1380f;
@@ -23746,27 +25103,95 @@ pub fn parameter_jacobian<T: Real>(
     let t_592165ae40 = t_1f4c0f4eb6 + t_a9b388ccff + t_f5e6ce56ea;
     let t_db3cb610ea = t_592165ae40 * t_609dea5a76;
     let t_f6372b4ed2 = t_1a9cf4fef4 + t_db3cb610ea;
-    let t_17aa445833 = pre.k_86525b2420 * t_5f84814bef;
-    let t_736a0faad6 = a1 * pre.k_c45d23974b * t_5f84814bef;
-    let t_acbae9cfe3 = a0 * pre.k_489450d390 * t_5f84814bef;
+    let t_9946a8cb40 = pre.k_fba044a699 * t_4ca9ca04d3;
+    let t_b8e909407a = pre.k_f2ebb30610 * t_9f3d0fa57c;
+    let t_ef674038da = pre.k_f81ce8b352 * t_baf0d2dcff;
+    let t_05fd66d473 = t_9946a8cb40 + t_b8e909407a + t_ef674038da;
+    let t_65adb6e7c0 = t_05fd66d473 * t_de331cf805;
+    let t_687f7f14d7 = pre.k_375f16dc19 * t_2bfd4544d7 * t_bfae35a592;
+    let t_7343c9076e = pre.k_9d3358e44a * t_2bfd4544d7 * t_57ff7ce83b;
+    let t_a0222d03fe = pre.h_32ea9bb54c * t_de331cf805;
+    let t_23ac479552 = t_7343c9076e + t_a0222d03fe;
+    let t_2848bdbf74 = t_23ac479552 * t_cf5445d804;
+    let t_c7fe4126c3 = pre.k_da258d82f2 * t_0094993d2e * t_2bfd4544d7;
+    let t_11b997c673 = t_2848bdbf74 + t_c7fe4126c3;
+    let t_737a0c7212 = t_11b997c673 * xi5;
+    let t_0fee1f55b4 = pre.k_c0e6b9da48 * t_28d52c0f84 * t_2bfd4544d7;
+    let t_6f5ca54c21 = pre.k_b14e76a3af * t_b21583e503;
+    let t_c7f2e9c4a9 = pre.k_bd68a13294 * t_16130176ae;
+    let t_d01f9cab0e = pre.k_6111f5a56f * t_01bf92e144;
+    let t_6b13dce576 = t_6f5ca54c21 + t_c7f2e9c4a9 + t_d01f9cab0e;
+    let t_3bf758e98e = t_6b13dce576 * t_de331cf805;
+    let t_c3e084182b = pre.k_83f7502a6c * t_106d3bf6b6 * t_2bfd4544d7;
+    let t_63580202bc = t_0fee1f55b4 + t_3bf758e98e + t_c3e084182b;
+    let t_75f940f970 = dxi2 * t_63580202bc;
+    let t_c32fa16d73 = pre.k_3e95cb7cd3 * t_2bfd4544d7 * t_e221affcd3;
+    let t_0a7304ef0d = pre.k_29f08d378d * t_7fc234cb41;
+    let t_f7cc0602c9 = pre.k_fd4a454024 * t_4156dfc131;
+    let t_edba6c0e75 = t_0a7304ef0d + t_f7cc0602c9;
+    let t_d2f8313a29 = a1 * t_edba6c0e75;
+    let t_df34624576 = pre.k_446da52a1e * t_2bfd4544d7 * t_7062ff68c5;
+    let t_f67ceacf48 = t_65adb6e7c0 + t_687f7f14d7 + t_737a0c7212 + t_75f940f970
+        + t_c32fa16d73 + t_d2f8313a29 + t_df34624576;
+    let t_022cb3124f = t_f67ceacf48 * xi5;
+    let t_050e23d342 = pre.k_f3ebca7687 * t_9f3d0fa57c;
+    let t_70cdfa6812 = pre.k_7de7781730 * t_baf0d2dcff;
+    let t_e38e607fa1 = pre.k_ef72d10522 * t_4ca9ca04d3;
+    let t_7c58218925 = t_050e23d342 + t_70cdfa6812 + t_e38e607fa1;
+    let t_0edcdfcde6 = t_28e37b45cc * t_7c58218925;
+    let t_3ad7d134bf = pre.k_7d2c30c997 * t_5f84814bef * t_e221affcd3;
+    let t_505557078e = pre.k_3e91f32cb6 * t_5f84814bef * t_7062ff68c5;
+    let t_5646f3552a = pre.k_5da19f097a * t_b21583e503;
+    let t_8ca6ae6ff9 = pre.k_6e8c151b16 * t_01bf92e144;
+    let t_a2e2cb93d7 = pre.k_6f8beb77ed * t_16130176ae;
+    let t_45c28a2b0a = t_5646f3552a + t_8ca6ae6ff9 + t_a2e2cb93d7;
+    let t_0cd9caf12e = t_28e37b45cc * t_45c28a2b0a;
+    let t_ebcee56ad8 = pre.k_ed932b081a * t_106d3bf6b6 * t_5f84814bef;
+    let t_eef19ddeaa = pre.k_fa4030d1dd * t_5f84814bef * t_9808b6c99c;
+    let t_9b97fa6f5b = t_0cd9caf12e + t_ebcee56ad8 + t_eef19ddeaa;
+    let t_7076459191 = dxi2 * t_9b97fa6f5b;
+    let t_8aa10e6311 = pre.k_30825c55a2 * t_5f84814bef * t_bfae35a592;
+    let t_333527ccbd = pre.k_814c6ed3e0 * t_2ace24ba09;
+    let t_752c33f9b7 = pre.k_3adfd816fd * t_d3a0d4e768;
+    let t_f248911a33 = t_333527ccbd + t_752c33f9b7;
+    let t_8bcd49b2ab = a1 * t_f248911a33;
     let t_55170a245c = t_5f84814bef * t_de331cf805;
-    let t_91fd9b3aee = pre.k_0ff36ff839 * t_55170a245c;
+    let t_0b9a43095e = pre.k_0c3f98a9a7 * t_55170a245c;
     let t_6cabdf2720 = t_28e37b45cc * t_2bfd4544d7;
+    let t_ce31ed28e5 = pre.k_ff78e3ab83 * t_6cabdf2720;
+    let t_250b8d74d1 = t_0b9a43095e + t_ce31ed28e5;
+    let t_1896b3124a = a2 * t_250b8d74d1;
+    let t_4055a9d942 = pre.h_bbedba1390 * t_28e37b45cc;
+    let t_73c15a2e69 = pre.k_fe5df774a2 * t_6ac6279cf9 * t_de331cf805;
+    let t_94ea7bb93f = pre.k_5e30b1be94 * t_2bfd4544d7 * t_7f7d139370;
+    let t_b431060233 = pre.k_a33071f1c0 * t_57ff7ce83b * t_5f84814bef;
+    let t_41cde9fe53 = t_4055a9d942 + t_73c15a2e69 + t_94ea7bb93f + t_b431060233;
+    let t_2655cc0dbd = t_41cde9fe53 * t_cf5445d804;
+    let t_60f182cdba = t_1896b3124a + t_2655cc0dbd;
+    let t_a6c7867192 = t_60f182cdba * xi5;
+    let t_04bec3a3cd = pre.k_30567898ce * t_5f84814bef * t_7f7d139370;
+    let t_ca3be58e5f = pre.k_5bd351b7ae * t_28e37b45cc * t_6ac6279cf9;
+    let t_8b0dbc1a9b = t_04bec3a3cd + t_ca3be58e5f;
+    let t_7093669f6d = t_8b0dbc1a9b * t_cf5445d804;
+    let t_fd3d9ce576 = pre.k_baee31b726 * t_5f84814bef * t_9ed8d4f1bc;
+    let t_bba0ee4234 = t_7093669f6d + t_fd3d9ce576;
+    let t_d8b85bb250 = t_bba0ee4234 * xi4;
+    let t_04a6125492 = t_0edcdfcde6 + t_3ad7d134bf + t_505557078e + t_7076459191
+        + t_8aa10e6311 + t_8bcd49b2ab + t_a6c7867192 + t_d8b85bb250;
+    let t_3819e069c8 = t_04a6125492 * xi4;
+    let t_17aa445833 = pre.k_86525b2420 * t_5f84814bef;
+    let t_989156ad5f = a1 * pre.k_07c9f80089 * t_5f84814bef;
+    let t_91fd9b3aee = pre.k_0ff36ff839 * t_55170a245c;
     let t_b7fc1b8f1f = pre.k_00c54c57ac * t_6cabdf2720;
     let t_4b945f75ef = t_91fd9b3aee + t_b7fc1b8f1f;
     let t_c58ab27efa = t_4b945f75ef * t_fca1bf8cca;
     let t_99d3f4fe29 = t_28e37b45cc * t_fc9e4b8cca;
     let t_e8396c10e2 = pre.k_e0dd15f323 * t_5f84814bef * t_99d3f4fe29;
-    let t_f588ae989c = t_17aa445833 + t_736a0faad6 + t_acbae9cfe3 + t_c58ab27efa
-        + t_e8396c10e2;
-    let t_3a40045575 = t_f588ae989c * xi4;
-    let t_1b550a7ed6 = a1 * pre.k_0469f6c56f * t_2bfd4544d7;
-    let t_3b3cec8565 = t_de331cf805 * t_fca1bf8cca;
-    let t_6698f584ed = pre.k_4ea9023746 * t_2bfd4544d7 * t_3b3cec8565;
-    let t_814f435762 = a0 * pre.k_6034dee085 * t_2bfd4544d7;
-    let t_e33514b60f = pre.k_31198dfdb8 * t_2bfd4544d7;
-    let t_22adf0163d = t_1b550a7ed6 + t_6698f584ed + t_814f435762 + t_e33514b60f;
-    let t_4056b76d0f = t_22adf0163d * xi5;
+    let t_f31ac0f43c = a0 * pre.k_1a6f7a6274 * t_5f84814bef;
+    let t_e0ea5d2a9e = t_17aa445833 + t_989156ad5f + t_c58ab27efa + t_e8396c10e2
+        + t_f31ac0f43c;
+    let t_797c71738c = t_e0ea5d2a9e * xi4;
+    let t_1e31e8102d = a0 * pre.k_6db49f67de * t_6587b5dba6;
     let t_bfa717b557 = t_2bfd4544d7 * t_72f1a8122e;
     let t_53e38d1af6 = pre.k_35b89e1725 * t_bfa717b557;
     let t_9e66ddb2c2 = t_6587b5dba6 * t_de331cf805;
@@ -23782,104 +25207,19 @@ pub fn parameter_jacobian<T: Real>(
     let t_622734a0ce = pre.k_0334791b3d * t_6587b5dba6;
     let t_976ade9bf5 = t_72f1a8122e * t_fca8cb8cca;
     let t_7cf3eb9c61 = pre.k_f9f086f221 * t_6587b5dba6 * t_976ade9bf5;
-    let t_8034fe5a87 = a0 * pre.k_d1ed0a2b6a * t_6587b5dba6;
-    let t_8a0d96754a = a1 * pre.k_b035ce70bd * t_6587b5dba6;
-    let t_edbffc5d49 = t_489056a86b + t_58b6f5b56f + t_622734a0ce + t_7cf3eb9c61
-        + t_8034fe5a87 + t_8a0d96754a;
-    let t_8c0baeef33 = t_edbffc5d49 * xi3;
-    let t_dd7a1bad02 = t_3a40045575 + t_4056b76d0f + t_8c0baeef33;
-    let t_2f5e45acea = t_8693a5ec29 * t_dd7a1bad02;
-    let t_6200625cff = pre.k_8158fe56f8 * t_2bfd4544d7 * t_bfae35a592;
-    let t_7343c9076e = pre.k_9d3358e44a * t_2bfd4544d7 * t_57ff7ce83b;
-    let t_a0222d03fe = pre.h_32ea9bb54c * t_de331cf805;
-    let t_23ac479552 = t_7343c9076e + t_a0222d03fe;
-    let t_2848bdbf74 = t_23ac479552 * t_cf5445d804;
-    let t_3a71e1a5ba = pre.k_bf0c30a4ae * t_0094993d2e * t_2bfd4544d7;
-    let t_5edbdf7bc2 = t_2848bdbf74 + t_3a71e1a5ba;
-    let t_63dacb9025 = t_5edbdf7bc2 * xi5;
-    let t_0fee1f55b4 = pre.k_c0e6b9da48 * t_28d52c0f84 * t_2bfd4544d7;
-    let t_6f5ca54c21 = pre.k_b14e76a3af * t_b21583e503;
-    let t_c7f2e9c4a9 = pre.k_bd68a13294 * t_16130176ae;
-    let t_d01f9cab0e = pre.k_6111f5a56f * t_01bf92e144;
-    let t_6b13dce576 = t_6f5ca54c21 + t_c7f2e9c4a9 + t_d01f9cab0e;
-    let t_3bf758e98e = t_6b13dce576 * t_de331cf805;
-    let t_c3e084182b = pre.k_83f7502a6c * t_106d3bf6b6 * t_2bfd4544d7;
-    let t_63580202bc = t_0fee1f55b4 + t_3bf758e98e + t_c3e084182b;
-    let t_75f940f970 = dxi2 * t_63580202bc;
-    let t_16def7ccf4 = pre.k_4b79484b14 * t_4ca9ca04d3;
-    let t_2637fc0f9c = pre.k_b7be39eaa4 * t_baf0d2dcff;
-    let t_50d1fd46d4 = pre.k_629098cf6b * t_9f3d0fa57c;
-    let t_51fed4eefc = t_16def7ccf4 + t_2637fc0f9c + t_50d1fd46d4;
-    let t_ac2621727a = t_51fed4eefc * t_de331cf805;
-    let t_b97677315f = pre.k_3f2aeb017f * t_2bfd4544d7 * t_7062ff68c5;
-    let t_d3ec625546 = pre.k_42e63b04a8 * t_2bfd4544d7 * t_e221affcd3;
-    let t_7f527459c9 = pre.k_5865d69c8b * t_7fc234cb41;
-    let t_a6270bad7e = pre.k_da9df37cec * t_4156dfc131;
-    let t_3c96ca192b = t_7f527459c9 + t_a6270bad7e;
-    let t_f8ce8845f9 = a1 * t_3c96ca192b;
-    let t_0ea7429330 = t_6200625cff + t_63dacb9025 + t_75f940f970 + t_ac2621727a
-        + t_b97677315f + t_d3ec625546 + t_f8ce8845f9;
-    let t_43bd6e99cf = t_0ea7429330 * xi5;
-    let t_1cadc84daf = pre.k_0b293ea0c6 * t_6ac6279cf9 * t_72f1a8122e;
-    let t_72ca7b1918 = pre.h_0f0f88ee2f * t_5f84814bef;
-    let t_b4a583685f = pre.h_4180c80eed * t_28e37b45cc;
-    let t_d2ceb9a525 = pre.k_34c11ee3e2 * t_6587b5dba6 * t_7f7d139370;
-    let t_9c42d1a643 = t_1cadc84daf + t_72ca7b1918 + t_b4a583685f + t_d2ceb9a525;
-    let t_6f53dffd3c = t_9c42d1a643 * t_cf5445d804;
-    let t_ba0235ff33 = pre.k_9db4b0ebc5 * t_90a131283b;
-    let t_bfd771259c = pre.k_2bebb59f16 * t_f523ab2dd1;
-    let t_926d0611b6 = t_ba0235ff33 + t_bfd771259c;
-    let t_7595cd84f6 = a2 * t_926d0611b6;
-    let t_1c2f1dd11a = t_6f53dffd3c + t_7595cd84f6;
-    let t_35fdbc3590 = t_1c2f1dd11a * xi4;
-    let t_067d7a4605 = pre.k_f1e0cc4507 * t_9f3d0fa57c;
-    let t_5b235973a7 = pre.k_735481e73e * t_4ca9ca04d3;
-    let t_f81dde5aa0 = pre.k_f71871217d * t_baf0d2dcff;
-    let t_5e40a00327 = t_067d7a4605 + t_5b235973a7 + t_f81dde5aa0;
-    let t_49bc6564f7 = t_5e40a00327 * t_72f1a8122e;
-    let t_4a17dfb367 = pre.k_1ee2abe0b7 * t_6587b5dba6 * t_bfae35a592;
-    let t_3a756c3ca2 = pre.k_18c1570563 * t_d580de6ce2;
-    let t_f04690cffb = pre.k_0ec8d59847 * t_1413dd1c3c;
-    let t_044e2c4e59 = t_3a756c3ca2 + t_f04690cffb;
-    let t_7adcbc4b73 = a1 * t_044e2c4e59;
-    let t_bc56e0c527 = pre.k_f9d7c0f3e0 * t_16a176ef0e * t_6587b5dba6;
-    let t_5cb0b81900 = pre.h_5d794f8f3e * t_72f1a8122e;
-    let t_f6cc5deb0a = pre.h_3de501d167 * t_6587b5dba6;
-    let t_0a3f9c4a88 = t_5cb0b81900 + t_f6cc5deb0a;
-    let t_e716bd6bb5 = t_0a3f9c4a88 * t_cf5445d804;
-    let t_91420fb73b = t_bc56e0c527 + t_e716bd6bb5;
-    let t_b1d5e709aa = t_91420fb73b * xi3;
-    let t_1ce41eb8a2 = pre.k_55b4c1fd9d * t_9e66ddb2c2;
-    let t_7332c52075 = pre.k_dd3f5e0e98 * t_bfa717b557;
-    let t_b27093dffb = t_1ce41eb8a2 + t_7332c52075;
-    let t_cca18fce85 = a2 * t_b27093dffb;
-    let t_45a78e0aec = pre.k_fcd3594a39 * t_57ff7ce83b * t_6587b5dba6;
-    let t_4835f2f898 = pre.h_bd3bbdf0f7 * t_72f1a8122e;
-    let t_d1dd652ad4 = pre.h_0c7d02683b * t_de331cf805;
-    let t_dd3d116ef0 = pre.h_e1ab7d5838 * t_2bfd4544d7;
-    let t_809707ec64 = t_45a78e0aec + t_4835f2f898 + t_d1dd652ad4 + t_dd3d116ef0;
-    let t_ee287afd9c = t_809707ec64 * t_cf5445d804;
-    let t_d00ac0f475 = t_cca18fce85 + t_ee287afd9c;
-    let t_b435ce71e1 = t_d00ac0f475 * xi5;
-    let t_b6dc332503 = pre.k_46d0231654 * t_6587b5dba6 * t_7062ff68c5;
-    let t_1919a86ab0 = pre.k_48a394f2d2 * t_6587b5dba6 * t_9808b6c99c;
-    let t_4404d89924 = pre.k_f83fd658f4 * t_28d52c0f84 * t_6587b5dba6;
-    let t_010e56f2f3 = pre.k_cd1398fe02 * t_b21583e503;
-    let t_73b9c08148 = pre.k_02465a862a * t_01bf92e144;
-    let t_cee647503a = pre.k_b3018ebd1e * t_16130176ae;
-    let t_67ef2ec43f = t_010e56f2f3 + t_73b9c08148 + t_cee647503a;
-    let t_7201fd8384 = t_67ef2ec43f * t_72f1a8122e;
-    let t_6ca537807b = t_1919a86ab0 + t_4404d89924 + t_7201fd8384;
-    let t_cfdeba5105 = dxi2 * t_6ca537807b;
-    let t_ff6bb19bf7 = pre.k_46555bde1a * t_6587b5dba6 * t_e221affcd3;
-    let t_bee11ff9a5 = t_35fdbc3590 + t_49bc6564f7 + t_4a17dfb367 + t_7adcbc4b73
-        + t_b1d5e709aa + t_b435ce71e1 + t_b6dc332503 + t_cfdeba5105 + t_ff6bb19bf7;
-    let t_5881d2f909 = t_bee11ff9a5 * xi3;
-    let t_237b7ba29b = pre.k_d3747d6510 * t_2bfd4544d7 * t_d312c8d9bd;
-    let t_ac44fe812a = pre.k_a0940bbd81 * t_5f84814bef * t_d30fa4d9bd;
-    let t_c3930c1d9f = pre.k_8f34df3157 * t_6587b5dba6 * t_d30c3cd9bd;
-    let t_b2218cd2bf = t_237b7ba29b + t_ac44fe812a + t_c3930c1d9f;
-    let t_5d768d4504 = t_609dea5a76 * t_b2218cd2bf;
+    let t_9b211f097a = a1 * pre.k_5d605ede3f * t_6587b5dba6;
+    let t_7d05f1030f = t_1e31e8102d + t_489056a86b + t_58b6f5b56f + t_622734a0ce
+        + t_7cf3eb9c61 + t_9b211f097a;
+    let t_da58f9d1c6 = t_7d05f1030f * xi3;
+    let t_3b3cec8565 = t_de331cf805 * t_fca1bf8cca;
+    let t_6698f584ed = pre.k_4ea9023746 * t_2bfd4544d7 * t_3b3cec8565;
+    let t_80cd82605c = a1 * pre.k_b896700b80 * t_2bfd4544d7;
+    let t_ad8273647c = a0 * pre.k_872b0dd4dc * t_2bfd4544d7;
+    let t_e33514b60f = pre.k_31198dfdb8 * t_2bfd4544d7;
+    let t_994d1f0796 = t_6698f584ed + t_80cd82605c + t_ad8273647c + t_e33514b60f;
+    let t_f2b2a87cff = t_994d1f0796 * xi5;
+    let t_45c4056cfa = t_797c71738c + t_da58f9d1c6 + t_f2b2a87cff;
+    let t_408056928c = t_45c4056cfa * t_8693a5ec29;
     let t_74de9c703f = pre.k_58a81d85e2 * t_ec0aa2efa8;
     let t_0bc525f6d2 = pre.k_d6b4997696 * t_7f4b9c9c3e;
     let t_37113a72b8 = pre.k_f7ecc2bab1 * t_7c12ea5be9;
@@ -23921,51 +25261,68 @@ pub fn parameter_jacobian<T: Real>(
     let t_f65441f269 = pre.k_fc01e1d6d4 * t_420128b508;
     let t_88e77a4c8d = t_74de9c703f + t_bbfae34576 + t_d5b6dcd2ce + t_f65441f269;
     let t_7382803244 = dxi1 * t_88e77a4c8d;
-    let t_4055a9d942 = pre.h_bbedba1390 * t_28e37b45cc;
-    let t_73c15a2e69 = pre.k_fe5df774a2 * t_6ac6279cf9 * t_de331cf805;
-    let t_94ea7bb93f = pre.k_5e30b1be94 * t_2bfd4544d7 * t_7f7d139370;
-    let t_b431060233 = pre.k_a33071f1c0 * t_57ff7ce83b * t_5f84814bef;
-    let t_41cde9fe53 = t_4055a9d942 + t_73c15a2e69 + t_94ea7bb93f + t_b431060233;
-    let t_2655cc0dbd = t_41cde9fe53 * t_cf5445d804;
-    let t_c0c63310ee = pre.k_a996ce5b8a * t_55170a245c;
-    let t_e7d294c97c = pre.k_38b2a3d256 * t_6cabdf2720;
-    let t_50b5da75d3 = t_c0c63310ee + t_e7d294c97c;
-    let t_f098626204 = a2 * t_50b5da75d3;
-    let t_975b72cae7 = t_2655cc0dbd + t_f098626204;
-    let t_1b4d58432b = t_975b72cae7 * xi5;
-    let t_007ce7c72e = pre.k_516a4d2252 * t_5f84814bef * t_9ed8d4f1bc;
-    let t_04bec3a3cd = pre.k_30567898ce * t_5f84814bef * t_7f7d139370;
-    let t_ca3be58e5f = pre.k_5bd351b7ae * t_28e37b45cc * t_6ac6279cf9;
-    let t_8b0dbc1a9b = t_04bec3a3cd + t_ca3be58e5f;
-    let t_7093669f6d = t_8b0dbc1a9b * t_cf5445d804;
-    let t_f135e8a1ab = t_007ce7c72e + t_7093669f6d;
-    let t_3b6e830a17 = t_f135e8a1ab * xi4;
-    let t_5646f3552a = pre.k_5da19f097a * t_b21583e503;
-    let t_8ca6ae6ff9 = pre.k_6e8c151b16 * t_01bf92e144;
-    let t_a2e2cb93d7 = pre.k_6f8beb77ed * t_16130176ae;
-    let t_45c28a2b0a = t_5646f3552a + t_8ca6ae6ff9 + t_a2e2cb93d7;
-    let t_0cd9caf12e = t_28e37b45cc * t_45c28a2b0a;
-    let t_ebcee56ad8 = pre.k_ed932b081a * t_106d3bf6b6 * t_5f84814bef;
-    let t_eef19ddeaa = pre.k_fa4030d1dd * t_5f84814bef * t_9808b6c99c;
-    let t_9b97fa6f5b = t_0cd9caf12e + t_ebcee56ad8 + t_eef19ddeaa;
-    let t_7076459191 = dxi2 * t_9b97fa6f5b;
-    let t_7e7b5a09cf = pre.k_2d39e83db4 * t_5f84814bef * t_7062ff68c5;
-    let t_b362fac3d8 = pre.k_4e96651178 * t_5f84814bef * t_bfae35a592;
-    let t_c9a4da4b4d = pre.k_d0d5c99410 * t_5f84814bef * t_e221affcd3;
-    let t_756adec3fb = pre.k_fdcbffc915 * t_2ace24ba09;
-    let t_a595ac1469 = pre.k_5340ab7ac3 * t_d3a0d4e768;
-    let t_ba45d15fa1 = t_756adec3fb + t_a595ac1469;
-    let t_d21e6a1192 = a1 * t_ba45d15fa1;
-    let t_202e714516 = pre.k_f03d900466 * t_baf0d2dcff;
-    let t_5c19c11cba = pre.k_67fe9ba561 * t_9f3d0fa57c;
-    let t_fef56000c7 = pre.k_55d3286d6e * t_4ca9ca04d3;
-    let t_959c82251f = t_202e714516 + t_5c19c11cba + t_fef56000c7;
-    let t_faa439b60c = t_28e37b45cc * t_959c82251f;
-    let t_ee81017747 = t_1b4d58432b + t_3b6e830a17 + t_7076459191 + t_7e7b5a09cf
-        + t_b362fac3d8 + t_c9a4da4b4d + t_d21e6a1192 + t_faa439b60c;
-    let t_dfc3a70450 = t_ee81017747 * xi4;
-    let t_1d193ed3fb = t_2f5e45acea + t_43bd6e99cf + t_5881d2f909 + t_5d768d4504
-        + t_7382803244 + t_dfc3a70450;
+    let t_3bf624fe1c = pre.k_bfb571e182 * t_4ca9ca04d3;
+    let t_89682e9ea2 = pre.k_80cb221df3 * t_baf0d2dcff;
+    let t_acb7e4e68b = pre.k_ca1bdd7706 * t_9f3d0fa57c;
+    let t_e2149e9ae5 = t_3bf624fe1c + t_89682e9ea2 + t_acb7e4e68b;
+    let t_09e587a57c = t_72f1a8122e * t_e2149e9ae5;
+    let t_1be955e044 = pre.k_553b3f421c * t_6587b5dba6 * t_e221affcd3;
+    let t_5cb0b81900 = pre.h_5d794f8f3e * t_72f1a8122e;
+    let t_f6cc5deb0a = pre.h_3de501d167 * t_6587b5dba6;
+    let t_0a3f9c4a88 = t_5cb0b81900 + t_f6cc5deb0a;
+    let t_e716bd6bb5 = t_0a3f9c4a88 * t_cf5445d804;
+    let t_f11b5439a0 = pre.k_a852593fbc * t_16a176ef0e * t_6587b5dba6;
+    let t_5a0cd6c583 = t_e716bd6bb5 + t_f11b5439a0;
+    let t_1e7df500a9 = t_5a0cd6c583 * xi3;
+    let t_427b0b9644 = pre.k_dd741d5edf * t_6587b5dba6 * t_7062ff68c5;
+    let t_1cadc84daf = pre.k_0b293ea0c6 * t_6ac6279cf9 * t_72f1a8122e;
+    let t_72ca7b1918 = pre.h_0f0f88ee2f * t_5f84814bef;
+    let t_b4a583685f = pre.h_4180c80eed * t_28e37b45cc;
+    let t_d2ceb9a525 = pre.k_34c11ee3e2 * t_6587b5dba6 * t_7f7d139370;
+    let t_9c42d1a643 = t_1cadc84daf + t_72ca7b1918 + t_b4a583685f + t_d2ceb9a525;
+    let t_6f53dffd3c = t_9c42d1a643 * t_cf5445d804;
+    let t_12861f4557 = pre.k_e568c9494f * t_90a131283b;
+    let t_dedbb90e31 = pre.k_24c6d1defd * t_f523ab2dd1;
+    let t_345aa1497c = t_12861f4557 + t_dedbb90e31;
+    let t_c3d03ac7d5 = a2 * t_345aa1497c;
+    let t_1d75bf0b36 = t_6f53dffd3c + t_c3d03ac7d5;
+    let t_a9a471128d = t_1d75bf0b36 * xi4;
+    let t_c34d0a0c29 = pre.k_6b167c67cd * t_6587b5dba6 * t_bfae35a592;
+    let t_1919a86ab0 = pre.k_48a394f2d2 * t_6587b5dba6 * t_9808b6c99c;
+    let t_4404d89924 = pre.k_f83fd658f4 * t_28d52c0f84 * t_6587b5dba6;
+    let t_010e56f2f3 = pre.k_cd1398fe02 * t_b21583e503;
+    let t_73b9c08148 = pre.k_02465a862a * t_01bf92e144;
+    let t_cee647503a = pre.k_b3018ebd1e * t_16130176ae;
+    let t_67ef2ec43f = t_010e56f2f3 + t_73b9c08148 + t_cee647503a;
+    let t_7201fd8384 = t_67ef2ec43f * t_72f1a8122e;
+    let t_6ca537807b = t_1919a86ab0 + t_4404d89924 + t_7201fd8384;
+    let t_cfdeba5105 = dxi2 * t_6ca537807b;
+    let t_296851d851 = pre.k_fda785b6c3 * t_bfa717b557;
+    let t_9bcd6a8ed3 = pre.k_b4733da473 * t_9e66ddb2c2;
+    let t_263654c903 = t_296851d851 + t_9bcd6a8ed3;
+    let t_a71d4cd493 = a2 * t_263654c903;
+    let t_45a78e0aec = pre.k_fcd3594a39 * t_57ff7ce83b * t_6587b5dba6;
+    let t_4835f2f898 = pre.h_bd3bbdf0f7 * t_72f1a8122e;
+    let t_d1dd652ad4 = pre.h_0c7d02683b * t_de331cf805;
+    let t_dd3d116ef0 = pre.h_e1ab7d5838 * t_2bfd4544d7;
+    let t_809707ec64 = t_45a78e0aec + t_4835f2f898 + t_d1dd652ad4 + t_dd3d116ef0;
+    let t_ee287afd9c = t_809707ec64 * t_cf5445d804;
+    let t_dc38f452c2 = t_a71d4cd493 + t_ee287afd9c;
+    let t_d591316d68 = t_dc38f452c2 * xi5;
+    let t_355c90c00e = pre.k_a2862971f6 * t_1413dd1c3c;
+    let t_b015739a52 = pre.k_b6e0983bf6 * t_d580de6ce2;
+    let t_5e87e0aaa7 = t_355c90c00e + t_b015739a52;
+    let t_dd1215bdbd = a1 * t_5e87e0aaa7;
+    let t_7fa5ea4281 = t_09e587a57c + t_1be955e044 + t_1e7df500a9 + t_427b0b9644
+        + t_a9a471128d + t_c34d0a0c29 + t_cfdeba5105 + t_d591316d68 + t_dd1215bdbd;
+    let t_783d4b6be2 = t_7fa5ea4281 * xi3;
+    let t_09b0195caa = pre.k_d2568f37e1 * t_6587b5dba6 * t_d30c3cd9bd;
+    let t_2a5edc8e28 = pre.k_7cc0285a2b * t_5f84814bef * t_d30fa4d9bd;
+    let t_4f95815fb5 = pre.k_2cb6153182 * t_2bfd4544d7 * t_d312c8d9bd;
+    let t_387d2430bb = t_09b0195caa + t_2a5edc8e28 + t_4f95815fb5;
+    let t_dbf4459a99 = t_387d2430bb * t_609dea5a76;
+    let t_c02ffa9e2a = t_022cb3124f + t_3819e069c8 + t_408056928c + t_7382803244
+        + t_783d4b6be2 + t_dbf4459a99;
     let t_23fea88e7e = pre.k_54f2d0651d * t_e5560c2c22;
     let t_8c2f098ea8 = pre.k_808b91aab2 * t_17fd686062;
     let t_dd177e662d = pre.k_e2af377157 * t_bd15266ba1;
@@ -24007,57 +25364,69 @@ pub fn parameter_jacobian<T: Real>(
     let t_ea729fd5a6 = dxi1 * t_65e4530d47;
     let t_c041432455 = t_23fea88e7e + t_8c2f098ea8 + t_dd177e662d + t_ea729fd5a6;
     let t_01dba7f270 = dxi1 * t_c041432455;
-    let t_6759f5576a = pre.k_77a3e02774 * t_185ebcf5c8 * t_28d52c0f84;
-    let t_976d40696e = pre.k_e081393130 * t_106d3bf6b6 * t_185ebcf5c8;
-    let t_8a29da690d = pre.k_95140f1bab * t_fb1da4a6c2;
-    let t_d6e4218144 = pre.k_326c79be54 * t_eabfb418d4;
-    let t_d7c4da5756 = pre.k_b79e36301a * t_c4a99696dc;
-    let t_38d4a329e3 = t_8a29da690d + t_d6e4218144 + t_d7c4da5756;
-    let t_ca366aebe6 = t_38d4a329e3 * t_de331cf805;
-    let t_43edff53f2 = t_6759f5576a + t_976d40696e + t_ca366aebe6;
-    let t_0a8d5802cc = dxi2 * t_43edff53f2;
-    let t_247a675869 = pre.k_a0174b9b24 * t_185ebcf5c8 * t_7062ff68c5;
-    let t_559dad979a = pre.k_184db5dfae * t_7c720e4ce7;
-    let t_6e82e4341c = pre.k_3f876400ed * t_ce7d5d7042;
-    let t_8f0016d63e = pre.k_ec4eb90a06 * t_dda098e95c;
-    let t_aaed510490 = t_559dad979a + t_6e82e4341c + t_8f0016d63e;
-    let t_4542ecfa01 = t_aaed510490 * t_de331cf805;
-    let t_86d6f827b5 = pre.k_be6786e552 * t_185ebcf5c8 * t_e221affcd3;
-    let t_a5bd0ace01 = pre.k_aa61691eaf * t_1770def27f;
-    let t_c79306d7dd = pre.k_22534cfd03 * t_4df191593c;
-    let t_2f59bb38a2 = t_a5bd0ace01 + t_c79306d7dd;
-    let t_a923ff81ee = a1 * t_2f59bb38a2;
-    let t_b28f4ae25e = pre.k_8fb73d7e7d * t_185ebcf5c8 * t_bfae35a592;
-    let t_b7ad95ed7c = pre.k_766c277290 * t_9c4c143633 * t_de331cf805;
-    let t_fcbdb36c06 = pre.k_97c3e5c8b9 * t_185ebcf5c8 * t_57ff7ce83b;
-    let t_e7851332d7 = t_b7ad95ed7c + t_fcbdb36c06;
-    let t_932270b6bb = t_cf5445d804 * t_e7851332d7;
-    let t_e5f5f81bdc = pre.k_9b69c5571a * t_0094993d2e * t_185ebcf5c8;
-    let t_899ad2f2d0 = t_932270b6bb + t_e5f5f81bdc;
-    let t_be056b6e44 = t_899ad2f2d0 * xi5;
-    let t_1f14436cf5 = t_0a8d5802cc + t_247a675869 + t_4542ecfa01 + t_86d6f827b5
-        + t_a923ff81ee + t_b28f4ae25e + t_be056b6e44;
-    let t_7946dd0015 = t_1f14436cf5 * xi5;
-    let t_72e6a69e62 = pre.k_c98a42a882 * t_185ebcf5c8 * t_d312c8d9bd;
-    let t_8c33a68775 = pre.k_51ac1960c7 * t_c2c9e06397 * t_d30fa4d9bd;
-    let t_95cb150f76 = pre.k_cc6275ea65 * t_a35ae4f56e * t_d30c3cd9bd;
-    let t_93d02cdd6b = t_72e6a69e62 + t_8c33a68775 + t_95cb150f76;
-    let t_883e1fbc82 = t_609dea5a76 * t_93d02cdd6b;
-    let t_06a1c77927 = pre.k_70eff6e225 * t_a35ae4f56e * t_bfae35a592;
-    let t_107951f301 = pre.h_0ddc44d2fd * t_28e37b45cc;
-    let t_163ffe0fd2 = pre.k_2d4797f6bb * t_0a07ed163a * t_72f1a8122e;
-    let t_e09e19ca21 = pre.h_7d41df5a06 * t_c2c9e06397;
-    let t_ff55f8cba2 = pre.k_1a4b76a96b * t_7f7d139370 * t_a35ae4f56e;
-    let t_d94cca2904 = t_107951f301 + t_163ffe0fd2 + t_e09e19ca21 + t_ff55f8cba2;
-    let t_1bc3579f91 = t_cf5445d804 * t_d94cca2904;
-    let t_3760bb70a0 = t_28e37b45cc * t_a35ae4f56e;
-    let t_436192e087 = pre.k_c1d3a97da1 * t_3760bb70a0;
+    let t_4e959ed54f = pre.k_b3f4cb8244 * t_a35ae4f56e * t_d30c3cd9bd;
+    let t_96aba1c7f1 = pre.k_ae7494244f * t_185ebcf5c8 * t_d312c8d9bd;
+    let t_e741f1283d = pre.k_2201b7bca1 * t_c2c9e06397 * t_d30fa4d9bd;
+    let t_2dd856802c = t_4e959ed54f + t_96aba1c7f1 + t_e741f1283d;
+    let t_0845e1f534 = t_2dd856802c * t_609dea5a76;
+    let t_1f7fb6bd50 = a0 * pre.k_b051651787 * t_c2c9e06397;
+    let t_412837738d = pre.k_31fd275254 * t_c2c9e06397;
+    let t_33f1ef3a5a = t_c2c9e06397 * t_de331cf805;
+    let t_8e5a8ec022 = pre.k_6a1d1ba1fe * t_33f1ef3a5a;
+    let t_4f580dbcbc = t_185ebcf5c8 * t_28e37b45cc;
+    let t_dcbb12c802 = pre.k_efbd0ffb3c * t_4f580dbcbc;
+    let t_7b3f9aefc5 = t_8e5a8ec022 + t_dcbb12c802;
+    let t_83faa78a5e = t_7b3f9aefc5 * t_fca1bf8cca;
+    let t_a25d589657 = pre.k_794da9b6b7 * t_99d3f4fe29 * t_c2c9e06397;
+    let t_d8179d5dab = a1 * pre.k_07d3d9958d * t_c2c9e06397;
+    let t_d76d7cee05 = t_1f7fb6bd50 + t_412837738d + t_83faa78a5e + t_a25d589657
+        + t_d8179d5dab;
+    let t_5cbb072c0a = t_d76d7cee05 * xi4;
+    let t_1100d9b88f = a0 * pre.k_cda174ad43 * t_a35ae4f56e;
+    let t_13a6e82625 = a1 * pre.k_be41152d1f * t_a35ae4f56e;
+    let t_c55bf20503 = t_a35ae4f56e * t_de331cf805;
+    let t_3708a4eca6 = pre.k_f69e8528a9 * t_c55bf20503;
+    let t_b637fa1ed1 = t_185ebcf5c8 * t_72f1a8122e;
+    let t_5fc82904c7 = pre.k_59b16be2d4 * t_b637fa1ed1;
+    let t_fa9ace61ff = t_3708a4eca6 + t_5fc82904c7;
+    let t_438e7f2473 = t_fa9ace61ff * t_fca1bf8cca;
+    let t_4a88f8fc70 = pre.k_fb51c6c610 * t_a35ae4f56e;
     let t_1d8f6832df = t_72f1a8122e * t_c2c9e06397;
-    let t_addf241736 = pre.k_a63e287564 * t_1d8f6832df;
-    let t_66e2c9d1c7 = t_436192e087 + t_addf241736;
-    let t_acec9dae3f = a2 * t_66e2c9d1c7;
-    let t_e5b47f4b8d = t_1bc3579f91 + t_acec9dae3f;
-    let t_2d170b6d8f = t_e5b47f4b8d * xi4;
+    let t_845eca9776 = pre.k_6924510c99 * t_1d8f6832df;
+    let t_3760bb70a0 = t_28e37b45cc * t_a35ae4f56e;
+    let t_e02ee3edb1 = pre.k_41d32b95b6 * t_3760bb70a0;
+    let t_7c6564b2c0 = t_845eca9776 + t_e02ee3edb1;
+    let t_4ee61724ea = t_7c6564b2c0 * t_fc9e4b8cca;
+    let t_7bfe22c5de = pre.k_b394c30367 * t_976ade9bf5 * t_a35ae4f56e;
+    let t_871dce8fc7 = t_1100d9b88f + t_13a6e82625 + t_438e7f2473 + t_4a88f8fc70
+        + t_4ee61724ea + t_7bfe22c5de;
+    let t_bf876d182c = t_871dce8fc7 * xi3;
+    let t_0ecb6628fb = a1 * pre.k_22776cd789 * t_185ebcf5c8;
+    let t_587034023b = pre.k_6248e99980 * t_185ebcf5c8;
+    let t_b098c0ea20 = pre.k_73fb6bc900 * t_185ebcf5c8 * t_3b3cec8565;
+    let t_c6a6c0a9d2 = a0 * pre.k_bfb1f1a8be * t_185ebcf5c8;
+    let t_15b2c738e8 = t_0ecb6628fb + t_587034023b + t_b098c0ea20 + t_c6a6c0a9d2;
+    let t_d18e674c87 = t_15b2c738e8 * xi5;
+    let t_9df9925477 = t_5cbb072c0a + t_bf876d182c + t_d18e674c87;
+    let t_14bdb7522e = t_8693a5ec29 * t_9df9925477;
+    let t_2823b4b00e = pre.k_70ab5e977a * t_dda098e95c;
+    let t_caa7a29b81 = pre.k_f6270e5959 * t_7c720e4ce7;
+    let t_ec3be87835 = pre.k_6a2f8f28d2 * t_ce7d5d7042;
+    let t_8ba7e3019a = t_2823b4b00e + t_caa7a29b81 + t_ec3be87835;
+    let t_0fdddb50bd = t_72f1a8122e * t_8ba7e3019a;
+    let t_43bdc1b276 = pre.k_a272aed1a6 * t_c55bf20503;
+    let t_ff9b857c4f = pre.k_3a79e1afa6 * t_b637fa1ed1;
+    let t_783909bd6f = t_43bdc1b276 + t_ff9b857c4f;
+    let t_91c985b0e5 = a2 * t_783909bd6f;
+    let t_23f6a4b761 = pre.k_e25784fd24 * t_57ff7ce83b * t_a35ae4f56e;
+    let t_700e02a9ee = pre.k_21cbb00832 * t_72f1a8122e * t_9c4c143633;
+    let t_a7c56fa0eb = pre.h_abba4aff0d * t_de331cf805;
+    let t_d90597b96b = pre.h_9df3c6634c * t_185ebcf5c8;
+    let t_f8db7dceb7 = t_23f6a4b761 + t_700e02a9ee + t_a7c56fa0eb + t_d90597b96b;
+    let t_b6526556bb = t_cf5445d804 * t_f8db7dceb7;
+    let t_5652166328 = t_91c985b0e5 + t_b6526556bb;
+    let t_168f212bd7 = t_5652166328 * xi5;
+    let t_16958cc81d = pre.k_9a16636162 * t_a35ae4f56e * t_e221affcd3;
     let t_0c784ea2c0 = pre.k_57cbf2769e * t_28d52c0f84 * t_a35ae4f56e;
     let t_9979ca590a = pre.k_b2759e11ef * t_9808b6c99c * t_a35ae4f56e;
     let t_1406ef9dcc = pre.k_9b855da093 * t_fb1da4a6c2;
@@ -24067,68 +25436,74 @@ pub fn parameter_jacobian<T: Real>(
     let t_fb2efebf7c = t_2d812deba7 * t_72f1a8122e;
     let t_9d43d65447 = t_0c784ea2c0 + t_9979ca590a + t_fb2efebf7c;
     let t_3231811fc7 = dxi2 * t_9d43d65447;
-    let t_172339d30b = pre.k_f5808abbe2 * t_7c720e4ce7;
-    let t_aa1c90e131 = pre.k_1cba38dd21 * t_ce7d5d7042;
-    let t_b19a0f8642 = pre.k_c9818de63b * t_dda098e95c;
-    let t_dfc80e8c6f = t_172339d30b + t_aa1c90e131 + t_b19a0f8642;
-    let t_506fc3ecb6 = t_72f1a8122e * t_dfc80e8c6f;
-    let t_23f6a4b761 = pre.k_e25784fd24 * t_57ff7ce83b * t_a35ae4f56e;
-    let t_700e02a9ee = pre.k_21cbb00832 * t_72f1a8122e * t_9c4c143633;
-    let t_a7c56fa0eb = pre.h_abba4aff0d * t_de331cf805;
-    let t_d90597b96b = pre.h_9df3c6634c * t_185ebcf5c8;
-    let t_f8db7dceb7 = t_23f6a4b761 + t_700e02a9ee + t_a7c56fa0eb + t_d90597b96b;
-    let t_b6526556bb = t_cf5445d804 * t_f8db7dceb7;
-    let t_c55bf20503 = t_a35ae4f56e * t_de331cf805;
-    let t_3d035d615f = pre.k_80eb8d578d * t_c55bf20503;
-    let t_b637fa1ed1 = t_185ebcf5c8 * t_72f1a8122e;
-    let t_afacc67383 = pre.k_5328a1a375 * t_b637fa1ed1;
-    let t_a0ef29595b = t_3d035d615f + t_afacc67383;
-    let t_deb876843c = a2 * t_a0ef29595b;
-    let t_ad1b244166 = t_b6526556bb + t_deb876843c;
-    let t_79d1974f57 = t_ad1b244166 * xi5;
-    let t_0a8a4ce69c = pre.k_80bc3f40d3 * t_5dd79aa596;
-    let t_3783e9a3c8 = pre.k_c1c3c18969 * t_f3658f3d18;
-    let t_9f7ddc5a2d = t_0a8a4ce69c + t_3783e9a3c8;
-    let t_8159cce8da = a1 * t_9f7ddc5a2d;
-    let t_3709563496 = pre.k_3700a64555 * t_16a176ef0e * t_a35ae4f56e;
+    let t_107951f301 = pre.h_0ddc44d2fd * t_28e37b45cc;
+    let t_163ffe0fd2 = pre.k_2d4797f6bb * t_0a07ed163a * t_72f1a8122e;
+    let t_e09e19ca21 = pre.h_7d41df5a06 * t_c2c9e06397;
+    let t_ff55f8cba2 = pre.k_1a4b76a96b * t_7f7d139370 * t_a35ae4f56e;
+    let t_d94cca2904 = t_107951f301 + t_163ffe0fd2 + t_e09e19ca21 + t_ff55f8cba2;
+    let t_1bc3579f91 = t_cf5445d804 * t_d94cca2904;
+    let t_0d3193b346 = pre.k_d7c04e9b92 * t_3760bb70a0;
+    let t_80656b24c2 = pre.k_58be7abe74 * t_1d8f6832df;
+    let t_af6b24f425 = t_0d3193b346 + t_80656b24c2;
+    let t_65ecae4b36 = a2 * t_af6b24f425;
+    let t_05af44f50c = t_1bc3579f91 + t_65ecae4b36;
+    let t_7b0cc8bd6c = t_05af44f50c * xi4;
+    let t_5e60c17f73 = pre.k_345f7d5052 * t_16a176ef0e * t_a35ae4f56e;
     let t_c6368dd3cc = pre.h_3369046376 * t_a35ae4f56e;
     let t_f455410b4b = pre.h_9b31dcb631 * t_72f1a8122e;
     let t_321629f763 = t_c6368dd3cc + t_f455410b4b;
     let t_6bba76f9bf = t_321629f763 * t_cf5445d804;
-    let t_a20375b57b = t_3709563496 + t_6bba76f9bf;
-    let t_9a118ae06d = t_a20375b57b * xi3;
-    let t_c9e147cd69 = pre.k_20f4b0fa35 * t_a35ae4f56e * t_e221affcd3;
-    let t_e369620b88 = pre.k_dae44599b9 * t_7062ff68c5 * t_a35ae4f56e;
-    let t_eb7167793b = t_06a1c77927 + t_2d170b6d8f + t_3231811fc7 + t_506fc3ecb6
-        + t_79d1974f57 + t_8159cce8da + t_9a118ae06d + t_c9e147cd69 + t_e369620b88;
-    let t_9a762483ea = t_eb7167793b * xi3;
-    let t_8ef7948227 = pre.k_be33c227a8 * t_9ed8d4f1bc * t_c2c9e06397;
-    let t_0b7ed7452c = pre.k_dccc83ccbd * t_0a07ed163a * t_28e37b45cc;
-    let t_fb99c874b2 = pre.k_16e1282e29 * t_7f7d139370 * t_c2c9e06397;
-    let t_52590b7741 = t_0b7ed7452c + t_fb99c874b2;
-    let t_904a74f81e = t_52590b7741 * t_cf5445d804;
-    let t_6677977fe9 = t_8ef7948227 + t_904a74f81e;
-    let t_07bacc9e1a = t_6677977fe9 * xi4;
-    let t_1864e5cd00 = pre.k_2704c67c20 * t_c2c9e06397 * t_e221affcd3;
-    let t_58c3da85ed = pre.k_027732fe9f * t_bfae35a592 * t_c2c9e06397;
-    let t_4dee761d04 = pre.k_2fc86fc87a * t_344f1174a5;
-    let t_c3630bcc4a = pre.k_4a724cc60e * t_ec854b2772;
-    let t_7efc2bb4f2 = t_4dee761d04 + t_c3630bcc4a;
-    let t_61e06c1d57 = a1 * t_7efc2bb4f2;
-    let t_965b5adb94 = pre.k_6a94e69c3c * t_0a07ed163a * t_de331cf805;
-    let t_c3060e3c88 = pre.k_99e626bcf2 * t_28e37b45cc * t_9c4c143633;
-    let t_e9d4b2bd53 = pre.k_27676afdf8 * t_185ebcf5c8 * t_7f7d139370;
-    let t_ffbd41b4c5 = pre.k_c102d0e0d9 * t_57ff7ce83b * t_c2c9e06397;
-    let t_51e5db79ea = t_965b5adb94 + t_c3060e3c88 + t_e9d4b2bd53 + t_ffbd41b4c5;
-    let t_40c0f9f4fc = t_51e5db79ea * t_cf5445d804;
-    let t_33f1ef3a5a = t_c2c9e06397 * t_de331cf805;
-    let t_0516d3aae8 = pre.k_9972e14940 * t_33f1ef3a5a;
-    let t_4f580dbcbc = t_185ebcf5c8 * t_28e37b45cc;
-    let t_fb2dd685d9 = pre.k_ca102f51b2 * t_4f580dbcbc;
-    let t_bce3b0d658 = t_0516d3aae8 + t_fb2dd685d9;
-    let t_4c6020ec82 = a2 * t_bce3b0d658;
-    let t_897f575567 = t_40c0f9f4fc + t_4c6020ec82;
-    let t_8875a2b984 = t_897f575567 * xi5;
+    let t_61e2ef9e8d = t_5e60c17f73 + t_6bba76f9bf;
+    let t_8385eff79e = t_61e2ef9e8d * xi3;
+    let t_b9e0504922 = pre.k_1685955b16 * t_a35ae4f56e * t_bfae35a592;
+    let t_3ead60669e = pre.k_c403b10b41 * t_f3658f3d18;
+    let t_6fe7ec0328 = pre.k_618cd30063 * t_5dd79aa596;
+    let t_0e1ca97efc = t_3ead60669e + t_6fe7ec0328;
+    let t_c5aee0913c = a1 * t_0e1ca97efc;
+    let t_c73892fce8 = pre.k_3058dbb804 * t_7062ff68c5 * t_a35ae4f56e;
+    let t_2822018172 = t_0fdddb50bd + t_168f212bd7 + t_16958cc81d + t_3231811fc7
+        + t_7b0cc8bd6c + t_8385eff79e + t_b9e0504922 + t_c5aee0913c + t_c73892fce8;
+    let t_1b22746c84 = t_2822018172 * xi3;
+    let t_6759f5576a = pre.k_77a3e02774 * t_185ebcf5c8 * t_28d52c0f84;
+    let t_976d40696e = pre.k_e081393130 * t_106d3bf6b6 * t_185ebcf5c8;
+    let t_8a29da690d = pre.k_95140f1bab * t_fb1da4a6c2;
+    let t_d6e4218144 = pre.k_326c79be54 * t_eabfb418d4;
+    let t_d7c4da5756 = pre.k_b79e36301a * t_c4a99696dc;
+    let t_38d4a329e3 = t_8a29da690d + t_d6e4218144 + t_d7c4da5756;
+    let t_ca366aebe6 = t_38d4a329e3 * t_de331cf805;
+    let t_43edff53f2 = t_6759f5576a + t_976d40696e + t_ca366aebe6;
+    let t_0a8d5802cc = dxi2 * t_43edff53f2;
+    let t_348f772552 = pre.k_b4617656b0 * t_0094993d2e * t_185ebcf5c8;
+    let t_b7ad95ed7c = pre.k_766c277290 * t_9c4c143633 * t_de331cf805;
+    let t_fcbdb36c06 = pre.k_97c3e5c8b9 * t_185ebcf5c8 * t_57ff7ce83b;
+    let t_e7851332d7 = t_b7ad95ed7c + t_fcbdb36c06;
+    let t_932270b6bb = t_cf5445d804 * t_e7851332d7;
+    let t_201e211e0c = t_348f772552 + t_932270b6bb;
+    let t_1d80f37242 = t_201e211e0c * xi5;
+    let t_9f0703376a = pre.k_af6953d1c7 * t_185ebcf5c8 * t_e221affcd3;
+    let t_c2bb0d50e9 = pre.k_425a3b7c1b * t_185ebcf5c8 * t_bfae35a592;
+    let t_669f86b7b1 = pre.k_8cfcba4c9e * t_ce7d5d7042;
+    let t_b1901db7f7 = pre.k_18f4397d25 * t_7c720e4ce7;
+    let t_e6e85bef6b = pre.k_937889bb46 * t_dda098e95c;
+    let t_4f7760f7b9 = t_669f86b7b1 + t_b1901db7f7 + t_e6e85bef6b;
+    let t_c4ce5791a6 = t_4f7760f7b9 * t_de331cf805;
+    let t_d9ff5dc326 = pre.k_7c7dddd18f * t_185ebcf5c8 * t_7062ff68c5;
+    let t_881cdc7cd4 = pre.k_728073ea93 * t_4df191593c;
+    let t_d8c93feae3 = pre.k_c1ce88bd77 * t_1770def27f;
+    let t_3ebdbf03de = t_881cdc7cd4 + t_d8c93feae3;
+    let t_f04c7ed2d9 = a1 * t_3ebdbf03de;
+    let t_fff9b0da77 = t_0a8d5802cc + t_1d80f37242 + t_9f0703376a + t_c2bb0d50e9
+        + t_c4ce5791a6 + t_d9ff5dc326 + t_f04c7ed2d9;
+    let t_9299274393 = t_fff9b0da77 * xi5;
+    let t_0ee0154c52 = pre.k_af69481377 * t_dda098e95c;
+    let t_72b6c0bca3 = pre.k_50cba0bb55 * t_ce7d5d7042;
+    let t_8c7eaa9015 = pre.k_055d53e2e6 * t_7c720e4ce7;
+    let t_ae99656c20 = t_0ee0154c52 + t_72b6c0bca3 + t_8c7eaa9015;
+    let t_1ef6da72c2 = t_28e37b45cc * t_ae99656c20;
+    let t_7b9d77a8f2 = pre.k_9b200609ab * t_344f1174a5;
+    let t_e5a454898d = pre.k_da9269dcbb * t_ec854b2772;
+    let t_73007a16a4 = t_7b9d77a8f2 + t_e5a454898d;
+    let t_76d3b7706e = a1 * t_73007a16a4;
     let t_e93c0e6cf0 = pre.k_5c37527d04 * t_106d3bf6b6 * t_c2c9e06397;
     let t_0cd7eb211d = pre.k_86d49d166c * t_eabfb418d4;
     let t_6310e8cd94 = pre.k_a36f8056d8 * t_c4a99696dc;
@@ -24138,51 +25513,33 @@ pub fn parameter_jacobian<T: Real>(
     let t_f98475ea3f = pre.k_ccd6a7b1b7 * t_9808b6c99c * t_c2c9e06397;
     let t_150a0259b8 = t_e93c0e6cf0 + t_ebcfc81488 + t_f98475ea3f;
     let t_89ab62e4ae = dxi2 * t_150a0259b8;
-    let t_8f7fa310dd = pre.k_09fea8b56d * t_7062ff68c5 * t_c2c9e06397;
-    let t_a96c03cfa7 = pre.k_9751aed636 * t_ce7d5d7042;
-    let t_c2ce2beea6 = pre.k_797809a2c7 * t_dda098e95c;
-    let t_eeaaa73f1a = pre.k_245472176b * t_7c720e4ce7;
-    let t_242396b86f = t_a96c03cfa7 + t_c2ce2beea6 + t_eeaaa73f1a;
-    let t_ea5ff71b76 = t_242396b86f * t_28e37b45cc;
-    let t_b3ef0a4500 = t_07bacc9e1a + t_1864e5cd00 + t_58c3da85ed + t_61e06c1d57
-        + t_8875a2b984 + t_89ab62e4ae + t_8f7fa310dd + t_ea5ff71b76;
-    let t_b4ce0d4578 = t_b3ef0a4500 * xi4;
-    let t_412837738d = pre.k_31fd275254 * t_c2c9e06397;
-    let t_8e5a8ec022 = pre.k_6a1d1ba1fe * t_33f1ef3a5a;
-    let t_dcbb12c802 = pre.k_efbd0ffb3c * t_4f580dbcbc;
-    let t_7b3f9aefc5 = t_8e5a8ec022 + t_dcbb12c802;
-    let t_83faa78a5e = t_7b3f9aefc5 * t_fca1bf8cca;
-    let t_a25d589657 = pre.k_794da9b6b7 * t_99d3f4fe29 * t_c2c9e06397;
-    let t_d3eff48547 = a0 * pre.k_db364cc026 * t_c2c9e06397;
-    let t_d7305b3dad = a1 * pre.k_b4f37a817e * t_c2c9e06397;
-    let t_ce81cf0407 = t_412837738d + t_83faa78a5e + t_a25d589657 + t_d3eff48547
-        + t_d7305b3dad;
-    let t_941a1883d6 = t_ce81cf0407 * xi4;
-    let t_587034023b = pre.k_6248e99980 * t_185ebcf5c8;
-    let t_80ea587398 = a0 * pre.k_520c3658f8 * t_185ebcf5c8;
-    let t_8db0154ba9 = a1 * pre.k_7140c5933e * t_185ebcf5c8;
-    let t_b098c0ea20 = pre.k_73fb6bc900 * t_185ebcf5c8 * t_3b3cec8565;
-    let t_a568a23cf9 = t_587034023b + t_80ea587398 + t_8db0154ba9 + t_b098c0ea20;
-    let t_cf620d56cb = t_a568a23cf9 * xi5;
-    let t_3708a4eca6 = pre.k_f69e8528a9 * t_c55bf20503;
-    let t_5fc82904c7 = pre.k_59b16be2d4 * t_b637fa1ed1;
-    let t_fa9ace61ff = t_3708a4eca6 + t_5fc82904c7;
-    let t_438e7f2473 = t_fa9ace61ff * t_fca1bf8cca;
-    let t_491440c4ef = a1 * pre.k_e2df9f5156 * t_a35ae4f56e;
-    let t_4a88f8fc70 = pre.k_fb51c6c610 * t_a35ae4f56e;
-    let t_845eca9776 = pre.k_6924510c99 * t_1d8f6832df;
-    let t_e02ee3edb1 = pre.k_41d32b95b6 * t_3760bb70a0;
-    let t_7c6564b2c0 = t_845eca9776 + t_e02ee3edb1;
-    let t_4ee61724ea = t_7c6564b2c0 * t_fc9e4b8cca;
-    let t_7bfe22c5de = pre.k_b394c30367 * t_976ade9bf5 * t_a35ae4f56e;
-    let t_e29eb4c638 = a0 * pre.k_dc385568ff * t_a35ae4f56e;
-    let t_5f11fdb635 = t_438e7f2473 + t_491440c4ef + t_4a88f8fc70 + t_4ee61724ea
-        + t_7bfe22c5de + t_e29eb4c638;
-    let t_e556f3dc31 = t_5f11fdb635 * xi3;
-    let t_9157e0d67d = t_941a1883d6 + t_cf620d56cb + t_e556f3dc31;
-    let t_c974cc5fb1 = t_8693a5ec29 * t_9157e0d67d;
-    let t_2f14bb8970 = t_01dba7f270 + t_7946dd0015 + t_883e1fbc82 + t_9a762483ea
-        + t_b4ce0d4578 + t_c974cc5fb1;
+    let t_0b7ed7452c = pre.k_dccc83ccbd * t_0a07ed163a * t_28e37b45cc;
+    let t_fb99c874b2 = pre.k_16e1282e29 * t_7f7d139370 * t_c2c9e06397;
+    let t_52590b7741 = t_0b7ed7452c + t_fb99c874b2;
+    let t_904a74f81e = t_52590b7741 * t_cf5445d804;
+    let t_9aac8611ea = pre.k_943c139f12 * t_9ed8d4f1bc * t_c2c9e06397;
+    let t_aef8996e69 = t_904a74f81e + t_9aac8611ea;
+    let t_a12ab06c70 = t_aef8996e69 * xi4;
+    let t_b6c6c32452 = pre.k_e4f1d2c74b * t_bfae35a592 * t_c2c9e06397;
+    let t_e7044c830a = pre.k_5396af98b6 * t_7062ff68c5 * t_c2c9e06397;
+    let t_edfe05c202 = pre.k_e3b0f4b20e * t_c2c9e06397 * t_e221affcd3;
+    let t_965b5adb94 = pre.k_6a94e69c3c * t_0a07ed163a * t_de331cf805;
+    let t_c3060e3c88 = pre.k_99e626bcf2 * t_28e37b45cc * t_9c4c143633;
+    let t_e9d4b2bd53 = pre.k_27676afdf8 * t_185ebcf5c8 * t_7f7d139370;
+    let t_ffbd41b4c5 = pre.k_c102d0e0d9 * t_57ff7ce83b * t_c2c9e06397;
+    let t_51e5db79ea = t_965b5adb94 + t_c3060e3c88 + t_e9d4b2bd53 + t_ffbd41b4c5;
+    let t_40c0f9f4fc = t_51e5db79ea * t_cf5445d804;
+    let t_9b54d0ecf0 = pre.k_b174207e1b * t_4f580dbcbc;
+    let t_f28de155a0 = pre.k_4bf3339250 * t_33f1ef3a5a;
+    let t_2a80621553 = t_9b54d0ecf0 + t_f28de155a0;
+    let t_5b9a5f68d8 = a2 * t_2a80621553;
+    let t_96a964ce3b = t_40c0f9f4fc + t_5b9a5f68d8;
+    let t_fc9c59d4f7 = t_96a964ce3b * xi5;
+    let t_090f669583 = t_1ef6da72c2 + t_76d3b7706e + t_89ab62e4ae + t_a12ab06c70
+        + t_b6c6c32452 + t_e7044c830a + t_edfe05c202 + t_fc9c59d4f7;
+    let t_bd1df7ab6d = t_090f669583 * xi4;
+    let t_275253a02e = t_01dba7f270 + t_0845e1f534 + t_14bdb7522e + t_1b22746c84
+        + t_9299274393 + t_bd1df7ab6d;
     let t_03cccc1a9f = pre.k_13522c4101 * xi5;
     let t_5558e5f310 = pre.k_ba1d8bbcc9 * xi4;
     let t_c76e894f0f = pre.k_8fd497c83c * xi3;
@@ -24318,64 +25675,67 @@ pub fn parameter_jacobian<T: Real>(
     let t_86ca8d6e99 = dxi2 * pre.k_fa64295840 * t_1413dd1c3c;
     let t_6ef0599079 = t_7d07d0da28 + t_86ca8d6e99;
     let t_03f8b51ae6 = dxi1 * t_6ef0599079;
-    let t_101f52de3e = dxi4 * pre.k_4d8e32e612;
-    let t_828de401c6 = pre.k_ced685bf52 * t_1413dd1c3c * xi2;
-    let t_a92c21f419 = pre.k_5de0c2a633 + t_828de401c6;
-    let t_1c536b7280 = a1 * t_a92c21f419;
-    let t_06c56f7e4f = pre.k_ce5c222995 * t_1413dd1c3c;
-    let t_3cbb579e77 = pre.k_5524423938 * t_111b00eb73;
-    let t_4501bf5e23 = pre.k_96436c3188 * t_1413dd1c3c;
-    let t_3b56e65e84 = pre.k_d4d6b66705 + t_4501bf5e23;
-    let t_3e9050305e = a0 * t_3b56e65e84;
-    let t_6944b7d11a = pre.k_6e053c874c * t_879699f583;
-    let t_5238cad417 = pre.k_7d75ca5424 * t_1413dd1c3c;
-    let t_0f4a126dd6 = pre.k_841e94b5d9 + t_5238cad417;
-    let t_e53b9936fd = a1 * t_0f4a126dd6;
-    let t_f40de9a65c = pre.k_318b6f774a * t_0c88382816;
-    let t_bc250228a0 = pre.k_d91bcf94ed + t_06c56f7e4f + t_3cbb579e77 + t_3e9050305e
-        + t_6944b7d11a + t_e53b9936fd + t_f40de9a65c;
-    let t_2f2356ade2 = t_8693a5ec29 * t_bc250228a0;
-    let t_381ab7d931 = dxi3 * pre.k_4d8e31e612;
-    let t_d8db68bf3f = pre.k_9087c47036 * t_1413dd1c3c;
-    let t_54d2e00af9 = pre.k_5b9a5e363e + t_d8db68bf3f;
-    let t_86e2f507c8 = a1 * t_54d2e00af9;
-    let t_8729a4ad79 = pre.k_1456abc3dc * xi4;
-    let t_93b2e07665 = pre.k_fe52e33fb0 * xi3;
-    let t_9df9e3480a = pre.k_5f8570e9a6 * xi5;
-    let t_631c7f2b4f = t_86e2f507c8 + t_8729a4ad79 + t_93b2e07665 + t_9df9e3480a;
-    let t_7bfe3aeb88 = t_609dea5a76 * t_631c7f2b4f;
-    let t_8a0d79c9d7 = a4 * pre.k_5de0bda633;
-    let t_05702f1085 = pre.k_5f5e8ebaa1 * t_5f84814bef * t_6a00a9429c;
-    let t_14f0ad254c = pre.k_c331f84920 * t_1413dd1c3c * t_9ed8d4f1bc;
-    let t_50a316dae4 = pre.k_4ff3b0cec7 * t_511e3bff32 * t_6ac6279cf9;
-    let t_85816614ad = pre.k_a500a3b0bf * t_1413dd1c3c * t_7f7d139370;
-    let t_4d7b6347d7 = t_50a316dae4 + t_85816614ad;
-    let t_9106792689 = t_4d7b6347d7 * t_cf5445d804;
-    let t_c97e2b4037 = pre.k_deb73a68ea + t_05702f1085 + t_14f0ad254c + t_9106792689;
-    let t_95cedf62fe = t_c97e2b4037 * xi4;
-    let t_993af3e4f1 = pre.k_41ad4cac2b * t_1413dd1c3c * t_e221affcd3;
-    let t_385bac886d = pre.h_9e6a3dfc18 * t_511e3bff32;
-    let t_6378cae657 = pre.h_fcc87be8ac * t_1413dd1c3c;
-    let t_770f47a43e = t_385bac886d + t_6378cae657;
-    let t_813344fb95 = t_770f47a43e * t_cf5445d804;
-    let t_af2153d084 = pre.k_65bae96618 * t_6587b5dba6 * t_6a00a9429c;
-    let t_c13851462b = pre.k_04b0b7c286 * t_1413dd1c3c * t_16a176ef0e;
-    let t_2933f9c656 = pre.k_deb73568ea + t_813344fb95 + t_af2153d084 + t_c13851462b;
-    let t_c1a3b571ca = t_2933f9c656 * xi3;
-    let t_d361c69109 = dxi5 * pre.k_4d8e33e612;
-    let t_1529869707 = pre.k_f4074546b6 * t_0094993d2e * t_1413dd1c3c;
     let t_1b80179026 = pre.k_dfdd637581 * t_1413dd1c3c * t_57ff7ce83b;
     let t_e212a13617 = pre.h_4de1432c43 * t_511e3bff32;
     let t_931205e24a = t_1b80179026 + t_e212a13617;
     let t_28c7aa80cd = t_931205e24a * t_cf5445d804;
-    let t_6c52161790 = pre.k_8a750baa85 * t_2bfd4544d7 * t_6a00a9429c;
-    let t_0ec71a6aeb = pre.k_deb73b68ea + t_1529869707 + t_28c7aa80cd + t_6c52161790;
-    let t_d8c0f37bd9 = t_0ec71a6aeb * xi5;
-    let t_2ba823bc02 = pre.k_db4fe6e837 * t_9f3d0fa57c;
-    let t_dfea872a7e = pre.k_c72f67dd97 * t_4ca9ca04d3;
-    let t_eae534b9d1 = pre.k_cd5d4d8c7a * t_baf0d2dcff;
-    let t_52f1082c08 = t_2ba823bc02 + t_dfea872a7e + t_eae534b9d1;
-    let t_ec9668ffa0 = t_511e3bff32 * t_52f1082c08;
+    let t_5c424d0334 = pre.k_f4741528f2 * t_0094993d2e * t_1413dd1c3c;
+    let t_ca0f701e67 = pre.k_813449c439 * t_2bfd4544d7 * t_6a00a9429c;
+    let t_00a2a850a2 = pre.k_deb73b68ea + t_28c7aa80cd + t_5c424d0334 + t_ca0f701e67;
+    let t_04f3a6c8cc = t_00a2a850a2 * xi5;
+    let t_c7e9ddd571 = pre.k_0aea3f7a4f * t_1413dd1c3c * xi2;
+    let t_19dbcee047 = pre.k_5de0c2a633 + t_c7e9ddd571;
+    let t_09eab3d1fa = a1 * t_19dbcee047;
+    let t_101f52de3e = dxi4 * pre.k_4d8e32e612;
+    let t_27e9d9523d = pre.k_555a8dab6d * t_1413dd1c3c * t_e221affcd3;
+    let t_381ab7d931 = dxi3 * pre.k_4d8e31e612;
+    let t_8729a4ad79 = pre.k_1456abc3dc * xi4;
+    let t_93b2e07665 = pre.k_fe52e33fb0 * xi3;
+    let t_9df9e3480a = pre.k_5f8570e9a6 * xi5;
+    let t_4e99b8950a = pre.k_ec6c2254d4 * t_1413dd1c3c;
+    let t_6c5fae5433 = pre.k_5b9a5e363e + t_4e99b8950a;
+    let t_c08652d5cb = a1 * t_6c5fae5433;
+    let t_5295a4e6fc = t_8729a4ad79 + t_93b2e07665 + t_9df9e3480a + t_c08652d5cb;
+    let t_4ee0984389 = t_5295a4e6fc * t_609dea5a76;
+    let t_06c56f7e4f = pre.k_ce5c222995 * t_1413dd1c3c;
+    let t_d69b03d021 = pre.k_8dc3920245 * t_1413dd1c3c;
+    let t_95b14173d8 = pre.k_841e94b5d9 + t_d69b03d021;
+    let t_07c9848f7b = a1 * t_95b14173d8;
+    let t_3cbb579e77 = pre.k_5524423938 * t_111b00eb73;
+    let t_6944b7d11a = pre.k_6e053c874c * t_879699f583;
+    let t_245824fd1b = pre.k_c6158f0144 * t_1413dd1c3c;
+    let t_b2b7d09e6f = pre.k_d4d6b66705 + t_245824fd1b;
+    let t_7ff18e9e3d = a0 * t_b2b7d09e6f;
+    let t_f40de9a65c = pre.k_318b6f774a * t_0c88382816;
+    let t_b0e7d73183 = pre.k_d91bcf94ed + t_06c56f7e4f + t_07c9848f7b + t_3cbb579e77
+        + t_6944b7d11a + t_7ff18e9e3d + t_f40de9a65c;
+    let t_859e619cfc = t_8693a5ec29 * t_b0e7d73183;
+    let t_2d64aa879e = pre.k_153bcedab1 * t_c18eb11dde;
+    let t_d1023899a8 = pre.k_5de0bea633 + t_2d64aa879e;
+    let t_88baa98b25 = a5 * t_d1023899a8;
+    let t_8a0d79c9d7 = a4 * pre.k_5de0bda633;
+    let t_513fd84fdf = pre.k_cf1675fb86 * t_4ca9ca04d3;
+    let t_6d4f74b335 = pre.k_22022eb9ab * t_9f3d0fa57c;
+    let t_ffc7630396 = pre.k_1fb126ac33 * t_baf0d2dcff;
+    let t_f8b7dd1069 = t_513fd84fdf + t_6d4f74b335 + t_ffc7630396;
+    let t_92d0e93b4b = t_511e3bff32 * t_f8b7dd1069;
+    let t_d361c69109 = dxi5 * pre.k_4d8e33e612;
+    let t_68b2ef6c7c = pre.k_ac6727b06f * t_1413dd1c3c * t_16a176ef0e;
+    let t_7e0e990826 = pre.k_efda349415 * t_6587b5dba6 * t_6a00a9429c;
+    let t_385bac886d = pre.h_9e6a3dfc18 * t_511e3bff32;
+    let t_6378cae657 = pre.h_fcc87be8ac * t_1413dd1c3c;
+    let t_770f47a43e = t_385bac886d + t_6378cae657;
+    let t_813344fb95 = t_770f47a43e * t_cf5445d804;
+    let t_54983e2301 = pre.k_deb73568ea + t_68b2ef6c7c + t_7e0e990826 + t_813344fb95;
+    let t_dc84f15cc2 = t_54983e2301 * xi3;
+    let t_50a316dae4 = pre.k_4ff3b0cec7 * t_511e3bff32 * t_6ac6279cf9;
+    let t_85816614ad = pre.k_a500a3b0bf * t_1413dd1c3c * t_7f7d139370;
+    let t_4d7b6347d7 = t_50a316dae4 + t_85816614ad;
+    let t_9106792689 = t_4d7b6347d7 * t_cf5445d804;
+    let t_c3050b2891 = pre.k_51dfe0601b * t_5f84814bef * t_6a00a9429c;
+    let t_e6f22e6b08 = pre.k_8957a68f71 * t_1413dd1c3c * t_9ed8d4f1bc;
+    let t_273930bd00 = pre.k_deb73a68ea + t_9106792689 + t_c3050b2891 + t_e6f22e6b08;
+    let t_e8449396a5 = t_273930bd00 * xi4;
     let t_f05c2ba4c4 = a3 * pre.k_5de0c4a633;
     let t_1bb5c82385 = pre.k_878129b2ae * t_1413dd1c3c * t_28d52c0f84;
     let t_539d7c3381 = pre.k_92ef11e54e * t_b21583e503;
@@ -24387,63 +25747,34 @@ pub fn parameter_jacobian<T: Real>(
     let t_b01023c1cc = pre.k_5fed8347fd * t_106d3bf6b6 * t_1413dd1c3c;
     let t_ba87d21d7d = t_1bb5c82385 + t_85578976ae + t_97ef934341 + t_b01023c1cc;
     let t_f818d275e2 = dxi2 * t_ba87d21d7d;
-    let t_80445a2907 = pre.k_27e23956e8 * t_c18eb11dde;
-    let t_7517d9ea37 = pre.k_5de0bea633 + t_80445a2907;
-    let t_f91bbed44c = a5 * t_7517d9ea37;
-    let t_895e60a022 = t_03f8b51ae6 + t_101f52de3e + t_1c536b7280 + t_2f2356ade2
-        + t_381ab7d931 + t_7bfe3aeb88 + t_8a0d79c9d7 + t_95cedf62fe + t_993af3e4f1
-        + t_c1a3b571ca + t_d361c69109 + t_d8c0f37bd9 + t_ec9668ffa0 + t_f05c2ba4c4
-        + t_f818d275e2 + t_f91bbed44c;
-    let t_7e1c8eeccc = pre.k_1f596b4fcd * t_f3658f3d18;
-    let t_82c4a63e5c = pre.k_e8adafc70a * t_92ce3a195f;
-    let t_ab95359419 = pre.k_383fd49b47 * t_e86f7f68dd;
-    let t_65bde040e2 = pre.k_2390c21c74 * t_f3658f3d18;
-    let t_ebced45194 = pre.k_a2b0b166cf + t_65bde040e2;
-    let t_b0965e681e = a0 * t_ebced45194;
-    let t_cd2cd8ae5b = pre.k_b14340b226 * t_9999f4659e;
-    let t_62df46bd13 = pre.k_a9ea892cc9 * t_f3658f3d18;
-    let t_3996ee6437 = pre.k_46e5c94bb9 + t_62df46bd13;
-    let t_dafad7244a = a1 * t_3996ee6437;
-    let t_5a8d5ea02d = pre.k_118313e598 + t_7e1c8eeccc + t_82c4a63e5c + t_ab95359419
-        + t_b0965e681e + t_cd2cd8ae5b + t_dafad7244a;
-    let t_02a327c559 = t_5a8d5ea02d * t_8693a5ec29;
-    let t_06c6658623 = pre.k_ee3e0eaf51 * xi5;
-    let t_3efbcc9fb3 = pre.k_3c0bc60c4a * t_f3658f3d18;
-    let t_644a65ac70 = pre.k_d740fc56c6 + t_3efbcc9fb3;
-    let t_2e4040984d = a1 * t_644a65ac70;
-    let t_7590acbfa9 = pre.k_68d0619562 * xi4;
-    let t_b92a39ad05 = pre.k_029796025e * xi3;
-    let t_c44e37e8c8 = t_06c6658623 + t_2e4040984d + t_7590acbfa9 + t_b92a39ad05;
-    let t_0755954d2f = t_609dea5a76 * t_c44e37e8c8;
-    let t_41d3bb5412 = pre.k_f6ac9d3d51 * t_7c720e4ce7;
-    let t_5b4a7d5bda = pre.k_cd8817be5e * t_ce7d5d7042;
-    let t_aeba08320b = pre.k_20c0beb545 * t_dda098e95c;
-    let t_14219868ed = t_41d3bb5412 + t_5b4a7d5bda + t_aeba08320b;
-    let t_085477f79f = t_14219868ed * t_511e3bff32;
-    let t_26de26c026 = pre.k_1a92bb7e81 * t_e221affcd3 * t_f3658f3d18;
+    let t_ec48f50460 = t_03f8b51ae6 + t_04f3a6c8cc + t_09eab3d1fa + t_101f52de3e
+        + t_27e9d9523d + t_381ab7d931 + t_4ee0984389 + t_859e619cfc + t_88baa98b25
+        + t_8a0d79c9d7 + t_92d0e93b4b + t_d361c69109 + t_dc84f15cc2 + t_e8449396a5
+        + t_f05c2ba4c4 + t_f818d275e2;
     let t_2adfc7a5df = dxi3 * pre.k_cb34594d43;
     let t_2e9384ee25 = dxi5 * pre.k_cb345f4d43;
-    let t_b7edf65dbf = pre.k_af314f9152 * t_f3658f3d18 * xi2;
-    let t_ff198bfc54 = pre.k_8dc346a247 + t_b7edf65dbf;
-    let t_3044dce975 = a1 * t_ff198bfc54;
-    let t_48b09417cb = dxi4 * pre.k_cb34604d43;
-    let t_520aa094ce = a4 * pre.k_8dc343a247;
-    let t_0692d14e35 = pre.k_0541770d8a * t_6a00a9429c * t_c2c9e06397;
+    let t_8edf3b5da8 = pre.k_e633553e21 * t_30b6cdc42d;
+    let t_d42b043bc1 = pre.k_8dc342a247 + t_8edf3b5da8;
+    let t_369eaed715 = a5 * t_d42b043bc1;
     let t_3ced03d878 = pre.k_861e84e9b8 * t_0a07ed163a * t_511e3bff32;
     let t_d1bd07de13 = pre.k_959c31460a * t_7f7d139370 * t_f3658f3d18;
     let t_0fd497598a = t_3ced03d878 + t_d1bd07de13;
     let t_6185c7be9c = t_0fd497598a * t_cf5445d804;
-    let t_d5adca53b7 = pre.k_d3d89a316a * t_9ed8d4f1bc * t_f3658f3d18;
-    let t_04fe61ec57 = pre.k_d80844bf63 + t_0692d14e35 + t_6185c7be9c + t_d5adca53b7;
-    let t_555350bb24 = t_04fe61ec57 * xi4;
-    let t_7170152bc2 = pre.k_aa76902c05 * t_0094993d2e * t_f3658f3d18;
+    let t_a8d7239a0a = pre.k_638a0bc645 * t_9ed8d4f1bc * t_f3658f3d18;
+    let t_dc2729f3cc = pre.k_e1a8e42ad0 * t_6a00a9429c * t_c2c9e06397;
+    let t_bb10974f01 = pre.k_d80844bf63 + t_6185c7be9c + t_a8d7239a0a + t_dc2729f3cc;
+    let t_3b8498e1f9 = t_bb10974f01 * xi4;
+    let t_48b09417cb = dxi4 * pre.k_cb34604d43;
+    let t_520aa094ce = a4 * pre.k_8dc343a247;
+    let t_5e04d51f0e = pre.k_7757d3408c * t_e221affcd3 * t_f3658f3d18;
+    let t_45b33908e1 = pre.k_80dbd095a5 * t_185ebcf5c8 * t_6a00a9429c;
+    let t_a10ff43c9d = pre.k_ab55827406 * t_0094993d2e * t_f3658f3d18;
     let t_d871875078 = pre.k_e691341c12 * t_57ff7ce83b * t_f3658f3d18;
     let t_ea04a01d89 = pre.k_78394a9829 * t_511e3bff32 * t_9c4c143633;
     let t_7b722158a1 = t_d871875078 + t_ea04a01d89;
     let t_b93c65dd6f = t_7b722158a1 * t_cf5445d804;
-    let t_fb4c9cfd92 = pre.k_ddbd6f64f1 * t_185ebcf5c8 * t_6a00a9429c;
-    let t_d260258d93 = pre.k_d80843bf63 + t_7170152bc2 + t_b93c65dd6f + t_fb4c9cfd92;
-    let t_6499756ef9 = t_d260258d93 * xi5;
+    let t_707a2f8922 = pre.k_d80843bf63 + t_45b33908e1 + t_a10ff43c9d + t_b93c65dd6f;
+    let t_68a938e165 = t_707a2f8922 * xi5;
     let t_09d50b8da6 = pre.k_ba0979ae78 * t_106d3bf6b6 * t_f3658f3d18;
     let t_107feb0e47 = pre.k_a044c93249 * t_9808b6c99c * t_f3658f3d18;
     let t_260aa8ab35 = pre.k_f06c0e2337 * t_c4a99696dc;
@@ -24454,18 +25785,41 @@ pub fn parameter_jacobian<T: Real>(
     let t_e8790ee7e2 = pre.k_d7a19167bf * t_28d52c0f84 * t_f3658f3d18;
     let t_ff8e87bf82 = t_09d50b8da6 + t_107feb0e47 + t_e46cd6e61e + t_e8790ee7e2;
     let t_77d8a65d7e = dxi2 * t_ff8e87bf82;
+    let t_7e1c8eeccc = pre.k_1f596b4fcd * t_f3658f3d18;
+    let t_82c4a63e5c = pre.k_e8adafc70a * t_92ce3a195f;
+    let t_ab95359419 = pre.k_383fd49b47 * t_e86f7f68dd;
+    let t_cd2cd8ae5b = pre.k_b14340b226 * t_9999f4659e;
+    let t_3eab48bc57 = pre.k_e7c63cbcf3 * t_f3658f3d18;
+    let t_ca917cd86d = pre.k_46e5c94bb9 + t_3eab48bc57;
+    let t_cfdf271686 = a1 * t_ca917cd86d;
+    let t_dacb6f253e = pre.k_094b6dd016 * t_f3658f3d18;
+    let t_f4a2332668 = pre.k_a2b0b166cf + t_dacb6f253e;
+    let t_d68def0140 = a0 * t_f4a2332668;
+    let t_0388749f5b = pre.k_118313e598 + t_7e1c8eeccc + t_82c4a63e5c + t_ab95359419
+        + t_cd2cd8ae5b + t_cfdf271686 + t_d68def0140;
+    let t_81726056cd = t_0388749f5b * t_8693a5ec29;
     let t_9b4128aebb = a3 * pre.k_8dc344a247;
-    let t_ffe0aeba67 = pre.k_94a70b41bc * t_30b6cdc42d;
-    let t_645f56e166 = pre.k_8dc342a247 + t_ffe0aeba67;
-    let t_bb61238aa9 = a5 * t_645f56e166;
+    let t_06c6658623 = pre.k_ee3e0eaf51 * xi5;
+    let t_7590acbfa9 = pre.k_68d0619562 * xi4;
+    let t_b92a39ad05 = pre.k_029796025e * xi3;
+    let t_b754cb57ac = pre.k_3fce297e3e * t_f3658f3d18;
+    let t_7db4937453 = pre.k_d740fc56c6 + t_b754cb57ac;
+    let t_c1defba290 = a1 * t_7db4937453;
+    let t_ba9e442129 = t_06c6658623 + t_7590acbfa9 + t_b92a39ad05 + t_c1defba290;
+    let t_a85a28d024 = t_609dea5a76 * t_ba9e442129;
+    let t_16a9f8fbd8 = pre.k_4f241b0df4 * t_7c720e4ce7;
+    let t_3ba5475c0f = pre.k_763917500b * t_ce7d5d7042;
+    let t_3ba97e164d = pre.k_6f1b3480ce * t_dda098e95c;
+    let t_4ae4736ddb = t_16a9f8fbd8 + t_3ba5475c0f + t_3ba97e164d;
+    let t_b274412e74 = t_4ae4736ddb * t_511e3bff32;
     let t_3c26e9eb72 = pre.h_609791f9bb * t_511e3bff32;
     let t_f6d8ea0d1f = pre.h_def91b8431 * t_f3658f3d18;
     let t_f898b65d26 = t_3c26e9eb72 + t_f6d8ea0d1f;
     let t_2c57f2b531 = t_cf5445d804 * t_f898b65d26;
-    let t_3ea8aa2037 = pre.k_595f39f865 * t_6a00a9429c * t_a35ae4f56e;
-    let t_69bace2606 = pre.k_58491316af * t_16a176ef0e * t_f3658f3d18;
-    let t_260f9c6082 = pre.k_d80845bf63 + t_2c57f2b531 + t_3ea8aa2037 + t_69bace2606;
-    let t_be3f8b1ae0 = t_260f9c6082 * xi3;
+    let t_5e84f11aec = pre.k_cbee9ca000 * t_16a176ef0e * t_f3658f3d18;
+    let t_66f2e4a755 = pre.k_bbb42b8260 * t_6a00a9429c * t_a35ae4f56e;
+    let t_175bb0a409 = pre.k_d80845bf63 + t_2c57f2b531 + t_5e84f11aec + t_66f2e4a755;
+    let t_bfc01006e4 = t_175bb0a409 * xi3;
     let t_b40ee3ec4b = pre.k_3fdd470a88 * t_a6994ca40e;
     let t_b70f455edf = pre.k_6900000370 + t_b40ee3ec4b;
     let t_8b46df93ec = t_b70f455edf * xi3;
@@ -24482,10 +25836,13 @@ pub fn parameter_jacobian<T: Real>(
     let t_3552a226f8 = dxi2 * pre.k_3c5e5b2fb1 * t_f3658f3d18;
     let t_0019a4c71a = t_155d389fe9 + t_3552a226f8;
     let t_e4a0199ef8 = dxi1 * t_0019a4c71a;
-    let t_41b2d1c003 = t_02a327c559 + t_0755954d2f + t_085477f79f + t_26de26c026
-        + t_2adfc7a5df + t_2e9384ee25 + t_3044dce975 + t_48b09417cb + t_520aa094ce
-        + t_555350bb24 + t_6499756ef9 + t_77d8a65d7e + t_9b4128aebb + t_bb61238aa9
-        + t_be3f8b1ae0 + t_e4a0199ef8;
+    let t_ff9e949d4f = pre.k_41cae533d1 * t_f3658f3d18 * xi2;
+    let t_ff92d9ccbc = pre.k_8dc346a247 + t_ff9e949d4f;
+    let t_f49200da68 = a1 * t_ff92d9ccbc;
+    let t_6bfc16ec67 = t_2adfc7a5df + t_2e9384ee25 + t_369eaed715 + t_3b8498e1f9
+        + t_48b09417cb + t_520aa094ce + t_5e04d51f0e + t_68a938e165 + t_77d8a65d7e
+        + t_81726056cd + t_9b4128aebb + t_a85a28d024 + t_b274412e74 + t_bfc01006e4
+        + t_e4a0199ef8 + t_f49200da68;
     let t_2ea82898c3 = dxi5 * pre.k_a865efcd66;
     let t_73105771d5 = dxi3 * pre.k_a865f5cd66;
     let t_8ae9f992ad = dxi4 * pre.k_a865f0cd66;
@@ -24612,6 +25969,7 @@ pub fn parameter_jacobian<T: Real>(
     let t_4ebfdfdd80 = pre.k_3f04b8b4f5 * t_2f5ada800b;
     let t_66c3d392b8 = pre.k_968967d51d + t_4ebfdfdd80;
     let t_07a46d9398 = t_34242a668f * t_66c3d392b8;
+    let t_0b3490b5c5 = pre.k_c39a546afd * t_2ace24ba09 * t_7062ff68c5;
     let t_2e3df1e6af = pre.k_d16a178eeb * t_2ace24ba09 * t_9808b6c99c;
     let t_4424eeb15d = pre.k_42db836492 * t_106d3bf6b6 * t_2ace24ba09;
     let t_b19e518435 = pre.k_558da3b62f * t_01bf92e144;
@@ -24622,52 +25980,62 @@ pub fn parameter_jacobian<T: Real>(
     let t_f38a82c343 = pre.k_47ccc1a20a * t_28d52c0f84 * t_2ace24ba09;
     let t_ad4b9f3d7d = t_2e3df1e6af + t_4424eeb15d + t_69ed223ef9 + t_f38a82c343;
     let t_114c6c2729 = dxi2 * t_ad4b9f3d7d;
-    let t_e190be24de = pre.k_f1e7febc43 * t_2ace24ba09 * xi2;
-    let t_8449f3057e = pre.k_45fa96be5f + t_e190be24de;
-    let t_2615def1d0 = a1 * t_8449f3057e;
-    let t_4b096251f3 = dxi5 * pre.k_95477d155b;
-    let t_1113de6d4d = pre.k_52849191fd * t_936ef99f36;
-    let t_c05aca6b33 = pre.k_45fa9abe5f + t_1113de6d4d;
-    let t_4d788e1bc2 = a5 * t_c05aca6b33;
-    let t_7407d4dacf = dxi3 * pre.k_95477f155b;
-    let t_759ba249bb = pre.k_3efa4d43b0 * t_2ace24ba09 * t_7062ff68c5;
-    let t_1956e63abb = pre.k_e37dac162d * t_9f3d0fa57c;
-    let t_3c72f9de6f = pre.k_f21b7cc79c * t_baf0d2dcff;
-    let t_888dce7978 = pre.k_609dc78ae4 * t_4ca9ca04d3;
-    let t_972c80a127 = t_1956e63abb + t_3c72f9de6f + t_888dce7978;
-    let t_7695da53ea = t_2f5ada800b * t_972c80a127;
-    let t_7998395506 = dxi4 * pre.k_95477e155b;
     let t_080f7c75c4 = pre.k_07fe6dc695 * t_2d878e0c95;
+    let t_4e72b271f1 = pre.k_2f37defc73 * t_2ace24ba09;
+    let t_c8b09fafeb = pre.k_a2b847bb21 + t_4e72b271f1;
+    let t_0a49ac2b1e = a0 * t_c8b09fafeb;
     let t_6affa6777f = pre.k_c6ec790657 * t_2ace24ba09;
     let t_6de711c7fa = pre.k_19d46d8eba * t_6cc496a9ba;
-    let t_67672a92bc = pre.k_ccd223ca26 * t_2ace24ba09;
-    let t_eee039d358 = pre.k_a2b847bb21 + t_67672a92bc;
-    let t_7c6fe5f698 = a0 * t_eee039d358;
     let t_91be3507da = pre.k_3c659976ae * t_599dfa4eaa * t_fca8cb8cca;
-    let t_118a369e3a = pre.k_cfd9b09b92 * t_2ace24ba09;
-    let t_9215982119 = pre.k_f3a75ed9ea + t_118a369e3a;
-    let t_e363db6dfb = a1 * t_9215982119;
-    let t_8910d38666 = pre.k_f7e7c13d59 + t_080f7c75c4 + t_6affa6777f + t_6de711c7fa
-        + t_7c6fe5f698 + t_91be3507da + t_e363db6dfb;
-    let t_863dc1c0c2 = t_8693a5ec29 * t_8910d38666;
-    let t_a2ae0dff20 = a3 * pre.k_45fa94be5f;
-    let t_3170d36a4b = pre.k_05d9e94f91 * xi5;
-    let t_3baa9089d1 = pre.k_06aedbb2ab * xi3;
-    let t_e57685c417 = pre.k_01ae104cf2 * t_2ace24ba09;
-    let t_4bab4596ec = pre.k_0db3d30089 + t_e57685c417;
-    let t_4187532fba = a1 * t_4bab4596ec;
-    let t_431a29544b = pre.k_440ff6a34f * xi4;
-    let t_728d648e3e = t_3170d36a4b + t_3baa9089d1 + t_4187532fba + t_431a29544b;
-    let t_a322365c16 = t_609dea5a76 * t_728d648e3e;
+    let t_d3a857739b = pre.k_2ad0c972c7 * t_2ace24ba09;
+    let t_70988b3b9a = pre.k_f3a75ed9ea + t_d3a857739b;
+    let t_b0849649fe = a1 * t_70988b3b9a;
+    let t_32fa631eda = pre.k_f7e7c13d59 + t_080f7c75c4 + t_0a49ac2b1e + t_6affa6777f
+        + t_6de711c7fa + t_91be3507da + t_b0849649fe;
+    let t_3e029d7033 = t_32fa631eda * t_8693a5ec29;
     let t_02d347b846 = pre.k_505a85066c * t_2ace24ba09 * t_7f7d139370;
     let t_3325fe83f2 = pre.k_d3b2561438 * t_2f5ada800b * t_6ac6279cf9;
     let t_195b46cac0 = t_02d347b846 + t_3325fe83f2;
     let t_264a32637b = t_195b46cac0 * t_cf5445d804;
-    let t_7efcbd688d = pre.k_4786d7a738 * t_3dccd60e16 * t_5f84814bef;
-    let t_da2bd3f83d = pre.k_ecbcc6884d * t_2ace24ba09 * t_9ed8d4f1bc;
-    let t_7fc350b55e = pre.k_b14b787b67 + t_264a32637b + t_7efcbd688d + t_da2bd3f83d;
-    let t_afeb7af5a3 = t_7fc350b55e * xi4;
+    let t_9a17cc053c = pre.k_f85ba14577 * t_3dccd60e16 * t_5f84814bef;
+    let t_d32b7ebcb3 = pre.k_00eb265587 * t_2ace24ba09 * t_9ed8d4f1bc;
+    let t_e741f21c02 = pre.k_b14b787b67 + t_264a32637b + t_9a17cc053c + t_d32b7ebcb3;
+    let t_49d3c2d119 = t_e741f21c02 * xi4;
+    let t_4b096251f3 = dxi5 * pre.k_95477d155b;
+    let t_15db00a8fd = pre.k_fbabd6c75e * t_936ef99f36;
+    let t_972f0dbab1 = pre.k_45fa9abe5f + t_15db00a8fd;
+    let t_6c83d984bf = a5 * t_972f0dbab1;
+    let t_7407d4dacf = dxi3 * pre.k_95477f155b;
+    let t_7998395506 = dxi4 * pre.k_95477e155b;
+    let t_817fa952d6 = pre.k_3fe2a58b14 * t_2ace24ba09 * xi2;
+    let t_91772c63b8 = pre.k_45fa96be5f + t_817fa952d6;
+    let t_9752027772 = a1 * t_91772c63b8;
+    let t_03954fde11 = pre.k_d3d58bf836 * t_3dccd60e16 * t_6587b5dba6;
+    let t_7bb2fba2d1 = pre.h_2ee8a1fd89 * t_2ace24ba09;
+    let t_9cc9a86f2b = pre.h_fc49a76425 * t_2f5ada800b;
+    let t_8f55ec4281 = t_7bb2fba2d1 + t_9cc9a86f2b;
+    let t_2b8e9ee895 = t_8f55ec4281 * t_cf5445d804;
+    let t_a5571a993e = pre.k_8386dc0d0f * t_16a176ef0e * t_2ace24ba09;
+    let t_2d9d1a4de4 = pre.k_b14b717b67 + t_03954fde11 + t_2b8e9ee895 + t_a5571a993e;
+    let t_9b0434f2a1 = t_2d9d1a4de4 * xi3;
+    let t_a2ae0dff20 = a3 * pre.k_45fa94be5f;
+    let t_3170d36a4b = pre.k_05d9e94f91 * xi5;
+    let t_3baa9089d1 = pre.k_06aedbb2ab * xi3;
+    let t_431a29544b = pre.k_440ff6a34f * xi4;
+    let t_150735c02a = pre.k_dd9fc9edfc * t_2ace24ba09;
+    let t_8eace3f338 = pre.k_0db3d30089 + t_150735c02a;
+    let t_65b4667954 = a1 * t_8eace3f338;
+    let t_7140af95f7 = t_3170d36a4b + t_3baa9089d1 + t_431a29544b + t_65b4667954;
+    let t_ba68eae21c = t_609dea5a76 * t_7140af95f7;
     let t_ba78f14acc = a4 * pre.k_45fa9bbe5f;
+    let t_625f4ccf24 = pre.k_56e359c716 * t_0094993d2e * t_2ace24ba09;
+    let t_a2d67e41d7 = pre.k_e87b540aee * t_2bfd4544d7 * t_3dccd60e16;
+    let t_4094ab2404 = pre.h_3de5c8fdb7 * t_2f5ada800b;
+    let t_b93c3a737b = pre.k_120a8006f9 * t_2ace24ba09 * t_57ff7ce83b;
+    let t_1027489f01 = t_4094ab2404 + t_b93c3a737b;
+    let t_e9c8d3ae07 = t_1027489f01 * t_cf5445d804;
+    let t_cce2ff1dc0 = pre.k_b14b777b67 + t_625f4ccf24 + t_a2d67e41d7 + t_e9c8d3ae07;
+    let t_d0e25becfb = t_cce2ff1dc0 * xi5;
     let t_c559f08f0b = dxi2 * pre.k_5cc7c0dc49 * t_2ace24ba09;
     let t_cc3ec8c102 = pre.k_063ecac384 * t_d5574fd326;
     let t_ffd5e71957 = pre.k_141be1ae0f + t_cc3ec8c102;
@@ -24684,74 +26052,46 @@ pub fn parameter_jacobian<T: Real>(
     let t_d31b45da4b = dxi1 * t_b64ef37c9d;
     let t_4984457b92 = t_c559f08f0b + t_d31b45da4b;
     let t_d42327538f = dxi1 * t_4984457b92;
-    let t_46840ff0f0 = pre.k_c3f995597c * t_2bfd4544d7 * t_3dccd60e16;
-    let t_b564274a11 = pre.k_d2cc4e3851 * t_0094993d2e * t_2ace24ba09;
-    let t_4094ab2404 = pre.h_3de5c8fdb7 * t_2f5ada800b;
-    let t_b93c3a737b = pre.k_120a8006f9 * t_2ace24ba09 * t_57ff7ce83b;
-    let t_1027489f01 = t_4094ab2404 + t_b93c3a737b;
-    let t_e9c8d3ae07 = t_1027489f01 * t_cf5445d804;
-    let t_4318c8178c = pre.k_b14b777b67 + t_46840ff0f0 + t_b564274a11 + t_e9c8d3ae07;
-    let t_ea78dff1ba = t_4318c8178c * xi5;
-    let t_7bb2fba2d1 = pre.h_2ee8a1fd89 * t_2ace24ba09;
-    let t_9cc9a86f2b = pre.h_fc49a76425 * t_2f5ada800b;
-    let t_8f55ec4281 = t_7bb2fba2d1 + t_9cc9a86f2b;
-    let t_2b8e9ee895 = t_8f55ec4281 * t_cf5445d804;
-    let t_9d6824f631 = pre.k_9f34b92b01 * t_16a176ef0e * t_2ace24ba09;
-    let t_aa0f0c049c = pre.k_ec1be793cd * t_3dccd60e16 * t_6587b5dba6;
-    let t_3f38947144 = pre.k_b14b717b67 + t_2b8e9ee895 + t_9d6824f631 + t_aa0f0c049c;
-    let t_f95ff79e30 = t_3f38947144 * xi3;
-    let t_d867985665 = t_114c6c2729 + t_2615def1d0 + t_4b096251f3 + t_4d788e1bc2
-        + t_7407d4dacf + t_759ba249bb + t_7695da53ea + t_7998395506 + t_863dc1c0c2
-        + t_a2ae0dff20 + t_a322365c16 + t_afeb7af5a3 + t_ba78f14acc + t_d42327538f
-        + t_ea78dff1ba + t_f95ff79e30;
-    let t_0b981cf056 = pre.k_83abaa62d2 * t_344f1174a5 * t_7062ff68c5;
-    let t_78917fda26 = pre.k_e9cc17c54e * t_c22ed3fc06;
-    let t_6aa32674ce = pre.k_85ca35bf7f + t_78917fda26;
-    let t_11fb67c289 = a5 * t_6aa32674ce;
-    let t_2da3d5dda6 = a3 * pre.k_85ca2fbf7f;
-    let t_7761d7c2de = pre.k_79ae375512 * t_344f1174a5 * xi2;
-    let t_4fb24c9d36 = pre.k_85ca31bf7f + t_7761d7c2de;
-    let t_4a49674d40 = a1 * t_4fb24c9d36;
-    let t_36b00a7735 = pre.k_be6e527083 * t_3dccd60e16 * t_c2c9e06397;
-    let t_87844a20fb = pre.k_505110ae66 * t_344f1174a5 * t_7f7d139370;
-    let t_8b27921dde = pre.k_e97ab564ec * t_0a07ed163a * t_2f5ada800b;
-    let t_c12a571aa0 = t_87844a20fb + t_8b27921dde;
-    let t_50104f55b4 = t_c12a571aa0 * t_cf5445d804;
-    let t_5c78b4141a = pre.k_e2a0ee456a * t_344f1174a5 * t_9ed8d4f1bc;
-    let t_27402d4246 = pre.k_0ad65466bc + t_36b00a7735 + t_50104f55b4 + t_5c78b4141a;
-    let t_72e0c3b13b = t_27402d4246 * xi4;
-    let t_7a0c6d047e = dxi3 * pre.k_1fdd9da469;
-    let t_80c666cbd3 = a4 * pre.k_85ca34bf7f;
+    let t_0cca71ab1b = pre.k_4a85205f2a * t_9f3d0fa57c;
+    let t_46b670da74 = pre.k_90e9d4b70c * t_baf0d2dcff;
+    let t_7824c7e108 = pre.k_c6ca878ff5 * t_4ca9ca04d3;
+    let t_b028d06eb2 = t_0cca71ab1b + t_46b670da74 + t_7824c7e108;
+    let t_f4031ba7e3 = t_2f5ada800b * t_b028d06eb2;
+    let t_a8c3dc0a5c = t_0b3490b5c5 + t_114c6c2729 + t_3e029d7033 + t_49d3c2d119
+        + t_4b096251f3 + t_6c83d984bf + t_7407d4dacf + t_7998395506 + t_9752027772
+        + t_9b0434f2a1 + t_a2ae0dff20 + t_ba68eae21c + t_ba78f14acc + t_d0e25becfb
+        + t_d42327538f + t_f4031ba7e3;
+    let t_426c209e20 = pre.k_59b10a60dc * t_185ebcf5c8 * t_3dccd60e16;
     let t_0ac46e9f52 = pre.k_4623072c6f * t_2f5ada800b * t_9c4c143633;
     let t_223f487601 = pre.k_8d8a9e6275 * t_344f1174a5 * t_57ff7ce83b;
     let t_170450a6af = t_0ac46e9f52 + t_223f487601;
     let t_484ae0e030 = t_170450a6af * t_cf5445d804;
-    let t_4bb531b6e8 = pre.k_60a5dfea82 * t_185ebcf5c8 * t_3dccd60e16;
-    let t_c391513b24 = pre.k_bc6a68847d * t_0094993d2e * t_344f1174a5;
-    let t_4213b12ac5 = pre.k_0ad65566bc + t_484ae0e030 + t_4bb531b6e8 + t_c391513b24;
-    let t_835b88df97 = t_4213b12ac5 * xi5;
+    let t_4a9e55eff3 = pre.k_3047b91332 * t_0094993d2e * t_344f1174a5;
+    let t_ddc7221e9a = pre.k_0ad65566bc + t_426c209e20 + t_484ae0e030 + t_4a9e55eff3;
+    let t_036f9ed316 = t_ddc7221e9a * xi5;
+    let t_965826f7fb = pre.k_b17c2c2b2a * t_c22ed3fc06;
+    let t_d00b41d573 = pre.k_85ca35bf7f + t_965826f7fb;
+    let t_2070dd81f3 = a5 * t_d00b41d573;
+    let t_456dcf02f2 = pre.k_6b932884b6 * t_16a176ef0e * t_344f1174a5;
+    let t_91f74c2a79 = pre.k_89e426098c * t_3dccd60e16 * t_a35ae4f56e;
+    let t_65fc757d38 = pre.h_01f6ef0f22 * t_2f5ada800b;
+    let t_a8450d33ef = pre.h_35e0007cb8 * t_344f1174a5;
+    let t_740f93414d = t_65fc757d38 + t_a8450d33ef;
+    let t_b25ab7371c = t_740f93414d * t_cf5445d804;
+    let t_f1cf805ec3 = pre.k_0ad65b66bc + t_456dcf02f2 + t_91f74c2a79 + t_b25ab7371c;
+    let t_2139dd154a = t_f1cf805ec3 * xi3;
+    let t_2da3d5dda6 = a3 * pre.k_85ca2fbf7f;
+    let t_83aa346c28 = pre.k_96cb26e5e5 * t_7c720e4ce7;
+    let t_a1dd7447d5 = pre.k_e81dcc1f3d * t_ce7d5d7042;
+    let t_cfa9fffb1b = pre.k_ba8997d840 * t_dda098e95c;
+    let t_1b10abd42d = t_83aa346c28 + t_a1dd7447d5 + t_cfa9fffb1b;
+    let t_3976be245d = t_1b10abd42d * t_2f5ada800b;
+    let t_bd8f47877f = pre.k_31be98558e * t_344f1174a5 * xi2;
+    let t_308a626010 = pre.k_85ca31bf7f + t_bd8f47877f;
+    let t_6f4f5bab6b = a1 * t_308a626010;
+    let t_7a0c6d047e = dxi3 * pre.k_1fdd9da469;
+    let t_80c666cbd3 = a4 * pre.k_85ca34bf7f;
     let t_960bdefcbc = dxi4 * pre.k_1fdd9aa469;
-    let t_358d61000b = pre.k_d5f6a91a70 * xi3;
-    let t_9b39fce4db = pre.k_a2db053f7d * xi4;
-    let t_ac4eeeeb7d = pre.k_f234a96ec0 * xi5;
-    let t_7c88865552 = pre.k_2b21902757 * t_344f1174a5;
-    let t_b5cd801230 = pre.k_121d1862ff + t_7c88865552;
-    let t_c7ac19a961 = a1 * t_b5cd801230;
-    let t_85449cabae = t_358d61000b + t_9b39fce4db + t_ac4eeeeb7d + t_c7ac19a961;
-    let t_9e6ab50a72 = t_609dea5a76 * t_85449cabae;
-    let t_0f905db96c = pre.k_b0c0c37cc4 * t_0bbf06129f * t_fca8cb8cca;
-    let t_1330c943ee = pre.k_5c101be8c2 * t_344f1174a5;
-    let t_3debb1aaee = pre.k_6d7e0fee99 * t_dff829c92c;
-    let t_2ac9793415 = pre.k_399a461973 * t_344f1174a5;
-    let t_6d9eac2e04 = pre.k_1e70b09540 + t_2ac9793415;
-    let t_48e15eaac0 = a1 * t_6d9eac2e04;
-    let t_47ae9fd98a = pre.k_dcc976a6de * t_344f1174a5;
-    let t_93082fde4a = pre.k_1c047117db + t_47ae9fd98a;
-    let t_5920333cd0 = a0 * t_93082fde4a;
-    let t_f6f6f13fa2 = pre.k_6e12e08e64 * t_d6dd8ee279;
-    let t_12ac5e6372 = pre.k_b911a908f2 + t_0f905db96c + t_1330c943ee + t_3debb1aaee
-        + t_48e15eaac0 + t_5920333cd0 + t_f6f6f13fa2;
-    let t_a2602332e2 = t_12ac5e6372 * t_8693a5ec29;
     let t_13690afa91 = pre.k_61eed20674 * t_344f1174a5 * t_9808b6c99c;
     let t_6fa11bdb06 = pre.k_74a5cfdcd4 * t_106d3bf6b6 * t_344f1174a5;
     let t_0c6ed3a6b4 = pre.k_3817bf7ea4 * t_c4a99696dc;
@@ -24778,24 +26118,41 @@ pub fn parameter_jacobian<T: Real>(
     let t_ddf51661ac = dxi1 * t_23b4d53698;
     let t_1ecd0fb0a8 = t_6927649c6a + t_ddf51661ac;
     let t_bfdbe887b3 = dxi1 * t_1ecd0fb0a8;
-    let t_4c3870cbe6 = pre.k_2722b244a3 * t_ce7d5d7042;
-    let t_7d54da443e = pre.k_bbdc2dd756 * t_dda098e95c;
-    let t_ccddba168e = pre.k_1c57c32623 * t_7c720e4ce7;
-    let t_29eb3cce12 = t_4c3870cbe6 + t_7d54da443e + t_ccddba168e;
-    let t_c984da5e54 = t_29eb3cce12 * t_2f5ada800b;
-    let t_0b7c1d26ca = pre.k_2d05b3c5c6 * t_3dccd60e16 * t_a35ae4f56e;
-    let t_a011ea7640 = pre.k_bd12b4ef44 * t_16a176ef0e * t_344f1174a5;
-    let t_65fc757d38 = pre.h_01f6ef0f22 * t_2f5ada800b;
-    let t_a8450d33ef = pre.h_35e0007cb8 * t_344f1174a5;
-    let t_740f93414d = t_65fc757d38 + t_a8450d33ef;
-    let t_b25ab7371c = t_740f93414d * t_cf5445d804;
-    let t_92480d3d35 = pre.k_0ad65b66bc + t_0b7c1d26ca + t_a011ea7640 + t_b25ab7371c;
-    let t_d8bbd1ac45 = t_92480d3d35 * xi3;
+    let t_0f905db96c = pre.k_b0c0c37cc4 * t_0bbf06129f * t_fca8cb8cca;
+    let t_1330c943ee = pre.k_5c101be8c2 * t_344f1174a5;
+    let t_65b68fab03 = pre.k_dee2608b1b * t_344f1174a5;
+    let t_f023b0e8da = pre.k_1c047117db + t_65b68fab03;
+    let t_184b1ed2f4 = a0 * t_f023b0e8da;
+    let t_3debb1aaee = pre.k_6d7e0fee99 * t_dff829c92c;
+    let t_3bf6c01e40 = pre.k_485fe8249a * t_344f1174a5;
+    let t_272f83eb31 = pre.k_1e70b09540 + t_3bf6c01e40;
+    let t_5e6bf72e67 = a1 * t_272f83eb31;
+    let t_f6f6f13fa2 = pre.k_6e12e08e64 * t_d6dd8ee279;
+    let t_c45dc13453 = pre.k_b911a908f2 + t_0f905db96c + t_1330c943ee + t_184b1ed2f4
+        + t_3debb1aaee + t_5e6bf72e67 + t_f6f6f13fa2;
+    let t_c900931460 = t_8693a5ec29 * t_c45dc13453;
+    let t_e1b4bafa27 = pre.k_7b0636679c * t_344f1174a5 * t_7062ff68c5;
+    let t_20fe4ee9e8 = pre.k_d501e8d5ef * t_3dccd60e16 * t_c2c9e06397;
+    let t_87844a20fb = pre.k_505110ae66 * t_344f1174a5 * t_7f7d139370;
+    let t_8b27921dde = pre.k_e97ab564ec * t_0a07ed163a * t_2f5ada800b;
+    let t_c12a571aa0 = t_87844a20fb + t_8b27921dde;
+    let t_50104f55b4 = t_c12a571aa0 * t_cf5445d804;
+    let t_baf462b49c = pre.k_388cee17de * t_344f1174a5 * t_9ed8d4f1bc;
+    let t_a0b6b7ff9a = pre.k_0ad65466bc + t_20fe4ee9e8 + t_50104f55b4 + t_baf462b49c;
+    let t_e70c67f464 = t_a0b6b7ff9a * xi4;
     let t_ece4bbf397 = dxi5 * pre.k_1fdd9ba469;
-    let t_a93ef1a7b8 = t_0b981cf056 + t_11fb67c289 + t_2da3d5dda6 + t_4a49674d40
-        + t_72e0c3b13b + t_7a0c6d047e + t_80c666cbd3 + t_835b88df97 + t_960bdefcbc
-        + t_9e6ab50a72 + t_a2602332e2 + t_b039e5e52d + t_bfdbe887b3 + t_c984da5e54
-        + t_d8bbd1ac45 + t_ece4bbf397;
+    let t_358d61000b = pre.k_d5f6a91a70 * xi3;
+    let t_dd04d44656 = pre.k_bc7f8d4a9c * t_344f1174a5;
+    let t_c4dd8150cf = pre.k_121d1862ff + t_dd04d44656;
+    let t_721403091f = a1 * t_c4dd8150cf;
+    let t_9b39fce4db = pre.k_a2db053f7d * xi4;
+    let t_ac4eeeeb7d = pre.k_f234a96ec0 * xi5;
+    let t_37bcc7d2de = t_358d61000b + t_721403091f + t_9b39fce4db + t_ac4eeeeb7d;
+    let t_fec7a8ac04 = t_37bcc7d2de * t_609dea5a76;
+    let t_86ec38bed1 = t_036f9ed316 + t_2070dd81f3 + t_2139dd154a + t_2da3d5dda6
+        + t_3976be245d + t_6f4f5bab6b + t_7a0c6d047e + t_80c666cbd3 + t_960bdefcbc
+        + t_b039e5e52d + t_bfdbe887b3 + t_c900931460 + t_e1b4bafa27 + t_e70c67f464
+        + t_ece4bbf397 + t_fec7a8ac04;
     let t_34eed918d9 = dxi5 * pre.k_d4e8d6f242;
     let t_63654db038 = dxi3 * pre.k_d4e8d8f242;
     let t_b4428daad5 = dxi4 * pre.k_d4e8d5f242;
@@ -24927,26 +26284,12 @@ pub fn parameter_jacobian<T: Real>(
     let t_0c84ebeddd = pre.k_1fe4449867 * t_76dd43490b;
     let t_7deaa54d7e = pre.k_c7e9a292ac + t_0c84ebeddd;
     let t_03fcad1f97 = t_34242a668f * t_7deaa54d7e;
-    let t_803ac85b51 = pre.k_bf3eb1cbc9 * t_6ac6279cf9 * t_76dd43490b;
-    let t_cfe1b9afd4 = pre.k_1b203f5ad1 * t_4156dfc131 * t_7f7d139370;
-    let t_f54d53f674 = t_803ac85b51 + t_cfe1b9afd4;
-    let t_011b7a816b = t_cf5445d804 * t_f54d53f674;
-    let t_6f0ced3b7e = pre.k_3fb2063671 * t_33c8d0819a;
-    let t_80e8422b4c = pre.k_10611b2310 * t_de9c672993;
-    let t_a6e42c35cd = t_6f0ced3b7e + t_80e8422b4c;
-    let t_70875192c7 = a2 * t_a6e42c35cd;
-    let t_bff51456e5 = pre.k_07a05552a2 + t_011b7a816b + t_70875192c7;
-    let t_18dc033cea = t_bff51456e5 * xi4;
-    let t_3caa25bb7e = pre.k_3f0bb6da0c * t_36113c1175;
-    let t_8f5cee2a59 = pre.k_ef51d518d5 * t_97bcf89abd;
-    let t_22c92d9ba7 = t_3caa25bb7e + t_8f5cee2a59;
-    let t_092f5a18b7 = a2 * t_22c92d9ba7;
-    let t_49bbd9d01f = pre.h_928e2fc2cd * t_76dd43490b;
-    let t_e8f450a80e = pre.h_d8d739e61e * t_4156dfc131;
-    let t_f9ca354334 = t_49bbd9d01f + t_e8f450a80e;
-    let t_9449805f71 = t_cf5445d804 * t_f9ca354334;
-    let t_9a7ce1868f = pre.k_07a05452a2 + t_092f5a18b7 + t_9449805f71;
-    let t_33184fe9b5 = t_9a7ce1868f * xi3;
+    let t_d528a84014 = pre.k_d482725d39 * t_936ef99f36;
+    let t_614a610221 = pre.k_0249b2d8c2 + t_d528a84014;
+    let t_1c55918bdb = a4 * t_614a610221;
+    let t_b003a56931 = pre.k_4a90131bcd * t_c18eb11dde;
+    let t_4a95fab69c = pre.k_0249b5d8c2 + t_b003a56931;
+    let t_22245d76be = a3 * t_4a95fab69c;
     let t_46a71bb709 = dxi4 * pre.k_585bffc364;
     let t_4d907328e3 = dxi5 * pre.k_585c00c364;
     let t_0b57c7728e = pre.k_37061cb482 * t_01bf92e144 * t_76dd43490b;
@@ -24958,51 +26301,66 @@ pub fn parameter_jacobian<T: Real>(
     let t_0175fd0f9b = t_0b57c7728e + t_0fa95d85f6 + t_13d3e08a52 + t_5186d6058b
         + t_773468a2cb + t_cf26ae5191;
     let t_57187ab119 = dxi2 * t_0175fd0f9b;
-    let t_2462f8c3b9 = pre.k_45bb525d76 * t_000cf83129;
-    let t_39c8182ea3 = pre.k_0249b3d8c2 + t_2462f8c3b9;
-    let t_8c4a7fa0c8 = a5 * t_39c8182ea3;
-    let t_8e8b69ad03 = dxi3 * pre.k_585bfac364;
-    let t_1391cf11f6 = pre.k_15394c8d76 * t_936ef99f36;
-    let t_f332e38449 = pre.k_0249b2d8c2 + t_1391cf11f6;
-    let t_b8a94096da = a4 * t_f332e38449;
-    let t_d77eb52225 = pre.k_277320e22f * t_4156dfc131 * xi2;
-    let t_94feb21f8e = pre.k_0249b7d8c2 + t_d77eb52225;
-    let t_c29b96fb5a = a1 * t_94feb21f8e;
+    let t_1583010397 = pre.k_c60bdbd380 * t_4156dfc131 * xi2;
+    let t_cb95670377 = pre.k_0249b7d8c2 + t_1583010397;
+    let t_6dc126fef9 = a1 * t_cb95670377;
+    let t_49bbd9d01f = pre.h_928e2fc2cd * t_76dd43490b;
+    let t_e8f450a80e = pre.h_d8d739e61e * t_4156dfc131;
+    let t_f9ca354334 = t_49bbd9d01f + t_e8f450a80e;
+    let t_9449805f71 = t_cf5445d804 * t_f9ca354334;
+    let t_e82c4c11d5 = pre.k_0cd2d750de * t_97bcf89abd;
+    let t_f1fb61de07 = pre.k_a8210fffd2 * t_36113c1175;
+    let t_ca968bf9b0 = t_e82c4c11d5 + t_f1fb61de07;
+    let t_f7348770b9 = a2 * t_ca968bf9b0;
+    let t_e26ad564fc = pre.k_07a05452a2 + t_9449805f71 + t_f7348770b9;
+    let t_852f8aee6c = t_e26ad564fc * xi3;
+    let t_88fa38e066 = pre.k_526a513c59 * t_4156dfc131 * t_7062ff68c5;
+    let t_803ac85b51 = pre.k_bf3eb1cbc9 * t_6ac6279cf9 * t_76dd43490b;
+    let t_cfe1b9afd4 = pre.k_1b203f5ad1 * t_4156dfc131 * t_7f7d139370;
+    let t_f54d53f674 = t_803ac85b51 + t_cfe1b9afd4;
+    let t_011b7a816b = t_cf5445d804 * t_f54d53f674;
+    let t_1079197a69 = pre.k_36d7164cd5 * t_de9c672993;
+    let t_9ebd94678a = pre.k_429b0e3ba4 * t_33c8d0819a;
+    let t_aeda530768 = t_1079197a69 + t_9ebd94678a;
+    let t_6a040d2d87 = a2 * t_aeda530768;
+    let t_00b967be3c = pre.k_07a05552a2 + t_011b7a816b + t_6a040d2d87;
+    let t_8c0fd15a7a = t_00b967be3c * xi4;
     let t_04aa860443 = pre.k_96950862d5 * xi4;
     let t_7f1321a3b2 = pre.k_86c405fcf6 * xi3;
-    let t_5fd23fd86e = pre.k_72418dead3 * t_4156dfc131;
-    let t_841b28cacd = pre.k_8f77818767 + t_5fd23fd86e;
-    let t_ead3da9e6b = a1 * t_841b28cacd;
+    let t_6f80db8a2d = pre.k_24edad0b6d * t_4156dfc131;
+    let t_b57618bad6 = pre.k_8f77818767 + t_6f80db8a2d;
+    let t_d9e3630b9e = a1 * t_b57618bad6;
     let t_fa4ca678bb = pre.k_b286fcb97d * xi5;
-    let t_ba6d491d0c = t_04aa860443 + t_7f1321a3b2 + t_ead3da9e6b + t_fa4ca678bb;
-    let t_d6217cd299 = t_609dea5a76 * t_ba6d491d0c;
-    let t_1d94ca3481 = pre.k_320cdec67b * t_7e776199e7 * t_fca8cb8cca;
-    let t_1ea45be9c1 = pre.k_b5a4cbaf4f * t_4156dfc131;
-    let t_a302aeeaa3 = pre.k_317aabca81 + t_1ea45be9c1;
-    let t_27ecf6bb3b = a0 * t_a302aeeaa3;
-    let t_381b31fc4e = pre.k_d3931b61f1 * t_4156dfc131;
-    let t_5a1e5efead = pre.k_b9361604ea * t_247a2ea608 * t_fc9e4b8cca;
-    let t_72c8a796dd = pre.k_4ea98d856c * t_9866eaceb2;
-    let t_f5f365317b = pre.k_dbccfaae18 * t_4156dfc131;
-    let t_8d026c0eaa = pre.k_ab20e4ba2c + t_f5f365317b;
-    let t_85832b2dcf = a1 * t_8d026c0eaa;
-    let t_0790d1e016 = pre.k_23b1e3cb89 + t_1d94ca3481 + t_27ecf6bb3b + t_381b31fc4e
-        + t_5a1e5efead + t_72c8a796dd + t_85832b2dcf;
-    let t_df9c000441 = t_0790d1e016 * t_8693a5ec29;
-    let t_972f173b9f = pre.k_43322eb54a * t_0ebb9901cf;
-    let t_cf48e64b7d = pre.k_1663dee914 * t_5e84c5bd48;
-    let t_637eda9d9a = t_972f173b9f + t_cf48e64b7d;
-    let t_31e5951a00 = a2 * t_637eda9d9a;
+    let t_32bb4677ba = t_04aa860443 + t_7f1321a3b2 + t_d9e3630b9e + t_fa4ca678bb;
+    let t_8cd3515632 = t_32bb4677ba * t_609dea5a76;
+    let t_8e8b69ad03 = dxi3 * pre.k_585bfac364;
+    let t_5f35e6e9e2 = pre.k_6e0b20b412 * t_000cf83129;
+    let t_a15c34194a = pre.k_0249b3d8c2 + t_5f35e6e9e2;
+    let t_ba710d3f1a = a5 * t_a15c34194a;
+    let t_d30a750e7a = pre.k_26d4b9be10 * t_4156dfc131 * t_e221affcd3;
     let t_02f50054bb = pre.k_1dabc19d80 * t_4156dfc131 * t_57ff7ce83b;
     let t_187c0f8b3c = pre.h_f7d76810ec * t_76dd43490b;
     let t_499fd6d1c4 = t_02f50054bb + t_187c0f8b3c;
     let t_3442369e1c = t_499fd6d1c4 * t_cf5445d804;
-    let t_7cfb75f819 = pre.k_07a05652a2 + t_31e5951a00 + t_3442369e1c;
-    let t_e01e7cc2e0 = t_7cfb75f819 * xi5;
-    let t_e05fd2fcb3 = pre.k_03c6486c34 * t_4156dfc131 * t_7062ff68c5;
-    let t_246d1b17b5 = pre.k_5489922e7c * t_c18eb11dde;
-    let t_aad27a3717 = pre.k_0249b5d8c2 + t_246d1b17b5;
-    let t_e0bb1d5e3a = a3 * t_aad27a3717;
+    let t_21f48813a9 = pre.k_cf48525c82 * t_5e84c5bd48;
+    let t_80344814b1 = pre.k_60b330ed54 * t_0ebb9901cf;
+    let t_53fec3d909 = t_21f48813a9 + t_80344814b1;
+    let t_6091849da3 = a2 * t_53fec3d909;
+    let t_cd4b6aae2d = pre.k_07a05652a2 + t_3442369e1c + t_6091849da3;
+    let t_dd2843cf51 = t_cd4b6aae2d * xi5;
+    let t_5d467e9e12 = pre.k_0c4c659bb3 * t_4156dfc131;
+    let t_0924d870aa = pre.k_317aabca81 + t_5d467e9e12;
+    let t_0b17873fd6 = a0 * t_0924d870aa;
+    let t_1d94ca3481 = pre.k_320cdec67b * t_7e776199e7 * t_fca8cb8cca;
+    let t_381b31fc4e = pre.k_d3931b61f1 * t_4156dfc131;
+    let t_5a1e5efead = pre.k_b9361604ea * t_247a2ea608 * t_fc9e4b8cca;
+    let t_72c8a796dd = pre.k_4ea98d856c * t_9866eaceb2;
+    let t_de0990397e = pre.k_188b734818 * t_4156dfc131;
+    let t_ca93a3b05b = pre.k_ab20e4ba2c + t_de0990397e;
+    let t_f99b6c55ce = a1 * t_ca93a3b05b;
+    let t_8228ffc7bc = pre.k_23b1e3cb89 + t_0b17873fd6 + t_1d94ca3481 + t_381b31fc4e
+        + t_5a1e5efead + t_72c8a796dd + t_f99b6c55ce;
+    let t_e8cbb5b91b = t_8228ffc7bc * t_8693a5ec29;
     let t_3474a87ef4 = dxi2 * pre.k_7cbca265e4 * t_4156dfc131;
     let t_b91c09aa85 = pre.k_8839e7517f * t_c18eb11dde;
     let t_e8945dff32 = pre.k_bfde8b29e7 * t_1b2f1a87cd;
@@ -25019,11 +26377,13 @@ pub fn parameter_jacobian<T: Real>(
     let t_7dccf76a2f = dxi1 * t_ed2d072fb2;
     let t_f58ac4856c = t_3474a87ef4 + t_7dccf76a2f;
     let t_f05e97861b = dxi1 * t_f58ac4856c;
-    let t_f23e5ae272 = pre.k_c0d1cfc5dc * t_4156dfc131 * t_e221affcd3;
-    let t_a4999a3252 = t_18dc033cea + t_33184fe9b5 + t_46a71bb709 + t_4d907328e3
-        + t_57187ab119 + t_8c4a7fa0c8 + t_8e8b69ad03 + t_b8a94096da + t_c29b96fb5a
-        + t_d6217cd299 + t_df9c000441 + t_e01e7cc2e0 + t_e05fd2fcb3 + t_e0bb1d5e3a
-        + t_f05e97861b + t_f23e5ae272;
+    let t_745fa5e427 = t_1c55918bdb + t_22245d76be + t_46a71bb709 + t_4d907328e3
+        + t_57187ab119 + t_6dc126fef9 + t_852f8aee6c + t_88fa38e066 + t_8c0fd15a7a
+        + t_8cd3515632 + t_8e8b69ad03 + t_ba710d3f1a + t_d30a750e7a + t_dd2843cf51
+        + t_e8cbb5b91b + t_f05e97861b;
+    let t_2bb9e6ffef = pre.k_0e6b449f56 * t_87cada3d85;
+    let t_b71f364583 = pre.k_61260cd959 + t_2bb9e6ffef;
+    let t_02d204f896 = a5 * t_b71f364583;
     let t_1dfdb5e892 = pre.k_78d056e449 * t_76dd43490b * t_c4a99696dc;
     let t_3d899baac0 = pre.k_aeb6db49b9 * t_1770def27f * t_28d52c0f84;
     let t_3e557c1f29 = pre.k_30a6b78b31 * t_76dd43490b * t_fb1da4a6c2;
@@ -25034,54 +26394,45 @@ pub fn parameter_jacobian<T: Real>(
         + t_a38c7ba042 + t_a3c0fde1a7;
     let t_071cf1e705 = dxi2 * t_caed101a90;
     let t_1ece09c3c6 = dxi5 * pre.k_d23f001c01;
-    let t_1f18ad95a2 = pre.k_94c029eb76 * t_1770def27f * t_7062ff68c5;
-    let t_50abfb7c3f = pre.k_c7433b7812 * t_1770def27f * t_57ff7ce83b;
-    let t_d6e5f1a536 = pre.k_6013f2355f * t_76dd43490b * t_9c4c143633;
-    let t_44248fea98 = t_50abfb7c3f + t_d6e5f1a536;
-    let t_33b15fbe0c = t_44248fea98 * t_cf5445d804;
-    let t_c3601c08d5 = pre.k_8ce54b5d51 * t_f13ce96df5;
-    let t_f5811ca185 = pre.k_a56804bc0b * t_aebe153c4d;
-    let t_638757f86f = t_c3601c08d5 + t_f5811ca185;
-    let t_3a4c28f0b9 = a2 * t_638757f86f;
-    let t_669dfdf447 = pre.k_36536552cf + t_33b15fbe0c + t_3a4c28f0b9;
-    let t_2616083b79 = t_669dfdf447 * xi5;
+    let t_cf0743a7cf = pre.k_174360b86a * t_fe5c4ebc58;
+    let t_f782008b4e = pre.k_fff1931f8c * t_17d9ab3c72;
+    let t_6809ee1ff4 = t_cf0743a7cf + t_f782008b4e;
+    let t_caf46137ad = a2 * t_6809ee1ff4;
+    let t_09dfe7c54b = pre.h_f960c087fd * t_1770def27f;
+    let t_a0d19531a3 = pre.h_e7c3512677 * t_76dd43490b;
+    let t_4bf987d20f = t_09dfe7c54b + t_a0d19531a3;
+    let t_ff10236efd = t_4bf987d20f * t_cf5445d804;
+    let t_cabec6b8d8 = pre.k_36536b52cf + t_caf46137ad + t_ff10236efd;
+    let t_232e356f9d = t_cabec6b8d8 * xi3;
     let t_350522a960 = dxi4 * pre.k_d23f011c01;
-    let t_17116caacd = pre.k_3790e506f2 * t_b0189df3a9;
-    let t_472a1f2382 = pre.k_f521aca280 * t_1770def27f;
-    let t_79714ebc80 = pre.k_5cc1a09327 * t_da1fc2381b * t_fca8cb8cca;
-    let t_bd3e86ec5d = pre.k_491a7460c1 * t_1770def27f;
-    let t_c26b8cf42d = pre.k_a6261c0cd6 + t_bd3e86ec5d;
-    let t_a0e92c5def = a0 * t_c26b8cf42d;
-    let t_bd8572c563 = pre.k_d1d17ff404 * t_1770def27f;
-    let t_c7179dad13 = pre.k_ef982351fe + t_bd8572c563;
-    let t_d174b3e42e = a1 * t_c7179dad13;
-    let t_d24969acf9 = pre.k_2f41c5ff15 * t_6106fea840 * t_fc9e4b8cca;
-    let t_ed46220b08 = pre.k_38247d0485 + t_17116caacd + t_472a1f2382 + t_79714ebc80
-        + t_a0e92c5def + t_d174b3e42e + t_d24969acf9;
-    let t_3517e11911 = t_8693a5ec29 * t_ed46220b08;
-    let t_3c7178f1aa = pre.k_7f4406cdf2 * t_1770def27f * t_e221affcd3;
-    let t_1300fedc07 = pre.k_f2169f5471 * xi3;
-    let t_4b994eee90 = pre.k_5a5631cfeb * t_1770def27f;
-    let t_5d404a8039 = pre.k_86e94d627f + t_4b994eee90;
-    let t_49edda3313 = a1 * t_5d404a8039;
-    let t_76a01f7039 = pre.k_f63f710f01 * xi5;
-    let t_7eeb6dd82c = pre.k_ebde6578b9 * xi4;
-    let t_1362f6be58 = t_1300fedc07 + t_49edda3313 + t_76a01f7039 + t_7eeb6dd82c;
-    let t_435adba5e4 = t_1362f6be58 * t_609dea5a76;
-    let t_aa86115b83 = pre.k_46226ef611 * t_1770def27f * xi2;
-    let t_935c00f36c = pre.k_612608d959 + t_aa86115b83;
-    let t_490a0475ab = a1 * t_935c00f36c;
     let t_1306ba9cbc = pre.k_1a80ee89ed * t_1770def27f * t_7f7d139370;
     let t_ad1a19ea79 = pre.k_55b7eafe6d * t_0a07ed163a * t_76dd43490b;
     let t_f798b4b4c7 = t_1306ba9cbc + t_ad1a19ea79;
     let t_499c4db72f = t_cf5445d804 * t_f798b4b4c7;
-    let t_763fb63177 = pre.k_cc38b34956 * t_7281daccde;
-    let t_a86a1a54ca = pre.k_681b0416f1 * t_0db13442f8;
-    let t_0eb02cd54b = t_763fb63177 + t_a86a1a54ca;
-    let t_fbad080f0c = a2 * t_0eb02cd54b;
-    let t_89df8b6032 = pre.k_36536652cf + t_499c4db72f + t_fbad080f0c;
-    let t_5ba95d66ac = t_89df8b6032 * xi4;
+    let t_2e717d3cdd = pre.k_b769572792 * t_7281daccde;
+    let t_cbc708d328 = pre.k_b9d6105b94 * t_0db13442f8;
+    let t_82341c587e = t_2e717d3cdd + t_cbc708d328;
+    let t_f11c697c7e = a2 * t_82341c587e;
+    let t_2bdb370be6 = pre.k_36536652cf + t_499c4db72f + t_f11c697c7e;
+    let t_4c197882f5 = t_2bdb370be6 * xi4;
     let t_652218a203 = dxi3 * pre.k_d23f061c01;
+    let t_6d7bf1b935 = pre.k_49c94cdece * t_1770def27f * t_e221affcd3;
+    let t_7a4bfecf20 = pre.k_488665ecbf * t_aebe153c4d;
+    let t_e574e26a5a = pre.k_3a7bdd3c5e * t_f13ce96df5;
+    let t_74d31d7f99 = t_7a4bfecf20 + t_e574e26a5a;
+    let t_0d4047987c = a2 * t_74d31d7f99;
+    let t_50abfb7c3f = pre.k_c7433b7812 * t_1770def27f * t_57ff7ce83b;
+    let t_d6e5f1a536 = pre.k_6013f2355f * t_76dd43490b * t_9c4c143633;
+    let t_44248fea98 = t_50abfb7c3f + t_d6e5f1a536;
+    let t_33b15fbe0c = t_44248fea98 * t_cf5445d804;
+    let t_28ba23b6a2 = pre.k_36536552cf + t_0d4047987c + t_33b15fbe0c;
+    let t_763dfda84e = t_28ba23b6a2 * xi5;
+    let t_b2dfb82fb7 = pre.k_2f212534e8 * t_30b6cdc42d;
+    let t_a86d58f26a = pre.k_61260ad959 + t_b2dfb82fb7;
+    let t_79cbcdff56 = a3 * t_a86d58f26a;
+    let t_5b03fa2cf6 = pre.k_f0d2dd7844 * t_c22ed3fc06;
+    let t_47058b3213 = pre.k_61260dd959 + t_5b03fa2cf6;
+    let t_7d3d7ac521 = a4 * t_47058b3213;
     let t_2609395c74 = dxi2 * pre.k_3aa8f29267 * t_1770def27f;
     let t_c8c9c419cf = pre.k_b8fd3a372c * t_20f0ba4bb5;
     let t_d33d3bf43b = pre.k_cf1f7feeb4 * t_30b6cdc42d;
@@ -25098,29 +26449,35 @@ pub fn parameter_jacobian<T: Real>(
     let t_49d8efc745 = dxi1 * t_28ef41c859;
     let t_35ee41a451 = t_2609395c74 + t_49d8efc745;
     let t_9707dac459 = dxi1 * t_35ee41a451;
-    let t_11129151ee = pre.k_9d9ca19590 * t_17d9ab3c72;
-    let t_ff00270882 = pre.k_389c80486e * t_fe5c4ebc58;
-    let t_e7995a387b = t_11129151ee + t_ff00270882;
-    let t_8a3d0b7871 = a2 * t_e7995a387b;
-    let t_09dfe7c54b = pre.h_f960c087fd * t_1770def27f;
-    let t_a0d19531a3 = pre.h_e7c3512677 * t_76dd43490b;
-    let t_4bf987d20f = t_09dfe7c54b + t_a0d19531a3;
-    let t_ff10236efd = t_4bf987d20f * t_cf5445d804;
-    let t_998861acdd = pre.k_36536b52cf + t_8a3d0b7871 + t_ff10236efd;
-    let t_a6fe81dde3 = t_998861acdd * xi3;
-    let t_1e5197cf03 = pre.k_2d6bf22937 * t_c22ed3fc06;
-    let t_d30758ffa6 = pre.k_61260dd959 + t_1e5197cf03;
-    let t_b8b0fc5cd1 = a4 * t_d30758ffa6;
-    let t_01693a3e1f = pre.k_26cbafca28 * t_30b6cdc42d;
-    let t_feca551a7c = pre.k_61260ad959 + t_01693a3e1f;
-    let t_dbdadb252f = a3 * t_feca551a7c;
-    let t_72c3690fd7 = pre.k_ab6e03d311 * t_87cada3d85;
-    let t_6e4b091716 = pre.k_61260cd959 + t_72c3690fd7;
-    let t_dc20c0b8d4 = a5 * t_6e4b091716;
-    let t_006578887e = t_071cf1e705 + t_1ece09c3c6 + t_1f18ad95a2 + t_2616083b79
-        + t_350522a960 + t_3517e11911 + t_3c7178f1aa + t_435adba5e4 + t_490a0475ab
-        + t_5ba95d66ac + t_652218a203 + t_9707dac459 + t_a6fe81dde3 + t_b8b0fc5cd1
-        + t_dbdadb252f + t_dc20c0b8d4;
+    let t_17116caacd = pre.k_3790e506f2 * t_b0189df3a9;
+    let t_472a1f2382 = pre.k_f521aca280 * t_1770def27f;
+    let t_e3bc997a4d = pre.k_ae502f5409 * t_1770def27f;
+    let t_a8afda33a4 = pre.k_a6261c0cd6 + t_e3bc997a4d;
+    let t_70be37fa55 = a0 * t_a8afda33a4;
+    let t_79714ebc80 = pre.k_5cc1a09327 * t_da1fc2381b * t_fca8cb8cca;
+    let t_402fe175de = pre.k_d6ae298131 * t_1770def27f;
+    let t_13e9a945cf = pre.k_ef982351fe + t_402fe175de;
+    let t_baecc33a9a = a1 * t_13e9a945cf;
+    let t_d24969acf9 = pre.k_2f41c5ff15 * t_6106fea840 * t_fc9e4b8cca;
+    let t_ff8856de83 = pre.k_38247d0485 + t_17116caacd + t_472a1f2382 + t_70be37fa55
+        + t_79714ebc80 + t_baecc33a9a + t_d24969acf9;
+    let t_9ed0aa6f3d = t_8693a5ec29 * t_ff8856de83;
+    let t_0ceb0334f5 = pre.k_ae4bea7280 * t_1770def27f * xi2;
+    let t_866472ea62 = pre.k_612608d959 + t_0ceb0334f5;
+    let t_a7f34bb3d6 = a1 * t_866472ea62;
+    let t_1300fedc07 = pre.k_f2169f5471 * xi3;
+    let t_76a01f7039 = pre.k_f63f710f01 * xi5;
+    let t_7eeb6dd82c = pre.k_ebde6578b9 * xi4;
+    let t_23c257197c = pre.k_9e84a0e1e7 * t_1770def27f;
+    let t_a7d75cffe0 = pre.k_86e94d627f + t_23c257197c;
+    let t_912e846742 = a1 * t_a7d75cffe0;
+    let t_32058a09e5 = t_1300fedc07 + t_76a01f7039 + t_7eeb6dd82c + t_912e846742;
+    let t_b39553cf2a = t_32058a09e5 * t_609dea5a76;
+    let t_cd92b94fbb = pre.k_749ca31101 * t_1770def27f * t_7062ff68c5;
+    let t_ea7a601f0c = t_02d204f896 + t_071cf1e705 + t_1ece09c3c6 + t_232e356f9d
+        + t_350522a960 + t_4c197882f5 + t_652218a203 + t_6d7bf1b935 + t_763dfda84e
+        + t_79cbcdff56 + t_7d3d7ac521 + t_9707dac459 + t_9ed0aa6f3d + t_a7f34bb3d6
+        + t_b39553cf2a + t_cd92b94fbb;
     let t_6b86764d10 = dxi3 * pre.k_923a6f2ab6;
     let t_8a3b24b28a = dxi5 * pre.k_923a752ab6;
     let t_f9c1480d64 = dxi4 * pre.k_923a762ab6;
@@ -25149,8 +26506,8 @@ pub fn parameter_jacobian<T: Real>(
         t_1802ac4c9d,
         t_3f340a3fdf,
         T::c(0.0),
-        t_e8c981fb42,
-        t_37ea45b571,
+        t_2744ac775a,
+        t_bd3fa38bd3,
         T::c(0.0),
         t_3ee0bb10cc,
         T::c(0.0),
@@ -25179,8 +26536,8 @@ pub fn parameter_jacobian<T: Real>(
         t_4291345787,
         t_d8acc9cc0f,
         T::c(0.0),
-        t_28d4a79c44,
-        t_c54f885e40,
+        t_bb4ca7e11d,
+        t_e3099e5f31,
         (-a1),
         t_c99a97fdbb,
         t_31e0f873fa,
@@ -25209,8 +26566,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_1d193ed3fb,
-        t_2f14bb8970,
+        t_c02ffa9e2a,
+        t_275253a02e,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -25239,8 +26596,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_895e60a022,
-        t_41b2d1c003,
+        t_ec48f50460,
+        t_6bfc16ec67,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -25269,8 +26626,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_d867985665,
-        t_a93ef1a7b8,
+        t_a8c3dc0a5c,
+        t_86ec38bed1,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -25299,8 +26656,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_a4999a3252,
-        t_006578887e,
+        t_745fa5e427,
+        t_ea7a601f0c,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -26785,20 +28142,20 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `105`: d(ramp_shear_force_above_support)/ddxi3
 ///- `106`: d(ramp_shear_force_above_support)/ddxi4
 ///- `107`: d(ramp_shear_force_above_support)/ddxi5
-///- `108`: d(cylinder_force)/dxi0
-///- `109`: d(cylinder_force)/dxi1
-///- `110`: d(cylinder_force)/dxi2
-///- `111`: d(cylinder_force)/dxi3
-///- `112`: d(cylinder_force)/dxi4
-///- `113`: d(cylinder_force)/dxi5
-///- `114`: d(cylinder_force)/ddxi0
-///- `115`: d(cylinder_force)/ddxi1
-///- `116`: d(cylinder_force)/ddxi2
-///- `117`: d(cylinder_force)/ddxi3
-///- `118`: d(cylinder_force)/ddxi4
-///- `119`: d(cylinder_force)/ddxi5
+///- `108`: d(ramp_shear_jump_at_support)/dxi0
+///- `109`: d(ramp_shear_jump_at_support)/dxi1
+///- `110`: d(ramp_shear_jump_at_support)/dxi2
+///- `111`: d(ramp_shear_jump_at_support)/dxi3
+///- `112`: d(ramp_shear_jump_at_support)/dxi4
+///- `113`: d(ramp_shear_jump_at_support)/dxi5
+///- `114`: d(ramp_shear_jump_at_support)/ddxi0
+///- `115`: d(ramp_shear_jump_at_support)/ddxi1
+///- `116`: d(ramp_shear_jump_at_support)/ddxi2
+///- `117`: d(ramp_shear_jump_at_support)/ddxi3
+///- `118`: d(ramp_shear_jump_at_support)/ddxi4
+///- `119`: d(ramp_shear_jump_at_support)/ddxi5
 ///
-///Total ops: 8 per call (56 hoisted to `Prepared::new`; 150 in the expression trees before elimination).
+///Total ops: 8 per call (55 hoisted to `Prepared::new`; 150 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -26928,7 +28285,7 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_63e509ca0c,
+        pre.k_799debf4b0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -27211,38 +28568,38 @@ pub fn observed_jacobian<T: Real>(
 ///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
 ///- `268`: d(ramp_shear_force_above_support)/dramp_damping
 ///- `269`: d(ramp_shear_force_above_support)/driding_mass
-///- `270`: d(cylinder_force)/dgravity
-///- `271`: d(cylinder_force)/dchassis_mass
-///- `272`: d(cylinder_force)/dstabilizer_mass
-///- `273`: d(cylinder_force)/dturret_mass
-///- `274`: d(cylinder_force)/dcarriage_mass
-///- `275`: d(cylinder_force)/dramp_mass_per_length
-///- `276`: d(cylinder_force)/drocket_mass
-///- `277`: d(cylinder_force)/dground_stiffness
-///- `278`: d(cylinder_force)/dgirder_stiffness
-///- `279`: d(cylinder_force)/dgirder_arm
-///- `280`: d(cylinder_force)/dramp_modulus
-///- `281`: d(cylinder_force)/dramp_area_moment
-///- `282`: d(cylinder_force)/dramp_section_modulus
-///- `283`: d(cylinder_force)/dfriction
-///- `284`: d(cylinder_force)/delevation_deg
-///- `285`: d(cylinder_force)/dpivot_x
-///- `286`: d(cylinder_force)/dpivot_z
-///- `287`: d(cylinder_force)/dturret_x
-///- `288`: d(cylinder_force)/dturret_z
-///- `289`: d(cylinder_force)/dcarriage_z
-///- `290`: d(cylinder_force)/dsupport_a
-///- `291`: d(cylinder_force)/dsupport_d
-///- `292`: d(cylinder_force)/dcm_height
-///- `293`: d(cylinder_force)/dramp_support
-///- `294`: d(cylinder_force)/dramp_length
-///- `295`: d(cylinder_force)/dchassis_pitch_inertia
-///- `296`: d(cylinder_force)/dground_damping
-///- `297`: d(cylinder_force)/dgirder_damping
-///- `298`: d(cylinder_force)/dramp_damping
-///- `299`: d(cylinder_force)/driding_mass
+///- `270`: d(ramp_shear_jump_at_support)/dgravity
+///- `271`: d(ramp_shear_jump_at_support)/dchassis_mass
+///- `272`: d(ramp_shear_jump_at_support)/dstabilizer_mass
+///- `273`: d(ramp_shear_jump_at_support)/dturret_mass
+///- `274`: d(ramp_shear_jump_at_support)/dcarriage_mass
+///- `275`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
+///- `276`: d(ramp_shear_jump_at_support)/drocket_mass
+///- `277`: d(ramp_shear_jump_at_support)/dground_stiffness
+///- `278`: d(ramp_shear_jump_at_support)/dgirder_stiffness
+///- `279`: d(ramp_shear_jump_at_support)/dgirder_arm
+///- `280`: d(ramp_shear_jump_at_support)/dramp_modulus
+///- `281`: d(ramp_shear_jump_at_support)/dramp_area_moment
+///- `282`: d(ramp_shear_jump_at_support)/dramp_section_modulus
+///- `283`: d(ramp_shear_jump_at_support)/dfriction
+///- `284`: d(ramp_shear_jump_at_support)/delevation_deg
+///- `285`: d(ramp_shear_jump_at_support)/dpivot_x
+///- `286`: d(ramp_shear_jump_at_support)/dpivot_z
+///- `287`: d(ramp_shear_jump_at_support)/dturret_x
+///- `288`: d(ramp_shear_jump_at_support)/dturret_z
+///- `289`: d(ramp_shear_jump_at_support)/dcarriage_z
+///- `290`: d(ramp_shear_jump_at_support)/dsupport_a
+///- `291`: d(ramp_shear_jump_at_support)/dsupport_d
+///- `292`: d(ramp_shear_jump_at_support)/dcm_height
+///- `293`: d(ramp_shear_jump_at_support)/dramp_support
+///- `294`: d(ramp_shear_jump_at_support)/dramp_length
+///- `295`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
+///- `296`: d(ramp_shear_jump_at_support)/dground_damping
+///- `297`: d(ramp_shear_jump_at_support)/dgirder_damping
+///- `298`: d(ramp_shear_jump_at_support)/dramp_damping
+///- `299`: d(ramp_shear_jump_at_support)/driding_mass
 ///
-///Total ops: 111 per call (121 hoisted to `Prepared::new`; 734 in the expression trees before elimination).
+///Total ops: 111 per call (118 hoisted to `Prepared::new`; 734 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -27352,10 +28709,10 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_4031a49ace = pre.k_d1be257e0f * xi4;
     let t_cc9bd9487f = pre.k_d1be267e0f * xi5;
     let t_ec18c7f51e = t_4031a49ace + t_cc9bd9487f;
-    let t_a63b29c7a9 = pre.k_ce06ebf7bd * xi4;
-    let t_840d4ef880 = pre.k_c1c5c6caf5 * xi4;
-    let t_4e15b6caf1 = pre.k_121730c028 * xi4;
-    let t_12a0474e31 = pre.k_90ed428cd7 * xi4;
+    let t_220985cb6b = pre.k_886def8bc6 * xi4;
+    let t_ee2bc6a10e = pre.k_5c062c1784 * xi4;
+    let t_f85d9eb5e2 = pre.k_37f0e6ce6f * xi4;
+    let t_c9671e8b0d = pre.k_60445aabcc * xi4;
     [
         T::c(0.0),
         T::c(0.0),
@@ -27637,8 +28994,8 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_a63b29c7a9,
-        t_840d4ef880,
+        t_220985cb6b,
+        t_ee2bc6a10e,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -27650,8 +29007,8 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_4e15b6caf1,
-        t_12a0474e31,
+        t_f85d9eb5e2,
+        t_c9671e8b0d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -27897,6 +29254,17 @@ impl crate::model::Model<6> for Equations {
         out: &mut [T],
     ) {
         let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = accelerated(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_values<T: Real>(

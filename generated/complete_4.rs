@@ -470,8 +470,25 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
+            key: "ramp_shear_jump_at_support",
+            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
+            unit: "N",
+        },
+    ],
+    accelerated: &[
+        OutputInfo {
             key: "cylinder_force",
-            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            description: "force of the elevating cylinder on the ramp along the upper normal n, from the ramp's balance of the moment of momentum about P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_along_ramp",
+            description: "force of the top construction on the ramp at P along e, up the ramp (momentum balance)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_normal",
+            description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
     ],
@@ -627,7 +644,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_4.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 6347 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 6678 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -737,6 +754,7 @@ pub struct Prepared<T> {
     pub h_9aa6a8ca7d: T,
     pub h_9b31dcb631: T,
     pub h_9df3c6634c: T,
+    pub h_9df70426c7: T,
     pub h_9e6a3dfc18: T,
     pub h_9fbe2853db: T,
     pub h_a2ebe9b05c: T,
@@ -744,6 +762,7 @@ pub struct Prepared<T> {
     pub h_a45710a133: T,
     pub h_a45dba129d: T,
     pub h_a4ce078f53: T,
+    pub h_a6e3af02b0: T,
     pub h_a724b6059b: T,
     pub h_abba4aff0d: T,
     pub h_ad244f46ae: T,
@@ -762,6 +781,7 @@ pub struct Prepared<T> {
     pub h_d8d739e61e: T,
     pub h_d8ef036283: T,
     pub h_d921ae034d: T,
+    pub h_dbb4324dbb: T,
     pub h_de8dd9a707: T,
     pub h_deaef34fab: T,
     pub h_def91b8431: T,
@@ -789,12 +809,15 @@ pub struct Prepared<T> {
     pub k_00173aa410: T,
     pub k_001bfcc451: T,
     pub k_00254019f1: T,
+    pub k_00284417e8: T,
     pub k_003dfc36f3: T,
     pub k_00402d2457: T,
     pub k_00478e1803: T,
     pub k_004a09d8ce: T,
+    pub k_006b25b0da: T,
     pub k_00768154d9: T,
     pub k_0078d126bc: T,
+    pub k_00a47f11bc: T,
     pub k_00ae1df1d9: T,
     pub k_00bbe1e212: T,
     pub k_00bbe2e212: T,
@@ -803,20 +826,22 @@ pub struct Prepared<T> {
     pub k_00bbe8e212: T,
     pub k_00c3399db2: T,
     pub k_00c54c57ac: T,
+    pub k_00eb265587: T,
     pub k_00f132f3ba: T,
     pub k_00fae5c0c0: T,
     pub k_00fbc97607: T,
+    pub k_01097cf2bd: T,
     pub k_010a252af6: T,
     pub k_011e66f955: T,
     pub k_013d960b9e: T,
+    pub k_0141eb0b7c: T,
     pub k_014371512a: T,
     pub k_014a4e1fc7: T,
     pub k_014d36ef04: T,
     pub k_015ed62a19: T,
-    pub k_01800fdfa5: T,
+    pub k_015fd9d7db: T,
     pub k_018cd78560: T,
     pub k_019ec5fcec: T,
-    pub k_01ae104cf2: T,
     pub k_01b0ceb9d6: T,
     pub k_01b3769bef: T,
     pub k_01b780ed42: T,
@@ -826,7 +851,12 @@ pub struct Prepared<T> {
     pub k_01d6dc1cc0: T,
     pub k_0200af6105: T,
     pub k_0201bc30d3: T,
+    pub k_0213a2f729: T,
+    pub k_0213a3f729: T,
+    pub k_0213a5f729: T,
+    pub k_0213a8f729: T,
     pub k_0213cb60f5: T,
+    pub k_021b7a2d1e: T,
     pub k_02254a62f8: T,
     pub k_02465a862a: T,
     pub k_0249b0d8c2: T,
@@ -840,12 +870,10 @@ pub struct Prepared<T> {
     pub k_0265fcda91: T,
     pub k_026ac83283: T,
     pub k_026cbc7612: T,
-    pub k_027732fe9f: T,
     pub k_027ff798bc: T,
     pub k_028a8bd8a0: T,
     pub k_029796025e: T,
     pub k_02a650e3f0: T,
-    pub k_02a78fd93c: T,
     pub k_02b6a0abc5: T,
     pub k_02b7c02f91: T,
     pub k_02c61a240f: T,
@@ -860,6 +888,7 @@ pub struct Prepared<T> {
     pub k_03195a056a: T,
     pub k_0330bf5cc1: T,
     pub k_0334791b3d: T,
+    pub k_034577ff4f: T,
     pub k_034fd9392c: T,
     pub k_0350dca0d2: T,
     pub k_0358bb1147: T,
@@ -870,10 +899,10 @@ pub struct Prepared<T> {
     pub k_03a9ac730b: T,
     pub k_03aff7b719: T,
     pub k_03c1092c73: T,
-    pub k_03c6486c34: T,
     pub k_03c84fac75: T,
     pub k_03cd25e58a: T,
     pub k_03ce51b302: T,
+    pub k_03d14dc369: T,
     pub k_03d70b0b73: T,
     pub k_03d8f240a1: T,
     pub k_03e14ea735: T,
@@ -888,16 +917,15 @@ pub struct Prepared<T> {
     pub k_045e9572d8: T,
     pub k_0463fcf231: T,
     pub k_04657939f7: T,
-    pub k_0469f6c56f: T,
     pub k_046a533efb: T,
-    pub k_046db614db: T,
+    pub k_046a9ab027: T,
     pub k_046fb40702: T,
     pub k_048712cbb0: T,
     pub k_04a58ffeed: T,
     pub k_04a6f17120: T,
+    pub k_04abeb9806: T,
     pub k_04af3252f2: T,
     pub k_04b0846344: T,
-    pub k_04b0b7c286: T,
     pub k_04b23eb017: T,
     pub k_04b6870415: T,
     pub k_04bd117e47: T,
@@ -911,17 +939,17 @@ pub struct Prepared<T> {
     pub k_04dec5490a: T,
     pub k_04ec60aa25: T,
     pub k_04f60f76bf: T,
-    pub k_050509afc8: T,
     pub k_050f7194a5: T,
     pub k_0528dcc528: T,
+    pub k_0531596d17: T,
     pub k_053889e3d8: T,
-    pub k_0541770d8a: T,
     pub k_0544934a79: T,
+    pub k_055d53e2e6: T,
     pub k_057262a9c0: T,
     pub k_05834a33af: T,
-    pub k_05863c4fc3: T,
     pub k_058a6f5dd3: T,
     pub k_059632d7f0: T,
+    pub k_059727736b: T,
     pub k_0597f808ee: T,
     pub k_0599e1829e: T,
     pub k_059b4df01d: T,
@@ -941,7 +969,6 @@ pub struct Prepared<T> {
     pub k_05f2150dfd: T,
     pub k_0607320e6c: T,
     pub k_060b723550: T,
-    pub k_060befde05: T,
     pub k_060ead1f6b: T,
     pub k_06189ec25a: T,
     pub k_063a0faecf: T,
@@ -951,37 +978,42 @@ pub struct Prepared<T> {
     pub k_066327ab0b: T,
     pub k_0673b4a0b6: T,
     pub k_06762a2cdc: T,
+    pub k_0677730af6: T,
     pub k_067a317406: T,
     pub k_0682a2904b: T,
     pub k_068a4faf9e: T,
     pub k_06982081d9: T,
     pub k_06986e6358: T,
+    pub k_069a934e02: T,
     pub k_069f9c4f71: T,
+    pub k_06a24aaa8b: T,
     pub k_06a339b8f7: T,
     pub k_06aedbb2ab: T,
+    pub k_06b22a2039: T,
     pub k_06b3fe4cfb: T,
     pub k_06bd8b5fa6: T,
     pub k_06bd8e5fa6: T,
     pub k_06bd905fa6: T,
     pub k_06bd915fa6: T,
     pub k_06c2dd6cf3: T,
-    pub k_06c2fc6a9f: T,
     pub k_06c38d7605: T,
+    pub k_06e7f6c8ca: T,
     pub k_06fa2b535f: T,
-    pub k_06fd26d498: T,
     pub k_07014ced3e: T,
     pub k_070b5fa684: T,
     pub k_071ec94b82: T,
+    pub k_07296c7873: T,
     pub k_0734d95bb0: T,
     pub k_073c9940a3: T,
     pub k_0740b0bb73: T,
     pub k_07430d622b: T,
+    pub k_0754e70322: T,
     pub k_075b6294cc: T,
     pub k_076322f28e: T,
     pub k_0764e04abb: T,
     pub k_076d71805e: T,
-    pub k_0778e17ffb: T,
     pub k_077d0f773e: T,
+    pub k_078b5aebb8: T,
     pub k_07a05452a2: T,
     pub k_07a05552a2: T,
     pub k_07a05652a2: T,
@@ -989,6 +1021,8 @@ pub struct Prepared<T> {
     pub k_07b03028b3: T,
     pub k_07bb5ce23e: T,
     pub k_07c5a709e0: T,
+    pub k_07c9f80089: T,
+    pub k_07d3d9958d: T,
     pub k_07d61fd493: T,
     pub k_07e7673a7c: T,
     pub k_07ed7561b8: T,
@@ -1000,8 +1034,9 @@ pub struct Prepared<T> {
     pub k_0822e36eb2: T,
     pub k_082784af7a: T,
     pub k_083236f49a: T,
+    pub k_0835f116db: T,
+    pub k_083b31a0e9: T,
     pub k_0858ff1aeb: T,
-    pub k_085a0cdfda: T,
     pub k_086abf14e7: T,
     pub k_086ac114e7: T,
     pub k_086ac214e7: T,
@@ -1028,14 +1063,15 @@ pub struct Prepared<T> {
     pub k_093c6c4cd8: T,
     pub k_0942cea0b0: T,
     pub k_0948151b6e: T,
+    pub k_094b6dd016: T,
     pub k_095a174b63: T,
     pub k_095b4970cd: T,
     pub k_095d80ee9b: T,
     pub k_095d85ee9b: T,
-    pub k_095dfb5826: T,
     pub k_0966fb6450: T,
     pub k_0966fd6450: T,
     pub k_0966fe6450: T,
+    pub k_097c0c4e36: T,
     pub k_097d53c0ec: T,
     pub k_09875e5ee4: T,
     pub k_0989f38342: T,
@@ -1045,14 +1081,17 @@ pub struct Prepared<T> {
     pub k_09d1d3d724: T,
     pub k_09d75efd0f: T,
     pub k_09d761f959: T,
+    pub k_09f3d96ed1: T,
     pub k_09fbdbfa54: T,
     pub k_09fbdcfa54: T,
     pub k_09fde0b9b7: T,
-    pub k_09fea8b56d: T,
     pub k_0a18008f52: T,
     pub k_0a214101a8: T,
     pub k_0a36033322: T,
     pub k_0a36da91c5: T,
+    pub k_0a4299c152: T,
+    pub k_0a429ac152: T,
+    pub k_0a429bc152: T,
     pub k_0a442c1e9f: T,
     pub k_0a56bd32b9: T,
     pub k_0a592c8108: T,
@@ -1061,6 +1100,7 @@ pub struct Prepared<T> {
     pub k_0a7011ac58: T,
     pub k_0a743eb88c: T,
     pub k_0a74a743e4: T,
+    pub k_0a751e7066: T,
     pub k_0a80d0323e: T,
     pub k_0aa4a87167: T,
     pub k_0aa760376e: T,
@@ -1069,6 +1109,7 @@ pub struct Prepared<T> {
     pub k_0aaaeefcf8: T,
     pub k_0aaaeffcf8: T,
     pub k_0ab46c395e: T,
+    pub k_0abad05e6f: T,
     pub k_0abe5cc76b: T,
     pub k_0acc0f24a2: T,
     pub k_0acf563111: T,
@@ -1077,11 +1118,14 @@ pub struct Prepared<T> {
     pub k_0ad65666bc: T,
     pub k_0ad65b66bc: T,
     pub k_0ae5a33803: T,
+    pub k_0aea3f7a4f: T,
     pub k_0af7ecbac2: T,
     pub k_0b12778584: T,
     pub k_0b24ac7dba: T,
     pub k_0b24ed0bec: T,
     pub k_0b293ea0c6: T,
+    pub k_0b2add4344: T,
+    pub k_0b43fc3347: T,
     pub k_0b497ea92e: T,
     pub k_0b4e95c60f: T,
     pub k_0b56f25f95: T,
@@ -1089,13 +1133,15 @@ pub struct Prepared<T> {
     pub k_0b60076693: T,
     pub k_0b60f403fa: T,
     pub k_0b721fd8a8: T,
+    pub k_0b9b4aca84: T,
     pub k_0b9bda0c4c: T,
     pub k_0ba4498729: T,
     pub k_0bb3a69550: T,
+    pub k_0bc377f994: T,
     pub k_0bc77d145a: T,
     pub k_0bc83cdc70: T,
-    pub k_0bce8364ec: T,
-    pub k_0bd41231b3: T,
+    pub k_0be5982127: T,
+    pub k_0c04be8406: T,
     pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c1b3ed334: T,
@@ -1110,10 +1156,13 @@ pub struct Prepared<T> {
     pub k_0c3d0259b3: T,
     pub k_0c3d0359b3: T,
     pub k_0c3d0459b3: T,
+    pub k_0c3f741425: T,
+    pub k_0c3f98a9a7: T,
     pub k_0c476d9f17: T,
     pub k_0c4ac401e0: T,
-    pub k_0c4b4a798a: T,
+    pub k_0c4c659bb3: T,
     pub k_0c575ac085: T,
+    pub k_0c6b1479b4: T,
     pub k_0c8f3663a8: T,
     pub k_0c8f3763a8: T,
     pub k_0c8f3863a8: T,
@@ -1121,6 +1170,7 @@ pub struct Prepared<T> {
     pub k_0c905b3bff: T,
     pub k_0cb0ac5000: T,
     pub k_0cb1d67f5f: T,
+    pub k_0cbb7f83a2: T,
     pub k_0cbd440269: T,
     pub k_0cc1480529: T,
     pub k_0cc14a0529: T,
@@ -1128,17 +1178,21 @@ pub struct Prepared<T> {
     pub k_0cc14d0529: T,
     pub k_0ccde6447c: T,
     pub k_0cd03d855c: T,
+    pub k_0cd2d750de: T,
     pub k_0cd6b37f21: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
     pub k_0d02ed1ef3: T,
+    pub k_0d06ff24a4: T,
     pub k_0d073149cd: T,
+    pub k_0d3770d86d: T,
     pub k_0d4188b6c1: T,
     pub k_0d44b098ff: T,
     pub k_0d498047c3: T,
     pub k_0d5232f899: T,
-    pub k_0d52aad98d: T,
     pub k_0d62f03501: T,
+    pub k_0d6919f429: T,
+    pub k_0d89ae5687: T,
     pub k_0da3427c23: T,
     pub k_0da862b44f: T,
     pub k_0db3d30089: T,
@@ -1151,13 +1205,15 @@ pub struct Prepared<T> {
     pub k_0df9d319bc: T,
     pub k_0e0196e318: T,
     pub k_0e12852ebf: T,
+    pub k_0e176262c6: T,
+    pub k_0e1bcd7465: T,
     pub k_0e3124d0cd: T,
-    pub k_0e432b5c82: T,
-    pub k_0e51a0204e: T,
+    pub k_0e5af2e428: T,
     pub k_0e5baa7387: T,
+    pub k_0e6b449f56: T,
     pub k_0e785aa7b2: T,
+    pub k_0eaacb2ee6: T,
     pub k_0eb6799831: T,
-    pub k_0ec8d59847: T,
     pub k_0eff6fea46: T,
     pub k_0f08144c4a: T,
     pub k_0f088dee7d: T,
@@ -1176,8 +1232,12 @@ pub struct Prepared<T> {
     pub k_0f6a413c6a: T,
     pub k_0f7f2c3fb5: T,
     pub k_0f801711b1: T,
+    pub k_0f8194cd6c: T,
     pub k_0f83689d96: T,
+    pub k_0f8476f37b: T,
     pub k_0f88192e54: T,
+    pub k_0f91709310: T,
+    pub k_0f91739310: T,
     pub k_0f9f960998: T,
     pub k_0fa7cfc20f: T,
     pub k_0fc4ac8521: T,
@@ -1187,16 +1247,16 @@ pub struct Prepared<T> {
     pub k_0fdc8e5768: T,
     pub k_0fe0b4014f: T,
     pub k_0fe2f9fe82: T,
-    pub k_0fea34d5dc: T,
     pub k_0ff2521d13: T,
     pub k_0ff36ff839: T,
+    pub k_0ff60e4db5: T,
     pub k_0ff7f05493: T,
     pub k_0ff8dd6d78: T,
     pub k_0ffb159d5a: T,
+    pub k_10021b9b26: T,
     pub k_10055fb344: T,
     pub k_10123d71d6: T,
     pub k_10264fc613: T,
-    pub k_10611b2310: T,
     pub k_1061b7e908: T,
     pub k_1067780808: T,
     pub k_106e0464fd: T,
@@ -1214,7 +1274,6 @@ pub struct Prepared<T> {
     pub k_11175297e3: T,
     pub k_11175797e3: T,
     pub k_111aadefbf: T,
-    pub k_111f8b2cba: T,
     pub k_112124dec8: T,
     pub k_1122f7809b: T,
     pub k_1123eaf2b7: T,
@@ -1239,13 +1298,13 @@ pub struct Prepared<T> {
     pub k_1208bdbab5: T,
     pub k_1209f868cf: T,
     pub k_120a8006f9: T,
-    pub k_121730c028: T,
     pub k_1217365f8e: T,
     pub k_121776011a: T,
     pub k_121d1862ff: T,
     pub k_1221d396a1: T,
     pub k_123a4e28c6: T,
     pub k_123e4cefa7: T,
+    pub k_1249487bb6: T,
     pub k_124b75a093: T,
     pub k_12585c361f: T,
     pub k_125ed53565: T,
@@ -1256,6 +1315,7 @@ pub struct Prepared<T> {
     pub k_128aa2cace: T,
     pub k_129a757e16: T,
     pub k_12a8783c28: T,
+    pub k_12a8ba3f45: T,
     pub k_12a8beea0a: T,
     pub k_12b407fbe0: T,
     pub k_12b6eb606c: T,
@@ -1267,10 +1327,10 @@ pub struct Prepared<T> {
     pub k_12d74b0700: T,
     pub k_12f0b4fc84: T,
     pub k_12f4a4a41b: T,
-    pub k_12f8aa0ce3: T,
     pub k_12faa5d43b: T,
     pub k_13001376a2: T,
     pub k_13056e5873: T,
+    pub k_131765f6c5: T,
     pub k_133170a96f: T,
     pub k_13410d3813: T,
     pub k_13522c4101: T,
@@ -1296,6 +1356,7 @@ pub struct Prepared<T> {
     pub k_141bdfae0f: T,
     pub k_141be0ae0f: T,
     pub k_141be1ae0f: T,
+    pub k_142370451a: T,
     pub k_1427f4f11d: T,
     pub k_142cd528b6: T,
     pub k_142f4f076c: T,
@@ -1310,7 +1371,6 @@ pub struct Prepared<T> {
     pub k_1496049fcd: T,
     pub k_1497d7f9cc: T,
     pub k_149f086da9: T,
-    pub k_14a284adce: T,
     pub k_14a3ab248a: T,
     pub k_14a63d2f22: T,
     pub k_14a83ed596: T,
@@ -1327,14 +1387,17 @@ pub struct Prepared<T> {
     pub k_152651c4a9: T,
     pub k_152656c4a9: T,
     pub k_152d95c195: T,
-    pub k_15394c8d76: T,
+    pub k_1537709b59: T,
+    pub k_153bcedab1: T,
     pub k_153eabf1c2: T,
+    pub k_154f7fbe6e: T,
     pub k_155c5aa52c: T,
     pub k_155cf9c2b5: T,
     pub k_15615e3f49: T,
     pub k_156e5de194: T,
     pub k_1583826d21: T,
     pub k_1590ba15fe: T,
+    pub k_15d18dba2c: T,
     pub k_15eb1c8212: T,
     pub k_15fca30c13: T,
     pub k_15fca40c13: T,
@@ -1349,20 +1412,22 @@ pub struct Prepared<T> {
     pub k_16362a0947: T,
     pub k_163dd48aff: T,
     pub k_1651644750: T,
+    pub k_1653553140: T,
     pub k_165cc86c5d: T,
-    pub k_1663dee914: T,
+    pub k_166ccb116c: T,
     pub k_167be61a85: T,
     pub k_1682b10a04: T,
     pub k_1682cec939: T,
     pub k_168532cabb: T,
+    pub k_1685955b16: T,
     pub k_16cebe4670: T,
     pub k_16e1282e29: T,
     pub k_1705f5863c: T,
     pub k_17124f2f18: T,
     pub k_173fff2185: T,
+    pub k_174360b86a: T,
     pub k_174eaa7862: T,
     pub k_175bcb2235: T,
-    pub k_1762eaaaaa: T,
     pub k_1768f0b038: T,
     pub k_1769b16a3b: T,
     pub k_176c69719a: T,
@@ -1371,23 +1436,22 @@ pub struct Prepared<T> {
     pub k_17ab4d720c: T,
     pub k_17b87732b1: T,
     pub k_17c9ea8063: T,
-    pub k_17f12d9237: T,
     pub k_1815898938: T,
     pub k_18158a8938: T,
+    pub k_181b7c15ba: T,
     pub k_1821bbe64f: T,
     pub k_1823ac25dc: T,
     pub k_183cda642b: T,
     pub k_1848e5990d: T,
-    pub k_184db5dfae: T,
     pub k_187608de3d: T,
     pub k_1881be8d09: T,
+    pub k_188b734818: T,
+    pub k_188f04edb4: T,
     pub k_1895d290db: T,
     pub k_18ab46a798: T,
     pub k_18b28044d2: T,
-    pub k_18bef1b1ef: T,
-    pub k_18c1570563: T,
     pub k_18def32c6e: T,
-    pub k_18dfd96427: T,
+    pub k_18f4397d25: T,
     pub k_18fd4ccc6d: T,
     pub k_190c705fdc: T,
     pub k_1912b39858: T,
@@ -1403,9 +1467,10 @@ pub struct Prepared<T> {
     pub k_1975eee2f7: T,
     pub k_1975efe2f7: T,
     pub k_1976f72a54: T,
-    pub k_19968cbb5b: T,
     pub k_19ad227f38: T,
+    pub k_19be08cf61: T,
     pub k_19c16018f4: T,
+    pub k_19c6ac3441: T,
     pub k_19c82a254f: T,
     pub k_19d46d8eba: T,
     pub k_19e2f34dbb: T,
@@ -1416,11 +1481,13 @@ pub struct Prepared<T> {
     pub k_19ece3fdb3: T,
     pub k_19ee45816b: T,
     pub k_19f4e40ce2: T,
+    pub k_1a0a1dcea2: T,
     pub k_1a0aab105f: T,
     pub k_1a0b423731: T,
     pub k_1a19dc0084: T,
     pub k_1a254a2911: T,
     pub k_1a38c96dda: T,
+    pub k_1a3a8d2f54: T,
     pub k_1a49ed3523: T,
     pub k_1a4a47a41f: T,
     pub k_1a4afad0a2: T,
@@ -1431,20 +1498,18 @@ pub struct Prepared<T> {
     pub k_1a5235a64a: T,
     pub k_1a57137124: T,
     pub k_1a6162effa: T,
-    pub k_1a6aa04f78: T,
     pub k_1a6bc1197b: T,
-    pub k_1a7e25d6e5: T,
+    pub k_1a6f7a6274: T,
     pub k_1a80ee89ed: T,
     pub k_1a81568622: T,
-    pub k_1a85fb319c: T,
     pub k_1a90aecf12: T,
-    pub k_1a92bb7e81: T,
     pub k_1a95f027f3: T,
     pub k_1a9c7f88ae: T,
     pub k_1aa2d3b250: T,
     pub k_1aa514a006: T,
     pub k_1ac092b00c: T,
     pub k_1ac34a2e6b: T,
+    pub k_1ac80dcdd5: T,
     pub k_1acdfe1261: T,
     pub k_1afb15450f: T,
     pub k_1b02cff346: T,
@@ -1467,6 +1532,8 @@ pub struct Prepared<T> {
     pub k_1b98c8316e: T,
     pub k_1b9f444978: T,
     pub k_1ba676cef9: T,
+    pub k_1bc83c160d: T,
+    pub k_1bca2870fa: T,
     pub k_1be13c8045: T,
     pub k_1be2338f32: T,
     pub k_1be577c05e: T,
@@ -1476,19 +1543,21 @@ pub struct Prepared<T> {
     pub k_1c047117db: T,
     pub k_1c0a7fd5e9: T,
     pub k_1c0f9c2bdd: T,
+    pub k_1c12009700: T,
     pub k_1c236563ba: T,
     pub k_1c27dc12a5: T,
     pub k_1c31137fe9: T,
+    pub k_1c31184f54: T,
     pub k_1c32eaffad: T,
     pub k_1c350ed130: T,
     pub k_1c3c8dd5d8: T,
     pub k_1c3fea9271: T,
     pub k_1c4046d2c4: T,
     pub k_1c4170b354: T,
+    pub k_1c4cca222b: T,
     pub k_1c4e0808d3: T,
     pub k_1c4fdda13c: T,
     pub k_1c5102aa7d: T,
-    pub k_1c57c32623: T,
     pub k_1c8cbc3c20: T,
     pub k_1c8eeb41e5: T,
     pub k_1c8f8ea511: T,
@@ -1499,25 +1568,25 @@ pub struct Prepared<T> {
     pub k_1c9ecb1ce8: T,
     pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
-    pub k_1cba38dd21: T,
     pub k_1cdfb4b79b: T,
     pub k_1ce67ce074: T,
     pub k_1d0010ed76: T,
-    pub k_1d04107c5c: T,
-    pub k_1d12b8d746: T,
+    pub k_1d29680ebb: T,
     pub k_1d31f9b5b1: T,
+    pub k_1d399aedce: T,
     pub k_1d3f1b4f73: T,
     pub k_1d3f1c4f73: T,
     pub k_1d4c8d810d: T,
     pub k_1d5994c7a0: T,
-    pub k_1d8483f946: T,
     pub k_1d9296dc30: T,
     pub k_1d94126f21: T,
     pub k_1d9cca25f0: T,
     pub k_1da995942e: T,
     pub k_1dabc19d80: T,
-    pub k_1dee71ad40: T,
+    pub k_1dd0732fe0: T,
+    pub k_1de5bd8b0b: T,
     pub k_1df459afe8: T,
+    pub k_1e068ca366: T,
     pub k_1e071ba427: T,
     pub k_1e0bcc45d8: T,
     pub k_1e20a562d5: T,
@@ -1537,22 +1606,21 @@ pub struct Prepared<T> {
     pub k_1eb3f24b56: T,
     pub k_1eb478e84d: T,
     pub k_1ec5eefa60: T,
-    pub k_1ee2abe0b7: T,
     pub k_1ee6a44710: T,
     pub k_1eec231cb0: T,
     pub k_1ef3401998: T,
     pub k_1ef4c630d1: T,
     pub k_1f09ed1206: T,
     pub k_1f0ee98f34: T,
-    pub k_1f3efaba4a: T,
     pub k_1f4c2ab43d: T,
+    pub k_1f53dec66a: T,
     pub k_1f596b4fcd: T,
     pub k_1f5cc71c0c: T,
-    pub k_1f68e99801: T,
+    pub k_1f6c8ca965: T,
     pub k_1f758b21ac: T,
-    pub k_1f9157ed58: T,
     pub k_1f941fe7ed: T,
     pub k_1f9b7cb5cf: T,
+    pub k_1fb126ac33: T,
     pub k_1fd32e2dde: T,
     pub k_1fdb753509: T,
     pub k_1fdc5f4951: T,
@@ -1575,9 +1643,10 @@ pub struct Prepared<T> {
     pub k_2085b8c1f0: T,
     pub k_208d9998a2: T,
     pub k_209694ef51: T,
+    pub k_209fc93a34: T,
+    pub k_209fcc3a34: T,
     pub k_20ab6e17c8: T,
     pub k_20b11e9a57: T,
-    pub k_20c0beb545: T,
     pub k_20c4b7e1ef: T,
     pub k_20c4b9e1ef: T,
     pub k_20c4bae1ef: T,
@@ -1585,14 +1654,15 @@ pub struct Prepared<T> {
     pub k_20e0fc7ec2: T,
     pub k_20e57e535d: T,
     pub k_20f2db0fb5: T,
-    pub k_20f4b0fa35: T,
     pub k_20f9c132fa: T,
+    pub k_20f9c67b7c: T,
     pub k_21010904ca: T,
     pub k_2101e95847: T,
     pub k_2101ec5847: T,
     pub k_21021fe33c: T,
     pub k_210534b3b9: T,
     pub k_2106b3ffd5: T,
+    pub k_2106eed843: T,
     pub k_210eb63f0c: T,
     pub k_21106d118e: T,
     pub k_2126cce855: T,
@@ -1603,13 +1673,16 @@ pub struct Prepared<T> {
     pub k_214e6c1d63: T,
     pub k_21594bbb94: T,
     pub k_21599d2509: T,
-    pub k_216904da69: T,
+    pub k_215e55e0a8: T,
     pub k_216cefe697: T,
+    pub k_2172c70fca: T,
     pub k_218df5c485: T,
     pub k_218df8c485: T,
     pub k_218dfac485: T,
     pub k_218dfbc485: T,
     pub k_219451945f: T,
+    pub k_21963ada52: T,
+    pub k_219666fafb: T,
     pub k_21989fa62a: T,
     pub k_21a24f16da: T,
     pub k_21b0203a2b: T,
@@ -1628,31 +1701,37 @@ pub struct Prepared<T> {
     pub k_21ea066c4e: T,
     pub k_21ef5f7a5b: T,
     pub k_220145937b: T,
+    pub k_2201b7bca1: T,
+    pub k_22022eb9ab: T,
     pub k_2203083c5c: T,
     pub k_22098bbf9a: T,
     pub k_220bd00eb6: T,
     pub k_223212403f: T,
+    pub k_223e703e69: T,
     pub k_22423e6478: T,
-    pub k_22534cfd03: T,
     pub k_225aa0637c: T,
     pub k_226578a703: T,
+    pub k_22776cd789: T,
     pub k_22919eea88: T,
     pub k_22935ffbe6: T,
+    pub k_2298ff7f80: T,
     pub k_22ca6de105: T,
     pub k_22cc107304: T,
+    pub k_22d202062d: T,
     pub k_22e1c5c523: T,
     pub k_22e20fe13f: T,
+    pub k_22e9afdf08: T,
     pub k_22ec0096a7: T,
     pub k_22f858ecbc: T,
     pub k_230d11a24e: T,
     pub k_230f61b9a0: T,
     pub k_23171d3436: T,
     pub k_2320a744a4: T,
+    pub k_232451083e: T,
     pub k_2347087ace: T,
     pub k_23476a01ce: T,
     pub k_2366015b23: T,
     pub k_236df3f6e2: T,
-    pub k_2390c21c74: T,
     pub k_23a0972521: T,
     pub k_23a2a30c80: T,
     pub k_23a47b5aaf: T,
@@ -1664,26 +1743,35 @@ pub struct Prepared<T> {
     pub k_240e212f54: T,
     pub k_240e3c43b7: T,
     pub k_24128f5b97: T,
+    pub k_24168373b8: T,
+    pub k_241d977f3a: T,
     pub k_24352e9bfc: T,
     pub k_243776557f: T,
     pub k_243b2b123e: T,
     pub k_243ed1de51: T,
     pub k_244b75dfed: T,
     pub k_244e63b195: T,
-    pub k_245472176b: T,
     pub k_2463e4dc11: T,
     pub k_246a5b03c4: T,
     pub k_2476bfc7d1: T,
+    pub k_247db316cd: T,
+    pub k_247db416cd: T,
+    pub k_247db516cd: T,
+    pub k_24818d491a: T,
     pub k_24830e6dfc: T,
     pub k_2485ffc56c: T,
     pub k_248f64c65d: T,
+    pub k_2492f5037d: T,
     pub k_249b8e671f: T,
     pub k_24aa4e5689: T,
     pub k_24b9069714: T,
     pub k_24bc3c264e: T,
+    pub k_24c6d1defd: T,
     pub k_24cbdf14dd: T,
+    pub k_24d5a458a3: T,
     pub k_24e68405d8: T,
     pub k_24ecae4f0a: T,
+    pub k_24edad0b6d: T,
     pub k_24ee8cbb5d: T,
     pub k_24fad3216b: T,
     pub k_24fcf1a2ea: T,
@@ -1701,11 +1789,11 @@ pub struct Prepared<T> {
     pub k_257ced6dad: T,
     pub k_258ff76029: T,
     pub k_259019480a: T,
+    pub k_2593f49b6d: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
     pub k_25b1ff1f40: T,
     pub k_25bc7fa004: T,
-    pub k_25c01a23ae: T,
     pub k_25c1a96e9e: T,
     pub k_25c3fefaba: T,
     pub k_25e03bc0f1: T,
@@ -1725,31 +1813,30 @@ pub struct Prepared<T> {
     pub k_263ada0ad5: T,
     pub k_263b762468: T,
     pub k_264a00cfe1: T,
-    pub k_26632e6e57: T,
+    pub k_2654fb5f96: T,
     pub k_26689672af: T,
     pub k_267ba739aa: T,
     pub k_267c625571: T,
+    pub k_267d0b54a5: T,
     pub k_267de82732: T,
     pub k_267de92732: T,
     pub k_269cb77d67: T,
     pub k_26a59c0061: T,
     pub k_26a63e8323: T,
     pub k_26bb71ee09: T,
-    pub k_26cbafca28: T,
+    pub k_26d4b9be10: T,
     pub k_26d6cc44ba: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_26eb6f4da7: T,
     pub k_270092eddf: T,
-    pub k_2704c67c20: T,
+    pub k_270d06399b: T,
     pub k_271701366f: T,
     pub k_2718030b07: T,
-    pub k_2722b244a3: T,
     pub k_2745bb2e2b: T,
     pub k_2766ef319f: T,
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
-    pub k_277320e22f: T,
     pub k_2782e472b6: T,
     pub k_2782e672b6: T,
     pub k_2782e772b6: T,
@@ -1762,7 +1849,6 @@ pub struct Prepared<T> {
     pub k_27c344d51c: T,
     pub k_27d0941cac: T,
     pub k_27e172d636: T,
-    pub k_27e23956e8: T,
     pub k_27eb48d31a: T,
     pub k_27f2c53d7d: T,
     pub k_27f3c2dcd7: T,
@@ -1782,8 +1868,10 @@ pub struct Prepared<T> {
     pub k_28569d52f8: T,
     pub k_2857926bf0: T,
     pub k_2878aeeae7: T,
+    pub k_287fbe251b: T,
     pub k_28980905af: T,
     pub k_289fe7f252: T,
+    pub k_28c10a8280: T,
     pub k_28c1a947aa: T,
     pub k_28c1ac47aa: T,
     pub k_28ca603269: T,
@@ -1791,12 +1879,16 @@ pub struct Prepared<T> {
     pub k_28e2ef8e9a: T,
     pub k_28ecc33d88: T,
     pub k_28ff9a505d: T,
+    pub k_2900de5e76: T,
     pub k_290990e999: T,
     pub k_2911b336a3: T,
+    pub k_294461205d: T,
     pub k_294e6363a5: T,
     pub k_29511498fe: T,
     pub k_2963e4f124: T,
     pub k_29644f966c: T,
+    pub k_2977bcf17b: T,
+    pub k_297af3de97: T,
     pub k_29807c8175: T,
     pub k_29a4eaa429: T,
     pub k_29b6447812: T,
@@ -1805,11 +1897,12 @@ pub struct Prepared<T> {
     pub k_29d0a717be: T,
     pub k_29dfa7306b: T,
     pub k_29e6761273: T,
+    pub k_29f08d378d: T,
     pub k_29f3329713: T,
     pub k_2a0dbdb68f: T,
-    pub k_2a17eba751: T,
     pub k_2a1cc552fc: T,
     pub k_2a3178b4aa: T,
+    pub k_2a3443b23b: T,
     pub k_2a3517d177: T,
     pub k_2a4c390f13: T,
     pub k_2a54901bc7: T,
@@ -1819,13 +1912,17 @@ pub struct Prepared<T> {
     pub k_2a6a576d20: T,
     pub k_2a714dde08: T,
     pub k_2a71576090: T,
+    pub k_2a8a5b492f: T,
     pub k_2a917415a4: T,
+    pub k_2a9289dd19: T,
     pub k_2a93b4c2c8: T,
     pub k_2aa883b773: T,
     pub k_2aace1f58f: T,
     pub k_2ab1e2ea95: T,
     pub k_2abec511bb: T,
     pub k_2abfbd20b5: T,
+    pub k_2acc8434fd: T,
+    pub k_2ad0c972c7: T,
     pub k_2adad58a78: T,
     pub k_2adf09b331: T,
     pub k_2ae4c16391: T,
@@ -1834,14 +1931,12 @@ pub struct Prepared<T> {
     pub k_2b087e202e: T,
     pub k_2b095112ce: T,
     pub k_2b0aeb17c1: T,
-    pub k_2b21902757: T,
     pub k_2b2346e434: T,
     pub k_2b28ed4b02: T,
     pub k_2b2a65491b: T,
     pub k_2b4633da29: T,
     pub k_2b47d79ef7: T,
     pub k_2b63516610: T,
-    pub k_2b72ef48b3: T,
     pub k_2b7499a428: T,
     pub k_2b8af19c00: T,
     pub k_2b907a6943: T,
@@ -1856,12 +1951,16 @@ pub struct Prepared<T> {
     pub k_2be375eba1: T,
     pub k_2be377eba1: T,
     pub k_2be595a86d: T,
-    pub k_2bebb59f16: T,
+    pub k_2be6eb01a4: T,
+    pub k_2bf1411903: T,
+    pub k_2bfc2be1e0: T,
     pub k_2c02d5cde2: T,
     pub k_2c13cf9cb1: T,
+    pub k_2c1db891d4: T,
     pub k_2c28a5456e: T,
     pub k_2c52c20308: T,
     pub k_2c5d6d499f: T,
+    pub k_2c614c6908: T,
     pub k_2c7a849f39: T,
     pub k_2c81988852: T,
     pub k_2c9a2bd8bc: T,
@@ -1871,24 +1970,23 @@ pub struct Prepared<T> {
     pub k_2c9ee1100e: T,
     pub k_2c9ee4100e: T,
     pub k_2cb4d1e6cb: T,
+    pub k_2cb6153182: T,
     pub k_2cb959a95c: T,
     pub k_2cb9cd8aa1: T,
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
     pub k_2ce45ad698: T,
     pub k_2cf5013fe1: T,
+    pub k_2cf63e7c4b: T,
     pub k_2d0040d47b: T,
-    pub k_2d05b3c5c6: T,
     pub k_2d19bcbe1b: T,
     pub k_2d2ae93a04: T,
     pub k_2d333769de: T,
-    pub k_2d39e83db4: T,
     pub k_2d46382a5f: T,
     pub k_2d4797f6bb: T,
+    pub k_2d4b60cf48: T,
     pub k_2d4e48a5fb: T,
     pub k_2d62160ac3: T,
-    pub k_2d6bf22937: T,
-    pub k_2d83244a98: T,
     pub k_2d8cd6c571: T,
     pub k_2d986efd63: T,
     pub k_2da6e793fb: T,
@@ -1899,6 +1997,10 @@ pub struct Prepared<T> {
     pub k_2def1c8923: T,
     pub k_2dfdbeaf61: T,
     pub k_2e03c13bfe: T,
+    pub k_2e16a1c829: T,
+    pub k_2e16a2c829: T,
+    pub k_2e16a3c829: T,
+    pub k_2e16a4c829: T,
     pub k_2e16ce0aef: T,
     pub k_2e17d8f321: T,
     pub k_2e1ca87e88: T,
@@ -1914,9 +2016,11 @@ pub struct Prepared<T> {
     pub k_2e71289085: T,
     pub k_2e7a1d74e9: T,
     pub k_2e80a56873: T,
+    pub k_2e86f623c2: T,
     pub k_2e88e27965: T,
     pub k_2e9f403018: T,
     pub k_2ea1ce9121: T,
+    pub k_2ecbd302b3: T,
     pub k_2ed0f93881: T,
     pub k_2ed2b1127b: T,
     pub k_2ed91a8c2e: T,
@@ -1924,12 +2028,14 @@ pub struct Prepared<T> {
     pub k_2ef28ec7c7: T,
     pub k_2f01e83c4d: T,
     pub k_2f1345b753: T,
+    pub k_2f212534e8: T,
     pub k_2f2740e38a: T,
     pub k_2f280a6086: T,
     pub k_2f34d36f69: T,
     pub k_2f34d46f69: T,
     pub k_2f34d56f69: T,
     pub k_2f34d66f69: T,
+    pub k_2f37defc73: T,
     pub k_2f41c5ff15: T,
     pub k_2f53519537: T,
     pub k_2f5d8c88fa: T,
@@ -1940,22 +2046,24 @@ pub struct Prepared<T> {
     pub k_2f93934ed3: T,
     pub k_2fac7e9c16: T,
     pub k_2fb129fcd2: T,
+    pub k_2fc1ade55b: T,
     pub k_2fc2ad911a: T,
     pub k_2fc6379822: T,
-    pub k_2fc86fc87a: T,
     pub k_2fd9505c74: T,
+    pub k_2fdd4d40e8: T,
     pub k_2fe35358dd: T,
-    pub k_2ff4a2a743: T,
     pub k_300d6221a9: T,
-    pub k_3017ff164b: T,
     pub k_301bb33b91: T,
     pub k_302d536097: T,
     pub k_3037f906d2: T,
-    pub k_30409ca6a4: T,
     pub k_3042464f80: T,
+    pub k_3047b91332: T,
     pub k_30567898ce: T,
+    pub k_3058dbb804: T,
     pub k_305bb10919: T,
+    pub k_306298ebff: T,
     pub k_3079ef3f43: T,
+    pub k_30825c55a2: T,
     pub k_30865bdc33: T,
     pub k_308e9dc2b6: T,
     pub k_30a6b78b31: T,
@@ -1972,6 +2080,8 @@ pub struct Prepared<T> {
     pub k_3103f13905: T,
     pub k_3104709fac: T,
     pub k_31198dfdb8: T,
+    pub k_3130c71eee: T,
+    pub k_313330dbe9: T,
     pub k_314a9444f0: T,
     pub k_3150d010a2: T,
     pub k_31554978b8: T,
@@ -1980,7 +2090,6 @@ pub struct Prepared<T> {
     pub k_315a358706: T,
     pub k_315a368706: T,
     pub k_315a6822a7: T,
-    pub k_315afb0729: T,
     pub k_315b17856d: T,
     pub k_316277ccee: T,
     pub k_31648674e7: T,
@@ -1997,13 +2106,16 @@ pub struct Prepared<T> {
     pub k_3197d75956: T,
     pub k_3197d85956: T,
     pub k_31a12b8250: T,
+    pub k_31be98558e: T,
     pub k_31c91a390f: T,
     pub k_31d6f66291: T,
     pub k_31d87b72f0: T,
+    pub k_31ea8183bd: T,
     pub k_31eca891b6: T,
     pub k_31f1ba60a3: T,
     pub k_31fcd3cbb7: T,
     pub k_31fd275254: T,
+    pub k_320b3ea47b: T,
     pub k_320cdec67b: T,
     pub k_320ff4bd2f: T,
     pub k_320ff5bd2f: T,
@@ -2012,14 +2124,14 @@ pub struct Prepared<T> {
     pub k_321604639a: T,
     pub k_3227e1c295: T,
     pub k_322fdb6ff4: T,
-    pub k_323b837c50: T,
+    pub k_3249e41a92: T,
+    pub k_3249e51a92: T,
     pub k_324f2004c7: T,
     pub k_3259ad4cf3: T,
     pub k_326402e2c8: T,
     pub k_326aecad49: T,
     pub k_326c79be54: T,
     pub k_32701ad5c4: T,
-    pub k_3273eeedf4: T,
     pub k_327d61348f: T,
     pub k_3280c05592: T,
     pub k_328873d9ea: T,
@@ -2033,7 +2145,6 @@ pub struct Prepared<T> {
     pub k_32d994177a: T,
     pub k_32ec025ff8: T,
     pub k_32ff832450: T,
-    pub k_33097c2899: T,
     pub k_331a33c4db: T,
     pub k_331a9724b8: T,
     pub k_331fc9f991: T,
@@ -2044,12 +2155,13 @@ pub struct Prepared<T> {
     pub k_3346010ee0: T,
     pub k_335317a7fd: T,
     pub k_3356e0aafd: T,
-    pub k_335b175991: T,
     pub k_335dc18945: T,
+    pub k_3372a85e8b: T,
     pub k_33763013d6: T,
     pub k_338136a1d8: T,
     pub k_338579245b: T,
     pub k_338bfc7629: T,
+    pub k_339b588156: T,
     pub k_33a2ea1021: T,
     pub k_33a68c7706: T,
     pub k_33b8b455b7: T,
@@ -2064,15 +2176,19 @@ pub struct Prepared<T> {
     pub k_33fc703f67: T,
     pub k_3401470164: T,
     pub k_340f56a5ad: T,
-    pub k_341af84493: T,
+    pub k_3429addda5: T,
     pub k_342fe2dfed: T,
     pub k_3436daacc6: T,
     pub k_343b6ed415: T,
     pub k_345410d3dc: T,
     pub k_345d5a06f3: T,
     pub k_345f643d0e: T,
+    pub k_345f7d5052: T,
+    pub k_3463f6698a: T,
+    pub k_3463f7698a: T,
+    pub k_3463f9698a: T,
     pub k_34729099e5: T,
-    pub k_34896a0f0b: T,
+    pub k_347a893a33: T,
     pub k_348b9293e7: T,
     pub k_349ab16417: T,
     pub k_349f753a68: T,
@@ -2090,18 +2206,18 @@ pub struct Prepared<T> {
     pub k_351e64bc6b: T,
     pub k_352e9e83ae: T,
     pub k_3530842366: T,
-    pub k_3533257388: T,
     pub k_3533ca9351: T,
     pub k_3533cb9351: T,
     pub k_3533cc9351: T,
     pub k_3533d19351: T,
-    pub k_353604766c: T,
     pub k_353743ff93: T,
     pub k_354770734a: T,
+    pub k_354ec382d8: T,
     pub k_3561d0bd0f: T,
     pub k_3561d3bd0f: T,
     pub k_3561d5bd0f: T,
     pub k_3561d6bd0f: T,
+    pub k_3565e1c7ea: T,
     pub k_35665a88ed: T,
     pub k_3570ae6b46: T,
     pub k_357aca2629: T,
@@ -2120,6 +2236,7 @@ pub struct Prepared<T> {
     pub k_360d9048a2: T,
     pub k_3618626441: T,
     pub k_3634ac5969: T,
+    pub k_363ad7b98f: T,
     pub k_364053f10c: T,
     pub k_36454988c1: T,
     pub k_364855bf4e: T,
@@ -2148,10 +2265,11 @@ pub struct Prepared<T> {
     pub k_36b413b4a6: T,
     pub k_36ba0db8b4: T,
     pub k_36c43a6749: T,
+    pub k_36c898cb29: T,
     pub k_36d66bc21d: T,
+    pub k_36d7164cd5: T,
     pub k_36ecf0c222: T,
     pub k_36f6086d83: T,
-    pub k_3700a64555: T,
     pub k_37061cb482: T,
     pub k_3735c4e2cd: T,
     pub k_37374b76a7: T,
@@ -2159,15 +2277,19 @@ pub struct Prepared<T> {
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
     pub k_375673ee1f: T,
+    pub k_375f16dc19: T,
     pub k_37814609ee: T,
     pub k_378b82b898: T,
     pub k_3790e506f2: T,
+    pub k_37a4f0bd21: T,
     pub k_37c308d35f: T,
     pub k_37d79fcc36: T,
+    pub k_37d84ee589: T,
     pub k_37dd80258d: T,
     pub k_37e5c1d372: T,
     pub k_37e6896b11: T,
     pub k_37e882f97c: T,
+    pub k_37f0e6ce6f: T,
     pub k_37f7890b32: T,
     pub k_37f89fb430: T,
     pub k_3805a54b34: T,
@@ -2175,15 +2297,18 @@ pub struct Prepared<T> {
     pub k_38156b8ea2: T,
     pub k_3817bf7ea4: T,
     pub k_38247d0485: T,
+    pub k_38274d5834: T,
     pub k_38285cdeae: T,
+    pub k_382af64243: T,
     pub k_3838c8673e: T,
     pub k_383fd49b47: T,
     pub k_3842eb3abf: T,
     pub k_3845161cbf: T,
     pub k_3847a33c15: T,
     pub k_387787d1ee: T,
-    pub k_389c80486e: T,
-    pub k_38b2a3d256: T,
+    pub k_387a88a2e8: T,
+    pub k_388cee17de: T,
+    pub k_38a1af1e2d: T,
     pub k_38da1d1f43: T,
     pub k_38e82870e5: T,
     pub k_38e8b2bde4: T,
@@ -2207,7 +2332,6 @@ pub struct Prepared<T> {
     pub k_396fb08904: T,
     pub k_397d9cce37: T,
     pub k_3982d2f238: T,
-    pub k_399a461973: T,
     pub k_399bb5cfa6: T,
     pub k_39b252dd5c: T,
     pub k_39c2dc789d: T,
@@ -2226,8 +2350,14 @@ pub struct Prepared<T> {
     pub k_3a50f593c0: T,
     pub k_3a6cc92ae7: T,
     pub k_3a7213fa5e: T,
+    pub k_3a79e1afa6: T,
+    pub k_3a7bdd3c5e: T,
     pub k_3a840a77ef: T,
     pub k_3a85fcf407: T,
+    pub k_3a87e3b09c: T,
+    pub k_3a87e4b09c: T,
+    pub k_3a87e6b09c: T,
+    pub k_3a87ee88d3: T,
     pub k_3a8d7fbb18: T,
     pub k_3a968516d6: T,
     pub k_3a9a0dbf42: T,
@@ -2242,7 +2372,9 @@ pub struct Prepared<T> {
     pub k_3abd0283fd: T,
     pub k_3abfb14eb8: T,
     pub k_3ac329ec0f: T,
+    pub k_3adfd816fd: T,
     pub k_3aebc0a07f: T,
+    pub k_3aeea99f36: T,
     pub k_3af2252bbd: T,
     pub k_3af797bd5d: T,
     pub k_3b4eea89b2: T,
@@ -2256,17 +2388,17 @@ pub struct Prepared<T> {
     pub k_3bb070e67d: T,
     pub k_3bb072e67d: T,
     pub k_3bb073e67d: T,
-    pub k_3bb3b82dab: T,
+    pub k_3bbb183736: T,
+    pub k_3bbf8353d6: T,
     pub k_3bdb159b00: T,
     pub k_3be4acb9e5: T,
     pub k_3bfbc12419: T,
     pub k_3c07937c3c: T,
-    pub k_3c0bc60c4a: T,
-    pub k_3c0bd9f298: T,
     pub k_3c21b953e6: T,
     pub k_3c2d21a702: T,
     pub k_3c2e64d13d: T,
     pub k_3c3b1c26bb: T,
+    pub k_3c53ca43d3: T,
     pub k_3c55874bbb: T,
     pub k_3c5e5b2fb1: T,
     pub k_3c659976ae: T,
@@ -2288,11 +2420,13 @@ pub struct Prepared<T> {
     pub k_3cf23d7004: T,
     pub k_3d0b15d71b: T,
     pub k_3d21fb4ad7: T,
+    pub k_3d3f508340: T,
     pub k_3d52c774e3: T,
     pub k_3d560f713e: T,
     pub k_3d60021b81: T,
     pub k_3d6ec7a680: T,
     pub k_3d82a786bc: T,
+    pub k_3d8d04f017: T,
     pub k_3da685cb19: T,
     pub k_3dabeb7d02: T,
     pub k_3de2242057: T,
@@ -2302,6 +2436,7 @@ pub struct Prepared<T> {
     pub k_3dec46ecdb: T,
     pub k_3dfd6fd9a7: T,
     pub k_3dfdbef04c: T,
+    pub k_3e1a0584db: T,
     pub k_3e1cbc6197: T,
     pub k_3e1fed0112: T,
     pub k_3e2201ba21: T,
@@ -2316,36 +2451,37 @@ pub struct Prepared<T> {
     pub k_3e6f6ad30f: T,
     pub k_3e6f6bd30f: T,
     pub k_3e6f6cd30f: T,
+    pub k_3e91f32cb6: T,
+    pub k_3e95cb7cd3: T,
     pub k_3eab7f127c: T,
+    pub k_3eb467cf7f: T,
     pub k_3ebb9b56fa: T,
-    pub k_3ebf95c904: T,
     pub k_3ebffc3af9: T,
     pub k_3eed8f871c: T,
     pub k_3ef7e4be2d: T,
-    pub k_3efa4d43b0: T,
     pub k_3efcfd72b7: T,
     pub k_3f04b8b4f5: T,
     pub k_3f0a897ca6: T,
     pub k_3f0aacd12a: T,
-    pub k_3f0bb6da0c: T,
     pub k_3f294ac696: T,
-    pub k_3f2aeb017f: T,
+    pub k_3f2eb3e62c: T,
     pub k_3f3098044f: T,
+    pub k_3f39e4e63d: T,
     pub k_3f4152cd11: T,
-    pub k_3f4b7c61b2: T,
+    pub k_3f4befec7b: T,
     pub k_3f62725a23: T,
-    pub k_3f876400ed: T,
+    pub k_3f8c9f5d39: T,
     pub k_3fa550258a: T,
     pub k_3fa7b89ec0: T,
-    pub k_3fb2063671: T,
     pub k_3fc68cda2c: T,
     pub k_3fc7549631: T,
     pub k_3fc923d655: T,
+    pub k_3fce297e3e: T,
     pub k_3fd475cb2d: T,
     pub k_3fdd470a88: T,
+    pub k_3fe2a58b14: T,
     pub k_3fe5b49b05: T,
     pub k_3fe5bbad04: T,
-    pub k_3fe788038a: T,
     pub k_3feb833930: T,
     pub k_3ff490eb1a: T,
     pub k_3ffbdbf94c: T,
@@ -2356,6 +2492,7 @@ pub struct Prepared<T> {
     pub k_40507d1059: T,
     pub k_405638bce0: T,
     pub k_405639035a: T,
+    pub k_4084e373c0: T,
     pub k_409207c2d0: T,
     pub k_409629a5e8: T,
     pub k_409dc7dd46: T,
@@ -2385,49 +2522,52 @@ pub struct Prepared<T> {
     pub k_4171894a9f: T,
     pub k_41766c73a0: T,
     pub k_41872cfa58: T,
-    pub k_418c57dc87: T,
     pub k_4196e88ddf: T,
     pub k_4196e98ddf: T,
-    pub k_419f829482: T,
-    pub k_41ad4cac2b: T,
     pub k_41af882e5d: T,
     pub k_41b4b69b72: T,
     pub k_41b7b07746: T,
+    pub k_41cae533d1: T,
     pub k_41d32b95b6: T,
     pub k_41d5020027: T,
-    pub k_41e6b7099b: T,
     pub k_41f553c8b9: T,
     pub k_420a789b31: T,
-    pub k_421ac44487: T,
     pub k_421af73b33: T,
     pub k_421c9a74da: T,
     pub k_4243d2b60c: T,
+    pub k_425a3b7c1b: T,
     pub k_4271cf30e2: T,
     pub k_427be1588a: T,
     pub k_427c9b9fad: T,
     pub k_427e7698a9: T,
     pub k_42818f8be0: T,
     pub k_4283d603a8: T,
+    pub k_429b0e3ba4: T,
     pub k_42a4ad89b5: T,
+    pub k_42ab2d8fb9: T,
     pub k_42b969de7f: T,
     pub k_42cce940a8: T,
     pub k_42da32782c: T,
     pub k_42db836492: T,
     pub k_42e18926ea: T,
-    pub k_42e63b04a8: T,
+    pub k_42f5494b8e: T,
+    pub k_42f54a4b8e: T,
+    pub k_42f54b4b8e: T,
+    pub k_42f5504b8e: T,
     pub k_42f5512cb9: T,
     pub k_42fffe9eee: T,
     pub k_430fac74f3: T,
     pub k_4318f106bb: T,
     pub k_431d2c647d: T,
-    pub k_43322eb54a: T,
     pub k_4340df1e03: T,
     pub k_4341754577: T,
+    pub k_434662e56e: T,
     pub k_43556f7495: T,
     pub k_435fa33984: T,
     pub k_43624c1d31: T,
     pub k_4385b09649: T,
     pub k_438f04148a: T,
+    pub k_43b8584616: T,
     pub k_43bddd9f26: T,
     pub k_43d4d53c9b: T,
     pub k_43dd4630d2: T,
@@ -2441,9 +2581,11 @@ pub struct Prepared<T> {
     pub k_442bfc4176: T,
     pub k_44347ea89e: T,
     pub k_4439aaec7f: T,
+    pub k_4444283270: T,
     pub k_4449d63c79: T,
     pub k_445c3770fc: T,
     pub k_445fafa6e5: T,
+    pub k_446da52a1e: T,
     pub k_448ee83b71: T,
     pub k_44a1c63e79: T,
     pub k_44a4b0a4ad: T,
@@ -2460,10 +2602,12 @@ pub struct Prepared<T> {
     pub k_44f056d830: T,
     pub k_44f05bd830: T,
     pub k_44f05cd830: T,
+    pub k_4514d889e8: T,
     pub k_4539502d2a: T,
     pub k_453d5ae1b6: T,
     pub k_45480df72f: T,
     pub k_454ba65471: T,
+    pub k_454beb3875: T,
     pub k_454d4377f6: T,
     pub k_455199191d: T,
     pub k_456748513b: T,
@@ -2472,15 +2616,14 @@ pub struct Prepared<T> {
     pub k_4570b2dccf: T,
     pub k_4573b56beb: T,
     pub k_45742992e8: T,
+    pub k_457b07b295: T,
     pub k_458045eb71: T,
     pub k_459826537f: T,
     pub k_459827537f: T,
     pub k_459828537f: T,
     pub k_459829537f: T,
-    pub k_45a11acedd: T,
     pub k_45ab245809: T,
     pub k_45b71de6dc: T,
-    pub k_45bb525d76: T,
     pub k_45c195ee09: T,
     pub k_45c458ed2f: T,
     pub k_45d1d931e3: T,
@@ -2495,14 +2638,16 @@ pub struct Prepared<T> {
     pub k_460157f257: T,
     pub k_4609025da6: T,
     pub k_4611f1527b: T,
-    pub k_46226ef611: T,
+    pub k_4619b31fe5: T,
+    pub k_4619b41fe5: T,
+    pub k_4619b51fe5: T,
+    pub k_4619ba1fe5: T,
     pub k_4623072c6f: T,
     pub k_4627ecea1d: T,
     pub k_4637c3ad6b: T,
     pub k_4637e05466: T,
-    pub k_46393eabee: T,
+    pub k_464cea289b: T,
     pub k_4650c232b7: T,
-    pub k_46555bde1a: T,
     pub k_46792cad53: T,
     pub k_46810f59c0: T,
     pub k_468429211c: T,
@@ -2513,16 +2658,13 @@ pub struct Prepared<T> {
     pub k_46ad1d9e29: T,
     pub k_46b35945da: T,
     pub k_46b43f7863: T,
-    pub k_46ba5b4164: T,
     pub k_46c90e8897: T,
-    pub k_46d0231654: T,
     pub k_46da5e665c: T,
     pub k_46e5c94bb9: T,
     pub k_46ec6ced32: T,
-    pub k_46f2f94210: T,
     pub k_46f7368fb2: T,
     pub k_470d257eba: T,
-    pub k_472f95d92f: T,
+    pub k_471653f7be: T,
     pub k_473ee1dfc0: T,
     pub k_4749885c81: T,
     pub k_4762ea9c10: T,
@@ -2532,10 +2674,9 @@ pub struct Prepared<T> {
     pub k_477ec9959b: T,
     pub k_477eca959b: T,
     pub k_477ecb959b: T,
+    pub k_4782ac297b: T,
     pub k_4785631f4a: T,
-    pub k_4786d7a738: T,
     pub k_4788dc8f18: T,
-    pub k_4789be5027: T,
     pub k_479c6ddd72: T,
     pub k_47a2756a64: T,
     pub k_47a6cbccb3: T,
@@ -2547,6 +2688,8 @@ pub struct Prepared<T> {
     pub k_47cae5edfd: T,
     pub k_47ccc1a20a: T,
     pub k_47cd7f3707: T,
+    pub k_47cdc87fd5: T,
+    pub k_47d353b966: T,
     pub k_47e33b7dac: T,
     pub k_47ea8c388e: T,
     pub k_47ec636d8c: T,
@@ -2554,18 +2697,21 @@ pub struct Prepared<T> {
     pub k_484afa74d6: T,
     pub k_484b2f228a: T,
     pub k_485a4fccb4: T,
+    pub k_485fe8249a: T,
+    pub k_4867108db1: T,
     pub k_487b8d65ec: T,
     pub k_48828ac37d: T,
-    pub k_489450d390: T,
+    pub k_488665ecbf: T,
     pub k_48a394f2d2: T,
     pub k_48d3283529: T,
     pub k_48dc84568a: T,
     pub k_48ebf39d87: T,
+    pub k_48f005b557: T,
     pub k_490544372e: T,
     pub k_4913e86dad: T,
     pub k_49195d9173: T,
-    pub k_491a7460c1: T,
     pub k_4920df6108: T,
+    pub k_492ce876d0: T,
     pub k_4934a20b2b: T,
     pub k_4934a50b2b: T,
     pub k_493dfd51d1: T,
@@ -2579,10 +2725,10 @@ pub struct Prepared<T> {
     pub k_49bad45884: T,
     pub k_49bcd67d70: T,
     pub k_49bf35fe87: T,
-    pub k_49de528eb0: T,
+    pub k_49c94cdece: T,
     pub k_49e31824a5: T,
     pub k_49eb898936: T,
-    pub k_49f4a4f6b6: T,
+    pub k_4a076bbb2e: T,
     pub k_4a14f2cbde: T,
     pub k_4a185fda1e: T,
     pub k_4a18814e08: T,
@@ -2591,13 +2737,15 @@ pub struct Prepared<T> {
     pub k_4a33005fe7: T,
     pub k_4a46871f21: T,
     pub k_4a468a1f21: T,
+    pub k_4a492114c6: T,
     pub k_4a4bff283e: T,
     pub k_4a5901f08f: T,
     pub k_4a59d22fc6: T,
-    pub k_4a724cc60e: T,
     pub k_4a7c8f5ced: T,
     pub k_4a7e70ec88: T,
+    pub k_4a85205f2a: T,
     pub k_4a8a767468: T,
+    pub k_4a90131bcd: T,
     pub k_4a98cb6325: T,
     pub k_4aaf6c9642: T,
     pub k_4ab23e2514: T,
@@ -2617,7 +2765,7 @@ pub struct Prepared<T> {
     pub k_4b52294c8c: T,
     pub k_4b64f82da2: T,
     pub k_4b693bbd03: T,
-    pub k_4b79484b14: T,
+    pub k_4b794e9bb9: T,
     pub k_4b934c888f: T,
     pub k_4ba9951d21: T,
     pub k_4baecd011d: T,
@@ -2626,27 +2774,34 @@ pub struct Prepared<T> {
     pub k_4bc56f7c79: T,
     pub k_4bd22302f9: T,
     pub k_4bd6c08d79: T,
+    pub k_4bd8cf56c8: T,
     pub k_4be57d47e6: T,
     pub k_4be800dc55: T,
+    pub k_4bf3339250: T,
+    pub k_4bfbcc673b: T,
     pub k_4bfeb82f8b: T,
     pub k_4c32be05b9: T,
     pub k_4c35cb9b5e: T,
     pub k_4c464fec0a: T,
+    pub k_4c4f29208a: T,
     pub k_4c543c3d78: T,
     pub k_4c55fda490: T,
+    pub k_4c67920962: T,
     pub k_4c7d2ce3a3: T,
-    pub k_4c90d8e96b: T,
     pub k_4c90ef0e74: T,
+    pub k_4c92f1fa6a: T,
     pub k_4c957077f9: T,
+    pub k_4c991c5c39: T,
+    pub k_4cbc4a5f04: T,
     pub k_4cf219333e: T,
     pub k_4cf5f2a450: T,
     pub k_4cf9bc58cf: T,
-    pub k_4d004959bf: T,
     pub k_4d2f576960: T,
     pub k_4d39c7c488: T,
     pub k_4d3cb5b70a: T,
     pub k_4d3e8d9b01: T,
     pub k_4d4163ce39: T,
+    pub k_4d4260022d: T,
     pub k_4d46bb49b8: T,
     pub k_4d47643868: T,
     pub k_4d49067451: T,
@@ -2665,6 +2820,7 @@ pub struct Prepared<T> {
     pub k_4d9cc74058: T,
     pub k_4dc5f620b4: T,
     pub k_4dcaed4fc1: T,
+    pub k_4dd9dc0d4e: T,
     pub k_4de39f6dfb: T,
     pub k_4de704b7aa: T,
     pub k_4df8850817: T,
@@ -2673,10 +2829,10 @@ pub struct Prepared<T> {
     pub k_4e289e5fca: T,
     pub k_4e2b37634d: T,
     pub k_4e2c087ea4: T,
+    pub k_4e2c61c840: T,
     pub k_4e2cd504cf: T,
     pub k_4e38239908: T,
     pub k_4e51f59c9f: T,
-    pub k_4e560d4d6f: T,
     pub k_4e5d2de537: T,
     pub k_4e6fcf869e: T,
     pub k_4e6fd0869e: T,
@@ -2686,7 +2842,6 @@ pub struct Prepared<T> {
     pub k_4e7e237ddd: T,
     pub k_4e81e89a86: T,
     pub k_4e828a0eea: T,
-    pub k_4e96651178: T,
     pub k_4e9ab97121: T,
     pub k_4e9d68cc19: T,
     pub k_4ea415d476: T,
@@ -2695,13 +2850,13 @@ pub struct Prepared<T> {
     pub k_4eb9d3de06: T,
     pub k_4ecd62a7b4: T,
     pub k_4ed48f269c: T,
+    pub k_4ed93afeff: T,
+    pub k_4edca52849: T,
     pub k_4ee2bf4931: T,
-    pub k_4ee3a65f19: T,
     pub k_4ee5c6bf08: T,
     pub k_4ee869d24e: T,
     pub k_4efb5c028b: T,
     pub k_4f0225139e: T,
-    pub k_4f06c1a792: T,
     pub k_4f09dbfa65: T,
     pub k_4f0b7176dd: T,
     pub k_4f0e16bb50: T,
@@ -2710,6 +2865,8 @@ pub struct Prepared<T> {
     pub k_4f16b0106e: T,
     pub k_4f1f8b2d3a: T,
     pub k_4f1f8e2d3a: T,
+    pub k_4f241b0df4: T,
+    pub k_4f252f3cfb: T,
     pub k_4f37919e8a: T,
     pub k_4f37edc2d6: T,
     pub k_4f40480df5: T,
@@ -2721,17 +2878,15 @@ pub struct Prepared<T> {
     pub k_4f9105feed: T,
     pub k_4fa1bfa08e: T,
     pub k_4fa2a52961: T,
-    pub k_4fa845a6b4: T,
     pub k_4fab22b1ad: T,
+    pub k_4fb6ddeb42: T,
     pub k_4fb9f8f662: T,
     pub k_4fc1ab325d: T,
-    pub k_4fc3334c7a: T,
     pub k_4fc5f81526: T,
     pub k_4fccb7a588: T,
     pub k_4fd0589f7d: T,
     pub k_4fdcd1ff31: T,
     pub k_4ff01ec871: T,
-    pub k_4ff23581c4: T,
     pub k_4ff3b0cec7: T,
     pub k_4ffdd03b24: T,
     pub k_5002327fc2: T,
@@ -2744,6 +2899,7 @@ pub struct Prepared<T> {
     pub k_50408906ad: T,
     pub k_50447b1f1b: T,
     pub k_5046052a84: T,
+    pub k_5047ff4bee: T,
     pub k_505110ae66: T,
     pub k_50577989c3: T,
     pub k_505a318f15: T,
@@ -2760,6 +2916,7 @@ pub struct Prepared<T> {
     pub k_50b15711e6: T,
     pub k_50c37c1dd9: T,
     pub k_50c4406edd: T,
+    pub k_50cba0bb55: T,
     pub k_50d3e527a5: T,
     pub k_50ddbaa87a: T,
     pub k_50e36b2de4: T,
@@ -2772,20 +2929,21 @@ pub struct Prepared<T> {
     pub k_5154249325: T,
     pub k_515748892a: T,
     pub k_5168e4d776: T,
-    pub k_516a4d2252: T,
     pub k_51717b6271: T,
+    pub k_517f91c5b8: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5186b7ebb5: T,
     pub k_5195d895df: T,
+    pub k_5199a7a24c: T,
     pub k_51a4285e71: T,
-    pub k_51ac1960c7: T,
     pub k_51b13ec9ed: T,
     pub k_51cc9686a5: T,
-    pub k_51ce0931c4: T,
+    pub k_51d602a284: T,
     pub k_51dd838e1a: T,
     pub k_51deb77c3b: T,
-    pub k_520c3658f8: T,
+    pub k_51dfe0601b: T,
+    pub k_51f9d5c017: T,
     pub k_52153c95e4: T,
     pub k_5224d9da5a: T,
     pub k_5229b6b3ed: T,
@@ -2794,17 +2952,18 @@ pub struct Prepared<T> {
     pub k_5243aae793: T,
     pub k_524426efe2: T,
     pub k_525ffee2a8: T,
+    pub k_526a513c59: T,
     pub k_526e38e324: T,
     pub k_527959376f: T,
     pub k_52795a376f: T,
     pub k_52795b376f: T,
     pub k_5283073370: T,
-    pub k_52849191fd: T,
     pub k_52856ff950: T,
     pub k_5298dc76bb: T,
     pub k_529cd5f153: T,
     pub k_52ad9ec9b9: T,
     pub k_52b4c812bc: T,
+    pub k_52c0405631: T,
     pub k_52c7395f50: T,
     pub k_52e9578d88: T,
     pub k_52eff82aac: T,
@@ -2814,11 +2973,10 @@ pub struct Prepared<T> {
     pub k_5324a87cf7: T,
     pub k_5327328cda: T,
     pub k_532780d50c: T,
-    pub k_5328a1a375: T,
     pub k_532ca8ebcf: T,
     pub k_5330672101: T,
-    pub k_5340ab7ac3: T,
     pub k_5365a69986: T,
+    pub k_5396af98b6: T,
     pub k_53af721c0f: T,
     pub k_53b47fd103: T,
     pub k_53c235d842: T,
@@ -2840,7 +2998,6 @@ pub struct Prepared<T> {
     pub k_545ddab668: T,
     pub k_546bf4f93f: T,
     pub k_5488bc8abc: T,
-    pub k_5489922e7c: T,
     pub k_548c054504: T,
     pub k_54921656a3: T,
     pub k_5496aa322f: T,
@@ -2853,6 +3010,7 @@ pub struct Prepared<T> {
     pub k_54f2ed986c: T,
     pub k_54f625af1e: T,
     pub k_54f660ba2e: T,
+    pub k_54f7120ff7: T,
     pub k_54fce9829c: T,
     pub k_550905f206: T,
     pub k_550b1bab45: T,
@@ -2863,30 +3021,30 @@ pub struct Prepared<T> {
     pub k_5512bb8094: T,
     pub k_5521b37c81: T,
     pub k_5524423938: T,
+    pub k_553b3f421c: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
     pub k_554664f7d3: T,
     pub k_5550a0fb2a: T,
+    pub k_555a8dab6d: T,
     pub k_55818fb105: T,
     pub k_558da3b62f: T,
     pub k_55b1f1be52: T,
-    pub k_55b4c1fd9d: T,
     pub k_55b7eafe6d: T,
-    pub k_55d3286d6e: T,
+    pub k_55c81216fb: T,
     pub k_55d6a44577: T,
     pub k_55dc07728d: T,
+    pub k_55f9279529: T,
     pub k_55fcb1e8f7: T,
     pub k_5607ab6121: T,
     pub k_560dade499: T,
     pub k_560daee499: T,
     pub k_560dafe499: T,
-    pub k_561a1aae70: T,
     pub k_561ca6d6d9: T,
     pub k_561f396abd: T,
     pub k_562922dd78: T,
     pub k_56343589f7: T,
     pub k_5640666647: T,
-    pub k_56529c8af6: T,
     pub k_56637e4cea: T,
     pub k_5667732957: T,
     pub k_5667782957: T,
@@ -2895,12 +3053,14 @@ pub struct Prepared<T> {
     pub k_566b0d13a0: T,
     pub k_566b0e13a0: T,
     pub k_5672f05a11: T,
+    pub k_567be10055: T,
     pub k_5692d97a86: T,
     pub k_56a4c4562a: T,
     pub k_56a565a4ab: T,
     pub k_56a7679c41: T,
     pub k_56ac3c52a6: T,
     pub k_56da3c9c18: T,
+    pub k_56e359c716: T,
     pub k_56e3d5025c: T,
     pub k_56ecdbedbc: T,
     pub k_56f351b1b1: T,
@@ -2914,7 +3074,6 @@ pub struct Prepared<T> {
     pub k_5702408fe1: T,
     pub k_571b4f93d3: T,
     pub k_5734e7f6c4: T,
-    pub k_5735f342f9: T,
     pub k_573e644831: T,
     pub k_574c9580cb: T,
     pub k_575ce5e652: T,
@@ -2924,12 +3083,14 @@ pub struct Prepared<T> {
     pub k_575f4d89b6: T,
     pub k_577867e72e: T,
     pub k_5779a7dfb9: T,
+    pub k_578870311e: T,
     pub k_5797e9797a: T,
     pub k_579dd5dff8: T,
-    pub k_579e22fcdc: T,
+    pub k_57a884c2d2: T,
+    pub k_57ab313e53: T,
+    pub k_57bea0ee12: T,
     pub k_57c546ffbe: T,
     pub k_57c56a38a2: T,
-    pub k_57c68577d1: T,
     pub k_57cbf2769e: T,
     pub k_57dff443ee: T,
     pub k_57f2eddef9: T,
@@ -2940,20 +3101,19 @@ pub struct Prepared<T> {
     pub k_580851470b: T,
     pub k_581520c282: T,
     pub k_581b30c1fe: T,
+    pub k_581beea6a4: T,
     pub k_583ab465ed: T,
     pub k_5841eea435: T,
-    pub k_58491316af: T,
     pub k_585bfac364: T,
     pub k_585bfdc364: T,
     pub k_585bffc364: T,
     pub k_585c00c364: T,
-    pub k_5865d69c8b: T,
-    pub k_5869ad114c: T,
     pub k_5890920658: T,
     pub k_5893de6b78: T,
     pub k_58a17207a1: T,
     pub k_58a81d85e2: T,
     pub k_58aad3488e: T,
+    pub k_58be7abe74: T,
     pub k_58bf854d3f: T,
     pub k_58eae36bbd: T,
     pub k_58efbbb050: T,
@@ -2965,23 +3125,23 @@ pub struct Prepared<T> {
     pub k_58f5c1ad26: T,
     pub k_58f5c2ad26: T,
     pub k_5902cd1ab8: T,
+    pub k_5909722f5e: T,
     pub k_591b71ca84: T,
     pub k_591f61ec05: T,
-    pub k_5926f55465: T,
     pub k_5928475661: T,
     pub k_592a81e29e: T,
     pub k_5938b4d70c: T,
-    pub k_59421cfce0: T,
     pub k_5944ddfc30: T,
     pub k_5947e29709: T,
+    pub k_59487ce716: T,
     pub k_595d0b0707: T,
-    pub k_595f39f865: T,
     pub k_59654099b2: T,
     pub k_596914b3ce: T,
     pub k_596bcf9b1a: T,
     pub k_598e7c55b7: T,
     pub k_5993664321: T,
     pub k_599d2d3858: T,
+    pub k_59b10a60dc: T,
     pub k_59b16be2d4: T,
     pub k_59c5f1aebc: T,
     pub k_59cc640dd0: T,
@@ -3004,10 +3164,10 @@ pub struct Prepared<T> {
     pub k_5a449d7d1f: T,
     pub k_5a470ac555: T,
     pub k_5a4caae0f8: T,
-    pub k_5a5631cfeb: T,
     pub k_5a80e1380f: T,
     pub k_5a80e4380f: T,
     pub k_5a8a309796: T,
+    pub k_5a8f78fde0: T,
     pub k_5a909cc9bc: T,
     pub k_5a932017c9: T,
     pub k_5a936d0994: T,
@@ -3027,8 +3187,8 @@ pub struct Prepared<T> {
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
     pub k_5b0b02826d: T,
+    pub k_5b0c63f045: T,
     pub k_5b0cdd82f3: T,
-    pub k_5b18a19699: T,
     pub k_5b204763a0: T,
     pub k_5b2850e138: T,
     pub k_5b2f4d8dad: T,
@@ -3048,6 +3208,7 @@ pub struct Prepared<T> {
     pub k_5be02cf540: T,
     pub k_5be0e50aa6: T,
     pub k_5bfe977bd4: T,
+    pub k_5c062c1784: T,
     pub k_5c101be8c2: T,
     pub k_5c111de8e9: T,
     pub k_5c2691257c: T,
@@ -3073,7 +3234,9 @@ pub struct Prepared<T> {
     pub k_5cd3f6998c: T,
     pub k_5cdea786d1: T,
     pub k_5cebbfd3cf: T,
+    pub k_5d08bae1d2: T,
     pub k_5d0ab14f4c: T,
+    pub k_5d0c44d6ce: T,
     pub k_5d2deecb28: T,
     pub k_5d35e26df4: T,
     pub k_5d38c995c2: T,
@@ -3081,6 +3244,7 @@ pub struct Prepared<T> {
     pub k_5d421bd49e: T,
     pub k_5d421dd49e: T,
     pub k_5d421ed49e: T,
+    pub k_5d605ede3f: T,
     pub k_5d61629a6f: T,
     pub k_5d716373a6: T,
     pub k_5d798c382a: T,
@@ -3113,6 +3277,7 @@ pub struct Prepared<T> {
     pub k_5ed2454fd4: T,
     pub k_5ed31b8a0a: T,
     pub k_5eda073f94: T,
+    pub k_5edb3ad61c: T,
     pub k_5ef280ec5c: T,
     pub k_5f2274b1b5: T,
     pub k_5f373a5cb0: T,
@@ -3122,7 +3287,6 @@ pub struct Prepared<T> {
     pub k_5f4aa876e5: T,
     pub k_5f511b607d: T,
     pub k_5f5a889a86: T,
-    pub k_5f5e8ebaa1: T,
     pub k_5f650b569e: T,
     pub k_5f68f87ad4: T,
     pub k_5f8570e9a6: T,
@@ -3139,24 +3303,23 @@ pub struct Prepared<T> {
     pub k_5fed8347fd: T,
     pub k_5feeacf18c: T,
     pub k_5ff19d129e: T,
+    pub k_5ff5010676: T,
     pub k_5fff2dc21c: T,
     pub k_600198aad7: T,
     pub k_60090b80b5: T,
     pub k_6013f2355f: T,
     pub k_6018afb449: T,
     pub k_6028825eb1: T,
-    pub k_6034dee085: T,
     pub k_6042ed9fef: T,
+    pub k_60445aabcc: T,
     pub k_604cf55790: T,
     pub k_6067f06980: T,
     pub k_6079034c78: T,
-    pub k_608460ade6: T,
     pub k_6097f23fc7: T,
-    pub k_609dc78ae4: T,
     pub k_60a2cec9eb: T,
-    pub k_60a5dfea82: T,
     pub k_60aa4b0428: T,
     pub k_60b17fa53c: T,
+    pub k_60b330ed54: T,
     pub k_60c78afe94: T,
     pub k_60cb915bba: T,
     pub k_60d42db0e5: T,
@@ -3178,21 +3341,20 @@ pub struct Prepared<T> {
     pub k_61767d7a8e: T,
     pub k_617dd2621c: T,
     pub k_6186aff4e0: T,
-    pub k_61a484d254: T,
+    pub k_618cd30063: T,
     pub k_61a63ffe87: T,
     pub k_61a8d688a3: T,
     pub k_61b714e0a9: T,
     pub k_61ca21d240: T,
     pub k_61cb34ccb8: T,
+    pub k_61cc6ef222: T,
     pub k_61d2568a55: T,
     pub k_61d25b8a55: T,
     pub k_61d25c8a55: T,
     pub k_61d25d8a55: T,
     pub k_61d38f1426: T,
-    pub k_61d8fa46d0: T,
     pub k_61db447832: T,
     pub k_61e33fd3bb: T,
-    pub k_61e7e48283: T,
     pub k_61eed20674: T,
     pub k_61ef873d15: T,
     pub k_61f4b648ae: T,
@@ -3204,6 +3366,7 @@ pub struct Prepared<T> {
     pub k_62175b0e93: T,
     pub k_621ff65145: T,
     pub k_6222e556cd: T,
+    pub k_6229212235: T,
     pub k_62303ac057: T,
     pub k_6237f45e57: T,
     pub k_6238417764: T,
@@ -3222,11 +3385,11 @@ pub struct Prepared<T> {
     pub k_62868726f4: T,
     pub k_6289cf7ead: T,
     pub k_628c68eee9: T,
-    pub k_629098cf6b: T,
     pub k_629adf2a11: T,
     pub k_62aba317d1: T,
     pub k_62aba417d1: T,
     pub k_62ae6e63a3: T,
+    pub k_62bd4141c4: T,
     pub k_62c12cfdfb: T,
     pub k_62d5db89aa: T,
     pub k_62d7335db5: T,
@@ -3234,15 +3397,18 @@ pub struct Prepared<T> {
     pub k_62fb838068: T,
     pub k_62fe781ad6: T,
     pub k_63007344cc: T,
+    pub k_631e5a0302: T,
     pub k_631e5de06a: T,
     pub k_6321a5877a: T,
     pub k_632b9b0100: T,
     pub k_632e224fed: T,
     pub k_6338092d5a: T,
-    pub k_634c99eac7: T,
+    pub k_633de40e12: T,
+    pub k_6340466247: T,
     pub k_6350f6e2f5: T,
     pub k_6355159a8c: T,
     pub k_6359dcd9f7: T,
+    pub k_638a0bc645: T,
     pub k_6392e76444: T,
     pub k_6399695572: T,
     pub k_639f967c68: T,
@@ -3252,7 +3418,6 @@ pub struct Prepared<T> {
     pub k_63a903dd21: T,
     pub k_63ac459b54: T,
     pub k_63b5ea84fd: T,
-    pub k_63e509ca0c: T,
     pub k_63fec39dea: T,
     pub k_64048b49c1: T,
     pub k_640ebbeea6: T,
@@ -3262,19 +3427,17 @@ pub struct Prepared<T> {
     pub k_6431512996: T,
     pub k_644074ae0e: T,
     pub k_6465d9e517: T,
-    pub k_6476ab0201: T,
     pub k_6477632314: T,
-    pub k_647f1c3361: T,
     pub k_647f717062: T,
     pub k_647fc1412d: T,
     pub k_648a57f7f6: T,
     pub k_648bc8cf2c: T,
     pub k_6498502104: T,
     pub k_64a0a560b0: T,
-    pub k_64b0927e0c: T,
     pub k_64b181511c: T,
     pub k_64bf1f8d5f: T,
     pub k_64c05ae2bb: T,
+    pub k_64c78b9585: T,
     pub k_64cb05f7ac: T,
     pub k_64ce5bad7f: T,
     pub k_64db83b73c: T,
@@ -3301,6 +3464,7 @@ pub struct Prepared<T> {
     pub k_65723fe20c: T,
     pub k_657b2719eb: T,
     pub k_657e389d9d: T,
+    pub k_65839f3cdc: T,
     pub k_65840a01ef: T,
     pub k_6599e757e6: T,
     pub k_659fd91b53: T,
@@ -3315,23 +3479,27 @@ pub struct Prepared<T> {
     pub k_65aaffecdd: T,
     pub k_65ab8834e1: T,
     pub k_65ac47c097: T,
-    pub k_65bae96618: T,
     pub k_65c3e1aa4c: T,
     pub k_65cd7acdb0: T,
-    pub k_65cf33d65c: T,
     pub k_65d2ad2d47: T,
     pub k_65dd53264b: T,
     pub k_65de8cc44d: T,
     pub k_65e2120ede: T,
     pub k_65ef75ff43: T,
     pub k_660c6fe868: T,
+    pub k_66304f0099: T,
+    pub k_6639b814ab: T,
     pub k_6644adfb50: T,
     pub k_6662efc830: T,
     pub k_6668ffc8a6: T,
+    pub k_66778cc7c1: T,
+    pub k_667baf1728: T,
     pub k_668181fe82: T,
     pub k_6688c708fc: T,
     pub k_66a328f0fb: T,
     pub k_66ad9d435d: T,
+    pub k_66b2b7f031: T,
+    pub k_66ca0b2a61: T,
     pub k_66eaa23f00: T,
     pub k_66f76f9d98: T,
     pub k_6701d64c26: T,
@@ -3348,7 +3516,6 @@ pub struct Prepared<T> {
     pub k_6751b109fb: T,
     pub k_675205d12d: T,
     pub k_675f477a7b: T,
-    pub k_6763f8210f: T,
     pub k_67804c3a59: T,
     pub k_678353d9bb: T,
     pub k_6786ce9c20: T,
@@ -3357,7 +3524,6 @@ pub struct Prepared<T> {
     pub k_6795ad9df9: T,
     pub k_6797aecfe5: T,
     pub k_67aef7b4db: T,
-    pub k_67bbe387b7: T,
     pub k_67c373c40b: T,
     pub k_67c864ff86: T,
     pub k_67cae13cda: T,
@@ -3366,9 +3532,7 @@ pub struct Prepared<T> {
     pub k_67e0b0339f: T,
     pub k_67e3c301da: T,
     pub k_67f377f4ac: T,
-    pub k_67fe9ba561: T,
     pub k_680af0407c: T,
-    pub k_681b0416f1: T,
     pub k_686dc517a7: T,
     pub k_6875f629f4: T,
     pub k_687c6a9b18: T,
@@ -3378,7 +3542,6 @@ pub struct Prepared<T> {
     pub k_68c46e03ee: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
-    pub k_68c82ea317: T,
     pub k_68d0619562: T,
     pub k_68e9e089ca: T,
     pub k_68f4dc1c56: T,
@@ -3392,19 +3555,22 @@ pub struct Prepared<T> {
     pub k_68fffe0370: T,
     pub k_68ffff0370: T,
     pub k_6900000370: T,
-    pub k_69084496f0: T,
     pub k_690a8531f9: T,
     pub k_6910525cea: T,
     pub k_6924510c99: T,
     pub k_6925df873d: T,
     pub k_6927d461f7: T,
+    pub k_6928c878f8: T,
+    pub k_6928c978f8: T,
+    pub k_6928ca78f8: T,
+    pub k_6928cd78f8: T,
+    pub k_6928cf78f8: T,
     pub k_692ba0ce46: T,
     pub k_692c4b3300: T,
     pub k_69300a3ab1: T,
     pub k_694a4c7962: T,
     pub k_695e1fc5f3: T,
     pub k_695e79b2e1: T,
-    pub k_69865e739b: T,
     pub k_6997fdf9c6: T,
     pub k_699eb9280e: T,
     pub k_69ac69f511: T,
@@ -3415,7 +3581,10 @@ pub struct Prepared<T> {
     pub k_6a0cd04a06: T,
     pub k_6a1d1ba1fe: T,
     pub k_6a272ea8c9: T,
+    pub k_6a2f8f28d2: T,
     pub k_6a325ff932: T,
+    pub k_6a4239a89d: T,
+    pub k_6a57596339: T,
     pub k_6a5c34ec19: T,
     pub k_6a64648c66: T,
     pub k_6a6aa25799: T,
@@ -3433,7 +3602,6 @@ pub struct Prepared<T> {
     pub k_6a96ff53d5: T,
     pub k_6a9bdd4992: T,
     pub k_6a9ee3329b: T,
-    pub k_6aa129c3bd: T,
     pub k_6ab423dceb: T,
     pub k_6ab585fc33: T,
     pub k_6ab5fa48ee: T,
@@ -3442,16 +3610,18 @@ pub struct Prepared<T> {
     pub k_6ad68f5eb8: T,
     pub k_6adc632f4e: T,
     pub k_6aeef0126d: T,
-    pub k_6b01cee5fc: T,
     pub k_6b0797f0df: T,
+    pub k_6b167c67cd: T,
     pub k_6b1d860206: T,
     pub k_6b20bb0152: T,
+    pub k_6b2c8ffa4c: T,
     pub k_6b2e12d291: T,
     pub k_6b36d47439: T,
+    pub k_6b3b72027e: T,
     pub k_6b47ff4b13: T,
     pub k_6b697285d0: T,
-    pub k_6b6f675e0e: T,
     pub k_6b7e57c305: T,
+    pub k_6b932884b6: T,
     pub k_6ba11d5a3c: T,
     pub k_6ba29d0cb2: T,
     pub k_6ba578bd70: T,
@@ -3461,6 +3631,7 @@ pub struct Prepared<T> {
     pub k_6bc5871d2e: T,
     pub k_6bccd4cda5: T,
     pub k_6bcdca621b: T,
+    pub k_6bcef97916: T,
     pub k_6bdad6f40f: T,
     pub k_6bddbdc303: T,
     pub k_6bf9c10f89: T,
@@ -3491,6 +3662,7 @@ pub struct Prepared<T> {
     pub k_6c9ff68061: T,
     pub k_6ca363f31a: T,
     pub k_6ca36ff18f: T,
+    pub k_6cab1a38ad: T,
     pub k_6caee44132: T,
     pub k_6cf6c85b5f: T,
     pub k_6d0619143a: T,
@@ -3502,9 +3674,11 @@ pub struct Prepared<T> {
     pub k_6d608cfb59: T,
     pub k_6d6652dea1: T,
     pub k_6d700c8da3: T,
+    pub k_6d70af6b53: T,
     pub k_6d7e0fee99: T,
     pub k_6d92158c14: T,
     pub k_6dacf967ee: T,
+    pub k_6db49f67de: T,
     pub k_6db6972b99: T,
     pub k_6dc28f877e: T,
     pub k_6dc4353724: T,
@@ -3512,27 +3686,25 @@ pub struct Prepared<T> {
     pub k_6dd3d8ea30: T,
     pub k_6ddde0b3cc: T,
     pub k_6de1e5bfbc: T,
-    pub k_6ded2929b5: T,
     pub k_6df68b5eb4: T,
     pub k_6df7ebeb86: T,
     pub k_6e042d55ff: T,
     pub k_6e053c874c: T,
+    pub k_6e0b20b412: T,
     pub k_6e12e08e64: T,
     pub k_6e12e97333: T,
     pub k_6e12ea7333: T,
     pub k_6e20c9869a: T,
-    pub k_6e2b64f99b: T,
     pub k_6e32d3ce99: T,
     pub k_6e341a79a9: T,
     pub k_6e3b2da709: T,
     pub k_6e46ff2462: T,
+    pub k_6e54a30748: T,
     pub k_6e55723739: T,
     pub k_6e559e420b: T,
     pub k_6e63b7da21: T,
     pub k_6e6828019d: T,
     pub k_6e6f7273ff: T,
-    pub k_6e7cb50309: T,
-    pub k_6e8ae4a0c0: T,
     pub k_6e8c151b16: T,
     pub k_6e9060818a: T,
     pub k_6e93a3c0bf: T,
@@ -3549,12 +3721,13 @@ pub struct Prepared<T> {
     pub k_6ee492f50a: T,
     pub k_6eea2d76ad: T,
     pub k_6efa209583: T,
+    pub k_6f042f9e04: T,
     pub k_6f08e521f2: T,
     pub k_6f0ef27c83: T,
     pub k_6f0faad392: T,
     pub k_6f13454894: T,
     pub k_6f15c492ae: T,
-    pub k_6f280b5413: T,
+    pub k_6f1b3480ce: T,
     pub k_6f2ba9ccc5: T,
     pub k_6f37169f8c: T,
     pub k_6f5f60d382: T,
@@ -3562,6 +3735,7 @@ pub struct Prepared<T> {
     pub k_6f83639b43: T,
     pub k_6f86087c7d: T,
     pub k_6f8beb77ed: T,
+    pub k_6f91a5f40f: T,
     pub k_6f997bcccf: T,
     pub k_6fa8ffa98e: T,
     pub k_6fc711ef18: T,
@@ -3569,7 +3743,6 @@ pub struct Prepared<T> {
     pub k_6fd08d6409: T,
     pub k_6fd08e6409: T,
     pub k_6fd08f6409: T,
-    pub k_6fd3bcc25c: T,
     pub k_6fe0e2cbc9: T,
     pub k_6ff51589ca: T,
     pub k_70057edc7a: T,
@@ -3590,6 +3763,7 @@ pub struct Prepared<T> {
     pub k_706490c8fd: T,
     pub k_706c891809: T,
     pub k_709ff636ba: T,
+    pub k_70ab5e977a: T,
     pub k_70b9437a3e: T,
     pub k_70c4c91480: T,
     pub k_70c6ce0a64: T,
@@ -3605,16 +3779,14 @@ pub struct Prepared<T> {
     pub k_70e65bedaa: T,
     pub k_70e65eedaa: T,
     pub k_70efc864d6: T,
-    pub k_70eff6e225: T,
     pub k_70f0f40fed: T,
     pub k_70f0f50fed: T,
     pub k_70f0f60fed: T,
     pub k_70feb17777: T,
     pub k_710503479f: T,
     pub k_710bdd553b: T,
+    pub k_711b2991c4: T,
     pub k_713ca937c2: T,
-    pub k_713e5e6f3f: T,
-    pub k_7140c5933e: T,
     pub k_715e29891b: T,
     pub k_715f672e7e: T,
     pub k_71616ef688: T,
@@ -3631,16 +3803,20 @@ pub struct Prepared<T> {
     pub k_71d45bf691: T,
     pub k_71d45ef691: T,
     pub k_71d823114c: T,
+    pub k_71f3e9fd3f: T,
     pub k_71f6737dff: T,
     pub k_7217da1f72: T,
     pub k_721e0cdbcc: T,
     pub k_7221fc88f3: T,
+    pub k_722817d835: T,
+    pub k_7232b611db: T,
     pub k_72405616de: T,
-    pub k_72418dead3: T,
     pub k_7248152905: T,
+    pub k_72663a025c: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
     pub k_728035264e: T,
+    pub k_728073ea93: T,
     pub k_729532659e: T,
     pub k_72a38f4d91: T,
     pub k_72a4639af0: T,
@@ -3648,20 +3824,22 @@ pub struct Prepared<T> {
     pub k_72a721ff05: T,
     pub k_72b1a42936: T,
     pub k_72b246211f: T,
+    pub k_72b5cbfdd1: T,
     pub k_72bdbeecaf: T,
     pub k_72d4a81f63: T,
+    pub k_72d753bbff: T,
     pub k_72d8e6b3f4: T,
     pub k_7318e6ff39: T,
     pub k_731cf06195: T,
     pub k_732cd012aa: T,
-    pub k_732e11a0ec: T,
     pub k_732ec6e428: T,
     pub k_7336e72b4a: T,
     pub k_73380a3cc6: T,
-    pub k_735481e73e: T,
+    pub k_7351e95bc3: T,
     pub k_735ac2dba0: T,
     pub k_7367ecc861: T,
     pub k_7378362581: T,
+    pub k_7398988ad0: T,
     pub k_73a103f80d: T,
     pub k_73a4d1ef7b: T,
     pub k_73a77d6119: T,
@@ -3670,7 +3848,7 @@ pub struct Prepared<T> {
     pub k_73a7826119: T,
     pub k_73b29c1a46: T,
     pub k_73b7f92bd5: T,
-    pub k_73c6f0991e: T,
+    pub k_73b9f5f132: T,
     pub k_73f08761f3: T,
     pub k_73f83c649c: T,
     pub k_73fb6bc900: T,
@@ -3678,13 +3856,13 @@ pub struct Prepared<T> {
     pub k_740d744a4b: T,
     pub k_741ffa8a45: T,
     pub k_742a264bbf: T,
-    pub k_744e683848: T,
     pub k_745805888e: T,
     pub k_745827fac3: T,
     pub k_7463a7dbbc: T,
     pub k_748434298a: T,
     pub k_7484e591ed: T,
     pub k_749080e552: T,
+    pub k_749ca31101: T,
     pub k_74a5cfdcd4: T,
     pub k_74be24f3f9: T,
     pub k_74d9406e2c: T,
@@ -3699,12 +3877,12 @@ pub struct Prepared<T> {
     pub k_75808391e9: T,
     pub k_758881b3b1: T,
     pub k_75ae2d1b1a: T,
+    pub k_75b6f8aad2: T,
     pub k_75ceaccb3f: T,
     pub k_75d2ac732b: T,
     pub k_75d5bfdfbf: T,
     pub k_75dba71b5a: T,
     pub k_75dc4cd170: T,
-    pub k_75e7324682: T,
     pub k_75f56c67b6: T,
     pub k_75fd5733e6: T,
     pub k_7600feb914: T,
@@ -3713,7 +3891,10 @@ pub struct Prepared<T> {
     pub k_7611f70bf4: T,
     pub k_761b2ca8dd: T,
     pub k_761f0d43b2: T,
+    pub k_7623f2db45: T,
+    pub k_76263b9a16: T,
     pub k_76322cf6ef: T,
+    pub k_763917500b: T,
     pub k_764509a1aa: T,
     pub k_764bde1800: T,
     pub k_764e245cc2: T,
@@ -3721,8 +3902,12 @@ pub struct Prepared<T> {
     pub k_7668039cf1: T,
     pub k_766c277290: T,
     pub k_768357977f: T,
+    pub k_768cbaeb58: T,
     pub k_769c8d3e69: T,
+    pub k_76a856307f: T,
+    pub k_76b01d5bf8: T,
     pub k_76c04b9dde: T,
+    pub k_76dce60ccc: T,
     pub k_76e64162b7: T,
     pub k_76f4118959: T,
     pub k_76fa958393: T,
@@ -3730,9 +3915,10 @@ pub struct Prepared<T> {
     pub k_771fff1eee: T,
     pub k_772ae85a57: T,
     pub k_7732ddb61b: T,
-    pub k_77515ec126: T,
+    pub k_7757d3408c: T,
     pub k_775b89d006: T,
     pub k_775d134138: T,
+    pub k_7763e85a9c: T,
     pub k_776af80937: T,
     pub k_777493ba3b: T,
     pub k_777a7f7f1f: T,
@@ -3755,7 +3941,6 @@ pub struct Prepared<T> {
     pub k_78394a9829: T,
     pub k_783ae62d7f: T,
     pub k_783cd71359: T,
-    pub k_783e3818f8: T,
     pub k_7866e00eda: T,
     pub k_786c50beee: T,
     pub k_786c51beee: T,
@@ -3781,29 +3966,30 @@ pub struct Prepared<T> {
     pub k_79478fc3a0: T,
     pub k_794c729db1: T,
     pub k_794da9b6b7: T,
+    pub k_7954ff1851: T,
     pub k_796870e5a7: T,
     pub k_7968de83ab: T,
     pub k_796f9f4975: T,
     pub k_7971d5875c: T,
-    pub k_797809a2c7: T,
     pub k_79954e5e92: T,
     pub k_799a20bbcc: T,
+    pub k_799debf4b0: T,
     pub k_79a2058e6f: T,
     pub k_79ac8fede4: T,
-    pub k_79ae375512: T,
     pub k_79af5efc44: T,
-    pub k_79b12d01f5: T,
     pub k_79c05f6343: T,
     pub k_79c87d766f: T,
     pub k_79d0e8f248: T,
+    pub k_79d6cc0da3: T,
     pub k_79dd24fba2: T,
     pub k_79e5d6c7a6: T,
     pub k_7a2185f692: T,
-    pub k_7a2d501646: T,
     pub k_7a44bef380: T,
+    pub k_7a5e4dbd9c: T,
     pub k_7a8234bc50: T,
     pub k_7a8fd201c3: T,
     pub k_7a9052a43c: T,
+    pub k_7a96f4e10b: T,
     pub k_7aa6c5e9f6: T,
     pub k_7aade7801b: T,
     pub k_7aaf17349e: T,
@@ -3812,19 +3998,20 @@ pub struct Prepared<T> {
     pub k_7abfc5e332: T,
     pub k_7ad19b3750: T,
     pub k_7af5116df6: T,
-    pub k_7b1d881b8d: T,
+    pub k_7b0636679c: T,
     pub k_7b1ff8d2a0: T,
     pub k_7b21b7018a: T,
     pub k_7b22dced88: T,
     pub k_7b2fe9f459: T,
     pub k_7b33918559: T,
     pub k_7b49ec6f09: T,
+    pub k_7b526f3bf5: T,
     pub k_7b6018a2fe: T,
     pub k_7b83c1355b: T,
     pub k_7b95632626: T,
     pub k_7b95682626: T,
-    pub k_7bbc54274b: T,
     pub k_7bc00746e4: T,
+    pub k_7bd072bd43: T,
     pub k_7bd2480ce4: T,
     pub k_7bdb764aa3: T,
     pub k_7be4773610: T,
@@ -3834,24 +4021,28 @@ pub struct Prepared<T> {
     pub k_7bfed84515: T,
     pub k_7bfed94515: T,
     pub k_7bfede4515: T,
+    pub k_7c0247b48c: T,
     pub k_7c03adb404: T,
     pub k_7c08c75eec: T,
     pub k_7c3e93c09b: T,
     pub k_7c49b65bd3: T,
+    pub k_7c561ba988: T,
     pub k_7c56737758: T,
     pub k_7c5bda978c: T,
     pub k_7c5e4d447a: T,
-    pub k_7c68aa945b: T,
+    pub k_7c7dddd18f: T,
     pub k_7c8362f115: T,
     pub k_7c8a96840b: T,
     pub k_7c8c344bb2: T,
-    pub k_7c99c96e08: T,
     pub k_7c9c35265a: T,
     pub k_7cb1336567: T,
     pub k_7cbca265e4: T,
+    pub k_7cc01269c8: T,
     pub k_7cc021c84f: T,
+    pub k_7cc0285a2b: T,
     pub k_7ccdf5a79d: T,
     pub k_7cd3a30538: T,
+    pub k_7cd86b43a4: T,
     pub k_7ce58f6050: T,
     pub k_7d01d0923a: T,
     pub k_7d07bfdfcb: T,
@@ -3861,25 +4052,25 @@ pub struct Prepared<T> {
     pub k_7d1d709b00: T,
     pub k_7d1d729b00: T,
     pub k_7d28a57c4a: T,
+    pub k_7d2c30c997: T,
     pub k_7d3446143a: T,
     pub k_7d36761c3b: T,
     pub k_7d36791c3b: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
+    pub k_7d54f32173: T,
     pub k_7d5bea5a1c: T,
     pub k_7d72795417: T,
-    pub k_7d75ca5424: T,
     pub k_7d77e2a5b2: T,
     pub k_7d9e9ad51c: T,
     pub k_7da943d889: T,
     pub k_7da9f2d5c2: T,
-    pub k_7dabd499a8: T,
     pub k_7dc53a7757: T,
     pub k_7dc69f0a44: T,
     pub k_7dce4a6807: T,
-    pub k_7de490849e: T,
+    pub k_7dddb588c6: T,
+    pub k_7de7781730: T,
     pub k_7de832cbff: T,
-    pub k_7defa86dcd: T,
     pub k_7df1488237: T,
     pub k_7df4b284a5: T,
     pub k_7dfcc0840c: T,
@@ -3892,18 +4083,24 @@ pub struct Prepared<T> {
     pub k_7e5d74e03c: T,
     pub k_7e629e1cbc: T,
     pub k_7e8e424097: T,
+    pub k_7e9a0a68b1: T,
+    pub k_7ea0fabdfd: T,
     pub k_7ea83b89d7: T,
     pub k_7ead3f3b56: T,
     pub k_7ead403b56: T,
     pub k_7ead413b56: T,
     pub k_7ead463b56: T,
+    pub k_7eba679ec6: T,
     pub k_7ebf9890ef: T,
     pub k_7ec298cb46: T,
     pub k_7ed34c0979: T,
     pub k_7ed4dc51e9: T,
     pub k_7ed7d789bb: T,
+    pub k_7edc9b06be: T,
     pub k_7edca9b253: T,
+    pub k_7ef28a9f15: T,
     pub k_7ef3449c8f: T,
+    pub k_7ef40fb241: T,
     pub k_7efdf3597b: T,
     pub k_7f02517671: T,
     pub k_7f153733b2: T,
@@ -3911,8 +4108,9 @@ pub struct Prepared<T> {
     pub k_7f1a1b68ce: T,
     pub k_7f312b4642: T,
     pub k_7f3f344fd7: T,
-    pub k_7f4406cdf2: T,
+    pub k_7f446e925c: T,
     pub k_7f51f3b732: T,
+    pub k_7f56793d0d: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
     pub k_7f68935792: T,
@@ -3930,9 +4128,9 @@ pub struct Prepared<T> {
     pub k_7f8ebd0f1d: T,
     pub k_7f90cbc6e1: T,
     pub k_7f9593a441: T,
-    pub k_7fb6244dea: T,
     pub k_7fbb6e7a9e: T,
     pub k_7fbd6549d3: T,
+    pub k_7fc468a00f: T,
     pub k_7fd1c8e8a4: T,
     pub k_7fe2ee826a: T,
     pub k_800b432f59: T,
@@ -3944,6 +4142,7 @@ pub struct Prepared<T> {
     pub k_802587898f: T,
     pub k_802b29b762: T,
     pub k_802ed93186: T,
+    pub k_804212c457: T,
     pub k_8042b4383d: T,
     pub k_8055929936: T,
     pub k_805fe56cce: T,
@@ -3951,25 +4150,29 @@ pub struct Prepared<T> {
     pub k_8088ca704a: T,
     pub k_808b91aab2: T,
     pub k_80902114d4: T,
+    pub k_80af7adf26: T,
     pub k_80b4e729a2: T,
-    pub k_80bc3f40d3: T,
+    pub k_80cb221df3: T,
+    pub k_80d6cb190e: T,
+    pub k_80dbd095a5: T,
     pub k_80e1548e51: T,
     pub k_80e395f7fd: T,
-    pub k_80eb8d578d: T,
-    pub k_80f6abd740: T,
+    pub k_80f90c8389: T,
     pub k_80fcbfe50d: T,
     pub k_810148dc5d: T,
     pub k_8103bf4039: T,
     pub k_811658a924: T,
     pub k_81184e5af8: T,
     pub k_8119cedc90: T,
+    pub k_813449c439: T,
     pub k_8148061f9c: T,
     pub k_8148c232f4: T,
-    pub k_8158fe56f8: T,
+    pub k_814c6ed3e0: T,
     pub k_815fd806c2: T,
     pub k_816293eb7b: T,
     pub k_8178bc3b3c: T,
     pub k_817d246ba9: T,
+    pub k_81b128f6dc: T,
     pub k_81bd78f7d6: T,
     pub k_81bdd02c93: T,
     pub k_81cb710975: T,
@@ -3979,23 +4182,20 @@ pub struct Prepared<T> {
     pub k_81f534afe3: T,
     pub k_81ffff7ddf: T,
     pub k_820775e397: T,
-    pub k_820a6af7f3: T,
     pub k_82125c01de: T,
     pub k_821f1ec116: T,
-    pub k_8225ed932f: T,
     pub k_822cbc9cec: T,
-    pub k_824140988f: T,
     pub k_82528a32e8: T,
     pub k_826fcd9009: T,
     pub k_82789fed8c: T,
     pub k_827bc0093a: T,
+    pub k_828d0543b9: T,
     pub k_828f3d918b: T,
     pub k_8293af5d9c: T,
     pub k_8296c3938f: T,
     pub k_8296ece866: T,
     pub k_8298aa5eba: T,
     pub k_82a05949cb: T,
-    pub k_82a48adf8c: T,
     pub k_82b06243fb: T,
     pub k_82bf7485f9: T,
     pub k_82c296243e: T,
@@ -4010,6 +4210,7 @@ pub struct Prepared<T> {
     pub k_830003780f: T,
     pub k_83044f28bd: T,
     pub k_831184521d: T,
+    pub k_831ca6552d: T,
     pub k_831dd23722: T,
     pub k_832e037387: T,
     pub k_83327cd808: T,
@@ -4018,12 +4219,13 @@ pub struct Prepared<T> {
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
     pub k_83759876da: T,
+    pub k_83841e47df: T,
+    pub k_8386dc0d0f: T,
     pub k_838bc06adb: T,
     pub k_83919bb631: T,
     pub k_839212a019: T,
     pub k_83948427e0: T,
     pub k_839ff9ad15: T,
-    pub k_83abaa62d2: T,
     pub k_83aebaf72f: T,
     pub k_83b3ff2941: T,
     pub k_83b4f9aa83: T,
@@ -4049,12 +4251,15 @@ pub struct Prepared<T> {
     pub k_84f80605cb: T,
     pub k_84ff3aefcc: T,
     pub k_8508dbf0c2: T,
+    pub k_8511a718c4: T,
+    pub k_85135d18da: T,
     pub k_8533460d38: T,
     pub k_853aa87b41: T,
     pub k_853b28dde0: T,
     pub k_853ed0dbaf: T,
     pub k_85598ba443: T,
     pub k_855ed42bae: T,
+    pub k_856faf3459: T,
     pub k_8571e357fe: T,
     pub k_857522c2a9: T,
     pub k_859b1f28f9: T,
@@ -4075,6 +4280,7 @@ pub struct Prepared<T> {
     pub k_85ca34bf7f: T,
     pub k_85ca35bf7f: T,
     pub k_85df970dd0: T,
+    pub k_85e73d3678: T,
     pub k_8618028d01: T,
     pub k_861e84e9b8: T,
     pub k_8639e45bda: T,
@@ -4083,6 +4289,8 @@ pub struct Prepared<T> {
     pub k_8668e4c07c: T,
     pub k_8686bb2494: T,
     pub k_869a4bf795: T,
+    pub k_869f20fec3: T,
+    pub k_86b132341f: T,
     pub k_86c405fcf6: T,
     pub k_86d49d166c: T,
     pub k_86d7a02c01: T,
@@ -4104,9 +4312,11 @@ pub struct Prepared<T> {
     pub k_870ceded5c: T,
     pub k_870e6c2e90: T,
     pub k_87228606a6: T,
+    pub k_872b0dd4dc: T,
     pub k_872cc65bea: T,
     pub k_8731e5ab6e: T,
     pub k_873252be33: T,
+    pub k_8738dea845: T,
     pub k_875d622203: T,
     pub k_875d632203: T,
     pub k_875d642203: T,
@@ -4122,19 +4332,22 @@ pub struct Prepared<T> {
     pub k_87e9f77da9: T,
     pub k_87f21abf6e: T,
     pub k_87f4285550: T,
+    pub k_87f5e61c00: T,
     pub k_87fa6fc948: T,
+    pub k_87fe2fe885: T,
     pub k_8802a907cf: T,
     pub k_8805934648: T,
     pub k_8811815488: T,
     pub k_88124a22c8: T,
     pub k_8816bd8222: T,
     pub k_8819c1c28d: T,
+    pub k_881f6144d9: T,
     pub k_8824f34c5b: T,
     pub k_88287900ae: T,
     pub k_8839c6a641: T,
     pub k_8839e29f22: T,
     pub k_8839e7517f: T,
-    pub k_8862a20838: T,
+    pub k_886def8bc6: T,
     pub k_88885da81a: T,
     pub k_888860a81a: T,
     pub k_888862a81a: T,
@@ -4151,17 +4364,23 @@ pub struct Prepared<T> {
     pub k_8915ac3eb0: T,
     pub k_89172572b3: T,
     pub k_891f82bdba: T,
+    pub k_8935a922d0: T,
     pub k_8937986c90: T,
     pub k_893b29d0ba: T,
     pub k_893eef2886: T,
     pub k_89530e7ebc: T,
     pub k_8954e53031: T,
+    pub k_8957a68f71: T,
+    pub k_89613e550c: T,
+    pub k_897853979c: T,
+    pub k_897854979c: T,
     pub k_8980c69e7b: T,
     pub k_8990c5c4bc: T,
     pub k_89a01cdc63: T,
     pub k_89b627dc80: T,
     pub k_89bc7d9c96: T,
     pub k_89bd0d6a57: T,
+    pub k_89e426098c: T,
     pub k_89e624234f: T,
     pub k_89ef25d351: T,
     pub k_89f93464f4: T,
@@ -4174,18 +4393,18 @@ pub struct Prepared<T> {
     pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a573fbad7: T,
-    pub k_8a750baa85: T,
     pub k_8a85e89091: T,
     pub k_8a8c907560: T,
     pub k_8a98266eaf: T,
+    pub k_8a993ce5bb: T,
     pub k_8aa516858b: T,
     pub k_8aa8ab4b2a: T,
     pub k_8ac3621ba3: T,
     pub k_8ac61c88dc: T,
+    pub k_8ad1c51c5e: T,
     pub k_8ad48da548: T,
     pub k_8ad85435e5: T,
     pub k_8adfb8a1cf: T,
-    pub k_8aedcd0a46: T,
     pub k_8af8367f96: T,
     pub k_8aff880474: T,
     pub k_8b0c54fb19: T,
@@ -4195,11 +4414,13 @@ pub struct Prepared<T> {
     pub k_8b27276ba3: T,
     pub k_8b272a6ba3: T,
     pub k_8b29212920: T,
+    pub k_8b2faf857f: T,
     pub k_8b334c4892: T,
     pub k_8b334d4892: T,
     pub k_8b33524892: T,
     pub k_8b405f06eb: T,
     pub k_8b490b5bfe: T,
+    pub k_8b545f1329: T,
     pub k_8b5dd00231: T,
     pub k_8b6802993f: T,
     pub k_8b70eee9e8: T,
@@ -4237,11 +4458,12 @@ pub struct Prepared<T> {
     pub k_8cb096992c: T,
     pub k_8cba84dc11: T,
     pub k_8cd81fdc15: T,
-    pub k_8ce54b5d51: T,
+    pub k_8ce98c8a5d: T,
     pub k_8cf8584ac3: T,
+    pub k_8cfcba4c9e: T,
     pub k_8cffe60660: T,
     pub k_8d0041e06a: T,
-    pub k_8d04e16488: T,
+    pub k_8d0189a4fc: T,
     pub k_8d07713bc2: T,
     pub k_8d080f6cb7: T,
     pub k_8d0f61948f: T,
@@ -4251,19 +4473,19 @@ pub struct Prepared<T> {
     pub k_8d1671bd3a: T,
     pub k_8d1b17e257: T,
     pub k_8d381bd9cd: T,
-    pub k_8d590339a0: T,
     pub k_8d5f013313: T,
+    pub k_8d674e5b99: T,
     pub k_8d731d9637: T,
     pub k_8d81cab0b3: T,
     pub k_8d86c8f7bc: T,
     pub k_8d8a9e6275: T,
     pub k_8d8ce5e547: T,
-    pub k_8d9208199d: T,
     pub k_8dc341a247: T,
     pub k_8dc342a247: T,
     pub k_8dc343a247: T,
     pub k_8dc344a247: T,
     pub k_8dc346a247: T,
+    pub k_8dc3920245: T,
     pub k_8dc68b5a9c: T,
     pub k_8dcedbfbb2: T,
     pub k_8dd31a0304: T,
@@ -4275,9 +4497,11 @@ pub struct Prepared<T> {
     pub k_8df7c06d38: T,
     pub k_8e00fa01f1: T,
     pub k_8e0306e746: T,
+    pub k_8e05386d9f: T,
     pub k_8e15f08e0f: T,
     pub k_8e2e7765ad: T,
     pub k_8e598eb227: T,
+    pub k_8e5b35884c: T,
     pub k_8e797e3456: T,
     pub k_8e82c36017: T,
     pub k_8e922d7189: T,
@@ -4295,10 +4519,10 @@ pub struct Prepared<T> {
     pub k_8eea69376b: T,
     pub k_8ef9f05313: T,
     pub k_8efb84abdb: T,
+    pub k_8f00dc2736: T,
     pub k_8f09513e65: T,
     pub k_8f192f1691: T,
     pub k_8f272e1c14: T,
-    pub k_8f34df3157: T,
     pub k_8f3bee651a: T,
     pub k_8f3f129151: T,
     pub k_8f4cf730e7: T,
@@ -4314,7 +4538,7 @@ pub struct Prepared<T> {
     pub k_8f854b01f5: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
-    pub k_8fb73d7e7d: T,
+    pub k_8fada04f8f: T,
     pub k_8fcb78e823: T,
     pub k_8fd497c83c: T,
     pub k_8febd10bf9: T,
@@ -4323,14 +4547,14 @@ pub struct Prepared<T> {
     pub k_9024657ed2: T,
     pub k_907c771e10: T,
     pub k_907f348656: T,
-    pub k_9087c47036: T,
     pub k_9097a804a8: T,
     pub k_90b336533f: T,
     pub k_90be358ee0: T,
+    pub k_90c32ae5a7: T,
     pub k_90c76e5789: T,
     pub k_90d1ff6969: T,
     pub k_90e85e154e: T,
-    pub k_90ed428cd7: T,
+    pub k_90e9d4b70c: T,
     pub k_90f85703b1: T,
     pub k_9101be808c: T,
     pub k_9101dcce3d: T,
@@ -4348,15 +4572,20 @@ pub struct Prepared<T> {
     pub k_91a7157ab4: T,
     pub k_91bb5a3eb9: T,
     pub k_91dcbb9387: T,
+    pub k_91e26b9072: T,
+    pub k_91e62c3743: T,
     pub k_91e645e5d9: T,
     pub k_91f37dde32: T,
+    pub k_91fdac58a6: T,
     pub k_9209033c11: T,
     pub k_921b3212fd: T,
+    pub k_923327695d: T,
     pub k_923a6f2ab6: T,
     pub k_923a742ab6: T,
     pub k_923a752ab6: T,
     pub k_923a762ab6: T,
     pub k_923eb5cdcb: T,
+    pub k_92400627fb: T,
     pub k_924eb336c1: T,
     pub k_9250be7cb2: T,
     pub k_92622dac4d: T,
@@ -4367,9 +4596,9 @@ pub struct Prepared<T> {
     pub k_927f9cd8d6: T,
     pub k_927f9dd8d6: T,
     pub k_927f9ed8d6: T,
+    pub k_928701296c: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
-    pub k_929a6f5698: T,
     pub k_92a00f6704: T,
     pub k_92a3bd3a48: T,
     pub k_92a56bd94f: T,
@@ -4378,6 +4607,7 @@ pub struct Prepared<T> {
     pub k_92e5cab0d5: T,
     pub k_92e758c094: T,
     pub k_92ef11e54e: T,
+    pub k_92f04f66a3: T,
     pub k_92f173fa7b: T,
     pub k_93039ce287: T,
     pub k_930f9c1336: T,
@@ -4392,8 +4622,9 @@ pub struct Prepared<T> {
     pub k_9350bf0f58: T,
     pub k_93544b169d: T,
     pub k_936c29d8b1: T,
+    pub k_937889bb46: T,
     pub k_9385deea94: T,
-    pub k_939c2e43a7: T,
+    pub k_93993fb1d1: T,
     pub k_93b0e99ee3: T,
     pub k_93bdd955cb: T,
     pub k_93d1de6b2f: T,
@@ -4403,8 +4634,9 @@ pub struct Prepared<T> {
     pub k_940250d68a: T,
     pub k_940251d68a: T,
     pub k_9411fea035: T,
-    pub k_9435ddd62e: T,
+    pub k_941a566620: T,
     pub k_943a7b7377: T,
+    pub k_943c139f12: T,
     pub k_9449b81249: T,
     pub k_944b8e1c8e: T,
     pub k_9469933c2e: T,
@@ -4412,13 +4644,13 @@ pub struct Prepared<T> {
     pub k_94853af4e7: T,
     pub k_948bcc3c69: T,
     pub k_948e588d1a: T,
-    pub k_94a70b41bc: T,
+    pub k_9495965cfd: T,
     pub k_94b13b2ef1: T,
-    pub k_94c029eb76: T,
     pub k_94e184b685: T,
     pub k_94e2502900: T,
     pub k_94fd58bfc5: T,
     pub k_94fd709851: T,
+    pub k_950ba7e578: T,
     pub k_951041da03: T,
     pub k_95140f1bab: T,
     pub k_9521fb7599: T,
@@ -4434,6 +4666,7 @@ pub struct Prepared<T> {
     pub k_955bde5399: T,
     pub k_955dac3d52: T,
     pub k_956b2fce2c: T,
+    pub k_957d9e0a5a: T,
     pub k_958d047d98: T,
     pub k_95921099a6: T,
     pub k_959275292f: T,
@@ -4452,10 +4685,9 @@ pub struct Prepared<T> {
     pub k_960fae31ce: T,
     pub k_961083e25c: T,
     pub k_96181dabd2: T,
+    pub k_9621ba98fa: T,
     pub k_962eda9e62: T,
     pub k_963502e527: T,
-    pub k_963f15800e: T,
-    pub k_96436c3188: T,
     pub k_965699230b: T,
     pub k_9659f6859d: T,
     pub k_966a1a361a: T,
@@ -4474,9 +4706,13 @@ pub struct Prepared<T> {
     pub k_96c5278c6c: T,
     pub k_96c5288c6c: T,
     pub k_96c8eb6803: T,
+    pub k_96cb26e5e5: T,
     pub k_96cbf56993: T,
+    pub k_96cdbcc8e1: T,
+    pub k_96d1b017b2: T,
     pub k_96d3edcb28: T,
     pub k_96e10c74c4: T,
+    pub k_96f34d5388: T,
     pub k_96ff941b8f: T,
     pub k_97141dc030: T,
     pub k_9715c40eca: T,
@@ -4488,19 +4724,16 @@ pub struct Prepared<T> {
     pub k_97446a025b: T,
     pub k_97446b025b: T,
     pub k_974bb3a085: T,
-    pub k_9751aed636: T,
     pub k_9757e6d817: T,
     pub k_97601b3022: T,
     pub k_9764e35ced: T,
     pub k_976687d56c: T,
-    pub k_97a753d8ce: T,
     pub k_97acd552e4: T,
     pub k_97b59775b5: T,
     pub k_97b6bf7afc: T,
     pub k_97b778b31d: T,
     pub k_97c3e5c8b9: T,
     pub k_97c9d01d25: T,
-    pub k_97d9b2c0bd: T,
     pub k_97f8acaf6e: T,
     pub k_98008d8ff0: T,
     pub k_98049da6d1: T,
@@ -4511,16 +4744,19 @@ pub struct Prepared<T> {
     pub k_982b201843: T,
     pub k_982c00b9f9: T,
     pub k_982e740df1: T,
-    pub k_9846abffc7: T,
     pub k_98515dd1a5: T,
+    pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_989e015d5f: T,
     pub k_98ae95fd7e: T,
     pub k_98c9fdcf77: T,
     pub k_98cf0d0af2: T,
     pub k_98d3f28f03: T,
     pub k_98d842359d: T,
     pub k_98dcb0c3d6: T,
+    pub k_98f090558e: T,
     pub k_98fe458e08: T,
+    pub k_990c27f69a: T,
     pub k_990ef06524: T,
     pub k_9913799979: T,
     pub k_9916e36f1f: T,
@@ -4531,27 +4767,29 @@ pub struct Prepared<T> {
     pub k_995099bbb3: T,
     pub k_995f55bdc9: T,
     pub k_9965549067: T,
-    pub k_9972e14940: T,
+    pub k_99689ea4f9: T,
     pub k_9981a5de06: T,
     pub k_999bb4ea42: T,
     pub k_99b06ad861: T,
     pub k_99b705fa17: T,
-    pub k_99cc4a7a99: T,
+    pub k_99c1491a84: T,
     pub k_99ce8451ee: T,
-    pub k_99db9b727a: T,
-    pub k_99dff20efa: T,
     pub k_99e3ae6a4d: T,
     pub k_99e4e9a1ec: T,
     pub k_99e626bcf2: T,
     pub k_99ef2ed39d: T,
     pub k_99faa153bd: T,
     pub k_9a105a3ab3: T,
+    pub k_9a16636162: T,
     pub k_9a3ea08747: T,
+    pub k_9a3f3622f7: T,
     pub k_9a421d24bf: T,
-    pub k_9a4afa2d64: T,
+    pub k_9a4fa28079: T,
+    pub k_9a4fa864d1: T,
     pub k_9a553310f4: T,
     pub k_9a64ebc0c6: T,
     pub k_9a64ecc0c6: T,
+    pub k_9a6dfb730c: T,
     pub k_9a9ed4cb29: T,
     pub k_9aa0b9ea96: T,
     pub k_9ab67b1678: T,
@@ -4566,18 +4804,22 @@ pub struct Prepared<T> {
     pub k_9b117a0543: T,
     pub k_9b19e8f160: T,
     pub k_9b1e10eff5: T,
+    pub k_9b200609ab: T,
     pub k_9b2528fc35: T,
     pub k_9b30cb3603: T,
     pub k_9b4f88f5b1: T,
+    pub k_9b522c06d5: T,
     pub k_9b565521e5: T,
     pub k_9b672dd757: T,
-    pub k_9b69c5571a: T,
     pub k_9b70cd0192: T,
+    pub k_9b809630c4: T,
     pub k_9b855da093: T,
     pub k_9ba1647313: T,
+    pub k_9ba48c392b: T,
     pub k_9bb1f3422e: T,
     pub k_9bb2539ca0: T,
     pub k_9bba161362: T,
+    pub k_9bc84fc0c3: T,
     pub k_9bca437fba: T,
     pub k_9bd3fa516d: T,
     pub k_9bd4818bc0: T,
@@ -4600,6 +4842,7 @@ pub struct Prepared<T> {
     pub k_9c7da479b7: T,
     pub k_9c7da579b7: T,
     pub k_9c7da679b7: T,
+    pub k_9c7ff1671e: T,
     pub k_9c911ebd7b: T,
     pub k_9c9202ce00: T,
     pub k_9c96366a29: T,
@@ -4607,7 +4850,6 @@ pub struct Prepared<T> {
     pub k_9cac8777e5: T,
     pub k_9cb78e4c62: T,
     pub k_9cbd5016e9: T,
-    pub k_9ce155254e: T,
     pub k_9ce1d18d55: T,
     pub k_9cf0f9d462: T,
     pub k_9d03b4b015: T,
@@ -4615,8 +4857,10 @@ pub struct Prepared<T> {
     pub k_9d0d0907f6: T,
     pub k_9d244a191f: T,
     pub k_9d3358e44a: T,
+    pub k_9d33e15ea2: T,
     pub k_9d35199a61: T,
     pub k_9d3b9e45f0: T,
+    pub k_9d40482e2d: T,
     pub k_9d41110090: T,
     pub k_9d44f71fa6: T,
     pub k_9d46d9c94a: T,
@@ -4625,10 +4869,10 @@ pub struct Prepared<T> {
     pub k_9d58266edb: T,
     pub k_9d5a0abefc: T,
     pub k_9d5a1a9978: T,
+    pub k_9d5c239262: T,
     pub k_9d7c1f009f: T,
     pub k_9d9bfb1304: T,
-    pub k_9d9ca19590: T,
-    pub k_9db4b0ebc5: T,
+    pub k_9db6d940ea: T,
     pub k_9db818a3af: T,
     pub k_9dbdd9fa95: T,
     pub k_9dbf433887: T,
@@ -4642,12 +4886,12 @@ pub struct Prepared<T> {
     pub k_9df94c42e1: T,
     pub k_9e219ee5cc: T,
     pub k_9e219fe5cc: T,
-    pub k_9e3693bee0: T,
     pub k_9e3c9e1046: T,
     pub k_9e58485b94: T,
     pub k_9e69821f56: T,
     pub k_9e6c2e3327: T,
     pub k_9e760391cd: T,
+    pub k_9e84a0e1e7: T,
     pub k_9eafb99d04: T,
     pub k_9eafbc9d04: T,
     pub k_9eafbe9d04: T,
@@ -4661,49 +4905,44 @@ pub struct Prepared<T> {
     pub k_9ee5003a23: T,
     pub k_9ef3e2a5a9: T,
     pub k_9ef670b76f: T,
-    pub k_9ef8d0f3d6: T,
     pub k_9efe8eea3f: T,
     pub k_9f0f7284b6: T,
     pub k_9f173c9f12: T,
-    pub k_9f222c5c02: T,
     pub k_9f2743a31d: T,
     pub k_9f293ed4fe: T,
-    pub k_9f34b92b01: T,
     pub k_9f34e102c5: T,
-    pub k_9f4729593b: T,
     pub k_9f4c7e5be1: T,
     pub k_9f62f126fc: T,
     pub k_9f63728639: T,
-    pub k_9f8d5ff692: T,
     pub k_9f9b3e5cf2: T,
     pub k_9fa2a6d953: T,
     pub k_9fa71250a8: T,
     pub k_9fad883c4e: T,
+    pub k_9fb0f95be7: T,
     pub k_9fbd790c17: T,
     pub k_9fe4cdac69: T,
     pub k_a003432774: T,
     pub k_a00bf08e2d: T,
     pub k_a0107c08f0: T,
     pub k_a010a2a707: T,
-    pub k_a0174b9b24: T,
+    pub k_a01a6cfaea: T,
     pub k_a02eb9a156: T,
     pub k_a02fa77e4a: T,
     pub k_a044c93249: T,
     pub k_a0466045d2: T,
-    pub k_a059391c09: T,
+    pub k_a0559a467c: T,
     pub k_a05d7c2251: T,
     pub k_a06a08a48f: T,
     pub k_a070cf9ae5: T,
     pub k_a073ce78c9: T,
     pub k_a084498148: T,
-    pub k_a0940bbd81: T,
     pub k_a09844f5c5: T,
     pub k_a0ca84a46c: T,
-    pub k_a0d7c7325e: T,
     pub k_a0de29064f: T,
     pub k_a0de4ad0e3: T,
     pub k_a10647e96a: T,
     pub k_a12504dbf8: T,
+    pub k_a12ca8be27: T,
     pub k_a134174229: T,
     pub k_a15486e534: T,
     pub k_a15679fc88: T,
@@ -4719,7 +4958,6 @@ pub struct Prepared<T> {
     pub k_a1cea3cd84: T,
     pub k_a202a909b6: T,
     pub k_a2041816d4: T,
-    pub k_a2129298d9: T,
     pub k_a212def8bd: T,
     pub k_a212dff8bd: T,
     pub k_a212e1f8bd: T,
@@ -4733,15 +4971,16 @@ pub struct Prepared<T> {
     pub k_a25ea36489: T,
     pub k_a25ea46489: T,
     pub k_a25ea56489: T,
-    pub k_a269ec193e: T,
     pub k_a26c1e41aa: T,
+    pub k_a272aed1a6: T,
+    pub k_a2862971f6: T,
     pub k_a28f383c37: T,
     pub k_a29db22f01: T,
     pub k_a2ae51b93b: T,
     pub k_a2b0b166cf: T,
+    pub k_a2b797557f: T,
     pub k_a2b847bb21: T,
     pub k_a2db053f7d: T,
-    pub k_a2e95c0e29: T,
     pub k_a2ef567158: T,
     pub k_a2f52f790a: T,
     pub k_a2f530790a: T,
@@ -4766,10 +5005,10 @@ pub struct Prepared<T> {
     pub k_a3615b1cec: T,
     pub k_a3652b37a6: T,
     pub k_a36f8056d8: T,
+    pub k_a38db47a41: T,
     pub k_a3a34a006f: T,
     pub k_a3ac551105: T,
     pub k_a3b72942cc: T,
-    pub k_a3bd8a6a3f: T,
     pub k_a3decc96cb: T,
     pub k_a3e212a7b7: T,
     pub k_a3e79d6b13: T,
@@ -4778,12 +5017,12 @@ pub struct Prepared<T> {
     pub k_a3e7a06b13: T,
     pub k_a3e9174f43: T,
     pub k_a3f51f8265: T,
+    pub k_a3f70356a1: T,
     pub k_a3ff2d8f89: T,
     pub k_a40beeab74: T,
     pub k_a410f4cd77: T,
     pub k_a42014c603: T,
     pub k_a432bd3216: T,
-    pub k_a43c011db9: T,
     pub k_a44faaeb66: T,
     pub k_a46e128d32: T,
     pub k_a4726cdf3e: T,
@@ -4792,11 +5031,12 @@ pub struct Prepared<T> {
     pub k_a498eb9419: T,
     pub k_a4a1e3206e: T,
     pub k_a4a51b54dc: T,
-    pub k_a4ad21631b: T,
     pub k_a4af3c4b4f: T,
+    pub k_a4b5a1dabe: T,
     pub k_a4b5e5727a: T,
     pub k_a4beb3e975: T,
     pub k_a4c911503b: T,
+    pub k_a4e43e02d3: T,
     pub k_a4eb2bcb16: T,
     pub k_a4eb2ccb16: T,
     pub k_a4eb2dcb16: T,
@@ -4811,7 +5051,6 @@ pub struct Prepared<T> {
     pub k_a54f3bba28: T,
     pub k_a551d364a7: T,
     pub k_a55a52bd5f: T,
-    pub k_a56804bc0b: T,
     pub k_a56a0f8cdd: T,
     pub k_a57566d6b8: T,
     pub k_a57567d6b8: T,
@@ -4820,7 +5059,6 @@ pub struct Prepared<T> {
     pub k_a57a481143: T,
     pub k_a57efde10c: T,
     pub k_a58251a1c9: T,
-    pub k_a58783f7d4: T,
     pub k_a58cbcccf8: T,
     pub k_a5938d97f0: T,
     pub k_a59551a9ec: T,
@@ -4834,6 +5072,7 @@ pub struct Prepared<T> {
     pub k_a5b3498890: T,
     pub k_a5ba54a86e: T,
     pub k_a5bd8dfee0: T,
+    pub k_a5c74aad29: T,
     pub k_a5cc029c43: T,
     pub k_a5d40d350a: T,
     pub k_a5db176bd8: T,
@@ -4842,7 +5081,6 @@ pub struct Prepared<T> {
     pub k_a60180a5e9: T,
     pub k_a6261c0cd6: T,
     pub k_a6281b3e73: T,
-    pub k_a63e287564: T,
     pub k_a6457b14de: T,
     pub k_a651fc757f: T,
     pub k_a65dd8ca86: T,
@@ -4865,8 +5103,10 @@ pub struct Prepared<T> {
     pub k_a729adb06b: T,
     pub k_a72c9b3b2c: T,
     pub k_a73ef9898f: T,
+    pub k_a7453de4d5: T,
     pub k_a74c31e0ff: T,
     pub k_a75c481c62: T,
+    pub k_a7717a401e: T,
     pub k_a786cdbd08: T,
     pub k_a788208f9c: T,
     pub k_a7a124a1b3: T,
@@ -4877,13 +5117,13 @@ pub struct Prepared<T> {
     pub k_a7ea1e8c74: T,
     pub k_a7f0c15840: T,
     pub k_a7f6958266: T,
-    pub k_a804a2b5f8: T,
     pub k_a80953e13f: T,
     pub k_a813addcc2: T,
-    pub k_a819444067: T,
     pub k_a81b20b0ea: T,
     pub k_a81fdd5473: T,
+    pub k_a8210fffd2: T,
     pub k_a8427142d9: T,
+    pub k_a852593fbc: T,
     pub k_a858b9beed: T,
     pub k_a865efcd66: T,
     pub k_a865f0cd66: T,
@@ -4899,8 +5139,6 @@ pub struct Prepared<T> {
     pub k_a8bbc457cc: T,
     pub k_a8ccbd680d: T,
     pub k_a8e4e88fbf: T,
-    pub k_a8e6a23e23: T,
-    pub k_a8f532f12e: T,
     pub k_a90a3b2457: T,
     pub k_a910fa1b99: T,
     pub k_a911be875a: T,
@@ -4909,14 +5147,14 @@ pub struct Prepared<T> {
     pub k_a959f209c4: T,
     pub k_a9791e5d17: T,
     pub k_a9957defa4: T,
-    pub k_a996ce5b8a: T,
+    pub k_a99fd6147e: T,
     pub k_a9ad5181a8: T,
+    pub k_a9b12abdc8: T,
     pub k_a9b3481820: T,
     pub k_a9c4a1547f: T,
     pub k_a9c6fbbe89: T,
     pub k_a9cb45574e: T,
     pub k_a9dc816a8d: T,
-    pub k_a9ea892cc9: T,
     pub k_a9ee9df062: T,
     pub k_a9f52d44fc: T,
     pub k_a9f52e44fc: T,
@@ -4924,6 +5162,7 @@ pub struct Prepared<T> {
     pub k_a9f53044fc: T,
     pub k_aa05ff8b1e: T,
     pub k_aa0dd07922: T,
+    pub k_aa1e31bac0: T,
     pub k_aa1ef169bd: T,
     pub k_aa3be63ba5: T,
     pub k_aa3dd9a907: T,
@@ -4942,16 +5181,14 @@ pub struct Prepared<T> {
     pub k_aa564778eb: T,
     pub k_aa5791fe65: T,
     pub k_aa60778157: T,
-    pub k_aa61691eaf: T,
     pub k_aa6afb13ee: T,
     pub k_aa6b42f245: T,
     pub k_aa759ab3cd: T,
-    pub k_aa76902c05: T,
     pub k_aa780ad772: T,
+    pub k_aa7ace174d: T,
     pub k_aa8a7694b5: T,
     pub k_aa935793f8: T,
     pub k_aa9a7b8c18: T,
-    pub k_aabb5b17ab: T,
     pub k_aac43bd94f: T,
     pub k_aac76134ae: T,
     pub k_aae32f1aab: T,
@@ -4959,14 +5196,13 @@ pub struct Prepared<T> {
     pub k_ab14868754: T,
     pub k_ab20e4ba2c: T,
     pub k_ab27d70cef: T,
-    pub k_ab294a0c35: T,
     pub k_ab3b6b251f: T,
     pub k_ab40e91e4d: T,
     pub k_ab430e6b6b: T,
     pub k_ab4976a7c4: T,
+    pub k_ab55827406: T,
     pub k_ab60cfeb1f: T,
     pub k_ab69ee75a8: T,
-    pub k_ab6e03d311: T,
     pub k_ab790062cf: T,
     pub k_ab7970653b: T,
     pub k_ab7975653b: T,
@@ -5001,15 +5237,16 @@ pub struct Prepared<T> {
     pub k_ac44fd8863: T,
     pub k_ac4bbf7363: T,
     pub k_ac4de3f96d: T,
+    pub k_ac6727b06f: T,
     pub k_ac857e27bd: T,
     pub k_ac86cb3b3f: T,
     pub k_ac966d0f04: T,
-    pub k_ac9e9a7777: T,
     pub k_aca010a2fc: T,
     pub k_acaba4e9b9: T,
     pub k_acc4b8ed38: T,
     pub k_acc842125c: T,
     pub k_acd6188fc0: T,
+    pub k_acd6261394: T,
     pub k_acd9278585: T,
     pub k_acdf0098bc: T,
     pub k_ad08fda674: T,
@@ -5020,10 +5257,10 @@ pub struct Prepared<T> {
     pub k_ad2f722e04: T,
     pub k_ad3444f6e6: T,
     pub k_ad38cd89d0: T,
+    pub k_ad426bc217: T,
     pub k_ad429b9079: T,
     pub k_ad568dafda: T,
     pub k_ad58bc26e6: T,
-    pub k_ad61369e06: T,
     pub k_ad6426c1a2: T,
     pub k_ad67d981bc: T,
     pub k_ad80eddc1c: T,
@@ -5051,8 +5288,13 @@ pub struct Prepared<T> {
     pub k_ae35e6ee75: T,
     pub k_ae4728fc31: T,
     pub k_ae4a09c340: T,
+    pub k_ae4bea7280: T,
+    pub k_ae4ff9a6b4: T,
+    pub k_ae502f5409: T,
     pub k_ae55190481: T,
+    pub k_ae5faeb980: T,
     pub k_ae6a82fd63: T,
+    pub k_ae7494244f: T,
     pub k_ae84804ede: T,
     pub k_ae9966fcf9: T,
     pub k_aea76c2db4: T,
@@ -5064,8 +5306,8 @@ pub struct Prepared<T> {
     pub k_aeda0001a8: T,
     pub k_aeef90980d: T,
     pub k_af0fabf35a: T,
+    pub k_af1a02b350: T,
     pub k_af263e86dc: T,
-    pub k_af314f9152: T,
     pub k_af3707af00: T,
     pub k_af3708af00: T,
     pub k_af370eaf00: T,
@@ -5076,7 +5318,8 @@ pub struct Prepared<T> {
     pub k_af56852859: T,
     pub k_af56872859: T,
     pub k_af56882859: T,
-    pub k_af62244adf: T,
+    pub k_af69481377: T,
+    pub k_af6953d1c7: T,
     pub k_af6aca5771: T,
     pub k_af81cad6bf: T,
     pub k_af8ca02959: T,
@@ -5095,16 +5338,17 @@ pub struct Prepared<T> {
     pub k_b01f20f47b: T,
     pub k_b024b53434: T,
     pub k_b02a6aeddf: T,
-    pub k_b035ce70bd: T,
-    pub k_b04a98ec42: T,
     pub k_b04be8a450: T,
+    pub k_b051651787: T,
     pub k_b05592f1bf: T,
     pub k_b05682d0c2: T,
     pub k_b059231b9d: T,
+    pub k_b05ebcc00c: T,
     pub k_b070e82527: T,
     pub k_b070ea2527: T,
     pub k_b070eb2527: T,
     pub k_b08b8d95c8: T,
+    pub k_b0987840c2: T,
     pub k_b0a3d612cb: T,
     pub k_b0a6a2b435: T,
     pub k_b0b9045605: T,
@@ -5123,7 +5367,9 @@ pub struct Prepared<T> {
     pub k_b14e76a3af: T,
     pub k_b15b82f186: T,
     pub k_b16628f27c: T,
+    pub k_b174207e1b: T,
     pub k_b1769ca6b3: T,
+    pub k_b17c2c2b2a: T,
     pub k_b1a2244af2: T,
     pub k_b1a4f32f63: T,
     pub k_b1a8630f41: T,
@@ -5149,7 +5395,6 @@ pub struct Prepared<T> {
     pub k_b23f977dea: T,
     pub k_b2490514ce: T,
     pub k_b25c199109: T,
-    pub k_b2610c8c8a: T,
     pub k_b264c38893: T,
     pub k_b27396dfa7: T,
     pub k_b2759e11ef: T,
@@ -5157,6 +5402,7 @@ pub struct Prepared<T> {
     pub k_b284f9b4f6: T,
     pub k_b286fcb97d: T,
     pub k_b288980a17: T,
+    pub k_b28c0e6c9a: T,
     pub k_b2a0e46813: T,
     pub k_b2a246f783: T,
     pub k_b2bbb634a1: T,
@@ -5169,6 +5415,7 @@ pub struct Prepared<T> {
     pub k_b2fc8eb1c2: T,
     pub k_b2fd2dccf4: T,
     pub k_b2fed9c954: T,
+    pub k_b3006f9b9f: T,
     pub k_b3018ebd1e: T,
     pub k_b3168942e0: T,
     pub k_b325a301d2: T,
@@ -5194,6 +5441,7 @@ pub struct Prepared<T> {
     pub k_b3c33b4719: T,
     pub k_b3ca1ad6ac: T,
     pub k_b3dff248c8: T,
+    pub k_b3f4cb8244: T,
     pub k_b4005776e8: T,
     pub k_b408d111d2: T,
     pub k_b408d286aa: T,
@@ -5201,24 +5449,28 @@ pub struct Prepared<T> {
     pub k_b411686d12: T,
     pub k_b411696d12: T,
     pub k_b4380c2040: T,
+    pub k_b43a622d38: T,
     pub k_b44784086f: T,
     pub k_b449bd4ec0: T,
     pub k_b449c04ec0: T,
+    pub k_b460f96965: T,
+    pub k_b4617656b0: T,
+    pub k_b464a6c4b7: T,
+    pub k_b4733da473: T,
     pub k_b47659a66e: T,
     pub k_b477aa98a0: T,
+    pub k_b48c7dbd98: T,
     pub k_b48dfd027d: T,
     pub k_b48dfe027d: T,
     pub k_b49c1dbed2: T,
-    pub k_b4d18dd259: T,
     pub k_b4eb5caedf: T,
-    pub k_b4f37a817e: T,
     pub k_b50203427f: T,
     pub k_b5031b94b5: T,
     pub k_b50a769d57: T,
-    pub k_b50f1e26e3: T,
     pub k_b5212707a8: T,
     pub k_b525b9507e: T,
     pub k_b525ba507e: T,
+    pub k_b5278bb4fc: T,
     pub k_b556a6c941: T,
     pub k_b5621741bc: T,
     pub k_b56ca77443: T,
@@ -5228,9 +5480,7 @@ pub struct Prepared<T> {
     pub k_b58274e53c: T,
     pub k_b595ee8531: T,
     pub k_b59a428903: T,
-    pub k_b5a4cbaf4f: T,
     pub k_b5b4bc4183: T,
-    pub k_b5cd8fc923: T,
     pub k_b5d9077fa6: T,
     pub k_b5de607c06: T,
     pub k_b5de657c06: T,
@@ -5247,9 +5497,7 @@ pub struct Prepared<T> {
     pub k_b65477986b: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
-    pub k_b6890f2073: T,
     pub k_b68d40b1fe: T,
-    pub k_b696b4485f: T,
     pub k_b6a758bd52: T,
     pub k_b6aae9dff2: T,
     pub k_b6b3e7e2b1: T,
@@ -5258,9 +5506,9 @@ pub struct Prepared<T> {
     pub k_b6d0dfbf00: T,
     pub k_b6d0e1bf00: T,
     pub k_b6d0e2bf00: T,
+    pub k_b6e0983bf6: T,
     pub k_b6e7dadfec: T,
     pub k_b6e9d92384: T,
-    pub k_b6ea9f9ec5: T,
     pub k_b6ec00af4a: T,
     pub k_b6ef80fba7: T,
     pub k_b6f79850fc: T,
@@ -5271,12 +5519,12 @@ pub struct Prepared<T> {
     pub k_b6fe076277: T,
     pub k_b70479e83a: T,
     pub k_b736294b4c: T,
-    pub k_b73b8b153a: T,
     pub k_b741a52463: T,
     pub k_b74e2c0a6a: T,
     pub k_b7640b19ed: T,
     pub k_b7640c19ed: T,
     pub k_b76498165a: T,
+    pub k_b769572792: T,
     pub k_b7740274c3: T,
     pub k_b7778d5439: T,
     pub k_b77bd5c1ad: T,
@@ -5285,9 +5533,7 @@ pub struct Prepared<T> {
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
     pub k_b7b9772d2e: T,
-    pub k_b7be39eaa4: T,
     pub k_b7be46faf4: T,
-    pub k_b7c2af8deb: T,
     pub k_b7c8a45fb1: T,
     pub k_b7df8411a7: T,
     pub k_b7e4a75c1f: T,
@@ -5301,26 +5547,28 @@ pub struct Prepared<T> {
     pub k_b84c4c09d1: T,
     pub k_b857e3ab1b: T,
     pub k_b858d6177d: T,
+    pub k_b85b7ff029: T,
     pub k_b878527f91: T,
     pub k_b88e446626: T,
+    pub k_b896700b80: T,
     pub k_b8a475a34e: T,
     pub k_b8b135a592: T,
     pub k_b8b2d64176: T,
+    pub k_b8b7a6575d: T,
     pub k_b8bb1139c8: T,
     pub k_b8bb473efe: T,
     pub k_b8bc2d579a: T,
     pub k_b8d40f66a6: T,
     pub k_b8f653b64b: T,
-    pub k_b8fa79f535: T,
     pub k_b8fd3a372c: T,
     pub k_b907a8654c: T,
     pub k_b911a908f2: T,
-    pub k_b9201926cc: T,
     pub k_b9248aafaf: T,
     pub k_b935301647: T,
     pub k_b9361604ea: T,
     pub k_b93afd5c2c: T,
     pub k_b93dfb2e6f: T,
+    pub k_b93f3f1bfc: T,
     pub k_b9481a72ff: T,
     pub k_b94b1c3689: T,
     pub k_b94b4a7120: T,
@@ -5331,6 +5579,7 @@ pub struct Prepared<T> {
     pub k_b9bd846338: T,
     pub k_b9c39c1b47: T,
     pub k_b9ce2af0b6: T,
+    pub k_b9d6105b94: T,
     pub k_b9d8adaac8: T,
     pub k_b9e12f3e3e: T,
     pub k_b9e6c30ce9: T,
@@ -5360,27 +5609,36 @@ pub struct Prepared<T> {
     pub k_ba76185ddc: T,
     pub k_ba8551042c: T,
     pub k_ba862a7d80: T,
+    pub k_ba8997d840: T,
     pub k_ba9f254d2a: T,
     pub k_baa0c064d8: T,
     pub k_baa1ac9fde: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
+    pub k_bac6663e40: T,
     pub k_bac6caf386: T,
     pub k_bacc23a711: T,
     pub k_bacedf3927: T,
     pub k_bad9f14e0d: T,
-    pub k_bae034763e: T,
     pub k_bae2a756d9: T,
+    pub k_baee31b726: T,
     pub k_baf1633772: T,
     pub k_baf9ecab50: T,
     pub k_bb5106be1d: T,
     pub k_bb64cdc3ed: T,
+    pub k_bb73e8aea6: T,
     pub k_bba49f18e7: T,
     pub k_bbadfcec44: T,
+    pub k_bbb42b8260: T,
     pub k_bbd1a1bfcc: T,
     pub k_bbd3020196: T,
-    pub k_bbdc2dd756: T,
     pub k_bbe27be5aa: T,
+    pub k_bbf7e2b3ef: T,
+    pub k_bbfd37f597: T,
+    pub k_bbfd39f597: T,
+    pub k_bbfd3af597: T,
+    pub k_bbfd3bf597: T,
+    pub k_bbfd3cf597: T,
     pub k_bc03de2f6d: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
@@ -5388,16 +5646,16 @@ pub struct Prepared<T> {
     pub k_bc258de0da: T,
     pub k_bc29563ea3: T,
     pub k_bc349cf0c7: T,
-    pub k_bc34b99013: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
     pub k_bc5612552c: T,
-    pub k_bc6a68847d: T,
     pub k_bc74fe2407: T,
+    pub k_bc7961f750: T,
     pub k_bc7a7a0afe: T,
     pub k_bc7a7f0afe: T,
     pub k_bc7a800afe: T,
     pub k_bc7a810afe: T,
+    pub k_bc7f8d4a9c: T,
     pub k_bc80c021f9: T,
     pub k_bc80c221f9: T,
     pub k_bc80c321f9: T,
@@ -5405,23 +5663,23 @@ pub struct Prepared<T> {
     pub k_bc8252beea: T,
     pub k_bc977770f4: T,
     pub k_bc999acd42: T,
+    pub k_bc9cbac3a7: T,
     pub k_bc9dcd4566: T,
     pub k_bc9dce4566: T,
     pub k_bcbcb8dbe1: T,
     pub k_bce2e411ef: T,
     pub k_bce7b83a94: T,
     pub k_bcf7bc5820: T,
-    pub k_bcf8fb108b: T,
     pub k_bcf9b8f7f0: T,
     pub k_bd0a433ac7: T,
     pub k_bd0a463ac7: T,
     pub k_bd0efbcf93: T,
-    pub k_bd12b4ef44: T,
     pub k_bd166a81f9: T,
     pub k_bd17017390: T,
     pub k_bd23cfc33a: T,
     pub k_bd270804e8: T,
     pub k_bd270904e8: T,
+    pub k_bd382a8d35: T,
     pub k_bd3fec9447: T,
     pub k_bd49000970: T,
     pub k_bd4df2e564: T,
@@ -5432,10 +5690,8 @@ pub struct Prepared<T> {
     pub k_bd68ab1f36: T,
     pub k_bd6c8f6662: T,
     pub k_bd7695a100: T,
-    pub k_bd7847e4df: T,
     pub k_bd7c6c83ee: T,
     pub k_bd886bee2f: T,
-    pub k_bd891d3e2f: T,
     pub k_bd8d333784: T,
     pub k_bd96c09a05: T,
     pub k_bd972069c9: T,
@@ -5458,14 +5714,13 @@ pub struct Prepared<T> {
     pub k_be18aae380: T,
     pub k_be29e08301: T,
     pub k_be2e799bfc: T,
-    pub k_be33c227a8: T,
+    pub k_be35a5c992: T,
     pub k_be38b651e2: T,
     pub k_be3bf107be: T,
+    pub k_be41152d1f: T,
     pub k_be423dce0a: T,
     pub k_be5f12df10: T,
     pub k_be5f4cf5cf: T,
-    pub k_be6786e552: T,
-    pub k_be6e527083: T,
     pub k_be79665fd5: T,
     pub k_be7a5c679a: T,
     pub k_be88c0a73c: T,
@@ -5483,7 +5738,7 @@ pub struct Prepared<T> {
     pub k_bed8831e1b: T,
     pub k_bedc072e96: T,
     pub k_bee2c8908f: T,
-    pub k_bf0c30a4ae: T,
+    pub k_bee9fb6cb7: T,
     pub k_bf2fda5c4c: T,
     pub k_bf32bd6b4f: T,
     pub k_bf3eb1cbc9: T,
@@ -5498,16 +5753,16 @@ pub struct Prepared<T> {
     pub k_bf6e2368cd: T,
     pub k_bf6e2468cd: T,
     pub k_bf6f5e0e10: T,
-    pub k_bf7e270461: T,
     pub k_bf96d479d8: T,
     pub k_bf9c2043d1: T,
+    pub k_bfb1f1a8be: T,
+    pub k_bfb571e182: T,
     pub k_bfc1a5ef55: T,
     pub k_bfc9befed6: T,
     pub k_bfcc80a37c: T,
     pub k_bfccfa65a9: T,
     pub k_bfcd52fff3: T,
     pub k_bfda18f5a1: T,
-    pub k_bfdc6fd95b: T,
     pub k_bfde8b29e7: T,
     pub k_bff7a81d76: T,
     pub k_c00576106e: T,
@@ -5519,6 +5774,8 @@ pub struct Prepared<T> {
     pub k_c02fac5bf6: T,
     pub k_c037323efd: T,
     pub k_c037353efd: T,
+    pub k_c04057bf50: T,
+    pub k_c05a68074f: T,
     pub k_c05c124349: T,
     pub k_c05c134349: T,
     pub k_c05c154349: T,
@@ -5539,7 +5796,6 @@ pub struct Prepared<T> {
     pub k_c0c4181cf3: T,
     pub k_c0c85a5f0e: T,
     pub k_c0d12ba986: T,
-    pub k_c0d1cfc5dc: T,
     pub k_c0e0e914ce: T,
     pub k_c0e2d36f33: T,
     pub k_c0e6b9da48: T,
@@ -5562,11 +5818,8 @@ pub struct Prepared<T> {
     pub k_c1adcf2c5f: T,
     pub k_c1ba39a735: T,
     pub k_c1be1e3a4f: T,
-    pub k_c1c3c18969: T,
-    pub k_c1c5c6caf5: T,
-    pub k_c1c7a72353: T,
-    pub k_c1d139ebd1: T,
-    pub k_c1d3a97da1: T,
+    pub k_c1c461e651: T,
+    pub k_c1ce88bd77: T,
     pub k_c1dd286f60: T,
     pub k_c1e1cf37fd: T,
     pub k_c1e1d137fd: T,
@@ -5574,6 +5827,7 @@ pub struct Prepared<T> {
     pub k_c21836681c: T,
     pub k_c21d458fac: T,
     pub k_c222aa996d: T,
+    pub k_c223a56bbc: T,
     pub k_c2274b5017: T,
     pub k_c22c2250c1: T,
     pub k_c22c2550c1: T,
@@ -5602,43 +5856,48 @@ pub struct Prepared<T> {
     pub k_c2f178c253: T,
     pub k_c2fe1bafb3: T,
     pub k_c300cc1707: T,
-    pub k_c331f84920: T,
+    pub k_c3269b9476: T,
     pub k_c33732ab49: T,
     pub k_c348728bda: T,
+    pub k_c35644bb22: T,
     pub k_c3672633e6: T,
     pub k_c387419dc6: T,
     pub k_c38800d215: T,
     pub k_c388eb9883: T,
+    pub k_c39a546afd: T,
     pub k_c3b3f36b9d: T,
     pub k_c3cc2e173f: T,
     pub k_c3dc01a3e9: T,
     pub k_c3e23992d4: T,
-    pub k_c3f995597c: T,
+    pub k_c403b10b41: T,
     pub k_c42230ca58: T,
     pub k_c427c54f13: T,
     pub k_c431804016: T,
+    pub k_c43658fa0c: T,
     pub k_c43b670236: T,
     pub k_c43f863186: T,
     pub k_c44367a91b: T,
     pub k_c44fe5b8d4: T,
     pub k_c456716bb1: T,
     pub k_c457899c50: T,
-    pub k_c45d23974b: T,
     pub k_c45ee223e2: T,
     pub k_c466139eb1: T,
     pub k_c47c2b563a: T,
+    pub k_c48eb91230: T,
     pub k_c4d9a7094a: T,
     pub k_c4e21f1295: T,
     pub k_c4ef41d3d3: T,
     pub k_c4f911e7ba: T,
     pub k_c5049b083d: T,
+    pub k_c5076192be: T,
     pub k_c50765727f: T,
+    pub k_c51a55ba65: T,
     pub k_c51d14f6dd: T,
+    pub k_c525811dc3: T,
     pub k_c532b9346b: T,
     pub k_c5395719c7: T,
     pub k_c548c2e50c: T,
     pub k_c557b5a0db: T,
-    pub k_c560622dbb: T,
     pub k_c56806b750: T,
     pub k_c5757e7867: T,
     pub k_c575928be1: T,
@@ -5649,9 +5908,13 @@ pub struct Prepared<T> {
     pub k_c5a4c8ac92: T,
     pub k_c5b86ead49: T,
     pub k_c5bf4c64dc: T,
+    pub k_c60bdbd380: T,
+    pub k_c6158f0144: T,
     pub k_c6187fd2e0: T,
     pub k_c62221b735: T,
     pub k_c62911f242: T,
+    pub k_c62af460d8: T,
+    pub k_c62cae2875: T,
     pub k_c63a606394: T,
     pub k_c65e243e6d: T,
     pub k_c660deeb5c: T,
@@ -5664,7 +5927,10 @@ pub struct Prepared<T> {
     pub k_c69f099633: T,
     pub k_c6a2992f63: T,
     pub k_c6b0ca882d: T,
+    pub k_c6b598094d: T,
     pub k_c6c25611f1: T,
+    pub k_c6c578f328: T,
+    pub k_c6ca878ff5: T,
     pub k_c6cb113195: T,
     pub k_c6d3e8fb59: T,
     pub k_c6dd86df2b: T,
@@ -5683,12 +5949,13 @@ pub struct Prepared<T> {
     pub k_c715c73173: T,
     pub k_c71ccc2d3c: T,
     pub k_c72a901a35: T,
-    pub k_c72f67dd97: T,
     pub k_c732a9e46b: T,
     pub k_c742378302: T,
     pub k_c7433b7812: T,
     pub k_c757ed41c6: T,
     pub k_c7620c139f: T,
+    pub k_c764c41791: T,
+    pub k_c76d9d81be: T,
     pub k_c7762f04f6: T,
     pub k_c7763004f6: T,
     pub k_c7763104f6: T,
@@ -5701,6 +5968,7 @@ pub struct Prepared<T> {
     pub k_c7a59b8258: T,
     pub k_c7c86c3066: T,
     pub k_c7d0be12b8: T,
+    pub k_c7d633fdcb: T,
     pub k_c7da0162eb: T,
     pub k_c7e9a292ac: T,
     pub k_c7ec6c175d: T,
@@ -5711,6 +5979,7 @@ pub struct Prepared<T> {
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
+    pub k_c83eaa6616: T,
     pub k_c84541ec11: T,
     pub k_c84542ec11: T,
     pub k_c84543ec11: T,
@@ -5735,20 +6004,19 @@ pub struct Prepared<T> {
     pub k_c905343e5c: T,
     pub k_c917374414: T,
     pub k_c91f63032e: T,
-    pub k_c94037fe31: T,
     pub k_c962f4557b: T,
     pub k_c96edd14e0: T,
     pub k_c977c8052f: T,
-    pub k_c9818de63b: T,
     pub k_c981b1acdf: T,
-    pub k_c98a42a882: T,
+    pub k_c992a88c21: T,
     pub k_c9a52b37b2: T,
     pub k_c9be861b1a: T,
     pub k_c9c2855c29: T,
+    pub k_c9cf23d85f: T,
     pub k_c9e3fe7d08: T,
     pub k_c9e4418fde: T,
     pub k_c9e7d2f2f3: T,
-    pub k_ca102f51b2: T,
+    pub k_ca1bdd7706: T,
     pub k_ca1d341608: T,
     pub k_ca23c1be3c: T,
     pub k_ca23e955af: T,
@@ -5756,10 +6024,10 @@ pub struct Prepared<T> {
     pub k_ca48a0bf4f: T,
     pub k_ca4d613a4b: T,
     pub k_ca4ef266d6: T,
+    pub k_ca594e6ee1: T,
     pub k_ca6575247c: T,
     pub k_ca68ec3f3e: T,
     pub k_ca71ab37fe: T,
-    pub k_ca842f0d01: T,
     pub k_ca8b00e2bd: T,
     pub k_ca92fd6ed4: T,
     pub k_ca92fe6ed4: T,
@@ -5775,7 +6043,6 @@ pub struct Prepared<T> {
     pub k_cae9707f31: T,
     pub k_caf19fad41: T,
     pub k_cb04da0ef9: T,
-    pub k_cb0cfe7cc4: T,
     pub k_cb11aa7d89: T,
     pub k_cb2498d717: T,
     pub k_cb3456fa37: T,
@@ -5785,6 +6052,7 @@ pub struct Prepared<T> {
     pub k_cb34604d43: T,
     pub k_cb354446ad: T,
     pub k_cb3bf594ea: T,
+    pub k_cb40289f33: T,
     pub k_cb40d305a8: T,
     pub k_cb486d6210: T,
     pub k_cb5e0206f7: T,
@@ -5793,19 +6061,22 @@ pub struct Prepared<T> {
     pub k_cb733d7d20: T,
     pub k_cb77e50c3a: T,
     pub k_cb82dc8f0b: T,
-    pub k_cb8df22d24: T,
+    pub k_cb8b8e9e5d: T,
     pub k_cb914c31b3: T,
     pub k_cb949734d6: T,
     pub k_cb98df3542: T,
     pub k_cbad65ee65: T,
+    pub k_cbbb9e42f4: T,
     pub k_cbed83091f: T,
+    pub k_cbee9ca000: T,
     pub k_cbf77a99c6: T,
     pub k_cbf9cd1c1a: T,
     pub k_cc07ce4e27: T,
     pub k_cc1211e5bb: T,
     pub k_cc1cfa5aee: T,
     pub k_cc1efae432: T,
-    pub k_cc38b34956: T,
+    pub k_cc1f52d5a1: T,
+    pub k_cc1f76483e: T,
     pub k_cc3c3f6582: T,
     pub k_cc3c416582: T,
     pub k_cc3c426582: T,
@@ -5813,20 +6084,19 @@ pub struct Prepared<T> {
     pub k_cc49ee8f63: T,
     pub k_cc4adda2a1: T,
     pub k_cc4f31d2b6: T,
-    pub k_cc59bd4c9d: T,
     pub k_cc5a7416c1: T,
-    pub k_cc6275ea65: T,
     pub k_cc639a4bcc: T,
     pub k_cc66a13181: T,
+    pub k_cc76da60e6: T,
     pub k_cc79d7b14e: T,
     pub k_cc91aca470: T,
     pub k_cca7088a18: T,
     pub k_cca81ca725: T,
     pub k_ccb0429551: T,
-    pub k_ccd223ca26: T,
     pub k_ccd3d96822: T,
     pub k_ccd6a7b1b7: T,
     pub k_ccdc161cf5: T,
+    pub k_ccdd95bd44: T,
     pub k_cce0b22ed8: T,
     pub k_cce4638974: T,
     pub k_ccec634479: T,
@@ -5836,24 +6106,23 @@ pub struct Prepared<T> {
     pub k_cd32288ce2: T,
     pub k_cd411eb388: T,
     pub k_cd477f5279: T,
-    pub k_cd5d4d8c7a: T,
     pub k_cd649e1d19: T,
     pub k_cd67c672d8: T,
-    pub k_cd8817be5e: T,
     pub k_cd8f8fb91c: T,
     pub k_cd9a9566d6: T,
     pub k_cd9cf6566a: T,
     pub k_cd9f3cf21c: T,
+    pub k_cda174ad43: T,
     pub k_cdabd7030d: T,
     pub k_cdc1970e08: T,
     pub k_cdc582cd45: T,
     pub k_cdc9a51f3c: T,
     pub k_cdd18f043c: T,
+    pub k_cdd61b64e3: T,
     pub k_cdf338b75d: T,
     pub k_cdf34a7588: T,
     pub k_cdf87368d5: T,
     pub k_ce01f6ceae: T,
-    pub k_ce06ebf7bd: T,
     pub k_ce098bd516: T,
     pub k_ce098cd516: T,
     pub k_ce0c19f273: T,
@@ -5865,6 +6134,8 @@ pub struct Prepared<T> {
     pub k_ce2e030122: T,
     pub k_ce3e22bf59: T,
     pub k_ce4a4f0086: T,
+    pub k_ce4b31c16c: T,
+    pub k_ce512edb6c: T,
     pub k_ce5c222995: T,
     pub k_ce666ee528: T,
     pub k_ce6e1294f7: T,
@@ -5877,17 +6148,17 @@ pub struct Prepared<T> {
     pub k_ceb4c6688d: T,
     pub k_cec09c35b4: T,
     pub k_cec977b881: T,
-    pub k_ced685bf52: T,
+    pub k_cec9ca93de: T,
     pub k_cedd477af5: T,
     pub k_cee3c361fb: T,
     pub k_cee3f1be9c: T,
     pub k_cef7ffb517: T,
     pub k_cf05ec29de: T,
-    pub k_cf06641b10: T,
     pub k_cf11399ca0: T,
     pub k_cf113a9ca0: T,
     pub k_cf113b9ca0: T,
     pub k_cf11409ca0: T,
+    pub k_cf1675fb86: T,
     pub k_cf1a7206bc: T,
     pub k_cf1db5e33d: T,
     pub k_cf1f7feeb4: T,
@@ -5897,6 +6168,8 @@ pub struct Prepared<T> {
     pub k_cf3cf44884: T,
     pub k_cf3cf64884: T,
     pub k_cf3cf74884: T,
+    pub k_cf48525c82: T,
+    pub k_cf4d2fc7b9: T,
     pub k_cf4feac765: T,
     pub k_cf64fb6c5d: T,
     pub k_cf6b891729: T,
@@ -5908,28 +6181,30 @@ pub struct Prepared<T> {
     pub k_cfa47f6246: T,
     pub k_cfacff6f2c: T,
     pub k_cfb2bb3609: T,
-    pub k_cfb5c8c658: T,
     pub k_cfb6379493: T,
     pub k_cfc292a7e3: T,
     pub k_cfd0589035: T,
-    pub k_cfd9b09b92: T,
     pub k_cfe65511c4: T,
     pub k_cff575443a: T,
+    pub k_cffa4fc8e0: T,
     pub k_d0118225e2: T,
-    pub k_d017f31d35: T,
     pub k_d028e088a7: T,
+    pub k_d02bf38ff0: T,
     pub k_d02cb9e49e: T,
+    pub k_d03803f9d4: T,
+    pub k_d0441ebd19: T,
     pub k_d04683336b: T,
+    pub k_d06b1d65a9: T,
     pub k_d070422204: T,
     pub k_d079dca13f: T,
     pub k_d07a930b3a: T,
     pub k_d08498f10d: T,
     pub k_d0a5bb1623: T,
     pub k_d0b2493983: T,
+    pub k_d0b7de2696: T,
     pub k_d0c4289124: T,
     pub k_d0c6da59bf: T,
     pub k_d0c6e75663: T,
-    pub k_d0d5c99410: T,
     pub k_d0e9f92459: T,
     pub k_d0ee29b348: T,
     pub k_d0f50feb5d: T,
@@ -5944,6 +6219,7 @@ pub struct Prepared<T> {
     pub k_d156a481f7: T,
     pub k_d163bf99ba: T,
     pub k_d16a178eeb: T,
+    pub k_d16b6ad3a4: T,
     pub k_d177ea5734: T,
     pub k_d181bb0414: T,
     pub k_d1881f1a73: T,
@@ -5955,18 +6231,19 @@ pub struct Prepared<T> {
     pub k_d1be267e0f: T,
     pub k_d1be277e0f: T,
     pub k_d1c27f0282: T,
-    pub k_d1d17ff404: T,
+    pub k_d1cd3fc8ec: T,
     pub k_d1dbdac2f6: T,
     pub k_d1dbe0c2f6: T,
     pub k_d1dbe1c2f6: T,
     pub k_d1e155618f: T,
-    pub k_d1ed0a2b6a: T,
     pub k_d2082c2a1c: T,
     pub k_d21533062d: T,
     pub k_d216b25a3a: T,
     pub k_d2179397a1: T,
+    pub k_d21bc48fdc: T,
     pub k_d22d0bf9ef: T,
     pub k_d22e313add: T,
+    pub k_d23cef413d: T,
     pub k_d23e885fda: T,
     pub k_d23f001c01: T,
     pub k_d23f011c01: T,
@@ -5974,6 +6251,8 @@ pub struct Prepared<T> {
     pub k_d23f061c01: T,
     pub k_d24480db43: T,
     pub k_d24dfdb2ee: T,
+    pub k_d2568f37e1: T,
+    pub k_d25dec0b86: T,
     pub k_d2683e73d0: T,
     pub k_d26a3ef2e6: T,
     pub k_d26a41f2e6: T,
@@ -5982,31 +6261,28 @@ pub struct Prepared<T> {
     pub k_d26d899153: T,
     pub k_d27371b2d0: T,
     pub k_d276797b97: T,
-    pub k_d280642803: T,
     pub k_d2859c7fdc: T,
     pub k_d2864a8dc0: T,
     pub k_d288527815: T,
-    pub k_d2933c1fe1: T,
     pub k_d2b46863a7: T,
     pub k_d2c392661e: T,
     pub k_d2cbba1fe4: T,
-    pub k_d2cc4e3851: T,
     pub k_d2cfab1501: T,
-    pub k_d2d523ad6f: T,
     pub k_d2db3fe0f2: T,
     pub k_d2e79daee7: T,
     pub k_d2ecb7760c: T,
+    pub k_d2ef1f4c53: T,
     pub k_d2f2278af8: T,
     pub k_d30376c250: T,
     pub k_d31a1be364: T,
+    pub k_d31defcb1e: T,
     pub k_d333c2796a: T,
     pub k_d357e34cbf: T,
+    pub k_d35c121f70: T,
     pub k_d368dca297: T,
     pub k_d369aea374: T,
     pub k_d371e9320c: T,
-    pub k_d3747d6510: T,
     pub k_d38371205f: T,
-    pub k_d38e1539ad: T,
     pub k_d3931b61f1: T,
     pub k_d395e8e459: T,
     pub k_d3a41763e0: T,
@@ -6020,13 +6296,16 @@ pub struct Prepared<T> {
     pub k_d3c6b99c39: T,
     pub k_d3cbf87a4a: T,
     pub k_d3cc8b4b1d: T,
-    pub k_d3d89a316a: T,
+    pub k_d3d0e65221: T,
+    pub k_d3d58bf836: T,
     pub k_d3df16d6af: T,
+    pub k_d4115e8e9c: T,
     pub k_d41b6ad18f: T,
     pub k_d41ca6e27e: T,
     pub k_d424025e9b: T,
     pub k_d42640cc57: T,
     pub k_d476ee77a3: T,
+    pub k_d482725d39: T,
     pub k_d4944ff0cc: T,
     pub k_d4a8e848be: T,
     pub k_d4ac2ac62e: T,
@@ -6042,7 +6321,8 @@ pub struct Prepared<T> {
     pub k_d4e8d8f242: T,
     pub k_d4ffe706c0: T,
     pub k_d500081127: T,
-    pub k_d50e03bc66: T,
+    pub k_d501e8d5ef: T,
+    pub k_d50d4350ce: T,
     pub k_d51859db22: T,
     pub k_d51c31d281: T,
     pub k_d531ef7d24: T,
@@ -6051,13 +6331,13 @@ pub struct Prepared<T> {
     pub k_d570195e72: T,
     pub k_d57859f14e: T,
     pub k_d586485c86: T,
-    pub k_d59c420071: T,
     pub k_d5a3b36d6e: T,
     pub k_d5a7b45c0b: T,
     pub k_d5d43ea0b7: T,
     pub k_d5ec1792b9: T,
     pub k_d5f6a91a70: T,
     pub k_d5fd27f1af: T,
+    pub k_d6093f9e8a: T,
     pub k_d6149977ee: T,
     pub k_d6177b1277: T,
     pub k_d6300533bd: T,
@@ -6072,6 +6352,7 @@ pub struct Prepared<T> {
     pub k_d676156c0b: T,
     pub k_d69c3fb593: T,
     pub k_d6a7853a78: T,
+    pub k_d6ae298131: T,
     pub k_d6b0b9ea69: T,
     pub k_d6b4997696: T,
     pub k_d6c1303aa7: T,
@@ -6095,10 +6376,12 @@ pub struct Prepared<T> {
     pub k_d7a7154e48: T,
     pub k_d7aa649f92: T,
     pub k_d7aa659f92: T,
+    pub k_d7c04e9b92: T,
     pub k_d7c1bd3fda: T,
     pub k_d7df7353a9: T,
     pub k_d7df7653a9: T,
     pub k_d7ec88aeeb: T,
+    pub k_d7f672e7c3: T,
     pub k_d7f8bd430e: T,
     pub k_d7f8c459d9: T,
     pub k_d7f8c759d9: T,
@@ -6106,7 +6389,6 @@ pub struct Prepared<T> {
     pub k_d80843bf63: T,
     pub k_d80844bf63: T,
     pub k_d80845bf63: T,
-    pub k_d80f99e98d: T,
     pub k_d83c1062c1: T,
     pub k_d8424b6c48: T,
     pub k_d852aad041: T,
@@ -6118,7 +6400,6 @@ pub struct Prepared<T> {
     pub k_d8ae781e0c: T,
     pub k_d8afea4bf0: T,
     pub k_d8b05b021c: T,
-    pub k_d8d0ee70ee: T,
     pub k_d8d1ddaf3c: T,
     pub k_d8e69a1e15: T,
     pub k_d8e8649b2e: T,
@@ -6128,56 +6409,55 @@ pub struct Prepared<T> {
     pub k_d8fa0011bb: T,
     pub k_d9061e8856: T,
     pub k_d91bcf94ed: T,
+    pub k_d9242df41a: T,
     pub k_d92ee356d7: T,
     pub k_d9383e194c: T,
     pub k_d95a30b9e4: T,
     pub k_d95febe5ad: T,
+    pub k_d966293481: T,
     pub k_d97170112b: T,
     pub k_d977a7d022: T,
     pub k_d980e8e9da: T,
     pub k_d988e5a924: T,
     pub k_d99e768940: T,
-    pub k_d9a1307539: T,
     pub k_d9a6c82943: T,
+    pub k_d9abaa3455: T,
     pub k_d9af1e42e5: T,
     pub k_d9c74898a0: T,
     pub k_d9ce4a360d: T,
     pub k_d9e0d272e9: T,
     pub k_d9eb3327ea: T,
-    pub k_d9f300c029: T,
-    pub k_d9fc1d48a9: T,
     pub k_da08c8180f: T,
     pub k_da19771fa4: T,
     pub k_da2196dc10: T,
+    pub k_da258d82f2: T,
     pub k_da3c2518dc: T,
     pub k_da44beeaa2: T,
     pub k_da47673d91: T,
     pub k_da50f96810: T,
     pub k_da67be2e5d: T,
     pub k_da752a3381: T,
+    pub k_da780225d3: T,
     pub k_da828e03f7: T,
     pub k_da8c349f6d: T,
+    pub k_da9269dcbb: T,
     pub k_da93107645: T,
     pub k_da9de84368: T,
-    pub k_da9df37cec: T,
     pub k_daa6364383: T,
     pub k_dab9208fce: T,
     pub k_dacdd21de7: T,
-    pub k_dae44599b9: T,
-    pub k_daf9189521: T,
+    pub k_daf49286f6: T,
     pub k_dafa7e5ac0: T,
     pub k_db0092bcec: T,
     pub k_db06786a57: T,
     pub k_db2075f090: T,
     pub k_db20bae850: T,
-    pub k_db364cc026: T,
-    pub k_db4fe6e837: T,
+    pub k_db596c9b67: T,
     pub k_db7b3e3ba7: T,
     pub k_db7f6af870: T,
     pub k_db83deb97c: T,
     pub k_db899e5bcf: T,
     pub k_dba7b49ec9: T,
-    pub k_dbccfaae18: T,
     pub k_dbd5edbbd9: T,
     pub k_dbd925e098: T,
     pub k_dbddfde5ec: T,
@@ -6190,49 +6470,52 @@ pub struct Prepared<T> {
     pub k_dc1d5cdb29: T,
     pub k_dc298ede61: T,
     pub k_dc31439730: T,
-    pub k_dc385568ff: T,
     pub k_dc386dc513: T,
     pub k_dc3c867c4c: T,
     pub k_dc3d909de6: T,
+    pub k_dc4a41619c: T,
     pub k_dc4ba714eb: T,
     pub k_dc5958b7bd: T,
     pub k_dc5cbad81f: T,
+    pub k_dc5d948de2: T,
     pub k_dc62cc4f94: T,
     pub k_dc62cd4f94: T,
     pub k_dc81be29f2: T,
     pub k_dc9f4c79f4: T,
     pub k_dca63d509d: T,
+    pub k_dcaea4021e: T,
     pub k_dcb1e688bf: T,
-    pub k_dcc976a6de: T,
     pub k_dccc83ccbd: T,
     pub k_dce5944898: T,
     pub k_dd27d4a3e5: T,
+    pub k_dd2844826c: T,
     pub k_dd33d4fa3d: T,
-    pub k_dd3f5e0e98: T,
     pub k_dd481bc6d2: T,
+    pub k_dd4f01e822: T,
     pub k_dd61a1502e: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
     pub k_dd6abdbb8e: T,
     pub k_dd6c40f203: T,
+    pub k_dd741d5edf: T,
     pub k_dd80ce1297: T,
     pub k_dd94b138a6: T,
     pub k_dd9c545c97: T,
     pub k_dd9d8b9d20: T,
+    pub k_dd9fc9edfc: T,
     pub k_dda37afbc1: T,
     pub k_ddaf6b314a: T,
-    pub k_ddbd6f64f1: T,
     pub k_ddc067923d: T,
     pub k_ddc415b444: T,
-    pub k_ddcc000cf1: T,
     pub k_ddd3939b73: T,
     pub k_dddbb7918a: T,
     pub k_dde3f6921a: T,
-    pub k_ddebd74905: T,
     pub k_de1c302402: T,
+    pub k_de1de12624: T,
     pub k_de1f81b004: T,
     pub k_de4f29e4cc: T,
     pub k_de68cd0999: T,
+    pub k_de7587bee3: T,
     pub k_de83ba15bf: T,
     pub k_de8abb6157: T,
     pub k_de98da232e: T,
@@ -6249,18 +6532,20 @@ pub struct Prepared<T> {
     pub k_deb73a68ea: T,
     pub k_deb73b68ea: T,
     pub k_dec4c7a86d: T,
+    pub k_deccd785d7: T,
     pub k_decf171246: T,
     pub k_ded7b97cae: T,
     pub k_dee04eaf82: T,
+    pub k_dee2608b1b: T,
+    pub k_defabd46fb: T,
     pub k_df0b4e56dc: T,
     pub k_df1842fdb3: T,
-    pub k_df21490c75: T,
     pub k_df49d426b2: T,
     pub k_df4b57bef4: T,
     pub k_df504da996: T,
-    pub k_df595ab697: T,
     pub k_df65dd6e54: T,
     pub k_df720efe9d: T,
+    pub k_df74c04e59: T,
     pub k_df8081d610: T,
     pub k_df8d5589ab: T,
     pub k_df8d5689ab: T,
@@ -6282,7 +6567,6 @@ pub struct Prepared<T> {
     pub k_e020d64388: T,
     pub k_e020d94388: T,
     pub k_e0383c1bdd: T,
-    pub k_e064842638: T,
     pub k_e06c4a56ec: T,
     pub k_e081393130: T,
     pub k_e0852e6aa3: T,
@@ -6290,26 +6574,32 @@ pub struct Prepared<T> {
     pub k_e0bf581901: T,
     pub k_e0c903c132: T,
     pub k_e0cdd9c8f9: T,
+    pub k_e0d101a7b7: T,
     pub k_e0dc2357a9: T,
     pub k_e0dd15f323: T,
     pub k_e0e17f4f57: T,
+    pub k_e0e309ee84: T,
     pub k_e0f698c254: T,
     pub k_e10b7fa09c: T,
-    pub k_e1125e5175: T,
-    pub k_e1173573c0: T,
     pub k_e121c59a60: T,
     pub k_e12a4d12c6: T,
     pub k_e138d48de0: T,
     pub k_e13d2f506d: T,
+    pub k_e13f7fb9f1: T,
     pub k_e140668402: T,
+    pub k_e143f796ce: T,
     pub k_e166a2fc2b: T,
     pub k_e1688c919d: T,
+    pub k_e169190a5b: T,
     pub k_e1699d8f46: T,
     pub k_e1763dca8a: T,
+    pub k_e1a8e42ad0: T,
     pub k_e1ab22d0c9: T,
     pub k_e1b4115480: T,
+    pub k_e1bc7e2847: T,
     pub k_e1bdb48d79: T,
     pub k_e1bf62cdb8: T,
+    pub k_e1c7af63cf: T,
     pub k_e1d2c393a0: T,
     pub k_e1e3a0f7ab: T,
     pub k_e20935f056: T,
@@ -6333,14 +6623,14 @@ pub struct Prepared<T> {
     pub k_e296ea8867: T,
     pub k_e296ed8867: T,
     pub k_e29de2d0a8: T,
-    pub k_e2a0ee456a: T,
     pub k_e2af377157: T,
     pub k_e2b688e85f: T,
     pub k_e2c7ca14ee: T,
-    pub k_e2df9f5156: T,
     pub k_e303dce52c: T,
+    pub k_e30c888cad: T,
     pub k_e30e3699dd: T,
     pub k_e31b57363f: T,
+    pub k_e327efe6ed: T,
     pub k_e32c75d357: T,
     pub k_e330be218f: T,
     pub k_e33915b3b4: T,
@@ -6355,20 +6645,20 @@ pub struct Prepared<T> {
     pub k_e37144836d: T,
     pub k_e3774ad9da: T,
     pub k_e379a5974d: T,
-    pub k_e37dac162d: T,
     pub k_e37fdb8804: T,
     pub k_e386beea4d: T,
     pub k_e387291aaf: T,
     pub k_e38b61a01e: T,
     pub k_e38f303506: T,
     pub k_e3974d50d2: T,
-    pub k_e3a155b4b3: T,
     pub k_e3abd5b0d7: T,
+    pub k_e3b0f4b20e: T,
     pub k_e3c7f234a3: T,
     pub k_e3d160843c: T,
     pub k_e3d163843c: T,
     pub k_e3d4560fb4: T,
     pub k_e3eed316fa: T,
+    pub k_e40846138f: T,
     pub k_e408dc9d59: T,
     pub k_e40900c3e7: T,
     pub k_e42e30d656: T,
@@ -6383,6 +6673,7 @@ pub struct Prepared<T> {
     pub k_e4634f7289: T,
     pub k_e476be9011: T,
     pub k_e478d5dc55: T,
+    pub k_e481089fad: T,
     pub k_e4820afb91: T,
     pub k_e49ef9661e: T,
     pub k_e4a0171872: T,
@@ -6391,32 +6682,41 @@ pub struct Prepared<T> {
     pub k_e4d556fcf9: T,
     pub k_e4d91fefb7: T,
     pub k_e4e2b0e837: T,
+    pub k_e4eff65be1: T,
     pub k_e4f0648dc7: T,
+    pub k_e4f1d2c74b: T,
+    pub k_e4fc490b00: T,
     pub k_e4ff1c8230: T,
     pub k_e508d8a242: T,
     pub k_e52a7e61d9: T,
+    pub k_e53641f788: T,
+    pub k_e53f940051: T,
     pub k_e545703fc9: T,
+    pub k_e55d9d430b: T,
+    pub k_e568c9494f: T,
     pub k_e56d0f188a: T,
+    pub k_e578e2fd4c: T,
     pub k_e57a0f12f1: T,
     pub k_e58701af95: T,
     pub k_e598cd0b3b: T,
     pub k_e5a48b1a6e: T,
-    pub k_e5bee10670: T,
     pub k_e5c8c2988d: T,
     pub k_e5db917243: T,
     pub k_e5dccff5ab: T,
+    pub k_e5e6e35422: T,
     pub k_e5eb0af87c: T,
     pub k_e5feaeeaca: T,
     pub k_e62889e57c: T,
     pub k_e62a707071: T,
     pub k_e62e1a13f0: T,
     pub k_e62f487817: T,
+    pub k_e633553e21: T,
     pub k_e63a7756ee: T,
     pub k_e63c9d814c: T,
     pub k_e660b975aa: T,
+    pub k_e661ef9139: T,
     pub k_e66cfb0c86: T,
     pub k_e67781c9a7: T,
-    pub k_e68e1587bd: T,
     pub k_e6905b98f7: T,
     pub k_e691341c12: T,
     pub k_e6a185e140: T,
@@ -6432,6 +6732,7 @@ pub struct Prepared<T> {
     pub k_e6fdc902ee: T,
     pub k_e71e840ee3: T,
     pub k_e73df69bca: T,
+    pub k_e741ee9715: T,
     pub k_e748e630f6: T,
     pub k_e75d29a51c: T,
     pub k_e772bec18b: T,
@@ -6442,23 +6743,30 @@ pub struct Prepared<T> {
     pub k_e79fb363f2: T,
     pub k_e79fb463f2: T,
     pub k_e7a66c54e1: T,
+    pub k_e7ac8338a8: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_e7bb81227c: T,
     pub k_e7c1032dc9: T,
+    pub k_e7c63cbcf3: T,
     pub k_e7c79ae598: T,
     pub k_e7d62a6cf3: T,
-    pub k_e7dfc40726: T,
     pub k_e7e2484dc7: T,
     pub k_e7f40bd470: T,
     pub k_e7f56860c9: T,
     pub k_e7fea051ee: T,
+    pub k_e808864492: T,
     pub k_e80e5fa598: T,
+    pub k_e81dcc1f3d: T,
     pub k_e82f9a1e9f: T,
     pub k_e83197e800: T,
     pub k_e83ab12cc2: T,
+    pub k_e842167bd1: T,
+    pub k_e85c4adfbc: T,
     pub k_e87533c9ed: T,
+    pub k_e87b540aee: T,
     pub k_e884b2daf9: T,
+    pub k_e89b7e3dba: T,
     pub k_e8adafc70a: T,
     pub k_e8cc2ab789: T,
     pub k_e8d870733c: T,
@@ -6471,22 +6779,21 @@ pub struct Prepared<T> {
     pub k_e91a588ded: T,
     pub k_e91bccc471: T,
     pub k_e94f56549f: T,
+    pub k_e950a92f48: T,
     pub k_e95148a132: T,
     pub k_e95e3ada6e: T,
+    pub k_e973b51657: T,
     pub k_e97ab564ec: T,
     pub k_e98e77af89: T,
     pub k_e99ee1e48c: T,
     pub k_e9bbf633d0: T,
     pub k_e9c22e5aff: T,
     pub k_e9c933af67: T,
-    pub k_e9cc17c54e: T,
-    pub k_e9e77ca19f: T,
     pub k_e9eb327cd8: T,
+    pub k_e9ee60e174: T,
     pub k_e9fec578a2: T,
-    pub k_ea10f05a01: T,
     pub k_ea172390fe: T,
     pub k_ea2626b44b: T,
-    pub k_ea2c26fb99: T,
     pub k_ea3009ffb3: T,
     pub k_ea3be3144e: T,
     pub k_ea45958062: T,
@@ -6496,7 +6803,6 @@ pub struct Prepared<T> {
     pub k_ea534e4dcc: T,
     pub k_ea53504dcc: T,
     pub k_ea556beec5: T,
-    pub k_ea5fbfc73e: T,
     pub k_ea7379b339: T,
     pub k_ea7b1ad917: T,
     pub k_ea80a59228: T,
@@ -6512,15 +6818,19 @@ pub struct Prepared<T> {
     pub k_eacfc2738a: T,
     pub k_eaf0639f50: T,
     pub k_eaf179f60e: T,
+    pub k_eb051bef70: T,
     pub k_eb325c26e5: T,
+    pub k_eb4ce1d0eb: T,
     pub k_eb509e625d: T,
     pub k_eb5b894048: T,
     pub k_eb62bdae09: T,
     pub k_eb69de3ec0: T,
     pub k_eb9305c829: T,
+    pub k_eb946c6997: T,
     pub k_eb9b3c3fef: T,
     pub k_eb9bc41a2a: T,
     pub k_eba0208398: T,
+    pub k_eba838a378: T,
     pub k_ebc20cb9eb: T,
     pub k_ebcb0d7e66: T,
     pub k_ebccf7ab5b: T,
@@ -6530,21 +6840,19 @@ pub struct Prepared<T> {
     pub k_ebe1acacfa: T,
     pub k_ebff698ec5: T,
     pub k_ec1705d039: T,
-    pub k_ec1be793cd: T,
     pub k_ec20b54f76: T,
     pub k_ec3b1cb028: T,
     pub k_ec3b809b60: T,
     pub k_ec462419bb: T,
-    pub k_ec4e9cefe1: T,
-    pub k_ec4eb90a06: T,
     pub k_ec4f0a3eca: T,
+    pub k_ec583a6cfc: T,
     pub k_ec62901fbe: T,
     pub k_ec631b6ac9: T,
+    pub k_ec6c2254d4: T,
     pub k_ec72075ab6: T,
     pub k_ec74b136a5: T,
     pub k_ec8601cdfa: T,
     pub k_eca312d0f6: T,
-    pub k_ecbcc6884d: T,
     pub k_ecc58672f7: T,
     pub k_ecc58b72f7: T,
     pub k_ecc58c72f7: T,
@@ -6558,13 +6866,16 @@ pub struct Prepared<T> {
     pub k_ed1ab84d94: T,
     pub k_ed3426c91d: T,
     pub k_ed4b9d49c9: T,
+    pub k_ed51adb9aa: T,
     pub k_ed65c645eb: T,
     pub k_ed6712da94: T,
     pub k_ed7f2b37fb: T,
     pub k_ed858bf8ac: T,
     pub k_ed88b83d99: T,
     pub k_ed932b081a: T,
-    pub k_edc439ce50: T,
+    pub k_ed972f1922: T,
+    pub k_ed99bb34e7: T,
+    pub k_ed9c032ac9: T,
     pub k_edc809c9ce: T,
     pub k_edea53e326: T,
     pub k_edfbe8879a: T,
@@ -6573,7 +6884,6 @@ pub struct Prepared<T> {
     pub k_ee0501b637: T,
     pub k_ee1c099e89: T,
     pub k_ee3e0eaf51: T,
-    pub k_ee5d4536c5: T,
     pub k_ee5f802e8b: T,
     pub k_ee621a7f93: T,
     pub k_ee643a87ba: T,
@@ -6581,20 +6891,24 @@ pub struct Prepared<T> {
     pub k_ee78d74fc8: T,
     pub k_ee9cc9f8be: T,
     pub k_ee9f42c7a1: T,
+    pub k_eea046b540: T,
     pub k_eea72d31b2: T,
     pub k_eeaabe681d: T,
     pub k_eeb39407cd: T,
     pub k_eebf6a37e6: T,
     pub k_eec627c560: T,
-    pub k_eede404e07: T,
+    pub k_eed4b9340a: T,
+    pub k_eee504ab8a: T,
+    pub k_eee62d3b90: T,
     pub k_eeed68a406: T,
     pub k_eefeb9293f: T,
     pub k_ef0ef0cad8: T,
     pub k_ef3936bce4: T,
     pub k_ef3a37b3f5: T,
     pub k_ef3a8783ad: T,
-    pub k_ef51d518d5: T,
     pub k_ef5330ab76: T,
+    pub k_ef5c0d6281: T,
+    pub k_ef72d10522: T,
     pub k_ef839286a3: T,
     pub k_ef839386a3: T,
     pub k_ef839586a3: T,
@@ -6609,10 +6923,10 @@ pub struct Prepared<T> {
     pub k_efabf9df4b: T,
     pub k_efbd0ffb3c: T,
     pub k_efc6c1d934: T,
+    pub k_efda349415: T,
     pub k_efdfd73616: T,
     pub k_efee716141: T,
     pub k_eff5015cf9: T,
-    pub k_effbd563c3: T,
     pub k_f012f97c48: T,
     pub k_f01529cf37: T,
     pub k_f0152acf37: T,
@@ -6621,16 +6935,18 @@ pub struct Prepared<T> {
     pub k_f025c64170: T,
     pub k_f025c74170: T,
     pub k_f025c84170: T,
-    pub k_f03d900466: T,
     pub k_f05310ec05: T,
     pub k_f05ee748f2: T,
     pub k_f05f94d891: T,
+    pub k_f064b4f9e5: T,
     pub k_f06c0e2337: T,
+    pub k_f0718f153d: T,
     pub k_f0985d532f: T,
     pub k_f0b787d76d: T,
     pub k_f0c1eba77f: T,
     pub k_f0cb11ec58: T,
     pub k_f0d2b85be1: T,
+    pub k_f0d2dd7844: T,
     pub k_f0d6a4af8d: T,
     pub k_f0d8299a92: T,
     pub k_f0ec9c1c57: T,
@@ -6641,12 +6957,14 @@ pub struct Prepared<T> {
     pub k_f12d6f8d91: T,
     pub k_f12d708d91: T,
     pub k_f12d728d91: T,
+    pub k_f12d85e531: T,
     pub k_f1334615f7: T,
     pub k_f145e5a2f3: T,
     pub k_f159c4c1ca: T,
     pub k_f163d2ea91: T,
+    pub k_f169b1e25e: T,
+    pub k_f16e1dc9e2: T,
     pub k_f178dcb715: T,
-    pub k_f18a60c1a8: T,
     pub k_f18ebf4675: T,
     pub k_f196e3b62f: T,
     pub k_f1ab2ce7c8: T,
@@ -6655,18 +6973,18 @@ pub struct Prepared<T> {
     pub k_f1ab2fe7c8: T,
     pub k_f1af14651c: T,
     pub k_f1b5272bd4: T,
+    pub k_f1b6820615: T,
     pub k_f1bf398ecd: T,
     pub k_f1cd1bdf1e: T,
-    pub k_f1cda14dec: T,
     pub k_f1ddaf6670: T,
-    pub k_f1e0cc4507: T,
     pub k_f1e4744bf1: T,
-    pub k_f1e7febc43: T,
+    pub k_f1f04a360b: T,
     pub k_f1fc5cc384: T,
     pub k_f212649628: T,
     pub k_f2169f5471: T,
-    pub k_f21b7cc79c: T,
     pub k_f21c74fcf0: T,
+    pub k_f22730f249: T,
+    pub k_f22b2493cf: T,
     pub k_f22dcca0a3: T,
     pub k_f233639235: T,
     pub k_f234a96ec0: T,
@@ -6674,8 +6992,7 @@ pub struct Prepared<T> {
     pub k_f243fe4c38: T,
     pub k_f24572edfa: T,
     pub k_f256e709e3: T,
-    pub k_f26b0e943a: T,
-    pub k_f282f3ea23: T,
+    pub k_f2684bba6c: T,
     pub k_f28b089d45: T,
     pub k_f29658d3ee: T,
     pub k_f29659d3ee: T,
@@ -6689,20 +7006,25 @@ pub struct Prepared<T> {
     pub k_f2ded64376: T,
     pub k_f2e145e6bf: T,
     pub k_f2e7ccb2fc: T,
+    pub k_f2ebb30610: T,
     pub k_f2fdd562ff: T,
+    pub k_f3094ea7a2: T,
     pub k_f30d2b7da1: T,
     pub k_f3226db03a: T,
     pub k_f32d2159eb: T,
+    pub k_f32ea44e89: T,
     pub k_f32fac1cbe: T,
     pub k_f33752c730: T,
     pub k_f340a26faa: T,
     pub k_f3490587d4: T,
     pub k_f36bd7b6e9: T,
     pub k_f3725ca6ca: T,
+    pub k_f372ff01de: T,
     pub k_f37661d998: T,
     pub k_f37664d998: T,
     pub k_f37666d998: T,
     pub k_f37667d998: T,
+    pub k_f387805071: T,
     pub k_f388b5cd7c: T,
     pub k_f39f1d2b94: T,
     pub k_f39fd44b6d: T,
@@ -6715,12 +7037,13 @@ pub struct Prepared<T> {
     pub k_f3c0e3d281: T,
     pub k_f3c0e4d281: T,
     pub k_f3c0e9d281: T,
+    pub k_f3c85d378d: T,
     pub k_f3cdddabcd: T,
     pub k_f3d16ec568: T,
     pub k_f3d5bca868: T,
-    pub k_f3e8017546: T,
+    pub k_f3ebca7687: T,
+    pub k_f3ebd1a068: T,
     pub k_f3f6cba537: T,
-    pub k_f4074546b6: T,
     pub k_f41070ea3a: T,
     pub k_f4266a6202: T,
     pub k_f43fc76890: T,
@@ -6728,16 +7051,21 @@ pub struct Prepared<T> {
     pub k_f45f27a751: T,
     pub k_f462dc8db5: T,
     pub k_f47213da26: T,
+    pub k_f4741528f2: T,
     pub k_f4789d183d: T,
     pub k_f481f16c4c: T,
     pub k_f489a7fecd: T,
     pub k_f48d5cbf71: T,
     pub k_f48f498680: T,
+    pub k_f492ffefd3: T,
+    pub k_f49d3a4b05: T,
     pub k_f4abb0fbec: T,
     pub k_f4cb9c14f8: T,
+    pub k_f4cd9982ff: T,
     pub k_f4d9b47510: T,
     pub k_f4db6e0934: T,
     pub k_f4de0ae233: T,
+    pub k_f4e093c57c: T,
     pub k_f4f0ad158e: T,
     pub k_f5066fe995: T,
     pub k_f511bb72a9: T,
@@ -6745,13 +7073,12 @@ pub struct Prepared<T> {
     pub k_f521aca280: T,
     pub k_f52af9776e: T,
     pub k_f52e0ab92d: T,
+    pub k_f52e3684b8: T,
     pub k_f544644dba: T,
     pub k_f544b53840: T,
-    pub k_f5501562dc: T,
     pub k_f573abf068: T,
     pub k_f5770de2ff: T,
     pub k_f57b66f78f: T,
-    pub k_f5808abbe2: T,
     pub k_f597bbddc1: T,
     pub k_f597bf05d2: T,
     pub k_f59b31588e: T,
@@ -6762,14 +7089,17 @@ pub struct Prepared<T> {
     pub k_f5b5019703: T,
     pub k_f5b5029703: T,
     pub k_f5beb7a170: T,
+    pub k_f5ccfb72b0: T,
     pub k_f5dbc1ca75: T,
     pub k_f5dc220719: T,
+    pub k_f5e361d973: T,
     pub k_f5f0f4620a: T,
     pub k_f5f82dd17b: T,
     pub k_f5fda0b3b6: T,
     pub k_f60bc46601: T,
     pub k_f615dd67d4: T,
     pub k_f61f585394: T,
+    pub k_f6270e5959: T,
     pub k_f6364bcd9d: T,
     pub k_f63ef1569b: T,
     pub k_f63f0909ad: T,
@@ -6782,6 +7112,7 @@ pub struct Prepared<T> {
     pub k_f65625323c: T,
     pub k_f65d1a7d03: T,
     pub k_f66ae28846: T,
+    pub k_f66cbe46fe: T,
     pub k_f6756442d2: T,
     pub k_f67618bd8a: T,
     pub k_f68889ed2a: T,
@@ -6791,7 +7122,6 @@ pub struct Prepared<T> {
     pub k_f697b3ee5e: T,
     pub k_f69c05683b: T,
     pub k_f69e8528a9: T,
-    pub k_f6ac9d3d51: T,
     pub k_f6acb112eb: T,
     pub k_f6addc2275: T,
     pub k_f6c155bc3f: T,
@@ -6800,15 +7130,15 @@ pub struct Prepared<T> {
     pub k_f70b304e93: T,
     pub k_f70c5469e3: T,
     pub k_f70e3de31a: T,
-    pub k_f71871217d: T,
     pub k_f7269fac34: T,
     pub k_f72814c9b8: T,
+    pub k_f72b528ad8: T,
+    pub k_f73152cb03: T,
     pub k_f7430d0951: T,
     pub k_f751877bae: T,
     pub k_f759ba06a1: T,
     pub k_f75c08eecb: T,
     pub k_f76aff82d6: T,
-    pub k_f76d65527f: T,
     pub k_f775dfb9f5: T,
     pub k_f784cfb1a4: T,
     pub k_f7a9e6bba5: T,
@@ -6824,8 +7154,11 @@ pub struct Prepared<T> {
     pub k_f808521d7e: T,
     pub k_f80ecbd993: T,
     pub k_f81aa4c188: T,
+    pub k_f81ce8b352: T,
     pub k_f8282c44ac: T,
     pub k_f83fd658f4: T,
+    pub k_f85ba14577: T,
+    pub k_f85ca64384: T,
     pub k_f85d5bd4c0: T,
     pub k_f869bcee21: T,
     pub k_f880e6d98b: T,
@@ -6848,32 +7181,33 @@ pub struct Prepared<T> {
     pub k_f8ee6b3ca6: T,
     pub k_f90476c72b: T,
     pub k_f904b58ad2: T,
-    pub k_f913c81743: T,
+    pub k_f919c572db: T,
+    pub k_f91a6f6bb0: T,
     pub k_f929d4d602: T,
     pub k_f92b39a507: T,
     pub k_f92e84ef46: T,
+    pub k_f92ea2ce28: T,
     pub k_f92f694a5f: T,
     pub k_f93b1becae: T,
     pub k_f9445c85c9: T,
     pub k_f9512b149a: T,
     pub k_f958f83b53: T,
-    pub k_f95b2a3a96: T,
     pub k_f95f01765a: T,
     pub k_f96a108e72: T,
     pub k_f9755d8bf9: T,
     pub k_f97e833cb7: T,
-    pub k_f98f0f5ef6: T,
     pub k_f9907e9651: T,
-    pub k_f991329d4c: T,
     pub k_f991a64ad5: T,
     pub k_f994c7e8ab: T,
     pub k_f99af24148: T,
     pub k_f9b8b5aeb8: T,
     pub k_f9be483684: T,
     pub k_f9be9256a9: T,
-    pub k_f9d7c0f3e0: T,
+    pub k_f9c1846378: T,
+    pub k_f9d0b2299f: T,
     pub k_f9d801a961: T,
     pub k_f9d9faa03c: T,
+    pub k_f9eb8599c9: T,
     pub k_f9f086f221: T,
     pub k_f9f7e70195: T,
     pub k_fa15243ec8: T,
@@ -6892,6 +7226,7 @@ pub struct Prepared<T> {
     pub k_fa6d4c7a5e: T,
     pub k_fa71d956a7: T,
     pub k_fa7256cd20: T,
+    pub k_fa731fc2bb: T,
     pub k_fa83c012d4: T,
     pub k_fa874373fe: T,
     pub k_fa874573fe: T,
@@ -6910,6 +7245,7 @@ pub struct Prepared<T> {
     pub k_fadac9146f: T,
     pub k_fadacc146f: T,
     pub k_fae5890809: T,
+    pub k_faed078015: T,
     pub k_fafbff2fa2: T,
     pub k_fb03f3b7f6: T,
     pub k_fb06267a11: T,
@@ -6921,15 +7257,20 @@ pub struct Prepared<T> {
     pub k_fb51c6c610: T,
     pub k_fb530cc844: T,
     pub k_fb55b2975b: T,
+    pub k_fb7493ceb6: T,
     pub k_fb76eb143b: T,
     pub k_fb796170d8: T,
     pub k_fb7c981f3f: T,
     pub k_fb91d3a513: T,
     pub k_fb92e67597: T,
+    pub k_fba044a699: T,
+    pub k_fba821110b: T,
+    pub k_fbabd6c75e: T,
     pub k_fbb6390319: T,
     pub k_fbc03feabd: T,
     pub k_fbc055063c: T,
     pub k_fbc8c1a092: T,
+    pub k_fbcb5391b1: T,
     pub k_fbcc1c0f32: T,
     pub k_fbcd0cb1c8: T,
     pub k_fbeec7655f: T,
@@ -6946,28 +7287,33 @@ pub struct Prepared<T> {
     pub k_fc8986e458: T,
     pub k_fc8dbc43a2: T,
     pub k_fca38f0d34: T,
+    pub k_fcad41605f: T,
     pub k_fcb53837ce: T,
     pub k_fcd3594a39: T,
     pub k_fcdc284585: T,
     pub k_fce583dcb4: T,
     pub k_fce9a3caf5: T,
+    pub k_fcf17285ff: T,
+    pub k_fd11410ac0: T,
     pub k_fd2d014617: T,
+    pub k_fd3975a4fd: T,
     pub k_fd412c4015: T,
     pub k_fd412d4015: T,
     pub k_fd412e4015: T,
     pub k_fd41334015: T,
+    pub k_fd4a454024: T,
     pub k_fd5a1a1a4d: T,
     pub k_fd6779bc32: T,
+    pub k_fd83689b5f: T,
     pub k_fd84ac5df1: T,
-    pub k_fd92469fdf: T,
     pub k_fd97c65bf5: T,
     pub k_fd98965e31: T,
     pub k_fda2d8f8cf: T,
+    pub k_fda785b6c3: T,
     pub k_fda7bbf1cb: T,
     pub k_fdb1f61933: T,
     pub k_fdb41e86d6: T,
     pub k_fdc53046ce: T,
-    pub k_fdcbffc915: T,
     pub k_fddf88ba2f: T,
     pub k_fde2b67ba8: T,
     pub k_fe04a8f195: T,
@@ -6984,14 +7330,14 @@ pub struct Prepared<T> {
     pub k_fe49b00a40: T,
     pub k_fe4d9b69f3: T,
     pub k_fe52e33fb0: T,
-    pub k_fe564d76b0: T,
+    pub k_fe547d31dc: T,
     pub k_fe5df774a2: T,
+    pub k_fe5ed1a7b9: T,
     pub k_fe6cec94a0: T,
     pub k_fe75595b7c: T,
     pub k_fe755c5b7c: T,
     pub k_fe755e5b7c: T,
     pub k_fe755f5b7c: T,
-    pub k_fe7d219df6: T,
     pub k_fe83e9a86f: T,
     pub k_fe87119fed: T,
     pub k_fe87129fed: T,
@@ -7008,6 +7354,7 @@ pub struct Prepared<T> {
     pub k_fed995e669: T,
     pub k_fedae48d25: T,
     pub k_fef00d7018: T,
+    pub k_ff096635ca: T,
     pub k_ff2909e3f6: T,
     pub k_ff2aef864e: T,
     pub k_ff30221d12: T,
@@ -7015,11 +7362,13 @@ pub struct Prepared<T> {
     pub k_ff453e0c94: T,
     pub k_ff4558038b: T,
     pub k_ff4cb2ca2c: T,
+    pub k_ff5c026ec3: T,
     pub k_ff5dc9a072: T,
     pub k_ff69c05de6: T,
     pub k_ff6ca828ed: T,
     pub k_ff6ca928ed: T,
     pub k_ff6cae28ed: T,
+    pub k_ff78e3ab83: T,
     pub k_ff8d018440: T,
     pub k_ff8d028440: T,
     pub k_ff8d078440: T,
@@ -7028,11 +7377,10 @@ pub struct Prepared<T> {
     pub k_ff9e007648: T,
     pub k_ff9f649af0: T,
     pub k_ffa2f743cd: T,
-    pub k_ffa66c1450: T,
     pub k_ffc2a30240: T,
     pub k_ffd2440c33: T,
-    pub k_ffd324698e: T,
     pub k_ffddcea2f1: T,
+    pub k_fff1931f8c: T,
     pub k_fff80ac497: T,
     pub k_fffb1deb41: T,
     pub k_ffff9dc879: T,
@@ -7045,7 +7393,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 6377)
+        write!(f, "Prepared {{ {} values }}", 6708)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -7102,22 +7450,21 @@ impl<T: Real> Prepared<T> {
         let k_5f7e8bc761 = h_1fe9c8964e;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
         let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_e50bf6c17f = h_139461169d * ramp_support;
-        let h_ccb440cb18 = h_77c8e3be9f + h_e50bf6c17f;
-        let h_46a97a4668 = h_bb9fa26f7c + h_ccb440cb18;
-        let h_8446ce24de = h_46a97a4668.recip();
-        let h_6aa64b5f4a = h_8446ce24de * h_9ffefc4aa0;
-        let h_dcab1e5d67 = h_23c00a2b54 + h_6aa64b5f4a;
-        let h_e86060a0da = T::c(-2.0) * h_dcab1e5d67;
-        let k_6a325ff932 = h_e86060a0da;
+        let h_97afc34a8a = h_28154c7629 + h_77c8e3be9f;
+        let h_6b94e3fe10 = h_97afc34a8a + h_bb9fa26f7c;
+        let h_e9a8ac71da = h_6b94e3fe10.recip();
+        let h_540e97d6d5 = h_9ffefc4aa0 * h_e9a8ac71da;
+        let h_5d6a3adcf9 = h_23c00a2b54 + h_540e97d6d5;
+        let h_d4eb39b14e = T::c(-2.0) * h_5d6a3adcf9;
+        let k_6a325ff932 = h_d4eb39b14e;
         let h_01f6ef0f22 = k_5f7e8bc761 * k_6a325ff932;
         let k_5aaf9be3ef = h_1fe9c8964e;
         let h_0a189be19c = T::c(0.0) * k_5aaf9be3ef;
         let k_5198c622ae = h_1fe9c8964e;
         let h_0a8f87e275 = k_435fa33984 * k_5198c622ae;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
@@ -7218,6 +7565,11 @@ impl<T: Real> Prepared<T> {
         let h_9b31dcb631 = k_6a325ff932 * k_bea01259cc;
         let k_cbf99c5853 = h_1fe9c8964e;
         let h_9df3c6634c = k_435fa33984 * k_cbf99c5853;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_5832317bce = h_aba9b8dc41 * rocket_mass;
+        let h_6881798312 = -(h_5832317bce);
+        let k_a32de57d4c = h_6881798312;
+        let h_9df70426c7 = k_435fa33984 * k_a32de57d4c;
         let k_fad4ca977b = h_1fe9c8964e;
         let h_9e6a3dfc18 = k_57c56a38a2 * k_fad4ca977b;
         let h_fc69cb6b99 = pivot_z * rocket_mass;
@@ -7233,6 +7585,8 @@ impl<T: Real> Prepared<T> {
         let h_a45dba129d = k_dfe3ce64a0 * k_e6c88f4889;
         let k_07ab11085a = h_1fe9c8964e;
         let h_a4ce078f53 = T::c(0.0) * k_07ab11085a;
+        let k_7988caf5b8 = h_5832317bce;
+        let h_a6e3af02b0 = k_435fa33984 * k_7988caf5b8;
         let k_a0a3083e9d = h_1fe9c8964e;
         let h_a724b6059b = k_435fa33984 * k_a0a3083e9d;
         let k_adb40336c7 = h_1fe9c8964e;
@@ -7269,6 +7623,8 @@ impl<T: Real> Prepared<T> {
         let h_d8ef036283 = k_0755a01802 * k_435fa33984;
         let k_11f670867b = h_1fe9c8964e;
         let h_d921ae034d = T::c(0.0) * k_11f670867b;
+        let k_df31990eb9 = rocket_mass;
+        let h_dbb4324dbb = k_435fa33984 * k_df31990eb9;
         let k_a22e611e39 = h_0e81779363;
         let h_de8dd9a707 = k_435fa33984 * k_a22e611e39;
         let k_dd2a46efe2 = h_e440db9e8a;
@@ -7339,11 +7695,13 @@ impl<T: Real> Prepared<T> {
         let h_782daa6ceb = h_6e3c7a29f3 + h_ab36316764;
         let h_17e0a4b661 = h_b65a71107e * h_b65a71107e;
         let h_a4c113b7e6 = h_17e0a4b661.recip();
-        let h_e7eea91ef4 = T::c(0.016666666666666666) * h_a4c113b7e6;
-        let h_63849d1cab = h_782daa6ceb * h_e7eea91ef4 * ramp_length;
-        let k_00173aa410 = h_63849d1cab;
+        let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
+        let h_95888d7b2a = T::c(0.016666666666666666) * ramp_length;
+        let h_bb5b4e51d5 = h_4ec611ead7 * h_95888d7b2a;
+        let k_00173aa410 = h_bb5b4e51d5;
         let k_001bfcc451 = h_1fe9c8964e;
         let k_00254019f1 = h_0e81779363;
+        let k_00284417e8 = h_1fe9c8964e;
         let k_003dfc36f3 = h_0e81779363;
         let k_00402d2457 = h_c57e2a933e;
         let k_00478e1803 = h_1fe9c8964e;
@@ -7374,9 +7732,12 @@ impl<T: Real> Prepared<T> {
         let h_f4b1e7f792 = h_1fd4936d10 + h_c8d055b729;
         let h_2cb252c774 = T::c(0.00009259259259259259) * h_d3b07c2212 * h_f4b1e7f792;
         let k_004a09d8ce = h_2cb252c774;
+        let k_006b25b0da = h_35ac32db74;
         let k_00768154d9 = h_c57e2a933e;
         let h_21e4471d26 = h_ed4a788427 * rocket_mass;
         let k_0078d126bc = h_21e4471d26;
+        let h_1da98d1ef8 = T::c(2.0) * h_5832317bce;
+        let k_00a47f11bc = h_1da98d1ef8;
         let k_00ae1df1d9 = h_0e81779363;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
@@ -7415,17 +7776,23 @@ impl<T: Real> Prepared<T> {
         let k_00bbe8e212 = h_5035526441;
         let k_00c3399db2 = h_21e4471d26;
         let k_00c54c57ac = h_c57e2a933e;
+        let k_00eb265587 = h_1fe9c8964e;
         let k_00f132f3ba = pivot_x;
         let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
         let k_00fae5c0c0 = h_3e90b964c2;
         let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
         let k_00fbc97607 = h_4f6e71a2e4;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_dfa1a5199b = T::c(-0.016666666666666666) * h_aba9b8dc41;
+        let h_86d368e4f8 = h_64aa0f8809 * h_dfa1a5199b;
+        let k_01097cf2bd = h_86d368e4f8;
         let k_010a252af6 = h_1fe9c8964e;
         let k_011e66f955 = h_0e81779363;
         let h_988058fb41 = T::c(3.141592653589793) * gravity;
         let h_08fc8e5ddb = h_988058fb41 * rocket_mass;
         let h_045ecb5c74 = T::c(-0.005555555555555556) * h_08fc8e5ddb;
         let k_013d960b9e = h_045ecb5c74;
+        let k_0141eb0b7c = h_4f6e71a2e4;
         let h_128f8d949c = T::c(3.0) * pivot_z;
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
         let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
@@ -7440,14 +7807,12 @@ impl<T: Real> Prepared<T> {
         let h_e13bded230 = h_3a10d2f785 * h_bcaa8d1793;
         let k_014d36ef04 = h_e13bded230;
         let k_015ed62a19 = h_0e81779363;
-        let k_01800fdfa5 = h_1fe9c8964e;
-        let h_a7932e5189 = -(pivot_z);
-        let h_35a805d968 = h_a7932e5189 * rocket_mass;
-        let k_018cd78560 = h_35a805d968;
+        let k_015fd9d7db = h_1fe9c8964e;
+        let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
+        let k_018cd78560 = h_eb53bbb13a;
         let h_ad72cd9084 = T::c(3.141592653589793) * rocket_mass;
         let h_bf42b846d7 = T::c(0.005555555555555556) * h_ad72cd9084;
         let k_019ec5fcec = h_bf42b846d7;
-        let k_01ae104cf2 = h_fc69cb6b99;
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
         let k_01b0ceb9d6 = h_fcc68df7f1;
         let h_30681fcf3b = pivot_x * rocket_mass;
@@ -7476,7 +7841,20 @@ impl<T: Real> Prepared<T> {
         let h_544aa7e4c7 = h_04ea829e61 + h_deedda7570;
         let h_2e8bc669e9 = T::c(0.08333333333333333) * h_544aa7e4c7;
         let k_0201bc30d3 = h_2e8bc669e9;
+        let h_e073948109 = T::c(0.16666666666666666) * h_544aa7e4c7;
+        let k_0213a2f729 = h_e073948109;
+        let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
+        let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
+        let k_0213a3f729 = h_4d4e096633;
+        let h_9c3740e1d7 = T::c(-0.03333333333333333) * h_1fee1cc90a;
+        let k_0213a5f729 = h_9c3740e1d7;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
+        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
+        let k_0213a8f729 = h_f8304ce48d;
         let k_0213cb60f5 = h_bcaa8d1793;
+        let k_021b7a2d1e = h_1fe9c8964e;
         let k_02254a62f8 = h_1fe9c8964e;
         let k_02465a862a = h_0e81779363;
         let h_c99ed670f7 = T::c(0.004761904761904762) * ramp_mass_per_length;
@@ -7488,7 +7866,6 @@ impl<T: Real> Prepared<T> {
         let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
         let h_4fb904898f = T::c(-8.0) * h_29f88c6087;
         let h_3f791a7483 = T::c(57.0) * h_b04482ee9e;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
         let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
         let h_ab0114e29e = h_3bf62ad014 + h_a73bf18c01;
         let h_c7ff59ec23 = h_ab0114e29e * ramp_length;
@@ -7534,7 +7911,6 @@ impl<T: Real> Prepared<T> {
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_026ac83283 = h_557d1a4f1d;
         let k_026cbc7612 = rocket_mass;
-        let k_027732fe9f = h_1fe9c8964e;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_9aacbe9dbb = h_128f8d949c * h_9dcd04426b;
@@ -7552,7 +7928,6 @@ impl<T: Real> Prepared<T> {
         let h_ed43358772 = h_11e022e735 * h_988058fb41;
         let h_db941e9a01 = T::c(0.005555555555555556) * h_ed43358772;
         let k_02a650e3f0 = h_db941e9a01;
-        let k_02a78fd93c = h_35ac32db74;
         let k_02b6a0abc5 = h_36b281030b;
         let k_02b7c02f91 = h_1fe9c8964e;
         let k_02c61a240f = rocket_mass;
@@ -7572,6 +7947,8 @@ impl<T: Real> Prepared<T> {
         let k_03195a056a = h_0e81779363;
         let k_0330bf5cc1 = rocket_mass;
         let k_0334791b3d = h_21e4471d26;
+        let h_97c4b5a00d = h_30681fcf3b * h_aba9b8dc41;
+        let k_034577ff4f = h_97c4b5a00d;
         let k_034fd9392c = h_21e4471d26;
         let k_0350dca0d2 = h_1fe9c8964e;
         let k_0358bb1147 = h_0e81779363;
@@ -7608,23 +7985,22 @@ impl<T: Real> Prepared<T> {
         let h_df39e3fd11 = h_3133b7405f * h_f830adc5bc;
         let h_01921624db = T::c(0.06666666666666667) * h_df39e3fd11;
         let k_03c1092c73 = h_01921624db;
-        let k_03c6486c34 = h_1fe9c8964e;
         let k_03c84fac75 = h_0e81779363;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_966d7a9873 = -(support_d);
         let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
         let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_56b66b8d62 = turret_mass * turret_x;
         let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
-        let h_9cf85dee20 = h_243bfbaaed + h_4eaa8af9f4;
-        let k_03cd25e58a = h_9cf85dee20;
+        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
+        let k_03cd25e58a = h_8690316cae;
         let k_03ce51b302 = h_c57e2a933e;
+        let k_03d14dc369 = h_fc69cb6b99;
         let k_03d70b0b73 = h_1fe9c8964e;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_03d8f240a1 = h_2d778736f7;
@@ -7644,10 +8020,9 @@ impl<T: Real> Prepared<T> {
         let k_0463fcf231 = h_1fe9c8964e;
         let h_2dc471b366 = T::c(-0.16666666666666666) * ramp_mass_per_length;
         let k_04657939f7 = h_2dc471b366;
-        let k_0469f6c56f = h_35ac32db74;
         let h_ad42af8da6 = gravity * stabilizer_mass;
         let k_046a533efb = h_ad42af8da6;
-        let k_046db614db = rocket_mass;
+        let k_046a9ab027 = h_6881798312;
         let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
         let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
         let k_046fb40702 = h_1b40491d85;
@@ -7657,33 +8032,34 @@ impl<T: Real> Prepared<T> {
         let k_04a58ffeed = h_36b281030b;
         let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
         let k_04a6f17120 = h_aa3c533991;
+        let k_04abeb9806 = h_5832317bce;
         let k_04af3252f2 = h_1fe9c8964e;
         let k_04b0846344 = rocket_mass;
-        let k_04b0b7c286 = h_1fe9c8964e;
         let k_04b23eb017 = h_0e81779363;
         let k_04b6870415 = h_0e81779363;
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let k_04bd117e47 = h_f333e14148;
         let k_04bedb568e = rocket_mass;
         let h_445ac66ced = ramp_section_modulus.recip();
+        let h_3c826d6640 = h_445ac66ced * h_c0a22ca4b2;
+        let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
+        let h_631784310d = h_3c826d6640 * h_aaa856d68a;
+        let h_998f9f84d3 = T::c(-12.0) * h_d16e7331ff;
+        let h_cbde80abe0 = h_3c826d6640 * h_998f9f84d3;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
         let h_919cbba54a = h_a862679693.recip();
         let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
-        let h_db8671b91c = T::c(12.0) * ramp_support;
-        let h_238157ef1a = h_5262e8f8fe * h_db8671b91c;
-        let h_998f9f84d3 = T::c(-12.0) * h_d16e7331ff;
-        let h_77aafe1bcc = h_445ac66ced * h_998f9f84d3;
-        let h_56ef834b70 = h_238157ef1a + h_77aafe1bcc;
-        let h_0a5e0777a8 = h_56ef834b70 * ramp_support;
-        let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
-        let h_dfb5ef44b7 = h_445ac66ced * h_aaa856d68a;
-        let h_a0c34ff2b5 = h_0a5e0777a8 + h_dfb5ef44b7;
-        let h_81e98acc3d = h_a0c34ff2b5 * h_c0a22ca4b2;
-        let k_04c2d13ece = h_81e98acc3d;
+        let h_fab9647997 = T::c(12.0) * h_5262e8f8fe;
+        let h_f1bf696a43 = h_2b062210a1 * h_fab9647997;
+        let h_0cebe8c712 = h_cbde80abe0 + h_f1bf696a43;
+        let h_d7b92bb7d2 = h_0cebe8c712 * ramp_support;
+        let h_1af0c66241 = h_631784310d + h_d7b92bb7d2;
+        let k_04c2d13ece = h_1af0c66241;
         let k_04cafabe9b = h_c57e2a933e;
         let k_04cb4e0514 = rocket_mass;
-        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
-        let h_4604118f2b = h_312d9added * h_d16e7331ff;
-        let k_04cca74b37 = h_4604118f2b;
+        let h_e26dcacbd0 = h_c0a22ca4b2 * h_d16e7331ff;
+        let h_e6997e48ff = T::c(-6.0) * h_e26dcacbd0;
+        let k_04cca74b37 = h_e6997e48ff;
         let k_04db88089a = h_30681fcf3b;
         let k_04dc795829 = h_0e81779363;
         let k_04dec5490a = h_0e81779363;
@@ -7691,17 +8067,17 @@ impl<T: Real> Prepared<T> {
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_d2cf5937f4 = h_37c75d0421 * h_ee4c9c1646;
         let k_04f60f76bf = h_d2cf5937f4;
-        let k_050509afc8 = h_0e81779363;
         let k_050f7194a5 = h_42082e17a7;
         let k_0528dcc528 = h_0e81779363;
+        let k_0531596d17 = h_0e81779363;
         let k_053889e3d8 = rocket_mass;
-        let k_0541770d8a = h_1fe9c8964e;
         let k_0544934a79 = h_0e81779363;
+        let k_055d53e2e6 = h_1fe9c8964e;
         let k_057262a9c0 = h_7b40b2fdf4;
         let k_05834a33af = h_0e81779363;
-        let k_05863c4fc3 = h_36b281030b;
         let k_058a6f5dd3 = h_0e81779363;
         let k_059632d7f0 = h_c57e2a933e;
+        let k_059727736b = rocket_mass;
         let k_0597f808ee = h_36b281030b;
         let h_8efe8e27ce = T::c(3.0) * h_43138696bd;
         let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
@@ -7719,6 +8095,7 @@ impl<T: Real> Prepared<T> {
         let k_0599e1829e = h_652e9ea77f;
         let k_059b4df01d = h_0e81779363;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
+        let h_139461169d = T::c(-2.0) * ramp_length;
         let h_13a64ae49a = h_139461169d * h_7a402b5b5c;
         let h_48e4bf45cc = h_7a402b5b5c * h_a09ea164a6;
         let h_e07f1277cd = h_13a64ae49a + h_48e4bf45cc;
@@ -7754,6 +8131,7 @@ impl<T: Real> Prepared<T> {
         let k_05b47b26c1 = h_9c5d099a67;
         let h_45ad47cda4 = T::c(2.0) * pivot_z;
         let h_09a8db8490 = h_45ad47cda4 * h_9dcd04426b;
+        let h_a7932e5189 = -(pivot_z);
         let h_870fd99aa3 = h_1fee1cc90a * h_a7932e5189;
         let h_25c7577e74 = h_09a8db8490 + h_870fd99aa3;
         let h_e0dc533c25 = T::c(-0.08333333333333333) * h_25c7577e74;
@@ -7761,26 +8139,24 @@ impl<T: Real> Prepared<T> {
         let k_05bd82717c = h_0e81779363;
         let k_05c6d9e86a = h_e440db9e8a;
         let h_4973ff9bf1 = T::c(9.0) * h_97fe3ca776;
-        let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
-        let h_ad7247b25e = T::c(-30.0) * h_35043c5da3;
         let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
         let h_21bacd49ec = T::c(26.0) * h_5259e7fcd5;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_58d0e73a59 = h_98215528fe * h_a09ea164a6;
-        let h_7d5f6657eb = h_21bacd49ec + h_58d0e73a59;
-        let h_da687f092c = h_7d5f6657eb * ramp_length;
-        let h_9262570a8f = h_ad7247b25e + h_da687f092c;
-        let h_a0d7f05065 = h_9262570a8f * ramp_length;
-        let h_6257d44d86 = h_4973ff9bf1 + h_a0d7f05065;
-        let h_f9b4dc36a9 = T::c(0.016666666666666666) * h_4f37355a0a * h_6257d44d86;
-        let k_05d9e94f91 = h_f9b4dc36a9;
+        let h_eeb3539b8f = h_48e4bf45cc * ramp_length;
+        let h_c2f736aef0 = h_21bacd49ec + h_eeb3539b8f;
+        let h_00364ea9d5 = h_c2f736aef0 * ramp_length;
+        let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
+        let h_ad7247b25e = T::c(-30.0) * h_35043c5da3;
+        let h_9615dc8e37 = h_00364ea9d5 + h_ad7247b25e;
+        let h_f0cc1845c1 = h_9615dc8e37 * ramp_length;
+        let h_6f5ff5352d = h_4973ff9bf1 + h_f0cc1845c1;
+        let h_abeab5b1b2 = T::c(0.016666666666666666) * h_4f37355a0a * h_6f5ff5352d;
+        let k_05d9e94f91 = h_abeab5b1b2;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let k_05e89ef70f = h_7e2b8bbce4;
         let k_05e9539ef9 = h_0e81779363;
         let k_05f2150dfd = h_fc69cb6b99;
         let k_0607320e6c = h_4f6e71a2e4;
         let k_060b723550 = h_21e4471d26;
-        let k_060befde05 = h_1fe9c8964e;
         let k_060ead1f6b = rocket_mass;
         let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
@@ -7808,6 +8184,8 @@ impl<T: Real> Prepared<T> {
         let h_0b1128c74e = T::c(-0.03333333333333333) * h_64a3138809;
         let k_0673b4a0b6 = h_0b1128c74e;
         let k_06762a2cdc = rocket_mass;
+        let h_8ddbdcc1b5 = T::c(-2.0) * h_5832317bce;
+        let k_0677730af6 = h_8ddbdcc1b5;
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_067a317406 = h_aa8d9a0527;
@@ -7816,7 +8194,11 @@ impl<T: Real> Prepared<T> {
         let k_06982081d9 = h_1fe9c8964e;
         let h_21922de358 = T::c(0.03333333333333333) * h_1fee1cc90a;
         let k_06986e6358 = h_21922de358;
+        let h_559b76efcd = T::c(-0.004761904761904762) * h_aba9b8dc41;
+        let h_43495390f8 = h_544aa7e4c7 * h_559b76efcd;
+        let k_069a934e02 = h_43495390f8;
         let k_069f9c4f71 = h_3e90b964c2;
+        let k_06a24aaa8b = h_0e81779363;
         let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
@@ -7844,6 +8226,7 @@ impl<T: Real> Prepared<T> {
         let h_5c8191176a = h_3133b7405f * h_83244f297c;
         let h_97cac1d278 = T::c(-0.016666666666666666) * h_5c8191176a;
         let k_06aedbb2ab = h_97cac1d278;
+        let k_06b22a2039 = h_1fe9c8964e;
         let k_06b3fe4cfb = h_a7932e5189;
         let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
@@ -7861,38 +8244,38 @@ impl<T: Real> Prepared<T> {
         let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
         let k_06bd905fa6 = h_aed081fe1b;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
         let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
         let k_06bd915fa6 = h_40547a3567;
         let k_06c2dd6cf3 = h_35ac32db74;
-        let k_06c2fc6a9f = h_1fe9c8964e;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
+        let k_06e7f6c8ca = h_8ddbdcc1b5;
         let k_06fa2b535f = rocket_mass;
-        let k_06fd26d498 = h_1fe9c8964e;
         let k_07014ced3e = h_1fe9c8964e;
-        let k_070b5fa684 = h_35a805d968;
+        let k_070b5fa684 = h_eb53bbb13a;
         let k_071ec94b82 = pivot_z;
+        let k_07296c7873 = h_1da98d1ef8;
         let k_0734d95bb0 = h_21922de358;
         let k_073c9940a3 = h_bcaa8d1793;
-        let k_0740b0bb73 = h_35a805d968;
+        let k_0740b0bb73 = h_eb53bbb13a;
         let k_07430d622b = h_7e2b8bbce4;
+        let k_0754e70322 = h_36b281030b;
         let k_075b6294cc = h_c57e2a933e;
         let h_680523816a = T::c(3.141592653589793) * T::c(-0.005555555555555556);
         let k_076322f28e = h_680523816a;
         let k_0764e04abb = rocket_mass;
         let k_076d71805e = h_1fe9c8964e;
-        let k_0778e17ffb = rocket_mass;
         let k_077d0f773e = h_0e81779363;
-        let h_412edf2622 = h_a4c113b7e6 * h_aaa856d68a;
-        let h_4c969abdb1 = h_412edf2622 * h_c0a22ca4b2;
-        let k_07a05452a2 = h_4c969abdb1;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_078b5aebb8 = h_43bde59b47;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
-        let h_a1d3cf1f92 = T::c(-8.0) * h_941a97c971;
-        let h_7f05ba5e34 = h_a1d3cf1f92 * h_c0a22ca4b2;
-        let k_07a05552a2 = h_7f05ba5e34;
+        let h_99c1ec8b0a = h_941a97c971 * h_e48946fd32;
+        let k_07a05452a2 = h_99c1ec8b0a;
+        let h_6535637338 = h_941a97c971 * h_c0a22ca4b2;
+        let h_52f256f0bd = T::c(-8.0) * h_6535637338;
+        let k_07a05552a2 = h_52f256f0bd;
         let h_e004a6fd8f = T::c(-4.0) * h_50af629c46;
         let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
         let h_6cabe0cf2f = h_e004a6fd8f * h_f95a41e4f7;
@@ -7903,17 +8286,19 @@ impl<T: Real> Prepared<T> {
         let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
         let h_dfa985b171 = h_129669949c * h_9dcd04426b;
         let h_5cdbed7605 = h_10f37c7326 + h_dfa985b171;
-        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
         let h_75373af58b = h_5cdbed7605 * h_e816f7b1e2;
         let k_07b03028b3 = h_75373af58b;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_0398dacfca = h_a09ea164a6 * h_f8cff2ec95;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
-        let h_61a8278de5 = h_0398dacfca + h_5a70fe5dde;
-        let h_fdee96c543 = T::c(-2.0) * h_3133b7405f * h_61a8278de5;
-        let k_07bb5ce23e = h_fdee96c543;
+        let h_ccbd12e321 = ramp_damping * ramp_support;
+        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
+        let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
+        let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
+        let h_36b1baa26d = T::c(-2.0) * h_3133b7405f * h_3ef48005f1;
+        let k_07bb5ce23e = h_36b1baa26d;
         let k_07c5a709e0 = h_32bbf3d76a;
+        let k_07c9f80089 = h_35ac32db74;
+        let k_07d3d9958d = h_35ac32db74;
         let k_07d61fd493 = h_f333e14148;
         let k_07e7673a7c = h_0e81779363;
         let k_07ed7561b8 = h_aa8d9a0527;
@@ -7928,11 +8313,11 @@ impl<T: Real> Prepared<T> {
         let k_081ca9cc95 = h_c57e2a933e;
         let k_0822e36eb2 = h_5249c27cc6;
         let k_082784af7a = h_1fe9c8964e;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_9525088a27 = h_178f1a196c * h_41c798b6b4;
         let k_083236f49a = h_9525088a27;
+        let k_0835f116db = rocket_mass;
+        let k_083b31a0e9 = h_5832317bce;
         let k_0858ff1aeb = rocket_mass;
-        let k_085a0cdfda = h_1fe9c8964e;
         let h_8755c0159e = T::c(7.0) * h_77c8e3be9f;
         let h_71dac20658 = T::c(-14.0) * ramp_support;
         let h_ee252817c2 = h_6e33a779b9 + h_71dac20658;
@@ -8019,13 +8404,13 @@ impl<T: Real> Prepared<T> {
         let k_093c6c4cd8 = h_c57e2a933e;
         let k_0942cea0b0 = h_1fe9c8964e;
         let k_0948151b6e = h_0e81779363;
+        let k_094b6dd016 = h_1fe9c8964e;
         let k_095a174b63 = h_0e81779363;
         let k_095b4970cd = h_0e81779363;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
         let k_095d80ee9b = h_aa62610c86;
         let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
         let k_095d85ee9b = h_3a06a777b5;
-        let k_095dfb5826 = h_fc69cb6b99;
         let h_1bfadb5f0c = T::c(-6.0) * h_815b3cd6b2;
         let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
         let h_458f468fec = T::c(2.0) * h_b04482ee9e;
@@ -8065,6 +8450,7 @@ impl<T: Real> Prepared<T> {
         let h_a9383bb7bf = h_ade87045f2 * h_d3b07c2212;
         let h_86422b7cd6 = T::c(-0.004761904761904762) * h_a9383bb7bf;
         let k_0966fe6450 = h_86422b7cd6;
+        let k_097c0c4e36 = h_1fe9c8964e;
         let h_f194c95f93 = T::c(-0.16666666666666666) * h_b2fb01256c;
         let h_e3cb369cc8 = h_a55ea08c31 * h_f194c95f93;
         let k_097d53c0ec = h_e3cb369cc8;
@@ -8076,16 +8462,45 @@ impl<T: Real> Prepared<T> {
         let k_09d1d3d724 = h_0e81779363;
         let k_09d75efd0f = h_0e81779363;
         let k_09d761f959 = rocket_mass;
+        let k_09f3d96ed1 = rocket_mass;
         let k_09fbdbfa54 = h_bcaa8d1793;
         let h_80f4b1769f = h_bcaa8d1793 * pivot_x;
         let k_09fbdcfa54 = h_80f4b1769f;
         let h_f0eea8786f = T::c(0.005555555555555556) * h_08fc8e5ddb;
         let k_09fde0b9b7 = h_f0eea8786f;
-        let k_09fea8b56d = h_1fe9c8964e;
         let k_0a18008f52 = h_1fe9c8964e;
         let k_0a214101a8 = h_1fe9c8964e;
         let k_0a36033322 = h_51d0331a2c;
         let k_0a36da91c5 = h_0e81779363;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
+        let h_d0537fdf06 = -(h_9dcd04426b);
+        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
+        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
+        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
+        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
+        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
+        let h_b267d1b159 = h_47be91c93e * ramp_length;
+        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
+        let h_a04e85ce7c = h_867a4d325d * h_aba9b8dc41;
+        let h_fe771a16fa = h_a04e85ce7c * h_c1578ba6c4;
+        let h_1aca25bf5c = T::c(-0.06666666666666667) * h_fe771a16fa;
+        let k_0a4299c152 = h_1aca25bf5c;
+        let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
+        let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
+        let h_d28828e8e5 = h_8d6f3ced14 + h_ea4ca24eeb;
+        let h_d8b1c5eb64 = h_17e1e99b4e * h_aba9b8dc41;
+        let h_1dcfe6835d = h_d28828e8e5 * h_d8b1c5eb64;
+        let h_ae8d9da7a4 = T::c(0.03333333333333333) * h_1dcfe6835d;
+        let k_0a429ac152 = h_ae8d9da7a4;
+        let h_80b540e694 = T::c(-14.0) * h_9dcd04426b;
+        let h_9c58a096bf = h_80b540e694 + h_9b8fcf6c6a;
+        let h_451bb156a5 = h_9c58a096bf * ramp_length;
+        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
+        let h_3bcfb6839d = h_451bb156a5 + h_e63c9c4f74;
+        let h_af20c99f0c = T::c(0.004761904761904762) * h_3bcfb6839d;
+        let h_56889a2d31 = h_af20c99f0c * h_d8b1c5eb64;
+        let k_0a429bc152 = h_56889a2d31;
         let k_0a442c1e9f = h_0e81779363;
         let k_0a56bd32b9 = rocket_mass;
         let k_0a592c8108 = h_14bd3e67c9;
@@ -8096,6 +8511,7 @@ impl<T: Real> Prepared<T> {
         let k_0a7011ac58 = h_36b281030b;
         let k_0a743eb88c = support_d;
         let k_0a74a743e4 = h_e13bded230;
+        let k_0a751e7066 = h_1fe9c8964e;
         let k_0a80d0323e = h_14bd3e67c9;
         let k_0aa4a87167 = girder_damping;
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
@@ -8117,10 +8533,10 @@ impl<T: Real> Prepared<T> {
         let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
         let h_60ff22d6da = h_446a32e2b9 * h_f95a41e4f7;
         let k_0aaaeefcf8 = h_60ff22d6da;
-        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
-        let h_743bc58505 = h_2d571e0cfe * h_50ff316469;
-        let k_0aaaeffcf8 = h_743bc58505;
+        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
+        let k_0aaaeffcf8 = h_265848e8ff;
         let k_0ab46c395e = h_f0eea8786f;
+        let k_0abad05e6f = rocket_mass;
         let k_0abe5cc76b = h_1fe9c8964e;
         let k_0acc0f24a2 = h_1fe9c8964e;
         let k_0acf563111 = h_9525088a27;
@@ -8159,6 +8575,7 @@ impl<T: Real> Prepared<T> {
         let h_db6d2f8c2c = h_17784e0712 * h_dff45be8e1;
         let k_0ad65b66bc = h_db6d2f8c2c;
         let k_0ae5a33803 = h_0e81779363;
+        let k_0aea3f7a4f = rocket_mass;
         let k_0af7ecbac2 = h_c57e2a933e;
         let h_83be625b67 = T::c(0.000925925925925926) * h_17e1e99b4e;
         let h_d4f124aa2e = h_400eea56c3 + h_ce7dc3e231;
@@ -8169,6 +8586,8 @@ impl<T: Real> Prepared<T> {
         let k_0b24ac7dba = h_c18055ba6b;
         let k_0b24ed0bec = h_1fe9c8964e;
         let k_0b293ea0c6 = h_1fe9c8964e;
+        let k_0b2add4344 = h_8ddbdcc1b5;
+        let k_0b43fc3347 = h_4f6e71a2e4;
         let h_0cf30d6157 = T::c(3.141592653589793) * pivot_x;
         let h_2c5c00899b = h_0cf30d6157 * h_1fee1cc90a;
         let h_c79753a8ba = T::c(-0.00009259259259259259) * h_2c5c00899b;
@@ -8179,15 +8598,24 @@ impl<T: Real> Prepared<T> {
         let k_0b60076693 = h_1fe9c8964e;
         let k_0b60f403fa = rocket_mass;
         let k_0b721fd8a8 = h_36b281030b;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
+        let h_ec1499c575 = h_65b918bc58 + h_a5b2328583;
+        let h_084b96851c = h_aba9b8dc41 * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
+        let h_db80994c10 = h_ec1499c575 * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_db80994c10;
         let k_0b9bda0c4c = h_21e4471d26;
         let k_0ba4498729 = h_bf42b846d7;
         let h_df58037708 = T::c(0.016666666666666666) * h_1fee1cc90a;
         let k_0bb3a69550 = h_df58037708;
+        let h_425cc2405d = h_5832317bce * h_a7932e5189;
+        let k_0bc377f994 = h_425cc2405d;
         let k_0bc77d145a = h_30681fcf3b;
         let k_0bc83cdc70 = rocket_mass;
-        let k_0bce8364ec = h_0e81779363;
-        let k_0bd41231b3 = h_1fe9c8964e;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let k_0be5982127 = h_1da98d1ef8;
+        let k_0c04be8406 = rocket_mass;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
         let h_98704c943d = h_5508b30e94 * ramp_length;
         let h_000ae8d525 = h_49de9da116 + h_98704c943d;
@@ -8195,8 +8623,8 @@ impl<T: Real> Prepared<T> {
         let h_9923dbf3f1 = -(h_43138696bd);
         let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
         let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_e739a54e3f = h_312d9added * h_da8628fa83;
-        let k_0c14d04b3b = h_e739a54e3f;
+        let h_3309fef3f7 = T::c(-6.0) * h_c0a22ca4b2 * h_da8628fa83;
+        let k_0c14d04b3b = h_3309fef3f7;
         let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
         let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
         let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
@@ -8225,30 +8653,12 @@ impl<T: Real> Prepared<T> {
         let k_0c1b3ed334 = h_84d7d2de94;
         let k_0c1b7b29e6 = h_4f6e71a2e4;
         let k_0c258457c0 = pivot_z;
-        let h_80b540e694 = T::c(-14.0) * h_9dcd04426b;
-        let h_9c58a096bf = h_80b540e694 + h_9b8fcf6c6a;
-        let h_451bb156a5 = h_9c58a096bf * ramp_length;
-        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
-        let h_3bcfb6839d = h_451bb156a5 + h_e63c9c4f74;
         let h_86dc0d2cd6 = T::c(-0.004761904761904762) * h_17e1e99b4e;
         let h_71fb84c7f7 = h_3bcfb6839d * h_86dc0d2cd6;
         let k_0c26e88f9a = h_71fb84c7f7;
-        let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
-        let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
-        let h_d28828e8e5 = h_8d6f3ced14 + h_ea4ca24eeb;
         let h_136c0b9d52 = h_17e1e99b4e * h_d28828e8e5;
         let h_7833f6f99f = T::c(-0.03333333333333333) * h_136c0b9d52;
         let k_0c26e98f9a = h_7833f6f99f;
-        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
-        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
-        let h_d0537fdf06 = -(h_9dcd04426b);
-        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
-        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
-        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
-        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
-        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
-        let h_b267d1b159 = h_47be91c93e * ramp_length;
-        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
         let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
         let k_0c26ea8f9a = h_2986915827;
@@ -8293,10 +8703,13 @@ impl<T: Real> Prepared<T> {
         let k_0c3d0359b3 = h_59d46b39be;
         let h_46dd568908 = T::c(-6.0) * h_a2bec7c48e;
         let k_0c3d0459b3 = h_46dd568908;
+        let k_0c3f741425 = h_0e81779363;
+        let k_0c3f98a9a7 = h_0e81779363;
         let k_0c476d9f17 = h_1fe9c8964e;
         let k_0c4ac401e0 = h_4f6e71a2e4;
-        let k_0c4b4a798a = h_1fe9c8964e;
+        let k_0c4c659bb3 = h_1fe9c8964e;
         let k_0c575ac085 = h_1fe9c8964e;
+        let k_0c6b1479b4 = h_0e81779363;
         let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
         let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
         let h_64f9ecf2c5 = h_c0a22ca4b2 * h_e25dd8c0b1;
@@ -8324,6 +8737,7 @@ impl<T: Real> Prepared<T> {
         let k_0c905b3bff = h_1fe9c8964e;
         let k_0cb0ac5000 = h_c57e2a933e;
         let k_0cb1d67f5f = h_1fe9c8964e;
+        let k_0cbb7f83a2 = h_6881798312;
         let k_0cbd440269 = h_36b281030b;
         let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
@@ -8353,6 +8767,7 @@ impl<T: Real> Prepared<T> {
         let k_0cc14d0529 = h_7bbbf22d62;
         let k_0ccde6447c = h_2e8bc669e9;
         let k_0cd03d855c = h_0e81779363;
+        let k_0cd2d750de = h_1fe9c8964e;
         let h_8918125f3c = T::c(-0.016666666666666666) * ramp_length;
         let h_fb8db5174f = h_7a402b5b5c * h_8918125f3c;
         let k_0cd6b37f21 = h_fb8db5174f;
@@ -8361,25 +8776,28 @@ impl<T: Real> Prepared<T> {
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
         let h_0c655f17ba = T::c(-0.016666666666666666) * h_adf94cd3c4;
-        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
+        let h_98215528fe = h_7a402b5b5c * ramp_length;
         let h_51f8b240c8 = h_98215528fe + h_a5b2328583;
         let h_307a72821a = h_51f8b240c8 * ramp_length;
         let h_d8a267de02 = h_7a402b5b5c * h_fec6234107;
         let h_e3d9a13f18 = h_307a72821a + h_d8a267de02;
         let h_135b432026 = h_0c655f17ba * h_e3d9a13f18;
         let k_0d02ed1ef3 = h_135b432026;
+        let k_0d06ff24a4 = h_36b281030b;
         let k_0d073149cd = h_fc69cb6b99;
+        let h_c27bbaa631 = h_aba9b8dc41 * h_bcaa8d1793;
+        let k_0d3770d86d = h_c27bbaa631;
         let k_0d4188b6c1 = h_bf42b846d7;
         let k_0d44b098ff = support_d;
-        let k_0d498047c3 = h_35a805d968;
+        let k_0d498047c3 = h_eb53bbb13a;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
-        let k_0d52aad98d = h_0e81779363;
         let k_0d62f03501 = h_14bd3e67c9;
+        let k_0d6919f429 = h_6881798312;
+        let k_0d89ae5687 = h_1da98d1ef8;
         let k_0da3427c23 = h_0b1128c74e;
         let k_0da862b44f = h_0e81779363;
         let h_07a7068e23 = h_2ad4afc362 * pivot_z;
-        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
         let h_8f4fcfbf32 = h_07a7068e23 + h_64aa0f8809;
         let h_f424cca31b = h_8f4fcfbf32 * ramp_length;
         let h_88cb22ac09 = h_cb787df1b4 + h_f424cca31b;
@@ -8391,20 +8809,23 @@ impl<T: Real> Prepared<T> {
         let k_0dd9d9bbda = h_19a048e002;
         let k_0ddfbe5558 = rocket_mass;
         let k_0de17eb2b8 = h_0e81779363;
-        let h_c1d6640ec3 = -(h_11e022e735);
-        let k_0df0afbf0d = h_c1d6640ec3;
-        let k_0df5a0d53b = h_35a805d968;
+        let h_47cdd5f329 = friction * h_1fe9c8964e;
+        let k_0df0afbf0d = h_47cdd5f329;
+        let k_0df5a0d53b = h_eb53bbb13a;
         let k_0df9d319bc = h_0e81779363;
         let k_0e0196e318 = h_4f6e71a2e4;
         let k_0e12852ebf = rocket_mass;
+        let h_e2f9d62768 = h_5832317bce * h_a78c525189;
+        let k_0e176262c6 = h_e2f9d62768;
+        let k_0e1bcd7465 = h_1da98d1ef8;
         let k_0e3124d0cd = h_1fe9c8964e;
-        let k_0e432b5c82 = h_0e81779363;
-        let k_0e51a0204e = h_0e81779363;
+        let k_0e5af2e428 = h_5832317bce;
         let k_0e5baa7387 = h_4f6e71a2e4;
+        let k_0e6b449f56 = h_0e81779363;
         let k_0e785aa7b2 = h_0e81779363;
+        let k_0eaacb2ee6 = h_35ac32db74;
         let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
         let k_0eb6799831 = h_4927dce37d;
-        let k_0ec8d59847 = h_1fe9c8964e;
         let k_0eff6fea46 = h_1fe9c8964e;
         let k_0f08144c4a = rocket_mass;
         let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
@@ -8416,8 +8837,6 @@ impl<T: Real> Prepared<T> {
         let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
         let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
         let k_0f0894ee7d = h_dbe7390e2b;
-        let h_ccbd12e321 = ramp_damping * ramp_support;
-        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_89f62efe6c = -(h_6470360c92);
         let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
         let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
@@ -8448,12 +8867,26 @@ impl<T: Real> Prepared<T> {
         let k_0f7f2c3fb5 = h_0e81779363;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
+        let h_532b717602 = h_5832317bce * pivot_z;
+        let k_0f8194cd6c = h_532b717602;
         let h_89e613965b = pivot_x * ramp_mass_per_length;
         let h_f2c8f51f12 = h_66fb5c79bb * h_89e613965b;
         let h_ab5215f45d = h_d0a5de9b47 + h_f2c8f51f12;
         let h_4280665215 = h_85f032b2d2 * h_ab5215f45d;
         let k_0f83689d96 = h_4280665215;
+        let k_0f8476f37b = h_1fe9c8964e;
         let k_0f88192e54 = h_0e81779363;
+        let h_6344bbbf37 = T::c(0.004761904761904762) * h_aba9b8dc41;
+        let h_d196bb87a4 = h_544aa7e4c7 * h_6344bbbf37;
+        let k_0f91709310 = h_d196bb87a4;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
+        let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
+        let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
+        let h_2bba8006ff = h_9ffefc4aa0 * h_aba9b8dc41;
+        let h_c8789e46c4 = h_18bdeb0a42 * h_2bba8006ff;
+        let h_9a66ca9b61 = T::c(-0.009523809523809525) * h_c8789e46c4;
+        let k_0f91739310 = h_9a66ca9b61;
         let k_0f9f960998 = h_0e81779363;
         let k_0fa7cfc20f = rocket_mass;
         let k_0fc4ac8521 = rocket_mass;
@@ -8466,22 +8899,26 @@ impl<T: Real> Prepared<T> {
         let k_0fdc8e5768 = h_0e81779363;
         let k_0fe0b4014f = h_fc69cb6b99;
         let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
-        let h_e61878b512 = h_10abb4c9a9 * h_e7cfdfc78c;
         let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
-        let h_dcd794cdf6 = h_e61878b512 * h_e6378fb974;
-        let k_0fe2f9fe82 = h_dcd794cdf6;
-        let k_0fea34d5dc = h_1fe9c8964e;
+        let h_faeb232622 = h_10abb4c9a9 * h_e6378fb974;
+        let h_f78a3e368d = h_e7cfdfc78c * h_faeb232622;
+        let k_0fe2f9fe82 = h_f78a3e368d;
         let k_0ff2521d13 = h_0e81779363;
         let k_0ff36ff839 = h_c57e2a933e;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_0dd9818383 = h_5b80f0e186 * pivot_x;
+        let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
+        let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_7ace489767;
         let h_f723d41944 = T::c(0.005555555555555556) * h_a5b62e3766;
         let k_0ff7f05493 = h_f723d41944;
         let k_0ff8dd6d78 = rocket_mass;
         let k_0ffb159d5a = h_0e81779363;
+        let k_10021b9b26 = h_1fe9c8964e;
         let k_10055fb344 = h_1efb3678e6;
         let k_10123d71d6 = h_3e90b964c2;
         let h_6e328098a7 = friction * h_ed4a788427;
         let k_10264fc613 = h_6e328098a7;
-        let k_10611b2310 = h_1fe9c8964e;
         let k_1061b7e908 = h_bcaa8d1793;
         let k_1067780808 = h_0e81779363;
         let k_106e0464fd = h_36b281030b;
@@ -8505,7 +8942,6 @@ impl<T: Real> Prepared<T> {
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
         let k_111aadefbf = h_0e81779363;
-        let k_111f8b2cba = rocket_mass;
         let h_1a60ba804c = T::c(3.141592653589793) * h_1fee1cc90a;
         let h_617461e79f = T::c(0.00009259259259259259) * h_1a60ba804c;
         let k_112124dec8 = h_617461e79f;
@@ -8542,10 +8978,10 @@ impl<T: Real> Prepared<T> {
         let h_6ba84cb77f = h_65b918bc58 + h_e88ec3d217;
         let h_6767fbaa2c = h_6ba84cb77f * ramp_length;
         let h_5a4416a23c = h_3bb1ab4586 + h_6767fbaa2c;
+        let h_4f5bb2e73b = h_5a4416a23c * h_9ffefc4aa0;
         let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
-        let h_f44caef10f = h_7e8987e6a7 * h_9ffefc4aa0;
-        let h_2403d588ea = h_5a4416a23c * h_f44caef10f;
-        let k_11c481bc69 = h_2403d588ea;
+        let h_4b080660c2 = h_4f5bb2e73b * h_7e8987e6a7;
+        let k_11c481bc69 = h_4b080660c2;
         let k_11c8dfe53e = h_a7932e5189;
         let k_11e2e6bb05 = h_1fe9c8964e;
         let k_11e9382add = h_21e4471d26;
@@ -8559,11 +8995,8 @@ impl<T: Real> Prepared<T> {
         let k_1208bdbab5 = h_6d86ecf403;
         let k_1209f868cf = h_0e81779363;
         let k_120a8006f9 = h_1fe9c8964e;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
-        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
-        let k_121730c028 = h_9f34d173f1;
         let k_1217365f8e = h_0e81779363;
-        let k_121776011a = h_35a805d968;
+        let k_121776011a = h_eb53bbb13a;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
         let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
         let h_ce10146329 = h_119153e2dd * ramp_length;
@@ -8574,6 +9007,7 @@ impl<T: Real> Prepared<T> {
         let k_1221d396a1 = h_ed4a788427;
         let k_123a4e28c6 = h_1fe9c8964e;
         let k_123e4cefa7 = h_0e81779363;
+        let k_1249487bb6 = h_35ac32db74;
         let k_124b75a093 = rocket_mass;
         let k_12585c361f = h_0e81779363;
         let h_63cf1e18a9 = T::c(0.08333333333333333) * h_25c7577e74;
@@ -8589,17 +9023,19 @@ impl<T: Real> Prepared<T> {
         let k_128aa2cace = h_0e81779363;
         let k_129a757e16 = h_21e4471d26;
         let k_12a8783c28 = h_a78c525189;
+        let k_12a8ba3f45 = h_36b281030b;
         let k_12a8beea0a = h_c57e2a933e;
         let k_12b407fbe0 = h_0e81779363;
         let h_311e3dfd9c = h_66fb5c79bb * pivot_z;
         let k_12b6eb606c = h_311e3dfd9c;
         let k_12ca5f6a95 = h_fc69cb6b99;
-        let k_12d1e765e3 = h_35a805d968;
+        let k_12d1e765e3 = h_eb53bbb13a;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_163daefc3b = h_0790dfbda5 * h_85f032b2d2 * h_bb9fa26f7c;
-        let k_12d7460700 = h_163daefc3b;
+        let h_b37449ca80 = h_0790dfbda5 * h_bb9fa26f7c;
+        let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
+        let k_12d7460700 = h_297b7aeb3b;
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
         let h_b6fd064d9b = h_8918125f3c * h_f477800bd7;
         let k_12d7480700 = h_b6fd064d9b;
@@ -8616,18 +9052,14 @@ impl<T: Real> Prepared<T> {
         let h_3e98f19761 = h_17699b4622 * h_8918125f3c;
         let k_12d74b0700 = h_3e98f19761;
         let k_12f0b4fc84 = h_e13bded230;
-        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
-        let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
-        let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
-        let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
         let h_4f998bcb15 = h_18bdeb0a42 * h_9ffefc4aa0;
         let h_c19c48c54a = T::c(0.002380952380952381) * h_4f998bcb15;
         let k_12f4a4a41b = h_c19c48c54a;
-        let k_12f8aa0ce3 = h_14bd3e67c9;
         let h_483cbd6584 = T::c(0.03333333333333333) * h_64aa0f8809;
         let k_12faa5d43b = h_483cbd6584;
         let k_13001376a2 = h_bf42b846d7;
         let k_13056e5873 = h_7b40b2fdf4;
+        let k_131765f6c5 = h_36b281030b;
         let h_ee448f11f7 = T::c(4.0) * h_d3b07c2212;
         let h_7e0c3383e6 = h_34945d8a3a * h_ee448f11f7;
         let k_133170a96f = h_7e0c3383e6;
@@ -8636,37 +9068,38 @@ impl<T: Real> Prepared<T> {
         let h_5df6127877 = h_6858b92301 + h_faf6b1db63;
         let h_84e02da7b0 = h_5df6127877 * ramp_length;
         let h_324a152a3d = h_6e3c7a29f3 + h_84e02da7b0;
-        let h_1b1f809dca = h_324a152a3d * h_f44caef10f;
-        let k_13522c4101 = h_1b1f809dca;
-        let h_eb986b3ce4 = h_a1b561a869 * pivot_x;
+        let h_865f1eb6b0 = h_324a152a3d * h_9ffefc4aa0;
+        let h_8123969a43 = h_7e8987e6a7 * h_865f1eb6b0;
+        let k_13522c4101 = h_8123969a43;
+        let h_bdb2261a79 = -(h_29732ea92d);
         let h_fcb48ece3b = h_a09ea164a6 * pivot_x;
-        let h_3bb29e6456 = h_eb986b3ce4 + h_fcb48ece3b;
-        let h_94065be6a9 = T::c(-0.08333333333333333) * h_3bb29e6456;
-        let k_135928b3a2 = h_94065be6a9;
+        let h_510b13c89f = h_bdb2261a79 + h_fcb48ece3b;
+        let h_dae8ca41ef = T::c(-0.08333333333333333) * h_510b13c89f;
+        let k_135928b3a2 = h_dae8ca41ef;
         let k_1359f2b5fb = h_36b281030b;
         let k_136b398ee7 = h_0e81779363;
         let k_137044acdc = h_1fe9c8964e;
-        let h_2a1175d8dd = h_23c00a2b54 * h_c0a22ca4b2;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_f43f9290eb = h_2a1175d8dd * h_4474594de3;
-        let k_137c933399 = h_f43f9290eb;
-        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
-        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
-        let k_137c953399 = h_6f434fb280;
+        let h_aa0d6d2df7 = h_4474594de3 * h_c0a22ca4b2;
+        let h_82d18d5d0a = h_23c00a2b54 * h_aa0d6d2df7;
+        let k_137c933399 = h_82d18d5d0a;
+        let h_6831bbb6fd = h_aa0d6d2df7 * h_c1578ba6c4;
+        let k_137c953399 = h_6831bbb6fd;
         let h_23f4664f87 = T::c(2.0) * h_d3b07c2212;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
-        let h_7b93f58367 = h_0398dacfca + h_2335a33710;
-        let h_82ff04d8e4 = h_23f4664f87 * h_7b93f58367;
-        let k_137c963399 = h_82ff04d8e4;
+        let h_d15b438ea2 = h_2335a33710 + h_5f63e1a108;
+        let h_61ec08b820 = h_23f4664f87 * h_d15b438ea2;
+        let k_137c963399 = h_61ec08b820;
         let k_137d2ce7bf = h_c57e2a933e;
         let h_df947343f0 = T::c(0.016666666666666666) * h_89e613965b;
         let k_13800243ac = h_df947343f0;
         let h_bd74cc9561 = T::c(-2.0) * h_243bfbaaed;
         let k_139b7cbc77 = h_bd74cc9561;
-        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
-        let h_e41728780e = h_69ca79d154 + rocket_mass;
-        let h_80b6c37a07 = -(h_e41728780e);
-        let k_139b7dbc77 = h_80b6c37a07;
+        let h_a261b2e727 = riding_mass + rocket_mass;
+        let h_c79ef3b6eb = h_1fee1cc90a + h_a261b2e727;
+        let h_bf7f5de6f0 = -(h_c79ef3b6eb);
+        let k_139b7dbc77 = h_bf7f5de6f0;
         let k_13aee0cfba = rocket_mass;
         let k_13bc58a2d2 = h_9f5de77dd2;
         let h_9e24b3ee2b = h_49de9da116 * pivot_z;
@@ -8715,12 +9148,13 @@ impl<T: Real> Prepared<T> {
         let h_e86efbc726 = h_1e08af8347 * h_3133b7405f;
         let h_b9ae0b6c36 = T::c(0.004761904761904762) * h_e86efbc726;
         let k_141be1ae0f = h_b9ae0b6c36;
+        let k_142370451a = h_532b717602;
         let k_1427f4f11d = rocket_mass;
-        let h_48045c1351 = h_919cbba54a * ramp_support;
-        let h_25b02d9b2f = T::c(-8.0) * h_48045c1351;
-        let h_960d6b67ad = h_25b02d9b2f + h_c1c5c3a5ac;
-        let h_65a9ab02b6 = h_960d6b67ad * h_f8cff2ec95;
-        let k_142cd528b6 = h_65a9ab02b6;
+        let h_862b2017b9 = T::c(-8.0) * h_6470360c92;
+        let h_17e48efc31 = h_862b2017b9 * h_919cbba54a;
+        let h_b729fd3e64 = h_c1c5c3a5ac * h_f8cff2ec95;
+        let h_56e6ff7afa = h_17e48efc31 + h_b729fd3e64;
+        let k_142cd528b6 = h_56e6ff7afa;
         let h_776eaa0eb9 = h_a4c113b7e6 * h_bb9fa26f7c;
         let h_05537f68db = h_776eaa0eb9 * h_89e613965b;
         let h_6f0ba22817 = T::c(0.3333333333333333) * h_05537f68db;
@@ -8746,7 +9180,6 @@ impl<T: Real> Prepared<T> {
         let h_0246ec1e11 = h_a9c1876964 * h_adf94cd3c4;
         let h_3ffa279b66 = T::c(0.00018518518518518518) * h_0246ec1e11;
         let k_149f086da9 = h_3ffa279b66;
-        let k_14a284adce = h_35ac32db74;
         let k_14a3ab248a = pivot_z;
         let k_14a63d2f22 = rocket_mass;
         let k_14a83ed596 = h_21e4471d26;
@@ -8773,13 +9206,15 @@ impl<T: Real> Prepared<T> {
         let h_002ca46d64 = h_02e55d5bc1 * h_41dd8d5c20;
         let k_152656c4a9 = h_002ca46d64;
         let k_152d95c195 = h_1fe9c8964e;
-        let k_15394c8d76 = h_1fe9c8964e;
+        let k_1537709b59 = h_36b281030b;
+        let k_153bcedab1 = h_1fe9c8964e;
         let h_ae146feff6 = h_615397b381 * h_a34c409534;
         let h_783f871956 = -(h_ae146feff6);
         let h_d6f21ed734 = h_ce7dc3e231 * pivot_x;
         let h_7519969d8d = h_783f871956 + h_d6f21ed734;
         let h_2e2c4892cb = h_7519969d8d * h_ee4152ec61;
         let k_153eabf1c2 = h_2e2c4892cb;
+        let k_154f7fbe6e = h_4f6e71a2e4;
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
         let k_15615e3f49 = h_f333e14148;
@@ -8790,8 +9225,9 @@ impl<T: Real> Prepared<T> {
         let k_156e5de194 = h_ebec85abef;
         let k_1583826d21 = h_0e81779363;
         let k_1590ba15fe = h_0e81779363;
+        let k_15d18dba2c = h_97c4b5a00d;
         let k_15eb1c8212 = h_fc69cb6b99;
-        let k_15fca30c13 = h_743bc58505;
+        let k_15fca30c13 = h_265848e8ff;
         let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
         let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
         let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
@@ -8803,7 +9239,6 @@ impl<T: Real> Prepared<T> {
         let k_15fcaa0c13 = h_0755ca5e96;
         let k_160ed7dbce = h_0e81779363;
         let k_1619574d24 = h_e13bded230;
-        let h_9c3740e1d7 = T::c(-0.03333333333333333) * h_1fee1cc90a;
         let k_1621cb23e5 = h_9c3740e1d7;
         let h_4574eaf1ce = -(h_4a62741d6a);
         let h_d011143204 = T::c(-4.0) * ramp_length;
@@ -8824,8 +9259,13 @@ impl<T: Real> Prepared<T> {
         let h_f2593d8f88 = h_af06ddaa11 * h_d9ef7c7f6b;
         let k_163dd48aff = h_f2593d8f88;
         let k_1651644750 = h_a7932e5189;
+        let k_1653553140 = h_1da98d1ef8;
         let k_165cc86c5d = rocket_mass;
-        let k_1663dee914 = h_1fe9c8964e;
+        let h_5ee1b0c47d = h_7a402b5b5c * h_a1b561a869;
+        let h_2eebbc5e86 = h_48e4bf45cc + h_5ee1b0c47d;
+        let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
+        let h_c046d31b0c = h_2eebbc5e86 * h_55e9c689fb;
+        let k_166ccb116c = h_c046d31b0c;
         let k_167be61a85 = h_fc69cb6b99;
         let k_1682b10a04 = h_1fe9c8964e;
         let h_d41f000916 = -(h_4e81320b16);
@@ -8833,16 +9273,17 @@ impl<T: Real> Prepared<T> {
         let h_0e8d7f737c = T::c(0.000462962962962963) * h_46aaa8fd18;
         let k_1682cec939 = h_0e8d7f737c;
         let k_168532cabb = rocket_mass;
+        let k_1685955b16 = h_1fe9c8964e;
         let k_16cebe4670 = h_c57e2a933e;
         let k_16e1282e29 = h_1fe9c8964e;
         let k_1705f5863c = h_19a048e002;
         let k_17124f2f18 = h_35ac32db74;
         let k_173fff2185 = h_86422b7cd6;
+        let k_174360b86a = h_1fe9c8964e;
         let h_01fd901f6e = h_139461169d + h_93ec445ea7;
         let h_7864504653 = h_01fd901f6e * h_37c75d0421;
         let k_174eaa7862 = h_7864504653;
         let k_175bcb2235 = h_35ac32db74;
-        let k_1762eaaaaa = h_fc69cb6b99;
         let k_1768f0b038 = rocket_mass;
         let k_1769b16a3b = h_4f6e71a2e4;
         let k_176c69719a = h_1fe9c8964e;
@@ -8851,17 +9292,18 @@ impl<T: Real> Prepared<T> {
         let k_17ab4d720c = h_e440db9e8a;
         let k_17b87732b1 = h_21922de358;
         let k_17c9ea8063 = rocket_mass;
-        let k_17f12d9237 = h_0e81779363;
         let h_0b606b693e = ground_stiffness * support_d;
         let k_1815898938 = h_0b606b693e;
         let k_18158a8938 = h_fed14a3e65;
+        let k_181b7c15ba = h_1da98d1ef8;
         let k_1821bbe64f = h_f32cd54148;
         let k_1823ac25dc = h_1fe9c8964e;
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_21e4471d26;
-        let k_184db5dfae = h_1fe9c8964e;
         let k_187608de3d = h_5249c27cc6;
         let k_1881be8d09 = rocket_mass;
+        let k_188b734818 = h_35ac32db74;
+        let k_188f04edb4 = h_1fe9c8964e;
         let k_1895d290db = h_3e98f19761;
         let h_0849bd5beb = -(h_615397b381);
         let h_9e2b8fee2b = h_49de9da116 * pivot_x;
@@ -8869,10 +9311,8 @@ impl<T: Real> Prepared<T> {
         let h_593714ee45 = h_84b385be61 * h_fd98ba20ee;
         let k_18ab46a798 = h_593714ee45;
         let k_18b28044d2 = h_0e81779363;
-        let k_18bef1b1ef = h_14bd3e67c9;
-        let k_18c1570563 = rocket_mass;
         let k_18def32c6e = rocket_mass;
-        let k_18dfd96427 = h_1fe9c8964e;
+        let k_18f4397d25 = h_1fe9c8964e;
         let k_18fd4ccc6d = h_0e81779363;
         let k_190c705fdc = h_0e81779363;
         let k_1912b39858 = h_024bef8227;
@@ -8903,9 +9343,10 @@ impl<T: Real> Prepared<T> {
         let h_ac0fe4e25b = h_725fd782fd * h_ff46dbf589;
         let k_1975efe2f7 = h_ac0fe4e25b;
         let k_1976f72a54 = rocket_mass;
-        let k_19968cbb5b = h_1fe9c8964e;
         let k_19ad227f38 = rocket_mass;
+        let k_19be08cf61 = h_1fe9c8964e;
         let k_19c16018f4 = h_0e81779363;
+        let k_19c6ac3441 = h_1fe9c8964e;
         let h_5913c1599c = T::c(-0.004761904761904762) * h_17bb9d619b;
         let k_19c82a254f = h_5913c1599c;
         let k_19d46d8eba = h_c57e2a933e;
@@ -8914,9 +9355,8 @@ impl<T: Real> Prepared<T> {
         let k_19e2f34dbb = h_a433cd5aea;
         let h_7bf3bdf70e = h_17e1e99b4e * h_a416182441 * h_c0a22ca4b2;
         let k_19e2f44dbb = h_7bf3bdf70e;
-        let h_f2c03e2da9 = h_919cbba54a * h_c0a22ca4b2;
-        let h_62ae1d8637 = T::c(18.0) * h_f2c03e2da9;
-        let k_19ea4d0fba = h_62ae1d8637;
+        let h_33490cc9f4 = T::c(18.0) * h_919cbba54a * h_c0a22ca4b2;
+        let k_19ea4d0fba = h_33490cc9f4;
         let h_b965e6855f = T::c(8.0) * ramp_support;
         let h_5bb4151497 = h_b965e6855f * h_c0a22ca4b2;
         let h_454a1e54b5 = h_5bb4151497 + h_81a992e89a;
@@ -8927,11 +9367,14 @@ impl<T: Real> Prepared<T> {
         let k_19ece3fdb3 = h_a103bf06df;
         let k_19ee45816b = h_0e81779363;
         let k_19f4e40ce2 = h_149cd765e5;
+        let k_1a0a1dcea2 = h_0e81779363;
         let k_1a0aab105f = h_c57e2a933e;
         let k_1a0b423731 = h_0e81779363;
         let k_1a19dc0084 = h_1fe9c8964e;
         let k_1a254a2911 = h_fcc68df7f1;
         let k_1a38c96dda = h_1fe9c8964e;
+        let h_1789bd1dc5 = T::c(-0.004761904761904762) * h_c8789e46c4;
+        let k_1a3a8d2f54 = h_1789bd1dc5;
         let k_1a49ed3523 = h_0e81779363;
         let h_d1359c9968 = T::c(0.002380952380952381) * h_8e029e45ee;
         let k_1a4a47a41f = h_d1359c9968;
@@ -8954,20 +9397,18 @@ impl<T: Real> Prepared<T> {
         let h_b02c5271be = h_be24ddf8f3 * h_c5fef3dd1e;
         let k_1a57137124 = h_b02c5271be;
         let k_1a6162effa = h_680523816a;
-        let k_1a6aa04f78 = h_35ac32db74;
         let k_1a6bc1197b = h_30681fcf3b;
-        let k_1a7e25d6e5 = h_1fe9c8964e;
+        let k_1a6f7a6274 = h_1fe9c8964e;
         let k_1a80ee89ed = h_1fe9c8964e;
         let k_1a81568622 = h_0e81779363;
-        let k_1a85fb319c = h_1fe9c8964e;
         let k_1a90aecf12 = h_c66ccfd1ff;
-        let k_1a92bb7e81 = h_1fe9c8964e;
         let k_1a95f027f3 = h_0e81779363;
         let k_1a9c7f88ae = h_1fe9c8964e;
         let k_1aa2d3b250 = h_1fe9c8964e;
         let k_1aa514a006 = h_c57e2a933e;
         let k_1ac092b00c = h_a78c525189;
         let k_1ac34a2e6b = h_c57e2a933e;
+        let k_1ac80dcdd5 = h_35ac32db74;
         let k_1acdfe1261 = rocket_mass;
         let k_1afb15450f = h_c57e2a933e;
         let k_1b02cff346 = h_0e81779363;
@@ -8977,8 +9418,6 @@ impl<T: Real> Prepared<T> {
         let k_1b25e16160 = h_0e81779363;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_5ee1b0c47d = h_7a402b5b5c * h_a1b561a869;
-        let h_2eebbc5e86 = h_48e4bf45cc + h_5ee1b0c47d;
         let h_5127725d6d = T::c(0.08333333333333333) * h_2eebbc5e86;
         let k_1b35f2c152 = h_5127725d6d;
         let k_1b5300ffd6 = h_36b281030b;
@@ -9005,11 +9444,13 @@ impl<T: Real> Prepared<T> {
         let h_2eb53b7af0 = T::c(-0.004761904761904762) * h_e9495ca5b0;
         let k_1b8264ca62 = h_2eb53b7af0;
         let k_1b89ce43b1 = h_21e4471d26;
-        let k_1b8f850fb7 = h_c1d6640ec3;
+        let k_1b8f850fb7 = h_47cdd5f329;
         let h_14c090ac45 = h_9b2d60f1ed * h_d9ef7c7f6b;
         let k_1b98c8316e = h_14c090ac45;
         let k_1b9f444978 = rocket_mass;
         let k_1ba676cef9 = rocket_mass;
+        let k_1bc83c160d = h_1fe9c8964e;
+        let k_1bca2870fa = rocket_mass;
         let k_1be13c8045 = h_0e81779363;
         let k_1be2338f32 = h_4f6e71a2e4;
         let h_05217b6b53 = T::c(-0.3333333333333333) * h_a4c113b7e6;
@@ -9033,9 +9474,13 @@ impl<T: Real> Prepared<T> {
         let h_684ccccb80 = h_84b385be61 * h_b3859a9f25;
         let k_1c0a7fd5e9 = h_684ccccb80;
         let k_1c0f9c2bdd = rocket_mass;
+        let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
+        let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
+        let k_1c12009700 = h_9fa2d313e1;
         let k_1c236563ba = h_1fe9c8964e;
         let k_1c27dc12a5 = h_1fe9c8964e;
         let k_1c31137fe9 = h_1fe9c8964e;
+        let k_1c31184f54 = h_1da98d1ef8;
         let k_1c32eaffad = h_684ccccb80;
         let k_1c350ed130 = h_0e81779363;
         let k_1c3c8dd5d8 = h_c57e2a933e;
@@ -9045,10 +9490,10 @@ impl<T: Real> Prepared<T> {
         let h_9c57153ca8 = -(h_7228565c2c);
         let h_33752465ee = girder_damping * h_9c57153ca8;
         let k_1c4170b354 = h_33752465ee;
+        let k_1c4cca222b = h_1fe9c8964e;
         let k_1c4e0808d3 = h_0e81779363;
         let k_1c4fdda13c = h_9f6c29308b;
         let k_1c5102aa7d = h_9f6c29308b;
-        let k_1c57c32623 = h_1fe9c8964e;
         let k_1c8cbc3c20 = rocket_mass;
         let k_1c8eeb41e5 = h_1fe9c8964e;
         let k_1c8f8ea511 = h_0e81779363;
@@ -9061,24 +9506,25 @@ impl<T: Real> Prepared<T> {
         let h_b93d5b301d = h_5a35bd2089 + h_a3f35defc0;
         let h_a5fc6caaed = h_569431c7e7 * h_b93d5b301d;
         let k_1c9ec81ce8 = h_a5fc6caaed;
+        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
-        let h_96be3940cb = h_10abb4c9a9 * h_f255ca5ab8;
-        let h_f3cc4d168e = h_96be3940cb * h_aaa856d68a;
-        let k_1c9eca1ce8 = h_f3cc4d168e;
+        let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
+        let h_f92a875391 = T::c(2.0) * h_2b1907e7ee;
+        let k_1c9eca1ce8 = h_f92a875391;
         let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
         let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
         let k_1c9ecb1ce8 = h_5b064a9454;
+        let h_96be3940cb = h_10abb4c9a9 * h_f255ca5ab8;
         let h_b0986e2fe9 = h_96be3940cb * h_e6378fb974;
         let k_1c9ecd1ce8 = h_b0986e2fe9;
         let k_1c9f112294 = h_2d778736f7;
-        let k_1cba38dd21 = h_1fe9c8964e;
         let k_1cdfb4b79b = h_c57e2a933e;
         let h_b2fc1bde5c = T::c(-0.016666666666666666) * h_475b0c0bd9;
         let k_1ce67ce074 = h_b2fc1bde5c;
         let k_1d0010ed76 = ground_damping;
-        let k_1d04107c5c = h_fc69cb6b99;
-        let k_1d12b8d746 = h_1fe9c8964e;
+        let k_1d29680ebb = h_56889a2d31;
         let k_1d31f9b5b1 = h_f723d41944;
+        let k_1d399aedce = h_0e81779363;
         let h_cb7bd1e5d8 = T::c(-6.0) * ramp_area_moment;
         let h_5368f03341 = h_cb7bd1e5d8 * h_d16e7331ff;
         let k_1d3f1b4f73 = h_5368f03341;
@@ -9089,7 +9535,6 @@ impl<T: Real> Prepared<T> {
         let k_1d3f1c4f73 = h_c24b17ca75;
         let k_1d4c8d810d = h_2d778736f7;
         let k_1d5994c7a0 = h_1fe9c8964e;
-        let k_1d8483f946 = h_1fe9c8964e;
         let h_32fb570c91 = h_178f1a196c * h_5cdbed7605;
         let k_1d9296dc30 = h_32fb570c91;
         let h_51b1c11da3 = h_54087dfc4e * h_7a402b5b5c;
@@ -9102,8 +9547,10 @@ impl<T: Real> Prepared<T> {
         let k_1d9cca25f0 = h_92255d1201;
         let k_1da995942e = pivot_x;
         let k_1dabc19d80 = h_1fe9c8964e;
-        let k_1dee71ad40 = h_1fe9c8964e;
+        let k_1dd0732fe0 = h_6881798312;
+        let k_1de5bd8b0b = h_c79ef3b6eb;
         let k_1df459afe8 = h_4280665215;
+        let k_1e068ca366 = h_d196bb87a4;
         let k_1e071ba427 = h_0e81779363;
         let k_1e0bcc45d8 = rocket_mass;
         let h_828d877879 = T::c(21.0) * h_5259e7fcd5;
@@ -9150,26 +9597,23 @@ impl<T: Real> Prepared<T> {
         let k_1eb3f24b56 = h_5738f990b6;
         let k_1eb478e84d = h_f723d41944;
         let k_1ec5eefa60 = h_0e81779363;
-        let k_1ee2abe0b7 = h_1fe9c8964e;
         let k_1ee6a44710 = h_0e81779363;
         let k_1eec231cb0 = h_0755ca5e96;
         let k_1ef3401998 = h_0c6601f26d;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f09ed1206 = rocket_mass;
         let k_1f0ee98f34 = h_1fe9c8964e;
-        let k_1f3efaba4a = h_0e81779363;
         let k_1f4c2ab43d = h_c66ccfd1ff;
+        let k_1f53dec66a = h_7b40b2fdf4;
         let k_1f596b4fcd = h_21e4471d26;
         let k_1f5cc71c0c = h_0e81779363;
-        let k_1f68e99801 = h_14bd3e67c9;
+        let k_1f6c8ca965 = rocket_mass;
         let k_1f758b21ac = h_36b281030b;
-        let k_1f9157ed58 = h_1fe9c8964e;
-        let h_a7531fa053 = T::c(-0.016666666666666666) * h_9ffefc4aa0;
-        let h_0f5a6edc7a = h_17e1e99b4e * h_a7531fa053;
-        let h_993debab13 = h_0f5a6edc7a * h_5a4416a23c;
-        let k_1f941fe7ed = h_993debab13;
+        let h_fdd2bb4fc7 = h_4f5bb2e73b * h_9bb1f50d3b;
+        let k_1f941fe7ed = h_fdd2bb4fc7;
         let h_724bbe17be = T::c(0.009523809523809525) * ramp_mass_per_length;
         let k_1f9b7cb5cf = h_724bbe17be;
+        let k_1fb126ac33 = h_1fe9c8964e;
         let k_1fd32e2dde = h_db941e9a01;
         let k_1fdb753509 = h_d73df65a3f;
         let k_1fdc5f4951 = h_c57e2a933e;
@@ -9180,7 +9624,6 @@ impl<T: Real> Prepared<T> {
         let h_b8722de7fa = h_3b5954f3ad * h_c1c5c3a5ac;
         let k_1fdd98a469 = h_b8722de7fa;
         let h_a7eca6c93b = h_d3cc5df23c * h_e48946fd32;
-        let h_862b2017b9 = T::c(-8.0) * h_6470360c92;
         let h_e739aa12fa = T::c(-3.0) * h_5a70fe5dde;
         let h_c995046c58 = h_862b2017b9 + h_e739aa12fa;
         let h_c2d54adbad = h_c995046c58 * ramp_length;
@@ -9205,8 +9648,9 @@ impl<T: Real> Prepared<T> {
         let k_1fe5ebac43 = h_32559509a8;
         let k_2014deecb2 = h_0e81779363;
         let k_20166b1629 = h_aa3c533991;
-        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
-        let k_201a4ef488 = h_fa5a6f9328;
+        let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
+        let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
+        let k_201a4ef488 = h_defaf12507;
         let k_201afd1769 = rocket_mass;
         let k_202ebf74bb = h_0e81779363;
         let k_2036283cfa = h_9df60e108d;
@@ -9222,10 +9666,12 @@ impl<T: Real> Prepared<T> {
         let k_2085b8c1f0 = h_36b281030b;
         let k_208d9998a2 = h_36b281030b;
         let k_209694ef51 = h_17b0f35230;
+        let k_209fc93a34 = h_43495390f8;
+        let h_23cdfdd192 = T::c(0.009523809523809525) * h_c8789e46c4;
+        let k_209fcc3a34 = h_23cdfdd192;
         let k_20ab6e17c8 = h_0e81779363;
         let h_aa2ab089c3 = h_5e74aa1949 * h_af06ddaa11;
         let k_20b11e9a57 = h_aa2ab089c3;
-        let k_20c0beb545 = h_0e81779363;
         let h_05d45b7d23 = h_6a512a8187 * h_cb8edf91ab;
         let k_20c4b7e1ef = h_05d45b7d23;
         let h_1d375850f3 = h_a09ea164a6 * ramp_length;
@@ -9239,14 +9685,15 @@ impl<T: Real> Prepared<T> {
         let h_f30524a1eb = T::c(-0.3333333333333333) * h_9d265cc7b2;
         let k_20c4bae1ef = h_f30524a1eb;
         let k_20d2e7ffe7 = h_1fe9c8964e;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let k_20e0fc7ec2 = h_9dbe4ca36b;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
+        let k_20e0fc7ec2 = h_334b2f8871;
         let k_20e57e535d = h_fcc68df7f1;
         let k_20f2db0fb5 = h_fc69cb6b99;
-        let k_20f4b0fa35 = h_1fe9c8964e;
         let k_20f9c132fa = h_fc69cb6b99;
+        let k_20f9c67b7c = h_1fe9c8964e;
         let h_3d59982108 = T::c(0.08333333333333333) * h_475b0c0bd9;
         let k_21010904ca = h_3d59982108;
         let k_2101e95847 = support_d;
@@ -9254,6 +9701,7 @@ impl<T: Real> Prepared<T> {
         let k_21021fe33c = h_aa8d9a0527;
         let k_210534b3b9 = h_0e81779363;
         let k_2106b3ffd5 = h_35ac32db74;
+        let k_2106eed843 = h_35ac32db74;
         let h_965ef3fdd8 = h_ed4a788427 * stabilizer_mass;
         let k_210eb63f0c = h_965ef3fdd8;
         let k_21106d118e = h_c57e2a933e;
@@ -9270,22 +9718,25 @@ impl<T: Real> Prepared<T> {
         let k_214e6c1d63 = h_e13bded230;
         let k_21594bbb94 = rocket_mass;
         let k_21599d2509 = h_ed4a788427;
-        let k_216904da69 = h_0e81779363;
+        let k_215e55e0a8 = h_1fe9c8964e;
         let k_216cefe697 = h_0e81779363;
+        let k_2172c70fca = h_1fe9c8964e;
         let h_73f2097f18 = T::c(0.002380952380952381) * h_17e1e99b4e;
         let h_11dac7b477 = h_3bcfb6839d * h_73f2097f18;
         let k_218df5c485 = h_11dac7b477;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_7ca6f0fdd2 = h_1fee1cc90a + h_5b80f0e186;
         let h_412a4b24c8 = h_7ca6f0fdd2 * ramp_length;
         let h_13d495b529 = h_412a4b24c8 + h_432148da56;
         let h_d5a96b82ca = h_13d495b529 * h_9ffefc4aa0;
         let h_6cfff8329e = T::c(0.0015873015873015873) * h_d5a96b82ca;
         let k_218df8c485 = h_6cfff8329e;
-        let h_346c4c4149 = h_c235f5585b * h_ee4eb9dfd5;
-        let k_218dfac485 = h_346c4c4149;
+        let h_3e474953be = T::c(0.002380952380952381) * h_b792424709;
+        let k_218dfac485 = h_3e474953be;
         let k_218dfbc485 = h_4558e3704c;
         let k_219451945f = h_0e81779363;
+        let k_21963ada52 = rocket_mass;
+        let h_7484a80747 = h_544aa7e4c7 * h_55e9c689fb;
+        let k_219666fafb = h_7484a80747;
         let h_ff3f4481ef = h_457aa56d0c * h_af06ddaa11;
         let k_21989fa62a = h_ff3f4481ef;
         let k_21a24f16da = rocket_mass;
@@ -9328,6 +9779,8 @@ impl<T: Real> Prepared<T> {
         let h_67da101f65 = h_2bb63c8045 * h_c1578ba6c4;
         let h_e8de7d9a5e = T::c(0.00018518518518518518) * h_67da101f65;
         let k_220145937b = h_e8de7d9a5e;
+        let k_2201b7bca1 = h_fc69cb6b99;
+        let k_22022eb9ab = h_1fe9c8964e;
         let h_87d2343fff = h_adf94cd3c4 * ramp_support;
         let h_87b2ae4bb5 = h_7a402b5b5c * h_87d2343fff;
         let h_d4060e6ee3 = T::c(0.13333333333333333) * h_87b2ae4bb5;
@@ -9335,22 +9788,26 @@ impl<T: Real> Prepared<T> {
         let k_22098bbf9a = h_9947b1ccbb;
         let h_911339e16e = h_77c8e3be9f * h_941a97c971;
         let k_220bd00eb6 = h_911339e16e;
-        let h_e1441578ff = h_7b93f58367 * h_dd4e3fdbc6;
-        let k_223212403f = h_e1441578ff;
+        let h_ab71968e98 = h_d15b438ea2 * h_dd4e3fdbc6;
+        let k_223212403f = h_ab71968e98;
+        let k_223e703e69 = h_1da98d1ef8;
         let k_22423e6478 = h_9c57153ca8;
-        let k_22534cfd03 = rocket_mass;
         let k_225aa0637c = h_1fe9c8964e;
         let k_226578a703 = h_e440db9e8a;
+        let k_22776cd789 = h_35ac32db74;
         let k_22919eea88 = h_ce571e84b6;
         let h_5d0158f431 = h_1fee1cc90a + h_9dcd04426b;
         let h_6097083fa8 = h_5d0158f431 * h_bb9fa26f7c;
         let h_8abf8dfe97 = h_03c74f7c48 + h_6097083fa8;
         let h_bf28069bf5 = h_8abf8dfe97 * h_fbaffa06c3;
         let k_22935ffbe6 = h_bf28069bf5;
+        let k_2298ff7f80 = h_0e81779363;
         let k_22ca6de105 = h_30681fcf3b;
         let k_22cc107304 = h_4f6e71a2e4;
+        let k_22d202062d = rocket_mass;
         let k_22e1c5c523 = rocket_mass;
         let k_22e20fe13f = h_0e81779363;
+        let k_22e9afdf08 = h_8ddbdcc1b5;
         let k_22ec0096a7 = rocket_mass;
         let k_22f858ecbc = h_92255d1201;
         let h_10d479e91b = T::c(-0.016666666666666666) * h_64aa0f8809;
@@ -9358,12 +9815,12 @@ impl<T: Real> Prepared<T> {
         let k_230f61b9a0 = h_e440db9e8a;
         let k_23171d3436 = h_4f6e71a2e4;
         let k_2320a744a4 = rocket_mass;
+        let k_232451083e = h_5832317bce;
         let k_2347087ace = rocket_mass;
         let k_23476a01ce = h_0e81779363;
         let k_2366015b23 = h_fed14a3e65;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
         let k_236df3f6e2 = h_072857ccf1;
-        let k_2390c21c74 = h_1fe9c8964e;
         let k_23a0972521 = h_f723d41944;
         let k_23a2a30c80 = rocket_mass;
         let k_23a47b5aaf = rocket_mass;
@@ -9382,6 +9839,8 @@ impl<T: Real> Prepared<T> {
         let k_240e212f54 = h_6c246b0ae5;
         let k_240e3c43b7 = h_14bd3e67c9;
         let k_24128f5b97 = h_21e4471d26;
+        let k_24168373b8 = h_0e81779363;
+        let k_241d977f3a = h_0e81779363;
         let k_24352e9bfc = h_237778446b;
         let k_243776557f = rocket_mass;
         let h_5a507b23d5 = T::c(5.0) * ramp_support;
@@ -9393,22 +9852,34 @@ impl<T: Real> Prepared<T> {
         let k_244b75dfed = rocket_mass;
         let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
         let k_244e63b195 = h_e4e1dfedef;
-        let k_245472176b = h_1fe9c8964e;
         let k_2463e4dc11 = h_bcaa8d1793;
         let k_246a5b03c4 = h_c57e2a933e;
         let k_2476bfc7d1 = h_1fe9c8964e;
+        let h_9f1044fcbf = T::c(0.06666666666666667) * h_fe771a16fa;
+        let k_247db316cd = h_9f1044fcbf;
+        let h_8665c610d0 = T::c(-0.03333333333333333) * h_1dcfe6835d;
+        let k_247db416cd = h_8665c610d0;
+        let h_b295e24f35 = T::c(-0.004761904761904762) * h_3bcfb6839d * h_d8b1c5eb64;
+        let k_247db516cd = h_b295e24f35;
+        let k_24818d491a = h_1fe9c8964e;
         let k_24830e6dfc = h_2d778736f7;
         let k_2485ffc56c = h_4f6e71a2e4;
         let k_248f64c65d = h_aa3c533991;
+        let k_2492f5037d = rocket_mass;
         let k_249b8e671f = h_01c87a494a;
         let k_24aa4e5689 = h_1fe9c8964e;
         let k_24b9069714 = h_2d778736f7;
         let k_24bc3c264e = h_0e81779363;
+        let k_24c6d1defd = h_0e81779363;
         let h_094b1a2d2e = T::c(24.0) * h_919cbba54a;
         let k_24cbdf14dd = h_094b1a2d2e;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
+        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
+        let k_24d5a458a3 = h_48ed08adf3;
         let k_24e68405d8 = h_0e81779363;
         let h_68aa49f508 = h_a09ea164a6 * h_d16e7331ff;
         let k_24ecae4f0a = h_68aa49f508;
+        let k_24edad0b6d = h_fc69cb6b99;
         let h_20c35a82b8 = T::c(0.03333333333333333) * h_89e613965b;
         let k_24ee8cbb5d = h_20c35a82b8;
         let k_24fad3216b = h_c57e2a933e;
@@ -9425,8 +9896,9 @@ impl<T: Real> Prepared<T> {
         let k_252e759a79 = h_1fe9c8964e;
         let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
         let k_253df32616 = h_c33ebdcc09;
-        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
-        let k_2542b6a979 = h_e9efda2a65;
+        let h_9944bb6449 = T::c(-2.0) * h_c1578ba6c4;
+        let h_ad604757ef = h_9944bb6449 * h_c0a22ca4b2;
+        let k_2542b6a979 = h_ad604757ef;
         let k_254589b06a = h_5249c27cc6;
         let h_9832962443 = T::c(-0.000925925925925926) * h_8c67612977;
         let k_255e6ec4da = h_9832962443;
@@ -9436,12 +9908,13 @@ impl<T: Real> Prepared<T> {
         let k_258ff76029 = h_4f6e71a2e4;
         let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
         let k_259019480a = h_ccbed13ec8;
+        let k_2593f49b6d = h_1da98d1ef8;
+        let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
-        let k_25aeb28550 = h_1aba44d3f1;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
+        let k_25aeb28550 = h_875ef1f1d0;
         let k_25b1ff1f40 = h_0e81779363;
         let k_25bc7fa004 = h_1fe9c8964e;
-        let k_25c01a23ae = h_fc69cb6b99;
         let k_25c1a96e9e = rocket_mass;
         let k_25c3fefaba = h_30681fcf3b;
         let k_25e03bc0f1 = rocket_mass;
@@ -9475,43 +9948,41 @@ impl<T: Real> Prepared<T> {
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
-        let k_2633d01cb4 = h_743bc58505;
+        let k_2633d01cb4 = h_265848e8ff;
         let k_263907c8af = pivot_x;
         let k_263ada0ad5 = h_21e4471d26;
         let k_263b762468 = h_c57e2a933e;
         let k_264a00cfe1 = h_7e2b8bbce4;
-        let k_26632e6e57 = h_1fe9c8964e;
+        let k_2654fb5f96 = h_1fe9c8964e;
         let k_26689672af = h_0e81779363;
         let k_267ba739aa = h_21e4471d26;
         let k_267c625571 = h_36b281030b;
+        let k_267d0b54a5 = h_1fe9c8964e;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
         let k_267de82732 = h_c7bede5489;
-        let h_55d73d4e9a = h_16bb0c2146 * h_be24ddf8f3;
-        let h_5a663cc974 = h_55d73d4e9a * h_e6378fb974;
-        let k_267de92732 = h_5a663cc974;
+        let h_80c7d533d9 = h_16bb0c2146 * h_be24ddf8f3 * h_e6378fb974;
+        let k_267de92732 = h_80c7d533d9;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_269cb77d67 = h_abb1cc3518;
         let k_26a59c0061 = h_0e81779363;
         let k_26a63e8323 = rocket_mass;
         let k_26bb71ee09 = h_9f6c29308b;
-        let k_26cbafca28 = h_1fe9c8964e;
+        let k_26d4b9be10 = h_1fe9c8964e;
         let k_26d6cc44ba = rocket_mass;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_26eb6f4da7 = h_0e81779363;
         let h_03c896a33f = T::c(-0.004761904761904762) * ramp_mass_per_length;
         let k_270092eddf = h_03c896a33f;
-        let k_2704c67c20 = h_1fe9c8964e;
+        let k_270d06399b = h_fc69cb6b99;
         let k_271701366f = support_d;
         let k_2718030b07 = h_4f6e71a2e4;
-        let k_2722b244a3 = h_0e81779363;
         let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
         let h_8726f8b042 = h_446a32e2b9 * h_941d70f0f6;
         let k_2745bb2e2b = h_8726f8b042;
         let k_2766ef319f = h_f723d41944;
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
-        let k_277320e22f = rocket_mass;
         let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
         let h_eb822e9b15 = h_745438b9dc + h_84c334d106;
         let h_367b10299c = h_eb822e9b15 * ramp_length;
@@ -9559,7 +10030,6 @@ impl<T: Real> Prepared<T> {
         let h_2ddd8951ae = T::c(-0.016666666666666666) * h_8088e9d332;
         let k_27d0941cac = h_2ddd8951ae;
         let k_27e172d636 = h_b93f54af2b;
-        let k_27e23956e8 = h_1fe9c8964e;
         let h_f9c32c44b4 = T::c(0.011111111111111112) * h_a5b62e3766;
         let k_27eb48d31a = h_f9c32c44b4;
         let k_27f2c53d7d = h_21e4471d26;
@@ -9575,7 +10045,7 @@ impl<T: Real> Prepared<T> {
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
         let k_282e0b39c0 = h_0755ca5e96;
-        let k_282e0c39c0 = h_743bc58505;
+        let k_282e0c39c0 = h_265848e8ff;
         let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
         let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
         let h_c9f26efbce = h_ae57018186 * h_aff3865675;
@@ -9598,9 +10068,13 @@ impl<T: Real> Prepared<T> {
         let k_28569d52f8 = rocket_mass;
         let k_2857926bf0 = h_0e81779363;
         let k_2878aeeae7 = h_c57e2a933e;
+        let h_f682214963 = T::c(0.016666666666666666) * h_084b96851c;
+        let h_9e562be33c = h_7a402b5b5c * h_f682214963;
+        let k_287fbe251b = h_9e562be33c;
         let k_28980905af = h_1fe9c8964e;
         let h_0d5f108a02 = h_abb6f94819 * h_baf1809a5e;
         let k_289fe7f252 = h_0d5f108a02;
+        let k_28c10a8280 = h_1fe9c8964e;
         let k_28c1a947aa = h_5368f03341;
         let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
         let h_5ae01a023b = h_6e2b3754d3 * h_df963dd87c;
@@ -9614,12 +10088,16 @@ impl<T: Real> Prepared<T> {
         let h_eac69a8054 = h_01fb7fc044 + h_c09b0d82dd;
         let h_a279368ac6 = T::c(-0.000925925925925926) * h_eac69a8054;
         let k_28ff9a505d = h_a279368ac6;
+        let k_2900de5e76 = h_36b281030b;
         let k_290990e999 = h_6116794c7e;
         let k_2911b336a3 = h_e440db9e8a;
+        let k_294461205d = rocket_mass;
         let k_294e6363a5 = h_fc69cb6b99;
         let k_29511498fe = h_16d986a0b0;
         let k_2963e4f124 = h_0e81779363;
         let k_29644f966c = h_0e81779363;
+        let k_2977bcf17b = h_1fe9c8964e;
+        let k_297af3de97 = h_1da98d1ef8;
         let k_29807c8175 = rocket_mass;
         let k_29a4eaa429 = h_21e4471d26;
         let h_577813e658 = h_22be2febf0 * h_5f9339fb0f;
@@ -9629,11 +10107,12 @@ impl<T: Real> Prepared<T> {
         let k_29d0a717be = rocket_mass;
         let k_29dfa7306b = rocket_mass;
         let k_29e6761273 = h_0e81779363;
+        let k_29f08d378d = rocket_mass;
         let k_29f3329713 = h_30681fcf3b;
         let k_2a0dbdb68f = h_f723d41944;
-        let k_2a17eba751 = h_fc69cb6b99;
         let k_2a1cc552fc = rocket_mass;
         let k_2a3178b4aa = h_0e81779363;
+        let k_2a3443b23b = rocket_mass;
         let h_80f9fa3962 = T::c(162.0) * h_35043c5da3;
         let h_14b9b63ca9 = T::c(-64.0) * h_5259e7fcd5;
         let h_18feb2ef21 = h_2c3ebdc20a * h_7a402b5b5c;
@@ -9662,7 +10141,9 @@ impl<T: Real> Prepared<T> {
         let k_2a714dde08 = h_1fe9c8964e;
         let h_9e77c3aef0 = T::c(-0.016666666666666666) * h_64a3138809;
         let k_2a71576090 = h_9e77c3aef0;
+        let k_2a8a5b492f = h_1fe9c8964e;
         let k_2a917415a4 = h_4280665215;
+        let k_2a9289dd19 = h_6881798312;
         let k_2a93b4c2c8 = h_1fe9c8964e;
         let k_2aa883b773 = h_14bd3e67c9;
         let h_e5012bf9de = h_5cdbed7605 * h_f194c95f93;
@@ -9671,6 +10152,8 @@ impl<T: Real> Prepared<T> {
         let k_2abec511bb = rocket_mass;
         let h_55dc08d122 = T::c(0.08333333333333333) * ramp_mass_per_length;
         let k_2abfbd20b5 = h_55dc08d122;
+        let k_2acc8434fd = h_1fe9c8964e;
+        let k_2ad0c972c7 = h_35ac32db74;
         let k_2adad58a78 = h_1fe9c8964e;
         let k_2adf09b331 = ground_stiffness;
         let k_2ae4c16391 = h_c57e2a933e;
@@ -9682,8 +10165,7 @@ impl<T: Real> Prepared<T> {
         let k_2b087e202e = h_f0eea8786f;
         let h_984cf09e77 = T::c(-0.00018518518518518518) * h_ea87505fa0;
         let k_2b095112ce = h_984cf09e77;
-        let k_2b0aeb17c1 = h_35a805d968;
-        let k_2b21902757 = h_fc69cb6b99;
+        let k_2b0aeb17c1 = h_eb53bbb13a;
         let k_2b2346e434 = h_1fe9c8964e;
         let k_2b28ed4b02 = h_0e81779363;
         let k_2b2a65491b = h_0e81779363;
@@ -9691,10 +10173,9 @@ impl<T: Real> Prepared<T> {
         let k_2b4633da29 = h_7d0f1c69d2;
         let k_2b47d79ef7 = h_0e81779363;
         let k_2b63516610 = h_c57e2a933e;
-        let k_2b72ef48b3 = h_0e81779363;
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_2b7499a428 = h_2f100d3c52;
-        let k_2b8af19c00 = h_fdee96c543;
+        let k_2b8af19c00 = h_36b1baa26d;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2b912981f1 = h_6e328098a7;
@@ -9736,7 +10217,10 @@ impl<T: Real> Prepared<T> {
         let k_2be377eba1 = h_762fe3c588;
         let h_81bd18424b = T::c(-0.002777777777777778) * h_ed43358772;
         let k_2be595a86d = h_81bd18424b;
-        let k_2bebb59f16 = h_0e81779363;
+        let h_efd80b25f5 = -(h_aba9b8dc41);
+        let k_2be6eb01a4 = h_efd80b25f5;
+        let k_2bf1411903 = h_e2f9d62768;
+        let k_2bfc2be1e0 = h_1fe9c8964e;
         let k_2c02d5cde2 = h_0e81779363;
         let h_e295471e08 = T::c(3.0) * gravity;
         let h_2bfe133e2c = h_43138696bd * h_e295471e08;
@@ -9750,9 +10234,11 @@ impl<T: Real> Prepared<T> {
         let h_13dfc9af10 = h_2bfe133e2c + h_f2f9f23956;
         let h_020870666f = h_13dfc9af10 * h_af06ddaa11;
         let k_2c13cf9cb1 = h_020870666f;
+        let k_2c1db891d4 = h_8ddbdcc1b5;
         let k_2c28a5456e = h_0e81779363;
         let k_2c52c20308 = rocket_mass;
         let k_2c5d6d499f = h_0e81779363;
+        let k_2c614c6908 = h_0e81779363;
         let k_2c7a849f39 = rocket_mass;
         let h_2f517dd657 = h_c75c015ba4 + h_f14d3853ae;
         let h_d09d456f75 = h_2f517dd657 * h_bb9fa26f7c;
@@ -9785,26 +10271,25 @@ impl<T: Real> Prepared<T> {
         let k_2c9ee1100e = h_86422b7cd6;
         let k_2c9ee4100e = h_9b880d2e26;
         let k_2cb4d1e6cb = h_1fe9c8964e;
+        let k_2cb6153182 = h_fc69cb6b99;
         let k_2cb959a95c = h_1fee1cc90a;
         let k_2cb9cd8aa1 = h_db941e9a01;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
         let k_2ce45ad698 = h_0e81779363;
         let k_2cf5013fe1 = pivot_z;
+        let k_2cf63e7c4b = h_14bd3e67c9;
         let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
         let h_0cedb48a9d = h_3f5f94e20c * h_f95a41e4f7;
         let k_2d0040d47b = h_0cedb48a9d;
-        let k_2d05b3c5c6 = h_1fe9c8964e;
         let k_2d19bcbe1b = h_0e81779363;
         let k_2d2ae93a04 = h_4f6e71a2e4;
         let k_2d333769de = h_1fe9c8964e;
-        let k_2d39e83db4 = h_1fe9c8964e;
         let k_2d46382a5f = h_01c87a494a;
         let k_2d4797f6bb = h_1fe9c8964e;
+        let k_2d4b60cf48 = h_1fe9c8964e;
         let k_2d4e48a5fb = h_f9c32c44b4;
         let k_2d62160ac3 = h_0e81779363;
-        let k_2d6bf22937 = h_1fe9c8964e;
-        let k_2d83244a98 = h_1fe9c8964e;
         let k_2d8cd6c571 = h_7b40b2fdf4;
         let k_2d986efd63 = h_0e81779363;
         let k_2da6e793fb = h_c57e2a933e;
@@ -9816,6 +10301,12 @@ impl<T: Real> Prepared<T> {
         let h_f29c47842f = T::c(-0.3333333333333333) * ramp_mass_per_length;
         let k_2dfdbeaf61 = h_f29c47842f;
         let k_2e03c13bfe = rocket_mass;
+        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
+        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
+        let k_2e16a1c829 = h_7b29504937;
+        let k_2e16a2c829 = h_9f1044fcbf;
+        let k_2e16a3c829 = h_8665c610d0;
+        let k_2e16a4c829 = h_b295e24f35;
         let k_2e16ce0aef = h_0e81779363;
         let h_333edc76fc = T::c(0.016666666666666666) * ramp_mass_per_length;
         let k_2e17d8f321 = h_333edc76fc;
@@ -9835,10 +10326,12 @@ impl<T: Real> Prepared<T> {
         let k_2e71289085 = h_db941e9a01;
         let k_2e7a1d74e9 = h_0e81779363;
         let k_2e80a56873 = h_0e81779363;
+        let k_2e86f623c2 = h_1fe9c8964e;
         let h_fbf402d52b = h_ab5215f45d * h_b3859a9f25;
         let k_2e88e27965 = h_fbf402d52b;
         let k_2e9f403018 = h_0e81779363;
         let k_2ea1ce9121 = rocket_mass;
+        let k_2ecbd302b3 = h_1da98d1ef8;
         let k_2ed0f93881 = h_0e81779363;
         let h_25dd36e71e = T::c(0.3333333333333333) * h_a4c113b7e6;
         let h_62b84c1d4d = h_25dd36e71e * h_6116794c7e;
@@ -9850,6 +10343,7 @@ impl<T: Real> Prepared<T> {
         let h_ded2308648 = T::c(0.011111111111111112) * h_a5af523766;
         let k_2f01e83c4d = h_ded2308648;
         let k_2f1345b753 = h_c57e2a933e;
+        let k_2f212534e8 = h_1fe9c8964e;
         let k_2f2740e38a = h_1fe9c8964e;
         let k_2f280a6086 = h_ed4a788427;
         let h_e9749bbabc = h_dd4e3fdbc6 * h_f95a41e4f7;
@@ -9863,6 +10357,7 @@ impl<T: Real> Prepared<T> {
         let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
         let h_d542f11f31 = h_b34b77f871 * h_f95a41e4f7;
         let k_2f34d66f69 = h_d542f11f31;
+        let k_2f37defc73 = h_1fe9c8964e;
         let k_2f41c5ff15 = h_c57e2a933e;
         let k_2f53519537 = h_36b281030b;
         let k_2f5d8c88fa = h_e440db9e8a;
@@ -9876,22 +10371,24 @@ impl<T: Real> Prepared<T> {
         let h_0560d9258f = T::c(-0.16666666666666666) * h_25c7577e74;
         let k_2fac7e9c16 = h_0560d9258f;
         let k_2fb129fcd2 = h_df58037708;
+        let k_2fc1ade55b = h_6881798312;
         let k_2fc2ad911a = h_0e81779363;
-        let k_2fc6379822 = h_c1d6640ec3;
-        let k_2fc86fc87a = h_1fe9c8964e;
+        let k_2fc6379822 = h_47cdd5f329;
         let k_2fd9505c74 = h_1fe9c8964e;
+        let k_2fdd4d40e8 = h_5832317bce;
         let k_2fe35358dd = h_0e81779363;
-        let k_2ff4a2a743 = h_1fe9c8964e;
         let k_300d6221a9 = h_10d479e91b;
-        let k_3017ff164b = h_1fe9c8964e;
         let k_301bb33b91 = h_617461e79f;
         let k_302d536097 = h_0e81779363;
         let k_3037f906d2 = h_0e81779363;
-        let k_30409ca6a4 = h_1fe9c8964e;
         let k_3042464f80 = h_14bd3e67c9;
+        let k_3047b91332 = h_1fe9c8964e;
         let k_30567898ce = h_1fe9c8964e;
+        let k_3058dbb804 = h_1fe9c8964e;
         let k_305bb10919 = h_14bd3e67c9;
+        let k_306298ebff = h_14bd3e67c9;
         let k_3079ef3f43 = h_c57e2a933e;
+        let k_30825c55a2 = h_1fe9c8964e;
         let k_30865bdc33 = h_14bd3e67c9;
         let k_308e9dc2b6 = h_9f6c29308b;
         let k_30a6b78b31 = h_0e81779363;
@@ -9904,14 +10401,16 @@ impl<T: Real> Prepared<T> {
         let k_30dc1ab248 = rocket_mass;
         let k_30dedfde94 = h_1fe9c8964e;
         let k_30f008ece0 = h_0e81779363;
-        let h_a5d5bb5252 = h_c1c5c3a5ac * ramp_support;
-        let h_78d0a515b6 = h_a5d5bb5252 + h_e6378fb974;
-        let h_7168bb12f2 = h_78d0a515b6 * h_c0a22ca4b2;
-        let k_30fd691cbb = h_7168bb12f2;
+        let h_0dfa16bbbd = h_2b062210a1 * h_c1c5c3a5ac;
+        let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
+        let h_4d732d10ea = h_0dfa16bbbd + h_a6ac2f6747;
+        let k_30fd691cbb = h_4d732d10ea;
         let k_3103f13905 = h_87d2343fff;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
         let k_31198dfdb8 = h_21e4471d26;
+        let k_3130c71eee = h_1fe9c8964e;
+        let k_313330dbe9 = h_0e81779363;
         let k_314a9444f0 = h_0e81779363;
         let h_6a93847e79 = h_04ea829e61 * h_0cec116157;
         let h_87f68b87de = -(h_ea87505fa0);
@@ -9923,9 +10422,9 @@ impl<T: Real> Prepared<T> {
         let h_6fa570b832 = ramp_area_moment * ramp_damping;
         let h_b9fdeea63a = h_2194cd03a3 * h_6fa570b832;
         let k_315a308706 = h_b9fdeea63a;
-        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
-        let h_edaa665f2e = h_6fa570b832 * h_a699831094;
-        let k_315a338706 = h_edaa665f2e;
+        let h_03df0dce25 = h_6a512a8187 * h_e6378fb974;
+        let h_04cb1b03ff = h_03df0dce25 * h_6fa570b832;
+        let k_315a338706 = h_04cb1b03ff;
         let h_e3a5ff66aa = T::c(-2.0) * h_c2258727ec;
         let h_6be5516bf1 = h_6fa570b832 * h_e3a5ff66aa;
         let k_315a358706 = h_6be5516bf1;
@@ -9935,7 +10434,6 @@ impl<T: Real> Prepared<T> {
         let h_155ceb7182 = h_7d6efc68cc * h_dd4e3fdbc6;
         let k_315a368706 = h_155ceb7182;
         let k_315a6822a7 = h_6e328098a7;
-        let k_315afb0729 = h_0e81779363;
         let k_315b17856d = rocket_mass;
         let k_316277ccee = h_0e81779363;
         let k_31648674e7 = h_21e4471d26;
@@ -9943,7 +10441,7 @@ impl<T: Real> Prepared<T> {
         let h_2fa6b71d9c = h_adf94cd3c4 * h_e3d9a13f18;
         let h_0f4868dca8 = T::c(0.016666666666666666) * h_2fa6b71d9c;
         let k_316c901042 = h_0f4868dca8;
-        let k_31778998b7 = h_c1d6640ec3;
+        let k_31778998b7 = h_47cdd5f329;
         let k_317aabca81 = h_2dc471b366;
         let h_5fff6fb697 = h_22be2febf0 * h_d4a00af49a;
         let k_31808eec74 = h_5fff6fb697;
@@ -9958,8 +10456,8 @@ impl<T: Real> Prepared<T> {
         let h_c33b02407a = T::c(2.4) * h_938e22e018;
         let k_318f865770 = h_c33b02407a;
         let h_999890b5ab = ramp_damping * ramp_modulus;
-        let h_44d9ae3f48 = h_999890b5ab * h_a699831094;
-        let k_3197d55956 = h_44d9ae3f48;
+        let h_334d95d0d2 = h_03df0dce25 * h_999890b5ab;
+        let k_3197d55956 = h_334d95d0d2;
         let h_5517986625 = T::c(-4.0) * h_23c00a2b54;
         let h_6f1e9a4607 = h_5517986625 * h_999890b5ab;
         let k_3197d65956 = h_6f1e9a4607;
@@ -9978,32 +10476,36 @@ impl<T: Real> Prepared<T> {
         let h_e4d6f35db9 = h_265f7c8205 * h_c06dfab173;
         let k_3197d85956 = h_e4d6f35db9;
         let k_31a12b8250 = h_e440db9e8a;
+        let k_31be98558e = rocket_mass;
         let h_babb3532a2 = T::c(-0.3333333333333333) * h_89e613965b;
         let k_31c91a390f = h_babb3532a2;
         let k_31d6f66291 = h_9f5de77dd2;
         let k_31d87b72f0 = h_1fe9c8964e;
+        let k_31ea8183bd = h_fc69cb6b99;
         let k_31eca891b6 = h_1fe9c8964e;
         let k_31f1ba60a3 = rocket_mass;
         let k_31fcd3cbb7 = h_14bd3e67c9;
         let k_31fd275254 = h_21e4471d26;
+        let k_320b3ea47b = h_1fe9c8964e;
         let k_320cdec67b = h_c57e2a933e;
         let k_320ff4bd2f = h_fc2142243b;
         let k_320ff5bd2f = h_2eb53b7af0;
         let k_32139615d3 = pivot_z;
         let k_3214040985 = h_1fe9c8964e;
-        let h_95888d7b2a = T::c(0.016666666666666666) * ramp_length;
         let h_a310ad7917 = h_7a402b5b5c * h_95888d7b2a;
         let k_321604639a = h_a310ad7917;
         let k_3227e1c295 = rocket_mass;
         let k_322fdb6ff4 = h_e0dc533c25;
-        let k_323b837c50 = h_1fe9c8964e;
+        let h_1d6dfd4a6f = h_559b76efcd * h_b792424709;
+        let k_3249e41a92 = h_1d6dfd4a6f;
+        let h_ea09bc20da = h_559b76efcd * h_a9383bb7bf;
+        let k_3249e51a92 = h_ea09bc20da;
         let k_324f2004c7 = h_1fe9c8964e;
         let k_3259ad4cf3 = rocket_mass;
         let k_326402e2c8 = h_806a0944a5;
         let k_326aecad49 = h_0e81779363;
         let k_326c79be54 = h_3e90b964c2;
         let k_32701ad5c4 = h_fc69cb6b99;
-        let k_3273eeedf4 = h_1fe9c8964e;
         let h_3eb93a0465 = h_bb9fa26f7c * h_ed4a788427;
         let h_831745e220 = T::c(14.0) * h_612ba13bbd;
         let h_3a3710e90a = h_3eb93a0465 + h_831745e220;
@@ -10026,7 +10528,6 @@ impl<T: Real> Prepared<T> {
         let h_95a2a4291a = h_457aa56d0c * h_c1578ba6c4;
         let h_60480b58e3 = T::c(-0.03333333333333333) * h_95a2a4291a;
         let k_32ff832450 = h_60480b58e3;
-        let k_33097c2899 = h_0e81779363;
         let k_331a33c4db = h_ce571e84b6;
         let k_331a9724b8 = rocket_mass;
         let k_331fc9f991 = h_0e81779363;
@@ -10039,13 +10540,14 @@ impl<T: Real> Prepared<T> {
         let k_3346010ee0 = h_1fe9c8964e;
         let k_335317a7fd = h_0e81779363;
         let k_3356e0aafd = h_21e4471d26;
-        let k_335b175991 = h_1fe9c8964e;
         let k_335dc18945 = h_0e81779363;
+        let k_3372a85e8b = h_1fe9c8964e;
         let k_33763013d6 = h_0e81779363;
         let k_338136a1d8 = h_7e2b8bbce4;
         let h_ecefdf1771 = h_0d7af4016f * h_1295dfdc38;
         let k_338579245b = h_ecefdf1771;
-        let k_338bfc7629 = h_fa5a6f9328;
+        let k_338bfc7629 = h_defaf12507;
+        let k_339b588156 = h_1fe9c8964e;
         let k_33a2ea1021 = h_14bd3e67c9;
         let k_33a68c7706 = rocket_mass;
         let k_33b8b455b7 = h_c66ccfd1ff;
@@ -10055,7 +10557,7 @@ impl<T: Real> Prepared<T> {
         let k_33c535b19d = h_eeff3ee8e5;
         let k_33d3b1096f = h_36b281030b;
         let k_33dd317c5c = h_0e81779363;
-        let k_33df8f6327 = h_35a805d968;
+        let k_33df8f6327 = h_eb53bbb13a;
         let h_502089d2c6 = gravity * h_3b5e04de96;
         let k_33e575d79f = h_502089d2c6;
         let k_33e586c05d = h_21e4471d26;
@@ -10063,15 +10565,24 @@ impl<T: Real> Prepared<T> {
         let k_33fc703f67 = support_d;
         let k_3401470164 = h_68e780515a;
         let k_340f56a5ad = h_81bd18424b;
-        let k_341af84493 = h_fc69cb6b99;
+        let k_3429addda5 = h_8ddbdcc1b5;
         let k_342fe2dfed = h_35ac32db74;
         let k_3436daacc6 = h_0e81779363;
         let k_343b6ed415 = rocket_mass;
         let k_345410d3dc = h_0560d9258f;
         let k_345d5a06f3 = pivot_x;
         let k_345f643d0e = h_ed4a788427;
+        let k_345f7d5052 = h_0e81779363;
+        let h_0a6ec462ff = h_6344bbbf37 * h_a9383bb7bf;
+        let k_3463f6698a = h_0a6ec462ff;
+        let h_313da602d5 = h_3e85734f2d * h_aba9b8dc41;
+        let h_a44b44ccd4 = h_313da602d5 * h_c1578ba6c4;
+        let h_f7cd769f6f = T::c(0.009523809523809525) * h_a44b44ccd4;
+        let k_3463f7698a = h_f7cd769f6f;
+        let h_cde07bd767 = h_6344bbbf37 * h_b792424709;
+        let k_3463f9698a = h_cde07bd767;
         let k_34729099e5 = rocket_mass;
-        let k_34896a0f0b = h_1fe9c8964e;
+        let k_347a893a33 = h_0e81779363;
         let k_348b9293e7 = h_680523816a;
         let k_349ab16417 = h_fc69cb6b99;
         let k_349f753a68 = h_e440db9e8a;
@@ -10086,29 +10597,29 @@ impl<T: Real> Prepared<T> {
         let k_34cfeafecf = h_4d007922bb;
         let k_34e0b04ffd = h_0e81779363;
         let k_34e7c329db = h_376838e911;
-        let h_3edaa196b4 = h_3f5f94e20c * h_7b93f58367;
-        let k_34f87544f2 = h_3edaa196b4;
+        let h_bcfd54e650 = h_3f5f94e20c * h_d15b438ea2;
+        let k_34f87544f2 = h_bcfd54e650;
         let k_34f909d786 = rocket_mass;
         let k_351e64bc6b = h_1fe9c8964e;
         let h_0d5fa8e7bb = h_034094e36c * h_73c30a36ab;
         let k_352e9e83ae = h_0d5fa8e7bb;
         let k_3530842366 = rocket_mass;
-        let k_3533257388 = h_1fe9c8964e;
         let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
         let h_e3d49f066c = h_3570d9021c.recip();
-        let h_f305ca63e9 = h_0755ca5e96 * h_e3d49f066c;
-        let k_3533ca9351 = h_f305ca63e9;
+        let h_965e264039 = h_6355f83c98 * h_e3d49f066c;
+        let h_73786a6ae2 = T::c(2.0) * h_965e264039;
+        let k_3533ca9351 = h_73786a6ae2;
         let h_8ce775b34d = h_c5fef3dd1e * h_e3d49f066c * h_f95a41e4f7;
         let k_3533cb9351 = h_8ce775b34d;
         let h_fdb5a57026 = h_569431c7e7 * h_c6f6414145 * h_e3d49f066c;
         let k_3533cc9351 = h_fdb5a57026;
-        let h_8c0f8f59fa = h_743bc58505 * h_e3d49f066c;
-        let k_3533d19351 = h_8c0f8f59fa;
-        let k_353604766c = h_1fe9c8964e;
+        let h_cbd3d26e9e = T::c(-2.0) * h_965e264039;
+        let k_3533d19351 = h_cbd3d26e9e;
         let h_e5a53cad5d = h_7a402b5b5c * h_da1cccaed5;
         let h_3f63160585 = T::c(-0.05) * h_e5a53cad5d;
         let k_353743ff93 = h_3f63160585;
         let k_354770734a = h_4f6e71a2e4;
+        let k_354ec382d8 = h_1fe9c8964e;
         let h_1add7561b6 = h_999890b5ab * h_e3a5ff66aa;
         let k_3561d0bd0f = h_1add7561b6;
         let k_3561d3bd0f = h_6f1e9a4607;
@@ -10120,6 +10631,7 @@ impl<T: Real> Prepared<T> {
         let h_40532ea101 = h_a53af1bfef + h_dd6083bd1a;
         let h_9538044534 = h_40532ea101 * h_ee448f11f7;
         let k_3561d6bd0f = h_9538044534;
+        let k_3565e1c7ea = h_5832317bce;
         let k_35665a88ed = h_ecefdf1771;
         let k_3570ae6b46 = h_0c6601f26d;
         let h_a49b9654c7 = T::c(-2.0) * h_6116794c7e;
@@ -10142,6 +10654,7 @@ impl<T: Real> Prepared<T> {
         let k_360d9048a2 = h_0e81779363;
         let k_3618626441 = h_ccbed13ec8;
         let k_3634ac5969 = h_c57e2a933e;
+        let k_363ad7b98f = h_e2f9d62768;
         let k_364053f10c = h_0e81779363;
         let k_36454988c1 = h_1fe9c8964e;
         let k_364855bf4e = h_21e4471d26;
@@ -10166,9 +10679,9 @@ impl<T: Real> Prepared<T> {
         let h_77872a87cf = carriage_mass + turret_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
         let k_366f1cbeae = h_fbc7554c3c;
-        let k_3676623819 = h_e1441578ff;
-        let h_7c68da114b = h_7b93f58367 * h_b34b77f871;
-        let k_3676653819 = h_7c68da114b;
+        let k_3676623819 = h_ab71968e98;
+        let h_8e0c542976 = h_b34b77f871 * h_d15b438ea2;
+        let k_3676653819 = h_8e0c542976;
         let h_1bda734516 = h_5a70fe5dde + h_6470360c92;
         let h_543772df30 = h_1bda734516 * h_ee448f11f7;
         let k_3676673819 = h_543772df30;
@@ -10215,14 +10728,15 @@ impl<T: Real> Prepared<T> {
         let k_369c87811d = rocket_mass;
         let k_369f60cf53 = rocket_mass;
         let k_36a8557cd8 = h_1fe9c8964e;
-        let k_36b3d03056 = h_c1d6640ec3;
+        let k_36b3d03056 = h_47cdd5f329;
         let k_36b413b4a6 = ground_damping;
         let k_36ba0db8b4 = rocket_mass;
         let k_36c43a6749 = h_14bd3e67c9;
+        let k_36c898cb29 = h_d196bb87a4;
         let k_36d66bc21d = h_0e81779363;
+        let k_36d7164cd5 = h_1fe9c8964e;
         let k_36ecf0c222 = h_ca5ff3f309;
         let k_36f6086d83 = rocket_mass;
-        let k_3700a64555 = h_0e81779363;
         let k_37061cb482 = h_0e81779363;
         let k_3735c4e2cd = rocket_mass;
         let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
@@ -10232,18 +10746,24 @@ impl<T: Real> Prepared<T> {
         let k_3755bf0b4b = h_efef0c6928;
         let k_3755c00b4b = h_2d9b982833;
         let k_375673ee1f = h_bf42b846d7;
+        let k_375f16dc19 = h_1fe9c8964e;
         let k_37814609ee = h_c57e2a933e;
         let h_2a052dcefa = h_2afafe27d4 * h_73c30a36ab;
         let k_378b82b898 = h_2a052dcefa;
         let k_3790e506f2 = h_c57e2a933e;
+        let k_37a4f0bd21 = h_1fe9c8964e;
         let k_37c308d35f = h_21e4471d26;
-        let k_37d79fcc36 = h_c1d6640ec3;
+        let k_37d79fcc36 = h_47cdd5f329;
+        let k_37d84ee589 = h_8ddbdcc1b5;
         let h_2ffd6a4cbd = h_37c75d0421 * h_a55ea08c31;
         let k_37dd80258d = h_2ffd6a4cbd;
         let k_37e5c1d372 = h_30681fcf3b;
         let h_58165d7c98 = T::c(-0.08333333333333333) * h_a7e676ea88;
         let k_37e6896b11 = h_58165d7c98;
         let k_37e882f97c = rocket_mass;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
+        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
+        let k_37f0e6ce6f = h_9f34d173f1;
         let k_37f7890b32 = h_35ac32db74;
         let k_37f89fb430 = h_91f4fcda97;
         let k_3805a54b34 = h_7833f6f99f;
@@ -10252,23 +10772,27 @@ impl<T: Real> Prepared<T> {
         let k_3817bf7ea4 = h_0e81779363;
         let h_aff84f78ea = T::c(0.08333333333333333) * h_7a402b5b5c;
         let k_38247d0485 = h_aff84f78ea;
+        let k_38274d5834 = rocket_mass;
         let k_38285cdeae = h_0560d9258f;
+        let k_382af64243 = h_fc69cb6b99;
         let k_3838c8673e = h_0e81779363;
         let k_383fd49b47 = h_c57e2a933e;
         let k_3842eb3abf = h_8a5d9741b8;
+        let h_369684de74 = h_998f9f84d3 * h_c0a22ca4b2;
         let h_469b1f611c = T::c(12.0) * h_919cbba54a;
-        let h_81834d39cc = h_469b1f611c * ramp_support;
-        let h_982b27f937 = h_81834d39cc + h_998f9f84d3;
-        let h_a1a676d26d = h_982b27f937 * ramp_support;
-        let h_cb90c454f5 = h_a1a676d26d + h_aaa856d68a;
-        let h_90bb448538 = h_c0a22ca4b2 * h_cb90c454f5;
-        let k_3845161cbf = h_90bb448538;
+        let h_ed7de3c55a = h_2b062210a1 * h_469b1f611c;
+        let h_5dddf2d2ac = h_369684de74 + h_ed7de3c55a;
+        let h_0fbf7fc850 = h_5dddf2d2ac * ramp_support;
+        let h_3754956b2a = h_aaa856d68a * h_c0a22ca4b2;
+        let h_77e17da905 = h_0fbf7fc850 + h_3754956b2a;
+        let k_3845161cbf = h_77e17da905;
         let k_3847a33c15 = h_f0ab53e620;
         let k_387787d1ee = h_4f6e71a2e4;
-        let k_389c80486e = h_1fe9c8964e;
-        let k_38b2a3d256 = h_0e81779363;
-        let h_95336ca7c9 = h_61a8278de5 * h_9924183727;
-        let k_38da1d1f43 = h_95336ca7c9;
+        let k_387a88a2e8 = h_1da98d1ef8;
+        let k_388cee17de = h_1fe9c8964e;
+        let k_38a1af1e2d = h_6881798312;
+        let h_a51ab6fdda = h_3ef48005f1 * h_9924183727;
+        let k_38da1d1f43 = h_a51ab6fdda;
         let k_38e82870e5 = h_df58037708;
         let k_38e8b2bde4 = h_0e81779363;
         let h_a8863a77ea = h_7e8987e6a7 * h_d28828e8e5;
@@ -10291,17 +10815,16 @@ impl<T: Real> Prepared<T> {
         let h_312333c810 = h_062170e350 * h_dd4e3fdbc6;
         let k_395bf0b5cb = h_312333c810;
         let k_395bf1b5cb = h_1add7561b6;
-        let k_395bf3b5cb = h_44d9ae3f48;
+        let k_395bf3b5cb = h_334d95d0d2;
         let h_0da0f1fac7 = h_2194cd03a3 * h_999890b5ab;
         let k_395bf6b5cb = h_0da0f1fac7;
-        let k_396b29f18a = h_c1d6640ec3;
+        let k_396b29f18a = h_47cdd5f329;
         let k_396fb08904 = h_1fe9c8964e;
-        let h_78aa5ab5a7 = pivot_z * riding_mass;
-        let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
-        let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
-        let k_397d9cce37 = h_1ce1912159;
+        let h_aee694d244 = h_78aa5ab5a7 + h_fc69cb6b99;
+        let h_dd86d292f5 = h_64aa0f8809 + h_aee694d244;
+        let h_6ed0ac0248 = T::c(-2.0) * h_dd86d292f5;
+        let k_397d9cce37 = h_6ed0ac0248;
         let k_3982d2f238 = h_f9c32c44b4;
-        let k_399a461973 = h_35ac32db74;
         let k_399bb5cfa6 = h_6d86ecf403;
         let k_39b252dd5c = rocket_mass;
         let k_39c2dc789d = rocket_mass;
@@ -10324,19 +10847,24 @@ impl<T: Real> Prepared<T> {
         let k_3a50f593c0 = h_0e81779363;
         let k_3a6cc92ae7 = h_4f6e71a2e4;
         let k_3a7213fa5e = h_0e81779363;
+        let k_3a79e1afa6 = h_0e81779363;
+        let k_3a7bdd3c5e = h_1fe9c8964e;
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
         let k_3a840a77ef = h_88368562fd;
         let k_3a85fcf407 = h_f9c32c44b4;
+        let k_3a87e3b09c = h_ea09bc20da;
+        let h_2e86dd6936 = T::c(-0.009523809523809525) * h_a44b44ccd4;
+        let k_3a87e4b09c = h_2e86dd6936;
+        let k_3a87e6b09c = h_1d6dfd4a6f;
+        let k_3a87ee88d3 = h_0e81779363;
         let k_3a8d7fbb18 = h_1fe9c8964e;
         let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
         let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
-        let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
-        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
-        let h_c5e9027b04 = h_38de96e8ff.recip();
-        let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_67bba4a815 = T::c(-12.0) * h_42362561ea;
+        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_331104cc68 = h_1266cc0bdc * h_de87160fef;
+        let h_2f2f785294 = h_331104cc68 * h_e9a8ac71da;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
@@ -10344,15 +10872,21 @@ impl<T: Real> Prepared<T> {
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_be09d56b89 = h_50ff316469 * h_85e4153a4d * h_c538eca1d5;
-        let h_422bd12dcc = h_67bba4a815 + h_be09d56b89;
-        let h_4f3f1e8b7e = h_422bd12dcc * ramp_support;
-        let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
-        let h_b8c7de4afe = h_12e32dc9ae * h_8446ce24de;
-        let h_113e29f3d8 = h_4f3f1e8b7e + h_b8c7de4afe;
-        let h_af5cc323be = h_113e29f3d8 * h_f8cff2ec95;
-        let h_2bd0a0762b = h_0351b18fda + h_af5cc323be;
-        let k_3a968516d6 = h_2bd0a0762b;
+        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
+        let h_45037d739d = h_6470360c92 * h_bc73c02096;
+        let h_70f124f8e1 = h_45037d739d * h_50ff316469;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
+        let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
+        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
+        let h_c5e9027b04 = h_38de96e8ff.recip();
+        let h_6916c0587d = T::c(-12.0) * h_c5e9027b04;
+        let h_b5d24255d9 = h_09e041aa96 * h_6916c0587d;
+        let h_d8d14cc00e = h_70f124f8e1 + h_b5d24255d9;
+        let h_7b1d3e9520 = h_d8d14cc00e * ramp_support;
+        let h_b056d2daf9 = h_0351b18fda + h_2f2f785294 + h_7b1d3e9520;
+        let k_3a968516d6 = h_b056d2daf9;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let h_9133aabbb2 = h_7def8dbfb7 + h_85e4153a4d;
         let h_540f69f415 = T::c(3.0) * h_7755beb370 * h_9133aabbb2;
@@ -10380,7 +10914,11 @@ impl<T: Real> Prepared<T> {
         let k_3abd0283fd = h_376838e911;
         let k_3abfb14eb8 = rocket_mass;
         let k_3ac329ec0f = h_e440db9e8a;
+        let k_3adfd816fd = rocket_mass;
         let k_3aebc0a07f = h_5249c27cc6;
+        let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
+        let h_6b1071c068 = h_589a7f8b25 * h_ab5215f45d;
+        let k_3aeea99f36 = h_6b1071c068;
         let h_e86751510a = T::c(-0.5) * h_bcaa8d1793;
         let k_3af2252bbd = h_e86751510a;
         let k_3af797bd5d = h_3e90b964c2;
@@ -10401,17 +10939,19 @@ impl<T: Real> Prepared<T> {
         let k_3bb070e67d = h_9b880d2e26;
         let k_3bb072e67d = h_5b5573dfce;
         let k_3bb073e67d = h_86422b7cd6;
-        let k_3bb3b82dab = h_0e81779363;
+        let k_3bbb183736 = h_0e81779363;
+        let h_c6b1f401ab = T::c(0.004761904761904762) * h_c8789e46c4;
+        let k_3bbf8353d6 = h_c6b1f401ab;
         let k_3bdb159b00 = rocket_mass;
         let k_3be4acb9e5 = h_ded2308648;
         let k_3bfbc12419 = h_0e81779363;
         let k_3c07937c3c = h_c57e2a933e;
-        let k_3c0bc60c4a = h_fc69cb6b99;
-        let k_3c0bd9f298 = h_1fe9c8964e;
         let k_3c21b953e6 = h_0e81779363;
         let k_3c2d21a702 = h_71fb84c7f7;
         let k_3c2e64d13d = h_07915b0ca8;
         let k_3c3b1c26bb = h_0e81779363;
+        let h_8ed4b0a887 = h_1fee1cc90a * h_dfa1a5199b;
+        let k_3c53ca43d3 = h_8ed4b0a887;
         let k_3c55874bbb = rocket_mass;
         let k_3c5e5b2fb1 = h_4f6e71a2e4;
         let k_3c659976ae = h_c57e2a933e;
@@ -10425,7 +10965,6 @@ impl<T: Real> Prepared<T> {
         let k_3c6bc55a82 = h_a1dc5b8c56;
         let h_952ef23a82 = T::c(-0.004761904761904762) * h_544aa7e4c7;
         let k_3c6bc75a82 = h_952ef23a82;
-        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
         let k_3c6d11f668 = h_f8304ce48d;
         let h_26db606b36 = h_66fb5c79bb * h_f5407d007e;
         let h_83287340d6 = T::c(14.0) * h_2af7478010;
@@ -10449,13 +10988,14 @@ impl<T: Real> Prepared<T> {
         let k_3cf23d7004 = h_1fe9c8964e;
         let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
         let k_3d0b15d71b = h_dc1a7f77cf;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
+        let k_3d3f508340 = h_aba9b8dc41;
         let k_3d52c774e3 = h_21922de358;
         let k_3d560f713e = h_fc69cb6b99;
         let k_3d60021b81 = h_4f6e71a2e4;
-        let k_3d6ec7a680 = h_993debab13;
+        let k_3d6ec7a680 = h_fdd2bb4fc7;
         let k_3d82a786bc = rocket_mass;
+        let k_3d8d04f017 = h_07915b0ca8;
         let k_3da685cb19 = h_14bd3e67c9;
         let k_3dabeb7d02 = h_36b281030b;
         let h_47cd09d429 = h_0c189f0464 * h_4e2ddbc141;
@@ -10476,18 +11016,21 @@ impl<T: Real> Prepared<T> {
         let k_3dfd6fd9a7 = h_0e81779363;
         let h_fc5dcd29ab = h_6caf145e88 * h_941a97c971;
         let k_3dfdbef04c = h_fc5dcd29ab;
+        let k_3e1a0584db = h_8ddbdcc1b5;
         let k_3e1cbc6197 = rocket_mass;
         let k_3e1fed0112 = h_1fe9c8964e;
         let k_3e2201ba21 = rocket_mass;
         let k_3e40f4e4d3 = h_e440db9e8a;
         let h_dd81eee3a6 = h_00d6abf96c * h_5f9339fb0f;
         let k_3e45914825 = h_dd81eee3a6;
-        let h_61a81bfdbd = h_46faab9065 * h_50af629c46;
-        let h_ae9a607b5c = h_3f5f94e20c + h_61a81bfdbd;
-        let h_3acb736723 = h_ae9a607b5c * ramp_support;
-        let h_fdbdda8d3d = h_3acb736723 + h_c1c5c3a5ac;
-        let h_f17d8455e8 = h_f8cff2ec95 * h_fdbdda8d3d;
-        let k_3e4a3d2f16 = h_f17d8455e8;
+        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
+        let h_0615a9ac73 = h_a2c1ecc6d4 * h_c0a22ca4b2;
+        let h_943898865e = h_0615a9ac73 * h_919cbba54a;
+        let h_d8376c0723 = h_6470360c92 * h_e5eaa4473e;
+        let h_90e588b897 = h_943898865e + h_d8376c0723;
+        let h_b689bc620d = h_90e588b897 * ramp_support;
+        let h_a62e7f090e = h_b689bc620d + h_b729fd3e64;
+        let k_3e4a3d2f16 = h_a62e7f090e;
         let k_3e4f0fc967 = h_0e81779363;
         let k_3e4f98495b = rocket_mass;
         let k_3e5dc1e3a9 = h_30681fcf3b;
@@ -10506,35 +11049,37 @@ impl<T: Real> Prepared<T> {
         let h_6b2b0b1f89 = h_a09ea164a6 + h_a1b561a869;
         let h_9da548bcf6 = T::c(0.002380952380952381) * h_6b2b0b1f89;
         let k_3e6f6cd30f = h_9da548bcf6;
-        let k_3eab7f127c = h_35a805d968;
+        let k_3e91f32cb6 = h_1fe9c8964e;
+        let k_3e95cb7cd3 = h_1fe9c8964e;
+        let k_3eab7f127c = h_eb53bbb13a;
+        let k_3eb467cf7f = h_532b717602;
         let k_3ebb9b56fa = rocket_mass;
-        let k_3ebf95c904 = h_0e81779363;
         let k_3ebffc3af9 = h_0e81779363;
         let k_3eed8f871c = h_376838e911;
         let k_3ef7e4be2d = h_fcc68df7f1;
-        let k_3efa4d43b0 = h_1fe9c8964e;
         let h_9131c2793d = h_77c8e3be9f * h_e004a6fd8f;
         let k_3efcfd72b7 = h_9131c2793d;
         let k_3f04b8b4f5 = rocket_mass;
         let k_3f0a897ca6 = h_0e81779363;
         let k_3f0aacd12a = h_c57e2a933e;
-        let k_3f0bb6da0c = h_1fe9c8964e;
         let k_3f294ac696 = h_4f6e71a2e4;
-        let k_3f2aeb017f = h_1fe9c8964e;
+        let k_3f2eb3e62c = h_8665c610d0;
         let k_3f3098044f = h_c79753a8ba;
+        let k_3f39e4e63d = h_1fe9c8964e;
         let k_3f4152cd11 = h_fed14a3e65;
-        let k_3f4b7c61b2 = h_35ac32db74;
+        let k_3f4befec7b = h_1fe9c8964e;
         let h_2cb0b23365 = T::c(-0.03333333333333333) * h_2fa6b71d9c;
         let k_3f62725a23 = h_2cb0b23365;
-        let k_3f876400ed = h_1fe9c8964e;
+        let k_3f8c9f5d39 = h_0e81779363;
         let k_3fa550258a = h_c0f962fffc;
         let k_3fa7b89ec0 = h_36b281030b;
-        let k_3fb2063671 = h_1fe9c8964e;
         let k_3fc68cda2c = h_e440db9e8a;
         let k_3fc7549631 = h_bf42b846d7;
         let k_3fc923d655 = h_680523816a;
+        let k_3fce297e3e = h_fc69cb6b99;
         let k_3fd475cb2d = rocket_mass;
         let k_3fdd470a88 = h_4f6e71a2e4;
+        let k_3fe2a58b14 = rocket_mass;
         let k_3fe5b49b05 = h_1fe9c8964e;
         let h_a96b988f67 = T::c(5.0) * h_612ba13bbd;
         let h_4eced41bd8 = T::c(-3.0) * h_f14d3853ae;
@@ -10543,7 +11088,6 @@ impl<T: Real> Prepared<T> {
         let h_fadc29f1e4 = h_a96b988f67 + h_bf6d1869b2;
         let h_6598f4377e = h_0c655f17ba * h_fadc29f1e4;
         let k_3fe5bbad04 = h_6598f4377e;
-        let k_3fe788038a = h_0e81779363;
         let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
         let k_3feb833930 = h_4fac948ad1;
         let k_3ff490eb1a = h_21e4471d26;
@@ -10555,6 +11099,7 @@ impl<T: Real> Prepared<T> {
         let k_40507d1059 = h_68e780515a;
         let k_405638bce0 = h_952ef23a82;
         let k_405639035a = h_135b432026;
+        let k_4084e373c0 = h_1da98d1ef8;
         let k_409207c2d0 = h_81bd18424b;
         let k_409629a5e8 = h_35ac32db74;
         let k_409dc7dd46 = h_5368f03341;
@@ -10582,65 +11127,71 @@ impl<T: Real> Prepared<T> {
         let k_411519a67e = h_a0aed43cf9;
         let k_41275cc5db = rocket_mass;
         let k_41336bdf79 = h_0e81779363;
-        let k_41554e4fb9 = h_c1d6640ec3;
+        let k_41554e4fb9 = h_47cdd5f329;
         let k_415df3f155 = h_abb1cc3518;
         let k_41629608af = h_e3a5ff66aa;
         let k_4165ad1287 = h_21922de358;
         let k_4171894a9f = h_652e9ea77f;
         let k_41766c73a0 = h_4f6e71a2e4;
         let k_41872cfa58 = h_a7932e5189;
-        let k_418c57dc87 = h_1fe9c8964e;
         let h_368bf4a349 = h_02e55d5bc1 * h_e283b5818b;
         let h_46953f097e = T::c(2.6666666666666665) * h_368bf4a349;
         let k_4196e88ddf = h_46953f097e;
-        let h_c0177a6f22 = T::c(-4.0) * h_ccb440cb18 * h_e283b5818b;
-        let k_4196e98ddf = h_c0177a6f22;
-        let k_419f829482 = h_1fe9c8964e;
-        let k_41ad4cac2b = h_1fe9c8964e;
+        let h_52db9b11aa = T::c(-4.0) * h_97afc34a8a * h_e283b5818b;
+        let k_4196e98ddf = h_52db9b11aa;
         let h_02cfdbce7d = T::c(5.0) * h_f14d3853ae;
         let h_a41f084034 = h_02cfdbce7d + h_e8b495f2bf;
         let h_76a1066a3a = h_9bb1f50d3b * h_a41f084034;
         let k_41af882e5d = h_76a1066a3a;
         let k_41b4b69b72 = rocket_mass;
         let k_41b7b07746 = rocket_mass;
+        let k_41cae533d1 = rocket_mass;
         let k_41d32b95b6 = h_c57e2a933e;
         let k_41d5020027 = h_35ac32db74;
-        let k_41e6b7099b = h_1fe9c8964e;
         let k_41f553c8b9 = h_1fe9c8964e;
         let k_420a789b31 = h_1fe9c8964e;
-        let k_421ac44487 = h_1fe9c8964e;
         let k_421af73b33 = rocket_mass;
         let h_286beab49a = h_22be2febf0 * h_bb9fa26f7c;
         let h_673c418b7e = h_286beab49a * h_7a402b5b5c;
         let k_421c9a74da = h_673c418b7e;
-        let k_4243d2b60c = h_35a805d968;
+        let k_4243d2b60c = h_eb53bbb13a;
+        let k_425a3b7c1b = h_1fe9c8964e;
         let k_4271cf30e2 = h_0e81779363;
         let k_427be1588a = h_c57e2a933e;
         let k_427c9b9fad = h_0e81779363;
         let k_427e7698a9 = h_36b281030b;
         let k_42818f8be0 = h_0e81779363;
         let k_4283d603a8 = h_0ae4fcfdac;
+        let k_429b0e3ba4 = h_1fe9c8964e;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let k_42ab2d8fb9 = h_1fe9c8964e;
         let k_42b969de7f = h_30681fcf3b;
         let k_42cce940a8 = h_0e81779363;
         let k_42da32782c = pivot_z;
         let k_42db836492 = h_0e81779363;
         let k_42e18926ea = h_fcc68df7f1;
-        let k_42e63b04a8 = h_1fe9c8964e;
+        let k_42f5494b8e = h_1aca25bf5c;
+        let k_42f54a4b8e = h_ae8d9da7a4;
+        let k_42f54b4b8e = h_56889a2d31;
+        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
+        let k_42f5504b8e = h_afdb3899f9;
         let k_42f5512cb9 = h_e440db9e8a;
         let k_42fffe9eee = h_ed4a788427;
         let k_430fac74f3 = h_0e81779363;
         let k_4318f106bb = h_0e81779363;
         let k_431d2c647d = rocket_mass;
-        let k_43322eb54a = h_1fe9c8964e;
         let k_4340df1e03 = h_21e4471d26;
         let k_4341754577 = h_30681fcf3b;
+        let k_434662e56e = h_1fe9c8964e;
         let k_43556f7495 = h_e440db9e8a;
-        let k_43624c1d31 = h_35a805d968;
-        let k_4385b09649 = h_fa5a6f9328;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let k_438f04148a = h_fd74b42291;
+        let k_43624c1d31 = h_eb53bbb13a;
+        let k_4385b09649 = h_defaf12507;
+        let h_d5b13e5156 = cm_height * ramp_mass_per_length;
+        let h_67bb965385 = h_475b0c0bd9 + h_d5b13e5156;
+        let h_54007c3699 = h_67bb965385 * h_c75c015ba4;
+        let k_438f04148a = h_54007c3699;
+        let k_43b8584616 = h_1fe9c8964e;
         let k_43bddd9f26 = h_db941e9a01;
         let h_56ee54571e = h_49de9da116 + h_66fb5c79bb;
         let h_143c4df0b0 = h_56ee54571e * h_fd98ba20ee;
@@ -10668,16 +11219,19 @@ impl<T: Real> Prepared<T> {
         let k_442bfc4176 = h_07915b0ca8;
         let k_44347ea89e = h_0e81779363;
         let k_4439aaec7f = h_26aa5a91c1;
+        let k_4444283270 = h_8ddbdcc1b5;
         let k_4449d63c79 = h_0e81779363;
         let k_445c3770fc = rocket_mass;
         let k_445fafa6e5 = h_bf42b846d7;
+        let k_446da52a1e = h_1fe9c8964e;
         let k_448ee83b71 = h_df58037708;
         let k_44a1c63e79 = h_4f6e71a2e4;
         let k_44a4b0a4ad = rocket_mass;
         let k_44b4fe1210 = h_c22dc3f057;
         let k_44b871bf4f = rocket_mass;
-        let h_edab77aa83 = T::c(-0.009523809523809525) * h_17bb9d619b;
-        let k_44b8c34a67 = h_edab77aa83;
+        let h_bf76d2016b = T::c(-0.009523809523809525) * h_9ffefc4aa0;
+        let h_35a00fa3a6 = h_544aa7e4c7 * h_bf76d2016b;
+        let k_44b8c34a67 = h_35a00fa3a6;
         let k_44b8ddb773 = h_9f6c29308b;
         let k_44c09990ca = h_1fe9c8964e;
         let k_44dd57ab6a = h_c57e2a933e;
@@ -10703,23 +11257,26 @@ impl<T: Real> Prepared<T> {
         let h_f3d6ff4a5a = T::c(-3.0) * h_79f1264f85;
         let h_be3489bd33 = h_be24ddf8f3 * h_f3d6ff4a5a;
         let k_44f05cd830 = h_be3489bd33;
+        let k_4514d889e8 = h_1fe9c8964e;
         let k_4539502d2a = rocket_mass;
         let k_453d5ae1b6 = h_c57e2a933e;
         let k_45480df72f = h_0e81779363;
         let h_9fbc8db05c = T::c(-0.000462962962962963) * h_17e1e99b4e;
         let h_d17cff98a2 = h_9fbc8db05c * h_d4f124aa2e;
         let k_454ba65471 = h_d17cff98a2;
+        let k_454beb3875 = h_1fe9c8964e;
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
         let k_455199191d = h_c57e2a933e;
         let k_456748513b = h_b93f54af2b;
-        let h_894acbb4d8 = -(h_9cf85dee20);
-        let k_4568c5f441 = h_894acbb4d8;
+        let h_29922afeb7 = -(h_8690316cae);
+        let k_4568c5f441 = h_29922afeb7;
         let k_456b6690c7 = h_db941e9a01;
         let k_4570b2dccf = h_4f6e71a2e4;
         let k_4573b56beb = h_fc69cb6b99;
         let k_45742992e8 = h_e13bded230;
+        let k_457b07b295 = h_c27bbaa631;
         let k_458045eb71 = h_0e81779363;
         let h_0efb6fad4a = h_b0834ad65e * h_b34b77f871;
         let k_459826537f = h_0efb6fad4a;
@@ -10732,12 +11289,10 @@ impl<T: Real> Prepared<T> {
         let k_459828537f = h_2f34cecc51;
         let h_a79235a3c6 = h_b0834ad65e * h_dd4e3fdbc6;
         let k_459829537f = h_a79235a3c6;
-        let k_45a11acedd = h_fc69cb6b99;
-        let h_14e85f0851 = h_941a97c971 * h_ccb440cb18;
-        let h_99e761ecbf = -(h_14e85f0851);
-        let k_45ab245809 = h_99e761ecbf;
+        let h_56f3f6abbe = h_941a97c971 * h_97afc34a8a;
+        let h_78e27aa5b2 = -(h_56f3f6abbe);
+        let k_45ab245809 = h_78e27aa5b2;
         let k_45b71de6dc = rocket_mass;
-        let k_45bb525d76 = h_0e81779363;
         let k_45c195ee09 = h_09d502a853;
         let k_45c458ed2f = h_0e81779363;
         let k_45d1d931e3 = h_1fe9c8964e;
@@ -10762,14 +11317,18 @@ impl<T: Real> Prepared<T> {
         let k_460157f257 = rocket_mass;
         let k_4609025da6 = h_14bd3e67c9;
         let k_4611f1527b = rocket_mass;
-        let k_46226ef611 = rocket_mass;
+        let k_4619b31fe5 = h_aa8d9a0527;
+        let k_4619b41fe5 = h_072857ccf1;
+        let k_4619b51fe5 = h_df58037708;
+        let k_4619ba1fe5 = h_defaf12507;
         let k_4623072c6f = h_1fe9c8964e;
         let k_4627ecea1d = h_21e4471d26;
         let k_4637c3ad6b = h_21e4471d26;
         let k_4637e05466 = support_d;
-        let k_46393eabee = h_36b281030b;
+        let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
+        let h_79efdb7b7a = T::c(-0.5) * h_475b0c0bd9 * h_b24bae4b43;
+        let k_464cea289b = h_79efdb7b7a;
         let k_4650c232b7 = h_c57e2a933e;
-        let k_46555bde1a = h_1fe9c8964e;
         let k_46792cad53 = h_bf42b846d7;
         let h_915ef979d2 = h_9f4085c9c1 * h_a84eafc22b;
         let k_46810f59c0 = h_915ef979d2;
@@ -10781,9 +11340,7 @@ impl<T: Real> Prepared<T> {
         let k_46ad1d9e29 = h_1fe9c8964e;
         let k_46b35945da = h_21e4471d26;
         let k_46b43f7863 = h_a433cd5aea;
-        let k_46ba5b4164 = h_0e81779363;
         let k_46c90e8897 = h_df58037708;
-        let k_46d0231654 = h_1fe9c8964e;
         let h_1f806be38d = T::c(-4.0) * h_4caf691911;
         let h_3df42500bd = h_1f806be38d + h_2e1d482cea;
         let h_37576a4904 = h_3df42500bd * ramp_length;
@@ -10796,37 +11353,36 @@ impl<T: Real> Prepared<T> {
         let h_b838975413 = h_3eb93a0465 + h_e08e09f032;
         let h_3b4a6a2432 = h_b838975413 * h_fd98ba20ee;
         let k_46ec6ced32 = h_3b4a6a2432;
-        let k_46f2f94210 = h_1fe9c8964e;
         let k_46f7368fb2 = h_0e81779363;
         let h_3cffaafd0c = h_6de98724e1 + h_93ec445ea7;
         let h_5e1d99ca6d = h_16bf5b07a1 * h_3cffaafd0c;
         let k_470d257eba = h_5e1d99ca6d;
-        let k_472f95d92f = h_1fe9c8964e;
+        let k_471653f7be = h_5832317bce;
         let k_473ee1dfc0 = h_db941e9a01;
         let k_4749885c81 = h_9f5de77dd2;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
         let k_477784777e = h_c57e2a933e;
-        let k_477bcbdb2e = h_35a805d968;
+        let k_477bcbdb2e = h_eb53bbb13a;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_477ec8959b = h_d292020d06;
-        let k_477ec9959b = h_e9efda2a65;
+        let k_477ec9959b = h_ad604757ef;
         let k_477eca959b = h_e9749bbabc;
-        let h_06cf6afc9a = h_23c00a2b54 * h_2d571e0cfe;
-        let k_477ecb959b = h_06cf6afc9a;
+        let h_c0a83aec78 = h_6a512a8187 * h_a6ac2f6747;
+        let k_477ecb959b = h_c0a83aec78;
+        let h_81863e3c45 = T::c(-0.08333333333333333) * h_aba9b8dc41;
+        let h_26e9bf9582 = h_544aa7e4c7 * h_81863e3c45;
+        let k_4782ac297b = h_26e9bf9582;
         let h_06c5e6df39 = T::c(4.0) * h_17e1e99b4e;
-        let h_478f47a03e = h_06c5e6df39 * h_c0a22ca4b2;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_63c799aae2 = h_478f47a03e * h_75bc08d13f;
-        let k_4785631f4a = h_63c799aae2;
-        let k_4786d7a738 = h_1fe9c8964e;
+        let h_e59d76c20d = h_06c5e6df39 * h_75bc08d13f * h_c0a22ca4b2;
+        let k_4785631f4a = h_e59d76c20d;
         let k_4788dc8f18 = h_0e81779363;
-        let k_4789be5027 = h_0e81779363;
         let k_479c6ddd72 = h_1fe9c8964e;
         let k_47a2756a64 = h_680523816a;
         let k_47a6cbccb3 = h_c57e2a933e;
-        let k_47c2804767 = h_35a805d968;
+        let k_47c2804767 = h_eb53bbb13a;
         let k_47c2c5f907 = h_14bd3e67c9;
         let k_47c46d65e3 = h_1fe9c8964e;
         let k_47c501d986 = h_e440db9e8a;
@@ -10835,6 +11391,8 @@ impl<T: Real> Prepared<T> {
         let k_47cae5edfd = h_9c71a8630f;
         let k_47ccc1a20a = h_0e81779363;
         let k_47cd7f3707 = h_0e81779363;
+        let k_47cdc87fd5 = h_1da98d1ef8;
+        let k_47d353b966 = h_6881798312;
         let k_47e33b7dac = h_0e81779363;
         let k_47ea8c388e = h_2e8bc669e9;
         let k_47ec636d8c = rocket_mass;
@@ -10846,26 +11404,27 @@ impl<T: Real> Prepared<T> {
         let h_9cf355f44e = T::c(-0.000925925925925926) * h_b2fb01256c;
         let h_31f3d5a63d = h_5e76914bd5 * h_9cf355f44e;
         let k_485a4fccb4 = h_31f3d5a63d;
+        let k_485fe8249a = h_35ac32db74;
+        let k_4867108db1 = h_1fe9c8964e;
         let k_487b8d65ec = h_fc69cb6b99;
         let k_48828ac37d = h_fcc68df7f1;
-        let k_489450d390 = h_1fe9c8964e;
+        let k_488665ecbf = h_1fe9c8964e;
         let k_48a394f2d2 = h_0e81779363;
         let h_2bd48e67af = T::c(-2.0) * support_a;
         let h_43ac229dfc = ground_damping * h_2bd48e67af;
         let k_48d3283529 = h_43ac229dfc;
         let k_48dc84568a = h_c57e2a933e;
         let k_48ebf39d87 = h_1fe9c8964e;
+        let k_48f005b557 = h_35ac32db74;
         let k_490544372e = h_0e81779363;
         let k_4913e86dad = h_4f6e71a2e4;
         let k_49195d9173 = h_1fe9c8964e;
-        let k_491a7460c1 = h_1fe9c8964e;
         let k_4920df6108 = h_97db7ce060;
+        let k_492ce876d0 = h_fc69cb6b99;
         let h_b3b8063c4a = T::c(0.004761904761904762) * h_6b2b0b1f89;
         let k_4934a20b2b = h_b3b8063c4a;
-        let h_bf76d2016b = T::c(-0.009523809523809525) * h_9ffefc4aa0;
         let h_6489f3991f = h_3dd8eb6759 * h_bf76d2016b;
         let k_4934a50b2b = h_6489f3991f;
-        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
         let h_51cbad7b8f = h_1266cc0bdc * h_17e1e99b4e * h_75bc08d13f;
         let k_493dfd51d1 = h_51cbad7b8f;
         let h_cd142cb538 = h_1bda734516 * h_6524a7f4ba;
@@ -10880,10 +11439,10 @@ impl<T: Real> Prepared<T> {
         let k_49bad45884 = h_1fe9c8964e;
         let k_49bcd67d70 = h_1fe9c8964e;
         let k_49bf35fe87 = rocket_mass;
-        let k_49de528eb0 = rocket_mass;
+        let k_49c94cdece = h_1fe9c8964e;
         let k_49e31824a5 = h_bf42b846d7;
         let k_49eb898936 = h_c0f962fffc;
-        let k_49f4a4f6b6 = h_fc69cb6b99;
+        let k_4a076bbb2e = h_1fe9c8964e;
         let k_4a14f2cbde = h_4f6e71a2e4;
         let k_4a185fda1e = h_21e4471d26;
         let h_936623ed31 = h_77c8e3be9f * h_919cbba54a;
@@ -10894,14 +11453,16 @@ impl<T: Real> Prepared<T> {
         let h_8cd08ecb61 = T::c(0.009523809523809525) * h_718efe9ebc * h_adf94cd3c4;
         let k_4a46871f21 = h_8cd08ecb61;
         let k_4a468a1f21 = h_03c896a33f;
+        let k_4a492114c6 = h_1fe9c8964e;
         let k_4a4bff283e = h_1fe9c8964e;
         let k_4a5901f08f = pivot_x;
         let k_4a59d22fc6 = h_1fe9c8964e;
-        let k_4a724cc60e = rocket_mass;
         let k_4a7c8f5ced = h_4f6e71a2e4;
         let h_3ae969f609 = T::c(-0.00009259259259259259) * h_1a60ba804c;
         let k_4a7e70ec88 = h_3ae969f609;
-        let k_4a8a767468 = h_35a805d968;
+        let k_4a85205f2a = h_1fe9c8964e;
+        let k_4a8a767468 = h_eb53bbb13a;
+        let k_4a90131bcd = h_1fe9c8964e;
         let k_4a98cb6325 = h_14bd3e67c9;
         let k_4aaf6c9642 = h_4f6e71a2e4;
         let k_4ab23e2514 = h_0e81779363;
@@ -10928,20 +11489,23 @@ impl<T: Real> Prepared<T> {
         let k_4b26189766 = h_e4e1dfedef;
         let h_be6940a1c1 = h_7e8987e6a7 * h_9b9f8b46e9;
         let k_4b39ec5f0f = h_be6940a1c1;
-        let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
-        let h_df6153d4bf = T::c(6.0) * h_87d2343fff * h_c538eca1d5;
-        let h_2c02c052bf = h_a60928d56e + h_df6153d4bf;
+        let h_18e5bc8389 = h_6916c0587d * h_9ffefc4aa0;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
-        let h_8ece2b96db = h_2c02c052bf + h_b341cf0263;
-        let h_103481b521 = h_8ece2b96db * ramp_support;
+        let h_0a197c0210 = h_18e5bc8389 + h_b341cf0263;
+        let h_5912bbc042 = h_0a197c0210 * h_f8cff2ec95;
+        let h_63d148f2fe = h_45037d739d * h_adf94cd3c4;
+        let h_1cc2914994 = h_5912bbc042 + h_63d148f2fe;
+        let h_f4770f41ef = h_1cc2914994 * ramp_support;
         let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_698a47a679 = h_103481b521 + h_e06b65da08;
-        let h_8ff83bb91b = h_698a47a679 * h_f8cff2ec95;
-        let k_4b52294c8c = h_8ff83bb91b;
+        let h_8830d274a3 = h_03df0dce25 + h_5a62e50026;
+        let h_fcef7b1c5f = h_8830d274a3 * h_f8cff2ec95;
+        let h_f153544c53 = h_f4770f41ef + h_fcef7b1c5f;
+        let k_4b52294c8c = h_f153544c53;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
-        let k_4b79484b14 = h_1fe9c8964e;
+        let h_bd560cfb59 = T::c(0.016666666666666666) * h_aba9b8dc41;
+        let h_22d6a09d54 = h_1fee1cc90a * h_bd560cfb59;
+        let k_4b794e9bb9 = h_22d6a09d54;
         let h_398b39123c = T::c(-0.002380952380952381) * h_adf94cd3c4;
         let h_4b2598ebc2 = T::c(21.0) * h_b04482ee9e;
         let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
@@ -10962,15 +11526,21 @@ impl<T: Real> Prepared<T> {
         let h_e87398c5e2 = T::c(-0.002380952380952381) * h_c958409e4e;
         let k_4bd22302f9 = h_e87398c5e2;
         let k_4bd6c08d79 = h_1fee1cc90a;
+        let k_4bd8cf56c8 = h_1fe9c8964e;
         let k_4be57d47e6 = h_1fe9c8964e;
         let h_1a41d6acf6 = T::c(-0.16666666666666666) * h_89e613965b;
         let k_4be800dc55 = h_1a41d6acf6;
+        let k_4bf3339250 = h_0e81779363;
+        let h_56bb665b96 = h_5832317bce * h_ed4a788427;
+        let k_4bfbcc673b = h_56bb665b96;
         let k_4bfeb82f8b = h_984cf09e77;
         let k_4c32be05b9 = h_6e328098a7;
         let k_4c35cb9b5e = h_3ebd0d1629;
         let k_4c464fec0a = h_35ac32db74;
+        let k_4c4f29208a = h_1da98d1ef8;
         let k_4c543c3d78 = h_db941e9a01;
         let k_4c55fda490 = h_14bd3e67c9;
+        let k_4c67920962 = h_14bd3e67c9;
         let h_3f8d136169 = T::c(-11.0) * h_f14d3853ae;
         let h_b2a846bf06 = T::c(3.0) * h_c75c015ba4;
         let h_8dde70f767 = h_3f8d136169 + h_b2a846bf06;
@@ -10979,19 +11549,21 @@ impl<T: Real> Prepared<T> {
         let h_4faee9eeb7 = h_5915a5f287 + h_e80c8efb9a;
         let h_49d4e58981 = h_4faee9eeb7 * h_73c30a36ab;
         let k_4c7d2ce3a3 = h_49d4e58981;
-        let k_4c90d8e96b = rocket_mass;
         let h_e2d798002a = h_15461ddcb2 * h_fd98ba20ee;
         let k_4c90ef0e74 = h_e2d798002a;
+        let k_4c92f1fa6a = h_1da98d1ef8;
         let k_4c957077f9 = h_0cddb80685;
+        let k_4c991c5c39 = h_1da98d1ef8;
+        let k_4cbc4a5f04 = h_14bd3e67c9;
         let k_4cf219333e = h_0e81779363;
         let k_4cf5f2a450 = h_0e81779363;
         let k_4cf9bc58cf = rocket_mass;
-        let k_4d004959bf = h_fc69cb6b99;
         let k_4d2f576960 = rocket_mass;
         let k_4d39c7c488 = h_36b281030b;
         let k_4d3cb5b70a = h_c57e2a933e;
         let k_4d3e8d9b01 = h_0e81779363;
         let k_4d4163ce39 = h_2d778736f7;
+        let k_4d4260022d = rocket_mass;
         let k_4d46bb49b8 = h_aa2ab089c3;
         let k_4d47643868 = h_35ac32db74;
         let k_4d49067451 = h_0e81779363;
@@ -11003,30 +11575,29 @@ impl<T: Real> Prepared<T> {
         let k_4d74b755d8 = h_f723d41944;
         let k_4d813f5f4d = h_0e81779363;
         let h_a87a92ea5d = T::c(-8.0) * h_5b5b6c174c;
-        let h_878515651a = h_a87a92ea5d * h_c0a22ca4b2;
-        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_2f576aa74f = h_878515651a * h_de87160fef;
-        let k_4d8e31e612 = h_2f576aa74f;
-        let h_3079831a13 = h_12e32dc9ae * h_5b5b6c174c;
-        let h_e58a187c9e = h_3079831a13 * h_f8cff2ec95;
-        let k_4d8e32e612 = h_e58a187c9e;
-        let h_3e36f2cc7f = h_412edf2622 * h_f8cff2ec95;
-        let k_4d8e33e612 = h_3e36f2cc7f;
-        let h_faeb232622 = h_10abb4c9a9 * h_e6378fb974;
+        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
+        let h_083808a2e4 = h_a87a92ea5d * h_ca7438a34b;
+        let k_4d8e31e612 = h_083808a2e4;
+        let h_9895c7f899 = h_331104cc68 * h_5b5b6c174c;
+        let k_4d8e32e612 = h_9895c7f899;
+        let h_4d1b2a4d84 = h_4474594de3 * h_6535637338;
+        let k_4d8e33e612 = h_4d1b2a4d84;
         let h_d58599a703 = h_f8cff2ec95 * h_faeb232622;
         let k_4d8e34e612 = h_d58599a703;
         let k_4d97d6cd59 = h_35ac32db74;
-        let k_4d9cc74058 = h_7c68da114b;
+        let k_4d9cc74058 = h_8e0c542976;
         let k_4dc5f620b4 = h_45ad47cda4;
-        let k_4dcaed4fc1 = h_c1d6640ec3;
+        let k_4dcaed4fc1 = h_47cdd5f329;
+        let k_4dd9dc0d4e = h_35ac32db74;
         let k_4de39f6dfb = h_f723d41944;
         let k_4de704b7aa = h_25453806ba;
         let k_4df8850817 = h_4d007922bb;
         let k_4e0802f7cd = h_07915b0ca8;
-        let k_4e10a6b380 = h_99e761ecbf;
+        let k_4e10a6b380 = h_78e27aa5b2;
         let k_4e289e5fca = h_6fb8dd32bf;
         let k_4e2b37634d = h_14bd3e67c9;
         let k_4e2c087ea4 = h_ccbed13ec8;
+        let k_4e2c61c840 = h_36b281030b;
         let k_4e2cd504cf = h_30681fcf3b;
         let h_9d54cd2822 = T::c(-0.03333333333333333) * h_17e1e99b4e * h_58d8d3af45;
         let k_4e38239908 = h_9d54cd2822;
@@ -11045,7 +11616,6 @@ impl<T: Real> Prepared<T> {
         let h_34b0327ed7 = h_5fcabbcd06 + h_cd7e015744;
         let h_d951b78a1b = T::c(0.000013227513227513228) * h_0e0a93b717 * h_34b0327ed7;
         let k_4e51f59c9f = h_d951b78a1b;
-        let k_4e560d4d6f = h_1fe9c8964e;
         let h_203ff57a59 = h_966d7a9873 + support_a;
         let h_d3683a395c = -(h_203ff57a59);
         let k_4e5d2de537 = h_d3683a395c;
@@ -11077,7 +11647,6 @@ impl<T: Real> Prepared<T> {
         let k_4e7e237ddd = h_072857ccf1;
         let k_4e81e89a86 = rocket_mass;
         let k_4e828a0eea = h_35ac32db74;
-        let k_4e96651178 = h_1fe9c8964e;
         let h_1458e5f575 = T::c(0.05) * h_e5a53cad5d;
         let k_4e9ab97121 = h_1458e5f575;
         let k_4e9d68cc19 = h_7e2b8bbce4;
@@ -11087,9 +11656,10 @@ impl<T: Real> Prepared<T> {
         let k_4eb9d3de06 = rocket_mass;
         let k_4ecd62a7b4 = h_0e81779363;
         let k_4ed48f269c = h_0e81779363;
+        let k_4ed93afeff = h_1fe9c8964e;
+        let k_4edca52849 = h_1fe9c8964e;
         let h_d3f0c6521e = h_bac4f2d2ff * h_f194c95f93;
         let k_4ee2bf4931 = h_d3f0c6521e;
-        let k_4ee3a65f19 = h_1fe9c8964e;
         let k_4ee5c6bf08 = h_db941e9a01;
         let k_4ee869d24e = h_abb1cc3518;
         let k_4efb5c028b = rocket_mass;
@@ -11106,7 +11676,6 @@ impl<T: Real> Prepared<T> {
         let h_73d3fcafc1 = h_252c7f7499 + h_b9d3b80ab8;
         let h_238492a03e = h_0d7af4016f * h_73d3fcafc1;
         let k_4f0225139e = h_238492a03e;
-        let k_4f06c1a792 = h_1fe9c8964e;
         let k_4f09dbfa65 = h_1fe9c8964e;
         let k_4f0b7176dd = h_2e8bc669e9;
         let k_4f0e16bb50 = h_c57e2a933e;
@@ -11116,13 +11685,23 @@ impl<T: Real> Prepared<T> {
         let k_4f16b0106e = rocket_mass;
         let k_4f1f8b2d3a = support_d;
         let k_4f1f8e2d3a = h_967e269873;
+        let k_4f241b0df4 = h_1fe9c8964e;
+        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
+        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
+        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
+        let h_138d029816 = h_ef2b4cc405 * ramp_length;
+        let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
+        let h_b24c9d7a41 = h_5590ed627d * h_a272403f70;
+        let h_781b9982ba = h_138d029816 + h_b24c9d7a41;
+        let h_ec6b490786 = h_35f8ad207f * h_781b9982ba;
+        let k_4f252f3cfb = h_ec6b490786;
         let k_4f37919e8a = h_9525088a27;
         let k_4f37edc2d6 = h_0e81779363;
         let k_4f40480df5 = h_0e81779363;
         let k_4f6ca06adf = h_14bd3e67c9;
         let k_4f6f5dbad0 = h_45ad47cda4;
-        let h_36dfec3757 = h_4f37355a0a * h_ccb440cb18;
-        let k_4f7051555b = h_36dfec3757;
+        let h_65160f56a0 = h_4f37355a0a * h_97afc34a8a;
+        let k_4f7051555b = h_65160f56a0;
         let k_4f7287d427 = h_1fe9c8964e;
         let h_d5163ead9c = h_522de4af53 + h_a09ea164a6;
         let h_405d722fd4 = h_919cbba54a * h_d5163ead9c;
@@ -11132,51 +11711,52 @@ impl<T: Real> Prepared<T> {
         let k_4f9105feed = h_efe7cf7d7a;
         let k_4fa1bfa08e = h_0560d9258f;
         let k_4fa2a52961 = h_3b5e04de96;
-        let k_4fa845a6b4 = h_1fe9c8964e;
         let h_8b6016e7e3 = T::c(1.2) * h_938e22e018;
         let k_4fab22b1ad = h_8b6016e7e3;
+        let k_4fb6ddeb42 = h_fc69cb6b99;
         let k_4fb9f8f662 = rocket_mass;
         let h_f191536768 = h_5e76914bd5 * h_f380db3b39;
         let k_4fc1ab325d = h_f191536768;
-        let k_4fc3334c7a = h_1fe9c8964e;
         let k_4fc5f81526 = h_36b281030b;
         let k_4fccb7a588 = h_c57e2a933e;
         let k_4fd0589f7d = h_c57e2a933e;
         let k_4fdcd1ff31 = rocket_mass;
         let k_4ff01ec871 = rocket_mass;
-        let k_4ff23581c4 = h_35ac32db74;
         let k_4ff3b0cec7 = h_1fe9c8964e;
-        let h_854606a001 = T::c(40.0) * h_7a402b5b5c * h_fdac39ae61;
+        let h_2c65a0e562 = T::c(-137.0) * h_4b195f6f39;
         let h_6611b29755 = T::c(-64.0) * h_35043c5da3;
         let h_bea91683cc = T::c(-10.0) * h_5259e7fcd5;
-        let h_6cad370099 = h_58d0e73a59 + h_bea91683cc;
-        let h_f22c6a71f8 = h_6cad370099 * ramp_length;
-        let h_9fe1696960 = h_6611b29755 + h_f22c6a71f8;
-        let h_2c0d51b1e3 = h_9fe1696960 * ramp_length;
+        let h_3c441793b1 = h_bea91683cc + h_eeb3539b8f;
+        let h_e7d9e69a6e = h_3c441793b1 * ramp_length;
+        let h_9762ed98b3 = h_6611b29755 + h_e7d9e69a6e;
+        let h_486bde9959 = h_9762ed98b3 * ramp_length;
         let h_d9e402cf4b = T::c(162.0) * h_97fe3ca776;
-        let h_5937f098e3 = h_2c0d51b1e3 + h_d9e402cf4b;
-        let h_1bcbbffea0 = h_5937f098e3 * ramp_length;
-        let h_2c65a0e562 = T::c(-137.0) * h_4b195f6f39;
-        let h_f2f1c1ed3f = h_1bcbbffea0 + h_2c65a0e562;
-        let h_daed9b228a = h_f2f1c1ed3f * ramp_length;
-        let h_40e2cb5521 = h_854606a001 + h_daed9b228a;
-        let h_84b7552d3a = h_40e2cb5521 * h_5b6e6d7aeb;
-        let h_f53c62b578 = T::c(-0.007142857142857143) * h_84b7552d3a;
-        let k_4ffdd03b24 = h_f53c62b578;
+        let h_6a1f2eea77 = h_486bde9959 + h_d9e402cf4b;
+        let h_598c7ed42b = h_6a1f2eea77 * ramp_length;
+        let h_1ebcea175c = h_2c65a0e562 + h_598c7ed42b;
+        let h_211774c672 = h_1ebcea175c * ramp_length;
+        let h_854606a001 = T::c(40.0) * h_7a402b5b5c * h_fdac39ae61;
+        let h_85571bc269 = h_211774c672 + h_854606a001;
+        let h_c19e119c8c = h_5b6e6d7aeb * h_85571bc269;
+        let h_9d88164760 = T::c(-0.007142857142857143) * h_c19e119c8c;
+        let k_4ffdd03b24 = h_9d88164760;
         let k_5002327fc2 = h_0e81779363;
         let k_501077c315 = rocket_mass;
         let k_5016e89cae = rocket_mass;
-        let h_60c0f20aa3 = h_1f4dd85d9e * h_ccb440cb18 * h_d16e7331ff;
-        let k_50206bceb0 = h_60c0f20aa3;
+        let h_83ea15f47d = h_1f4dd85d9e * h_97afc34a8a * h_d16e7331ff;
+        let k_50206bceb0 = h_83ea15f47d;
         let k_5020ced537 = h_4f6e71a2e4;
         let k_5033c14774 = h_1fe9c8964e;
         let k_50394d84c2 = h_4558e3704c;
         let k_50408906ad = h_bf42b846d7;
         let k_50447b1f1b = rocket_mass;
         let k_5046052a84 = h_376838e911;
+        let k_5047ff4bee = h_1da98d1ef8;
         let k_505110ae66 = h_1fe9c8964e;
-        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
-        let k_50577989c3 = h_58b8d9c32e;
+        let h_21b536a3ca = gravity * turret_mass;
+        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
+        let h_84a6fb7450 = -(h_058ed069f4);
+        let k_50577989c3 = h_84a6fb7450;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a479a6d = h_3ae969f609;
         let k_505a85066c = h_1fe9c8964e;
@@ -11192,6 +11772,7 @@ impl<T: Real> Prepared<T> {
         let k_50b15711e6 = h_c57e2a933e;
         let k_50c37c1dd9 = rocket_mass;
         let k_50c4406edd = h_21e4471d26;
+        let k_50cba0bb55 = h_1fe9c8964e;
         let k_50d3e527a5 = h_0e81779363;
         let k_50ddbaa87a = h_e440db9e8a;
         let h_8925896125 = T::c(-2.0) * girder_arm;
@@ -11207,66 +11788,71 @@ impl<T: Real> Prepared<T> {
         let k_5154249325 = h_e86751510a;
         let k_515748892a = h_e440db9e8a;
         let k_5168e4d776 = h_36b281030b;
-        let k_516a4d2252 = h_0e81779363;
         let k_51717b6271 = h_4f6e71a2e4;
-        let h_719e432302 = gravity * h_4eaa8af9f4;
+        let k_517f91c5b8 = h_fc69cb6b99;
+        let h_4bc91cdd34 = h_114e6d5141 + h_56b66b8d62 + h_8cf89c6b89;
+        let h_36b0b184fc = gravity * h_4bc91cdd34;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_f0d3c46966 = h_1aba44d3f1 + h_719e432302 + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_f0d3c46966;
-        let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
-        let h_b0a395efea = h_5590ed627d + h_98215528fe;
+        let h_6aa39a5c68 = h_36b0b184fc + h_4d93eeefdb + h_80f4b1769f + h_c0d7fc20c4;
+        let k_5183c758dd = h_6aa39a5c68;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
-        let h_b4bc80ee48 = gravity * h_5014c7988d;
-        let h_1aa7b1a37e = h_b0a395efea + h_b4bc80ee48;
-        let k_5183c858dd = h_1aa7b1a37e;
+        let h_8284901008 = chassis_mass + h_15baeaf1c7 + riding_mass + turret_mass;
+        let h_77a830ff15 = gravity * h_8284901008;
+        let h_890be32ced = h_77a830ff15 + h_7b5538fcbf + h_98215528fe + h_bcaa8d1793;
+        let k_5183c858dd = h_890be32ced;
         let k_5186b7ebb5 = h_4aa70c64fd;
         let k_5195d895df = h_fc69cb6b99;
+        let k_5199a7a24c = h_e2f9d62768;
         let k_51a4285e71 = h_0e81779363;
-        let k_51ac1960c7 = h_fc69cb6b99;
         let k_51b13ec9ed = h_9525088a27;
         let k_51cc9686a5 = rocket_mass;
-        let k_51ce0931c4 = h_1fe9c8964e;
+        let k_51d602a284 = h_ea09bc20da;
         let k_51dd838e1a = h_f0eea8786f;
         let k_51deb77c3b = h_0e81779363;
-        let k_520c3658f8 = h_1fe9c8964e;
+        let k_51dfe0601b = h_1fe9c8964e;
+        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
+        let h_a449c209b9 = h_0de07d8383 + h_99358b28ec;
+        let h_117249cd2e = h_a449c209b9 * h_fe6ec723d9;
+        let k_51f9d5c017 = h_117249cd2e;
         let k_52153c95e4 = h_1fe9c8964e;
         let k_5224d9da5a = h_0e81779363;
         let k_5229b6b3ed = h_1fe9c8964e;
         let k_522c48042a = h_0e81779363;
         let k_5234902b7c = h_0e81779363;
         let k_5243aae793 = rocket_mass;
-        let k_524426efe2 = h_35a805d968;
+        let k_524426efe2 = h_eb53bbb13a;
         let k_525ffee2a8 = h_333edc76fc;
+        let k_526a513c59 = h_1fe9c8964e;
         let k_526e38e324 = h_1fe9c8964e;
         let k_527959376f = h_11dac7b477;
         let k_52795a376f = h_a8863a77ea;
         let k_52795b376f = h_17b0f35230;
         let k_5283073370 = h_0e81779363;
-        let k_52849191fd = h_1fe9c8964e;
         let k_52856ff950 = rocket_mass;
         let k_5298dc76bb = h_1fe9c8964e;
         let k_529cd5f153 = h_4f6e71a2e4;
         let k_52ad9ec9b9 = rocket_mass;
         let k_52b4c812bc = h_0e81779363;
+        let k_52c0405631 = h_425cc2405d;
         let k_52c7395f50 = h_0e81779363;
         let k_52e9578d88 = h_c57e2a933e;
         let k_52eff82aac = h_1fe9c8964e;
-        let h_3f3c0afead = T::c(-36.0) * h_f2c03e2da9;
-        let k_5304411e89 = h_3f3c0afead;
+        let h_3465344359 = T::c(-36.0) * h_919cbba54a;
+        let h_49b15e4975 = h_3465344359 * h_c0a22ca4b2;
+        let k_5304411e89 = h_49b15e4975;
         let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
         let k_5304431e89 = h_267e7ec33e;
-        let k_53048928b5 = h_35a805d968;
+        let k_53048928b5 = h_eb53bbb13a;
         let k_5324a87cf7 = h_35ac32db74;
         let k_5327328cda = h_0e81779363;
         let k_532780d50c = h_5249c27cc6;
-        let k_5328a1a375 = h_0e81779363;
         let k_532ca8ebcf = rocket_mass;
         let k_5330672101 = h_bf42b846d7;
-        let k_5340ab7ac3 = rocket_mass;
         let k_5365a69986 = rocket_mass;
+        let k_5396af98b6 = h_1fe9c8964e;
         let k_53af721c0f = h_5361d08556;
         let k_53b47fd103 = h_f333e14148;
         let k_53c235d842 = h_1fe9c8964e;
@@ -11282,8 +11868,8 @@ impl<T: Real> Prepared<T> {
         let k_541587beb7 = rocket_mass;
         let k_543a5709f6 = h_1fe9c8964e;
         let k_544096987a = h_1fe9c8964e;
-        let h_46d2d0ad7f = h_16bb0c2146 * h_c1c5c3a5ac * h_ccb440cb18;
-        let k_5442991c4f = h_46d2d0ad7f;
+        let h_97ce58d482 = h_16bb0c2146 * h_97afc34a8a * h_c1c5c3a5ac;
+        let k_5442991c4f = h_97ce58d482;
         let h_831e96cef2 = T::c(-2.6666666666666665) * h_368bf4a349;
         let k_54429a1c4f = h_831e96cef2;
         let h_a15ec9bddb = T::c(-0.016666666666666666) * h_db7bc716a3;
@@ -11291,10 +11877,9 @@ impl<T: Real> Prepared<T> {
         let k_545ddab668 = h_1fe9c8964e;
         let k_546bf4f93f = h_1fe9c8964e;
         let k_5488bc8abc = h_fc69cb6b99;
-        let k_5489922e7c = h_1fe9c8964e;
         let k_548c054504 = h_5249c27cc6;
-        let k_54921656a3 = h_c1d6640ec3;
-        let k_5496aa322f = h_35a805d968;
+        let k_54921656a3 = h_47cdd5f329;
+        let k_5496aa322f = h_eb53bbb13a;
         let k_54983f6325 = h_0e81779363;
         let k_54b0ad65d6 = h_0e81779363;
         let k_54b7007552 = h_0e81779363;
@@ -11304,6 +11889,8 @@ impl<T: Real> Prepared<T> {
         let k_54f2ed986c = h_c57e2a933e;
         let k_54f625af1e = h_0e81779363;
         let k_54f660ba2e = h_35ac32db74;
+        let h_4b5c8120a2 = h_589a7f8b25 * h_f89e6fc9b3;
+        let k_54f7120ff7 = h_4b5c8120a2;
         let h_8e2237d20a = T::c(26.0) * h_35043c5da3;
         let h_a86a216135 = h_5259e7fcd5 * h_6de98724e1;
         let h_aaf6da844f = h_8e2237d20a + h_a86a216135;
@@ -11334,33 +11921,33 @@ impl<T: Real> Prepared<T> {
         let k_5512bb8094 = h_21e4471d26;
         let k_5521b37c81 = h_1fe9c8964e;
         let k_5524423938 = h_c57e2a933e;
+        let k_553b3f421c = h_1fe9c8964e;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
         let k_554664f7d3 = h_0e81779363;
         let k_5550a0fb2a = h_483cbd6584;
+        let k_555a8dab6d = h_1fe9c8964e;
         let k_55818fb105 = h_efe7cf7d7a;
         let k_558da3b62f = h_0e81779363;
         let k_55b1f1be52 = h_4f6e71a2e4;
-        let k_55b4c1fd9d = h_0e81779363;
         let k_55b7eafe6d = h_1fe9c8964e;
-        let k_55d3286d6e = h_1fe9c8964e;
+        let k_55c81216fb = rocket_mass;
         let k_55d6a44577 = rocket_mass;
         let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
         let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
         let k_55dc07728d = h_e48d826f7f;
+        let k_55f9279529 = h_8ddbdcc1b5;
         let k_55fcb1e8f7 = h_0e81779363;
         let k_5607ab6121 = h_0e81779363;
         let k_560dade499 = h_11dac7b477;
         let k_560daee499 = h_a8863a77ea;
         let k_560dafe499 = h_17b0f35230;
-        let k_561a1aae70 = h_1fe9c8964e;
         let k_561ca6d6d9 = h_1fe9c8964e;
         let k_561f396abd = h_c57e2a933e;
         let k_562922dd78 = h_ccbed13ec8;
         let k_56343589f7 = h_1fe9c8964e;
         let k_5640666647 = h_0e81779363;
-        let k_56529c8af6 = h_14bd3e67c9;
         let k_56637e4cea = h_f9c32c44b4;
         let h_2342d09f3c = T::c(9.0) * h_9dcd04426b;
         let h_b45a5b056e = h_215294c4c8 + h_2342d09f3c;
@@ -11388,11 +11975,10 @@ impl<T: Real> Prepared<T> {
         let h_b103bcb37b = h_2ef6e4b00f * h_e7de4569a5;
         let h_532f78df3b = T::c(-0.06666666666666667) * h_b103bcb37b;
         let k_56677a2957 = h_532f78df3b;
-        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
-        let h_7260ba8a54 = h_153e4b73fb * h_e6378fb974;
-        let k_566b0e13a0 = h_7260ba8a54;
+        let h_4f8333164d = h_941a97c971 * h_a272403f70;
+        let k_566b0e13a0 = h_4f8333164d;
         let h_2a4d71cd36 = T::c(6.0) * h_2af7478010;
         let h_fadd90c5f1 = h_3d4163b9a1 * h_f5407d007e;
         let h_79b0fcc710 = h_2e1d482cea + h_fadd90c5f1;
@@ -11402,12 +11988,14 @@ impl<T: Real> Prepared<T> {
         let h_38feaef4c0 = h_03ab05a43e + h_7401ca4e81;
         let h_5e4cbd2432 = T::c(-0.00009259259259259259) * h_38feaef4c0 * h_c1578ba6c4;
         let k_5672f05a11 = h_5e4cbd2432;
+        let k_567be10055 = rocket_mass;
         let k_5692d97a86 = h_9131c2793d;
         let k_56a4c4562a = h_1fe9c8964e;
         let k_56a565a4ab = rocket_mass;
         let k_56a7679c41 = h_0e81779363;
         let k_56ac3c52a6 = rocket_mass;
         let k_56da3c9c18 = h_075c81b6e7;
+        let k_56e359c716 = h_1fe9c8964e;
         let k_56e3d5025c = h_21e4471d26;
         let k_56ecdbedbc = h_0e81779363;
         let h_c5464c5d44 = h_e62adfdcff * h_ed2d883284;
@@ -11427,10 +12015,12 @@ impl<T: Real> Prepared<T> {
         let h_69f2ff407f = h_6beb0f0451 * h_9dd13e57af;
         let k_56fc71ab82 = h_69f2ff407f;
         let k_56fc73ab82 = h_042e2d7bdf;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
-        let h_60bafea0a7 = -(h_84b80ae7c3);
-        let k_56fc74ab82 = h_60bafea0a7;
+        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
+        let h_e9dcf83f14 = h_42f2602eec * ramp_mass_per_length;
+        let h_790a284d23 = h_c9079403d3 + h_e9dcf83f14;
+        let h_5e99191bbe = h_6116794c7e + h_790a284d23;
+        let h_ef08ba2bb9 = -(h_5e99191bbe);
+        let k_56fc74ab82 = h_ef08ba2bb9;
         let h_741c1fcbe4 = -(h_89e613965b);
         let k_56fc75ab82 = h_741c1fcbe4;
         let h_13fd4e017b = T::c(-13.0) * h_9dcd04426b;
@@ -11443,7 +12033,6 @@ impl<T: Real> Prepared<T> {
         let k_5702408fe1 = rocket_mass;
         let k_571b4f93d3 = h_6e328098a7;
         let k_5734e7f6c4 = h_35ac32db74;
-        let k_5735f342f9 = rocket_mass;
         let k_573e644831 = h_0e81779363;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
@@ -11464,50 +12053,56 @@ impl<T: Real> Prepared<T> {
         let k_575f4d89b6 = h_9f6c29308b;
         let k_577867e72e = h_1fe9c8964e;
         let k_5779a7dfb9 = h_a310ad7917;
+        let k_578870311e = h_1fe9c8964e;
         let k_5797e9797a = h_0e81779363;
         let k_579dd5dff8 = h_e440db9e8a;
-        let k_579e22fcdc = rocket_mass;
+        let k_57a884c2d2 = rocket_mass;
+        let k_57ab313e53 = h_8ddbdcc1b5;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
+        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
+        let k_57bea0ee12 = h_f699da74f9;
         let k_57c546ffbe = h_30681fcf3b;
-        let k_57c68577d1 = h_0e81779363;
         let k_57cbf2769e = h_0e81779363;
         let k_57dff443ee = h_0e81779363;
-        let k_57f2eddef9 = h_e9efda2a65;
+        let k_57f2eddef9 = h_ad604757ef;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
-        let h_c7481e15fe = h_478f47a03e * h_adf94cd3c4;
-        let k_57f2f0def9 = h_c7481e15fe;
+        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
+        let h_50cc29dd68 = h_06c5e6df39 * h_f27d631fbf;
+        let k_57f2f0def9 = h_50cc29dd68;
         let h_a009573cd8 = T::c(-5.0) * h_f14d3853ae;
         let h_22afa2b91e = h_3b77b1de26 + h_a009573cd8;
         let h_90ab671c4b = h_22afa2b91e * ramp_length;
         let h_9739121234 = T::c(10.0) * h_612ba13bbd;
         let h_80dc25f3a1 = h_90ab671c4b + h_9739121234;
-        let h_849a5d1438 = h_80dc25f3a1 * h_f44caef10f;
-        let k_57fbd1f1c4 = h_849a5d1438;
+        let h_f5dc1a9bef = h_80dc25f3a1 * h_9ffefc4aa0;
+        let h_104eb3611f = h_7e8987e6a7 * h_f5dc1a9bef;
+        let k_57fbd1f1c4 = h_104eb3611f;
         let k_580851470b = h_652e9ea77f;
-        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
-        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
-        let h_138d029816 = h_ef2b4cc405 * ramp_length;
         let h_e67c716774 = h_138d029816 + h_e740014ceb;
         let h_7a5d5da37c = h_160e238d22 * h_e67c716774;
         let k_581520c282 = h_7a5d5da37c;
         let k_581b30c1fe = h_0e81779363;
+        let k_581beea6a4 = h_1fe9c8964e;
         let k_583ab465ed = h_483cbd6584;
         let k_5841eea435 = h_c57e2a933e;
-        let k_58491316af = h_1fe9c8964e;
-        let k_585bfac364 = h_3e36f2cc7f;
-        let h_24d2c505dc = h_69d3ed9125 * h_f8cff2ec95;
-        let k_585bfdc364 = h_24d2c505dc;
-        let h_2c58046d2d = h_a1d3cf1f92 * h_f8cff2ec95;
-        let k_585bffc364 = h_2c58046d2d;
-        let h_e7b9e54a82 = h_7b93f58367 * h_e004a6fd8f;
-        let k_585c00c364 = h_e7b9e54a82;
-        let k_5865d69c8b = rocket_mass;
-        let k_5869ad114c = h_35ac32db74;
+        let k_585bfac364 = h_4d1b2a4d84;
+        let h_d8bd336ed0 = h_919cbba54a * ramp_damping;
+        let h_424a71d82a = h_c0a22ca4b2 * h_d8bd336ed0;
+        let h_0239fa2a6a = T::c(8.0) * h_424a71d82a;
+        let k_585bfdc364 = h_0239fa2a6a;
+        let h_0f5ce05147 = T::c(-8.0) * h_941a97c971 * h_f8cff2ec95;
+        let k_585bffc364 = h_0f5ce05147;
+        let h_933d9a15cd = h_d15b438ea2 * h_e004a6fd8f;
+        let k_585c00c364 = h_933d9a15cd;
         let k_5890920658 = h_c57e2a933e;
         let k_5893de6b78 = h_21e4471d26;
         let k_58a17207a1 = h_ccbed13ec8;
         let k_58a81d85e2 = h_0e81779363;
         let k_58aad3488e = rocket_mass;
+        let k_58be7abe74 = h_0e81779363;
         let k_58bf854d3f = h_07915b0ca8;
         let k_58eae36bbd = h_0e81779363;
         let k_58efbbb050 = h_1fe9c8964e;
@@ -11542,17 +12137,18 @@ impl<T: Real> Prepared<T> {
         let h_a01680b51a = h_931dbbc63d * h_ef75e00ce6;
         let k_58f5c2ad26 = h_a01680b51a;
         let k_5902cd1ab8 = h_c57e2a933e;
+        let k_5909722f5e = h_6881798312;
         let k_591b71ca84 = h_806a0944a5;
         let k_591f61ec05 = h_c57e2a933e;
-        let k_5926f55465 = h_fc69cb6b99;
         let k_5928475661 = h_f8e7987472;
         let k_592a81e29e = rocket_mass;
         let k_5938b4d70c = h_7b40b2fdf4;
-        let k_59421cfce0 = h_0e81779363;
         let k_5944ddfc30 = h_0d574c00b7;
         let k_5947e29709 = h_21e4471d26;
+        let h_0c4e4e8313 = h_13d495b529 * h_2bba8006ff;
+        let h_d1570b8c9d = T::c(0.0015873015873015873) * h_0c4e4e8313;
+        let k_59487ce716 = h_d1570b8c9d;
         let k_595d0b0707 = h_fbf402d52b;
-        let k_595f39f865 = h_1fe9c8964e;
         let h_2199a9c853 = h_c5fef3dd1e * ramp_support;
         let k_59654099b2 = h_2199a9c853;
         let k_596914b3ce = h_4f6e71a2e4;
@@ -11560,6 +12156,7 @@ impl<T: Real> Prepared<T> {
         let k_598e7c55b7 = rocket_mass;
         let k_5993664321 = h_26aa5a91c1;
         let k_599d2d3858 = h_0e81779363;
+        let k_59b10a60dc = h_1fe9c8964e;
         let k_59b16be2d4 = h_c57e2a933e;
         let k_59c5f1aebc = h_1fe9c8964e;
         let h_763baa1278 = h_0fe214cc14 * h_22be2febf0;
@@ -11589,12 +12186,12 @@ impl<T: Real> Prepared<T> {
         let k_5a449d7d1f = h_07915b0ca8;
         let k_5a470ac555 = h_0e81779363;
         let k_5a4caae0f8 = h_4d007922bb;
-        let k_5a5631cfeb = h_fc69cb6b99;
         let h_513145bb64 = -(h_77c7027acc);
         let k_5a80e1380f = h_513145bb64;
         let h_9bbe20fdc1 = -(h_757b781cd7);
         let k_5a80e4380f = h_9bbe20fdc1;
         let k_5a8a309796 = h_35ac32db74;
+        let k_5a8f78fde0 = rocket_mass;
         let k_5a909cc9bc = h_c57e2a933e;
         let k_5a932017c9 = h_0e81779363;
         let k_5a936d0994 = h_fcc68df7f1;
@@ -11614,12 +12211,10 @@ impl<T: Real> Prepared<T> {
         let k_5af02d3663 = h_db941e9a01;
         let k_5afdbc74e2 = h_fc69cb6b99;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0b02826d = h_0e81779363;
+        let k_5b0c63f045 = h_1da98d1ef8;
         let k_5b0cdd82f3 = h_f723d41944;
-        let k_5b18a19699 = h_35ac32db74;
         let k_5b204763a0 = h_0e81779363;
         let k_5b2850e138 = h_e440db9e8a;
         let k_5b2f4d8dad = rocket_mass;
@@ -11640,8 +12235,11 @@ impl<T: Real> Prepared<T> {
         let k_5bd351b7ae = h_1fe9c8964e;
         let k_5be02cf540 = rocket_mass;
         let k_5be0e50aa6 = h_5912a2e5e6;
-        let h_f8ea421f25 = h_0f5a6edc7a * h_80dc25f3a1;
-        let k_5bfe977bd4 = h_f8ea421f25;
+        let h_85a1cb4266 = h_9bb1f50d3b * h_f5dc1a9bef;
+        let k_5bfe977bd4 = h_85a1cb4266;
+        let h_184821f600 = T::c(-6.0) * ramp_modulus;
+        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
+        let k_5c062c1784 = h_69d7c943b6;
         let k_5c101be8c2 = h_21e4471d26;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c2691257c = rocket_mass;
@@ -11669,15 +12267,18 @@ impl<T: Real> Prepared<T> {
         let k_5cd3f6998c = h_192ecaf778;
         let k_5cdea786d1 = h_01c87a494a;
         let k_5cebbfd3cf = h_30681fcf3b;
+        let k_5d08bae1d2 = h_1fe9c8964e;
         let k_5d0ab14f4c = h_0e81779363;
+        let k_5d0c44d6ce = h_1fe9c8964e;
         let k_5d2deecb28 = h_0e81779363;
         let k_5d35e26df4 = h_e2d798002a;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
         let k_5d4218d49e = h_0755ca5e96;
         let k_5d421bd49e = h_fe98f79ecb;
-        let k_5d421dd49e = h_743bc58505;
+        let k_5d421dd49e = h_265848e8ff;
         let k_5d421ed49e = h_60ff22d6da;
+        let k_5d605ede3f = h_35ac32db74;
         let k_5d61629a6f = h_5249c27cc6;
         let k_5d716373a6 = h_81bd18424b;
         let k_5d798c382a = rocket_mass;
@@ -11702,7 +12303,7 @@ impl<T: Real> Prepared<T> {
         let k_5dee3b7a5d = h_7d8b9a1c44;
         let k_5e15c042d2 = h_0e81779363;
         let k_5e197795b5 = h_1fe9c8964e;
-        let k_5e2078b98f = h_fa5a6f9328;
+        let k_5e2078b98f = h_defaf12507;
         let k_5e24fddd26 = h_35ac32db74;
         let k_5e27398f0c = pivot_x;
         let k_5e2d8e477a = h_1fe9c8964e;
@@ -11721,20 +12322,20 @@ impl<T: Real> Prepared<T> {
         let h_74465f55f5 = T::c(1.5) * h_919cbba54a;
         let h_d1365ab4df = h_6a512a8187 * h_74465f55f5;
         let k_5ed2454fd4 = h_d1365ab4df;
-        let k_5ed31b8a0a = h_35a805d968;
+        let k_5ed31b8a0a = h_eb53bbb13a;
         let k_5eda073f94 = rocket_mass;
+        let k_5edb3ad61c = h_fc69cb6b99;
         let k_5ef280ec5c = h_21e4471d26;
         let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
         let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
         let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f382d36fa = h_072857ccf1;
-        let k_5f3bd96891 = h_35a805d968;
+        let k_5f3bd96891 = h_eb53bbb13a;
         let k_5f44c1019f = rocket_mass;
         let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f511b607d = rocket_mass;
         let k_5f5a889a86 = h_1fe9c8964e;
-        let k_5f5e8ebaa1 = h_1fe9c8964e;
         let k_5f650b569e = rocket_mass;
         let k_5f68f87ad4 = h_4f6e71a2e4;
         let h_3210d62eaa = h_af06ddaa11 * h_f86dbd2306;
@@ -11752,6 +12353,8 @@ impl<T: Real> Prepared<T> {
         let k_5fed8347fd = h_0e81779363;
         let k_5feeacf18c = h_0e81779363;
         let k_5ff19d129e = h_30681fcf3b;
+        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
+        let k_5ff5010676 = h_8aefc886e9;
         let k_5fff2dc21c = h_26aa5a91c1;
         let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
@@ -11761,18 +12364,16 @@ impl<T: Real> Prepared<T> {
         let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
         let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
         let k_6028825eb1 = h_91dc6af96d;
-        let k_6034dee085 = h_1fe9c8964e;
         let k_6042ed9fef = h_0e81779363;
+        let k_60445aabcc = h_267e7ec33e;
         let k_604cf55790 = h_f32cd54148;
         let k_6067f06980 = h_1fe9c8964e;
         let k_6079034c78 = h_35ac32db74;
-        let k_608460ade6 = h_0e81779363;
         let k_6097f23fc7 = h_c57e2a933e;
-        let k_609dc78ae4 = h_1fe9c8964e;
         let k_60a2cec9eb = rocket_mass;
-        let k_60a5dfea82 = h_1fe9c8964e;
         let k_60aa4b0428 = h_0e81779363;
         let k_60b17fa53c = h_6d86ecf403;
+        let k_60b330ed54 = h_1fe9c8964e;
         let h_b0db85eb86 = T::c(0.00009259259259259259) * h_0246ec1e11;
         let k_60c78afe94 = h_b0db85eb86;
         let k_60cb915bba = h_0e81779363;
@@ -11787,6 +12388,7 @@ impl<T: Real> Prepared<T> {
         let k_6108fe425c = h_30681fcf3b;
         let k_6111f5a56f = h_0e81779363;
         let k_612608d959 = h_d6b767e767;
+        let h_e7eea91ef4 = T::c(0.016666666666666666) * h_a4c113b7e6;
         let h_e48e5f20cb = h_68621a323f * h_e7eea91ef4;
         let k_61260ad959 = h_e48e5f20cb;
         let k_61260cd959 = h_10d0c3e6d4;
@@ -11799,22 +12401,21 @@ impl<T: Real> Prepared<T> {
         let k_61767d7a8e = h_a7932e5189;
         let k_617dd2621c = h_2d778736f7;
         let k_6186aff4e0 = h_0e81779363;
-        let k_61a484d254 = h_1fe9c8964e;
+        let k_618cd30063 = rocket_mass;
         let k_61a63ffe87 = h_c53a5efe87;
         let k_61a8d688a3 = h_3e90b964c2;
         let k_61b714e0a9 = h_1fe9c8964e;
         let h_f0dfcd3d47 = T::c(0.0031746031746031746) * h_25b131724f;
         let k_61ca21d240 = h_f0dfcd3d47;
         let k_61cb34ccb8 = h_c57e2a933e;
+        let k_61cc6ef222 = h_fc69cb6b99;
         let k_61d2568a55 = h_700148e033;
         let k_61d25b8a55 = h_71fb84c7f7;
         let k_61d25c8a55 = h_7833f6f99f;
         let k_61d25d8a55 = h_2986915827;
         let k_61d38f1426 = h_5127725d6d;
-        let k_61d8fa46d0 = rocket_mass;
         let k_61db447832 = h_ecefdf1771;
         let k_61e33fd3bb = h_0e81779363;
-        let k_61e7e48283 = h_1fe9c8964e;
         let k_61eed20674 = h_0e81779363;
         let k_61ef873d15 = h_0e81779363;
         let k_61f4b648ae = h_0e81779363;
@@ -11828,6 +12429,7 @@ impl<T: Real> Prepared<T> {
         let k_62175b0e93 = h_0e81779363;
         let k_621ff65145 = rocket_mass;
         let k_6222e556cd = h_bcaa8d1793;
+        let k_6229212235 = h_aba9b8dc41;
         let k_62303ac057 = h_0e81779363;
         let k_6237f45e57 = h_9832962443;
         let k_6238417764 = h_c5fef3dd1e;
@@ -11841,7 +12443,7 @@ impl<T: Real> Prepared<T> {
         let k_625f8f21c0 = h_eae546725c;
         let k_625f9021c0 = h_345c148df7;
         let k_625ffe7d83 = h_045ecb5c74;
-        let k_6270c587f0 = h_346c4c4149;
+        let k_6270c587f0 = h_3e474953be;
         let h_adf01fc1de = h_88cb22ac09 * h_c51d3c1730;
         let k_62716a4367 = h_adf01fc1de;
         let h_15d1e0a303 = gravity * h_3a10d2f785;
@@ -11849,12 +12451,12 @@ impl<T: Real> Prepared<T> {
         let k_62868726f4 = h_0e81779363;
         let k_6289cf7ead = rocket_mass;
         let k_628c68eee9 = h_35ac32db74;
-        let k_629098cf6b = h_1fe9c8964e;
         let k_629adf2a11 = h_d951b78a1b;
         let h_c9fa04dd50 = T::c(-2.0) * h_e0a3ef142e;
         let k_62aba317d1 = h_c9fa04dd50;
         let k_62aba417d1 = h_fbc7554c3c;
         let k_62ae6e63a3 = h_6d86ecf403;
+        let k_62bd4141c4 = h_1fe9c8964e;
         let k_62c12cfdfb = h_4f6e71a2e4;
         let k_62d5db89aa = h_c57e2a933e;
         let k_62d7335db5 = h_e440db9e8a;
@@ -11863,32 +12465,36 @@ impl<T: Real> Prepared<T> {
         let k_62fb838068 = h_5912a2e5e6;
         let k_62fe781ad6 = rocket_mass;
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_1dcbdce02b = chassis_mass + h_77872a87cf + h_e41728780e;
-        let h_6735c3c890 = -(h_1dcbdce02b);
-        let h_ccd5d68ec4 = h_42d3ff96dd + h_6735c3c890;
-        let k_63007344cc = h_ccd5d68ec4;
-        let k_631e5de06a = h_35a805d968;
-        let k_6321a5877a = h_2403d588ea;
+        let h_05a50a2177 = chassis_mass + h_1fee1cc90a;
+        let h_940bddb345 = h_05a50a2177 + h_77872a87cf;
+        let h_3195f8e6d1 = h_940bddb345 + h_a261b2e727;
+        let h_61135a8c27 = -(h_3195f8e6d1);
+        let h_13ff43d517 = h_42d3ff96dd + h_61135a8c27;
+        let k_63007344cc = h_13ff43d517;
+        let h_b0a395efea = h_5590ed627d + h_98215528fe;
+        let k_631e5a0302 = h_b0a395efea;
+        let k_631e5de06a = h_eb53bbb13a;
+        let k_6321a5877a = h_4b080660c2;
         let k_632b9b0100 = h_0e81779363;
         let k_632e224fed = h_1fe9c8964e;
         let k_6338092d5a = h_0e81779363;
-        let k_634c99eac7 = h_fc69cb6b99;
+        let k_633de40e12 = h_8ddbdcc1b5;
+        let k_6340466247 = h_8ddbdcc1b5;
         let h_3de849288f = T::c(-0.004761904761904762) * h_8e9e5f4f1c;
         let k_6350f6e2f5 = h_3de849288f;
         let k_6355159a8c = h_fc69cb6b99;
         let k_6359dcd9f7 = h_efe7cf7d7a;
+        let k_638a0bc645 = h_1fe9c8964e;
         let k_6392e76444 = rocket_mass;
         let k_6399695572 = rocket_mass;
         let h_2611bf8779 = h_469b1f611c * h_c0a22ca4b2;
         let k_639f967c68 = h_2611bf8779;
-        let k_63a0f8a0a5 = h_993debab13;
+        let k_63a0f8a0a5 = h_fdd2bb4fc7;
         let k_63a169ad25 = h_2d778736f7;
         let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_63b5ea84fd = h_0e81779363;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_63e509ca0c = h_4f821bc036;
         let k_63fec39dea = h_1fe9c8964e;
         let k_64048b49c1 = rocket_mass;
         let k_640ebbeea6 = h_f333e14148;
@@ -11899,9 +12505,7 @@ impl<T: Real> Prepared<T> {
         let k_644074ae0e = h_1fe9c8964e;
         let h_b94cc87b38 = -(h_c2258727ec);
         let k_6465d9e517 = h_b94cc87b38;
-        let k_6476ab0201 = h_1fe9c8964e;
         let k_6477632314 = h_0e81779363;
-        let k_647f1c3361 = h_fc69cb6b99;
         let k_647f717062 = h_a15ec9bddb;
         let k_647fc1412d = h_fcc68df7f1;
         let k_648a57f7f6 = h_c33ebdcc09;
@@ -11909,10 +12513,10 @@ impl<T: Real> Prepared<T> {
         let h_0110bc24c4 = T::c(-0.000462962962962963) * h_8c67612977;
         let k_6498502104 = h_0110bc24c4;
         let k_64a0a560b0 = h_36b281030b;
-        let k_64b0927e0c = h_1fe9c8964e;
         let k_64b181511c = h_5249c27cc6;
         let k_64bf1f8d5f = h_2e8bc669e9;
         let k_64c05ae2bb = h_e440db9e8a;
+        let k_64c78b9585 = h_0e81779363;
         let k_64cb05f7ac = h_0e81779363;
         let k_64ce5bad7f = h_1fe9c8964e;
         let k_64db83b73c = h_36b281030b;
@@ -11931,9 +12535,9 @@ impl<T: Real> Prepared<T> {
         let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
         let h_b413792d78 = h_584d2f45dd * h_dcda773cf9;
         let k_64ded30da2 = h_b413792d78;
-        let k_64ded40da2 = h_743bc58505;
+        let k_64ded40da2 = h_265848e8ff;
         let k_64ded50da2 = h_0755ca5e96;
-        let k_64e1ac487a = h_993debab13;
+        let k_64e1ac487a = h_fdd2bb4fc7;
         let k_64e4cdd727 = h_0e81779363;
         let k_64fcc4ac93 = h_0e81779363;
         let k_650c1e7e6d = rocket_mass;
@@ -11951,8 +12555,9 @@ impl<T: Real> Prepared<T> {
         let k_65631e3a82 = rocket_mass;
         let k_65723fe20c = h_1fe9c8964e;
         let k_657b2719eb = h_14bd3e67c9;
-        let k_657e389d9d = h_c1d6640ec3;
-        let k_65840a01ef = h_35a805d968;
+        let k_657e389d9d = h_47cdd5f329;
+        let k_65839f3cdc = h_6881798312;
+        let k_65840a01ef = h_eb53bbb13a;
         let k_6599e757e6 = rocket_mass;
         let k_659fd91b53 = h_b0986e2fe9;
         let h_0ec4a93c3b = T::c(-9.0) * h_2b062210a1;
@@ -11964,7 +12569,7 @@ impl<T: Real> Prepared<T> {
         let k_659fde1b53 = h_1068cd5df4;
         let h_a49ed7322c = h_3f5f94e20c * h_a7f388634c;
         let k_659fdf1b53 = h_a49ed7322c;
-        let k_659fe01b53 = h_f3cc4d168e;
+        let k_659fe01b53 = h_f92a875391;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_e13bded230;
@@ -11975,30 +12580,34 @@ impl<T: Real> Prepared<T> {
         let k_65aaffecdd = h_50ff316469;
         let k_65ab8834e1 = h_c57e2a933e;
         let k_65ac47c097 = h_0e81779363;
-        let k_65bae96618 = h_1fe9c8964e;
         let k_65c3e1aa4c = rocket_mass;
         let k_65cd7acdb0 = rocket_mass;
-        let k_65cf33d65c = h_0e81779363;
         let k_65d2ad2d47 = h_1fe9c8964e;
         let k_65dd53264b = rocket_mass;
         let k_65de8cc44d = h_4280665215;
         let k_65e2120ede = rocket_mass;
         let k_65ef75ff43 = h_14bd3e67c9;
         let k_660c6fe868 = h_0e81779363;
+        let k_66304f0099 = h_1fe9c8964e;
+        let k_6639b814ab = h_1fe9c8964e;
         let k_6644adfb50 = h_4f6e71a2e4;
         let k_6662efc830 = h_0e81779363;
         let k_6668ffc8a6 = h_0e81779363;
+        let k_66778cc7c1 = h_8ddbdcc1b5;
+        let k_667baf1728 = h_5832317bce;
         let k_668181fe82 = h_c53a5efe87;
         let k_6688c708fc = h_1fe9c8964e;
         let k_66a328f0fb = h_0e81779363;
-        let k_66ad9d435d = h_35a805d968;
+        let k_66ad9d435d = h_eb53bbb13a;
+        let k_66b2b7f031 = h_fc69cb6b99;
+        let k_66ca0b2a61 = h_6881798312;
         let k_66eaa23f00 = h_680523816a;
         let k_66f76f9d98 = h_21e4471d26;
         let k_6701d64c26 = h_9b880d2e26;
         let k_67100fb6ea = rocket_mass;
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
-        let k_672b28d3ba = h_9cf85dee20;
+        let k_672b28d3ba = h_8690316cae;
         let h_2a28717d63 = h_3133b7405f * h_a272403f70;
         let k_6733ea8ba6 = h_2a28717d63;
         let k_6736d69731 = h_0755ca5e96;
@@ -12012,19 +12621,17 @@ impl<T: Real> Prepared<T> {
         let h_d397377a68 = h_2e04e7fbdc * h_c5fef3dd1e;
         let k_6736d99731 = h_d397377a68;
         let k_673d456fc2 = h_84d7d2de94;
-        let k_6751b109fb = h_346c4c4149;
+        let k_6751b109fb = h_3e474953be;
         let k_675205d12d = h_1fe9c8964e;
         let k_675f477a7b = h_0e81779363;
-        let k_6763f8210f = rocket_mass;
         let k_67804c3a59 = h_0e81779363;
         let k_678353d9bb = h_30681fcf3b;
         let k_6786ce9c20 = h_1fe9c8964e;
         let k_678d0954a5 = rocket_mass;
-        let k_679065762a = h_35a805d968;
+        let k_679065762a = h_eb53bbb13a;
         let k_6795ad9df9 = h_0e81779363;
         let k_6797aecfe5 = h_4f6e71a2e4;
         let k_67aef7b4db = h_0e81779363;
-        let k_67bbe387b7 = h_1fe9c8964e;
         let k_67c373c40b = h_9f6c29308b;
         let k_67c864ff86 = h_0e81779363;
         let h_86a280f72c = h_8abf8dfe97 * h_9b2d60f1ed;
@@ -12034,10 +12641,8 @@ impl<T: Real> Prepared<T> {
         let k_67e0b0339f = h_1fe9c8964e;
         let k_67e3c301da = h_0e81779363;
         let k_67f377f4ac = h_fc69cb6b99;
-        let k_67fe9ba561 = h_1fe9c8964e;
         let h_1156b86966 = T::c(0.000462962962962963) * h_eac69a8054;
         let k_680af0407c = h_1156b86966;
-        let k_681b0416f1 = h_1fe9c8964e;
         let k_686dc517a7 = h_1fe9c8964e;
         let k_6875f629f4 = h_30681fcf3b;
         let k_687c6a9b18 = rocket_mass;
@@ -12048,20 +12653,18 @@ impl<T: Real> Prepared<T> {
         let k_68c46e03ee = h_0e81779363;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let k_68c82ea317 = h_1fe9c8964e;
         let h_1768d5ac09 = T::c(0.016666666666666666) * h_8088e9d332;
         let k_68d0619562 = h_1768d5ac09;
         let k_68e9e089ca = h_ed4a788427;
         let k_68f4dc1c56 = h_a78c525189;
         let k_68f610d941 = h_e440db9e8a;
         let k_68f78b781e = h_2decb4f7b5;
-        let h_9b2a5c8da5 = T::c(12.0) * h_5262e8f8fe * h_f95a41e4f7;
-        let k_68fa902416 = h_9b2a5c8da5;
+        let h_480754e6aa = h_f95a41e4f7 * h_fab9647997;
+        let k_68fa902416 = h_480754e6aa;
         let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
         let k_68fa922416 = h_46e0128d6d;
-        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
-        let h_cd92ba0038 = h_16ba14c4a8 * h_c0a22ca4b2;
-        let k_68fa932416 = h_cd92ba0038;
+        let h_52ea1221b5 = h_3c826d6640 * h_c1c5c3a5ac;
+        let k_68fa932416 = h_52ea1221b5;
         let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
         let k_68fa952416 = h_f927caf680;
         let h_d14f7bf533 = h_12304c5979 * h_7a858e10cd;
@@ -12072,19 +12675,39 @@ impl<T: Real> Prepared<T> {
         let k_68ffff0370 = h_e5267c3834;
         let h_c99d762f86 = T::c(0.06666666666666667) * h_b51f3e5139;
         let k_6900000370 = h_c99d762f86;
-        let k_69084496f0 = h_1fe9c8964e;
         let k_690a8531f9 = h_a103bf06df;
         let k_6910525cea = h_a78c525189;
         let k_6924510c99 = h_c57e2a933e;
         let k_6925df873d = rocket_mass;
         let k_6927d461f7 = h_e440db9e8a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_33dcae4e75 = h_a24b98287a * ramp_length;
+        let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
+        let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
+        let h_b34751a395 = h_68b8bf0757 + h_f2dcd0c209;
+        let h_bb492bcc7a = T::c(-0.016666666666666666) * h_d8b1c5eb64;
+        let h_d418afe3c6 = h_b34751a395 * h_bb492bcc7a;
+        let k_6928c878f8 = h_d418afe3c6;
+        let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
+        let h_27108d7381 = h_37767c58ea * ramp_length;
+        let h_fcc8e4ecbd = h_27108d7381 + h_6e3c7a29f3;
+        let h_80065fdb32 = h_bd560cfb59 * h_fcc8e4ecbd;
+        let k_6928c978f8 = h_80065fdb32;
+        let h_dbaa2e401a = h_2410d47faf * h_f682214963;
+        let k_6928ca78f8 = h_dbaa2e401a;
+        let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
+        let k_6928cd78f8 = h_5fd51aeaa6;
+        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
+        let h_259c9bd437 = h_62638cbbdb * ramp_length;
+        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
+        let h_7902829a57 = h_55e9c689fb * h_5dd2bb53b6 * h_b2fb01256c;
+        let k_6928cf78f8 = h_7902829a57;
         let k_692ba0ce46 = rocket_mass;
         let k_692c4b3300 = rocket_mass;
         let k_69300a3ab1 = h_1fe9c8964e;
         let k_694a4c7962 = h_be6940a1c1;
         let k_695e1fc5f3 = rocket_mass;
         let k_695e79b2e1 = h_e13bded230;
-        let k_69865e739b = h_35ac32db74;
         let k_6997fdf9c6 = h_fc69cb6b99;
         let k_699eb9280e = h_21e4471d26;
         let k_69ac69f511 = h_ef8c7c7b82;
@@ -12093,11 +12716,14 @@ impl<T: Real> Prepared<T> {
         let h_940ef66899 = h_0c655f17ba * h_f950388be1;
         let k_69b6981328 = h_940ef66899;
         let k_69c3d7dab4 = h_0c6601f26d;
-        let k_69f5b20579 = h_f53c62b578;
+        let k_69f5b20579 = h_9d88164760;
         let k_6a0a5ddb40 = h_0e81779363;
         let k_6a0cd04a06 = h_1fe9c8964e;
         let k_6a1d1ba1fe = h_c57e2a933e;
         let k_6a272ea8c9 = h_0e81779363;
+        let k_6a2f8f28d2 = h_1fe9c8964e;
+        let k_6a4239a89d = h_1fe9c8964e;
+        let k_6a57596339 = h_8ddbdcc1b5;
         let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6a64648c66 = h_0e81779363;
         let k_6a6aa25799 = rocket_mass;
@@ -12119,11 +12745,10 @@ impl<T: Real> Prepared<T> {
         let h_b097c98b2a = h_26db606b36 + h_935830ed2d;
         let h_22ca0cf235 = h_9fbc8db05c * h_b097c98b2a;
         let k_6a9ee3329b = h_22ca0cf235;
-        let k_6aa129c3bd = h_35ac32db74;
         let k_6ab423dceb = h_0e81779363;
         let k_6ab585fc33 = h_4f6e71a2e4;
         let k_6ab5fa48ee = h_bf42b846d7;
-        let k_6abae59319 = h_c1d6640ec3;
+        let k_6abae59319 = h_47cdd5f329;
         let k_6ac6eca75b = h_c57e2a933e;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
@@ -12131,24 +12756,26 @@ impl<T: Real> Prepared<T> {
         let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6adc632f4e = h_35ac32db74;
         let k_6aeef0126d = h_21e4471d26;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
-        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
-        let k_6b01cee5fc = h_48ed08adf3;
         let k_6b0797f0df = h_0e81779363;
+        let k_6b167c67cd = h_1fe9c8964e;
         let k_6b1d860206 = h_36b281030b;
         let k_6b20bb0152 = h_0e81779363;
+        let k_6b2c8ffa4c = h_1da98d1ef8;
         let k_6b2e12d291 = rocket_mass;
         let k_6b36d47439 = pivot_z;
+        let h_3d31921dec = h_a272403f70 * h_aee694d244;
+        let h_654a95e53a = h_3d31921dec + h_ce10146329;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_333da6aeb7 = h_654a95e53a * h_79f724e5af;
+        let k_6b3b72027e = h_333da6aeb7;
         let k_6b47ff4b13 = h_c57e2a933e;
         let k_6b697285d0 = h_0e81779363;
-        let k_6b6f675e0e = h_1fe9c8964e;
         let k_6b7e57c305 = h_6e328098a7;
+        let k_6b932884b6 = h_1fe9c8964e;
         let k_6ba11d5a3c = h_1fe9c8964e;
-        let h_23def9d0d9 = T::c(2.0) * h_23c00a2b54;
-        let h_7c97e4f304 = h_331dda0d7b * h_6a512a8187 * h_d16e7331ff;
-        let h_015068afd4 = h_23def9d0d9 + h_7c97e4f304;
-        let h_760a8e564b = h_015068afd4 * h_f8cff2ec95;
-        let k_6ba29d0cb2 = h_760a8e564b;
+        let h_fe2a300ce3 = h_6470360c92 * h_7b5d2a98f5 * h_d16e7331ff;
+        let h_eb6c1a7dc3 = h_82d18d5d0a + h_fe2a300ce3;
+        let k_6ba29d0cb2 = h_eb6c1a7dc3;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6bbe226fba = rocket_mass;
@@ -12156,6 +12783,7 @@ impl<T: Real> Prepared<T> {
         let k_6bc5871d2e = h_0e81779363;
         let k_6bccd4cda5 = rocket_mass;
         let k_6bcdca621b = h_0b1128c74e;
+        let k_6bcef97916 = h_1fe9c8964e;
         let k_6bdad6f40f = h_c57e2a933e;
         let k_6bddbdc303 = h_30681fcf3b;
         let k_6bf9c10f89 = h_c57e2a933e;
@@ -12170,7 +12798,6 @@ impl<T: Real> Prepared<T> {
         let k_6c3ab502ed = h_36b281030b;
         let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
         let k_6c3e37b6f5 = h_3728b8ff5b;
-        let h_184821f600 = T::c(-6.0) * ramp_modulus;
         let h_d55def9027 = h_184821f600 * h_d16e7331ff;
         let k_6c3e38b6f5 = h_d55def9027;
         let h_14499f08a0 = h_b0834ad65e * h_df963dd87c;
@@ -12187,7 +12814,7 @@ impl<T: Real> Prepared<T> {
         let k_6c814fb728 = h_8a20872af7;
         let k_6c8150b728 = h_566e71fc8c;
         let k_6c8151b728 = h_8f5d580259;
-        let k_6c8153b728 = h_eb986b3ce4;
+        let k_6c8153b728 = h_bdb2261a79;
         let h_4cda444675 = T::c(3.0) * h_5ec9703597;
         let h_8dcca8de99 = h_4cda444675 + h_bb9fa26f7c;
         let h_0f1650c70a = T::c(-0.3333333333333333) * h_8dcca8de99 * ramp_length;
@@ -12195,6 +12822,7 @@ impl<T: Real> Prepared<T> {
         let k_6c8156b728 = h_71adf42749;
         let k_6c83aff199 = h_64a3138809;
         let k_6c84051a40 = h_0e81779363;
+        let h_813c2804ce = cm_height + pivot_z;
         let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
         let k_6c9b764687 = h_a8095d87f3;
         let h_07ac98759b = T::c(-0.005555555555555556) * h_ed43358772;
@@ -12202,13 +12830,14 @@ impl<T: Real> Prepared<T> {
         let k_6c9ff68061 = h_0e81779363;
         let k_6ca363f31a = h_07915b0ca8;
         let k_6ca36ff18f = h_4f6e71a2e4;
+        let k_6cab1a38ad = h_1da98d1ef8;
         let h_84a11e5f05 = h_5ec9703597 * h_fcc68df7f1;
         let k_6caee44132 = h_84a11e5f05;
         let k_6cf6c85b5f = h_0e81779363;
         let k_6d0619143a = h_c57e2a933e;
         let k_6d077bbffa = h_9f5de77dd2;
         let k_6d1592377e = h_0e81779363;
-        let k_6d37c33323 = h_35a805d968;
+        let k_6d37c33323 = h_eb53bbb13a;
         let k_6d410a042b = support_d;
         let k_6d410f042b = h_967e269873;
         let h_d70c16d9fd = h_37c75d0421 * h_d56dbb1591;
@@ -12217,9 +12846,11 @@ impl<T: Real> Prepared<T> {
         let h_e10117c534 = h_569431c7e7 * h_ecd45006ea;
         let k_6d6652dea1 = h_e10117c534;
         let k_6d700c8da3 = h_1fe9c8964e;
+        let k_6d70af6b53 = h_5832317bce;
         let k_6d7e0fee99 = h_c57e2a933e;
         let k_6d92158c14 = h_0e81779363;
-        let k_6dacf967ee = h_35a805d968;
+        let k_6dacf967ee = h_eb53bbb13a;
+        let k_6db49f67de = h_1fe9c8964e;
         let k_6db6972b99 = h_c57e2a933e;
         let k_6dc28f877e = h_30681fcf3b;
         let k_6dc4353724 = h_1fe9c8964e;
@@ -12227,27 +12858,25 @@ impl<T: Real> Prepared<T> {
         let k_6dd3d8ea30 = h_4280665215;
         let k_6ddde0b3cc = h_0e81779363;
         let k_6de1e5bfbc = h_bcaa8d1793;
-        let k_6ded2929b5 = h_1fe9c8964e;
         let k_6df68b5eb4 = rocket_mass;
         let k_6df7ebeb86 = h_35ac32db74;
         let k_6e042d55ff = h_1fe9c8964e;
         let k_6e053c874c = h_c57e2a933e;
+        let k_6e0b20b412 = h_0e81779363;
         let k_6e12e08e64 = h_c57e2a933e;
         let k_6e12e97333 = h_beb661c532;
         let k_6e12ea7333 = h_f8e7987472;
         let k_6e20c9869a = pivot_z;
-        let k_6e2b64f99b = h_14bd3e67c9;
         let k_6e32d3ce99 = h_1fe9c8964e;
         let k_6e341a79a9 = ground_stiffness;
         let k_6e3b2da709 = h_4f6e71a2e4;
         let k_6e46ff2462 = h_c57e2a933e;
+        let k_6e54a30748 = h_4f6e71a2e4;
         let k_6e55723739 = h_30681fcf3b;
         let k_6e559e420b = h_1fe9c8964e;
         let k_6e63b7da21 = h_4f6e71a2e4;
         let k_6e6828019d = h_43bde59b47;
         let k_6e6f7273ff = h_f333e14148;
-        let k_6e7cb50309 = h_1fe9c8964e;
-        let k_6e8ae4a0c0 = h_1fe9c8964e;
         let k_6e8c151b16 = h_3e90b964c2;
         let k_6e9060818a = pivot_z;
         let k_6e93a3c0bf = h_0e81779363;
@@ -12261,16 +12890,17 @@ impl<T: Real> Prepared<T> {
         let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
         let k_6ee3ae054d = h_ecefdf1771;
-        let k_6ee492f50a = h_35a805d968;
+        let k_6ee492f50a = h_eb53bbb13a;
         let k_6eea2d76ad = h_1fe9c8964e;
         let k_6efa209583 = h_abb1cc3518;
+        let k_6f042f9e04 = h_6881798312;
         let k_6f08e521f2 = h_4f6e71a2e4;
         let k_6f0ef27c83 = h_0e81779363;
         let k_6f0faad392 = h_483cbd6584;
-        let k_6f13454894 = h_35a805d968;
-        let h_fcc7898dfa = T::c(-0.16666666666666666) * h_3bb29e6456;
-        let k_6f15c492ae = h_fcc7898dfa;
-        let k_6f280b5413 = h_1fe9c8964e;
+        let k_6f13454894 = h_eb53bbb13a;
+        let h_a7f40eb19d = T::c(-0.16666666666666666) * h_510b13c89f;
+        let k_6f15c492ae = h_a7f40eb19d;
+        let k_6f1b3480ce = h_0e81779363;
         let k_6f2ba9ccc5 = pivot_x;
         let k_6f37169f8c = h_045ecb5c74;
         let k_6f5f60d382 = h_4f6e71a2e4;
@@ -12278,14 +12908,14 @@ impl<T: Real> Prepared<T> {
         let k_6f83639b43 = rocket_mass;
         let k_6f86087c7d = h_806a0944a5;
         let k_6f8beb77ed = h_0e81779363;
+        let k_6f91a5f40f = h_425cc2405d;
         let k_6f997bcccf = h_21e4471d26;
         let k_6fa8ffa98e = h_9f6c29308b;
         let k_6fc711ef18 = h_e440db9e8a;
         let k_6fc81ca01d = h_4f6e71a2e4;
-        let k_6fd08d6409 = h_f43f9290eb;
-        let k_6fd08e6409 = h_82ff04d8e4;
-        let k_6fd08f6409 = h_6f434fb280;
-        let k_6fd3bcc25c = h_1fe9c8964e;
+        let k_6fd08d6409 = h_82d18d5d0a;
+        let k_6fd08e6409 = h_61ec08b820;
+        let k_6fd08f6409 = h_6831bbb6fd;
         let k_6fe0e2cbc9 = h_4280665215;
         let k_6ff51589ca = rocket_mass;
         let k_70057edc7a = h_a103bf06df;
@@ -12308,13 +12938,13 @@ impl<T: Real> Prepared<T> {
         let h_b59d0b8fa0 = h_cdd33ea4c0 * h_e004a6fd8f;
         let k_705f8c7bec = h_b59d0b8fa0;
         let k_705f8d7bec = h_9538044534;
-        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
         let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
         let k_70630e9c88 = h_d68520fedd;
         let k_706490c8fd = h_30681fcf3b;
-        let h_84d361f065 = h_18bdeb0a42 * h_bf76d2016b;
-        let k_706c891809 = h_84d361f065;
+        let h_76ed16e3d7 = T::c(-0.009523809523809525) * h_4f998bcb15;
+        let k_706c891809 = h_76ed16e3d7;
         let k_709ff636ba = pivot_x;
+        let k_70ab5e977a = h_1fe9c8964e;
         let k_70b9437a3e = h_2d778736f7;
         let k_70c4c91480 = rocket_mass;
         let k_70c6ce0a64 = rocket_mass;
@@ -12337,11 +12967,10 @@ impl<T: Real> Prepared<T> {
         let h_b99b50a590 = h_005b7a217a + h_0f6e6b18ce;
         let h_a89b71ede9 = h_b99b50a590 * h_e004a6fd8f;
         let k_70e619853d = h_a89b71ede9;
-        let k_70e65bedaa = h_346c4c4149;
+        let k_70e65bedaa = h_3e474953be;
         let h_9ffe4d7c86 = T::c(0.002380952380952381) * h_a9383bb7bf;
         let k_70e65eedaa = h_9ffe4d7c86;
         let k_70efc864d6 = h_024bef8227;
-        let k_70eff6e225 = h_1fe9c8964e;
         let h_de06e4ef7b = h_8d11b9362b * h_9ffefc4aa0 * h_a272403f70;
         let k_70f0f40fed = h_de06e4ef7b;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
@@ -12352,9 +12981,8 @@ impl<T: Real> Prepared<T> {
         let k_710503479f = h_0e81779363;
         let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
         let k_710bdd553b = h_f3c8361ba7;
+        let k_711b2991c4 = h_1fe9c8964e;
         let k_713ca937c2 = h_0e81779363;
-        let k_713e5e6f3f = h_0e81779363;
-        let k_7140c5933e = h_35ac32db74;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let k_715e29891b = h_607b696390;
         let k_715f672e7e = h_36b281030b;
@@ -12372,7 +13000,7 @@ impl<T: Real> Prepared<T> {
         let h_dc67f69fea = h_1c2c68bd0b + h_a6b5d2e3ee;
         let h_53fb984141 = h_dc67f69fea * h_dcda773cf9;
         let k_71d458f691 = h_53fb984141;
-        let k_71d459f691 = h_743bc58505;
+        let k_71d459f691 = h_265848e8ff;
         let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
         let h_3af8b6a371 = h_5cf23b92c9 + h_b7eb28a4ba;
         let h_e91fd19176 = h_3af8b6a371 * ramp_length;
@@ -12382,48 +13010,52 @@ impl<T: Real> Prepared<T> {
         let k_71d45bf691 = h_38b8d747e5;
         let k_71d45ef691 = h_0755ca5e96;
         let k_71d823114c = h_1fe9c8964e;
+        let k_71f3e9fd3f = h_0e81779363;
         let k_71f6737dff = h_c57e2a933e;
         let k_7217da1f72 = rocket_mass;
         let k_721e0cdbcc = h_0e81779363;
         let k_7221fc88f3 = h_35ac32db74;
+        let k_722817d835 = h_8ddbdcc1b5;
+        let k_7232b611db = h_35ac32db74;
         let k_72405616de = h_0e81779363;
-        let k_72418dead3 = h_fc69cb6b99;
         let k_7248152905 = h_e5012bf9de;
+        let k_72663a025c = h_35ac32db74;
         let k_726c3dafea = h_e48d826f7f;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_728035264e = h_f333e14148;
+        let k_728073ea93 = rocket_mass;
         let k_729532659e = h_1fe9c8964e;
         let k_72a38f4d91 = rocket_mass;
-        let k_72a4639af0 = h_35a805d968;
+        let k_72a4639af0 = h_eb53bbb13a;
         let h_b28e3eec93 = h_85f032b2d2 * h_b015d93afc;
         let k_72a4e1b6e7 = h_b28e3eec93;
         let k_72a721ff05 = h_aa8d9a0527;
         let k_72b1a42936 = h_1fe9c8964e;
         let k_72b246211f = h_95888d7b2a;
+        let k_72b5cbfdd1 = h_1aca25bf5c;
         let k_72bdbeecaf = h_5b5573dfce;
-        let h_03ce8ee533 = T::c(-2.0) * ramp_damping;
-        let h_06081bf64c = h_03ce8ee533 * h_adce86f527;
-        let k_72d4a81f63 = h_06081bf64c;
-        let h_73d5722f6c = T::c(0.004761904761904762) * h_9ffefc4aa0;
-        let h_9c01034b72 = h_18bdeb0a42 * h_73d5722f6c;
-        let k_72d8e6b3f4 = h_9c01034b72;
+        let h_4328bdd404 = h_9944bb6449 * h_f8cff2ec95;
+        let k_72d4a81f63 = h_4328bdd404;
+        let k_72d753bbff = h_8ddbdcc1b5;
+        let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
+        let k_72d8e6b3f4 = h_d8a5cb378c;
         let k_7318e6ff39 = h_fcc68df7f1;
         let h_64aa105d1b = T::c(0.16666666666666666) * ramp_mass_per_length;
         let k_731cf06195 = h_64aa105d1b;
         let k_732cd012aa = h_1fe9c8964e;
-        let k_732e11a0ec = h_1fe9c8964e;
         let k_732ec6e428 = h_0e81779363;
         let k_7336e72b4a = h_0e81779363;
         let k_73380a3cc6 = h_3ebd0d1629;
-        let k_735481e73e = h_1fe9c8964e;
+        let k_7351e95bc3 = h_4f6e71a2e4;
         let k_735ac2dba0 = h_3e90b964c2;
         let k_7367ecc861 = h_680523816a;
         let k_7378362581 = h_135b432026;
+        let k_7398988ad0 = h_1fe9c8964e;
         let k_73a103f80d = h_0e81779363;
         let h_8afca01881 = T::c(0.016666666666666666) * h_475b0c0bd9;
         let k_73a4d1ef7b = h_8afca01881;
-        let h_efde1384fe = h_c0a22ca4b2 * h_faeb232622;
-        let k_73a77d6119 = h_efde1384fe;
+        let h_dc9da2bdb1 = h_10abb4c9a9 * h_a6ac2f6747;
+        let k_73a77d6119 = h_dc9da2bdb1;
         let k_73a77f6119 = h_cd3429a436;
         let h_935d42703c = h_1266cc0bdc * h_eda61e6660;
         let k_73a7806119 = h_935d42703c;
@@ -12432,7 +13064,7 @@ impl<T: Real> Prepared<T> {
         let k_73a7826119 = h_6068ec88b6;
         let k_73b29c1a46 = h_35ac32db74;
         let k_73b7f92bd5 = h_2e8bc669e9;
-        let k_73c6f0991e = h_1fe9c8964e;
+        let k_73b9f5f132 = h_5832317bce;
         let k_73f08761f3 = h_1fe9c8964e;
         let k_73f83c649c = h_1fe9c8964e;
         let k_73fb6bc900 = h_c57e2a933e;
@@ -12441,7 +13073,6 @@ impl<T: Real> Prepared<T> {
         let h_4461dc2fd5 = T::c(-0.16666666666666666) * h_05537f68db;
         let k_741ffa8a45 = h_4461dc2fd5;
         let k_742a264bbf = h_c57e2a933e;
-        let k_744e683848 = h_1fe9c8964e;
         let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
         let k_745805888e = h_66bb09a098;
         let k_745827fac3 = h_4f6e71a2e4;
@@ -12449,27 +13080,27 @@ impl<T: Real> Prepared<T> {
         let k_748434298a = h_e8a528315a;
         let k_7484e591ed = h_be6940a1c1;
         let k_749080e552 = h_0e81779363;
+        let k_749ca31101 = h_1fe9c8964e;
         let k_74a5cfdcd4 = h_0e81779363;
         let k_74be24f3f9 = h_36b281030b;
         let k_74d9406e2c = h_ce04c7e55e;
         let k_74d9416e2c = h_5361d08556;
-        let k_74e44dbb7a = h_c1d6640ec3;
+        let k_74e44dbb7a = h_47cdd5f329;
         let k_74f65007c1 = h_1fe9c8964e;
         let k_74fde67e57 = h_c57e2a933e;
         let k_74ff56cb8f = rocket_mass;
         let k_7508d3d5eb = h_3e90b964c2;
         let k_753b25e6a9 = h_36b281030b;
         let k_75696ea109 = h_91f4fcda97;
-        let k_75808391e9 = h_80b6c37a07;
+        let k_75808391e9 = h_bf7f5de6f0;
         let k_758881b3b1 = h_4f6e71a2e4;
         let k_75ae2d1b1a = h_f333e14148;
+        let k_75b6f8aad2 = h_1fe9c8964e;
         let k_75ceaccb3f = rocket_mass;
         let k_75d2ac732b = h_2decb4f7b5;
         let k_75d5bfdfbf = h_9f6c29308b;
-        let k_75dba71b5a = h_35a805d968;
+        let k_75dba71b5a = h_eb53bbb13a;
         let k_75dc4cd170 = h_9e77c3aef0;
-        let k_75e7324682 = h_1fe9c8964e;
-        let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
         let h_b9ec79ac25 = h_7d927b1364 * h_ab5215f45d;
         let k_75f56c67b6 = h_b9ec79ac25;
         let k_75fd5733e6 = h_1fe9c8964e;
@@ -12480,7 +13111,11 @@ impl<T: Real> Prepared<T> {
         let k_7611f70bf4 = h_a7932e5189;
         let k_761b2ca8dd = h_efe7cf7d7a;
         let k_761f0d43b2 = h_2d778736f7;
+        let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
+        let k_7623f2db45 = h_5c9a2d12c3;
+        let k_76263b9a16 = h_36b281030b;
         let k_76322cf6ef = h_0e81779363;
+        let k_763917500b = h_1fe9c8964e;
         let h_baef32e235 = h_6aaf1d6f80 * h_86dc0d2cd6;
         let k_764509a1aa = h_baef32e235;
         let k_764bde1800 = h_1fe9c8964e;
@@ -12489,8 +13124,12 @@ impl<T: Real> Prepared<T> {
         let k_7668039cf1 = h_1fe9c8964e;
         let k_766c277290 = h_1fe9c8964e;
         let k_768357977f = h_8b6016e7e3;
+        let k_768cbaeb58 = h_0e81779363;
         let k_769c8d3e69 = h_0e81779363;
+        let k_76a856307f = h_1fe9c8964e;
+        let k_76b01d5bf8 = rocket_mass;
         let k_76c04b9dde = h_c57e2a933e;
+        let k_76dce60ccc = h_1da98d1ef8;
         let k_76e64162b7 = h_2dc471b366;
         let k_76f4118959 = h_0e81779363;
         let k_76fa958393 = h_747557162b;
@@ -12498,9 +13137,10 @@ impl<T: Real> Prepared<T> {
         let k_771fff1eee = h_14bd3e67c9;
         let k_772ae85a57 = h_0e81779363;
         let k_7732ddb61b = h_bcaa8d1793;
-        let k_77515ec126 = h_1fe9c8964e;
+        let k_7757d3408c = h_1fe9c8964e;
         let k_775b89d006 = rocket_mass;
         let k_775d134138 = h_fcc68df7f1;
+        let k_7763e85a9c = h_0e81779363;
         let k_776af80937 = h_e13bded230;
         let k_777493ba3b = h_0e81779363;
         let k_777a7f7f1f = h_0e81779363;
@@ -12518,7 +13158,7 @@ impl<T: Real> Prepared<T> {
         let h_24b6c807e5 = h_1c2c68bd0b + h_2b062210a1;
         let h_f3e20405b5 = h_24b6c807e5 * h_dcda773cf9;
         let k_779b745cf6 = h_f3e20405b5;
-        let k_779b755cf6 = h_743bc58505;
+        let k_779b755cf6 = h_265848e8ff;
         let k_77a3e02774 = h_0e81779363;
         let k_77a768a86d = h_21e4471d26;
         let k_77bd1b4803 = h_0c6601f26d;
@@ -12532,22 +13172,21 @@ impl<T: Real> Prepared<T> {
         let k_7808e5c784 = h_910f270c28;
         let k_780c7378f2 = h_1fe9c8964e;
         let k_78394a9829 = h_1fe9c8964e;
-        let h_45d5081adf = h_93ec445ea7 * h_98215528fe;
         let h_aab21ea215 = T::c(-20.0) * h_5259e7fcd5;
-        let h_c124fc0300 = h_45d5081adf + h_aab21ea215;
-        let h_b52b8fc9b3 = h_c124fc0300 * ramp_length;
+        let h_b60f4488b1 = h_c12ed620de * ramp_length;
+        let h_3b768f25dd = h_aab21ea215 + h_b60f4488b1;
+        let h_49c5d58de9 = h_3b768f25dd * ramp_length;
         let h_bad0c43e7e = T::c(10.0) * h_35043c5da3;
-        let h_0216ead0df = h_b52b8fc9b3 + h_bad0c43e7e;
-        let h_1892f58836 = h_0216ead0df * h_941a97c971;
-        let h_67cc7bcc87 = T::c(0.016666666666666666) * h_1892f58836;
-        let k_783ae62d7f = h_67cc7bcc87;
+        let h_f54591ad17 = h_49c5d58de9 + h_bad0c43e7e;
+        let h_945a3ebede = h_941a97c971 * h_f54591ad17;
+        let h_16187ec091 = T::c(0.016666666666666666) * h_945a3ebede;
+        let k_783ae62d7f = h_16187ec091;
         let k_783cd71359 = h_1fe9c8964e;
-        let k_783e3818f8 = h_36b281030b;
         let k_7866e00eda = h_9e77c3aef0;
-        let k_786c50beee = h_84d361f065;
+        let k_786c50beee = h_76ed16e3d7;
         let k_786c51beee = h_5738f990b6;
         let k_7875d5af0c = h_ccbed13ec8;
-        let k_78ad321986 = h_c1d6640ec3;
+        let k_78ad321986 = h_47cdd5f329;
         let k_78bbe42db3 = h_2d778736f7;
         let k_78c6ab5261 = h_4f6e71a2e4;
         let k_78c90a4e20 = h_3e90b964c2;
@@ -12580,32 +13219,35 @@ impl<T: Real> Prepared<T> {
         let k_79478fc3a0 = h_c57e2a933e;
         let k_794c729db1 = h_936623ed31;
         let k_794da9b6b7 = h_c57e2a933e;
+        let k_7954ff1851 = h_8ddbdcc1b5;
         let k_796870e5a7 = h_e13bded230;
         let k_7968de83ab = rocket_mass;
         let k_796f9f4975 = h_0e81779363;
         let k_7971d5875c = h_e13bded230;
-        let k_797809a2c7 = h_1fe9c8964e;
         let k_79954e5e92 = rocket_mass;
         let k_799a20bbcc = h_1fe9c8964e;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_799debf4b0 = h_4f821bc036;
         let k_79a2058e6f = h_4f6e71a2e4;
         let k_79ac8fede4 = h_8f469a9529;
-        let k_79ae375512 = rocket_mass;
         let k_79af5efc44 = h_07915b0ca8;
-        let k_79b12d01f5 = h_1fe9c8964e;
         let k_79c05f6343 = h_6116794c7e;
         let k_79c87d766f = h_0e81779363;
         let k_79d0e8f248 = h_01c87a494a;
+        let k_79d6cc0da3 = h_fc69cb6b99;
         let k_79dd24fba2 = h_1b40491d85;
         let k_79e5d6c7a6 = h_0e81779363;
         let k_7a2185f692 = h_21e4471d26;
-        let k_7a2d501646 = h_1fe9c8964e;
         let h_f55487d40c = h_13dfc9af10 * h_9b2d60f1ed;
         let k_7a44bef380 = h_f55487d40c;
+        let k_7a5e4dbd9c = h_1da98d1ef8;
         let k_7a8234bc50 = h_1fe9c8964e;
         let h_4ca12678c0 = h_10abb4c9a9 * h_add84b682f;
         let h_93d4eead5c = T::c(-0.08333333333333333) * h_4ca12678c0;
         let k_7a8fd201c3 = h_93d4eead5c;
-        let k_7a9052a43c = h_c7481e15fe;
+        let k_7a9052a43c = h_50cc29dd68;
+        let h_7916895c69 = T::c(-0.0031746031746031746) * h_0c4e4e8313;
+        let k_7a96f4e10b = h_7916895c69;
         let h_ee5463fc49 = T::c(0.016666666666666666) * h_5c8191176a;
         let k_7aa6c5e9f6 = h_ee5463fc49;
         let k_7aade7801b = h_0e81779363;
@@ -12615,7 +13257,7 @@ impl<T: Real> Prepared<T> {
         let k_7abfc5e332 = h_6e328098a7;
         let k_7ad19b3750 = h_fc69cb6b99;
         let k_7af5116df6 = h_1fe9c8964e;
-        let k_7b1d881b8d = h_1fe9c8964e;
+        let k_7b0636679c = h_1fe9c8964e;
         let k_7b1ff8d2a0 = h_5249c27cc6;
         let k_7b21b7018a = h_c57e2a933e;
         let k_7b22dced88 = h_a31b5c3f1c;
@@ -12623,12 +13265,13 @@ impl<T: Real> Prepared<T> {
         let k_7b2fe9f459 = h_24d54b1a11;
         let k_7b33918559 = rocket_mass;
         let k_7b49ec6f09 = h_0e81779363;
+        let k_7b526f3bf5 = h_6881798312;
         let k_7b6018a2fe = h_1fe9c8964e;
         let k_7b83c1355b = h_0e81779363;
         let k_7b95632626 = h_3a06a777b5;
         let k_7b95682626 = h_aa62610c86;
-        let k_7bbc54274b = rocket_mass;
         let k_7bc00746e4 = h_01c87a494a;
+        let k_7bd072bd43 = h_1fe9c8964e;
         let k_7bd2480ce4 = h_4f6e71a2e4;
         let k_7bdb764aa3 = h_072857ccf1;
         let k_7be4773610 = h_36b281030b;
@@ -12641,24 +13284,28 @@ impl<T: Real> Prepared<T> {
         let k_7bfed94515 = h_402d7b6e4f;
         let h_d4d4527eb3 = T::c(-1.5) * h_83420b0ecb;
         let k_7bfede4515 = h_d4d4527eb3;
+        let k_7c0247b48c = h_1fe9c8964e;
         let k_7c03adb404 = rocket_mass;
         let k_7c08c75eec = h_0e81779363;
         let k_7c3e93c09b = h_1fe9c8964e;
         let k_7c49b65bd3 = h_c57e2a933e;
+        let k_7c561ba988 = h_8ddbdcc1b5;
         let k_7c56737758 = rocket_mass;
         let k_7c5bda978c = h_0e81779363;
         let k_7c5e4d447a = h_0e81779363;
-        let k_7c68aa945b = rocket_mass;
+        let k_7c7dddd18f = h_1fe9c8964e;
         let k_7c8362f115 = h_4f6e71a2e4;
         let k_7c8a96840b = h_c57e2a933e;
         let k_7c8c344bb2 = h_95888d7b2a;
-        let k_7c99c96e08 = h_1fe9c8964e;
         let k_7c9c35265a = h_14bd3e67c9;
         let k_7cb1336567 = h_0e81779363;
         let k_7cbca265e4 = h_4f6e71a2e4;
+        let k_7cc01269c8 = h_1fe9c8964e;
         let k_7cc021c84f = h_1fe9c8964e;
+        let k_7cc0285a2b = h_fc69cb6b99;
         let k_7ccdf5a79d = h_4f6e71a2e4;
         let k_7cd3a30538 = h_e440db9e8a;
+        let k_7cd86b43a4 = h_1fe9c8964e;
         let k_7ce58f6050 = rocket_mass;
         let k_7d01d0923a = h_c57e2a933e;
         let k_7d07bfdfcb = h_bf42b846d7;
@@ -12668,27 +13315,27 @@ impl<T: Real> Prepared<T> {
         let k_7d1d709b00 = h_df58037708;
         let k_7d1d729b00 = h_3399adda00;
         let k_7d28a57c4a = rocket_mass;
+        let k_7d2c30c997 = h_1fe9c8964e;
         let k_7d3446143a = h_b93f54af2b;
         let h_603c14f659 = h_39b9c42210 + h_dd7e511234;
         let h_2e8a5e4bb0 = h_603c14f659 * h_e9152c69b9;
         let k_7d36761c3b = h_2e8a5e4bb0;
-        let k_7d36791c3b = h_4604118f2b;
+        let k_7d36791c3b = h_e6997e48ff;
         let k_7d51887a5e = h_e14fd72b95;
         let k_7d518d7a5e = h_5361d08556;
-        let k_7d5bea5a1c = h_35a805d968;
+        let k_7d54f32173 = h_1da98d1ef8;
+        let k_7d5bea5a1c = h_eb53bbb13a;
         let k_7d72795417 = pivot_z;
-        let k_7d75ca5424 = h_35ac32db74;
         let k_7d77e2a5b2 = h_4f6e71a2e4;
         let k_7d9e9ad51c = h_c57e2a933e;
         let k_7da943d889 = h_30681fcf3b;
         let k_7da9f2d5c2 = h_0e81779363;
-        let k_7dabd499a8 = h_35ac32db74;
         let k_7dc53a7757 = h_1fe9c8964e;
         let k_7dc69f0a44 = h_0e81779363;
         let k_7dce4a6807 = h_f8304ce48d;
-        let k_7de490849e = h_1fe9c8964e;
+        let k_7dddb588c6 = h_5832317bce;
+        let k_7de7781730 = h_1fe9c8964e;
         let k_7de832cbff = h_e440db9e8a;
-        let k_7defa86dcd = h_0e81779363;
         let k_7df1488237 = h_1fe9c8964e;
         let k_7df4b284a5 = h_c57e2a933e;
         let k_7dfcc0840c = h_c57e2a933e;
@@ -12703,21 +13350,28 @@ impl<T: Real> Prepared<T> {
         let k_7e5d74e03c = h_9611d79949;
         let k_7e629e1cbc = h_b3b8063c4a;
         let k_7e8e424097 = h_0e81779363;
+        let k_7e9a0a68b1 = h_14bd3e67c9;
+        let h_d4c22c60fa = h_25c7577e74 * h_81863e3c45;
+        let k_7ea0fabdfd = h_d4c22c60fa;
         let k_7ea83b89d7 = h_615397b381;
-        let h_0889e96a97 = T::c(-4.0) * h_2a1175d8dd;
-        let k_7ead3f3b56 = h_0889e96a97;
+        let h_b91803ca8b = h_1266cc0bdc * h_23c00a2b54;
+        let k_7ead3f3b56 = h_b91803ca8b;
         let k_7ead403b56 = h_d542f11f31;
         let h_27add7c6f2 = h_0f9905731d * h_c06dfab173;
         let k_7ead413b56 = h_27add7c6f2;
-        let k_7ead463b56 = h_06cf6afc9a;
+        let k_7ead463b56 = h_c0a83aec78;
+        let k_7eba679ec6 = h_1fe9c8964e;
         let k_7ebf9890ef = h_36b281030b;
         let h_459ce2692a = h_286beab49a * h_89e613965b;
         let k_7ec298cb46 = h_459ce2692a;
         let k_7ed34c0979 = h_f723d41944;
         let k_7ed4dc51e9 = h_4f6e71a2e4;
         let k_7ed7d789bb = h_3e90b964c2;
+        let k_7edc9b06be = h_6881798312;
         let k_7edca9b253 = h_1fe9c8964e;
-        let k_7ef3449c8f = h_e1441578ff;
+        let k_7ef28a9f15 = h_35ac32db74;
+        let k_7ef3449c8f = h_ab71968e98;
+        let k_7ef40fb241 = h_0e81779363;
         let k_7efdf3597b = h_0e81779363;
         let k_7f02517671 = h_9f6c29308b;
         let k_7f153733b2 = h_0e81779363;
@@ -12725,9 +13379,11 @@ impl<T: Real> Prepared<T> {
         let k_7f1a1b68ce = h_9b880d2e26;
         let k_7f312b4642 = h_fc69cb6b99;
         let k_7f3f344fd7 = h_35ac32db74;
-        let k_7f4406cdf2 = h_1fe9c8964e;
+        let k_7f446e925c = h_1da98d1ef8;
         let h_a062509cc6 = h_05217b6b53 * h_cdf122d455;
         let k_7f51f3b732 = h_a062509cc6;
+        let h_9976434df8 = h_55e9c689fb * h_a7e676ea88;
+        let k_7f56793d0d = h_9976434df8;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f68935792 = h_e440db9e8a;
@@ -12755,9 +13411,9 @@ impl<T: Real> Prepared<T> {
         let k_7f8ebd0f1d = h_b2fc1bde5c;
         let k_7f90cbc6e1 = h_072857ccf1;
         let k_7f9593a441 = rocket_mass;
-        let k_7fb6244dea = h_35ac32db74;
         let k_7fbb6e7a9e = rocket_mass;
         let k_7fbd6549d3 = h_4aa70c64fd;
+        let k_7fc468a00f = h_0e81779363;
         let k_7fd1c8e8a4 = rocket_mass;
         let k_7fe2ee826a = rocket_mass;
         let k_800b432f59 = h_be6940a1c1;
@@ -12769,6 +13425,7 @@ impl<T: Real> Prepared<T> {
         let k_802587898f = h_21e4471d26;
         let k_802b29b762 = h_5a70d07437;
         let k_802ed93186 = h_0e81779363;
+        let k_804212c457 = rocket_mass;
         let k_8042b4383d = h_1fe9c8964e;
         let k_8055929936 = h_30681fcf3b;
         let h_def27903ac = h_0fe214cc14 * h_9f4085c9c1;
@@ -12777,26 +13434,31 @@ impl<T: Real> Prepared<T> {
         let k_8088ca704a = h_35ac32db74;
         let k_808b91aab2 = h_0e81779363;
         let k_80902114d4 = rocket_mass;
+        let k_80af7adf26 = h_43495390f8;
         let k_80b4e729a2 = h_6fb8dd32bf;
-        let k_80bc3f40d3 = rocket_mass;
+        let k_80cb221df3 = h_1fe9c8964e;
+        let k_80d6cb190e = h_35ac32db74;
+        let k_80dbd095a5 = h_1fe9c8964e;
         let k_80e1548e51 = h_e13bded230;
         let k_80e395f7fd = h_36b281030b;
-        let k_80eb8d578d = h_0e81779363;
-        let k_80f6abd740 = rocket_mass;
+        let k_80f90c8389 = h_5832317bce;
         let k_80fcbfe50d = h_d6f543803f;
-        let k_810148dc5d = h_35a805d968;
+        let k_810148dc5d = h_eb53bbb13a;
         let k_8103bf4039 = h_0e81779363;
         let k_811658a924 = h_0e81779363;
         let k_81184e5af8 = h_0e81779363;
         let k_8119cedc90 = h_68e780515a;
+        let k_813449c439 = h_1fe9c8964e;
         let k_8148061f9c = h_0e81779363;
         let k_8148c232f4 = h_30681fcf3b;
-        let k_8158fe56f8 = h_1fe9c8964e;
+        let k_814c6ed3e0 = h_1fe9c8964e;
         let k_815fd806c2 = h_21e4471d26;
         let k_816293eb7b = h_0e81779363;
         let k_8178bc3b3c = h_07ac98759b;
         let h_0022e1cc36 = h_56ee54571e * h_b3859a9f25;
         let k_817d246ba9 = h_0022e1cc36;
+        let h_6034d232db = h_559b76efcd * h_8e029e45ee;
+        let k_81b128f6dc = h_6034d232db;
         let k_81bd78f7d6 = h_1fe9c8964e;
         let k_81bdd02c93 = h_1fe9c8964e;
         let k_81cb710975 = h_0e81779363;
@@ -12806,23 +13468,20 @@ impl<T: Real> Prepared<T> {
         let k_81f534afe3 = h_d222732a69;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_820775e397 = h_e440db9e8a;
-        let k_820a6af7f3 = h_1fe9c8964e;
         let k_82125c01de = h_e440db9e8a;
         let k_821f1ec116 = h_21e4471d26;
-        let k_8225ed932f = h_1fe9c8964e;
         let k_822cbc9cec = h_c57e2a933e;
-        let k_824140988f = h_0e81779363;
         let k_82528a32e8 = rocket_mass;
         let k_826fcd9009 = h_0e81779363;
         let k_82789fed8c = rocket_mass;
         let k_827bc0093a = h_fcc68df7f1;
+        let k_828d0543b9 = h_6881798312;
         let k_828f3d918b = h_0e81779363;
         let k_8293af5d9c = rocket_mass;
         let k_8296c3938f = rocket_mass;
         let k_8296ece866 = h_0e81779363;
-        let k_8298aa5eba = h_35a805d968;
+        let k_8298aa5eba = h_eb53bbb13a;
         let k_82a05949cb = h_1fe9c8964e;
-        let k_82a48adf8c = h_1fe9c8964e;
         let k_82b06243fb = h_1fe9c8964e;
         let k_82bf7485f9 = h_4f6e71a2e4;
         let k_82c296243e = h_1fe9c8964e;
@@ -12834,26 +13493,27 @@ impl<T: Real> Prepared<T> {
         let k_82e80939a2 = h_bcaa8d1793;
         let k_82eb5d46b0 = h_35ac32db74;
         let k_82f8571042 = h_1fe9c8964e;
-        let k_82ffbb9617 = h_35a805d968;
+        let k_82ffbb9617 = h_eb53bbb13a;
         let k_830003780f = rocket_mass;
         let k_83044f28bd = h_1fe9c8964e;
         let k_831184521d = h_1fe9c8964e;
+        let k_831ca6552d = rocket_mass;
         let k_831dd23722 = h_fc69cb6b99;
         let k_832e037387 = h_1fe9c8964e;
         let k_83327cd808 = rocket_mass;
         let k_8349388930 = h_0e81779363;
         let k_83625fc884 = h_4f6e71a2e4;
-        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
         let k_83759876da = h_0e81779363;
+        let k_83841e47df = h_14bd3e67c9;
+        let k_8386dc0d0f = h_1fe9c8964e;
         let k_838bc06adb = h_a78c525189;
         let k_83919bb631 = h_e13bded230;
         let k_839212a019 = h_fcc68df7f1;
         let k_83948427e0 = h_0e81779363;
         let k_839ff9ad15 = h_1fe9c8964e;
-        let k_83abaa62d2 = h_1fe9c8964e;
         let k_83aebaf72f = h_43bde59b47;
         let k_83b3ff2941 = h_1fe9c8964e;
         let k_83b4f9aa83 = h_68e780515a;
@@ -12881,21 +13541,30 @@ impl<T: Real> Prepared<T> {
         let k_84f80605cb = h_1fe9c8964e;
         let k_84ff3aefcc = h_e13bded230;
         let k_8508dbf0c2 = h_36b281030b;
+        let h_eca9940c9a = h_269203f3d2 * h_a272403f70;
+        let h_0c0f940146 = h_5804fcc1a5 + h_eca9940c9a;
+        let h_f2b5e7c0db = h_0c0f940146 * h_35f8ad207f;
+        let k_8511a718c4 = h_f2b5e7c0db;
+        let h_eddc8b545e = h_a261b2e727 * h_a272403f70;
+        let h_a256869019 = h_7e3b695fcd + h_eddc8b545e;
+        let h_40f3b7c96e = h_35f8ad207f * h_a256869019;
+        let k_85135d18da = h_40f3b7c96e;
         let k_8533460d38 = h_c57e2a933e;
         let k_853aa87b41 = h_84d7d2de94;
         let k_853b28dde0 = h_0e81779363;
         let k_853ed0dbaf = rocket_mass;
         let k_85598ba443 = h_d542f11f31;
         let k_855ed42bae = rocket_mass;
+        let k_856faf3459 = h_97c4b5a00d;
         let k_8571e357fe = h_0e81779363;
         let k_857522c2a9 = h_a0c9da60ba;
         let k_859b1f28f9 = h_0e81779363;
         let k_85a0d58417 = rocket_mass;
-        let k_85a77af39c = h_2403d588ea;
+        let k_85a77af39c = h_4b080660c2;
         let k_85adea0059 = h_0d574c00b7;
         let k_85adee8ded = rocket_mass;
         let k_85b5bfcffe = h_17b0f35230;
-        let k_85b5c2cffe = h_346c4c4149;
+        let k_85b5c2cffe = h_3e474953be;
         let k_85b5c4cffe = h_51d0331a2c;
         let k_85b5c5cffe = h_9ffe4d7c86;
         let k_85bb609c61 = h_c57e2a933e;
@@ -12909,6 +13578,7 @@ impl<T: Real> Prepared<T> {
         let k_85ca34bf7f = h_319d69cd7a;
         let k_85ca35bf7f = h_04b9149712;
         let k_85df970dd0 = h_0e81779363;
+        let k_85e73d3678 = h_8ddbdcc1b5;
         let h_e5716d4ca0 = h_398b39123c * h_4faee9eeb7;
         let k_8618028d01 = h_e5716d4ca0;
         let k_861e84e9b8 = h_1fe9c8964e;
@@ -12918,6 +13588,8 @@ impl<T: Real> Prepared<T> {
         let k_8668e4c07c = pivot_z;
         let k_8686bb2494 = h_4f6e71a2e4;
         let k_869a4bf795 = h_c57e2a933e;
+        let k_869f20fec3 = h_0e81779363;
+        let k_86b132341f = h_0e81779363;
         let k_86c405fcf6 = h_3210d62eaa;
         let k_86d49d166c = h_0e81779363;
         let k_86d7a02c01 = h_68e780515a;
@@ -12952,9 +13624,11 @@ impl<T: Real> Prepared<T> {
         let k_870ceded5c = h_0e81779363;
         let k_870e6c2e90 = h_2d778736f7;
         let k_87228606a6 = h_c2258727ec;
+        let k_872b0dd4dc = h_1fe9c8964e;
         let k_872cc65bea = h_30681fcf3b;
         let k_8731e5ab6e = h_0e81779363;
         let k_873252be33 = h_0e81779363;
+        let k_8738dea845 = h_0e81779363;
         let k_875d622203 = h_9b880d2e26;
         let k_875d632203 = h_86422b7cd6;
         let k_875d642203 = h_5b5573dfce;
@@ -12970,7 +13644,9 @@ impl<T: Real> Prepared<T> {
         let k_87e9f77da9 = h_98215528fe;
         let k_87f21abf6e = h_11dac7b477;
         let k_87f4285550 = h_652e9ea77f;
+        let k_87f5e61c00 = h_1fe9c8964e;
         let k_87fa6fc948 = h_7e2b8bbce4;
+        let k_87fe2fe885 = h_4f6e71a2e4;
         let k_8802a907cf = h_1fe9c8964e;
         let k_8805934648 = h_fc69cb6b99;
         let k_8811815488 = h_9f6c29308b;
@@ -12978,21 +13654,23 @@ impl<T: Real> Prepared<T> {
         let h_5770be6412 = T::c(-0.08333333333333333) * h_6b2b0b1f89;
         let k_8816bd8222 = h_5770be6412;
         let k_8819c1c28d = h_14bd3e67c9;
+        let k_881f6144d9 = h_56bb665b96;
         let k_8824f34c5b = h_1fe9c8964e;
         let k_88287900ae = h_0e81779363;
         let k_8839c6a641 = h_0c6601f26d;
         let k_8839e29f22 = h_a08f3f492b;
         let k_8839e7517f = rocket_mass;
-        let k_8862a20838 = h_35ac32db74;
+        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
+        let k_886def8bc6 = h_980e4b6c77;
         let k_88885da81a = h_a8863a77ea;
         let k_888860a81a = h_4558e3704c;
         let k_888862a81a = h_9ffe4d7c86;
-        let k_888863a81a = h_9c01034b72;
+        let k_888863a81a = h_d8a5cb378c;
         let k_888c6673f5 = rocket_mass;
         let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
         let k_888dc32991 = h_8bd9ef57a1;
         let k_888f90afa3 = h_c57e2a933e;
-        let k_88bafb0ecf = h_9c01034b72;
+        let k_88bafb0ecf = h_d8a5cb378c;
         let k_88d3e3da30 = rocket_mass;
         let k_88dc53ad85 = h_1fe9c8964e;
         let k_88e67c5112 = h_32bbf3d76a;
@@ -13001,26 +13679,32 @@ impl<T: Real> Prepared<T> {
         let k_8915ac3eb0 = h_f9c32c44b4;
         let k_89172572b3 = h_6e328098a7;
         let k_891f82bdba = h_1fe9c8964e;
+        let k_8935a922d0 = h_1da98d1ef8;
         let k_8937986c90 = rocket_mass;
         let k_893b29d0ba = h_1fe9c8964e;
         let k_893eef2886 = rocket_mass;
         let k_89530e7ebc = h_0e81779363;
         let k_8954e53031 = h_0d574c00b7;
+        let k_8957a68f71 = h_1fe9c8964e;
+        let k_89613e550c = rocket_mass;
+        let k_897853979c = h_cde07bd767;
+        let k_897854979c = h_0a6ec462ff;
         let k_8980c69e7b = h_9f6c29308b;
         let k_8990c5c4bc = rocket_mass;
         let k_89a01cdc63 = h_0e81779363;
         let k_89b627dc80 = h_db941e9a01;
-        let k_89bc7d9c96 = h_06081bf64c;
+        let k_89bc7d9c96 = h_4328bdd404;
         let h_a8561161a2 = -(h_919cbba54a);
         let h_ce967f200c = h_77c8e3be9f * h_a8561161a2;
         let k_89bd0d6a57 = h_ce967f200c;
+        let k_89e426098c = h_1fe9c8964e;
         let k_89e624234f = rocket_mass;
         let k_89ef25d351 = h_c51b06fcd5;
         let k_89f93464f4 = h_4f6e71a2e4;
         let k_8a0ec0f2de = h_e2d798002a;
         let k_8a0f81b9c2 = h_0e81779363;
         let k_8a1953143e = h_c57e2a933e;
-        let k_8a3ed26f2b = h_743bc58505;
+        let k_8a3ed26f2b = h_265848e8ff;
         let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
         let k_8a3ed36f2b = h_4907387f8b;
         let h_2afd39c084 = h_1fe61274c2 + h_ec0745ffa8;
@@ -13029,24 +13713,25 @@ impl<T: Real> Prepared<T> {
         let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a573fbad7 = h_0e81779363;
-        let k_8a750baa85 = h_1fe9c8964e;
         let k_8a85e89091 = h_6e328098a7;
         let k_8a8c907560 = h_2e8bc669e9;
         let k_8a98266eaf = h_35ac32db74;
+        let k_8a993ce5bb = h_5832317bce;
         let k_8aa516858b = h_e440db9e8a;
         let k_8aa8ab4b2a = h_e440db9e8a;
         let h_faf5cc7876 = h_6caf145e88 * h_d3b07c2212;
         let k_8ac3621ba3 = h_faf5cc7876;
         let k_8ac61c88dc = h_e13bded230;
+        let k_8ad1c51c5e = h_35ac32db74;
         let k_8ad48da548 = h_bcaa8d1793;
         let k_8ad85435e5 = h_f490559b3d;
         let k_8adfb8a1cf = h_e440db9e8a;
-        let k_8aedcd0a46 = h_35ac32db74;
         let k_8af8367f96 = h_0560d9258f;
         let h_e4e400074a = h_3133b7405f * h_a09ea164a6;
         let k_8aff880474 = h_e4e400074a;
-        let h_57fce834e1 = T::c(4.0) * h_8848f41800 * h_c0a22ca4b2 * h_de87160fef;
-        let k_8b0c54fb19 = h_57fce834e1;
+        let h_f35116e773 = T::c(4.0) * h_ca7438a34b;
+        let h_71ab5e3893 = h_8848f41800 * h_f35116e773;
+        let k_8b0c54fb19 = h_71ab5e3893;
         let k_8b1aafea65 = h_bcaa8d1793;
         let k_8b1e4a538e = h_143c4df0b0;
         let k_8b268713be = h_14bd3e67c9;
@@ -13055,6 +13740,7 @@ impl<T: Real> Prepared<T> {
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
+        let k_8b2faf857f = h_1fe9c8964e;
         let h_999ef8c39d = T::c(1.8) * h_5b5b6c174c * h_d16e7331ff;
         let k_8b334c4892 = h_999ef8c39d;
         let h_6dcc6608a2 = T::c(-1.5) * h_6b2b0b1f89 * h_e283b5818b;
@@ -13063,7 +13749,8 @@ impl<T: Real> Prepared<T> {
         let k_8b33524892 = h_1f39c27a09;
         let k_8b405f06eb = h_0e81779363;
         let k_8b490b5bfe = h_1fe9c8964e;
-        let k_8b5dd00231 = h_35a805d968;
+        let k_8b545f1329 = h_1fe9c8964e;
+        let k_8b5dd00231 = h_eb53bbb13a;
         let k_8b6802993f = h_21e4471d26;
         let k_8b70eee9e8 = h_0e81779363;
         let k_8b78cacb3f = h_a7932e5189;
@@ -13105,7 +13792,7 @@ impl<T: Real> Prepared<T> {
         let k_8c937e371f = rocket_mass;
         let k_8c98217804 = h_0e81779363;
         let k_8ca138a447 = h_27add7c6f2;
-        let k_8ca2faede9 = h_993debab13;
+        let k_8ca2faede9 = h_fdd2bb4fc7;
         let k_8ca4d5c52c = h_fc69cb6b99;
         let k_8cab880525 = h_1fe9c8964e;
         let k_8cb093992c = h_2eb53b7af0;
@@ -13114,11 +13801,13 @@ impl<T: Real> Prepared<T> {
         let k_8cb096992c = h_fc2142243b;
         let k_8cba84dc11 = h_a78c525189;
         let k_8cd81fdc15 = h_01c87a494a;
-        let k_8ce54b5d51 = h_1fe9c8964e;
+        let k_8ce98c8a5d = h_fc69cb6b99;
         let k_8cf8584ac3 = h_0e81779363;
+        let k_8cfcba4c9e = h_1fe9c8964e;
         let k_8cffe60660 = h_1fe9c8964e;
-        let k_8d0041e06a = h_2403d588ea;
-        let k_8d04e16488 = h_1fe9c8964e;
+        let k_8d0041e06a = h_4b080660c2;
+        let h_25dcec164d = h_64aa0f8809 * h_bd560cfb59;
+        let k_8d0189a4fc = h_25dcec164d;
         let k_8d07713bc2 = h_30681fcf3b;
         let k_8d080f6cb7 = h_045ecb5c74;
         let k_8d0f61948f = h_84d7d2de94;
@@ -13129,21 +13818,21 @@ impl<T: Real> Prepared<T> {
         let k_8d1671bd3a = h_0e81779363;
         let k_8d1b17e257 = h_0e81779363;
         let k_8d381bd9cd = h_0e81779363;
-        let k_8d590339a0 = h_0e81779363;
         let k_8d5f013313 = rocket_mass;
+        let k_8d674e5b99 = h_0e81779363;
         let k_8d731d9637 = h_1fe9c8964e;
         let k_8d81cab0b3 = h_5249c27cc6;
-        let h_aaa3b5be46 = h_0f5a6edc7a * h_324a152a3d;
-        let k_8d86c8f7bc = h_aaa3b5be46;
+        let h_cefe219448 = h_865f1eb6b0 * h_9bb1f50d3b;
+        let k_8d86c8f7bc = h_cefe219448;
         let k_8d8a9e6275 = h_1fe9c8964e;
         let k_8d8ce5e547 = h_fb8db5174f;
-        let k_8d9208199d = h_1fe9c8964e;
         let k_8dc341a247 = h_762fe3c588;
         let k_8dc342a247 = h_e48e5f20cb;
         let k_8dc343a247 = h_b35f94da2a;
         let h_5c69c7e289 = T::c(-0.06666666666666667) * h_b51f3e5139;
         let k_8dc344a247 = h_5c69c7e289;
         let k_8dc346a247 = h_2ff981f549;
+        let k_8dc3920245 = h_35ac32db74;
         let k_8dc68b5a9c = h_a7932e5189;
         let k_8dcedbfbb2 = h_0e81779363;
         let k_8dd31a0304 = h_7e2b8bbce4;
@@ -13156,10 +13845,13 @@ impl<T: Real> Prepared<T> {
         let k_8e00fa01f1 = h_0e81779363;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_8e0306e746 = h_5043f15532;
+        let h_b47504fce3 = h_15461ddcb2 * h_589a7f8b25;
+        let k_8e05386d9f = h_b47504fce3;
         let k_8e15f08e0f = h_0e81779363;
         let h_aed6e06c5a = h_73d3fcafc1 * h_baf1809a5e;
         let k_8e598eb227 = h_aed6e06c5a;
-        let k_8e797e3456 = h_c1d6640ec3;
+        let k_8e5b35884c = h_1fe9c8964e;
+        let k_8e797e3456 = h_47cdd5f329;
         let k_8e82c36017 = h_91f4fcda97;
         let k_8e922d7189 = h_9df60e108d;
         let k_8e99a867ff = h_c19c48c54a;
@@ -13178,10 +13870,11 @@ impl<T: Real> Prepared<T> {
         let k_8ef9f05313 = h_c57e2a933e;
         let h_dab5a35bb7 = T::c(-0.08333333333333333) * h_89e613965b;
         let k_8efb84abdb = h_dab5a35bb7;
+        let h_72abeaa947 = h_2eebbc5e86 * h_81863e3c45;
+        let k_8f00dc2736 = h_72abeaa947;
         let k_8f09513e65 = h_0e81779363;
         let k_8f192f1691 = h_c57e2a933e;
         let k_8f272e1c14 = h_9f6c29308b;
-        let k_8f34df3157 = h_fc69cb6b99;
         let k_8f3bee651a = rocket_mass;
         let k_8f3f129151 = rocket_mass;
         let k_8f4cf730e7 = h_0e81779363;
@@ -13193,14 +13886,14 @@ impl<T: Real> Prepared<T> {
         let k_8f65312947 = h_1fe9c8964e;
         let k_8f76669b8f = h_16407540ee;
         let k_8f77818767 = h_21fec26ceb;
-        let k_8f80e97aad = h_35a805d968;
+        let k_8f80e97aad = h_eb53bbb13a;
         let h_578078bf3a = h_412a4b24c8 + h_ea4ca24eeb;
         let h_301c33e5b9 = h_578078bf3a * h_7fe5bc33dc;
         let k_8f854b01f5 = h_301c33e5b9;
-        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
-        let k_8f8d6f1dec = h_442a4a8258;
+        let h_7c55ea4916 = h_15baeaf1c7 + h_3195f8e6d1;
+        let k_8f8d6f1dec = h_7c55ea4916;
         let k_8fac629698 = h_efe7cf7d7a;
-        let k_8fb73d7e7d = h_1fe9c8964e;
+        let k_8fada04f8f = h_1fe9c8964e;
         let h_278a91b708 = T::c(0.016666666666666666) * h_64a3138809;
         let k_8fcb78e823 = h_278a91b708;
         let k_8fd497c83c = h_577813e658;
@@ -13210,14 +13903,14 @@ impl<T: Real> Prepared<T> {
         let k_9024657ed2 = h_0e81779363;
         let k_907c771e10 = h_5770be6412;
         let k_907f348656 = h_1fe9c8964e;
-        let k_9087c47036 = h_fc69cb6b99;
         let k_9097a804a8 = h_35ac32db74;
         let k_90b336533f = h_df947343f0;
         let k_90be358ee0 = h_2d778736f7;
+        let k_90c32ae5a7 = h_243bfbaaed;
         let k_90c76e5789 = h_fcc68df7f1;
         let k_90d1ff6969 = h_36b281030b;
         let k_90e85e154e = h_e13bded230;
-        let k_90ed428cd7 = h_267e7ec33e;
+        let k_90e9d4b70c = h_0e81779363;
         let k_90f85703b1 = h_15d1e0a303;
         let k_9101be808c = h_1fe9c8964e;
         let k_9101dcce3d = h_21e4471d26;
@@ -13229,24 +13922,30 @@ impl<T: Real> Prepared<T> {
         let k_9178336308 = h_8db51cdd4f;
         let k_91788b663a = rocket_mass;
         let k_91982f4f3b = h_0e81779363;
-        let k_919bd6bd5d = h_35a805d968;
+        let k_919bd6bd5d = h_eb53bbb13a;
         let k_919da8d84b = h_0e81779363;
         let k_91a68c8062 = h_16acf1b3d3;
         let h_c331d7b384 = T::c(0.03333333333333333) * h_475b0c0bd9;
         let k_91a7157ab4 = h_c331d7b384;
         let k_91bb5a3eb9 = pivot_x;
         let k_91dcbb9387 = h_0e81779363;
+        let k_91e26b9072 = h_efd80b25f5;
+        let h_8797178be9 = h_64a3138809 * h_dfa1a5199b;
+        let k_91e62c3743 = h_8797178be9;
         let k_91e645e5d9 = h_4f6e71a2e4;
         let k_91f37dde32 = h_35ac32db74;
+        let k_91fdac58a6 = h_fc69cb6b99;
         let k_9209033c11 = rocket_mass;
         let h_8aeeacaf03 = h_3ca89a9c3a + h_4bc62feace;
         let h_b1965766af = T::c(-0.08333333333333333) * h_8aeeacaf03;
         let k_921b3212fd = h_b1965766af;
+        let k_923327695d = h_8ddbdcc1b5;
         let k_923a6f2ab6 = h_e9749bbabc;
         let k_923a742ab6 = h_d542f11f31;
         let k_923a752ab6 = h_e815a9d4b0;
         let k_923a762ab6 = h_7e0c3383e6;
         let k_923eb5cdcb = h_9f6c29308b;
+        let k_92400627fb = h_1fe9c8964e;
         let k_924eb336c1 = rocket_mass;
         let k_9250be7cb2 = h_be6940a1c1;
         let h_0ff00f4e4f = T::c(-12.0) * ramp_support;
@@ -13279,9 +13978,9 @@ impl<T: Real> Prepared<T> {
         let h_b91bf46b87 = h_b73d64db87 * h_e92dcde855;
         let k_927f9dd8d6 = h_b91bf46b87;
         let k_927f9ed8d6 = h_0755ca5e96;
+        let k_928701296c = h_1fe9c8964e;
         let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_581f18641f;
-        let k_929a6f5698 = h_1fe9c8964e;
         let k_92a00f6704 = rocket_mass;
         let k_92a3bd3a48 = h_5043f15532;
         let k_92a56bd94f = h_ccbed13ec8;
@@ -13291,14 +13990,15 @@ impl<T: Real> Prepared<T> {
         let k_92e5cab0d5 = h_0173152e12;
         let k_92e758c094 = h_2decb4f7b5;
         let k_92ef11e54e = h_0e81779363;
+        let k_92f04f66a3 = h_8ddbdcc1b5;
         let k_92f173fa7b = h_ed4a788427;
         let k_93039ce287 = h_0e81779363;
-        let h_a1fbe22785 = h_03ce8ee533 * h_2a1175d8dd;
-        let k_930f9c1336 = h_a1fbe22785;
+        let h_753234bce5 = h_3bd3b66b4b * h_a6ac2f6747;
+        let k_930f9c1336 = h_753234bce5;
         let h_679edc60c5 = h_6a56824480 * h_c06dfab173;
         let k_930f9f1336 = h_679edc60c5;
-        let k_930fa11336 = h_63c799aae2;
-        let k_930fa21336 = h_7c68da114b;
+        let k_930fa11336 = h_e59d76c20d;
+        let k_930fa21336 = h_8e0c542976;
         let k_9316cb8268 = h_1fe9c8964e;
         let k_9327fa6c42 = h_c57e2a933e;
         let k_9335487bdc = rocket_mass;
@@ -13307,8 +14007,11 @@ impl<T: Real> Prepared<T> {
         let k_9350bf0f58 = h_5127725d6d;
         let k_93544b169d = h_0e81779363;
         let k_936c29d8b1 = h_0e81779363;
+        let k_937889bb46 = h_1fe9c8964e;
         let k_9385deea94 = h_0e81779363;
-        let k_939c2e43a7 = h_0e81779363;
+        let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
+        let h_4a5d8d6c17 = h_ab5215f45d * h_fcb326f179;
+        let k_93993fb1d1 = h_4a5d8d6c17;
         let k_93b0e99ee3 = h_c57e2a933e;
         let k_93bdd955cb = h_0e81779363;
         let k_93d1de6b2f = rocket_mass;
@@ -13317,13 +14020,15 @@ impl<T: Real> Prepared<T> {
         let k_94024ed68a = h_3508bd028b;
         let h_2609da9459 = T::c(0.002380952380952381) * h_e9495ca5b0;
         let k_94024fd68a = h_2609da9459;
+        let h_73d5722f6c = T::c(0.004761904761904762) * h_9ffefc4aa0;
         let h_0be594ff89 = h_3dd8eb6759 * h_73d5722f6c;
         let k_940250d68a = h_0be594ff89;
         let h_6d8d68a58d = T::c(-0.002380952380952381) * h_6b2b0b1f89;
         let k_940251d68a = h_6d8d68a58d;
         let k_9411fea035 = h_6e328098a7;
-        let k_9435ddd62e = h_1fe9c8964e;
+        let k_941a566620 = h_1fe9c8964e;
         let k_943a7b7377 = h_36b281030b;
+        let k_943c139f12 = h_0e81779363;
         let k_9449b81249 = h_143c4df0b0;
         let k_944b8e1c8e = h_1fe9c8964e;
         let k_9469933c2e = h_0e81779363;
@@ -13334,47 +14039,49 @@ impl<T: Real> Prepared<T> {
         let h_b948fb929f = h_7f3755528e * h_f380db3b39;
         let k_948bcc3c69 = h_b948fb929f;
         let k_948e588d1a = rocket_mass;
-        let k_94a70b41bc = h_1fe9c8964e;
+        let k_9495965cfd = h_c27bbaa631;
         let k_94b13b2ef1 = h_0e81779363;
-        let k_94c029eb76 = h_1fe9c8964e;
         let k_94e184b685 = h_0e81779363;
         let k_94e2502900 = rocket_mass;
         let k_94fd58bfc5 = h_30681fcf3b;
         let k_94fd709851 = rocket_mass;
+        let k_950ba7e578 = h_1fe9c8964e;
         let k_951041da03 = h_4f6e71a2e4;
         let k_95140f1bab = h_0e81779363;
-        let k_9521fb7599 = h_fa5a6f9328;
+        let k_9521fb7599 = h_defaf12507;
         let h_a09b4564ad = h_5f1f495294 * h_ee9ba16a61;
         let k_95246a7a56 = h_a09b4564ad;
         let k_95330138b6 = h_e440db9e8a;
-        let h_6e59dc1199 = h_a2c1ecc6d4 * h_c0a22ca4b2 * h_eda61e6660;
-        let k_95477c155b = h_6e59dc1199;
-        let k_95477d155b = h_2c58046d2d;
+        let h_7452464361 = h_0615a9ac73 * h_eda61e6660;
+        let k_95477c155b = h_7452464361;
+        let k_95477d155b = h_0f5ce05147;
         let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
         let h_260338cd1d = h_51047234fc + h_f78880a7df;
+        let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
         let h_f21435e29b = h_12e32dc9ae * h_8d11b9362b;
         let h_edce6fcf46 = h_260338cd1d * h_f21435e29b;
         let k_95477e155b = h_edce6fcf46;
-        let k_95477f155b = h_e58a187c9e;
+        let k_95477f155b = h_9895c7f899;
         let k_9547d48ded = h_9947b1ccbb;
         let k_954c65346a = h_0e81779363;
         let k_9551fdc2a8 = h_30681fcf3b;
         let k_955bde5399 = h_bcaa8d1793;
         let k_955dac3d52 = h_5249c27cc6;
         let k_956b2fce2c = h_14bd3e67c9;
+        let k_957d9e0a5a = h_8ddbdcc1b5;
         let k_958d047d98 = h_0e81779363;
         let k_95921099a6 = h_c57e2a933e;
         let k_959275292f = h_36b281030b;
         let k_959c31460a = h_1fe9c8964e;
-        let k_95a12325e2 = h_35a805d968;
+        let k_95a12325e2 = h_eb53bbb13a;
         let k_95a6fcf20a = h_1fe9c8964e;
         let k_95a811e614 = h_0c6601f26d;
         let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
         let h_cec025856f = h_473a416d93 + h_5bb4151497;
         let h_ed41433479 = T::c(-6.0) * h_50af629c46 * h_cec025856f;
         let k_95b1c72ee3 = h_ed41433479;
-        let k_95b1c82ee3 = h_62ae1d8637;
+        let k_95b1c82ee3 = h_33490cc9f4;
         let k_95c7d497b5 = h_21e4471d26;
         let k_95f19b9157 = h_1fe9c8964e;
         let k_95f44aef93 = h_68e780515a;
@@ -13385,10 +14092,9 @@ impl<T: Real> Prepared<T> {
         let k_960fae31ce = h_0b5c65a49b;
         let k_961083e25c = h_36b281030b;
         let k_96181dabd2 = h_1fe9c8964e;
+        let k_9621ba98fa = h_aba9b8dc41;
         let k_962eda9e62 = h_f32cd54148;
         let k_963502e527 = h_bf42b846d7;
-        let k_963f15800e = h_1fe9c8964e;
-        let k_96436c3188 = h_1fe9c8964e;
         let k_965699230b = h_0e81779363;
         let k_9659f6859d = h_a78c525189;
         let k_966a1a361a = rocket_mass;
@@ -13399,7 +14105,7 @@ impl<T: Real> Prepared<T> {
         let k_968ecb677c = h_30681fcf3b;
         let k_968ef15818 = h_c57e2a933e;
         let k_9693db003f = rocket_mass;
-        let k_96950862d5 = h_f9b4dc36a9;
+        let k_96950862d5 = h_abeab5b1b2;
         let k_96a68e2110 = h_4f6e71a2e4;
         let k_96b2aed6ad = h_c57e2a933e;
         let h_b3b020f6cd = T::c(9.5) * h_4a62741d6a;
@@ -13411,9 +14117,13 @@ impl<T: Real> Prepared<T> {
         let h_41141e08a1 = T::c(0.3333333333333333) * h_4d1ff156a5;
         let k_96c5288c6c = h_41141e08a1;
         let k_96c8eb6803 = h_d1359c9968;
+        let k_96cb26e5e5 = h_1fe9c8964e;
         let k_96cbf56993 = h_0e81779363;
+        let k_96cdbcc8e1 = h_1fe9c8964e;
+        let k_96d1b017b2 = h_35ac32db74;
         let k_96d3edcb28 = h_1fe9c8964e;
         let k_96e10c74c4 = h_0e81779363;
+        let k_96f34d5388 = h_425cc2405d;
         let k_96ff941b8f = h_679edc60c5;
         let h_6d8c51190c = T::c(21.0) * h_2af7478010;
         let h_1a71fcf240 = T::c(3.0) * h_4e81320b16;
@@ -13436,19 +14146,16 @@ impl<T: Real> Prepared<T> {
         let k_97446a025b = h_dbe7390e2b;
         let k_97446b025b = h_41f604d4db;
         let k_974bb3a085 = h_0e81779363;
-        let k_9751aed636 = h_1fe9c8964e;
         let k_9757e6d817 = h_14bd3e67c9;
         let k_97601b3022 = h_0e81779363;
         let k_9764e35ced = h_0e81779363;
         let k_976687d56c = rocket_mass;
-        let k_97a753d8ce = h_1fe9c8964e;
         let k_97acd552e4 = h_bca96e44b7;
         let k_97b59775b5 = h_14bd3e67c9;
         let k_97b6bf7afc = h_01c87a494a;
         let k_97b778b31d = h_1fe9c8964e;
         let k_97c3e5c8b9 = h_1fe9c8964e;
         let k_97c9d01d25 = h_0e81779363;
-        let k_97d9b2c0bd = h_fc69cb6b99;
         let k_97f8acaf6e = h_1fe9c8964e;
         let k_98008d8ff0 = h_1fe9c8964e;
         let k_98049da6d1 = rocket_mass;
@@ -13460,18 +14167,22 @@ impl<T: Real> Prepared<T> {
         let k_982b201843 = h_6efbd7c7ce;
         let k_982c00b9f9 = h_2e8bc669e9;
         let k_982e740df1 = h_4f6e71a2e4;
-        let k_9846abffc7 = h_0e81779363;
         let h_a492b5f5a8 = h_063bb2dd3f * h_73c30a36ab;
         let k_98515dd1a5 = h_a492b5f5a8;
+        let k_985b3ddcb1 = h_9f1044fcbf;
         let h_6a69e8845b = h_15461ddcb2 * h_7d927b1364;
         let k_986fdf9086 = h_6a69e8845b;
+        let k_989e015d5f = h_1fe9c8964e;
         let k_98ae95fd7e = h_36b281030b;
         let k_98c9fdcf77 = h_c57e2a933e;
         let k_98cf0d0af2 = h_9e77c3aef0;
         let k_98d3f28f03 = h_1fe9c8964e;
         let k_98d842359d = h_0e81779363;
         let k_98dcb0c3d6 = h_4f6e71a2e4;
+        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
+        let k_98f090558e = h_4865638e11;
         let k_98fe458e08 = h_0e81779363;
+        let k_990c27f69a = h_14bd3e67c9;
         let h_dffc74d225 = h_939dadbae1 * h_9f4085c9c1;
         let k_990ef06524 = h_dffc74d225;
         let k_9913799979 = h_4280665215;
@@ -13483,29 +14194,31 @@ impl<T: Real> Prepared<T> {
         let k_995099bbb3 = h_36b281030b;
         let k_995f55bdc9 = h_c57e2a933e;
         let k_9965549067 = h_efe7cf7d7a;
-        let k_9972e14940 = h_0e81779363;
+        let k_99689ea4f9 = h_1fe9c8964e;
         let k_9981a5de06 = h_35ac32db74;
         let k_999bb4ea42 = h_0e81779363;
         let k_99b06ad861 = rocket_mass;
         let k_99b705fa17 = rocket_mass;
-        let k_99cc4a7a99 = h_1fe9c8964e;
+        let k_99c1491a84 = rocket_mass;
         let k_99ce8451ee = h_959d1c984d;
-        let k_99db9b727a = h_1fe9c8964e;
-        let k_99dff20efa = h_1fe9c8964e;
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99e4e9a1ec = h_1fe9c8964e;
         let k_99e626bcf2 = h_1fe9c8964e;
         let k_99ef2ed39d = h_9c71a8630f;
         let k_99faa153bd = h_0e81779363;
         let k_9a105a3ab3 = h_e440db9e8a;
+        let k_9a16636162 = h_1fe9c8964e;
         let k_9a3ea08747 = h_1fe9c8964e;
-        let k_9a421d24bf = h_f43f9290eb;
-        let k_9a4afa2d64 = h_1fe9c8964e;
+        let k_9a3f3622f7 = h_5832317bce;
+        let k_9a421d24bf = h_82d18d5d0a;
+        let k_9a4fa28079 = h_1da98d1ef8;
+        let k_9a4fa864d1 = h_fc69cb6b99;
         let k_9a553310f4 = h_e440db9e8a;
         let k_9a64ebc0c6 = h_d3683a395c;
         let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
         let h_53c4d87414 = -(h_3d9ded0c16);
         let k_9a64ecc0c6 = h_53c4d87414;
+        let k_9a6dfb730c = h_1fe9c8964e;
         let k_9a9ed4cb29 = h_efe7cf7d7a;
         let k_9aa0b9ea96 = h_9f6c29308b;
         let k_9ab67b1678 = h_e440db9e8a;
@@ -13524,20 +14237,24 @@ impl<T: Real> Prepared<T> {
         let k_9afdafc526 = h_8a5d9741b8;
         let k_9b0cee8cd1 = h_a103bf06df;
         let k_9b117a0543 = h_0e81779363;
-        let k_9b19e8f160 = h_c1d6640ec3;
+        let k_9b19e8f160 = h_47cdd5f329;
         let k_9b1e10eff5 = h_c57e2a933e;
+        let k_9b200609ab = h_1fe9c8964e;
         let k_9b2528fc35 = h_c57e2a933e;
         let k_9b30cb3603 = h_35ac32db74;
         let k_9b4f88f5b1 = h_4f6e71a2e4;
+        let k_9b522c06d5 = h_5832317bce;
         let k_9b565521e5 = h_30681fcf3b;
         let k_9b672dd757 = h_1fe9c8964e;
-        let k_9b69c5571a = h_0e81779363;
         let k_9b70cd0192 = h_21e4471d26;
+        let k_9b809630c4 = h_35ac32db74;
         let k_9b855da093 = h_3e90b964c2;
         let k_9ba1647313 = h_c57e2a933e;
+        let k_9ba48c392b = h_0e81779363;
         let k_9bb1f3422e = h_68e780515a;
-        let k_9bb2539ca0 = h_a1fbe22785;
+        let k_9bb2539ca0 = h_753234bce5;
         let k_9bba161362 = h_0e81779363;
+        let k_9bc84fc0c3 = h_8ddbdcc1b5;
         let k_9bca437fba = h_2d778736f7;
         let k_9bd3fa516d = h_0e81779363;
         let k_9bd4818bc0 = h_bcaa8d1793;
@@ -13572,6 +14289,7 @@ impl<T: Real> Prepared<T> {
         let k_9c7da579b7 = h_4f1b5a5914;
         let h_674aa800cd = h_7d6efc68cc * h_b34b77f871;
         let k_9c7da679b7 = h_674aa800cd;
+        let k_9c7ff1671e = h_8ddbdcc1b5;
         let k_9c911ebd7b = h_0e81779363;
         let k_9c9202ce00 = rocket_mass;
         let k_9c96366a29 = h_fc69cb6b99;
@@ -13579,7 +14297,6 @@ impl<T: Real> Prepared<T> {
         let k_9cac8777e5 = h_36b281030b;
         let k_9cb78e4c62 = h_0e81779363;
         let k_9cbd5016e9 = h_0e81779363;
-        let k_9ce155254e = h_1fe9c8964e;
         let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9cf0f9d462 = h_0e81779363;
         let k_9d03b4b015 = h_30681fcf3b;
@@ -13587,8 +14304,11 @@ impl<T: Real> Prepared<T> {
         let k_9d0d0907f6 = h_db941e9a01;
         let k_9d244a191f = h_11dac7b477;
         let k_9d3358e44a = h_1fe9c8964e;
+        let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
+        let k_9d33e15ea2 = h_8699bac49c;
         let k_9d35199a61 = h_0e81779363;
         let k_9d3b9e45f0 = ground_stiffness;
+        let k_9d40482e2d = h_0e81779363;
         let k_9d41110090 = h_c57e2a933e;
         let h_cfe03b5435 = T::c(-0.13333333333333333) * h_87b2ae4bb5;
         let k_9d44f71fa6 = h_cfe03b5435;
@@ -13599,10 +14319,10 @@ impl<T: Real> Prepared<T> {
         let k_9d58266edb = h_0e81779363;
         let k_9d5a0abefc = h_0e81779363;
         let k_9d5a1a9978 = rocket_mass;
+        let k_9d5c239262 = h_5832317bce;
         let k_9d7c1f009f = h_0e81779363;
         let k_9d9bfb1304 = h_2e8bc669e9;
-        let k_9d9ca19590 = h_1fe9c8964e;
-        let k_9db4b0ebc5 = h_0e81779363;
+        let k_9db6d940ea = h_1fe9c8964e;
         let k_9db818a3af = h_0e81779363;
         let k_9dbdd9fa95 = h_c57e2a933e;
         let k_9dbf433887 = h_e440db9e8a;
@@ -13616,16 +14336,16 @@ impl<T: Real> Prepared<T> {
         let k_9df94c42e1 = h_0e81779363;
         let k_9e219ee5cc = h_a78c525189;
         let k_9e219fe5cc = h_cbba484488;
-        let k_9e3693bee0 = h_fc69cb6b99;
         let k_9e3c9e1046 = h_14bd3e67c9;
         let k_9e58485b94 = h_e440db9e8a;
         let k_9e69821f56 = h_0e81779363;
         let k_9e6c2e3327 = h_84d7d2de94;
         let k_9e760391cd = h_ebec85abef;
+        let k_9e84a0e1e7 = h_fc69cb6b99;
         let k_9eafb99d04 = h_d68520fedd;
-        let k_9eafbc9d04 = h_a1fbe22785;
-        let k_9eafbe9d04 = h_06081bf64c;
-        let k_9eafbf9d04 = h_e1441578ff;
+        let k_9eafbc9d04 = h_753234bce5;
+        let k_9eafbe9d04 = h_4328bdd404;
+        let k_9eafbf9d04 = h_ab71968e98;
         let k_9ece33d9ce = h_64aa105d1b;
         let k_9ecf37338d = h_0e81779363;
         let k_9ede5fd758 = rocket_mass;
@@ -13637,54 +14357,49 @@ impl<T: Real> Prepared<T> {
         let k_9ee5003a23 = h_1881c66452;
         let k_9ef3e2a5a9 = h_0e81779363;
         let k_9ef670b76f = h_60480b58e3;
-        let k_9ef8d0f3d6 = h_1fe9c8964e;
         let k_9efe8eea3f = h_9f6c29308b;
         let k_9f0f7284b6 = h_dd81eee3a6;
         let k_9f173c9f12 = h_c57e2a933e;
-        let k_9f222c5c02 = h_0e81779363;
         let k_9f2743a31d = h_b93f54af2b;
         let k_9f293ed4fe = h_6878a1908a;
-        let k_9f34b92b01 = h_1fe9c8964e;
         let k_9f34e102c5 = h_0e81779363;
-        let k_9f4729593b = h_1fe9c8964e;
         let k_9f4c7e5be1 = h_0e81779363;
         let k_9f62f126fc = h_01c87a494a;
         let k_9f63728639 = h_e2d798002a;
-        let k_9f8d5ff692 = h_1fe9c8964e;
         let k_9f9b3e5cf2 = h_c57e2a933e;
         let k_9fa2a6d953 = h_e440db9e8a;
         let k_9fa71250a8 = h_26aa5a91c1;
         let k_9fad883c4e = h_45b443cda4;
+        let k_9fb0f95be7 = h_6881798312;
         let k_9fbd790c17 = h_c4fa5376f2;
         let k_9fe4cdac69 = rocket_mass;
-        let h_feae4b445b = T::c(0.08333333333333333) * h_3bb29e6456;
-        let k_a003432774 = h_feae4b445b;
+        let h_ed269e6b98 = T::c(0.08333333333333333) * h_510b13c89f;
+        let k_a003432774 = h_ed269e6b98;
         let k_a00bf08e2d = rocket_mass;
         let k_a0107c08f0 = h_1fe9c8964e;
         let k_a010a2a707 = h_15d1e0a303;
-        let k_a0174b9b24 = h_1fe9c8964e;
+        let k_a01a6cfaea = rocket_mass;
         let k_a02eb9a156 = rocket_mass;
         let k_a02fa77e4a = h_c57e2a933e;
         let k_a044c93249 = h_0e81779363;
         let k_a0466045d2 = h_1fe9c8964e;
-        let k_a059391c09 = h_14bd3e67c9;
+        let k_a0559a467c = h_1fe9c8964e;
         let k_a05d7c2251 = h_4f6e71a2e4;
         let k_a06a08a48f = h_14bd3e67c9;
         let k_a070cf9ae5 = h_e440db9e8a;
         let k_a073ce78c9 = h_91f4fcda97;
         let k_a084498148 = h_84d7d2de94;
-        let k_a0940bbd81 = h_fc69cb6b99;
         let k_a09844f5c5 = h_1fe9c8964e;
         let k_a0ca84a46c = h_1fe9c8964e;
-        let k_a0d7c7325e = h_35ac32db74;
         let k_a0de29064f = h_c57e2a933e;
         let k_a0de4ad0e3 = h_0e81779363;
         let k_a10647e96a = h_35ac32db74;
         let k_a12504dbf8 = h_0e81779363;
+        let k_a12ca8be27 = h_2e8bc669e9;
         let k_a134174229 = h_b02c5271be;
         let k_a15486e534 = h_fdcf7bc1a4;
         let k_a15679fc88 = rocket_mass;
-        let k_a15ccac8eb = h_35a805d968;
+        let k_a15ccac8eb = h_eb53bbb13a;
         let k_a15d31c1d8 = h_0e81779363;
         let k_a1629409ed = rocket_mass;
         let k_a16ff8728d = h_1fe9c8964e;
@@ -13697,7 +14412,6 @@ impl<T: Real> Prepared<T> {
         let k_a1cea3cd84 = h_7b40b2fdf4;
         let k_a202a909b6 = h_0e81779363;
         let k_a2041816d4 = h_2d778736f7;
-        let k_a2129298d9 = h_1fe9c8964e;
         let k_a212def8bd = h_9dd44dde0b;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a212e1f8bd = h_de7834afa7;
@@ -13725,16 +14439,17 @@ impl<T: Real> Prepared<T> {
         let h_172008506c = h_0e0a93b717 * h_f1c5a13ddb;
         let h_9c54f53910 = -(h_172008506c);
         let k_a25ea56489 = h_9c54f53910;
-        let k_a269ec193e = h_1fe9c8964e;
         let k_a26c1e41aa = h_30681fcf3b;
+        let k_a272aed1a6 = h_0e81779363;
+        let k_a2862971f6 = h_1fe9c8964e;
         let k_a28f383c37 = h_e13bded230;
         let k_a29db22f01 = h_c0f962fffc;
         let k_a2ae51b93b = h_1fe9c8964e;
         let k_a2b0b166cf = h_dd81eee3a6;
+        let k_a2b797557f = h_0e81779363;
         let k_a2b847bb21 = h_c18055ba6b;
         let h_7ad0280c0c = T::c(-0.03333333333333333) * h_a1623482ca;
         let k_a2db053f7d = h_7ad0280c0c;
-        let k_a2e95c0e29 = h_0e81779363;
         let k_a2ef567158 = h_0e81779363;
         let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
@@ -13758,18 +14473,18 @@ impl<T: Real> Prepared<T> {
         let k_a3448e913e = h_8624981016;
         let k_a34490913e = h_03c896a33f;
         let k_a34491913e = h_2a989e7da9;
-        let h_0872bb8bda = T::c(0.004761904761904762) * h_17bb9d619b;
-        let k_a34493913e = h_0872bb8bda;
+        let h_f8f8e38154 = h_544aa7e4c7 * h_73d5722f6c;
+        let k_a34493913e = h_f8f8e38154;
         let k_a344ea744d = h_36b281030b;
         let k_a354a78fd0 = h_0e81779363;
         let k_a35bb55239 = rocket_mass;
         let k_a3615b1cec = h_88368562fd;
         let k_a3652b37a6 = h_60480b58e3;
         let k_a36f8056d8 = h_3e90b964c2;
+        let k_a38db47a41 = h_1fe9c8964e;
         let k_a3a34a006f = h_55296f2cd6;
         let k_a3ac551105 = h_0e81779363;
         let k_a3b72942cc = h_0e81779363;
-        let k_a3bd8a6a3f = h_36b281030b;
         let k_a3decc96cb = h_bcaa8d1793;
         let k_a3e212a7b7 = h_0e81779363;
         let h_972ada1ebc = h_b25c3c60cc * h_c0a22ca4b2;
@@ -13791,14 +14506,14 @@ impl<T: Real> Prepared<T> {
         let k_a3e7a06b13 = h_0755ca5e96;
         let k_a3e9174f43 = rocket_mass;
         let k_a3f51f8265 = h_5249c27cc6;
+        let k_a3f70356a1 = h_0e81779363;
         let h_69fa9a5914 = h_25698bb85c * h_c1578ba6c4;
         let h_6a29700c39 = T::c(0.06666666666666667) * h_69fa9a5914;
         let k_a3ff2d8f89 = h_6a29700c39;
         let k_a40beeab74 = h_1fe9c8964e;
         let k_a410f4cd77 = rocket_mass;
-        let k_a42014c603 = h_35a805d968;
+        let k_a42014c603 = h_eb53bbb13a;
         let k_a432bd3216 = h_0e81779363;
-        let k_a43c011db9 = h_1fe9c8964e;
         let k_a44faaeb66 = h_0e81779363;
         let k_a46e128d32 = h_0e81779363;
         let k_a4726cdf3e = h_14bd3e67c9;
@@ -13807,11 +14522,12 @@ impl<T: Real> Prepared<T> {
         let k_a498eb9419 = h_0e81779363;
         let k_a4a1e3206e = h_aed6e06c5a;
         let k_a4a51b54dc = h_9e77c3aef0;
-        let k_a4ad21631b = h_1fe9c8964e;
         let k_a4af3c4b4f = h_0e81779363;
+        let k_a4b5a1dabe = h_1da98d1ef8;
         let k_a4b5e5727a = h_2d778736f7;
         let k_a4beb3e975 = h_36b281030b;
         let k_a4c911503b = h_1fe9c8964e;
+        let k_a4e43e02d3 = h_1da98d1ef8;
         let h_4672e4b423 = T::c(0.009523809523809525) * h_8e029e45ee;
         let k_a4eb2bcb16 = h_4672e4b423;
         let k_a4eb2ccb16 = h_a1dc5b8c56;
@@ -13828,7 +14544,6 @@ impl<T: Real> Prepared<T> {
         let k_a54f3bba28 = h_15d1e0a303;
         let k_a551d364a7 = h_e440db9e8a;
         let k_a55a52bd5f = h_d70c16d9fd;
-        let k_a56804bc0b = h_1fe9c8964e;
         let k_a56a0f8cdd = h_f32cd54148;
         let h_b806366d5a = h_5bb251456a * h_718efe9ebc;
         let k_a57566d6b8 = h_b806366d5a;
@@ -13840,11 +14555,10 @@ impl<T: Real> Prepared<T> {
         let k_a57a481143 = h_c66ccfd1ff;
         let k_a57efde10c = h_5e4cbd2432;
         let k_a58251a1c9 = h_1fe9c8964e;
-        let k_a58783f7d4 = h_1fe9c8964e;
         let k_a58cbcccf8 = h_0e81779363;
         let h_860b05e4a5 = T::c(-9.0) * h_8d11b9362b;
         let k_a5938d97f0 = h_860b05e4a5;
-        let k_a59551a9ec = h_fa5a6f9328;
+        let k_a59551a9ec = h_defaf12507;
         let k_a59a6a547a = h_0e81779363;
         let k_a59bc20c1f = h_0e81779363;
         let k_a59da12834 = h_fc69cb6b99;
@@ -13855,6 +14569,7 @@ impl<T: Real> Prepared<T> {
         let k_a5b3498890 = h_a78c525189;
         let k_a5ba54a86e = h_1fe9c8964e;
         let k_a5bd8dfee0 = h_4558e3704c;
+        let k_a5c74aad29 = rocket_mass;
         let k_a5cc029c43 = h_ecefdf1771;
         let k_a5d40d350a = h_7b40b2fdf4;
         let k_a5db176bd8 = h_0e81779363;
@@ -13863,8 +14578,7 @@ impl<T: Real> Prepared<T> {
         let k_a60180a5e9 = h_0e81779363;
         let k_a6261c0cd6 = h_55dc08d122;
         let k_a6281b3e73 = h_0e81779363;
-        let k_a63e287564 = h_0e81779363;
-        let k_a6457b14de = h_2403d588ea;
+        let k_a6457b14de = h_4b080660c2;
         let k_a651fc757f = h_0e81779363;
         let k_a65dd8ca86 = h_e13bded230;
         let k_a663140f20 = rocket_mass;
@@ -13877,7 +14591,7 @@ impl<T: Real> Prepared<T> {
         let k_a6be9fdde0 = h_5249c27cc6;
         let k_a6c0d2f617 = h_1fe9c8964e;
         let k_a6c27f588c = h_724bbe17be;
-        let k_a6c40483a8 = h_993debab13;
+        let k_a6c40483a8 = h_fdd2bb4fc7;
         let k_a6e5bc0256 = rocket_mass;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
@@ -13889,29 +14603,32 @@ impl<T: Real> Prepared<T> {
         let k_a729adb06b = h_078c7409d9;
         let k_a72c9b3b2c = h_c57e2a933e;
         let k_a73ef9898f = pivot_z;
+        let k_a7453de4d5 = h_1fe9c8964e;
         let k_a74c31e0ff = h_1fe9c8964e;
         let k_a75c481c62 = h_1fe9c8964e;
+        let h_6972e35221 = h_25c7577e74 * h_55e9c689fb;
+        let k_a7717a401e = h_6972e35221;
         let k_a786cdbd08 = h_6cfff8329e;
         let k_a788208f9c = h_1fe9c8964e;
         let k_a7a124a1b3 = h_9ffe4d7c86;
-        let k_a7a125a1b3 = h_346c4c4149;
+        let k_a7a125a1b3 = h_3e474953be;
         let k_a7a4ee9cbd = h_c57e2a933e;
         let k_a7b6946697 = h_0e81779363;
         let k_a7df5a7c4c = h_e440db9e8a;
         let k_a7ea1e8c74 = h_cc519a9a86;
         let k_a7f0c15840 = h_36b281030b;
         let k_a7f6958266 = h_e440db9e8a;
-        let k_a804a2b5f8 = h_1fe9c8964e;
         let k_a80953e13f = h_e440db9e8a;
         let k_a813addcc2 = h_4f6e71a2e4;
-        let k_a819444067 = h_35ac32db74;
         let k_a81b20b0ea = h_0e81779363;
         let k_a81fdd5473 = h_1fe9c8964e;
+        let k_a8210fffd2 = h_1fe9c8964e;
         let k_a8427142d9 = h_4f6e71a2e4;
+        let k_a852593fbc = h_0e81779363;
         let k_a858b9beed = h_0e81779363;
         let k_a865efcd66 = h_e9749bbabc;
         let k_a865f0cd66 = h_a5d0dc9a0a;
-        let k_a865f2cd66 = h_06cf6afc9a;
+        let k_a865f2cd66 = h_c0a83aec78;
         let k_a865f5cd66 = h_d292020d06;
         let k_a8711e2d2c = h_2decb4f7b5;
         let k_a882e90d13 = h_9f6c29308b;
@@ -13927,29 +14644,29 @@ impl<T: Real> Prepared<T> {
         let k_a8b4fdb1b4 = h_674aa800cd;
         let h_6786ea9315 = h_5517986625 * h_6fa570b832;
         let k_a8b4feb1b4 = h_6786ea9315;
-        let k_a8b4ffb1b4 = h_edaa665f2e;
+        let k_a8b4ffb1b4 = h_04cb1b03ff;
         let k_a8bbc457cc = h_0e81779363;
         let k_a8ccbd680d = h_2f100d3c52;
         let k_a8e4e88fbf = h_1fe9c8964e;
-        let k_a8e6a23e23 = h_1fe9c8964e;
-        let k_a8f532f12e = h_fc69cb6b99;
         let k_a90a3b2457 = h_0e81779363;
-        let k_a910fa1b99 = h_63c799aae2;
-        let h_6671a4f180 = h_50af629c46 * h_db8671b91c;
-        let h_aea7d4a322 = h_6671a4f180 + h_f36032ec35;
-        let h_ac9937ad4e = h_aea7d4a322 * ramp_support;
-        let h_d7f6c6b370 = T::c(7.2) * h_d16e7331ff;
-        let h_3be73faaba = h_ac9937ad4e + h_d7f6c6b370;
-        let h_4d58f1c357 = h_3be73faaba * h_f8cff2ec95;
-        let k_a911be875a = h_4d58f1c357;
+        let k_a910fa1b99 = h_e59d76c20d;
+        let h_0cf80468cd = T::c(-12.0) * h_424a71d82a;
+        let h_1b01a4321c = T::c(12.0) * h_50af629c46 * h_6470360c92;
+        let h_f5c5f5fbe6 = h_0cf80468cd + h_1b01a4321c;
+        let h_61862c8e6c = h_f5c5f5fbe6 * ramp_support;
+        let h_9da47aec4c = T::c(7.2) * h_d16e7331ff * h_f8cff2ec95;
+        let h_55749c422e = h_61862c8e6c + h_9da47aec4c;
+        let k_a911be875a = h_55749c422e;
         let k_a93e304ed9 = h_36b281030b;
         let k_a95884a674 = h_0e81779363;
         let k_a959f209c4 = rocket_mass;
         let k_a9791e5d17 = rocket_mass;
         let k_a9957defa4 = h_0d574c00b7;
-        let k_a996ce5b8a = h_0e81779363;
-        let h_cda95fe96d = h_aaa856d68a * h_e61878b512;
-        let k_a9ad5181a8 = h_cda95fe96d;
+        let k_a99fd6147e = h_0e81779363;
+        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
+        let h_010d0f7df8 = T::c(2.0) * h_7a47dcd8bb;
+        let k_a9ad5181a8 = h_010d0f7df8;
+        let k_a9b12abdc8 = h_1fe9c8964e;
         let k_a9b3481820 = h_84d7d2de94;
         let k_a9c4a1547f = h_4f6e71a2e4;
         let k_a9c6fbbe89 = h_0e81779363;
@@ -13957,14 +14674,14 @@ impl<T: Real> Prepared<T> {
         let h_79ec2057e5 = h_5a84e09532 * h_f5407d007e;
         let k_a9cb45574e = h_79ec2057e5;
         let k_a9dc816a8d = rocket_mass;
-        let k_a9ea892cc9 = h_35ac32db74;
         let k_a9ee9df062 = h_8a5d9741b8;
         let k_a9f52d44fc = h_1bc239774f;
         let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_743bc58505;
+        let k_a9f52f44fc = h_265848e8ff;
         let k_a9f53044fc = h_0755ca5e96;
         let k_aa05ff8b1e = h_0e81779363;
         let k_aa0dd07922 = h_1fe9c8964e;
+        let k_aa1e31bac0 = h_8ddbdcc1b5;
         let k_aa1ef169bd = rocket_mass;
         let k_aa3be63ba5 = h_0e81779363;
         let k_aa3dd9a907 = h_1fe9c8964e;
@@ -14010,17 +14727,15 @@ impl<T: Real> Prepared<T> {
         let k_aa564178eb = h_c9935e5a28;
         let k_aa564778eb = h_16bf5b07a1;
         let k_aa5791fe65 = h_0e81779363;
-        let k_aa60778157 = h_35a805d968;
-        let k_aa61691eaf = h_1fe9c8964e;
+        let k_aa60778157 = h_eb53bbb13a;
         let k_aa6afb13ee = h_f9c32c44b4;
         let k_aa6b42f245 = h_07915b0ca8;
         let k_aa759ab3cd = rocket_mass;
-        let k_aa76902c05 = h_1fe9c8964e;
         let k_aa780ad772 = h_75373af58b;
+        let k_aa7ace174d = h_1fe9c8964e;
         let k_aa8a7694b5 = h_21e4471d26;
         let k_aa935793f8 = h_d39c897ced;
         let k_aa9a7b8c18 = h_4f6e71a2e4;
-        let k_aabb5b17ab = h_0e81779363;
         let k_aac43bd94f = h_1fe9c8964e;
         let k_aac76134ae = h_967e269873;
         let k_aae32f1aab = h_21e4471d26;
@@ -14028,14 +14743,13 @@ impl<T: Real> Prepared<T> {
         let k_ab14868754 = h_c66ccfd1ff;
         let k_ab20e4ba2c = h_1a41d6acf6;
         let k_ab27d70cef = h_1fe9c8964e;
-        let k_ab294a0c35 = rocket_mass;
         let k_ab3b6b251f = h_5249c27cc6;
         let k_ab40e91e4d = h_0e81779363;
         let k_ab430e6b6b = h_4f6e71a2e4;
         let k_ab4976a7c4 = h_43bde59b47;
+        let k_ab55827406 = h_1fe9c8964e;
         let k_ab60cfeb1f = h_6fb8dd32bf;
         let k_ab69ee75a8 = h_35ac32db74;
-        let k_ab6e03d311 = h_0e81779363;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let k_ab7970653b = h_700148e033;
@@ -14081,8 +14795,8 @@ impl<T: Real> Prepared<T> {
         let k_abffd6c333 = h_6e328098a7;
         let k_ac0a451158 = rocket_mass;
         let k_ac1d1c7130 = h_30681fcf3b;
-        let h_b0d55f4e2c = h_55d73d4e9a * h_aaa856d68a;
-        let k_ac1e7cb866 = h_b0d55f4e2c;
+        let h_6d994b0b52 = T::c(2.0) * h_be24ddf8f3 * h_e7de4569a5;
+        let k_ac1e7cb866 = h_6d994b0b52;
         let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
         let k_ac1e7db866 = h_6c9d228ea6;
         let h_e3492ea4f5 = T::c(-0.004761904761904762) * h_007a815e86;
@@ -14096,7 +14810,7 @@ impl<T: Real> Prepared<T> {
         let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
         let h_726a966c21 = h_08314e5212 * h_1015bd0f3d;
         let k_ac44fa8863 = h_726a966c21;
-        let k_ac44fb8863 = h_743bc58505;
+        let k_ac44fb8863 = h_265848e8ff;
         let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
         let h_2aa0cfd497 = h_31f3f06bc3 + h_4edbfa0719;
         let h_254bb4258b = h_2aa0cfd497 * ramp_length;
@@ -14105,17 +14819,18 @@ impl<T: Real> Prepared<T> {
         let k_ac44fd8863 = h_25564bc93e;
         let k_ac4bbf7363 = h_0e81779363;
         let k_ac4de3f96d = h_c57e2a933e;
+        let k_ac6727b06f = h_1fe9c8964e;
         let k_ac857e27bd = h_0e81779363;
         let k_ac86cb3b3f = h_c57e2a933e;
         let k_ac966d0f04 = h_cfe03b5435;
-        let k_ac9e9a7777 = h_48ed08adf3;
         let k_aca010a2fc = rocket_mass;
         let k_acaba4e9b9 = h_0e81779363;
         let k_acc4b8ed38 = h_fc69cb6b99;
         let k_acc842125c = h_f9c32c44b4;
         let k_acd6188fc0 = rocket_mass;
+        let k_acd6261394 = h_1fe9c8964e;
         let k_acd9278585 = h_4f6e71a2e4;
-        let k_acdf0098bc = h_36dfec3757;
+        let k_acdf0098bc = h_65160f56a0;
         let k_ad08fda674 = h_0e81779363;
         let h_158dfa79c3 = h_286beab49a * h_475b0c0bd9;
         let k_ad17d30c7e = h_158dfa79c3;
@@ -14125,10 +14840,10 @@ impl<T: Real> Prepared<T> {
         let k_ad2f722e04 = h_0e81779363;
         let k_ad3444f6e6 = h_1fe9c8964e;
         let k_ad38cd89d0 = rocket_mass;
+        let k_ad426bc217 = h_4f6e71a2e4;
         let k_ad429b9079 = h_36b281030b;
         let k_ad568dafda = h_e440db9e8a;
         let k_ad58bc26e6 = h_dffc74d225;
-        let k_ad61369e06 = h_1fe9c8964e;
         let k_ad6426c1a2 = h_4f6e71a2e4;
         let k_ad67d981bc = h_0e81779363;
         let k_ad80eddc1c = h_21e4471d26;
@@ -14138,14 +14853,14 @@ impl<T: Real> Prepared<T> {
         let k_adab586488 = h_c57e2a933e;
         let h_0d2363c37d = T::c(9.0) * h_8d11b9362b;
         let k_adb7d457ce = h_0d2363c37d;
-        let k_adc25afc00 = h_c1d6640ec3;
-        let k_adc7eaeda4 = h_9c01034b72;
+        let k_adc25afc00 = h_47cdd5f329;
+        let k_adc7eaeda4 = h_d8a5cb378c;
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
         let k_addcb2737e = h_0755ca5e96;
         let k_addcb7737e = h_fe98f79ecb;
         let k_addcb8737e = h_60ff22d6da;
-        let k_addcb9737e = h_743bc58505;
+        let k_addcb9737e = h_265848e8ff;
         let k_adfede41b8 = h_e9749bbabc;
         let k_ae00c508a5 = h_ed4a788427;
         let k_ae07133a0c = h_c57e2a933e;
@@ -14157,8 +14872,13 @@ impl<T: Real> Prepared<T> {
         let k_ae35e6ee75 = h_fc69cb6b99;
         let k_ae4728fc31 = rocket_mass;
         let k_ae4a09c340 = h_4f6e71a2e4;
+        let k_ae4bea7280 = rocket_mass;
+        let k_ae4ff9a6b4 = h_1fe9c8964e;
+        let k_ae502f5409 = h_1fe9c8964e;
         let k_ae55190481 = h_db941e9a01;
+        let k_ae5faeb980 = h_1fe9c8964e;
         let k_ae6a82fd63 = h_2d778736f7;
+        let k_ae7494244f = h_fc69cb6b99;
         let k_ae84804ede = h_5043f15532;
         let k_ae9966fcf9 = h_1fe9c8964e;
         let k_aea76c2db4 = h_6e328098a7;
@@ -14170,8 +14890,8 @@ impl<T: Real> Prepared<T> {
         let k_aeda0001a8 = h_5249c27cc6;
         let k_aeef90980d = h_1fe9c8964e;
         let k_af0fabf35a = h_0c6601f26d;
+        let k_af1a02b350 = h_8ddbdcc1b5;
         let k_af263e86dc = rocket_mass;
-        let k_af314f9152 = rocket_mass;
         let h_93f9b74772 = h_71dac20658 + h_7def8dbfb7;
         let h_2b99c5d516 = h_93f9b74772 * ramp_length;
         let h_4a3d1c1619 = h_2b99c5d516 + h_a46c279bd9;
@@ -14191,8 +14911,9 @@ impl<T: Real> Prepared<T> {
         let k_af56852859 = h_df58037708;
         let k_af56872859 = h_e26d0e5851;
         let k_af56882859 = h_acbc9f70b9;
-        let k_af62244adf = h_0e81779363;
-        let k_af6aca5771 = h_35a805d968;
+        let k_af69481377 = h_1fe9c8964e;
+        let k_af6953d1c7 = h_1fe9c8964e;
+        let k_af6aca5771 = h_eb53bbb13a;
         let k_af81cad6bf = h_aa2ab089c3;
         let k_af8ca02959 = h_0e81779363;
         let k_afaadb7b45 = h_0e81779363;
@@ -14208,18 +14929,19 @@ impl<T: Real> Prepared<T> {
         let k_b00acc8507 = h_5e1d99ca6d;
         let k_b017e92b79 = h_1fe9c8964e;
         let k_b01f20f47b = h_8a5d9741b8;
-        let k_b024b53434 = h_c1d6640ec3;
+        let k_b024b53434 = h_47cdd5f329;
         let k_b02a6aeddf = h_1fe9c8964e;
-        let k_b035ce70bd = h_35ac32db74;
-        let k_b04a98ec42 = h_1fe9c8964e;
         let k_b04be8a450 = h_fc69cb6b99;
+        let k_b051651787 = h_1fe9c8964e;
         let k_b05592f1bf = h_0f18f7e555;
         let k_b05682d0c2 = rocket_mass;
-        let k_b059231b9d = h_7c68da114b;
+        let k_b059231b9d = h_8e0c542976;
+        let k_b05ebcc00c = h_1fe9c8964e;
         let k_b070e82527 = h_71fb84c7f7;
         let k_b070ea2527 = h_2986915827;
         let k_b070eb2527 = h_7833f6f99f;
         let k_b08b8d95c8 = h_abb1cc3518;
+        let k_b0987840c2 = h_1fe9c8964e;
         let k_b0a3d612cb = h_0e81779363;
         let h_5d081d8f3f = T::c(-0.000925925925925926) * h_17e1e99b4e * h_6688aaaf73;
         let k_b0a6a2b435 = h_5d081d8f3f;
@@ -14231,10 +14953,10 @@ impl<T: Real> Prepared<T> {
         let k_b118d79969 = h_68e780515a;
         let k_b121780483 = h_0e81779363;
         let k_b14340b226 = h_c57e2a933e;
-        let h_2371b6781a = h_3079831a13 * h_c0a22ca4b2;
-        let k_b14b717b67 = h_2371b6781a;
+        let h_1a5cd2d1bb = h_12e32dc9ae * h_5b5b6c174c * h_c0a22ca4b2;
+        let k_b14b717b67 = h_1a5cd2d1bb;
         let k_b14b767b67 = h_935d42703c;
-        let k_b14b777b67 = h_7f05ba5e34;
+        let k_b14b777b67 = h_52f256f0bd;
         let h_df07babbef = h_5aefd6722e + h_a6b5d2e3ee;
         let h_4d2352093c = h_df07babbef * h_f21435e29b;
         let k_b14b787b67 = h_4d2352093c;
@@ -14242,7 +14964,9 @@ impl<T: Real> Prepared<T> {
         let k_b14e76a3af = h_3e90b964c2;
         let k_b15b82f186 = rocket_mass;
         let k_b16628f27c = rocket_mass;
+        let k_b174207e1b = h_0e81779363;
         let k_b1769ca6b3 = h_9f6c29308b;
+        let k_b17c2c2b2a = h_1fe9c8964e;
         let k_b1a2244af2 = rocket_mass;
         let k_b1a4f32f63 = h_1fe9c8964e;
         let h_e4f11a78e2 = T::c(0.016666666666666666) * h_c75c015ba4;
@@ -14256,14 +14980,16 @@ impl<T: Real> Prepared<T> {
         let k_b1d314bc5e = h_c57e2a933e;
         let k_b1d99acca9 = h_ecefdf1771;
         let k_b1e5d321b0 = h_1fe9c8964e;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
-        let k_b1f52362d2 = h_3e65567fe2;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
+        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
+        let k_b1f52362d2 = h_4c6da1361f;
         let k_b1fdbcb4eb = h_0e81779363;
         let k_b202f6e11f = h_b070fd09c6;
         let k_b202f7e11f = h_d1e26f7af6;
-        let h_cd6ec37b3c = T::c(0.004761904761904762) * h_17e1e99b4e * h_3bcfb6839d;
-        let k_b202f9e11f = h_cd6ec37b3c;
+        let h_639da08cc3 = h_17e1e99b4e * h_af20c99f0c;
+        let k_b202f9e11f = h_639da08cc3;
         let k_b21551d3d8 = h_3b5e04de96;
         let k_b21d0cc831 = h_072857ccf1;
         let h_1dcb528c8e = T::c(3.0) * h_d16e7331ff;
@@ -14274,7 +15000,6 @@ impl<T: Real> Prepared<T> {
         let h_4f140c7c62 = T::c(-0.16666666666666666) * h_6b2b0b1f89;
         let k_b2490514ce = h_4f140c7c62;
         let k_b25c199109 = h_30681fcf3b;
-        let k_b2610c8c8a = h_0e81779363;
         let k_b264c38893 = h_0e81779363;
         let k_b27396dfa7 = rocket_mass;
         let k_b2759e11ef = h_0e81779363;
@@ -14283,22 +15008,26 @@ impl<T: Real> Prepared<T> {
         let h_f63ed7f01d = h_7fe5bc33dc * h_f950388be1;
         let k_b286fcb97d = h_f63ed7f01d;
         let k_b288980a17 = h_0e81779363;
-        let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
-        let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
-        let h_34c9c8f306 = h_09a3d12339 * ramp_length;
+        let h_4f14d911c3 = T::c(0.0031746031746031746) * h_0c4e4e8313;
+        let k_b28c0e6c9a = h_4f14d911c3;
+        let h_0b7dd2396b = T::c(3.0) * h_790a284d23;
+        let h_f6aec59501 = h_0b7dd2396b + h_6116794c7e;
+        let h_1f2636173d = h_f6aec59501 * ramp_length;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_55c67ee7a7 = carriage_z * carriage_z;
         let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_ca355debad = carriage_mass * h_75da81431b;
         let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_ebb8b1edce = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
-            + h_45deab066b + h_8ebce7ecc8 + h_ca355debad + h_d74796b8a0;
-        let h_511688840e = T::c(3.0) * h_ebb8b1edce;
-        let h_6184aad7a7 = h_34c9c8f306 + h_511688840e;
-        let h_d758d667e1 = T::c(0.16666666666666666) * h_6184aad7a7;
-        let k_b2a0e46813 = h_d758d667e1;
+        let h_8a7c3211ff = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_831629bf48 + h_ca355debad + h_d74796b8a0;
+        let h_bb69592d28 = T::c(3.0) * h_8a7c3211ff;
+        let h_3775c24157 = h_1f2636173d + h_bb69592d28;
+        let h_637e473542 = T::c(0.16666666666666666) * h_3775c24157;
+        let k_b2a0e46813 = h_637e473542;
         let k_b2a246f783 = h_0e81779363;
         let k_b2bbb634a1 = rocket_mass;
         let k_b2bbf02285 = h_1fe9c8964e;
@@ -14310,12 +15039,13 @@ impl<T: Real> Prepared<T> {
         let k_b2fc8eb1c2 = h_4f6e71a2e4;
         let k_b2fd2dccf4 = h_db941e9a01;
         let k_b2fed9c954 = h_e13bded230;
+        let k_b3006f9b9f = rocket_mass;
         let k_b3018ebd1e = h_3e90b964c2;
         let k_b3168942e0 = h_c57e2a933e;
         let k_b325a301d2 = h_0e81779363;
         let k_b33198089c = h_0e81779363;
         let k_b3361e79c8 = h_1fe9c8964e;
-        let k_b33f61c544 = h_eb986b3ce4;
+        let k_b33f61c544 = h_bdb2261a79;
         let k_b33f62c544 = h_a1b561a869;
         let k_b344b0f64c = rocket_mass;
         let k_b350d18af7 = h_30681fcf3b;
@@ -14362,49 +15092,51 @@ impl<T: Real> Prepared<T> {
         let k_b3bb02e25b = h_c53a5efe87;
         let k_b3c33b4719 = h_0e81779363;
         let k_b3ca1ad6ac = rocket_mass;
-        let k_b3dff248c8 = h_35a805d968;
+        let k_b3dff248c8 = h_eb53bbb13a;
+        let k_b3f4cb8244 = h_fc69cb6b99;
         let k_b4005776e8 = h_4f6e71a2e4;
-        let k_b408d111d2 = h_fcc7898dfa;
+        let k_b408d111d2 = h_a7f40eb19d;
         let k_b408d286aa = h_1fe9c8964e;
         let h_fb339555cd = h_df963dd87c * h_f95a41e4f7;
         let k_b411666d12 = h_fb339555cd;
         let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
         let k_b411686d12 = h_a5e911a62e;
-        let k_b411696d12 = h_4604118f2b;
+        let k_b411696d12 = h_e6997e48ff;
         let k_b4380c2040 = h_a103bf06df;
+        let k_b43a622d38 = h_1fe9c8964e;
         let k_b44784086f = h_32fb570c91;
-        let k_b449bd4ec0 = h_84d361f065;
+        let k_b449bd4ec0 = h_76ed16e3d7;
         let k_b449c04ec0 = h_5738f990b6;
+        let k_b460f96965 = h_1fe9c8964e;
+        let k_b4617656b0 = h_0e81779363;
+        let k_b464a6c4b7 = h_1da98d1ef8;
+        let k_b4733da473 = h_0e81779363;
         let k_b47659a66e = h_c57e2a933e;
         let k_b477aa98a0 = h_bcaa8d1793;
+        let k_b48c7dbd98 = h_1fe9c8964e;
         let k_b48dfd027d = h_b6b2d69505;
-        let k_b48dfe027d = h_7260ba8a54;
+        let k_b48dfe027d = h_4f8333164d;
         let k_b49c1dbed2 = rocket_mass;
-        let k_b4d18dd259 = h_1fe9c8964e;
         let k_b4eb5caedf = h_aa8d9a0527;
-        let k_b4f37a817e = h_35ac32db74;
         let k_b50203427f = h_c57e2a933e;
         let k_b5031b94b5 = h_35ac32db74;
         let k_b50a769d57 = h_638d85818b;
-        let k_b50f1e26e3 = h_1fe9c8964e;
         let k_b5212707a8 = h_aa8d9a0527;
         let h_0f56dfad33 = T::c(-3.0) * h_919cbba54a;
         let k_b525b9507e = h_0f56dfad33;
         let h_0766cc177e = h_3cffaafd0c * h_919cbba54a;
         let k_b525ba507e = h_0766cc177e;
+        let k_b5278bb4fc = h_4f6e71a2e4;
         let k_b556a6c941 = h_e13bded230;
-        let k_b5621741bc = h_e9efda2a65;
+        let k_b5621741bc = h_ad604757ef;
         let k_b56ca77443 = h_0e81779363;
         let k_b57059a22e = h_6f0ba22817;
         let k_b57146c2b1 = h_e440db9e8a;
-        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
         let k_b5789f5119 = h_7a47dcd8bb;
         let k_b58274e53c = h_3e90b964c2;
         let k_b595ee8531 = h_806a0944a5;
         let k_b59a428903 = h_a78c525189;
-        let k_b5a4cbaf4f = h_1fe9c8964e;
         let k_b5b4bc4183 = h_0e81779363;
-        let k_b5cd8fc923 = h_36b281030b;
         let k_b5d9077fa6 = h_0e81779363;
         let k_b5de607c06 = h_e14fd72b95;
         let k_b5de657c06 = h_5361d08556;
@@ -14435,20 +15167,18 @@ impl<T: Real> Prepared<T> {
         let k_b65477986b = h_4f6e71a2e4;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
-        let k_b6890f2073 = h_1fe9c8964e;
         let k_b68d40b1fe = h_0e81779363;
-        let k_b696b4485f = h_0e81779363;
         let k_b6a758bd52 = rocket_mass;
         let k_b6aae9dff2 = h_36b281030b;
         let k_b6b3e7e2b1 = h_0e81779363;
         let k_b6b59a3b3c = h_0e81779363;
-        let k_b6d0dcbf00 = h_06081bf64c;
-        let k_b6d0dfbf00 = h_63c799aae2;
-        let k_b6d0e1bf00 = h_95336ca7c9;
+        let k_b6d0dcbf00 = h_4328bdd404;
+        let k_b6d0dfbf00 = h_e59d76c20d;
+        let k_b6d0e1bf00 = h_a51ab6fdda;
         let k_b6d0e2bf00 = h_543772df30;
+        let k_b6e0983bf6 = rocket_mass;
         let k_b6e7dadfec = rocket_mass;
         let k_b6e9d92384 = h_c57e2a933e;
-        let k_b6ea9f9ec5 = h_fc69cb6b99;
         let k_b6ec00af4a = h_2d778736f7;
         let k_b6ef80fba7 = h_e3492ea4f5;
         let k_b6f79850fc = h_91f4fcda97;
@@ -14461,14 +15191,14 @@ impl<T: Real> Prepared<T> {
         let k_b6fe076277 = h_ac9096ccbb;
         let k_b70479e83a = h_f333e14148;
         let k_b736294b4c = h_0e81779363;
-        let k_b73b8b153a = h_0e81779363;
         let k_b741a52463 = h_c57e2a933e;
         let k_b74e2c0a6a = h_0e81779363;
         let h_6006ac4f0e = h_941a97c971 * h_a09ea164a6;
         let k_b7640b19ed = h_6006ac4f0e;
         let h_badd8a701d = T::c(-1.3333333333333333) * h_eda61e6660;
         let k_b7640c19ed = h_badd8a701d;
-        let k_b76498165a = h_35a805d968;
+        let k_b76498165a = h_eb53bbb13a;
+        let k_b769572792 = h_1fe9c8964e;
         let k_b7740274c3 = h_36b281030b;
         let k_b7778d5439 = h_f9c32c44b4;
         let k_b77bd5c1ad = h_fc69cb6b99;
@@ -14477,15 +15207,12 @@ impl<T: Real> Prepared<T> {
         let k_b7aa0dedaa = h_51d0331a2c;
         let k_b7af367183 = h_07915b0ca8;
         let k_b7b9772d2e = h_0e81779363;
-        let k_b7be39eaa4 = h_1fe9c8964e;
         let k_b7be46faf4 = h_0e81779363;
-        let k_b7c2af8deb = h_1fe9c8964e;
         let k_b7c8a45fb1 = h_35ac32db74;
         let k_b7df8411a7 = h_35ac32db74;
-        let h_e073948109 = T::c(0.16666666666666666) * h_544aa7e4c7;
         let k_b7e4a75c1f = h_e073948109;
         let k_b7f07e0795 = h_4f6e71a2e4;
-        let k_b7f0fda45f = h_06cf6afc9a;
+        let k_b7f0fda45f = h_c0a83aec78;
         let k_b80cd5e20f = h_9f6c29308b;
         let k_b811e60cb3 = h_1fe9c8964e;
         let k_b817419c1a = rocket_mass;
@@ -14494,29 +15221,32 @@ impl<T: Real> Prepared<T> {
         let k_b84c4c09d1 = h_14bd3e67c9;
         let k_b857e3ab1b = h_1fe9c8964e;
         let k_b858d6177d = h_2d778736f7;
+        let k_b85b7ff029 = h_1fe9c8964e;
         let k_b878527f91 = rocket_mass;
         let k_b88e446626 = h_483cbd6584;
+        let k_b896700b80 = h_35ac32db74;
         let h_e5f1097068 = T::c(0.16666666666666666) * h_89e613965b;
         let k_b8a475a34e = h_e5f1097068;
         let k_b8b135a592 = h_1fe9c8964e;
         let k_b8b2d64176 = h_f333e14148;
+        let k_b8b7a6575d = h_1da98d1ef8;
         let k_b8bb1139c8 = h_30681fcf3b;
         let k_b8bb473efe = h_0e81779363;
         let k_b8bc2d579a = h_0e81779363;
         let h_9ff5336e8e = T::c(0.03333333333333333) * ramp_length;
         let k_b8d40f66a6 = h_9ff5336e8e;
         let k_b8f653b64b = rocket_mass;
-        let k_b8fa79f535 = h_1fe9c8964e;
         let k_b8fd3a372c = rocket_mass;
         let k_b907a8654c = h_0e81779363;
         let k_b911a908f2 = h_7a5d5da37c;
-        let k_b9201926cc = h_0e81779363;
         let h_06733c8f45 = T::c(-9.0) * h_919cbba54a;
         let k_b9248aafaf = h_06733c8f45;
         let k_b935301647 = h_6e328098a7;
         let k_b9361604ea = h_c57e2a933e;
         let k_b93afd5c2c = h_33752465ee;
         let k_b93dfb2e6f = h_c57e2a933e;
+        let h_2bd273b30d = h_6344bbbf37 * h_8e029e45ee;
+        let k_b93f3f1bfc = h_2bd273b30d;
         let k_b9481a72ff = h_c57e2a933e;
         let k_b94b1c3689 = h_ccbed13ec8;
         let h_0f2d728541 = h_52585be7df * h_9a80fa65e5;
@@ -14524,11 +15254,12 @@ impl<T: Real> Prepared<T> {
         let k_b94d6e571c = h_1fe9c8964e;
         let k_b96057a6ac = h_14bd3e67c9;
         let k_b98af6a731 = h_c19c48c54a;
-        let k_b9a8fc355c = h_35a805d968;
+        let k_b9a8fc355c = h_eb53bbb13a;
         let k_b9bd846338 = h_6e328098a7;
-        let k_b9c39c1b47 = h_c1d6640ec3;
+        let k_b9c39c1b47 = h_47cdd5f329;
         let h_c67e9a1ad7 = h_9b2d60f1ed * h_dfe15afa2a;
         let k_b9ce2af0b6 = h_c67e9a1ad7;
+        let k_b9d6105b94 = h_1fe9c8964e;
         let k_b9d8adaac8 = rocket_mass;
         let k_b9e12f3e3e = h_0e81779363;
         let k_b9e6c30ce9 = h_6a66460471;
@@ -14536,9 +15267,9 @@ impl<T: Real> Prepared<T> {
         let k_b9e6c60ce9 = h_b20aad09fe;
         let k_b9ea9894fa = h_0c6601f26d;
         let k_b9ec85ca5e = h_36b281030b;
-        let k_b9f180049d = h_346c4c4149;
-        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
-        let k_b9f6876817 = h_6d0a480813;
+        let k_b9f180049d = h_3e474953be;
+        let h_1ca0c9cd7c = T::c(0.5) * h_7c55ea4916;
+        let k_b9f6876817 = h_1ca0c9cd7c;
         let k_ba04db0a52 = h_9f6c29308b;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba1225c21d = h_76a1066a3a;
@@ -14553,16 +15284,17 @@ impl<T: Real> Prepared<T> {
         let k_ba4022b846 = h_c57e2a933e;
         let k_ba53c8b857 = h_1bc239774f;
         let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_743bc58505;
+        let k_ba53cab857 = h_265848e8ff;
         let k_ba53cbb857 = h_0755ca5e96;
         let k_ba56a25ebd = h_b9ec79ac25;
         let k_ba5e7efa8f = h_0e81779363;
         let k_ba6099f212 = h_0e81779363;
         let k_ba631172cd = h_30681fcf3b;
         let k_ba75ef5f76 = h_7e2b8bbce4;
-        let k_ba76185ddc = h_163daefc3b;
+        let k_ba76185ddc = h_297b7aeb3b;
         let k_ba8551042c = rocket_mass;
         let k_ba862a7d80 = h_e2d798002a;
+        let k_ba8997d840 = h_1fe9c8964e;
         let k_ba9f254d2a = h_21e4471d26;
         let k_baa0c064d8 = h_71fb84c7f7;
         let k_baa1ac9fde = h_278a91b708;
@@ -14570,38 +15302,52 @@ impl<T: Real> Prepared<T> {
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
+        let k_bac6663e40 = h_35ac32db74;
         let k_bac6caf386 = h_fcc68df7f1;
         let k_bacc23a711 = h_1fe9c8964e;
         let k_bacedf3927 = h_7e2b8bbce4;
         let k_bad9f14e0d = h_beb661c532;
-        let k_bae034763e = h_35ac32db74;
         let k_bae2a756d9 = h_c57e2a933e;
+        let k_baee31b726 = h_0e81779363;
         let k_baf1633772 = h_07ac98759b;
         let k_baf9ecab50 = h_21e4471d26;
         let k_bb5106be1d = h_4f6e71a2e4;
         let k_bb64cdc3ed = h_4f6e71a2e4;
+        let k_bb73e8aea6 = h_1fe9c8964e;
         let k_bba49f18e7 = h_1fe9c8964e;
         let k_bbadfcec44 = h_0d5f108a02;
+        let k_bbb42b8260 = h_1fe9c8964e;
         let k_bbd1a1bfcc = rocket_mass;
         let h_26c4cc2f55 = T::c(0.000925925925925926) * h_1a1f5e124d;
         let k_bbd3020196 = h_26c4cc2f55;
-        let k_bbdc2dd756 = h_1fe9c8964e;
         let k_bbe27be5aa = h_0e81779363;
+        let k_bbf7e2b3ef = h_1fe9c8964e;
+        let h_937a82151f = h_aba9b8dc41 * h_dcc9016816 * h_f29c47842f;
+        let k_bbfd37f597 = h_937a82151f;
+        let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
+        let k_bbfd39f597 = h_d0ef3837a6;
+        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
+        let k_bbfd3af597 = h_5237b48b72;
+        let h_a36231b26a = T::c(-0.016666666666666666) * h_084b96851c;
+        let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
+        let h_f50623012c = h_a36231b26a * h_b561e7ddb4;
+        let k_bbfd3bf597 = h_f50623012c;
+        let h_938879f3a0 = h_a36231b26a * h_d9d0f4e031;
+        let k_bbfd3cf597 = h_938879f3a0;
         let k_bc03de2f6d = h_0e81779363;
-        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
-        let k_bc06b311ea = h_43428a18e2;
+        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
+        let k_bc06b311ea = h_e998cb6d91;
         let h_05766642f1 = h_e816f7b1e2 * h_ee4c9c1646;
         let k_bc0b12be1a = h_05766642f1;
         let k_bc1a008d48 = rocket_mass;
         let k_bc258de0da = h_1fe9c8964e;
         let k_bc29563ea3 = h_aa2ab089c3;
         let k_bc349cf0c7 = rocket_mass;
-        let k_bc34b99013 = h_0e81779363;
-        let k_bc461886ba = h_46d2d0ad7f;
+        let k_bc461886ba = h_97ce58d482;
         let k_bc461986ba = h_831e96cef2;
         let k_bc5612552c = ground_damping;
-        let k_bc6a68847d = h_1fe9c8964e;
         let k_bc74fe2407 = h_babb3532a2;
+        let k_bc7961f750 = h_dd86d292f5;
         let h_c671f0326e = h_6aaf1d6f80 * h_73f2097f18;
         let k_bc7a7a0afe = h_c671f0326e;
         let h_8ca341146b = T::c(0.0015873015873015873) * h_76755df803;
@@ -14609,26 +15355,26 @@ impl<T: Real> Prepared<T> {
         let k_bc7a800afe = h_6d8d68a58d;
         let h_4a5f007b9d = h_7be0f8e6e9 * h_c235f5585b;
         let k_bc7a810afe = h_4a5f007b9d;
+        let k_bc7f8d4a9c = h_fc69cb6b99;
         let k_bc80c021f9 = h_d58599a703;
-        let k_bc80c221f9 = h_24d2c505dc;
-        let k_bc80c321f9 = h_6e59dc1199;
-        let h_5739be00ce = h_7b93f58367 * h_af097dce8f;
-        let k_bc80c521f9 = h_5739be00ce;
+        let k_bc80c221f9 = h_0239fa2a6a;
+        let k_bc80c321f9 = h_7452464361;
+        let h_5c21a26d1f = h_af097dce8f * h_d15b438ea2;
+        let k_bc80c521f9 = h_5c21a26d1f;
         let k_bc8252beea = h_1fe9c8964e;
         let k_bc977770f4 = rocket_mass;
         let k_bc999acd42 = h_1f4dd85d9e;
+        let k_bc9cbac3a7 = h_fc69cb6b99;
         let k_bc9dcd4566 = h_1dcb528c8e;
         let k_bc9dce4566 = h_569431c7e7;
         let k_bcbcb8dbe1 = h_2ffd6a4cbd;
         let k_bce2e411ef = rocket_mass;
         let k_bce7b83a94 = h_bf42b846d7;
         let k_bcf7bc5820 = h_32bbf3d76a;
-        let k_bcf8fb108b = rocket_mass;
         let k_bcf9b8f7f0 = h_0e81779363;
         let k_bd0a433ac7 = h_3de849288f;
         let k_bd0a463ac7 = h_e3492ea4f5;
         let k_bd0efbcf93 = h_36b281030b;
-        let k_bd12b4ef44 = h_1fe9c8964e;
         let k_bd166a81f9 = h_4f6e71a2e4;
         let k_bd17017390 = h_c57e2a933e;
         let k_bd23cfc33a = rocket_mass;
@@ -14636,6 +15382,8 @@ impl<T: Real> Prepared<T> {
         let h_2be58a67af = T::c(-2.0) * support_d;
         let h_f01ee52936 = h_2be58a67af * stabilizer_mass;
         let k_bd270904e8 = h_f01ee52936;
+        let h_26a3718e33 = h_1ffe9589a5 * h_589a7f8b25;
+        let k_bd382a8d35 = h_26a3718e33;
         let k_bd3fec9447 = h_f32cd54148;
         let k_bd49000970 = h_dffc74d225;
         let k_bd4df2e564 = h_4f6e71a2e4;
@@ -14646,12 +15394,10 @@ impl<T: Real> Prepared<T> {
         let k_bd68ab1f36 = rocket_mass;
         let k_bd6c8f6662 = h_70e53c44d3;
         let k_bd7695a100 = rocket_mass;
-        let k_bd7847e4df = rocket_mass;
         let k_bd7c6c83ee = h_4558e3704c;
         let k_bd886bee2f = h_0e81779363;
-        let k_bd891d3e2f = h_35ac32db74;
         let k_bd8d333784 = h_1fe9c8964e;
-        let k_bd96c09a05 = h_2403d588ea;
+        let k_bd96c09a05 = h_4b080660c2;
         let k_bd972069c9 = rocket_mass;
         let k_bda7e391fd = h_1fe9c8964e;
         let k_bda96c30e6 = h_c57e2a933e;
@@ -14680,22 +15426,21 @@ impl<T: Real> Prepared<T> {
         let k_be18aae380 = rocket_mass;
         let k_be29e08301 = rocket_mass;
         let k_be2e799bfc = rocket_mass;
-        let k_be33c227a8 = h_0e81779363;
+        let k_be35a5c992 = h_8ddbdcc1b5;
         let k_be38b651e2 = h_c57e2a933e;
         let h_54692445dc = T::c(-0.005555555555555556) * h_0cec116157;
         let k_be3bf107be = h_54692445dc;
+        let k_be41152d1f = h_35ac32db74;
         let k_be423dce0a = h_6c33d35b11;
         let k_be5f12df10 = h_a8863a77ea;
         let k_be5f4cf5cf = h_14bd3e67c9;
-        let k_be6786e552 = h_1fe9c8964e;
-        let k_be6e527083 = h_1fe9c8964e;
         let k_be79665fd5 = h_21e4471d26;
         let k_be7a5c679a = h_35ac32db74;
         let k_be88c0a73c = h_532f78df3b;
         let k_be8aa91207 = h_0e81779363;
         let k_be96741868 = h_68aa49f508;
         let k_be9c746199 = h_f490559b3d;
-        let k_bea5afea2a = h_35a805d968;
+        let k_bea5afea2a = h_eb53bbb13a;
         let k_beb1f3b439 = h_0e81779363;
         let k_beb22ed281 = h_0e81779363;
         let k_beb9af18ed = h_1fe9c8964e;
@@ -14706,9 +15451,9 @@ impl<T: Real> Prepared<T> {
         let k_bed8831e1b = h_36b281030b;
         let k_bedc072e96 = h_4f6e71a2e4;
         let k_bee2c8908f = h_0e81779363;
-        let k_bf0c30a4ae = h_0e81779363;
+        let k_bee9fb6cb7 = h_1fe9c8964e;
         let k_bf2fda5c4c = h_14bd3e67c9;
-        let k_bf32bd6b4f = h_35a805d968;
+        let k_bf32bd6b4f = h_eb53bbb13a;
         let k_bf3eb1cbc9 = h_1fe9c8964e;
         let k_bf3ecbe881 = h_fbf402d52b;
         let k_bf4b77373c = h_0755ca5e96;
@@ -14731,16 +15476,16 @@ impl<T: Real> Prepared<T> {
         let k_bf6e2468cd = h_f490559b3d;
         let h_225734decc = T::c(-2.0) * gravity;
         let k_bf6f5e0e10 = h_225734decc;
-        let k_bf7e270461 = h_35ac32db74;
         let k_bf96d479d8 = h_e14fd72b95;
         let k_bf9c2043d1 = h_21e4471d26;
+        let k_bfb1f1a8be = h_1fe9c8964e;
+        let k_bfb571e182 = h_1fe9c8964e;
         let k_bfc1a5ef55 = h_0e81779363;
         let k_bfc9befed6 = h_6933971c8c;
         let k_bfcc80a37c = h_1fee1cc90a;
         let k_bfccfa65a9 = h_0e81779363;
         let k_bfcd52fff3 = rocket_mass;
         let k_bfda18f5a1 = h_c57e2a933e;
-        let k_bfdc6fd95b = h_0e81779363;
         let k_bfde8b29e7 = rocket_mass;
         let k_bff7a81d76 = h_045ecb5c74;
         let k_c00576106e = h_fc69cb6b99;
@@ -14752,6 +15497,8 @@ impl<T: Real> Prepared<T> {
         let k_c02fac5bf6 = rocket_mass;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
+        let k_c04057bf50 = h_1da98d1ef8;
+        let k_c05a68074f = h_8ddbdcc1b5;
         let h_03b90acd86 = T::c(-49.0) * ramp_length;
         let h_c7ce36a226 = T::c(76.0) * ramp_support;
         let h_e42c2f30e2 = h_03b90acd86 + h_c7ce36a226;
@@ -14790,7 +15537,6 @@ impl<T: Real> Prepared<T> {
         let k_c0c4181cf3 = rocket_mass;
         let k_c0c85a5f0e = h_1fe9c8964e;
         let k_c0d12ba986 = h_ebec85abef;
-        let k_c0d1cfc5dc = h_1fe9c8964e;
         let k_c0e0e914ce = h_c57e2a933e;
         let k_c0e2d36f33 = h_14bd3e67c9;
         let k_c0e6b9da48 = h_0e81779363;
@@ -14805,7 +15551,7 @@ impl<T: Real> Prepared<T> {
         let k_c161170bfe = h_14bd3e67c9;
         let k_c162312ba3 = h_e440db9e8a;
         let k_c1632f933d = h_9ffe4d7c86;
-        let k_c16330933d = h_346c4c4149;
+        let k_c16330933d = h_3e474953be;
         let k_c180c247f8 = h_e12c88439f;
         let k_c18e20a949 = h_4f6e71a2e4;
         let k_c19b35dbb3 = h_0e81779363;
@@ -14813,12 +15559,8 @@ impl<T: Real> Prepared<T> {
         let k_c1adcf2c5f = h_5249c27cc6;
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1be1e3a4f = h_fc69cb6b99;
-        let k_c1c3c18969 = h_1fe9c8964e;
-        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
-        let k_c1c5c6caf5 = h_69d7c943b6;
-        let k_c1c7a72353 = h_0e81779363;
-        let k_c1d139ebd1 = h_0e81779363;
-        let k_c1d3a97da1 = h_0e81779363;
+        let k_c1c461e651 = h_1fe9c8964e;
+        let k_c1ce88bd77 = h_1fe9c8964e;
         let k_c1dd286f60 = h_14bd3e67c9;
         let h_4ff8261f69 = h_aaa856d68a * h_acb958e094;
         let k_c1e1cf37fd = h_4ff8261f69;
@@ -14826,9 +15568,10 @@ impl<T: Real> Prepared<T> {
         let k_c1e1d137fd = h_0095e32c81;
         let h_54e635adb8 = T::c(3.0) * h_ef528c0b5c;
         let k_c1e1d237fd = h_54e635adb8;
-        let k_c21836681c = h_63849d1cab;
+        let k_c21836681c = h_bb5b4e51d5;
         let k_c21d458fac = h_e87398c5e2;
         let k_c222aa996d = rocket_mass;
+        let k_c223a56bbc = rocket_mass;
         let k_c2274b5017 = rocket_mass;
         let k_c22c2250c1 = h_51cbad7b8f;
         let k_c22c2550c1 = h_cd142cb538;
@@ -14838,7 +15581,7 @@ impl<T: Real> Prepared<T> {
         let k_c25656804d = h_4f6e71a2e4;
         let k_c25849ed45 = h_3e90b964c2;
         let k_c25d2f0847 = h_0e81779363;
-        let k_c26a691ba7 = h_a1fbe22785;
+        let k_c26a691ba7 = h_753234bce5;
         let k_c270af4188 = h_e440db9e8a;
         let k_c27546e12d = rocket_mass;
         let k_c279245b1f = h_1fe9c8964e;
@@ -14858,22 +15601,25 @@ impl<T: Real> Prepared<T> {
         let k_c2f178c253 = rocket_mass;
         let k_c2fe1bafb3 = h_b93f54af2b;
         let k_c300cc1707 = h_0e81779363;
-        let k_c331f84920 = h_1fe9c8964e;
+        let k_c3269b9476 = rocket_mass;
         let k_c33732ab49 = h_8726f8b042;
         let k_c348728bda = h_c57e2a933e;
+        let k_c35644bb22 = h_1fe9c8964e;
         let k_c3672633e6 = h_21e4471d26;
         let k_c387419dc6 = rocket_mass;
         let k_c38800d215 = rocket_mass;
         let k_c388eb9883 = h_4f6e71a2e4;
+        let k_c39a546afd = h_1fe9c8964e;
         let h_66d078e951 = T::c(-0.016666666666666666) * h_29732ea92d;
         let k_c3b3f36b9d = h_66d078e951;
         let k_c3cc2e173f = h_0e81779363;
         let k_c3dc01a3e9 = h_de7834afa7;
         let k_c3e23992d4 = h_0e81779363;
-        let k_c3f995597c = h_1fe9c8964e;
+        let k_c403b10b41 = h_1fe9c8964e;
         let k_c42230ca58 = h_1fe9c8964e;
         let k_c427c54f13 = h_f9c32c44b4;
         let k_c431804016 = h_5674751183;
+        let k_c43658fa0c = h_0e81779363;
         let k_c43b670236 = h_ce571e84b6;
         let k_c43f863186 = h_ed4a788427;
         let h_9ade019487 = h_22be2febf0 * h_88cb22ac09;
@@ -14881,22 +15627,25 @@ impl<T: Real> Prepared<T> {
         let k_c44fe5b8d4 = h_c57e2a933e;
         let k_c456716bb1 = h_0e81779363;
         let k_c457899c50 = h_1fe9c8964e;
-        let k_c45d23974b = h_35ac32db74;
         let k_c45ee223e2 = h_e4f11a78e2;
         let k_c466139eb1 = h_a103bf06df;
         let k_c47c2b563a = h_c18055ba6b;
+        let h_3aecee0981 = h_15461ddcb2 * h_fcb326f179;
+        let k_c48eb91230 = h_3aecee0981;
         let k_c4d9a7094a = h_0e81779363;
         let k_c4e21f1295 = h_30681fcf3b;
         let k_c4ef41d3d3 = h_1fe9c8964e;
         let k_c4f911e7ba = h_e13bded230;
         let k_c5049b083d = h_be6940a1c1;
+        let k_c5076192be = h_0e81779363;
         let k_c50765727f = h_fc69cb6b99;
+        let k_c51a55ba65 = h_0e81779363;
         let k_c51d14f6dd = rocket_mass;
+        let k_c525811dc3 = h_0e81779363;
         let k_c532b9346b = h_1fe9c8964e;
         let k_c5395719c7 = h_15d1e0a303;
         let k_c548c2e50c = h_14bd3e67c9;
-        let k_c557b5a0db = h_60c0f20aa3;
-        let k_c560622dbb = h_36b281030b;
+        let k_c557b5a0db = h_83ea15f47d;
         let k_c56806b750 = h_1fe9c8964e;
         let k_c5757e7867 = h_ccbed13ec8;
         let k_c575928be1 = rocket_mass;
@@ -14905,14 +15654,17 @@ impl<T: Real> Prepared<T> {
         let k_c59ea3cf16 = h_fe68d6ab61;
         let k_c59ea4cf16 = h_724bbe17be;
         let k_c5a2e6938a = h_95888d7b2a;
-        let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
         let k_c5a4c8ac92 = h_4d4e096633;
         let h_b8c3783567 = T::c(0.03333333333333333) * h_db7bc716a3;
         let k_c5b86ead49 = h_b8c3783567;
-        let k_c5bf4c64dc = h_c1d6640ec3;
+        let k_c5bf4c64dc = h_47cdd5f329;
+        let k_c60bdbd380 = rocket_mass;
+        let k_c6158f0144 = h_1fe9c8964e;
         let k_c6187fd2e0 = h_4f6e71a2e4;
         let k_c62221b735 = h_072857ccf1;
         let k_c62911f242 = h_0e81779363;
+        let k_c62af460d8 = h_5832317bce;
+        let k_c62cae2875 = h_1fe9c8964e;
         let k_c63a606394 = h_bcaa8d1793;
         let k_c65e243e6d = h_5c69c7e289;
         let k_c660deeb5c = h_a78c525189;
@@ -14920,13 +15672,16 @@ impl<T: Real> Prepared<T> {
         let k_c68d38ce00 = h_e0dc533c25;
         let k_c69049e39d = h_c57e2a933e;
         let k_c6977330be = h_5738f990b6;
-        let k_c699fbb2cc = h_c1d6640ec3;
+        let k_c699fbb2cc = h_47cdd5f329;
         let k_c69acf6f50 = h_1fe9c8964e;
         let k_c69f099633 = h_e440db9e8a;
         let k_c6a2992f63 = h_68e780515a;
         let k_c6b0ca882d = h_a0aed43cf9;
+        let k_c6b598094d = h_56bb665b96;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
+        let k_c6c578f328 = h_35ac32db74;
+        let k_c6ca878ff5 = h_1fe9c8964e;
         let k_c6cb113195 = h_1fe9c8964e;
         let k_c6d3e8fb59 = h_bcaa8d1793;
         let k_c6dd86df2b = h_0e81779363;
@@ -14970,13 +15725,14 @@ impl<T: Real> Prepared<T> {
         let k_c715c73173 = h_66fad2ba66;
         let k_c71ccc2d3c = h_4f6e71a2e4;
         let k_c72a901a35 = h_f9c32c44b4;
-        let k_c72f67dd97 = h_0e81779363;
         let k_c732a9e46b = rocket_mass;
-        let k_c742378302 = h_c1d6640ec3;
+        let k_c742378302 = h_47cdd5f329;
         let k_c7433b7812 = h_1fe9c8964e;
-        let k_c757ed41c6 = h_06cf6afc9a;
+        let k_c757ed41c6 = h_c0a83aec78;
         let h_6018c52e32 = T::c(0.08333333333333333) * h_6b2b0b1f89;
         let k_c7620c139f = h_6018c52e32;
+        let k_c764c41791 = h_1da98d1ef8;
+        let k_c76d9d81be = h_8ddbdcc1b5;
         let k_c7762f04f6 = h_6a29700c39;
         let k_c7763004f6 = h_9d54cd2822;
         let k_c7763104f6 = h_baef32e235;
@@ -14993,9 +15749,11 @@ impl<T: Real> Prepared<T> {
         let k_c7a59b8258 = h_1fe9c8964e;
         let k_c7c86c3066 = h_2199a9c853;
         let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
-        let h_89ad03efee = h_69f5aeaa97 + h_adf94cd3c4;
-        let h_594effb15b = h_2d571e0cfe * h_89ad03efee;
-        let k_c7d0be12b8 = h_594effb15b;
+        let h_3766643022 = h_69f5aeaa97 * h_c0a22ca4b2;
+        let h_746401ab8e = h_3766643022 + h_f27d631fbf;
+        let h_42ad85368c = T::c(-2.0) * h_746401ab8e;
+        let k_c7d0be12b8 = h_42ad85368c;
+        let k_c7d633fdcb = h_0e81779363;
         let k_c7da0162eb = rocket_mass;
         let k_c7e9a292ac = h_2e8bc669e9;
         let k_c7ec6c175d = h_0e81779363;
@@ -15006,6 +15764,7 @@ impl<T: Real> Prepared<T> {
         let k_c83a573deb = h_c66ccfd1ff;
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
+        let k_c83eaa6616 = rocket_mass;
         let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
         let h_240c44a1a4 = h_0b3c1339fb + h_9fd0b682e0;
         let h_6a1c44a891 = h_240c44a1a4 * h_446a32e2b9;
@@ -15034,20 +15793,19 @@ impl<T: Real> Prepared<T> {
         let k_c905343e5c = h_0e81779363;
         let k_c917374414 = h_0e81779363;
         let k_c91f63032e = h_3e90b964c2;
-        let k_c94037fe31 = h_0e81779363;
         let k_c962f4557b = h_5738f990b6;
-        let k_c96edd14e0 = h_63849d1cab;
-        let k_c977c8052f = h_fa5a6f9328;
-        let k_c9818de63b = h_1fe9c8964e;
+        let k_c96edd14e0 = h_bb5b4e51d5;
+        let k_c977c8052f = h_defaf12507;
         let k_c981b1acdf = rocket_mass;
-        let k_c98a42a882 = h_fc69cb6b99;
+        let k_c992a88c21 = h_56bb665b96;
         let k_c9a52b37b2 = rocket_mass;
         let k_c9be861b1a = rocket_mass;
         let k_c9c2855c29 = rocket_mass;
+        let k_c9cf23d85f = h_1fe9c8964e;
         let k_c9e3fe7d08 = h_1fe9c8964e;
         let k_c9e4418fde = rocket_mass;
         let k_c9e7d2f2f3 = h_4f6e71a2e4;
-        let k_ca102f51b2 = h_0e81779363;
+        let k_ca1bdd7706 = h_1fe9c8964e;
         let h_19c8976602 = h_0c655f17ba * h_578078bf3a;
         let k_ca1d341608 = h_19c8976602;
         let k_ca23c1be3c = h_1fe9c8964e;
@@ -15056,10 +15814,11 @@ impl<T: Real> Prepared<T> {
         let k_ca48a0bf4f = h_fed14a3e65;
         let k_ca4d613a4b = h_9f6c29308b;
         let k_ca4ef266d6 = rocket_mass;
+        let h_69b0fa3e21 = h_8137d19400 * h_89e613965b;
+        let k_ca594e6ee1 = h_69b0fa3e21;
         let k_ca6575247c = h_0e81779363;
         let k_ca68ec3f3e = h_17b0f35230;
         let k_ca71ab37fe = h_6e328098a7;
-        let k_ca842f0d01 = h_1fe9c8964e;
         let k_ca8b00e2bd = h_e86751510a;
         let h_b277b28348 = T::c(3.0) * h_1a656f9ab9;
         let k_ca92fd6ed4 = h_b277b28348;
@@ -15074,10 +15833,9 @@ impl<T: Real> Prepared<T> {
         let k_cad26355ee = h_26c4cc2f55;
         let k_cad58b3432 = rocket_mass;
         let k_cae03273a6 = h_bcaa8d1793;
-        let k_cae9707f31 = h_35a805d968;
+        let k_cae9707f31 = h_eb53bbb13a;
         let k_caf19fad41 = h_1fe9c8964e;
         let k_cb04da0ef9 = h_1fe9c8964e;
-        let k_cb0cfe7cc4 = h_1fe9c8964e;
         let k_cb11aa7d89 = h_e13bded230;
         let k_cb2498d717 = h_30681fcf3b;
         let k_cb3456fa37 = h_0e81779363;
@@ -15097,6 +15855,7 @@ impl<T: Real> Prepared<T> {
         let k_cb34604d43 = h_2807e1de56;
         let k_cb354446ad = h_1fe9c8964e;
         let k_cb3bf594ea = h_143c4df0b0;
+        let k_cb40289f33 = h_0e81779363;
         let h_7b0b127f90 = h_b015d93afc * h_fd98ba20ee;
         let k_cb40d305a8 = h_7b0b127f90;
         let k_cb486d6210 = h_db941e9a01;
@@ -15106,7 +15865,7 @@ impl<T: Real> Prepared<T> {
         let k_cb733d7d20 = h_14bd3e67c9;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let k_cb82dc8f0b = h_35ac32db74;
-        let k_cb8df22d24 = h_36b281030b;
+        let k_cb8b8e9e5d = rocket_mass;
         let k_cb914c31b3 = h_c51b06fcd5;
         let h_615a93b381 = h_bb9fa26f7c * pivot_z;
         let h_6e70773044 = h_615a93b381 * h_a34c409534;
@@ -15114,15 +15873,18 @@ impl<T: Real> Prepared<T> {
         let k_cb949734d6 = h_384b3bbf1a;
         let k_cb98df3542 = h_35ac32db74;
         let k_cbad65ee65 = h_0e81779363;
+        let k_cbbb9e42f4 = h_1fe9c8964e;
         let h_2dbcaaefcc = T::c(0.3333333333333333) * h_373681a6a8;
         let k_cbed83091f = h_2dbcaaefcc;
+        let k_cbee9ca000 = h_1fe9c8964e;
         let k_cbf77a99c6 = rocket_mass;
         let k_cbf9cd1c1a = h_0e81779363;
         let k_cc07ce4e27 = h_1fe9c8964e;
         let k_cc1211e5bb = h_1fe9c8964e;
         let k_cc1cfa5aee = h_1fe9c8964e;
         let k_cc1efae432 = h_0e81779363;
-        let k_cc38b34956 = h_1fe9c8964e;
+        let k_cc1f52d5a1 = h_ccbed13ec8;
+        let k_cc1f76483e = h_1da98d1ef8;
         let k_cc3c3f6582 = h_6be5516bf1;
         let k_cc3c416582 = h_e494f068b7;
         let h_db81e49321 = h_6c61c495a9 + h_8aca47b026;
@@ -15132,21 +15894,20 @@ impl<T: Real> Prepared<T> {
         let k_cc49ee8f63 = h_0e81779363;
         let k_cc4adda2a1 = h_9ade019487;
         let k_cc4f31d2b6 = h_1fe9c8964e;
-        let k_cc59bd4c9d = h_1fe9c8964e;
         let k_cc5a7416c1 = h_1fe9c8964e;
-        let k_cc6275ea65 = h_fc69cb6b99;
         let k_cc639a4bcc = h_36b281030b;
         let k_cc66a13181 = h_21e4471d26;
+        let k_cc76da60e6 = h_1fe9c8964e;
         let k_cc79d7b14e = h_9525088a27;
         let k_cc91aca470 = h_1fe9c8964e;
         let k_cca7088a18 = h_7e2b8bbce4;
         let h_2bcae4ae02 = T::c(-0.08333333333333333) * ramp_mass_per_length;
         let k_cca81ca725 = h_2bcae4ae02;
         let k_ccb0429551 = h_4f6e71a2e4;
-        let k_ccd223ca26 = h_1fe9c8964e;
         let k_ccd3d96822 = h_fcc68df7f1;
         let k_ccd6a7b1b7 = h_0e81779363;
         let k_ccdc161cf5 = h_30681fcf3b;
+        let k_ccdd95bd44 = h_0e81779363;
         let k_cce0b22ed8 = h_a78c525189;
         let k_cce4638974 = h_35ac32db74;
         let k_ccec634479 = h_f0eea8786f;
@@ -15156,26 +15917,24 @@ impl<T: Real> Prepared<T> {
         let k_cd32288ce2 = h_a78c525189;
         let k_cd411eb388 = rocket_mass;
         let k_cd477f5279 = h_0e81779363;
-        let k_cd5d4d8c7a = h_1fe9c8964e;
         let k_cd649e1d19 = h_0e81779363;
         let k_cd67c672d8 = h_16acf1b3d3;
-        let k_cd8817be5e = h_1fe9c8964e;
         let k_cd8f8fb91c = h_fcc68df7f1;
         let k_cd9a9566d6 = h_0e81779363;
         let k_cd9cf6566a = rocket_mass;
         let k_cd9f3cf21c = h_1fe9c8964e;
+        let k_cda174ad43 = h_1fe9c8964e;
         let k_cdabd7030d = h_813c2804ce;
         let h_db4f3997c5 = h_05217b6b53 * h_d4a00af49a;
         let k_cdc1970e08 = h_db4f3997c5;
         let k_cdc582cd45 = h_35ac32db74;
         let k_cdc9a51f3c = h_c57e2a933e;
         let k_cdd18f043c = h_0e81779363;
+        let k_cdd61b64e3 = h_1da98d1ef8;
         let k_cdf338b75d = h_66fad2ba66;
         let k_cdf34a7588 = h_2dbcaaefcc;
         let k_cdf87368d5 = h_0e81779363;
         let k_ce01f6ceae = h_0e81779363;
-        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
-        let k_ce06ebf7bd = h_980e4b6c77;
         let k_ce098bd516 = h_69d3ed9125;
         let h_24cb98dffc = T::c(-3.0) * h_405d722fd4;
         let k_ce098cd516 = h_24cb98dffc;
@@ -15188,6 +15947,8 @@ impl<T: Real> Prepared<T> {
         let k_ce2e030122 = h_21e4471d26;
         let k_ce3e22bf59 = rocket_mass;
         let k_ce4a4f0086 = h_c57e2a933e;
+        let k_ce4b31c16c = h_1fe9c8964e;
+        let k_ce512edb6c = h_1fe9c8964e;
         let k_ce5c222995 = h_21e4471d26;
         let k_ce666ee528 = h_0e81779363;
         let k_ce6e1294f7 = h_0e81779363;
@@ -15200,13 +15961,12 @@ impl<T: Real> Prepared<T> {
         let k_ceb4c6688d = h_0b1128c74e;
         let k_cec09c35b4 = h_45ad47cda4;
         let k_cec977b881 = h_0e81779363;
-        let k_ced685bf52 = rocket_mass;
+        let k_cec9ca93de = h_97c4b5a00d;
         let k_cedd477af5 = h_1fe9c8964e;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cee3f1be9c = h_a78c525189;
         let k_cef7ffb517 = h_bcaa8d1793;
         let k_cf05ec29de = h_0e81779363;
-        let k_cf06641b10 = h_1fe9c8964e;
         let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
         let k_cf11399ca0 = h_79ad2fc9a5;
         let h_9eb6a2d26b = h_528985e245 * h_6e2b3754d3;
@@ -15215,11 +15975,12 @@ impl<T: Real> Prepared<T> {
         let k_cf113b9ca0 = h_cc92d2da3a;
         let h_b5353a37a8 = h_c8f2554d78 * h_e5a48edc27;
         let k_cf11409ca0 = h_b5353a37a8;
+        let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1db5e33d = h_0e81779363;
         let k_cf1f7feeb4 = rocket_mass;
         let k_cf2862ad59 = h_0e81779363;
-        let k_cf33f712bc = h_743bc58505;
+        let k_cf33f712bc = h_265848e8ff;
         let h_810efd8f65 = h_4574eaf1ce * h_562aae05b1;
         let k_cf3cf14884 = h_810efd8f65;
         let h_7a3628d09b = h_5b5b6c174c * h_b34b77f871;
@@ -15231,40 +15992,44 @@ impl<T: Real> Prepared<T> {
         let k_cf3cf64884 = h_7b775ea8fd;
         let h_77117f4c3a = T::c(-5.4) * h_6b2b0b1f89 * h_c4e46491df;
         let k_cf3cf74884 = h_77117f4c3a;
+        let k_cf48525c82 = h_1fe9c8964e;
+        let k_cf4d2fc7b9 = h_8ddbdcc1b5;
         let k_cf4feac765 = h_15d1e0a303;
         let k_cf64fb6c5d = h_1fe9c8964e;
-        let k_cf6b891729 = h_4604118f2b;
+        let k_cf6b891729 = h_e6997e48ff;
         let k_cf6b8c1729 = h_2e8a5e4bb0;
         let k_cf71f1f85c = h_0e81779363;
         let k_cf8edf42e4 = rocket_mass;
         let k_cf958b6eff = h_07ac98759b;
         let k_cfa2dd89f9 = stabilizer_mass;
         let k_cfa47f6246 = h_c0e9156f04;
-        let k_cfacff6f2c = h_c1d6640ec3;
+        let k_cfacff6f2c = h_47cdd5f329;
         let k_cfb2bb3609 = h_0e81779363;
-        let k_cfb5c8c658 = h_1fe9c8964e;
         let h_6e58bd0412 = T::c(0.000925925925925926) * h_bdc4a21dac;
         let k_cfb6379493 = h_6e58bd0412;
         let k_cfc292a7e3 = h_439a625714;
         let k_cfd0589035 = rocket_mass;
-        let k_cfd9b09b92 = h_35ac32db74;
         let k_cfe65511c4 = h_0e81779363;
         let k_cff575443a = h_36b281030b;
+        let k_cffa4fc8e0 = h_4f6e71a2e4;
         let k_d0118225e2 = h_0e81779363;
-        let k_d017f31d35 = rocket_mass;
         let k_d028e088a7 = h_ca6dec049c;
+        let k_d02bf38ff0 = h_fc69cb6b99;
         let k_d02cb9e49e = h_1fe9c8964e;
-        let k_d04683336b = h_14e85f0851;
+        let k_d03803f9d4 = h_5832317bce;
+        let k_d0441ebd19 = h_1da98d1ef8;
+        let k_d04683336b = h_56f3f6abbe;
+        let k_d06b1d65a9 = h_5832317bce;
         let k_d070422204 = h_0e81779363;
         let k_d079dca13f = h_bcaa8d1793;
         let k_d07a930b3a = h_db941e9a01;
         let k_d08498f10d = rocket_mass;
         let k_d0a5bb1623 = h_55dc08d122;
         let k_d0b2493983 = h_4d4e096633;
+        let k_d0b7de2696 = h_97c4b5a00d;
         let k_d0c4289124 = h_0e81779363;
         let k_d0c6da59bf = h_c57e2a933e;
         let k_d0c6e75663 = h_c57e2a933e;
-        let k_d0d5c99410 = h_1fe9c8964e;
         let k_d0e9f92459 = h_e86751510a;
         let k_d0ee29b348 = rocket_mass;
         let k_d0f50feb5d = h_1fe9c8964e;
@@ -15279,6 +16044,7 @@ impl<T: Real> Prepared<T> {
         let k_d156a481f7 = h_4f6e71a2e4;
         let k_d163bf99ba = h_21e4471d26;
         let k_d16a178eeb = h_0e81779363;
+        let k_d16b6ad3a4 = h_0e81779363;
         let k_d177ea5734 = h_135b432026;
         let k_d181bb0414 = h_f723d41944;
         let k_d1881f1a73 = h_0e81779363;
@@ -15287,10 +16053,10 @@ impl<T: Real> Prepared<T> {
         let k_d1b5f461c7 = h_0e81779363;
         let k_d1ba315f2f = h_1fe9c8964e;
         let k_d1be257e0f = h_9f34d173f1;
-        let k_d1be267e0f = h_62ae1d8637;
+        let k_d1be267e0f = h_33490cc9f4;
         let k_d1be277e0f = h_518c371493;
         let k_d1c27f0282 = h_1fe9c8964e;
-        let k_d1d17ff404 = h_35ac32db74;
+        let k_d1cd3fc8ec = h_1fe9c8964e;
         let h_957a1ff14b = T::c(-8.0) * h_50af629c46;
         let k_d1dbdac2f6 = h_957a1ff14b;
         let h_7180d5b26c = h_a8561161a2 * h_ecd45006ea;
@@ -15298,13 +16064,14 @@ impl<T: Real> Prepared<T> {
         let k_d1dbe1c2f6 = h_1a656f9ab9;
         let h_6604856532 = h_b097c98b2a * h_ee4152ec61;
         let k_d1e155618f = h_6604856532;
-        let k_d1ed0a2b6a = h_1fe9c8964e;
         let k_d2082c2a1c = h_fc69cb6b99;
         let k_d21533062d = h_1fe9c8964e;
         let k_d216b25a3a = h_0e81779363;
         let k_d2179397a1 = h_35ac32db74;
+        let k_d21bc48fdc = h_0e81779363;
         let k_d22d0bf9ef = h_dd81eee3a6;
         let k_d22e313add = h_7e2b8bbce4;
+        let k_d23cef413d = rocket_mass;
         let k_d23e885fda = rocket_mass;
         let h_dfb111451e = T::c(-4.0) * h_6470360c92;
         let h_9b8a8fa678 = h_4f436f5481 + h_dfb111451e;
@@ -15320,6 +16087,8 @@ impl<T: Real> Prepared<T> {
         let k_d23f061c01 = h_8c88a9d8b8;
         let k_d24480db43 = h_2d778736f7;
         let k_d24dfdb2ee = h_c57e2a933e;
+        let k_d2568f37e1 = h_fc69cb6b99;
+        let k_d25dec0b86 = h_5832317bce;
         let k_d2683e73d0 = h_9f5de77dd2;
         let k_d26a3ef2e6 = h_0755ca5e96;
         let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
@@ -15329,7 +16098,7 @@ impl<T: Real> Prepared<T> {
         let h_14a7e2a6aa = h_37a0df1a2b + h_f688397234;
         let h_548542fef0 = h_14a7e2a6aa * h_7ed252d057;
         let k_d26a41f2e6 = h_548542fef0;
-        let k_d26a43f2e6 = h_743bc58505;
+        let k_d26a43f2e6 = h_265848e8ff;
         let h_da1c11afb7 = h_2a3ac3706e * h_c0a22ca4b2;
         let h_8bbf4b71ab = h_2b062210a1 + h_da1c11afb7;
         let h_f8e506f321 = h_8bbf4b71ab * h_9c6b370bd3;
@@ -15337,32 +16106,29 @@ impl<T: Real> Prepared<T> {
         let h_2a61c0e6de = h_7f3755528e * h_9cf355f44e;
         let k_d26d899153 = h_2a61c0e6de;
         let k_d27371b2d0 = h_be6940a1c1;
-        let k_d276797b97 = h_35a805d968;
-        let k_d280642803 = rocket_mass;
+        let k_d276797b97 = h_eb53bbb13a;
         let k_d2859c7fdc = h_c57e2a933e;
         let k_d2864a8dc0 = h_0e81779363;
         let k_d288527815 = h_35ac32db74;
-        let k_d2933c1fe1 = h_36b281030b;
-        let k_d2b46863a7 = h_993debab13;
+        let k_d2b46863a7 = h_fdd2bb4fc7;
         let k_d2c392661e = h_f0eea8786f;
         let k_d2cbba1fe4 = h_0e81779363;
-        let k_d2cc4e3851 = h_1fe9c8964e;
         let k_d2cfab1501 = support_d;
-        let k_d2d523ad6f = h_1fe9c8964e;
         let k_d2db3fe0f2 = h_1fe9c8964e;
-        let k_d2e79daee7 = h_993debab13;
+        let k_d2e79daee7 = h_fdd2bb4fc7;
         let k_d2ecb7760c = h_e440db9e8a;
+        let k_d2ef1f4c53 = h_1fe9c8964e;
         let k_d2f2278af8 = h_e3d4e5356c;
         let k_d30376c250 = rocket_mass;
         let k_d31a1be364 = h_6e328098a7;
+        let k_d31defcb1e = h_8ddbdcc1b5;
         let k_d333c2796a = h_4f6e71a2e4;
         let k_d357e34cbf = h_aa2ab089c3;
+        let k_d35c121f70 = h_1fe9c8964e;
         let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
-        let k_d371e9320c = h_3f3c0afead;
-        let k_d3747d6510 = h_fc69cb6b99;
+        let k_d371e9320c = h_49b15e4975;
         let k_d38371205f = h_c6dfa486a3;
-        let k_d38e1539ad = h_1fe9c8964e;
         let k_d3931b61f1 = h_21e4471d26;
         let k_d395e8e459 = h_2986915827;
         let k_d3a41763e0 = h_2455f5e9bb;
@@ -15370,20 +16136,24 @@ impl<T: Real> Prepared<T> {
         let k_d3a41963e0 = h_532f78df3b;
         let k_d3a752c088 = h_42082e17a7;
         let k_d3b2561438 = h_1fe9c8964e;
-        let k_d3b9785d47 = h_1b1f809dca;
+        let k_d3b9785d47 = h_8123969a43;
         let k_d3be0ba73f = h_2f100d3c52;
         let k_d3c3719fa2 = h_c57e2a933e;
         let k_d3c6b99c39 = h_0e81779363;
         let k_d3cbf87a4a = h_9c3740e1d7;
         let k_d3cc8b4b1d = h_4f6e71a2e4;
-        let k_d3d89a316a = h_1fe9c8964e;
+        let h_950abb8f94 = h_64a3138809 * h_bd560cfb59;
+        let k_d3d0e65221 = h_950abb8f94;
+        let k_d3d58bf836 = h_1fe9c8964e;
         let k_d3df16d6af = h_0e81779363;
+        let k_d4115e8e9c = h_1fe9c8964e;
         let k_d41b6ad18f = h_e13bded230;
         let k_d41ca6e27e = h_bcaa8d1793;
         let k_d424025e9b = h_aa2ab089c3;
         let k_d42640cc57 = h_0e81779363;
-        let h_d14667496f = h_6257d44d86 * h_9dd13e57af * h_d16e7331ff;
-        let k_d476ee77a3 = h_d14667496f;
+        let h_31d81ebd38 = h_6f5ff5352d * h_9dd13e57af * h_d16e7331ff;
+        let k_d476ee77a3 = h_31d81ebd38;
+        let k_d482725d39 = h_1fe9c8964e;
         let k_d4944ff0cc = h_faf5cc7876;
         let k_d4a8e848be = h_aa2ab089c3;
         let k_d4ac2ac62e = h_c53a5efe87;
@@ -15393,13 +16163,14 @@ impl<T: Real> Prepared<T> {
         let k_d4d8ab42e0 = rocket_mass;
         let k_d4d9ba9299 = h_1fe9c8964e;
         let k_d4dc58fd85 = h_0e81779363;
-        let k_d4e8d3f242 = h_0889e96a97;
+        let k_d4e8d3f242 = h_b91803ca8b;
         let k_d4e8d5f242 = h_dbd4cb59a8;
         let k_d4e8d6f242 = h_7e0c3383e6;
         let k_d4e8d8f242 = h_a5d0dc9a0a;
         let k_d4ffe706c0 = h_f32cd54148;
         let k_d500081127 = h_0e81779363;
-        let k_d50e03bc66 = rocket_mass;
+        let k_d501e8d5ef = h_1fe9c8964e;
+        let k_d50d4350ce = h_35ac32db74;
         let k_d51859db22 = h_0e81779363;
         let k_d51c31d281 = h_14bd3e67c9;
         let k_d531ef7d24 = h_680523816a;
@@ -15409,7 +16180,6 @@ impl<T: Real> Prepared<T> {
         let k_d570195e72 = h_3e90b964c2;
         let k_d57859f14e = h_1fe9c8964e;
         let k_d586485c86 = h_0e81779363;
-        let k_d59c420071 = rocket_mass;
         let k_d5a3b36d6e = h_03c896a33f;
         let h_ce1cd34447 = T::c(-0.016666666666666666) * h_433442638f;
         let k_d5a7b45c0b = h_ce1cd34447;
@@ -15417,21 +16187,23 @@ impl<T: Real> Prepared<T> {
         let k_d5ec1792b9 = h_0e81779363;
         let k_d5f6a91a70 = h_1768d5ac09;
         let k_d5fd27f1af = h_0b606b693e;
+        let k_d6093f9e8a = h_1fe9c8964e;
         let h_58d1e4d40f = h_e5eaa4473e * h_ed2d883284;
         let k_d6149977ee = h_58d1e4d40f;
         let k_d6177b1277 = h_1fe9c8964e;
         let k_d6300533bd = h_0e81779363;
-        let k_d63479605e = h_35a805d968;
+        let k_d63479605e = h_eb53bbb13a;
         let k_d646a9e256 = h_1fe9c8964e;
         let k_d6606fa309 = h_0e81779363;
         let k_d66340e752 = h_7833f6f99f;
-        let k_d66342e752 = h_84d361f065;
+        let k_d66342e752 = h_76ed16e3d7;
         let k_d66343e752 = h_86422b7cd6;
         let k_d66345e752 = h_5738f990b6;
         let k_d668006fef = h_0e81779363;
         let k_d676156c0b = h_f32cd54148;
         let k_d69c3fb593 = h_0e81779363;
         let k_d6a7853a78 = h_0c6601f26d;
+        let k_d6ae298131 = h_35ac32db74;
         let k_d6b0b9ea69 = h_0e81779363;
         let k_d6b4997696 = rocket_mass;
         let k_d6c1303aa7 = h_0e81779363;
@@ -15454,21 +16226,22 @@ impl<T: Real> Prepared<T> {
         let k_d798a1af7e = h_d542f11f31;
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
-        let k_d7aa649f92 = h_b0d55f4e2c;
+        let k_d7aa649f92 = h_6d994b0b52;
         let k_d7aa659f92 = h_6c9d228ea6;
+        let k_d7c04e9b92 = h_0e81779363;
         let k_d7c1bd3fda = h_35ac32db74;
         let k_d7df7353a9 = h_f490559b3d;
         let k_d7df7653a9 = h_0b606b693e;
         let k_d7ec88aeeb = h_0e81779363;
+        let k_d7f672e7c3 = h_1da98d1ef8;
         let k_d7f8bd430e = h_0cedb48a9d;
-        let k_d7f8c459d9 = h_4604118f2b;
+        let k_d7f8c459d9 = h_e6997e48ff;
         let k_d7f8c759d9 = h_fb339555cd;
         let k_d80842bf63 = h_673a0f9d9b;
         let k_d80843bf63 = h_cd50187367;
         let k_d80844bf63 = h_db6d2f8c2c;
         let h_16cf3db1da = h_dff45be8e1 * h_f5a50bb395;
         let k_d80845bf63 = h_16cf3db1da;
-        let k_d80f99e98d = h_0e81779363;
         let k_d83c1062c1 = h_4f6e71a2e4;
         let k_d8424b6c48 = h_c57e2a933e;
         let k_d852aad041 = h_0e81779363;
@@ -15480,7 +16253,6 @@ impl<T: Real> Prepared<T> {
         let k_d8ae781e0c = h_0e81779363;
         let k_d8afea4bf0 = rocket_mass;
         let k_d8b05b021c = h_92255d1201;
-        let k_d8d0ee70ee = h_1fe9c8964e;
         let h_217ba94bd1 = ground_stiffness * h_2bd48e67af;
         let k_d8d1ddaf3c = h_217ba94bd1;
         let k_d8e69a1e15 = rocket_mass;
@@ -15492,27 +16264,28 @@ impl<T: Real> Prepared<T> {
         let k_d8fa0011bb = h_7d0f1c69d2;
         let k_d9061e8856 = h_0e81779363;
         let k_d91bcf94ed = h_673c418b7e;
+        let k_d9242df41a = h_1fe9c8964e;
         let k_d92ee356d7 = h_6d86ecf403;
         let k_d9383e194c = rocket_mass;
         let k_d95a30b9e4 = rocket_mass;
         let k_d95febe5ad = h_04f8f5bdf2;
+        let k_d966293481 = h_1fe9c8964e;
         let k_d97170112b = h_1fe9c8964e;
         let k_d977a7d022 = h_36b281030b;
         let k_d980e8e9da = h_0e81779363;
         let k_d988e5a924 = h_1fe9c8964e;
         let k_d99e768940 = h_072857ccf1;
-        let k_d9a1307539 = h_1fe9c8964e;
         let k_d9a6c82943 = h_1fe9c8964e;
+        let k_d9abaa3455 = h_1fe9c8964e;
         let k_d9af1e42e5 = h_1fe9c8964e;
         let k_d9c74898a0 = h_e13bded230;
         let k_d9ce4a360d = h_0e81779363;
         let k_d9e0d272e9 = h_1fe9c8964e;
         let k_d9eb3327ea = h_fbf402d52b;
-        let k_d9f300c029 = h_0e81779363;
-        let k_d9fc1d48a9 = h_1fe9c8964e;
         let k_da08c8180f = rocket_mass;
         let k_da19771fa4 = rocket_mass;
         let k_da2196dc10 = h_6e328098a7;
+        let k_da258d82f2 = h_0e81779363;
         let k_da3c2518dc = h_638d85818b;
         let h_6f06764a07 = h_7519969d8d * h_9fbc8db05c;
         let k_da44beeaa2 = h_6f06764a07;
@@ -15520,30 +16293,28 @@ impl<T: Real> Prepared<T> {
         let k_da47673d91 = h_d89dbc4b71;
         let k_da50f96810 = h_c57e2a933e;
         let k_da67be2e5d = h_21fec26ceb;
-        let k_da752a3381 = h_94065be6a9;
+        let k_da752a3381 = h_dae8ca41ef;
+        let k_da780225d3 = h_6881798312;
         let k_da828e03f7 = h_3e90b964c2;
         let k_da8c349f6d = h_14bd3e67c9;
+        let k_da9269dcbb = rocket_mass;
         let k_da93107645 = h_9e77c3aef0;
         let k_da9de84368 = rocket_mass;
-        let k_da9df37cec = h_1fe9c8964e;
         let k_daa6364383 = rocket_mass;
         let k_dab9208fce = h_4f6e71a2e4;
         let k_dacdd21de7 = h_5249c27cc6;
-        let k_dae44599b9 = h_1fe9c8964e;
-        let k_daf9189521 = h_fc69cb6b99;
+        let k_daf49286f6 = h_1fe9c8964e;
         let k_dafa7e5ac0 = h_c57e2a933e;
         let k_db0092bcec = h_0e81779363;
         let k_db06786a57 = h_a310ad7917;
         let k_db2075f090 = h_56b66b8d62;
         let k_db20bae850 = h_e0dc533c25;
-        let k_db364cc026 = h_1fe9c8964e;
-        let k_db4fe6e837 = h_1fe9c8964e;
+        let k_db596c9b67 = h_1d6dfd4a6f;
         let k_db7b3e3ba7 = h_c7d3d2ba7f;
         let k_db7f6af870 = h_0c6601f26d;
         let k_db83deb97c = rocket_mass;
         let k_db899e5bcf = h_0e81779363;
-        let k_dba7b49ec9 = h_c1d6640ec3;
-        let k_dbccfaae18 = h_35ac32db74;
+        let k_dba7b49ec9 = h_47cdd5f329;
         let k_dbd5edbbd9 = h_36b281030b;
         let k_dbd925e098 = h_0e81779363;
         let k_dbddfde5ec = h_1fe9c8964e;
@@ -15557,52 +16328,56 @@ impl<T: Real> Prepared<T> {
         let k_dc1d5cdb29 = h_14bd3e67c9;
         let k_dc298ede61 = h_1fe9c8964e;
         let k_dc31439730 = h_0e81779363;
-        let k_dc385568ff = h_1fe9c8964e;
         let k_dc386dc513 = h_14bd3e67c9;
         let k_dc3c867c4c = h_4f6e71a2e4;
         let k_dc3d909de6 = h_0e81779363;
+        let h_ea73d9dd3c = T::c(-0.0015873015873015873) * h_0c4e4e8313;
+        let k_dc4a41619c = h_ea73d9dd3c;
         let k_dc4ba714eb = h_c19c48c54a;
         let h_454b762aa3 = T::c(0.00009259259259259259) * h_2c5c00899b;
         let k_dc5958b7bd = h_454b762aa3;
         let k_dc5cbad81f = h_3e90b964c2;
+        let k_dc5d948de2 = h_0e81779363;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
         let k_dc81be29f2 = h_e440db9e8a;
         let k_dc9f4c79f4 = h_14bd3e67c9;
         let k_dca63d509d = h_1fe9c8964e;
+        let k_dcaea4021e = h_1fe9c8964e;
         let k_dcb1e688bf = h_0e81779363;
-        let k_dcc976a6de = h_1fe9c8964e;
         let k_dccc83ccbd = h_1fe9c8964e;
         let k_dce5944898 = h_35ac32db74;
         let k_dd27d4a3e5 = h_21e4471d26;
+        let k_dd2844826c = h_0e81779363;
         let k_dd33d4fa3d = h_bca96e44b7;
-        let k_dd3f5e0e98 = h_0e81779363;
         let k_dd481bc6d2 = h_21e4471d26;
+        let k_dd4f01e822 = h_aba9b8dc41;
         let k_dd61a1502e = h_0e81779363;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
         let k_dd6abdbb8e = h_0e81779363;
         let k_dd6c40f203 = h_0e81779363;
+        let k_dd741d5edf = h_1fe9c8964e;
         let k_dd80ce1297 = h_3b5e04de96;
         let k_dd94b138a6 = h_1fe9c8964e;
         let k_dd9c545c97 = h_1fe9c8964e;
         let k_dd9d8b9d20 = h_319d69cd7a;
+        let k_dd9fc9edfc = h_fc69cb6b99;
         let k_dda37afbc1 = h_9b880d2e26;
-        let k_ddaf6b314a = h_35a805d968;
-        let k_ddbd6f64f1 = h_1fe9c8964e;
+        let k_ddaf6b314a = h_eb53bbb13a;
         let h_c548d2c5cc = T::c(0.016666666666666666) * h_db7bc716a3;
         let k_ddc067923d = h_c548d2c5cc;
         let k_ddc415b444 = h_c57e2a933e;
-        let k_ddcc000cf1 = h_1fe9c8964e;
         let k_ddd3939b73 = h_35ac32db74;
         let k_dddbb7918a = rocket_mass;
         let k_dde3f6921a = rocket_mass;
-        let k_ddebd74905 = h_1fe9c8964e;
         let k_de1c302402 = h_30681fcf3b;
+        let k_de1de12624 = h_4f6e71a2e4;
         let k_de1f81b004 = h_36b281030b;
         let k_de4f29e4cc = h_14bd3e67c9;
         let k_de68cd0999 = h_0e81779363;
+        let k_de7587bee3 = h_5832317bce;
         let k_de83ba15bf = rocket_mass;
         let k_de8abb6157 = h_14bd3e67c9;
         let k_de98da232e = h_09d502a853;
@@ -15615,26 +16390,28 @@ impl<T: Real> Prepared<T> {
         let k_deb1e60583 = h_6edc89f021;
         let k_deb1e70583 = h_024bef8227;
         let k_deb1e90583 = h_a4c113b7e6;
-        let h_09400ef8d1 = h_878515651a * h_9ffefc4aa0;
-        let k_deb73568ea = h_09400ef8d1;
-        let k_deb73868ea = h_efde1384fe;
-        let k_deb73a68ea = h_2371b6781a;
-        let k_deb73b68ea = h_4c969abdb1;
+        let h_8eb0a75250 = h_9ffefc4aa0 * h_a87a92ea5d * h_c0a22ca4b2;
+        let k_deb73568ea = h_8eb0a75250;
+        let k_deb73868ea = h_dc9da2bdb1;
+        let k_deb73a68ea = h_1a5cd2d1bb;
+        let k_deb73b68ea = h_99c1ec8b0a;
         let k_dec4c7a86d = h_db941e9a01;
+        let k_deccd785d7 = h_1da98d1ef8;
         let k_decf171246 = rocket_mass;
         let k_ded7b97cae = rocket_mass;
         let k_dee04eaf82 = h_e815a9d4b0;
+        let k_dee2608b1b = h_1fe9c8964e;
+        let k_defabd46fb = rocket_mass;
         let k_df0b4e56dc = h_30681fcf3b;
         let h_68a68f3003 = T::c(-0.000462962962962963) * h_eac69a8054;
         let k_df1842fdb3 = h_68a68f3003;
-        let k_df21490c75 = h_0e81779363;
         let h_bc874d6a2f = h_203ff57a59 * h_ed4a788427;
         let k_df49d426b2 = h_bc874d6a2f;
         let k_df4b57bef4 = h_35ac32db74;
         let k_df504da996 = h_c57e2a933e;
-        let k_df595ab697 = h_1fe9c8964e;
         let k_df65dd6e54 = h_68e780515a;
         let k_df720efe9d = h_0e81779363;
+        let k_df74c04e59 = h_8ddbdcc1b5;
         let k_df8081d610 = h_e0dc533c25;
         let k_df8d5589ab = h_6241c3ce85;
         let k_df8d5689ab = h_b8722de7fa;
@@ -15653,7 +16430,7 @@ impl<T: Real> Prepared<T> {
         let k_dfb2632624 = h_bf42b846d7;
         let k_dfd12881d9 = h_01c87a494a;
         let k_dfdd637581 = h_1fe9c8964e;
-        let k_dfe2e193f5 = h_35a805d968;
+        let k_dfe2e193f5 = h_eb53bbb13a;
         let k_dff1810f53 = h_c18055ba6b;
         let k_e0021c0006 = h_0e81779363;
         let k_e0031e950d = h_1fe9c8964e;
@@ -15666,7 +16443,6 @@ impl<T: Real> Prepared<T> {
         let h_66890052c6 = h_e9152c69b9 * h_f446148cb5;
         let k_e020d94388 = h_66890052c6;
         let k_e0383c1bdd = h_36b281030b;
-        let k_e064842638 = h_1fe9c8964e;
         let k_e06c4a56ec = h_0e81779363;
         let k_e081393130 = h_0e81779363;
         let k_e0852e6aa3 = h_14bd3e67c9;
@@ -15674,31 +16450,36 @@ impl<T: Real> Prepared<T> {
         let k_e0bf581901 = h_6e328098a7;
         let k_e0c903c132 = h_e440db9e8a;
         let k_e0cdd9c8f9 = h_0e81779363;
+        let k_e0d101a7b7 = h_35ac32db74;
         let k_e0dc2357a9 = h_0e81779363;
         let k_e0dd15f323 = h_c57e2a933e;
         let k_e0e17f4f57 = h_4f6e71a2e4;
+        let k_e0e309ee84 = h_b295e24f35;
         let k_e0f698c254 = h_1fe9c8964e;
         let k_e10b7fa09c = h_0e81779363;
-        let k_e1125e5175 = h_1fe9c8964e;
-        let k_e1173573c0 = h_0e81779363;
         let k_e121c59a60 = h_0e81779363;
-        let h_7422567925 = T::c(6.0) * h_69f5aeaa97;
-        let h_90241adfc3 = h_7422567925 + h_aaa856d68a;
-        let h_3ec082225e = h_90241adfc3 * h_c0a22ca4b2;
-        let k_e12a4d12c6 = h_3ec082225e;
+        let h_c85654c6ad = T::c(6.0) * h_3766643022;
+        let h_6c0ef59630 = h_3754956b2a + h_c85654c6ad;
+        let k_e12a4d12c6 = h_6c0ef59630;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e13d2f506d = h_fc69cb6b99;
+        let k_e13f7fb9f1 = rocket_mass;
         let k_e140668402 = h_fa7e32e61d;
+        let k_e143f796ce = h_8ddbdcc1b5;
         let h_7060f13f66 = T::c(0.002777777777777778) * h_ae146feff6;
         let k_e166a2fc2b = h_7060f13f66;
         let k_e1688c919d = h_0e81779363;
+        let k_e169190a5b = h_1fe9c8964e;
         let k_e1699d8f46 = h_1fe9c8964e;
         let k_e1763dca8a = h_ed4a788427;
+        let k_e1a8e42ad0 = h_1fe9c8964e;
         let h_f8c5cfd76d = T::c(0.00018518518518518518) * h_1a60ba804c;
         let k_e1ab22d0c9 = h_f8c5cfd76d;
         let k_e1b4115480 = h_f32cd54148;
+        let k_e1bc7e2847 = h_0e81779363;
         let k_e1bdb48d79 = rocket_mass;
         let k_e1bf62cdb8 = h_30681fcf3b;
+        let k_e1c7af63cf = h_e2f9d62768;
         let k_e1d2c393a0 = h_0e81779363;
         let k_e1e3a0f7ab = h_0e81779363;
         let k_e20935f056 = rocket_mass;
@@ -15714,30 +16495,30 @@ impl<T: Real> Prepared<T> {
         let k_e25784fd24 = h_1fe9c8964e;
         let k_e25c0e2401 = h_1fe9c8964e;
         let k_e25fae0d26 = h_f723d41944;
-        let k_e25fb564c4 = h_35a805d968;
+        let k_e25fb564c4 = h_eb53bbb13a;
         let k_e2608c774d = h_4927dce37d;
         let k_e270bc49f9 = h_14bd3e67c9;
         let k_e283b1b900 = h_d3f0c6521e;
         let k_e2906ace47 = h_01c87a494a;
         let k_e2922d2bf1 = rocket_mass;
         let k_e296ea8867 = h_fb339555cd;
-        let k_e296ed8867 = h_4604118f2b;
+        let k_e296ed8867 = h_e6997e48ff;
         let k_e29de2d0a8 = h_e13bded230;
-        let k_e2a0ee456a = h_1fe9c8964e;
         let k_e2af377157 = h_0e81779363;
         let k_e2b688e85f = h_fc69cb6b99;
         let k_e2c7ca14ee = h_d1359c9968;
-        let k_e2df9f5156 = h_35ac32db74;
         let k_e303dce52c = h_45e1ce36d4;
+        let k_e30c888cad = h_1fe9c8964e;
         let k_e30e3699dd = h_14bd3e67c9;
         let k_e31b57363f = h_bf42b846d7;
+        let k_e327efe6ed = h_1fe9c8964e;
         let k_e32c75d357 = h_f32cd54148;
         let k_e330be218f = h_db4f3997c5;
         let k_e33915b3b4 = h_fc69cb6b99;
         let k_e339e0baa8 = h_0b606b693e;
         let k_e339e1baa8 = h_3a06a777b5;
         let k_e344bc0f95 = h_1458e5f575;
-        let k_e350f480e3 = h_2403d588ea;
+        let k_e350f480e3 = h_4b080660c2;
         let k_e35a0f59cc = h_0e81779363;
         let k_e35e3a5467 = h_439a625714;
         let k_e3697e3b80 = h_0e81779363;
@@ -15745,20 +16526,20 @@ impl<T: Real> Prepared<T> {
         let k_e37144836d = h_c57e2a933e;
         let k_e3774ad9da = h_4f6e71a2e4;
         let k_e379a5974d = rocket_mass;
-        let k_e37dac162d = h_1fe9c8964e;
         let k_e37fdb8804 = h_fc69cb6b99;
         let k_e386beea4d = h_fc69cb6b99;
         let k_e387291aaf = h_4f6e71a2e4;
         let k_e38b61a01e = h_e440db9e8a;
         let k_e38f303506 = h_fc69cb6b99;
         let k_e3974d50d2 = h_21922de358;
-        let k_e3a155b4b3 = rocket_mass;
         let k_e3abd5b0d7 = h_0173152e12;
+        let k_e3b0f4b20e = h_1fe9c8964e;
         let k_e3c7f234a3 = h_1fe9c8964e;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
         let k_e3d4560fb4 = h_0e81779363;
         let k_e3eed316fa = h_5249c27cc6;
+        let k_e40846138f = h_5832317bce;
         let k_e408dc9d59 = h_0e81779363;
         let k_e40900c3e7 = h_32bbf3d76a;
         let k_e42e30d656 = h_1fe9c8964e;
@@ -15773,47 +16554,58 @@ impl<T: Real> Prepared<T> {
         let k_e4603299e2 = h_0b6572ab5d;
         let k_e4634f7289 = rocket_mass;
         let k_e476be9011 = h_4f6e71a2e4;
-        let k_e478d5dc55 = h_849a5d1438;
+        let k_e478d5dc55 = h_104eb3611f;
+        let k_e481089fad = h_1fe9c8964e;
         let k_e4820afb91 = h_e440db9e8a;
         let h_1a0b05ef94 = h_919cbba54a * h_a272403f70;
         let k_e49ef9661e = h_1a0b05ef94;
         let k_e4a0171872 = h_36b281030b;
-        let h_775e232dde = T::c(0.3333333333333333) * h_6184aad7a7;
-        let k_e4c7ca6ad2 = h_775e232dde;
+        let h_ffc9e5698e = T::c(0.3333333333333333) * h_3775c24157;
+        let k_e4c7ca6ad2 = h_ffc9e5698e;
         let k_e4ccf296a2 = h_a310ad7917;
         let k_e4d556fcf9 = h_0c6601f26d;
-        let k_e4d91fefb7 = h_35a805d968;
+        let k_e4d91fefb7 = h_eb53bbb13a;
         let k_e4e2b0e837 = h_30681fcf3b;
+        let h_c4d402a322 = h_f89e6fc9b3 * h_fcb326f179;
+        let k_e4eff65be1 = h_c4d402a322;
         let k_e4f0648dc7 = h_a78c525189;
+        let k_e4f1d2c74b = h_1fe9c8964e;
+        let k_e4fc490b00 = h_8ddbdcc1b5;
         let k_e4ff1c8230 = pivot_z;
         let k_e508d8a242 = h_fc69cb6b99;
         let k_e52a7e61d9 = h_0e81779363;
+        let k_e53641f788 = h_6881798312;
+        let k_e53f940051 = h_5832317bce;
         let k_e545703fc9 = h_21e4471d26;
+        let k_e55d9d430b = h_1da98d1ef8;
+        let k_e568c9494f = h_0e81779363;
         let k_e56d0f188a = rocket_mass;
+        let k_e578e2fd4c = h_35ac32db74;
         let h_fd71f25e6b = T::c(0.05) * h_54cdde9989;
         let k_e57a0f12f1 = h_fd71f25e6b;
         let k_e58701af95 = h_5043f15532;
         let k_e598cd0b3b = h_0e81779363;
         let k_e5a48b1a6e = h_5738f990b6;
-        let k_e5bee10670 = h_0e81779363;
         let k_e5c8c2988d = h_e13bded230;
         let k_e5db917243 = rocket_mass;
         let k_e5dccff5ab = h_e3a5ff66aa;
-        let h_7edee5e4c1 = -(h_f0d3c46966);
-        let k_e5eb0af87c = h_7edee5e4c1;
+        let k_e5e6e35422 = h_532b717602;
+        let h_06d434bd48 = -(h_6aa39a5c68);
+        let k_e5eb0af87c = h_06d434bd48;
         let k_e5feaeeaca = h_0c6601f26d;
         let k_e62889e57c = h_aa3c533991;
-        let h_0bfe14d4e1 = T::c(0.007142857142857143) * h_84b7552d3a;
-        let k_e62a707071 = h_0bfe14d4e1;
+        let h_d8030ee0ef = T::c(0.007142857142857143) * h_c19e119c8c;
+        let k_e62a707071 = h_d8030ee0ef;
         let k_e62e1a13f0 = h_9ffe4d7c86;
         let k_e62f487817 = h_11dac7b477;
+        let k_e633553e21 = h_1fe9c8964e;
         let k_e63a7756ee = h_376838e911;
         let k_e63c9d814c = pivot_x;
         let k_e660b975aa = h_e13bded230;
+        let k_e661ef9139 = h_fc69cb6b99;
         let k_e66cfb0c86 = h_0e81779363;
         let h_0dc425f324 = h_160e238d22 * h_719bac2055;
         let k_e67781c9a7 = h_0dc425f324;
-        let k_e68e1587bd = h_fc69cb6b99;
         let k_e6905b98f7 = h_35ac32db74;
         let k_e691341c12 = h_1fe9c8964e;
         let k_e6a185e140 = h_4f6e71a2e4;
@@ -15828,68 +16620,76 @@ impl<T: Real> Prepared<T> {
         let k_e6fdc902ee = h_d2a4c67540;
         let k_e71e840ee3 = h_8918125f3c;
         let k_e73df69bca = h_0e81779363;
+        let k_e741ee9715 = h_4f6e71a2e4;
         let k_e748e630f6 = h_1fe9c8964e;
-        let k_e75d29a51c = h_35a805d968;
+        let k_e75d29a51c = h_eb53bbb13a;
         let h_bfd155a2af = T::c(0.0031746031746031746) * h_d5a96b82ca;
         let k_e772bec18b = h_bfd155a2af;
         let k_e772c0c18b = h_a94d7be2da;
         let k_e772c1c18b = h_952ef23a82;
-        let k_e772c3c18b = h_cd6ec37b3c;
+        let k_e772c3c18b = h_639da08cc3;
         let k_e7766d7458 = h_68e780515a;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7a66c54e1 = h_0e81779363;
+        let k_e7ac8338a8 = h_0a6ec462ff;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
         let k_e7bb81227c = h_1fe9c8964e;
         let k_e7c1032dc9 = h_68e780515a;
+        let k_e7c63cbcf3 = h_35ac32db74;
         let k_e7c79ae598 = h_c4fa5376f2;
         let h_dd647669c2 = T::c(0.5) * h_615a93b381;
         let k_e7d62a6cf3 = h_dd647669c2;
-        let k_e7dfc40726 = h_1fe9c8964e;
         let k_e7e2484dc7 = h_87d2343fff;
         let k_e7f40bd470 = rocket_mass;
         let h_2a3339c6a5 = T::c(0.002380952380952381) * h_cbd4e44225;
         let k_e7f56860c9 = h_2a3339c6a5;
-        let k_e7fea051ee = h_35a805d968;
+        let k_e7fea051ee = h_eb53bbb13a;
+        let k_e808864492 = h_1da98d1ef8;
         let k_e80e5fa598 = h_7e2b8bbce4;
+        let k_e81dcc1f3d = h_0e81779363;
         let k_e82f9a1e9f = h_5770be6412;
         let k_e83197e800 = h_1fe9c8964e;
         let k_e83ab12cc2 = h_e440db9e8a;
+        let k_e842167bd1 = h_1fe9c8964e;
+        let k_e85c4adfbc = h_6881798312;
         let k_e87533c9ed = h_fcc68df7f1;
+        let k_e87b540aee = h_1fe9c8964e;
         let k_e884b2daf9 = h_d17cff98a2;
+        let k_e89b7e3dba = h_8ddbdcc1b5;
         let k_e8adafc70a = h_c57e2a933e;
         let k_e8cc2ab789 = h_68a68f3003;
         let k_e8d870733c = rocket_mass;
         let k_e8f1d893bd = girder_stiffness;
         let k_e9090d1567 = h_21fec26ceb;
-        let k_e90c922bb2 = h_c1d6640ec3;
-        let k_e91a558ded = h_06cf6afc9a;
-        let k_e91a568ded = h_c7481e15fe;
+        let k_e90c922bb2 = h_47cdd5f329;
+        let k_e91a558ded = h_c0a83aec78;
+        let k_e91a568ded = h_50cc29dd68;
         let k_e91a578ded = h_d542f11f31;
         let k_e91a588ded = h_27add7c6f2;
         let k_e91bccc471 = h_e0b5535004;
         let k_e94f56549f = rocket_mass;
+        let k_e950a92f48 = h_efd80b25f5;
         let k_e95148a132 = h_e0dc533c25;
         let h_702903e179 = h_73c30a36ab * h_d0414fcf66;
         let k_e95e3ada6e = h_702903e179;
+        let h_c86d69b13d = h_1ffe9589a5 * h_fcb326f179;
+        let k_e973b51657 = h_c86d69b13d;
         let k_e97ab564ec = h_1fe9c8964e;
         let k_e98e77af89 = h_7e0c3383e6;
         let k_e99ee1e48c = h_bf42b846d7;
         let k_e9bbf633d0 = rocket_mass;
         let k_e9c22e5aff = h_14bd3e67c9;
         let k_e9c933af67 = h_36b281030b;
-        let k_e9cc17c54e = h_1fe9c8964e;
-        let k_e9e77ca19f = h_1fe9c8964e;
         let k_e9eb327cd8 = h_0e81779363;
+        let k_e9ee60e174 = h_6881798312;
         let k_e9fec578a2 = h_1fe9c8964e;
-        let k_ea10f05a01 = h_35ac32db74;
         let h_8f3cab74d6 = h_7fe5bc33dc * h_fadc29f1e4;
         let k_ea172390fe = h_8f3cab74d6;
         let k_ea2626b44b = rocket_mass;
-        let k_ea2c26fb99 = h_1fe9c8964e;
         let k_ea3009ffb3 = h_7d0f1c69d2;
-        let k_ea3be3144e = h_35a805d968;
+        let k_ea3be3144e = h_eb53bbb13a;
         let k_ea45958062 = h_5043f15532;
         let k_ea494d2ecb = h_55dc08d122;
         let h_97b7982916 = h_469b1f611c * h_f95a41e4f7;
@@ -15899,7 +16699,6 @@ impl<T: Real> Prepared<T> {
         let k_ea534e4dcc = h_a56d6eca29;
         let k_ea53504dcc = h_e4e1dfedef;
         let k_ea556beec5 = h_21e4471d26;
-        let k_ea5fbfc73e = h_fc69cb6b99;
         let k_ea7379b339 = h_fcc68df7f1;
         let k_ea7b1ad917 = h_0cedb48a9d;
         let k_ea80a59228 = h_0e81779363;
@@ -15911,20 +16710,24 @@ impl<T: Real> Prepared<T> {
         let k_eab03e89c5 = h_fed14a3e65;
         let k_eab03f89c5 = h_f490559b3d;
         let k_eab0b97970 = h_7b40b2fdf4;
-        let k_eac820c486 = h_3edaa196b4;
+        let k_eac820c486 = h_bcfd54e650;
         let k_eacfc2738a = h_a103bf06df;
         let k_eaf0639f50 = rocket_mass;
         let k_eaf179f60e = h_0e81779363;
+        let k_eb051bef70 = h_6881798312;
         let k_eb325c26e5 = h_680523816a;
-        let k_eb509e625d = h_4604118f2b;
+        let k_eb4ce1d0eb = h_35ac32db74;
+        let k_eb509e625d = h_e6997e48ff;
         let k_eb5b894048 = h_2e8bc669e9;
         let k_eb62bdae09 = h_b6fd064d9b;
         let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9305c829 = rocket_mass;
+        let k_eb946c6997 = h_5832317bce;
         let k_eb9b3c3fef = h_c57e2a933e;
         let k_eb9bc41a2a = h_ecefdf1771;
-        let k_eba0208398 = h_fa5a6f9328;
-        let k_ebc20cb9eb = h_35a805d968;
+        let k_eba0208398 = h_defaf12507;
+        let k_eba838a378 = h_8ddbdcc1b5;
+        let k_ebc20cb9eb = h_eb53bbb13a;
         let k_ebcb0d7e66 = h_e13bded230;
         let k_ebccf7ab5b = h_e073948109;
         let k_ebd0be25ae = rocket_mass;
@@ -15934,58 +16737,58 @@ impl<T: Real> Prepared<T> {
         let k_ebe1acacfa = h_0e81779363;
         let k_ebff698ec5 = h_1fe9c8964e;
         let k_ec1705d039 = h_6f06764a07;
-        let k_ec1be793cd = h_1fe9c8964e;
         let k_ec20b54f76 = h_0e81779363;
         let h_8e6450c4d8 = chassis_mass * cm_height;
         let h_edab4337ca = gravity * h_8e6450c4d8;
         let k_ec3b1cb028 = h_edab4337ca;
         let k_ec3b809b60 = h_36b281030b;
         let k_ec462419bb = h_f723d41944;
-        let k_ec4e9cefe1 = h_1fe9c8964e;
-        let k_ec4eb90a06 = h_1fe9c8964e;
         let k_ec4f0a3eca = h_652e9ea77f;
+        let k_ec583a6cfc = h_1fe9c8964e;
         let k_ec62901fbe = h_1fe9c8964e;
         let k_ec631b6ac9 = h_adf94cd3c4;
+        let k_ec6c2254d4 = h_fc69cb6b99;
         let k_ec72075ab6 = h_07915b0ca8;
         let k_ec74b136a5 = h_36b281030b;
         let k_ec8601cdfa = rocket_mass;
         let k_eca312d0f6 = h_1fe9c8964e;
-        let k_ecbcc6884d = h_1fe9c8964e;
         let h_bbf34bcec3 = h_445ac66ced * h_b0986e2fe9;
         let k_ecc58672f7 = h_bbf34bcec3;
         let h_9087410b88 = h_1068cd5df4 * h_445ac66ced;
         let k_ecc58b72f7 = h_9087410b88;
         let h_a5969a852c = h_445ac66ced * h_a49ed7322c;
         let k_ecc58c72f7 = h_a5969a852c;
-        let h_ce932d8701 = h_445ac66ced * h_f3cc4d168e;
-        let k_ecc58d72f7 = h_ce932d8701;
+        let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
+        let k_ecc58d72f7 = h_8218cd2577;
         let k_ecd5583adf = h_0c6601f26d;
-        let k_ecd77f1e09 = h_35a805d968;
+        let k_ecd77f1e09 = h_eb53bbb13a;
         let k_ecf9208f83 = h_c57e2a933e;
-        let k_ed0984a74e = h_63849d1cab;
+        let k_ed0984a74e = h_bb5b4e51d5;
         let k_ed17c00778 = h_e86751510a;
         let k_ed1a4f1006 = h_0e81779363;
         let k_ed1ab84d94 = h_1fe9c8964e;
         let h_218001fbea = ground_stiffness * h_2be58a67af;
         let k_ed3426c91d = h_218001fbea;
         let k_ed4b9d49c9 = h_a8863a77ea;
+        let k_ed51adb9aa = h_0e81779363;
         let k_ed65c645eb = h_1fe9c8964e;
         let k_ed6712da94 = h_1fe9c8964e;
         let k_ed7f2b37fb = h_0e81779363;
         let k_ed858bf8ac = h_fc69cb6b99;
         let k_ed88b83d99 = h_149cd765e5;
         let k_ed932b081a = h_0e81779363;
-        let k_edc439ce50 = h_0e81779363;
+        let k_ed972f1922 = h_efd80b25f5;
+        let k_ed99bb34e7 = rocket_mass;
+        let k_ed9c032ac9 = h_6881798312;
         let k_edc809c9ce = h_0e81779363;
         let k_edea53e326 = h_4f6e71a2e4;
         let k_edfbe8879a = h_c57e2a933e;
         let k_edfc936ab8 = h_e440db9e8a;
-        let k_edff65351f = h_35a805d968;
+        let k_edff65351f = h_eb53bbb13a;
         let k_ee0501b637 = h_6e328098a7;
         let k_ee1c099e89 = h_14bd3e67c9;
-        let h_657dddf532 = T::c(-0.016666666666666666) * h_1892f58836;
-        let k_ee3e0eaf51 = h_657dddf532;
-        let k_ee5d4536c5 = h_0e81779363;
+        let h_338eb179f5 = T::c(-0.016666666666666666) * h_945a3ebede;
+        let k_ee3e0eaf51 = h_338eb179f5;
         let k_ee5f802e8b = pivot_z;
         let k_ee621a7f93 = h_0e81779363;
         let k_ee643a87ba = h_c4fa5376f2;
@@ -15994,25 +16797,29 @@ impl<T: Real> Prepared<T> {
         let k_ee78d74fc8 = h_d16e7331ff;
         let k_ee9cc9f8be = h_6d86ecf403;
         let k_ee9f42c7a1 = h_0e81779363;
+        let k_eea046b540 = h_1da98d1ef8;
         let k_eea72d31b2 = h_a310ad7917;
         let k_eeaabe681d = h_35ac32db74;
         let k_eeb39407cd = h_d70c16d9fd;
         let k_eebf6a37e6 = h_c57e2a933e;
         let k_eec627c560 = h_4f6e71a2e4;
-        let k_eede404e07 = h_fc69cb6b99;
-        let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
-        let k_eeed68a406 = h_0f1dc08e02;
+        let k_eed4b9340a = h_c27bbaa631;
+        let k_eee504ab8a = h_425cc2405d;
+        let k_eee62d3b90 = h_1fe9c8964e;
+        let h_1c9d1056fb = T::c(0.16666666666666666) * h_1f2636173d;
+        let k_eeed68a406 = h_1c9d1056fb;
         let k_eefeb9293f = h_0e81779363;
         let k_ef0ef0cad8 = h_0e81779363;
-        let k_ef3936bce4 = h_c1d6640ec3;
+        let k_ef3936bce4 = h_47cdd5f329;
         let k_ef3a37b3f5 = h_d2cf5937f4;
         let k_ef3a8783ad = h_c57e2a933e;
-        let k_ef51d518d5 = h_1fe9c8964e;
         let k_ef5330ab76 = h_1fe9c8964e;
+        let k_ef5c0d6281 = h_5832317bce;
+        let k_ef72d10522 = h_1fe9c8964e;
         let k_ef839286a3 = h_b6fd064d9b;
         let k_ef839386a3 = h_ae24faad01;
         let k_ef839586a3 = h_3e98f19761;
-        let k_ef839886a3 = h_163daefc3b;
+        let k_ef839886a3 = h_297b7aeb3b;
         let k_ef84e6b680 = h_0e81779363;
         let k_ef8d286309 = h_4f6e71a2e4;
         let k_ef90237ced = h_0e81779363;
@@ -16024,10 +16831,10 @@ impl<T: Real> Prepared<T> {
         let k_efabf9df4b = rocket_mass;
         let k_efbd0ffb3c = h_c57e2a933e;
         let k_efc6c1d934 = h_14bd3e67c9;
+        let k_efda349415 = h_1fe9c8964e;
         let k_efdfd73616 = h_b20aad09fe;
         let k_efee716141 = h_f9c32c44b4;
         let k_eff5015cf9 = h_c57e2a933e;
-        let k_effbd563c3 = h_1fe9c8964e;
         let k_f012f97c48 = h_1fe9c8964e;
         let k_f01529cf37 = h_d55def9027;
         let k_f0152acf37 = h_14499f08a0;
@@ -16036,16 +16843,18 @@ impl<T: Real> Prepared<T> {
         let k_f025c64170 = h_024bef8227;
         let k_f025c74170 = h_024bef8227;
         let k_f025c84170 = h_6edc89f021;
-        let k_f03d900466 = h_1fe9c8964e;
         let k_f05310ec05 = rocket_mass;
         let k_f05ee748f2 = h_bcaa8d1793;
         let k_f05f94d891 = rocket_mass;
+        let k_f064b4f9e5 = h_1fe9c8964e;
         let k_f06c0e2337 = h_0e81779363;
+        let k_f0718f153d = h_1fe9c8964e;
         let k_f0985d532f = h_ded2308648;
-        let k_f0b787d76d = h_c1d6640ec3;
+        let k_f0b787d76d = h_47cdd5f329;
         let k_f0c1eba77f = h_1fe9c8964e;
         let k_f0cb11ec58 = h_b9ec79ac25;
         let k_f0d2b85be1 = h_ed4a788427;
+        let k_f0d2dd7844 = h_1fe9c8964e;
         let k_f0d6a4af8d = h_e9749bbabc;
         let k_f0d8299a92 = h_bf42b846d7;
         let k_f0ec9c1c57 = h_45b443cda4;
@@ -16058,21 +16867,23 @@ impl<T: Real> Prepared<T> {
         let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
         let h_454adc84dc = h_11b068d15e * h_28c496f748;
         let k_f12d6d8d91 = h_454adc84dc;
-        let k_f12d6f8d91 = h_743bc58505;
+        let k_f12d6f8d91 = h_265848e8ff;
         let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
         let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
         let k_f12d708d91 = h_a84f32ecbc;
         let k_f12d728d91 = h_0755ca5e96;
+        let k_f12d85e531 = h_56bb665b96;
         let k_f1334615f7 = pivot_z;
         let k_f145e5a2f3 = h_1fe9c8964e;
         let k_f159c4c1ca = h_fc69cb6b99;
         let k_f163d2ea91 = h_0d574c00b7;
+        let k_f169b1e25e = h_14bd3e67c9;
+        let k_f16e1dc9e2 = h_8ddbdcc1b5;
         let k_f178dcb715 = h_0e81779363;
-        let k_f18a60c1a8 = h_1fe9c8964e;
         let k_f18ebf4675 = rocket_mass;
-        let k_f196e3b62f = h_c1d6640ec3;
+        let k_f196e3b62f = h_47cdd5f329;
         let k_f1ab2ce7c8 = h_0755ca5e96;
-        let k_f1ab2de7c8 = h_743bc58505;
+        let k_f1ab2de7c8 = h_265848e8ff;
         let h_31d0a25346 = h_5ee43fae43 + h_da1c11afb7;
         let h_c957fd77ed = h_31d0a25346 * h_9c6b370bd3;
         let k_f1ab2ee7c8 = h_c957fd77ed;
@@ -16083,18 +16894,19 @@ impl<T: Real> Prepared<T> {
         let k_f1ab2fe7c8 = h_565520e7b9;
         let k_f1af14651c = h_7d0f1c69d2;
         let k_f1b5272bd4 = h_ed4a788427;
+        let k_f1b6820615 = h_ae8d9da7a4;
         let k_f1bf398ecd = h_1fe9c8964e;
         let k_f1cd1bdf1e = h_14bd3e67c9;
-        let k_f1cda14dec = h_1fe9c8964e;
         let k_f1ddaf6670 = h_e440db9e8a;
-        let k_f1e0cc4507 = h_1fe9c8964e;
         let k_f1e4744bf1 = h_0560d9258f;
-        let k_f1e7febc43 = rocket_mass;
+        let h_baa711eb30 = h_81863e3c45 * h_a7e676ea88;
+        let k_f1f04a360b = h_baa711eb30;
         let k_f1fc5cc384 = rocket_mass;
         let k_f212649628 = h_e440db9e8a;
-        let k_f2169f5471 = h_657dddf532;
-        let k_f21b7cc79c = h_0e81779363;
+        let k_f2169f5471 = h_338eb179f5;
         let k_f21c74fcf0 = h_967e269873;
+        let k_f22730f249 = h_1fe9c8964e;
+        let k_f22b2493cf = h_1fe9c8964e;
         let k_f22dcca0a3 = h_5a70d07437;
         let k_f233639235 = h_fb8db5174f;
         let k_f234a96ec0 = h_664ae77ea8;
@@ -16105,35 +16917,37 @@ impl<T: Real> Prepared<T> {
         let h_a93d74c9ca = h_16bb0c2146 * h_51b1c11da3;
         let h_2f80d6f58c = T::c(0.16666666666666666) * h_a93d74c9ca;
         let k_f256e709e3 = h_2f80d6f58c;
-        let k_f26b0e943a = h_1fe9c8964e;
-        let k_f282f3ea23 = h_1fe9c8964e;
+        let k_f2684bba6c = h_4f6e71a2e4;
         let k_f28b089d45 = h_0e81779363;
-        let k_f29658d3ee = h_84d361f065;
+        let k_f29658d3ee = h_76ed16e3d7;
         let k_f29659d3ee = h_86422b7cd6;
         let k_f2965bd3ee = h_5738f990b6;
         let k_f2965ed3ee = h_7833f6f99f;
-        let h_d7bd1a37be = T::c(18.0) * h_d16e7331ff;
-        let h_284131f8eb = h_81834d39cc + h_d7bd1a37be;
-        let h_d33106cd8f = h_284131f8eb * h_c0a22ca4b2;
-        let k_f298cb6260 = h_d33106cd8f;
+        let h_d72e8f0ba5 = T::c(18.0) * h_e26dcacbd0;
+        let h_17ec2b5a2e = h_d72e8f0ba5 + h_ed7de3c55a;
+        let k_f298cb6260 = h_17ec2b5a2e;
         let k_f29ef41453 = rocket_mass;
-        let k_f2accf0b2a = h_14e85f0851;
+        let k_f2accf0b2a = h_56f3f6abbe;
         let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2ded64376 = h_e13bded230;
         let k_f2e145e6bf = h_1fe9c8964e;
         let k_f2e7ccb2fc = h_2cb252c774;
+        let k_f2ebb30610 = h_1fe9c8964e;
         let k_f2fdd562ff = rocket_mass;
+        let k_f3094ea7a2 = rocket_mass;
         let k_f30d2b7da1 = h_c57e2a933e;
         let k_f3226db03a = rocket_mass;
         let h_50917ccb2b = h_7e8987e6a7 * h_80cd4a04b2;
         let k_f32d2159eb = h_50917ccb2b;
+        let k_f32ea44e89 = h_0e81779363;
         let k_f32fac1cbe = h_36b281030b;
         let k_f33752c730 = h_0e81779363;
         let k_f340a26faa = h_0e81779363;
         let k_f3490587d4 = h_21e4471d26;
         let k_f36bd7b6e9 = h_df58037708;
-        let k_f3725ca6ca = h_35a805d968;
+        let k_f3725ca6ca = h_eb53bbb13a;
+        let k_f372ff01de = h_1da98d1ef8;
         let k_f37661d998 = h_d220f4ca16;
         let h_18f1870b3a = T::c(5.0) * h_9c8f14066d;
         let h_25dc8db854 = T::c(-5.0) * h_f5b612bf1d;
@@ -16144,6 +16958,7 @@ impl<T: Real> Prepared<T> {
         let k_f37664d998 = h_3b59f7560a;
         let k_f37666d998 = h_a4483d479f;
         let k_f37667d998 = h_0efb6fad4a;
+        let k_f387805071 = h_c27bbaa631;
         let k_f388b5cd7c = rocket_mass;
         let k_f39f1d2b94 = h_f32cd54148;
         let k_f39fd44b6d = h_be6940a1c1;
@@ -16157,15 +16972,15 @@ impl<T: Real> Prepared<T> {
         let h_bfa8791bc2 = T::c(-0.0015873015873015873) * h_25b131724f;
         let k_f3c0e4d281 = h_bfa8791bc2;
         let k_f3c0e9d281 = h_d14f7bf533;
+        let k_f3c85d378d = h_0e81779363;
         let k_f3cdddabcd = h_0e81779363;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_405fd3c76b = T::c(-36.0) * h_48045c1351;
-        let h_4739321d95 = h_405fd3c76b + h_d7bd1a37be;
-        let h_dd817df8be = h_4739321d95 * h_c0a22ca4b2;
-        let k_f3d5bca868 = h_dd817df8be;
-        let k_f3e8017546 = h_0e81779363;
+        let h_f359e030ca = h_2b062210a1 * h_3465344359;
+        let h_89b66a8cde = h_d72e8f0ba5 + h_f359e030ca;
+        let k_f3d5bca868 = h_89b66a8cde;
+        let k_f3ebca7687 = h_1fe9c8964e;
+        let k_f3ebd1a068 = h_1fe9c8964e;
         let k_f3f6cba537 = h_9f6c29308b;
-        let k_f4074546b6 = h_1fe9c8964e;
         let h_c141a87293 = T::c(0.5) * h_ca355debad;
         let k_f41070ea3a = h_c141a87293;
         let k_f4266a6202 = h_35ac32db74;
@@ -16174,17 +16989,22 @@ impl<T: Real> Prepared<T> {
         let k_f45f27a751 = h_fcc68df7f1;
         let k_f462dc8db5 = h_36b281030b;
         let k_f47213da26 = h_0e81779363;
+        let k_f4741528f2 = h_1fe9c8964e;
         let h_b875096021 = T::c(-0.002777777777777778) * h_6e70773044;
         let k_f4789d183d = h_b875096021;
         let k_f481f16c4c = h_0e81779363;
-        let k_f489a7fecd = h_993debab13;
+        let k_f489a7fecd = h_fdd2bb4fc7;
         let k_f48d5cbf71 = h_763baa1278;
         let k_f48f498680 = h_18cdfcdc85;
+        let k_f492ffefd3 = h_532b717602;
+        let k_f49d3a4b05 = h_6881798312;
         let k_f4abb0fbec = h_a78c525189;
         let k_f4cb9c14f8 = h_2f100d3c52;
+        let k_f4cd9982ff = h_1fe9c8964e;
         let k_f4d9b47510 = rocket_mass;
         let k_f4db6e0934 = h_1fe9c8964e;
         let k_f4de0ae233 = h_8d885cd1f4;
+        let k_f4e093c57c = h_1fe9c8964e;
         let k_f4f0ad158e = h_e14fd72b95;
         let k_f5066fe995 = h_0e81779363;
         let k_f511bb72a9 = h_c57e2a933e;
@@ -16192,13 +17012,12 @@ impl<T: Real> Prepared<T> {
         let k_f521aca280 = h_21e4471d26;
         let k_f52af9776e = h_c57e2a933e;
         let k_f52e0ab92d = h_0e81779363;
+        let k_f52e3684b8 = h_6881798312;
         let k_f544644dba = h_30681fcf3b;
         let k_f544b53840 = h_4f6e71a2e4;
-        let k_f5501562dc = h_1fe9c8964e;
         let k_f573abf068 = rocket_mass;
         let k_f5770de2ff = h_0e81779363;
         let k_f57b66f78f = h_abb1cc3518;
-        let k_f5808abbe2 = h_1fe9c8964e;
         let k_f597bbddc1 = h_806a0944a5;
         let k_f597bf05d2 = rocket_mass;
         let k_f59b31588e = h_0e81779363;
@@ -16212,40 +17031,44 @@ impl<T: Real> Prepared<T> {
         let k_f5b5019703 = h_9c4d745103;
         let k_f5b5029703 = h_3508bd028b;
         let k_f5beb7a170 = h_0e81779363;
+        let k_f5ccfb72b0 = h_fc69cb6b99;
         let k_f5dbc1ca75 = h_f32cd54148;
         let k_f5dc220719 = h_0e81779363;
+        let k_f5e361d973 = h_1fe9c8964e;
         let k_f5f0f4620a = h_4f6e71a2e4;
         let k_f5f82dd17b = h_c57e2a933e;
         let k_f5fda0b3b6 = h_e440db9e8a;
         let k_f60bc46601 = h_0e81779363;
-        let k_f615dd67d4 = h_cda95fe96d;
+        let k_f615dd67d4 = h_010d0f7df8;
         let k_f61f585394 = rocket_mass;
+        let k_f6270e5959 = h_1fe9c8964e;
         let k_f6364bcd9d = h_e87398c5e2;
-        let h_ccfcf26e88 = h_2c02c052bf * ramp_support;
-        let h_99cd7cfdec = h_ccfcf26e88 + h_e06b65da08;
-        let h_b78caa6d8d = h_99cd7cfdec * h_f8cff2ec95;
-        let k_f63ef1569b = h_b78caa6d8d;
+        let h_8aa2738361 = h_6916c0587d * h_ca7438a34b;
+        let h_e12c48aa52 = h_63d148f2fe + h_8aa2738361;
+        let h_5c2b39a7c7 = h_e12c48aa52 * ramp_support;
+        let h_f9f8dd9a2b = h_5c2b39a7c7 + h_fcef7b1c5f;
+        let k_f63ef1569b = h_f9f8dd9a2b;
         let k_f63f0909ad = h_1fe9c8964e;
         let h_bcf56426ce = T::c(-0.03333333333333333) * h_985fa0c763;
         let k_f63f710f01 = h_bcf56426ce;
         let k_f6427aedd2 = h_c57e2a933e;
         let k_f64ec52a34 = h_1fe9c8964e;
         let k_f653ebf579 = h_c0e9156f04;
-        let k_f65622323c = h_4604118f2b;
+        let k_f65622323c = h_e6997e48ff;
         let k_f65623323c = h_a5e911a62e;
         let k_f65625323c = h_fb339555cd;
         let k_f65d1a7d03 = h_0560d9258f;
         let k_f66ae28846 = h_f333e14148;
+        let k_f66cbe46fe = h_6881798312;
         let k_f6756442d2 = h_36b281030b;
         let k_f67618bd8a = h_0e81779363;
-        let k_f68889ed2a = h_35a805d968;
+        let k_f68889ed2a = h_eb53bbb13a;
         let k_f68ac15c0e = h_14bd3e67c9;
-        let k_f691c09c70 = h_c1d6640ec3;
-        let k_f691faa711 = h_35a805d968;
+        let k_f691c09c70 = h_47cdd5f329;
+        let k_f691faa711 = h_eb53bbb13a;
         let k_f697b3ee5e = h_fed14a3e65;
         let k_f69c05683b = h_2a28717d63;
         let k_f69e8528a9 = h_c57e2a933e;
-        let k_f6ac9d3d51 = h_1fe9c8964e;
         let k_f6acb112eb = h_1fe9c8964e;
         let k_f6addc2275 = h_e440db9e8a;
         let k_f6c155bc3f = h_f32cd54148;
@@ -16255,15 +17078,16 @@ impl<T: Real> Prepared<T> {
         let k_f70b304e93 = h_9d04a6d471;
         let k_f70c5469e3 = h_14bd3e67c9;
         let k_f70e3de31a = h_5249c27cc6;
-        let k_f71871217d = h_1fe9c8964e;
         let k_f7269fac34 = h_b8c3783567;
         let k_f72814c9b8 = h_0e81779363;
+        let k_f72b528ad8 = h_fc69cb6b99;
+        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
+        let k_f73152cb03 = h_c2add4bcfd;
         let k_f7430d0951 = h_1fe9c8964e;
         let k_f751877bae = h_4f6e71a2e4;
-        let k_f759ba06a1 = h_fa5a6f9328;
+        let k_f759ba06a1 = h_defaf12507;
         let k_f75c08eecb = h_a78c525189;
         let k_f76aff82d6 = h_0e81779363;
-        let k_f76d65527f = h_35ac32db74;
         let k_f775dfb9f5 = h_0e81779363;
         let k_f784cfb1a4 = rocket_mass;
         let k_f7a9e6bba5 = h_1fe9c8964e;
@@ -16285,8 +17109,12 @@ impl<T: Real> Prepared<T> {
         let k_f808521d7e = h_9f6c29308b;
         let k_f80ecbd993 = h_0e81779363;
         let k_f81aa4c188 = h_e440db9e8a;
+        let k_f81ce8b352 = h_1fe9c8964e;
         let k_f8282c44ac = h_0e81779363;
         let k_f83fd658f4 = h_0e81779363;
+        let k_f85ba14577 = h_1fe9c8964e;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_f85ca64384 = h_4f59b373c5;
         let k_f85d5bd4c0 = h_15d1e0a303;
         let k_f869bcee21 = h_0e81779363;
         let k_f880e6d98b = h_e87398c5e2;
@@ -16301,57 +17129,57 @@ impl<T: Real> Prepared<T> {
         let k_f8cb9ac963 = h_3e90b964c2;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let k_f8cf7e6ef6 = h_35a805d968;
+        let k_f8cf7e6ef6 = h_eb53bbb13a;
         let k_f8db50ebb4 = rocket_mass;
         let k_f8e72f6747 = rocket_mass;
-        let k_f8ee683ca6 = h_cd6ec37b3c;
+        let k_f8ee683ca6 = h_639da08cc3;
         let k_f8ee693ca6 = h_b070fd09c6;
         let k_f8ee6a3ca6 = h_d1e26f7af6;
         let h_e68e7be7d3 = T::c(0.06666666666666667) * h_4dd8f1a942;
         let k_f8ee6b3ca6 = h_e68e7be7d3;
         let k_f90476c72b = h_0c6601f26d;
         let k_f904b58ad2 = rocket_mass;
-        let k_f913c81743 = h_1fe9c8964e;
+        let k_f919c572db = h_1fe9c8964e;
+        let k_f91a6f6bb0 = h_fc69cb6b99;
         let k_f929d4d602 = h_30681fcf3b;
         let k_f92b39a507 = h_0e81779363;
         let h_b852102f82 = T::c(-0.007142857142857143) * h_919f1138e2;
         let k_f92e84ef46 = h_b852102f82;
+        let k_f92ea2ce28 = h_8ddbdcc1b5;
         let k_f92f694a5f = h_1fe9c8964e;
         let k_f93b1becae = h_e13bded230;
         let k_f9445c85c9 = h_6e328098a7;
         let k_f9512b149a = h_0e81779363;
         let k_f958f83b53 = h_bcaa8d1793;
-        let k_f95b2a3a96 = h_14bd3e67c9;
         let k_f95f01765a = h_c57e2a933e;
         let k_f96a108e72 = rocket_mass;
         let k_f9755d8bf9 = h_5249c27cc6;
         let k_f97e833cb7 = h_20c35a82b8;
-        let k_f98f0f5ef6 = h_1fe9c8964e;
         let k_f9907e9651 = rocket_mass;
-        let k_f991329d4c = h_1fe9c8964e;
         let k_f991a64ad5 = h_1fe9c8964e;
         let k_f994c7e8ab = h_5d081d8f3f;
         let k_f99af24148 = h_dc1a7f77cf;
         let k_f9b8b5aeb8 = h_c57e2a933e;
         let k_f9be483684 = h_db941e9a01;
         let k_f9be9256a9 = h_36b281030b;
-        let k_f9d7c0f3e0 = h_0e81779363;
-        let k_f9d801a961 = h_c7481e15fe;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let k_f9c1846378 = h_8ddbdcc1b5;
+        let h_fcd56182da = h_a6d6f77c49 * h_ec1499c575;
+        let k_f9d0b2299f = h_fcd56182da;
+        let k_f9d801a961 = h_50cc29dd68;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
-        let h_b46b65e18a = gravity * h_3e3af65253;
-        let h_207eafdfab = h_9dbe4ca36b + h_a8095d87f3 + h_b46b65e18a + h_fd74b42291;
-        let k_f9d9faa03c = h_207eafdfab;
+        let h_debd2c1492 = h_7f4812e227 + h_8e6450c4d8 + h_930be219a3 + h_a1b083d044;
+        let h_15afa7e739 = gravity * h_debd2c1492;
+        let h_b9252fb120 = h_15afa7e739 + h_54007c3699 + h_a8095d87f3 + h_c02e5d6dad;
+        let k_f9d9faa03c = h_b9252fb120;
+        let k_f9eb8599c9 = h_1fe9c8964e;
         let k_f9f086f221 = h_c57e2a933e;
         let k_f9f7e70195 = h_c331d7b384;
-        let h_0f03ee3125 = h_16ba14c4a8 * ramp_support;
-        let h_8946ccbffe = h_445ac66ced * h_e6378fb974;
-        let h_ba3739ba6c = h_0f03ee3125 + h_8946ccbffe;
-        let h_c6de6bb4e8 = h_ba3739ba6c * h_c0a22ca4b2;
-        let k_fa15243ec8 = h_c6de6bb4e8;
-        let k_fa1e7a4b31 = h_dd817df8be;
+        let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
+        let h_fb900d028e = h_0dfa16bbbd * h_445ac66ced;
+        let h_17e199c431 = h_c279506a9a + h_fb900d028e;
+        let k_fa15243ec8 = h_17e199c431;
+        let k_fa1e7a4b31 = h_89b66a8cde;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
@@ -16364,8 +17192,9 @@ impl<T: Real> Prepared<T> {
         let k_fa5a40e4c3 = h_0e81779363;
         let k_fa64295840 = h_4f6e71a2e4;
         let k_fa6d4c7a5e = h_a4c113b7e6;
-        let k_fa71d956a7 = h_35a805d968;
+        let k_fa71d956a7 = h_eb53bbb13a;
         let k_fa7256cd20 = h_0e81779363;
+        let k_fa731fc2bb = h_0e81779363;
         let k_fa83c012d4 = h_0755ca5e96;
         let k_fa874373fe = h_3ebd0d1629;
         let k_fa874573fe = h_9b880d2e26;
@@ -16386,9 +17215,10 @@ impl<T: Real> Prepared<T> {
         let k_faa4a15f3f = h_0e81779363;
         let k_faa54098a7 = h_c7eedebe8e;
         let k_fab6348500 = h_28785c973a;
-        let k_fadac9146f = h_346c4c4149;
+        let k_fadac9146f = h_3e474953be;
         let k_fadacc146f = h_9ffe4d7c86;
         let k_fae5890809 = h_0e81779363;
+        let k_faed078015 = h_1fe9c8964e;
         let k_fafbff2fa2 = h_36b281030b;
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_fb03f3b7f6 = h_0dd1abc304;
@@ -16401,21 +17231,26 @@ impl<T: Real> Prepared<T> {
         let k_fb51c6c610 = h_21e4471d26;
         let k_fb530cc844 = h_14bd3e67c9;
         let k_fb55b2975b = h_c57e2a933e;
+        let k_fb7493ceb6 = h_0e81779363;
         let k_fb76eb143b = h_4f6e71a2e4;
         let k_fb796170d8 = h_36b281030b;
         let k_fb7c981f3f = rocket_mass;
         let k_fb91d3a513 = h_1fe9c8964e;
         let k_fb92e67597 = h_0e81779363;
+        let k_fba044a699 = h_1fe9c8964e;
+        let k_fba821110b = h_1fe9c8964e;
+        let k_fbabd6c75e = h_1fe9c8964e;
         let k_fbb6390319 = h_6e328098a7;
         let k_fbc03feabd = h_ccbed13ec8;
         let k_fbc055063c = rocket_mass;
         let k_fbc8c1a092 = h_0e81779363;
+        let k_fbcb5391b1 = h_1fe9c8964e;
         let h_cb8ea66141 = T::c(0.16666666666666666) * h_4ca12678c0;
         let k_fbcc1c0f32 = h_cb8ea66141;
         let k_fbcd0cb1c8 = h_0e81779363;
         let k_fbeec7655f = h_f9fc668ce4;
-        let h_fca8e0cc42 = -(h_1aa7b1a37e);
-        let k_fbef89d92a = h_fca8e0cc42;
+        let h_4ee4c3f3f4 = -(h_890be32ced);
+        let k_fbef89d92a = h_4ee4c3f3f4;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc2edec71f = h_1fe9c8964e;
         let k_fc56f3c9e8 = h_c57e2a933e;
@@ -16425,15 +17260,17 @@ impl<T: Real> Prepared<T> {
         let k_fc75089655 = h_f723d41944;
         let k_fc7a5c9c21 = h_4f6e71a2e4;
         let k_fc83e03a0e = h_1fe9c8964e;
-        let k_fc8986e458 = h_c1d6640ec3;
+        let k_fc8986e458 = h_47cdd5f329;
         let k_fc8dbc43a2 = h_0e81779363;
         let k_fca38f0d34 = rocket_mass;
+        let k_fcad41605f = h_48ed08adf3;
         let k_fcb53837ce = h_1fe9c8964e;
         let k_fcd3594a39 = h_1fe9c8964e;
         let k_fcdc284585 = h_14bd3e67c9;
         let k_fce583dcb4 = rocket_mass;
         let k_fce9a3caf5 = rocket_mass;
-        let h_976271dd41 = T::c(24.0) * h_42362561ea;
+        let k_fcf17285ff = h_8ddbdcc1b5;
+        let k_fd11410ac0 = h_8ddbdcc1b5;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -16451,16 +17288,15 @@ impl<T: Real> Prepared<T> {
         let h_55c2bdae81 = h_3c1325540e * ramp_support;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
-        let h_0f77864f21 = h_4d447ee8fd + h_5c4f044d50;
-        let h_f3778db2c4 = h_0f77864f21 * h_0ff00f4e4f;
-        let h_07000510e4 = h_976271dd41 + h_f3778db2c4;
-        let h_69c0a22e84 = h_07000510e4 * ramp_support;
-        let h_a0ee69735c = T::c(4.0) * h_6aa64b5f4a;
-        let h_9006eb0704 = h_69c0a22e84 + h_a0ee69735c;
-        let h_8a4d10a204 = h_9006eb0704 * h_f8cff2ec95;
-        let h_58059e9f8a = T::c(-36.0) * h_0735d39b9b * h_6470360c92;
+        let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
+        let h_fb74ef0b68 = h_50ff316469 * h_c5e9027b04 * h_f8cff2ec95;
+        let h_d8bf84b516 = h_c4d4f1ae84 + h_fb74ef0b68;
+        let h_1164dc2427 = h_0ff00f4e4f * h_d8bf84b516;
+        let h_b421313f79 = T::c(24.0) * h_09e041aa96 * h_c5e9027b04;
+        let h_3899aeeb57 = h_1164dc2427 + h_b421313f79;
+        let h_8526b3c3ac = h_3899aeeb57 * ramp_support;
+        let h_c445b7fbf3 = h_e9a8ac71da * h_f35116e773;
+        let h_5f781a704f = T::c(36.0) * h_0735d39b9b * h_bfff1cbed3;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
         let h_a321e002ef = h_3a7b8c95ba * ramp_length;
@@ -16474,31 +17310,31 @@ impl<T: Real> Prepared<T> {
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
-        let h_c61a0cbea9 = h_58059e9f8a + h_6e9e388f2b;
-        let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
-        let h_c770c1263f = h_0735d39b9b * h_eb42354466;
-        let h_bd063c3e30 = h_67bba4a815 + h_c770c1263f;
-        let h_fe594f94c9 = h_bd063c3e30 * h_f8cff2ec95;
-        let h_6397701ad2 = h_b8d388ec50 + h_fe594f94c9;
-        let h_e0f46577d4 = h_6397701ad2 * ramp_length;
-        let h_b5f91345f6 = h_8a4d10a204 + h_e0f46577d4;
-        let k_fd2d014617 = h_b5f91345f6;
+        let h_7de60c548b = T::c(-36.0) * h_c4d4f1ae84;
+        let h_4f5aa078bf = h_6e9e388f2b + h_7de60c548b;
+        let h_db4686ae44 = h_4f5aa078bf * ramp_length;
+        let h_30590cfee9 = h_5f781a704f + h_b5d24255d9 + h_db4686ae44;
+        let h_cf401c5aa9 = h_30590cfee9 * ramp_length;
+        let h_d888ed2388 = h_8526b3c3ac + h_c445b7fbf3 + h_cf401c5aa9;
+        let k_fd2d014617 = h_d888ed2388;
+        let k_fd3975a4fd = rocket_mass;
         let k_fd412c4015 = h_5b5573dfce;
         let k_fd412d4015 = h_86422b7cd6;
         let k_fd412e4015 = h_9b880d2e26;
         let k_fd41334015 = h_2986915827;
+        let k_fd4a454024 = h_1fe9c8964e;
         let k_fd5a1a1a4d = h_fc69cb6b99;
         let k_fd6779bc32 = h_c57e2a933e;
+        let k_fd83689b5f = h_0e81779363;
         let k_fd84ac5df1 = h_c51b06fcd5;
-        let k_fd92469fdf = h_1fe9c8964e;
         let k_fd97c65bf5 = h_4f6e71a2e4;
         let k_fd98965e31 = h_6cfff8329e;
         let k_fda2d8f8cf = h_0e81779363;
+        let k_fda785b6c3 = h_0e81779363;
         let k_fda7bbf1cb = h_1fe9c8964e;
         let k_fdb1f61933 = h_fc69cb6b99;
         let k_fdb41e86d6 = h_0e81779363;
         let k_fdc53046ce = h_4f6e71a2e4;
-        let k_fdcbffc915 = h_1fe9c8964e;
         let k_fddf88ba2f = h_c57e2a933e;
         let h_86d98f7205 = h_5f1f495294 * h_9dda8df3b4;
         let k_fde2b67ba8 = h_86d98f7205;
@@ -16518,17 +17354,17 @@ impl<T: Real> Prepared<T> {
         let k_fe4d9b69f3 = h_36b281030b;
         let h_463be35d61 = T::c(-0.3333333333333333) * h_a93d74c9ca;
         let k_fe52e33fb0 = h_463be35d61;
-        let k_fe564d76b0 = h_0e81779363;
+        let k_fe547d31dc = h_cde07bd767;
         let k_fe5df774a2 = h_1fe9c8964e;
+        let k_fe5ed1a7b9 = h_8ddbdcc1b5;
         let k_fe6cec94a0 = h_360a4b7852;
         let k_fe75595b7c = h_a1f1950ac2;
         let k_fe755c5b7c = h_03c896a33f;
         let k_fe755e5b7c = h_e9f4143333;
         let h_a6cac82e16 = T::c(0.03333333333333333) * h_17bb9d619b;
         let k_fe755f5b7c = h_a6cac82e16;
-        let k_fe7d219df6 = h_14bd3e67c9;
-        let k_fe83e9a86f = h_4604118f2b;
-        let k_fe87119fed = h_743bc58505;
+        let k_fe83e9a86f = h_e6997e48ff;
+        let k_fe87119fed = h_265848e8ff;
         let k_fe87129fed = h_60ff22d6da;
         let k_fe87139fed = h_fe98f79ecb;
         let k_fe87189fed = h_0755ca5e96;
@@ -16540,10 +17376,12 @@ impl<T: Real> Prepared<T> {
         let k_febcb43f18 = h_7833f6f99f;
         let k_febcb53f18 = h_2986915827;
         let k_fecb119054 = h_0e81779363;
-        let k_fed482dad9 = h_35a805d968;
+        let k_fed482dad9 = h_eb53bbb13a;
         let k_fed995e669 = h_0e81779363;
         let k_fedae48d25 = h_0e81779363;
         let k_fef00d7018 = rocket_mass;
+        let h_6fb9c76dd6 = h_7a402b5b5c * h_a36231b26a;
+        let k_ff096635ca = h_6fb9c76dd6;
         let k_ff2909e3f6 = h_e1ac83d9e3;
         let k_ff2aef864e = h_35ac32db74;
         let k_ff30221d12 = h_35ac32db74;
@@ -16551,6 +17389,7 @@ impl<T: Real> Prepared<T> {
         let k_ff453e0c94 = h_2dc471b366;
         let k_ff4558038b = rocket_mass;
         let k_ff4cb2ca2c = h_36b281030b;
+        let k_ff5c026ec3 = h_0e81779363;
         let k_ff5dc9a072 = h_30681fcf3b;
         let k_ff69c05de6 = h_1fe9c8964e;
         let h_9a5186fd60 = h_a09ea164a6 + ramp_length;
@@ -16560,6 +17399,7 @@ impl<T: Real> Prepared<T> {
         let h_5e29478f7d = h_8cdbb077fd * h_d7b5d75a1b;
         let k_ff6ca928ed = h_5e29478f7d;
         let k_ff6cae28ed = h_f3d6ff4a5a;
+        let k_ff78e3ab83 = h_0e81779363;
         let h_c60591a2d6 = T::c(-6.8) * h_7755beb370;
         let k_ff8d018440 = h_c60591a2d6;
         let h_46cb1d80db = h_7f3adc5b60 + h_93ec445ea7;
@@ -16576,11 +17416,10 @@ impl<T: Real> Prepared<T> {
         let k_ff9e007648 = h_16a6d10e3e;
         let k_ff9f649af0 = rocket_mass;
         let k_ffa2f743cd = h_0e81779363;
-        let k_ffa66c1450 = h_1fe9c8964e;
         let k_ffc2a30240 = h_ded2308648;
         let k_ffd2440c33 = h_c57e2a933e;
-        let k_ffd324698e = h_1fe9c8964e;
         let k_ffddcea2f1 = rocket_mass;
+        let k_fff1931f8c = h_1fe9c8964e;
         let k_fff80ac497 = h_b1fe0a3ebe;
         let k_fffb1deb41 = h_a78c525189;
         let k_ffff9dc879 = rocket_mass;
@@ -16663,6 +17502,7 @@ impl<T: Real> Prepared<T> {
             h_9aa6a8ca7d,
             h_9b31dcb631,
             h_9df3c6634c,
+            h_9df70426c7,
             h_9e6a3dfc18,
             h_9fbe2853db,
             h_a2ebe9b05c,
@@ -16670,6 +17510,7 @@ impl<T: Real> Prepared<T> {
             h_a45710a133,
             h_a45dba129d,
             h_a4ce078f53,
+            h_a6e3af02b0,
             h_a724b6059b,
             h_abba4aff0d,
             h_ad244f46ae,
@@ -16688,6 +17529,7 @@ impl<T: Real> Prepared<T> {
             h_d8d739e61e,
             h_d8ef036283,
             h_d921ae034d,
+            h_dbb4324dbb,
             h_de8dd9a707,
             h_deaef34fab,
             h_def91b8431,
@@ -16715,12 +17557,15 @@ impl<T: Real> Prepared<T> {
             k_00173aa410,
             k_001bfcc451,
             k_00254019f1,
+            k_00284417e8,
             k_003dfc36f3,
             k_00402d2457,
             k_00478e1803,
             k_004a09d8ce,
+            k_006b25b0da,
             k_00768154d9,
             k_0078d126bc,
+            k_00a47f11bc,
             k_00ae1df1d9,
             k_00bbe1e212,
             k_00bbe2e212,
@@ -16729,20 +17574,22 @@ impl<T: Real> Prepared<T> {
             k_00bbe8e212,
             k_00c3399db2,
             k_00c54c57ac,
+            k_00eb265587,
             k_00f132f3ba,
             k_00fae5c0c0,
             k_00fbc97607,
+            k_01097cf2bd,
             k_010a252af6,
             k_011e66f955,
             k_013d960b9e,
+            k_0141eb0b7c,
             k_014371512a,
             k_014a4e1fc7,
             k_014d36ef04,
             k_015ed62a19,
-            k_01800fdfa5,
+            k_015fd9d7db,
             k_018cd78560,
             k_019ec5fcec,
-            k_01ae104cf2,
             k_01b0ceb9d6,
             k_01b3769bef,
             k_01b780ed42,
@@ -16752,7 +17599,12 @@ impl<T: Real> Prepared<T> {
             k_01d6dc1cc0,
             k_0200af6105,
             k_0201bc30d3,
+            k_0213a2f729,
+            k_0213a3f729,
+            k_0213a5f729,
+            k_0213a8f729,
             k_0213cb60f5,
+            k_021b7a2d1e,
             k_02254a62f8,
             k_02465a862a,
             k_0249b0d8c2,
@@ -16766,12 +17618,10 @@ impl<T: Real> Prepared<T> {
             k_0265fcda91,
             k_026ac83283,
             k_026cbc7612,
-            k_027732fe9f,
             k_027ff798bc,
             k_028a8bd8a0,
             k_029796025e,
             k_02a650e3f0,
-            k_02a78fd93c,
             k_02b6a0abc5,
             k_02b7c02f91,
             k_02c61a240f,
@@ -16786,6 +17636,7 @@ impl<T: Real> Prepared<T> {
             k_03195a056a,
             k_0330bf5cc1,
             k_0334791b3d,
+            k_034577ff4f,
             k_034fd9392c,
             k_0350dca0d2,
             k_0358bb1147,
@@ -16796,10 +17647,10 @@ impl<T: Real> Prepared<T> {
             k_03a9ac730b,
             k_03aff7b719,
             k_03c1092c73,
-            k_03c6486c34,
             k_03c84fac75,
             k_03cd25e58a,
             k_03ce51b302,
+            k_03d14dc369,
             k_03d70b0b73,
             k_03d8f240a1,
             k_03e14ea735,
@@ -16814,16 +17665,15 @@ impl<T: Real> Prepared<T> {
             k_045e9572d8,
             k_0463fcf231,
             k_04657939f7,
-            k_0469f6c56f,
             k_046a533efb,
-            k_046db614db,
+            k_046a9ab027,
             k_046fb40702,
             k_048712cbb0,
             k_04a58ffeed,
             k_04a6f17120,
+            k_04abeb9806,
             k_04af3252f2,
             k_04b0846344,
-            k_04b0b7c286,
             k_04b23eb017,
             k_04b6870415,
             k_04bd117e47,
@@ -16837,17 +17687,17 @@ impl<T: Real> Prepared<T> {
             k_04dec5490a,
             k_04ec60aa25,
             k_04f60f76bf,
-            k_050509afc8,
             k_050f7194a5,
             k_0528dcc528,
+            k_0531596d17,
             k_053889e3d8,
-            k_0541770d8a,
             k_0544934a79,
+            k_055d53e2e6,
             k_057262a9c0,
             k_05834a33af,
-            k_05863c4fc3,
             k_058a6f5dd3,
             k_059632d7f0,
+            k_059727736b,
             k_0597f808ee,
             k_0599e1829e,
             k_059b4df01d,
@@ -16867,7 +17717,6 @@ impl<T: Real> Prepared<T> {
             k_05f2150dfd,
             k_0607320e6c,
             k_060b723550,
-            k_060befde05,
             k_060ead1f6b,
             k_06189ec25a,
             k_063a0faecf,
@@ -16877,37 +17726,42 @@ impl<T: Real> Prepared<T> {
             k_066327ab0b,
             k_0673b4a0b6,
             k_06762a2cdc,
+            k_0677730af6,
             k_067a317406,
             k_0682a2904b,
             k_068a4faf9e,
             k_06982081d9,
             k_06986e6358,
+            k_069a934e02,
             k_069f9c4f71,
+            k_06a24aaa8b,
             k_06a339b8f7,
             k_06aedbb2ab,
+            k_06b22a2039,
             k_06b3fe4cfb,
             k_06bd8b5fa6,
             k_06bd8e5fa6,
             k_06bd905fa6,
             k_06bd915fa6,
             k_06c2dd6cf3,
-            k_06c2fc6a9f,
             k_06c38d7605,
+            k_06e7f6c8ca,
             k_06fa2b535f,
-            k_06fd26d498,
             k_07014ced3e,
             k_070b5fa684,
             k_071ec94b82,
+            k_07296c7873,
             k_0734d95bb0,
             k_073c9940a3,
             k_0740b0bb73,
             k_07430d622b,
+            k_0754e70322,
             k_075b6294cc,
             k_076322f28e,
             k_0764e04abb,
             k_076d71805e,
-            k_0778e17ffb,
             k_077d0f773e,
+            k_078b5aebb8,
             k_07a05452a2,
             k_07a05552a2,
             k_07a05652a2,
@@ -16915,6 +17769,8 @@ impl<T: Real> Prepared<T> {
             k_07b03028b3,
             k_07bb5ce23e,
             k_07c5a709e0,
+            k_07c9f80089,
+            k_07d3d9958d,
             k_07d61fd493,
             k_07e7673a7c,
             k_07ed7561b8,
@@ -16926,8 +17782,9 @@ impl<T: Real> Prepared<T> {
             k_0822e36eb2,
             k_082784af7a,
             k_083236f49a,
+            k_0835f116db,
+            k_083b31a0e9,
             k_0858ff1aeb,
-            k_085a0cdfda,
             k_086abf14e7,
             k_086ac114e7,
             k_086ac214e7,
@@ -16954,14 +17811,15 @@ impl<T: Real> Prepared<T> {
             k_093c6c4cd8,
             k_0942cea0b0,
             k_0948151b6e,
+            k_094b6dd016,
             k_095a174b63,
             k_095b4970cd,
             k_095d80ee9b,
             k_095d85ee9b,
-            k_095dfb5826,
             k_0966fb6450,
             k_0966fd6450,
             k_0966fe6450,
+            k_097c0c4e36,
             k_097d53c0ec,
             k_09875e5ee4,
             k_0989f38342,
@@ -16971,14 +17829,17 @@ impl<T: Real> Prepared<T> {
             k_09d1d3d724,
             k_09d75efd0f,
             k_09d761f959,
+            k_09f3d96ed1,
             k_09fbdbfa54,
             k_09fbdcfa54,
             k_09fde0b9b7,
-            k_09fea8b56d,
             k_0a18008f52,
             k_0a214101a8,
             k_0a36033322,
             k_0a36da91c5,
+            k_0a4299c152,
+            k_0a429ac152,
+            k_0a429bc152,
             k_0a442c1e9f,
             k_0a56bd32b9,
             k_0a592c8108,
@@ -16987,6 +17848,7 @@ impl<T: Real> Prepared<T> {
             k_0a7011ac58,
             k_0a743eb88c,
             k_0a74a743e4,
+            k_0a751e7066,
             k_0a80d0323e,
             k_0aa4a87167,
             k_0aa760376e,
@@ -16995,6 +17857,7 @@ impl<T: Real> Prepared<T> {
             k_0aaaeefcf8,
             k_0aaaeffcf8,
             k_0ab46c395e,
+            k_0abad05e6f,
             k_0abe5cc76b,
             k_0acc0f24a2,
             k_0acf563111,
@@ -17003,11 +17866,14 @@ impl<T: Real> Prepared<T> {
             k_0ad65666bc,
             k_0ad65b66bc,
             k_0ae5a33803,
+            k_0aea3f7a4f,
             k_0af7ecbac2,
             k_0b12778584,
             k_0b24ac7dba,
             k_0b24ed0bec,
             k_0b293ea0c6,
+            k_0b2add4344,
+            k_0b43fc3347,
             k_0b497ea92e,
             k_0b4e95c60f,
             k_0b56f25f95,
@@ -17015,13 +17881,15 @@ impl<T: Real> Prepared<T> {
             k_0b60076693,
             k_0b60f403fa,
             k_0b721fd8a8,
+            k_0b9b4aca84,
             k_0b9bda0c4c,
             k_0ba4498729,
             k_0bb3a69550,
+            k_0bc377f994,
             k_0bc77d145a,
             k_0bc83cdc70,
-            k_0bce8364ec,
-            k_0bd41231b3,
+            k_0be5982127,
+            k_0c04be8406,
             k_0c14d04b3b,
             k_0c1768a99f,
             k_0c1b3ed334,
@@ -17036,10 +17904,13 @@ impl<T: Real> Prepared<T> {
             k_0c3d0259b3,
             k_0c3d0359b3,
             k_0c3d0459b3,
+            k_0c3f741425,
+            k_0c3f98a9a7,
             k_0c476d9f17,
             k_0c4ac401e0,
-            k_0c4b4a798a,
+            k_0c4c659bb3,
             k_0c575ac085,
+            k_0c6b1479b4,
             k_0c8f3663a8,
             k_0c8f3763a8,
             k_0c8f3863a8,
@@ -17047,6 +17918,7 @@ impl<T: Real> Prepared<T> {
             k_0c905b3bff,
             k_0cb0ac5000,
             k_0cb1d67f5f,
+            k_0cbb7f83a2,
             k_0cbd440269,
             k_0cc1480529,
             k_0cc14a0529,
@@ -17054,17 +17926,21 @@ impl<T: Real> Prepared<T> {
             k_0cc14d0529,
             k_0ccde6447c,
             k_0cd03d855c,
+            k_0cd2d750de,
             k_0cd6b37f21,
             k_0cdea79358,
             k_0cdeaa9358,
             k_0d02ed1ef3,
+            k_0d06ff24a4,
             k_0d073149cd,
+            k_0d3770d86d,
             k_0d4188b6c1,
             k_0d44b098ff,
             k_0d498047c3,
             k_0d5232f899,
-            k_0d52aad98d,
             k_0d62f03501,
+            k_0d6919f429,
+            k_0d89ae5687,
             k_0da3427c23,
             k_0da862b44f,
             k_0db3d30089,
@@ -17077,13 +17953,15 @@ impl<T: Real> Prepared<T> {
             k_0df9d319bc,
             k_0e0196e318,
             k_0e12852ebf,
+            k_0e176262c6,
+            k_0e1bcd7465,
             k_0e3124d0cd,
-            k_0e432b5c82,
-            k_0e51a0204e,
+            k_0e5af2e428,
             k_0e5baa7387,
+            k_0e6b449f56,
             k_0e785aa7b2,
+            k_0eaacb2ee6,
             k_0eb6799831,
-            k_0ec8d59847,
             k_0eff6fea46,
             k_0f08144c4a,
             k_0f088dee7d,
@@ -17102,8 +17980,12 @@ impl<T: Real> Prepared<T> {
             k_0f6a413c6a,
             k_0f7f2c3fb5,
             k_0f801711b1,
+            k_0f8194cd6c,
             k_0f83689d96,
+            k_0f8476f37b,
             k_0f88192e54,
+            k_0f91709310,
+            k_0f91739310,
             k_0f9f960998,
             k_0fa7cfc20f,
             k_0fc4ac8521,
@@ -17113,16 +17995,16 @@ impl<T: Real> Prepared<T> {
             k_0fdc8e5768,
             k_0fe0b4014f,
             k_0fe2f9fe82,
-            k_0fea34d5dc,
             k_0ff2521d13,
             k_0ff36ff839,
+            k_0ff60e4db5,
             k_0ff7f05493,
             k_0ff8dd6d78,
             k_0ffb159d5a,
+            k_10021b9b26,
             k_10055fb344,
             k_10123d71d6,
             k_10264fc613,
-            k_10611b2310,
             k_1061b7e908,
             k_1067780808,
             k_106e0464fd,
@@ -17140,7 +18022,6 @@ impl<T: Real> Prepared<T> {
             k_11175297e3,
             k_11175797e3,
             k_111aadefbf,
-            k_111f8b2cba,
             k_112124dec8,
             k_1122f7809b,
             k_1123eaf2b7,
@@ -17165,13 +18046,13 @@ impl<T: Real> Prepared<T> {
             k_1208bdbab5,
             k_1209f868cf,
             k_120a8006f9,
-            k_121730c028,
             k_1217365f8e,
             k_121776011a,
             k_121d1862ff,
             k_1221d396a1,
             k_123a4e28c6,
             k_123e4cefa7,
+            k_1249487bb6,
             k_124b75a093,
             k_12585c361f,
             k_125ed53565,
@@ -17182,6 +18063,7 @@ impl<T: Real> Prepared<T> {
             k_128aa2cace,
             k_129a757e16,
             k_12a8783c28,
+            k_12a8ba3f45,
             k_12a8beea0a,
             k_12b407fbe0,
             k_12b6eb606c,
@@ -17193,10 +18075,10 @@ impl<T: Real> Prepared<T> {
             k_12d74b0700,
             k_12f0b4fc84,
             k_12f4a4a41b,
-            k_12f8aa0ce3,
             k_12faa5d43b,
             k_13001376a2,
             k_13056e5873,
+            k_131765f6c5,
             k_133170a96f,
             k_13410d3813,
             k_13522c4101,
@@ -17222,6 +18104,7 @@ impl<T: Real> Prepared<T> {
             k_141bdfae0f,
             k_141be0ae0f,
             k_141be1ae0f,
+            k_142370451a,
             k_1427f4f11d,
             k_142cd528b6,
             k_142f4f076c,
@@ -17236,7 +18119,6 @@ impl<T: Real> Prepared<T> {
             k_1496049fcd,
             k_1497d7f9cc,
             k_149f086da9,
-            k_14a284adce,
             k_14a3ab248a,
             k_14a63d2f22,
             k_14a83ed596,
@@ -17253,14 +18135,17 @@ impl<T: Real> Prepared<T> {
             k_152651c4a9,
             k_152656c4a9,
             k_152d95c195,
-            k_15394c8d76,
+            k_1537709b59,
+            k_153bcedab1,
             k_153eabf1c2,
+            k_154f7fbe6e,
             k_155c5aa52c,
             k_155cf9c2b5,
             k_15615e3f49,
             k_156e5de194,
             k_1583826d21,
             k_1590ba15fe,
+            k_15d18dba2c,
             k_15eb1c8212,
             k_15fca30c13,
             k_15fca40c13,
@@ -17275,20 +18160,22 @@ impl<T: Real> Prepared<T> {
             k_16362a0947,
             k_163dd48aff,
             k_1651644750,
+            k_1653553140,
             k_165cc86c5d,
-            k_1663dee914,
+            k_166ccb116c,
             k_167be61a85,
             k_1682b10a04,
             k_1682cec939,
             k_168532cabb,
+            k_1685955b16,
             k_16cebe4670,
             k_16e1282e29,
             k_1705f5863c,
             k_17124f2f18,
             k_173fff2185,
+            k_174360b86a,
             k_174eaa7862,
             k_175bcb2235,
-            k_1762eaaaaa,
             k_1768f0b038,
             k_1769b16a3b,
             k_176c69719a,
@@ -17297,23 +18184,22 @@ impl<T: Real> Prepared<T> {
             k_17ab4d720c,
             k_17b87732b1,
             k_17c9ea8063,
-            k_17f12d9237,
             k_1815898938,
             k_18158a8938,
+            k_181b7c15ba,
             k_1821bbe64f,
             k_1823ac25dc,
             k_183cda642b,
             k_1848e5990d,
-            k_184db5dfae,
             k_187608de3d,
             k_1881be8d09,
+            k_188b734818,
+            k_188f04edb4,
             k_1895d290db,
             k_18ab46a798,
             k_18b28044d2,
-            k_18bef1b1ef,
-            k_18c1570563,
             k_18def32c6e,
-            k_18dfd96427,
+            k_18f4397d25,
             k_18fd4ccc6d,
             k_190c705fdc,
             k_1912b39858,
@@ -17329,9 +18215,10 @@ impl<T: Real> Prepared<T> {
             k_1975eee2f7,
             k_1975efe2f7,
             k_1976f72a54,
-            k_19968cbb5b,
             k_19ad227f38,
+            k_19be08cf61,
             k_19c16018f4,
+            k_19c6ac3441,
             k_19c82a254f,
             k_19d46d8eba,
             k_19e2f34dbb,
@@ -17342,11 +18229,13 @@ impl<T: Real> Prepared<T> {
             k_19ece3fdb3,
             k_19ee45816b,
             k_19f4e40ce2,
+            k_1a0a1dcea2,
             k_1a0aab105f,
             k_1a0b423731,
             k_1a19dc0084,
             k_1a254a2911,
             k_1a38c96dda,
+            k_1a3a8d2f54,
             k_1a49ed3523,
             k_1a4a47a41f,
             k_1a4afad0a2,
@@ -17357,20 +18246,18 @@ impl<T: Real> Prepared<T> {
             k_1a5235a64a,
             k_1a57137124,
             k_1a6162effa,
-            k_1a6aa04f78,
             k_1a6bc1197b,
-            k_1a7e25d6e5,
+            k_1a6f7a6274,
             k_1a80ee89ed,
             k_1a81568622,
-            k_1a85fb319c,
             k_1a90aecf12,
-            k_1a92bb7e81,
             k_1a95f027f3,
             k_1a9c7f88ae,
             k_1aa2d3b250,
             k_1aa514a006,
             k_1ac092b00c,
             k_1ac34a2e6b,
+            k_1ac80dcdd5,
             k_1acdfe1261,
             k_1afb15450f,
             k_1b02cff346,
@@ -17393,6 +18280,8 @@ impl<T: Real> Prepared<T> {
             k_1b98c8316e,
             k_1b9f444978,
             k_1ba676cef9,
+            k_1bc83c160d,
+            k_1bca2870fa,
             k_1be13c8045,
             k_1be2338f32,
             k_1be577c05e,
@@ -17402,19 +18291,21 @@ impl<T: Real> Prepared<T> {
             k_1c047117db,
             k_1c0a7fd5e9,
             k_1c0f9c2bdd,
+            k_1c12009700,
             k_1c236563ba,
             k_1c27dc12a5,
             k_1c31137fe9,
+            k_1c31184f54,
             k_1c32eaffad,
             k_1c350ed130,
             k_1c3c8dd5d8,
             k_1c3fea9271,
             k_1c4046d2c4,
             k_1c4170b354,
+            k_1c4cca222b,
             k_1c4e0808d3,
             k_1c4fdda13c,
             k_1c5102aa7d,
-            k_1c57c32623,
             k_1c8cbc3c20,
             k_1c8eeb41e5,
             k_1c8f8ea511,
@@ -17425,25 +18316,25 @@ impl<T: Real> Prepared<T> {
             k_1c9ecb1ce8,
             k_1c9ecd1ce8,
             k_1c9f112294,
-            k_1cba38dd21,
             k_1cdfb4b79b,
             k_1ce67ce074,
             k_1d0010ed76,
-            k_1d04107c5c,
-            k_1d12b8d746,
+            k_1d29680ebb,
             k_1d31f9b5b1,
+            k_1d399aedce,
             k_1d3f1b4f73,
             k_1d3f1c4f73,
             k_1d4c8d810d,
             k_1d5994c7a0,
-            k_1d8483f946,
             k_1d9296dc30,
             k_1d94126f21,
             k_1d9cca25f0,
             k_1da995942e,
             k_1dabc19d80,
-            k_1dee71ad40,
+            k_1dd0732fe0,
+            k_1de5bd8b0b,
             k_1df459afe8,
+            k_1e068ca366,
             k_1e071ba427,
             k_1e0bcc45d8,
             k_1e20a562d5,
@@ -17463,22 +18354,21 @@ impl<T: Real> Prepared<T> {
             k_1eb3f24b56,
             k_1eb478e84d,
             k_1ec5eefa60,
-            k_1ee2abe0b7,
             k_1ee6a44710,
             k_1eec231cb0,
             k_1ef3401998,
             k_1ef4c630d1,
             k_1f09ed1206,
             k_1f0ee98f34,
-            k_1f3efaba4a,
             k_1f4c2ab43d,
+            k_1f53dec66a,
             k_1f596b4fcd,
             k_1f5cc71c0c,
-            k_1f68e99801,
+            k_1f6c8ca965,
             k_1f758b21ac,
-            k_1f9157ed58,
             k_1f941fe7ed,
             k_1f9b7cb5cf,
+            k_1fb126ac33,
             k_1fd32e2dde,
             k_1fdb753509,
             k_1fdc5f4951,
@@ -17501,9 +18391,10 @@ impl<T: Real> Prepared<T> {
             k_2085b8c1f0,
             k_208d9998a2,
             k_209694ef51,
+            k_209fc93a34,
+            k_209fcc3a34,
             k_20ab6e17c8,
             k_20b11e9a57,
-            k_20c0beb545,
             k_20c4b7e1ef,
             k_20c4b9e1ef,
             k_20c4bae1ef,
@@ -17511,14 +18402,15 @@ impl<T: Real> Prepared<T> {
             k_20e0fc7ec2,
             k_20e57e535d,
             k_20f2db0fb5,
-            k_20f4b0fa35,
             k_20f9c132fa,
+            k_20f9c67b7c,
             k_21010904ca,
             k_2101e95847,
             k_2101ec5847,
             k_21021fe33c,
             k_210534b3b9,
             k_2106b3ffd5,
+            k_2106eed843,
             k_210eb63f0c,
             k_21106d118e,
             k_2126cce855,
@@ -17529,13 +18421,16 @@ impl<T: Real> Prepared<T> {
             k_214e6c1d63,
             k_21594bbb94,
             k_21599d2509,
-            k_216904da69,
+            k_215e55e0a8,
             k_216cefe697,
+            k_2172c70fca,
             k_218df5c485,
             k_218df8c485,
             k_218dfac485,
             k_218dfbc485,
             k_219451945f,
+            k_21963ada52,
+            k_219666fafb,
             k_21989fa62a,
             k_21a24f16da,
             k_21b0203a2b,
@@ -17554,31 +18449,37 @@ impl<T: Real> Prepared<T> {
             k_21ea066c4e,
             k_21ef5f7a5b,
             k_220145937b,
+            k_2201b7bca1,
+            k_22022eb9ab,
             k_2203083c5c,
             k_22098bbf9a,
             k_220bd00eb6,
             k_223212403f,
+            k_223e703e69,
             k_22423e6478,
-            k_22534cfd03,
             k_225aa0637c,
             k_226578a703,
+            k_22776cd789,
             k_22919eea88,
             k_22935ffbe6,
+            k_2298ff7f80,
             k_22ca6de105,
             k_22cc107304,
+            k_22d202062d,
             k_22e1c5c523,
             k_22e20fe13f,
+            k_22e9afdf08,
             k_22ec0096a7,
             k_22f858ecbc,
             k_230d11a24e,
             k_230f61b9a0,
             k_23171d3436,
             k_2320a744a4,
+            k_232451083e,
             k_2347087ace,
             k_23476a01ce,
             k_2366015b23,
             k_236df3f6e2,
-            k_2390c21c74,
             k_23a0972521,
             k_23a2a30c80,
             k_23a47b5aaf,
@@ -17590,26 +18491,35 @@ impl<T: Real> Prepared<T> {
             k_240e212f54,
             k_240e3c43b7,
             k_24128f5b97,
+            k_24168373b8,
+            k_241d977f3a,
             k_24352e9bfc,
             k_243776557f,
             k_243b2b123e,
             k_243ed1de51,
             k_244b75dfed,
             k_244e63b195,
-            k_245472176b,
             k_2463e4dc11,
             k_246a5b03c4,
             k_2476bfc7d1,
+            k_247db316cd,
+            k_247db416cd,
+            k_247db516cd,
+            k_24818d491a,
             k_24830e6dfc,
             k_2485ffc56c,
             k_248f64c65d,
+            k_2492f5037d,
             k_249b8e671f,
             k_24aa4e5689,
             k_24b9069714,
             k_24bc3c264e,
+            k_24c6d1defd,
             k_24cbdf14dd,
+            k_24d5a458a3,
             k_24e68405d8,
             k_24ecae4f0a,
+            k_24edad0b6d,
             k_24ee8cbb5d,
             k_24fad3216b,
             k_24fcf1a2ea,
@@ -17627,11 +18537,11 @@ impl<T: Real> Prepared<T> {
             k_257ced6dad,
             k_258ff76029,
             k_259019480a,
+            k_2593f49b6d,
             k_25aeb18550,
             k_25aeb28550,
             k_25b1ff1f40,
             k_25bc7fa004,
-            k_25c01a23ae,
             k_25c1a96e9e,
             k_25c3fefaba,
             k_25e03bc0f1,
@@ -17651,31 +18561,30 @@ impl<T: Real> Prepared<T> {
             k_263ada0ad5,
             k_263b762468,
             k_264a00cfe1,
-            k_26632e6e57,
+            k_2654fb5f96,
             k_26689672af,
             k_267ba739aa,
             k_267c625571,
+            k_267d0b54a5,
             k_267de82732,
             k_267de92732,
             k_269cb77d67,
             k_26a59c0061,
             k_26a63e8323,
             k_26bb71ee09,
-            k_26cbafca28,
+            k_26d4b9be10,
             k_26d6cc44ba,
             k_26dd7d0c31,
             k_26dd800c31,
             k_26eb6f4da7,
             k_270092eddf,
-            k_2704c67c20,
+            k_270d06399b,
             k_271701366f,
             k_2718030b07,
-            k_2722b244a3,
             k_2745bb2e2b,
             k_2766ef319f,
             k_27676afdf8,
             k_2772e71809,
-            k_277320e22f,
             k_2782e472b6,
             k_2782e672b6,
             k_2782e772b6,
@@ -17688,7 +18597,6 @@ impl<T: Real> Prepared<T> {
             k_27c344d51c,
             k_27d0941cac,
             k_27e172d636,
-            k_27e23956e8,
             k_27eb48d31a,
             k_27f2c53d7d,
             k_27f3c2dcd7,
@@ -17708,8 +18616,10 @@ impl<T: Real> Prepared<T> {
             k_28569d52f8,
             k_2857926bf0,
             k_2878aeeae7,
+            k_287fbe251b,
             k_28980905af,
             k_289fe7f252,
+            k_28c10a8280,
             k_28c1a947aa,
             k_28c1ac47aa,
             k_28ca603269,
@@ -17717,12 +18627,16 @@ impl<T: Real> Prepared<T> {
             k_28e2ef8e9a,
             k_28ecc33d88,
             k_28ff9a505d,
+            k_2900de5e76,
             k_290990e999,
             k_2911b336a3,
+            k_294461205d,
             k_294e6363a5,
             k_29511498fe,
             k_2963e4f124,
             k_29644f966c,
+            k_2977bcf17b,
+            k_297af3de97,
             k_29807c8175,
             k_29a4eaa429,
             k_29b6447812,
@@ -17731,11 +18645,12 @@ impl<T: Real> Prepared<T> {
             k_29d0a717be,
             k_29dfa7306b,
             k_29e6761273,
+            k_29f08d378d,
             k_29f3329713,
             k_2a0dbdb68f,
-            k_2a17eba751,
             k_2a1cc552fc,
             k_2a3178b4aa,
+            k_2a3443b23b,
             k_2a3517d177,
             k_2a4c390f13,
             k_2a54901bc7,
@@ -17745,13 +18660,17 @@ impl<T: Real> Prepared<T> {
             k_2a6a576d20,
             k_2a714dde08,
             k_2a71576090,
+            k_2a8a5b492f,
             k_2a917415a4,
+            k_2a9289dd19,
             k_2a93b4c2c8,
             k_2aa883b773,
             k_2aace1f58f,
             k_2ab1e2ea95,
             k_2abec511bb,
             k_2abfbd20b5,
+            k_2acc8434fd,
+            k_2ad0c972c7,
             k_2adad58a78,
             k_2adf09b331,
             k_2ae4c16391,
@@ -17760,14 +18679,12 @@ impl<T: Real> Prepared<T> {
             k_2b087e202e,
             k_2b095112ce,
             k_2b0aeb17c1,
-            k_2b21902757,
             k_2b2346e434,
             k_2b28ed4b02,
             k_2b2a65491b,
             k_2b4633da29,
             k_2b47d79ef7,
             k_2b63516610,
-            k_2b72ef48b3,
             k_2b7499a428,
             k_2b8af19c00,
             k_2b907a6943,
@@ -17782,12 +18699,16 @@ impl<T: Real> Prepared<T> {
             k_2be375eba1,
             k_2be377eba1,
             k_2be595a86d,
-            k_2bebb59f16,
+            k_2be6eb01a4,
+            k_2bf1411903,
+            k_2bfc2be1e0,
             k_2c02d5cde2,
             k_2c13cf9cb1,
+            k_2c1db891d4,
             k_2c28a5456e,
             k_2c52c20308,
             k_2c5d6d499f,
+            k_2c614c6908,
             k_2c7a849f39,
             k_2c81988852,
             k_2c9a2bd8bc,
@@ -17797,24 +18718,23 @@ impl<T: Real> Prepared<T> {
             k_2c9ee1100e,
             k_2c9ee4100e,
             k_2cb4d1e6cb,
+            k_2cb6153182,
             k_2cb959a95c,
             k_2cb9cd8aa1,
             k_2cce799636,
             k_2cce7c9636,
             k_2ce45ad698,
             k_2cf5013fe1,
+            k_2cf63e7c4b,
             k_2d0040d47b,
-            k_2d05b3c5c6,
             k_2d19bcbe1b,
             k_2d2ae93a04,
             k_2d333769de,
-            k_2d39e83db4,
             k_2d46382a5f,
             k_2d4797f6bb,
+            k_2d4b60cf48,
             k_2d4e48a5fb,
             k_2d62160ac3,
-            k_2d6bf22937,
-            k_2d83244a98,
             k_2d8cd6c571,
             k_2d986efd63,
             k_2da6e793fb,
@@ -17825,6 +18745,10 @@ impl<T: Real> Prepared<T> {
             k_2def1c8923,
             k_2dfdbeaf61,
             k_2e03c13bfe,
+            k_2e16a1c829,
+            k_2e16a2c829,
+            k_2e16a3c829,
+            k_2e16a4c829,
             k_2e16ce0aef,
             k_2e17d8f321,
             k_2e1ca87e88,
@@ -17840,9 +18764,11 @@ impl<T: Real> Prepared<T> {
             k_2e71289085,
             k_2e7a1d74e9,
             k_2e80a56873,
+            k_2e86f623c2,
             k_2e88e27965,
             k_2e9f403018,
             k_2ea1ce9121,
+            k_2ecbd302b3,
             k_2ed0f93881,
             k_2ed2b1127b,
             k_2ed91a8c2e,
@@ -17850,12 +18776,14 @@ impl<T: Real> Prepared<T> {
             k_2ef28ec7c7,
             k_2f01e83c4d,
             k_2f1345b753,
+            k_2f212534e8,
             k_2f2740e38a,
             k_2f280a6086,
             k_2f34d36f69,
             k_2f34d46f69,
             k_2f34d56f69,
             k_2f34d66f69,
+            k_2f37defc73,
             k_2f41c5ff15,
             k_2f53519537,
             k_2f5d8c88fa,
@@ -17866,22 +18794,24 @@ impl<T: Real> Prepared<T> {
             k_2f93934ed3,
             k_2fac7e9c16,
             k_2fb129fcd2,
+            k_2fc1ade55b,
             k_2fc2ad911a,
             k_2fc6379822,
-            k_2fc86fc87a,
             k_2fd9505c74,
+            k_2fdd4d40e8,
             k_2fe35358dd,
-            k_2ff4a2a743,
             k_300d6221a9,
-            k_3017ff164b,
             k_301bb33b91,
             k_302d536097,
             k_3037f906d2,
-            k_30409ca6a4,
             k_3042464f80,
+            k_3047b91332,
             k_30567898ce,
+            k_3058dbb804,
             k_305bb10919,
+            k_306298ebff,
             k_3079ef3f43,
+            k_30825c55a2,
             k_30865bdc33,
             k_308e9dc2b6,
             k_30a6b78b31,
@@ -17898,6 +18828,8 @@ impl<T: Real> Prepared<T> {
             k_3103f13905,
             k_3104709fac,
             k_31198dfdb8,
+            k_3130c71eee,
+            k_313330dbe9,
             k_314a9444f0,
             k_3150d010a2,
             k_31554978b8,
@@ -17906,7 +18838,6 @@ impl<T: Real> Prepared<T> {
             k_315a358706,
             k_315a368706,
             k_315a6822a7,
-            k_315afb0729,
             k_315b17856d,
             k_316277ccee,
             k_31648674e7,
@@ -17923,13 +18854,16 @@ impl<T: Real> Prepared<T> {
             k_3197d75956,
             k_3197d85956,
             k_31a12b8250,
+            k_31be98558e,
             k_31c91a390f,
             k_31d6f66291,
             k_31d87b72f0,
+            k_31ea8183bd,
             k_31eca891b6,
             k_31f1ba60a3,
             k_31fcd3cbb7,
             k_31fd275254,
+            k_320b3ea47b,
             k_320cdec67b,
             k_320ff4bd2f,
             k_320ff5bd2f,
@@ -17938,14 +18872,14 @@ impl<T: Real> Prepared<T> {
             k_321604639a,
             k_3227e1c295,
             k_322fdb6ff4,
-            k_323b837c50,
+            k_3249e41a92,
+            k_3249e51a92,
             k_324f2004c7,
             k_3259ad4cf3,
             k_326402e2c8,
             k_326aecad49,
             k_326c79be54,
             k_32701ad5c4,
-            k_3273eeedf4,
             k_327d61348f,
             k_3280c05592,
             k_328873d9ea,
@@ -17959,7 +18893,6 @@ impl<T: Real> Prepared<T> {
             k_32d994177a,
             k_32ec025ff8,
             k_32ff832450,
-            k_33097c2899,
             k_331a33c4db,
             k_331a9724b8,
             k_331fc9f991,
@@ -17970,12 +18903,13 @@ impl<T: Real> Prepared<T> {
             k_3346010ee0,
             k_335317a7fd,
             k_3356e0aafd,
-            k_335b175991,
             k_335dc18945,
+            k_3372a85e8b,
             k_33763013d6,
             k_338136a1d8,
             k_338579245b,
             k_338bfc7629,
+            k_339b588156,
             k_33a2ea1021,
             k_33a68c7706,
             k_33b8b455b7,
@@ -17990,15 +18924,19 @@ impl<T: Real> Prepared<T> {
             k_33fc703f67,
             k_3401470164,
             k_340f56a5ad,
-            k_341af84493,
+            k_3429addda5,
             k_342fe2dfed,
             k_3436daacc6,
             k_343b6ed415,
             k_345410d3dc,
             k_345d5a06f3,
             k_345f643d0e,
+            k_345f7d5052,
+            k_3463f6698a,
+            k_3463f7698a,
+            k_3463f9698a,
             k_34729099e5,
-            k_34896a0f0b,
+            k_347a893a33,
             k_348b9293e7,
             k_349ab16417,
             k_349f753a68,
@@ -18016,18 +18954,18 @@ impl<T: Real> Prepared<T> {
             k_351e64bc6b,
             k_352e9e83ae,
             k_3530842366,
-            k_3533257388,
             k_3533ca9351,
             k_3533cb9351,
             k_3533cc9351,
             k_3533d19351,
-            k_353604766c,
             k_353743ff93,
             k_354770734a,
+            k_354ec382d8,
             k_3561d0bd0f,
             k_3561d3bd0f,
             k_3561d5bd0f,
             k_3561d6bd0f,
+            k_3565e1c7ea,
             k_35665a88ed,
             k_3570ae6b46,
             k_357aca2629,
@@ -18046,6 +18984,7 @@ impl<T: Real> Prepared<T> {
             k_360d9048a2,
             k_3618626441,
             k_3634ac5969,
+            k_363ad7b98f,
             k_364053f10c,
             k_36454988c1,
             k_364855bf4e,
@@ -18074,10 +19013,11 @@ impl<T: Real> Prepared<T> {
             k_36b413b4a6,
             k_36ba0db8b4,
             k_36c43a6749,
+            k_36c898cb29,
             k_36d66bc21d,
+            k_36d7164cd5,
             k_36ecf0c222,
             k_36f6086d83,
-            k_3700a64555,
             k_37061cb482,
             k_3735c4e2cd,
             k_37374b76a7,
@@ -18085,15 +19025,19 @@ impl<T: Real> Prepared<T> {
             k_3755bf0b4b,
             k_3755c00b4b,
             k_375673ee1f,
+            k_375f16dc19,
             k_37814609ee,
             k_378b82b898,
             k_3790e506f2,
+            k_37a4f0bd21,
             k_37c308d35f,
             k_37d79fcc36,
+            k_37d84ee589,
             k_37dd80258d,
             k_37e5c1d372,
             k_37e6896b11,
             k_37e882f97c,
+            k_37f0e6ce6f,
             k_37f7890b32,
             k_37f89fb430,
             k_3805a54b34,
@@ -18101,15 +19045,18 @@ impl<T: Real> Prepared<T> {
             k_38156b8ea2,
             k_3817bf7ea4,
             k_38247d0485,
+            k_38274d5834,
             k_38285cdeae,
+            k_382af64243,
             k_3838c8673e,
             k_383fd49b47,
             k_3842eb3abf,
             k_3845161cbf,
             k_3847a33c15,
             k_387787d1ee,
-            k_389c80486e,
-            k_38b2a3d256,
+            k_387a88a2e8,
+            k_388cee17de,
+            k_38a1af1e2d,
             k_38da1d1f43,
             k_38e82870e5,
             k_38e8b2bde4,
@@ -18133,7 +19080,6 @@ impl<T: Real> Prepared<T> {
             k_396fb08904,
             k_397d9cce37,
             k_3982d2f238,
-            k_399a461973,
             k_399bb5cfa6,
             k_39b252dd5c,
             k_39c2dc789d,
@@ -18152,8 +19098,14 @@ impl<T: Real> Prepared<T> {
             k_3a50f593c0,
             k_3a6cc92ae7,
             k_3a7213fa5e,
+            k_3a79e1afa6,
+            k_3a7bdd3c5e,
             k_3a840a77ef,
             k_3a85fcf407,
+            k_3a87e3b09c,
+            k_3a87e4b09c,
+            k_3a87e6b09c,
+            k_3a87ee88d3,
             k_3a8d7fbb18,
             k_3a968516d6,
             k_3a9a0dbf42,
@@ -18168,7 +19120,9 @@ impl<T: Real> Prepared<T> {
             k_3abd0283fd,
             k_3abfb14eb8,
             k_3ac329ec0f,
+            k_3adfd816fd,
             k_3aebc0a07f,
+            k_3aeea99f36,
             k_3af2252bbd,
             k_3af797bd5d,
             k_3b4eea89b2,
@@ -18182,17 +19136,17 @@ impl<T: Real> Prepared<T> {
             k_3bb070e67d,
             k_3bb072e67d,
             k_3bb073e67d,
-            k_3bb3b82dab,
+            k_3bbb183736,
+            k_3bbf8353d6,
             k_3bdb159b00,
             k_3be4acb9e5,
             k_3bfbc12419,
             k_3c07937c3c,
-            k_3c0bc60c4a,
-            k_3c0bd9f298,
             k_3c21b953e6,
             k_3c2d21a702,
             k_3c2e64d13d,
             k_3c3b1c26bb,
+            k_3c53ca43d3,
             k_3c55874bbb,
             k_3c5e5b2fb1,
             k_3c659976ae,
@@ -18214,11 +19168,13 @@ impl<T: Real> Prepared<T> {
             k_3cf23d7004,
             k_3d0b15d71b,
             k_3d21fb4ad7,
+            k_3d3f508340,
             k_3d52c774e3,
             k_3d560f713e,
             k_3d60021b81,
             k_3d6ec7a680,
             k_3d82a786bc,
+            k_3d8d04f017,
             k_3da685cb19,
             k_3dabeb7d02,
             k_3de2242057,
@@ -18228,6 +19184,7 @@ impl<T: Real> Prepared<T> {
             k_3dec46ecdb,
             k_3dfd6fd9a7,
             k_3dfdbef04c,
+            k_3e1a0584db,
             k_3e1cbc6197,
             k_3e1fed0112,
             k_3e2201ba21,
@@ -18242,36 +19199,37 @@ impl<T: Real> Prepared<T> {
             k_3e6f6ad30f,
             k_3e6f6bd30f,
             k_3e6f6cd30f,
+            k_3e91f32cb6,
+            k_3e95cb7cd3,
             k_3eab7f127c,
+            k_3eb467cf7f,
             k_3ebb9b56fa,
-            k_3ebf95c904,
             k_3ebffc3af9,
             k_3eed8f871c,
             k_3ef7e4be2d,
-            k_3efa4d43b0,
             k_3efcfd72b7,
             k_3f04b8b4f5,
             k_3f0a897ca6,
             k_3f0aacd12a,
-            k_3f0bb6da0c,
             k_3f294ac696,
-            k_3f2aeb017f,
+            k_3f2eb3e62c,
             k_3f3098044f,
+            k_3f39e4e63d,
             k_3f4152cd11,
-            k_3f4b7c61b2,
+            k_3f4befec7b,
             k_3f62725a23,
-            k_3f876400ed,
+            k_3f8c9f5d39,
             k_3fa550258a,
             k_3fa7b89ec0,
-            k_3fb2063671,
             k_3fc68cda2c,
             k_3fc7549631,
             k_3fc923d655,
+            k_3fce297e3e,
             k_3fd475cb2d,
             k_3fdd470a88,
+            k_3fe2a58b14,
             k_3fe5b49b05,
             k_3fe5bbad04,
-            k_3fe788038a,
             k_3feb833930,
             k_3ff490eb1a,
             k_3ffbdbf94c,
@@ -18282,6 +19240,7 @@ impl<T: Real> Prepared<T> {
             k_40507d1059,
             k_405638bce0,
             k_405639035a,
+            k_4084e373c0,
             k_409207c2d0,
             k_409629a5e8,
             k_409dc7dd46,
@@ -18311,49 +19270,52 @@ impl<T: Real> Prepared<T> {
             k_4171894a9f,
             k_41766c73a0,
             k_41872cfa58,
-            k_418c57dc87,
             k_4196e88ddf,
             k_4196e98ddf,
-            k_419f829482,
-            k_41ad4cac2b,
             k_41af882e5d,
             k_41b4b69b72,
             k_41b7b07746,
+            k_41cae533d1,
             k_41d32b95b6,
             k_41d5020027,
-            k_41e6b7099b,
             k_41f553c8b9,
             k_420a789b31,
-            k_421ac44487,
             k_421af73b33,
             k_421c9a74da,
             k_4243d2b60c,
+            k_425a3b7c1b,
             k_4271cf30e2,
             k_427be1588a,
             k_427c9b9fad,
             k_427e7698a9,
             k_42818f8be0,
             k_4283d603a8,
+            k_429b0e3ba4,
             k_42a4ad89b5,
+            k_42ab2d8fb9,
             k_42b969de7f,
             k_42cce940a8,
             k_42da32782c,
             k_42db836492,
             k_42e18926ea,
-            k_42e63b04a8,
+            k_42f5494b8e,
+            k_42f54a4b8e,
+            k_42f54b4b8e,
+            k_42f5504b8e,
             k_42f5512cb9,
             k_42fffe9eee,
             k_430fac74f3,
             k_4318f106bb,
             k_431d2c647d,
-            k_43322eb54a,
             k_4340df1e03,
             k_4341754577,
+            k_434662e56e,
             k_43556f7495,
             k_435fa33984,
             k_43624c1d31,
             k_4385b09649,
             k_438f04148a,
+            k_43b8584616,
             k_43bddd9f26,
             k_43d4d53c9b,
             k_43dd4630d2,
@@ -18367,9 +19329,11 @@ impl<T: Real> Prepared<T> {
             k_442bfc4176,
             k_44347ea89e,
             k_4439aaec7f,
+            k_4444283270,
             k_4449d63c79,
             k_445c3770fc,
             k_445fafa6e5,
+            k_446da52a1e,
             k_448ee83b71,
             k_44a1c63e79,
             k_44a4b0a4ad,
@@ -18386,10 +19350,12 @@ impl<T: Real> Prepared<T> {
             k_44f056d830,
             k_44f05bd830,
             k_44f05cd830,
+            k_4514d889e8,
             k_4539502d2a,
             k_453d5ae1b6,
             k_45480df72f,
             k_454ba65471,
+            k_454beb3875,
             k_454d4377f6,
             k_455199191d,
             k_456748513b,
@@ -18398,15 +19364,14 @@ impl<T: Real> Prepared<T> {
             k_4570b2dccf,
             k_4573b56beb,
             k_45742992e8,
+            k_457b07b295,
             k_458045eb71,
             k_459826537f,
             k_459827537f,
             k_459828537f,
             k_459829537f,
-            k_45a11acedd,
             k_45ab245809,
             k_45b71de6dc,
-            k_45bb525d76,
             k_45c195ee09,
             k_45c458ed2f,
             k_45d1d931e3,
@@ -18421,14 +19386,16 @@ impl<T: Real> Prepared<T> {
             k_460157f257,
             k_4609025da6,
             k_4611f1527b,
-            k_46226ef611,
+            k_4619b31fe5,
+            k_4619b41fe5,
+            k_4619b51fe5,
+            k_4619ba1fe5,
             k_4623072c6f,
             k_4627ecea1d,
             k_4637c3ad6b,
             k_4637e05466,
-            k_46393eabee,
+            k_464cea289b,
             k_4650c232b7,
-            k_46555bde1a,
             k_46792cad53,
             k_46810f59c0,
             k_468429211c,
@@ -18439,16 +19406,13 @@ impl<T: Real> Prepared<T> {
             k_46ad1d9e29,
             k_46b35945da,
             k_46b43f7863,
-            k_46ba5b4164,
             k_46c90e8897,
-            k_46d0231654,
             k_46da5e665c,
             k_46e5c94bb9,
             k_46ec6ced32,
-            k_46f2f94210,
             k_46f7368fb2,
             k_470d257eba,
-            k_472f95d92f,
+            k_471653f7be,
             k_473ee1dfc0,
             k_4749885c81,
             k_4762ea9c10,
@@ -18458,10 +19422,9 @@ impl<T: Real> Prepared<T> {
             k_477ec9959b,
             k_477eca959b,
             k_477ecb959b,
+            k_4782ac297b,
             k_4785631f4a,
-            k_4786d7a738,
             k_4788dc8f18,
-            k_4789be5027,
             k_479c6ddd72,
             k_47a2756a64,
             k_47a6cbccb3,
@@ -18473,6 +19436,8 @@ impl<T: Real> Prepared<T> {
             k_47cae5edfd,
             k_47ccc1a20a,
             k_47cd7f3707,
+            k_47cdc87fd5,
+            k_47d353b966,
             k_47e33b7dac,
             k_47ea8c388e,
             k_47ec636d8c,
@@ -18480,18 +19445,21 @@ impl<T: Real> Prepared<T> {
             k_484afa74d6,
             k_484b2f228a,
             k_485a4fccb4,
+            k_485fe8249a,
+            k_4867108db1,
             k_487b8d65ec,
             k_48828ac37d,
-            k_489450d390,
+            k_488665ecbf,
             k_48a394f2d2,
             k_48d3283529,
             k_48dc84568a,
             k_48ebf39d87,
+            k_48f005b557,
             k_490544372e,
             k_4913e86dad,
             k_49195d9173,
-            k_491a7460c1,
             k_4920df6108,
+            k_492ce876d0,
             k_4934a20b2b,
             k_4934a50b2b,
             k_493dfd51d1,
@@ -18505,10 +19473,10 @@ impl<T: Real> Prepared<T> {
             k_49bad45884,
             k_49bcd67d70,
             k_49bf35fe87,
-            k_49de528eb0,
+            k_49c94cdece,
             k_49e31824a5,
             k_49eb898936,
-            k_49f4a4f6b6,
+            k_4a076bbb2e,
             k_4a14f2cbde,
             k_4a185fda1e,
             k_4a18814e08,
@@ -18517,13 +19485,15 @@ impl<T: Real> Prepared<T> {
             k_4a33005fe7,
             k_4a46871f21,
             k_4a468a1f21,
+            k_4a492114c6,
             k_4a4bff283e,
             k_4a5901f08f,
             k_4a59d22fc6,
-            k_4a724cc60e,
             k_4a7c8f5ced,
             k_4a7e70ec88,
+            k_4a85205f2a,
             k_4a8a767468,
+            k_4a90131bcd,
             k_4a98cb6325,
             k_4aaf6c9642,
             k_4ab23e2514,
@@ -18543,7 +19513,7 @@ impl<T: Real> Prepared<T> {
             k_4b52294c8c,
             k_4b64f82da2,
             k_4b693bbd03,
-            k_4b79484b14,
+            k_4b794e9bb9,
             k_4b934c888f,
             k_4ba9951d21,
             k_4baecd011d,
@@ -18552,27 +19522,34 @@ impl<T: Real> Prepared<T> {
             k_4bc56f7c79,
             k_4bd22302f9,
             k_4bd6c08d79,
+            k_4bd8cf56c8,
             k_4be57d47e6,
             k_4be800dc55,
+            k_4bf3339250,
+            k_4bfbcc673b,
             k_4bfeb82f8b,
             k_4c32be05b9,
             k_4c35cb9b5e,
             k_4c464fec0a,
+            k_4c4f29208a,
             k_4c543c3d78,
             k_4c55fda490,
+            k_4c67920962,
             k_4c7d2ce3a3,
-            k_4c90d8e96b,
             k_4c90ef0e74,
+            k_4c92f1fa6a,
             k_4c957077f9,
+            k_4c991c5c39,
+            k_4cbc4a5f04,
             k_4cf219333e,
             k_4cf5f2a450,
             k_4cf9bc58cf,
-            k_4d004959bf,
             k_4d2f576960,
             k_4d39c7c488,
             k_4d3cb5b70a,
             k_4d3e8d9b01,
             k_4d4163ce39,
+            k_4d4260022d,
             k_4d46bb49b8,
             k_4d47643868,
             k_4d49067451,
@@ -18591,6 +19568,7 @@ impl<T: Real> Prepared<T> {
             k_4d9cc74058,
             k_4dc5f620b4,
             k_4dcaed4fc1,
+            k_4dd9dc0d4e,
             k_4de39f6dfb,
             k_4de704b7aa,
             k_4df8850817,
@@ -18599,10 +19577,10 @@ impl<T: Real> Prepared<T> {
             k_4e289e5fca,
             k_4e2b37634d,
             k_4e2c087ea4,
+            k_4e2c61c840,
             k_4e2cd504cf,
             k_4e38239908,
             k_4e51f59c9f,
-            k_4e560d4d6f,
             k_4e5d2de537,
             k_4e6fcf869e,
             k_4e6fd0869e,
@@ -18612,7 +19590,6 @@ impl<T: Real> Prepared<T> {
             k_4e7e237ddd,
             k_4e81e89a86,
             k_4e828a0eea,
-            k_4e96651178,
             k_4e9ab97121,
             k_4e9d68cc19,
             k_4ea415d476,
@@ -18621,13 +19598,13 @@ impl<T: Real> Prepared<T> {
             k_4eb9d3de06,
             k_4ecd62a7b4,
             k_4ed48f269c,
+            k_4ed93afeff,
+            k_4edca52849,
             k_4ee2bf4931,
-            k_4ee3a65f19,
             k_4ee5c6bf08,
             k_4ee869d24e,
             k_4efb5c028b,
             k_4f0225139e,
-            k_4f06c1a792,
             k_4f09dbfa65,
             k_4f0b7176dd,
             k_4f0e16bb50,
@@ -18636,6 +19613,8 @@ impl<T: Real> Prepared<T> {
             k_4f16b0106e,
             k_4f1f8b2d3a,
             k_4f1f8e2d3a,
+            k_4f241b0df4,
+            k_4f252f3cfb,
             k_4f37919e8a,
             k_4f37edc2d6,
             k_4f40480df5,
@@ -18647,17 +19626,15 @@ impl<T: Real> Prepared<T> {
             k_4f9105feed,
             k_4fa1bfa08e,
             k_4fa2a52961,
-            k_4fa845a6b4,
             k_4fab22b1ad,
+            k_4fb6ddeb42,
             k_4fb9f8f662,
             k_4fc1ab325d,
-            k_4fc3334c7a,
             k_4fc5f81526,
             k_4fccb7a588,
             k_4fd0589f7d,
             k_4fdcd1ff31,
             k_4ff01ec871,
-            k_4ff23581c4,
             k_4ff3b0cec7,
             k_4ffdd03b24,
             k_5002327fc2,
@@ -18670,6 +19647,7 @@ impl<T: Real> Prepared<T> {
             k_50408906ad,
             k_50447b1f1b,
             k_5046052a84,
+            k_5047ff4bee,
             k_505110ae66,
             k_50577989c3,
             k_505a318f15,
@@ -18686,6 +19664,7 @@ impl<T: Real> Prepared<T> {
             k_50b15711e6,
             k_50c37c1dd9,
             k_50c4406edd,
+            k_50cba0bb55,
             k_50d3e527a5,
             k_50ddbaa87a,
             k_50e36b2de4,
@@ -18698,20 +19677,21 @@ impl<T: Real> Prepared<T> {
             k_5154249325,
             k_515748892a,
             k_5168e4d776,
-            k_516a4d2252,
             k_51717b6271,
+            k_517f91c5b8,
             k_5183c758dd,
             k_5183c858dd,
             k_5186b7ebb5,
             k_5195d895df,
+            k_5199a7a24c,
             k_51a4285e71,
-            k_51ac1960c7,
             k_51b13ec9ed,
             k_51cc9686a5,
-            k_51ce0931c4,
+            k_51d602a284,
             k_51dd838e1a,
             k_51deb77c3b,
-            k_520c3658f8,
+            k_51dfe0601b,
+            k_51f9d5c017,
             k_52153c95e4,
             k_5224d9da5a,
             k_5229b6b3ed,
@@ -18720,17 +19700,18 @@ impl<T: Real> Prepared<T> {
             k_5243aae793,
             k_524426efe2,
             k_525ffee2a8,
+            k_526a513c59,
             k_526e38e324,
             k_527959376f,
             k_52795a376f,
             k_52795b376f,
             k_5283073370,
-            k_52849191fd,
             k_52856ff950,
             k_5298dc76bb,
             k_529cd5f153,
             k_52ad9ec9b9,
             k_52b4c812bc,
+            k_52c0405631,
             k_52c7395f50,
             k_52e9578d88,
             k_52eff82aac,
@@ -18740,11 +19721,10 @@ impl<T: Real> Prepared<T> {
             k_5324a87cf7,
             k_5327328cda,
             k_532780d50c,
-            k_5328a1a375,
             k_532ca8ebcf,
             k_5330672101,
-            k_5340ab7ac3,
             k_5365a69986,
+            k_5396af98b6,
             k_53af721c0f,
             k_53b47fd103,
             k_53c235d842,
@@ -18766,7 +19746,6 @@ impl<T: Real> Prepared<T> {
             k_545ddab668,
             k_546bf4f93f,
             k_5488bc8abc,
-            k_5489922e7c,
             k_548c054504,
             k_54921656a3,
             k_5496aa322f,
@@ -18779,6 +19758,7 @@ impl<T: Real> Prepared<T> {
             k_54f2ed986c,
             k_54f625af1e,
             k_54f660ba2e,
+            k_54f7120ff7,
             k_54fce9829c,
             k_550905f206,
             k_550b1bab45,
@@ -18789,30 +19769,30 @@ impl<T: Real> Prepared<T> {
             k_5512bb8094,
             k_5521b37c81,
             k_5524423938,
+            k_553b3f421c,
             k_553fd90650,
             k_553fde0650,
             k_554664f7d3,
             k_5550a0fb2a,
+            k_555a8dab6d,
             k_55818fb105,
             k_558da3b62f,
             k_55b1f1be52,
-            k_55b4c1fd9d,
             k_55b7eafe6d,
-            k_55d3286d6e,
+            k_55c81216fb,
             k_55d6a44577,
             k_55dc07728d,
+            k_55f9279529,
             k_55fcb1e8f7,
             k_5607ab6121,
             k_560dade499,
             k_560daee499,
             k_560dafe499,
-            k_561a1aae70,
             k_561ca6d6d9,
             k_561f396abd,
             k_562922dd78,
             k_56343589f7,
             k_5640666647,
-            k_56529c8af6,
             k_56637e4cea,
             k_5667732957,
             k_5667782957,
@@ -18821,12 +19801,14 @@ impl<T: Real> Prepared<T> {
             k_566b0d13a0,
             k_566b0e13a0,
             k_5672f05a11,
+            k_567be10055,
             k_5692d97a86,
             k_56a4c4562a,
             k_56a565a4ab,
             k_56a7679c41,
             k_56ac3c52a6,
             k_56da3c9c18,
+            k_56e359c716,
             k_56e3d5025c,
             k_56ecdbedbc,
             k_56f351b1b1,
@@ -18840,7 +19822,6 @@ impl<T: Real> Prepared<T> {
             k_5702408fe1,
             k_571b4f93d3,
             k_5734e7f6c4,
-            k_5735f342f9,
             k_573e644831,
             k_574c9580cb,
             k_575ce5e652,
@@ -18850,12 +19831,14 @@ impl<T: Real> Prepared<T> {
             k_575f4d89b6,
             k_577867e72e,
             k_5779a7dfb9,
+            k_578870311e,
             k_5797e9797a,
             k_579dd5dff8,
-            k_579e22fcdc,
+            k_57a884c2d2,
+            k_57ab313e53,
+            k_57bea0ee12,
             k_57c546ffbe,
             k_57c56a38a2,
-            k_57c68577d1,
             k_57cbf2769e,
             k_57dff443ee,
             k_57f2eddef9,
@@ -18866,20 +19849,19 @@ impl<T: Real> Prepared<T> {
             k_580851470b,
             k_581520c282,
             k_581b30c1fe,
+            k_581beea6a4,
             k_583ab465ed,
             k_5841eea435,
-            k_58491316af,
             k_585bfac364,
             k_585bfdc364,
             k_585bffc364,
             k_585c00c364,
-            k_5865d69c8b,
-            k_5869ad114c,
             k_5890920658,
             k_5893de6b78,
             k_58a17207a1,
             k_58a81d85e2,
             k_58aad3488e,
+            k_58be7abe74,
             k_58bf854d3f,
             k_58eae36bbd,
             k_58efbbb050,
@@ -18891,23 +19873,23 @@ impl<T: Real> Prepared<T> {
             k_58f5c1ad26,
             k_58f5c2ad26,
             k_5902cd1ab8,
+            k_5909722f5e,
             k_591b71ca84,
             k_591f61ec05,
-            k_5926f55465,
             k_5928475661,
             k_592a81e29e,
             k_5938b4d70c,
-            k_59421cfce0,
             k_5944ddfc30,
             k_5947e29709,
+            k_59487ce716,
             k_595d0b0707,
-            k_595f39f865,
             k_59654099b2,
             k_596914b3ce,
             k_596bcf9b1a,
             k_598e7c55b7,
             k_5993664321,
             k_599d2d3858,
+            k_59b10a60dc,
             k_59b16be2d4,
             k_59c5f1aebc,
             k_59cc640dd0,
@@ -18930,10 +19912,10 @@ impl<T: Real> Prepared<T> {
             k_5a449d7d1f,
             k_5a470ac555,
             k_5a4caae0f8,
-            k_5a5631cfeb,
             k_5a80e1380f,
             k_5a80e4380f,
             k_5a8a309796,
+            k_5a8f78fde0,
             k_5a909cc9bc,
             k_5a932017c9,
             k_5a936d0994,
@@ -18953,8 +19935,8 @@ impl<T: Real> Prepared<T> {
             k_5b05b96a2c,
             k_5b05ba6a2c,
             k_5b0b02826d,
+            k_5b0c63f045,
             k_5b0cdd82f3,
-            k_5b18a19699,
             k_5b204763a0,
             k_5b2850e138,
             k_5b2f4d8dad,
@@ -18974,6 +19956,7 @@ impl<T: Real> Prepared<T> {
             k_5be02cf540,
             k_5be0e50aa6,
             k_5bfe977bd4,
+            k_5c062c1784,
             k_5c101be8c2,
             k_5c111de8e9,
             k_5c2691257c,
@@ -18999,7 +19982,9 @@ impl<T: Real> Prepared<T> {
             k_5cd3f6998c,
             k_5cdea786d1,
             k_5cebbfd3cf,
+            k_5d08bae1d2,
             k_5d0ab14f4c,
+            k_5d0c44d6ce,
             k_5d2deecb28,
             k_5d35e26df4,
             k_5d38c995c2,
@@ -19007,6 +19992,7 @@ impl<T: Real> Prepared<T> {
             k_5d421bd49e,
             k_5d421dd49e,
             k_5d421ed49e,
+            k_5d605ede3f,
             k_5d61629a6f,
             k_5d716373a6,
             k_5d798c382a,
@@ -19039,6 +20025,7 @@ impl<T: Real> Prepared<T> {
             k_5ed2454fd4,
             k_5ed31b8a0a,
             k_5eda073f94,
+            k_5edb3ad61c,
             k_5ef280ec5c,
             k_5f2274b1b5,
             k_5f373a5cb0,
@@ -19048,7 +20035,6 @@ impl<T: Real> Prepared<T> {
             k_5f4aa876e5,
             k_5f511b607d,
             k_5f5a889a86,
-            k_5f5e8ebaa1,
             k_5f650b569e,
             k_5f68f87ad4,
             k_5f8570e9a6,
@@ -19065,24 +20051,23 @@ impl<T: Real> Prepared<T> {
             k_5fed8347fd,
             k_5feeacf18c,
             k_5ff19d129e,
+            k_5ff5010676,
             k_5fff2dc21c,
             k_600198aad7,
             k_60090b80b5,
             k_6013f2355f,
             k_6018afb449,
             k_6028825eb1,
-            k_6034dee085,
             k_6042ed9fef,
+            k_60445aabcc,
             k_604cf55790,
             k_6067f06980,
             k_6079034c78,
-            k_608460ade6,
             k_6097f23fc7,
-            k_609dc78ae4,
             k_60a2cec9eb,
-            k_60a5dfea82,
             k_60aa4b0428,
             k_60b17fa53c,
+            k_60b330ed54,
             k_60c78afe94,
             k_60cb915bba,
             k_60d42db0e5,
@@ -19104,21 +20089,20 @@ impl<T: Real> Prepared<T> {
             k_61767d7a8e,
             k_617dd2621c,
             k_6186aff4e0,
-            k_61a484d254,
+            k_618cd30063,
             k_61a63ffe87,
             k_61a8d688a3,
             k_61b714e0a9,
             k_61ca21d240,
             k_61cb34ccb8,
+            k_61cc6ef222,
             k_61d2568a55,
             k_61d25b8a55,
             k_61d25c8a55,
             k_61d25d8a55,
             k_61d38f1426,
-            k_61d8fa46d0,
             k_61db447832,
             k_61e33fd3bb,
-            k_61e7e48283,
             k_61eed20674,
             k_61ef873d15,
             k_61f4b648ae,
@@ -19130,6 +20114,7 @@ impl<T: Real> Prepared<T> {
             k_62175b0e93,
             k_621ff65145,
             k_6222e556cd,
+            k_6229212235,
             k_62303ac057,
             k_6237f45e57,
             k_6238417764,
@@ -19148,11 +20133,11 @@ impl<T: Real> Prepared<T> {
             k_62868726f4,
             k_6289cf7ead,
             k_628c68eee9,
-            k_629098cf6b,
             k_629adf2a11,
             k_62aba317d1,
             k_62aba417d1,
             k_62ae6e63a3,
+            k_62bd4141c4,
             k_62c12cfdfb,
             k_62d5db89aa,
             k_62d7335db5,
@@ -19160,15 +20145,18 @@ impl<T: Real> Prepared<T> {
             k_62fb838068,
             k_62fe781ad6,
             k_63007344cc,
+            k_631e5a0302,
             k_631e5de06a,
             k_6321a5877a,
             k_632b9b0100,
             k_632e224fed,
             k_6338092d5a,
-            k_634c99eac7,
+            k_633de40e12,
+            k_6340466247,
             k_6350f6e2f5,
             k_6355159a8c,
             k_6359dcd9f7,
+            k_638a0bc645,
             k_6392e76444,
             k_6399695572,
             k_639f967c68,
@@ -19178,7 +20166,6 @@ impl<T: Real> Prepared<T> {
             k_63a903dd21,
             k_63ac459b54,
             k_63b5ea84fd,
-            k_63e509ca0c,
             k_63fec39dea,
             k_64048b49c1,
             k_640ebbeea6,
@@ -19188,19 +20175,17 @@ impl<T: Real> Prepared<T> {
             k_6431512996,
             k_644074ae0e,
             k_6465d9e517,
-            k_6476ab0201,
             k_6477632314,
-            k_647f1c3361,
             k_647f717062,
             k_647fc1412d,
             k_648a57f7f6,
             k_648bc8cf2c,
             k_6498502104,
             k_64a0a560b0,
-            k_64b0927e0c,
             k_64b181511c,
             k_64bf1f8d5f,
             k_64c05ae2bb,
+            k_64c78b9585,
             k_64cb05f7ac,
             k_64ce5bad7f,
             k_64db83b73c,
@@ -19227,6 +20212,7 @@ impl<T: Real> Prepared<T> {
             k_65723fe20c,
             k_657b2719eb,
             k_657e389d9d,
+            k_65839f3cdc,
             k_65840a01ef,
             k_6599e757e6,
             k_659fd91b53,
@@ -19241,23 +20227,27 @@ impl<T: Real> Prepared<T> {
             k_65aaffecdd,
             k_65ab8834e1,
             k_65ac47c097,
-            k_65bae96618,
             k_65c3e1aa4c,
             k_65cd7acdb0,
-            k_65cf33d65c,
             k_65d2ad2d47,
             k_65dd53264b,
             k_65de8cc44d,
             k_65e2120ede,
             k_65ef75ff43,
             k_660c6fe868,
+            k_66304f0099,
+            k_6639b814ab,
             k_6644adfb50,
             k_6662efc830,
             k_6668ffc8a6,
+            k_66778cc7c1,
+            k_667baf1728,
             k_668181fe82,
             k_6688c708fc,
             k_66a328f0fb,
             k_66ad9d435d,
+            k_66b2b7f031,
+            k_66ca0b2a61,
             k_66eaa23f00,
             k_66f76f9d98,
             k_6701d64c26,
@@ -19274,7 +20264,6 @@ impl<T: Real> Prepared<T> {
             k_6751b109fb,
             k_675205d12d,
             k_675f477a7b,
-            k_6763f8210f,
             k_67804c3a59,
             k_678353d9bb,
             k_6786ce9c20,
@@ -19283,7 +20272,6 @@ impl<T: Real> Prepared<T> {
             k_6795ad9df9,
             k_6797aecfe5,
             k_67aef7b4db,
-            k_67bbe387b7,
             k_67c373c40b,
             k_67c864ff86,
             k_67cae13cda,
@@ -19292,9 +20280,7 @@ impl<T: Real> Prepared<T> {
             k_67e0b0339f,
             k_67e3c301da,
             k_67f377f4ac,
-            k_67fe9ba561,
             k_680af0407c,
-            k_681b0416f1,
             k_686dc517a7,
             k_6875f629f4,
             k_687c6a9b18,
@@ -19304,7 +20290,6 @@ impl<T: Real> Prepared<T> {
             k_68c46e03ee,
             k_68c5530fcd,
             k_68c5560fcd,
-            k_68c82ea317,
             k_68d0619562,
             k_68e9e089ca,
             k_68f4dc1c56,
@@ -19318,19 +20303,22 @@ impl<T: Real> Prepared<T> {
             k_68fffe0370,
             k_68ffff0370,
             k_6900000370,
-            k_69084496f0,
             k_690a8531f9,
             k_6910525cea,
             k_6924510c99,
             k_6925df873d,
             k_6927d461f7,
+            k_6928c878f8,
+            k_6928c978f8,
+            k_6928ca78f8,
+            k_6928cd78f8,
+            k_6928cf78f8,
             k_692ba0ce46,
             k_692c4b3300,
             k_69300a3ab1,
             k_694a4c7962,
             k_695e1fc5f3,
             k_695e79b2e1,
-            k_69865e739b,
             k_6997fdf9c6,
             k_699eb9280e,
             k_69ac69f511,
@@ -19341,7 +20329,10 @@ impl<T: Real> Prepared<T> {
             k_6a0cd04a06,
             k_6a1d1ba1fe,
             k_6a272ea8c9,
+            k_6a2f8f28d2,
             k_6a325ff932,
+            k_6a4239a89d,
+            k_6a57596339,
             k_6a5c34ec19,
             k_6a64648c66,
             k_6a6aa25799,
@@ -19359,7 +20350,6 @@ impl<T: Real> Prepared<T> {
             k_6a96ff53d5,
             k_6a9bdd4992,
             k_6a9ee3329b,
-            k_6aa129c3bd,
             k_6ab423dceb,
             k_6ab585fc33,
             k_6ab5fa48ee,
@@ -19368,16 +20358,18 @@ impl<T: Real> Prepared<T> {
             k_6ad68f5eb8,
             k_6adc632f4e,
             k_6aeef0126d,
-            k_6b01cee5fc,
             k_6b0797f0df,
+            k_6b167c67cd,
             k_6b1d860206,
             k_6b20bb0152,
+            k_6b2c8ffa4c,
             k_6b2e12d291,
             k_6b36d47439,
+            k_6b3b72027e,
             k_6b47ff4b13,
             k_6b697285d0,
-            k_6b6f675e0e,
             k_6b7e57c305,
+            k_6b932884b6,
             k_6ba11d5a3c,
             k_6ba29d0cb2,
             k_6ba578bd70,
@@ -19387,6 +20379,7 @@ impl<T: Real> Prepared<T> {
             k_6bc5871d2e,
             k_6bccd4cda5,
             k_6bcdca621b,
+            k_6bcef97916,
             k_6bdad6f40f,
             k_6bddbdc303,
             k_6bf9c10f89,
@@ -19417,6 +20410,7 @@ impl<T: Real> Prepared<T> {
             k_6c9ff68061,
             k_6ca363f31a,
             k_6ca36ff18f,
+            k_6cab1a38ad,
             k_6caee44132,
             k_6cf6c85b5f,
             k_6d0619143a,
@@ -19428,9 +20422,11 @@ impl<T: Real> Prepared<T> {
             k_6d608cfb59,
             k_6d6652dea1,
             k_6d700c8da3,
+            k_6d70af6b53,
             k_6d7e0fee99,
             k_6d92158c14,
             k_6dacf967ee,
+            k_6db49f67de,
             k_6db6972b99,
             k_6dc28f877e,
             k_6dc4353724,
@@ -19438,27 +20434,25 @@ impl<T: Real> Prepared<T> {
             k_6dd3d8ea30,
             k_6ddde0b3cc,
             k_6de1e5bfbc,
-            k_6ded2929b5,
             k_6df68b5eb4,
             k_6df7ebeb86,
             k_6e042d55ff,
             k_6e053c874c,
+            k_6e0b20b412,
             k_6e12e08e64,
             k_6e12e97333,
             k_6e12ea7333,
             k_6e20c9869a,
-            k_6e2b64f99b,
             k_6e32d3ce99,
             k_6e341a79a9,
             k_6e3b2da709,
             k_6e46ff2462,
+            k_6e54a30748,
             k_6e55723739,
             k_6e559e420b,
             k_6e63b7da21,
             k_6e6828019d,
             k_6e6f7273ff,
-            k_6e7cb50309,
-            k_6e8ae4a0c0,
             k_6e8c151b16,
             k_6e9060818a,
             k_6e93a3c0bf,
@@ -19475,12 +20469,13 @@ impl<T: Real> Prepared<T> {
             k_6ee492f50a,
             k_6eea2d76ad,
             k_6efa209583,
+            k_6f042f9e04,
             k_6f08e521f2,
             k_6f0ef27c83,
             k_6f0faad392,
             k_6f13454894,
             k_6f15c492ae,
-            k_6f280b5413,
+            k_6f1b3480ce,
             k_6f2ba9ccc5,
             k_6f37169f8c,
             k_6f5f60d382,
@@ -19488,6 +20483,7 @@ impl<T: Real> Prepared<T> {
             k_6f83639b43,
             k_6f86087c7d,
             k_6f8beb77ed,
+            k_6f91a5f40f,
             k_6f997bcccf,
             k_6fa8ffa98e,
             k_6fc711ef18,
@@ -19495,7 +20491,6 @@ impl<T: Real> Prepared<T> {
             k_6fd08d6409,
             k_6fd08e6409,
             k_6fd08f6409,
-            k_6fd3bcc25c,
             k_6fe0e2cbc9,
             k_6ff51589ca,
             k_70057edc7a,
@@ -19516,6 +20511,7 @@ impl<T: Real> Prepared<T> {
             k_706490c8fd,
             k_706c891809,
             k_709ff636ba,
+            k_70ab5e977a,
             k_70b9437a3e,
             k_70c4c91480,
             k_70c6ce0a64,
@@ -19531,16 +20527,14 @@ impl<T: Real> Prepared<T> {
             k_70e65bedaa,
             k_70e65eedaa,
             k_70efc864d6,
-            k_70eff6e225,
             k_70f0f40fed,
             k_70f0f50fed,
             k_70f0f60fed,
             k_70feb17777,
             k_710503479f,
             k_710bdd553b,
+            k_711b2991c4,
             k_713ca937c2,
-            k_713e5e6f3f,
-            k_7140c5933e,
             k_715e29891b,
             k_715f672e7e,
             k_71616ef688,
@@ -19557,16 +20551,20 @@ impl<T: Real> Prepared<T> {
             k_71d45bf691,
             k_71d45ef691,
             k_71d823114c,
+            k_71f3e9fd3f,
             k_71f6737dff,
             k_7217da1f72,
             k_721e0cdbcc,
             k_7221fc88f3,
+            k_722817d835,
+            k_7232b611db,
             k_72405616de,
-            k_72418dead3,
             k_7248152905,
+            k_72663a025c,
             k_726c3dafea,
             k_726ea85237,
             k_728035264e,
+            k_728073ea93,
             k_729532659e,
             k_72a38f4d91,
             k_72a4639af0,
@@ -19574,20 +20572,22 @@ impl<T: Real> Prepared<T> {
             k_72a721ff05,
             k_72b1a42936,
             k_72b246211f,
+            k_72b5cbfdd1,
             k_72bdbeecaf,
             k_72d4a81f63,
+            k_72d753bbff,
             k_72d8e6b3f4,
             k_7318e6ff39,
             k_731cf06195,
             k_732cd012aa,
-            k_732e11a0ec,
             k_732ec6e428,
             k_7336e72b4a,
             k_73380a3cc6,
-            k_735481e73e,
+            k_7351e95bc3,
             k_735ac2dba0,
             k_7367ecc861,
             k_7378362581,
+            k_7398988ad0,
             k_73a103f80d,
             k_73a4d1ef7b,
             k_73a77d6119,
@@ -19596,7 +20596,7 @@ impl<T: Real> Prepared<T> {
             k_73a7826119,
             k_73b29c1a46,
             k_73b7f92bd5,
-            k_73c6f0991e,
+            k_73b9f5f132,
             k_73f08761f3,
             k_73f83c649c,
             k_73fb6bc900,
@@ -19604,13 +20604,13 @@ impl<T: Real> Prepared<T> {
             k_740d744a4b,
             k_741ffa8a45,
             k_742a264bbf,
-            k_744e683848,
             k_745805888e,
             k_745827fac3,
             k_7463a7dbbc,
             k_748434298a,
             k_7484e591ed,
             k_749080e552,
+            k_749ca31101,
             k_74a5cfdcd4,
             k_74be24f3f9,
             k_74d9406e2c,
@@ -19625,12 +20625,12 @@ impl<T: Real> Prepared<T> {
             k_75808391e9,
             k_758881b3b1,
             k_75ae2d1b1a,
+            k_75b6f8aad2,
             k_75ceaccb3f,
             k_75d2ac732b,
             k_75d5bfdfbf,
             k_75dba71b5a,
             k_75dc4cd170,
-            k_75e7324682,
             k_75f56c67b6,
             k_75fd5733e6,
             k_7600feb914,
@@ -19639,7 +20639,10 @@ impl<T: Real> Prepared<T> {
             k_7611f70bf4,
             k_761b2ca8dd,
             k_761f0d43b2,
+            k_7623f2db45,
+            k_76263b9a16,
             k_76322cf6ef,
+            k_763917500b,
             k_764509a1aa,
             k_764bde1800,
             k_764e245cc2,
@@ -19647,8 +20650,12 @@ impl<T: Real> Prepared<T> {
             k_7668039cf1,
             k_766c277290,
             k_768357977f,
+            k_768cbaeb58,
             k_769c8d3e69,
+            k_76a856307f,
+            k_76b01d5bf8,
             k_76c04b9dde,
+            k_76dce60ccc,
             k_76e64162b7,
             k_76f4118959,
             k_76fa958393,
@@ -19656,9 +20663,10 @@ impl<T: Real> Prepared<T> {
             k_771fff1eee,
             k_772ae85a57,
             k_7732ddb61b,
-            k_77515ec126,
+            k_7757d3408c,
             k_775b89d006,
             k_775d134138,
+            k_7763e85a9c,
             k_776af80937,
             k_777493ba3b,
             k_777a7f7f1f,
@@ -19681,7 +20689,6 @@ impl<T: Real> Prepared<T> {
             k_78394a9829,
             k_783ae62d7f,
             k_783cd71359,
-            k_783e3818f8,
             k_7866e00eda,
             k_786c50beee,
             k_786c51beee,
@@ -19707,29 +20714,30 @@ impl<T: Real> Prepared<T> {
             k_79478fc3a0,
             k_794c729db1,
             k_794da9b6b7,
+            k_7954ff1851,
             k_796870e5a7,
             k_7968de83ab,
             k_796f9f4975,
             k_7971d5875c,
-            k_797809a2c7,
             k_79954e5e92,
             k_799a20bbcc,
+            k_799debf4b0,
             k_79a2058e6f,
             k_79ac8fede4,
-            k_79ae375512,
             k_79af5efc44,
-            k_79b12d01f5,
             k_79c05f6343,
             k_79c87d766f,
             k_79d0e8f248,
+            k_79d6cc0da3,
             k_79dd24fba2,
             k_79e5d6c7a6,
             k_7a2185f692,
-            k_7a2d501646,
             k_7a44bef380,
+            k_7a5e4dbd9c,
             k_7a8234bc50,
             k_7a8fd201c3,
             k_7a9052a43c,
+            k_7a96f4e10b,
             k_7aa6c5e9f6,
             k_7aade7801b,
             k_7aaf17349e,
@@ -19738,19 +20746,20 @@ impl<T: Real> Prepared<T> {
             k_7abfc5e332,
             k_7ad19b3750,
             k_7af5116df6,
-            k_7b1d881b8d,
+            k_7b0636679c,
             k_7b1ff8d2a0,
             k_7b21b7018a,
             k_7b22dced88,
             k_7b2fe9f459,
             k_7b33918559,
             k_7b49ec6f09,
+            k_7b526f3bf5,
             k_7b6018a2fe,
             k_7b83c1355b,
             k_7b95632626,
             k_7b95682626,
-            k_7bbc54274b,
             k_7bc00746e4,
+            k_7bd072bd43,
             k_7bd2480ce4,
             k_7bdb764aa3,
             k_7be4773610,
@@ -19760,24 +20769,28 @@ impl<T: Real> Prepared<T> {
             k_7bfed84515,
             k_7bfed94515,
             k_7bfede4515,
+            k_7c0247b48c,
             k_7c03adb404,
             k_7c08c75eec,
             k_7c3e93c09b,
             k_7c49b65bd3,
+            k_7c561ba988,
             k_7c56737758,
             k_7c5bda978c,
             k_7c5e4d447a,
-            k_7c68aa945b,
+            k_7c7dddd18f,
             k_7c8362f115,
             k_7c8a96840b,
             k_7c8c344bb2,
-            k_7c99c96e08,
             k_7c9c35265a,
             k_7cb1336567,
             k_7cbca265e4,
+            k_7cc01269c8,
             k_7cc021c84f,
+            k_7cc0285a2b,
             k_7ccdf5a79d,
             k_7cd3a30538,
+            k_7cd86b43a4,
             k_7ce58f6050,
             k_7d01d0923a,
             k_7d07bfdfcb,
@@ -19787,25 +20800,25 @@ impl<T: Real> Prepared<T> {
             k_7d1d709b00,
             k_7d1d729b00,
             k_7d28a57c4a,
+            k_7d2c30c997,
             k_7d3446143a,
             k_7d36761c3b,
             k_7d36791c3b,
             k_7d51887a5e,
             k_7d518d7a5e,
+            k_7d54f32173,
             k_7d5bea5a1c,
             k_7d72795417,
-            k_7d75ca5424,
             k_7d77e2a5b2,
             k_7d9e9ad51c,
             k_7da943d889,
             k_7da9f2d5c2,
-            k_7dabd499a8,
             k_7dc53a7757,
             k_7dc69f0a44,
             k_7dce4a6807,
-            k_7de490849e,
+            k_7dddb588c6,
+            k_7de7781730,
             k_7de832cbff,
-            k_7defa86dcd,
             k_7df1488237,
             k_7df4b284a5,
             k_7dfcc0840c,
@@ -19818,18 +20831,24 @@ impl<T: Real> Prepared<T> {
             k_7e5d74e03c,
             k_7e629e1cbc,
             k_7e8e424097,
+            k_7e9a0a68b1,
+            k_7ea0fabdfd,
             k_7ea83b89d7,
             k_7ead3f3b56,
             k_7ead403b56,
             k_7ead413b56,
             k_7ead463b56,
+            k_7eba679ec6,
             k_7ebf9890ef,
             k_7ec298cb46,
             k_7ed34c0979,
             k_7ed4dc51e9,
             k_7ed7d789bb,
+            k_7edc9b06be,
             k_7edca9b253,
+            k_7ef28a9f15,
             k_7ef3449c8f,
+            k_7ef40fb241,
             k_7efdf3597b,
             k_7f02517671,
             k_7f153733b2,
@@ -19837,8 +20856,9 @@ impl<T: Real> Prepared<T> {
             k_7f1a1b68ce,
             k_7f312b4642,
             k_7f3f344fd7,
-            k_7f4406cdf2,
+            k_7f446e925c,
             k_7f51f3b732,
+            k_7f56793d0d,
             k_7f61fa587c,
             k_7f61ff587c,
             k_7f68935792,
@@ -19856,9 +20876,9 @@ impl<T: Real> Prepared<T> {
             k_7f8ebd0f1d,
             k_7f90cbc6e1,
             k_7f9593a441,
-            k_7fb6244dea,
             k_7fbb6e7a9e,
             k_7fbd6549d3,
+            k_7fc468a00f,
             k_7fd1c8e8a4,
             k_7fe2ee826a,
             k_800b432f59,
@@ -19870,6 +20890,7 @@ impl<T: Real> Prepared<T> {
             k_802587898f,
             k_802b29b762,
             k_802ed93186,
+            k_804212c457,
             k_8042b4383d,
             k_8055929936,
             k_805fe56cce,
@@ -19877,25 +20898,29 @@ impl<T: Real> Prepared<T> {
             k_8088ca704a,
             k_808b91aab2,
             k_80902114d4,
+            k_80af7adf26,
             k_80b4e729a2,
-            k_80bc3f40d3,
+            k_80cb221df3,
+            k_80d6cb190e,
+            k_80dbd095a5,
             k_80e1548e51,
             k_80e395f7fd,
-            k_80eb8d578d,
-            k_80f6abd740,
+            k_80f90c8389,
             k_80fcbfe50d,
             k_810148dc5d,
             k_8103bf4039,
             k_811658a924,
             k_81184e5af8,
             k_8119cedc90,
+            k_813449c439,
             k_8148061f9c,
             k_8148c232f4,
-            k_8158fe56f8,
+            k_814c6ed3e0,
             k_815fd806c2,
             k_816293eb7b,
             k_8178bc3b3c,
             k_817d246ba9,
+            k_81b128f6dc,
             k_81bd78f7d6,
             k_81bdd02c93,
             k_81cb710975,
@@ -19905,23 +20930,20 @@ impl<T: Real> Prepared<T> {
             k_81f534afe3,
             k_81ffff7ddf,
             k_820775e397,
-            k_820a6af7f3,
             k_82125c01de,
             k_821f1ec116,
-            k_8225ed932f,
             k_822cbc9cec,
-            k_824140988f,
             k_82528a32e8,
             k_826fcd9009,
             k_82789fed8c,
             k_827bc0093a,
+            k_828d0543b9,
             k_828f3d918b,
             k_8293af5d9c,
             k_8296c3938f,
             k_8296ece866,
             k_8298aa5eba,
             k_82a05949cb,
-            k_82a48adf8c,
             k_82b06243fb,
             k_82bf7485f9,
             k_82c296243e,
@@ -19936,6 +20958,7 @@ impl<T: Real> Prepared<T> {
             k_830003780f,
             k_83044f28bd,
             k_831184521d,
+            k_831ca6552d,
             k_831dd23722,
             k_832e037387,
             k_83327cd808,
@@ -19944,12 +20967,13 @@ impl<T: Real> Prepared<T> {
             k_83707ffca4,
             k_837080fca4,
             k_83759876da,
+            k_83841e47df,
+            k_8386dc0d0f,
             k_838bc06adb,
             k_83919bb631,
             k_839212a019,
             k_83948427e0,
             k_839ff9ad15,
-            k_83abaa62d2,
             k_83aebaf72f,
             k_83b3ff2941,
             k_83b4f9aa83,
@@ -19975,12 +20999,15 @@ impl<T: Real> Prepared<T> {
             k_84f80605cb,
             k_84ff3aefcc,
             k_8508dbf0c2,
+            k_8511a718c4,
+            k_85135d18da,
             k_8533460d38,
             k_853aa87b41,
             k_853b28dde0,
             k_853ed0dbaf,
             k_85598ba443,
             k_855ed42bae,
+            k_856faf3459,
             k_8571e357fe,
             k_857522c2a9,
             k_859b1f28f9,
@@ -20001,6 +21028,7 @@ impl<T: Real> Prepared<T> {
             k_85ca34bf7f,
             k_85ca35bf7f,
             k_85df970dd0,
+            k_85e73d3678,
             k_8618028d01,
             k_861e84e9b8,
             k_8639e45bda,
@@ -20009,6 +21037,8 @@ impl<T: Real> Prepared<T> {
             k_8668e4c07c,
             k_8686bb2494,
             k_869a4bf795,
+            k_869f20fec3,
+            k_86b132341f,
             k_86c405fcf6,
             k_86d49d166c,
             k_86d7a02c01,
@@ -20030,9 +21060,11 @@ impl<T: Real> Prepared<T> {
             k_870ceded5c,
             k_870e6c2e90,
             k_87228606a6,
+            k_872b0dd4dc,
             k_872cc65bea,
             k_8731e5ab6e,
             k_873252be33,
+            k_8738dea845,
             k_875d622203,
             k_875d632203,
             k_875d642203,
@@ -20048,19 +21080,22 @@ impl<T: Real> Prepared<T> {
             k_87e9f77da9,
             k_87f21abf6e,
             k_87f4285550,
+            k_87f5e61c00,
             k_87fa6fc948,
+            k_87fe2fe885,
             k_8802a907cf,
             k_8805934648,
             k_8811815488,
             k_88124a22c8,
             k_8816bd8222,
             k_8819c1c28d,
+            k_881f6144d9,
             k_8824f34c5b,
             k_88287900ae,
             k_8839c6a641,
             k_8839e29f22,
             k_8839e7517f,
-            k_8862a20838,
+            k_886def8bc6,
             k_88885da81a,
             k_888860a81a,
             k_888862a81a,
@@ -20077,17 +21112,23 @@ impl<T: Real> Prepared<T> {
             k_8915ac3eb0,
             k_89172572b3,
             k_891f82bdba,
+            k_8935a922d0,
             k_8937986c90,
             k_893b29d0ba,
             k_893eef2886,
             k_89530e7ebc,
             k_8954e53031,
+            k_8957a68f71,
+            k_89613e550c,
+            k_897853979c,
+            k_897854979c,
             k_8980c69e7b,
             k_8990c5c4bc,
             k_89a01cdc63,
             k_89b627dc80,
             k_89bc7d9c96,
             k_89bd0d6a57,
+            k_89e426098c,
             k_89e624234f,
             k_89ef25d351,
             k_89f93464f4,
@@ -20100,18 +21141,18 @@ impl<T: Real> Prepared<T> {
             k_8a3ed96f2b,
             k_8a4db29350,
             k_8a573fbad7,
-            k_8a750baa85,
             k_8a85e89091,
             k_8a8c907560,
             k_8a98266eaf,
+            k_8a993ce5bb,
             k_8aa516858b,
             k_8aa8ab4b2a,
             k_8ac3621ba3,
             k_8ac61c88dc,
+            k_8ad1c51c5e,
             k_8ad48da548,
             k_8ad85435e5,
             k_8adfb8a1cf,
-            k_8aedcd0a46,
             k_8af8367f96,
             k_8aff880474,
             k_8b0c54fb19,
@@ -20121,11 +21162,13 @@ impl<T: Real> Prepared<T> {
             k_8b27276ba3,
             k_8b272a6ba3,
             k_8b29212920,
+            k_8b2faf857f,
             k_8b334c4892,
             k_8b334d4892,
             k_8b33524892,
             k_8b405f06eb,
             k_8b490b5bfe,
+            k_8b545f1329,
             k_8b5dd00231,
             k_8b6802993f,
             k_8b70eee9e8,
@@ -20163,11 +21206,12 @@ impl<T: Real> Prepared<T> {
             k_8cb096992c,
             k_8cba84dc11,
             k_8cd81fdc15,
-            k_8ce54b5d51,
+            k_8ce98c8a5d,
             k_8cf8584ac3,
+            k_8cfcba4c9e,
             k_8cffe60660,
             k_8d0041e06a,
-            k_8d04e16488,
+            k_8d0189a4fc,
             k_8d07713bc2,
             k_8d080f6cb7,
             k_8d0f61948f,
@@ -20177,19 +21221,19 @@ impl<T: Real> Prepared<T> {
             k_8d1671bd3a,
             k_8d1b17e257,
             k_8d381bd9cd,
-            k_8d590339a0,
             k_8d5f013313,
+            k_8d674e5b99,
             k_8d731d9637,
             k_8d81cab0b3,
             k_8d86c8f7bc,
             k_8d8a9e6275,
             k_8d8ce5e547,
-            k_8d9208199d,
             k_8dc341a247,
             k_8dc342a247,
             k_8dc343a247,
             k_8dc344a247,
             k_8dc346a247,
+            k_8dc3920245,
             k_8dc68b5a9c,
             k_8dcedbfbb2,
             k_8dd31a0304,
@@ -20201,9 +21245,11 @@ impl<T: Real> Prepared<T> {
             k_8df7c06d38,
             k_8e00fa01f1,
             k_8e0306e746,
+            k_8e05386d9f,
             k_8e15f08e0f,
             k_8e2e7765ad,
             k_8e598eb227,
+            k_8e5b35884c,
             k_8e797e3456,
             k_8e82c36017,
             k_8e922d7189,
@@ -20221,10 +21267,10 @@ impl<T: Real> Prepared<T> {
             k_8eea69376b,
             k_8ef9f05313,
             k_8efb84abdb,
+            k_8f00dc2736,
             k_8f09513e65,
             k_8f192f1691,
             k_8f272e1c14,
-            k_8f34df3157,
             k_8f3bee651a,
             k_8f3f129151,
             k_8f4cf730e7,
@@ -20240,7 +21286,7 @@ impl<T: Real> Prepared<T> {
             k_8f854b01f5,
             k_8f8d6f1dec,
             k_8fac629698,
-            k_8fb73d7e7d,
+            k_8fada04f8f,
             k_8fcb78e823,
             k_8fd497c83c,
             k_8febd10bf9,
@@ -20249,14 +21295,14 @@ impl<T: Real> Prepared<T> {
             k_9024657ed2,
             k_907c771e10,
             k_907f348656,
-            k_9087c47036,
             k_9097a804a8,
             k_90b336533f,
             k_90be358ee0,
+            k_90c32ae5a7,
             k_90c76e5789,
             k_90d1ff6969,
             k_90e85e154e,
-            k_90ed428cd7,
+            k_90e9d4b70c,
             k_90f85703b1,
             k_9101be808c,
             k_9101dcce3d,
@@ -20274,15 +21320,20 @@ impl<T: Real> Prepared<T> {
             k_91a7157ab4,
             k_91bb5a3eb9,
             k_91dcbb9387,
+            k_91e26b9072,
+            k_91e62c3743,
             k_91e645e5d9,
             k_91f37dde32,
+            k_91fdac58a6,
             k_9209033c11,
             k_921b3212fd,
+            k_923327695d,
             k_923a6f2ab6,
             k_923a742ab6,
             k_923a752ab6,
             k_923a762ab6,
             k_923eb5cdcb,
+            k_92400627fb,
             k_924eb336c1,
             k_9250be7cb2,
             k_92622dac4d,
@@ -20293,9 +21344,9 @@ impl<T: Real> Prepared<T> {
             k_927f9cd8d6,
             k_927f9dd8d6,
             k_927f9ed8d6,
+            k_928701296c,
             k_928dec0cf9,
             k_928f4ea967,
-            k_929a6f5698,
             k_92a00f6704,
             k_92a3bd3a48,
             k_92a56bd94f,
@@ -20304,6 +21355,7 @@ impl<T: Real> Prepared<T> {
             k_92e5cab0d5,
             k_92e758c094,
             k_92ef11e54e,
+            k_92f04f66a3,
             k_92f173fa7b,
             k_93039ce287,
             k_930f9c1336,
@@ -20318,8 +21370,9 @@ impl<T: Real> Prepared<T> {
             k_9350bf0f58,
             k_93544b169d,
             k_936c29d8b1,
+            k_937889bb46,
             k_9385deea94,
-            k_939c2e43a7,
+            k_93993fb1d1,
             k_93b0e99ee3,
             k_93bdd955cb,
             k_93d1de6b2f,
@@ -20329,8 +21382,9 @@ impl<T: Real> Prepared<T> {
             k_940250d68a,
             k_940251d68a,
             k_9411fea035,
-            k_9435ddd62e,
+            k_941a566620,
             k_943a7b7377,
+            k_943c139f12,
             k_9449b81249,
             k_944b8e1c8e,
             k_9469933c2e,
@@ -20338,13 +21392,13 @@ impl<T: Real> Prepared<T> {
             k_94853af4e7,
             k_948bcc3c69,
             k_948e588d1a,
-            k_94a70b41bc,
+            k_9495965cfd,
             k_94b13b2ef1,
-            k_94c029eb76,
             k_94e184b685,
             k_94e2502900,
             k_94fd58bfc5,
             k_94fd709851,
+            k_950ba7e578,
             k_951041da03,
             k_95140f1bab,
             k_9521fb7599,
@@ -20360,6 +21414,7 @@ impl<T: Real> Prepared<T> {
             k_955bde5399,
             k_955dac3d52,
             k_956b2fce2c,
+            k_957d9e0a5a,
             k_958d047d98,
             k_95921099a6,
             k_959275292f,
@@ -20378,10 +21433,9 @@ impl<T: Real> Prepared<T> {
             k_960fae31ce,
             k_961083e25c,
             k_96181dabd2,
+            k_9621ba98fa,
             k_962eda9e62,
             k_963502e527,
-            k_963f15800e,
-            k_96436c3188,
             k_965699230b,
             k_9659f6859d,
             k_966a1a361a,
@@ -20400,9 +21454,13 @@ impl<T: Real> Prepared<T> {
             k_96c5278c6c,
             k_96c5288c6c,
             k_96c8eb6803,
+            k_96cb26e5e5,
             k_96cbf56993,
+            k_96cdbcc8e1,
+            k_96d1b017b2,
             k_96d3edcb28,
             k_96e10c74c4,
+            k_96f34d5388,
             k_96ff941b8f,
             k_97141dc030,
             k_9715c40eca,
@@ -20414,19 +21472,16 @@ impl<T: Real> Prepared<T> {
             k_97446a025b,
             k_97446b025b,
             k_974bb3a085,
-            k_9751aed636,
             k_9757e6d817,
             k_97601b3022,
             k_9764e35ced,
             k_976687d56c,
-            k_97a753d8ce,
             k_97acd552e4,
             k_97b59775b5,
             k_97b6bf7afc,
             k_97b778b31d,
             k_97c3e5c8b9,
             k_97c9d01d25,
-            k_97d9b2c0bd,
             k_97f8acaf6e,
             k_98008d8ff0,
             k_98049da6d1,
@@ -20437,16 +21492,19 @@ impl<T: Real> Prepared<T> {
             k_982b201843,
             k_982c00b9f9,
             k_982e740df1,
-            k_9846abffc7,
             k_98515dd1a5,
+            k_985b3ddcb1,
             k_986fdf9086,
+            k_989e015d5f,
             k_98ae95fd7e,
             k_98c9fdcf77,
             k_98cf0d0af2,
             k_98d3f28f03,
             k_98d842359d,
             k_98dcb0c3d6,
+            k_98f090558e,
             k_98fe458e08,
+            k_990c27f69a,
             k_990ef06524,
             k_9913799979,
             k_9916e36f1f,
@@ -20457,27 +21515,29 @@ impl<T: Real> Prepared<T> {
             k_995099bbb3,
             k_995f55bdc9,
             k_9965549067,
-            k_9972e14940,
+            k_99689ea4f9,
             k_9981a5de06,
             k_999bb4ea42,
             k_99b06ad861,
             k_99b705fa17,
-            k_99cc4a7a99,
+            k_99c1491a84,
             k_99ce8451ee,
-            k_99db9b727a,
-            k_99dff20efa,
             k_99e3ae6a4d,
             k_99e4e9a1ec,
             k_99e626bcf2,
             k_99ef2ed39d,
             k_99faa153bd,
             k_9a105a3ab3,
+            k_9a16636162,
             k_9a3ea08747,
+            k_9a3f3622f7,
             k_9a421d24bf,
-            k_9a4afa2d64,
+            k_9a4fa28079,
+            k_9a4fa864d1,
             k_9a553310f4,
             k_9a64ebc0c6,
             k_9a64ecc0c6,
+            k_9a6dfb730c,
             k_9a9ed4cb29,
             k_9aa0b9ea96,
             k_9ab67b1678,
@@ -20492,18 +21552,22 @@ impl<T: Real> Prepared<T> {
             k_9b117a0543,
             k_9b19e8f160,
             k_9b1e10eff5,
+            k_9b200609ab,
             k_9b2528fc35,
             k_9b30cb3603,
             k_9b4f88f5b1,
+            k_9b522c06d5,
             k_9b565521e5,
             k_9b672dd757,
-            k_9b69c5571a,
             k_9b70cd0192,
+            k_9b809630c4,
             k_9b855da093,
             k_9ba1647313,
+            k_9ba48c392b,
             k_9bb1f3422e,
             k_9bb2539ca0,
             k_9bba161362,
+            k_9bc84fc0c3,
             k_9bca437fba,
             k_9bd3fa516d,
             k_9bd4818bc0,
@@ -20526,6 +21590,7 @@ impl<T: Real> Prepared<T> {
             k_9c7da479b7,
             k_9c7da579b7,
             k_9c7da679b7,
+            k_9c7ff1671e,
             k_9c911ebd7b,
             k_9c9202ce00,
             k_9c96366a29,
@@ -20533,7 +21598,6 @@ impl<T: Real> Prepared<T> {
             k_9cac8777e5,
             k_9cb78e4c62,
             k_9cbd5016e9,
-            k_9ce155254e,
             k_9ce1d18d55,
             k_9cf0f9d462,
             k_9d03b4b015,
@@ -20541,8 +21605,10 @@ impl<T: Real> Prepared<T> {
             k_9d0d0907f6,
             k_9d244a191f,
             k_9d3358e44a,
+            k_9d33e15ea2,
             k_9d35199a61,
             k_9d3b9e45f0,
+            k_9d40482e2d,
             k_9d41110090,
             k_9d44f71fa6,
             k_9d46d9c94a,
@@ -20551,10 +21617,10 @@ impl<T: Real> Prepared<T> {
             k_9d58266edb,
             k_9d5a0abefc,
             k_9d5a1a9978,
+            k_9d5c239262,
             k_9d7c1f009f,
             k_9d9bfb1304,
-            k_9d9ca19590,
-            k_9db4b0ebc5,
+            k_9db6d940ea,
             k_9db818a3af,
             k_9dbdd9fa95,
             k_9dbf433887,
@@ -20568,12 +21634,12 @@ impl<T: Real> Prepared<T> {
             k_9df94c42e1,
             k_9e219ee5cc,
             k_9e219fe5cc,
-            k_9e3693bee0,
             k_9e3c9e1046,
             k_9e58485b94,
             k_9e69821f56,
             k_9e6c2e3327,
             k_9e760391cd,
+            k_9e84a0e1e7,
             k_9eafb99d04,
             k_9eafbc9d04,
             k_9eafbe9d04,
@@ -20587,49 +21653,44 @@ impl<T: Real> Prepared<T> {
             k_9ee5003a23,
             k_9ef3e2a5a9,
             k_9ef670b76f,
-            k_9ef8d0f3d6,
             k_9efe8eea3f,
             k_9f0f7284b6,
             k_9f173c9f12,
-            k_9f222c5c02,
             k_9f2743a31d,
             k_9f293ed4fe,
-            k_9f34b92b01,
             k_9f34e102c5,
-            k_9f4729593b,
             k_9f4c7e5be1,
             k_9f62f126fc,
             k_9f63728639,
-            k_9f8d5ff692,
             k_9f9b3e5cf2,
             k_9fa2a6d953,
             k_9fa71250a8,
             k_9fad883c4e,
+            k_9fb0f95be7,
             k_9fbd790c17,
             k_9fe4cdac69,
             k_a003432774,
             k_a00bf08e2d,
             k_a0107c08f0,
             k_a010a2a707,
-            k_a0174b9b24,
+            k_a01a6cfaea,
             k_a02eb9a156,
             k_a02fa77e4a,
             k_a044c93249,
             k_a0466045d2,
-            k_a059391c09,
+            k_a0559a467c,
             k_a05d7c2251,
             k_a06a08a48f,
             k_a070cf9ae5,
             k_a073ce78c9,
             k_a084498148,
-            k_a0940bbd81,
             k_a09844f5c5,
             k_a0ca84a46c,
-            k_a0d7c7325e,
             k_a0de29064f,
             k_a0de4ad0e3,
             k_a10647e96a,
             k_a12504dbf8,
+            k_a12ca8be27,
             k_a134174229,
             k_a15486e534,
             k_a15679fc88,
@@ -20645,7 +21706,6 @@ impl<T: Real> Prepared<T> {
             k_a1cea3cd84,
             k_a202a909b6,
             k_a2041816d4,
-            k_a2129298d9,
             k_a212def8bd,
             k_a212dff8bd,
             k_a212e1f8bd,
@@ -20659,15 +21719,16 @@ impl<T: Real> Prepared<T> {
             k_a25ea36489,
             k_a25ea46489,
             k_a25ea56489,
-            k_a269ec193e,
             k_a26c1e41aa,
+            k_a272aed1a6,
+            k_a2862971f6,
             k_a28f383c37,
             k_a29db22f01,
             k_a2ae51b93b,
             k_a2b0b166cf,
+            k_a2b797557f,
             k_a2b847bb21,
             k_a2db053f7d,
-            k_a2e95c0e29,
             k_a2ef567158,
             k_a2f52f790a,
             k_a2f530790a,
@@ -20692,10 +21753,10 @@ impl<T: Real> Prepared<T> {
             k_a3615b1cec,
             k_a3652b37a6,
             k_a36f8056d8,
+            k_a38db47a41,
             k_a3a34a006f,
             k_a3ac551105,
             k_a3b72942cc,
-            k_a3bd8a6a3f,
             k_a3decc96cb,
             k_a3e212a7b7,
             k_a3e79d6b13,
@@ -20704,12 +21765,12 @@ impl<T: Real> Prepared<T> {
             k_a3e7a06b13,
             k_a3e9174f43,
             k_a3f51f8265,
+            k_a3f70356a1,
             k_a3ff2d8f89,
             k_a40beeab74,
             k_a410f4cd77,
             k_a42014c603,
             k_a432bd3216,
-            k_a43c011db9,
             k_a44faaeb66,
             k_a46e128d32,
             k_a4726cdf3e,
@@ -20718,11 +21779,12 @@ impl<T: Real> Prepared<T> {
             k_a498eb9419,
             k_a4a1e3206e,
             k_a4a51b54dc,
-            k_a4ad21631b,
             k_a4af3c4b4f,
+            k_a4b5a1dabe,
             k_a4b5e5727a,
             k_a4beb3e975,
             k_a4c911503b,
+            k_a4e43e02d3,
             k_a4eb2bcb16,
             k_a4eb2ccb16,
             k_a4eb2dcb16,
@@ -20737,7 +21799,6 @@ impl<T: Real> Prepared<T> {
             k_a54f3bba28,
             k_a551d364a7,
             k_a55a52bd5f,
-            k_a56804bc0b,
             k_a56a0f8cdd,
             k_a57566d6b8,
             k_a57567d6b8,
@@ -20746,7 +21807,6 @@ impl<T: Real> Prepared<T> {
             k_a57a481143,
             k_a57efde10c,
             k_a58251a1c9,
-            k_a58783f7d4,
             k_a58cbcccf8,
             k_a5938d97f0,
             k_a59551a9ec,
@@ -20760,6 +21820,7 @@ impl<T: Real> Prepared<T> {
             k_a5b3498890,
             k_a5ba54a86e,
             k_a5bd8dfee0,
+            k_a5c74aad29,
             k_a5cc029c43,
             k_a5d40d350a,
             k_a5db176bd8,
@@ -20768,7 +21829,6 @@ impl<T: Real> Prepared<T> {
             k_a60180a5e9,
             k_a6261c0cd6,
             k_a6281b3e73,
-            k_a63e287564,
             k_a6457b14de,
             k_a651fc757f,
             k_a65dd8ca86,
@@ -20791,8 +21851,10 @@ impl<T: Real> Prepared<T> {
             k_a729adb06b,
             k_a72c9b3b2c,
             k_a73ef9898f,
+            k_a7453de4d5,
             k_a74c31e0ff,
             k_a75c481c62,
+            k_a7717a401e,
             k_a786cdbd08,
             k_a788208f9c,
             k_a7a124a1b3,
@@ -20803,13 +21865,13 @@ impl<T: Real> Prepared<T> {
             k_a7ea1e8c74,
             k_a7f0c15840,
             k_a7f6958266,
-            k_a804a2b5f8,
             k_a80953e13f,
             k_a813addcc2,
-            k_a819444067,
             k_a81b20b0ea,
             k_a81fdd5473,
+            k_a8210fffd2,
             k_a8427142d9,
+            k_a852593fbc,
             k_a858b9beed,
             k_a865efcd66,
             k_a865f0cd66,
@@ -20825,8 +21887,6 @@ impl<T: Real> Prepared<T> {
             k_a8bbc457cc,
             k_a8ccbd680d,
             k_a8e4e88fbf,
-            k_a8e6a23e23,
-            k_a8f532f12e,
             k_a90a3b2457,
             k_a910fa1b99,
             k_a911be875a,
@@ -20835,14 +21895,14 @@ impl<T: Real> Prepared<T> {
             k_a959f209c4,
             k_a9791e5d17,
             k_a9957defa4,
-            k_a996ce5b8a,
+            k_a99fd6147e,
             k_a9ad5181a8,
+            k_a9b12abdc8,
             k_a9b3481820,
             k_a9c4a1547f,
             k_a9c6fbbe89,
             k_a9cb45574e,
             k_a9dc816a8d,
-            k_a9ea892cc9,
             k_a9ee9df062,
             k_a9f52d44fc,
             k_a9f52e44fc,
@@ -20850,6 +21910,7 @@ impl<T: Real> Prepared<T> {
             k_a9f53044fc,
             k_aa05ff8b1e,
             k_aa0dd07922,
+            k_aa1e31bac0,
             k_aa1ef169bd,
             k_aa3be63ba5,
             k_aa3dd9a907,
@@ -20868,16 +21929,14 @@ impl<T: Real> Prepared<T> {
             k_aa564778eb,
             k_aa5791fe65,
             k_aa60778157,
-            k_aa61691eaf,
             k_aa6afb13ee,
             k_aa6b42f245,
             k_aa759ab3cd,
-            k_aa76902c05,
             k_aa780ad772,
+            k_aa7ace174d,
             k_aa8a7694b5,
             k_aa935793f8,
             k_aa9a7b8c18,
-            k_aabb5b17ab,
             k_aac43bd94f,
             k_aac76134ae,
             k_aae32f1aab,
@@ -20885,14 +21944,13 @@ impl<T: Real> Prepared<T> {
             k_ab14868754,
             k_ab20e4ba2c,
             k_ab27d70cef,
-            k_ab294a0c35,
             k_ab3b6b251f,
             k_ab40e91e4d,
             k_ab430e6b6b,
             k_ab4976a7c4,
+            k_ab55827406,
             k_ab60cfeb1f,
             k_ab69ee75a8,
-            k_ab6e03d311,
             k_ab790062cf,
             k_ab7970653b,
             k_ab7975653b,
@@ -20927,15 +21985,16 @@ impl<T: Real> Prepared<T> {
             k_ac44fd8863,
             k_ac4bbf7363,
             k_ac4de3f96d,
+            k_ac6727b06f,
             k_ac857e27bd,
             k_ac86cb3b3f,
             k_ac966d0f04,
-            k_ac9e9a7777,
             k_aca010a2fc,
             k_acaba4e9b9,
             k_acc4b8ed38,
             k_acc842125c,
             k_acd6188fc0,
+            k_acd6261394,
             k_acd9278585,
             k_acdf0098bc,
             k_ad08fda674,
@@ -20946,10 +22005,10 @@ impl<T: Real> Prepared<T> {
             k_ad2f722e04,
             k_ad3444f6e6,
             k_ad38cd89d0,
+            k_ad426bc217,
             k_ad429b9079,
             k_ad568dafda,
             k_ad58bc26e6,
-            k_ad61369e06,
             k_ad6426c1a2,
             k_ad67d981bc,
             k_ad80eddc1c,
@@ -20977,8 +22036,13 @@ impl<T: Real> Prepared<T> {
             k_ae35e6ee75,
             k_ae4728fc31,
             k_ae4a09c340,
+            k_ae4bea7280,
+            k_ae4ff9a6b4,
+            k_ae502f5409,
             k_ae55190481,
+            k_ae5faeb980,
             k_ae6a82fd63,
+            k_ae7494244f,
             k_ae84804ede,
             k_ae9966fcf9,
             k_aea76c2db4,
@@ -20990,8 +22054,8 @@ impl<T: Real> Prepared<T> {
             k_aeda0001a8,
             k_aeef90980d,
             k_af0fabf35a,
+            k_af1a02b350,
             k_af263e86dc,
-            k_af314f9152,
             k_af3707af00,
             k_af3708af00,
             k_af370eaf00,
@@ -21002,7 +22066,8 @@ impl<T: Real> Prepared<T> {
             k_af56852859,
             k_af56872859,
             k_af56882859,
-            k_af62244adf,
+            k_af69481377,
+            k_af6953d1c7,
             k_af6aca5771,
             k_af81cad6bf,
             k_af8ca02959,
@@ -21021,16 +22086,17 @@ impl<T: Real> Prepared<T> {
             k_b01f20f47b,
             k_b024b53434,
             k_b02a6aeddf,
-            k_b035ce70bd,
-            k_b04a98ec42,
             k_b04be8a450,
+            k_b051651787,
             k_b05592f1bf,
             k_b05682d0c2,
             k_b059231b9d,
+            k_b05ebcc00c,
             k_b070e82527,
             k_b070ea2527,
             k_b070eb2527,
             k_b08b8d95c8,
+            k_b0987840c2,
             k_b0a3d612cb,
             k_b0a6a2b435,
             k_b0b9045605,
@@ -21049,7 +22115,9 @@ impl<T: Real> Prepared<T> {
             k_b14e76a3af,
             k_b15b82f186,
             k_b16628f27c,
+            k_b174207e1b,
             k_b1769ca6b3,
+            k_b17c2c2b2a,
             k_b1a2244af2,
             k_b1a4f32f63,
             k_b1a8630f41,
@@ -21075,7 +22143,6 @@ impl<T: Real> Prepared<T> {
             k_b23f977dea,
             k_b2490514ce,
             k_b25c199109,
-            k_b2610c8c8a,
             k_b264c38893,
             k_b27396dfa7,
             k_b2759e11ef,
@@ -21083,6 +22150,7 @@ impl<T: Real> Prepared<T> {
             k_b284f9b4f6,
             k_b286fcb97d,
             k_b288980a17,
+            k_b28c0e6c9a,
             k_b2a0e46813,
             k_b2a246f783,
             k_b2bbb634a1,
@@ -21095,6 +22163,7 @@ impl<T: Real> Prepared<T> {
             k_b2fc8eb1c2,
             k_b2fd2dccf4,
             k_b2fed9c954,
+            k_b3006f9b9f,
             k_b3018ebd1e,
             k_b3168942e0,
             k_b325a301d2,
@@ -21120,6 +22189,7 @@ impl<T: Real> Prepared<T> {
             k_b3c33b4719,
             k_b3ca1ad6ac,
             k_b3dff248c8,
+            k_b3f4cb8244,
             k_b4005776e8,
             k_b408d111d2,
             k_b408d286aa,
@@ -21127,24 +22197,28 @@ impl<T: Real> Prepared<T> {
             k_b411686d12,
             k_b411696d12,
             k_b4380c2040,
+            k_b43a622d38,
             k_b44784086f,
             k_b449bd4ec0,
             k_b449c04ec0,
+            k_b460f96965,
+            k_b4617656b0,
+            k_b464a6c4b7,
+            k_b4733da473,
             k_b47659a66e,
             k_b477aa98a0,
+            k_b48c7dbd98,
             k_b48dfd027d,
             k_b48dfe027d,
             k_b49c1dbed2,
-            k_b4d18dd259,
             k_b4eb5caedf,
-            k_b4f37a817e,
             k_b50203427f,
             k_b5031b94b5,
             k_b50a769d57,
-            k_b50f1e26e3,
             k_b5212707a8,
             k_b525b9507e,
             k_b525ba507e,
+            k_b5278bb4fc,
             k_b556a6c941,
             k_b5621741bc,
             k_b56ca77443,
@@ -21154,9 +22228,7 @@ impl<T: Real> Prepared<T> {
             k_b58274e53c,
             k_b595ee8531,
             k_b59a428903,
-            k_b5a4cbaf4f,
             k_b5b4bc4183,
-            k_b5cd8fc923,
             k_b5d9077fa6,
             k_b5de607c06,
             k_b5de657c06,
@@ -21173,9 +22245,7 @@ impl<T: Real> Prepared<T> {
             k_b65477986b,
             k_b659068b42,
             k_b6590b8b42,
-            k_b6890f2073,
             k_b68d40b1fe,
-            k_b696b4485f,
             k_b6a758bd52,
             k_b6aae9dff2,
             k_b6b3e7e2b1,
@@ -21184,9 +22254,9 @@ impl<T: Real> Prepared<T> {
             k_b6d0dfbf00,
             k_b6d0e1bf00,
             k_b6d0e2bf00,
+            k_b6e0983bf6,
             k_b6e7dadfec,
             k_b6e9d92384,
-            k_b6ea9f9ec5,
             k_b6ec00af4a,
             k_b6ef80fba7,
             k_b6f79850fc,
@@ -21197,12 +22267,12 @@ impl<T: Real> Prepared<T> {
             k_b6fe076277,
             k_b70479e83a,
             k_b736294b4c,
-            k_b73b8b153a,
             k_b741a52463,
             k_b74e2c0a6a,
             k_b7640b19ed,
             k_b7640c19ed,
             k_b76498165a,
+            k_b769572792,
             k_b7740274c3,
             k_b7778d5439,
             k_b77bd5c1ad,
@@ -21211,9 +22281,7 @@ impl<T: Real> Prepared<T> {
             k_b7aa0dedaa,
             k_b7af367183,
             k_b7b9772d2e,
-            k_b7be39eaa4,
             k_b7be46faf4,
-            k_b7c2af8deb,
             k_b7c8a45fb1,
             k_b7df8411a7,
             k_b7e4a75c1f,
@@ -21227,26 +22295,28 @@ impl<T: Real> Prepared<T> {
             k_b84c4c09d1,
             k_b857e3ab1b,
             k_b858d6177d,
+            k_b85b7ff029,
             k_b878527f91,
             k_b88e446626,
+            k_b896700b80,
             k_b8a475a34e,
             k_b8b135a592,
             k_b8b2d64176,
+            k_b8b7a6575d,
             k_b8bb1139c8,
             k_b8bb473efe,
             k_b8bc2d579a,
             k_b8d40f66a6,
             k_b8f653b64b,
-            k_b8fa79f535,
             k_b8fd3a372c,
             k_b907a8654c,
             k_b911a908f2,
-            k_b9201926cc,
             k_b9248aafaf,
             k_b935301647,
             k_b9361604ea,
             k_b93afd5c2c,
             k_b93dfb2e6f,
+            k_b93f3f1bfc,
             k_b9481a72ff,
             k_b94b1c3689,
             k_b94b4a7120,
@@ -21257,6 +22327,7 @@ impl<T: Real> Prepared<T> {
             k_b9bd846338,
             k_b9c39c1b47,
             k_b9ce2af0b6,
+            k_b9d6105b94,
             k_b9d8adaac8,
             k_b9e12f3e3e,
             k_b9e6c30ce9,
@@ -21286,27 +22357,36 @@ impl<T: Real> Prepared<T> {
             k_ba76185ddc,
             k_ba8551042c,
             k_ba862a7d80,
+            k_ba8997d840,
             k_ba9f254d2a,
             k_baa0c064d8,
             k_baa1ac9fde,
             k_bab2667272,
             k_bab26b7272,
+            k_bac6663e40,
             k_bac6caf386,
             k_bacc23a711,
             k_bacedf3927,
             k_bad9f14e0d,
-            k_bae034763e,
             k_bae2a756d9,
+            k_baee31b726,
             k_baf1633772,
             k_baf9ecab50,
             k_bb5106be1d,
             k_bb64cdc3ed,
+            k_bb73e8aea6,
             k_bba49f18e7,
             k_bbadfcec44,
+            k_bbb42b8260,
             k_bbd1a1bfcc,
             k_bbd3020196,
-            k_bbdc2dd756,
             k_bbe27be5aa,
+            k_bbf7e2b3ef,
+            k_bbfd37f597,
+            k_bbfd39f597,
+            k_bbfd3af597,
+            k_bbfd3bf597,
+            k_bbfd3cf597,
             k_bc03de2f6d,
             k_bc06b311ea,
             k_bc0b12be1a,
@@ -21314,16 +22394,16 @@ impl<T: Real> Prepared<T> {
             k_bc258de0da,
             k_bc29563ea3,
             k_bc349cf0c7,
-            k_bc34b99013,
             k_bc461886ba,
             k_bc461986ba,
             k_bc5612552c,
-            k_bc6a68847d,
             k_bc74fe2407,
+            k_bc7961f750,
             k_bc7a7a0afe,
             k_bc7a7f0afe,
             k_bc7a800afe,
             k_bc7a810afe,
+            k_bc7f8d4a9c,
             k_bc80c021f9,
             k_bc80c221f9,
             k_bc80c321f9,
@@ -21331,23 +22411,23 @@ impl<T: Real> Prepared<T> {
             k_bc8252beea,
             k_bc977770f4,
             k_bc999acd42,
+            k_bc9cbac3a7,
             k_bc9dcd4566,
             k_bc9dce4566,
             k_bcbcb8dbe1,
             k_bce2e411ef,
             k_bce7b83a94,
             k_bcf7bc5820,
-            k_bcf8fb108b,
             k_bcf9b8f7f0,
             k_bd0a433ac7,
             k_bd0a463ac7,
             k_bd0efbcf93,
-            k_bd12b4ef44,
             k_bd166a81f9,
             k_bd17017390,
             k_bd23cfc33a,
             k_bd270804e8,
             k_bd270904e8,
+            k_bd382a8d35,
             k_bd3fec9447,
             k_bd49000970,
             k_bd4df2e564,
@@ -21358,10 +22438,8 @@ impl<T: Real> Prepared<T> {
             k_bd68ab1f36,
             k_bd6c8f6662,
             k_bd7695a100,
-            k_bd7847e4df,
             k_bd7c6c83ee,
             k_bd886bee2f,
-            k_bd891d3e2f,
             k_bd8d333784,
             k_bd96c09a05,
             k_bd972069c9,
@@ -21384,14 +22462,13 @@ impl<T: Real> Prepared<T> {
             k_be18aae380,
             k_be29e08301,
             k_be2e799bfc,
-            k_be33c227a8,
+            k_be35a5c992,
             k_be38b651e2,
             k_be3bf107be,
+            k_be41152d1f,
             k_be423dce0a,
             k_be5f12df10,
             k_be5f4cf5cf,
-            k_be6786e552,
-            k_be6e527083,
             k_be79665fd5,
             k_be7a5c679a,
             k_be88c0a73c,
@@ -21409,7 +22486,7 @@ impl<T: Real> Prepared<T> {
             k_bed8831e1b,
             k_bedc072e96,
             k_bee2c8908f,
-            k_bf0c30a4ae,
+            k_bee9fb6cb7,
             k_bf2fda5c4c,
             k_bf32bd6b4f,
             k_bf3eb1cbc9,
@@ -21424,16 +22501,16 @@ impl<T: Real> Prepared<T> {
             k_bf6e2368cd,
             k_bf6e2468cd,
             k_bf6f5e0e10,
-            k_bf7e270461,
             k_bf96d479d8,
             k_bf9c2043d1,
+            k_bfb1f1a8be,
+            k_bfb571e182,
             k_bfc1a5ef55,
             k_bfc9befed6,
             k_bfcc80a37c,
             k_bfccfa65a9,
             k_bfcd52fff3,
             k_bfda18f5a1,
-            k_bfdc6fd95b,
             k_bfde8b29e7,
             k_bff7a81d76,
             k_c00576106e,
@@ -21445,6 +22522,8 @@ impl<T: Real> Prepared<T> {
             k_c02fac5bf6,
             k_c037323efd,
             k_c037353efd,
+            k_c04057bf50,
+            k_c05a68074f,
             k_c05c124349,
             k_c05c134349,
             k_c05c154349,
@@ -21465,7 +22544,6 @@ impl<T: Real> Prepared<T> {
             k_c0c4181cf3,
             k_c0c85a5f0e,
             k_c0d12ba986,
-            k_c0d1cfc5dc,
             k_c0e0e914ce,
             k_c0e2d36f33,
             k_c0e6b9da48,
@@ -21488,11 +22566,8 @@ impl<T: Real> Prepared<T> {
             k_c1adcf2c5f,
             k_c1ba39a735,
             k_c1be1e3a4f,
-            k_c1c3c18969,
-            k_c1c5c6caf5,
-            k_c1c7a72353,
-            k_c1d139ebd1,
-            k_c1d3a97da1,
+            k_c1c461e651,
+            k_c1ce88bd77,
             k_c1dd286f60,
             k_c1e1cf37fd,
             k_c1e1d137fd,
@@ -21500,6 +22575,7 @@ impl<T: Real> Prepared<T> {
             k_c21836681c,
             k_c21d458fac,
             k_c222aa996d,
+            k_c223a56bbc,
             k_c2274b5017,
             k_c22c2250c1,
             k_c22c2550c1,
@@ -21528,43 +22604,48 @@ impl<T: Real> Prepared<T> {
             k_c2f178c253,
             k_c2fe1bafb3,
             k_c300cc1707,
-            k_c331f84920,
+            k_c3269b9476,
             k_c33732ab49,
             k_c348728bda,
+            k_c35644bb22,
             k_c3672633e6,
             k_c387419dc6,
             k_c38800d215,
             k_c388eb9883,
+            k_c39a546afd,
             k_c3b3f36b9d,
             k_c3cc2e173f,
             k_c3dc01a3e9,
             k_c3e23992d4,
-            k_c3f995597c,
+            k_c403b10b41,
             k_c42230ca58,
             k_c427c54f13,
             k_c431804016,
+            k_c43658fa0c,
             k_c43b670236,
             k_c43f863186,
             k_c44367a91b,
             k_c44fe5b8d4,
             k_c456716bb1,
             k_c457899c50,
-            k_c45d23974b,
             k_c45ee223e2,
             k_c466139eb1,
             k_c47c2b563a,
+            k_c48eb91230,
             k_c4d9a7094a,
             k_c4e21f1295,
             k_c4ef41d3d3,
             k_c4f911e7ba,
             k_c5049b083d,
+            k_c5076192be,
             k_c50765727f,
+            k_c51a55ba65,
             k_c51d14f6dd,
+            k_c525811dc3,
             k_c532b9346b,
             k_c5395719c7,
             k_c548c2e50c,
             k_c557b5a0db,
-            k_c560622dbb,
             k_c56806b750,
             k_c5757e7867,
             k_c575928be1,
@@ -21575,9 +22656,13 @@ impl<T: Real> Prepared<T> {
             k_c5a4c8ac92,
             k_c5b86ead49,
             k_c5bf4c64dc,
+            k_c60bdbd380,
+            k_c6158f0144,
             k_c6187fd2e0,
             k_c62221b735,
             k_c62911f242,
+            k_c62af460d8,
+            k_c62cae2875,
             k_c63a606394,
             k_c65e243e6d,
             k_c660deeb5c,
@@ -21590,7 +22675,10 @@ impl<T: Real> Prepared<T> {
             k_c69f099633,
             k_c6a2992f63,
             k_c6b0ca882d,
+            k_c6b598094d,
             k_c6c25611f1,
+            k_c6c578f328,
+            k_c6ca878ff5,
             k_c6cb113195,
             k_c6d3e8fb59,
             k_c6dd86df2b,
@@ -21609,12 +22697,13 @@ impl<T: Real> Prepared<T> {
             k_c715c73173,
             k_c71ccc2d3c,
             k_c72a901a35,
-            k_c72f67dd97,
             k_c732a9e46b,
             k_c742378302,
             k_c7433b7812,
             k_c757ed41c6,
             k_c7620c139f,
+            k_c764c41791,
+            k_c76d9d81be,
             k_c7762f04f6,
             k_c7763004f6,
             k_c7763104f6,
@@ -21627,6 +22716,7 @@ impl<T: Real> Prepared<T> {
             k_c7a59b8258,
             k_c7c86c3066,
             k_c7d0be12b8,
+            k_c7d633fdcb,
             k_c7da0162eb,
             k_c7e9a292ac,
             k_c7ec6c175d,
@@ -21637,6 +22727,7 @@ impl<T: Real> Prepared<T> {
             k_c83a573deb,
             k_c83a583deb,
             k_c83e02c913,
+            k_c83eaa6616,
             k_c84541ec11,
             k_c84542ec11,
             k_c84543ec11,
@@ -21661,20 +22752,19 @@ impl<T: Real> Prepared<T> {
             k_c905343e5c,
             k_c917374414,
             k_c91f63032e,
-            k_c94037fe31,
             k_c962f4557b,
             k_c96edd14e0,
             k_c977c8052f,
-            k_c9818de63b,
             k_c981b1acdf,
-            k_c98a42a882,
+            k_c992a88c21,
             k_c9a52b37b2,
             k_c9be861b1a,
             k_c9c2855c29,
+            k_c9cf23d85f,
             k_c9e3fe7d08,
             k_c9e4418fde,
             k_c9e7d2f2f3,
-            k_ca102f51b2,
+            k_ca1bdd7706,
             k_ca1d341608,
             k_ca23c1be3c,
             k_ca23e955af,
@@ -21682,10 +22772,10 @@ impl<T: Real> Prepared<T> {
             k_ca48a0bf4f,
             k_ca4d613a4b,
             k_ca4ef266d6,
+            k_ca594e6ee1,
             k_ca6575247c,
             k_ca68ec3f3e,
             k_ca71ab37fe,
-            k_ca842f0d01,
             k_ca8b00e2bd,
             k_ca92fd6ed4,
             k_ca92fe6ed4,
@@ -21701,7 +22791,6 @@ impl<T: Real> Prepared<T> {
             k_cae9707f31,
             k_caf19fad41,
             k_cb04da0ef9,
-            k_cb0cfe7cc4,
             k_cb11aa7d89,
             k_cb2498d717,
             k_cb3456fa37,
@@ -21711,6 +22800,7 @@ impl<T: Real> Prepared<T> {
             k_cb34604d43,
             k_cb354446ad,
             k_cb3bf594ea,
+            k_cb40289f33,
             k_cb40d305a8,
             k_cb486d6210,
             k_cb5e0206f7,
@@ -21719,19 +22809,22 @@ impl<T: Real> Prepared<T> {
             k_cb733d7d20,
             k_cb77e50c3a,
             k_cb82dc8f0b,
-            k_cb8df22d24,
+            k_cb8b8e9e5d,
             k_cb914c31b3,
             k_cb949734d6,
             k_cb98df3542,
             k_cbad65ee65,
+            k_cbbb9e42f4,
             k_cbed83091f,
+            k_cbee9ca000,
             k_cbf77a99c6,
             k_cbf9cd1c1a,
             k_cc07ce4e27,
             k_cc1211e5bb,
             k_cc1cfa5aee,
             k_cc1efae432,
-            k_cc38b34956,
+            k_cc1f52d5a1,
+            k_cc1f76483e,
             k_cc3c3f6582,
             k_cc3c416582,
             k_cc3c426582,
@@ -21739,20 +22832,19 @@ impl<T: Real> Prepared<T> {
             k_cc49ee8f63,
             k_cc4adda2a1,
             k_cc4f31d2b6,
-            k_cc59bd4c9d,
             k_cc5a7416c1,
-            k_cc6275ea65,
             k_cc639a4bcc,
             k_cc66a13181,
+            k_cc76da60e6,
             k_cc79d7b14e,
             k_cc91aca470,
             k_cca7088a18,
             k_cca81ca725,
             k_ccb0429551,
-            k_ccd223ca26,
             k_ccd3d96822,
             k_ccd6a7b1b7,
             k_ccdc161cf5,
+            k_ccdd95bd44,
             k_cce0b22ed8,
             k_cce4638974,
             k_ccec634479,
@@ -21762,24 +22854,23 @@ impl<T: Real> Prepared<T> {
             k_cd32288ce2,
             k_cd411eb388,
             k_cd477f5279,
-            k_cd5d4d8c7a,
             k_cd649e1d19,
             k_cd67c672d8,
-            k_cd8817be5e,
             k_cd8f8fb91c,
             k_cd9a9566d6,
             k_cd9cf6566a,
             k_cd9f3cf21c,
+            k_cda174ad43,
             k_cdabd7030d,
             k_cdc1970e08,
             k_cdc582cd45,
             k_cdc9a51f3c,
             k_cdd18f043c,
+            k_cdd61b64e3,
             k_cdf338b75d,
             k_cdf34a7588,
             k_cdf87368d5,
             k_ce01f6ceae,
-            k_ce06ebf7bd,
             k_ce098bd516,
             k_ce098cd516,
             k_ce0c19f273,
@@ -21791,6 +22882,8 @@ impl<T: Real> Prepared<T> {
             k_ce2e030122,
             k_ce3e22bf59,
             k_ce4a4f0086,
+            k_ce4b31c16c,
+            k_ce512edb6c,
             k_ce5c222995,
             k_ce666ee528,
             k_ce6e1294f7,
@@ -21803,17 +22896,17 @@ impl<T: Real> Prepared<T> {
             k_ceb4c6688d,
             k_cec09c35b4,
             k_cec977b881,
-            k_ced685bf52,
+            k_cec9ca93de,
             k_cedd477af5,
             k_cee3c361fb,
             k_cee3f1be9c,
             k_cef7ffb517,
             k_cf05ec29de,
-            k_cf06641b10,
             k_cf11399ca0,
             k_cf113a9ca0,
             k_cf113b9ca0,
             k_cf11409ca0,
+            k_cf1675fb86,
             k_cf1a7206bc,
             k_cf1db5e33d,
             k_cf1f7feeb4,
@@ -21823,6 +22916,8 @@ impl<T: Real> Prepared<T> {
             k_cf3cf44884,
             k_cf3cf64884,
             k_cf3cf74884,
+            k_cf48525c82,
+            k_cf4d2fc7b9,
             k_cf4feac765,
             k_cf64fb6c5d,
             k_cf6b891729,
@@ -21834,28 +22929,30 @@ impl<T: Real> Prepared<T> {
             k_cfa47f6246,
             k_cfacff6f2c,
             k_cfb2bb3609,
-            k_cfb5c8c658,
             k_cfb6379493,
             k_cfc292a7e3,
             k_cfd0589035,
-            k_cfd9b09b92,
             k_cfe65511c4,
             k_cff575443a,
+            k_cffa4fc8e0,
             k_d0118225e2,
-            k_d017f31d35,
             k_d028e088a7,
+            k_d02bf38ff0,
             k_d02cb9e49e,
+            k_d03803f9d4,
+            k_d0441ebd19,
             k_d04683336b,
+            k_d06b1d65a9,
             k_d070422204,
             k_d079dca13f,
             k_d07a930b3a,
             k_d08498f10d,
             k_d0a5bb1623,
             k_d0b2493983,
+            k_d0b7de2696,
             k_d0c4289124,
             k_d0c6da59bf,
             k_d0c6e75663,
-            k_d0d5c99410,
             k_d0e9f92459,
             k_d0ee29b348,
             k_d0f50feb5d,
@@ -21870,6 +22967,7 @@ impl<T: Real> Prepared<T> {
             k_d156a481f7,
             k_d163bf99ba,
             k_d16a178eeb,
+            k_d16b6ad3a4,
             k_d177ea5734,
             k_d181bb0414,
             k_d1881f1a73,
@@ -21881,18 +22979,19 @@ impl<T: Real> Prepared<T> {
             k_d1be267e0f,
             k_d1be277e0f,
             k_d1c27f0282,
-            k_d1d17ff404,
+            k_d1cd3fc8ec,
             k_d1dbdac2f6,
             k_d1dbe0c2f6,
             k_d1dbe1c2f6,
             k_d1e155618f,
-            k_d1ed0a2b6a,
             k_d2082c2a1c,
             k_d21533062d,
             k_d216b25a3a,
             k_d2179397a1,
+            k_d21bc48fdc,
             k_d22d0bf9ef,
             k_d22e313add,
+            k_d23cef413d,
             k_d23e885fda,
             k_d23f001c01,
             k_d23f011c01,
@@ -21900,6 +22999,8 @@ impl<T: Real> Prepared<T> {
             k_d23f061c01,
             k_d24480db43,
             k_d24dfdb2ee,
+            k_d2568f37e1,
+            k_d25dec0b86,
             k_d2683e73d0,
             k_d26a3ef2e6,
             k_d26a41f2e6,
@@ -21908,31 +23009,28 @@ impl<T: Real> Prepared<T> {
             k_d26d899153,
             k_d27371b2d0,
             k_d276797b97,
-            k_d280642803,
             k_d2859c7fdc,
             k_d2864a8dc0,
             k_d288527815,
-            k_d2933c1fe1,
             k_d2b46863a7,
             k_d2c392661e,
             k_d2cbba1fe4,
-            k_d2cc4e3851,
             k_d2cfab1501,
-            k_d2d523ad6f,
             k_d2db3fe0f2,
             k_d2e79daee7,
             k_d2ecb7760c,
+            k_d2ef1f4c53,
             k_d2f2278af8,
             k_d30376c250,
             k_d31a1be364,
+            k_d31defcb1e,
             k_d333c2796a,
             k_d357e34cbf,
+            k_d35c121f70,
             k_d368dca297,
             k_d369aea374,
             k_d371e9320c,
-            k_d3747d6510,
             k_d38371205f,
-            k_d38e1539ad,
             k_d3931b61f1,
             k_d395e8e459,
             k_d3a41763e0,
@@ -21946,13 +23044,16 @@ impl<T: Real> Prepared<T> {
             k_d3c6b99c39,
             k_d3cbf87a4a,
             k_d3cc8b4b1d,
-            k_d3d89a316a,
+            k_d3d0e65221,
+            k_d3d58bf836,
             k_d3df16d6af,
+            k_d4115e8e9c,
             k_d41b6ad18f,
             k_d41ca6e27e,
             k_d424025e9b,
             k_d42640cc57,
             k_d476ee77a3,
+            k_d482725d39,
             k_d4944ff0cc,
             k_d4a8e848be,
             k_d4ac2ac62e,
@@ -21968,7 +23069,8 @@ impl<T: Real> Prepared<T> {
             k_d4e8d8f242,
             k_d4ffe706c0,
             k_d500081127,
-            k_d50e03bc66,
+            k_d501e8d5ef,
+            k_d50d4350ce,
             k_d51859db22,
             k_d51c31d281,
             k_d531ef7d24,
@@ -21977,13 +23079,13 @@ impl<T: Real> Prepared<T> {
             k_d570195e72,
             k_d57859f14e,
             k_d586485c86,
-            k_d59c420071,
             k_d5a3b36d6e,
             k_d5a7b45c0b,
             k_d5d43ea0b7,
             k_d5ec1792b9,
             k_d5f6a91a70,
             k_d5fd27f1af,
+            k_d6093f9e8a,
             k_d6149977ee,
             k_d6177b1277,
             k_d6300533bd,
@@ -21998,6 +23100,7 @@ impl<T: Real> Prepared<T> {
             k_d676156c0b,
             k_d69c3fb593,
             k_d6a7853a78,
+            k_d6ae298131,
             k_d6b0b9ea69,
             k_d6b4997696,
             k_d6c1303aa7,
@@ -22021,10 +23124,12 @@ impl<T: Real> Prepared<T> {
             k_d7a7154e48,
             k_d7aa649f92,
             k_d7aa659f92,
+            k_d7c04e9b92,
             k_d7c1bd3fda,
             k_d7df7353a9,
             k_d7df7653a9,
             k_d7ec88aeeb,
+            k_d7f672e7c3,
             k_d7f8bd430e,
             k_d7f8c459d9,
             k_d7f8c759d9,
@@ -22032,7 +23137,6 @@ impl<T: Real> Prepared<T> {
             k_d80843bf63,
             k_d80844bf63,
             k_d80845bf63,
-            k_d80f99e98d,
             k_d83c1062c1,
             k_d8424b6c48,
             k_d852aad041,
@@ -22044,7 +23148,6 @@ impl<T: Real> Prepared<T> {
             k_d8ae781e0c,
             k_d8afea4bf0,
             k_d8b05b021c,
-            k_d8d0ee70ee,
             k_d8d1ddaf3c,
             k_d8e69a1e15,
             k_d8e8649b2e,
@@ -22054,56 +23157,55 @@ impl<T: Real> Prepared<T> {
             k_d8fa0011bb,
             k_d9061e8856,
             k_d91bcf94ed,
+            k_d9242df41a,
             k_d92ee356d7,
             k_d9383e194c,
             k_d95a30b9e4,
             k_d95febe5ad,
+            k_d966293481,
             k_d97170112b,
             k_d977a7d022,
             k_d980e8e9da,
             k_d988e5a924,
             k_d99e768940,
-            k_d9a1307539,
             k_d9a6c82943,
+            k_d9abaa3455,
             k_d9af1e42e5,
             k_d9c74898a0,
             k_d9ce4a360d,
             k_d9e0d272e9,
             k_d9eb3327ea,
-            k_d9f300c029,
-            k_d9fc1d48a9,
             k_da08c8180f,
             k_da19771fa4,
             k_da2196dc10,
+            k_da258d82f2,
             k_da3c2518dc,
             k_da44beeaa2,
             k_da47673d91,
             k_da50f96810,
             k_da67be2e5d,
             k_da752a3381,
+            k_da780225d3,
             k_da828e03f7,
             k_da8c349f6d,
+            k_da9269dcbb,
             k_da93107645,
             k_da9de84368,
-            k_da9df37cec,
             k_daa6364383,
             k_dab9208fce,
             k_dacdd21de7,
-            k_dae44599b9,
-            k_daf9189521,
+            k_daf49286f6,
             k_dafa7e5ac0,
             k_db0092bcec,
             k_db06786a57,
             k_db2075f090,
             k_db20bae850,
-            k_db364cc026,
-            k_db4fe6e837,
+            k_db596c9b67,
             k_db7b3e3ba7,
             k_db7f6af870,
             k_db83deb97c,
             k_db899e5bcf,
             k_dba7b49ec9,
-            k_dbccfaae18,
             k_dbd5edbbd9,
             k_dbd925e098,
             k_dbddfde5ec,
@@ -22116,49 +23218,52 @@ impl<T: Real> Prepared<T> {
             k_dc1d5cdb29,
             k_dc298ede61,
             k_dc31439730,
-            k_dc385568ff,
             k_dc386dc513,
             k_dc3c867c4c,
             k_dc3d909de6,
+            k_dc4a41619c,
             k_dc4ba714eb,
             k_dc5958b7bd,
             k_dc5cbad81f,
+            k_dc5d948de2,
             k_dc62cc4f94,
             k_dc62cd4f94,
             k_dc81be29f2,
             k_dc9f4c79f4,
             k_dca63d509d,
+            k_dcaea4021e,
             k_dcb1e688bf,
-            k_dcc976a6de,
             k_dccc83ccbd,
             k_dce5944898,
             k_dd27d4a3e5,
+            k_dd2844826c,
             k_dd33d4fa3d,
-            k_dd3f5e0e98,
             k_dd481bc6d2,
+            k_dd4f01e822,
             k_dd61a1502e,
             k_dd61f9107f,
             k_dd61fc107f,
             k_dd6abdbb8e,
             k_dd6c40f203,
+            k_dd741d5edf,
             k_dd80ce1297,
             k_dd94b138a6,
             k_dd9c545c97,
             k_dd9d8b9d20,
+            k_dd9fc9edfc,
             k_dda37afbc1,
             k_ddaf6b314a,
-            k_ddbd6f64f1,
             k_ddc067923d,
             k_ddc415b444,
-            k_ddcc000cf1,
             k_ddd3939b73,
             k_dddbb7918a,
             k_dde3f6921a,
-            k_ddebd74905,
             k_de1c302402,
+            k_de1de12624,
             k_de1f81b004,
             k_de4f29e4cc,
             k_de68cd0999,
+            k_de7587bee3,
             k_de83ba15bf,
             k_de8abb6157,
             k_de98da232e,
@@ -22175,18 +23280,20 @@ impl<T: Real> Prepared<T> {
             k_deb73a68ea,
             k_deb73b68ea,
             k_dec4c7a86d,
+            k_deccd785d7,
             k_decf171246,
             k_ded7b97cae,
             k_dee04eaf82,
+            k_dee2608b1b,
+            k_defabd46fb,
             k_df0b4e56dc,
             k_df1842fdb3,
-            k_df21490c75,
             k_df49d426b2,
             k_df4b57bef4,
             k_df504da996,
-            k_df595ab697,
             k_df65dd6e54,
             k_df720efe9d,
+            k_df74c04e59,
             k_df8081d610,
             k_df8d5589ab,
             k_df8d5689ab,
@@ -22208,7 +23315,6 @@ impl<T: Real> Prepared<T> {
             k_e020d64388,
             k_e020d94388,
             k_e0383c1bdd,
-            k_e064842638,
             k_e06c4a56ec,
             k_e081393130,
             k_e0852e6aa3,
@@ -22216,26 +23322,32 @@ impl<T: Real> Prepared<T> {
             k_e0bf581901,
             k_e0c903c132,
             k_e0cdd9c8f9,
+            k_e0d101a7b7,
             k_e0dc2357a9,
             k_e0dd15f323,
             k_e0e17f4f57,
+            k_e0e309ee84,
             k_e0f698c254,
             k_e10b7fa09c,
-            k_e1125e5175,
-            k_e1173573c0,
             k_e121c59a60,
             k_e12a4d12c6,
             k_e138d48de0,
             k_e13d2f506d,
+            k_e13f7fb9f1,
             k_e140668402,
+            k_e143f796ce,
             k_e166a2fc2b,
             k_e1688c919d,
+            k_e169190a5b,
             k_e1699d8f46,
             k_e1763dca8a,
+            k_e1a8e42ad0,
             k_e1ab22d0c9,
             k_e1b4115480,
+            k_e1bc7e2847,
             k_e1bdb48d79,
             k_e1bf62cdb8,
+            k_e1c7af63cf,
             k_e1d2c393a0,
             k_e1e3a0f7ab,
             k_e20935f056,
@@ -22259,14 +23371,14 @@ impl<T: Real> Prepared<T> {
             k_e296ea8867,
             k_e296ed8867,
             k_e29de2d0a8,
-            k_e2a0ee456a,
             k_e2af377157,
             k_e2b688e85f,
             k_e2c7ca14ee,
-            k_e2df9f5156,
             k_e303dce52c,
+            k_e30c888cad,
             k_e30e3699dd,
             k_e31b57363f,
+            k_e327efe6ed,
             k_e32c75d357,
             k_e330be218f,
             k_e33915b3b4,
@@ -22281,20 +23393,20 @@ impl<T: Real> Prepared<T> {
             k_e37144836d,
             k_e3774ad9da,
             k_e379a5974d,
-            k_e37dac162d,
             k_e37fdb8804,
             k_e386beea4d,
             k_e387291aaf,
             k_e38b61a01e,
             k_e38f303506,
             k_e3974d50d2,
-            k_e3a155b4b3,
             k_e3abd5b0d7,
+            k_e3b0f4b20e,
             k_e3c7f234a3,
             k_e3d160843c,
             k_e3d163843c,
             k_e3d4560fb4,
             k_e3eed316fa,
+            k_e40846138f,
             k_e408dc9d59,
             k_e40900c3e7,
             k_e42e30d656,
@@ -22309,6 +23421,7 @@ impl<T: Real> Prepared<T> {
             k_e4634f7289,
             k_e476be9011,
             k_e478d5dc55,
+            k_e481089fad,
             k_e4820afb91,
             k_e49ef9661e,
             k_e4a0171872,
@@ -22317,32 +23430,41 @@ impl<T: Real> Prepared<T> {
             k_e4d556fcf9,
             k_e4d91fefb7,
             k_e4e2b0e837,
+            k_e4eff65be1,
             k_e4f0648dc7,
+            k_e4f1d2c74b,
+            k_e4fc490b00,
             k_e4ff1c8230,
             k_e508d8a242,
             k_e52a7e61d9,
+            k_e53641f788,
+            k_e53f940051,
             k_e545703fc9,
+            k_e55d9d430b,
+            k_e568c9494f,
             k_e56d0f188a,
+            k_e578e2fd4c,
             k_e57a0f12f1,
             k_e58701af95,
             k_e598cd0b3b,
             k_e5a48b1a6e,
-            k_e5bee10670,
             k_e5c8c2988d,
             k_e5db917243,
             k_e5dccff5ab,
+            k_e5e6e35422,
             k_e5eb0af87c,
             k_e5feaeeaca,
             k_e62889e57c,
             k_e62a707071,
             k_e62e1a13f0,
             k_e62f487817,
+            k_e633553e21,
             k_e63a7756ee,
             k_e63c9d814c,
             k_e660b975aa,
+            k_e661ef9139,
             k_e66cfb0c86,
             k_e67781c9a7,
-            k_e68e1587bd,
             k_e6905b98f7,
             k_e691341c12,
             k_e6a185e140,
@@ -22358,6 +23480,7 @@ impl<T: Real> Prepared<T> {
             k_e6fdc902ee,
             k_e71e840ee3,
             k_e73df69bca,
+            k_e741ee9715,
             k_e748e630f6,
             k_e75d29a51c,
             k_e772bec18b,
@@ -22368,23 +23491,30 @@ impl<T: Real> Prepared<T> {
             k_e79fb363f2,
             k_e79fb463f2,
             k_e7a66c54e1,
+            k_e7ac8338a8,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_e7bb81227c,
             k_e7c1032dc9,
+            k_e7c63cbcf3,
             k_e7c79ae598,
             k_e7d62a6cf3,
-            k_e7dfc40726,
             k_e7e2484dc7,
             k_e7f40bd470,
             k_e7f56860c9,
             k_e7fea051ee,
+            k_e808864492,
             k_e80e5fa598,
+            k_e81dcc1f3d,
             k_e82f9a1e9f,
             k_e83197e800,
             k_e83ab12cc2,
+            k_e842167bd1,
+            k_e85c4adfbc,
             k_e87533c9ed,
+            k_e87b540aee,
             k_e884b2daf9,
+            k_e89b7e3dba,
             k_e8adafc70a,
             k_e8cc2ab789,
             k_e8d870733c,
@@ -22397,22 +23527,21 @@ impl<T: Real> Prepared<T> {
             k_e91a588ded,
             k_e91bccc471,
             k_e94f56549f,
+            k_e950a92f48,
             k_e95148a132,
             k_e95e3ada6e,
+            k_e973b51657,
             k_e97ab564ec,
             k_e98e77af89,
             k_e99ee1e48c,
             k_e9bbf633d0,
             k_e9c22e5aff,
             k_e9c933af67,
-            k_e9cc17c54e,
-            k_e9e77ca19f,
             k_e9eb327cd8,
+            k_e9ee60e174,
             k_e9fec578a2,
-            k_ea10f05a01,
             k_ea172390fe,
             k_ea2626b44b,
-            k_ea2c26fb99,
             k_ea3009ffb3,
             k_ea3be3144e,
             k_ea45958062,
@@ -22422,7 +23551,6 @@ impl<T: Real> Prepared<T> {
             k_ea534e4dcc,
             k_ea53504dcc,
             k_ea556beec5,
-            k_ea5fbfc73e,
             k_ea7379b339,
             k_ea7b1ad917,
             k_ea80a59228,
@@ -22438,15 +23566,19 @@ impl<T: Real> Prepared<T> {
             k_eacfc2738a,
             k_eaf0639f50,
             k_eaf179f60e,
+            k_eb051bef70,
             k_eb325c26e5,
+            k_eb4ce1d0eb,
             k_eb509e625d,
             k_eb5b894048,
             k_eb62bdae09,
             k_eb69de3ec0,
             k_eb9305c829,
+            k_eb946c6997,
             k_eb9b3c3fef,
             k_eb9bc41a2a,
             k_eba0208398,
+            k_eba838a378,
             k_ebc20cb9eb,
             k_ebcb0d7e66,
             k_ebccf7ab5b,
@@ -22456,21 +23588,19 @@ impl<T: Real> Prepared<T> {
             k_ebe1acacfa,
             k_ebff698ec5,
             k_ec1705d039,
-            k_ec1be793cd,
             k_ec20b54f76,
             k_ec3b1cb028,
             k_ec3b809b60,
             k_ec462419bb,
-            k_ec4e9cefe1,
-            k_ec4eb90a06,
             k_ec4f0a3eca,
+            k_ec583a6cfc,
             k_ec62901fbe,
             k_ec631b6ac9,
+            k_ec6c2254d4,
             k_ec72075ab6,
             k_ec74b136a5,
             k_ec8601cdfa,
             k_eca312d0f6,
-            k_ecbcc6884d,
             k_ecc58672f7,
             k_ecc58b72f7,
             k_ecc58c72f7,
@@ -22484,13 +23614,16 @@ impl<T: Real> Prepared<T> {
             k_ed1ab84d94,
             k_ed3426c91d,
             k_ed4b9d49c9,
+            k_ed51adb9aa,
             k_ed65c645eb,
             k_ed6712da94,
             k_ed7f2b37fb,
             k_ed858bf8ac,
             k_ed88b83d99,
             k_ed932b081a,
-            k_edc439ce50,
+            k_ed972f1922,
+            k_ed99bb34e7,
+            k_ed9c032ac9,
             k_edc809c9ce,
             k_edea53e326,
             k_edfbe8879a,
@@ -22499,7 +23632,6 @@ impl<T: Real> Prepared<T> {
             k_ee0501b637,
             k_ee1c099e89,
             k_ee3e0eaf51,
-            k_ee5d4536c5,
             k_ee5f802e8b,
             k_ee621a7f93,
             k_ee643a87ba,
@@ -22507,20 +23639,24 @@ impl<T: Real> Prepared<T> {
             k_ee78d74fc8,
             k_ee9cc9f8be,
             k_ee9f42c7a1,
+            k_eea046b540,
             k_eea72d31b2,
             k_eeaabe681d,
             k_eeb39407cd,
             k_eebf6a37e6,
             k_eec627c560,
-            k_eede404e07,
+            k_eed4b9340a,
+            k_eee504ab8a,
+            k_eee62d3b90,
             k_eeed68a406,
             k_eefeb9293f,
             k_ef0ef0cad8,
             k_ef3936bce4,
             k_ef3a37b3f5,
             k_ef3a8783ad,
-            k_ef51d518d5,
             k_ef5330ab76,
+            k_ef5c0d6281,
+            k_ef72d10522,
             k_ef839286a3,
             k_ef839386a3,
             k_ef839586a3,
@@ -22535,10 +23671,10 @@ impl<T: Real> Prepared<T> {
             k_efabf9df4b,
             k_efbd0ffb3c,
             k_efc6c1d934,
+            k_efda349415,
             k_efdfd73616,
             k_efee716141,
             k_eff5015cf9,
-            k_effbd563c3,
             k_f012f97c48,
             k_f01529cf37,
             k_f0152acf37,
@@ -22547,16 +23683,18 @@ impl<T: Real> Prepared<T> {
             k_f025c64170,
             k_f025c74170,
             k_f025c84170,
-            k_f03d900466,
             k_f05310ec05,
             k_f05ee748f2,
             k_f05f94d891,
+            k_f064b4f9e5,
             k_f06c0e2337,
+            k_f0718f153d,
             k_f0985d532f,
             k_f0b787d76d,
             k_f0c1eba77f,
             k_f0cb11ec58,
             k_f0d2b85be1,
+            k_f0d2dd7844,
             k_f0d6a4af8d,
             k_f0d8299a92,
             k_f0ec9c1c57,
@@ -22567,12 +23705,14 @@ impl<T: Real> Prepared<T> {
             k_f12d6f8d91,
             k_f12d708d91,
             k_f12d728d91,
+            k_f12d85e531,
             k_f1334615f7,
             k_f145e5a2f3,
             k_f159c4c1ca,
             k_f163d2ea91,
+            k_f169b1e25e,
+            k_f16e1dc9e2,
             k_f178dcb715,
-            k_f18a60c1a8,
             k_f18ebf4675,
             k_f196e3b62f,
             k_f1ab2ce7c8,
@@ -22581,18 +23721,18 @@ impl<T: Real> Prepared<T> {
             k_f1ab2fe7c8,
             k_f1af14651c,
             k_f1b5272bd4,
+            k_f1b6820615,
             k_f1bf398ecd,
             k_f1cd1bdf1e,
-            k_f1cda14dec,
             k_f1ddaf6670,
-            k_f1e0cc4507,
             k_f1e4744bf1,
-            k_f1e7febc43,
+            k_f1f04a360b,
             k_f1fc5cc384,
             k_f212649628,
             k_f2169f5471,
-            k_f21b7cc79c,
             k_f21c74fcf0,
+            k_f22730f249,
+            k_f22b2493cf,
             k_f22dcca0a3,
             k_f233639235,
             k_f234a96ec0,
@@ -22600,8 +23740,7 @@ impl<T: Real> Prepared<T> {
             k_f243fe4c38,
             k_f24572edfa,
             k_f256e709e3,
-            k_f26b0e943a,
-            k_f282f3ea23,
+            k_f2684bba6c,
             k_f28b089d45,
             k_f29658d3ee,
             k_f29659d3ee,
@@ -22615,20 +23754,25 @@ impl<T: Real> Prepared<T> {
             k_f2ded64376,
             k_f2e145e6bf,
             k_f2e7ccb2fc,
+            k_f2ebb30610,
             k_f2fdd562ff,
+            k_f3094ea7a2,
             k_f30d2b7da1,
             k_f3226db03a,
             k_f32d2159eb,
+            k_f32ea44e89,
             k_f32fac1cbe,
             k_f33752c730,
             k_f340a26faa,
             k_f3490587d4,
             k_f36bd7b6e9,
             k_f3725ca6ca,
+            k_f372ff01de,
             k_f37661d998,
             k_f37664d998,
             k_f37666d998,
             k_f37667d998,
+            k_f387805071,
             k_f388b5cd7c,
             k_f39f1d2b94,
             k_f39fd44b6d,
@@ -22641,12 +23785,13 @@ impl<T: Real> Prepared<T> {
             k_f3c0e3d281,
             k_f3c0e4d281,
             k_f3c0e9d281,
+            k_f3c85d378d,
             k_f3cdddabcd,
             k_f3d16ec568,
             k_f3d5bca868,
-            k_f3e8017546,
+            k_f3ebca7687,
+            k_f3ebd1a068,
             k_f3f6cba537,
-            k_f4074546b6,
             k_f41070ea3a,
             k_f4266a6202,
             k_f43fc76890,
@@ -22654,16 +23799,21 @@ impl<T: Real> Prepared<T> {
             k_f45f27a751,
             k_f462dc8db5,
             k_f47213da26,
+            k_f4741528f2,
             k_f4789d183d,
             k_f481f16c4c,
             k_f489a7fecd,
             k_f48d5cbf71,
             k_f48f498680,
+            k_f492ffefd3,
+            k_f49d3a4b05,
             k_f4abb0fbec,
             k_f4cb9c14f8,
+            k_f4cd9982ff,
             k_f4d9b47510,
             k_f4db6e0934,
             k_f4de0ae233,
+            k_f4e093c57c,
             k_f4f0ad158e,
             k_f5066fe995,
             k_f511bb72a9,
@@ -22671,13 +23821,12 @@ impl<T: Real> Prepared<T> {
             k_f521aca280,
             k_f52af9776e,
             k_f52e0ab92d,
+            k_f52e3684b8,
             k_f544644dba,
             k_f544b53840,
-            k_f5501562dc,
             k_f573abf068,
             k_f5770de2ff,
             k_f57b66f78f,
-            k_f5808abbe2,
             k_f597bbddc1,
             k_f597bf05d2,
             k_f59b31588e,
@@ -22688,14 +23837,17 @@ impl<T: Real> Prepared<T> {
             k_f5b5019703,
             k_f5b5029703,
             k_f5beb7a170,
+            k_f5ccfb72b0,
             k_f5dbc1ca75,
             k_f5dc220719,
+            k_f5e361d973,
             k_f5f0f4620a,
             k_f5f82dd17b,
             k_f5fda0b3b6,
             k_f60bc46601,
             k_f615dd67d4,
             k_f61f585394,
+            k_f6270e5959,
             k_f6364bcd9d,
             k_f63ef1569b,
             k_f63f0909ad,
@@ -22708,6 +23860,7 @@ impl<T: Real> Prepared<T> {
             k_f65625323c,
             k_f65d1a7d03,
             k_f66ae28846,
+            k_f66cbe46fe,
             k_f6756442d2,
             k_f67618bd8a,
             k_f68889ed2a,
@@ -22717,7 +23870,6 @@ impl<T: Real> Prepared<T> {
             k_f697b3ee5e,
             k_f69c05683b,
             k_f69e8528a9,
-            k_f6ac9d3d51,
             k_f6acb112eb,
             k_f6addc2275,
             k_f6c155bc3f,
@@ -22726,15 +23878,15 @@ impl<T: Real> Prepared<T> {
             k_f70b304e93,
             k_f70c5469e3,
             k_f70e3de31a,
-            k_f71871217d,
             k_f7269fac34,
             k_f72814c9b8,
+            k_f72b528ad8,
+            k_f73152cb03,
             k_f7430d0951,
             k_f751877bae,
             k_f759ba06a1,
             k_f75c08eecb,
             k_f76aff82d6,
-            k_f76d65527f,
             k_f775dfb9f5,
             k_f784cfb1a4,
             k_f7a9e6bba5,
@@ -22750,8 +23902,11 @@ impl<T: Real> Prepared<T> {
             k_f808521d7e,
             k_f80ecbd993,
             k_f81aa4c188,
+            k_f81ce8b352,
             k_f8282c44ac,
             k_f83fd658f4,
+            k_f85ba14577,
+            k_f85ca64384,
             k_f85d5bd4c0,
             k_f869bcee21,
             k_f880e6d98b,
@@ -22774,32 +23929,33 @@ impl<T: Real> Prepared<T> {
             k_f8ee6b3ca6,
             k_f90476c72b,
             k_f904b58ad2,
-            k_f913c81743,
+            k_f919c572db,
+            k_f91a6f6bb0,
             k_f929d4d602,
             k_f92b39a507,
             k_f92e84ef46,
+            k_f92ea2ce28,
             k_f92f694a5f,
             k_f93b1becae,
             k_f9445c85c9,
             k_f9512b149a,
             k_f958f83b53,
-            k_f95b2a3a96,
             k_f95f01765a,
             k_f96a108e72,
             k_f9755d8bf9,
             k_f97e833cb7,
-            k_f98f0f5ef6,
             k_f9907e9651,
-            k_f991329d4c,
             k_f991a64ad5,
             k_f994c7e8ab,
             k_f99af24148,
             k_f9b8b5aeb8,
             k_f9be483684,
             k_f9be9256a9,
-            k_f9d7c0f3e0,
+            k_f9c1846378,
+            k_f9d0b2299f,
             k_f9d801a961,
             k_f9d9faa03c,
+            k_f9eb8599c9,
             k_f9f086f221,
             k_f9f7e70195,
             k_fa15243ec8,
@@ -22818,6 +23974,7 @@ impl<T: Real> Prepared<T> {
             k_fa6d4c7a5e,
             k_fa71d956a7,
             k_fa7256cd20,
+            k_fa731fc2bb,
             k_fa83c012d4,
             k_fa874373fe,
             k_fa874573fe,
@@ -22836,6 +23993,7 @@ impl<T: Real> Prepared<T> {
             k_fadac9146f,
             k_fadacc146f,
             k_fae5890809,
+            k_faed078015,
             k_fafbff2fa2,
             k_fb03f3b7f6,
             k_fb06267a11,
@@ -22847,15 +24005,20 @@ impl<T: Real> Prepared<T> {
             k_fb51c6c610,
             k_fb530cc844,
             k_fb55b2975b,
+            k_fb7493ceb6,
             k_fb76eb143b,
             k_fb796170d8,
             k_fb7c981f3f,
             k_fb91d3a513,
             k_fb92e67597,
+            k_fba044a699,
+            k_fba821110b,
+            k_fbabd6c75e,
             k_fbb6390319,
             k_fbc03feabd,
             k_fbc055063c,
             k_fbc8c1a092,
+            k_fbcb5391b1,
             k_fbcc1c0f32,
             k_fbcd0cb1c8,
             k_fbeec7655f,
@@ -22872,28 +24035,33 @@ impl<T: Real> Prepared<T> {
             k_fc8986e458,
             k_fc8dbc43a2,
             k_fca38f0d34,
+            k_fcad41605f,
             k_fcb53837ce,
             k_fcd3594a39,
             k_fcdc284585,
             k_fce583dcb4,
             k_fce9a3caf5,
+            k_fcf17285ff,
+            k_fd11410ac0,
             k_fd2d014617,
+            k_fd3975a4fd,
             k_fd412c4015,
             k_fd412d4015,
             k_fd412e4015,
             k_fd41334015,
+            k_fd4a454024,
             k_fd5a1a1a4d,
             k_fd6779bc32,
+            k_fd83689b5f,
             k_fd84ac5df1,
-            k_fd92469fdf,
             k_fd97c65bf5,
             k_fd98965e31,
             k_fda2d8f8cf,
+            k_fda785b6c3,
             k_fda7bbf1cb,
             k_fdb1f61933,
             k_fdb41e86d6,
             k_fdc53046ce,
-            k_fdcbffc915,
             k_fddf88ba2f,
             k_fde2b67ba8,
             k_fe04a8f195,
@@ -22910,14 +24078,14 @@ impl<T: Real> Prepared<T> {
             k_fe49b00a40,
             k_fe4d9b69f3,
             k_fe52e33fb0,
-            k_fe564d76b0,
+            k_fe547d31dc,
             k_fe5df774a2,
+            k_fe5ed1a7b9,
             k_fe6cec94a0,
             k_fe75595b7c,
             k_fe755c5b7c,
             k_fe755e5b7c,
             k_fe755f5b7c,
-            k_fe7d219df6,
             k_fe83e9a86f,
             k_fe87119fed,
             k_fe87129fed,
@@ -22934,6 +24102,7 @@ impl<T: Real> Prepared<T> {
             k_fed995e669,
             k_fedae48d25,
             k_fef00d7018,
+            k_ff096635ca,
             k_ff2909e3f6,
             k_ff2aef864e,
             k_ff30221d12,
@@ -22941,11 +24110,13 @@ impl<T: Real> Prepared<T> {
             k_ff453e0c94,
             k_ff4558038b,
             k_ff4cb2ca2c,
+            k_ff5c026ec3,
             k_ff5dc9a072,
             k_ff69c05de6,
             k_ff6ca828ed,
             k_ff6ca928ed,
             k_ff6cae28ed,
+            k_ff78e3ab83,
             k_ff8d018440,
             k_ff8d028440,
             k_ff8d078440,
@@ -22954,11 +24125,10 @@ impl<T: Real> Prepared<T> {
             k_ff9e007648,
             k_ff9f649af0,
             k_ffa2f743cd,
-            k_ffa66c1450,
             k_ffc2a30240,
             k_ffd2440c33,
-            k_ffd324698e,
             k_ffddcea2f1,
+            k_fff1931f8c,
             k_fff80ac497,
             k_fffb1deb41,
             k_ffff9dc879,
@@ -23004,7 +24174,7 @@ impl<T: Real> Prepared<T> {
 ///- `33`: f[5] (equation of xi5)
 ///- `34`: f[6] (equation of xi6)
 ///
-///Total ops: 1530 per call (760 hoisted to `Prepared::new`; 18307 in the expression trees before elimination).
+///Total ops: 1530 per call (767 hoisted to `Prepared::new`; 18307 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -24225,7 +25395,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 706 per call (707 hoisted to `Prepared::new`; 8498 in the expression trees before elimination).
+///Total ops: 706 per call (721 hoisted to `Prepared::new`; 8498 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -24837,7 +26007,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 804 per call (691 hoisted to `Prepared::new`; 8483 in the expression trees before elimination).
+///Total ops: 804 per call (700 hoisted to `Prepared::new`; 8483 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -25605,7 +26775,7 @@ pub fn forces<T: Real>(
 ///- `26`: K[5][6] = d2V/dxi5dxi6
 ///- `27`: K[6][6] = d2V/dxi6dxi6
 ///
-///Total ops: 554 per call (437 hoisted to `Prepared::new`; 7352 in the expression trees before elimination).
+///Total ops: 554 per call (433 hoisted to `Prepared::new`; 7352 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -26127,7 +27297,7 @@ pub fn stiffness<T: Real>(
 ///- `26`: C[5][6]
 ///- `27`: C[6][6]
 ///
-///Total ops: 10 per call (192 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
+///Total ops: 10 per call (194 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -26336,9 +27506,9 @@ pub fn outputs<T: Real>(
 ///- `6`: ramp_shear_force_at_pivot
 ///- `7`: ramp_shear_force_below_support
 ///- `8`: ramp_shear_force_above_support
-///- `9`: cylinder_force
+///- `9`: ramp_shear_jump_at_support
 ///
-///Total ops: 52 per call (75 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
+///Total ops: 52 per call (74 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -26395,7 +27565,7 @@ pub fn observed<T: Real>(
     let t_37788ab023 = pre.k_f65623323c * xi4;
     let t_bc7207f146 = pre.k_f65622323c * xi5;
     let t_28c8f013f9 = t_1163d11c5b + t_37788ab023 + t_bc7207f146;
-    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     [
         t_7cd5f6177a,
         t_688193caa1,
@@ -26406,7 +27576,7 @@ pub fn observed<T: Real>(
         t_1236433268,
         t_de3ecac66e,
         t_28c8f013f9,
-        t_ee1de1aaed,
+        t_f0fda24940,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -26421,9 +27591,9 @@ pub fn observed<T: Real>(
 ///- `6`: d/dt ramp_shear_force_at_pivot
 ///- `7`: d/dt ramp_shear_force_below_support
 ///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt cylinder_force
+///- `9`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 52 per call (75 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
+///Total ops: 52 per call (74 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -26481,7 +27651,7 @@ pub fn observed_rates<T: Real>(
     let t_ec8517d277 = dxi5 * pre.k_b411696d12;
     let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
     let t_b2133b6141 = t_3bc7b321b2 + t_ec8517d277 + t_ee9d2daf79;
-    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     [
         t_0edc3e2003,
         t_acef1afb4d,
@@ -26492,8 +27662,750 @@ pub fn observed_rates<T: Real>(
         t_4410c764f2,
         t_983de48f0b,
         t_b2133b6141,
-        t_f705514ebd,
+        t_ee9ce559d7,
     ]
+}
+///The quantities that read the accelerations (reactions from momentum balances).
+///
+///Outputs, by index:
+///- `0`: cylinder_force
+///- `1`: pivot_force_along_ramp
+///- `2`: pivot_force_normal
+///
+///Total ops: 866 per call (423 hoisted to `Prepared::new`; 11252 in the expression trees before elimination).
+pub fn accelerated<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 3] {
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let xi5 = q[5];
+    let xi6 = q[6];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let dxi5 = v[5];
+    let dxi6 = v[6];
+    let thrust = u[0];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let a6 = a[6];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
+    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
+    let t_d7caa5045e = t_6bf0829d5d * xi2;
+    let t_49f54f8252 = pre.k_1c12009700 + t_9be307c619 + t_d7caa5045e;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_04029d9d3c = t_49f54f8252 * t_8693a5ec29;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_5b5b10413b = pre.k_9d5c239262 * t_7f7d139370 * t_8f57f52af0;
+    let t_deb19c3f21 = a0 * pre.k_66ca0b2a61;
+    let t_6a4c456c1a = pre.k_4bfbcc673b + t_deb19c3f21;
+    let t_1ec5f29ab0 = t_609dea5a76 * t_6a4c456c1a;
+    let t_7d128f6089 = pre.k_9621ba98fa * thrust;
+    let t_185e6315ba = t_1ec5f29ab0 + t_7d128f6089;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_9f41785b41 = t_185e6315ba * t_2f5ada800b;
+    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
+    let t_ce484a6aa8 = pre.k_e973b51657 + t_8d2b773aac;
+    let t_bfcd641c15 = t_609dea5a76 * t_ce484a6aa8;
+    let t_e3a0237d69 = t_5b5b10413b + t_9f41785b41 + t_bfcd641c15;
+    let t_0f13e05580 = t_e3a0237d69 * xi4;
+    let t_1b7dbe23ca = a6 * pre.k_bbfd3cf597;
+    let t_2c6f9a4b58 = a5 * xi2;
+    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
+    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
+    let t_80adcf841f = t_0966627d89 * xi2;
+    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
+    let t_76dd43490b = t_b3f0d3388e * xi2;
+    let t_2817e2e65d = pre.k_3565e1c7ea * t_2c6f9a4b58 * t_76dd43490b;
+    let t_00217bff11 = a3 * xi2;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_35cd161690 = pre.k_04abeb9806 * t_00217bff11 * t_511e3bff32;
+    let t_077fad10b4 = a4 * xi2;
+    let t_3ded0ea305 = pre.k_9b522c06d5 * t_077fad10b4 * t_2f5ada800b;
+    let t_192316313a = pre.h_a6e3af02b0 * t_8f57f52af0;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_5d764c5c33 = pre.k_f9d0b2299f + t_1a39f2134f;
+    let t_63da047078 = t_5d764c5c33 * t_609dea5a76;
+    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
+    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
+    let t_a05803875c = t_0881690747 * t_609dea5a76;
+    let t_f0f318ec62 = pre.k_6229212235 * thrust;
+    let t_db94517b78 = t_a05803875c + t_f0f318ec62;
+    let t_c4ea0475b1 = t_511e3bff32 * t_db94517b78;
+    let t_ad645b47f9 = t_192316313a + t_63da047078 + t_c4ea0475b1;
+    let t_883177e6c5 = t_ad645b47f9 * xi3;
+    let t_170442250e = a0 * pre.k_4782ac297b;
+    let t_e2882e8b27 = pre.k_8f00dc2736 + t_170442250e;
+    let t_1a8d3a70d8 = t_609dea5a76 * t_e2882e8b27;
+    let t_640423a5af = pre.k_8e922d7189 * xi2;
+    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
+    let t_4c26bf2434 = pre.k_e53f940051 * t_57ff7ce83b * t_8f57f52af0;
+    let t_574c3cba54 = pre.k_3d3f508340 * thrust;
+    let t_13dd238261 = a0 * pre.k_5909722f5e;
+    let t_97e832c564 = pre.k_c992a88c21 + t_13dd238261;
+    let t_caa5419985 = t_609dea5a76 * t_97e832c564;
+    let t_6ebdd97352 = t_574c3cba54 + t_caa5419985;
+    let t_d4835f37d3 = t_6ebdd97352 * t_76dd43490b;
+    let t_1129528f2c = t_1a8d3a70d8 + t_4c26bf2434 + t_d4835f37d3;
+    let t_8e69bae89e = t_1129528f2c * xi5;
+    let t_4d302527ff = pre.k_ce098bd516 * xi2;
+    let t_7bb3e57ed4 = pre.k_ce098cd516 + t_4d302527ff;
+    let t_ec551dcdf2 = t_7bb3e57ed4 * xi2;
+    let t_74f6285e43 = pre.k_2745bb2e2b + t_ec551dcdf2;
+    let t_a4fb6762ac = t_74f6285e43 * xi2;
+    let t_c212af0e96 = pre.k_45c195ee09 + t_a4fb6762ac;
+    let t_a44801da69 = dxi6 * t_c212af0e96;
+    let t_3167ecaacc = pre.k_4c92f1fa6a * t_a44801da69;
+    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
+    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
+    let t_c9e5c82fce = t_e002a51ee7 * xi2;
+    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
+    let t_9808b6c99c = dxi5 * t_de331cf805;
+    let t_d500819505 = pre.k_8935a922d0 * t_9808b6c99c;
+    let t_6c1bdb2b16 = t_3167ecaacc + t_d500819505;
+    let t_2ce23495ad = t_6c1bdb2b16 * xi2;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_baa6fe1035 = t_72f1a8122e * xi2;
+    let t_36d869c145 = dxi3 * pre.k_0e1bcd7465 * t_baa6fe1035;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_c5eba7d303 = t_28e37b45cc * xi2;
+    let t_8bba3da484 = dxi4 * pre.k_297af3de97 * t_c5eba7d303;
+    let t_54623de204 = t_2ce23495ad + t_36d869c145 + t_8bba3da484;
+    let t_9bd9202f30 = dxi2 * t_54623de204;
+    let t_3d4f2a175b = dxi2 * pre.k_6a57596339 * xi2;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_04841ba349 = pre.k_aa564778eb * xi2;
+    let t_197b05bf89 = pre.k_aa564078eb + t_04841ba349;
+    let t_030fc71da4 = t_197b05bf89 * xi2;
+    let t_319dd7597e = pre.k_aa564178eb + t_030fc71da4;
+    let t_dfcc434f1c = t_319dd7597e * xi2;
+    let t_d2040cdb18 = pre.k_de98da232e + t_dfcc434f1c;
+    let t_9aa300e6b8 = t_d2040cdb18 * xi2;
+    let t_ce69cb09e5 = t_4a58e5b87f * t_9aa300e6b8;
+    let t_1832c8658f = pre.k_06e7f6c8ca * t_ce69cb09e5;
+    let t_b91853a22c = t_9aa300e6b8 * t_9aa300e6b8;
+    let t_6b4e3e8b89 = dxi6 * t_b91853a22c;
+    let t_807b430a11 = pre.k_e4fc490b00 * t_6b4e3e8b89;
+    let t_55b6e0efd5 = dxi5 * t_76dd43490b;
+    let t_68ad3b3cbc = t_55b6e0efd5 * t_9aa300e6b8;
+    let t_a0f29ecd1c = pre.k_722817d835 * t_68ad3b3cbc;
+    let t_c0e470f546 = dxi5 * pre.k_36c898cb29;
+    let t_d27132fc2f = dxi6 * pre.k_7a96f4e10b;
+    let t_16df076332 = dxi2 * xi6;
+    let t_2b45ab457e = t_9aa300e6b8 * t_c212af0e96;
+    let t_cd81b83b02 = t_16df076332 * t_2b45ab457e;
+    let t_e353fe32d4 = pre.k_af1a02b350 * t_cd81b83b02;
+    let t_512b59daa8 = t_511e3bff32 * t_9aa300e6b8;
+    let t_c60ce7dcb2 = pre.k_be35a5c992 * t_512b59daa8;
+    let t_2b68060505 = pre.k_247db516cd + t_c60ce7dcb2;
+    let t_e7deb1fca2 = dxi3 * t_2b68060505;
+    let t_fd6a095638 = dxi4 * pre.k_3249e41a92;
+    let t_a6ce6d6325 = t_1832c8658f + t_807b430a11 + t_a0f29ecd1c + t_c0e470f546
+        + t_d27132fc2f + t_e353fe32d4 + t_e7deb1fca2 + t_fd6a095638;
+    let t_a061bdaad9 = t_a6ce6d6325 * xi6;
+    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
+    let t_3e3bb635e6 = dxi6 * pre.k_3a87e6b09c;
+    let t_682b3eb7a9 = dxi6 * t_9aa300e6b8;
+    let t_23146d998c = pre.k_633de40e12 * t_682b3eb7a9;
+    let t_3ce098c4b7 = pre.k_72d753bbff * t_55b6e0efd5;
+    let t_d329cba488 = pre.k_f92ea2ce28 * t_4a58e5b87f;
+    let t_232c5fbbf2 = t_23146d998c + t_3ce098c4b7 + t_d329cba488;
+    let t_912726920a = t_232c5fbbf2 * t_2f5ada800b;
+    let t_a46cfaceb5 = dxi5 * pre.k_3a87e3b09c;
+    let t_4d06eebd6d = t_28e37b45cc * t_9aa300e6b8;
+    let t_54cc0a098a = pre.k_923327695d * t_4d06eebd6d;
+    let t_88a40cc08a = t_2f5ada800b * t_c212af0e96;
+    let t_d9814215e2 = pre.k_3e1a0584db * t_88a40cc08a;
+    let t_ab5859329b = t_54cc0a098a + t_d9814215e2;
+    let t_c35ae69fd3 = t_16df076332 * t_ab5859329b;
+    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
+    let t_89465d83e5 = pre.k_957d9e0a5a * t_01acb724ac;
+    let t_dac38905ba = pre.k_247db316cd + t_89465d83e5;
+    let t_e1e55444c1 = dxi3 * t_dac38905ba;
+    let t_16e26f6332 = dxi2 * xi5;
+    let t_5cedd1b435 = t_28e37b45cc * t_76dd43490b;
+    let t_0264212e15 = pre.k_cf4d2fc7b9 * t_5cedd1b435;
+    let t_c8802e183d = t_2f5ada800b * t_de331cf805;
+    let t_a1bd2210ee = pre.k_e143f796ce * t_c8802e183d;
+    let t_db1065179f = t_0264212e15 + t_a1bd2210ee;
+    let t_ede6e48993 = t_16e26f6332 * t_db1065179f;
+    let t_16e6036332 = dxi2 * xi4;
+    let t_ab3b59087c = t_28e37b45cc * t_2f5ada800b;
+    let t_33845286e0 = t_16e6036332 * t_ab3b59087c;
+    let t_f52291ab2d = pre.k_4444283270 * t_33845286e0;
+    let t_88f1796593 = t_0779963e89 + t_3e3bb635e6 + t_912726920a + t_a46cfaceb5
+        + t_c35ae69fd3 + t_e1e55444c1 + t_ede6e48993 + t_f52291ab2d;
+    let t_a38c1fa84a = t_88f1796593 * xi4;
+    let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
+    let t_9779683534 = pre.k_aa1e31bac0 * t_d3e215357f;
+    let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
+    let t_c0d223fde3 = pre.k_37d84ee589 * t_17be75db08;
+    let t_dbf73f9cf4 = t_9779683534 + t_c0d223fde3;
+    let t_33868c6b37 = t_16e6036332 * t_dbf73f9cf4;
+    let t_3b2318bc96 = dxi4 * pre.k_2e16a2c829;
+    let t_5ac143620e = dxi5 * pre.k_2e16a3c829;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_6e17e32846 = t_0737af42d9 * t_a10ed5bcf8;
+    let t_767a8ef803 = pre.k_7954ff1851 * t_6e17e32846;
+    let t_2121169059 = pre.k_3429addda5 * t_682b3eb7a9;
+    let t_64f59c5252 = pre.k_f16e1dc9e2 * t_4a58e5b87f;
+    let t_da47321066 = pre.k_0b2add4344 * t_55b6e0efd5;
+    let t_6c5b942c86 = t_2121169059 + t_64f59c5252 + t_da47321066;
+    let t_7d02a236ee = t_511e3bff32 * t_6c5b942c86;
+    let t_86be3c077b = t_511e3bff32 * t_c212af0e96;
+    let t_32eb370948 = pre.k_0677730af6 * t_86be3c077b;
+    let t_da4ba90f05 = t_72f1a8122e * t_9aa300e6b8;
+    let t_960e68f561 = pre.k_66778cc7c1 * t_da4ba90f05;
+    let t_5d8773db1b = t_32eb370948 + t_960e68f561;
+    let t_85d3223a5b = t_16df076332 * t_5d8773db1b;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_016a311590 = pre.k_df74c04e59 * t_eb103ff6da;
+    let t_2170ff744a = pre.k_2e16a1c829 + t_016a311590;
+    let t_911053cd1f = dxi3 * t_2170ff744a;
+    let t_534cc2d1dd = t_72f1a8122e * t_76dd43490b;
+    let t_55931d1d03 = pre.k_9bc84fc0c3 * t_534cc2d1dd;
+    let t_b2c50dc993 = t_511e3bff32 * t_de331cf805;
+    let t_6a1d304936 = pre.k_55f9279529 * t_b2c50dc993;
+    let t_57805bfb84 = t_55931d1d03 + t_6a1d304936;
+    let t_d73ebb8263 = t_16e26f6332 * t_57805bfb84;
+    let t_fdfc2f5ecb = dxi6 * pre.k_2e16a4c829;
+    let t_18a01d844b = t_33868c6b37 + t_3b2318bc96 + t_5ac143620e + t_767a8ef803
+        + t_7d02a236ee + t_85d3223a5b + t_911053cd1f + t_d73ebb8263 + t_fdfc2f5ecb;
+    let t_df3d9bc53c = t_18a01d844b * xi3;
+    let t_5511e0903f = pre.k_f9c1846378 * t_682b3eb7a9;
+    let t_a1d82fc2e5 = pre.k_92f04f66a3 * t_55b6e0efd5;
+    let t_d74278d109 = t_5511e0903f + t_a1d82fc2e5;
+    let t_63b65f98df = t_76dd43490b * t_d74278d109;
+    let t_ee1e18070a = t_76dd43490b * t_c212af0e96;
+    let t_1bcdc36e4c = pre.k_57ab313e53 * t_ee1e18070a;
+    let t_3151dfbd16 = t_9aa300e6b8 * t_de331cf805;
+    let t_b68932557e = pre.k_c05a68074f * t_3151dfbd16;
+    let t_8db20e9bbc = t_1bcdc36e4c + t_b68932557e;
+    let t_75d88099c7 = t_16df076332 * t_8db20e9bbc;
+    let t_b6980a308b = t_511e3bff32 * t_76dd43490b;
+    let t_012fd5e5d5 = pre.k_d31defcb1e * t_b6980a308b;
+    let t_d6bbd6841b = pre.k_247db416cd + t_012fd5e5d5;
+    let t_916e9ebea9 = dxi3 * t_d6bbd6841b;
+    let t_9ebc242ebf = dxi4 * pre.k_3249e51a92;
+    let t_c557dea917 = dxi5 * pre.k_0f91739310;
+    let t_9e46080cfa = t_76dd43490b * t_de331cf805;
+    let t_234e2f9449 = t_16e26f6332 * t_9e46080cfa;
+    let t_cb84e0399e = pre.k_e89b7e3dba * t_234e2f9449;
+    let t_721bccc7d4 = t_4a58e5b87f * t_76dd43490b;
+    let t_f69b4841e2 = pre.k_fcf17285ff * t_721bccc7d4;
+    let t_fd249004ca = dxi6 * pre.k_0f91709310;
+    let t_ae4edeef8a = t_63b65f98df + t_75d88099c7 + t_916e9ebea9 + t_9ebc242ebf
+        + t_c557dea917 + t_cb84e0399e + t_f69b4841e2 + t_fd249004ca;
+    let t_e54421a3b8 = t_ae4edeef8a * xi5;
+    let t_526b36ae43 = t_3d4f2a175b + t_a061bdaad9 + t_a38c1fa84a + t_df3d9bc53c
+        + t_e54421a3b8;
+    let t_b6ad5690eb = dxi1 * t_526b36ae43;
+    let t_eabe72c931 = t_de331cf805 * xi2;
+    let t_07e7dcb5bc = pre.k_d25dec0b86 * t_eabe72c931;
+    let t_ae84d5650c = pre.k_e53641f788 * t_76dd43490b;
+    let t_c6981ee368 = t_07e7dcb5bc + t_ae84d5650c;
+    let t_4ac8166d55 = t_c6981ee368 * xi5;
+    let t_9ba6612bce = pre.k_47d353b966 * t_511e3bff32;
+    let t_ab30af94a3 = pre.k_232451083e * t_baa6fe1035;
+    let t_e426d45902 = t_9ba6612bce + t_ab30af94a3;
+    let t_4f39cd28fd = t_e426d45902 * xi3;
+    let t_297277d532 = pre.k_0e5af2e428 * t_c5eba7d303;
+    let t_7a4bd56b18 = pre.k_e85c4adfbc * t_2f5ada800b;
+    let t_383ee0ab33 = t_297277d532 + t_7a4bd56b18;
+    let t_5d1f0f8cb2 = t_383ee0ab33 * xi4;
+    let t_072fe67164 = pre.k_e9ee60e174 * t_9aa300e6b8;
+    let t_95e47e68a6 = t_c212af0e96 * xi2;
+    let t_59745f3e12 = pre.k_083b31a0e9 * t_95e47e68a6;
+    let t_f59ae0c446 = t_072fe67164 + t_59745f3e12;
+    let t_6d5d653f8c = t_f59ae0c446 * xi6;
+    let t_6b1b2de445 = t_4ac8166d55 + t_4f39cd28fd + t_5d1f0f8cb2 + t_6d5d653f8c;
+    let t_cb7325add8 = a2 * t_6b1b2de445;
+    let t_f3b4f039d7 = pre.k_034577ff4f * xi2;
+    let t_0c7b9196f2 = pre.k_ca594e6ee1 + t_f3b4f039d7;
+    let t_0122e5a01a = t_0c7b9196f2 * t_8693a5ec29;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_53a159f0b1 = pre.k_9fb0f95be7 * t_8c4cff8eae;
+    let t_df2199b68f = pre.k_c76d9d81be * t_b6980a308b;
+    let t_717ce1dd6b = pre.k_3f2eb3e62c + t_df2199b68f;
+    let t_24984ccc91 = t_717ce1dd6b * xi5;
+    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
+    let t_527e437073 = pre.k_fd11410ac0 * t_01acb724ac;
+    let t_a9784c4ba5 = pre.k_985b3ddcb1 + t_527e437073;
+    let t_815c16dd69 = t_a9784c4ba5 * xi4;
+    let t_cc7fdb0935 = pre.k_eba838a378 * t_512b59daa8;
+    let t_25de066c34 = pre.k_e0e309ee84 + t_cc7fdb0935;
+    let t_8b62289716 = t_25de066c34 * xi6;
+    let t_b71e9e4eb2 = pre.k_9d33e15ea2 * t_609dea5a76;
+    let t_bb269ea87d = pre.k_2a9289dd19 * t_eb103ff6da;
+    let t_8a1d22df33 = pre.k_98f090558e + t_bb269ea87d;
+    let t_d59af695ce = t_8a1d22df33 * xi3;
+    let t_49b3c433e2 = pre.k_0e176262c6 * t_609dea5a76;
+    let t_5503c8e6e5 = pre.k_eee504ab8a * t_8693a5ec29;
+    let t_d355fe2aae = t_49b3c433e2 + t_5503c8e6e5;
+    let t_e12cd77ba1 = t_511e3bff32 * t_d355fe2aae;
+    let t_59bbd29a5c = t_24984ccc91 + t_7c96b6a1a8 + t_815c16dd69 + t_8b62289716
+        + t_b71e9e4eb2 + t_d59af695ce + t_e12cd77ba1;
+    let t_5d126b6b54 = t_59bbd29a5c * xi3;
+    let t_97888cd5dd = pre.k_e1c7af63cf * t_609dea5a76;
+    let t_aafc1f57d6 = pre.k_52c0405631 * t_8693a5ec29;
+    let t_f0da9d478c = t_97888cd5dd + t_aafc1f57d6;
+    let t_513a5c33c3 = t_76dd43490b * t_f0da9d478c;
+    let t_7e621b7625 = pre.k_f1f04a360b * t_609dea5a76;
+    let t_ad65403837 = pre.k_7ea0fabdfd * t_8693a5ec29;
+    let t_f8f1374240 = t_76dd43490b * t_76dd43490b;
+    let t_d2de9b71d8 = pre.k_f49d3a4b05 * t_f8f1374240;
+    let t_e8f223e28c = pre.k_1a3a8d2f54 + t_d2de9b71d8;
+    let t_f062836a07 = t_e8f223e28c * xi5;
+    let t_b3e5d827bb = t_76dd43490b * t_9aa300e6b8;
+    let t_a54a6bbec9 = pre.k_85e73d3678 * t_b3e5d827bb;
+    let t_39f3734d6c = pre.k_1e068ca366 + t_a54a6bbec9;
+    let t_f9836b9e02 = t_39f3734d6c * xi6;
+    let t_36ab9402a3 = t_513a5c33c3 + t_7e621b7625 + t_ad65403837 + t_f062836a07
+        + t_f9836b9e02;
+    let t_6d8534ba5f = t_36ab9402a3 * xi5;
+    let t_0727eb9d73 = pre.k_8d0189a4fc * t_8693a5ec29;
+    let t_22fb992228 = pre.k_d3d0e65221 * t_609dea5a76;
+    let t_df453bd624 = pre.k_1dd0732fe0 * t_b91853a22c;
+    let t_1324695941 = pre.k_dc4a41619c + t_df453bd624;
+    let t_4f5b97078e = t_1324695941 * xi6;
+    let t_282ff38af7 = pre.k_96f34d5388 * t_8693a5ec29;
+    let t_35979ad387 = pre.k_5199a7a24c * t_609dea5a76;
+    let t_1c4bb2408b = t_282ff38af7 + t_35979ad387;
+    let t_79331de178 = t_1c4bb2408b * t_9aa300e6b8;
+    let t_8093ac5474 = t_0727eb9d73 + t_22fb992228 + t_4f5b97078e + t_79331de178;
+    let t_b126fa510b = t_8093ac5474 * xi6;
+    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
+    let t_1f09ad9a67 = t_2f5ada800b * t_9aa300e6b8;
+    let t_f916e28caf = pre.k_fe5ed1a7b9 * t_1f09ad9a67;
+    let t_98933829e7 = pre.k_db596c9b67 + t_f916e28caf;
+    let t_844e25034b = t_98933829e7 * xi6;
+    let t_cc46519fea = t_2f5ada800b * t_76dd43490b;
+    let t_3e640bf46b = pre.k_7c561ba988 * t_cc46519fea;
+    let t_42e40ff66a = pre.k_51d602a284 + t_3e640bf46b;
+    let t_9197b0af2b = t_42e40ff66a * xi5;
+    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
+    let t_649e4ebb66 = pre.k_65839f3cdc * t_57f7a72d21;
+    let t_b03d64ae98 = pre.k_81b128f6dc + t_649e4ebb66;
+    let t_92aa832849 = t_b03d64ae98 * xi4;
+    let t_9c9313fa32 = pre.k_2bf1411903 * t_609dea5a76;
+    let t_b9f949f531 = pre.k_6f91a5f40f * t_8693a5ec29;
+    let t_c818ce202e = t_9c9313fa32 + t_b9f949f531;
+    let t_9327dae451 = t_2f5ada800b * t_c818ce202e;
+    let t_f3e862f44b = pre.k_93993fb1d1 * t_609dea5a76;
+    let t_7323a8a9ba = t_511ef478fe + t_844e25034b + t_9197b0af2b + t_92aa832849
+        + t_9327dae451 + t_f3e862f44b;
+    let t_eadfe04eb2 = t_7323a8a9ba * xi4;
+    let t_7b736f875e = pre.k_0bc377f994 * xi2;
+    let t_cdaab6cd51 = pre.k_464cea289b + t_7b736f875e;
+    let t_f5bafefbed = t_609dea5a76 * t_cdaab6cd51;
+    let t_5b70adc447 = pre.k_bbfd37f597 + t_0122e5a01a + t_53a159f0b1 + t_5d126b6b54
+        + t_6d8534ba5f + t_b126fa510b + t_eadfe04eb2 + t_f5bafefbed;
+    let t_d16392f1ba = a1 * t_5b70adc447;
+    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_def0f018b3 = a6 * xi2;
+    let t_f23ff562ce = pre.k_9a3f3622f7 * t_9aa300e6b8 * t_def0f018b3;
+    let t_b571df30ca = a0 * pre.k_0d6919f429;
+    let t_5bdea533e8 = pre.k_f12d85e531 + t_b571df30ca;
+    let t_b02c4c3ce2 = t_5bdea533e8 * t_609dea5a76;
+    let t_ffdb78662f = pre.k_dd4f01e822 * thrust;
+    let t_28f370ab6d = t_b02c4c3ce2 + t_ffdb78662f;
+    let t_1250fdfeb9 = t_28f370ab6d * t_9aa300e6b8;
+    let t_ccdcbff35a = a0 * pre.k_4b794e9bb9;
+    let t_b1351418a0 = pre.k_287fbe251b + t_ccdcbff35a;
+    let t_237e1067eb = t_609dea5a76 * t_b1351418a0;
+    let t_074b52db17 = pre.k_24cbdf14dd * xi2;
+    let t_a9bc911b34 = pre.k_93feada2be + t_074b52db17;
+    let t_edb32d9c01 = t_a9bc911b34 * xi2;
+    let t_38e09dee46 = pre.k_c33732ab49 + t_edb32d9c01;
+    let t_2a0a70f6c8 = pre.k_de7587bee3 * t_38e09dee46 * t_8f57f52af0;
+    let t_a180f05837 = t_1250fdfeb9 + t_237e1067eb + t_2a0a70f6c8;
+    let t_f5af24d2f5 = t_a180f05837 * xi6;
+    let t_fe8caac76d = a5 * pre.k_bbfd3bf597;
+    let t_e98b092422 = t_04029d9d3c + t_0f13e05580 + t_1b7dbe23ca + t_2817e2e65d
+        + t_35cd161690 + t_3ded0ea305 + t_883177e6c5 + t_8e69bae89e + t_9bd9202f30
+        + t_b6ad5690eb + t_cb7325add8 + t_d16392f1ba + t_dcbb738c69 + t_e1be7718be
+        + t_f23ff562ce + t_f5af24d2f5 + t_fe8caac76d;
+    let t_4481b03e6b = a2 * pre.k_c223a56bbc;
+    let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
+    let t_2b59297980 = dxi6 * pre.k_0213a5f729;
+    let t_32d5502eb4 = pre.k_f2684bba6c * t_16e6036332 * t_28e37b45cc;
+    let t_35fdb71c3f = pre.k_154f7fbe6e * t_16e26f6332 * t_de331cf805;
+    let t_56650b258f = pre.k_87fe2fe885 * t_4a58e5b87f;
+    let t_5e0183feb1 = pre.k_7351e95bc3 * t_0737af42d9 * xi3;
+    let t_701140b18d = pre.k_e741ee9715 * t_16df076332 * t_c212af0e96;
+    let t_86db3ddc49 = pre.k_b5278bb4fc * t_682b3eb7a9;
+    let t_90f945a5c9 = pre.k_0141eb0b7c * t_55b6e0efd5;
+    let t_6cb1806b4b = pre.k_cffa4fc8e0 * t_511e3bff32;
+    let t_53249447bc = pre.k_0213a8f729 + t_6cb1806b4b;
+    let t_97591d1d90 = dxi3 * t_53249447bc;
+    let t_9cba59b920 = dxi5 * pre.k_0213a2f729;
+    let t_22ae316894 = pre.k_8fada04f8f * xi2;
+    let t_23375ed15b = pre.k_078b5aebb8 + t_22ae316894;
+    let t_cdccbe9f9a = dxi1 * t_23375ed15b;
+    let t_835179728b = t_17c30219b8 + t_2b59297980 + t_32d5502eb4 + t_35fdb71c3f
+        + t_56650b258f + t_5e0183feb1 + t_701140b18d + t_86db3ddc49 + t_90f945a5c9
+        + t_97591d1d90 + t_9cba59b920 + t_cdccbe9f9a;
+    let t_57202d6ecc = dxi1 * t_835179728b;
+    let t_47d8d9459f = pre.k_0c04be8406 * t_511e3bff32;
+    let t_edbb0114e1 = pre.k_3d8d04f017 + t_47d8d9459f;
+    let t_0ab7c08823 = t_edbb0114e1 * xi3;
+    let t_65dcbcf6c4 = pre.k_76b01d5bf8 * t_76dd43490b;
+    let t_64f8970c42 = pre.k_a12ca8be27 + t_65dcbcf6c4;
+    let t_8c87c56064 = t_64f8970c42 * xi5;
+    let t_a89c2c571e = pre.k_1f6c8ca965 * t_9aa300e6b8;
+    let t_51592033d6 = pre.k_cc1f52d5a1 + t_a89c2c571e;
+    let t_d5198dd7c7 = t_51592033d6 * xi6;
+    let t_df18bc33b1 = pre.k_90c32ae5a7 * t_609dea5a76;
+    let t_c2d4034d6e = pre.k_2492f5037d * t_2f5ada800b;
+    let t_7d5fc4eaad = pre.k_1f53dec66a + t_c2d4034d6e;
+    let t_e7003b4b14 = t_7d5fc4eaad * xi4;
+    let t_ef351dc919 = pre.k_bc7961f750 * t_8693a5ec29;
+    let t_565efcd26c = t_0ab7c08823 + t_8c87c56064 + t_d5198dd7c7 + t_df18bc33b1
+        + t_e7003b4b14 + t_ef351dc919;
+    let t_94c9fa77ac = a1 * t_565efcd26c;
+    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
+    let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
+    let t_a31745ec82 = t_21034089db * t_609dea5a76;
+    let t_2fb804cc62 = t_4481b03e6b + t_57202d6ecc + t_94c9fa77ac + t_a31745ec82
+        - thrust;
+    let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
+    let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
+    let t_7183f66dba = t_f2622b736e * xi2;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_60e74a9a49 = pre.k_4f252f3cfb + t_7183f66dba + t_80a36aa460;
+    let t_070b73076f = t_60e74a9a49 * t_8693a5ec29;
+    let t_3d2e5a5c1a = pre.k_6340466247 * t_9808b6c99c;
+    let t_736e178806 = pre.k_2c1db891d4 * t_a44801da69;
+    let t_113121ed73 = t_3d2e5a5c1a + t_736e178806;
+    let t_0d99c03937 = t_113121ed73 * xi2;
+    let t_0e4ccc4ec0 = pre.k_0b43fc3347 * t_9808b6c99c;
+    let t_f2a5456baa = pre.k_de1de12624 * t_28e37b45cc;
+    let t_f6a52dfa56 = pre.k_9c7ff1671e * t_c5eba7d303;
+    let t_197ab74b01 = t_f2a5456baa + t_f6a52dfa56;
+    let t_526303aed6 = dxi4 * t_197ab74b01;
+    let t_a2f1c47163 = pre.k_ad426bc217 * t_a44801da69;
+    let t_02241e7138 = pre.k_22e9afdf08 * t_baa6fe1035;
+    let t_ea90ce3774 = pre.k_6e54a30748 * t_72f1a8122e;
+    let t_305ebe9f5a = t_02241e7138 + t_ea90ce3774;
+    let t_deb731cab8 = dxi3 * t_305ebe9f5a;
+    let t_45af1d5a11 = t_0d99c03937 + t_0e4ccc4ec0 + t_526303aed6 + t_a2f1c47163
+        + t_deb731cab8;
+    let t_0c3e093e91 = dxi2 * t_45af1d5a11;
+    let t_8e053bc0ff = pre.k_eb051bef70 * t_00217bff11;
+    let t_d0d031e653 = a3 * pre.k_ed99bb34e7;
+    let t_7a5eb0d342 = t_8e053bc0ff + t_d0d031e653;
+    let t_226ea1dbd3 = t_511e3bff32 * t_7a5eb0d342;
+    let t_b05a84633d = pre.k_d7f672e7c3 * t_b6980a308b;
+    let t_cafe0c0b92 = pre.k_0a429ac152 + t_b05a84633d;
+    let t_13627ed316 = dxi3 * t_cafe0c0b92;
+    let t_19c60da935 = dxi4 * pre.k_897854979c;
+    let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
+    let t_2e7470d44b = pre.k_07296c7873 * t_234e2f9449;
+    let t_546c3f6439 = pre.k_2593f49b6d * t_ee1e18070a;
+    let t_c0c2064698 = pre.k_1c31184f54 * t_3151dfbd16;
+    let t_bd3dcdec2f = t_546c3f6439 + t_c0c2064698;
+    let t_59d1389d3d = t_16df076332 * t_bd3dcdec2f;
+    let t_c5dfbe335c = dxi6 * pre.k_209fc93a34;
+    let t_e0958260ce = pre.k_223e703e69 * t_721bccc7d4;
+    let t_3a7c16b18f = pre.k_c04057bf50 * t_55b6e0efd5;
+    let t_8cfdc2482c = pre.k_9a4fa28079 * t_682b3eb7a9;
+    let t_d16fac0906 = t_3a7c16b18f + t_8cfdc2482c;
+    let t_f1d271fddd = t_76dd43490b * t_d16fac0906;
+    let t_e31f72a35c = t_13627ed316 + t_19c60da935 + t_1ceb4ad76f + t_2e7470d44b
+        + t_59d1389d3d + t_c5dfbe335c + t_e0958260ce + t_f1d271fddd;
+    let t_1105cec222 = t_e31f72a35c * xi5;
+    let t_314e2f2b2a = pre.k_4c991c5c39 * t_534cc2d1dd;
+    let t_e8dc84927b = pre.k_0be5982127 * t_b2c50dc993;
+    let t_c30ef28dad = t_314e2f2b2a + t_e8dc84927b;
+    let t_0547a8bb7e = t_16e26f6332 * t_c30ef28dad;
+    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
+    let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
+    let t_4d7289453c = pre.k_00a47f11bc * t_6e17e32846;
+    let t_533c2375b6 = dxi6 * pre.k_42f54b4b8e;
+    let t_b07f5b00e7 = pre.k_2ecbd302b3 * t_eb103ff6da;
+    let t_aeafe1c9e3 = pre.k_42f5504b8e + t_b07f5b00e7;
+    let t_b3e768f01c = dxi3 * t_aeafe1c9e3;
+    let t_03ac5c6349 = pre.k_a4e43e02d3 * t_d3e215357f;
+    let t_c1b4666ae8 = pre.k_cdd61b64e3 * t_17be75db08;
+    let t_e8968f9777 = t_03ac5c6349 + t_c1b4666ae8;
+    let t_c7fa87705e = t_16e6036332 * t_e8968f9777;
+    let t_550c12bd4b = pre.k_0d89ae5687 * t_86be3c077b;
+    let t_e0885d71f0 = pre.k_d0441ebd19 * t_da4ba90f05;
+    let t_e8f4a5e8f0 = t_550c12bd4b + t_e0885d71f0;
+    let t_e96fd4cdb7 = t_16df076332 * t_e8f4a5e8f0;
+    let t_12f0e21db3 = pre.k_eea046b540 * t_682b3eb7a9;
+    let t_159a0fe073 = pre.k_a4b5a1dabe * t_55b6e0efd5;
+    let t_779fe1a0b5 = pre.k_deccd785d7 * t_4a58e5b87f;
+    let t_0445653638 = t_12f0e21db3 + t_159a0fe073 + t_779fe1a0b5;
+    let t_f770fcb62c = t_0445653638 * t_511e3bff32;
+    let t_d92d6d9b37 = t_0547a8bb7e + t_249d2a31f1 + t_3d47587eef + t_4d7289453c
+        + t_533c2375b6 + t_b3e768f01c + t_c7fa87705e + t_e96fd4cdb7 + t_f770fcb62c;
+    let t_1e688d41d1 = t_d92d6d9b37 * xi3;
+    let t_86468f8dc6 = pre.k_37a4f0bd21 * t_2f5ada800b;
+    let t_c930a12401 = pre.k_4619b31fe5 + t_86468f8dc6;
+    let t_31560a8072 = t_c930a12401 * xi4;
+    let t_01fe66b0d8 = pre.k_a9b12abdc8 * t_9aa300e6b8;
+    let t_6019efe167 = pre.k_4619b51fe5 + t_01fe66b0d8;
+    let t_321d681e2c = t_6019efe167 * xi6;
+    let t_e13f15f864 = pre.k_4edca52849 * t_76dd43490b;
+    let t_d51551e803 = pre.k_4619b41fe5 + t_e13f15f864;
+    let t_96eb979829 = t_d51551e803 * xi5;
+    let t_177fcef9e9 = pre.k_b460f96965 * t_511e3bff32;
+    let t_2c2b1316cf = pre.k_4619ba1fe5 + t_177fcef9e9;
+    let t_be580423d9 = t_2c2b1316cf * xi3;
+    let t_dbda01ec2a = t_31560a8072 + t_321d681e2c + t_96eb979829 + t_be580423d9;
+    let t_7a08a2e40a = dxi1 * t_dbda01ec2a;
+    let t_aea14cb0cd = pre.k_f372ff01de * t_512b59daa8;
+    let t_d81c867ac3 = pre.k_0a429bc152 + t_aea14cb0cd;
+    let t_00ea92afdc = dxi3 * t_d81c867ac3;
+    let t_11c5011383 = pre.k_7d54f32173 * t_68ad3b3cbc;
+    let t_28d22ccb75 = pre.k_7a5e4dbd9c * t_6b4e3e8b89;
+    let t_453aed7290 = dxi5 * pre.k_80af7adf26;
+    let t_552a3b20bb = dxi4 * pre.k_897853979c;
+    let t_5b030651f3 = pre.k_387a88a2e8 * t_ce69cb09e5;
+    let t_705f56e95e = pre.k_6cab1a38ad * t_cd81b83b02;
+    let t_9ec939f4ea = dxi6 * pre.k_b28c0e6c9a;
+    let t_0ad7b0e95d = t_00ea92afdc + t_11c5011383 + t_28d22ccb75 + t_453aed7290
+        + t_552a3b20bb + t_5b030651f3 + t_705f56e95e + t_9ec939f4ea;
+    let t_7a502623e9 = t_0ad7b0e95d * xi6;
+    let t_dbd41c1e05 = pre.k_4084e373c0 * xi2;
+    let t_2922b3b1bf = pre.k_2298ff7f80 + t_dbd41c1e05;
+    let t_c2fd513c52 = dxi2 * t_2922b3b1bf;
+    let t_5bcae80dab = pre.k_e808864492 * t_5cedd1b435;
+    let t_e54d064712 = pre.k_cc1f76483e * t_c8802e183d;
+    let t_d00967ba88 = t_5bcae80dab + t_e54d064712;
+    let t_0622d728d9 = t_16e26f6332 * t_d00967ba88;
+    let t_31b05319f8 = pre.k_47cdc87fd5 * t_4d06eebd6d;
+    let t_5c5b78d5bc = pre.k_b8b7a6575d * t_88a40cc08a;
+    let t_4e47f771e4 = t_31b05319f8 + t_5c5b78d5bc;
+    let t_170a75928c = t_16df076332 * t_4e47f771e4;
+    let t_441b1fb89a = pre.k_c764c41791 * t_682b3eb7a9;
+    let t_cc81c44215 = pre.k_181b7c15ba * t_55b6e0efd5;
+    let t_e9f91d6175 = pre.k_4c4f29208a * t_4a58e5b87f;
+    let t_ca459f4f15 = t_441b1fb89a + t_cc81c44215 + t_e9f91d6175;
+    let t_873ed81a0c = t_2f5ada800b * t_ca459f4f15;
+    let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
+    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
+    let t_e18550e38f = dxi6 * pre.k_3463f9698a;
+    let t_9fb77cf0f8 = pre.k_5047ff4bee * t_01acb724ac;
+    let t_4bd6fe5c94 = pre.k_0a4299c152 + t_9fb77cf0f8;
+    let t_f06a34047f = dxi3 * t_4bd6fe5c94;
+    let t_f4107b40f4 = pre.k_7f446e925c * t_33845286e0;
+    let t_bff40b0e18 = t_0622d728d9 + t_170a75928c + t_873ed81a0c + t_aef4370c5f
+        + t_b77c9664f7 + t_e18550e38f + t_f06a34047f + t_f4107b40f4;
+    let t_c7e8dd1196 = t_bff40b0e18 * xi4;
+    let t_3cdf8a481b = t_1105cec222 + t_1e688d41d1 + t_7a08a2e40a + t_7a502623e9
+        + t_c2fd513c52 + t_c7e8dd1196;
+    let t_2f5ef6ddc8 = dxi1 * t_3cdf8a481b;
+    let t_ae0f4b0e2f = pre.k_ed972f1922 * thrust;
+    let t_5fd6c6099b = a0 * pre.k_2fdd4d40e8;
+    let t_92318a27b2 = pre.k_9495965cfd + t_5fd6c6099b;
+    let t_b0a9c6e4f1 = t_609dea5a76 * t_92318a27b2;
+    let t_0a53fb6deb = t_ae0f4b0e2f + t_b0a9c6e4f1;
+    let t_4de5e6b93c = t_0a53fb6deb * t_76dd43490b;
+    let t_5f64da727c = a0 * pre.k_219666fafb;
+    let t_fc6bfc2b71 = pre.k_166ccb116c + t_5f64da727c;
+    let t_88bf23e74d = t_609dea5a76 * t_fc6bfc2b71;
+    let t_0f1f1ba106 = pre.k_f66cbe46fe * t_57ff7ce83b * xi2;
+    let t_7fbec6a92e = pre.k_c83eaa6616 * t_57ff7ce83b;
+    let t_6d826009d9 = t_0f1f1ba106 + t_7fbec6a92e;
+    let t_958d2e9305 = t_6d826009d9 * t_cf5445d804;
+    let t_207fc4d77c = t_4de5e6b93c + t_88bf23e74d + t_958d2e9305;
+    let t_48e312bbd0 = t_207fc4d77c * xi5;
+    let t_50018b2327 = a5 * pre.k_6928c978f8;
+    let t_40a0b43001 = pre.k_046a9ab027 * t_077fad10b4;
+    let t_e2223fa882 = a4 * pre.k_c3269b9476;
+    let t_c893065054 = t_40a0b43001 + t_e2223fa882;
+    let t_674c22a40f = t_2f5ada800b * t_c893065054;
+    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_6788b06c8a = pre.k_6f042f9e04 * t_7f7d139370 * xi2;
+    let t_850e7f2ea0 = pre.k_059727736b * t_7f7d139370;
+    let t_f35f0e94ea = t_6788b06c8a + t_850e7f2ea0;
+    let t_0d6caa5bda = t_cf5445d804 * t_f35f0e94ea;
+    let t_3ce7da5a89 = a0 * pre.k_8a993ce5bb;
+    let t_1777aa144b = pre.k_457b07b295 + t_3ce7da5a89;
+    let t_b8fe18f9f5 = t_1777aa144b * t_609dea5a76;
+    let t_c95e777eb0 = pre.k_2be6eb01a4 * thrust;
+    let t_7f8b8b5af0 = t_b8fe18f9f5 + t_c95e777eb0;
+    let t_7db435a598 = t_2f5ada800b * t_7f8b8b5af0;
+    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
+    let t_077fa2b663 = pre.k_bd382a8d35 + t_cc46aa9f2d;
+    let t_c6b0d8f803 = t_077fa2b663 * t_609dea5a76;
+    let t_8f3bc7b1de = t_0d6caa5bda + t_7db435a598 + t_c6b0d8f803;
+    let t_7bdae58231 = t_8f3bc7b1de * xi4;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_6c0807857c = pre.k_0b9b4aca84 + t_6216d3a3c7;
+    let t_292f475690 = t_609dea5a76 * t_6c0807857c;
+    let t_d8a908a135 = pre.h_9df70426c7 * xi2;
+    let t_254a61ccf9 = pre.h_dbb4324dbb + t_d8a908a135;
+    let t_49a6683b1a = t_254a61ccf9 * t_cf5445d804;
+    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
+    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
+    let t_735dae3828 = t_27ebdc5b96 * t_609dea5a76;
+    let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
+    let t_685ca4b960 = t_735dae3828 + t_fe6f6a2509;
+    let t_655271f3cd = t_511e3bff32 * t_685ca4b960;
+    let t_0bcf599369 = t_292f475690 + t_49a6683b1a + t_655271f3cd;
+    let t_8b2d451e80 = t_0bcf599369 * xi3;
+    let t_49e1613ae0 = pre.k_828d0543b9 * t_2c6f9a4b58;
+    let t_aeb33ce90b = a5 * pre.k_4d4260022d;
+    let t_b6ea0199f4 = t_49e1613ae0 + t_aeb33ce90b;
+    let t_a50df67285 = t_76dd43490b * t_b6ea0199f4;
+    let t_9c5325b315 = pre.k_e40846138f * t_2f5ada800b;
+    let t_9e1358f934 = pre.k_defabd46fb * t_28e37b45cc;
+    let t_ec9bdd78f3 = pre.k_7edc9b06be * t_c5eba7d303;
+    let t_1386aa28d8 = t_9c5325b315 + t_9e1358f934 + t_ec9bdd78f3;
+    let t_117fec3593 = t_1386aa28d8 * xi4;
+    let t_0009f90bd6 = pre.k_eb946c6997 * t_511e3bff32;
+    let t_2079bc748e = pre.k_2fc1ade55b * t_baa6fe1035;
+    let t_53eaff1246 = pre.k_38274d5834 * t_72f1a8122e;
+    let t_c1579bd661 = t_0009f90bd6 + t_2079bc748e + t_53eaff1246;
+    let t_5102887c01 = t_c1579bd661 * xi3;
+    let t_662c629dd8 = pre.k_ed9c032ac9 * t_eabe72c931;
+    let t_f689a0e768 = pre.k_22d202062d * t_de331cf805;
+    let t_fb2b94b56a = pre.k_d06b1d65a9 * t_76dd43490b;
+    let t_de361d27db = t_662c629dd8 + t_f689a0e768 + t_fb2b94b56a;
+    let t_706c13afcb = t_de361d27db * xi5;
+    let t_1b8124791a = pre.k_0cbb7f83a2 * t_95e47e68a6;
+    let t_53ecec7db7 = pre.k_09f3d96ed1 * t_c212af0e96;
+    let t_58e80f81e2 = pre.k_667baf1728 * t_9aa300e6b8;
+    let t_9fc2cf94f0 = t_1b8124791a + t_53ecec7db7 + t_58e80f81e2;
+    let t_aeae43d2cd = t_9fc2cf94f0 * xi6;
+    let t_3286730125 = t_117fec3593 + t_5102887c01 + t_706c13afcb + t_aeae43d2cd;
+    let t_b3b5fdd1ec = a2 * t_3286730125;
+    let t_66cedd6573 = pre.k_7b526f3bf5 * t_def0f018b3;
+    let t_dbce58104a = a6 * pre.k_e13f7fb9f1;
+    let t_ad709d5cf3 = t_66cedd6573 + t_dbce58104a;
+    let t_b5133373ea = t_9aa300e6b8 * t_ad709d5cf3;
+    let t_4908f336ca = a0 * pre.k_7dddb588c6;
+    let t_b9a023b52a = pre.k_0d3770d86d + t_4908f336ca;
+    let t_08fa371c1e = t_609dea5a76 * t_b9a023b52a;
+    let t_8b5baea3d3 = pre.k_e950a92f48 * thrust;
+    let t_dc0a74f460 = t_08fa371c1e + t_8b5baea3d3;
+    let t_2570169d96 = t_9aa300e6b8 * t_dc0a74f460;
+    let t_0bcc47cb5c = a0 * pre.k_3c53ca43d3;
+    let t_459bb6a02a = pre.k_ff096635ca + t_0bcc47cb5c;
+    let t_32292227e9 = t_459bb6a02a * t_609dea5a76;
+    let t_8571fb447f = pre.k_fd3975a4fd * t_38e09dee46;
+    let t_89572541bc = pre.k_da780225d3 * t_38e09dee46 * xi2;
+    let t_cc0eb70153 = t_8571fb447f + t_89572541bc;
+    let t_f659155c47 = t_cc0eb70153 * t_cf5445d804;
+    let t_dfd883d570 = t_2570169d96 + t_32292227e9 + t_f659155c47;
+    let t_b55dde2fbe = t_dfd883d570 * xi6;
+    let t_e434669e16 = a4 * pre.k_6928c878f8;
+    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
+    let t_787b8074b8 = pre.k_6bcef97916 + t_4b238cf844;
+    let t_22f9ddbb4f = t_787b8074b8 * xi2;
+    let t_8e306b28a6 = pre.k_363ad7b98f * xi2;
+    let t_0922eda843 = pre.k_8511a718c4 + t_8e306b28a6;
+    let t_2df1b1bbe5 = t_0922eda843 * t_8693a5ec29;
+    let t_6ad9586cc8 = pre.k_142370451a * t_8693a5ec29;
+    let t_7927debae6 = pre.k_cec9ca93de * t_609dea5a76;
+    let t_3ddc96734a = t_6ad9586cc8 + t_7927debae6;
+    let t_0962f9436b = t_2f5ada800b * t_3ddc96734a;
+    let t_1315014d47 = pre.k_b464a6c4b7 * t_cc46519fea;
+    let t_fb1d5de7e0 = pre.k_e7ac8338a8 + t_1315014d47;
+    let t_3b4fc251a6 = t_fb1d5de7e0 * xi5;
+    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
+    let t_701d1741b5 = pre.k_ef5c0d6281 * t_57f7a72d21;
+    let t_09812b8cca = pre.k_b93f3f1bfc + t_701d1741b5;
+    let t_7894525506 = t_09812b8cca * xi4;
+    let t_b0819416c6 = pre.k_6b2c8ffa4c * t_1f09ad9a67;
+    let t_4fb012ee06 = pre.k_fe547d31dc + t_b0819416c6;
+    let t_c4d567a22c = t_4fb012ee06 * xi6;
+    let t_f8df8d232e = pre.k_3aeea99f36 * t_609dea5a76;
+    let t_6573eb4455 = t_0962f9436b + t_3b4fc251a6 + t_64a15e64dc + t_7894525506
+        + t_c4d567a22c + t_f8df8d232e;
+    let t_3269b6bbb9 = t_6573eb4455 * xi4;
+    let t_06fdb2efa8 = pre.k_d0b7de2696 * t_609dea5a76;
+    let t_cabad9353e = pre.k_3eb467cf7f * t_8693a5ec29;
+    let t_63be02cf9b = t_06fdb2efa8 + t_cabad9353e;
+    let t_0869e77bc9 = t_511e3bff32 * t_63be02cf9b;
+    let t_455acde4f1 = pre.k_1653553140 * t_b6980a308b;
+    let t_4a34ec7c2d = pre.k_f1b6820615 + t_455acde4f1;
+    let t_331870a1b0 = t_4a34ec7c2d * xi5;
+    let t_98b6189f11 = pre.k_5b0c63f045 * t_512b59daa8;
+    let t_32b46e131b = pre.k_1d29680ebb + t_98b6189f11;
+    let t_44c3365bab = t_32b46e131b * xi6;
+    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
+    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
+    let t_45498583f6 = t_c7790ba50a * xi3;
+    let t_8a5ee6b3b8 = pre.k_0ff60e4db5 * t_609dea5a76;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_a8ffd2981f = pre.k_e55d9d430b * t_01acb724ac;
+    let t_d28f868e71 = pre.k_72b5cbfdd1 + t_a8ffd2981f;
+    let t_fbeccdbfdb = t_d28f868e71 * xi4;
+    let t_55701ffbdd = t_0869e77bc9 + t_331870a1b0 + t_44c3365bab + t_45498583f6
+        + t_8a5ee6b3b8 + t_ba0a894aac + t_fbeccdbfdb;
+    let t_3c8cf7e688 = t_55701ffbdd * xi3;
+    let t_6146ea8509 = pre.k_d03803f9d4 * t_b91853a22c;
+    let t_d13753b5a0 = pre.k_59487ce716 + t_6146ea8509;
+    let t_6b176e0ee5 = t_d13753b5a0 * xi6;
+    let t_45b8fc9232 = pre.k_0f8194cd6c * t_8693a5ec29;
+    let t_cef50524f8 = pre.k_15d18dba2c * t_609dea5a76;
+    let t_2fc0e0bd28 = t_45b8fc9232 + t_cef50524f8;
+    let t_b93d95cb80 = t_2fc0e0bd28 * t_9aa300e6b8;
+    let t_be2e43979f = pre.k_01097cf2bd * t_8693a5ec29;
+    let t_fd9350a895 = pre.k_91e62c3743 * t_609dea5a76;
+    let t_49cc5a9e58 = t_6b176e0ee5 + t_b93d95cb80 + t_be2e43979f + t_fd9350a895;
+    let t_40d535c35a = t_49cc5a9e58 * xi6;
+    let t_15ef27b71a = pre.k_471653f7be * t_f8f1374240;
+    let t_08ce1aeb28 = pre.k_3bbf8353d6 + t_15ef27b71a;
+    let t_000055329f = t_08ce1aeb28 * xi5;
+    let t_35a23a9e36 = pre.k_856faf3459 * t_609dea5a76;
+    let t_9c854dd630 = pre.k_f492ffefd3 * t_8693a5ec29;
+    let t_7f60bd6534 = t_35a23a9e36 + t_9c854dd630;
+    let t_2ce6bc59c6 = t_76dd43490b * t_7f60bd6534;
+    let t_34bed754a4 = pre.k_a7717a401e * t_8693a5ec29;
+    let t_6104bdcd06 = pre.k_7f56793d0d * t_609dea5a76;
+    let t_7ebc9bc992 = pre.k_76dce60ccc * t_b3e5d827bb;
+    let t_71f02fd511 = pre.k_069a934e02 + t_7ebc9bc992;
+    let t_660fbe7aeb = t_71f02fd511 * xi6;
+    let t_168a6f43b0 = t_000055329f + t_2ce6bc59c6 + t_34bed754a4 + t_6104bdcd06
+        + t_660fbe7aeb;
+    let t_6d3cc76161 = t_168a6f43b0 * xi5;
+    let t_0a604b562b = pre.k_e5e6e35422 * xi2;
+    let t_ad112f6812 = pre.k_6b3b72027e + t_0a604b562b;
+    let t_df8f8119bb = t_609dea5a76 * t_ad112f6812;
+    let t_897b1e573f = pre.k_6928cd78f8 + t_22f9ddbb4f + t_2df1b1bbe5 + t_3269b6bbb9
+        + t_3c8cf7e688 + t_40d535c35a + t_6d3cc76161 + t_df8f8119bb;
+    let t_e454f17c9f = a1 * t_897b1e573f;
+    let t_f63569bfbf = a6 * pre.k_6928ca78f8;
+    let t_28bbff78c3 = t_070b73076f + t_0c3e093e91 + t_226ea1dbd3 + t_2f5ef6ddc8
+        + t_48e312bbd0 + t_50018b2327 + t_674c22a40f + t_75d28f5fe9 + t_7bdae58231
+        + t_8b2d451e80 + t_a50df67285 + t_b3b5fdd1ec + t_b5133373ea + t_b55dde2fbe
+        + t_e434669e16 + t_e454f17c9f + t_f63569bfbf;
+    [t_e98b092422, t_2fb804cc62, t_28bbff78c3]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -26521,7 +28433,7 @@ pub fn observed_rates<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 154 per call (260 hoisted to `Prepared::new`; 1251 in the expression trees before elimination).
+///Total ops: 154 per call (259 hoisted to `Prepared::new`; 1251 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -26851,7 +28763,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `96`: dr[6]/ddxi5
 ///- `97`: dr[6]/ddxi6
 ///
-///Total ops: 4654 per call (755 hoisted to `Prepared::new`; 41263 in the expression trees before elimination).
+///Total ops: 4654 per call (750 hoisted to `Prepared::new`; 41263 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -30513,7 +32425,7 @@ pub fn jacobians<T: Real>(
 ///- `26`: dr[6]/dcontact_a
 ///- `27`: dr[6]/dcontact_d
 ///
-///Total ops: 309 per call (233 hoisted to `Prepared::new`; 566 in the expression trees before elimination).
+///Total ops: 309 per call (231 hoisted to `Prepared::new`; 566 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -31032,7 +32944,7 @@ pub fn input_jacobian<T: Real>(
 ///- `208`: dr[6]/dramp_damping
 ///- `209`: dr[6]/driding_mass
 ///
-///Total ops: 7207 per call (2268 hoisted to `Prepared::new`; 52739 in the expression trees before elimination).
+///Total ops: 7207 per call (2280 hoisted to `Prepared::new`; 52739 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -31342,28 +33254,12 @@ pub fn parameter_jacobian<T: Real>(
     let t_2c9a7f911d = pre.k_2adf09b331 * t_d3b6c91fb7;
     let t_ff431fa9bb = a1 * pre.k_cfa2dd89f9;
     let t_3f340a3fdf = t_2055c8ca83 + t_2c9a7f911d + t_ff431fa9bb;
-    let t_0bafecb1ca = pre.k_87228606a6 * xi2;
-    let t_ebc33845b2 = pre.k_bc999acd42 + t_0bafecb1ca;
-    let t_1413dd1c3c = t_ebc33845b2 * xi2;
-    let t_0a07534bbf = pre.k_51ce0931c4 * t_1413dd1c3c;
-    let t_0d620821f5 = pre.k_11f0c4f9bd + t_0a07534bbf;
-    let t_073686633c = a3 * t_0d620821f5;
-    let t_08f1c66415 = pre.k_14c00edfc6 * t_1413dd1c3c;
-    let t_bc751ab322 = pre.k_1124d884a2 + t_08f1c66415;
-    let t_4013bcf1c0 = t_bc751ab322 * xi3;
-    let t_b5cc2ca46a = pre.k_bc9dce4566 * xi2;
-    let t_aaf1a65dec = pre.k_bc9dcd4566 + t_b5cc2ca46a;
-    let t_bb71341505 = t_aaf1a65dec * xi2;
-    let t_cd69a0d5dc = pre.k_1912b39858 + t_bb71341505;
-    let t_e1ccaaba11 = t_cd69a0d5dc * xi2;
-    let t_1a8ba1d238 = t_e1ccaaba11 * xi6;
-    let t_614e8f1bcb = pre.k_7c56737758 * t_1a8ba1d238;
     let t_a1f37e056d = pre.k_1fdb753509 * xi2;
     let t_631c28476e = pre.k_a193e8aa10 + t_a1f37e056d;
     let t_4156dfc131 = t_631c28476e * xi2;
-    let t_c6edd4944a = pre.k_f1fc5cc384 * t_4156dfc131;
-    let t_cab21af833 = pre.k_731cf06195 + t_c6edd4944a;
-    let t_7fb9a9d93b = t_cab21af833 * xi5;
+    let t_7bd45ddd41 = pre.k_188f04edb4 * t_4156dfc131;
+    let t_1c09f8c374 = pre.k_04657939f7 + t_7bd45ddd41;
+    let t_434e668a45 = t_1c09f8c374 * t_d312c8d9bd;
     let t_b997a1ef7d = pre.k_28414f30d1 * xi2_past_support;
     let t_572e1f9826 = pre.k_28415030d1 + t_b997a1ef7d;
     let t_2ce2efde47 = t_572e1f9826 * t_9af291c0e9;
@@ -31371,23 +33267,91 @@ pub fn parameter_jacobian<T: Real>(
     let t_f66aead526 = pre.k_d101954a8a + t_4aa000afd1;
     let t_bf205f8a6d = t_f66aead526 * xi2;
     let t_2ace24ba09 = t_2ce2efde47 + t_bf205f8a6d;
+    let t_fcd7343ab1 = pre.k_bbf7e2b3ef * t_2ace24ba09;
+    let t_1047796ef2 = pre.k_dff1810f53 + t_fcd7343ab1;
+    let t_54aa28165f = t_1047796ef2 * t_d30fa4d9bd;
+    let t_0bafecb1ca = pre.k_87228606a6 * xi2;
+    let t_ebc33845b2 = pre.k_bc999acd42 + t_0bafecb1ca;
+    let t_1413dd1c3c = t_ebc33845b2 * xi2;
+    let t_2605e14059 = pre.k_f919c572db * t_1413dd1c3c;
+    let t_cc58b8bae5 = pre.k_19f4e40ce2 + t_2605e14059;
+    let t_7bdf8afc9b = t_cc58b8bae5 * t_d30c3cd9bd;
+    let t_b5cc2ca46a = pre.k_bc9dce4566 * xi2;
+    let t_aaf1a65dec = pre.k_bc9dcd4566 + t_b5cc2ca46a;
+    let t_bb71341505 = t_aaf1a65dec * xi2;
+    let t_cd69a0d5dc = pre.k_1912b39858 + t_bb71341505;
+    let t_e1ccaaba11 = t_cd69a0d5dc * xi2;
+    let t_fcc244acc0 = pre.k_215e55e0a8 * t_d31620d9bd * t_e1ccaaba11;
+    let t_e9591b0ebb = t_434e668a45 + t_54aa28165f + t_7bdf8afc9b + t_fcc244acc0;
+    let t_5d767e73d3 = t_609dea5a76 * t_e9591b0ebb;
+    let t_23eabc0621 = dxi6 * t_e1ccaaba11;
+    let t_914c10705e = pre.k_d216b25a3a * t_23eabc0621;
+    let t_326d534bec = pre.k_e5dccff5ab * xi2;
+    let t_55305ea5f0 = pre.k_adb7d457ce * xi2_past_support;
+    let t_9d17aa24cd = pre.k_282a5c8aab + t_55305ea5f0;
+    let t_be624fadbe = t_9d17aa24cd * xi2_past_support;
+    let t_5f84814bef = pre.k_fa6d4c7a5e + t_326d534bec + t_be624fadbe;
+    let t_d399f8e768 = t_5f84814bef * xi4;
+    let t_02ed76f6ed = pre.k_675f477a7b * t_d399f8e768;
+    let t_62cc26edad = pre.k_f5a2fd8807 * xi2;
+    let t_4d49a2ef63 = pre.k_410d9ac3b7 + t_62cc26edad;
+    let t_a9abf4d08d = t_4d49a2ef63 * xi2;
+    let t_65256b780c = pre.k_70efc864d6 + t_a9abf4d08d;
+    let t_5efc23f453 = t_65256b780c * xi6;
+    let t_56cdfe3d3e = pre.k_0f88192e54 * t_5efc23f453;
+    let t_88a78af60a = pre.k_6238417764 * xi2;
+    let t_2bfd4544d7 = pre.k_ec631b6ac9 + t_88a78af60a;
+    let t_7fc55ccb41 = t_2bfd4544d7 * xi5;
+    let t_77f891e4db = pre.k_30a8fb38c5 * t_7fc55ccb41;
+    let t_bb9b4aaa0a = pre.k_119bc7c4e3 * xi2;
+    let t_6587b5dba6 = pre.k_25632fe52f + t_bb9b4aaa0a;
+    let t_d57d8a6ce2 = t_6587b5dba6 * xi3;
+    let t_ce38332181 = pre.k_2963e4f124 * t_d57d8a6ce2;
+    let t_d8e76a2c91 = t_02ed76f6ed + t_56cdfe3d3e + t_77f891e4db + t_ce38332181;
+    let t_d631bf27dd = dxi2 * t_d8e76a2c91;
+    let t_f798ddbaa8 = pre.k_b6b59a3b3c * t_4156dfc131;
+    let t_3ae64ca73d = pre.k_2dfdbeaf61 + t_f798ddbaa8;
+    let t_ece57b661e = dxi5 * t_3ae64ca73d;
+    let t_a3b50b57e6 = pre.k_31554978b8 * t_2ace24ba09;
+    let t_93ec9f34cd = pre.k_6c33cc031e + t_a3b50b57e6;
+    let t_ed77e928c8 = dxi4 * t_93ec9f34cd;
+    let t_dc7d3e78fa = pre.k_f52e0ab92d * t_1413dd1c3c;
+    let t_582914a39f = pre.k_2ed2b1127b + t_dc7d3e78fa;
+    let t_fb2bcf7192 = dxi3 * t_582914a39f;
+    let t_dd7002aee6 = t_914c10705e + t_d631bf27dd + t_ece57b661e + t_ed77e928c8
+        + t_fb2bcf7192;
+    let t_c634066cd3 = t_c9655670e8 * t_dd7002aee6;
+    let t_794c4bd6a8 = pre.k_3f39e4e63d * t_2ace24ba09;
+    let t_48c952ec2c = pre.k_0b24ac7dba + t_794c4bd6a8;
+    let t_05f9ad63ef = a4 * t_48c952ec2c;
+    let t_6ba08b9bc5 = a2 * xi3;
+    let t_14b172c8e7 = pre.k_fba821110b * t_6587b5dba6 * t_6ba08b9bc5;
+    let t_6bb52f9bc5 = a2 * xi5;
+    let t_3df9f0dc28 = pre.k_015fd9d7db * t_2bfd4544d7 * t_6bb52f9bc5;
+    let t_5c4d89dae2 = pre.k_b0987840c2 * t_1413dd1c3c;
+    let t_ae0e4c7960 = pre.k_11f0c4f9bd + t_5c4d89dae2;
+    let t_4005f3f835 = a3 * t_ae0e4c7960;
+    let t_6bb1979bc5 = a2 * xi6;
+    let t_42ff12a360 = pre.k_2172c70fca * t_65256b780c * t_6bb1979bc5;
+    let t_3e6375582b = a6 * t_e1ccaaba11;
+    let t_4f0f771155 = pre.k_daf49286f6 * t_3e6375582b;
+    let t_08f1c66415 = pre.k_14c00edfc6 * t_1413dd1c3c;
+    let t_bc751ab322 = pre.k_1124d884a2 + t_08f1c66415;
+    let t_4013bcf1c0 = t_bc751ab322 * xi3;
+    let t_1a8ba1d238 = t_e1ccaaba11 * xi6;
+    let t_614e8f1bcb = pre.k_7c56737758 * t_1a8ba1d238;
+    let t_c6edd4944a = pre.k_f1fc5cc384 * t_4156dfc131;
+    let t_cab21af833 = pre.k_731cf06195 + t_c6edd4944a;
+    let t_7fb9a9d93b = t_cab21af833 * xi5;
     let t_e923a67aa5 = pre.k_8407c2edfe * t_2ace24ba09;
     let t_c6acc784d6 = pre.k_039a36de9c + t_e923a67aa5;
     let t_aea5c36cc2 = t_c6acc784d6 * xi4;
     let t_ae703ba050 = t_4013bcf1c0 + t_614e8f1bcb + t_7fb9a9d93b + t_aea5c36cc2;
     let t_5f4493acba = t_4169bae1ff * t_ae703ba050;
-    let t_bb9b4aaa0a = pre.k_119bc7c4e3 * xi2;
-    let t_6587b5dba6 = pre.k_25632fe52f + t_bb9b4aaa0a;
     let t_16130176ae = dxi3 * t_6587b5dba6;
     let t_0bce450222 = pre.k_bfccfa65a9 * t_16130176ae;
-    let t_88a78af60a = pre.k_6238417764 * xi2;
-    let t_2bfd4544d7 = pre.k_ec631b6ac9 + t_88a78af60a;
     let t_b21583e503 = dxi5 * t_2bfd4544d7;
     let t_493baeddfe = pre.k_3a451e9288 * t_b21583e503;
-    let t_62cc26edad = pre.k_f5a2fd8807 * xi2;
-    let t_4d49a2ef63 = pre.k_410d9ac3b7 + t_62cc26edad;
-    let t_a9abf4d08d = t_4d49a2ef63 * xi2;
-    let t_65256b780c = pre.k_70efc864d6 + t_a9abf4d08d;
     let t_80fdbafcbc = dxi6 * t_65256b780c;
     let t_96ad1d914c = pre.k_2d986efd63 * t_80fdbafcbc;
     let t_80e4ddcedc = pre.k_6c77e94c7f * xi2_past_support_step;
@@ -31405,98 +33369,46 @@ pub fn parameter_jacobian<T: Real>(
     let t_65b6393c9c = pre.k_84f80605cb * t_68386b9481;
     let t_7e20ae4caf = t_150a19ee92 + t_352cb4628a + t_492ac56c51 + t_65b6393c9c;
     let t_c546eaa864 = dxi2 * t_7e20ae4caf;
-    let t_326d534bec = pre.k_e5dccff5ab * xi2;
-    let t_55305ea5f0 = pre.k_adb7d457ce * xi2_past_support;
-    let t_9d17aa24cd = pre.k_282a5c8aab + t_55305ea5f0;
-    let t_be624fadbe = t_9d17aa24cd * xi2_past_support;
-    let t_5f84814bef = pre.k_fa6d4c7a5e + t_326d534bec + t_be624fadbe;
     let t_01bf92e144 = dxi4 * t_5f84814bef;
     let t_e3de069923 = pre.k_c126a21d62 * t_01bf92e144;
     let t_ad4ae9f3b8 = t_0bce450222 + t_493baeddfe + t_96ad1d914c + t_c546eaa864
         + t_e3de069923;
     let t_8d75fb0a86 = dxi2 * t_ad4ae9f3b8;
-    let t_f40e9ade8c = pre.k_9ef8d0f3d6 * t_2ace24ba09;
-    let t_134a906e0e = pre.k_0b24ac7dba + t_f40e9ade8c;
-    let t_acd4b1d921 = a4 * t_134a906e0e;
-    let t_6bb1979bc5 = a2 * xi6;
-    let t_b722acb78c = pre.k_b50f1e26e3 * t_65256b780c * t_6bb1979bc5;
-    let t_6bb52f9bc5 = a2 * xi5;
-    let t_c3ae3e9439 = pre.k_82a48adf8c * t_2bfd4544d7 * t_6bb52f9bc5;
+    let t_7b77736c0b = pre.k_b48c7dbd98 * t_4156dfc131;
+    let t_770df746df = pre.k_ff453e0c94 + t_7b77736c0b;
+    let t_ce863ad2e3 = a5 * t_770df746df;
     let t_6bb8939bc5 = a2 * xi4;
-    let t_c66b5fd451 = pre.k_f991329d4c * t_5f84814bef * t_6bb8939bc5;
-    let t_6ba08b9bc5 = a2 * xi3;
-    let t_daa5180a45 = pre.k_3273eeedf4 * t_6587b5dba6 * t_6ba08b9bc5;
-    let t_3e6375582b = a6 * t_e1ccaaba11;
-    let t_e70e81f3fe = pre.k_a4ad21631b * t_3e6375582b;
-    let t_637d0498f8 = pre.k_6476ab0201 * t_4156dfc131;
-    let t_b3cf163820 = pre.k_ff453e0c94 + t_637d0498f8;
-    let t_f806e269a8 = a5 * t_b3cf163820;
-    let t_d7908f3e88 = t_073686633c + t_5f4493acba + t_8d75fb0a86 + t_acd4b1d921
-        + t_b722acb78c + t_c3ae3e9439 + t_c66b5fd451 + t_daa5180a45 + t_e70e81f3fe
-        + t_f806e269a8;
-    let t_0d05c23b02 = t_8693a5ec29 * t_d7908f3e88;
-    let t_23eabc0621 = dxi6 * t_e1ccaaba11;
-    let t_914c10705e = pre.k_d216b25a3a * t_23eabc0621;
-    let t_d399f8e768 = t_5f84814bef * xi4;
-    let t_02ed76f6ed = pre.k_675f477a7b * t_d399f8e768;
-    let t_5efc23f453 = t_65256b780c * xi6;
-    let t_56cdfe3d3e = pre.k_0f88192e54 * t_5efc23f453;
-    let t_7fc55ccb41 = t_2bfd4544d7 * xi5;
-    let t_77f891e4db = pre.k_30a8fb38c5 * t_7fc55ccb41;
-    let t_d57d8a6ce2 = t_6587b5dba6 * xi3;
-    let t_ce38332181 = pre.k_2963e4f124 * t_d57d8a6ce2;
-    let t_d8e76a2c91 = t_02ed76f6ed + t_56cdfe3d3e + t_77f891e4db + t_ce38332181;
-    let t_d631bf27dd = dxi2 * t_d8e76a2c91;
-    let t_f798ddbaa8 = pre.k_b6b59a3b3c * t_4156dfc131;
-    let t_3ae64ca73d = pre.k_2dfdbeaf61 + t_f798ddbaa8;
-    let t_ece57b661e = dxi5 * t_3ae64ca73d;
-    let t_a3b50b57e6 = pre.k_31554978b8 * t_2ace24ba09;
-    let t_93ec9f34cd = pre.k_6c33cc031e + t_a3b50b57e6;
-    let t_ed77e928c8 = dxi4 * t_93ec9f34cd;
-    let t_dc7d3e78fa = pre.k_f52e0ab92d * t_1413dd1c3c;
-    let t_582914a39f = pre.k_2ed2b1127b + t_dc7d3e78fa;
-    let t_fb2bcf7192 = dxi3 * t_582914a39f;
-    let t_dd7002aee6 = t_914c10705e + t_d631bf27dd + t_ece57b661e + t_ed77e928c8
-        + t_fb2bcf7192;
-    let t_c634066cd3 = t_c9655670e8 * t_dd7002aee6;
-    let t_e22595f7cc = pre.k_69084496f0 * t_1413dd1c3c;
-    let t_6093c0bf8e = pre.k_19f4e40ce2 + t_e22595f7cc;
-    let t_21b42aab09 = t_6093c0bf8e * t_d30c3cd9bd;
-    let t_830a711c4d = pre.k_1f9157ed58 * t_d31620d9bd * t_e1ccaaba11;
-    let t_98f5045406 = pre.k_e7dfc40726 * t_2ace24ba09;
-    let t_9c4e5d9fa5 = pre.k_dff1810f53 + t_98f5045406;
-    let t_9a7c35b2ff = t_9c4e5d9fa5 * t_d30fa4d9bd;
-    let t_3ee8921287 = pre.k_0fea34d5dc * t_4156dfc131;
-    let t_b6ee099e3f = pre.k_04657939f7 + t_3ee8921287;
-    let t_9d11ac1183 = t_b6ee099e3f * t_d312c8d9bd;
-    let t_c0cd10ca36 = t_21b42aab09 + t_830a711c4d + t_9a7c35b2ff + t_9d11ac1183;
-    let t_eaba3355f8 = t_609dea5a76 * t_c0cd10ca36;
-    let t_ed15f0099a = t_0d05c23b02 + t_c634066cd3 + t_eaba3355f8;
-    let t_1330783483 = pre.k_b525b9507e * xi2;
-    let t_2b4f8a134e = pre.k_b525ba507e + t_1330783483;
-    let t_009f47aed5 = t_2b4f8a134e * xi2;
-    let t_b1242cf6e2 = pre.k_59654099b2 + t_009f47aed5;
-    let t_1770def27f = t_b1242cf6e2 * xi2;
-    let t_49837ef411 = pre.k_419f829482 * t_1770def27f;
-    let t_1fa7c32933 = pre.k_d0a5bb1623 + t_49837ef411;
-    let t_0a6fa151a1 = a5 * t_1fa7c32933;
-    let t_10dbd36350 = pre.k_b5789f5119 * xi2;
-    let t_bc9defa5a1 = pre.k_f2accf0b2a + t_10dbd36350;
-    let t_75aa8647f1 = t_bc9defa5a1 * xi2;
-    let t_bdd2cf6ab5 = pre.k_5a28f315e9 * t_2057b5de49;
-    let t_344f1174a5 = t_75aa8647f1 + t_bdd2cf6ab5;
-    let t_804120bc80 = pre.k_b9d8adaac8 * t_344f1174a5;
-    let t_ab18829b57 = pre.k_7a8fd201c3 + t_804120bc80;
-    let t_00f23c6289 = t_ab18829b57 * xi4;
-    let t_5ac3c457db = pre.k_6f83639b43 * t_1770def27f;
-    let t_a4200c395c = pre.k_cca81ca725 + t_5ac3c457db;
-    let t_670428d1b5 = t_a4200c395c * xi5;
-    let t_0bb2087e32 = pre.k_e4603299e2 * xi2;
-    let t_c3123e4822 = pre.k_45ab245809 + t_0bb2087e32;
-    let t_f3658f3d18 = t_c3123e4822 * xi2;
-    let t_eed676ef52 = pre.k_1b9f444978 * t_f3658f3d18;
-    let t_eb2761bb14 = pre.k_29b6447812 + t_eed676ef52;
-    let t_84c82c64e0 = t_eb2761bb14 * xi3;
+    let t_d06911f873 = pre.k_a38db47a41 * t_5f84814bef * t_6bb8939bc5;
+    let t_76ecf7b565 = t_05f9ad63ef + t_14b172c8e7 + t_3df9f0dc28 + t_4005f3f835
+        + t_42ff12a360 + t_4f0f771155 + t_5f4493acba + t_8d75fb0a86 + t_ce863ad2e3
+        + t_d06911f873;
+    let t_e2d68b85b3 = t_76ecf7b565 * t_8693a5ec29;
+    let t_099e8cd2f4 = t_5d767e73d3 + t_c634066cd3 + t_e2d68b85b3;
+    let t_010b24c8a6 = pre.k_a5938d97f0 * t_9af291c0e9;
+    let t_4ce247a1f0 = pre.k_f615dd67d4 * xi2;
+    let t_c2c9e06397 = pre.k_d04683336b + t_010b24c8a6 + t_4ce247a1f0;
+    let t_ec71272772 = t_c2c9e06397 * xi4;
+    let t_04ba90e390 = pre.k_fbc8c1a092 * t_ec71272772;
+    let t_1795580d1b = pre.k_ca92fe6ed4 * xi2;
+    let t_5ab1660ef7 = pre.k_ca92fd6ed4 + t_1795580d1b;
+    let t_9f503e087c = t_5ab1660ef7 * xi2;
+    let t_fff75f8bd4 = pre.k_e23401fe6e + t_9f503e087c;
+    let t_274143c0f0 = t_fff75f8bd4 * xi2;
+    let t_f0ecb1d0a6 = pre.k_be96741868 + t_274143c0f0;
+    let t_3a9f702aa7 = t_f0ecb1d0a6 * xi6;
+    let t_4aee416244 = pre.k_21ef5f7a5b * t_3a9f702aa7;
+    let t_4b11483c86 = pre.k_0fe2f9fe82 * xi2;
+    let t_a35ae4f56e = pre.k_4e10a6b380 + t_4b11483c86;
+    let t_5ddafea596 = t_a35ae4f56e * xi3;
+    let t_758ffbd1f8 = pre.k_0b59f6af95 * t_5ddafea596;
+    let t_6a74f36094 = pre.k_b9248aafaf * xi2;
+    let t_fc4a470508 = pre.k_470d257eba + t_6a74f36094;
+    let t_9222450d42 = t_fc4a470508 * xi2;
+    let t_185ebcf5c8 = pre.k_c7c86c3066 + t_9222450d42;
+    let t_4e0291593c = t_185ebcf5c8 * xi5;
+    let t_83e26ed4d8 = pre.k_b9e12f3e3e * t_4e0291593c;
+    let t_a57cd5d1a1 = t_04ba90e390 + t_4aee416244 + t_758ffbd1f8 + t_83e26ed4d8;
+    let t_156b527237 = dxi2 * t_a57cd5d1a1;
     let t_4a3f14a21f = pre.k_d1dbdac2f6 * xi2;
     let t_412a9389b7 = pre.k_d1dbe1c2f6 + t_4a3f14a21f;
     let t_1d0f37ed3d = t_412a9389b7 * xi2;
@@ -31504,37 +33416,61 @@ pub fn parameter_jacobian<T: Real>(
     let t_826269f496 = t_4e6beb401a * xi2;
     let t_9b73a51ac0 = pre.k_24ecae4f0a + t_826269f496;
     let t_91625b78b5 = t_9b73a51ac0 * xi2;
+    let t_0a21a648ff = pre.k_ce666ee528 * t_91625b78b5;
+    let t_18adfd56c7 = pre.k_8c12f52af7 + t_0a21a648ff;
+    let t_355cbcfa9f = dxi6 * t_18adfd56c7;
+    let t_10dbd36350 = pre.k_b5789f5119 * xi2;
+    let t_bc9defa5a1 = pre.k_f2accf0b2a + t_10dbd36350;
+    let t_75aa8647f1 = t_bc9defa5a1 * xi2;
+    let t_bdd2cf6ab5 = pre.k_5a28f315e9 * t_2057b5de49;
+    let t_344f1174a5 = t_75aa8647f1 + t_bdd2cf6ab5;
+    let t_9bfd5d6dad = pre.k_f6fadc8113 * t_344f1174a5;
+    let t_31b8a35b28 = pre.k_fbcc1c0f32 + t_9bfd5d6dad;
+    let t_45ae61ca17 = dxi4 * t_31b8a35b28;
+    let t_1330783483 = pre.k_b525b9507e * xi2;
+    let t_2b4f8a134e = pre.k_b525ba507e + t_1330783483;
+    let t_009f47aed5 = t_2b4f8a134e * xi2;
+    let t_b1242cf6e2 = pre.k_59654099b2 + t_009f47aed5;
+    let t_1770def27f = t_b1242cf6e2 * xi2;
+    let t_155e40821b = pre.k_d705f2d2bb * t_1770def27f;
+    let t_a76890dfae = pre.k_9ece33d9ce + t_155e40821b;
+    let t_85c30a2c68 = dxi5 * t_a76890dfae;
+    let t_0bb2087e32 = pre.k_e4603299e2 * xi2;
+    let t_c3123e4822 = pre.k_45ab245809 + t_0bb2087e32;
+    let t_f3658f3d18 = t_c3123e4822 * xi2;
+    let t_0ef60926cf = pre.k_51deb77c3b * t_f3658f3d18;
+    let t_f5c19903c5 = pre.k_1be577c05e + t_0ef60926cf;
+    let t_98c6ba2c90 = dxi3 * t_f5c19903c5;
+    let t_16c4c4c539 = t_156b527237 + t_355cbcfa9f + t_45ae61ca17 + t_85c30a2c68
+        + t_98c6ba2c90;
+    let t_b6db681243 = t_16c4c4c539 * t_609dea5a76;
+    let t_d80562753d = pre.k_2cb959a95c * t_c9655670e8;
+    let t_40c5e82b38 = t_b6db681243 + t_d80562753d;
+    let t_7085017903 = dxi1 * t_40c5e82b38;
+    let t_4187e273eb = pre.k_06b22a2039 * t_f3658f3d18;
+    let t_876ff613fa = pre.k_3e45914825 + t_4187e273eb;
+    let t_09a84ac81b = a3 * t_876ff613fa;
+    let t_895771d4b5 = pre.k_8b2faf857f * t_344f1174a5;
+    let t_c349119c46 = pre.k_62fb838068 + t_895771d4b5;
+    let t_1f789ee5fd = a4 * t_c349119c46;
+    let t_804120bc80 = pre.k_b9d8adaac8 * t_344f1174a5;
+    let t_ab18829b57 = pre.k_7a8fd201c3 + t_804120bc80;
+    let t_00f23c6289 = t_ab18829b57 * xi4;
+    let t_5ac3c457db = pre.k_6f83639b43 * t_1770def27f;
+    let t_a4200c395c = pre.k_cca81ca725 + t_5ac3c457db;
+    let t_670428d1b5 = t_a4200c395c * xi5;
+    let t_eed676ef52 = pre.k_1b9f444978 * t_f3658f3d18;
+    let t_eb2761bb14 = pre.k_29b6447812 + t_eed676ef52;
+    let t_84c82c64e0 = t_eb2761bb14 * xi3;
     let t_792e4f5963 = pre.k_ff9f649af0 * t_91625b78b5;
     let t_2d262114f6 = pre.k_9d52d7c7bb + t_792e4f5963;
     let t_f0ffdfcd27 = t_2d262114f6 * xi6;
     let t_8e0f7be7df = t_00f23c6289 + t_670428d1b5 + t_84c82c64e0 + t_f0ffdfcd27;
     let t_3cab8dadcc = t_4169bae1ff * t_8e0f7be7df;
-    let t_010b24c8a6 = pre.k_a5938d97f0 * t_9af291c0e9;
-    let t_4ce247a1f0 = pre.k_f615dd67d4 * xi2;
-    let t_c2c9e06397 = pre.k_d04683336b + t_010b24c8a6 + t_4ce247a1f0;
-    let t_5e5ebda482 = pre.k_e1125e5175 * t_6bb8939bc5 * t_c2c9e06397;
-    let t_851a5044c6 = pre.k_732e11a0ec * t_f3658f3d18;
-    let t_3956fec2e3 = pre.k_3e45914825 + t_851a5044c6;
-    let t_67087049cc = a3 * t_3956fec2e3;
-    let t_4b11483c86 = pre.k_0fe2f9fe82 * xi2;
-    let t_a35ae4f56e = pre.k_4e10a6b380 + t_4b11483c86;
-    let t_88f8172e31 = pre.k_e9e77ca19f * t_6ba08b9bc5 * t_a35ae4f56e;
-    let t_6a74f36094 = pre.k_b9248aafaf * xi2;
-    let t_fc4a470508 = pre.k_470d257eba + t_6a74f36094;
-    let t_9222450d42 = t_fc4a470508 * xi2;
-    let t_185ebcf5c8 = pre.k_c7c86c3066 + t_9222450d42;
-    let t_96abeddd50 = pre.k_73c6f0991e * t_185ebcf5c8 * t_6bb52f9bc5;
-    let t_1795580d1b = pre.k_ca92fe6ed4 * xi2;
-    let t_5ab1660ef7 = pre.k_ca92fd6ed4 + t_1795580d1b;
-    let t_9f503e087c = t_5ab1660ef7 * xi2;
-    let t_fff75f8bd4 = pre.k_e23401fe6e + t_9f503e087c;
-    let t_274143c0f0 = t_fff75f8bd4 * xi2;
-    let t_f0ecb1d0a6 = pre.k_be96741868 + t_274143c0f0;
-    let t_9aa3ddb7f6 = pre.k_2ff4a2a743 * t_6bb1979bc5 * t_f0ecb1d0a6;
+    let t_40b00b9679 = pre.k_10021b9b26 * t_6bb8939bc5 * t_c2c9e06397;
+    let t_46cdced77b = pre.k_7cd86b43a4 * t_6bb1979bc5 * t_f0ecb1d0a6;
     let t_a5a58c9d96 = a1 * pre.k_bfcc80a37c;
-    let t_cf61ef7974 = pre.k_26632e6e57 * t_91625b78b5;
-    let t_7e40ed0696 = pre.k_2f8c9766d0 + t_cf61ef7974;
-    let t_ba1c821640 = a6 * t_7e40ed0696;
+    let t_a7f23fbefb = pre.k_ae4ff9a6b4 * t_6ba08b9bc5 * t_a35ae4f56e;
     let t_fb1da4a6c2 = dxi3 * t_a35ae4f56e;
     let t_56e2fc0bc3 = pre.k_fa5a40e4c3 * t_fb1da4a6c2;
     let t_eabfb418d4 = dxi5 * t_185ebcf5c8;
@@ -31564,58 +33500,34 @@ pub fn parameter_jacobian<T: Real>(
     let t_0fa1a1ea96 = t_56e2fc0bc3 + t_7f800e5bff + t_9fa50c338b + t_b398e5342b
         + t_e0a9ac5b35;
     let t_c4c7833f73 = dxi2 * t_0fa1a1ea96;
-    let t_c2f64baf37 = pre.k_6e8ae4a0c0 * t_344f1174a5;
-    let t_e5842536f2 = pre.k_62fb838068 + t_c2f64baf37;
-    let t_cd53e992ff = a4 * t_e5842536f2;
-    let t_e432058db2 = t_0a6fa151a1 + t_3cab8dadcc + t_5e5ebda482 + t_67087049cc
-        + t_88f8172e31 + t_96abeddd50 + t_9aa3ddb7f6 + t_a5a58c9d96 + t_ba1c821640
-        + t_c4c7833f73 + t_cd53e992ff;
-    let t_3a244cec13 = t_8693a5ec29 * t_e432058db2;
-    let t_ec71272772 = t_c2c9e06397 * xi4;
-    let t_04ba90e390 = pre.k_fbc8c1a092 * t_ec71272772;
-    let t_3a9f702aa7 = t_f0ecb1d0a6 * xi6;
-    let t_4aee416244 = pre.k_21ef5f7a5b * t_3a9f702aa7;
-    let t_5ddafea596 = t_a35ae4f56e * xi3;
-    let t_758ffbd1f8 = pre.k_0b59f6af95 * t_5ddafea596;
-    let t_4e0291593c = t_185ebcf5c8 * xi5;
-    let t_83e26ed4d8 = pre.k_b9e12f3e3e * t_4e0291593c;
-    let t_a57cd5d1a1 = t_04ba90e390 + t_4aee416244 + t_758ffbd1f8 + t_83e26ed4d8;
-    let t_156b527237 = dxi2 * t_a57cd5d1a1;
-    let t_0a21a648ff = pre.k_ce666ee528 * t_91625b78b5;
-    let t_18adfd56c7 = pre.k_8c12f52af7 + t_0a21a648ff;
-    let t_355cbcfa9f = dxi6 * t_18adfd56c7;
-    let t_9bfd5d6dad = pre.k_f6fadc8113 * t_344f1174a5;
-    let t_31b8a35b28 = pre.k_fbcc1c0f32 + t_9bfd5d6dad;
-    let t_45ae61ca17 = dxi4 * t_31b8a35b28;
-    let t_155e40821b = pre.k_d705f2d2bb * t_1770def27f;
-    let t_a76890dfae = pre.k_9ece33d9ce + t_155e40821b;
-    let t_85c30a2c68 = dxi5 * t_a76890dfae;
-    let t_0ef60926cf = pre.k_51deb77c3b * t_f3658f3d18;
-    let t_f5c19903c5 = pre.k_1be577c05e + t_0ef60926cf;
-    let t_98c6ba2c90 = dxi3 * t_f5c19903c5;
-    let t_16c4c4c539 = t_156b527237 + t_355cbcfa9f + t_45ae61ca17 + t_85c30a2c68
-        + t_98c6ba2c90;
-    let t_b6db681243 = t_16c4c4c539 * t_609dea5a76;
-    let t_d80562753d = pre.k_2cb959a95c * t_c9655670e8;
-    let t_40c5e82b38 = t_b6db681243 + t_d80562753d;
-    let t_7085017903 = dxi1 * t_40c5e82b38;
-    let t_fff3eb4a89 = pre.k_f5501562dc * t_344f1174a5;
-    let t_972b4c7fdf = pre.k_5be0e50aa6 + t_fff3eb4a89;
-    let t_00534dbc80 = t_972b4c7fdf * t_d30fa4d9bd;
-    let t_a459aa1df2 = pre.k_2d83244a98 * t_1770def27f;
-    let t_ef382a1720 = pre.k_ea494d2ecb + t_a459aa1df2;
-    let t_1d3e57f17f = t_d312c8d9bd * t_ef382a1720;
-    let t_b344505c30 = pre.k_4fa845a6b4 * t_f3658f3d18;
-    let t_063e9b93b4 = pre.k_9f0f7284b6 + t_b344505c30;
-    let t_b18a3ced6b = t_063e9b93b4 * t_d30c3cd9bd;
-    let t_98d87d6670 = pre.k_61a484d254 * t_91625b78b5;
-    let t_5f40928d7a = pre.k_525ffee2a8 + t_98d87d6670;
-    let t_b81899e643 = t_5f40928d7a * t_d31620d9bd;
-    let t_d017c5a7fc = t_00534dbc80 + t_1d3e57f17f + t_b18a3ced6b + t_b81899e643;
-    let t_736413e6b3 = t_609dea5a76 * t_d017c5a7fc;
+    let t_0a9fbe5945 = pre.k_021b7a2d1e * t_91625b78b5;
+    let t_259d3eb2ee = pre.k_2f8c9766d0 + t_0a9fbe5945;
+    let t_cb16d79e50 = a6 * t_259d3eb2ee;
+    let t_2685b4d4bb = pre.k_4514d889e8 * t_1770def27f;
+    let t_18faf579f2 = pre.k_d0a5bb1623 + t_2685b4d4bb;
+    let t_d321998066 = a5 * t_18faf579f2;
+    let t_d99abb8482 = pre.k_28c10a8280 * t_185ebcf5c8 * t_6bb52f9bc5;
+    let t_9af64c9543 = t_09a84ac81b + t_1f789ee5fd + t_3cab8dadcc + t_40b00b9679
+        + t_46cdced77b + t_a5a58c9d96 + t_a7f23fbefb + t_c4c7833f73 + t_cb16d79e50
+        + t_d321998066 + t_d99abb8482;
+    let t_cb318c562c = t_8693a5ec29 * t_9af64c9543;
+    let t_b941fa09b9 = pre.k_bee9fb6cb7 * t_344f1174a5;
+    let t_186de6e275 = pre.k_5be0e50aa6 + t_b941fa09b9;
+    let t_2ce32a1b39 = t_186de6e275 * t_d30fa4d9bd;
+    let t_5731a4db4c = pre.k_aa7ace174d * t_f3658f3d18;
+    let t_b79b0bd989 = pre.k_9f0f7284b6 + t_5731a4db4c;
+    let t_7fc6a083c6 = t_b79b0bd989 * t_d30c3cd9bd;
+    let t_406967a22e = pre.k_7cc01269c8 * t_1770def27f;
+    let t_8700b86122 = pre.k_ea494d2ecb + t_406967a22e;
+    let t_b9035aba31 = t_8700b86122 * t_d312c8d9bd;
+    let t_f2c1bfa2c6 = pre.k_1c4cca222b * t_91625b78b5;
+    let t_14b28f3c42 = pre.k_525ffee2a8 + t_f2c1bfa2c6;
+    let t_cc7bcd3682 = t_14b28f3c42 * t_d31620d9bd;
+    let t_276971c3c5 = t_2ce32a1b39 + t_7fc6a083c6 + t_b9035aba31 + t_cc7bcd3682;
+    let t_d088317a03 = t_276971c3c5 * t_609dea5a76;
     let t_ec33c79478 = a0 * pre.k_adc8cf0794;
     let t_f47234909c = a1 * pre.k_adc8d00794;
-    let t_69469ba390 = pre.k_7e5d74e03c + t_3a244cec13 + t_7085017903 + t_736413e6b3
+    let t_83aabe6567 = pre.k_7e5d74e03c + t_7085017903 + t_cb318c562c + t_d088317a03
         + t_ec33c79478 + t_f47234909c;
     let t_3035f2a6a0 = contact_a * dxi0;
     let t_e495e7d356 = contact_d * dxi0;
@@ -32683,327 +34595,10 @@ pub fn parameter_jacobian<T: Real>(
     let t_d49aa7fe71 = a1 * pre.k_bd270904e8;
     let t_d8acc9cc0f = pre.k_046a533efb + t_10cbf59005 + t_2d1c82969c + t_58a1ae6fce
         + t_a8162ab443 + t_d49aa7fe71;
-    let t_ae7be5982e = t_1413dd1c3c * t_511e3bff32;
-    let t_e81026aead = pre.k_216904da69 * t_ae7be5982e;
-    let t_812f83d3a5 = pre.k_e91bccc471 + t_e81026aead;
-    let t_2cd0e5c1f8 = t_812f83d3a5 * t_d30c3cd9bd;
-    let t_2ffdc5d8b5 = t_1413dd1c3c * t_2f5ada800b;
-    let t_3bdb07bb18 = pre.k_af62244adf * t_2ffdc5d8b5;
-    let t_2c94d9ad66 = t_2ace24ba09 * t_511e3bff32;
-    let t_b1500bf8be = pre.k_939c2e43a7 * t_2c94d9ad66;
-    let t_dc607f4368 = pre.k_03c1092c73 + t_3bdb07bb18 + t_b1500bf8be;
-    let t_54de04b20b = t_d30fa4d9bd * t_dc607f4368;
-    let t_c621ec0f45 = t_1413dd1c3c * t_9aa300e6b8;
-    let t_0a2c21f744 = pre.k_b2610c8c8a * t_c621ec0f45;
-    let t_00f2bd3da9 = t_511e3bff32 * t_e1ccaaba11;
-    let t_8b27bdf619 = pre.k_57c68577d1 * t_00f2bd3da9;
-    let t_ae2df2feb6 = pre.k_9c414d1d63 + t_0a2c21f744 + t_8b27bdf619;
-    let t_858afb0ad4 = t_ae2df2feb6 * t_d31620d9bd;
-    let t_8e2838dca9 = t_1413dd1c3c * thrust;
-    let t_c18eb11dde = t_1413dd1c3c * t_76dd43490b;
-    let t_99e32a1297 = pre.k_33097c2899 * t_c18eb11dde;
-    let t_1b2f1a87cd = t_4156dfc131 * t_511e3bff32;
-    let t_a24b2d8cd6 = pre.k_65cf33d65c * t_1b2f1a87cd;
-    let t_4006476c80 = pre.k_efdfd73616 + t_99e32a1297 + t_a24b2d8cd6;
-    let t_b7c1e2acc1 = t_4006476c80 * t_d312c8d9bd;
-    let t_d580de6ce2 = t_6587b5dba6 * xi2;
-    let t_8bc6369c96 = pre.k_80f6abd740 * t_d580de6ce2;
-    let t_d2b90b1285 = pre.k_99dff20efa * t_1413dd1c3c;
-    let t_4e27ed5803 = t_8bc6369c96 + t_d2b90b1285;
-    let t_e6fc907f78 = a2 * t_4e27ed5803;
-    let t_4a47003122 = t_2cd0e5c1f8 + t_54de04b20b + t_858afb0ad4 + t_8e2838dca9
-        + t_b7c1e2acc1 + t_e6fc907f78;
-    let t_29cec813be = t_4a47003122 * xi3;
-    let t_21b0325663 = pre.k_98ae95fd7e * t_16130176ae;
-    let t_968416f089 = pre.k_a4beb3e975 * t_b21583e503;
-    let t_9fdf73325b = pre.k_e4a0171872 * t_01bf92e144;
-    let t_fadc5f09ff = pre.k_ce2dba3f26 * t_80fdbafcbc;
-    let t_07e3d17eab = pre.k_f4266a6202 * t_68386b9481;
-    let t_5ae06ddd46 = pre.k_4d97d6cd59 * t_b95bb3bf0c;
-    let t_69186a60b7 = pre.k_ab69ee75a8 * t_e35ded354e;
-    let t_bac6c6cb9e = pre.k_eeaabe681d * t_dd2781f88a;
-    let t_f3e4bbedd5 = t_07e3d17eab + t_5ae06ddd46 + t_69186a60b7 + t_bac6c6cb9e;
-    let t_fce2a93aff = dxi2 * t_f3e4bbedd5;
-    let t_246fa90f83 = t_21b0325663 + t_968416f089 + t_9fdf73325b + t_fadc5f09ff
-        + t_fce2a93aff;
-    let t_0999f1374f = dxi2 * t_246fa90f83;
-    let t_0ae31db575 = pre.k_3042464f80 * t_1413dd1c3c;
-    let t_e8f695a85d = pre.k_cdf34a7588 + t_0ae31db575;
-    let t_2203177b43 = dxi3 * t_e8f695a85d;
-    let t_2733ee6ca2 = pre.k_35ef070f10 * t_23eabc0621;
-    let t_58da841d0c = pre.k_f1cd1bdf1e * t_2ace24ba09;
-    let t_cc2416518a = pre.k_cc4adda2a1 + t_58da841d0c;
-    let t_53f4641527 = dxi4 * t_cc2416518a;
-    let t_8fc1ae5a75 = pre.k_57c546ffbe * t_2ace24ba09;
-    let t_50c2b37fad = pre.k_805fe56cce + t_8fc1ae5a75;
-    let t_0874ccc35b = t_50c2b37fad * xi4;
-    let t_295c051509 = pre.k_6c27df4f69 * t_1a8ba1d238;
-    let t_dbe78fa504 = pre.k_9551fdc2a8 * t_4156dfc131;
-    let t_75af82e9b5 = pre.k_b8a475a34e + t_dbe78fa504;
-    let t_ba84b03d8c = t_75af82e9b5 * xi5;
-    let t_701bce1e51 = pre.k_ccdc161cf5 * t_1413dd1c3c;
-    let t_38c4824100 = pre.k_741ffa8a45 + t_701bce1e51;
-    let t_eb31009e21 = t_38c4824100 * xi3;
-    let t_9ea6d05a45 = t_0874ccc35b + t_295c051509 + t_ba84b03d8c + t_eb31009e21;
-    let t_89c85b1ab6 = dxi1 * t_9ea6d05a45;
-    let t_04f9fba31d = pre.k_0d62f03501 * t_d57d8a6ce2;
-    let t_c9193e8485 = pre.k_31fcd3cbb7 * t_7fc55ccb41;
-    let t_f126917b77 = pre.k_771fff1eee * t_5efc23f453;
-    let t_f46d059e73 = pre.k_305bb10919 * t_d399f8e768;
-    let t_c34e541172 = t_04f9fba31d + t_c9193e8485 + t_f126917b77 + t_f46d059e73;
-    let t_e2b8d248dd = dxi2 * t_c34e541172;
-    let t_c04dafb98f = pre.k_de4f29e4cc * t_4156dfc131;
-    let t_7fa457f6ad = pre.k_d2f2278af8 + t_c04dafb98f;
-    let t_fb6ef2348f = dxi5 * t_7fa457f6ad;
-    let t_04e85affb7 = t_2203177b43 + t_2733ee6ca2 + t_53f4641527 + t_89c85b1ab6
-        + t_e2b8d248dd + t_fb6ef2348f;
-    let t_39a13b5c71 = dxi1 * t_04e85affb7;
-    let t_364d1cd7ac = pre.k_86fcfe854e * xi6;
-    let t_ab7ee0eb37 = a2 * t_65256b780c;
-    let t_70832c078f = pre.k_14a284adce * t_ab7ee0eb37;
-    let t_4a1c235f9c = a1 * t_e1ccaaba11;
-    let t_b459e44d43 = pre.k_18bef1b1ef * t_4a1c235f9c;
-    let t_8a5774aaa2 = t_364d1cd7ac + t_70832c078f + t_b459e44d43;
-    let t_3ab78cf173 = t_8a5774aaa2 * xi6;
-    let t_465c8448da = pre.k_5b18a19699 * t_2ace24ba09;
-    let t_0f61f74b47 = pre.k_1fe5ebac43 + t_465c8448da;
-    let t_412ae17338 = a4 * t_0f61f74b47;
-    let t_36f69494bf = pre.k_f256e709e3 * xi3;
-    let t_3816ced5a1 = pre.k_353743ff93 * xi6;
-    let t_d3dddbe190 = pre.k_a059391c09 * t_1413dd1c3c;
-    let t_38e9eb38b5 = pre.k_cbed83091f + t_d3dddbe190;
-    let t_4ec8d142cd = a1 * t_38e9eb38b5;
-    let t_0a33dafe5b = a2 * t_6587b5dba6;
-    let t_5968a6b8ed = pre.k_69865e739b * t_0a33dafe5b;
-    let t_f3bb335b24 = pre.k_7aa6c5e9f6 * xi4;
-    let t_f4cb2088e0 = pre.k_59eeda7737 * xi5;
-    let t_a5f5a5e88e = t_36f69494bf + t_3816ced5a1 + t_4ec8d142cd + t_5968a6b8ed
-        + t_f3bb335b24 + t_f4cb2088e0;
-    let t_9b48863e07 = t_a5f5a5e88e * xi3;
-    let t_236c084d1b = pre.k_f92e84ef46 * xi6;
-    let t_3a9b3b1e69 = pre.k_fe7d219df6 * t_2ace24ba09;
-    let t_ba80f7c295 = pre.k_c44367a91b + t_3a9b3b1e69;
-    let t_8a7018a41c = a1 * t_ba80f7c295;
-    let t_32ce627b74 = a2 * t_5f84814bef;
-    let t_8ea0cb3d53 = pre.k_f76d65527f * t_32ce627b74;
-    let t_9bf5f38d30 = pre.k_d476ee77a3 * xi5;
-    let t_e6fbac89a0 = pre.k_d5a7b45c0b * xi4;
-    let t_b212996bd8 = t_236c084d1b + t_8a7018a41c + t_8ea0cb3d53 + t_9bf5f38d30
-        + t_e6fbac89a0;
-    let t_9c1096d918 = t_b212996bd8 * xi4;
-    let t_c5ffd8f78f = pre.k_7fb6244dea * t_1413dd1c3c;
-    let t_efc78c2e16 = pre.k_7ec298cb46 + t_c5ffd8f78f;
-    let t_9f54ab7501 = a3 * t_efc78c2e16;
-    let t_83d63e4933 = pre.k_bd891d3e2f * t_4156dfc131;
-    let t_c84b494740 = pre.k_4be800dc55 + t_83d63e4933;
-    let t_a1c84df69c = a5 * t_c84b494740;
-    let t_541e9c104f = pre.k_2203083c5c * xi6;
-    let t_f253bbc50c = a2 * t_2bfd4544d7;
-    let t_a4c7772829 = pre.k_8aedcd0a46 * t_f253bbc50c;
-    let t_b363a84e71 = pre.k_69b6981328 * xi5;
-    let t_19ec10be7d = pre.k_56529c8af6 * t_4156dfc131;
-    let t_a7c2f821b9 = pre.k_c2c1d8ba46 + t_19ec10be7d;
-    let t_ef84e4da19 = a1 * t_a7c2f821b9;
-    let t_16e5b845a6 = t_541e9c104f + t_a4c7772829 + t_b363a84e71 + t_ef84e4da19;
-    let t_a534e2f7e3 = t_16e5b845a6 * xi5;
-    let t_e2a77b1010 = pre.k_02a78fd93c * t_3e6375582b;
-    let t_94e127dd04 = t_0999f1374f + t_39a13b5c71 + t_3ab78cf173 + t_412ae17338
-        + t_9b48863e07 + t_9c1096d918 + t_9f54ab7501 + t_a1c84df69c + t_a534e2f7e3
-        + t_e2a77b1010;
-    let t_3022856ecd = t_8693a5ec29 * t_94e127dd04;
-    let t_2074843965 = pre.k_8c04d4a08b * t_e1ccaaba11;
-    let t_233b45be8c = pre.k_ea5fbfc73e * t_ab7ee0eb37;
-    let t_dd1fcf72d3 = a0 * t_e1ccaaba11;
-    let t_3c69429838 = pre.k_b04a98ec42 * t_dd1fcf72d3;
-    let t_a7795cbd1f = pre.k_cb8df22d24 * t_4a1c235f9c;
-    let t_9bb9f18074 = pre.k_abfa4160c9 * xi2;
-    let t_aa4e4fdacd = pre.k_abfa4060c9 + t_9bb9f18074;
-    let t_cbd7f07925 = t_aa4e4fdacd * xi2;
-    let t_3d865c4851 = pre.k_abfa3f60c9 + t_cbd7f07925;
-    let t_0337dcdf7a = t_3d865c4851 * xi2;
-    let t_861ec6e3ec = pre.k_abfa3e60c9 + t_0337dcdf7a;
-    let t_1b65077de1 = t_861ec6e3ec * xi2;
-    let t_dcafe52457 = pre.k_abfa3d60c9 + t_1b65077de1;
-    let t_f1c40ca4b3 = t_dcafe52457 * xi2;
-    let t_29ef659e04 = pre.k_f48f498680 + t_f1c40ca4b3;
-    let t_681498545c = t_29ef659e04 * xi2;
-    let t_2bf3d32d0c = t_681498545c * t_fc97bf8cca;
-    let t_ca71d0e42b = pre.k_5a251a3886 * t_2bf3d32d0c;
-    let t_6537110036 = t_2074843965 + t_233b45be8c + t_3c69429838 + t_a7795cbd1f
-        + t_ca71d0e42b;
-    let t_1fa6f2a359 = t_6537110036 * xi6;
-    let t_a088d8a103 = pre.k_96c5268c6c * xi2;
-    let t_c22a61a454 = pre.k_96c5258c6c + t_a088d8a103;
-    let t_f141821518 = t_c22a61a454 * xi2;
-    let t_9987f38625 = pre.k_96c5288c6c + t_f141821518;
-    let t_d884611770 = t_9987f38625 * xi2;
-    let t_611b6724bc = pre.k_96c5278c6c + t_d884611770;
-    let t_f0c6eb458c = t_611b6724bc * xi2;
-    let t_4c9c40b1b4 = pre.k_4f7051555b + t_f0c6eb458c;
-    let t_244e50053a = t_4c9c40b1b4 * xi2;
-    let t_63ea2d52f6 = pre.k_c05c154349 * xi2_past_support;
-    let t_b9445c15dc = pre.k_c05c124349 + t_63ea2d52f6;
-    let t_6d9e25548b = t_b9445c15dc * xi2_past_support;
-    let t_3d69bdd197 = pre.k_c05c134349 + t_6d9e25548b;
-    let t_481bec8be6 = t_3d69bdd197 * xi2_past_support;
-    let t_63c65c8727 = pre.k_c05c184349 + t_481bec8be6;
-    let t_06b577da93 = t_63c65c8727 * xi2_past_support;
-    let t_c77f01661a = pre.k_c05c194349 + t_06b577da93;
-    let t_4a282323d5 = t_9af291c0e9 * t_c77f01661a;
-    let t_05e5f5d558 = t_244e50053a + t_4a282323d5;
-    let t_20d078af59 = t_05e5f5d558 * t_fc97bf8cca;
-    let t_1eb1a8b3cd = pre.k_0af7ecbac2 * t_20d078af59;
-    let t_4691be9b9b = pre.k_d2933c1fe1 * t_2ace24ba09;
-    let t_455a02c07a = pre.k_59cc640dd0 + t_4691be9b9b;
-    let t_400053d2de = a1 * t_455a02c07a;
-    let t_cfcae63a57 = pre.k_08afa599f2 * xi2;
-    let t_25dcf7eea0 = pre.k_08afa299f2 + t_cfcae63a57;
-    let t_7775e758fc = t_25dcf7eea0 * xi2;
-    let t_37ad5a2162 = pre.k_08afa399f2 + t_7775e758fc;
-    let t_7a87337ba9 = t_37ad5a2162 * xi2;
-    let t_d68a5af88d = pre.k_c557b5a0db + t_7a87337ba9;
-    let t_c0f935010b = t_d68a5af88d * xi2;
-    let t_9b0b2be727 = pre.k_1a5235a64a * xi2_past_support;
-    let t_cae41fa65c = pre.k_1a5234a64a + t_9b0b2be727;
-    let t_99a9d6af7d = t_cae41fa65c * xi2_past_support;
-    let t_44bbe18414 = pre.k_1a5233a64a + t_99a9d6af7d;
-    let t_4ed9cefae6 = t_44bbe18414 * xi2_past_support;
-    let t_f4336b0ac2 = pre.k_1a5232a64a + t_4ed9cefae6;
-    let t_d0b96b215d = t_9af291c0e9 * t_f4336b0ac2;
-    let t_247a2ea608 = t_c0f935010b + t_d0b96b215d;
-    let t_6cc496a9ba = t_247a2ea608 * t_fca1bf8cca;
-    let t_49075ab39b = pre.k_7d9e9ad51c * t_6cc496a9ba;
-    let t_c245f67bb4 = pre.k_3de2242057 * xi2_past_support;
-    let t_583d2f0561 = pre.k_3de2252057 + t_c245f67bb4;
-    let t_5673bc2407 = t_583d2f0561 * xi2_past_support;
-    let t_dabb77cf9e = pre.k_3de2262057 + t_5673bc2407;
-    let t_f4c60aed08 = t_dabb77cf9e * xi2_past_support;
-    let t_e7ccba2a95 = pre.k_3de2272057 + t_f4c60aed08;
-    let t_c490b58a22 = t_9af291c0e9 * t_e7ccba2a95;
-    let t_9f6df3bcb2 = pre.k_ac1e7db866 * xi2;
-    let t_cac66c4f49 = pre.k_ac1e7cb866 + t_9f6df3bcb2;
-    let t_3bdbf0eef4 = t_cac66c4f49 * xi2;
-    let t_0082cb54b6 = pre.k_f69c05683b + t_3bdbf0eef4;
-    let t_c5bd541d6b = t_0082cb54b6 * xi2;
-    let t_8e34807630 = t_c490b58a22 + t_c5bd541d6b;
-    let t_2d878e0c95 = t_8e34807630 * t_fc9e4b8cca;
-    let t_5b66955dae = pre.k_27f3c2dcd7 * t_2d878e0c95;
-    let t_6433e66744 = pre.k_0b9bda0c4c * t_2ace24ba09;
-    let t_83ce55d301 = pre.k_25c01a23ae * t_32ce627b74;
-    let t_2f27d584d8 = pre.k_6f280b5413 * t_2ace24ba09;
-    let t_bf11caa5bb = pre.k_c47c2b563a + t_2f27d584d8;
-    let t_f6cafbba84 = a0 * t_bf11caa5bb;
-    let t_c0d7dda372 = pre.k_fff80ac497 + t_1eb1a8b3cd + t_400053d2de + t_49075ab39b
-        + t_5b66955dae + t_6433e66744 + t_83ce55d301 + t_f6cafbba84;
-    let t_30d309d858 = t_c0d7dda372 * xi4;
-    let t_51ee580974 = pre.k_b6ea9f9ec5 * t_3e6375582b;
-    let t_13a32c98c2 = pre.k_9efe8eea3f * t_16130176ae;
-    let t_7ccffc3153 = pre.k_67f377f4ac * t_dd2781f88a;
-    let t_ccbfa3e43a = pre.k_fc6a11a42f * t_68386b9481;
-    let t_e2b5593e94 = pre.k_294e6363a5 * t_b95bb3bf0c;
-    let t_e7f43881b3 = pre.k_f159c4c1ca * t_e35ded354e;
-    let t_295435e0ee = t_7ccffc3153 + t_ccbfa3e43a + t_e2b5593e94 + t_e7f43881b3;
-    let t_3f1824a535 = dxi2 * t_295435e0ee;
-    let t_7aa80f8054 = pre.k_44b8ddb773 * t_80fdbafcbc;
-    let t_a32442c9cc = pre.k_a1ccc7c170 * t_b21583e503;
-    let t_c3b8d3e528 = pre.k_1c5102aa7d * t_01bf92e144;
-    let t_eed2b2b588 = t_13a32c98c2 + t_3f1824a535 + t_7aa80f8054 + t_a32442c9cc
-        + t_c3b8d3e528;
-    let t_57ec78c606 = dxi2 * t_eed2b2b588;
-    let t_9584904cff = pre.k_647f1c3361 * t_2ace24ba09;
-    let t_465d149ca2 = pre.k_24ff28798e + t_9584904cff;
-    let t_77a085e3c6 = a4 * t_465d149ca2;
-    let t_bf7dfea133 = pre.k_ff6cae28ed * xi2;
-    let t_c75f4e590b = pre.k_ff6ca928ed + t_bf7dfea133;
-    let t_03813a7c76 = t_c75f4e590b * xi2;
-    let t_4ba9e4281a = pre.k_ff6ca828ed + t_03813a7c76;
-    let t_1442a7ae50 = t_4ba9e4281a * xi2;
-    let t_8dcb5eebf0 = pre.k_5c96e98ae9 + t_1442a7ae50;
-    let t_88702b19a2 = t_8dcb5eebf0 * xi2;
-    let t_9866eaceb2 = t_88702b19a2 * t_fca1bf8cca;
-    let t_20fc8a01d8 = pre.k_b22c62dd5c * t_9866eaceb2;
-    let t_9b62614028 = pre.k_b5cd8fc923 * t_4156dfc131;
-    let t_6747591321 = pre.k_31c91a390f + t_9b62614028;
-    let t_5a7ba20f7d = a1 * t_6747591321;
-    let t_f4520b42d9 = pre.k_99db9b727a * t_4156dfc131;
-    let t_1303eeacc4 = pre.k_76e64162b7 + t_f4520b42d9;
-    let t_6d147a2a00 = a0 * t_1303eeacc4;
-    let t_50631650fb = pre.k_ff8d018440 * xi2;
-    let t_7d8cebb794 = pre.k_ff8d028440 + t_50631650fb;
-    let t_a8c19f43a4 = t_7d8cebb794 * xi2;
-    let t_bcd885fbcc = pre.k_ff8d078440 + t_a8c19f43a4;
-    let t_17298a599f = t_bcd885fbcc * xi2;
-    let t_4362d1a20c = pre.k_ff8d088440 + t_17298a599f;
-    let t_b5d116a2bb = t_4362d1a20c * xi2;
-    let t_86ef23472c = pre.k_e49ef9661e + t_b5d116a2bb;
-    let t_18d1d98abe = t_86ef23472c * xi2;
-    let t_3cd6df0566 = t_18d1d98abe * t_fc97bf8cca;
-    let t_87de881c1a = pre.k_03ce51b302 * t_3cd6df0566;
-    let t_9fa44f54bb = pre.k_6c1a47e350 * t_4156dfc131;
-    let t_c0c1d8efdc = pre.k_9e3693bee0 * t_f253bbc50c;
-    let t_b8df777ec4 = pre.k_87ad0ee9ab + t_20fc8a01d8 + t_5a7ba20f7d + t_6d147a2a00
-        + t_87de881c1a + t_9fa44f54bb + t_c0c1d8efdc;
-    let t_a8ce2d2843 = t_b8df777ec4 * xi5;
-    let t_a8637af595 = pre.k_49f4a4f6b6 * t_1413dd1c3c;
-    let t_fefb790fe3 = pre.k_fab6348500 + t_a8637af595;
-    let t_bd81f04dd4 = a3 * t_fefb790fe3;
-    let t_4b60038176 = pre.k_1d04107c5c * t_4156dfc131;
-    let t_a2d390d208 = pre.k_7e33c8fdc5 + t_4b60038176;
-    let t_df4785c939 = a5 * t_a2d390d208;
-    let t_3c11f1c19a = pre.k_783e3818f8 * t_1413dd1c3c;
-    let t_e0c8eff526 = pre.k_b57059a22e + t_3c11f1c19a;
-    let t_02ef85be65 = a1 * t_e0c8eff526;
-    let t_94197d9b1b = pre.k_1a7e25d6e5 * t_1413dd1c3c;
-    let t_3f768e4cd1 = pre.k_ed88b83d99 + t_94197d9b1b;
-    let t_53ead0e9b5 = a0 * t_3f768e4cd1;
-    let t_3d1376ca98 = pre.k_926233ac4d * xi2;
-    let t_d0c5063844 = pre.k_926234ac4d + t_3d1376ca98;
-    let t_d90a412251 = t_d0c5063844 * xi2;
-    let t_3ce44b905e = pre.k_92622dac4d + t_d90a412251;
-    let t_d1807fabf7 = t_3ce44b905e * xi2;
-    let t_84e66d5abf = pre.k_92622eac4d + t_d1807fabf7;
-    let t_5c17742e28 = t_84e66d5abf * xi2;
-    let t_6a083cb88d = pre.k_50206bceb0 + t_5c17742e28;
-    let t_e9163106c3 = t_6a083cb88d * xi2;
-    let t_9d8843f17b = t_e9163106c3 * t_fc97bf8cca;
-    let t_571fa34046 = pre.k_44176d79c9 * t_9d8843f17b;
-    let t_f8e0de713b = pre.k_9715c40eca * xi2;
-    let t_838f517927 = pre.k_9715cb0eca + t_f8e0de713b;
-    let t_a73d4f9827 = t_838f517927 * xi2;
-    let t_4bd76dd648 = pre.k_9715ca0eca + t_a73d4f9827;
-    let t_1b81633277 = t_4bd76dd648 * xi2;
-    let t_f870f0fb9b = pre.k_acdf0098bc + t_1b81633277;
-    let t_7e776199e7 = t_f870f0fb9b * xi2;
-    let t_0c88382816 = t_7e776199e7 * t_fca1bf8cca;
-    let t_67f10df4cd = pre.k_3634ac5969 * t_0c88382816;
-    let t_96cf577923 = pre.k_6aeef0126d * t_1413dd1c3c;
-    let t_a724628991 = pre.k_341af84493 * t_0a33dafe5b;
-    let t_9da1b15ba3 = pre.k_d7aa659f92 * xi2;
-    let t_725bb33ddf = pre.k_d7aa649f92 + t_9da1b15ba3;
-    let t_3405e76005 = t_725bb33ddf * xi2;
-    let t_98b56a2f4b = pre.k_6733ea8ba6 + t_3405e76005;
-    let t_6f90de2d99 = t_98b56a2f4b * xi2;
-    let t_879699f583 = t_6f90de2d99 * t_fca8cb8cca;
-    let t_e51ecd32b3 = pre.k_80e1548e51 * t_879699f583;
-    let t_4528daa20d = pre.k_0c3d0459b3 * xi2_past_support;
-    let t_49b047150a = pre.k_0c3d0359b3 + t_4528daa20d;
-    let t_78ebe38542 = t_49b047150a * xi2_past_support;
-    let t_9c62e67e9f = pre.k_0c3d0259b3 + t_78ebe38542;
-    let t_25825d2abe = t_9af291c0e9 * t_9c62e67e9f;
-    let t_1623fe4405 = pre.k_267de82732 * xi2;
-    let t_84c4207891 = pre.k_267de92732 + t_1623fe4405;
-    let t_110b8705a4 = t_84c4207891 * xi2;
-    let t_305dd6c525 = pre.k_8aff880474 + t_110b8705a4;
-    let t_f150b301f9 = t_305dd6c525 * xi2;
-    let t_599dfa4eaa = t_25825d2abe + t_f150b301f9;
-    let t_111b00eb73 = t_599dfa4eaa * t_fc9e4b8cca;
-    let t_fbb15535a8 = pre.k_d8424b6c48 * t_111b00eb73;
-    let t_5253e50905 = pre.k_421c9a74da + t_02ef85be65 + t_53ead0e9b5 + t_571fa34046
-        + t_67f10df4cd + t_96cf577923 + t_a724628991 + t_e51ecd32b3 + t_fbb15535a8;
-    let t_f6b237c026 = t_5253e50905 * xi3;
-    let t_53aa8f830c = t_1fa6f2a359 + t_30d309d858 + t_51ee580974 + t_57ec78c606
-        + t_77a085e3c6 + t_a8ce2d2843 + t_bd81f04dd4 + t_df4785c939 + t_f6b237c026;
-    let t_4447850f50 = t_53aa8f830c * t_609dea5a76;
+    let t_9d549699b0 = t_4156dfc131 * xi2;
+    let t_11b2012437 = pre.k_21963ada52 * t_9d549699b0;
+    let t_2ea380639c = pre.k_af56882859 + t_11b2012437;
+    let t_34ebe533b3 = a5 * t_2ea380639c;
     let t_0a520a5206 = t_4156dfc131 * t_9aa300e6b8;
     let t_9ab8984efe = pre.k_b121780483 * t_0a520a5206;
     let t_bbd3158ea1 = pre.k_a6c27f588c + t_9ab8984efe;
@@ -33015,6 +34610,7 @@ pub fn parameter_jacobian<T: Real>(
     let t_c102e2b602 = pre.k_bd0a463ac7 + t_c997b51aa4;
     let t_7ca3bb291f = dxi4 * t_c102e2b602;
     let t_a61a5e8e08 = pre.k_660c6fe868 * t_4a58e5b87f * t_e1ccaaba11;
+    let t_c621ec0f45 = t_1413dd1c3c * t_9aa300e6b8;
     let t_4f5e004033 = pre.k_1497d7f9cc * t_c621ec0f45;
     let t_7b26af6c55 = pre.k_b9e6c30ce9 + t_4f5e004033;
     let t_e09843e83f = dxi3 * t_7b26af6c55;
@@ -33205,47 +34801,369 @@ pub fn parameter_jacobian<T: Real>(
     let t_afc8c30903 = t_2965ae2e59 + t_4e9cdf4bdc + t_730ccfd052 + t_860d9d2943
         + t_8b818b5cc9 + t_aa02457bf7 + t_aa77867d7e;
     let t_4a1ac08c7b = dxi1 * t_afc8c30903;
-    let t_000cf83129 = t_4156dfc131 * t_76dd43490b;
-    let t_82c9658bd7 = pre.k_9846abffc7 * t_000cf83129;
-    let t_c521fb55d7 = pre.k_10055fb344 + t_82c9658bd7;
-    let t_7b38d8ff95 = t_c521fb55d7 * t_d312c8d9bd;
-    let t_a6ce6350a2 = t_76dd43490b * t_e1ccaaba11;
-    let t_99b8142027 = pre.k_fe564d76b0 * t_a6ce6350a2;
-    let t_b9ffb72219 = pre.k_d80f99e98d * t_0a520a5206;
-    let t_ac9cf46723 = pre.k_1f9b7cb5cf + t_99b8142027 + t_b9ffb72219;
-    let t_807f19214e = t_ac9cf46723 * t_d31620d9bd;
-    let t_d9fe95088b = t_4156dfc131 * thrust;
-    let t_7fc234cb41 = t_2bfd4544d7 * xi2;
-    let t_77e6dbf076 = pre.k_bd7847e4df * t_7fc234cb41;
-    let t_883922d212 = pre.k_67bbe387b7 * t_4156dfc131;
-    let t_57754a866c = t_77e6dbf076 + t_883922d212;
-    let t_f2b13e0202 = a2 * t_57754a866c;
-    let t_5ec32a4967 = t_7b38d8ff95 + t_807f19214e + t_d9fe95088b + t_f2b13e0202;
-    let t_4c697fd00b = t_5ec32a4967 * xi5;
-    let t_2d8bd1c441 = pre.k_a2e95c0e29 * t_cc1f02823a;
+    let t_ae7be5982e = t_1413dd1c3c * t_511e3bff32;
+    let t_d9f4922648 = pre.k_fa731fc2bb * t_ae7be5982e;
+    let t_3e64329b17 = pre.k_e91bccc471 + t_d9f4922648;
+    let t_1a9528ae65 = t_3e64329b17 * t_d30c3cd9bd;
+    let t_2c94d9ad66 = t_2ace24ba09 * t_511e3bff32;
+    let t_14d2327e5c = pre.k_3f8c9f5d39 * t_2c94d9ad66;
+    let t_2ffdc5d8b5 = t_1413dd1c3c * t_2f5ada800b;
+    let t_6c7174473a = pre.k_8d674e5b99 * t_2ffdc5d8b5;
+    let t_0174100294 = pre.k_03c1092c73 + t_14d2327e5c + t_6c7174473a;
+    let t_3854803db5 = t_0174100294 * t_d30fa4d9bd;
+    let t_05455b87d2 = pre.k_339b588156 * t_1413dd1c3c;
+    let t_d580de6ce2 = t_6587b5dba6 * xi2;
+    let t_2efcff6227 = pre.k_b3006f9b9f * t_d580de6ce2;
+    let t_75097a3f77 = t_05455b87d2 + t_2efcff6227;
+    let t_473513dcb5 = a2 * t_75097a3f77;
+    let t_c18eb11dde = t_1413dd1c3c * t_76dd43490b;
+    let t_37b00e8aac = pre.k_7ef40fb241 * t_c18eb11dde;
+    let t_1b2f1a87cd = t_4156dfc131 * t_511e3bff32;
+    let t_c5dcb8109c = pre.k_cb40289f33 * t_1b2f1a87cd;
+    let t_400a91f467 = pre.k_efdfd73616 + t_37b00e8aac + t_c5dcb8109c;
+    let t_5cfab63b3b = t_400a91f467 * t_d312c8d9bd;
+    let t_33c478dda9 = pre.k_a99fd6147e * t_c621ec0f45;
+    let t_00f2bd3da9 = t_511e3bff32 * t_e1ccaaba11;
+    let t_54498e1c1d = pre.k_c43658fa0c * t_00f2bd3da9;
+    let t_1e7a34fc2d = pre.k_9c414d1d63 + t_33c478dda9 + t_54498e1c1d;
+    let t_87d8146a8d = t_1e7a34fc2d * t_d31620d9bd;
+    let t_8e2838dca9 = t_1413dd1c3c * thrust;
+    let t_5b758fcd66 = t_1a9528ae65 + t_3854803db5 + t_473513dcb5 + t_5cfab63b3b
+        + t_87d8146a8d + t_8e2838dca9;
+    let t_5ab4921dfc = t_5b758fcd66 * xi3;
+    let t_e2ea64c695 = t_2ace24ba09 * xi2;
+    let t_b69ab17392 = pre.k_1bca2870fa * t_e2ea64c695;
+    let t_602a79aea3 = pre.k_af56872859 + t_b69ab17392;
+    let t_5bd96f7bb6 = a4 * t_602a79aea3;
     let t_e0ce1e7ca1 = t_2f5ada800b * t_e1ccaaba11;
-    let t_a1d2c02f59 = pre.k_315afb0729 * t_e0ce1e7ca1;
-    let t_a46f3260e4 = pre.k_b6ef80fba7 + t_2d8bd1c441 + t_a1d2c02f59;
-    let t_5cfc7feff3 = t_a46f3260e4 * t_d31620d9bd;
-    let t_936ef99f36 = t_2ace24ba09 * t_76dd43490b;
-    let t_47332679f6 = pre.k_0e51a0204e * t_936ef99f36;
-    let t_c2d6c9f6a5 = t_2f5ada800b * t_4156dfc131;
-    let t_c3dce7fb72 = pre.k_d9f300c029 * t_c2d6c9f6a5;
-    let t_b1ed76ce12 = pre.k_6350f6e2f5 + t_47332679f6 + t_c3dce7fb72;
-    let t_65d285a4f1 = t_b1ed76ce12 * t_d312c8d9bd;
-    let t_abbb31445c = t_2ace24ba09 * thrust;
+    let t_018d649bf2 = pre.k_86b132341f * t_e0ce1e7ca1;
+    let t_0962837fdc = pre.k_869f20fec3 * t_cc1f02823a;
+    let t_9976a649d3 = pre.k_b6ef80fba7 + t_018d649bf2 + t_0962837fdc;
+    let t_6b9edac1bb = t_9976a649d3 * t_d31620d9bd;
     let t_d5574fd326 = t_2ace24ba09 * t_2f5ada800b;
-    let t_b01b7b03c5 = pre.k_1f3efaba4a * t_d5574fd326;
-    let t_21c661ed5b = pre.k_9d0d029147 + t_b01b7b03c5;
-    let t_b087571186 = t_21c661ed5b * t_d30fa4d9bd;
-    let t_13ef289334 = pre.k_18dfd96427 * t_2ace24ba09;
+    let t_52a7c4b63c = pre.k_dc5d948de2 * t_d5574fd326;
+    let t_52a4bdcfac = pre.k_9d0d029147 + t_52a7c4b63c;
+    let t_871fe4ee2a = t_52a4bdcfac * t_d30fa4d9bd;
+    let t_abbb31445c = t_2ace24ba09 * thrust;
     let t_d3a0d4e768 = t_5f84814bef * xi2;
-    let t_6e9be71f36 = pre.k_111f8b2cba * t_d3a0d4e768;
-    let t_5a6cdd4aad = t_13ef289334 + t_6e9be71f36;
-    let t_dcf7cf887e = a2 * t_5a6cdd4aad;
-    let t_a2609c8b97 = t_5cfc7feff3 + t_65d285a4f1 + t_abbb31445c + t_b087571186
-        + t_dcf7cf887e;
-    let t_571dcf13fe = t_a2609c8b97 * xi4;
+    let t_00eb1792dc = pre.k_f3094ea7a2 * t_d3a0d4e768;
+    let t_09e8999af8 = pre.k_7c0247b48c * t_2ace24ba09;
+    let t_f3cb88b41a = t_00eb1792dc + t_09e8999af8;
+    let t_b10ebc4e11 = a2 * t_f3cb88b41a;
+    let t_936ef99f36 = t_2ace24ba09 * t_76dd43490b;
+    let t_386dca8f25 = pre.k_ed51adb9aa * t_936ef99f36;
+    let t_c2d6c9f6a5 = t_2f5ada800b * t_4156dfc131;
+    let t_81723c8eb5 = pre.k_24168373b8 * t_c2d6c9f6a5;
+    let t_b73d8da656 = pre.k_6350f6e2f5 + t_386dca8f25 + t_81723c8eb5;
+    let t_dce755168f = t_b73d8da656 * t_d312c8d9bd;
+    let t_a9782b1735 = t_6b9edac1bb + t_871fe4ee2a + t_abbb31445c + t_b10ebc4e11
+        + t_dce755168f;
+    let t_629a412cd5 = t_a9782b1735 * xi4;
+    let t_cca6529c58 = t_1413dd1c3c * xi2;
+    let t_8ecee5ff64 = pre.k_2a3443b23b * t_cca6529c58;
+    let t_d4f2699fc9 = pre.k_af56822859 + t_8ecee5ff64;
+    let t_6b23c36e43 = a3 * t_d4f2699fc9;
+    let t_06311bdc96 = pre.k_e481089fad * t_e1ccaaba11;
+    let t_5f09abf453 = t_65256b780c * xi2;
+    let t_d48f186423 = pre.k_57a884c2d2 * t_5f09abf453;
+    let t_89ad094c0d = t_06311bdc96 + t_d48f186423;
+    let t_03e03e66ab = a2 * t_89ad094c0d;
+    let t_100a187c98 = t_e1ccaaba11 * thrust;
+    let t_519689e5c7 = pre.k_9ba48c392b * t_69ce25300b;
+    let t_23ccf693c1 = pre.k_19c82a254f + t_519689e5c7;
+    let t_8d215e03fa = t_23ccf693c1 * t_d31620d9bd;
+    let t_f3de38806f = t_03e03e66ab + t_100a187c98 + t_8d215e03fa;
+    let t_6ebf9d0cb9 = t_f3de38806f * xi6;
+    let t_1f4c34b13e = pre.k_2cf63e7c4b * t_4156dfc131;
+    let t_cbaf15c5f1 = pre.k_c2c1d8ba46 + t_1f4c34b13e;
+    let t_32293f611a = a1 * t_cbaf15c5f1;
+    let t_541e9c104f = pre.k_2203083c5c * xi6;
+    let t_b363a84e71 = pre.k_69b6981328 * xi5;
+    let t_f253bbc50c = a2 * t_2bfd4544d7;
+    let t_f2d2f4baee = pre.k_d50d4350ce * t_f253bbc50c;
+    let t_b726f95738 = t_32293f611a + t_541e9c104f + t_b363a84e71 + t_f2d2f4baee;
+    let t_02e2985686 = t_b726f95738 * xi5;
+    let t_21b0325663 = pre.k_98ae95fd7e * t_16130176ae;
+    let t_968416f089 = pre.k_a4beb3e975 * t_b21583e503;
+    let t_9fdf73325b = pre.k_e4a0171872 * t_01bf92e144;
+    let t_fadc5f09ff = pre.k_ce2dba3f26 * t_80fdbafcbc;
+    let t_07e3d17eab = pre.k_f4266a6202 * t_68386b9481;
+    let t_5ae06ddd46 = pre.k_4d97d6cd59 * t_b95bb3bf0c;
+    let t_69186a60b7 = pre.k_ab69ee75a8 * t_e35ded354e;
+    let t_bac6c6cb9e = pre.k_eeaabe681d * t_dd2781f88a;
+    let t_f3e4bbedd5 = t_07e3d17eab + t_5ae06ddd46 + t_69186a60b7 + t_bac6c6cb9e;
+    let t_fce2a93aff = dxi2 * t_f3e4bbedd5;
+    let t_246fa90f83 = t_21b0325663 + t_968416f089 + t_9fdf73325b + t_fadc5f09ff
+        + t_fce2a93aff;
+    let t_0999f1374f = dxi2 * t_246fa90f83;
+    let t_f246da271b = pre.k_96d1b017b2 * t_2ace24ba09;
+    let t_7f461803b5 = pre.k_1fe5ebac43 + t_f246da271b;
+    let t_2e9e40f167 = a4 * t_7f461803b5;
+    let t_0ae31db575 = pre.k_3042464f80 * t_1413dd1c3c;
+    let t_e8f695a85d = pre.k_cdf34a7588 + t_0ae31db575;
+    let t_2203177b43 = dxi3 * t_e8f695a85d;
+    let t_2733ee6ca2 = pre.k_35ef070f10 * t_23eabc0621;
+    let t_58da841d0c = pre.k_f1cd1bdf1e * t_2ace24ba09;
+    let t_cc2416518a = pre.k_cc4adda2a1 + t_58da841d0c;
+    let t_53f4641527 = dxi4 * t_cc2416518a;
+    let t_8fc1ae5a75 = pre.k_57c546ffbe * t_2ace24ba09;
+    let t_50c2b37fad = pre.k_805fe56cce + t_8fc1ae5a75;
+    let t_0874ccc35b = t_50c2b37fad * xi4;
+    let t_295c051509 = pre.k_6c27df4f69 * t_1a8ba1d238;
+    let t_dbe78fa504 = pre.k_9551fdc2a8 * t_4156dfc131;
+    let t_75af82e9b5 = pre.k_b8a475a34e + t_dbe78fa504;
+    let t_ba84b03d8c = t_75af82e9b5 * xi5;
+    let t_701bce1e51 = pre.k_ccdc161cf5 * t_1413dd1c3c;
+    let t_38c4824100 = pre.k_741ffa8a45 + t_701bce1e51;
+    let t_eb31009e21 = t_38c4824100 * xi3;
+    let t_9ea6d05a45 = t_0874ccc35b + t_295c051509 + t_ba84b03d8c + t_eb31009e21;
+    let t_89c85b1ab6 = dxi1 * t_9ea6d05a45;
+    let t_04f9fba31d = pre.k_0d62f03501 * t_d57d8a6ce2;
+    let t_c9193e8485 = pre.k_31fcd3cbb7 * t_7fc55ccb41;
+    let t_f126917b77 = pre.k_771fff1eee * t_5efc23f453;
+    let t_f46d059e73 = pre.k_305bb10919 * t_d399f8e768;
+    let t_c34e541172 = t_04f9fba31d + t_c9193e8485 + t_f126917b77 + t_f46d059e73;
+    let t_e2b8d248dd = dxi2 * t_c34e541172;
+    let t_c04dafb98f = pre.k_de4f29e4cc * t_4156dfc131;
+    let t_7fa457f6ad = pre.k_d2f2278af8 + t_c04dafb98f;
+    let t_fb6ef2348f = dxi5 * t_7fa457f6ad;
+    let t_04e85affb7 = t_2203177b43 + t_2733ee6ca2 + t_53f4641527 + t_89c85b1ab6
+        + t_e2b8d248dd + t_fb6ef2348f;
+    let t_39a13b5c71 = dxi1 * t_04e85affb7;
+    let t_799e5ce4d0 = pre.k_006b25b0da * t_3e6375582b;
+    let t_36f69494bf = pre.k_f256e709e3 * xi3;
+    let t_3816ced5a1 = pre.k_353743ff93 * xi6;
+    let t_0a33dafe5b = a2 * t_6587b5dba6;
+    let t_3af2fe0b75 = pre.k_eb4ce1d0eb * t_0a33dafe5b;
+    let t_e1c5ea396a = pre.k_4c67920962 * t_1413dd1c3c;
+    let t_e2f36f092d = pre.k_cbed83091f + t_e1c5ea396a;
+    let t_7c4cdcb2bf = a1 * t_e2f36f092d;
+    let t_f3bb335b24 = pre.k_7aa6c5e9f6 * xi4;
+    let t_f4cb2088e0 = pre.k_59eeda7737 * xi5;
+    let t_231bd85bc6 = t_36f69494bf + t_3816ced5a1 + t_3af2fe0b75 + t_7c4cdcb2bf
+        + t_f3bb335b24 + t_f4cb2088e0;
+    let t_7ec998c722 = t_231bd85bc6 * xi3;
+    let t_8fa3dc48f5 = pre.k_72663a025c * t_4156dfc131;
+    let t_8345594bd2 = pre.k_4be800dc55 + t_8fa3dc48f5;
+    let t_8b8951ad8e = a5 * t_8345594bd2;
+    let t_2fccd277ba = pre.k_c6c578f328 * t_1413dd1c3c;
+    let t_d7734dcf2a = pre.k_7ec298cb46 + t_2fccd277ba;
+    let t_930d8fe6a2 = a3 * t_d7734dcf2a;
+    let t_4a1c235f9c = a1 * t_e1ccaaba11;
+    let t_20b36a8f64 = pre.k_7e9a0a68b1 * t_4a1c235f9c;
+    let t_ab7ee0eb37 = a2 * t_65256b780c;
+    let t_250628586f = pre.k_48f005b557 * t_ab7ee0eb37;
+    let t_364d1cd7ac = pre.k_86fcfe854e * xi6;
+    let t_a5c1d602f3 = t_20b36a8f64 + t_250628586f + t_364d1cd7ac;
+    let t_9d45f3c24c = t_a5c1d602f3 * xi6;
+    let t_236c084d1b = pre.k_f92e84ef46 * xi6;
+    let t_9bf5f38d30 = pre.k_d476ee77a3 * xi5;
+    let t_28365e5c25 = pre.k_83841e47df * t_2ace24ba09;
+    let t_07bb894123 = pre.k_c44367a91b + t_28365e5c25;
+    let t_a7f40fa012 = a1 * t_07bb894123;
+    let t_32ce627b74 = a2 * t_5f84814bef;
+    let t_e40a622746 = pre.k_2106eed843 * t_32ce627b74;
+    let t_e6fbac89a0 = pre.k_d5a7b45c0b * xi4;
+    let t_2600bffa9b = t_236c084d1b + t_9bf5f38d30 + t_a7f40fa012 + t_e40a622746
+        + t_e6fbac89a0;
+    let t_b1e1b304d7 = t_2600bffa9b * xi4;
+    let t_b575a74db1 = t_02e2985686 + t_0999f1374f + t_2e9e40f167 + t_39a13b5c71
+        + t_799e5ce4d0 + t_7ec998c722 + t_8b8951ad8e + t_930d8fe6a2 + t_9d45f3c24c
+        + t_b1e1b304d7;
+    let t_7ffe5f4945 = t_8693a5ec29 * t_b575a74db1;
+    let t_a39d7cb20f = pre.k_f72b528ad8 * t_4156dfc131;
+    let t_3e0d3989e9 = pre.k_7e33c8fdc5 + t_a39d7cb20f;
+    let t_03594c96d2 = a5 * t_3e0d3989e9;
+    let t_d8ed954f9e = pre.k_131765f6c5 * t_4156dfc131;
+    let t_d66da57ff8 = pre.k_31c91a390f + t_d8ed954f9e;
+    let t_1857b80d61 = a1 * t_d66da57ff8;
+    let t_bc6529517e = pre.k_92400627fb * t_4156dfc131;
+    let t_e43b7bce02 = pre.k_76e64162b7 + t_bc6529517e;
+    let t_1e046a2321 = a0 * t_e43b7bce02;
+    let t_bf7dfea133 = pre.k_ff6cae28ed * xi2;
+    let t_c75f4e590b = pre.k_ff6ca928ed + t_bf7dfea133;
+    let t_03813a7c76 = t_c75f4e590b * xi2;
+    let t_4ba9e4281a = pre.k_ff6ca828ed + t_03813a7c76;
+    let t_1442a7ae50 = t_4ba9e4281a * xi2;
+    let t_8dcb5eebf0 = pre.k_5c96e98ae9 + t_1442a7ae50;
+    let t_88702b19a2 = t_8dcb5eebf0 * xi2;
+    let t_9866eaceb2 = t_88702b19a2 * t_fca1bf8cca;
+    let t_20fc8a01d8 = pre.k_b22c62dd5c * t_9866eaceb2;
+    let t_50631650fb = pre.k_ff8d018440 * xi2;
+    let t_7d8cebb794 = pre.k_ff8d028440 + t_50631650fb;
+    let t_a8c19f43a4 = t_7d8cebb794 * xi2;
+    let t_bcd885fbcc = pre.k_ff8d078440 + t_a8c19f43a4;
+    let t_17298a599f = t_bcd885fbcc * xi2;
+    let t_4362d1a20c = pre.k_ff8d088440 + t_17298a599f;
+    let t_b5d116a2bb = t_4362d1a20c * xi2;
+    let t_86ef23472c = pre.k_e49ef9661e + t_b5d116a2bb;
+    let t_18d1d98abe = t_86ef23472c * xi2;
+    let t_3cd6df0566 = t_18d1d98abe * t_fc97bf8cca;
+    let t_87de881c1a = pre.k_03ce51b302 * t_3cd6df0566;
+    let t_9fa44f54bb = pre.k_6c1a47e350 * t_4156dfc131;
+    let t_cb8214cb92 = pre.k_492ce876d0 * t_f253bbc50c;
+    let t_2c870b6069 = pre.k_87ad0ee9ab + t_1857b80d61 + t_1e046a2321 + t_20fc8a01d8
+        + t_87de881c1a + t_9fa44f54bb + t_cb8214cb92;
+    let t_1d334ced45 = t_2c870b6069 * xi5;
+    let t_09659563e3 = pre.k_9a4fa864d1 * t_32ce627b74;
+    let t_a088d8a103 = pre.k_96c5268c6c * xi2;
+    let t_c22a61a454 = pre.k_96c5258c6c + t_a088d8a103;
+    let t_f141821518 = t_c22a61a454 * xi2;
+    let t_9987f38625 = pre.k_96c5288c6c + t_f141821518;
+    let t_d884611770 = t_9987f38625 * xi2;
+    let t_611b6724bc = pre.k_96c5278c6c + t_d884611770;
+    let t_f0c6eb458c = t_611b6724bc * xi2;
+    let t_4c9c40b1b4 = pre.k_4f7051555b + t_f0c6eb458c;
+    let t_244e50053a = t_4c9c40b1b4 * xi2;
+    let t_63ea2d52f6 = pre.k_c05c154349 * xi2_past_support;
+    let t_b9445c15dc = pre.k_c05c124349 + t_63ea2d52f6;
+    let t_6d9e25548b = t_b9445c15dc * xi2_past_support;
+    let t_3d69bdd197 = pre.k_c05c134349 + t_6d9e25548b;
+    let t_481bec8be6 = t_3d69bdd197 * xi2_past_support;
+    let t_63c65c8727 = pre.k_c05c184349 + t_481bec8be6;
+    let t_06b577da93 = t_63c65c8727 * xi2_past_support;
+    let t_c77f01661a = pre.k_c05c194349 + t_06b577da93;
+    let t_4a282323d5 = t_9af291c0e9 * t_c77f01661a;
+    let t_05e5f5d558 = t_244e50053a + t_4a282323d5;
+    let t_20d078af59 = t_05e5f5d558 * t_fc97bf8cca;
+    let t_1eb1a8b3cd = pre.k_0af7ecbac2 * t_20d078af59;
+    let t_cfcae63a57 = pre.k_08afa599f2 * xi2;
+    let t_25dcf7eea0 = pre.k_08afa299f2 + t_cfcae63a57;
+    let t_7775e758fc = t_25dcf7eea0 * xi2;
+    let t_37ad5a2162 = pre.k_08afa399f2 + t_7775e758fc;
+    let t_7a87337ba9 = t_37ad5a2162 * xi2;
+    let t_d68a5af88d = pre.k_c557b5a0db + t_7a87337ba9;
+    let t_c0f935010b = t_d68a5af88d * xi2;
+    let t_9b0b2be727 = pre.k_1a5235a64a * xi2_past_support;
+    let t_cae41fa65c = pre.k_1a5234a64a + t_9b0b2be727;
+    let t_99a9d6af7d = t_cae41fa65c * xi2_past_support;
+    let t_44bbe18414 = pre.k_1a5233a64a + t_99a9d6af7d;
+    let t_4ed9cefae6 = t_44bbe18414 * xi2_past_support;
+    let t_f4336b0ac2 = pre.k_1a5232a64a + t_4ed9cefae6;
+    let t_d0b96b215d = t_9af291c0e9 * t_f4336b0ac2;
+    let t_247a2ea608 = t_c0f935010b + t_d0b96b215d;
+    let t_6cc496a9ba = t_247a2ea608 * t_fca1bf8cca;
+    let t_49075ab39b = pre.k_7d9e9ad51c * t_6cc496a9ba;
+    let t_1135e20095 = pre.k_4e2c61c840 * t_2ace24ba09;
+    let t_8323c669c8 = pre.k_59cc640dd0 + t_1135e20095;
+    let t_53580db94e = a1 * t_8323c669c8;
+    let t_c245f67bb4 = pre.k_3de2242057 * xi2_past_support;
+    let t_583d2f0561 = pre.k_3de2252057 + t_c245f67bb4;
+    let t_5673bc2407 = t_583d2f0561 * xi2_past_support;
+    let t_dabb77cf9e = pre.k_3de2262057 + t_5673bc2407;
+    let t_f4c60aed08 = t_dabb77cf9e * xi2_past_support;
+    let t_e7ccba2a95 = pre.k_3de2272057 + t_f4c60aed08;
+    let t_c490b58a22 = t_9af291c0e9 * t_e7ccba2a95;
+    let t_9f6df3bcb2 = pre.k_ac1e7db866 * xi2;
+    let t_cac66c4f49 = pre.k_ac1e7cb866 + t_9f6df3bcb2;
+    let t_3bdbf0eef4 = t_cac66c4f49 * xi2;
+    let t_0082cb54b6 = pre.k_f69c05683b + t_3bdbf0eef4;
+    let t_c5bd541d6b = t_0082cb54b6 * xi2;
+    let t_8e34807630 = t_c490b58a22 + t_c5bd541d6b;
+    let t_2d878e0c95 = t_8e34807630 * t_fc9e4b8cca;
+    let t_5b66955dae = pre.k_27f3c2dcd7 * t_2d878e0c95;
+    let t_6433e66744 = pre.k_0b9bda0c4c * t_2ace24ba09;
+    let t_5e4bb1d9a7 = pre.k_b05ebcc00c * t_2ace24ba09;
+    let t_c0cd57dc7b = pre.k_c47c2b563a + t_5e4bb1d9a7;
+    let t_7bdf271abf = a0 * t_c0cd57dc7b;
+    let t_2fc0fc9fc7 = pre.k_fff80ac497 + t_09659563e3 + t_1eb1a8b3cd + t_49075ab39b
+        + t_53580db94e + t_5b66955dae + t_6433e66744 + t_7bdf271abf;
+    let t_2c96e5a0ac = t_2fc0fc9fc7 * xi4;
+    let t_2074843965 = pre.k_8c04d4a08b * t_e1ccaaba11;
+    let t_dd1fcf72d3 = a0 * t_e1ccaaba11;
+    let t_43be16aa6b = pre.k_267d0b54a5 * t_dd1fcf72d3;
+    let t_4d9bbcc8e7 = pre.k_12a8ba3f45 * t_4a1c235f9c;
+    let t_773c981ed3 = pre.k_5edb3ad61c * t_ab7ee0eb37;
+    let t_9bb9f18074 = pre.k_abfa4160c9 * xi2;
+    let t_aa4e4fdacd = pre.k_abfa4060c9 + t_9bb9f18074;
+    let t_cbd7f07925 = t_aa4e4fdacd * xi2;
+    let t_3d865c4851 = pre.k_abfa3f60c9 + t_cbd7f07925;
+    let t_0337dcdf7a = t_3d865c4851 * xi2;
+    let t_861ec6e3ec = pre.k_abfa3e60c9 + t_0337dcdf7a;
+    let t_1b65077de1 = t_861ec6e3ec * xi2;
+    let t_dcafe52457 = pre.k_abfa3d60c9 + t_1b65077de1;
+    let t_f1c40ca4b3 = t_dcafe52457 * xi2;
+    let t_29ef659e04 = pre.k_f48f498680 + t_f1c40ca4b3;
+    let t_681498545c = t_29ef659e04 * xi2;
+    let t_2bf3d32d0c = t_681498545c * t_fc97bf8cca;
+    let t_ca71d0e42b = pre.k_5a251a3886 * t_2bf3d32d0c;
+    let t_40bb518792 = t_2074843965 + t_43be16aa6b + t_4d9bbcc8e7 + t_773c981ed3
+        + t_ca71d0e42b;
+    let t_3191ca5f78 = t_40bb518792 * xi6;
+    let t_13a32c98c2 = pre.k_9efe8eea3f * t_16130176ae;
+    let t_7ccffc3153 = pre.k_67f377f4ac * t_dd2781f88a;
+    let t_ccbfa3e43a = pre.k_fc6a11a42f * t_68386b9481;
+    let t_e2b5593e94 = pre.k_294e6363a5 * t_b95bb3bf0c;
+    let t_e7f43881b3 = pre.k_f159c4c1ca * t_e35ded354e;
+    let t_295435e0ee = t_7ccffc3153 + t_ccbfa3e43a + t_e2b5593e94 + t_e7f43881b3;
+    let t_3f1824a535 = dxi2 * t_295435e0ee;
+    let t_7aa80f8054 = pre.k_44b8ddb773 * t_80fdbafcbc;
+    let t_a32442c9cc = pre.k_a1ccc7c170 * t_b21583e503;
+    let t_c3b8d3e528 = pre.k_1c5102aa7d * t_01bf92e144;
+    let t_eed2b2b588 = t_13a32c98c2 + t_3f1824a535 + t_7aa80f8054 + t_a32442c9cc
+        + t_c3b8d3e528;
+    let t_57ec78c606 = dxi2 * t_eed2b2b588;
+    let t_d35b63215d = pre.k_d02bf38ff0 * t_1413dd1c3c;
+    let t_9c98c8f6e2 = pre.k_fab6348500 + t_d35b63215d;
+    let t_5d7f02a04b = a3 * t_9c98c8f6e2;
+    let t_c8de9f803d = pre.k_31ea8183bd * t_2ace24ba09;
+    let t_d76e45fa5c = pre.k_24ff28798e + t_c8de9f803d;
+    let t_6f070df872 = a4 * t_d76e45fa5c;
+    let t_b492c18f3c = pre.k_8ce98c8a5d * t_3e6375582b;
+    let t_bf05e0e03c = pre.k_0d06ff24a4 * t_1413dd1c3c;
+    let t_ba5990c9db = pre.k_b57059a22e + t_bf05e0e03c;
+    let t_114baa7afc = a1 * t_ba5990c9db;
+    let t_3d1376ca98 = pre.k_926233ac4d * xi2;
+    let t_d0c5063844 = pre.k_926234ac4d + t_3d1376ca98;
+    let t_d90a412251 = t_d0c5063844 * xi2;
+    let t_3ce44b905e = pre.k_92622dac4d + t_d90a412251;
+    let t_d1807fabf7 = t_3ce44b905e * xi2;
+    let t_84e66d5abf = pre.k_92622eac4d + t_d1807fabf7;
+    let t_5c17742e28 = t_84e66d5abf * xi2;
+    let t_6a083cb88d = pre.k_50206bceb0 + t_5c17742e28;
+    let t_e9163106c3 = t_6a083cb88d * xi2;
+    let t_9d8843f17b = t_e9163106c3 * t_fc97bf8cca;
+    let t_571fa34046 = pre.k_44176d79c9 * t_9d8843f17b;
+    let t_f8e0de713b = pre.k_9715c40eca * xi2;
+    let t_838f517927 = pre.k_9715cb0eca + t_f8e0de713b;
+    let t_a73d4f9827 = t_838f517927 * xi2;
+    let t_4bd76dd648 = pre.k_9715ca0eca + t_a73d4f9827;
+    let t_1b81633277 = t_4bd76dd648 * xi2;
+    let t_f870f0fb9b = pre.k_acdf0098bc + t_1b81633277;
+    let t_7e776199e7 = t_f870f0fb9b * xi2;
+    let t_0c88382816 = t_7e776199e7 * t_fca1bf8cca;
+    let t_67f10df4cd = pre.k_3634ac5969 * t_0c88382816;
+    let t_7887e26ff2 = pre.k_382af64243 * t_0a33dafe5b;
+    let t_96cf577923 = pre.k_6aeef0126d * t_1413dd1c3c;
+    let t_a17bd403d3 = pre.k_87f5e61c00 * t_1413dd1c3c;
+    let t_53b62a7d7d = pre.k_ed88b83d99 + t_a17bd403d3;
+    let t_aaf97149cb = a0 * t_53b62a7d7d;
+    let t_9da1b15ba3 = pre.k_d7aa659f92 * xi2;
+    let t_725bb33ddf = pre.k_d7aa649f92 + t_9da1b15ba3;
+    let t_3405e76005 = t_725bb33ddf * xi2;
+    let t_98b56a2f4b = pre.k_6733ea8ba6 + t_3405e76005;
+    let t_6f90de2d99 = t_98b56a2f4b * xi2;
+    let t_879699f583 = t_6f90de2d99 * t_fca8cb8cca;
+    let t_e51ecd32b3 = pre.k_80e1548e51 * t_879699f583;
+    let t_4528daa20d = pre.k_0c3d0459b3 * xi2_past_support;
+    let t_49b047150a = pre.k_0c3d0359b3 + t_4528daa20d;
+    let t_78ebe38542 = t_49b047150a * xi2_past_support;
+    let t_9c62e67e9f = pre.k_0c3d0259b3 + t_78ebe38542;
+    let t_25825d2abe = t_9af291c0e9 * t_9c62e67e9f;
+    let t_1623fe4405 = pre.k_267de82732 * xi2;
+    let t_84c4207891 = pre.k_267de92732 + t_1623fe4405;
+    let t_110b8705a4 = t_84c4207891 * xi2;
+    let t_305dd6c525 = pre.k_8aff880474 + t_110b8705a4;
+    let t_f150b301f9 = t_305dd6c525 * xi2;
+    let t_599dfa4eaa = t_25825d2abe + t_f150b301f9;
+    let t_111b00eb73 = t_599dfa4eaa * t_fc9e4b8cca;
+    let t_fbb15535a8 = pre.k_d8424b6c48 * t_111b00eb73;
+    let t_f307070f1a = pre.k_421c9a74da + t_114baa7afc + t_571fa34046 + t_67f10df4cd
+        + t_7887e26ff2 + t_96cf577923 + t_aaf97149cb + t_e51ecd32b3 + t_fbb15535a8;
+    let t_e1d3100a9e = t_f307070f1a * xi3;
+    let t_c6e8c1130d = t_03594c96d2 + t_1d334ced45 + t_2c96e5a0ac + t_3191ca5f78
+        + t_57ec78c606 + t_5d7f02a04b + t_6f070df872 + t_b492c18f3c + t_e1d3100a9e;
+    let t_9685e11170 = t_609dea5a76 * t_c6e8c1130d;
     let t_2c01c4af33 = pre.k_21b0203a2b * t_dd2781f88a * xi2;
     let t_a0c3c98417 = pre.k_3ccccb5f8a * t_68386b9481 * xi2;
     let t_c2a1520fdf = pre.k_621ff65145 * t_e35ded354e * xi2;
@@ -33259,63 +35177,77 @@ pub fn parameter_jacobian<T: Real>(
     let t_79639d35e1 = t_197ee189aa + t_35d8de4849 + t_5dfa3f689c + t_6fe5450953
         + t_e39cb9d18c;
     let t_ae81002e2a = dxi2 * t_79639d35e1;
-    let t_100a187c98 = t_e1ccaaba11 * thrust;
-    let t_13d4f69f06 = pre.k_b73b8b153a * t_69ce25300b;
-    let t_2ab55393e4 = pre.k_19c82a254f + t_13d4f69f06;
-    let t_305f051867 = t_2ab55393e4 * t_d31620d9bd;
-    let t_6390ea79de = pre.k_cb0cfe7cc4 * t_e1ccaaba11;
-    let t_5f09abf453 = t_65256b780c * xi2;
-    let t_e0f20c88af = pre.k_046db614db * t_5f09abf453;
-    let t_29483b9172 = t_6390ea79de + t_e0f20c88af;
-    let t_91c0f42f0e = a2 * t_29483b9172;
-    let t_9e07696752 = t_100a187c98 + t_305f051867 + t_91c0f42f0e;
-    let t_af3c813330 = t_9e07696752 * xi6;
+    let t_433bac0c01 = pre.k_06a24aaa8b * t_0a520a5206;
+    let t_a6ce6350a2 = t_76dd43490b * t_e1ccaaba11;
+    let t_8af7039b77 = pre.k_ccdd95bd44 * t_a6ce6350a2;
+    let t_a9b863d2d3 = pre.k_1f9b7cb5cf + t_433bac0c01 + t_8af7039b77;
+    let t_40daae84b5 = t_a9b863d2d3 * t_d31620d9bd;
+    let t_000cf83129 = t_4156dfc131 * t_76dd43490b;
+    let t_45d602ce59 = pre.k_7763e85a9c * t_000cf83129;
+    let t_add187b38d = pre.k_10055fb344 + t_45d602ce59;
+    let t_4d0b5cee07 = t_add187b38d * t_d312c8d9bd;
+    let t_c177e57916 = pre.k_f22730f249 * t_4156dfc131;
+    let t_7fc234cb41 = t_2bfd4544d7 * xi2;
+    let t_cd08ef9b50 = pre.k_294461205d * t_7fc234cb41;
+    let t_fbccb3254e = t_c177e57916 + t_cd08ef9b50;
+    let t_6d6786ed43 = a2 * t_fbccb3254e;
+    let t_d9fe95088b = t_4156dfc131 * thrust;
+    let t_5a7e98a7aa = t_40daae84b5 + t_4d0b5cee07 + t_6d6786ed43 + t_d9fe95088b;
+    let t_b2e0672653 = t_5a7e98a7aa * xi5;
     let t_1a7e19d238 = t_e1ccaaba11 * xi2;
-    let t_4bfe861579 = pre.k_61d8fa46d0 * t_1a7e19d238;
-    let t_5ff2f20396 = pre.k_af56852859 + t_4bfe861579;
-    let t_c407e9e131 = a6 * t_5ff2f20396;
-    let t_e2ea64c695 = t_2ace24ba09 * xi2;
-    let t_046e267239 = pre.k_d50e03bc66 * t_e2ea64c695;
-    let t_b42b04a9c9 = pre.k_af56872859 + t_046e267239;
-    let t_d3e4322e97 = a4 * t_b42b04a9c9;
-    let t_cca6529c58 = t_1413dd1c3c * xi2;
-    let t_00607c3c18 = pre.k_7bbc54274b * t_cca6529c58;
-    let t_35698935cd = pre.k_af56822859 + t_00607c3c18;
-    let t_e35f96ce29 = a3 * t_35698935cd;
-    let t_9d549699b0 = t_4156dfc131 * xi2;
-    let t_09d92aaed3 = pre.k_4c90d8e96b * t_9d549699b0;
-    let t_0ab60e013a = pre.k_af56882859 + t_09d92aaed3;
-    let t_e57ee6beef = a5 * t_0ab60e013a;
-    let t_8ba7a0e41d = t_29cec813be + t_3022856ecd + t_4447850f50 + t_4a1ac08c7b
-        + t_4c697fd00b + t_571dcf13fe + t_ae81002e2a + t_af3c813330 + t_c407e9e131
-        + t_d3e4322e97 + t_e35f96ce29 + t_e57ee6beef;
+    let t_d7904b8d08 = pre.k_a01a6cfaea * t_1a7e19d238;
+    let t_452279389c = pre.k_af56852859 + t_d7904b8d08;
+    let t_c94ba5d808 = a6 * t_452279389c;
+    let t_e7f570beec = t_34ebe533b3 + t_4a1ac08c7b + t_5ab4921dfc + t_5bd96f7bb6
+        + t_629a412cd5 + t_6b23c36e43 + t_6ebf9d0cb9 + t_7ffe5f4945 + t_9685e11170
+        + t_ae81002e2a + t_b2e0672653 + t_c94ba5d808;
     let t_0216ca17df = a0 * pre.k_56fc75ab82;
-    let t_1335effd35 = a1 * pre.k_56fc74ab82;
-    let t_4bc96df79c = t_1770def27f * xi2;
-    let t_16971f9d47 = pre.k_6763f8210f * t_4bc96df79c;
-    let t_24321143e0 = pre.k_56fc70ab82 + t_16971f9d47;
-    let t_20839a2518 = a5 * t_24321143e0;
+    let t_2f7763f4ca = t_2f5ada800b * t_344f1174a5;
+    let t_c4eb39faa6 = pre.k_dd2844826c * t_2f7763f4ca;
+    let t_97f7ea89e1 = pre.k_dd9d8b9d20 + t_c4eb39faa6;
+    let t_44b2ea4a58 = t_97f7ea89e1 * t_d30fa4d9bd;
+    let t_c9b3307174 = t_1770def27f * t_2f5ada800b;
+    let t_12dcf862d0 = pre.k_a2b797557f * t_c9b3307174;
+    let t_c22ed3fc06 = t_344f1174a5 * t_76dd43490b;
+    let t_675b34657e = pre.k_c51a55ba65 * t_c22ed3fc06;
+    let t_d075bc9131 = pre.k_bad9f14e0d + t_12dcf862d0 + t_675b34657e;
+    let t_8673d23913 = t_d075bc9131 * t_d312c8d9bd;
+    let t_cf3afd234e = t_344f1174a5 * thrust;
+    let t_2309c03314 = t_2f5ada800b * t_91625b78b5;
+    let t_663b0eac91 = pre.k_c7d633fdcb * t_2309c03314;
+    let t_a4090bfb11 = t_344f1174a5 * t_9aa300e6b8;
+    let t_d6425bcc5f = pre.k_0c6b1479b4 * t_a4090bfb11;
+    let t_bcb7e6e596 = pre.k_5928475661 + t_663b0eac91 + t_d6425bcc5f;
+    let t_d7d8f799fd = t_bcb7e6e596 * t_d31620d9bd;
+    let t_a07407bee0 = pre.k_d9242df41a * t_344f1174a5;
+    let t_ec854b2772 = t_c2c9e06397 * xi2;
+    let t_ee40e2cb46 = pre.k_5a8f78fde0 * t_ec854b2772;
+    let t_8e8a508269 = t_a07407bee0 + t_ee40e2cb46;
+    let t_dcd5da0e0a = a2 * t_8e8a508269;
+    let t_85e62bb542 = t_44b2ea4a58 + t_8673d23913 + t_cf3afd234e + t_d7d8f799fd
+        + t_dcd5da0e0a;
+    let t_079ec6ae06 = t_85e62bb542 * xi4;
     let t_ab129e3c69 = t_91625b78b5 * xi2;
-    let t_689f64cf9b = pre.k_d59c420071 * t_ab129e3c69;
-    let t_52526f8cdf = pre.k_56fc73ab82 + t_689f64cf9b;
-    let t_3bbaeb77fd = a6 * t_52526f8cdf;
+    let t_46f5851de6 = pre.k_d23cef413d * t_ab129e3c69;
+    let t_f173368510 = pre.k_56fc73ab82 + t_46f5851de6;
+    let t_08003bc77d = a6 * t_f173368510;
+    let t_1335effd35 = a1 * pre.k_56fc74ab82;
     let t_2b6d5b8e3d = t_91625b78b5 * t_9aa300e6b8;
-    let t_47e15dbd1e = pre.k_46ba5b4164 * t_2b6d5b8e3d;
-    let t_66cfdd2044 = pre.k_6bfde5d18e + t_47e15dbd1e;
-    let t_0e493ae3dd = t_66cfdd2044 * t_d31620d9bd;
+    let t_2730c669c5 = pre.k_d16b6ad3a4 * t_2b6d5b8e3d;
+    let t_088efabb7c = pre.k_6bfde5d18e + t_2730c669c5;
+    let t_1facd9bf10 = t_088efabb7c * t_d31620d9bd;
     let t_3a91e82aa7 = t_f0ecb1d0a6 * xi2;
-    let t_3b3bea56b1 = pre.k_7c68aa945b * t_3a91e82aa7;
-    let t_78b4a37def = pre.k_df595ab697 * t_91625b78b5;
-    let t_e3fcd626f7 = t_3b3bea56b1 + t_78b4a37def;
-    let t_2e58fa4d6f = a2 * t_e3fcd626f7;
+    let t_262e4cba54 = pre.k_89613e550c * t_3a91e82aa7;
+    let t_d1032eb828 = pre.k_9a6dfb730c * t_91625b78b5;
+    let t_e760cb7584 = t_262e4cba54 + t_d1032eb828;
+    let t_37d99def86 = a2 * t_e760cb7584;
     let t_9442b40447 = t_91625b78b5 * thrust;
-    let t_a4ca03b6bb = t_0e493ae3dd + t_2e58fa4d6f + t_9442b40447;
-    let t_3edd81c96a = t_a4ca03b6bb * xi6;
-    let t_63f540aa41 = pre.k_1762eaaaaa * t_344f1174a5;
-    let t_1d12658724 = pre.k_db7b3e3ba7 + t_63f540aa41;
-    let t_18d83adccb = a4 * t_1d12658724;
-    let t_76e5c0ceea = a2 * t_c2c9e06397;
-    let t_4c895ee54b = pre.k_daf9189521 * t_76e5c0ceea;
+    let t_3d6802ffa8 = t_1facd9bf10 + t_37d99def86 + t_9442b40447;
+    let t_3e52f810ce = t_3d6802ffa8 * xi6;
+    let t_ab82335b28 = t_f3658f3d18 * xi2;
+    let t_5e28bd18ea = pre.k_a5c74aad29 * t_ab82335b28;
+    let t_4178bc6568 = pre.k_56fc76ab82 + t_5e28bd18ea;
+    let t_462473613f = a3 * t_4178bc6568;
     let t_602be78bfa = pre.k_00c3399db2 * t_344f1174a5;
     let t_1ced8574c3 = pre.k_2c9e7232e0 * xi2;
     let t_039eb85cf8 = pre.k_2c9e7732e0 + t_1ced8574c3;
@@ -33332,12 +35264,14 @@ pub fn parameter_jacobian<T: Real>(
     let t_6106fea840 = t_07b049e5f8 + t_6d7f6cf528;
     let t_d6dd8ee279 = t_6106fea840 * t_fca1bf8cca;
     let t_8e839c9a9c = pre.k_9d41110090 * t_d6dd8ee279;
-    let t_e3b90b601d = pre.k_a3bd8a6a3f * t_344f1174a5;
-    let t_e8e7ee9888 = pre.k_0aa760376e + t_e3b90b601d;
-    let t_96a0b23b21 = a1 * t_e8e7ee9888;
-    let t_79aa8f6e4f = pre.k_353604766c * t_344f1174a5;
-    let t_734cdf1005 = pre.k_2e36769400 + t_79aa8f6e4f;
-    let t_99efb207ec = a0 * t_734cdf1005;
+    let t_430c5cb663 = pre.k_cbbb9e42f4 * t_344f1174a5;
+    let t_873caedd23 = pre.k_2e36769400 + t_430c5cb663;
+    let t_9fff412500 = a0 * t_873caedd23;
+    let t_76e5c0ceea = a2 * t_c2c9e06397;
+    let t_b189c0cacc = pre.k_91fdac58a6 * t_76e5c0ceea;
+    let t_9fd1e2c03a = pre.k_2900de5e76 * t_344f1174a5;
+    let t_f99a856124 = pre.k_0aa760376e + t_9fd1e2c03a;
+    let t_c41655abdb = a1 * t_f99a856124;
     let t_6c3b49dd81 = pre.k_c1e1d137fd * xi2_past_support;
     let t_c87684d4eb = pre.k_c1e1d237fd + t_6c3b49dd81;
     let t_5104f73a67 = t_c87684d4eb * xi2_past_support;
@@ -33370,95 +35304,9 @@ pub fn parameter_jacobian<T: Real>(
     let t_efa4f568d7 = t_8fff7fe430 + t_e1db243e59;
     let t_87296eccd3 = t_efa4f568d7 * t_fc97bf8cca;
     let t_ec3a7b671a = pre.k_65ab8834e1 * t_87296eccd3;
-    let t_fd10bab810 = pre.k_581520c282 + t_4c895ee54b + t_602be78bfa + t_8e839c9a9c
-        + t_96a0b23b21 + t_99efb207ec + t_ce87d3c8e5 + t_ec3a7b671a;
-    let t_19f023f600 = t_fd10bab810 * xi4;
-    let t_d0b400af0d = pre.k_4d004959bf * t_1770def27f;
-    let t_f02df2d12a = pre.k_367b2eaf66 + t_d0b400af0d;
-    let t_99fdf23695 = a5 * t_f02df2d12a;
-    let t_c4e881fe92 = a2 * t_185ebcf5c8;
-    let t_69ae7b3567 = pre.k_eede404e07 * t_c4e881fe92;
-    let t_e411a69fff = pre.k_3a9c4c612a * xi2;
-    let t_b16b11a2c9 = pre.k_3a9c4b612a + t_e411a69fff;
-    let t_1e0c69601c = t_b16b11a2c9 * xi2;
-    let t_7af32031eb = pre.k_3a9c52612a + t_1e0c69601c;
-    let t_e79194e4ae = t_7af32031eb * xi2;
-    let t_9473b20273 = pre.k_3a9c51612a + t_e79194e4ae;
-    let t_3f27e29db3 = t_9473b20273 * xi2;
-    let t_df997f1429 = pre.k_5692d97a86 + t_3f27e29db3;
-    let t_5549c206db = t_df997f1429 * xi2;
-    let t_b0189df3a9 = t_5549c206db * t_fca1bf8cca;
-    let t_88203abefd = pre.k_b556a6c941 * t_b0189df3a9;
-    let t_6aa22e9fa9 = pre.k_05863c4fc3 * t_1770def27f;
-    let t_e75ef4563c = pre.k_f8c028f47a + t_6aa22e9fa9;
-    let t_a7556a82a3 = a1 * t_e75ef4563c;
-    let t_4a0c4b8815 = pre.k_06fd26d498 * t_1770def27f;
-    let t_dd81e156d0 = pre.k_2abfbd20b5 + t_4a0c4b8815;
-    let t_ce4ec42488 = a0 * t_dd81e156d0;
-    let t_72e8fbc397 = pre.k_4e6fd4869e * xi2;
-    let t_679224b949 = pre.k_4e6fd1869e + t_72e8fbc397;
-    let t_339831b9ee = t_679224b949 * xi2;
-    let t_29f16924ac = pre.k_4e6fd2869e + t_339831b9ee;
-    let t_2b9d1e6dde = t_29f16924ac * xi2;
-    let t_3c3b8a48c6 = pre.k_4e6fcf869e + t_2b9d1e6dde;
-    let t_baaf38fb68 = t_3c3b8a48c6 * xi2;
-    let t_8880012551 = pre.k_4e6fd0869e + t_baaf38fb68;
-    let t_4ccc03844d = t_8880012551 * xi2;
-    let t_5ee1dacfdd = pre.k_2aed4ad4e4 + t_4ccc03844d;
-    let t_c7c865f669 = t_5ee1dacfdd * xi2;
-    let t_6d9c34347a = t_c7c865f669 * t_fc97bf8cca;
-    let t_e627df71b9 = pre.k_52e9578d88 * t_6d9c34347a;
-    let t_fcdea265ff = pre.k_3ff490eb1a * t_1770def27f;
-    let t_b94a14cab5 = pre.k_77f5e07890 + t_69ae7b3567 + t_88203abefd + t_a7556a82a3
-        + t_ce4ec42488 + t_e627df71b9 + t_fcdea265ff;
-    let t_a3ef695711 = t_b94a14cab5 * xi5;
-    let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
-    let t_38e531496c = pre.k_45a11acedd * t_91625b78b5;
-    let t_39555e9002 = pre.k_7f8ebd0f1d + t_38e531496c;
-    let t_a893955546 = a6 * t_39555e9002;
-    let t_4896a3f9e3 = pre.k_cacdf32f52 * t_eabfb418d4;
-    let t_6833877233 = pre.k_9aa0b9ea96 * t_c4a99696dc;
-    let t_92ae4e56e2 = pre.k_6fa8ffa98e * t_fb1da4a6c2;
-    let t_7eb557ebe9 = pre.k_b1cd4638a8 * t_432d38ba32;
-    let t_8278b116c2 = pre.k_bebc67b64a * t_3864c7c3ef;
-    let t_94afcd4bbe = pre.k_831dd23722 * t_99391742e2;
-    let t_e4cea63840 = pre.k_32701ad5c4 * t_6fb1482959;
-    let t_ef4c54047f = t_7eb557ebe9 + t_8278b116c2 + t_94afcd4bbe + t_e4cea63840;
-    let t_adeda348e1 = dxi2 * t_ef4c54047f;
-    let t_bee1b9bf3d = pre.k_ba04db0a52 * t_68504b8db3;
-    let t_94b266f11a = t_4896a3f9e3 + t_6833877233 + t_92ae4e56e2 + t_adeda348e1
-        + t_bee1b9bf3d;
-    let t_b1ddbc6342 = dxi2 * t_94b266f11a;
-    let t_71a16fa753 = pre.k_5926f55465 * t_f3658f3d18;
-    let t_c24b2cd2cb = pre.k_960fae31ce + t_71a16fa753;
-    let t_bb6ae0b252 = a3 * t_c24b2cd2cb;
-    let t_cd14cef482 = pre.k_c560622dbb * t_91625b78b5;
-    let t_7161299535 = pre.k_24ee8cbb5d + t_cd14cef482;
-    let t_168bd2e5cd = a1 * t_7161299535;
-    let t_90bdc15762 = pre.k_c7080600f8 * xi2;
-    let t_e8e77d4192 = pre.k_c7080500f8 + t_90bdc15762;
-    let t_6ea5da3c96 = t_e8e77d4192 * xi2;
-    let t_51353c31d3 = pre.k_c7080800f8 + t_6ea5da3c96;
-    let t_8c26f56c26 = t_51353c31d3 * xi2;
-    let t_b74ab3478f = pre.k_c7080700f8 + t_8c26f56c26;
-    let t_f739ce3d36 = t_b74ab3478f * xi2;
-    let t_c9321184d5 = pre.k_c7080a00f8 + t_f739ce3d36;
-    let t_ef0bab3e79 = t_c9321184d5 * xi2;
-    let t_9d6a3c8480 = pre.k_c7080900f8 + t_ef0bab3e79;
-    let t_ba127f8e4a = t_9d6a3c8480 * xi2;
-    let t_f10fa155de = pre.k_3efcfd72b7 + t_ba127f8e4a;
-    let t_f58ecab0f8 = t_f10fa155de * xi2;
-    let t_f3556b0d0c = t_f58ecab0f8 * t_fc97bf8cca;
-    let t_3f03edca31 = pre.k_d9c74898a0 * t_f3556b0d0c;
-    let t_60b20172d4 = pre.k_aa8a7694b5 * t_91625b78b5;
-    let t_31fc2098df = pre.k_744e683848 * t_91625b78b5;
-    let t_fb29942dad = pre.k_40f95b1008 + t_31fc2098df;
-    let t_84e6255794 = a0 * t_fb29942dad;
-    let t_49dcff5846 = a2 * t_f0ecb1d0a6;
-    let t_bc88736172 = pre.k_e68e1587bd * t_49dcff5846;
-    let t_a9a531b42c = pre.k_29511498fe + t_168bd2e5cd + t_3f03edca31 + t_60b20172d4
-        + t_84e6255794 + t_bc88736172;
-    let t_c791a2bc8f = t_a9a531b42c * xi6;
+    let t_b188372eb6 = pre.k_581520c282 + t_602be78bfa + t_8e839c9a9c + t_9fff412500
+        + t_b189c0cacc + t_c41655abdb + t_ce87d3c8e5 + t_ec3a7b671a;
+    let t_281ce01b2e = t_b188372eb6 * xi4;
     let t_00f33be891 = pre.k_7bfede4515 * xi2;
     let t_90439824ac = pre.k_7bfed94515 + t_00f33be891;
     let t_16de43644e = t_90439824ac * xi2;
@@ -33487,11 +35335,14 @@ pub fn parameter_jacobian<T: Real>(
     let t_ca035cf483 = t_320984b72a * xi2;
     let t_9999f4659e = t_ca035cf483 * t_fca8cb8cca;
     let t_4b612a77ab = pre.k_e660b975aa * t_9999f4659e;
+    let t_b885cf3f5c = pre.k_c9cf23d85f * t_f3658f3d18;
+    let t_695c892d65 = pre.k_d22d0bf9ef + t_b885cf3f5c;
+    let t_510d0f7023 = a0 * t_695c892d65;
     let t_9452ee3dfa = a2 * t_a35ae4f56e;
-    let t_4deedc0d89 = pre.k_97d9b2c0bd * t_9452ee3dfa;
-    let t_b8cc6029e3 = pre.k_46393eabee * t_f3658f3d18;
-    let t_8c95a14d6b = pre.k_e330be218f + t_b8cc6029e3;
-    let t_8676be51e4 = a1 * t_8c95a14d6b;
+    let t_8554963cbc = pre.k_bc9cbac3a7 * t_9452ee3dfa;
+    let t_7461caafd9 = pre.k_76263b9a16 * t_f3658f3d18;
+    let t_369eedb202 = pre.k_e330be218f + t_7461caafd9;
+    let t_ae8a737c68 = a1 * t_369eedb202;
     let t_5e68f82c78 = pre.k_fa9c00d8ec * xi2;
     let t_a435b031f8 = pre.k_fa9c01d8ec + t_5e68f82c78;
     let t_6c9e8fd320 = t_a435b031f8 * xi2;
@@ -33503,16 +35354,102 @@ pub fn parameter_jacobian<T: Real>(
     let t_ecd2f1cb45 = t_d8386daa6c * xi2;
     let t_5721ac25a9 = t_ecd2f1cb45 * t_fc97bf8cca;
     let t_b8d2b873a2 = pre.k_a0de29064f * t_5721ac25a9;
-    let t_faea3ff6f2 = pre.k_4ee3a65f19 * t_f3658f3d18;
-    let t_30da5ac09c = pre.k_d22d0bf9ef + t_faea3ff6f2;
-    let t_cf92fb4619 = a0 * t_30da5ac09c;
-    let t_81b2eb01ae = pre.k_faa54098a7 + t_032d0fc3c7 + t_288deb25a4 + t_43dd9cec91
-        + t_4b612a77ab + t_4deedc0d89 + t_8676be51e4 + t_b8d2b873a2 + t_cf92fb4619;
-    let t_f17e0d3403 = t_81b2eb01ae * xi3;
-    let t_8511040c47 = t_18d83adccb + t_19f023f600 + t_99fdf23695 + t_a3ef695711
-        + t_a823456b69 + t_a893955546 + t_b1ddbc6342 + t_bb6ae0b252 + t_c791a2bc8f
-        + t_f17e0d3403;
-    let t_4af22f2bf7 = t_609dea5a76 * t_8511040c47;
+    let t_d166d7b896 = pre.k_faa54098a7 + t_032d0fc3c7 + t_288deb25a4 + t_43dd9cec91
+        + t_4b612a77ab + t_510d0f7023 + t_8554963cbc + t_ae8a737c68 + t_b8d2b873a2;
+    let t_3465ae28cc = t_d166d7b896 * xi3;
+    let t_90bdc15762 = pre.k_c7080600f8 * xi2;
+    let t_e8e77d4192 = pre.k_c7080500f8 + t_90bdc15762;
+    let t_6ea5da3c96 = t_e8e77d4192 * xi2;
+    let t_51353c31d3 = pre.k_c7080800f8 + t_6ea5da3c96;
+    let t_8c26f56c26 = t_51353c31d3 * xi2;
+    let t_b74ab3478f = pre.k_c7080700f8 + t_8c26f56c26;
+    let t_f739ce3d36 = t_b74ab3478f * xi2;
+    let t_c9321184d5 = pre.k_c7080a00f8 + t_f739ce3d36;
+    let t_ef0bab3e79 = t_c9321184d5 * xi2;
+    let t_9d6a3c8480 = pre.k_c7080900f8 + t_ef0bab3e79;
+    let t_ba127f8e4a = t_9d6a3c8480 * xi2;
+    let t_f10fa155de = pre.k_3efcfd72b7 + t_ba127f8e4a;
+    let t_f58ecab0f8 = t_f10fa155de * xi2;
+    let t_f3556b0d0c = t_f58ecab0f8 * t_fc97bf8cca;
+    let t_3f03edca31 = pre.k_d9c74898a0 * t_f3556b0d0c;
+    let t_60b20172d4 = pre.k_aa8a7694b5 * t_91625b78b5;
+    let t_49dcff5846 = a2 * t_f0ecb1d0a6;
+    let t_6f8c7812ca = pre.k_270d06399b * t_49dcff5846;
+    let t_06eb32b03a = pre.k_f3ebd1a068 * t_91625b78b5;
+    let t_1c29c0b82b = pre.k_40f95b1008 + t_06eb32b03a;
+    let t_9127b228c1 = a0 * t_1c29c0b82b;
+    let t_3dcbb90ad0 = pre.k_0754e70322 * t_91625b78b5;
+    let t_5cfdebca21 = pre.k_24ee8cbb5d + t_3dcbb90ad0;
+    let t_caa597362b = a1 * t_5cfdebca21;
+    let t_0354433738 = pre.k_29511498fe + t_3f03edca31 + t_60b20172d4 + t_6f8c7812ca
+        + t_9127b228c1 + t_caa597362b;
+    let t_35e087b87f = t_0354433738 * xi6;
+    let t_e411a69fff = pre.k_3a9c4c612a * xi2;
+    let t_b16b11a2c9 = pre.k_3a9c4b612a + t_e411a69fff;
+    let t_1e0c69601c = t_b16b11a2c9 * xi2;
+    let t_7af32031eb = pre.k_3a9c52612a + t_1e0c69601c;
+    let t_e79194e4ae = t_7af32031eb * xi2;
+    let t_9473b20273 = pre.k_3a9c51612a + t_e79194e4ae;
+    let t_3f27e29db3 = t_9473b20273 * xi2;
+    let t_df997f1429 = pre.k_5692d97a86 + t_3f27e29db3;
+    let t_5549c206db = t_df997f1429 * xi2;
+    let t_b0189df3a9 = t_5549c206db * t_fca1bf8cca;
+    let t_88203abefd = pre.k_b556a6c941 * t_b0189df3a9;
+    let t_c4e881fe92 = a2 * t_185ebcf5c8;
+    let t_aa82ae9ac0 = pre.k_517f91c5b8 * t_c4e881fe92;
+    let t_4de6147469 = pre.k_ce4b31c16c * t_1770def27f;
+    let t_5e3117b91e = pre.k_2abfbd20b5 + t_4de6147469;
+    let t_d5bdcacd3f = a0 * t_5e3117b91e;
+    let t_72e8fbc397 = pre.k_4e6fd4869e * xi2;
+    let t_679224b949 = pre.k_4e6fd1869e + t_72e8fbc397;
+    let t_339831b9ee = t_679224b949 * xi2;
+    let t_29f16924ac = pre.k_4e6fd2869e + t_339831b9ee;
+    let t_2b9d1e6dde = t_29f16924ac * xi2;
+    let t_3c3b8a48c6 = pre.k_4e6fcf869e + t_2b9d1e6dde;
+    let t_baaf38fb68 = t_3c3b8a48c6 * xi2;
+    let t_8880012551 = pre.k_4e6fd0869e + t_baaf38fb68;
+    let t_4ccc03844d = t_8880012551 * xi2;
+    let t_5ee1dacfdd = pre.k_2aed4ad4e4 + t_4ccc03844d;
+    let t_c7c865f669 = t_5ee1dacfdd * xi2;
+    let t_6d9c34347a = t_c7c865f669 * t_fc97bf8cca;
+    let t_e627df71b9 = pre.k_52e9578d88 * t_6d9c34347a;
+    let t_6feae6a17a = pre.k_1537709b59 * t_1770def27f;
+    let t_257dba632e = pre.k_f8c028f47a + t_6feae6a17a;
+    let t_e912ea5d94 = a1 * t_257dba632e;
+    let t_fcdea265ff = pre.k_3ff490eb1a * t_1770def27f;
+    let t_16f804c819 = pre.k_77f5e07890 + t_88203abefd + t_aa82ae9ac0 + t_d5bdcacd3f
+        + t_e627df71b9 + t_e912ea5d94 + t_fcdea265ff;
+    let t_601df4dd75 = t_16f804c819 * xi5;
+    let t_5943744929 = pre.k_66b2b7f031 * t_f3658f3d18;
+    let t_b03732708c = pre.k_960fae31ce + t_5943744929;
+    let t_6a4578afbe = a3 * t_b03732708c;
+    let t_0f6053bf6e = pre.k_e661ef9139 * t_91625b78b5;
+    let t_e544b57734 = pre.k_7f8ebd0f1d + t_0f6053bf6e;
+    let t_72dcc59ed8 = a6 * t_e544b57734;
+    let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
+    let t_e79318e35c = pre.k_61cc6ef222 * t_1770def27f;
+    let t_56750992bb = pre.k_367b2eaf66 + t_e79318e35c;
+    let t_a9942b0cc9 = a5 * t_56750992bb;
+    let t_4896a3f9e3 = pre.k_cacdf32f52 * t_eabfb418d4;
+    let t_6833877233 = pre.k_9aa0b9ea96 * t_c4a99696dc;
+    let t_92ae4e56e2 = pre.k_6fa8ffa98e * t_fb1da4a6c2;
+    let t_7eb557ebe9 = pre.k_b1cd4638a8 * t_432d38ba32;
+    let t_8278b116c2 = pre.k_bebc67b64a * t_3864c7c3ef;
+    let t_94afcd4bbe = pre.k_831dd23722 * t_99391742e2;
+    let t_e4cea63840 = pre.k_32701ad5c4 * t_6fb1482959;
+    let t_ef4c54047f = t_7eb557ebe9 + t_8278b116c2 + t_94afcd4bbe + t_e4cea63840;
+    let t_adeda348e1 = dxi2 * t_ef4c54047f;
+    let t_bee1b9bf3d = pre.k_ba04db0a52 * t_68504b8db3;
+    let t_94b266f11a = t_4896a3f9e3 + t_6833877233 + t_92ae4e56e2 + t_adeda348e1
+        + t_bee1b9bf3d;
+    let t_b1ddbc6342 = dxi2 * t_94b266f11a;
+    let t_0ad79eebb5 = pre.k_03d14dc369 * t_344f1174a5;
+    let t_b8df291ac7 = pre.k_db7b3e3ba7 + t_0ad79eebb5;
+    let t_ebe62912d8 = a4 * t_b8df291ac7;
+    let t_b4d31b3812 = t_281ce01b2e + t_3465ae28cc + t_35e087b87f + t_601df4dd75
+        + t_6a4578afbe + t_72dcc59ed8 + t_a823456b69 + t_a9942b0cc9 + t_b1ddbc6342
+        + t_ebe62912d8;
+    let t_56976975e8 = t_609dea5a76 * t_b4d31b3812;
     let t_1bddca6cd2 = pre.k_e387291aaf * t_eabfb418d4 * xi2;
     let t_32c5779278 = pre.k_745827fac3 * t_68504b8db3 * xi2;
     let t_85856aa7c6 = pre.k_ae4a09c340 * t_fb1da4a6c2 * xi2;
@@ -33526,140 +35463,55 @@ pub fn parameter_jacobian<T: Real>(
     let t_591b6594f0 = t_1bddca6cd2 + t_32c5779278 + t_85856aa7c6 + t_e328792817
         + t_edf075a78d;
     let t_5a92fcab7e = dxi2 * t_591b6594f0;
-    let t_af98b63025 = pre.k_147b8e6878 * t_1770def27f;
-    let t_436a16243e = pre.k_e9090d1567 + t_af98b63025;
-    let t_426dc06d1c = dxi5 * t_436a16243e;
-    let t_05a5bf5ae8 = pre.k_2aa883b773 * t_3a9f702aa7;
-    let t_09364e49fc = pre.k_b84c4c09d1 * t_ec71272772;
-    let t_c4d1f5f292 = pre.k_e9c22e5aff * t_5ddafea596;
-    let t_ce915dee4b = pre.k_a06a08a48f * t_4e0291593c;
-    let t_713c0b5bc5 = t_05a5bf5ae8 + t_09364e49fc + t_c4d1f5f292 + t_ce915dee4b;
-    let t_7030dcf028 = dxi2 * t_713c0b5bc5;
-    let t_99c47edc25 = pre.k_678353d9bb * t_1770def27f;
-    let t_fbc0487bb4 = pre.k_8efb84abdb + t_99c47edc25;
-    let t_2e18cad8ba = t_fbc0487bb4 * xi5;
-    let t_363b46761b = pre.k_aba31e26d0 * t_344f1174a5;
-    let t_1f1f243ab5 = pre.k_2ef28ec7c7 + t_363b46761b;
-    let t_3fc7b7cfb6 = t_1f1f243ab5 * xi4;
-    let t_5e2e857c04 = pre.k_ba631172cd * t_91625b78b5;
-    let t_2bba11a29f = pre.k_496861a127 + t_5e2e857c04;
-    let t_642943d58b = t_2bba11a29f * xi6;
-    let t_7b8af2f732 = pre.k_7da943d889 * t_f3658f3d18;
-    let t_e992398cb2 = pre.k_31808eec74 + t_7b8af2f732;
-    let t_c85ddf1732 = t_e992398cb2 * xi3;
-    let t_aa858c4a73 = pre.k_d53285e119 + t_2e18cad8ba + t_3fc7b7cfb6 + t_642943d58b
-        + t_c85ddf1732;
-    let t_8059c20aa3 = dxi1 * t_aa858c4a73;
-    let t_fa3409c128 = pre.k_9c1ffaa0e1 * t_f3658f3d18;
-    let t_73c4886efa = pre.k_b3b522e768 + t_fa3409c128;
-    let t_e4cdc5c482 = dxi3 * t_73c4886efa;
-    let t_297964128b = pre.k_c548c2e50c * t_344f1174a5;
-    let t_f89b29401d = pre.k_2b907a6943 + t_297964128b;
-    let t_f169270b38 = dxi4 * t_f89b29401d;
-    let t_b8c0667dc4 = pre.k_dc1d5cdb29 * t_91625b78b5;
-    let t_06e20b4454 = pre.k_91a7157ab4 + t_b8c0667dc4;
-    let t_f1d291cbfc = dxi6 * t_06e20b4454;
-    let t_56db2709eb = t_426dc06d1c + t_7030dcf028 + t_8059c20aa3 + t_e4cdc5c482
-        + t_f169270b38 + t_f1d291cbfc;
-    let t_21eab40d09 = dxi1 * t_56db2709eb;
-    let t_30c9370ea8 = pre.k_4c464fec0a * t_6fb1482959;
-    let t_6089f6b9a3 = pre.k_cb98df3542 * t_99391742e2;
-    let t_a5e913af51 = pre.k_8a98266eaf * t_432d38ba32;
-    let t_ab7142247b = pre.k_9b30cb3603 * t_3864c7c3ef;
-    let t_bd130d30ab = t_30c9370ea8 + t_6089f6b9a3 + t_a5e913af51 + t_ab7142247b;
-    let t_30dce7b97a = dxi2 * t_bd130d30ab;
-    let t_8c8db9870a = pre.k_c82c5f8e51 * t_c4a99696dc;
-    let t_b25968686b = pre.k_f32fac1cbe * t_fb1da4a6c2;
-    let t_cc0bdbce86 = pre.k_5168e4d776 * t_68504b8db3;
-    let t_dca5f579b6 = pre.k_90d1ff6969 * t_eabfb418d4;
-    let t_b81ec3d6a8 = t_30dce7b97a + t_8c8db9870a + t_b25968686b + t_cc0bdbce86
-        + t_dca5f579b6;
-    let t_2844ed88aa = dxi2 * t_b81ec3d6a8;
-    let t_c06917e2b8 = pre.k_ea10f05a01 * t_91625b78b5;
-    let t_e32e43b211 = pre.k_90b336533f + t_c06917e2b8;
-    let t_4d9837fd47 = a6 * t_e32e43b211;
-    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
-    let t_8a6866d7b6 = pre.k_a0d7c7325e * t_344f1174a5;
-    let t_4f2566b8b7 = pre.k_10d2fabb46 + t_8a6866d7b6;
-    let t_57b17c7eb5 = a4 * t_4f2566b8b7;
-    let t_2c1f401254 = pre.k_6e2b64f99b * t_344f1174a5;
-    let t_e84d28b29d = pre.k_76fa958393 + t_2c1f401254;
-    let t_2e4d6a0041 = a1 * t_e84d28b29d;
-    let t_47499b764a = pre.k_21c2bdaf8b * xi4;
-    let t_7cfb4f713d = pre.k_e62a707071 * xi6;
-    let t_dc7c968e81 = pre.k_54fce9829c * xi5;
-    let t_e2b1658ff2 = pre.k_a819444067 * t_76e5c0ceea;
-    let t_9780e49124 = t_2e4d6a0041 + t_47499b764a + t_7cfb4f713d + t_dc7c968e81
-        + t_e2b1658ff2;
-    let t_5e0d4743be = t_9780e49124 * xi4;
-    let t_6d3c067d29 = pre.k_bf7e270461 * t_49dcff5846;
-    let t_afa7c35b6f = pre.k_1f68e99801 * t_91625b78b5;
-    let t_5ab49016d9 = pre.k_f9f7e70195 + t_afa7c35b6f;
-    let t_8c1ff35f40 = a1 * t_5ab49016d9;
-    let t_9f8fae3519 = pre.k_e7f56860c9 * xi6;
-    let t_f90cc2d2b7 = t_6d3c067d29 + t_8c1ff35f40 + t_9f8fae3519;
-    let t_6f41344113 = t_f90cc2d2b7 * xi6;
-    let t_71bd35df5b = pre.k_8862a20838 * t_f3658f3d18;
-    let t_e950e8bc1b = pre.k_05b47b26c1 + t_71bd35df5b;
-    let t_849bb34692 = a3 * t_e950e8bc1b;
-    let t_09ffc48cf3 = pre.k_688fb4ae0a * xi3;
-    let t_41eaf84c49 = pre.k_f95b2a3a96 * t_f3658f3d18;
-    let t_829062b107 = pre.k_7f51f3b732 + t_41eaf84c49;
-    let t_20d9cb693b = a1 * t_829062b107;
-    let t_4d65443bdf = pre.k_7dabd499a8 * t_9452ee3dfa;
-    let t_6270ae48a5 = pre.k_783ae62d7f * xi5;
-    let t_6821a3d2f2 = pre.k_e57a0f12f1 * xi6;
-    let t_ee0cdc6056 = pre.k_27d0941cac * xi4;
-    let t_b997486de5 = t_09ffc48cf3 + t_20d9cb693b + t_4d65443bdf + t_6270ae48a5
-        + t_6821a3d2f2 + t_ee0cdc6056;
-    let t_b950813097 = t_b997486de5 * xi3;
-    let t_6b6643e872 = pre.k_4ff23581c4 * t_1770def27f;
-    let t_f8a98eb389 = pre.k_4bb8ad47dc + t_6b6643e872;
-    let t_c4c799df27 = a5 * t_f8a98eb389;
-    let t_c7e3ac70c4 = a1 * pre.k_496fe928dc;
-    let t_12f9e553f1 = pre.k_12f8aa0ce3 * t_1770def27f;
-    let t_d387b19288 = pre.k_da67be2e5d + t_12f9e553f1;
-    let t_2c52ddbb17 = a1 * t_d387b19288;
-    let t_63e99b93dd = pre.k_1d94126f21 * xi5;
-    let t_af84fd6ba8 = pre.k_14c5f95fa4 * xi6;
-    let t_e601952099 = pre.k_5869ad114c * t_c4e881fe92;
-    let t_78f43daf43 = t_2c52ddbb17 + t_63e99b93dd + t_af84fd6ba8 + t_e601952099;
-    let t_d645f689c3 = t_78f43daf43 * xi5;
-    let t_59c4c9aed7 = pre.k_87e9f77da9 + t_21eab40d09 + t_2844ed88aa + t_4d9837fd47
-        + t_545fbfda20 + t_57b17c7eb5 + t_5e0d4743be + t_6f41344113 + t_849bb34692
-        + t_b950813097 + t_c4c799df27 + t_c7e3ac70c4 + t_d645f689c3;
-    let t_8d31f9c879 = t_59c4c9aed7 * t_8693a5ec29;
-    let t_30b6cdc42d = t_76dd43490b * t_f3658f3d18;
-    let t_21ee7f7c1f = pre.k_0e432b5c82 * t_30b6cdc42d;
-    let t_20f0ba4bb5 = t_1770def27f * t_511e3bff32;
-    let t_824d12a5c2 = pre.k_ee5d4536c5 * t_20f0ba4bb5;
-    let t_a7e913eb9f = pre.k_8839e29f22 + t_21ee7f7c1f + t_824d12a5c2;
-    let t_14d09bb158 = t_a7e913eb9f * t_d312c8d9bd;
-    let t_10ba1bae56 = pre.k_1d8483f946 * t_f3658f3d18;
-    let t_5dd79aa596 = t_a35ae4f56e * xi2;
-    let t_5f4d88e7af = pre.k_579e22fcdc * t_5dd79aa596;
-    let t_8b120de4f4 = t_10ba1bae56 + t_5f4d88e7af;
-    let t_632246acd7 = a2 * t_8b120de4f4;
-    let t_a6994ca40e = t_511e3bff32 * t_f3658f3d18;
-    let t_507bdaa848 = pre.k_b9201926cc * t_a6994ca40e;
-    let t_6b9206e12f = pre.k_c65e243e6d + t_507bdaa848;
-    let t_733147add6 = t_6b9206e12f * t_d30c3cd9bd;
-    let t_980c5e4ee2 = t_344f1174a5 * t_511e3bff32;
-    let t_0d5e01542f = pre.k_050509afc8 * t_980c5e4ee2;
-    let t_b03e991048 = t_2f5ada800b * t_f3658f3d18;
-    let t_e48b8da2cb = pre.k_c1d139ebd1 * t_b03e991048;
-    let t_6080ac48a7 = pre.k_be88c0a73c + t_0d5e01542f + t_e48b8da2cb;
-    let t_7db6869d9b = t_6080ac48a7 * t_d30fa4d9bd;
-    let t_751fee4d3a = t_9aa300e6b8 * t_f3658f3d18;
-    let t_5b3eb611f5 = pre.k_3bb3b82dab * t_751fee4d3a;
+    let t_87cada3d85 = t_1770def27f * t_76dd43490b;
+    let t_079b10765a = pre.k_1d399aedce * t_87cada3d85;
+    let t_03ba2954c0 = pre.k_357aca2629 + t_079b10765a;
+    let t_6b78859e62 = t_03ba2954c0 * t_d312c8d9bd;
+    let t_7a8c8e01c5 = t_1770def27f * thrust;
+    let t_4df191593c = t_185ebcf5c8 * xi2;
+    let t_06854c2487 = pre.k_cb8b8e9e5d * t_4df191593c;
+    let t_51b6d2202b = pre.k_66304f0099 * t_1770def27f;
+    let t_b6fe71154e = t_06854c2487 + t_51b6d2202b;
+    let t_dd8cc1ba2d = a2 * t_b6fe71154e;
+    let t_c07ae32088 = t_1770def27f * t_9aa300e6b8;
+    let t_c86f5b19be = pre.k_0531596d17 * t_c07ae32088;
+    let t_2604876b3b = t_76dd43490b * t_91625b78b5;
+    let t_f4768e5d41 = pre.k_313330dbe9 * t_2604876b3b;
+    let t_6718bbf65f = pre.k_270092eddf + t_c86f5b19be + t_f4768e5d41;
+    let t_f229274a3b = t_6718bbf65f * t_d31620d9bd;
+    let t_5ba9c4c77e = t_6b78859e62 + t_7a8c8e01c5 + t_dd8cc1ba2d + t_f229274a3b;
+    let t_6e67305e30 = t_5ba9c4c77e * xi5;
     let t_56b5d511fa = t_511e3bff32 * t_91625b78b5;
-    let t_ebd903e8be = pre.k_bc34b99013 * t_56b5d511fa;
-    let t_22a5a1d173 = pre.k_11bd4c9805 + t_5b3eb611f5 + t_ebd903e8be;
-    let t_9144feb89d = t_22a5a1d173 * t_d31620d9bd;
+    let t_83b9f01f08 = pre.k_fb7493ceb6 * t_56b5d511fa;
+    let t_751fee4d3a = t_9aa300e6b8 * t_f3658f3d18;
+    let t_99465068cd = pre.k_71f3e9fd3f * t_751fee4d3a;
+    let t_d7c899026b = pre.k_11bd4c9805 + t_83b9f01f08 + t_99465068cd;
+    let t_025cd734be = t_d31620d9bd * t_d7c899026b;
+    let t_a6994ca40e = t_511e3bff32 * t_f3658f3d18;
+    let t_5635753b6c = pre.k_f3c85d378d * t_a6994ca40e;
+    let t_618adb0af5 = pre.k_c65e243e6d + t_5635753b6c;
+    let t_56ec4951d3 = t_618adb0af5 * t_d30c3cd9bd;
+    let t_b03e991048 = t_2f5ada800b * t_f3658f3d18;
+    let t_dd43bb9086 = pre.k_0c3f741425 * t_b03e991048;
+    let t_980c5e4ee2 = t_344f1174a5 * t_511e3bff32;
+    let t_ee97e0c6ec = pre.k_347a893a33 * t_980c5e4ee2;
+    let t_477a2030ef = pre.k_be88c0a73c + t_dd43bb9086 + t_ee97e0c6ec;
+    let t_755a03a7df = t_477a2030ef * t_d30fa4d9bd;
+    let t_5dd79aa596 = t_a35ae4f56e * xi2;
+    let t_c957dfa2af = pre.k_567be10055 * t_5dd79aa596;
+    let t_f568fd0eba = pre.k_43b8584616 * t_f3658f3d18;
+    let t_15439ace2b = t_c957dfa2af + t_f568fd0eba;
+    let t_771a7dca3c = a2 * t_15439ace2b;
     let t_de77f77c18 = t_f3658f3d18 * thrust;
-    let t_cd5220c892 = t_14d09bb158 + t_632246acd7 + t_733147add6 + t_7db6869d9b
-        + t_9144feb89d + t_de77f77c18;
-    let t_9765165d36 = t_cd5220c892 * xi3;
+    let t_20f0ba4bb5 = t_1770def27f * t_511e3bff32;
+    let t_83502b9c1d = pre.k_fd83689b5f * t_20f0ba4bb5;
+    let t_30b6cdc42d = t_76dd43490b * t_f3658f3d18;
+    let t_bc448677c1 = pre.k_8738dea845 * t_30b6cdc42d;
+    let t_58fd559995 = pre.k_8839e29f22 + t_83502b9c1d + t_bc448677c1;
+    let t_ea767ab87c = t_58fd559995 * t_d312c8d9bd;
+    let t_17581eaf2d = t_025cd734be + t_56ec4951d3 + t_755a03a7df + t_771a7dca3c
+        + t_de77f77c18 + t_ea767ab87c;
+    let t_9c8f56086f = t_17581eaf2d * xi3;
     let t_1d05297d53 = t_9aa300e6b8 * t_c2c9e06397;
     let t_53a3a5f521 = pre.k_1ec5eefa60 * t_1d05297d53;
     let t_e234fc1a5a = t_344f1174a5 * t_c212af0e96;
@@ -33755,7 +35607,6 @@ pub fn parameter_jacobian<T: Real>(
     let t_4138875c81 = pre.k_2b47d79ef7 * t_751fee4d3a;
     let t_bfb381f71a = pre.k_d3a41763e0 + t_4138875c81;
     let t_0ffdf94ad5 = dxi3 * t_bfb381f71a;
-    let t_c07ae32088 = t_1770def27f * t_9aa300e6b8;
     let t_3898c0ecb3 = pre.k_98d842359d * t_c07ae32088;
     let t_838c568bf0 = pre.k_d5a3b36d6e + t_3898c0ecb3;
     let t_17cd31e52e = dxi5 * t_838c568bf0;
@@ -33764,7 +35615,6 @@ pub fn parameter_jacobian<T: Real>(
     let t_59abccd8ba = dxi6 * t_8ad0fb6218;
     let t_62a0ee632a = pre.k_6b0797f0df * t_55b6e0efd5 * t_91625b78b5;
     let t_7b58433cdf = pre.k_3ab5cae16d * t_4a58e5b87f * t_91625b78b5;
-    let t_a4090bfb11 = t_344f1174a5 * t_9aa300e6b8;
     let t_b2fc09d6fa = pre.k_a8bbc457cc * t_a4090bfb11;
     let t_e030e8028a = pre.k_6e12ea7333 + t_b2fc09d6fa;
     let t_7f4abf9573 = dxi4 * t_e030e8028a;
@@ -33867,58 +35717,120 @@ pub fn parameter_jacobian<T: Real>(
         + t_da1342376d + t_e3bd42051d + t_f0b0833e8f;
     let t_9e806fec9e = dxi1 * t_98f9901af4;
     let t_ea3d983c78 = t_344f1174a5 * xi2;
-    let t_f770a16a73 = pre.k_49de528eb0 * t_ea3d983c78;
-    let t_b1f8b77e0a = pre.k_56fc71ab82 + t_f770a16a73;
-    let t_b969e4c89d = a4 * t_b1f8b77e0a;
-    let t_302ee1321b = pre.k_edc439ce50 * t_c07ae32088;
-    let t_2604876b3b = t_76dd43490b * t_91625b78b5;
-    let t_334ff80bf0 = pre.k_bfdc6fd95b * t_2604876b3b;
-    let t_02c9f18d72 = pre.k_270092eddf + t_302ee1321b + t_334ff80bf0;
-    let t_679db0a7f7 = t_02c9f18d72 * t_d31620d9bd;
-    let t_7a8c8e01c5 = t_1770def27f * thrust;
-    let t_4df191593c = t_185ebcf5c8 * xi2;
-    let t_f717603eb5 = pre.k_d280642803 * t_4df191593c;
-    let t_fb251db3eb = pre.k_4fc3334c7a * t_1770def27f;
-    let t_a94c72a3df = t_f717603eb5 + t_fb251db3eb;
-    let t_8818ac2001 = a2 * t_a94c72a3df;
-    let t_87cada3d85 = t_1770def27f * t_76dd43490b;
-    let t_a7dd4b0116 = pre.k_7defa86dcd * t_87cada3d85;
-    let t_b5edd3a35a = pre.k_357aca2629 + t_a7dd4b0116;
-    let t_ddcbb84834 = t_b5edd3a35a * t_d312c8d9bd;
-    let t_ff82dd79c1 = t_679db0a7f7 + t_7a8c8e01c5 + t_8818ac2001 + t_ddcbb84834;
-    let t_c16306cb1c = t_ff82dd79c1 * xi5;
-    let t_2f7763f4ca = t_2f5ada800b * t_344f1174a5;
-    let t_417e947470 = pre.k_e5bee10670 * t_2f7763f4ca;
-    let t_1125d55266 = pre.k_dd9d8b9d20 + t_417e947470;
-    let t_5d5f30c13e = t_1125d55266 * t_d30fa4d9bd;
-    let t_2309c03314 = t_2f5ada800b * t_91625b78b5;
-    let t_33dd3a9256 = pre.k_713e5e6f3f * t_2309c03314;
-    let t_7e354c2b3e = pre.k_c94037fe31 * t_a4090bfb11;
-    let t_91c1cd43ad = pre.k_5928475661 + t_33dd3a9256 + t_7e354c2b3e;
-    let t_84202c8bc0 = t_91c1cd43ad * t_d31620d9bd;
-    let t_c22ed3fc06 = t_344f1174a5 * t_76dd43490b;
-    let t_61fc9bc217 = pre.k_0bce8364ec * t_c22ed3fc06;
-    let t_c9b3307174 = t_1770def27f * t_2f5ada800b;
-    let t_ab81fa9fc2 = pre.k_0d52aad98d * t_c9b3307174;
-    let t_3063928fc6 = pre.k_bad9f14e0d + t_61fc9bc217 + t_ab81fa9fc2;
-    let t_b3519a8cfa = t_3063928fc6 * t_d312c8d9bd;
-    let t_6856395cd5 = pre.k_4f06c1a792 * t_344f1174a5;
-    let t_ec854b2772 = t_c2c9e06397 * xi2;
-    let t_97b2ff8b9f = pre.k_ab294a0c35 * t_ec854b2772;
-    let t_164d952ece = t_6856395cd5 + t_97b2ff8b9f;
-    let t_cbf00bb2a7 = a2 * t_164d952ece;
-    let t_cf3afd234e = t_344f1174a5 * thrust;
-    let t_429540e47a = t_5d5f30c13e + t_84202c8bc0 + t_b3519a8cfa + t_cbf00bb2a7
-        + t_cf3afd234e;
-    let t_defe39a2e8 = t_429540e47a * xi4;
-    let t_ab82335b28 = t_f3658f3d18 * xi2;
-    let t_bf6a33a510 = pre.k_5735f342f9 * t_ab82335b28;
-    let t_65dd98244e = pre.k_56fc76ab82 + t_bf6a33a510;
-    let t_fbe8aad4d7 = a3 * t_65dd98244e;
-    let t_12eeb9c2e5 = pre.k_14c2ede2f8 + t_0216ca17df + t_1335effd35 + t_20839a2518
-        + t_3bbaeb77fd + t_3edd81c96a + t_4af22f2bf7 + t_5a92fcab7e + t_8d31f9c879
-        + t_9765165d36 + t_9e806fec9e + t_b969e4c89d + t_c16306cb1c + t_defe39a2e8
-        + t_fbe8aad4d7;
+    let t_31fc47f7f4 = pre.k_0abad05e6f * t_ea3d983c78;
+    let t_d10e0f38b4 = pre.k_56fc71ab82 + t_31fc47f7f4;
+    let t_c80bc1f88d = a4 * t_d10e0f38b4;
+    let t_4bc96df79c = t_1770def27f * xi2;
+    let t_e80bd96e74 = pre.k_99c1491a84 * t_4bc96df79c;
+    let t_c2969bf54a = pre.k_56fc70ab82 + t_e80bd96e74;
+    let t_d59958ec84 = a5 * t_c2969bf54a;
+    let t_c4aedb8f87 = pre.k_e578e2fd4c * t_344f1174a5;
+    let t_00483f57b2 = pre.k_10d2fabb46 + t_c4aedb8f87;
+    let t_06e180faf1 = a4 * t_00483f57b2;
+    let t_af98b63025 = pre.k_147b8e6878 * t_1770def27f;
+    let t_436a16243e = pre.k_e9090d1567 + t_af98b63025;
+    let t_426dc06d1c = dxi5 * t_436a16243e;
+    let t_05a5bf5ae8 = pre.k_2aa883b773 * t_3a9f702aa7;
+    let t_09364e49fc = pre.k_b84c4c09d1 * t_ec71272772;
+    let t_c4d1f5f292 = pre.k_e9c22e5aff * t_5ddafea596;
+    let t_ce915dee4b = pre.k_a06a08a48f * t_4e0291593c;
+    let t_713c0b5bc5 = t_05a5bf5ae8 + t_09364e49fc + t_c4d1f5f292 + t_ce915dee4b;
+    let t_7030dcf028 = dxi2 * t_713c0b5bc5;
+    let t_99c47edc25 = pre.k_678353d9bb * t_1770def27f;
+    let t_fbc0487bb4 = pre.k_8efb84abdb + t_99c47edc25;
+    let t_2e18cad8ba = t_fbc0487bb4 * xi5;
+    let t_363b46761b = pre.k_aba31e26d0 * t_344f1174a5;
+    let t_1f1f243ab5 = pre.k_2ef28ec7c7 + t_363b46761b;
+    let t_3fc7b7cfb6 = t_1f1f243ab5 * xi4;
+    let t_5e2e857c04 = pre.k_ba631172cd * t_91625b78b5;
+    let t_2bba11a29f = pre.k_496861a127 + t_5e2e857c04;
+    let t_642943d58b = t_2bba11a29f * xi6;
+    let t_7b8af2f732 = pre.k_7da943d889 * t_f3658f3d18;
+    let t_e992398cb2 = pre.k_31808eec74 + t_7b8af2f732;
+    let t_c85ddf1732 = t_e992398cb2 * xi3;
+    let t_aa858c4a73 = pre.k_d53285e119 + t_2e18cad8ba + t_3fc7b7cfb6 + t_642943d58b
+        + t_c85ddf1732;
+    let t_8059c20aa3 = dxi1 * t_aa858c4a73;
+    let t_fa3409c128 = pre.k_9c1ffaa0e1 * t_f3658f3d18;
+    let t_73c4886efa = pre.k_b3b522e768 + t_fa3409c128;
+    let t_e4cdc5c482 = dxi3 * t_73c4886efa;
+    let t_297964128b = pre.k_c548c2e50c * t_344f1174a5;
+    let t_f89b29401d = pre.k_2b907a6943 + t_297964128b;
+    let t_f169270b38 = dxi4 * t_f89b29401d;
+    let t_b8c0667dc4 = pre.k_dc1d5cdb29 * t_91625b78b5;
+    let t_06e20b4454 = pre.k_91a7157ab4 + t_b8c0667dc4;
+    let t_f1d291cbfc = dxi6 * t_06e20b4454;
+    let t_56db2709eb = t_426dc06d1c + t_7030dcf028 + t_8059c20aa3 + t_e4cdc5c482
+        + t_f169270b38 + t_f1d291cbfc;
+    let t_21eab40d09 = dxi1 * t_56db2709eb;
+    let t_30c9370ea8 = pre.k_4c464fec0a * t_6fb1482959;
+    let t_6089f6b9a3 = pre.k_cb98df3542 * t_99391742e2;
+    let t_a5e913af51 = pre.k_8a98266eaf * t_432d38ba32;
+    let t_ab7142247b = pre.k_9b30cb3603 * t_3864c7c3ef;
+    let t_bd130d30ab = t_30c9370ea8 + t_6089f6b9a3 + t_a5e913af51 + t_ab7142247b;
+    let t_30dce7b97a = dxi2 * t_bd130d30ab;
+    let t_8c8db9870a = pre.k_c82c5f8e51 * t_c4a99696dc;
+    let t_b25968686b = pre.k_f32fac1cbe * t_fb1da4a6c2;
+    let t_cc0bdbce86 = pre.k_5168e4d776 * t_68504b8db3;
+    let t_dca5f579b6 = pre.k_90d1ff6969 * t_eabfb418d4;
+    let t_b81ec3d6a8 = t_30dce7b97a + t_8c8db9870a + t_b25968686b + t_cc0bdbce86
+        + t_dca5f579b6;
+    let t_2844ed88aa = dxi2 * t_b81ec3d6a8;
+    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
+    let t_f1e4e54213 = pre.k_4dd9dc0d4e * t_1770def27f;
+    let t_0e5626c9e4 = pre.k_4bb8ad47dc + t_f1e4e54213;
+    let t_551c11da3e = a5 * t_0e5626c9e4;
+    let t_3bbfae23ef = pre.k_e0d101a7b7 * t_49dcff5846;
+    let t_cb1d107dcc = pre.k_f169b1e25e * t_91625b78b5;
+    let t_82cf4f92ee = pre.k_f9f7e70195 + t_cb1d107dcc;
+    let t_5ed2fc5ddf = a1 * t_82cf4f92ee;
+    let t_9f8fae3519 = pre.k_e7f56860c9 * xi6;
+    let t_e914c6c337 = t_3bbfae23ef + t_5ed2fc5ddf + t_9f8fae3519;
+    let t_6d2e2ca0ee = t_e914c6c337 * xi6;
+    let t_09ffc48cf3 = pre.k_688fb4ae0a * xi3;
+    let t_6270ae48a5 = pre.k_783ae62d7f * xi5;
+    let t_6821a3d2f2 = pre.k_e57a0f12f1 * xi6;
+    let t_08f99cb0e6 = pre.k_4cbc4a5f04 * t_f3658f3d18;
+    let t_5895b035ea = pre.k_7f51f3b732 + t_08f99cb0e6;
+    let t_ae2f81633e = a1 * t_5895b035ea;
+    let t_ee0cdc6056 = pre.k_27d0941cac * xi4;
+    let t_eef42e45e6 = pre.k_9b809630c4 * t_9452ee3dfa;
+    let t_793d198bba = t_09ffc48cf3 + t_6270ae48a5 + t_6821a3d2f2 + t_ae2f81633e
+        + t_ee0cdc6056 + t_eef42e45e6;
+    let t_b57418b22d = t_793d198bba * xi3;
+    let t_c7e3ac70c4 = a1 * pre.k_496fe928dc;
+    let t_47499b764a = pre.k_21c2bdaf8b * xi4;
+    let t_bb2384158c = pre.k_990c27f69a * t_344f1174a5;
+    let t_eb5e94ada4 = pre.k_76fa958393 + t_bb2384158c;
+    let t_5a2700b7c6 = a1 * t_eb5e94ada4;
+    let t_7cfb4f713d = pre.k_e62a707071 * xi6;
+    let t_b07b8e7e21 = pre.k_1ac80dcdd5 * t_76e5c0ceea;
+    let t_dc7c968e81 = pre.k_54fce9829c * xi5;
+    let t_ccf00bdb47 = t_47499b764a + t_5a2700b7c6 + t_7cfb4f713d + t_b07b8e7e21
+        + t_dc7c968e81;
+    let t_cec1911b3e = t_ccf00bdb47 * xi4;
+    let t_4c1da1ff5e = pre.k_7232b611db * t_c4e881fe92;
+    let t_63e99b93dd = pre.k_1d94126f21 * xi5;
+    let t_0f4f64944b = pre.k_306298ebff * t_1770def27f;
+    let t_22ccd1efac = pre.k_da67be2e5d + t_0f4f64944b;
+    let t_6ad4f07a87 = a1 * t_22ccd1efac;
+    let t_af84fd6ba8 = pre.k_14c5f95fa4 * xi6;
+    let t_9fc9fcef45 = t_4c1da1ff5e + t_63e99b93dd + t_6ad4f07a87 + t_af84fd6ba8;
+    let t_dd0892171b = t_9fc9fcef45 * xi5;
+    let t_d76396236a = pre.k_0eaacb2ee6 * t_f3658f3d18;
+    let t_367040b37e = pre.k_05b47b26c1 + t_d76396236a;
+    let t_e00eb97cce = a3 * t_367040b37e;
+    let t_3de1f5a798 = pre.k_8ad1c51c5e * t_91625b78b5;
+    let t_14bdbb8488 = pre.k_90b336533f + t_3de1f5a798;
+    let t_eea498397a = a6 * t_14bdbb8488;
+    let t_22d3ce0625 = pre.k_87e9f77da9 + t_06e180faf1 + t_21eab40d09 + t_2844ed88aa
+        + t_545fbfda20 + t_551c11da3e + t_6d2e2ca0ee + t_b57418b22d + t_c7e3ac70c4
+        + t_cec1911b3e + t_dd0892171b + t_e00eb97cce + t_eea498397a;
+    let t_deeee55f06 = t_22d3ce0625 * t_8693a5ec29;
+    let t_17990fac8b = pre.k_14c2ede2f8 + t_0216ca17df + t_079ec6ae06 + t_08003bc77d
+        + t_1335effd35 + t_3e52f810ce + t_462473613f + t_56976975e8 + t_5a92fcab7e
+        + t_6e67305e30 + t_9c8f56086f + t_9e806fec9e + t_c80bc1f88d + t_d59958ec84
+        + t_deeee55f06;
     let t_22f801b6b1 = pre.k_2101ec5847 * t_3035f2a6a0;
     let t_6afa4c05fa = pre.k_2101e95847 * t_e495e7d356;
     let t_085e280676 = contact_a * pre.k_5a80e1380f;
@@ -34241,6 +36153,70 @@ pub fn parameter_jacobian<T: Real>(
     let t_5cc2fc0973 = t_03501c4a72 + t_1655c344cb + t_226629b330 + t_4d40145b8a;
     let t_a25838a2a0 = t_5cc2fc0973 * t_609dea5a76;
     let t_6ed6bba4fa = t_1a9cf4fef4 + t_a25838a2a0;
+    let t_1be955e044 = pre.k_553b3f421c * t_6587b5dba6 * t_e221affcd3;
+    let t_427b0b9644 = pre.k_dd741d5edf * t_6587b5dba6 * t_7062ff68c5;
+    let t_75f5265dbb = pre.k_454beb3875 * t_6587b5dba6 * t_ed4c79fae9;
+    let t_e1c0161640 = t_65256b780c * t_72f1a8122e;
+    let t_13f88acda8 = pre.k_9d40482e2d * t_e1c0161640;
+    let t_2eeb87c079 = t_6587b5dba6 * t_c212af0e96;
+    let t_8c33f4c55c = pre.k_ff5c026ec3 * t_2eeb87c079;
+    let t_99561aecfa = t_13f88acda8 + t_8c33f4c55c;
+    let t_8801e65f85 = t_6bb1979bc5 * t_99561aecfa;
+    let t_b721e7b951 = pre.k_a852593fbc * t_0a33dafe5b * t_baaa521035;
+    let t_c34d0a0c29 = pre.k_6b167c67cd * t_6587b5dba6 * t_bfae35a592;
+    let t_355c90c00e = pre.k_a2862971f6 * t_1413dd1c3c;
+    let t_b015739a52 = pre.k_b6e0983bf6 * t_d580de6ce2;
+    let t_5e87e0aaa7 = t_355c90c00e + t_b015739a52;
+    let t_dd1215bdbd = a1 * t_5e87e0aaa7;
+    let t_90a131283b = t_28e37b45cc * t_6587b5dba6;
+    let t_12861f4557 = pre.k_e568c9494f * t_90a131283b;
+    let t_f523ab2dd1 = t_5f84814bef * t_72f1a8122e;
+    let t_dedbb90e31 = pre.k_24c6d1defd * t_f523ab2dd1;
+    let t_345aa1497c = t_12861f4557 + t_dedbb90e31;
+    let t_e467d1a0d9 = t_345aa1497c * t_6bb8939bc5;
+    let t_4ca9ca04d3 = a3 * t_1413dd1c3c;
+    let t_3bf624fe1c = pre.k_bfb571e182 * t_4ca9ca04d3;
+    let t_5f11cbf590 = pre.k_a0559a467c * t_3e6375582b;
+    let t_baf0d2dcff = a4 * t_2ace24ba09;
+    let t_89682e9ea2 = pre.k_80cb221df3 * t_baf0d2dcff;
+    let t_9f3d0fa57c = a5 * t_4156dfc131;
+    let t_acb7e4e68b = pre.k_ca1bdd7706 * t_9f3d0fa57c;
+    let t_b7223086ac = t_3bf624fe1c + t_5f11cbf590 + t_89682e9ea2 + t_acb7e4e68b;
+    let t_e7d6226f5f = t_72f1a8122e * t_b7223086ac;
+    let t_bfa717b557 = t_2bfd4544d7 * t_72f1a8122e;
+    let t_296851d851 = pre.k_fda785b6c3 * t_bfa717b557;
+    let t_9e66ddb2c2 = t_6587b5dba6 * t_de331cf805;
+    let t_9bcd6a8ed3 = pre.k_b4733da473 * t_9e66ddb2c2;
+    let t_263654c903 = t_296851d851 + t_9bcd6a8ed3;
+    let t_fadf933de7 = t_263654c903 * t_6bb52f9bc5;
+    let t_f3f15d51ce = t_1be955e044 + t_427b0b9644 + t_75f5265dbb + t_8801e65f85
+        + t_b721e7b951 + t_c34d0a0c29 + t_dd1215bdbd + t_e467d1a0d9 + t_e7d6226f5f
+        + t_fadf933de7;
+    let t_1808ac775c = t_f3f15d51ce * xi3;
+    let t_554d1ed2d9 = pre.k_d9abaa3455 * t_3e6375582b;
+    let t_9946a8cb40 = pre.k_fba044a699 * t_4ca9ca04d3;
+    let t_b8e909407a = pre.k_f2ebb30610 * t_9f3d0fa57c;
+    let t_ef674038da = pre.k_f81ce8b352 * t_baf0d2dcff;
+    let t_67119e577d = t_554d1ed2d9 + t_9946a8cb40 + t_b8e909407a + t_ef674038da;
+    let t_1adccfe553 = t_67119e577d * t_de331cf805;
+    let t_3986c31a2f = pre.k_d4115e8e9c * t_2bfd4544d7 * t_ed4c79fae9;
+    let t_687f7f14d7 = pre.k_375f16dc19 * t_2bfd4544d7 * t_bfae35a592;
+    let t_c32fa16d73 = pre.k_3e95cb7cd3 * t_2bfd4544d7 * t_e221affcd3;
+    let t_0a7304ef0d = pre.k_29f08d378d * t_7fc234cb41;
+    let t_f7cc0602c9 = pre.k_fd4a454024 * t_4156dfc131;
+    let t_edba6c0e75 = t_0a7304ef0d + t_f7cc0602c9;
+    let t_d2f8313a29 = a1 * t_edba6c0e75;
+    let t_d325b1b5c3 = pre.k_da258d82f2 * t_eac1dac931 * t_f253bbc50c;
+    let t_df34624576 = pre.k_446da52a1e * t_2bfd4544d7 * t_7062ff68c5;
+    let t_439a385d9f = t_65256b780c * t_de331cf805;
+    let t_8c4640c65a = pre.k_3bbb183736 * t_439a385d9f;
+    let t_e1f3b806db = t_2bfd4544d7 * t_c212af0e96;
+    let t_993ccda0a1 = pre.k_241d977f3a * t_e1f3b806db;
+    let t_c4d6d9aa67 = t_8c4640c65a + t_993ccda0a1;
+    let t_fea665dc17 = t_6bb1979bc5 * t_c4d6d9aa67;
+    let t_080db261d0 = t_1adccfe553 + t_3986c31a2f + t_687f7f14d7 + t_c32fa16d73
+        + t_d2f8313a29 + t_d325b1b5c3 + t_df34624576 + t_fea665dc17;
+    let t_206204ebc1 = t_080db261d0 * xi5;
     let t_13e0edba03 = pre.k_e379a5974d * t_b501268e60;
     let t_8713f8f403 = pre.k_f2d5fb9113 * t_2f38178609;
     let t_de435e393c = t_13e0edba03 + t_8713f8f403;
@@ -34308,94 +36284,54 @@ pub fn parameter_jacobian<T: Real>(
     let t_1901e2b671 = t_03b77afeda + t_74de9c703f + t_9306c4f2cd + t_d5b6dcd2ce
         + t_f65441f269;
     let t_35e3abbe65 = dxi1 * t_1901e2b671;
-    let t_2bcbdd4cef = pre.k_d8d0ee70ee * t_65256b780c * t_7062ff68c5;
-    let t_85e0626259 = pre.k_824140988f * t_95d6d668a6 * t_ab7ee0eb37;
-    let t_9f3d0fa57c = a5 * t_4156dfc131;
-    let t_4f885c4bf2 = pre.k_7b1d881b8d * t_9f3d0fa57c;
-    let t_4ca9ca04d3 = a3 * t_1413dd1c3c;
-    let t_900bbb254e = pre.k_a58783f7d4 * t_4ca9ca04d3;
-    let t_baf0d2dcff = a4 * t_2ace24ba09;
-    let t_ac40d1481e = pre.k_d9a1307539 * t_baf0d2dcff;
-    let t_b0a655cdf9 = pre.k_6fd3bcc25c * t_3e6375582b;
-    let t_a5b28c2692 = t_4f885c4bf2 + t_900bbb254e + t_ac40d1481e + t_b0a655cdf9;
-    let t_b44bf71eeb = t_a5b28c2692 * t_c212af0e96;
-    let t_6102ca3cb3 = pre.k_b4d18dd259 * t_e1ccaaba11;
-    let t_c27d5b2cee = pre.k_bcf8fb108b * t_5f09abf453;
-    let t_5febddda09 = t_6102ca3cb3 + t_c27d5b2cee;
-    let t_b9fb7cce00 = a1 * t_5febddda09;
-    let t_df539ba068 = pre.k_e064842638 * t_65256b780c * t_bfae35a592;
-    let t_f3ba0be4d5 = pre.k_3c0bd9f298 * t_65256b780c * t_e221affcd3;
-    let t_fcdfcf777f = pre.k_06c2fc6a9f * t_65256b780c * t_ed4c79fae9;
-    let t_d75aa9a4e2 = t_2bcbdd4cef + t_85e0626259 + t_b44bf71eeb + t_b9fb7cce00
-        + t_df539ba068 + t_f3ba0be4d5 + t_fcdfcf777f;
-    let t_856c57dd51 = t_d75aa9a4e2 * xi6;
-    let t_067d7a4605 = pre.k_f1e0cc4507 * t_9f3d0fa57c;
-    let t_58b287d4db = pre.k_8225ed932f * t_3e6375582b;
-    let t_5b235973a7 = pre.k_735481e73e * t_4ca9ca04d3;
-    let t_f81dde5aa0 = pre.k_f71871217d * t_baf0d2dcff;
-    let t_b9df5ac463 = t_067d7a4605 + t_58b287d4db + t_5b235973a7 + t_f81dde5aa0;
-    let t_323df4d3cf = t_72f1a8122e * t_b9df5ac463;
-    let t_37d7ccd982 = pre.k_ad61369e06 * t_6587b5dba6 * t_ed4c79fae9;
-    let t_4a17dfb367 = pre.k_1ee2abe0b7 * t_6587b5dba6 * t_bfae35a592;
-    let t_9e66ddb2c2 = t_6587b5dba6 * t_de331cf805;
-    let t_1ce41eb8a2 = pre.k_55b4c1fd9d * t_9e66ddb2c2;
-    let t_bfa717b557 = t_2bfd4544d7 * t_72f1a8122e;
-    let t_7332c52075 = pre.k_dd3f5e0e98 * t_bfa717b557;
-    let t_b27093dffb = t_1ce41eb8a2 + t_7332c52075;
-    let t_7368d4b1e2 = t_6bb52f9bc5 * t_b27093dffb;
-    let t_3a756c3ca2 = pre.k_18c1570563 * t_d580de6ce2;
-    let t_f04690cffb = pre.k_0ec8d59847 * t_1413dd1c3c;
-    let t_044e2c4e59 = t_3a756c3ca2 + t_f04690cffb;
-    let t_7adcbc4b73 = a1 * t_044e2c4e59;
-    let t_90a131283b = t_28e37b45cc * t_6587b5dba6;
-    let t_ba0235ff33 = pre.k_9db4b0ebc5 * t_90a131283b;
-    let t_f523ab2dd1 = t_5f84814bef * t_72f1a8122e;
-    let t_bfd771259c = pre.k_2bebb59f16 * t_f523ab2dd1;
-    let t_926d0611b6 = t_ba0235ff33 + t_bfd771259c;
-    let t_84ff7bfe87 = t_6bb8939bc5 * t_926d0611b6;
-    let t_2eeb87c079 = t_6587b5dba6 * t_c212af0e96;
-    let t_7bc8560521 = pre.k_3fe788038a * t_2eeb87c079;
-    let t_e1c0161640 = t_65256b780c * t_72f1a8122e;
-    let t_9002999173 = pre.k_608460ade6 * t_e1c0161640;
-    let t_aab8e41b03 = t_7bc8560521 + t_9002999173;
-    let t_a49c034e8f = t_6bb1979bc5 * t_aab8e41b03;
-    let t_b6dc332503 = pre.k_46d0231654 * t_6587b5dba6 * t_7062ff68c5;
-    let t_d816abf2c3 = pre.k_f9d7c0f3e0 * t_0a33dafe5b * t_baaa521035;
-    let t_ff6bb19bf7 = pre.k_46555bde1a * t_6587b5dba6 * t_e221affcd3;
-    let t_f02118f03e = t_323df4d3cf + t_37d7ccd982 + t_4a17dfb367 + t_7368d4b1e2
-        + t_7adcbc4b73 + t_84ff7bfe87 + t_a49c034e8f + t_b6dc332503 + t_d816abf2c3
-        + t_ff6bb19bf7;
-    let t_9404a64453 = t_f02118f03e * xi3;
-    let t_145987757e = pre.k_516a4d2252 * t_32ce627b74 * t_c5e49bd303;
-    let t_9edb9d97ce = t_5f84814bef * t_c212af0e96;
-    let t_034179068d = pre.k_17f12d9237 * t_9edb9d97ce;
-    let t_51623a880e = t_28e37b45cc * t_65256b780c;
-    let t_36538ae049 = pre.k_aabb5b17ab * t_51623a880e;
-    let t_4f6a868ae5 = t_034179068d + t_36538ae049;
-    let t_65eff83f32 = t_4f6a868ae5 * t_6bb1979bc5;
-    let t_7e7b5a09cf = pre.k_2d39e83db4 * t_5f84814bef * t_7062ff68c5;
     let t_55170a245c = t_5f84814bef * t_de331cf805;
-    let t_c0c63310ee = pre.k_a996ce5b8a * t_55170a245c;
+    let t_0b9a43095e = pre.k_0c3f98a9a7 * t_55170a245c;
     let t_6cabdf2720 = t_28e37b45cc * t_2bfd4544d7;
-    let t_e7d294c97c = pre.k_38b2a3d256 * t_6cabdf2720;
-    let t_50b5da75d3 = t_c0c63310ee + t_e7d294c97c;
-    let t_9986fb8656 = t_50b5da75d3 * t_6bb52f9bc5;
-    let t_b362fac3d8 = pre.k_4e96651178 * t_5f84814bef * t_bfae35a592;
-    let t_202e714516 = pre.k_f03d900466 * t_baf0d2dcff;
-    let t_5c19c11cba = pre.k_67fe9ba561 * t_9f3d0fa57c;
-    let t_bb2f29f222 = pre.k_ca842f0d01 * t_3e6375582b;
-    let t_fef56000c7 = pre.k_55d3286d6e * t_4ca9ca04d3;
-    let t_13d4a574f0 = t_202e714516 + t_5c19c11cba + t_bb2f29f222 + t_fef56000c7;
-    let t_b53343bca8 = t_13d4a574f0 * t_28e37b45cc;
-    let t_c9a4da4b4d = pre.k_d0d5c99410 * t_5f84814bef * t_e221affcd3;
-    let t_756adec3fb = pre.k_fdcbffc915 * t_2ace24ba09;
-    let t_a595ac1469 = pre.k_5340ab7ac3 * t_d3a0d4e768;
-    let t_ba45d15fa1 = t_756adec3fb + t_a595ac1469;
-    let t_d21e6a1192 = a1 * t_ba45d15fa1;
-    let t_d9e5c5b1af = pre.k_6ded2929b5 * t_5f84814bef * t_ed4c79fae9;
-    let t_aae2a07d29 = t_145987757e + t_65eff83f32 + t_7e7b5a09cf + t_9986fb8656
-        + t_b362fac3d8 + t_b53343bca8 + t_c9a4da4b4d + t_d21e6a1192 + t_d9e5c5b1af;
-    let t_a864634dd3 = t_aae2a07d29 * xi4;
+    let t_ce31ed28e5 = pre.k_ff78e3ab83 * t_6cabdf2720;
+    let t_250b8d74d1 = t_0b9a43095e + t_ce31ed28e5;
+    let t_013210c811 = t_250b8d74d1 * t_6bb52f9bc5;
+    let t_01e471b3d9 = pre.k_3f4befec7b * t_3e6375582b;
+    let t_050e23d342 = pre.k_f3ebca7687 * t_9f3d0fa57c;
+    let t_70cdfa6812 = pre.k_7de7781730 * t_baf0d2dcff;
+    let t_e38e607fa1 = pre.k_ef72d10522 * t_4ca9ca04d3;
+    let t_e0368401e1 = t_01e471b3d9 + t_050e23d342 + t_70cdfa6812 + t_e38e607fa1;
+    let t_35bb6d40d7 = t_28e37b45cc * t_e0368401e1;
+    let t_3ad7d134bf = pre.k_7d2c30c997 * t_5f84814bef * t_e221affcd3;
+    let t_505557078e = pre.k_3e91f32cb6 * t_5f84814bef * t_7062ff68c5;
+    let t_8aa10e6311 = pre.k_30825c55a2 * t_5f84814bef * t_bfae35a592;
+    let t_333527ccbd = pre.k_814c6ed3e0 * t_2ace24ba09;
+    let t_752c33f9b7 = pre.k_3adfd816fd * t_d3a0d4e768;
+    let t_f248911a33 = t_333527ccbd + t_752c33f9b7;
+    let t_8bcd49b2ab = a1 * t_f248911a33;
+    let t_51623a880e = t_28e37b45cc * t_65256b780c;
+    let t_2539c326c4 = pre.k_c5076192be * t_51623a880e;
+    let t_9edb9d97ce = t_5f84814bef * t_c212af0e96;
+    let t_457d180147 = pre.k_1a0a1dcea2 * t_9edb9d97ce;
+    let t_0feec88d0b = t_2539c326c4 + t_457d180147;
+    let t_a4a4c3e804 = t_0feec88d0b * t_6bb1979bc5;
+    let t_ce163f82de = pre.k_baee31b726 * t_32ce627b74 * t_c5e49bd303;
+    let t_ff1ee4ed4e = pre.k_fbcb5391b1 * t_5f84814bef * t_ed4c79fae9;
+    let t_fe023fb079 = t_013210c811 + t_35bb6d40d7 + t_3ad7d134bf + t_505557078e
+        + t_8aa10e6311 + t_8bcd49b2ab + t_a4a4c3e804 + t_ce163f82de + t_ff1ee4ed4e;
+    let t_793a27990f = t_fe023fb079 * xi4;
+    let t_04f8ba6347 = pre.k_f4cd9982ff * t_4ca9ca04d3;
+    let t_535364a2bb = pre.k_42ab2d8fb9 * t_9f3d0fa57c;
+    let t_7239b8a035 = pre.k_f064b4f9e5 * t_baf0d2dcff;
+    let t_d87eeb7a2f = pre.k_f4e093c57c * t_3e6375582b;
+    let t_68063ce2bd = t_04f8ba6347 + t_535364a2bb + t_7239b8a035 + t_d87eeb7a2f;
+    let t_3e7debc90a = t_68063ce2bd * t_c212af0e96;
+    let t_73282cb610 = pre.k_950ba7e578 * t_65256b780c * t_bfae35a592;
+    let t_9733363480 = pre.k_f32ea44e89 * t_95d6d668a6 * t_ab7ee0eb37;
+    let t_198fa0d1e1 = pre.k_831ca6552d * t_5f09abf453;
+    let t_22044ef691 = pre.k_d966293481 * t_e1ccaaba11;
+    let t_bd54eb382f = t_198fa0d1e1 + t_22044ef691;
+    let t_a548ad0350 = a1 * t_bd54eb382f;
+    let t_b4048bae15 = pre.k_20f9c67b7c * t_65256b780c * t_ed4c79fae9;
+    let t_d70387ee3d = pre.k_76a856307f * t_65256b780c * t_7062ff68c5;
+    let t_ed7f2d1cdc = pre.k_1bc83c160d * t_65256b780c * t_e221affcd3;
+    let t_e125d23ce4 = t_3e7debc90a + t_73282cb610 + t_9733363480 + t_a548ad0350
+        + t_b4048bae15 + t_d70387ee3d + t_ed7f2d1cdc;
+    let t_87f6f580ac = t_e125d23ce4 * xi6;
     let t_0465660e4f = pre.k_79342ac06c * t_2bfd4544d7 * t_a44801da69;
     let t_0fee1f55b4 = pre.k_c0e6b9da48 * t_28d52c0f84 * t_2bfd4544d7;
     let t_26feba4a08 = pre.k_f7b1c3f457 * t_80fdbafcbc;
@@ -34503,30 +36439,30 @@ pub fn parameter_jacobian<T: Real>(
     let t_528ce83be0 = t_84d822a2e0 + t_966e2f4ec1 + t_d5a104578b + t_e5dcfb38aa
         + t_e7387337ce;
     let t_a92577dc0e = dxi2 * t_528ce83be0;
-    let t_16def7ccf4 = pre.k_4b79484b14 * t_4ca9ca04d3;
-    let t_2637fc0f9c = pre.k_b7be39eaa4 * t_baf0d2dcff;
-    let t_50d1fd46d4 = pre.k_629098cf6b * t_9f3d0fa57c;
-    let t_dcee1d9673 = pre.k_75e7324682 * t_3e6375582b;
-    let t_c4dee9db8c = t_16def7ccf4 + t_2637fc0f9c + t_50d1fd46d4 + t_dcee1d9673;
-    let t_5571fecbfe = t_c4dee9db8c * t_de331cf805;
-    let t_6200625cff = pre.k_8158fe56f8 * t_2bfd4544d7 * t_bfae35a592;
-    let t_e1f3b806db = t_2bfd4544d7 * t_c212af0e96;
-    let t_0bc089d1bc = pre.k_3ebf95c904 * t_e1f3b806db;
-    let t_439a385d9f = t_65256b780c * t_de331cf805;
-    let t_8be12ab908 = pre.k_c1c7a72353 * t_439a385d9f;
-    let t_b841f7a4a8 = t_0bc089d1bc + t_8be12ab908;
-    let t_6ed99c514e = t_6bb1979bc5 * t_b841f7a4a8;
-    let t_8e8722de96 = pre.k_bf0c30a4ae * t_eac1dac931 * t_f253bbc50c;
-    let t_b97677315f = pre.k_3f2aeb017f * t_2bfd4544d7 * t_7062ff68c5;
-    let t_d3ec625546 = pre.k_42e63b04a8 * t_2bfd4544d7 * t_e221affcd3;
-    let t_7f527459c9 = pre.k_5865d69c8b * t_7fc234cb41;
-    let t_a6270bad7e = pre.k_da9df37cec * t_4156dfc131;
-    let t_3c96ca192b = t_7f527459c9 + t_a6270bad7e;
-    let t_f8ce8845f9 = a1 * t_3c96ca192b;
-    let t_fd10a35eb7 = pre.k_79b12d01f5 * t_2bfd4544d7 * t_ed4c79fae9;
-    let t_ed2a9c18e3 = t_5571fecbfe + t_6200625cff + t_6ed99c514e + t_8e8722de96
-        + t_b97677315f + t_d3ec625546 + t_f8ce8845f9 + t_fd10a35eb7;
-    let t_e2594c6f96 = t_ed2a9c18e3 * xi5;
+    let t_17aa445833 = pre.k_86525b2420 * t_5f84814bef;
+    let t_4a57a6a9d4 = pre.k_4650c232b7 * t_51623a880e;
+    let t_5fee84a816 = pre.k_968ef15818 * t_9edb9d97ce;
+    let t_d19c4367de = t_4a57a6a9d4 + t_5fee84a816;
+    let t_74d3d13007 = t_d19c4367de * t_fc97bf8cca;
+    let t_989156ad5f = a1 * pre.k_07c9f80089 * t_5f84814bef;
+    let t_91fd9b3aee = pre.k_0ff36ff839 * t_55170a245c;
+    let t_b7fc1b8f1f = pre.k_00c54c57ac * t_6cabdf2720;
+    let t_4b945f75ef = t_91fd9b3aee + t_b7fc1b8f1f;
+    let t_c58ab27efa = t_4b945f75ef * t_fca1bf8cca;
+    let t_99d3f4fe29 = t_28e37b45cc * t_fc9e4b8cca;
+    let t_e8396c10e2 = pre.k_e0dd15f323 * t_5f84814bef * t_99d3f4fe29;
+    let t_f31ac0f43c = a0 * pre.k_1a6f7a6274 * t_5f84814bef;
+    let t_a138c6574f = t_17aa445833 + t_74d3d13007 + t_989156ad5f + t_c58ab27efa
+        + t_e8396c10e2 + t_f31ac0f43c;
+    let t_04e1b1d029 = t_a138c6574f * xi4;
+    let t_024709f6c5 = pre.k_b6fca76a76 * t_65256b780c;
+    let t_8fcfbe7c66 = a1 * pre.k_7ef28a9f15 * t_65256b780c;
+    let t_c40aa387ce = t_c212af0e96 * t_fc97bf8cca;
+    let t_ec5576306d = pre.k_a330bd1515 * t_65256b780c * t_c40aa387ce;
+    let t_f6354e0df4 = a0 * pre.k_e30c888cad * t_65256b780c;
+    let t_f4e6df8b4a = t_024709f6c5 + t_8fcfbe7c66 + t_ec5576306d + t_f6354e0df4;
+    let t_9b195fcb96 = t_f4e6df8b4a * xi6;
+    let t_1e31e8102d = a0 * pre.k_6db49f67de * t_6587b5dba6;
     let t_53e38d1af6 = pre.k_35b89e1725 * t_bfa717b557;
     let t_b7c65470ce = pre.k_df504da996 * t_9e66ddb2c2;
     let t_d87820bc93 = t_53e38d1af6 + t_b7c65470ce;
@@ -34542,84 +36478,103 @@ pub fn parameter_jacobian<T: Real>(
     let t_6ac3a1f6e2 = t_8ab7a8e2f6 * t_fc97bf8cca;
     let t_976ade9bf5 = t_72f1a8122e * t_fca8cb8cca;
     let t_7cf3eb9c61 = pre.k_f9f086f221 * t_6587b5dba6 * t_976ade9bf5;
-    let t_8034fe5a87 = a0 * pre.k_d1ed0a2b6a * t_6587b5dba6;
-    let t_8a0d96754a = a1 * pre.k_b035ce70bd * t_6587b5dba6;
-    let t_9060f8e9ad = t_489056a86b + t_58b6f5b56f + t_622734a0ce + t_6ac3a1f6e2
-        + t_7cf3eb9c61 + t_8034fe5a87 + t_8a0d96754a;
-    let t_2ac2a39a29 = t_9060f8e9ad * xi3;
-    let t_17aa445833 = pre.k_86525b2420 * t_5f84814bef;
-    let t_736a0faad6 = a1 * pre.k_c45d23974b * t_5f84814bef;
-    let t_4a57a6a9d4 = pre.k_4650c232b7 * t_51623a880e;
-    let t_5fee84a816 = pre.k_968ef15818 * t_9edb9d97ce;
-    let t_d19c4367de = t_4a57a6a9d4 + t_5fee84a816;
-    let t_74d3d13007 = t_d19c4367de * t_fc97bf8cca;
-    let t_acbae9cfe3 = a0 * pre.k_489450d390 * t_5f84814bef;
-    let t_91fd9b3aee = pre.k_0ff36ff839 * t_55170a245c;
-    let t_b7fc1b8f1f = pre.k_00c54c57ac * t_6cabdf2720;
-    let t_4b945f75ef = t_91fd9b3aee + t_b7fc1b8f1f;
-    let t_c58ab27efa = t_4b945f75ef * t_fca1bf8cca;
-    let t_99d3f4fe29 = t_28e37b45cc * t_fc9e4b8cca;
-    let t_e8396c10e2 = pre.k_e0dd15f323 * t_5f84814bef * t_99d3f4fe29;
-    let t_cc6edcf6f2 = t_17aa445833 + t_736a0faad6 + t_74d3d13007 + t_acbae9cfe3
-        + t_c58ab27efa + t_e8396c10e2;
-    let t_2cee91d08a = t_cc6edcf6f2 * xi4;
-    let t_024709f6c5 = pre.k_b6fca76a76 * t_65256b780c;
-    let t_68b9835ab8 = a1 * pre.k_bae034763e * t_65256b780c;
-    let t_743cbd8848 = a0 * pre.k_a2129298d9 * t_65256b780c;
-    let t_c40aa387ce = t_c212af0e96 * t_fc97bf8cca;
-    let t_ec5576306d = pre.k_a330bd1515 * t_65256b780c * t_c40aa387ce;
-    let t_c569c610c1 = t_024709f6c5 + t_68b9835ab8 + t_743cbd8848 + t_ec5576306d;
-    let t_3243d6c153 = t_c569c610c1 * xi6;
-    let t_1b550a7ed6 = a1 * pre.k_0469f6c56f * t_2bfd4544d7;
+    let t_9b211f097a = a1 * pre.k_5d605ede3f * t_6587b5dba6;
+    let t_eece0f0ec3 = t_1e31e8102d + t_489056a86b + t_58b6f5b56f + t_622734a0ce
+        + t_6ac3a1f6e2 + t_7cf3eb9c61 + t_9b211f097a;
+    let t_a30a82e80b = t_eece0f0ec3 * xi3;
     let t_3b3cec8565 = t_de331cf805 * t_fca1bf8cca;
     let t_6698f584ed = pre.k_4ea9023746 * t_2bfd4544d7 * t_3b3cec8565;
     let t_2b44e61f0a = pre.k_8a1953143e * t_e1f3b806db;
     let t_950af97ef5 = pre.k_9dbdd9fa95 * t_439a385d9f;
     let t_cba6e90eb8 = t_2b44e61f0a + t_950af97ef5;
     let t_69af5608ab = t_cba6e90eb8 * t_fc97bf8cca;
-    let t_814f435762 = a0 * pre.k_6034dee085 * t_2bfd4544d7;
+    let t_80cd82605c = a1 * pre.k_b896700b80 * t_2bfd4544d7;
+    let t_ad8273647c = a0 * pre.k_872b0dd4dc * t_2bfd4544d7;
     let t_e33514b60f = pre.k_31198dfdb8 * t_2bfd4544d7;
-    let t_7d77ebf66a = t_1b550a7ed6 + t_6698f584ed + t_69af5608ab + t_814f435762
+    let t_0700280967 = t_6698f584ed + t_69af5608ab + t_80cd82605c + t_ad8273647c
         + t_e33514b60f;
-    let t_fc2a2ae4f5 = t_7d77ebf66a * xi5;
-    let t_d32898ffee = t_2ac2a39a29 + t_2cee91d08a + t_3243d6c153 + t_fc2a2ae4f5;
-    let t_e82c3081ae = t_8693a5ec29 * t_d32898ffee;
-    let t_237b7ba29b = pre.k_d3747d6510 * t_2bfd4544d7 * t_d312c8d9bd;
-    let t_408e5c8afd = pre.k_095dfb5826 * t_65256b780c * t_d31620d9bd;
-    let t_ac44fe812a = pre.k_a0940bbd81 * t_5f84814bef * t_d30fa4d9bd;
-    let t_c3930c1d9f = pre.k_8f34df3157 * t_6587b5dba6 * t_d30c3cd9bd;
-    let t_ff05f041c3 = t_237b7ba29b + t_408e5c8afd + t_ac44fe812a + t_c3930c1d9f;
-    let t_ef1790fc0d = t_609dea5a76 * t_ff05f041c3;
-    let t_6cc5a1d445 = t_35e3abbe65 + t_856c57dd51 + t_9404a64453 + t_a864634dd3
-        + t_a92577dc0e + t_e2594c6f96 + t_e82c3081ae + t_ef1790fc0d;
-    let t_1f0d6097a9 = pre.k_9b69c5571a * t_c4e881fe92 * t_eac1dac931;
-    let t_247a675869 = pre.k_a0174b9b24 * t_185ebcf5c8 * t_7062ff68c5;
-    let t_b7ca6a30e6 = a6 * t_91625b78b5;
-    let t_3b1f7e4e1e = pre.k_f282f3ea23 * t_b7ca6a30e6;
-    let t_7c720e4ce7 = a5 * t_1770def27f;
-    let t_559dad979a = pre.k_184db5dfae * t_7c720e4ce7;
-    let t_ce7d5d7042 = a4 * t_344f1174a5;
-    let t_6e82e4341c = pre.k_3f876400ed * t_ce7d5d7042;
-    let t_dda098e95c = a3 * t_f3658f3d18;
-    let t_8f0016d63e = pre.k_ec4eb90a06 * t_dda098e95c;
-    let t_349e510452 = t_3b1f7e4e1e + t_559dad979a + t_6e82e4341c + t_8f0016d63e;
-    let t_39d4e7146c = t_349e510452 * t_de331cf805;
+    let t_c44fab917e = t_0700280967 * xi5;
+    let t_69c1b0bd31 = t_04e1b1d029 + t_9b195fcb96 + t_a30a82e80b + t_c44fab917e;
+    let t_bee77e1112 = t_69c1b0bd31 * t_8693a5ec29;
+    let t_05886c27a0 = pre.k_4fb6ddeb42 * t_65256b780c * t_d31620d9bd;
+    let t_09b0195caa = pre.k_d2568f37e1 * t_6587b5dba6 * t_d30c3cd9bd;
+    let t_2a5edc8e28 = pre.k_7cc0285a2b * t_5f84814bef * t_d30fa4d9bd;
+    let t_4f95815fb5 = pre.k_2cb6153182 * t_2bfd4544d7 * t_d312c8d9bd;
+    let t_c12841d7ee = t_05886c27a0 + t_09b0195caa + t_2a5edc8e28 + t_4f95815fb5;
+    let t_d0e0ff4df3 = t_609dea5a76 * t_c12841d7ee;
+    let t_502c9a114f = t_1808ac775c + t_206204ebc1 + t_35e3abbe65 + t_793a27990f
+        + t_87f6f580ac + t_a92577dc0e + t_bee77e1112 + t_d0e0ff4df3;
+    let t_1100d9b88f = a0 * pre.k_cda174ad43 * t_a35ae4f56e;
+    let t_13a6e82625 = a1 * pre.k_be41152d1f * t_a35ae4f56e;
+    let t_c55bf20503 = t_a35ae4f56e * t_de331cf805;
+    let t_3708a4eca6 = pre.k_f69e8528a9 * t_c55bf20503;
+    let t_b637fa1ed1 = t_185ebcf5c8 * t_72f1a8122e;
+    let t_5fc82904c7 = pre.k_59b16be2d4 * t_b637fa1ed1;
+    let t_fa9ace61ff = t_3708a4eca6 + t_5fc82904c7;
+    let t_438e7f2473 = t_fa9ace61ff * t_fca1bf8cca;
+    let t_4a88f8fc70 = pre.k_fb51c6c610 * t_a35ae4f56e;
+    let t_1d8f6832df = t_72f1a8122e * t_c2c9e06397;
+    let t_845eca9776 = pre.k_6924510c99 * t_1d8f6832df;
+    let t_3760bb70a0 = t_28e37b45cc * t_a35ae4f56e;
+    let t_e02ee3edb1 = pre.k_41d32b95b6 * t_3760bb70a0;
+    let t_7c6564b2c0 = t_845eca9776 + t_e02ee3edb1;
+    let t_4ee61724ea = t_7c6564b2c0 * t_fc9e4b8cca;
+    let t_7bfe22c5de = pre.k_b394c30367 * t_976ade9bf5 * t_a35ae4f56e;
+    let t_055abcae57 = t_72f1a8122e * t_f0ecb1d0a6;
+    let t_11058a069f = pre.k_869a4bf795 * t_055abcae57;
+    let t_8c18f7e562 = t_a35ae4f56e * t_c212af0e96;
+    let t_ea78ee0240 = pre.k_eff5015cf9 * t_8c18f7e562;
+    let t_dcbc398940 = t_11058a069f + t_ea78ee0240;
+    let t_cf9bde600c = t_dcbc398940 * t_fc97bf8cca;
+    let t_5a78ade8e9 = t_1100d9b88f + t_13a6e82625 + t_438e7f2473 + t_4a88f8fc70
+        + t_4ee61724ea + t_7bfe22c5de + t_cf9bde600c;
+    let t_2241f0ca12 = t_5a78ade8e9 * xi3;
+    let t_12e0e7e678 = pre.k_c8764e5e91 * t_c40aa387ce * t_f0ecb1d0a6;
+    let t_815c591a30 = pre.k_129a757e16 * t_f0ecb1d0a6;
+    let t_a527521dfc = a0 * pre.k_e169190a5b * t_f0ecb1d0a6;
+    let t_d330a68b1c = a1 * pre.k_1249487bb6 * t_f0ecb1d0a6;
+    let t_7fb35077cf = t_12e0e7e678 + t_815c591a30 + t_a527521dfc + t_d330a68b1c;
+    let t_47b94c6e13 = t_7fb35077cf * xi6;
+    let t_0ecb6628fb = a1 * pre.k_22776cd789 * t_185ebcf5c8;
+    let t_587034023b = pre.k_6248e99980 * t_185ebcf5c8;
     let t_0c7ef1d185 = t_185ebcf5c8 * t_c212af0e96;
-    let t_0985a9f057 = pre.k_f3e8017546 * t_0c7ef1d185;
+    let t_b49eb5d5f6 = pre.k_1fdc5f4951 * t_0c7ef1d185;
     let t_3e74516916 = t_de331cf805 * t_f0ecb1d0a6;
-    let t_892d0a6594 = pre.k_e1173573c0 * t_3e74516916;
-    let t_e24c7d5093 = t_0985a9f057 + t_892d0a6594;
-    let t_706672d54c = t_6bb1979bc5 * t_e24c7d5093;
-    let t_86d6f827b5 = pre.k_be6786e552 * t_185ebcf5c8 * t_e221affcd3;
-    let t_a607991964 = pre.k_ea2c26fb99 * t_185ebcf5c8 * t_ed4c79fae9;
-    let t_a5bd0ace01 = pre.k_aa61691eaf * t_1770def27f;
-    let t_c79306d7dd = pre.k_22534cfd03 * t_4df191593c;
-    let t_2f59bb38a2 = t_a5bd0ace01 + t_c79306d7dd;
-    let t_a923ff81ee = a1 * t_2f59bb38a2;
-    let t_b28f4ae25e = pre.k_8fb73d7e7d * t_185ebcf5c8 * t_bfae35a592;
-    let t_364d661d14 = t_1f0d6097a9 + t_247a675869 + t_39d4e7146c + t_706672d54c
-        + t_86d6f827b5 + t_a607991964 + t_a923ff81ee + t_b28f4ae25e;
-    let t_066073996f = t_364d661d14 * xi5;
+    let t_da93ec9512 = pre.k_cdc9a51f3c * t_3e74516916;
+    let t_f5e7d49de1 = t_b49eb5d5f6 + t_da93ec9512;
+    let t_a634af471d = t_f5e7d49de1 * t_fc97bf8cca;
+    let t_b098c0ea20 = pre.k_73fb6bc900 * t_185ebcf5c8 * t_3b3cec8565;
+    let t_c6a6c0a9d2 = a0 * pre.k_bfb1f1a8be * t_185ebcf5c8;
+    let t_b53453242b = t_0ecb6628fb + t_587034023b + t_a634af471d + t_b098c0ea20
+        + t_c6a6c0a9d2;
+    let t_603f2f8cf9 = t_b53453242b * xi5;
+    let t_a7cb6d4a8f = t_28e37b45cc * t_f0ecb1d0a6;
+    let t_648248badc = pre.k_1aa514a006 * t_a7cb6d4a8f;
+    let t_f5f26e4b1f = t_c212af0e96 * t_c2c9e06397;
+    let t_a2577b6049 = pre.k_bda96c30e6 * t_f5f26e4b1f;
+    let t_a7c7937ed5 = t_648248badc + t_a2577b6049;
+    let t_111c186113 = t_a7c7937ed5 * t_fc97bf8cca;
+    let t_1f7fb6bd50 = a0 * pre.k_b051651787 * t_c2c9e06397;
+    let t_412837738d = pre.k_31fd275254 * t_c2c9e06397;
+    let t_33f1ef3a5a = t_c2c9e06397 * t_de331cf805;
+    let t_8e5a8ec022 = pre.k_6a1d1ba1fe * t_33f1ef3a5a;
+    let t_4f580dbcbc = t_185ebcf5c8 * t_28e37b45cc;
+    let t_dcbb12c802 = pre.k_efbd0ffb3c * t_4f580dbcbc;
+    let t_7b3f9aefc5 = t_8e5a8ec022 + t_dcbb12c802;
+    let t_83faa78a5e = t_7b3f9aefc5 * t_fca1bf8cca;
+    let t_a25d589657 = pre.k_794da9b6b7 * t_99d3f4fe29 * t_c2c9e06397;
+    let t_d8179d5dab = a1 * pre.k_07d3d9958d * t_c2c9e06397;
+    let t_7a3eb5093d = t_111c186113 + t_1f7fb6bd50 + t_412837738d + t_83faa78a5e
+        + t_a25d589657 + t_d8179d5dab;
+    let t_6fd256b3c4 = t_7a3eb5093d * xi4;
+    let t_755a93f558 = t_2241f0ca12 + t_47b94c6e13 + t_603f2f8cf9 + t_6fd256b3c4;
+    let t_08475fbac9 = t_755a93f558 * t_8693a5ec29;
+    let t_4e959ed54f = pre.k_b3f4cb8244 * t_a35ae4f56e * t_d30c3cd9bd;
+    let t_96aba1c7f1 = pre.k_ae7494244f * t_185ebcf5c8 * t_d312c8d9bd;
+    let t_e0f4ba85bc = pre.k_79d6cc0da3 * t_d31620d9bd * t_f0ecb1d0a6;
+    let t_e741f1283d = pre.k_2201b7bca1 * t_c2c9e06397 * t_d30fa4d9bd;
+    let t_26be130ebd = t_4e959ed54f + t_96aba1c7f1 + t_e0f4ba85bc + t_e741f1283d;
+    let t_15f64e6017 = t_26be130ebd * t_609dea5a76;
     let t_6759f5576a = pre.k_77a3e02774 * t_185ebcf5c8 * t_28d52c0f84;
     let t_6f3567728b = pre.k_68c46e03ee * t_185ebcf5c8 * t_a44801da69;
     let t_976d40696e = pre.k_e081393130 * t_106d3bf6b6 * t_185ebcf5c8;
@@ -34727,95 +36682,63 @@ pub fn parameter_jacobian<T: Real>(
     let t_e3e05f8503 = t_2280f0906e + t_3d51124e10 + t_5a75d01002 + t_db0f6b6ce2
         + t_e962f065c1;
     let t_1a88c56291 = dxi2 * t_e3e05f8503;
-    let t_1864e5cd00 = pre.k_2704c67c20 * t_c2c9e06397 * t_e221affcd3;
-    let t_5470d6e21c = pre.k_1dee71ad40 * t_b7ca6a30e6;
-    let t_a96c03cfa7 = pre.k_9751aed636 * t_ce7d5d7042;
-    let t_c2ce2beea6 = pre.k_797809a2c7 * t_dda098e95c;
-    let t_eeaaa73f1a = pre.k_245472176b * t_7c720e4ce7;
-    let t_3ebd247843 = t_5470d6e21c + t_a96c03cfa7 + t_c2ce2beea6 + t_eeaaa73f1a;
-    let t_4eabafb0af = t_28e37b45cc * t_3ebd247843;
-    let t_33f1ef3a5a = t_c2c9e06397 * t_de331cf805;
-    let t_0516d3aae8 = pre.k_9972e14940 * t_33f1ef3a5a;
-    let t_4f580dbcbc = t_185ebcf5c8 * t_28e37b45cc;
-    let t_fb2dd685d9 = pre.k_ca102f51b2 * t_4f580dbcbc;
-    let t_bce3b0d658 = t_0516d3aae8 + t_fb2dd685d9;
-    let t_4f658bb303 = t_6bb52f9bc5 * t_bce3b0d658;
-    let t_58c3da85ed = pre.k_027732fe9f * t_bfae35a592 * t_c2c9e06397;
-    let t_4dee761d04 = pre.k_2fc86fc87a * t_344f1174a5;
-    let t_c3630bcc4a = pre.k_4a724cc60e * t_ec854b2772;
-    let t_7efc2bb4f2 = t_4dee761d04 + t_c3630bcc4a;
-    let t_61e06c1d57 = a1 * t_7efc2bb4f2;
-    let t_8535b9509e = pre.k_f18a60c1a8 * t_c2c9e06397 * t_ed4c79fae9;
-    let t_8f7fa310dd = pre.k_09fea8b56d * t_7062ff68c5 * t_c2c9e06397;
-    let t_cf122b2826 = pre.k_be33c227a8 * t_76e5c0ceea * t_c5e49bd303;
-    let t_f5f26e4b1f = t_c212af0e96 * t_c2c9e06397;
-    let t_4eddbeff5a = pre.k_4789be5027 * t_f5f26e4b1f;
-    let t_a7cb6d4a8f = t_28e37b45cc * t_f0ecb1d0a6;
-    let t_ac4dae9c1f = pre.k_59421cfce0 * t_a7cb6d4a8f;
-    let t_5dd80bf380 = t_4eddbeff5a + t_ac4dae9c1f;
-    let t_d397bb29f1 = t_5dd80bf380 * t_6bb1979bc5;
-    let t_d89f2134d4 = t_1864e5cd00 + t_4eabafb0af + t_4f658bb303 + t_58c3da85ed
-        + t_61e06c1d57 + t_8535b9509e + t_8f7fa310dd + t_cf122b2826 + t_d397bb29f1;
-    let t_421fb801e7 = t_d89f2134d4 * xi4;
-    let t_12e0e7e678 = pre.k_c8764e5e91 * t_c40aa387ce * t_f0ecb1d0a6;
-    let t_815c591a30 = pre.k_129a757e16 * t_f0ecb1d0a6;
-    let t_ad46042371 = a0 * pre.k_561a1aae70 * t_f0ecb1d0a6;
-    let t_da21360ed7 = a1 * pre.k_6aa129c3bd * t_f0ecb1d0a6;
-    let t_2430c47220 = t_12e0e7e678 + t_815c591a30 + t_ad46042371 + t_da21360ed7;
-    let t_122723f729 = t_2430c47220 * xi6;
-    let t_587034023b = pre.k_6248e99980 * t_185ebcf5c8;
-    let t_80ea587398 = a0 * pre.k_520c3658f8 * t_185ebcf5c8;
-    let t_8db0154ba9 = a1 * pre.k_7140c5933e * t_185ebcf5c8;
-    let t_b49eb5d5f6 = pre.k_1fdc5f4951 * t_0c7ef1d185;
-    let t_da93ec9512 = pre.k_cdc9a51f3c * t_3e74516916;
-    let t_f5e7d49de1 = t_b49eb5d5f6 + t_da93ec9512;
-    let t_a634af471d = t_f5e7d49de1 * t_fc97bf8cca;
-    let t_b098c0ea20 = pre.k_73fb6bc900 * t_185ebcf5c8 * t_3b3cec8565;
-    let t_98f8a7456c = t_587034023b + t_80ea587398 + t_8db0154ba9 + t_a634af471d
-        + t_b098c0ea20;
-    let t_75d4b63355 = t_98f8a7456c * xi5;
-    let t_c55bf20503 = t_a35ae4f56e * t_de331cf805;
-    let t_3708a4eca6 = pre.k_f69e8528a9 * t_c55bf20503;
-    let t_b637fa1ed1 = t_185ebcf5c8 * t_72f1a8122e;
-    let t_5fc82904c7 = pre.k_59b16be2d4 * t_b637fa1ed1;
-    let t_fa9ace61ff = t_3708a4eca6 + t_5fc82904c7;
-    let t_438e7f2473 = t_fa9ace61ff * t_fca1bf8cca;
-    let t_491440c4ef = a1 * pre.k_e2df9f5156 * t_a35ae4f56e;
-    let t_4a88f8fc70 = pre.k_fb51c6c610 * t_a35ae4f56e;
-    let t_1d8f6832df = t_72f1a8122e * t_c2c9e06397;
-    let t_845eca9776 = pre.k_6924510c99 * t_1d8f6832df;
-    let t_3760bb70a0 = t_28e37b45cc * t_a35ae4f56e;
-    let t_e02ee3edb1 = pre.k_41d32b95b6 * t_3760bb70a0;
-    let t_7c6564b2c0 = t_845eca9776 + t_e02ee3edb1;
-    let t_4ee61724ea = t_7c6564b2c0 * t_fc9e4b8cca;
-    let t_7bfe22c5de = pre.k_b394c30367 * t_976ade9bf5 * t_a35ae4f56e;
-    let t_055abcae57 = t_72f1a8122e * t_f0ecb1d0a6;
-    let t_11058a069f = pre.k_869a4bf795 * t_055abcae57;
-    let t_8c18f7e562 = t_a35ae4f56e * t_c212af0e96;
-    let t_ea78ee0240 = pre.k_eff5015cf9 * t_8c18f7e562;
-    let t_dcbc398940 = t_11058a069f + t_ea78ee0240;
-    let t_cf9bde600c = t_dcbc398940 * t_fc97bf8cca;
-    let t_e29eb4c638 = a0 * pre.k_dc385568ff * t_a35ae4f56e;
-    let t_fea4bf3ba8 = t_438e7f2473 + t_491440c4ef + t_4a88f8fc70 + t_4ee61724ea
-        + t_7bfe22c5de + t_cf9bde600c + t_e29eb4c638;
-    let t_8eb78d0f1c = t_fea4bf3ba8 * xi3;
-    let t_648248badc = pre.k_1aa514a006 * t_a7cb6d4a8f;
-    let t_a2577b6049 = pre.k_bda96c30e6 * t_f5f26e4b1f;
-    let t_a7c7937ed5 = t_648248badc + t_a2577b6049;
-    let t_111c186113 = t_a7c7937ed5 * t_fc97bf8cca;
-    let t_412837738d = pre.k_31fd275254 * t_c2c9e06397;
-    let t_8e5a8ec022 = pre.k_6a1d1ba1fe * t_33f1ef3a5a;
-    let t_dcbb12c802 = pre.k_efbd0ffb3c * t_4f580dbcbc;
-    let t_7b3f9aefc5 = t_8e5a8ec022 + t_dcbb12c802;
-    let t_83faa78a5e = t_7b3f9aefc5 * t_fca1bf8cca;
-    let t_a25d589657 = pre.k_794da9b6b7 * t_99d3f4fe29 * t_c2c9e06397;
-    let t_d3eff48547 = a0 * pre.k_db364cc026 * t_c2c9e06397;
-    let t_d7305b3dad = a1 * pre.k_b4f37a817e * t_c2c9e06397;
-    let t_684d072b66 = t_111c186113 + t_412837738d + t_83faa78a5e + t_a25d589657
-        + t_d3eff48547 + t_d7305b3dad;
-    let t_eeac3ac3bb = t_684d072b66 * xi4;
-    let t_0eedfedf7e = t_122723f729 + t_75d4b63355 + t_8eb78d0f1c + t_eeac3ac3bb;
-    let t_43cc876477 = t_0eedfedf7e * t_8693a5ec29;
+    let t_16958cc81d = pre.k_9a16636162 * t_a35ae4f56e * t_e221affcd3;
+    let t_dda098e95c = a3 * t_f3658f3d18;
+    let t_2823b4b00e = pre.k_70ab5e977a * t_dda098e95c;
+    let t_b7ca6a30e6 = a6 * t_91625b78b5;
+    let t_71d321968c = pre.k_354ec382d8 * t_b7ca6a30e6;
+    let t_7c720e4ce7 = a5 * t_1770def27f;
+    let t_caa7a29b81 = pre.k_f6270e5959 * t_7c720e4ce7;
+    let t_ce7d5d7042 = a4 * t_344f1174a5;
+    let t_ec3be87835 = pre.k_6a2f8f28d2 * t_ce7d5d7042;
+    let t_d9954ec348 = t_2823b4b00e + t_71d321968c + t_caa7a29b81 + t_ec3be87835;
+    let t_93e8a8e680 = t_72f1a8122e * t_d9954ec348;
+    let t_0d3193b346 = pre.k_d7c04e9b92 * t_3760bb70a0;
+    let t_80656b24c2 = pre.k_58be7abe74 * t_1d8f6832df;
+    let t_af6b24f425 = t_0d3193b346 + t_80656b24c2;
+    let t_9c7f2d322a = t_6bb8939bc5 * t_af6b24f425;
+    let t_43bdc1b276 = pre.k_a272aed1a6 * t_c55bf20503;
+    let t_ff9b857c4f = pre.k_3a79e1afa6 * t_b637fa1ed1;
+    let t_783909bd6f = t_43bdc1b276 + t_ff9b857c4f;
+    let t_a47edcaf4d = t_6bb52f9bc5 * t_783909bd6f;
+    let t_b710b71f67 = pre.k_345f7d5052 * t_9452ee3dfa * t_baaa521035;
+    let t_b9e0504922 = pre.k_1685955b16 * t_a35ae4f56e * t_bfae35a592;
+    let t_3ead60669e = pre.k_c403b10b41 * t_f3658f3d18;
+    let t_6fe7ec0328 = pre.k_618cd30063 * t_5dd79aa596;
+    let t_0e1ca97efc = t_3ead60669e + t_6fe7ec0328;
+    let t_c5aee0913c = a1 * t_0e1ca97efc;
+    let t_c73892fce8 = pre.k_3058dbb804 * t_7062ff68c5 * t_a35ae4f56e;
+    let t_44ba984cbb = pre.k_64c78b9585 * t_8c18f7e562;
+    let t_af8e2136c0 = pre.k_3a87ee88d3 * t_055abcae57;
+    let t_ede3dc710c = t_44ba984cbb + t_af8e2136c0;
+    let t_d6b9ccaee4 = t_6bb1979bc5 * t_ede3dc710c;
+    let t_fc52cd35b1 = pre.k_d6093f9e8a * t_a35ae4f56e * t_ed4c79fae9;
+    let t_f4a16be534 = t_16958cc81d + t_93e8a8e680 + t_9c7f2d322a + t_a47edcaf4d
+        + t_b710b71f67 + t_b9e0504922 + t_c5aee0913c + t_c73892fce8 + t_d6b9ccaee4
+        + t_fc52cd35b1;
+    let t_5eb2e4b647 = t_f4a16be534 * xi3;
+    let t_66a3e6eebc = pre.k_d35c121f70 * t_185ebcf5c8 * t_ed4c79fae9;
+    let t_8f3382a955 = pre.k_b4617656b0 * t_c4e881fe92 * t_eac1dac931;
+    let t_9f0703376a = pre.k_af6953d1c7 * t_185ebcf5c8 * t_e221affcd3;
+    let t_c2bb0d50e9 = pre.k_425a3b7c1b * t_185ebcf5c8 * t_bfae35a592;
+    let t_d9ff5dc326 = pre.k_7c7dddd18f * t_185ebcf5c8 * t_7062ff68c5;
+    let t_669f86b7b1 = pre.k_8cfcba4c9e * t_ce7d5d7042;
+    let t_b1901db7f7 = pre.k_18f4397d25 * t_7c720e4ce7;
+    let t_bbbed9c59d = pre.k_581beea6a4 * t_b7ca6a30e6;
+    let t_e6e85bef6b = pre.k_937889bb46 * t_dda098e95c;
+    let t_a8c76ad00f = t_669f86b7b1 + t_b1901db7f7 + t_bbbed9c59d + t_e6e85bef6b;
+    let t_df367cec87 = t_a8c76ad00f * t_de331cf805;
+    let t_881cdc7cd4 = pre.k_728073ea93 * t_4df191593c;
+    let t_d8c93feae3 = pre.k_c1ce88bd77 * t_1770def27f;
+    let t_3ebdbf03de = t_881cdc7cd4 + t_d8c93feae3;
+    let t_f04c7ed2d9 = a1 * t_3ebdbf03de;
+    let t_3bf6f53364 = pre.k_c525811dc3 * t_0c7ef1d185;
+    let t_657c993e67 = pre.k_a3f70356a1 * t_3e74516916;
+    let t_76a168bb36 = t_3bf6f53364 + t_657c993e67;
+    let t_f18f1a835d = t_6bb1979bc5 * t_76a168bb36;
+    let t_c0acd00dbf = t_66a3e6eebc + t_8f3382a955 + t_9f0703376a + t_c2bb0d50e9
+        + t_d9ff5dc326 + t_df367cec87 + t_f04c7ed2d9 + t_f18f1a835d;
+    let t_7944a893a1 = t_c0acd00dbf * xi5;
     let t_23fea88e7e = pre.k_54f2d0651d * t_e5560c2c22;
     let t_2c53de00a0 = pre.k_34f909d786 * t_e234fc1a5a;
     let t_44b2fe0249 = pre.k_62fe781ad6 * t_1784def369;
@@ -34883,63 +36806,52 @@ pub fn parameter_jacobian<T: Real>(
     let t_7469039ff3 = t_23fea88e7e + t_3f7428c6be + t_4b004efae3 + t_8c2f098ea8
         + t_dd177e662d;
     let t_83eefea0d9 = dxi1 * t_7469039ff3;
-    let t_677221d839 = pre.k_a8f532f12e * t_d31620d9bd * t_f0ecb1d0a6;
-    let t_72e6a69e62 = pre.k_c98a42a882 * t_185ebcf5c8 * t_d312c8d9bd;
-    let t_8c33a68775 = pre.k_51ac1960c7 * t_c2c9e06397 * t_d30fa4d9bd;
-    let t_95cb150f76 = pre.k_cc6275ea65 * t_a35ae4f56e * t_d30c3cd9bd;
-    let t_d164a3c6b4 = t_677221d839 + t_72e6a69e62 + t_8c33a68775 + t_95cb150f76;
-    let t_b35a2b0630 = t_609dea5a76 * t_d164a3c6b4;
-    let t_2c2feba683 = pre.k_9f4729593b * t_ed4c79fae9 * t_f0ecb1d0a6;
-    let t_1657445ef8 = pre.k_9ce155254e * t_b7ca6a30e6;
-    let t_c78e2717f0 = pre.k_323b837c50 * t_dda098e95c;
-    let t_f7629c844a = pre.k_7c99c96e08 * t_ce7d5d7042;
-    let t_f89abedb73 = pre.k_8d9208199d * t_7c720e4ce7;
-    let t_d5f180b84f = t_1657445ef8 + t_c78e2717f0 + t_f7629c844a + t_f89abedb73;
-    let t_422aa4e5c3 = t_c212af0e96 * t_d5f180b84f;
-    let t_61a01be8ba = pre.k_f1cda14dec * t_bfae35a592 * t_f0ecb1d0a6;
-    let t_625342b859 = pre.k_97a753d8ce * t_7062ff68c5 * t_f0ecb1d0a6;
-    let t_63173f0f4c = pre.k_a269ec193e * t_e221affcd3 * t_f0ecb1d0a6;
-    let t_c3b1568ce5 = pre.k_df21490c75 * t_49dcff5846 * t_95d6d668a6;
-    let t_312fd12fb5 = pre.k_d017f31d35 * t_3a91e82aa7;
-    let t_d9062ec353 = pre.k_421ac44487 * t_91625b78b5;
-    let t_c59ed605aa = t_312fd12fb5 + t_d9062ec353;
-    let t_fe5bdb680d = a1 * t_c59ed605aa;
-    let t_65d99bc433 = t_2c2feba683 + t_422aa4e5c3 + t_61a01be8ba + t_625342b859
-        + t_63173f0f4c + t_c3b1568ce5 + t_fe5bdb680d;
-    let t_d3f27a871d = t_65d99bc433 * xi6;
-    let t_06a1c77927 = pre.k_70eff6e225 * t_a35ae4f56e * t_bfae35a592;
-    let t_09ba0b483a = pre.k_41e6b7099b * t_a35ae4f56e * t_ed4c79fae9;
-    let t_3d035d615f = pre.k_80eb8d578d * t_c55bf20503;
-    let t_afacc67383 = pre.k_5328a1a375 * t_b637fa1ed1;
-    let t_a0ef29595b = t_3d035d615f + t_afacc67383;
-    let t_1d6eb08372 = t_6bb52f9bc5 * t_a0ef29595b;
-    let t_35fd5c6cda = pre.k_3700a64555 * t_9452ee3dfa * t_baaa521035;
-    let t_337a453151 = pre.k_2b72ef48b3 * t_055abcae57;
-    let t_5057a5349a = pre.k_8d590339a0 * t_8c18f7e562;
-    let t_67b8b1cb37 = t_337a453151 + t_5057a5349a;
-    let t_3866963dcd = t_67b8b1cb37 * t_6bb1979bc5;
-    let t_0a8a4ce69c = pre.k_80bc3f40d3 * t_5dd79aa596;
-    let t_3783e9a3c8 = pre.k_c1c3c18969 * t_f3658f3d18;
-    let t_9f7ddc5a2d = t_0a8a4ce69c + t_3783e9a3c8;
-    let t_8159cce8da = a1 * t_9f7ddc5a2d;
-    let t_172339d30b = pre.k_f5808abbe2 * t_7c720e4ce7;
-    let t_2216fe796b = pre.k_cfb5c8c658 * t_b7ca6a30e6;
-    let t_aa1c90e131 = pre.k_1cba38dd21 * t_ce7d5d7042;
-    let t_b19a0f8642 = pre.k_c9818de63b * t_dda098e95c;
-    let t_c4986ab51b = t_172339d30b + t_2216fe796b + t_aa1c90e131 + t_b19a0f8642;
-    let t_b542ccc64e = t_72f1a8122e * t_c4986ab51b;
-    let t_c9e147cd69 = pre.k_20f4b0fa35 * t_a35ae4f56e * t_e221affcd3;
-    let t_e369620b88 = pre.k_dae44599b9 * t_7062ff68c5 * t_a35ae4f56e;
-    let t_436192e087 = pre.k_c1d3a97da1 * t_3760bb70a0;
-    let t_addf241736 = pre.k_a63e287564 * t_1d8f6832df;
-    let t_66e2c9d1c7 = t_436192e087 + t_addf241736;
-    let t_e69cf22f7e = t_66e2c9d1c7 * t_6bb8939bc5;
-    let t_2ef3d076c8 = t_06a1c77927 + t_09ba0b483a + t_1d6eb08372 + t_35fd5c6cda
-        + t_3866963dcd + t_8159cce8da + t_b542ccc64e + t_c9e147cd69 + t_e369620b88
-        + t_e69cf22f7e;
-    let t_ed3ecec57e = t_2ef3d076c8 * xi3;
-    let t_a457a4b683 = t_066073996f + t_1a88c56291 + t_421fb801e7 + t_43cc876477
-        + t_83eefea0d9 + t_b35a2b0630 + t_d3f27a871d + t_ed3ecec57e;
+    let t_0ee0154c52 = pre.k_af69481377 * t_dda098e95c;
+    let t_44aa1c748a = pre.k_4a076bbb2e * t_b7ca6a30e6;
+    let t_72b6c0bca3 = pre.k_50cba0bb55 * t_ce7d5d7042;
+    let t_8c7eaa9015 = pre.k_055d53e2e6 * t_7c720e4ce7;
+    let t_e7d17a3c6d = t_0ee0154c52 + t_44aa1c748a + t_72b6c0bca3 + t_8c7eaa9015;
+    let t_0f6725df9a = t_28e37b45cc * t_e7d17a3c6d;
+    let t_1079e3ea5a = pre.k_e1bc7e2847 * t_a7cb6d4a8f;
+    let t_203402477c = pre.k_2c614c6908 * t_f5f26e4b1f;
+    let t_e84f2a5bee = t_1079e3ea5a + t_203402477c;
+    let t_2e9e4f93ea = t_6bb1979bc5 * t_e84f2a5bee;
+    let t_5e35601f73 = pre.k_943c139f12 * t_76e5c0ceea * t_c5e49bd303;
+    let t_9b54d0ecf0 = pre.k_b174207e1b * t_4f580dbcbc;
+    let t_f28de155a0 = pre.k_4bf3339250 * t_33f1ef3a5a;
+    let t_2a80621553 = t_9b54d0ecf0 + t_f28de155a0;
+    let t_764f57241d = t_2a80621553 * t_6bb52f9bc5;
+    let t_7b9d77a8f2 = pre.k_9b200609ab * t_344f1174a5;
+    let t_e5a454898d = pre.k_da9269dcbb * t_ec854b2772;
+    let t_73007a16a4 = t_7b9d77a8f2 + t_e5a454898d;
+    let t_76d3b7706e = a1 * t_73007a16a4;
+    let t_93bc8f67ad = pre.k_7398988ad0 * t_c2c9e06397 * t_ed4c79fae9;
+    let t_b6c6c32452 = pre.k_e4f1d2c74b * t_bfae35a592 * t_c2c9e06397;
+    let t_e7044c830a = pre.k_5396af98b6 * t_7062ff68c5 * t_c2c9e06397;
+    let t_edfe05c202 = pre.k_e3b0f4b20e * t_c2c9e06397 * t_e221affcd3;
+    let t_14383d00b2 = t_0f6725df9a + t_2e9e4f93ea + t_5e35601f73 + t_764f57241d
+        + t_76d3b7706e + t_93bc8f67ad + t_b6c6c32452 + t_e7044c830a + t_edfe05c202;
+    let t_e9ad153525 = t_14383d00b2 * xi4;
+    let t_bcb11c9ee1 = pre.k_9db6d940ea * t_91625b78b5;
+    let t_ec8646a32b = pre.k_55c81216fb * t_3a91e82aa7;
+    let t_94277d24b9 = t_bcb11c9ee1 + t_ec8646a32b;
+    let t_0dfb16b21b = a1 * t_94277d24b9;
+    let t_782d6b3501 = pre.k_b43a622d38 * t_dda098e95c;
+    let t_81325abb5d = pre.k_434662e56e * t_b7ca6a30e6;
+    let t_9307317d57 = pre.k_3372a85e8b * t_ce7d5d7042;
+    let t_fdc1bc191c = pre.k_4bd8cf56c8 * t_7c720e4ce7;
+    let t_810ae5ec2e = t_782d6b3501 + t_81325abb5d + t_9307317d57 + t_fdc1bc191c;
+    let t_253d964c10 = t_810ae5ec2e * t_c212af0e96;
+    let t_3dc986bd92 = pre.k_75b6f8aad2 * t_7062ff68c5 * t_f0ecb1d0a6;
+    let t_3fa07bdf15 = pre.k_2654fb5f96 * t_bfae35a592 * t_f0ecb1d0a6;
+    let t_5de3aea46e = pre.k_4a492114c6 * t_e221affcd3 * t_f0ecb1d0a6;
+    let t_6a5e306806 = pre.k_768cbaeb58 * t_49dcff5846 * t_95d6d668a6;
+    let t_8a20c1bc31 = pre.k_c1c461e651 * t_ed4c79fae9 * t_f0ecb1d0a6;
+    let t_9e8315cfb9 = t_0dfb16b21b + t_253d964c10 + t_3dc986bd92 + t_3fa07bdf15
+        + t_5de3aea46e + t_6a5e306806 + t_8a20c1bc31;
+    let t_e9b0df9c7d = t_9e8315cfb9 * xi6;
+    let t_70cd95611c = t_08475fbac9 + t_15f64e6017 + t_1a88c56291 + t_5eb2e4b647
+        + t_7944a893a1 + t_83eefea0d9 + t_e9ad153525 + t_e9b0df9c7d;
     let t_2be041faed = pre.k_c699fbb2cc * t_b82a7230ee;
     let t_4dc00f05fc = pre.k_f196e3b62f * t_540b1ce436;
     let t_8397a371eb = pre.k_97f8acaf6e * t_511e3bff32;
@@ -35078,6 +36990,21 @@ pub fn parameter_jacobian<T: Real>(
     let t_4b20bc2f42 = pre.k_aa6b42f245 + t_d1d8808b3f;
     let t_964a61ad81 = t_34242a668f * t_4b20bc2f42;
     let t_101f52de3e = dxi4 * pre.k_4d8e32e612;
+    let t_06c56f7e4f = pre.k_ce5c222995 * t_1413dd1c3c;
+    let t_d69b03d021 = pre.k_8dc3920245 * t_1413dd1c3c;
+    let t_95b14173d8 = pre.k_841e94b5d9 + t_d69b03d021;
+    let t_07c9848f7b = a1 * t_95b14173d8;
+    let t_3cbb579e77 = pre.k_5524423938 * t_111b00eb73;
+    let t_6944b7d11a = pre.k_6e053c874c * t_879699f583;
+    let t_245824fd1b = pre.k_c6158f0144 * t_1413dd1c3c;
+    let t_b2b7d09e6f = pre.k_d4d6b66705 + t_245824fd1b;
+    let t_7ff18e9e3d = a0 * t_b2b7d09e6f;
+    let t_f3cf88e210 = pre.k_6b47ff4b13 * t_9d8843f17b;
+    let t_f40de9a65c = pre.k_318b6f774a * t_0c88382816;
+    let t_b6c75fa8f5 = pre.k_d91bcf94ed + t_06c56f7e4f + t_07c9848f7b + t_3cbb579e77
+        + t_6944b7d11a + t_7ff18e9e3d + t_f3cf88e210 + t_f40de9a65c;
+    let t_109424b959 = t_8693a5ec29 * t_b6c75fa8f5;
+    let t_1d0399d90d = pre.k_153bcedab1 * t_1413dd1c3c * t_bfae35a592;
     let t_1bb5c82385 = pre.k_878129b2ae * t_1413dd1c3c * t_28d52c0f84;
     let t_1b80179026 = pre.k_dfdd637581 * t_1413dd1c3c * t_57ff7ce83b;
     let t_e212a13617 = pre.h_4de1432c43 * t_511e3bff32;
@@ -35109,9 +37036,10 @@ pub fn parameter_jacobian<T: Real>(
     let t_eb02d0c913 = t_1bb5c82385 + t_37ada68091 + t_6422530206 + t_837e407ed0
         + t_97ef934341 + t_b01023c1cc;
     let t_1e263a227f = dxi2 * t_eb02d0c913;
-    let t_35452d1679 = pre.k_d9fc1d48a9 * t_c621ec0f45;
-    let t_bc43b8a9b7 = pre.k_5de0bfa633 + t_35452d1679;
-    let t_342a10cb27 = a6 * t_bc43b8a9b7;
+    let t_87f92379ad = pre.k_0aea3f7a4f * t_cca6529c58;
+    let t_435ae3acda = pre.k_5de0c2a633 + t_87f92379ad;
+    let t_26f926b28c = a1 * t_435ae3acda;
+    let t_27e9d9523d = pre.k_555a8dab6d * t_1413dd1c3c * t_e221affcd3;
     let t_22b1b28b82 = pre.k_77f2e9b05d * t_2c94d9ad66;
     let t_a9063e5a35 = pre.k_8ed5a64fc0 * t_2ffdc5d8b5;
     let t_6b35b60170 = pre.k_b6fe006277 + t_22b1b28b82 + t_a9063e5a35;
@@ -35133,113 +37061,94 @@ pub fn parameter_jacobian<T: Real>(
     let t_47bf99d63e = t_06f9a41d4e + t_86ca8d6e99;
     let t_3603facf8f = dxi1 * t_47bf99d63e;
     let t_381ab7d931 = dxi3 * pre.k_4d8e31e612;
-    let t_5edb21824c = pre.k_27e23956e8 * t_1413dd1c3c * t_bfae35a592;
-    let t_06c56f7e4f = pre.k_ce5c222995 * t_1413dd1c3c;
-    let t_3cbb579e77 = pre.k_5524423938 * t_111b00eb73;
-    let t_4501bf5e23 = pre.k_96436c3188 * t_1413dd1c3c;
-    let t_3b56e65e84 = pre.k_d4d6b66705 + t_4501bf5e23;
-    let t_3e9050305e = a0 * t_3b56e65e84;
-    let t_6944b7d11a = pre.k_6e053c874c * t_879699f583;
-    let t_5238cad417 = pre.k_7d75ca5424 * t_1413dd1c3c;
-    let t_0f4a126dd6 = pre.k_841e94b5d9 + t_5238cad417;
-    let t_e53b9936fd = a1 * t_0f4a126dd6;
-    let t_f3cf88e210 = pre.k_6b47ff4b13 * t_9d8843f17b;
-    let t_f40de9a65c = pre.k_318b6f774a * t_0c88382816;
-    let t_ef90430852 = pre.k_d91bcf94ed + t_06c56f7e4f + t_3cbb579e77 + t_3e9050305e
-        + t_6944b7d11a + t_e53b9936fd + t_f3cf88e210 + t_f40de9a65c;
-    let t_63e418235f = t_8693a5ec29 * t_ef90430852;
-    let t_2ba823bc02 = pre.k_db4fe6e837 * t_9f3d0fa57c;
-    let t_afbd3fc7a6 = pre.k_d38e1539ad * t_3e6375582b;
-    let t_dfea872a7e = pre.k_c72f67dd97 * t_4ca9ca04d3;
-    let t_eae534b9d1 = pre.k_cd5d4d8c7a * t_baf0d2dcff;
-    let t_d3ae3f797a = t_2ba823bc02 + t_afbd3fc7a6 + t_dfea872a7e + t_eae534b9d1;
-    let t_70857fbde7 = t_511e3bff32 * t_d3ae3f797a;
     let t_76fc255710 = pre.k_e344bc0f95 * xi6;
-    let t_d8db68bf3f = pre.k_9087c47036 * t_1413dd1c3c;
-    let t_54d2e00af9 = pre.k_5b9a5e363e + t_d8db68bf3f;
-    let t_86e2f507c8 = a1 * t_54d2e00af9;
     let t_8729a4ad79 = pre.k_1456abc3dc * xi4;
     let t_93b2e07665 = pre.k_fe52e33fb0 * xi3;
     let t_9df9e3480a = pre.k_5f8570e9a6 * xi5;
-    let t_4640aa21da = t_76fc255710 + t_86e2f507c8 + t_8729a4ad79 + t_93b2e07665
-        + t_9df9e3480a;
-    let t_74182f6865 = t_4640aa21da * t_609dea5a76;
+    let t_4e99b8950a = pre.k_ec6c2254d4 * t_1413dd1c3c;
+    let t_6c5fae5433 = pre.k_5b9a5e363e + t_4e99b8950a;
+    let t_c08652d5cb = a1 * t_6c5fae5433;
+    let t_61e212ca01 = t_76fc255710 + t_8729a4ad79 + t_93b2e07665 + t_9df9e3480a
+        + t_c08652d5cb;
+    let t_41f34ecc85 = t_609dea5a76 * t_61e212ca01;
+    let t_5238f44f58 = pre.k_f4741528f2 * t_7c12ea5be9;
+    let t_590d2bf5a3 = pre.k_813449c439 * t_7f4b9c9c3e;
+    let t_6559a0008d = t_5238f44f58 + t_590d2bf5a3;
+    let t_d065b4d6de = a2 * t_6559a0008d;
+    let t_b08d5620d4 = pre.k_deb73b68ea + t_d065b4d6de;
+    let t_6da4fd0bb6 = t_b08d5620d4 * xi5;
+    let t_d0f39d51fe = pre.k_ec583a6cfc * t_975b136b43;
+    let t_e271caec6c = pre.k_0a751e7066 * t_13aa7a03c6;
+    let t_1fbc5b517f = t_d0f39d51fe + t_e271caec6c;
+    let t_3d0f4130e5 = a2 * t_1fbc5b517f;
+    let t_11e28e640e = pre.k_deb73868ea + t_3d0f4130e5;
+    let t_6f5b7b4be3 = t_11e28e640e * xi6;
+    let t_5d081d17b6 = pre.k_51dfe0601b * t_3232f5d2e1;
+    let t_bace694f8e = pre.k_8957a68f71 * t_6161a8c5da;
+    let t_75e4e89a96 = t_5d081d17b6 + t_bace694f8e;
+    let t_b6f9e05e63 = a2 * t_75e4e89a96;
+    let t_56e14988cd = pre.k_deb73a68ea + t_b6f9e05e63;
+    let t_6f6c4e7d78 = t_56e14988cd * xi4;
     let t_7f0f4988fd = a5 * pre.k_5de0bea633;
-    let t_811a823092 = pre.k_ced685bf52 * t_cca6529c58;
-    let t_0a55b71999 = pre.k_5de0c2a633 + t_811a823092;
-    let t_819fc9f951 = a1 * t_0a55b71999;
     let t_8a0d79c9d7 = a4 * pre.k_5de0bda633;
-    let t_993af3e4f1 = pre.k_41ad4cac2b * t_1413dd1c3c * t_e221affcd3;
-    let t_6abc94a139 = pre.k_f4074546b6 * t_7c12ea5be9;
-    let t_dfeeb1fdca = pre.k_8a750baa85 * t_7f4b9c9c3e;
-    let t_eb34536e14 = t_6abc94a139 + t_dfeeb1fdca;
-    let t_ce837eb4d4 = a2 * t_eb34536e14;
-    let t_1a117fa60d = pre.k_deb73b68ea + t_ce837eb4d4;
-    let t_9bde1ba198 = t_1a117fa60d * xi5;
-    let t_2e7c2c29e6 = pre.k_085a0cdfda * t_975b136b43;
-    let t_7866ba7d2d = pre.k_99cc4a7a99 * t_13aa7a03c6;
-    let t_f67f5097d6 = t_2e7c2c29e6 + t_7866ba7d2d;
-    let t_921435a15c = a2 * t_f67f5097d6;
-    let t_997bd5efd5 = pre.k_deb73868ea + t_921435a15c;
-    let t_af8c4d4555 = t_997bd5efd5 * xi6;
-    let t_9d67456300 = pre.k_c331f84920 * t_6161a8c5da;
-    let t_d31f90bac6 = pre.k_5f5e8ebaa1 * t_3232f5d2e1;
-    let t_92285694d9 = t_9d67456300 + t_d31f90bac6;
-    let t_5fc8a639ba = a2 * t_92285694d9;
-    let t_cfdb1f7b13 = pre.k_deb73a68ea + t_5fc8a639ba;
-    let t_b6eb99742b = t_cfdb1f7b13 * xi4;
+    let t_0e4e861d19 = pre.k_e842167bd1 * t_3e6375582b;
+    let t_513fd84fdf = pre.k_cf1675fb86 * t_4ca9ca04d3;
+    let t_6d4f74b335 = pre.k_22022eb9ab * t_9f3d0fa57c;
+    let t_ffc7630396 = pre.k_1fb126ac33 * t_baf0d2dcff;
+    let t_a25b673db3 = t_0e4e861d19 + t_513fd84fdf + t_6d4f74b335 + t_ffc7630396;
+    let t_c1c2ad808d = t_511e3bff32 * t_a25b673db3;
     let t_c6e904dbbc = dxi6 * pre.k_4d8e34e612;
-    let t_93a08f9fd9 = pre.k_65bae96618 * t_e2c49e5128;
-    let t_c7446e019e = pre.k_04b0b7c286 * t_abc397e802;
-    let t_87fe00a5e3 = t_93a08f9fd9 + t_c7446e019e;
-    let t_8b47c15efe = a2 * t_87fe00a5e3;
-    let t_ac889b3901 = pre.k_deb73568ea + t_8b47c15efe;
-    let t_cc9ae9af00 = t_ac889b3901 * xi3;
     let t_d361c69109 = dxi5 * pre.k_4d8e33e612;
+    let t_92eabf1d58 = pre.k_ac6727b06f * t_abc397e802;
+    let t_f45f9955b5 = pre.k_efda349415 * t_e2c49e5128;
+    let t_ca0ad62ae5 = t_92eabf1d58 + t_f45f9955b5;
+    let t_91bf5c5c29 = a2 * t_ca0ad62ae5;
+    let t_708ea0a9a5 = pre.k_deb73568ea + t_91bf5c5c29;
+    let t_d54f436ac2 = t_708ea0a9a5 * xi3;
+    let t_cc9f2379fe = pre.k_19be08cf61 * t_c621ec0f45;
+    let t_0644f57ec9 = pre.k_5de0bfa633 + t_cc9f2379fe;
+    let t_e11356ed16 = a6 * t_0644f57ec9;
     let t_f05c2ba4c4 = a3 * pre.k_5de0c4a633;
-    let t_3977925fbc = t_101f52de3e + t_1e263a227f + t_342a10cb27 + t_3603facf8f
-        + t_381ab7d931 + t_5edb21824c + t_63e418235f + t_70857fbde7 + t_74182f6865
-        + t_7f0f4988fd + t_819fc9f951 + t_8a0d79c9d7 + t_993af3e4f1 + t_9bde1ba198
-        + t_af8c4d4555 + t_b6eb99742b + t_c6e904dbbc + t_cc9ae9af00 + t_d361c69109
+    let t_0df0165c4b = t_101f52de3e + t_109424b959 + t_1d0399d90d + t_1e263a227f
+        + t_26f926b28c + t_27e9d9523d + t_3603facf8f + t_381ab7d931 + t_41f34ecc85
+        + t_6da4fd0bb6 + t_6f5b7b4be3 + t_6f6c4e7d78 + t_7f0f4988fd + t_8a0d79c9d7
+        + t_c1c2ad808d + t_c6e904dbbc + t_d361c69109 + t_d54f436ac2 + t_e11356ed16
         + t_f05c2ba4c4;
-    let t_41d3bb5412 = pre.k_f6ac9d3d51 * t_7c720e4ce7;
-    let t_5b4a7d5bda = pre.k_cd8817be5e * t_ce7d5d7042;
-    let t_aeba08320b = pre.k_20c0beb545 * t_dda098e95c;
-    let t_dafc0427d3 = pre.k_335b175991 * t_b7ca6a30e6;
-    let t_156a7509db = t_41d3bb5412 + t_5b4a7d5bda + t_aeba08320b + t_dafc0427d3;
-    let t_06610ee7f3 = t_156a7509db * t_511e3bff32;
-    let t_26de26c026 = pre.k_1a92bb7e81 * t_e221affcd3 * t_f3658f3d18;
+    let t_173973586e = pre.k_c35644bb22 * t_dc5cd3cba4;
+    let t_4b0ff2beda = pre.k_acd6261394 * t_69338b9d94;
+    let t_39d379f92b = t_173973586e + t_4b0ff2beda;
+    let t_81eb50f562 = a2 * t_39d379f92b;
+    let t_6455d8a9e0 = pre.k_d80842bf63 + t_81eb50f562;
+    let t_0cc2a39cff = t_6455d8a9e0 * xi6;
+    let t_7b8e0cc9d0 = pre.k_6a4239a89d * t_751fee4d3a;
+    let t_129ebf62d8 = pre.k_8dc341a247 + t_7b8e0cc9d0;
+    let t_25801efb85 = a6 * t_129ebf62d8;
     let t_2adfc7a5df = dxi3 * pre.k_cb34594d43;
     let t_2e9384ee25 = dxi5 * pre.k_cb345f4d43;
-    let t_2f2e07e627 = pre.k_94a70b41bc * t_bfae35a592 * t_f3658f3d18;
+    let t_805a2fc487 = pre.k_bbb42b8260 * t_bafc2e9351;
+    let t_9f675d24e4 = pre.k_cbee9ca000 * t_87859383eb;
+    let t_058fff6381 = t_805a2fc487 + t_9f675d24e4;
+    let t_4baa99e2cd = a2 * t_058fff6381;
+    let t_2bac152b82 = pre.k_d80845bf63 + t_4baa99e2cd;
+    let t_442b391e59 = t_2bac152b82 * xi3;
     let t_48b09417cb = dxi4 * pre.k_cb34604d43;
     let t_520aa094ce = a4 * pre.k_8dc343a247;
-    let t_7d5a19df9c = pre.k_ddbd6f64f1 * t_164e28f82e;
-    let t_f7a0211e64 = pre.k_aa76902c05 * t_28d9e7a0d5;
-    let t_6c551e5be5 = t_7d5a19df9c + t_f7a0211e64;
-    let t_d4c2db7198 = a2 * t_6c551e5be5;
-    let t_b9dcd40b67 = pre.k_d80843bf63 + t_d4c2db7198;
-    let t_572164c660 = t_b9dcd40b67 * xi5;
-    let t_334929f780 = pre.k_d3d89a316a * t_e6966cc8e6;
-    let t_bdee076b93 = pre.k_0541770d8a * t_c82b776944;
-    let t_d4203652b3 = t_334929f780 + t_bdee076b93;
-    let t_a42f37ef3d = a2 * t_d4203652b3;
-    let t_e40118ac70 = pre.k_d80844bf63 + t_a42f37ef3d;
-    let t_65b3c19d5f = t_e40118ac70 * xi4;
     let t_39a323e18f = pre.k_65a825edee * t_5721ac25a9;
     let t_7e1c8eeccc = pre.k_1f596b4fcd * t_f3658f3d18;
     let t_82c4a63e5c = pre.k_e8adafc70a * t_92ce3a195f;
     let t_ab95359419 = pre.k_383fd49b47 * t_e86f7f68dd;
-    let t_65bde040e2 = pre.k_2390c21c74 * t_f3658f3d18;
-    let t_ebced45194 = pre.k_a2b0b166cf + t_65bde040e2;
-    let t_b0965e681e = a0 * t_ebced45194;
     let t_cd2cd8ae5b = pre.k_b14340b226 * t_9999f4659e;
-    let t_62df46bd13 = pre.k_a9ea892cc9 * t_f3658f3d18;
-    let t_3996ee6437 = pre.k_46e5c94bb9 + t_62df46bd13;
-    let t_dafad7244a = a1 * t_3996ee6437;
-    let t_02d204d08a = pre.k_118313e598 + t_39a323e18f + t_7e1c8eeccc + t_82c4a63e5c
-        + t_ab95359419 + t_b0965e681e + t_cd2cd8ae5b + t_dafad7244a;
-    let t_72cb5047a0 = t_02d204d08a * t_8693a5ec29;
+    let t_3eab48bc57 = pre.k_e7c63cbcf3 * t_f3658f3d18;
+    let t_ca917cd86d = pre.k_46e5c94bb9 + t_3eab48bc57;
+    let t_cfdf271686 = a1 * t_ca917cd86d;
+    let t_dacb6f253e = pre.k_094b6dd016 * t_f3658f3d18;
+    let t_f4a2332668 = pre.k_a2b0b166cf + t_dacb6f253e;
+    let t_d68def0140 = a0 * t_f4a2332668;
+    let t_e741f70ce5 = pre.k_118313e598 + t_39a323e18f + t_7e1c8eeccc + t_82c4a63e5c
+        + t_ab95359419 + t_cd2cd8ae5b + t_cfdf271686 + t_d68def0140;
+    let t_5b94588382 = t_8693a5ec29 * t_e741f70ce5;
+    let t_5e04d51f0e = pre.k_7757d3408c * t_e221affcd3 * t_f3658f3d18;
+    let t_785715a381 = pre.k_e633553e21 * t_bfae35a592 * t_f3658f3d18;
     let t_09d50b8da6 = pre.k_ba0979ae78 * t_106d3bf6b6 * t_f3658f3d18;
     let t_107feb0e47 = pre.k_a044c93249 * t_9808b6c99c * t_f3658f3d18;
     let t_1701aa5504 = pre.k_0b4e95c60f * t_68504b8db3;
@@ -35271,28 +37180,15 @@ pub fn parameter_jacobian<T: Real>(
     let t_bfe4cf2914 = t_09d50b8da6 + t_107feb0e47 + t_8c677f1991 + t_b8702fb23c
         + t_ca16598b80 + t_e8790ee7e2;
     let t_8124e35640 = dxi2 * t_bfe4cf2914;
+    let t_69b2e05c2f = pre.k_ab55827406 * t_28d9e7a0d5;
+    let t_dbc19ab08b = pre.k_80dbd095a5 * t_164e28f82e;
+    let t_cdefdbb712 = t_69b2e05c2f + t_dbc19ab08b;
+    let t_5f1dc6953d = a2 * t_cdefdbb712;
+    let t_2be8b21b76 = pre.k_d80843bf63 + t_5f1dc6953d;
+    let t_8bf7bb85b2 = t_2be8b21b76 * xi5;
     let t_95f0b461fb = dxi6 * pre.k_cb345e4d43;
     let t_9b4128aebb = a3 * pre.k_8dc344a247;
-    let t_044fe26fe3 = pre.k_af314f9152 * t_ab82335b28;
-    let t_132bcdaa61 = pre.k_8dc346a247 + t_044fe26fe3;
-    let t_9b60ca6d13 = a1 * t_132bcdaa61;
-    let t_06c6658623 = pre.k_ee3e0eaf51 * xi5;
-    let t_3efbcc9fb3 = pre.k_3c0bc60c4a * t_f3658f3d18;
-    let t_644a65ac70 = pre.k_d740fc56c6 + t_3efbcc9fb3;
-    let t_2e4040984d = a1 * t_644a65ac70;
-    let t_42cd803588 = pre.k_0f297a9718 * xi6;
-    let t_7590acbfa9 = pre.k_68d0619562 * xi4;
-    let t_b92a39ad05 = pre.k_029796025e * xi3;
-    let t_5fa2ec8b47 = t_06c6658623 + t_2e4040984d + t_42cd803588 + t_7590acbfa9
-        + t_b92a39ad05;
-    let t_aec384ab8b = t_5fa2ec8b47 * t_609dea5a76;
     let t_b0fb570128 = a5 * pre.k_8dc342a247;
-    let t_0a016595c4 = pre.k_595f39f865 * t_bafc2e9351;
-    let t_a5d31f957c = pre.k_58491316af * t_87859383eb;
-    let t_d0c15ea5e2 = t_0a016595c4 + t_a5d31f957c;
-    let t_51586eb76f = a2 * t_d0c15ea5e2;
-    let t_79f637d24f = pre.k_d80845bf63 + t_51586eb76f;
-    let t_bee358f0c9 = t_79f637d24f * xi3;
     let t_3552a226f8 = dxi2 * pre.k_3c5e5b2fb1 * t_f3658f3d18;
     let t_b40ee3ec4b = pre.k_3fdd470a88 * t_a6994ca40e;
     let t_b70f455edf = pre.k_6900000370 + t_b40ee3ec4b;
@@ -35313,20 +37209,36 @@ pub fn parameter_jacobian<T: Real>(
     let t_e68b20e295 = dxi1 * t_7efdbf5587;
     let t_e2657ca49b = t_3552a226f8 + t_e68b20e295;
     let t_d6c2a3b3bb = dxi1 * t_e2657ca49b;
-    let t_2f47b05aa2 = pre.k_8d04e16488 * t_69338b9d94;
-    let t_a5d5d96527 = pre.k_6b6f675e0e * t_dc5cd3cba4;
-    let t_c2b35be3a4 = t_2f47b05aa2 + t_a5d5d96527;
-    let t_19f55b71ae = a2 * t_c2b35be3a4;
-    let t_1010df33e3 = pre.k_d80842bf63 + t_19f55b71ae;
-    let t_eed28ba65f = t_1010df33e3 * xi6;
-    let t_524964b8bb = pre.k_cc59bd4c9d * t_751fee4d3a;
-    let t_23186408a8 = pre.k_8dc341a247 + t_524964b8bb;
-    let t_efd6e6cf13 = a6 * t_23186408a8;
-    let t_878028b38c = t_06610ee7f3 + t_26de26c026 + t_2adfc7a5df + t_2e9384ee25
-        + t_2f2e07e627 + t_48b09417cb + t_520aa094ce + t_572164c660 + t_65b3c19d5f
-        + t_72cb5047a0 + t_8124e35640 + t_95f0b461fb + t_9b4128aebb + t_9b60ca6d13
-        + t_aec384ab8b + t_b0fb570128 + t_bee358f0c9 + t_d6c2a3b3bb + t_eed28ba65f
-        + t_efd6e6cf13;
+    let t_84e6ec564b = pre.k_e1a8e42ad0 * t_c82b776944;
+    let t_da34ec1c46 = pre.k_638a0bc645 * t_e6966cc8e6;
+    let t_051bd9f679 = t_84e6ec564b + t_da34ec1c46;
+    let t_de3103afea = a2 * t_051bd9f679;
+    let t_eda54a2911 = pre.k_d80844bf63 + t_de3103afea;
+    let t_dce71914be = t_eda54a2911 * xi4;
+    let t_06c6658623 = pre.k_ee3e0eaf51 * xi5;
+    let t_42cd803588 = pre.k_0f297a9718 * xi6;
+    let t_7590acbfa9 = pre.k_68d0619562 * xi4;
+    let t_b92a39ad05 = pre.k_029796025e * xi3;
+    let t_b754cb57ac = pre.k_3fce297e3e * t_f3658f3d18;
+    let t_7db4937453 = pre.k_d740fc56c6 + t_b754cb57ac;
+    let t_c1defba290 = a1 * t_7db4937453;
+    let t_b5e9117a71 = t_06c6658623 + t_42cd803588 + t_7590acbfa9 + t_b92a39ad05
+        + t_c1defba290;
+    let t_e89036c0ae = t_609dea5a76 * t_b5e9117a71;
+    let t_16a9f8fbd8 = pre.k_4f241b0df4 * t_7c720e4ce7;
+    let t_3ba5475c0f = pre.k_763917500b * t_ce7d5d7042;
+    let t_3ba97e164d = pre.k_6f1b3480ce * t_dda098e95c;
+    let t_b207d91eb9 = pre.k_ce512edb6c * t_b7ca6a30e6;
+    let t_44c0bb93ed = t_16a9f8fbd8 + t_3ba5475c0f + t_3ba97e164d + t_b207d91eb9;
+    let t_e8c119b37a = t_44c0bb93ed * t_511e3bff32;
+    let t_475be6fb61 = pre.k_41cae533d1 * t_ab82335b28;
+    let t_009ca4e13c = pre.k_8dc346a247 + t_475be6fb61;
+    let t_ffcd1363c1 = a1 * t_009ca4e13c;
+    let t_dc0ebfbf79 = t_0cc2a39cff + t_25801efb85 + t_2adfc7a5df + t_2e9384ee25
+        + t_442b391e59 + t_48b09417cb + t_520aa094ce + t_5b94588382 + t_5e04d51f0e
+        + t_785715a381 + t_8124e35640 + t_8bf7bb85b2 + t_95f0b461fb + t_9b4128aebb
+        + t_b0fb570128 + t_d6c2a3b3bb + t_dce71914be + t_e89036c0ae + t_e8c119b37a
+        + t_ffcd1363c1;
     let t_2ea82898c3 = dxi5 * pre.k_a865efcd66;
     let t_73105771d5 = dxi3 * pre.k_a865f5cd66;
     let t_8ae9f992ad = dxi4 * pre.k_a865f0cd66;
@@ -35472,66 +37384,65 @@ pub fn parameter_jacobian<T: Real>(
     let t_4ebfdfdd80 = pre.k_3f04b8b4f5 * t_2f5ada800b;
     let t_66c3d392b8 = pre.k_968967d51d + t_4ebfdfdd80;
     let t_07a46d9398 = t_34242a668f * t_66c3d392b8;
-    let t_3e4668bb51 = pre.k_9f34b92b01 * t_0a006e1e09;
-    let t_65f3c2fc32 = pre.k_ec1be793cd * t_859b69f4bb;
-    let t_a57e173223 = t_3e4668bb51 + t_65f3c2fc32;
-    let t_d60c95ab95 = a2 * t_a57e173223;
-    let t_60584f1260 = pre.k_b14b717b67 + t_d60c95ab95;
-    let t_17f1dbb531 = t_60584f1260 * xi3;
-    let t_080f7c75c4 = pre.k_07fe6dc695 * t_2d878e0c95;
-    let t_6affa6777f = pre.k_c6ec790657 * t_2ace24ba09;
-    let t_6de711c7fa = pre.k_19d46d8eba * t_6cc496a9ba;
-    let t_67672a92bc = pre.k_ccd223ca26 * t_2ace24ba09;
-    let t_eee039d358 = pre.k_a2b847bb21 + t_67672a92bc;
-    let t_7c6fe5f698 = a0 * t_eee039d358;
-    let t_91be3507da = pre.k_3c659976ae * t_599dfa4eaa * t_fca8cb8cca;
-    let t_118a369e3a = pre.k_cfd9b09b92 * t_2ace24ba09;
-    let t_9215982119 = pre.k_f3a75ed9ea + t_118a369e3a;
-    let t_e363db6dfb = a1 * t_9215982119;
-    let t_e69f23b433 = pre.k_35ee38f07d * t_20d078af59;
-    let t_69e0338196 = pre.k_f7e7c13d59 + t_080f7c75c4 + t_6affa6777f + t_6de711c7fa
-        + t_7c6fe5f698 + t_91be3507da + t_e363db6dfb + t_e69f23b433;
-    let t_1e283c51b4 = t_69e0338196 * t_8693a5ec29;
-    let t_1956e63abb = pre.k_e37dac162d * t_9f3d0fa57c;
-    let t_36b639a05f = pre.k_fd92469fdf * t_3e6375582b;
-    let t_3c72f9de6f = pre.k_f21b7cc79c * t_baf0d2dcff;
-    let t_888dce7978 = pre.k_609dc78ae4 * t_4ca9ca04d3;
-    let t_245081b26c = t_1956e63abb + t_36b639a05f + t_3c72f9de6f + t_888dce7978;
-    let t_37d0894d81 = t_245081b26c * t_2f5ada800b;
-    let t_4b096251f3 = dxi5 * pre.k_95477d155b;
-    let t_07c0b6be30 = pre.k_9435ddd62e * t_c73ff77cca;
-    let t_268c3ac415 = pre.k_6e7cb50309 * t_22dafff194;
-    let t_b9e6543f19 = t_07c0b6be30 + t_268c3ac415;
-    let t_52fd8ac5e9 = a2 * t_b9e6543f19;
-    let t_598ef6672a = pre.k_b14b767b67 + t_52fd8ac5e9;
-    let t_509d79db17 = t_598ef6672a * xi6;
-    let t_691f37a494 = pre.k_f1e7febc43 * t_e2ea64c695;
-    let t_2544bca567 = pre.k_45fa96be5f + t_691f37a494;
-    let t_5ea591de0e = a1 * t_2544bca567;
-    let t_7407d4dacf = dxi3 * pre.k_95477f155b;
-    let t_759ba249bb = pre.k_3efa4d43b0 * t_2ace24ba09 * t_7062ff68c5;
-    let t_7998395506 = dxi4 * pre.k_95477e155b;
-    let t_7efb32a1f7 = pre.k_52849191fd * t_2ace24ba09 * t_bfae35a592;
-    let t_60909f40d1 = pre.k_7a2d501646 * t_cc1f02823a;
-    let t_9cc9c794f6 = pre.k_45fa99be5f + t_60909f40d1;
-    let t_83111535b0 = a6 * t_9cc9c794f6;
-    let t_923856afd5 = a5 * pre.k_45fa9abe5f;
+    let t_0b3490b5c5 = pre.k_c39a546afd * t_2ace24ba09 * t_7062ff68c5;
     let t_3170d36a4b = pre.k_05d9e94f91 * xi5;
     let t_3baa9089d1 = pre.k_06aedbb2ab * xi3;
-    let t_e57685c417 = pre.k_01ae104cf2 * t_2ace24ba09;
-    let t_4bab4596ec = pre.k_0db3d30089 + t_e57685c417;
-    let t_4187532fba = a1 * t_4bab4596ec;
     let t_431a29544b = pre.k_440ff6a34f * xi4;
     let t_5794f46948 = pre.k_2a3517d177 * xi6;
-    let t_c77d790a60 = t_3170d36a4b + t_3baa9089d1 + t_4187532fba + t_431a29544b
-        + t_5794f46948;
-    let t_94a1dcb63c = t_609dea5a76 * t_c77d790a60;
-    let t_e8d79a5cb5 = pre.k_ecbcc6884d * t_b501268e60;
-    let t_f07f18fee0 = pre.k_4786d7a738 * t_2f38178609;
-    let t_a3620bc3b0 = t_e8d79a5cb5 + t_f07f18fee0;
-    let t_2e8e851086 = a2 * t_a3620bc3b0;
-    let t_7158952404 = pre.k_b14b787b67 + t_2e8e851086;
-    let t_98761f09af = t_7158952404 * xi4;
+    let t_150735c02a = pre.k_dd9fc9edfc * t_2ace24ba09;
+    let t_8eace3f338 = pre.k_0db3d30089 + t_150735c02a;
+    let t_65b4667954 = a1 * t_8eace3f338;
+    let t_a00264d2c9 = t_3170d36a4b + t_3baa9089d1 + t_431a29544b + t_5794f46948
+        + t_65b4667954;
+    let t_1b038e3b92 = t_609dea5a76 * t_a00264d2c9;
+    let t_ba8d4dba40 = pre.k_f0718f153d * t_cc1f02823a;
+    let t_96e80e01cd = pre.k_45fa99be5f + t_ba8d4dba40;
+    let t_31cd7b9edd = a6 * t_96e80e01cd;
+    let t_0ec8d5cb33 = pre.k_d3d58bf836 * t_859b69f4bb;
+    let t_1b888bad34 = pre.k_8386dc0d0f * t_0a006e1e09;
+    let t_639ad68b7e = t_0ec8d5cb33 + t_1b888bad34;
+    let t_e24da88800 = a2 * t_639ad68b7e;
+    let t_cecc0f904e = pre.k_b14b717b67 + t_e24da88800;
+    let t_40424c72a3 = t_cecc0f904e * xi3;
+    let t_521e1b2943 = pre.k_e87b540aee * t_4669a21e2a;
+    let t_bb95c2f0cd = pre.k_56e359c716 * t_fce108cfa6;
+    let t_3024532474 = t_521e1b2943 + t_bb95c2f0cd;
+    let t_b5dfa93e56 = a2 * t_3024532474;
+    let t_a9c0377213 = pre.k_b14b777b67 + t_b5dfa93e56;
+    let t_424871df67 = t_a9c0377213 * xi5;
+    let t_4b096251f3 = dxi5 * pre.k_95477d155b;
+    let t_6a7667e7d2 = pre.k_62bd4141c4 * t_22dafff194;
+    let t_6e913737b3 = pre.k_2e86f623c2 * t_c73ff77cca;
+    let t_9f961bb2b9 = t_6a7667e7d2 + t_6e913737b3;
+    let t_32beb5a31a = a2 * t_9f961bb2b9;
+    let t_2abb54dbfe = pre.k_b14b767b67 + t_32beb5a31a;
+    let t_5a6daaced1 = t_2abb54dbfe * xi6;
+    let t_2f355f5c0e = pre.k_3fe2a58b14 * t_e2ea64c695;
+    let t_d860f0bb86 = pre.k_45fa96be5f + t_2f355f5c0e;
+    let t_6451393516 = a1 * t_d860f0bb86;
+    let t_7407d4dacf = dxi3 * pre.k_95477f155b;
+    let t_7998395506 = dxi4 * pre.k_95477e155b;
+    let t_60588d8e6c = pre.k_f85ba14577 * t_2f38178609;
+    let t_690e7b9bcc = pre.k_00eb265587 * t_b501268e60;
+    let t_c889297c99 = t_60588d8e6c + t_690e7b9bcc;
+    let t_fd8de8d815 = a2 * t_c889297c99;
+    let t_1838a963c6 = pre.k_b14b787b67 + t_fd8de8d815;
+    let t_79d07dc9c2 = t_1838a963c6 * xi4;
+    let t_923856afd5 = a5 * pre.k_45fa9abe5f;
+    let t_080f7c75c4 = pre.k_07fe6dc695 * t_2d878e0c95;
+    let t_4e72b271f1 = pre.k_2f37defc73 * t_2ace24ba09;
+    let t_c8b09fafeb = pre.k_a2b847bb21 + t_4e72b271f1;
+    let t_0a49ac2b1e = a0 * t_c8b09fafeb;
+    let t_6affa6777f = pre.k_c6ec790657 * t_2ace24ba09;
+    let t_6de711c7fa = pre.k_19d46d8eba * t_6cc496a9ba;
+    let t_91be3507da = pre.k_3c659976ae * t_599dfa4eaa * t_fca8cb8cca;
+    let t_d3a857739b = pre.k_2ad0c972c7 * t_2ace24ba09;
+    let t_70988b3b9a = pre.k_f3a75ed9ea + t_d3a857739b;
+    let t_b0849649fe = a1 * t_70988b3b9a;
+    let t_e69f23b433 = pre.k_35ee38f07d * t_20d078af59;
+    let t_9f4551842d = pre.k_f7e7c13d59 + t_080f7c75c4 + t_0a49ac2b1e + t_6affa6777f
+        + t_6de711c7fa + t_91be3507da + t_b0849649fe + t_e69f23b433;
+    let t_98569cb509 = t_8693a5ec29 * t_9f4551842d;
     let t_cc3ec8c102 = pre.k_063ecac384 * t_d5574fd326;
     let t_ffd5e71957 = pre.k_141be1ae0f + t_cc3ec8c102;
     let t_07b93d1889 = t_ffd5e71957 * xi4;
@@ -35553,12 +37464,6 @@ pub fn parameter_jacobian<T: Real>(
     let t_ffdc09f858 = t_664d3f6021 + t_c559f08f0b;
     let t_98c277c657 = dxi1 * t_ffdc09f858;
     let t_a2ae0dff20 = a3 * pre.k_45fa94be5f;
-    let t_7fd762b945 = pre.k_c3f995597c * t_4669a21e2a;
-    let t_d9159af67d = pre.k_d2cc4e3851 * t_fce108cfa6;
-    let t_82b60546bb = t_7fd762b945 + t_d9159af67d;
-    let t_7413af59ce = a2 * t_82b60546bb;
-    let t_83fbe27a36 = pre.k_b14b777b67 + t_7413af59ce;
-    let t_a8d75b34e2 = t_83fbe27a36 * xi5;
     let t_4094ab2404 = pre.h_3de5c8fdb7 * t_2f5ada800b;
     let t_b93c3a737b = pre.k_120a8006f9 * t_2ace24ba09 * t_57ff7ce83b;
     let t_1027489f01 = t_4094ab2404 + t_b93c3a737b;
@@ -35591,70 +37496,85 @@ pub fn parameter_jacobian<T: Real>(
         + t_f64239faef + t_f980a77fed;
     let t_ad84d021fa = dxi2 * t_67caec6a04;
     let t_ba78f14acc = a4 * pre.k_45fa9bbe5f;
+    let t_0cca71ab1b = pre.k_4a85205f2a * t_9f3d0fa57c;
+    let t_3f30876fee = pre.k_bb73e8aea6 * t_3e6375582b;
+    let t_46b670da74 = pre.k_90e9d4b70c * t_baf0d2dcff;
+    let t_7824c7e108 = pre.k_c6ca878ff5 * t_4ca9ca04d3;
+    let t_522001c6e6 = t_0cca71ab1b + t_3f30876fee + t_46b670da74 + t_7824c7e108;
+    let t_bac4d87adc = t_2f5ada800b * t_522001c6e6;
     let t_ce2aaab736 = dxi6 * pre.k_95477c155b;
-    let t_4d39787360 = t_17f1dbb531 + t_1e283c51b4 + t_37d0894d81 + t_4b096251f3
-        + t_509d79db17 + t_5ea591de0e + t_7407d4dacf + t_759ba249bb + t_7998395506
-        + t_7efb32a1f7 + t_83111535b0 + t_923856afd5 + t_94a1dcb63c + t_98761f09af
-        + t_98c277c657 + t_a2ae0dff20 + t_a8d75b34e2 + t_ad84d021fa + t_ba78f14acc
-        + t_ce2aaab736;
-    let t_17d1b76fa4 = pre.k_3017ff164b * t_cb2b4e1250;
-    let t_7960ccbd76 = pre.k_1a85fb319c * t_e234fc1a5a;
-    let t_50e9891e41 = t_17d1b76fa4 + t_7960ccbd76;
-    let t_d31b067bd0 = a2 * t_50e9891e41;
-    let t_9f53d93850 = pre.k_0ad65666bc + t_d31b067bd0;
-    let t_09efcd5eeb = t_9f53d93850 * xi6;
-    let t_0b981cf056 = pre.k_83abaa62d2 * t_344f1174a5 * t_7062ff68c5;
+    let t_f28221eae4 = pre.k_fbabd6c75e * t_2ace24ba09 * t_bfae35a592;
+    let t_cbb631dc51 = t_0b3490b5c5 + t_1b038e3b92 + t_31cd7b9edd + t_40424c72a3
+        + t_424871df67 + t_4b096251f3 + t_5a6daaced1 + t_6451393516 + t_7407d4dacf
+        + t_7998395506 + t_79d07dc9c2 + t_923856afd5 + t_98569cb509 + t_98c277c657
+        + t_a2ae0dff20 + t_ad84d021fa + t_ba78f14acc + t_bac4d87adc + t_ce2aaab736
+        + t_f28221eae4;
+    let t_0d6bf781d8 = pre.k_b17c2c2b2a * t_344f1174a5 * t_bfae35a592;
+    let t_76bb9463db = pre.k_89e426098c * t_dd53b66b9f;
+    let t_9e3ed048c9 = pre.k_6b932884b6 * t_d9f6c12f7c;
+    let t_0827b0e828 = t_76bb9463db + t_9e3ed048c9;
+    let t_81dd4ba626 = a2 * t_0827b0e828;
+    let t_8f64ff9c90 = pre.k_0ad65b66bc + t_81dd4ba626;
+    let t_12802b81ea = t_8f64ff9c90 * xi3;
+    let t_42ce611873 = pre.k_388cee17de * t_aed107637c;
+    let t_958f7242e0 = pre.k_d501e8d5ef * t_303e634e97;
+    let t_025172b3d6 = t_42ce611873 + t_958f7242e0;
+    let t_dced4fee11 = a2 * t_025172b3d6;
+    let t_1b838162bf = pre.k_0ad65466bc + t_dced4fee11;
+    let t_1561795d5a = t_1b838162bf * xi4;
     let t_27042541fc = dxi6 * pre.k_1fdd98a469;
-    let t_122568a4a8 = pre.k_bd12b4ef44 * t_d9f6c12f7c;
-    let t_5d558891d6 = pre.k_2d05b3c5c6 * t_dd53b66b9f;
-    let t_f16e4e8bf8 = t_122568a4a8 + t_5d558891d6;
-    let t_1c9a875b92 = a2 * t_f16e4e8bf8;
-    let t_a7a19bd5d2 = pre.k_0ad65b66bc + t_1c9a875b92;
-    let t_27783b18a1 = t_a7a19bd5d2 * xi3;
-    let t_286f148199 = pre.k_060befde05 * t_b7ca6a30e6;
-    let t_4c3870cbe6 = pre.k_2722b244a3 * t_ce7d5d7042;
-    let t_7d54da443e = pre.k_bbdc2dd756 * t_dda098e95c;
-    let t_ccddba168e = pre.k_1c57c32623 * t_7c720e4ce7;
-    let t_c6db32a57a = t_286f148199 + t_4c3870cbe6 + t_7d54da443e + t_ccddba168e;
-    let t_2ac2df69ce = t_2f5ada800b * t_c6db32a57a;
     let t_2da3d5dda6 = a3 * pre.k_85ca2fbf7f;
-    let t_cce24148ec = pre.k_79ae375512 * t_ea3d983c78;
-    let t_f4544e95af = pre.k_85ca31bf7f + t_cce24148ec;
-    let t_3a3026b901 = a1 * t_f4544e95af;
+    let t_ca0f077d7b = pre.k_2bfc2be1e0 * t_a4090bfb11;
+    let t_4ac399aa50 = pre.k_85ca32bf7f + t_ca0f077d7b;
+    let t_3dab6201e2 = a6 * t_4ac399aa50;
     let t_0f905db96c = pre.k_b0c0c37cc4 * t_0bbf06129f * t_fca8cb8cca;
     let t_1330c943ee = pre.k_5c101be8c2 * t_344f1174a5;
+    let t_65b68fab03 = pre.k_dee2608b1b * t_344f1174a5;
+    let t_f023b0e8da = pre.k_1c047117db + t_65b68fab03;
+    let t_184b1ed2f4 = a0 * t_f023b0e8da;
     let t_3debb1aaee = pre.k_6d7e0fee99 * t_dff829c92c;
-    let t_2ac9793415 = pre.k_399a461973 * t_344f1174a5;
-    let t_6d9eac2e04 = pre.k_1e70b09540 + t_2ac9793415;
-    let t_48e15eaac0 = a1 * t_6d9eac2e04;
-    let t_47ae9fd98a = pre.k_dcc976a6de * t_344f1174a5;
-    let t_93082fde4a = pre.k_1c047117db + t_47ae9fd98a;
-    let t_5920333cd0 = a0 * t_93082fde4a;
+    let t_3bf6c01e40 = pre.k_485fe8249a * t_344f1174a5;
+    let t_272f83eb31 = pre.k_1e70b09540 + t_3bf6c01e40;
+    let t_5e6bf72e67 = a1 * t_272f83eb31;
     let t_60305e79d1 = pre.k_9f173c9f12 * t_87296eccd3;
     let t_f6f6f13fa2 = pre.k_6e12e08e64 * t_d6dd8ee279;
-    let t_e7e230e2c8 = pre.k_b911a908f2 + t_0f905db96c + t_1330c943ee + t_3debb1aaee
-        + t_48e15eaac0 + t_5920333cd0 + t_60305e79d1 + t_f6f6f13fa2;
-    let t_3d1d36e843 = t_8693a5ec29 * t_e7e230e2c8;
-    let t_0bb28576de = pre.k_be6e527083 * t_303e634e97;
-    let t_eea9846fd9 = pre.k_e2a0ee456a * t_aed107637c;
-    let t_d659c8405e = t_0bb28576de + t_eea9846fd9;
-    let t_e7062bf231 = a2 * t_d659c8405e;
-    let t_6bfb62ffa7 = pre.k_0ad65466bc + t_e7062bf231;
-    let t_65040971c3 = t_6bfb62ffa7 * xi4;
+    let t_3934a67abd = pre.k_b911a908f2 + t_0f905db96c + t_1330c943ee + t_184b1ed2f4
+        + t_3debb1aaee + t_5e6bf72e67 + t_60305e79d1 + t_f6f6f13fa2;
+    let t_444e30bf6a = t_3934a67abd * t_8693a5ec29;
     let t_358d61000b = pre.k_d5f6a91a70 * xi3;
+    let t_dd04d44656 = pre.k_bc7f8d4a9c * t_344f1174a5;
+    let t_c4dd8150cf = pre.k_121d1862ff + t_dd04d44656;
+    let t_721403091f = a1 * t_c4dd8150cf;
     let t_9b39fce4db = pre.k_a2db053f7d * xi4;
     let t_9cf053de6f = pre.k_69f5b20579 * xi6;
     let t_ac4eeeeb7d = pre.k_f234a96ec0 * xi5;
-    let t_7c88865552 = pre.k_2b21902757 * t_344f1174a5;
-    let t_b5cd801230 = pre.k_121d1862ff + t_7c88865552;
-    let t_c7ac19a961 = a1 * t_b5cd801230;
-    let t_a03ecd9445 = t_358d61000b + t_9b39fce4db + t_9cf053de6f + t_ac4eeeeb7d
-        + t_c7ac19a961;
-    let t_737481a7f8 = t_609dea5a76 * t_a03ecd9445;
+    let t_39a3edef93 = t_358d61000b + t_721403091f + t_9b39fce4db + t_9cf053de6f
+        + t_ac4eeeeb7d;
+    let t_547afe94a3 = t_39a3edef93 * t_609dea5a76;
+    let t_4f904634c0 = pre.k_3047b91332 * t_775c74648e;
+    let t_dbd90a58ce = pre.k_59b10a60dc * t_9a7b241a32;
+    let t_a4f0dbadd2 = t_4f904634c0 + t_dbd90a58ce;
+    let t_5a84ee50f2 = a2 * t_a4f0dbadd2;
+    let t_3151b7ba1e = pre.k_0ad65566bc + t_5a84ee50f2;
+    let t_61058a8fdb = t_3151b7ba1e * xi5;
     let t_7a0c6d047e = dxi3 * pre.k_1fdd9da469;
     let t_80c666cbd3 = a4 * pre.k_85ca34bf7f;
+    let t_b6e8de4799 = pre.k_31be98558e * t_ea3d983c78;
+    let t_16ba8af79e = pre.k_85ca31bf7f + t_b6e8de4799;
+    let t_912ff7a90a = a1 * t_16ba8af79e;
     let t_960bdefcbc = dxi4 * pre.k_1fdd9aa469;
-    let t_9a3a0ddc11 = pre.k_e9cc17c54e * t_344f1174a5 * t_bfae35a592;
+    let t_20620c4bef = pre.k_6639b814ab * t_e234fc1a5a;
+    let t_af29e156e5 = pre.k_cc76da60e6 * t_cb2b4e1250;
+    let t_d400c58cf2 = t_20620c4bef + t_af29e156e5;
+    let t_fbff6ae831 = a2 * t_d400c58cf2;
+    let t_f756acc589 = pre.k_0ad65666bc + t_fbff6ae831;
+    let t_a4f8ac540b = t_f756acc589 * xi6;
+    let t_142962304b = pre.k_b85b7ff029 * t_b7ca6a30e6;
+    let t_83aa346c28 = pre.k_96cb26e5e5 * t_7c720e4ce7;
+    let t_a1dd7447d5 = pre.k_e81dcc1f3d * t_ce7d5d7042;
+    let t_cfa9fffb1b = pre.k_ba8997d840 * t_dda098e95c;
+    let t_cf91416269 = t_142962304b + t_83aa346c28 + t_a1dd7447d5 + t_cfa9fffb1b;
+    let t_a8cd215e6d = t_2f5ada800b * t_cf91416269;
     let t_13690afa91 = pre.k_61eed20674 * t_344f1174a5 * t_9808b6c99c;
     let t_339a3d3ae8 = pre.k_d6ff9493d6 * t_344f1174a5 * t_a44801da69;
     let t_0c6ed3a6b4 = pre.k_3817bf7ea4 * t_c4a99696dc;
@@ -35686,9 +37606,6 @@ pub fn parameter_jacobian<T: Real>(
     let t_29e178699e = t_13690afa91 + t_339a3d3ae8 + t_5698572e79 + t_597a114899
         + t_6fa11bdb06 + t_ed8e5a725c;
     let t_b7b9d75238 = dxi2 * t_29e178699e;
-    let t_341e46ab07 = pre.k_418c57dc87 * t_a4090bfb11;
-    let t_e4f81918a0 = pre.k_85ca32bf7f + t_341e46ab07;
-    let t_bf619ff668 = a6 * t_e4f81918a0;
     let t_c66d8bf008 = a5 * pre.k_85ca35bf7f;
     let t_670d5ef230 = pre.k_5020ced537 * t_2f7763f4ca;
     let t_55007e70b5 = pre.k_aa424611b7 + t_670d5ef230;
@@ -35710,18 +37627,13 @@ pub fn parameter_jacobian<T: Real>(
     let t_6927649c6a = dxi2 * pre.k_0e5baa7387 * t_344f1174a5;
     let t_023c3636a2 = t_5216cc72fe + t_6927649c6a;
     let t_c6a0c2c20f = dxi1 * t_023c3636a2;
+    let t_e1b4bafa27 = pre.k_7b0636679c * t_344f1174a5 * t_7062ff68c5;
     let t_ece4bbf397 = dxi5 * pre.k_1fdd9ba469;
-    let t_1986841036 = pre.k_60a5dfea82 * t_9a7b241a32;
-    let t_bf932b993f = pre.k_bc6a68847d * t_775c74648e;
-    let t_4387ed715d = t_1986841036 + t_bf932b993f;
-    let t_065a8e622d = a2 * t_4387ed715d;
-    let t_e3d8233102 = pre.k_0ad65566bc + t_065a8e622d;
-    let t_fed76c24d4 = t_e3d8233102 * xi5;
-    let t_affe2beead = t_09efcd5eeb + t_0b981cf056 + t_27042541fc + t_27783b18a1
-        + t_2ac2df69ce + t_2da3d5dda6 + t_3a3026b901 + t_3d1d36e843 + t_65040971c3
-        + t_737481a7f8 + t_7a0c6d047e + t_80c666cbd3 + t_960bdefcbc + t_9a3a0ddc11
-        + t_b7b9d75238 + t_bf619ff668 + t_c66d8bf008 + t_c6a0c2c20f + t_ece4bbf397
-        + t_fed76c24d4;
+    let t_3be07bcd35 = t_0d6bf781d8 + t_12802b81ea + t_1561795d5a + t_27042541fc
+        + t_2da3d5dda6 + t_3dab6201e2 + t_444e30bf6a + t_547afe94a3 + t_61058a8fdb
+        + t_7a0c6d047e + t_80c666cbd3 + t_912ff7a90a + t_960bdefcbc + t_a4f8ac540b
+        + t_a8cd215e6d + t_b7b9d75238 + t_c66d8bf008 + t_c6a0c2c20f + t_e1b4bafa27
+        + t_ece4bbf397;
     let t_34eed918d9 = dxi5 * pre.k_d4e8d6f242;
     let t_63654db038 = dxi3 * pre.k_d4e8d8f242;
     let t_7fe05ebaa5 = dxi6 * pre.k_d4e8d3f242;
@@ -35868,29 +37780,51 @@ pub fn parameter_jacobian<T: Real>(
     let t_0c84ebeddd = pre.k_1fe4449867 * t_76dd43490b;
     let t_7deaa54d7e = pre.k_c7e9a292ac + t_0c84ebeddd;
     let t_03fcad1f97 = t_34242a668f * t_7deaa54d7e;
+    let t_21f48813a9 = pre.k_cf48525c82 * t_5e84c5bd48;
+    let t_80344814b1 = pre.k_60b330ed54 * t_0ebb9901cf;
+    let t_53fec3d909 = t_21f48813a9 + t_80344814b1;
+    let t_6091849da3 = a2 * t_53fec3d909;
+    let t_269c5ae332 = pre.k_07a05652a2 + t_6091849da3;
+    let t_02d4df1f4f = t_269c5ae332 * xi5;
+    let t_067a15e0f0 = dxi6 * pre.k_585bfdc364;
+    let t_177953f523 = a4 * pre.k_0249b2d8c2;
+    let t_5d467e9e12 = pre.k_0c4c659bb3 * t_4156dfc131;
+    let t_0924d870aa = pre.k_317aabca81 + t_5d467e9e12;
+    let t_0b17873fd6 = a0 * t_0924d870aa;
     let t_1d94ca3481 = pre.k_320cdec67b * t_7e776199e7 * t_fca8cb8cca;
-    let t_1ea45be9c1 = pre.k_b5a4cbaf4f * t_4156dfc131;
-    let t_a302aeeaa3 = pre.k_317aabca81 + t_1ea45be9c1;
-    let t_27ecf6bb3b = a0 * t_a302aeeaa3;
     let t_381b31fc4e = pre.k_d3931b61f1 * t_4156dfc131;
     let t_4ed2e3db6d = pre.k_329274180e * t_3cd6df0566;
     let t_5a1e5efead = pre.k_b9361604ea * t_247a2ea608 * t_fc9e4b8cca;
     let t_72c8a796dd = pre.k_4ea98d856c * t_9866eaceb2;
-    let t_f5f365317b = pre.k_dbccfaae18 * t_4156dfc131;
-    let t_8d026c0eaa = pre.k_ab20e4ba2c + t_f5f365317b;
-    let t_85832b2dcf = a1 * t_8d026c0eaa;
-    let t_184d438cf8 = pre.k_23b1e3cb89 + t_1d94ca3481 + t_27ecf6bb3b + t_381b31fc4e
-        + t_4ed2e3db6d + t_5a1e5efead + t_72c8a796dd + t_85832b2dcf;
-    let t_00533c5635 = t_184d438cf8 * t_8693a5ec29;
-    let t_067a15e0f0 = dxi6 * pre.k_585bfdc364;
-    let t_6f0ced3b7e = pre.k_3fb2063671 * t_33c8d0819a;
-    let t_80e8422b4c = pre.k_10611b2310 * t_de9c672993;
-    let t_a6e42c35cd = t_6f0ced3b7e + t_80e8422b4c;
-    let t_70875192c7 = a2 * t_a6e42c35cd;
-    let t_20816d0489 = pre.k_07a05552a2 + t_70875192c7;
-    let t_0e670e2225 = t_20816d0489 * xi4;
-    let t_177953f523 = a4 * pre.k_0249b2d8c2;
+    let t_de0990397e = pre.k_188b734818 * t_4156dfc131;
+    let t_ca93a3b05b = pre.k_ab20e4ba2c + t_de0990397e;
+    let t_f99b6c55ce = a1 * t_ca93a3b05b;
+    let t_ec3e8cabc1 = pre.k_23b1e3cb89 + t_0b17873fd6 + t_1d94ca3481 + t_381b31fc4e
+        + t_4ed2e3db6d + t_5a1e5efead + t_72c8a796dd + t_f99b6c55ce;
+    let t_2538372b5d = t_8693a5ec29 * t_ec3e8cabc1;
+    let t_1079197a69 = pre.k_36d7164cd5 * t_de9c672993;
+    let t_9ebd94678a = pre.k_429b0e3ba4 * t_33c8d0819a;
+    let t_aeda530768 = t_1079197a69 + t_9ebd94678a;
+    let t_6a040d2d87 = a2 * t_aeda530768;
+    let t_141aefb5c1 = pre.k_07a05552a2 + t_6a040d2d87;
+    let t_2f980f59df = t_141aefb5c1 * xi4;
     let t_374f2062d1 = a3 * pre.k_0249b5d8c2;
+    let t_e82c4c11d5 = pre.k_0cd2d750de * t_97bcf89abd;
+    let t_f1fb61de07 = pre.k_a8210fffd2 * t_36113c1175;
+    let t_ca968bf9b0 = t_e82c4c11d5 + t_f1fb61de07;
+    let t_f7348770b9 = a2 * t_ca968bf9b0;
+    let t_78c27fed62 = pre.k_07a05452a2 + t_f7348770b9;
+    let t_39874a71e9 = t_78c27fed62 * xi3;
+    let t_04aa860443 = pre.k_96950862d5 * xi4;
+    let t_4eea693846 = pre.k_9d44f71fa6 * xi6;
+    let t_7f1321a3b2 = pre.k_86c405fcf6 * xi3;
+    let t_6f80db8a2d = pre.k_24edad0b6d * t_4156dfc131;
+    let t_b57618bad6 = pre.k_8f77818767 + t_6f80db8a2d;
+    let t_d9e3630b9e = a1 * t_b57618bad6;
+    let t_fa4ca678bb = pre.k_b286fcb97d * xi5;
+    let t_8b2dc9c259 = t_04aa860443 + t_4eea693846 + t_7f1321a3b2 + t_d9e3630b9e
+        + t_fa4ca678bb;
+    let t_436fa240d7 = t_609dea5a76 * t_8b2dc9c259;
     let t_46a71bb709 = dxi4 * pre.k_585bffc364;
     let t_4d907328e3 = dxi5 * pre.k_585c00c364;
     let t_b91c09aa85 = pre.k_8839e7517f * t_c18eb11dde;
@@ -35914,38 +37848,20 @@ pub fn parameter_jacobian<T: Real>(
     let t_6deddf93b9 = t_2f169a0e56 + t_3474a87ef4;
     let t_504703adcd = dxi1 * t_6deddf93b9;
     let t_541dd6a2ea = a5 * pre.k_0249b3d8c2;
-    let t_972f173b9f = pre.k_43322eb54a * t_0ebb9901cf;
-    let t_cf48e64b7d = pre.k_1663dee914 * t_5e84c5bd48;
-    let t_637eda9d9a = t_972f173b9f + t_cf48e64b7d;
-    let t_31e5951a00 = a2 * t_637eda9d9a;
-    let t_3c5793fe87 = pre.k_07a05652a2 + t_31e5951a00;
-    let t_553609106b = t_3c5793fe87 * xi5;
-    let t_04aa860443 = pre.k_96950862d5 * xi4;
-    let t_4eea693846 = pre.k_9d44f71fa6 * xi6;
-    let t_7f1321a3b2 = pre.k_86c405fcf6 * xi3;
-    let t_5fd23fd86e = pre.k_72418dead3 * t_4156dfc131;
-    let t_841b28cacd = pre.k_8f77818767 + t_5fd23fd86e;
-    let t_ead3da9e6b = a1 * t_841b28cacd;
-    let t_fa4ca678bb = pre.k_b286fcb97d * xi5;
-    let t_45b385d560 = t_04aa860443 + t_4eea693846 + t_7f1321a3b2 + t_ead3da9e6b
-        + t_fa4ca678bb;
-    let t_81db5e0581 = t_45b385d560 * t_609dea5a76;
+    let t_a8407f9975 = pre.k_c60bdbd380 * t_9d549699b0;
+    let t_46a63e6480 = pre.k_0249b7d8c2 + t_a8407f9975;
+    let t_60760e0122 = a1 * t_46a63e6480;
+    let t_5f30cf7671 = pre.k_96cdbcc8e1 * t_0a520a5206;
+    let t_1cc8949270 = pre.k_0249b0d8c2 + t_5f30cf7671;
+    let t_7884cb4ccc = a6 * t_1cc8949270;
+    let t_88fa38e066 = pre.k_526a513c59 * t_4156dfc131 * t_7062ff68c5;
     let t_8e8b69ad03 = dxi3 * pre.k_585bfac364;
-    let t_c648d7bdf9 = pre.k_277320e22f * t_9d549699b0;
-    let t_4a351acbbc = pre.k_0249b7d8c2 + t_c648d7bdf9;
-    let t_a1e808f07f = a1 * t_4a351acbbc;
-    let t_3caa25bb7e = pre.k_3f0bb6da0c * t_36113c1175;
-    let t_8f5cee2a59 = pre.k_ef51d518d5 * t_97bcf89abd;
-    let t_22c92d9ba7 = t_3caa25bb7e + t_8f5cee2a59;
-    let t_092f5a18b7 = a2 * t_22c92d9ba7;
-    let t_9c19d3715e = pre.k_07a05452a2 + t_092f5a18b7;
-    let t_b6db50e0a2 = t_9c19d3715e * xi3;
-    let t_73a76e2b8c = pre.k_68c82ea317 * t_e7e25a1035;
-    let t_ff7caa2a0a = pre.k_9f8d5ff692 * t_e79b60900b;
-    let t_60a4d4f302 = t_73a76e2b8c + t_ff7caa2a0a;
-    let t_fee9650df9 = a2 * t_60a4d4f302;
-    let t_fec3d75335 = pre.k_07a05752a2 + t_fee9650df9;
-    let t_bf44681563 = t_fec3d75335 * xi6;
+    let t_6c66fa8bda = pre.k_d482725d39 * t_baf0d2dcff;
+    let t_9237d610b4 = pre.k_6e0b20b412 * t_9f3d0fa57c;
+    let t_b1c768764b = pre.k_4a90131bcd * t_4ca9ca04d3;
+    let t_cd59286111 = pre.k_2a8a5b492f * t_3e6375582b;
+    let t_e92af84c30 = t_6c66fa8bda + t_9237d610b4 + t_b1c768764b + t_cd59286111;
+    let t_c00cc08f27 = t_76dd43490b * t_e92af84c30;
     let t_0fa95d85f6 = pre.k_5feeacf18c * t_4156dfc131 * t_9808b6c99c;
     let t_13d3e08a52 = pre.k_974bb3a085 * t_106d3bf6b6 * t_4156dfc131;
     let t_0401c2cdb7 = pre.k_cab04a092d * t_80fdbafcbc;
@@ -35977,56 +37893,63 @@ pub fn parameter_jacobian<T: Real>(
     let t_b21a6253e2 = t_0fa95d85f6 + t_13d3e08a52 + t_729f967fc5 + t_94e41a5cc7
         + t_c0d66f1d93 + t_cf26ae5191;
     let t_c1f52235f5 = dxi2 * t_b21a6253e2;
-    let t_9e914b665e = pre.k_effbd563c3 * t_0a520a5206;
-    let t_7a76671419 = pre.k_0249b0d8c2 + t_9e914b665e;
-    let t_ca14f4a489 = a6 * t_7a76671419;
-    let t_e05fd2fcb3 = pre.k_03c6486c34 * t_4156dfc131 * t_7062ff68c5;
-    let t_f23e5ae272 = pre.k_c0d1cfc5dc * t_4156dfc131 * t_e221affcd3;
-    let t_204239950a = pre.k_15394c8d76 * t_baf0d2dcff;
-    let t_828dd482ec = pre.k_5489922e7c * t_4ca9ca04d3;
-    let t_d5e4edd362 = pre.k_45bb525d76 * t_9f3d0fa57c;
-    let t_f7e78842dc = pre.k_46f2f94210 * t_3e6375582b;
-    let t_a60c6ef69e = t_204239950a + t_828dd482ec + t_d5e4edd362 + t_f7e78842dc;
-    let t_f2838c6aa9 = t_76dd43490b * t_a60c6ef69e;
-    let t_550f2d001b = t_00533c5635 + t_067a15e0f0 + t_0e670e2225 + t_177953f523
-        + t_374f2062d1 + t_46a71bb709 + t_4d907328e3 + t_504703adcd + t_541dd6a2ea
-        + t_553609106b + t_81db5e0581 + t_8e8b69ad03 + t_a1e808f07f + t_b6db50e0a2
-        + t_bf44681563 + t_c1f52235f5 + t_ca14f4a489 + t_e05fd2fcb3 + t_f23e5ae272
-        + t_f2838c6aa9;
+    let t_d30a750e7a = pre.k_26d4b9be10 * t_4156dfc131 * t_e221affcd3;
+    let t_455c20c143 = pre.k_5d08bae1d2 * t_e7e25a1035;
+    let t_c7009e5cc0 = pre.k_dcaea4021e * t_e79b60900b;
+    let t_6e11bcb14d = t_455c20c143 + t_c7009e5cc0;
+    let t_c1b636e1ea = a2 * t_6e11bcb14d;
+    let t_9d8a72f5e5 = pre.k_07a05752a2 + t_c1b636e1ea;
+    let t_f46f1f2931 = t_9d8a72f5e5 * xi6;
+    let t_11e30a6ed4 = t_02d4df1f4f + t_067a15e0f0 + t_177953f523 + t_2538372b5d
+        + t_2f980f59df + t_374f2062d1 + t_39874a71e9 + t_436fa240d7 + t_46a71bb709
+        + t_4d907328e3 + t_504703adcd + t_541dd6a2ea + t_60760e0122 + t_7884cb4ccc
+        + t_88fa38e066 + t_8e8b69ad03 + t_c00cc08f27 + t_c1f52235f5 + t_d30a750e7a
+        + t_f46f1f2931;
     let t_1ece09c3c6 = dxi5 * pre.k_d23f001c01;
-    let t_1f18ad95a2 = pre.k_94c029eb76 * t_1770def27f * t_7062ff68c5;
-    let t_763fb63177 = pre.k_cc38b34956 * t_7281daccde;
-    let t_a86a1a54ca = pre.k_681b0416f1 * t_0db13442f8;
-    let t_0eb02cd54b = t_763fb63177 + t_a86a1a54ca;
-    let t_fbad080f0c = a2 * t_0eb02cd54b;
-    let t_ea94e3e0c1 = pre.k_36536652cf + t_fbad080f0c;
-    let t_2bb22ff084 = t_ea94e3e0c1 * xi4;
-    let t_11129151ee = pre.k_9d9ca19590 * t_17d9ab3c72;
-    let t_ff00270882 = pre.k_389c80486e * t_fe5c4ebc58;
-    let t_e7995a387b = t_11129151ee + t_ff00270882;
-    let t_8a3d0b7871 = a2 * t_e7995a387b;
-    let t_16134106d4 = pre.k_36536b52cf + t_8a3d0b7871;
-    let t_30dfdcac8e = t_16134106d4 * xi3;
     let t_350522a960 = dxi4 * pre.k_d23f011c01;
-    let t_621048cf41 = pre.k_46226ef611 * t_4bc96df79c;
-    let t_b99b783501 = pre.k_612608d959 + t_621048cf41;
-    let t_38c2001bc2 = a1 * t_b99b783501;
-    let t_3c7178f1aa = pre.k_7f4406cdf2 * t_1770def27f * t_e221affcd3;
+    let t_597e44c48e = pre.k_2acc8434fd * t_bb9bd81b19;
+    let t_5f45c0b0c2 = pre.k_f9eb8599c9 * t_f15a398e61;
+    let t_fd651ad070 = t_597e44c48e + t_5f45c0b0c2;
+    let t_46efa64ba2 = a2 * t_fd651ad070;
+    let t_de9747ccc0 = pre.k_36536852cf + t_46efa64ba2;
+    let t_37063e07dc = t_de9747ccc0 * xi6;
+    let t_1300fedc07 = pre.k_f2169f5471 * xi3;
+    let t_76a01f7039 = pre.k_f63f710f01 * xi5;
+    let t_7eeb6dd82c = pre.k_ebde6578b9 * xi4;
+    let t_23c257197c = pre.k_9e84a0e1e7 * t_1770def27f;
+    let t_a7d75cffe0 = pre.k_86e94d627f + t_23c257197c;
+    let t_912e846742 = a1 * t_a7d75cffe0;
+    let t_9eb178e478 = pre.k_2843544ab6 * xi6;
+    let t_95148676c9 = t_1300fedc07 + t_76a01f7039 + t_7eeb6dd82c + t_912e846742
+        + t_9eb178e478;
+    let t_3722985725 = t_609dea5a76 * t_95148676c9;
     let t_521b4d5482 = a3 * pre.k_61260ad959;
+    let t_2e717d3cdd = pre.k_b769572792 * t_7281daccde;
+    let t_cbc708d328 = pre.k_b9d6105b94 * t_0db13442f8;
+    let t_82341c587e = t_2e717d3cdd + t_cbc708d328;
+    let t_f11c697c7e = a2 * t_82341c587e;
+    let t_7276b7f1a0 = pre.k_36536652cf + t_f11c697c7e;
+    let t_529e462095 = t_7276b7f1a0 * xi4;
+    let t_17116caacd = pre.k_3790e506f2 * t_b0189df3a9;
+    let t_472a1f2382 = pre.k_f521aca280 * t_1770def27f;
+    let t_e3bc997a4d = pre.k_ae502f5409 * t_1770def27f;
+    let t_a8afda33a4 = pre.k_a6261c0cd6 + t_e3bc997a4d;
+    let t_70be37fa55 = a0 * t_a8afda33a4;
+    let t_79714ebc80 = pre.k_5cc1a09327 * t_da1fc2381b * t_fca8cb8cca;
+    let t_402fe175de = pre.k_d6ae298131 * t_1770def27f;
+    let t_13e9a945cf = pre.k_ef982351fe + t_402fe175de;
+    let t_baecc33a9a = a1 * t_13e9a945cf;
+    let t_d24969acf9 = pre.k_2f41c5ff15 * t_6106fea840 * t_fc9e4b8cca;
+    let t_dc0e36b9b8 = pre.k_fb06267a11 * t_6d9c34347a;
+    let t_20ce83bd34 = pre.k_38247d0485 + t_17116caacd + t_472a1f2382 + t_70be37fa55
+        + t_79714ebc80 + t_baecc33a9a + t_d24969acf9 + t_dc0e36b9b8;
+    let t_57feae9284 = t_20ce83bd34 * t_8693a5ec29;
     let t_652218a203 = dxi3 * pre.k_d23f061c01;
-    let t_2d319be742 = pre.k_0bd41231b3 * t_f15a398e61;
-    let t_cc66177bb1 = pre.k_a804a2b5f8 * t_bb9bd81b19;
-    let t_969e183432 = t_2d319be742 + t_cc66177bb1;
-    let t_c83bae13fb = a2 * t_969e183432;
-    let t_5c1ce042ab = pre.k_36536852cf + t_c83bae13fb;
-    let t_6acfe31b38 = t_5c1ce042ab * xi6;
+    let t_6d7bf1b935 = pre.k_49c94cdece * t_1770def27f * t_e221affcd3;
     let t_71dfc7998a = dxi6 * pre.k_d23f031c01;
-    let t_c3601c08d5 = pre.k_8ce54b5d51 * t_f13ce96df5;
-    let t_f5811ca185 = pre.k_a56804bc0b * t_aebe153c4d;
-    let t_638757f86f = t_c3601c08d5 + t_f5811ca185;
-    let t_3a4c28f0b9 = a2 * t_638757f86f;
-    let t_8975e8161f = pre.k_36536552cf + t_3a4c28f0b9;
-    let t_78d2d0f6a1 = t_8975e8161f * xi5;
+    let t_f4924346b8 = pre.k_7bd072bd43 * t_c07ae32088;
+    let t_b03793fe48 = pre.k_61260fd959 + t_f4924346b8;
+    let t_74c36e5f17 = a6 * t_b03793fe48;
     let t_3d899baac0 = pre.k_aeb6db49b9 * t_1770def27f * t_28d52c0f84;
     let t_1306ba9cbc = pre.k_1a80ee89ed * t_1770def27f * t_7f7d139370;
     let t_ad1a19ea79 = pre.k_55b7eafe6d * t_0a07ed163a * t_76dd43490b;
@@ -36058,13 +37981,22 @@ pub fn parameter_jacobian<T: Real>(
     let t_a3631965de = t_3d899baac0 + t_55f56e2fd3 + t_7789735e00 + t_a3c0fde1a7
         + t_d116da783c + t_e35a07bcf2;
     let t_7bab8c430f = dxi2 * t_a3631965de;
+    let t_85057eef34 = pre.k_ae4bea7280 * t_4bc96df79c;
+    let t_3a996c0345 = pre.k_612608d959 + t_85057eef34;
+    let t_80390d1bdb = a1 * t_3a996c0345;
     let t_804d1da4a8 = a4 * pre.k_61260dd959;
-    let t_6f9af111a4 = pre.k_2d6bf22937 * t_ce7d5d7042;
-    let t_9b65a375e4 = pre.k_cf06641b10 * t_b7ca6a30e6;
-    let t_b331abed97 = pre.k_ab6e03d311 * t_7c720e4ce7;
-    let t_ddf0fa584a = pre.k_26cbafca28 * t_dda098e95c;
-    let t_71ce0e4da3 = t_6f9af111a4 + t_9b65a375e4 + t_b331abed97 + t_ddf0fa584a;
-    let t_846d27e953 = t_71ce0e4da3 * t_76dd43490b;
+    let t_cf0743a7cf = pre.k_174360b86a * t_fe5c4ebc58;
+    let t_f782008b4e = pre.k_fff1931f8c * t_17d9ab3c72;
+    let t_6809ee1ff4 = t_cf0743a7cf + t_f782008b4e;
+    let t_caf46137ad = a2 * t_6809ee1ff4;
+    let t_219dfda5b4 = pre.k_36536b52cf + t_caf46137ad;
+    let t_8aa5387f90 = t_219dfda5b4 * xi3;
+    let t_7a4bfecf20 = pre.k_488665ecbf * t_aebe153c4d;
+    let t_e574e26a5a = pre.k_3a7bdd3c5e * t_f13ce96df5;
+    let t_74d31d7f99 = t_7a4bfecf20 + t_e574e26a5a;
+    let t_0d4047987c = a2 * t_74d31d7f99;
+    let t_0dacc39ef3 = pre.k_36536552cf + t_0d4047987c;
+    let t_9bbbc84598 = t_0dacc39ef3 * xi5;
     let t_2609395c74 = dxi2 * pre.k_3aa8f29267 * t_1770def27f;
     let t_c8c9c419cf = pre.k_b8fd3a372c * t_20f0ba4bb5;
     let t_d33d3bf43b = pre.k_cf1f7feeb4 * t_30b6cdc42d;
@@ -36085,39 +38017,19 @@ pub fn parameter_jacobian<T: Real>(
     let t_e90102633f = dxi1 * t_9073530528;
     let t_449339f764 = t_2609395c74 + t_e90102633f;
     let t_a2cf0e0d9f = dxi1 * t_449339f764;
-    let t_17116caacd = pre.k_3790e506f2 * t_b0189df3a9;
-    let t_472a1f2382 = pre.k_f521aca280 * t_1770def27f;
-    let t_79714ebc80 = pre.k_5cc1a09327 * t_da1fc2381b * t_fca8cb8cca;
-    let t_bd3e86ec5d = pre.k_491a7460c1 * t_1770def27f;
-    let t_c26b8cf42d = pre.k_a6261c0cd6 + t_bd3e86ec5d;
-    let t_a0e92c5def = a0 * t_c26b8cf42d;
-    let t_bd8572c563 = pre.k_d1d17ff404 * t_1770def27f;
-    let t_c7179dad13 = pre.k_ef982351fe + t_bd8572c563;
-    let t_d174b3e42e = a1 * t_c7179dad13;
-    let t_d24969acf9 = pre.k_2f41c5ff15 * t_6106fea840 * t_fc9e4b8cca;
-    let t_dc0e36b9b8 = pre.k_fb06267a11 * t_6d9c34347a;
-    let t_5a82f7098e = pre.k_38247d0485 + t_17116caacd + t_472a1f2382 + t_79714ebc80
-        + t_a0e92c5def + t_d174b3e42e + t_d24969acf9 + t_dc0e36b9b8;
-    let t_cc2663683e = t_5a82f7098e * t_8693a5ec29;
+    let t_cd92b94fbb = pre.k_749ca31101 * t_1770def27f * t_7062ff68c5;
     let t_ce14406d33 = a5 * pre.k_61260cd959;
-    let t_7521c88e8a = pre.k_77515ec126 * t_c07ae32088;
-    let t_8a5ddbfe81 = pre.k_61260fd959 + t_7521c88e8a;
-    let t_de12814d2c = a6 * t_8a5ddbfe81;
-    let t_1300fedc07 = pre.k_f2169f5471 * xi3;
-    let t_4b994eee90 = pre.k_5a5631cfeb * t_1770def27f;
-    let t_5d404a8039 = pre.k_86e94d627f + t_4b994eee90;
-    let t_49edda3313 = a1 * t_5d404a8039;
-    let t_76a01f7039 = pre.k_f63f710f01 * xi5;
-    let t_7eeb6dd82c = pre.k_ebde6578b9 * xi4;
-    let t_9eb178e478 = pre.k_2843544ab6 * xi6;
-    let t_a6b5ea3446 = t_1300fedc07 + t_49edda3313 + t_76a01f7039 + t_7eeb6dd82c
-        + t_9eb178e478;
-    let t_ee47d85bb4 = t_609dea5a76 * t_a6b5ea3446;
-    let t_f97c27f930 = t_1ece09c3c6 + t_1f18ad95a2 + t_2bb22ff084 + t_30dfdcac8e
-        + t_350522a960 + t_38c2001bc2 + t_3c7178f1aa + t_521b4d5482 + t_652218a203
-        + t_6acfe31b38 + t_71dfc7998a + t_78d2d0f6a1 + t_7bab8c430f + t_804d1da4a8
-        + t_846d27e953 + t_a2cf0e0d9f + t_cc2663683e + t_ce14406d33 + t_de12814d2c
-        + t_ee47d85bb4;
+    let t_4313836e59 = pre.k_f0d2dd7844 * t_ce7d5d7042;
+    let t_5a3fd37f44 = pre.k_2f212534e8 * t_dda098e95c;
+    let t_680f2ee064 = pre.k_0e6b449f56 * t_7c720e4ce7;
+    let t_c0d0441b76 = pre.k_19c6ac3441 * t_b7ca6a30e6;
+    let t_3670cbaa7d = t_4313836e59 + t_5a3fd37f44 + t_680f2ee064 + t_c0d0441b76;
+    let t_f8f7bbe74b = t_3670cbaa7d * t_76dd43490b;
+    let t_5475d4a80c = t_1ece09c3c6 + t_350522a960 + t_37063e07dc + t_3722985725
+        + t_521b4d5482 + t_529e462095 + t_57feae9284 + t_652218a203 + t_6d7bf1b935
+        + t_71dfc7998a + t_74c36e5f17 + t_7bab8c430f + t_80390d1bdb + t_804d1da4a8
+        + t_8aa5387f90 + t_9bbbc84598 + t_a2cf0e0d9f + t_cd92b94fbb + t_ce14406d33
+        + t_f8f7bbe74b;
     let t_6b86764d10 = dxi3 * pre.k_923a6f2ab6;
     let t_8a3b24b28a = dxi5 * pre.k_923a752ab6;
     let t_a656acb307 = dxi6 * pre.k_923a742ab6;
@@ -36270,21 +38182,20 @@ pub fn parameter_jacobian<T: Real>(
     let t_ad9d5485f3 = pre.k_948e588d1a * t_9aa300e6b8;
     let t_707a0ae223 = pre.k_a2258ed751 + t_ad9d5485f3;
     let t_4d624bc036 = t_34242a668f * t_707a0ae223;
-    let t_00c66421bc = pre.k_f913c81743 * t_e1ccaaba11 * t_e221affcd3;
-    let t_624a528ec6 = pre.k_ddebd74905 * t_123ace4900;
-    let t_f6beb2a4a8 = pre.k_b7c2af8deb * t_14a9ed01e8;
-    let t_e1c3c97fe6 = t_624a528ec6 + t_f6beb2a4a8;
-    let t_94ca0d182e = a2 * t_e1c3c97fe6;
-    let t_6e86d535c7 = pre.k_73a7826119 + t_94ca0d182e;
-    let t_015b101429 = t_6e86d535c7 * xi6;
-    let t_0149e29b4b = pre.k_ffd324698e * t_b826b49945;
-    let t_9a677e182e = pre.k_1d12b8d746 * t_9e1dea1aaf;
-    let t_7f7070f93f = t_0149e29b4b + t_9a677e182e;
-    let t_bd71d83fa6 = a2 * t_7f7070f93f;
-    let t_d405388b98 = pre.k_73a7806119 + t_bd71d83fa6;
-    let t_0c1173cddc = t_d405388b98 * xi4;
     let t_0e3d9119c8 = dxi6 * pre.k_bc80c521f9;
-    let t_17613f85bb = pre.k_d2d523ad6f * t_7062ff68c5 * t_e1ccaaba11;
+    let t_26fa8cad6d = pre.k_928701296c * t_9045a31aaf;
+    let t_7c64443f1a = pre.k_ae5faeb980 * t_54df40c6c1;
+    let t_c8ea64ff0d = t_26fa8cad6d + t_7c64443f1a;
+    let t_6d59cf932a = a2 * t_c8ea64ff0d;
+    let t_67c82a5aa3 = pre.k_73a77f6119 + t_6d59cf932a;
+    let t_241883f622 = t_67c82a5aa3 * xi5;
+    let t_3a762238b7 = pre.k_0835f116db * t_1a7e19d238;
+    let t_2e72f388a9 = pre.k_7d1d709b00 + t_3a762238b7;
+    let t_24510384fb = a1 * t_2e72f388a9;
+    let t_2560cd57a3 = pre.k_00284417e8 * t_7062ff68c5 * t_e1ccaaba11;
+    let t_054b177824 = pre.k_eee62d3b90 * t_c621ec0f45;
+    let t_0cd6ed7254 = pre.k_7d1d729b00 + t_054b177824;
+    let t_379b7a949d = a3 * t_0cd6ed7254;
     let t_0a2ac430be = dxi2 * pre.k_c25656804d * t_e1ccaaba11;
     let t_056582d9d4 = pre.k_7fd1c8e8a4 * t_c621ec0f45;
     let t_6243a0592f = pre.k_31f1ba60a3 * t_00f2bd3da9;
@@ -36305,7 +38216,17 @@ pub fn parameter_jacobian<T: Real>(
     let t_ba166d98f0 = dxi1 * t_c3a2fa050f;
     let t_33dcd90120 = t_0a2ac430be + t_ba166d98f0;
     let t_3a3ccd6c8b = dxi1 * t_33dcd90120;
-    let t_6050a1bc36 = pre.k_64b0927e0c * t_bfae35a592 * t_e1ccaaba11;
+    let t_69564a5445 = pre.k_8e5b35884c * t_bfae35a592 * t_e1ccaaba11;
+    let t_0ea30fbe10 = pre.k_bac6663e40 * t_4a1c235f9c;
+    let t_0fda9dc7b8 = pre.k_119e5376a6 * t_18d1d98abe * t_fca1bf8cca;
+    let t_5662e6ae82 = pre.k_98c9fdcf77 * t_e9163106c3 * t_fca8cb8cca;
+    let t_60f0c6f358 = pre.k_ffd2440c33 * t_05e5f5d558 * t_fc9e4b8cca;
+    let t_8a56252bc5 = pre.k_4867108db1 * t_dd1fcf72d3;
+    let t_ab88993256 = pre.k_5841eea435 * t_2bf3d32d0c;
+    let t_e0c4304125 = pre.k_8b9038d1ad * t_e1ccaaba11;
+    let t_9b1f986a40 = t_0ea30fbe10 + t_0fda9dc7b8 + t_5662e6ae82 + t_60f0c6f358
+        + t_8a56252bc5 + t_ab88993256 + t_e0c4304125;
+    let t_6bc04c1eaf = t_8693a5ec29 * t_9b1f986a40;
     let t_2f18b1e134 = pre.k_b5b4bc4183 * t_16130176ae * t_9aa300e6b8;
     let t_4b528c7bce = pre.k_a2feff4423 * t_28d52c0f84 * t_e1ccaaba11;
     let t_77d7bfba74 = pre.k_34e0b04ffd * t_9aa300e6b8 * t_b21583e503;
@@ -36335,109 +38256,97 @@ pub fn parameter_jacobian<T: Real>(
     let t_8b86964254 = t_2f18b1e134 + t_4b528c7bce + t_77d7bfba74 + t_83fed98175
         + t_b076f34b45 + t_ba917010a7 + t_bc908b85d4 + t_cac34b164b + t_d1fd03e799;
     let t_6ffd38768b = dxi2 * t_8b86964254;
-    let t_8bd679981b = pre.k_01800fdfa5 * t_9045a31aaf;
-    let t_fd554d7d23 = pre.k_ddcc000cf1 * t_54df40c6c1;
-    let t_77673b1a5c = t_8bd679981b + t_fd554d7d23;
-    let t_acc64aefad = a2 * t_77673b1a5c;
-    let t_263de305b6 = pre.k_73a77f6119 + t_acc64aefad;
-    let t_71cb2598e6 = t_263de305b6 * xi5;
-    let t_6704ff9b30 = pre.k_963f15800e * t_c621ec0f45;
-    let t_cf54ffd0a9 = pre.k_7d1d729b00 + t_6704ff9b30;
-    let t_8c5a9fed83 = a3 * t_cf54ffd0a9;
-    let t_7881c46f77 = pre.k_61e7e48283 * t_0a520a5206;
-    let t_035bbb3f55 = pre.k_7d1d6c9b00 + t_7881c46f77;
-    let t_a077328554 = a5 * t_035bbb3f55;
-    let t_e67214e7e4 = pre.k_a43c011db9 * t_cc1f02823a;
-    let t_e726a543db = pre.k_7d1d6d9b00 + t_e67214e7e4;
-    let t_a1525c072e = a4 * t_e726a543db;
+    let t_46aa5fa78c = pre.k_7fc468a00f * t_69ce25300b;
+    let t_863fa2f192 = pre.k_7d1d6f9b00 + t_46aa5fa78c;
+    let t_a2de83c5ae = a6 * t_863fa2f192;
     let t_b03f4b06a2 = dxi5 * pre.k_bc80c221f9;
+    let t_50779dd960 = pre.k_711b2991c4 * t_fc3253be5a;
+    let t_a97a9723b1 = pre.k_8b545f1329 * t_d07543cd1e;
+    let t_1833ccc716 = t_50779dd960 + t_a97a9723b1;
+    let t_5832d42aad = a2 * t_1833ccc716;
+    let t_b547aa2b6a = pre.k_73a77d6119 + t_5832d42aad;
+    let t_b063feafd1 = t_b547aa2b6a * xi3;
+    let t_b218f71418 = pre.k_941a566620 * t_e1ccaaba11 * t_e221affcd3;
     let t_b467bfc4c3 = dxi3 * pre.k_bc80c021f9;
     let t_b4ed18c792 = dxi4 * pre.k_bc80c321f9;
-    let t_266d82e8b1 = pre.k_0c4b4a798a * t_fc3253be5a;
-    let t_6d43e12864 = pre.k_9a4afa2d64 * t_d07543cd1e;
-    let t_69bb6dcc53 = t_266d82e8b1 + t_6d43e12864;
-    let t_4a70294b9b = a2 * t_69bb6dcc53;
-    let t_327adbb82c = pre.k_73a77d6119 + t_4a70294b9b;
-    let t_c5671b9699 = t_327adbb82c * xi3;
-    let t_3d4fa2eee7 = pre.k_b696b4485f * t_69ce25300b;
-    let t_179b9613f7 = pre.k_7d1d6f9b00 + t_3d4fa2eee7;
-    let t_cc81ce8d9e = a6 * t_179b9613f7;
+    let t_e8d7a1b21a = pre.k_e327efe6ed * t_0a520a5206;
+    let t_185ba4251f = pre.k_7d1d6c9b00 + t_e8d7a1b21a;
+    let t_bd7a2ab532 = a5 * t_185ba4251f;
     let t_31eac96287 = pre.k_ac966d0f04 * xi5;
+    let t_3f4f89ef39 = pre.k_f91a6f6bb0 * t_4a1c235f9c;
     let t_9dd3f74d5a = pre.k_98515dd1a5 * xi6;
-    let t_a0c04d1b72 = pre.k_2a17eba751 * t_4a1c235f9c;
     let t_beefc30045 = pre.k_99ce8451ee * xi4;
     let t_d47e5a6a28 = pre.k_4e9ab97121 * xi3;
-    let t_a961ac445c = t_31eac96287 + t_9dd3f74d5a + t_a0c04d1b72 + t_beefc30045
+    let t_a64ab36591 = t_31eac96287 + t_3f4f89ef39 + t_9dd3f74d5a + t_beefc30045
         + t_d47e5a6a28;
-    let t_d15db8f5bf = t_609dea5a76 * t_a961ac445c;
-    let t_f157946211 = pre.k_e3a155b4b3 * t_1a7e19d238;
-    let t_42575893a5 = pre.k_7d1d709b00 + t_f157946211;
-    let t_d6346e79ec = a1 * t_42575893a5;
-    let t_0fda9dc7b8 = pre.k_119e5376a6 * t_18d1d98abe * t_fca1bf8cca;
-    let t_5662e6ae82 = pre.k_98c9fdcf77 * t_e9163106c3 * t_fca8cb8cca;
-    let t_60f0c6f358 = pre.k_ffd2440c33 * t_05e5f5d558 * t_fc9e4b8cca;
-    let t_79bc4ce80a = pre.k_1a6aa04f78 * t_4a1c235f9c;
-    let t_957412723c = pre.k_f98f0f5ef6 * t_dd1fcf72d3;
-    let t_ab88993256 = pre.k_5841eea435 * t_2bf3d32d0c;
-    let t_e0c4304125 = pre.k_8b9038d1ad * t_e1ccaaba11;
-    let t_b0bca9f088 = t_0fda9dc7b8 + t_5662e6ae82 + t_60f0c6f358 + t_79bc4ce80a
-        + t_957412723c + t_ab88993256 + t_e0c4304125;
-    let t_e3bfab363a = t_8693a5ec29 * t_b0bca9f088;
-    let t_7a20859dd1 = t_00c66421bc + t_015b101429 + t_0c1173cddc + t_0e3d9119c8
-        + t_17613f85bb + t_3a3ccd6c8b + t_6050a1bc36 + t_6ffd38768b + t_71cb2598e6
-        + t_8c5a9fed83 + t_a077328554 + t_a1525c072e + t_b03f4b06a2 + t_b467bfc4c3
-        + t_b4ed18c792 + t_c5671b9699 + t_cc81ce8d9e + t_d15db8f5bf + t_d6346e79ec
-        + t_e3bfab363a;
-    let t_45f67f248e = pre.k_820a6af7f3 * t_1d05297d53;
-    let t_d1e5a078ca = pre.k_472f95d92f * t_1784def369;
-    let t_33bd2ce752 = t_45f67f248e + t_d1e5a078ca;
-    let t_5819f087de = a2 * t_33bd2ce752;
-    let t_247c0f6d19 = pre.k_bdc731631d + t_5819f087de;
-    let t_0129420137 = t_247c0f6d19 * xi4;
-    let t_13c82b6749 = pre.k_30409ca6a4 * t_a4090bfb11;
-    let t_c1e20437c8 = pre.k_2be370eba1 + t_13c82b6749;
-    let t_0201844b09 = a4 * t_c1e20437c8;
-    let t_1496e52e9a = pre.k_a8e6a23e23 * t_7062ff68c5 * t_91625b78b5;
-    let t_35cb1aa635 = pre.k_ffa66c1450 * t_ef9a8faaee;
-    let t_525f6ebea4 = pre.k_b6890f2073 * t_551adc8e12;
-    let t_eb3094fafd = t_35cb1aa635 + t_525f6ebea4;
-    let t_c5b0e2fa8f = a2 * t_eb3094fafd;
-    let t_0226402e4a = pre.k_bdc732631d + t_c5b0e2fa8f;
-    let t_2495ead6bb = t_0226402e4a * xi5;
-    let t_ccb80ffb41 = pre.k_f26b0e943a * t_c07ae32088;
-    let t_16bb93ab05 = pre.k_2be371eba1 + t_ccb80ffb41;
-    let t_4630812d89 = a5 * t_16bb93ab05;
-    let t_c933184f9f = pre.k_7de490849e * t_b37f384ad7;
-    let t_d34181c126 = pre.k_ec4e9cefe1 * t_15ba7a8bea;
-    let t_ca9efb4dbf = t_c933184f9f + t_d34181c126;
-    let t_6e183b7907 = a2 * t_ca9efb4dbf;
-    let t_33d422b1ed = pre.k_bdc72f631d + t_6e183b7907;
-    let t_466ef7f762 = t_33d422b1ed * xi6;
-    let t_38abf9b94c = pre.k_8de824328a * t_ecd2f1cb45 * t_fca8cb8cca;
-    let t_77d368c716 = pre.k_3f4b7c61b2 * t_91625b78b5;
-    let t_0ac0e217e3 = pre.k_13800243ac + t_77d368c716;
-    let t_4da050ed52 = a1 * t_0ac0e217e3;
-    let t_6f90e0453a = pre.k_7df4b284a5 * t_c7c865f669 * t_fca1bf8cca;
-    let t_bf4b0bfea3 = pre.k_6d0619143a * t_f3556b0d0c;
-    let t_c33ccb47e7 = pre.k_a23e83cfc7 * t_efa4f568d7 * t_fc9e4b8cca;
-    let t_5ac4c5468a = pre.k_19968cbb5b * t_91625b78b5;
-    let t_6f17b0cbc7 = pre.k_2e17d8f321 + t_5ac4c5468a;
-    let t_eab136d94e = a0 * t_6f17b0cbc7;
-    let t_f1c5bcdfa2 = pre.k_24128f5b97 * t_91625b78b5;
-    let t_b761f061ba = pre.k_0fd2056d51 + t_38abf9b94c + t_4da050ed52 + t_6f90e0453a
-        + t_bf4b0bfea3 + t_c33ccb47e7 + t_eab136d94e + t_f1c5bcdfa2;
-    let t_595e83e6b4 = t_8693a5ec29 * t_b761f061ba;
-    let t_5ea498c32d = pre.k_b8fa79f535 * t_91625b78b5 * t_e221affcd3;
+    let t_db585279c9 = t_609dea5a76 * t_a64ab36591;
+    let t_b415094c90 = pre.k_f22b2493cf * t_14a9ed01e8;
+    let t_f2f20c0bf6 = pre.k_4ed93afeff * t_123ace4900;
+    let t_324c80ec8e = t_b415094c90 + t_f2f20c0bf6;
+    let t_9458ff2bfc = a2 * t_324c80ec8e;
+    let t_1c75ddbe0d = pre.k_73a7826119 + t_9458ff2bfc;
+    let t_e2f7fef1a4 = t_1c75ddbe0d * xi6;
+    let t_c3f7aa43f9 = pre.k_7eba679ec6 * t_cc1f02823a;
+    let t_671aeba492 = pre.k_7d1d6d9b00 + t_c3f7aa43f9;
+    let t_e67c9ec19d = a4 * t_671aeba492;
+    let t_1a91795466 = pre.k_5d0c44d6ce * t_b826b49945;
+    let t_49e441cf41 = pre.k_faed078015 * t_9e1dea1aaf;
+    let t_273fe4bb78 = t_1a91795466 + t_49e441cf41;
+    let t_02b1fb1fbe = a2 * t_273fe4bb78;
+    let t_632493c84a = pre.k_73a7806119 + t_02b1fb1fbe;
+    let t_ebce5b3bdb = t_632493c84a * xi4;
+    let t_97851115cd = t_0e3d9119c8 + t_241883f622 + t_24510384fb + t_2560cd57a3
+        + t_379b7a949d + t_3a3ccd6c8b + t_69564a5445 + t_6bc04c1eaf + t_6ffd38768b
+        + t_a2de83c5ae + t_b03f4b06a2 + t_b063feafd1 + t_b218f71418 + t_b467bfc4c3
+        + t_b4ed18c792 + t_bd7a2ab532 + t_db585279c9 + t_e2f7fef1a4 + t_e67c9ec19d
+        + t_ebce5b3bdb;
     let t_0820ecac0b = pre.k_4ffdd03b24 * xi4;
     let t_47f67c6d4a = pre.k_a15486e534 * xi5;
+    let t_ecc7d399a9 = pre.k_f5ccfb72b0 * t_91625b78b5;
+    let t_b1b0e18554 = pre.k_1ce67ce074 + t_ecc7d399a9;
+    let t_b5badd5a5e = a1 * t_b1b0e18554;
     let t_d159ab86d2 = pre.k_9ac97c935c * xi6;
     let t_d710fd0912 = pre.k_e6e4fb5a06 * xi3;
-    let t_9246a457aa = pre.k_634c99eac7 * t_91625b78b5;
-    let t_16d7502b06 = pre.k_1ce67ce074 + t_9246a457aa;
-    let t_ee014734ce = a1 * t_16d7502b06;
-    let t_3f230aaa14 = t_0820ecac0b + t_47f67c6d4a + t_d159ab86d2 + t_d710fd0912
-        + t_ee014734ce;
-    let t_6ef4d55c8c = t_3f230aaa14 * t_609dea5a76;
+    let t_d0b7b4142c = t_0820ecac0b + t_47f67c6d4a + t_b5badd5a5e + t_d159ab86d2
+        + t_d710fd0912;
+    let t_0244915de7 = t_609dea5a76 * t_d0b7b4142c;
+    let t_3ab59079c5 = pre.k_3130c71eee * t_1784def369;
+    let t_578c7930e2 = pre.k_989e015d5f * t_1d05297d53;
+    let t_94b0e0410d = t_3ab59079c5 + t_578c7930e2;
+    let t_57110377fe = a2 * t_94b0e0410d;
+    let t_bcd8b4843f = pre.k_bdc731631d + t_57110377fe;
+    let t_2137ffdadc = t_bcd8b4843f * xi4;
+    let t_99a60f41a1 = pre.k_0f8476f37b * t_a4090bfb11;
+    let t_6898ca128f = pre.k_2be370eba1 + t_99a60f41a1;
+    let t_27d072c64c = a4 * t_6898ca128f;
+    let t_869f410f23 = pre.k_320b3ea47b * t_a67e57007f;
+    let t_9696abb0a4 = pre.k_578870311e * t_471e3d02e5;
+    let t_d8dac0abda = t_869f410f23 + t_9696abb0a4;
+    let t_683e01ca2d = a2 * t_d8dac0abda;
+    let t_40a6e6c022 = pre.k_bdc72c631d + t_683e01ca2d;
+    let t_34300bc690 = t_40a6e6c022 * xi3;
+    let t_12c8f6b5c2 = pre.k_24818d491a * t_751fee4d3a;
+    let t_f74588da8f = pre.k_2be377eba1 + t_12c8f6b5c2;
+    let t_5d86f9adcd = a3 * t_f74588da8f;
+    let t_5fb534ba62 = pre.k_99689ea4f9 * t_91625b78b5 * t_e221affcd3;
+    let t_38abf9b94c = pre.k_8de824328a * t_ecd2f1cb45 * t_fca8cb8cca;
+    let t_a77926cc08 = pre.k_80d6cb190e * t_91625b78b5;
+    let t_7ae1924958 = pre.k_13800243ac + t_a77926cc08;
+    let t_601be51169 = a1 * t_7ae1924958;
+    let t_6f90e0453a = pre.k_7df4b284a5 * t_c7c865f669 * t_fca1bf8cca;
+    let t_983ef6a80c = pre.k_2977bcf17b * t_91625b78b5;
+    let t_22901595f1 = pre.k_2e17d8f321 + t_983ef6a80c;
+    let t_91a677cdce = a0 * t_22901595f1;
+    let t_bf4b0bfea3 = pre.k_6d0619143a * t_f3556b0d0c;
+    let t_c33ccb47e7 = pre.k_a23e83cfc7 * t_efa4f568d7 * t_fc9e4b8cca;
+    let t_f1c5bcdfa2 = pre.k_24128f5b97 * t_91625b78b5;
+    let t_83f37df959 = pre.k_0fd2056d51 + t_38abf9b94c + t_601be51169 + t_6f90e0453a
+        + t_91a677cdce + t_bf4b0bfea3 + t_c33ccb47e7 + t_f1c5bcdfa2;
+    let t_651a6d4b36 = t_83f37df959 * t_8693a5ec29;
+    let t_0716f3bcdf = pre.k_d21bc48fdc * t_2b6d5b8e3d;
+    let t_a2749f2ca2 = pre.k_2be372eba1 + t_0716f3bcdf;
+    let t_8b898c867d = a6 * t_a2749f2ca2;
+    let t_8c18f52735 = pre.k_2d4b60cf48 * t_7062ff68c5 * t_91625b78b5;
     let t_0dd7760080 = dxi2 * pre.k_d85f72a9e0 * t_91625b78b5;
     let t_63bc0c0103 = pre.k_95fed0591d * t_c07ae32088;
     let t_fc1b0a2a46 = pre.k_52ad9ec9b9 * t_2604876b3b;
@@ -36458,20 +38367,26 @@ pub fn parameter_jacobian<T: Real>(
     let t_7b78ba8ab6 = dxi1 * t_a90d71470f;
     let t_349a471735 = t_0dd7760080 + t_7b78ba8ab6;
     let t_98e9cee96c = dxi1 * t_349a471735;
-    let t_a501d9d656 = pre.k_3533257388 * t_91625b78b5 * t_bfae35a592;
-    let t_849e302309 = pre.k_0778e17ffb * t_ab129e3c69;
-    let t_6519863790 = pre.k_2be375eba1 + t_849e302309;
-    let t_bc3ea07ee4 = a1 * t_6519863790;
+    let t_1fb008cf0f = pre.k_c62cae2875 * t_c07ae32088;
+    let t_c08feb31a8 = pre.k_2be371eba1 + t_1fb008cf0f;
+    let t_9ca59e792f = a5 * t_c08feb31a8;
+    let t_b86f3b31e6 = pre.k_f5e361d973 * t_91625b78b5 * t_bfae35a592;
+    let t_8321dc0031 = pre.k_097c0c4e36 * t_15ba7a8bea;
+    let t_dfd0197c62 = pre.k_d1cd3fc8ec * t_b37f384ad7;
+    let t_3223f9e483 = t_8321dc0031 + t_dfd0197c62;
+    let t_eae561f487 = a2 * t_3223f9e483;
+    let t_c955730530 = pre.k_bdc72f631d + t_eae561f487;
+    let t_bec6d229b8 = t_c955730530 * xi6;
+    let t_507a0ec845 = pre.k_d2ef1f4c53 * t_ef9a8faaee;
+    let t_e4be0cdb2f = pre.k_a7453de4d5 * t_551adc8e12;
+    let t_7df2cd8ad7 = t_507a0ec845 + t_e4be0cdb2f;
+    let t_fe83733327 = a2 * t_7df2cd8ad7;
+    let t_87cc258775 = pre.k_bdc732631d + t_fe83733327;
+    let t_c51f344b39 = t_87cc258775 * xi5;
+    let t_3c7a990f0f = pre.k_804212c457 * t_ab129e3c69;
+    let t_86e3a16f4f = pre.k_2be375eba1 + t_3c7a990f0f;
+    let t_cabcc53fad = a1 * t_86e3a16f4f;
     let t_d9eb2c53d9 = dxi4 * pre.k_df8d5689ab;
-    let t_39cca2f4fa = pre.k_9f222c5c02 * t_2b6d5b8e3d;
-    let t_73f1de5afd = pre.k_2be372eba1 + t_39cca2f4fa;
-    let t_e3ab137ad4 = a6 * t_73f1de5afd;
-    let t_2315eabd06 = pre.k_929a6f5698 * t_471e3d02e5;
-    let t_908a534733 = pre.k_4e560d4d6f * t_a67e57007f;
-    let t_c08362be58 = t_2315eabd06 + t_908a534733;
-    let t_4485333211 = a2 * t_c08362be58;
-    let t_89d7fb5180 = pre.k_bdc72c631d + t_4485333211;
-    let t_e86f3e5314 = t_89d7fb5180 * xi3;
     let t_ea474b8efe = dxi3 * pre.k_df8d5589ab;
     let t_8a834ea692 = pre.k_9dc94398c2 * t_91625b78b5 * t_9808b6c99c;
     let t_96a669acbe = pre.k_30f008ece0 * t_91625b78b5 * t_a44801da69;
@@ -36503,14 +38418,11 @@ pub fn parameter_jacobian<T: Real>(
         + t_abd1a0952f + t_dd61f2ae9e + t_df0c7bcfbc + t_e942d98674 + t_f06dec53f3;
     let t_ea5e361110 = dxi2 * t_470f42ccb2;
     let t_f200818344 = dxi5 * pre.k_df8d5789ab;
-    let t_c144a2ffcf = pre.k_34896a0f0b * t_751fee4d3a;
-    let t_b1d86e3d73 = pre.k_2be377eba1 + t_c144a2ffcf;
-    let t_fdb16a7ff4 = a3 * t_b1d86e3d73;
     let t_fe552a8726 = dxi6 * pre.k_df8d5889ab;
-    let t_5d8d3308c5 = t_0129420137 + t_0201844b09 + t_1496e52e9a + t_2495ead6bb
-        + t_4630812d89 + t_466ef7f762 + t_595e83e6b4 + t_5ea498c32d + t_6ef4d55c8c
-        + t_98e9cee96c + t_a501d9d656 + t_bc3ea07ee4 + t_d9eb2c53d9 + t_e3ab137ad4
-        + t_e86f3e5314 + t_ea474b8efe + t_ea5e361110 + t_f200818344 + t_fdb16a7ff4
+    let t_5820aeedc4 = t_0244915de7 + t_2137ffdadc + t_27d072c64c + t_34300bc690
+        + t_5d86f9adcd + t_5fb534ba62 + t_651a6d4b36 + t_8b898c867d + t_8c18f52735
+        + t_98e9cee96c + t_9ca59e792f + t_b86f3b31e6 + t_bec6d229b8 + t_c51f344b39
+        + t_cabcc53fad + t_d9eb2c53d9 + t_ea474b8efe + t_ea5e361110 + t_f200818344
         + t_fe552a8726;
     let t_1f48b3a78a = dxi3 * pre.k_7ead463b56;
     let t_876dd499dc = dxi4 * pre.k_7ead3f3b56;
@@ -36541,8 +38453,8 @@ pub fn parameter_jacobian<T: Real>(
         t_1802ac4c9d,
         t_3f340a3fdf,
         T::c(0.0),
-        t_ed15f0099a,
-        t_69469ba390,
+        t_099e8cd2f4,
+        t_83aabe6567,
         T::c(0.0),
         t_3ee0bb10cc,
         T::c(0.0),
@@ -36571,8 +38483,8 @@ pub fn parameter_jacobian<T: Real>(
         t_4291345787,
         t_d8acc9cc0f,
         T::c(0.0),
-        t_8ba7a0e41d,
-        t_12eeb9c2e5,
+        t_e7f570beec,
+        t_17990fac8b,
         (-a1),
         t_c99a97fdbb,
         t_31e0f873fa,
@@ -36601,8 +38513,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_6cc5a1d445,
-        t_a457a4b683,
+        t_502c9a114f,
+        t_70cd95611c,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -36631,8 +38543,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_3977925fbc,
-        t_878028b38c,
+        t_0df0165c4b,
+        t_dc0ebfbf79,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -36661,8 +38573,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_4d39787360,
-        t_affe2beead,
+        t_cbb631dc51,
+        t_3be07bcd35,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -36691,8 +38603,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_550f2d001b,
-        t_f97c27f930,
+        t_11e30a6ed4,
+        t_5475d4a80c,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -36721,8 +38633,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_7a20859dd1,
-        t_5d8d3308c5,
+        t_97851115cd,
+        t_5820aeedc4,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -37603,7 +39515,7 @@ pub fn output_jacobian<T: Real>(
 ///- `358`: d(d/dt rocket_z)/dramp_damping
 ///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 296 per call (121 hoisted to `Prepared::new`; 1207 in the expression trees before elimination).
+///Total ops: 296 per call (119 hoisted to `Prepared::new`; 1207 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -38367,22 +40279,22 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `123`: d(ramp_shear_force_above_support)/ddxi4
 ///- `124`: d(ramp_shear_force_above_support)/ddxi5
 ///- `125`: d(ramp_shear_force_above_support)/ddxi6
-///- `126`: d(cylinder_force)/dxi0
-///- `127`: d(cylinder_force)/dxi1
-///- `128`: d(cylinder_force)/dxi2
-///- `129`: d(cylinder_force)/dxi3
-///- `130`: d(cylinder_force)/dxi4
-///- `131`: d(cylinder_force)/dxi5
-///- `132`: d(cylinder_force)/dxi6
-///- `133`: d(cylinder_force)/ddxi0
-///- `134`: d(cylinder_force)/ddxi1
-///- `135`: d(cylinder_force)/ddxi2
-///- `136`: d(cylinder_force)/ddxi3
-///- `137`: d(cylinder_force)/ddxi4
-///- `138`: d(cylinder_force)/ddxi5
-///- `139`: d(cylinder_force)/ddxi6
+///- `126`: d(ramp_shear_jump_at_support)/dxi0
+///- `127`: d(ramp_shear_jump_at_support)/dxi1
+///- `128`: d(ramp_shear_jump_at_support)/dxi2
+///- `129`: d(ramp_shear_jump_at_support)/dxi3
+///- `130`: d(ramp_shear_jump_at_support)/dxi4
+///- `131`: d(ramp_shear_jump_at_support)/dxi5
+///- `132`: d(ramp_shear_jump_at_support)/dxi6
+///- `133`: d(ramp_shear_jump_at_support)/ddxi0
+///- `134`: d(ramp_shear_jump_at_support)/ddxi1
+///- `135`: d(ramp_shear_jump_at_support)/ddxi2
+///- `136`: d(ramp_shear_jump_at_support)/ddxi3
+///- `137`: d(ramp_shear_jump_at_support)/ddxi4
+///- `138`: d(ramp_shear_jump_at_support)/ddxi5
+///- `139`: d(ramp_shear_jump_at_support)/ddxi6
 ///
-///Total ops: 8 per call (85 hoisted to `Prepared::new`; 230 in the expression trees before elimination).
+///Total ops: 8 per call (84 hoisted to `Prepared::new`; 230 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -38530,7 +40442,7 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_63e509ca0c,
+        pre.k_799debf4b0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -38815,36 +40727,36 @@ pub fn observed_jacobian<T: Real>(
 ///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
 ///- `268`: d(ramp_shear_force_above_support)/dramp_damping
 ///- `269`: d(ramp_shear_force_above_support)/driding_mass
-///- `270`: d(cylinder_force)/dgravity
-///- `271`: d(cylinder_force)/dchassis_mass
-///- `272`: d(cylinder_force)/dstabilizer_mass
-///- `273`: d(cylinder_force)/dturret_mass
-///- `274`: d(cylinder_force)/dcarriage_mass
-///- `275`: d(cylinder_force)/dramp_mass_per_length
-///- `276`: d(cylinder_force)/drocket_mass
-///- `277`: d(cylinder_force)/dground_stiffness
-///- `278`: d(cylinder_force)/dgirder_stiffness
-///- `279`: d(cylinder_force)/dgirder_arm
-///- `280`: d(cylinder_force)/dramp_modulus
-///- `281`: d(cylinder_force)/dramp_area_moment
-///- `282`: d(cylinder_force)/dramp_section_modulus
-///- `283`: d(cylinder_force)/dfriction
-///- `284`: d(cylinder_force)/delevation_deg
-///- `285`: d(cylinder_force)/dpivot_x
-///- `286`: d(cylinder_force)/dpivot_z
-///- `287`: d(cylinder_force)/dturret_x
-///- `288`: d(cylinder_force)/dturret_z
-///- `289`: d(cylinder_force)/dcarriage_z
-///- `290`: d(cylinder_force)/dsupport_a
-///- `291`: d(cylinder_force)/dsupport_d
-///- `292`: d(cylinder_force)/dcm_height
-///- `293`: d(cylinder_force)/dramp_support
-///- `294`: d(cylinder_force)/dramp_length
-///- `295`: d(cylinder_force)/dchassis_pitch_inertia
-///- `296`: d(cylinder_force)/dground_damping
-///- `297`: d(cylinder_force)/dgirder_damping
-///- `298`: d(cylinder_force)/dramp_damping
-///- `299`: d(cylinder_force)/driding_mass
+///- `270`: d(ramp_shear_jump_at_support)/dgravity
+///- `271`: d(ramp_shear_jump_at_support)/dchassis_mass
+///- `272`: d(ramp_shear_jump_at_support)/dstabilizer_mass
+///- `273`: d(ramp_shear_jump_at_support)/dturret_mass
+///- `274`: d(ramp_shear_jump_at_support)/dcarriage_mass
+///- `275`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
+///- `276`: d(ramp_shear_jump_at_support)/drocket_mass
+///- `277`: d(ramp_shear_jump_at_support)/dground_stiffness
+///- `278`: d(ramp_shear_jump_at_support)/dgirder_stiffness
+///- `279`: d(ramp_shear_jump_at_support)/dgirder_arm
+///- `280`: d(ramp_shear_jump_at_support)/dramp_modulus
+///- `281`: d(ramp_shear_jump_at_support)/dramp_area_moment
+///- `282`: d(ramp_shear_jump_at_support)/dramp_section_modulus
+///- `283`: d(ramp_shear_jump_at_support)/dfriction
+///- `284`: d(ramp_shear_jump_at_support)/delevation_deg
+///- `285`: d(ramp_shear_jump_at_support)/dpivot_x
+///- `286`: d(ramp_shear_jump_at_support)/dpivot_z
+///- `287`: d(ramp_shear_jump_at_support)/dturret_x
+///- `288`: d(ramp_shear_jump_at_support)/dturret_z
+///- `289`: d(ramp_shear_jump_at_support)/dcarriage_z
+///- `290`: d(ramp_shear_jump_at_support)/dsupport_a
+///- `291`: d(ramp_shear_jump_at_support)/dsupport_d
+///- `292`: d(ramp_shear_jump_at_support)/dcm_height
+///- `293`: d(ramp_shear_jump_at_support)/dramp_support
+///- `294`: d(ramp_shear_jump_at_support)/dramp_length
+///- `295`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
+///- `296`: d(ramp_shear_jump_at_support)/dground_damping
+///- `297`: d(ramp_shear_jump_at_support)/dgirder_damping
+///- `298`: d(ramp_shear_jump_at_support)/dramp_damping
+///- `299`: d(ramp_shear_jump_at_support)/driding_mass
 ///
 ///Total ops: 161 per call (203 hoisted to `Prepared::new`; 1057 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
@@ -38989,10 +40901,10 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_6ec0f5d47b = pre.k_d1be277e0f * xi6;
     let t_cc9bd9487f = pre.k_d1be267e0f * xi5;
     let t_b302c16d64 = t_4031a49ace + t_6ec0f5d47b + t_cc9bd9487f;
-    let t_a63b29c7a9 = pre.k_ce06ebf7bd * xi4;
-    let t_840d4ef880 = pre.k_c1c5c6caf5 * xi4;
-    let t_4e15b6caf1 = pre.k_121730c028 * xi4;
-    let t_12a0474e31 = pre.k_90ed428cd7 * xi4;
+    let t_220985cb6b = pre.k_886def8bc6 * xi4;
+    let t_ee2bc6a10e = pre.k_5c062c1784 * xi4;
+    let t_f85d9eb5e2 = pre.k_37f0e6ce6f * xi4;
+    let t_c9671e8b0d = pre.k_60445aabcc * xi4;
     [
         T::c(0.0),
         T::c(0.0),
@@ -39274,8 +41186,8 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_a63b29c7a9,
-        t_840d4ef880,
+        t_220985cb6b,
+        t_ee2bc6a10e,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -39287,8 +41199,8 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_4e15b6caf1,
-        t_12a0474e31,
+        t_f85d9eb5e2,
+        t_c9671e8b0d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -39546,6 +41458,17 @@ impl crate::model::Model<7> for Equations {
         out: &mut [T],
     ) {
         let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = accelerated(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_values<T: Real>(

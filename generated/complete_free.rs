@@ -395,6 +395,23 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
     ],
+    accelerated: &[
+        OutputInfo {
+            key: "cylinder_force",
+            description: "force of the elevating cylinder on the ramp along the upper normal n, from the ramp's balance of the moment of momentum about P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_along_ramp",
+            description: "force of the top construction on the ramp at P along e, up the ramp (momentum balance)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_normal",
+            description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
+            unit: "N",
+        },
+    ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
@@ -535,7 +552,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 257 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 289 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -595,6 +612,7 @@ pub struct Prepared<T> {
     pub riding_mass: T,
     pub h_ea1fb527ac: T,
     pub k_00173aa410: T,
+    pub k_0213a8f729: T,
     pub k_028a8bd8a0: T,
     pub k_03cd25e58a: T,
     pub k_03e14ea735: T,
@@ -604,6 +622,7 @@ pub struct Prepared<T> {
     pub k_0643902347: T,
     pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
+    pub k_078b5aebb8: T,
     pub k_081556eedb: T,
     pub k_081559eedb: T,
     pub k_0892c63a17: T,
@@ -611,6 +630,7 @@ pub struct Prepared<T> {
     pub k_08cd970edb: T,
     pub k_0a743eb88c: T,
     pub k_0aaae8fcf8: T,
+    pub k_0b9b4aca84: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c1768a99f: T,
     pub k_0c8f3d63a9: T,
@@ -622,6 +642,7 @@ pub struct Prepared<T> {
     pub k_0f801711b1: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
+    pub k_0ff60e4db5: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
     pub k_12d7460700: T,
@@ -634,7 +655,9 @@ pub struct Prepared<T> {
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1bf6c900c3: T,
+    pub k_1c12009700: T,
     pub k_1d9296dc30: T,
+    pub k_1de5bd8b0b: T,
     pub k_1eec231cb0: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
@@ -657,6 +680,7 @@ pub struct Prepared<T> {
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
     pub k_2d5eb40432: T,
+    pub k_2e16a1c829: T,
     pub k_2e1ca87e88: T,
     pub k_3104709fac: T,
     pub k_328873d9ea: T,
@@ -677,27 +701,34 @@ pub struct Prepared<T> {
     pub k_3b4eea89b2: T,
     pub k_3c2e64d13d: T,
     pub k_3d21fb4ad7: T,
+    pub k_3d8d04f017: T,
     pub k_3feb833930: T,
     pub k_40bd7814d1: T,
     pub k_410e6e735c: T,
     pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
+    pub k_42f5504b8e: T,
     pub k_438f04148a: T,
+    pub k_4619ba1fe5: T,
+    pub k_464cea289b: T,
     pub k_4762ea9c10: T,
     pub k_49eb898936: T,
     pub k_4b26189766: T,
     pub k_4ca08718d7: T,
     pub k_4df8850817: T,
+    pub k_4f252f3cfb: T,
     pub k_4f9105feed: T,
     pub k_50a048898c: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
+    pub k_51f9d5c017: T,
     pub k_53af721c0f: T,
     pub k_53cfebd969: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
     pub k_55818fb105: T,
     pub k_56da3c9c18: T,
+    pub k_57bea0ee12: T,
     pub k_58bf854d3f: T,
     pub k_5a4caae0f8: T,
     pub k_5b05b96a2c: T,
@@ -709,8 +740,10 @@ pub struct Prepared<T> {
     pub k_5d4218d49e: T,
     pub k_5e656c378b: T,
     pub k_5f4aa876e5: T,
+    pub k_5ff5010676: T,
     pub k_60e5ca7a14: T,
     pub k_62028b53d4: T,
+    pub k_631e5a0302: T,
     pub k_6359dcd9f7: T,
     pub k_64ded50da2: T,
     pub k_65bcc7a525: T,
@@ -718,8 +751,11 @@ pub struct Prepared<T> {
     pub k_6736d69731: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
+    pub k_6928cd78f8: T,
+    pub k_6928ce78f8: T,
     pub k_6a5c34ec19: T,
     pub k_6ad68f5eb8: T,
+    pub k_6b3b72027e: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
     pub k_6e6828019d: T,
@@ -729,6 +765,7 @@ pub struct Prepared<T> {
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
     pub k_745805888e: T,
+    pub k_7623f2db45: T,
     pub k_779b6e5cf6: T,
     pub k_78ec0ac5dd: T,
     pub k_79ac8fede4: T,
@@ -743,6 +780,8 @@ pub struct Prepared<T> {
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
     pub k_83aebaf72f: T,
+    pub k_8511a718c4: T,
+    pub k_85135d18da: T,
     pub k_86150b2d27: T,
     pub k_8a3ed96f2b: T,
     pub k_8ad85435e5: T,
@@ -751,14 +790,17 @@ pub struct Prepared<T> {
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
     pub k_90b36d5eee: T,
+    pub k_90c32ae5a7: T,
     pub k_9178336308: T,
     pub k_927f9ed8d6: T,
     pub k_974465025b: T,
+    pub k_98f090558e: T,
     pub k_9965549067: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
     pub k_9c58f905ed: T,
     pub k_9ce1d18d55: T,
+    pub k_9d33e15ea2: T,
     pub k_9dea713861: T,
     pub k_a3e7a06b13: T,
     pub k_a54c2fa192: T,
@@ -788,8 +830,11 @@ pub struct Prepared<T> {
     pub k_ba53cbb857: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
+    pub k_bbfd37f597: T,
+    pub k_bbfd38f597: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
+    pub k_bc7961f750: T,
     pub k_bd49000970: T,
     pub k_be9c746199: T,
     pub k_bf4b77373c: T,
@@ -804,6 +849,7 @@ pub struct Prepared<T> {
     pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
     pub k_ca48a0bf4f: T,
+    pub k_ca594e6ee1: T,
     pub k_ce14e2a217: T,
     pub k_d26a3ef2e6: T,
     pub k_d2cfab1501: T,
@@ -839,10 +885,13 @@ pub struct Prepared<T> {
     pub k_f41070ea3a: T,
     pub k_f4f0ad158e: T,
     pub k_f697b3ee5e: T,
+    pub k_f73152cb03: T,
     pub k_f7c61e6674: T,
+    pub k_f85ca64384: T,
     pub k_f8905fc6d4: T,
     pub k_f89060c6d4: T,
     pub k_f8cf2ba40c: T,
+    pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_fa2a67c523: T,
     pub k_fa83c012d4: T,
@@ -859,7 +908,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 285)
+        write!(f, "Prepared {{ {} values }}", 317)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -913,20 +962,28 @@ impl<T: Real> Prepared<T> {
         let h_64583edd2a = h_4ec611ead7 * ramp_length;
         let h_70261b61fc = T::c(0.016666666666666666) * h_64583edd2a;
         let k_00173aa410 = h_70261b61fc;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_dbda359092 = h_41c798b6b4 * h_b2fb01256c;
+        let h_0c6fbebb35 = T::c(0.3333333333333333) * h_dbda359092;
+        let k_0213a8f729 = h_0c6fbebb35;
         let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
         let k_028a8bd8a0 = h_27a43a9d22;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
         let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_4251014416 = h_8cd3e604d2 + h_e0a3ef142e;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
-        let h_65b2b13107 = h_8cd3e604d2 + h_e6fef619ed;
-        let h_c4de1357eb = h_56b66b8d62 + h_65b2b13107;
-        let h_266a7307c7 = h_64a3138809 + h_c4de1357eb;
-        let k_03cd25e58a = h_266a7307c7;
+        let h_8f4a3f48d2 = h_64a3138809 + h_8cf89c6b89;
+        let h_5d40f640d4 = h_4251014416 + h_8f4a3f48d2;
+        let k_03cd25e58a = h_5d40f640d4;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
@@ -937,16 +994,13 @@ impl<T: Real> Prepared<T> {
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_e06828c376 = h_5043f15532 * pivot_z;
         let k_046fb40702 = h_e06828c376;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_33745023f6 = h_3bf62ad014 * pivot_z;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
         let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
-        let h_6974282898 = h_33745023f6 + h_38c0cf84d2;
-        let h_17e1e99b4e = h_b65a71107e.recip();
-        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
-        let h_a1c552d9eb = h_6974282898 * h_b2fb01256c;
-        let h_f1d9c2b91d = T::c(0.16666666666666666) * h_a1c552d9eb;
-        let k_04f60f76bf = h_f1d9c2b91d;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
+        let h_4befd674b8 = h_38c0cf84d2 + h_55eebc20fd;
+        let h_8cced48f45 = h_4befd674b8 * h_b2fb01256c;
+        let h_b77fa2d52e = T::c(0.16666666666666666) * h_8cced48f45;
+        let k_04f60f76bf = h_b77fa2d52e;
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
@@ -960,30 +1014,40 @@ impl<T: Real> Prepared<T> {
         let h_7534c983c3 = h_b3215264af * h_c8f2554d78;
         let k_06bd8b5fa6 = h_7534c983c3;
         let k_06c38d7605 = h_ea1fb527ac;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_078b5aebb8 = h_43bde59b47;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
         let h_77c7027acc = support_a * support_a;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
         let k_081559eedb = h_5c4b5c867f;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_8f46309e89 = T::c(3.0) * h_7a402b5b5c;
-        let h_20b7b062db = h_77c8e3be9f * h_8f46309e89;
-        let h_5bc971a167 = T::c(-4.0) * h_7a402b5b5c * ramp_support;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
-        let h_fc7ec5c11c = h_5bc971a167 + h_8076f4d16a;
-        let h_7a3ea034db = h_fc7ec5c11c * ramp_length;
-        let h_1786253e21 = h_20b7b062db + h_7a3ea034db;
-        let h_efa1d48382 = h_1786253e21 * h_a4c113b7e6;
-        let h_af785f0161 = T::c(0.16666666666666666) * h_efa1d48382;
-        let k_0892c63a17 = h_af785f0161;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_04a8f2622c = gravity * h_faf6b1db63;
+        let h_b35df42ad6 = T::c(-4.0) * gravity * h_9dcd04426b;
+        let h_5733e80d4c = h_04a8f2622c + h_b35df42ad6;
+        let h_8197ca3b0d = h_5733e80d4c * ramp_length;
+        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
+        let h_f1e8ee528f = gravity * h_77c8e3be9f * h_b7aeb05498;
+        let h_672149b037 = h_8197ca3b0d + h_f1e8ee528f;
+        let h_e958d8629f = h_672149b037 * h_a4c113b7e6;
+        let h_2ac9789a07 = T::c(0.16666666666666666) * h_e958d8629f;
+        let k_0892c63a17 = h_2ac9789a07;
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
         let k_0a743eb88c = support_d;
         let k_0aaae8fcf8 = h_7534c983c3;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_dd492801b5 = gravity * h_5b80f0e186;
+        let h_5e778e8316 = h_04a8f2622c + h_dd492801b5;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_084b96851c = h_aba9b8dc41 * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
+        let h_288a77fef3 = h_5e778e8316 * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_288a77fef3;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
@@ -992,11 +1056,12 @@ impl<T: Real> Prepared<T> {
         let h_132969c126 = T::c(4.0) * h_8848f41800 * h_c8f2554d78 * ramp_damping
             * ramp_modulus;
         let k_0c0f4a8fa2 = h_132969c126;
-        let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
-        let h_ffd96d5ccd = h_8f46309e89 * ramp_support;
-        let h_7b4023691c = h_1cac83880d + h_ffd96d5ccd;
-        let h_300bf4b01c = T::c(-0.16666666666666666) * h_7b4023691c * h_b2fb01256c;
-        let k_0c1768a99f = h_300bf4b01c;
+        let h_158992f1cb = gravity * h_0beb55cc6b;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_87f8210214 = h_158992f1cb + h_95db367490;
+        let h_24e2a53a72 = T::c(-0.16666666666666666) * h_87f8210214 * h_b2fb01256c;
+        let k_0c1768a99f = h_24e2a53a72;
         let k_0c8f3d63a9 = h_7534c983c3;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
@@ -1015,15 +1080,20 @@ impl<T: Real> Prepared<T> {
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
+        let h_0dd9818383 = h_5b80f0e186 * pivot_x;
+        let h_3e56fc65e0 = h_faf6b1db63 * pivot_x;
+        let h_8a5158cc8a = h_0dd9818383 + h_3e56fc65e0;
+        let h_a79ef2ca74 = h_8a5158cc8a * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_a79ef2ca74;
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_cb03248307 = T::c(-0.08333333333333333) * h_0790dfbda5 * h_17e1e99b4e
-            * h_bb9fa26f7c;
-        let k_12d7460700 = h_cb03248307;
+        let h_025222eb80 = h_0790dfbda5 * h_17e1e99b4e;
+        let h_f0e76e80ac = T::c(-0.08333333333333333) * h_025222eb80 * h_bb9fa26f7c;
+        let k_12d7460700 = h_f0e76e80ac;
         let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
@@ -1049,12 +1119,19 @@ impl<T: Real> Prepared<T> {
         let h_c9d142b208 = carriage_z + cm_height;
         let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
         let k_1bf6c900c3 = h_c02e5d6dad;
-        let h_336d7423f6 = h_3bf62ad014 * pivot_x;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let h_7b7defd9ee = gravity * h_4f59b373c5;
+        let k_1c12009700 = h_7b7defd9ee;
+        let h_f333e14148 = T::c(-2.0) * pivot_x;
+        let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
         let h_38b9f384d2 = h_0beb55cc6b * pivot_x;
-        let h_db41a93431 = h_336d7423f6 + h_38b9f384d2;
-        let h_ed538514f4 = h_b2fb01256c * h_db41a93431;
-        let h_82098980ab = T::c(-0.3333333333333333) * h_ed538514f4;
-        let k_1d9296dc30 = h_82098980ab;
+        let h_2a5d7c201b = h_10f37c7326 + h_38b9f384d2;
+        let h_7e21cc051e = h_2a5d7c201b * h_b2fb01256c;
+        let h_26fd9c9c76 = T::c(-0.3333333333333333) * h_7e21cc051e;
+        let k_1d9296dc30 = h_26fd9c9c76;
+        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
+        let k_1de5bd8b0b = h_69ca79d154;
         let k_1eec231cb0 = h_7534c983c3;
         let h_2301d60e2f = gravity * h_5043f15532;
         let k_20166b1629 = h_2301d60e2f;
@@ -1066,7 +1143,6 @@ impl<T: Real> Prepared<T> {
         let h_1de976eb8d = h_442555e257 * ramp_damping;
         let k_203b69e24c = h_1de976eb8d;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
         let h_78aa5ab5a7 = pivot_z * riding_mass;
@@ -1074,8 +1150,8 @@ impl<T: Real> Prepared<T> {
         let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
         let h_334b2f8871 = gravity * h_a1b083d044;
         let k_20e0fc7ec2 = h_334b2f8871;
-        let h_6d23824cbe = T::c(-0.16666666666666666) * h_a1c552d9eb;
-        let k_21ea066c4e = h_6d23824cbe;
+        let h_74be117e90 = T::c(-0.16666666666666666) * h_8cced48f45;
+        let k_21ea066c4e = h_74be117e90;
         let k_2366015b23 = h_fed14a3e65;
         let k_244e63b195 = h_442555e257;
         let k_248f64c65d = h_2301d60e2f;
@@ -1090,11 +1166,14 @@ impl<T: Real> Prepared<T> {
         let k_2782e972b6 = h_7534c983c3;
         let k_280af17eb8 = h_0ab7e72840;
         let k_282e0b39c0 = h_7534c983c3;
-        let k_2a86b2f597 = h_af785f0161;
+        let k_2a86b2f597 = h_2ac9789a07;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
-        let h_fba0d3cdf0 = h_37c75d0421 * h_7b4023691c;
-        let k_2d5eb40432 = h_fba0d3cdf0;
+        let h_5287236e1c = h_37c75d0421 * h_87f8210214;
+        let k_2d5eb40432 = h_5287236e1c;
+        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
+        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
+        let k_2e16a1c829 = h_7b29504937;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_16ba9f667e = gravity * h_7f4812e227;
@@ -1114,8 +1193,9 @@ impl<T: Real> Prepared<T> {
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
         let k_33fc703f67 = support_d;
-        let h_227839d674 = -(h_6116794c7e * pivot_x);
-        let k_34a5f8cbaf = h_227839d674;
+        let h_079fa9776a = h_6116794c7e * pivot_x;
+        let h_feb21bda55 = -(h_079fa9776a);
+        let k_34a5f8cbaf = h_feb21bda55;
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
         let k_36ddef2e2f = h_07915b0ca8;
@@ -1135,8 +1215,8 @@ impl<T: Real> Prepared<T> {
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3c2e64d13d = h_07915b0ca8;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
+        let k_3d8d04f017 = h_07915b0ca8;
         let h_e061acc376 = h_5043f15532 * pivot_x;
         let k_3feb833930 = h_e061acc376;
         let k_40bd7814d1 = h_5361d08556;
@@ -1144,45 +1224,72 @@ impl<T: Real> Prepared<T> {
         let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
+        let k_42f5504b8e = h_afdb3899f9;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
+        let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
+        let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
+        let k_4619ba1fe5 = h_defaf12507;
+        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
+        let h_003e3c4a89 = h_07988d776a * h_35f8ad207f;
+        let k_464cea289b = h_003e3c4a89;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
-        let k_49eb898936 = h_300bf4b01c;
+        let k_49eb898936 = h_24e2a53a72;
         let k_4b26189766 = h_442555e257;
         let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
         let k_4ca08718d7 = h_9efaf1ec6d;
         let k_4df8850817 = h_4d007922bb;
-        let h_9b8d7d4ce2 = h_37c75d0421 * h_db41a93431;
-        let k_4f9105feed = h_9b8d7d4ce2;
-        let h_7f09027512 = T::c(-0.3333333333333333) * h_41c798b6b4 * h_b2fb01256c;
-        let k_50a048898c = h_7f09027512;
-        let h_710e70023a = gravity * h_c4de1357eb;
+        let h_4d1197e311 = h_5e862e711c * h_a272403f70;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
+        let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
+        let k_4f252f3cfb = h_f45dbfd9e7;
+        let h_6a509fe0a2 = h_2a5d7c201b * h_37c75d0421;
+        let k_4f9105feed = h_6a509fe0a2;
+        let h_1188fc8dea = T::c(-0.3333333333333333) * h_dbda359092;
+        let k_50a048898c = h_1188fc8dea;
+        let h_fa35c63abd = h_4251014416 + h_8cf89c6b89;
+        let h_7c86d885a9 = gravity * h_fa35c63abd;
         let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
-        let h_63970d3c35 = h_710e70023a + h_ad90fb6c23;
-        let k_5183c758dd = h_63970d3c35;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
-        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
-        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
-        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
-        let h_a4c24f3a0a = h_2d68f0464a + h_b2fd87a6f4;
-        let k_5183c858dd = h_a4c24f3a0a;
+        let h_6ea3907c05 = h_7c86d885a9 + h_ad90fb6c23;
+        let k_5183c758dd = h_6ea3907c05;
+        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
+        let h_45f6bfaaf1 = chassis_mass + turret_mass;
+        let h_be18029292 = h_013dfdf834 + h_45f6bfaaf1;
+        let h_d676c6d5df = h_be18029292 + riding_mass;
+        let h_0bd4fb6e90 = gravity * h_d676c6d5df;
+        let h_511883a9a5 = h_0bd4fb6e90 + h_2d68f0464a;
+        let k_5183c858dd = h_511883a9a5;
+        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
+        let h_3e5d8865e0 = h_faf6b1db63 * pivot_z;
+        let h_e2c3773845 = h_0de07d8383 + h_3e5d8865e0;
+        let h_ad1a03ecb0 = h_e2c3773845 * h_fe6ec723d9;
+        let k_51f9d5c017 = h_ad1a03ecb0;
         let k_53af721c0f = h_5361d08556;
         let k_53cfebd969 = h_8cf89c6b89;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
-        let k_55818fb105 = h_9b8d7d4ce2;
+        let k_55818fb105 = h_6a509fe0a2;
         let k_56da3c9c18 = h_1de976eb8d;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
+        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
+        let k_57bea0ee12 = h_f699da74f9;
         let k_58bf854d3f = h_07915b0ca8;
         let k_5a4caae0f8 = h_4d007922bb;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
         let k_5b05ba6a2c = h_bb75f7d7a1;
-        let k_5bca342ef8 = h_300bf4b01c;
+        let k_5bca342ef8 = h_24e2a53a72;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c6da56916 = h_5edc8c90e6;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
@@ -1190,31 +1297,57 @@ impl<T: Real> Prepared<T> {
         let k_5d4218d49e = h_7534c983c3;
         let k_5e656c378b = h_07915b0ca8;
         let k_5f4aa876e5 = h_0ae4fcfdac;
-        let k_60e5ca7a14 = h_6d23824cbe;
-        let h_52c1d32507 = T::c(0.3333333333333333) * h_ed538514f4;
-        let k_62028b53d4 = h_52c1d32507;
-        let k_6359dcd9f7 = h_9b8d7d4ce2;
+        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
+        let k_5ff5010676 = h_8aefc886e9;
+        let k_60e5ca7a14 = h_74be117e90;
+        let h_7365f2dd91 = T::c(0.3333333333333333) * h_7e21cc051e;
+        let k_62028b53d4 = h_7365f2dd91;
+        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
+        let k_631e5a0302 = h_600299e788;
+        let k_6359dcd9f7 = h_6a509fe0a2;
         let k_64ded50da2 = h_7534c983c3;
-        let k_65bcc7a525 = h_9b8d7d4ce2;
-        let k_672b28d3ba = h_266a7307c7;
+        let k_65bcc7a525 = h_6a509fe0a2;
+        let k_672b28d3ba = h_5d40f640d4;
         let k_6736d69731 = h_7534c983c3;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
+        let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
+        let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
+        let k_6928cd78f8 = h_5fd51aeaa6;
+        let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
+        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
+        let h_259c9bd437 = h_62638cbbdb * ramp_length;
+        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
+        let h_27dfd09205 = T::c(0.08333333333333333) * h_5dd2bb53b6 * h_aba9b8dc41
+            * h_b2fb01256c;
+        let k_6928ce78f8 = h_27dfd09205;
         let k_6a5c34ec19 = h_c66ccfd1ff;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
+        let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
+        let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
+        let h_ce10146329 = h_119153e2dd * ramp_length;
+        let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
+        let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
+        let k_6b3b72027e = h_13bd65433e;
         let k_6ba99c3cee = h_e06828c376;
-        let k_6d608cfb59 = h_fba0d3cdf0;
+        let k_6d608cfb59 = h_5287236e1c;
         let k_6e6828019d = h_43bde59b47;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
         let k_71d45ef691 = h_7534c983c3;
-        let h_c351d7fa59 = h_43bde59b47 * pivot_x;
-        let k_726c3dafea = h_c351d7fa59;
+        let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
+        let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
         let h_d7b8f0a90f = gravity * h_43bde59b47;
         let k_745805888e = h_d7b8f0a90f;
+        let h_71cb4b0129 = h_a6d6f77c49 * h_e2c3773845;
+        let k_7623f2db45 = h_71cb4b0129;
         let k_779b6e5cf6 = h_7534c983c3;
         let k_78ec0ac5dd = h_fed14a3e65;
         let k_79ac8fede4 = h_f0362c5d3c;
@@ -1235,6 +1368,20 @@ impl<T: Real> Prepared<T> {
         let h_44101bc23a = h_21b536a3ca * turret_x;
         let k_837080fca4 = h_44101bc23a;
         let k_83aebaf72f = h_43bde59b47;
+        let h_400b00ee95 = h_8cf89c6b89 * h_a272403f70;
+        let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
+        let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
+        let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
+        let h_32333ec3bb = h_400b00ee95 + h_5804fcc1a5;
+        let h_cc766688fb = h_32333ec3bb * h_35f8ad207f;
+        let k_8511a718c4 = h_cc766688fb;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_b1ce24d126 = h_a272403f70 * riding_mass;
+        let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
+        let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
+        let k_85135d18da = h_f3d51e4c64;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_86150b2d27 = h_f6f82e23ca;
         let k_8a3ed96f2b = h_7534c983c3;
@@ -1243,19 +1390,24 @@ impl<T: Real> Prepared<T> {
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
         let k_8c156f7270 = h_7534c983c3;
-        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
-        let k_8f8d6f1dec = h_1a1728ca22;
-        let k_8fac629698 = h_9b8d7d4ce2;
-        let k_90b36d5eee = h_6d23824cbe;
+        let h_7f2dbfc87a = h_69ca79d154 + h_be18029292;
+        let k_8f8d6f1dec = h_7f2dbfc87a;
+        let k_8fac629698 = h_6a509fe0a2;
+        let k_90b36d5eee = h_74be117e90;
+        let k_90c32ae5a7 = h_8f4a3f48d2;
         let k_9178336308 = h_8db51cdd4f;
         let k_927f9ed8d6 = h_7534c983c3;
         let k_974465025b = h_db5a601667;
-        let k_9965549067 = h_9b8d7d4ce2;
+        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
+        let k_98f090558e = h_4865638e11;
+        let k_9965549067 = h_6a509fe0a2;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
-        let h_eb7a024a5c = T::c(0.08333333333333333) * h_efa1d48382;
-        let k_9c58f905ed = h_eb7a024a5c;
+        let h_bff30e819a = T::c(0.08333333333333333) * h_e958d8629f;
+        let k_9c58f905ed = h_bff30e819a;
         let k_9ce1d18d55 = h_c66ccfd1ff;
+        let h_295b5d859c = h_8a5158cc8a * h_a6d6f77c49;
+        let k_9d33e15ea2 = h_295b5d859c;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_a3e7a06b13 = h_7534c983c3;
         let k_a54c2fa192 = h_8793907c2c;
@@ -1272,12 +1424,12 @@ impl<T: Real> Prepared<T> {
         let k_ab790062cf = h_03e6fa15c4;
         let k_ab7ba30d1c = h_7534c983c3;
         let k_ac44f88863 = h_7534c983c3;
-        let h_4154ea9d32 = T::c(-0.08333333333333333) * h_efa1d48382;
-        let k_ad58bc26e6 = h_4154ea9d32;
+        let h_243bbca7c3 = T::c(-0.08333333333333333) * h_e958d8629f;
+        let k_ad58bc26e6 = h_243bbca7c3;
         let k_addcb2737e = h_7534c983c3;
         let k_ae0f881cf2 = h_eb07039ae1;
-        let h_d2fc047e1a = T::c(-0.16666666666666666) * h_efa1d48382;
-        let k_af9bba298e = h_d2fc047e1a;
+        let h_c2818d52d4 = T::c(-0.16666666666666666) * h_e958d8629f;
+        let k_af9bba298e = h_c2818d52d4;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
         let h_5971121d5f = pivot_z * pivot_z;
@@ -1287,6 +1439,10 @@ impl<T: Real> Prepared<T> {
         let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
         let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
         let k_b1f52362d2 = h_4c6da1361f;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
+        let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
+        let h_34c9c8f306 = h_09a3d12339 * ramp_length;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_dd98c53862 = turret_x * turret_x;
@@ -1299,37 +1455,41 @@ impl<T: Real> Prepared<T> {
         let h_6b10e485fe = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
             + h_2738090a83 + h_8ebce7ecc8 + h_ca355debad;
         let h_9055032cf5 = T::c(3.0) * h_6b10e485fe;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_4d947571e6 = T::c(3.0) * h_5ec9703597 * ramp_mass_per_length;
-        let h_b258269330 = h_4d947571e6 + h_6116794c7e;
-        let h_f09aa9612d = h_b258269330 * ramp_length;
-        let h_5c8d153b35 = h_9055032cf5 + h_f09aa9612d;
-        let h_d320139381 = T::c(0.16666666666666666) * h_5c8d153b35;
-        let k_b2a0e46813 = h_d320139381;
+        let h_60105d376f = h_34c9c8f306 + h_9055032cf5;
+        let h_5d64fc97cb = T::c(0.16666666666666666) * h_60105d376f;
+        let k_b2a0e46813 = h_5d64fc97cb;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let k_b7af367183 = h_07915b0ca8;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
-        let h_52e6963550 = T::c(0.5) * h_1a1728ca22;
-        let k_b9f6876817 = h_52e6963550;
+        let h_70e23c53da = T::c(0.5) * h_7f2dbfc87a;
+        let k_b9f6876817 = h_70e23c53da;
         let k_ba53cbb857 = h_7534c983c3;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_05ffc21a40 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_dcc9016816
+            * ramp_mass_per_length;
+        let k_bbfd37f597 = h_05ffc21a40;
+        let h_101b458ab8 = T::c(0.08333333333333333) * h_025222eb80 * h_b24bae4b43;
+        let k_bbfd38f597 = h_101b458ab8;
         let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
         let k_bc06b311ea = h_43428a18e2;
-        let h_b65e7044f0 = T::c(0.3333333333333333) * h_a1c552d9eb;
-        let k_bc0b12be1a = h_b65e7044f0;
-        let k_bd49000970 = h_4154ea9d32;
+        let h_4ec3dc90f7 = T::c(0.3333333333333333) * h_8cced48f45;
+        let k_bc0b12be1a = h_4ec3dc90f7;
+        let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
+        let k_bc7961f750 = h_0fe7073868;
+        let k_bd49000970 = h_243bbca7c3;
         let k_be9c746199 = h_f490559b3d;
         let k_bf4b77373c = h_7534c983c3;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf96d479d8 = h_e14fd72b95;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
-        let k_c180c247f8 = h_6d23824cbe;
+        let k_c180c247f8 = h_74be117e90;
         let k_c21836681c = h_70261b61fc;
         let k_c58d5f43e2 = h_30aedd7e67;
         let h_096458e145 = T::c(0.5) * turret_mass;
@@ -1337,26 +1497,28 @@ impl<T: Real> Prepared<T> {
         let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_70261b61fc;
         let k_ca48a0bf4f = h_fed14a3e65;
+        let h_2c19ec5aaa = h_079fa9776a * h_79f724e5af;
+        let k_ca594e6ee1 = h_2c19ec5aaa;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
         let k_d26a3ef2e6 = h_7534c983c3;
         let k_d2cfab1501 = support_d;
         let k_d368dca297 = h_fed14a3e65;
-        let k_d4ba4f1c86 = h_c351d7fa59;
+        let k_d4ba4f1c86 = h_a3a3ed8668;
         let k_d5fd27f1af = h_0b606b693e;
         let k_db2075f090 = h_56b66b8d62;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
-        let h_82d676ce16 = T::c(-0.3333333333333333) * h_a1c552d9eb;
-        let k_e40900c3e7 = h_82d676ce16;
-        let h_967134d445 = T::c(0.3333333333333333) * h_5c8d153b35;
-        let k_e4c7ca6ad2 = h_967134d445;
-        let h_598744b8f9 = -(h_63970d3c35);
-        let k_e5eb0af87c = h_598744b8f9;
+        let h_ff414a5c8d = T::c(-0.3333333333333333) * h_8cced48f45;
+        let k_e40900c3e7 = h_ff414a5c8d;
+        let h_724afbd0e5 = T::c(0.3333333333333333) * h_60105d376f;
+        let k_e4c7ca6ad2 = h_724afbd0e5;
+        let h_cca5a2107c = -(h_6ea3907c05);
+        let k_e5eb0af87c = h_cca5a2107c;
         let k_e62889e57c = h_2301d60e2f;
-        let k_e6de8be0db = h_4154ea9d32;
+        let k_e6de8be0db = h_243bbca7c3;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7b6c2620d = h_c383476dc5;
@@ -1367,11 +1529,11 @@ impl<T: Real> Prepared<T> {
         let h_edab4337ca = gravity * h_8e6450c4d8;
         let k_ec3b1cb028 = h_edab4337ca;
         let k_ed0984a74e = h_70261b61fc;
-        let k_eeb39407cd = h_fba0d3cdf0;
-        let h_7276d1e8d8 = T::c(0.16666666666666666) * h_f09aa9612d;
-        let k_eeed68a406 = h_7276d1e8d8;
-        let k_ef3a37b3f5 = h_f1d9c2b91d;
-        let k_ef839886a3 = h_cb03248307;
+        let k_eeb39407cd = h_5287236e1c;
+        let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
+        let k_eeed68a406 = h_0f1dc08e02;
+        let k_ef3a37b3f5 = h_b77fa2d52e;
+        let k_ef839886a3 = h_f0e76e80ac;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
         let k_f12d728d91 = h_7534c983c3;
@@ -1381,11 +1543,16 @@ impl<T: Real> Prepared<T> {
         let k_f41070ea3a = h_c141a87293;
         let k_f4f0ad158e = h_e14fd72b95;
         let k_f697b3ee5e = h_fed14a3e65;
+        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
+        let k_f73152cb03 = h_c2add4bcfd;
         let k_f7c61e6674 = h_3b03d724de;
+        let k_f85ca64384 = h_4f59b373c5;
         let k_f8905fc6d4 = h_2d68f0464a;
         let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
+        let h_85b59a36f9 = h_5e778e8316 * h_a6d6f77c49;
+        let k_f9d0b2299f = h_85b59a36f9;
         let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
         let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
@@ -1398,9 +1565,9 @@ impl<T: Real> Prepared<T> {
         let k_fa83c012d4 = h_7534c983c3;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let h_0ba0b0178a = -(h_a4c24f3a0a);
-        let k_fbef89d92a = h_0ba0b0178a;
-        let k_fdb3eb3897 = h_cb03248307;
+        let h_7b680d2c91 = -(h_511883a9a5);
+        let k_fbef89d92a = h_7b680d2c91;
+        let k_fdb3eb3897 = h_f0e76e80ac;
         let k_fe87189fed = h_7534c983c3;
         Prepared {
             gravity,
@@ -1433,6 +1600,7 @@ impl<T: Real> Prepared<T> {
             riding_mass,
             h_ea1fb527ac,
             k_00173aa410,
+            k_0213a8f729,
             k_028a8bd8a0,
             k_03cd25e58a,
             k_03e14ea735,
@@ -1442,6 +1610,7 @@ impl<T: Real> Prepared<T> {
             k_0643902347,
             k_06bd8b5fa6,
             k_06c38d7605,
+            k_078b5aebb8,
             k_081556eedb,
             k_081559eedb,
             k_0892c63a17,
@@ -1449,6 +1618,7 @@ impl<T: Real> Prepared<T> {
             k_08cd970edb,
             k_0a743eb88c,
             k_0aaae8fcf8,
+            k_0b9b4aca84,
             k_0c0f4a8fa2,
             k_0c1768a99f,
             k_0c8f3d63a9,
@@ -1460,6 +1630,7 @@ impl<T: Real> Prepared<T> {
             k_0f801711b1,
             k_0fd4641968,
             k_0fd4671968,
+            k_0ff60e4db5,
             k_11175297e3,
             k_11175797e3,
             k_12d7460700,
@@ -1472,7 +1643,9 @@ impl<T: Real> Prepared<T> {
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1bf6c900c3,
+            k_1c12009700,
             k_1d9296dc30,
+            k_1de5bd8b0b,
             k_1eec231cb0,
             k_20166b1629,
             k_203b69e24c,
@@ -1495,6 +1668,7 @@ impl<T: Real> Prepared<T> {
             k_2cce799636,
             k_2cce7c9636,
             k_2d5eb40432,
+            k_2e16a1c829,
             k_2e1ca87e88,
             k_3104709fac,
             k_328873d9ea,
@@ -1515,27 +1689,34 @@ impl<T: Real> Prepared<T> {
             k_3b4eea89b2,
             k_3c2e64d13d,
             k_3d21fb4ad7,
+            k_3d8d04f017,
             k_3feb833930,
             k_40bd7814d1,
             k_410e6e735c,
             k_4283d603a8,
             k_42a4ad89b5,
+            k_42f5504b8e,
             k_438f04148a,
+            k_4619ba1fe5,
+            k_464cea289b,
             k_4762ea9c10,
             k_49eb898936,
             k_4b26189766,
             k_4ca08718d7,
             k_4df8850817,
+            k_4f252f3cfb,
             k_4f9105feed,
             k_50a048898c,
             k_5183c758dd,
             k_5183c858dd,
+            k_51f9d5c017,
             k_53af721c0f,
             k_53cfebd969,
             k_553fd90650,
             k_553fde0650,
             k_55818fb105,
             k_56da3c9c18,
+            k_57bea0ee12,
             k_58bf854d3f,
             k_5a4caae0f8,
             k_5b05b96a2c,
@@ -1547,8 +1728,10 @@ impl<T: Real> Prepared<T> {
             k_5d4218d49e,
             k_5e656c378b,
             k_5f4aa876e5,
+            k_5ff5010676,
             k_60e5ca7a14,
             k_62028b53d4,
+            k_631e5a0302,
             k_6359dcd9f7,
             k_64ded50da2,
             k_65bcc7a525,
@@ -1556,8 +1739,11 @@ impl<T: Real> Prepared<T> {
             k_6736d69731,
             k_68c5530fcd,
             k_68c5560fcd,
+            k_6928cd78f8,
+            k_6928ce78f8,
             k_6a5c34ec19,
             k_6ad68f5eb8,
+            k_6b3b72027e,
             k_6ba99c3cee,
             k_6d608cfb59,
             k_6e6828019d,
@@ -1567,6 +1753,7 @@ impl<T: Real> Prepared<T> {
             k_726c3dafea,
             k_726ea85237,
             k_745805888e,
+            k_7623f2db45,
             k_779b6e5cf6,
             k_78ec0ac5dd,
             k_79ac8fede4,
@@ -1581,6 +1768,8 @@ impl<T: Real> Prepared<T> {
             k_83707ffca4,
             k_837080fca4,
             k_83aebaf72f,
+            k_8511a718c4,
+            k_85135d18da,
             k_86150b2d27,
             k_8a3ed96f2b,
             k_8ad85435e5,
@@ -1589,14 +1778,17 @@ impl<T: Real> Prepared<T> {
             k_8f8d6f1dec,
             k_8fac629698,
             k_90b36d5eee,
+            k_90c32ae5a7,
             k_9178336308,
             k_927f9ed8d6,
             k_974465025b,
+            k_98f090558e,
             k_9965549067,
             k_9be8ab0bd1,
             k_9be8b00bd1,
             k_9c58f905ed,
             k_9ce1d18d55,
+            k_9d33e15ea2,
             k_9dea713861,
             k_a3e7a06b13,
             k_a54c2fa192,
@@ -1626,8 +1818,11 @@ impl<T: Real> Prepared<T> {
             k_ba53cbb857,
             k_bab2667272,
             k_bab26b7272,
+            k_bbfd37f597,
+            k_bbfd38f597,
             k_bc06b311ea,
             k_bc0b12be1a,
+            k_bc7961f750,
             k_bd49000970,
             k_be9c746199,
             k_bf4b77373c,
@@ -1642,6 +1837,7 @@ impl<T: Real> Prepared<T> {
             k_c864c5bdd1,
             k_c96edd14e0,
             k_ca48a0bf4f,
+            k_ca594e6ee1,
             k_ce14e2a217,
             k_d26a3ef2e6,
             k_d2cfab1501,
@@ -1677,10 +1873,13 @@ impl<T: Real> Prepared<T> {
             k_f41070ea3a,
             k_f4f0ad158e,
             k_f697b3ee5e,
+            k_f73152cb03,
             k_f7c61e6674,
+            k_f85ca64384,
             k_f8905fc6d4,
             k_f89060c6d4,
             k_f8cf2ba40c,
+            k_f9d0b2299f,
             k_f9d9faa03c,
             k_fa2a67c523,
             k_fa83c012d4,
@@ -1704,7 +1903,7 @@ impl<T: Real> Prepared<T> {
 ///- `7`: f[1] (equation of xi1)
 ///- `8`: f[2] (equation of xi3)
 ///
-///Total ops: 110 per call (176 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+///Total ops: 110 per call (181 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -1819,7 +2018,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 89 per call (164 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
+///Total ops: 89 per call (170 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -1927,7 +2126,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 137 per call (159 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
+///Total ops: 137 per call (163 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2111,7 +2310,7 @@ pub fn forces<T: Real>(
 ///- `4`: K[1][2] = d2V/dxi1dxi3
 ///- `5`: K[2][2] = d2V/dxi3dxi3
 ///
-///Total ops: 26 per call (53 hoisted to `Prepared::new`; 283 in the expression trees before elimination).
+///Total ops: 26 per call (56 hoisted to `Prepared::new`; 283 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2313,6 +2512,88 @@ pub fn observed_rates<T: Real>(
     let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
     let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
     [t_0edc3e2003, t_acef1afb4d, t_dded330566, t_36382557f6, t_a4d3470e40, t_4c94ff2e1c]
+}
+///The quantities that read the accelerations (reactions from momentum balances).
+///
+///Outputs, by index:
+///- `0`: cylinder_force
+///- `1`: pivot_force_along_ramp
+///- `2`: pivot_force_normal
+///
+///Total ops: 72 per call (132 hoisted to `Prepared::new`; 846 in the expression trees before elimination).
+pub fn accelerated<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 3] {
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_5d764c5c33 = pre.k_f9d0b2299f + t_1a39f2134f;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_63da047078 = t_5d764c5c33 * t_609dea5a76;
+    let t_c327a44125 = dxi1 * dxi3 * pre.k_2e16a1c829;
+    let t_62143153a3 = t_63da047078 + t_c327a44125;
+    let t_2bc2ffb6db = t_62143153a3 * xi3;
+    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
+    let t_8669403f79 = pre.k_98f090558e * xi3;
+    let t_b71e9e4eb2 = pre.k_9d33e15ea2 * t_609dea5a76;
+    let t_bca75e8166 = t_7c96b6a1a8 + t_8669403f79 + t_b71e9e4eb2;
+    let t_4f65216dfc = t_bca75e8166 * xi3;
+    let t_5d3a200cc1 = pre.k_464cea289b * t_609dea5a76;
+    let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
+    let t_fe16566e4b = pre.k_bbfd37f597 + t_4f65216dfc + t_5d3a200cc1 + t_d4517fb139;
+    let t_82e6cf3506 = a1 * t_fe16566e4b;
+    let t_d7e3254976 = a2 * pre.k_bbfd38f597;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
+    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
+    let t_55abe643aa = t_2bc2ffb6db + t_82e6cf3506 + t_d7e3254976 + t_ef6f53dca4;
+    let t_9edfce9675 = pre.k_3d8d04f017 * xi3;
+    let t_df18bc33b1 = pre.k_90c32ae5a7 * t_609dea5a76;
+    let t_ef351dc919 = pre.k_bc7961f750 * t_8693a5ec29;
+    let t_0b240e4762 = t_9edfce9675 + t_df18bc33b1 + t_ef351dc919;
+    let t_2949cf462b = a1 * t_0b240e4762;
+    let t_1f46dd9285 = dxi1 * pre.k_078b5aebb8;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
+    let t_61dd8195ce = t_1f46dd9285 + t_29e54b96ce;
+    let t_3afdbe6649 = dxi1 * t_61dd8195ce;
+    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
+    let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
+    let t_a31745ec82 = t_21034089db * t_609dea5a76;
+    let t_b0cc9612b7 = t_2949cf462b + t_3afdbe6649 + t_a31745ec82;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
+    let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
+    let t_6d96724473 = a2 * pre.k_6928ce78f8;
+    let t_9d1139b0d6 = dxi1 * pre.k_4619ba1fe5;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_8b4c83ef84 = t_9d1139b0d6 + t_e0eaa11971;
+    let t_032d547697 = dxi1 * t_8b4c83ef84;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_6c0807857c = pre.k_0b9b4aca84 + t_6216d3a3c7;
+    let t_292f475690 = t_609dea5a76 * t_6c0807857c;
+    let t_6035385465 = t_032d547697 + t_292f475690;
+    let t_98ee37ecf4 = t_6035385465 * xi3;
+    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
+    let t_4c67a18101 = pre.k_6b3b72027e * t_609dea5a76;
+    let t_0c1020151b = pre.k_5ff5010676 * xi3;
+    let t_8a5ee6b3b8 = pre.k_0ff60e4db5 * t_609dea5a76;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_dc7a1ee4e2 = t_0c1020151b + t_8a5ee6b3b8 + t_ba0a894aac;
+    let t_c90bd77888 = t_dc7a1ee4e2 * xi3;
+    let t_9d9c9e3e08 = pre.k_6928cd78f8 + t_4c52e10641 + t_4c67a18101 + t_c90bd77888;
+    let t_c57b5a6523 = a1 * t_9d9c9e3e08;
+    let t_bde060e233 = t_00fb5bcb94 + t_6d96724473 + t_98ee37ecf4 + t_c57b5a6523;
+    [t_55abe643aa, t_b0cc9612b7, t_bde060e233]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -2961,6 +3242,17 @@ impl crate::model::Model<3> for Equations {
         out: &mut [T],
     ) {
         let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = accelerated(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_values<T: Real>(

@@ -415,8 +415,25 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
+            key: "ramp_shear_jump_at_support",
+            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
+            unit: "N",
+        },
+    ],
+    accelerated: &[
+        OutputInfo {
             key: "cylinder_force",
-            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            description: "force of the elevating cylinder on the ramp along the upper normal n, from the ramp's balance of the moment of momentum about P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_along_ramp",
+            description: "force of the top construction on the ramp at P along e, up the ramp (momentum balance)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_normal",
+            description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
     ],
@@ -560,7 +577,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 385 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 440 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -620,6 +637,8 @@ pub struct Prepared<T> {
     pub riding_mass: T,
     pub h_ea1fb527ac: T,
     pub k_00173aa410: T,
+    pub k_0213a3f729: T,
+    pub k_0213a8f729: T,
     pub k_028a8bd8a0: T,
     pub k_03aef29aff: T,
     pub k_03cd25e58a: T,
@@ -631,15 +650,18 @@ pub struct Prepared<T> {
     pub k_06bd8b5fa6: T,
     pub k_06bd905fa6: T,
     pub k_06c38d7605: T,
+    pub k_078b5aebb8: T,
     pub k_07bb5ce23e: T,
     pub k_081556eedb: T,
     pub k_081559eedb: T,
     pub k_0892c63a17: T,
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
+    pub k_0a4299c152: T,
     pub k_0a743eb88c: T,
     pub k_0aaae8fcf8: T,
     pub k_0aaaeffcf8: T,
+    pub k_0b9b4aca84: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
@@ -655,6 +677,7 @@ pub struct Prepared<T> {
     pub k_0f83689d96: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
+    pub k_0ff60e4db5: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
     pub k_12d7460700: T,
@@ -677,9 +700,12 @@ pub struct Prepared<T> {
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1bf6c900c3: T,
+    pub k_1c12009700: T,
     pub k_1cdaddf1cc: T,
     pub k_1d9296dc30: T,
+    pub k_1de5bd8b0b: T,
     pub k_1eec231cb0: T,
+    pub k_1f53dec66a: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_207be83140: T,
@@ -688,7 +714,9 @@ pub struct Prepared<T> {
     pub k_21ea066c4e: T,
     pub k_2366015b23: T,
     pub k_244e63b195: T,
+    pub k_247db316cd: T,
     pub k_248f64c65d: T,
+    pub k_24d5a458a3: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
     pub k_25fe795489: T,
@@ -708,6 +736,8 @@ pub struct Prepared<T> {
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
     pub k_2d5eb40432: T,
+    pub k_2e16a1c829: T,
+    pub k_2e16a2c829: T,
     pub k_2e1ca87e88: T,
     pub k_2e621ca3fb: T,
     pub k_3104709fac: T,
@@ -717,6 +747,7 @@ pub struct Prepared<T> {
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
     pub k_33fc703f67: T,
+    pub k_3463f7698a: T,
     pub k_34a5f8cbaf: T,
     pub k_34cfeafecf: T,
     pub k_36ddef2e2f: T,
@@ -727,16 +758,24 @@ pub struct Prepared<T> {
     pub k_3a207900d8: T,
     pub k_3a3f893f54: T,
     pub k_3a840a77ef: T,
+    pub k_3a87e4b09c: T,
+    pub k_3aeea99f36: T,
     pub k_3b4eea89b2: T,
     pub k_3c2e64d13d: T,
     pub k_3d21fb4ad7: T,
+    pub k_3d8d04f017: T,
     pub k_3feb833930: T,
     pub k_40bd7814d1: T,
     pub k_4105ca6987: T,
     pub k_410e6e735c: T,
     pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
+    pub k_42f5494b8e: T,
+    pub k_42f5504b8e: T,
     pub k_438f04148a: T,
+    pub k_4619b31fe5: T,
+    pub k_4619ba1fe5: T,
+    pub k_464cea289b: T,
     pub k_4762ea9c10: T,
     pub k_49eb898936: T,
     pub k_4b26189766: T,
@@ -744,19 +783,23 @@ pub struct Prepared<T> {
     pub k_4ca08718d7: T,
     pub k_4d46bb49b8: T,
     pub k_4df8850817: T,
+    pub k_4f252f3cfb: T,
     pub k_4f9105feed: T,
     pub k_50a048898c: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5186b7ebb5: T,
+    pub k_51f9d5c017: T,
     pub k_52795b376f: T,
     pub k_53af721c0f: T,
     pub k_53cfebd969: T,
+    pub k_54f7120ff7: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
     pub k_55818fb105: T,
     pub k_560dafe499: T,
     pub k_56da3c9c18: T,
+    pub k_57bea0ee12: T,
     pub k_580851470b: T,
     pub k_58bf854d3f: T,
     pub k_5a4caae0f8: T,
@@ -773,14 +816,15 @@ pub struct Prepared<T> {
     pub k_5edd6c1434: T,
     pub k_5f2274b1b5: T,
     pub k_5f4aa876e5: T,
+    pub k_5ff5010676: T,
     pub k_6028825eb1: T,
     pub k_60e5ca7a14: T,
     pub k_61a63ffe87: T,
     pub k_62028b53d4: T,
     pub k_624e56aa62: T,
+    pub k_631e5a0302: T,
     pub k_6359dcd9f7: T,
     pub k_63a6059774: T,
-    pub k_63e509ca0c: T,
     pub k_64ded40da2: T,
     pub k_64ded50da2: T,
     pub k_6540907dce: T,
@@ -793,9 +837,12 @@ pub struct Prepared<T> {
     pub k_67cc5bc4e6: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
+    pub k_6928cd78f8: T,
+    pub k_6928ce78f8: T,
+    pub k_6928cf78f8: T,
     pub k_6a5c34ec19: T,
     pub k_6ad68f5eb8: T,
-    pub k_6b01cee5fc: T,
+    pub k_6b3b72027e: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
     pub k_6dd3d8ea30: T,
@@ -809,10 +856,13 @@ pub struct Prepared<T> {
     pub k_7209ef9df8: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
+    pub k_72b5cbfdd1: T,
     pub k_745805888e: T,
+    pub k_7623f2db45: T,
     pub k_779b6e5cf6: T,
     pub k_779b755cf6: T,
     pub k_78ec0ac5dd: T,
+    pub k_799debf4b0: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_7a69981450: T,
@@ -827,12 +877,15 @@ pub struct Prepared<T> {
     pub k_7f736f19c9: T,
     pub k_7f74233e67: T,
     pub k_7fbd6549d3: T,
+    pub k_81b128f6dc: T,
     pub k_81ffff7ddf: T,
     pub k_83347cd0ab: T,
     pub k_833483d0ab: T,
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
     pub k_83aebaf72f: T,
+    pub k_8511a718c4: T,
+    pub k_85135d18da: T,
     pub k_86150b2d27: T,
     pub k_875d642203: T,
     pub k_8954e53031: T,
@@ -845,22 +898,28 @@ pub struct Prepared<T> {
     pub k_8c156f7270: T,
     pub k_8c15727270: T,
     pub k_8dd5a44439: T,
+    pub k_8e05386d9f: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
     pub k_90b36d5eee: T,
+    pub k_90c32ae5a7: T,
     pub k_9178336308: T,
     pub k_927f9dd8d6: T,
     pub k_927f9ed8d6: T,
+    pub k_93993fb1d1: T,
     pub k_96c8eb6803: T,
     pub k_974465025b: T,
     pub k_97446a025b: T,
+    pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_98f090558e: T,
     pub k_9965549067: T,
     pub k_9997e824c7: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
     pub k_9c58f905ed: T,
     pub k_9ce1d18d55: T,
+    pub k_9d33e15ea2: T,
     pub k_9dea713861: T,
     pub k_9e760391cd: T,
     pub k_a212dff8bd: T,
@@ -882,7 +941,6 @@ pub struct Prepared<T> {
     pub k_ab7ba30d1c: T,
     pub k_ac44f88863: T,
     pub k_ac44fb8863: T,
-    pub k_ac9e9a7777: T,
     pub k_ad58bc26e6: T,
     pub k_addcb2737e: T,
     pub k_addcb9737e: T,
@@ -903,15 +961,21 @@ pub struct Prepared<T> {
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
     pub k_b93afd5c2c: T,
+    pub k_b93f3f1bfc: T,
     pub k_b9f6876817: T,
     pub k_ba53cab857: T,
     pub k_ba53cbb857: T,
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
+    pub k_bbfd37f597: T,
+    pub k_bbfd38f597: T,
+    pub k_bbfd39f597: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc29563ea3: T,
+    pub k_bc7961f750: T,
+    pub k_bd382a8d35: T,
     pub k_bd49000970: T,
     pub k_be9c746199: T,
     pub k_bf3ecbe881: T,
@@ -928,6 +992,7 @@ pub struct Prepared<T> {
     pub k_c1f7d30697: T,
     pub k_c1f7d80697: T,
     pub k_c21836681c: T,
+    pub k_c48eb91230: T,
     pub k_c58d5e43e2: T,
     pub k_c58d5f43e2: T,
     pub k_c5eded556f: T,
@@ -936,6 +1001,7 @@ pub struct Prepared<T> {
     pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
     pub k_ca48a0bf4f: T,
+    pub k_ca594e6ee1: T,
     pub k_cabe07458a: T,
     pub k_cb77e50c3a: T,
     pub k_ce14e2a217: T,
@@ -960,6 +1026,7 @@ pub struct Prepared<T> {
     pub k_e3d163843c: T,
     pub k_e40900c3e7: T,
     pub k_e4c7ca6ad2: T,
+    pub k_e4eff65be1: T,
     pub k_e5eb0af87c: T,
     pub k_e62889e57c: T,
     pub k_e6de8be0db: T,
@@ -967,6 +1034,7 @@ pub struct Prepared<T> {
     pub k_e79fb463f2: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
+    pub k_e973b51657: T,
     pub k_ea45958062: T,
     pub k_eab0b97970: T,
     pub k_eb69de3ec0: T,
@@ -989,17 +1057,21 @@ pub struct Prepared<T> {
     pub k_f4f0ad158e: T,
     pub k_f65623323c: T,
     pub k_f697b3ee5e: T,
+    pub k_f73152cb03: T,
     pub k_f7c61e6674: T,
     pub k_f823950da3: T,
+    pub k_f85ca64384: T,
     pub k_f8905fc6d4: T,
     pub k_f89060c6d4: T,
     pub k_f8cf2ba40c: T,
+    pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_fa2a64c523: T,
     pub k_fa2a67c523: T,
     pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fbef89d92a: T,
+    pub k_fcad41605f: T,
     pub k_fdb3eb3897: T,
     pub k_fe87119fed: T,
     pub k_fe87189fed: T,
@@ -1012,7 +1084,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 413)
+        write!(f, "Prepared {{ {} values }}", 468)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1066,6 +1138,22 @@ impl<T: Real> Prepared<T> {
         let h_64583edd2a = h_4ec611ead7 * ramp_length;
         let h_70261b61fc = T::c(0.016666666666666666) * h_64583edd2a;
         let k_00173aa410 = h_70261b61fc;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
+        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_a4d1a10909 = -(h_6116794c7e);
+        let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
+        let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
+        let k_0213a3f729 = h_4d4e096633;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_dbda359092 = h_41c798b6b4 * h_b2fb01256c;
+        let h_0c6fbebb35 = T::c(0.3333333333333333) * h_dbda359092;
+        let k_0213a8f729 = h_0c6fbebb35;
         let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
         let k_028a8bd8a0 = h_27a43a9d22;
         let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
@@ -1086,13 +1174,19 @@ impl<T: Real> Prepared<T> {
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_18648e4343 = h_47af4780a6 * h_812ea82cd7 * h_f8cff2ec95;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
         let h_9ffefc4aa0 = ramp_length.recip();
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_16bd32cecd = h_2318376db4 * h_de87160fef;
+        let h_a3f97b87ba = T::c(-4.0) * h_16bd32cecd * h_c0a22ca4b2;
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
         let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
@@ -1101,55 +1195,45 @@ impl<T: Real> Prepared<T> {
         let h_c538eca1d5 = h_c79376ad46.recip();
         let h_ccbd12e321 = ramp_damping * ramp_support;
         let h_159c7d8ea9 = T::c(6.0) * h_6355f83c98 * h_c538eca1d5 * h_ccbd12e321;
-        let h_9faa9f1796 = h_71a17f4947 * ramp_support;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_70401606d2 = h_9923dbf3f1 + h_9faa9f1796 + h_c2ef46d381 + h_dcc9016816;
-        let h_de8d3fc6c2 = h_70401606d2.recip();
-        let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
-        let h_e9ee47c378 = h_b9ca03f5c8 * h_f8cff2ec95;
-        let h_fdd0781be0 = T::c(-12.0) * h_e9ee47c378;
-        let h_6caba38e81 = h_159c7d8ea9 + h_fdd0781be0;
-        let h_cfbe49b125 = h_6caba38e81 * ramp_support;
-        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_e50bf6c17f = h_139461169d * ramp_support;
-        let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
-        let h_f31b3b32e6 = h_78c65c81b0.recip();
-        let h_4320341060 = h_de87160fef * h_f31b3b32e6;
-        let h_fc4ae1ce8b = T::c(-4.0) * h_4320341060 * h_c0a22ca4b2;
-        let h_09f0c3feb2 = h_18648e4343 + h_cfbe49b125 + h_fc4ae1ce8b;
-        let k_03aef29aff = h_09f0c3feb2;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
+        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
+        let h_c5e9027b04 = h_38de96e8ff.recip();
+        let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
+        let h_ead5125a53 = h_42362561ea * h_f8cff2ec95;
+        let h_bdb9451b91 = T::c(-12.0) * h_ead5125a53;
+        let h_ea52e45e52 = h_159c7d8ea9 + h_bdb9451b91;
+        let h_c83b1348e5 = h_ea52e45e52 * ramp_support;
+        let h_6660572847 = h_18648e4343 + h_a3f97b87ba + h_c83b1348e5;
+        let k_03aef29aff = h_6660572847;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
         let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_4251014416 = h_8cd3e604d2 + h_e0a3ef142e;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
-        let h_65b2b13107 = h_8cd3e604d2 + h_e6fef619ed;
-        let h_c4de1357eb = h_56b66b8d62 + h_65b2b13107;
-        let h_266a7307c7 = h_64a3138809 + h_c4de1357eb;
-        let k_03cd25e58a = h_266a7307c7;
+        let h_8f4a3f48d2 = h_64a3138809 + h_8cf89c6b89;
+        let h_5d40f640d4 = h_4251014416 + h_8f4a3f48d2;
+        let k_03cd25e58a = h_5d40f640d4;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
         let h_e159fb2b95 = ground_damping * support_a;
         let k_03e153a735 = h_e159fb2b95;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
-        let h_e06828c376 = h_5043f15532 * pivot_z;
-        let k_046fb40702 = h_e06828c376;
-        let h_17e1e99b4e = h_b65a71107e.recip();
-        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_33745023f6 = h_3bf62ad014 * pivot_z;
+        let h_07988d776a = h_6116794c7e * pivot_z;
+        let h_49694d9b9c = T::c(0.5) * h_07988d776a;
+        let k_046fb40702 = h_49694d9b9c;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_128f8d949c = T::c(3.0) * pivot_z;
         let h_9aacbe9dbb = h_128f8d949c * h_9dcd04426b;
-        let h_bfba215361 = h_33745023f6 + h_9aacbe9dbb;
-        let h_4b54aa02ae = h_b2fb01256c * h_bfba215361;
-        let h_21edc22802 = T::c(0.16666666666666666) * h_4b54aa02ae;
-        let k_04f60f76bf = h_21edc22802;
+        let h_ee4c9c1646 = h_55eebc20fd + h_9aacbe9dbb;
+        let h_9e53a6b629 = h_b2fb01256c * h_ee4c9c1646;
+        let h_2a689c57ba = T::c(0.16666666666666666) * h_9e53a6b629;
+        let k_04f60f76bf = h_2a689c57ba;
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
@@ -1165,6 +1249,8 @@ impl<T: Real> Prepared<T> {
         let h_51ea1f1958 = h_93562bd2ce * h_c2258727ec;
         let k_06bd905fa6 = h_51ea1f1958;
         let k_06c38d7605 = h_ea1fb527ac;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_078b5aebb8 = h_43bde59b47;
         let h_4383878e20 = h_ccbd12e321 * h_e48946fd32;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
@@ -1181,27 +1267,52 @@ impl<T: Real> Prepared<T> {
         let h_77c7027acc = support_a * support_a;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
         let k_081559eedb = h_5c4b5c867f;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_04a8f2622c = gravity * h_faf6b1db63;
         let h_8dbed87d34 = gravity * h_9dcd04426b;
         let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
-        let h_80aab09822 = h_8076f4d16a + h_88503b8400;
-        let h_95225de2d7 = h_80aab09822 * ramp_length;
+        let h_11c8a889b0 = h_04a8f2622c + h_88503b8400;
+        let h_2f02297a5f = h_11c8a889b0 * ramp_length;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
-        let h_31b54e5b1e = h_95225de2d7 + h_e740014ceb;
-        let h_62f14ec72b = h_31b54e5b1e * h_a4c113b7e6;
-        let h_bc2b74a638 = T::c(0.16666666666666666) * h_62f14ec72b;
-        let k_0892c63a17 = h_bc2b74a638;
+        let h_eaeb02722f = h_2f02297a5f + h_e740014ceb;
+        let h_071c82df3a = h_a4c113b7e6 * h_eaeb02722f;
+        let h_1685c9d106 = T::c(0.16666666666666666) * h_071c82df3a;
+        let k_0892c63a17 = h_1685c9d106;
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
+        let h_d0537fdf06 = -(h_9dcd04426b);
+        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
+        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
+        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
+        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
+        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
+        let h_b267d1b159 = h_47be91c93e * ramp_length;
+        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_a04e85ce7c = h_867a4d325d * h_aba9b8dc41;
+        let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
+        let h_fe771a16fa = h_a04e85ce7c * h_c1578ba6c4;
+        let h_1aca25bf5c = T::c(-0.06666666666666667) * h_fe771a16fa;
+        let k_0a4299c152 = h_1aca25bf5c;
         let k_0a743eb88c = support_d;
         let k_0aaae8fcf8 = h_3b3ceb8181;
         let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
         let k_0aaaeffcf8 = h_265848e8ff;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
+        let h_216948cf73 = h_04a8f2622c + h_3b6981f882;
+        let h_084b96851c = h_aba9b8dc41 * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
+        let h_f37a6ca8b3 = h_216948cf73 * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_f37a6ca8b3;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
@@ -1211,11 +1322,12 @@ impl<T: Real> Prepared<T> {
         let k_0c0f4a8fa2 = h_c434bc366b;
         let h_3309fef3f7 = T::c(-6.0) * h_c0a22ca4b2 * h_da8628fa83;
         let k_0c14d04b3b = h_3309fef3f7;
-        let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
         let h_6795743b75 = T::c(3.0) * h_8dbed87d34;
-        let h_4a40e04df5 = h_1cac83880d + h_6795743b75;
-        let h_ac149fdc61 = T::c(-0.16666666666666666) * h_4a40e04df5 * h_b2fb01256c;
-        let k_0c1768a99f = h_ac149fdc61;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_242ad15da1 = h_6795743b75 + h_95db367490;
+        let h_109780b017 = T::c(-0.16666666666666666) * h_242ad15da1 * h_b2fb01256c;
+        let k_0c1768a99f = h_109780b017;
         let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
         let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
         let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
@@ -1230,7 +1342,6 @@ impl<T: Real> Prepared<T> {
         let k_0cdeaa9358 = h_c6164e632f;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
-        let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
         let h_445ac66ced = ramp_section_modulus.recip();
         let h_0b5b4c60b4 = h_3b3ceb8181 * h_445ac66ced;
@@ -1239,30 +1350,36 @@ impl<T: Real> Prepared<T> {
         let k_0f0894ee7d = h_a344eaefc8;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
-        let h_a4d1a10909 = -(h_6116794c7e);
-        let h_595b5ae321 = h_a4d1a10909 * pivot_x;
+        let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
         let h_129669949c = T::c(3.0) * pivot_x;
         let h_d0a5de9b47 = h_129669949c * h_b04482ee9e;
-        let h_75cd555a25 = h_595b5ae321 + h_d0a5de9b47;
-        let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
-        let h_82f1c1bf8b = h_75cd555a25 * h_85f032b2d2;
-        let k_0f83689d96 = h_82f1c1bf8b;
+        let h_079fa9776a = h_6116794c7e * pivot_x;
+        let h_feb21bda55 = -(h_079fa9776a);
+        let h_fc788df80d = h_d0a5de9b47 + h_feb21bda55;
+        let h_8edc64c42e = h_85f032b2d2 * h_fc788df80d;
+        let k_0f83689d96 = h_8edc64c42e;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_0dd9818383 = h_5b80f0e186 * pivot_x;
+        let h_3e56fc65e0 = h_faf6b1db63 * pivot_x;
+        let h_8a5158cc8a = h_0dd9818383 + h_3e56fc65e0;
+        let h_a79ef2ca74 = h_8a5158cc8a * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_a79ef2ca74;
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_163daefc3b = h_0790dfbda5 * h_85f032b2d2 * h_bb9fa26f7c;
-        let k_12d7460700 = h_163daefc3b;
+        let h_b37449ca80 = h_0790dfbda5 * h_bb9fa26f7c;
+        let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
+        let k_12d7460700 = h_297b7aeb3b;
         let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
         let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
-        let h_d0537fdf06 = -(h_9dcd04426b);
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
@@ -1270,17 +1387,15 @@ impl<T: Real> Prepared<T> {
         let h_109c279592 = h_03c74f7c48 + h_7f6f8821aa;
         let h_ddeff436aa = T::c(0.016666666666666666) * h_109c279592 * h_17e1e99b4e;
         let k_12d7490700 = h_ddeff436aa;
-        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
-        let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
         let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
         let h_6f434fb280 = h_4474594de3 * h_adce86f527;
         let k_137c953399 = h_6f434fb280;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
+        let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
         let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
@@ -1299,38 +1414,37 @@ impl<T: Real> Prepared<T> {
         let k_15264fc4a9 = h_aa1c7ac900;
         let h_002ca46d64 = h_02e55d5bc1 * h_41dd8d5c20;
         let k_152656c4a9 = h_002ca46d64;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
+        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
+        let h_4bbf235ac6 = h_6a0e839f8d * h_77c8e3be9f;
+        let h_fc05345b89 = T::c(0.5) * h_4bbf235ac6;
+        let h_72296fcda0 = h_82e059cd1e + h_fc05345b89;
+        let h_9f2e512798 = h_72296fcda0 * h_b04482ee9e;
+        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
+        let h_b3b18af595 = T::c(-1.3333333333333333) * h_4bbf235ac6;
+        let h_632ae71236 = h_6f72b0dcec + h_b3b18af595;
+        let h_25c7e38f16 = h_632ae71236 * h_9dcd04426b;
+        let h_1c204a3193 = T::c(-0.2) * h_2318376db4;
+        let h_80d87378f1 = T::c(1.5) * h_4bbf235ac6;
+        let h_7c67ae9ad5 = h_1c204a3193 + h_80d87378f1;
+        let h_7fa13ef0e4 = h_7c67ae9ad5 * ramp_mass_per_length;
+        let h_25389ac865 = h_1fee1cc90a * h_8293b6b4eb * h_da8628fa83;
+        let h_528553b820 = T::c(-0.8) * h_6a0e839f8d * h_9dcd04426b;
+        let h_cbe745e8b1 = h_25389ac865 + h_528553b820;
+        let h_9018991498 = h_cbe745e8b1 * ramp_length;
+        let h_ceded1e86f = h_7fa13ef0e4 + h_9018991498;
+        let h_391ff268ff = h_ceded1e86f * ramp_length;
+        let h_64906a8533 = h_25c7e38f16 + h_391ff268ff;
+        let h_d13895b4f6 = h_64906a8533 * ramp_length;
+        let h_8b567a3473 = h_9f2e512798 + h_d13895b4f6;
+        let h_415942255f = h_8b567a3473 * ramp_length;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
         let h_ab1c5e9c00 = T::c(-0.03333333333333333) * h_50ff316469 * h_5c40cb00c0
             * h_c538eca1d5;
-        let h_91541b7bdb = T::c(-0.3333333333333333) * h_f31b3b32e6;
-        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
-        let h_4bbf235ac6 = h_6a0e839f8d * h_77c8e3be9f;
-        let h_fc05345b89 = T::c(0.5) * h_4bbf235ac6;
-        let h_6a1126fd48 = h_91541b7bdb + h_fc05345b89;
-        let h_01382d718c = h_6a1126fd48 * h_b04482ee9e;
-        let h_54bc01456c = T::c(0.5) * h_f31b3b32e6;
-        let h_b3b18af595 = T::c(-1.3333333333333333) * h_4bbf235ac6;
-        let h_77747c20ad = h_54bc01456c + h_b3b18af595;
-        let h_5423e77e0b = h_77747c20ad * h_9dcd04426b;
-        let h_0e2a7ff9ec = T::c(0.16666666666666666) * h_1fee1cc90a * h_6a512a8187
-            * h_da8628fa83;
-        let h_528553b820 = T::c(-0.8) * h_6a0e839f8d * h_9dcd04426b;
-        let h_0ff5f120cb = h_0e2a7ff9ec + h_528553b820;
-        let h_15db2042df = h_0ff5f120cb * ramp_length;
-        let h_26ff7ec6c9 = T::c(-0.2) * h_f31b3b32e6;
-        let h_80d87378f1 = T::c(1.5) * h_4bbf235ac6;
-        let h_ddb11e19ee = h_26ff7ec6c9 + h_80d87378f1;
-        let h_a5f16e883d = h_ddb11e19ee * ramp_mass_per_length;
-        let h_b4625d606f = h_15db2042df + h_a5f16e883d;
-        let h_864f5c73d5 = h_b4625d606f * ramp_length;
-        let h_04fab10663 = h_5423e77e0b + h_864f5c73d5;
-        let h_a0cb45e26e = h_04fab10663 * ramp_length;
-        let h_1e1d55c3d3 = h_01382d718c + h_a0cb45e26e;
-        let h_f59c46201d = h_1e1d55c3d3 * ramp_length;
-        let h_2be2f7c576 = h_ab1c5e9c00 + h_f59c46201d;
-        let k_15331ea9c7 = h_2be2f7c576;
+        let h_af21bac470 = h_415942255f + h_ab1c5e9c00;
+        let k_15331ea9c7 = h_af21bac470;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
         let h_6f10188720 = T::c(3.0) * h_43138696bd * h_7a402b5b5c;
@@ -1342,15 +1456,13 @@ impl<T: Real> Prepared<T> {
         let k_15fcaa0c13 = h_3b3ceb8181;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
-        let h_59545ee321 = h_a4d1a10909 * pivot_z;
+        let h_3c132b72b2 = -(h_07988d776a);
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
-        let h_fcbdc1cf81 = h_59545ee321 + h_cb787df1b4;
-        let h_895a548ccd = h_17e1e99b4e * h_fcbdc1cf81;
-        let h_a26b12a878 = T::c(0.08333333333333333) * h_895a548ccd;
-        let k_16c39d90ad = h_a26b12a878;
-        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_362c111754 = h_3c132b72b2 + h_cb787df1b4;
+        let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
+        let h_159a67c5a3 = h_362c111754 * h_fd98ba20ee;
+        let k_16c39d90ad = h_159a67c5a3;
         let h_96151031af = T::c(-2.0) * h_29f88c6087;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
         let h_704a8061f0 = T::c(-8.0) * h_b04482ee9e;
@@ -1358,7 +1470,6 @@ impl<T: Real> Prepared<T> {
         let h_d75470341c = h_4ae2d6dc56 * ramp_length;
         let h_65646c56dc = h_96151031af + h_d75470341c;
         let h_2ae0486255 = h_65646c56dc * ramp_length;
-        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
         let h_c4e2ae665b = T::c(14.0) * h_651ec603d0;
         let h_3e85734f2d = h_2ae0486255 + h_c4e2ae665b;
         let h_8e029e45ee = h_3e85734f2d * h_c1578ba6c4;
@@ -1372,24 +1483,28 @@ impl<T: Real> Prepared<T> {
         let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
         let h_62ab13103e = gravity * h_32e5f1cb63;
         let k_1bf6c900c3 = h_62ab13103e;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1c12009700 = h_132321b231;
         let h_a14dc34c2b = T::c(0.03333333333333333) * h_215e8cadef;
         let k_1cdaddf1cc = h_a14dc34c2b;
-        let h_336d7423f6 = h_3bf62ad014 * pivot_x;
+        let h_f333e14148 = T::c(-2.0) * pivot_x;
+        let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
         let h_dfa985b171 = h_129669949c * h_9dcd04426b;
-        let h_054aeecf2a = h_336d7423f6 + h_dfa985b171;
-        let h_aef670f7ac = h_054aeecf2a * h_b2fb01256c;
-        let h_18eee79c4b = T::c(-0.3333333333333333) * h_aef670f7ac;
-        let k_1d9296dc30 = h_18eee79c4b;
+        let h_5cdbed7605 = h_10f37c7326 + h_dfa985b171;
+        let h_e821230757 = h_5cdbed7605 * h_b2fb01256c;
+        let h_f88ff4d934 = T::c(-0.3333333333333333) * h_e821230757;
+        let k_1d9296dc30 = h_f88ff4d934;
+        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
+        let k_1de5bd8b0b = h_69ca79d154;
         let k_1eec231cb0 = h_3b3ceb8181;
-        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
-        let h_0ca49569f6 = T::c(0.5) * h_fb99ddbe5c;
-        let k_20166b1629 = h_0ca49569f6;
+        let k_1f53dec66a = h_7b40b2fdf4;
+        let k_20166b1629 = h_aa3c533991;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
         let k_203b69e24c = h_075c81b6e7;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
         let h_78aa5ab5a7 = pivot_z * riding_mass;
@@ -1399,12 +1514,17 @@ impl<T: Real> Prepared<T> {
         let k_20e0fc7ec2 = h_334b2f8871;
         let h_2c67c5e639 = T::c(0.016666666666666666) * h_215e8cadef;
         let k_21989fa62a = h_2c67c5e639;
-        let h_d379bb809a = T::c(-0.16666666666666666) * h_4b54aa02ae;
-        let k_21ea066c4e = h_d379bb809a;
+        let h_9ea006049c = T::c(-0.16666666666666666) * h_9e53a6b629;
+        let k_21ea066c4e = h_9ea006049c;
         let k_2366015b23 = h_fed14a3e65;
         let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
         let k_244e63b195 = h_ae038bb605;
-        let k_248f64c65d = h_0ca49569f6;
+        let h_9f1044fcbf = T::c(0.06666666666666667) * h_fe771a16fa;
+        let k_247db316cd = h_9f1044fcbf;
+        let k_248f64c65d = h_aa3c533991;
+        let h_538eff38cb = h_16bb0c2146 * h_c0a22ca4b2;
+        let h_36a4aecb75 = T::c(-6.0) * h_538eff38cb;
+        let k_24d5a458a3 = h_36a4aecb75;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
@@ -1427,23 +1547,27 @@ impl<T: Real> Prepared<T> {
         let k_280af17eb8 = h_0ab7e72840;
         let k_282e0b39c0 = h_3b3ceb8181;
         let k_282e0c39c0 = h_265848e8ff;
-        let k_2a86b2f597 = h_bc2b74a638;
-        let k_2a917415a4 = h_82f1c1bf8b;
+        let k_2a86b2f597 = h_1685c9d106;
+        let k_2a917415a4 = h_8edc64c42e;
         let k_2b8af19c00 = h_83616769d8;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
-        let h_f0ce262af1 = h_37c75d0421 * h_4a40e04df5;
-        let k_2d5eb40432 = h_f0ce262af1;
+        let h_cda0ecf880 = h_242ad15da1 * h_37c75d0421;
+        let k_2d5eb40432 = h_cda0ecf880;
+        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
+        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
+        let k_2e16a1c829 = h_7b29504937;
+        let k_2e16a2c829 = h_9f1044fcbf;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_28e5f36f38 = cm_height * gravity;
         let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
         let k_2e1ca87e88 = h_47a8feae56;
         let h_b3859a9f25 = T::c(0.16666666666666666) * h_17e1e99b4e;
-        let h_c927a8f977 = h_b3859a9f25 * h_fcbdc1cf81;
-        let k_2e621ca3fb = h_c927a8f977;
+        let h_5ee447e024 = h_362c111754 * h_b3859a9f25;
+        let k_2e621ca3fb = h_5ee447e024;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
-        let k_328873d9ea = h_e06828c376;
+        let k_328873d9ea = h_49694d9b9c;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
@@ -1455,7 +1579,11 @@ impl<T: Real> Prepared<T> {
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
         let k_33fc703f67 = support_d;
-        let k_34a5f8cbaf = h_595b5ae321;
+        let h_313da602d5 = h_3e85734f2d * h_aba9b8dc41;
+        let h_a44b44ccd4 = h_313da602d5 * h_c1578ba6c4;
+        let h_f7cd769f6f = T::c(0.009523809523809525) * h_a44b44ccd4;
+        let k_3463f7698a = h_f7cd769f6f;
+        let k_34a5f8cbaf = h_feb21bda55;
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
         let k_36ddef2e2f = h_07915b0ca8;
@@ -1475,23 +1603,20 @@ impl<T: Real> Prepared<T> {
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
         let k_3a840a77ef = h_88368562fd;
+        let h_2e86dd6936 = T::c(-0.009523809523809525) * h_a44b44ccd4;
+        let k_3a87e4b09c = h_2e86dd6936;
+        let h_d8b1c5eb64 = h_17e1e99b4e * h_aba9b8dc41;
+        let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
+        let h_23c308a4ec = h_589a7f8b25 * h_fc788df80d;
+        let k_3aeea99f36 = h_23c308a4ec;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3c2e64d13d = h_07915b0ca8;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
-        let h_e061acc376 = h_5043f15532 * pivot_x;
-        let k_3feb833930 = h_e061acc376;
+        let k_3d8d04f017 = h_07915b0ca8;
+        let h_ed8e1d393f = T::c(0.5) * h_079fa9776a;
+        let k_3feb833930 = h_ed8e1d393f;
         let k_40bd7814d1 = h_5361d08556;
-        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
-        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
-        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
-        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
-        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
-        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
-        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
-        let h_b267d1b159 = h_47be91c93e * ramp_length;
-        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
         let h_17b0f35230 = T::c(-0.03333333333333333) * h_f91f79db02;
         let k_4105ca6987 = h_17b0f35230;
@@ -1499,13 +1624,24 @@ impl<T: Real> Prepared<T> {
         let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let k_42f5494b8e = h_1aca25bf5c;
+        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
+        let k_42f5504b8e = h_afdb3899f9;
         let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
+        let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
+        let k_4619b31fe5 = h_aa8d9a0527;
+        let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
+        let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
+        let k_4619ba1fe5 = h_defaf12507;
+        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
+        let h_003e3c4a89 = h_07988d776a * h_35f8ad207f;
+        let k_464cea289b = h_003e3c4a89;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
-        let k_49eb898936 = h_ac149fdc61;
+        let k_49eb898936 = h_109780b017;
         let k_4b26189766 = h_ae038bb605;
         let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
         let k_4ca08618d7 = h_f73e90d628;
@@ -1513,50 +1649,70 @@ impl<T: Real> Prepared<T> {
         let k_4ca08718d7 = h_d292020d06;
         let h_048a461b97 = T::c(6.0) * h_77c8e3be9f * h_7a402b5b5c;
         let h_9e6c91be0a = -(h_8dbed87d34);
-        let h_75f46966c9 = h_8076f4d16a + h_9e6c91be0a;
-        let h_b00b0082b3 = h_75f46966c9 * ramp_length;
-        let h_56d3a380fd = h_048a461b97 + h_b00b0082b3;
-        let h_f4fc80a893 = h_56d3a380fd * ramp_length;
-        let h_c0840b02c8 = h_6f10188720 + h_f4fc80a893;
-        let h_6e99922b8a = h_c0840b02c8 * h_c1578ba6c4;
-        let h_2541c4fa94 = T::c(0.016666666666666666) * h_6e99922b8a;
-        let k_4d46bb49b8 = h_2541c4fa94;
+        let h_a41b5d03fb = h_04a8f2622c + h_9e6c91be0a;
+        let h_79c1a817aa = h_a41b5d03fb * ramp_length;
+        let h_425046701f = h_048a461b97 + h_79c1a817aa;
+        let h_693ed84bd8 = h_425046701f * ramp_length;
+        let h_a2afc31fb1 = h_693ed84bd8 + h_6f10188720;
+        let h_77fc78e39c = h_a2afc31fb1 * h_c1578ba6c4;
+        let h_34537860f0 = T::c(0.016666666666666666) * h_77fc78e39c;
+        let k_4d46bb49b8 = h_34537860f0;
         let k_4df8850817 = h_4d007922bb;
-        let h_db91bd44cb = h_054aeecf2a * h_37c75d0421;
-        let k_4f9105feed = h_db91bd44cb;
-        let h_7f09027512 = T::c(-0.3333333333333333) * h_41c798b6b4 * h_b2fb01256c;
-        let k_50a048898c = h_7f09027512;
-        let h_710e70023a = gravity * h_c4de1357eb;
+        let h_4d1197e311 = h_5e862e711c * h_a272403f70;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
+        let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
+        let k_4f252f3cfb = h_f45dbfd9e7;
+        let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
+        let k_4f9105feed = h_efe7cf7d7a;
+        let h_1188fc8dea = T::c(-0.3333333333333333) * h_dbda359092;
+        let k_50a048898c = h_1188fc8dea;
+        let h_fa35c63abd = h_4251014416 + h_8cf89c6b89;
+        let h_7c86d885a9 = gravity * h_fa35c63abd;
         let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
-        let h_63970d3c35 = h_710e70023a + h_ad90fb6c23;
-        let k_5183c758dd = h_63970d3c35;
-        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
-        let h_9eb954c0ca = chassis_mass + riding_mass;
-        let h_ee531ca4ae = h_013dfdf834 + h_9eb954c0ca;
-        let h_2124ab7527 = h_ee531ca4ae + turret_mass;
-        let h_b0785486d2 = gravity * h_2124ab7527;
-        let h_a57a86acfd = h_2d68f0464a + h_b0785486d2;
-        let k_5183c858dd = h_a57a86acfd;
-        let h_56a13a2ca0 = h_85f032b2d2 * h_fcbdc1cf81;
-        let k_5186b7ebb5 = h_56a13a2ca0;
+        let h_6ea3907c05 = h_7c86d885a9 + h_ad90fb6c23;
+        let k_5183c758dd = h_6ea3907c05;
+        let h_1f3b511ea5 = carriage_mass + chassis_mass;
+        let h_36cb7b4bd0 = h_15baeaf1c7 + turret_mass;
+        let h_740f732f7b = h_1f3b511ea5 + h_36cb7b4bd0;
+        let h_68952c6b24 = h_740f732f7b + riding_mass;
+        let h_574a40f039 = gravity * h_68952c6b24;
+        let h_d5bf84c50f = h_2d68f0464a + h_574a40f039;
+        let k_5183c858dd = h_d5bf84c50f;
+        let h_a20b69b9d1 = h_362c111754 * h_85f032b2d2;
+        let k_5186b7ebb5 = h_a20b69b9d1;
+        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
+        let h_3e5d8865e0 = h_faf6b1db63 * pivot_z;
+        let h_e2c3773845 = h_0de07d8383 + h_3e5d8865e0;
+        let h_ad1a03ecb0 = h_e2c3773845 * h_fe6ec723d9;
+        let k_51f9d5c017 = h_ad1a03ecb0;
         let k_52795b376f = h_17b0f35230;
         let k_53af721c0f = h_5361d08556;
         let k_53cfebd969 = h_8cf89c6b89;
+        let h_4b5c8120a2 = h_589a7f8b25 * h_f89e6fc9b3;
+        let k_54f7120ff7 = h_4b5c8120a2;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
-        let k_55818fb105 = h_db91bd44cb;
+        let k_55818fb105 = h_efe7cf7d7a;
         let k_560dafe499 = h_17b0f35230;
         let k_56da3c9c18 = h_075c81b6e7;
-        let h_210d24f44d = T::c(-0.016666666666666666) * h_6e99922b8a;
-        let k_580851470b = h_210d24f44d;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
+        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
+        let k_57bea0ee12 = h_f699da74f9;
+        let h_cefab167a5 = T::c(-0.016666666666666666) * h_77fc78e39c;
+        let k_580851470b = h_cefab167a5;
         let k_58bf854d3f = h_07915b0ca8;
         let k_5a4caae0f8 = h_4d007922bb;
         let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_091703fc98 = gravity * h_1a3d66ffaa;
         let k_5b05ba6a2c = h_091703fc98;
-        let k_5bca342ef8 = h_ac149fdc61;
+        let k_5bca342ef8 = h_109780b017;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c6da46916 = h_aa1c7ac900;
         let k_5c6da56916 = h_002ca46d64;
@@ -1565,34 +1721,37 @@ impl<T: Real> Prepared<T> {
         let k_5d4218d49e = h_3b3ceb8181;
         let k_5d421dd49e = h_265848e8ff;
         let k_5e656c378b = h_07915b0ca8;
-        let k_5edd6c1434 = h_210d24f44d;
+        let k_5edd6c1434 = h_cefab167a5;
         let h_a2abc4a591 = h_93562bd2ce * h_faf0ccf8c8;
         let k_5f2274b1b5 = h_a2abc4a591;
         let k_5f4aa876e5 = h_0ae4fcfdac;
+        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
+        let k_5ff5010676 = h_8aefc886e9;
         let h_24b1f7082b = -(h_812ea82cd7);
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
         let k_6028825eb1 = h_1dbcc7aeef;
-        let k_60e5ca7a14 = h_d379bb809a;
+        let k_60e5ca7a14 = h_9ea006049c;
+        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
         let h_f30ac2cb40 = -(h_fb99ddbe5c);
         let h_5e54fd51ef = h_e740014ceb + h_f30ac2cb40;
-        let h_2a343d268d = T::c(0.08333333333333333) * h_17e1e99b4e * h_5e54fd51ef;
-        let k_61a63ffe87 = h_2a343d268d;
-        let h_28e84569ed = T::c(0.3333333333333333) * h_aef670f7ac;
-        let k_62028b53d4 = h_28e84569ed;
+        let h_0bae64b6f6 = h_5e54fd51ef * h_fd98ba20ee;
+        let k_61a63ffe87 = h_0bae64b6f6;
+        let h_7d67c645b3 = T::c(0.3333333333333333) * h_e821230757;
+        let k_62028b53d4 = h_7d67c645b3;
         let k_624e56aa62 = h_17b0f35230;
-        let k_6359dcd9f7 = h_db91bd44cb;
+        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
+        let k_631e5a0302 = h_600299e788;
+        let k_6359dcd9f7 = h_efe7cf7d7a;
         let k_63a6059774 = h_a2abc4a591;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_63e509ca0c = h_4f821bc036;
         let k_64ded40da2 = h_265848e8ff;
         let k_64ded50da2 = h_3b3ceb8181;
         let k_6540907dce = h_1dbcc7aeef;
-        let k_65bcc7a525 = h_db91bd44cb;
-        let k_65de8cc44d = h_82f1c1bf8b;
+        let k_65bcc7a525 = h_efe7cf7d7a;
+        let k_65de8cc44d = h_8edc64c42e;
         let h_fc5154ceec = T::c(-0.03333333333333333) * h_215e8cadef;
         let k_6640df3c58 = h_fc5154ceec;
-        let k_672b28d3ba = h_266a7307c7;
+        let k_672b28d3ba = h_5d40f640d4;
         let k_6736d69731 = h_3b3ceb8181;
         let h_f93fcdcc58 = h_e48946fd32 * ramp_length;
         let h_e0cace6ceb = h_2b062210a1 + h_f93fcdcc58;
@@ -1601,35 +1760,67 @@ impl<T: Real> Prepared<T> {
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
+        let h_9ae7877ad4 = h_aba9b8dc41 * h_aed5e82b1b * h_bb9fa26f7c;
+        let k_6928cd78f8 = h_9ae7877ad4;
+        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
+        let h_259c9bd437 = h_62638cbbdb * ramp_length;
+        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
+        let h_27dfd09205 = T::c(0.08333333333333333) * h_5dd2bb53b6 * h_aba9b8dc41
+            * h_b2fb01256c;
+        let k_6928ce78f8 = h_27dfd09205;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_33dcae4e75 = h_a24b98287a * ramp_length;
+        let h_a4f6163f93 = T::c(-6.0) * h_b04482ee9e;
+        let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
+        let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
+        let h_b34751a395 = h_68b8bf0757 + h_f2dcd0c209;
+        let h_bb492bcc7a = T::c(-0.016666666666666666) * h_d8b1c5eb64;
+        let h_d418afe3c6 = h_b34751a395 * h_bb492bcc7a;
+        let k_6928cf78f8 = h_d418afe3c6;
         let k_6a5c34ec19 = h_c66ccfd1ff;
         let h_b58b88c0eb = -(h_c57cd3ecdd);
         let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
         let k_6ad68f5eb8 = h_a6ae022208;
-        let h_538eff38cb = h_16bb0c2146 * h_c0a22ca4b2;
-        let h_36a4aecb75 = T::c(-6.0) * h_538eff38cb;
-        let k_6b01cee5fc = h_36a4aecb75;
-        let k_6ba99c3cee = h_e06828c376;
-        let k_6d608cfb59 = h_f0ce262af1;
-        let k_6dd3d8ea30 = h_82f1c1bf8b;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
+        let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
+        let h_ce10146329 = h_119153e2dd * ramp_length;
+        let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
+        let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
+        let k_6b3b72027e = h_13bd65433e;
+        let k_6ba99c3cee = h_49694d9b9c;
+        let k_6d608cfb59 = h_cda0ecf880;
+        let k_6dd3d8ea30 = h_8edc64c42e;
         let k_6e6828019d = h_43bde59b47;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
         let k_6fd08f6409 = h_6f434fb280;
-        let k_6fe0e2cbc9 = h_82f1c1bf8b;
+        let k_6fe0e2cbc9 = h_8edc64c42e;
         let k_71d459f691 = h_265848e8ff;
         let k_71d45ef691 = h_3b3ceb8181;
-        let k_7209ef9df8 = h_2541c4fa94;
-        let h_c351d7fa59 = h_43bde59b47 * pivot_x;
-        let k_726c3dafea = h_c351d7fa59;
+        let k_7209ef9df8 = h_34537860f0;
+        let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
+        let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
+        let k_72b5cbfdd1 = h_1aca25bf5c;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
         let k_745805888e = h_d2f4a37bc3;
+        let h_71cb4b0129 = h_a6d6f77c49 * h_e2c3773845;
+        let k_7623f2db45 = h_71cb4b0129;
         let k_779b6e5cf6 = h_3b3ceb8181;
         let k_779b755cf6 = h_265848e8ff;
         let k_78ec0ac5dd = h_fed14a3e65;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_799debf4b0 = h_4f821bc036;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
-        let k_7a69981450 = h_210d24f44d;
+        let k_7a69981450 = h_cefab167a5;
         let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
         let h_61fcf42bd7 = T::c(4.0) * h_3133b7405f * h_a5f96fc9c3;
         let k_7abc2f1c3b = h_61fcf42bd7;
@@ -1646,7 +1837,9 @@ impl<T: Real> Prepared<T> {
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
         let k_7f74233e67 = h_557d1a4f1d;
-        let k_7fbd6549d3 = h_56a13a2ca0;
+        let k_7fbd6549d3 = h_a20b69b9d1;
+        let h_4f6c889f9d = T::c(-0.004761904761904762) * h_a44b44ccd4;
+        let k_81b128f6dc = h_4f6c889f9d;
         let k_81ffff7ddf = h_a6ae022208;
         let h_ec0d18d32b = T::c(-4.0) * h_c2258727ec * h_f8cff2ec95;
         let k_83347cd0ab = h_ec0d18d32b;
@@ -1656,16 +1849,32 @@ impl<T: Real> Prepared<T> {
         let h_44101bc23a = h_21b536a3ca * turret_x;
         let k_837080fca4 = h_44101bc23a;
         let k_83aebaf72f = h_43bde59b47;
+        let h_400b00ee95 = h_8cf89c6b89 * h_a272403f70;
+        let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
+        let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
+        let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
+        let h_32333ec3bb = h_400b00ee95 + h_5804fcc1a5;
+        let h_cc766688fb = h_32333ec3bb * h_35f8ad207f;
+        let k_8511a718c4 = h_cc766688fb;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_b1ce24d126 = h_a272403f70 * riding_mass;
+        let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
+        let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
+        let k_85135d18da = h_f3d51e4c64;
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_86150b2d27 = h_0dd1abc304;
         let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
         let k_875d642203 = h_5b5573dfce;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_8954e53031 = h_0d574c00b7;
-        let k_8a0ec0f2de = h_a26b12a878;
+        let k_8a0ec0f2de = h_159a67c5a3;
         let k_8a3ed26f2b = h_265848e8ff;
         let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8ad85435e5 = h_f490559b3d;
+        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
+        let h_8df14ddce2 = h_5c4f044d50 * h_f8cff2ec95;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
@@ -1686,10 +1895,16 @@ impl<T: Real> Prepared<T> {
         let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_9e0c705001 = T::c(36.0) * h_3708d58b00 * h_f8cff2ec95;
         let h_4d447ee8fd = h_0735d39b9b * ramp_support;
         let h_916001e609 = h_4d447ee8fd * h_f8cff2ec95;
+        let h_dfc229b017 = h_8df14ddce2 + h_916001e609;
+        let h_2e389113a6 = T::c(-12.0) * h_dfc229b017 * ramp_support;
+        let h_d667608b8a = T::c(24.0) * h_ead5125a53;
+        let h_cad8406e11 = h_2e389113a6 + h_d667608b8a;
+        let h_3e99b08192 = h_cad8406e11 * ramp_support;
+        let h_7583de7c5b = h_16bd32cecd * h_943f5160f8;
+        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
+        let h_9e0c705001 = T::c(36.0) * h_3708d58b00 * h_f8cff2ec95;
         let h_44dae9e44b = T::c(-36.0) * h_916001e609;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
@@ -1712,18 +1927,10 @@ impl<T: Real> Prepared<T> {
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
         let h_6f6bc923d9 = h_44dae9e44b + h_6e9e388f2b;
         let h_d458c6dac6 = h_6f6bc923d9 * ramp_length;
-        let h_677f8fcf0b = h_9e0c705001 + h_d458c6dac6 + h_fdd0781be0;
-        let h_409421f796 = h_677f8fcf0b * ramp_length;
-        let h_6f64162ab7 = h_4320341060 * h_943f5160f8;
-        let h_cc2e3bc681 = h_50ff316469 * h_de8d3fc6c2;
-        let h_af7fe9a88a = h_cc2e3bc681 * h_f8cff2ec95;
-        let h_1c381c073c = h_916001e609 + h_af7fe9a88a;
-        let h_174c964c3c = T::c(-12.0) * h_1c381c073c * ramp_support;
-        let h_8f12747d90 = T::c(24.0) * h_e9ee47c378;
-        let h_460771e8aa = h_174c964c3c + h_8f12747d90;
-        let h_f3f95db5dc = h_460771e8aa * ramp_support;
-        let h_301e9e0b59 = h_409421f796 + h_6f64162ab7 + h_f3f95db5dc;
-        let k_8b0c54fb19 = h_301e9e0b59;
+        let h_b1d1c35e43 = h_9e0c705001 + h_bdb9451b91 + h_d458c6dac6;
+        let h_d098aff2f6 = h_b1d1c35e43 * ramp_length;
+        let h_bb2a09198c = h_3e99b08192 + h_7583de7c5b + h_d098aff2f6;
+        let k_8b0c54fb19 = h_bb2a09198c;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
@@ -1736,27 +1943,38 @@ impl<T: Real> Prepared<T> {
         let k_8c15727270 = h_3023c4d385;
         let h_5cb6a96e43 = h_5e54fd51ef * h_85f032b2d2;
         let k_8dd5a44439 = h_5cb6a96e43;
-        let h_e190d81c99 = h_1fee1cc90a + h_2124ab7527;
-        let k_8f8d6f1dec = h_e190d81c99;
-        let k_8fac629698 = h_db91bd44cb;
-        let k_90b36d5eee = h_d379bb809a;
+        let h_93d847b446 = h_362c111754 * h_589a7f8b25;
+        let k_8e05386d9f = h_93d847b446;
+        let h_e7934a32e7 = h_69ca79d154 + h_740f732f7b;
+        let k_8f8d6f1dec = h_e7934a32e7;
+        let k_8fac629698 = h_efe7cf7d7a;
+        let k_90b36d5eee = h_9ea006049c;
+        let k_90c32ae5a7 = h_8f4a3f48d2;
         let k_9178336308 = h_8db51cdd4f;
         let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
         let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
         let k_927f9dd8d6 = h_8226bf13d2;
         let k_927f9ed8d6 = h_3b3ceb8181;
+        let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
+        let h_c275242883 = h_fc788df80d * h_fcb326f179;
+        let k_93993fb1d1 = h_c275242883;
         let k_96c8eb6803 = h_d1359c9968;
         let k_974465025b = h_0b5b4c60b4;
         let k_97446a025b = h_a344eaefc8;
-        let h_4733379b2e = T::c(-0.16666666666666666) * h_895a548ccd;
-        let k_986fdf9086 = h_4733379b2e;
-        let k_9965549067 = h_db91bd44cb;
+        let k_985b3ddcb1 = h_9f1044fcbf;
+        let h_6f26dcd50f = h_362c111754 * h_7d927b1364;
+        let k_986fdf9086 = h_6f26dcd50f;
+        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
+        let k_98f090558e = h_4865638e11;
+        let k_9965549067 = h_efe7cf7d7a;
         let k_9997e824c7 = h_ddeff436aa;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
-        let h_fc6a3c6618 = T::c(0.08333333333333333) * h_62f14ec72b;
-        let k_9c58f905ed = h_fc6a3c6618;
+        let h_515c95003e = T::c(0.08333333333333333) * h_071c82df3a;
+        let k_9c58f905ed = h_515c95003e;
         let k_9ce1d18d55 = h_c66ccfd1ff;
+        let h_295b5d859c = h_8a5158cc8a * h_a6d6f77c49;
+        let k_9d33e15ea2 = h_295b5d859c;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e760391cd = h_38423c1951;
         let k_a212dff8bd = h_557d1a4f1d;
@@ -1768,7 +1986,7 @@ impl<T: Real> Prepared<T> {
         let k_a3e7a06b13 = h_3b3ceb8181;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a57a481143 = h_c66ccfd1ff;
-        let k_a5d7030855 = h_210d24f44d;
+        let k_a5d7030855 = h_cefab167a5;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
@@ -1787,19 +2005,18 @@ impl<T: Real> Prepared<T> {
         let k_ab7ba30d1c = h_3b3ceb8181;
         let k_ac44f88863 = h_3b3ceb8181;
         let k_ac44fb8863 = h_265848e8ff;
-        let k_ac9e9a7777 = h_36a4aecb75;
-        let h_6a15e3d445 = T::c(-0.08333333333333333) * h_62f14ec72b;
-        let k_ad58bc26e6 = h_6a15e3d445;
+        let h_9e23c9b4b2 = T::c(-0.08333333333333333) * h_071c82df3a;
+        let k_ad58bc26e6 = h_9e23c9b4b2;
         let k_addcb2737e = h_3b3ceb8181;
         let k_addcb9737e = h_265848e8ff;
         let k_ae0f881cf2 = h_dfefcad078;
-        let h_f07b4ccbca = T::c(-0.16666666666666666) * h_62f14ec72b;
-        let k_af9bba298e = h_f07b4ccbca;
+        let h_cbd9b5c0dc = T::c(-0.16666666666666666) * h_071c82df3a;
+        let k_af9bba298e = h_cbd9b5c0dc;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
         let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
         let k_b070ea2527 = h_2986915827;
-        let k_b08390147d = h_2a343d268d;
+        let k_b08390147d = h_0bae64b6f6;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_42f2602eec = pivot_x * pivot_x;
@@ -1830,7 +2047,7 @@ impl<T: Real> Prepared<T> {
         let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
         let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
         let k_b2a0e46813 = h_c5dd77580a;
-        let k_b3bb02e25b = h_2a343d268d;
+        let k_b3bb02e25b = h_0bae64b6f6;
         let h_59351146be = T::c(6.0) * h_538eff38cb;
         let k_b411686d12 = h_59351146be;
         let k_b659068b42 = h_0b606b693e;
@@ -1840,24 +2057,37 @@ impl<T: Real> Prepared<T> {
         let k_b7af367183 = h_07915b0ca8;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
-        let h_42b919e1e2 = T::c(0.5) * h_e190d81c99;
-        let k_b9f6876817 = h_42b919e1e2;
+        let h_657f9fedc4 = T::c(0.004761904761904762) * h_a44b44ccd4;
+        let k_b93f3f1bfc = h_657f9fedc4;
+        let h_7f9652e222 = T::c(0.5) * h_e7934a32e7;
+        let k_b9f6876817 = h_7f9652e222;
         let k_ba53cab857 = h_265848e8ff;
         let k_ba53cbb857 = h_3b3ceb8181;
-        let k_ba862a7d80 = h_a26b12a878;
+        let k_ba862a7d80 = h_159a67c5a3;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
+        let h_05ffc21a40 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_dcc9016816
+            * ramp_mass_per_length;
+        let k_bbfd37f597 = h_05ffc21a40;
+        let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
+        let k_bbfd38f597 = h_d0ef3837a6;
+        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
+        let k_bbfd39f597 = h_5237b48b72;
         let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
         let k_bc06b311ea = h_43428a18e2;
-        let h_f7b4b9d4fd = T::c(0.3333333333333333) * h_4b54aa02ae;
-        let k_bc0b12be1a = h_f7b4b9d4fd;
-        let k_bc29563ea3 = h_2541c4fa94;
-        let k_bd49000970 = h_6a15e3d445;
+        let h_d5deca4552 = T::c(0.3333333333333333) * h_9e53a6b629;
+        let k_bc0b12be1a = h_d5deca4552;
+        let k_bc29563ea3 = h_34537860f0;
+        let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
+        let k_bc7961f750 = h_0fe7073868;
+        let h_796bb1669f = h_589a7f8b25 * h_5e54fd51ef;
+        let k_bd382a8d35 = h_796bb1669f;
+        let k_bd49000970 = h_9e23c9b4b2;
         let k_be9c746199 = h_f490559b3d;
-        let h_f614146efa = h_75cd555a25 * h_b3859a9f25;
-        let k_bf3ecbe881 = h_f614146efa;
+        let h_9a69a4c01c = h_b3859a9f25 * h_fc788df80d;
+        let k_bf3ecbe881 = h_9a69a4c01c;
         let k_bf4b77373c = h_3b3ceb8181;
         let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
         let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
@@ -1867,70 +2097,74 @@ impl<T: Real> Prepared<T> {
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c0d12ba986 = h_38423c1951;
-        let h_273508fa37 = T::c(2.6666666666666665) * h_b9ca03f5c8;
+        let h_67826d89d8 = T::c(0.06666666666666667) * h_5c4f044d50;
+        let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
+        let h_60d37a2617 = h_67826d89d8 + h_6e20625762;
+        let h_02eb0b9209 = h_5c40cb00c0 * h_60d37a2617;
+        let h_a06c158053 = T::c(2.6666666666666665) * h_42362561ea;
         let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
-        let h_36f140b9ae = h_273508fa37 + h_fe0c90e902;
-        let h_64d2a62ffb = h_36f140b9ae * h_77c8e3be9f;
-        let h_cd89fefe83 = T::c(-0.5) * h_f31b3b32e6;
-        let h_c9fe1689fb = h_64d2a62ffb + h_cd89fefe83;
-        let h_d9686319c4 = h_9dcd04426b * h_c9fe1689fb;
-        let h_2db320f79d = T::c(1.6) * h_b9ca03f5c8;
-        let h_97cfd3d960 = T::c(-5.0) * h_3708d58b00;
-        let h_e8521e5c22 = h_2db320f79d + h_97cfd3d960;
-        let h_233d93e421 = h_9dcd04426b * h_e8521e5c22;
-        let h_02ba29b0d8 = T::c(-0.3333333333333333) * h_b9ca03f5c8;
+        let h_980c2b9f15 = h_a06c158053 + h_fe0c90e902;
+        let h_5bdf8ba753 = h_77c8e3be9f * h_980c2b9f15;
+        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
+        let h_4672ca4ab8 = h_5bdf8ba753 + h_5e2f11d8b8;
+        let h_8f1a7a8718 = h_4672ca4ab8 * h_9dcd04426b;
         let h_502aafce04 = h_0735d39b9b * h_49de9da116;
-        let h_015131bb54 = h_02ba29b0d8 + h_502aafce04;
-        let h_d906713bec = h_015131bb54 * ramp_mass_per_length;
+        let h_bca59f567a = T::c(-0.3333333333333333) * h_42362561ea;
+        let h_ee9ddf2ae2 = h_502aafce04 + h_bca59f567a;
+        let h_68ab11bf64 = h_ee9ddf2ae2 * ramp_mass_per_length;
         let h_1b7dfb5829 = h_0735d39b9b * h_d0537fdf06;
         let h_a2a000c8d8 = T::c(0.14285714285714285) * h_1fee1cc90a * h_93cdbf615c;
         let h_81cf918920 = h_1b7dfb5829 + h_a2a000c8d8;
         let h_f8b5c70f66 = h_81cf918920 * ramp_length;
-        let h_bc8a454eb0 = h_d906713bec + h_f8b5c70f66;
-        let h_fe2b4ac316 = h_bc8a454eb0 * ramp_length;
-        let h_720f43482c = h_233d93e421 + h_fe2b4ac316;
-        let h_2b89731639 = h_720f43482c * ramp_length;
-        let h_7927a087e7 = T::c(0.2) * h_f31b3b32e6;
+        let h_d4fcb989b5 = h_68ab11bf64 + h_f8b5c70f66;
+        let h_13f965b06d = h_d4fcb989b5 * ramp_length;
+        let h_4378e38b76 = T::c(1.6) * h_42362561ea;
+        let h_97cfd3d960 = T::c(-5.0) * h_3708d58b00;
+        let h_2535c56387 = h_4378e38b76 + h_97cfd3d960;
+        let h_4f8b0f0005 = h_2535c56387 * h_9dcd04426b;
+        let h_16587f16af = h_13f965b06d + h_4f8b0f0005;
+        let h_5dd986e919 = h_16587f16af * ramp_length;
         let h_0a4fa62c0d = T::c(5.0) * h_3708d58b00;
-        let h_647ff02d98 = T::c(-3.0) * h_b9ca03f5c8;
-        let h_b6b1ab774c = h_0a4fa62c0d + h_647ff02d98;
-        let h_bf0e48f426 = h_77c8e3be9f * h_b6b1ab774c;
-        let h_e8386153d4 = h_7927a087e7 + h_bf0e48f426;
-        let h_c49785f28f = h_e8386153d4 * ramp_mass_per_length;
-        let h_1fbb22bd66 = h_2b89731639 + h_c49785f28f;
-        let h_f5cf1975c6 = h_1fbb22bd66 * ramp_length;
-        let h_4f8da66a79 = h_d9686319c4 + h_f5cf1975c6;
-        let h_5fd6585b62 = h_4f8da66a79 * ramp_length;
-        let h_08df95c262 = -(h_b9ca03f5c8);
-        let h_919140f325 = h_08df95c262 + h_3708d58b00;
-        let h_1b4be30283 = h_77c8e3be9f * h_919140f325;
-        let h_42f9a0ca1a = T::c(0.3333333333333333) * h_f31b3b32e6;
-        let h_f9fe2d7e50 = h_1b4be30283 + h_42f9a0ca1a;
-        let h_e872be1db4 = h_b04482ee9e * h_f9fe2d7e50;
-        let h_12056ac3ab = h_5fd6585b62 + h_e872be1db4;
-        let h_3b17d5d7eb = h_12056ac3ab * ramp_length;
-        let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
-        let h_e17a9136cc = T::c(0.06666666666666667) * h_cc2e3bc681;
-        let h_6ac83356ba = h_6e20625762 + h_e17a9136cc;
-        let h_eb8fa62811 = h_5c40cb00c0 * h_6ac83356ba;
-        let h_082260de64 = h_3b17d5d7eb + h_eb8fa62811;
-        let k_c1710a46cf = h_082260de64;
-        let k_c180c247f8 = h_d379bb809a;
+        let h_c7edb847c5 = T::c(-3.0) * h_42362561ea;
+        let h_098ad13eb7 = h_0a4fa62c0d + h_c7edb847c5;
+        let h_3ff92aa40a = h_098ad13eb7 * h_77c8e3be9f;
+        let h_de8316ba0b = T::c(0.2) * h_2318376db4;
+        let h_484681170e = h_3ff92aa40a + h_de8316ba0b;
+        let h_f8df73e63a = h_484681170e * ramp_mass_per_length;
+        let h_adc65d0d27 = h_5dd986e919 + h_f8df73e63a;
+        let h_f1f04a9195 = h_adc65d0d27 * ramp_length;
+        let h_f188abaf1b = h_8f1a7a8718 + h_f1f04a9195;
+        let h_95b63e8cf4 = h_f188abaf1b * ramp_length;
+        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
+        let h_a805ecb641 = -(h_42362561ea);
+        let h_b1ea008ffc = h_3708d58b00 + h_a805ecb641;
+        let h_c5ed9017f6 = h_77c8e3be9f * h_b1ea008ffc;
+        let h_7522815deb = h_165638748c + h_c5ed9017f6;
+        let h_9807265077 = h_7522815deb * h_b04482ee9e;
+        let h_2a46a4ca8d = h_95b63e8cf4 + h_9807265077;
+        let h_6406f16bc4 = h_2a46a4ca8d * ramp_length;
+        let h_4bdc9515fd = h_02eb0b9209 + h_6406f16bc4;
+        let k_c1710a46cf = h_4bdc9515fd;
+        let k_c180c247f8 = h_9ea006049c;
         let k_c1ba39a735 = h_d1359c9968;
         let h_f0be5546eb = h_3133b7405f * h_93562bd2ce;
         let h_a415806798 = T::c(4.0) * h_f0be5546eb;
         let k_c1f7d30697 = h_a415806798;
         let k_c1f7d80697 = h_f73e90d628;
         let k_c21836681c = h_70261b61fc;
+        let h_6cf2142ad0 = h_362c111754 * h_fcb326f179;
+        let k_c48eb91230 = h_6cf2142ad0;
         let k_c58d5e43e2 = h_17b0f35230;
         let k_c58d5f43e2 = h_30aedd7e67;
         let k_c5eded556f = h_a14dc34c2b;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
-        let k_c7085b9f76 = h_a26b12a878;
+        let k_c7085b9f76 = h_159a67c5a3;
         let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_70261b61fc;
         let k_ca48a0bf4f = h_fed14a3e65;
+        let h_2c19ec5aaa = h_079fa9776a * h_79f724e5af;
+        let k_ca594e6ee1 = h_2c19ec5aaa;
         let h_f5cd241192 = T::c(-4.0) * h_f0be5546eb;
         let k_cabe07458a = h_f5cd241192;
         let k_cb77e50c3a = h_7b40b2fdf4;
@@ -1941,45 +2175,50 @@ impl<T: Real> Prepared<T> {
         let k_d26a43f2e6 = h_265848e8ff;
         let k_d2cfab1501 = support_d;
         let k_d368dca297 = h_fed14a3e65;
-        let k_d4a8e848be = h_2541c4fa94;
-        let k_d4ba4f1c86 = h_c351d7fa59;
+        let k_d4a8e848be = h_34537860f0;
+        let k_d4ba4f1c86 = h_a3a3ed8668;
         let k_d5fd27f1af = h_0b606b693e;
-        let h_43fc1e01e5 = T::c(-0.16666666666666666) * h_17e1e99b4e * h_75cd555a25;
-        let k_d6c3e8bdf7 = h_43fc1e01e5;
+        let h_b6184552fb = h_7d927b1364 * h_fc788df80d;
+        let k_d6c3e8bdf7 = h_b6184552fb;
         let k_d8b05b021c = h_5cb6a96e43;
         let k_da6840172b = h_51d0331a2c;
         let k_da6845172b = h_17b0f35230;
         let k_db2075f090 = h_56b66b8d62;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
-        let k_e21cca2f87 = h_210d24f44d;
+        let k_e21cca2f87 = h_cefab167a5;
         let k_e2c7ca14ee = h_d1359c9968;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
-        let h_cff72f3262 = T::c(-0.3333333333333333) * h_4b54aa02ae;
-        let k_e40900c3e7 = h_cff72f3262;
+        let h_db22a27b01 = T::c(-0.3333333333333333) * h_9e53a6b629;
+        let k_e40900c3e7 = h_db22a27b01;
         let h_08b014e5d2 = T::c(0.3333333333333333) * h_fd4779c634;
         let k_e4c7ca6ad2 = h_08b014e5d2;
-        let h_598744b8f9 = -(h_63970d3c35);
-        let k_e5eb0af87c = h_598744b8f9;
-        let k_e62889e57c = h_0ca49569f6;
-        let k_e6de8be0db = h_6a15e3d445;
+        let h_c4d402a322 = h_f89e6fc9b3 * h_fcb326f179;
+        let k_e4eff65be1 = h_c4d402a322;
+        let h_cca5a2107c = -(h_6ea3907c05);
+        let k_e5eb0af87c = h_cca5a2107c;
+        let k_e62889e57c = h_aa3c533991;
+        let k_e6de8be0db = h_9e23c9b4b2;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
+        let h_bac0710bfd = h_5e54fd51ef * h_fcb326f179;
+        let k_e973b51657 = h_bac0710bfd;
+        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
         let k_eb69de3ec0 = h_0b5b4c60b4;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
         let k_ed0984a74e = h_70261b61fc;
-        let k_eeb39407cd = h_f0ce262af1;
+        let k_eeb39407cd = h_cda0ecf880;
         let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
         let k_eeed68a406 = h_0f1dc08e02;
-        let k_ef3a37b3f5 = h_21edc22802;
+        let k_ef3a37b3f5 = h_2a689c57ba;
         let k_ef839386a3 = h_ddeff436aa;
-        let k_ef839886a3 = h_163daefc3b;
+        let k_ef839886a3 = h_297b7aeb3b;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
         let k_f12d6f8d91 = h_265848e8ff;
@@ -1994,29 +2233,36 @@ impl<T: Real> Prepared<T> {
         let k_f4f0ad158e = h_e14fd72b95;
         let k_f65623323c = h_59351146be;
         let k_f697b3ee5e = h_fed14a3e65;
+        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
+        let k_f73152cb03 = h_c2add4bcfd;
         let k_f7c61e6674 = h_3b03d724de;
-        let k_f823950da3 = h_82f1c1bf8b;
+        let k_f823950da3 = h_8edc64c42e;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_f85ca64384 = h_4f59b373c5;
         let k_f8905fc6d4 = h_2d68f0464a;
         let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
+        let h_c44b82ae35 = h_216948cf73 * h_a6d6f77c49;
+        let k_f9d0b2299f = h_c44b82ae35;
+        let h_5594b27939 = cm_height * h_1f3b511ea5;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_a725f3779d = cm_height * h_9eb954c0ca;
-        let h_177ab5e9e6 = h_32e5f1cb63 + h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3
-            + h_a725f3779d;
-        let h_45ef7c8612 = gravity * h_177ab5e9e6;
-        let h_cff70bba07 = h_45ef7c8612 + h_986b306633;
-        let k_f9d9faa03c = h_cff70bba07;
+        let h_01d7cd8278 = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a1b083d044
+            + h_a8f5659d33;
+        let h_6f0c8a7513 = gravity * h_01d7cd8278;
+        let h_d94be9a64c = h_6f0c8a7513 + h_986b306633;
+        let k_f9d9faa03c = h_d94be9a64c;
         let k_fa2a64c523 = h_2986915827;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
         let k_fa83c012d4 = h_3b3ceb8181;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let h_8bec9a3daa = -(h_a57a86acfd);
-        let k_fbef89d92a = h_8bec9a3daa;
-        let k_fdb3eb3897 = h_163daefc3b;
+        let h_174f7c7b57 = -(h_d5bf84c50f);
+        let k_fbef89d92a = h_174f7c7b57;
+        let k_fcad41605f = h_36a4aecb75;
+        let k_fdb3eb3897 = h_297b7aeb3b;
         let k_fe87119fed = h_265848e8ff;
         let k_fe87189fed = h_3b3ceb8181;
         Prepared {
@@ -2050,6 +2296,8 @@ impl<T: Real> Prepared<T> {
             riding_mass,
             h_ea1fb527ac,
             k_00173aa410,
+            k_0213a3f729,
+            k_0213a8f729,
             k_028a8bd8a0,
             k_03aef29aff,
             k_03cd25e58a,
@@ -2061,15 +2309,18 @@ impl<T: Real> Prepared<T> {
             k_06bd8b5fa6,
             k_06bd905fa6,
             k_06c38d7605,
+            k_078b5aebb8,
             k_07bb5ce23e,
             k_081556eedb,
             k_081559eedb,
             k_0892c63a17,
             k_08cd940edb,
             k_08cd970edb,
+            k_0a4299c152,
             k_0a743eb88c,
             k_0aaae8fcf8,
             k_0aaaeffcf8,
+            k_0b9b4aca84,
             k_0c0f4a8fa2,
             k_0c14d04b3b,
             k_0c1768a99f,
@@ -2085,6 +2336,7 @@ impl<T: Real> Prepared<T> {
             k_0f83689d96,
             k_0fd4641968,
             k_0fd4671968,
+            k_0ff60e4db5,
             k_11175297e3,
             k_11175797e3,
             k_12d7460700,
@@ -2107,9 +2359,12 @@ impl<T: Real> Prepared<T> {
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1bf6c900c3,
+            k_1c12009700,
             k_1cdaddf1cc,
             k_1d9296dc30,
+            k_1de5bd8b0b,
             k_1eec231cb0,
+            k_1f53dec66a,
             k_20166b1629,
             k_203b69e24c,
             k_207be83140,
@@ -2118,7 +2373,9 @@ impl<T: Real> Prepared<T> {
             k_21ea066c4e,
             k_2366015b23,
             k_244e63b195,
+            k_247db316cd,
             k_248f64c65d,
+            k_24d5a458a3,
             k_25aeb18550,
             k_25aeb28550,
             k_25fe795489,
@@ -2138,6 +2395,8 @@ impl<T: Real> Prepared<T> {
             k_2cce799636,
             k_2cce7c9636,
             k_2d5eb40432,
+            k_2e16a1c829,
+            k_2e16a2c829,
             k_2e1ca87e88,
             k_2e621ca3fb,
             k_3104709fac,
@@ -2147,6 +2406,7 @@ impl<T: Real> Prepared<T> {
             k_33b8b755b7,
             k_33c535b19d,
             k_33fc703f67,
+            k_3463f7698a,
             k_34a5f8cbaf,
             k_34cfeafecf,
             k_36ddef2e2f,
@@ -2157,16 +2417,24 @@ impl<T: Real> Prepared<T> {
             k_3a207900d8,
             k_3a3f893f54,
             k_3a840a77ef,
+            k_3a87e4b09c,
+            k_3aeea99f36,
             k_3b4eea89b2,
             k_3c2e64d13d,
             k_3d21fb4ad7,
+            k_3d8d04f017,
             k_3feb833930,
             k_40bd7814d1,
             k_4105ca6987,
             k_410e6e735c,
             k_4283d603a8,
             k_42a4ad89b5,
+            k_42f5494b8e,
+            k_42f5504b8e,
             k_438f04148a,
+            k_4619b31fe5,
+            k_4619ba1fe5,
+            k_464cea289b,
             k_4762ea9c10,
             k_49eb898936,
             k_4b26189766,
@@ -2174,19 +2442,23 @@ impl<T: Real> Prepared<T> {
             k_4ca08718d7,
             k_4d46bb49b8,
             k_4df8850817,
+            k_4f252f3cfb,
             k_4f9105feed,
             k_50a048898c,
             k_5183c758dd,
             k_5183c858dd,
             k_5186b7ebb5,
+            k_51f9d5c017,
             k_52795b376f,
             k_53af721c0f,
             k_53cfebd969,
+            k_54f7120ff7,
             k_553fd90650,
             k_553fde0650,
             k_55818fb105,
             k_560dafe499,
             k_56da3c9c18,
+            k_57bea0ee12,
             k_580851470b,
             k_58bf854d3f,
             k_5a4caae0f8,
@@ -2203,14 +2475,15 @@ impl<T: Real> Prepared<T> {
             k_5edd6c1434,
             k_5f2274b1b5,
             k_5f4aa876e5,
+            k_5ff5010676,
             k_6028825eb1,
             k_60e5ca7a14,
             k_61a63ffe87,
             k_62028b53d4,
             k_624e56aa62,
+            k_631e5a0302,
             k_6359dcd9f7,
             k_63a6059774,
-            k_63e509ca0c,
             k_64ded40da2,
             k_64ded50da2,
             k_6540907dce,
@@ -2223,9 +2496,12 @@ impl<T: Real> Prepared<T> {
             k_67cc5bc4e6,
             k_68c5530fcd,
             k_68c5560fcd,
+            k_6928cd78f8,
+            k_6928ce78f8,
+            k_6928cf78f8,
             k_6a5c34ec19,
             k_6ad68f5eb8,
-            k_6b01cee5fc,
+            k_6b3b72027e,
             k_6ba99c3cee,
             k_6d608cfb59,
             k_6dd3d8ea30,
@@ -2239,10 +2515,13 @@ impl<T: Real> Prepared<T> {
             k_7209ef9df8,
             k_726c3dafea,
             k_726ea85237,
+            k_72b5cbfdd1,
             k_745805888e,
+            k_7623f2db45,
             k_779b6e5cf6,
             k_779b755cf6,
             k_78ec0ac5dd,
+            k_799debf4b0,
             k_79ac8fede4,
             k_79af5efc44,
             k_7a69981450,
@@ -2257,12 +2536,15 @@ impl<T: Real> Prepared<T> {
             k_7f736f19c9,
             k_7f74233e67,
             k_7fbd6549d3,
+            k_81b128f6dc,
             k_81ffff7ddf,
             k_83347cd0ab,
             k_833483d0ab,
             k_83707ffca4,
             k_837080fca4,
             k_83aebaf72f,
+            k_8511a718c4,
+            k_85135d18da,
             k_86150b2d27,
             k_875d642203,
             k_8954e53031,
@@ -2275,22 +2557,28 @@ impl<T: Real> Prepared<T> {
             k_8c156f7270,
             k_8c15727270,
             k_8dd5a44439,
+            k_8e05386d9f,
             k_8f8d6f1dec,
             k_8fac629698,
             k_90b36d5eee,
+            k_90c32ae5a7,
             k_9178336308,
             k_927f9dd8d6,
             k_927f9ed8d6,
+            k_93993fb1d1,
             k_96c8eb6803,
             k_974465025b,
             k_97446a025b,
+            k_985b3ddcb1,
             k_986fdf9086,
+            k_98f090558e,
             k_9965549067,
             k_9997e824c7,
             k_9be8ab0bd1,
             k_9be8b00bd1,
             k_9c58f905ed,
             k_9ce1d18d55,
+            k_9d33e15ea2,
             k_9dea713861,
             k_9e760391cd,
             k_a212dff8bd,
@@ -2312,7 +2600,6 @@ impl<T: Real> Prepared<T> {
             k_ab7ba30d1c,
             k_ac44f88863,
             k_ac44fb8863,
-            k_ac9e9a7777,
             k_ad58bc26e6,
             k_addcb2737e,
             k_addcb9737e,
@@ -2333,15 +2620,21 @@ impl<T: Real> Prepared<T> {
             k_b7aa0dedaa,
             k_b7af367183,
             k_b93afd5c2c,
+            k_b93f3f1bfc,
             k_b9f6876817,
             k_ba53cab857,
             k_ba53cbb857,
             k_ba862a7d80,
             k_bab2667272,
             k_bab26b7272,
+            k_bbfd37f597,
+            k_bbfd38f597,
+            k_bbfd39f597,
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc29563ea3,
+            k_bc7961f750,
+            k_bd382a8d35,
             k_bd49000970,
             k_be9c746199,
             k_bf3ecbe881,
@@ -2358,6 +2651,7 @@ impl<T: Real> Prepared<T> {
             k_c1f7d30697,
             k_c1f7d80697,
             k_c21836681c,
+            k_c48eb91230,
             k_c58d5e43e2,
             k_c58d5f43e2,
             k_c5eded556f,
@@ -2366,6 +2660,7 @@ impl<T: Real> Prepared<T> {
             k_c864c5bdd1,
             k_c96edd14e0,
             k_ca48a0bf4f,
+            k_ca594e6ee1,
             k_cabe07458a,
             k_cb77e50c3a,
             k_ce14e2a217,
@@ -2390,6 +2685,7 @@ impl<T: Real> Prepared<T> {
             k_e3d163843c,
             k_e40900c3e7,
             k_e4c7ca6ad2,
+            k_e4eff65be1,
             k_e5eb0af87c,
             k_e62889e57c,
             k_e6de8be0db,
@@ -2397,6 +2693,7 @@ impl<T: Real> Prepared<T> {
             k_e79fb463f2,
             k_e7b6c2620d,
             k_e7b6c5620d,
+            k_e973b51657,
             k_ea45958062,
             k_eab0b97970,
             k_eb69de3ec0,
@@ -2419,17 +2716,21 @@ impl<T: Real> Prepared<T> {
             k_f4f0ad158e,
             k_f65623323c,
             k_f697b3ee5e,
+            k_f73152cb03,
             k_f7c61e6674,
             k_f823950da3,
+            k_f85ca64384,
             k_f8905fc6d4,
             k_f89060c6d4,
             k_f8cf2ba40c,
+            k_f9d0b2299f,
             k_f9d9faa03c,
             k_fa2a64c523,
             k_fa2a67c523,
             k_fa83c012d4,
             k_fa8c33ea3d,
             k_fbef89d92a,
+            k_fcad41605f,
             k_fdb3eb3897,
             k_fe87119fed,
             k_fe87189fed,
@@ -2454,7 +2755,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi3)
 ///- `13`: f[3] (equation of xi4)
 ///
-///Total ops: 180 per call (437 hoisted to `Prepared::new`; 9217 in the expression trees before elimination).
+///Total ops: 180 per call (443 hoisted to `Prepared::new`; 9217 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2639,7 +2940,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 132 per call (259 hoisted to `Prepared::new`; 4972 in the expression trees before elimination).
+///Total ops: 132 per call (266 hoisted to `Prepared::new`; 4972 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2784,7 +3085,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 180 per call (256 hoisted to `Prepared::new`; 4959 in the expression trees before elimination).
+///Total ops: 180 per call (261 hoisted to `Prepared::new`; 4959 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3016,7 +3317,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi3dxi4
 ///- `9`: K[3][3] = d2V/dxi4dxi4
 ///
-///Total ops: 46 per call (91 hoisted to `Prepared::new`; 3486 in the expression trees before elimination).
+///Total ops: 46 per call (93 hoisted to `Prepared::new`; 3486 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3097,7 +3398,7 @@ pub fn stiffness<T: Real>(
 ///- `8`: C[2][3]
 ///- `9`: C[3][3]
 ///
-///Total ops: 10 per call (142 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
+///Total ops: 10 per call (141 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3192,7 +3493,7 @@ pub fn outputs<T: Real>(
 ///- `6`: ramp_shear_force_at_pivot
 ///- `7`: ramp_shear_force_below_support
 ///- `8`: ramp_shear_force_above_support
-///- `9`: cylinder_force
+///- `9`: ramp_shear_jump_at_support
 ///
 ///Total ops: 30 per call (29 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
 pub fn observed<T: Real>(
@@ -3234,7 +3535,7 @@ pub fn observed<T: Real>(
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_cbc8f0ec78 = t_691ce00b0a + t_fc7620161a;
     let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     [
         t_7cd5f6177a,
         t_688193caa1,
@@ -3245,7 +3546,7 @@ pub fn observed<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_37788ab023,
-        t_ee1de1aaed,
+        t_f0fda24940,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -3260,7 +3561,7 @@ pub fn observed<T: Real>(
 ///- `6`: d/dt ramp_shear_force_at_pivot
 ///- `7`: d/dt ramp_shear_force_below_support
 ///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt cylinder_force
+///- `9`: d/dt ramp_shear_jump_at_support
 ///
 ///Total ops: 30 per call (29 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
@@ -3303,7 +3604,7 @@ pub fn observed_rates<T: Real>(
     let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
     let t_dd6c063510 = t_4c94ff2e1c + t_a089d9086a;
     let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     [
         t_0edc3e2003,
         t_acef1afb4d,
@@ -3314,8 +3615,136 @@ pub fn observed_rates<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_3bc7b321b2,
-        t_f705514ebd,
+        t_ee9ce559d7,
     ]
+}
+///The quantities that read the accelerations (reactions from momentum balances).
+///
+///Outputs, by index:
+///- `0`: cylinder_force
+///- `1`: pivot_force_along_ramp
+///- `2`: pivot_force_normal
+///
+///Total ops: 124 per call (222 hoisted to `Prepared::new`; 6045 in the expression trees before elimination).
+pub fn accelerated<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 3] {
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
+    let t_5383f93f70 = dxi3 * pre.k_247db316cd;
+    let t_b1d4e4df88 = t_0779963e89 + t_5383f93f70;
+    let t_061fdb1a1d = dxi1 * t_b1d4e4df88;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
+    let t_ce484a6aa8 = pre.k_e973b51657 + t_8d2b773aac;
+    let t_bfcd641c15 = t_609dea5a76 * t_ce484a6aa8;
+    let t_e58de67b58 = t_061fdb1a1d + t_bfcd641c15;
+    let t_43da069f3b = t_e58de67b58 * xi4;
+    let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
+    let t_3b2318bc96 = dxi4 * pre.k_2e16a2c829;
+    let t_5c28e7083e = t_1aab31387d + t_3b2318bc96;
+    let t_48d6b97a44 = dxi1 * t_5c28e7083e;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_5d764c5c33 = pre.k_f9d0b2299f + t_1a39f2134f;
+    let t_63da047078 = t_5d764c5c33 * t_609dea5a76;
+    let t_58d0fe7c88 = t_48d6b97a44 + t_63da047078;
+    let t_792fa83fba = t_58d0fe7c88 * xi3;
+    let t_5d3a200cc1 = pre.k_464cea289b * t_609dea5a76;
+    let t_312bb865f9 = pre.k_81b128f6dc * xi4;
+    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
+    let t_f3e862f44b = pre.k_93993fb1d1 * t_609dea5a76;
+    let t_348cc73fd6 = t_312bb865f9 + t_511ef478fe + t_f3e862f44b;
+    let t_6c010d2be8 = t_348cc73fd6 * xi4;
+    let t_4ee37c5e51 = pre.k_985b3ddcb1 * xi4;
+    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
+    let t_8669403f79 = pre.k_98f090558e * xi3;
+    let t_b71e9e4eb2 = pre.k_9d33e15ea2 * t_609dea5a76;
+    let t_9c281f8526 = t_4ee37c5e51 + t_7c96b6a1a8 + t_8669403f79 + t_b71e9e4eb2;
+    let t_71f01b10f1 = t_9c281f8526 * xi3;
+    let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
+    let t_1480e727e2 = pre.k_bbfd37f597 + t_5d3a200cc1 + t_6c010d2be8 + t_71f01b10f1
+        + t_d4517fb139;
+    let t_8d791f737d = a1 * t_1480e727e2;
+    let t_d7e3254976 = a2 * pre.k_bbfd38f597;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
+    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
+    let t_914a74efc2 = t_43da069f3b + t_792fa83fba + t_8d791f737d + t_d7e3254976
+        + t_e1be7718be + t_ef6f53dca4;
+    let t_3105752fdf = pre.k_1f53dec66a * xi4;
+    let t_9edfce9675 = pre.k_3d8d04f017 * xi3;
+    let t_df18bc33b1 = pre.k_90c32ae5a7 * t_609dea5a76;
+    let t_ef351dc919 = pre.k_bc7961f750 * t_8693a5ec29;
+    let t_8197c7a6a0 = t_3105752fdf + t_9edfce9675 + t_df18bc33b1 + t_ef351dc919;
+    let t_5590380aed = a1 * t_8197c7a6a0;
+    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
+    let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
+    let t_a31745ec82 = t_21034089db * t_609dea5a76;
+    let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
+    let t_1f46dd9285 = dxi1 * pre.k_078b5aebb8;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
+    let t_ca307a8402 = t_17c30219b8 + t_1f46dd9285 + t_29e54b96ce;
+    let t_e30a51ac6a = dxi1 * t_ca307a8402;
+    let t_2db0aaab12 = t_5590380aed + t_a31745ec82 + t_e30a51ac6a;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
+    let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
+    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
+    let t_e40b4d6dc7 = pre.k_b93f3f1bfc * xi4;
+    let t_f8df8d232e = pre.k_3aeea99f36 * t_609dea5a76;
+    let t_795ae2ba8f = t_64a15e64dc + t_e40b4d6dc7 + t_f8df8d232e;
+    let t_31bd50aef6 = t_795ae2ba8f * xi4;
+    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
+    let t_4c67a18101 = pre.k_6b3b72027e * t_609dea5a76;
+    let t_0c1020151b = pre.k_5ff5010676 * xi3;
+    let t_8a5ee6b3b8 = pre.k_0ff60e4db5 * t_609dea5a76;
+    let t_a0340226ec = pre.k_72b5cbfdd1 * xi4;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_def4b4dde7 = t_0c1020151b + t_8a5ee6b3b8 + t_a0340226ec + t_ba0a894aac;
+    let t_a9588b4c7e = t_def4b4dde7 * xi3;
+    let t_f68161bf1b = pre.k_6928cd78f8 + t_31bd50aef6 + t_4c52e10641 + t_4c67a18101
+        + t_a9588b4c7e;
+    let t_3674802482 = a1 * t_f68161bf1b;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_6c0807857c = pre.k_0b9b4aca84 + t_6216d3a3c7;
+    let t_292f475690 = t_609dea5a76 * t_6c0807857c;
+    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
+    let t_9d1139b0d6 = dxi1 * pre.k_4619ba1fe5;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_199600d061 = t_249d2a31f1 + t_9d1139b0d6 + t_e0eaa11971;
+    let t_d664658ccb = dxi1 * t_199600d061;
+    let t_59abc895b9 = t_292f475690 + t_d664658ccb;
+    let t_4a9f05c45e = t_59abc895b9 * xi3;
+    let t_6d96724473 = a2 * pre.k_6928ce78f8;
+    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
+    let t_37224fdfe3 = dxi1 * pre.k_4619b31fe5;
+    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
+    let t_3cec4b4893 = t_05c3ca22e4 + t_37224fdfe3 + t_b77c9664f7;
+    let t_545bc6138c = dxi1 * t_3cec4b4893;
+    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
+    let t_077fa2b663 = pre.k_bd382a8d35 + t_cc46aa9f2d;
+    let t_c6b0d8f803 = t_077fa2b663 * t_609dea5a76;
+    let t_bbb1dfd47e = t_545bc6138c + t_c6b0d8f803;
+    let t_f865b4429e = t_bbb1dfd47e * xi4;
+    let t_7b2faf4fbf = t_00fb5bcb94 + t_3674802482 + t_4a9f05c45e + t_6d96724473
+        + t_75d28f5fe9 + t_f865b4429e;
+    [t_914a74efc2, t_2db0aaab12, t_7b2faf4fbf]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -3797,14 +4226,14 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `69`: d(ramp_shear_force_above_support)/ddxi1
 ///- `70`: d(ramp_shear_force_above_support)/ddxi3
 ///- `71`: d(ramp_shear_force_above_support)/ddxi4
-///- `72`: d(cylinder_force)/dxi0
-///- `73`: d(cylinder_force)/dxi1
-///- `74`: d(cylinder_force)/dxi3
-///- `75`: d(cylinder_force)/dxi4
-///- `76`: d(cylinder_force)/ddxi0
-///- `77`: d(cylinder_force)/ddxi1
-///- `78`: d(cylinder_force)/ddxi3
-///- `79`: d(cylinder_force)/ddxi4
+///- `72`: d(ramp_shear_jump_at_support)/dxi0
+///- `73`: d(ramp_shear_jump_at_support)/dxi1
+///- `74`: d(ramp_shear_jump_at_support)/dxi3
+///- `75`: d(ramp_shear_jump_at_support)/dxi4
+///- `76`: d(ramp_shear_jump_at_support)/ddxi0
+///- `77`: d(ramp_shear_jump_at_support)/ddxi1
+///- `78`: d(ramp_shear_jump_at_support)/ddxi3
+///- `79`: d(ramp_shear_jump_at_support)/ddxi4
 ///
 ///Total ops: 8 per call (36 hoisted to `Prepared::new`; 104 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
@@ -3899,7 +4328,7 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_63e509ca0c,
+        pre.k_799debf4b0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -4145,6 +4574,17 @@ impl crate::model::Model<4> for Equations {
         out: &mut [T],
     ) {
         let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = accelerated(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_values<T: Real>(

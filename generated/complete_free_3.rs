@@ -420,8 +420,25 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
+            key: "ramp_shear_jump_at_support",
+            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
+            unit: "N",
+        },
+    ],
+    accelerated: &[
+        OutputInfo {
             key: "cylinder_force",
-            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            description: "force of the elevating cylinder on the ramp along the upper normal n, from the ramp's balance of the moment of momentum about P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_along_ramp",
+            description: "force of the top construction on the ramp at P along e, up the ramp (momentum balance)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_normal",
+            description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
     ],
@@ -565,7 +582,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_3.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 543 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 627 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -627,6 +644,9 @@ pub struct Prepared<T> {
     pub k_00173aa410: T,
     pub k_01c252c163: T,
     pub k_0201bc30d3: T,
+    pub k_0213a2f729: T,
+    pub k_0213a3f729: T,
+    pub k_0213a8f729: T,
     pub k_028a8bd8a0: T,
     pub k_036c51c821: T,
     pub k_03aef29aff: T,
@@ -643,16 +663,20 @@ pub struct Prepared<T> {
     pub k_06bd915fa6: T,
     pub k_06c38d7605: T,
     pub k_06f02362a2: T,
+    pub k_078b5aebb8: T,
     pub k_07bb5ce23e: T,
     pub k_081556eedb: T,
     pub k_081559eedb: T,
     pub k_0892c63a17: T,
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
+    pub k_0a4299c152: T,
+    pub k_0a429ac152: T,
     pub k_0a743eb88c: T,
     pub k_0aaae8fcf8: T,
     pub k_0aaaeefcf8: T,
     pub k_0aaaeffcf8: T,
+    pub k_0b9b4aca84: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
@@ -670,8 +694,10 @@ pub struct Prepared<T> {
     pub k_0f111fe242: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
+    pub k_0f91739310: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
+    pub k_0ff60e4db5: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
     pub k_125ed53565: T,
@@ -698,28 +724,38 @@ pub struct Prepared<T> {
     pub k_15ff8fad59: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
+    pub k_166ccb116c: T,
     pub k_16c39d90ad: T,
     pub k_19e2f34dbb: T,
+    pub k_1a3a8d2f54: T,
     pub k_1a4a47a41f: T,
     pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1bf6c900c3: T,
+    pub k_1c12009700: T,
     pub k_1cdaddf1cc: T,
     pub k_1d9296dc30: T,
+    pub k_1de5bd8b0b: T,
     pub k_1e7a34baed: T,
     pub k_1eec231cb0: T,
+    pub k_1f53dec66a: T,
     pub k_1f941fe7ed: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_207be83140: T,
+    pub k_209fcc3a34: T,
     pub k_20e0fc7ec2: T,
+    pub k_219666fafb: T,
     pub k_21989fa62a: T,
     pub k_21ea066c4e: T,
     pub k_2366015b23: T,
     pub k_24352e9bfc: T,
     pub k_244e63b195: T,
+    pub k_247db316cd: T,
+    pub k_247db416cd: T,
     pub k_248f64c65d: T,
+    pub k_24d5a458a3: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
     pub k_25fe795489: T,
@@ -744,11 +780,15 @@ pub struct Prepared<T> {
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
     pub k_2d5eb40432: T,
+    pub k_2e16a1c829: T,
+    pub k_2e16a2c829: T,
+    pub k_2e16a3c829: T,
     pub k_2e1ca87e88: T,
     pub k_2e621ca3fb: T,
     pub k_30fd691cbb: T,
     pub k_3104709fac: T,
     pub k_316c901042: T,
+    pub k_3249e51a92: T,
     pub k_328873d9ea: T,
     pub k_333bfd77eb: T,
     pub k_3385f2c4b6: T,
@@ -756,6 +796,8 @@ pub struct Prepared<T> {
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
     pub k_33fc703f67: T,
+    pub k_3463f6698a: T,
+    pub k_3463f7698a: T,
     pub k_34a5f8cbaf: T,
     pub k_34cfeafecf: T,
     pub k_35b36fbc0b: T,
@@ -771,11 +813,17 @@ pub struct Prepared<T> {
     pub k_3a207900d8: T,
     pub k_3a3f893f54: T,
     pub k_3a840a77ef: T,
+    pub k_3a87e3b09c: T,
+    pub k_3a87e4b09c: T,
     pub k_3a968516d6: T,
+    pub k_3aeea99f36: T,
     pub k_3b4eea89b2: T,
+    pub k_3bbf8353d6: T,
     pub k_3c2e64d13d: T,
     pub k_3d21fb4ad7: T,
+    pub k_3d8d04f017: T,
     pub k_3dfb670e81: T,
+    pub k_3f2eb3e62c: T,
     pub k_3feb833930: T,
     pub k_405639035a: T,
     pub k_40bd7814d1: T,
@@ -784,10 +832,18 @@ pub struct Prepared<T> {
     pub k_410e6e735c: T,
     pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
+    pub k_42f5494b8e: T,
+    pub k_42f54a4b8e: T,
+    pub k_42f5504b8e: T,
     pub k_438f04148a: T,
     pub k_4439aaec7f: T,
     pub k_454d4377f6: T,
+    pub k_4619b31fe5: T,
+    pub k_4619b41fe5: T,
+    pub k_4619ba1fe5: T,
+    pub k_464cea289b: T,
     pub k_4762ea9c10: T,
+    pub k_4782ac297b: T,
     pub k_47ea8c388e: T,
     pub k_493dfe51d1: T,
     pub k_49eb898936: T,
@@ -801,16 +857,20 @@ pub struct Prepared<T> {
     pub k_4eb3e32fe7: T,
     pub k_4eb3e42fe7: T,
     pub k_4eb3e52fe7: T,
+    pub k_4f252f3cfb: T,
     pub k_4f9105feed: T,
     pub k_50a048898c: T,
     pub k_516b8d4273: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5186b7ebb5: T,
+    pub k_51d602a284: T,
+    pub k_51f9d5c017: T,
     pub k_52795a376f: T,
     pub k_52795b376f: T,
     pub k_53af721c0f: T,
     pub k_53cfebd969: T,
+    pub k_54f7120ff7: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
     pub k_55818fb105: T,
@@ -818,6 +878,7 @@ pub struct Prepared<T> {
     pub k_560dafe499: T,
     pub k_56da3c9c18: T,
     pub k_56f351b1b1: T,
+    pub k_57bea0ee12: T,
     pub k_580851470b: T,
     pub k_58bf854d3f: T,
     pub k_5a4caae0f8: T,
@@ -838,6 +899,7 @@ pub struct Prepared<T> {
     pub k_5f2274b1b5: T,
     pub k_5f4aa876e5: T,
     pub k_5f955aeb1f: T,
+    pub k_5ff5010676: T,
     pub k_6028825eb1: T,
     pub k_60b17fa53c: T,
     pub k_60e5ca7a14: T,
@@ -846,9 +908,9 @@ pub struct Prepared<T> {
     pub k_62028b53d4: T,
     pub k_624e55aa62: T,
     pub k_624e56aa62: T,
+    pub k_631e5a0302: T,
     pub k_6359dcd9f7: T,
     pub k_63a6059774: T,
-    pub k_63e509ca0c: T,
     pub k_63fd01cd5e: T,
     pub k_64bf1f8d5f: T,
     pub k_64ded30da2: T,
@@ -865,11 +927,15 @@ pub struct Prepared<T> {
     pub k_67cc5bc4e6: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
+    pub k_6928c878f8: T,
+    pub k_6928cd78f8: T,
+    pub k_6928ce78f8: T,
+    pub k_6928cf78f8: T,
     pub k_69ac69f511: T,
     pub k_6a5c34ec19: T,
     pub k_6ad6239f71: T,
     pub k_6ad68f5eb8: T,
-    pub k_6b01cee5fc: T,
+    pub k_6b3b72027e: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
     pub k_6dd3d8ea30: T,
@@ -887,15 +953,18 @@ pub struct Prepared<T> {
     pub k_7209ef9df8: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
+    pub k_72b5cbfdd1: T,
     pub k_7378362581: T,
     pub k_73b7f92bd5: T,
     pub k_745805888e: T,
+    pub k_7623f2db45: T,
     pub k_779b6e5cf6: T,
     pub k_779b745cf6: T,
     pub k_779b755cf6: T,
     pub k_786c50beee: T,
     pub k_78ec0ac5dd: T,
     pub k_7942dfe173: T,
+    pub k_799debf4b0: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_7a69981450: T,
@@ -909,12 +978,15 @@ pub struct Prepared<T> {
     pub k_7bfce908ee: T,
     pub k_7ceb284ab0: T,
     pub k_7d36791c3b: T,
+    pub k_7ea0fabdfd: T,
+    pub k_7f56793d0d: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
     pub k_7f736f19c9: T,
     pub k_7f74223e67: T,
     pub k_7f74233e67: T,
     pub k_7fbd6549d3: T,
+    pub k_81b128f6dc: T,
     pub k_81ffff7ddf: T,
     pub k_83347cd0ab: T,
     pub k_833482d0ab: T,
@@ -923,11 +995,14 @@ pub struct Prepared<T> {
     pub k_837080fca4: T,
     pub k_83aebaf72f: T,
     pub k_83e8d07b3a: T,
+    pub k_8511a718c4: T,
+    pub k_85135d18da: T,
     pub k_85a77af39c: T,
     pub k_86150b2d27: T,
     pub k_875d632203: T,
     pub k_875d642203: T,
     pub k_8954e53031: T,
+    pub k_897854979c: T,
     pub k_8a0ec0f2de: T,
     pub k_8a3ed26f2b: T,
     pub k_8a3ed36f2b: T,
@@ -940,20 +1015,26 @@ pub struct Prepared<T> {
     pub k_8c15727270: T,
     pub k_8d16051c6e: T,
     pub k_8dd5a44439: T,
+    pub k_8e05386d9f: T,
     pub k_8e99a867ff: T,
+    pub k_8f00dc2736: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
     pub k_90b36d5eee: T,
     pub k_90b9b9a685: T,
+    pub k_90c32ae5a7: T,
     pub k_9178336308: T,
     pub k_927f9cd8d6: T,
     pub k_927f9dd8d6: T,
     pub k_927f9ed8d6: T,
+    pub k_93993fb1d1: T,
     pub k_96c8eb6803: T,
     pub k_974465025b: T,
     pub k_97446a025b: T,
     pub k_97446b025b: T,
+    pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_98f090558e: T,
     pub k_9965549067: T,
     pub k_9997e824c7: T,
     pub k_9be8ab0bd1: T,
@@ -962,12 +1043,14 @@ pub struct Prepared<T> {
     pub k_9c58f905ed: T,
     pub k_9ce1d18d55: T,
     pub k_9d176a6d32: T,
+    pub k_9d33e15ea2: T,
     pub k_9d9bfb1304: T,
     pub k_9dbdb42fcd: T,
     pub k_9dea713861: T,
     pub k_9e760391cd: T,
     pub k_9fa71250a8: T,
     pub k_a01b3df69d: T,
+    pub k_a12ca8be27: T,
     pub k_a212def8bd: T,
     pub k_a212dff8bd: T,
     pub k_a3615b1cec: T,
@@ -981,6 +1064,7 @@ pub struct Prepared<T> {
     pub k_a6e9e8c42c: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
+    pub k_a7717a401e: T,
     pub k_a7a124a1b3: T,
     pub k_a9f52e44fc: T,
     pub k_a9f52f44fc: T,
@@ -993,7 +1077,6 @@ pub struct Prepared<T> {
     pub k_ac44f88863: T,
     pub k_ac44fa8863: T,
     pub k_ac44fb8863: T,
-    pub k_ac9e9a7777: T,
     pub k_ad58bc26e6: T,
     pub k_adc7eaeda4: T,
     pub k_addcb2737e: T,
@@ -1020,6 +1103,7 @@ pub struct Prepared<T> {
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
     pub k_b93afd5c2c: T,
+    pub k_b93f3f1bfc: T,
     pub k_b98af6a731: T,
     pub k_b9f6876817: T,
     pub k_ba010f12ee: T,
@@ -1029,9 +1113,15 @@ pub struct Prepared<T> {
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
+    pub k_bbfd37f597: T,
+    pub k_bbfd38f597: T,
+    pub k_bbfd39f597: T,
+    pub k_bbfd3af597: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc29563ea3: T,
+    pub k_bc7961f750: T,
+    pub k_bd382a8d35: T,
     pub k_bd49000970: T,
     pub k_be9c746199: T,
     pub k_bf3ecbe881: T,
@@ -1055,6 +1145,7 @@ pub struct Prepared<T> {
     pub k_c21836681c: T,
     pub k_c22c2550c1: T,
     pub k_c255177e68: T,
+    pub k_c48eb91230: T,
     pub k_c58d5d43e2: T,
     pub k_c58d5e43e2: T,
     pub k_c58d5f43e2: T,
@@ -1065,6 +1156,7 @@ pub struct Prepared<T> {
     pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
     pub k_ca48a0bf4f: T,
+    pub k_ca594e6ee1: T,
     pub k_cabe07458a: T,
     pub k_cb77e50c3a: T,
     pub k_ce14e2a217: T,
@@ -1104,15 +1196,18 @@ pub struct Prepared<T> {
     pub k_e3d163843c: T,
     pub k_e40900c3e7: T,
     pub k_e4c7ca6ad2: T,
+    pub k_e4eff65be1: T,
     pub k_e5eb0af87c: T,
     pub k_e62889e57c: T,
     pub k_e6de8be0db: T,
     pub k_e79fb363f2: T,
     pub k_e79fb463f2: T,
+    pub k_e7ac8338a8: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_e7c79ae598: T,
     pub k_e95148a132: T,
+    pub k_e973b51657: T,
     pub k_ea45958062: T,
     pub k_eab0b97970: T,
     pub k_eb509e625d: T,
@@ -1134,6 +1229,8 @@ pub struct Prepared<T> {
     pub k_f1ab2ce7c8: T,
     pub k_f1ab2de7c8: T,
     pub k_f1ab2ee7c8: T,
+    pub k_f1b6820615: T,
+    pub k_f1f04a360b: T,
     pub k_f21c74fcf0: T,
     pub k_f2b1eb3ec4: T,
     pub k_f3b11d9553: T,
@@ -1145,12 +1242,15 @@ pub struct Prepared<T> {
     pub k_f65623323c: T,
     pub k_f65d1a7d03: T,
     pub k_f697b3ee5e: T,
+    pub k_f73152cb03: T,
     pub k_f7c61e6674: T,
     pub k_f823950da3: T,
+    pub k_f85ca64384: T,
     pub k_f8905fc6d4: T,
     pub k_f89060c6d4: T,
     pub k_f8cf2ba40c: T,
     pub k_f99daf8d7b: T,
+    pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_fa15243ec8: T,
     pub k_fa2a64c523: T,
@@ -1160,6 +1260,7 @@ pub struct Prepared<T> {
     pub k_fa8c33ea3d: T,
     pub k_fadacc146f: T,
     pub k_fbef89d92a: T,
+    pub k_fcad41605f: T,
     pub k_fd2d014617: T,
     pub k_fdb3eb3897: T,
     pub k_fe83e9a86f: T,
@@ -1175,7 +1276,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 571)
+        write!(f, "Prepared {{ {} values }}", 655)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1241,6 +1342,24 @@ impl<T: Real> Prepared<T> {
         let h_544aa7e4c7 = h_04ea829e61 + h_deedda7570;
         let h_2e8bc669e9 = T::c(0.08333333333333333) * h_544aa7e4c7;
         let k_0201bc30d3 = h_2e8bc669e9;
+        let h_e073948109 = T::c(0.16666666666666666) * h_544aa7e4c7;
+        let k_0213a2f729 = h_e073948109;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
+        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_a4d1a10909 = -(h_6116794c7e);
+        let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
+        let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
+        let k_0213a3f729 = h_4d4e096633;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_dbda359092 = h_41c798b6b4 * h_b2fb01256c;
+        let h_0c6fbebb35 = T::c(0.3333333333333333) * h_dbda359092;
+        let k_0213a8f729 = h_0c6fbebb35;
         let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
         let k_028a8bd8a0 = h_27a43a9d22;
         let h_ed4a788427 = -(gravity);
@@ -1250,14 +1369,29 @@ impl<T: Real> Prepared<T> {
         let h_7d0bb9e9bf = h_04b360c94e + h_ecd7c777b2;
         let h_40a7e7cfca = T::c(-0.08333333333333333) * h_7d0bb9e9bf;
         let k_036c51c821 = h_40a7e7cfca;
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_18648e4343 = h_47af4780a6 * h_812ea82cd7 * h_f8cff2ec95;
         let h_ccbd12e321 = ramp_damping * ramp_support;
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
-        let h_3d4163b9a1 = -(ramp_support);
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
         let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
@@ -1266,61 +1400,43 @@ impl<T: Real> Prepared<T> {
         let h_c538eca1d5 = h_c79376ad46.recip();
         let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
         let h_45037d739d = h_6470360c92 * h_bc73c02096;
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_70f124f8e1 = h_45037d739d * h_50ff316469;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_ead5125a53 = h_42362561ea * h_f8cff2ec95;
         let h_bdb9451b91 = T::c(-12.0) * h_ead5125a53;
         let h_3613027510 = h_70f124f8e1 + h_bdb9451b91;
         let h_35bb83d091 = h_3613027510 * ramp_support;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_6d2a3ae32d = h_1fe61274c2 * h_3bd3b66b4b * h_47af4780a6;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
         let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_e50bf6c17f = h_139461169d * ramp_support;
-        let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
-        let h_f31b3b32e6 = h_78c65c81b0.recip();
-        let h_4320341060 = h_de87160fef * h_f31b3b32e6;
-        let h_fc4ae1ce8b = T::c(-4.0) * h_4320341060 * h_c0a22ca4b2;
-        let h_4598218464 = h_35bb83d091 + h_6d2a3ae32d + h_fc4ae1ce8b;
-        let k_03aef29aff = h_4598218464;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_16bd32cecd = h_2318376db4 * h_de87160fef;
+        let h_a3f97b87ba = T::c(-4.0) * h_16bd32cecd * h_c0a22ca4b2;
+        let h_4897c4c03d = h_18648e4343 + h_35bb83d091 + h_a3f97b87ba;
+        let k_03aef29aff = h_4897c4c03d;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
         let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_4251014416 = h_8cd3e604d2 + h_e0a3ef142e;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
-        let h_65b2b13107 = h_8cd3e604d2 + h_e6fef619ed;
-        let h_c4de1357eb = h_56b66b8d62 + h_65b2b13107;
-        let h_266a7307c7 = h_64a3138809 + h_c4de1357eb;
-        let k_03cd25e58a = h_266a7307c7;
+        let h_8f4a3f48d2 = h_64a3138809 + h_8cf89c6b89;
+        let h_5d40f640d4 = h_4251014416 + h_8f4a3f48d2;
+        let k_03cd25e58a = h_5d40f640d4;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
         let h_e159fb2b95 = ground_damping * support_a;
         let k_03e153a735 = h_e159fb2b95;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_e06828c376 = h_5043f15532 * pivot_z;
         let k_046fb40702 = h_e06828c376;
@@ -1328,28 +1444,28 @@ impl<T: Real> Prepared<T> {
         let h_d16e7331ff = h_dcc9016816.recip();
         let h_4604118f2b = h_312d9added * h_d16e7331ff;
         let k_04cca74b37 = h_4604118f2b;
-        let h_17e1e99b4e = h_b65a71107e.recip();
-        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_33745023f6 = h_3bf62ad014 * pivot_z;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_128f8d949c = T::c(3.0) * pivot_z;
         let h_9aacbe9dbb = h_128f8d949c * h_9dcd04426b;
-        let h_bfba215361 = h_33745023f6 + h_9aacbe9dbb;
-        let h_4b54aa02ae = h_b2fb01256c * h_bfba215361;
-        let h_21edc22802 = T::c(0.16666666666666666) * h_4b54aa02ae;
-        let k_04f60f76bf = h_21edc22802;
+        let h_ee4c9c1646 = h_55eebc20fd + h_9aacbe9dbb;
+        let h_9e53a6b629 = h_b2fb01256c * h_ee4c9c1646;
+        let h_2a689c57ba = T::c(0.16666666666666666) * h_9e53a6b629;
+        let k_04f60f76bf = h_2a689c57ba;
+        let h_45ad47cda4 = T::c(2.0) * pivot_z;
+        let h_09a8db8490 = h_45ad47cda4 * h_9dcd04426b;
         let h_a7932e5189 = -(pivot_z);
         let h_870fd99aa3 = h_1fee1cc90a * h_a7932e5189;
-        let h_d34c9e9b7f = h_04ea829e61 * pivot_z;
-        let h_ddcf003309 = h_870fd99aa3 + h_d34c9e9b7f;
-        let h_983ed03e4d = T::c(-0.08333333333333333) * h_ddcf003309;
-        let k_05b4efa34a = h_983ed03e4d;
+        let h_25c7577e74 = h_09a8db8490 + h_870fd99aa3;
+        let h_e0dc533c25 = T::c(-0.08333333333333333) * h_25c7577e74;
+        let k_05b4efa34a = h_e0dc533c25;
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
-        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
-        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
-        let k_06bd8b5fa6 = h_3b3ceb8181;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
+        let k_06bd8b5fa6 = h_0755ca5e96;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
         let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
         let h_7c48009786 = T::c(2.0) * h_2b062210a1;
         let h_355d873e4c = h_1fe61274c2 + h_7c48009786;
@@ -1375,6 +1491,8 @@ impl<T: Real> Prepared<T> {
         let h_63120963a0 = h_41dd8d5c20 * h_66c818c177;
         let h_ef14e24f19 = T::c(0.016666666666666666) * h_63120963a0;
         let k_06f02362a2 = h_ef14e24f19;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_078b5aebb8 = h_43bde59b47;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
         let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
@@ -1403,17 +1521,51 @@ impl<T: Real> Prepared<T> {
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
+        let h_d0537fdf06 = -(h_9dcd04426b);
+        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
+        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
+        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
+        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
+        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
+        let h_b267d1b159 = h_47be91c93e * ramp_length;
+        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_a04e85ce7c = h_867a4d325d * h_aba9b8dc41;
+        let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
+        let h_fe771a16fa = h_a04e85ce7c * h_c1578ba6c4;
+        let h_1aca25bf5c = T::c(-0.06666666666666667) * h_fe771a16fa;
+        let k_0a4299c152 = h_1aca25bf5c;
+        let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
+        let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
+        let h_ea4ca24eeb = T::c(5.0) * h_b04482ee9e;
+        let h_d28828e8e5 = h_8d6f3ced14 + h_ea4ca24eeb;
+        let h_d8b1c5eb64 = h_17e1e99b4e * h_aba9b8dc41;
+        let h_1dcfe6835d = h_d28828e8e5 * h_d8b1c5eb64;
+        let h_ae8d9da7a4 = T::c(0.03333333333333333) * h_1dcfe6835d;
+        let k_0a429ac152 = h_ae8d9da7a4;
         let k_0a743eb88c = support_d;
-        let k_0aaae8fcf8 = h_3b3ceb8181;
+        let k_0aaae8fcf8 = h_0755ca5e96;
         let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
         let h_f344f2064c = h_3261eb91fd + h_7c48009786;
         let h_d206ff543a = h_d16e7331ff * h_f344f2064c;
         let h_751dc00991 = T::c(2.0) * h_d206ff543a;
         let k_0aaaeefcf8 = h_751dc00991;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
         let k_0aaaeffcf8 = h_265848e8ff;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
+        let h_ccc2684b0f = h_3b6981f882 + h_3e74a6246f;
+        let h_084b96851c = h_aba9b8dc41 * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
+        let h_64df4df2b9 = h_ccc2684b0f * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_64df4df2b9;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
@@ -1424,10 +1576,11 @@ impl<T: Real> Prepared<T> {
         let h_e739a54e3f = h_312d9added * h_da8628fa83;
         let k_0c14d04b3b = h_e739a54e3f;
         let h_6795743b75 = T::c(3.0) * h_8dbed87d34;
-        let h_d64c4cc7fe = gravity * h_3bf62ad014;
-        let h_9e88e8c35e = h_6795743b75 + h_d64c4cc7fe;
-        let h_a6681bad33 = T::c(-0.16666666666666666) * h_9e88e8c35e * h_b2fb01256c;
-        let k_0c1768a99f = h_a6681bad33;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_242ad15da1 = h_6795743b75 + h_95db367490;
+        let h_109780b017 = T::c(-0.16666666666666666) * h_242ad15da1 * h_b2fb01256c;
+        let k_0c1768a99f = h_109780b017;
         let k_0c7d854371 = h_ef14e24f19;
         let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
         let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
@@ -1440,7 +1593,7 @@ impl<T: Real> Prepared<T> {
         let h_e5d3da12bf = h_2b062210a1 + h_ba6c38f373;
         let h_75002679b5 = h_9c6b370bd3 * h_e5d3da12bf;
         let k_0c8f3763a8 = h_75002679b5;
-        let k_0c8f3d63a9 = h_3b3ceb8181;
+        let k_0c8f3d63a9 = h_0755ca5e96;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
@@ -1478,20 +1631,37 @@ impl<T: Real> Prepared<T> {
         let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
         let h_1fa89cd628 = h_31df8b4f21 * h_85f032b2d2;
         let k_0f83689d96 = h_1fa89cd628;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
+        let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
+        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
+        let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
+        let h_2bba8006ff = h_9ffefc4aa0 * h_aba9b8dc41;
+        let h_c8789e46c4 = h_18bdeb0a42 * h_2bba8006ff;
+        let h_9a66ca9b61 = T::c(-0.009523809523809525) * h_c8789e46c4;
+        let k_0f91739310 = h_9a66ca9b61;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_0dd9818383 = h_5b80f0e186 * pivot_x;
+        let h_45b443cda4 = T::c(2.0) * pivot_x;
+        let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
+        let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
+        let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_7ace489767;
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
-        let h_e56ff62547 = T::c(0.08333333333333333) * h_ddcf003309;
-        let k_125ed53565 = h_e56ff62547;
+        let h_63cf1e18a9 = T::c(0.08333333333333333) * h_25c7577e74;
+        let k_125ed53565 = h_63cf1e18a9;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_163daefc3b = h_0790dfbda5 * h_85f032b2d2 * h_bb9fa26f7c;
-        let k_12d7460700 = h_163daefc3b;
+        let h_b37449ca80 = h_0790dfbda5 * h_bb9fa26f7c;
+        let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
+        let k_12d7460700 = h_297b7aeb3b;
         let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
         let h_41b74347bf = T::c(-0.016666666666666666) * h_f477800bd7 * ramp_length;
@@ -1499,31 +1669,19 @@ impl<T: Real> Prepared<T> {
         let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
         let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
-        let h_d0537fdf06 = -(h_9dcd04426b);
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
         let h_7f6f8821aa = h_f7242b3a1f * ramp_length;
         let h_109c279592 = h_03c74f7c48 + h_7f6f8821aa;
-        let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
-        let h_ae24faad01 = h_109c279592 * h_7e8987e6a7;
-        let k_12d7490700 = h_ae24faad01;
-        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
-        let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
-        let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
-        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
-        let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
+        let h_ddeff436aa = T::c(0.016666666666666666) * h_109c279592 * h_17e1e99b4e;
+        let k_12d7490700 = h_ddeff436aa;
         let h_4f998bcb15 = h_18bdeb0a42 * h_9ffefc4aa0;
         let h_c19c48c54a = T::c(0.002380952380952381) * h_4f998bcb15;
         let k_12f4a4a41b = h_c19c48c54a;
-        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
-        let h_a4d1a10909 = -(h_6116794c7e);
-        let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
         let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
         let h_6f434fb280 = h_4474594de3 * h_adce86f527;
         let k_137c953399 = h_6f434fb280;
@@ -1533,23 +1691,24 @@ impl<T: Real> Prepared<T> {
         let h_0aa4d17692 = h_d15b438ea2 * h_d3b07c2212;
         let h_e46d6bed32 = T::c(2.0) * h_0aa4d17692;
         let k_137c963399 = h_e46d6bed32;
+        let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
+        let h_306ae6642b = h_7c9a6c7d9e * ramp_length;
+        let h_747283c7aa = -(h_5259e7fcd5);
+        let h_52aa9dca74 = h_306ae6642b + h_747283c7aa;
+        let h_2891fd1ab3 = h_52aa9dca74 * ramp_length;
         let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
         let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
-        let h_45134344df = h_d64c4cc7fe + h_ecd7c777b2;
-        let h_6a5280bfc6 = h_45134344df * ramp_length;
-        let h_747283c7aa = -(h_5259e7fcd5);
-        let h_4bdbf78f35 = h_6a5280bfc6 + h_747283c7aa;
-        let h_9f6031d344 = h_4bdbf78f35 * ramp_length;
-        let h_45a78fca8a = h_3b264f63c1 + h_9f6031d344;
-        let h_10712236fc = h_45a78fca8a * ramp_length;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_989e75db9b = h_2891fd1ab3 + h_3b264f63c1;
+        let h_51a00c1ae2 = h_989e75db9b * ramp_length;
         let h_58bbeb3755 = T::c(3.0) * h_5175444006 * h_7a402b5b5c;
-        let h_2705ac3360 = h_10712236fc + h_58bbeb3755;
-        let h_28d34655cd = h_2705ac3360 * h_d3b07c2212;
-        let h_20208b0705 = T::c(0.016666666666666666) * h_28d34655cd;
-        let k_13bc58a2d2 = h_20208b0705;
+        let h_c32b891d6a = h_51a00c1ae2 + h_58bbeb3755;
+        let h_0f9b71f856 = h_c32b891d6a * h_d3b07c2212;
+        let h_8afec967bd = T::c(0.016666666666666666) * h_0f9b71f856;
+        let k_13bc58a2d2 = h_8afec967bd;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
+        let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
         let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
@@ -1570,37 +1729,37 @@ impl<T: Real> Prepared<T> {
         let k_152650c4a9 = h_be0f165ca9;
         let h_002ca46d64 = h_02e55d5bc1 * h_41dd8d5c20;
         let k_152656c4a9 = h_002ca46d64;
-        let h_91541b7bdb = T::c(-0.3333333333333333) * h_f31b3b32e6;
-        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
-        let h_4bbf235ac6 = h_6a0e839f8d * h_77c8e3be9f;
-        let h_fc05345b89 = T::c(0.5) * h_4bbf235ac6;
-        let h_6a1126fd48 = h_91541b7bdb + h_fc05345b89;
-        let h_01382d718c = h_6a1126fd48 * h_b04482ee9e;
-        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
-        let h_19e74caf9d = T::c(0.16666666666666666) * h_2e533ffd02 * h_6a512a8187;
-        let h_528553b820 = T::c(-0.8) * h_6a0e839f8d * h_9dcd04426b;
-        let h_fad273b099 = h_19e74caf9d + h_528553b820;
-        let h_677d04b458 = h_fad273b099 * ramp_length;
-        let h_26ff7ec6c9 = T::c(-0.2) * h_f31b3b32e6;
-        let h_80d87378f1 = T::c(1.5) * h_4bbf235ac6;
-        let h_ddb11e19ee = h_26ff7ec6c9 + h_80d87378f1;
-        let h_a5f16e883d = h_ddb11e19ee * ramp_mass_per_length;
-        let h_af7a32312e = h_677d04b458 + h_a5f16e883d;
-        let h_262f822fd0 = h_af7a32312e * ramp_length;
-        let h_54bc01456c = T::c(0.5) * h_f31b3b32e6;
-        let h_b3b18af595 = T::c(-1.3333333333333333) * h_4bbf235ac6;
-        let h_77747c20ad = h_54bc01456c + h_b3b18af595;
-        let h_5423e77e0b = h_77747c20ad * h_9dcd04426b;
-        let h_50a427ea70 = h_262f822fd0 + h_5423e77e0b;
-        let h_e2e88148ec = h_50a427ea70 * ramp_length;
-        let h_28112ae7d7 = h_01382d718c + h_e2e88148ec;
-        let h_31ba8e331e = h_28112ae7d7 * ramp_length;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
         let h_ab1c5e9c00 = T::c(-0.03333333333333333) * h_50ff316469 * h_5c40cb00c0
             * h_c538eca1d5;
-        let h_a50bc3dfde = h_31ba8e331e + h_ab1c5e9c00;
-        let k_15331ea9c7 = h_a50bc3dfde;
+        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
+        let h_44a15c3003 = h_2e533ffd02 * h_8293b6b4eb;
+        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
+        let h_528553b820 = T::c(-0.8) * h_6a0e839f8d * h_9dcd04426b;
+        let h_6717a3edf5 = h_44a15c3003 + h_528553b820;
+        let h_77300a29e0 = h_6717a3edf5 * ramp_length;
+        let h_1c204a3193 = T::c(-0.2) * h_2318376db4;
+        let h_4bbf235ac6 = h_6a0e839f8d * h_77c8e3be9f;
+        let h_80d87378f1 = T::c(1.5) * h_4bbf235ac6;
+        let h_7c67ae9ad5 = h_1c204a3193 + h_80d87378f1;
+        let h_7fa13ef0e4 = h_7c67ae9ad5 * ramp_mass_per_length;
+        let h_3f3ce25efe = h_77300a29e0 + h_7fa13ef0e4;
+        let h_0cbdcbf47a = h_3f3ce25efe * ramp_length;
+        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
+        let h_b3b18af595 = T::c(-1.3333333333333333) * h_4bbf235ac6;
+        let h_632ae71236 = h_6f72b0dcec + h_b3b18af595;
+        let h_25c7e38f16 = h_632ae71236 * h_9dcd04426b;
+        let h_9faf53c320 = h_0cbdcbf47a + h_25c7e38f16;
+        let h_9bd28cea32 = h_9faf53c320 * ramp_length;
+        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
+        let h_fc05345b89 = T::c(0.5) * h_4bbf235ac6;
+        let h_72296fcda0 = h_82e059cd1e + h_fc05345b89;
+        let h_9f2e512798 = h_72296fcda0 * h_b04482ee9e;
+        let h_0b287c45da = h_9bd28cea32 + h_9f2e512798;
+        let h_e95d9b8e55 = h_0b287c45da * ramp_length;
+        let h_3ee2984f1f = h_ab1c5e9c00 + h_e95d9b8e55;
+        let k_15331ea9c7 = h_3ee2984f1f;
         let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
@@ -1614,12 +1773,10 @@ impl<T: Real> Prepared<T> {
         let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
         let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
         let k_15fca40c13 = h_a3bacca758;
-        let k_15fcaa0c13 = h_3b3ceb8181;
+        let k_15fcaa0c13 = h_0755ca5e96;
         let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
         let k_15ff8dad59 = h_d8a5cb378c;
-        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
         let h_39be5f2a0c = T::c(-6.0) * h_651ec603d0;
-        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
         let h_2f566b1c4c = T::c(-16.0) * h_29f88c6087;
         let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
         let h_0caff14b1c = T::c(-4.0) * h_1fee1cc90a;
@@ -1638,24 +1795,25 @@ impl<T: Real> Prepared<T> {
         let h_90406c3103 = h_22cb308ece * h_d3b07c2212;
         let h_676951ddb0 = T::c(0.002380952380952381) * h_90406c3103;
         let k_15ff8ead59 = h_676951ddb0;
-        let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
-        let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
-        let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
-        let h_ea4ca24eeb = T::c(5.0) * h_b04482ee9e;
-        let h_d28828e8e5 = h_8d6f3ced14 + h_ea4ca24eeb;
-        let h_a8863a77ea = h_7e8987e6a7 * h_d28828e8e5;
-        let k_15ff8fad59 = h_a8863a77ea;
+        let h_136c0b9d52 = h_17e1e99b4e * h_d28828e8e5;
+        let h_88e7f20072 = T::c(0.016666666666666666) * h_136c0b9d52;
+        let k_15ff8fad59 = h_88e7f20072;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
+        let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
+        let h_f220a6a22b = h_55e9c689fb * h_7d0bb9e9bf;
+        let k_166ccb116c = h_f220a6a22b;
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
         let h_e61137f962 = h_6116794c7e * h_a7932e5189;
         let h_a84415d2f9 = h_cb787df1b4 + h_e61137f962;
-        let h_078da71367 = h_17e1e99b4e * h_a84415d2f9;
-        let h_927bb42db7 = T::c(0.08333333333333333) * h_078da71367;
-        let k_16c39d90ad = h_927bb42db7;
+        let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
+        let h_5cf094452b = h_a84415d2f9 * h_fd98ba20ee;
+        let k_16c39d90ad = h_5cf094452b;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_15ed1c4874 = T::c(-4.0) * h_9ce569e666;
         let k_19e2f34dbb = h_15ed1c4874;
+        let h_1789bd1dc5 = T::c(-0.004761904761904762) * h_c8789e46c4;
+        let k_1a3a8d2f54 = h_1789bd1dc5;
         let h_96151031af = T::c(-2.0) * h_29f88c6087;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
@@ -1677,52 +1835,66 @@ impl<T: Real> Prepared<T> {
         let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
         let h_62ab13103e = gravity * h_32e5f1cb63;
         let k_1bf6c900c3 = h_62ab13103e;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1c12009700 = h_132321b231;
         let h_80c0698e3f = T::c(0.03333333333333333) * h_2ef581105c;
         let k_1cdaddf1cc = h_80c0698e3f;
-        let h_336d7423f6 = h_3bf62ad014 * pivot_x;
+        let h_f333e14148 = T::c(-2.0) * pivot_x;
+        let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
         let h_dfa985b171 = h_129669949c * h_9dcd04426b;
-        let h_054aeecf2a = h_336d7423f6 + h_dfa985b171;
-        let h_aef670f7ac = h_054aeecf2a * h_b2fb01256c;
-        let h_18eee79c4b = T::c(-0.3333333333333333) * h_aef670f7ac;
-        let k_1d9296dc30 = h_18eee79c4b;
+        let h_5cdbed7605 = h_10f37c7326 + h_dfa985b171;
+        let h_e821230757 = h_5cdbed7605 * h_b2fb01256c;
+        let h_f88ff4d934 = T::c(-0.3333333333333333) * h_e821230757;
+        let k_1d9296dc30 = h_f88ff4d934;
+        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
+        let k_1de5bd8b0b = h_69ca79d154;
+        let h_1c7197b2a9 = h_45b443cda4 * h_9dcd04426b;
         let h_816769d790 = h_1fee1cc90a * h_a78c525189;
-        let h_d3539a9b7f = h_04ea829e61 * pivot_x;
-        let h_9e356df843 = h_816769d790 + h_d3539a9b7f;
-        let h_970dcd2629 = T::c(0.08333333333333333) * h_9e356df843;
-        let k_1e7a34baed = h_970dcd2629;
-        let k_1eec231cb0 = h_3b3ceb8181;
+        let h_a7e676ea88 = h_1c7197b2a9 + h_816769d790;
+        let h_6d86ecf403 = T::c(0.08333333333333333) * h_a7e676ea88;
+        let k_1e7a34baed = h_6d86ecf403;
+        let k_1eec231cb0 = h_0755ca5e96;
+        let k_1f53dec66a = h_7b40b2fdf4;
         let h_8dce2ea956 = T::c(-0.016666666666666666) * h_63120963a0;
         let k_1f941fe7ed = h_8dce2ea956;
-        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
-        let h_0ca49569f6 = T::c(0.5) * h_fb99ddbe5c;
-        let k_20166b1629 = h_0ca49569f6;
+        let k_20166b1629 = h_aa3c533991;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
         let k_203b69e24c = h_075c81b6e7;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
+        let h_23cdfdd192 = T::c(0.009523809523809525) * h_c8789e46c4;
+        let k_209fcc3a34 = h_23cdfdd192;
         let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_cd3c155089 = cm_height * riding_mass;
         let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
         let h_334b2f8871 = gravity * h_a1b083d044;
         let k_20e0fc7ec2 = h_334b2f8871;
+        let h_7484a80747 = h_544aa7e4c7 * h_55e9c689fb;
+        let k_219666fafb = h_7484a80747;
         let h_32f1289c73 = T::c(0.016666666666666666) * h_2ef581105c;
         let k_21989fa62a = h_32f1289c73;
-        let h_d379bb809a = T::c(-0.16666666666666666) * h_4b54aa02ae;
-        let k_21ea066c4e = h_d379bb809a;
+        let h_9ea006049c = T::c(-0.16666666666666666) * h_9e53a6b629;
+        let k_21ea066c4e = h_9ea006049c;
         let k_2366015b23 = h_fed14a3e65;
         let k_24352e9bfc = h_ac28ee4ec6;
         let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
         let k_244e63b195 = h_ae038bb605;
-        let k_248f64c65d = h_0ca49569f6;
+        let h_9f1044fcbf = T::c(0.06666666666666667) * h_fe771a16fa;
+        let k_247db316cd = h_9f1044fcbf;
+        let h_8665c610d0 = T::c(-0.03333333333333333) * h_1dcfe6835d;
+        let k_247db416cd = h_8665c610d0;
+        let k_248f64c65d = h_aa3c533991;
+        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
+        let k_24d5a458a3 = h_918bad83d3;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let k_25aeb28550 = h_875ef1f1d0;
-        let k_25fe795489 = h_3b3ceb8181;
+        let k_25fe795489 = h_0755ca5e96;
         let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
         let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
         let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
@@ -1746,11 +1918,11 @@ impl<T: Real> Prepared<T> {
         let h_830c63bb9b = h_b8aa779f06 + h_d328da3db7;
         let h_866591b85d = h_830c63bb9b * h_ae57018186;
         let k_2782e772b6 = h_866591b85d;
-        let k_2782e972b6 = h_3b3ceb8181;
+        let k_2782e972b6 = h_0755ca5e96;
         let k_280af17eb8 = h_0ab7e72840;
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
         let k_2817f065f3 = h_0f15556330;
-        let k_282e0b39c0 = h_3b3ceb8181;
+        let k_282e0b39c0 = h_0755ca5e96;
         let k_282e0c39c0 = h_265848e8ff;
         let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
         let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
@@ -1763,8 +1935,13 @@ impl<T: Real> Prepared<T> {
         let k_2c9ee1100e = h_b04b6307aa;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
-        let h_2318ec9aa1 = h_37c75d0421 * h_9e88e8c35e;
-        let k_2d5eb40432 = h_2318ec9aa1;
+        let h_cda0ecf880 = h_242ad15da1 * h_37c75d0421;
+        let k_2d5eb40432 = h_cda0ecf880;
+        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
+        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
+        let k_2e16a1c829 = h_7b29504937;
+        let k_2e16a2c829 = h_9f1044fcbf;
+        let k_2e16a3c829 = h_8665c610d0;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_28e5f36f38 = cm_height * gravity;
         let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
@@ -1781,22 +1958,25 @@ impl<T: Real> Prepared<T> {
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
         let h_5ba17cc66a = T::c(5.0) * h_5259e7fcd5;
-        let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
         let h_8c0b0fe18c = h_28e6c66b71 * ramp_length;
         let h_824448fa0e = h_5ba17cc66a + h_8c0b0fe18c;
         let h_e71f52f1a8 = h_824448fa0e * h_adf94cd3c4;
         let h_b4cfec9b72 = T::c(0.016666666666666666) * h_e71f52f1a8;
         let k_316c901042 = h_b4cfec9b72;
+        let h_7f7845501a = h_22cb308ece * h_d16e7331ff;
+        let h_0e1f163b85 = h_7f7845501a * h_d8b1c5eb64;
+        let h_af6e8c31f6 = T::c(-0.004761904761904762) * h_0e1f163b85;
+        let k_3249e51a92 = h_af6e8c31f6;
         let k_328873d9ea = h_e06828c376;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
-        let h_1abc0dde9e = h_3bd3b66b4b * h_adf94cd3c4 * h_e48946fd32;
+        let h_acb66f9e69 = h_adf94cd3c4 * h_e5dce690ee * h_f8cff2ec95;
         let h_f7530d1885 = T::c(-4.0) * h_6470360c92 * h_6a512a8187 * h_d16e7331ff;
-        let h_6da803f7c9 = h_1abc0dde9e + h_f7530d1885;
-        let k_3385f2c4b6 = h_6da803f7c9;
+        let h_c6a24cae3e = h_acb66f9e69 + h_f7530d1885;
+        let k_3385f2c4b6 = h_c6a24cae3e;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -1804,6 +1984,12 @@ impl<T: Real> Prepared<T> {
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
         let k_33fc703f67 = support_d;
+        let h_6011640797 = T::c(0.004761904761904762) * h_0e1f163b85;
+        let k_3463f6698a = h_6011640797;
+        let h_313da602d5 = h_3e85734f2d * h_aba9b8dc41;
+        let h_a44b44ccd4 = h_313da602d5 * h_c1578ba6c4;
+        let h_f7cd769f6f = T::c(0.009523809523809525) * h_a44b44ccd4;
+        let k_3463f7698a = h_f7cd769f6f;
         let k_34a5f8cbaf = h_06ce18c71f;
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
@@ -1822,8 +2008,8 @@ impl<T: Real> Prepared<T> {
         let h_8a5d9741b8 = T::c(-0.16666666666666666) * h_544aa7e4c7;
         let k_3842eb3abf = h_8a5d9741b8;
         let k_3847a33c15 = h_f0ab53e620;
-        let k_38ba9a9c8d = h_20208b0705;
-        let k_38cb5ab00b = h_20208b0705;
+        let k_38ba9a9c8d = h_8afec967bd;
+        let k_38cb5ab00b = h_8afec967bd;
         let h_bc2d78f30d = T::c(-0.03333333333333333) * h_e71f52f1a8;
         let k_3a07797809 = h_bc2d78f30d;
         let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
@@ -1837,6 +2023,9 @@ impl<T: Real> Prepared<T> {
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
         let k_3a840a77ef = h_88368562fd;
+        let k_3a87e3b09c = h_af6e8c31f6;
+        let h_2e86dd6936 = T::c(-0.009523809523809525) * h_a44b44ccd4;
+        let k_3a87e4b09c = h_2e86dd6936;
         let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
         let h_fd361cfa14 = h_a60928d56e + h_b341cf0263;
@@ -1850,28 +2039,25 @@ impl<T: Real> Prepared<T> {
         let h_fcef7b1c5f = h_8830d274a3 * h_f8cff2ec95;
         let h_c3aa9763f3 = h_14ddf95779 + h_fcef7b1c5f;
         let k_3a968516d6 = h_c3aa9763f3;
+        let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
+        let h_d3f5903eea = h_31df8b4f21 * h_589a7f8b25;
+        let k_3aeea99f36 = h_d3f5903eea;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
+        let h_c6b1f401ab = T::c(0.004761904761904762) * h_c8789e46c4;
+        let k_3bbf8353d6 = h_c6b1f401ab;
         let k_3c2e64d13d = h_07915b0ca8;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
+        let k_3d8d04f017 = h_07915b0ca8;
         let h_1e12f1dd5d = T::c(0.03333333333333333) * h_e71f52f1a8;
         let k_3dfb670e81 = h_1e12f1dd5d;
+        let k_3f2eb3e62c = h_8665c610d0;
         let h_e061acc376 = h_5043f15532 * pivot_x;
         let k_3feb833930 = h_e061acc376;
         let h_b01ef5ea6c = T::c(-0.016666666666666666) * h_e71f52f1a8;
         let k_405639035a = h_b01ef5ea6c;
         let k_40bd7814d1 = h_5361d08556;
-        let k_4105c96987 = h_a8863a77ea;
-        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
-        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
-        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
-        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
-        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
-        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
-        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
-        let h_b267d1b159 = h_47be91c93e * ramp_length;
-        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
+        let k_4105c96987 = h_88e7f20072;
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
         let h_17b0f35230 = T::c(-0.03333333333333333) * h_f91f79db02;
         let k_4105ca6987 = h_17b0f35230;
@@ -1879,6 +2065,10 @@ impl<T: Real> Prepared<T> {
         let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let k_42f5494b8e = h_1aca25bf5c;
+        let k_42f54a4b8e = h_ae8d9da7a4;
+        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
+        let k_42f5504b8e = h_afdb3899f9;
         let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
@@ -1886,15 +2076,28 @@ impl<T: Real> Prepared<T> {
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
+        let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
+        let k_4619b31fe5 = h_aa8d9a0527;
+        let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
+        let k_4619b41fe5 = h_072857ccf1;
+        let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
+        let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
+        let k_4619ba1fe5 = h_defaf12507;
+        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
+        let h_003e3c4a89 = h_07988d776a * h_35f8ad207f;
+        let k_464cea289b = h_003e3c4a89;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
+        let h_81863e3c45 = T::c(-0.08333333333333333) * h_aba9b8dc41;
+        let h_26e9bf9582 = h_544aa7e4c7 * h_81863e3c45;
+        let k_4782ac297b = h_26e9bf9582;
         let k_47ea8c388e = h_2e8bc669e9;
         let h_1bda734516 = h_5a70fe5dde + h_6470360c92;
         let h_440c648ca8 = h_1bda734516 * h_d3b07c2212;
         let h_d0a3211f74 = T::c(-4.0) * h_440c648ca8;
         let k_493dfe51d1 = h_d0a3211f74;
-        let k_49eb898936 = h_a6681bad33;
+        let k_49eb898936 = h_109780b017;
         let k_4b26189766 = h_ae038bb605;
         let h_d17bb5b09e = h_d3b07c2212 * h_f344f2064c;
         let h_aff326395d = T::c(-2.0) * h_d17bb5b09e;
@@ -1927,37 +2130,58 @@ impl<T: Real> Prepared<T> {
         let h_2d329873b7 = T::c(4.0) * h_9ce569e666;
         let k_4eb3e42fe7 = h_2d329873b7;
         let k_4eb3e52fe7 = h_aff326395d;
-        let h_db91bd44cb = h_054aeecf2a * h_37c75d0421;
-        let k_4f9105feed = h_db91bd44cb;
-        let h_7f09027512 = T::c(-0.3333333333333333) * h_41c798b6b4 * h_b2fb01256c;
-        let k_50a048898c = h_7f09027512;
+        let h_4d1197e311 = h_5e862e711c * h_a272403f70;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
+        let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
+        let k_4f252f3cfb = h_f45dbfd9e7;
+        let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
+        let k_4f9105feed = h_efe7cf7d7a;
+        let h_1188fc8dea = T::c(-0.3333333333333333) * h_dbda359092;
+        let k_50a048898c = h_1188fc8dea;
         let k_516b8d4273 = h_8dce2ea956;
-        let h_710e70023a = gravity * h_c4de1357eb;
+        let h_fa35c63abd = h_4251014416 + h_8cf89c6b89;
+        let h_7c86d885a9 = gravity * h_fa35c63abd;
         let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
-        let h_63970d3c35 = h_710e70023a + h_ad90fb6c23;
-        let k_5183c758dd = h_63970d3c35;
-        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
-        let h_9eb954c0ca = chassis_mass + riding_mass;
-        let h_ee531ca4ae = h_013dfdf834 + h_9eb954c0ca;
-        let h_2124ab7527 = h_ee531ca4ae + turret_mass;
-        let h_b0785486d2 = gravity * h_2124ab7527;
-        let h_a57a86acfd = h_2d68f0464a + h_b0785486d2;
-        let k_5183c858dd = h_a57a86acfd;
+        let h_6ea3907c05 = h_7c86d885a9 + h_ad90fb6c23;
+        let k_5183c758dd = h_6ea3907c05;
+        let h_1f3b511ea5 = carriage_mass + chassis_mass;
+        let h_36cb7b4bd0 = h_15baeaf1c7 + turret_mass;
+        let h_740f732f7b = h_1f3b511ea5 + h_36cb7b4bd0;
+        let h_68952c6b24 = h_740f732f7b + riding_mass;
+        let h_574a40f039 = gravity * h_68952c6b24;
+        let h_d5bf84c50f = h_2d68f0464a + h_574a40f039;
+        let k_5183c858dd = h_d5bf84c50f;
         let h_9b5e1a4152 = h_85f032b2d2 * h_a84415d2f9;
         let k_5186b7ebb5 = h_9b5e1a4152;
-        let k_52795a376f = h_a8863a77ea;
+        let k_51d602a284 = h_af6e8c31f6;
+        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
+        let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
+        let h_a449c209b9 = h_0de07d8383 + h_99358b28ec;
+        let h_117249cd2e = h_a449c209b9 * h_fe6ec723d9;
+        let k_51f9d5c017 = h_117249cd2e;
+        let k_52795a376f = h_88e7f20072;
         let k_52795b376f = h_17b0f35230;
         let k_53af721c0f = h_5361d08556;
         let k_53cfebd969 = h_8cf89c6b89;
+        let h_4b5c8120a2 = h_589a7f8b25 * h_f89e6fc9b3;
+        let k_54f7120ff7 = h_4b5c8120a2;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
-        let k_55818fb105 = h_db91bd44cb;
-        let k_560daee499 = h_a8863a77ea;
+        let k_55818fb105 = h_efe7cf7d7a;
+        let k_560daee499 = h_88e7f20072;
         let k_560dafe499 = h_17b0f35230;
         let k_56da3c9c18 = h_075c81b6e7;
         let h_5e89992dd3 = T::c(2.0) * h_1ff7ca02e4;
         let k_56f351b1b1 = h_5e89992dd3;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
+        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
+        let k_57bea0ee12 = h_f699da74f9;
         let h_ebb31d8bcf = T::c(-0.016666666666666666) * h_0f1e403235;
         let k_580851470b = h_ebb31d8bcf;
         let k_58bf854d3f = h_07915b0ca8;
@@ -1966,7 +2190,7 @@ impl<T: Real> Prepared<T> {
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_091703fc98 = gravity * h_1a3d66ffaa;
         let k_5b05ba6a2c = h_091703fc98;
-        let k_5bca342ef8 = h_a6681bad33;
+        let k_5bca342ef8 = h_109780b017;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c50629770 = h_5e89992dd3;
         let k_5c6da36916 = h_be0f165ca9;
@@ -1974,7 +2198,7 @@ impl<T: Real> Prepared<T> {
         let k_5c6da56916 = h_002ca46d64;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
-        let k_5d4218d49e = h_3b3ceb8181;
+        let k_5d4218d49e = h_0755ca5e96;
         let k_5d421dd49e = h_265848e8ff;
         let k_5d421ed49e = h_751dc00991;
         let k_5e656c378b = h_07915b0ca8;
@@ -1982,27 +2206,30 @@ impl<T: Real> Prepared<T> {
         let h_8448303fbf = h_355d873e4c * h_faf0ccf8c8;
         let k_5f2274b1b5 = h_8448303fbf;
         let k_5f4aa876e5 = h_0ae4fcfdac;
-        let k_5f955aeb1f = h_e56ff62547;
+        let k_5f955aeb1f = h_63cf1e18a9;
+        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
+        let k_5ff5010676 = h_8aefc886e9;
+        let h_24b1f7082b = -(h_812ea82cd7);
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
-        let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
-        let k_6028825eb1 = h_91dc6af96d;
-        let k_60b17fa53c = h_970dcd2629;
-        let k_60e5ca7a14 = h_d379bb809a;
+        let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
+        let k_6028825eb1 = h_1dbcc7aeef;
+        let k_60b17fa53c = h_6d86ecf403;
+        let k_60e5ca7a14 = h_9ea006049c;
+        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
         let h_f30ac2cb40 = -(h_fb99ddbe5c);
         let h_5e54fd51ef = h_e740014ceb + h_f30ac2cb40;
-        let h_2a343d268d = T::c(0.08333333333333333) * h_17e1e99b4e * h_5e54fd51ef;
-        let k_61a63ffe87 = h_2a343d268d;
+        let h_0bae64b6f6 = h_5e54fd51ef * h_fd98ba20ee;
+        let k_61a63ffe87 = h_0bae64b6f6;
         let k_61d38f1426 = h_0f15556330;
-        let h_28e84569ed = T::c(0.3333333333333333) * h_aef670f7ac;
-        let k_62028b53d4 = h_28e84569ed;
-        let k_624e55aa62 = h_a8863a77ea;
+        let h_7d67c645b3 = T::c(0.3333333333333333) * h_e821230757;
+        let k_62028b53d4 = h_7d67c645b3;
+        let k_624e55aa62 = h_88e7f20072;
         let k_624e56aa62 = h_17b0f35230;
-        let k_6359dcd9f7 = h_db91bd44cb;
+        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
+        let k_631e5a0302 = h_600299e788;
+        let k_6359dcd9f7 = h_efe7cf7d7a;
         let k_63a6059774 = h_8448303fbf;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_63e509ca0c = h_4f821bc036;
-        let k_63fd01cd5e = h_20208b0705;
+        let k_63fd01cd5e = h_8afec967bd;
         let k_64bf1f8d5f = h_2e8bc669e9;
         let h_98a223c3bb = T::c(-5.0) * h_1fe61274c2;
         let h_b0ee53766b = T::c(7.0) * h_2b062210a1;
@@ -2011,14 +2238,14 @@ impl<T: Real> Prepared<T> {
         let h_00b4570538 = h_2a48a91355 * h_dcda773cf9;
         let k_64ded30da2 = h_00b4570538;
         let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_3b3ceb8181;
-        let k_6540907dce = h_91dc6af96d;
-        let k_65bcc7a525 = h_db91bd44cb;
+        let k_64ded50da2 = h_0755ca5e96;
+        let k_6540907dce = h_1dbcc7aeef;
+        let k_65bcc7a525 = h_efe7cf7d7a;
         let k_65de8cc44d = h_1fa89cd628;
         let h_bd1f7c3c32 = T::c(-0.03333333333333333) * h_2ef581105c;
         let k_6640df3c58 = h_bd1f7c3c32;
-        let k_672b28d3ba = h_266a7307c7;
-        let k_6736d69731 = h_3b3ceb8181;
+        let k_672b28d3ba = h_5d40f640d4;
+        let k_6736d69731 = h_0755ca5e96;
         let h_26f684d55f = T::c(2.0) * h_1fe61274c2;
         let h_d566645aa3 = h_26f684d55f + h_2b062210a1;
         let h_c7813e42af = T::c(2.0) * h_c2258727ec * h_d566645aa3;
@@ -2028,24 +2255,57 @@ impl<T: Real> Prepared<T> {
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let h_8072e0983b = T::c(-0.16666666666666666) * h_9e356df843;
-        let k_69ac69f511 = h_8072e0983b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
+        let h_27108d7381 = h_37767c58ea * ramp_length;
+        let h_fcc8e4ecbd = h_27108d7381 + h_6e3c7a29f3;
+        let h_225b87d640 = T::c(0.016666666666666666) * h_aba9b8dc41 * h_fcc8e4ecbd;
+        let k_6928c878f8 = h_225b87d640;
+        let h_9ae7877ad4 = h_aba9b8dc41 * h_aed5e82b1b * h_bb9fa26f7c;
+        let k_6928cd78f8 = h_9ae7877ad4;
+        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
+        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
+        let h_259c9bd437 = h_62638cbbdb * ramp_length;
+        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
+        let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
+        let h_e45ba65ef2 = h_5dd2bb53b6 * h_fcb326f179 * ramp_length;
+        let k_6928ce78f8 = h_e45ba65ef2;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_33dcae4e75 = h_a24b98287a * ramp_length;
+        let h_a4f6163f93 = T::c(-6.0) * h_b04482ee9e;
+        let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
+        let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
+        let h_b34751a395 = h_68b8bf0757 + h_f2dcd0c209;
+        let h_bb492bcc7a = T::c(-0.016666666666666666) * h_d8b1c5eb64;
+        let h_d418afe3c6 = h_b34751a395 * h_bb492bcc7a;
+        let k_6928cf78f8 = h_d418afe3c6;
+        let h_ef8c7c7b82 = T::c(-0.16666666666666666) * h_a7e676ea88;
+        let k_69ac69f511 = h_ef8c7c7b82;
         let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6ad6239f71 = h_41b74347bf;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
-        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
-        let k_6b01cee5fc = h_918bad83d3;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
+        let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
+        let h_ce10146329 = h_119153e2dd * ramp_length;
+        let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
+        let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
+        let k_6b3b72027e = h_13bd65433e;
         let k_6ba99c3cee = h_e06828c376;
-        let k_6d608cfb59 = h_2318ec9aa1;
+        let k_6d608cfb59 = h_cda0ecf880;
         let k_6dd3d8ea30 = h_1fa89cd628;
         let k_6e6828019d = h_43bde59b47;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
-        let h_687aef172c = T::c(-0.016666666666666666) * h_28d34655cd;
-        let k_6ee3ae054d = h_687aef172c;
+        let h_8e6ded5ed2 = T::c(-0.016666666666666666) * h_0f9b71f856;
+        let k_6ee3ae054d = h_8e6ded5ed2;
         let k_6fd08e6409 = h_e46d6bed32;
         let k_6fd08f6409 = h_6f434fb280;
         let k_6fe0e2cbc9 = h_1fa89cd628;
@@ -2055,16 +2315,20 @@ impl<T: Real> Prepared<T> {
         let h_d796b342f6 = h_782f9c2dee * h_dcda773cf9;
         let k_71d458f691 = h_d796b342f6;
         let k_71d459f691 = h_265848e8ff;
-        let k_71d45ef691 = h_3b3ceb8181;
+        let k_71d45ef691 = h_0755ca5e96;
         let k_7209ef9df8 = h_2032e92cf2;
-        let h_c351d7fa59 = h_43bde59b47 * pivot_x;
-        let k_726c3dafea = h_c351d7fa59;
+        let h_079fa9776a = h_6116794c7e * pivot_x;
+        let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
+        let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
+        let k_72b5cbfdd1 = h_1aca25bf5c;
         let k_7378362581 = h_b01ef5ea6c;
         let k_73b7f92bd5 = h_2e8bc669e9;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
         let k_745805888e = h_d2f4a37bc3;
-        let k_779b6e5cf6 = h_3b3ceb8181;
+        let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
+        let k_7623f2db45 = h_5c9a2d12c3;
+        let k_779b6e5cf6 = h_0755ca5e96;
         let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
         let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
         let k_779b745cf6 = h_2797c4587f;
@@ -2072,7 +2336,9 @@ impl<T: Real> Prepared<T> {
         let h_76ed16e3d7 = T::c(-0.009523809523809525) * h_4f998bcb15;
         let k_786c50beee = h_76ed16e3d7;
         let k_78ec0ac5dd = h_fed14a3e65;
-        let k_7942dfe173 = h_687aef172c;
+        let k_7942dfe173 = h_8e6ded5ed2;
+        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
+        let k_799debf4b0 = h_4f821bc036;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
         let k_7a69981450 = h_ebb31d8bcf;
@@ -2093,12 +2359,18 @@ impl<T: Real> Prepared<T> {
         let k_7bfce908ee = h_15ed1c4874;
         let k_7ceb284ab0 = h_1e12f1dd5d;
         let k_7d36791c3b = h_4604118f2b;
+        let h_d4c22c60fa = h_25c7577e74 * h_81863e3c45;
+        let k_7ea0fabdfd = h_d4c22c60fa;
+        let h_9976434df8 = h_55e9c689fb * h_a7e676ea88;
+        let k_7f56793d0d = h_9976434df8;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
         let k_7f74223e67 = h_794afb0764;
         let k_7f74233e67 = h_557d1a4f1d;
         let k_7fbd6549d3 = h_9b5e1a4152;
+        let h_4f6c889f9d = T::c(-0.004761904761904762) * h_a44b44ccd4;
+        let k_81b128f6dc = h_4f6c889f9d;
         let k_81ffff7ddf = h_2baffa2e06;
         let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
         let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
@@ -2111,8 +2383,22 @@ impl<T: Real> Prepared<T> {
         let h_44101bc23a = h_21b536a3ca * turret_x;
         let k_837080fca4 = h_44101bc23a;
         let k_83aebaf72f = h_43bde59b47;
-        let h_e3f18aec68 = T::c(0.16666666666666666) * h_ddcf003309;
-        let k_83e8d07b3a = h_e3f18aec68;
+        let h_8d0654a818 = T::c(0.16666666666666666) * h_25c7577e74;
+        let k_83e8d07b3a = h_8d0654a818;
+        let h_400b00ee95 = h_8cf89c6b89 * h_a272403f70;
+        let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
+        let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
+        let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
+        let h_32333ec3bb = h_400b00ee95 + h_5804fcc1a5;
+        let h_cc766688fb = h_32333ec3bb * h_35f8ad207f;
+        let k_8511a718c4 = h_cc766688fb;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_b1ce24d126 = h_a272403f70 * riding_mass;
+        let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
+        let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
+        let k_85135d18da = h_f3d51e4c64;
         let k_85a77af39c = h_ef14e24f19;
         let h_7c55ee7d70 = h_943f5160f8 * h_c2258727ec;
         let k_86150b2d27 = h_7c55ee7d70;
@@ -2121,11 +2407,12 @@ impl<T: Real> Prepared<T> {
         let k_875d642203 = h_5b5573dfce;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_8954e53031 = h_0d574c00b7;
-        let k_8a0ec0f2de = h_927bb42db7;
+        let k_897854979c = h_6011640797;
+        let k_8a0ec0f2de = h_5cf094452b;
         let k_8a3ed26f2b = h_265848e8ff;
         let h_e093f746e1 = T::c(-2.0) * h_40547a3567;
         let k_8a3ed36f2b = h_e093f746e1;
-        let k_8a3ed96f2b = h_3b3ceb8181;
+        let k_8a3ed96f2b = h_0755ca5e96;
         let k_8ad85435e5 = h_f490559b3d;
         let h_d667608b8a = T::c(24.0) * h_ead5125a53;
         let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
@@ -2153,7 +2440,7 @@ impl<T: Real> Prepared<T> {
         let h_e73558e972 = T::c(-12.0) * h_805f31da87 * ramp_support;
         let h_971edaa5ba = h_d667608b8a + h_e73558e972;
         let h_5a0466a68f = h_971edaa5ba * ramp_support;
-        let h_6f64162ab7 = h_4320341060 * h_943f5160f8;
+        let h_7583de7c5b = h_16bd32cecd * h_943f5160f8;
         let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
         let h_9e0c705001 = T::c(36.0) * h_3708d58b00 * h_f8cff2ec95;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
@@ -2179,12 +2466,12 @@ impl<T: Real> Prepared<T> {
         let h_db4686ae44 = h_4f5aa078bf * ramp_length;
         let h_f7791fca29 = h_9e0c705001 + h_bdb9451b91 + h_db4686ae44;
         let h_c042abbc5f = h_f7791fca29 * ramp_length;
-        let h_36ca7d8e20 = h_5a0466a68f + h_6f64162ab7 + h_c042abbc5f;
-        let k_8b0c54fb19 = h_36ca7d8e20;
+        let h_0bc047e7f9 = h_5a0466a68f + h_7583de7c5b + h_c042abbc5f;
+        let k_8b0c54fb19 = h_0bc047e7f9;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
-        let k_8c156f7270 = h_3b3ceb8181;
+        let k_8c156f7270 = h_0755ca5e96;
         let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
         let h_9f099b1931 = h_25843c13bd + h_2b062210a1;
         let h_7f27648036 = h_9f099b1931 * h_dcda773cf9;
@@ -2198,12 +2485,17 @@ impl<T: Real> Prepared<T> {
         let k_8d16051c6e = h_b1a2e23854;
         let h_5cb6a96e43 = h_5e54fd51ef * h_85f032b2d2;
         let k_8dd5a44439 = h_5cb6a96e43;
+        let h_3afa220378 = h_589a7f8b25 * h_a84415d2f9;
+        let k_8e05386d9f = h_3afa220378;
         let k_8e99a867ff = h_c19c48c54a;
-        let h_e190d81c99 = h_1fee1cc90a + h_2124ab7527;
-        let k_8f8d6f1dec = h_e190d81c99;
-        let k_8fac629698 = h_db91bd44cb;
-        let k_90b36d5eee = h_d379bb809a;
+        let h_8df38cc3ca = h_7d0bb9e9bf * h_81863e3c45;
+        let k_8f00dc2736 = h_8df38cc3ca;
+        let h_e7934a32e7 = h_69ca79d154 + h_740f732f7b;
+        let k_8f8d6f1dec = h_e7934a32e7;
+        let k_8fac629698 = h_efe7cf7d7a;
+        let k_90b36d5eee = h_9ea006049c;
         let k_90b9b9a685 = h_2e8bc669e9;
+        let k_90c32ae5a7 = h_8f4a3f48d2;
         let k_9178336308 = h_8db51cdd4f;
         let h_5ae6ce453e = h_1fe61274c2 + h_e2fb1300d7;
         let h_833451c619 = h_5ae6ce453e * h_dcda773cf9;
@@ -2211,22 +2503,29 @@ impl<T: Real> Prepared<T> {
         let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
         let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
         let k_927f9dd8d6 = h_8226bf13d2;
-        let k_927f9ed8d6 = h_3b3ceb8181;
+        let k_927f9ed8d6 = h_0755ca5e96;
+        let h_f62bcdd67d = h_31df8b4f21 * h_fcb326f179;
+        let k_93993fb1d1 = h_f62bcdd67d;
         let k_96c8eb6803 = h_d1359c9968;
         let k_974465025b = h_42160b0de1;
         let k_97446a025b = h_a344eaefc8;
         let k_97446b025b = h_08b20b9585;
-        let h_d32b1c866d = T::c(-0.16666666666666666) * h_078da71367;
-        let k_986fdf9086 = h_d32b1c866d;
-        let k_9965549067 = h_db91bd44cb;
-        let k_9997e824c7 = h_ae24faad01;
+        let k_985b3ddcb1 = h_9f1044fcbf;
+        let h_0fc17016f9 = h_7d927b1364 * h_a84415d2f9;
+        let k_986fdf9086 = h_0fc17016f9;
+        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
+        let k_98f090558e = h_4865638e11;
+        let k_9965549067 = h_efe7cf7d7a;
+        let k_9997e824c7 = h_ddeff436aa;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
         let k_9c19b21ce8 = h_0cddb80685;
         let h_8cca8766ab = T::c(0.08333333333333333) * h_e5223f507b;
         let k_9c58f905ed = h_8cca8766ab;
         let k_9ce1d18d55 = h_c66ccfd1ff;
-        let k_9d176a6d32 = h_970dcd2629;
+        let k_9d176a6d32 = h_6d86ecf403;
+        let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
+        let k_9d33e15ea2 = h_8699bac49c;
         let k_9d9bfb1304 = h_2e8bc669e9;
         let h_d4fc440c42 = T::c(-0.16666666666666666) * h_c5e9027b04;
         let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
@@ -2262,6 +2561,7 @@ impl<T: Real> Prepared<T> {
         let k_9e760391cd = h_61cce34515;
         let k_9fa71250a8 = h_40a7e7cfca;
         let k_a01b3df69d = h_15ed1c4874;
+        let k_a12ca8be27 = h_2e8bc669e9;
         let k_a212def8bd = h_794afb0764;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a3615b1cec = h_88368562fd;
@@ -2273,7 +2573,7 @@ impl<T: Real> Prepared<T> {
         let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
         let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
         let k_a3e79f6b13 = h_53505917a3;
-        let k_a3e7a06b13 = h_3b3ceb8181;
+        let k_a3e7a06b13 = h_0755ca5e96;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a57a481143 = h_c66ccfd1ff;
         let k_a5d7030855 = h_ebb31d8bcf;
@@ -2283,10 +2583,12 @@ impl<T: Real> Prepared<T> {
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
+        let h_6972e35221 = h_25c7577e74 * h_55e9c689fb;
+        let k_a7717a401e = h_6972e35221;
         let k_a7a124a1b3 = h_676951ddb0;
         let k_a9f52e44fc = h_e093f746e1;
         let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_3b3ceb8181;
+        let k_a9f53044fc = h_0755ca5e96;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
@@ -2297,19 +2599,18 @@ impl<T: Real> Prepared<T> {
         let h_ffcbf4f995 = h_26f684d55f + h_d7aab8d1ae;
         let h_4422208ade = T::c(-0.4) * h_c2258727ec * h_ffcbf4f995;
         let k_ab7b9e0d1c = h_4422208ade;
-        let k_ab7ba30d1c = h_3b3ceb8181;
-        let k_ac44f88863 = h_3b3ceb8181;
+        let k_ab7ba30d1c = h_0755ca5e96;
+        let k_ac44f88863 = h_0755ca5e96;
         let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
         let h_8d5876792d = T::c(5.0) * h_1fe61274c2;
         let h_7891de06eb = h_7c48009786 + h_8d5876792d;
         let h_a148f90003 = h_1015bd0f3d * h_7891de06eb;
         let k_ac44fa8863 = h_a148f90003;
         let k_ac44fb8863 = h_265848e8ff;
-        let k_ac9e9a7777 = h_918bad83d3;
         let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
         let k_ad58bc26e6 = h_eb617e111d;
         let k_adc7eaeda4 = h_d8a5cb378c;
-        let k_addcb2737e = h_3b3ceb8181;
+        let k_addcb2737e = h_0755ca5e96;
         let k_addcb8737e = h_751dc00991;
         let k_addcb9737e = h_265848e8ff;
         let k_ae0f881cf2 = h_dfefcad078;
@@ -2319,10 +2620,9 @@ impl<T: Real> Prepared<T> {
         let k_afef644ab1 = ground_stiffness;
         let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
         let k_b070ea2527 = h_2986915827;
-        let h_136c0b9d52 = h_17e1e99b4e * h_d28828e8e5;
         let h_7833f6f99f = T::c(-0.03333333333333333) * h_136c0b9d52;
         let k_b070eb2527 = h_7833f6f99f;
-        let k_b08390147d = h_2a343d268d;
+        let k_b08390147d = h_0bae64b6f6;
         let k_b0d8d412f8 = h_ef14e24f19;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_0797f68aef = h_5971121d5f * riding_mass;
@@ -2356,7 +2656,7 @@ impl<T: Real> Prepared<T> {
         let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
         let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
         let k_b2a0e46813 = h_c5dd77580a;
-        let k_b3bb02e25b = h_2a343d268d;
+        let k_b3bb02e25b = h_0bae64b6f6;
         let h_4eb40aec39 = T::c(6.0) * h_16bb0c2146 * h_c0a22ca4b2;
         let k_b411686d12 = h_4eb40aec39;
         let k_b411696d12 = h_4604118f2b;
@@ -2367,28 +2667,45 @@ impl<T: Real> Prepared<T> {
         let k_b7af367183 = h_07915b0ca8;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
+        let h_657f9fedc4 = T::c(0.004761904761904762) * h_a44b44ccd4;
+        let k_b93f3f1bfc = h_657f9fedc4;
         let k_b98af6a731 = h_c19c48c54a;
-        let h_42b919e1e2 = T::c(0.5) * h_e190d81c99;
-        let k_b9f6876817 = h_42b919e1e2;
-        let k_ba010f12ee = h_687aef172c;
+        let h_7f9652e222 = T::c(0.5) * h_e7934a32e7;
+        let k_b9f6876817 = h_7f9652e222;
+        let k_ba010f12ee = h_8e6ded5ed2;
         let k_ba53c9b857 = h_e093f746e1;
         let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_3b3ceb8181;
-        let k_ba862a7d80 = h_927bb42db7;
+        let k_ba53cbb857 = h_0755ca5e96;
+        let k_ba862a7d80 = h_5cf094452b;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
+        let h_05ffc21a40 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_dcc9016816
+            * ramp_mass_per_length;
+        let k_bbfd37f597 = h_05ffc21a40;
+        let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
+        let k_bbfd38f597 = h_d0ef3837a6;
+        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
+        let k_bbfd39f597 = h_5237b48b72;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
+        let h_96c51c4b14 = T::c(-0.016666666666666666) * h_084b96851c * h_b561e7ddb4;
+        let k_bbfd3af597 = h_96c51c4b14;
         let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
         let k_bc06b311ea = h_43428a18e2;
-        let h_f7b4b9d4fd = T::c(0.3333333333333333) * h_4b54aa02ae;
-        let k_bc0b12be1a = h_f7b4b9d4fd;
+        let h_d5deca4552 = T::c(0.3333333333333333) * h_9e53a6b629;
+        let k_bc0b12be1a = h_d5deca4552;
         let k_bc29563ea3 = h_2032e92cf2;
+        let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
+        let k_bc7961f750 = h_0fe7073868;
+        let h_796bb1669f = h_589a7f8b25 * h_5e54fd51ef;
+        let k_bd382a8d35 = h_796bb1669f;
         let k_bd49000970 = h_eb617e111d;
         let k_be9c746199 = h_f490559b3d;
         let h_954820f756 = h_31df8b4f21 * h_b3859a9f25;
         let k_bf3ecbe881 = h_954820f756;
-        let k_bf4b77373c = h_3b3ceb8181;
+        let k_bf4b77373c = h_0755ca5e96;
         let h_6cf0211f90 = h_7c48009786 + h_b8aa779f06;
         let h_18480ac778 = h_1015bd0f3d * h_6cf0211f90;
         let k_bf4b7d373c = h_18480ac778;
@@ -2401,14 +2718,15 @@ impl<T: Real> Prepared<T> {
         let k_c037353efd = h_5700fd6973;
         let k_c0d12ba986 = h_61cce34515;
         let k_c135382d62 = h_0f15556330;
-        let k_c154a4af3b = h_970dcd2629;
+        let k_c154a4af3b = h_6d86ecf403;
         let k_c1632f933d = h_676951ddb0;
-        let h_42f9a0ca1a = T::c(0.3333333333333333) * h_f31b3b32e6;
-        let h_a805ecb641 = -(h_42362561ea);
-        let h_b1ea008ffc = h_3708d58b00 + h_a805ecb641;
-        let h_c5ed9017f6 = h_77c8e3be9f * h_b1ea008ffc;
-        let h_ed1be99164 = h_42f9a0ca1a + h_c5ed9017f6;
-        let h_311352d1b9 = h_b04482ee9e * h_ed1be99164;
+        let h_a06c158053 = T::c(2.6666666666666665) * h_42362561ea;
+        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
+        let h_980c2b9f15 = h_a06c158053 + h_fe0c90e902;
+        let h_5bdf8ba753 = h_77c8e3be9f * h_980c2b9f15;
+        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
+        let h_4672ca4ab8 = h_5bdf8ba753 + h_5e2f11d8b8;
+        let h_8f1a7a8718 = h_4672ca4ab8 * h_9dcd04426b;
         let h_502aafce04 = h_0735d39b9b * h_49de9da116;
         let h_bca59f567a = T::c(-0.3333333333333333) * h_42362561ea;
         let h_ee9ddf2ae2 = h_502aafce04 + h_bca59f567a;
@@ -2429,29 +2747,28 @@ impl<T: Real> Prepared<T> {
         let h_c7edb847c5 = T::c(-3.0) * h_42362561ea;
         let h_098ad13eb7 = h_0a4fa62c0d + h_c7edb847c5;
         let h_3ff92aa40a = h_098ad13eb7 * h_77c8e3be9f;
-        let h_7927a087e7 = T::c(0.2) * h_f31b3b32e6;
-        let h_d426c84fd1 = h_3ff92aa40a + h_7927a087e7;
-        let h_ddf0a8f5c1 = h_d426c84fd1 * ramp_mass_per_length;
-        let h_fba92daca5 = h_5dd986e919 + h_ddf0a8f5c1;
-        let h_8bf03cbd39 = h_fba92daca5 * ramp_length;
-        let h_a06c158053 = T::c(2.6666666666666665) * h_42362561ea;
-        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
-        let h_980c2b9f15 = h_a06c158053 + h_fe0c90e902;
-        let h_5bdf8ba753 = h_77c8e3be9f * h_980c2b9f15;
-        let h_cd89fefe83 = T::c(-0.5) * h_f31b3b32e6;
-        let h_400f4f4835 = h_5bdf8ba753 + h_cd89fefe83;
-        let h_fd34d3878e = h_400f4f4835 * h_9dcd04426b;
-        let h_ea105ce83a = h_8bf03cbd39 + h_fd34d3878e;
-        let h_ed10c23b99 = h_ea105ce83a * ramp_length;
-        let h_16021620bc = h_311352d1b9 + h_ed10c23b99;
-        let h_0ed25297f0 = h_16021620bc * ramp_length;
+        let h_de8316ba0b = T::c(0.2) * h_2318376db4;
+        let h_484681170e = h_3ff92aa40a + h_de8316ba0b;
+        let h_f8df73e63a = h_484681170e * ramp_mass_per_length;
+        let h_adc65d0d27 = h_5dd986e919 + h_f8df73e63a;
+        let h_f1f04a9195 = h_adc65d0d27 * ramp_length;
+        let h_f188abaf1b = h_8f1a7a8718 + h_f1f04a9195;
+        let h_95b63e8cf4 = h_f188abaf1b * ramp_length;
+        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
+        let h_a805ecb641 = -(h_42362561ea);
+        let h_b1ea008ffc = h_3708d58b00 + h_a805ecb641;
+        let h_c5ed9017f6 = h_77c8e3be9f * h_b1ea008ffc;
+        let h_7522815deb = h_165638748c + h_c5ed9017f6;
+        let h_9807265077 = h_7522815deb * h_b04482ee9e;
+        let h_2a46a4ca8d = h_95b63e8cf4 + h_9807265077;
+        let h_6406f16bc4 = h_2a46a4ca8d * ramp_length;
         let h_4f7fdd9945 = T::c(-0.14285714285714285) * h_0735d39b9b * ramp_support;
         let h_67826d89d8 = T::c(0.06666666666666667) * h_5c4f044d50;
         let h_f06df632a7 = h_4f7fdd9945 + h_67826d89d8;
         let h_ec3ae3e50d = h_5c40cb00c0 * h_f06df632a7;
-        let h_acab0758db = h_0ed25297f0 + h_ec3ae3e50d;
-        let k_c1710a46cf = h_acab0758db;
-        let k_c180c247f8 = h_d379bb809a;
+        let h_3392aef451 = h_6406f16bc4 + h_ec3ae3e50d;
+        let k_c1710a46cf = h_3392aef451;
+        let k_c180c247f8 = h_9ea006049c;
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1f7d20697 = h_2d329873b7;
         let h_836b7923a4 = h_3133b7405f * h_355d873e4c;
@@ -2461,13 +2778,15 @@ impl<T: Real> Prepared<T> {
         let k_c21836681c = h_70261b61fc;
         let k_c22c2550c1 = h_d0a3211f74;
         let k_c255177e68 = h_2e8bc669e9;
-        let k_c58d5d43e2 = h_a8863a77ea;
+        let h_38cb67097e = h_a84415d2f9 * h_fcb326f179;
+        let k_c48eb91230 = h_38cb67097e;
+        let k_c58d5d43e2 = h_88e7f20072;
         let k_c58d5e43e2 = h_17b0f35230;
         let k_c58d5f43e2 = h_30aedd7e67;
         let k_c5eded556f = h_80c0698e3f;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
-        let k_c7085b9f76 = h_927bb42db7;
+        let k_c7085b9f76 = h_5cf094452b;
         let h_3766643022 = h_69f5aeaa97 * h_c0a22ca4b2;
         let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
         let h_746401ab8e = h_3766643022 + h_f27d631fbf;
@@ -2476,6 +2795,8 @@ impl<T: Real> Prepared<T> {
         let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_70261b61fc;
         let k_ca48a0bf4f = h_fed14a3e65;
+        let h_2c19ec5aaa = h_079fa9776a * h_79f724e5af;
+        let k_ca594e6ee1 = h_2c19ec5aaa;
         let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
         let k_cabe07458a = h_e3a53559db;
         let k_cb77e50c3a = h_7b40b2fdf4;
@@ -2488,7 +2809,7 @@ impl<T: Real> Prepared<T> {
         let k_d00d350ca9 = h_b96b74096e;
         let k_d00d360ca9 = h_f1d0748251;
         let k_d177ea5734 = h_b01ef5ea6c;
-        let k_d26a3ef2e6 = h_3b3ceb8181;
+        let k_d26a3ef2e6 = h_0755ca5e96;
         let k_d26a43f2e6 = h_265848e8ff;
         let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
         let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
@@ -2498,19 +2819,19 @@ impl<T: Real> Prepared<T> {
         let k_d2cfab1501 = support_d;
         let k_d368dca297 = h_fed14a3e65;
         let k_d4a8e848be = h_2032e92cf2;
-        let k_d4ba4f1c86 = h_c351d7fa59;
+        let k_d4ba4f1c86 = h_a3a3ed8668;
         let k_d5fd27f1af = h_0b606b693e;
-        let h_08dfecfc95 = T::c(-0.16666666666666666) * h_17e1e99b4e * h_31df8b4f21;
-        let k_d6c3e8bdf7 = h_08dfecfc95;
+        let h_8e401a94dd = h_31df8b4f21 * h_7d927b1364;
+        let k_d6c3e8bdf7 = h_8e401a94dd;
         let k_d7f8c459d9 = h_4604118f2b;
         let k_d8b05b021c = h_5cb6a96e43;
-        let k_d92ee356d7 = h_970dcd2629;
+        let k_d92ee356d7 = h_6d86ecf403;
         let k_da683f172b = h_676951ddb0;
         let k_da6840172b = h_51d0331a2c;
         let k_da6845172b = h_17b0f35230;
         let k_dae6dbe894 = h_ef14e24f19;
         let k_db2075f090 = h_56b66b8d62;
-        let k_db20bae850 = h_983ed03e4d;
+        let k_db20bae850 = h_e0dc533c25;
         let k_dc4ba714eb = h_c19c48c54a;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
@@ -2521,49 +2842,57 @@ impl<T: Real> Prepared<T> {
         let k_e3652a825a = h_b69a26561a;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
-        let h_cff72f3262 = T::c(-0.3333333333333333) * h_4b54aa02ae;
-        let k_e40900c3e7 = h_cff72f3262;
+        let h_db22a27b01 = T::c(-0.3333333333333333) * h_9e53a6b629;
+        let k_e40900c3e7 = h_db22a27b01;
         let h_08b014e5d2 = T::c(0.3333333333333333) * h_fd4779c634;
         let k_e4c7ca6ad2 = h_08b014e5d2;
-        let h_598744b8f9 = -(h_63970d3c35);
-        let k_e5eb0af87c = h_598744b8f9;
-        let k_e62889e57c = h_0ca49569f6;
+        let h_c4d402a322 = h_f89e6fc9b3 * h_fcb326f179;
+        let k_e4eff65be1 = h_c4d402a322;
+        let h_cca5a2107c = -(h_6ea3907c05);
+        let k_e5eb0af87c = h_cca5a2107c;
+        let k_e62889e57c = h_aa3c533991;
         let k_e6de8be0db = h_eb617e111d;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
+        let k_e7ac8338a8 = h_6011640797;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
-        let h_72628729dd = T::c(0.16666666666666666) * h_9e356df843;
-        let k_e7c79ae598 = h_72628729dd;
-        let k_e95148a132 = h_983ed03e4d;
+        let h_c4fa5376f2 = T::c(0.16666666666666666) * h_a7e676ea88;
+        let k_e7c79ae598 = h_c4fa5376f2;
+        let k_e95148a132 = h_e0dc533c25;
+        let h_bac0710bfd = h_5e54fd51ef * h_fcb326f179;
+        let k_e973b51657 = h_bac0710bfd;
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
         let k_eb509e625d = h_4604118f2b;
         let k_eb69de3ec0 = h_42160b0de1;
-        let k_eb9bc41a2a = h_687aef172c;
+        let k_eb9bc41a2a = h_8e6ded5ed2;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
         let k_ed0984a74e = h_70261b61fc;
-        let k_ee9cc9f8be = h_970dcd2629;
-        let k_eeb39407cd = h_2318ec9aa1;
+        let k_ee9cc9f8be = h_6d86ecf403;
+        let k_eeb39407cd = h_cda0ecf880;
         let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
         let k_eeed68a406 = h_0f1dc08e02;
-        let k_ef3a37b3f5 = h_21edc22802;
+        let k_ef3a37b3f5 = h_2a689c57ba;
         let k_ef839286a3 = h_41b74347bf;
-        let k_ef839386a3 = h_ae24faad01;
-        let k_ef839886a3 = h_163daefc3b;
+        let k_ef839386a3 = h_ddeff436aa;
+        let k_ef839886a3 = h_297b7aeb3b;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
         let k_f12d6f8d91 = h_265848e8ff;
         let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
         let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
         let k_f12d708d91 = h_a84f32ecbc;
-        let k_f12d728d91 = h_3b3ceb8181;
-        let k_f1ab2ce7c8 = h_3b3ceb8181;
+        let k_f12d728d91 = h_0755ca5e96;
+        let k_f1ab2ce7c8 = h_0755ca5e96;
         let k_f1ab2de7c8 = h_265848e8ff;
         let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
         let h_3e04961a23 = h_9c6b370bd3 * h_f81f4903bb;
         let k_f1ab2ee7c8 = h_3e04961a23;
+        let k_f1b6820615 = h_ae8d9da7a4;
+        let h_baa711eb30 = h_81863e3c45 * h_a7e676ea88;
+        let k_f1f04a360b = h_baa711eb30;
         let k_f21c74fcf0 = h_967e269873;
         let k_f2b1eb3ec4 = h_a344eaefc8;
         let k_f3b11d9553 = h_7b40b2fdf4;
@@ -2571,27 +2900,33 @@ impl<T: Real> Prepared<T> {
         let k_f41070ea3a = h_5ca9f02105;
         let k_f489a7fecd = h_8dce2ea956;
         let k_f4f0ad158e = h_e14fd72b95;
-        let k_f560e78276 = h_983ed03e4d;
+        let k_f560e78276 = h_e0dc533c25;
         let k_f65622323c = h_4604118f2b;
         let k_f65623323c = h_4eb40aec39;
-        let h_a45bbba45e = T::c(-0.16666666666666666) * h_ddcf003309;
-        let k_f65d1a7d03 = h_a45bbba45e;
+        let h_0560d9258f = T::c(-0.16666666666666666) * h_25c7577e74;
+        let k_f65d1a7d03 = h_0560d9258f;
         let k_f697b3ee5e = h_fed14a3e65;
+        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
+        let k_f73152cb03 = h_c2add4bcfd;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f823950da3 = h_1fa89cd628;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_f85ca64384 = h_4f59b373c5;
         let k_f8905fc6d4 = h_2d68f0464a;
         let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let k_f99daf8d7b = h_20208b0705;
+        let k_f99daf8d7b = h_8afec967bd;
+        let h_01f1cc8840 = h_a6d6f77c49 * h_ccc2684b0f;
+        let k_f9d0b2299f = h_01f1cc8840;
+        let h_5594b27939 = cm_height * h_1f3b511ea5;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_a725f3779d = cm_height * h_9eb954c0ca;
-        let h_177ab5e9e6 = h_32e5f1cb63 + h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3
-            + h_a725f3779d;
-        let h_45ef7c8612 = gravity * h_177ab5e9e6;
-        let h_cff70bba07 = h_45ef7c8612 + h_986b306633;
-        let k_f9d9faa03c = h_cff70bba07;
+        let h_01d7cd8278 = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a1b083d044
+            + h_a8f5659d33;
+        let h_6f0c8a7513 = gravity * h_01d7cd8278;
+        let h_d94be9a64c = h_6f0c8a7513 + h_986b306633;
+        let k_f9d9faa03c = h_d94be9a64c;
         let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
         let h_fb900d028e = h_0dfa16bbbd * h_445ac66ced;
         let h_17e199c431 = h_c279506a9a + h_fb900d028e;
@@ -2600,12 +2935,13 @@ impl<T: Real> Prepared<T> {
         let k_fa2a65c523 = h_7833f6f99f;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
-        let k_fa83c012d4 = h_3b3ceb8181;
+        let k_fa83c012d4 = h_0755ca5e96;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fadacc146f = h_676951ddb0;
-        let h_8bec9a3daa = -(h_a57a86acfd);
-        let k_fbef89d92a = h_8bec9a3daa;
+        let h_174f7c7b57 = -(h_d5bf84c50f);
+        let k_fbef89d92a = h_174f7c7b57;
+        let k_fcad41605f = h_918bad83d3;
         let h_919cbba54a = h_a862679693.recip();
         let h_2c5186bc08 = h_919cbba54a * h_a2c1ecc6d4 * h_c0a22ca4b2;
         let h_96ce8c9d35 = T::c(4.0) * h_50af629c46 * h_6470360c92;
@@ -2614,11 +2950,11 @@ impl<T: Real> Prepared<T> {
         let h_b729fd3e64 = h_c1c5c3a5ac * h_f8cff2ec95;
         let h_a639829953 = h_01975d317d + h_b729fd3e64;
         let k_fd2d014617 = h_a639829953;
-        let k_fdb3eb3897 = h_163daefc3b;
+        let k_fdb3eb3897 = h_297b7aeb3b;
         let k_fe83e9a86f = h_4604118f2b;
         let k_fe87119fed = h_265848e8ff;
         let k_fe87129fed = h_751dc00991;
-        let k_fe87189fed = h_3b3ceb8181;
+        let k_fe87189fed = h_0755ca5e96;
         Prepared {
             gravity,
             chassis_mass,
@@ -2652,6 +2988,9 @@ impl<T: Real> Prepared<T> {
             k_00173aa410,
             k_01c252c163,
             k_0201bc30d3,
+            k_0213a2f729,
+            k_0213a3f729,
+            k_0213a8f729,
             k_028a8bd8a0,
             k_036c51c821,
             k_03aef29aff,
@@ -2668,16 +3007,20 @@ impl<T: Real> Prepared<T> {
             k_06bd915fa6,
             k_06c38d7605,
             k_06f02362a2,
+            k_078b5aebb8,
             k_07bb5ce23e,
             k_081556eedb,
             k_081559eedb,
             k_0892c63a17,
             k_08cd940edb,
             k_08cd970edb,
+            k_0a4299c152,
+            k_0a429ac152,
             k_0a743eb88c,
             k_0aaae8fcf8,
             k_0aaaeefcf8,
             k_0aaaeffcf8,
+            k_0b9b4aca84,
             k_0c0f4a8fa2,
             k_0c14d04b3b,
             k_0c1768a99f,
@@ -2695,8 +3038,10 @@ impl<T: Real> Prepared<T> {
             k_0f111fe242,
             k_0f801711b1,
             k_0f83689d96,
+            k_0f91739310,
             k_0fd4641968,
             k_0fd4671968,
+            k_0ff60e4db5,
             k_11175297e3,
             k_11175797e3,
             k_125ed53565,
@@ -2723,28 +3068,38 @@ impl<T: Real> Prepared<T> {
             k_15ff8fad59,
             k_16257770e1,
             k_16257c70e1,
+            k_166ccb116c,
             k_16c39d90ad,
             k_19e2f34dbb,
+            k_1a3a8d2f54,
             k_1a4a47a41f,
             k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1bf6c900c3,
+            k_1c12009700,
             k_1cdaddf1cc,
             k_1d9296dc30,
+            k_1de5bd8b0b,
             k_1e7a34baed,
             k_1eec231cb0,
+            k_1f53dec66a,
             k_1f941fe7ed,
             k_20166b1629,
             k_203b69e24c,
             k_207be83140,
+            k_209fcc3a34,
             k_20e0fc7ec2,
+            k_219666fafb,
             k_21989fa62a,
             k_21ea066c4e,
             k_2366015b23,
             k_24352e9bfc,
             k_244e63b195,
+            k_247db316cd,
+            k_247db416cd,
             k_248f64c65d,
+            k_24d5a458a3,
             k_25aeb18550,
             k_25aeb28550,
             k_25fe795489,
@@ -2769,11 +3124,15 @@ impl<T: Real> Prepared<T> {
             k_2cce799636,
             k_2cce7c9636,
             k_2d5eb40432,
+            k_2e16a1c829,
+            k_2e16a2c829,
+            k_2e16a3c829,
             k_2e1ca87e88,
             k_2e621ca3fb,
             k_30fd691cbb,
             k_3104709fac,
             k_316c901042,
+            k_3249e51a92,
             k_328873d9ea,
             k_333bfd77eb,
             k_3385f2c4b6,
@@ -2781,6 +3140,8 @@ impl<T: Real> Prepared<T> {
             k_33b8b755b7,
             k_33c535b19d,
             k_33fc703f67,
+            k_3463f6698a,
+            k_3463f7698a,
             k_34a5f8cbaf,
             k_34cfeafecf,
             k_35b36fbc0b,
@@ -2796,11 +3157,17 @@ impl<T: Real> Prepared<T> {
             k_3a207900d8,
             k_3a3f893f54,
             k_3a840a77ef,
+            k_3a87e3b09c,
+            k_3a87e4b09c,
             k_3a968516d6,
+            k_3aeea99f36,
             k_3b4eea89b2,
+            k_3bbf8353d6,
             k_3c2e64d13d,
             k_3d21fb4ad7,
+            k_3d8d04f017,
             k_3dfb670e81,
+            k_3f2eb3e62c,
             k_3feb833930,
             k_405639035a,
             k_40bd7814d1,
@@ -2809,10 +3176,18 @@ impl<T: Real> Prepared<T> {
             k_410e6e735c,
             k_4283d603a8,
             k_42a4ad89b5,
+            k_42f5494b8e,
+            k_42f54a4b8e,
+            k_42f5504b8e,
             k_438f04148a,
             k_4439aaec7f,
             k_454d4377f6,
+            k_4619b31fe5,
+            k_4619b41fe5,
+            k_4619ba1fe5,
+            k_464cea289b,
             k_4762ea9c10,
+            k_4782ac297b,
             k_47ea8c388e,
             k_493dfe51d1,
             k_49eb898936,
@@ -2826,16 +3201,20 @@ impl<T: Real> Prepared<T> {
             k_4eb3e32fe7,
             k_4eb3e42fe7,
             k_4eb3e52fe7,
+            k_4f252f3cfb,
             k_4f9105feed,
             k_50a048898c,
             k_516b8d4273,
             k_5183c758dd,
             k_5183c858dd,
             k_5186b7ebb5,
+            k_51d602a284,
+            k_51f9d5c017,
             k_52795a376f,
             k_52795b376f,
             k_53af721c0f,
             k_53cfebd969,
+            k_54f7120ff7,
             k_553fd90650,
             k_553fde0650,
             k_55818fb105,
@@ -2843,6 +3222,7 @@ impl<T: Real> Prepared<T> {
             k_560dafe499,
             k_56da3c9c18,
             k_56f351b1b1,
+            k_57bea0ee12,
             k_580851470b,
             k_58bf854d3f,
             k_5a4caae0f8,
@@ -2863,6 +3243,7 @@ impl<T: Real> Prepared<T> {
             k_5f2274b1b5,
             k_5f4aa876e5,
             k_5f955aeb1f,
+            k_5ff5010676,
             k_6028825eb1,
             k_60b17fa53c,
             k_60e5ca7a14,
@@ -2871,9 +3252,9 @@ impl<T: Real> Prepared<T> {
             k_62028b53d4,
             k_624e55aa62,
             k_624e56aa62,
+            k_631e5a0302,
             k_6359dcd9f7,
             k_63a6059774,
-            k_63e509ca0c,
             k_63fd01cd5e,
             k_64bf1f8d5f,
             k_64ded30da2,
@@ -2890,11 +3271,15 @@ impl<T: Real> Prepared<T> {
             k_67cc5bc4e6,
             k_68c5530fcd,
             k_68c5560fcd,
+            k_6928c878f8,
+            k_6928cd78f8,
+            k_6928ce78f8,
+            k_6928cf78f8,
             k_69ac69f511,
             k_6a5c34ec19,
             k_6ad6239f71,
             k_6ad68f5eb8,
-            k_6b01cee5fc,
+            k_6b3b72027e,
             k_6ba99c3cee,
             k_6d608cfb59,
             k_6dd3d8ea30,
@@ -2912,15 +3297,18 @@ impl<T: Real> Prepared<T> {
             k_7209ef9df8,
             k_726c3dafea,
             k_726ea85237,
+            k_72b5cbfdd1,
             k_7378362581,
             k_73b7f92bd5,
             k_745805888e,
+            k_7623f2db45,
             k_779b6e5cf6,
             k_779b745cf6,
             k_779b755cf6,
             k_786c50beee,
             k_78ec0ac5dd,
             k_7942dfe173,
+            k_799debf4b0,
             k_79ac8fede4,
             k_79af5efc44,
             k_7a69981450,
@@ -2934,12 +3322,15 @@ impl<T: Real> Prepared<T> {
             k_7bfce908ee,
             k_7ceb284ab0,
             k_7d36791c3b,
+            k_7ea0fabdfd,
+            k_7f56793d0d,
             k_7f61fa587c,
             k_7f61ff587c,
             k_7f736f19c9,
             k_7f74223e67,
             k_7f74233e67,
             k_7fbd6549d3,
+            k_81b128f6dc,
             k_81ffff7ddf,
             k_83347cd0ab,
             k_833482d0ab,
@@ -2948,11 +3339,14 @@ impl<T: Real> Prepared<T> {
             k_837080fca4,
             k_83aebaf72f,
             k_83e8d07b3a,
+            k_8511a718c4,
+            k_85135d18da,
             k_85a77af39c,
             k_86150b2d27,
             k_875d632203,
             k_875d642203,
             k_8954e53031,
+            k_897854979c,
             k_8a0ec0f2de,
             k_8a3ed26f2b,
             k_8a3ed36f2b,
@@ -2965,20 +3359,26 @@ impl<T: Real> Prepared<T> {
             k_8c15727270,
             k_8d16051c6e,
             k_8dd5a44439,
+            k_8e05386d9f,
             k_8e99a867ff,
+            k_8f00dc2736,
             k_8f8d6f1dec,
             k_8fac629698,
             k_90b36d5eee,
             k_90b9b9a685,
+            k_90c32ae5a7,
             k_9178336308,
             k_927f9cd8d6,
             k_927f9dd8d6,
             k_927f9ed8d6,
+            k_93993fb1d1,
             k_96c8eb6803,
             k_974465025b,
             k_97446a025b,
             k_97446b025b,
+            k_985b3ddcb1,
             k_986fdf9086,
+            k_98f090558e,
             k_9965549067,
             k_9997e824c7,
             k_9be8ab0bd1,
@@ -2987,12 +3387,14 @@ impl<T: Real> Prepared<T> {
             k_9c58f905ed,
             k_9ce1d18d55,
             k_9d176a6d32,
+            k_9d33e15ea2,
             k_9d9bfb1304,
             k_9dbdb42fcd,
             k_9dea713861,
             k_9e760391cd,
             k_9fa71250a8,
             k_a01b3df69d,
+            k_a12ca8be27,
             k_a212def8bd,
             k_a212dff8bd,
             k_a3615b1cec,
@@ -3006,6 +3408,7 @@ impl<T: Real> Prepared<T> {
             k_a6e9e8c42c,
             k_a729aab06b,
             k_a729adb06b,
+            k_a7717a401e,
             k_a7a124a1b3,
             k_a9f52e44fc,
             k_a9f52f44fc,
@@ -3018,7 +3421,6 @@ impl<T: Real> Prepared<T> {
             k_ac44f88863,
             k_ac44fa8863,
             k_ac44fb8863,
-            k_ac9e9a7777,
             k_ad58bc26e6,
             k_adc7eaeda4,
             k_addcb2737e,
@@ -3045,6 +3447,7 @@ impl<T: Real> Prepared<T> {
             k_b7aa0dedaa,
             k_b7af367183,
             k_b93afd5c2c,
+            k_b93f3f1bfc,
             k_b98af6a731,
             k_b9f6876817,
             k_ba010f12ee,
@@ -3054,9 +3457,15 @@ impl<T: Real> Prepared<T> {
             k_ba862a7d80,
             k_bab2667272,
             k_bab26b7272,
+            k_bbfd37f597,
+            k_bbfd38f597,
+            k_bbfd39f597,
+            k_bbfd3af597,
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc29563ea3,
+            k_bc7961f750,
+            k_bd382a8d35,
             k_bd49000970,
             k_be9c746199,
             k_bf3ecbe881,
@@ -3080,6 +3489,7 @@ impl<T: Real> Prepared<T> {
             k_c21836681c,
             k_c22c2550c1,
             k_c255177e68,
+            k_c48eb91230,
             k_c58d5d43e2,
             k_c58d5e43e2,
             k_c58d5f43e2,
@@ -3090,6 +3500,7 @@ impl<T: Real> Prepared<T> {
             k_c864c5bdd1,
             k_c96edd14e0,
             k_ca48a0bf4f,
+            k_ca594e6ee1,
             k_cabe07458a,
             k_cb77e50c3a,
             k_ce14e2a217,
@@ -3129,15 +3540,18 @@ impl<T: Real> Prepared<T> {
             k_e3d163843c,
             k_e40900c3e7,
             k_e4c7ca6ad2,
+            k_e4eff65be1,
             k_e5eb0af87c,
             k_e62889e57c,
             k_e6de8be0db,
             k_e79fb363f2,
             k_e79fb463f2,
+            k_e7ac8338a8,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_e7c79ae598,
             k_e95148a132,
+            k_e973b51657,
             k_ea45958062,
             k_eab0b97970,
             k_eb509e625d,
@@ -3159,6 +3573,8 @@ impl<T: Real> Prepared<T> {
             k_f1ab2ce7c8,
             k_f1ab2de7c8,
             k_f1ab2ee7c8,
+            k_f1b6820615,
+            k_f1f04a360b,
             k_f21c74fcf0,
             k_f2b1eb3ec4,
             k_f3b11d9553,
@@ -3170,12 +3586,15 @@ impl<T: Real> Prepared<T> {
             k_f65623323c,
             k_f65d1a7d03,
             k_f697b3ee5e,
+            k_f73152cb03,
             k_f7c61e6674,
             k_f823950da3,
+            k_f85ca64384,
             k_f8905fc6d4,
             k_f89060c6d4,
             k_f8cf2ba40c,
             k_f99daf8d7b,
+            k_f9d0b2299f,
             k_f9d9faa03c,
             k_fa15243ec8,
             k_fa2a64c523,
@@ -3185,6 +3604,7 @@ impl<T: Real> Prepared<T> {
             k_fa8c33ea3d,
             k_fadacc146f,
             k_fbef89d92a,
+            k_fcad41605f,
             k_fd2d014617,
             k_fdb3eb3897,
             k_fe83e9a86f,
@@ -3218,7 +3638,7 @@ impl<T: Real> Prepared<T> {
 ///- `18`: f[3] (equation of xi4)
 ///- `19`: f[4] (equation of xi5)
 ///
-///Total ops: 274 per call (614 hoisted to `Prepared::new`; 12215 in the expression trees before elimination).
+///Total ops: 274 per call (621 hoisted to `Prepared::new`; 12215 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3473,7 +3893,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 183 per call (382 hoisted to `Prepared::new`; 6226 in the expression trees before elimination).
+///Total ops: 183 per call (392 hoisted to `Prepared::new`; 6226 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3656,7 +4076,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 231 per call (379 hoisted to `Prepared::new`; 6213 in the expression trees before elimination).
+///Total ops: 231 per call (387 hoisted to `Prepared::new`; 6213 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4044,7 +4464,7 @@ pub fn stiffness<T: Real>(
 ///- `13`: C[3][4]
 ///- `14`: C[4][4]
 ///
-///Total ops: 10 per call (177 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
+///Total ops: 10 per call (175 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4149,9 +4569,9 @@ pub fn outputs<T: Real>(
 ///- `6`: ramp_shear_force_at_pivot
 ///- `7`: ramp_shear_force_below_support
 ///- `8`: ramp_shear_force_above_support
-///- `9`: cylinder_force
+///- `9`: ramp_shear_jump_at_support
 ///
-///Total ops: 40 per call (46 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+///Total ops: 40 per call (45 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4199,7 +4619,7 @@ pub fn observed<T: Real>(
     let t_37788ab023 = pre.k_f65623323c * xi4;
     let t_bc7207f146 = pre.k_f65622323c * xi5;
     let t_2caaab2805 = t_37788ab023 + t_bc7207f146;
-    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     [
         t_7cd5f6177a,
         t_688193caa1,
@@ -4210,7 +4630,7 @@ pub fn observed<T: Real>(
         t_007aeb9e2c,
         t_30dbd71ed6,
         t_2caaab2805,
-        t_ee1de1aaed,
+        t_f0fda24940,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -4225,9 +4645,9 @@ pub fn observed<T: Real>(
 ///- `6`: d/dt ramp_shear_force_at_pivot
 ///- `7`: d/dt ramp_shear_force_below_support
 ///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt cylinder_force
+///- `9`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 40 per call (46 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+///Total ops: 40 per call (45 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4276,7 +4696,7 @@ pub fn observed_rates<T: Real>(
     let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
     let t_ec8517d277 = dxi5 * pre.k_b411696d12;
     let t_c08db90456 = t_3bc7b321b2 + t_ec8517d277;
-    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     [
         t_0edc3e2003,
         t_acef1afb4d,
@@ -4287,8 +4707,183 @@ pub fn observed_rates<T: Real>(
         t_03497074ea,
         t_8441c3fc88,
         t_c08db90456,
-        t_f705514ebd,
+        t_ee9ce559d7,
     ]
+}
+///The quantities that read the accelerations (reactions from momentum balances).
+///
+///Outputs, by index:
+///- `0`: cylinder_force
+///- `1`: pivot_force_along_ramp
+///- `2`: pivot_force_normal
+///
+///Total ops: 187 per call (303 hoisted to `Prepared::new`; 7705 in the expression trees before elimination).
+pub fn accelerated<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 3] {
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let dxi5 = v[4];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
+    let t_5383f93f70 = dxi3 * pre.k_247db316cd;
+    let t_a46cfaceb5 = dxi5 * pre.k_3a87e3b09c;
+    let t_d653256e45 = t_0779963e89 + t_5383f93f70 + t_a46cfaceb5;
+    let t_08de7b9328 = t_d653256e45 * xi4;
+    let t_2411c5bc7b = dxi3 * pre.k_247db416cd;
+    let t_9ebc242ebf = dxi4 * pre.k_3249e51a92;
+    let t_c557dea917 = dxi5 * pre.k_0f91739310;
+    let t_bf1be3a0e9 = t_2411c5bc7b + t_9ebc242ebf + t_c557dea917;
+    let t_9dc97855e0 = t_bf1be3a0e9 * xi5;
+    let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
+    let t_3b2318bc96 = dxi4 * pre.k_2e16a2c829;
+    let t_5ac143620e = dxi5 * pre.k_2e16a3c829;
+    let t_06e0fe57a4 = t_1aab31387d + t_3b2318bc96 + t_5ac143620e;
+    let t_da5e34d9ff = t_06e0fe57a4 * xi3;
+    let t_32da5db7d5 = t_08de7b9328 + t_9dc97855e0 + t_da5e34d9ff;
+    let t_0d331f3f9b = dxi1 * t_32da5db7d5;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_ad65403837 = pre.k_7ea0fabdfd * t_8693a5ec29;
+    let t_bc53c57016 = pre.k_51d602a284 * xi4;
+    let t_c4b8cc1af5 = pre.k_1a3a8d2f54 * xi5;
+    let t_ea49c32493 = t_ad65403837 + t_bc53c57016 + t_c4b8cc1af5;
+    let t_17ab928947 = t_ea49c32493 * xi5;
+    let t_312bb865f9 = pre.k_81b128f6dc * xi4;
+    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
+    let t_4bf49ff98a = t_312bb865f9 + t_511ef478fe;
+    let t_7b95bde54d = t_4bf49ff98a * xi4;
+    let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
+    let t_4ee37c5e51 = pre.k_985b3ddcb1 * xi4;
+    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
+    let t_8669403f79 = pre.k_98f090558e * xi3;
+    let t_b548a3b128 = pre.k_3f2eb3e62c * xi5;
+    let t_9683fe0d2f = t_4ee37c5e51 + t_7c96b6a1a8 + t_8669403f79 + t_b548a3b128;
+    let t_dd739f93d9 = t_9683fe0d2f * xi3;
+    let t_14b9f9686a = pre.k_f1f04a360b * xi5;
+    let t_66b1918a8a = pre.k_9d33e15ea2 * xi3;
+    let t_91802a9058 = pre.k_93993fb1d1 * xi4;
+    let t_6ea4b9c0d0 = pre.k_464cea289b + t_14b9f9686a + t_66b1918a8a + t_91802a9058;
+    let t_eda3ff9843 = t_609dea5a76 * t_6ea4b9c0d0;
+    let t_ff8138dcad = pre.k_bbfd37f597 + t_17ab928947 + t_7b95bde54d + t_d4517fb139
+        + t_dd739f93d9 + t_eda3ff9843;
+    let t_4a2727402d = a1 * t_ff8138dcad;
+    let t_170442250e = a0 * pre.k_4782ac297b;
+    let t_e2882e8b27 = pre.k_8f00dc2736 + t_170442250e;
+    let t_4cf1f5dbbb = t_e2882e8b27 * xi5;
+    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
+    let t_ce484a6aa8 = pre.k_e973b51657 + t_8d2b773aac;
+    let t_91fd5b694d = t_ce484a6aa8 * xi4;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_5d764c5c33 = pre.k_f9d0b2299f + t_1a39f2134f;
+    let t_d4add0fcbd = t_5d764c5c33 * xi3;
+    let t_83eef92538 = t_4cf1f5dbbb + t_91fd5b694d + t_d4add0fcbd;
+    let t_67e5af978d = t_609dea5a76 * t_83eef92538;
+    let t_d7e3254976 = a2 * pre.k_bbfd38f597;
+    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
+    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
+    let t_ef143247a7 = t_0d331f3f9b + t_4a2727402d + t_67e5af978d + t_d7e3254976
+        + t_dcbb738c69 + t_e1be7718be + t_ef6f53dca4;
+    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
+    let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
+    let t_a31745ec82 = t_21034089db * t_609dea5a76;
+    let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
+    let t_1f46dd9285 = dxi1 * pre.k_078b5aebb8;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
+    let t_9cba59b920 = dxi5 * pre.k_0213a2f729;
+    let t_38ea78568b = t_17c30219b8 + t_1f46dd9285 + t_29e54b96ce + t_9cba59b920;
+    let t_e221556a84 = dxi1 * t_38ea78568b;
+    let t_3105752fdf = pre.k_1f53dec66a * xi4;
+    let t_8bd5b4eefe = pre.k_a12ca8be27 * xi5;
+    let t_9edfce9675 = pre.k_3d8d04f017 * xi3;
+    let t_df18bc33b1 = pre.k_90c32ae5a7 * t_609dea5a76;
+    let t_ef351dc919 = pre.k_bc7961f750 * t_8693a5ec29;
+    let t_db72b334a8 = t_3105752fdf + t_8bd5b4eefe + t_9edfce9675 + t_df18bc33b1
+        + t_ef351dc919;
+    let t_f30fba4aad = a1 * t_db72b334a8;
+    let t_ee7fc1fbc7 = t_a31745ec82 + t_e221556a84 + t_f30fba4aad;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
+    let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
+    let t_34bed754a4 = pre.k_a7717a401e * t_8693a5ec29;
+    let t_772b03481b = pre.k_e7ac8338a8 * xi4;
+    let t_d672a2ec46 = pre.k_3bbf8353d6 * xi5;
+    let t_b4016ed2ca = t_34bed754a4 + t_772b03481b + t_d672a2ec46;
+    let t_335fe92f09 = t_b4016ed2ca * xi5;
+    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
+    let t_55bde3ddf1 = pre.k_0ff60e4db5 * xi3;
+    let t_925c0173c3 = pre.k_7f56793d0d * xi5;
+    let t_c53260a35f = pre.k_3aeea99f36 * xi4;
+    let t_8151783f3b = pre.k_6b3b72027e + t_55bde3ddf1 + t_925c0173c3 + t_c53260a35f;
+    let t_693db8bd2f = t_609dea5a76 * t_8151783f3b;
+    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
+    let t_e40b4d6dc7 = pre.k_b93f3f1bfc * xi4;
+    let t_34a38618f5 = t_64a15e64dc + t_e40b4d6dc7;
+    let t_cfaac42fd5 = t_34a38618f5 * xi4;
+    let t_04313799eb = pre.k_f1b6820615 * xi5;
+    let t_0c1020151b = pre.k_5ff5010676 * xi3;
+    let t_a0340226ec = pre.k_72b5cbfdd1 * xi4;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_9bcd6a02d8 = t_04313799eb + t_0c1020151b + t_a0340226ec + t_ba0a894aac;
+    let t_f572c6205e = t_9bcd6a02d8 * xi3;
+    let t_b8ae3613e7 = pre.k_6928cd78f8 + t_335fe92f09 + t_4c52e10641 + t_693db8bd2f
+        + t_cfaac42fd5 + t_f572c6205e;
+    let t_10c66d041d = a1 * t_b8ae3613e7;
+    let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
+    let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
+    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
+    let t_043211475b = t_05c3ca22e4 + t_aef4370c5f + t_b77c9664f7;
+    let t_56bc6dcfcb = t_043211475b * xi4;
+    let t_19c60da935 = dxi4 * pre.k_897854979c;
+    let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
+    let t_31296ab6a6 = dxi3 * pre.k_0a429ac152;
+    let t_4fcf7ef083 = t_19c60da935 + t_1ceb4ad76f + t_31296ab6a6;
+    let t_8a2941504c = t_4fcf7ef083 * xi5;
+    let t_88c3312fdf = pre.k_4619b31fe5 * xi4;
+    let t_8dd44ed484 = pre.k_4619ba1fe5 * xi3;
+    let t_b608a65926 = pre.k_4619b41fe5 * xi5;
+    let t_63c89889ce = t_88c3312fdf + t_8dd44ed484 + t_b608a65926;
+    let t_97b5c450d1 = dxi1 * t_63c89889ce;
+    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
+    let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_11e70fa152 = t_249d2a31f1 + t_3d47587eef + t_e0eaa11971;
+    let t_f1d7cc8805 = t_11e70fa152 * xi3;
+    let t_6900b8c990 = t_56bc6dcfcb + t_8a2941504c + t_97b5c450d1 + t_f1d7cc8805;
+    let t_4b253c4fc9 = dxi1 * t_6900b8c990;
+    let t_6d96724473 = a2 * pre.k_6928ce78f8;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_6c0807857c = pre.k_0b9b4aca84 + t_6216d3a3c7;
+    let t_b5da276981 = t_6c0807857c * xi3;
+    let t_5f64da727c = a0 * pre.k_219666fafb;
+    let t_fc6bfc2b71 = pre.k_166ccb116c + t_5f64da727c;
+    let t_b74c7f4c88 = t_fc6bfc2b71 * xi5;
+    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
+    let t_077fa2b663 = pre.k_bd382a8d35 + t_cc46aa9f2d;
+    let t_bea0a027dc = t_077fa2b663 * xi4;
+    let t_d1cc54cb7f = t_b5da276981 + t_b74c7f4c88 + t_bea0a027dc;
+    let t_73744f60e7 = t_609dea5a76 * t_d1cc54cb7f;
+    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_e434669e16 = a4 * pre.k_6928c878f8;
+    let t_d859c4f209 = t_00fb5bcb94 + t_10c66d041d + t_4b253c4fc9 + t_6d96724473
+        + t_73744f60e7 + t_75d28f5fe9 + t_e434669e16;
+    [t_ef143247a7, t_ee7fc1fbc7, t_d859c4f209]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -4316,7 +4911,7 @@ pub fn observed_rates<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 110 per call (113 hoisted to `Prepared::new`; 821 in the expression trees before elimination).
+///Total ops: 110 per call (112 hoisted to `Prepared::new`; 821 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4647,7 +5242,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `78`: d(d/dt tip_direction)/ddxi4
 ///- `79`: d(d/dt tip_direction)/ddxi5
 ///
-///Total ops: 0 per call (23 hoisted to `Prepared::new`; 98 in the expression trees before elimination).
+///Total ops: 0 per call (22 hoisted to `Prepared::new`; 98 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4843,18 +5438,18 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `87`: d(ramp_shear_force_above_support)/ddxi3
 ///- `88`: d(ramp_shear_force_above_support)/ddxi4
 ///- `89`: d(ramp_shear_force_above_support)/ddxi5
-///- `90`: d(cylinder_force)/dxi0
-///- `91`: d(cylinder_force)/dxi1
-///- `92`: d(cylinder_force)/dxi3
-///- `93`: d(cylinder_force)/dxi4
-///- `94`: d(cylinder_force)/dxi5
-///- `95`: d(cylinder_force)/ddxi0
-///- `96`: d(cylinder_force)/ddxi1
-///- `97`: d(cylinder_force)/ddxi3
-///- `98`: d(cylinder_force)/ddxi4
-///- `99`: d(cylinder_force)/ddxi5
+///- `90`: d(ramp_shear_jump_at_support)/dxi0
+///- `91`: d(ramp_shear_jump_at_support)/dxi1
+///- `92`: d(ramp_shear_jump_at_support)/dxi3
+///- `93`: d(ramp_shear_jump_at_support)/dxi4
+///- `94`: d(ramp_shear_jump_at_support)/dxi5
+///- `95`: d(ramp_shear_jump_at_support)/ddxi0
+///- `96`: d(ramp_shear_jump_at_support)/ddxi1
+///- `97`: d(ramp_shear_jump_at_support)/ddxi3
+///- `98`: d(ramp_shear_jump_at_support)/ddxi4
+///- `99`: d(ramp_shear_jump_at_support)/ddxi5
 ///
-///Total ops: 8 per call (56 hoisted to `Prepared::new`; 150 in the expression trees before elimination).
+///Total ops: 8 per call (55 hoisted to `Prepared::new`; 150 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4965,7 +5560,7 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_63e509ca0c,
+        pre.k_799debf4b0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -5217,6 +5812,17 @@ impl crate::model::Model<5> for Equations {
         out: &mut [T],
     ) {
         let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = accelerated(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_values<T: Real>(

@@ -425,8 +425,25 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
+            key: "ramp_shear_jump_at_support",
+            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
+            unit: "N",
+        },
+    ],
+    accelerated: &[
+        OutputInfo {
             key: "cylinder_force",
-            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            description: "force of the elevating cylinder on the ramp along the upper normal n, from the ramp's balance of the moment of momentum about P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_along_ramp",
+            description: "force of the top construction on the ramp at P along e, up the ramp (momentum balance)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_normal",
+            description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
     ],
@@ -570,7 +587,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_4.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 730 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 849 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -630,8 +647,13 @@ pub struct Prepared<T> {
     pub riding_mass: T,
     pub h_ea1fb527ac: T,
     pub k_00173aa410: T,
+    pub k_01097cf2bd: T,
     pub k_01c252c163: T,
     pub k_0201bc30d3: T,
+    pub k_0213a2f729: T,
+    pub k_0213a3f729: T,
+    pub k_0213a5f729: T,
+    pub k_0213a8f729: T,
     pub k_028a8bd8a0: T,
     pub k_036c51c821: T,
     pub k_039788ec1d: T,
@@ -645,12 +667,14 @@ pub struct Prepared<T> {
     pub k_04f60f76bf: T,
     pub k_05b4efa34a: T,
     pub k_0643902347: T,
+    pub k_069a934e02: T,
     pub k_06bd8b5fa6: T,
     pub k_06bd8e5fa6: T,
     pub k_06bd905fa6: T,
     pub k_06bd915fa6: T,
     pub k_06c38d7605: T,
     pub k_06f02362a2: T,
+    pub k_078b5aebb8: T,
     pub k_07bb5ce23e: T,
     pub k_081556eedb: T,
     pub k_081559eedb: T,
@@ -658,11 +682,15 @@ pub struct Prepared<T> {
     pub k_08a5aa658d: T,
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
+    pub k_0a4299c152: T,
+    pub k_0a429ac152: T,
+    pub k_0a429bc152: T,
     pub k_0a743eb88c: T,
     pub k_0aaae8fcf8: T,
     pub k_0aaaedfcf8: T,
     pub k_0aaaeefcf8: T,
     pub k_0aaaeffcf8: T,
+    pub k_0b9b4aca84: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
@@ -683,9 +711,12 @@ pub struct Prepared<T> {
     pub k_0f111fe242: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
+    pub k_0f91709310: T,
+    pub k_0f91739310: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
     pub k_0febb2a049: T,
+    pub k_0ff60e4db5: T,
     pub k_10180218d2: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
@@ -718,32 +749,46 @@ pub struct Prepared<T> {
     pub k_15ff8fad59: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
+    pub k_166ccb116c: T,
     pub k_16c39d90ad: T,
     pub k_19e2f34dbb: T,
     pub k_19e2f44dbb: T,
+    pub k_1a3a8d2f54: T,
     pub k_1a4a47a41f: T,
     pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1bf6c900c3: T,
+    pub k_1c12009700: T,
     pub k_1cdaddf1cc: T,
+    pub k_1d29680ebb: T,
     pub k_1d769e6ee9: T,
     pub k_1d9296dc30: T,
+    pub k_1de5bd8b0b: T,
+    pub k_1e068ca366: T,
     pub k_1e7a34baed: T,
     pub k_1eec231cb0: T,
+    pub k_1f53dec66a: T,
     pub k_1f941fe7ed: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_205032b956: T,
     pub k_207be83140: T,
+    pub k_209fc93a34: T,
+    pub k_209fcc3a34: T,
     pub k_20e0fc7ec2: T,
+    pub k_219666fafb: T,
     pub k_21989fa62a: T,
     pub k_21ea066c4e: T,
     pub k_230d11a24e: T,
     pub k_2366015b23: T,
     pub k_24352e9bfc: T,
     pub k_244e63b195: T,
+    pub k_247db316cd: T,
+    pub k_247db416cd: T,
+    pub k_247db516cd: T,
     pub k_248f64c65d: T,
+    pub k_24d5a458a3: T,
     pub k_2578f0947d: T,
     pub k_2578f2947d: T,
     pub k_2578f3947d: T,
@@ -768,6 +813,7 @@ pub struct Prepared<T> {
     pub k_282e0c39c0: T,
     pub k_282e0d39c0: T,
     pub k_282e0e39c0: T,
+    pub k_287fbe251b: T,
     pub k_2a86b2f597: T,
     pub k_2a917415a4: T,
     pub k_2aa0d3a6cc: T,
@@ -782,12 +828,18 @@ pub struct Prepared<T> {
     pub k_2d0040d47b: T,
     pub k_2d5eb40432: T,
     pub k_2d6bc517f6: T,
+    pub k_2e16a1c829: T,
+    pub k_2e16a2c829: T,
+    pub k_2e16a3c829: T,
+    pub k_2e16a4c829: T,
     pub k_2e1ca87e88: T,
     pub k_2e621ca3fb: T,
     pub k_30fd691cbb: T,
     pub k_3104709fac: T,
     pub k_316c901042: T,
     pub k_321604639a: T,
+    pub k_3249e41a92: T,
+    pub k_3249e51a92: T,
     pub k_326402e2c8: T,
     pub k_328873d9ea: T,
     pub k_333bfd77eb: T,
@@ -796,10 +848,14 @@ pub struct Prepared<T> {
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
     pub k_33fc703f67: T,
+    pub k_3463f6698a: T,
+    pub k_3463f7698a: T,
+    pub k_3463f9698a: T,
     pub k_34a5f8cbaf: T,
     pub k_34cfeafecf: T,
     pub k_34f87544f2: T,
     pub k_35b36fbc0b: T,
+    pub k_36c898cb29: T,
     pub k_36ddef2e2f: T,
     pub k_37374b76a7: T,
     pub k_3755bf0b4b: T,
@@ -816,16 +872,24 @@ pub struct Prepared<T> {
     pub k_3a207900d8: T,
     pub k_3a3f893f54: T,
     pub k_3a840a77ef: T,
+    pub k_3a87e3b09c: T,
+    pub k_3a87e4b09c: T,
+    pub k_3a87e6b09c: T,
     pub k_3a968516d6: T,
     pub k_3ac37454b5: T,
+    pub k_3aeea99f36: T,
     pub k_3b4eea89b2: T,
+    pub k_3bbf8353d6: T,
     pub k_3bc381a5fe: T,
     pub k_3c2e64d13d: T,
+    pub k_3c53ca43d3: T,
     pub k_3cb4c39c0a: T,
     pub k_3d21fb4ad7: T,
+    pub k_3d8d04f017: T,
     pub k_3dec46ecdb: T,
     pub k_3dfb670e81: T,
     pub k_3e4a3d2f16: T,
+    pub k_3f2eb3e62c: T,
     pub k_3feb833930: T,
     pub k_405638bce0: T,
     pub k_405639035a: T,
@@ -837,10 +901,20 @@ pub struct Prepared<T> {
     pub k_410e6e735c: T,
     pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
+    pub k_42f5494b8e: T,
+    pub k_42f54a4b8e: T,
+    pub k_42f54b4b8e: T,
+    pub k_42f5504b8e: T,
     pub k_438f04148a: T,
     pub k_4439aaec7f: T,
     pub k_454d4377f6: T,
+    pub k_4619b31fe5: T,
+    pub k_4619b41fe5: T,
+    pub k_4619b51fe5: T,
+    pub k_4619ba1fe5: T,
+    pub k_464cea289b: T,
     pub k_4762ea9c10: T,
+    pub k_4782ac297b: T,
     pub k_47ea8c388e: T,
     pub k_493dfd51d1: T,
     pub k_493dfe51d1: T,
@@ -848,6 +922,7 @@ pub struct Prepared<T> {
     pub k_49eb898936: T,
     pub k_4b26189766: T,
     pub k_4b52294c8c: T,
+    pub k_4b794e9bb9: T,
     pub k_4bd22302f9: T,
     pub k_4c35cb9b5e: T,
     pub k_4c957077f9: T,
@@ -863,6 +938,7 @@ pub struct Prepared<T> {
     pub k_4eb3e32fe7: T,
     pub k_4eb3e42fe7: T,
     pub k_4eb3e52fe7: T,
+    pub k_4f252f3cfb: T,
     pub k_4f762597a4: T,
     pub k_4f9105feed: T,
     pub k_4fab22b1ad: T,
@@ -871,11 +947,14 @@ pub struct Prepared<T> {
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5186b7ebb5: T,
+    pub k_51d602a284: T,
+    pub k_51f9d5c017: T,
     pub k_527959376f: T,
     pub k_52795a376f: T,
     pub k_52795b376f: T,
     pub k_53af721c0f: T,
     pub k_53cfebd969: T,
+    pub k_54f7120ff7: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
     pub k_55818fb105: T,
@@ -885,10 +964,12 @@ pub struct Prepared<T> {
     pub k_562922dd78: T,
     pub k_56da3c9c18: T,
     pub k_56f351b1b1: T,
+    pub k_57bea0ee12: T,
     pub k_580851470b: T,
     pub k_583ab465ed: T,
     pub k_58a17207a1: T,
     pub k_58bf854d3f: T,
+    pub k_59487ce716: T,
     pub k_5a4caae0f8: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
@@ -912,6 +993,7 @@ pub struct Prepared<T> {
     pub k_5f2274b1b5: T,
     pub k_5f4aa876e5: T,
     pub k_5f955aeb1f: T,
+    pub k_5ff5010676: T,
     pub k_6028825eb1: T,
     pub k_60b17fa53c: T,
     pub k_60e5ca7a14: T,
@@ -921,6 +1003,7 @@ pub struct Prepared<T> {
     pub k_624e54aa62: T,
     pub k_624e55aa62: T,
     pub k_624e56aa62: T,
+    pub k_631e5a0302: T,
     pub k_633233f381: T,
     pub k_633235f381: T,
     pub k_633236f381: T,
@@ -928,7 +1011,6 @@ pub struct Prepared<T> {
     pub k_6343686146: T,
     pub k_6359dcd9f7: T,
     pub k_63a6059774: T,
-    pub k_63e509ca0c: T,
     pub k_63fd01cd5e: T,
     pub k_6431512996: T,
     pub k_6472e3e397: T,
@@ -950,11 +1032,16 @@ pub struct Prepared<T> {
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
     pub k_691422cc40: T,
+    pub k_6928c878f8: T,
+    pub k_6928c978f8: T,
+    pub k_6928cd78f8: T,
+    pub k_6928ce78f8: T,
+    pub k_6928cf78f8: T,
     pub k_69ac69f511: T,
     pub k_6a5c34ec19: T,
     pub k_6ad6239f71: T,
     pub k_6ad68f5eb8: T,
-    pub k_6b01cee5fc: T,
+    pub k_6b3b72027e: T,
     pub k_6ba29d0cb2: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
@@ -976,11 +1063,13 @@ pub struct Prepared<T> {
     pub k_7209ef9df8: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
+    pub k_72b5cbfdd1: T,
     pub k_7378362581: T,
     pub k_73b7f92bd5: T,
     pub k_745805888e: T,
     pub k_75d2ac732b: T,
     pub k_75dc4cd170: T,
+    pub k_7623f2db45: T,
     pub k_766bd36bab: T,
     pub k_766bd56bab: T,
     pub k_766bd66bab: T,
@@ -996,9 +1085,11 @@ pub struct Prepared<T> {
     pub k_786c51beee: T,
     pub k_78ec0ac5dd: T,
     pub k_7942dfe173: T,
+    pub k_799debf4b0: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_7a69981450: T,
+    pub k_7a96f4e10b: T,
     pub k_7abc2e1c3b: T,
     pub k_7abc2f1c3b: T,
     pub k_7abc311c3b: T,
@@ -1014,6 +1105,8 @@ pub struct Prepared<T> {
     pub k_7d3446143a: T,
     pub k_7d36761c3b: T,
     pub k_7d36791c3b: T,
+    pub k_7ea0fabdfd: T,
+    pub k_7f56793d0d: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
     pub k_7f736f19c9: T,
@@ -1021,6 +1114,8 @@ pub struct Prepared<T> {
     pub k_7f74223e67: T,
     pub k_7f74233e67: T,
     pub k_7fbd6549d3: T,
+    pub k_80af7adf26: T,
+    pub k_81b128f6dc: T,
     pub k_81ffff7ddf: T,
     pub k_83347cd0ab: T,
     pub k_833481d0ab: T,
@@ -1030,6 +1125,8 @@ pub struct Prepared<T> {
     pub k_837080fca4: T,
     pub k_83aebaf72f: T,
     pub k_83e8d07b3a: T,
+    pub k_8511a718c4: T,
+    pub k_85135d18da: T,
     pub k_85297f6c7a: T,
     pub k_853aa87b41: T,
     pub k_85a77af39c: T,
@@ -1039,6 +1136,8 @@ pub struct Prepared<T> {
     pub k_875d642203: T,
     pub k_88f555a696: T,
     pub k_8954e53031: T,
+    pub k_897853979c: T,
+    pub k_897854979c: T,
     pub k_8a0ec0f2de: T,
     pub k_8a3ed26f2b: T,
     pub k_8a3ed36f2b: T,
@@ -1051,19 +1150,24 @@ pub struct Prepared<T> {
     pub k_8c15717270: T,
     pub k_8c15727270: T,
     pub k_8c15747270: T,
+    pub k_8d0189a4fc: T,
     pub k_8d0f61948f: T,
     pub k_8d16021c6e: T,
     pub k_8d16051c6e: T,
     pub k_8d8ce5e547: T,
     pub k_8dd5a44439: T,
+    pub k_8e05386d9f: T,
     pub k_8e99a867ff: T,
     pub k_8eb1f09c81: T,
+    pub k_8f00dc2736: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
     pub k_90b36d5eee: T,
     pub k_90b9b9a685: T,
+    pub k_90c32ae5a7: T,
     pub k_916b851ce1: T,
     pub k_9178336308: T,
+    pub k_91e62c3743: T,
     pub k_91fa786ebe: T,
     pub k_9250be7cb2: T,
     pub k_927f9bd8d6: T,
@@ -1071,13 +1175,16 @@ pub struct Prepared<T> {
     pub k_927f9dd8d6: T,
     pub k_927f9ed8d6: T,
     pub k_93404d821e: T,
+    pub k_93993fb1d1: T,
     pub k_96c8eb6803: T,
     pub k_974465025b: T,
     pub k_974468025b: T,
     pub k_97446a025b: T,
     pub k_97446b025b: T,
     pub k_982b201843: T,
+    pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_98f090558e: T,
     pub k_9965549067: T,
     pub k_9997e824c7: T,
     pub k_9be8ab0bd1: T,
@@ -1086,12 +1193,14 @@ pub struct Prepared<T> {
     pub k_9c58f905ed: T,
     pub k_9ce1d18d55: T,
     pub k_9d176a6d32: T,
+    pub k_9d33e15ea2: T,
     pub k_9d9bfb1304: T,
     pub k_9dbdb42fcd: T,
     pub k_9dea713861: T,
     pub k_9e760391cd: T,
     pub k_9fa71250a8: T,
     pub k_a01b3df69d: T,
+    pub k_a12ca8be27: T,
     pub k_a212def8bd: T,
     pub k_a212dff8bd: T,
     pub k_a212e1f8bd: T,
@@ -1111,6 +1220,7 @@ pub struct Prepared<T> {
     pub k_a6e9e8c42c: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
+    pub k_a7717a401e: T,
     pub k_a7a124a1b3: T,
     pub k_a7a125a1b3: T,
     pub k_a8ccbd680d: T,
@@ -1130,7 +1240,6 @@ pub struct Prepared<T> {
     pub k_ac44fa8863: T,
     pub k_ac44fb8863: T,
     pub k_ac44fd8863: T,
-    pub k_ac9e9a7777: T,
     pub k_ad58bc26e6: T,
     pub k_adc7eaeda4: T,
     pub k_addcb2737e: T,
@@ -1151,6 +1260,7 @@ pub struct Prepared<T> {
     pub k_b202f6e11f: T,
     pub k_b202f7e11f: T,
     pub k_b202f9e11f: T,
+    pub k_b28c0e6c9a: T,
     pub k_b296a2bc2b: T,
     pub k_b2a0e46813: T,
     pub k_b3bb02e25b: T,
@@ -1163,6 +1273,7 @@ pub struct Prepared<T> {
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
     pub k_b93afd5c2c: T,
+    pub k_b93f3f1bfc: T,
     pub k_b94b1c3689: T,
     pub k_b98af6a731: T,
     pub k_b9f6876817: T,
@@ -1175,9 +1286,16 @@ pub struct Prepared<T> {
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
+    pub k_bbfd37f597: T,
+    pub k_bbfd38f597: T,
+    pub k_bbfd39f597: T,
+    pub k_bbfd3af597: T,
+    pub k_bbfd3bf597: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc29563ea3: T,
+    pub k_bc7961f750: T,
+    pub k_bd382a8d35: T,
     pub k_bd49000970: T,
     pub k_bd7c6c83ee: T,
     pub k_be9c746199: T,
@@ -1208,6 +1326,7 @@ pub struct Prepared<T> {
     pub k_c22c2250c1: T,
     pub k_c22c2550c1: T,
     pub k_c255177e68: T,
+    pub k_c48eb91230: T,
     pub k_c58d5c43e2: T,
     pub k_c58d5d43e2: T,
     pub k_c58d5e43e2: T,
@@ -1219,8 +1338,10 @@ pub struct Prepared<T> {
     pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
     pub k_ca48a0bf4f: T,
+    pub k_ca594e6ee1: T,
     pub k_cabe07458a: T,
     pub k_cb77e50c3a: T,
+    pub k_cc1f52d5a1: T,
     pub k_ce14e2a217: T,
     pub k_ceb4c6688d: T,
     pub k_cf33f712bc: T,
@@ -1239,6 +1360,7 @@ pub struct Prepared<T> {
     pub k_d2cfab1501: T,
     pub k_d368dca297: T,
     pub k_d3be0ba73f: T,
+    pub k_d3d0e65221: T,
     pub k_d4a8e848be: T,
     pub k_d4ba4f1c86: T,
     pub k_d5fd27f1af: T,
@@ -1256,9 +1378,12 @@ pub struct Prepared<T> {
     pub k_dae6dbe894: T,
     pub k_db2075f090: T,
     pub k_db20bae850: T,
+    pub k_db596c9b67: T,
+    pub k_dc4a41619c: T,
     pub k_dc4ba714eb: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
+    pub k_e0e309ee84: T,
     pub k_e12a4d12c6: T,
     pub k_e20ee655a0: T,
     pub k_e21cca2f87: T,
@@ -1272,17 +1397,20 @@ pub struct Prepared<T> {
     pub k_e4ac1d53d4: T,
     pub k_e4c7ca6ad2: T,
     pub k_e4ccf296a2: T,
+    pub k_e4eff65be1: T,
     pub k_e5a48b1a6e: T,
     pub k_e5eb0af87c: T,
     pub k_e62889e57c: T,
     pub k_e6de8be0db: T,
     pub k_e79fb363f2: T,
     pub k_e79fb463f2: T,
+    pub k_e7ac8338a8: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_e7c4ddfc1e: T,
     pub k_e7c79ae598: T,
     pub k_e95148a132: T,
+    pub k_e973b51657: T,
     pub k_ea45958062: T,
     pub k_eab0b97970: T,
     pub k_eac820c486: T,
@@ -1311,6 +1439,8 @@ pub struct Prepared<T> {
     pub k_f1ab2de7c8: T,
     pub k_f1ab2ee7c8: T,
     pub k_f1ab2fe7c8: T,
+    pub k_f1b6820615: T,
+    pub k_f1f04a360b: T,
     pub k_f21c74fcf0: T,
     pub k_f233639235: T,
     pub k_f298cb6260: T,
@@ -1330,14 +1460,17 @@ pub struct Prepared<T> {
     pub k_f65625323c: T,
     pub k_f65d1a7d03: T,
     pub k_f697b3ee5e: T,
+    pub k_f73152cb03: T,
     pub k_f7c61e6674: T,
     pub k_f823950da3: T,
+    pub k_f85ca64384: T,
     pub k_f880e6d98b: T,
     pub k_f8905fc6d4: T,
     pub k_f89060c6d4: T,
     pub k_f8cf2ba40c: T,
     pub k_f99daf8d7b: T,
     pub k_f9c7cabaa5: T,
+    pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_fa15243ec8: T,
     pub k_fa1e7a4b31: T,
@@ -1351,13 +1484,16 @@ pub struct Prepared<T> {
     pub k_fadacc146f: T,
     pub k_fbc03feabd: T,
     pub k_fbef89d92a: T,
+    pub k_fcad41605f: T,
     pub k_fd2d014617: T,
     pub k_fdb3eb3897: T,
+    pub k_fe547d31dc: T,
     pub k_fe83e9a86f: T,
     pub k_fe87119fed: T,
     pub k_fe87129fed: T,
     pub k_fe87139fed: T,
     pub k_fe87189fed: T,
+    pub k_ff096635ca: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
     fn clone(&self) -> Self {
@@ -1367,7 +1503,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 758)
+        write!(f, "Prepared {{ {} values }}", 877)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1421,6 +1557,11 @@ impl<T: Real> Prepared<T> {
         let h_64583edd2a = h_4ec611ead7 * ramp_length;
         let h_70261b61fc = T::c(0.016666666666666666) * h_64583edd2a;
         let k_00173aa410 = h_70261b61fc;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_dfa1a5199b = T::c(-0.016666666666666666) * h_aba9b8dc41;
+        let h_86d368e4f8 = h_64aa0f8809 * h_dfa1a5199b;
+        let k_01097cf2bd = h_86d368e4f8;
         let h_31ddc52093 = T::c(0.009523809523809525) * h_1fee1cc90a;
         let h_9ffefc4aa0 = ramp_length.recip();
         let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
@@ -1434,6 +1575,26 @@ impl<T: Real> Prepared<T> {
         let h_544aa7e4c7 = h_04ea829e61 + h_deedda7570;
         let h_2e8bc669e9 = T::c(0.08333333333333333) * h_544aa7e4c7;
         let k_0201bc30d3 = h_2e8bc669e9;
+        let h_e073948109 = T::c(0.16666666666666666) * h_544aa7e4c7;
+        let k_0213a2f729 = h_e073948109;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
+        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_a4d1a10909 = -(h_6116794c7e);
+        let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
+        let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
+        let k_0213a3f729 = h_4d4e096633;
+        let h_9c3740e1d7 = T::c(-0.03333333333333333) * h_1fee1cc90a;
+        let k_0213a5f729 = h_9c3740e1d7;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_dbda359092 = h_41c798b6b4 * h_b2fb01256c;
+        let h_0c6fbebb35 = T::c(0.3333333333333333) * h_dbda359092;
+        let k_0213a8f729 = h_0c6fbebb35;
         let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
         let k_028a8bd8a0 = h_27a43a9d22;
         let h_ed4a788427 = -(gravity);
@@ -1446,42 +1607,26 @@ impl<T: Real> Prepared<T> {
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
         let h_89f1d148f7 = T::c(14.0) * h_5259e7fcd5;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
-        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
-        let h_f30ac2cb40 = -(h_fb99ddbe5c);
-        let h_1307ec44ec = h_89f1d148f7 + h_f30ac2cb40;
+        let h_66fb5c79bb = -(h_bb9fa26f7c);
+        let h_bbf23e6754 = h_66fb5c79bb * h_7a402b5b5c;
+        let h_34ef29a617 = h_89f1d148f7 + h_bbf23e6754;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
-        let h_996522c31c = h_1307ec44ec * h_adf94cd3c4;
-        let h_906f4879ce = T::c(-0.004761904761904762) * h_996522c31c;
-        let k_039788ec1d = h_906f4879ce;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_1c7909d9f7 = h_34ef29a617 * h_adf94cd3c4;
+        let h_fa8c1fda8b = T::c(-0.004761904761904762) * h_1c7909d9f7;
+        let k_039788ec1d = h_fa8c1fda8b;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_6fa570b832 = ramp_area_moment * ramp_damping;
+        let h_872a9a5ffc = h_2318376db4 * h_6fa570b832;
+        let h_19ea090b62 = T::c(-4.0) * h_872a9a5ffc * h_9ffefc4aa0;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_6d2a3ae32d = h_1fe61274c2 * h_3bd3b66b4b * h_47af4780a6;
-        let h_6fa570b832 = ramp_area_moment * ramp_damping;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_e50bf6c17f = h_139461169d * ramp_support;
-        let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
-        let h_f31b3b32e6 = h_78c65c81b0.recip();
-        let h_2b169a69f9 = h_6fa570b832 * h_f31b3b32e6;
-        let h_019196a7f4 = T::c(-4.0) * h_2b169a69f9 * h_9ffefc4aa0;
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
-        let h_1595cc7416 = h_8cf0c3a677 * ramp_damping;
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
@@ -1491,42 +1636,56 @@ impl<T: Real> Prepared<T> {
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
-        let h_98194df126 = h_1595cc7416 * h_50ff316469 * h_bc73c02096;
+        let h_996f93a27e = h_8cf0c3a677 * h_c538eca1d5;
+        let h_5560eefa0a = h_50ff316469 * h_5b63aa2483 * h_996f93a27e;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
         let h_a49b7392de = T::c(-12.0) * h_6fa570b832;
         let h_b5d0cf9a11 = h_42362561ea * h_a49b7392de;
-        let h_b4e35db65d = h_98194df126 + h_b5d0cf9a11;
-        let h_fc6c429450 = h_b4e35db65d * ramp_support;
-        let h_d13452d824 = h_019196a7f4 + h_fc6c429450;
-        let h_e6d4c94c96 = h_d13452d824 * ramp_modulus;
-        let h_8214d42b6d = h_6d2a3ae32d + h_e6d4c94c96;
-        let k_03aef29aff = h_8214d42b6d;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_d20f630d2a = h_5560eefa0a + h_b5d0cf9a11;
+        let h_f4bc3e77cb = h_d20f630d2a * ramp_support;
+        let h_22479f4979 = h_19ea090b62 + h_f4bc3e77cb;
+        let h_2cb585d506 = h_22479f4979 * ramp_modulus;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_980aed90a6 = h_c0a22ca4b2 * h_da8628fa83;
+        let h_e65793227b = h_5b63aa2483 * h_812ea82cd7 * h_980aed90a6;
+        let h_24b905d833 = h_2cb585d506 + h_e65793227b;
+        let k_03aef29aff = h_24b905d833;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
         let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_4251014416 = h_8cd3e604d2 + h_e0a3ef142e;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
-        let h_65b2b13107 = h_8cd3e604d2 + h_e6fef619ed;
-        let h_c4de1357eb = h_56b66b8d62 + h_65b2b13107;
-        let h_266a7307c7 = h_64a3138809 + h_c4de1357eb;
-        let k_03cd25e58a = h_266a7307c7;
+        let h_8f4a3f48d2 = h_64a3138809 + h_8cf89c6b89;
+        let h_5d40f640d4 = h_4251014416 + h_8f4a3f48d2;
+        let k_03cd25e58a = h_5d40f640d4;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
         let h_e159fb2b95 = ground_damping * support_a;
         let k_03e153a735 = h_e159fb2b95;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
-        let h_e06828c376 = h_5043f15532 * pivot_z;
-        let k_046fb40702 = h_e06828c376;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
+        let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
+        let k_046fb40702 = h_1b40491d85;
         let h_445ac66ced = ramp_section_modulus.recip();
         let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
         let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
@@ -1548,25 +1707,26 @@ impl<T: Real> Prepared<T> {
         let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
         let h_4604118f2b = h_312d9added * h_d16e7331ff;
         let k_04cca74b37 = h_4604118f2b;
-        let h_17e1e99b4e = h_b65a71107e.recip();
-        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
-        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
-        let h_8e7484b502 = T::c(-2.0) * h_64aa0f8809;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_128f8d949c = T::c(3.0) * pivot_z;
         let h_9aacbe9dbb = h_128f8d949c * h_9dcd04426b;
-        let h_b4d2584144 = h_8e7484b502 + h_9aacbe9dbb;
-        let h_40c492bd35 = h_b2fb01256c * h_b4d2584144;
-        let h_0508f63707 = T::c(0.16666666666666666) * h_40c492bd35;
-        let k_04f60f76bf = h_0508f63707;
-        let h_a7932e5189 = -(pivot_z);
-        let h_870fd99aa3 = h_1fee1cc90a * h_a7932e5189;
-        let h_d34c9e9b7f = h_04ea829e61 * pivot_z;
-        let h_ddcf003309 = h_870fd99aa3 + h_d34c9e9b7f;
-        let h_983ed03e4d = T::c(-0.08333333333333333) * h_ddcf003309;
-        let k_05b4efa34a = h_983ed03e4d;
+        let h_ee4c9c1646 = h_55eebc20fd + h_9aacbe9dbb;
+        let h_9e53a6b629 = h_b2fb01256c * h_ee4c9c1646;
+        let h_2a689c57ba = T::c(0.16666666666666666) * h_9e53a6b629;
+        let k_04f60f76bf = h_2a689c57ba;
+        let h_45ad47cda4 = T::c(2.0) * pivot_z;
+        let h_09a8db8490 = h_45ad47cda4 * h_9dcd04426b;
+        let h_cbfb7ccbae = -(h_64aa0f8809);
+        let h_554b6b84cf = h_09a8db8490 + h_cbfb7ccbae;
+        let h_f423f52c83 = T::c(-0.08333333333333333) * h_554b6b84cf;
+        let k_05b4efa34a = h_f423f52c83;
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
+        let h_559b76efcd = T::c(-0.004761904761904762) * h_aba9b8dc41;
+        let h_43495390f8 = h_544aa7e4c7 * h_559b76efcd;
+        let k_069a934e02 = h_43495390f8;
         let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
         let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
         let k_06bd8b5fa6 = h_3b3ceb8181;
@@ -1576,6 +1736,7 @@ impl<T: Real> Prepared<T> {
         let h_c9373771e9 = h_0d2f5495d5 + h_3261eb91fd;
         let h_3463e653f3 = h_c9373771e9 * h_d16e7331ff;
         let k_06bd8e5fa6 = h_3463e653f3;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
         let h_7c48009786 = T::c(2.0) * h_2b062210a1;
         let h_355d873e4c = h_1fe61274c2 + h_7c48009786;
         let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
@@ -1587,6 +1748,7 @@ impl<T: Real> Prepared<T> {
         let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
         let k_06bd915fa6 = h_40547a3567;
         let k_06c38d7605 = h_ea1fb527ac;
+        let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
         let h_b43adb2ff6 = T::c(10.0) * h_5259e7fcd5;
         let h_3e74a6246f = h_1fee1cc90a * h_bfdfbec076;
         let h_8dbed87d34 = gravity * h_9dcd04426b;
@@ -1594,9 +1756,11 @@ impl<T: Real> Prepared<T> {
         let h_4b08822698 = h_3e74a6246f + h_94fa039a81;
         let h_fd4b02e22f = h_4b08822698 * ramp_length;
         let h_66c818c177 = h_b43adb2ff6 + h_fd4b02e22f;
-        let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
-        let h_166bd16580 = h_66c818c177 * h_7e8987e6a7 * h_9ffefc4aa0;
-        let k_06f02362a2 = h_166bd16580;
+        let h_a32bb48755 = h_66c818c177 * h_9ffefc4aa0;
+        let h_5251ce86ba = h_7e8987e6a7 * h_a32bb48755;
+        let k_06f02362a2 = h_5251ce86ba;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_078b5aebb8 = h_43bde59b47;
         let h_ccbd12e321 = ramp_damping * ramp_support;
         let h_4383878e20 = h_ccbd12e321 * h_e48946fd32;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
@@ -1632,6 +1796,42 @@ impl<T: Real> Prepared<T> {
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
+        let h_d0537fdf06 = -(h_9dcd04426b);
+        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
+        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
+        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
+        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
+        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
+        let h_b267d1b159 = h_47be91c93e * ramp_length;
+        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
+        let h_a04e85ce7c = h_867a4d325d * h_aba9b8dc41;
+        let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
+        let h_fe771a16fa = h_a04e85ce7c * h_c1578ba6c4;
+        let h_1aca25bf5c = T::c(-0.06666666666666667) * h_fe771a16fa;
+        let k_0a4299c152 = h_1aca25bf5c;
+        let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
+        let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
+        let h_ea4ca24eeb = T::c(5.0) * h_b04482ee9e;
+        let h_d28828e8e5 = h_8d6f3ced14 + h_ea4ca24eeb;
+        let h_d8b1c5eb64 = h_17e1e99b4e * h_aba9b8dc41;
+        let h_1dcfe6835d = h_d28828e8e5 * h_d8b1c5eb64;
+        let h_ae8d9da7a4 = T::c(0.03333333333333333) * h_1dcfe6835d;
+        let k_0a429ac152 = h_ae8d9da7a4;
+        let h_80b540e694 = T::c(-14.0) * h_9dcd04426b;
+        let h_9c58a096bf = h_80b540e694 + h_9b8fcf6c6a;
+        let h_451bb156a5 = h_9c58a096bf * ramp_length;
+        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
+        let h_3bcfb6839d = h_451bb156a5 + h_e63c9c4f74;
+        let h_d64ad68159 = T::c(0.004761904761904762) * h_d8b1c5eb64;
+        let h_0069ab1a1a = h_3bcfb6839d * h_d64ad68159;
+        let k_0a429bc152 = h_0069ab1a1a;
         let k_0a743eb88c = support_d;
         let k_0aaae8fcf8 = h_3b3ceb8181;
         let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
@@ -1651,8 +1851,14 @@ impl<T: Real> Prepared<T> {
         let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
         let h_743bc58505 = h_2d571e0cfe * h_50ff316469;
         let k_0aaaeffcf8 = h_743bc58505;
+        let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
+        let h_ccc2684b0f = h_3b6981f882 + h_3e74a6246f;
+        let h_084b96851c = h_aba9b8dc41 * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
+        let h_64df4df2b9 = h_ccc2684b0f * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_64df4df2b9;
         let h_1f16b2fed8 = T::c(4.0) * h_9ffefc4aa0;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
@@ -1660,16 +1866,16 @@ impl<T: Real> Prepared<T> {
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_897236d9a4 = h_1f16b2fed8 * h_8848f41800 * h_f8cff2ec95;
         let k_0c0f4a8fa2 = h_897236d9a4;
-        let h_e739a54e3f = h_312d9added * h_da8628fa83;
-        let k_0c14d04b3b = h_e739a54e3f;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
+        let h_c5afb3034a = T::c(-6.0) * h_980aed90a6;
+        let k_0c14d04b3b = h_c5afb3034a;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
         let h_e295471e08 = T::c(3.0) * gravity;
         let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
-        let h_b89a811aad = h_1cac83880d + h_ebd8097590;
-        let h_213c026d14 = T::c(-0.16666666666666666) * h_b2fb01256c * h_b89a811aad;
-        let k_0c1768a99f = h_213c026d14;
-        let k_0c7d854371 = h_166bd16580;
+        let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
+        let h_f3b242ef10 = T::c(-0.16666666666666666) * h_b2fb01256c * h_d1652fcb2e;
+        let k_0c1768a99f = h_f3b242ef10;
+        let k_0c7d854371 = h_5251ce86ba;
         let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
         let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
         let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
@@ -1700,8 +1906,8 @@ impl<T: Real> Prepared<T> {
         let k_0cdeaa9358 = h_c6164e632f;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
-        let h_07988d776a = h_6116794c7e * pivot_z;
-        let k_0eb6799831 = h_07988d776a;
+        let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
+        let k_0eb6799831 = h_4927dce37d;
         let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
         let k_0f088dee7d = h_42160b0de1;
@@ -1725,31 +1931,51 @@ impl<T: Real> Prepared<T> {
         let k_0f111fe242 = h_59c54a3f5f;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
-        let h_a78c525189 = -(pivot_x);
-        let h_06ce18c71f = h_6116794c7e * h_a78c525189;
+        let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
         let h_129669949c = T::c(3.0) * pivot_x;
         let h_d0a5de9b47 = h_129669949c * h_b04482ee9e;
-        let h_31df8b4f21 = h_06ce18c71f + h_d0a5de9b47;
-        let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
-        let h_1fa89cd628 = h_31df8b4f21 * h_85f032b2d2;
-        let k_0f83689d96 = h_1fa89cd628;
+        let h_89e613965b = pivot_x * ramp_mass_per_length;
+        let h_f2c8f51f12 = h_66fb5c79bb * h_89e613965b;
+        let h_ab5215f45d = h_d0a5de9b47 + h_f2c8f51f12;
+        let h_4280665215 = h_85f032b2d2 * h_ab5215f45d;
+        let k_0f83689d96 = h_4280665215;
+        let h_6344bbbf37 = T::c(0.004761904761904762) * h_aba9b8dc41;
+        let h_d196bb87a4 = h_544aa7e4c7 * h_6344bbbf37;
+        let k_0f91709310 = h_d196bb87a4;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
+        let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
+        let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
+        let h_2bba8006ff = h_9ffefc4aa0 * h_aba9b8dc41;
+        let h_c8789e46c4 = h_18bdeb0a42 * h_2bba8006ff;
+        let h_9a66ca9b61 = T::c(-0.009523809523809525) * h_c8789e46c4;
+        let k_0f91739310 = h_9a66ca9b61;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_3b84f8bdb3 = T::c(-0.016666666666666666) * h_2d68f0464a;
         let k_0febb2a049 = h_3b84f8bdb3;
-        let k_10180218d2 = h_906f4879ce;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_0dd9818383 = h_5b80f0e186 * pivot_x;
+        let h_45b443cda4 = T::c(2.0) * pivot_x;
+        let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
+        let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
+        let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_7ace489767;
+        let k_10180218d2 = h_fa8c1fda8b;
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
-        let h_e56ff62547 = T::c(0.08333333333333333) * h_ddcf003309;
-        let k_125ed53565 = h_e56ff62547;
+        let h_426a39f04c = T::c(0.08333333333333333) * h_554b6b84cf;
+        let k_125ed53565 = h_426a39f04c;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_163daefc3b = h_0790dfbda5 * h_85f032b2d2 * h_bb9fa26f7c;
-        let k_12d7460700 = h_163daefc3b;
+        let h_b37449ca80 = h_0790dfbda5 * h_bb9fa26f7c;
+        let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
+        let k_12d7460700 = h_297b7aeb3b;
         let h_8918125f3c = T::c(-0.016666666666666666) * ramp_length;
         let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
@@ -1758,7 +1984,6 @@ impl<T: Real> Prepared<T> {
         let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
         let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
-        let h_d0537fdf06 = -(h_9dcd04426b);
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
@@ -1769,25 +1994,16 @@ impl<T: Real> Prepared<T> {
         let h_17699b4622 = h_9dcd04426b + h_deedda7570;
         let h_3e98f19761 = h_17699b4622 * h_8918125f3c;
         let k_12d74b0700 = h_3e98f19761;
-        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
-        let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
-        let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
-        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
-        let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
         let h_4f998bcb15 = h_18bdeb0a42 * h_9ffefc4aa0;
         let h_c19c48c54a = T::c(0.002380952380952381) * h_4f998bcb15;
         let k_12f4a4a41b = h_c19c48c54a;
-        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
-        let h_a4d1a10909 = -(h_6116794c7e);
-        let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
         let h_04b0929b30 = h_3bd3b66b4b * h_adf94cd3c4;
         let h_3982b8df8e = h_04b0929b30 * h_e48946fd32;
         let k_137c933399 = h_3982b8df8e;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
         let h_a140bdf107 = h_4474594de3 * h_c0a22ca4b2 * h_c1578ba6c4;
         let k_137c953399 = h_a140bdf107;
         let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
@@ -1796,24 +2012,24 @@ impl<T: Real> Prepared<T> {
         let h_e41d0932d8 = h_d3b07c2212 * h_d58cf51b29;
         let h_7784905b48 = T::c(2.0) * h_e41d0932d8;
         let k_137c963399 = h_7784905b48;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
         let h_97fe3ca776 = h_5175444006 * h_7a402b5b5c;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
+        let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
+        let h_306ae6642b = h_7c9a6c7d9e * ramp_length;
+        let h_747283c7aa = -(h_5259e7fcd5);
+        let h_52aa9dca74 = h_306ae6642b + h_747283c7aa;
+        let h_2891fd1ab3 = h_52aa9dca74 * ramp_length;
         let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
         let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
-        let h_747283c7aa = -(h_5259e7fcd5);
-        let h_fa37762ffa = h_1cac83880d + h_ecd7c777b2;
-        let h_fb4e027d3d = h_fa37762ffa * ramp_length;
-        let h_ec0a8a2842 = h_747283c7aa + h_fb4e027d3d;
-        let h_fde01cd8aa = h_ec0a8a2842 * ramp_length;
-        let h_c14b81d9ff = h_3b264f63c1 + h_fde01cd8aa;
-        let h_3e43ce9779 = h_c14b81d9ff * ramp_length;
-        let h_0f510866f2 = h_1229d30772 + h_3e43ce9779;
-        let h_3e403985fa = h_0f510866f2 * h_d3b07c2212;
-        let h_1b4cd688e7 = T::c(0.016666666666666666) * h_3e403985fa;
-        let k_13bc58a2d2 = h_1b4cd688e7;
+        let h_989e75db9b = h_2891fd1ab3 + h_3b264f63c1;
+        let h_51a00c1ae2 = h_989e75db9b * ramp_length;
+        let h_996f631fea = h_1229d30772 + h_51a00c1ae2;
+        let h_49732751c4 = h_996f631fea * h_d3b07c2212;
+        let h_6204c7d607 = T::c(0.016666666666666666) * h_49732751c4;
+        let k_13bc58a2d2 = h_6204c7d607;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
+        let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
         let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
@@ -1835,38 +2051,38 @@ impl<T: Real> Prepared<T> {
         let k_152651c4a9 = h_be0f165ca9;
         let h_002ca46d64 = h_02e55d5bc1 * h_41dd8d5c20;
         let k_152656c4a9 = h_002ca46d64;
-        let h_54bc01456c = T::c(0.5) * h_f31b3b32e6;
+        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
         let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
         let h_21e884bf55 = h_6a512a8187 * h_9826bfc815;
-        let h_c207b222bf = T::c(-1.3333333333333333) * h_21e884bf55;
-        let h_598315cc90 = h_54bc01456c + h_c207b222bf;
-        let h_5bd2098075 = h_598315cc90 * h_9dcd04426b;
-        let h_26ff7ec6c9 = T::c(-0.2) * h_f31b3b32e6;
+        let h_bd8c6be37d = T::c(0.5) * h_21e884bf55;
+        let h_c26d0a2fa7 = h_82e059cd1e + h_bd8c6be37d;
+        let h_001fdea240 = h_b04482ee9e * h_c26d0a2fa7;
+        let h_1c204a3193 = T::c(-0.2) * h_2318376db4;
         let h_98b6e4c957 = T::c(1.5) * h_21e884bf55;
-        let h_9874b42610 = h_26ff7ec6c9 + h_98b6e4c957;
-        let h_af2a90c491 = h_9874b42610 * ramp_mass_per_length;
+        let h_25220132e6 = h_1c204a3193 + h_98b6e4c957;
+        let h_2eeed67658 = h_25220132e6 * ramp_mass_per_length;
         let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
-        let h_19e74caf9d = T::c(0.16666666666666666) * h_2e533ffd02 * h_6a512a8187;
+        let h_44a15c3003 = h_2e533ffd02 * h_8293b6b4eb;
         let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
         let h_606b6bb700 = T::c(-0.8) * h_6a512a8187 * h_740cae9db3;
-        let h_4980ba5fd2 = h_19e74caf9d + h_606b6bb700;
-        let h_d5f8867b5a = h_4980ba5fd2 * ramp_length;
-        let h_a116147a8d = h_af2a90c491 + h_d5f8867b5a;
-        let h_f9d6fc47c8 = h_a116147a8d * ramp_length;
-        let h_472edbd687 = h_5bd2098075 + h_f9d6fc47c8;
-        let h_659c399229 = h_472edbd687 * ramp_length;
-        let h_91541b7bdb = T::c(-0.3333333333333333) * h_f31b3b32e6;
-        let h_bd8c6be37d = T::c(0.5) * h_21e884bf55;
-        let h_bef7d956f6 = h_91541b7bdb + h_bd8c6be37d;
-        let h_cbe0a932f7 = h_b04482ee9e * h_bef7d956f6;
-        let h_f6708aed02 = h_659c399229 + h_cbe0a932f7;
-        let h_7851a1eb91 = h_f6708aed02 * ramp_length;
+        let h_fe2f56ebdc = h_44a15c3003 + h_606b6bb700;
+        let h_de7943f6fc = h_fe2f56ebdc * ramp_length;
+        let h_3bf6fa8692 = h_2eeed67658 + h_de7943f6fc;
+        let h_57cae1ba5e = h_3bf6fa8692 * ramp_length;
+        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
+        let h_c207b222bf = T::c(-1.3333333333333333) * h_21e884bf55;
+        let h_a73a78bd72 = h_6f72b0dcec + h_c207b222bf;
+        let h_cb9c3fd7d2 = h_9dcd04426b * h_a73a78bd72;
+        let h_afcc49f6d3 = h_57cae1ba5e + h_cb9c3fd7d2;
+        let h_2e274aa500 = h_afcc49f6d3 * ramp_length;
+        let h_9cea2c22cd = h_001fdea240 + h_2e274aa500;
+        let h_29f3aa92ee = h_9cea2c22cd * ramp_length;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
         let h_ab1c5e9c00 = T::c(-0.03333333333333333) * h_50ff316469 * h_5c40cb00c0
             * h_c538eca1d5;
-        let h_647a5bc190 = h_7851a1eb91 + h_ab1c5e9c00;
-        let k_15331ea9c7 = h_647a5bc190;
+        let h_9532fa710b = h_29f3aa92ee + h_ab1c5e9c00;
+        let k_15331ea9c7 = h_9532fa710b;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
         let h_ced7b55893 = T::c(3.0) * h_35043c5da3;
@@ -1890,9 +2106,7 @@ impl<T: Real> Prepared<T> {
         let h_a86135c5da = h_5175444006 * ramp_support;
         let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
         let h_5c4d16c7cb = T::c(4.0) * h_815b3cd6b2;
-        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
         let h_39be5f2a0c = T::c(-6.0) * h_651ec603d0;
-        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
         let h_2f566b1c4c = T::c(-16.0) * h_29f88c6087;
         let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
         let h_0caff14b1c = T::c(-4.0) * h_1fee1cc90a;
@@ -1909,21 +2123,20 @@ impl<T: Real> Prepared<T> {
         let h_a9383bb7bf = h_ade87045f2 * h_d3b07c2212;
         let h_9ffe4d7c86 = T::c(0.002380952380952381) * h_a9383bb7bf;
         let k_15ff8ead59 = h_9ffe4d7c86;
-        let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
-        let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
-        let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
-        let h_ea4ca24eeb = T::c(5.0) * h_b04482ee9e;
-        let h_d28828e8e5 = h_8d6f3ced14 + h_ea4ca24eeb;
-        let h_a8863a77ea = h_7e8987e6a7 * h_d28828e8e5;
-        let k_15ff8fad59 = h_a8863a77ea;
+        let h_136c0b9d52 = h_17e1e99b4e * h_d28828e8e5;
+        let h_88e7f20072 = T::c(0.016666666666666666) * h_136c0b9d52;
+        let k_15ff8fad59 = h_88e7f20072;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
+        let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
+        let h_f220a6a22b = h_55e9c689fb * h_7d0bb9e9bf;
+        let k_166ccb116c = h_f220a6a22b;
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
-        let h_e61137f962 = h_6116794c7e * h_a7932e5189;
-        let h_a84415d2f9 = h_cb787df1b4 + h_e61137f962;
-        let h_078da71367 = h_17e1e99b4e * h_a84415d2f9;
-        let h_927bb42db7 = T::c(0.08333333333333333) * h_078da71367;
-        let k_16c39d90ad = h_927bb42db7;
+        let h_d07418974a = h_475b0c0bd9 * h_66fb5c79bb;
+        let h_15461ddcb2 = h_cb787df1b4 + h_d07418974a;
+        let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
+        let h_e2d798002a = h_15461ddcb2 * h_fd98ba20ee;
+        let k_16c39d90ad = h_e2d798002a;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_15ed1c4874 = T::c(-4.0) * h_9ce569e666;
         let k_19e2f34dbb = h_15ed1c4874;
@@ -1931,6 +2144,8 @@ impl<T: Real> Prepared<T> {
         let h_e63f5de55d = h_17e1e99b4e * h_adf94cd3c4;
         let h_f666656f3d = h_1266cc0bdc * h_e63f5de55d;
         let k_19e2f44dbb = h_f666656f3d;
+        let h_1789bd1dc5 = T::c(-0.004761904761904762) * h_c8789e46c4;
+        let k_1a3a8d2f54 = h_1789bd1dc5;
         let h_96151031af = T::c(-2.0) * h_29f88c6087;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
@@ -1947,61 +2162,79 @@ impl<T: Real> Prepared<T> {
         let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
+        let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
+        let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
+        let k_1c12009700 = h_9fa2d313e1;
         let h_80c0698e3f = T::c(0.03333333333333333) * h_2ef581105c;
         let k_1cdaddf1cc = h_80c0698e3f;
+        let k_1d29680ebb = h_0069ab1a1a;
         let h_de6b709ca0 = T::c(0.016666666666666666) * h_2d68f0464a;
         let k_1d769e6ee9 = h_de6b709ca0;
+        let h_f333e14148 = T::c(-2.0) * pivot_x;
+        let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
         let h_dfa985b171 = h_129669949c * h_9dcd04426b;
-        let h_fa6191b249 = T::c(-2.0) * h_64a3138809;
-        let h_058b8164b2 = h_dfa985b171 + h_fa6191b249;
-        let h_447577f0a5 = h_058b8164b2 * h_b2fb01256c;
-        let h_31e9f26943 = T::c(-0.3333333333333333) * h_447577f0a5;
-        let k_1d9296dc30 = h_31e9f26943;
-        let h_816769d790 = h_1fee1cc90a * h_a78c525189;
-        let h_d3539a9b7f = h_04ea829e61 * pivot_x;
-        let h_9e356df843 = h_816769d790 + h_d3539a9b7f;
-        let h_970dcd2629 = T::c(0.08333333333333333) * h_9e356df843;
-        let k_1e7a34baed = h_970dcd2629;
+        let h_5cdbed7605 = h_10f37c7326 + h_dfa985b171;
+        let h_e821230757 = h_5cdbed7605 * h_b2fb01256c;
+        let h_f88ff4d934 = T::c(-0.3333333333333333) * h_e821230757;
+        let k_1d9296dc30 = h_f88ff4d934;
+        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
+        let k_1de5bd8b0b = h_69ca79d154;
+        let k_1e068ca366 = h_d196bb87a4;
+        let h_1c7197b2a9 = h_45b443cda4 * h_9dcd04426b;
+        let h_b3ef3eca62 = -(h_64a3138809);
+        let h_edf15729da = h_1c7197b2a9 + h_b3ef3eca62;
+        let h_6b3795c438 = T::c(0.08333333333333333) * h_edf15729da;
+        let k_1e7a34baed = h_6b3795c438;
         let k_1eec231cb0 = h_3b3ceb8181;
-        let h_1489964a7a = T::c(-0.016666666666666666) * h_41dd8d5c20 * h_66c818c177;
-        let k_1f941fe7ed = h_1489964a7a;
-        let h_0ca49569f6 = T::c(0.5) * h_fb99ddbe5c;
-        let k_20166b1629 = h_0ca49569f6;
+        let k_1f53dec66a = h_7b40b2fdf4;
+        let h_9bb1f50d3b = T::c(-0.016666666666666666) * h_17e1e99b4e;
+        let h_47da5613d7 = h_9bb1f50d3b * h_a32bb48755;
+        let k_1f941fe7ed = h_47da5613d7;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let k_20166b1629 = h_aa3c533991;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
         let k_203b69e24c = h_075c81b6e7;
-        let h_cd35d69cb8 = T::c(0.004761904761904762) * h_996522c31c;
-        let k_205032b956 = h_cd35d69cb8;
+        let h_dc5968d607 = T::c(0.004761904761904762) * h_1c7909d9f7;
+        let k_205032b956 = h_dc5968d607;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
+        let k_209fc93a34 = h_43495390f8;
+        let h_23cdfdd192 = T::c(0.009523809523809525) * h_c8789e46c4;
+        let k_209fcc3a34 = h_23cdfdd192;
         let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_cd3c155089 = cm_height * riding_mass;
         let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
         let h_334b2f8871 = gravity * h_a1b083d044;
         let k_20e0fc7ec2 = h_334b2f8871;
+        let h_7484a80747 = h_544aa7e4c7 * h_55e9c689fb;
+        let k_219666fafb = h_7484a80747;
         let h_32f1289c73 = T::c(0.016666666666666666) * h_2ef581105c;
         let k_21989fa62a = h_32f1289c73;
-        let h_8203eb11af = T::c(-0.16666666666666666) * h_40c492bd35;
-        let k_21ea066c4e = h_8203eb11af;
+        let h_9ea006049c = T::c(-0.16666666666666666) * h_9e53a6b629;
+        let k_21ea066c4e = h_9ea006049c;
         let h_10d479e91b = T::c(-0.016666666666666666) * h_64aa0f8809;
         let k_230d11a24e = h_10d479e91b;
         let k_2366015b23 = h_fed14a3e65;
         let k_24352e9bfc = h_59c54a3f5f;
         let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
         let k_244e63b195 = h_ae038bb605;
-        let k_248f64c65d = h_0ca49569f6;
-        let h_80b540e694 = T::c(-14.0) * h_9dcd04426b;
-        let h_9c58a096bf = h_80b540e694 + h_9b8fcf6c6a;
-        let h_451bb156a5 = h_9c58a096bf * ramp_length;
-        let h_3bcfb6839d = h_451bb156a5 + h_e63c9c4f74;
+        let h_9f1044fcbf = T::c(0.06666666666666667) * h_fe771a16fa;
+        let k_247db316cd = h_9f1044fcbf;
+        let h_8665c610d0 = T::c(-0.03333333333333333) * h_1dcfe6835d;
+        let k_247db416cd = h_8665c610d0;
+        let h_9e6893b11e = T::c(-0.004761904761904762) * h_d8b1c5eb64;
+        let h_e8fa7f0518 = h_3bcfb6839d * h_9e6893b11e;
+        let k_247db516cd = h_e8fa7f0518;
+        let k_248f64c65d = h_aa3c533991;
+        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
+        let k_24d5a458a3 = h_918bad83d3;
         let h_521c880bc6 = h_17e1e99b4e * h_3bcfb6839d;
         let h_293a3d6400 = T::c(0.002380952380952381) * h_521c880bc6;
         let k_2578f0947d = h_293a3d6400;
@@ -2024,7 +2257,6 @@ impl<T: Real> Prepared<T> {
         let h_1029aae41e = h_0e0a93b717 * h_9c3d7da38b;
         let h_63538d2d05 = T::c(0.002380952380952381) * h_1029aae41e;
         let k_2578f3947d = h_63538d2d05;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_7ca6f0fdd2 = h_1fee1cc90a + h_5b80f0e186;
         let h_412a4b24c8 = h_7ca6f0fdd2 * ramp_length;
         let h_13d495b529 = h_412a4b24c8 + h_432148da56;
@@ -2092,12 +2324,15 @@ impl<T: Real> Prepared<T> {
         let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
         let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
         let k_282e0e39c0 = h_5e1dd3b93c;
+        let h_bd560cfb59 = T::c(0.016666666666666666) * h_aba9b8dc41;
+        let h_7175920bbd = h_2d68f0464a * h_bd560cfb59;
+        let k_287fbe251b = h_7175920bbd;
         let k_2a86b2f597 = h_bba3033f7f;
-        let k_2a917415a4 = h_1fa89cd628;
+        let k_2a917415a4 = h_4280665215;
         let h_b642c0a625 = T::c(5.0) * h_8dbed87d34;
-        let h_637c7e9fc1 = h_1cac83880d + h_b642c0a625;
-        let h_8a702c5207 = T::c(-0.016666666666666666) * h_17e1e99b4e * h_637c7e9fc1;
-        let k_2aa0d3a6cc = h_8a702c5207;
+        let h_997635cca4 = h_95db367490 + h_b642c0a625;
+        let h_5c6b809fbf = h_997635cca4 * h_9bb1f50d3b;
+        let k_2aa0d3a6cc = h_5c6b809fbf;
         let h_7d0f1c69d2 = T::c(0.03333333333333333) * h_64a3138809;
         let k_2b4633da29 = h_7d0f1c69d2;
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
@@ -2113,8 +2348,8 @@ impl<T: Real> Prepared<T> {
         let h_a150d63f25 = h_919cbba54a * h_f344f2064c;
         let h_75d5cc3795 = T::c(-4.0) * h_a150d63f25;
         let k_2d0040d47b = h_75d5cc3795;
-        let h_aabd077868 = h_37c75d0421 * h_b89a811aad;
-        let k_2d5eb40432 = h_aabd077868;
+        let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
+        let k_2d5eb40432 = h_951a5d69bd;
         let h_6cd50b1a03 = h_1fee1cc90a * h_e295471e08;
         let h_c73a504af3 = T::c(-11.0) * h_8dbed87d34;
         let h_1b222146aa = h_6cd50b1a03 + h_c73a504af3;
@@ -2124,13 +2359,19 @@ impl<T: Real> Prepared<T> {
         let h_d5988808a1 = h_357998dddf * h_adf94cd3c4;
         let h_de2fcb0209 = T::c(0.004761904761904762) * h_d5988808a1;
         let k_2d6bc517f6 = h_de2fcb0209;
+        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
+        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
+        let k_2e16a1c829 = h_7b29504937;
+        let k_2e16a2c829 = h_9f1044fcbf;
+        let k_2e16a3c829 = h_8665c610d0;
+        let k_2e16a4c829 = h_e8fa7f0518;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_28e5f36f38 = cm_height * gravity;
         let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
         let k_2e1ca87e88 = h_47a8feae56;
         let h_b3859a9f25 = T::c(0.16666666666666666) * h_17e1e99b4e;
-        let h_044b63e788 = h_a84415d2f9 * h_b3859a9f25;
-        let k_2e621ca3fb = h_044b63e788;
+        let h_376838e911 = h_15461ddcb2 * h_b3859a9f25;
+        let k_2e621ca3fb = h_376838e911;
         let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
         let h_4cebfd342a = h_8cf0c3a677 * h_c1c5c3a5ac;
         let h_f2a4083a71 = T::c(-2.0) * h_ff46dbf589;
@@ -2139,7 +2380,6 @@ impl<T: Real> Prepared<T> {
         let k_30fd691cbb = h_a34bb39d04;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
-        let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
         let h_8c0b0fe18c = h_28e6c66b71 * ramp_length;
         let h_fec6234107 = T::c(5.0) * h_77c8e3be9f;
@@ -2149,8 +2389,14 @@ impl<T: Real> Prepared<T> {
         let h_626f89056a = T::c(0.016666666666666666) * h_96eb193993;
         let k_316c901042 = h_626f89056a;
         let k_321604639a = h_de6b709ca0;
-        let k_326402e2c8 = h_cd35d69cb8;
-        let k_328873d9ea = h_e06828c376;
+        let h_56f5ea10e2 = h_919cbba54a * h_9c3d7da38b;
+        let h_cbad3114b2 = h_56f5ea10e2 * h_9e6893b11e;
+        let k_3249e41a92 = h_cbad3114b2;
+        let h_f9e79d6df8 = h_ade87045f2 * h_d16e7331ff;
+        let h_3a1cf01648 = h_9e6893b11e * h_f9e79d6df8;
+        let k_3249e51a92 = h_3a1cf01648;
+        let k_326402e2c8 = h_dc5968d607;
+        let k_328873d9ea = h_1b40491d85;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
@@ -2169,7 +2415,15 @@ impl<T: Real> Prepared<T> {
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
         let k_33fc703f67 = support_d;
-        let k_34a5f8cbaf = h_06ce18c71f;
+        let h_59ba80fc92 = h_d64ad68159 * h_f9e79d6df8;
+        let k_3463f6698a = h_59ba80fc92;
+        let h_313da602d5 = h_3e85734f2d * h_aba9b8dc41;
+        let h_a44b44ccd4 = h_313da602d5 * h_c1578ba6c4;
+        let h_f7cd769f6f = T::c(0.009523809523809525) * h_a44b44ccd4;
+        let k_3463f7698a = h_f7cd769f6f;
+        let h_96cec234ac = h_56f5ea10e2 * h_d64ad68159;
+        let k_3463f9698a = h_96cec234ac;
+        let k_34a5f8cbaf = h_f2c8f51f12;
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
         let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
@@ -2184,6 +2438,7 @@ impl<T: Real> Prepared<T> {
         let h_a6ca2cd19d = h_2d56c17abc * ramp_length;
         let h_178ac0fcf6 = h_6fb619ae3c + h_a6ca2cd19d;
         let k_35b36fbc0b = h_178ac0fcf6;
+        let k_36c898cb29 = h_d196bb87a4;
         let k_36ddef2e2f = h_07915b0ca8;
         let k_37374b76a7 = h_91f4fcda97;
         let h_bb62b76727 = gravity * h_8cd3e604d2;
@@ -2200,9 +2455,9 @@ impl<T: Real> Prepared<T> {
         let h_1af4046f29 = h_ca15f4c999 * ramp_modulus;
         let k_3845161cbf = h_1af4046f29;
         let k_3847a33c15 = h_f0ab53e620;
-        let k_38ba9a9c8d = h_1b4cd688e7;
-        let k_38cb5ab00b = h_1b4cd688e7;
-        let k_3917cb7c3f = h_8a702c5207;
+        let k_38ba9a9c8d = h_6204c7d607;
+        let k_38cb5ab00b = h_6204c7d607;
+        let k_3917cb7c3f = h_5c6b809fbf;
         let h_919a33b4c1 = T::c(-0.03333333333333333) * h_96eb193993;
         let k_3a07797809 = h_919a33b4c1;
         let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
@@ -2216,43 +2471,54 @@ impl<T: Real> Prepared<T> {
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
         let k_3a840a77ef = h_88368562fd;
+        let k_3a87e3b09c = h_3a1cf01648;
+        let h_2e86dd6936 = T::c(-0.009523809523809525) * h_a44b44ccd4;
+        let k_3a87e4b09c = h_2e86dd6936;
+        let k_3a87e6b09c = h_cbad3114b2;
         let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
         let h_389a4ea46f = T::c(-12.0) * h_adddec3aa6;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
         let h_0d24b9cb38 = h_389a4ea46f + h_b341cf0263;
         let h_34b9e3bb6f = h_0d24b9cb38 * h_6fa570b832;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_949d4002a9 = h_75bc08d13f * h_8cf0c3a677 * h_bc73c02096;
-        let h_21d8741b2c = h_34b9e3bb6f + h_949d4002a9;
-        let h_2a93a8b4f2 = h_21d8741b2c * ramp_support;
+        let h_ef25a2f699 = T::c(6.0) * h_75bc08d13f * h_996f93a27e;
+        let h_f7af835eb7 = h_34b9e3bb6f + h_ef25a2f699;
+        let h_20965eecc9 = h_f7af835eb7 * ramp_support;
         let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
         let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
         let h_e06b65da08 = h_5a62e50026 + h_a699831094;
         let h_499392303c = h_6fa570b832 * h_e06b65da08;
-        let h_c019be9bc9 = h_2a93a8b4f2 + h_499392303c;
-        let h_b951a435ea = h_c019be9bc9 * ramp_modulus;
-        let k_3a968516d6 = h_b951a435ea;
+        let h_a9bad6207f = h_20965eecc9 + h_499392303c;
+        let h_3f45358a44 = h_a9bad6207f * ramp_modulus;
+        let k_3a968516d6 = h_3f45358a44;
         let k_3ac37454b5 = h_de2fcb0209;
+        let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
+        let h_6b1071c068 = h_589a7f8b25 * h_ab5215f45d;
+        let k_3aeea99f36 = h_6b1071c068;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
+        let h_c6b1f401ab = T::c(0.004761904761904762) * h_c8789e46c4;
+        let k_3bbf8353d6 = h_c6b1f401ab;
+        let h_34b04d60ec = T::c(-87.0) * h_97fe3ca776;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
         let h_158f952fd5 = h_278d52cc6b * h_7a402b5b5c;
-        let h_a969e109f4 = h_1cac83880d + h_88503b8400;
-        let h_e3f2bdf5bf = h_a969e109f4 * ramp_length;
-        let h_da5576b740 = h_158f952fd5 + h_e3f2bdf5bf;
-        let h_14a8f1c227 = h_da5576b740 * ramp_length;
+        let h_0187aefb7f = h_88503b8400 + h_95db367490;
+        let h_f581272b5d = h_0187aefb7f * ramp_length;
+        let h_0e85713dca = h_158f952fd5 + h_f581272b5d;
+        let h_13ddd7c51a = h_0e85713dca * ramp_length;
         let h_dc5979ec6b = T::c(69.0) * h_35043c5da3;
-        let h_a2bcd9b514 = h_14a8f1c227 + h_dc5979ec6b;
-        let h_1bc8eb05c0 = h_a2bcd9b514 * ramp_length;
-        let h_34b04d60ec = T::c(-87.0) * h_97fe3ca776;
-        let h_ea56289e0e = h_1bc8eb05c0 + h_34b04d60ec;
-        let h_82267be197 = h_ea56289e0e * ramp_length;
+        let h_ee4025eba1 = h_13ddd7c51a + h_dc5979ec6b;
+        let h_9590ee8825 = h_ee4025eba1 * ramp_length;
+        let h_39b53ad540 = h_34b04d60ec + h_9590ee8825;
+        let h_3d18ba0e8d = h_39b53ad540 * ramp_length;
         let h_83664e9b7e = T::c(30.0) * h_7a402b5b5c * h_a86135c5da;
-        let h_296f6672d6 = h_82267be197 + h_83664e9b7e;
-        let h_87ce30f214 = h_0e0a93b717 * h_296f6672d6;
-        let h_b8c1da626a = T::c(0.002380952380952381) * h_87ce30f214;
-        let k_3bc381a5fe = h_b8c1da626a;
+        let h_16f60fcdf2 = h_3d18ba0e8d + h_83664e9b7e;
+        let h_4172f5b4c5 = h_0e0a93b717 * h_16f60fcdf2;
+        let h_3a1976795e = T::c(0.002380952380952381) * h_4172f5b4c5;
+        let k_3bc381a5fe = h_3a1976795e;
         let k_3c2e64d13d = h_07915b0ca8;
+        let h_8ed4b0a887 = h_1fee1cc90a * h_dfa1a5199b;
+        let k_3c53ca43d3 = h_8ed4b0a887;
         let h_227cef19f9 = T::c(-5.0) * h_6470360c92;
         let h_f0a09bd675 = h_522de4af53 * h_f8cff2ec95;
         let h_5ae764ba3d = h_227cef19f9 + h_f0a09bd675;
@@ -2262,8 +2528,8 @@ impl<T: Real> Prepared<T> {
         let h_8d23fc7ce8 = h_50af629c46 * h_7f71cbe99c;
         let h_f71cf2a27d = T::c(1.2) * h_8d23fc7ce8;
         let k_3cb4c39c0a = h_f71cf2a27d;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
+        let k_3d8d04f017 = h_07915b0ca8;
         let h_178d45687d = T::c(-0.03333333333333333) * h_64aa0f8809;
         let k_3dec46ecdb = h_178d45687d;
         let h_685e7f182f = T::c(0.03333333333333333) * h_96eb193993;
@@ -2278,24 +2544,16 @@ impl<T: Real> Prepared<T> {
         let h_875c5289de = h_49c0a65191 + h_4a5b8ef34a;
         let h_f42c9a7285 = h_875c5289de * ramp_modulus;
         let k_3e4a3d2f16 = h_f42c9a7285;
-        let h_e061acc376 = h_5043f15532 * pivot_x;
-        let k_3feb833930 = h_e061acc376;
+        let k_3f2eb3e62c = h_8665c610d0;
+        let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
+        let k_3feb833930 = h_4fac948ad1;
         let h_952ef23a82 = T::c(-0.004761904761904762) * h_544aa7e4c7;
         let k_405638bce0 = h_952ef23a82;
         let h_9ed02cceec = T::c(-0.016666666666666666) * h_96eb193993;
         let k_405639035a = h_9ed02cceec;
         let k_40bd7814d1 = h_5361d08556;
         let k_4105c86987 = h_293a3d6400;
-        let k_4105c96987 = h_a8863a77ea;
-        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
-        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
-        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
-        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
-        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
-        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
-        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
-        let h_b267d1b159 = h_47be91c93e * ramp_length;
-        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
+        let k_4105c96987 = h_88e7f20072;
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
         let h_17b0f35230 = T::c(-0.03333333333333333) * h_f91f79db02;
         let k_4105ca6987 = h_17b0f35230;
@@ -2305,6 +2563,11 @@ impl<T: Real> Prepared<T> {
         let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let k_42f5494b8e = h_1aca25bf5c;
+        let k_42f54a4b8e = h_ae8d9da7a4;
+        let k_42f54b4b8e = h_0069ab1a1a;
+        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
+        let k_42f5504b8e = h_afdb3899f9;
         let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
@@ -2312,9 +2575,24 @@ impl<T: Real> Prepared<T> {
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
+        let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
+        let k_4619b31fe5 = h_aa8d9a0527;
+        let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
+        let k_4619b41fe5 = h_072857ccf1;
+        let h_df58037708 = T::c(0.016666666666666666) * h_1fee1cc90a;
+        let k_4619b51fe5 = h_df58037708;
+        let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
+        let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
+        let k_4619ba1fe5 = h_defaf12507;
+        let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
+        let h_79efdb7b7a = T::c(-0.5) * h_475b0c0bd9 * h_b24bae4b43;
+        let k_464cea289b = h_79efdb7b7a;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
+        let h_81863e3c45 = T::c(-0.08333333333333333) * h_aba9b8dc41;
+        let h_26e9bf9582 = h_544aa7e4c7 * h_81863e3c45;
+        let k_4782ac297b = h_26e9bf9582;
         let k_47ea8c388e = h_2e8bc669e9;
         let h_292a8bb3a8 = h_17e1e99b4e * h_75bc08d13f;
         let h_96ab2e22b8 = h_1266cc0bdc * h_292a8bb3a8;
@@ -2323,14 +2601,17 @@ impl<T: Real> Prepared<T> {
         let h_440c648ca8 = h_1bda734516 * h_d3b07c2212;
         let h_d0a3211f74 = T::c(-4.0) * h_440c648ca8;
         let k_493dfe51d1 = h_d0a3211f74;
-        let k_49a127ab43 = h_906f4879ce;
-        let k_49eb898936 = h_213c026d14;
+        let k_49a127ab43 = h_fa8c1fda8b;
+        let k_49eb898936 = h_f3b242ef10;
         let k_4b26189766 = h_ae038bb605;
-        let h_33b18c51c1 = T::c(-8.0) * h_1595cc7416 * h_919cbba54a;
+        let h_9b14e4a096 = h_8cf0c3a677 * h_919cbba54a;
+        let h_546c9eb6d5 = T::c(-8.0) * h_9b14e4a096 * ramp_damping;
         let h_7d7507904b = h_6fa570b832 * h_c1c5c3a5ac;
-        let h_7dd4960b72 = h_33b18c51c1 + h_7d7507904b;
-        let h_ffd48ddc47 = h_7dd4960b72 * ramp_modulus;
-        let k_4b52294c8c = h_ffd48ddc47;
+        let h_ee6c7d27cd = h_546c9eb6d5 + h_7d7507904b;
+        let h_4b82afa627 = h_ee6c7d27cd * ramp_modulus;
+        let k_4b52294c8c = h_4b82afa627;
+        let h_22d6a09d54 = h_1fee1cc90a * h_bd560cfb59;
+        let k_4b794e9bb9 = h_22d6a09d54;
         let h_43ec93cddf = T::c(-0.002380952380952381) * h_d5988808a1;
         let k_4bd22302f9 = h_43ec93cddf;
         let h_3ebd0d1629 = T::c(-0.0031746031746031746) * h_d5a96b82ca;
@@ -2372,10 +2653,18 @@ impl<T: Real> Prepared<T> {
         let h_2d329873b7 = T::c(4.0) * h_9ce569e666;
         let k_4eb3e42fe7 = h_2d329873b7;
         let k_4eb3e52fe7 = h_aff326395d;
-        let h_8c2ca0ad3f = T::c(-0.002380952380952381) * h_87ce30f214;
-        let k_4f762597a4 = h_8c2ca0ad3f;
-        let h_57ba37e4bb = h_058b8164b2 * h_37c75d0421;
-        let k_4f9105feed = h_57ba37e4bb;
+        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
+        let h_4d1197e311 = h_5e862e711c * h_a272403f70;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
+        let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
+        let k_4f252f3cfb = h_f45dbfd9e7;
+        let h_e085cbcc28 = T::c(-0.002380952380952381) * h_4172f5b4c5;
+        let k_4f762597a4 = h_e085cbcc28;
+        let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
+        let k_4f9105feed = h_efe7cf7d7a;
         let h_12c28778eb = h_c0a22ca4b2 * h_fec6234107;
         let h_39b9c42210 = h_522de4af53 * h_c0a22ca4b2;
         let h_d7aab8d1ae = T::c(-5.0) * h_2b062210a1;
@@ -2385,49 +2674,67 @@ impl<T: Real> Prepared<T> {
         let h_5fb9ba440a = h_1da7fe88cc * h_50af629c46;
         let h_ac66abc986 = T::c(1.2) * h_5fb9ba440a;
         let k_4fab22b1ad = h_ac66abc986;
-        let h_7f09027512 = T::c(-0.3333333333333333) * h_41c798b6b4 * h_b2fb01256c;
-        let k_50a048898c = h_7f09027512;
-        let k_516b8d4273 = h_1489964a7a;
+        let h_1188fc8dea = T::c(-0.3333333333333333) * h_dbda359092;
+        let k_50a048898c = h_1188fc8dea;
+        let k_516b8d4273 = h_47da5613d7;
         let h_28bdd967aa = gravity * h_64a3138809;
-        let h_710e70023a = gravity * h_c4de1357eb;
-        let h_d0cbb17f86 = h_28bdd967aa + h_710e70023a;
-        let k_5183c758dd = h_d0cbb17f86;
-        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
-        let h_9eb954c0ca = chassis_mass + riding_mass;
-        let h_ee531ca4ae = h_013dfdf834 + h_9eb954c0ca;
-        let h_2124ab7527 = h_ee531ca4ae + turret_mass;
-        let h_b0785486d2 = gravity * h_2124ab7527;
-        let h_a57a86acfd = h_2d68f0464a + h_b0785486d2;
-        let k_5183c858dd = h_a57a86acfd;
-        let h_9b5e1a4152 = h_85f032b2d2 * h_a84415d2f9;
-        let k_5186b7ebb5 = h_9b5e1a4152;
+        let h_fa35c63abd = h_4251014416 + h_8cf89c6b89;
+        let h_7c86d885a9 = gravity * h_fa35c63abd;
+        let h_a5a0e20ea3 = h_28bdd967aa + h_7c86d885a9;
+        let k_5183c758dd = h_a5a0e20ea3;
+        let h_1f3b511ea5 = carriage_mass + chassis_mass;
+        let h_36cb7b4bd0 = h_15baeaf1c7 + turret_mass;
+        let h_740f732f7b = h_1f3b511ea5 + h_36cb7b4bd0;
+        let h_68952c6b24 = h_740f732f7b + riding_mass;
+        let h_574a40f039 = gravity * h_68952c6b24;
+        let h_d5bf84c50f = h_2d68f0464a + h_574a40f039;
+        let k_5183c858dd = h_d5bf84c50f;
+        let h_4aa70c64fd = h_15461ddcb2 * h_85f032b2d2;
+        let k_5186b7ebb5 = h_4aa70c64fd;
+        let k_51d602a284 = h_3a1cf01648;
+        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
+        let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
+        let h_a449c209b9 = h_0de07d8383 + h_99358b28ec;
+        let h_117249cd2e = h_a449c209b9 * h_fe6ec723d9;
+        let k_51f9d5c017 = h_117249cd2e;
         let k_527959376f = h_293a3d6400;
-        let k_52795a376f = h_a8863a77ea;
+        let k_52795a376f = h_88e7f20072;
         let k_52795b376f = h_17b0f35230;
         let k_53af721c0f = h_5361d08556;
         let k_53cfebd969 = h_8cf89c6b89;
+        let h_4b5c8120a2 = h_589a7f8b25 * h_f89e6fc9b3;
+        let k_54f7120ff7 = h_4b5c8120a2;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
-        let k_55818fb105 = h_57ba37e4bb;
+        let k_55818fb105 = h_efe7cf7d7a;
         let k_560dade499 = h_293a3d6400;
-        let k_560daee499 = h_a8863a77ea;
+        let k_560daee499 = h_88e7f20072;
         let k_560dafe499 = h_17b0f35230;
         let k_562922dd78 = h_ccbed13ec8;
         let k_56da3c9c18 = h_075c81b6e7;
         let h_5e89992dd3 = T::c(2.0) * h_1ff7ca02e4;
         let k_56f351b1b1 = h_5e89992dd3;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
+        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
+        let k_57bea0ee12 = h_f699da74f9;
         let h_93ba579e5f = T::c(-0.016666666666666666) * h_2e31ea0b4b;
         let k_580851470b = h_93ba579e5f;
         let h_483cbd6584 = T::c(0.03333333333333333) * h_64aa0f8809;
         let k_583ab465ed = h_483cbd6584;
         let k_58a17207a1 = h_ccbed13ec8;
         let k_58bf854d3f = h_07915b0ca8;
+        let h_0c4e4e8313 = h_13d495b529 * h_2bba8006ff;
+        let h_d1570b8c9d = T::c(0.0015873015873015873) * h_0c4e4e8313;
+        let k_59487ce716 = h_d1570b8c9d;
         let k_5a4caae0f8 = h_4d007922bb;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
-        let k_5b05ba6a2c = h_bb75f7d7a1;
-        let k_5bca342ef8 = h_213c026d14;
+        let h_091703fc98 = gravity * h_1a3d66ffaa;
+        let k_5b05ba6a2c = h_091703fc98;
+        let k_5bca342ef8 = h_f3b242ef10;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c50629770 = h_5e89992dd3;
         let k_5c6da26916 = h_be0f165ca9;
@@ -2443,27 +2750,31 @@ impl<T: Real> Prepared<T> {
         let k_5d421ed49e = h_8db88c7075;
         let k_5e528ba0e1 = h_4558e3704c;
         let k_5e656c378b = h_07915b0ca8;
-        let k_5e6fb11a00 = h_b8c1da626a;
+        let k_5e6fb11a00 = h_3a1976795e;
         let k_5edd6c1434 = h_93ba579e5f;
         let h_8448303fbf = h_355d873e4c * h_faf0ccf8c8;
         let k_5f2274b1b5 = h_8448303fbf;
         let k_5f4aa876e5 = h_0ae4fcfdac;
-        let k_5f955aeb1f = h_e56ff62547;
+        let k_5f955aeb1f = h_426a39f04c;
+        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
+        let k_5ff5010676 = h_8aefc886e9;
+        let h_24b1f7082b = -(h_812ea82cd7);
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
-        let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
-        let k_6028825eb1 = h_91dc6af96d;
-        let k_60b17fa53c = h_970dcd2629;
-        let k_60e5ca7a14 = h_8203eb11af;
-        let h_5e54fd51ef = h_e740014ceb + h_f30ac2cb40;
-        let h_2a343d268d = T::c(0.08333333333333333) * h_17e1e99b4e * h_5e54fd51ef;
-        let k_61a63ffe87 = h_2a343d268d;
+        let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
+        let k_6028825eb1 = h_1dbcc7aeef;
+        let k_60b17fa53c = h_6b3795c438;
+        let k_60e5ca7a14 = h_9ea006049c;
+        let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
+        let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
+        let k_61a63ffe87 = h_c53a5efe87;
         let k_61d38f1426 = h_0f15556330;
-        let h_df9dcf5d1c = T::c(0.3333333333333333) * h_447577f0a5;
-        let k_62028b53d4 = h_df9dcf5d1c;
+        let h_7d67c645b3 = T::c(0.3333333333333333) * h_e821230757;
+        let k_62028b53d4 = h_7d67c645b3;
         let k_624e54aa62 = h_293a3d6400;
-        let k_624e55aa62 = h_a8863a77ea;
+        let k_624e55aa62 = h_88e7f20072;
         let k_624e56aa62 = h_17b0f35230;
+        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
+        let k_631e5a0302 = h_600299e788;
         let k_633233f381 = h_06cf6afc9a;
         let k_633235f381 = h_0eefd52f94;
         let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
@@ -2471,15 +2782,13 @@ impl<T: Real> Prepared<T> {
         let k_633236f381 = h_1c7fca54f3;
         let h_f970ca2fbf = T::c(-2.4) * h_5fb9ba440a;
         let k_633238f381 = h_f970ca2fbf;
-        let k_6343686146 = h_906f4879ce;
-        let k_6359dcd9f7 = h_57ba37e4bb;
+        let k_6343686146 = h_fa8c1fda8b;
+        let k_6359dcd9f7 = h_efe7cf7d7a;
         let k_63a6059774 = h_8448303fbf;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_63e509ca0c = h_4f821bc036;
-        let k_63fd01cd5e = h_1b4cd688e7;
+        let k_63fd01cd5e = h_6204c7d607;
         let k_6431512996 = h_10d479e91b;
-        let h_6dced4dc0d = h_637c7e9fc1 * h_7e8987e6a7;
-        let k_6472e3e397 = h_6dced4dc0d;
+        let h_4acff7c92e = h_7e8987e6a7 * h_997635cca4;
+        let k_6472e3e397 = h_4acff7c92e;
         let k_64bf1f8d5f = h_2e8bc669e9;
         let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
         let h_6067c7cc02 = T::c(72.0) * h_edcf68b115;
@@ -2498,12 +2807,12 @@ impl<T: Real> Prepared<T> {
         let k_64ded30da2 = h_00b4570538;
         let k_64ded40da2 = h_743bc58505;
         let k_64ded50da2 = h_3b3ceb8181;
-        let k_6540907dce = h_91dc6af96d;
-        let k_65bcc7a525 = h_57ba37e4bb;
-        let k_65de8cc44d = h_1fa89cd628;
+        let k_6540907dce = h_1dbcc7aeef;
+        let k_65bcc7a525 = h_efe7cf7d7a;
+        let k_65de8cc44d = h_4280665215;
         let h_bd1f7c3c32 = T::c(-0.03333333333333333) * h_2ef581105c;
         let k_6640df3c58 = h_bd1f7c3c32;
-        let k_672b28d3ba = h_266a7307c7;
+        let k_672b28d3ba = h_5d40f640d4;
         let k_6736d69731 = h_3b3ceb8181;
         let h_26f684d55f = T::c(2.0) * h_1fe61274c2;
         let h_d566645aa3 = h_26f684d55f + h_2b062210a1;
@@ -2520,34 +2829,69 @@ impl<T: Real> Prepared<T> {
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
         let k_691422cc40 = h_3982b8df8e;
-        let h_8072e0983b = T::c(-0.16666666666666666) * h_9e356df843;
-        let k_69ac69f511 = h_8072e0983b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
+        let h_27108d7381 = h_37767c58ea * ramp_length;
+        let h_fcc8e4ecbd = h_27108d7381 + h_6e3c7a29f3;
+        let h_80065fdb32 = h_bd560cfb59 * h_fcc8e4ecbd;
+        let k_6928c878f8 = h_80065fdb32;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_ff12587311 = T::c(0.016666666666666666) * h_084b96851c * h_2410d47faf;
+        let k_6928c978f8 = h_ff12587311;
+        let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
+        let k_6928cd78f8 = h_5fd51aeaa6;
+        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
+        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
+        let h_259c9bd437 = h_62638cbbdb * ramp_length;
+        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
+        let h_4e8b3b5607 = h_084b96851c * h_5dd2bb53b6 * h_fd98ba20ee;
+        let k_6928ce78f8 = h_4e8b3b5607;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_33dcae4e75 = h_a24b98287a * ramp_length;
+        let h_a4f6163f93 = T::c(-6.0) * h_b04482ee9e;
+        let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
+        let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
+        let h_b34751a395 = h_68b8bf0757 + h_f2dcd0c209;
+        let h_bb492bcc7a = T::c(-0.016666666666666666) * h_d8b1c5eb64;
+        let h_d418afe3c6 = h_b34751a395 * h_bb492bcc7a;
+        let k_6928cf78f8 = h_d418afe3c6;
+        let h_13ae530c57 = T::c(-0.16666666666666666) * h_edf15729da;
+        let k_69ac69f511 = h_13ae530c57;
         let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6ad6239f71 = h_b6fd064d9b;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_b58b88c0eb = -(h_c57cd3ecdd);
         let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
         let k_6ad68f5eb8 = h_a6ae022208;
-        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
-        let k_6b01cee5fc = h_918bad83d3;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
+        let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
+        let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
+        let h_ce10146329 = h_119153e2dd * ramp_length;
+        let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
+        let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
+        let k_6b3b72027e = h_13bd65433e;
         let h_3b4a62b34d = h_a49b7392de * h_adddec3aa6;
-        let h_6c15ef69c1 = h_3b4a62b34d + h_949d4002a9;
-        let h_ba49ae1452 = h_6c15ef69c1 * ramp_support;
-        let h_0dcaa6caf7 = h_499392303c + h_ba49ae1452;
-        let h_817cebb5b5 = h_0dcaa6caf7 * ramp_modulus;
-        let k_6ba29d0cb2 = h_817cebb5b5;
-        let k_6ba99c3cee = h_e06828c376;
-        let k_6d608cfb59 = h_aabd077868;
-        let k_6dd3d8ea30 = h_1fa89cd628;
+        let h_484449b342 = h_3b4a62b34d + h_ef25a2f699;
+        let h_f6c419b5a7 = h_484449b342 * ramp_support;
+        let h_12f27d9a41 = h_499392303c + h_f6c419b5a7;
+        let h_f932dd85ff = h_12f27d9a41 * ramp_modulus;
+        let k_6ba29d0cb2 = h_f932dd85ff;
+        let k_6ba99c3cee = h_1b40491d85;
+        let k_6d608cfb59 = h_951a5d69bd;
+        let k_6dd3d8ea30 = h_4280665215;
         let k_6e6828019d = h_43bde59b47;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
-        let h_08414dddcc = T::c(-0.016666666666666666) * h_3e403985fa;
-        let k_6ee3ae054d = h_08414dddcc;
+        let h_bb97267451 = T::c(-0.016666666666666666) * h_49732751c4;
+        let k_6ee3ae054d = h_bb97267451;
         let k_6fd08d6409 = h_3982b8df8e;
         let k_6fd08e6409 = h_7784905b48;
         let k_6fd08f6409 = h_a140bdf107;
-        let k_6fe0e2cbc9 = h_1fa89cd628;
+        let k_6fe0e2cbc9 = h_4280665215;
         let k_70e65bedaa = h_63538d2d05;
         let k_70e65eedaa = h_9ffe4d7c86;
         let h_e2fb1300d7 = T::c(4.0) * h_2b062210a1;
@@ -2564,16 +2908,20 @@ impl<T: Real> Prepared<T> {
         let k_71d45bf691 = h_52587ff3c9;
         let k_71d45ef691 = h_3b3ceb8181;
         let k_7209ef9df8 = h_9e9cdcf53b;
-        let h_c351d7fa59 = h_43bde59b47 * pivot_x;
-        let k_726c3dafea = h_c351d7fa59;
+        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
+        let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
+        let k_726c3dafea = h_e48d826f7f;
         let k_726ea85237 = h_eeff3ee8e5;
+        let k_72b5cbfdd1 = h_1aca25bf5c;
         let k_7378362581 = h_9ed02cceec;
         let k_73b7f92bd5 = h_2e8bc669e9;
-        let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
-        let k_745805888e = h_d2f4a37bc3;
-        let k_75d2ac732b = h_b8c1da626a;
+        let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
+        let k_745805888e = h_66bb09a098;
+        let k_75d2ac732b = h_3a1976795e;
         let h_9e77c3aef0 = T::c(-0.016666666666666666) * h_64a3138809;
         let k_75dc4cd170 = h_9e77c3aef0;
+        let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
+        let k_7623f2db45 = h_5c9a2d12c3;
         let h_ae22f774f9 = h_04b0929b30 * h_2d571e0cfe;
         let k_766bd36bab = h_ae22f774f9;
         let h_8e1d066c18 = T::c(4.0) * h_919cbba54a * h_d58cf51b29;
@@ -2605,10 +2953,14 @@ impl<T: Real> Prepared<T> {
         let h_5738f990b6 = T::c(0.004761904761904762) * h_544aa7e4c7;
         let k_786c51beee = h_5738f990b6;
         let k_78ec0ac5dd = h_fed14a3e65;
-        let k_7942dfe173 = h_08414dddcc;
+        let k_7942dfe173 = h_bb97267451;
+        let h_02ce06de92 = T::c(6.0) * h_980aed90a6;
+        let k_799debf4b0 = h_02ce06de92;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
         let k_7a69981450 = h_93ba579e5f;
+        let h_7916895c69 = T::c(-0.0031746031746031746) * h_0c4e4e8313;
+        let k_7a96f4e10b = h_7916895c69;
         let h_f1d0748251 = T::c(4.0) * h_440c648ca8;
         let k_7abc2e1c3b = h_f1d0748251;
         let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
@@ -2623,16 +2975,20 @@ impl<T: Real> Prepared<T> {
         let k_7b95632626 = h_3a06a777b5;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
         let k_7b95682626 = h_aa62610c86;
-        let k_7b9faf94cc = h_b8c1da626a;
+        let k_7b9faf94cc = h_3a1976795e;
         let k_7be4bf5857 = h_7b40b2fdf4;
         let k_7bfce608ee = h_f666656f3d;
         let k_7bfce908ee = h_15ed1c4874;
         let k_7ceb284ab0 = h_685e7f182f;
-        let k_7d3446143a = h_8a702c5207;
+        let k_7d3446143a = h_5c6b809fbf;
         let h_da9c1f76bb = h_39b9c42210 + h_7c48009786;
         let h_e5d8a4cfcc = T::c(6.0) * h_919cbba54a * h_da9c1f76bb;
         let k_7d36761c3b = h_e5d8a4cfcc;
         let k_7d36791c3b = h_4604118f2b;
+        let h_57d3494f77 = h_554b6b84cf * h_81863e3c45;
+        let k_7ea0fabdfd = h_57d3494f77;
+        let h_99582c5417 = h_55e9c689fb * h_edf15729da;
+        let k_7f56793d0d = h_99582c5417;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
@@ -2640,7 +2996,10 @@ impl<T: Real> Prepared<T> {
         let k_7f74213e67 = h_de7834afa7;
         let k_7f74223e67 = h_794afb0764;
         let k_7f74233e67 = h_557d1a4f1d;
-        let k_7fbd6549d3 = h_9b5e1a4152;
+        let k_7fbd6549d3 = h_4aa70c64fd;
+        let k_80af7adf26 = h_43495390f8;
+        let h_6034d232db = h_559b76efcd * h_8e029e45ee;
+        let k_81b128f6dc = h_6034d232db;
         let k_81ffff7ddf = h_a6ae022208;
         let h_ec0d18d32b = T::c(-4.0) * h_c2258727ec * h_f8cff2ec95;
         let k_83347cd0ab = h_ec0d18d32b;
@@ -2653,14 +3012,26 @@ impl<T: Real> Prepared<T> {
         let h_44101bc23a = h_21b536a3ca * turret_x;
         let k_837080fca4 = h_44101bc23a;
         let k_83aebaf72f = h_43bde59b47;
-        let h_e3f18aec68 = T::c(0.16666666666666666) * h_ddcf003309;
-        let k_83e8d07b3a = h_e3f18aec68;
+        let h_3f96888503 = T::c(0.16666666666666666) * h_554b6b84cf;
+        let k_83e8d07b3a = h_3f96888503;
+        let h_400b00ee95 = h_8cf89c6b89 * h_a272403f70;
+        let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
+        let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
+        let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
+        let h_32333ec3bb = h_400b00ee95 + h_5804fcc1a5;
+        let h_cc766688fb = h_32333ec3bb * h_35f8ad207f;
+        let k_8511a718c4 = h_cc766688fb;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_b1ce24d126 = h_a272403f70 * riding_mass;
+        let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
+        let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
+        let k_85135d18da = h_f3d51e4c64;
         let h_9c1ee0a825 = T::c(-0.004761904761904762) * h_9dcd04426b;
         let h_ec3e13eb50 = T::c(0.002380952380952381) * h_1fee1cc90a;
         let h_a5e9bc5790 = h_9c1ee0a825 + h_ec3e13eb50;
         let k_85297f6c7a = h_a5e9bc5790;
-        let k_853aa87b41 = h_8c2ca0ad3f;
-        let k_85a77af39c = h_166bd16580;
+        let k_853aa87b41 = h_e085cbcc28;
+        let k_85a77af39c = h_5251ce86ba;
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_86150b2d27 = h_0dd1abc304;
         let k_875d622203 = h_dc2241cbd7;
@@ -2677,7 +3048,9 @@ impl<T: Real> Prepared<T> {
         let k_88f555a696 = h_75d014d816;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_8954e53031 = h_0d574c00b7;
-        let k_8a0ec0f2de = h_927bb42db7;
+        let k_897853979c = h_96cec234ac;
+        let k_897854979c = h_59ba80fc92;
+        let k_8a0ec0f2de = h_e2d798002a;
         let k_8a3ed26f2b = h_743bc58505;
         let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
         let k_8a3ed36f2b = h_4907387f8b;
@@ -2686,9 +3059,7 @@ impl<T: Real> Prepared<T> {
         let k_8a3ed46f2b = h_515a6bd81d;
         let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8ad85435e5 = h_f490559b3d;
-        let h_c4b9a977c4 = T::c(24.0) * h_42362561ea * h_6fa570b832;
-        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
-        let h_47aeacd55e = h_5c4f044d50 * h_6fa570b832;
+        let h_813549e793 = h_1f16b2fed8 * h_872a9a5ffc;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -2707,14 +3078,16 @@ impl<T: Real> Prepared<T> {
         let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_4dd304e3ed = h_0735d39b9b * h_1595cc7416;
-        let h_61b3e20c31 = h_47aeacd55e + h_4dd304e3ed;
-        let h_eb8cd86f8a = T::c(-12.0) * h_61b3e20c31 * ramp_support;
-        let h_9172dff809 = h_c4b9a977c4 + h_eb8cd86f8a;
-        let h_64b0363327 = h_9172dff809 * ramp_support;
-        let h_8c7a3248d5 = h_1f16b2fed8 * h_2b169a69f9;
-        let h_e8af01515e = h_64b0363327 + h_8c7a3248d5;
-        let h_d4d1fd5ff3 = h_e8af01515e * ramp_modulus;
+        let h_2653723ed8 = h_0735d39b9b * h_8cf0c3a677 * ramp_damping;
+        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
+        let h_47aeacd55e = h_5c4f044d50 * h_6fa570b832;
+        let h_3d65d49f36 = h_2653723ed8 + h_47aeacd55e;
+        let h_045b8a1ff5 = T::c(-12.0) * h_3d65d49f36 * ramp_support;
+        let h_c4b9a977c4 = T::c(24.0) * h_42362561ea * h_6fa570b832;
+        let h_fdfb343416 = h_045b8a1ff5 + h_c4b9a977c4;
+        let h_d398caf15c = h_fdfb343416 * ramp_support;
+        let h_9f67ffa80b = h_813549e793 + h_d398caf15c;
+        let h_f952fa6f2a = h_9f67ffa80b * ramp_modulus;
         let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
         let h_0e6b1bdadb = T::c(36.0) * h_3708d58b00 * h_6fa570b832;
         let h_f85e5e48fd = h_0e6b1bdadb + h_b5d0cf9a11;
@@ -2740,8 +3113,8 @@ impl<T: Real> Prepared<T> {
         let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
         let h_9d8f9ff493 = h_0c3884602a + h_b8d388ec50;
         let h_fb0c612bc2 = h_9d8f9ff493 * ramp_length;
-        let h_4099da0c93 = h_d4d1fd5ff3 + h_fb0c612bc2;
-        let k_8b0c54fb19 = h_4099da0c93;
+        let h_81034c4e7a = h_f952fa6f2a + h_fb0c612bc2;
+        let k_8b0c54fb19 = h_81034c4e7a;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
@@ -2761,25 +3134,34 @@ impl<T: Real> Prepared<T> {
         let h_4655866724 = h_9f104d063a + h_c2a13eff0b;
         let h_0022a23d8c = h_1f20c48a79 * h_4655866724;
         let k_8c15747270 = h_0022a23d8c;
-        let k_8d0f61948f = h_8c2ca0ad3f;
+        let h_25dcec164d = h_64aa0f8809 * h_bd560cfb59;
+        let k_8d0189a4fc = h_25dcec164d;
+        let k_8d0f61948f = h_e085cbcc28;
         let h_e631afa9cc = T::c(0.004761904761904762) * h_1029aae41e;
         let k_8d16021c6e = h_e631afa9cc;
         let h_a1dc5b8c56 = T::c(0.004761904761904762) * h_a9383bb7bf;
         let k_8d16051c6e = h_a1dc5b8c56;
         let k_8d8ce5e547 = h_3b84f8bdb3;
-        let h_5cb6a96e43 = h_5e54fd51ef * h_85f032b2d2;
-        let k_8dd5a44439 = h_5cb6a96e43;
+        let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
+        let k_8dd5a44439 = h_92255d1201;
+        let h_b47504fce3 = h_15461ddcb2 * h_589a7f8b25;
+        let k_8e05386d9f = h_b47504fce3;
         let k_8e99a867ff = h_c19c48c54a;
-        let k_8eb1f09c81 = h_b8c1da626a;
-        let h_e190d81c99 = h_1fee1cc90a + h_2124ab7527;
-        let k_8f8d6f1dec = h_e190d81c99;
-        let k_8fac629698 = h_57ba37e4bb;
-        let k_90b36d5eee = h_8203eb11af;
+        let k_8eb1f09c81 = h_3a1976795e;
+        let h_8df38cc3ca = h_7d0bb9e9bf * h_81863e3c45;
+        let k_8f00dc2736 = h_8df38cc3ca;
+        let h_e7934a32e7 = h_69ca79d154 + h_740f732f7b;
+        let k_8f8d6f1dec = h_e7934a32e7;
+        let k_8fac629698 = h_efe7cf7d7a;
+        let k_90b36d5eee = h_9ea006049c;
         let k_90b9b9a685 = h_2e8bc669e9;
+        let k_90c32ae5a7 = h_8f4a3f48d2;
         let k_916b851ce1 = h_0cddb80685;
         let k_9178336308 = h_8db51cdd4f;
+        let h_8797178be9 = h_64a3138809 * h_dfa1a5199b;
+        let k_91e62c3743 = h_8797178be9;
         let k_91fa786ebe = h_9e77c3aef0;
-        let k_9250be7cb2 = h_6dced4dc0d;
+        let k_9250be7cb2 = h_4acff7c92e;
         let h_62ff4ac20a = T::c(24.0) * h_2b062210a1;
         let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
         let h_ccc05a5102 = h_62ff4ac20a + h_b1dc79cb81;
@@ -2795,6 +3177,9 @@ impl<T: Real> Prepared<T> {
         let k_927f9dd8d6 = h_8226bf13d2;
         let k_927f9ed8d6 = h_3b3ceb8181;
         let k_93404d821e = h_91f4fcda97;
+        let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
+        let h_4a5d8d6c17 = h_ab5215f45d * h_fcb326f179;
+        let k_93993fb1d1 = h_4a5d8d6c17;
         let k_96c8eb6803 = h_d1359c9968;
         let k_974465025b = h_42160b0de1;
         let k_974468025b = h_d7ed7efd4d;
@@ -2802,9 +3187,12 @@ impl<T: Real> Prepared<T> {
         let k_97446b025b = h_499fe095a8;
         let h_02a54f4010 = T::c(0.002380952380952381) * h_d5988808a1;
         let k_982b201843 = h_02a54f4010;
-        let h_d32b1c866d = T::c(-0.16666666666666666) * h_078da71367;
-        let k_986fdf9086 = h_d32b1c866d;
-        let k_9965549067 = h_57ba37e4bb;
+        let k_985b3ddcb1 = h_9f1044fcbf;
+        let h_6a69e8845b = h_15461ddcb2 * h_7d927b1364;
+        let k_986fdf9086 = h_6a69e8845b;
+        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
+        let k_98f090558e = h_4865638e11;
+        let k_9965549067 = h_efe7cf7d7a;
         let k_9997e824c7 = h_ae24faad01;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
@@ -2812,7 +3200,9 @@ impl<T: Real> Prepared<T> {
         let h_8cca8766ab = T::c(0.08333333333333333) * h_e5223f507b;
         let k_9c58f905ed = h_8cca8766ab;
         let k_9ce1d18d55 = h_c66ccfd1ff;
-        let k_9d176a6d32 = h_970dcd2629;
+        let k_9d176a6d32 = h_6b3795c438;
+        let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
+        let k_9d33e15ea2 = h_8699bac49c;
         let k_9d9bfb1304 = h_2e8bc669e9;
         let h_1c6304b33a = T::c(0.08333333333333333) * h_6a512a8187;
         let h_e775ffac9f = h_adf94cd3c4 * h_c5e9027b04;
@@ -2847,6 +3237,7 @@ impl<T: Real> Prepared<T> {
         let k_9e760391cd = h_61cce34515;
         let k_9fa71250a8 = h_40a7e7cfca;
         let k_a01b3df69d = h_15ed1c4874;
+        let k_a12ca8be27 = h_2e8bc669e9;
         let k_a212def8bd = h_794afb0764;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a212e1f8bd = h_de7834afa7;
@@ -2871,7 +3262,7 @@ impl<T: Real> Prepared<T> {
         let k_a57a481143 = h_c66ccfd1ff;
         let k_a5bd8dfee0 = h_4558e3704c;
         let k_a5d7030855 = h_93ba579e5f;
-        let k_a5e4dc1f3b = h_6dced4dc0d;
+        let k_a5e4dc1f3b = h_4acff7c92e;
         let k_a67fbbeda0 = h_6cfff8329e;
         let k_a6ba1d955e = h_3e98f19761;
         let k_a6e9e3c42c = h_5969861719;
@@ -2880,15 +3271,17 @@ impl<T: Real> Prepared<T> {
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
+        let h_a80d20297b = h_554b6b84cf * h_55e9c689fb;
+        let k_a7717a401e = h_a80d20297b;
         let k_a7a124a1b3 = h_9ffe4d7c86;
         let k_a7a125a1b3 = h_63538d2d05;
         let k_a8ccbd680d = h_2f100d3c52;
-        let k_a9b3481820 = h_8c2ca0ad3f;
+        let k_a9b3481820 = h_e085cbcc28;
         let k_a9f52d44fc = h_515a6bd81d;
         let k_a9f52e44fc = h_4907387f8b;
         let k_a9f52f44fc = h_743bc58505;
         let k_a9f53044fc = h_3b3ceb8181;
-        let k_aaa446a6c6 = h_8a702c5207;
+        let k_aaa446a6c6 = h_5c6b809fbf;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
@@ -2918,7 +3311,6 @@ impl<T: Real> Prepared<T> {
         let h_1b62919690 = h_3658b78016 + h_37756d471d;
         let h_48aef5f482 = h_1b62919690 * h_1f20c48a79;
         let k_ac44fd8863 = h_48aef5f482;
-        let k_ac9e9a7777 = h_918bad83d3;
         let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
         let k_ad58bc26e6 = h_eb617e111d;
         let k_adc7eaeda4 = h_d8a5cb378c;
@@ -2935,11 +3327,10 @@ impl<T: Real> Prepared<T> {
         let k_b070e82527 = h_cd91921143;
         let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
         let k_b070ea2527 = h_2986915827;
-        let h_136c0b9d52 = h_17e1e99b4e * h_d28828e8e5;
         let h_7833f6f99f = T::c(-0.03333333333333333) * h_136c0b9d52;
         let k_b070eb2527 = h_7833f6f99f;
-        let k_b08390147d = h_2a343d268d;
-        let k_b0d8d412f8 = h_166bd16580;
+        let k_b08390147d = h_c53a5efe87;
+        let k_b0d8d412f8 = h_5251ce86ba;
         let k_b14d27451a = h_9e77c3aef0;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_0797f68aef = h_5971121d5f * riding_mass;
@@ -2954,7 +3345,9 @@ impl<T: Real> Prepared<T> {
         let k_b202f7e11f = h_d1e26f7af6;
         let h_8f26a4da77 = T::c(0.004761904761904762) * h_521c880bc6;
         let k_b202f9e11f = h_8f26a4da77;
-        let k_b296a2bc2b = h_5cb6a96e43;
+        let h_4f14d911c3 = T::c(0.0031746031746031746) * h_0c4e4e8313;
+        let k_b28c0e6c9a = h_4f14d911c3;
+        let k_b296a2bc2b = h_92255d1201;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
@@ -2965,22 +3358,23 @@ impl<T: Real> Prepared<T> {
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_6b10e485fe = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8ebce7ecc8 + h_ca355debad;
-        let h_9055032cf5 = T::c(3.0) * h_6b10e485fe;
-        let h_60105d376f = h_34c9c8f306 + h_9055032cf5;
-        let h_5d64fc97cb = T::c(0.16666666666666666) * h_60105d376f;
-        let k_b2a0e46813 = h_5d64fc97cb;
-        let k_b3bb02e25b = h_2a343d268d;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_3b4a41325e = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_ea8e0537be;
+        let h_8f5452c937 = T::c(3.0) * h_3b4a41325e;
+        let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
+        let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
+        let k_b2a0e46813 = h_c5dd77580a;
+        let k_b3bb02e25b = h_c53a5efe87;
         let h_4daa6c0177 = T::c(-18.0) * h_a150d63f25;
         let k_b411666d12 = h_4daa6c0177;
         let h_4eb40aec39 = T::c(6.0) * h_16bb0c2146 * h_c0a22ca4b2;
         let k_b411686d12 = h_4eb40aec39;
         let k_b411696d12 = h_4604118f2b;
-        let k_b595ee8531 = h_cd35d69cb8;
+        let k_b595ee8531 = h_dc5968d607;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let h_51d0331a2c = T::c(0.004761904761904762) * h_8e029e45ee;
@@ -2988,31 +3382,51 @@ impl<T: Real> Prepared<T> {
         let k_b7af367183 = h_07915b0ca8;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
+        let h_2bd273b30d = h_6344bbbf37 * h_8e029e45ee;
+        let k_b93f3f1bfc = h_2bd273b30d;
         let k_b94b1c3689 = h_ccbed13ec8;
         let k_b98af6a731 = h_c19c48c54a;
-        let h_42b919e1e2 = T::c(0.5) * h_e190d81c99;
-        let k_b9f6876817 = h_42b919e1e2;
-        let k_ba010f12ee = h_08414dddcc;
+        let h_7f9652e222 = T::c(0.5) * h_e7934a32e7;
+        let k_b9f6876817 = h_7f9652e222;
+        let k_ba010f12ee = h_bb97267451;
         let k_ba53c8b857 = h_515a6bd81d;
         let k_ba53c9b857 = h_4907387f8b;
         let k_ba53cab857 = h_743bc58505;
         let k_ba53cbb857 = h_3b3ceb8181;
         let k_ba6ae28fd5 = h_de7834afa7;
-        let k_ba862a7d80 = h_927bb42db7;
+        let k_ba862a7d80 = h_e2d798002a;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
+        let h_05ffc21a40 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_dcc9016816
+            * ramp_mass_per_length;
+        let k_bbfd37f597 = h_05ffc21a40;
+        let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
+        let k_bbfd38f597 = h_d0ef3837a6;
+        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
+        let k_bbfd39f597 = h_5237b48b72;
+        let h_a36231b26a = T::c(-0.016666666666666666) * h_084b96851c;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
+        let h_f50623012c = h_a36231b26a * h_b561e7ddb4;
+        let k_bbfd3af597 = h_f50623012c;
+        let h_938879f3a0 = h_a36231b26a * h_d9d0f4e031;
+        let k_bbfd3bf597 = h_938879f3a0;
         let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
         let k_bc06b311ea = h_43428a18e2;
-        let h_aab0c5b43b = T::c(0.3333333333333333) * h_40c492bd35;
-        let k_bc0b12be1a = h_aab0c5b43b;
+        let h_d5deca4552 = T::c(0.3333333333333333) * h_9e53a6b629;
+        let k_bc0b12be1a = h_d5deca4552;
         let k_bc29563ea3 = h_9e9cdcf53b;
+        let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
+        let k_bc7961f750 = h_0fe7073868;
+        let h_26a3718e33 = h_1ffe9589a5 * h_589a7f8b25;
+        let k_bd382a8d35 = h_26a3718e33;
         let k_bd49000970 = h_eb617e111d;
         let k_bd7c6c83ee = h_4558e3704c;
         let k_be9c746199 = h_f490559b3d;
-        let h_954820f756 = h_31df8b4f21 * h_b3859a9f25;
-        let k_bf3ecbe881 = h_954820f756;
+        let h_fbf402d52b = h_ab5215f45d * h_b3859a9f25;
+        let k_bf3ecbe881 = h_fbf402d52b;
         let k_bf4b77373c = h_3b3ceb8181;
         let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
         let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
@@ -3033,15 +3447,16 @@ impl<T: Real> Prepared<T> {
         let k_c0bfe7ceda = h_ccbed13ec8;
         let k_c0d12ba986 = h_61cce34515;
         let k_c135382d62 = h_0f15556330;
-        let k_c154a4af3b = h_970dcd2629;
+        let k_c154a4af3b = h_6b3795c438;
         let k_c1632f933d = h_9ffe4d7c86;
         let k_c16330933d = h_63538d2d05;
-        let h_42f9a0ca1a = T::c(0.3333333333333333) * h_f31b3b32e6;
-        let h_a805ecb641 = -(h_42362561ea);
-        let h_b1ea008ffc = h_3708d58b00 + h_a805ecb641;
-        let h_c5ed9017f6 = h_77c8e3be9f * h_b1ea008ffc;
-        let h_ed1be99164 = h_42f9a0ca1a + h_c5ed9017f6;
-        let h_311352d1b9 = h_b04482ee9e * h_ed1be99164;
+        let h_a06c158053 = T::c(2.6666666666666665) * h_42362561ea;
+        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
+        let h_980c2b9f15 = h_a06c158053 + h_fe0c90e902;
+        let h_5bdf8ba753 = h_77c8e3be9f * h_980c2b9f15;
+        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
+        let h_4672ca4ab8 = h_5bdf8ba753 + h_5e2f11d8b8;
+        let h_8f1a7a8718 = h_4672ca4ab8 * h_9dcd04426b;
         let h_502aafce04 = h_0735d39b9b * h_49de9da116;
         let h_bca59f567a = T::c(-0.3333333333333333) * h_42362561ea;
         let h_ee9ddf2ae2 = h_502aafce04 + h_bca59f567a;
@@ -3062,29 +3477,28 @@ impl<T: Real> Prepared<T> {
         let h_c7edb847c5 = T::c(-3.0) * h_42362561ea;
         let h_098ad13eb7 = h_0a4fa62c0d + h_c7edb847c5;
         let h_3ff92aa40a = h_098ad13eb7 * h_77c8e3be9f;
-        let h_7927a087e7 = T::c(0.2) * h_f31b3b32e6;
-        let h_d426c84fd1 = h_3ff92aa40a + h_7927a087e7;
-        let h_ddf0a8f5c1 = h_d426c84fd1 * ramp_mass_per_length;
-        let h_fba92daca5 = h_5dd986e919 + h_ddf0a8f5c1;
-        let h_8bf03cbd39 = h_fba92daca5 * ramp_length;
-        let h_a06c158053 = T::c(2.6666666666666665) * h_42362561ea;
-        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
-        let h_980c2b9f15 = h_a06c158053 + h_fe0c90e902;
-        let h_5bdf8ba753 = h_77c8e3be9f * h_980c2b9f15;
-        let h_cd89fefe83 = T::c(-0.5) * h_f31b3b32e6;
-        let h_400f4f4835 = h_5bdf8ba753 + h_cd89fefe83;
-        let h_fd34d3878e = h_400f4f4835 * h_9dcd04426b;
-        let h_ea105ce83a = h_8bf03cbd39 + h_fd34d3878e;
-        let h_ed10c23b99 = h_ea105ce83a * ramp_length;
-        let h_16021620bc = h_311352d1b9 + h_ed10c23b99;
-        let h_0ed25297f0 = h_16021620bc * ramp_length;
+        let h_de8316ba0b = T::c(0.2) * h_2318376db4;
+        let h_484681170e = h_3ff92aa40a + h_de8316ba0b;
+        let h_f8df73e63a = h_484681170e * ramp_mass_per_length;
+        let h_adc65d0d27 = h_5dd986e919 + h_f8df73e63a;
+        let h_f1f04a9195 = h_adc65d0d27 * ramp_length;
+        let h_f188abaf1b = h_8f1a7a8718 + h_f1f04a9195;
+        let h_95b63e8cf4 = h_f188abaf1b * ramp_length;
+        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
+        let h_a805ecb641 = -(h_42362561ea);
+        let h_b1ea008ffc = h_3708d58b00 + h_a805ecb641;
+        let h_c5ed9017f6 = h_77c8e3be9f * h_b1ea008ffc;
+        let h_7522815deb = h_165638748c + h_c5ed9017f6;
+        let h_9807265077 = h_7522815deb * h_b04482ee9e;
+        let h_2a46a4ca8d = h_95b63e8cf4 + h_9807265077;
+        let h_6406f16bc4 = h_2a46a4ca8d * ramp_length;
         let h_4f7fdd9945 = T::c(-0.14285714285714285) * h_0735d39b9b * ramp_support;
         let h_67826d89d8 = T::c(0.06666666666666667) * h_5c4f044d50;
         let h_f06df632a7 = h_4f7fdd9945 + h_67826d89d8;
         let h_ec3ae3e50d = h_5c40cb00c0 * h_f06df632a7;
-        let h_acab0758db = h_0ed25297f0 + h_ec3ae3e50d;
-        let k_c1710a46cf = h_acab0758db;
-        let k_c180c247f8 = h_8203eb11af;
+        let h_3392aef451 = h_6406f16bc4 + h_ec3ae3e50d;
+        let k_c1710a46cf = h_3392aef451;
+        let k_c180c247f8 = h_9ea006049c;
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1f7d20697 = h_2d329873b7;
         let h_836b7923a4 = h_3133b7405f * h_355d873e4c;
@@ -3097,23 +3511,28 @@ impl<T: Real> Prepared<T> {
         let k_c22c2250c1 = h_96ab2e22b8;
         let k_c22c2550c1 = h_d0a3211f74;
         let k_c255177e68 = h_2e8bc669e9;
+        let h_3aecee0981 = h_15461ddcb2 * h_fcb326f179;
+        let k_c48eb91230 = h_3aecee0981;
         let k_c58d5c43e2 = h_293a3d6400;
-        let k_c58d5d43e2 = h_a8863a77ea;
+        let k_c58d5d43e2 = h_88e7f20072;
         let k_c58d5e43e2 = h_17b0f35230;
         let k_c58d5f43e2 = h_30aedd7e67;
         let k_c5eded556f = h_80c0698e3f;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
-        let k_c7085b9f76 = h_927bb42db7;
+        let k_c7085b9f76 = h_e2d798002a;
         let h_c6cd920fe6 = h_d455f365d1 + h_ff46dbf589;
         let h_a75643da79 = T::c(-2.0) * h_c6cd920fe6 * ramp_modulus;
         let k_c7d0be12b8 = h_a75643da79;
         let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_70261b61fc;
         let k_ca48a0bf4f = h_fed14a3e65;
+        let h_69b0fa3e21 = h_8137d19400 * h_89e613965b;
+        let k_ca594e6ee1 = h_69b0fa3e21;
         let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
         let k_cabe07458a = h_e3a53559db;
         let k_cb77e50c3a = h_7b40b2fdf4;
+        let k_cc1f52d5a1 = h_ccbed13ec8;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
         let h_0b1128c74e = T::c(-0.03333333333333333) * h_64a3138809;
@@ -3140,31 +3559,37 @@ impl<T: Real> Prepared<T> {
         let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
         let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
         let k_d26a44f2e6 = h_124fef32b1;
-        let k_d2b46863a7 = h_1489964a7a;
+        let k_d2b46863a7 = h_47da5613d7;
         let k_d2cfab1501 = support_d;
         let k_d368dca297 = h_fed14a3e65;
         let k_d3be0ba73f = h_2f100d3c52;
+        let h_950abb8f94 = h_64a3138809 * h_bd560cfb59;
+        let k_d3d0e65221 = h_950abb8f94;
         let k_d4a8e848be = h_9e9cdcf53b;
-        let k_d4ba4f1c86 = h_c351d7fa59;
+        let k_d4ba4f1c86 = h_e48d826f7f;
         let k_d5fd27f1af = h_0b606b693e;
-        let h_08dfecfc95 = T::c(-0.16666666666666666) * h_17e1e99b4e * h_31df8b4f21;
-        let k_d6c3e8bdf7 = h_08dfecfc95;
+        let h_b9ec79ac25 = h_7d927b1364 * h_ab5215f45d;
+        let k_d6c3e8bdf7 = h_b9ec79ac25;
         let k_d7f8bd430e = h_75d5cc3795;
         let k_d7f8c459d9 = h_4604118f2b;
         let k_d7f8c759d9 = h_4daa6c0177;
-        let k_d8b05b021c = h_5cb6a96e43;
-        let k_d92ee356d7 = h_970dcd2629;
+        let k_d8b05b021c = h_92255d1201;
+        let k_d92ee356d7 = h_6b3795c438;
         let k_da683f172b = h_9ffe4d7c86;
         let k_da6840172b = h_51d0331a2c;
         let k_da6842172b = h_63538d2d05;
         let k_da6845172b = h_17b0f35230;
         let k_da93107645 = h_9e77c3aef0;
-        let k_dae6dbe894 = h_166bd16580;
+        let k_dae6dbe894 = h_5251ce86ba;
         let k_db2075f090 = h_56b66b8d62;
-        let k_db20bae850 = h_983ed03e4d;
+        let k_db20bae850 = h_f423f52c83;
+        let k_db596c9b67 = h_cbad3114b2;
+        let h_ea73d9dd3c = T::c(-0.0015873015873015873) * h_0c4e4e8313;
+        let k_dc4a41619c = h_ea73d9dd3c;
         let k_dc4ba714eb = h_c19c48c54a;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
+        let k_e0e309ee84 = h_e8fa7f0518;
         let h_e218a635fb = T::c(6.0) * h_d455f365d1;
         let h_1254023ec0 = h_41714e7cde + h_e218a635fb;
         let h_11c6c94ca3 = h_1254023ec0 * ramp_modulus;
@@ -3178,8 +3603,8 @@ impl<T: Real> Prepared<T> {
         let k_e3652a825a = h_b69a26561a;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
-        let h_1c169252f0 = T::c(-0.3333333333333333) * h_40c492bd35;
-        let k_e40900c3e7 = h_1c169252f0;
+        let h_db22a27b01 = T::c(-0.3333333333333333) * h_9e53a6b629;
+        let k_e40900c3e7 = h_db22a27b01;
         let h_5d55350b93 = T::c(0.06666666666666667) * h_9826bfc815;
         let h_a99469d2a8 = h_5d55350b93 + h_c82f93a67e;
         let h_5853e3dabd = h_9dcd04426b * h_a99469d2a8;
@@ -3207,43 +3632,49 @@ impl<T: Real> Prepared<T> {
         let h_d43b69d494 = h_59edad5a7b * h_b04482ee9e;
         let h_feb609498b = h_4b533ed718 + h_d43b69d494;
         let k_e4ac1d53d4 = h_feb609498b;
-        let h_724afbd0e5 = T::c(0.3333333333333333) * h_60105d376f;
-        let k_e4c7ca6ad2 = h_724afbd0e5;
+        let h_08b014e5d2 = T::c(0.3333333333333333) * h_fd4779c634;
+        let k_e4c7ca6ad2 = h_08b014e5d2;
         let k_e4ccf296a2 = h_de6b709ca0;
+        let h_c4d402a322 = h_f89e6fc9b3 * h_fcb326f179;
+        let k_e4eff65be1 = h_c4d402a322;
         let k_e5a48b1a6e = h_5738f990b6;
-        let h_be37ac6ae2 = -(h_d0cbb17f86);
-        let k_e5eb0af87c = h_be37ac6ae2;
-        let k_e62889e57c = h_0ca49569f6;
+        let h_4b0c293088 = -(h_a5a0e20ea3);
+        let k_e5eb0af87c = h_4b0c293088;
+        let k_e62889e57c = h_aa3c533991;
         let k_e6de8be0db = h_eb617e111d;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
+        let k_e7ac8338a8 = h_59ba80fc92;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
         let k_e7c4ddfc1e = h_75d5cc3795;
-        let h_72628729dd = T::c(0.16666666666666666) * h_9e356df843;
-        let k_e7c79ae598 = h_72628729dd;
-        let k_e95148a132 = h_983ed03e4d;
+        let h_7b0563ab31 = T::c(0.16666666666666666) * h_edf15729da;
+        let k_e7c79ae598 = h_7b0563ab31;
+        let k_e95148a132 = h_f423f52c83;
+        let h_c86d69b13d = h_1ffe9589a5 * h_fcb326f179;
+        let k_e973b51657 = h_c86d69b13d;
+        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
         let k_eac820c486 = h_87a0d60213;
         let h_f7c4440924 = T::c(-0.004761904761904762) * h_d5988808a1;
         let k_eb01aa29f1 = h_f7c4440924;
         let k_eb509e625d = h_4604118f2b;
-        let k_eb592f952c = h_906f4879ce;
+        let k_eb592f952c = h_fa8c1fda8b;
         let k_eb69de3ec0 = h_42160b0de1;
-        let k_eb9bc41a2a = h_08414dddcc;
+        let k_eb9bc41a2a = h_bb97267451;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
         let k_ed0984a74e = h_70261b61fc;
-        let k_ee9cc9f8be = h_970dcd2629;
-        let k_eeb39407cd = h_aabd077868;
+        let k_ee9cc9f8be = h_6b3795c438;
+        let k_eeb39407cd = h_951a5d69bd;
         let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
         let k_eeed68a406 = h_0f1dc08e02;
-        let k_ef3a37b3f5 = h_0508f63707;
+        let k_ef3a37b3f5 = h_2a689c57ba;
         let k_ef839286a3 = h_b6fd064d9b;
         let k_ef839386a3 = h_ae24faad01;
         let k_ef839586a3 = h_3e98f19761;
-        let k_ef839886a3 = h_163daefc3b;
+        let k_ef839886a3 = h_297b7aeb3b;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
         let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
@@ -3257,7 +3688,7 @@ impl<T: Real> Prepared<T> {
         let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
         let k_f12d708d91 = h_a84f32ecbc;
         let k_f12d728d91 = h_3b3ceb8181;
-        let k_f189ff523c = h_cd35d69cb8;
+        let k_f189ff523c = h_dc5968d607;
         let k_f1ab2ce7c8 = h_3b3ceb8181;
         let k_f1ab2de7c8 = h_743bc58505;
         let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
@@ -3268,6 +3699,9 @@ impl<T: Real> Prepared<T> {
         let h_e99aa6a8ff = h_666529fe17 + h_713e88463b;
         let h_13c7730ddb = h_7ed252d057 * h_e99aa6a8ff;
         let k_f1ab2fe7c8 = h_13c7730ddb;
+        let k_f1b6820615 = h_ae8d9da7a4;
+        let h_107d7ba393 = h_81863e3c45 * h_edf15729da;
+        let k_f1f04a360b = h_107d7ba393;
         let k_f21c74fcf0 = h_967e269873;
         let k_f233639235 = h_3b84f8bdb3;
         let h_9542462624 = T::c(18.0) * h_6c8c1adc3f;
@@ -3275,50 +3709,55 @@ impl<T: Real> Prepared<T> {
         let h_9a3c0165a5 = h_c77bb6a39e * ramp_modulus;
         let k_f298cb6260 = h_9a3c0165a5;
         let k_f2b1eb3ec4 = h_dbe7390e2b;
-        let k_f39fd44b6d = h_6dced4dc0d;
+        let k_f39fd44b6d = h_4acff7c92e;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_06ed613a63 = T::c(-36.0) * h_8cf0c3a677 * h_919cbba54a;
-        let h_8022dc9c29 = h_06ed613a63 + h_9542462624;
-        let h_1d57041ca0 = h_8022dc9c29 * ramp_modulus;
-        let k_f3d5bca868 = h_1d57041ca0;
-        let h_c141a87293 = T::c(0.5) * h_ca355debad;
-        let k_f41070ea3a = h_c141a87293;
-        let k_f489a7fecd = h_1489964a7a;
+        let h_299089355d = T::c(-36.0) * h_9b14e4a096;
+        let h_5ae2a9da5f = h_299089355d + h_9542462624;
+        let h_800b84b3ec = h_5ae2a9da5f * ramp_modulus;
+        let k_f3d5bca868 = h_800b84b3ec;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
+        let k_f489a7fecd = h_47da5613d7;
         let k_f4cb9c14f8 = h_2f100d3c52;
         let k_f4de0ae233 = h_f71cf2a27d;
         let k_f4f0ad158e = h_e14fd72b95;
-        let k_f560e78276 = h_983ed03e4d;
+        let k_f560e78276 = h_f423f52c83;
         let k_f65622323c = h_4604118f2b;
         let k_f65623323c = h_4eb40aec39;
         let k_f65625323c = h_4daa6c0177;
-        let h_a45bbba45e = T::c(-0.16666666666666666) * h_ddcf003309;
-        let k_f65d1a7d03 = h_a45bbba45e;
+        let h_fd784cbef4 = T::c(-0.16666666666666666) * h_554b6b84cf;
+        let k_f65d1a7d03 = h_fd784cbef4;
         let k_f697b3ee5e = h_fed14a3e65;
+        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
+        let k_f73152cb03 = h_c2add4bcfd;
         let k_f7c61e6674 = h_3b03d724de;
-        let k_f823950da3 = h_1fa89cd628;
+        let k_f823950da3 = h_4280665215;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_f85ca64384 = h_4f59b373c5;
         let k_f880e6d98b = h_43ec93cddf;
         let k_f8905fc6d4 = h_2d68f0464a;
         let k_f89060c6d4 = h_28bdd967aa;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let k_f99daf8d7b = h_1b4cd688e7;
-        let k_f9c7cabaa5 = h_8a702c5207;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let k_f99daf8d7b = h_6204c7d607;
+        let k_f9c7cabaa5 = h_5c6b809fbf;
+        let h_01f1cc8840 = h_a6d6f77c49 * h_ccc2684b0f;
+        let k_f9d0b2299f = h_01f1cc8840;
+        let h_5594b27939 = cm_height * h_1f3b511ea5;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_a725f3779d = cm_height * h_9eb954c0ca;
-        let h_2bedb35456 = h_1b11a9599e + h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3
-            + h_a725f3779d;
-        let h_fd28780ea7 = gravity * h_2bedb35456;
-        let h_07f893855a = h_986b306633 + h_fd28780ea7;
-        let k_f9d9faa03c = h_07f893855a;
+        let h_01d7cd8278 = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a1b083d044
+            + h_a8f5659d33;
+        let h_6f0c8a7513 = gravity * h_01d7cd8278;
+        let h_d94be9a64c = h_6f0c8a7513 + h_986b306633;
+        let k_f9d9faa03c = h_d94be9a64c;
         let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
         let h_d71beeff0b = h_445ac66ced * h_4cebfd342a;
         let h_0f05e3acbf = h_8d30b63473 + h_d71beeff0b;
         let h_6f10438405 = h_0f05e3acbf * ramp_modulus;
         let k_fa15243ec8 = h_6f10438405;
-        let k_fa1e7a4b31 = h_1d57041ca0;
+        let k_fa1e7a4b31 = h_800b84b3ec;
         let k_fa2a62c523 = h_cd91921143;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
@@ -3330,8 +3769,9 @@ impl<T: Real> Prepared<T> {
         let k_fadac9146f = h_63538d2d05;
         let k_fadacc146f = h_9ffe4d7c86;
         let k_fbc03feabd = h_ccbed13ec8;
-        let h_8bec9a3daa = -(h_a57a86acfd);
-        let k_fbef89d92a = h_8bec9a3daa;
+        let h_174f7c7b57 = -(h_d5bf84c50f);
+        let k_fbef89d92a = h_174f7c7b57;
+        let k_fcad41605f = h_918bad83d3;
         let h_23cd8134df = h_3f5f94e20c * h_6fa570b832;
         let h_ff5430dc91 = T::c(4.0) * h_42a395c030;
         let h_554b4d053d = h_23cd8134df + h_ff5430dc91;
@@ -3339,12 +3779,15 @@ impl<T: Real> Prepared<T> {
         let h_e291cd201e = h_7d7507904b + h_9107990479;
         let h_9bac263a50 = h_e291cd201e * ramp_modulus;
         let k_fd2d014617 = h_9bac263a50;
-        let k_fdb3eb3897 = h_163daefc3b;
+        let k_fdb3eb3897 = h_297b7aeb3b;
+        let k_fe547d31dc = h_96cec234ac;
         let k_fe83e9a86f = h_4604118f2b;
         let k_fe87119fed = h_743bc58505;
         let k_fe87129fed = h_8db88c7075;
         let k_fe87139fed = h_0557ad8d1b;
         let k_fe87189fed = h_3b3ceb8181;
+        let h_74c40c27cd = h_2d68f0464a * h_dfa1a5199b;
+        let k_ff096635ca = h_74c40c27cd;
         Prepared {
             gravity,
             chassis_mass,
@@ -3376,8 +3819,13 @@ impl<T: Real> Prepared<T> {
             riding_mass,
             h_ea1fb527ac,
             k_00173aa410,
+            k_01097cf2bd,
             k_01c252c163,
             k_0201bc30d3,
+            k_0213a2f729,
+            k_0213a3f729,
+            k_0213a5f729,
+            k_0213a8f729,
             k_028a8bd8a0,
             k_036c51c821,
             k_039788ec1d,
@@ -3391,12 +3839,14 @@ impl<T: Real> Prepared<T> {
             k_04f60f76bf,
             k_05b4efa34a,
             k_0643902347,
+            k_069a934e02,
             k_06bd8b5fa6,
             k_06bd8e5fa6,
             k_06bd905fa6,
             k_06bd915fa6,
             k_06c38d7605,
             k_06f02362a2,
+            k_078b5aebb8,
             k_07bb5ce23e,
             k_081556eedb,
             k_081559eedb,
@@ -3404,11 +3854,15 @@ impl<T: Real> Prepared<T> {
             k_08a5aa658d,
             k_08cd940edb,
             k_08cd970edb,
+            k_0a4299c152,
+            k_0a429ac152,
+            k_0a429bc152,
             k_0a743eb88c,
             k_0aaae8fcf8,
             k_0aaaedfcf8,
             k_0aaaeefcf8,
             k_0aaaeffcf8,
+            k_0b9b4aca84,
             k_0c0f4a8fa2,
             k_0c14d04b3b,
             k_0c1768a99f,
@@ -3429,9 +3883,12 @@ impl<T: Real> Prepared<T> {
             k_0f111fe242,
             k_0f801711b1,
             k_0f83689d96,
+            k_0f91709310,
+            k_0f91739310,
             k_0fd4641968,
             k_0fd4671968,
             k_0febb2a049,
+            k_0ff60e4db5,
             k_10180218d2,
             k_11175297e3,
             k_11175797e3,
@@ -3464,32 +3921,46 @@ impl<T: Real> Prepared<T> {
             k_15ff8fad59,
             k_16257770e1,
             k_16257c70e1,
+            k_166ccb116c,
             k_16c39d90ad,
             k_19e2f34dbb,
             k_19e2f44dbb,
+            k_1a3a8d2f54,
             k_1a4a47a41f,
             k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1bf6c900c3,
+            k_1c12009700,
             k_1cdaddf1cc,
+            k_1d29680ebb,
             k_1d769e6ee9,
             k_1d9296dc30,
+            k_1de5bd8b0b,
+            k_1e068ca366,
             k_1e7a34baed,
             k_1eec231cb0,
+            k_1f53dec66a,
             k_1f941fe7ed,
             k_20166b1629,
             k_203b69e24c,
             k_205032b956,
             k_207be83140,
+            k_209fc93a34,
+            k_209fcc3a34,
             k_20e0fc7ec2,
+            k_219666fafb,
             k_21989fa62a,
             k_21ea066c4e,
             k_230d11a24e,
             k_2366015b23,
             k_24352e9bfc,
             k_244e63b195,
+            k_247db316cd,
+            k_247db416cd,
+            k_247db516cd,
             k_248f64c65d,
+            k_24d5a458a3,
             k_2578f0947d,
             k_2578f2947d,
             k_2578f3947d,
@@ -3514,6 +3985,7 @@ impl<T: Real> Prepared<T> {
             k_282e0c39c0,
             k_282e0d39c0,
             k_282e0e39c0,
+            k_287fbe251b,
             k_2a86b2f597,
             k_2a917415a4,
             k_2aa0d3a6cc,
@@ -3528,12 +4000,18 @@ impl<T: Real> Prepared<T> {
             k_2d0040d47b,
             k_2d5eb40432,
             k_2d6bc517f6,
+            k_2e16a1c829,
+            k_2e16a2c829,
+            k_2e16a3c829,
+            k_2e16a4c829,
             k_2e1ca87e88,
             k_2e621ca3fb,
             k_30fd691cbb,
             k_3104709fac,
             k_316c901042,
             k_321604639a,
+            k_3249e41a92,
+            k_3249e51a92,
             k_326402e2c8,
             k_328873d9ea,
             k_333bfd77eb,
@@ -3542,10 +4020,14 @@ impl<T: Real> Prepared<T> {
             k_33b8b755b7,
             k_33c535b19d,
             k_33fc703f67,
+            k_3463f6698a,
+            k_3463f7698a,
+            k_3463f9698a,
             k_34a5f8cbaf,
             k_34cfeafecf,
             k_34f87544f2,
             k_35b36fbc0b,
+            k_36c898cb29,
             k_36ddef2e2f,
             k_37374b76a7,
             k_3755bf0b4b,
@@ -3562,16 +4044,24 @@ impl<T: Real> Prepared<T> {
             k_3a207900d8,
             k_3a3f893f54,
             k_3a840a77ef,
+            k_3a87e3b09c,
+            k_3a87e4b09c,
+            k_3a87e6b09c,
             k_3a968516d6,
             k_3ac37454b5,
+            k_3aeea99f36,
             k_3b4eea89b2,
+            k_3bbf8353d6,
             k_3bc381a5fe,
             k_3c2e64d13d,
+            k_3c53ca43d3,
             k_3cb4c39c0a,
             k_3d21fb4ad7,
+            k_3d8d04f017,
             k_3dec46ecdb,
             k_3dfb670e81,
             k_3e4a3d2f16,
+            k_3f2eb3e62c,
             k_3feb833930,
             k_405638bce0,
             k_405639035a,
@@ -3583,10 +4073,20 @@ impl<T: Real> Prepared<T> {
             k_410e6e735c,
             k_4283d603a8,
             k_42a4ad89b5,
+            k_42f5494b8e,
+            k_42f54a4b8e,
+            k_42f54b4b8e,
+            k_42f5504b8e,
             k_438f04148a,
             k_4439aaec7f,
             k_454d4377f6,
+            k_4619b31fe5,
+            k_4619b41fe5,
+            k_4619b51fe5,
+            k_4619ba1fe5,
+            k_464cea289b,
             k_4762ea9c10,
+            k_4782ac297b,
             k_47ea8c388e,
             k_493dfd51d1,
             k_493dfe51d1,
@@ -3594,6 +4094,7 @@ impl<T: Real> Prepared<T> {
             k_49eb898936,
             k_4b26189766,
             k_4b52294c8c,
+            k_4b794e9bb9,
             k_4bd22302f9,
             k_4c35cb9b5e,
             k_4c957077f9,
@@ -3609,6 +4110,7 @@ impl<T: Real> Prepared<T> {
             k_4eb3e32fe7,
             k_4eb3e42fe7,
             k_4eb3e52fe7,
+            k_4f252f3cfb,
             k_4f762597a4,
             k_4f9105feed,
             k_4fab22b1ad,
@@ -3617,11 +4119,14 @@ impl<T: Real> Prepared<T> {
             k_5183c758dd,
             k_5183c858dd,
             k_5186b7ebb5,
+            k_51d602a284,
+            k_51f9d5c017,
             k_527959376f,
             k_52795a376f,
             k_52795b376f,
             k_53af721c0f,
             k_53cfebd969,
+            k_54f7120ff7,
             k_553fd90650,
             k_553fde0650,
             k_55818fb105,
@@ -3631,10 +4136,12 @@ impl<T: Real> Prepared<T> {
             k_562922dd78,
             k_56da3c9c18,
             k_56f351b1b1,
+            k_57bea0ee12,
             k_580851470b,
             k_583ab465ed,
             k_58a17207a1,
             k_58bf854d3f,
+            k_59487ce716,
             k_5a4caae0f8,
             k_5b05b96a2c,
             k_5b05ba6a2c,
@@ -3658,6 +4165,7 @@ impl<T: Real> Prepared<T> {
             k_5f2274b1b5,
             k_5f4aa876e5,
             k_5f955aeb1f,
+            k_5ff5010676,
             k_6028825eb1,
             k_60b17fa53c,
             k_60e5ca7a14,
@@ -3667,6 +4175,7 @@ impl<T: Real> Prepared<T> {
             k_624e54aa62,
             k_624e55aa62,
             k_624e56aa62,
+            k_631e5a0302,
             k_633233f381,
             k_633235f381,
             k_633236f381,
@@ -3674,7 +4183,6 @@ impl<T: Real> Prepared<T> {
             k_6343686146,
             k_6359dcd9f7,
             k_63a6059774,
-            k_63e509ca0c,
             k_63fd01cd5e,
             k_6431512996,
             k_6472e3e397,
@@ -3696,11 +4204,16 @@ impl<T: Real> Prepared<T> {
             k_68c5530fcd,
             k_68c5560fcd,
             k_691422cc40,
+            k_6928c878f8,
+            k_6928c978f8,
+            k_6928cd78f8,
+            k_6928ce78f8,
+            k_6928cf78f8,
             k_69ac69f511,
             k_6a5c34ec19,
             k_6ad6239f71,
             k_6ad68f5eb8,
-            k_6b01cee5fc,
+            k_6b3b72027e,
             k_6ba29d0cb2,
             k_6ba99c3cee,
             k_6d608cfb59,
@@ -3722,11 +4235,13 @@ impl<T: Real> Prepared<T> {
             k_7209ef9df8,
             k_726c3dafea,
             k_726ea85237,
+            k_72b5cbfdd1,
             k_7378362581,
             k_73b7f92bd5,
             k_745805888e,
             k_75d2ac732b,
             k_75dc4cd170,
+            k_7623f2db45,
             k_766bd36bab,
             k_766bd56bab,
             k_766bd66bab,
@@ -3742,9 +4257,11 @@ impl<T: Real> Prepared<T> {
             k_786c51beee,
             k_78ec0ac5dd,
             k_7942dfe173,
+            k_799debf4b0,
             k_79ac8fede4,
             k_79af5efc44,
             k_7a69981450,
+            k_7a96f4e10b,
             k_7abc2e1c3b,
             k_7abc2f1c3b,
             k_7abc311c3b,
@@ -3760,6 +4277,8 @@ impl<T: Real> Prepared<T> {
             k_7d3446143a,
             k_7d36761c3b,
             k_7d36791c3b,
+            k_7ea0fabdfd,
+            k_7f56793d0d,
             k_7f61fa587c,
             k_7f61ff587c,
             k_7f736f19c9,
@@ -3767,6 +4286,8 @@ impl<T: Real> Prepared<T> {
             k_7f74223e67,
             k_7f74233e67,
             k_7fbd6549d3,
+            k_80af7adf26,
+            k_81b128f6dc,
             k_81ffff7ddf,
             k_83347cd0ab,
             k_833481d0ab,
@@ -3776,6 +4297,8 @@ impl<T: Real> Prepared<T> {
             k_837080fca4,
             k_83aebaf72f,
             k_83e8d07b3a,
+            k_8511a718c4,
+            k_85135d18da,
             k_85297f6c7a,
             k_853aa87b41,
             k_85a77af39c,
@@ -3785,6 +4308,8 @@ impl<T: Real> Prepared<T> {
             k_875d642203,
             k_88f555a696,
             k_8954e53031,
+            k_897853979c,
+            k_897854979c,
             k_8a0ec0f2de,
             k_8a3ed26f2b,
             k_8a3ed36f2b,
@@ -3797,19 +4322,24 @@ impl<T: Real> Prepared<T> {
             k_8c15717270,
             k_8c15727270,
             k_8c15747270,
+            k_8d0189a4fc,
             k_8d0f61948f,
             k_8d16021c6e,
             k_8d16051c6e,
             k_8d8ce5e547,
             k_8dd5a44439,
+            k_8e05386d9f,
             k_8e99a867ff,
             k_8eb1f09c81,
+            k_8f00dc2736,
             k_8f8d6f1dec,
             k_8fac629698,
             k_90b36d5eee,
             k_90b9b9a685,
+            k_90c32ae5a7,
             k_916b851ce1,
             k_9178336308,
+            k_91e62c3743,
             k_91fa786ebe,
             k_9250be7cb2,
             k_927f9bd8d6,
@@ -3817,13 +4347,16 @@ impl<T: Real> Prepared<T> {
             k_927f9dd8d6,
             k_927f9ed8d6,
             k_93404d821e,
+            k_93993fb1d1,
             k_96c8eb6803,
             k_974465025b,
             k_974468025b,
             k_97446a025b,
             k_97446b025b,
             k_982b201843,
+            k_985b3ddcb1,
             k_986fdf9086,
+            k_98f090558e,
             k_9965549067,
             k_9997e824c7,
             k_9be8ab0bd1,
@@ -3832,12 +4365,14 @@ impl<T: Real> Prepared<T> {
             k_9c58f905ed,
             k_9ce1d18d55,
             k_9d176a6d32,
+            k_9d33e15ea2,
             k_9d9bfb1304,
             k_9dbdb42fcd,
             k_9dea713861,
             k_9e760391cd,
             k_9fa71250a8,
             k_a01b3df69d,
+            k_a12ca8be27,
             k_a212def8bd,
             k_a212dff8bd,
             k_a212e1f8bd,
@@ -3857,6 +4392,7 @@ impl<T: Real> Prepared<T> {
             k_a6e9e8c42c,
             k_a729aab06b,
             k_a729adb06b,
+            k_a7717a401e,
             k_a7a124a1b3,
             k_a7a125a1b3,
             k_a8ccbd680d,
@@ -3876,7 +4412,6 @@ impl<T: Real> Prepared<T> {
             k_ac44fa8863,
             k_ac44fb8863,
             k_ac44fd8863,
-            k_ac9e9a7777,
             k_ad58bc26e6,
             k_adc7eaeda4,
             k_addcb2737e,
@@ -3897,6 +4432,7 @@ impl<T: Real> Prepared<T> {
             k_b202f6e11f,
             k_b202f7e11f,
             k_b202f9e11f,
+            k_b28c0e6c9a,
             k_b296a2bc2b,
             k_b2a0e46813,
             k_b3bb02e25b,
@@ -3909,6 +4445,7 @@ impl<T: Real> Prepared<T> {
             k_b7aa0dedaa,
             k_b7af367183,
             k_b93afd5c2c,
+            k_b93f3f1bfc,
             k_b94b1c3689,
             k_b98af6a731,
             k_b9f6876817,
@@ -3921,9 +4458,16 @@ impl<T: Real> Prepared<T> {
             k_ba862a7d80,
             k_bab2667272,
             k_bab26b7272,
+            k_bbfd37f597,
+            k_bbfd38f597,
+            k_bbfd39f597,
+            k_bbfd3af597,
+            k_bbfd3bf597,
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc29563ea3,
+            k_bc7961f750,
+            k_bd382a8d35,
             k_bd49000970,
             k_bd7c6c83ee,
             k_be9c746199,
@@ -3954,6 +4498,7 @@ impl<T: Real> Prepared<T> {
             k_c22c2250c1,
             k_c22c2550c1,
             k_c255177e68,
+            k_c48eb91230,
             k_c58d5c43e2,
             k_c58d5d43e2,
             k_c58d5e43e2,
@@ -3965,8 +4510,10 @@ impl<T: Real> Prepared<T> {
             k_c864c5bdd1,
             k_c96edd14e0,
             k_ca48a0bf4f,
+            k_ca594e6ee1,
             k_cabe07458a,
             k_cb77e50c3a,
+            k_cc1f52d5a1,
             k_ce14e2a217,
             k_ceb4c6688d,
             k_cf33f712bc,
@@ -3985,6 +4532,7 @@ impl<T: Real> Prepared<T> {
             k_d2cfab1501,
             k_d368dca297,
             k_d3be0ba73f,
+            k_d3d0e65221,
             k_d4a8e848be,
             k_d4ba4f1c86,
             k_d5fd27f1af,
@@ -4002,9 +4550,12 @@ impl<T: Real> Prepared<T> {
             k_dae6dbe894,
             k_db2075f090,
             k_db20bae850,
+            k_db596c9b67,
+            k_dc4a41619c,
             k_dc4ba714eb,
             k_dd61f9107f,
             k_dd61fc107f,
+            k_e0e309ee84,
             k_e12a4d12c6,
             k_e20ee655a0,
             k_e21cca2f87,
@@ -4018,17 +4569,20 @@ impl<T: Real> Prepared<T> {
             k_e4ac1d53d4,
             k_e4c7ca6ad2,
             k_e4ccf296a2,
+            k_e4eff65be1,
             k_e5a48b1a6e,
             k_e5eb0af87c,
             k_e62889e57c,
             k_e6de8be0db,
             k_e79fb363f2,
             k_e79fb463f2,
+            k_e7ac8338a8,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_e7c4ddfc1e,
             k_e7c79ae598,
             k_e95148a132,
+            k_e973b51657,
             k_ea45958062,
             k_eab0b97970,
             k_eac820c486,
@@ -4057,6 +4611,8 @@ impl<T: Real> Prepared<T> {
             k_f1ab2de7c8,
             k_f1ab2ee7c8,
             k_f1ab2fe7c8,
+            k_f1b6820615,
+            k_f1f04a360b,
             k_f21c74fcf0,
             k_f233639235,
             k_f298cb6260,
@@ -4076,14 +4632,17 @@ impl<T: Real> Prepared<T> {
             k_f65625323c,
             k_f65d1a7d03,
             k_f697b3ee5e,
+            k_f73152cb03,
             k_f7c61e6674,
             k_f823950da3,
+            k_f85ca64384,
             k_f880e6d98b,
             k_f8905fc6d4,
             k_f89060c6d4,
             k_f8cf2ba40c,
             k_f99daf8d7b,
             k_f9c7cabaa5,
+            k_f9d0b2299f,
             k_f9d9faa03c,
             k_fa15243ec8,
             k_fa1e7a4b31,
@@ -4097,13 +4656,16 @@ impl<T: Real> Prepared<T> {
             k_fadacc146f,
             k_fbc03feabd,
             k_fbef89d92a,
+            k_fcad41605f,
             k_fd2d014617,
             k_fdb3eb3897,
+            k_fe547d31dc,
             k_fe83e9a86f,
             k_fe87119fed,
             k_fe87129fed,
             k_fe87139fed,
             k_fe87189fed,
+            k_ff096635ca,
         }
     }
 }
@@ -4138,7 +4700,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of xi5)
 ///- `26`: f[5] (equation of xi6)
 ///
-///Total ops: 391 per call (777 hoisted to `Prepared::new`; 15146 in the expression trees before elimination).
+///Total ops: 391 per call (783 hoisted to `Prepared::new`; 15146 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4482,7 +5044,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 245 per call (488 hoisted to `Prepared::new`; 7423 in the expression trees before elimination).
+///Total ops: 245 per call (499 hoisted to `Prepared::new`; 7423 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4712,7 +5274,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 292 per call (484 hoisted to `Prepared::new`; 7410 in the expression trees before elimination).
+///Total ops: 292 per call (494 hoisted to `Prepared::new`; 7410 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5191,7 +5753,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 10 per call (208 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
+///Total ops: 10 per call (209 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5306,7 +5868,7 @@ pub fn outputs<T: Real>(
 ///- `6`: ramp_shear_force_at_pivot
 ///- `7`: ramp_shear_force_below_support
 ///- `8`: ramp_shear_force_above_support
-///- `9`: cylinder_force
+///- `9`: ramp_shear_jump_at_support
 ///
 ///Total ops: 52 per call (71 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
 pub fn observed<T: Real>(
@@ -5365,7 +5927,7 @@ pub fn observed<T: Real>(
     let t_37788ab023 = pre.k_f65623323c * xi4;
     let t_bc7207f146 = pre.k_f65622323c * xi5;
     let t_28c8f013f9 = t_1163d11c5b + t_37788ab023 + t_bc7207f146;
-    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     [
         t_7cd5f6177a,
         t_688193caa1,
@@ -5376,7 +5938,7 @@ pub fn observed<T: Real>(
         t_1236433268,
         t_de3ecac66e,
         t_28c8f013f9,
-        t_ee1de1aaed,
+        t_f0fda24940,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -5391,7 +5953,7 @@ pub fn observed<T: Real>(
 ///- `6`: d/dt ramp_shear_force_at_pivot
 ///- `7`: d/dt ramp_shear_force_below_support
 ///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt cylinder_force
+///- `9`: d/dt ramp_shear_jump_at_support
 ///
 ///Total ops: 52 per call (71 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
@@ -5451,7 +6013,7 @@ pub fn observed_rates<T: Real>(
     let t_ec8517d277 = dxi5 * pre.k_b411696d12;
     let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
     let t_b2133b6141 = t_3bc7b321b2 + t_ec8517d277 + t_ee9d2daf79;
-    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     [
         t_0edc3e2003,
         t_acef1afb4d,
@@ -5462,8 +6024,236 @@ pub fn observed_rates<T: Real>(
         t_4410c764f2,
         t_983de48f0b,
         t_b2133b6141,
-        t_f705514ebd,
+        t_ee9ce559d7,
     ]
+}
+///The quantities that read the accelerations (reactions from momentum balances).
+///
+///Outputs, by index:
+///- `0`: cylinder_force
+///- `1`: pivot_force_along_ramp
+///- `2`: pivot_force_normal
+///
+///Total ops: 260 per call (357 hoisted to `Prepared::new`; 9351 in the expression trees before elimination).
+pub fn accelerated<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 3] {
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let xi6 = q[5];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let dxi5 = v[4];
+    let dxi6 = v[5];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
+    let t_3b2318bc96 = dxi4 * pre.k_2e16a2c829;
+    let t_5ac143620e = dxi5 * pre.k_2e16a3c829;
+    let t_fdfc2f5ecb = dxi6 * pre.k_2e16a4c829;
+    let t_dcd832ba7b = t_1aab31387d + t_3b2318bc96 + t_5ac143620e + t_fdfc2f5ecb;
+    let t_0f75b58d08 = t_dcd832ba7b * xi3;
+    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
+    let t_3e3bb635e6 = dxi6 * pre.k_3a87e6b09c;
+    let t_5383f93f70 = dxi3 * pre.k_247db316cd;
+    let t_a46cfaceb5 = dxi5 * pre.k_3a87e3b09c;
+    let t_a1e91a8204 = t_0779963e89 + t_3e3bb635e6 + t_5383f93f70 + t_a46cfaceb5;
+    let t_53a50114f0 = t_a1e91a8204 * xi4;
+    let t_050916015b = dxi3 * pre.k_247db516cd;
+    let t_c0e470f546 = dxi5 * pre.k_36c898cb29;
+    let t_d27132fc2f = dxi6 * pre.k_7a96f4e10b;
+    let t_fd6a095638 = dxi4 * pre.k_3249e41a92;
+    let t_177ba43e88 = t_050916015b + t_c0e470f546 + t_d27132fc2f + t_fd6a095638;
+    let t_8983bd30bc = t_177ba43e88 * xi6;
+    let t_2411c5bc7b = dxi3 * pre.k_247db416cd;
+    let t_9ebc242ebf = dxi4 * pre.k_3249e51a92;
+    let t_c557dea917 = dxi5 * pre.k_0f91739310;
+    let t_fd249004ca = dxi6 * pre.k_0f91709310;
+    let t_1bf7c7a699 = t_2411c5bc7b + t_9ebc242ebf + t_c557dea917 + t_fd249004ca;
+    let t_d2fd94122d = t_1bf7c7a699 * xi5;
+    let t_96c0600a39 = t_0f75b58d08 + t_53a50114f0 + t_8983bd30bc + t_d2fd94122d;
+    let t_2253f9504d = dxi1 * t_96c0600a39;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_170442250e = a0 * pre.k_4782ac297b;
+    let t_e2882e8b27 = pre.k_8f00dc2736 + t_170442250e;
+    let t_4cf1f5dbbb = t_e2882e8b27 * xi5;
+    let t_ccdcbff35a = a0 * pre.k_4b794e9bb9;
+    let t_b1351418a0 = pre.k_287fbe251b + t_ccdcbff35a;
+    let t_4f711686e2 = t_b1351418a0 * xi6;
+    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
+    let t_ce484a6aa8 = pre.k_e973b51657 + t_8d2b773aac;
+    let t_91fd5b694d = t_ce484a6aa8 * xi4;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_5d764c5c33 = pre.k_f9d0b2299f + t_1a39f2134f;
+    let t_d4add0fcbd = t_5d764c5c33 * xi3;
+    let t_a8535ee56f = t_4cf1f5dbbb + t_4f711686e2 + t_91fd5b694d + t_d4add0fcbd;
+    let t_2fcbb1a54d = t_609dea5a76 * t_a8535ee56f;
+    let t_312bb865f9 = pre.k_81b128f6dc * xi4;
+    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
+    let t_adbc77238e = pre.k_db596c9b67 * xi6;
+    let t_bc50517016 = pre.k_51d602a284 * xi5;
+    let t_2a2601c80e = t_312bb865f9 + t_511ef478fe + t_adbc77238e + t_bc50517016;
+    let t_45748b7a10 = t_2a2601c80e * xi4;
+    let t_a5a5f1b1ad = pre.k_7ea0fabdfd * xi5;
+    let t_e27eaf34a6 = pre.k_8d0189a4fc * xi6;
+    let t_2731b56714 = pre.k_ca594e6ee1 + t_a5a5f1b1ad + t_e27eaf34a6;
+    let t_4f6cb1fff8 = t_2731b56714 * t_8693a5ec29;
+    let t_14b9f9686a = pre.k_f1f04a360b * xi5;
+    let t_66b1918a8a = pre.k_9d33e15ea2 * xi3;
+    let t_772ad23d79 = pre.k_d3d0e65221 * xi6;
+    let t_91802a9058 = pre.k_93993fb1d1 * xi4;
+    let t_46fa65ef42 = pre.k_464cea289b + t_14b9f9686a + t_66b1918a8a + t_772ad23d79
+        + t_91802a9058;
+    let t_6ff09aa54f = t_46fa65ef42 * t_609dea5a76;
+    let t_4ee37c5e51 = pre.k_985b3ddcb1 * xi4;
+    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
+    let t_8669403f79 = pre.k_98f090558e * xi3;
+    let t_b548a3b128 = pre.k_3f2eb3e62c * xi5;
+    let t_cd2e813f33 = pre.k_e0e309ee84 * xi6;
+    let t_0d60e9ef39 = t_4ee37c5e51 + t_7c96b6a1a8 + t_8669403f79 + t_b548a3b128
+        + t_cd2e813f33;
+    let t_ae2c6065d7 = t_0d60e9ef39 * xi3;
+    let t_419f570f41 = pre.k_dc4a41619c * xi6;
+    let t_e583cdf4d2 = pre.k_1e068ca366 * xi5;
+    let t_dd5d896ca0 = t_419f570f41 + t_e583cdf4d2;
+    let t_db23290e2c = t_dd5d896ca0 * xi6;
+    let t_6fda49d7f2 = xi5 * xi5;
+    let t_dc70def8e4 = pre.k_1a3a8d2f54 * t_6fda49d7f2;
+    let t_7636ab7604 = pre.k_bbfd37f597 + t_45748b7a10 + t_4f6cb1fff8 + t_6ff09aa54f
+        + t_ae2c6065d7 + t_db23290e2c + t_dc70def8e4;
+    let t_b26c2f1222 = a1 * t_7636ab7604;
+    let t_d7e3254976 = a2 * pre.k_bbfd38f597;
+    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
+    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
+    let t_fe8caac76d = a5 * pre.k_bbfd3bf597;
+    let t_a5e1c9d6d2 = t_2253f9504d + t_2fcbb1a54d + t_b26c2f1222 + t_d7e3254976
+        + t_dcbb738c69 + t_e1be7718be + t_ef6f53dca4 + t_fe8caac76d;
+    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
+    let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
+    let t_a31745ec82 = t_21034089db * t_609dea5a76;
+    let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
+    let t_1f46dd9285 = dxi1 * pre.k_078b5aebb8;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
+    let t_2b59297980 = dxi6 * pre.k_0213a5f729;
+    let t_9cba59b920 = dxi5 * pre.k_0213a2f729;
+    let t_c0e65e9c5e = t_17c30219b8 + t_1f46dd9285 + t_29e54b96ce + t_2b59297980
+        + t_9cba59b920;
+    let t_a8610783f2 = dxi1 * t_c0e65e9c5e;
+    let t_3105752fdf = pre.k_1f53dec66a * xi4;
+    let t_3ba157f903 = pre.k_cc1f52d5a1 * xi6;
+    let t_8bd5b4eefe = pre.k_a12ca8be27 * xi5;
+    let t_9edfce9675 = pre.k_3d8d04f017 * xi3;
+    let t_df18bc33b1 = pre.k_90c32ae5a7 * t_609dea5a76;
+    let t_ef351dc919 = pre.k_bc7961f750 * t_8693a5ec29;
+    let t_d944732efe = t_3105752fdf + t_3ba157f903 + t_8bd5b4eefe + t_9edfce9675
+        + t_df18bc33b1 + t_ef351dc919;
+    let t_cc72f06747 = a1 * t_d944732efe;
+    let t_fa0ed3aeec = t_a31745ec82 + t_a8610783f2 + t_cc72f06747;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
+    let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
+    let t_19c60da935 = dxi4 * pre.k_897854979c;
+    let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
+    let t_31296ab6a6 = dxi3 * pre.k_0a429ac152;
+    let t_c5dfbe335c = dxi6 * pre.k_209fc93a34;
+    let t_709800ed24 = t_19c60da935 + t_1ceb4ad76f + t_31296ab6a6 + t_c5dfbe335c;
+    let t_1037478960 = t_709800ed24 * xi5;
+    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
+    let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
+    let t_533c2375b6 = dxi6 * pre.k_42f54b4b8e;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_bbf63f5f55 = t_249d2a31f1 + t_3d47587eef + t_533c2375b6 + t_e0eaa11971;
+    let t_8524f17661 = t_bbf63f5f55 * xi3;
+    let t_453aed7290 = dxi5 * pre.k_80af7adf26;
+    let t_552a3b20bb = dxi4 * pre.k_897853979c;
+    let t_9ec939f4ea = dxi6 * pre.k_b28c0e6c9a;
+    let t_e1f77855c1 = dxi3 * pre.k_0a429bc152;
+    let t_d91e5b4f9a = t_453aed7290 + t_552a3b20bb + t_9ec939f4ea + t_e1f77855c1;
+    let t_89a77f4fb2 = t_d91e5b4f9a * xi6;
+    let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
+    let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
+    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
+    let t_e18550e38f = dxi6 * pre.k_3463f9698a;
+    let t_bfee3b7622 = t_05c3ca22e4 + t_aef4370c5f + t_b77c9664f7 + t_e18550e38f;
+    let t_9a7eb43feb = t_bfee3b7622 * xi4;
+    let t_5ed30d24a4 = pre.k_4619b51fe5 * xi6;
+    let t_88c3312fdf = pre.k_4619b31fe5 * xi4;
+    let t_8dd44ed484 = pre.k_4619ba1fe5 * xi3;
+    let t_b608a65926 = pre.k_4619b41fe5 * xi5;
+    let t_022eb1edc7 = t_5ed30d24a4 + t_88c3312fdf + t_8dd44ed484 + t_b608a65926;
+    let t_9e88ab429f = dxi1 * t_022eb1edc7;
+    let t_a281869f0a = t_1037478960 + t_8524f17661 + t_89a77f4fb2 + t_9a7eb43feb
+        + t_9e88ab429f;
+    let t_045057ed12 = dxi1 * t_a281869f0a;
+    let t_008b589281 = pre.k_069a934e02 * xi5;
+    let t_e8c4a1a1a4 = pre.k_59487ce716 * xi6;
+    let t_8ddc65a118 = t_008b589281 + t_e8c4a1a1a4;
+    let t_07075ca5b3 = t_8ddc65a118 * xi6;
+    let t_2600d2a448 = pre.k_3bbf8353d6 * t_6fda49d7f2;
+    let t_5e24dcb9c6 = pre.k_fe547d31dc * xi6;
+    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
+    let t_77275f481b = pre.k_e7ac8338a8 * xi5;
+    let t_e40b4d6dc7 = pre.k_b93f3f1bfc * xi4;
+    let t_1c3a8427d0 = t_5e24dcb9c6 + t_64a15e64dc + t_77275f481b + t_e40b4d6dc7;
+    let t_4428ddc256 = t_1c3a8427d0 * xi4;
+    let t_73b7e29ca0 = pre.k_a7717a401e * xi5;
+    let t_94f0da7a9e = pre.k_01097cf2bd * xi6;
+    let t_5f1c3faaa7 = pre.k_8511a718c4 + t_73b7e29ca0 + t_94f0da7a9e;
+    let t_5de6a56ed2 = t_5f1c3faaa7 * t_8693a5ec29;
+    let t_55bde3ddf1 = pre.k_0ff60e4db5 * xi3;
+    let t_925c0173c3 = pre.k_7f56793d0d * xi5;
+    let t_c53260a35f = pre.k_3aeea99f36 * xi4;
+    let t_cdd4dc220c = pre.k_91e62c3743 * xi6;
+    let t_9d62784899 = pre.k_6b3b72027e + t_55bde3ddf1 + t_925c0173c3 + t_c53260a35f
+        + t_cdd4dc220c;
+    let t_67e62d6969 = t_609dea5a76 * t_9d62784899;
+    let t_04313799eb = pre.k_f1b6820615 * xi5;
+    let t_0c1020151b = pre.k_5ff5010676 * xi3;
+    let t_8d0c6a9bed = pre.k_1d29680ebb * xi6;
+    let t_a0340226ec = pre.k_72b5cbfdd1 * xi4;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_2102e81509 = t_04313799eb + t_0c1020151b + t_8d0c6a9bed + t_a0340226ec
+        + t_ba0a894aac;
+    let t_851e000a16 = t_2102e81509 * xi3;
+    let t_f7bc53ac50 = pre.k_6928cd78f8 + t_07075ca5b3 + t_2600d2a448 + t_4428ddc256
+        + t_5de6a56ed2 + t_67e62d6969 + t_851e000a16;
+    let t_39ef417f1b = a1 * t_f7bc53ac50;
+    let t_50018b2327 = a5 * pre.k_6928c978f8;
+    let t_6d96724473 = a2 * pre.k_6928ce78f8;
+    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_0bcc47cb5c = a0 * pre.k_3c53ca43d3;
+    let t_459bb6a02a = pre.k_ff096635ca + t_0bcc47cb5c;
+    let t_a1dc817622 = t_459bb6a02a * xi6;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_6c0807857c = pre.k_0b9b4aca84 + t_6216d3a3c7;
+    let t_b5da276981 = t_6c0807857c * xi3;
+    let t_5f64da727c = a0 * pre.k_219666fafb;
+    let t_fc6bfc2b71 = pre.k_166ccb116c + t_5f64da727c;
+    let t_b74c7f4c88 = t_fc6bfc2b71 * xi5;
+    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
+    let t_077fa2b663 = pre.k_bd382a8d35 + t_cc46aa9f2d;
+    let t_bea0a027dc = t_077fa2b663 * xi4;
+    let t_2fead5f346 = t_a1dc817622 + t_b5da276981 + t_b74c7f4c88 + t_bea0a027dc;
+    let t_9caa49ffed = t_2fead5f346 * t_609dea5a76;
+    let t_e434669e16 = a4 * pre.k_6928c878f8;
+    let t_ac4cfc6a1a = t_00fb5bcb94 + t_045057ed12 + t_39ef417f1b + t_50018b2327
+        + t_6d96724473 + t_75d28f5fe9 + t_9caa49ffed + t_e434669e16;
+    [t_a5e1c9d6d2, t_fa0ed3aeec, t_ac4cfc6a1a]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -5861,7 +6651,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `94`: d(d/dt tip_direction)/ddxi5
 ///- `95`: d(d/dt tip_direction)/ddxi6
 ///
-///Total ops: 0 per call (23 hoisted to `Prepared::new`; 108 in the expression trees before elimination).
+///Total ops: 0 per call (22 hoisted to `Prepared::new`; 108 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6091,18 +6881,18 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `105`: d(ramp_shear_force_above_support)/ddxi4
 ///- `106`: d(ramp_shear_force_above_support)/ddxi5
 ///- `107`: d(ramp_shear_force_above_support)/ddxi6
-///- `108`: d(cylinder_force)/dxi0
-///- `109`: d(cylinder_force)/dxi1
-///- `110`: d(cylinder_force)/dxi3
-///- `111`: d(cylinder_force)/dxi4
-///- `112`: d(cylinder_force)/dxi5
-///- `113`: d(cylinder_force)/dxi6
-///- `114`: d(cylinder_force)/ddxi0
-///- `115`: d(cylinder_force)/ddxi1
-///- `116`: d(cylinder_force)/ddxi3
-///- `117`: d(cylinder_force)/ddxi4
-///- `118`: d(cylinder_force)/ddxi5
-///- `119`: d(cylinder_force)/ddxi6
+///- `108`: d(ramp_shear_jump_at_support)/dxi0
+///- `109`: d(ramp_shear_jump_at_support)/dxi1
+///- `110`: d(ramp_shear_jump_at_support)/dxi3
+///- `111`: d(ramp_shear_jump_at_support)/dxi4
+///- `112`: d(ramp_shear_jump_at_support)/dxi5
+///- `113`: d(ramp_shear_jump_at_support)/dxi6
+///- `114`: d(ramp_shear_jump_at_support)/ddxi0
+///- `115`: d(ramp_shear_jump_at_support)/ddxi1
+///- `116`: d(ramp_shear_jump_at_support)/ddxi3
+///- `117`: d(ramp_shear_jump_at_support)/ddxi4
+///- `118`: d(ramp_shear_jump_at_support)/ddxi5
+///- `119`: d(ramp_shear_jump_at_support)/ddxi6
 ///
 ///Total ops: 8 per call (87 hoisted to `Prepared::new`; 230 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
@@ -6233,7 +7023,7 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_63e509ca0c,
+        pre.k_799debf4b0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -6491,6 +7281,17 @@ impl crate::model::Model<6> for Equations {
         out: &mut [T],
     ) {
         let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = accelerated(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_values<T: Real>(

@@ -435,8 +435,25 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
+            key: "ramp_shear_jump_at_support",
+            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
+            unit: "N",
+        },
+    ],
+    accelerated: &[
+        OutputInfo {
             key: "cylinder_force",
-            description: "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
+            description: "force of the elevating cylinder on the ramp along the upper normal n, from the ramp's balance of the moment of momentum about P",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_along_ramp",
+            description: "force of the top construction on the ramp at P along e, up the ramp (momentum balance)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_normal",
+            description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
     ],
@@ -580,7 +597,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_6.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1181 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1382 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -641,9 +658,17 @@ pub struct Prepared<T> {
     pub h_ea1fb527ac: T,
     pub k_00173aa410: T,
     pub k_00338947e8: T,
+    pub k_00612ab9a8: T,
+    pub k_01097cf2bd: T,
     pub k_01c252c163: T,
     pub k_01e182a11a: T,
     pub k_0201bc30d3: T,
+    pub k_0213a2f729: T,
+    pub k_0213a3f729: T,
+    pub k_0213a4f729: T,
+    pub k_0213a5f729: T,
+    pub k_0213a8f729: T,
+    pub k_0213aff729: T,
     pub k_0282a74618: T,
     pub k_028a8bd8a0: T,
     pub k_036c51c821: T,
@@ -660,6 +685,7 @@ pub struct Prepared<T> {
     pub k_05438272f4: T,
     pub k_05b4efa34a: T,
     pub k_0643902347: T,
+    pub k_069a934e02: T,
     pub k_06bd8b5fa6: T,
     pub k_06bd8e5fa6: T,
     pub k_06bd8f5fa6: T,
@@ -669,15 +695,22 @@ pub struct Prepared<T> {
     pub k_06c38d7605: T,
     pub k_06d27b1e8d: T,
     pub k_06f02362a2: T,
+    pub k_078b5aebb8: T,
     pub k_07a9061504: T,
     pub k_07bb5ce23e: T,
     pub k_081556eedb: T,
     pub k_081559eedb: T,
+    pub k_086f16185d: T,
     pub k_0892c63a17: T,
     pub k_08a5aa658d: T,
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
     pub k_0a0fb59bed: T,
+    pub k_0a4299c152: T,
+    pub k_0a429ac152: T,
+    pub k_0a429bc152: T,
+    pub k_0a429cc152: T,
+    pub k_0a429dc152: T,
     pub k_0a45f4991f: T,
     pub k_0a743eb88c: T,
     pub k_0aaae8fcf8: T,
@@ -686,6 +719,8 @@ pub struct Prepared<T> {
     pub k_0aaaeefcf8: T,
     pub k_0aaaeffcf8: T,
     pub k_0aaaf3fcf8: T,
+    pub k_0b9b4aca84: T,
+    pub k_0bd5112694: T,
     pub k_0c0afa3ed2: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c14d04b3b: T,
@@ -697,6 +732,7 @@ pub struct Prepared<T> {
     pub k_0c8f3963a8: T,
     pub k_0c8f3d63a9: T,
     pub k_0c8f4263a9: T,
+    pub k_0caf9d2dbb: T,
     pub k_0cbdd3b132: T,
     pub k_0cc3f2125e: T,
     pub k_0cdea79358: T,
@@ -715,9 +751,15 @@ pub struct Prepared<T> {
     pub k_0f111fe242: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
+    pub k_0f91709310: T,
+    pub k_0f91719310: T,
+    pub k_0f91739310: T,
+    pub k_0f91769310: T,
+    pub k_0fa14b1d3b: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
     pub k_0febb2a049: T,
+    pub k_0ff60e4db5: T,
     pub k_10180218d2: T,
     pub k_10cde78e22: T,
     pub k_11175297e3: T,
@@ -765,6 +807,7 @@ pub struct Prepared<T> {
     pub k_15ff9aad59: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
+    pub k_166ccb116c: T,
     pub k_16abd3e2e5: T,
     pub k_16b9273ed9: T,
     pub k_16c39d90ad: T,
@@ -775,26 +818,39 @@ pub struct Prepared<T> {
     pub k_19e2f44dbb: T,
     pub k_19e2f54dbb: T,
     pub k_19e2fe4dbb: T,
+    pub k_1a3a8d2f54: T,
     pub k_1a4a47a41f: T,
     pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1bf6c900c3: T,
+    pub k_1c12009700: T,
     pub k_1cdaddf1cc: T,
+    pub k_1d29680ebb: T,
     pub k_1d769e6ee9: T,
     pub k_1d9296dc30: T,
     pub k_1dbbbf7b0c: T,
+    pub k_1dd8dc2065: T,
+    pub k_1de5bd8b0b: T,
+    pub k_1e068ca366: T,
     pub k_1e45cb7dcf: T,
     pub k_1e45d67dcf: T,
     pub k_1e66077a72: T,
     pub k_1e7a34baed: T,
     pub k_1eec231cb0: T,
+    pub k_1f53dec66a: T,
     pub k_1f941fe7ed: T,
+    pub k_1fae8306ec: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_205032b956: T,
     pub k_207be83140: T,
+    pub k_209fc93a34: T,
+    pub k_209fca3a34: T,
+    pub k_209fcc3a34: T,
+    pub k_209fd73a34: T,
     pub k_20e0fc7ec2: T,
+    pub k_219666fafb: T,
     pub k_21989fa62a: T,
     pub k_21ea066c4e: T,
     pub k_221485cb55: T,
@@ -808,7 +864,13 @@ pub struct Prepared<T> {
     pub k_24352e9bfc: T,
     pub k_244e08a2af: T,
     pub k_244e63b195: T,
+    pub k_247db316cd: T,
+    pub k_247db416cd: T,
+    pub k_247db516cd: T,
+    pub k_247db616cd: T,
+    pub k_247dbf16cd: T,
     pub k_248f64c65d: T,
+    pub k_24d5a458a3: T,
     pub k_2578e7947d: T,
     pub k_2578f0947d: T,
     pub k_2578f2947d: T,
@@ -833,6 +895,7 @@ pub struct Prepared<T> {
     pub k_2782e972b6: T,
     pub k_2782f272b6: T,
     pub k_27dda4f4f2: T,
+    pub k_27e7f713d3: T,
     pub k_280af17eb8: T,
     pub k_281082a0ab: T,
     pub k_2817f065f3: T,
@@ -844,6 +907,7 @@ pub struct Prepared<T> {
     pub k_282e1039c0: T,
     pub k_2837c38bd1: T,
     pub k_2850b3fdcb: T,
+    pub k_287fbe251b: T,
     pub k_291eaf6fcf: T,
     pub k_299f66ca0f: T,
     pub k_2a86b2f597: T,
@@ -853,6 +917,7 @@ pub struct Prepared<T> {
     pub k_2b7499a428: T,
     pub k_2b8af19c00: T,
     pub k_2c5e9100df: T,
+    pub k_2c9d4ddaa0: T,
     pub k_2c9ed6100e: T,
     pub k_2c9ee1100e: T,
     pub k_2c9ee3100e: T,
@@ -862,8 +927,15 @@ pub struct Prepared<T> {
     pub k_2d0036d47b: T,
     pub k_2d003fd47b: T,
     pub k_2d0040d47b: T,
+    pub k_2d054bcde9: T,
     pub k_2d5eb40432: T,
     pub k_2d6bc517f6: T,
+    pub k_2e16a1c829: T,
+    pub k_2e16a2c829: T,
+    pub k_2e16a3c829: T,
+    pub k_2e16a4c829: T,
+    pub k_2e16a5c829: T,
+    pub k_2e16a6c829: T,
     pub k_2e1ca87e88: T,
     pub k_2e621ca3fb: T,
     pub k_2f394b8534: T,
@@ -873,17 +945,29 @@ pub struct Prepared<T> {
     pub k_316c901042: T,
     pub k_321604639a: T,
     pub k_324404427b: T,
+    pub k_3249e31a92: T,
+    pub k_3249e41a92: T,
+    pub k_3249e51a92: T,
+    pub k_3249f21a92: T,
     pub k_326402e2c8: T,
     pub k_3265f343ed: T,
     pub k_328873d9ea: T,
     pub k_329c88a56e: T,
+    pub k_33065fa776: T,
     pub k_333bfd77eb: T,
     pub k_3385f2c4b6: T,
     pub k_33b8b455b7: T,
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
+    pub k_33f6b10fe3: T,
     pub k_33fc703f67: T,
+    pub k_33fd582413: T,
     pub k_3424e017c7: T,
+    pub k_3463f6698a: T,
+    pub k_3463f7698a: T,
+    pub k_3463f8698a: T,
+    pub k_3463f9698a: T,
+    pub k_346403698a: T,
     pub k_34a5f8cbaf: T,
     pub k_34cfeafecf: T,
     pub k_34f87544f2: T,
@@ -891,7 +975,11 @@ pub struct Prepared<T> {
     pub k_34f87f44f2: T,
     pub k_355f809c06: T,
     pub k_35b36fbc0b: T,
+    pub k_36c896cb29: T,
+    pub k_36c898cb29: T,
+    pub k_36c899cb29: T,
     pub k_36ddef2e2f: T,
+    pub k_36ec0d7c0f: T,
     pub k_37374b76a7: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
@@ -909,8 +997,14 @@ pub struct Prepared<T> {
     pub k_3a207900d8: T,
     pub k_3a3f893f54: T,
     pub k_3a840a77ef: T,
+    pub k_3a87e3b09c: T,
+    pub k_3a87e4b09c: T,
+    pub k_3a87e5b09c: T,
+    pub k_3a87e6b09c: T,
+    pub k_3a87e8b09c: T,
     pub k_3a968516d6: T,
     pub k_3ac37454b5: T,
+    pub k_3aeea99f36: T,
     pub k_3b4eea89b2: T,
     pub k_3b7fa97ba5: T,
     pub k_3b7faa7ba5: T,
@@ -924,16 +1018,22 @@ pub struct Prepared<T> {
     pub k_3bb4c283bd: T,
     pub k_3bb4c383bd: T,
     pub k_3bb4c483bd: T,
+    pub k_3bbf8353d6: T,
     pub k_3bc381a5fe: T,
     pub k_3c2e64d13d: T,
+    pub k_3c53ca43d3: T,
     pub k_3cb4c39c0a: T,
     pub k_3d21fb4ad7: T,
+    pub k_3d8d04f017: T,
     pub k_3dec46ecdb: T,
     pub k_3dfb670e81: T,
     pub k_3e0e0c473f: T,
     pub k_3e4a3d2f16: T,
     pub k_3ef0caebaa: T,
+    pub k_3f29a1d9f2: T,
+    pub k_3f2eb3e62c: T,
     pub k_3f8d3f1cc2: T,
+    pub k_3f99334e14: T,
     pub k_3feb833930: T,
     pub k_405637bce0: T,
     pub k_405638bce0: T,
@@ -941,6 +1041,7 @@ pub struct Prepared<T> {
     pub k_40563ebce0: T,
     pub k_40b5724bae: T,
     pub k_40bd7814d1: T,
+    pub k_40c6ee41f4: T,
     pub k_4105c76987: T,
     pub k_4105c86987: T,
     pub k_4105c96987: T,
@@ -952,6 +1053,12 @@ pub struct Prepared<T> {
     pub k_41d65c9b59: T,
     pub k_4283d603a8: T,
     pub k_42a4ad89b5: T,
+    pub k_42f5454b8e: T,
+    pub k_42f5494b8e: T,
+    pub k_42f54a4b8e: T,
+    pub k_42f54b4b8e: T,
+    pub k_42f54c4b8e: T,
+    pub k_42f5504b8e: T,
     pub k_438f04148a: T,
     pub k_4439aaec7f: T,
     pub k_445d2b251a: T,
@@ -960,7 +1067,15 @@ pub struct Prepared<T> {
     pub k_4538ed1e92: T,
     pub k_454757800b: T,
     pub k_454d4377f6: T,
+    pub k_4619b31fe5: T,
+    pub k_4619b41fe5: T,
+    pub k_4619b51fe5: T,
+    pub k_4619b61fe5: T,
+    pub k_4619ba1fe5: T,
+    pub k_4619bf1fe5: T,
+    pub k_464cea289b: T,
     pub k_4762ea9c10: T,
+    pub k_4782ac297b: T,
     pub k_47ea8c388e: T,
     pub k_493df351d1: T,
     pub k_493dfc51d1: T,
@@ -972,7 +1087,10 @@ pub struct Prepared<T> {
     pub k_4b26189766: T,
     pub k_4b52294c8c: T,
     pub k_4b58adf494: T,
+    pub k_4b794e9bb9: T,
     pub k_4bd22302f9: T,
+    pub k_4be7921ca8: T,
+    pub k_4be7931ca8: T,
     pub k_4c35bd9b5e: T,
     pub k_4c35cb9b5e: T,
     pub k_4c957077f9: T,
@@ -995,6 +1113,8 @@ pub struct Prepared<T> {
     pub k_4eb3e32fe7: T,
     pub k_4eb3e42fe7: T,
     pub k_4eb3e52fe7: T,
+    pub k_4f252f3cfb: T,
+    pub k_4f6c72dab8: T,
     pub k_4f762597a4: T,
     pub k_4f9105feed: T,
     pub k_4fab22b1ad: T,
@@ -1006,11 +1126,14 @@ pub struct Prepared<T> {
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5186b7ebb5: T,
+    pub k_51d602a284: T,
+    pub k_51f9d5c017: T,
     pub k_52794f376f: T,
     pub k_527958376f: T,
     pub k_527959376f: T,
     pub k_52795a376f: T,
     pub k_52795b376f: T,
+    pub k_52b8e9e681: T,
     pub k_533668fd4a: T,
     pub k_533669fd4a: T,
     pub k_53366afd4a: T,
@@ -1022,6 +1145,7 @@ pub struct Prepared<T> {
     pub k_53dd9977fd: T,
     pub k_541d226929: T,
     pub k_546c5f8baa: T,
+    pub k_54f7120ff7: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
     pub k_55818fb105: T,
@@ -1031,16 +1155,21 @@ pub struct Prepared<T> {
     pub k_560daee499: T,
     pub k_560dafe499: T,
     pub k_562922dd78: T,
+    pub k_569840de43: T,
     pub k_56da3c9c18: T,
     pub k_56f351b1b1: T,
+    pub k_57bea0ee12: T,
     pub k_580851470b: T,
     pub k_583ab465ed: T,
     pub k_5851e2b870: T,
     pub k_58a17207a1: T,
+    pub k_58b089550a: T,
     pub k_58bf854d3f: T,
     pub k_5942265275: T,
+    pub k_59487ce716: T,
     pub k_5a4bbc55ba: T,
     pub k_5a4caae0f8: T,
+    pub k_5ae8c8fe9d: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
     pub k_5bca342ef8: T,
@@ -1078,9 +1207,11 @@ pub struct Prepared<T> {
     pub k_5f955aeb1f: T,
     pub k_5fc98cb69c: T,
     pub k_5fed8ab96f: T,
+    pub k_5ff5010676: T,
     pub k_6028825eb1: T,
     pub k_6033f66009: T,
     pub k_6034036009: T,
+    pub k_6098369326: T,
     pub k_60b17fa53c: T,
     pub k_60e5ca7a14: T,
     pub k_6166cb24f0: T,
@@ -1093,6 +1224,7 @@ pub struct Prepared<T> {
     pub k_624e56aa62: T,
     pub k_624e62aa62: T,
     pub k_629be3e8ea: T,
+    pub k_631e5a0302: T,
     pub k_633233f381: T,
     pub k_633235f381: T,
     pub k_633236f381: T,
@@ -1102,13 +1234,13 @@ pub struct Prepared<T> {
     pub k_6343686146: T,
     pub k_6359dcd9f7: T,
     pub k_63a6059774: T,
-    pub k_63e509ca0c: T,
     pub k_63ec28d1d5: T,
     pub k_63fd01cd5e: T,
     pub k_6412ce6dc0: T,
     pub k_6431512996: T,
     pub k_644571e96b: T,
     pub k_6472e3e397: T,
+    pub k_64b49a62da: T,
     pub k_64bf1f8d5f: T,
     pub k_64ded10da2: T,
     pub k_64ded20da2: T,
@@ -1120,6 +1252,7 @@ pub struct Prepared<T> {
     pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
+    pub k_65ea34f3d7: T,
     pub k_6640df3c58: T,
     pub k_672b28d3ba: T,
     pub k_6736d69731: T,
@@ -1135,12 +1268,19 @@ pub struct Prepared<T> {
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
     pub k_691422cc40: T,
+    pub k_6928c878f8: T,
+    pub k_6928c978f8: T,
+    pub k_6928ca78f8: T,
+    pub k_6928cb78f8: T,
+    pub k_6928cd78f8: T,
+    pub k_6928ce78f8: T,
+    pub k_6928cf78f8: T,
     pub k_692fda2696: T,
     pub k_69ac69f511: T,
     pub k_6a5c34ec19: T,
     pub k_6ad6239f71: T,
     pub k_6ad68f5eb8: T,
-    pub k_6b01cee5fc: T,
+    pub k_6b3b72027e: T,
     pub k_6ba29d0cb2: T,
     pub k_6ba99c3cee: T,
     pub k_6be54b776e: T,
@@ -1168,6 +1308,7 @@ pub struct Prepared<T> {
     pub k_70e65bedaa: T,
     pub k_70e65cedaa: T,
     pub k_70e65eedaa: T,
+    pub k_713b98942f: T,
     pub k_71d458f691: T,
     pub k_71d459f691: T,
     pub k_71d45af691: T,
@@ -1178,13 +1319,16 @@ pub struct Prepared<T> {
     pub k_725ce46926: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
+    pub k_72b5cbfdd1: T,
     pub k_7378362581: T,
     pub k_73b7f92bd5: T,
+    pub k_73dc0f293a: T,
     pub k_745805888e: T,
     pub k_759f008893: T,
     pub k_75d2ac732b: T,
     pub k_75dc4cd170: T,
     pub k_75fee6634a: T,
+    pub k_7623f2db45: T,
     pub k_7627af67f1: T,
     pub k_766bd36bab: T,
     pub k_766bd56bab: T,
@@ -1193,6 +1337,7 @@ pub struct Prepared<T> {
     pub k_766bd86bab: T,
     pub k_766bda6bab: T,
     pub k_768357977f: T,
+    pub k_76e9af7eb7: T,
     pub k_777bc063f0: T,
     pub k_779b6e5cf6: T,
     pub k_779b725cf6: T,
@@ -1208,10 +1353,13 @@ pub struct Prepared<T> {
     pub k_786c5bbeee: T,
     pub k_78ec0ac5dd: T,
     pub k_7942dfe173: T,
+    pub k_799debf4b0: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_79eb48883d: T,
     pub k_7a69981450: T,
+    pub k_7a96f4e10b: T,
+    pub k_7a96fae10b: T,
     pub k_7abc2b1c3b: T,
     pub k_7abc2e1c3b: T,
     pub k_7abc2f1c3b: T,
@@ -1231,6 +1379,7 @@ pub struct Prepared<T> {
     pub k_7bfce908ee: T,
     pub k_7bfcec08ee: T,
     pub k_7ceb284ab0: T,
+    pub k_7cf93605a4: T,
     pub k_7d3446143a: T,
     pub k_7d366c1c3b: T,
     pub k_7d36761c3b: T,
@@ -1238,6 +1387,8 @@ pub struct Prepared<T> {
     pub k_7d36791c3b: T,
     pub k_7dc07bec8d: T,
     pub k_7e2311ae86: T,
+    pub k_7ea0fabdfd: T,
+    pub k_7f56793d0d: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
     pub k_7f736f19c9: T,
@@ -1248,7 +1399,12 @@ pub struct Prepared<T> {
     pub k_7f742f3e67: T,
     pub k_7f9bd1d609: T,
     pub k_7fbd6549d3: T,
+    pub k_802d472999: T,
+    pub k_80af7adf26: T,
+    pub k_80af7bdf26: T,
+    pub k_80af80df26: T,
     pub k_815a55e0a3: T,
+    pub k_81b128f6dc: T,
     pub k_81ffff7ddf: T,
     pub k_825030b1c9: T,
     pub k_8278c69f43: T,
@@ -1264,6 +1420,8 @@ pub struct Prepared<T> {
     pub k_83aebaf72f: T,
     pub k_83e8d07b3a: T,
     pub k_8504562786: T,
+    pub k_8511a718c4: T,
+    pub k_85135d18da: T,
     pub k_85297f6c7a: T,
     pub k_853aa87b41: T,
     pub k_85a77af39c: T,
@@ -1278,6 +1436,10 @@ pub struct Prepared<T> {
     pub k_88564a888e: T,
     pub k_88f555a696: T,
     pub k_8954e53031: T,
+    pub k_897849979c: T,
+    pub k_897852979c: T,
+    pub k_897853979c: T,
+    pub k_897854979c: T,
     pub k_8987cd57d0: T,
     pub k_8a086c1cdd: T,
     pub k_8a0ec0f2de: T,
@@ -1298,6 +1460,7 @@ pub struct Prepared<T> {
     pub k_8c15737270: T,
     pub k_8c15747270: T,
     pub k_8c15767270: T,
+    pub k_8d0189a4fc: T,
     pub k_8d0f61948f: T,
     pub k_8d12f194fb: T,
     pub k_8d15f81c6e: T,
@@ -1307,17 +1470,22 @@ pub struct Prepared<T> {
     pub k_8d243dcc3e: T,
     pub k_8d8ce5e547: T,
     pub k_8dd5a44439: T,
+    pub k_8e05386d9f: T,
     pub k_8e7fdc8116: T,
     pub k_8e99a867ff: T,
     pub k_8eb1f09c81: T,
+    pub k_8f00dc2736: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
     pub k_906871ef2e: T,
     pub k_90acce0a86: T,
     pub k_90b36d5eee: T,
     pub k_90b9b9a685: T,
+    pub k_90c32ae5a7: T,
+    pub k_90e594f503: T,
     pub k_916b851ce1: T,
     pub k_9178336308: T,
+    pub k_91e62c3743: T,
     pub k_91fa786ebe: T,
     pub k_9250be7cb2: T,
     pub k_927f99d8d6: T,
@@ -1329,9 +1497,12 @@ pub struct Prepared<T> {
     pub k_92d84f8ed5: T,
     pub k_933ffa3049: T,
     pub k_93404d821e: T,
+    pub k_93993fb1d1: T,
     pub k_9456ca4744: T,
     pub k_94d1ee38ce: T,
+    pub k_94f293df02: T,
     pub k_9534602a95: T,
+    pub k_95d074cd87: T,
     pub k_96c8eb6803: T,
     pub k_97445e025b: T,
     pub k_974465025b: T,
@@ -1341,7 +1512,9 @@ pub struct Prepared<T> {
     pub k_97446b025b: T,
     pub k_97b6c4659d: T,
     pub k_982b201843: T,
+    pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_98f090558e: T,
     pub k_99615c03c8: T,
     pub k_9965549067: T,
     pub k_998a5a97aa: T,
@@ -1353,6 +1526,7 @@ pub struct Prepared<T> {
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
     pub k_9c19b21ce8: T,
+    pub k_9c2e42aba9: T,
     pub k_9c388e3345: T,
     pub k_9c38933345: T,
     pub k_9c3ac990cd: T,
@@ -1361,6 +1535,7 @@ pub struct Prepared<T> {
     pub k_9ce1d18d55: T,
     pub k_9d176a6d32: T,
     pub k_9d1bbea837: T,
+    pub k_9d33e15ea2: T,
     pub k_9d9bfb1304: T,
     pub k_9db2fda720: T,
     pub k_9dbdb42fcd: T,
@@ -1373,6 +1548,7 @@ pub struct Prepared<T> {
     pub k_a01b3df69d: T,
     pub k_a0e9a8c8a7: T,
     pub k_a0f1fbc492: T,
+    pub k_a12ca8be27: T,
     pub k_a176fa680a: T,
     pub k_a198bde693: T,
     pub k_a212def8bd: T,
@@ -1385,6 +1561,7 @@ pub struct Prepared<T> {
     pub k_a344c5e1bc: T,
     pub k_a3615b1cec: T,
     pub k_a3647c4b00: T,
+    pub k_a3909638c2: T,
     pub k_a3e79c6b13: T,
     pub k_a3e79d6b13: T,
     pub k_a3e79e6b13: T,
@@ -1409,6 +1586,7 @@ pub struct Prepared<T> {
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
     pub k_a767881846: T,
+    pub k_a7717a401e: T,
     pub k_a7a124a1b3: T,
     pub k_a7a125a1b3: T,
     pub k_a7a126a1b3: T,
@@ -1448,7 +1626,6 @@ pub struct Prepared<T> {
     pub k_ac44fc8863: T,
     pub k_ac44fd8863: T,
     pub k_ac44ff8863: T,
-    pub k_ac9e9a7777: T,
     pub k_ad58bc26e6: T,
     pub k_ada1347558: T,
     pub k_ada1397558: T,
@@ -1479,6 +1656,7 @@ pub struct Prepared<T> {
     pub k_b08390147d: T,
     pub k_b0d8d412f8: T,
     pub k_b14d27451a: T,
+    pub k_b152624b93: T,
     pub k_b1f52362d2: T,
     pub k_b202ebe11f: T,
     pub k_b202f6e11f: T,
@@ -1486,6 +1664,8 @@ pub struct Prepared<T> {
     pub k_b202f8e11f: T,
     pub k_b202f9e11f: T,
     pub k_b240d2420c: T,
+    pub k_b28c0e6c9a: T,
+    pub k_b28c1c6c9a: T,
     pub k_b296a2bc2b: T,
     pub k_b2a0e46813: T,
     pub k_b3207ae772: T,
@@ -1501,9 +1681,11 @@ pub struct Prepared<T> {
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
     pub k_b7720ddb3b: T,
+    pub k_b7a25b3853: T,
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
     pub k_b93afd5c2c: T,
+    pub k_b93f3f1bfc: T,
     pub k_b94b1c3689: T,
     pub k_b98af6a731: T,
     pub k_b9f6876817: T,
@@ -1522,10 +1704,19 @@ pub struct Prepared<T> {
     pub k_bab26b7272: T,
     pub k_bae4edaf69: T,
     pub k_bba57e0f36: T,
+    pub k_bbfd37f597: T,
+    pub k_bbfd38f597: T,
+    pub k_bbfd39f597: T,
+    pub k_bbfd3af597: T,
+    pub k_bbfd3bf597: T,
+    pub k_bbfd3cf597: T,
+    pub k_bbfd3df597: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc29563ea3: T,
+    pub k_bc7961f750: T,
     pub k_bccf883640: T,
+    pub k_bd382a8d35: T,
     pub k_bd49000970: T,
     pub k_bd7c6b83ee: T,
     pub k_bd7c6c83ee: T,
@@ -1576,6 +1767,7 @@ pub struct Prepared<T> {
     pub k_c255177e68: T,
     pub k_c2cf0b207c: T,
     pub k_c4091c2303: T,
+    pub k_c48eb91230: T,
     pub k_c4cea7fbcd: T,
     pub k_c4f3a1c11c: T,
     pub k_c58d5b43e2: T,
@@ -1599,11 +1791,16 @@ pub struct Prepared<T> {
     pub k_c96edd14e0: T,
     pub k_c98b6ae829: T,
     pub k_ca48a0bf4f: T,
+    pub k_ca594e6ee1: T,
+    pub k_cab1d28a8d: T,
     pub k_cabe07458a: T,
     pub k_cacf943c23: T,
     pub k_cae5421e9b: T,
+    pub k_cb48018715: T,
     pub k_cb77e50c3a: T,
     pub k_cc09066709: T,
+    pub k_cc1f52d5a1: T,
+    pub k_cd43dac674: T,
     pub k_cd4439ca3b: T,
     pub k_ce14e2a217: T,
     pub k_ce644f4420: T,
@@ -1621,6 +1818,7 @@ pub struct Prepared<T> {
     pub k_d00d360ca9: T,
     pub k_d0443e0787: T,
     pub k_d177ea5734: T,
+    pub k_d1b8c9cf3e: T,
     pub k_d1cf5a961e: T,
     pub k_d26a3ef2e6: T,
     pub k_d26a41f2e6: T,
@@ -1633,6 +1831,7 @@ pub struct Prepared<T> {
     pub k_d2cfab1501: T,
     pub k_d368dca297: T,
     pub k_d3be0ba73f: T,
+    pub k_d3d0e65221: T,
     pub k_d4a8e848be: T,
     pub k_d4ba4f1c86: T,
     pub k_d4c83a1616: T,
@@ -1663,6 +1862,9 @@ pub struct Prepared<T> {
     pub k_db2075f090: T,
     pub k_db20bae850: T,
     pub k_db497a5398: T,
+    pub k_db596c9b67: T,
+    pub k_dc06f2f19e: T,
+    pub k_dc4a41619c: T,
     pub k_dc4ba714eb: T,
     pub k_dd229c0507: T,
     pub k_dd61f9107f: T,
@@ -1672,6 +1874,7 @@ pub struct Prepared<T> {
     pub k_de33f100e9: T,
     pub k_de600f52ce: T,
     pub k_e022d58ed2: T,
+    pub k_e0e309ee84: T,
     pub k_e12a4d12c6: T,
     pub k_e20d30558a: T,
     pub k_e20ee655a0: T,
@@ -1690,6 +1893,7 @@ pub struct Prepared<T> {
     pub k_e4ac1d53d4: T,
     pub k_e4c7ca6ad2: T,
     pub k_e4ccf296a2: T,
+    pub k_e4eff65be1: T,
     pub k_e594e180e8: T,
     pub k_e5a47d1a6e: T,
     pub k_e5a48b1a6e: T,
@@ -1702,12 +1906,14 @@ pub struct Prepared<T> {
     pub k_e6de8be0db: T,
     pub k_e79fb363f2: T,
     pub k_e79fb463f2: T,
+    pub k_e7ac8338a8: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_e7c4ddfc1e: T,
     pub k_e7c79ae598: T,
     pub k_e8f27b0358: T,
     pub k_e95148a132: T,
+    pub k_e973b51657: T,
     pub k_e9be274cfc: T,
     pub k_ea45958062: T,
     pub k_eab0b97970: T,
@@ -1725,6 +1931,7 @@ pub struct Prepared<T> {
     pub k_ec72a3a865: T,
     pub k_ed0984a74e: T,
     pub k_ed75f914f5: T,
+    pub k_ee8627f565: T,
     pub k_ee9cc9f8be: T,
     pub k_eeb39407cd: T,
     pub k_eeed68a406: T,
@@ -1754,6 +1961,8 @@ pub struct Prepared<T> {
     pub k_f1ab2ee7c8: T,
     pub k_f1ab2fe7c8: T,
     pub k_f1ab30e7c8: T,
+    pub k_f1b6820615: T,
+    pub k_f1f04a360b: T,
     pub k_f21c74fcf0: T,
     pub k_f233639235: T,
     pub k_f298cb6260: T,
@@ -1780,14 +1989,17 @@ pub struct Prepared<T> {
     pub k_f65627323c: T,
     pub k_f65d1a7d03: T,
     pub k_f697b3ee5e: T,
+    pub k_f73152cb03: T,
     pub k_f7c61e6674: T,
     pub k_f823950da3: T,
+    pub k_f85ca64384: T,
     pub k_f880e6d98b: T,
     pub k_f8905fc6d4: T,
     pub k_f89060c6d4: T,
     pub k_f8cf2ba40c: T,
     pub k_f99daf8d7b: T,
     pub k_f9c7cabaa5: T,
+    pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_f9e0f46264: T,
     pub k_f9f299db69: T,
@@ -1805,11 +2017,15 @@ pub struct Prepared<T> {
     pub k_fadac9146f: T,
     pub k_fadaca146f: T,
     pub k_fadacc146f: T,
+    pub k_fbad2185bd: T,
+    pub k_fbad2885bd: T,
     pub k_fbc03feabd: T,
     pub k_fbef89d92a: T,
+    pub k_fcad41605f: T,
     pub k_fd2d014617: T,
     pub k_fd4df19a5e: T,
     pub k_fdb3eb3897: T,
+    pub k_fe547d31dc: T,
     pub k_fe83e9a86f: T,
     pub k_fe870d9fed: T,
     pub k_fe87119fed: T,
@@ -1817,6 +2033,8 @@ pub struct Prepared<T> {
     pub k_fe87139fed: T,
     pub k_fe87149fed: T,
     pub k_fe87189fed: T,
+    pub k_fef9be3ada: T,
+    pub k_ff096635ca: T,
     pub k_ff99cde23a: T,
     pub k_ffbb415ce9: T,
 }
@@ -1828,7 +2046,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1209)
+        write!(f, "Prepared {{ {} values }}", 1410)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1893,6 +2111,17 @@ impl<T: Real> Prepared<T> {
         let h_5aecd00ac6 = h_aa83731853 * h_adf94cd3c4;
         let h_4ac7760ae9 = T::c(-0.007142857142857143) * h_5aecd00ac6;
         let k_00338947e8 = h_4ac7760ae9;
+        let h_04ea829e61 = T::c(2.0) * h_9dcd04426b;
+        let h_deedda7570 = -(h_1fee1cc90a);
+        let h_544aa7e4c7 = h_04ea829e61 + h_deedda7570;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_80cc227fdd = h_544aa7e4c7 * h_aba9b8dc41;
+        let h_8fd7f51fa0 = T::c(-0.0007215007215007215) * h_80cc227fdd;
+        let k_00612ab9a8 = h_8fd7f51fa0;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_dfa1a5199b = T::c(-0.016666666666666666) * h_aba9b8dc41;
+        let h_86d368e4f8 = h_64aa0f8809 * h_dfa1a5199b;
+        let k_01097cf2bd = h_86d368e4f8;
         let h_31ddc52093 = T::c(0.009523809523809525) * h_1fee1cc90a;
         let h_9ffefc4aa0 = ramp_length.recip();
         let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
@@ -1901,17 +2130,38 @@ impl<T: Real> Prepared<T> {
         let h_b780a45eda = h_05cbbcd07c * h_9dcd04426b;
         let h_82eda33f2a = h_31ddc52093 + h_b780a45eda;
         let k_01c252c163 = h_82eda33f2a;
+        let h_45b443cda4 = T::c(2.0) * pivot_x;
+        let h_1c7197b2a9 = h_45b443cda4 * h_9dcd04426b;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_b3ef3eca62 = -(h_64a3138809);
-        let h_04ea829e61 = T::c(2.0) * h_9dcd04426b;
-        let h_d3539a9b7f = h_04ea829e61 * pivot_x;
-        let h_e3cf80b401 = h_b3ef3eca62 + h_d3539a9b7f;
-        let h_757919564f = T::c(0.03333333333333333) * h_e3cf80b401;
-        let k_01e182a11a = h_757919564f;
-        let h_deedda7570 = -(h_1fee1cc90a);
-        let h_544aa7e4c7 = h_04ea829e61 + h_deedda7570;
+        let h_edf15729da = h_1c7197b2a9 + h_b3ef3eca62;
+        let h_b10713f024 = T::c(0.03333333333333333) * h_edf15729da;
+        let k_01e182a11a = h_b10713f024;
         let h_2e8bc669e9 = T::c(0.08333333333333333) * h_544aa7e4c7;
         let k_0201bc30d3 = h_2e8bc669e9;
+        let h_e073948109 = T::c(0.16666666666666666) * h_544aa7e4c7;
+        let k_0213a2f729 = h_e073948109;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
+        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_a4d1a10909 = -(h_6116794c7e);
+        let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
+        let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
+        let k_0213a3f729 = h_4d4e096633;
+        let h_7b1a09dbda = T::c(-0.03333333333333333) * h_544aa7e4c7;
+        let k_0213a4f729 = h_7b1a09dbda;
+        let h_9c3740e1d7 = T::c(-0.03333333333333333) * h_1fee1cc90a;
+        let k_0213a5f729 = h_9c3740e1d7;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_dbda359092 = h_41c798b6b4 * h_b2fb01256c;
+        let h_0c6fbebb35 = T::c(0.3333333333333333) * h_dbda359092;
+        let k_0213a8f729 = h_0c6fbebb35;
+        let h_1758fd1066 = T::c(0.014285714285714285) * h_1fee1cc90a;
+        let k_0213aff729 = h_1758fd1066;
         let h_ed4a788427 = -(gravity);
         let h_04b360c94e = h_1fee1cc90a * h_ed4a788427;
         let h_bfdfbec076 = T::c(2.0) * gravity;
@@ -1928,15 +2178,19 @@ impl<T: Real> Prepared<T> {
         let h_1c7909d9f7 = h_34ef29a617 * h_adf94cd3c4;
         let h_fa8c1fda8b = T::c(-0.004761904761904762) * h_1c7909d9f7;
         let k_039788ec1d = h_fa8c1fda8b;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
         let h_6fa570b832 = ramp_area_moment * ramp_damping;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_e50bf6c17f = h_139461169d * ramp_support;
-        let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
-        let h_f31b3b32e6 = h_78c65c81b0.recip();
-        let h_2b169a69f9 = h_6fa570b832 * h_f31b3b32e6;
-        let h_019196a7f4 = T::c(-4.0) * h_2b169a69f9 * h_9ffefc4aa0;
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_872a9a5ffc = h_2318376db4 * h_6fa570b832;
+        let h_19ea090b62 = T::c(-4.0) * h_872a9a5ffc * h_9ffefc4aa0;
         let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
@@ -1946,12 +2200,8 @@ impl<T: Real> Prepared<T> {
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
-        let h_04ea8aacea = h_8cf0c3a677 * h_bc73c02096;
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_665e193eb7 = h_04ea8aacea * h_50ff316469 * ramp_damping;
+        let h_996f93a27e = h_8cf0c3a677 * h_c538eca1d5;
+        let h_5560eefa0a = h_50ff316469 * h_5b63aa2483 * h_996f93a27e;
         let h_43138696bd = h_77c8e3be9f * ramp_support;
         let h_9923dbf3f1 = -(h_43138696bd);
         let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
@@ -1963,34 +2213,33 @@ impl<T: Real> Prepared<T> {
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
         let h_a49b7392de = T::c(-12.0) * h_6fa570b832;
         let h_b5d0cf9a11 = h_42362561ea * h_a49b7392de;
-        let h_2f6fd7d5d2 = h_665e193eb7 + h_b5d0cf9a11;
-        let h_bbb29cffa1 = h_2f6fd7d5d2 * ramp_support;
-        let h_2eeec2a87b = h_019196a7f4 + h_bbb29cffa1;
-        let h_2ca54c9da7 = h_2eeec2a87b * ramp_modulus;
+        let h_d20f630d2a = h_5560eefa0a + h_b5d0cf9a11;
+        let h_f4bc3e77cb = h_d20f630d2a * ramp_support;
+        let h_22479f4979 = h_19ea090b62 + h_f4bc3e77cb;
+        let h_2cb585d506 = h_22479f4979 * ramp_modulus;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
         let h_98704c943d = h_5508b30e94 * ramp_length;
         let h_000ae8d525 = h_49de9da116 + h_98704c943d;
         let h_620db3d190 = h_000ae8d525 * ramp_length;
         let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
         let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_6d2a3ae32d = h_1fe61274c2 * h_3bd3b66b4b * h_47af4780a6;
-        let h_c1fbf9e983 = h_2ca54c9da7 + h_6d2a3ae32d;
-        let k_03aef29aff = h_c1fbf9e983;
-        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_980aed90a6 = h_c0a22ca4b2 * h_da8628fa83;
+        let h_e65793227b = h_5b63aa2483 * h_812ea82cd7 * h_980aed90a6;
+        let h_24b905d833 = h_2cb585d506 + h_e65793227b;
+        let k_03aef29aff = h_24b905d833;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
         let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_4251014416 = h_8cd3e604d2 + h_e0a3ef142e;
         let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
-        let h_65b2b13107 = h_8cd3e604d2 + h_e6fef619ed;
-        let h_c4de1357eb = h_56b66b8d62 + h_65b2b13107;
-        let h_266a7307c7 = h_64a3138809 + h_c4de1357eb;
-        let k_03cd25e58a = h_266a7307c7;
+        let h_8f4a3f48d2 = h_64a3138809 + h_8cf89c6b89;
+        let h_5d40f640d4 = h_4251014416 + h_8f4a3f48d2;
+        let k_03cd25e58a = h_5d40f640d4;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
@@ -2027,16 +2276,14 @@ impl<T: Real> Prepared<T> {
         let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
         let h_4604118f2b = h_312d9added * h_d16e7331ff;
         let k_04cca74b37 = h_4604118f2b;
-        let h_17e1e99b4e = h_b65a71107e.recip();
-        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
-        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
-        let h_8e7484b502 = T::c(-2.0) * h_64aa0f8809;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_128f8d949c = T::c(3.0) * pivot_z;
         let h_9aacbe9dbb = h_128f8d949c * h_9dcd04426b;
-        let h_b4d2584144 = h_8e7484b502 + h_9aacbe9dbb;
-        let h_40c492bd35 = h_b2fb01256c * h_b4d2584144;
-        let h_0508f63707 = T::c(0.16666666666666666) * h_40c492bd35;
-        let k_04f60f76bf = h_0508f63707;
+        let h_ee4c9c1646 = h_55eebc20fd + h_9aacbe9dbb;
+        let h_9e53a6b629 = h_b2fb01256c * h_ee4c9c1646;
+        let h_2a689c57ba = T::c(0.16666666666666666) * h_9e53a6b629;
+        let k_04f60f76bf = h_2a689c57ba;
         let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
         let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
         let h_7c48009786 = T::c(2.0) * h_2b062210a1;
@@ -2044,14 +2291,17 @@ impl<T: Real> Prepared<T> {
         let h_a150d63f25 = h_919cbba54a * h_f344f2064c;
         let h_75d5cc3795 = T::c(-4.0) * h_a150d63f25;
         let k_05438272f4 = h_75d5cc3795;
+        let h_45ad47cda4 = T::c(2.0) * pivot_z;
+        let h_09a8db8490 = h_45ad47cda4 * h_9dcd04426b;
         let h_cbfb7ccbae = -(h_64aa0f8809);
-        let h_d34c9e9b7f = h_04ea829e61 * pivot_z;
-        let h_b360112f33 = h_cbfb7ccbae + h_d34c9e9b7f;
-        let h_12d0644485 = T::c(-0.08333333333333333) * h_b360112f33;
-        let k_05b4efa34a = h_12d0644485;
+        let h_554b6b84cf = h_09a8db8490 + h_cbfb7ccbae;
+        let h_f423f52c83 = T::c(-0.08333333333333333) * h_554b6b84cf;
+        let k_05b4efa34a = h_f423f52c83;
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
+        let h_23752f85d2 = T::c(-0.004761904761904762) * h_80cc227fdd;
+        let k_069a934e02 = h_23752f85d2;
         let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
         let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
         let k_06bd8b5fa6 = h_3b3ceb8181;
@@ -2064,6 +2314,7 @@ impl<T: Real> Prepared<T> {
         let h_92ee9dbe6c = -(h_50af629c46);
         let h_8efe8e27ce = T::c(3.0) * h_43138696bd;
         let h_24f7dc3969 = h_8efe8e27ce * h_c0a22ca4b2;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
         let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_6de98724e1 = T::c(2.0) * ramp_length;
         let h_312fd29dc6 = h_34945d8a3a * h_6de98724e1;
@@ -2120,6 +2371,8 @@ impl<T: Real> Prepared<T> {
         let h_63120963a0 = h_41dd8d5c20 * h_66c818c177;
         let h_ef14e24f19 = T::c(0.016666666666666666) * h_63120963a0;
         let k_06f02362a2 = h_ef14e24f19;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_078b5aebb8 = h_43bde59b47;
         let h_146650888a = T::c(88.0) * h_1fee1cc90a;
         let h_73eafa6ec1 = T::c(-299.0) * h_9dcd04426b;
         let h_09b4bd44b8 = h_146650888a + h_73eafa6ec1;
@@ -2147,6 +2400,15 @@ impl<T: Real> Prepared<T> {
         let h_77c7027acc = support_a * support_a;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
         let k_081559eedb = h_5c4b5c867f;
+        let h_d8b1c5eb64 = h_17e1e99b4e * h_aba9b8dc41;
+        let h_9e6893b11e = T::c(-0.004761904761904762) * h_d8b1c5eb64;
+        let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
+        let h_f186228abb = h_1fee1cc90a + h_2ad4afc362;
+        let h_520655b169 = h_f186228abb * ramp_length;
+        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
+        let h_ea3a92973a = h_520655b169 + h_e63c9c4f74;
+        let h_75af72bd07 = h_9e6893b11e * h_ea3a92973a;
+        let k_086f16185d = h_75af72bd07;
         let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
         let h_950658bf35 = h_3e74a6246f + h_88503b8400;
         let h_6d2f01bc41 = h_950658bf35 * ramp_length;
@@ -2176,6 +2438,48 @@ impl<T: Real> Prepared<T> {
         let h_b18e98a86a = h_ef229558b8 + h_fd147721fa;
         let h_1194027aeb = h_3d6b34ae8f * h_b18e98a86a;
         let k_0a0fb59bed = h_1194027aeb;
+        let h_2bba8006ff = h_9ffefc4aa0 * h_aba9b8dc41;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
+        let h_d0537fdf06 = -(h_9dcd04426b);
+        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
+        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
+        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
+        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
+        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
+        let h_b267d1b159 = h_47be91c93e * ramp_length;
+        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
+        let h_3aa4a5f656 = h_867a4d325d * h_a4c113b7e6;
+        let h_a88bdd2ae6 = h_2bba8006ff * h_3aa4a5f656;
+        let h_030895d74e = T::c(-0.06666666666666667) * h_a88bdd2ae6;
+        let k_0a4299c152 = h_030895d74e;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
+        let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
+        let h_ea4ca24eeb = T::c(5.0) * h_b04482ee9e;
+        let h_d28828e8e5 = h_8d6f3ced14 + h_ea4ca24eeb;
+        let h_1dcfe6835d = h_d28828e8e5 * h_d8b1c5eb64;
+        let h_ae8d9da7a4 = T::c(0.03333333333333333) * h_1dcfe6835d;
+        let k_0a429ac152 = h_ae8d9da7a4;
+        let h_80b540e694 = T::c(-14.0) * h_9dcd04426b;
+        let h_9c58a096bf = h_80b540e694 + h_9b8fcf6c6a;
+        let h_451bb156a5 = h_9c58a096bf * ramp_length;
+        let h_3bcfb6839d = h_451bb156a5 + h_e63c9c4f74;
+        let h_d64ad68159 = T::c(0.004761904761904762) * h_d8b1c5eb64;
+        let h_0069ab1a1a = h_3bcfb6839d * h_d64ad68159;
+        let k_0a429bc152 = h_0069ab1a1a;
+        let k_0a429cc152 = h_75af72bd07;
+        let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
+        let h_3dc13f36cc = h_89c3562795 + h_a73bf18c01;
+        let h_f41badd4ad = h_3dc13f36cc * ramp_length;
+        let h_82554da6de = h_3d80a4ae8e + h_f41badd4ad;
+        let h_10b0833366 = h_82554da6de * h_d8b1c5eb64;
+        let h_d349dc42df = T::c(-0.0015873015873015873) * h_10b0833366;
+        let k_0a429dc152 = h_d349dc42df;
         let h_8cf561d8f9 = T::c(0.0012987012987012987) * h_1fee1cc90a;
         let h_02dd399c89 = h_72bac3945d + h_8cf561d8f9;
         let k_0a45f4991f = h_02dd399c89;
@@ -2222,6 +2526,15 @@ impl<T: Real> Prepared<T> {
         let h_e3858ffee6 = h_79f1264f85 * h_e115a598c2;
         let h_07eea37deb = T::c(2.0) * h_e3858ffee6;
         let k_0aaaf3fcf8 = h_07eea37deb;
+        let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
+        let h_ccc2684b0f = h_3b6981f882 + h_3e74a6246f;
+        let h_084b96851c = h_aba9b8dc41 * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
+        let h_64df4df2b9 = h_ccc2684b0f * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_64df4df2b9;
+        let h_625d3a6ba4 = T::c(0.016666666666666666) * h_80cc227fdd;
+        let k_0bd5112694 = h_625d3a6ba4;
         let h_14921cd0ea = T::c(28.0) * h_646b27687c;
         let h_a070bea19e = T::c(48.0) * h_50af629c46;
         let h_10ae43212b = h_931d8560da * h_a070bea19e;
@@ -2238,7 +2551,6 @@ impl<T: Real> Prepared<T> {
         let h_9cd228dadf = h_7b94b57b6e * ramp_modulus;
         let k_0c0afa3ed2 = h_9cd228dadf;
         let h_1f16b2fed8 = T::c(4.0) * h_9ffefc4aa0;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
@@ -2246,15 +2558,15 @@ impl<T: Real> Prepared<T> {
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_897236d9a4 = h_1f16b2fed8 * h_8848f41800 * h_f8cff2ec95;
         let k_0c0f4a8fa2 = h_897236d9a4;
-        let h_e739a54e3f = h_312d9added * h_da8628fa83;
-        let k_0c14d04b3b = h_e739a54e3f;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
+        let h_c5afb3034a = T::c(-6.0) * h_980aed90a6;
+        let k_0c14d04b3b = h_c5afb3034a;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
         let h_e295471e08 = T::c(3.0) * gravity;
         let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
-        let h_b89a811aad = h_1cac83880d + h_ebd8097590;
-        let h_213c026d14 = T::c(-0.16666666666666666) * h_b2fb01256c * h_b89a811aad;
-        let k_0c1768a99f = h_213c026d14;
+        let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
+        let h_f3b242ef10 = T::c(-0.16666666666666666) * h_b2fb01256c * h_d1652fcb2e;
+        let k_0c1768a99f = h_f3b242ef10;
         let k_0c7d854371 = h_ef14e24f19;
         let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
         let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
@@ -2304,6 +2616,9 @@ impl<T: Real> Prepared<T> {
         let h_6305a15c10 = T::c(-0.02) * h_79f1264f85;
         let h_eca9ee1168 = h_5cb32601bf * h_6305a15c10;
         let k_0c8f4263a9 = h_eca9ee1168;
+        let h_bd560cfb59 = T::c(0.016666666666666666) * h_aba9b8dc41;
+        let h_2868bb88ec = h_554b6b84cf * h_bd560cfb59;
+        let k_0caf9d2dbb = h_2868bb88ec;
         let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
         let k_0cbdd3b132 = h_91f4fcda97;
         let h_6916684d27 = T::c(-0.016666666666666666) * h_544aa7e4c7;
@@ -2326,6 +2641,7 @@ impl<T: Real> Prepared<T> {
         let h_1ff7ca02e4 = h_50af629c46 * h_ed2d883284;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_0da0a1a61d = h_b69a26561a;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
         let h_d455f365d1 = h_8cf0c3a677 * h_d16e7331ff;
         let h_4674aaace8 = T::c(-4.0) * h_3bd3b66b4b * h_d455f365d1;
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
@@ -2364,12 +2680,40 @@ impl<T: Real> Prepared<T> {
         let h_ab5215f45d = h_d0a5de9b47 + h_f2c8f51f12;
         let h_4280665215 = h_85f032b2d2 * h_ab5215f45d;
         let k_0f83689d96 = h_4280665215;
+        let h_1c1af5bcf1 = T::c(0.004761904761904762) * h_80cc227fdd;
+        let k_0f91709310 = h_1c1af5bcf1;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_ff2a58dab3 = h_1fee1cc90a + h_a00776857f;
+        let h_552a3382eb = h_ff2a58dab3 * ramp_length;
+        let h_e2b8d8dbf7 = h_52bf06a60f + h_552a3382eb;
+        let h_d3beb99e9f = h_2bba8006ff * h_e2b8d8dbf7;
+        let h_fc1c8a5828 = T::c(0.004761904761904762) * h_d3beb99e9f;
+        let k_0f91719310 = h_fc1c8a5828;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
+        let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
+        let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
+        let h_c8789e46c4 = h_18bdeb0a42 * h_2bba8006ff;
+        let h_9a66ca9b61 = T::c(-0.009523809523809525) * h_c8789e46c4;
+        let k_0f91739310 = h_9a66ca9b61;
+        let h_345ff47d1b = T::c(-0.0031746031746031746) * h_80cc227fdd;
+        let k_0f91769310 = h_345ff47d1b;
+        let h_1af5178541 = h_554b6b84cf * h_dfa1a5199b;
+        let k_0fa14b1d3b = h_1af5178541;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_3b84f8bdb3 = T::c(-0.016666666666666666) * h_2d68f0464a;
         let k_0febb2a049 = h_3b84f8bdb3;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_0dd9818383 = h_5b80f0e186 * pivot_x;
+        let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
+        let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
+        let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_7ace489767;
         let k_10180218d2 = h_fa8c1fda8b;
         let h_263b028fb7 = h_17e1e99b4e * h_79f1264f85;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
@@ -2401,22 +2745,23 @@ impl<T: Real> Prepared<T> {
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
-        let h_0db1a11325 = T::c(0.08333333333333333) * h_b360112f33;
-        let k_125ed53565 = h_0db1a11325;
+        let h_426a39f04c = T::c(0.08333333333333333) * h_554b6b84cf;
+        let k_125ed53565 = h_426a39f04c;
         let h_9936fd6666 = T::c(-7.0) * h_8dbed87d34;
-        let h_ab06ba40e2 = h_1cac83880d + h_9936fd6666;
-        let h_4765a3baeb = h_ab06ba40e2 * ramp_length;
-        let h_3e4296b7f3 = h_4765a3baeb + h_89f1d148f7;
-        let h_ee9fd26ba0 = T::c(-0.002380952380952381) * h_3e4296b7f3 * h_41dd8d5c20;
-        let k_12847ecbcf = h_ee9fd26ba0;
+        let h_bb8f0f3abd = h_95db367490 + h_9936fd6666;
+        let h_64036f588e = h_bb8f0f3abd * ramp_length;
+        let h_b888e5ae4f = h_64036f588e + h_89f1d148f7;
+        let h_e509241e40 = T::c(-0.002380952380952381) * h_41dd8d5c20 * h_b888e5ae4f;
+        let k_12847ecbcf = h_e509241e40;
         let h_17699b4622 = h_9dcd04426b + h_deedda7570;
         let h_0817025def = T::c(0.007142857142857143) * h_17699b4622 * ramp_length;
         let k_12d73d0700 = h_0817025def;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_163daefc3b = h_0790dfbda5 * h_85f032b2d2 * h_bb9fa26f7c;
-        let k_12d7460700 = h_163daefc3b;
+        let h_b37449ca80 = h_0790dfbda5 * h_bb9fa26f7c;
+        let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
+        let k_12d7460700 = h_297b7aeb3b;
         let h_8918125f3c = T::c(-0.016666666666666666) * ramp_length;
         let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
@@ -2425,7 +2770,6 @@ impl<T: Real> Prepared<T> {
         let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
         let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
-        let h_d0537fdf06 = -(h_9dcd04426b);
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
@@ -2440,19 +2784,9 @@ impl<T: Real> Prepared<T> {
         let k_12d74a0700 = h_1fb1276882;
         let h_3e98f19761 = h_17699b4622 * h_8918125f3c;
         let k_12d74b0700 = h_3e98f19761;
-        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
-        let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
-        let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
-        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
-        let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
         let h_4f998bcb15 = h_18bdeb0a42 * h_9ffefc4aa0;
         let h_c19c48c54a = T::c(0.002380952380952381) * h_4f998bcb15;
         let k_12f4a4a41b = h_c19c48c54a;
-        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_a4d1a10909 = -(h_6116794c7e);
-        let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
         let h_04b0929b30 = h_3bd3b66b4b * h_adf94cd3c4;
@@ -2471,18 +2805,18 @@ impl<T: Real> Prepared<T> {
         let k_137c953399 = h_a140bdf107;
         let k_137c963399 = h_e46d6bed32;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
-        let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
+        let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
+        let h_306ae6642b = h_7c9a6c7d9e * ramp_length;
         let h_747283c7aa = -(h_5259e7fcd5);
-        let h_fa37762ffa = h_1cac83880d + h_ecd7c777b2;
-        let h_fb4e027d3d = h_fa37762ffa * ramp_length;
-        let h_ec0a8a2842 = h_747283c7aa + h_fb4e027d3d;
-        let h_fde01cd8aa = h_ec0a8a2842 * ramp_length;
-        let h_c14b81d9ff = h_3b264f63c1 + h_fde01cd8aa;
-        let h_3e43ce9779 = h_c14b81d9ff * ramp_length;
-        let h_0f510866f2 = h_1229d30772 + h_3e43ce9779;
-        let h_3e403985fa = h_0f510866f2 * h_d3b07c2212;
-        let h_1b4cd688e7 = T::c(0.016666666666666666) * h_3e403985fa;
-        let k_13bc58a2d2 = h_1b4cd688e7;
+        let h_52aa9dca74 = h_306ae6642b + h_747283c7aa;
+        let h_2891fd1ab3 = h_52aa9dca74 * ramp_length;
+        let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
+        let h_989e75db9b = h_2891fd1ab3 + h_3b264f63c1;
+        let h_51a00c1ae2 = h_989e75db9b * ramp_length;
+        let h_996f631fea = h_1229d30772 + h_51a00c1ae2;
+        let h_49732751c4 = h_996f631fea * h_d3b07c2212;
+        let h_6204c7d607 = T::c(0.016666666666666666) * h_49732751c4;
+        let k_13bc58a2d2 = h_6204c7d607;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
         let h_ed4950e449 = h_6fa570b832 * h_d16e7331ff;
@@ -2496,6 +2830,7 @@ impl<T: Real> Prepared<T> {
         let k_145414977c = h_995f9fc2c7;
         let h_570d78fb70 = T::c(0.003463203463203463) * h_90161f8790;
         let k_147325b886 = h_570d78fb70;
+        let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
         let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
@@ -2518,37 +2853,37 @@ impl<T: Real> Prepared<T> {
         let k_152652c4a9 = h_be0f165ca9;
         let h_002ca46d64 = h_02e55d5bc1 * h_41dd8d5c20;
         let k_152656c4a9 = h_002ca46d64;
-        let h_54bc01456c = T::c(0.5) * h_f31b3b32e6;
+        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
         let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
         let h_21e884bf55 = h_6a512a8187 * h_9826bfc815;
-        let h_c207b222bf = T::c(-1.3333333333333333) * h_21e884bf55;
-        let h_598315cc90 = h_54bc01456c + h_c207b222bf;
-        let h_5bd2098075 = h_598315cc90 * h_9dcd04426b;
-        let h_26ff7ec6c9 = T::c(-0.2) * h_f31b3b32e6;
+        let h_bd8c6be37d = T::c(0.5) * h_21e884bf55;
+        let h_c26d0a2fa7 = h_82e059cd1e + h_bd8c6be37d;
+        let h_001fdea240 = h_b04482ee9e * h_c26d0a2fa7;
+        let h_1c204a3193 = T::c(-0.2) * h_2318376db4;
         let h_98b6e4c957 = T::c(1.5) * h_21e884bf55;
-        let h_9874b42610 = h_26ff7ec6c9 + h_98b6e4c957;
-        let h_af2a90c491 = h_9874b42610 * ramp_mass_per_length;
+        let h_25220132e6 = h_1c204a3193 + h_98b6e4c957;
+        let h_2eeed67658 = h_25220132e6 * ramp_mass_per_length;
         let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
-        let h_19e74caf9d = T::c(0.16666666666666666) * h_2e533ffd02 * h_6a512a8187;
+        let h_44a15c3003 = h_2e533ffd02 * h_8293b6b4eb;
         let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
         let h_606b6bb700 = T::c(-0.8) * h_6a512a8187 * h_740cae9db3;
-        let h_4980ba5fd2 = h_19e74caf9d + h_606b6bb700;
-        let h_d5f8867b5a = h_4980ba5fd2 * ramp_length;
-        let h_a116147a8d = h_af2a90c491 + h_d5f8867b5a;
-        let h_f9d6fc47c8 = h_a116147a8d * ramp_length;
-        let h_472edbd687 = h_5bd2098075 + h_f9d6fc47c8;
-        let h_659c399229 = h_472edbd687 * ramp_length;
-        let h_91541b7bdb = T::c(-0.3333333333333333) * h_f31b3b32e6;
-        let h_bd8c6be37d = T::c(0.5) * h_21e884bf55;
-        let h_bef7d956f6 = h_91541b7bdb + h_bd8c6be37d;
-        let h_cbe0a932f7 = h_b04482ee9e * h_bef7d956f6;
-        let h_f6708aed02 = h_659c399229 + h_cbe0a932f7;
-        let h_7851a1eb91 = h_f6708aed02 * ramp_length;
+        let h_fe2f56ebdc = h_44a15c3003 + h_606b6bb700;
+        let h_de7943f6fc = h_fe2f56ebdc * ramp_length;
+        let h_3bf6fa8692 = h_2eeed67658 + h_de7943f6fc;
+        let h_57cae1ba5e = h_3bf6fa8692 * ramp_length;
+        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
+        let h_c207b222bf = T::c(-1.3333333333333333) * h_21e884bf55;
+        let h_a73a78bd72 = h_6f72b0dcec + h_c207b222bf;
+        let h_cb9c3fd7d2 = h_9dcd04426b * h_a73a78bd72;
+        let h_afcc49f6d3 = h_57cae1ba5e + h_cb9c3fd7d2;
+        let h_2e274aa500 = h_afcc49f6d3 * ramp_length;
+        let h_9cea2c22cd = h_001fdea240 + h_2e274aa500;
+        let h_29f3aa92ee = h_9cea2c22cd * ramp_length;
         let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
         let h_ab1c5e9c00 = T::c(-0.03333333333333333) * h_50ff316469 * h_5c40cb00c0
             * h_c538eca1d5;
-        let h_647a5bc190 = h_7851a1eb91 + h_ab1c5e9c00;
-        let k_15331ea9c7 = h_647a5bc190;
+        let h_9532fa710b = h_29f3aa92ee + h_ab1c5e9c00;
+        let k_15331ea9c7 = h_9532fa710b;
         let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
@@ -2581,26 +2916,17 @@ impl<T: Real> Prepared<T> {
         let h_4461fa195e = h_229761c308 * h_92ee9dbe6c;
         let k_15fca60c13 = h_4461fa195e;
         let k_15fcaa0c13 = h_3b3ceb8181;
-        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
-        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
-        let h_ff2a58dab3 = h_1fee1cc90a + h_a00776857f;
-        let h_552a3382eb = h_ff2a58dab3 * ramp_length;
-        let h_e2b8d8dbf7 = h_52bf06a60f + h_552a3382eb;
         let h_c47586994b = h_9ffefc4aa0 * h_e2b8d8dbf7;
         let h_babc721d50 = T::c(-0.002380952380952381) * h_c47586994b;
         let k_15ff8bad59 = h_babc721d50;
         let h_4558e3704c = T::c(-0.002380952380952381) * h_544aa7e4c7;
         let k_15ff8cad59 = h_4558e3704c;
-        let h_73d5722f6c = T::c(0.004761904761904762) * h_9ffefc4aa0;
-        let h_9c01034b72 = h_18bdeb0a42 * h_73d5722f6c;
-        let k_15ff8dad59 = h_9c01034b72;
+        let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
+        let k_15ff8dad59 = h_d8a5cb378c;
         let h_1328036dae = T::c(4.0) * ramp_mass_per_length;
         let h_1c60e92750 = h_1328036dae * h_a86135c5da;
-        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
         let h_39be5f2a0c = T::c(-6.0) * h_651ec603d0;
-        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
         let h_2f566b1c4c = T::c(-16.0) * h_29f88c6087;
-        let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
         let h_0caff14b1c = T::c(-4.0) * h_1fee1cc90a;
         let h_dfe8a5929e = T::c(6.0) * h_9dcd04426b;
         let h_925387bd07 = h_0caff14b1c + h_dfe8a5929e;
@@ -2615,17 +2941,16 @@ impl<T: Real> Prepared<T> {
         let h_b79322cfa8 = h_d3b07c2212 * h_d4673e173c;
         let h_99cbcb30b7 = T::c(0.002380952380952381) * h_b79322cfa8;
         let k_15ff8ead59 = h_99cbcb30b7;
-        let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
-        let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
-        let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
-        let h_ea4ca24eeb = T::c(5.0) * h_b04482ee9e;
-        let h_d28828e8e5 = h_8d6f3ced14 + h_ea4ca24eeb;
-        let h_a8863a77ea = h_7e8987e6a7 * h_d28828e8e5;
-        let k_15ff8fad59 = h_a8863a77ea;
+        let h_136c0b9d52 = h_17e1e99b4e * h_d28828e8e5;
+        let h_88e7f20072 = T::c(0.016666666666666666) * h_136c0b9d52;
+        let k_15ff8fad59 = h_88e7f20072;
         let h_2a79366943 = T::c(0.0015873015873015873) * h_544aa7e4c7;
         let k_15ff9aad59 = h_2a79366943;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
+        let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
+        let h_f220a6a22b = h_55e9c689fb * h_7d0bb9e9bf;
+        let k_166ccb116c = h_f220a6a22b;
         let h_142b33d9ea = T::c(4.0) * h_2d68f0464a;
         let h_5b6014e79d = T::c(-15.0) * h_8dbed87d34;
         let h_efaace199e = h_142b33d9ea + h_5b6014e79d;
@@ -2654,9 +2979,9 @@ impl<T: Real> Prepared<T> {
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
         let h_d07418974a = h_475b0c0bd9 * h_66fb5c79bb;
         let h_15461ddcb2 = h_cb787df1b4 + h_d07418974a;
-        let h_ec04826a38 = h_15461ddcb2 * h_17e1e99b4e;
-        let h_41e45cbc70 = T::c(0.08333333333333333) * h_ec04826a38;
-        let k_16c39d90ad = h_41e45cbc70;
+        let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
+        let h_e2d798002a = h_15461ddcb2 * h_fd98ba20ee;
+        let k_16c39d90ad = h_e2d798002a;
         let h_485ff84d12 = h_919cbba54a * h_d15b438ea2;
         let h_d74aa25af6 = T::c(-8.8) * h_485ff84d12;
         let k_16fea7e816 = h_d74aa25af6;
@@ -2669,8 +2994,8 @@ impl<T: Real> Prepared<T> {
         let h_66dd9ae130 = T::c(0.11428571428571428) * h_50af629c46;
         let h_7c5b0a9da7 = h_4ab17934b5 * h_66dd9ae130;
         let k_16feb0e816 = h_7c5b0a9da7;
-        let h_44011baa7d = T::c(-0.016666666666666666) * h_e3cf80b401;
-        let k_198f960247 = h_44011baa7d;
+        let h_e8cda36565 = T::c(-0.016666666666666666) * h_edf15729da;
+        let k_198f960247 = h_e8cda36565;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_15ed1c4874 = T::c(-4.0) * h_9ce569e666;
         let k_19e2f34dbb = h_15ed1c4874;
@@ -2680,6 +3005,8 @@ impl<T: Real> Prepared<T> {
         let k_19e2f44dbb = h_f666656f3d;
         let k_19e2f54dbb = h_15ed1c4874;
         let k_19e2fe4dbb = h_f666656f3d;
+        let h_1789bd1dc5 = T::c(-0.004761904761904762) * h_c8789e46c4;
+        let k_1a3a8d2f54 = h_1789bd1dc5;
         let h_96151031af = T::c(-2.0) * h_29f88c6087;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
@@ -2696,22 +3023,30 @@ impl<T: Real> Prepared<T> {
         let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_3e0803397d = carriage_mass * cm_height;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
-        let h_62ab13103e = gravity * h_32e5f1cb63;
-        let k_1bf6c900c3 = h_62ab13103e;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
+        let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
+        let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
+        let k_1c12009700 = h_9fa2d313e1;
         let h_681563ea2a = T::c(0.03333333333333333) * h_2fa4c12526;
         let k_1cdaddf1cc = h_681563ea2a;
+        let k_1d29680ebb = h_0069ab1a1a;
         let h_de6b709ca0 = T::c(0.016666666666666666) * h_2d68f0464a;
         let k_1d769e6ee9 = h_de6b709ca0;
+        let h_f333e14148 = T::c(-2.0) * pivot_x;
+        let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
         let h_dfa985b171 = h_129669949c * h_9dcd04426b;
-        let h_fa6191b249 = T::c(-2.0) * h_64a3138809;
-        let h_058b8164b2 = h_dfa985b171 + h_fa6191b249;
-        let h_447577f0a5 = h_058b8164b2 * h_b2fb01256c;
-        let h_31e9f26943 = T::c(-0.3333333333333333) * h_447577f0a5;
-        let k_1d9296dc30 = h_31e9f26943;
+        let h_5cdbed7605 = h_10f37c7326 + h_dfa985b171;
+        let h_e821230757 = h_5cdbed7605 * h_b2fb01256c;
+        let h_f88ff4d934 = T::c(-0.3333333333333333) * h_e821230757;
+        let k_1d9296dc30 = h_f88ff4d934;
         let k_1dbbbf7b0c = h_6916684d27;
+        let k_1dd8dc2065 = h_d349dc42df;
+        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
+        let k_1de5bd8b0b = h_69ca79d154;
+        let k_1e068ca366 = h_1c1af5bcf1;
         let h_4c036e6999 = T::c(0.0007215007215007215) * h_544aa7e4c7;
         let k_1e45cb7dcf = h_4c036e6999;
         let h_3d6c78743e = T::c(11.0) * h_b04482ee9e;
@@ -2725,11 +3060,15 @@ impl<T: Real> Prepared<T> {
         let k_1e45d67dcf = h_9fd4b2ca3a;
         let h_362d4aada5 = T::c(0.007142857142857143) * h_5aecd00ac6;
         let k_1e66077a72 = h_362d4aada5;
-        let h_15c6b05f2c = T::c(0.08333333333333333) * h_e3cf80b401;
-        let k_1e7a34baed = h_15c6b05f2c;
+        let h_6b3795c438 = T::c(0.08333333333333333) * h_edf15729da;
+        let k_1e7a34baed = h_6b3795c438;
         let k_1eec231cb0 = h_3b3ceb8181;
+        let k_1f53dec66a = h_7b40b2fdf4;
         let h_8dce2ea956 = T::c(-0.016666666666666666) * h_63120963a0;
         let k_1f941fe7ed = h_8dce2ea956;
+        let h_8ae572c6db = T::c(0.007142857142857143) * h_aba9b8dc41;
+        let h_9787308b00 = h_1fee1cc90a * h_8ae572c6db;
+        let k_1fae8306ec = h_9787308b00;
         let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
         let k_20166b1629 = h_aa3c533991;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
@@ -2738,20 +3077,26 @@ impl<T: Real> Prepared<T> {
         let h_dc5968d607 = T::c(0.004761904761904762) * h_1c7909d9f7;
         let k_205032b956 = h_dc5968d607;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
+        let k_209fc93a34 = h_23752f85d2;
+        let h_a7782f0ba1 = T::c(-0.004761904761904762) * h_d3beb99e9f;
+        let k_209fca3a34 = h_a7782f0ba1;
+        let h_23cdfdd192 = T::c(0.009523809523809525) * h_c8789e46c4;
+        let k_209fcc3a34 = h_23cdfdd192;
+        let h_bf09c71ad9 = T::c(0.0031746031746031746) * h_80cc227fdd;
+        let k_209fd73a34 = h_bf09c71ad9;
         let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_cd3c155089 = cm_height * riding_mass;
         let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
         let h_334b2f8871 = gravity * h_a1b083d044;
         let k_20e0fc7ec2 = h_334b2f8871;
+        let h_b5ee8a87b8 = T::c(0.08333333333333333) * h_80cc227fdd;
+        let k_219666fafb = h_b5ee8a87b8;
         let h_cb5d58a22a = T::c(0.016666666666666666) * h_2fa4c12526;
         let k_21989fa62a = h_cb5d58a22a;
-        let h_8203eb11af = T::c(-0.16666666666666666) * h_40c492bd35;
-        let k_21ea066c4e = h_8203eb11af;
+        let h_9ea006049c = T::c(-0.16666666666666666) * h_9e53a6b629;
+        let k_21ea066c4e = h_9ea006049c;
         let h_5073cc67bf = T::c(-24.0) * h_8dbed87d34;
         let h_b890c20a34 = T::c(7.0) * h_2d68f0464a;
         let h_4d3c437707 = h_5073cc67bf + h_b890c20a34;
@@ -2761,8 +3106,8 @@ impl<T: Real> Prepared<T> {
         let h_795bbdbf6e = h_1bae30f91e * h_398b39123c;
         let k_221485cb55 = h_795bbdbf6e;
         let k_22e161ab0f = h_362d4aada5;
-        let h_ef233b2d09 = T::c(-0.03333333333333333) * h_e3cf80b401;
-        let k_22ee350bc8 = h_ef233b2d09;
+        let h_49ed517137 = T::c(-0.03333333333333333) * h_edf15729da;
+        let k_22ee350bc8 = h_49ed517137;
         let h_1bd72d9d8c = T::c(17.0) * h_2d68f0464a;
         let h_353d8ccc63 = T::c(-64.0) * h_8dbed87d34;
         let h_d44ad7c64b = h_1bd72d9d8c + h_353d8ccc63;
@@ -2787,16 +3132,25 @@ impl<T: Real> Prepared<T> {
         let k_244e08a2af = h_ce4912ce68;
         let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
         let k_244e63b195 = h_ae038bb605;
+        let h_ad14636b9e = T::c(0.06666666666666667) * h_a88bdd2ae6;
+        let k_247db316cd = h_ad14636b9e;
+        let h_8665c610d0 = T::c(-0.03333333333333333) * h_1dcfe6835d;
+        let k_247db416cd = h_8665c610d0;
+        let h_e8fa7f0518 = h_3bcfb6839d * h_9e6893b11e;
+        let k_247db516cd = h_e8fa7f0518;
+        let h_ddf23ce4ee = h_d64ad68159 * h_ea3a92973a;
+        let k_247db616cd = h_ddf23ce4ee;
+        let h_c83e169cb0 = T::c(0.0015873015873015873) * h_10b0833366;
+        let k_247dbf16cd = h_c83e169cb0;
         let k_248f64c65d = h_aa3c533991;
+        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
+        let k_24d5a458a3 = h_918bad83d3;
         let k_2578e7947d = h_9624e96ab8;
-        let h_80b540e694 = T::c(-14.0) * h_9dcd04426b;
-        let h_9c58a096bf = h_80b540e694 + h_9b8fcf6c6a;
-        let h_451bb156a5 = h_9c58a096bf * ramp_length;
-        let h_3bcfb6839d = h_451bb156a5 + h_e63c9c4f74;
         let h_73f2097f18 = T::c(0.002380952380952381) * h_17e1e99b4e;
         let h_11dac7b477 = h_3bcfb6839d * h_73f2097f18;
         let k_2578f0947d = h_11dac7b477;
         let k_2578f2947d = h_4558e3704c;
+        let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
         let h_766728a1a3 = h_b7aeb05498 * h_fdac39ae61;
         let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
         let h_1bfadb5f0c = T::c(-6.0) * h_815b3cd6b2;
@@ -2812,10 +3166,8 @@ impl<T: Real> Prepared<T> {
         let h_5a85675988 = h_1bfadb5f0c + h_e484be6bc6;
         let h_b8e0e4f7bf = h_5a85675988 * ramp_length;
         let h_9c3d7da38b = h_766728a1a3 + h_b8e0e4f7bf;
-        let h_d26e873692 = h_73f2097f18 * h_919cbba54a;
-        let h_a1a77aff0b = h_9c3d7da38b * h_d26e873692;
-        let k_2578f3947d = h_a1a77aff0b;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_9f37f002af = T::c(0.002380952380952381) * h_0e0a93b717 * h_9c3d7da38b;
+        let k_2578f3947d = h_9f37f002af;
         let h_7ca6f0fdd2 = h_1fee1cc90a + h_5b80f0e186;
         let h_412a4b24c8 = h_7ca6f0fdd2 * ramp_length;
         let h_13d495b529 = h_412a4b24c8 + h_432148da56;
@@ -2920,6 +3272,9 @@ impl<T: Real> Prepared<T> {
         let k_2782f272b6 = h_2caa989f97;
         let h_af9ee6af72 = T::c(-19.085714285714285) * h_485ff84d12;
         let k_27dda4f4f2 = h_af9ee6af72;
+        let h_b682024567 = h_2bba8006ff * h_5053b1937e;
+        let h_ecc0d81055 = T::c(0.0000111000111000111) * h_b682024567;
+        let k_27e7f713d3 = h_ecc0d81055;
         let k_280af17eb8 = h_0ab7e72840;
         let k_281082a0ab = h_9624e96ab8;
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
@@ -2970,23 +3325,27 @@ impl<T: Real> Prepared<T> {
         let h_c7a852c765 = h_02f4929667 + h_1f1eac6f50;
         let k_2837c38bd1 = h_c7a852c765;
         let k_2850b3fdcb = h_570d78fb70;
-        let h_38182c2c98 = T::c(0.016666666666666666) * h_b360112f33;
-        let k_291eaf6fcf = h_38182c2c98;
+        let h_7175920bbd = h_2d68f0464a * h_bd560cfb59;
+        let k_287fbe251b = h_7175920bbd;
+        let h_95e65fcc78 = T::c(0.016666666666666666) * h_554b6b84cf;
+        let k_291eaf6fcf = h_95e65fcc78;
         let h_b642c0a625 = T::c(5.0) * h_8dbed87d34;
-        let h_637c7e9fc1 = h_1cac83880d + h_b642c0a625;
-        let h_3d715618f0 = h_17e1e99b4e * h_637c7e9fc1;
-        let h_8158cfd2f0 = T::c(0.007142857142857143) * h_3d715618f0;
-        let k_299f66ca0f = h_8158cfd2f0;
+        let h_997635cca4 = h_95db367490 + h_b642c0a625;
+        let h_b0f2b15351 = h_17e1e99b4e * h_997635cca4;
+        let h_fae6f64d7a = T::c(0.007142857142857143) * h_b0f2b15351;
+        let k_299f66ca0f = h_fae6f64d7a;
         let k_2a86b2f597 = h_bba3033f7f;
         let k_2a917415a4 = h_4280665215;
-        let h_d71ef02a63 = T::c(-0.016666666666666666) * h_3d715618f0;
-        let k_2aa0d3a6cc = h_d71ef02a63;
+        let h_d5aa54e724 = T::c(-0.016666666666666666) * h_b0f2b15351;
+        let k_2aa0d3a6cc = h_d5aa54e724;
         let h_7d0f1c69d2 = T::c(0.03333333333333333) * h_64a3138809;
         let k_2b4633da29 = h_7d0f1c69d2;
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_2b7499a428 = h_2f100d3c52;
         let k_2b8af19c00 = h_8cf8accf79;
         let k_2c5e9100df = h_f666656f3d;
+        let h_d79b3f9e3b = h_544aa7e4c7 * h_dfa1a5199b;
+        let k_2c9d4ddaa0 = h_d79b3f9e3b;
         let h_0f572f7246 = T::c(-3.0) * h_651ec603d0;
         let h_a6736a17c5 = T::c(2.0) * h_6116794c7e;
         let h_ad50b7e226 = T::c(-4.0) * h_b04482ee9e;
@@ -3014,6 +3373,7 @@ impl<T: Real> Prepared<T> {
         let k_2c9ed6100e = h_2eb0398a20;
         let h_81537c5c25 = T::c(-0.004761904761904762) * h_b79322cfa8;
         let k_2c9ee1100e = h_81537c5c25;
+        let h_86dc0d2cd6 = T::c(-0.004761904761904762) * h_17e1e99b4e;
         let h_be936f369c = T::c(-10.0) * h_5c40cb00c0;
         let h_13f684b7c5 = T::c(4.0) * h_651ec603d0;
         let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
@@ -3032,21 +3392,21 @@ impl<T: Real> Prepared<T> {
         let h_1bb44a9fad = h_ea5982d8df * ramp_length;
         let h_cafb065be9 = h_1328036dae * h_28f72e2833;
         let h_0a33ada47d = h_1bb44a9fad + h_cafb065be9;
-        let h_6981567c3e = h_17e1e99b4e * h_50af629c46;
-        let h_6ac804261d = h_0a33ada47d * h_6981567c3e;
-        let h_717b501003 = T::c(-0.004761904761904762) * h_6ac804261d;
-        let k_2c9ee3100e = h_717b501003;
-        let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
-        let h_1029aae41e = h_0e0a93b717 * h_9c3d7da38b;
-        let h_dc2241cbd7 = T::c(-0.004761904761904762) * h_1029aae41e;
-        let k_2c9ee4100e = h_dc2241cbd7;
+        let h_c5081a6a59 = h_0a33ada47d * h_50af629c46;
+        let h_4a883af23c = h_86dc0d2cd6 * h_c5081a6a59;
+        let k_2c9ee3100e = h_4a883af23c;
+        let h_56f5ea10e2 = h_919cbba54a * h_9c3d7da38b;
+        let h_80e84d59e3 = h_56f5ea10e2 * h_86dc0d2cd6;
+        let k_2c9ee4100e = h_80e84d59e3;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
         let k_2d0036d47b = h_75d5cc3795;
         let k_2d003fd47b = h_b69a26561a;
         let k_2d0040d47b = h_75d5cc3795;
-        let h_aabd077868 = h_37c75d0421 * h_b89a811aad;
-        let k_2d5eb40432 = h_aabd077868;
+        let h_081d976b4c = h_dfa1a5199b * h_edf15729da;
+        let k_2d054bcde9 = h_081d976b4c;
+        let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
+        let k_2d5eb40432 = h_951a5d69bd;
         let h_6cd50b1a03 = h_1fee1cc90a * h_e295471e08;
         let h_c73a504af3 = T::c(-11.0) * h_8dbed87d34;
         let h_1b222146aa = h_6cd50b1a03 + h_c73a504af3;
@@ -3056,6 +3416,14 @@ impl<T: Real> Prepared<T> {
         let h_d5988808a1 = h_357998dddf * h_adf94cd3c4;
         let h_de2fcb0209 = T::c(0.004761904761904762) * h_d5988808a1;
         let k_2d6bc517f6 = h_de2fcb0209;
+        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
+        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
+        let k_2e16a1c829 = h_7b29504937;
+        let k_2e16a2c829 = h_ad14636b9e;
+        let k_2e16a3c829 = h_8665c610d0;
+        let k_2e16a4c829 = h_e8fa7f0518;
+        let k_2e16a5c829 = h_ddf23ce4ee;
+        let k_2e16a6c829 = h_c83e169cb0;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_28e5f36f38 = cm_height * gravity;
         let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
@@ -3074,7 +3442,6 @@ impl<T: Real> Prepared<T> {
         let k_30fd691cbb = h_a34bb39d04;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
-        let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
         let h_8c0b0fe18c = h_28e6c66b71 * ramp_length;
         let h_fec6234107 = T::c(5.0) * h_77c8e3be9f;
@@ -3085,8 +3452,19 @@ impl<T: Real> Prepared<T> {
         let k_316c901042 = h_626f89056a;
         let k_321604639a = h_de6b709ca0;
         let k_324404427b = h_af9ee6af72;
+        let h_966ec232e3 = h_9e6893b11e * h_c5081a6a59;
+        let k_3249e31a92 = h_966ec232e3;
+        let h_cbad3114b2 = h_56f5ea10e2 * h_9e6893b11e;
+        let k_3249e41a92 = h_cbad3114b2;
+        let h_f8a15a4371 = h_d16e7331ff * h_d4673e173c;
+        let h_5906eef1d5 = h_9e6893b11e * h_f8a15a4371;
+        let k_3249e51a92 = h_5906eef1d5;
+        let h_f6df7b2b5f = h_79f1264f85 * h_85c99f8a9e;
+        let h_4b82ccb25c = h_d8b1c5eb64 * h_f6df7b2b5f;
+        let h_1bd74d7b8c = T::c(-0.0015873015873015873) * h_4b82ccb25c;
+        let k_3249f21a92 = h_1bd74d7b8c;
         let k_326402e2c8 = h_dc5968d607;
-        let h_5fa45ed46a = h_50af629c46 * h_73f2097f18;
+        let h_6981567c3e = h_17e1e99b4e * h_50af629c46;
         let h_6831d7d6cc = T::c(-198.0) * h_4b195f6f39;
         let h_350a38107b = T::c(-27.0) * h_35043c5da3;
         let h_9f7a2eb422 = T::c(-22.0) * h_5259e7fcd5;
@@ -3104,11 +3482,14 @@ impl<T: Real> Prepared<T> {
         let h_06b055c431 = h_9162dce1d0 * ramp_length;
         let h_3715c147a1 = T::c(63.0) * h_b2bb48f64d;
         let h_aac4ee69e5 = h_06b055c431 + h_3715c147a1;
-        let h_a4205dc4e9 = h_5fa45ed46a * h_aac4ee69e5;
-        let k_3265f343ed = h_a4205dc4e9;
+        let h_46380c4959 = h_6981567c3e * h_aac4ee69e5;
+        let h_09ddeb567f = T::c(0.002380952380952381) * h_46380c4959;
+        let k_3265f343ed = h_09ddeb567f;
         let k_328873d9ea = h_1b40491d85;
-        let h_44546dfabf = T::c(-0.002380952380952381) * h_6981567c3e * h_aac4ee69e5;
-        let k_329c88a56e = h_44546dfabf;
+        let h_767f63540c = T::c(-0.002380952380952381) * h_46380c4959;
+        let k_329c88a56e = h_767f63540c;
+        let h_164f7b4b72 = T::c(0.0007215007215007215) * h_80cc227fdd;
+        let k_33065fa776 = h_164f7b4b72;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
@@ -3120,9 +3501,25 @@ impl<T: Real> Prepared<T> {
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
+        let k_33f6b10fe3 = h_1bd74d7b8c;
         let k_33fc703f67 = support_d;
+        let h_eb3fdecdfa = T::c(-0.007142857142857143) * h_aba9b8dc41;
+        let h_e496fab2ab = h_64aa0f8809 * h_eb3fdecdfa;
+        let k_33fd582413 = h_e496fab2ab;
         let h_8c518f8dd2 = T::c(-0.0001443001443001443) * h_d79096599d;
         let k_3424e017c7 = h_8c518f8dd2;
+        let h_10973fb6d3 = h_d64ad68159 * h_f8a15a4371;
+        let k_3463f6698a = h_10973fb6d3;
+        let h_3d96ba3158 = h_3e85734f2d * h_a4c113b7e6;
+        let h_ad728e5b3e = h_2bba8006ff * h_3d96ba3158;
+        let h_6f591bda29 = T::c(0.009523809523809525) * h_ad728e5b3e;
+        let k_3463f7698a = h_6f591bda29;
+        let h_491ff7d6b3 = h_c5081a6a59 * h_d64ad68159;
+        let k_3463f8698a = h_491ff7d6b3;
+        let h_96cec234ac = h_56f5ea10e2 * h_d64ad68159;
+        let k_3463f9698a = h_96cec234ac;
+        let h_fe095b14d4 = T::c(0.0015873015873015873) * h_4b82ccb25c;
+        let k_346403698a = h_fe095b14d4;
         let k_34a5f8cbaf = h_f2c8f51f12;
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
@@ -3149,7 +3546,12 @@ impl<T: Real> Prepared<T> {
         let h_a6ca2cd19d = h_2d56c17abc * ramp_length;
         let h_178ac0fcf6 = h_6fb619ae3c + h_a6ca2cd19d;
         let k_35b36fbc0b = h_178ac0fcf6;
+        let k_36c896cb29 = h_345ff47d1b;
+        let k_36c898cb29 = h_1c1af5bcf1;
+        let k_36c899cb29 = h_fc1c8a5828;
         let k_36ddef2e2f = h_07915b0ca8;
+        let h_2a48091a64 = h_bd560cfb59 * h_edf15729da;
+        let k_36ec0d7c0f = h_2a48091a64;
         let k_37374b76a7 = h_91f4fcda97;
         let h_bb62b76727 = gravity * h_8cd3e604d2;
         let k_3755bf0b4b = h_bb62b76727;
@@ -3180,9 +3582,9 @@ impl<T: Real> Prepared<T> {
         let h_96aacc87ef = h_21ccc3d22c * h_adf94cd3c4;
         let h_f60f64682c = T::c(0.0001443001443001443) * h_96aacc87ef;
         let k_385b6294ed = h_f60f64682c;
-        let k_38ba9a9c8d = h_1b4cd688e7;
-        let k_38cb5ab00b = h_1b4cd688e7;
-        let k_3917cb7c3f = h_d71ef02a63;
+        let k_38ba9a9c8d = h_6204c7d607;
+        let k_38cb5ab00b = h_6204c7d607;
+        let k_3917cb7c3f = h_d5aa54e724;
         let h_919a33b4c1 = T::c(-0.03333333333333333) * h_96eb193993;
         let k_3a07797809 = h_919a33b4c1;
         let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
@@ -3196,23 +3598,32 @@ impl<T: Real> Prepared<T> {
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
         let k_3a840a77ef = h_88368562fd;
-        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
-        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_499392303c = h_6fa570b832 * h_e06b65da08;
+        let k_3a87e3b09c = h_5906eef1d5;
+        let h_df54a073c4 = T::c(-0.009523809523809525) * h_ad728e5b3e;
+        let k_3a87e4b09c = h_df54a073c4;
+        let k_3a87e5b09c = h_966ec232e3;
+        let k_3a87e6b09c = h_cbad3114b2;
+        let k_3a87e8b09c = h_1bd74d7b8c;
         let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
         let h_389a4ea46f = T::c(-12.0) * h_adddec3aa6;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
         let h_0d24b9cb38 = h_389a4ea46f + h_b341cf0263;
         let h_34b9e3bb6f = h_0d24b9cb38 * h_6fa570b832;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_4ad5600dac = h_04ea8aacea * h_75bc08d13f;
-        let h_8b093ab97f = h_34b9e3bb6f + h_4ad5600dac;
-        let h_b701b92e48 = h_8b093ab97f * ramp_support;
-        let h_9501c18466 = h_499392303c + h_b701b92e48;
-        let h_3ffcd28844 = h_9501c18466 * ramp_modulus;
-        let k_3a968516d6 = h_3ffcd28844;
+        let h_ef25a2f699 = T::c(6.0) * h_75bc08d13f * h_996f93a27e;
+        let h_f7af835eb7 = h_34b9e3bb6f + h_ef25a2f699;
+        let h_20965eecc9 = h_f7af835eb7 * ramp_support;
+        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
+        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
+        let h_499392303c = h_6fa570b832 * h_e06b65da08;
+        let h_a9bad6207f = h_20965eecc9 + h_499392303c;
+        let h_3f45358a44 = h_a9bad6207f * ramp_modulus;
+        let k_3a968516d6 = h_3f45358a44;
         let k_3ac37454b5 = h_de2fcb0209;
+        let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
+        let h_6b1071c068 = h_589a7f8b25 * h_ab5215f45d;
+        let k_3aeea99f36 = h_6b1071c068;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3b7fa97ba5 = h_2a79366943;
@@ -3221,11 +3632,6 @@ impl<T: Real> Prepared<T> {
         let h_a15a24f7dd = T::c(-0.00036075036075036075) * h_544aa7e4c7;
         let k_3b7fab7ba5 = h_a15a24f7dd;
         let k_3b7fac7ba5 = h_9624e96ab8;
-        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
-        let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
-        let h_3dc13f36cc = h_89c3562795 + h_a73bf18c01;
-        let h_f41badd4ad = h_3dc13f36cc * ramp_length;
-        let h_82554da6de = h_3d80a4ae8e + h_f41badd4ad;
         let h_e5224b3dc6 = h_17e1e99b4e * h_82554da6de;
         let h_2fd7a657c5 = T::c(-0.0007936507936507937) * h_e5224b3dc6;
         let k_3b7faf7ba5 = h_2fd7a657c5;
@@ -3251,23 +3657,28 @@ impl<T: Real> Prepared<T> {
         let h_d17bb5b09e = h_d3b07c2212 * h_f344f2064c;
         let h_aff326395d = T::c(-2.0) * h_d17bb5b09e;
         let k_3bb4c483bd = h_aff326395d;
-        let h_6c9546052e = T::c(30.0) * h_4b195f6f39;
+        let h_c6b1f401ab = T::c(0.004761904761904762) * h_c8789e46c4;
+        let k_3bbf8353d6 = h_c6b1f401ab;
+        let h_34b04d60ec = T::c(-87.0) * h_97fe3ca776;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
         let h_158f952fd5 = h_278d52cc6b * h_7a402b5b5c;
-        let h_a969e109f4 = h_1cac83880d + h_88503b8400;
-        let h_e3f2bdf5bf = h_a969e109f4 * ramp_length;
-        let h_da5576b740 = h_158f952fd5 + h_e3f2bdf5bf;
-        let h_14a8f1c227 = h_da5576b740 * ramp_length;
+        let h_0187aefb7f = h_88503b8400 + h_95db367490;
+        let h_f581272b5d = h_0187aefb7f * ramp_length;
+        let h_0e85713dca = h_158f952fd5 + h_f581272b5d;
+        let h_13ddd7c51a = h_0e85713dca * ramp_length;
         let h_dc5979ec6b = T::c(69.0) * h_35043c5da3;
-        let h_a2bcd9b514 = h_14a8f1c227 + h_dc5979ec6b;
-        let h_1bc8eb05c0 = h_a2bcd9b514 * ramp_length;
-        let h_34b04d60ec = T::c(-87.0) * h_97fe3ca776;
-        let h_ea56289e0e = h_1bc8eb05c0 + h_34b04d60ec;
-        let h_82267be197 = h_ea56289e0e * ramp_length;
-        let h_18d637f44e = h_6c9546052e + h_82267be197;
-        let h_45b97581d9 = h_18d637f44e * h_d26e873692;
-        let k_3bc381a5fe = h_45b97581d9;
+        let h_ee4025eba1 = h_13ddd7c51a + h_dc5979ec6b;
+        let h_9590ee8825 = h_ee4025eba1 * ramp_length;
+        let h_39b53ad540 = h_34b04d60ec + h_9590ee8825;
+        let h_3d18ba0e8d = h_39b53ad540 * ramp_length;
+        let h_6c9546052e = T::c(30.0) * h_4b195f6f39;
+        let h_78dd2d4ef6 = h_3d18ba0e8d + h_6c9546052e;
+        let h_f94a0b2799 = h_0e0a93b717 * h_78dd2d4ef6;
+        let h_05adf155d5 = T::c(0.002380952380952381) * h_f94a0b2799;
+        let k_3bc381a5fe = h_05adf155d5;
         let k_3c2e64d13d = h_07915b0ca8;
+        let h_8ed4b0a887 = h_1fee1cc90a * h_dfa1a5199b;
+        let k_3c53ca43d3 = h_8ed4b0a887;
         let h_1ccb522595 = T::c(5.0) * h_bfff1cbed3;
         let h_227cef19f9 = T::c(-5.0) * h_6470360c92;
         let h_4f436f5481 = T::c(3.0) * h_5a70fe5dde;
@@ -3277,14 +3688,14 @@ impl<T: Real> Prepared<T> {
         let h_a370483ec8 = h_22d91111fa * h_50af629c46;
         let h_c1c8c6d38a = T::c(1.2) * h_a370483ec8;
         let k_3cb4c39c0a = h_c1c8c6d38a;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
+        let k_3d8d04f017 = h_07915b0ca8;
         let h_178d45687d = T::c(-0.03333333333333333) * h_64aa0f8809;
         let k_3dec46ecdb = h_178d45687d;
         let h_685e7f182f = T::c(0.03333333333333333) * h_96eb193993;
         let k_3dfb670e81 = h_685e7f182f;
-        let h_7d69a2c1e6 = T::c(-0.016666666666666666) * h_b360112f33;
-        let k_3e0e0c473f = h_7d69a2c1e6;
+        let h_620ecbf6be = T::c(-0.016666666666666666) * h_554b6b84cf;
+        let k_3e0e0c473f = h_620ecbf6be;
         let h_306ccb94f7 = T::c(7.2) * h_ed4950e449;
         let h_b7b2b59b1b = h_50af629c46 * ramp_damping;
         let h_42a395c030 = h_8cf0c3a677 * h_b7b2b59b1b;
@@ -3298,6 +3709,9 @@ impl<T: Real> Prepared<T> {
         let k_3e4a3d2f16 = h_9fff4c5b6b;
         let h_31a018678d = T::c(-0.007142857142857143) * h_64aa0f8809;
         let k_3ef0caebaa = h_31a018678d;
+        let h_12bb968915 = T::c(0.0000222000222000222) * h_b682024567;
+        let k_3f29a1d9f2 = h_12bb968915;
+        let k_3f2eb3e62c = h_8665c610d0;
         let h_14e3cc5cff = T::c(28.0) * h_6c8c1adc3f;
         let h_2953fc97ab = h_8cf0c3a677 * h_a070bea19e;
         let h_55a5ffbcf1 = T::c(-72.0) * h_33c8a6ebe2;
@@ -3308,6 +3722,8 @@ impl<T: Real> Prepared<T> {
         let h_7be66e1ffa = h_b7ad8a815e + h_f2a4083a71;
         let h_4467fd7cc5 = h_7be66e1ffa * ramp_modulus;
         let k_3f8d3f1cc2 = h_4467fd7cc5;
+        let h_abba67a742 = h_1fee1cc90a * h_eb3fdecdfa;
+        let k_3f99334e14 = h_abba67a742;
         let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
         let k_3feb833930 = h_4fac948ad1;
         let h_f0b5f51835 = T::c(-0.004761904761904762) * h_c47586994b;
@@ -3321,22 +3737,11 @@ impl<T: Real> Prepared<T> {
         let h_21c6c0e49b = h_02f8ad676e * h_398b39123c;
         let k_40b5724bae = h_21c6c0e49b;
         let k_40bd7814d1 = h_5361d08556;
-        let h_f186228abb = h_1fee1cc90a + h_2ad4afc362;
-        let h_520655b169 = h_f186228abb * ramp_length;
-        let h_ea3a92973a = h_520655b169 + h_e63c9c4f74;
+        let k_40c6ee41f4 = h_c83e169cb0;
         let h_03ab1f464a = T::c(-0.002380952380952381) * h_17e1e99b4e * h_ea3a92973a;
         let k_4105c76987 = h_03ab1f464a;
         let k_4105c86987 = h_11dac7b477;
-        let k_4105c96987 = h_a8863a77ea;
-        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
-        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
-        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
-        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
-        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
-        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
-        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
-        let h_b267d1b159 = h_47be91c93e * ramp_length;
-        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
+        let k_4105c96987 = h_88e7f20072;
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
         let h_17b0f35230 = T::c(-0.03333333333333333) * h_f91f79db02;
         let k_4105ca6987 = h_17b0f35230;
@@ -3351,13 +3756,20 @@ impl<T: Real> Prepared<T> {
         let k_4283d603a8 = h_0ae4fcfdac;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let k_42f5454b8e = h_d349dc42df;
+        let k_42f5494b8e = h_030895d74e;
+        let k_42f54a4b8e = h_ae8d9da7a4;
+        let k_42f54b4b8e = h_0069ab1a1a;
+        let k_42f54c4b8e = h_75af72bd07;
+        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
+        let k_42f5504b8e = h_afdb3899f9;
         let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
         let k_4439aaec7f = h_40a7e7cfca;
         let h_34bf46dcd4 = T::c(-0.0007215007215007215) * h_544aa7e4c7;
         let k_445d2b251a = h_34bf46dcd4;
-        let k_446748a93e = h_a4205dc4e9;
+        let k_446748a93e = h_09ddeb567f;
         let h_56c2b9f604 = h_3d6b34ae8f * h_63cdc96c9a;
         let k_44ef7fb1a6 = h_56c2b9f604;
         let h_4408559394 = T::c(8.342857142857143) * h_ed4950e449;
@@ -3369,9 +3781,27 @@ impl<T: Real> Prepared<T> {
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
+        let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
+        let k_4619b31fe5 = h_aa8d9a0527;
+        let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
+        let k_4619b41fe5 = h_072857ccf1;
+        let h_df58037708 = T::c(0.016666666666666666) * h_1fee1cc90a;
+        let k_4619b51fe5 = h_df58037708;
+        let h_7277673434 = T::c(0.016666666666666666) * h_544aa7e4c7;
+        let k_4619b61fe5 = h_7277673434;
+        let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
+        let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
+        let k_4619ba1fe5 = h_defaf12507;
+        let h_688ecce0a7 = T::c(-0.007142857142857143) * h_1fee1cc90a;
+        let k_4619bf1fe5 = h_688ecce0a7;
+        let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
+        let h_79efdb7b7a = T::c(-0.5) * h_475b0c0bd9 * h_b24bae4b43;
+        let k_464cea289b = h_79efdb7b7a;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
+        let h_612fef9adb = T::c(-0.08333333333333333) * h_80cc227fdd;
+        let k_4782ac297b = h_612fef9adb;
         let k_47ea8c388e = h_2e8bc669e9;
         let h_292a8bb3a8 = h_17e1e99b4e * h_75bc08d13f;
         let h_96ab2e22b8 = h_1266cc0bdc * h_292a8bb3a8;
@@ -3383,7 +3813,7 @@ impl<T: Real> Prepared<T> {
         let k_493dfd51d1 = h_96ab2e22b8;
         let k_493dfe51d1 = h_d0a3211f74;
         let k_49a127ab43 = h_fa8c1fda8b;
-        let k_49eb898936 = h_213c026d14;
+        let k_49eb898936 = h_f3b242ef10;
         let k_4a8006fdb1 = h_10cc815aae;
         let k_4b26189766 = h_ae038bb605;
         let h_7d7507904b = h_6fa570b832 * h_c1c5c3a5ac;
@@ -3392,8 +3822,14 @@ impl<T: Real> Prepared<T> {
         let h_6451f2812e = h_bdaf1f17e3 * ramp_modulus;
         let k_4b52294c8c = h_6451f2812e;
         let k_4b58adf494 = h_995f9fc2c7;
+        let h_22d6a09d54 = h_1fee1cc90a * h_bd560cfb59;
+        let k_4b794e9bb9 = h_22d6a09d54;
         let h_43ec93cddf = T::c(-0.002380952380952381) * h_d5988808a1;
         let k_4bd22302f9 = h_43ec93cddf;
+        let h_2eddda727f = h_2bba8006ff * h_64f9cffce1;
+        let h_e33d6c0136 = T::c(0.0008658008658008658) * h_2eddda727f;
+        let k_4be7921ca8 = h_e33d6c0136;
+        let k_4be7931ca8 = h_8fd7f51fa0;
         let h_ffa33ba28f = T::c(0.0001443001443001443) * h_d79096599d;
         let k_4c35bd9b5e = h_ffa33ba28f;
         let h_3ebd0d1629 = T::c(-0.0031746031746031746) * h_d5a96b82ca;
@@ -3435,10 +3871,20 @@ impl<T: Real> Prepared<T> {
         let k_4eb3e32fe7 = h_3eb9a9e52d;
         let k_4eb3e42fe7 = h_2d329873b7;
         let k_4eb3e52fe7 = h_aff326395d;
-        let h_c6d0f58ac6 = T::c(-0.002380952380952381) * h_0e0a93b717 * h_18d637f44e;
-        let k_4f762597a4 = h_c6d0f58ac6;
-        let h_57ba37e4bb = h_058b8164b2 * h_37c75d0421;
-        let k_4f9105feed = h_57ba37e4bb;
+        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
+        let h_4d1197e311 = h_5e862e711c * h_a272403f70;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
+        let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
+        let k_4f252f3cfb = h_f45dbfd9e7;
+        let h_2ef1b750c9 = T::c(-0.0004329004329004329) * h_2eddda727f;
+        let k_4f6c72dab8 = h_2ef1b750c9;
+        let h_2844ca1d71 = T::c(-0.002380952380952381) * h_f94a0b2799;
+        let k_4f762597a4 = h_2844ca1d71;
+        let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
+        let k_4f9105feed = h_efe7cf7d7a;
         let h_12c28778eb = h_c0a22ca4b2 * h_fec6234107;
         let h_39b9c42210 = h_522de4af53 * h_c0a22ca4b2;
         let h_d7aab8d1ae = T::c(-5.0) * h_2b062210a1;
@@ -3457,27 +3903,35 @@ impl<T: Real> Prepared<T> {
         let h_c52ec078d2 = h_20008a6266 * h_9dcd04426b;
         let h_87204cbcf8 = h_a4ff864cc4 + h_c52ec078d2;
         let k_50134b7f9d = h_87204cbcf8;
-        let h_7f09027512 = T::c(-0.3333333333333333) * h_41c798b6b4 * h_b2fb01256c;
-        let k_50a048898c = h_7f09027512;
+        let h_1188fc8dea = T::c(-0.3333333333333333) * h_dbda359092;
+        let k_50a048898c = h_1188fc8dea;
         let k_516b8d4273 = h_8dce2ea956;
-        let h_710e70023a = gravity * h_c4de1357eb;
+        let h_fa35c63abd = h_4251014416 + h_8cf89c6b89;
+        let h_7c86d885a9 = gravity * h_fa35c63abd;
         let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
-        let h_63970d3c35 = h_710e70023a + h_ad90fb6c23;
-        let k_5183c758dd = h_63970d3c35;
-        let h_1f3b511ea5 = carriage_mass + chassis_mass;
-        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
-        let h_ab282a88ec = h_1f3b511ea5 + h_7da40c1705;
-        let h_e29041d3d3 = h_ab282a88ec + turret_mass;
-        let h_bc00670c9d = gravity * h_e29041d3d3;
-        let h_ca63049a1c = h_2d68f0464a + h_bc00670c9d;
-        let k_5183c858dd = h_ca63049a1c;
+        let h_6ea3907c05 = h_7c86d885a9 + h_ad90fb6c23;
+        let k_5183c758dd = h_6ea3907c05;
+        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
+        let h_45f6bfaaf1 = chassis_mass + turret_mass;
+        let h_be18029292 = h_013dfdf834 + h_45f6bfaaf1;
+        let h_d676c6d5df = h_be18029292 + riding_mass;
+        let h_0bd4fb6e90 = gravity * h_d676c6d5df;
+        let h_511883a9a5 = h_0bd4fb6e90 + h_2d68f0464a;
+        let k_5183c858dd = h_511883a9a5;
         let h_4aa70c64fd = h_15461ddcb2 * h_85f032b2d2;
         let k_5186b7ebb5 = h_4aa70c64fd;
+        let k_51d602a284 = h_5906eef1d5;
+        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
+        let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
+        let h_a449c209b9 = h_0de07d8383 + h_99358b28ec;
+        let h_117249cd2e = h_a449c209b9 * h_fe6ec723d9;
+        let k_51f9d5c017 = h_117249cd2e;
         let k_52794f376f = h_2fd7a657c5;
         let k_527958376f = h_03ab1f464a;
         let k_527959376f = h_11dac7b477;
-        let k_52795a376f = h_a8863a77ea;
+        let k_52795a376f = h_88e7f20072;
         let k_52795b376f = h_17b0f35230;
+        let k_52b8e9e681 = h_8fd7f51fa0;
         let h_5db8cb1a27 = T::c(4.0) * h_485ff84d12;
         let k_533668fd4a = h_5db8cb1a27;
         let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
@@ -3496,35 +3950,48 @@ impl<T: Real> Prepared<T> {
         let k_53dd9977fd = h_0cddb80685;
         let k_541d226929 = h_e78d1b22dc;
         let k_546c5f8baa = h_6916684d27;
+        let h_4b5c8120a2 = h_589a7f8b25 * h_f89e6fc9b3;
+        let k_54f7120ff7 = h_4b5c8120a2;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
-        let k_55818fb105 = h_57ba37e4bb;
+        let k_55818fb105 = h_efe7cf7d7a;
         let k_560dabe499 = h_2fd7a657c5;
         let k_560dace499 = h_03ab1f464a;
         let k_560dade499 = h_11dac7b477;
-        let k_560daee499 = h_a8863a77ea;
+        let k_560daee499 = h_88e7f20072;
         let k_560dafe499 = h_17b0f35230;
         let k_562922dd78 = h_ccbed13ec8;
+        let k_569840de43 = h_fe095b14d4;
         let k_56da3c9c18 = h_075c81b6e7;
         let h_c5464c5d44 = h_e62adfdcff * h_ed2d883284;
         let k_56f351b1b1 = h_c5464c5d44;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
+        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
+        let k_57bea0ee12 = h_f699da74f9;
         let h_a94a4a76df = T::c(-0.016666666666666666) * h_8874a02bd8;
         let k_580851470b = h_a94a4a76df;
         let h_483cbd6584 = T::c(0.03333333333333333) * h_64aa0f8809;
         let k_583ab465ed = h_483cbd6584;
-        let k_5851e2b870 = h_7d69a2c1e6;
+        let k_5851e2b870 = h_620ecbf6be;
         let k_58a17207a1 = h_ccbed13ec8;
+        let k_58b089550a = h_a7782f0ba1;
         let k_58bf854d3f = h_07915b0ca8;
         let k_5942265275 = h_6916684d27;
-        let h_fff2ea84b7 = h_3e4296b7f3 * h_73f2097f18 * h_9ffefc4aa0;
-        let k_5a4bbc55ba = h_fff2ea84b7;
+        let h_0c4e4e8313 = h_13d495b529 * h_2bba8006ff;
+        let h_d1570b8c9d = T::c(0.0015873015873015873) * h_0c4e4e8313;
+        let k_59487ce716 = h_d1570b8c9d;
+        let h_bc0581cdad = h_73f2097f18 * h_9ffefc4aa0 * h_b888e5ae4f;
+        let k_5a4bbc55ba = h_bc0581cdad;
         let k_5a4caae0f8 = h_4d007922bb;
-        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_0f1fe8925b = T::c(0.0004329004329004329) * h_2eddda727f;
+        let k_5ae8c8fe9d = h_0f1fe8925b;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_091703fc98 = gravity * h_1a3d66ffaa;
-        let k_5b05ba6a2c = h_091703fc98;
-        let k_5bca342ef8 = h_213c026d14;
+        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
+        let k_5b05ba6a2c = h_bb75f7d7a1;
+        let k_5bca342ef8 = h_f3b242ef10;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c29dcf020 = h_9794b900f9;
         let k_5c50629770 = h_c5464c5d44;
@@ -3551,7 +4018,7 @@ impl<T: Real> Prepared<T> {
         let k_5e528aa0e1 = h_babc721d50;
         let k_5e528ba0e1 = h_4558e3704c;
         let k_5e656c378b = h_07915b0ca8;
-        let k_5e6fb11a00 = h_45b97581d9;
+        let k_5e6fb11a00 = h_05adf155d5;
         let k_5e8b467804 = h_0cddb80685;
         let k_5edd6c1434 = h_a94a4a76df;
         let h_cbe89b141c = h_1bae30f91e * h_4b60119cd6;
@@ -3559,33 +4026,37 @@ impl<T: Real> Prepared<T> {
         let h_8448303fbf = h_355d873e4c * h_faf0ccf8c8;
         let k_5f2274b1b5 = h_8448303fbf;
         let k_5f4aa876e5 = h_0ae4fcfdac;
-        let k_5f8ecbbe60 = h_ee9fd26ba0;
-        let k_5f955aeb1f = h_0db1a11325;
+        let k_5f8ecbbe60 = h_e509241e40;
+        let k_5f955aeb1f = h_426a39f04c;
         let k_5fc98cb69c = h_15ed1c4874;
         let k_5fed8ab96f = h_3982b8df8e;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
+        let k_5ff5010676 = h_8aefc886e9;
         let h_24b1f7082b = -(h_812ea82cd7);
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
         let k_6028825eb1 = h_1dbcc7aeef;
         let k_6033f66009 = h_7c5b0a9da7;
         let k_6034036009 = h_d74aa25af6;
-        let k_60b17fa53c = h_15c6b05f2c;
-        let k_60e5ca7a14 = h_8203eb11af;
+        let k_6098369326 = h_966ec232e3;
+        let k_60b17fa53c = h_6b3795c438;
+        let k_60e5ca7a14 = h_9ea006049c;
         let h_2524dbe44e = T::c(-0.007142857142857143) * h_2d68f0464a;
         let k_6166cb24f0 = h_2524dbe44e;
         let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
-        let h_241772bd9a = T::c(0.08333333333333333) * h_17e1e99b4e * h_1ffe9589a5;
-        let k_61a63ffe87 = h_241772bd9a;
+        let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
+        let k_61a63ffe87 = h_c53a5efe87;
         let k_61d38f1426 = h_0f15556330;
-        let h_df9dcf5d1c = T::c(0.3333333333333333) * h_447577f0a5;
-        let k_62028b53d4 = h_df9dcf5d1c;
+        let h_7d67c645b3 = T::c(0.3333333333333333) * h_e821230757;
+        let k_62028b53d4 = h_7d67c645b3;
         let k_624e53aa62 = h_03ab1f464a;
         let k_624e54aa62 = h_11dac7b477;
-        let k_624e55aa62 = h_a8863a77ea;
+        let k_624e55aa62 = h_88e7f20072;
         let k_624e56aa62 = h_17b0f35230;
         let k_624e62aa62 = h_2fd7a657c5;
         let k_629be3e8ea = h_795bbdbf6e;
+        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
+        let k_631e5a0302 = h_600299e788;
         let k_633233f381 = h_06cf6afc9a;
         let k_633235f381 = h_0eefd52f94;
         let h_1c7fca54f3 = h_943f5160f8 * h_e63f5de55d;
@@ -3602,18 +4073,18 @@ impl<T: Real> Prepared<T> {
         let h_349e38a69b = h_8bda594220 * h_b10f1e50ac;
         let k_63323af381 = h_349e38a69b;
         let k_6343686146 = h_fa8c1fda8b;
-        let k_6359dcd9f7 = h_57ba37e4bb;
+        let k_6359dcd9f7 = h_efe7cf7d7a;
         let k_63a6059774 = h_8448303fbf;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_63e509ca0c = h_4f821bc036;
         let k_63ec28d1d5 = h_362d4aada5;
-        let k_63fd01cd5e = h_1b4cd688e7;
-        let k_6412ce6dc0 = h_a4205dc4e9;
+        let k_63fd01cd5e = h_6204c7d607;
+        let k_6412ce6dc0 = h_09ddeb567f;
         let k_6431512996 = h_10d479e91b;
         let h_53b21f9ff2 = h_63cdc96c9a * h_66dd9ae130;
         let k_644571e96b = h_53b21f9ff2;
-        let h_6dced4dc0d = h_637c7e9fc1 * h_7e8987e6a7;
-        let k_6472e3e397 = h_6dced4dc0d;
+        let h_4acff7c92e = h_7e8987e6a7 * h_997635cca4;
+        let k_6472e3e397 = h_4acff7c92e;
+        let h_ec067b30db = h_2d68f0464a * h_8ae572c6db;
+        let k_64b49a62da = h_ec067b30db;
         let k_64bf1f8d5f = h_2e8bc669e9;
         let h_29410af7f8 = T::c(0.08) * h_50af629c46;
         let h_1c6b454498 = T::c(245.0) * h_2b062210a1;
@@ -3659,11 +4130,14 @@ impl<T: Real> Prepared<T> {
         let k_64dee00da2 = h_c6309005d3;
         let k_6505727b01 = h_e78d1b22dc;
         let k_6540907dce = h_1dbcc7aeef;
-        let k_65bcc7a525 = h_57ba37e4bb;
+        let k_65bcc7a525 = h_efe7cf7d7a;
         let k_65de8cc44d = h_4280665215;
+        let h_6540dbb64c = h_2bba8006ff * h_5e377c037a;
+        let h_87492c0d20 = T::c(-0.0001443001443001443) * h_6540dbb64c;
+        let k_65ea34f3d7 = h_87492c0d20;
         let h_a2e5ad0fab = T::c(-0.03333333333333333) * h_2fa4c12526;
         let k_6640df3c58 = h_a2e5ad0fab;
-        let k_672b28d3ba = h_266a7307c7;
+        let k_672b28d3ba = h_5d40f640d4;
         let k_6736d69731 = h_3b3ceb8181;
         let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
         let h_bb4d233adf = T::c(2.0) * h_c2258727ec * h_f52c39109a;
@@ -3686,30 +4160,70 @@ impl<T: Real> Prepared<T> {
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_67faa1fff8 = h_4c036e6999;
         let h_3b4a62b34d = h_a49b7392de * h_adddec3aa6;
-        let h_59cf00ead4 = h_3b4a62b34d + h_4ad5600dac;
-        let h_446272a561 = h_59cf00ead4 * ramp_support;
-        let h_26b94b58e3 = h_446272a561 + h_499392303c;
-        let h_bc5f061d40 = h_26b94b58e3 * ramp_modulus;
-        let k_681a0d1d38 = h_bc5f061d40;
+        let h_484449b342 = h_3b4a62b34d + h_ef25a2f699;
+        let h_f6c419b5a7 = h_484449b342 * ramp_support;
+        let h_12f27d9a41 = h_499392303c + h_f6c419b5a7;
+        let h_f932dd85ff = h_12f27d9a41 * ramp_modulus;
+        let k_681a0d1d38 = h_f932dd85ff;
         let h_2b53cc783e = T::c(-0.007142857142857143) * h_e2566b90fc;
         let k_687fe09c6c = h_2b53cc783e;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
         let k_691422cc40 = h_3982b8df8e;
-        let k_692fda2696 = h_44546dfabf;
-        let h_6c6affd264 = T::c(-0.16666666666666666) * h_e3cf80b401;
-        let k_69ac69f511 = h_6c6affd264;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
+        let h_27108d7381 = h_37767c58ea * ramp_length;
+        let h_fcc8e4ecbd = h_27108d7381 + h_6e3c7a29f3;
+        let h_80065fdb32 = h_bd560cfb59 * h_fcc8e4ecbd;
+        let k_6928c878f8 = h_80065fdb32;
+        let h_dac178cefa = h_084b96851c * h_2410d47faf;
+        let h_fc172ca84b = T::c(0.016666666666666666) * h_dac178cefa;
+        let k_6928c978f8 = h_fc172ca84b;
+        let h_94badeb17f = h_80b540e694 + h_d1183c5748;
+        let h_0e8273186e = h_94badeb17f * ramp_length;
+        let h_af0a429d6d = T::c(14.0) * h_b04482ee9e;
+        let h_0300704e3e = h_0e8273186e + h_af0a429d6d;
+        let h_23d2eed452 = T::c(-0.002380952380952381) * h_0300704e3e * h_aba9b8dc41;
+        let k_6928ca78f8 = h_23d2eed452;
+        let h_9745b3d621 = T::c(-0.007142857142857143) * h_dac178cefa;
+        let k_6928cb78f8 = h_9745b3d621;
+        let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
+        let k_6928cd78f8 = h_5fd51aeaa6;
+        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
+        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
+        let h_259c9bd437 = h_62638cbbdb * ramp_length;
+        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
+        let h_4e8b3b5607 = h_084b96851c * h_5dd2bb53b6 * h_fd98ba20ee;
+        let k_6928ce78f8 = h_4e8b3b5607;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_33dcae4e75 = h_a24b98287a * ramp_length;
+        let h_a4f6163f93 = T::c(-6.0) * h_b04482ee9e;
+        let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
+        let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
+        let h_b34751a395 = h_68b8bf0757 + h_f2dcd0c209;
+        let h_bb492bcc7a = T::c(-0.016666666666666666) * h_d8b1c5eb64;
+        let h_d418afe3c6 = h_b34751a395 * h_bb492bcc7a;
+        let k_6928cf78f8 = h_d418afe3c6;
+        let k_692fda2696 = h_767f63540c;
+        let h_13ae530c57 = T::c(-0.16666666666666666) * h_edf15729da;
+        let k_69ac69f511 = h_13ae530c57;
         let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6ad6239f71 = h_b6fd064d9b;
         let h_b58b88c0eb = -(h_c57cd3ecdd);
         let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
         let k_6ad68f5eb8 = h_a6ae022208;
-        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
-        let k_6b01cee5fc = h_918bad83d3;
-        let k_6ba29d0cb2 = h_bc5f061d40;
+        let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
+        let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
+        let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
+        let h_ce10146329 = h_119153e2dd * ramp_length;
+        let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
+        let h_bc1c66985e = T::c(0.5) * h_aba9b8dc41 * h_ffd7b96ca9;
+        let k_6b3b72027e = h_bc1c66985e;
+        let k_6ba29d0cb2 = h_f932dd85ff;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6be54b776e = h_0f158afe3b;
-        let k_6d608cfb59 = h_aabd077868;
+        let k_6d608cfb59 = h_951a5d69bd;
         let k_6dd3d8ea30 = h_4280665215;
         let k_6e5434977a = h_56c2b9f604;
         let k_6e6828019d = h_43bde59b47;
@@ -3717,13 +4231,13 @@ impl<T: Real> Prepared<T> {
         let k_6eb7c37eae = h_0d51e0f686;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
-        let h_08414dddcc = T::c(-0.016666666666666666) * h_3e403985fa;
-        let k_6ee3ae054d = h_08414dddcc;
+        let h_bb97267451 = T::c(-0.016666666666666666) * h_49732751c4;
+        let k_6ee3ae054d = h_bb97267451;
         let h_15d4299236 = T::c(0.0004329004329004329) * h_89e370a489;
         let k_6fa6e0a04a = h_15d4299236;
         let k_6fa6e2a04a = h_babc721d50;
-        let h_452744a838 = h_0a33ada47d * h_5fa45ed46a;
-        let k_6fa6e3a04a = h_452744a838;
+        let h_32397db99a = T::c(0.002380952380952381) * h_0a33ada47d * h_6981567c3e;
+        let k_6fa6e3a04a = h_32397db99a;
         let k_6fa6e4a04a = h_03ab1f464a;
         let k_6fa6efa04a = h_a15a24f7dd;
         let k_6fd08b6409 = h_3982b8df8e;
@@ -3734,9 +4248,10 @@ impl<T: Real> Prepared<T> {
         let k_6fe0e2cbc9 = h_4280665215;
         let k_707c72d792 = h_21c6c0e49b;
         let k_70e659edaa = h_4a1738f8da;
-        let k_70e65bedaa = h_a1a77aff0b;
-        let k_70e65cedaa = h_452744a838;
+        let k_70e65bedaa = h_9f37f002af;
+        let k_70e65cedaa = h_32397db99a;
         let k_70e65eedaa = h_99cbcb30b7;
+        let k_713b98942f = h_345ff47d1b;
         let h_e2fb1300d7 = T::c(4.0) * h_2b062210a1;
         let h_782f9c2dee = h_98a223c3bb + h_e2fb1300d7;
         let h_d796b342f6 = h_782f9c2dee * h_dcda773cf9;
@@ -3770,21 +4285,25 @@ impl<T: Real> Prepared<T> {
         let h_18d495930b = h_065cd3997d * h_67f13b78c4;
         let k_71d465f691 = h_18d495930b;
         let k_7209ef9df8 = h_cc82ec7dde;
-        let k_725ce46926 = h_8158cfd2f0;
+        let k_725ce46926 = h_fae6f64d7a;
         let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
         let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
         let k_726c3dafea = h_e48d826f7f;
         let k_726ea85237 = h_eeff3ee8e5;
+        let k_72b5cbfdd1 = h_030895d74e;
         let k_7378362581 = h_9ed02cceec;
         let k_73b7f92bd5 = h_2e8bc669e9;
+        let k_73dc0f293a = h_e78d1b22dc;
         let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
         let k_745805888e = h_66bb09a098;
         let h_fe7ac81fc1 = T::c(0.004761904761904762) * h_8c5a733517;
         let k_759f008893 = h_fe7ac81fc1;
-        let k_75d2ac732b = h_45b97581d9;
+        let k_75d2ac732b = h_05adf155d5;
         let h_9e77c3aef0 = T::c(-0.016666666666666666) * h_64a3138809;
         let k_75dc4cd170 = h_9e77c3aef0;
         let k_75fee6634a = h_e78d1b22dc;
+        let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
+        let k_7623f2db45 = h_5c9a2d12c3;
         let k_7627af67f1 = h_5449077a6e;
         let k_766bd36bab = h_ae22f774f9;
         let k_766bd56bab = h_5db8cb1a27;
@@ -3795,6 +4314,7 @@ impl<T: Real> Prepared<T> {
         let k_766bd86bab = h_13b3f8b6c2;
         let k_766bda6bab = h_9bb1f3b8b7;
         let k_768357977f = h_ac66abc986;
+        let k_76e9af7eb7 = h_bf09c71ad9;
         let k_777bc063f0 = h_cbe89b141c;
         let k_779b6e5cf6 = h_3b3ceb8181;
         let h_22132a56ae = T::c(-35.0) * h_2b062210a1;
@@ -3839,16 +4359,22 @@ impl<T: Real> Prepared<T> {
         let k_786c50beee = h_76ed16e3d7;
         let h_5738f990b6 = T::c(0.004761904761904762) * h_544aa7e4c7;
         let k_786c51beee = h_5738f990b6;
-        let h_46aa47f93f = h_73d5722f6c * h_e2b8d8dbf7;
-        let k_786c52beee = h_46aa47f93f;
+        let h_65c0684ab3 = T::c(0.004761904761904762) * h_c47586994b;
+        let k_786c52beee = h_65c0684ab3;
         let h_9339c32a24 = T::c(-0.0031746031746031746) * h_544aa7e4c7;
         let k_786c5bbeee = h_9339c32a24;
         let k_78ec0ac5dd = h_fed14a3e65;
-        let k_7942dfe173 = h_08414dddcc;
+        let k_7942dfe173 = h_bb97267451;
+        let h_02ce06de92 = T::c(6.0) * h_980aed90a6;
+        let k_799debf4b0 = h_02ce06de92;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
-        let k_79eb48883d = h_38182c2c98;
+        let k_79eb48883d = h_95e65fcc78;
         let k_7a69981450 = h_a94a4a76df;
+        let h_7916895c69 = T::c(-0.0031746031746031746) * h_0c4e4e8313;
+        let k_7a96f4e10b = h_7916895c69;
+        let h_3f2239e23b = T::c(0.0001443001443001443) * h_6540dbb64c;
+        let k_7a96fae10b = h_3f2239e23b;
         let k_7abc2b1c3b = h_25e31b90dd;
         let h_f1d0748251 = T::c(4.0) * h_440c648ca8;
         let k_7abc2e1c3b = h_f1d0748251;
@@ -3859,8 +4385,8 @@ impl<T: Real> Prepared<T> {
         let k_7abc311c3b = h_25e31b90dd;
         let h_7208b55886 = h_e9efda2a65 * ramp_damping;
         let k_7abc341c3b = h_7208b55886;
-        let h_47c4ec1e50 = T::c(-0.007142857142857143) * h_3d715618f0;
-        let k_7ad57edcda = h_47c4ec1e50;
+        let h_7b607956b4 = T::c(-0.007142857142857143) * h_b0f2b15351;
+        let k_7ad57edcda = h_7b607956b4;
         let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
         let k_7b22dced88 = h_30aedd7e67;
         let k_7b308a075e = h_6916684d27;
@@ -3868,7 +4394,7 @@ impl<T: Real> Prepared<T> {
         let k_7b95632626 = h_3a06a777b5;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
         let k_7b95682626 = h_aa62610c86;
-        let k_7b9faf94cc = h_45b97581d9;
+        let k_7b9faf94cc = h_05adf155d5;
         let k_7bb1ad1473 = h_73a9099049;
         let k_7be4bf5857 = h_7b40b2fdf4;
         let k_7bfce608ee = h_f666656f3d;
@@ -3876,7 +4402,9 @@ impl<T: Real> Prepared<T> {
         let k_7bfce908ee = h_15ed1c4874;
         let k_7bfcec08ee = h_f666656f3d;
         let k_7ceb284ab0 = h_685e7f182f;
-        let k_7d3446143a = h_d71ef02a63;
+        let h_4619b49bf3 = h_64a3138809 * h_eb3fdecdfa;
+        let k_7cf93605a4 = h_4619b49bf3;
+        let k_7d3446143a = h_d5aa54e724;
         let h_0b1ac65ae5 = T::c(13.0) * h_1fe61274c2;
         let h_1ee5c6a0a4 = T::c(42.0) * h_2b062210a1;
         let h_9bd5b8fbf2 = h_0b1ac65ae5 + h_1ee5c6a0a4;
@@ -3894,6 +4422,11 @@ impl<T: Real> Prepared<T> {
         let h_1c7848e56e = T::c(-0.002380952380952381) * h_8c5a733517;
         let k_7dc07bec8d = h_1c7848e56e;
         let k_7e2311ae86 = h_7d9f5e2591;
+        let h_81863e3c45 = T::c(-0.08333333333333333) * h_aba9b8dc41;
+        let h_57d3494f77 = h_554b6b84cf * h_81863e3c45;
+        let k_7ea0fabdfd = h_57d3494f77;
+        let h_99582c5417 = h_55e9c689fb * h_edf15729da;
+        let k_7f56793d0d = h_99582c5417;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
@@ -3905,7 +4438,13 @@ impl<T: Real> Prepared<T> {
         let k_7f742f3e67 = h_de7834afa7;
         let k_7f9bd1d609 = h_4ac7760ae9;
         let k_7fbd6549d3 = h_4aa70c64fd;
+        let k_802d472999 = h_491ff7d6b3;
+        let k_80af7adf26 = h_23752f85d2;
+        let k_80af7bdf26 = h_a7782f0ba1;
+        let k_80af80df26 = h_bf09c71ad9;
         let k_815a55e0a3 = h_0f158afe3b;
+        let h_3897fb04e5 = T::c(-0.004761904761904762) * h_ad728e5b3e;
+        let k_81b128f6dc = h_3897fb04e5;
         let k_81ffff7ddf = h_a6ae022208;
         let h_6e7d9deeca = T::c(-605.0) * h_2b062210a1;
         let h_c32c1e8f38 = T::c(283.0) * h_1fe61274c2;
@@ -3927,25 +4466,36 @@ impl<T: Real> Prepared<T> {
         let k_833483d0ab = h_7208b55886;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
-        let h_44101bc23a = h_21b536a3ca * turret_x;
-        let k_837080fca4 = h_44101bc23a;
+        let h_a9c3dae3c1 = gravity * h_56b66b8d62;
+        let k_837080fca4 = h_a9c3dae3c1;
         let k_83aebaf72f = h_43bde59b47;
-        let h_b58ad0fd8d = T::c(0.16666666666666666) * h_b360112f33;
-        let k_83e8d07b3a = h_b58ad0fd8d;
+        let h_3f96888503 = T::c(0.16666666666666666) * h_554b6b84cf;
+        let k_83e8d07b3a = h_3f96888503;
         let h_7d85b89314 = T::c(-0.0001443001443001443) * h_96aacc87ef;
         let k_8504562786 = h_7d85b89314;
+        let h_400b00ee95 = h_8cf89c6b89 * h_a272403f70;
+        let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
+        let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
+        let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
+        let h_32333ec3bb = h_400b00ee95 + h_5804fcc1a5;
+        let h_cc766688fb = h_32333ec3bb * h_35f8ad207f;
+        let k_8511a718c4 = h_cc766688fb;
+        let h_b1ce24d126 = h_a272403f70 * riding_mass;
+        let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
+        let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
+        let k_85135d18da = h_f3d51e4c64;
         let h_9c1ee0a825 = T::c(-0.004761904761904762) * h_9dcd04426b;
         let h_ec3e13eb50 = T::c(0.002380952380952381) * h_1fee1cc90a;
         let h_a5e9bc5790 = h_9c1ee0a825 + h_ec3e13eb50;
         let k_85297f6c7a = h_a5e9bc5790;
-        let k_853aa87b41 = h_c6d0f58ac6;
+        let k_853aa87b41 = h_2844ca1d71;
         let k_85a77af39c = h_ef14e24f19;
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_86150b2d27 = h_0dd1abc304;
-        let k_865bd533b8 = h_ee9fd26ba0;
+        let k_865bd533b8 = h_e509241e40;
         let k_875d582203 = h_2eb0398a20;
-        let k_875d612203 = h_717b501003;
-        let k_875d622203 = h_dc2241cbd7;
+        let k_875d612203 = h_4a883af23c;
+        let k_875d622203 = h_80e84d59e3;
         let k_875d632203 = h_81537c5c25;
         let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
         let k_875d642203 = h_5b5573dfce;
@@ -3962,9 +4512,13 @@ impl<T: Real> Prepared<T> {
         let k_88f555a696 = h_f7a23366f8;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_8954e53031 = h_0d574c00b7;
-        let k_8987cd57d0 = h_47c4ec1e50;
+        let k_897849979c = h_fe095b14d4;
+        let k_897852979c = h_491ff7d6b3;
+        let k_897853979c = h_96cec234ac;
+        let k_897854979c = h_10973fb6d3;
+        let k_8987cd57d0 = h_7b607956b4;
         let k_8a086c1cdd = h_0cddb80685;
-        let k_8a0ec0f2de = h_41e45cbc70;
+        let k_8a0ec0f2de = h_e2d798002a;
         let h_d43f69ec6c = h_1fe61274c2 + h_e26b7673c4;
         let h_b03df0de51 = h_446a32e2b9 * h_d43f69ec6c;
         let k_8a3ece6f2b = h_b03df0de51;
@@ -3979,7 +4533,7 @@ impl<T: Real> Prepared<T> {
         let k_8a3ed56f2b = h_6ec29b6f9d;
         let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8ad85435e5 = h_f490559b3d;
-        let h_8c7a3248d5 = h_1f16b2fed8 * h_2b169a69f9;
+        let h_813549e793 = h_1f16b2fed8 * h_872a9a5ffc;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -4005,8 +4559,8 @@ impl<T: Real> Prepared<T> {
         let h_c4b9a977c4 = T::c(24.0) * h_42362561ea * h_6fa570b832;
         let h_fdfb343416 = h_045b8a1ff5 + h_c4b9a977c4;
         let h_d398caf15c = h_fdfb343416 * ramp_support;
-        let h_3bb86e1e5f = h_8c7a3248d5 + h_d398caf15c;
-        let h_0c48813872 = h_3bb86e1e5f * ramp_modulus;
+        let h_9f67ffa80b = h_813549e793 + h_d398caf15c;
+        let h_f952fa6f2a = h_9f67ffa80b * ramp_modulus;
         let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
         let h_0e6b1bdadb = T::c(36.0) * h_3708d58b00 * h_6fa570b832;
         let h_f85e5e48fd = h_0e6b1bdadb + h_b5d0cf9a11;
@@ -4032,13 +4586,15 @@ impl<T: Real> Prepared<T> {
         let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
         let h_9d8f9ff493 = h_0c3884602a + h_b8d388ec50;
         let h_fb0c612bc2 = h_9d8f9ff493 * ramp_length;
-        let h_f5a918e622 = h_0c48813872 + h_fb0c612bc2;
-        let k_8b0c54fb19 = h_f5a918e622;
+        let h_81034c4e7a = h_f952fa6f2a + h_fb0c612bc2;
+        let k_8b0c54fb19 = h_81034c4e7a;
         let h_e6b93ed985 = T::c(-8.8) * h_a150d63f25;
         let k_8b270c08f0 = h_e6b93ed985;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
-        let k_8b29212920 = h_77d7539ee5;
+        let h_56bd678d62 = turret_mass * turret_z;
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
+        let k_8b29212920 = h_86c0c2746a;
         let k_8b82cda309 = h_10cc815aae;
         let k_8c156f7270 = h_3b3ceb8181;
         let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
@@ -4077,14 +4633,17 @@ impl<T: Real> Prepared<T> {
         let h_61f6b81907 = h_7f86975af9 + h_975ffbab80;
         let h_b32df9705b = h_61f6b81907 * h_67f13b78c4;
         let k_8c15767270 = h_b32df9705b;
-        let k_8d0f61948f = h_c6d0f58ac6;
+        let h_25dcec164d = h_64aa0f8809 * h_bd560cfb59;
+        let k_8d0189a4fc = h_25dcec164d;
+        let k_8d0f61948f = h_2844ca1d71;
         let k_8d12f194fb = h_73a9099049;
         let h_ee3ce0ba78 = T::c(0.0015873015873015873) * h_15fdbccfbc;
         let k_8d15f81c6e = h_ee3ce0ba78;
-        let h_e631afa9cc = T::c(0.004761904761904762) * h_1029aae41e;
-        let k_8d16021c6e = h_e631afa9cc;
-        let h_ad2b0e9cbc = T::c(0.004761904761904762) * h_6ac804261d;
-        let k_8d16031c6e = h_ad2b0e9cbc;
+        let h_0f1d5c3eed = T::c(0.004761904761904762) * h_17e1e99b4e;
+        let h_70830a4d51 = h_0f1d5c3eed * h_56f5ea10e2;
+        let k_8d16021c6e = h_70830a4d51;
+        let h_17fcda650d = h_0f1d5c3eed * h_c5081a6a59;
+        let k_8d16031c6e = h_17fcda650d;
         let h_f36c2bdce8 = T::c(0.004761904761904762) * h_b79322cfa8;
         let k_8d16051c6e = h_f36c2bdce8;
         let h_7ef4929b4e = T::c(32.34285714285714) * h_ed4950e449;
@@ -4098,20 +4657,28 @@ impl<T: Real> Prepared<T> {
         let k_8d8ce5e547 = h_3b84f8bdb3;
         let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
         let k_8dd5a44439 = h_92255d1201;
+        let h_b47504fce3 = h_15461ddcb2 * h_589a7f8b25;
+        let k_8e05386d9f = h_b47504fce3;
         let k_8e7fdc8116 = h_73a9099049;
         let k_8e99a867ff = h_c19c48c54a;
-        let k_8eb1f09c81 = h_45b97581d9;
-        let h_2d7f3490a6 = h_1fee1cc90a + h_e29041d3d3;
-        let k_8f8d6f1dec = h_2d7f3490a6;
-        let k_8fac629698 = h_57ba37e4bb;
-        let k_906871ef2e = h_44011baa7d;
+        let k_8eb1f09c81 = h_05adf155d5;
+        let h_8df38cc3ca = h_7d0bb9e9bf * h_81863e3c45;
+        let k_8f00dc2736 = h_8df38cc3ca;
+        let h_7f2dbfc87a = h_69ca79d154 + h_be18029292;
+        let k_8f8d6f1dec = h_7f2dbfc87a;
+        let k_8fac629698 = h_efe7cf7d7a;
+        let k_906871ef2e = h_e8cda36565;
         let k_90acce0a86 = h_bad16a6720;
-        let k_90b36d5eee = h_8203eb11af;
+        let k_90b36d5eee = h_9ea006049c;
         let k_90b9b9a685 = h_2e8bc669e9;
+        let k_90c32ae5a7 = h_8f4a3f48d2;
+        let k_90e594f503 = h_3f2239e23b;
         let k_916b851ce1 = h_0cddb80685;
         let k_9178336308 = h_8db51cdd4f;
+        let h_8797178be9 = h_64a3138809 * h_dfa1a5199b;
+        let k_91e62c3743 = h_8797178be9;
         let k_91fa786ebe = h_9e77c3aef0;
-        let k_9250be7cb2 = h_6dced4dc0d;
+        let k_9250be7cb2 = h_4acff7c92e;
         let h_730936755c = T::c(270.0) * h_edcf68b115;
         let h_02caa36f42 = T::c(64.0) * h_2b062210a1;
         let h_918bbf3803 = T::c(-35.0) * h_1fe61274c2;
@@ -4144,13 +4711,19 @@ impl<T: Real> Prepared<T> {
         let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
         let k_927f9dd8d6 = h_8226bf13d2;
         let k_927f9ed8d6 = h_3b3ceb8181;
-        let k_92d84f8ed5 = h_38182c2c98;
+        let k_92d84f8ed5 = h_95e65fcc78;
         let k_933ffa3049 = h_ffa33ba28f;
         let k_93404d821e = h_91f4fcda97;
+        let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
+        let h_4a5d8d6c17 = h_ab5215f45d * h_fcb326f179;
+        let k_93993fb1d1 = h_4a5d8d6c17;
         let h_6f68d9a5d7 = T::c(-0.00007215007215007215) * h_96aacc87ef;
         let k_9456ca4744 = h_6f68d9a5d7;
-        let k_94d1ee38ce = h_44546dfabf;
-        let k_9534602a95 = h_8158cfd2f0;
+        let k_94d1ee38ce = h_767f63540c;
+        let h_95327845bd = T::c(-0.0000222000222000222) * h_b682024567;
+        let k_94f293df02 = h_95327845bd;
+        let k_9534602a95 = h_fae6f64d7a;
+        let k_95d074cd87 = h_6916684d27;
         let k_96c8eb6803 = h_d1359c9968;
         let k_97445e025b = h_017e07b33d;
         let k_974465025b = h_42160b0de1;
@@ -4158,31 +4731,35 @@ impl<T: Real> Prepared<T> {
         let k_974469025b = h_6b15be1a01;
         let k_97446a025b = h_dbe7390e2b;
         let k_97446b025b = h_755eb7042b;
-        let k_97b6c4659d = h_44546dfabf;
+        let k_97b6c4659d = h_767f63540c;
         let h_02a54f4010 = T::c(0.002380952380952381) * h_d5988808a1;
         let k_982b201843 = h_02a54f4010;
-        let h_438613b5b4 = T::c(-0.16666666666666666) * h_ec04826a38;
-        let k_986fdf9086 = h_438613b5b4;
+        let k_985b3ddcb1 = h_ad14636b9e;
+        let h_6a69e8845b = h_15461ddcb2 * h_7d927b1364;
+        let k_986fdf9086 = h_6a69e8845b;
+        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
+        let k_98f090558e = h_4865638e11;
         let k_99615c03c8 = h_28909ef53c;
-        let k_9965549067 = h_57ba37e4bb;
+        let k_9965549067 = h_efe7cf7d7a;
         let k_998a5a97aa = h_d33794a94f;
         let k_9997e824c7 = h_ae24faad01;
-        let k_9a421d24bf = h_3ffcd28844;
+        let k_9a421d24bf = h_3f45358a44;
         let k_9b676ece97 = h_2b53cc783e;
         let k_9ba1f30fd5 = h_362d4aada5;
         let k_9be57bfc41 = h_2b53cc783e;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
         let k_9c19b21ce8 = h_0cddb80685;
+        let k_9c2e42aba9 = h_fc1c8a5828;
         let k_9c388e3345 = h_e6b93ed985;
         let h_6175684f3b = h_66dd9ae130 * h_b10f1e50ac;
         let k_9c38933345 = h_6175684f3b;
         let k_9c3ac990cd = h_9624e96ab8;
-        let k_9c4fd4a3eb = h_47c4ec1e50;
+        let k_9c4fd4a3eb = h_7b607956b4;
         let h_8cca8766ab = T::c(0.08333333333333333) * h_e5223f507b;
         let k_9c58f905ed = h_8cca8766ab;
         let k_9ce1d18d55 = h_c66ccfd1ff;
-        let k_9d176a6d32 = h_15c6b05f2c;
+        let k_9d176a6d32 = h_6b3795c438;
         let h_239936c6ec = T::c(-756.0) * h_33c8a6ebe2;
         let h_8190c8823c = T::c(-1200.0) * h_79f1264f85 * h_8cf0c3a677;
         let h_c321e57a08 = T::c(1800.0) * h_27e6d49833;
@@ -4193,6 +4770,8 @@ impl<T: Real> Prepared<T> {
         let h_e4d8b924bb = h_01ec87481c + h_46b6c6197d;
         let h_d16e1810be = h_e4d8b924bb * ramp_modulus;
         let k_9d1bbea837 = h_d16e1810be;
+        let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
+        let k_9d33e15ea2 = h_8699bac49c;
         let k_9d9bfb1304 = h_2e8bc669e9;
         let k_9db2fda720 = h_5449077a6e;
         let h_46854e3706 = T::c(0.13333333333333333) * h_740cae9db3;
@@ -4232,8 +4811,9 @@ impl<T: Real> Prepared<T> {
         let k_9f7fc82d04 = h_f60f64682c;
         let k_9fa71250a8 = h_40a7e7cfca;
         let k_a01b3df69d = h_15ed1c4874;
-        let k_a0e9a8c8a7 = h_a4205dc4e9;
-        let k_a0f1fbc492 = h_44011baa7d;
+        let k_a0e9a8c8a7 = h_09ddeb567f;
+        let k_a0f1fbc492 = h_e8cda36565;
+        let k_a12ca8be27 = h_2e8bc669e9;
         let k_a176fa680a = h_782054802d;
         let k_a198bde693 = h_23fa3df29c;
         let k_a212def8bd = h_794afb0764;
@@ -4247,6 +4827,8 @@ impl<T: Real> Prepared<T> {
         let k_a344c5e1bc = h_c840383e03;
         let k_a3615b1cec = h_88368562fd;
         let k_a3647c4b00 = h_d16e1810be;
+        let h_d0774f27d0 = T::c(-0.0000111000111000111) * h_b682024567;
+        let k_a3909638c2 = h_d0774f27d0;
         let h_8bc2061e5c = T::c(99.0) * h_edcf68b115;
         let h_beff64cea2 = T::c(-166.0) * h_1fe61274c2;
         let h_93026f6c25 = h_7c48009786 + h_beff64cea2;
@@ -4300,7 +4882,7 @@ impl<T: Real> Prepared<T> {
         let k_a5bd8cfee0 = h_babc721d50;
         let k_a5bd8dfee0 = h_4558e3704c;
         let k_a5d7030855 = h_a94a4a76df;
-        let k_a5e4dc1f3b = h_6dced4dc0d;
+        let k_a5e4dc1f3b = h_4acff7c92e;
         let k_a67fbbeda0 = h_6cfff8329e;
         let k_a6ba1d955e = h_3e98f19761;
         let k_a6e9e3c42c = h_5969861719;
@@ -4311,9 +4893,11 @@ impl<T: Real> Prepared<T> {
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
         let k_a767881846 = h_995f9fc2c7;
+        let h_a80d20297b = h_554b6b84cf * h_55e9c689fb;
+        let k_a7717a401e = h_a80d20297b;
         let k_a7a124a1b3 = h_99cbcb30b7;
-        let k_a7a125a1b3 = h_a1a77aff0b;
-        let k_a7a126a1b3 = h_452744a838;
+        let k_a7a125a1b3 = h_9f37f002af;
+        let k_a7a126a1b3 = h_32397db99a;
         let k_a7a12fa1b3 = h_4a1738f8da;
         let k_a857ce9ce4 = h_0eefd52f94;
         let k_a857cf9ce4 = h_1c7fca54f3;
@@ -4333,7 +4917,7 @@ impl<T: Real> Prepared<T> {
         let h_62d86f4619 = h_22d17e9ed8 * ramp_modulus;
         let k_a911be875a = h_62d86f4619;
         let k_a9adca5d5b = h_31a018678d;
-        let k_a9b3481820 = h_c6d0f58ac6;
+        let k_a9b3481820 = h_2844ca1d71;
         let h_57a5a00dbc = T::c(-0.000937950937950938) * h_1fee1cc90a;
         let h_89a2c1c08c = T::c(-0.0031746031746031746) * h_3211f27028;
         let h_374cadfbb0 = T::c(0.0031746031746031746) + h_89a2c1c08c;
@@ -4348,7 +4932,7 @@ impl<T: Real> Prepared<T> {
         let k_a9f53044fc = h_3b3ceb8181;
         let h_d9330bf453 = T::c(0.00007215007215007215) * h_96aacc87ef;
         let k_a9ffbb0902 = h_d9330bf453;
-        let k_aaa446a6c6 = h_d71ef02a63;
+        let k_aaa446a6c6 = h_d5aa54e724;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
@@ -4421,7 +5005,6 @@ impl<T: Real> Prepared<T> {
         let h_2287df0929 = h_4f93551d19 + h_ff60ed5c18;
         let h_0053acd5d2 = h_2287df0929 * h_67f13b78c4;
         let k_ac44ff8863 = h_0053acd5d2;
-        let k_ac9e9a7777 = h_918bad83d3;
         let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
         let k_ad58bc26e6 = h_eb617e111d;
         let k_ada1347558 = h_34f262838a;
@@ -4432,7 +5015,7 @@ impl<T: Real> Prepared<T> {
         let h_4d6a6ba90b = T::c(-4.0) * h_37bce37eb4;
         let k_ada13f7558 = h_4d6a6ba90b;
         let k_ada1407558 = h_f1d0748251;
-        let k_adc7eaeda4 = h_9c01034b72;
+        let k_adc7eaeda4 = h_d8a5cb378c;
         let k_addcb2737e = h_3b3ceb8181;
         let k_addcb6737e = h_46f638c80f;
         let k_addcb7737e = h_0557ad8d1b;
@@ -4449,21 +5032,20 @@ impl<T: Real> Prepared<T> {
         let k_b062750a64 = h_cbe89b141c;
         let h_f7d0dd2651 = T::c(0.0015873015873015873) * h_e5224b3dc6;
         let k_b070de2527 = h_f7d0dd2651;
-        let h_86dc0d2cd6 = T::c(-0.004761904761904762) * h_17e1e99b4e;
         let h_71fb84c7f7 = h_3bcfb6839d * h_86dc0d2cd6;
         let k_b070e82527 = h_71fb84c7f7;
-        let h_0f1d5c3eed = T::c(0.004761904761904762) * h_17e1e99b4e;
         let h_226eace992 = h_0f1d5c3eed * h_ea3a92973a;
         let k_b070e92527 = h_226eace992;
         let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
         let k_b070ea2527 = h_2986915827;
-        let h_136c0b9d52 = h_17e1e99b4e * h_d28828e8e5;
         let h_7833f6f99f = T::c(-0.03333333333333333) * h_136c0b9d52;
         let k_b070eb2527 = h_7833f6f99f;
         let k_b07328df61 = h_0f158afe3b;
-        let k_b08390147d = h_241772bd9a;
+        let k_b08390147d = h_c53a5efe87;
         let k_b0d8d412f8 = h_ef14e24f19;
         let k_b14d27451a = h_9e77c3aef0;
+        let h_3ca3eecdd9 = h_64aa0f8809 * h_8ae572c6db;
+        let k_b152624b93 = h_3ca3eecdd9;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_42f2602eec = pivot_x * pivot_x;
@@ -4482,6 +5064,9 @@ impl<T: Real> Prepared<T> {
         let h_f908471800 = h_0f1d5c3eed * h_3bcfb6839d;
         let k_b202f9e11f = h_f908471800;
         let k_b240d2420c = h_795bbdbf6e;
+        let h_4f14d911c3 = T::c(0.0031746031746031746) * h_0c4e4e8313;
+        let k_b28c0e6c9a = h_4f14d911c3;
+        let k_b28c1c6c9a = h_87492c0d20;
         let k_b296a2bc2b = h_92255d1201;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
@@ -4490,21 +5075,21 @@ impl<T: Real> Prepared<T> {
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_dd98c53862 = turret_x * turret_x;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
         let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_3b4a41325e = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8ebce7ecc8 + h_ea8e0537be;
-        let h_8f5452c937 = T::c(3.0) * h_3b4a41325e;
-        let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
-        let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
-        let k_b2a0e46813 = h_c5dd77580a;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_d91100ce5a = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_831629bf48 + h_ca355debad;
+        let h_91c5ed5b66 = T::c(3.0) * h_d91100ce5a;
+        let h_38cdac9f93 = h_34c9c8f306 + h_91c5ed5b66;
+        let h_d5c07328db = T::c(0.16666666666666666) * h_38cdac9f93;
+        let k_b2a0e46813 = h_d5c07328db;
         let k_b3207ae772 = h_7d9f5e2591;
-        let k_b3bb02e25b = h_241772bd9a;
+        let k_b3bb02e25b = h_c53a5efe87;
         let h_711de2da26 = T::c(-13.0) * h_1fe61274c2;
         let h_f8fb442039 = T::c(126.0) * h_2b062210a1;
         let h_8a797955f2 = h_711de2da26 + h_f8fb442039;
@@ -4532,19 +5117,23 @@ impl<T: Real> Prepared<T> {
         let k_b62effc402 = h_21c6c0e49b;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
-        let h_8b0a8c5291 = T::c(-0.03333333333333333) * h_b360112f33;
-        let k_b7720ddb3b = h_8b0a8c5291;
+        let h_09f7e24a76 = T::c(-0.03333333333333333) * h_554b6b84cf;
+        let k_b7720ddb3b = h_09f7e24a76;
+        let h_461db6268e = h_64a3138809 * h_8ae572c6db;
+        let k_b7a25b3853 = h_461db6268e;
         let h_51d0331a2c = T::c(0.004761904761904762) * h_8e029e45ee;
         let k_b7aa0dedaa = h_51d0331a2c;
         let k_b7af367183 = h_07915b0ca8;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
+        let h_12c077406a = T::c(0.004761904761904762) * h_ad728e5b3e;
+        let k_b93f3f1bfc = h_12c077406a;
         let k_b94b1c3689 = h_ccbed13ec8;
         let k_b98af6a731 = h_c19c48c54a;
-        let h_6cd0f5ae65 = T::c(0.5) * h_2d7f3490a6;
-        let k_b9f6876817 = h_6cd0f5ae65;
-        let k_b9fcaba7ae = h_a4205dc4e9;
-        let k_ba010f12ee = h_08414dddcc;
+        let h_70e23c53da = T::c(0.5) * h_7f2dbfc87a;
+        let k_b9f6876817 = h_70e23c53da;
+        let k_b9fcaba7ae = h_09ddeb567f;
+        let k_ba010f12ee = h_bb97267451;
         let k_ba4c891345 = h_e78d1b22dc;
         let k_ba53c7b857 = h_6ec29b6f9d;
         let k_ba53c8b857 = h_515a6bd81d;
@@ -4553,20 +5142,43 @@ impl<T: Real> Prepared<T> {
         let k_ba53cbb857 = h_3b3ceb8181;
         let k_ba53d6b857 = h_b03df0de51;
         let k_ba6ae28fd5 = h_de7834afa7;
-        let k_ba862a7d80 = h_41e45cbc70;
+        let k_ba862a7d80 = h_e2d798002a;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
         let k_bae4edaf69 = h_e78d1b22dc;
-        let h_04b64a3555 = T::c(0.03333333333333333) * h_b360112f33;
-        let k_bba57e0f36 = h_04b64a3555;
-        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
-        let k_bc06b311ea = h_43428a18e2;
-        let h_aab0c5b43b = T::c(0.3333333333333333) * h_40c492bd35;
-        let k_bc0b12be1a = h_aab0c5b43b;
+        let h_19da1b31e3 = T::c(0.03333333333333333) * h_554b6b84cf;
+        let k_bba57e0f36 = h_19da1b31e3;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_32c49abece = T::c(-0.3333333333333333) * h_b895049356 * h_dcc9016816;
+        let k_bbfd37f597 = h_32c49abece;
+        let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
+        let k_bbfd38f597 = h_d0ef3837a6;
+        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
+        let k_bbfd39f597 = h_5237b48b72;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
+        let h_96c51c4b14 = T::c(-0.016666666666666666) * h_084b96851c * h_b561e7ddb4;
+        let k_bbfd3af597 = h_96c51c4b14;
+        let h_6cea9a224d = h_084b96851c * h_d9d0f4e031;
+        let h_88f73edabd = T::c(-0.016666666666666666) * h_6cea9a224d;
+        let k_bbfd3bf597 = h_88f73edabd;
+        let h_95679d6b9b = h_ce57e01247 + h_d1183c5748;
+        let h_65b2c9dfdb = T::c(0.002380952380952381) * h_084b96851c * h_95679d6b9b;
+        let k_bbfd3cf597 = h_65b2c9dfdb;
+        let h_97ab095c70 = T::c(0.007142857142857143) * h_6cea9a224d;
+        let k_bbfd3df597 = h_97ab095c70;
+        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
+        let k_bc06b311ea = h_e998cb6d91;
+        let h_d5deca4552 = T::c(0.3333333333333333) * h_9e53a6b629;
+        let k_bc0b12be1a = h_d5deca4552;
         let k_bc29563ea3 = h_cc82ec7dde;
+        let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
+        let k_bc7961f750 = h_0fe7073868;
         let k_bccf883640 = h_f666656f3d;
+        let h_26a3718e33 = h_1ffe9589a5 * h_589a7f8b25;
+        let k_bd382a8d35 = h_26a3718e33;
         let k_bd49000970 = h_eb617e111d;
         let k_bd7c6b83ee = h_babc721d50;
         let k_bd7c6c83ee = h_4558e3704c;
@@ -4631,24 +5243,25 @@ impl<T: Real> Prepared<T> {
         let h_1c84a9faf4 = T::c(-0.0000222000222000222) * h_64fbceb8d7;
         let k_bf98382e06 = h_1c84a9faf4;
         let k_c02ed2e4a1 = h_995f9fc2c7;
-        let k_c034d3d712 = h_fff2ea84b7;
+        let k_c034d3d712 = h_bc0581cdad;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c0bfe7ceda = h_ccbed13ec8;
         let k_c0d12ba986 = h_d9ea58d26c;
         let k_c122c81c5d = h_6916684d27;
         let k_c135382d62 = h_0f15556330;
-        let k_c154a4af3b = h_15c6b05f2c;
+        let k_c154a4af3b = h_6b3795c438;
         let k_c16322933d = h_4a1738f8da;
         let k_c1632f933d = h_99cbcb30b7;
-        let k_c16330933d = h_a1a77aff0b;
-        let k_c16331933d = h_452744a838;
-        let h_42f9a0ca1a = T::c(0.3333333333333333) * h_f31b3b32e6;
-        let h_a805ecb641 = -(h_42362561ea);
-        let h_b1ea008ffc = h_3708d58b00 + h_a805ecb641;
-        let h_c5ed9017f6 = h_77c8e3be9f * h_b1ea008ffc;
-        let h_ed1be99164 = h_42f9a0ca1a + h_c5ed9017f6;
-        let h_311352d1b9 = h_b04482ee9e * h_ed1be99164;
+        let k_c16330933d = h_9f37f002af;
+        let k_c16331933d = h_32397db99a;
+        let h_a06c158053 = T::c(2.6666666666666665) * h_42362561ea;
+        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
+        let h_980c2b9f15 = h_a06c158053 + h_fe0c90e902;
+        let h_5bdf8ba753 = h_77c8e3be9f * h_980c2b9f15;
+        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
+        let h_4672ca4ab8 = h_5bdf8ba753 + h_5e2f11d8b8;
+        let h_8f1a7a8718 = h_4672ca4ab8 * h_9dcd04426b;
         let h_502aafce04 = h_0735d39b9b * h_49de9da116;
         let h_bca59f567a = T::c(-0.3333333333333333) * h_42362561ea;
         let h_ee9ddf2ae2 = h_502aafce04 + h_bca59f567a;
@@ -4669,29 +5282,28 @@ impl<T: Real> Prepared<T> {
         let h_c7edb847c5 = T::c(-3.0) * h_42362561ea;
         let h_098ad13eb7 = h_0a4fa62c0d + h_c7edb847c5;
         let h_3ff92aa40a = h_098ad13eb7 * h_77c8e3be9f;
-        let h_7927a087e7 = T::c(0.2) * h_f31b3b32e6;
-        let h_d426c84fd1 = h_3ff92aa40a + h_7927a087e7;
-        let h_ddf0a8f5c1 = h_d426c84fd1 * ramp_mass_per_length;
-        let h_fba92daca5 = h_5dd986e919 + h_ddf0a8f5c1;
-        let h_8bf03cbd39 = h_fba92daca5 * ramp_length;
-        let h_a06c158053 = T::c(2.6666666666666665) * h_42362561ea;
-        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
-        let h_980c2b9f15 = h_a06c158053 + h_fe0c90e902;
-        let h_5bdf8ba753 = h_77c8e3be9f * h_980c2b9f15;
-        let h_cd89fefe83 = T::c(-0.5) * h_f31b3b32e6;
-        let h_400f4f4835 = h_5bdf8ba753 + h_cd89fefe83;
-        let h_fd34d3878e = h_400f4f4835 * h_9dcd04426b;
-        let h_ea105ce83a = h_8bf03cbd39 + h_fd34d3878e;
-        let h_ed10c23b99 = h_ea105ce83a * ramp_length;
-        let h_16021620bc = h_311352d1b9 + h_ed10c23b99;
-        let h_0ed25297f0 = h_16021620bc * ramp_length;
+        let h_de8316ba0b = T::c(0.2) * h_2318376db4;
+        let h_484681170e = h_3ff92aa40a + h_de8316ba0b;
+        let h_f8df73e63a = h_484681170e * ramp_mass_per_length;
+        let h_adc65d0d27 = h_5dd986e919 + h_f8df73e63a;
+        let h_f1f04a9195 = h_adc65d0d27 * ramp_length;
+        let h_f188abaf1b = h_8f1a7a8718 + h_f1f04a9195;
+        let h_95b63e8cf4 = h_f188abaf1b * ramp_length;
+        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
+        let h_a805ecb641 = -(h_42362561ea);
+        let h_b1ea008ffc = h_3708d58b00 + h_a805ecb641;
+        let h_c5ed9017f6 = h_77c8e3be9f * h_b1ea008ffc;
+        let h_7522815deb = h_165638748c + h_c5ed9017f6;
+        let h_9807265077 = h_7522815deb * h_b04482ee9e;
+        let h_2a46a4ca8d = h_95b63e8cf4 + h_9807265077;
+        let h_6406f16bc4 = h_2a46a4ca8d * ramp_length;
         let h_4f7fdd9945 = T::c(-0.14285714285714285) * h_0735d39b9b * ramp_support;
         let h_67826d89d8 = T::c(0.06666666666666667) * h_5c4f044d50;
         let h_f06df632a7 = h_4f7fdd9945 + h_67826d89d8;
         let h_ec3ae3e50d = h_5c40cb00c0 * h_f06df632a7;
-        let h_acab0758db = h_0ed25297f0 + h_ec3ae3e50d;
-        let k_c1710a46cf = h_acab0758db;
-        let k_c180c247f8 = h_8203eb11af;
+        let h_3392aef451 = h_6406f16bc4 + h_ec3ae3e50d;
+        let k_c1710a46cf = h_3392aef451;
+        let k_c180c247f8 = h_9ea006049c;
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1f7cf0697 = h_1c7fca54f3;
         let k_c1f7d20697 = h_2d329873b7;
@@ -4710,11 +5322,13 @@ impl<T: Real> Prepared<T> {
         let k_c255177e68 = h_2e8bc669e9;
         let k_c2cf0b207c = h_d33794a94f;
         let k_c4091c2303 = h_4ac7760ae9;
+        let h_3aecee0981 = h_15461ddcb2 * h_fcb326f179;
+        let k_c48eb91230 = h_3aecee0981;
         let k_c4cea7fbcd = h_28909ef53c;
         let k_c4f3a1c11c = h_a15a24f7dd;
         let k_c58d5b43e2 = h_03ab1f464a;
         let k_c58d5c43e2 = h_11dac7b477;
-        let k_c58d5d43e2 = h_a8863a77ea;
+        let k_c58d5d43e2 = h_88e7f20072;
         let k_c58d5e43e2 = h_17b0f35230;
         let k_c58d5f43e2 = h_30aedd7e67;
         let k_c58d6a43e2 = h_2fd7a657c5;
@@ -4725,7 +5339,7 @@ impl<T: Real> Prepared<T> {
         let k_c5eded556f = h_681563ea2a;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
-        let k_c7085b9f76 = h_41e45cbc70;
+        let k_c7085b9f76 = h_e2d798002a;
         let k_c742803702 = h_570d78fb70;
         let k_c76a4385b8 = h_6f68d9a5d7;
         let k_c7a4857291 = h_2524dbe44e;
@@ -4738,19 +5352,27 @@ impl<T: Real> Prepared<T> {
         let h_bf4ae554b8 = h_9dcd04426b * h_d50811502a;
         let h_a4c30001ef = h_b0474310f7 + h_bf4ae554b8;
         let k_c82d272b65 = h_a4c30001ef;
-        let k_c836fb3f44 = h_38182c2c98;
+        let k_c836fb3f44 = h_95e65fcc78;
         let k_c864c5bdd1 = h_967e269873;
         let k_c90248a739 = h_782054802d;
         let k_c96edd14e0 = h_70261b61fc;
-        let k_c98b6ae829 = h_47c4ec1e50;
+        let k_c98b6ae829 = h_7b607956b4;
         let k_ca48a0bf4f = h_fed14a3e65;
+        let h_69b0fa3e21 = h_8137d19400 * h_89e613965b;
+        let k_ca594e6ee1 = h_69b0fa3e21;
+        let k_cab1d28a8d = h_87492c0d20;
         let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
         let k_cabe07458a = h_e3a53559db;
         let k_cacf943c23 = h_23fa3df29c;
         let h_5d0d36d708 = T::c(0.007142857142857143) * h_64aa0f8809;
         let k_cae5421e9b = h_5d0d36d708;
+        let h_4eabe27273 = h_7d0bb9e9bf * h_bd560cfb59;
+        let k_cb48018715 = h_4eabe27273;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let k_cc09066709 = h_7d9f5e2591;
+        let k_cc1f52d5a1 = h_ccbed13ec8;
+        let h_e81db3a94e = h_7d0bb9e9bf * h_dfa1a5199b;
+        let k_cd43dac674 = h_e81db3a94e;
         let k_cd4439ca3b = h_de7834afa7;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
@@ -4771,7 +5393,8 @@ impl<T: Real> Prepared<T> {
         let k_d00d360ca9 = h_f1d0748251;
         let k_d0443e0787 = h_28909ef53c;
         let k_d177ea5734 = h_9ed02cceec;
-        let k_d1cf5a961e = h_8158cfd2f0;
+        let k_d1b8c9cf3e = h_3f2239e23b;
+        let k_d1cf5a961e = h_fae6f64d7a;
         let k_d26a3ef2e6 = h_3b3ceb8181;
         let h_c42d773c6c = T::c(-15.0) * h_2b062210a1;
         let h_96478362b1 = h_0013ec8c5f + h_c42d773c6c;
@@ -4813,6 +5436,8 @@ impl<T: Real> Prepared<T> {
         let k_d2cfab1501 = support_d;
         let k_d368dca297 = h_fed14a3e65;
         let k_d3be0ba73f = h_2f100d3c52;
+        let h_950abb8f94 = h_64a3138809 * h_bd560cfb59;
+        let k_d3d0e65221 = h_950abb8f94;
         let k_d4a8e848be = h_cc82ec7dde;
         let k_d4ba4f1c86 = h_e48d826f7f;
         let h_4d1902e9a3 = T::c(-0.02857142857142857) * h_9826bfc815;
@@ -4853,8 +5478,8 @@ impl<T: Real> Prepared<T> {
         let k_d4c83a1616 = h_09a4fab4c2;
         let k_d52fdbe3cc = h_31a018678d;
         let k_d5fd27f1af = h_0b606b693e;
-        let h_22e5643c98 = T::c(-0.16666666666666666) * h_17e1e99b4e * h_ab5215f45d;
-        let k_d6c3e8bdf7 = h_22e5643c98;
+        let h_b9ec79ac25 = h_7d927b1364 * h_ab5215f45d;
+        let k_d6c3e8bdf7 = h_b9ec79ac25;
         let k_d7f8bc430e = h_b69a26561a;
         let k_d7f8bd430e = h_75d5cc3795;
         let k_d7f8c459d9 = h_4604118f2b;
@@ -4863,9 +5488,9 @@ impl<T: Real> Prepared<T> {
         let k_d7f8c759d9 = h_4daa6c0177;
         let k_d7f8c959d9 = h_0bba6fac95;
         let k_d8b05b021c = h_92255d1201;
-        let k_d92ee356d7 = h_15c6b05f2c;
+        let k_d92ee356d7 = h_6b3795c438;
         let k_d95da340a3 = h_0f158afe3b;
-        let k_d9b1bc8802 = h_ee9fd26ba0;
+        let k_d9b1bc8802 = h_e509241e40;
         let h_3c61a702d7 = T::c(-14.0) * h_d455f365d1;
         let h_dd2bcb4249 = h_3c61a702d7 + h_f2a4083a71;
         let h_57567414c6 = h_dd2bcb4249 * ramp_modulus;
@@ -4873,29 +5498,34 @@ impl<T: Real> Prepared<T> {
         let k_da683c172b = h_4a1738f8da;
         let k_da683f172b = h_99cbcb30b7;
         let k_da6840172b = h_51d0331a2c;
-        let k_da6841172b = h_452744a838;
-        let k_da6842172b = h_a1a77aff0b;
+        let k_da6841172b = h_32397db99a;
+        let k_da6842172b = h_9f37f002af;
         let k_da6845172b = h_17b0f35230;
         let k_da93107645 = h_9e77c3aef0;
         let k_dac6a99417 = h_7d9f5e2591;
         let k_dae6dbe894 = h_ef14e24f19;
         let k_db2075f090 = h_56b66b8d62;
-        let k_db20bae850 = h_12d0644485;
+        let k_db20bae850 = h_f423f52c83;
         let k_db497a5398 = h_9794b900f9;
+        let k_db596c9b67 = h_cbad3114b2;
+        let k_dc06f2f19e = h_164f7b4b72;
+        let h_ea73d9dd3c = T::c(-0.0015873015873015873) * h_0c4e4e8313;
+        let k_dc4a41619c = h_ea73d9dd3c;
         let k_dc4ba714eb = h_c19c48c54a;
-        let k_dd229c0507 = h_44011baa7d;
+        let k_dd229c0507 = h_e8cda36565;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
         let k_ddbcb90f58 = h_794afb0764;
         let k_ddf00a1cb8 = h_1c7848e56e;
-        let k_de33f100e9 = h_fff2ea84b7;
+        let k_de33f100e9 = h_bc0581cdad;
         let k_de600f52ce = h_a15a24f7dd;
-        let k_e022d58ed2 = h_8158cfd2f0;
+        let k_e022d58ed2 = h_fae6f64d7a;
+        let k_e0e309ee84 = h_e8fa7f0518;
         let h_e218a635fb = T::c(6.0) * h_d455f365d1;
         let h_1254023ec0 = h_41714e7cde + h_e218a635fb;
         let h_11c6c94ca3 = h_1254023ec0 * ramp_modulus;
         let k_e12a4d12c6 = h_11c6c94ca3;
-        let k_e20d30558a = h_44011baa7d;
+        let k_e20d30558a = h_e8cda36565;
         let k_e20ee655a0 = h_9e77c3aef0;
         let k_e21cca2f87 = h_a94a4a76df;
         let k_e296e88867 = h_0bba6fac95;
@@ -4907,8 +5537,8 @@ impl<T: Real> Prepared<T> {
         let k_e3b440e22a = h_1194027aeb;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
-        let h_1c169252f0 = T::c(-0.3333333333333333) * h_40c492bd35;
-        let k_e40900c3e7 = h_1c169252f0;
+        let h_db22a27b01 = T::c(-0.3333333333333333) * h_9e53a6b629;
+        let k_e40900c3e7 = h_db22a27b01;
         let k_e472fcebbf = h_a15a24f7dd;
         let h_5d55350b93 = T::c(0.06666666666666667) * h_9826bfc815;
         let h_a99469d2a8 = h_5d55350b93 + h_c82f93a67e;
@@ -4934,16 +5564,18 @@ impl<T: Real> Prepared<T> {
         let h_c4637c6418 = h_3d5115f0da * h_b04482ee9e;
         let h_d9afc7c7ab = h_4b533ed718 + h_c4637c6418;
         let k_e4ac1d53d4 = h_d9afc7c7ab;
-        let h_08b014e5d2 = T::c(0.3333333333333333) * h_fd4779c634;
-        let k_e4c7ca6ad2 = h_08b014e5d2;
+        let h_5fadac041e = T::c(0.3333333333333333) * h_38cdac9f93;
+        let k_e4c7ca6ad2 = h_5fadac041e;
         let k_e4ccf296a2 = h_de6b709ca0;
-        let k_e594e180e8 = h_44011baa7d;
+        let h_c4d402a322 = h_f89e6fc9b3 * h_fcb326f179;
+        let k_e4eff65be1 = h_c4d402a322;
+        let k_e594e180e8 = h_e8cda36565;
         let k_e5a47d1a6e = h_9339c32a24;
         let k_e5a48b1a6e = h_5738f990b6;
-        let k_e5a48c1a6e = h_46aa47f93f;
+        let k_e5a48c1a6e = h_65c0684ab3;
         let k_e5cae55f01 = h_5d0d36d708;
-        let h_598744b8f9 = -(h_63970d3c35);
-        let k_e5eb0af87c = h_598744b8f9;
+        let h_cca5a2107c = -(h_6ea3907c05);
+        let k_e5eb0af87c = h_cca5a2107c;
         let k_e5f03a8757 = h_21c6c0e49b;
         let k_e62889e57c = h_aa3c533991;
         let h_76d173b862 = T::c(0.002380952380952381) * h_8c5a733517;
@@ -4951,14 +5583,17 @@ impl<T: Real> Prepared<T> {
         let k_e6de8be0db = h_eb617e111d;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
+        let k_e7ac8338a8 = h_10973fb6d3;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
         let k_e7c4ddfc1e = h_75d5cc3795;
-        let h_da06d499c5 = T::c(0.16666666666666666) * h_e3cf80b401;
-        let k_e7c79ae598 = h_da06d499c5;
+        let h_7b0563ab31 = T::c(0.16666666666666666) * h_edf15729da;
+        let k_e7c79ae598 = h_7b0563ab31;
         let k_e8f27b0358 = h_10cc815aae;
-        let k_e95148a132 = h_12d0644485;
-        let k_e9be274cfc = h_ee9fd26ba0;
+        let k_e95148a132 = h_f423f52c83;
+        let h_c86d69b13d = h_1ffe9589a5 * h_fcb326f179;
+        let k_e973b51657 = h_c86d69b13d;
+        let k_e9be274cfc = h_e509241e40;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
@@ -4967,11 +5602,11 @@ impl<T: Real> Prepared<T> {
         let k_eac820c486 = h_f54fe15bd3;
         let h_f7c4440924 = T::c(-0.004761904761904762) * h_d5988808a1;
         let k_eb01aa29f1 = h_f7c4440924;
-        let k_eb020348e3 = h_fff2ea84b7;
+        let k_eb020348e3 = h_bc0581cdad;
         let k_eb509e625d = h_4604118f2b;
         let k_eb592f952c = h_fa8c1fda8b;
         let k_eb69de3ec0 = h_42160b0de1;
-        let k_eb9bc41a2a = h_08414dddcc;
+        let k_eb9bc41a2a = h_bb97267451;
         let h_e67c5204ac = h_657626e50c * h_66dd9ae130;
         let k_ebf83dcd43 = h_e67c5204ac;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
@@ -4986,18 +5621,19 @@ impl<T: Real> Prepared<T> {
         let k_ec72a3a865 = h_13892a9648;
         let k_ed0984a74e = h_70261b61fc;
         let k_ed75f914f5 = h_782054802d;
-        let k_ee9cc9f8be = h_15c6b05f2c;
-        let k_eeb39407cd = h_aabd077868;
+        let k_ee8627f565 = h_ddf23ce4ee;
+        let k_ee9cc9f8be = h_6b3795c438;
+        let k_eeb39407cd = h_951a5d69bd;
         let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
         let k_eeed68a406 = h_0f1dc08e02;
-        let k_ef3a37b3f5 = h_0508f63707;
+        let k_ef3a37b3f5 = h_2a689c57ba;
         let k_ef67a04751 = h_28909ef53c;
         let k_ef838f86a3 = h_0817025def;
         let k_ef839286a3 = h_b6fd064d9b;
         let k_ef839386a3 = h_ae24faad01;
         let k_ef839486a3 = h_1fb1276882;
         let k_ef839586a3 = h_3e98f19761;
-        let k_ef839886a3 = h_163daefc3b;
+        let k_ef839886a3 = h_297b7aeb3b;
         let k_ef9633e281 = h_e78d1b22dc;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
@@ -5092,6 +5728,9 @@ impl<T: Real> Prepared<T> {
         let h_6e7be1cc51 = h_76cd8e7bcf + h_a02a1c9ed3;
         let h_7593f02a59 = h_6e7be1cc51 * h_8f09a0b677;
         let k_f1ab30e7c8 = h_7593f02a59;
+        let k_f1b6820615 = h_ae8d9da7a4;
+        let h_107d7ba393 = h_81863e3c45 * h_edf15729da;
+        let k_f1f04a360b = h_107d7ba393;
         let k_f21c74fcf0 = h_967e269873;
         let k_f233639235 = h_3b84f8bdb3;
         let h_9542462624 = T::c(18.0) * h_6c8c1adc3f;
@@ -5101,20 +5740,20 @@ impl<T: Real> Prepared<T> {
         let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f2bb614b2d = h_13892a9648;
         let k_f2f5f13cc1 = h_cbe89b141c;
-        let k_f39fd44b6d = h_6dced4dc0d;
+        let k_f39fd44b6d = h_4acff7c92e;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3d16ec568 = h_ccbed13ec8;
         let h_299089355d = T::c(-36.0) * h_9b14e4a096;
         let h_5ae2a9da5f = h_299089355d + h_9542462624;
         let h_800b84b3ec = h_5ae2a9da5f * ramp_modulus;
         let k_f3d5bca868 = h_800b84b3ec;
-        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
-        let k_f41070ea3a = h_5ca9f02105;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
         let k_f489a7fecd = h_8dce2ea956;
         let k_f4cb9c14f8 = h_2f100d3c52;
         let k_f4de0ae233 = h_c1c8c6d38a;
         let k_f4f0ad158e = h_e14fd72b95;
-        let k_f560e78276 = h_12d0644485;
+        let k_f560e78276 = h_f423f52c83;
         let h_e5b397606e = T::c(-4.0) * h_b9a5043a6f;
         let h_ff5430dc91 = T::c(4.0) * h_42a395c030;
         let h_c3105cd127 = h_e5b397606e + h_ff5430dc91;
@@ -5129,26 +5768,32 @@ impl<T: Real> Prepared<T> {
         let k_f65624323c = h_2c3e0fe5d3;
         let k_f65625323c = h_4daa6c0177;
         let k_f65627323c = h_0bba6fac95;
-        let h_3f51c2bc94 = T::c(-0.16666666666666666) * h_b360112f33;
-        let k_f65d1a7d03 = h_3f51c2bc94;
+        let h_fd784cbef4 = T::c(-0.16666666666666666) * h_554b6b84cf;
+        let k_f65d1a7d03 = h_fd784cbef4;
         let k_f697b3ee5e = h_fed14a3e65;
+        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
+        let k_f73152cb03 = h_c2add4bcfd;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f823950da3 = h_4280665215;
+        let h_26a0794792 = h_3b5e04de96 * h_b895049356;
+        let k_f85ca64384 = h_26a0794792;
         let k_f880e6d98b = h_43ec93cddf;
         let k_f8905fc6d4 = h_2d68f0464a;
         let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let k_f99daf8d7b = h_1b4cd688e7;
-        let k_f9c7cabaa5 = h_d71ef02a63;
-        let h_5594b27939 = cm_height * h_1f3b511ea5;
+        let k_f99daf8d7b = h_6204c7d607;
+        let k_f9c7cabaa5 = h_d5aa54e724;
+        let h_01f1cc8840 = h_a6d6f77c49 * h_ccc2684b0f;
+        let k_f9d0b2299f = h_01f1cc8840;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_01d7cd8278 = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a1b083d044
-            + h_a8f5659d33;
-        let h_6f0c8a7513 = gravity * h_01d7cd8278;
-        let h_d94be9a64c = h_6f0c8a7513 + h_986b306633;
-        let k_f9d9faa03c = h_d94be9a64c;
+        let h_fda8815f00 = h_1b11a9599e + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
+            + h_a1b083d044;
+        let h_e85a9f9b7c = gravity * h_fda8815f00;
+        let h_eeb789a583 = h_986b306633 + h_e85a9f9b7c;
+        let k_f9d9faa03c = h_eeb789a583;
         let h_039bb42016 = T::c(-72.0) * h_9b14e4a096;
         let h_f2c2668b35 = h_039bb42016 + h_c992862733;
         let h_a407303623 = h_f2c2668b35 * ramp_modulus;
@@ -5170,15 +5815,20 @@ impl<T: Real> Prepared<T> {
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fadabf146f = h_4a1738f8da;
-        let k_fadac9146f = h_a1a77aff0b;
-        let k_fadaca146f = h_452744a838;
+        let k_fadac9146f = h_9f37f002af;
+        let k_fadaca146f = h_32397db99a;
         let k_fadacc146f = h_99cbcb30b7;
+        let k_fbad2185bd = h_164f7b4b72;
+        let h_227c625971 = T::c(-0.0008658008658008658) * h_2eddda727f;
+        let k_fbad2885bd = h_227c625971;
         let k_fbc03feabd = h_ccbed13ec8;
-        let h_0e07195e6a = -(h_ca63049a1c);
-        let k_fbef89d92a = h_0e07195e6a;
+        let h_7b680d2c91 = -(h_511883a9a5);
+        let k_fbef89d92a = h_7b680d2c91;
+        let k_fcad41605f = h_918bad83d3;
         let k_fd2d014617 = h_74281c20ec;
         let k_fd4df19a5e = h_31a018678d;
-        let k_fdb3eb3897 = h_163daefc3b;
+        let k_fdb3eb3897 = h_297b7aeb3b;
+        let k_fe547d31dc = h_96cec234ac;
         let k_fe83e9a86f = h_4604118f2b;
         let k_fe870d9fed = h_07eea37deb;
         let k_fe87119fed = h_743bc58505;
@@ -5186,6 +5836,10 @@ impl<T: Real> Prepared<T> {
         let k_fe87139fed = h_0557ad8d1b;
         let k_fe87149fed = h_46f638c80f;
         let k_fe87189fed = h_3b3ceb8181;
+        let h_1ed6c7d21d = h_2d68f0464a * h_eb3fdecdfa;
+        let k_fef9be3ada = h_1ed6c7d21d;
+        let h_74c40c27cd = h_2d68f0464a * h_dfa1a5199b;
+        let k_ff096635ca = h_74c40c27cd;
         let k_ff99cde23a = h_0d3cd899f8;
         let k_ffbb415ce9 = h_6451f2812e;
         Prepared {
@@ -5220,9 +5874,17 @@ impl<T: Real> Prepared<T> {
             h_ea1fb527ac,
             k_00173aa410,
             k_00338947e8,
+            k_00612ab9a8,
+            k_01097cf2bd,
             k_01c252c163,
             k_01e182a11a,
             k_0201bc30d3,
+            k_0213a2f729,
+            k_0213a3f729,
+            k_0213a4f729,
+            k_0213a5f729,
+            k_0213a8f729,
+            k_0213aff729,
             k_0282a74618,
             k_028a8bd8a0,
             k_036c51c821,
@@ -5239,6 +5901,7 @@ impl<T: Real> Prepared<T> {
             k_05438272f4,
             k_05b4efa34a,
             k_0643902347,
+            k_069a934e02,
             k_06bd8b5fa6,
             k_06bd8e5fa6,
             k_06bd8f5fa6,
@@ -5248,15 +5911,22 @@ impl<T: Real> Prepared<T> {
             k_06c38d7605,
             k_06d27b1e8d,
             k_06f02362a2,
+            k_078b5aebb8,
             k_07a9061504,
             k_07bb5ce23e,
             k_081556eedb,
             k_081559eedb,
+            k_086f16185d,
             k_0892c63a17,
             k_08a5aa658d,
             k_08cd940edb,
             k_08cd970edb,
             k_0a0fb59bed,
+            k_0a4299c152,
+            k_0a429ac152,
+            k_0a429bc152,
+            k_0a429cc152,
+            k_0a429dc152,
             k_0a45f4991f,
             k_0a743eb88c,
             k_0aaae8fcf8,
@@ -5265,6 +5935,8 @@ impl<T: Real> Prepared<T> {
             k_0aaaeefcf8,
             k_0aaaeffcf8,
             k_0aaaf3fcf8,
+            k_0b9b4aca84,
+            k_0bd5112694,
             k_0c0afa3ed2,
             k_0c0f4a8fa2,
             k_0c14d04b3b,
@@ -5276,6 +5948,7 @@ impl<T: Real> Prepared<T> {
             k_0c8f3963a8,
             k_0c8f3d63a9,
             k_0c8f4263a9,
+            k_0caf9d2dbb,
             k_0cbdd3b132,
             k_0cc3f2125e,
             k_0cdea79358,
@@ -5294,9 +5967,15 @@ impl<T: Real> Prepared<T> {
             k_0f111fe242,
             k_0f801711b1,
             k_0f83689d96,
+            k_0f91709310,
+            k_0f91719310,
+            k_0f91739310,
+            k_0f91769310,
+            k_0fa14b1d3b,
             k_0fd4641968,
             k_0fd4671968,
             k_0febb2a049,
+            k_0ff60e4db5,
             k_10180218d2,
             k_10cde78e22,
             k_11175297e3,
@@ -5344,6 +6023,7 @@ impl<T: Real> Prepared<T> {
             k_15ff9aad59,
             k_16257770e1,
             k_16257c70e1,
+            k_166ccb116c,
             k_16abd3e2e5,
             k_16b9273ed9,
             k_16c39d90ad,
@@ -5354,26 +6034,39 @@ impl<T: Real> Prepared<T> {
             k_19e2f44dbb,
             k_19e2f54dbb,
             k_19e2fe4dbb,
+            k_1a3a8d2f54,
             k_1a4a47a41f,
             k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1bf6c900c3,
+            k_1c12009700,
             k_1cdaddf1cc,
+            k_1d29680ebb,
             k_1d769e6ee9,
             k_1d9296dc30,
             k_1dbbbf7b0c,
+            k_1dd8dc2065,
+            k_1de5bd8b0b,
+            k_1e068ca366,
             k_1e45cb7dcf,
             k_1e45d67dcf,
             k_1e66077a72,
             k_1e7a34baed,
             k_1eec231cb0,
+            k_1f53dec66a,
             k_1f941fe7ed,
+            k_1fae8306ec,
             k_20166b1629,
             k_203b69e24c,
             k_205032b956,
             k_207be83140,
+            k_209fc93a34,
+            k_209fca3a34,
+            k_209fcc3a34,
+            k_209fd73a34,
             k_20e0fc7ec2,
+            k_219666fafb,
             k_21989fa62a,
             k_21ea066c4e,
             k_221485cb55,
@@ -5387,7 +6080,13 @@ impl<T: Real> Prepared<T> {
             k_24352e9bfc,
             k_244e08a2af,
             k_244e63b195,
+            k_247db316cd,
+            k_247db416cd,
+            k_247db516cd,
+            k_247db616cd,
+            k_247dbf16cd,
             k_248f64c65d,
+            k_24d5a458a3,
             k_2578e7947d,
             k_2578f0947d,
             k_2578f2947d,
@@ -5412,6 +6111,7 @@ impl<T: Real> Prepared<T> {
             k_2782e972b6,
             k_2782f272b6,
             k_27dda4f4f2,
+            k_27e7f713d3,
             k_280af17eb8,
             k_281082a0ab,
             k_2817f065f3,
@@ -5423,6 +6123,7 @@ impl<T: Real> Prepared<T> {
             k_282e1039c0,
             k_2837c38bd1,
             k_2850b3fdcb,
+            k_287fbe251b,
             k_291eaf6fcf,
             k_299f66ca0f,
             k_2a86b2f597,
@@ -5432,6 +6133,7 @@ impl<T: Real> Prepared<T> {
             k_2b7499a428,
             k_2b8af19c00,
             k_2c5e9100df,
+            k_2c9d4ddaa0,
             k_2c9ed6100e,
             k_2c9ee1100e,
             k_2c9ee3100e,
@@ -5441,8 +6143,15 @@ impl<T: Real> Prepared<T> {
             k_2d0036d47b,
             k_2d003fd47b,
             k_2d0040d47b,
+            k_2d054bcde9,
             k_2d5eb40432,
             k_2d6bc517f6,
+            k_2e16a1c829,
+            k_2e16a2c829,
+            k_2e16a3c829,
+            k_2e16a4c829,
+            k_2e16a5c829,
+            k_2e16a6c829,
             k_2e1ca87e88,
             k_2e621ca3fb,
             k_2f394b8534,
@@ -5452,17 +6161,29 @@ impl<T: Real> Prepared<T> {
             k_316c901042,
             k_321604639a,
             k_324404427b,
+            k_3249e31a92,
+            k_3249e41a92,
+            k_3249e51a92,
+            k_3249f21a92,
             k_326402e2c8,
             k_3265f343ed,
             k_328873d9ea,
             k_329c88a56e,
+            k_33065fa776,
             k_333bfd77eb,
             k_3385f2c4b6,
             k_33b8b455b7,
             k_33b8b755b7,
             k_33c535b19d,
+            k_33f6b10fe3,
             k_33fc703f67,
+            k_33fd582413,
             k_3424e017c7,
+            k_3463f6698a,
+            k_3463f7698a,
+            k_3463f8698a,
+            k_3463f9698a,
+            k_346403698a,
             k_34a5f8cbaf,
             k_34cfeafecf,
             k_34f87544f2,
@@ -5470,7 +6191,11 @@ impl<T: Real> Prepared<T> {
             k_34f87f44f2,
             k_355f809c06,
             k_35b36fbc0b,
+            k_36c896cb29,
+            k_36c898cb29,
+            k_36c899cb29,
             k_36ddef2e2f,
+            k_36ec0d7c0f,
             k_37374b76a7,
             k_3755bf0b4b,
             k_3755c00b4b,
@@ -5488,8 +6213,14 @@ impl<T: Real> Prepared<T> {
             k_3a207900d8,
             k_3a3f893f54,
             k_3a840a77ef,
+            k_3a87e3b09c,
+            k_3a87e4b09c,
+            k_3a87e5b09c,
+            k_3a87e6b09c,
+            k_3a87e8b09c,
             k_3a968516d6,
             k_3ac37454b5,
+            k_3aeea99f36,
             k_3b4eea89b2,
             k_3b7fa97ba5,
             k_3b7faa7ba5,
@@ -5503,16 +6234,22 @@ impl<T: Real> Prepared<T> {
             k_3bb4c283bd,
             k_3bb4c383bd,
             k_3bb4c483bd,
+            k_3bbf8353d6,
             k_3bc381a5fe,
             k_3c2e64d13d,
+            k_3c53ca43d3,
             k_3cb4c39c0a,
             k_3d21fb4ad7,
+            k_3d8d04f017,
             k_3dec46ecdb,
             k_3dfb670e81,
             k_3e0e0c473f,
             k_3e4a3d2f16,
             k_3ef0caebaa,
+            k_3f29a1d9f2,
+            k_3f2eb3e62c,
             k_3f8d3f1cc2,
+            k_3f99334e14,
             k_3feb833930,
             k_405637bce0,
             k_405638bce0,
@@ -5520,6 +6257,7 @@ impl<T: Real> Prepared<T> {
             k_40563ebce0,
             k_40b5724bae,
             k_40bd7814d1,
+            k_40c6ee41f4,
             k_4105c76987,
             k_4105c86987,
             k_4105c96987,
@@ -5531,6 +6269,12 @@ impl<T: Real> Prepared<T> {
             k_41d65c9b59,
             k_4283d603a8,
             k_42a4ad89b5,
+            k_42f5454b8e,
+            k_42f5494b8e,
+            k_42f54a4b8e,
+            k_42f54b4b8e,
+            k_42f54c4b8e,
+            k_42f5504b8e,
             k_438f04148a,
             k_4439aaec7f,
             k_445d2b251a,
@@ -5539,7 +6283,15 @@ impl<T: Real> Prepared<T> {
             k_4538ed1e92,
             k_454757800b,
             k_454d4377f6,
+            k_4619b31fe5,
+            k_4619b41fe5,
+            k_4619b51fe5,
+            k_4619b61fe5,
+            k_4619ba1fe5,
+            k_4619bf1fe5,
+            k_464cea289b,
             k_4762ea9c10,
+            k_4782ac297b,
             k_47ea8c388e,
             k_493df351d1,
             k_493dfc51d1,
@@ -5551,7 +6303,10 @@ impl<T: Real> Prepared<T> {
             k_4b26189766,
             k_4b52294c8c,
             k_4b58adf494,
+            k_4b794e9bb9,
             k_4bd22302f9,
+            k_4be7921ca8,
+            k_4be7931ca8,
             k_4c35bd9b5e,
             k_4c35cb9b5e,
             k_4c957077f9,
@@ -5574,6 +6329,8 @@ impl<T: Real> Prepared<T> {
             k_4eb3e32fe7,
             k_4eb3e42fe7,
             k_4eb3e52fe7,
+            k_4f252f3cfb,
+            k_4f6c72dab8,
             k_4f762597a4,
             k_4f9105feed,
             k_4fab22b1ad,
@@ -5585,11 +6342,14 @@ impl<T: Real> Prepared<T> {
             k_5183c758dd,
             k_5183c858dd,
             k_5186b7ebb5,
+            k_51d602a284,
+            k_51f9d5c017,
             k_52794f376f,
             k_527958376f,
             k_527959376f,
             k_52795a376f,
             k_52795b376f,
+            k_52b8e9e681,
             k_533668fd4a,
             k_533669fd4a,
             k_53366afd4a,
@@ -5601,6 +6361,7 @@ impl<T: Real> Prepared<T> {
             k_53dd9977fd,
             k_541d226929,
             k_546c5f8baa,
+            k_54f7120ff7,
             k_553fd90650,
             k_553fde0650,
             k_55818fb105,
@@ -5610,16 +6371,21 @@ impl<T: Real> Prepared<T> {
             k_560daee499,
             k_560dafe499,
             k_562922dd78,
+            k_569840de43,
             k_56da3c9c18,
             k_56f351b1b1,
+            k_57bea0ee12,
             k_580851470b,
             k_583ab465ed,
             k_5851e2b870,
             k_58a17207a1,
+            k_58b089550a,
             k_58bf854d3f,
             k_5942265275,
+            k_59487ce716,
             k_5a4bbc55ba,
             k_5a4caae0f8,
+            k_5ae8c8fe9d,
             k_5b05b96a2c,
             k_5b05ba6a2c,
             k_5bca342ef8,
@@ -5657,9 +6423,11 @@ impl<T: Real> Prepared<T> {
             k_5f955aeb1f,
             k_5fc98cb69c,
             k_5fed8ab96f,
+            k_5ff5010676,
             k_6028825eb1,
             k_6033f66009,
             k_6034036009,
+            k_6098369326,
             k_60b17fa53c,
             k_60e5ca7a14,
             k_6166cb24f0,
@@ -5672,6 +6440,7 @@ impl<T: Real> Prepared<T> {
             k_624e56aa62,
             k_624e62aa62,
             k_629be3e8ea,
+            k_631e5a0302,
             k_633233f381,
             k_633235f381,
             k_633236f381,
@@ -5681,13 +6450,13 @@ impl<T: Real> Prepared<T> {
             k_6343686146,
             k_6359dcd9f7,
             k_63a6059774,
-            k_63e509ca0c,
             k_63ec28d1d5,
             k_63fd01cd5e,
             k_6412ce6dc0,
             k_6431512996,
             k_644571e96b,
             k_6472e3e397,
+            k_64b49a62da,
             k_64bf1f8d5f,
             k_64ded10da2,
             k_64ded20da2,
@@ -5699,6 +6468,7 @@ impl<T: Real> Prepared<T> {
             k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
+            k_65ea34f3d7,
             k_6640df3c58,
             k_672b28d3ba,
             k_6736d69731,
@@ -5714,12 +6484,19 @@ impl<T: Real> Prepared<T> {
             k_68c5530fcd,
             k_68c5560fcd,
             k_691422cc40,
+            k_6928c878f8,
+            k_6928c978f8,
+            k_6928ca78f8,
+            k_6928cb78f8,
+            k_6928cd78f8,
+            k_6928ce78f8,
+            k_6928cf78f8,
             k_692fda2696,
             k_69ac69f511,
             k_6a5c34ec19,
             k_6ad6239f71,
             k_6ad68f5eb8,
-            k_6b01cee5fc,
+            k_6b3b72027e,
             k_6ba29d0cb2,
             k_6ba99c3cee,
             k_6be54b776e,
@@ -5747,6 +6524,7 @@ impl<T: Real> Prepared<T> {
             k_70e65bedaa,
             k_70e65cedaa,
             k_70e65eedaa,
+            k_713b98942f,
             k_71d458f691,
             k_71d459f691,
             k_71d45af691,
@@ -5757,13 +6535,16 @@ impl<T: Real> Prepared<T> {
             k_725ce46926,
             k_726c3dafea,
             k_726ea85237,
+            k_72b5cbfdd1,
             k_7378362581,
             k_73b7f92bd5,
+            k_73dc0f293a,
             k_745805888e,
             k_759f008893,
             k_75d2ac732b,
             k_75dc4cd170,
             k_75fee6634a,
+            k_7623f2db45,
             k_7627af67f1,
             k_766bd36bab,
             k_766bd56bab,
@@ -5772,6 +6553,7 @@ impl<T: Real> Prepared<T> {
             k_766bd86bab,
             k_766bda6bab,
             k_768357977f,
+            k_76e9af7eb7,
             k_777bc063f0,
             k_779b6e5cf6,
             k_779b725cf6,
@@ -5787,10 +6569,13 @@ impl<T: Real> Prepared<T> {
             k_786c5bbeee,
             k_78ec0ac5dd,
             k_7942dfe173,
+            k_799debf4b0,
             k_79ac8fede4,
             k_79af5efc44,
             k_79eb48883d,
             k_7a69981450,
+            k_7a96f4e10b,
+            k_7a96fae10b,
             k_7abc2b1c3b,
             k_7abc2e1c3b,
             k_7abc2f1c3b,
@@ -5810,6 +6595,7 @@ impl<T: Real> Prepared<T> {
             k_7bfce908ee,
             k_7bfcec08ee,
             k_7ceb284ab0,
+            k_7cf93605a4,
             k_7d3446143a,
             k_7d366c1c3b,
             k_7d36761c3b,
@@ -5817,6 +6603,8 @@ impl<T: Real> Prepared<T> {
             k_7d36791c3b,
             k_7dc07bec8d,
             k_7e2311ae86,
+            k_7ea0fabdfd,
+            k_7f56793d0d,
             k_7f61fa587c,
             k_7f61ff587c,
             k_7f736f19c9,
@@ -5827,7 +6615,12 @@ impl<T: Real> Prepared<T> {
             k_7f742f3e67,
             k_7f9bd1d609,
             k_7fbd6549d3,
+            k_802d472999,
+            k_80af7adf26,
+            k_80af7bdf26,
+            k_80af80df26,
             k_815a55e0a3,
+            k_81b128f6dc,
             k_81ffff7ddf,
             k_825030b1c9,
             k_8278c69f43,
@@ -5843,6 +6636,8 @@ impl<T: Real> Prepared<T> {
             k_83aebaf72f,
             k_83e8d07b3a,
             k_8504562786,
+            k_8511a718c4,
+            k_85135d18da,
             k_85297f6c7a,
             k_853aa87b41,
             k_85a77af39c,
@@ -5857,6 +6652,10 @@ impl<T: Real> Prepared<T> {
             k_88564a888e,
             k_88f555a696,
             k_8954e53031,
+            k_897849979c,
+            k_897852979c,
+            k_897853979c,
+            k_897854979c,
             k_8987cd57d0,
             k_8a086c1cdd,
             k_8a0ec0f2de,
@@ -5877,6 +6676,7 @@ impl<T: Real> Prepared<T> {
             k_8c15737270,
             k_8c15747270,
             k_8c15767270,
+            k_8d0189a4fc,
             k_8d0f61948f,
             k_8d12f194fb,
             k_8d15f81c6e,
@@ -5886,17 +6686,22 @@ impl<T: Real> Prepared<T> {
             k_8d243dcc3e,
             k_8d8ce5e547,
             k_8dd5a44439,
+            k_8e05386d9f,
             k_8e7fdc8116,
             k_8e99a867ff,
             k_8eb1f09c81,
+            k_8f00dc2736,
             k_8f8d6f1dec,
             k_8fac629698,
             k_906871ef2e,
             k_90acce0a86,
             k_90b36d5eee,
             k_90b9b9a685,
+            k_90c32ae5a7,
+            k_90e594f503,
             k_916b851ce1,
             k_9178336308,
+            k_91e62c3743,
             k_91fa786ebe,
             k_9250be7cb2,
             k_927f99d8d6,
@@ -5908,9 +6713,12 @@ impl<T: Real> Prepared<T> {
             k_92d84f8ed5,
             k_933ffa3049,
             k_93404d821e,
+            k_93993fb1d1,
             k_9456ca4744,
             k_94d1ee38ce,
+            k_94f293df02,
             k_9534602a95,
+            k_95d074cd87,
             k_96c8eb6803,
             k_97445e025b,
             k_974465025b,
@@ -5920,7 +6728,9 @@ impl<T: Real> Prepared<T> {
             k_97446b025b,
             k_97b6c4659d,
             k_982b201843,
+            k_985b3ddcb1,
             k_986fdf9086,
+            k_98f090558e,
             k_99615c03c8,
             k_9965549067,
             k_998a5a97aa,
@@ -5932,6 +6742,7 @@ impl<T: Real> Prepared<T> {
             k_9be8ab0bd1,
             k_9be8b00bd1,
             k_9c19b21ce8,
+            k_9c2e42aba9,
             k_9c388e3345,
             k_9c38933345,
             k_9c3ac990cd,
@@ -5940,6 +6751,7 @@ impl<T: Real> Prepared<T> {
             k_9ce1d18d55,
             k_9d176a6d32,
             k_9d1bbea837,
+            k_9d33e15ea2,
             k_9d9bfb1304,
             k_9db2fda720,
             k_9dbdb42fcd,
@@ -5952,6 +6764,7 @@ impl<T: Real> Prepared<T> {
             k_a01b3df69d,
             k_a0e9a8c8a7,
             k_a0f1fbc492,
+            k_a12ca8be27,
             k_a176fa680a,
             k_a198bde693,
             k_a212def8bd,
@@ -5964,6 +6777,7 @@ impl<T: Real> Prepared<T> {
             k_a344c5e1bc,
             k_a3615b1cec,
             k_a3647c4b00,
+            k_a3909638c2,
             k_a3e79c6b13,
             k_a3e79d6b13,
             k_a3e79e6b13,
@@ -5988,6 +6802,7 @@ impl<T: Real> Prepared<T> {
             k_a729aab06b,
             k_a729adb06b,
             k_a767881846,
+            k_a7717a401e,
             k_a7a124a1b3,
             k_a7a125a1b3,
             k_a7a126a1b3,
@@ -6027,7 +6842,6 @@ impl<T: Real> Prepared<T> {
             k_ac44fc8863,
             k_ac44fd8863,
             k_ac44ff8863,
-            k_ac9e9a7777,
             k_ad58bc26e6,
             k_ada1347558,
             k_ada1397558,
@@ -6058,6 +6872,7 @@ impl<T: Real> Prepared<T> {
             k_b08390147d,
             k_b0d8d412f8,
             k_b14d27451a,
+            k_b152624b93,
             k_b1f52362d2,
             k_b202ebe11f,
             k_b202f6e11f,
@@ -6065,6 +6880,8 @@ impl<T: Real> Prepared<T> {
             k_b202f8e11f,
             k_b202f9e11f,
             k_b240d2420c,
+            k_b28c0e6c9a,
+            k_b28c1c6c9a,
             k_b296a2bc2b,
             k_b2a0e46813,
             k_b3207ae772,
@@ -6080,9 +6897,11 @@ impl<T: Real> Prepared<T> {
             k_b659068b42,
             k_b6590b8b42,
             k_b7720ddb3b,
+            k_b7a25b3853,
             k_b7aa0dedaa,
             k_b7af367183,
             k_b93afd5c2c,
+            k_b93f3f1bfc,
             k_b94b1c3689,
             k_b98af6a731,
             k_b9f6876817,
@@ -6101,10 +6920,19 @@ impl<T: Real> Prepared<T> {
             k_bab26b7272,
             k_bae4edaf69,
             k_bba57e0f36,
+            k_bbfd37f597,
+            k_bbfd38f597,
+            k_bbfd39f597,
+            k_bbfd3af597,
+            k_bbfd3bf597,
+            k_bbfd3cf597,
+            k_bbfd3df597,
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc29563ea3,
+            k_bc7961f750,
             k_bccf883640,
+            k_bd382a8d35,
             k_bd49000970,
             k_bd7c6b83ee,
             k_bd7c6c83ee,
@@ -6155,6 +6983,7 @@ impl<T: Real> Prepared<T> {
             k_c255177e68,
             k_c2cf0b207c,
             k_c4091c2303,
+            k_c48eb91230,
             k_c4cea7fbcd,
             k_c4f3a1c11c,
             k_c58d5b43e2,
@@ -6178,11 +7007,16 @@ impl<T: Real> Prepared<T> {
             k_c96edd14e0,
             k_c98b6ae829,
             k_ca48a0bf4f,
+            k_ca594e6ee1,
+            k_cab1d28a8d,
             k_cabe07458a,
             k_cacf943c23,
             k_cae5421e9b,
+            k_cb48018715,
             k_cb77e50c3a,
             k_cc09066709,
+            k_cc1f52d5a1,
+            k_cd43dac674,
             k_cd4439ca3b,
             k_ce14e2a217,
             k_ce644f4420,
@@ -6200,6 +7034,7 @@ impl<T: Real> Prepared<T> {
             k_d00d360ca9,
             k_d0443e0787,
             k_d177ea5734,
+            k_d1b8c9cf3e,
             k_d1cf5a961e,
             k_d26a3ef2e6,
             k_d26a41f2e6,
@@ -6212,6 +7047,7 @@ impl<T: Real> Prepared<T> {
             k_d2cfab1501,
             k_d368dca297,
             k_d3be0ba73f,
+            k_d3d0e65221,
             k_d4a8e848be,
             k_d4ba4f1c86,
             k_d4c83a1616,
@@ -6242,6 +7078,9 @@ impl<T: Real> Prepared<T> {
             k_db2075f090,
             k_db20bae850,
             k_db497a5398,
+            k_db596c9b67,
+            k_dc06f2f19e,
+            k_dc4a41619c,
             k_dc4ba714eb,
             k_dd229c0507,
             k_dd61f9107f,
@@ -6251,6 +7090,7 @@ impl<T: Real> Prepared<T> {
             k_de33f100e9,
             k_de600f52ce,
             k_e022d58ed2,
+            k_e0e309ee84,
             k_e12a4d12c6,
             k_e20d30558a,
             k_e20ee655a0,
@@ -6269,6 +7109,7 @@ impl<T: Real> Prepared<T> {
             k_e4ac1d53d4,
             k_e4c7ca6ad2,
             k_e4ccf296a2,
+            k_e4eff65be1,
             k_e594e180e8,
             k_e5a47d1a6e,
             k_e5a48b1a6e,
@@ -6281,12 +7122,14 @@ impl<T: Real> Prepared<T> {
             k_e6de8be0db,
             k_e79fb363f2,
             k_e79fb463f2,
+            k_e7ac8338a8,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_e7c4ddfc1e,
             k_e7c79ae598,
             k_e8f27b0358,
             k_e95148a132,
+            k_e973b51657,
             k_e9be274cfc,
             k_ea45958062,
             k_eab0b97970,
@@ -6304,6 +7147,7 @@ impl<T: Real> Prepared<T> {
             k_ec72a3a865,
             k_ed0984a74e,
             k_ed75f914f5,
+            k_ee8627f565,
             k_ee9cc9f8be,
             k_eeb39407cd,
             k_eeed68a406,
@@ -6333,6 +7177,8 @@ impl<T: Real> Prepared<T> {
             k_f1ab2ee7c8,
             k_f1ab2fe7c8,
             k_f1ab30e7c8,
+            k_f1b6820615,
+            k_f1f04a360b,
             k_f21c74fcf0,
             k_f233639235,
             k_f298cb6260,
@@ -6359,14 +7205,17 @@ impl<T: Real> Prepared<T> {
             k_f65627323c,
             k_f65d1a7d03,
             k_f697b3ee5e,
+            k_f73152cb03,
             k_f7c61e6674,
             k_f823950da3,
+            k_f85ca64384,
             k_f880e6d98b,
             k_f8905fc6d4,
             k_f89060c6d4,
             k_f8cf2ba40c,
             k_f99daf8d7b,
             k_f9c7cabaa5,
+            k_f9d0b2299f,
             k_f9d9faa03c,
             k_f9e0f46264,
             k_f9f299db69,
@@ -6384,11 +7233,15 @@ impl<T: Real> Prepared<T> {
             k_fadac9146f,
             k_fadaca146f,
             k_fadacc146f,
+            k_fbad2185bd,
+            k_fbad2885bd,
             k_fbc03feabd,
             k_fbef89d92a,
+            k_fcad41605f,
             k_fd2d014617,
             k_fd4df19a5e,
             k_fdb3eb3897,
+            k_fe547d31dc,
             k_fe83e9a86f,
             k_fe870d9fed,
             k_fe87119fed,
@@ -6396,6 +7249,8 @@ impl<T: Real> Prepared<T> {
             k_fe87139fed,
             k_fe87149fed,
             k_fe87189fed,
+            k_fef9be3ada,
+            k_ff096635ca,
             k_ff99cde23a,
             k_ffbb415ce9,
         }
@@ -6449,7 +7304,7 @@ impl<T: Real> Prepared<T> {
 ///- `42`: f[6] (equation of xi7)
 ///- `43`: f[7] (equation of xi8)
 ///
-///Total ops: 687 per call (1165 hoisted to `Prepared::new`; 22865 in the expression trees before elimination).
+///Total ops: 687 per call (1170 hoisted to `Prepared::new`; 22865 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7021,7 +7876,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 397 per call (747 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
+///Total ops: 397 per call (755 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7354,7 +8209,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 440 per call (744 hoisted to `Prepared::new`; 10552 in the expression trees before elimination).
+///Total ops: 440 per call (750 hoisted to `Prepared::new`; 10552 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7817,7 +8672,7 @@ pub fn forces<T: Real>(
 ///- `34`: K[6][7] = d2V/dxi7dxi8
 ///- `35`: K[7][7] = d2V/dxi8dxi8
 ///
-///Total ops: 202 per call (359 hoisted to `Prepared::new`; 9858 in the expression trees before elimination).
+///Total ops: 202 per call (358 hoisted to `Prepared::new`; 9858 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8217,7 +9072,7 @@ pub fn outputs<T: Real>(
 ///- `6`: ramp_shear_force_at_pivot
 ///- `7`: ramp_shear_force_below_support
 ///- `8`: ramp_shear_force_above_support
-///- `9`: cylinder_force
+///- `9`: ramp_shear_jump_at_support
 ///
 ///Total ops: 76 per call (140 hoisted to `Prepared::new`; 593 in the expression trees before elimination).
 pub fn observed<T: Real>(
@@ -8294,7 +9149,7 @@ pub fn observed<T: Real>(
     let t_d1a521ece7 = pre.k_f65624323c * xi7;
     let t_029cce8005 = t_1163d11c5b + t_37788ab023 + t_6beb585f50 + t_bc7207f146
         + t_d1a521ece7;
-    let t_ee1de1aaed = pre.k_6b01cee5fc * xi4;
+    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     [
         t_7cd5f6177a,
         t_688193caa1,
@@ -8305,7 +9160,7 @@ pub fn observed<T: Real>(
         t_48773fb827,
         t_19ac7cc9e5,
         t_029cce8005,
-        t_ee1de1aaed,
+        t_f0fda24940,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -8320,7 +9175,7 @@ pub fn observed<T: Real>(
 ///- `6`: d/dt ramp_shear_force_at_pivot
 ///- `7`: d/dt ramp_shear_force_below_support
 ///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt cylinder_force
+///- `9`: d/dt ramp_shear_jump_at_support
 ///
 ///Total ops: 76 per call (140 hoisted to `Prepared::new`; 593 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
@@ -8398,7 +9253,7 @@ pub fn observed_rates<T: Real>(
     let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
     let t_4a4e3d3be5 = t_3bc7b321b2 + t_507e3e8868 + t_8911fb8f0a + t_ec8517d277
         + t_ee9d2daf79;
-    let t_f705514ebd = dxi4 * pre.k_ac9e9a7777;
+    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     [
         t_0edc3e2003,
         t_acef1afb4d,
@@ -8409,8 +9264,366 @@ pub fn observed_rates<T: Real>(
         t_4584d3cc52,
         t_d7c712b27b,
         t_4a4e3d3be5,
-        t_f705514ebd,
+        t_ee9ce559d7,
     ]
+}
+///The quantities that read the accelerations (reactions from momentum balances).
+///
+///Outputs, by index:
+///- `0`: cylinder_force
+///- `1`: pivot_force_along_ramp
+///- `2`: pivot_force_normal
+///
+///Total ops: 432 per call (497 hoisted to `Prepared::new`; 13401 in the expression trees before elimination).
+pub fn accelerated<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 3] {
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let xi6 = q[5];
+    let xi7 = q[6];
+    let xi8 = q[7];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let dxi5 = v[4];
+    let dxi6 = v[5];
+    let dxi7 = v[6];
+    let dxi8 = v[7];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let a6 = a[6];
+    let a7 = a[7];
+    let t_1b7dbe23ca = a6 * pre.k_bbfd3cf597;
+    let t_3ea2109256 = a7 * pre.k_bbfd3df597;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_29e22f3553 = pre.k_81b128f6dc * t_c3aef83d3d;
+    let t_4ca50c8103 = pre.k_ee8627f565 * xi7;
+    let t_4ee37c5e51 = pre.k_985b3ddcb1 * xi4;
+    let t_50f877658e = pre.k_40c6ee41f4 * xi8;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
+    let t_8669403f79 = pre.k_98f090558e * xi3;
+    let t_b548a3b128 = pre.k_3f2eb3e62c * xi5;
+    let t_cd2e813f33 = pre.k_e0e309ee84 * xi6;
+    let t_e82673f272 = t_4ca50c8103 + t_4ee37c5e51 + t_50f877658e + t_7c96b6a1a8
+        + t_8669403f79 + t_b548a3b128 + t_cd2e813f33;
+    let t_7f8bb317e8 = t_e82673f272 * xi3;
+    let t_3635b7c801 = pre.k_713b98942f * xi8;
+    let t_ad64013a63 = pre.k_9c2e42aba9 * xi7;
+    let t_bc53c57016 = pre.k_51d602a284 * xi4;
+    let t_c4b8cc1af5 = pre.k_1a3a8d2f54 * xi5;
+    let t_e58025f4d2 = pre.k_1e068ca366 * xi6;
+    let t_8adfa53a5d = t_3635b7c801 + t_ad64013a63 + t_bc53c57016 + t_c4b8cc1af5
+        + t_e58025f4d2;
+    let t_a15ef0123d = t_8adfa53a5d * xi5;
+    let t_4a23600b4e = pre.k_0caf9d2dbb * xi7;
+    let t_64cbdf2280 = pre.k_c48eb91230 * xi4;
+    let t_a5a5f1b1ad = pre.k_7ea0fabdfd * xi5;
+    let t_adf212babb = pre.k_33fd582413 * xi8;
+    let t_e27eaf34a6 = pre.k_8d0189a4fc * xi6;
+    let t_1f2253cfe2 = pre.k_ca594e6ee1 + t_4a23600b4e + t_64cbdf2280 + t_a5a5f1b1ad
+        + t_adf212babb + t_e27eaf34a6;
+    let t_a6684bfbfb = t_1f2253cfe2 * t_8693a5ec29;
+    let t_0ea2cc1e6a = pre.k_33065fa776 * xi7;
+    let t_80cd92dc35 = pre.k_33f6b10fe3 * xi4;
+    let t_bb19d6b756 = pre.k_a3909638c2 * xi8;
+    let t_cc36dc5e66 = pre.k_90e594f503 * xi6;
+    let t_d6dd63bbfa = t_0ea2cc1e6a + t_80cd92dc35 + t_bb19d6b756 + t_cc36dc5e66;
+    let t_ada367c6ba = t_d6dd63bbfa * xi8;
+    let t_14b9f9686a = pre.k_f1f04a360b * xi5;
+    let t_21d258b34e = pre.k_7cf93605a4 * xi8;
+    let t_577b9293aa = pre.k_36ec0d7c0f * xi7;
+    let t_66b1918a8a = pre.k_9d33e15ea2 * xi3;
+    let t_772ad23d79 = pre.k_d3d0e65221 * xi6;
+    let t_91802a9058 = pre.k_93993fb1d1 * xi4;
+    let t_3eb4408610 = pre.k_464cea289b + t_14b9f9686a + t_21d258b34e + t_577b9293aa
+        + t_66b1918a8a + t_772ad23d79 + t_91802a9058;
+    let t_c178627fdd = t_3eb4408610 * t_609dea5a76;
+    let t_419f570f41 = pre.k_dc4a41619c * xi6;
+    let t_adb5db238e = pre.k_db596c9b67 * xi4;
+    let t_734ad5e8bd = t_419f570f41 + t_adb5db238e;
+    let t_edba1d998f = t_734ad5e8bd * xi6;
+    let t_699a25b5a1 = pre.k_6098369326 * xi4;
+    let t_76293a2c8a = pre.k_4f6c72dab8 * xi7;
+    let t_7aa053d6d4 = t_699a25b5a1 + t_76293a2c8a;
+    let t_fd366de41b = t_7aa053d6d4 * xi7;
+    let t_0ca7120449 = pre.k_bbfd37f597 + t_29e22f3553 + t_7f8bb317e8 + t_a15ef0123d
+        + t_a6684bfbfb + t_ada367c6ba + t_c178627fdd + t_edba1d998f + t_fd366de41b;
+    let t_538681bf95 = a1 * t_0ca7120449;
+    let t_f77a731d95 = a0 * pre.k_3f99334e14;
+    let t_485002889e = pre.k_fef9be3ada + t_f77a731d95;
+    let t_322ddbee47 = t_485002889e * xi8;
+    let t_170442250e = a0 * pre.k_4782ac297b;
+    let t_e2882e8b27 = pre.k_8f00dc2736 + t_170442250e;
+    let t_4cf1f5dbbb = t_e2882e8b27 * xi5;
+    let t_ccdcbff35a = a0 * pre.k_4b794e9bb9;
+    let t_b1351418a0 = pre.k_287fbe251b + t_ccdcbff35a;
+    let t_4f711686e2 = t_b1351418a0 * xi6;
+    let t_730df2ba70 = a0 * pre.k_0bd5112694;
+    let t_309ac9bd81 = pre.k_cb48018715 + t_730df2ba70;
+    let t_834b22b089 = t_309ac9bd81 * xi7;
+    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
+    let t_ce484a6aa8 = pre.k_e973b51657 + t_8d2b773aac;
+    let t_91fd5b694d = t_ce484a6aa8 * xi4;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_5d764c5c33 = pre.k_f9d0b2299f + t_1a39f2134f;
+    let t_d4add0fcbd = t_5d764c5c33 * xi3;
+    let t_a4bb7af627 = t_322ddbee47 + t_4cf1f5dbbb + t_4f711686e2 + t_834b22b089
+        + t_91fd5b694d + t_d4add0fcbd;
+    let t_d67c9254db = t_609dea5a76 * t_a4bb7af627;
+    let t_d7e3254976 = a2 * pre.k_bbfd38f597;
+    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
+    let t_23038415ee = dxi8 * pre.k_2e16a6c829;
+    let t_2c7b1ff3e2 = dxi7 * pre.k_2e16a5c829;
+    let t_3b2318bc96 = dxi4 * pre.k_2e16a2c829;
+    let t_5ac143620e = dxi5 * pre.k_2e16a3c829;
+    let t_fdfc2f5ecb = dxi6 * pre.k_2e16a4c829;
+    let t_3762340c7b = t_1aab31387d + t_23038415ee + t_2c7b1ff3e2 + t_3b2318bc96
+        + t_5ac143620e + t_fdfc2f5ecb;
+    let t_105aa30a21 = t_3762340c7b * xi3;
+    let t_1c4d488986 = dxi8 * pre.k_0f91769310;
+    let t_2411c5bc7b = dxi3 * pre.k_247db416cd;
+    let t_9420ca2f77 = dxi7 * pre.k_0f91719310;
+    let t_9ebc242ebf = dxi4 * pre.k_3249e51a92;
+    let t_c557dea917 = dxi5 * pre.k_0f91739310;
+    let t_fd249004ca = dxi6 * pre.k_0f91709310;
+    let t_f65ad78026 = t_1c4d488986 + t_2411c5bc7b + t_9420ca2f77 + t_9ebc242ebf
+        + t_c557dea917 + t_fd249004ca;
+    let t_1da88648eb = t_f65ad78026 * xi5;
+    let t_031104e876 = dxi8 * pre.k_fbad2185bd;
+    let t_0438ab5300 = dxi7 * pre.k_fbad2885bd;
+    let t_312d46bbeb = dxi5 * pre.k_36c899cb29;
+    let t_5f69e82606 = dxi4 * pre.k_3249e31a92;
+    let t_93065ba104 = dxi3 * pre.k_247db616cd;
+    let t_42c482a342 = t_031104e876 + t_0438ab5300 + t_312d46bbeb + t_5f69e82606
+        + t_93065ba104;
+    let t_360b8613e2 = t_42c482a342 * xi7;
+    let t_082665d247 = dxi5 * pre.k_36c896cb29;
+    let t_181111e5d1 = dxi3 * pre.k_247dbf16cd;
+    let t_53348da279 = dxi7 * pre.k_dc06f2f19e;
+    let t_7f98b3fa70 = dxi8 * pre.k_94f293df02;
+    let t_b726c13c27 = dxi4 * pre.k_3249f21a92;
+    let t_ca311d5ddb = dxi6 * pre.k_d1b8c9cf3e;
+    let t_b3b40a9e42 = t_082665d247 + t_181111e5d1 + t_53348da279 + t_7f98b3fa70
+        + t_b726c13c27 + t_ca311d5ddb;
+    let t_4a5a1c984a = t_b3b40a9e42 * xi8;
+    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
+    let t_3e3bb635e6 = dxi6 * pre.k_3a87e6b09c;
+    let t_5383f93f70 = dxi3 * pre.k_247db316cd;
+    let t_5a69ee0287 = dxi8 * pre.k_3a87e8b09c;
+    let t_a46cfaceb5 = dxi5 * pre.k_3a87e3b09c;
+    let t_f310877430 = dxi7 * pre.k_3a87e5b09c;
+    let t_46de24f78a = t_0779963e89 + t_3e3bb635e6 + t_5383f93f70 + t_5a69ee0287
+        + t_a46cfaceb5 + t_f310877430;
+    let t_99d91f7e04 = t_46de24f78a * xi4;
+    let t_050916015b = dxi3 * pre.k_247db516cd;
+    let t_c0e470f546 = dxi5 * pre.k_36c898cb29;
+    let t_d27132fc2f = dxi6 * pre.k_7a96f4e10b;
+    let t_ef4fb90d0f = dxi8 * pre.k_7a96fae10b;
+    let t_fd6a095638 = dxi4 * pre.k_3249e41a92;
+    let t_b05c98beae = t_050916015b + t_c0e470f546 + t_d27132fc2f + t_ef4fb90d0f
+        + t_fd6a095638;
+    let t_e955aa8086 = t_b05c98beae * xi6;
+    let t_53309e5544 = t_105aa30a21 + t_1da88648eb + t_360b8613e2 + t_4a5a1c984a
+        + t_99d91f7e04 + t_e955aa8086;
+    let t_ed1ab0e1b4 = dxi1 * t_53309e5544;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
+    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
+    let t_fe8caac76d = a5 * pre.k_bbfd3bf597;
+    let t_a6029f7cc1 = t_1b7dbe23ca + t_3ea2109256 + t_538681bf95 + t_d67c9254db
+        + t_d7e3254976 + t_dcbb738c69 + t_e1be7718be + t_ed1ab0e1b4 + t_ef6f53dca4
+        + t_fe8caac76d;
+    let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
+    let t_1dfbd3f244 = dxi7 * pre.k_0213a4f729;
+    let t_1f46dd9285 = dxi1 * pre.k_078b5aebb8;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
+    let t_2b59297980 = dxi6 * pre.k_0213a5f729;
+    let t_9cba59b920 = dxi5 * pre.k_0213a2f729;
+    let t_e301a6dc08 = dxi8 * pre.k_0213aff729;
+    let t_ac18079b36 = t_17c30219b8 + t_1dfbd3f244 + t_1f46dd9285 + t_29e54b96ce
+        + t_2b59297980 + t_9cba59b920 + t_e301a6dc08;
+    let t_2f166f41ff = dxi1 * t_ac18079b36;
+    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
+    let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
+    let t_a31745ec82 = t_21034089db * t_609dea5a76;
+    let t_21fb2318fa = pre.k_95d074cd87 * xi7;
+    let t_3105752fdf = pre.k_1f53dec66a * xi4;
+    let t_3ba157f903 = pre.k_cc1f52d5a1 * xi6;
+    let t_8bd5b4eefe = pre.k_a12ca8be27 * xi5;
+    let t_9edfce9675 = pre.k_3d8d04f017 * xi3;
+    let t_b477e6be5a = pre.k_73dc0f293a * xi8;
+    let t_df18bc33b1 = pre.k_90c32ae5a7 * t_609dea5a76;
+    let t_ef351dc919 = pre.k_bc7961f750 * t_8693a5ec29;
+    let t_bf7c407ab2 = t_21fb2318fa + t_3105752fdf + t_3ba157f903 + t_8bd5b4eefe
+        + t_9edfce9675 + t_b477e6be5a + t_df18bc33b1 + t_ef351dc919;
+    let t_c33d6eb954 = a1 * t_bf7c407ab2;
+    let t_bc5c8d749c = t_2f166f41ff + t_a31745ec82 + t_c33d6eb954;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
+    let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
+    let t_097a6afc99 = pre.k_0fa14b1d3b * xi7;
+    let t_19f9ae565d = pre.k_8e05386d9f * xi4;
+    let t_404eb80e40 = pre.k_b152624b93 * xi8;
+    let t_73b7e29ca0 = pre.k_a7717a401e * xi5;
+    let t_94f0da7a9e = pre.k_01097cf2bd * xi6;
+    let t_c0a00d0afb = pre.k_8511a718c4 + t_097a6afc99 + t_19f9ae565d + t_404eb80e40
+        + t_73b7e29ca0 + t_94f0da7a9e;
+    let t_1ae48bbbd4 = t_8693a5ec29 * t_c0a00d0afb;
+    let t_5e2b78b9c6 = pre.k_fe547d31dc * xi4;
+    let t_e8c4a1a1a4 = pre.k_59487ce716 * xi6;
+    let t_ac47703363 = t_5e2b78b9c6 + t_e8c4a1a1a4;
+    let t_2e08317269 = t_ac47703363 * xi6;
+    let t_4721c382fa = pre.k_5ae8c8fe9d * xi7;
+    let t_c6493dd7f9 = pre.k_802d472999 * xi4;
+    let t_2072596363 = t_4721c382fa + t_c6493dd7f9;
+    let t_359a0f84e5 = t_2072596363 * xi7;
+    let t_55bde3ddf1 = pre.k_0ff60e4db5 * xi3;
+    let t_925c0173c3 = pre.k_7f56793d0d * xi5;
+    let t_b7bb4762ad = pre.k_2d054bcde9 * xi7;
+    let t_bb3df368bb = pre.k_b7a25b3853 * xi8;
+    let t_c53260a35f = pre.k_3aeea99f36 * xi4;
+    let t_cdd4dc220c = pre.k_91e62c3743 * xi6;
+    let t_db15599dd6 = pre.k_6b3b72027e + t_55bde3ddf1 + t_925c0173c3 + t_b7bb4762ad
+        + t_bb3df368bb + t_c53260a35f + t_cdd4dc220c;
+    let t_47c44fc9d0 = t_609dea5a76 * t_db15599dd6;
+    let t_6be261d783 = pre.k_cab1d28a8d * xi6;
+    let t_71e7109c3a = pre.k_27e7f713d3 * xi8;
+    let t_8758951075 = pre.k_569840de43 * xi4;
+    let t_965c0de8f5 = pre.k_00612ab9a8 * xi7;
+    let t_f0f8934835 = t_6be261d783 + t_71e7109c3a + t_8758951075 + t_965c0de8f5;
+    let t_a047990d22 = t_f0f8934835 * xi8;
+    let t_ab280922a1 = pre.k_b93f3f1bfc * t_c3aef83d3d;
+    let t_04313799eb = pre.k_f1b6820615 * xi5;
+    let t_0c1020151b = pre.k_5ff5010676 * xi3;
+    let t_8d0c6a9bed = pre.k_1d29680ebb * xi6;
+    let t_a0340226ec = pre.k_72b5cbfdd1 * xi4;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_ccad5bbff9 = pre.k_1dd8dc2065 * xi8;
+    let t_e40fed2538 = pre.k_086f16185d * xi7;
+    let t_1b34c81168 = t_04313799eb + t_0c1020151b + t_8d0c6a9bed + t_a0340226ec
+        + t_ba0a894aac + t_ccad5bbff9 + t_e40fed2538;
+    let t_c22d703b58 = t_1b34c81168 * xi3;
+    let t_0087c09281 = pre.k_069a934e02 * xi6;
+    let t_309f053bdf = pre.k_58b089550a * xi7;
+    let t_5505d8984c = pre.k_76e9af7eb7 * xi8;
+    let t_772b03481b = pre.k_e7ac8338a8 * xi4;
+    let t_d672a2ec46 = pre.k_3bbf8353d6 * xi5;
+    let t_c6d5744b3e = t_0087c09281 + t_309f053bdf + t_5505d8984c + t_772b03481b
+        + t_d672a2ec46;
+    let t_ed66b0c8e6 = t_c6d5744b3e * xi5;
+    let t_7fc12979a9 = pre.k_6928cd78f8 + t_1ae48bbbd4 + t_2e08317269 + t_359a0f84e5
+        + t_47c44fc9d0 + t_a047990d22 + t_ab280922a1 + t_c22d703b58 + t_ed66b0c8e6;
+    let t_0a79a6f570 = a1 * t_7fc12979a9;
+    let t_db5bea403e = a0 * pre.k_1fae8306ec;
+    let t_18b4f5d49a = pre.k_64b49a62da + t_db5bea403e;
+    let t_3207225ffe = t_18b4f5d49a * xi8;
+    let t_0bcc47cb5c = a0 * pre.k_3c53ca43d3;
+    let t_459bb6a02a = pre.k_ff096635ca + t_0bcc47cb5c;
+    let t_a1dc817622 = t_459bb6a02a * xi6;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_6c0807857c = pre.k_0b9b4aca84 + t_6216d3a3c7;
+    let t_b5da276981 = t_6c0807857c * xi3;
+    let t_5f64da727c = a0 * pre.k_219666fafb;
+    let t_fc6bfc2b71 = pre.k_166ccb116c + t_5f64da727c;
+    let t_b74c7f4c88 = t_fc6bfc2b71 * xi5;
+    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
+    let t_077fa2b663 = pre.k_bd382a8d35 + t_cc46aa9f2d;
+    let t_bea0a027dc = t_077fa2b663 * xi4;
+    let t_5d4caa923b = a0 * pre.k_2c9d4ddaa0;
+    let t_08ec412ab1 = pre.k_cd43dac674 + t_5d4caa923b;
+    let t_bf83643f30 = t_08ec412ab1 * xi7;
+    let t_8b30bb61bf = t_3207225ffe + t_a1dc817622 + t_b5da276981 + t_b74c7f4c88
+        + t_bea0a027dc + t_bf83643f30;
+    let t_1936588195 = t_609dea5a76 * t_8b30bb61bf;
+    let t_034f0db4cb = pre.k_4619b61fe5 * xi7;
+    let t_5ed30d24a4 = pre.k_4619b51fe5 * xi6;
+    let t_88c3312fdf = pre.k_4619b31fe5 * xi4;
+    let t_8dd44ed484 = pre.k_4619ba1fe5 * xi3;
+    let t_b608a65926 = pre.k_4619b41fe5 * xi5;
+    let t_e4b9f17615 = pre.k_4619bf1fe5 * xi8;
+    let t_4afe9fa1b0 = t_034f0db4cb + t_5ed30d24a4 + t_88c3312fdf + t_8dd44ed484
+        + t_b608a65926 + t_e4b9f17615;
+    let t_35261d0966 = dxi1 * t_4afe9fa1b0;
+    let t_04426cf0b0 = dxi5 * pre.k_80af80df26;
+    let t_0dc8c919d5 = dxi7 * pre.k_52b8e9e681;
+    let t_998e43b8b7 = dxi6 * pre.k_65ea34f3d7;
+    let t_a93d9aae61 = dxi4 * pre.k_897849979c;
+    let t_af748fb7a5 = dxi3 * pre.k_0a429dc152;
+    let t_e818eb0e63 = dxi8 * pre.k_3f29a1d9f2;
+    let t_7c99bb9ece = t_04426cf0b0 + t_0dc8c919d5 + t_998e43b8b7 + t_a93d9aae61
+        + t_af748fb7a5 + t_e818eb0e63;
+    let t_766577602b = t_7c99bb9ece * xi8;
+    let t_43fd0fb33b = dxi8 * pre.k_b28c1c6c9a;
+    let t_453aed7290 = dxi5 * pre.k_80af7adf26;
+    let t_552a3b20bb = dxi4 * pre.k_897853979c;
+    let t_9ec939f4ea = dxi6 * pre.k_b28c0e6c9a;
+    let t_e1f77855c1 = dxi3 * pre.k_0a429bc152;
+    let t_d12cd3b4ce = t_43fd0fb33b + t_453aed7290 + t_552a3b20bb + t_9ec939f4ea
+        + t_e1f77855c1;
+    let t_7bccaf7673 = t_d12cd3b4ce * xi6;
+    let t_19c60da935 = dxi4 * pre.k_897854979c;
+    let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
+    let t_31296ab6a6 = dxi3 * pre.k_0a429ac152;
+    let t_afa08ea1c7 = dxi7 * pre.k_209fca3a34;
+    let t_c5dfbe335c = dxi6 * pre.k_209fc93a34;
+    let t_ec41258c27 = dxi8 * pre.k_209fd73a34;
+    let t_4a37a58966 = t_19c60da935 + t_1ceb4ad76f + t_31296ab6a6 + t_afa08ea1c7
+        + t_c5dfbe335c + t_ec41258c27;
+    let t_83d6e1ea98 = t_4a37a58966 * xi5;
+    let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
+    let t_6bb10ef98a = dxi8 * pre.k_346403698a;
+    let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
+    let t_b0e6f20502 = dxi7 * pre.k_3463f8698a;
+    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
+    let t_e18550e38f = dxi6 * pre.k_3463f9698a;
+    let t_e882987685 = t_05c3ca22e4 + t_6bb10ef98a + t_aef4370c5f + t_b0e6f20502
+        + t_b77c9664f7 + t_e18550e38f;
+    let t_9e260eb43a = t_e882987685 * xi4;
+    let t_13fc1b1edd = dxi7 * pre.k_4be7921ca8;
+    let t_1e2e2bae4d = dxi4 * pre.k_897852979c;
+    let t_a209a7808f = dxi5 * pre.k_80af7bdf26;
+    let t_c06606b8d9 = dxi8 * pre.k_4be7931ca8;
+    let t_cd95a8067c = dxi3 * pre.k_0a429cc152;
+    let t_9de252ed9b = t_13fc1b1edd + t_1e2e2bae4d + t_a209a7808f + t_c06606b8d9
+        + t_cd95a8067c;
+    let t_9f1ae614b7 = t_9de252ed9b * xi7;
+    let t_0eb2ad335a = dxi7 * pre.k_42f54c4b8e;
+    let t_24740b8b1c = dxi8 * pre.k_42f5454b8e;
+    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
+    let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
+    let t_533c2375b6 = dxi6 * pre.k_42f54b4b8e;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_a5feca7108 = t_0eb2ad335a + t_24740b8b1c + t_249d2a31f1 + t_3d47587eef
+        + t_533c2375b6 + t_e0eaa11971;
+    let t_ef7eaa1aff = t_a5feca7108 * xi3;
+    let t_4d74edadae = t_35261d0966 + t_766577602b + t_7bccaf7673 + t_83d6e1ea98
+        + t_9e260eb43a + t_9f1ae614b7 + t_ef7eaa1aff;
+    let t_2a3339fb81 = dxi1 * t_4d74edadae;
+    let t_50018b2327 = a5 * pre.k_6928c978f8;
+    let t_6d96724473 = a2 * pre.k_6928ce78f8;
+    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_b9c54465b5 = a7 * pre.k_6928cb78f8;
+    let t_e434669e16 = a4 * pre.k_6928c878f8;
+    let t_f63569bfbf = a6 * pre.k_6928ca78f8;
+    let t_edf40fdf52 = t_00fb5bcb94 + t_0a79a6f570 + t_1936588195 + t_2a3339fb81
+        + t_50018b2327 + t_6d96724473 + t_75d28f5fe9 + t_b9c54465b5 + t_e434669e16
+        + t_f63569bfbf;
+    [t_a6029f7cc1, t_bc5c8d749c, t_edf40fdf52]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -9206,22 +10419,22 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `141`: d(ramp_shear_force_above_support)/ddxi6
 ///- `142`: d(ramp_shear_force_above_support)/ddxi7
 ///- `143`: d(ramp_shear_force_above_support)/ddxi8
-///- `144`: d(cylinder_force)/dxi0
-///- `145`: d(cylinder_force)/dxi1
-///- `146`: d(cylinder_force)/dxi3
-///- `147`: d(cylinder_force)/dxi4
-///- `148`: d(cylinder_force)/dxi5
-///- `149`: d(cylinder_force)/dxi6
-///- `150`: d(cylinder_force)/dxi7
-///- `151`: d(cylinder_force)/dxi8
-///- `152`: d(cylinder_force)/ddxi0
-///- `153`: d(cylinder_force)/ddxi1
-///- `154`: d(cylinder_force)/ddxi3
-///- `155`: d(cylinder_force)/ddxi4
-///- `156`: d(cylinder_force)/ddxi5
-///- `157`: d(cylinder_force)/ddxi6
-///- `158`: d(cylinder_force)/ddxi7
-///- `159`: d(cylinder_force)/ddxi8
+///- `144`: d(ramp_shear_jump_at_support)/dxi0
+///- `145`: d(ramp_shear_jump_at_support)/dxi1
+///- `146`: d(ramp_shear_jump_at_support)/dxi3
+///- `147`: d(ramp_shear_jump_at_support)/dxi4
+///- `148`: d(ramp_shear_jump_at_support)/dxi5
+///- `149`: d(ramp_shear_jump_at_support)/dxi6
+///- `150`: d(ramp_shear_jump_at_support)/dxi7
+///- `151`: d(ramp_shear_jump_at_support)/dxi8
+///- `152`: d(ramp_shear_jump_at_support)/ddxi0
+///- `153`: d(ramp_shear_jump_at_support)/ddxi1
+///- `154`: d(ramp_shear_jump_at_support)/ddxi3
+///- `155`: d(ramp_shear_jump_at_support)/ddxi4
+///- `156`: d(ramp_shear_jump_at_support)/ddxi5
+///- `157`: d(ramp_shear_jump_at_support)/ddxi6
+///- `158`: d(ramp_shear_jump_at_support)/ddxi7
+///- `159`: d(ramp_shear_jump_at_support)/ddxi8
 ///
 ///Total ops: 8 per call (171 hoisted to `Prepared::new`; 480 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
@@ -9388,7 +10601,7 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_63e509ca0c,
+        pre.k_799debf4b0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -9667,6 +10880,17 @@ impl crate::model::Model<8> for Equations {
         out: &mut [T],
     ) {
         let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = accelerated(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_values<T: Real>(

@@ -114,6 +114,7 @@ pub static INFO: ModelInfo = ModelInfo {
         },
     ],
     observed: &[],
+    accelerated: &[],
     fields: &[],
     terms: &[
         TermInfo {
@@ -448,6 +449,20 @@ pub fn observed_rates<T: Real>(
 ) -> [T; 0] {
     []
 }
+///The quantities that read the accelerations (reactions from momentum balances).
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+pub fn accelerated<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 0] {
+    []
+}
 ///The values of every field at its stations, field by field.
 ///
 ///Outputs, by index:
@@ -765,6 +780,17 @@ impl crate::model::Model<1> for Equations {
         out: &mut [T],
     ) {
         let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = accelerated(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_values<T: Real>(

@@ -400,6 +400,7 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
     ],
+    accelerated: &[],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
@@ -8276,6 +8277,20 @@ pub fn observed_rates<T: Real>(
     let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
     [t_27df84dd81, t_0c569567de, t_8f847bf9a0, t_36382557f6, t_a4d3470e40, t_4c94ff2e1c]
 }
+///The quantities that read the accelerations (reactions from momentum balances).
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+pub fn accelerated<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+    a: &[T; N],
+) -> [T; 0] {
+    []
+}
 ///The values of every field at its stations, field by field.
 ///
 ///Outputs, by index:
@@ -12912,6 +12927,17 @@ impl crate::model::Model<4> for Equations {
         out: &mut [T],
     ) {
         let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = accelerated(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_values<T: Real>(

@@ -1292,6 +1292,47 @@ fn montecarlo_counts_the_cases_that_cannot_run_as_asked() {
     assert!(!stdout(&o).contains("NaN"));
 }
 
+/// Importance sampling around a criterion's design point estimates that criterion's failure
+/// alone: the other events are null in the JSON and "not estimated" in the text (their
+/// weighted means are not estimates one can trust: `any_verdict_fails` came out 0.21 where
+/// it is 1).
+#[test]
+fn importance_sampling_reports_only_its_criterions_event() {
+    let dir = temp_dir("mc-importance");
+    let o = launcher(&[
+        "montecarlo",
+        "--dist",
+        "rocket_mass=lognormal(274,0.3)",
+        "--importance",
+        "ramp_within_allowable",
+        "--n",
+        "200",
+        "--json",
+        "--out",
+        p(&dir),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = json(&o);
+    let probabilities = s["probabilities"].as_object().unwrap();
+    let estimated: Vec<&String> = probabilities
+        .iter()
+        .filter(|(_, v)| !v.is_null())
+        .map(|(k, _)| k)
+        .collect();
+    assert_eq!(estimated, ["tip_exceeds_allowable"], "{probabilities:?}");
+    let tip = &probabilities["tip_exceeds_allowable"];
+    let est = tip["estimate"].as_f64().unwrap();
+    assert!(0.0 < est && est < 1e-3, "{tip}");
+    let text = std::fs::read_to_string(dir.join("summary.txt")).unwrap();
+    assert!(
+        text.lines()
+            .any(|l| l.contains("any_verdict_fails") && l.contains("not estimated")),
+        "{text}"
+    );
+    assert!(!dir.join("convergence-any_verdict_fails.png").exists());
+    assert!(dir.join("convergence-tip_exceeds_allowable.png").exists());
+}
+
 #[test]
 fn montecarlo_writes_cases_probabilities_quantiles_and_figures() {
     let dir = temp_dir("mc");
@@ -1306,6 +1347,7 @@ fn montecarlo_writes_cases_probabilities_quantiles_and_figures() {
         "lift_off",
         "tip_exceeds_allowable",
         "stress_exceeds_allowable",
+        "tip_falling_at_exit",
         "unstable",
         "any_verdict_fails",
     ] {
@@ -1322,6 +1364,7 @@ fn montecarlo_writes_cases_probabilities_quantiles_and_figures() {
         );
     }
     // The reference ramp's tip always moves down at exit: the range verdict fails every time.
+    assert_eq!(s["probabilities"]["tip_falling_at_exit"]["failures"], 400);
     assert_eq!(s["probabilities"]["any_verdict_fails"]["failures"], 400);
     let q = &s["quantiles"]["exit_time_s"];
     let qs: Vec<f64> = ["p01", "p05", "p50", "p95", "p99"]
@@ -1336,7 +1379,7 @@ fn montecarlo_writes_cases_probabilities_quantiles_and_figures() {
     let header = text.lines().next().unwrap();
     assert!(header.starts_with("case,rocket_mass,thrust_scale,release_time_s"));
     assert!(header.ends_with(
-        "lift_off,tip_exceeds_allowable,stress_exceeds_allowable,unstable,any_verdict_fails,error"
+        "lift_off,tip_exceeds_allowable,stress_exceeds_allowable,tip_falling_at_exit,unstable,any_verdict_fails,error"
     ));
     // The loads' quantiles: the ramp's largest stress stays far below the allowable here.
     let stress = &s["quantiles"]["max_ramp_bending_stress_pa"];

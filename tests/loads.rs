@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{vertical_momentum, Which, P};
+use common::{chassis_vertical_momentum, vertical_momentum, Which, P};
 use launcher::launch::Summary;
 use launcher::model::registry;
 use launcher::{simulate, Case, Settings};
@@ -81,7 +81,7 @@ fn at_rest_the_support_and_girder_forces_balance_the_weights_and_their_moments()
 /// side of the cylinder); the one-term ramp bends uniformly and has no shear.
 #[test]
 fn the_ramp_moment_and_cylinder_force_at_rest_converge_to_statics() {
-    println!("| N | M(l9) [N m] | error | max |M| along the ramp [N m] | at [m] | error | cylinder force [N] | error |");
+    println!("| N | M(l9) [N m] | error | max |M| along the ramp [N m] | at [m] | error | shear jump at l9 [N] | error |");
     for n in 1..=6 {
         let (l, p) = launch("complete", Some(n), None);
         let s = &l.summary;
@@ -98,7 +98,7 @@ fn the_ramp_moment_and_cylinder_force_at_rest_converge_to_statics() {
             .enumerate()
             .max_by(|x, y| x.1.abs().total_cmp(&y.1.abs()))
             .unwrap();
-        let cylinder = s.static_state.get("cylinder_force_n").copied();
+        let cylinder = s.static_state.get("ramp_shear_jump_at_support_n").copied();
         let e_m = moment / exact_moment - 1.0;
         let e_peak = peak.abs() / exact_moment.abs() - 1.0;
         let e_c = cylinder.map(|c| c / exact_cylinder - 1.0);
@@ -132,91 +132,159 @@ fn the_ramp_moment_and_cylinder_force_at_rest_converge_to_statics() {
     }
 }
 
+/// Rows left out on each side of the rocket's crossing of the cylinder.
+const CROSSING_ROWS: usize = 10;
+
+/// The worst |dP/dt − F| / W over a launch at a fine output step, P a vertical momentum from
+/// the series' state by the independent kinematics of `common`, its rate by a fourth-order
+/// central difference, F the vertical forces on what P holds (from the series' row by column
+/// key), W the total weight. Returns the worst, its time and the number of rows.
+fn worst_vertical_balance(
+    model: &str,
+    momentum_of: fn(&P, &[f64], &[f64], Which) -> f64,
+    forces: &dyn Fn(&P, &dyn Fn(&str) -> f64) -> f64,
+) -> (f64, f64, usize) {
+    let dt = 1e-4;
+    let (l, p) = launch(model, None, Some(dt));
+    let info = registry::info(model).unwrap();
+    let modes = info.coordinates.len() - 3;
+    let which = Which::Complete {
+        rocket: true,
+        modes,
+    };
+    let series = &l.series;
+    let col = |key: &str| {
+        series
+            .column(key)
+            .unwrap_or_else(|| panic!("series column {key}"))
+    };
+    let q_cols: Vec<usize> = info
+        .coordinates
+        .iter()
+        .map(|c| col(&format!("{}_{}", c.key, c.unit)))
+        .collect();
+    let v_cols: Vec<usize> = info
+        .coordinates
+        .iter()
+        .map(|c| col(&format!("d{}_{}_s", c.key, c.unit)))
+        .collect();
+    let momentum: Vec<f64> = series
+        .rows
+        .iter()
+        .map(|r| {
+            let q: Vec<f64> = q_cols.iter().map(|&i| r[i]).collect();
+            let v: Vec<f64> = v_cols.iter().map(|&i| r[i]).collect();
+            assert_eq!(q.len(), which.n());
+            momentum_of(&p, &q, &v, which)
+        })
+        .collect();
+    let (mut worst, mut at) = (0.0, 0.0);
+    let t = |i: usize| series.rows[i][0];
+    for i in 2..series.rows.len() - 2 {
+        // On the sampling grid only (the last row is the exit's instant).
+        if (t(i + 2) - t(i - 2) - 4.0 * dt).abs() > 1e-9 * dt {
+            continue;
+        }
+        // Nor in the first 10 ms, where the thrust fit's √t term (and the release, where
+        // the hold lets go) makes the forces' higher rates too steep for the stencil.
+        if t(i - 2) < 0.01 {
+            continue;
+        }
+        // Nor where the rocket crosses the cylinder, for a ramp whose shear jumps there: the
+        // equations' third derivative jumps with it, and the dense output loses its order.
+        let xi2 = col("xi2_m");
+        let side = |k: usize| series.rows[k.min(series.rows.len() - 1)][xi2] > p.l9;
+        if modes >= 2 && side(i.saturating_sub(CROSSING_ROWS)) != side(i + CROSSING_ROWS) {
+            continue;
+        }
+        let r = &series.rows[i];
+        let rate = (momentum[i - 2] - 8.0 * momentum[i - 1] + 8.0 * momentum[i + 1]
+            - momentum[i + 2])
+            / (12.0 * dt);
+        let e = (rate - forces(&p, &|key| r[col(key)])).abs() / total_weight(&p, true);
+        if e > worst {
+            worst = e;
+            at = t(i);
+        }
+    }
+    (worst, at, series.rows.len())
+}
+
 /// During a launch, ξ0 moves every point of the model vertically alike, so the vertical
 /// momentum changes by the external vertical forces: the supports' forces, the weights and the
-/// thrust's vertical part. The momentum from the series' state by the independent kinematics,
-/// its rate by a fourth-order central difference.
+/// thrust's vertical part.
 #[test]
 fn the_support_forces_change_the_vertical_momentum() {
     for model in ["complete", "complete_4"] {
-        let dt = 1e-4;
-        let (l, p) = launch(model, None, Some(dt));
-        let which = if model == "complete" {
-            Which::Complete {
-                rocket: true,
-                modes: 1,
-            }
-        } else {
-            Which::Complete {
-                rocket: true,
-                modes: 4,
-            }
+        let forces = |p: &P, r: &dyn Fn(&str) -> f64| {
+            let beta = p.alpha - r("xi1_rad");
+            r("support_force_a_n") + r("support_force_d_n") - total_weight(p, true)
+                + r("thrust_n") * beta.sin()
         };
-        let series = &l.series;
-        let col = |key: &str| {
-            series
-                .column(key)
-                .unwrap_or_else(|| panic!("series column {key}"))
-        };
-        let n = which.n();
-        let info = registry::info(model).unwrap();
-        let q_cols: Vec<usize> = info
-            .coordinates
-            .iter()
-            .map(|c| col(&format!("{}_{}", c.key, c.unit)))
-            .collect();
-        let v_cols: Vec<usize> = info
-            .coordinates
-            .iter()
-            .map(|c| col(&format!("d{}_{}_s", c.key, c.unit)))
-            .collect();
-        let momentum: Vec<f64> = series
-            .rows
-            .iter()
-            .map(|r| {
-                let q: Vec<f64> = q_cols.iter().map(|&i| r[i]).collect();
-                let v: Vec<f64> = v_cols.iter().map(|&i| r[i]).collect();
-                assert_eq!(q.len(), n);
-                vertical_momentum(&p, &q, &v, which)
-            })
-            .collect();
-        let (fa, fd, thrust, xi1) = (
-            col("support_force_a_n"),
-            col("support_force_d_n"),
-            col("thrust_n"),
-            col("xi1_rad"),
-        );
-        let w = total_weight(&p, true);
-        let (mut worst, mut at) = (0.0, 0.0);
-        let t = |i: usize| series.rows[i][0];
-        for i in 2..series.rows.len() - 2 {
-            // On the sampling grid only (the last row is the exit's instant).
-            if (t(i + 2) - t(i - 2) - 4.0 * dt).abs() > 1e-9 * dt {
-                continue;
-            }
-            // Nor in the first 10 ms, where the thrust fit's √t term (and the release, where
-            // the hold lets go) makes the forces' higher rates too steep for the stencil.
-            if t(i - 2) < 0.01 {
-                continue;
-            }
-            let r = &series.rows[i];
-            let rate = (momentum[i - 2] - 8.0 * momentum[i - 1] + 8.0 * momentum[i + 1]
-                - momentum[i + 2])
-                / (12.0 * dt);
-            let beta = p.alpha - r[xi1];
-            let forces = r[fa] + r[fd] - w + r[thrust] * beta.sin();
-            let e = (rate - forces).abs() / w;
-            if e > worst {
-                worst = e;
-                at = t(i);
-            }
-        }
+        let (worst, at, rows) = worst_vertical_balance(model, vertical_momentum, &forces);
         println!(
-            "{model}: {} samples; worst |dP_z/dt − (F_A + F_D − W + F_p sin β)| = {worst:.2e} W at t = {at} s",
-            series.rows.len()
+            "{model}: {rows} samples; worst |dP_z/dt − (F_A + F_D − W + F_p sin β)| = {worst:.2e} W at t = {at} s"
         );
-        assert!(series.rows.len() > 100);
+        assert!(rows > 100);
         assert!(worst < 1e-7, "{model}: momentum balance off by {worst:e} W");
+    }
+}
+
+/// The pivot's and the cylinder's forces come from the ramp's side (the momentum of the ramp
+/// and what it carries). The chassis's side must agree: its vertical momentum changes by the
+/// support forces, its weight, and the opposite of the pivot's and the cylinder's forces on the
+/// ramp (R_e e + (R_n + F) n, vertical part R_e sin β + (R_n + F) cos β).
+#[test]
+fn the_pivot_and_cylinder_forces_balance_the_chassis() {
+    for model in ["complete", "complete_4"] {
+        let chassis_weight = |p: &P| p.g * (p.m1 + 2.0 * p.m6 + p.m2 + p.m3);
+        let forces = |p: &P, r: &dyn Fn(&str) -> f64| {
+            let beta = p.alpha - r("xi1_rad");
+            let on_ramp = r("pivot_force_along_ramp_n") * beta.sin()
+                + (r("pivot_force_normal_n") + r("cylinder_force_n")) * beta.cos();
+            r("support_force_a_n") + r("support_force_d_n") - chassis_weight(p) - on_ramp
+        };
+        let (worst, at, rows) = worst_vertical_balance(model, chassis_vertical_momentum, &forces);
+        println!(
+            "{model}: {rows} samples; worst |dP_z,chassis/dt − (F_A + F_D − W_chassis − (R + F n)_z)| = {worst:.2e} W at t = {at} s"
+        );
+        assert!(
+            worst < 1e-7,
+            "{model}: the chassis's balance off by {worst:e} W"
+        );
+    }
+}
+
+/// At rest the ramp is a beam on the pin P and the cylinder at l9: with the weights q4 cos β
+/// along it and the rocket's and the riding rockets' at P, the cylinder carries
+/// q4 cos β l10²/(2 l9), the pin the rest of the weights' normal part (here a pull) and all of
+/// their part along the ramp.
+#[test]
+fn at_rest_the_pivot_and_cylinder_forces_are_the_ramps_statics() {
+    for model in ["complete", "complete_3", "complete_6"] {
+        let (l, p) = launch(model, None, None);
+        let s = &l.summary;
+        let beta = p.alpha - at_rest(s, "xi1_rad");
+        let carried = p.g * (p.rho_a * p.l10 + p.m5 + p.mr);
+        let cylinder = p.rho_a * p.g * beta.cos() * p.l10 * p.l10 / (2.0 * p.l9);
+        let normal = carried * beta.cos() - cylinder;
+        let along = carried * beta.sin();
+        let got = [
+            at_rest(s, "cylinder_force_n"),
+            at_rest(s, "pivot_force_normal_n"),
+            at_rest(s, "pivot_force_along_ramp_n"),
+        ];
+        println!(
+            "{model}: cylinder {:.1} N (statics {cylinder:.1}), pivot normal {:.1} N ({normal:.1}), along {:.1} N ({along:.1})",
+            got[0], got[1], got[2]
+        );
+        // The deflected ramp moves the weights' arms by ~1e-4 of the ramp.
+        for (g, e) in got.iter().zip([cylinder, normal, along]) {
+            assert!(
+                (g - e).abs() < 1e-3 * carried,
+                "{model}: {g} against statics {e}"
+            );
+        }
     }
 }
 

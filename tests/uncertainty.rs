@@ -8,7 +8,7 @@ use launcher::model::registry;
 use launcher::studies::criteria::{criterion, EVENTS};
 use launcher::studies::distributions::{normal_cdf, Correlation, Distribution, Sampler, Uncertain};
 use launcher::studies::limit::LimitSearch;
-use launcher::studies::montecarlo::{design_point, wilson, MonteCarlo, Tally};
+use launcher::studies::montecarlo::{design_point, wilson, MonteCarlo, Sampling, Tally};
 use launcher::Case;
 
 fn event(key: &str) -> usize {
@@ -16,8 +16,8 @@ fn event(key: &str) -> usize {
 }
 
 /// Run `n` cases and tally them.
-fn tally(run: &MonteCarlo<'_>, n: u64) -> Tally {
-    let mut t = Tally::new(run.shift.is_some(), 0, u64::MAX, Default::default());
+fn tally(run: &MonteCarlo<'_>, n: u64, sampling: Sampling) -> Tally {
+    let mut t = Tally::new(sampling, 0, u64::MAX, Default::default());
     run.run(0..n, 512, |block| {
         for d in &block {
             let events: Option<Vec<bool>> = d
@@ -235,15 +235,20 @@ fn plain_sampling_recovers_a_probability_known_in_closed_form() {
         shift: None,
     };
     let n = 1500;
-    let t = tally(&run, n);
-    let e = &t.estimates()[event("tip_exceeds_allowable")];
+    let t = tally(&run, n, Sampling::Plain);
+    let e = t.estimates()[event("tip_exceeds_allowable")]
+        .clone()
+        .unwrap();
     let se = (exact * (1.0 - exact) / n as f64).sqrt();
     assert!(
         e.ci95[0] <= exact && exact <= e.ci95[1] && (e.estimate - exact).abs() < 3.0 * se,
         "estimate {e:?}, exact {exact}"
     );
     assert_eq!(t.errors, 0);
-    assert_eq!(t.estimates()[event("lift_off")].failures, 0);
+    assert_eq!(
+        t.estimates()[event("lift_off")].as_ref().unwrap().failures,
+        0
+    );
 }
 
 #[test]
@@ -277,7 +282,19 @@ fn importance_sampling_recovers_a_small_probability_and_agrees_with_plain_sampli
             shift: design.as_ref().map(|d| d.scores.as_slice()),
             ..plain
         };
-        tally(&run, n).estimates()[event("tip_exceeds_allowable")].clone()
+        let sampling = Sampling::of(design.as_ref()).unwrap();
+        let estimates = tally(&run, n, sampling).estimates();
+        if importance {
+            // Around the tip criterion's design point, its event alone is estimated.
+            let estimated: Vec<&str> = EVENTS
+                .iter()
+                .zip(&estimates)
+                .filter(|(_, e)| e.is_some())
+                .map(|(e, _)| e.key)
+                .collect();
+            assert_eq!(estimated, ["tip_exceeds_allowable"]);
+        }
+        estimates[event("tip_exceeds_allowable")].clone().unwrap()
     };
     // σ = 0.3: P ≈ 8e-6, out of reach of plain sampling at this size.
     let exact = 1.0 - normal_cdf((x / 274.0).ln() / 0.3);
@@ -308,4 +325,63 @@ fn importance_sampling_recovers_a_small_probability_and_agrees_with_plain_sampli
         "{is:?} and {plain:?}"
     );
     assert!(se(&is) < 0.5 * plain_se, "{is:?} and {plain:?}");
+}
+
+/// The importance-sampling interval of the target event covers: P(e > 3) = Φ(−3) for a normal
+/// score e, drawn shifted by e* = 3 and weighted by exp(−3e + 4.5), in 400 seeded repetitions
+/// of 200 cases each. Where no shifted case fails, the interval still holds the truth of a
+/// problem whose failure region lies beyond the design point.
+#[test]
+fn importance_sampling_intervals_of_the_target_event_cover() {
+    let target = event("tip_exceeds_allowable");
+    let beta = 3.0;
+    let sampling = Sampling::Importance {
+        event: target,
+        beta,
+    };
+    let truth = 1.0 - normal_cdf(beta);
+    let tally_of = |seed: u64, n: u64, threshold: f64| {
+        let scores = Sampler::new(
+            vec![Uncertain::new("rocket_mass", "normal(0, 1)").unwrap()],
+            vec![],
+            seed,
+        )
+        .unwrap();
+        let mut t = Tally::new(sampling, 0, u64::MAX, Default::default());
+        for i in 0..n {
+            let e = scores.scores(i)[0] + beta;
+            let weight = (-beta * e + 0.5 * beta * beta).exp();
+            let mut events = vec![false; EVENTS.len()];
+            events[target] = e > threshold;
+            t.add(weight, Some(&events), &[]);
+        }
+        t
+    };
+    let repetitions = 400;
+    let mut covered = 0;
+    for seed in 0..repetitions {
+        let t = tally_of(seed, 200, beta);
+        let estimates = t.estimates();
+        assert!(estimates
+            .iter()
+            .enumerate()
+            .all(|(i, e)| e.is_some() == (i == target)));
+        let e = estimates[target].clone().unwrap();
+        if e.ci95[0] <= truth && truth <= e.ci95[1] {
+            covered += 1;
+        }
+    }
+    let share = covered as f64 / repetitions as f64;
+    println!(
+        "95 % intervals of Φ(−3) = {truth:.4e} cover it in {covered} of {repetitions} repetitions"
+    );
+    // 95 % nominal; 0.92 is 3 standard errors of a binomial share below it.
+    assert!(share >= 0.92, "coverage {share}");
+    // No case fails when the failure region is far beyond the design point (P(e > 8)): the
+    // estimate is 0 and the interval's upper end, exp(−β²/2) times the shifted sample's
+    // Wilson bound, lies above the truth.
+    let far = tally_of(7, 200, 8.0).estimates()[target].clone().unwrap();
+    let bound = wilson(0, 200).ci95[1] * (-0.5 * beta * beta).exp();
+    assert_eq!((far.estimate, far.failures), (0.0, 0));
+    assert!((far.ci95[1] - bound).abs() < 1e-15 && far.ci95[1] > 1.0 - normal_cdf(8.0));
 }

@@ -69,6 +69,11 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
         .zip(&d.observed_rates)
         .map(|(o, r)| (format!("d/dt {}", o.term.label), r.clone()))
         .collect();
+    let accelerated_values = d
+        .accelerated
+        .iter()
+        .map(|o| (o.term.label.clone(), o.expanded.clone()))
+        .collect();
     let station_labels: Vec<String> = model
         .fields
         .iter()
@@ -213,6 +218,12 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
             "The observed quantities' time derivatives, which read the accelerations.",
             Arguments::StateAndAccelerations,
             observed_rates,
+        ),
+        f(
+            "accelerated",
+            "The quantities that read the accelerations (reactions from momentum balances).",
+            Arguments::StateAndAccelerations,
+            accelerated_values,
         ),
         f(
             "field_values",
@@ -373,6 +384,10 @@ fn info(model: &Model, listing_file: &str) -> TokenStream {
         let (key, description, unit) = (&o.term.label, &o.term.description, &o.unit);
         quote!(OutputInfo { key: #key, description: #description, unit: #unit })
     });
+    let accelerated = model.accelerated.iter().map(|o| {
+        let (key, description, unit) = (&o.term.label, &o.term.description, &o.unit);
+        quote!(OutputInfo { key: #key, description: #description, unit: #unit })
+    });
     let fields = model.fields.iter().map(|f| {
         let (key, description, unit, position_unit) =
             (&f.key, &f.description, &f.unit, &f.position_unit);
@@ -399,6 +414,7 @@ fn info(model: &Model, listing_file: &str) -> TokenStream {
             inputs: &[#(#inputs),*],
             outputs: &[#(#outputs),*],
             observed: &[#(#observed),*],
+            accelerated: &[#(#accelerated),*],
             fields: &[#(#fields),*],
             terms: &[#(#terms),*],
             sensitivities: #sensitivities,
@@ -601,6 +617,11 @@ pub fn module(
 
             fn observed_rates<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], a: &[T; N], out: &mut [T]) {
                 let o = observed_rates(pre, q, v, inputs(u), a);
+                out[..o.len()].copy_from_slice(&o);
+            }
+
+            fn accelerated<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], a: &[T; N], out: &mut [T]) {
+                let o = accelerated(pre, q, v, inputs(u), a);
                 out[..o.len()].copy_from_slice(&o);
             }
 

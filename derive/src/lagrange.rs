@@ -13,7 +13,7 @@
 //! and every parameter.
 
 use symbolica::atom::{Atom, AtomCore, Symbol};
-use symbolica::{parse, symbol};
+use symbolica::parse;
 
 use crate::emit::expand_shorthands;
 use crate::model::{DefaultValue, Model, Term};
@@ -75,6 +75,8 @@ pub struct Derived {
     pub observed: Vec<DerivedTerm>,
     /// Their time derivatives, which read the accelerations a_j.
     pub observed_rates: Vec<Atom>,
+    /// The quantities that read the accelerations, simplified.
+    pub accelerated: Vec<DerivedTerm>,
     /// ∂o/∂q of the observed quantities (rows).
     pub observed_q: Vec<Vec<Atom>>,
     /// ∂o/∂q̇ of the observed quantities.
@@ -235,7 +237,7 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         .collect();
 
     // The residual r = f − M a and its Jacobians.
-    let accelerations: Vec<Symbol> = (0..n).map(|j| symbol!(&format!("a{j}"))).collect();
+    let accelerations: Vec<Symbol> = (0..n).map(crate::model::acceleration_symbol).collect();
     let residual: Vec<Atom> = (0..n)
         .map(|i| {
             (0..n).fold(rhs[i].clone(), |acc, j| {
@@ -246,18 +248,17 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
     // The observed quantities may read q̇: their rates ∂o/∂q q̇ + ∂o/∂q̇ q̈ read the accelerations.
     let observed_rates = observed_terms
         .iter()
-        .map(|o| {
-            (0..n)
-                .try_fold(Atom::num(0), |acc, j| {
-                    Ok::<_, String>(
-                        acc + partial(&o.expanded, j)? * Atom::var(coords[j].v)
-                            + o.expanded.derivative(coords[j].v) * Atom::var(accelerations[j]),
-                    )
-                })
-                .map(|r| simplify(&r))
-        })
+        .map(|o| model.time_derivative(&o.expanded).map(|r| simplify(&r)))
         .collect::<Result<Vec<_>, _>>()?;
-    lap("outputs");
+    let accelerated = model
+        .accelerated
+        .iter()
+        .map(|o| DerivedTerm {
+            term: o.term.clone(),
+            expanded: simplify(&o.term.expr),
+        })
+        .collect::<Vec<_>>();
+    lap("observed rates, quantities of the accelerations");
     // The Jacobians, where the model asks for sensitivities.
     let rows = if model.sensitivities { n } else { 0 };
     let residual_q = try_grid(rows, n, &|i, j| Ok(simplify(&partial(&residual[i], j)?)))?;
@@ -407,6 +408,7 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         output_rates,
         observed: observed_terms,
         observed_rates,
+        accelerated,
         observed_q,
         observed_v,
         observed_p,

@@ -219,6 +219,18 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
             push((s.expr)(rate));
         }
     }
+    if !d.accelerated.is_empty() {
+        push((s.heading)(
+            "Quantities of the accelerations (a_j: the accelerations)",
+        ));
+        for t in &d.accelerated {
+            push((s.item)(
+                &format!("{} [{}]", t.term.label, t.term.source),
+                &t.term.description,
+            ));
+            push((s.expr)(&t.expanded));
+        }
+    }
     let mut station = 0;
     for f in &model.fields {
         push((s.heading)(&format!(

@@ -219,6 +219,11 @@ pub struct Coincidence {
     pub second: (String, Atom),
 }
 
+/// The symbol a_j of the j-th coordinate's acceleration.
+pub fn acceleration_symbol(j: usize) -> Symbol {
+    symbol!(&format!("a{j}"))
+}
+
 /// A point or vector in the plane of motion.
 #[derive(Clone)]
 pub struct Vec2 {
@@ -244,6 +249,14 @@ impl Vec2 {
     /// The scalar product.
     pub fn dot(&self, other: &Vec2) -> Atom {
         &self.x * &other.x + &self.z * &other.z
+    }
+    /// The difference of two vectors.
+    pub fn minus(&self, other: &Vec2) -> Vec2 {
+        Vec2::new(&self.x - &other.x, &self.z - &other.z)
+    }
+    /// The plane cross product x1 z2 − z1 x2 (a moment, counter-clockwise in x–z positive).
+    pub fn cross(&self, other: &Vec2) -> Atom {
+        &self.x * &other.z - &self.z * &other.x
     }
 }
 
@@ -284,6 +297,9 @@ pub struct Model {
     /// Named quantities of the state and its rates (loads: a dashpot's force reads q̇), whose
     /// rates read the accelerations q̈.
     pub observed: Vec<Output>,
+    /// Named quantities that read the accelerations q̈ as well (a reaction from a body's
+    /// momentum balance, an acceleration): values only, neither rates nor Jacobians.
+    pub accelerated: Vec<Output>,
     /// Quantities along a body, sampled at stations.
     pub fields: Vec<Field>,
     /// Claims of equal forms to establish symbolically.
@@ -317,6 +333,7 @@ impl Model {
             forces: vec![],
             outputs: vec![],
             observed: vec![],
+            accelerated: vec![],
             fields: vec![],
             coincidences: vec![],
             sensitivities: true,
@@ -639,6 +656,23 @@ impl Model {
         out
     }
 
+    /// The acceleration q̈_j of the j-th coordinate, as the symbol a_j the residual r = f − M a
+    /// and the emitted functions of the accelerations read.
+    pub fn acceleration(&self, j: usize) -> Atom {
+        Atom::var(acceleration_symbol(j))
+    }
+
+    /// The time derivative of an expression of q and q̇: ∂e/∂q q̇ + ∂e/∂q̇ q̈ (the
+    /// accelerations as `Model::acceleration`).
+    pub fn time_derivative(&self, e: &Atom) -> Result<Atom, String> {
+        let mut out = Atom::num(0);
+        for (j, c) in self.coordinates.iter().enumerate() {
+            out +=
+                self.partial(e, c.q)? * Atom::var(c.v) + e.derivative(c.v) * self.acceleration(j);
+        }
+        Ok(out)
+    }
+
     /// Add a kinetic energy term.
     pub fn kinetic(&mut self, label: &str, source: &str, description: &str, expr: Atom) {
         self.kinetic.push(term(label, source, description, expr));
@@ -710,6 +744,22 @@ impl Model {
     /// Add a named quantity of the state and its rates (its rate reads the accelerations).
     pub fn observe(&mut self, key: &str, unit: &str, source: &str, description: &str, expr: Atom) {
         self.observed.push(Output {
+            term: term(key, source, description, expr),
+            unit: unit.into(),
+        });
+    }
+
+    /// Add a named quantity that reads the accelerations (`Model::acceleration`, as
+    /// `Model::time_derivative` writes them): a value of the state and its accelerations.
+    pub fn observe_accelerated(
+        &mut self,
+        key: &str,
+        unit: &str,
+        source: &str,
+        description: &str,
+        expr: Atom,
+    ) {
+        self.accelerated.push(Output {
             term: term(key, source, description, expr),
             unit: unit.into(),
         });

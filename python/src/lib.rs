@@ -350,7 +350,8 @@ fn plan(
     let design = design(design_json)?;
     let layout = Layout {
         keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
-        weighted: design.is_some(),
+        sampling: launcher::studies::montecarlo::Sampling::of(design.as_ref())
+            .map_err(value_error)?,
         failed_runs: launcher::studies::montecarlo::FailedRuns::Exclude,
     };
     Ok((inputs, sampler, design, layout))

@@ -20,7 +20,9 @@ use launcher::output::plots::{save, Chart, Curve, Mark};
 use launcher::studies::criteria::{criterion, criterion_names, Criterion, EVENTS};
 use launcher::studies::distributions::{self, Correlation, Sampler, Uncertain};
 use launcher::studies::limit::{parse_range, LimitSearch};
-use launcher::studies::montecarlo::{design_point, DesignPoint, MonteCarlo, Tally, MAX_CASES};
+use launcher::studies::montecarlo::{
+    design_point, DesignPoint, MonteCarlo, Sampling, Tally, MAX_CASES,
+};
 
 /// Cases launched between two appends to `cases.csv` (what a kill can lose).
 const BLOCK: u64 = 256;
@@ -158,7 +160,7 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
     };
     let layout = Layout {
         keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
-        weighted: design.is_some(),
+        sampling: Sampling::of(design.as_ref())?,
         failed_runs: a.failed_runs,
     };
     let run = MonteCarlo {
@@ -172,7 +174,7 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
         path: path.display().to_string(),
         reason: e.to_string(),
     };
-    let mut live = Tally::new(layout.weighted, 0, u64::MAX, layout.failed_runs);
+    let mut live = Tally::new(layout.sampling, 0, u64::MAX, layout.failed_runs);
     let done = if resuming && path.exists() {
         let text = read_text(&path)?;
         let (rows, length) = layout.complete_rows(&text, &path.display().to_string())?;
@@ -227,11 +229,17 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
             kept.store(last.index + 1, std::sync::atomic::Ordering::SeqCst);
         }
         bar.inc(block.len() as u64);
-        let any = &live.estimates()[EVENTS.len() - 1];
-        bar.set_message(format!(
-            "P(any verdict fails) ≈ {:.2e} [{:.2e}, {:.2e}]",
-            any.estimate, any.ci95[0], any.ci95[1]
-        ));
+        // The event the sampling estimates: under importance sampling the criterion's own.
+        let shown = match layout.sampling {
+            Sampling::Importance { event, .. } => event,
+            Sampling::Plain => EVENTS.len() - 1,
+        };
+        if let Some(e) = &live.estimates()[shown] {
+            bar.set_message(format!(
+                "P({}) ≈ {:.2e} [{:.2e}, {:.2e}]",
+                EVENTS[shown].key, e.estimate, e.ci95[0], e.ci95[1]
+            ));
+        }
         Ok(())
     })?;
     file.sync_all().map_err(file_error)?;

@@ -123,12 +123,13 @@ pub fn coast<const N: usize, M: Model<N>>(
     };
     // The loads: the observed quantities and their rates (which read the accelerations),
     // and the bending moment's peak along the ramp.
-    let n_obs = info.observed.len();
+    let (n_obs, n_acc) = (info.observed.len(), info.accelerated.len());
     let observed = |_: f64, y: &Phase<N>| {
-        let mut out = vec![0.0; 2 * n_obs];
+        let mut out = vec![0.0; 2 * n_obs + n_acc];
         M::observed(&pre, &y.q, &y.v, &u, &mut out[..n_obs]);
         let a = rate(0.0, y).v;
-        M::observed_rates(&pre, &y.q, &y.v, &u, &a, &mut out[n_obs..]);
+        M::observed_rates(&pre, &y.q, &y.v, &u, &a, &mut out[n_obs..2 * n_obs]);
+        M::accelerated(&pre, &y.q, &y.v, &u, &a, &mut out[2 * n_obs..]);
         out
     };
     let mut positions = vec![0.0; info.stations()];
@@ -157,7 +158,7 @@ pub fn coast<const N: usize, M: Model<N>>(
         held_again: false,
         contact: vec![],
     };
-    let mut loads = LoadWatch::new(n_obs);
+    let mut loads = LoadWatch::new(info);
     loads.offer(&observed(t0, &y), t0, Place::Rest);
     loads.offer_peak(with_time(t0, peak(t0, &y)));
     // The outputs at the current step's start: the last step's end.

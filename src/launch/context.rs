@@ -147,8 +147,18 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
     /// identity's and its right-hand side zero, so that ξ̈2 = 0.
     #[inline]
     pub fn system(&self, s: f64, y: &State<N>, mode: &Mode) -> ([[f64; N]; N], [f64; N]) {
-        let u = self.inputs(s, mode);
-        let (mut m, mut f) = M::dynamics(&self.pre, &y.q, &y.v, &u);
+        self.system_with(&self.inputs(s, mode), y, mode)
+    }
+
+    /// M and f of M q̈ = f in a mode, with the inputs given.
+    #[inline]
+    fn system_with(
+        &self,
+        u: &[f64; MAX_INPUTS],
+        y: &State<N>,
+        mode: &Mode,
+    ) -> ([[f64; N]; N], [f64; N]) {
+        let (mut m, mut f) = M::dynamics(&self.pre, &y.q, &y.v, u);
         if mode.held {
             let t = self.roles.travel;
             for j in 0..N {
@@ -190,14 +200,29 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
         out
     }
 
-    /// The observed quantities then their rates (which read the accelerations) at a state.
+    /// The observed quantities, their rates, then the quantities of the accelerations at a
+    /// state (the last two read the accelerations).
     pub fn observed(&self, s: f64, y: &State<N>, mode: &Mode) -> Vec<f64> {
-        let n = M::INFO.observed.len();
-        let mut out = vec![0.0; 2 * n];
-        let u = self.inputs(s, mode);
+        self.observed_with(&self.inputs(s, mode), y, mode)
+    }
+
+    /// The observed quantities as `Context::observed` gives them, before ignition: the thrust
+    /// zero (the static loads).
+    pub fn observed_at_rest(&self, y: &State<N>, mode: &Mode) -> Vec<f64> {
+        let mut u = self.inputs(0.0, mode);
+        u[self.roles.thrust] = 0.0;
+        self.observed_with(&u, y, mode)
+    }
+
+    fn observed_with(&self, u: &[f64; MAX_INPUTS], y: &State<N>, mode: &Mode) -> Vec<f64> {
+        let (n, k) = (M::INFO.observed.len(), M::INFO.accelerated.len());
+        let mut out = vec![0.0; 2 * n + k];
+        let u = *u;
         M::observed(&self.pre, &y.q, &y.v, &u, &mut out[..n]);
-        let a = self.accelerations(s, y, mode).unwrap_or([f64::NAN; N]);
-        M::observed_rates(&self.pre, &y.q, &y.v, &u, &a, &mut out[n..]);
+        let (m, f) = self.system_with(&u, y, mode);
+        let a = solve_spd(&m, &f).unwrap_or([f64::NAN; N]);
+        M::observed_rates(&self.pre, &y.q, &y.v, &u, &a, &mut out[n..2 * n]);
+        M::accelerated(&self.pre, &y.q, &y.v, &u, &a, &mut out[2 * n..]);
         out
     }
 

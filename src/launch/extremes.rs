@@ -6,7 +6,7 @@ use super::context::{Context, Mode, Outputs};
 use super::loads::LoadWatch;
 use super::roles::Roles;
 use super::summary::Extremes;
-use crate::model::Model;
+use crate::model::{Model, ModelInfo};
 use crate::numerics::events::{locate, Direction};
 use crate::numerics::integrator::Step;
 use crate::numerics::vector::Phase;
@@ -46,12 +46,12 @@ pub struct Watch {
 }
 
 impl Watch {
-    /// Nothing seen yet, for a model with this many supports and observed quantities.
-    pub fn new(supports: usize, observed: usize) -> Watch {
+    /// Nothing seen yet, for a model with this many supports and the model's loads.
+    pub fn new(supports: usize, info: &ModelInfo) -> Watch {
         Watch {
             min_support: vec![None; supports],
             max_tip: None,
-            loads: LoadWatch::new(observed),
+            loads: LoadWatch::new(info),
         }
     }
     /// A support's compression, at time t.

@@ -102,7 +102,7 @@ pub struct LoadOutcome {
     pub key: &'static str,
     /// The summary key of its time.
     pub time_key: &'static str,
-    /// The observed quantity.
+    /// The load: an observed quantity or a quantity of the accelerations.
     pub observed: &'static str,
     /// Which extreme.
     pub extreme: Extreme,
@@ -155,6 +155,20 @@ pub static LOAD_OUTCOMES: &[LoadOutcome] = &[
         description: "largest force of the elevating cylinder on the ramp [N]",
     },
     LoadOutcome {
+        key: "max_pivot_force_along_ramp_n",
+        time_key: "max_pivot_force_along_ramp_time_s",
+        observed: "pivot_force_along_ramp",
+        extreme: Extreme::Magnitude,
+        description: "pivot force along the ramp of largest magnitude [N]",
+    },
+    LoadOutcome {
+        key: "max_pivot_force_normal_n",
+        time_key: "max_pivot_force_normal_time_s",
+        observed: "pivot_force_normal",
+        extreme: Extreme::Magnitude,
+        description: "pivot force normal to the ramp of largest magnitude [N]",
+    },
+    LoadOutcome {
         key: "max_abs_ramp_bending_moment_at_support_n_m",
         time_key: "max_abs_ramp_bending_moment_at_support_time_s",
         observed: "ramp_bending_moment_at_support",
@@ -187,12 +201,16 @@ pub struct Peak {
     pub stations: Vec<f64>,
 }
 
-/// Running extremes of the observed quantities over a stretch of the launch.
+/// Running extremes of the loads over a stretch of the launch: the observed quantities, whose
+/// extremes between step ends are located where their rates change sign, and the quantities
+/// of the accelerations (without rates), taken at the step ends and at those instants.
 #[derive(Clone, Debug, Default)]
 pub struct LoadWatch {
-    /// Each observed quantity's smallest value.
+    /// How many observed quantities (with rates) lead the loads.
+    observed: usize,
+    /// Each load's smallest value, in the order of `ModelInfo::loads`.
     pub min: Vec<Option<Reached>>,
-    /// Each observed quantity's largest value.
+    /// Each load's largest value.
     pub max: Vec<Option<Reached>>,
     /// The largest |bending moment| along the ramp.
     pub moment: Option<Peak>,
@@ -201,18 +219,23 @@ pub struct LoadWatch {
 }
 
 impl LoadWatch {
-    /// Nothing seen yet, for a model with this many observed quantities.
-    pub fn new(observed: usize) -> LoadWatch {
+    /// Nothing seen yet, for a model's loads.
+    pub fn new(info: &ModelInfo) -> LoadWatch {
+        let loads = info.loads().count();
         LoadWatch {
-            min: vec![None; observed],
-            max: vec![None; observed],
+            observed: info.observed.len(),
+            min: vec![None; loads],
+            max: vec![None; loads],
             ..LoadWatch::default()
         }
     }
 
-    /// Offer the values at a state.
+    /// Offer the values at a state: the observed quantities, their rates, then the
+    /// quantities of the accelerations (`Context::observed`).
     pub fn offer(&mut self, values: &[f64], t: f64, place: Place) {
-        for (k, &value) in values.iter().take(self.min.len()).enumerate() {
+        let n = self.observed;
+        let loads = values[..n].iter().chain(&values[2 * n..]);
+        for (k, &value) in loads.enumerate() {
             if self.min[k].is_none_or(|r| value < r.value) {
                 self.min[k] = Some(Reached { value, t, place });
             }
@@ -237,7 +260,7 @@ impl LoadWatch {
 
     /// Where a load outcome was reached (its value signed), if the model has the quantity.
     pub fn reached(&self, info: &ModelInfo, outcome: &LoadOutcome) -> Option<Reached> {
-        let i = info.observed(outcome.observed)?;
+        let i = info.load(outcome.observed)?;
         let (low, high) = (self.min[i]?, self.max[i]?);
         Some(match outcome.extreme {
             Extreme::Min => low,
@@ -289,8 +312,8 @@ impl LoadWatch {
         mode: &Mode,
         tol: f64,
     ) {
-        let n = self.min.len();
-        if n == 0 {
+        let n = self.observed;
+        if self.min.is_empty() {
             return;
         }
         let t_of = probe.time;

@@ -189,9 +189,11 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
             }
         }
         let rest = Phase { q: q0, v: [0.0; N] };
-        let rest_observed = ctx.observed(0.0, &rest, &mode);
+        let rest_observed = ctx.observed_at_rest(&rest, &mode);
         let rest_moment = ctx.field(MOMENT_FIELD, 0.0, &rest, &mode);
-        for (o, v) in info.observed.iter().zip(&rest_observed) {
+        let n = info.observed.len();
+        let loads_at_rest = rest_observed[..n].iter().chain(&rest_observed[2 * n..]);
+        for (o, v) in info.loads().zip(loads_at_rest) {
             static_state.insert(format!("{}_{}", o.key, unit_key(o.unit)), *v);
         }
 
@@ -234,9 +236,8 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
             warnings,
             counters: Counters::default(),
         };
-        let observed = info.observed.len();
-        let mut inside = Watch::new(roles.supports.len(), observed);
-        let outside = Watch::new(roles.supports.len(), observed);
+        let mut inside = Watch::new(roles.supports.len(), info);
+        let outside = Watch::new(roles.supports.len(), info);
         inside
             .loads
             .offer(&ctx.observed(0.0, &y, &mode), 0.0, Place::Rest);

@@ -62,6 +62,12 @@ pub fn columns<const N: usize, M: Model<N>>(roles: &Roles) -> Vec<Column> {
             description: format!("rate of {} [{}/s]", o.description, o.unit),
         });
     }
+    for o in M::INFO.accelerated {
+        c.push(Column {
+            key: format!("{}_{}", o.key, unit_key(o.unit)),
+            description: format!("{} [{}]", o.description, o.unit),
+        });
+    }
     c.push(Column {
         key: "thrust_n".into(),
         description: "thrust [N]".into(),

@@ -49,6 +49,8 @@ pub trait Equations: Send + Sync {
     fn observed(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64>;
     /// Their rates, at the accelerations `a`.
     fn observed_rates(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Vec<f64>;
+    /// The quantities that read the accelerations (reactions).
+    fn accelerated(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Vec<f64>;
     /// ∂o/∂q then ∂o/∂q̇ (2N columns) of the observed quantities, a row each.
     fn observed_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<Vec<f64>>;
     /// ∂o/∂p of the observed quantities, a row each (None without sensitivities).
@@ -164,6 +166,11 @@ impl<const N: usize, M: Model<N>> Equations for Erased<N, M> {
     fn observed_rates(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Vec<f64> {
         let mut out = vec![0.0; M::INFO.observed.len()];
         M::observed_rates(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
+        out
+    }
+    fn accelerated(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Vec<f64> {
+        let mut out = vec![0.0; M::INFO.accelerated.len()];
+        M::accelerated(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
         out
     }
     fn observed_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<Vec<f64>> {

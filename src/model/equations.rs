@@ -86,6 +86,15 @@ pub trait Model<const N: usize>: Copy + Send + Sync + 'static + std::default::De
         a: &[T; N],
         out: &mut [T],
     );
+    /// The quantities that read the accelerations `a`, in the order of `INFO.accelerated`.
+    fn accelerated<T: Real>(
+        pre: &Self::Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
+    );
     /// Every field's values at its stations, field after field (`INFO.fields`).
     fn field_values<T: Real>(
         pre: &Self::Prepared<T>,

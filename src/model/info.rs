@@ -130,6 +130,9 @@ pub struct ModelInfo {
     /// Its observed quantities (loads), in the order of `Model::observed`; they may read the
     /// rates q̇, and their rates (`Model::observed_rates`) the accelerations.
     pub observed: &'static [OutputInfo],
+    /// Its quantities of the accelerations (reactions), in the order of `Model::accelerated`:
+    /// values only, neither rates nor Jacobians.
+    pub accelerated: &'static [OutputInfo],
     /// Its fields, in the order of `Model::field_values`.
     pub fields: &'static [FieldInfo],
     /// Its stated energy and dissipation terms, in the order of `Model::terms`.
@@ -167,6 +170,14 @@ impl ModelInfo {
     /// The index of an observed quantity by key.
     pub fn observed(&self, key: &str) -> Option<usize> {
         self.observed.iter().position(|o| o.key == key)
+    }
+    /// Every load: the observed quantities, then the quantities of the accelerations.
+    pub fn loads(&self) -> impl Iterator<Item = &'static OutputInfo> {
+        self.observed.iter().chain(self.accelerated)
+    }
+    /// The index of a load by key, in the order of `ModelInfo::loads`.
+    pub fn load(&self, key: &str) -> Option<usize> {
+        self.loads().position(|o| o.key == key)
     }
     /// A field by key, with the index of its first station in `Model::field_values`.
     pub fn field(&self, key: &str) -> Option<(usize, &'static FieldInfo)> {

@@ -18,14 +18,16 @@ use super::tables::{complete_rows, csv_line};
 use crate::error::Error;
 use crate::studies::criteria::{CRITERIA, EVENTS};
 use crate::studies::distributions::Sampler;
-use crate::studies::montecarlo::{DesignPoint, Drawn, Estimate, FailedRuns, Tally, QUANTILES};
+use crate::studies::montecarlo::{
+    DesignPoint, Drawn, Estimate, FailedRuns, Sampling, Tally, QUANTILES,
+};
 
 /// The columns of `cases.csv`.
 pub struct Layout {
     /// The uncertain keys.
     pub keys: Vec<String>,
-    /// Whether the cases carry importance weights.
-    pub weighted: bool,
+    /// How the cases are drawn (importance sampling weights them).
+    pub sampling: Sampling,
     /// How the cases that cannot run count.
     pub failed_runs: FailedRuns,
 }
@@ -38,7 +40,7 @@ impl Layout {
     /// The header.
     pub fn header(&self) -> Vec<String> {
         let mut h = vec!["case".to_string()];
-        if self.weighted {
+        if self.sampling.weighted() {
             h.push("weight".into());
         }
         h.extend(self.keys.iter().cloned());
@@ -62,7 +64,7 @@ impl Layout {
     /// The CSV line of a case.
     pub fn row(&self, d: &Drawn) -> String {
         let mut row = vec![d.index.to_string()];
-        if self.weighted {
+        if self.sampling.weighted() {
             row.push(cell(Some(d.weight)));
         }
         row.extend(d.values.iter().map(|v| cell(Some(*v))));
@@ -111,7 +113,7 @@ impl Layout {
         let error = at("error").unwrap_or(header.len() - 1);
         let events: Vec<usize> = EVENTS.iter().filter_map(|e| at(e.key)).collect();
         let outcomes: Vec<usize> = self.outcomes().iter().filter_map(|k| at(k)).collect();
-        let mut tally = Tally::new(self.weighted, outcomes.len(), every, self.failed_runs);
+        let mut tally = Tally::new(self.sampling, outcomes.len(), every, self.failed_runs);
         for record in reader.records() {
             let r = record.map_err(bad)?;
             let w = weight
@@ -155,8 +157,9 @@ pub fn quantiles(layout: &Layout, tally: &Tally) -> BTreeMap<String, BTreeMap<St
     out
 }
 
-/// The probabilities: {event: {estimate, ci95, failures}}.
-pub fn probabilities(tally: &Tally) -> BTreeMap<String, Estimate> {
+/// The probabilities: {event: {estimate, ci95, failures}, or null where the sampling does not
+/// estimate the event}.
+pub fn probabilities(tally: &Tally) -> BTreeMap<String, Option<Estimate>> {
     EVENTS
         .iter()
         .zip(tally.estimates())
@@ -220,17 +223,21 @@ pub fn histograms(dir: &OutputDir, layout: &Layout, tally: &Tally) -> Result<(),
 }
 
 /// The running estimate of each event's probability with its 95 % interval, against the
-/// cases: one chart per event (`convergence-EVENT`), each on its own scale.
+/// cases: one chart per event the sampling estimates (`convergence-EVENT`), each on its own
+/// scale.
 pub fn convergence(dir: &OutputDir, tally: &Tally) -> Result<(), Error> {
     for (i, e) in EVENTS.iter().enumerate() {
         let at = |f: &dyn Fn(&Estimate) -> f64| -> Vec<(f64, f64)> {
             tally
                 .running
                 .iter()
-                .map(|r| (r.cases as f64, f(&r.estimates[i])))
+                .filter_map(|r| r.estimates[i].as_ref().map(|x| (r.cases as f64, f(x))))
                 .filter(|p| p.1.is_finite())
                 .collect()
         };
+        if at(&|x| x.estimate).is_empty() {
+            continue;
+        }
         let curves = vec![
             Curve {
                 label: "estimate".into(),
@@ -353,7 +360,11 @@ pub fn summary_text(
     }
     o.push_str("\nprobabilities:\n");
     for (e, est) in EVENTS.iter().zip(tally.estimates()) {
-        o.push_str(&format!("  {:<22} {}\n", e.key, estimate_text(&est)));
+        let text = est.as_ref().map_or_else(
+            || "not estimated: importance sampling aims at one criterion's failure".into(),
+            estimate_text,
+        );
+        o.push_str(&format!("  {:<22} {text}\n", e.key));
     }
     if design.is_none() {
         let q = quantiles(layout, tally);

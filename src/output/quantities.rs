@@ -223,6 +223,38 @@ pub static SUMMARY: &[Quantity] = &[
         read: |s| s.extremes.loads.get("max_cylinder_force_time_s"),
     },
     Quantity {
+        key: "max_pivot_force_along_ramp_n",
+        label: "max pivot force along ramp",
+        unit: "kN",
+        scale: 1e-3,
+        digits: 3,
+        read: |s| s.extremes.loads.get("max_pivot_force_along_ramp_n"),
+    },
+    Quantity {
+        key: "max_pivot_force_along_ramp_time_s",
+        label: "  at",
+        unit: "s",
+        scale: 1.0,
+        digits: 6,
+        read: |s| s.extremes.loads.get("max_pivot_force_along_ramp_time_s"),
+    },
+    Quantity {
+        key: "max_pivot_force_normal_n",
+        label: "max pivot force normal",
+        unit: "kN",
+        scale: 1e-3,
+        digits: 3,
+        read: |s| s.extremes.loads.get("max_pivot_force_normal_n"),
+    },
+    Quantity {
+        key: "max_pivot_force_normal_time_s",
+        label: "  at",
+        unit: "s",
+        scale: 1.0,
+        digits: 6,
+        read: |s| s.extremes.loads.get("max_pivot_force_normal_time_s"),
+    },
+    Quantity {
         key: "max_abs_ramp_bending_moment_at_support_n_m",
         label: "max |M| over cylinder",
         unit: "kN m",
@@ -436,7 +468,7 @@ pub static PLOTS: &[Plot] = &[
     },
     Plot {
         name: "cylinder-force",
-        title: "Reaction of the elevating cylinder on the ramp",
+        title: "Force of the elevating cylinder on the ramp",
         y_label: "force [kN]",
         scale: 1e-3,
         lines: &[Line {
@@ -444,6 +476,24 @@ pub static PLOTS: &[Plot] = &[
             legend: "cylinder",
         }],
         include_zero: false,
+        allowable: false,
+    },
+    Plot {
+        name: "pivot-force",
+        title: "Force of the pivot on the ramp",
+        y_label: "force [kN]",
+        scale: 1e-3,
+        lines: &[
+            Line {
+                column: "pivot_force_along_ramp_n",
+                legend: "along the ramp",
+            },
+            Line {
+                column: "pivot_force_normal_n",
+                legend: "normal to the ramp",
+            },
+        ],
+        include_zero: true,
         allowable: false,
     },
     Plot {

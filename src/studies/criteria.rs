@@ -90,6 +90,9 @@ pub struct Event {
     pub description: &'static str,
     /// Whether a launch shows it.
     pub happened: fn(&Summary) -> bool,
+    /// The criterion whose failure it is, if it is one criterion's (importance sampling
+    /// around that criterion's design point estimates this event alone).
+    pub criterion: Option<&'static str>,
 }
 
 /// The events whose probabilities are estimated.
@@ -98,25 +101,37 @@ pub static EVENTS: &[Event] = &[
         key: "lift_off",
         description: "a support leaves the ground (the launcher's stability fails)",
         happened: |s| s.lift_off.is_some() || s.stable == Some(false),
+        criterion: Some("stable"),
     },
     Event {
         key: "tip_exceeds_allowable",
         description: "the ramp's tip deflects beyond the allowable (the ramp's stability fails)",
         happened: |s| s.ramp_within_allowable == Some(false),
+        criterion: Some("ramp_within_allowable"),
     },
     Event {
         key: "stress_exceeds_allowable",
         description: "the ramp's largest bending stress exceeds the allowable stress",
         happened: |s| s.ramp_stress_within_allowable == Some(false),
+        criterion: Some("ramp_stress_within_allowable"),
+    },
+    Event {
+        key: "tip_falling_at_exit",
+        description:
+            "the ramp's tip is not rising as the rocket leaves (the range criterion fails)",
+        happened: |s| s.tip_rising_at_exit == Some(false),
+        criterion: Some("tip_rising_at_exit"),
     },
     Event {
         key: "unstable",
         description: "either stability criterion fails: lift-off or tip beyond the allowable",
         happened: |s| s.stable == Some(false) || s.ramp_within_allowable == Some(false),
+        criterion: None,
     },
     Event {
         key: "any_verdict_fails",
         description: "any verdict fails, the range criterion (tip rising at exit) included",
         happened: |s| s.any_verdict_fails(),
+        criterion: None,
     },
 ];

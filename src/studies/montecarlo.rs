@@ -6,7 +6,12 @@
 //! where e* is the design point: the failing point nearest the origin, found by the
 //! Hasofer–Lind–Rackwitz–Fiessler iteration on the criterion's margin (gradients by central
 //! differences). Each case then carries the weight φ(e)/φ(e − e*) = exp(−e·e* + |e*|²/2), and
-//! P = E[w·1(fail)] with a confidence interval from the weighted sample's variance.
+//! P = E[w·1(fail)] with a confidence interval from the weighted sample's variance. That
+//! estimates the criterion's own failure event well; the other events it does not (a likely
+//! event is an average of weights dominated by the rare cases near the origin, and its
+//! interval is too narrow to cover), so under importance sampling they are not estimated.
+//! Where no case failed, the interval's upper end is the Wilson bound of the shifted sample
+//! times the largest weight on the design point's half-space, exp(−β²/2).
 
 use rayon::prelude::*;
 
@@ -242,8 +247,6 @@ pub struct Estimate {
     pub failures: u64,
 }
 
-/// The Wilson score interval of `k` failures in `n` cases: good for small k, never outside
-/// [0, 1], and not empty at k = 0.
 /// A failure's reason with its numbers masked, so that cases failing alike count together.
 fn masked(reason: &str) -> String {
     let mut out = String::new();
@@ -262,6 +265,8 @@ fn masked(reason: &str) -> String {
     out
 }
 
+/// The Wilson score interval of `k` failures in `n` cases: good for small k, never outside
+/// [0, 1], and not empty at k = 0.
 pub fn wilson(k: u64, n: u64) -> Estimate {
     if n == 0 {
         return Estimate {
@@ -318,8 +323,8 @@ pub const QUANTILES: [(&str, f64); 5] = [
 pub struct Running {
     /// Cases so far.
     pub cases: u64,
-    /// Each event's estimate and interval, in the order of [`EVENTS`].
-    pub estimates: Vec<Estimate>,
+    /// Each event's estimate and interval, in the order of [`EVENTS`] (None: not estimated).
+    pub estimates: Vec<Option<Estimate>>,
 }
 
 /// How the cases whose launch cannot run (a sampled mass below zero, a launch that does not
@@ -359,11 +364,52 @@ impl std::str::FromStr for FailedRuns {
     }
 }
 
+/// How the cases were drawn, and so which events their tally estimates.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Sampling {
+    /// From the distributions: every event, with Wilson intervals.
+    #[default]
+    Plain,
+    /// Around a criterion's design point, at distance β: only that criterion's failure event
+    /// (its index in `EVENTS`).
+    Importance { event: usize, beta: f64 },
+}
+
+impl Sampling {
+    /// The sampling of a run around a design point, or plain without one.
+    pub fn of(design: Option<&DesignPoint>) -> Result<Sampling, Error> {
+        let Some(d) = design else {
+            return Ok(Sampling::Plain);
+        };
+        let event = EVENTS
+            .iter()
+            .position(|e| e.criterion == Some(d.criterion.as_str()))
+            .ok_or_else(|| {
+                Error::usage(
+                    "--importance",
+                    format!(
+                        "--importance {}: no event is this criterion's failure",
+                        d.criterion
+                    ),
+                )
+            })?;
+        Ok(Sampling::Importance {
+            event,
+            beta: d.beta,
+        })
+    }
+
+    /// Whether the cases carry importance weights.
+    pub fn weighted(&self) -> bool {
+        matches!(self, Sampling::Importance { .. })
+    }
+}
+
 /// The tally of a run, case by case in case order.
 #[derive(Clone, Debug, Default)]
 pub struct Tally {
-    /// Whether the cases are weighted (importance sampling).
-    pub weighted: bool,
+    /// How the cases were drawn.
+    pub sampling: Sampling,
     /// Cases counted.
     pub cases: u64,
     /// Cases whose launch failed.
@@ -386,9 +432,9 @@ pub struct Tally {
 
 impl Tally {
     /// A tally of `outcomes` outcomes, recording the running estimate every `every` cases.
-    pub fn new(weighted: bool, outcomes: usize, every: u64, failed_runs: FailedRuns) -> Tally {
+    pub fn new(sampling: Sampling, outcomes: usize, every: u64, failed_runs: FailedRuns) -> Tally {
         Tally {
-            weighted,
+            sampling,
             failed_runs,
             failures: vec![0; EVENTS.len()],
             sums: vec![(0.0, 0.0); EVENTS.len()],
@@ -452,29 +498,45 @@ impl Tally {
         }
     }
 
-    /// Each event's estimate over the counted cases.
-    pub fn estimates(&self) -> Vec<Estimate> {
+    /// Each event's estimate over the counted cases; None for an event the sampling does not
+    /// estimate (under importance sampling, every event but the criterion's own).
+    pub fn estimates(&self) -> Vec<Option<Estimate>> {
         let n = self.counted();
         (0..EVENTS.len())
-            .map(|i| {
-                if !self.weighted {
-                    return wilson(self.failures[i], n);
-                }
-                let nf = n as f64;
-                let (s1, s2) = self.sums[i];
-                let p = s1 / nf;
-                let var = if n > 1 {
-                    (s2 / nf - p * p).max(0.0) * nf / (nf - 1.0)
-                } else {
-                    f64::INFINITY
-                };
-                let half = Z95 * (var / nf).sqrt();
-                Estimate {
-                    estimate: p,
-                    ci95: [(p - half).max(0.0), (p + half).min(1.0)],
-                    failures: self.failures[i],
+            .map(|i| match self.sampling {
+                Sampling::Plain => Some(wilson(self.failures[i], n)),
+                Sampling::Importance { event, beta } => {
+                    (i == event).then(|| self.weighted_estimate(i, n, beta))
                 }
             })
             .collect()
+    }
+
+    /// The importance-sampling estimate of event i over n cases.
+    fn weighted_estimate(&self, i: usize, n: u64, beta: f64) -> Estimate {
+        let nf = n as f64;
+        let (s1, s2) = self.sums[i];
+        let p = s1 / nf;
+        if self.failures[i] == 0 {
+            // No case failed: bound by the shifted sample's own bound on hitting the failure
+            // region, times the largest weight on the design point's half-space.
+            let upper = wilson(0, n).ci95[1] * (-0.5 * beta * beta).exp();
+            return Estimate {
+                estimate: 0.0,
+                ci95: [0.0, upper],
+                failures: 0,
+            };
+        }
+        let var = if n > 1 {
+            (s2 / nf - p * p).max(0.0) * nf / (nf - 1.0)
+        } else {
+            f64::INFINITY
+        };
+        let half = Z95 * (var / nf).sqrt();
+        Estimate {
+            estimate: p,
+            ci95: [(p - half).max(0.0), (p + half).min(1.0)],
+            failures: self.failures[i],
+        }
     }
 }

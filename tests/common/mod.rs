@@ -678,23 +678,31 @@ impl Rng {
 pub fn vertical_momentum(p: &P, q: &[f64], v: &[f64], which: Which) -> f64 {
     let qt: Vec<Dual<f64>> = q.iter().zip(v).map(|(&a, &b)| Dual::var(a, b)).collect();
     let rt = roles(&qt, which);
-    let mut momentum = 0.0;
+    let mut momentum = chassis_vertical_momentum(p, q, v, which);
     if which.rocket() {
         momentum += p.m5 * rocket(p, &rt, which).1.eps;
     }
-    for (m, dx, dz) in [
+    momentum
+        + p.mr * body(p, &rt, p.l1, p.l7).1.eps
+        + p.rho_a
+            * quad(0.0, p.l10, &[p.l9], |lam| {
+                ramp_point(p, &rt, Dual::var(lam, 0.0)).1.eps
+            })
+}
+
+/// The vertical momentum of the chassis alone, what the ramp stands on: the bottom
+/// construction, the stabilizers, the top construction and the carriage.
+pub fn chassis_vertical_momentum(p: &P, q: &[f64], v: &[f64], which: Which) -> f64 {
+    let qt: Vec<Dual<f64>> = q.iter().zip(v).map(|(&a, &b)| Dual::var(a, b)).collect();
+    let rt = roles(&qt, which);
+    [
         (p.m1, 0.0, 0.0),
         (p.m6, p.l3, 0.0),
         (p.m6, -p.l4, 0.0),
         (p.m2, p.l2, p.l11),
         (p.m3, p.l2, p.l8),
-        (p.mr, p.l1, p.l7),
-    ] {
-        momentum += m * body(p, &rt, dx, dz).1.eps;
-    }
-    momentum
-        + p.rho_a
-            * quad(0.0, p.l10, &[p.l9], |lam| {
-                ramp_point(p, &rt, Dual::var(lam, 0.0)).1.eps
-            })
+    ]
+    .iter()
+    .map(|&(m, dx, dz)| m * body(p, &rt, dx, dz).1.eps)
+    .sum()
 }

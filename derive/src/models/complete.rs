@@ -9,8 +9,8 @@ use symbolica::symbol;
 
 use crate::model::{Model, ParameterSpec};
 use crate::models::geometry::{
-    criteria_outputs, curvature, d_lambda, declare, load_outputs, point_kinetic, shared_terms,
-    slope, At, Dashpots, Layout,
+    criteria_outputs, curvature, d_lambda, declare, load_outputs, pivot_reaction, point_kinetic,
+    shared_terms, slope, At, Dashpots, Layout,
 };
 
 /// The model's name for a layout: `complete`, `complete_4`, `complete_free`, `complete_free_4`.
@@ -266,5 +266,6 @@ pub fn model(layout: Layout) -> Result<Model, String> {
         girder: &cs_d,
     };
     load_outputs(&mut m, &l, Some(dashpots));
+    pivot_reaction(&mut m, &l, &m_r, layout.rocket)?;
     Ok(m)
 }

@@ -916,8 +916,8 @@ pub fn load_outputs(m: &mut Model, l: &Launcher, dashpots: Option<Dashpots>) {
     });
 }
 
-/// The ramp's shear force V = −E I η‴ at the pivot and on both sides of the cylinder, and the
-/// cylinder's reaction, the jump of the shear there.
+/// The ramp's shear force V = −E I η‴ at the pivot and on both sides of the cylinder, and its
+/// jump there.
 fn shear_outputs(m: &mut Model, l: &Launcher, ei: &Atom) {
     let zero = Atom::num(0);
     let d3 = |e: &Atom| {
@@ -950,11 +950,91 @@ fn shear_outputs(m: &mut Model, l: &Launcher, ei: &Atom) {
         "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
         shear_above.clone(),
     );
+    // The exact beam's shear jumps by the cylinder's force at l9. A sum of smooth shape
+    // functions spreads the rocket's point load over the span instead, so this misses the
+    // force by part of the rocket's load; `cylinder_force` is the ramp's balance.
     m.observe(
+        "ramp_shear_jump_at_support",
+        "N",
+        "docs/model.md",
+        "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
+        shear_below - shear_above,
+    );
+}
+
+/// The ramp as one body, held at the pivot P and by the elevating cylinder at l9: the reaction
+/// of the top construction at P and the cylinder's force, from the balance of the momentum and
+/// of the moment of momentum about P of everything the ramp carries (itself, the rocket while
+/// it rides on it, unfired rockets of mass `riding` at P). Friction, the latch and bending are
+/// internal to it; the weights and the thrust are the forces from outside. This holds for a
+/// ramp whose kinetic energy is that of every moving point (the complete model's), not for
+/// the paper's, which keeps only the vibration and the rotation about P.
+pub fn pivot_reaction(
+    m: &mut Model,
+    l: &Launcher,
+    riding: &Atom,
+    rocket: bool,
+) -> Result<(), String> {
+    let ramp = l.ramp_point(&At::Lambda);
+    let v = m.velocity(&ramp);
+    let v_p = m.velocity(&l.point_p);
+    let arm = ramp.minus(&l.point_p);
+    // Momentum p and moment of momentum H_P = Σ (r − P) × m v.
+    let mut momentum = Vec2::new(
+        &l.rho_a * l.integrate_ramp(&v.x, &l.pivot(), &l.tip())?,
+        &l.rho_a * l.integrate_ramp(&v.z, &l.pivot(), &l.tip())?,
+    )
+    .plus(&v_p.scaled(riding));
+    let mut moment_of_momentum =
+        &l.rho_a * l.integrate_ramp(&arm.cross(&v), &l.pivot(), &l.tip())?;
+    // The weights' moment about P, −w (r − P)_x for a weight w, and the external force.
+    let mut weight = &l.q4 * &l.l10 + riding * &l.g;
+    let mut moment = -(&l.q4 * l.integrate_ramp(&arm.x, &l.pivot(), &l.tip())?);
+    let mut thrust = Vec2::new(Atom::num(0), Atom::num(0));
+    if rocket {
+        let s = l.rocket();
+        let v_s = m.velocity(&s);
+        let s_arm = s.minus(&l.point_p);
+        momentum = momentum.plus(&v_s.scaled(&l.m5));
+        moment_of_momentum += &l.m5 * s_arm.cross(&v_s);
+        weight += &l.g5;
+        thrust = l.tangent.scaled(&l.thrust);
+        moment += -(&l.g5 * &s_arm.x) + s_arm.cross(&thrust);
+    }
+    let rate = |e: &Atom| m.time_derivative(e);
+    let (dp_x, dp_z, dh) = (
+        rate(&momentum.x)?,
+        rate(&momentum.z)?,
+        rate(&moment_of_momentum)?,
+    );
+    // Moments about the moving point P: M_P = dH_P/dt + v_P × p. The cylinder pushes along n
+    // at l9 e, whose moment is l9 F (e × n) = −l9 F: moment − l9 F = dH_P/dt + v_P × p.
+    let cylinder = (moment - dh - v_p.cross(&momentum)) / &l.l9;
+    // R + F n = dp/dt − (weight and thrust): along e (n · e = 0) and along n (n · n = 1),
+    // written so that no sin² + cos² is left to expand.
+    let unbalanced = Vec2::new(dp_x - &thrust.x, dp_z + &weight - &thrust.z);
+    let along = unbalanced.dot(&l.tangent);
+    let normal = unbalanced.dot(&l.normal) - &cylinder;
+    m.observe_accelerated(
         "cylinder_force",
         "N",
         "docs/model.md",
-        "the elevating cylinder's reaction on the ramp, normal to it: the jump of the shear force at l9 (0 for a one-term ramp)",
-        shear_below - shear_above,
+        "force of the elevating cylinder on the ramp along the upper normal n, from the ramp's balance of the moment of momentum about P",
+        cylinder,
     );
+    m.observe_accelerated(
+        "pivot_force_along_ramp",
+        "N",
+        "docs/model.md",
+        "force of the top construction on the ramp at P along e, up the ramp (momentum balance)",
+        along,
+    );
+    m.observe_accelerated(
+        "pivot_force_normal",
+        "N",
+        "docs/model.md",
+        "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
+        normal,
+    );
+    Ok(())
 }
