@@ -1075,8 +1075,9 @@ fn modes_report_frequencies_shapes_and_a_state_space_form() {
     let f: Vec<f64> = serde_json::from_value(v["frequencies_hz"].clone()).unwrap();
     assert!(f.windows(2).all(|w| w[0] < w[1]), "ascending: {f:?}");
     assert_eq!(v["modes"].as_array().unwrap().len(), 3);
-    assert!(
-        v["damping_ratios"][0].is_null(),
+    assert_eq!(
+        v["damped_modes"],
+        serde_json::json!([]),
         "the paper model has no damping"
     );
 
@@ -1109,7 +1110,7 @@ fn modes_report_frequencies_shapes_and_a_state_space_form() {
     }
     let modes: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("modes.json")).unwrap()).unwrap();
-    assert!(modes["damping_ratios"][0].as_f64().unwrap() > 0.0);
+    assert!(modes["damped_modes"][0]["damping_ratio"].as_f64().unwrap() > 0.0);
     assert_eq!(modes["travel_scan"].as_array().unwrap().len(), 4);
     let a = std::fs::read_to_string(dir.join("A.csv")).unwrap();
     assert_eq!(a.lines().count(), 1 + 6, "a header and 2 × 3 state rows");

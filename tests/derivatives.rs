@@ -392,7 +392,13 @@ fn damping_ratios_of_a_single_mode_match_the_oscillator() {
             .sum();
         let omega = 2.0 * std::f64::consts::PI * lin.modes.frequencies_hz[i];
         let first_order = modal / (2.0 * omega);
-        let zeta = lin.modes.damping_ratios[i].expect("damped");
+        // Light damping: the damped modes, by frequency, are the undamped ones in order.
+        let d = &lin.modes.damped_modes[i];
+        assert_eq!(
+            (d.kind, &d.dominant),
+            ("oscillating", &lin.modes.dominant[i])
+        );
+        let zeta = d.damping_ratio.expect("a complex pair");
         assert!(zeta > 0.0 && zeta < 0.05, "mode {i}: ζ = {zeta}");
         assert!(
             (zeta - first_order).abs() < 0.05 * first_order,
@@ -653,4 +659,73 @@ fn a_rocket_released_and_held_at_ignition_has_finite_sensitivities() {
             );
         }
     }
+}
+
+/// Heavy ground damping: the damped system's modes as they are. The heave mode's ratio grows
+/// with the dashpots until it is an overdamped pair (ζ > 1); every root reported is an
+/// eigenvalue of the first-order system (the smallest singular value of A − λ I vanishes), and
+/// the roots number 2n.
+#[test]
+fn damped_modes_follow_the_damping_into_overdamping() {
+    use nalgebra::Complex;
+    let heave = |ground_damping: f64| {
+        let case = Case::reference()
+            .with("ground_damping", ground_damping)
+            .unwrap();
+        let lin = linearise(&case, registry::info("complete").unwrap(), None).unwrap();
+        let a = &lin.state_space.a;
+        let n2 = a.len();
+        let a = DMatrix::from_fn(n2, n2, |i, j| Complex::new(a[i][j], 0.0));
+        let mut roots = 0;
+        for d in &lin.modes.damped_modes {
+            let two_pi = 2.0 * std::f64::consts::PI;
+            let lambdas: Vec<Complex<f64>> = match d.kind {
+                "oscillating" => {
+                    let re = -d.damping_ratio.unwrap() * d.natural_frequency_hz.unwrap() * two_pi;
+                    vec![Complex::new(re, d.damped_frequency_hz * two_pi)]
+                }
+                _ => d
+                    .decay_rates_per_s
+                    .iter()
+                    .map(|r| Complex::new(-r, 0.0))
+                    .collect(),
+            };
+            roots += if d.kind == "oscillating" {
+                2
+            } else {
+                lambdas.len()
+            };
+            for l in lambdas {
+                let shifted = &a - DMatrix::identity(n2, n2) * l;
+                let s = shifted.singular_values();
+                let smallest = s.iter().copied().fold(f64::INFINITY, f64::min);
+                assert!(
+                    smallest < 1e-8 * s.max(),
+                    "{ground_damping}: {d:?} is no eigenvalue ({smallest:e})"
+                );
+            }
+        }
+        assert_eq!(roots, n2, "{ground_damping}: every root once");
+        let d = lin
+            .modes
+            .damped_modes
+            .iter()
+            .find(|d| d.dominant == "xi0" && d.kind != "decaying")
+            .cloned()
+            .unwrap();
+        println!(
+            "ground_damping {ground_damping:e}: heave {} ζ = {:?}",
+            d.kind, d.damping_ratio
+        );
+        d
+    };
+    let light = heave(5e5);
+    let heavy = heave(1e7);
+    assert_eq!(light.kind, "oscillating");
+    assert_eq!(heavy.kind, "overdamped");
+    let (z_light, z_heavy) = (light.damping_ratio.unwrap(), heavy.damping_ratio.unwrap());
+    assert!(
+        0.3 < z_light && z_light < 1.0 && z_heavy > 1.0,
+        "{z_light} then {z_heavy}"
+    );
 }

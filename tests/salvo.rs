@@ -129,7 +129,7 @@ fn the_free_launcher_decays_at_the_damping_ratio_of_its_modes() {
     let cycles = (peaks.len() - 1) as f64;
     let delta = (peaks[0].1 / peaks[peaks.len() - 1].1).ln() / cycles;
     let zeta = delta / (4.0 * std::f64::consts::PI.powi(2) + delta * delta).sqrt();
-    let expected = m.damping_ratios[0].unwrap();
+    let expected = m.damped_modes[0].damping_ratio.unwrap();
     eprintln!(
         "decrement over {cycles} cycles: zeta {zeta:.6} against {expected:.6} ({:+.2e})",
         zeta / expected - 1.0

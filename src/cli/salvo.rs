@@ -86,7 +86,7 @@ pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
         let free = free_twin(model)?;
         let riding: f64 = masses[1..].iter().sum();
         let lin = linearise(&case.with("riding_mass", riding)?, free, None)?;
-        let periods: Vec<f64> = lin.modes.frequencies_hz.iter().map(|f| 1.0 / f).collect();
+        let periods = lin.modes.periods_s();
         let text = scan_text(&points, &periods);
         if let Some(dir) = &dir {
             write_case(dir, &case, &a.case, model, &a.solver.run_options())?;

@@ -238,6 +238,8 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
         };
         let mut inside = Watch::new(roles.supports.len(), info);
         let outside = Watch::new(roles.supports.len(), info);
+        // The loads before ignition (thrust zero) and at its first instant, t = 0.
+        inside.loads.offer(&rest_observed, 0.0, Place::Rest);
         inside
             .loads
             .offer(&ctx.observed(0.0, &y, &mode), 0.0, Place::Rest);

@@ -9,8 +9,8 @@ use crate::error::Error;
 use crate::model::ModelInfo;
 use crate::studies::modes::{Linearisation, StateSpace};
 
-/// The modes as JSON ({`coordinates`, `frequencies_hz`, `damping_ratios`, `modes`,
-/// `dominant`, `static_state`, `at_travel_m`}), with the travel scan if one was made.
+/// The modes as JSON ({`coordinates`, `frequencies_hz`, `modes`, `dominant`, `damped_modes`,
+/// `static_state`, `at_travel_m`}), with the travel scan if one was made.
 pub fn modes_json(lin: &Linearisation, scan: Option<&[(f64, Vec<f64>)]>) -> String {
     let mut json = serde_json::to_value(&lin.modes).expect("modes serialise");
     if let Some(scan) = scan {
@@ -22,8 +22,8 @@ pub fn modes_json(lin: &Linearisation, scan: Option<&[(f64, Vec<f64>)]>) -> Stri
     serde_json::to_string_pretty(&json).expect("serialises")
 }
 
-/// The modes in words: a line per mode with its frequency, damping ratio and dominant
-/// coordinate.
+/// The modes in words: a line per undamped mode with its frequency and dominant coordinate,
+/// then, with damping, the damped system's modes.
 pub fn modes_text(lin: &Linearisation, model: &ModelInfo) -> String {
     let m = &lin.modes;
     let mut o = match m.at_travel_m {
@@ -33,18 +33,45 @@ pub fn modes_text(lin: &Linearisation, model: &ModelInfo) -> String {
         ),
         None => format!("Natural modes of the {} model:\n", m.model),
     };
-    o.push_str(" mode   frequency [Hz]   damping ratio   dominant coordinate\n");
-    for (i, f) in m.frequencies_hz.iter().enumerate() {
-        let zeta = m.damping_ratios[i].map_or("-".to_string(), |z| format!("{z:.4e}"));
-        let key = &m.dominant[i];
-        let what = model
+    o.push_str(" mode   frequency [Hz]   dominant coordinate\n");
+    let describe = |key: &str| {
+        model
             .coordinate(key)
-            .map_or("", |c| model.coordinates[c].description);
+            .map_or("", |c| model.coordinates[c].description)
+    };
+    for (i, f) in m.frequencies_hz.iter().enumerate() {
+        let key = &m.dominant[i];
         o.push_str(&format!(
-            " {:>4}   {:>14.6}   {:>13}   {key} ({what})\n",
+            " {:>4}   {:>14.6}   {key} ({})\n",
             i + 1,
             f,
-            zeta
+            describe(key)
+        ));
+    }
+    if m.damped_modes.is_empty() {
+        o.push_str("(no damping: these are the modes of the launcher)\n");
+        return o;
+    }
+    o.push_str("\nWith damping (the damped system's own modes):\n");
+    o.push_str(
+        "              damped [Hz]   natural [Hz]   damping ratio   decay rates [1/s]   dominant\n",
+    );
+    for d in &m.damped_modes {
+        let number =
+            |x: Option<f64>, digits: usize| x.map_or("-".into(), |x| format!("{x:.digits$}"));
+        let rates: Vec<String> = d
+            .decay_rates_per_s
+            .iter()
+            .map(|r| format!("{r:.4e}"))
+            .collect();
+        o.push_str(&format!(
+            "  {:<11} {:>12.6}   {:>12}   {:>13}   {:>17}   {}\n",
+            d.kind,
+            d.damped_frequency_hz,
+            number(d.natural_frequency_hz, 6),
+            number(d.damping_ratio, 4),
+            rates.join(", "),
+            d.dominant
         ));
     }
     o

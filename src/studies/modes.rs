@@ -4,8 +4,13 @@
 //!   M δq̈ + C δq̇ + K δq = B_u δu,   M, K = ∂²V/∂q², C = ∂²D/∂q̇² at the static state,
 //!
 //! all from the derived functions. Natural frequencies and mass-normalised shapes solve
-//! K φ = ω² M φ (Cholesky of M, then a symmetric eigenproblem); damping ratios come from
-//! the eigenvalues of the first-order system, which is also exported as a state-space form
+//! K φ = ω² M φ (Cholesky of M, then a symmetric eigenproblem). The damped system's modes
+//! are the eigenvalues λ of the first-order system, listed as they are (damping can lock a
+//! support and leave modes that no undamped one resembles): a complex pair oscillates at
+//! Im λ / 2π with ζ = −Re λ / |λ|; real roots do not oscillate, and two of them whose motion
+//! sits in the same coordinate are an overdamped pair, ζ = (r1 + r2) / (2 √(r1 r2)) > 1. Each
+//! is named by the coordinate holding most of its eigenvector's kinetic energy. The
+//! first-order system is also exported as a state-space form
 //! (A, B, C, D) with the thrust as input and the support compressions and the ramp-tip
 //! deflection as outputs, for control tools.
 
@@ -31,13 +36,49 @@ pub struct Modes {
     pub coordinates: Vec<String>,
     /// Natural frequencies [Hz], ascending.
     pub frequencies_hz: Vec<f64>,
-    /// Damping ratio of each mode from the first-order system; null without damping.
-    pub damping_ratios: Vec<Option<f64>>,
+    /// The damped system's modes, oscillating ones by frequency then the others by decay
+    /// rate; empty for a model without damping (its modes are the undamped ones).
+    pub damped_modes: Vec<DampedMode>,
     /// Each mode's shape over `coordinates`, mass-normalised (φᵀ M φ = 1), its dominant
     /// entry positive.
     pub modes: Vec<Vec<f64>>,
-    /// Each mode's dominant coordinate: the largest share M_ii φ_i² of its kinetic energy.
+    /// Each mode's dominant coordinate: the largest share φ_i (M φ)_i of its kinetic energy
+    /// (shares that sum to 1, coupling included: amplitudes moving against each other do not
+    /// count twice).
     pub dominant: Vec<String>,
+}
+
+impl Modes {
+    /// The periods of the launcher's oscillations [s]: the damped system's oscillating modes
+    /// where it has damping (an overdamped mode has none), else the natural modes'.
+    pub fn periods_s(&self) -> Vec<f64> {
+        if self.damped_modes.is_empty() {
+            return self.frequencies_hz.iter().map(|f| 1.0 / f).collect();
+        }
+        self.damped_modes
+            .iter()
+            .filter(|d| d.kind == "oscillating")
+            .map(|d| 1.0 / d.damped_frequency_hz)
+            .collect()
+    }
+}
+
+/// A mode of the damped system.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DampedMode {
+    /// `oscillating` (a complex pair), `overdamped` (two real roots in one coordinate) or
+    /// `decaying` (a real root alone).
+    pub kind: &'static str,
+    /// The frequency of the oscillation, Im λ / 2π [Hz] (0 when it does not oscillate).
+    pub damped_frequency_hz: f64,
+    /// |λ| / 2π, or √(r1 r2) / 2π for an overdamped pair [Hz] (null for a root alone).
+    pub natural_frequency_hz: Option<f64>,
+    /// ζ (above 1 for an overdamped pair; null for a root alone).
+    pub damping_ratio: Option<f64>,
+    /// The decay rates of its real roots [1/s], slowest first (−Re λ for a pair).
+    pub decay_rates_per_s: Vec<f64>,
+    /// The coordinate holding most of its kinetic energy.
+    pub dominant: String,
 }
 
 /// The linear system in state-space form: ẋ = A x + B u, y = C x + D u, about the static
@@ -164,7 +205,8 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
             });
         }
         frequencies.push(omega2.sqrt() / (2.0 * std::f64::consts::PI));
-        let share = |i: usize| m[(i, i)] * phi[i] * phi[i];
+        let m_phi = &m * &phi;
+        let share = |i: usize| phi[i] * m_phi[i];
         let top = (0..n)
             .max_by(|&a, &b| share(a).total_cmp(&share(b)))
             .unwrap_or(0);
@@ -183,11 +225,10 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
     }
     a.view_mut((n, 0), (n, n)).copy_from(&(-&m_inv * &k));
     a.view_mut((n, n), (n, n)).copy_from(&(-&m_inv * &c));
-    let damped = c.iter().any(|x| *x != 0.0);
-    let damping_ratios = if damped {
-        damping_ratios(&a, &frequencies)
+    let damped_modes = if c.iter().any(|x| *x != 0.0) {
+        damped_modes(&a, &m, &names)
     } else {
-        vec![None; n]
+        vec![]
     };
     let thrust = info.input("thrust");
     let mut b = DMatrix::zeros(2 * n, usize::from(thrust.is_some()));
@@ -273,35 +314,94 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
             .collect(),
         coordinates: names,
         frequencies_hz: frequencies,
-        damping_ratios,
+        damped_modes,
         modes: shapes,
         dominant,
     };
     Ok(Linearisation { modes, state_space })
 }
 
-/// The damping ratio of each undamped mode (by its frequency), from the eigenvalues λ of
-/// the first-order system: ζ = −Re λ / |λ| for the complex pair whose |λ| is nearest 2πf.
-/// An overdamped mode (no complex pair left) gets none.
-fn damping_ratios(a: &DMatrix<f64>, frequencies: &[f64]) -> Vec<Option<f64>> {
-    let mut pairs: Vec<(f64, f64)> = a
+/// The damped system's modes from the first-order system `a` (over the coordinates `names`,
+/// mass matrix `m`).
+fn damped_modes(a: &DMatrix<f64>, m: &DMatrix<f64>, names: &[String]) -> Vec<DampedMode> {
+    use nalgebra::Complex;
+    let n = names.len();
+    let roots: Vec<Complex<f64>> = a
         .complex_eigenvalues()
         .iter()
-        .filter(|l| l.im > 0.0)
-        .map(|l| (l.norm(), -l.re / l.norm()))
-        .collect();
-    frequencies
-        .iter()
-        .map(|f| {
-            let omega = 2.0 * std::f64::consts::PI * f;
-            let best = (0..pairs.len()).min_by(|&x, &y| {
-                (pairs[x].0 - omega)
-                    .abs()
-                    .total_cmp(&(pairs[y].0 - omega).abs())
-            })?;
-            Some(pairs.swap_remove(best).1)
+        .filter(|l| l.im >= -1e-9 * l.norm())
+        .map(|&l| {
+            if l.im.abs() <= 1e-9 * l.norm() {
+                Complex::new(l.re, 0.0)
+            } else {
+                l
+            }
         })
-        .collect()
+        .collect();
+    let ac = a.map(|x| Complex::new(x, 0.0));
+    let mc = m.map(|x| Complex::new(x, 0.0));
+    // The coordinate holding most of a root's kinetic energy: its eigenvector (by inverse
+    // iteration just off the root), shares Re(x̄_i (M x)_i).
+    let dominant = |l: Complex<f64>| -> String {
+        let off = 1e-9 * l.norm().max(1.0);
+        let lu = (&ac - DMatrix::identity(2 * n, 2 * n) * (l + Complex::new(off, off))).lu();
+        let mut v = DVector::from_element(2 * n, Complex::new(1.0, 0.0));
+        for _ in 0..3 {
+            let Some(w) = lu.solve(&v) else { break };
+            v = w.unscale(w.norm());
+        }
+        let x = v.rows(0, n).into_owned();
+        let mx = &mc * &x;
+        let share = |i: usize| (x[i].conj() * mx[i]).re;
+        let top = (0..n)
+            .max_by(|&p, &q| share(p).total_cmp(&share(q)))
+            .unwrap_or(0);
+        names[top].clone()
+    };
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let mut out = vec![];
+    let mut real: Vec<(f64, String)> = vec![];
+    for &l in &roots {
+        if l.im != 0.0 {
+            out.push(DampedMode {
+                kind: "oscillating",
+                damped_frequency_hz: l.im / two_pi,
+                natural_frequency_hz: Some(l.norm() / two_pi),
+                damping_ratio: Some(-l.re / l.norm()),
+                decay_rates_per_s: vec![-l.re],
+                dominant: dominant(l),
+            });
+        } else {
+            real.push((-l.re, dominant(l)));
+        }
+    }
+    out.sort_by(|x, y| x.damped_frequency_hz.total_cmp(&y.damped_frequency_hz));
+    // Real roots in the same coordinate pair up, slowest first.
+    real.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut decaying = vec![];
+    while let Some((r1, key)) = (!real.is_empty()).then(|| real.remove(0)) {
+        let partner = real.iter().position(|(_, k)| *k == key);
+        decaying.push(match partner.map(|p| real.remove(p)) {
+            Some((r2, _)) => DampedMode {
+                kind: "overdamped",
+                damped_frequency_hz: 0.0,
+                natural_frequency_hz: Some((r1 * r2).sqrt() / two_pi),
+                damping_ratio: Some((r1 + r2) / (2.0 * (r1 * r2).sqrt())),
+                decay_rates_per_s: vec![r1, r2],
+                dominant: key,
+            },
+            None => DampedMode {
+                kind: "decaying",
+                damped_frequency_hz: 0.0,
+                natural_frequency_hz: None,
+                damping_ratio: None,
+                decay_rates_per_s: vec![r1],
+                dominant: key,
+            },
+        });
+    }
+    out.extend(decaying);
+    out
 }
 
 /// Linearise a case's launcher with a model, the rocket held at `at_travel` (default 0).
