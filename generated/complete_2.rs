@@ -67,6 +67,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((9.0, 10.5)),
         },
         ParameterInfo {
             key: "chassis_mass",
@@ -77,6 +78,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1000.0, 100000.0)),
         },
         ParameterInfo {
             key: "stabilizer_mass",
@@ -87,6 +89,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((10.0, 5000.0)),
         },
         ParameterInfo {
             key: "turret_mass",
@@ -97,6 +100,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100.0, 50000.0)),
         },
         ParameterInfo {
             key: "carriage_mass",
@@ -107,6 +111,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((50.0, 20000.0)),
         },
         ParameterInfo {
             key: "ramp_mass_per_length",
@@ -117,6 +122,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((5.0, 5000.0)),
         },
         ParameterInfo {
             key: "rocket_mass",
@@ -127,6 +133,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1.0, 10000.0)),
         },
         ParameterInfo {
             key: "ground_stiffness",
@@ -137,6 +144,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100000.0, 10000000000.0)),
         },
         ParameterInfo {
             key: "girder_stiffness",
@@ -147,6 +155,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100000.0, 100000000000.0)),
         },
         ParameterInfo {
             key: "girder_arm",
@@ -157,6 +166,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.05, 10.0)),
         },
         ParameterInfo {
             key: "ramp_modulus",
@@ -167,6 +177,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1000000000.0, 500000000000.0)),
         },
         ParameterInfo {
             key: "ramp_area_moment",
@@ -177,6 +188,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.0000001, 0.1)),
         },
         ParameterInfo {
             key: "ramp_section_modulus",
@@ -187,6 +199,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.000001, 1.0)),
         },
         ParameterInfo {
             key: "friction",
@@ -197,6 +210,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.0, 1.0)),
         },
         ParameterInfo {
             key: "elevation_deg",
@@ -207,6 +221,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::Exclusive(90.0),
+            plausible: Some((2.0, 89.0)),
         },
         ParameterInfo {
             key: "pivot_x",
@@ -217,6 +232,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-20.0, 20.0)),
         },
         ParameterInfo {
             key: "pivot_z",
@@ -227,6 +243,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "turret_x",
@@ -237,6 +254,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-20.0, 20.0)),
         },
         ParameterInfo {
             key: "turret_z",
@@ -247,6 +265,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "carriage_z",
@@ -257,6 +276,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "support_a",
@@ -267,6 +287,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.2, 20.0)),
         },
         ParameterInfo {
             key: "support_d",
@@ -277,6 +298,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.2, 20.0)),
         },
         ParameterInfo {
             key: "cm_height",
@@ -287,6 +309,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.1, 10.0)),
         },
         ParameterInfo {
             key: "ramp_support",
@@ -297,6 +320,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::Key("ramp_length"),
+            plausible: Some((0.1, 40.0)),
         },
         ParameterInfo {
             key: "ramp_length",
@@ -307,6 +331,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.5, 40.0)),
         },
         ParameterInfo {
             key: "chassis_pitch_inertia",
@@ -317,6 +342,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "ground_damping",
@@ -327,6 +353,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "girder_damping",
@@ -337,6 +364,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "ramp_damping",
@@ -347,6 +375,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "riding_mass",
@@ -357,6 +386,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
     ],
     inputs: &[

@@ -57,6 +57,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((9.0, 10.5)),
         },
         ParameterInfo {
             key: "chassis_mass",
@@ -67,6 +68,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1000.0, 100000.0)),
         },
         ParameterInfo {
             key: "stabilizer_mass",
@@ -77,6 +79,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((10.0, 5000.0)),
         },
         ParameterInfo {
             key: "turret_mass",
@@ -87,6 +90,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100.0, 50000.0)),
         },
         ParameterInfo {
             key: "carriage_mass",
@@ -97,6 +101,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((50.0, 20000.0)),
         },
         ParameterInfo {
             key: "ramp_mass_per_length",
@@ -107,6 +112,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((5.0, 5000.0)),
         },
         ParameterInfo {
             key: "ground_stiffness",
@@ -117,6 +123,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100000.0, 10000000000.0)),
         },
         ParameterInfo {
             key: "girder_stiffness",
@@ -127,6 +134,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100000.0, 100000000000.0)),
         },
         ParameterInfo {
             key: "girder_arm",
@@ -137,6 +145,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.05, 10.0)),
         },
         ParameterInfo {
             key: "ramp_modulus",
@@ -147,6 +156,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1000000000.0, 500000000000.0)),
         },
         ParameterInfo {
             key: "ramp_area_moment",
@@ -157,6 +167,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.0000001, 0.1)),
         },
         ParameterInfo {
             key: "ramp_section_modulus",
@@ -167,6 +178,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.000001, 1.0)),
         },
         ParameterInfo {
             key: "elevation_deg",
@@ -177,6 +189,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::Exclusive(90.0),
+            plausible: Some((2.0, 89.0)),
         },
         ParameterInfo {
             key: "pivot_x",
@@ -187,6 +200,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-20.0, 20.0)),
         },
         ParameterInfo {
             key: "pivot_z",
@@ -197,6 +211,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "turret_x",
@@ -207,6 +222,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-20.0, 20.0)),
         },
         ParameterInfo {
             key: "turret_z",
@@ -217,6 +233,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "carriage_z",
@@ -227,6 +244,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "support_a",
@@ -237,6 +255,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.2, 20.0)),
         },
         ParameterInfo {
             key: "support_d",
@@ -247,6 +266,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.2, 20.0)),
         },
         ParameterInfo {
             key: "cm_height",
@@ -257,6 +277,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.1, 10.0)),
         },
         ParameterInfo {
             key: "ramp_support",
@@ -267,6 +288,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::Key("ramp_length"),
+            plausible: Some((0.1, 40.0)),
         },
         ParameterInfo {
             key: "ramp_length",
@@ -277,6 +299,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.5, 40.0)),
         },
         ParameterInfo {
             key: "chassis_pitch_inertia",
@@ -287,6 +310,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "ground_damping",
@@ -297,6 +321,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "girder_damping",
@@ -307,6 +332,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "ramp_damping",
@@ -317,6 +343,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "riding_mass",
@@ -327,6 +354,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
     ],
     inputs: &[

@@ -77,6 +77,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((9.0, 10.5)),
         },
         ParameterInfo {
             key: "chassis_mass",
@@ -87,6 +88,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1000.0, 100000.0)),
         },
         ParameterInfo {
             key: "stabilizer_mass",
@@ -97,6 +99,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((10.0, 5000.0)),
         },
         ParameterInfo {
             key: "turret_mass",
@@ -107,6 +110,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100.0, 50000.0)),
         },
         ParameterInfo {
             key: "carriage_mass",
@@ -117,6 +121,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((50.0, 20000.0)),
         },
         ParameterInfo {
             key: "ramp_mass_per_length",
@@ -127,6 +132,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((5.0, 5000.0)),
         },
         ParameterInfo {
             key: "ground_stiffness",
@@ -137,6 +143,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100000.0, 10000000000.0)),
         },
         ParameterInfo {
             key: "girder_stiffness",
@@ -147,6 +154,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100000.0, 100000000000.0)),
         },
         ParameterInfo {
             key: "girder_arm",
@@ -157,6 +165,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.05, 10.0)),
         },
         ParameterInfo {
             key: "ramp_modulus",
@@ -167,6 +176,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1000000000.0, 500000000000.0)),
         },
         ParameterInfo {
             key: "ramp_area_moment",
@@ -177,6 +187,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.0000001, 0.1)),
         },
         ParameterInfo {
             key: "ramp_section_modulus",
@@ -187,6 +198,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.000001, 1.0)),
         },
         ParameterInfo {
             key: "elevation_deg",
@@ -197,6 +209,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::Exclusive(90.0),
+            plausible: Some((2.0, 89.0)),
         },
         ParameterInfo {
             key: "pivot_x",
@@ -207,6 +220,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-20.0, 20.0)),
         },
         ParameterInfo {
             key: "pivot_z",
@@ -217,6 +231,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "turret_x",
@@ -227,6 +242,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-20.0, 20.0)),
         },
         ParameterInfo {
             key: "turret_z",
@@ -237,6 +253,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "carriage_z",
@@ -247,6 +264,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "support_a",
@@ -257,6 +275,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.2, 20.0)),
         },
         ParameterInfo {
             key: "support_d",
@@ -267,6 +286,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.2, 20.0)),
         },
         ParameterInfo {
             key: "cm_height",
@@ -277,6 +297,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.1, 10.0)),
         },
         ParameterInfo {
             key: "ramp_support",
@@ -287,6 +308,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::Key("ramp_length"),
+            plausible: Some((0.1, 40.0)),
         },
         ParameterInfo {
             key: "ramp_length",
@@ -297,6 +319,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.5, 40.0)),
         },
         ParameterInfo {
             key: "chassis_pitch_inertia",
@@ -307,6 +330,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "ground_damping",
@@ -317,6 +341,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "girder_damping",
@@ -327,6 +352,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "ramp_damping",
@@ -337,6 +363,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "riding_mass",
@@ -347,6 +374,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
     ],
     inputs: &[

@@ -82,6 +82,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((9.0, 10.5)),
         },
         ParameterInfo {
             key: "chassis_mass",
@@ -92,6 +93,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1000.0, 100000.0)),
         },
         ParameterInfo {
             key: "stabilizer_mass",
@@ -102,6 +104,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((10.0, 5000.0)),
         },
         ParameterInfo {
             key: "turret_mass",
@@ -112,6 +115,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100.0, 50000.0)),
         },
         ParameterInfo {
             key: "carriage_mass",
@@ -122,6 +126,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((50.0, 20000.0)),
         },
         ParameterInfo {
             key: "ramp_mass_per_length",
@@ -132,6 +137,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((5.0, 5000.0)),
         },
         ParameterInfo {
             key: "ground_stiffness",
@@ -142,6 +148,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100000.0, 10000000000.0)),
         },
         ParameterInfo {
             key: "girder_stiffness",
@@ -152,6 +159,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100000.0, 100000000000.0)),
         },
         ParameterInfo {
             key: "girder_arm",
@@ -162,6 +170,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.05, 10.0)),
         },
         ParameterInfo {
             key: "ramp_modulus",
@@ -172,6 +181,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1000000000.0, 500000000000.0)),
         },
         ParameterInfo {
             key: "ramp_area_moment",
@@ -182,6 +192,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.0000001, 0.1)),
         },
         ParameterInfo {
             key: "ramp_section_modulus",
@@ -192,6 +203,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.000001, 1.0)),
         },
         ParameterInfo {
             key: "elevation_deg",
@@ -202,6 +214,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::Exclusive(90.0),
+            plausible: Some((2.0, 89.0)),
         },
         ParameterInfo {
             key: "pivot_x",
@@ -212,6 +225,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-20.0, 20.0)),
         },
         ParameterInfo {
             key: "pivot_z",
@@ -222,6 +236,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "turret_x",
@@ -232,6 +247,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-20.0, 20.0)),
         },
         ParameterInfo {
             key: "turret_z",
@@ -242,6 +258,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "carriage_z",
@@ -252,6 +269,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "support_a",
@@ -262,6 +280,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.2, 20.0)),
         },
         ParameterInfo {
             key: "support_d",
@@ -272,6 +291,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.2, 20.0)),
         },
         ParameterInfo {
             key: "cm_height",
@@ -282,6 +302,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.1, 10.0)),
         },
         ParameterInfo {
             key: "ramp_support",
@@ -292,6 +313,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::Key("ramp_length"),
+            plausible: Some((0.1, 40.0)),
         },
         ParameterInfo {
             key: "ramp_length",
@@ -302,6 +324,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.5, 40.0)),
         },
         ParameterInfo {
             key: "chassis_pitch_inertia",
@@ -312,6 +335,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "ground_damping",
@@ -322,6 +346,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "girder_damping",
@@ -332,6 +357,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "ramp_damping",
@@ -342,6 +368,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
         ParameterInfo {
             key: "riding_mass",
@@ -352,6 +379,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
     ],
     inputs: &[

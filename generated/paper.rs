@@ -62,6 +62,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((9.0, 10.5)),
         },
         ParameterInfo {
             key: "chassis_mass",
@@ -72,6 +73,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1000.0, 100000.0)),
         },
         ParameterInfo {
             key: "stabilizer_mass",
@@ -82,6 +84,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((10.0, 5000.0)),
         },
         ParameterInfo {
             key: "turret_mass",
@@ -92,6 +95,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100.0, 50000.0)),
         },
         ParameterInfo {
             key: "carriage_mass",
@@ -102,6 +106,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((50.0, 20000.0)),
         },
         ParameterInfo {
             key: "ramp_mass_per_length",
@@ -112,6 +117,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((5.0, 5000.0)),
         },
         ParameterInfo {
             key: "rocket_mass",
@@ -122,6 +128,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1.0, 10000.0)),
         },
         ParameterInfo {
             key: "ground_stiffness",
@@ -132,6 +139,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100000.0, 10000000000.0)),
         },
         ParameterInfo {
             key: "girder_stiffness",
@@ -142,6 +150,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((100000.0, 100000000000.0)),
         },
         ParameterInfo {
             key: "girder_arm",
@@ -152,6 +161,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.05, 10.0)),
         },
         ParameterInfo {
             key: "ramp_modulus",
@@ -162,6 +172,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((1000000000.0, 500000000000.0)),
         },
         ParameterInfo {
             key: "ramp_area_moment",
@@ -172,6 +183,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.0000001, 0.1)),
         },
         ParameterInfo {
             key: "ramp_section_modulus",
@@ -182,6 +194,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.000001, 1.0)),
         },
         ParameterInfo {
             key: "friction",
@@ -192,6 +205,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Inclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.0, 1.0)),
         },
         ParameterInfo {
             key: "elevation_deg",
@@ -202,6 +216,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::Exclusive(90.0),
+            plausible: Some((2.0, 89.0)),
         },
         ParameterInfo {
             key: "pivot_x",
@@ -212,6 +227,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-20.0, 20.0)),
         },
         ParameterInfo {
             key: "pivot_z",
@@ -222,6 +238,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "turret_x",
@@ -232,6 +249,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-20.0, 20.0)),
         },
         ParameterInfo {
             key: "turret_z",
@@ -242,6 +260,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "carriage_z",
@@ -252,6 +271,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::None,
             max: Bound::None,
+            plausible: Some((-5.0, 10.0)),
         },
         ParameterInfo {
             key: "support_a",
@@ -262,6 +282,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.2, 20.0)),
         },
         ParameterInfo {
             key: "support_d",
@@ -272,6 +293,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.2, 20.0)),
         },
         ParameterInfo {
             key: "cm_height",
@@ -282,6 +304,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.1, 10.0)),
         },
         ParameterInfo {
             key: "ramp_support",
@@ -292,6 +315,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::Key("ramp_length"),
+            plausible: Some((0.1, 40.0)),
         },
         ParameterInfo {
             key: "ramp_length",
@@ -302,6 +326,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: Some((0.5, 40.0)),
         },
         ParameterInfo {
             key: "ramp_rotary_inertia",
@@ -312,6 +337,7 @@ pub static INFO: ModelInfo = ModelInfo {
             assumed: false,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: None,
         },
     ],
     inputs: &[

@@ -144,6 +144,44 @@ fn every_model_simulates_and_a_quantity_it_lacks_is_null() {
     );
 }
 
+/// Unit mistakes run, but are warned of: a rocket mass in tonnes, an elevation in radians, an
+/// allowable deflection in millimetres each name their key and the plausible range, on the
+/// standard error and in the summary's warnings; the reference values draw no warning.
+#[test]
+fn values_far_outside_a_real_launchers_range_are_warned_of() {
+    let o = launcher(&[
+        "simulate",
+        "--set",
+        "rocket_mass=0.274",
+        "--set",
+        "elevation_deg=0.785",
+        "--set",
+        "allowable_tip_deflection=6",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let warnings: Vec<String> = serde_json::from_value(json(&o)["warnings"].clone()).unwrap();
+    for (key, range) in [
+        ("rocket_mass = 0.274 kg", "1 to 10000 kg"),
+        ("elevation_deg = 0.785 deg", "2 to 89 deg"),
+        ("allowable_tip_deflection = 6.0 m", "1e-4 to 0.5 m"),
+    ] {
+        let line = format!("{key} lies outside the range of a real launcher, {range}");
+        assert!(
+            warnings.iter().any(|w| w.starts_with(&line)),
+            "{line}: {warnings:?}"
+        );
+        assert!(
+            stderr(&o).contains(&format!("warning: {line}")),
+            "{}",
+            stderr(&o)
+        );
+    }
+    let plain = launcher(&["simulate", "--set", "rocket_mass=450", "--json"]);
+    assert!(!stderr(&plain).contains("warning"), "{}", stderr(&plain));
+    assert_eq!(json(&plain)["warnings"], serde_json::json!([]));
+}
+
 #[test]
 fn out_writes_series_summary_and_the_case() {
     let dir = temp_dir("out");

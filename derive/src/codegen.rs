@@ -355,9 +355,16 @@ fn info(model: &Model, listing_file: &str) -> TokenStream {
         };
         let assumed = p.assumed;
         let (min, max) = (bound(&p.min), bound(&p.max));
+        let plausible = match p.plausible {
+            Some((lo, hi)) => {
+                let (lo, hi) = (float(lo), float(hi));
+                quote!(Some((#lo, #hi)))
+            }
+            None => quote!(None),
+        };
         quote!(ParameterInfo {
             key: #key, symbol: #symbol, description: #description, unit: #unit,
-            default: #default, assumed: #assumed, min: #min, max: #max,
+            default: #default, assumed: #assumed, min: #min, max: #max, plausible: #plausible,
         })
     });
     let inputs = model.inputs.iter().map(|u| {

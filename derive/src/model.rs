@@ -71,6 +71,8 @@ pub struct Parameter {
     pub min: Bound,
     /// Upper bound of the admissible range.
     pub max: Bound,
+    /// The range a real launcher's value lies in (values far outside are warned of).
+    pub plausible: Option<(f64, f64)>,
 }
 
 /// A shorthand symbol standing for an expression of parameters (a weight `G1 = m1 g`).
@@ -377,6 +379,7 @@ impl Model {
             assumed: spec.assumed,
             min: spec.min,
             max: spec.max,
+            plausible: spec.plausible,
         });
         Atom::var(symbol)
     }
@@ -800,6 +803,9 @@ pub struct ParameterSpec {
     pub min: Bound,
     /// Upper bound.
     pub max: Bound,
+    /// The range a real launcher's value lies in: a value given far outside it is most likely
+    /// in another unit (tonnes for kilograms, radians for degrees), and is warned of.
+    pub plausible: Option<(f64, f64)>,
 }
 
 impl ParameterSpec {
@@ -822,7 +828,13 @@ impl ParameterSpec {
             assumed: true,
             min: Bound::Exclusive(0.0),
             max: Bound::None,
+            plausible: None,
         }
+    }
+    /// The same with the range a real launcher's value lies in.
+    pub fn plausible(mut self, low: f64, high: f64) -> Self {
+        self.plausible = Some((low, high));
+        self
     }
     /// The same with another lower bound.
     pub fn at_least(mut self, min: f64) -> Self {

@@ -17,6 +17,7 @@ pub static CASE_KEYS: &[ParameterInfo] = &[
         assumed: false,
         min: Bound::Exclusive(0.0),
         max: Bound::None,
+        plausible: Some((1.0, 16.0)),
     },
     ParameterInfo {
         key: "allowable_tip_deflection",
@@ -27,6 +28,7 @@ pub static CASE_KEYS: &[ParameterInfo] = &[
         assumed: true,
         min: Bound::Exclusive(0.0),
         max: Bound::None,
+        plausible: Some((1e-4, 0.5)),
     },
     ParameterInfo {
         key: "ramp_allowable_stress",
@@ -37,6 +39,7 @@ pub static CASE_KEYS: &[ParameterInfo] = &[
         assumed: true,
         min: Bound::Exclusive(0.0),
         max: Bound::None,
+        plausible: Some((1e7, 2e9)),
     },
     ParameterInfo {
         key: "thrust_scale",
@@ -47,6 +50,7 @@ pub static CASE_KEYS: &[ParameterInfo] = &[
         assumed: false,
         min: Bound::Exclusive(0.0),
         max: Bound::None,
+        plausible: Some((0.2, 5.0)),
     },
 ];
 

@@ -39,6 +39,8 @@ pub struct Resolved {
     pub unused: Vec<String>,
     /// Keys the user set that this case does not use, each with why.
     pub ignored: Vec<String>,
+    /// Values the user set far outside the range a real launcher's lies in, each with why.
+    pub implausible: Vec<String>,
 }
 
 impl Resolved {
@@ -251,6 +253,21 @@ impl Values {
             .filter(|k| model.parameter(k).is_none() && !CASE_KEYS.iter().any(|c| c.key == *k))
             .map(String::from)
             .collect();
+        let given_values = model
+            .parameters
+            .iter()
+            .zip(&parameters)
+            .zip(&given)
+            .filter(|(_, &g)| g)
+            .map(|((p, &v), _)| (p, v))
+            .chain(
+                CASE_KEYS
+                    .iter()
+                    .filter_map(|c| self.get(c.key).map(|v| (c, v))),
+            );
+        let implausible = given_values
+            .filter_map(|(p, v)| implausibility(p, v))
+            .collect();
         Ok(Resolved {
             model,
             parameters,
@@ -261,6 +278,7 @@ impl Values {
             thrust_scale: case("thrust_scale")?,
             unused,
             ignored,
+            implausible,
         })
     }
 
@@ -385,12 +403,40 @@ pub fn check(
     Ok(())
 }
 
-/// A note for stderr on keys set but not used by a model.
+/// Why a value given for a key is implausible, if it lies outside the key's plausible range.
+fn implausibility(info: &ParameterInfo, v: f64) -> Option<String> {
+    let (lo, hi) = info.plausible?;
+    if (lo..=hi).contains(&v) {
+        return None;
+    }
+    let unit = if info.unit == "-" {
+        String::new()
+    } else {
+        format!(" {}", info.unit)
+    };
+    let bound = |x: f64| {
+        if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+            format!("{x}")
+        } else {
+            format!("{x:e}")
+        }
+    };
+    Some(format!(
+        "{} = {}{unit} lies outside the range of a real launcher, {} to {}{unit}: is it in another unit?",
+        info.key,
+        number(v),
+        bound(lo),
+        bound(hi)
+    ))
+}
+
+/// A note for stderr on keys set but not used by a model, and on implausible values.
 pub fn unused_note(resolved: &Resolved) -> Option<String> {
     let mut lines: Vec<String> = resolved
-        .ignored
+        .implausible
         .iter()
-        .map(|why| format!("note: {why}"))
+        .map(|why| format!("warning: {why}"))
+        .chain(resolved.ignored.iter().map(|why| format!("note: {why}")))
         .collect();
     if !resolved.unused.is_empty() {
         let parts: Vec<String> = resolved

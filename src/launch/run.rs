@@ -148,7 +148,7 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
             .iter()
             .map(|s| (s.name.clone(), rest_outputs[s.output]))
             .collect();
-        let mut warnings = vec![];
+        let mut warnings = r.implausible.clone();
         if let Some(reason) = implausibility::<N, M>(&r.parameters, &q0, &compressions) {
             if settings.allow_implausible {
                 warnings.push(reason);

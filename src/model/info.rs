@@ -54,6 +54,9 @@ pub struct ParameterInfo {
     pub min: Bound,
     /// Upper bound.
     pub max: Bound,
+    /// The range a real launcher's value lies in: a value given far outside it is most likely
+    /// in another unit, and is warned of.
+    pub plausible: Option<(f64, f64)>,
 }
 
 /// A time-varying input of a model.

@@ -255,6 +255,7 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             9.81,
             "gravitational acceleration",
         )
+        .plausible(9.0, 10.5)
         .stated(),
         p(
             "chassis_mass",
@@ -263,7 +264,8 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             "kg",
             16000.0,
             "bottom construction: chassis, cab, driving aggregates (G1/g)",
-        ),
+        )
+        .plausible(1000.0, 100000.0),
         p(
             "stabilizer_mass",
             "m6",
@@ -271,7 +273,8 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             "kg",
             400.0,
             "each stabilizer A and D (G6/g)",
-        ),
+        )
+        .plausible(10.0, 5000.0),
         p(
             "turret_mass",
             "m2",
@@ -279,7 +282,8 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             "kg",
             3000.0,
             "top construction: bearing, elevating and revolving gear (G2/g)",
-        ),
+        )
+        .plausible(100.0, 50000.0),
         p(
             "carriage_mass",
             "m3",
@@ -287,7 +291,8 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             "kg",
             1500.0,
             "carriage (G3/g)",
-        ),
+        )
+        .plausible(50.0, 20000.0),
         p(
             "ramp_mass_per_length",
             "rhoA",
@@ -295,8 +300,10 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             "kg/m",
             200.0,
             "launch ramp, mass per length (q4/g)",
-        ),
-        p("rocket_mass", "m5", "m_5", "kg", 274.0, "rocket (G5/g)").stated(),
+        )
+        .plausible(5.0, 5000.0),
+        p("rocket_mass", "m5", "m_5", "kg", 274.0, "rocket (G5/g)")
+        .plausible(1.0, 10000.0).stated(),
         p(
             "ground_stiffness",
             "c",
@@ -304,7 +311,8 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             "N/m",
             2.0e7,
             "ground stiffness under each support",
-        ),
+        )
+        .plausible(100000.0, 10000000000.0),
         p(
             "girder_stiffness",
             "cs",
@@ -312,8 +320,10 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             "N/m",
             5.0e7,
             "chassis-stabilizer girder connection",
-        ),
-        p("girder_arm", "l5", "l_5", "m", 1.2, "girder arm"),
+        )
+        .plausible(100000.0, 100000000000.0),
+        p("girder_arm", "l5", "l_5", "m", 1.2, "girder arm")
+        .plausible(0.05, 10.0),
         p(
             "ramp_modulus",
             "E",
@@ -321,7 +331,8 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             "Pa",
             2.1e11,
             "ramp elasticity modulus",
-        ),
+        )
+        .plausible(1000000000.0, 500000000000.0),
         p(
             "ramp_area_moment",
             "Iy",
@@ -329,7 +340,8 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             "m^4",
             1.2e-4,
             "ramp area moment of inertia",
-        ),
+        )
+        .plausible(1e-07, 0.1),
         p(
             "ramp_section_modulus",
             "Wr",
@@ -337,7 +349,8 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             "m^3",
             8.0e-4,
             "section modulus of the ramp in bending, I/(h/2): the bending stress is M/W (assumed: a box 0.3 m high)",
-        ),
+        )
+        .plausible(1e-06, 1.0),
         p(
             "friction",
             "mu",
@@ -346,6 +359,7 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             0.05,
             "rocket-ramp friction coefficient",
         )
+        .plausible(0.0, 1.0)
         .at_least(0.0),
         p(
             "elevation_deg",
@@ -355,6 +369,7 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             45.0,
             "elevation angle of the ramp",
         )
+        .plausible(2.0, 89.0)
         .below(Bound::Exclusive(90.0))
         .stated(),
         p(
@@ -365,8 +380,10 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             -0.2,
             "pivot P offset from C along x",
         )
+        .plausible(-20.0, 20.0)
         .any(),
-        p("pivot_z", "l7", "l_7", "m", 1.5, "pivot P height above C").any(),
+        p("pivot_z", "l7", "l_7", "m", 1.5, "pivot P height above C")
+        .plausible(-5.0, 10.0).any(),
         p(
             "turret_x",
             "l2",
@@ -375,12 +392,18 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             -0.5,
             "top construction E and carriage L offset from C along x",
         )
+        .plausible(-20.0, 20.0)
         .any(),
-        p("turret_z", "l11", "l_{11}", "m", 0.7, "E height above C").any(),
-        p("carriage_z", "l8", "l_8", "m", 1.1, "L height above C").any(),
-        p("support_a", "l3", "l_3", "m", 2.8, "C to support A"),
-        p("support_d", "l4", "l_4", "m", 2.4, "C to support D"),
-        p("cm_height", "l6", "l_6", "m", 1.2, "C above the ground"),
+        p("turret_z", "l11", "l_{11}", "m", 0.7, "E height above C")
+        .plausible(-5.0, 10.0).any(),
+        p("carriage_z", "l8", "l_8", "m", 1.1, "L height above C")
+        .plausible(-5.0, 10.0).any(),
+        p("support_a", "l3", "l_3", "m", 2.8, "C to support A")
+        .plausible(0.2, 20.0),
+        p("support_d", "l4", "l_4", "m", 2.4, "C to support D")
+        .plausible(0.2, 20.0),
+        p("cm_height", "l6", "l_6", "m", 1.2, "C above the ground")
+        .plausible(0.1, 10.0),
         p(
             "ramp_support",
             "l9",
@@ -389,8 +412,10 @@ pub fn reference_parameters() -> Vec<ParameterSpec> {
             2.5,
             "pivot to the elevating cylinder, along the ramp",
         )
+        .plausible(0.1, 40.0)
         .below(Bound::Key("ramp_length".into())),
-        p("ramp_length", "l10", "l_{10}", "m", 6.3, "ramp length").stated(),
+        p("ramp_length", "l10", "l_{10}", "m", 6.3, "ramp length")
+        .plausible(0.5, 40.0).stated(),
     ]
 }
 
