@@ -348,7 +348,7 @@ fn natural_frequencies_match_an_independent_linearisation() {
 
 #[test]
 fn the_reference_launchers_frequencies_at_rest() {
-    // Pinned against the independent linearisation above; the values the README quotes.
+    // Pinned against the independent linearisation above; the values docs/results.md quotes.
     let case = Case::reference();
     let f = |name| linearise(&case, registry::info(name).unwrap(), None).unwrap();
     let paper = f("paper").modes.frequencies_hz;
@@ -356,7 +356,7 @@ fn the_reference_launchers_frequencies_at_rest() {
     for (got, want) in paper.iter().zip(want) {
         assert!(
             (got - want).abs() < 1e-4,
-            "paper: {got} Hz, README says {want}"
+            "paper: {got} Hz, docs/results.md says {want}"
         );
     }
     let complete_4 = f("complete_4").modes;
