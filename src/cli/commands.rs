@@ -115,7 +115,7 @@ pub(super) fn write_case(
 /// Write a launch's files into a folder.
 fn write_launch(dir: &OutputDir, launch: &Launch, plot: bool) -> Result<Vec<String>, Error> {
     let mut written = vec![];
-    let json = serde_json::to_string_pretty(&launch.summary).expect("a summary serialises");
+    let json = launcher::output::json::pretty(&launch.summary);
     dir.write("summary.json", json.as_bytes())?;
     dir.write("summary.txt", summary_text(&launch.summary).as_bytes())?;
     dir.write("series.csv", series_csv(&launch.series)?.as_bytes())?;
@@ -181,7 +181,7 @@ pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
         write_launch(dir, &launch, a.plot)?;
     }
     if a.json {
-        let json = serde_json::to_string_pretty(&launch.summary).expect("a summary serialises");
+        let json = launcher::output::json::pretty(&launch.summary);
         print(&format!("{json}\n"))?;
     } else {
         print(&summary_text(&launch.summary))?;
@@ -299,10 +299,7 @@ pub fn eval_command(a: EvalArgs) -> Result<ExitCode, Error> {
         "outputs": outputs,
     });
     let _ = a.json;
-    print(&format!(
-        "{}\n",
-        serde_json::to_string_pretty(&out).expect("serialises")
-    ))?;
+    print(&format!("{}\n", launcher::output::json::pretty(&out)))?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -589,7 +586,7 @@ pub fn modes_command(a: ModesArgs) -> Result<ExitCode, Error> {
     if let Some(dir) = &dir {
         write_case(dir, &case, &a.case, model, &modes_run(&a))?;
         dir.write("modes.json", json.as_bytes())?;
-        let ss = serde_json::to_string_pretty(&lin.state_space).expect("serialises");
+        let ss = launcher::output::json::pretty(&lin.state_space);
         dir.write("state_space.json", ss.as_bytes())?;
         write_state_space(dir, &lin.state_space)?;
         dir.write("modes.txt", modes_text(&lin, model).as_bytes())?;

@@ -101,10 +101,7 @@ pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
                 "quiet_intervals_s": quiet_intervals(&points),
                 "best_interval_s": best(&points),
             });
-            print(&format!(
-                "{}\n",
-                serde_json::to_string_pretty(&json).expect("serialises")
-            ))?;
+            print(&format!("{}\n", launcher::output::json::pretty(&json)))?;
         } else {
             print(&text)?;
         }
@@ -147,7 +144,7 @@ pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
         None => End::After(spacing),
     };
     let s = salvo(&case, model, &settings, &rockets, end)?;
-    let json = serde_json::to_string_pretty(&s).expect("serialises");
+    let json = launcher::output::json::pretty(&s);
     let text = salvo_text(&s);
     if let Some(dir) = &dir {
         write_case(dir, &case, &a.case, model, &a.solver.run_options())?;

@@ -150,12 +150,7 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
             None => None,
         };
         let run = json!({ "description": description, "design_point": design });
-        dir.write(
-            "run.json",
-            serde_json::to_string_pretty(&run)
-                .expect("serialises")
-                .as_bytes(),
-        )?;
+        dir.write("run.json", launcher::output::json::pretty(&run).as_bytes())?;
         (dir, design)
     };
     let layout = Layout {
@@ -250,7 +245,7 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
     let text = read_text(&path)?;
     let tally = layout.tally(&text, (a.n / 200).max(1))?;
     let summary = summary(a.n, model.name, &sampler, design.as_ref(), &layout, &tally);
-    let summary_json = serde_json::to_string_pretty(&summary).expect("serialises");
+    let summary_json = launcher::output::json::pretty(&summary);
     let text_summary = summary_text(&summary, &layout, &tally, design.as_ref());
     dir.write("summary.json", summary_json.as_bytes())?;
     dir.write("summary.txt", text_summary.as_bytes())?;
@@ -319,7 +314,7 @@ pub fn limit_command(a: LimitArgs) -> Result<ExitCode, Error> {
     };
     let limit = search.run(1e-9)?;
     let unit = describe(&key).map_or("", |d| d.unit);
-    let json = serde_json::to_string_pretty(&limit).expect("serialises");
+    let json = launcher::output::json::pretty(&limit);
     let mut text = format!(
         "{key} in [{}, {}] {unit}, criterion `{}` (margin: {} [{}])\n",
         range.0, range.1, criterion.key, criterion.margin_label, criterion.unit

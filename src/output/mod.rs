@@ -2,6 +2,7 @@
 
 pub mod figures;
 pub mod files;
+pub mod json;
 pub mod modes;
 pub mod montecarlo;
 pub mod plots;

@@ -19,7 +19,7 @@ pub fn modes_json(lin: &Linearisation, scan: Option<&[(f64, Vec<f64>)]>) -> Stri
             .map(|(x, f)| serde_json::json!({ "xi2_m": x, "frequencies_hz": f }))
             .collect::<Vec<_>>());
     }
-    serde_json::to_string_pretty(&json).expect("serialises")
+    crate::output::json::pretty(&json)
 }
 
 /// The modes in words: a line per undamped mode with its frequency and dominant coordinate,

@@ -54,7 +54,7 @@ pub fn json(s: &Sensitivities) -> String {
         launch_evaluations: s.launch_evaluations,
         jacobian_evaluations: s.jacobian_evaluations,
     };
-    serde_json::to_string_pretty(&table).expect("numbers and strings serialise")
+    crate::output::json::pretty(&table)
 }
 
 /// One CSV table, a row per outcome: the outcome, its value, then one column per key

@@ -57,10 +57,9 @@ pub fn summary_text(s: &Summary) -> String {
         };
         let _ = writeln!(
             o,
-            "  {:<24} {:.*} {}",
+            "  {:<24} {} {}",
             q.label,
-            q.digits,
-            v * q.scale,
+            super::json::fixed(v * q.scale, q.digits),
             q.unit
         );
     }
