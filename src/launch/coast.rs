@@ -6,7 +6,7 @@
 
 use super::context::Mode;
 use super::extremes::Place;
-use super::loads::{peak_along, LoadWatch, Peak, Probe, MOMENT_FIELD};
+use super::loads::{load_values, peak_along, LoadWatch, Peak, Probe, MOMENT_FIELD};
 use super::rest::rest_inputs;
 use super::series::state_columns;
 use super::summary::{Column, Extremes, LiftOff, Series};
@@ -123,15 +123,7 @@ pub fn coast<const N: usize, M: Model<N>>(
     };
     // The loads: the observed quantities and their rates (which read the accelerations),
     // and the bending moment's peak along the ramp.
-    let (n_obs, n_acc) = (info.observed.len(), info.accelerated.len());
-    let observed = |_: f64, y: &Phase<N>| {
-        let mut out = vec![0.0; 2 * n_obs + n_acc];
-        M::observed(&pre, &y.q, &y.v, &u, &mut out[..n_obs]);
-        let a = rate(0.0, y).v;
-        M::observed_rates(&pre, &y.q, &y.v, &u, &a, &mut out[n_obs..2 * n_obs]);
-        M::accelerated(&pre, &y.q, &y.v, &u, &a, &mut out[2 * n_obs..]);
-        out
-    };
+    let observed = |_: f64, y: &Phase<N>| load_values::<N, M>(&pre, y, &u, &rate(0.0, y).v);
     let mut positions = vec![0.0; info.stations()];
     M::field_positions(parameters, &mut positions);
     let peak = |_: f64, y: &Phase<N>| {

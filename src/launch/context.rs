@@ -4,7 +4,7 @@
 
 use std::cell::Cell;
 
-use super::loads::{peak_along, Peak};
+use super::loads::{load_values, peak_along, Peak};
 use super::rest::rest_inputs;
 use super::roles::Roles;
 use super::ContactModel;
@@ -215,15 +215,9 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
     }
 
     fn observed_with(&self, u: &[f64; MAX_INPUTS], y: &State<N>, mode: &Mode) -> Vec<f64> {
-        let (n, k) = (M::INFO.observed.len(), M::INFO.accelerated.len());
-        let mut out = vec![0.0; 2 * n + k];
-        let u = *u;
-        M::observed(&self.pre, &y.q, &y.v, &u, &mut out[..n]);
-        let (m, f) = self.system_with(&u, y, mode);
+        let (m, f) = self.system_with(u, y, mode);
         let a = solve_spd(&m, &f).unwrap_or([f64::NAN; N]);
-        M::observed_rates(&self.pre, &y.q, &y.v, &u, &a, &mut out[n..2 * n]);
-        M::accelerated(&self.pre, &y.q, &y.v, &u, &a, &mut out[2 * n..]);
-        out
+        load_values::<N, M>(&self.pre, y, u, &a)
     }
 
     /// A field's stations at a state: (positions, values), if the model has the field.

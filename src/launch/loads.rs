@@ -6,7 +6,7 @@
 use super::context::Mode;
 use super::extremes::{Place, Reached};
 use super::summary::Loads;
-use crate::model::ModelInfo;
+use crate::model::{Model, ModelInfo, MAX_INPUTS};
 use crate::numerics::events::{locate, Direction};
 use crate::numerics::integrator::Step;
 use crate::numerics::vector::Phase;
@@ -176,6 +176,22 @@ pub static LOAD_OUTCOMES: &[LoadOutcome] = &[
         description: "largest |bending moment| of the ramp over the cylinder [N m]",
     },
 ];
+
+/// The loads at a state with its accelerations `a`: the observed quantities, their rates,
+/// then the quantities of the accelerations (the layout `LoadWatch::offer` reads).
+pub fn load_values<const N: usize, M: Model<N>>(
+    pre: &M::Prepared<f64>,
+    y: &Phase<N>,
+    u: &[f64; MAX_INPUTS],
+    a: &[f64; N],
+) -> Vec<f64> {
+    let (n, k) = (M::INFO.observed.len(), M::INFO.accelerated.len());
+    let mut out = vec![0.0; 2 * n + k];
+    M::observed(pre, &y.q, &y.v, u, &mut out[..n]);
+    M::observed_rates(pre, &y.q, &y.v, u, a, &mut out[n..2 * n]);
+    M::accelerated(pre, &y.q, &y.v, u, a, &mut out[2 * n..]);
+    out
+}
 
 /// The values and rates of the observed quantities at one state.
 #[derive(Clone, Debug)]
