@@ -379,7 +379,8 @@ fn damped_modes(a: &DMatrix<f64>, m: &DMatrix<f64>, names: &[String]) -> Vec<Dam
     // Real roots in the same coordinate pair up, slowest first.
     real.sort_by(|x, y| x.0.total_cmp(&y.0));
     let mut decaying = vec![];
-    while let Some((r1, key)) = (!real.is_empty()).then(|| real.remove(0)) {
+    while !real.is_empty() {
+        let (r1, key) = real.remove(0);
         let partner = real.iter().position(|(_, k)| *k == key);
         decaying.push(match partner.map(|p| real.remove(p)) {
             Some((r2, _)) => DampedMode {
