@@ -36,7 +36,7 @@ fn main() {
     let model = registry::info("paper").unwrap();
     if wants("rhs") {
         let r = case.for_model(model).unwrap().resolved;
-        let pre = paper::Equations::prepare::<f64>(&r.parameters);
+        let pre = paper::Equations::prepare(&r.parameters);
         let mut u = rest_inputs(model);
         u[0] = 9e4;
         u[1] = 1.0;

@@ -23,6 +23,291 @@ pub const NU: usize = 4;
 pub const NP: usize = 30;
 /// Number of named outputs.
 pub const NO: usize = 6;
+/// The model, as the runtime sees it: ready-made entry points at f64, compiled here.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Equations;
+impl crate::model::Model<8> for Equations {
+    const INFO: &'static ModelInfo = &INFO;
+    fn prepare(p: &[f64]) -> crate::model::Prepared {
+        crate::model::Prepared::new(Prepared::<f64>::new(p))
+    }
+    fn dynamics(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+    ) -> ([[f64; N]; N], [f64; N]) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = dynamics(pre, q, v, inputs(u));
+        (
+            [
+                [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
+                [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
+                [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
+                [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
+                [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
+                [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
+                [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
+                [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
+            ],
+            [o[36], o[37], o[38], o[39], o[40], o[41], o[42], o[43]],
+        )
+    }
+    fn energies(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+    ) -> [f64; 3] {
+        let pre: &Prepared<f64> = pre.get();
+        energies(pre, q, v, inputs(u))
+    }
+    fn forces(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+    ) -> [f64; N] {
+        let pre: &Prepared<f64> = pre.get();
+        forces(pre, q, v, inputs(u))
+    }
+    fn terms(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn stiffness(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+    ) -> [[f64; N]; N] {
+        let pre: &Prepared<f64> = pre.get();
+        let o = stiffness(pre, q, v, inputs(u));
+        [
+            [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
+            [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
+            [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
+            [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
+            [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
+            [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
+            [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
+            [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
+        ]
+    }
+    fn damping(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+    ) -> [[f64; N]; N] {
+        let pre: &Prepared<f64> = pre.get();
+        let o = damping(pre, q, v, inputs(u));
+        [
+            [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
+            [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
+            [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
+            [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
+            [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
+            [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
+            [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
+            [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
+        ]
+    }
+    fn outputs(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = outputs(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = accelerated(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn output_jacobian(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = output_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn jacobians(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
+    ) -> ([[f64; N]; N], [[f64; N]; N]) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = jacobians(pre, q, v, inputs(u), a);
+        (
+            [
+                [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
+                [o[8], o[9], o[10], o[11], o[12], o[13], o[14], o[15]],
+                [o[16], o[17], o[18], o[19], o[20], o[21], o[22], o[23]],
+                [o[24], o[25], o[26], o[27], o[28], o[29], o[30], o[31]],
+                [o[32], o[33], o[34], o[35], o[36], o[37], o[38], o[39]],
+                [o[40], o[41], o[42], o[43], o[44], o[45], o[46], o[47]],
+                [o[48], o[49], o[50], o[51], o[52], o[53], o[54], o[55]],
+                [o[56], o[57], o[58], o[59], o[60], o[61], o[62], o[63]],
+            ],
+            [
+                [o[64], o[65], o[66], o[67], o[68], o[69], o[70], o[71]],
+                [o[72], o[73], o[74], o[75], o[76], o[77], o[78], o[79]],
+                [o[80], o[81], o[82], o[83], o[84], o[85], o[86], o[87]],
+                [o[88], o[89], o[90], o[91], o[92], o[93], o[94], o[95]],
+                [o[96], o[97], o[98], o[99], o[100], o[101], o[102], o[103]],
+                [o[104], o[105], o[106], o[107], o[108], o[109], o[110], o[111]],
+                [o[112], o[113], o[114], o[115], o[116], o[117], o[118], o[119]],
+                [o[120], o[121], o[122], o[123], o[124], o[125], o[126], o[127]],
+            ],
+        )
+    }
+    fn input_jacobian(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = input_jacobian(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn parameter_jacobian(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = parameter_jacobian(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn output_parameter_jacobian(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = output_parameter_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_parameter_jacobian(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = observed_parameter_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn derived_defaults(p: &mut [f64], given: &[bool]) {
+        const DERIVED: [usize; 1] = [25];
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let values = derived_defaults(all);
+        for (k, &i) in DERIVED.iter().enumerate() {
+            if !given[i] {
+                p[i] = values[k];
+            }
+        }
+    }
+    fn default_jacobian(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = default_jacobian(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn small_motion(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = small_motion(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+}
+/// The model's inputs among the runtime's input slots.
+#[inline(always)]
+fn inputs<T>(u: &[T; MAX_INPUTS]) -> &[T; NU] {
+    u[..NU].try_into().expect("NU <= MAX_INPUTS")
+}
 /// What this model is: its coordinates, parameters, inputs and outputs.
 pub static INFO: ModelInfo = ModelInfo {
     name: "complete_5",
@@ -56475,279 +56760,4 @@ pub fn small_motion(p: &[f64; NP]) -> [f64; 8] {
         h_ba4829b6a3,
         h_ba4829b6a3,
     ]
-}
-/// The model, as the runtime sees it.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct Equations;
-impl crate::model::Model<8> for Equations {
-    const INFO: &'static ModelInfo = &INFO;
-    type Prepared<T: Real> = Prepared<T>;
-    fn prepare<T: Real>(p: &[T]) -> Prepared<T> {
-        Prepared::new(p)
-    }
-    #[inline(always)]
-    fn dynamics<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-    ) -> ([[T; N]; N], [T; N]) {
-        let o = dynamics(pre, q, v, inputs(u));
-        (
-            [
-                [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
-                [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
-                [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
-                [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
-                [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
-                [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
-                [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
-                [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
-            ],
-            [o[36], o[37], o[38], o[39], o[40], o[41], o[42], o[43]],
-        )
-    }
-    #[inline(always)]
-    fn energies<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-    ) -> [T; 3] {
-        energies(pre, q, v, inputs(u))
-    }
-    #[inline(always)]
-    fn forces<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-    ) -> [T; N] {
-        forces(pre, q, v, inputs(u))
-    }
-    fn terms<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = terms(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn stiffness<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-    ) -> [[T; N]; N] {
-        let o = stiffness(pre, q, v, inputs(u));
-        [
-            [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
-            [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
-            [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
-            [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
-            [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
-            [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
-            [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
-            [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
-        ]
-    }
-    fn damping<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-    ) -> [[T; N]; N] {
-        let o = damping(pre, q, v, inputs(u));
-        [
-            [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
-            [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
-            [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
-            [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
-            [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
-            [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
-            [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
-            [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
-        ]
-    }
-    #[inline(always)]
-    fn outputs<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = outputs(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn observed<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = observed(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn observed_rates<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        a: &[T; N],
-        out: &mut [T],
-    ) {
-        let o = observed_rates(pre, q, v, inputs(u), a);
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn accelerated<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        a: &[T; N],
-        out: &mut [T],
-    ) {
-        let o = accelerated(pre, q, v, inputs(u), a);
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn field_values<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = field_values(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn field_positions(p: &[f64], out: &mut [f64]) {
-        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
-        let o = field_positions(all);
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn observed_jacobian<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = observed_jacobian(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn output_jacobian<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = output_jacobian(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    #[inline(always)]
-    fn jacobians<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        a: &[T; N],
-    ) -> ([[T; N]; N], [[T; N]; N]) {
-        let o = jacobians(pre, q, v, inputs(u), a);
-        (
-            [
-                [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
-                [o[8], o[9], o[10], o[11], o[12], o[13], o[14], o[15]],
-                [o[16], o[17], o[18], o[19], o[20], o[21], o[22], o[23]],
-                [o[24], o[25], o[26], o[27], o[28], o[29], o[30], o[31]],
-                [o[32], o[33], o[34], o[35], o[36], o[37], o[38], o[39]],
-                [o[40], o[41], o[42], o[43], o[44], o[45], o[46], o[47]],
-                [o[48], o[49], o[50], o[51], o[52], o[53], o[54], o[55]],
-                [o[56], o[57], o[58], o[59], o[60], o[61], o[62], o[63]],
-            ],
-            [
-                [o[64], o[65], o[66], o[67], o[68], o[69], o[70], o[71]],
-                [o[72], o[73], o[74], o[75], o[76], o[77], o[78], o[79]],
-                [o[80], o[81], o[82], o[83], o[84], o[85], o[86], o[87]],
-                [o[88], o[89], o[90], o[91], o[92], o[93], o[94], o[95]],
-                [o[96], o[97], o[98], o[99], o[100], o[101], o[102], o[103]],
-                [o[104], o[105], o[106], o[107], o[108], o[109], o[110], o[111]],
-                [o[112], o[113], o[114], o[115], o[116], o[117], o[118], o[119]],
-                [o[120], o[121], o[122], o[123], o[124], o[125], o[126], o[127]],
-            ],
-        )
-    }
-    #[inline(always)]
-    fn input_jacobian<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        a: &[T; N],
-        out: &mut [T],
-    ) {
-        let o = input_jacobian(pre, q, v, inputs(u), a);
-        out[..o.len()].copy_from_slice(&o);
-    }
-    #[inline(always)]
-    fn parameter_jacobian<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        a: &[T; N],
-        out: &mut [T],
-    ) {
-        let o = parameter_jacobian(pre, q, v, inputs(u), a);
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn output_parameter_jacobian<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = output_parameter_jacobian(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn observed_parameter_jacobian<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = observed_parameter_jacobian(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [25];
-        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
-        let values = derived_defaults(all);
-        for (k, &i) in DERIVED.iter().enumerate() {
-            if !given[i] {
-                p[i] = values[k];
-            }
-        }
-    }
-    fn default_jacobian(p: &[f64], out: &mut [f64]) {
-        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
-        let o = default_jacobian(all);
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn small_motion(p: &[f64], out: &mut [f64]) {
-        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
-        let o = small_motion(all);
-        out[..o.len()].copy_from_slice(&o);
-    }
-}
-/// The model's inputs among the runtime's input slots.
-#[inline(always)]
-fn inputs<T>(u: &[T; MAX_INPUTS]) -> &[T; NU] {
-    u[..NU].try_into().expect("NU <= MAX_INPUTS")
 }

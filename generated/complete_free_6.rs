@@ -23,6 +23,270 @@ pub const NU: usize = 2;
 pub const NP: usize = 28;
 /// Number of named outputs.
 pub const NO: usize = 4;
+/// The model, as the runtime sees it: ready-made entry points at f64, compiled here.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Equations;
+impl crate::model::Model<8> for Equations {
+    const INFO: &'static ModelInfo = &INFO;
+    fn prepare(p: &[f64]) -> crate::model::Prepared {
+        crate::model::Prepared::new(Prepared::<f64>::new(p))
+    }
+    fn dynamics(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+    ) -> ([[f64; N]; N], [f64; N]) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = dynamics(pre, q, v, inputs(u));
+        (
+            [
+                [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
+                [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
+                [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
+                [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
+                [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
+                [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
+                [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
+                [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
+            ],
+            [o[36], o[37], o[38], o[39], o[40], o[41], o[42], o[43]],
+        )
+    }
+    fn energies(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+    ) -> [f64; 3] {
+        let pre: &Prepared<f64> = pre.get();
+        energies(pre, q, v, inputs(u))
+    }
+    fn forces(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+    ) -> [f64; N] {
+        let pre: &Prepared<f64> = pre.get();
+        forces(pre, q, v, inputs(u))
+    }
+    fn terms(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn stiffness(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+    ) -> [[f64; N]; N] {
+        let pre: &Prepared<f64> = pre.get();
+        let o = stiffness(pre, q, v, inputs(u));
+        [
+            [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
+            [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
+            [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
+            [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
+            [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
+            [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
+            [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
+            [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
+        ]
+    }
+    fn damping(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+    ) -> [[f64; N]; N] {
+        let pre: &Prepared<f64> = pre.get();
+        let o = damping(pre, q, v, inputs(u));
+        [
+            [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
+            [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
+            [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
+            [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
+            [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
+            [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
+            [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
+            [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
+        ]
+    }
+    fn outputs(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = outputs(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = observed(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_rates(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = observed_rates(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn accelerated(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = accelerated(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_values(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = field_values(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn field_positions(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = field_positions(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn observed_jacobian(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = observed_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn output_jacobian(
+        pre: &crate::model::Prepared,
+        q: &[f64; N],
+        v: &[f64; N],
+        u: &[f64; MAX_INPUTS],
+        out: &mut [f64],
+    ) {
+        let pre: &Prepared<f64> = pre.get();
+        let o = output_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn jacobians(
+        _: &crate::model::Prepared,
+        _: &[f64; N],
+        _: &[f64; N],
+        _: &[f64; MAX_INPUTS],
+        _: &[f64; N],
+    ) -> ([[f64; N]; N], [[f64; N]; N]) {
+        unreachable!(
+            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
+    fn input_jacobian(
+        _: &crate::model::Prepared,
+        _: &[f64; N],
+        _: &[f64; N],
+        _: &[f64; MAX_INPUTS],
+        _: &[f64; N],
+        _: &mut [f64],
+    ) {
+        unreachable!(
+            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
+    fn parameter_jacobian(
+        _: &crate::model::Prepared,
+        _: &[f64; N],
+        _: &[f64; N],
+        _: &[f64; MAX_INPUTS],
+        _: &[f64; N],
+        _: &mut [f64],
+    ) {
+        unreachable!(
+            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
+    fn output_parameter_jacobian(
+        _: &crate::model::Prepared,
+        _: &[f64; N],
+        _: &[f64; N],
+        _: &[f64; MAX_INPUTS],
+        _: &mut [f64],
+    ) {
+        unreachable!(
+            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
+    fn observed_parameter_jacobian(
+        _: &crate::model::Prepared,
+        _: &[f64; N],
+        _: &[f64; N],
+        _: &[f64; MAX_INPUTS],
+        _: &mut [f64],
+    ) {
+        unreachable!(
+            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
+    fn derived_defaults(p: &mut [f64], given: &[bool]) {
+        const DERIVED: [usize; 1] = [23];
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let values = derived_defaults(all);
+        for (k, &i) in DERIVED.iter().enumerate() {
+            if !given[i] {
+                p[i] = values[k];
+            }
+        }
+    }
+    fn default_jacobian(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = default_jacobian(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn small_motion(p: &[f64], out: &mut [f64]) {
+        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+        let o = small_motion(all);
+        out[..o.len()].copy_from_slice(&o);
+    }
+}
+/// The model's inputs among the runtime's input slots.
+#[inline(always)]
+fn inputs<T>(u: &[T; MAX_INPUTS]) -> &[T; NU] {
+    u[..NU].try_into().expect("NU <= MAX_INPUTS")
+}
 /// What this model is: its coordinates, parameters, inputs and outputs.
 pub static INFO: ModelInfo = ModelInfo {
     name: "complete_free_6",
@@ -10782,260 +11046,4 @@ pub fn small_motion(p: &[f64; NP]) -> [f64; 8] {
         h_ba4829b6a3,
         h_ba4829b6a3,
     ]
-}
-/// The model, as the runtime sees it.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct Equations;
-impl crate::model::Model<8> for Equations {
-    const INFO: &'static ModelInfo = &INFO;
-    type Prepared<T: Real> = Prepared<T>;
-    fn prepare<T: Real>(p: &[T]) -> Prepared<T> {
-        Prepared::new(p)
-    }
-    #[inline(always)]
-    fn dynamics<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-    ) -> ([[T; N]; N], [T; N]) {
-        let o = dynamics(pre, q, v, inputs(u));
-        (
-            [
-                [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
-                [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
-                [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
-                [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
-                [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
-                [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
-                [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
-                [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
-            ],
-            [o[36], o[37], o[38], o[39], o[40], o[41], o[42], o[43]],
-        )
-    }
-    #[inline(always)]
-    fn energies<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-    ) -> [T; 3] {
-        energies(pre, q, v, inputs(u))
-    }
-    #[inline(always)]
-    fn forces<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-    ) -> [T; N] {
-        forces(pre, q, v, inputs(u))
-    }
-    fn terms<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = terms(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn stiffness<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-    ) -> [[T; N]; N] {
-        let o = stiffness(pre, q, v, inputs(u));
-        [
-            [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
-            [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
-            [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
-            [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
-            [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
-            [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
-            [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
-            [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
-        ]
-    }
-    fn damping<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-    ) -> [[T; N]; N] {
-        let o = damping(pre, q, v, inputs(u));
-        [
-            [o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]],
-            [o[1], o[8], o[9], o[10], o[11], o[12], o[13], o[14]],
-            [o[2], o[9], o[15], o[16], o[17], o[18], o[19], o[20]],
-            [o[3], o[10], o[16], o[21], o[22], o[23], o[24], o[25]],
-            [o[4], o[11], o[17], o[22], o[26], o[27], o[28], o[29]],
-            [o[5], o[12], o[18], o[23], o[27], o[30], o[31], o[32]],
-            [o[6], o[13], o[19], o[24], o[28], o[31], o[33], o[34]],
-            [o[7], o[14], o[20], o[25], o[29], o[32], o[34], o[35]],
-        ]
-    }
-    #[inline(always)]
-    fn outputs<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = outputs(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn observed<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = observed(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn observed_rates<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        a: &[T; N],
-        out: &mut [T],
-    ) {
-        let o = observed_rates(pre, q, v, inputs(u), a);
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn accelerated<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        a: &[T; N],
-        out: &mut [T],
-    ) {
-        let o = accelerated(pre, q, v, inputs(u), a);
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn field_values<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = field_values(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn field_positions(p: &[f64], out: &mut [f64]) {
-        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
-        let o = field_positions(all);
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn observed_jacobian<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = observed_jacobian(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn output_jacobian<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        out: &mut [T],
-    ) {
-        let o = output_jacobian(pre, q, v, inputs(u));
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn jacobians<T: Real>(
-        _: &Prepared<T>,
-        _: &[T; N],
-        _: &[T; N],
-        _: &[T; MAX_INPUTS],
-        _: &[T; N],
-    ) -> ([[T; N]; N], [[T; N]; N]) {
-        unreachable!(
-            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
-        )
-    }
-    fn input_jacobian<T: Real>(
-        _: &Prepared<T>,
-        _: &[T; N],
-        _: &[T; N],
-        _: &[T; MAX_INPUTS],
-        _: &[T; N],
-        _: &mut [T],
-    ) {
-        unreachable!(
-            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
-        )
-    }
-    fn parameter_jacobian<T: Real>(
-        _: &Prepared<T>,
-        _: &[T; N],
-        _: &[T; N],
-        _: &[T; MAX_INPUTS],
-        _: &[T; N],
-        _: &mut [T],
-    ) {
-        unreachable!(
-            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
-        )
-    }
-    fn output_parameter_jacobian<T: Real>(
-        _: &Prepared<T>,
-        _: &[T; N],
-        _: &[T; N],
-        _: &[T; MAX_INPUTS],
-        _: &mut [T],
-    ) {
-        unreachable!(
-            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
-        )
-    }
-    fn observed_parameter_jacobian<T: Real>(
-        _: &Prepared<T>,
-        _: &[T; N],
-        _: &[T; N],
-        _: &[T; MAX_INPUTS],
-        _: &mut [T],
-    ) {
-        unreachable!(
-            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
-        )
-    }
-    fn derived_defaults(p: &mut [f64], given: &[bool]) {
-        const DERIVED: [usize; 1] = [23];
-        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
-        let values = derived_defaults(all);
-        for (k, &i) in DERIVED.iter().enumerate() {
-            if !given[i] {
-                p[i] = values[k];
-            }
-        }
-    }
-    fn default_jacobian(p: &[f64], out: &mut [f64]) {
-        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
-        let o = default_jacobian(all);
-        out[..o.len()].copy_from_slice(&o);
-    }
-    fn small_motion(p: &[f64], out: &mut [f64]) {
-        let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
-        let o = small_motion(all);
-        out[..o.len()].copy_from_slice(&o);
-    }
-}
-/// The model's inputs among the runtime's input slots.
-#[inline(always)]
-fn inputs<T>(u: &[T; MAX_INPUTS]) -> &[T; NU] {
-    u[..NU].try_into().expect("NU <= MAX_INPUTS")
 }

@@ -494,30 +494,32 @@ pub fn module(
     let (jq, jv) = (rows_of(0), rows_of(n * n));
     let sensitivity_methods = if model.sensitivities {
         quote! {
-            #[inline(always)]
-            fn jacobians<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], a: &[T; N]) -> ([[T; N]; N], [[T; N]; N]) {
+            fn jacobians(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], a: &[f64; N]) -> ([[f64; N]; N], [[f64; N]; N]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = jacobians(pre, q, v, inputs(u), a);
                 (#jq, #jv)
             }
 
-            #[inline(always)]
-            fn input_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], a: &[T; N], out: &mut [T]) {
+            fn input_jacobian(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], a: &[f64; N], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = input_jacobian(pre, q, v, inputs(u), a);
                 out[..o.len()].copy_from_slice(&o);
             }
 
-            #[inline(always)]
-            fn parameter_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], a: &[T; N], out: &mut [T]) {
+            fn parameter_jacobian(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], a: &[f64; N], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = parameter_jacobian(pre, q, v, inputs(u), a);
                 out[..o.len()].copy_from_slice(&o);
             }
 
-            fn output_parameter_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+            fn output_parameter_jacobian(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = output_parameter_jacobian(pre, q, v, inputs(u));
                 out[..o.len()].copy_from_slice(&o);
             }
 
-            fn observed_parameter_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+            fn observed_parameter_jacobian(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = observed_parameter_jacobian(pre, q, v, inputs(u));
                 out[..o.len()].copy_from_slice(&o);
             }
@@ -528,19 +530,19 @@ pub fn module(
             model.name
         );
         quote! {
-            fn jacobians<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &[T; N]) -> ([[T; N]; N], [[T; N]; N]) {
+            fn jacobians(_: &#runtime::Prepared, _: &[f64; N], _: &[f64; N], _: &[f64; MAX_INPUTS], _: &[f64; N]) -> ([[f64; N]; N], [[f64; N]; N]) {
                 unreachable!(#why)
             }
-            fn input_jacobian<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &[T; N], _: &mut [T]) {
+            fn input_jacobian(_: &#runtime::Prepared, _: &[f64; N], _: &[f64; N], _: &[f64; MAX_INPUTS], _: &[f64; N], _: &mut [f64]) {
                 unreachable!(#why)
             }
-            fn parameter_jacobian<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &[T; N], _: &mut [T]) {
+            fn parameter_jacobian(_: &#runtime::Prepared, _: &[f64; N], _: &[f64; N], _: &[f64; MAX_INPUTS], _: &[f64; N], _: &mut [f64]) {
                 unreachable!(#why)
             }
-            fn output_parameter_jacobian<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &mut [T]) {
+            fn output_parameter_jacobian(_: &#runtime::Prepared, _: &[f64; N], _: &[f64; N], _: &[f64; MAX_INPUTS], _: &mut [f64]) {
                 unreachable!(#why)
             }
-            fn observed_parameter_jacobian<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &mut [T]) {
+            fn observed_parameter_jacobian(_: &#runtime::Prepared, _: &[f64; N], _: &[f64; N], _: &[f64; MAX_INPUTS], _: &mut [f64]) {
                 unreachable!(#why)
             }
         }
@@ -562,77 +564,80 @@ pub fn module(
         /// Number of named outputs.
         pub const NO: usize = #no;
 
-        #info
+        // The model's type and its entry points come first: the runtime inlines the type's
+        // derived impls, so their place in the file is part of what the runtime compiles,
+        // and up here a regenerated model's new equations do not move them.
 
-        #prepared
-
-        #(#functions)*
-
-        /// The model, as the runtime sees it.
+        /// The model, as the runtime sees it: ready-made entry points at f64, compiled here.
         #[derive(Clone, Copy, Debug, Default)]
         pub struct Equations;
 
         impl #runtime::Model<#n_lit> for Equations {
             const INFO: &'static ModelInfo = &INFO;
-            type Prepared<T: Real> = Prepared<T>;
-
-            fn prepare<T: Real>(p: &[T]) -> Prepared<T> {
-                Prepared::new(p)
+            fn prepare(p: &[f64]) -> #runtime::Prepared {
+                #runtime::Prepared::new(Prepared::<f64>::new(p))
             }
 
-            #[inline(always)]
-            fn dynamics<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> ([[T; N]; N], [T; N]) {
+            fn dynamics(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS]) -> ([[f64; N]; N], [f64; N]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = dynamics(pre, q, v, inputs(u));
                 (#m_of_o, [#(#f_of_o),*])
             }
 
-            #[inline(always)]
-            fn energies<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> [T; 3] {
+            fn energies(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS]) -> [f64; 3] {
+                let pre: &Prepared<f64> = pre.get();
                 energies(pre, q, v, inputs(u))
             }
 
-            #[inline(always)]
-            fn forces<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> [T; N] {
+            fn forces(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS]) -> [f64; N] {
+                let pre: &Prepared<f64> = pre.get();
                 forces(pre, q, v, inputs(u))
             }
 
-            fn terms<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+            fn terms(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = terms(pre, q, v, inputs(u));
                 out[..o.len()].copy_from_slice(&o);
             }
 
-            fn stiffness<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> [[T; N]; N] {
+            fn stiffness(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS]) -> [[f64; N]; N] {
+                let pre: &Prepared<f64> = pre.get();
                 let o = stiffness(pre, q, v, inputs(u));
                 #m_of_o
             }
 
-            fn damping<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> [[T; N]; N] {
+            fn damping(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS]) -> [[f64; N]; N] {
+                let pre: &Prepared<f64> = pre.get();
                 let o = damping(pre, q, v, inputs(u));
                 #m_of_o
             }
 
-            #[inline(always)]
-            fn outputs<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+            fn outputs(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = outputs(pre, q, v, inputs(u));
                 out[..o.len()].copy_from_slice(&o);
             }
 
-            fn observed<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+            fn observed(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = observed(pre, q, v, inputs(u));
                 out[..o.len()].copy_from_slice(&o);
             }
 
-            fn observed_rates<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], a: &[T; N], out: &mut [T]) {
+            fn observed_rates(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], a: &[f64; N], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = observed_rates(pre, q, v, inputs(u), a);
                 out[..o.len()].copy_from_slice(&o);
             }
 
-            fn accelerated<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], a: &[T; N], out: &mut [T]) {
+            fn accelerated(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], a: &[f64; N], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = accelerated(pre, q, v, inputs(u), a);
                 out[..o.len()].copy_from_slice(&o);
             }
 
-            fn field_values<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+            fn field_values(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = field_values(pre, q, v, inputs(u));
                 out[..o.len()].copy_from_slice(&o);
             }
@@ -643,12 +648,14 @@ pub fn module(
                 out[..o.len()].copy_from_slice(&o);
             }
 
-            fn observed_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+            fn observed_jacobian(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = observed_jacobian(pre, q, v, inputs(u));
                 out[..o.len()].copy_from_slice(&o);
             }
 
-            fn output_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+            fn output_jacobian(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], out: &mut [f64]) {
+                let pre: &Prepared<f64> = pre.get();
                 let o = output_jacobian(pre, q, v, inputs(u));
                 out[..o.len()].copy_from_slice(&o);
             }
@@ -684,6 +691,12 @@ pub fn module(
         fn inputs<T>(u: &[T; MAX_INPUTS]) -> &[T; NU] {
             u[..NU].try_into().expect("NU <= MAX_INPUTS")
         }
+
+        #info
+
+        #prepared
+
+        #(#functions)*
     };
     let file: syn::File = syn::parse2(tokens.clone()).map_err(|e| {
         let _ = std::fs::write(

@@ -2,8 +2,8 @@
 //!
 //! Shared, by `#[path]`, between the derivation (which records the stamps in one file,
 //! `generated/STAMP`, so that the code files change only when the code does) and the
-//! runtime's `build.rs` (which recomputes them and refuses a stale model). It uses only
-//! `std`, so `build.rs` stays free of symbolica.
+//! models crate's `models/build.rs` (which recomputes them; the runtime refuses a stale model). It uses only
+//! `std`, so that build script stays free of symbolica.
 //!
 //! A model's stamp covers what its generated files depend on and nothing else: the engine
 //! (every file of `derive/src` outside `models/` but the command line and `stats`), the
@@ -127,7 +127,7 @@ pub fn model_stamp(workspace: &Path, source: &str) -> String {
     format!("{hash:016x}")
 }
 
-/// Every file any model's stamp reads: what `build.rs` watches.
+/// Every file any model's stamp reads: what `models/build.rs` watches.
 pub fn watched_files(workspace: &Path) -> Vec<PathBuf> {
     let mut files = engine_files(workspace);
     let dir = workspace.join(MODELS_DIR);

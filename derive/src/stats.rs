@@ -1,7 +1,7 @@
 //! `launcher-derive -- stats`: what each model costs to derive, to emit, to compile and to
-//! evaluate. The compile time is measured by compiling the model's generated file alone,
-//! instantiated at `f64` as the runtime instantiates it, with the release profile's
-//! optimisation, against the runtime's model interface (`src/model/`, std only).
+//! evaluate. The compile time is measured by compiling the model's generated file alone, as the
+//! models crate compiles it (its entry points are not generic, so all of it is compiled), with
+//! that crate's optimisation, against the models' interface (`models/src/model/`, std only).
 
 use std::path::Path;
 use std::process::{Command, ExitCode};
@@ -91,8 +91,8 @@ pub fn run(wanted: &[String], compile: bool) -> ExitCode {
     }
 }
 
-/// Compile a model's generated code alone at `-C opt-level=3`, every function instantiated at
-/// `f64`; the wall time [s].
+/// Compile a model's generated code alone at the models crate's `-C opt-level=2`; the wall
+/// time [s].
 fn compile_seconds(root: &Path, g: &Generated) -> Result<f64, String> {
     let dir = root.join("target/derive-stats").join(&g.name);
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
@@ -101,7 +101,7 @@ fn compile_seconds(root: &Path, g: &Generated) -> Result<f64, String> {
         std::fs::write(dir.join(f), content).map_err(|e| e.to_string())?;
     }
     let code = dir.join(&g.files[0].0);
-    let model_dir = root.join("src/model");
+    let model_dir = root.join("models/src/model");
     let lib = format!(
         r#"#![allow(dead_code, clippy::all)]
 pub mod model {{
@@ -117,31 +117,6 @@ pub mod model {{
 }}
 #[path = "{code}"]
 pub mod generated;
-use generated::{{Equations, N, NP}};
-use model::{{Model, MAX_INPUTS}};
-type Q = [f64; N];
-/// Every function of the model at f64, as the runtime instantiates them.
-#[inline(never)]
-pub fn instantiate(p: &[f64; NP], q: &Q, v: &Q, u: &[f64; MAX_INPUTS], a: &Q, out: &mut [f64]) -> f64 {{
-    let pre = <Equations as Model<N>>::prepare::<f64>(p);
-    let (m, f) = <Equations as Model<N>>::dynamics(&pre, q, v, u);
-    let e = <Equations as Model<N>>::energies(&pre, q, v, u);
-    let k = <Equations as Model<N>>::stiffness(&pre, q, v, u);
-    let c = <Equations as Model<N>>::damping(&pre, q, v, u);
-    let g = <Equations as Model<N>>::forces(&pre, q, v, u);
-    <Equations as Model<N>>::terms(&pre, q, v, u, out);
-    <Equations as Model<N>>::outputs(&pre, q, v, u, out);
-    <Equations as Model<N>>::output_jacobian(&pre, q, v, u, out);
-    let mut s = m[0][0] + f[0] + e[0] + k[0][0] + c[0][0] + g[0] + out[0];
-    if <Equations as Model<N>>::INFO.sensitivities {{
-        let (jq, jv) = <Equations as Model<N>>::jacobians(&pre, q, v, u, a);
-        <Equations as Model<N>>::input_jacobian(&pre, q, v, u, a, out);
-        <Equations as Model<N>>::parameter_jacobian(&pre, q, v, u, a, out);
-        <Equations as Model<N>>::output_parameter_jacobian(&pre, q, v, u, out);
-        s += jq[0][0] + jv[0][0];
-    }}
-    s + out[0]
-}}
 "#,
         dir = model_dir.display(),
         code = code.display()
@@ -152,7 +127,7 @@ pub fn instantiate(p: &[f64; NP], q: &Q, v: &Q, u: &[f64; MAX_INPUTS], a: &Q, ou
     let out = Command::new("rustc")
         .args(["--edition", "2021", "--crate-type", "lib", "--crate-name"])
         .arg(format!("stats_{}", g.name))
-        .args(["-C", "opt-level=3", "--emit", "link", "--out-dir"])
+        .args(["-C", "opt-level=2", "--emit", "link", "--out-dir"])
         .arg(&dir)
         .arg(&lib_path)
         .output()

@@ -54,7 +54,7 @@ pub fn coast<const N: usize, M: Model<N>>(
     output_step: Option<f64>,
 ) -> Result<Coast, Error> {
     let info = M::INFO;
-    let pre = M::prepare::<f64>(parameters);
+    let pre = M::prepare(parameters);
     let u = rest_inputs(info);
     let n_out = info.outputs.len();
     let outputs = |y: &Phase<N>| {

@@ -3,6 +3,7 @@
 //! equations into the right-hand side dy/ds and the event functions.
 
 use std::cell::Cell;
+use std::marker::PhantomData;
 
 use super::loads::{load_values, peak_along, Peak};
 use super::rest::rest_inputs;
@@ -10,7 +11,7 @@ use super::roles::Roles;
 use super::ContactModel;
 use crate::case::{ModelCase, Thrust};
 use crate::error::Error;
-use crate::model::{Model, MAX_INPUTS};
+use crate::model::{Model, Prepared, MAX_INPUTS};
 use crate::numerics::events::Direction;
 use crate::numerics::linalg::solve_spd;
 use crate::numerics::vector::Phase;
@@ -47,7 +48,9 @@ pub enum Event {
 
 /// The per-launch context: prepared equations and what the events need.
 pub struct Context<'a, const N: usize, M: Model<N>> {
-    pub pre: M::Prepared<f64>,
+    /// Model `M`'s prepared parameters.
+    pub pre: Prepared,
+    model: PhantomData<M>,
     pub roles: &'a Roles,
     pub thrust: &'a Thrust,
     pub thrust_scale: f64,
@@ -82,7 +85,8 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
         let key = |k: &str| r.get(k);
         let rocket_mass = key("rocket_mass").unwrap_or(f64::NAN);
         let ctx = Context {
-            pre: M::prepare::<f64>(&r.parameters),
+            pre: M::prepare(&r.parameters),
+            model: PhantomData,
             roles,
             thrust: &case.thrust,
             thrust_scale: r.thrust_scale,

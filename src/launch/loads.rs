@@ -6,7 +6,7 @@
 use super::context::Mode;
 use super::extremes::{Place, Reached};
 use super::summary::Loads;
-use crate::model::{Model, ModelInfo, MAX_INPUTS};
+use crate::model::{Model, ModelInfo, Prepared, MAX_INPUTS};
 use crate::numerics::events::{locate, Direction};
 use crate::numerics::integrator::Step;
 use crate::numerics::vector::Phase;
@@ -180,7 +180,7 @@ pub static LOAD_OUTCOMES: &[LoadOutcome] = &[
 /// The loads at a state with its accelerations `a`: the observed quantities, their rates,
 /// then the quantities of the accelerations (the layout `LoadWatch::offer` reads).
 pub fn load_values<const N: usize, M: Model<N>>(
-    pre: &M::Prepared<f64>,
+    pre: &Prepared,
     y: &Phase<N>,
     u: &[f64; MAX_INPUTS],
     a: &[f64; N],

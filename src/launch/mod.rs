@@ -313,7 +313,7 @@ pub fn evaluate_at(
     impl Visitor for Run<'_> {
         type Output = Evaluation;
         fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            let pre = M::prepare::<f64>(self.parameters);
+            let pre = M::prepare(self.parameters);
             let y = phase::<N>(self.state);
             let u = rest::rest_inputs(M::INFO);
             let [kinetic, potential, dissipation] = M::energies(&pre, &y.q, &y.v, &u);

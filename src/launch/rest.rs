@@ -4,7 +4,7 @@
 //! check that it lies inside the model's small-motion range with every support compressed.
 
 use crate::error::Error;
-use crate::model::{Model, ModelInfo, MAX_INPUTS};
+use crate::model::{Model, ModelInfo, Prepared, MAX_INPUTS};
 use crate::numerics::linalg::{cholesky, cholesky_solve};
 
 /// The input slots at rest: every input at its default (contacts on, thrust and sliding 0).
@@ -18,7 +18,7 @@ pub fn rest_inputs(info: &ModelInfo) -> [f64; MAX_INPUTS] {
 
 /// The resting coordinates (the travel, if any, at 0) for prepared parameters.
 pub fn static_state<const N: usize, M: Model<N>>(
-    pre: &M::Prepared<f64>,
+    pre: &Prepared,
     travel: Option<usize>,
 ) -> Result<[f64; N], String> {
     static_state_at::<N, M>(pre, travel.map(|t| (t, 0.0)))
@@ -31,7 +31,7 @@ pub fn resting_state(name: &str, p: &[f64]) -> Result<Vec<f64>, Error> {
     impl crate::model::Visitor for Rest<'_> {
         type Output = Result<Vec<f64>, String>;
         fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            let pre = M::prepare::<f64>(self.0);
+            let pre = M::prepare(self.0);
             static_state::<N, M>(&pre, M::INFO.coordinate("xi2")).map(|q| q.to_vec())
         }
     }
@@ -43,7 +43,7 @@ pub fn resting_state(name: &str, p: &[f64]) -> Result<Vec<f64>, Error> {
 
 /// The static coordinates with the rocket held at a travel (index, value) along the ramp.
 pub fn static_state_at<const N: usize, M: Model<N>>(
-    pre: &M::Prepared<f64>,
+    pre: &Prepared,
     held_at: Option<(usize, f64)>,
 ) -> Result<[f64; N], String> {
     let u = rest_inputs(M::INFO);
@@ -128,10 +128,10 @@ pub fn implausibility<const N: usize, M: Model<N>>(
 pub fn blame<const N: usize, M: Model<N>>(
     parameters: &[f64],
     travel: Option<usize>,
-    quantity: &dyn Fn(&M::Prepared<f64>, &[f64; N]) -> f64,
+    quantity: &dyn Fn(&Prepared, &[f64; N]) -> f64,
 ) -> Vec<(String, f64)> {
     let at = |p: &[f64]| -> Option<f64> {
-        let pre = M::prepare::<f64>(p);
+        let pre = M::prepare(p);
         static_state::<N, M>(&pre, travel)
             .ok()
             .map(|q| quantity(&pre, &q))

@@ -2,7 +2,9 @@
 //! evaluates a model by name at a few states (audits, tests, comparisons), where the cost of
 //! a dynamic call does not matter. Launches use the static interface.
 
-use super::{registry, Model, ModelInfo, Visitor, MAX_INPUTS};
+use std::marker::PhantomData;
+
+use super::{registry, Model, ModelInfo, Prepared, Visitor, MAX_INPUTS};
 use crate::error::Error;
 
 /// A model's equations at prepared parameters, with vectors in and out.
@@ -61,7 +63,9 @@ pub trait Equations: Send + Sync {
 }
 
 struct Erased<const N: usize, M: Model<N>> {
-    pre: M::Prepared<f64>,
+    /// Model `M`'s prepared parameters.
+    pre: Prepared,
+    model: PhantomData<M>,
 }
 
 fn arr<const N: usize>(x: &[f64]) -> [f64; N] {
@@ -205,7 +209,8 @@ pub fn equations(name: &str, p: &[f64]) -> Result<Box<dyn Equations>, Error> {
         type Output = Box<dyn Equations>;
         fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
             Box::new(Erased::<N, M> {
-                pre: M::prepare::<f64>(self.0),
+                pre: M::prepare(self.0),
+                model: PhantomData,
             })
         }
     }

@@ -10,10 +10,8 @@ pub fn models() -> &'static [&'static ModelInfo] {
     generated::MODELS
 }
 
-/// The models whose model file changed after they were generated (set by `build.rs`, which
-/// also warns): they compile, but are refused, so that no result comes from equations that no
-/// longer match their source.
-const STALE: &str = env!("LAUNCHER_STALE_MODELS");
+/// The models whose model file changed after they were generated (`models/build.rs`).
+const STALE: &str = launcher_models::STALE_MODELS;
 
 /// A model, unless it is stale.
 fn fresh(model: &'static ModelInfo) -> Result<&'static ModelInfo, Error> {

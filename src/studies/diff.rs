@@ -107,7 +107,7 @@ fn states(
     impl Visitor for Rest<'_> {
         type Output = Result<Vec<f64>, String>;
         fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            let pre = M::prepare::<f64>(self.0);
+            let pre = M::prepare(self.0);
             static_state::<N, M>(&pre, M::INFO.coordinate("xi2")).map(|q| q.to_vec())
         }
     }

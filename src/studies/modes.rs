@@ -159,7 +159,7 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
 ) -> Result<Linearisation, Error> {
     let info = M::INFO;
     let held = held_at(info, mc, at_travel)?;
-    let pre = M::prepare::<f64>(&mc.resolved.parameters);
+    let pre = M::prepare(&mc.resolved.parameters);
     let q = static_state_at::<N, M>(&pre, held).map_err(|reason| Error::Implausible {
         reason,
         keys: vec![],

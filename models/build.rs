@@ -7,7 +7,7 @@
 //! `LAUNCHER_REGENERATE=1` the build runs that command itself (which runs symbolica: see
 //! README). An ordinary build never runs symbolica; this check only hashes a few files.
 
-#[path = "derive/src/stamp.rs"]
+#[path = "../derive/src/stamp.rs"]
 #[allow(dead_code)]
 mod stamp;
 
@@ -17,13 +17,16 @@ use std::process::Command;
 const REGENERATE: &str = "cargo run --release -p launcher-derive -- write";
 
 fn main() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    println!("cargo:rerun-if-changed=generated/STAMP");
-    println!("cargo:rerun-if-changed=derive/src");
-    println!("cargo:rerun-if-changed=derive/src/models");
+    // The workspace: this crate is `models/` in it.
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("models/ lies in the workspace");
+    println!("cargo:rerun-if-changed=../generated/STAMP");
+    println!("cargo:rerun-if-changed=../derive/src");
+    println!("cargo:rerun-if-changed=../derive/src/models");
     println!("cargo:rerun-if-env-changed=LAUNCHER_REGENERATE");
     for file in stamp::watched_files(root) {
-        println!("cargo:rerun-if-changed={}", file.display());
+        println!("cargo:rerun-if-changed={}", root.join(file).display());
     }
     if stamp::recorded(root).is_empty() {
         panic!("\n\ngenerated/STAMP is missing or empty: run `{REGENERATE}`\n");
