@@ -256,11 +256,30 @@ fn plots_mark_the_lift_off_and_the_allowable_deflection() {
     assert!(o.status.success(), "{}", stderr(&o));
     let svg = std::fs::read_to_string(dir.join("launch-ground-compression.svg")).unwrap();
     assert!(svg.contains("lift-off A"), "the lift-off is not marked");
+    // No title that reads as a lift-off at t = 0; the thrust as used has its figure.
+    assert!(!svg.contains("lift-off at 0"));
+    let thrust = std::fs::read_to_string(dir.join("launch-thrust.svg")).unwrap();
+    assert!(thrust.contains("thrust F [kN]"), "no thrust figure");
     let tip = std::fs::read_to_string(dir.join("launch-tip-deflection.svg")).unwrap();
     assert!(tip.contains("allowable"), "no allowable deflection line");
     assert!(tip.contains("sag of the tip") && !tip.contains("sag −ξ3 ["));
     let png = std::fs::read(dir.join("launch-tip-velocity.png")).unwrap();
     assert!(png.starts_with(b"\x89PNG") && png.len() > 10_000);
+}
+
+/// A thrust pulse that releases the rocket and then dies away lets it slide back to the pivot:
+/// the error says so, instead of "has not left the ramp" at ξ2 = 0 moving at 0.
+#[test]
+fn a_rocket_released_that_slides_back_is_said_to() {
+    let table = temp_file("pulse.csv", "t [s],F [N]\n0,0\n0.01,8000\n0.02,0\n1,0\n");
+    let o = launcher(&["simulate", "--thrust-table", p(&table), "--t-max", "0.5"]);
+    assert!(!o.status.success());
+    let err = stderr(&o);
+    assert!(
+        err.contains("the rocket was released at t = 0.00")
+            && err.contains("then slid back to the pivot"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -312,6 +331,15 @@ fn after_lift_off_stop_ends_at_the_located_lift_off() {
         .position(|h| *h == "ground_compression_a_m")
         .unwrap();
     assert!(last[a].abs() < 1e-12, "Δ_A at the end is {}", last[a]);
+    // In text, an exit verdict the stop left unjudged says so, not that the model lacks it.
+    let mut text = vec!["simulate", "--after-lift-off", "stop"];
+    text.extend(args);
+    let out = stdout(&launcher(&text));
+    assert!(
+        out.contains("not judged (the launch stopped at the lift-off, before the exit)")
+            && !out.contains("the model lacks"),
+        "{out}"
+    );
     // Continuing: the minima come from inside the model; what follows is flagged.
     let mut go_on = vec!["simulate", "--json"];
     go_on.extend(args);
@@ -421,6 +449,16 @@ fn strict_gates_on_verdicts_and_json_reports_errors() {
     let o = launcher(&["simulate", "--strict"]);
     assert_eq!(o.status.code(), Some(3));
     assert_eq!(launcher(&["simulate"]).status.code(), Some(0));
+    // Gating on chosen verdicts: the failing one counts, the passing ones do not.
+    let o = launcher(&["simulate", "--strict=tip_rising_at_exit"]);
+    assert_eq!(o.status.code(), Some(3));
+    let o = launcher(&["simulate", "--strict=stable,ramp_within_allowable"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    refused(
+        &["simulate", "--strict=stabel"],
+        "--strict",
+        "`stabel` is not a verdict; the verdicts are stable, ramp_within_allowable",
+    );
     let o = launcher(&["simulate", "--json", "--set", "rocket_mass=-1"]);
     assert_eq!(o.status.code(), Some(1));
     let v = json(&o);
@@ -1057,6 +1095,31 @@ fn sweep_plots_draw_every_case_on_a_colour_scale() {
         svg.contains("274") && svg.contains("600"),
         "the scale's ends"
     );
+    assert!(svg.contains("rocket_mass [kg]"), "the colour scale's unit");
+    // The supports each in a figure of their own; a second varied key is named.
+    let dir = temp_dir("sweep-plot-two");
+    let o = launcher(&[
+        "sweep",
+        "--vary",
+        "rocket_mass=274,600",
+        "--vary",
+        "elevation_deg=30,45",
+        "--out",
+        p(&dir),
+        "--plot",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for support in ["a", "d"] {
+        let svg = std::fs::read_to_string(
+            dir.join(format!("sweep-ground-compression-under-{support}.svg")),
+        )
+        .unwrap();
+        assert!(
+            svg.contains(&format!("under {}", support.to_uppercase()))
+                && svg.contains("elevation_deg varied too"),
+            "sweep-ground-compression-under-{support}"
+        );
+    }
 }
 
 #[test]
@@ -1721,6 +1784,67 @@ fn limit_finds_where_a_verdict_flips_and_draws_its_margin() {
     }
 }
 
+/// A grid where some launches cannot run (the thrust too weak to release the rocket at the
+/// low end) is not "passes throughout": the text says how many points ran and where the margin
+/// is unknown, the JSON carries those stretches, and the figure marks the failed points.
+#[test]
+fn limit_says_where_its_launches_failed_and_the_margin_is_unknown() {
+    let dir = temp_dir("limit-unknown");
+    let args = [
+        "limit",
+        "--vary",
+        "thrust_scale=0.01:1",
+        "--criterion",
+        "stable",
+        "--grid",
+        "10",
+    ];
+    let o = launcher(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(!text.contains("throughout"), "{text}");
+    assert!(
+        text.contains("it passes at the 9 of 10 grid points that ran"),
+        "{text}"
+    );
+    assert!(
+        text.contains("margin unknown for thrust_scale in [0.01, 0.12]"),
+        "{text}"
+    );
+    let mut with_json = args.to_vec();
+    with_json.extend(["--json", "--log", "--out", p(&dir)]);
+    let o = launcher(&with_json);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let l = json(&o);
+    // On the log grid the first points fail (never released, or released and sliding back):
+    // the stretch runs from the range's start to the first point that ran.
+    let unknown = l["unknown"].as_array().unwrap();
+    assert_eq!(unknown.len(), 1, "{l}");
+    assert_eq!(unknown[0][0].as_f64(), Some(0.01));
+    let grid = l["grid"].as_array().unwrap();
+    let first_ran = grid.iter().position(|g| !g[1].is_null()).unwrap();
+    assert!(
+        first_ran > 0 && grid[first_ran..].iter().all(|g| !g[1].is_null()),
+        "{l}"
+    );
+    assert_eq!(unknown[0][1], grid[first_ran][0], "{l}");
+    let svg = std::fs::read_to_string(dir.join("margin.svg")).unwrap();
+    assert!(svg.contains("launch failed") && svg.contains("log10 thrust_scale"));
+}
+
+/// A model that cannot judge a finding does not count it as a failure.
+#[test]
+fn a_report_counts_only_the_findings_its_model_can_judge() {
+    let dir = temp_dir("report-one-dof");
+    let o = launcher(&["report", "--model", "one-dof", "--out", p(&dir)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains("one_dof: 5 of 5 findings of the paper reproduced (12 not judged"),
+        "{out}"
+    );
+}
+
 #[test]
 fn salvo_reports_every_rocket_and_the_whole_salvo() {
     let dir = temp_dir("salvo");
@@ -1785,6 +1909,9 @@ fn salvo_reports_every_rocket_and_the_whole_salvo() {
     ] {
         assert!(dir.join(f).exists(), "{f} missing");
     }
+    // The tip as `simulate` draws it: its sag, not η with the other sign.
+    let tip = std::fs::read_to_string(dir.join("salvo-tip.svg")).unwrap();
+    assert!(tip.contains("sag of the tip"), "the salvo's tip figure");
     // The interval scan names intervals to avoid and the natural periods.
     let mut scan = vec![
         "salvo",
@@ -1871,6 +1998,60 @@ fn bad_salvos_are_refused_by_option() {
             "0 < A < B",
         ),
         (&["salvo", "--rockets", "0"], "--rockets", "at least 1"),
+        // A rocket's own value, named by the option that gave it (not `riding_mass`).
+        (
+            &[
+                "salvo",
+                "--rockets",
+                "2",
+                "--interval",
+                "1",
+                "--rocket-masses",
+                "274,-10",
+            ],
+            "--rocket-masses",
+            "rocket 2: mass -10 kg is not a positive mass",
+        ),
+        (
+            &[
+                "salvo",
+                "--rockets",
+                "2",
+                "--interval",
+                "1",
+                "--thrust-scales",
+                "1,0",
+            ],
+            "--thrust-scales",
+            "rocket 2: thrust scale 0 is not a positive factor",
+        ),
+        // An end the salvo cannot honour is refused, not moved.
+        (
+            &[
+                "salvo",
+                "--rockets",
+                "2",
+                "--schedule",
+                "0,0.5",
+                "--end",
+                "0.4",
+            ],
+            "--end",
+            "not after the last ignition",
+        ),
+        (
+            &[
+                "salvo",
+                "--rockets",
+                "2",
+                "--schedule",
+                "0,0.5",
+                "--end",
+                "0.6",
+            ],
+            "--end",
+            "before the last rocket leaves the ramp",
+        ),
     ];
     for (args, key, reason) in cases {
         refused(args, key, reason);

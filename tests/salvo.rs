@@ -274,3 +274,48 @@ fn bad_salvos_are_refused_by_name() {
         "{e}"
     );
 }
+
+/// The schedule's clock is kept: a salvo that starts at 0.5 s is the salvo that starts at 0,
+/// half a second later, the launcher resting until its first ignition.
+#[test]
+fn a_schedule_keeps_its_own_clock() {
+    let model = registry::resolve("complete", None).unwrap();
+    let settings = Settings::default();
+    let from_zero = salvo(
+        &damped(),
+        model,
+        &settings,
+        &rockets(2, 0.5),
+        End::After(0.2),
+    )
+    .unwrap();
+    let mut later = rockets(2, 0.5);
+    for r in &mut later {
+        r.ignition += 0.5;
+    }
+    let shifted = salvo(&damped(), model, &settings, &later, End::After(0.2)).unwrap();
+    let close = |a: Option<f64>, b: Option<f64>, what: &str| {
+        let (a, b) = (a.unwrap(), b.unwrap());
+        assert!(
+            (a - b).abs() <= 1e-9 * b.abs().max(1e-3),
+            "{what}: {a} against {b}"
+        );
+    };
+    for (a, b) in from_zero.rockets.iter().zip(&shifted.rockets) {
+        assert_eq!(b.ignition_time_s, a.ignition_time_s + 0.5);
+        close(b.exit_time_s, a.exit_time_s.map(|t| t + 0.5), "exit time");
+        close(b.exit_speed_m_s, a.exit_speed_m_s, "exit speed");
+        close(
+            b.tip_velocity_at_exit_m_s,
+            a.tip_velocity_at_exit_m_s,
+            "tip velocity at exit",
+        );
+        close(
+            b.min_ground_compression_a_m,
+            a.min_ground_compression_a_m,
+            "min compression at A",
+        );
+    }
+    assert!((shifted.end_time_s - from_zero.end_time_s - 0.5).abs() < 1e-9);
+    assert_eq!(shifted.rockets[0].ignition_time_s, 0.5);
+}

@@ -234,9 +234,10 @@ pub struct SimulateArgs {
     /// With --out, also draw the time histories as PNG and SVG.
     #[arg(long, requires = "out")]
     pub plot: bool,
-    /// Exit with code 3 when a verdict fails.
-    #[arg(long)]
-    pub strict: bool,
+    /// Exit with code 3 when a verdict fails: any (`--strict`), or one of those named
+    /// (`--strict=stable,ramp_within_allowable`).
+    #[arg(long, num_args = 0..=1, require_equals = true, default_missing_value = "all", value_name = "VERDICTS")]
+    pub strict: Option<String>,
 }
 
 /// `eval`.

@@ -189,10 +189,35 @@ pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
             print(&format!("wrote {}\n", dir.path().display()))?;
         }
     }
-    if a.strict && launch.summary.any_verdict_fails() {
-        return Ok(ExitCode::from(3));
+    if let Some(gate) = &a.strict {
+        if strict_fails(gate, &launch.summary)? {
+            return Ok(ExitCode::from(3));
+        }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Whether a verdict `--strict` gates on failed: any (`all`), or one of those it names.
+fn strict_fails(gate: &str, summary: &launcher::launch::Summary) -> Result<bool, Error> {
+    let verdicts = summary.verdicts();
+    if gate == "all" {
+        return Ok(summary.any_verdict_fails());
+    }
+    let mut fails = false;
+    for name in gate.split(',').map(str::trim) {
+        let Some((_, v)) = verdicts.iter().find(|(k, _)| *k == name) else {
+            let known: Vec<&str> = verdicts.iter().map(|(k, _)| *k).collect();
+            return Err(Error::usage(
+                "--strict",
+                format!(
+                    "--strict={gate}: `{name}` is not a verdict; the verdicts are {}",
+                    known.join(", ")
+                ),
+            ));
+        };
+        fails |= *v == Some(false);
+    }
+    Ok(fails)
 }
 
 /// `eval`: M, f, q̈, T, V and D at one state.
@@ -445,7 +470,7 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     bar.finish_and_clear();
     let elapsed = start.elapsed().as_secs_f64();
     if a.plot {
-        sweep_figures(&dir, &varies[0], &curves, total, every)?;
+        sweep_figures(&dir, &varies, &curves, total, every)?;
     }
     let earlier = if done > 0 {
         format!(" after the {done} of the earlier run")
@@ -463,60 +488,78 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
 /// Families of curves coloured by the first varied key.
 fn sweep_figures(
     dir: &OutputDir,
-    first: &Vary,
+    varies: &[Vary],
     curves: &[(u64, f64, Launch)],
     total: u64,
     every: u64,
 ) -> Result<(), Error> {
+    let first = &varies[0];
     let (lo, hi) = first
         .values
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
             (a.min(*v), b.max(*v))
         });
+    let unit = launcher::case::keys::describe(&first.key).map_or("-", |d| d.unit);
+    // The colours show the first varied key only: say so, and where the others are.
+    let others: Vec<&str> = varies[1..].iter().map(|v| v.key.as_str()).collect();
+    let also = if others.is_empty() {
+        String::new()
+    } else {
+        format!(" ({} varied too: summary.csv)", others.join(", "))
+    };
+    let subset = if every > 1 {
+        format!("every {every}th of {total} cases")
+    } else {
+        format!("all {total} cases")
+    };
     for plot in PLOTS {
-        let mut drawn = vec![];
-        for (i, value, launch) in curves {
-            for line in plot.lines {
-                let Some(points) = launch.series.pairs(line.column) else {
-                    continue;
-                };
-                drawn.push(Curve {
-                    label: format!("case {i}"),
-                    points: points.iter().map(|(t, v)| (*t, v * plot.scale)).collect(),
-                    shade: Some(if hi > lo {
-                        (value - lo) / (hi - lo)
-                    } else {
-                        0.5
-                    }),
-                });
+        // A figure per line of a plot (under A, under D): one colour scale cannot tell them apart.
+        for line in plot.lines {
+            let drawn: Vec<Curve> = curves
+                .iter()
+                .filter_map(|(i, value, launch)| {
+                    let points = launch.series.pairs(line.column)?;
+                    Some(Curve {
+                        label: format!("case {i}"),
+                        points: points.iter().map(|(t, v)| (*t, v * plot.scale)).collect(),
+                        shade: Some(if hi > lo {
+                            (value - lo) / (hi - lo)
+                        } else {
+                            0.5
+                        }),
+                    })
+                })
+                .collect();
+            if drawn.is_empty() {
+                continue;
             }
+            let (title, stem) = if plot.lines.len() > 1 {
+                let slug = line.legend.to_lowercase().replace(' ', "-");
+                (
+                    format!("{}, {}", plot.title, line.legend),
+                    format!("sweep-{}-{slug}", plot.name),
+                )
+            } else {
+                (plot.title.to_string(), format!("sweep-{}", plot.name))
+            };
+            let mut chart = Chart::new(
+                &format!("{title}: {subset}, coloured by {}{also}", first.key),
+                "time t [s]",
+                plot.y_label,
+                drawn,
+            );
+            chart.include_zero = plot.include_zero;
+            chart.scale = Some(Scale {
+                label: format!("{} [{unit}]", first.key),
+                min: lo,
+                max: hi,
+            });
+            for f in [format!("{stem}.svg"), format!("{stem}.png")] {
+                dir.claim(&f)?;
+            }
+            save(&dir.path().join(stem), &chart)?;
         }
-        if drawn.is_empty() {
-            continue;
-        }
-        let subset = if every > 1 {
-            format!("every {every}th of {total} cases")
-        } else {
-            format!("all {total} cases")
-        };
-        let mut chart = Chart::new(
-            &format!("{}: {subset}, coloured by {}", plot.title, first.key),
-            "time t [s]",
-            plot.y_label,
-            drawn,
-        );
-        chart.include_zero = plot.include_zero;
-        chart.scale = Some(Scale {
-            label: first.key.clone(),
-            min: lo,
-            max: hi,
-        });
-        let stem = format!("sweep-{}", plot.name);
-        for f in [format!("{stem}.svg"), format!("{stem}.png")] {
-            dir.claim(&f)?;
-        }
-        save(&dir.path().join(stem), &chart)?;
     }
     Ok(())
 }
@@ -533,10 +576,17 @@ pub fn report_command(a: ReportArgs) -> Result<ExitCode, Error> {
     let dir = OutputDir::create(&a.out)?;
     let reports = launcher::output::report::write_report(&dir, &case, &entries)?;
     for (label, findings) in &reports {
+        // Only what the model can judge counts: a finding it cannot judge is no failure.
         let agree = findings.iter().filter(|f| f.agrees == Some(true)).count();
+        let judged = findings.iter().filter(|f| f.agrees.is_some()).count();
+        let unjudged = findings.len() - judged;
+        let not_judged = if unjudged > 0 {
+            format!(" ({unjudged} not judged: the model lacks what they need)")
+        } else {
+            String::new()
+        };
         print(&format!(
-            "{label}: {agree} of {} findings of the paper reproduced\n",
-            findings.len()
+            "{label}: {agree} of {judged} findings of the paper reproduced{not_judged}\n"
         ))?;
     }
     print(&format!(

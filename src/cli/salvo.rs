@@ -9,6 +9,7 @@ use launcher::error::Error;
 use launcher::model::registry;
 use launcher::output::files::{print, OutputDir};
 use launcher::output::plots::{save, Chart, Curve, Mark};
+use launcher::output::quantities::PLOTS;
 use launcher::output::tables::{csv_line, series_csv};
 use launcher::studies::modes::linearise;
 use launcher::studies::salvo::{
@@ -370,41 +371,38 @@ fn salvo_figures(dir: &OutputDir, s: &Salvo) -> Result<(), Error> {
             })
         })
         .collect();
-    let line = |key: &str, label: &str, scale: f64| -> Option<Curve> {
-        Some(Curve {
-            label: label.into(),
-            points: s
-                .series
-                .pairs(key)?
-                .into_iter()
-                .map(|(t, v)| (t, v * scale))
-                .collect(),
-            shade: None,
-        })
-    };
-    let figures = [
-        (
-            "tip",
-            "ramp-tip deflection over the salvo",
-            "η(l10) [mm]",
-            vec![line("tip_deflection_m", "tip deflection", 1e3)],
-        ),
-        (
-            "ground",
-            "ground compression under the supports over the salvo",
-            "Δ [mm]",
-            vec![
-                line("ground_compression_a_m", "support A", 1e3),
-                line("ground_compression_d_m", "support D", 1e3),
-            ],
-        ),
-    ];
-    for (name, title, y, curves) in figures {
-        let curves: Vec<Curve> = curves.into_iter().flatten().collect();
+    // The launch's own figures (the plots table), so that a salvo's tip and supports read
+    // as `simulate`'s do: the same quantities, signs and scales.
+    let figures = [("tip", "tip-deflection"), ("ground", "ground-compression")];
+    for (name, plot) in figures {
+        let Some(plot) = PLOTS.iter().find(|p| p.name == plot) else {
+            continue;
+        };
+        let curves: Vec<Curve> = plot
+            .lines
+            .iter()
+            .filter_map(|line| {
+                Some(Curve {
+                    label: line.legend.into(),
+                    points: s
+                        .series
+                        .pairs(line.column)?
+                        .into_iter()
+                        .map(|(t, v)| (t, v * plot.scale))
+                        .collect(),
+                    shade: None,
+                })
+            })
+            .collect();
         if curves.is_empty() {
             continue;
         }
-        let mut chart = Chart::new(title, "time t [s]", y, curves);
+        let mut chart = Chart::new(
+            &format!("{}, over the salvo", plot.title),
+            "time t [s]",
+            plot.y_label,
+            curves,
+        );
         chart.events = exits
             .iter()
             .map(|m| Mark {
@@ -412,7 +410,7 @@ fn salvo_figures(dir: &OutputDir, s: &Salvo) -> Result<(), Error> {
                 label: m.label.clone(),
             })
             .collect();
-        chart.include_zero = name == "ground";
+        chart.include_zero = plot.include_zero;
         let stem = format!("salvo-{name}");
         for f in [format!("{stem}.svg"), format!("{stem}.png")] {
             dir.claim(&f)?;

@@ -327,15 +327,40 @@ pub fn limit_command(a: LimitArgs) -> Result<ExitCode, Error> {
         range.1,
         margin(limit.margin_at_hi)
     ));
-    if limit.flips.is_empty() {
+    let ran = limit.grid.iter().filter(|g| g.1.is_some()).count();
+    let verdict = if limit.grid.iter().find_map(|g| g.1).unwrap_or(0.0) >= 0.0 {
+        "passes"
+    } else {
+        "fails"
+    };
+    if limit.flips.is_empty() && ran == limit.grid.len() {
         text.push_str(&format!(
-            "no flip of `{}` in the range: it {} throughout\n",
+            "no flip of `{}` in the range: it {verdict} throughout\n",
+            criterion.key
+        ));
+    } else if limit.flips.is_empty() && ran > 0 {
+        text.push_str(&format!(
+            "no flip of `{}` where the launches ran: it {verdict} at the {ran} of {} grid points that ran\n",
             criterion.key,
-            if limit.grid.iter().find_map(|g| g.1).unwrap_or(0.0) >= 0.0 {
-                "passes"
-            } else {
-                "fails"
-            }
+            limit.grid.len()
+        ));
+    }
+    // Ten significant digits: a grid value as the user would write it (0.12, not 0.11999…).
+    let value = |x: f64| {
+        format!("{x:.9e}")
+            .parse::<f64>()
+            .map_or(x.to_string(), |r| r.to_string())
+    };
+    let in_unit = if unit == "-" {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    for (from, to) in &limit.unknown {
+        text.push_str(&format!(
+            "margin unknown for {key} in [{}, {}]{in_unit}: the launches there failed, so a flip there cannot be found\n",
+            value(*from),
+            value(*to)
         ));
     }
     for f in &limit.flips {
@@ -366,16 +391,25 @@ pub fn limit_command(a: LimitArgs) -> Result<ExitCode, Error> {
             ]));
         }
         dir.write("margin.csv", csv.as_bytes())?;
+        // On a log grid, against log10 of the key, so that the points are evenly spread.
+        let axis = |x: f64| if a.log { x.log10() } else { x };
         let mut points: Vec<(f64, f64)> = limit
             .grid
             .iter()
-            .filter_map(|(x, m, _)| m.map(|m| (*x, m)))
-            .chain(limit.flips.iter().map(|f| (f.value, f.margin)))
+            .filter_map(|(x, m, _)| m.map(|m| (axis(*x), m)))
+            .chain(limit.flips.iter().map(|f| (axis(f.value), f.margin)))
             .collect();
         points.sort_by(|p, q| p.0.total_cmp(&q.0));
+        let x_label = if a.log && unit == "-" {
+            format!("log10 {key}")
+        } else if a.log {
+            format!("log10 {key} [log10 {unit}]")
+        } else {
+            format!("{key} [{unit}]")
+        };
         let mut chart = Chart::new(
             &format!("margin of `{}` against {key}", criterion.key),
-            &format!("{key} [{unit}]"),
+            &x_label,
             &format!("{} [{}]", criterion.margin_label, criterion.unit),
             vec![Curve {
                 label: "margin".into(),
@@ -392,10 +426,21 @@ pub fn limit_command(a: LimitArgs) -> Result<ExitCode, Error> {
             .flips
             .iter()
             .map(|f| Mark {
-                at: f.value,
+                at: axis(f.value),
                 label: format!("{:.5}", f.value),
             })
             .collect();
+        // The points whose launch failed, where the curve has a gap.
+        for (i, (x, _, _)) in limit.grid.iter().filter(|g| g.1.is_none()).enumerate() {
+            chart.events.push(Mark {
+                at: axis(*x),
+                label: if i == 0 {
+                    "launch failed".into()
+                } else {
+                    String::new()
+                },
+            });
+        }
         for f in ["margin.svg", "margin.png"] {
             dir.claim(f)?;
         }

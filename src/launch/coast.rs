@@ -33,13 +33,17 @@ pub struct Coast {
     pub counters: Counters,
 }
 
-/// The columns of a coast's series: the model's state columns, then the energy.
+/// The columns of a coast's series: the model's state columns, the energy, and the tip's sag
+/// (as a launch's series has it) where the model has a tip.
 pub fn columns_of(info: &ModelInfo) -> Vec<Column> {
     let mut c = state_columns(info);
     c.push(Column {
         key: "energy_j".into(),
         description: "T + V [J]".into(),
     });
+    if info.outputs.iter().any(|o| o.key == "tip_deflection") {
+        c.push(super::series::sag_column());
+    }
     c
 }
 
@@ -100,9 +104,13 @@ pub fn coast<const N: usize, M: Model<N>>(
         let mut row = vec![t];
         row.extend_from_slice(&y.q);
         row.extend_from_slice(&y.v);
-        row.extend(outputs(y));
+        let out = outputs(y);
+        row.extend_from_slice(&out);
         let [kinetic, potential, _] = M::energies(&pre, &y.q, &y.v, &u);
         row.push(kinetic + potential);
+        if let Some(i) = tip {
+            row.push(-out[i]);
+        }
         series.rows.push(row);
     };
     // The smallest compression of each support and the largest |tip|, with their times.

@@ -463,14 +463,17 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
             self.item += 1;
             if step.x1 >= self.s_max {
                 self.counters += ops.counters();
-                let reason = if self.summary.release_time_s.is_none() {
-                    "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released"
-                        .to_string()
-                } else {
-                    format!(
+                let reason = match self.summary.release_time_s {
+                    None => "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released"
+                        .to_string(),
+                    Some(r) if self.mode.held => format!(
+                        "the rocket was released at t = {r:.6} s, then slid back to the pivot, where the latch holds it: the thrust no longer overcomes G5(sin β + μ cos β) by t_max = {} s",
+                        self.settings.t_max
+                    ),
+                    Some(_) => format!(
                         "the rocket has not left the ramp by t_max = {} s",
                         self.settings.t_max
-                    )
+                    ),
                 };
                 self.y = step.y1;
                 return Next::Done(Err(Error::NoExit {

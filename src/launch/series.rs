@@ -83,10 +83,7 @@ pub fn columns<const N: usize, M: Model<N>>(roles: &Roles) -> Vec<Column> {
         });
     }
     if roles.tip.is_some() {
-        c.push(Column {
-            key: "sag_m".into(),
-            description: "sag of the ramp tip, -eta(l10) [m]".into(),
-        });
+        c.push(sag_column());
     }
     c.push(Column {
         key: "sliding".into(),
@@ -136,4 +133,12 @@ pub fn record<const N: usize, M: Model<N>>(
     row.extend(mode.contact.iter().map(|&c| if c { 1.0 } else { 0.0 }));
     row.push(if in_model { 1.0 } else { 0.0 });
     series.rows.push(row);
+}
+
+/// The column of the ramp tip's sag, −η(l10), in a launch's and a coast's series.
+pub fn sag_column() -> Column {
+    Column {
+        key: "sag_m".into(),
+        description: "sag of the ramp tip, -eta(l10) [m]".into(),
+    }
 }

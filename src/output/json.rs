@@ -33,21 +33,3 @@ pub fn fixed(x: f64, digits: usize) -> String {
         _ => text,
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn negative_zeros_lose_their_sign_and_other_numbers_keep_it() {
-        let v = serde_json::json!({"a": -0.0, "b": [1.5, -0.0, -2.0], "c": {"d": -0.0}});
-        let text = pretty(&v);
-        assert!(!text.contains("-0.0"), "{text}");
-        let back: Value = serde_json::from_str(&text).unwrap();
-        assert_eq!(back["b"][2], serde_json::json!(-2.0));
-        assert_eq!(back["c"]["d"], serde_json::json!(0.0));
-        assert_eq!(fixed(-1e-6, 4), "0.0000");
-        assert_eq!(fixed(-0.25, 2), "-0.25");
-        assert_eq!(fixed(0.0, 1), "0.0");
-    }
-}

@@ -151,6 +151,27 @@ pub fn tick(v: &f64) -> String {
     }
 }
 
+/// The tick labels of an axis spanning `span`: a tick within rounding of zero is 0 (not
+/// "-1.39e-17").
+pub fn ticks_over(span: f64) -> impl Fn(&f64) -> String {
+    move |v: &f64| {
+        if v.abs() <= 1e-9 * span.abs() {
+            "0".into()
+        } else {
+            tick(v)
+        }
+    }
+}
+
+/// The tick labels of a count axis: whole numbers only.
+pub fn count_tick(v: &f64) -> String {
+    if (v - v.round()).abs() < 1e-9 {
+        format!("{}", v.round() as i64)
+    } else {
+        String::new()
+    }
+}
+
 fn colour(chart: &Chart, i: usize) -> RGBColor {
     match (&chart.scale, chart.curves[i].shade) {
         (Some(_), Some(s)) => shade(s),
@@ -187,8 +208,8 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Resu
         .y_desc(&chart.y_label)
         .label_style(("sans-serif", 14))
         .axis_desc_style(("sans-serif", 16))
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
+        .x_label_formatter(&ticks_over(x1 - x0))
+        .y_label_formatter(&ticks_over(y1 - y0))
         .draw()
         .map_err(|e| err(&e))?;
     for m in &chart.limits {
@@ -207,7 +228,20 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Resu
         )))
         .map_err(|e| err(&e))?;
     }
-    for m in &chart.events {
+    // Labels of marks close together (an exit just after a lift-off, the multiples of two
+    // periods) would overlap at one height: each mark nearer than a tenth of the axis to the
+    // one before it drops a line.
+    let mut events: Vec<&Mark> = chart.events.iter().collect();
+    events.sort_by(|a, b| a.at.total_cmp(&b.at));
+    let mut row = 0;
+    let mut last = f64::NEG_INFINITY;
+    for m in events {
+        row = if m.at - last < 0.1 * (x1 - x0) {
+            (row + 1) % 4
+        } else {
+            0
+        };
+        last = m.at;
         let style = RGBColor(200, 0, 0).stroke_width(1);
         ctx.draw_series(DashedLineSeries::new(
             vec![(m.at, y0), (m.at, y1)],
@@ -218,7 +252,7 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Resu
         .map_err(|e| err(&e))?;
         ctx.draw_series(std::iter::once(Text::new(
             m.label.clone(),
-            (m.at, y1 - 0.04 * (y1 - y0)),
+            (m.at, y1 - (0.04 + 0.05 * row as f64) * (y1 - y0)),
             ("sans-serif", 12).into_font().color(&RGBColor(200, 0, 0)),
         )))
         .map_err(|e| err(&e))?;
@@ -351,7 +385,7 @@ fn draw_bars<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Bars) -> 
         .y_labels(n as usize)
         .label_style(("sans-serif", 14))
         .axis_desc_style(("sans-serif", 16))
-        .x_label_formatter(&tick)
+        .x_label_formatter(&ticks_over(x1 - x0))
         .y_label_formatter(&label)
         .draw()
         .map_err(|e| err(&e))?;
@@ -416,8 +450,8 @@ fn draw_histogram<DB: DrawingBackend>(
         .y_desc("cases")
         .label_style(("sans-serif", 14))
         .axis_desc_style(("sans-serif", 16))
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
+        .x_label_formatter(&ticks_over(x1 - x0))
+        .y_label_formatter(&count_tick)
         .draw()
         .map_err(|e| err(&e))?;
     ctx.draw_series(chart.bins.iter().map(|(a, b, c)| {

@@ -383,6 +383,18 @@ pub struct Plot {
 /// The time histories of a launch.
 pub static PLOTS: &[Plot] = &[
     Plot {
+        name: "thrust",
+        title: "Thrust on the rocket, as used",
+        y_label: "thrust F [kN]",
+        scale: 1e-3,
+        lines: &[Line {
+            column: "thrust_n",
+            legend: "F",
+        }],
+        include_zero: true,
+        allowable: false,
+    },
+    Plot {
         name: "rocket-travel",
         title: "Rocket travel along the ramp",
         y_label: "travel ξ2 [m]",
@@ -396,8 +408,8 @@ pub static PLOTS: &[Plot] = &[
     },
     Plot {
         name: "ground-compression",
-        title: "Ground compression under the supports (lift-off at 0)",
-        y_label: "compression [mm]",
+        title: "Ground compression under the supports",
+        y_label: "compression [mm] (a support lifts off at 0)",
         scale: 1e3,
         lines: &[
             Line {
@@ -409,7 +421,8 @@ pub static PLOTS: &[Plot] = &[
                 legend: "under D",
             },
         ],
-        include_zero: true,
+        // Not stretched to zero, which would flatten the changes a finding is about.
+        include_zero: false,
         allowable: false,
     },
     Plot {

@@ -5,11 +5,17 @@ use std::fmt::Write as _;
 use super::quantities::{SUMMARY, VERDICTS};
 use crate::launch::Summary;
 
-fn verdict(v: Option<bool>) -> &'static str {
+/// A verdict for people; one that was not judged says why: a launch that ended before the exit
+/// (at a lift-off, with `--after-lift-off stop`) cannot judge what the exit decides.
+fn verdict(v: Option<bool>, s: &Summary) -> String {
     match v {
-        Some(true) => "yes",
-        Some(false) => "NO",
-        None => "not judged (the model lacks the quantity)",
+        Some(true) => "yes".into(),
+        Some(false) => "NO".into(),
+        None => match s.ended_by.as_str() {
+            "exit" => "not judged (the model lacks the quantity)".into(),
+            "lift-off" => "not judged (the launch stopped at the lift-off, before the exit)".into(),
+            other => format!("not judged (the launch ended before the exit: {other})"),
+        },
     }
 }
 
@@ -100,7 +106,7 @@ pub fn summary_text(s: &Summary) -> String {
     }
     let _ = writeln!(o, "Verdicts");
     for v in VERDICTS {
-        let _ = writeln!(o, "  {:<58} {}", v.label, verdict((v.read)(s)));
+        let _ = writeln!(o, "  {:<58} {}", v.label, verdict((v.read)(s), s));
     }
     o
 }

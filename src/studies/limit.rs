@@ -43,6 +43,30 @@ pub struct Limit {
     pub flips: Vec<Flip>,
     /// The grid: (value, margin or null, the error of a failed launch).
     pub grid: Vec<(f64, Option<f64>, Option<String>)>,
+    /// Where the margin is unknown: around each run of grid points whose launch failed, from
+    /// the last point that ran before it to the first that ran after it (or the range's end).
+    /// A flip there cannot be found.
+    pub unknown: Vec<(f64, f64)>,
+}
+
+/// The stretches of a grid (in increasing value) where the margin is unknown.
+fn unknown_stretches(grid: &[(f64, Option<f64>, Option<String>)]) -> Vec<(f64, f64)> {
+    let mut stretches = vec![];
+    let mut i = 0;
+    while i < grid.len() {
+        if grid[i].1.is_some() {
+            i += 1;
+            continue;
+        }
+        let first = i;
+        while i < grid.len() && grid[i].1.is_none() {
+            i += 1;
+        }
+        let from = grid[first.saturating_sub(1)].0;
+        let to = grid[i.min(grid.len() - 1)].0;
+        stretches.push((from, to));
+    }
+    stretches
 }
 
 /// A limit search: the key, its range, the criterion, the base case.
@@ -216,6 +240,7 @@ impl LimitSearch<'_> {
             margin_at_lo: points.first().and_then(|p| p.1),
             margin_at_hi: points.last().and_then(|p| p.1),
             flips,
+            unknown: unknown_stretches(&points),
             grid: points,
         })
     }

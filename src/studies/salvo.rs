@@ -28,11 +28,11 @@ pub struct Rocket {
     pub mass: f64,
     /// The factor on its thrust history.
     pub thrust_scale: f64,
-    /// Its ignition time [s] from the first ignition.
+    /// Its ignition time [s], on the schedule's clock (the launcher rests before the first).
     pub ignition: f64,
 }
 
-/// What one rocket of a salvo did (times from the first ignition).
+/// What one rocket of a salvo did (times on the schedule's clock).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct RocketResult {
     /// Its ignition time [s].
@@ -211,7 +211,7 @@ fn append_coast(series: &mut Series, coast: &Coast) {
 /// How long to follow the launcher after the last rocket.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum End {
-    /// Until this time after the first ignition [s] (at least to the last exit).
+    /// Until this time [s], on the schedule's clock (after the last exit, or an error).
     At(f64),
     /// For this long after the last exit [s].
     After(f64),
@@ -265,15 +265,48 @@ pub fn salvo(
             ));
         }
     }
+    if let End::At(at) = end {
+        let last = rockets[rockets.len() - 1].ignition;
+        if at <= last {
+            return Err(Error::usage(
+                "--end",
+                format!("--end {at} s is not after the last ignition, at {last} s: a salvo runs at least until its last rocket leaves the ramp"),
+            ));
+        }
+    }
     let free = free_twin(model)?;
-    let first = rockets[0].ignition;
+    for (k, r) in rockets.iter().enumerate() {
+        // Each rocket's own values, named as the user gave them (not as the case key the
+        // salvo sets from them, `riding_mass` for the unfired ones).
+        if !(r.mass.is_finite() && r.mass > 0.0) {
+            return Err(Error::usage(
+                "--rocket-masses",
+                format!(
+                    "--rocket-masses: rocket {}: mass {} kg is not a positive mass",
+                    k + 1,
+                    r.mass
+                ),
+            ));
+        }
+        if !(r.thrust_scale.is_finite() && r.thrust_scale > 0.0) {
+            return Err(Error::usage(
+                "--thrust-scales",
+                format!(
+                    "--thrust-scales: rocket {}: thrust scale {} is not a positive factor",
+                    k + 1,
+                    r.thrust_scale
+                ),
+            ));
+        }
+    }
+    // Times are the schedule's own: the launcher rests until the first ignition.
     let mut series = Series {
         columns: vec![],
         rows: vec![],
     };
     let mut results = vec![];
     let mut state: Option<Vec<f64>> = None;
-    let mut t = first;
+    let mut t = rockets[0].ignition;
     let mut whole = Whole::default();
     for (k, r) in rockets.iter().enumerate() {
         let riding: f64 = rockets[k + 1..].iter().map(|o| o.mass).sum();
@@ -281,7 +314,7 @@ pub fn salvo(
             .with("rocket_mass", r.mass)?
             .with("thrust_scale", r.thrust_scale)?
             .with("riding_mass", riding)?;
-        let t0 = r.ignition - first;
+        let t0 = r.ignition;
         // The launcher between the previous rocket's exit and this ignition.
         if let Some(s) = &state {
             if t0 < t {
@@ -346,7 +379,13 @@ pub fn salvo(
     }
     // The launcher after the last rocket, to the end.
     let end = match end {
-        End::At(at) => at.max(t),
+        End::At(at) if at < t => {
+            return Err(Error::usage(
+                "--end",
+                format!("--end {at} s comes before the last rocket leaves the ramp, at {t:.6} s: a salvo runs at least until then"),
+            ))
+        }
+        End::At(at) => at,
         End::After(dt) => t + dt.max(0.0),
     };
     if let Some(s) = &state {
