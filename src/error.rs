@@ -81,8 +81,6 @@ pub enum Error {
     NoExit {
         /// What happened, in words.
         reason: String,
-        /// The launch up to where it stopped.
-        partial: Box<crate::launch::Launch>,
     },
     /// A study whose every case failed: it has no result.
     #[error("{reason}")]

@@ -340,6 +340,16 @@ fn after_lift_off_stop_ends_at_the_located_lift_off() {
             && !out.contains("the model lacks"),
         "{out}"
     );
+    // In text, the extremes say they stop at the lift-off, and what came after it.
+    let mut text = vec!["simulate"];
+    text.extend(args);
+    let out = stdout(&launcher(&text));
+    assert!(
+        out.contains(
+            "the min and max above cover the launch inside the model, to the lift-off at t = "
+        ) && out.contains("(after it: min compression under A"),
+        "{out}"
+    );
     // Continuing: the minima come from inside the model; what follows is flagged.
     let mut go_on = vec!["simulate", "--json"];
     go_on.extend(args);

@@ -370,3 +370,26 @@ fn held_rocket_solve_matches_a_reduced_system() {
         assert!((a[i] - b[k]).abs() < 1e-12 * b[k].abs().max(1.0));
     }
 }
+
+/// The largest |tip deflection| of a launch is at least the tip's at exit, and it is never
+/// timed after the exit (the scan reads the last step's end, the exit the landed state).
+#[test]
+fn the_largest_tip_deflection_bounds_the_tip_at_exit() {
+    for name in ["paper", "complete", "complete_4"] {
+        let model = registry::info(name).unwrap();
+        let s = simulate(&Case::reference(), model, &Settings::default())
+            .unwrap()
+            .summary;
+        let max = s.extremes.max_abs_tip_deflection_m.unwrap();
+        let at = s.extremes.max_abs_tip_deflection_time_s.unwrap();
+        let exit = s.tip_deflection_at_exit_m.unwrap().abs();
+        assert!(
+            max >= exit,
+            "{name}: largest |tip| {max:e} below the tip at exit {exit:e}"
+        );
+        assert!(
+            at <= s.exit_time_s.unwrap(),
+            "{name}: largest |tip| at {at} after the exit"
+        );
+    }
+}

@@ -10,7 +10,7 @@ use super::config::{run_table, RunOption};
 use launcher::case::values::unused_note;
 use launcher::error::Error;
 use launcher::launch::rest::rest_inputs;
-use launcher::launch::{simulate, Launch};
+use launcher::launch::{simulate_keeping_partial, Launch};
 use launcher::model::dynamic::equations;
 use launcher::model::registry;
 use launcher::output::figures::time_histories;
@@ -163,18 +163,18 @@ pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
         Some(p) => Some(OutputDir::create(p)?),
         None => None,
     };
-    let launch = match simulate(&case, model, &settings) {
+    let launch = match simulate_keeping_partial(&case, model, &settings, None) {
         Ok(l) => l,
-        Err(Error::NoExit { reason, partial }) => {
+        Err((e, Some(partial))) => {
             // Nothing lost: the launch up to where it stopped.
             if let Some(dir) = &dir {
                 write_case(dir, &case, &a.case, model, &simulate_run(&a))?;
                 write_launch(dir, &partial, a.plot)?;
                 eprintln!("wrote the partial launch to {}", dir.path().display());
             }
-            return Err(Error::NoExit { reason, partial });
+            return Err(e);
         }
-        Err(e) => return Err(e),
+        Err((e, None)) => return Err(e),
     };
     if let Some(dir) = &dir {
         write_case(dir, &case, &a.case, model, &simulate_run(&a))?;

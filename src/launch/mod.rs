@@ -203,6 +203,10 @@ fn check_state(model: &ModelInfo, state: &[f64]) -> Result<(), Error> {
     Ok(())
 }
 
+/// A launch, or why it failed with the launch up to where it stopped when the rocket never
+/// left the ramp (what `simulate --out` keeps: nothing lost).
+pub type Outcome = Result<Launch, (Error, Option<Box<Launch>>)>;
+
 /// Simulate one launch of a case, the launcher starting in the motion `start` (q then q̇ in
 /// the model's order; the rocket held at the pivot) instead of at rest: a salvo's next rocket.
 pub fn simulate_from(
@@ -211,17 +215,29 @@ pub fn simulate_from(
     settings: &Settings,
     start: Option<&[f64]>,
 ) -> Result<Launch, Error> {
+    simulate_keeping_partial(case, model, settings, start).map_err(|(e, _)| e)
+}
+
+/// As [`simulate_from`], keeping the launch up to where it stopped when the rocket did not
+/// leave the ramp.
+pub fn simulate_keeping_partial(
+    case: &Case,
+    model: &'static ModelInfo,
+    settings: &Settings,
+    start: Option<&[f64]>,
+) -> Outcome {
+    let failed = |e| (e, None);
     if let Some(s) = start {
-        check_state(model, s)?;
+        check_state(model, s).map_err(failed)?;
     }
-    let model_case = case.for_model(model)?;
+    let model_case = case.for_model(model).map_err(failed)?;
     struct Run<'a> {
         case: &'a crate::case::ModelCase,
         settings: &'a Settings,
         start: Option<&'a [f64]>,
     }
     impl Visitor for Run<'_> {
-        type Output = Result<Launch, Error>;
+        type Output = Outcome;
         fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
             let start = self.start.map(phase::<N>);
             run::simulate::<N, M>(self.case, self.settings, None, start.as_ref())
@@ -234,7 +250,8 @@ pub fn simulate_from(
             settings,
             start,
         },
-    )?
+    )
+    .map_err(failed)?
 }
 
 /// The launcher without a rocket (a model without `xi2`) from `start` at `t0` to `t1`.

@@ -15,7 +15,7 @@ use super::roles::Roles;
 use super::series::{columns, record, unit_key};
 use super::summary::{ContactChange, Diagram, Extremes, Launch, LiftOff, Series, Summary};
 use super::trace::{Item, Trace};
-use super::{AfterLiftOff, Settings};
+use super::{AfterLiftOff, Outcome, Settings};
 use crate::case::ModelCase;
 use crate::error::{Error, Failure};
 use crate::model::Model;
@@ -31,11 +31,12 @@ pub fn simulate<const N: usize, M: Model<N>>(
     settings: &Settings,
     trace: Option<&mut Trace<N>>,
     start: Option<&Phase<N>>,
-) -> Result<Launch, Error> {
-    settings.check()?;
-    let roles = Roles::of(M::INFO)?;
-    let ctx: Context<N, M> = Context::new(case, &roles)?;
-    let mut run = Run::start(case, settings, &ctx, trace, start)?;
+) -> Outcome {
+    let failed = |e| (e, None);
+    settings.check().map_err(failed)?;
+    let roles = Roles::of(M::INFO).map_err(failed)?;
+    let ctx: Context<N, M> = Context::new(case, &roles).map_err(failed)?;
+    let mut run = Run::start(case, settings, &ctx, trace, start).map_err(failed)?;
     let ended = run.integrate();
     run.finish(ended)
 }
@@ -478,11 +479,6 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
                 self.y = step.y1;
                 return Next::Done(Err(Error::NoExit {
                     reason: stall_reason(&reason, self.settings.t_max, &self.y, travel),
-                    partial: Box::new(Launch {
-                        summary: self.summary.clone(),
-                        series: std::mem::take(&mut self.series),
-                        final_state: self.y.q.iter().chain(&self.y.v).copied().collect(),
-                    }),
                 }));
             }
             return Next::Step;
@@ -628,7 +624,7 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
 
     /// The launch's result once it has ended (`ended`) or failed: extremes, verdicts and the
     /// thrust's range, the partial launch of a rocket that never left.
-    pub fn finish(self, ended: Result<(), Error>) -> Result<Launch, Error> {
+    pub fn finish(self, ended: Result<(), Error>) -> Outcome {
         let Run {
             case,
             ctx,
@@ -658,6 +654,22 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
         if let Some(trace) = trace {
             trace.extremes = inside.clone();
         }
+        // The exit is the launch's last instant: its tip bounds the largest |tip|, and no
+        // extreme comes after it. (The scan reads the step's end, the exit the landed state:
+        // they differ by rounding, which left the largest |tip| below the tip at exit and a
+        // few ulps later.)
+        if let (Some(t), Some(tip)) = (summary.exit_time_s, summary.tip_deflection_at_exit_m) {
+            if in_model
+                .max_abs_tip_deflection_m
+                .is_some_and(|m| tip.abs() >= m)
+                || in_model
+                    .max_abs_tip_deflection_time_s
+                    .is_some_and(|at| at > t)
+            {
+                in_model.max_abs_tip_deflection_m = Some(tip.abs());
+                in_model.max_abs_tip_deflection_time_s = Some(t);
+            }
+        }
         summary.extremes = in_model;
         if lifted.is_some() {
             let mut after = outside.extremes(roles);
@@ -682,23 +694,23 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
         verdicts(&mut summary, roles);
         match ended {
             Ok(()) => {
-                check_finite(&summary)?;
+                check_finite(&summary).map_err(|e| (e, None))?;
                 Ok(Launch {
                     summary,
                     series,
                     final_state: y.q.iter().chain(&y.v).copied().collect(),
                 })
             }
-            Err(Error::NoExit { reason, partial }) => {
-                let mut partial = *partial;
-                partial.summary = summary;
-                partial.summary.ended_by = "no exit".into();
-                Err(Error::NoExit {
-                    reason,
-                    partial: Box::new(partial),
-                })
+            Err(e @ Error::NoExit { .. }) => {
+                summary.ended_by = "no exit".into();
+                let partial = Launch {
+                    summary,
+                    series,
+                    final_state: y.q.iter().chain(&y.v).copied().collect(),
+                };
+                Err((e, Some(Box::new(partial))))
             }
-            Err(e) => Err(e),
+            Err(e) => Err((e, None)),
         }
     }
 }

@@ -435,7 +435,8 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
         ));
     }
     let mut trace = Trace::<N>::default();
-    let launch = run::simulate::<N, M>(case, settings, Some(&mut trace), None)?;
+    let launch =
+        run::simulate::<N, M>(case, settings, Some(&mut trace), None).map_err(|(e, _)| e)?;
     let summary = &launch.summary;
     let roles = Roles::of(info)?;
     let ctx = Context::<N, M>::new(case, &roles)?;

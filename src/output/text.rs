@@ -98,6 +98,23 @@ pub fn summary_text(s: &Summary) -> String {
             c.support, c.time_s
         );
     }
+    if let Some(after) = s.outside_model_after_s {
+        // The extremes above stop at the lift-off; the exit values come after it.
+        let mut note = format!(
+            "  note                     the min and max above cover the launch inside the model, to the lift-off at t = {after:.9} s; the exit values, later, are outside it"
+        );
+        if let Some(later) = &s.outside_model {
+            let mm = |v: Option<f64>| v.map_or("-".into(), |v| super::json::fixed(v * 1e3, 4));
+            let _ = write!(
+                note,
+                " (after it: min compression under A {} mm, under D {} mm, max |tip deflection| {} mm)",
+                mm(later.min_ground_compression_a_m),
+                mm(later.min_ground_compression_d_m),
+                mm(later.max_abs_tip_deflection_m)
+            );
+        }
+        let _ = writeln!(o, "{note}");
+    }
     if let Some(t) = s.thrust_clamped_from_s {
         let _ = writeln!(o, "  note                     the thrust fit is negative from {t:.4} s and was clamped to 0");
     }
