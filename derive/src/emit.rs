@@ -528,15 +528,6 @@ fn constant(c: f64, context: Context) -> TokenStream {
     }
 }
 
-/// Substitute every shorthand by its definition (last first: later ones may use earlier ones).
-pub fn expand_shorthands(model: &Model, e: &Atom) -> Atom {
-    let mut out = e.clone();
-    for s in model.shorthands.iter().rev() {
-        out = out.replace(Atom::var(s.symbol)).with(s.definition.clone());
-    }
-    out
-}
-
 /// Arithmetic operations in an expression tree.
 pub fn tree_ops(e: AtomView) -> usize {
     match e {
@@ -640,7 +631,7 @@ impl Coefficients {
 
     /// `e` as (monomial of the state, coefficient of the parameters) pairs.
     pub fn terms(&self, model: &Model, e: &Atom) -> Result<Vec<(Atom, Atom)>, String> {
-        let e = expand_shorthands(model, e).expand();
+        let e = model.expand_shorthands(e).expand();
         let mut atoms: Vec<Atom> = self
             .state
             .iter()
@@ -776,7 +767,7 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
         let exprs = if f.arguments == Arguments::Parameters {
             f.outputs
                 .iter()
-                .map(|(_, e)| expand_shorthands(model, e))
+                .map(|(_, e)| model.expand_shorthands(e))
                 .collect()
         } else {
             f.outputs
@@ -843,7 +834,7 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
         let tree = f
             .outputs
             .iter()
-            .map(|(_, e)| tree_ops(expand_shorthands(model, e).as_view()))
+            .map(|(_, e)| tree_ops(model.expand_shorthands(e).as_view()))
             .sum();
         let inputs = if f.arguments == Arguments::Parameters {
             &params

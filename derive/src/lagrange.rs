@@ -15,7 +15,6 @@
 use symbolica::atom::{Atom, AtomCore, Symbol};
 use symbolica::parse;
 
-use crate::emit::expand_shorthands;
 use crate::model::{DefaultValue, Model, Term};
 
 /// A term of the model after expansion, beside its statement.
@@ -206,23 +205,9 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
     });
 
     lap("K and C");
-    let outputs = model
-        .outputs
-        .iter()
-        .map(|o| DerivedTerm {
-            term: o.term.clone(),
-            expanded: simplify(&o.term.expr),
-        })
-        .collect::<Vec<_>>();
+    let outputs = expanded_quantities(&model.outputs);
     lap("outputs expanded");
-    let observed_terms = model
-        .observed
-        .iter()
-        .map(|o| DerivedTerm {
-            term: o.term.clone(),
-            expanded: simplify(&o.term.expr),
-        })
-        .collect::<Vec<_>>();
+    let observed_terms = expanded_quantities(&model.observed);
     let stations = model.fields.iter().flat_map(|f| &f.stations);
     let field_values = stations.clone().map(|(_, v)| simplify(v)).collect();
     let field_positions = stations.map(|(x, _)| simplify(x)).collect();
@@ -250,14 +235,7 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         .iter()
         .map(|o| model.time_derivative(&o.expanded).map(|r| simplify(&r)))
         .collect::<Result<Vec<_>, _>>()?;
-    let accelerated = model
-        .accelerated
-        .iter()
-        .map(|o| DerivedTerm {
-            term: o.term.clone(),
-            expanded: simplify(&o.term.expr),
-        })
-        .collect::<Vec<_>>();
+    let accelerated = expanded_quantities(&model.accelerated);
     lap("observed rates, quantities of the accelerations");
     // The Jacobians, where the model asks for sensitivities.
     let rows = if model.sensitivities { n } else { 0 };
@@ -343,7 +321,7 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
             DefaultValue::Value(_) => None,
         })
         .map(|(i, e)| {
-            let e = simplify(&expand_shorthands(model, &e));
+            let e = simplify(&model.expand_shorthands(&e));
             let d = model
                 .parameters
                 .iter()
@@ -426,4 +404,16 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         defaults,
         coincidences,
     })
+}
+
+/// A model's named quantities (outputs, observed ones, quantities of the accelerations), each
+/// with its expression expanded.
+fn expanded_quantities(quantities: &[crate::model::Output]) -> Vec<DerivedTerm> {
+    quantities
+        .iter()
+        .map(|o| DerivedTerm {
+            term: o.term.clone(),
+            expanded: simplify(&o.term.expr),
+        })
+        .collect()
 }

@@ -496,6 +496,16 @@ impl Model {
         })
     }
 
+    /// Substitute every shorthand by its definition (last first: later ones may use earlier
+    /// ones).
+    pub fn expand_shorthands(&self, e: &Atom) -> Atom {
+        let mut out = e.clone();
+        for s in self.shorthands.iter().rev() {
+            out = out.replace(Atom::var(s.symbol)).with(s.definition.clone());
+        }
+        out
+    }
+
     /// How the symbols that stand for functions of the parameters too move with each
     /// parameter: for every parameter (in order), each auxiliary whose definition moves
     /// with it and each plus variable u = (q − offset)₊ whose offset does (∂u/∂p = −h
@@ -513,7 +523,7 @@ impl Model {
         for p in &self.parameters {
             let mut plus = vec![];
             for v in &self.plus_variables {
-                let offset = crate::emit::expand_shorthands(self, &v.offset).derivative(p.symbol);
+                let offset = self.expand_shorthands(&v.offset).derivative(p.symbol);
                 if offset != Atom::num(0) {
                     plus.push((
                         v.symbol,
@@ -527,7 +537,7 @@ impl Model {
             let mut moved_by: Vec<(Symbol, Atom)> = vec![];
             let mut moving: Vec<(Symbol, Atom)> = vec![];
             for (i, a) in self.auxiliaries[..declared].iter().enumerate() {
-                let definition = crate::emit::expand_shorthands(self, &a.definition);
+                let definition = self.expand_shorthands(&a.definition);
                 if let Some(later) = self.auxiliaries[i..declared]
                     .iter()
                     .find(|b| definition.contains_symbol(b.symbol))
