@@ -1126,7 +1126,7 @@ fn sweep_plots_draw_every_case_on_a_colour_scale() {
         .unwrap();
         assert!(
             svg.contains(&format!("under {}", support.to_uppercase()))
-                && svg.contains("elevation_deg varied too"),
+                && svg.contains("(also varied: elevation_deg)"),
             "sweep-ground-compression-under-{support}"
         );
     }

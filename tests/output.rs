@@ -3,7 +3,7 @@
 //! of its own: its test build would compile it again.)
 
 use launcher::output::json::{fixed, pretty};
-use launcher::output::plots::{count_tick, ticks_over};
+use launcher::output::plots::{caption_size, count_tick, ticks_over};
 
 #[test]
 fn negative_zeros_lose_their_sign_and_other_numbers_keep_it() {
@@ -29,4 +29,16 @@ fn a_tick_within_rounding_of_zero_is_zero_and_others_keep_their_value() {
     assert_eq!(over_nm(&5e-10), "5.00e-10");
     assert_eq!(count_tick(&3.0), "3");
     assert_eq!(count_tick(&2.5), "");
+}
+
+/// A title fits its figure's width: a long one is set smaller (down to 11 px), a short one at
+/// 18 px.
+#[test]
+fn a_long_title_is_set_small_enough_to_fit() {
+    assert_eq!(caption_size("Rocket travel along the ramp", 836), 18);
+    let long = "Ground compression under the supports, under A: all 14 cases, coloured by rocket_mass (also varied: elevation_deg)";
+    let size = caption_size(long, 836);
+    assert!(size < 18 && size >= 11, "{size}");
+    // At about 0.5 em a character the title is no wider than the area.
+    assert!(0.5 * size as f64 * long.chars().count() as f64 <= 836.0);
 }

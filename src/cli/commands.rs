@@ -506,7 +506,7 @@ fn sweep_figures(
     let also = if others.is_empty() {
         String::new()
     } else {
-        format!(" ({} varied too: summary.csv)", others.join(", "))
+        format!(" (also varied: {})", others.join(", "))
     };
     let subset = if every > 1 {
         format!("every {every}th of {total} cases")

@@ -163,6 +163,14 @@ pub fn ticks_over(span: f64) -> impl Fn(&f64) -> String {
     }
 }
 
+/// The caption's font size for a title on an area `width` pixels wide: 18 px, smaller for a
+/// title that would not fit in one line (DejaVu Sans averages about 0.5 em a character), but
+/// not below 11 px.
+pub fn caption_size(title: &str, width: u32) -> u32 {
+    let chars = title.chars().count().max(1) as f64;
+    ((0.95 * width as f64 / (0.5 * chars)).floor() as u32).clamp(11, 18)
+}
+
 /// The tick labels of a count axis: whole numbers only.
 pub fn count_tick(v: &f64) -> String {
     if (v - v.round()).abs() < 1e-9 {
@@ -184,6 +192,7 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Resu
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let (width, _) = root.dim_in_pixel();
     let (plot, side) = root.split_horizontally(width as i32 * 76 / 100);
+    let caption = caption_size(&chart.title, width * 76 / 100);
     let xs = chart
         .curves
         .iter()
@@ -197,7 +206,7 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Resu
         .chain(chart.limits.iter().map(|m| m.at));
     let (y0, y1) = range(ys, chart.include_zero);
     let mut ctx = ChartBuilder::on(&plot)
-        .caption(&chart.title, ("sans-serif", 18))
+        .caption(&chart.title, ("sans-serif", caption))
         .margin(14)
         .x_label_area_size(48)
         .y_label_area_size(84)
@@ -365,7 +374,13 @@ fn draw_bars<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Bars) -> 
     let (x0, x1) = range(chart.bars.iter().map(|b| b.1), true);
     let labels: Vec<String> = chart.bars.iter().map(|b| b.0.clone()).collect();
     let mut ctx = ChartBuilder::on(&root)
-        .caption(&chart.title, ("sans-serif", 18))
+        .caption(
+            &chart.title,
+            (
+                "sans-serif",
+                caption_size(&chart.title, root.dim_in_pixel().0),
+            ),
+        )
         .margin(14)
         .x_label_area_size(48)
         .y_label_area_size(230)
@@ -439,7 +454,13 @@ fn draw_histogram<DB: DrawingBackend>(
     let (x0, x1) = range(xs, false);
     let top = chart.bins.iter().map(|b| b.2).max().unwrap_or(1).max(1) as f64 * 1.1;
     let mut ctx = ChartBuilder::on(&root)
-        .caption(&chart.title, ("sans-serif", 18))
+        .caption(
+            &chart.title,
+            (
+                "sans-serif",
+                caption_size(&chart.title, root.dim_in_pixel().0),
+            ),
+        )
         .margin(14)
         .x_label_area_size(48)
         .y_label_area_size(84)
