@@ -378,22 +378,9 @@ fn salvo_figures(dir: &OutputDir, s: &Salvo) -> Result<(), Error> {
         let Some(plot) = PLOTS.iter().find(|p| p.name == plot) else {
             continue;
         };
-        let curves: Vec<Curve> = plot
-            .lines
-            .iter()
-            .filter_map(|line| {
-                Some(Curve {
-                    label: line.legend.into(),
-                    points: s
-                        .series
-                        .pairs(line.column)?
-                        .into_iter()
-                        .map(|(t, v)| (t, v * plot.scale))
-                        .collect(),
-                    shade: None,
-                })
-            })
-            .collect();
+        let Some(curves) = launcher::output::figures::curves(plot, &s.series) else {
+            continue;
+        };
         if curves.is_empty() {
             continue;
         }

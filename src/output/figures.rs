@@ -3,7 +3,7 @@
 
 use super::plots::{Chart, Curve, Mark};
 use super::quantities::{Plot, PLOTS};
-use crate::launch::Launch;
+use crate::launch::{Launch, Series};
 
 /// The events of a launch worth marking on its time histories.
 pub fn events(launch: &Launch) -> Vec<Mark> {
@@ -31,18 +31,26 @@ pub fn events(launch: &Launch) -> Vec<Mark> {
     marks
 }
 
+/// The curves of one plot of the table from a series (a launch's, a salvo's): each line's
+/// column against time, in the plot's scale; None if the series lacks a column.
+pub fn curves(plot: &Plot, series: &Series) -> Option<Vec<Curve>> {
+    plot.lines
+        .iter()
+        .map(|line| {
+            let points = series.pairs(line.column)?;
+            Some(Curve {
+                label: line.legend.into(),
+                points: points.iter().map(|(t, v)| (*t, v * plot.scale)).collect(),
+                shade: None,
+            })
+        })
+        .collect()
+}
+
 /// The chart of one plot of the table for a launch, if the launch's series has its columns.
 pub fn chart(plot: &Plot, launch: &Launch, subtitle: &str) -> Option<Chart> {
     let allowable = launch.summary.allowables.allowable_tip_deflection_m;
-    let mut curves = vec![];
-    for line in plot.lines {
-        let points = launch.series.pairs(line.column)?;
-        curves.push(Curve {
-            label: line.legend.into(),
-            points: points.iter().map(|(t, v)| (*t, v * plot.scale)).collect(),
-            shade: None,
-        });
-    }
+    let curves = curves(plot, &launch.series)?;
     let mut chart = Chart::new(
         &format!("{} ({subtitle})", plot.title),
         "time t [s]",
