@@ -11,7 +11,7 @@ use super::rest::rest_inputs;
 use super::series::state_columns;
 use super::summary::{Column, Extremes, LiftOff, Series};
 use crate::error::{Error, Failure};
-use crate::model::{Model, ModelInfo};
+use crate::model::{Functions, ModelInfo};
 use crate::numerics::dopri5::Dopri5;
 use crate::numerics::events::{locate, Direction};
 use crate::numerics::integrator::{Counters, Options, Step};
@@ -47,9 +47,10 @@ pub fn columns_of(info: &ModelInfo) -> Vec<Column> {
     c
 }
 
-/// Integrate model `M` (no rocket) from `start` (q then q̇) at time `t0` to `t1`, sampling the
+/// Integrate a model (no rocket) from `start` (q then q̇) at time `t0` to `t1`, sampling the
 /// series on the grid k · `output_step` of absolute time.
-pub fn coast<const N: usize, M: Model<N>>(
+pub fn coast<const N: usize>(
+    model: &Functions<N>,
     parameters: &[f64],
     start: &[f64],
     (t0, t1): (f64, f64),
@@ -57,13 +58,13 @@ pub fn coast<const N: usize, M: Model<N>>(
     atol: f64,
     output_step: Option<f64>,
 ) -> Result<Coast, Error> {
-    let info = M::INFO;
-    let pre = M::prepare(parameters);
+    let info = model.info;
+    let pre = (model.prepare)(parameters);
     let u = rest_inputs(info);
     let n_out = info.outputs.len();
     let outputs = |y: &Phase<N>| {
         let mut out = vec![0.0; 2 * n_out];
-        M::outputs(&pre, &y.q, &y.v, &u, &mut out);
+        (model.outputs)(&pre, &y.q, &y.v, &u, &mut out);
         out
     };
     let index = |key: &str| info.outputs.iter().position(|o| o.key == key);
@@ -83,7 +84,7 @@ pub fn coast<const N: usize, M: Model<N>>(
         v: std::array::from_fn(|i| start[N + i]),
     };
     let rate = |_t: f64, y: &Phase<N>| -> Phase<N> {
-        let (m, f) = M::dynamics(&pre, &y.q, &y.v, &u);
+        let (m, f) = (model.dynamics)(&pre, &y.q, &y.v, &u);
         match solve_spd(&m, &f) {
             Some(a) => Phase { q: y.v, v: a },
             None => Phase {
@@ -94,7 +95,7 @@ pub fn coast<const N: usize, M: Model<N>>(
     };
     let mut series = Series {
         columns: if output_step.is_some() {
-            columns_of(M::INFO)
+            columns_of(model.info)
         } else {
             vec![]
         },
@@ -106,7 +107,7 @@ pub fn coast<const N: usize, M: Model<N>>(
         row.extend_from_slice(&y.v);
         let out = outputs(y);
         row.extend_from_slice(&out);
-        let [kinetic, potential, _] = M::energies(&pre, &y.q, &y.v, &u);
+        let [kinetic, potential, _] = (model.energies)(&pre, &y.q, &y.v, &u);
         row.push(kinetic + potential);
         if let Some(i) = tip {
             row.push(-out[i]);
@@ -131,13 +132,13 @@ pub fn coast<const N: usize, M: Model<N>>(
     };
     // The loads: the observed quantities and their rates (which read the accelerations),
     // and the bending moment's peak along the ramp.
-    let observed = |_: f64, y: &Phase<N>| load_values::<N, M>(&pre, y, &u, &rate(0.0, y).v);
+    let observed = |_: f64, y: &Phase<N>| load_values(model, &pre, y, &u, &rate(0.0, y).v);
     let mut positions = vec![0.0; info.stations()];
-    M::field_positions(parameters, &mut positions);
+    (model.field_positions)(parameters, &mut positions);
     let peak = |_: f64, y: &Phase<N>| {
         let (first, field) = info.field(MOMENT_FIELD)?;
         let mut all = vec![0.0; info.stations()];
-        M::field_values(&pre, &y.q, &y.v, &u, &mut all);
+        (model.field_values)(&pre, &y.q, &y.v, &u, &mut all);
         let range = first..first + field.stations;
         let values = all[range.clone()].to_vec();
         peak_along(&positions[range], &values).map(|(at, value)| Peak {

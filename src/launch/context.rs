@@ -2,19 +2,17 @@
 //! the ground), the events that change it, and the per-launch context that turns a model's
 //! equations into the right-hand side dy/ds and the event functions.
 
-use std::cell::Cell;
-use std::marker::PhantomData;
-
 use super::loads::{load_values, peak_along, Peak};
 use super::rest::rest_inputs;
 use super::roles::Roles;
 use super::ContactModel;
 use crate::case::{ModelCase, Thrust};
 use crate::error::Error;
-use crate::model::{Model, Prepared, MAX_INPUTS};
+use crate::model::{Functions, Prepared, MAX_INPUTS};
 use crate::numerics::events::Direction;
 use crate::numerics::linalg::solve_spd;
 use crate::numerics::vector::Phase;
+use std::cell::Cell;
 
 /// Where the rocket is held or slides, and which supports touch the ground.
 #[derive(Clone, Debug, PartialEq)]
@@ -47,10 +45,11 @@ pub enum Event {
 }
 
 /// The per-launch context: prepared equations and what the events need.
-pub struct Context<'a, const N: usize, M: Model<N>> {
-    /// Model `M`'s prepared parameters.
+pub struct Context<'a, const N: usize> {
+    /// The model's equations.
+    pub model: Functions<N>,
+    /// Its prepared parameters.
     pub pre: Prepared,
-    model: PhantomData<M>,
     pub roles: &'a Roles,
     pub thrust: &'a Thrust,
     pub thrust_scale: f64,
@@ -77,16 +76,16 @@ pub const MAX_OUTPUTS: usize = 16;
 /// Outputs then their rates.
 pub type Outputs = [f64; 2 * MAX_OUTPUTS];
 
-impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
+impl<'a, const N: usize> Context<'a, N> {
     /// The context of a launch of a case; refused for a model that lacks what a launch needs.
-    pub fn new(case: &'a ModelCase, roles: &'a Roles) -> Result<Self, Error> {
-        let info = M::INFO;
+    pub fn new(model: Functions<N>, case: &'a ModelCase, roles: &'a Roles) -> Result<Self, Error> {
+        let info = model.info;
         let r = &case.resolved;
         let key = |k: &str| r.get(k);
         let rocket_mass = key("rocket_mass").unwrap_or(f64::NAN);
         let ctx = Context {
-            pre: M::prepare(&r.parameters),
-            model: PhantomData,
+            model,
+            pre: (model.prepare)(&r.parameters),
             roles,
             thrust: &case.thrust,
             thrust_scale: r.thrust_scale,
@@ -98,7 +97,7 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
             parameters: &r.parameters,
             field_positions: {
                 let mut at = vec![0.0; info.stations()];
-                M::field_positions(&r.parameters, &mut at);
+                (model.field_positions)(&r.parameters, &mut at);
                 at
             },
             rest: rest_inputs(info),
@@ -162,7 +161,7 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
         y: &State<N>,
         mode: &Mode,
     ) -> ([[f64; N]; N], [f64; N]) {
-        let (mut m, mut f) = M::dynamics(&self.pre, &y.q, &y.v, u);
+        let (mut m, mut f) = (self.model.dynamics)(&self.pre, &y.q, &y.v, u);
         if mode.held {
             let t = self.roles.travel;
             for j in 0..N {
@@ -200,7 +199,7 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
     #[inline]
     pub fn outputs(&self, s: f64, y: &State<N>, mode: &Mode) -> Outputs {
         let mut out = [0.0; 2 * MAX_OUTPUTS];
-        M::outputs(&self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut out);
+        (self.model.outputs)(&self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut out);
         out
     }
 
@@ -221,7 +220,7 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
     fn observed_with(&self, u: &[f64; MAX_INPUTS], y: &State<N>, mode: &Mode) -> Vec<f64> {
         let (m, f) = self.system_with(u, y, mode);
         let a = solve_spd(&m, &f).unwrap_or([f64::NAN; N]);
-        load_values::<N, M>(&self.pre, y, u, &a)
+        load_values(&self.model, &self.pre, y, u, &a)
     }
 
     /// A field's stations at a state: (positions, values), if the model has the field.
@@ -232,9 +231,9 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
         y: &State<N>,
         mode: &Mode,
     ) -> Option<(&[f64], Vec<f64>)> {
-        let (first, field) = M::INFO.field(key)?;
-        let mut all = vec![0.0; M::INFO.stations()];
-        M::field_values(&self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut all);
+        let (first, field) = self.model.info.field(key)?;
+        let mut all = vec![0.0; self.model.info.stations()];
+        (self.model.field_values)(&self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut all);
         let range = first..first + field.stations;
         Some((&self.field_positions[range.clone()], all[range].to_vec()))
     }

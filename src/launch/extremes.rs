@@ -6,7 +6,7 @@ use super::context::{Context, Mode, Outputs};
 use super::loads::LoadWatch;
 use super::roles::Roles;
 use super::summary::Extremes;
-use crate::model::{Model, ModelInfo};
+use crate::model::ModelInfo;
 use crate::numerics::events::{locate, Direction};
 use crate::numerics::integrator::Step;
 use crate::numerics::vector::Phase;
@@ -105,11 +105,8 @@ fn extreme_inside(r0: f64, r1: f64) -> bool {
 
 /// Whether [`scan`] will look inside a step whose ends have outputs `o0` and `o1` (and so
 /// needs its continuous extension).
-pub fn interior<const N: usize, M: Model<N>>(
-    ctx: &Context<N, M>,
-    (o0, o1): (&Outputs, &Outputs),
-) -> bool {
-    let n_out = M::INFO.outputs.len();
+pub fn interior<const N: usize>(ctx: &Context<N>, (o0, o1): (&Outputs, &Outputs)) -> bool {
+    let n_out = ctx.model.info.outputs.len();
     let supports = ctx.roles.supports.iter().any(|support| {
         let i = n_out + support.output;
         minimum_inside(o0[i], o1[i])
@@ -125,8 +122,8 @@ pub fn interior<const N: usize, M: Model<N>>(
 /// on the dense output like any event.
 /// `item` is the index the step will have on the trace.
 #[allow(clippy::too_many_arguments)]
-pub fn scan<const N: usize, M: Model<N>>(
-    ctx: &Context<N, M>,
+pub fn scan<const N: usize>(
+    ctx: &Context<N>,
     step: &Step<Phase<N>>,
     item: usize,
     s_end: f64,
@@ -136,7 +133,7 @@ pub fn scan<const N: usize, M: Model<N>>(
     sign_changes: &mut Vec<f64>,
     tol: f64,
 ) {
-    let n_out = M::INFO.outputs.len();
+    let n_out = ctx.model.info.outputs.len();
     let out = |x: f64, y: &Phase<N>| ctx.outputs(x, y, mode);
     let y_end = step.at(s_end);
     let o1 = match o_end {

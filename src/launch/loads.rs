@@ -6,7 +6,7 @@
 use super::context::Mode;
 use super::extremes::{Place, Reached};
 use super::summary::Loads;
-use crate::model::{Model, ModelInfo, Prepared, MAX_INPUTS};
+use crate::model::{Functions, ModelInfo, Prepared, MAX_INPUTS};
 use crate::numerics::events::{locate, Direction};
 use crate::numerics::integrator::Step;
 use crate::numerics::vector::Phase;
@@ -179,17 +179,18 @@ pub static LOAD_OUTCOMES: &[LoadOutcome] = &[
 
 /// The loads at a state with its accelerations `a`: the observed quantities, their rates,
 /// then the quantities of the accelerations (the layout `LoadWatch::offer` reads).
-pub fn load_values<const N: usize, M: Model<N>>(
+pub fn load_values<const N: usize>(
+    model: &Functions<N>,
     pre: &Prepared,
     y: &Phase<N>,
     u: &[f64; MAX_INPUTS],
     a: &[f64; N],
 ) -> Vec<f64> {
-    let (n, k) = (M::INFO.observed.len(), M::INFO.accelerated.len());
+    let (n, k) = (model.info.observed.len(), model.info.accelerated.len());
     let mut out = vec![0.0; 2 * n + k];
-    M::observed(pre, &y.q, &y.v, u, &mut out[..n]);
-    M::observed_rates(pre, &y.q, &y.v, u, a, &mut out[n..2 * n]);
-    M::accelerated(pre, &y.q, &y.v, u, a, &mut out[2 * n..]);
+    (model.observed)(pre, &y.q, &y.v, u, &mut out[..n]);
+    (model.observed_rates)(pre, &y.q, &y.v, u, a, &mut out[n..2 * n]);
+    (model.accelerated)(pre, &y.q, &y.v, u, a, &mut out[2 * n..]);
     out
 }
 

@@ -19,7 +19,7 @@ pub use summary::{
 
 use crate::case::Case;
 use crate::error::Error;
-use crate::model::{registry, Model, ModelInfo, Visitor};
+use crate::model::{registry, Functions, ModelInfo, Visitor};
 use crate::numerics::integrator::Method;
 
 /// What to do once a support lifts off, with bilateral ground springs.
@@ -167,8 +167,8 @@ pub fn sensitivities(
     }
     impl Visitor for Run<'_> {
         type Output = Result<sensitivity::Sensitivities, Error>;
-        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            sensitivity::sensitivities::<N, M>(self.case, self.settings)
+        fn visit<const N: usize>(self, model: Functions<N>) -> Self::Output {
+            sensitivity::sensitivities(model, self.case, self.settings)
         }
     }
     registry::visit(
@@ -238,9 +238,9 @@ pub fn simulate_keeping_partial(
     }
     impl Visitor for Run<'_> {
         type Output = Outcome;
-        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+        fn visit<const N: usize>(self, model: Functions<N>) -> Self::Output {
             let start = self.start.map(phase::<N>);
-            run::simulate::<N, M>(self.case, self.settings, None, start.as_ref())
+            run::simulate(model, self.case, self.settings, None, start.as_ref())
         }
     }
     registry::visit(
@@ -272,8 +272,9 @@ pub fn coast_from(
     }
     impl Visitor for Run<'_> {
         type Output = Result<coast::Coast, Error>;
-        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            coast::coast::<N, M>(
+        fn visit<const N: usize>(self, model: Functions<N>) -> Self::Output {
+            coast::coast(
+                &model,
                 self.parameters,
                 self.start,
                 self.span,
@@ -329,19 +330,20 @@ pub fn evaluate_at(
     }
     impl Visitor for Run<'_> {
         type Output = Evaluation;
-        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            let pre = M::prepare(self.parameters);
+        fn visit<const N: usize>(self, model: Functions<N>) -> Self::Output {
+            let pre = (model.prepare)(self.parameters);
             let y = phase::<N>(self.state);
-            let u = rest::rest_inputs(M::INFO);
-            let [kinetic, potential, dissipation] = M::energies(&pre, &y.q, &y.v, &u);
-            let n = M::INFO.outputs.len();
+            let u = rest::rest_inputs(model.info);
+            let [kinetic, potential, dissipation] = (model.energies)(&pre, &y.q, &y.v, &u);
+            let n = model.info.outputs.len();
             let mut out = vec![0.0; 2 * n];
-            M::outputs(&pre, &y.q, &y.v, &u, &mut out);
+            (model.outputs)(&pre, &y.q, &y.v, &u, &mut out);
             Evaluation {
                 kinetic,
                 potential,
                 dissipation,
-                outputs: M::INFO
+                outputs: model
+                    .info
                     .outputs
                     .iter()
                     .enumerate()

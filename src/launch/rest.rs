@@ -4,7 +4,7 @@
 //! check that it lies inside the model's small-motion range with every support compressed.
 
 use crate::error::Error;
-use crate::model::{Model, ModelInfo, Prepared, MAX_INPUTS};
+use crate::model::{Functions, ModelInfo, Prepared, MAX_INPUTS};
 use crate::numerics::linalg::{cholesky, cholesky_solve};
 
 /// The input slots at rest: every input at its default (contacts on, thrust and sliding 0).
@@ -17,11 +17,12 @@ pub fn rest_inputs(info: &ModelInfo) -> [f64; MAX_INPUTS] {
 }
 
 /// The resting coordinates (the travel, if any, at 0) for prepared parameters.
-pub fn static_state<const N: usize, M: Model<N>>(
+pub fn static_state<const N: usize>(
+    model: &Functions<N>,
     pre: &Prepared,
     travel: Option<usize>,
 ) -> Result<[f64; N], String> {
-    static_state_at::<N, M>(pre, travel.map(|t| (t, 0.0)))
+    static_state_at(model, pre, travel.map(|t| (t, 0.0)))
 }
 
 /// The resting coordinates of the model called `name` at parameters `p` (in its order),
@@ -30,9 +31,9 @@ pub fn resting_state(name: &str, p: &[f64]) -> Result<Vec<f64>, Error> {
     struct Rest<'a>(&'a [f64]);
     impl crate::model::Visitor for Rest<'_> {
         type Output = Result<Vec<f64>, String>;
-        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            let pre = M::prepare(self.0);
-            static_state::<N, M>(&pre, M::INFO.coordinate("xi2")).map(|q| q.to_vec())
+        fn visit<const N: usize>(self, model: Functions<N>) -> Self::Output {
+            let pre = (model.prepare)(self.0);
+            static_state(&model, &pre, model.info.coordinate("xi2")).map(|q| q.to_vec())
         }
     }
     crate::model::registry::visit(name, Rest(p))?.map_err(|reason| Error::Implausible {
@@ -42,11 +43,12 @@ pub fn resting_state(name: &str, p: &[f64]) -> Result<Vec<f64>, Error> {
 }
 
 /// The static coordinates with the rocket held at a travel (index, value) along the ramp.
-pub fn static_state_at<const N: usize, M: Model<N>>(
+pub fn static_state_at<const N: usize>(
+    model: &Functions<N>,
     pre: &Prepared,
     held_at: Option<(usize, f64)>,
 ) -> Result<[f64; N], String> {
-    let u = rest_inputs(M::INFO);
+    let u = rest_inputs(model.info);
     let travel = held_at.map(|h| h.0);
     let free: Vec<usize> = (0..N).filter(|&i| Some(i) != travel).collect();
     let mut q = [0.0; N];
@@ -56,8 +58,8 @@ pub fn static_state_at<const N: usize, M: Model<N>>(
     let rest = [0.0; N];
     let mut last_step = f64::INFINITY;
     for _ in 0..100 {
-        let (_, f) = M::dynamics(pre, &q, &rest, &u);
-        let k = M::stiffness(pre, &q, &rest, &u);
+        let (_, f) = (model.dynamics)(pre, &q, &rest, &u);
+        let k = (model.stiffness)(pre, &q, &rest, &u);
         // Newton on the free coordinates: the travel's row and column become the identity.
         let mut kk = [[0.0; N]; N];
         let mut ff = [0.0; N];
@@ -97,14 +99,15 @@ pub fn static_state_at<const N: usize, M: Model<N>>(
 
 /// What is implausible about a resting state, if anything: a coordinate beyond the model's
 /// small-motion range, or a support not pressed onto the ground. (name, value, limit).
-pub fn implausibility<const N: usize, M: Model<N>>(
+pub fn implausibility<const N: usize>(
+    model: &Functions<N>,
     parameters: &[f64],
     q: &[f64; N],
     compressions: &[(String, f64)],
 ) -> Option<String> {
     let mut limits = [0.0; N];
-    M::small_motion(parameters, &mut limits);
-    for (i, c) in M::INFO.coordinates.iter().enumerate() {
+    (model.small_motion)(parameters, &mut limits);
+    for (i, c) in model.info.coordinates.iter().enumerate() {
         if limits[i] > 0.0 && q[i].abs() > limits[i] {
             return Some(format!(
                 "at rest {} = {:.6e} {} ({}) is outside the model's small-motion range |{}| <= {:.4e} {}",
@@ -125,14 +128,15 @@ pub fn implausibility<const N: usize, M: Model<N>>(
 
 /// The parameters that move a quantity of the resting state most, by elasticity
 /// (p/y)·dy/dp from central differences: (key, elasticity), largest first.
-pub fn blame<const N: usize, M: Model<N>>(
+pub fn blame<const N: usize>(
+    model: &Functions<N>,
     parameters: &[f64],
     travel: Option<usize>,
     quantity: &dyn Fn(&Prepared, &[f64; N]) -> f64,
 ) -> Vec<(String, f64)> {
     let at = |p: &[f64]| -> Option<f64> {
-        let pre = M::prepare(p);
-        static_state::<N, M>(&pre, travel)
+        let pre = (model.prepare)(p);
+        static_state(model, &pre, travel)
             .ok()
             .map(|q| quantity(&pre, &q))
     };
@@ -140,7 +144,7 @@ pub fn blame<const N: usize, M: Model<N>>(
         return vec![];
     };
     let mut out = vec![];
-    for (k, info) in M::INFO.parameters.iter().enumerate() {
+    for (k, info) in model.info.parameters.iter().enumerate() {
         let p = parameters[k];
         if p == 0.0 || y == 0.0 {
             continue;

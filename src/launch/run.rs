@@ -18,15 +18,16 @@ use super::trace::{Item, Trace};
 use super::{AfterLiftOff, Outcome, Settings};
 use crate::case::ModelCase;
 use crate::error::{Error, Failure};
-use crate::model::Model;
+use crate::model::Functions;
 use crate::numerics::events::{locate, Direction};
 use crate::numerics::integrator::{Counters, Integrator, Method, Options, Step, StepError};
 use crate::numerics::vector::{Phase, Vector};
 
-/// Simulate one launch of model `M`; with a trace, record what its sensitivities need. The
+/// Simulate one launch of a model; with a trace, record what its sensitivities need. The
 /// launcher starts at rest, or (in a salvo) in the motion `start` that the previous rocket
 /// left it in, with this rocket held at the pivot.
-pub fn simulate<const N: usize, M: Model<N>>(
+pub fn simulate<const N: usize>(
+    model: Functions<N>,
     case: &ModelCase,
     settings: &Settings,
     trace: Option<&mut Trace<N>>,
@@ -34,8 +35,8 @@ pub fn simulate<const N: usize, M: Model<N>>(
 ) -> Outcome {
     let failed = |e| (e, None);
     settings.check().map_err(failed)?;
-    let roles = Roles::of(M::INFO).map_err(failed)?;
-    let ctx: Context<N, M> = Context::new(case, &roles).map_err(failed)?;
+    let roles = Roles::of(model.info).map_err(failed)?;
+    let ctx: Context<N> = Context::new(model, case, &roles).map_err(failed)?;
     let mut run = Run::start(case, settings, &ctx, trace, start).map_err(failed)?;
     let ended = run.integrate();
     run.finish(ended)
@@ -82,10 +83,10 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> StepOps<Y> for Integrator<Y, F> {
 
 /// One launch in progress: everything its steps update, so that an integrator of one launch
 /// or of several in lanes can drive it step by step.
-pub struct Run<'c, 't, const N: usize, M: Model<N>> {
+pub struct Run<'c, 't, const N: usize> {
     case: &'c ModelCase,
     settings: &'c Settings,
-    ctx: &'c Context<'c, N, M>,
+    ctx: &'c Context<'c, N>,
     trace: Option<&'t mut Trace<N>>,
     summary: Summary,
     series: Series,
@@ -111,24 +112,25 @@ pub struct Run<'c, 't, const N: usize, M: Model<N>> {
 
 const EVENT_TOL: f64 = 1e-15;
 
-impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
+impl<'c, 't, const N: usize> Run<'c, 't, N> {
     /// The launch set up at its start: the resting state (refused if outside the model), the
     /// summary and watches empty, held at the pivot (or released at once).
     pub fn start(
         case: &'c ModelCase,
         settings: &'c Settings,
-        ctx: &'c Context<'c, N, M>,
+        ctx: &'c Context<'c, N>,
         mut trace: Option<&'t mut Trace<N>>,
         start: Option<&Phase<N>>,
     ) -> Result<Self, Error> {
-        let info = M::INFO;
+        let model = &ctx.model;
+        let info = model.info;
         let roles = ctx.roles;
         let r = &case.resolved;
         let key = |k: &str| r.get(k);
         // The resting state, and whether the model can describe it.
         let travel = roles.travel;
         let q0 =
-            static_state::<N, M>(&ctx.pre, Some(travel)).map_err(|reason| Error::Implausible {
+            static_state(model, &ctx.pre, Some(travel)).map_err(|reason| Error::Implausible {
                 reason,
                 keys: vec![],
             })?;
@@ -150,13 +152,13 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
             .map(|s| (s.name.clone(), rest_outputs[s.output]))
             .collect();
         let mut warnings = r.implausible.clone();
-        if let Some(reason) = implausibility::<N, M>(&r.parameters, &q0, &compressions) {
+        if let Some(reason) = implausibility(model, &r.parameters, &q0, &compressions) {
             if settings.allow_implausible {
                 warnings.push(reason);
             } else {
                 // Blame the parameters that move the offending quantity most.
                 let mut limits = [0.0; N];
-                M::small_motion(&r.parameters, &mut limits);
+                (model.small_motion)(&r.parameters, &mut limits);
                 let worst = (0..N).filter(|&i| limits[i] > 0.0).max_by(|&a, &b| {
                     (q0[a].abs() / limits[a]).total_cmp(&(q0[b].abs() / limits[b]))
                 });
@@ -167,12 +169,12 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
                     .find(|(_, c)| c.1 < 0.0)
                     .map(|(s, _)| s.output);
                 let blamed = match (support, worst) {
-                    (Some(output), _) => blame::<N, M>(&r.parameters, Some(travel), &|pre, q| {
-                        let mut out = vec![0.0; 2 * M::INFO.outputs.len()];
-                        M::outputs(pre, q, &[0.0; N], &rest_inputs(M::INFO), &mut out);
+                    (Some(output), _) => blame(model, &r.parameters, Some(travel), &|pre, q| {
+                        let mut out = vec![0.0; 2 * model.info.outputs.len()];
+                        (model.outputs)(pre, q, &[0.0; N], &rest_inputs(model.info), &mut out);
                         out[output]
                     }),
-                    (None, Some(i)) => blame::<N, M>(&r.parameters, Some(travel), &|_, q| q[i]),
+                    (None, Some(i)) => blame(model, &r.parameters, Some(travel), &|_, q| q[i]),
                     _ => vec![],
                 };
                 return Err(implausible_error(reason, &blamed));
@@ -255,7 +257,7 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
         }
         let series = Series {
             columns: if settings.output_step.is_some() {
-                columns::<N, M>(roles)
+                columns(info, roles)
             } else {
                 vec![]
             },
@@ -373,7 +375,7 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
     pub fn on_step(&mut self, step: &mut Step<Phase<N>>, ops: &mut impl StepOps<Phase<N>>) -> Next {
         let roles = self.ctx.roles;
         let travel = roles.travel;
-        let n_out = M::INFO.outputs.len();
+        let n_out = self.ctx.model.info.outputs.len();
         // The outputs at the step's ends, once: the start's are the last step's end.
         let o0 = match self.ends.take() {
             Some((x, o)) if x == step.x0 => o,
@@ -432,7 +434,7 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
             &mut self.inside
         };
         let o_end = if first.is_none() { Some(&o1) } else { None };
-        scan::<N, M>(
+        scan(
             self.ctx,
             step,
             self.item,
@@ -643,7 +645,7 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
         summary.counters = counters;
         let section_modulus = r.get("ramp_section_modulus");
         let mut in_model = inside.extremes(roles);
-        in_model.loads = inside.loads.loads(M::INFO, section_modulus);
+        in_model.loads = inside.loads.loads(ctx.model.info, section_modulus);
         if let (Some(d), Some(p)) = (
             &mut summary.ramp_bending_moment_diagram,
             &inside.loads.moment,
@@ -673,7 +675,7 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
         summary.extremes = in_model;
         if lifted.is_some() {
             let mut after = outside.extremes(roles);
-            after.loads = outside.loads.loads(M::INFO, section_modulus);
+            after.loads = outside.loads.loads(ctx.model.info, section_modulus);
             summary.outside_model = Some(after);
         }
         let t_end = summary
@@ -723,8 +725,8 @@ fn stall_reason<const N: usize>(reason: &str, t: f64, y: &Phase<N>, travel: usiz
     )
 }
 
-fn integration_error<const N: usize, M: Model<N>>(
-    ctx: &Context<N, M>,
+fn integration_error<const N: usize>(
+    ctx: &Context<N>,
     failure: Failure,
     time: f64,
     step: Option<f64>,

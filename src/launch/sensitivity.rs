@@ -31,7 +31,7 @@ use super::trace::{Item, Trace};
 use super::Settings;
 use crate::case::ModelCase;
 use crate::error::{Error, Failure};
-use crate::model::{Default, Model};
+use crate::model::{Default, Functions};
 use crate::numerics::dopri5::{exact_step, tangent_step, TangentWork};
 use crate::numerics::linalg::{cholesky, cholesky_solve, solve_spd};
 use crate::numerics::vector::{Phase, Vector};
@@ -134,8 +134,8 @@ enum Source {
 }
 
 /// The replay: the context and the Jacobians' work space.
-struct Replay<'a, const N: usize, M: Model<N>> {
-    ctx: &'a Context<'a, N, M>,
+struct Replay<'a, const N: usize> {
+    ctx: &'a Context<'a, N>,
     /// Model parameters (the thrust scale is column P).
     np: usize,
     jp: Vec<f64>,
@@ -151,9 +151,9 @@ struct Replay<'a, const N: usize, M: Model<N>> {
     singular: bool,
 }
 
-impl<'a, const N: usize, M: Model<N>> Replay<'a, N, M> {
-    fn new(ctx: &'a Context<'a, N, M>) -> Self {
-        let info = M::INFO;
+impl<'a, const N: usize> Replay<'a, N> {
+    fn new(ctx: &'a Context<'a, N>) -> Self {
+        let info = ctx.model.info;
         let np = info.parameters.len();
         let no = 2 * info.outputs.len();
         Replay {
@@ -190,14 +190,14 @@ impl<'a, const N: usize, M: Model<N>> Replay<'a, N, M> {
         };
         let a = cholesky_solve(&l, &f);
         let u = ctx.inputs(s, mode);
-        let (jq, jv) = M::jacobians(&ctx.pre, &y.q, &y.v, &u, &a);
+        let (jq, jv) = (self.ctx.model.jacobians)(&ctx.pre, &y.q, &y.v, &u, &a);
         self.jacobians += 1;
-        let nu = M::INFO.inputs.len();
+        let nu = self.ctx.model.info.inputs.len();
         if source == Source::Parameters {
-            M::parameter_jacobian(&ctx.pre, &y.q, &y.v, &u, &a, &mut self.jp);
+            (self.ctx.model.parameter_jacobian)(&ctx.pre, &y.q, &y.v, &u, &a, &mut self.jp);
         }
         if source != Source::State {
-            M::input_jacobian(&ctx.pre, &y.q, &y.v, &u, &a, &mut self.ju);
+            (self.ctx.model.input_jacobian)(&ctx.pre, &y.q, &y.v, &u, &a, &mut self.ju);
         }
         let thrust = ctx.roles.thrust;
         // ∂u_thrust along the extra direction.
@@ -257,16 +257,28 @@ impl<'a, const N: usize, M: Model<N>> Replay<'a, N, M> {
         let u = ctx.inputs(s, mode);
         let (jacobian, parameters, row) = match row {
             Row::Output(row) => {
-                M::output_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.oj);
+                (self.ctx.model.output_jacobian)(&ctx.pre, &y.q, &y.v, &u, &mut self.oj);
                 if with_parameters {
-                    M::output_parameter_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.op);
+                    (self.ctx.model.output_parameter_jacobian)(
+                        &ctx.pre,
+                        &y.q,
+                        &y.v,
+                        &u,
+                        &mut self.op,
+                    );
                 }
                 (&self.oj, &self.op, row)
             }
             Row::Observed(row) => {
-                M::observed_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.bj);
+                (self.ctx.model.observed_jacobian)(&ctx.pre, &y.q, &y.v, &u, &mut self.bj);
                 if with_parameters {
-                    M::observed_parameter_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.bp);
+                    (self.ctx.model.observed_parameter_jacobian)(
+                        &ctx.pre,
+                        &y.q,
+                        &y.v,
+                        &u,
+                        &mut self.bp,
+                    );
                 }
                 (&self.bj, &self.bp, row)
             }
@@ -290,16 +302,16 @@ impl<'a, const N: usize, M: Model<N>> Replay<'a, N, M> {
     /// ∂q0/∂p at rest: K ∂q0/∂p = ∂f/∂p on every coordinate but the travel.
     fn rest(&mut self, q0: &[f64; N]) -> Vec<State<N>> {
         let ctx = self.ctx;
-        let u = rest_inputs(M::INFO);
+        let u = rest_inputs(self.ctx.model.info);
         let v = [0.0; N];
         let travel = ctx.roles.travel;
-        let mut k = M::stiffness(&ctx.pre, q0, &v, &u);
+        let mut k = (self.ctx.model.stiffness)(&ctx.pre, q0, &v, &u);
         for j in 0..N {
             k[travel][j] = 0.0;
             k[j][travel] = 0.0;
         }
         k[travel][travel] = 1.0;
-        M::parameter_jacobian(&ctx.pre, q0, &v, &u, &[0.0; N], &mut self.jp);
+        (self.ctx.model.parameter_jacobian)(&ctx.pre, q0, &v, &u, &[0.0; N], &mut self.jp);
         self.jacobians += 1;
         let mut columns = vec![<State<N> as Vector>::zero(); self.np + 1];
         for (c, column) in columns.iter_mut().enumerate().take(self.np) {
@@ -322,7 +334,7 @@ impl<'a, const N: usize, M: Model<N>> Replay<'a, N, M> {
         rate: &State<N>,
     ) -> Vec<f64> {
         let ctx = self.ctx;
-        let info = M::INFO;
+        let info = self.ctx.model.info;
         let travel = ctx.roles.travel;
         let (numerators, denominator): (Vec<f64>, f64) = match event {
             Event::Exit | Event::SlideBack => {
@@ -413,12 +425,13 @@ enum Row {
     Observed(usize),
 }
 
-/// The sensitivities of a launch of model `M`.
-pub fn sensitivities<const N: usize, M: Model<N>>(
+/// The sensitivities of a launch of a model.
+pub fn sensitivities<const N: usize>(
+    model: Functions<N>,
     case: &ModelCase,
     settings: &Settings,
 ) -> Result<Sensitivities, Error> {
-    let info = M::INFO;
+    let info = model.info;
     if !info.sensitivities {
         return Err(Error::usage(
             "--model",
@@ -436,10 +449,10 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
     }
     let mut trace = Trace::<N>::default();
     let launch =
-        run::simulate::<N, M>(case, settings, Some(&mut trace), None).map_err(|(e, _)| e)?;
+        run::simulate(model, case, settings, Some(&mut trace), None).map_err(|(e, _)| e)?;
     let summary = &launch.summary;
     let roles = Roles::of(info)?;
-    let ctx = Context::<N, M>::new(case, &roles)?;
+    let ctx = Context::new(model, case, &roles)?;
     let mut replay = Replay::new(&ctx);
     let np = replay.np;
     let n_out = info.outputs.len();
@@ -527,7 +540,7 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
 
     let mut work = TangentWork::default();
     // An extreme inside a stretch that starts at (x0, y0): step to it exactly.
-    let inside = |replay: &mut Replay<N, M>,
+    let inside = |replay: &mut Replay<N>,
                   raw: &mut Vec<(&'static str, Vec<f64>, String)>,
                   work: &mut TangentWork<State<N>>,
                   mode: &Mode,
@@ -741,7 +754,7 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
     }
 
     // Chain to the keys as the user sets them: a derived default follows its keys.
-    let chain = chain_matrix::<N, M>(&case.resolved.parameters, &case.resolved.given);
+    let chain = chain_matrix(&model, &case.resolved.parameters, &case.resolved.given);
     let mut keys: Vec<String> = info.parameters.iter().map(|p| p.key.to_string()).collect();
     keys.push("thrust_scale".into());
     let mut values = case.resolved.parameters.clone();
@@ -792,14 +805,14 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
 
 /// d(model parameter or thrust scale)/d(key): the identity, plus, for each derived
 /// parameter the user did not set, the derivatives of its default (chains followed).
-fn chain_matrix<const N: usize, M: Model<N>>(p: &[f64], given: &[bool]) -> Vec<Vec<f64>> {
-    let info = M::INFO;
+fn chain_matrix<const N: usize>(model: &Functions<N>, p: &[f64], given: &[bool]) -> Vec<Vec<f64>> {
+    let info = model.info;
     let np = info.parameters.len();
     let derived: Vec<usize> = (0..np)
         .filter(|&i| matches!(info.parameters[i].default, Default::Derived(_)))
         .collect();
     let mut jacobian = vec![0.0; derived.len() * np];
-    M::default_jacobian(p, &mut jacobian);
+    (model.default_jacobian)(p, &mut jacobian);
     let mut chain: Vec<Vec<f64>> = (0..=np)
         .map(|i| (0..=np).map(|k| if i == k { 1.0 } else { 0.0 }).collect())
         .collect();

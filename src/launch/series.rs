@@ -4,7 +4,7 @@
 use super::context::{Context, Mode, State};
 use super::roles::Roles;
 use super::summary::{Column, Series};
-use crate::model::{Model, ModelInfo};
+use crate::model::ModelInfo;
 
 /// A unit as part of a key: `m/s` → `m_s`, `N m` → `n_m`, `kg m^2` → `kg_m2`.
 pub fn unit_key(unit: &str) -> String {
@@ -48,21 +48,21 @@ pub fn state_columns(info: &ModelInfo) -> Vec<Column> {
 }
 
 /// The columns of a model's time series.
-pub fn columns<const N: usize, M: Model<N>>(roles: &Roles) -> Vec<Column> {
-    let mut c = state_columns(M::INFO);
-    for o in M::INFO.observed {
+pub fn columns(info: &ModelInfo, roles: &Roles) -> Vec<Column> {
+    let mut c = state_columns(info);
+    for o in info.observed {
         c.push(Column {
             key: format!("{}_{}", o.key, unit_key(o.unit)),
             description: format!("{} [{}]", o.description, o.unit),
         });
     }
-    for o in M::INFO.observed {
+    for o in info.observed {
         c.push(Column {
             key: format!("{}_rate_{}_s", o.key, unit_key(o.unit)),
             description: format!("rate of {} [{}/s]", o.description, o.unit),
         });
     }
-    for o in M::INFO.accelerated {
+    for o in info.accelerated {
         c.push(Column {
             key: format!("{}_{}", o.key, unit_key(o.unit)),
             description: format!("{} [{}]", o.description, o.unit),
@@ -104,26 +104,27 @@ pub fn columns<const N: usize, M: Model<N>>(roles: &Roles) -> Vec<Column> {
 }
 
 /// Append the row of time t (state y in a mode) to a series.
-pub fn record<const N: usize, M: Model<N>>(
-    ctx: &Context<N, M>,
+pub fn record<const N: usize>(
+    ctx: &Context<N>,
     series: &mut Series,
     t: f64,
     y: &State<N>,
     mode: &Mode,
     in_model: bool,
 ) {
+    let model = &ctx.model;
     let s = t.sqrt();
     let out = ctx.outputs(s, y, mode);
     let mut row = Vec::with_capacity(series.columns.len());
     row.push(t);
     row.extend_from_slice(&y.q);
     row.extend_from_slice(&y.v);
-    row.extend_from_slice(&out[..2 * M::INFO.outputs.len()]);
+    row.extend_from_slice(&out[..2 * model.info.outputs.len()]);
     row.extend(ctx.observed(s, y, mode));
     row.push(ctx.thrust_scale * ctx.thrust.at(t));
     let u = ctx.inputs(s, mode);
-    let [kinetic, potential, dissipation] = M::energies(&ctx.pre, &y.q, &y.v, &u);
-    let forces = M::forces(&ctx.pre, &y.q, &y.v, &u);
+    let [kinetic, potential, dissipation] = (model.energies)(&ctx.pre, &y.q, &y.v, &u);
+    let forces = (model.forces)(&ctx.pre, &y.q, &y.v, &u);
     let power: f64 = forces.iter().zip(&y.v).map(|(f, v)| f * v).sum();
     row.extend([kinetic + potential, power, 2.0 * dissipation]);
     if let Some(i) = ctx.roles.tip {

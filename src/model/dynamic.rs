@@ -2,9 +2,7 @@
 //! evaluates a model by name at a few states (audits, tests, comparisons), where the cost of
 //! a dynamic call does not matter. Launches use the static interface.
 
-use std::marker::PhantomData;
-
-use super::{registry, Model, ModelInfo, Prepared, Visitor, MAX_INPUTS};
+use super::{registry, Functions, ModelInfo, Prepared, Visitor, MAX_INPUTS};
 use crate::error::Error;
 
 /// A model's equations at prepared parameters, with vectors in and out.
@@ -62,10 +60,10 @@ pub trait Equations: Send + Sync {
     fn field_values(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64>;
 }
 
-struct Erased<const N: usize, M: Model<N>> {
-    /// Model `M`'s prepared parameters.
+struct Erased<const N: usize> {
+    model: Functions<N>,
+    /// Its prepared parameters.
     pre: Prepared,
-    model: PhantomData<M>,
 }
 
 fn arr<const N: usize>(x: &[f64]) -> [f64; N] {
@@ -84,34 +82,44 @@ fn split(flat: &[f64], cols: usize) -> Vec<Vec<f64>> {
     flat.chunks(cols.max(1)).map(|c| c.to_vec()).collect()
 }
 
-impl<const N: usize, M: Model<N>> Equations for Erased<N, M> {
+impl<const N: usize> Equations for Erased<N> {
     fn info(&self) -> &'static ModelInfo {
-        M::INFO
+        self.model.info
     }
     fn dynamics(&self, q: &[f64], v: &[f64], u: &[f64]) -> (Vec<Vec<f64>>, Vec<f64>) {
-        let (m, f) = M::dynamics(&self.pre, &arr(q), &arr(v), &slots(u));
+        let (m, f) = (self.model.dynamics)(&self.pre, &arr(q), &arr(v), &slots(u));
         (rows(m), f.to_vec())
     }
     fn energies(&self, q: &[f64], v: &[f64], u: &[f64]) -> [f64; 3] {
-        M::energies(&self.pre, &arr(q), &arr(v), &slots(u))
+        (self.model.energies)(&self.pre, &arr(q), &arr(v), &slots(u))
     }
     fn terms(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
-        let mut out = vec![0.0; M::INFO.terms.len()];
-        M::terms(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        let mut out = vec![0.0; self.model.info.terms.len()];
+        (self.model.terms)(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
         out
     }
     fn forces(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
-        M::forces(&self.pre, &arr(q), &arr(v), &slots(u)).to_vec()
+        (self.model.forces)(&self.pre, &arr(q), &arr(v), &slots(u)).to_vec()
     }
     fn stiffness(&self, q: &[f64], u: &[f64]) -> Vec<Vec<f64>> {
-        rows(M::stiffness(&self.pre, &arr(q), &[0.0; N], &slots(u)))
+        rows((self.model.stiffness)(
+            &self.pre,
+            &arr(q),
+            &[0.0; N],
+            &slots(u),
+        ))
     }
     fn damping(&self, q: &[f64], u: &[f64]) -> Vec<Vec<f64>> {
-        rows(M::damping(&self.pre, &arr(q), &[0.0; N], &slots(u)))
+        rows((self.model.damping)(
+            &self.pre,
+            &arr(q),
+            &[0.0; N],
+            &slots(u),
+        ))
     }
     fn outputs(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
-        let mut out = vec![0.0; 2 * M::INFO.outputs.len()];
-        M::outputs(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        let mut out = vec![0.0; 2 * self.model.info.outputs.len()];
+        (self.model.outputs)(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
         out
     }
     fn jacobians(
@@ -121,16 +129,16 @@ impl<const N: usize, M: Model<N>> Equations for Erased<N, M> {
         u: &[f64],
         a: &[f64],
     ) -> Option<(Vec<Vec<f64>>, Vec<Vec<f64>>)> {
-        M::INFO.sensitivities.then(|| {
-            let (jq, jv) = M::jacobians(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a));
+        self.model.info.sensitivities.then(|| {
+            let (jq, jv) = (self.model.jacobians)(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a));
             (rows(jq), rows(jv))
         })
     }
     fn input_jacobian(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<Vec<Vec<f64>>> {
-        M::INFO.sensitivities.then(|| {
-            let nu = M::INFO.inputs.len();
+        self.model.info.sensitivities.then(|| {
+            let nu = self.model.info.inputs.len();
             let mut out = vec![0.0; N * nu];
-            M::input_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
+            (self.model.input_jacobian)(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
             split(&out, nu)
         })
     }
@@ -141,45 +149,61 @@ impl<const N: usize, M: Model<N>> Equations for Erased<N, M> {
         u: &[f64],
         a: &[f64],
     ) -> Option<Vec<Vec<f64>>> {
-        M::INFO.sensitivities.then(|| {
-            let np = M::INFO.parameters.len();
+        self.model.info.sensitivities.then(|| {
+            let np = self.model.info.parameters.len();
             let mut out = vec![0.0; N * np];
-            M::parameter_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
+            (self.model.parameter_jacobian)(
+                &self.pre,
+                &arr(q),
+                &arr(v),
+                &slots(u),
+                &arr(a),
+                &mut out,
+            );
             split(&out, np)
         })
     }
     fn output_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<Vec<f64>> {
-        let rows = 2 * M::INFO.outputs.len();
+        let rows = 2 * self.model.info.outputs.len();
         let mut out = vec![0.0; rows * 2 * N];
-        M::output_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        (self.model.output_jacobian)(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
         split(&out, 2 * N)
     }
     fn output_parameter_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Option<Vec<Vec<f64>>> {
-        M::INFO.sensitivities.then(|| {
-            let (rows, np) = (2 * M::INFO.outputs.len(), M::INFO.parameters.len());
+        self.model.info.sensitivities.then(|| {
+            let (rows, np) = (
+                2 * self.model.info.outputs.len(),
+                self.model.info.parameters.len(),
+            );
             let mut out = vec![0.0; rows * np];
-            M::output_parameter_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+            (self.model.output_parameter_jacobian)(
+                &self.pre,
+                &arr(q),
+                &arr(v),
+                &slots(u),
+                &mut out,
+            );
             split(&out, np)
         })
     }
     fn observed(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
-        let mut out = vec![0.0; M::INFO.observed.len()];
-        M::observed(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        let mut out = vec![0.0; self.model.info.observed.len()];
+        (self.model.observed)(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
         out
     }
     fn observed_rates(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Vec<f64> {
-        let mut out = vec![0.0; M::INFO.observed.len()];
-        M::observed_rates(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
+        let mut out = vec![0.0; self.model.info.observed.len()];
+        (self.model.observed_rates)(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
         out
     }
     fn accelerated(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Vec<f64> {
-        let mut out = vec![0.0; M::INFO.accelerated.len()];
-        M::accelerated(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
+        let mut out = vec![0.0; self.model.info.accelerated.len()];
+        (self.model.accelerated)(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
         out
     }
     fn observed_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<Vec<f64>> {
-        let mut out = vec![0.0; M::INFO.observed.len() * 2 * N];
-        M::observed_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        let mut out = vec![0.0; self.model.info.observed.len() * 2 * N];
+        (self.model.observed_jacobian)(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
         split(&out, 2 * N)
     }
     fn observed_parameter_jacobian(
@@ -188,16 +212,25 @@ impl<const N: usize, M: Model<N>> Equations for Erased<N, M> {
         v: &[f64],
         u: &[f64],
     ) -> Option<Vec<Vec<f64>>> {
-        M::INFO.sensitivities.then(|| {
-            let (rows, np) = (M::INFO.observed.len(), M::INFO.parameters.len());
+        self.model.info.sensitivities.then(|| {
+            let (rows, np) = (
+                self.model.info.observed.len(),
+                self.model.info.parameters.len(),
+            );
             let mut out = vec![0.0; rows * np];
-            M::observed_parameter_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+            (self.model.observed_parameter_jacobian)(
+                &self.pre,
+                &arr(q),
+                &arr(v),
+                &slots(u),
+                &mut out,
+            );
             split(&out, np)
         })
     }
     fn field_values(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
-        let mut out = vec![0.0; M::INFO.stations()];
-        M::field_values(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        let mut out = vec![0.0; self.model.info.stations()];
+        (self.model.field_values)(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
         out
     }
 }
@@ -207,10 +240,10 @@ pub fn equations(name: &str, p: &[f64]) -> Result<Box<dyn Equations>, Error> {
     struct Make<'a>(&'a [f64]);
     impl Visitor for Make<'_> {
         type Output = Box<dyn Equations>;
-        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            Box::new(Erased::<N, M> {
-                pre: M::prepare(self.0),
-                model: PhantomData,
+        fn visit<const N: usize>(self, model: Functions<N>) -> Self::Output {
+            Box::new(Erased {
+                pre: (model.prepare)(self.0),
+                model,
             })
         }
     }

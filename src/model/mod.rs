@@ -12,6 +12,17 @@ pub mod registry;
 
 pub use launcher_models::model::*;
 
+/// Something to do with a model known by name: [`registry::visit`] hands it the model's
+/// functions. Generic over the number of coordinates only, so that what it does is compiled
+/// once per number of coordinates, not once per model (several models share one). It
+/// shadows the generated registry's `Visitor`, which is generic over the model's type.
+pub trait Visitor {
+    /// What it returns.
+    type Output;
+    /// Do it with a model of `N` coordinates.
+    fn visit<const N: usize>(self, model: Functions<N>) -> Self::Output;
+}
+
 /// The generated models (`generated/mod.rs`, compiled in the `launcher-models` crate):
 /// `MODELS` and `visit`.
 pub use launcher_models::generated;

@@ -2,7 +2,7 @@
 //! functions is `complete_4`).
 
 use super::generated;
-use super::{ModelInfo, Visitor};
+use super::{Functions, Model, ModelInfo, Visitor};
 use crate::error::Error;
 
 /// Every model's description, in registry order.
@@ -68,7 +68,16 @@ pub fn resolve(family: &str, variant: Option<usize>) -> Result<&'static ModelInf
 
 /// Run a visitor with the model called `name`.
 pub fn visit<V: Visitor>(name: &str, visitor: V) -> Result<V::Output, Error> {
-    generated::visit(name, visitor).ok_or_else(|| unknown(name))
+    /// The generated registry's visitor, which knows the model's type, handing the runtime's
+    /// visitor the model's functions: only this line is compiled once per model.
+    struct Typed<V>(V);
+    impl<V: Visitor> launcher_models::model::Visitor for Typed<V> {
+        type Output = V::Output;
+        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+            self.0.visit(Functions::of::<M>())
+        }
+    }
+    generated::visit(name, Typed(visitor)).ok_or_else(|| unknown(name))
 }
 
 fn unknown(name: &str) -> Error {
@@ -88,8 +97,8 @@ pub fn derived_defaults(name: &str) -> Result<fn(&mut [f64], &[bool]), Error> {
     struct Defaults;
     impl Visitor for Defaults {
         type Output = fn(&mut [f64], &[bool]);
-        fn visit<const N: usize, M: super::Model<N>>(self) -> Self::Output {
-            M::derived_defaults
+        fn visit<const N: usize>(self, model: Functions<N>) -> Self::Output {
+            model.derived_defaults
         }
     }
     visit(name, Defaults)

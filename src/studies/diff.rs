@@ -7,9 +7,9 @@ use std::fmt::Write as _;
 
 use crate::case::Case;
 use crate::error::Error;
-use crate::launch::rest::{rest_inputs, static_state};
+use crate::launch::rest::{rest_inputs, resting_state};
 use crate::model::dynamic::equations;
-use crate::model::{registry, Model, ModelInfo, Visitor};
+use crate::model::ModelInfo;
 
 /// (name, expression) of every derived term in a listing, in order.
 pub fn terms(listing: &str) -> Vec<(String, String)> {
@@ -103,21 +103,8 @@ fn states(
     model: &'static ModelInfo,
     case: &Case,
 ) -> Result<Vec<BTreeMap<String, (f64, f64)>>, Error> {
-    struct Rest<'a>(&'a [f64]);
-    impl Visitor for Rest<'_> {
-        type Output = Result<Vec<f64>, String>;
-        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            let pre = M::prepare(self.0);
-            static_state::<N, M>(&pre, M::INFO.coordinate("xi2")).map(|q| q.to_vec())
-        }
-    }
     let resolved = case.for_model(model)?.resolved;
-    let q = registry::visit(model.name, Rest(&resolved.parameters))?.map_err(|reason| {
-        Error::Implausible {
-            reason,
-            keys: vec![],
-        }
-    })?;
+    let q = resting_state(model.name, &resolved.parameters)?;
     let rates = [("xi0", 0.01), ("xi1", -0.005), ("xi2", 40.0), ("xi3", 0.05)];
     let mut out = vec![];
     for (k, travel) in [3.0, 1.2, 5.5].into_iter().enumerate() {

@@ -20,7 +20,7 @@ use serde::Serialize;
 use crate::case::{Case, ModelCase};
 use crate::error::Error;
 use crate::launch::rest::{rest_inputs, static_state_at};
-use crate::model::{registry, Model, ModelInfo, Visitor};
+use crate::model::{registry, Functions, ModelInfo, Visitor};
 use crate::numerics::linalg::generalized_eigen;
 
 /// The natural modes at one static state.
@@ -152,23 +152,24 @@ fn held_at(
     }
 }
 
-/// Linearise model `M` about its static state with the rocket held at `at_travel`.
-pub fn linearise_model<const N: usize, M: Model<N>>(
+/// Linearise a model about its static state with the rocket held at `at_travel`.
+pub fn linearise_model<const N: usize>(
+    model: &Functions<N>,
     mc: &ModelCase,
     at_travel: Option<f64>,
 ) -> Result<Linearisation, Error> {
-    let info = M::INFO;
+    let info = model.info;
     let held = held_at(info, mc, at_travel)?;
-    let pre = M::prepare(&mc.resolved.parameters);
-    let q = static_state_at::<N, M>(&pre, held).map_err(|reason| Error::Implausible {
+    let pre = (model.prepare)(&mc.resolved.parameters);
+    let q = static_state_at(model, &pre, held).map_err(|reason| Error::Implausible {
         reason,
         keys: vec![],
     })?;
     let u = rest_inputs(info);
     let v = [0.0; N];
-    let (mass, _) = M::dynamics(&pre, &q, &v, &u);
-    let stiffness = M::stiffness(&pre, &q, &v, &u);
-    let damping = M::damping(&pre, &q, &v, &u);
+    let (mass, _) = (model.dynamics)(&pre, &q, &v, &u);
+    let stiffness = (model.stiffness)(&pre, &q, &v, &u);
+    let damping = (model.damping)(&pre, &q, &v, &u);
     let keep: Vec<usize> = (0..N).filter(|&i| Some(i) != held.map(|h| h.0)).collect();
     let n = keep.len();
     if n == 0 {
@@ -237,13 +238,13 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
         // Jacobians: the difference at unit thrust, exact as forces are linear in it.
         let force: Vec<f64> = if info.sensitivities {
             let mut du = vec![0.0; N * info.inputs.len()];
-            M::input_jacobian(&pre, &q, &v, &u, &[0.0; N], &mut du);
+            (model.input_jacobian)(&pre, &q, &v, &u, &[0.0; N], &mut du);
             (0..N).map(|i| du[i * info.inputs.len() + t]).collect()
         } else {
             let mut pushed = u;
             pushed[t] += 1.0;
-            let (_, f0) = M::dynamics(&pre, &q, &v, &u);
-            let (_, f1) = M::dynamics(&pre, &q, &v, &pushed);
+            let (_, f0) = (model.dynamics)(&pre, &q, &v, &u);
+            let (_, f1) = (model.dynamics)(&pre, &q, &v, &pushed);
             (0..N).map(|i| f1[i] - f0[i]).collect()
         };
         let force = DVector::from_fn(n, |i, _| force[keep[i]]);
@@ -252,7 +253,7 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
     let rows = observed(info);
     let n_out = info.outputs.len();
     let mut jac = vec![0.0; 2 * n_out * 2 * N];
-    M::output_jacobian(&pre, &q, &v, &u, &mut jac);
+    (model.output_jacobian)(&pre, &q, &v, &u, &mut jac);
     let cols = 2 * N;
     let c_out: Vec<Vec<f64>> = rows
         .iter()
@@ -263,7 +264,7 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
         })
         .collect();
     let mut at_rest = vec![0.0; 2 * n_out];
-    M::outputs(&pre, &q, &v, &u, &mut at_rest);
+    (model.outputs)(&pre, &q, &v, &u, &mut at_rest);
     // The outputs are functions of the state: the feedthrough of the thrust is their
     // difference at unit thrust (zero for the launcher models, stated rather than assumed).
     let d_out: Vec<Vec<f64>> = rows
@@ -274,7 +275,7 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
                     let mut pushed = u;
                     pushed[t] += 1.0;
                     let mut o = vec![0.0; 2 * n_out];
-                    M::outputs(&pre, &q, &v, &pushed, &mut o);
+                    (model.outputs)(&pre, &q, &v, &pushed, &mut o);
                     o[r] - at_rest[r]
                 })
                 .into_iter()
@@ -428,10 +429,10 @@ fn linearise_at(
     }
     impl Visitor for Run<'_> {
         type Output = Result<Vec<Linearisation>, Error>;
-        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+        fn visit<const N: usize>(self, model: Functions<N>) -> Self::Output {
             self.travels
                 .iter()
-                .map(|&at| linearise_model::<N, M>(self.mc, at))
+                .map(|&at| linearise_model(&model, self.mc, at))
                 .collect()
         }
     }

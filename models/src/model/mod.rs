@@ -4,10 +4,12 @@
 //! for sensitivities). The generated code names it `crate::model`.
 
 mod equations;
+mod functions;
 mod info;
 mod real;
 
 pub use equations::{Model, Prepared, MAX_INPUTS};
+pub use functions::Functions;
 pub use info::*;
 pub use real::Real;
 
