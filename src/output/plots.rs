@@ -347,13 +347,28 @@ fn save_with(
         reason: format!("drawing failed: {reason}"),
     };
     svg_draw(SVGBackend::new(&svg, size).into_drawing_area()).map_err(|e| fail(&svg, e))?;
-    png_draw(BitMapBackend::new(&png, size).into_drawing_area()).map_err(|e| fail(&png, e))?;
+    let mut pixels = vec![0u8; 3 * size.0 as usize * size.1 as usize];
+    png_draw(BitMapBackend::with_buffer(&mut pixels, size).into_drawing_area())
+        .map_err(|e| fail(&png, e))?;
+    write_png(&png, size, &pixels).map_err(|e| fail(&png, e))?;
     let name = |p: &Path| {
         p.file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default()
     };
     Ok([name(&svg), name(&png)])
+}
+
+/// Encode RGB pixels as a PNG file (with the `png` crate: plotters' own encoder would bring
+/// in the whole `image` crate, a third of the build's dependencies' time).
+fn write_png(path: &Path, (width, height): (u32, u32), rgb: &[u8]) -> Result<(), String> {
+    let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
+    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), width, height);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
+    writer.write_image_data(rgb).map_err(|e| e.to_string())?;
+    writer.finish().map_err(|e| e.to_string())
 }
 
 /// A horizontal bar chart (a tornado chart when the bars are sorted by size): one labelled
