@@ -393,3 +393,56 @@ fn the_largest_tip_deflection_bounds_the_tip_at_exit() {
         );
     }
 }
+
+/// Each output's acceleration column is the time derivative of its rate column: central
+/// differences over the series (uniform rows, after the thrust's first corners), for the paper
+/// model and for complete_4, whose ramp modes need a finer series.
+#[test]
+fn output_accelerations_are_the_rates_time_derivatives() {
+    for (name, modes, step) in [("paper", None, 1e-4), ("complete", Some(4), 1e-5)] {
+        let info = registry::resolve(name, modes).unwrap();
+        let settings = Settings {
+            output_step: Some(step),
+            ..Settings::default()
+        };
+        let launch = simulate(&Case::reference(), info, &settings).unwrap();
+        let series = &launch.series;
+        let t: Vec<f64> = series.rows.iter().map(|r| r[0]).collect();
+        let mut checked = 0;
+        for o in info.outputs {
+            let named = |what: &str| {
+                let prefix = format!("{}_{what}_", o.key);
+                series
+                    .columns
+                    .iter()
+                    .position(|c| c.key.starts_with(&prefix))
+                    .unwrap_or_else(|| panic!("{name}: no {what} column for {}", o.key))
+            };
+            let (rate, acceleration) = (named("rate"), named("acceleration"));
+            let a: Vec<f64> = series.rows.iter().map(|r| r[acceleration]).collect();
+            let largest = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            assert!(
+                largest > 0.0,
+                "{name} {}: the acceleration is all zero",
+                o.key
+            );
+            let mut worst: f64 = 0.0;
+            for i in 1..t.len() - 1 {
+                let uniform = ((t[i + 1] - t[i]) - (t[i] - t[i - 1])).abs() < 1e-3 * step;
+                if t[i] < 3e-3 || !uniform {
+                    continue;
+                }
+                let difference =
+                    (series.rows[i + 1][rate] - series.rows[i - 1][rate]) / (t[i + 1] - t[i - 1]);
+                worst = worst.max((difference - a[i]).abs() / largest);
+                checked += 1;
+            }
+            assert!(
+                worst < 2e-4,
+                "{name} {}: the acceleration differs from the rate's differences by {worst:.2e} of its largest value",
+                o.key
+            );
+        }
+        assert!(checked > 1000, "{name}: only {checked} rows checked");
+    }
+}

@@ -8,7 +8,7 @@ use super::context::Mode;
 use super::extremes::Place;
 use super::loads::{load_values, peak_along, LoadWatch, Peak, Probe, MOMENT_FIELD};
 use super::rest::rest_inputs;
-use super::series::state_columns;
+use super::series::{output_accelerations, state_columns};
 use super::summary::{Column, Extremes, LiftOff, Series};
 use crate::error::{Error, Failure};
 use crate::model::{Functions, ModelInfo};
@@ -107,6 +107,7 @@ pub fn coast<const N: usize>(
         row.extend_from_slice(&y.v);
         let out = outputs(y);
         row.extend_from_slice(&out);
+        row.extend(output_accelerations(model, &pre, y, &u, &rate(t, y).v));
         let [kinetic, potential, _] = (model.energies)(&pre, &y.q, &y.v, &u);
         row.push(kinetic + potential);
         if let Some(i) = tip {

@@ -4,7 +4,8 @@
 use super::context::{Context, Mode, State};
 use super::roles::Roles;
 use super::summary::{Column, Series};
-use crate::model::ModelInfo;
+use crate::model::{Functions, ModelInfo, Prepared, MAX_INPUTS};
+use crate::numerics::vector::Phase;
 
 /// A unit as part of a key: `m/s` → `m_s`, `N m` → `n_m`, `kg m^2` → `kg_m2`.
 pub fn unit_key(unit: &str) -> String {
@@ -13,8 +14,8 @@ pub fn unit_key(unit: &str) -> String {
         .replace('^', "")
 }
 
-/// The columns every series of a model starts with: time, coordinates, rates, outputs and
-/// their rates.
+/// The columns every series of a model starts with: time, coordinates, rates, outputs,
+/// their rates and their accelerations.
 pub fn state_columns(info: &ModelInfo) -> Vec<Column> {
     let mut c = vec![Column {
         key: "t_s".into(),
@@ -42,6 +43,12 @@ pub fn state_columns(info: &ModelInfo) -> Vec<Column> {
         c.push(Column {
             key: format!("{}_rate_{}_s", o.key, unit_key(o.unit)),
             description: format!("rate of {} [{}/s]", o.description, o.unit),
+        });
+    }
+    for o in info.outputs {
+        c.push(Column {
+            key: format!("{}_acceleration_{}_s2", o.key, unit_key(o.unit)),
+            description: format!("acceleration of {} [{}/s^2]", o.description, o.unit),
         });
     }
     c
@@ -120,9 +127,11 @@ pub fn record<const N: usize>(
     row.extend_from_slice(&y.q);
     row.extend_from_slice(&y.v);
     row.extend_from_slice(&out[..2 * model.info.outputs.len()]);
+    let u = ctx.inputs(s, mode);
+    let a = ctx.accelerations(s, y, mode).unwrap_or([f64::NAN; N]);
+    row.extend(output_accelerations(model, &ctx.pre, y, &u, &a));
     row.extend(ctx.observed(s, y, mode));
     row.push(ctx.thrust_scale * ctx.thrust.at(t));
-    let u = ctx.inputs(s, mode);
     let [kinetic, potential, dissipation] = (model.energies)(&ctx.pre, &y.q, &y.v, &u);
     let forces = (model.forces)(&ctx.pre, &y.q, &y.v, &u);
     let power: f64 = forces.iter().zip(&y.v).map(|(f, v)| f * v).sum();
@@ -134,6 +143,26 @@ pub fn record<const N: usize>(
     row.extend(mode.contact.iter().map(|&c| if c { 1.0 } else { 0.0 }));
     row.push(if in_model { 1.0 } else { 0.0 });
     series.rows.push(row);
+}
+
+/// Each output's acceleration d²o/dt² at a state with accelerations `a`: the rows of the
+/// outputs' rates in the output Jacobian, applied to (q̇, q̈). (An output's rate reads no
+/// input, so no input's rate enters; the contacts' inputs only jump.)
+pub fn output_accelerations<const N: usize>(
+    model: &Functions<N>,
+    pre: &Prepared,
+    y: &Phase<N>,
+    u: &[f64; MAX_INPUTS],
+    a: &[f64; N],
+) -> Vec<f64> {
+    let n = model.info.outputs.len();
+    let mut jacobian = vec![0.0; 2 * n * 2 * N];
+    (model.output_jacobian)(pre, &y.q, &y.v, u, &mut jacobian);
+    jacobian
+        .chunks(2 * N)
+        .skip(n)
+        .map(|row| (0..N).map(|j| row[j] * y.v[j] + row[N + j] * a[j]).sum())
+        .collect()
 }
 
 /// The column of the ramp tip's sag, −η(l10), in a launch's and a coast's series.
