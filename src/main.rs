@@ -47,6 +47,7 @@ fn main() -> ExitCode {
         Command::Montecarlo(a) => a.json,
         Command::Limit(a) => a.json,
         Command::Salvo(a) => a.json,
+        Command::Identify(a) => a.json,
         _ => false,
     };
     let result = match cli.command {
@@ -61,6 +62,7 @@ fn main() -> ExitCode {
         Command::Montecarlo(a) => cli::uncertainty::montecarlo_command(a),
         Command::Limit(a) => cli::uncertainty::limit_command(a),
         Command::Salvo(a) => cli::salvo::salvo_command(a),
+        Command::Identify(a) => identify_command(a),
         Command::Models => models_command(),
     };
     match result {

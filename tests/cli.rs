@@ -2127,3 +2127,42 @@ fn json_command_line_errors_are_json() {
         "{v}"
     );
 }
+
+/// `identify` reads a record's columns by name and refuses a record it cannot use, saying
+/// why; on a clean two-mode decay it finds both modes.
+#[test]
+fn identify_finds_the_modes_of_a_record_and_refuses_a_bad_one() {
+    let no_time = temp_file("no-time.csv", "x,y\n1,2\n");
+    refused(&["identify", "--data", p(&no_time)], "t_s", "no t_s column");
+    let text = temp_file("text.csv", "t_s,y\n0,1\n0.1,abc\n");
+    refused(&["identify", "--data", p(&text)], "abc", "is not a number");
+    // Two damped modes, 3 Hz (ζ 0.02) and 11 Hz (ζ 0.05), in two channels [m].
+    let mut csv = String::from("t_s,a [m],b [m]\n");
+    for k in 0..3000 {
+        let t = k as f64 * 1e-3;
+        let mode = |f: f64, z: f64| {
+            let w = 2.0 * std::f64::consts::PI * f;
+            (-z * w * t).exp() * (w * (1.0 - z * z).sqrt() * t).cos()
+        };
+        let (m1, m2) = (mode(3.0, 0.02), mode(11.0, 0.05));
+        csv.push_str(&format!("{t},{},{}\n", m1 + 0.5 * m2, m1 - 0.8 * m2));
+    }
+    let record = temp_file("decay.csv", &csv);
+    refused(
+        &["identify", "--data", p(&record), "--channels", "a,c"],
+        "channel c",
+        "no such column",
+    );
+    let o = launcher(&["identify", "--data", p(&record), "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["channels"], serde_json::json!(["a", "b"]));
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 2, "{modes:?}");
+    for (m, (f, z)) in modes.iter().zip([(3.0, 0.02), (11.0, 0.05)]) {
+        let natural = m["natural_frequency_hz"].as_f64().unwrap();
+        let zeta = m["damping_ratio"].as_f64().unwrap();
+        assert!((natural / f - 1.0).abs() < 1e-6, "{natural} Hz against {f}");
+        assert!((zeta / z - 1.0).abs() < 1e-5, "zeta {zeta} against {z}");
+    }
+}

@@ -319,3 +319,121 @@ fn a_schedule_keeps_its_own_clock() {
     assert!((shifted.end_time_s - from_zero.end_time_s - 0.5).abs() < 1e-9);
     assert_eq!(shifted.rockets[0].ignition_time_s, 0.5);
 }
+
+/// `identify` (ERA) finds in the free decay after a launch's exit the damped modes that the
+/// linearisation of the free launcher predicts: frequencies within 0.5 %, damping ratios
+/// within 5 %.
+#[test]
+fn identification_of_the_decay_after_the_exit_recovers_the_modes() {
+    use launcher::studies::identify::{identify, Record};
+    let model = registry::resolve("complete", None).unwrap();
+    let free = free_twin(model).unwrap();
+    let case = damped();
+    let launch = simulate(&case, model, &Settings::default()).unwrap();
+    let start = carry(model, &launch.final_state, free);
+    let settings = Settings {
+        rtol: 1e-11,
+        atol: 1e-16,
+        output_step: Some(5e-4),
+        ..Settings::default()
+    };
+    let c = launcher::launch::coast_from(&case, free, &settings, &start, (0.0, 1.0)).unwrap();
+    let channels: Vec<(String, Vec<f64>)> = free
+        .outputs
+        .iter()
+        .map(|o| {
+            let k = c
+                .series
+                .columns
+                .iter()
+                .position(|col| col.key.starts_with(&format!("{}_", o.key)))
+                .unwrap();
+            (
+                o.key.to_string(),
+                c.series.rows.iter().map(|r| r[k]).collect(),
+            )
+        })
+        .collect();
+    let record = Record {
+        t: c.series.rows.iter().map(|r| r[0]).collect(),
+        channels,
+    };
+    let predicted = linearise(&case, free, None).unwrap().modes.damped_modes;
+    let oscillating: Vec<_> = predicted
+        .iter()
+        .filter(|d| d.kind == "oscillating")
+        .collect();
+    // With white noise at 20 dB (an RMS a tenth of each channel's), the frequencies within
+    // 0.5 % still.
+    let mut noisy = record.clone();
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut uniform = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for (_, v) in &mut noisy.channels {
+        let mean = v.iter().sum::<f64>() / v.len() as f64;
+        let rms = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / v.len() as f64).sqrt();
+        for x in v.iter_mut() {
+            let (u1, u2) = (uniform().max(1e-300), uniform());
+            *x += 0.1 * rms * (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos();
+        }
+    }
+    let heard = identify(&noisy, None).unwrap();
+    eprintln!("noisy: order {}, {:?}", heard.order, heard.modes);
+    for p in &oscillating {
+        let df = heard
+            .modes
+            .iter()
+            .map(|m| m.damped_frequency_hz / p.damped_frequency_hz - 1.0)
+            .min_by(|a, b| a.abs().total_cmp(&b.abs()))
+            .unwrap();
+        assert!(
+            df.abs() < 5e-3,
+            "noisy, {}: frequency off by {df:+.2e}",
+            p.dominant
+        );
+    }
+    let found = identify(&record, None).unwrap();
+    assert_eq!(found.modes.len(), oscillating.len(), "{:?}", found.modes);
+    eprintln!(
+        "order {}, singular values {:?}",
+        found.order, found.singular_values
+    );
+    for m in &found.modes {
+        eprintln!("{m:?}");
+    }
+    for p in oscillating {
+        let nearest = found
+            .modes
+            .iter()
+            .min_by(|a, b| {
+                (a.damped_frequency_hz - p.damped_frequency_hz)
+                    .abs()
+                    .total_cmp(&(b.damped_frequency_hz - p.damped_frequency_hz).abs())
+            })
+            .unwrap();
+        let df = nearest.damped_frequency_hz / p.damped_frequency_hz - 1.0;
+        let dz = nearest.damping_ratio / p.damping_ratio.unwrap() - 1.0;
+        eprintln!(
+            "{}: {:.4} Hz, zeta {:.5} against {:.4} Hz, zeta {:.5} ({df:+.2e}, {dz:+.2e})",
+            p.dominant,
+            nearest.damped_frequency_hz,
+            nearest.damping_ratio,
+            p.damped_frequency_hz,
+            p.damping_ratio.unwrap()
+        );
+        assert!(
+            df.abs() < 5e-3,
+            "{}: frequency off by {df:+.2e}",
+            p.dominant
+        );
+        assert!(
+            dz.abs() < 5e-2,
+            "{}: damping ratio off by {dz:+.2e}",
+            p.dominant
+        );
+    }
+}

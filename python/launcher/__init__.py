@@ -30,6 +30,7 @@ __version__ = _native.__version__
 __all__ = [
     "Launch",
     "MonteCarloResult",
+    "identify",
     "limit",
     "models",
     "modes",
@@ -207,6 +208,27 @@ def modes(
     """Natural frequencies, mode shapes and damping ratios about the static state with the
     rocket held at ``at_travel`` [m] (the CLI's ``modes --json``)."""
     return json.loads(_native.modes(_options(model, **options), at_travel, travel_scan))
+
+
+def identify(
+    record: Any,
+    *,
+    channels: Optional[Sequence[str]] = None,
+    start: Optional[float] = None,
+    end: Optional[float] = None,
+    order: Optional[int] = None,
+) -> dict:
+    """The natural frequencies and damping ratios in a record of free motion, by the
+    eigensystem realisation algorithm (the CLI's ``identify --json``). ``record``: a DataFrame
+    (or a mapping of column to values) with ``t_s`` and the channels, evenly sampled, e.g. a
+    salvo's ``series``; ``channels`` the columns to use (default all); ``start``/``end`` the
+    span [s]; ``order`` the realisation's order (default where the singular values drop most)."""
+    names = list(record.columns if hasattr(record, "columns") else record.keys())
+    if "t_s" not in names:
+        raise ValueError(f"the record has no t_s column (it has {', '.join(map(str, names))})")
+    columns = [(str(k), [float(x) for x in record[k]]) for k in names if k != "t_s"]
+    t = [float(x) for x in record["t_s"]]
+    return json.loads(_native.identify(t, columns, list(channels or []), start, end, order))
 
 
 def sensitivity(model: str = "paper", **options: Any) -> dict:

@@ -227,6 +227,33 @@ fn modes(
     .map_err(value_error)
 }
 
+/// The modes in a record, as the `identify --json` command prints them.
+#[pyfunction]
+#[pyo3(signature = (t, channels, selected, start, end, order))]
+fn identify(
+    py: Python<'_>,
+    t: Vec<f64>,
+    channels: Vec<(String, Vec<f64>)>,
+    selected: Vec<String>,
+    start: Option<f64>,
+    end: Option<f64>,
+    order: Option<usize>,
+) -> PyResult<String> {
+    use launcher::studies::identify::{identify, Record};
+    if let Some((name, v)) = channels.iter().find(|(_, v)| v.len() != t.len()) {
+        return Err(PyValueError::new_err(format!(
+            "channel {name} has {} samples, t_s {}",
+            v.len(),
+            t.len()
+        )));
+    }
+    py.detach(|| {
+        let record = Record { t, channels }.select(&selected, start, end)?;
+        identify(&record, order).map(|found| launcher::output::json::pretty(&found))
+    })
+    .map_err(value_error)
+}
+
 /// The sensitivities as the `sensitivity --json` command prints them.
 #[pyfunction]
 #[pyo3(signature = (options,))]
@@ -495,6 +522,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep_cases, m)?)?;
     m.add_function(wrap_pyfunction!(parameters, m)?)?;
     m.add_function(wrap_pyfunction!(modes, m)?)?;
+    m.add_function(wrap_pyfunction!(identify, m)?)?;
     m.add_function(wrap_pyfunction!(sensitivity, m)?)?;
     m.add_function(wrap_pyfunction!(limit, m)?)?;
     m.add_function(wrap_pyfunction!(montecarlo_design, m)?)?;

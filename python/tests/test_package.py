@@ -146,3 +146,24 @@ def test_the_loads_reach_python_with_their_verdict():
     frame = launcher.sweep([{"rocket_mass": 274.0}, {"rocket_mass": 600.0}], model="complete_4")
     assert frame["ramp_stress_within_allowable"].dtype == "boolean"
     assert frame["max_ramp_bending_stress_pa"].is_monotonic_increasing
+
+
+def test_identify_finds_the_modes_of_the_decay_after_a_salvo(cli, tmp_path):
+    damping = {"ramp_damping": 1e-4, "ground_damping": 2e4, "girder_damping": 1e4}
+    s = launcher.salvo(1, 1.0, end=1.2, **damping)
+    channels = ["ground_compression_a_m", "ground_compression_d_m", "tip_deflection_m", "tip_direction_rad"]
+    found = launcher.identify(s.series, channels=channels, start=0.25)
+    predicted = launcher.modes("complete_free", **damping)["damped_modes"]
+    assert len(found["modes"]) == len(predicted) == 3
+    for f, p in zip(found["modes"], predicted):
+        assert abs(f["damped_frequency_hz"] / p["damped_frequency_hz"] - 1) < 1e-4
+        assert abs(f["damping_ratio"] / p["damping_ratio"] - 1) < 1e-3
+    s.series.to_csv(tmp_path / "record.csv", index=False)
+    out = cli("identify", "--data", tmp_path / "record.csv", "--channels", ",".join(channels),
+              "--from", "0.25", "--json")
+    by_cli = json.loads(out.stdout)
+    assert by_cli["order"] == found["order"]
+    for a, b in zip(by_cli["modes"], found["modes"]):
+        assert a["damped_frequency_hz"] == pytest.approx(b["damped_frequency_hz"], rel=1e-9)
+    with pytest.raises(ValueError, match="no such column"):
+        launcher.identify(s.series, channels=["nosuch"])

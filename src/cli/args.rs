@@ -48,6 +48,8 @@ pub enum Command {
     Limit(LimitArgs),
     /// Fire several rockets one after another; the launcher between them carries on moving.
     Salvo(SalvoArgs),
+    /// The natural frequencies and damping ratios in a record of free motion (ERA).
+    Identify(IdentifyArgs),
     /// List the generated models.
     Models,
 }
@@ -365,6 +367,31 @@ pub struct ModesArgs {
     /// (and `travel_scan.csv` with its figure) into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+}
+
+/// `identify`.
+#[derive(Args)]
+pub struct IdentifyArgs {
+    /// The record: CSV with a `t_s` column and the channels (a `series.csv` will do), evenly
+    /// sampled.
+    #[arg(long, value_name = "FILE")]
+    pub data: PathBuf,
+    /// The channels to use, by column name (default: every column but `t_s`).
+    #[arg(long, value_delimiter = ',', value_name = "NAME,...")]
+    pub channels: Vec<String>,
+    /// Start of the free motion [s] (e.g. the exit time), default the record's start.
+    #[arg(long, value_name = "T")]
+    pub from: Option<f64>,
+    /// End of the span [s], default the record's end.
+    #[arg(long, value_name = "T")]
+    pub to: Option<f64>,
+    /// The realisation's order (twice the modes, plus any real roots); default where the
+    /// singular values drop most.
+    #[arg(long, value_name = "K")]
+    pub order: Option<usize>,
+    /// Print the result as one JSON object.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `montecarlo`.

@@ -660,6 +660,46 @@ pub fn modes_command(a: ModesArgs) -> Result<ExitCode, Error> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// `identify`.
+pub fn identify_command(a: IdentifyArgs) -> Result<ExitCode, Error> {
+    use launcher::studies::identify::{identify, Record};
+    let text = read_text(&a.data)?;
+    let record = Record::from_csv(&text, &a.data.display().to_string())?;
+    let record = record.select(&a.channels, a.from, a.to)?;
+    let found = identify(&record, a.order)?;
+    if a.json {
+        print(&format!("{}\n", launcher::output::json::pretty(&found)))?;
+        return Ok(ExitCode::SUCCESS);
+    }
+    let mut out = format!(
+        "{} samples every {:.4e} s of {} ({}); order {} (singular values, relative: {})\n\n",
+        found.samples,
+        found.step_s,
+        a.data.display(),
+        found.channels.join(", "),
+        found.order,
+        found
+            .singular_values
+            .iter()
+            .take(found.order + 2)
+            .map(|s| format!("{s:.2e}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
+    out.push_str("  damped f [Hz]   natural f [Hz]   damping ratio   share\n");
+    for m in &found.modes {
+        out.push_str(&format!(
+            "  {:>13.5}   {:>14.5}   {:>13.5}   {:>5.3}\n",
+            m.damped_frequency_hz, m.natural_frequency_hz, m.damping_ratio, m.share
+        ));
+    }
+    if found.modes.is_empty() {
+        out.push_str("  (no oscillating mode: try a larger --order)\n");
+    }
+    print(&out)?;
+    Ok(ExitCode::SUCCESS)
+}
+
 /// `sensitivity`.
 pub fn sensitivity_command(a: SensitivityArgs) -> Result<ExitCode, Error> {
     use launcher::output::sensitivity::{csv, json, text, tornado_charts};

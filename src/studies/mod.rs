@@ -1,10 +1,11 @@
 //! Studies over many launches: sweeps, the paper's studies and findings, model comparison,
-//! modes, Monte Carlo over uncertain keys and design limits.
+//! modes, Monte Carlo over uncertain keys and design limits; the modes in a measured record.
 
 pub mod beam;
 pub mod criteria;
 pub mod diff;
 pub mod distributions;
+pub mod identify;
 pub mod limit;
 pub mod modes;
 pub mod montecarlo;

@@ -16,6 +16,9 @@ type IntoSlice<const N: usize> = fn(&Prepared, &[f64; N], &[f64; N], &Inputs, &m
 type WithAccelerations<const N: usize> =
     fn(&Prepared, &[f64; N], &[f64; N], &Inputs, &[f64; N], &mut [f64]);
 
+/// Two N × N matrices (∂r/∂q and ∂r/∂q̇).
+type Pair<const N: usize> = ([[f64; N]; N], [[f64; N]; N]);
+
 /// The methods of [`Model`] for one model of N coordinates, each documented there.
 #[derive(Clone, Copy)]
 pub struct Functions<const N: usize> {
@@ -33,8 +36,7 @@ pub struct Functions<const N: usize> {
     pub accelerated: WithAccelerations<N>,
     pub field_values: IntoSlice<N>,
     pub field_positions: fn(&[f64], &mut [f64]),
-    pub jacobians:
-        fn(&Prepared, &[f64; N], &[f64; N], &Inputs, &[f64; N]) -> ([[f64; N]; N], [[f64; N]; N]),
+    pub jacobians: fn(&Prepared, &[f64; N], &[f64; N], &Inputs, &[f64; N]) -> Pair<N>,
     pub input_jacobian: WithAccelerations<N>,
     pub parameter_jacobian: WithAccelerations<N>,
     pub output_jacobian: IntoSlice<N>,

@@ -1,0 +1,305 @@
+//! The natural frequencies and damping ratios in a measured record of free motion (the decay
+//! after the rocket left, or a tap test), by the eigensystem realisation algorithm (ERA, Juang
+//! and Pappa, 1985): to hold beside the modes the model predicts (`launcher modes`).
+//!
+//! Why ERA: a free decay is the response y_k = C Aᵏ x0 of a linear system, which is exactly
+//! what ERA realises from a block Hankel matrix of the samples, with every channel at once and
+//! no starting guess; the singular values of that matrix show how many modes the record holds
+//! above its noise. A least-squares fit of damped sinusoids needs starting frequencies, and
+//! stochastic subspace identification is made for responses to unmeasured random forcing,
+//! which a free decay is not.
+
+use nalgebra::{Complex, DMatrix};
+use serde::Serialize;
+
+use crate::error::Error;
+
+/// A record: time and named channels, sampled together.
+#[derive(Clone, Debug)]
+pub struct Record {
+    /// The sample times [s].
+    pub t: Vec<f64>,
+    /// Each channel's name and samples.
+    pub channels: Vec<(String, Vec<f64>)>,
+}
+
+impl Record {
+    /// A record from CSV text: a `t_s` column and any others (a header may carry its unit in
+    /// brackets, `tip_deflection_m [m]`, which is dropped from the name). `what` names the
+    /// record in errors.
+    pub fn from_csv(text: &str, what: &str) -> Result<Record, Error> {
+        let bad = |reason: String| Error::usage("record", format!("the record {what}: {reason}"));
+        let mut reader = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .from_reader(text.as_bytes());
+        let names: Vec<String> = reader
+            .headers()
+            .map_err(|e| bad(format!("no header line ({e})")))?
+            .iter()
+            .map(|h| h.split('[').next().unwrap_or(h).trim().to_string())
+            .collect();
+        let time = names.iter().position(|n| n == "t_s").ok_or_else(|| {
+            bad(format!(
+                "no t_s column (the columns are {})",
+                names.join(", ")
+            ))
+        })?;
+        let mut columns = vec![vec![]; names.len()];
+        for (row, record) in reader.records().enumerate() {
+            let record = record.map_err(|e| bad(format!("row {}: {e}", row + 2)))?;
+            for (k, field) in record.iter().enumerate() {
+                let value: f64 = field.parse().map_err(|_| {
+                    bad(format!(
+                        "row {}, column {}: {field:?} is not a number",
+                        row + 2,
+                        names[k]
+                    ))
+                })?;
+                columns[k].push(value);
+            }
+        }
+        let t = std::mem::take(&mut columns[time]);
+        let channels = names
+            .into_iter()
+            .zip(columns)
+            .enumerate()
+            .filter(|(k, _)| *k != time)
+            .map(|(_, c)| c)
+            .collect();
+        Ok(Record { t, channels })
+    }
+
+    /// The record between `from` and `to` [s] (either open), with only the named channels
+    /// (all of them when none are named).
+    pub fn select(
+        &self,
+        channels: &[String],
+        from: Option<f64>,
+        to: Option<f64>,
+    ) -> Result<Record, Error> {
+        for c in channels {
+            if !self.channels.iter().any(|(n, _)| n == c) {
+                let have: Vec<&str> = self.channels.iter().map(|(n, _)| n.as_str()).collect();
+                return Err(Error::usage(
+                    "channels",
+                    format!(
+                        "channel {c}: the record has no such column (it has {})",
+                        have.join(", ")
+                    ),
+                ));
+            }
+        }
+        let keep: Vec<usize> = (0..self.t.len())
+            .filter(|&k| from.is_none_or(|f| self.t[k] >= f) && to.is_none_or(|e| self.t[k] <= e))
+            .collect();
+        Ok(Record {
+            t: keep.iter().map(|&k| self.t[k]).collect(),
+            channels: self
+                .channels
+                .iter()
+                .filter(|(n, _)| channels.is_empty() || channels.contains(n))
+                .map(|(n, v)| (n.clone(), keep.iter().map(|&k| v[k]).collect()))
+                .collect(),
+        })
+    }
+}
+
+/// A mode found in a record.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct IdentifiedMode {
+    /// The frequency of the oscillation, Im λ / 2π [Hz].
+    pub damped_frequency_hz: f64,
+    /// |λ| / 2π [Hz].
+    pub natural_frequency_hz: f64,
+    /// ζ = −Re λ / |λ|.
+    pub damping_ratio: f64,
+    /// Its share of the record: the largest of its peak amplitudes over the channels, each
+    /// relative to that channel's largest value (1 for the mode that fills a channel).
+    pub share: f64,
+}
+
+/// What ERA found.
+#[derive(Clone, Debug, Serialize)]
+pub struct Identification {
+    /// The channels used.
+    pub channels: Vec<String>,
+    /// The samples used and their step [s].
+    pub samples: usize,
+    pub step_s: f64,
+    /// The realisation's order (twice the oscillating modes, plus the real roots).
+    pub order: usize,
+    /// The Hankel matrix's singular values, largest first, relative to the first: the gap
+    /// after the order is the record's noise floor.
+    pub singular_values: Vec<f64>,
+    /// The oscillating modes, by frequency.
+    pub modes: Vec<IdentifiedMode>,
+}
+
+/// The modes of a free decay. `order`: the realisation's order; by default, where the
+/// Hankel matrix's singular values drop most, the gap between a record's modes and its noise
+/// (give the order when the singular values show another gap).
+pub fn identify(record: &Record, order: Option<usize>) -> Result<Identification, Error> {
+    let bad = |reason: String| Error::usage("record", format!("the record: {reason}"));
+    let n = record.t.len();
+    let m = record.channels.len();
+    if m == 0 {
+        return Err(bad("the record has no channel besides t_s".into()));
+    }
+    if n < 20 {
+        return Err(bad(format!(
+            "{n} samples in the chosen span; ERA needs at least 20"
+        )));
+    }
+    let step = (record.t[n - 1] - record.t[0]) / (n - 1) as f64;
+    if step.is_nan()
+        || step <= 0.0
+        || record
+            .t
+            .windows(2)
+            .any(|w| ((w[1] - w[0]) - step).abs() > 1e-6 * step)
+    {
+        return Err(bad(
+            "the samples are not evenly spaced in t_s (ERA needs one step; resample the record)"
+                .into(),
+        ));
+    }
+    // Each channel about its mean and scaled to unit RMS, so that every channel counts alike
+    // whatever its unit; a constant offset left over is a real root at z = 1, not a mode.
+    let scaled: Vec<Vec<f64>> = record
+        .channels
+        .iter()
+        .map(|(name, v)| {
+            let mean = v.iter().sum::<f64>() / n as f64;
+            let rms = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64).sqrt();
+            if !rms.is_finite() {
+                return Err(bad(format!("channel {name} is not finite")));
+            }
+            let rms = if rms > 0.0 { rms } else { 1.0 };
+            Ok(v.iter().map(|x| (x - mean) / rms).collect())
+        })
+        .collect::<Result<_, Error>>()?;
+    // Block rows r (m channels each) and columns s, with r + s = n − 1 samples.
+    let r = ((n / 3) / m).clamp(2, 400 / m.max(1));
+    let s = n - 1 - r;
+    let hankel = |shift: usize| {
+        DMatrix::from_fn(m * r, s, |row, col| scaled[row % m][row / m + col + shift])
+    };
+    let h0 = hankel(0);
+    let svd = h0.clone().svd(true, true);
+    let mut order_of: Vec<usize> = (0..svd.singular_values.len()).collect();
+    order_of.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
+    let largest = svd.singular_values[order_of[0]];
+    let relative: Vec<f64> = order_of
+        .iter()
+        .map(|&k| svd.singular_values[k] / largest)
+        .collect();
+    let order = match order {
+        Some(0) => return Err(Error::usage("order", "order 0: give at least 1")),
+        Some(k) if k > relative.len() => {
+            return Err(Error::usage(
+                "order",
+                format!(
+                    "order {k}: the record allows at most {} (more samples or channels allow more)",
+                    relative.len()
+                ),
+            ))
+        }
+        Some(k) => k,
+        // Where the singular values drop most (in ratio): the record's modes above, its
+        // noise (or the integration's error) below.
+        None => {
+            // Down to rounding level: a noise-free record's gap is to its first value there.
+            let tail = relative.iter().take_while(|&&x| x > 1e-14).count();
+            (1..(tail + 1).min(relative.len()).min(80))
+                .max_by(|&i, &j| {
+                    (relative[i - 1] / relative[i]).total_cmp(&(relative[j - 1] / relative[j]))
+                })
+                .unwrap_or(1)
+        }
+    };
+    let (u, vt) = (svd.u.as_ref().unwrap(), svd.v_t.as_ref().unwrap());
+    let keep = &order_of[..order];
+    let un = DMatrix::from_fn(m * r, order, |i, j| u[(i, keep[j])]);
+    let vn = DMatrix::from_fn(s, order, |i, j| vt[(keep[j], i)]);
+    let root: Vec<f64> = keep
+        .iter()
+        .map(|&k| svd.singular_values[k].sqrt())
+        .collect();
+    let inverse_root = DMatrix::from_fn(
+        order,
+        order,
+        |i, j| if i == j { 1.0 / root[i] } else { 0.0 },
+    );
+    let a = &inverse_root * un.transpose() * hankel(1) * &vn * &inverse_root;
+    // The modes' amplitudes: the observability's first block row C = U₁ Σ^½, in the modal
+    // basis, times the modal initial state Σ^½ V₁ᵀ's first column.
+    let c = DMatrix::from_fn(m, order, |i, j| un[(i, j)] * root[j]);
+    let x0 = DMatrix::from_fn(order, 1, |i, _| root[i] * vn[(0, i)]);
+    let eigen = a.clone().complex_eigenvalues();
+    let mut modes = vec![];
+    for z in eigen.iter().filter(|z| z.im > 1e-12) {
+        let lambda = z.ln() / step;
+        let natural = lambda.norm();
+        let share = mode_share(&a, &c, &x0, *z, &scaled);
+        modes.push(IdentifiedMode {
+            damped_frequency_hz: lambda.im / (2.0 * std::f64::consts::PI),
+            natural_frequency_hz: natural / (2.0 * std::f64::consts::PI),
+            damping_ratio: -lambda.re / natural,
+            share,
+        });
+    }
+    modes.sort_by(|a, b| a.damped_frequency_hz.total_cmp(&b.damped_frequency_hz));
+    Ok(Identification {
+        channels: record.channels.iter().map(|(n, _)| n.clone()).collect(),
+        samples: n,
+        step_s: step,
+        order,
+        singular_values: relative.into_iter().take(order.max(12) + 4).collect(),
+        modes,
+    })
+}
+
+/// A mode's peak amplitude in each channel (2|C φ| |ψᵀ x0| for the pair), relative to the
+/// channel's largest excursion from its mean, the largest over the channels.
+fn mode_share(
+    a: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+    x0: &DMatrix<f64>,
+    z: Complex<f64>,
+    scaled: &[Vec<f64>],
+) -> f64 {
+    let k = a.nrows();
+    let ac = a.map(|x| Complex::new(x, 0.0));
+    let shifted = &ac - DMatrix::from_diagonal_element(k, k, z);
+    // The right and left null vectors of A − zI, by the SVD's smallest singular vectors.
+    let svd = shifted.svd(true, true);
+    let smallest = (0..k)
+        .min_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]))
+        .unwrap_or(0);
+    let right = svd
+        .v_t
+        .as_ref()
+        .unwrap()
+        .row(smallest)
+        .map(|x| x.conj())
+        .transpose();
+    let left = svd.u.as_ref().unwrap().column(smallest).map(|x| x.conj());
+    let denominator = (left.transpose() * &right)[(0, 0)];
+    if denominator.norm() == 0.0 {
+        return 0.0;
+    }
+    let amplitude = (left.transpose() * x0.map(|x| Complex::new(x, 0.0)))[(0, 0)] / denominator;
+    let shape = c.map(|x| Complex::new(x, 0.0)) * right;
+    shape
+        .iter()
+        .zip(scaled)
+        .map(|(phi, y)| {
+            let peak = y.iter().fold(0.0f64, |p, v| p.max(v.abs()));
+            if peak > 0.0 {
+                2.0 * (phi * amplitude).norm() / peak
+            } else {
+                0.0
+            }
+        })
+        .fold(0.0, f64::max)
+}
