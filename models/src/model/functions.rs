@@ -16,8 +16,9 @@ type IntoSlice<const N: usize> = fn(&Prepared, &[f64; N], &[f64; N], &Inputs, &m
 type WithAccelerations<const N: usize> =
     fn(&Prepared, &[f64; N], &[f64; N], &Inputs, &[f64; N], &mut [f64]);
 
-/// Two N × N matrices (∂r/∂q and ∂r/∂q̇).
-type Pair<const N: usize> = ([[f64; N]; N], [[f64; N]; N]);
+/// ∂r/∂q and ∂r/∂q̇ at the state and the accelerations.
+type Jacobians<const N: usize> =
+    fn(&Prepared, &[f64; N], &[f64; N], &Inputs, &[f64; N]) -> ([[f64; N]; N], [[f64; N]; N]);
 
 /// The methods of [`Model`] for one model of N coordinates, each documented there.
 #[derive(Clone, Copy)]
@@ -36,7 +37,7 @@ pub struct Functions<const N: usize> {
     pub accelerated: WithAccelerations<N>,
     pub field_values: IntoSlice<N>,
     pub field_positions: fn(&[f64], &mut [f64]),
-    pub jacobians: fn(&Prepared, &[f64; N], &[f64; N], &Inputs, &[f64; N]) -> Pair<N>,
+    pub jacobians: Jacobians<N>,
     pub input_jacobian: WithAccelerations<N>,
     pub parameter_jacobian: WithAccelerations<N>,
     pub output_jacobian: IntoSlice<N>,
