@@ -2165,4 +2165,14 @@ fn identify_finds_the_modes_of_a_record_and_refuses_a_bad_one() {
         assert!((natural / f - 1.0).abs() < 1e-6, "{natural} Hz against {f}");
         assert!((zeta / z - 1.0).abs() < 1e-5, "zeta {zeta} against {z}");
     }
+    // The folder: the JSON as printed, the text, the singular values' figure.
+    let dir = temp_dir("identify");
+    let o = launcher(&["identify", "--data", p(&record), "--out", p(&dir)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let written: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("identify.json")).unwrap()).unwrap();
+    assert_eq!(written, v);
+    for f in ["identify.txt", "singular-values.svg", "singular-values.png"] {
+        assert!(dir.join(f).is_file(), "{f} not written");
+    }
 }

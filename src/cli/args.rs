@@ -392,6 +392,10 @@ pub struct IdentifyArgs {
     /// Print the result as one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// Write `identify.json`, `identify.txt` and the singular values' figure
+    /// (`singular-values.svg`/`.png`, where to read the order off) into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }
 
 /// `montecarlo`.

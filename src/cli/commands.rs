@@ -667,15 +667,62 @@ pub fn identify_command(a: IdentifyArgs) -> Result<ExitCode, Error> {
     let record = Record::from_csv(&text, &a.data.display().to_string())?;
     let record = record.select(&a.channels, a.from, a.to)?;
     let found = identify(&record, a.order)?;
-    if a.json {
-        print(&format!("{}\n", launcher::output::json::pretty(&found)))?;
-        return Ok(ExitCode::SUCCESS);
+    let json = launcher::output::json::pretty(&found);
+    let text = identify_text(&found, &a.data);
+    if let Some(path) = &a.out {
+        use launcher::output::plots::{save, Chart, Curve, Mark};
+        let dir = OutputDir::create(path)?;
+        dir.write("identify.json", json.as_bytes())?;
+        dir.write("identify.txt", text.as_bytes())?;
+        let points = found
+            .singular_values
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| **s > 0.0)
+            .map(|(k, s)| ((k + 1) as f64, s.log10()))
+            .collect();
+        let chart = Chart {
+            events: vec![Mark {
+                at: found.order as f64 + 0.5,
+                label: format!("order {}", found.order),
+            }],
+            ..Chart::new(
+                "Singular values of the record's Hankel matrix: the modes above the drop, noise below",
+                "index k",
+                "log10(singular value k / the first)",
+                vec![Curve {
+                    label: "singular values".into(),
+                    points,
+                    shade: None,
+                }],
+            )
+        };
+        for f in ["singular-values.svg", "singular-values.png"] {
+            dir.claim(f)?;
+        }
+        save(&dir.path().join("singular-values"), &chart)?;
     }
+    if a.json {
+        print(&format!("{json}\n"))?;
+    } else {
+        print(&text)?;
+        if let Some(path) = &a.out {
+            print(&format!("wrote {}\n", path.display()))?;
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// What `identify` prints.
+fn identify_text(
+    found: &launcher::studies::identify::Identification,
+    data: &std::path::Path,
+) -> String {
     let mut out = format!(
         "{} samples every {:.4e} s of {} ({}); order {} (singular values, relative: {})\n\n",
         found.samples,
         found.step_s,
-        a.data.display(),
+        data.display(),
         found.channels.join(", "),
         found.order,
         found
@@ -696,8 +743,7 @@ pub fn identify_command(a: IdentifyArgs) -> Result<ExitCode, Error> {
     if found.modes.is_empty() {
         out.push_str("  (no oscillating mode: try a larger --order)\n");
     }
-    print(&out)?;
-    Ok(ExitCode::SUCCESS)
+    out
 }
 
 /// `sensitivity`.

@@ -254,7 +254,7 @@ pub fn identify(record: &Record, order: Option<usize>) -> Result<Identification,
         samples: n,
         step_s: step,
         order,
-        singular_values: relative.into_iter().take(order.max(12) + 4).collect(),
+        singular_values: relative.into_iter().take(order.max(36) + 4).collect(),
         modes,
     })
 }
