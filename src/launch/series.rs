@@ -2,6 +2,7 @@
 //! one row of them at a state.
 
 use super::context::{Context, Mode, State};
+use super::loads::load_values;
 use super::roles::Roles;
 use super::summary::{Column, Series};
 use crate::model::{Functions, ModelInfo, Prepared, MAX_INPUTS};
@@ -128,9 +129,10 @@ pub fn record<const N: usize>(
     row.extend_from_slice(&y.v);
     row.extend_from_slice(&out[..2 * model.info.outputs.len()]);
     let u = ctx.inputs(s, mode);
+    // The accelerations once, for the outputs' and for the loads.
     let a = ctx.accelerations(s, y, mode).unwrap_or([f64::NAN; N]);
     row.extend(output_accelerations(model, &ctx.pre, y, &u, &a));
-    row.extend(ctx.observed(s, y, mode));
+    row.extend(load_values(model, &ctx.pre, y, &u, &a));
     row.push(ctx.thrust_scale * ctx.thrust.at(t));
     let [kinetic, potential, dissipation] = (model.energies)(&ctx.pre, &y.q, &y.v, &u);
     let forces = (model.forces)(&ctx.pre, &y.q, &y.v, &u);

@@ -123,8 +123,9 @@ pub struct IdentifiedMode {
 pub struct Identification {
     /// The channels used.
     pub channels: Vec<String>,
-    /// The samples used and their step [s].
+    /// The samples used.
     pub samples: usize,
+    /// Their step [s].
     pub step_s: f64,
     /// The realisation's order (twice the oscillating modes, plus the real roots).
     pub order: usize,
@@ -184,8 +185,7 @@ pub fn identify(record: &Record, order: Option<usize>) -> Result<Identification,
     let hankel = |shift: usize| {
         DMatrix::from_fn(m * r, s, |row, col| scaled[row % m][row / m + col + shift])
     };
-    let h0 = hankel(0);
-    let svd = h0.clone().svd(true, true);
+    let svd = hankel(0).svd(true, true);
     let mut order_of: Vec<usize> = (0..svd.singular_values.len()).collect();
     order_of.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
     let largest = svd.singular_values[order_of[0]];
@@ -235,7 +235,7 @@ pub fn identify(record: &Record, order: Option<usize>) -> Result<Identification,
     // basis, times the modal initial state Σ^½ V₁ᵀ's first column.
     let c = DMatrix::from_fn(m, order, |i, j| un[(i, j)] * root[j]);
     let x0 = DMatrix::from_fn(order, 1, |i, _| root[i] * vn[(0, i)]);
-    let eigen = a.clone().complex_eigenvalues();
+    let eigen = a.complex_eigenvalues();
     let mut modes = vec![];
     for z in eigen.iter().filter(|z| z.im > 1e-12) {
         let lambda = z.ln() / step;
