@@ -48,6 +48,7 @@ fn main() -> ExitCode {
         Command::Limit(a) => a.json,
         Command::Salvo(a) => a.json,
         Command::Identify(a) => a.json,
+        Command::Fit(a) => a.json,
         _ => false,
     };
     let result = match cli.command {
@@ -63,6 +64,7 @@ fn main() -> ExitCode {
         Command::Limit(a) => cli::uncertainty::limit_command(a),
         Command::Salvo(a) => cli::salvo::salvo_command(a),
         Command::Identify(a) => identify_command(a),
+        Command::Fit(a) => cli::fit::fit_command(a),
         Command::Models => models_command(),
     };
     match result {

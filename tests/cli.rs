@@ -2176,3 +2176,147 @@ fn identify_finds_the_modes_of_a_record_and_refuses_a_bad_one() {
         assert!(dir.join(f).is_file(), "{f} not written");
     }
 }
+
+#[test]
+fn fit_recovers_keys_from_a_series_and_refuses_what_it_cannot_fit() {
+    // A record the tool makes: the support accelerations of a launch at other values.
+    let truth = temp_dir("fit-truth");
+    let o = launcher(&[
+        "simulate",
+        "--model",
+        "complete",
+        "--set",
+        "ground_stiffness=2.5e7",
+        "--set",
+        "ground_damping=1e5",
+        "--output-step",
+        "1e-3",
+        "--out",
+        p(&truth),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let series = truth.join("series.csv");
+    let channels = "ground_compression_a_acceleration_m_s2,ground_compression_d_acceleration_m_s2";
+    let base = [
+        "fit",
+        "--data",
+        p(&series),
+        "--model",
+        "complete",
+        "--set",
+        "ground_damping=2e5",
+        "--channels",
+        channels,
+        "--to",
+        "0.19",
+    ];
+    let with = |extra: &[&str]| -> Vec<String> {
+        base.iter().chain(extra).map(|s| s.to_string()).collect()
+    };
+    let run = |args: &[String]| launcher(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let o = run(&with(&[
+        "--fit",
+        "ground_stiffness,ground_damping",
+        "--json",
+    ]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    for key in [
+        "estimates",
+        "std_errors",
+        "ci95",
+        "correlation",
+        "condition_number",
+        "unidentifiable",
+        "residual_rms",
+        "iterations",
+        "launches",
+    ] {
+        assert!(v.get(key).is_some(), "no {key} in {v}");
+    }
+    // A record without noise: the estimates to the integration error.
+    for (key, truth) in [("ground_stiffness", 2.5e7), ("ground_damping", 1e5)] {
+        let e = v["estimates"][key].as_f64().unwrap();
+        assert!((e / truth - 1.0).abs() < 1e-5, "{key}: {e} against {truth}");
+    }
+    assert_eq!(v["unidentifiable"], serde_json::json!([]));
+    // The folder: the JSON as printed, the fitted launcher file, the figures.
+    let dir = temp_dir("fit-out");
+    let o = run(&with(&[
+        "--fit",
+        "ground_stiffness,ground_damping",
+        "--json",
+        "--out",
+        p(&dir),
+    ]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let written: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("fit.json")).unwrap()).unwrap();
+    assert_eq!(written, json(&o));
+    let fitted = std::fs::read_to_string(dir.join("launcher.toml")).unwrap();
+    assert!(fitted.contains("ground_stiffness = 2500000"), "{fitted}");
+    for f in ["fit.txt", "residuals.svg", "residuals.png"] {
+        assert!(dir.join(f).is_file(), "{f} not written");
+    }
+    assert!(dir
+        .join("fit-ground_compression_a_acceleration_m_s2.svg")
+        .is_file());
+    // What it cannot fit, by name.
+    let refused_with = |extra: &[&str], key: &str, reason: &str| {
+        let o = run(&with(extra));
+        assert!(!o.status.success());
+        let e = stderr(&o);
+        assert!(e.contains(key) && e.contains(reason), "{e}");
+    };
+    refused_with(&["--fit", "soil"], "--fit soil", "no such key");
+    refused_with(
+        &["--fit", "girder_damping"],
+        "girder_damping",
+        "needs a positive start",
+    );
+    refused_with(
+        &[
+            "--fit",
+            "ground_stiffness",
+            "--weights",
+            "ground_compression_a_acceleration_m_s2",
+        ],
+        "--weights",
+        "CHANNEL=WEIGHT",
+    );
+    refused_with(
+        &["--fit", "ground_stiffness", "--weights", "tip=3"],
+        "--weights tip",
+        "no such channel",
+    );
+    let o = launcher(&[
+        "fit",
+        "--data",
+        p(&series),
+        "--model",
+        "complete",
+        "--fit",
+        "ground_stiffness",
+        "--channels",
+        "thrust_n",
+    ]);
+    assert!(stderr(&o).contains("channel thrust_n") && stderr(&o).contains("no such channel"));
+    let late = temp_file(
+        "late.csv",
+        "t_s,ground_compression_a_m\n0,0.005\n0.5,0.005\n",
+    );
+    let o = launcher(&[
+        "fit",
+        "--data",
+        p(&late),
+        "--model",
+        "complete",
+        "--fit",
+        "ground_stiffness",
+    ]);
+    assert!(
+        stderr(&o).contains("past the end of the launch"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -135,6 +135,9 @@ fn the_ramp_moment_and_cylinder_force_at_rest_converge_to_statics() {
 /// Rows left out on each side of the rocket's crossing of the cylinder.
 const CROSSING_ROWS: usize = 10;
 
+/// The vertical forces on what P holds, from a series row's columns by key.
+type Forces<'a> = dyn Fn(&P, &dyn Fn(&str) -> f64) -> f64 + 'a;
+
 /// The worst |dP/dt − F| / W over a launch at a fine output step, P a vertical momentum from
 /// the series' state by the independent kinematics of `common`, its rate by a fourth-order
 /// central difference, F the vertical forces on what P holds (from the series' row by column
@@ -142,7 +145,7 @@ const CROSSING_ROWS: usize = 10;
 fn worst_vertical_balance(
     model: &str,
     momentum_of: fn(&P, &[f64], &[f64], Which) -> f64,
-    forces: &dyn Fn(&P, &dyn Fn(&str) -> f64) -> f64,
+    forces: &Forces<'_>,
 ) -> (f64, f64, usize) {
     let dt = 1e-4;
     let (l, p) = launch(model, None, Some(dt));

@@ -38,7 +38,7 @@ fn a_long_title_is_set_small_enough_to_fit() {
     assert_eq!(caption_size("Rocket travel along the ramp", 836), 18);
     let long = "Ground compression under the supports, under A: all 14 cases, coloured by rocket_mass (also varied: elevation_deg)";
     let size = caption_size(long, 836);
-    assert!(size < 18 && size >= 11, "{size}");
+    assert!((11..18).contains(&size), "{size}");
     // At about 0.5 em a character the title is no wider than the area.
     assert!(0.5 * size as f64 * long.chars().count() as f64 <= 836.0);
 }

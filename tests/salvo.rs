@@ -325,7 +325,7 @@ fn a_schedule_keeps_its_own_clock() {
 /// within 5 %.
 #[test]
 fn identification_of_the_decay_after_the_exit_recovers_the_modes() {
-    use launcher::studies::identify::{identify, Record};
+    use launcher::studies::{identify::identify, record::Record};
     let model = registry::resolve("complete", None).unwrap();
     let free = free_twin(model).unwrap();
     let case = damped();

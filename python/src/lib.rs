@@ -239,7 +239,7 @@ fn identify(
     end: Option<f64>,
     order: Option<usize>,
 ) -> PyResult<String> {
-    use launcher::studies::identify::{identify, Record};
+    use launcher::studies::{identify::identify, record::Record};
     if let Some((name, v)) = channels.iter().find(|(_, v)| v.len() != t.len()) {
         return Err(PyValueError::new_err(format!(
             "channel {name} has {} samples, t_s {}",

@@ -50,6 +50,8 @@ pub enum Command {
     Salvo(SalvoArgs),
     /// The natural frequencies and damping ratios in a record of free motion (ERA).
     Identify(IdentifyArgs),
+    /// Fit keys to a measured record: estimates, error bars, what the record cannot tell apart.
+    Fit(FitArgs),
     /// List the generated models.
     Models,
 }
@@ -394,6 +396,54 @@ pub struct IdentifyArgs {
     pub json: bool,
     /// Write `identify.json`, `identify.txt` and the singular values' figure
     /// (`singular-values.svg`/`.png`, where to read the order off) into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// `fit`.
+#[derive(Args)]
+pub struct FitArgs {
+    /// The record: CSV with a `t_s` column (time from ignition) and channels named as the
+    /// series' columns (`launcher simulate --output-step` shows them); a `[unit]` after a
+    /// name is ignored.
+    #[arg(long, value_name = "FILE")]
+    pub data: PathBuf,
+    /// The keys to fit, e.g. `--fit ground_stiffness,ground_damping,ramp_modulus`.
+    #[arg(
+        long = "fit",
+        value_delimiter = ',',
+        required = true,
+        value_name = "KEY,..."
+    )]
+    pub keys: Vec<String>,
+    /// Known weights, one over a channel's noise standard deviation in its unit, e.g.
+    /// `--weights tip_deflection_acceleration_m_s2=40`; the others from the residuals.
+    #[arg(long, value_delimiter = ',', value_name = "CHANNEL=W,...")]
+    pub weights: Vec<String>,
+    /// The channels to fit (default: every column but `t_s`).
+    #[arg(long, value_delimiter = ',', value_name = "NAME,...")]
+    pub channels: Vec<String>,
+    /// Use the record from this time on [s].
+    #[arg(long, value_name = "T")]
+    pub from: Option<f64>,
+    /// Use the record up to this time [s] (the fit compares the launch up to the exit).
+    #[arg(long, value_name = "T")]
+    pub to: Option<f64>,
+    /// The most Levenberg–Marquardt iterations (one launch each).
+    #[arg(long, default_value_t = 100)]
+    pub max_iterations: usize,
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub solver: SolverArgs,
+    /// Print the result as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Write `fit.json`, `fit.txt`, the fitted launcher file `launcher.toml`, a figure per
+    /// channel of the record against the fit (`fit-CHANNEL.svg`/`.png`) and the residuals'
+    /// figure (`residuals.svg`/`.png`) into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
 }

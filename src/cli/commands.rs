@@ -662,7 +662,7 @@ pub fn modes_command(a: ModesArgs) -> Result<ExitCode, Error> {
 
 /// `identify`.
 pub fn identify_command(a: IdentifyArgs) -> Result<ExitCode, Error> {
-    use launcher::studies::identify::{identify, Record};
+    use launcher::studies::{identify::identify, record::Record};
     let text = read_text(&a.data)?;
     let record = Record::from_csv(&text, &a.data.display().to_string())?;
     let record = record.select(&a.channels, a.from, a.to)?;

@@ -3,5 +3,6 @@
 pub mod args;
 pub mod commands;
 pub mod config;
+pub mod fit;
 pub mod salvo;
 pub mod uncertainty;

@@ -1,5 +1,6 @@
 //! One launch: hold, release, slide and exit, with the stability verdicts.
 
+pub mod channels;
 pub mod coast;
 mod context;
 mod extremes;
@@ -176,6 +177,98 @@ pub fn sensitivities(
         Run {
             case: &model_case,
             settings,
+        },
+    )?
+}
+
+/// A record's channels as a launch predicts them at the times `t`, with their exact
+/// derivatives with respect to `keys` (see [`channels`]). Channels are series column names.
+pub fn predict(
+    case: &Case,
+    model: &'static ModelInfo,
+    settings: &Settings,
+    t: &[f64],
+    channels: &[String],
+    keys: &[String],
+) -> Result<channels::Predicted, Error> {
+    let roles = roles::Roles::of(model)?;
+    let resolved: Vec<channels::Channel> = channels
+        .iter()
+        .map(|name| {
+            channels::channel(model, &roles, name).ok_or_else(|| {
+                Error::usage(
+                    "channels",
+                    format!(
+                        "channel {name}: model {} has no such channel; a record may hold {}",
+                        model.name,
+                        channels::channel_names(model, &roles).join(", ")
+                    ),
+                )
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let np = model.parameters.len();
+    let indices: Vec<usize> = keys
+        .iter()
+        .map(|key| match (key.as_str(), model.parameter(key)) {
+            ("thrust_scale", _) => Ok(np),
+            (_, Some(k)) => Ok(k),
+            _ => Err(Error::usage(
+                "--fit",
+                format!("--fit {key}: model {} has no such key", model.name),
+            )),
+        })
+        .collect::<Result<_, _>>()?;
+    if let Some(k) = t.iter().position(|t| !(t.is_finite() && *t >= 0.0)) {
+        return Err(Error::usage(
+            "record",
+            format!(
+                "the record's time {} (sample {}) is not a time from ignition, t >= 0",
+                t[k],
+                k + 1
+            ),
+        ));
+    }
+    if let Some(k) = t.windows(2).position(|w| w[1] < w[0]) {
+        return Err(Error::usage(
+            "record",
+            format!(
+                "the record's times must not decrease: t = {} s after t = {} s (sample {})",
+                t[k + 1],
+                t[k],
+                k + 2
+            ),
+        ));
+    }
+    let model_case = case.for_model(model)?;
+    struct Run<'a> {
+        case: &'a crate::case::ModelCase,
+        settings: &'a Settings,
+        t: &'a [f64],
+        channels: &'a [channels::Channel],
+        keys: &'a [usize],
+    }
+    impl Visitor for Run<'_> {
+        type Output = Result<channels::Predicted, Error>;
+        fn visit<const N: usize>(self, model: Functions<N>) -> Self::Output {
+            channels::predict(
+                model,
+                self.case,
+                self.settings,
+                self.t,
+                self.channels,
+                self.keys,
+            )
+        }
+    }
+    registry::visit(
+        model.name,
+        Run {
+            case: &model_case,
+            settings,
+            t,
+            channels: &resolved,
+            keys: &indices,
         },
     )?
 }

@@ -124,7 +124,7 @@ impl Sensitivities {
 
 /// What the extra terms of a tangent column are.
 #[derive(Clone, Copy, PartialEq)]
-enum Source {
+pub(super) enum Source {
     /// Column c < P: parameter c; column P: the thrust scale.
     Parameters,
     /// ∂/∂s of the inputs (the thrust's slope).
@@ -134,10 +134,13 @@ enum Source {
 }
 
 /// The replay: the context and the Jacobians' work space.
-struct Replay<'a, const N: usize> {
+pub(super) struct Replay<'a, const N: usize> {
     ctx: &'a Context<'a, N>,
     /// Model parameters (the thrust scale is column P).
     np: usize,
+    /// What each tangent column differentiates by: a model parameter (< P) or the thrust
+    /// scale (P).
+    keys: Vec<usize>,
     jp: Vec<f64>,
     ju: Vec<f64>,
     oj: Vec<f64>,
@@ -147,18 +150,28 @@ struct Replay<'a, const N: usize> {
     bp: Vec<f64>,
     /// ∂q̈ of each column, reused by every stage.
     da: Vec<[f64; N]>,
-    jacobians: usize,
-    singular: bool,
+    pub(super) jacobians: usize,
+    pub(super) singular: bool,
+}
+
+/// An event's crossing, as the columns see it.
+pub(super) struct Crossing<const N: usize> {
+    /// ds_e/dp per column.
+    pub ds: Vec<f64>,
+    /// The columns of the state at the event, moving with it: S + F ds_e/dp.
+    pub total: Vec<State<N>>,
 }
 
 impl<'a, const N: usize> Replay<'a, N> {
-    fn new(ctx: &'a Context<'a, N>) -> Self {
+    /// A replay of the columns `keys` (model parameters < P, the thrust scale P).
+    pub(super) fn new(ctx: &'a Context<'a, N>, keys: Vec<usize>) -> Self {
         let info = ctx.model.info;
         let np = info.parameters.len();
         let no = 2 * info.outputs.len();
         Replay {
             ctx,
             np,
+            keys,
             jp: vec![0.0; N * np],
             ju: vec![0.0; N * info.inputs.len()],
             oj: vec![0.0; no * 2 * N],
@@ -171,8 +184,13 @@ impl<'a, const N: usize> Replay<'a, N> {
         }
     }
 
+    /// The context it replays in.
+    pub(super) fn context(&self) -> &'a Context<'a, N> {
+        self.ctx
+    }
+
     /// ∂q̈ along each column: the state direction dy plus the column's source.
-    fn accelerations(
+    pub(super) fn accelerations(
         &mut self,
         s: f64,
         y: &State<N>,
@@ -215,7 +233,9 @@ impl<'a, const N: usize> Replay<'a, N> {
                     r += jq[i][j] * d.q[j] + jv[i][j] * d.v[j];
                 }
                 r += match source {
-                    Source::Parameters if c < self.np => self.jp[i * self.np + c],
+                    Source::Parameters if self.keys[c] < self.np => {
+                        self.jp[i * self.np + self.keys[c]]
+                    }
                     Source::Parameters | Source::Time => self.ju[i * nu + thrust] * du,
                     Source::State => 0.0,
                 };
@@ -229,7 +249,14 @@ impl<'a, const N: usize> Replay<'a, N> {
     }
 
     /// dk = ∂F/∂y·dy + ∂F/∂p for the rate F = 2s (q̇, q̈), column by column.
-    fn stage(&mut self, s: f64, y: &State<N>, mode: &Mode, dy: &[State<N>], dk: &mut [State<N>]) {
+    pub(super) fn stage(
+        &mut self,
+        s: f64,
+        y: &State<N>,
+        mode: &Mode,
+        dy: &[State<N>],
+        dk: &mut [State<N>],
+    ) {
         let mut da = std::mem::take(&mut self.da);
         da.resize(dy.len(), [0.0; N]);
         self.accelerations(s, y, mode, dy, Source::Parameters, &mut da);
@@ -244,7 +271,7 @@ impl<'a, const N: usize> Replay<'a, N> {
     }
 
     /// Output `row` (an output, or an output's rate) along each column.
-    fn output(
+    pub(super) fn output(
         &mut self,
         s: f64,
         y: &State<N>,
@@ -291,8 +318,8 @@ impl<'a, const N: usize> Replay<'a, N> {
                 for j in 0..N {
                     r += g[j] * d.q[j] + g[N + j] * d.v[j];
                 }
-                if with_parameters && c < self.np {
-                    r += parameters[row * self.np + c];
+                if with_parameters && self.keys[c] < self.np {
+                    r += parameters[row * self.np + self.keys[c]];
                 }
                 r
             })
@@ -300,7 +327,7 @@ impl<'a, const N: usize> Replay<'a, N> {
     }
 
     /// ∂q0/∂p at rest: K ∂q0/∂p = ∂f/∂p on every coordinate but the travel.
-    fn rest(&mut self, q0: &[f64; N]) -> Vec<State<N>> {
+    pub(super) fn rest(&mut self, q0: &[f64; N]) -> Vec<State<N>> {
         let ctx = self.ctx;
         let u = rest_inputs(self.ctx.model.info);
         let v = [0.0; N];
@@ -313,13 +340,85 @@ impl<'a, const N: usize> Replay<'a, N> {
         k[travel][travel] = 1.0;
         (self.ctx.model.parameter_jacobian)(&ctx.pre, q0, &v, &u, &[0.0; N], &mut self.jp);
         self.jacobians += 1;
-        let mut columns = vec![<State<N> as Vector>::zero(); self.np + 1];
-        for (c, column) in columns.iter_mut().enumerate().take(self.np) {
+        let mut columns = vec![<State<N> as Vector>::zero(); self.keys.len()];
+        for (&c, column) in self.keys.iter().zip(columns.iter_mut()) {
+            if c == self.np {
+                continue;
+            }
             let mut rhs: [f64; N] = std::array::from_fn(|i| self.jp[i * self.np + c]);
             rhs[travel] = 0.0;
             column.q = solve_spd(&k, &rhs).unwrap_or([f64::NAN; N]);
         }
         columns
+    }
+
+    /// An event at (s, y) reached in `mode`: how it moves with each column, and the columns
+    /// of the state there moving with it.
+    pub(super) fn cross(
+        &mut self,
+        case: &ModelCase,
+        event: Event,
+        s: f64,
+        y: &State<N>,
+        mode: &Mode,
+        columns: &[State<N>],
+    ) -> Result<Crossing<N>, Error> {
+        let before = self.ctx.rate(s, y, mode);
+        // An event at ignition (a rocket released at once that slides back at once) stays
+        // there: the launch cannot start earlier. Elsewhere its motion needs a crossing with a
+        // rate.
+        let ds = if s == 0.0 {
+            vec![0.0; columns.len()]
+        } else {
+            self.event_motion(case, event, s, y, mode, columns, &before)
+        };
+        if ds.iter().any(|d| !d.is_finite()) {
+            return Err(Error::Integration {
+                failure: Failure::NonFinite,
+                time: s * s,
+                step: None,
+                reason: format!(
+                    "the {} at t = {:.9} s is a touch, not a crossing (its event function has no rate there), so its motion with the keys is not defined",
+                    event_name(event, self.ctx.roles),
+                    s * s
+                ),
+            });
+        }
+        // y(s_e(p); p): the state at the event, moving with it.
+        let total = columns
+            .iter()
+            .zip(&ds)
+            .map(|(c, d)| *c + before * *d)
+            .collect();
+        Ok(Crossing { ds, total })
+    }
+
+    /// The jump of the columns where the mode changes to `after` at an event at (s, y):
+    /// S⁺ = R(S⁻ + F⁻ ds_e/dp) − F⁺ ds_e/dp, from the moving columns `total`.
+    pub(super) fn jump(
+        &self,
+        s: f64,
+        y: &State<N>,
+        after: &Mode,
+        total: &[State<N>],
+        ds: &[f64],
+        columns: &mut [State<N>],
+    ) {
+        let travel = self.ctx.roles.travel;
+        let mut y_after = *y;
+        if after.held {
+            y_after.q[travel] = 0.0;
+            y_after.v[travel] = 0.0;
+        }
+        let after_rate = self.ctx.rate(s, &y_after, after);
+        for (column, (moving, d)) in columns.iter_mut().zip(total.iter().zip(ds)) {
+            let mut next = *moving - after_rate * *d;
+            if after.held {
+                next.q[travel] = 0.0;
+                next.v[travel] = 0.0;
+            }
+            *column = next;
+        }
     }
 
     /// ds_e/dp of an event at (s, y) reached in a mode with rate F.
@@ -341,8 +440,8 @@ impl<'a, const N: usize> Replay<'a, N> {
                 let length = info.parameter("ramp_length");
                 let n = columns
                     .iter()
-                    .enumerate()
-                    .map(|(c, d)| {
+                    .zip(&self.keys)
+                    .map(|(d, &c)| {
                         let exit = event == Event::Exit && Some(c) == length;
                         d.q[travel] - if exit { 1.0 } else { 0.0 }
                     })
@@ -377,8 +476,8 @@ impl<'a, const N: usize> Replay<'a, N> {
                 let pitch = |d: &State<N>| ctx.pitch.map_or(0.0, |i| tilt * d.q[i]);
                 let n = columns
                     .iter()
-                    .zip(&partial)
-                    .map(|(d, p)| pitch(d) + p)
+                    .zip(&self.keys)
+                    .map(|(d, &c)| pitch(d) + partial[c])
                     .collect();
                 let slope = ctx.thrust_scale * ctx.thrust.slope_in_sqrt_time(s);
                 (n, pitch(rate) + slope)
@@ -420,7 +519,7 @@ struct Request {
 
 /// A row of the outputs or of the observed quantities.
 #[derive(Clone, Copy)]
-enum Row {
+pub(super) enum Row {
     Output(usize),
     Observed(usize),
 }
@@ -453,7 +552,7 @@ pub fn sensitivities<const N: usize>(
     let summary = &launch.summary;
     let roles = Roles::of(info)?;
     let ctx = Context::new(model, case, &roles)?;
-    let mut replay = Replay::new(&ctx);
+    let mut replay = Replay::new(&ctx, (0..=info.parameters.len()).collect());
     let np = replay.np;
     let n_out = info.outputs.len();
     let travel = roles.travel;
@@ -655,33 +754,8 @@ pub fn sensitivities<const N: usize>(
                     replay.stage(x, y, &mode, dy, dk)
                 });
                 let s = x0 + h;
-                let before = ctx.rate(s, y, &mode);
-                // An event at ignition (a rocket released at once that slides back at once)
-                // stays there: the launch cannot start earlier. Elsewhere its motion needs a
-                // crossing with a rate.
-                let ds = if s == 0.0 {
-                    vec![0.0; np + 1]
-                } else {
-                    replay.event_motion(case, *event, s, y, &mode, &columns, &before)
-                };
-                if ds.iter().any(|d| !d.is_finite()) {
-                    return Err(Error::Integration {
-                        failure: Failure::NonFinite,
-                        time: s * s,
-                        step: None,
-                        reason: format!(
-                            "the {} at t = {:.9} s is a touch, not a crossing (its event function has no rate there), so its motion with the keys is not defined",
-                            event_name(*event, &roles),
-                            s * s
-                        ),
-                    });
-                }
-                // y(s_e(p); p): the state at the event, moving with it.
-                let total: Vec<State<N>> = columns
-                    .iter()
-                    .zip(&ds)
-                    .map(|(c, d)| *c + before * *d)
-                    .collect();
+                let Crossing { ds, total, .. } =
+                    replay.cross(case, *event, s, y, &mode, &columns)?;
                 let dt: Vec<f64> = ds.iter().map(|d| 2.0 * s * d).collect();
                 let t = s * s;
                 let name = event_name(*event, &roles);
@@ -725,21 +799,7 @@ pub fn sensitivities<const N: usize>(
                 if *ends {
                     break;
                 }
-                // The jump of the sensitivities where the mode changes.
-                let mut y_after = *y;
-                if after.held {
-                    y_after.q[travel] = 0.0;
-                    y_after.v[travel] = 0.0;
-                }
-                let after_rate = ctx.rate(s, &y_after, after);
-                for (column, (moving, d)) in columns.iter_mut().zip(total.iter().zip(&ds)) {
-                    let mut next = *moving - after_rate * *d;
-                    if after.held {
-                        next.q[travel] = 0.0;
-                        next.v[travel] = 0.0;
-                    }
-                    *column = next;
-                }
+                replay.jump(s, y, after, &total, &ds, &mut columns);
                 mode = after.clone();
             }
         }
@@ -805,7 +865,11 @@ pub fn sensitivities<const N: usize>(
 
 /// d(model parameter or thrust scale)/d(key): the identity, plus, for each derived
 /// parameter the user did not set, the derivatives of its default (chains followed).
-fn chain_matrix<const N: usize>(model: &Functions<N>, p: &[f64], given: &[bool]) -> Vec<Vec<f64>> {
+pub(super) fn chain_matrix<const N: usize>(
+    model: &Functions<N>,
+    p: &[f64],
+    given: &[bool],
+) -> Vec<Vec<f64>> {
     let info = model.info;
     let np = info.parameters.len();
     let derived: Vec<usize> = (0..np)

@@ -2,6 +2,7 @@
 
 pub mod figures;
 pub mod files;
+pub mod fit;
 pub mod json;
 pub mod modes;
 pub mod montecarlo;
