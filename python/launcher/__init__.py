@@ -30,6 +30,7 @@ __version__ = _native.__version__
 __all__ = [
     "Launch",
     "MonteCarloResult",
+    "fit",
     "identify",
     "limit",
     "models",
@@ -229,6 +230,40 @@ def identify(
     columns = [(str(k), [float(x) for x in record[k]]) for k in names if k != "t_s"]
     t = [float(x) for x in record["t_s"]]
     return json.loads(_native.identify(t, columns, list(channels or []), start, end, order))
+
+
+def fit(
+    record: Any,
+    keys: Sequence[str],
+    *,
+    channels: Optional[Sequence[str]] = None,
+    weights: Optional[dict] = None,
+    start: Optional[float] = None,
+    end: Optional[float] = None,
+    max_iterations: int = 100,
+    model: str = "paper",
+    **options: Any,
+) -> dict:
+    """Fit ``keys`` of a case to a measured record (the CLI's ``fit --json``: ``estimates``,
+    ``std_errors``, ``ci95``, ``correlation``, ``condition_number``, ``unidentifiable``,
+    ``residual_rms``, ``iterations``, ``launches``, and ``channels`` with each channel's
+    noise, residual autocorrelation and verdict). ``record``: a DataFrame (or a mapping of
+    column to values) with ``t_s`` (time from ignition) and channels named as the series'
+    columns; ``channels`` the columns to fit (default all); ``weights`` ``{channel: 1/noise
+    deviation}`` for channels whose noise is known; ``start``/``end`` the span [s]; the other
+    keywords set the starting case as ``simulate`` takes them."""
+    names = list(record.columns if hasattr(record, "columns") else record.keys())
+    if "t_s" not in names:
+        raise ValueError(f"the record has no t_s column (it has {', '.join(map(str, names))})")
+    chosen = list(channels) if channels else [k for k in names if k != "t_s"]
+    for c in chosen:
+        if c not in names:
+            raise ValueError(f"channel {c}: the record has no such column (it has {', '.join(map(str, names))})")
+    columns = [(str(k), [float(x) for x in record[k]]) for k in chosen]
+    t = [float(x) for x in record["t_s"]]
+    pairs = [(str(k), float(v)) for k, v in (weights or {}).items()]
+    return json.loads(_native.fit(_options(model, **options), t, columns, list(keys), pairs,
+                                  start, end, int(max_iterations)))
 
 
 def sensitivity(model: str = "paper", **options: Any) -> dict:

@@ -24,6 +24,16 @@ def identify(
     end: Optional[float],
     order: Optional[int],
 ) -> str: ...
+def fit(
+    options: Options,
+    t: Sequence[float],
+    channels: Sequence[Tuple[str, Sequence[float]]],
+    keys: Sequence[str],
+    weights: Sequence[Tuple[str, float]],
+    start: Optional[float],
+    end: Optional[float],
+    max_iterations: int,
+) -> str: ...
 def sensitivity(options: Options) -> str: ...
 def limit(options: Options, key: str, lo: float, hi: float, criterion_name: str, grid: int, log: bool) -> str: ...
 def montecarlo_design(options: Options, distributions: Pairs, correlations: Correlations, seed: int, criterion_name: str) -> str: ...

@@ -254,6 +254,47 @@ fn identify(
     .map_err(value_error)
 }
 
+/// A fit to a record, as the `fit --json` command prints it.
+#[pyfunction]
+#[pyo3(signature = (options, t, channels, keys, weights, start, end, max_iterations))]
+#[allow(clippy::too_many_arguments)]
+fn fit(
+    py: Python<'_>,
+    options: Options,
+    t: Vec<f64>,
+    channels: Vec<(String, Vec<f64>)>,
+    keys: Vec<String>,
+    weights: Vec<(String, f64)>,
+    start: Option<f64>,
+    end: Option<f64>,
+    max_iterations: usize,
+) -> PyResult<String> {
+    use launcher::studies::fit::{fit, Problem};
+    use launcher::studies::record::Record;
+    if let Some((name, v)) = channels.iter().find(|(_, v)| v.len() != t.len()) {
+        return Err(PyValueError::new_err(format!(
+            "channel {name} has {} samples, t_s {}",
+            v.len(),
+            t.len()
+        )));
+    }
+    let inputs = options.inputs(None).map_err(value_error)?;
+    py.detach(|| {
+        let record = Record { t, channels }.select(&[], start, end)?;
+        fit(&Problem {
+            case: &inputs.case,
+            model: inputs.model,
+            settings: &inputs.settings,
+            record: &record,
+            keys: &keys,
+            weights: &weights,
+            max_iterations,
+        })
+        .map(|found| launcher::output::fit::json(&found))
+    })
+    .map_err(value_error)
+}
+
 /// The sensitivities as the `sensitivity --json` command prints them.
 #[pyfunction]
 #[pyo3(signature = (options,))]
@@ -523,6 +564,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(parameters, m)?)?;
     m.add_function(wrap_pyfunction!(modes, m)?)?;
     m.add_function(wrap_pyfunction!(identify, m)?)?;
+    m.add_function(wrap_pyfunction!(fit, m)?)?;
     m.add_function(wrap_pyfunction!(sensitivity, m)?)?;
     m.add_function(wrap_pyfunction!(limit, m)?)?;
     m.add_function(wrap_pyfunction!(montecarlo_design, m)?)?;

@@ -167,3 +167,30 @@ def test_identify_finds_the_modes_of_the_decay_after_a_salvo(cli, tmp_path):
         assert a["damped_frequency_hz"] == pytest.approx(b["damped_frequency_hz"], rel=1e-9)
     with pytest.raises(ValueError, match="no such column"):
         launcher.identify(s.series, channels=["nosuch"])
+
+
+def test_fit_recovers_the_ground_from_noisy_accelerations_as_the_cli_does(cli, tmp_path):
+    truth = {"ground_stiffness": 2.5e7, "ground_damping": 1.2e5}
+    launch = launcher.simulate("complete", output_step=2e-4, **truth)
+    channels = ["ground_compression_a_acceleration_m_s2", "tip_deflection_acceleration_m_s2"]
+    record = launch.series[launch.series["t_s"] <= 0.195][["t_s"] + channels].copy()
+    rng = np.random.default_rng(11)
+    for c in channels:
+        record[c] += 0.1 * record[c].std(ddof=0) * rng.standard_normal(len(record))
+    keys = ["ground_stiffness", "ground_damping"]
+    found = launcher.fit(record, keys, model="complete", ground_damping=2e5)
+    for key in keys:
+        lo, hi = found["ci95"][key]
+        assert abs(found["estimates"][key] / truth[key] - 1) < 0.02
+        assert lo < found["estimates"][key] < hi
+    assert found["unidentifiable"] == []
+    assert all(c["within_noise"] for c in found["channels"])
+    record.to_csv(tmp_path / "record.csv", index=False, float_format="%.17g")
+    out = cli("fit", "--data", tmp_path / "record.csv", "--model", "complete", "--set", "ground_damping=2e5",
+              "--fit", ",".join(keys), "--json")
+    by_cli = json.loads(out.stdout)
+    for key in keys:
+        assert by_cli["estimates"][key] == pytest.approx(found["estimates"][key], rel=1e-9)
+    assert by_cli["launches"] == found["launches"]
+    with pytest.raises(ValueError, match="no such key"):
+        launcher.fit(record, ["soil"], model="complete")

@@ -49,14 +49,16 @@ pub fn json(fit: &Fit) -> String {
 pub fn text(fit: &Fit, data: &str) -> String {
     let channels = fit.channels.len();
     let mut o = format!(
-        "Fit of the {} model to {data}: {} key{} from {channels} channel{} x {} samples; {} launches ({} iterations), {} ({}).\n\n",
+        "Fit of the {} model to {data}: {} key{} from {channels} channel{} x {} samples; {} launch{} ({} iteration{}), {} ({}).\n\n",
         fit.model,
         fit.estimates.len(),
         if fit.estimates.len() == 1 { "" } else { "s" },
         if channels == 1 { "" } else { "s" },
         fit.samples,
         fit.launches,
+        if fit.launches == 1 { "" } else { "es" },
         fit.iterations,
+        if fit.iterations == 1 { "" } else { "s" },
         if fit.converged { "converged" } else { "NOT converged" },
         fit.stopped
     );

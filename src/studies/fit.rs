@@ -501,6 +501,7 @@ fn marquardt(
     };
     let mut current = cost(&point);
     let mut lambda = 1e-3;
+    let mut nu = 2.0;
     let mut used = 0;
     loop {
         if used >= budget {
@@ -553,14 +554,31 @@ fn marquardt(
             return Ok((point, used, "the step is below 1e-10".into(), true));
         }
         used += 1;
+        // The step in units of the estimates' standard errors: √(δᵀ JᵀWJ δ).
+        let delta = DVector::from_iterator(p, (0..p).map(|i| trial_theta[i] - point.theta[i]));
+        let in_errors = (delta.transpose() * &a * &delta)[(0, 0)].max(0.0).sqrt();
+        // The reduction the linearised model predicts: −δᵀg − ½ δᵀAδ.
+        let predicted = -(delta.transpose() * &g)[(0, 0)] - 0.5 * in_errors * in_errors;
         match evaluate(&trial_theta) {
             Ok(trial) if cost(&trial) < current => {
                 let new = cost(&trial);
                 let reduction = (current - new) / current.max(f64::MIN_POSITIVE);
+                // Nielsen's update: a step the linearisation predicted badly keeps λ up,
+                // which stops Gauss–Newton's overshooting on a record with large residuals.
+                let gain = (current - new) / predicted.max(f64::MIN_POSITIVE);
+                lambda = (lambda * (1.0 / 3.0f64).max(1.0 - (2.0 * gain - 1.0).powi(3))).max(1e-12);
+                nu = 2.0;
                 point = trial;
                 current = new;
-                lambda = (lambda / 10.0).max(1e-12);
-                if reduction < 1e-10 || moved < 1e-8 {
+                if in_errors < 1e-2 {
+                    return Ok((
+                        point,
+                        used,
+                        "the last step moved the estimates by less than 1e-2 of their standard errors".into(),
+                        true,
+                    ));
+                }
+                if reduction < 1e-10 {
                     return Ok((
                         point,
                         used,
@@ -571,7 +589,8 @@ fn marquardt(
             }
             // A worse point, or a launch the keys there cannot make: shorter steps.
             _ => {
-                lambda *= 10.0;
+                lambda *= nu;
+                nu *= 2.0;
                 if lambda > 1e12 {
                     return Ok((point, used, "no shorter step lowers the cost".into(), true));
                 }
