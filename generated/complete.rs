@@ -734,6 +734,11 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "E I eta''(l9) / W, the bending stress at the cylinder support",
             unit: "Pa",
         },
+        OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
     ],
     accelerated: &[
         OutputInfo {
@@ -904,7 +909,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1413 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1420 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1098,6 +1103,7 @@ pub struct Prepared<T> {
     pub k_11175297e3: T,
     pub k_11175797e3: T,
     pub k_1124d884a2: T,
+    pub k_112e4cbfe7: T,
     pub k_1133063885: T,
     pub k_118313e598: T,
     pub k_119bc7c4e3: T,
@@ -1127,6 +1133,7 @@ pub struct Prepared<T> {
     pub k_16257c70e1: T,
     pub k_16362a0947: T,
     pub k_1651644750: T,
+    pub k_165846469f: T,
     pub k_165cc86c5d: T,
     pub k_168532cabb: T,
     pub k_17124f2f18: T,
@@ -1152,6 +1159,7 @@ pub struct Prepared<T> {
     pub k_1b6954f26b: T,
     pub k_1b77d3c03b: T,
     pub k_1b9f444978: T,
+    pub k_1ba16de51e: T,
     pub k_1be2338f32: T,
     pub k_1be577c05e: T,
     pub k_1bf6c900c3: T,
@@ -1215,6 +1223,7 @@ pub struct Prepared<T> {
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
+    pub k_27625e7758: T,
     pub k_2782e972b6: T,
     pub k_27a0a2f1c4: T,
     pub k_2809d02891: T,
@@ -1397,6 +1406,7 @@ pub struct Prepared<T> {
     pub k_4ab23e2514: T,
     pub k_4abfcdfae6: T,
     pub k_4ac09ea3a9: T,
+    pub k_4b0299fdc8: T,
     pub k_4b26189766: T,
     pub k_4b64f82da2: T,
     pub k_4b693bbd03: T,
@@ -1747,6 +1757,7 @@ pub struct Prepared<T> {
     pub k_85135d18da: T,
     pub k_85c3f62673: T,
     pub k_86d7a02c01: T,
+    pub k_86e8b319f4: T,
     pub k_86eebb02f3: T,
     pub k_87228606a6: T,
     pub k_872cc65bea: T,
@@ -2112,6 +2123,7 @@ pub struct Prepared<T> {
     pub k_cae9707f31: T,
     pub k_cb2498d717: T,
     pub k_cb34594d43: T,
+    pub k_cb5099eb9d: T,
     pub k_cb5e0206f7: T,
     pub k_cb5e0306f7: T,
     pub k_cb733d7d20: T,
@@ -2388,7 +2400,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1443)
+        write!(f, "Prepared {{ {} values }}", 1450)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2608,9 +2620,11 @@ impl<T: Real> Prepared<T> {
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
         let k_06b22a2039 = h_1fe9c8964e;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_667959e847 = h_6d10f20001 * h_c0a22ca4b2;
-        let k_06bd8b5fa6 = h_667959e847;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let h_2a77c5a555 = h_f91dbb0a8f * ramp_modulus;
+        let k_06bd8b5fa6 = h_2a77c5a555;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
@@ -2684,7 +2698,7 @@ impl<T: Real> Prepared<T> {
         let k_0a5be5937a = h_82818e4610;
         let k_0a743eb88c = support_d;
         let k_0aa4a87167 = girder_damping;
-        let k_0aaae8fcf8 = h_667959e847;
+        let k_0aaae8fcf8 = h_2a77c5a555;
         let k_0acf563111 = h_9525088a27;
         let k_0aea3f7a4f = rocket_mass;
         let k_0b59f6af95 = h_0e81779363;
@@ -2713,10 +2727,9 @@ impl<T: Real> Prepared<T> {
         let k_0c26eb8f9a = h_700148e033;
         let h_6d697374a3 = h_68e780515a * pivot_x;
         let k_0c2cd937be = h_6d697374a3;
-        let k_0c8f3d63a9 = h_667959e847;
+        let k_0c8f3d63a9 = h_2a77c5a555;
         let h_445ac66ced = ramp_section_modulus.recip();
         let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
         let h_ed762bd11e = h_445ac66ced * h_ba7a1a7754;
         let k_0cc1480529 = h_ed762bd11e;
@@ -2741,8 +2754,9 @@ impl<T: Real> Prepared<T> {
         let k_0e1bcd7465 = h_1da98d1ef8;
         let k_0eaacb2ee6 = h_761aaae765;
         let k_0eb6799831 = h_07988d776a;
-        let h_027e423eda = h_445ac66ced * h_667959e847;
-        let k_0f088dee7d = h_027e423eda;
+        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
+        let h_5e8915c3bf = h_f86299734c * ramp_modulus;
+        let k_0f088dee7d = h_5e8915c3bf;
         let h_6d6fef74a3 = h_68e780515a * pivot_z;
         let k_0f1ec55fc3 = h_6d6fef74a3;
         let h_967e269873 = -(support_a);
@@ -2776,6 +2790,9 @@ impl<T: Real> Prepared<T> {
         let k_11175797e3 = h_5700fd6973;
         let h_102da10547 = h_00d6abf96c * h_6116794c7e;
         let k_1124d884a2 = h_102da10547;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_f870762ac4 = h_10abb4c9a9 * h_869ba62d08 * h_c8f2554d78;
+        let k_112e4cbfe7 = h_f870762ac4;
         let k_1133063885 = h_0e81779363;
         let h_4ba4d9f00b = T::c(-4.0) * gravity;
         let h_3d01351f9f = h_4ba4d9f00b * h_9dcd04426b;
@@ -2785,9 +2802,8 @@ impl<T: Real> Prepared<T> {
         let h_ad4d15fb21 = h_4e340558ea + h_e740014ceb;
         let h_12f5c8a8e7 = h_00d6abf96c * h_ad4d15fb21;
         let k_118313e598 = h_12f5c8a8e7;
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
-        let h_2faa928368 = T::c(2.0) * h_c2258727ec;
-        let k_119bc7c4e3 = h_2faa928368;
+        let h_3778200726 = h_10abb4c9a9 * h_cbbe44997f;
+        let k_119bc7c4e3 = h_3778200726;
         let k_11c8dfe53e = h_a7932e5189;
         let h_22be2febf0 = T::c(0.16666666666666666) * h_a4c113b7e6;
         let h_149cd765e5 = h_22be2febf0 * h_6116794c7e;
@@ -2826,13 +2842,19 @@ impl<T: Real> Prepared<T> {
         let k_152656c4a9 = h_002ca46d64;
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
-        let k_15fcaa0c13 = h_667959e847;
+        let k_15fcaa0c13 = h_2a77c5a555;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
         let h_ed4a788427 = -(gravity);
         let h_485af2e952 = h_ed4a788427 * ramp_length;
         let k_16362a0947 = h_485af2e952;
         let k_1651644750 = h_a7932e5189;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_39ecaa0e7f = h_6a512a8187 * h_e3d49f066c;
+        let h_44a72012ba = T::c(-2.0) * h_39ecaa0e7f;
+        let h_e949501d2a = h_44a72012ba * h_c8f2554d78;
+        let k_165846469f = h_e949501d2a;
         let k_165cc86c5d = rocket_mass;
         let k_168532cabb = rocket_mass;
         let k_17124f2f18 = h_761aaae765;
@@ -2849,7 +2871,6 @@ impl<T: Real> Prepared<T> {
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_7aa874955a;
         let h_b9cda87c02 = T::c(-4.0) * h_10abb4c9a9;
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
         let k_1975ece2f7 = h_e82a107114;
         let k_19ec1b4775 = h_bcaa8d1793;
@@ -2869,6 +2890,11 @@ impl<T: Real> Prepared<T> {
         let k_1b6954f26b = h_36b281030b;
         let k_1b77d3c03b = gravity;
         let k_1b9f444978 = rocket_mass;
+        let h_b0a2a4f725 = h_6de98724e1 * ramp_area_moment;
+        let h_d9b1a9bc4e = h_3d4163b9a1 * ramp_area_moment;
+        let h_17c0cf18c9 = h_b0a2a4f725 + h_d9b1a9bc4e;
+        let h_475574ce7d = T::c(-2.0) * h_17c0cf18c9 * h_445ac66ced * h_eda61e6660;
+        let k_1ba16de51e = h_475574ce7d;
         let k_1be2338f32 = h_4f6e71a2e4;
         let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_3371ff2c64 = h_a00776857f + h_faf6b1db63;
@@ -2897,6 +2923,7 @@ impl<T: Real> Prepared<T> {
         let h_0cf30d6157 = T::c(3.141592653589793) * pivot_x;
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
         let k_1c92327cd8 = h_77aa65beb1;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
         let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
@@ -2918,7 +2945,7 @@ impl<T: Real> Prepared<T> {
         let k_1e2fe1d0b6 = h_3b8338b74e;
         let k_1e36a14036 = h_68e780515a;
         let k_1e5dff9f40 = h_ba7a1a7754;
-        let k_1eec231cb0 = h_667959e847;
+        let k_1eec231cb0 = h_2a77c5a555;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f0ee98f34 = h_1fe9c8964e;
         let k_1f4c2ab43d = h_c66ccfd1ff;
@@ -2927,10 +2954,11 @@ impl<T: Real> Prepared<T> {
         let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
         let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
         let k_201a4ef488 = h_defaf12507;
-        let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
-        let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
-        let h_7a2c43c0b8 = h_e4e1dfedef * ramp_damping;
-        let k_203b69e24c = h_7a2c43c0b8;
+        let h_b883e0f0fd = h_10abb4c9a9 * ramp_modulus;
+        let h_fab9832033 = h_b883e0f0fd * h_c8f2554d78;
+        let h_442555e257 = T::c(2.0) * h_fab9832033;
+        let h_1de976eb8d = h_442555e257 * ramp_damping;
+        let k_203b69e24c = h_1de976eb8d;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
         let k_208d9998a2 = h_36b281030b;
@@ -2973,7 +3001,7 @@ impl<T: Real> Prepared<T> {
         let h_e1bfeef53c = h_37c8758172 + h_a20fc814e9;
         let h_1ff985e4dd = h_00d6abf96c * h_e1bfeef53c;
         let k_240e212f54 = h_1ff985e4dd;
-        let k_244e63b195 = h_e4e1dfedef;
+        let k_244e63b195 = h_442555e257;
         let k_24830e6dfc = h_2d778736f7;
         let k_248f64c65d = h_2301d60e2f;
         let k_24b9069714 = h_2d778736f7;
@@ -2991,19 +3019,21 @@ impl<T: Real> Prepared<T> {
         let k_25ed17cc3b = h_e14fd72b95;
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
-        let k_25fe795489 = h_667959e847;
+        let k_25fe795489 = h_2a77c5a555;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
         let k_263907c8af = pivot_x;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
-        let k_2782e972b6 = h_667959e847;
+        let h_29939d5707 = h_445ac66ced * h_6d10f20001;
+        let k_27625e7758 = h_29939d5707;
+        let k_2782e972b6 = h_2a77c5a555;
         let k_27a0a2f1c4 = h_36b281030b;
         let h_c6dfa486a3 = -(turret_x);
         let k_2809d02891 = h_c6dfa486a3;
         let k_280af17eb8 = h_0ab7e72840;
-        let k_282e0b39c0 = h_667959e847;
+        let k_282e0b39c0 = h_2a77c5a555;
         let k_28ca603269 = h_fed14a3e65;
         let k_28ecc33d88 = h_fcc68df7f1;
         let k_290990e999 = h_6116794c7e;
@@ -3063,7 +3093,7 @@ impl<T: Real> Prepared<T> {
         let k_324f2004c7 = h_1fe9c8964e;
         let k_32701ad5c4 = h_fc69cb6b99;
         let k_328873d9ea = h_49694d9b9c;
-        let k_32c6b88b36 = h_e4e1dfedef;
+        let k_32c6b88b36 = h_442555e257;
         let k_33259c21d6 = h_14bd3e67c9;
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
@@ -3093,10 +3123,9 @@ impl<T: Real> Prepared<T> {
         let k_34c75cdfd6 = h_2d778736f7;
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
-        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
-        let h_e3d49f066c = h_3570d9021c.recip();
-        let h_f7f201b864 = T::c(-2.0) * h_50ff316469 * h_c0a22ca4b2 * h_e3d49f066c;
-        let k_3533d19351 = h_f7f201b864;
+        let h_7b71e9253a = h_c8f2554d78 * ramp_modulus;
+        let h_a999a08028 = h_44a72012ba * h_7b71e9253a;
+        let k_3533d19351 = h_a999a08028;
         let k_35a787b21e = h_9f6c29308b;
         let k_363ad7b98f = h_73e3622eae;
         let k_36530a99fc = rocket_mass;
@@ -3252,8 +3281,8 @@ impl<T: Real> Prepared<T> {
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
-        let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
-        let k_477ec8959b = h_d292020d06;
+        let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
+        let k_477ec8959b = h_9efaf1ec6d;
         let k_47a2756a64 = h_680523816a;
         let k_47d353b966 = h_6881798312;
         let h_97db7ce060 = T::c(-0.011111111111111112) * h_a5b62e3766;
@@ -3275,7 +3304,8 @@ impl<T: Real> Prepared<T> {
         let k_4ab23e2514 = h_0e81779363;
         let k_4abfcdfae6 = h_0e81779363;
         let k_4ac09ea3a9 = h_0e81779363;
-        let k_4b26189766 = h_e4e1dfedef;
+        let k_4b0299fdc8 = h_f86299734c;
+        let k_4b26189766 = h_442555e257;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
         let k_4ba9951d21 = h_45ad47cda4;
@@ -3295,10 +3325,10 @@ impl<T: Real> Prepared<T> {
         let h_45dd09e73e = h_1b305fcb6e * h_af65d6e2f2;
         let h_5b5b6c174c = h_45dd09e73e.recip();
         let h_a87a92ea5d = T::c(-8.0) * h_5b5b6c174c;
-        let h_878515651a = h_a87a92ea5d * h_c0a22ca4b2;
-        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_2f576aa74f = h_878515651a * h_de87160fef;
-        let k_4d8e31e612 = h_2f576aa74f;
+        let h_999890b5ab = ramp_damping * ramp_modulus;
+        let h_f58f793ea5 = h_999890b5ab * h_c8f2554d78;
+        let h_cc8de69aa8 = h_a87a92ea5d * h_f58f793ea5;
+        let k_4d8e31e612 = h_cc8de69aa8;
         let k_4d97d6cd59 = h_761aaae765;
         let k_4dcaed4fc1 = h_47cdd5f329;
         let k_4de39f6dfb = h_827b024610;
@@ -3356,11 +3386,10 @@ impl<T: Real> Prepared<T> {
         let h_33d9a43d9b = h_5abfbb9235 + h_80f4b1769f + h_c0d7fc20c4;
         let k_5183c758dd = h_33d9a43d9b;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_888e3e9b3d = h_15baeaf1c7 + h_77872a87cf;
-        let h_1ed0257bd2 = chassis_mass + h_888e3e9b3d + riding_mass;
-        let h_0379d4b20a = gravity * h_1ed0257bd2;
-        let h_d94d2f5a6e = h_0379d4b20a + h_98215528fe + h_bcaa8d1793;
-        let k_5183c858dd = h_d94d2f5a6e;
+        let h_e340de7898 = chassis_mass + h_15baeaf1c7 + h_77872a87cf + riding_mass;
+        let h_43367447ff = gravity * h_e340de7898;
+        let h_4d55fbb57c = h_43367447ff + h_98215528fe + h_bcaa8d1793;
+        let k_5183c858dd = h_4d55fbb57c;
         let k_5195d895df = h_fc69cb6b99;
         let k_51b13ec9ed = h_9525088a27;
         let k_51deb77c3b = h_0e81779363;
@@ -3408,7 +3437,7 @@ impl<T: Real> Prepared<T> {
         let k_567be10055 = rocket_mass;
         let k_56a4c4562a = h_1fe9c8964e;
         let k_56a7679c41 = h_0e81779363;
-        let k_56da3c9c18 = h_7a2c43c0b8;
+        let k_56da3c9c18 = h_1de976eb8d;
         let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
         let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
         let h_60bafea0a7 = -(h_84b80ae7c3);
@@ -3424,7 +3453,6 @@ impl<T: Real> Prepared<T> {
         let k_56fc76ab82 = h_2ff981f549;
         let k_5702408fe1 = rocket_mass;
         let k_571b4f93d3 = h_6e328098a7;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
         let k_575cece652 = h_f91dbb0a8f;
         let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
@@ -3476,7 +3504,7 @@ impl<T: Real> Prepared<T> {
         let k_5cd3f6998c = h_192ecaf778;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
-        let k_5d4218d49e = h_667959e847;
+        let k_5d4218d49e = h_2a77c5a555;
         let k_5d605ede3f = h_761aaae765;
         let h_2af9a8ddbd = h_ad72cd9084 * h_ee12c7eebc;
         let h_16c5dcc0aa = T::c(-0.002777777777777778) * h_2af9a8ddbd;
@@ -3528,11 +3556,11 @@ impl<T: Real> Prepared<T> {
         let k_62fa71db5f = h_5674751183;
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
         let h_05a50a2177 = chassis_mass + h_1fee1cc90a;
-        let h_86aca70a77 = h_05a50a2177 + h_a261b2e727;
-        let h_06c5872844 = h_77872a87cf + h_86aca70a77;
-        let h_faef0f8ed6 = -(h_06c5872844);
-        let h_9a6c0b6ec2 = h_42d3ff96dd + h_faef0f8ed6;
-        let k_63007344cc = h_9a6c0b6ec2;
+        let h_940bddb345 = h_05a50a2177 + h_77872a87cf;
+        let h_3195f8e6d1 = h_940bddb345 + h_a261b2e727;
+        let h_61135a8c27 = -(h_3195f8e6d1);
+        let h_13ff43d517 = h_42d3ff96dd + h_61135a8c27;
+        let k_63007344cc = h_13ff43d517;
         let h_b0a395efea = h_5590ed627d + h_98215528fe;
         let k_631e5a0302 = h_b0a395efea;
         let k_6355159a8c = h_fc69cb6b99;
@@ -3546,7 +3574,7 @@ impl<T: Real> Prepared<T> {
         let k_648bc8cf2c = h_fc69cb6b99;
         let k_64b181511c = h_5249c27cc6;
         let k_64db83b73c = h_36b281030b;
-        let k_64ded50da2 = h_667959e847;
+        let k_64ded50da2 = h_2a77c5a555;
         let k_650c1e7e6d = rocket_mass;
         let k_6516e4e643 = h_2d778736f7;
         let k_6533460638 = h_967e269873;
@@ -3561,7 +3589,7 @@ impl<T: Real> Prepared<T> {
         let k_672b28d3ba = h_d4a60ba5da;
         let h_bbc8d1d173 = h_16bb0c2146 * h_9ffefc4aa0 * h_a272403f70;
         let k_6733ea8ba6 = h_bbc8d1d173;
-        let k_6736d69731 = h_667959e847;
+        let k_6736d69731 = h_2a77c5a555;
         let k_679065762a = h_eb53bbb13a;
         let k_6795ad9df9 = h_0e81779363;
         let k_67c373c40b = h_9f6c29308b;
@@ -3572,8 +3600,8 @@ impl<T: Real> Prepared<T> {
         let k_68b91417ff = h_14bd3e67c9;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let h_7b81e1831f = h_445ac66ced * h_e4e1dfedef;
-        let k_68fa952416 = h_7b81e1831f;
+        let h_8bae4f662d = h_869ba62d08 * h_fab9832033;
+        let k_68fa952416 = h_8bae4f662d;
         let h_6b3c032769 = T::c(0.06666666666666667) * h_ce5a79d32c;
         let k_6900000370 = h_6b3c032769;
         let k_690a8531f9 = h_a103bf06df;
@@ -3658,8 +3686,8 @@ impl<T: Real> Prepared<T> {
         let k_6fa8ffa98e = h_9f6c29308b;
         let k_70269c0525 = h_12f5c8a8e7;
         let k_702a22bc6d = h_9f6c29308b;
-        let h_4909537e38 = h_d292020d06 * ramp_damping;
-        let k_70630e9c88 = h_4909537e38;
+        let h_aa668488d5 = h_9efaf1ec6d * ramp_damping;
+        let k_70630e9c88 = h_aa668488d5;
         let k_709ff636ba = pivot_x;
         let k_70ab5e977a = h_1fe9c8964e;
         let k_70b9437a3e = h_2d778736f7;
@@ -3670,7 +3698,7 @@ impl<T: Real> Prepared<T> {
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let k_715e29891b = h_607b696390;
         let k_715f672e7e = h_36b281030b;
-        let k_71d45ef691 = h_667959e847;
+        let k_71d45ef691 = h_2a77c5a555;
         let k_71d823114c = h_1fe9c8964e;
         let k_7248152905 = h_d8c73dde41;
         let k_726c3dafea = h_a3a3ed8668;
@@ -3704,7 +3732,7 @@ impl<T: Real> Prepared<T> {
         let k_7653d36ab4 = h_827b024610;
         let k_775d134138 = h_fcc68df7f1;
         let k_777493ba3b = h_0e81779363;
-        let k_779b6e5cf6 = h_667959e847;
+        let k_779b6e5cf6 = h_2a77c5a555;
         let h_3125f8b96b = T::c(-0.08333333333333333) * h_ea9e0ac2ac;
         let k_77f7679b02 = h_3125f8b96b;
         let k_78cc22e555 = h_1fe9c8964e;
@@ -3795,11 +3823,13 @@ impl<T: Real> Prepared<T> {
         let k_85135d18da = h_40f3b7c96e;
         let k_85c3f62673 = h_0d65d033a4;
         let k_86d7a02c01 = h_68e780515a;
+        let k_86e8b319f4 = h_f86299734c;
         let h_1963fd2293 = h_6de98724e1 + h_a272403f70;
         let h_7e94665ff0 = h_1963fd2293 * ramp_length;
         let h_f32b8aa75c = h_77c8e3be9f + h_7e94665ff0;
         let h_315f810e81 = h_6ae3174ffe * h_f32b8aa75c;
         let k_86eebb02f3 = h_315f810e81;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let k_87228606a6 = h_c2258727ec;
         let k_872cc65bea = h_30681fcf3b;
         let k_8760396237 = rocket_mass;
@@ -3821,11 +3851,11 @@ impl<T: Real> Prepared<T> {
         let k_893b29d0ba = h_1fe9c8964e;
         let k_8980c69e7b = h_9f6c29308b;
         let k_89ef25d351 = h_c51b06fcd5;
-        let k_8a3ed96f2b = h_667959e847;
+        let k_8a3ed96f2b = h_2a77c5a555;
         let k_8ad48da548 = h_bcaa8d1793;
         let k_8ad85435e5 = h_f490559b3d;
-        let h_57fce834e1 = T::c(4.0) * h_8848f41800 * h_c0a22ca4b2 * h_de87160fef;
-        let k_8b0c54fb19 = h_57fce834e1;
+        let h_89ba28ea2a = T::c(4.0) * h_8848f41800 * h_f58f793ea5;
+        let k_8b0c54fb19 = h_89ba28ea2a;
         let k_8b27276ba3 = h_c66ccfd1ff;
         let k_8b272a6ba3 = h_c66ccfd1ff;
         let h_f7ac1ce745 = cm_height * turret_mass;
@@ -3837,7 +3867,7 @@ impl<T: Real> Prepared<T> {
         let k_8b84ca3749 = pivot_x;
         let k_8ba39c7d52 = h_a7932e5189;
         let k_8c0661c9a1 = h_07539831b3;
-        let k_8c156f7270 = h_667959e847;
+        let k_8c156f7270 = h_2a77c5a555;
         let k_8c8f6f1cbb = h_0e81779363;
         let k_8ca4d5c52c = h_fc69cb6b99;
         let k_8d07713bc2 = h_30681fcf3b;
@@ -3854,8 +3884,8 @@ impl<T: Real> Prepared<T> {
         let k_8ecf5cc22a = h_a31b5c3f1c;
         let k_8f4ea1dac8 = h_315f810e81;
         let k_8f5fbf74fd = h_55eebc20fd;
-        let h_def39886d1 = h_86aca70a77 + h_888e3e9b3d;
-        let k_8f8d6f1dec = h_def39886d1;
+        let h_7c55ea4916 = h_15baeaf1c7 + h_3195f8e6d1;
+        let k_8f8d6f1dec = h_7c55ea4916;
         let k_8fac629698 = h_6a509fe0a2;
         let k_8fada04f8f = h_1fe9c8964e;
         let k_8fd497c83c = h_5b33205e20;
@@ -3865,7 +3895,7 @@ impl<T: Real> Prepared<T> {
         let k_9178336308 = h_8db51cdd4f;
         let k_919bd6bd5d = h_eb53bbb13a;
         let k_91e26b9072 = h_efd80b25f5;
-        let k_927f9ed8d6 = h_667959e847;
+        let k_927f9ed8d6 = h_2a77c5a555;
         let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_18acbfeee6;
         let k_92a3bd3a48 = h_5043f15532;
@@ -3891,7 +3921,7 @@ impl<T: Real> Prepared<T> {
         let k_968ecb677c = h_30681fcf3b;
         let k_96a68e2110 = h_4f6e71a2e4;
         let k_972420b7c3 = h_fed14a3e65;
-        let k_974465025b = h_027e423eda;
+        let k_974465025b = h_5e8915c3bf;
         let k_97b6bf7afc = h_01c87a494a;
         let k_97f8acaf6e = h_1fe9c8964e;
         let k_9808560f21 = h_14bd3e67c9;
@@ -3929,7 +3959,7 @@ impl<T: Real> Prepared<T> {
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
         let k_9c06b17432 = h_1fe9c8964e;
-        let k_9c08a841ae = h_d292020d06;
+        let k_9c08a841ae = h_9efaf1ec6d;
         let k_9c1ffaa0e1 = h_14bd3e67c9;
         let k_9c446dbcd8 = h_761aaae765;
         let k_9c488434c3 = rocket_mass;
@@ -3948,7 +3978,7 @@ impl<T: Real> Prepared<T> {
         let k_9e219ee5cc = h_a78c525189;
         let k_9e219fe5cc = h_cbba484488;
         let k_9e3c9e1046 = h_14bd3e67c9;
-        let k_9eafb99d04 = h_4909537e38;
+        let k_9eafb99d04 = h_aa668488d5;
         let k_9efe8eea3f = h_9f6c29308b;
         let k_9f0f7284b6 = h_5cddc9aadd;
         let k_9fad883c4e = h_45b443cda4;
@@ -3975,7 +4005,7 @@ impl<T: Real> Prepared<T> {
         let k_a344ea744d = h_36b281030b;
         let k_a3a34a006f = h_c62ee47af7;
         let k_a3decc96cb = h_bcaa8d1793;
-        let k_a3e7a06b13 = h_667959e847;
+        let k_a3e7a06b13 = h_2a77c5a555;
         let k_a476e073a0 = h_95cebf10d5;
         let k_a4b5e5727a = h_2d778736f7;
         let k_a544fc8b6a = h_680523816a;
@@ -3995,13 +4025,13 @@ impl<T: Real> Prepared<T> {
         let k_a75c481c62 = h_1fe9c8964e;
         let k_a81b20b0ea = h_0e81779363;
         let k_a852593fbc = h_0e81779363;
-        let k_a865f5cd66 = h_d292020d06;
+        let k_a865f5cd66 = h_9efaf1ec6d;
         let k_a882e90d13 = h_9f6c29308b;
         let k_a90a3b2457 = h_0e81779363;
         let h_5831cbe380 = T::c(-0.002777777777777778) * h_6116794c7e;
         let h_3bc1b596f4 = h_5831cbe380 * h_988058fb41;
         let k_a9cb45574e = h_3bc1b596f4;
-        let k_a9f53044fc = h_667959e847;
+        let k_a9f53044fc = h_2a77c5a555;
         let k_aa3f85393a = h_1fe9c8964e;
         let k_aa6b42f245 = h_07915b0ca8;
         let k_aa759ab3cd = rocket_mass;
@@ -4018,8 +4048,8 @@ impl<T: Real> Prepared<T> {
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let k_ab7970653b = h_700148e033;
-        let k_ab7ba30d1c = h_667959e847;
-        let k_ac44f88863 = h_667959e847;
+        let k_ab7ba30d1c = h_2a77c5a555;
+        let k_ac44f88863 = h_2a77c5a555;
         let k_ac6727b06f = h_1fe9c8964e;
         let k_aca010a2fc = rocket_mass;
         let k_acc4b8ed38 = h_fc69cb6b99;
@@ -4034,7 +4064,7 @@ impl<T: Real> Prepared<T> {
         let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
-        let k_addcb2737e = h_667959e847;
+        let k_addcb2737e = h_2a77c5a555;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_ae4a09c340 = h_4f6e71a2e4;
         let k_ae4ff9a6b4 = h_1fe9c8964e;
@@ -4116,11 +4146,11 @@ impl<T: Real> Prepared<T> {
         let h_bad35299de = h_9a80fa65e5 * h_f57905530d;
         let k_b94b4a7120 = h_bad35299de;
         let k_b9a8fc355c = h_eb53bbb13a;
-        let h_9a5a1fe91f = T::c(0.5) * h_def39886d1;
-        let k_b9f6876817 = h_9a5a1fe91f;
+        let h_1ca0c9cd7c = T::c(0.5) * h_7c55ea4916;
+        let k_b9f6876817 = h_1ca0c9cd7c;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba234264db = h_1fe9c8964e;
-        let k_ba53cbb857 = h_667959e847;
+        let k_ba53cbb857 = h_2a77c5a555;
         let k_ba6099f212 = h_0e81779363;
         let k_ba75ef5f76 = h_7e2b8bbce4;
         let k_ba76185ddc = h_f9853fca37;
@@ -4172,7 +4202,7 @@ impl<T: Real> Prepared<T> {
         let k_bea5afea2a = h_eb53bbb13a;
         let k_beb9af18ed = h_1fe9c8964e;
         let k_bed8831e1b = h_36b281030b;
-        let k_bf4b77373c = h_667959e847;
+        let k_bf4b77373c = h_2a77c5a555;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf6e2368cd = h_aa62610c86;
@@ -4248,15 +4278,16 @@ impl<T: Real> Prepared<T> {
         let k_caa6095e52 = h_14bd3e67c9;
         let k_cae9707f31 = h_eb53bbb13a;
         let k_cb2498d717 = h_30681fcf3b;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
+        let h_cf628d02e4 = h_2d151e832d * ramp_damping;
         let h_522de4af53 = T::c(3.0) * ramp_length;
-        let h_f0a09bd675 = h_522de4af53 * h_f8cff2ec95;
-        let h_a336bbc88d = h_8cce935f8e + h_f0a09bd675;
+        let h_39b9c42210 = h_522de4af53 * h_c0a22ca4b2;
+        let h_fb0d6f47ee = h_39b9c42210 * ramp_damping;
+        let h_1d120081ea = h_cf628d02e4 + h_fb0d6f47ee;
         let h_be8f6bdbae = h_5b5b6c174c * h_adf94cd3c4;
         let h_f5a50bb395 = T::c(4.0) * h_be8f6bdbae;
-        let h_328d04c8fd = h_a336bbc88d * h_f5a50bb395;
-        let k_cb34594d43 = h_328d04c8fd;
+        let h_6c92244a15 = h_1d120081ea * h_f5a50bb395;
+        let k_cb34594d43 = h_6c92244a15;
+        let k_cb5099eb9d = h_f86299734c;
         let k_cb5e0206f7 = h_e14fd72b95;
         let k_cb5e0306f7 = h_c66ccfd1ff;
         let k_cb733d7d20 = h_14bd3e67c9;
@@ -4284,7 +4315,6 @@ impl<T: Real> Prepared<T> {
         let k_ce5c222995 = h_7aa874955a;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
-        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
         let k_cf11409ca0 = h_f86299734c;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf8edf42e4 = rocket_mass;
@@ -4303,7 +4333,7 @@ impl<T: Real> Prepared<T> {
         let k_d22e313add = h_7e2b8bbce4;
         let k_d24480db43 = h_2d778736f7;
         let k_d2568f37e1 = h_fc69cb6b99;
-        let k_d26a3ef2e6 = h_667959e847;
+        let k_d26a3ef2e6 = h_2a77c5a555;
         let h_4bdf9af696 = h_9cf355f44e * h_fa172db01a;
         let k_d26d899153 = h_4bdf9af696;
         let k_d276797b97 = h_eb53bbb13a;
@@ -4333,7 +4363,6 @@ impl<T: Real> Prepared<T> {
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7df7353a9 = h_f490559b3d;
         let k_d7df7653a9 = h_0b606b693e;
-        let h_39b9c42210 = h_522de4af53 * h_c0a22ca4b2;
         let h_dff45be8e1 = h_2d151e832d + h_39b9c42210;
         let h_16cf3db1da = h_dff45be8e1 * h_f5a50bb395;
         let k_d80845bf63 = h_16cf3db1da;
@@ -4365,8 +4394,8 @@ impl<T: Real> Prepared<T> {
         let k_dd80ce1297 = h_3b5e04de96;
         let k_dea334e33e = h_6d697374a3;
         let k_deb1e90583 = h_a4c113b7e6;
-        let h_09400ef8d1 = h_878515651a * h_9ffefc4aa0;
-        let k_deb73568ea = h_09400ef8d1;
+        let h_114ede40ab = h_7b71e9253a * h_a87a92ea5d;
+        let k_deb73568ea = h_114ede40ab;
         let k_dec4c7a86d = h_f9b2bf4a2a;
         let k_df0b4e56dc = h_30681fcf3b;
         let k_df31990eb9 = rocket_mass;
@@ -4443,13 +4472,13 @@ impl<T: Real> Prepared<T> {
         let k_e9c933af67 = h_36b281030b;
         let k_ea2626b44b = rocket_mass;
         let k_ea45958062 = h_5043f15532;
-        let k_ea53504dcc = h_e4e1dfedef;
+        let k_ea53504dcc = h_442555e257;
         let k_ea80a59228 = h_0e81779363;
         let k_eab03e89c5 = h_fed14a3e65;
         let k_eab03f89c5 = h_f490559b3d;
         let k_eb051bef70 = h_6881798312;
         let k_eb4ce1d0eb = h_761aaae765;
-        let k_eb69de3ec0 = h_027e423eda;
+        let k_eb69de3ec0 = h_5e8915c3bf;
         let k_eb946c6997 = h_5832317bce;
         let k_eba0208398 = h_defaf12507;
         let h_f2339c9cdb = cm_height * h_8f21f83c47;
@@ -4486,9 +4515,9 @@ impl<T: Real> Prepared<T> {
         let k_f025c14170 = h_a4c113b7e6;
         let k_f0d2b85be1 = h_ed4a788427;
         let k_f0ec9c1c57 = h_45b443cda4;
-        let k_f12d728d91 = h_667959e847;
+        let k_f12d728d91 = h_2a77c5a555;
         let k_f1334615f7 = pivot_z;
-        let k_f1ab2ce7c8 = h_667959e847;
+        let k_f1ab2ce7c8 = h_2a77c5a555;
         let k_f1bf398ecd = h_1fe9c8964e;
         let k_f1ddaf6670 = h_e440db9e8a;
         let k_f21c74fcf0 = h_967e269873;
@@ -4536,34 +4565,34 @@ impl<T: Real> Prepared<T> {
         let k_f99af24148 = h_079fa9776a;
         let h_34358f8370 = h_2a9959a98f * h_a6d6f77c49;
         let k_f9d0b2299f = h_34358f8370;
-        let h_f340b20428 = chassis_mass + h_77872a87cf;
-        let h_13f2f51ca4 = cm_height * h_f340b20428;
+        let h_45f6bfaaf1 = chassis_mass + turret_mass;
+        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_0844ddde1d = h_13f2f51ca4 + h_56bd678d62 + h_7f4812e227 + h_a1b083d044
-            + h_a8f5659d33;
-        let h_0e96eaab55 = gravity * h_0844ddde1d;
-        let h_a2ab47c526 = h_0e96eaab55 + h_a8095d87f3 + h_fd74b42291;
-        let k_f9d9faa03c = h_a2ab47c526;
+        let h_b263e5fc9b = h_32e5f1cb63 + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
+            + h_a1b083d044;
+        let h_97d2135d05 = gravity * h_b263e5fc9b;
+        let h_1bf965bb80 = h_97d2135d05 + h_a8095d87f3 + h_fd74b42291;
+        let k_f9d9faa03c = h_1bf965bb80;
         let k_f9f086f221 = h_0d65d033a4;
         let k_fa2a67c523 = h_700148e033;
         let k_fa2f8fc506 = h_4f6e71a2e4;
         let k_fa5a40e4c3 = h_0e81779363;
         let k_fa64295840 = h_4f6e71a2e4;
         let k_fa731fc2bb = h_0e81779363;
-        let k_fa83c012d4 = h_667959e847;
+        let k_fa83c012d4 = h_2a77c5a555;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_faa54098a7 = h_12f5c8a8e7;
         let k_fab6348500 = h_e09904d166;
         let k_fad4ca977b = h_1fe9c8964e;
-        let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
-        let k_fb03f3b7f6 = h_0dd1abc304;
+        let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
+        let k_fb03f3b7f6 = h_f6f82e23ca;
         let k_fb1e14e2db = h_f333e14148;
         let k_fb42f8e13a = h_30681fcf3b;
         let k_fb51c6c610 = h_7aa874955a;
         let k_fba821110b = h_1fe9c8964e;
-        let h_20c9730e86 = -(h_d94d2f5a6e);
-        let k_fbef89d92a = h_20c9730e86;
+        let h_03fed0f8c2 = -(h_4d55fbb57c);
+        let k_fbef89d92a = h_03fed0f8c2;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fce9a3caf5 = rocket_mass;
         let k_fd84ac5df1 = h_c51b06fcd5;
@@ -4574,7 +4603,7 @@ impl<T: Real> Prepared<T> {
         let k_fe4d9b69f3 = h_36b281030b;
         let h_55c0ed7d9a = T::c(-0.3333333333333333) * h_8c3b5bbe17 * h_c75c015ba4;
         let k_fe52e33fb0 = h_55c0ed7d9a;
-        let k_fe87189fed = h_667959e847;
+        let k_fe87189fed = h_2a77c5a555;
         let k_fecb119054 = h_0e81779363;
         let k_ff2909e3f6 = h_6d10f20001;
         let k_ff950adfe3 = h_ed4a788427;
@@ -4748,6 +4777,7 @@ impl<T: Real> Prepared<T> {
             k_11175297e3,
             k_11175797e3,
             k_1124d884a2,
+            k_112e4cbfe7,
             k_1133063885,
             k_118313e598,
             k_119bc7c4e3,
@@ -4777,6 +4807,7 @@ impl<T: Real> Prepared<T> {
             k_16257c70e1,
             k_16362a0947,
             k_1651644750,
+            k_165846469f,
             k_165cc86c5d,
             k_168532cabb,
             k_17124f2f18,
@@ -4802,6 +4833,7 @@ impl<T: Real> Prepared<T> {
             k_1b6954f26b,
             k_1b77d3c03b,
             k_1b9f444978,
+            k_1ba16de51e,
             k_1be2338f32,
             k_1be577c05e,
             k_1bf6c900c3,
@@ -4865,6 +4897,7 @@ impl<T: Real> Prepared<T> {
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
+            k_27625e7758,
             k_2782e972b6,
             k_27a0a2f1c4,
             k_2809d02891,
@@ -5047,6 +5080,7 @@ impl<T: Real> Prepared<T> {
             k_4ab23e2514,
             k_4abfcdfae6,
             k_4ac09ea3a9,
+            k_4b0299fdc8,
             k_4b26189766,
             k_4b64f82da2,
             k_4b693bbd03,
@@ -5397,6 +5431,7 @@ impl<T: Real> Prepared<T> {
             k_85135d18da,
             k_85c3f62673,
             k_86d7a02c01,
+            k_86e8b319f4,
             k_86eebb02f3,
             k_87228606a6,
             k_872cc65bea,
@@ -5762,6 +5797,7 @@ impl<T: Real> Prepared<T> {
             k_cae9707f31,
             k_cb2498d717,
             k_cb34594d43,
+            k_cb5099eb9d,
             k_cb5e0206f7,
             k_cb5e0306f7,
             k_cb733d7d20,
@@ -6050,7 +6086,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi2)
 ///- `13`: f[3] (equation of xi3)
 ///
-///Total ops: 316 per call (199 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
+///Total ops: 316 per call (200 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6331,7 +6367,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 174 per call (202 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
+///Total ops: 174 per call (205 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7030,14 +7066,15 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_bending_strain_at_support
 ///
-///Total ops: 22 per call (18 hoisted to `Prepared::new`; 66 in the expression trees before elimination).
+///Total ops: 23 per call (19 hoisted to `Prepared::new`; 76 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 6] {
+) -> [T; 7] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -7063,7 +7100,16 @@ pub fn observed<T: Real>(
     let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
     let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
     let t_fc7620161a = pre.k_974465025b * xi3;
-    [t_7cd5f6177a, t_688193caa1, t_1b92fdf2a4, t_fa6cbe8c47, t_f1020ff8b8, t_fc7620161a]
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    [
+        t_7cd5f6177a,
+        t_688193caa1,
+        t_1b92fdf2a4,
+        t_fa6cbe8c47,
+        t_f1020ff8b8,
+        t_fc7620161a,
+        t_ad2562bbc1,
+    ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -7074,15 +7120,16 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 22 per call (18 hoisted to `Prepared::new`; 66 in the expression trees before elimination).
+///Total ops: 23 per call (19 hoisted to `Prepared::new`; 76 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 6] {
+) -> [T; 7] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -7108,7 +7155,16 @@ pub fn observed_rates<T: Real>(
     let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
     let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
     let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    [t_0edc3e2003, t_acef1afb4d, t_dded330566, t_36382557f6, t_a4d3470e40, t_4c94ff2e1c]
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    [
+        t_0edc3e2003,
+        t_acef1afb4d,
+        t_dded330566,
+        t_36382557f6,
+        t_a4d3470e40,
+        t_4c94ff2e1c,
+        t_038d05b40a,
+    ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
 ///
@@ -8375,7 +8431,7 @@ pub fn input_jacobian<T: Real>(
 ///- `118`: dr[3]/dramp_damping
 ///- `119`: dr[3]/driding_mass
 ///
-///Total ops: 1310 per call (474 hoisted to `Prepared::new`; 9592 in the expression trees before elimination).
+///Total ops: 1310 per call (475 hoisted to `Prepared::new`; 9592 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -10700,14 +10756,22 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `45`: d(ramp_bending_stress_at_support)/ddxi1
 ///- `46`: d(ramp_bending_stress_at_support)/ddxi2
 ///- `47`: d(ramp_bending_stress_at_support)/ddxi3
+///- `48`: d(ramp_bending_strain_at_support)/dxi0
+///- `49`: d(ramp_bending_strain_at_support)/dxi1
+///- `50`: d(ramp_bending_strain_at_support)/dxi2
+///- `51`: d(ramp_bending_strain_at_support)/dxi3
+///- `52`: d(ramp_bending_strain_at_support)/ddxi0
+///- `53`: d(ramp_bending_strain_at_support)/ddxi1
+///- `54`: d(ramp_bending_strain_at_support)/ddxi2
+///- `55`: d(ramp_bending_strain_at_support)/ddxi3
 ///
-///Total ops: 8 per call (18 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
+///Total ops: 8 per call (19 hoisted to `Prepared::new`; 55 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 48] {
+) -> [T; 56] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -10763,6 +10827,14 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         pre.k_eb69de3ec0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -10952,14 +11024,44 @@ pub fn observed_jacobian<T: Real>(
 ///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
 ///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
 ///- `179`: d(ramp_bending_stress_at_support)/driding_mass
+///- `180`: d(ramp_bending_strain_at_support)/dgravity
+///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `193`: d(ramp_bending_strain_at_support)/dfriction
+///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `197`: d(ramp_bending_strain_at_support)/dturret_x
+///- `198`: d(ramp_bending_strain_at_support)/dturret_z
+///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `202`: d(ramp_bending_strain_at_support)/dcm_height
+///- `203`: d(ramp_bending_strain_at_support)/dramp_support
+///- `204`: d(ramp_bending_strain_at_support)/dramp_length
+///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `206`: d(ramp_bending_strain_at_support)/dground_damping
+///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `209`: d(ramp_bending_strain_at_support)/driding_mass
 ///
-///Total ops: 38 per call (38 hoisted to `Prepared::new`; 213 in the expression trees before elimination).
+///Total ops: 42 per call (51 hoisted to `Prepared::new`; 270 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 180] {
+) -> [T; 210] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -11005,6 +11107,10 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_6e5c739b95 = pre.k_3533d19351 * xi3;
     let t_1cbc395460 = pre.k_68fa952416 * xi3;
     let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
+    let t_c1c552a05c = pre.k_27625e7758 * xi3;
+    let t_e74432db93 = pre.k_165846469f * xi3;
+    let t_ff8047073a = pre.k_112e4cbfe7 * xi3;
+    let t_1b88f9741b = pre.k_1ba16de51e * xi3;
     [
         T::c(0.0),
         T::c(0.0),
@@ -11181,6 +11287,36 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_1cbc395460,
         t_da1ad010fd,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_c1c552a05c,
+        t_e74432db93,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ff8047073a,
+        t_1b88f9741b,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

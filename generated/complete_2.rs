@@ -745,6 +745,11 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
         OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
+        OutputInfo {
             key: "ramp_shear_force_at_pivot",
             description: "-E I eta'''(0), the ramp's shear force at the pivot P",
             unit: "N",
@@ -934,7 +939,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 2747 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 2761 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1272,6 +1277,8 @@ pub struct Prepared<T> {
     pub k_1124d884a2: T,
     pub k_1125f1fde6: T,
     pub k_112e0c6949: T,
+    pub k_112e47bfe7: T,
+    pub k_112e4cbfe7: T,
     pub k_1133063885: T,
     pub k_118313e598: T,
     pub k_119bc7c4e3: T,
@@ -1324,6 +1331,8 @@ pub struct Prepared<T> {
     pub k_16362a0947: T,
     pub k_163dd48aff: T,
     pub k_1651644750: T,
+    pub k_165845469f: T,
+    pub k_165846469f: T,
     pub k_165cc86c5d: T,
     pub k_167be61a85: T,
     pub k_168532cabb: T,
@@ -1370,6 +1379,8 @@ pub struct Prepared<T> {
     pub k_1b77d3c03b: T,
     pub k_1b98c8316e: T,
     pub k_1b9f444978: T,
+    pub k_1ba16ae51e: T,
+    pub k_1ba16de51e: T,
     pub k_1ba676cef9: T,
     pub k_1bca2870fa: T,
     pub k_1be13c8045: T,
@@ -1413,6 +1424,7 @@ pub struct Prepared<T> {
     pub k_1f5cc71c0c: T,
     pub k_1f758b21ac: T,
     pub k_1fb126ac33: T,
+    pub k_1fb350fdaf: T,
     pub k_1fdd9aa469: T,
     pub k_1fdd9da469: T,
     pub k_1fe5ebac43: T,
@@ -1495,6 +1507,8 @@ pub struct Prepared<T> {
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
+    pub k_27625b7758: T,
+    pub k_27625e7758: T,
     pub k_2766ef319f: T,
     pub k_2782e672b6: T,
     pub k_2782e972b6: T,
@@ -1845,6 +1859,7 @@ pub struct Prepared<T> {
     pub k_4ab23e2514: T,
     pub k_4abfcdfae6: T,
     pub k_4ac09ea3a9: T,
+    pub k_4b0299fdc8: T,
     pub k_4b1370c1d2: T,
     pub k_4b1377c1d2: T,
     pub k_4b26189766: T,
@@ -2514,6 +2529,8 @@ pub struct Prepared<T> {
     pub k_86525b2420: T,
     pub k_8686bb2494: T,
     pub k_86d7a02c01: T,
+    pub k_86e8b219f4: T,
+    pub k_86e8b319f4: T,
     pub k_86eeb402f3: T,
     pub k_86eebb02f3: T,
     pub k_86f485369a: T,
@@ -3215,6 +3232,8 @@ pub struct Prepared<T> {
     pub k_cb3bf594ea: T,
     pub k_cb40d305a8: T,
     pub k_cb486d6210: T,
+    pub k_cb5092eb9d: T,
+    pub k_cb5099eb9d: T,
     pub k_cb5e0206f7: T,
     pub k_cb5e0306f7: T,
     pub k_cb733d7d20: T,
@@ -3752,7 +3771,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 2777)
+        write!(f, "Prepared {{ {} values }}", 2791)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -3913,26 +3932,27 @@ impl<T: Real> Prepared<T> {
         let h_fcc87be8ac = k_3d1a72ab55 * k_435fa33984;
         let k_2857926bf0 = h_0e81779363;
         let h_fdf7bbe19c = k_2857926bf0 * k_435fa33984;
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_0cec116157 = T::c(3.141592653589793) * pivot_z;
+        let h_38d0db9cbd = h_0beb55cc6b * h_0cec116157;
+        let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
+        let h_a8e782c236 = h_139461169d * h_a34c409534;
+        let h_d79d086cbf = h_a8e782c236 * pivot_z;
+        let h_2889046f33 = h_38d0db9cbd + h_d79d086cbf;
         let h_a1b561a869 = -(ramp_length);
         let h_b65a71107e = h_a1b561a869 + ramp_support;
         let h_17e1e99b4e = h_b65a71107e.recip();
         let h_b2fb01256c = h_17e1e99b4e * ramp_length;
         let h_f380db3b39 = T::c(0.000925925925925926) * h_b2fb01256c;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_0cec116157 = T::c(3.141592653589793) * pivot_z;
-        let h_38d0db9cbd = h_0beb55cc6b * h_0cec116157;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_47acca35f9 = h_0cec116157 * h_3bf62ad014;
-        let h_f7fd6ec115 = h_38d0db9cbd + h_47acca35f9;
-        let h_1a3162ccbf = h_f380db3b39 * h_f7fd6ec115;
-        let k_000dd5caf5 = h_1a3162ccbf;
+        let h_307831ea1f = h_2889046f33 * h_f380db3b39;
+        let k_000dd5caf5 = h_307831ea1f;
         let k_00136c2002 = h_0e81779363;
         let k_00138dbb97 = h_0e81779363;
         let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
         let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
         let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
         let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
         let h_ab36316764 = h_a69a30e1a3 * ramp_length;
@@ -3991,6 +4011,7 @@ impl<T: Real> Prepared<T> {
         let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
         let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
         let k_0213a3f729 = h_4d4e096633;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
         let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
         let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
@@ -4074,20 +4095,19 @@ impl<T: Real> Prepared<T> {
         let h_01921624db = T::c(0.06666666666666667) * h_df39e3fd11;
         let k_03c1092c73 = h_01921624db;
         let k_03c84fac75 = h_0e81779363;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_966d7a9873 = -(support_d);
         let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
         let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_56b66b8d62 = turret_mass * turret_x;
         let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
-        let h_9cf85dee20 = h_243bfbaaed + h_4eaa8af9f4;
-        let k_03cd25e58a = h_9cf85dee20;
+        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
+        let k_03cd25e58a = h_8690316cae;
         let k_03d14dc369 = h_fc69cb6b99;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
@@ -4233,8 +4253,10 @@ impl<T: Real> Prepared<T> {
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
         let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
-        let h_36b1baa26d = T::c(-2.0) * h_3133b7405f * h_3ef48005f1;
-        let k_07bb5ce23e = h_36b1baa26d;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
+        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
+        let k_07bb5ce23e = h_8cf8accf79;
         let k_07c5a709e0 = h_32bbf3d76a;
         let k_07c9f80089 = h_35ac32db74;
         let k_07d3d9958d = h_35ac32db74;
@@ -4294,7 +4316,6 @@ impl<T: Real> Prepared<T> {
         let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
         let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
         let k_092048bd95 = h_c53a5efe87;
-        let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
         let h_ce7dc3e231 = h_49de9da116 * h_a34c409534;
         let h_d6f93ad734 = h_ce7dc3e231 * pivot_z;
         let h_f90ba8dac0 = h_0cec116157 * h_a4d1a10909;
@@ -4557,6 +4578,13 @@ impl<T: Real> Prepared<T> {
         let k_1124d884a2 = h_102da10547;
         let k_1125f1fde6 = h_0e81779363;
         let k_112e0c6949 = h_1fe9c8964e;
+        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
+        let h_c43092dcf8 = h_445ac66ced * h_d4f37f5c2b;
+        let k_112e47bfe7 = h_c43092dcf8;
+        let h_f870762ac4 = h_10abb4c9a9 * h_869ba62d08 * h_c8f2554d78;
+        let k_112e4cbfe7 = h_f870762ac4;
         let k_1133063885 = h_0e81779363;
         let h_ab42decada = T::c(-4.0) * h_af693278f2;
         let h_a3ead632b8 = h_65b918bc58 + h_ab42decada;
@@ -4592,16 +4620,15 @@ impl<T: Real> Prepared<T> {
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
         let h_163daefc3b = h_0790dfbda5 * h_85f032b2d2 * h_bb9fa26f7c;
         let k_12d7460700 = h_163daefc3b;
-        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
-        let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
         let h_7f6f8821aa = h_f7242b3a1f * ramp_length;
-        let h_109c279592 = h_03c74f7c48 + h_7f6f8821aa;
-        let h_ddeff436aa = T::c(0.016666666666666666) * h_109c279592 * h_17e1e99b4e;
-        let k_12d7490700 = h_ddeff436aa;
+        let h_878ed0460b = T::c(3.0) * h_29f88c6087;
+        let h_d7232cd1a7 = h_7f6f8821aa + h_878ed0460b;
+        let h_ce0fa8ff33 = T::c(0.016666666666666666) * h_17e1e99b4e * h_d7232cd1a7;
+        let k_12d7490700 = h_ce0fa8ff33;
         let k_13056e5873 = h_7b40b2fdf4;
         let k_136b398ee7 = h_0e81779363;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
@@ -4680,15 +4707,23 @@ impl<T: Real> Prepared<T> {
         let k_16257c70e1 = h_fed14a3e65;
         let h_485af2e952 = h_ed4a788427 * ramp_length;
         let k_16362a0947 = h_485af2e952;
-        let h_af06ddaa11 = T::c(0.016666666666666666) * h_c1578ba6c4;
         let h_150e277088 = h_d0537fdf06 + h_faf6b1db63;
         let h_17ae517f8e = h_150e277088 * ramp_length;
         let h_4c796b874d = h_0fb846f7ab + h_17ae517f8e;
         let h_0b6101eb2c = h_4c796b874d * ramp_length;
-        let h_d9ef7c7f6b = h_03c74f7c48 + h_0b6101eb2c;
-        let h_f2593d8f88 = h_af06ddaa11 * h_d9ef7c7f6b;
-        let k_163dd48aff = h_f2593d8f88;
+        let h_0c49dc7a39 = h_0b6101eb2c + h_878ed0460b;
+        let h_af06ddaa11 = T::c(0.016666666666666666) * h_c1578ba6c4;
+        let h_1d1e5a3d64 = h_0c49dc7a39 * h_af06ddaa11;
+        let k_163dd48aff = h_1d1e5a3d64;
         let k_1651644750 = h_a7932e5189;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let h_5db2d9cde3 = h_e3d49f066c * h_f91dbb0a8f;
+        let k_165845469f = h_5db2d9cde3;
+        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
+        let h_d226621152 = h_e3d49f066c * h_f07bf053a0;
+        let k_165846469f = h_d226621152;
         let k_165cc86c5d = rocket_mass;
         let k_167be61a85 = h_fc69cb6b99;
         let k_168532cabb = rocket_mass;
@@ -4715,11 +4750,8 @@ impl<T: Real> Prepared<T> {
         let k_18ab46a798 = h_593714ee45;
         let k_190c705fdc = h_0e81779363;
         let h_b9cda87c02 = T::c(-4.0) * h_10abb4c9a9;
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
         let k_1975ece2f7 = h_e82a107114;
-        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
-        let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
         let k_1975ede2f7 = h_d4f37f5c2b;
         let k_19ec1b4775 = h_bcaa8d1793;
         let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
@@ -4749,9 +4781,18 @@ impl<T: Real> Prepared<T> {
         let k_1b6954f26b = h_36b281030b;
         let k_1b6bcf6f54 = h_0e81779363;
         let k_1b77d3c03b = gravity;
-        let h_14c090ac45 = h_9b2d60f1ed * h_d9ef7c7f6b;
-        let k_1b98c8316e = h_14c090ac45;
+        let h_56ae37a485 = h_0c49dc7a39 * h_9b2d60f1ed;
+        let k_1b98c8316e = h_56ae37a485;
         let k_1b9f444978 = rocket_mass;
+        let h_c61615b945 = T::c(2.0) * ramp_area_moment;
+        let h_73733c121c = h_c61615b945 * ramp_length;
+        let h_d9b1a9bc4e = h_3d4163b9a1 * ramp_area_moment;
+        let h_42d5dbdb17 = h_73733c121c + h_d9b1a9bc4e;
+        let h_a435678661 = h_42d5dbdb17 * h_eda61e6660;
+        let h_05a3602cf0 = h_869ba62d08 * h_a435678661;
+        let k_1ba16ae51e = h_05a3602cf0;
+        let h_ce7d67103c = h_47e3063220 * h_a435678661;
+        let k_1ba16de51e = h_ce7d67103c;
         let k_1ba676cef9 = rocket_mass;
         let k_1bca2870fa = rocket_mass;
         let k_1be13c8045 = h_0e81779363;
@@ -4763,11 +4804,10 @@ impl<T: Real> Prepared<T> {
         let h_5f9339fb0f = h_432148da56 + h_e7ab46a361;
         let h_31a50c0c20 = h_05217b6b53 * h_5f9339fb0f;
         let k_1be577c05e = h_31a50c0c20;
-        let h_3e0803397d = carriage_mass * cm_height;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
-        let h_62ab13103e = gravity * h_32e5f1cb63;
-        let k_1bf6c900c3 = h_62ab13103e;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
+        let k_1bf6c900c3 = h_c02e5d6dad;
         let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
         let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
         let h_7e3b695fcd = h_2410d47faf * ramp_length;
@@ -4809,11 +4849,11 @@ impl<T: Real> Prepared<T> {
         let k_1df459afe8 = h_72201264ce;
         let k_1e2ca07e11 = h_c57e2a933e;
         let h_9a80fa65e5 = T::c(-0.001851851851851852) * h_b2fb01256c;
-        let h_06477cfd9d = h_0cf30d6157 * h_3bf62ad014;
         let h_190f8fd468 = h_0beb55cc6b * h_0cf30d6157;
-        let h_f05fbbf7fd = h_06477cfd9d + h_190f8fd468;
-        let h_3b8338b74e = h_9a80fa65e5 * h_f05fbbf7fd;
-        let k_1e2fe1d0b6 = h_3b8338b74e;
+        let h_d7a3946cbf = h_a8e782c236 * pivot_x;
+        let h_e6d4910e75 = h_190f8fd468 + h_d7a3946cbf;
+        let h_0bce4a7056 = h_9a80fa65e5 * h_e6d4910e75;
+        let k_1e2fe1d0b6 = h_0bce4a7056;
         let k_1e36a14036 = h_68e780515a;
         let k_1e5dfc9f40 = h_f703b2a959;
         let k_1e5dff9f40 = h_ba7a1a7754;
@@ -4829,6 +4869,8 @@ impl<T: Real> Prepared<T> {
         let k_1f5cc71c0c = h_0e81779363;
         let k_1f758b21ac = h_36b281030b;
         let k_1fb126ac33 = h_1fe9c8964e;
+        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
+        let k_1fb350fdaf = h_79ad2fc9a5;
         let h_862b2017b9 = T::c(-8.0) * h_6470360c92;
         let h_e739aa12fa = T::c(-3.0) * h_5a70fe5dde;
         let h_c995046c58 = h_862b2017b9 + h_e739aa12fa;
@@ -4877,10 +4919,9 @@ impl<T: Real> Prepared<T> {
         let k_210eb63f0c = h_965ef3fdd8;
         let h_ebc5612be1 = T::c(3.0) * T::c(3.141592653589793);
         let h_4c3de76e17 = h_9dcd04426b * h_ebc5612be1;
-        let h_a887317cc4 = T::c(3.141592653589793) * h_3bf62ad014;
-        let h_51e4ba3059 = h_4c3de76e17 + h_a887317cc4;
-        let h_a58c139504 = h_51e4ba3059 * h_f380db3b39;
-        let k_21394f819f = h_a58c139504;
+        let h_40533c8afc = h_4c3de76e17 + h_a8e782c236;
+        let h_34d80ee1b5 = h_40533c8afc * h_f380db3b39;
+        let k_21394f819f = h_34d80ee1b5;
         let k_21599d2509 = h_ed4a788427;
         let h_95a2a4291a = h_457aa56d0c * h_c1578ba6c4;
         let h_504ee078ce = T::c(0.016666666666666666) * h_95a2a4291a;
@@ -4932,9 +4973,9 @@ impl<T: Real> Prepared<T> {
         let k_225aa0637c = h_1fe9c8964e;
         let h_5d0158f431 = h_1fee1cc90a + h_9dcd04426b;
         let h_6097083fa8 = h_5d0158f431 * h_bb9fa26f7c;
-        let h_8abf8dfe97 = h_03c74f7c48 + h_6097083fa8;
-        let h_bf28069bf5 = h_8abf8dfe97 * h_fbaffa06c3;
-        let k_22935ffbe6 = h_bf28069bf5;
+        let h_34d08870a2 = h_6097083fa8 + h_878ed0460b;
+        let h_04f9f9294f = h_34d08870a2 * h_fbaffa06c3;
+        let k_22935ffbe6 = h_04f9f9294f;
         let k_2298ff7f80 = h_0e81779363;
         let k_22ca6de105 = h_30681fcf3b;
         let k_22cc107304 = h_4f6e71a2e4;
@@ -5013,6 +5054,10 @@ impl<T: Real> Prepared<T> {
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
+        let h_75e4217e04 = h_47e3063220 * h_50ff316469;
+        let k_27625b7758 = h_75e4217e04;
+        let h_5c31ba1e61 = h_50ff316469 * h_869ba62d08;
+        let k_27625e7758 = h_5c31ba1e61;
         let k_2766ef319f = h_827b024610;
         let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
         let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
@@ -5074,7 +5119,7 @@ impl<T: Real> Prepared<T> {
         let k_2af31df35d = h_ad01d08cae;
         let k_2b087e202e = h_63b5eb2c37;
         let k_2b2a65491b = h_0e81779363;
-        let k_2b8af19c00 = h_36b1baa26d;
+        let k_2b8af19c00 = h_8cf8accf79;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2bce937c8c = h_0e81779363;
@@ -5211,8 +5256,6 @@ impl<T: Real> Prepared<T> {
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
         let k_34e7c329db = h_044b63e788;
-        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
-        let h_e3d49f066c = h_3570d9021c.recip();
         let h_965e264039 = h_6355f83c98 * h_e3d49f066c;
         let h_73786a6ae2 = T::c(2.0) * h_965e264039;
         let k_3533ca9351 = h_73786a6ae2;
@@ -5475,9 +5518,11 @@ impl<T: Real> Prepared<T> {
         let k_42fffe9eee = h_ed4a788427;
         let k_4340df1e03 = h_21e4471d26;
         let k_4385b09649 = h_defaf12507;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let k_438f04148a = h_fd74b42291;
+        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
+        let h_d5b13e5156 = cm_height * ramp_mass_per_length;
+        let h_67bb965385 = h_475b0c0bd9 + h_d5b13e5156;
+        let h_54007c3699 = h_67bb965385 * h_c75c015ba4;
+        let k_438f04148a = h_54007c3699;
         let k_43b8584616 = h_1fe9c8964e;
         let h_56ee54571e = h_49de9da116 + h_66fb5c79bb;
         let h_143c4df0b0 = h_56ee54571e * h_fd98ba20ee;
@@ -5507,8 +5552,8 @@ impl<T: Real> Prepared<T> {
         let h_e73ffe88d5 = h_739c3b14c0 * h_9fbc8db05c;
         let k_454ba65471 = h_e73ffe88d5;
         let k_455199191d = h_c57e2a933e;
-        let h_894acbb4d8 = -(h_9cf85dee20);
-        let k_4568c5f441 = h_894acbb4d8;
+        let h_29922afeb7 = -(h_8690316cae);
+        let k_4568c5f441 = h_29922afeb7;
         let k_456b6690c7 = h_f9b2bf4a2a;
         let h_c27bbaa631 = h_aba9b8dc41 * h_bcaa8d1793;
         let k_457b07b295 = h_c27bbaa631;
@@ -5577,8 +5622,8 @@ impl<T: Real> Prepared<T> {
         let k_482e464ba4 = h_97db7ce060;
         let k_484afa74d6 = h_95cebf10d5;
         let h_9cf355f44e = T::c(-0.000925925925925926) * h_b2fb01256c;
-        let h_2bdfd2c093 = h_9cf355f44e * h_f05fbbf7fd;
-        let k_485a4fccb4 = h_2bdfd2c093;
+        let h_8313704ad7 = h_9cf355f44e * h_e6d4910e75;
+        let k_485a4fccb4 = h_8313704ad7;
         let k_485fe8249a = h_35ac32db74;
         let h_2bd48e67af = T::c(-2.0) * support_a;
         let h_43ac229dfc = ground_damping * h_2bd48e67af;
@@ -5602,6 +5647,8 @@ impl<T: Real> Prepared<T> {
         let k_4ab23e2514 = h_0e81779363;
         let k_4abfcdfae6 = h_0e81779363;
         let k_4ac09ea3a9 = h_0e81779363;
+        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
+        let k_4b0299fdc8 = h_f86299734c;
         let h_7ab509d32b = h_ac02f939ff * h_adf94cd3c4;
         let h_c51a92e559 = h_3318d686ec + ramp_support;
         let h_ef528c0b5c = h_7ab509d32b * h_c51a92e559;
@@ -5680,8 +5727,8 @@ impl<T: Real> Prepared<T> {
         let h_6a509fe0a2 = h_2a5d7c201b * h_37c75d0421;
         let k_4f9105feed = h_6a509fe0a2;
         let k_4fa2a52961 = h_3b5e04de96;
-        let h_7878ce3508 = h_f05fbbf7fd * h_f380db3b39;
-        let k_4fc1ab325d = h_7878ce3508;
+        let h_d4ae6b4f7b = h_e6d4910e75 * h_f380db3b39;
+        let k_4fc1ab325d = h_d4ae6b4f7b;
         let k_4fc5f81526 = h_36b281030b;
         let k_4fd0589f7d = h_c57e2a933e;
         let k_4ff01ec871 = rocket_mass;
@@ -5693,13 +5740,15 @@ impl<T: Real> Prepared<T> {
         let k_5046052a84 = h_044b63e788;
         let k_5047ff4bee = h_1da98d1ef8;
         let k_505110ae66 = h_1fe9c8964e;
-        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
-        let k_50577989c3 = h_58b8d9c32e;
+        let h_21b536a3ca = gravity * turret_mass;
+        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
+        let h_84a6fb7450 = -(h_058ed069f4);
+        let k_50577989c3 = h_84a6fb7450;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a85066c = h_1fe9c8964e;
         let k_505db2a7d1 = h_4f6e71a2e4;
-        let h_c62ee47af7 = T::c(0.001851851851851852) * h_b2fb01256c * h_f7fd6ec115;
-        let k_507ba9f226 = h_c62ee47af7;
+        let h_10c6cf4f18 = T::c(0.001851851851851852) * h_2889046f33 * h_b2fb01256c;
+        let k_507ba9f226 = h_10c6cf4f18;
         let k_50953112eb = h_36b281030b;
         let k_50a048898c = h_9525088a27;
         let k_50b15711e6 = h_c57e2a933e;
@@ -5714,16 +5763,18 @@ impl<T: Real> Prepared<T> {
         let k_511e4cceaa = h_827b024610;
         let h_16acf1b3d3 = T::c(0.03333333333333333) * h_95a2a4291a;
         let k_51219514f2 = h_16acf1b3d3;
-        let h_3ac634f3fd = h_4eaa8af9f4 + h_8cf89c6b89;
-        let h_605d3a36f3 = gravity * h_3ac634f3fd;
+        let h_4bc91cdd34 = h_114e6d5141 + h_56b66b8d62 + h_8cf89c6b89;
+        let h_36b0b184fc = gravity * h_4bc91cdd34;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_4f2d93c9d5 = h_605d3a36f3 + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_4f2d93c9d5;
+        let h_6aa39a5c68 = h_36b0b184fc + h_4d93eeefdb + h_80f4b1769f + h_c0d7fc20c4;
+        let k_5183c758dd = h_6aa39a5c68;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_e340de7898 = chassis_mass + h_15baeaf1c7 + h_77872a87cf + riding_mass;
-        let h_43367447ff = gravity * h_e340de7898;
-        let h_4d55fbb57c = h_43367447ff + h_98215528fe + h_bcaa8d1793;
-        let k_5183c858dd = h_4d55fbb57c;
+        let h_8284901008 = chassis_mass + h_15baeaf1c7 + riding_mass + turret_mass;
+        let h_77a830ff15 = gravity * h_8284901008;
+        let h_890be32ced = h_77a830ff15 + h_7b5538fcbf + h_98215528fe + h_bcaa8d1793;
+        let k_5183c858dd = h_890be32ced;
         let k_5186b7ebb5 = h_9b5e1a4152;
         let k_5195d895df = h_fc69cb6b99;
         let k_51b13ec9ed = h_9525088a27;
@@ -5841,10 +5892,12 @@ impl<T: Real> Prepared<T> {
         let h_6beb0f0451 = h_01f207383c + h_b60351fa92;
         let h_69f2ff407f = h_6beb0f0451 * h_9dd13e57af;
         let k_56fc71ab82 = h_69f2ff407f;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
-        let h_60bafea0a7 = -(h_84b80ae7c3);
-        let k_56fc74ab82 = h_60bafea0a7;
+        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
+        let h_e9dcf83f14 = h_42f2602eec * ramp_mass_per_length;
+        let h_790a284d23 = h_c9079403d3 + h_e9dcf83f14;
+        let h_5e99191bbe = h_6116794c7e + h_790a284d23;
+        let h_ef08ba2bb9 = -(h_5e99191bbe);
+        let k_56fc74ab82 = h_ef08ba2bb9;
         let h_741c1fcbe4 = -(h_89e613965b);
         let k_56fc75ab82 = h_741c1fcbe4;
         let h_13fd4e017b = T::c(-13.0) * h_9dcd04426b;
@@ -5858,9 +5911,7 @@ impl<T: Real> Prepared<T> {
         let k_571b4f93d3 = h_6e328098a7;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
-        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
         let k_575ce5e652 = h_f07bf053a0;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
         let k_575cece652 = h_f91dbb0a8f;
         let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
@@ -5906,14 +5957,11 @@ impl<T: Real> Prepared<T> {
         let k_5a8f78fde0 = rocket_mass;
         let k_5a9b5f3856 = h_30681fcf3b;
         let k_5a9c457388 = h_fc69cb6b99;
-        let k_5ac37c3d00 = h_a58c139504;
+        let k_5ac37c3d00 = h_34d80ee1b5;
         let k_5ad8f6d92c = h_ba7a1a7754;
         let k_5ad8f9d92c = h_f703b2a959;
         let k_5ae6e86557 = h_56efcfdcad;
-        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0cdd82f3 = h_827b024610;
         let k_5b2850e138 = h_e440db9e8a;
@@ -5951,8 +5999,8 @@ impl<T: Real> Prepared<T> {
         let k_5d716373a6 = h_16c5dcc0aa;
         let h_445dcf85c3 = T::c(-3.0) * h_16bb0c2146;
         let k_5d8690a0e5 = h_445dcf85c3;
-        let h_3e8d6f6ab0 = h_51e4ba3059 * h_9cf355f44e;
-        let k_5dcaf13574 = h_3e8d6f6ab0;
+        let h_30e1cc8f5e = h_40533c8afc * h_9cf355f44e;
+        let k_5dcaf13574 = h_30e1cc8f5e;
         let k_5de0bda633 = h_4cb865d2eb;
         let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
         let h_3dd3793987 = h_9f4085c9c1 * h_d3d9e918be;
@@ -5970,9 +6018,8 @@ impl<T: Real> Prepared<T> {
         let k_5e4eec0a66 = h_0e81779363;
         let k_5e656c378b = h_07915b0ca8;
         let k_5ef280ec5c = h_21e4471d26;
-        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
-        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
-        let k_5f2274b1b5 = h_7f0df53eb4;
+        let h_665a02d4b1 = h_9de90c5b16 * h_faf0ccf8c8;
+        let k_5f2274b1b5 = h_665a02d4b1;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f3bd96891 = h_eb53bbb13a;
         let k_5f4aa876e5 = h_0ae4fcfdac;
@@ -6041,7 +6088,7 @@ impl<T: Real> Prepared<T> {
         let k_638a0bc645 = h_1fe9c8964e;
         let k_6392e76444 = rocket_mass;
         let k_63a169ad25 = h_2d778736f7;
-        let k_63a6059774 = h_7f0df53eb4;
+        let k_63a6059774 = h_665a02d4b1;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_640ebbeea6 = h_f333e14148;
@@ -6086,9 +6133,10 @@ impl<T: Real> Prepared<T> {
         let k_66ca0b2a61 = h_6881798312;
         let k_66f76f9d98 = h_21e4471d26;
         let k_67100fb6ea = rocket_mass;
-        let k_672b28d3ba = h_9cf85dee20;
-        let h_2a28717d63 = h_3133b7405f * h_a272403f70;
-        let k_6733ea8ba6 = h_2a28717d63;
+        let k_672b28d3ba = h_8690316cae;
+        let h_08dd137ca8 = h_16bb0c2146 * ramp_support;
+        let h_2378e1dffb = h_039d30e19a * h_08dd137ca8;
+        let k_6733ea8ba6 = h_2378e1dffb;
         let k_6736d69731 = h_0755ca5e96;
         let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
         let h_f5f936772f = h_2faa928368 * h_f52c39109a;
@@ -6100,8 +6148,8 @@ impl<T: Real> Prepared<T> {
         let k_6797aecfe5 = h_4f6e71a2e4;
         let k_67c373c40b = h_9f6c29308b;
         let k_67c864ff86 = h_0e81779363;
-        let h_86a280f72c = h_8abf8dfe97 * h_9b2d60f1ed;
-        let k_67cae13cda = h_86a280f72c;
+        let h_c8168468cf = h_34d08870a2 * h_9b2d60f1ed;
+        let k_67cae13cda = h_c8168468cf;
         let k_67da040f7d = h_1fe9c8964e;
         let k_67f377f4ac = h_fc69cb6b99;
         let k_6875f629f4 = h_30681fcf3b;
@@ -6199,6 +6247,7 @@ impl<T: Real> Prepared<T> {
         let k_6c8154b728 = h_fd01447184;
         let k_6c8156b728 = h_71adf42749;
         let k_6c83aff199 = h_64a3138809;
+        let h_813c2804ce = cm_height + pivot_z;
         let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
         let k_6c9b764687 = h_a8095d87f3;
         let h_5ea9a53d8b = h_68e780515a * h_ee12c7eebc;
@@ -6226,7 +6275,7 @@ impl<T: Real> Prepared<T> {
         let k_6e8c151b16 = h_3e90b964c2;
         let k_6e9060818a = pivot_z;
         let k_6e93a3c0bf = h_0e81779363;
-        let k_6ec4627d78 = h_7878ce3508;
+        let k_6ec4627d78 = h_d4ae6b4f7b;
         let k_6ed44fe8eb = h_0e81779363;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
@@ -6255,15 +6304,15 @@ impl<T: Real> Prepared<T> {
         let k_70c6ce0a64 = rocket_mass;
         let k_70cfcfc719 = h_056388997e;
         let k_70cfd4c719 = h_3e2429f370;
-        let h_de06e4ef7b = h_8d11b9362b * h_9ffefc4aa0 * h_a272403f70;
-        let k_70f0f40fed = h_de06e4ef7b;
+        let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
+        let k_70f0f40fed = h_f20a55a57c;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
         let k_70f0f50fed = h_5f64975815;
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
         let k_70f0f60fed = h_5718c5faee;
         let k_70feb17777 = h_30681fcf3b;
-        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
-        let k_710bdd553b = h_3d7cf63044;
+        let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
+        let k_710bdd553b = h_f3c8361ba7;
         let k_713ca937c2 = h_0e81779363;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let k_715e29891b = h_607b696390;
@@ -6310,8 +6359,8 @@ impl<T: Real> Prepared<T> {
         let h_f29bc49f4e = h_7d927b1364 * h_8bebc368b4;
         let k_75f56c67b6 = h_f29bc49f4e;
         let k_7600feb914 = h_d70c16d9fd;
-        let h_966cd49fa8 = h_9cf355f44e * h_f7fd6ec115;
-        let k_7603ab86ab = h_966cd49fa8;
+        let h_e8b40abb71 = h_2889046f33 * h_9cf355f44e;
+        let k_7603ab86ab = h_e8b40abb71;
         let k_7611f70bf4 = h_a7932e5189;
         let k_761b2ca8dd = h_6a509fe0a2;
         let k_761f0d43b2 = h_2d778736f7;
@@ -6438,7 +6487,7 @@ impl<T: Real> Prepared<T> {
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802587898f = h_21e4471d26;
-        let k_802b29b762 = h_3e8d6f6ab0;
+        let k_802b29b762 = h_30e1cc8f5e;
         let h_42ac7043e6 = h_9f4085c9c1 * h_ab99361c04;
         let k_805fe56cce = h_42ac7043e6;
         let k_8088ca704a = h_35ac32db74;
@@ -6474,7 +6523,6 @@ impl<T: Real> Prepared<T> {
         let k_82eb5d46b0 = h_35ac32db74;
         let k_82ffbb9617 = h_eb53bbb13a;
         let k_832f592b8f = h_c57e2a933e;
-        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
@@ -6520,6 +6568,8 @@ impl<T: Real> Prepared<T> {
         let k_86525b2420 = h_21e4471d26;
         let k_8686bb2494 = h_4f6e71a2e4;
         let k_86d7a02c01 = h_68e780515a;
+        let k_86e8b219f4 = h_79ad2fc9a5;
+        let k_86e8b319f4 = h_f86299734c;
         let h_c2d5be42cf = h_a1b561a869 + h_a272403f70;
         let h_914cc2a54d = h_c2d5be42cf * ramp_length;
         let h_e3550b476f = h_77c8e3be9f + h_914cc2a54d;
@@ -6807,11 +6857,11 @@ impl<T: Real> Prepared<T> {
         let k_9eafbe9d04 = h_20e3966df1;
         let k_9ede5fd758 = rocket_mass;
         let k_9ee4fb3a23 = h_d4f37f5c2b;
-        let h_86571934ae = h_a09ea164a6 * ramp_area_moment;
+        let h_0435c732e2 = h_c61615b945 * ramp_support;
         let h_9fd0b682e0 = ramp_area_moment * ramp_length;
-        let h_48f5525a77 = h_86571934ae + h_9fd0b682e0;
-        let h_f58820e2db = h_48f5525a77 * h_9924183727;
-        let k_9ee4fe3a23 = h_f58820e2db;
+        let h_654190e532 = h_0435c732e2 + h_9fd0b682e0;
+        let h_564ca62367 = h_654190e532 * h_9924183727;
+        let k_9ee4fe3a23 = h_564ca62367;
         let k_9ef670b76f = h_60480b58e3;
         let k_9efe8eea3f = h_9f6c29308b;
         let k_9f0f7284b6 = h_dd81eee3a6;
@@ -6854,7 +6904,7 @@ impl<T: Real> Prepared<T> {
         let k_a3652b37a6 = h_60480b58e3;
         let k_a36f8056d8 = h_3e90b964c2;
         let k_a38db47a41 = h_1fe9c8964e;
-        let k_a3a34a006f = h_c62ee47af7;
+        let k_a3a34a006f = h_10c6cf4f18;
         let k_a3decc96cb = h_bcaa8d1793;
         let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
         let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
@@ -7039,23 +7089,24 @@ impl<T: Real> Prepared<T> {
         let k_b25c199109 = h_30681fcf3b;
         let k_b27be09434 = h_07915b0ca8;
         let k_b284f9b4f6 = h_652e9ea77f;
+        let h_0b7dd2396b = T::c(3.0) * h_790a284d23;
+        let h_f6aec59501 = h_0b7dd2396b + h_6116794c7e;
+        let h_1f2636173d = h_f6aec59501 * ramp_length;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
-        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
-        let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
-        let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
-        let h_34c9c8f306 = h_09a3d12339 * ramp_length;
-        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
-        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
-        let k_b2a0e46813 = h_b13fc5f0e1;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_8a7c3211ff = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_831629bf48 + h_ca355debad + h_d74796b8a0;
+        let h_bb69592d28 = T::c(3.0) * h_8a7c3211ff;
+        let h_3775c24157 = h_1f2636173d + h_bb69592d28;
+        let h_637e473542 = T::c(0.16666666666666666) * h_3775c24157;
+        let k_b2a0e46813 = h_637e473542;
         let k_b2da3ae6e5 = h_6a29700c39;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2fc8eb1c2 = h_4f6e71a2e4;
@@ -7108,8 +7159,8 @@ impl<T: Real> Prepared<T> {
         let k_b6fe076277 = h_ac9096ccbb;
         let k_b70479e83a = h_f333e14148;
         let k_b741a52463 = h_c57e2a933e;
-        let h_6006ac4f0e = h_941a97c971 * h_a09ea164a6;
-        let k_b7640b19ed = h_6006ac4f0e;
+        let h_b0c022c801 = h_a4c113b7e6 * h_aaa856d68a * ramp_support;
+        let k_b7640b19ed = h_b0c022c801;
         let h_badd8a701d = T::c(-1.3333333333333333) * h_eda61e6660;
         let k_b7640c19ed = h_badd8a701d;
         let k_b76498165a = h_eb53bbb13a;
@@ -7130,8 +7181,8 @@ impl<T: Real> Prepared<T> {
         let k_b93afd5c2c = h_33752465ee;
         let h_657f9fedc4 = T::c(0.004761904761904762) * h_a44b44ccd4;
         let k_b93f3f1bfc = h_657f9fedc4;
-        let h_41ae00bbaa = h_51e4ba3059 * h_9a80fa65e5;
-        let k_b94b4a7120 = h_41ae00bbaa;
+        let h_a1ea1c02bb = h_40533c8afc * h_9a80fa65e5;
+        let k_b94b4a7120 = h_a1ea1c02bb;
         let k_b9a8fc355c = h_eb53bbb13a;
         let k_b9c39c1b47 = h_47cdd5f329;
         let h_3d1b438b3d = h_02a25c8028 * h_9b2d60f1ed;
@@ -7141,7 +7192,7 @@ impl<T: Real> Prepared<T> {
         let h_1ca0c9cd7c = T::c(0.5) * h_7c55ea4916;
         let k_b9f6876817 = h_1ca0c9cd7c;
         let k_ba0979ae78 = h_0e81779363;
-        let k_ba1d8bbcc9 = h_14c090ac45;
+        let k_ba1d8bbcc9 = h_56ae37a485;
         let k_ba234264db = h_1fe9c8964e;
         let k_ba53cab857 = h_265848e8ff;
         let k_ba53cbb857 = h_0755ca5e96;
@@ -7164,10 +7215,10 @@ impl<T: Real> Prepared<T> {
         let k_bbfd37f597 = h_0bf0cd79f0;
         let h_c3bcdf190d = h_0790dfbda5 * h_b24bae4b43 * h_fd98ba20ee;
         let k_bbfd39f597 = h_c3bcdf190d;
-        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
-        let k_bbfd3af597 = h_5237b48b72;
-        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
-        let k_bc06b311ea = h_43428a18e2;
+        let h_c4bad1b079 = h_bb492bcc7a * h_d7232cd1a7;
+        let k_bbfd3af597 = h_c4bad1b079;
+        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
+        let k_bc06b311ea = h_e998cb6d91;
         let h_05766642f1 = h_e816f7b1e2 * h_ee4c9c1646;
         let k_bc0b12be1a = h_05766642f1;
         let k_bc1a008d48 = rocket_mass;
@@ -7366,6 +7417,8 @@ impl<T: Real> Prepared<T> {
         let h_7b0b127f90 = h_b015d93afc * h_fd98ba20ee;
         let k_cb40d305a8 = h_7b0b127f90;
         let k_cb486d6210 = h_f9b2bf4a2a;
+        let k_cb5092eb9d = h_79ad2fc9a5;
+        let k_cb5099eb9d = h_f86299734c;
         let k_cb5e0206f7 = h_e14fd72b95;
         let k_cb5e0306f7 = h_c66ccfd1ff;
         let k_cb733d7d20 = h_14bd3e67c9;
@@ -7420,9 +7473,7 @@ impl<T: Real> Prepared<T> {
         let k_cec9ca93de = h_97c4b5a00d;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
-        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
         let k_cf11399ca0 = h_79ad2fc9a5;
-        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
         let k_cf11409ca0 = h_f86299734c;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
@@ -7530,7 +7581,7 @@ impl<T: Real> Prepared<T> {
         let k_d91bcf94ed = h_b791d59587;
         let k_d9242df41a = h_1fe9c8964e;
         let k_d9383e194c = rocket_mass;
-        let k_d95febe5ad = h_1a3162ccbf;
+        let k_d95febe5ad = h_307831ea1f;
         let k_d97170112b = h_1fe9c8964e;
         let k_d977a7d022 = h_36b281030b;
         let k_d9e0d272e9 = h_1fe9c8964e;
@@ -7545,15 +7596,14 @@ impl<T: Real> Prepared<T> {
         let k_db7b3e3ba7 = h_c7d3d2ba7f;
         let k_db7f6af870 = h_82818e4610;
         let k_db899e5bcf = h_0e81779363;
-        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
-        let k_dc00b01819 = h_202eddb9b7;
+        let h_74e736198f = T::c(-4.0) * h_3133b7405f * h_9de90c5b16;
+        let k_dc00b01819 = h_74e736198f;
         let k_dc298ede61 = h_1fe9c8964e;
         let k_dc386dc513 = h_14bd3e67c9;
         let k_dc3c867c4c = h_4f6e71a2e4;
         let k_dc3d909de6 = h_0e81779363;
         let k_dc5cbad81f = h_3e90b964c2;
         let k_dc5d948de2 = h_0e81779363;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
@@ -7617,7 +7667,7 @@ impl<T: Real> Prepared<T> {
         let k_e29de2d0a8 = h_5978a12f0a;
         let k_e2b688e85f = h_fc69cb6b99;
         let k_e2c7ca14ee = h_d1359c9968;
-        let k_e303dce52c = h_3b8338b74e;
+        let k_e303dce52c = h_0bce4a7056;
         let k_e30e3699dd = h_14bd3e67c9;
         let k_e31b57363f = h_bf42b846d7;
         let k_e32c75d357 = h_f32cd54148;
@@ -7649,8 +7699,8 @@ impl<T: Real> Prepared<T> {
         let k_e4603299e2 = h_0b6572ab5d;
         let k_e476be9011 = h_4f6e71a2e4;
         let k_e4a0171872 = h_36b281030b;
-        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
-        let k_e4c7ca6ad2 = h_127c8a6524;
+        let h_ffc9e5698e = T::c(0.3333333333333333) * h_3775c24157;
+        let k_e4c7ca6ad2 = h_ffc9e5698e;
         let k_e4d556fcf9 = h_82818e4610;
         let k_e4e2b0e837 = h_30681fcf3b;
         let h_9c9734e823 = h_cec56b042c * h_f89e6fc9b3;
@@ -7665,8 +7715,8 @@ impl<T: Real> Prepared<T> {
         let k_e5c8c2988d = h_5978a12f0a;
         let k_e5dccff5ab = h_e3a5ff66aa;
         let k_e5e6e35422 = h_532b717602;
-        let h_6db3e01be0 = -(h_4f2d93c9d5);
-        let k_e5eb0af87c = h_6db3e01be0;
+        let h_06d434bd48 = -(h_6aa39a5c68);
+        let k_e5eb0af87c = h_06d434bd48;
         let k_e5feaeeaca = h_82818e4610;
         let k_e62889e57c = h_aa3c533991;
         let k_e63a7756ee = h_044b63e788;
@@ -7762,13 +7812,13 @@ impl<T: Real> Prepared<T> {
         let k_eed4b9340a = h_c27bbaa631;
         let k_eee504ab8a = h_425cc2405d;
         let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
-        let h_98a38ccdff = h_02a763fc32 * h_09a3d12339;
-        let k_eeed68a406 = h_98a38ccdff;
+        let h_5f21a1a883 = h_02a763fc32 * h_f6aec59501;
+        let k_eeed68a406 = h_5f21a1a883;
         let k_ef0ef0cad8 = h_0e81779363;
         let k_ef3a37b3f5 = h_d2cf5937f4;
         let k_ef5c0d6281 = h_5832317bce;
         let k_ef72d10522 = h_1fe9c8964e;
-        let k_ef839386a3 = h_ddeff436aa;
+        let k_ef839386a3 = h_ce0fa8ff33;
         let k_ef839886a3 = h_163daefc3b;
         let k_ef84e6b680 = h_0e81779363;
         let k_ef90237ced = h_0e81779363;
@@ -7798,9 +7848,8 @@ impl<T: Real> Prepared<T> {
         let k_f1cd1bdf1e = h_14bd3e67c9;
         let k_f1ddaf6670 = h_e440db9e8a;
         let k_f21c74fcf0 = h_967e269873;
-        let k_f22dcca0a3 = h_3e8d6f6ab0;
+        let k_f22dcca0a3 = h_30e1cc8f5e;
         let k_f24572edfa = h_0e81779363;
-        let h_08dd137ca8 = h_16bb0c2146 * ramp_support;
         let h_a8745ea50f = h_08dd137ca8 * h_7a402b5b5c;
         let h_8a66f3595c = h_02a763fc32 * h_a8745ea50f;
         let k_f256e709e3 = h_8a66f3595c;
@@ -7819,8 +7868,8 @@ impl<T: Real> Prepared<T> {
         let k_f3aa530bae = h_0d574c00b7;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3c85d378d = h_0e81779363;
-        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
-        let k_f41070ea3a = h_5ca9f02105;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
         let k_f43fc76890 = rocket_mass;
         let k_f452d84cc4 = h_9c57153ca8;
         let k_f45f27a751 = h_fcc68df7f1;
@@ -7844,7 +7893,7 @@ impl<T: Real> Prepared<T> {
         let k_f65623323c = h_a5e911a62e;
         let k_f691c09c70 = h_47cdd5f329;
         let k_f697b3ee5e = h_fed14a3e65;
-        let k_f69c05683b = h_2a28717d63;
+        let k_f69c05683b = h_2378e1dffb;
         let k_f6acb112eb = h_1fe9c8964e;
         let k_f6fadc8113 = h_0e81779363;
         let k_f704acaae4 = h_1fe9c8964e;
@@ -7893,11 +7942,10 @@ impl<T: Real> Prepared<T> {
         let k_f9d0b2299f = h_fcd56182da;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_da472db1b0 = h_32e5f1cb63 + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
-            + h_a1b083d044;
-        let h_df0d2e26b5 = gravity * h_da472db1b0;
-        let h_5bf8231b05 = h_a8095d87f3 + h_df0d2e26b5 + h_fd74b42291;
-        let k_f9d9faa03c = h_5bf8231b05;
+        let h_debd2c1492 = h_7f4812e227 + h_8e6450c4d8 + h_930be219a3 + h_a1b083d044;
+        let h_15afa7e739 = gravity * h_debd2c1492;
+        let h_b9252fb120 = h_15afa7e739 + h_54007c3699 + h_a8095d87f3 + h_c02e5d6dad;
+        let k_f9d9faa03c = h_b9252fb120;
         let k_f9f086f221 = h_c57e2a933e;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a67c523 = h_700148e033;
@@ -7915,7 +7963,7 @@ impl<T: Real> Prepared<T> {
         let k_fab6348500 = h_e09904d166;
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_fb03f3b7f6 = h_0dd1abc304;
-        let k_fb15aba7bf = h_ddeff436aa;
+        let k_fb15aba7bf = h_ce0fa8ff33;
         let k_fb1e14e2db = h_f333e14148;
         let k_fb42f8e13a = h_30681fcf3b;
         let k_fb51c6c610 = h_21e4471d26;
@@ -7927,8 +7975,8 @@ impl<T: Real> Prepared<T> {
         let k_fbc8c1a092 = h_0e81779363;
         let h_cb8ea66141 = T::c(0.16666666666666666) * h_4ca12678c0;
         let k_fbcc1c0f32 = h_cb8ea66141;
-        let h_03fed0f8c2 = -(h_4d55fbb57c);
-        let k_fbef89d92a = h_03fed0f8c2;
+        let h_4ee4c3f3f4 = -(h_890be32ced);
+        let k_fbef89d92a = h_4ee4c3f3f4;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc6773776b = h_0e81779363;
         let k_fc6ad19de7 = h_c57e2a933e;
@@ -8329,6 +8377,8 @@ impl<T: Real> Prepared<T> {
             k_1124d884a2,
             k_1125f1fde6,
             k_112e0c6949,
+            k_112e47bfe7,
+            k_112e4cbfe7,
             k_1133063885,
             k_118313e598,
             k_119bc7c4e3,
@@ -8381,6 +8431,8 @@ impl<T: Real> Prepared<T> {
             k_16362a0947,
             k_163dd48aff,
             k_1651644750,
+            k_165845469f,
+            k_165846469f,
             k_165cc86c5d,
             k_167be61a85,
             k_168532cabb,
@@ -8427,6 +8479,8 @@ impl<T: Real> Prepared<T> {
             k_1b77d3c03b,
             k_1b98c8316e,
             k_1b9f444978,
+            k_1ba16ae51e,
+            k_1ba16de51e,
             k_1ba676cef9,
             k_1bca2870fa,
             k_1be13c8045,
@@ -8470,6 +8524,7 @@ impl<T: Real> Prepared<T> {
             k_1f5cc71c0c,
             k_1f758b21ac,
             k_1fb126ac33,
+            k_1fb350fdaf,
             k_1fdd9aa469,
             k_1fdd9da469,
             k_1fe5ebac43,
@@ -8552,6 +8607,8 @@ impl<T: Real> Prepared<T> {
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
+            k_27625b7758,
+            k_27625e7758,
             k_2766ef319f,
             k_2782e672b6,
             k_2782e972b6,
@@ -8902,6 +8959,7 @@ impl<T: Real> Prepared<T> {
             k_4ab23e2514,
             k_4abfcdfae6,
             k_4ac09ea3a9,
+            k_4b0299fdc8,
             k_4b1370c1d2,
             k_4b1377c1d2,
             k_4b26189766,
@@ -9571,6 +9629,8 @@ impl<T: Real> Prepared<T> {
             k_86525b2420,
             k_8686bb2494,
             k_86d7a02c01,
+            k_86e8b219f4,
+            k_86e8b319f4,
             k_86eeb402f3,
             k_86eebb02f3,
             k_86f485369a,
@@ -10272,6 +10332,8 @@ impl<T: Real> Prepared<T> {
             k_cb3bf594ea,
             k_cb40d305a8,
             k_cb486d6210,
+            k_cb5092eb9d,
+            k_cb5099eb9d,
             k_cb5e0206f7,
             k_cb5e0306f7,
             k_cb733d7d20,
@@ -10827,7 +10889,7 @@ impl<T: Real> Prepared<T> {
 ///- `18`: f[3] (equation of xi3)
 ///- `19`: f[4] (equation of xi4)
 ///
-///Total ops: 633 per call (338 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
+///Total ops: 633 per call (349 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -11357,7 +11419,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 312 per call (330 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
+///Total ops: 312 per call (342 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -11659,7 +11721,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 396 per call (316 hoisted to `Prepared::new`; 5464 in the expression trees before elimination).
+///Total ops: 396 per call (321 hoisted to `Prepared::new`; 5464 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -12096,7 +12158,7 @@ pub fn forces<T: Real>(
 ///- `13`: K[3][4] = d2V/dxi3dxi4
 ///- `14`: K[4][4] = d2V/dxi4dxi4
 ///
-///Total ops: 190 per call (143 hoisted to `Prepared::new`; 3874 in the expression trees before elimination).
+///Total ops: 190 per call (146 hoisted to `Prepared::new`; 3874 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -12463,18 +12525,19 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_shear_force_at_pivot
-///- `7`: ramp_shear_force_below_support
-///- `8`: ramp_shear_force_above_support
-///- `9`: ramp_shear_jump_at_support
+///- `6`: ramp_bending_strain_at_support
+///- `7`: ramp_shear_force_at_pivot
+///- `8`: ramp_shear_force_below_support
+///- `9`: ramp_shear_force_above_support
+///- `10`: ramp_shear_jump_at_support
 ///
-///Total ops: 30 per call (31 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
+///Total ops: 33 per call (38 hoisted to `Prepared::new`; 153 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 10] {
+) -> [T; 11] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -12507,6 +12570,9 @@ pub fn observed<T: Real>(
     let t_691ce00b0a = pre.k_97446a025b * xi4;
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_cbc8f0ec78 = t_691ce00b0a + t_fc7620161a;
+    let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let t_9640b4b7be = t_8218b47f8d + t_ad2562bbc1;
     let t_37788ab023 = pre.k_f65623323c * xi4;
     let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     [
@@ -12516,6 +12582,7 @@ pub fn observed<T: Real>(
         t_01ea7f42a4,
         t_d742e78d99,
         t_cbc8f0ec78,
+        t_9640b4b7be,
         T::c(0.0),
         T::c(0.0),
         t_37788ab023,
@@ -12531,19 +12598,20 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_shear_force_at_pivot
-///- `7`: d/dt ramp_shear_force_below_support
-///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt ramp_shear_jump_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
+///- `7`: d/dt ramp_shear_force_at_pivot
+///- `8`: d/dt ramp_shear_force_below_support
+///- `9`: d/dt ramp_shear_force_above_support
+///- `10`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 30 per call (31 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
+///Total ops: 33 per call (38 hoisted to `Prepared::new`; 153 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 10] {
+) -> [T; 11] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -12576,6 +12644,9 @@ pub fn observed_rates<T: Real>(
     let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
     let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
     let t_dd6c063510 = t_4c94ff2e1c + t_a089d9086a;
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
+    let t_a5a1497711 = t_038d05b40a + t_275ba1edba;
     let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
     let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     [
@@ -12585,6 +12656,7 @@ pub fn observed_rates<T: Real>(
         t_82b3370ef5,
         t_646b8b16da,
         t_dd6c063510,
+        t_a5a1497711,
         T::c(0.0),
         T::c(0.0),
         t_3bc7b321b2,
@@ -12598,7 +12670,7 @@ pub fn observed_rates<T: Real>(
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
 ///
-///Total ops: 393 per call (264 hoisted to `Prepared::new`; 6912 in the expression trees before elimination).
+///Total ops: 393 per call (263 hoisted to `Prepared::new`; 6912 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -13206,7 +13278,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `48`: dr[4]/ddxi3
 ///- `49`: dr[4]/ddxi4
 ///
-///Total ops: 1708 per call (292 hoisted to `Prepared::new`; 22243 in the expression trees before elimination).
+///Total ops: 1708 per call (295 hoisted to `Prepared::new`; 22243 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -14652,7 +14724,7 @@ pub fn jacobians<T: Real>(
 ///- `18`: dr[4]/dcontact_a
 ///- `19`: dr[4]/dcontact_d
 ///
-///Total ops: 119 per call (69 hoisted to `Prepared::new`; 231 in the expression trees before elimination).
+///Total ops: 119 per call (71 hoisted to `Prepared::new`; 231 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -14943,7 +15015,7 @@ pub fn input_jacobian<T: Real>(
 ///- `148`: dr[4]/dramp_damping
 ///- `149`: dr[4]/driding_mass
 ///
-///Total ops: 2844 per call (971 hoisted to `Prepared::new`; 24586 in the expression trees before elimination).
+///Total ops: 2844 per call (978 hoisted to `Prepared::new`; 24586 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18648,54 +18720,64 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `57`: d(ramp_bending_stress_at_support)/ddxi2
 ///- `58`: d(ramp_bending_stress_at_support)/ddxi3
 ///- `59`: d(ramp_bending_stress_at_support)/ddxi4
-///- `60`: d(ramp_shear_force_at_pivot)/dxi0
-///- `61`: d(ramp_shear_force_at_pivot)/dxi1
-///- `62`: d(ramp_shear_force_at_pivot)/dxi2
-///- `63`: d(ramp_shear_force_at_pivot)/dxi3
-///- `64`: d(ramp_shear_force_at_pivot)/dxi4
-///- `65`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `66`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `67`: d(ramp_shear_force_at_pivot)/ddxi2
-///- `68`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `69`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `70`: d(ramp_shear_force_below_support)/dxi0
-///- `71`: d(ramp_shear_force_below_support)/dxi1
-///- `72`: d(ramp_shear_force_below_support)/dxi2
-///- `73`: d(ramp_shear_force_below_support)/dxi3
-///- `74`: d(ramp_shear_force_below_support)/dxi4
-///- `75`: d(ramp_shear_force_below_support)/ddxi0
-///- `76`: d(ramp_shear_force_below_support)/ddxi1
-///- `77`: d(ramp_shear_force_below_support)/ddxi2
-///- `78`: d(ramp_shear_force_below_support)/ddxi3
-///- `79`: d(ramp_shear_force_below_support)/ddxi4
-///- `80`: d(ramp_shear_force_above_support)/dxi0
-///- `81`: d(ramp_shear_force_above_support)/dxi1
-///- `82`: d(ramp_shear_force_above_support)/dxi2
-///- `83`: d(ramp_shear_force_above_support)/dxi3
-///- `84`: d(ramp_shear_force_above_support)/dxi4
-///- `85`: d(ramp_shear_force_above_support)/ddxi0
-///- `86`: d(ramp_shear_force_above_support)/ddxi1
-///- `87`: d(ramp_shear_force_above_support)/ddxi2
-///- `88`: d(ramp_shear_force_above_support)/ddxi3
-///- `89`: d(ramp_shear_force_above_support)/ddxi4
-///- `90`: d(ramp_shear_jump_at_support)/dxi0
-///- `91`: d(ramp_shear_jump_at_support)/dxi1
-///- `92`: d(ramp_shear_jump_at_support)/dxi2
-///- `93`: d(ramp_shear_jump_at_support)/dxi3
-///- `94`: d(ramp_shear_jump_at_support)/dxi4
-///- `95`: d(ramp_shear_jump_at_support)/ddxi0
-///- `96`: d(ramp_shear_jump_at_support)/ddxi1
-///- `97`: d(ramp_shear_jump_at_support)/ddxi2
-///- `98`: d(ramp_shear_jump_at_support)/ddxi3
-///- `99`: d(ramp_shear_jump_at_support)/ddxi4
+///- `60`: d(ramp_bending_strain_at_support)/dxi0
+///- `61`: d(ramp_bending_strain_at_support)/dxi1
+///- `62`: d(ramp_bending_strain_at_support)/dxi2
+///- `63`: d(ramp_bending_strain_at_support)/dxi3
+///- `64`: d(ramp_bending_strain_at_support)/dxi4
+///- `65`: d(ramp_bending_strain_at_support)/ddxi0
+///- `66`: d(ramp_bending_strain_at_support)/ddxi1
+///- `67`: d(ramp_bending_strain_at_support)/ddxi2
+///- `68`: d(ramp_bending_strain_at_support)/ddxi3
+///- `69`: d(ramp_bending_strain_at_support)/ddxi4
+///- `70`: d(ramp_shear_force_at_pivot)/dxi0
+///- `71`: d(ramp_shear_force_at_pivot)/dxi1
+///- `72`: d(ramp_shear_force_at_pivot)/dxi2
+///- `73`: d(ramp_shear_force_at_pivot)/dxi3
+///- `74`: d(ramp_shear_force_at_pivot)/dxi4
+///- `75`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `76`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `77`: d(ramp_shear_force_at_pivot)/ddxi2
+///- `78`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `79`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `80`: d(ramp_shear_force_below_support)/dxi0
+///- `81`: d(ramp_shear_force_below_support)/dxi1
+///- `82`: d(ramp_shear_force_below_support)/dxi2
+///- `83`: d(ramp_shear_force_below_support)/dxi3
+///- `84`: d(ramp_shear_force_below_support)/dxi4
+///- `85`: d(ramp_shear_force_below_support)/ddxi0
+///- `86`: d(ramp_shear_force_below_support)/ddxi1
+///- `87`: d(ramp_shear_force_below_support)/ddxi2
+///- `88`: d(ramp_shear_force_below_support)/ddxi3
+///- `89`: d(ramp_shear_force_below_support)/ddxi4
+///- `90`: d(ramp_shear_force_above_support)/dxi0
+///- `91`: d(ramp_shear_force_above_support)/dxi1
+///- `92`: d(ramp_shear_force_above_support)/dxi2
+///- `93`: d(ramp_shear_force_above_support)/dxi3
+///- `94`: d(ramp_shear_force_above_support)/dxi4
+///- `95`: d(ramp_shear_force_above_support)/ddxi0
+///- `96`: d(ramp_shear_force_above_support)/ddxi1
+///- `97`: d(ramp_shear_force_above_support)/ddxi2
+///- `98`: d(ramp_shear_force_above_support)/ddxi3
+///- `99`: d(ramp_shear_force_above_support)/ddxi4
+///- `100`: d(ramp_shear_jump_at_support)/dxi0
+///- `101`: d(ramp_shear_jump_at_support)/dxi1
+///- `102`: d(ramp_shear_jump_at_support)/dxi2
+///- `103`: d(ramp_shear_jump_at_support)/dxi3
+///- `104`: d(ramp_shear_jump_at_support)/dxi4
+///- `105`: d(ramp_shear_jump_at_support)/ddxi0
+///- `106`: d(ramp_shear_jump_at_support)/ddxi1
+///- `107`: d(ramp_shear_jump_at_support)/ddxi2
+///- `108`: d(ramp_shear_jump_at_support)/ddxi3
+///- `109`: d(ramp_shear_jump_at_support)/ddxi4
 ///
-///Total ops: 8 per call (37 hoisted to `Prepared::new`; 104 in the expression trees before elimination).
+///Total ops: 8 per call (44 hoisted to `Prepared::new`; 122 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 100] {
+) -> [T; 110] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -18762,6 +18844,16 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         pre.k_eb69de3ec0,
         pre.k_f2b1eb3ec4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
+        pre.k_1fb350fdaf,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -18992,134 +19084,164 @@ pub fn observed_jacobian<T: Real>(
 ///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
 ///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
 ///- `179`: d(ramp_bending_stress_at_support)/driding_mass
-///- `180`: d(ramp_shear_force_at_pivot)/dgravity
-///- `181`: d(ramp_shear_force_at_pivot)/dchassis_mass
-///- `182`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
-///- `183`: d(ramp_shear_force_at_pivot)/dturret_mass
-///- `184`: d(ramp_shear_force_at_pivot)/dcarriage_mass
-///- `185`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
-///- `186`: d(ramp_shear_force_at_pivot)/drocket_mass
-///- `187`: d(ramp_shear_force_at_pivot)/dground_stiffness
-///- `188`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
-///- `189`: d(ramp_shear_force_at_pivot)/dgirder_arm
-///- `190`: d(ramp_shear_force_at_pivot)/dramp_modulus
-///- `191`: d(ramp_shear_force_at_pivot)/dramp_area_moment
-///- `192`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
-///- `193`: d(ramp_shear_force_at_pivot)/dfriction
-///- `194`: d(ramp_shear_force_at_pivot)/delevation_deg
-///- `195`: d(ramp_shear_force_at_pivot)/dpivot_x
-///- `196`: d(ramp_shear_force_at_pivot)/dpivot_z
-///- `197`: d(ramp_shear_force_at_pivot)/dturret_x
-///- `198`: d(ramp_shear_force_at_pivot)/dturret_z
-///- `199`: d(ramp_shear_force_at_pivot)/dcarriage_z
-///- `200`: d(ramp_shear_force_at_pivot)/dsupport_a
-///- `201`: d(ramp_shear_force_at_pivot)/dsupport_d
-///- `202`: d(ramp_shear_force_at_pivot)/dcm_height
-///- `203`: d(ramp_shear_force_at_pivot)/dramp_support
-///- `204`: d(ramp_shear_force_at_pivot)/dramp_length
-///- `205`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
-///- `206`: d(ramp_shear_force_at_pivot)/dground_damping
-///- `207`: d(ramp_shear_force_at_pivot)/dgirder_damping
-///- `208`: d(ramp_shear_force_at_pivot)/dramp_damping
-///- `209`: d(ramp_shear_force_at_pivot)/driding_mass
-///- `210`: d(ramp_shear_force_below_support)/dgravity
-///- `211`: d(ramp_shear_force_below_support)/dchassis_mass
-///- `212`: d(ramp_shear_force_below_support)/dstabilizer_mass
-///- `213`: d(ramp_shear_force_below_support)/dturret_mass
-///- `214`: d(ramp_shear_force_below_support)/dcarriage_mass
-///- `215`: d(ramp_shear_force_below_support)/dramp_mass_per_length
-///- `216`: d(ramp_shear_force_below_support)/drocket_mass
-///- `217`: d(ramp_shear_force_below_support)/dground_stiffness
-///- `218`: d(ramp_shear_force_below_support)/dgirder_stiffness
-///- `219`: d(ramp_shear_force_below_support)/dgirder_arm
-///- `220`: d(ramp_shear_force_below_support)/dramp_modulus
-///- `221`: d(ramp_shear_force_below_support)/dramp_area_moment
-///- `222`: d(ramp_shear_force_below_support)/dramp_section_modulus
-///- `223`: d(ramp_shear_force_below_support)/dfriction
-///- `224`: d(ramp_shear_force_below_support)/delevation_deg
-///- `225`: d(ramp_shear_force_below_support)/dpivot_x
-///- `226`: d(ramp_shear_force_below_support)/dpivot_z
-///- `227`: d(ramp_shear_force_below_support)/dturret_x
-///- `228`: d(ramp_shear_force_below_support)/dturret_z
-///- `229`: d(ramp_shear_force_below_support)/dcarriage_z
-///- `230`: d(ramp_shear_force_below_support)/dsupport_a
-///- `231`: d(ramp_shear_force_below_support)/dsupport_d
-///- `232`: d(ramp_shear_force_below_support)/dcm_height
-///- `233`: d(ramp_shear_force_below_support)/dramp_support
-///- `234`: d(ramp_shear_force_below_support)/dramp_length
-///- `235`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
-///- `236`: d(ramp_shear_force_below_support)/dground_damping
-///- `237`: d(ramp_shear_force_below_support)/dgirder_damping
-///- `238`: d(ramp_shear_force_below_support)/dramp_damping
-///- `239`: d(ramp_shear_force_below_support)/driding_mass
-///- `240`: d(ramp_shear_force_above_support)/dgravity
-///- `241`: d(ramp_shear_force_above_support)/dchassis_mass
-///- `242`: d(ramp_shear_force_above_support)/dstabilizer_mass
-///- `243`: d(ramp_shear_force_above_support)/dturret_mass
-///- `244`: d(ramp_shear_force_above_support)/dcarriage_mass
-///- `245`: d(ramp_shear_force_above_support)/dramp_mass_per_length
-///- `246`: d(ramp_shear_force_above_support)/drocket_mass
-///- `247`: d(ramp_shear_force_above_support)/dground_stiffness
-///- `248`: d(ramp_shear_force_above_support)/dgirder_stiffness
-///- `249`: d(ramp_shear_force_above_support)/dgirder_arm
-///- `250`: d(ramp_shear_force_above_support)/dramp_modulus
-///- `251`: d(ramp_shear_force_above_support)/dramp_area_moment
-///- `252`: d(ramp_shear_force_above_support)/dramp_section_modulus
-///- `253`: d(ramp_shear_force_above_support)/dfriction
-///- `254`: d(ramp_shear_force_above_support)/delevation_deg
-///- `255`: d(ramp_shear_force_above_support)/dpivot_x
-///- `256`: d(ramp_shear_force_above_support)/dpivot_z
-///- `257`: d(ramp_shear_force_above_support)/dturret_x
-///- `258`: d(ramp_shear_force_above_support)/dturret_z
-///- `259`: d(ramp_shear_force_above_support)/dcarriage_z
-///- `260`: d(ramp_shear_force_above_support)/dsupport_a
-///- `261`: d(ramp_shear_force_above_support)/dsupport_d
-///- `262`: d(ramp_shear_force_above_support)/dcm_height
-///- `263`: d(ramp_shear_force_above_support)/dramp_support
-///- `264`: d(ramp_shear_force_above_support)/dramp_length
-///- `265`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
-///- `266`: d(ramp_shear_force_above_support)/dground_damping
-///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
-///- `268`: d(ramp_shear_force_above_support)/dramp_damping
-///- `269`: d(ramp_shear_force_above_support)/driding_mass
-///- `270`: d(ramp_shear_jump_at_support)/dgravity
-///- `271`: d(ramp_shear_jump_at_support)/dchassis_mass
-///- `272`: d(ramp_shear_jump_at_support)/dstabilizer_mass
-///- `273`: d(ramp_shear_jump_at_support)/dturret_mass
-///- `274`: d(ramp_shear_jump_at_support)/dcarriage_mass
-///- `275`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
-///- `276`: d(ramp_shear_jump_at_support)/drocket_mass
-///- `277`: d(ramp_shear_jump_at_support)/dground_stiffness
-///- `278`: d(ramp_shear_jump_at_support)/dgirder_stiffness
-///- `279`: d(ramp_shear_jump_at_support)/dgirder_arm
-///- `280`: d(ramp_shear_jump_at_support)/dramp_modulus
-///- `281`: d(ramp_shear_jump_at_support)/dramp_area_moment
-///- `282`: d(ramp_shear_jump_at_support)/dramp_section_modulus
-///- `283`: d(ramp_shear_jump_at_support)/dfriction
-///- `284`: d(ramp_shear_jump_at_support)/delevation_deg
-///- `285`: d(ramp_shear_jump_at_support)/dpivot_x
-///- `286`: d(ramp_shear_jump_at_support)/dpivot_z
-///- `287`: d(ramp_shear_jump_at_support)/dturret_x
-///- `288`: d(ramp_shear_jump_at_support)/dturret_z
-///- `289`: d(ramp_shear_jump_at_support)/dcarriage_z
-///- `290`: d(ramp_shear_jump_at_support)/dsupport_a
-///- `291`: d(ramp_shear_jump_at_support)/dsupport_d
-///- `292`: d(ramp_shear_jump_at_support)/dcm_height
-///- `293`: d(ramp_shear_jump_at_support)/dramp_support
-///- `294`: d(ramp_shear_jump_at_support)/dramp_length
-///- `295`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
-///- `296`: d(ramp_shear_jump_at_support)/dground_damping
-///- `297`: d(ramp_shear_jump_at_support)/dgirder_damping
-///- `298`: d(ramp_shear_jump_at_support)/dramp_damping
-///- `299`: d(ramp_shear_jump_at_support)/driding_mass
+///- `180`: d(ramp_bending_strain_at_support)/dgravity
+///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `193`: d(ramp_bending_strain_at_support)/dfriction
+///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `197`: d(ramp_bending_strain_at_support)/dturret_x
+///- `198`: d(ramp_bending_strain_at_support)/dturret_z
+///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `202`: d(ramp_bending_strain_at_support)/dcm_height
+///- `203`: d(ramp_bending_strain_at_support)/dramp_support
+///- `204`: d(ramp_bending_strain_at_support)/dramp_length
+///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `206`: d(ramp_bending_strain_at_support)/dground_damping
+///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `209`: d(ramp_bending_strain_at_support)/driding_mass
+///- `210`: d(ramp_shear_force_at_pivot)/dgravity
+///- `211`: d(ramp_shear_force_at_pivot)/dchassis_mass
+///- `212`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
+///- `213`: d(ramp_shear_force_at_pivot)/dturret_mass
+///- `214`: d(ramp_shear_force_at_pivot)/dcarriage_mass
+///- `215`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
+///- `216`: d(ramp_shear_force_at_pivot)/drocket_mass
+///- `217`: d(ramp_shear_force_at_pivot)/dground_stiffness
+///- `218`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
+///- `219`: d(ramp_shear_force_at_pivot)/dgirder_arm
+///- `220`: d(ramp_shear_force_at_pivot)/dramp_modulus
+///- `221`: d(ramp_shear_force_at_pivot)/dramp_area_moment
+///- `222`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
+///- `223`: d(ramp_shear_force_at_pivot)/dfriction
+///- `224`: d(ramp_shear_force_at_pivot)/delevation_deg
+///- `225`: d(ramp_shear_force_at_pivot)/dpivot_x
+///- `226`: d(ramp_shear_force_at_pivot)/dpivot_z
+///- `227`: d(ramp_shear_force_at_pivot)/dturret_x
+///- `228`: d(ramp_shear_force_at_pivot)/dturret_z
+///- `229`: d(ramp_shear_force_at_pivot)/dcarriage_z
+///- `230`: d(ramp_shear_force_at_pivot)/dsupport_a
+///- `231`: d(ramp_shear_force_at_pivot)/dsupport_d
+///- `232`: d(ramp_shear_force_at_pivot)/dcm_height
+///- `233`: d(ramp_shear_force_at_pivot)/dramp_support
+///- `234`: d(ramp_shear_force_at_pivot)/dramp_length
+///- `235`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
+///- `236`: d(ramp_shear_force_at_pivot)/dground_damping
+///- `237`: d(ramp_shear_force_at_pivot)/dgirder_damping
+///- `238`: d(ramp_shear_force_at_pivot)/dramp_damping
+///- `239`: d(ramp_shear_force_at_pivot)/driding_mass
+///- `240`: d(ramp_shear_force_below_support)/dgravity
+///- `241`: d(ramp_shear_force_below_support)/dchassis_mass
+///- `242`: d(ramp_shear_force_below_support)/dstabilizer_mass
+///- `243`: d(ramp_shear_force_below_support)/dturret_mass
+///- `244`: d(ramp_shear_force_below_support)/dcarriage_mass
+///- `245`: d(ramp_shear_force_below_support)/dramp_mass_per_length
+///- `246`: d(ramp_shear_force_below_support)/drocket_mass
+///- `247`: d(ramp_shear_force_below_support)/dground_stiffness
+///- `248`: d(ramp_shear_force_below_support)/dgirder_stiffness
+///- `249`: d(ramp_shear_force_below_support)/dgirder_arm
+///- `250`: d(ramp_shear_force_below_support)/dramp_modulus
+///- `251`: d(ramp_shear_force_below_support)/dramp_area_moment
+///- `252`: d(ramp_shear_force_below_support)/dramp_section_modulus
+///- `253`: d(ramp_shear_force_below_support)/dfriction
+///- `254`: d(ramp_shear_force_below_support)/delevation_deg
+///- `255`: d(ramp_shear_force_below_support)/dpivot_x
+///- `256`: d(ramp_shear_force_below_support)/dpivot_z
+///- `257`: d(ramp_shear_force_below_support)/dturret_x
+///- `258`: d(ramp_shear_force_below_support)/dturret_z
+///- `259`: d(ramp_shear_force_below_support)/dcarriage_z
+///- `260`: d(ramp_shear_force_below_support)/dsupport_a
+///- `261`: d(ramp_shear_force_below_support)/dsupport_d
+///- `262`: d(ramp_shear_force_below_support)/dcm_height
+///- `263`: d(ramp_shear_force_below_support)/dramp_support
+///- `264`: d(ramp_shear_force_below_support)/dramp_length
+///- `265`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
+///- `266`: d(ramp_shear_force_below_support)/dground_damping
+///- `267`: d(ramp_shear_force_below_support)/dgirder_damping
+///- `268`: d(ramp_shear_force_below_support)/dramp_damping
+///- `269`: d(ramp_shear_force_below_support)/driding_mass
+///- `270`: d(ramp_shear_force_above_support)/dgravity
+///- `271`: d(ramp_shear_force_above_support)/dchassis_mass
+///- `272`: d(ramp_shear_force_above_support)/dstabilizer_mass
+///- `273`: d(ramp_shear_force_above_support)/dturret_mass
+///- `274`: d(ramp_shear_force_above_support)/dcarriage_mass
+///- `275`: d(ramp_shear_force_above_support)/dramp_mass_per_length
+///- `276`: d(ramp_shear_force_above_support)/drocket_mass
+///- `277`: d(ramp_shear_force_above_support)/dground_stiffness
+///- `278`: d(ramp_shear_force_above_support)/dgirder_stiffness
+///- `279`: d(ramp_shear_force_above_support)/dgirder_arm
+///- `280`: d(ramp_shear_force_above_support)/dramp_modulus
+///- `281`: d(ramp_shear_force_above_support)/dramp_area_moment
+///- `282`: d(ramp_shear_force_above_support)/dramp_section_modulus
+///- `283`: d(ramp_shear_force_above_support)/dfriction
+///- `284`: d(ramp_shear_force_above_support)/delevation_deg
+///- `285`: d(ramp_shear_force_above_support)/dpivot_x
+///- `286`: d(ramp_shear_force_above_support)/dpivot_z
+///- `287`: d(ramp_shear_force_above_support)/dturret_x
+///- `288`: d(ramp_shear_force_above_support)/dturret_z
+///- `289`: d(ramp_shear_force_above_support)/dcarriage_z
+///- `290`: d(ramp_shear_force_above_support)/dsupport_a
+///- `291`: d(ramp_shear_force_above_support)/dsupport_d
+///- `292`: d(ramp_shear_force_above_support)/dcm_height
+///- `293`: d(ramp_shear_force_above_support)/dramp_support
+///- `294`: d(ramp_shear_force_above_support)/dramp_length
+///- `295`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
+///- `296`: d(ramp_shear_force_above_support)/dground_damping
+///- `297`: d(ramp_shear_force_above_support)/dgirder_damping
+///- `298`: d(ramp_shear_force_above_support)/dramp_damping
+///- `299`: d(ramp_shear_force_above_support)/driding_mass
+///- `300`: d(ramp_shear_jump_at_support)/dgravity
+///- `301`: d(ramp_shear_jump_at_support)/dchassis_mass
+///- `302`: d(ramp_shear_jump_at_support)/dstabilizer_mass
+///- `303`: d(ramp_shear_jump_at_support)/dturret_mass
+///- `304`: d(ramp_shear_jump_at_support)/dcarriage_mass
+///- `305`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
+///- `306`: d(ramp_shear_jump_at_support)/drocket_mass
+///- `307`: d(ramp_shear_jump_at_support)/dground_stiffness
+///- `308`: d(ramp_shear_jump_at_support)/dgirder_stiffness
+///- `309`: d(ramp_shear_jump_at_support)/dgirder_arm
+///- `310`: d(ramp_shear_jump_at_support)/dramp_modulus
+///- `311`: d(ramp_shear_jump_at_support)/dramp_area_moment
+///- `312`: d(ramp_shear_jump_at_support)/dramp_section_modulus
+///- `313`: d(ramp_shear_jump_at_support)/dfriction
+///- `314`: d(ramp_shear_jump_at_support)/delevation_deg
+///- `315`: d(ramp_shear_jump_at_support)/dpivot_x
+///- `316`: d(ramp_shear_jump_at_support)/dpivot_z
+///- `317`: d(ramp_shear_jump_at_support)/dturret_x
+///- `318`: d(ramp_shear_jump_at_support)/dturret_z
+///- `319`: d(ramp_shear_jump_at_support)/dcarriage_z
+///- `320`: d(ramp_shear_jump_at_support)/dsupport_a
+///- `321`: d(ramp_shear_jump_at_support)/dsupport_d
+///- `322`: d(ramp_shear_jump_at_support)/dcm_height
+///- `323`: d(ramp_shear_jump_at_support)/dramp_support
+///- `324`: d(ramp_shear_jump_at_support)/dramp_length
+///- `325`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
+///- `326`: d(ramp_shear_jump_at_support)/dground_damping
+///- `327`: d(ramp_shear_jump_at_support)/dgirder_damping
+///- `328`: d(ramp_shear_jump_at_support)/dramp_damping
+///- `329`: d(ramp_shear_jump_at_support)/driding_mass
 ///
-///Total ops: 73 per call (67 hoisted to `Prepared::new`; 548 in the expression trees before elimination).
+///Total ops: 85 per call (83 hoisted to `Prepared::new`; 666 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 300] {
+) -> [T; 330] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -19193,6 +19315,18 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_9d85a71636 = pre.k_ecc58d72f7 * xi4;
     let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
     let t_53de2d014d = t_9d85a71636 + t_da1ad010fd;
+    let t_285320868d = pre.k_27625b7758 * xi4;
+    let t_c1c552a05c = pre.k_27625e7758 * xi3;
+    let t_1e3e05021f = t_285320868d + t_c1c552a05c;
+    let t_c1b9d81c47 = pre.k_165845469f * xi4;
+    let t_e74432db93 = pre.k_165846469f * xi3;
+    let t_79799a4583 = t_c1b9d81c47 + t_e74432db93;
+    let t_d07db1df50 = pre.k_112e47bfe7 * xi4;
+    let t_ff8047073a = pre.k_112e4cbfe7 * xi3;
+    let t_87726c8bc5 = t_d07db1df50 + t_ff8047073a;
+    let t_1b88f9741b = pre.k_1ba16de51e * xi3;
+    let t_dda88ccad3 = pre.k_1ba16ae51e * xi4;
+    let t_4f72ff4a2e = t_1b88f9741b + t_dda88ccad3;
     let t_5070752d21 = pre.k_409dc8dd46 * xi4;
     let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
     let t_4e409676eb = pre.k_5304431e89 * xi4;
@@ -19377,6 +19511,36 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_56ccb77514,
         t_53de2d014d,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_1e3e05021f,
+        t_79799a4583,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_87726c8bc5,
+        t_4f72ff4a2e,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -755,6 +755,11 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
         OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
+        OutputInfo {
             key: "ramp_shear_force_at_pivot",
             description: "-E I eta'''(0), the ramp's shear force at the pivot P",
             unit: "N",
@@ -944,7 +949,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_3.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 4496 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 4517 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1422,6 +1427,9 @@ pub struct Prepared<T> {
     pub k_1124d884a2: T,
     pub k_1125f1fde6: T,
     pub k_112e0c6949: T,
+    pub k_112e46bfe7: T,
+    pub k_112e47bfe7: T,
+    pub k_112e4cbfe7: T,
     pub k_112efe3986: T,
     pub k_1133063885: T,
     pub k_117b9d0ebf: T,
@@ -1513,6 +1521,9 @@ pub struct Prepared<T> {
     pub k_163dd48aff: T,
     pub k_1651644750: T,
     pub k_1653553140: T,
+    pub k_165844469f: T,
+    pub k_165845469f: T,
+    pub k_165846469f: T,
     pub k_165cc86c5d: T,
     pub k_166ccb116c: T,
     pub k_167be61a85: T,
@@ -1537,6 +1548,7 @@ pub struct Prepared<T> {
     pub k_1823ac25dc: T,
     pub k_183cda642b: T,
     pub k_1848e5990d: T,
+    pub k_185017fdab: T,
     pub k_187608de3d: T,
     pub k_1881be8d09: T,
     pub k_188b734818: T,
@@ -1595,6 +1607,9 @@ pub struct Prepared<T> {
     pub k_1b8f850fb7: T,
     pub k_1b98c8316e: T,
     pub k_1b9f444978: T,
+    pub k_1ba16ae51e: T,
+    pub k_1ba16be51e: T,
+    pub k_1ba16de51e: T,
     pub k_1ba676cef9: T,
     pub k_1bca2870fa: T,
     pub k_1be13c8045: T,
@@ -1657,6 +1672,7 @@ pub struct Prepared<T> {
     pub k_1f758b21ac: T,
     pub k_1f941fe7ed: T,
     pub k_1fb126ac33: T,
+    pub k_1fb350fdaf: T,
     pub k_1fd32e2dde: T,
     pub k_1fdb753509: T,
     pub k_1fdd9aa469: T,
@@ -1802,6 +1818,9 @@ pub struct Prepared<T> {
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
+    pub k_27625b7758: T,
+    pub k_27625c7758: T,
+    pub k_27625e7758: T,
     pub k_2766ef319f: T,
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
@@ -2415,6 +2434,7 @@ pub struct Prepared<T> {
     pub k_4adc6e9af5: T,
     pub k_4afb2e0bc7: T,
     pub k_4b019794ee: T,
+    pub k_4b0299fdc8: T,
     pub k_4b1370c1d2: T,
     pub k_4b1377c1d2: T,
     pub k_4b26189766: T,
@@ -3456,6 +3476,9 @@ pub struct Prepared<T> {
     pub k_86c405fcf6: T,
     pub k_86d49d166c: T,
     pub k_86d7a02c01: T,
+    pub k_86e8b119f4: T,
+    pub k_86e8b219f4: T,
+    pub k_86e8b319f4: T,
     pub k_86e94d627f: T,
     pub k_86eeb402f3: T,
     pub k_86eeb502f3: T,
@@ -4617,6 +4640,9 @@ pub struct Prepared<T> {
     pub k_cb40289f33: T,
     pub k_cb40d305a8: T,
     pub k_cb486d6210: T,
+    pub k_cb5092eb9d: T,
+    pub k_cb5093eb9d: T,
+    pub k_cb5099eb9d: T,
     pub k_cb5e0206f7: T,
     pub k_cb5e0306f7: T,
     pub k_cb733d7d20: T,
@@ -5511,7 +5537,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 4526)
+        write!(f, "Prepared {{ {} values }}", 4547)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -5995,20 +6021,19 @@ impl<T: Real> Prepared<T> {
         let h_01921624db = T::c(0.06666666666666667) * h_df39e3fd11;
         let k_03c1092c73 = h_01921624db;
         let k_03c84fac75 = h_0e81779363;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_966d7a9873 = -(support_d);
         let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
         let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_56b66b8d62 = turret_mass * turret_x;
         let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
-        let h_9cf85dee20 = h_243bfbaaed + h_4eaa8af9f4;
-        let k_03cd25e58a = h_9cf85dee20;
+        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
+        let k_03cd25e58a = h_8690316cae;
         let k_03d14dc369 = h_fc69cb6b99;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
@@ -6222,8 +6247,10 @@ impl<T: Real> Prepared<T> {
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
         let h_61a8278de5 = h_0398dacfca + h_5a70fe5dde;
-        let h_fdee96c543 = T::c(-2.0) * h_3133b7405f * h_61a8278de5;
-        let k_07bb5ce23e = h_fdee96c543;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
+        let h_5844dff6ce = h_61a8278de5 * h_faf0ccf8c8;
+        let k_07bb5ce23e = h_5844dff6ce;
         let k_07c5a709e0 = h_32bbf3d76a;
         let k_07c9f80089 = h_35ac32db74;
         let k_07d3d9958d = h_35ac32db74;
@@ -6532,20 +6559,19 @@ impl<T: Real> Prepared<T> {
         let k_0cb0ac5000 = h_c57e2a933e;
         let k_0cb1d67f5f = h_1fe9c8964e;
         let k_0cbd440269 = h_36b281030b;
-        let h_445ac66ced = ramp_section_modulus.recip();
         let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
-        let h_ed762bd11e = h_445ac66ced * h_ba7a1a7754;
-        let k_0cc1480529 = h_ed762bd11e;
-        let h_528985e245 = h_445ac66ced * h_446a32e2b9;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_c56a406090 = h_656c08bec9 * h_6a512a8187 * h_869ba62d08;
+        let k_0cc1480529 = h_c56a406090;
         let h_f5b612bf1d = ramp_modulus * ramp_support;
         let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
         let h_21ec125b0d = ramp_length * ramp_modulus;
         let h_eaff84a4b3 = -(h_21ec125b0d);
         let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
-        let h_405bf73107 = h_528985e245 * h_b0834ad65e;
-        let k_0cc14a0529 = h_405bf73107;
+        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
+        let h_c6ad1ff377 = h_b0834ad65e * h_b629ce3e57;
+        let k_0cc14a0529 = h_c6ad1ff377;
         let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
         let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
@@ -6598,11 +6624,10 @@ impl<T: Real> Prepared<T> {
         let k_0eaacb2ee6 = h_35ac32db74;
         let k_0eb6799831 = h_07988d776a;
         let k_0f08144c4a = rocket_mass;
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
         let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
         let k_0f088dee7d = h_42160b0de1;
-        let h_41f604d4db = h_528985e245 * h_f95a41e4f7;
-        let k_0f0893ee7d = h_41f604d4db;
+        let h_7894a566b0 = h_b629ce3e57 * h_f95a41e4f7;
+        let k_0f0893ee7d = h_7894a566b0;
         let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
         let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
         let k_0f0894ee7d = h_dbe7390e2b;
@@ -6695,6 +6720,18 @@ impl<T: Real> Prepared<T> {
         let k_1124d884a2 = h_102da10547;
         let k_1125f1fde6 = h_0e81779363;
         let k_112e0c6949 = h_1fe9c8964e;
+        let h_892c9b640c = h_445ac66ced * ramp_area_moment;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_d0503d6608 = h_892c9b640c * h_c1c5c3a5ac;
+        let k_112e46bfe7 = h_d0503d6608;
+        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
+        let h_c43092dcf8 = h_445ac66ced * h_d4f37f5c2b;
+        let k_112e47bfe7 = h_c43092dcf8;
+        let h_cd766ac6e0 = h_869ba62d08 * h_c8f2554d78;
+        let h_b6145d5acb = h_10abb4c9a9 * h_cd766ac6e0;
+        let k_112e4cbfe7 = h_b6145d5acb;
         let k_112efe3986 = h_36b281030b;
         let k_1133063885 = h_0e81779363;
         let k_117b9d0ebf = h_0e81779363;
@@ -6921,6 +6958,23 @@ impl<T: Real> Prepared<T> {
         let k_163dd48aff = h_f2593d8f88;
         let k_1651644750 = h_a7932e5189;
         let k_1653553140 = h_1da98d1ef8;
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
+        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_a54a00a041 = h_c5fef3dd1e * h_e3d49f066c;
+        let h_5777df4e9b = h_6e2b3754d3 * h_a54a00a041;
+        let k_165844469f = h_5777df4e9b;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let h_5db2d9cde3 = h_e3d49f066c * h_f91dbb0a8f;
+        let k_165845469f = h_5db2d9cde3;
+        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
+        let h_d226621152 = h_e3d49f066c * h_f07bf053a0;
+        let k_165846469f = h_d226621152;
         let k_165cc86c5d = rocket_mass;
         let h_5ee1b0c47d = h_7a402b5b5c * h_a1b561a869;
         let h_2eebbc5e86 = h_48e4bf45cc + h_5ee1b0c47d;
@@ -6955,6 +7009,12 @@ impl<T: Real> Prepared<T> {
         let k_1823ac25dc = h_1fe9c8964e;
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_21e4471d26;
+        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
+        let h_967d99265e = h_892c9b640c * h_e6378fb974;
+        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
+        let h_c4572a06e6 = h_16ba14c4a8 * h_8cf0c3a677;
+        let h_0dac17f3de = h_967d99265e + h_c4572a06e6;
+        let k_185017fdab = h_0dac17f3de;
         let k_187608de3d = h_5249c27cc6;
         let k_1881be8d09 = rocket_mass;
         let k_188b734818 = h_35ac32db74;
@@ -6970,17 +7030,9 @@ impl<T: Real> Prepared<T> {
         let k_194a59dfe7 = rocket_mass;
         let k_1974981a66 = h_63cf1e18a9;
         let h_b9cda87c02 = T::c(-4.0) * h_10abb4c9a9;
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
         let k_1975ece2f7 = h_e82a107114;
-        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
-        let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
         let k_1975ede2f7 = h_d4f37f5c2b;
-        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
-        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
-        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
-        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
         let h_dd4e3fdbc6 = T::c(-2.0) * h_d3b07c2212;
         let h_e903e5b1b0 = h_6e2b3754d3 * h_dd4e3fdbc6;
         let k_1975eee2f7 = h_e903e5b1b0;
@@ -7067,6 +7119,19 @@ impl<T: Real> Prepared<T> {
         let h_14c090ac45 = h_9b2d60f1ed * h_d9ef7c7f6b;
         let k_1b98c8316e = h_14c090ac45;
         let k_1b9f444978 = rocket_mass;
+        let h_33a45289d6 = -(h_8cf0c3a677);
+        let h_7aef363808 = T::c(2.0) * h_9fd0b682e0;
+        let h_230c2b896a = h_33a45289d6 + h_7aef363808;
+        let h_187adbf7f8 = h_230c2b896a * h_eda61e6660;
+        let h_c82eeeb86c = h_187adbf7f8 * h_869ba62d08;
+        let k_1ba16ae51e = h_c82eeeb86c;
+        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
+        let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
+        let h_e02dfe667f = h_0b3c1339fb + h_bd0a1eb6f6;
+        let h_cf5d3a6b72 = h_3f5f94e20c * h_445ac66ced * h_e02dfe667f;
+        let k_1ba16be51e = h_cf5d3a6b72;
+        let h_a81c200e2c = h_187adbf7f8 * h_47e3063220;
+        let k_1ba16de51e = h_a81c200e2c;
         let k_1ba676cef9 = rocket_mass;
         let k_1bca2870fa = rocket_mass;
         let k_1be13c8045 = h_0e81779363;
@@ -7078,11 +7143,10 @@ impl<T: Real> Prepared<T> {
         let h_31a50c0c20 = h_05217b6b53 * h_5f9339fb0f;
         let k_1be577c05e = h_31a50c0c20;
         let k_1be9442570 = h_0c6601f26d;
-        let h_3e0803397d = carriage_mass * cm_height;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
-        let h_62ab13103e = gravity * h_32e5f1cb63;
-        let k_1bf6c900c3 = h_62ab13103e;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
+        let k_1bf6c900c3 = h_c02e5d6dad;
         let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
         let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
         let h_7e3b695fcd = h_2410d47faf * ramp_length;
@@ -7109,15 +7173,14 @@ impl<T: Real> Prepared<T> {
         let k_1c92327cd8 = h_77aa65beb1;
         let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
         let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
-        let h_96be3940cb = h_10abb4c9a9 * h_f255ca5ab8;
-        let h_f3cc4d168e = h_96be3940cb * h_aaa856d68a;
-        let k_1c9eca1ce8 = h_f3cc4d168e;
+        let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
+        let h_f92a875391 = T::c(2.0) * h_2b1907e7ee;
+        let k_1c9eca1ce8 = h_f92a875391;
         let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
         let h_ec0745ffa8 = h_93ec445ea7 * h_c0a22ca4b2;
         let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
         let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
         let k_1c9ecb1ce8 = h_5b064a9454;
-        let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
         let h_99df8dd0e0 = T::c(-2.0) * h_2b1907e7ee;
         let k_1c9ecd1ce8 = h_99df8dd0e0;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
@@ -7169,6 +7232,7 @@ impl<T: Real> Prepared<T> {
         let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
         let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
         let k_1e5dfd9f40 = h_7e1b44034d;
+        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
         let k_1e5dff9f40 = h_ba7a1a7754;
         let k_1e70b09540 = h_f01ea38d07;
         let k_1e7a34baed = h_6d86ecf403;
@@ -7189,6 +7253,8 @@ impl<T: Real> Prepared<T> {
         let h_993debab13 = h_0f5a6edc7a * h_5a4416a23c;
         let k_1f941fe7ed = h_993debab13;
         let k_1fb126ac33 = h_1fe9c8964e;
+        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
+        let k_1fb350fdaf = h_79ad2fc9a5;
         let k_1fd32e2dde = h_db941e9a01;
         let h_d73df65a3f = -(h_d16e7331ff);
         let k_1fdb753509 = h_d73df65a3f;
@@ -7449,6 +7515,14 @@ impl<T: Real> Prepared<T> {
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
+        let h_75e4217e04 = h_47e3063220 * h_50ff316469;
+        let k_27625b7758 = h_75e4217e04;
+        let h_6b2b0b1f89 = h_a09ea164a6 + h_a1b561a869;
+        let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
+        let h_03e9ee16ee = h_2fd154b1d3 * h_869ba62d08;
+        let k_27625c7758 = h_03e9ee16ee;
+        let h_5c31ba1e61 = h_50ff316469 * h_869ba62d08;
+        let k_27625e7758 = h_5c31ba1e61;
         let k_2766ef319f = h_f723d41944;
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
@@ -7566,7 +7640,7 @@ impl<T: Real> Prepared<T> {
         let k_2b28ed4b02 = h_0e81779363;
         let k_2b2a65491b = h_0e81779363;
         let k_2b63516610 = h_c57e2a933e;
-        let k_2b8af19c00 = h_fdee96c543;
+        let k_2b8af19c00 = h_5844dff6ce;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2bce937c8c = h_0e81779363;
@@ -7711,9 +7785,7 @@ impl<T: Real> Prepared<T> {
         let k_30d7ae1628 = h_9f5de77dd2;
         let k_30d9bc18fc = h_c7eedebe8e;
         let k_30dedfde94 = h_1fe9c8964e;
-        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
         let h_0dfa16bbbd = h_2b062210a1 * h_c1c5c3a5ac;
-        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
         let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
         let h_4d732d10ea = h_0dfa16bbbd + h_a6ac2f6747;
         let k_30fd691cbb = h_4d732d10ea;
@@ -7833,13 +7905,11 @@ impl<T: Real> Prepared<T> {
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
         let k_34e7c329db = h_044b63e788;
-        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
-        let h_e3d49f066c = h_3570d9021c.recip();
         let h_965e264039 = h_6355f83c98 * h_e3d49f066c;
         let h_73786a6ae2 = T::c(2.0) * h_965e264039;
         let k_3533ca9351 = h_73786a6ae2;
-        let h_8ce775b34d = h_c5fef3dd1e * h_e3d49f066c * h_f95a41e4f7;
-        let k_3533cb9351 = h_8ce775b34d;
+        let h_abf178da4d = h_a54a00a041 * h_f95a41e4f7;
+        let k_3533cb9351 = h_abf178da4d;
         let h_cbd3d26e9e = T::c(-2.0) * h_965e264039;
         let k_3533d19351 = h_cbd3d26e9e;
         let k_354770734a = h_4f6e71a2e4;
@@ -8291,9 +8361,10 @@ impl<T: Real> Prepared<T> {
         let k_4340df1e03 = h_21e4471d26;
         let k_4341754577 = h_30681fcf3b;
         let k_4385b09649 = h_defaf12507;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let k_438f04148a = h_fd74b42291;
+        let h_d5b13e5156 = cm_height * ramp_mass_per_length;
+        let h_67bb965385 = h_475b0c0bd9 + h_d5b13e5156;
+        let h_54007c3699 = h_67bb965385 * h_c75c015ba4;
+        let k_438f04148a = h_54007c3699;
         let k_43b8584616 = h_1fe9c8964e;
         let h_56ee54571e = h_49de9da116 + h_66fb5c79bb;
         let h_143c4df0b0 = h_56ee54571e * h_fd98ba20ee;
@@ -8353,8 +8424,8 @@ impl<T: Real> Prepared<T> {
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
         let k_455199191d = h_c57e2a933e;
-        let h_894acbb4d8 = -(h_9cf85dee20);
-        let k_4568c5f441 = h_894acbb4d8;
+        let h_29922afeb7 = -(h_8690316cae);
+        let k_4568c5f441 = h_29922afeb7;
         let k_456b6690c7 = h_db941e9a01;
         let h_c27bbaa631 = h_aba9b8dc41 * h_bcaa8d1793;
         let k_457b07b295 = h_c27bbaa631;
@@ -8503,6 +8574,8 @@ impl<T: Real> Prepared<T> {
         let k_4adc6e9af5 = h_1fe9c8964e;
         let k_4afb2e0bc7 = h_6e328098a7;
         let k_4b019794ee = h_fcc68df7f1;
+        let h_6cc2161e71 = h_6a512a8187 * h_cd766ac6e0;
+        let k_4b0299fdc8 = h_6cc2161e71;
         let h_7ab509d32b = h_ac02f939ff * h_adf94cd3c4;
         let h_c51a92e559 = h_3318d686ec + ramp_support;
         let h_ef528c0b5c = h_7ab509d32b * h_c51a92e559;
@@ -8653,8 +8726,10 @@ impl<T: Real> Prepared<T> {
         let k_5046052a84 = h_044b63e788;
         let k_5047ff4bee = h_1da98d1ef8;
         let k_505110ae66 = h_1fe9c8964e;
-        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
-        let k_50577989c3 = h_58b8d9c32e;
+        let h_21b536a3ca = gravity * turret_mass;
+        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
+        let h_84a6fb7450 = -(h_058ed069f4);
+        let k_50577989c3 = h_84a6fb7450;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a85066c = h_1fe9c8964e;
         let k_505db2a7d1 = h_4f6e71a2e4;
@@ -8678,16 +8753,19 @@ impl<T: Real> Prepared<T> {
         let k_51219514f2 = h_16acf1b3d3;
         let k_515748892a = h_e440db9e8a;
         let k_517f91c5b8 = h_fc69cb6b99;
-        let h_3ac634f3fd = h_4eaa8af9f4 + h_8cf89c6b89;
-        let h_605d3a36f3 = gravity * h_3ac634f3fd;
+        let h_4bc91cdd34 = h_114e6d5141 + h_56b66b8d62 + h_8cf89c6b89;
+        let h_36b0b184fc = gravity * h_4bc91cdd34;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_4f2d93c9d5 = h_605d3a36f3 + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_4f2d93c9d5;
+        let h_6aa39a5c68 = h_36b0b184fc + h_4d93eeefdb + h_80f4b1769f + h_c0d7fc20c4;
+        let k_5183c758dd = h_6aa39a5c68;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_e340de7898 = chassis_mass + h_15baeaf1c7 + h_77872a87cf + riding_mass;
-        let h_43367447ff = gravity * h_e340de7898;
-        let h_4d55fbb57c = h_43367447ff + h_98215528fe + h_bcaa8d1793;
-        let k_5183c858dd = h_4d55fbb57c;
+        let h_9eb954c0ca = chassis_mass + riding_mass;
+        let h_71b230860c = h_15baeaf1c7 + h_9eb954c0ca + turret_mass;
+        let h_1a50e6e932 = gravity * h_71b230860c;
+        let h_da4dbdf868 = h_1a50e6e932 + h_7b5538fcbf + h_98215528fe + h_bcaa8d1793;
+        let k_5183c858dd = h_da4dbdf868;
         let k_5186b7ebb5 = h_9b5e1a4152;
         let k_5195d895df = h_fc69cb6b99;
         let k_51b13ec9ed = h_9525088a27;
@@ -8852,10 +8930,12 @@ impl<T: Real> Prepared<T> {
         let h_6beb0f0451 = h_01f207383c + h_b60351fa92;
         let h_69f2ff407f = h_6beb0f0451 * h_9dd13e57af;
         let k_56fc71ab82 = h_69f2ff407f;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
-        let h_60bafea0a7 = -(h_84b80ae7c3);
-        let k_56fc74ab82 = h_60bafea0a7;
+        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
+        let h_e9dcf83f14 = h_42f2602eec * ramp_mass_per_length;
+        let h_790a284d23 = h_c9079403d3 + h_e9dcf83f14;
+        let h_5e99191bbe = h_6116794c7e + h_790a284d23;
+        let h_ef08ba2bb9 = -(h_5e99191bbe);
+        let k_56fc74ab82 = h_ef08ba2bb9;
         let h_741c1fcbe4 = -(h_89e613965b);
         let k_56fc75ab82 = h_741c1fcbe4;
         let h_13fd4e017b = T::c(-13.0) * h_9dcd04426b;
@@ -8871,11 +8951,9 @@ impl<T: Real> Prepared<T> {
         let k_573e644831 = h_0e81779363;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
-        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
         let k_575ce5e652 = h_f07bf053a0;
         let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
         let k_575ce6e652 = h_80964c2109;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
         let k_575cece652 = h_f91dbb0a8f;
         let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
@@ -8967,10 +9045,7 @@ impl<T: Real> Prepared<T> {
         let k_5ad8f9d92c = h_f703b2a959;
         let k_5ae6e86557 = h_a0aed43cf9;
         let k_5afdbc74e2 = h_fc69cb6b99;
-        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0b02826d = h_0e81779363;
         let k_5b0cdd82f3 = h_f723d41944;
@@ -9059,9 +9134,8 @@ impl<T: Real> Prepared<T> {
         let k_5ed2454fd4 = h_d1365ab4df;
         let k_5ed31b8a0a = h_eb53bbb13a;
         let k_5ef280ec5c = h_21e4471d26;
-        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
-        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
-        let k_5f2274b1b5 = h_7f0df53eb4;
+        let h_665a02d4b1 = h_9de90c5b16 * h_faf0ccf8c8;
+        let k_5f2274b1b5 = h_665a02d4b1;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f382d36fa = h_072857ccf1;
         let k_5f3bd96891 = h_eb53bbb13a;
@@ -9190,7 +9264,7 @@ impl<T: Real> Prepared<T> {
         let k_6392e76444 = rocket_mass;
         let k_63a0f8a0a5 = h_993debab13;
         let k_63a169ad25 = h_2d778736f7;
-        let k_63a6059774 = h_7f0df53eb4;
+        let k_63a6059774 = h_665a02d4b1;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_640ebbeea6 = h_f333e14148;
@@ -9236,11 +9310,10 @@ impl<T: Real> Prepared<T> {
         let k_65839f3cdc = h_6881798312;
         let k_65840a01ef = h_eb53bbb13a;
         let k_659fd91b53 = h_99df8dd0e0;
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
         let h_a7f388634c = h_3261eb91fd + h_ec0745ffa8;
         let h_a49ed7322c = h_3f5f94e20c * h_a7f388634c;
         let k_659fdf1b53 = h_a49ed7322c;
-        let k_659fe01b53 = h_f3cc4d168e;
+        let k_659fe01b53 = h_f92a875391;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_e13bded230;
@@ -9262,9 +9335,10 @@ impl<T: Real> Prepared<T> {
         let k_67100fb6ea = rocket_mass;
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
-        let k_672b28d3ba = h_9cf85dee20;
-        let h_2a28717d63 = h_3133b7405f * h_a272403f70;
-        let k_6733ea8ba6 = h_2a28717d63;
+        let k_672b28d3ba = h_8690316cae;
+        let h_08dd137ca8 = h_16bb0c2146 * ramp_support;
+        let h_2378e1dffb = h_039d30e19a * h_08dd137ca8;
+        let k_6733ea8ba6 = h_2378e1dffb;
         let k_6736d69731 = h_0755ca5e96;
         let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
         let h_f5f936772f = h_2faa928368 * h_f52c39109a;
@@ -9383,9 +9457,9 @@ impl<T: Real> Prepared<T> {
         let k_6ba11d5a3c = h_1fe9c8964e;
         let h_dfb111451e = T::c(-4.0) * h_6470360c92;
         let h_76d1c90445 = h_6a512a8187 * h_d16e7331ff * h_dfb111451e;
-        let h_8150e1b2f8 = h_09e041aa96 * h_aaa856d68a;
-        let h_ec8d6e805c = h_76d1c90445 + h_8150e1b2f8;
-        let k_6ba29d0cb2 = h_ec8d6e805c;
+        let h_acb66f9e69 = h_adf94cd3c4 * h_e5dce690ee * h_f8cff2ec95;
+        let h_546746475d = h_76d1c90445 + h_acb66f9e69;
+        let k_6ba29d0cb2 = h_546746475d;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_49694d9b9c;
         let k_6bc39d48ad = h_a78c525189;
@@ -9417,6 +9491,7 @@ impl<T: Real> Prepared<T> {
         let k_6c8154b728 = h_0f1650c70a;
         let k_6c8156b728 = h_71adf42749;
         let k_6c83aff199 = h_64a3138809;
+        let h_813c2804ce = cm_height + pivot_z;
         let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
         let k_6c9b764687 = h_a8095d87f3;
         let h_07ac98759b = T::c(-0.005555555555555556) * h_ed43358772;
@@ -9519,7 +9594,6 @@ impl<T: Real> Prepared<T> {
         let h_1f6a9abe78 = h_d0bbe617b5 * h_ee448f11f7;
         let k_70e618853d = h_1f6a9abe78;
         let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
-        let h_33a45289d6 = -(h_8cf0c3a677);
         let h_9c1028fd98 = h_33a45289d6 + h_9fd0b682e0;
         let h_0f6e6b18ce = h_9c1028fd98 * ramp_length;
         let h_b99b50a590 = h_005b7a217a + h_0f6e6b18ce;
@@ -9527,15 +9601,15 @@ impl<T: Real> Prepared<T> {
         let k_70e619853d = h_a89b71ede9;
         let h_9ffe4d7c86 = T::c(0.002380952380952381) * h_a9383bb7bf;
         let k_70e65eedaa = h_9ffe4d7c86;
-        let h_de06e4ef7b = h_8d11b9362b * h_9ffefc4aa0 * h_a272403f70;
-        let k_70f0f40fed = h_de06e4ef7b;
+        let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
+        let k_70f0f40fed = h_f20a55a57c;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
         let k_70f0f50fed = h_5f64975815;
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
         let k_70f0f60fed = h_5718c5faee;
         let k_70feb17777 = h_30681fcf3b;
-        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
-        let k_710bdd553b = h_3d7cf63044;
+        let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
+        let k_710bdd553b = h_f3c8361ba7;
         let k_713ca937c2 = h_0e81779363;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let k_715e29891b = h_607b696390;
@@ -9867,7 +9941,6 @@ impl<T: Real> Prepared<T> {
         let k_82ffbb9617 = h_eb53bbb13a;
         let k_83044f28bd = h_1fe9c8964e;
         let k_831dd23722 = h_fc69cb6b99;
-        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
@@ -9937,14 +10010,16 @@ impl<T: Real> Prepared<T> {
         let k_86c405fcf6 = h_8ba91d6c90;
         let k_86d49d166c = h_0e81779363;
         let k_86d7a02c01 = h_68e780515a;
+        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
+        let k_86e8b119f4 = h_ae40e9357a;
+        let k_86e8b219f4 = h_79ad2fc9a5;
+        let k_86e8b319f4 = h_6cc2161e71;
         let k_86e94d627f = h_e14b49c7c3;
         let h_c2d5be42cf = h_a1b561a869 + h_a272403f70;
         let h_914cc2a54d = h_c2d5be42cf * ramp_length;
         let h_e3550b476f = h_77c8e3be9f + h_914cc2a54d;
         let h_be2fe573ce = h_941a97c971 * h_e3550b476f;
         let k_86eeb402f3 = h_be2fe573ce;
-        let h_6b2b0b1f89 = h_a09ea164a6 + h_a1b561a869;
-        let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
         let k_86eeb502f3 = h_2fd154b1d3;
         let h_1963fd2293 = h_6de98724e1 + h_a272403f70;
         let h_7e94665ff0 = h_1963fd2293 * ramp_length;
@@ -10289,7 +10364,7 @@ impl<T: Real> Prepared<T> {
         let k_972420b7c3 = h_fed14a3e65;
         let k_974465025b = h_42160b0de1;
         let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_41f604d4db;
+        let k_97446b025b = h_7894a566b0;
         let k_974bb3a085 = h_0e81779363;
         let k_9757e6d817 = h_14bd3e67c9;
         let k_97601b3022 = h_0e81779363;
@@ -10601,8 +10676,8 @@ impl<T: Real> Prepared<T> {
         let k_a95884a674 = h_0e81779363;
         let k_a959f209c4 = rocket_mass;
         let k_a9957defa4 = h_0d574c00b7;
-        let h_21e7844537 = h_10abb4c9a9 * h_aaa856d68a * h_e7cfdfc78c;
-        let k_a9ad5181a8 = h_21e7844537;
+        let h_010d0f7df8 = T::c(2.0) * h_7a47dcd8bb;
+        let k_a9ad5181a8 = h_010d0f7df8;
         let h_5a84e09532 = T::c(-0.002777777777777778) * h_bb9fa26f7c;
         let h_79ec2057e5 = h_5a84e09532 * h_f5407d007e;
         let k_a9cb45574e = h_79ec2057e5;
@@ -10812,23 +10887,24 @@ impl<T: Real> Prepared<T> {
         let h_f63ed7f01d = h_7fe5bc33dc * h_f950388be1;
         let k_b286fcb97d = h_f63ed7f01d;
         let k_b288980a17 = h_0e81779363;
+        let h_0b7dd2396b = T::c(3.0) * h_790a284d23;
+        let h_f6aec59501 = h_0b7dd2396b + h_6116794c7e;
+        let h_1f2636173d = h_f6aec59501 * ramp_length;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
-        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
-        let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
-        let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
-        let h_34c9c8f306 = h_09a3d12339 * ramp_length;
-        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
-        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
-        let k_b2a0e46813 = h_b13fc5f0e1;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_8a7c3211ff = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_831629bf48 + h_ca355debad + h_d74796b8a0;
+        let h_bb69592d28 = T::c(3.0) * h_8a7c3211ff;
+        let h_3775c24157 = h_1f2636173d + h_bb69592d28;
+        let h_637e473542 = T::c(0.16666666666666666) * h_3775c24157;
+        let k_b2a0e46813 = h_637e473542;
         let k_b2da3ae6e5 = h_6a29700c39;
         let k_b2da3be6e5 = h_9d54cd2822;
         let k_b2ecc0542e = h_43eb4fd574;
@@ -11010,8 +11086,8 @@ impl<T: Real> Prepared<T> {
         let h_96c51c4b14 = T::c(-0.016666666666666666) * h_084b96851c * h_b561e7ddb4;
         let k_bbfd3bf597 = h_96c51c4b14;
         let k_bc03de2f6d = h_0e81779363;
-        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
-        let k_bc06b311ea = h_43428a18e2;
+        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
+        let k_bc06b311ea = h_e998cb6d91;
         let h_05766642f1 = h_e816f7b1e2 * h_ee4c9c1646;
         let k_bc0b12be1a = h_05766642f1;
         let k_bc1a008d48 = rocket_mass;
@@ -11322,6 +11398,9 @@ impl<T: Real> Prepared<T> {
         let h_7b0b127f90 = h_b015d93afc * h_fd98ba20ee;
         let k_cb40d305a8 = h_7b0b127f90;
         let k_cb486d6210 = h_db941e9a01;
+        let k_cb5092eb9d = h_79ad2fc9a5;
+        let k_cb5093eb9d = h_ae40e9357a;
+        let k_cb5099eb9d = h_6cc2161e71;
         let k_cb5e0206f7 = h_e14fd72b95;
         let k_cb5e0306f7 = h_c66ccfd1ff;
         let k_cb733d7d20 = h_14bd3e67c9;
@@ -11399,12 +11478,9 @@ impl<T: Real> Prepared<T> {
         let k_cedd477af5 = h_1fe9c8964e;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
-        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
         let k_cf11399ca0 = h_79ad2fc9a5;
-        let h_9eb6a2d26b = h_528985e245 * h_6e2b3754d3;
-        let k_cf113a9ca0 = h_9eb6a2d26b;
-        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
-        let k_cf11409ca0 = h_f86299734c;
+        let k_cf113a9ca0 = h_ae40e9357a;
+        let k_cf11409ca0 = h_6cc2161e71;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1f7feeb4 = rocket_mass;
@@ -11620,8 +11696,8 @@ impl<T: Real> Prepared<T> {
         let k_db899e5bcf = h_0e81779363;
         let k_dba7b49ec9 = h_47cdd5f329;
         let k_dbd925e098 = h_0e81779363;
-        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
-        let k_dc00b01819 = h_202eddb9b7;
+        let h_74e736198f = T::c(-4.0) * h_3133b7405f * h_9de90c5b16;
+        let k_dc00b01819 = h_74e736198f;
         let k_dc298ede61 = h_1fe9c8964e;
         let k_dc386dc513 = h_14bd3e67c9;
         let k_dc3c867c4c = h_4f6e71a2e4;
@@ -11629,7 +11705,6 @@ impl<T: Real> Prepared<T> {
         let k_dc4ba714eb = h_c19c48c54a;
         let k_dc5cbad81f = h_3e90b964c2;
         let k_dc5d948de2 = h_0e81779363;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
@@ -11776,8 +11851,8 @@ impl<T: Real> Prepared<T> {
         let k_e476be9011 = h_4f6e71a2e4;
         let k_e478d5dc55 = h_78caf03d7a;
         let k_e4a0171872 = h_36b281030b;
-        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
-        let k_e4c7ca6ad2 = h_127c8a6524;
+        let h_ffc9e5698e = T::c(0.3333333333333333) * h_3775c24157;
+        let k_e4c7ca6ad2 = h_ffc9e5698e;
         let k_e4d556fcf9 = h_0c6601f26d;
         let k_e4d91fefb7 = h_eb53bbb13a;
         let k_e4e2b0e837 = h_30681fcf3b;
@@ -11798,8 +11873,8 @@ impl<T: Real> Prepared<T> {
         let k_e5c8c2988d = h_e13bded230;
         let k_e5dccff5ab = h_e3a5ff66aa;
         let k_e5e6e35422 = h_532b717602;
-        let h_6db3e01be0 = -(h_4f2d93c9d5);
-        let k_e5eb0af87c = h_6db3e01be0;
+        let h_06d434bd48 = -(h_6aa39a5c68);
+        let k_e5eb0af87c = h_06d434bd48;
         let k_e5feaeeaca = h_0c6601f26d;
         let k_e62889e57c = h_aa3c533991;
         let k_e62e1a13f0 = h_9ffe4d7c86;
@@ -11897,9 +11972,8 @@ impl<T: Real> Prepared<T> {
         let k_ebe1acacfa = h_0e81779363;
         let k_ebff698ec5 = h_1fe9c8964e;
         let k_ec1705d039 = h_6f06764a07;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_edab4337ca = gravity * h_8e6450c4d8;
-        let k_ec3b1cb028 = h_edab4337ca;
+        let h_f2339c9cdb = cm_height * h_8f21f83c47;
+        let k_ec3b1cb028 = h_f2339c9cdb;
         let k_ec3b809b60 = h_36b281030b;
         let k_ec4f0a3eca = h_652e9ea77f;
         let k_ec631b6ac9 = h_adf94cd3c4;
@@ -11911,8 +11985,8 @@ impl<T: Real> Prepared<T> {
         let k_ecc58672f7 = h_7c2740a003;
         let h_a5969a852c = h_445ac66ced * h_a49ed7322c;
         let k_ecc58c72f7 = h_a5969a852c;
-        let h_ce932d8701 = h_445ac66ced * h_f3cc4d168e;
-        let k_ecc58d72f7 = h_ce932d8701;
+        let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
+        let k_ecc58d72f7 = h_8218cd2577;
         let k_ecd77f1e09 = h_eb53bbb13a;
         let k_ecf9208f83 = h_c57e2a933e;
         let k_ed0984a74e = h_1b203681d0;
@@ -11953,8 +12027,8 @@ impl<T: Real> Prepared<T> {
         let k_eed4b9340a = h_c27bbaa631;
         let k_eee504ab8a = h_425cc2405d;
         let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
-        let h_98a38ccdff = h_02a763fc32 * h_09a3d12339;
-        let k_eeed68a406 = h_98a38ccdff;
+        let h_5f21a1a883 = h_02a763fc32 * h_f6aec59501;
+        let k_eeed68a406 = h_5f21a1a883;
         let k_ef0ef0cad8 = h_0e81779363;
         let k_ef3a37b3f5 = h_d2cf5937f4;
         let k_ef3a8783ad = h_c57e2a933e;
@@ -12024,8 +12098,8 @@ impl<T: Real> Prepared<T> {
         let k_f234a96ec0 = h_47ae010715;
         let k_f236888382 = h_0e81779363;
         let k_f24572edfa = h_0e81779363;
-        let h_57335451a9 = h_02a763fc32 * h_16bb0c2146 * h_af693278f2;
-        let k_f256e709e3 = h_57335451a9;
+        let h_a7d70470ed = h_02a763fc32 * h_08dd137ca8 * h_7a402b5b5c;
+        let k_f256e709e3 = h_a7d70470ed;
         let k_f2684bba6c = h_4f6e71a2e4;
         let k_f29658d3ee = h_76ed16e3d7;
         let k_f29659d3ee = h_86422b7cd6;
@@ -12050,8 +12124,8 @@ impl<T: Real> Prepared<T> {
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3c85d378d = h_0e81779363;
         let k_f3ebca7687 = h_1fe9c8964e;
-        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
-        let k_f41070ea3a = h_5ca9f02105;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
         let k_f43fc76890 = rocket_mass;
         let k_f452d84cc4 = h_9c57153ca8;
         let k_f45f27a751 = h_fcc68df7f1;
@@ -12086,7 +12160,7 @@ impl<T: Real> Prepared<T> {
         let k_f5f0f4620a = h_4f6e71a2e4;
         let k_f5f82dd17b = h_c57e2a933e;
         let k_f60bc46601 = h_0e81779363;
-        let k_f615dd67d4 = h_21e7844537;
+        let k_f615dd67d4 = h_010d0f7df8;
         let k_f6270e5959 = h_1fe9c8964e;
         let k_f63f0909ad = h_1fe9c8964e;
         let h_bcf56426ce = T::c(-0.03333333333333333) * h_985fa0c763;
@@ -12102,7 +12176,7 @@ impl<T: Real> Prepared<T> {
         let k_f691c09c70 = h_47cdd5f329;
         let k_f691faa711 = h_eb53bbb13a;
         let k_f697b3ee5e = h_fed14a3e65;
-        let k_f69c05683b = h_2a28717d63;
+        let k_f69c05683b = h_2378e1dffb;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f6acb112eb = h_1fe9c8964e;
         let k_f6fadc8113 = h_0e81779363;
@@ -12172,16 +12246,16 @@ impl<T: Real> Prepared<T> {
         let k_f9d0b2299f = h_fcd56182da;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_da472db1b0 = h_32e5f1cb63 + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
-            + h_a1b083d044;
-        let h_df0d2e26b5 = gravity * h_da472db1b0;
-        let h_5bf8231b05 = h_a8095d87f3 + h_df0d2e26b5 + h_fd74b42291;
-        let k_f9d9faa03c = h_5bf8231b05;
+        let h_a725f3779d = cm_height * h_9eb954c0ca;
+        let h_cebbce4814 = h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3 + h_a725f3779d;
+        let h_a6f9034b70 = gravity * h_cebbce4814;
+        let h_1940c30286 = h_54007c3699 + h_a6f9034b70 + h_a8095d87f3 + h_c02e5d6dad;
+        let k_f9d9faa03c = h_1940c30286;
         let k_f9f086f221 = h_c57e2a933e;
-        let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
-        let h_fb900d028e = h_0dfa16bbbd * h_445ac66ced;
-        let h_17e199c431 = h_c279506a9a + h_fb900d028e;
-        let k_fa15243ec8 = h_17e199c431;
+        let h_298a5daa04 = h_47e3063220 * h_f27d631fbf;
+        let h_55e7ceb688 = h_16ba14c4a8 * h_2b062210a1;
+        let h_9916496fe1 = h_298a5daa04 + h_55e7ceb688;
+        let k_fa15243ec8 = h_9916496fe1;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
         let k_fa2a67c523 = h_700148e033;
@@ -12228,8 +12302,8 @@ impl<T: Real> Prepared<T> {
         let h_cb8ea66141 = T::c(0.16666666666666666) * h_4ca12678c0;
         let k_fbcc1c0f32 = h_cb8ea66141;
         let k_fbcd0cb1c8 = h_0e81779363;
-        let h_03fed0f8c2 = -(h_4d55fbb57c);
-        let k_fbef89d92a = h_03fed0f8c2;
+        let h_38ec3731fd = -(h_da4dbdf868);
+        let k_fbef89d92a = h_38ec3731fd;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc56f3c9e8 = h_c57e2a933e;
         let k_fc6773776b = h_0e81779363;
@@ -12807,6 +12881,9 @@ impl<T: Real> Prepared<T> {
             k_1124d884a2,
             k_1125f1fde6,
             k_112e0c6949,
+            k_112e46bfe7,
+            k_112e47bfe7,
+            k_112e4cbfe7,
             k_112efe3986,
             k_1133063885,
             k_117b9d0ebf,
@@ -12898,6 +12975,9 @@ impl<T: Real> Prepared<T> {
             k_163dd48aff,
             k_1651644750,
             k_1653553140,
+            k_165844469f,
+            k_165845469f,
+            k_165846469f,
             k_165cc86c5d,
             k_166ccb116c,
             k_167be61a85,
@@ -12922,6 +13002,7 @@ impl<T: Real> Prepared<T> {
             k_1823ac25dc,
             k_183cda642b,
             k_1848e5990d,
+            k_185017fdab,
             k_187608de3d,
             k_1881be8d09,
             k_188b734818,
@@ -12980,6 +13061,9 @@ impl<T: Real> Prepared<T> {
             k_1b8f850fb7,
             k_1b98c8316e,
             k_1b9f444978,
+            k_1ba16ae51e,
+            k_1ba16be51e,
+            k_1ba16de51e,
             k_1ba676cef9,
             k_1bca2870fa,
             k_1be13c8045,
@@ -13042,6 +13126,7 @@ impl<T: Real> Prepared<T> {
             k_1f758b21ac,
             k_1f941fe7ed,
             k_1fb126ac33,
+            k_1fb350fdaf,
             k_1fd32e2dde,
             k_1fdb753509,
             k_1fdd9aa469,
@@ -13187,6 +13272,9 @@ impl<T: Real> Prepared<T> {
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
+            k_27625b7758,
+            k_27625c7758,
+            k_27625e7758,
             k_2766ef319f,
             k_27676afdf8,
             k_2772e71809,
@@ -13800,6 +13888,7 @@ impl<T: Real> Prepared<T> {
             k_4adc6e9af5,
             k_4afb2e0bc7,
             k_4b019794ee,
+            k_4b0299fdc8,
             k_4b1370c1d2,
             k_4b1377c1d2,
             k_4b26189766,
@@ -14841,6 +14930,9 @@ impl<T: Real> Prepared<T> {
             k_86c405fcf6,
             k_86d49d166c,
             k_86d7a02c01,
+            k_86e8b119f4,
+            k_86e8b219f4,
+            k_86e8b319f4,
             k_86e94d627f,
             k_86eeb402f3,
             k_86eeb502f3,
@@ -16002,6 +16094,9 @@ impl<T: Real> Prepared<T> {
             k_cb40289f33,
             k_cb40d305a8,
             k_cb486d6210,
+            k_cb5092eb9d,
+            k_cb5093eb9d,
+            k_cb5099eb9d,
             k_cb5e0206f7,
             k_cb5e0306f7,
             k_cb733d7d20,
@@ -16921,7 +17016,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of xi4)
 ///- `26`: f[5] (equation of xi5)
 ///
-///Total ops: 1043 per call (533 hoisted to `Prepared::new`; 14354 in the expression trees before elimination).
+///Total ops: 1043 per call (543 hoisted to `Prepared::new`; 14354 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17765,7 +17860,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 488 per call (506 hoisted to `Prepared::new`; 6995 in the expression trees before elimination).
+///Total ops: 488 per call (515 hoisted to `Prepared::new`; 6995 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18201,7 +18296,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 568 per call (492 hoisted to `Prepared::new`; 6980 in the expression trees before elimination).
+///Total ops: 568 per call (495 hoisted to `Prepared::new`; 6980 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18776,7 +18871,7 @@ pub fn forces<T: Real>(
 ///- `19`: K[4][5] = d2V/dxi4dxi5
 ///- `20`: K[5][5] = d2V/dxi5dxi5
 ///
-///Total ops: 341 per call (266 hoisted to `Prepared::new`; 5538 in the expression trees before elimination).
+///Total ops: 341 per call (267 hoisted to `Prepared::new`; 5538 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -19120,7 +19215,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 10 per call (176 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
+///Total ops: 10 per call (177 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -19299,18 +19394,19 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_shear_force_at_pivot
-///- `7`: ramp_shear_force_below_support
-///- `8`: ramp_shear_force_above_support
-///- `9`: ramp_shear_jump_at_support
+///- `6`: ramp_bending_strain_at_support
+///- `7`: ramp_shear_force_at_pivot
+///- `8`: ramp_shear_force_below_support
+///- `9`: ramp_shear_force_above_support
+///- `10`: ramp_shear_jump_at_support
 ///
-///Total ops: 40 per call (49 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+///Total ops: 45 per call (61 hoisted to `Prepared::new`; 227 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 10] {
+) -> [T; 11] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -19347,6 +19443,10 @@ pub fn observed<T: Real>(
     let t_691ce00b0a = pre.k_97446a025b * xi4;
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_70c730d376 = t_2e438f408a + t_691ce00b0a + t_fc7620161a;
+    let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
+    let t_a49156bc28 = t_8218b47f8d + t_ad2562bbc1 + t_f5b0500412;
     let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
     let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
     let t_37788ab023 = pre.k_f65623323c * xi4;
@@ -19360,6 +19460,7 @@ pub fn observed<T: Real>(
         t_bda901b8ea,
         t_c9c405f6e5,
         t_70c730d376,
+        t_a49156bc28,
         t_007aeb9e2c,
         t_30dbd71ed6,
         t_2caaab2805,
@@ -19375,19 +19476,20 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_shear_force_at_pivot
-///- `7`: d/dt ramp_shear_force_below_support
-///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt ramp_shear_jump_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
+///- `7`: d/dt ramp_shear_force_at_pivot
+///- `8`: d/dt ramp_shear_force_below_support
+///- `9`: d/dt ramp_shear_force_above_support
+///- `10`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 40 per call (49 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+///Total ops: 45 per call (61 hoisted to `Prepared::new`; 227 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 10] {
+) -> [T; 11] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -19424,6 +19526,10 @@ pub fn observed_rates<T: Real>(
     let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
     let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
     let t_eb8228510a = t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
+    let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
+    let t_5c8a93a0f1 = t_038d05b40a + t_16cdfb9878 + t_275ba1edba;
     let t_03497074ea = dxi5 * pre.k_cf6b891729;
     let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
     let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
@@ -19437,6 +19543,7 @@ pub fn observed_rates<T: Real>(
         t_78a5dbaaf7,
         t_0f9606e5b4,
         t_eb8228510a,
+        t_5c8a93a0f1,
         t_03497074ea,
         t_8441c3fc88,
         t_c08db90456,
@@ -20269,7 +20376,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `70`: dr[5]/ddxi4
 ///- `71`: dr[5]/ddxi5
 ///
-///Total ops: 3030 per call (506 hoisted to `Prepared::new`; 31430 in the expression trees before elimination).
+///Total ops: 3030 per call (507 hoisted to `Prepared::new`; 31430 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -22714,7 +22821,7 @@ pub fn jacobians<T: Real>(
 ///- `22`: dr[5]/dcontact_a
 ///- `23`: dr[5]/dcontact_d
 ///
-///Total ops: 194 per call (128 hoisted to `Prepared::new`; 373 in the expression trees before elimination).
+///Total ops: 194 per call (129 hoisted to `Prepared::new`; 373 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -23103,7 +23210,7 @@ pub fn input_jacobian<T: Real>(
 ///- `178`: dr[5]/dramp_damping
 ///- `179`: dr[5]/driding_mass
 ///
-///Total ops: 4762 per call (1569 hoisted to `Prepared::new`; 38331 in the expression trees before elimination).
+///Total ops: 4762 per call (1575 hoisted to `Prepared::new`; 38331 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -27761,7 +27868,7 @@ pub fn output_jacobian<T: Real>(
 ///- `358`: d(d/dt rocket_z)/dramp_damping
 ///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 222 per call (92 hoisted to `Prepared::new`; 961 in the expression trees before elimination).
+///Total ops: 222 per call (90 hoisted to `Prepared::new`; 961 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -28411,62 +28518,74 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `69`: d(ramp_bending_stress_at_support)/ddxi3
 ///- `70`: d(ramp_bending_stress_at_support)/ddxi4
 ///- `71`: d(ramp_bending_stress_at_support)/ddxi5
-///- `72`: d(ramp_shear_force_at_pivot)/dxi0
-///- `73`: d(ramp_shear_force_at_pivot)/dxi1
-///- `74`: d(ramp_shear_force_at_pivot)/dxi2
-///- `75`: d(ramp_shear_force_at_pivot)/dxi3
-///- `76`: d(ramp_shear_force_at_pivot)/dxi4
-///- `77`: d(ramp_shear_force_at_pivot)/dxi5
-///- `78`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `79`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `80`: d(ramp_shear_force_at_pivot)/ddxi2
-///- `81`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `82`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `83`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `84`: d(ramp_shear_force_below_support)/dxi0
-///- `85`: d(ramp_shear_force_below_support)/dxi1
-///- `86`: d(ramp_shear_force_below_support)/dxi2
-///- `87`: d(ramp_shear_force_below_support)/dxi3
-///- `88`: d(ramp_shear_force_below_support)/dxi4
-///- `89`: d(ramp_shear_force_below_support)/dxi5
-///- `90`: d(ramp_shear_force_below_support)/ddxi0
-///- `91`: d(ramp_shear_force_below_support)/ddxi1
-///- `92`: d(ramp_shear_force_below_support)/ddxi2
-///- `93`: d(ramp_shear_force_below_support)/ddxi3
-///- `94`: d(ramp_shear_force_below_support)/ddxi4
-///- `95`: d(ramp_shear_force_below_support)/ddxi5
-///- `96`: d(ramp_shear_force_above_support)/dxi0
-///- `97`: d(ramp_shear_force_above_support)/dxi1
-///- `98`: d(ramp_shear_force_above_support)/dxi2
-///- `99`: d(ramp_shear_force_above_support)/dxi3
-///- `100`: d(ramp_shear_force_above_support)/dxi4
-///- `101`: d(ramp_shear_force_above_support)/dxi5
-///- `102`: d(ramp_shear_force_above_support)/ddxi0
-///- `103`: d(ramp_shear_force_above_support)/ddxi1
-///- `104`: d(ramp_shear_force_above_support)/ddxi2
-///- `105`: d(ramp_shear_force_above_support)/ddxi3
-///- `106`: d(ramp_shear_force_above_support)/ddxi4
-///- `107`: d(ramp_shear_force_above_support)/ddxi5
-///- `108`: d(ramp_shear_jump_at_support)/dxi0
-///- `109`: d(ramp_shear_jump_at_support)/dxi1
-///- `110`: d(ramp_shear_jump_at_support)/dxi2
-///- `111`: d(ramp_shear_jump_at_support)/dxi3
-///- `112`: d(ramp_shear_jump_at_support)/dxi4
-///- `113`: d(ramp_shear_jump_at_support)/dxi5
-///- `114`: d(ramp_shear_jump_at_support)/ddxi0
-///- `115`: d(ramp_shear_jump_at_support)/ddxi1
-///- `116`: d(ramp_shear_jump_at_support)/ddxi2
-///- `117`: d(ramp_shear_jump_at_support)/ddxi3
-///- `118`: d(ramp_shear_jump_at_support)/ddxi4
-///- `119`: d(ramp_shear_jump_at_support)/ddxi5
+///- `72`: d(ramp_bending_strain_at_support)/dxi0
+///- `73`: d(ramp_bending_strain_at_support)/dxi1
+///- `74`: d(ramp_bending_strain_at_support)/dxi2
+///- `75`: d(ramp_bending_strain_at_support)/dxi3
+///- `76`: d(ramp_bending_strain_at_support)/dxi4
+///- `77`: d(ramp_bending_strain_at_support)/dxi5
+///- `78`: d(ramp_bending_strain_at_support)/ddxi0
+///- `79`: d(ramp_bending_strain_at_support)/ddxi1
+///- `80`: d(ramp_bending_strain_at_support)/ddxi2
+///- `81`: d(ramp_bending_strain_at_support)/ddxi3
+///- `82`: d(ramp_bending_strain_at_support)/ddxi4
+///- `83`: d(ramp_bending_strain_at_support)/ddxi5
+///- `84`: d(ramp_shear_force_at_pivot)/dxi0
+///- `85`: d(ramp_shear_force_at_pivot)/dxi1
+///- `86`: d(ramp_shear_force_at_pivot)/dxi2
+///- `87`: d(ramp_shear_force_at_pivot)/dxi3
+///- `88`: d(ramp_shear_force_at_pivot)/dxi4
+///- `89`: d(ramp_shear_force_at_pivot)/dxi5
+///- `90`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `91`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `92`: d(ramp_shear_force_at_pivot)/ddxi2
+///- `93`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `94`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `95`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `96`: d(ramp_shear_force_below_support)/dxi0
+///- `97`: d(ramp_shear_force_below_support)/dxi1
+///- `98`: d(ramp_shear_force_below_support)/dxi2
+///- `99`: d(ramp_shear_force_below_support)/dxi3
+///- `100`: d(ramp_shear_force_below_support)/dxi4
+///- `101`: d(ramp_shear_force_below_support)/dxi5
+///- `102`: d(ramp_shear_force_below_support)/ddxi0
+///- `103`: d(ramp_shear_force_below_support)/ddxi1
+///- `104`: d(ramp_shear_force_below_support)/ddxi2
+///- `105`: d(ramp_shear_force_below_support)/ddxi3
+///- `106`: d(ramp_shear_force_below_support)/ddxi4
+///- `107`: d(ramp_shear_force_below_support)/ddxi5
+///- `108`: d(ramp_shear_force_above_support)/dxi0
+///- `109`: d(ramp_shear_force_above_support)/dxi1
+///- `110`: d(ramp_shear_force_above_support)/dxi2
+///- `111`: d(ramp_shear_force_above_support)/dxi3
+///- `112`: d(ramp_shear_force_above_support)/dxi4
+///- `113`: d(ramp_shear_force_above_support)/dxi5
+///- `114`: d(ramp_shear_force_above_support)/ddxi0
+///- `115`: d(ramp_shear_force_above_support)/ddxi1
+///- `116`: d(ramp_shear_force_above_support)/ddxi2
+///- `117`: d(ramp_shear_force_above_support)/ddxi3
+///- `118`: d(ramp_shear_force_above_support)/ddxi4
+///- `119`: d(ramp_shear_force_above_support)/ddxi5
+///- `120`: d(ramp_shear_jump_at_support)/dxi0
+///- `121`: d(ramp_shear_jump_at_support)/dxi1
+///- `122`: d(ramp_shear_jump_at_support)/dxi2
+///- `123`: d(ramp_shear_jump_at_support)/dxi3
+///- `124`: d(ramp_shear_jump_at_support)/dxi4
+///- `125`: d(ramp_shear_jump_at_support)/dxi5
+///- `126`: d(ramp_shear_jump_at_support)/ddxi0
+///- `127`: d(ramp_shear_jump_at_support)/ddxi1
+///- `128`: d(ramp_shear_jump_at_support)/ddxi2
+///- `129`: d(ramp_shear_jump_at_support)/ddxi3
+///- `130`: d(ramp_shear_jump_at_support)/ddxi4
+///- `131`: d(ramp_shear_jump_at_support)/ddxi5
 ///
-///Total ops: 8 per call (55 hoisted to `Prepared::new`; 150 in the expression trees before elimination).
+///Total ops: 8 per call (67 hoisted to `Prepared::new`; 180 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 120] {
+) -> [T; 132] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -28544,6 +28663,18 @@ pub fn observed_jacobian<T: Real>(
         pre.k_eb69de3ec0,
         pre.k_f2b1eb3ec4,
         pre.k_fa15243ec8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
+        pre.k_1fb350fdaf,
+        pre.k_185017fdab,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -28783,134 +28914,164 @@ pub fn observed_jacobian<T: Real>(
 ///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
 ///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
 ///- `179`: d(ramp_bending_stress_at_support)/driding_mass
-///- `180`: d(ramp_shear_force_at_pivot)/dgravity
-///- `181`: d(ramp_shear_force_at_pivot)/dchassis_mass
-///- `182`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
-///- `183`: d(ramp_shear_force_at_pivot)/dturret_mass
-///- `184`: d(ramp_shear_force_at_pivot)/dcarriage_mass
-///- `185`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
-///- `186`: d(ramp_shear_force_at_pivot)/drocket_mass
-///- `187`: d(ramp_shear_force_at_pivot)/dground_stiffness
-///- `188`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
-///- `189`: d(ramp_shear_force_at_pivot)/dgirder_arm
-///- `190`: d(ramp_shear_force_at_pivot)/dramp_modulus
-///- `191`: d(ramp_shear_force_at_pivot)/dramp_area_moment
-///- `192`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
-///- `193`: d(ramp_shear_force_at_pivot)/dfriction
-///- `194`: d(ramp_shear_force_at_pivot)/delevation_deg
-///- `195`: d(ramp_shear_force_at_pivot)/dpivot_x
-///- `196`: d(ramp_shear_force_at_pivot)/dpivot_z
-///- `197`: d(ramp_shear_force_at_pivot)/dturret_x
-///- `198`: d(ramp_shear_force_at_pivot)/dturret_z
-///- `199`: d(ramp_shear_force_at_pivot)/dcarriage_z
-///- `200`: d(ramp_shear_force_at_pivot)/dsupport_a
-///- `201`: d(ramp_shear_force_at_pivot)/dsupport_d
-///- `202`: d(ramp_shear_force_at_pivot)/dcm_height
-///- `203`: d(ramp_shear_force_at_pivot)/dramp_support
-///- `204`: d(ramp_shear_force_at_pivot)/dramp_length
-///- `205`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
-///- `206`: d(ramp_shear_force_at_pivot)/dground_damping
-///- `207`: d(ramp_shear_force_at_pivot)/dgirder_damping
-///- `208`: d(ramp_shear_force_at_pivot)/dramp_damping
-///- `209`: d(ramp_shear_force_at_pivot)/driding_mass
-///- `210`: d(ramp_shear_force_below_support)/dgravity
-///- `211`: d(ramp_shear_force_below_support)/dchassis_mass
-///- `212`: d(ramp_shear_force_below_support)/dstabilizer_mass
-///- `213`: d(ramp_shear_force_below_support)/dturret_mass
-///- `214`: d(ramp_shear_force_below_support)/dcarriage_mass
-///- `215`: d(ramp_shear_force_below_support)/dramp_mass_per_length
-///- `216`: d(ramp_shear_force_below_support)/drocket_mass
-///- `217`: d(ramp_shear_force_below_support)/dground_stiffness
-///- `218`: d(ramp_shear_force_below_support)/dgirder_stiffness
-///- `219`: d(ramp_shear_force_below_support)/dgirder_arm
-///- `220`: d(ramp_shear_force_below_support)/dramp_modulus
-///- `221`: d(ramp_shear_force_below_support)/dramp_area_moment
-///- `222`: d(ramp_shear_force_below_support)/dramp_section_modulus
-///- `223`: d(ramp_shear_force_below_support)/dfriction
-///- `224`: d(ramp_shear_force_below_support)/delevation_deg
-///- `225`: d(ramp_shear_force_below_support)/dpivot_x
-///- `226`: d(ramp_shear_force_below_support)/dpivot_z
-///- `227`: d(ramp_shear_force_below_support)/dturret_x
-///- `228`: d(ramp_shear_force_below_support)/dturret_z
-///- `229`: d(ramp_shear_force_below_support)/dcarriage_z
-///- `230`: d(ramp_shear_force_below_support)/dsupport_a
-///- `231`: d(ramp_shear_force_below_support)/dsupport_d
-///- `232`: d(ramp_shear_force_below_support)/dcm_height
-///- `233`: d(ramp_shear_force_below_support)/dramp_support
-///- `234`: d(ramp_shear_force_below_support)/dramp_length
-///- `235`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
-///- `236`: d(ramp_shear_force_below_support)/dground_damping
-///- `237`: d(ramp_shear_force_below_support)/dgirder_damping
-///- `238`: d(ramp_shear_force_below_support)/dramp_damping
-///- `239`: d(ramp_shear_force_below_support)/driding_mass
-///- `240`: d(ramp_shear_force_above_support)/dgravity
-///- `241`: d(ramp_shear_force_above_support)/dchassis_mass
-///- `242`: d(ramp_shear_force_above_support)/dstabilizer_mass
-///- `243`: d(ramp_shear_force_above_support)/dturret_mass
-///- `244`: d(ramp_shear_force_above_support)/dcarriage_mass
-///- `245`: d(ramp_shear_force_above_support)/dramp_mass_per_length
-///- `246`: d(ramp_shear_force_above_support)/drocket_mass
-///- `247`: d(ramp_shear_force_above_support)/dground_stiffness
-///- `248`: d(ramp_shear_force_above_support)/dgirder_stiffness
-///- `249`: d(ramp_shear_force_above_support)/dgirder_arm
-///- `250`: d(ramp_shear_force_above_support)/dramp_modulus
-///- `251`: d(ramp_shear_force_above_support)/dramp_area_moment
-///- `252`: d(ramp_shear_force_above_support)/dramp_section_modulus
-///- `253`: d(ramp_shear_force_above_support)/dfriction
-///- `254`: d(ramp_shear_force_above_support)/delevation_deg
-///- `255`: d(ramp_shear_force_above_support)/dpivot_x
-///- `256`: d(ramp_shear_force_above_support)/dpivot_z
-///- `257`: d(ramp_shear_force_above_support)/dturret_x
-///- `258`: d(ramp_shear_force_above_support)/dturret_z
-///- `259`: d(ramp_shear_force_above_support)/dcarriage_z
-///- `260`: d(ramp_shear_force_above_support)/dsupport_a
-///- `261`: d(ramp_shear_force_above_support)/dsupport_d
-///- `262`: d(ramp_shear_force_above_support)/dcm_height
-///- `263`: d(ramp_shear_force_above_support)/dramp_support
-///- `264`: d(ramp_shear_force_above_support)/dramp_length
-///- `265`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
-///- `266`: d(ramp_shear_force_above_support)/dground_damping
-///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
-///- `268`: d(ramp_shear_force_above_support)/dramp_damping
-///- `269`: d(ramp_shear_force_above_support)/driding_mass
-///- `270`: d(ramp_shear_jump_at_support)/dgravity
-///- `271`: d(ramp_shear_jump_at_support)/dchassis_mass
-///- `272`: d(ramp_shear_jump_at_support)/dstabilizer_mass
-///- `273`: d(ramp_shear_jump_at_support)/dturret_mass
-///- `274`: d(ramp_shear_jump_at_support)/dcarriage_mass
-///- `275`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
-///- `276`: d(ramp_shear_jump_at_support)/drocket_mass
-///- `277`: d(ramp_shear_jump_at_support)/dground_stiffness
-///- `278`: d(ramp_shear_jump_at_support)/dgirder_stiffness
-///- `279`: d(ramp_shear_jump_at_support)/dgirder_arm
-///- `280`: d(ramp_shear_jump_at_support)/dramp_modulus
-///- `281`: d(ramp_shear_jump_at_support)/dramp_area_moment
-///- `282`: d(ramp_shear_jump_at_support)/dramp_section_modulus
-///- `283`: d(ramp_shear_jump_at_support)/dfriction
-///- `284`: d(ramp_shear_jump_at_support)/delevation_deg
-///- `285`: d(ramp_shear_jump_at_support)/dpivot_x
-///- `286`: d(ramp_shear_jump_at_support)/dpivot_z
-///- `287`: d(ramp_shear_jump_at_support)/dturret_x
-///- `288`: d(ramp_shear_jump_at_support)/dturret_z
-///- `289`: d(ramp_shear_jump_at_support)/dcarriage_z
-///- `290`: d(ramp_shear_jump_at_support)/dsupport_a
-///- `291`: d(ramp_shear_jump_at_support)/dsupport_d
-///- `292`: d(ramp_shear_jump_at_support)/dcm_height
-///- `293`: d(ramp_shear_jump_at_support)/dramp_support
-///- `294`: d(ramp_shear_jump_at_support)/dramp_length
-///- `295`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
-///- `296`: d(ramp_shear_jump_at_support)/dground_damping
-///- `297`: d(ramp_shear_jump_at_support)/dgirder_damping
-///- `298`: d(ramp_shear_jump_at_support)/dramp_damping
-///- `299`: d(ramp_shear_jump_at_support)/driding_mass
+///- `180`: d(ramp_bending_strain_at_support)/dgravity
+///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `193`: d(ramp_bending_strain_at_support)/dfriction
+///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `197`: d(ramp_bending_strain_at_support)/dturret_x
+///- `198`: d(ramp_bending_strain_at_support)/dturret_z
+///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `202`: d(ramp_bending_strain_at_support)/dcm_height
+///- `203`: d(ramp_bending_strain_at_support)/dramp_support
+///- `204`: d(ramp_bending_strain_at_support)/dramp_length
+///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `206`: d(ramp_bending_strain_at_support)/dground_damping
+///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `209`: d(ramp_bending_strain_at_support)/driding_mass
+///- `210`: d(ramp_shear_force_at_pivot)/dgravity
+///- `211`: d(ramp_shear_force_at_pivot)/dchassis_mass
+///- `212`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
+///- `213`: d(ramp_shear_force_at_pivot)/dturret_mass
+///- `214`: d(ramp_shear_force_at_pivot)/dcarriage_mass
+///- `215`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
+///- `216`: d(ramp_shear_force_at_pivot)/drocket_mass
+///- `217`: d(ramp_shear_force_at_pivot)/dground_stiffness
+///- `218`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
+///- `219`: d(ramp_shear_force_at_pivot)/dgirder_arm
+///- `220`: d(ramp_shear_force_at_pivot)/dramp_modulus
+///- `221`: d(ramp_shear_force_at_pivot)/dramp_area_moment
+///- `222`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
+///- `223`: d(ramp_shear_force_at_pivot)/dfriction
+///- `224`: d(ramp_shear_force_at_pivot)/delevation_deg
+///- `225`: d(ramp_shear_force_at_pivot)/dpivot_x
+///- `226`: d(ramp_shear_force_at_pivot)/dpivot_z
+///- `227`: d(ramp_shear_force_at_pivot)/dturret_x
+///- `228`: d(ramp_shear_force_at_pivot)/dturret_z
+///- `229`: d(ramp_shear_force_at_pivot)/dcarriage_z
+///- `230`: d(ramp_shear_force_at_pivot)/dsupport_a
+///- `231`: d(ramp_shear_force_at_pivot)/dsupport_d
+///- `232`: d(ramp_shear_force_at_pivot)/dcm_height
+///- `233`: d(ramp_shear_force_at_pivot)/dramp_support
+///- `234`: d(ramp_shear_force_at_pivot)/dramp_length
+///- `235`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
+///- `236`: d(ramp_shear_force_at_pivot)/dground_damping
+///- `237`: d(ramp_shear_force_at_pivot)/dgirder_damping
+///- `238`: d(ramp_shear_force_at_pivot)/dramp_damping
+///- `239`: d(ramp_shear_force_at_pivot)/driding_mass
+///- `240`: d(ramp_shear_force_below_support)/dgravity
+///- `241`: d(ramp_shear_force_below_support)/dchassis_mass
+///- `242`: d(ramp_shear_force_below_support)/dstabilizer_mass
+///- `243`: d(ramp_shear_force_below_support)/dturret_mass
+///- `244`: d(ramp_shear_force_below_support)/dcarriage_mass
+///- `245`: d(ramp_shear_force_below_support)/dramp_mass_per_length
+///- `246`: d(ramp_shear_force_below_support)/drocket_mass
+///- `247`: d(ramp_shear_force_below_support)/dground_stiffness
+///- `248`: d(ramp_shear_force_below_support)/dgirder_stiffness
+///- `249`: d(ramp_shear_force_below_support)/dgirder_arm
+///- `250`: d(ramp_shear_force_below_support)/dramp_modulus
+///- `251`: d(ramp_shear_force_below_support)/dramp_area_moment
+///- `252`: d(ramp_shear_force_below_support)/dramp_section_modulus
+///- `253`: d(ramp_shear_force_below_support)/dfriction
+///- `254`: d(ramp_shear_force_below_support)/delevation_deg
+///- `255`: d(ramp_shear_force_below_support)/dpivot_x
+///- `256`: d(ramp_shear_force_below_support)/dpivot_z
+///- `257`: d(ramp_shear_force_below_support)/dturret_x
+///- `258`: d(ramp_shear_force_below_support)/dturret_z
+///- `259`: d(ramp_shear_force_below_support)/dcarriage_z
+///- `260`: d(ramp_shear_force_below_support)/dsupport_a
+///- `261`: d(ramp_shear_force_below_support)/dsupport_d
+///- `262`: d(ramp_shear_force_below_support)/dcm_height
+///- `263`: d(ramp_shear_force_below_support)/dramp_support
+///- `264`: d(ramp_shear_force_below_support)/dramp_length
+///- `265`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
+///- `266`: d(ramp_shear_force_below_support)/dground_damping
+///- `267`: d(ramp_shear_force_below_support)/dgirder_damping
+///- `268`: d(ramp_shear_force_below_support)/dramp_damping
+///- `269`: d(ramp_shear_force_below_support)/driding_mass
+///- `270`: d(ramp_shear_force_above_support)/dgravity
+///- `271`: d(ramp_shear_force_above_support)/dchassis_mass
+///- `272`: d(ramp_shear_force_above_support)/dstabilizer_mass
+///- `273`: d(ramp_shear_force_above_support)/dturret_mass
+///- `274`: d(ramp_shear_force_above_support)/dcarriage_mass
+///- `275`: d(ramp_shear_force_above_support)/dramp_mass_per_length
+///- `276`: d(ramp_shear_force_above_support)/drocket_mass
+///- `277`: d(ramp_shear_force_above_support)/dground_stiffness
+///- `278`: d(ramp_shear_force_above_support)/dgirder_stiffness
+///- `279`: d(ramp_shear_force_above_support)/dgirder_arm
+///- `280`: d(ramp_shear_force_above_support)/dramp_modulus
+///- `281`: d(ramp_shear_force_above_support)/dramp_area_moment
+///- `282`: d(ramp_shear_force_above_support)/dramp_section_modulus
+///- `283`: d(ramp_shear_force_above_support)/dfriction
+///- `284`: d(ramp_shear_force_above_support)/delevation_deg
+///- `285`: d(ramp_shear_force_above_support)/dpivot_x
+///- `286`: d(ramp_shear_force_above_support)/dpivot_z
+///- `287`: d(ramp_shear_force_above_support)/dturret_x
+///- `288`: d(ramp_shear_force_above_support)/dturret_z
+///- `289`: d(ramp_shear_force_above_support)/dcarriage_z
+///- `290`: d(ramp_shear_force_above_support)/dsupport_a
+///- `291`: d(ramp_shear_force_above_support)/dsupport_d
+///- `292`: d(ramp_shear_force_above_support)/dcm_height
+///- `293`: d(ramp_shear_force_above_support)/dramp_support
+///- `294`: d(ramp_shear_force_above_support)/dramp_length
+///- `295`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
+///- `296`: d(ramp_shear_force_above_support)/dground_damping
+///- `297`: d(ramp_shear_force_above_support)/dgirder_damping
+///- `298`: d(ramp_shear_force_above_support)/dramp_damping
+///- `299`: d(ramp_shear_force_above_support)/driding_mass
+///- `300`: d(ramp_shear_jump_at_support)/dgravity
+///- `301`: d(ramp_shear_jump_at_support)/dchassis_mass
+///- `302`: d(ramp_shear_jump_at_support)/dstabilizer_mass
+///- `303`: d(ramp_shear_jump_at_support)/dturret_mass
+///- `304`: d(ramp_shear_jump_at_support)/dcarriage_mass
+///- `305`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
+///- `306`: d(ramp_shear_jump_at_support)/drocket_mass
+///- `307`: d(ramp_shear_jump_at_support)/dground_stiffness
+///- `308`: d(ramp_shear_jump_at_support)/dgirder_stiffness
+///- `309`: d(ramp_shear_jump_at_support)/dgirder_arm
+///- `310`: d(ramp_shear_jump_at_support)/dramp_modulus
+///- `311`: d(ramp_shear_jump_at_support)/dramp_area_moment
+///- `312`: d(ramp_shear_jump_at_support)/dramp_section_modulus
+///- `313`: d(ramp_shear_jump_at_support)/dfriction
+///- `314`: d(ramp_shear_jump_at_support)/delevation_deg
+///- `315`: d(ramp_shear_jump_at_support)/dpivot_x
+///- `316`: d(ramp_shear_jump_at_support)/dpivot_z
+///- `317`: d(ramp_shear_jump_at_support)/dturret_x
+///- `318`: d(ramp_shear_jump_at_support)/dturret_z
+///- `319`: d(ramp_shear_jump_at_support)/dcarriage_z
+///- `320`: d(ramp_shear_jump_at_support)/dsupport_a
+///- `321`: d(ramp_shear_jump_at_support)/dsupport_d
+///- `322`: d(ramp_shear_jump_at_support)/dcm_height
+///- `323`: d(ramp_shear_jump_at_support)/dramp_support
+///- `324`: d(ramp_shear_jump_at_support)/dramp_length
+///- `325`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
+///- `326`: d(ramp_shear_jump_at_support)/dground_damping
+///- `327`: d(ramp_shear_jump_at_support)/dgirder_damping
+///- `328`: d(ramp_shear_jump_at_support)/dramp_damping
+///- `329`: d(ramp_shear_jump_at_support)/driding_mass
 ///
-///Total ops: 111 per call (118 hoisted to `Prepared::new`; 734 in the expression trees before elimination).
+///Total ops: 131 per call (142 hoisted to `Prepared::new`; 899 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 300] {
+) -> [T; 330] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -28998,6 +29159,22 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_bf67750b54 = pre.k_ecc58c72f7 * xi5;
     let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
     let t_ca95c01ff3 = t_9d85a71636 + t_bf67750b54 + t_da1ad010fd;
+    let t_285320868d = pre.k_27625b7758 * xi4;
+    let t_acebe5b68f = pre.k_27625c7758 * xi5;
+    let t_c1c552a05c = pre.k_27625e7758 * xi3;
+    let t_d645541173 = t_285320868d + t_acebe5b68f + t_c1c552a05c;
+    let t_9348e15572 = pre.k_165844469f * xi5;
+    let t_c1b9d81c47 = pre.k_165845469f * xi4;
+    let t_e74432db93 = pre.k_165846469f * xi3;
+    let t_a1bacfb009 = t_9348e15572 + t_c1b9d81c47 + t_e74432db93;
+    let t_88cf5d51e2 = pre.k_112e46bfe7 * xi5;
+    let t_d07db1df50 = pre.k_112e47bfe7 * xi4;
+    let t_ff8047073a = pre.k_112e4cbfe7 * xi3;
+    let t_b23d09a8be = t_88cf5d51e2 + t_d07db1df50 + t_ff8047073a;
+    let t_1b88f9741b = pre.k_1ba16de51e * xi3;
+    let t_99fcd704fe = pre.k_1ba16be51e * xi5;
+    let t_dda88ccad3 = pre.k_1ba16ae51e * xi4;
+    let t_abb34f3a3d = t_1b88f9741b + t_99fcd704fe + t_dda88ccad3;
     let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
     let t_2ff21d77c8 = pre.k_e020d64388 * xi5;
     let t_6ccc7e0b3a = pre.k_95b1c82ee3 * xi5;
@@ -29194,6 +29371,36 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_f252790803,
         t_ca95c01ff3,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_d645541173,
+        t_a1bacfb009,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b23d09a8be,
+        t_abb34f3a3d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

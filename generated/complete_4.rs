@@ -765,6 +765,11 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
         OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
+        OutputInfo {
             key: "ramp_shear_force_at_pivot",
             description: "-E I eta'''(0), the ramp's shear force at the pivot P",
             unit: "N",
@@ -954,7 +959,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_4.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 6678 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 6706 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1590,6 +1595,10 @@ pub struct Prepared<T> {
     pub k_1124d884a2: T,
     pub k_1125f1fde6: T,
     pub k_112e0c6949: T,
+    pub k_112e46bfe7: T,
+    pub k_112e47bfe7: T,
+    pub k_112e49bfe7: T,
+    pub k_112e4cbfe7: T,
     pub k_112efe3986: T,
     pub k_1133063885: T,
     pub k_1148d46b72: T,
@@ -1723,6 +1732,10 @@ pub struct Prepared<T> {
     pub k_163dd48aff: T,
     pub k_1651644750: T,
     pub k_1653553140: T,
+    pub k_165843469f: T,
+    pub k_165844469f: T,
+    pub k_165845469f: T,
+    pub k_165846469f: T,
     pub k_165cc86c5d: T,
     pub k_166ccb116c: T,
     pub k_167be61a85: T,
@@ -1753,6 +1766,7 @@ pub struct Prepared<T> {
     pub k_1823ac25dc: T,
     pub k_183cda642b: T,
     pub k_1848e5990d: T,
+    pub k_185017fdab: T,
     pub k_187608de3d: T,
     pub k_1881be8d09: T,
     pub k_188b734818: T,
@@ -1841,6 +1855,10 @@ pub struct Prepared<T> {
     pub k_1b8f850fb7: T,
     pub k_1b98c8316e: T,
     pub k_1b9f444978: T,
+    pub k_1ba168e51e: T,
+    pub k_1ba16ae51e: T,
+    pub k_1ba16be51e: T,
+    pub k_1ba16de51e: T,
     pub k_1ba676cef9: T,
     pub k_1bc83c160d: T,
     pub k_1bca2870fa: T,
@@ -1931,6 +1949,7 @@ pub struct Prepared<T> {
     pub k_1f941fe7ed: T,
     pub k_1f9b7cb5cf: T,
     pub k_1fb126ac33: T,
+    pub k_1fb350fdaf: T,
     pub k_1fd32e2dde: T,
     pub k_1fdb753509: T,
     pub k_1fdc5f4951: T,
@@ -2144,6 +2163,10 @@ pub struct Prepared<T> {
     pub k_271701366f: T,
     pub k_2718030b07: T,
     pub k_2745bb2e2b: T,
+    pub k_2762597758: T,
+    pub k_27625b7758: T,
+    pub k_27625c7758: T,
+    pub k_27625e7758: T,
     pub k_2766ef319f: T,
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
@@ -2416,6 +2439,7 @@ pub struct Prepared<T> {
     pub k_3197d75956: T,
     pub k_3197d85956: T,
     pub k_31a12b8250: T,
+    pub k_31a926fdb9: T,
     pub k_31be98558e: T,
     pub k_31c91a390f: T,
     pub k_31d6f66291: T,
@@ -3067,6 +3091,7 @@ pub struct Prepared<T> {
     pub k_4af258ea0c: T,
     pub k_4afb2e0bc7: T,
     pub k_4b019794ee: T,
+    pub k_4b0299fdc8: T,
     pub k_4b074f8fea: T,
     pub k_4b1370c1d2: T,
     pub k_4b1377c1d2: T,
@@ -4609,6 +4634,10 @@ pub struct Prepared<T> {
     pub k_86e383a865: T,
     pub k_86e384a865: T,
     pub k_86e385a865: T,
+    pub k_86e8b019f4: T,
+    pub k_86e8b119f4: T,
+    pub k_86e8b219f4: T,
+    pub k_86e8b319f4: T,
     pub k_86e94d627f: T,
     pub k_86eeb402f3: T,
     pub k_86eeb502f3: T,
@@ -6365,6 +6394,10 @@ pub struct Prepared<T> {
     pub k_cb40289f33: T,
     pub k_cb40d305a8: T,
     pub k_cb486d6210: T,
+    pub k_cb5092eb9d: T,
+    pub k_cb5093eb9d: T,
+    pub k_cb5094eb9d: T,
+    pub k_cb5099eb9d: T,
     pub k_cb5e0206f7: T,
     pub k_cb5e0306f7: T,
     pub k_cb5edce353: T,
@@ -7703,7 +7736,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 6708)
+        write!(f, "Prepared {{ {} values }}", 6736)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -8350,21 +8383,22 @@ impl<T: Real> Prepared<T> {
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let k_04bd117e47 = h_f333e14148;
         let k_04bedb568e = rocket_mass;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_3c826d6640 = h_445ac66ced * h_c0a22ca4b2;
-        let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
-        let h_631784310d = h_3c826d6640 * h_aaa856d68a;
         let h_998f9f84d3 = T::c(-12.0) * h_d16e7331ff;
-        let h_cbde80abe0 = h_3c826d6640 * h_998f9f84d3;
+        let h_369684de74 = h_998f9f84d3 * h_c0a22ca4b2;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_abfc08ebc2 = h_369684de74 * h_445ac66ced;
         let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
         let h_919cbba54a = h_a862679693.recip();
         let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
         let h_fab9647997 = T::c(12.0) * h_5262e8f8fe;
         let h_f1bf696a43 = h_2b062210a1 * h_fab9647997;
-        let h_0cebe8c712 = h_cbde80abe0 + h_f1bf696a43;
-        let h_d7b92bb7d2 = h_0cebe8c712 * ramp_support;
-        let h_1af0c66241 = h_631784310d + h_d7b92bb7d2;
-        let k_04c2d13ece = h_1af0c66241;
+        let h_61cacb4d15 = h_abfc08ebc2 + h_f1bf696a43;
+        let h_2ba50e26e0 = h_61cacb4d15 * ramp_support;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
+        let h_b1e5d4b2bf = h_869ba62d08 * h_f27d631fbf;
+        let h_97dff69953 = h_2ba50e26e0 + h_b1e5d4b2bf;
+        let k_04c2d13ece = h_97dff69953;
         let k_04cafabe9b = h_c57e2a933e;
         let k_04cb4e0514 = rocket_mass;
         let h_e26dcacbd0 = h_c0a22ca4b2 * h_d16e7331ff;
@@ -8580,12 +8614,14 @@ impl<T: Real> Prepared<T> {
         let k_077d0f773e = h_0e81779363;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
+        let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
+        let h_3754956b2a = h_aaa856d68a * h_c0a22ca4b2;
+        let h_20e3f58e90 = h_3754956b2a * h_a4c113b7e6;
+        let k_07a05452a2 = h_20e3f58e90;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
-        let h_99c1ec8b0a = h_941a97c971 * h_e48946fd32;
-        let k_07a05452a2 = h_99c1ec8b0a;
-        let h_6535637338 = h_941a97c971 * h_c0a22ca4b2;
-        let h_52f256f0bd = T::c(-8.0) * h_6535637338;
-        let k_07a05552a2 = h_52f256f0bd;
+        let h_a1d3cf1f92 = T::c(-8.0) * h_941a97c971;
+        let h_7f05ba5e34 = h_a1d3cf1f92 * h_c0a22ca4b2;
+        let k_07a05552a2 = h_7f05ba5e34;
         let h_e004a6fd8f = T::c(-4.0) * h_50af629c46;
         let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
         let h_6cabe0cf2f = h_e004a6fd8f * h_f95a41e4f7;
@@ -8604,8 +8640,10 @@ impl<T: Real> Prepared<T> {
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
         let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
-        let h_36b1baa26d = T::c(-2.0) * h_3133b7405f * h_3ef48005f1;
-        let k_07bb5ce23e = h_36b1baa26d;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
+        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
+        let k_07bb5ce23e = h_8cf8accf79;
         let k_07c5a709e0 = h_32bbf3d76a;
         let k_07c9f80089 = h_35ac32db74;
         let k_07d3d9958d = h_35ac32db74;
@@ -9050,18 +9088,16 @@ impl<T: Real> Prepared<T> {
         let k_0cbb7f83a2 = h_6881798312;
         let k_0cbd440269 = h_36b281030b;
         let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_e5a48edc27 = h_6a512a8187 * h_869ba62d08;
-        let h_3d7fb6f9bc = h_656c08bec9 * h_e5a48edc27;
-        let k_0cc1480529 = h_3d7fb6f9bc;
-        let h_528985e245 = h_445ac66ced * h_446a32e2b9;
+        let h_c56a406090 = h_656c08bec9 * h_6a512a8187 * h_869ba62d08;
+        let k_0cc1480529 = h_c56a406090;
         let h_f5b612bf1d = ramp_modulus * ramp_support;
         let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
         let h_21ec125b0d = ramp_length * ramp_modulus;
         let h_eaff84a4b3 = -(h_21ec125b0d);
         let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
-        let h_405bf73107 = h_528985e245 * h_b0834ad65e;
-        let k_0cc14a0529 = h_405bf73107;
+        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
+        let h_c6ad1ff377 = h_b0834ad65e * h_b629ce3e57;
+        let k_0cc14a0529 = h_c6ad1ff377;
         let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
         let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
@@ -9140,10 +9176,11 @@ impl<T: Real> Prepared<T> {
         let k_0f08144c4a = rocket_mass;
         let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
         let k_0f088dee7d = h_42160b0de1;
-        let h_e1bc07d6ec = h_62db1d2df1 * h_c6f6414145;
-        let k_0f0892ee7d = h_e1bc07d6ec;
-        let h_41f604d4db = h_528985e245 * h_f95a41e4f7;
-        let k_0f0893ee7d = h_41f604d4db;
+        let h_8f7bfbd3f7 = h_919cbba54a * h_c6f6414145;
+        let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
+        let k_0f0892ee7d = h_d7ed7efd4d;
+        let h_7894a566b0 = h_b629ce3e57 * h_f95a41e4f7;
+        let k_0f0893ee7d = h_7894a566b0;
         let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
         let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
         let k_0f0894ee7d = h_dbe7390e2b;
@@ -9262,6 +9299,24 @@ impl<T: Real> Prepared<T> {
         let k_1124d884a2 = h_102da10547;
         let k_1125f1fde6 = h_0e81779363;
         let k_112e0c6949 = h_1fe9c8964e;
+        let h_892c9b640c = h_445ac66ced * ramp_area_moment;
+        let h_d0503d6608 = h_892c9b640c * h_c1c5c3a5ac;
+        let k_112e46bfe7 = h_d0503d6608;
+        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
+        let h_c43092dcf8 = h_445ac66ced * h_d4f37f5c2b;
+        let k_112e47bfe7 = h_c43092dcf8;
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
+        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
+        let h_ea48c739e4 = h_6e2b3754d3 * h_fab9647997;
+        let k_112e49bfe7 = h_ea48c739e4;
+        let h_cd766ac6e0 = h_869ba62d08 * h_c8f2554d78;
+        let h_b6145d5acb = h_10abb4c9a9 * h_cd766ac6e0;
+        let k_112e4cbfe7 = h_b6145d5acb;
         let k_112efe3986 = h_36b281030b;
         let k_1133063885 = h_0e81779363;
         let k_1148d46b72 = h_1fe9c8964e;
@@ -9389,12 +9444,13 @@ impl<T: Real> Prepared<T> {
         let k_1359f2b5fb = h_36b281030b;
         let k_136b398ee7 = h_0e81779363;
         let k_137044acdc = h_1fe9c8964e;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_26b55c416a = h_3754956b2a * h_3bd3b66b4b;
+        let k_137c933399 = h_26b55c416a;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_aa0d6d2df7 = h_4474594de3 * h_c0a22ca4b2;
-        let h_82d18d5d0a = h_23c00a2b54 * h_aa0d6d2df7;
-        let k_137c933399 = h_82d18d5d0a;
-        let h_6831bbb6fd = h_aa0d6d2df7 * h_c1578ba6c4;
-        let k_137c953399 = h_6831bbb6fd;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
+        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
+        let k_137c953399 = h_6f434fb280;
         let h_23f4664f87 = T::c(2.0) * h_d3b07c2212;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
@@ -9570,6 +9626,28 @@ impl<T: Real> Prepared<T> {
         let k_163dd48aff = h_f2593d8f88;
         let k_1651644750 = h_a7932e5189;
         let k_1653553140 = h_1da98d1ef8;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_1b73b72719 = T::c(-2.0) * h_e3d49f066c;
+        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
+        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
+        let h_58456251a7 = h_88e5f6f016 * ramp_length;
+        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
+        let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
+        let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
+        let h_c94d234342 = h_42527e2bb6 * h_919cbba54a;
+        let h_81309d816a = h_1b73b72719 * h_c94d234342;
+        let k_165843469f = h_81309d816a;
+        let h_a54a00a041 = h_c5fef3dd1e * h_e3d49f066c;
+        let h_5777df4e9b = h_6e2b3754d3 * h_a54a00a041;
+        let k_165844469f = h_5777df4e9b;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let h_5db2d9cde3 = h_e3d49f066c * h_f91dbb0a8f;
+        let k_165845469f = h_5db2d9cde3;
+        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
+        let h_d226621152 = h_e3d49f066c * h_f07bf053a0;
+        let k_165846469f = h_d226621152;
         let k_165cc86c5d = rocket_mass;
         let h_5ee1b0c47d = h_7a402b5b5c * h_a1b561a869;
         let h_2eebbc5e86 = h_48e4bf45cc + h_5ee1b0c47d;
@@ -9610,6 +9688,12 @@ impl<T: Real> Prepared<T> {
         let k_1823ac25dc = h_1fe9c8964e;
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_21e4471d26;
+        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
+        let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
+        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
+        let h_c4572a06e6 = h_16ba14c4a8 * h_8cf0c3a677;
+        let h_b2cc7d1918 = h_8d30b63473 + h_c4572a06e6;
+        let k_185017fdab = h_b2cc7d1918;
         let k_187608de3d = h_5249c27cc6;
         let k_1881be8d09 = rocket_mass;
         let k_188b734818 = h_35ac32db74;
@@ -9635,21 +9719,12 @@ impl<T: Real> Prepared<T> {
         let k_196f17a0a8 = h_01c87a494a;
         let k_1974981a66 = h_63cf1e18a9;
         let h_b9cda87c02 = T::c(-4.0) * h_10abb4c9a9;
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
         let k_1975ece2f7 = h_e82a107114;
-        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
-        let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
         let k_1975ede2f7 = h_d4f37f5c2b;
-        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
-        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
-        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
-        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
         let h_dd4e3fdbc6 = T::c(-2.0) * h_d3b07c2212;
         let h_e903e5b1b0 = h_6e2b3754d3 * h_dd4e3fdbc6;
         let k_1975eee2f7 = h_e903e5b1b0;
-        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
         let h_ac0fe4e25b = h_725fd782fd * h_ff46dbf589;
         let k_1975efe2f7 = h_ac0fe4e25b;
         let k_1976f72a54 = rocket_mass;
@@ -9758,6 +9833,28 @@ impl<T: Real> Prepared<T> {
         let h_14c090ac45 = h_9b2d60f1ed * h_d9ef7c7f6b;
         let k_1b98c8316e = h_14c090ac45;
         let k_1b9f444978 = rocket_mass;
+        let h_75dd16ba71 = T::c(12.0) * h_005b7a217a;
+        let h_f854578b11 = T::c(-9.0) * h_8cf0c3a677;
+        let h_687beb11dc = h_9fd0b682e0 + h_f854578b11;
+        let h_a3bf6f72dc = h_687beb11dc * ramp_length;
+        let h_955f4dbb65 = h_75dd16ba71 + h_a3bf6f72dc;
+        let h_6d89ccf5e8 = h_445ac66ced * h_955f4dbb65 * h_e004a6fd8f;
+        let k_1ba168e51e = h_6d89ccf5e8;
+        let h_33a45289d6 = -(h_8cf0c3a677);
+        let h_7aef363808 = T::c(2.0) * h_9fd0b682e0;
+        let h_230c2b896a = h_33a45289d6 + h_7aef363808;
+        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
+        let h_ffb9a7bd3c = h_230c2b896a * h_869ba62d08 * h_eda61e6660;
+        let k_1ba16ae51e = h_ffb9a7bd3c;
+        let h_5e053a3a4b = T::c(-4.0) * h_5262e8f8fe;
+        let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
+        let h_e02dfe667f = h_0b3c1339fb + h_bd0a1eb6f6;
+        let h_a4c55e22e2 = h_5e053a3a4b * h_e02dfe667f;
+        let k_1ba16be51e = h_a4c55e22e2;
+        let h_581a6b8ec6 = h_10abb4c9a9 * h_445ac66ced;
+        let h_9e5ceb6732 = h_581a6b8ec6 * h_e6378fb974;
+        let h_ba6ceb3271 = h_230c2b896a * h_9e5ceb6732;
+        let k_1ba16de51e = h_ba6ceb3271;
         let k_1ba676cef9 = rocket_mass;
         let k_1bc83c160d = h_1fe9c8964e;
         let k_1bca2870fa = rocket_mass;
@@ -9816,7 +9913,6 @@ impl<T: Real> Prepared<T> {
         let h_b93d5b301d = h_5a35bd2089 + h_a3f35defc0;
         let h_a5fc6caaed = h_569431c7e7 * h_b93d5b301d;
         let k_1c9ec81ce8 = h_a5fc6caaed;
-        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
         let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
         let h_f92a875391 = T::c(2.0) * h_2b1907e7ee;
@@ -9824,9 +9920,8 @@ impl<T: Real> Prepared<T> {
         let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
         let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
         let k_1c9ecb1ce8 = h_5b064a9454;
-        let h_96be3940cb = h_10abb4c9a9 * h_f255ca5ab8;
-        let h_b0986e2fe9 = h_96be3940cb * h_e6378fb974;
-        let k_1c9ecd1ce8 = h_b0986e2fe9;
+        let h_69143a0c77 = h_f255ca5ab8 * h_faeb232622;
+        let k_1c9ecd1ce8 = h_69143a0c77;
         let k_1c9f112294 = h_2d778736f7;
         let k_1cdfb4b79b = h_c57e2a933e;
         let h_b2fc1bde5c = T::c(-0.016666666666666666) * h_475b0c0bd9;
@@ -9896,7 +9991,6 @@ impl<T: Real> Prepared<T> {
         let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
         let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
         let k_1e5dfd9f40 = h_7e1b44034d;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
         let k_1e5dff9f40 = h_ba7a1a7754;
         let k_1e70b09540 = h_f01ea38d07;
@@ -9924,6 +10018,8 @@ impl<T: Real> Prepared<T> {
         let h_724bbe17be = T::c(0.009523809523809525) * ramp_mass_per_length;
         let k_1f9b7cb5cf = h_724bbe17be;
         let k_1fb126ac33 = h_1fe9c8964e;
+        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
+        let k_1fb350fdaf = h_79ad2fc9a5;
         let k_1fd32e2dde = h_db941e9a01;
         let k_1fdb753509 = h_d73df65a3f;
         let k_1fdc5f4951 = h_c57e2a933e;
@@ -10206,9 +10302,8 @@ impl<T: Real> Prepared<T> {
         let k_252e759a79 = h_1fe9c8964e;
         let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
         let k_253df32616 = h_c33ebdcc09;
-        let h_9944bb6449 = T::c(-2.0) * h_c1578ba6c4;
-        let h_ad604757ef = h_9944bb6449 * h_c0a22ca4b2;
-        let k_2542b6a979 = h_ad604757ef;
+        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
+        let k_2542b6a979 = h_f73e90d628;
         let k_254589b06a = h_5249c27cc6;
         let h_9832962443 = T::c(-0.000925925925925926) * h_8c67612977;
         let k_255e6ec4da = h_9832962443;
@@ -10270,8 +10365,9 @@ impl<T: Real> Prepared<T> {
         let k_267d0b54a5 = h_1fe9c8964e;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
         let k_267de82732 = h_c7bede5489;
-        let h_80c7d533d9 = h_16bb0c2146 * h_be24ddf8f3 * h_e6378fb974;
-        let k_267de92732 = h_80c7d533d9;
+        let h_55d73d4e9a = h_16bb0c2146 * h_be24ddf8f3;
+        let h_5a663cc974 = h_55d73d4e9a * h_e6378fb974;
+        let k_267de92732 = h_5a663cc974;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_269cb77d67 = h_abb1cc3518;
         let k_26a59c0061 = h_0e81779363;
@@ -10290,6 +10386,19 @@ impl<T: Real> Prepared<T> {
         let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
         let h_8726f8b042 = h_446a32e2b9 * h_941d70f0f6;
         let k_2745bb2e2b = h_8726f8b042;
+        let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
+        let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
+        let h_bdf5e76db5 = h_a46c279bd9 + h_b67bef4d7e;
+        let h_a905dcedfb = h_62db1d2df1 * h_bdf5e76db5;
+        let k_2762597758 = h_a905dcedfb;
+        let h_75e4217e04 = h_47e3063220 * h_50ff316469;
+        let k_27625b7758 = h_75e4217e04;
+        let h_6b2b0b1f89 = h_a09ea164a6 + h_a1b561a869;
+        let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
+        let h_03e9ee16ee = h_2fd154b1d3 * h_869ba62d08;
+        let k_27625c7758 = h_03e9ee16ee;
+        let h_5c31ba1e61 = h_50ff316469 * h_869ba62d08;
+        let k_27625e7758 = h_5c31ba1e61;
         let k_2766ef319f = h_f723d41944;
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
@@ -10485,7 +10594,7 @@ impl<T: Real> Prepared<T> {
         let k_2b63516610 = h_c57e2a933e;
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_2b7499a428 = h_2f100d3c52;
-        let k_2b8af19c00 = h_36b1baa26d;
+        let k_2b8af19c00 = h_8cf8accf79;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2b912981f1 = h_6e328098a7;
@@ -10786,6 +10895,13 @@ impl<T: Real> Prepared<T> {
         let h_e4d6f35db9 = h_265f7c8205 * h_c06dfab173;
         let k_3197d85956 = h_e4d6f35db9;
         let k_31a12b8250 = h_e440db9e8a;
+        let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
+        let h_ba0dc49e29 = h_892c9b640c * h_998f9f84d3;
+        let h_dc397bde88 = h_8cf0c3a677 * h_fab9647997;
+        let h_4ab3159a38 = h_ba0dc49e29 + h_dc397bde88;
+        let h_8b1050bbc1 = h_4ab3159a38 * ramp_support;
+        let h_126f91c7fc = h_05fe1f9b6b + h_8b1050bbc1;
+        let k_31a926fdb9 = h_126f91c7fc;
         let k_31be98558e = rocket_mass;
         let h_babb3532a2 = T::c(-0.3333333333333333) * h_89e613965b;
         let k_31c91a390f = h_babb3532a2;
@@ -10914,17 +11030,14 @@ impl<T: Real> Prepared<T> {
         let h_0d5fa8e7bb = h_034094e36c * h_73c30a36ab;
         let k_352e9e83ae = h_0d5fa8e7bb;
         let k_3530842366 = rocket_mass;
-        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
-        let h_e3d49f066c = h_3570d9021c.recip();
-        let h_965e264039 = h_6355f83c98 * h_e3d49f066c;
-        let h_73786a6ae2 = T::c(2.0) * h_965e264039;
-        let k_3533ca9351 = h_73786a6ae2;
-        let h_8ce775b34d = h_c5fef3dd1e * h_e3d49f066c * h_f95a41e4f7;
-        let k_3533cb9351 = h_8ce775b34d;
-        let h_fdb5a57026 = h_569431c7e7 * h_c6f6414145 * h_e3d49f066c;
-        let k_3533cc9351 = h_fdb5a57026;
-        let h_cbd3d26e9e = T::c(-2.0) * h_965e264039;
-        let k_3533d19351 = h_cbd3d26e9e;
+        let h_f305ca63e9 = h_0755ca5e96 * h_e3d49f066c;
+        let k_3533ca9351 = h_f305ca63e9;
+        let h_abf178da4d = h_a54a00a041 * h_f95a41e4f7;
+        let k_3533cb9351 = h_abf178da4d;
+        let h_a69abfcbf5 = h_1b73b72719 * h_8f7bfbd3f7;
+        let k_3533cc9351 = h_a69abfcbf5;
+        let h_b0425bea3e = h_1b73b72719 * h_6355f83c98;
+        let k_3533d19351 = h_b0425bea3e;
         let h_e5a53cad5d = h_7a402b5b5c * h_da1cccaed5;
         let h_3f63160585 = T::c(-0.05) * h_e5a53cad5d;
         let k_353743ff93 = h_3f63160585;
@@ -11088,12 +11201,10 @@ impl<T: Real> Prepared<T> {
         let k_3838c8673e = h_0e81779363;
         let k_383fd49b47 = h_c57e2a933e;
         let k_3842eb3abf = h_8a5d9741b8;
-        let h_369684de74 = h_998f9f84d3 * h_c0a22ca4b2;
         let h_469b1f611c = T::c(12.0) * h_919cbba54a;
         let h_ed7de3c55a = h_2b062210a1 * h_469b1f611c;
         let h_5dddf2d2ac = h_369684de74 + h_ed7de3c55a;
         let h_0fbf7fc850 = h_5dddf2d2ac * ramp_support;
-        let h_3754956b2a = h_aaa856d68a * h_c0a22ca4b2;
         let h_77e17da905 = h_0fbf7fc850 + h_3754956b2a;
         let k_3845161cbf = h_77e17da905;
         let k_3847a33c15 = h_f0ab53e620;
@@ -11185,7 +11296,6 @@ impl<T: Real> Prepared<T> {
         let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
         let h_45037d739d = h_6470360c92 * h_bc73c02096;
         let h_70f124f8e1 = h_45037d739d * h_50ff316469;
-        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
         let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
@@ -11356,7 +11466,6 @@ impl<T: Real> Prepared<T> {
         let h_3dd8eb6759 = h_8755c0159e + h_c20fb5f417;
         let h_c22dc3f057 = T::c(-0.004761904761904762) * h_3dd8eb6759 * h_9ffefc4aa0;
         let k_3e6f6bd30f = h_c22dc3f057;
-        let h_6b2b0b1f89 = h_a09ea164a6 + h_a1b561a869;
         let h_9da548bcf6 = T::c(0.002380952380952381) * h_6b2b0b1f89;
         let k_3e6f6cd30f = h_9da548bcf6;
         let k_3e91f32cb6 = h_1fe9c8964e;
@@ -11677,7 +11786,7 @@ impl<T: Real> Prepared<T> {
         let k_477bcbdb2e = h_eb53bbb13a;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_477ec8959b = h_d292020d06;
-        let k_477ec9959b = h_ad604757ef;
+        let k_477ec9959b = h_f73e90d628;
         let k_477eca959b = h_e9749bbabc;
         let h_c0a83aec78 = h_6a512a8187 * h_a6ac2f6747;
         let k_477ecb959b = h_c0a83aec78;
@@ -11785,6 +11894,8 @@ impl<T: Real> Prepared<T> {
         let k_4af258ea0c = h_0e81779363;
         let k_4afb2e0bc7 = h_6e328098a7;
         let k_4b019794ee = h_fcc68df7f1;
+        let h_6cc2161e71 = h_6a512a8187 * h_cd766ac6e0;
+        let k_4b0299fdc8 = h_6cc2161e71;
         let k_4b074f8fea = rocket_mass;
         let h_7ab509d32b = h_ac02f939ff * h_adf94cd3c4;
         let h_c51a92e559 = h_3318d686ec + ramp_support;
@@ -11890,8 +12001,8 @@ impl<T: Real> Prepared<T> {
         let k_4d8e31e612 = h_083808a2e4;
         let h_9895c7f899 = h_331104cc68 * h_5b5b6c174c;
         let k_4d8e32e612 = h_9895c7f899;
-        let h_4d1b2a4d84 = h_4474594de3 * h_6535637338;
-        let k_4d8e33e612 = h_4d1b2a4d84;
+        let h_d4134697b8 = h_a4c113b7e6 * h_aaa856d68a * h_f8cff2ec95;
+        let k_4d8e33e612 = h_d4134697b8;
         let h_d58599a703 = h_f8cff2ec95 * h_faeb232622;
         let k_4d8e34e612 = h_d58599a703;
         let k_4d97d6cd59 = h_35ac32db74;
@@ -12108,10 +12219,11 @@ impl<T: Real> Prepared<T> {
         let h_6aa39a5c68 = h_36b0b184fc + h_4d93eeefdb + h_80f4b1769f + h_c0d7fc20c4;
         let k_5183c758dd = h_6aa39a5c68;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_8284901008 = chassis_mass + h_15baeaf1c7 + riding_mass + turret_mass;
-        let h_77a830ff15 = gravity * h_8284901008;
-        let h_890be32ced = h_77a830ff15 + h_7b5538fcbf + h_98215528fe + h_bcaa8d1793;
-        let k_5183c858dd = h_890be32ced;
+        let h_9eb954c0ca = chassis_mass + riding_mass;
+        let h_71b230860c = h_15baeaf1c7 + h_9eb954c0ca + turret_mass;
+        let h_1a50e6e932 = gravity * h_71b230860c;
+        let h_da4dbdf868 = h_1a50e6e932 + h_7b5538fcbf + h_98215528fe + h_bcaa8d1793;
+        let k_5183c858dd = h_da4dbdf868;
         let k_5186b7ebb5 = h_4aa70c64fd;
         let k_5195d895df = h_fc69cb6b99;
         let k_5199a7a24c = h_e2f9d62768;
@@ -12287,8 +12399,8 @@ impl<T: Real> Prepared<T> {
         let k_56677a2957 = h_532f78df3b;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
-        let h_4f8333164d = h_941a97c971 * h_a272403f70;
-        let k_566b0e13a0 = h_4f8333164d;
+        let h_7260ba8a54 = h_153e4b73fb * h_e6378fb974;
+        let k_566b0e13a0 = h_7260ba8a54;
         let h_2a4d71cd36 = T::c(6.0) * h_2af7478010;
         let h_fadd90c5f1 = h_3d4163b9a1 * h_f5407d007e;
         let h_79b0fcc710 = h_2e1d482cea + h_fadd90c5f1;
@@ -12346,19 +12458,11 @@ impl<T: Real> Prepared<T> {
         let k_573e644831 = h_0e81779363;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
-        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
         let k_575ce5e652 = h_f07bf053a0;
         let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
         let k_575ce6e652 = h_80964c2109;
-        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
-        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
-        let h_58456251a7 = h_88e5f6f016 * ramp_length;
-        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
-        let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
-        let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
         let h_03ff450f43 = h_16bf5b07a1 * h_42527e2bb6;
         let k_575ce7e652 = h_03ff450f43;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
         let k_575cece652 = h_f91dbb0a8f;
         let k_575f4d89b6 = h_9f6c29308b;
         let k_577867e72e = h_1fe9c8964e;
@@ -12376,10 +12480,9 @@ impl<T: Real> Prepared<T> {
         let k_57c546ffbe = h_30681fcf3b;
         let k_57cbf2769e = h_0e81779363;
         let k_57dff443ee = h_0e81779363;
-        let k_57f2eddef9 = h_ad604757ef;
+        let k_57f2eddef9 = h_f73e90d628;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
-        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
         let h_50cc29dd68 = h_06c5e6df39 * h_f27d631fbf;
         let k_57f2f0def9 = h_50cc29dd68;
         let h_a009573cd8 = T::c(-5.0) * h_f14d3853ae;
@@ -12398,13 +12501,13 @@ impl<T: Real> Prepared<T> {
         let k_581beea6a4 = h_1fe9c8964e;
         let k_583ab465ed = h_483cbd6584;
         let k_5841eea435 = h_c57e2a933e;
-        let k_585bfac364 = h_4d1b2a4d84;
+        let k_585bfac364 = h_d4134697b8;
         let h_d8bd336ed0 = h_919cbba54a * ramp_damping;
         let h_424a71d82a = h_c0a22ca4b2 * h_d8bd336ed0;
         let h_0239fa2a6a = T::c(8.0) * h_424a71d82a;
         let k_585bfdc364 = h_0239fa2a6a;
-        let h_0f5ce05147 = T::c(-8.0) * h_941a97c971 * h_f8cff2ec95;
-        let k_585bffc364 = h_0f5ce05147;
+        let h_2c58046d2d = h_a1d3cf1f92 * h_f8cff2ec95;
+        let k_585bffc364 = h_2c58046d2d;
         let h_933d9a15cd = h_d15b438ea2 * h_e004a6fd8f;
         let k_585c00c364 = h_933d9a15cd;
         let k_5890920658 = h_c57e2a933e;
@@ -12636,9 +12739,8 @@ impl<T: Real> Prepared<T> {
         let k_5eda073f94 = rocket_mass;
         let k_5edb3ad61c = h_fc69cb6b99;
         let k_5ef280ec5c = h_21e4471d26;
-        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
-        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
-        let k_5f2274b1b5 = h_7f0df53eb4;
+        let h_665a02d4b1 = h_9de90c5b16 * h_faf0ccf8c8;
+        let k_5f2274b1b5 = h_665a02d4b1;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f382d36fa = h_072857ccf1;
         let k_5f3bd96891 = h_eb53bbb13a;
@@ -12801,7 +12903,7 @@ impl<T: Real> Prepared<T> {
         let k_639f967c68 = h_2611bf8779;
         let k_63a0f8a0a5 = h_fdd2bb4fc7;
         let k_63a169ad25 = h_2d778736f7;
-        let k_63a6059774 = h_7f0df53eb4;
+        let k_63a6059774 = h_665a02d4b1;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_63b5ea84fd = h_0e81779363;
@@ -12869,7 +12971,7 @@ impl<T: Real> Prepared<T> {
         let k_65839f3cdc = h_6881798312;
         let k_65840a01ef = h_eb53bbb13a;
         let k_6599e757e6 = rocket_mass;
-        let k_659fd91b53 = h_b0986e2fe9;
+        let k_659fd91b53 = h_69143a0c77;
         let h_0ec4a93c3b = T::c(-9.0) * h_2b062210a1;
         let h_a3abf52690 = h_0ec4a93c3b + h_1fe61274c2;
         let h_1ca03d13de = h_a3abf52690 * ramp_length;
@@ -12918,8 +13020,8 @@ impl<T: Real> Prepared<T> {
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
         let k_672b28d3ba = h_8690316cae;
-        let h_2a28717d63 = h_3133b7405f * h_a272403f70;
-        let k_6733ea8ba6 = h_2a28717d63;
+        let h_346de8ae78 = h_faf0ccf8c8 * ramp_support;
+        let k_6733ea8ba6 = h_346de8ae78;
         let k_6736d69731 = h_0755ca5e96;
         let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
         let h_f5f936772f = h_2faa928368 * h_f52c39109a;
@@ -12973,8 +13075,9 @@ impl<T: Real> Prepared<T> {
         let k_68fa902416 = h_480754e6aa;
         let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
         let k_68fa922416 = h_46e0128d6d;
-        let h_52ea1221b5 = h_3c826d6640 * h_c1c5c3a5ac;
-        let k_68fa932416 = h_52ea1221b5;
+        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
+        let h_e59b06cad0 = h_445ac66ced * h_a56d6eca29;
+        let k_68fa932416 = h_e59b06cad0;
         let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
         let k_68fa952416 = h_f927caf680;
         let h_d14f7bf533 = h_12304c5979 * h_7a858e10cd;
@@ -13084,8 +13187,8 @@ impl<T: Real> Prepared<T> {
         let k_6b932884b6 = h_1fe9c8964e;
         let k_6ba11d5a3c = h_1fe9c8964e;
         let h_fe2a300ce3 = h_6470360c92 * h_7b5d2a98f5 * h_d16e7331ff;
-        let h_eb6c1a7dc3 = h_82d18d5d0a + h_fe2a300ce3;
-        let k_6ba29d0cb2 = h_eb6c1a7dc3;
+        let h_3089e79114 = h_26b55c416a + h_fe2a300ce3;
+        let k_6ba29d0cb2 = h_3089e79114;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6bbe226fba = rocket_mass;
@@ -13223,9 +13326,9 @@ impl<T: Real> Prepared<T> {
         let k_6fa8ffa98e = h_9f6c29308b;
         let k_6fc711ef18 = h_e440db9e8a;
         let k_6fc81ca01d = h_4f6e71a2e4;
-        let k_6fd08d6409 = h_82d18d5d0a;
+        let k_6fd08d6409 = h_26b55c416a;
         let k_6fd08e6409 = h_61ec08b820;
-        let k_6fd08f6409 = h_6831bbb6fd;
+        let k_6fd08f6409 = h_6f434fb280;
         let k_6fe0e2cbc9 = h_4280665215;
         let k_6ff51589ca = rocket_mass;
         let k_70057edc7a = h_a103bf06df;
@@ -13271,7 +13374,6 @@ impl<T: Real> Prepared<T> {
         let h_d0bbe617b5 = h_8cf0c3a677 + h_9fd0b682e0;
         let h_1f6a9abe78 = h_d0bbe617b5 * h_ee448f11f7;
         let k_70e618853d = h_1f6a9abe78;
-        let h_33a45289d6 = -(h_8cf0c3a677);
         let h_9c1028fd98 = h_33a45289d6 + h_9fd0b682e0;
         let h_0f6e6b18ce = h_9c1028fd98 * ramp_length;
         let h_b99b50a590 = h_005b7a217a + h_0f6e6b18ce;
@@ -13281,8 +13383,8 @@ impl<T: Real> Prepared<T> {
         let h_9ffe4d7c86 = T::c(0.002380952380952381) * h_a9383bb7bf;
         let k_70e65eedaa = h_9ffe4d7c86;
         let k_70efc864d6 = h_024bef8227;
-        let h_de06e4ef7b = h_8d11b9362b * h_9ffefc4aa0 * h_a272403f70;
-        let k_70f0f40fed = h_de06e4ef7b;
+        let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
+        let k_70f0f40fed = h_f20a55a57c;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
         let k_70f0f50fed = h_5f64975815;
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
@@ -13344,8 +13446,8 @@ impl<T: Real> Prepared<T> {
         let k_72b246211f = h_95888d7b2a;
         let k_72b5cbfdd1 = h_1aca25bf5c;
         let k_72bdbeecaf = h_5b5573dfce;
-        let h_4328bdd404 = h_9944bb6449 * h_f8cff2ec95;
-        let k_72d4a81f63 = h_4328bdd404;
+        let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
+        let k_72d4a81f63 = h_20e3966df1;
         let k_72d753bbff = h_8ddbdcc1b5;
         let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
         let k_72d8e6b3f4 = h_d8a5cb378c;
@@ -13698,8 +13800,8 @@ impl<T: Real> Prepared<T> {
         let k_7f61ff587c = h_0b5647693e;
         let k_7f68935792 = h_e440db9e8a;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
-        let k_7f74213e67 = h_de7834afa7;
+        let h_5a14a8f231 = h_3754956b2a * h_6a512a8187;
+        let k_7f74213e67 = h_5a14a8f231;
         let h_9dd44dde0b = h_23f4664f87 * h_f95a41e4f7;
         let k_7f74223e67 = h_9dd44dde0b;
         let k_7f74233e67 = h_557d1a4f1d;
@@ -13908,13 +14010,18 @@ impl<T: Real> Prepared<T> {
         let k_86e383a865 = h_9b880d2e26;
         let k_86e384a865 = h_5738f990b6;
         let k_86e385a865 = h_3ebd0d1629;
+        let h_4d6e97ef7f = h_869ba62d08 * h_c94d234342;
+        let k_86e8b019f4 = h_4d6e97ef7f;
+        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
+        let k_86e8b119f4 = h_ae40e9357a;
+        let k_86e8b219f4 = h_79ad2fc9a5;
+        let k_86e8b319f4 = h_6cc2161e71;
         let k_86e94d627f = h_e14b49c7c3;
         let h_c2d5be42cf = h_a1b561a869 + h_a272403f70;
         let h_914cc2a54d = h_c2d5be42cf * ramp_length;
         let h_e3550b476f = h_77c8e3be9f + h_914cc2a54d;
         let h_be2fe573ce = h_941a97c971 * h_e3550b476f;
         let k_86eeb402f3 = h_be2fe573ce;
-        let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
         let k_86eeb502f3 = h_2fd154b1d3;
         let k_86eeb602f3 = h_2fd154b1d3;
         let h_1963fd2293 = h_6de98724e1 + h_a272403f70;
@@ -14003,7 +14110,7 @@ impl<T: Real> Prepared<T> {
         let k_8990c5c4bc = rocket_mass;
         let k_89a01cdc63 = h_0e81779363;
         let k_89b627dc80 = h_db941e9a01;
-        let k_89bc7d9c96 = h_4328bdd404;
+        let k_89bc7d9c96 = h_20e3966df1;
         let h_a8561161a2 = -(h_919cbba54a);
         let h_ce967f200c = h_77c8e3be9f * h_a8561161a2;
         let k_89bd0d6a57 = h_ce967f200c;
@@ -14364,7 +14471,7 @@ impl<T: Real> Prepared<T> {
         let k_95330138b6 = h_e440db9e8a;
         let h_7452464361 = h_0615a9ac73 * h_eda61e6660;
         let k_95477c155b = h_7452464361;
-        let k_95477d155b = h_0f5ce05147;
+        let k_95477d155b = h_2c58046d2d;
         let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
         let h_260338cd1d = h_51047234fc + h_f78880a7df;
@@ -14452,9 +14559,9 @@ impl<T: Real> Prepared<T> {
         let k_9715cb0eca = h_26bfa7a8eb;
         let k_972420b7c3 = h_fed14a3e65;
         let k_974465025b = h_42160b0de1;
-        let k_974468025b = h_e1bc07d6ec;
+        let k_974468025b = h_d7ed7efd4d;
         let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_41f604d4db;
+        let k_97446b025b = h_7894a566b0;
         let k_974bb3a085 = h_0e81779363;
         let k_9757e6d817 = h_14bd3e67c9;
         let k_97601b3022 = h_0e81779363;
@@ -14520,7 +14627,7 @@ impl<T: Real> Prepared<T> {
         let k_9a16636162 = h_1fe9c8964e;
         let k_9a3ea08747 = h_1fe9c8964e;
         let k_9a3f3622f7 = h_5832317bce;
-        let k_9a421d24bf = h_82d18d5d0a;
+        let k_9a421d24bf = h_26b55c416a;
         let k_9a4fa28079 = h_1da98d1ef8;
         let k_9a4fa864d1 = h_fc69cb6b99;
         let k_9a553310f4 = h_e440db9e8a;
@@ -14654,7 +14761,7 @@ impl<T: Real> Prepared<T> {
         let k_9e84a0e1e7 = h_fc69cb6b99;
         let k_9eafb99d04 = h_d68520fedd;
         let k_9eafbc9d04 = h_753234bce5;
-        let k_9eafbe9d04 = h_4328bdd404;
+        let k_9eafbe9d04 = h_20e3966df1;
         let k_9eafbf9d04 = h_ab71968e98;
         let k_9ece33d9ce = h_64aa105d1b;
         let k_9ecf37338d = h_0e81779363;
@@ -14724,7 +14831,7 @@ impl<T: Real> Prepared<T> {
         let k_a2041816d4 = h_2d778736f7;
         let k_a212def8bd = h_9dd44dde0b;
         let k_a212dff8bd = h_557d1a4f1d;
-        let k_a212e1f8bd = h_de7834afa7;
+        let k_a212e1f8bd = h_5a14a8f231;
         let k_a22109fb83 = h_d951b78a1b;
         let k_a2258ed751 = h_ccbed13ec8;
         let k_a2359fe62d = h_0e81779363;
@@ -15105,8 +15212,8 @@ impl<T: Real> Prepared<T> {
         let k_abffd6c333 = h_6e328098a7;
         let k_ac0a451158 = rocket_mass;
         let k_ac1d1c7130 = h_30681fcf3b;
-        let h_6d994b0b52 = T::c(2.0) * h_be24ddf8f3 * h_e7de4569a5;
-        let k_ac1e7cb866 = h_6d994b0b52;
+        let h_b0d55f4e2c = h_55d73d4e9a * h_aaa856d68a;
+        let k_ac1e7cb866 = h_b0d55f4e2c;
         let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
         let k_ac1e7db866 = h_6c9d228ea6;
         let h_e3492ea4f5 = T::c(-0.004761904761904762) * h_007a815e86;
@@ -15266,7 +15373,7 @@ impl<T: Real> Prepared<T> {
         let h_1a5cd2d1bb = h_12e32dc9ae * h_5b5b6c174c * h_c0a22ca4b2;
         let k_b14b717b67 = h_1a5cd2d1bb;
         let k_b14b767b67 = h_935d42703c;
-        let k_b14b777b67 = h_52f256f0bd;
+        let k_b14b777b67 = h_7f05ba5e34;
         let h_df07babbef = h_5aefd6722e + h_a6b5d2e3ee;
         let h_4d2352093c = h_df07babbef * h_f21435e29b;
         let k_b14b787b67 = h_4d2352093c;
@@ -15425,7 +15532,7 @@ impl<T: Real> Prepared<T> {
         let k_b477aa98a0 = h_bcaa8d1793;
         let k_b48c7dbd98 = h_1fe9c8964e;
         let k_b48dfd027d = h_b6b2d69505;
-        let k_b48dfe027d = h_4f8333164d;
+        let k_b48dfe027d = h_7260ba8a54;
         let k_b49c1dbed2 = rocket_mass;
         let k_b4eb5caedf = h_aa8d9a0527;
         let k_b50203427f = h_c57e2a933e;
@@ -15438,7 +15545,7 @@ impl<T: Real> Prepared<T> {
         let k_b525ba507e = h_0766cc177e;
         let k_b5278bb4fc = h_4f6e71a2e4;
         let k_b556a6c941 = h_e13bded230;
-        let k_b5621741bc = h_ad604757ef;
+        let k_b5621741bc = h_f73e90d628;
         let k_b56ca77443 = h_0e81779363;
         let k_b57059a22e = h_6f0ba22817;
         let k_b57146c2b1 = h_e440db9e8a;
@@ -15482,7 +15589,7 @@ impl<T: Real> Prepared<T> {
         let k_b6aae9dff2 = h_36b281030b;
         let k_b6b3e7e2b1 = h_0e81779363;
         let k_b6b59a3b3c = h_0e81779363;
-        let k_b6d0dcbf00 = h_4328bdd404;
+        let k_b6d0dcbf00 = h_20e3966df1;
         let k_b6d0dfbf00 = h_e59d76c20d;
         let k_b6d0e1bf00 = h_a51ab6fdda;
         let k_b6d0e2bf00 = h_543772df30;
@@ -15923,7 +16030,7 @@ impl<T: Real> Prepared<T> {
         let h_66d078e951 = T::c(-0.016666666666666666) * h_29732ea92d;
         let k_c3b3f36b9d = h_66d078e951;
         let k_c3cc2e173f = h_0e81779363;
-        let k_c3dc01a3e9 = h_de7834afa7;
+        let k_c3dc01a3e9 = h_5a14a8f231;
         let k_c3e23992d4 = h_0e81779363;
         let k_c403b10b41 = h_1fe9c8964e;
         let k_c42230ca58 = h_1fe9c8964e;
@@ -16075,7 +16182,6 @@ impl<T: Real> Prepared<T> {
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
         let k_c83eaa6616 = rocket_mass;
-        let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
         let h_240c44a1a4 = h_0b3c1339fb + h_9fd0b682e0;
         let h_6a1c44a891 = h_240c44a1a4 * h_446a32e2b9;
         let k_c84541ec11 = h_6a1c44a891;
@@ -16169,6 +16275,10 @@ impl<T: Real> Prepared<T> {
         let h_7b0b127f90 = h_b015d93afc * h_fd98ba20ee;
         let k_cb40d305a8 = h_7b0b127f90;
         let k_cb486d6210 = h_db941e9a01;
+        let k_cb5092eb9d = h_79ad2fc9a5;
+        let k_cb5093eb9d = h_ae40e9357a;
+        let k_cb5094eb9d = h_4d6e97ef7f;
+        let k_cb5099eb9d = h_6cc2161e71;
         let k_cb5e0206f7 = h_e14fd72b95;
         let k_cb5e0306f7 = h_c66ccfd1ff;
         let k_cb5edce353 = h_0e81779363;
@@ -16277,14 +16387,10 @@ impl<T: Real> Prepared<T> {
         let k_cee3f1be9c = h_a78c525189;
         let k_cef7ffb517 = h_bcaa8d1793;
         let k_cf05ec29de = h_0e81779363;
-        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
         let k_cf11399ca0 = h_79ad2fc9a5;
-        let h_9eb6a2d26b = h_528985e245 * h_6e2b3754d3;
-        let k_cf113a9ca0 = h_9eb6a2d26b;
-        let h_cc92d2da3a = h_42527e2bb6 * h_62db1d2df1;
-        let k_cf113b9ca0 = h_cc92d2da3a;
-        let h_b5353a37a8 = h_c8f2554d78 * h_e5a48edc27;
-        let k_cf11409ca0 = h_b5353a37a8;
+        let k_cf113a9ca0 = h_ae40e9357a;
+        let k_cf113b9ca0 = h_4d6e97ef7f;
+        let k_cf11409ca0 = h_6cc2161e71;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1db5e33d = h_0e81779363;
@@ -16295,9 +16401,6 @@ impl<T: Real> Prepared<T> {
         let k_cf3cf14884 = h_810efd8f65;
         let h_7a3628d09b = h_5b5b6c174c * h_b34b77f871;
         let k_cf3cf44884 = h_7a3628d09b;
-        let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
-        let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
-        let h_bdf5e76db5 = h_a46c279bd9 + h_b67bef4d7e;
         let h_7b775ea8fd = T::c(-1.5) * h_bdf5e76db5 * h_c4e46491df;
         let k_cf3cf64884 = h_7b775ea8fd;
         let h_77117f4c3a = T::c(-5.4) * h_6b2b0b1f89 * h_c4e46491df;
@@ -16536,7 +16639,7 @@ impl<T: Real> Prepared<T> {
         let k_d798a1af7e = h_d542f11f31;
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
-        let k_d7aa649f92 = h_6d994b0b52;
+        let k_d7aa649f92 = h_b0d55f4e2c;
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7c04e9b92 = h_0e81779363;
         let k_d7c1bd3fda = h_35ac32db74;
@@ -16631,8 +16734,8 @@ impl<T: Real> Prepared<T> {
         let k_dbdf81f7e0 = h_14bd3e67c9;
         let k_dbed0677e3 = h_1fe9c8964e;
         let k_dbf32b957a = rocket_mass;
-        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
-        let k_dc00b01819 = h_202eddb9b7;
+        let h_74e736198f = T::c(-4.0) * h_3133b7405f * h_9de90c5b16;
+        let k_dc00b01819 = h_74e736198f;
         let k_dc0b6e29d3 = h_0e81779363;
         let k_dc1a879fea = h_0d5fa8e7bb;
         let k_dc1d5cdb29 = h_14bd3e67c9;
@@ -16704,7 +16807,7 @@ impl<T: Real> Prepared<T> {
         let k_deb73568ea = h_8eb0a75250;
         let k_deb73868ea = h_dc9da2bdb1;
         let k_deb73a68ea = h_1a5cd2d1bb;
-        let k_deb73b68ea = h_99c1ec8b0a;
+        let k_deb73b68ea = h_20e3f58e90;
         let k_dec4c7a86d = h_db941e9a01;
         let k_deccd785d7 = h_1da98d1ef8;
         let k_decf171246 = rocket_mass;
@@ -17005,7 +17108,6 @@ impl<T: Real> Prepared<T> {
         let h_97b7982916 = h_469b1f611c * h_f95a41e4f7;
         let k_ea534b4dcc = h_97b7982916;
         let k_ea534d4dcc = h_a5d0dc9a0a;
-        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
         let k_ea534e4dcc = h_a56d6eca29;
         let k_ea53504dcc = h_e4e1dfedef;
         let k_ea556beec5 = h_21e4471d26;
@@ -17048,9 +17150,8 @@ impl<T: Real> Prepared<T> {
         let k_ebff698ec5 = h_1fe9c8964e;
         let k_ec1705d039 = h_6f06764a07;
         let k_ec20b54f76 = h_0e81779363;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_edab4337ca = gravity * h_8e6450c4d8;
-        let k_ec3b1cb028 = h_edab4337ca;
+        let h_f2339c9cdb = cm_height * h_8f21f83c47;
+        let k_ec3b1cb028 = h_f2339c9cdb;
         let k_ec3b809b60 = h_36b281030b;
         let k_ec462419bb = h_f723d41944;
         let k_ec4f0a3eca = h_652e9ea77f;
@@ -17062,12 +17163,12 @@ impl<T: Real> Prepared<T> {
         let k_ec74b136a5 = h_36b281030b;
         let k_ec8601cdfa = rocket_mass;
         let k_eca312d0f6 = h_1fe9c8964e;
-        let h_bbf34bcec3 = h_445ac66ced * h_b0986e2fe9;
-        let k_ecc58672f7 = h_bbf34bcec3;
+        let h_566f1b8f2a = h_9e5ceb6732 * h_f255ca5ab8;
+        let k_ecc58672f7 = h_566f1b8f2a;
         let h_9087410b88 = h_1068cd5df4 * h_445ac66ced;
         let k_ecc58b72f7 = h_9087410b88;
-        let h_a5969a852c = h_445ac66ced * h_a49ed7322c;
-        let k_ecc58c72f7 = h_a5969a852c;
+        let h_840fec00cc = h_5e053a3a4b * h_a7f388634c;
+        let k_ecc58c72f7 = h_840fec00cc;
         let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
         let k_ecc58d72f7 = h_8218cd2577;
         let k_ecd5583adf = h_0c6601f26d;
@@ -17377,7 +17478,7 @@ impl<T: Real> Prepared<T> {
         let k_f691c09c70 = h_47cdd5f329;
         let k_f691faa711 = h_eb53bbb13a;
         let k_f697b3ee5e = h_fed14a3e65;
-        let k_f69c05683b = h_2a28717d63;
+        let k_f69c05683b = h_346de8ae78;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f6acb112eb = h_1fe9c8964e;
         let k_f6addc2275 = h_e440db9e8a;
@@ -17478,17 +17579,18 @@ impl<T: Real> Prepared<T> {
         let k_f9d801a961 = h_50cc29dd68;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_debd2c1492 = h_7f4812e227 + h_8e6450c4d8 + h_930be219a3 + h_a1b083d044;
-        let h_15afa7e739 = gravity * h_debd2c1492;
-        let h_b9252fb120 = h_15afa7e739 + h_54007c3699 + h_a8095d87f3 + h_c02e5d6dad;
-        let k_f9d9faa03c = h_b9252fb120;
+        let h_a725f3779d = cm_height * h_9eb954c0ca;
+        let h_cebbce4814 = h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3 + h_a725f3779d;
+        let h_a6f9034b70 = gravity * h_cebbce4814;
+        let h_1940c30286 = h_54007c3699 + h_a6f9034b70 + h_a8095d87f3 + h_c02e5d6dad;
+        let k_f9d9faa03c = h_1940c30286;
         let k_f9eb8599c9 = h_1fe9c8964e;
         let k_f9f086f221 = h_c57e2a933e;
         let k_f9f7e70195 = h_c331d7b384;
+        let h_55e7ceb688 = h_16ba14c4a8 * h_2b062210a1;
         let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
-        let h_fb900d028e = h_0dfa16bbbd * h_445ac66ced;
-        let h_17e199c431 = h_c279506a9a + h_fb900d028e;
-        let k_fa15243ec8 = h_17e199c431;
+        let h_b9bc02f51b = h_55e7ceb688 + h_c279506a9a;
+        let k_fa15243ec8 = h_b9bc02f51b;
         let k_fa1e7a4b31 = h_89b66a8cde;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a64c523 = h_2986915827;
@@ -17559,8 +17661,8 @@ impl<T: Real> Prepared<T> {
         let k_fbcc1c0f32 = h_cb8ea66141;
         let k_fbcd0cb1c8 = h_0e81779363;
         let k_fbeec7655f = h_f9fc668ce4;
-        let h_4ee4c3f3f4 = -(h_890be32ced);
-        let k_fbef89d92a = h_4ee4c3f3f4;
+        let h_38ec3731fd = -(h_da4dbdf868);
+        let k_fbef89d92a = h_38ec3731fd;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc2edec71f = h_1fe9c8964e;
         let k_fc56f3c9e8 = h_c57e2a933e;
@@ -18338,6 +18440,10 @@ impl<T: Real> Prepared<T> {
             k_1124d884a2,
             k_1125f1fde6,
             k_112e0c6949,
+            k_112e46bfe7,
+            k_112e47bfe7,
+            k_112e49bfe7,
+            k_112e4cbfe7,
             k_112efe3986,
             k_1133063885,
             k_1148d46b72,
@@ -18471,6 +18577,10 @@ impl<T: Real> Prepared<T> {
             k_163dd48aff,
             k_1651644750,
             k_1653553140,
+            k_165843469f,
+            k_165844469f,
+            k_165845469f,
+            k_165846469f,
             k_165cc86c5d,
             k_166ccb116c,
             k_167be61a85,
@@ -18501,6 +18611,7 @@ impl<T: Real> Prepared<T> {
             k_1823ac25dc,
             k_183cda642b,
             k_1848e5990d,
+            k_185017fdab,
             k_187608de3d,
             k_1881be8d09,
             k_188b734818,
@@ -18589,6 +18700,10 @@ impl<T: Real> Prepared<T> {
             k_1b8f850fb7,
             k_1b98c8316e,
             k_1b9f444978,
+            k_1ba168e51e,
+            k_1ba16ae51e,
+            k_1ba16be51e,
+            k_1ba16de51e,
             k_1ba676cef9,
             k_1bc83c160d,
             k_1bca2870fa,
@@ -18679,6 +18794,7 @@ impl<T: Real> Prepared<T> {
             k_1f941fe7ed,
             k_1f9b7cb5cf,
             k_1fb126ac33,
+            k_1fb350fdaf,
             k_1fd32e2dde,
             k_1fdb753509,
             k_1fdc5f4951,
@@ -18892,6 +19008,10 @@ impl<T: Real> Prepared<T> {
             k_271701366f,
             k_2718030b07,
             k_2745bb2e2b,
+            k_2762597758,
+            k_27625b7758,
+            k_27625c7758,
+            k_27625e7758,
             k_2766ef319f,
             k_27676afdf8,
             k_2772e71809,
@@ -19164,6 +19284,7 @@ impl<T: Real> Prepared<T> {
             k_3197d75956,
             k_3197d85956,
             k_31a12b8250,
+            k_31a926fdb9,
             k_31be98558e,
             k_31c91a390f,
             k_31d6f66291,
@@ -19815,6 +19936,7 @@ impl<T: Real> Prepared<T> {
             k_4af258ea0c,
             k_4afb2e0bc7,
             k_4b019794ee,
+            k_4b0299fdc8,
             k_4b074f8fea,
             k_4b1370c1d2,
             k_4b1377c1d2,
@@ -21357,6 +21479,10 @@ impl<T: Real> Prepared<T> {
             k_86e383a865,
             k_86e384a865,
             k_86e385a865,
+            k_86e8b019f4,
+            k_86e8b119f4,
+            k_86e8b219f4,
+            k_86e8b319f4,
             k_86e94d627f,
             k_86eeb402f3,
             k_86eeb502f3,
@@ -23113,6 +23239,10 @@ impl<T: Real> Prepared<T> {
             k_cb40289f33,
             k_cb40d305a8,
             k_cb486d6210,
+            k_cb5092eb9d,
+            k_cb5093eb9d,
+            k_cb5094eb9d,
+            k_cb5099eb9d,
             k_cb5e0206f7,
             k_cb5e0306f7,
             k_cb5edce353,
@@ -24484,7 +24614,7 @@ impl<T: Real> Prepared<T> {
 ///- `33`: f[5] (equation of xi5)
 ///- `34`: f[6] (equation of xi6)
 ///
-///Total ops: 1530 per call (767 hoisted to `Prepared::new`; 18307 in the expression trees before elimination).
+///Total ops: 1530 per call (769 hoisted to `Prepared::new`; 18307 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -26317,7 +26447,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 804 per call (700 hoisted to `Prepared::new`; 8483 in the expression trees before elimination).
+///Total ops: 804 per call (701 hoisted to `Prepared::new`; 8483 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -27085,7 +27215,7 @@ pub fn forces<T: Real>(
 ///- `26`: K[5][6] = d2V/dxi5dxi6
 ///- `27`: K[6][6] = d2V/dxi6dxi6
 ///
-///Total ops: 554 per call (433 hoisted to `Prepared::new`; 7352 in the expression trees before elimination).
+///Total ops: 554 per call (436 hoisted to `Prepared::new`; 7352 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -27607,7 +27737,7 @@ pub fn stiffness<T: Real>(
 ///- `26`: C[5][6]
 ///- `27`: C[6][6]
 ///
-///Total ops: 10 per call (194 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
+///Total ops: 10 per call (193 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -27813,18 +27943,19 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_shear_force_at_pivot
-///- `7`: ramp_shear_force_below_support
-///- `8`: ramp_shear_force_above_support
-///- `9`: ramp_shear_jump_at_support
+///- `6`: ramp_bending_strain_at_support
+///- `7`: ramp_shear_force_at_pivot
+///- `8`: ramp_shear_force_below_support
+///- `9`: ramp_shear_force_above_support
+///- `10`: ramp_shear_jump_at_support
 ///
-///Total ops: 52 per call (74 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
+///Total ops: 59 per call (94 hoisted to `Prepared::new`; 351 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 10] {
+) -> [T; 11] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -27865,6 +27996,11 @@ pub fn observed<T: Real>(
     let t_691ce00b0a = pre.k_97446a025b * xi4;
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_813b756dc6 = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_fc7620161a;
+    let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
+    let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
+    let t_f2f6b73984 = t_4f103bf62d + t_8218b47f8d + t_ad2562bbc1 + t_f5b0500412;
     let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
     let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
     let t_1236433268 = t_007aeb9e2c + t_5e23a527e0;
@@ -27883,6 +28019,7 @@ pub fn observed<T: Real>(
         t_9e2e0daf2f,
         t_8ec9b030c9,
         t_813b756dc6,
+        t_f2f6b73984,
         t_1236433268,
         t_de3ecac66e,
         t_28c8f013f9,
@@ -27898,19 +28035,20 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_shear_force_at_pivot
-///- `7`: d/dt ramp_shear_force_below_support
-///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt ramp_shear_jump_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
+///- `7`: d/dt ramp_shear_force_at_pivot
+///- `8`: d/dt ramp_shear_force_below_support
+///- `9`: d/dt ramp_shear_force_above_support
+///- `10`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 52 per call (74 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
+///Total ops: 59 per call (94 hoisted to `Prepared::new`; 351 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 10] {
+) -> [T; 11] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -27951,6 +28089,11 @@ pub fn observed_rates<T: Real>(
     let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
     let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
     let t_1ca06d5bfb = t_2546f6346f + t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
+    let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
+    let t_510df7ea99 = dxi6 * pre.k_cb5094eb9d;
+    let t_65b642259e = t_038d05b40a + t_16cdfb9878 + t_275ba1edba + t_510df7ea99;
     let t_03497074ea = dxi5 * pre.k_cf6b891729;
     let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
     let t_4410c764f2 = t_03497074ea + t_39a161ed78;
@@ -27969,6 +28112,7 @@ pub fn observed_rates<T: Real>(
         t_c9d89885a1,
         t_ca0427195b,
         t_1ca06d5bfb,
+        t_65b642259e,
         t_4410c764f2,
         t_983de48f0b,
         t_b2133b6141,
@@ -29073,7 +29217,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `96`: dr[6]/ddxi5
 ///- `97`: dr[6]/ddxi6
 ///
-///Total ops: 4654 per call (750 hoisted to `Prepared::new`; 41263 in the expression trees before elimination).
+///Total ops: 4654 per call (752 hoisted to `Prepared::new`; 41263 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -32735,7 +32879,7 @@ pub fn jacobians<T: Real>(
 ///- `26`: dr[6]/dcontact_a
 ///- `27`: dr[6]/dcontact_d
 ///
-///Total ops: 309 per call (231 hoisted to `Prepared::new`; 566 in the expression trees before elimination).
+///Total ops: 309 per call (233 hoisted to `Prepared::new`; 566 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -33254,7 +33398,7 @@ pub fn input_jacobian<T: Real>(
 ///- `208`: dr[6]/dramp_damping
 ///- `209`: dr[6]/driding_mass
 ///
-///Total ops: 7207 per call (2280 hoisted to `Prepared::new`; 52739 in the expression trees before elimination).
+///Total ops: 7207 per call (2281 hoisted to `Prepared::new`; 52739 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -40547,70 +40691,84 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `81`: d(ramp_bending_stress_at_support)/ddxi4
 ///- `82`: d(ramp_bending_stress_at_support)/ddxi5
 ///- `83`: d(ramp_bending_stress_at_support)/ddxi6
-///- `84`: d(ramp_shear_force_at_pivot)/dxi0
-///- `85`: d(ramp_shear_force_at_pivot)/dxi1
-///- `86`: d(ramp_shear_force_at_pivot)/dxi2
-///- `87`: d(ramp_shear_force_at_pivot)/dxi3
-///- `88`: d(ramp_shear_force_at_pivot)/dxi4
-///- `89`: d(ramp_shear_force_at_pivot)/dxi5
-///- `90`: d(ramp_shear_force_at_pivot)/dxi6
-///- `91`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `92`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `93`: d(ramp_shear_force_at_pivot)/ddxi2
-///- `94`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `95`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `96`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `97`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `98`: d(ramp_shear_force_below_support)/dxi0
-///- `99`: d(ramp_shear_force_below_support)/dxi1
-///- `100`: d(ramp_shear_force_below_support)/dxi2
-///- `101`: d(ramp_shear_force_below_support)/dxi3
-///- `102`: d(ramp_shear_force_below_support)/dxi4
-///- `103`: d(ramp_shear_force_below_support)/dxi5
-///- `104`: d(ramp_shear_force_below_support)/dxi6
-///- `105`: d(ramp_shear_force_below_support)/ddxi0
-///- `106`: d(ramp_shear_force_below_support)/ddxi1
-///- `107`: d(ramp_shear_force_below_support)/ddxi2
-///- `108`: d(ramp_shear_force_below_support)/ddxi3
-///- `109`: d(ramp_shear_force_below_support)/ddxi4
-///- `110`: d(ramp_shear_force_below_support)/ddxi5
-///- `111`: d(ramp_shear_force_below_support)/ddxi6
-///- `112`: d(ramp_shear_force_above_support)/dxi0
-///- `113`: d(ramp_shear_force_above_support)/dxi1
-///- `114`: d(ramp_shear_force_above_support)/dxi2
-///- `115`: d(ramp_shear_force_above_support)/dxi3
-///- `116`: d(ramp_shear_force_above_support)/dxi4
-///- `117`: d(ramp_shear_force_above_support)/dxi5
-///- `118`: d(ramp_shear_force_above_support)/dxi6
-///- `119`: d(ramp_shear_force_above_support)/ddxi0
-///- `120`: d(ramp_shear_force_above_support)/ddxi1
-///- `121`: d(ramp_shear_force_above_support)/ddxi2
-///- `122`: d(ramp_shear_force_above_support)/ddxi3
-///- `123`: d(ramp_shear_force_above_support)/ddxi4
-///- `124`: d(ramp_shear_force_above_support)/ddxi5
-///- `125`: d(ramp_shear_force_above_support)/ddxi6
-///- `126`: d(ramp_shear_jump_at_support)/dxi0
-///- `127`: d(ramp_shear_jump_at_support)/dxi1
-///- `128`: d(ramp_shear_jump_at_support)/dxi2
-///- `129`: d(ramp_shear_jump_at_support)/dxi3
-///- `130`: d(ramp_shear_jump_at_support)/dxi4
-///- `131`: d(ramp_shear_jump_at_support)/dxi5
-///- `132`: d(ramp_shear_jump_at_support)/dxi6
-///- `133`: d(ramp_shear_jump_at_support)/ddxi0
-///- `134`: d(ramp_shear_jump_at_support)/ddxi1
-///- `135`: d(ramp_shear_jump_at_support)/ddxi2
-///- `136`: d(ramp_shear_jump_at_support)/ddxi3
-///- `137`: d(ramp_shear_jump_at_support)/ddxi4
-///- `138`: d(ramp_shear_jump_at_support)/ddxi5
-///- `139`: d(ramp_shear_jump_at_support)/ddxi6
+///- `84`: d(ramp_bending_strain_at_support)/dxi0
+///- `85`: d(ramp_bending_strain_at_support)/dxi1
+///- `86`: d(ramp_bending_strain_at_support)/dxi2
+///- `87`: d(ramp_bending_strain_at_support)/dxi3
+///- `88`: d(ramp_bending_strain_at_support)/dxi4
+///- `89`: d(ramp_bending_strain_at_support)/dxi5
+///- `90`: d(ramp_bending_strain_at_support)/dxi6
+///- `91`: d(ramp_bending_strain_at_support)/ddxi0
+///- `92`: d(ramp_bending_strain_at_support)/ddxi1
+///- `93`: d(ramp_bending_strain_at_support)/ddxi2
+///- `94`: d(ramp_bending_strain_at_support)/ddxi3
+///- `95`: d(ramp_bending_strain_at_support)/ddxi4
+///- `96`: d(ramp_bending_strain_at_support)/ddxi5
+///- `97`: d(ramp_bending_strain_at_support)/ddxi6
+///- `98`: d(ramp_shear_force_at_pivot)/dxi0
+///- `99`: d(ramp_shear_force_at_pivot)/dxi1
+///- `100`: d(ramp_shear_force_at_pivot)/dxi2
+///- `101`: d(ramp_shear_force_at_pivot)/dxi3
+///- `102`: d(ramp_shear_force_at_pivot)/dxi4
+///- `103`: d(ramp_shear_force_at_pivot)/dxi5
+///- `104`: d(ramp_shear_force_at_pivot)/dxi6
+///- `105`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `106`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `107`: d(ramp_shear_force_at_pivot)/ddxi2
+///- `108`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `109`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `110`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `111`: d(ramp_shear_force_at_pivot)/ddxi6
+///- `112`: d(ramp_shear_force_below_support)/dxi0
+///- `113`: d(ramp_shear_force_below_support)/dxi1
+///- `114`: d(ramp_shear_force_below_support)/dxi2
+///- `115`: d(ramp_shear_force_below_support)/dxi3
+///- `116`: d(ramp_shear_force_below_support)/dxi4
+///- `117`: d(ramp_shear_force_below_support)/dxi5
+///- `118`: d(ramp_shear_force_below_support)/dxi6
+///- `119`: d(ramp_shear_force_below_support)/ddxi0
+///- `120`: d(ramp_shear_force_below_support)/ddxi1
+///- `121`: d(ramp_shear_force_below_support)/ddxi2
+///- `122`: d(ramp_shear_force_below_support)/ddxi3
+///- `123`: d(ramp_shear_force_below_support)/ddxi4
+///- `124`: d(ramp_shear_force_below_support)/ddxi5
+///- `125`: d(ramp_shear_force_below_support)/ddxi6
+///- `126`: d(ramp_shear_force_above_support)/dxi0
+///- `127`: d(ramp_shear_force_above_support)/dxi1
+///- `128`: d(ramp_shear_force_above_support)/dxi2
+///- `129`: d(ramp_shear_force_above_support)/dxi3
+///- `130`: d(ramp_shear_force_above_support)/dxi4
+///- `131`: d(ramp_shear_force_above_support)/dxi5
+///- `132`: d(ramp_shear_force_above_support)/dxi6
+///- `133`: d(ramp_shear_force_above_support)/ddxi0
+///- `134`: d(ramp_shear_force_above_support)/ddxi1
+///- `135`: d(ramp_shear_force_above_support)/ddxi2
+///- `136`: d(ramp_shear_force_above_support)/ddxi3
+///- `137`: d(ramp_shear_force_above_support)/ddxi4
+///- `138`: d(ramp_shear_force_above_support)/ddxi5
+///- `139`: d(ramp_shear_force_above_support)/ddxi6
+///- `140`: d(ramp_shear_jump_at_support)/dxi0
+///- `141`: d(ramp_shear_jump_at_support)/dxi1
+///- `142`: d(ramp_shear_jump_at_support)/dxi2
+///- `143`: d(ramp_shear_jump_at_support)/dxi3
+///- `144`: d(ramp_shear_jump_at_support)/dxi4
+///- `145`: d(ramp_shear_jump_at_support)/dxi5
+///- `146`: d(ramp_shear_jump_at_support)/dxi6
+///- `147`: d(ramp_shear_jump_at_support)/ddxi0
+///- `148`: d(ramp_shear_jump_at_support)/ddxi1
+///- `149`: d(ramp_shear_jump_at_support)/ddxi2
+///- `150`: d(ramp_shear_jump_at_support)/ddxi3
+///- `151`: d(ramp_shear_jump_at_support)/ddxi4
+///- `152`: d(ramp_shear_jump_at_support)/ddxi5
+///- `153`: d(ramp_shear_jump_at_support)/ddxi6
 ///
-///Total ops: 8 per call (84 hoisted to `Prepared::new`; 230 in the expression trees before elimination).
+///Total ops: 8 per call (102 hoisted to `Prepared::new`; 280 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 140] {
+) -> [T; 154] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -40699,6 +40857,20 @@ pub fn observed_jacobian<T: Real>(
         pre.k_f2b1eb3ec4,
         pre.k_fa15243ec8,
         pre.k_04c2d13ece,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
+        pre.k_1fb350fdaf,
+        pre.k_185017fdab,
+        pre.k_31a926fdb9,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -40947,134 +41119,164 @@ pub fn observed_jacobian<T: Real>(
 ///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
 ///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
 ///- `179`: d(ramp_bending_stress_at_support)/driding_mass
-///- `180`: d(ramp_shear_force_at_pivot)/dgravity
-///- `181`: d(ramp_shear_force_at_pivot)/dchassis_mass
-///- `182`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
-///- `183`: d(ramp_shear_force_at_pivot)/dturret_mass
-///- `184`: d(ramp_shear_force_at_pivot)/dcarriage_mass
-///- `185`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
-///- `186`: d(ramp_shear_force_at_pivot)/drocket_mass
-///- `187`: d(ramp_shear_force_at_pivot)/dground_stiffness
-///- `188`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
-///- `189`: d(ramp_shear_force_at_pivot)/dgirder_arm
-///- `190`: d(ramp_shear_force_at_pivot)/dramp_modulus
-///- `191`: d(ramp_shear_force_at_pivot)/dramp_area_moment
-///- `192`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
-///- `193`: d(ramp_shear_force_at_pivot)/dfriction
-///- `194`: d(ramp_shear_force_at_pivot)/delevation_deg
-///- `195`: d(ramp_shear_force_at_pivot)/dpivot_x
-///- `196`: d(ramp_shear_force_at_pivot)/dpivot_z
-///- `197`: d(ramp_shear_force_at_pivot)/dturret_x
-///- `198`: d(ramp_shear_force_at_pivot)/dturret_z
-///- `199`: d(ramp_shear_force_at_pivot)/dcarriage_z
-///- `200`: d(ramp_shear_force_at_pivot)/dsupport_a
-///- `201`: d(ramp_shear_force_at_pivot)/dsupport_d
-///- `202`: d(ramp_shear_force_at_pivot)/dcm_height
-///- `203`: d(ramp_shear_force_at_pivot)/dramp_support
-///- `204`: d(ramp_shear_force_at_pivot)/dramp_length
-///- `205`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
-///- `206`: d(ramp_shear_force_at_pivot)/dground_damping
-///- `207`: d(ramp_shear_force_at_pivot)/dgirder_damping
-///- `208`: d(ramp_shear_force_at_pivot)/dramp_damping
-///- `209`: d(ramp_shear_force_at_pivot)/driding_mass
-///- `210`: d(ramp_shear_force_below_support)/dgravity
-///- `211`: d(ramp_shear_force_below_support)/dchassis_mass
-///- `212`: d(ramp_shear_force_below_support)/dstabilizer_mass
-///- `213`: d(ramp_shear_force_below_support)/dturret_mass
-///- `214`: d(ramp_shear_force_below_support)/dcarriage_mass
-///- `215`: d(ramp_shear_force_below_support)/dramp_mass_per_length
-///- `216`: d(ramp_shear_force_below_support)/drocket_mass
-///- `217`: d(ramp_shear_force_below_support)/dground_stiffness
-///- `218`: d(ramp_shear_force_below_support)/dgirder_stiffness
-///- `219`: d(ramp_shear_force_below_support)/dgirder_arm
-///- `220`: d(ramp_shear_force_below_support)/dramp_modulus
-///- `221`: d(ramp_shear_force_below_support)/dramp_area_moment
-///- `222`: d(ramp_shear_force_below_support)/dramp_section_modulus
-///- `223`: d(ramp_shear_force_below_support)/dfriction
-///- `224`: d(ramp_shear_force_below_support)/delevation_deg
-///- `225`: d(ramp_shear_force_below_support)/dpivot_x
-///- `226`: d(ramp_shear_force_below_support)/dpivot_z
-///- `227`: d(ramp_shear_force_below_support)/dturret_x
-///- `228`: d(ramp_shear_force_below_support)/dturret_z
-///- `229`: d(ramp_shear_force_below_support)/dcarriage_z
-///- `230`: d(ramp_shear_force_below_support)/dsupport_a
-///- `231`: d(ramp_shear_force_below_support)/dsupport_d
-///- `232`: d(ramp_shear_force_below_support)/dcm_height
-///- `233`: d(ramp_shear_force_below_support)/dramp_support
-///- `234`: d(ramp_shear_force_below_support)/dramp_length
-///- `235`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
-///- `236`: d(ramp_shear_force_below_support)/dground_damping
-///- `237`: d(ramp_shear_force_below_support)/dgirder_damping
-///- `238`: d(ramp_shear_force_below_support)/dramp_damping
-///- `239`: d(ramp_shear_force_below_support)/driding_mass
-///- `240`: d(ramp_shear_force_above_support)/dgravity
-///- `241`: d(ramp_shear_force_above_support)/dchassis_mass
-///- `242`: d(ramp_shear_force_above_support)/dstabilizer_mass
-///- `243`: d(ramp_shear_force_above_support)/dturret_mass
-///- `244`: d(ramp_shear_force_above_support)/dcarriage_mass
-///- `245`: d(ramp_shear_force_above_support)/dramp_mass_per_length
-///- `246`: d(ramp_shear_force_above_support)/drocket_mass
-///- `247`: d(ramp_shear_force_above_support)/dground_stiffness
-///- `248`: d(ramp_shear_force_above_support)/dgirder_stiffness
-///- `249`: d(ramp_shear_force_above_support)/dgirder_arm
-///- `250`: d(ramp_shear_force_above_support)/dramp_modulus
-///- `251`: d(ramp_shear_force_above_support)/dramp_area_moment
-///- `252`: d(ramp_shear_force_above_support)/dramp_section_modulus
-///- `253`: d(ramp_shear_force_above_support)/dfriction
-///- `254`: d(ramp_shear_force_above_support)/delevation_deg
-///- `255`: d(ramp_shear_force_above_support)/dpivot_x
-///- `256`: d(ramp_shear_force_above_support)/dpivot_z
-///- `257`: d(ramp_shear_force_above_support)/dturret_x
-///- `258`: d(ramp_shear_force_above_support)/dturret_z
-///- `259`: d(ramp_shear_force_above_support)/dcarriage_z
-///- `260`: d(ramp_shear_force_above_support)/dsupport_a
-///- `261`: d(ramp_shear_force_above_support)/dsupport_d
-///- `262`: d(ramp_shear_force_above_support)/dcm_height
-///- `263`: d(ramp_shear_force_above_support)/dramp_support
-///- `264`: d(ramp_shear_force_above_support)/dramp_length
-///- `265`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
-///- `266`: d(ramp_shear_force_above_support)/dground_damping
-///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
-///- `268`: d(ramp_shear_force_above_support)/dramp_damping
-///- `269`: d(ramp_shear_force_above_support)/driding_mass
-///- `270`: d(ramp_shear_jump_at_support)/dgravity
-///- `271`: d(ramp_shear_jump_at_support)/dchassis_mass
-///- `272`: d(ramp_shear_jump_at_support)/dstabilizer_mass
-///- `273`: d(ramp_shear_jump_at_support)/dturret_mass
-///- `274`: d(ramp_shear_jump_at_support)/dcarriage_mass
-///- `275`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
-///- `276`: d(ramp_shear_jump_at_support)/drocket_mass
-///- `277`: d(ramp_shear_jump_at_support)/dground_stiffness
-///- `278`: d(ramp_shear_jump_at_support)/dgirder_stiffness
-///- `279`: d(ramp_shear_jump_at_support)/dgirder_arm
-///- `280`: d(ramp_shear_jump_at_support)/dramp_modulus
-///- `281`: d(ramp_shear_jump_at_support)/dramp_area_moment
-///- `282`: d(ramp_shear_jump_at_support)/dramp_section_modulus
-///- `283`: d(ramp_shear_jump_at_support)/dfriction
-///- `284`: d(ramp_shear_jump_at_support)/delevation_deg
-///- `285`: d(ramp_shear_jump_at_support)/dpivot_x
-///- `286`: d(ramp_shear_jump_at_support)/dpivot_z
-///- `287`: d(ramp_shear_jump_at_support)/dturret_x
-///- `288`: d(ramp_shear_jump_at_support)/dturret_z
-///- `289`: d(ramp_shear_jump_at_support)/dcarriage_z
-///- `290`: d(ramp_shear_jump_at_support)/dsupport_a
-///- `291`: d(ramp_shear_jump_at_support)/dsupport_d
-///- `292`: d(ramp_shear_jump_at_support)/dcm_height
-///- `293`: d(ramp_shear_jump_at_support)/dramp_support
-///- `294`: d(ramp_shear_jump_at_support)/dramp_length
-///- `295`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
-///- `296`: d(ramp_shear_jump_at_support)/dground_damping
-///- `297`: d(ramp_shear_jump_at_support)/dgirder_damping
-///- `298`: d(ramp_shear_jump_at_support)/dramp_damping
-///- `299`: d(ramp_shear_jump_at_support)/driding_mass
+///- `180`: d(ramp_bending_strain_at_support)/dgravity
+///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `193`: d(ramp_bending_strain_at_support)/dfriction
+///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `197`: d(ramp_bending_strain_at_support)/dturret_x
+///- `198`: d(ramp_bending_strain_at_support)/dturret_z
+///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `202`: d(ramp_bending_strain_at_support)/dcm_height
+///- `203`: d(ramp_bending_strain_at_support)/dramp_support
+///- `204`: d(ramp_bending_strain_at_support)/dramp_length
+///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `206`: d(ramp_bending_strain_at_support)/dground_damping
+///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `209`: d(ramp_bending_strain_at_support)/driding_mass
+///- `210`: d(ramp_shear_force_at_pivot)/dgravity
+///- `211`: d(ramp_shear_force_at_pivot)/dchassis_mass
+///- `212`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
+///- `213`: d(ramp_shear_force_at_pivot)/dturret_mass
+///- `214`: d(ramp_shear_force_at_pivot)/dcarriage_mass
+///- `215`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
+///- `216`: d(ramp_shear_force_at_pivot)/drocket_mass
+///- `217`: d(ramp_shear_force_at_pivot)/dground_stiffness
+///- `218`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
+///- `219`: d(ramp_shear_force_at_pivot)/dgirder_arm
+///- `220`: d(ramp_shear_force_at_pivot)/dramp_modulus
+///- `221`: d(ramp_shear_force_at_pivot)/dramp_area_moment
+///- `222`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
+///- `223`: d(ramp_shear_force_at_pivot)/dfriction
+///- `224`: d(ramp_shear_force_at_pivot)/delevation_deg
+///- `225`: d(ramp_shear_force_at_pivot)/dpivot_x
+///- `226`: d(ramp_shear_force_at_pivot)/dpivot_z
+///- `227`: d(ramp_shear_force_at_pivot)/dturret_x
+///- `228`: d(ramp_shear_force_at_pivot)/dturret_z
+///- `229`: d(ramp_shear_force_at_pivot)/dcarriage_z
+///- `230`: d(ramp_shear_force_at_pivot)/dsupport_a
+///- `231`: d(ramp_shear_force_at_pivot)/dsupport_d
+///- `232`: d(ramp_shear_force_at_pivot)/dcm_height
+///- `233`: d(ramp_shear_force_at_pivot)/dramp_support
+///- `234`: d(ramp_shear_force_at_pivot)/dramp_length
+///- `235`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
+///- `236`: d(ramp_shear_force_at_pivot)/dground_damping
+///- `237`: d(ramp_shear_force_at_pivot)/dgirder_damping
+///- `238`: d(ramp_shear_force_at_pivot)/dramp_damping
+///- `239`: d(ramp_shear_force_at_pivot)/driding_mass
+///- `240`: d(ramp_shear_force_below_support)/dgravity
+///- `241`: d(ramp_shear_force_below_support)/dchassis_mass
+///- `242`: d(ramp_shear_force_below_support)/dstabilizer_mass
+///- `243`: d(ramp_shear_force_below_support)/dturret_mass
+///- `244`: d(ramp_shear_force_below_support)/dcarriage_mass
+///- `245`: d(ramp_shear_force_below_support)/dramp_mass_per_length
+///- `246`: d(ramp_shear_force_below_support)/drocket_mass
+///- `247`: d(ramp_shear_force_below_support)/dground_stiffness
+///- `248`: d(ramp_shear_force_below_support)/dgirder_stiffness
+///- `249`: d(ramp_shear_force_below_support)/dgirder_arm
+///- `250`: d(ramp_shear_force_below_support)/dramp_modulus
+///- `251`: d(ramp_shear_force_below_support)/dramp_area_moment
+///- `252`: d(ramp_shear_force_below_support)/dramp_section_modulus
+///- `253`: d(ramp_shear_force_below_support)/dfriction
+///- `254`: d(ramp_shear_force_below_support)/delevation_deg
+///- `255`: d(ramp_shear_force_below_support)/dpivot_x
+///- `256`: d(ramp_shear_force_below_support)/dpivot_z
+///- `257`: d(ramp_shear_force_below_support)/dturret_x
+///- `258`: d(ramp_shear_force_below_support)/dturret_z
+///- `259`: d(ramp_shear_force_below_support)/dcarriage_z
+///- `260`: d(ramp_shear_force_below_support)/dsupport_a
+///- `261`: d(ramp_shear_force_below_support)/dsupport_d
+///- `262`: d(ramp_shear_force_below_support)/dcm_height
+///- `263`: d(ramp_shear_force_below_support)/dramp_support
+///- `264`: d(ramp_shear_force_below_support)/dramp_length
+///- `265`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
+///- `266`: d(ramp_shear_force_below_support)/dground_damping
+///- `267`: d(ramp_shear_force_below_support)/dgirder_damping
+///- `268`: d(ramp_shear_force_below_support)/dramp_damping
+///- `269`: d(ramp_shear_force_below_support)/driding_mass
+///- `270`: d(ramp_shear_force_above_support)/dgravity
+///- `271`: d(ramp_shear_force_above_support)/dchassis_mass
+///- `272`: d(ramp_shear_force_above_support)/dstabilizer_mass
+///- `273`: d(ramp_shear_force_above_support)/dturret_mass
+///- `274`: d(ramp_shear_force_above_support)/dcarriage_mass
+///- `275`: d(ramp_shear_force_above_support)/dramp_mass_per_length
+///- `276`: d(ramp_shear_force_above_support)/drocket_mass
+///- `277`: d(ramp_shear_force_above_support)/dground_stiffness
+///- `278`: d(ramp_shear_force_above_support)/dgirder_stiffness
+///- `279`: d(ramp_shear_force_above_support)/dgirder_arm
+///- `280`: d(ramp_shear_force_above_support)/dramp_modulus
+///- `281`: d(ramp_shear_force_above_support)/dramp_area_moment
+///- `282`: d(ramp_shear_force_above_support)/dramp_section_modulus
+///- `283`: d(ramp_shear_force_above_support)/dfriction
+///- `284`: d(ramp_shear_force_above_support)/delevation_deg
+///- `285`: d(ramp_shear_force_above_support)/dpivot_x
+///- `286`: d(ramp_shear_force_above_support)/dpivot_z
+///- `287`: d(ramp_shear_force_above_support)/dturret_x
+///- `288`: d(ramp_shear_force_above_support)/dturret_z
+///- `289`: d(ramp_shear_force_above_support)/dcarriage_z
+///- `290`: d(ramp_shear_force_above_support)/dsupport_a
+///- `291`: d(ramp_shear_force_above_support)/dsupport_d
+///- `292`: d(ramp_shear_force_above_support)/dcm_height
+///- `293`: d(ramp_shear_force_above_support)/dramp_support
+///- `294`: d(ramp_shear_force_above_support)/dramp_length
+///- `295`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
+///- `296`: d(ramp_shear_force_above_support)/dground_damping
+///- `297`: d(ramp_shear_force_above_support)/dgirder_damping
+///- `298`: d(ramp_shear_force_above_support)/dramp_damping
+///- `299`: d(ramp_shear_force_above_support)/driding_mass
+///- `300`: d(ramp_shear_jump_at_support)/dgravity
+///- `301`: d(ramp_shear_jump_at_support)/dchassis_mass
+///- `302`: d(ramp_shear_jump_at_support)/dstabilizer_mass
+///- `303`: d(ramp_shear_jump_at_support)/dturret_mass
+///- `304`: d(ramp_shear_jump_at_support)/dcarriage_mass
+///- `305`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
+///- `306`: d(ramp_shear_jump_at_support)/drocket_mass
+///- `307`: d(ramp_shear_jump_at_support)/dground_stiffness
+///- `308`: d(ramp_shear_jump_at_support)/dgirder_stiffness
+///- `309`: d(ramp_shear_jump_at_support)/dgirder_arm
+///- `310`: d(ramp_shear_jump_at_support)/dramp_modulus
+///- `311`: d(ramp_shear_jump_at_support)/dramp_area_moment
+///- `312`: d(ramp_shear_jump_at_support)/dramp_section_modulus
+///- `313`: d(ramp_shear_jump_at_support)/dfriction
+///- `314`: d(ramp_shear_jump_at_support)/delevation_deg
+///- `315`: d(ramp_shear_jump_at_support)/dpivot_x
+///- `316`: d(ramp_shear_jump_at_support)/dpivot_z
+///- `317`: d(ramp_shear_jump_at_support)/dturret_x
+///- `318`: d(ramp_shear_jump_at_support)/dturret_z
+///- `319`: d(ramp_shear_jump_at_support)/dcarriage_z
+///- `320`: d(ramp_shear_jump_at_support)/dsupport_a
+///- `321`: d(ramp_shear_jump_at_support)/dsupport_d
+///- `322`: d(ramp_shear_jump_at_support)/dcm_height
+///- `323`: d(ramp_shear_jump_at_support)/dramp_support
+///- `324`: d(ramp_shear_jump_at_support)/dramp_length
+///- `325`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
+///- `326`: d(ramp_shear_jump_at_support)/dground_damping
+///- `327`: d(ramp_shear_jump_at_support)/dgirder_damping
+///- `328`: d(ramp_shear_jump_at_support)/dramp_damping
+///- `329`: d(ramp_shear_jump_at_support)/driding_mass
 ///
-///Total ops: 161 per call (203 hoisted to `Prepared::new`; 1057 in the expression trees before elimination).
+///Total ops: 189 per call (243 hoisted to `Prepared::new`; 1299 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 300] {
+) -> [T; 330] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -41176,6 +41378,26 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_c7f3de6280 = pre.k_ecc58b72f7 * xi6;
     let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
     let t_ed409487fd = t_9d85a71636 + t_bf67750b54 + t_c7f3de6280 + t_da1ad010fd;
+    let t_285320868d = pre.k_27625b7758 * xi4;
+    let t_8fa34f450e = pre.k_2762597758 * xi6;
+    let t_acebe5b68f = pre.k_27625c7758 * xi5;
+    let t_c1c552a05c = pre.k_27625e7758 * xi3;
+    let t_ae2893491f = t_285320868d + t_8fa34f450e + t_acebe5b68f + t_c1c552a05c;
+    let t_9348e15572 = pre.k_165844469f * xi5;
+    let t_c1b9d81c47 = pre.k_165845469f * xi4;
+    let t_e0e46d4c48 = pre.k_165843469f * xi6;
+    let t_e74432db93 = pre.k_165846469f * xi3;
+    let t_b43cfc6125 = t_9348e15572 + t_c1b9d81c47 + t_e0e46d4c48 + t_e74432db93;
+    let t_88cf5d51e2 = pre.k_112e46bfe7 * xi5;
+    let t_d07db1df50 = pre.k_112e47bfe7 * xi4;
+    let t_e700cbe244 = pre.k_112e49bfe7 * xi6;
+    let t_ff8047073a = pre.k_112e4cbfe7 * xi3;
+    let t_6a6479444e = t_88cf5d51e2 + t_d07db1df50 + t_e700cbe244 + t_ff8047073a;
+    let t_1b88f9741b = pre.k_1ba16de51e * xi3;
+    let t_30ad87d9bf = pre.k_1ba168e51e * xi6;
+    let t_99fcd704fe = pre.k_1ba16be51e * xi5;
+    let t_dda88ccad3 = pre.k_1ba16ae51e * xi4;
+    let t_65599b2c6c = t_1b88f9741b + t_30ad87d9bf + t_99fcd704fe + t_dda88ccad3;
     let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
     let t_9579b670f2 = pre.k_1d3f1c4f73 * xi6;
     let t_7c6655f080 = t_707d9a66af + t_9579b670f2;
@@ -41391,6 +41613,36 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_044c58234d,
         t_ed409487fd,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ae2893491f,
+        t_b43cfc6125,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_6a6479444e,
+        t_65599b2c6c,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

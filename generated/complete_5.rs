@@ -775,6 +775,11 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
         OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
+        OutputInfo {
             key: "ramp_shear_force_at_pivot",
             description: "-E I eta'''(0), the ramp's shear force at the pivot P",
             unit: "N",
@@ -964,7 +969,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_5.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 9286 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 9321 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1786,6 +1791,11 @@ pub struct Prepared<T> {
     pub k_1125f1fde6: T,
     pub k_1128b0b296: T,
     pub k_112e0c6949: T,
+    pub k_112e46bfe7: T,
+    pub k_112e47bfe7: T,
+    pub k_112e48bfe7: T,
+    pub k_112e49bfe7: T,
+    pub k_112e4cbfe7: T,
     pub k_112e75759c: T,
     pub k_112efe3986: T,
     pub k_1133063885: T,
@@ -1973,6 +1983,11 @@ pub struct Prepared<T> {
     pub k_164495d5be: T,
     pub k_1651644750: T,
     pub k_1653553140: T,
+    pub k_165842469f: T,
+    pub k_165843469f: T,
+    pub k_165844469f: T,
+    pub k_165845469f: T,
+    pub k_165846469f: T,
     pub k_165cc86c5d: T,
     pub k_166ccb116c: T,
     pub k_167be61a85: T,
@@ -2018,6 +2033,7 @@ pub struct Prepared<T> {
     pub k_1823ac25dc: T,
     pub k_183cda642b: T,
     pub k_1848e5990d: T,
+    pub k_185017fdab: T,
     pub k_185d70daa1: T,
     pub k_187608de3d: T,
     pub k_1881be8d09: T,
@@ -2147,6 +2163,11 @@ pub struct Prepared<T> {
     pub k_1b972cd27b: T,
     pub k_1b98c8316e: T,
     pub k_1b9f444978: T,
+    pub k_1ba168e51e: T,
+    pub k_1ba169e51e: T,
+    pub k_1ba16ae51e: T,
+    pub k_1ba16be51e: T,
+    pub k_1ba16de51e: T,
     pub k_1ba676cef9: T,
     pub k_1bc83c160d: T,
     pub k_1bca2870fa: T,
@@ -2280,6 +2301,7 @@ pub struct Prepared<T> {
     pub k_1f96d94cbd: T,
     pub k_1f9b7cb5cf: T,
     pub k_1fb126ac33: T,
+    pub k_1fb350fdaf: T,
     pub k_1fb9d33703: T,
     pub k_1fc8ba1e84: T,
     pub k_1fd32e2dde: T,
@@ -2575,6 +2597,11 @@ pub struct Prepared<T> {
     pub k_2718030b07: T,
     pub k_2745bb2e2b: T,
     pub k_27618501a6: T,
+    pub k_2762597758: T,
+    pub k_27625a7758: T,
+    pub k_27625b7758: T,
+    pub k_27625c7758: T,
+    pub k_27625e7758: T,
     pub k_2766ef319f: T,
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
@@ -2679,6 +2706,7 @@ pub struct Prepared<T> {
     pub k_2a54901bc7: T,
     pub k_2a58355157: T,
     pub k_2a593de77b: T,
+    pub k_2a617dfdb6: T,
     pub k_2a6586bcb4: T,
     pub k_2a6a576d20: T,
     pub k_2a714dde08: T,
@@ -2949,6 +2977,7 @@ pub struct Prepared<T> {
     pub k_3197d85956: T,
     pub k_3197d95956: T,
     pub k_31a12b8250: T,
+    pub k_31a926fdb9: T,
     pub k_31b50ad37d: T,
     pub k_31be98558e: T,
     pub k_31c8a54b6f: T,
@@ -3850,6 +3879,7 @@ pub struct Prepared<T> {
     pub k_4af7cb1c0a: T,
     pub k_4afb2e0bc7: T,
     pub k_4b019794ee: T,
+    pub k_4b0299fdc8: T,
     pub k_4b074f8fea: T,
     pub k_4b1370c1d2: T,
     pub k_4b1377c1d2: T,
@@ -5975,6 +6005,11 @@ pub struct Prepared<T> {
     pub k_86e383a865: T,
     pub k_86e384a865: T,
     pub k_86e385a865: T,
+    pub k_86e8af19f4: T,
+    pub k_86e8b019f4: T,
+    pub k_86e8b119f4: T,
+    pub k_86e8b219f4: T,
+    pub k_86e8b319f4: T,
     pub k_86e94d627f: T,
     pub k_86eeb402f3: T,
     pub k_86eeb502f3: T,
@@ -8440,6 +8475,11 @@ pub struct Prepared<T> {
     pub k_cb48018715: T,
     pub k_cb486d6210: T,
     pub k_cb48deeb66: T,
+    pub k_cb5092eb9d: T,
+    pub k_cb5093eb9d: T,
+    pub k_cb5094eb9d: T,
+    pub k_cb5095eb9d: T,
+    pub k_cb5099eb9d: T,
     pub k_cb5dfb3c12: T,
     pub k_cb5e0206f7: T,
     pub k_cb5e0306f7: T,
@@ -10321,7 +10361,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 9316)
+        write!(f, "Prepared {{ {} values }}", 9351)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -11074,20 +11114,21 @@ impl<T: Real> Prepared<T> {
         let k_04bd117e47 = h_f333e14148;
         let k_04bedb568e = rocket_mass;
         let h_445ac66ced = ramp_section_modulus.recip();
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
-        let h_b1e5d4b2bf = h_869ba62d08 * h_f27d631fbf;
         let h_4292cb7b27 = h_445ac66ced * h_d16e7331ff;
         let h_b91f581ac8 = h_4292cb7b27 * h_c0a22ca4b2;
         let h_01b589d827 = T::c(-12.0) * h_b91f581ac8;
-        let h_3c826d6640 = h_445ac66ced * h_c0a22ca4b2;
+        let h_db8671b91c = T::c(12.0) * ramp_support;
+        let h_4010bd9353 = h_c0a22ca4b2 * h_db8671b91c;
         let h_919cbba54a = h_a862679693.recip();
-        let h_48045c1351 = h_919cbba54a * ramp_support;
-        let h_ea057a2ab6 = T::c(12.0) * h_3c826d6640 * h_48045c1351;
-        let h_8ca436bb2a = h_01b589d827 + h_ea057a2ab6;
-        let h_fb7d9f9793 = h_8ca436bb2a * ramp_support;
-        let h_0966a92d8b = h_b1e5d4b2bf + h_fb7d9f9793;
-        let k_04c2d13ece = h_0966a92d8b;
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
+        let h_0357a6b062 = h_4010bd9353 * h_5262e8f8fe;
+        let h_7a9c3185ad = h_01b589d827 + h_0357a6b062;
+        let h_4bf8907180 = h_7a9c3185ad * ramp_support;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
+        let h_b1e5d4b2bf = h_869ba62d08 * h_f27d631fbf;
+        let h_c27c11aecd = h_4bf8907180 + h_b1e5d4b2bf;
+        let k_04c2d13ece = h_c27c11aecd;
         let k_04cafabe9b = h_c57e2a933e;
         let k_04cb4e0514 = rocket_mass;
         let h_e26dcacbd0 = h_c0a22ca4b2 * h_d16e7331ff;
@@ -11400,8 +11441,10 @@ impl<T: Real> Prepared<T> {
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
         let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
-        let h_36b1baa26d = T::c(-2.0) * h_3133b7405f * h_3ef48005f1;
-        let k_07bb5ce23e = h_36b1baa26d;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
+        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
+        let k_07bb5ce23e = h_8cf8accf79;
         let k_07c1678d02 = h_0e81779363;
         let k_07c2a39407 = h_1fe9c8964e;
         let k_07c5a709e0 = h_32bbf3d76a;
@@ -11657,7 +11700,6 @@ impl<T: Real> Prepared<T> {
         let h_f3a0f8f043 = T::c(30.0) * h_50af629c46;
         let k_098888a1bb = h_f3a0f8f043;
         let h_7f3adc5b60 = T::c(7.0) * ramp_length;
-        let h_db8671b91c = T::c(12.0) * ramp_support;
         let h_f2dc4933c8 = h_7f3adc5b60 + h_db8671b91c;
         let h_97d31ea50d = h_919cbba54a * h_f2dc4933c8;
         let h_4a542596e9 = T::c(3.0) * h_97d31ea50d;
@@ -11930,20 +11972,21 @@ impl<T: Real> Prepared<T> {
         let k_0be29efb72 = h_0e81779363;
         let k_0be5982127 = h_1da98d1ef8;
         let k_0c04be8406 = rocket_mass;
+        let h_909550fadb = h_445ac66ced * h_50af629c46;
+        let h_8af66cead1 = T::c(48.0) * h_909550fadb;
+        let h_52a4b47228 = h_2b062210a1 * h_8af66cead1;
+        let h_23929f8f5e = T::c(-72.0) * h_c0a22ca4b2;
+        let h_e2f25c8752 = h_23929f8f5e * h_5262e8f8fe;
+        let h_0d810f4ce5 = h_52a4b47228 + h_e2f25c8752;
+        let h_60ed3c0734 = h_0d810f4ce5 * ramp_support;
+        let h_ff008dce53 = T::c(28.0) * h_b91f581ac8;
+        let h_5e98f6f85f = h_60ed3c0734 + h_ff008dce53;
+        let h_93ab12c567 = h_5e98f6f85f * ramp_support;
         let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
         let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
         let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
-        let h_c550b291d2 = h_50af629c46 * ramp_support;
-        let h_4628064893 = T::c(48.0) * h_3c826d6640 * h_c550b291d2;
-        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
-        let h_e272249dbd = T::c(-72.0) * h_5262e8f8fe * h_c0a22ca4b2;
-        let h_82a9272903 = h_4628064893 + h_e272249dbd;
-        let h_22c245b2cd = h_82a9272903 * ramp_support;
-        let h_ff008dce53 = T::c(28.0) * h_b91f581ac8;
-        let h_c1232eb1dd = h_22c245b2cd + h_ff008dce53;
-        let h_cf7c300414 = h_c1232eb1dd * ramp_support;
-        let h_db279b7ee7 = h_c279506a9a + h_cf7c300414;
-        let k_0c0afa3ed2 = h_db279b7ee7;
+        let h_c438e0406e = h_93ab12c567 + h_c279506a9a;
+        let k_0c0afa3ed2 = h_c438e0406e;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
         let h_98704c943d = h_5508b30e94 * ramp_length;
         let h_000ae8d525 = h_49de9da116 + h_98704c943d;
@@ -12091,17 +12134,16 @@ impl<T: Real> Prepared<T> {
         let k_0cbb7f83a2 = h_6881798312;
         let k_0cbd440269 = h_36b281030b;
         let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_e5a48edc27 = h_6a512a8187 * h_869ba62d08;
-        let h_3d7fb6f9bc = h_656c08bec9 * h_e5a48edc27;
-        let k_0cc1480529 = h_3d7fb6f9bc;
-        let h_528985e245 = h_445ac66ced * h_446a32e2b9;
+        let h_c56a406090 = h_656c08bec9 * h_6a512a8187 * h_869ba62d08;
+        let k_0cc1480529 = h_c56a406090;
         let h_f5b612bf1d = ramp_modulus * ramp_support;
         let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
         let h_21ec125b0d = ramp_length * ramp_modulus;
         let h_eaff84a4b3 = -(h_21ec125b0d);
         let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
-        let h_405bf73107 = h_528985e245 * h_b0834ad65e;
-        let k_0cc14a0529 = h_405bf73107;
+        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
+        let h_c6ad1ff377 = h_b0834ad65e * h_b629ce3e57;
+        let k_0cc14a0529 = h_c6ad1ff377;
         let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
         let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
@@ -12282,10 +12324,11 @@ impl<T: Real> Prepared<T> {
         let k_0f088dee7d = h_42160b0de1;
         let h_290d713905 = h_be7cfea75a * h_ff89a99955;
         let k_0f0891ee7d = h_290d713905;
-        let h_e1bc07d6ec = h_62db1d2df1 * h_c6f6414145;
-        let k_0f0892ee7d = h_e1bc07d6ec;
-        let h_41f604d4db = h_528985e245 * h_f95a41e4f7;
-        let k_0f0893ee7d = h_41f604d4db;
+        let h_8f7bfbd3f7 = h_919cbba54a * h_c6f6414145;
+        let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
+        let k_0f0892ee7d = h_d7ed7efd4d;
+        let h_7894a566b0 = h_b629ce3e57 * h_f95a41e4f7;
+        let k_0f0893ee7d = h_7894a566b0;
         let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
         let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
         let k_0f0894ee7d = h_dbe7390e2b;
@@ -12437,6 +12480,36 @@ impl<T: Real> Prepared<T> {
         let h_15d1e0a303 = gravity * h_3a10d2f785;
         let k_1128b0b296 = h_15d1e0a303;
         let k_112e0c6949 = h_1fe9c8964e;
+        let h_6c8c1adc3f = h_d16e7331ff * ramp_area_moment;
+        let h_646b27687c = h_445ac66ced * h_6c8c1adc3f;
+        let h_0bed0ae180 = T::c(4.0) * h_646b27687c;
+        let k_112e46bfe7 = h_0bed0ae180;
+        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
+        let h_c43092dcf8 = h_445ac66ced * h_d4f37f5c2b;
+        let k_112e47bfe7 = h_c43092dcf8;
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let h_28a9914fa1 = T::c(7.0) * h_9fd0b682e0;
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_8cdc0bdc7e = T::c(-36.0) * h_8cf0c3a677;
+        let h_64d6e0f0ff = h_28a9914fa1 + h_8cdc0bdc7e;
+        let h_588333c371 = h_64d6e0f0ff * ramp_length;
+        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
+        let h_97bfdb277f = T::c(36.0) * h_005b7a217a;
+        let h_2698c1ec8f = h_588333c371 + h_97bfdb277f;
+        let h_a5c88f2bf5 = T::c(4.0) * h_909550fadb;
+        let h_7c11626923 = h_2698c1ec8f * h_a5c88f2bf5;
+        let k_112e48bfe7 = h_7c11626923;
+        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
+        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
+        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
+        let h_fab9647997 = T::c(12.0) * h_5262e8f8fe;
+        let h_ea48c739e4 = h_6e2b3754d3 * h_fab9647997;
+        let k_112e49bfe7 = h_ea48c739e4;
+        let h_cd766ac6e0 = h_869ba62d08 * h_c8f2554d78;
+        let h_b6145d5acb = h_10abb4c9a9 * h_cd766ac6e0;
+        let k_112e4cbfe7 = h_b6145d5acb;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
         let h_d15b438ea2 = h_2335a33710 + h_5f63e1a108;
@@ -12614,15 +12687,17 @@ impl<T: Real> Prepared<T> {
         let k_1359f2b5fb = h_36b281030b;
         let k_136b398ee7 = h_0e81779363;
         let k_137044acdc = h_1fe9c8964e;
-        let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_aa0d6d2df7 = h_4474594de3 * h_c0a22ca4b2;
-        let h_82d18d5d0a = h_23c00a2b54 * h_aa0d6d2df7;
-        let k_137c933399 = h_82d18d5d0a;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
+        let h_8150e1b2f8 = h_09e041aa96 * h_aaa856d68a;
+        let k_137c933399 = h_8150e1b2f8;
         let h_23f4664f87 = T::c(2.0) * h_d3b07c2212;
         let h_61ec08b820 = h_23f4664f87 * h_d15b438ea2;
         let k_137c943399 = h_61ec08b820;
-        let h_6831bbb6fd = h_aa0d6d2df7 * h_c1578ba6c4;
-        let k_137c953399 = h_6831bbb6fd;
+        let h_4474594de3 = T::c(2.0) * ramp_damping;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
+        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
+        let k_137c953399 = h_6f434fb280;
         let k_137c963399 = h_61ec08b820;
         let k_137d2ce7bf = h_c57e2a933e;
         let h_df947343f0 = T::c(0.016666666666666666) * h_89e613965b;
@@ -12853,6 +12928,40 @@ impl<T: Real> Prepared<T> {
         let k_164495d5be = h_94c1bbe782;
         let k_1651644750 = h_a7932e5189;
         let k_1653553140 = h_1da98d1ef8;
+        let h_db541d4d66 = h_43138696bd * ramp_area_moment;
+        let h_3cb62994ad = T::c(24.0) * h_db541d4d66;
+        let h_efaeaf19a6 = T::c(14.0) * h_8cf0c3a677;
+        let h_af7f807e10 = h_bd0a1eb6f6 + h_efaeaf19a6;
+        let h_1a0ae780a9 = h_af7f807e10 * ramp_length;
+        let h_864bf5186a = T::c(-36.0) * h_005b7a217a;
+        let h_c27a2e244b = h_1a0ae780a9 + h_864bf5186a;
+        let h_83c090f2ec = h_c27a2e244b * ramp_length;
+        let h_8a72ea4426 = h_3cb62994ad + h_83c090f2ec;
+        let h_931dbbc63d = T::c(-2.0) * h_50af629c46;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_deb2d06887 = h_931dbbc63d * h_e3d49f066c;
+        let h_ad9ccf1fdf = h_8a72ea4426 * h_deb2d06887;
+        let k_165842469f = h_ad9ccf1fdf;
+        let h_1b73b72719 = T::c(-2.0) * h_e3d49f066c;
+        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
+        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
+        let h_58456251a7 = h_88e5f6f016 * ramp_length;
+        let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
+        let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
+        let h_c94d234342 = h_42527e2bb6 * h_919cbba54a;
+        let h_81309d816a = h_1b73b72719 * h_c94d234342;
+        let k_165843469f = h_81309d816a;
+        let h_a54a00a041 = h_c5fef3dd1e * h_e3d49f066c;
+        let h_5777df4e9b = h_6e2b3754d3 * h_a54a00a041;
+        let k_165844469f = h_5777df4e9b;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let h_5db2d9cde3 = h_e3d49f066c * h_f91dbb0a8f;
+        let k_165845469f = h_5db2d9cde3;
+        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
+        let h_d226621152 = h_e3d49f066c * h_f07bf053a0;
+        let k_165846469f = h_d226621152;
         let k_165cc86c5d = rocket_mass;
         let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
         let h_c046d31b0c = h_2eebbc5e86 * h_55e9c689fb;
@@ -12908,6 +13017,12 @@ impl<T: Real> Prepared<T> {
         let k_1823ac25dc = h_1fe9c8964e;
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_21e4471d26;
+        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
+        let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
+        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
+        let h_c4572a06e6 = h_16ba14c4a8 * h_8cf0c3a677;
+        let h_b2cc7d1918 = h_8d30b63473 + h_c4572a06e6;
+        let k_185017fdab = h_b2cc7d1918;
         let k_185d70daa1 = h_0e81779363;
         let k_187608de3d = h_5249c27cc6;
         let k_1881be8d09 = rocket_mass;
@@ -12923,7 +13038,6 @@ impl<T: Real> Prepared<T> {
         let h_850284faa8 = h_2b28983e23 + h_e505daacf5;
         let h_cb76fc7037 = h_398b39123c * h_850284faa8;
         let k_189f159754 = h_cb76fc7037;
-        let h_931dbbc63d = T::c(-2.0) * h_50af629c46;
         let h_ff302b530c = h_b965e6855f + ramp_length;
         let h_8c75d3ebba = h_931dbbc63d * h_ff302b530c;
         let k_18a6f438e1 = h_8c75d3ebba;
@@ -12966,20 +13080,11 @@ impl<T: Real> Prepared<T> {
         let k_196f17a0a8 = h_01c87a494a;
         let k_1974981a66 = h_63cf1e18a9;
         let h_b9cda87c02 = T::c(-4.0) * h_10abb4c9a9;
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
         let k_1975ece2f7 = h_e82a107114;
-        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
-        let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
         let k_1975ede2f7 = h_d4f37f5c2b;
-        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
-        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
-        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
-        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
         let h_e903e5b1b0 = h_6e2b3754d3 * h_dd4e3fdbc6;
         let k_1975eee2f7 = h_e903e5b1b0;
-        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
         let h_ac0fe4e25b = h_725fd782fd * h_ff46dbf589;
         let k_1975efe2f7 = h_ac0fe4e25b;
         let k_1975f0e2f7 = h_e903e5b1b0;
@@ -13157,6 +13262,40 @@ impl<T: Real> Prepared<T> {
         let h_56ae37a485 = h_0c49dc7a39 * h_9b2d60f1ed;
         let k_1b98c8316e = h_56ae37a485;
         let k_1b9f444978 = rocket_mass;
+        let h_75dd16ba71 = T::c(12.0) * h_005b7a217a;
+        let h_f854578b11 = T::c(-9.0) * h_8cf0c3a677;
+        let h_687beb11dc = h_9fd0b682e0 + h_f854578b11;
+        let h_a3bf6f72dc = h_687beb11dc * ramp_length;
+        let h_955f4dbb65 = h_75dd16ba71 + h_a3bf6f72dc;
+        let h_6d89ccf5e8 = h_445ac66ced * h_955f4dbb65 * h_e004a6fd8f;
+        let k_1ba168e51e = h_6d89ccf5e8;
+        let h_4c4670b439 = T::c(-72.0) * h_005b7a217a;
+        let h_88912b6afd = T::c(21.0) * h_8cf0c3a677;
+        let h_d75509de91 = h_88912b6afd + h_bd0a1eb6f6;
+        let h_ab9d04b65b = h_d75509de91 * ramp_length;
+        let h_48ce0d7d99 = h_4c4670b439 + h_ab9d04b65b;
+        let h_669079c2e3 = h_48ce0d7d99 * ramp_length;
+        let h_754e4b127b = T::c(60.0) * h_db541d4d66;
+        let h_1b8bad14c7 = h_669079c2e3 + h_754e4b127b;
+        let h_ea13862702 = T::c(-4.0) * h_445ac66ced;
+        let h_58ce700589 = h_79f1264f85 * h_ea13862702;
+        let h_74a2afcd6f = h_1b8bad14c7 * h_58ce700589;
+        let k_1ba169e51e = h_74a2afcd6f;
+        let h_33a45289d6 = -(h_8cf0c3a677);
+        let h_7aef363808 = T::c(2.0) * h_9fd0b682e0;
+        let h_230c2b896a = h_33a45289d6 + h_7aef363808;
+        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
+        let h_ffb9a7bd3c = h_230c2b896a * h_869ba62d08 * h_eda61e6660;
+        let k_1ba16ae51e = h_ffb9a7bd3c;
+        let h_5e053a3a4b = T::c(-4.0) * h_5262e8f8fe;
+        let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
+        let h_e02dfe667f = h_0b3c1339fb + h_bd0a1eb6f6;
+        let h_a4c55e22e2 = h_5e053a3a4b * h_e02dfe667f;
+        let k_1ba16be51e = h_a4c55e22e2;
+        let h_581a6b8ec6 = h_10abb4c9a9 * h_445ac66ced;
+        let h_9e5ceb6732 = h_581a6b8ec6 * h_e6378fb974;
+        let h_ba6ceb3271 = h_230c2b896a * h_9e5ceb6732;
+        let k_1ba16de51e = h_ba6ceb3271;
         let k_1ba676cef9 = rocket_mass;
         let k_1bc83c160d = h_1fe9c8964e;
         let k_1bca2870fa = rocket_mass;
@@ -13232,7 +13371,6 @@ impl<T: Real> Prepared<T> {
         let h_78504a3d84 = h_01c3acdb85 + h_5a35bd2089;
         let h_f8c59e6940 = h_16bf5b07a1 * h_78504a3d84;
         let k_1c9ec91ce8 = h_f8c59e6940;
-        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
         let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
         let h_f92a875391 = T::c(2.0) * h_2b1907e7ee;
@@ -13240,9 +13378,8 @@ impl<T: Real> Prepared<T> {
         let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
         let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
         let k_1c9ecb1ce8 = h_5b064a9454;
-        let h_96be3940cb = h_10abb4c9a9 * h_f255ca5ab8;
-        let h_b0986e2fe9 = h_96be3940cb * h_e6378fb974;
-        let k_1c9ecd1ce8 = h_b0986e2fe9;
+        let h_69143a0c77 = h_f255ca5ab8 * h_faeb232622;
+        let k_1c9ecd1ce8 = h_69143a0c77;
         let k_1c9f112294 = h_2d778736f7;
         let k_1cdc2fd501 = h_1fe9c8964e;
         let k_1cdfb4b79b = h_c57e2a933e;
@@ -13255,15 +13392,13 @@ impl<T: Real> Prepared<T> {
         let k_1d398e6488 = h_0e81779363;
         let k_1d399aedce = h_0e81779363;
         let k_1d3f146ff2 = h_0e81779363;
-        let h_cb7bd1e5d8 = T::c(-6.0) * ramp_area_moment;
-        let h_5368f03341 = h_cb7bd1e5d8 * h_d16e7331ff;
-        let k_1d3f1b4f73 = h_5368f03341;
+        let h_14da2e4fc5 = T::c(-6.0) * h_6c8c1adc3f;
+        let k_1d3f1b4f73 = h_14da2e4fc5;
         let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
         let h_59bb783cbe = h_ca58ee0edd + h_d859ce080d;
         let h_e9152c69b9 = T::c(6.0) * h_919cbba54a;
         let h_c24b17ca75 = h_59bb783cbe * h_e9152c69b9;
         let k_1d3f1c4f73 = h_c24b17ca75;
-        let h_28a9914fa1 = T::c(7.0) * h_9fd0b682e0;
         let h_d1e9608950 = T::c(12.0) * h_8cf0c3a677;
         let h_04090f8673 = h_28a9914fa1 + h_d1e9608950;
         let h_ca90ec5e20 = T::c(-6.0) * h_919cbba54a;
@@ -13341,7 +13476,6 @@ impl<T: Real> Prepared<T> {
         let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
         let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
         let k_1e5dfd9f40 = h_7e1b44034d;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
         let k_1e5dff9f40 = h_ba7a1a7754;
         let k_1e638b23f2 = h_0e81779363;
@@ -13390,6 +13524,8 @@ impl<T: Real> Prepared<T> {
         let h_724bbe17be = T::c(0.009523809523809525) * ramp_mass_per_length;
         let k_1f9b7cb5cf = h_724bbe17be;
         let k_1fb126ac33 = h_1fe9c8964e;
+        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
+        let k_1fb350fdaf = h_79ad2fc9a5;
         let k_1fb9d33703 = h_1fe9c8964e;
         let k_1fc8ba1e84 = h_c57e2a933e;
         let k_1fd32e2dde = h_db941e9a01;
@@ -13764,9 +13900,8 @@ impl<T: Real> Prepared<T> {
         let k_252e759a79 = h_1fe9c8964e;
         let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
         let k_253df32616 = h_c33ebdcc09;
-        let h_9944bb6449 = T::c(-2.0) * h_c1578ba6c4;
-        let h_ad604757ef = h_9944bb6449 * h_c0a22ca4b2;
-        let k_2542b6a979 = h_ad604757ef;
+        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
+        let k_2542b6a979 = h_f73e90d628;
         let k_254589b06a = h_5249c27cc6;
         let h_9832962443 = T::c(-0.000925925925925926) * h_8c67612977;
         let k_255e6ec4da = h_9832962443;
@@ -13877,8 +14012,9 @@ impl<T: Real> Prepared<T> {
         let k_267d0b54a5 = h_1fe9c8964e;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
         let k_267de82732 = h_c7bede5489;
-        let h_80c7d533d9 = h_16bb0c2146 * h_be24ddf8f3 * h_e6378fb974;
-        let k_267de92732 = h_80c7d533d9;
+        let h_55d73d4e9a = h_16bb0c2146 * h_be24ddf8f3;
+        let h_5a663cc974 = h_55d73d4e9a * h_e6378fb974;
+        let k_267de92732 = h_5a663cc974;
         let k_267fcc1a53 = h_0e81779363;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_268b7fcdb9 = h_abb1cc3518;
@@ -13903,6 +14039,23 @@ impl<T: Real> Prepared<T> {
         let h_8726f8b042 = h_446a32e2b9 * h_941d70f0f6;
         let k_2745bb2e2b = h_8726f8b042;
         let k_27618501a6 = h_8ddbdcc1b5;
+        let h_bdf5e76db5 = h_a46c279bd9 + h_b67bef4d7e;
+        let h_a905dcedfb = h_62db1d2df1 * h_bdf5e76db5;
+        let k_2762597758 = h_a905dcedfb;
+        let h_43c5e7b179 = h_a1b561a869 + h_b769649f0a;
+        let h_635ba76f5a = h_43c5e7b179 * ramp_length;
+        let h_0bfec01717 = h_635ba76f5a + h_b1c7356f88;
+        let h_cfff9228ff = h_0bfec01717 * ramp_length;
+        let h_944ba053bc = h_43d4c6f957 + h_cfff9228ff;
+        let h_2db4c4ea4b = h_944ba053bc * h_be7cfea75a;
+        let k_27625a7758 = h_2db4c4ea4b;
+        let h_75e4217e04 = h_47e3063220 * h_50ff316469;
+        let k_27625b7758 = h_75e4217e04;
+        let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
+        let h_03e9ee16ee = h_2fd154b1d3 * h_869ba62d08;
+        let k_27625c7758 = h_03e9ee16ee;
+        let h_5c31ba1e61 = h_50ff316469 * h_869ba62d08;
+        let k_27625e7758 = h_5c31ba1e61;
         let k_2766ef319f = h_f723d41944;
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
@@ -14023,13 +14176,7 @@ impl<T: Real> Prepared<T> {
         let h_285a833047 = h_933486acb9 * h_baf1809a5e;
         let k_289fe7f252 = h_285a833047;
         let k_28c10a8280 = h_1fe9c8964e;
-        let k_28c1a947aa = h_5368f03341;
-        let h_8cdc0bdc7e = T::c(-36.0) * h_8cf0c3a677;
-        let h_64d6e0f0ff = h_28a9914fa1 + h_8cdc0bdc7e;
-        let h_588333c371 = h_64d6e0f0ff * ramp_length;
-        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
-        let h_97bfdb277f = T::c(36.0) * h_005b7a217a;
-        let h_2698c1ec8f = h_588333c371 + h_97bfdb277f;
+        let k_28c1a947aa = h_14da2e4fc5;
         let h_ce820db507 = h_2698c1ec8f * h_e3a831c400;
         let k_28c1ab47aa = h_ce820db507;
         let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
@@ -14106,6 +14253,15 @@ impl<T: Real> Prepared<T> {
         let k_2a54901bc7 = pivot_z;
         let k_2a58355157 = h_e13bded230;
         let k_2a593de77b = h_0e81779363;
+        let h_14921cd0ea = T::c(28.0) * h_646b27687c;
+        let h_31139d9c4d = h_8af66cead1 * h_8cf0c3a677;
+        let h_98d80d0e3f = T::c(-72.0) * h_5262e8f8fe * ramp_area_moment;
+        let h_c84e6af097 = h_31139d9c4d + h_98d80d0e3f;
+        let h_fb2db42600 = h_c84e6af097 * ramp_support;
+        let h_cf6685a63c = h_14921cd0ea + h_fb2db42600;
+        let h_8f44442db8 = h_cf6685a63c * ramp_support;
+        let h_7e62c9750f = h_8d30b63473 + h_8f44442db8;
+        let k_2a617dfdb6 = h_7e62c9750f;
         let k_2a6586bcb4 = h_0e81779363;
         let h_345c148df7 = -(stabilizer_mass);
         let k_2a6a576d20 = h_345c148df7;
@@ -14153,7 +14309,7 @@ impl<T: Real> Prepared<T> {
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_2b7499a428 = h_2f100d3c52;
         let k_2b7eb515dc = rocket_mass;
-        let k_2b8af19c00 = h_36b1baa26d;
+        let k_2b8af19c00 = h_8cf8accf79;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2b912981f1 = h_6e328098a7;
@@ -14269,8 +14425,9 @@ impl<T: Real> Prepared<T> {
         let h_ed2d883284 = h_eb4847d457 + h_edcf68b115;
         let h_58d1e4d40f = h_e5eaa4473e * h_ed2d883284;
         let k_2d003fd47b = h_58d1e4d40f;
-        let h_f90d963617 = T::c(-4.0) * h_b993f2de82;
-        let k_2d0040d47b = h_f90d963617;
+        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
+        let h_0cedb48a9d = h_3f5f94e20c * h_f95a41e4f7;
+        let k_2d0040d47b = h_0cedb48a9d;
         let h_aec4c40d0a = h_a7e676ea88 * h_dfa1a5199b;
         let k_2d054bcde9 = h_aec4c40d0a;
         let k_2d19bcbe1b = h_0e81779363;
@@ -14526,6 +14683,13 @@ impl<T: Real> Prepared<T> {
         let h_1b5f49f2e6 = h_84c2bba14a * h_89868b077f;
         let k_3197d95956 = h_1b5f49f2e6;
         let k_31a12b8250 = h_e440db9e8a;
+        let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
+        let h_8fcc55373d = T::c(-12.0) * h_646b27687c;
+        let h_dc397bde88 = h_8cf0c3a677 * h_fab9647997;
+        let h_74bbf28ce0 = h_8fcc55373d + h_dc397bde88;
+        let h_41bc800bce = h_74bbf28ce0 * ramp_support;
+        let h_defa190582 = h_05fe1f9b6b + h_41bc800bce;
+        let k_31a926fdb9 = h_defa190582;
         let h_8da9fbb445 = T::c(-15.0) * h_98215528fe;
         let h_cb8e8959e2 = T::c(46.0) * h_af693278f2;
         let h_5dd7c14172 = h_8da9fbb445 + h_cb8e8959e2;
@@ -14730,7 +14894,6 @@ impl<T: Real> Prepared<T> {
         let k_34e0b04ffd = h_0e81779363;
         let k_34e7c329db = h_376838e911;
         let k_34ee386c19 = rocket_mass;
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
         let h_bcfd54e650 = h_3f5f94e20c * h_d15b438ea2;
         let k_34f87544f2 = h_bcfd54e650;
         let h_010f76b5cc = h_0f7766c036 * h_e5eaa4473e;
@@ -14743,19 +14906,16 @@ impl<T: Real> Prepared<T> {
         let k_352e9e83ae = h_b9e07c162d;
         let k_352f03c9be = h_0e81779363;
         let k_3530842366 = rocket_mass;
-        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
-        let h_e3d49f066c = h_3570d9021c.recip();
-        let h_965e264039 = h_6355f83c98 * h_e3d49f066c;
-        let h_73786a6ae2 = T::c(2.0) * h_965e264039;
-        let k_3533ca9351 = h_73786a6ae2;
-        let h_8ce775b34d = h_c5fef3dd1e * h_e3d49f066c * h_f95a41e4f7;
-        let k_3533cb9351 = h_8ce775b34d;
-        let h_fdb5a57026 = h_569431c7e7 * h_c6f6414145 * h_e3d49f066c;
-        let k_3533cc9351 = h_fdb5a57026;
-        let h_8a392feb7c = h_931dbbc63d * h_e3d49f066c * h_ff89a99955;
-        let k_3533cd9351 = h_8a392feb7c;
-        let h_cbd3d26e9e = T::c(-2.0) * h_965e264039;
-        let k_3533d19351 = h_cbd3d26e9e;
+        let h_f305ca63e9 = h_0755ca5e96 * h_e3d49f066c;
+        let k_3533ca9351 = h_f305ca63e9;
+        let h_abf178da4d = h_a54a00a041 * h_f95a41e4f7;
+        let k_3533cb9351 = h_abf178da4d;
+        let h_a69abfcbf5 = h_1b73b72719 * h_8f7bfbd3f7;
+        let k_3533cc9351 = h_a69abfcbf5;
+        let h_6a0a35fb57 = h_deb2d06887 * h_ff89a99955;
+        let k_3533cd9351 = h_6a0a35fb57;
+        let h_b0425bea3e = h_1b73b72719 * h_6355f83c98;
+        let k_3533d19351 = h_b0425bea3e;
         let h_e5a53cad5d = h_7a402b5b5c * h_da1cccaed5;
         let h_3f63160585 = T::c(-0.05) * h_e5a53cad5d;
         let k_353743ff93 = h_3f63160585;
@@ -14970,13 +15130,12 @@ impl<T: Real> Prepared<T> {
         let k_3842eb3abf = h_8a5d9741b8;
         let k_38448733c3 = h_0e81779363;
         let h_3754956b2a = h_aaa856d68a * h_c0a22ca4b2;
-        let h_3afb192d80 = h_48045c1351 * h_c0a22ca4b2;
-        let h_84fb8f0af5 = T::c(12.0) * h_3afb192d80;
+        let h_ed7de3c55a = h_2b062210a1 * h_469b1f611c;
         let h_f2591c6878 = T::c(-12.0) * h_e26dcacbd0;
-        let h_047048ca7d = h_84fb8f0af5 + h_f2591c6878;
-        let h_dd71e0be2c = h_047048ca7d * ramp_support;
-        let h_2a1f620a9b = h_3754956b2a + h_dd71e0be2c;
-        let k_3845161cbf = h_2a1f620a9b;
+        let h_84aa9bba48 = h_ed7de3c55a + h_f2591c6878;
+        let h_6b898ae0a6 = h_84aa9bba48 * ramp_support;
+        let h_c0978e6bbd = h_3754956b2a + h_6b898ae0a6;
+        let k_3845161cbf = h_c0978e6bbd;
         let k_3847a33c15 = h_f0ab53e620;
         let k_3862c15d5d = h_0e81779363;
         let k_386edc79ae = h_21e4471d26;
@@ -15086,8 +15245,6 @@ impl<T: Real> Prepared<T> {
         let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
         let h_45037d739d = h_6470360c92 * h_bc73c02096;
         let h_70f124f8e1 = h_45037d739d * h_50ff316469;
-        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
@@ -15327,6 +15484,7 @@ impl<T: Real> Prepared<T> {
         let k_3f7e01cf88 = h_c57e2a933e;
         let k_3f87c86afa = h_c57e2a933e;
         let k_3f8c9f5d39 = h_0e81779363;
+        let h_c550b291d2 = h_50af629c46 * ramp_support;
         let h_938824f3d8 = h_c0a22ca4b2 * h_c550b291d2;
         let h_48bf2bedd3 = T::c(48.0) * h_938824f3d8;
         let h_949cfcc355 = T::c(-72.0) * h_f2c03e2da9;
@@ -15423,7 +15581,7 @@ impl<T: Real> Prepared<T> {
         let k_4084e373c0 = h_1da98d1ef8;
         let k_409207c2d0 = h_81bd18424b;
         let k_409629a5e8 = h_35ac32db74;
-        let k_409dc7dd46 = h_5368f03341;
+        let k_409dc7dd46 = h_14da2e4fc5;
         let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
         let k_409dc8dd46 = h_fc2412e012;
         let k_409dc9dd46 = h_ce820db507;
@@ -15839,7 +15997,7 @@ impl<T: Real> Prepared<T> {
         let k_477bcbdb2e = h_eb53bbb13a;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_477ec8959b = h_d292020d06;
-        let k_477ec9959b = h_ad604757ef;
+        let k_477ec9959b = h_f73e90d628;
         let k_477eca959b = h_e9749bbabc;
         let h_c0a83aec78 = h_6a512a8187 * h_a6ac2f6747;
         let k_477ecb959b = h_c0a83aec78;
@@ -15994,6 +16152,8 @@ impl<T: Real> Prepared<T> {
         let k_4af7cb1c0a = h_5913c1599c;
         let k_4afb2e0bc7 = h_6e328098a7;
         let k_4b019794ee = h_fcc68df7f1;
+        let h_6cc2161e71 = h_6a512a8187 * h_cd766ac6e0;
+        let k_4b0299fdc8 = h_6cc2161e71;
         let k_4b074f8fea = rocket_mass;
         let h_7ab509d32b = h_ac02f939ff * h_adf94cd3c4;
         let h_c51a92e559 = h_3318d686ec + ramp_support;
@@ -16650,8 +16810,8 @@ impl<T: Real> Prepared<T> {
         let k_56690e974b = rocket_mass;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
-        let h_4f8333164d = h_941a97c971 * h_a272403f70;
-        let k_566b0e13a0 = h_4f8333164d;
+        let h_7260ba8a54 = h_153e4b73fb * h_e6378fb974;
+        let k_566b0e13a0 = h_7260ba8a54;
         let h_2a4d71cd36 = T::c(6.0) * h_2af7478010;
         let h_e95d01591f = -(h_4caf691911);
         let h_c602293869 = h_2e1d482cea + h_e95d01591f;
@@ -16725,28 +16885,13 @@ impl<T: Real> Prepared<T> {
         let k_5741292a5d = h_0e81779363;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
-        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
         let k_575ce5e652 = h_f07bf053a0;
         let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
         let k_575ce6e652 = h_80964c2109;
-        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
-        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
-        let h_58456251a7 = h_88e5f6f016 * ramp_length;
-        let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
-        let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
         let h_03ff450f43 = h_16bf5b07a1 * h_42527e2bb6;
         let k_575ce7e652 = h_03ff450f43;
-        let h_47f780a769 = h_43d4c6f957 * ramp_area_moment;
-        let h_efaeaf19a6 = T::c(14.0) * h_8cf0c3a677;
-        let h_af7f807e10 = h_bd0a1eb6f6 + h_efaeaf19a6;
-        let h_1a0ae780a9 = h_af7f807e10 * ramp_length;
-        let h_864bf5186a = T::c(-36.0) * h_005b7a217a;
-        let h_c27a2e244b = h_1a0ae780a9 + h_864bf5186a;
-        let h_83c090f2ec = h_c27a2e244b * ramp_length;
-        let h_21a4b7c538 = h_47f780a769 + h_83c090f2ec;
-        let h_9ee593f33e = h_21a4b7c538 * h_e62adfdcff;
-        let k_575ce8e652 = h_9ee593f33e;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let h_ff357421f9 = h_8a72ea4426 * h_e62adfdcff;
+        let k_575ce8e652 = h_ff357421f9;
         let k_575cece652 = h_f91dbb0a8f;
         let k_575f4d89b6 = h_9f6c29308b;
         let k_576708aa28 = h_e440db9e8a;
@@ -16793,7 +16938,7 @@ impl<T: Real> Prepared<T> {
         let k_57cbf2769e = h_0e81779363;
         let k_57da1fa57f = h_1fe9c8964e;
         let k_57dff443ee = h_0e81779363;
-        let k_57f2eddef9 = h_ad604757ef;
+        let k_57f2eddef9 = h_f73e90d628;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
         let h_50cc29dd68 = h_06c5e6df39 * h_f27d631fbf;
@@ -17134,9 +17279,8 @@ impl<T: Real> Prepared<T> {
         let k_5ef280ec5c = h_21e4471d26;
         let k_5ef3e0fad6 = h_9f46bcb083;
         let k_5efc40ee5c = h_c57e2a933e;
-        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
-        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
-        let k_5f2274b1b5 = h_7f0df53eb4;
+        let h_665a02d4b1 = h_9de90c5b16 * h_faf0ccf8c8;
+        let k_5f2274b1b5 = h_665a02d4b1;
         let k_5f35f5112c = h_e440db9e8a;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f382d36fa = h_072857ccf1;
@@ -17338,7 +17482,7 @@ impl<T: Real> Prepared<T> {
         let k_639f977c68 = h_949cfcc355;
         let k_63a0f8a0a5 = h_07f01c7cc8;
         let k_63a169ad25 = h_2d778736f7;
-        let k_63a6059774 = h_7f0df53eb4;
+        let k_63a6059774 = h_665a02d4b1;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_63b5ea84fd = h_0e81779363;
@@ -17438,7 +17582,7 @@ impl<T: Real> Prepared<T> {
         let h_f8f8e38154 = h_544aa7e4c7 * h_73d5722f6c;
         let k_658cff0f5d = h_f8f8e38154;
         let k_6599e757e6 = rocket_mass;
-        let k_659fd91b53 = h_b0986e2fe9;
+        let k_659fd91b53 = h_69143a0c77;
         let h_8981f29611 = h_c0a22ca4b2 * h_de297ed59d;
         let h_4c9b95d7cc = T::c(-72.0) * h_edcf68b115;
         let h_317835c2b6 = h_01c3acdb85 + h_3261eb91fd;
@@ -17506,8 +17650,8 @@ impl<T: Real> Prepared<T> {
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
         let k_672b28d3ba = h_8690316cae;
-        let h_2a28717d63 = h_3133b7405f * h_a272403f70;
-        let k_6733ea8ba6 = h_2a28717d63;
+        let h_346de8ae78 = h_faf0ccf8c8 * ramp_support;
+        let k_6733ea8ba6 = h_346de8ae78;
         let k_6736d69731 = h_0755ca5e96;
         let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
         let h_f5f936772f = h_2faa928368 * h_f52c39109a;
@@ -17564,8 +17708,8 @@ impl<T: Real> Prepared<T> {
         let h_1156b86966 = T::c(0.000462962962962963) * h_eac69a8054;
         let k_680af0407c = h_1156b86966;
         let h_fe2a300ce3 = h_6470360c92 * h_7b5d2a98f5 * h_d16e7331ff;
-        let h_eb6c1a7dc3 = h_82d18d5d0a + h_fe2a300ce3;
-        let k_681a0d1d38 = h_eb6c1a7dc3;
+        let h_94ab87bcd6 = h_8150e1b2f8 + h_fe2a300ce3;
+        let k_681a0d1d38 = h_94ab87bcd6;
         let k_681f43f6c8 = h_1fe9c8964e;
         let k_68377a8d78 = h_ab71968e98;
         let h_b68bbcb370 = h_84c2bba14a * h_d15b438ea2;
@@ -17594,20 +17738,20 @@ impl<T: Real> Prepared<T> {
         let k_68f4dc1c56 = h_a78c525189;
         let k_68f610d941 = h_e440db9e8a;
         let k_68f78b781e = h_ff9b2c15b7;
-        let h_9b2a5c8da5 = T::c(12.0) * h_5262e8f8fe * h_f95a41e4f7;
-        let k_68fa902416 = h_9b2a5c8da5;
+        let h_480754e6aa = h_f95a41e4f7 * h_fab9647997;
+        let k_68fa902416 = h_480754e6aa;
         let h_57486b6ad0 = T::c(-36.0) * ramp_support;
         let h_ec9a308ed0 = h_57486b6ad0 * h_c0a22ca4b2;
         let h_e5913f0366 = h_ec9a308ed0 + h_ef92869843;
         let h_38772295de = h_e5913f0366 * ramp_length;
         let h_440152ae9c = h_38772295de + h_f688397234;
-        let h_594ae3ae18 = h_440152ae9c * h_e5eaa4473e;
-        let h_c15250bd67 = h_445ac66ced * h_594ae3ae18;
-        let k_68fa912416 = h_c15250bd67;
+        let h_7fc4f998f2 = h_440152ae9c * h_a5c88f2bf5;
+        let k_68fa912416 = h_7fc4f998f2;
         let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
         let k_68fa922416 = h_46e0128d6d;
-        let h_52ea1221b5 = h_3c826d6640 * h_c1c5c3a5ac;
-        let k_68fa932416 = h_52ea1221b5;
+        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
+        let h_e59b06cad0 = h_445ac66ced * h_a56d6eca29;
+        let k_68fa932416 = h_e59b06cad0;
         let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
         let k_68fa952416 = h_f927caf680;
         let h_7018ed3a49 = h_7a858e10cd * h_ffec38ad6d;
@@ -17754,7 +17898,7 @@ impl<T: Real> Prepared<T> {
         let k_6b932884b6 = h_1fe9c8964e;
         let k_6b9d52b63f = h_35ac32db74;
         let k_6ba11d5a3c = h_1fe9c8964e;
-        let k_6ba29d0cb2 = h_eb6c1a7dc3;
+        let k_6ba29d0cb2 = h_94ab87bcd6;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6bbe226fba = rocket_mass;
@@ -17947,9 +18091,9 @@ impl<T: Real> Prepared<T> {
         let k_6fc711ef18 = h_e440db9e8a;
         let k_6fc81ca01d = h_4f6e71a2e4;
         let k_6fd08c6409 = h_61ec08b820;
-        let k_6fd08d6409 = h_82d18d5d0a;
+        let k_6fd08d6409 = h_8150e1b2f8;
         let k_6fd08e6409 = h_61ec08b820;
-        let k_6fd08f6409 = h_6831bbb6fd;
+        let k_6fd08f6409 = h_6f434fb280;
         let k_6fd39020b8 = h_1fe9c8964e;
         let k_6fdefe8b14 = h_0e81779363;
         let k_6fe0e2cbc9 = h_4280665215;
@@ -18003,7 +18147,6 @@ impl<T: Real> Prepared<T> {
         let k_70e613853d = h_e903e5b1b0;
         let h_0cffc69147 = h_6e2b3754d3 * h_b34b77f871;
         let k_70e616853d = h_0cffc69147;
-        let h_33a45289d6 = -(h_8cf0c3a677);
         let h_9c1028fd98 = h_33a45289d6 + h_9fd0b682e0;
         let h_0f6e6b18ce = h_9c1028fd98 * ramp_length;
         let h_b99b50a590 = h_005b7a217a + h_0f6e6b18ce;
@@ -18019,8 +18162,8 @@ impl<T: Real> Prepared<T> {
         let k_70e65eedaa = h_9ffe4d7c86;
         let k_70ecae222d = h_1fe9c8964e;
         let k_70efc864d6 = h_024bef8227;
-        let h_de06e4ef7b = h_8d11b9362b * h_9ffefc4aa0 * h_a272403f70;
-        let k_70f0f40fed = h_de06e4ef7b;
+        let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
+        let k_70f0f40fed = h_f20a55a57c;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
         let k_70f0f50fed = h_5f64975815;
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
@@ -18102,8 +18245,8 @@ impl<T: Real> Prepared<T> {
         let k_72bdbeecaf = h_5b5573dfce;
         let h_7926edacc5 = T::c(-0.016666666666666666) * h_510b13c89f;
         let k_72c4dc4cd4 = h_7926edacc5;
-        let h_4328bdd404 = h_9944bb6449 * h_f8cff2ec95;
-        let k_72d4a81f63 = h_4328bdd404;
+        let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
+        let k_72d4a81f63 = h_20e3966df1;
         let k_72d753bbff = h_8ddbdcc1b5;
         let k_72d8488cb3 = h_1fe9c8964e;
         let h_9c01034b72 = h_18bdeb0a42 * h_73d5722f6c;
@@ -18486,7 +18629,6 @@ impl<T: Real> Prepared<T> {
         let h_603c14f659 = h_39b9c42210 + h_dd7e511234;
         let h_2e8a5e4bb0 = h_603c14f659 * h_e9152c69b9;
         let k_7d36761c3b = h_2e8a5e4bb0;
-        let h_4010bd9353 = h_c0a22ca4b2 * h_db8671b91c;
         let h_9c5df68f66 = h_4010bd9353 + h_ef92869843;
         let h_5e59d5253d = h_9c5df68f66 * h_ca90ec5e20;
         let k_7d36771c3b = h_5e59d5253d;
@@ -18585,8 +18727,8 @@ impl<T: Real> Prepared<T> {
         let k_7f68935792 = h_e440db9e8a;
         let k_7f736f19c9 = h_7b40b2fdf4;
         let k_7f74203e67 = h_9dd44dde0b;
-        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
-        let k_7f74213e67 = h_de7834afa7;
+        let h_5a14a8f231 = h_3754956b2a * h_6a512a8187;
+        let k_7f74213e67 = h_5a14a8f231;
         let k_7f74223e67 = h_9dd44dde0b;
         let k_7f74233e67 = h_557d1a4f1d;
         let k_7f74cfba83 = h_c57e2a933e;
@@ -18862,13 +19004,20 @@ impl<T: Real> Prepared<T> {
         let k_86e383a865 = h_bd183d27ac;
         let k_86e384a865 = h_5738f990b6;
         let k_86e385a865 = h_3ebd0d1629;
+        let h_3d05241dc9 = h_8a72ea4426 * h_be7cfea75a;
+        let k_86e8af19f4 = h_3d05241dc9;
+        let h_4d6e97ef7f = h_869ba62d08 * h_c94d234342;
+        let k_86e8b019f4 = h_4d6e97ef7f;
+        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
+        let k_86e8b119f4 = h_ae40e9357a;
+        let k_86e8b219f4 = h_79ad2fc9a5;
+        let k_86e8b319f4 = h_6cc2161e71;
         let k_86e94d627f = h_e14b49c7c3;
         let h_c2d5be42cf = h_a1b561a869 + h_a272403f70;
         let h_914cc2a54d = h_c2d5be42cf * ramp_length;
         let h_e3550b476f = h_77c8e3be9f + h_914cc2a54d;
         let h_be2fe573ce = h_941a97c971 * h_e3550b476f;
         let k_86eeb402f3 = h_be2fe573ce;
-        let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
         let k_86eeb502f3 = h_2fd154b1d3;
         let k_86eeb602f3 = h_2fd154b1d3;
         let k_86eeb702f3 = h_2fd154b1d3;
@@ -18933,8 +19082,8 @@ impl<T: Real> Prepared<T> {
         let k_8839e7517f = rocket_mass;
         let k_8858efcabb = h_4f6e71a2e4;
         let k_885e5cecc6 = h_1fe9c8964e;
-        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
-        let k_886def8bc6 = h_980e4b6c77;
+        let h_c4d6cb3691 = h_638d85818b * ramp_area_moment;
+        let k_886def8bc6 = h_c4d6cb3691;
         let k_886df71680 = h_045ecb5c74;
         let k_88885da81a = h_a8863a77ea;
         let k_888860a81a = h_4558e3704c;
@@ -19001,7 +19150,7 @@ impl<T: Real> Prepared<T> {
         let k_89a01cdc63 = h_0e81779363;
         let k_89b36b8357 = h_1fe9c8964e;
         let k_89b627dc80 = h_db941e9a01;
-        let k_89bc7d9c96 = h_4328bdd404;
+        let k_89bc7d9c96 = h_20e3966df1;
         let h_a8561161a2 = -(h_919cbba54a);
         let h_ce967f200c = h_77c8e3be9f * h_a8561161a2;
         let k_89bd0d6a57 = h_ce967f200c;
@@ -19737,10 +19886,10 @@ impl<T: Real> Prepared<T> {
         let k_97264096bd = h_9fd4b2ca3a;
         let k_9740d2eb90 = h_2adb351faf;
         let k_974465025b = h_42160b0de1;
-        let k_974468025b = h_e1bc07d6ec;
+        let k_974468025b = h_d7ed7efd4d;
         let k_974469025b = h_290d713905;
         let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_41f604d4db;
+        let k_97446b025b = h_7894a566b0;
         let k_9744935789 = h_d64da6613e;
         let k_974bb3a085 = h_0e81779363;
         let k_9757e6d817 = h_14bd3e67c9;
@@ -19831,7 +19980,7 @@ impl<T: Real> Prepared<T> {
         let k_9a3ea08747 = h_1fe9c8964e;
         let k_9a3f3622f7 = h_5832317bce;
         let k_9a405c57bd = h_0e81779363;
-        let k_9a421d24bf = h_82d18d5d0a;
+        let k_9a421d24bf = h_8150e1b2f8;
         let k_9a4fa28079 = h_1da98d1ef8;
         let k_9a4fa864d1 = h_fc69cb6b99;
         let k_9a553310f4 = h_e440db9e8a;
@@ -19990,7 +20139,7 @@ impl<T: Real> Prepared<T> {
         let k_9eafb99d04 = h_d68520fedd;
         let k_9eafbc9d04 = h_753234bce5;
         let k_9eafbd9d04 = h_ab71968e98;
-        let k_9eafbe9d04 = h_4328bdd404;
+        let k_9eafbe9d04 = h_20e3966df1;
         let k_9eafbf9d04 = h_ab71968e98;
         let h_4b316daed1 = T::c(-0.00009259259259259259) * h_eac69a8054;
         let k_9eb7df8fc3 = h_4b316daed1;
@@ -20100,7 +20249,7 @@ impl<T: Real> Prepared<T> {
         let k_a212def8bd = h_9dd44dde0b;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a212e0f8bd = h_9dd44dde0b;
-        let k_a212e1f8bd = h_de7834afa7;
+        let k_a212e1f8bd = h_5a14a8f231;
         let k_a22109fb83 = h_f76cc67dd2;
         let k_a2258ed751 = h_ccbed13ec8;
         let k_a231753735 = h_c57e2a933e;
@@ -20491,9 +20640,9 @@ impl<T: Real> Prepared<T> {
         let h_473704012d = h_7e9adc7654 + h_8a95395b99;
         let h_6736667cff = h_0901b6becf * h_473704012d;
         let k_aa44b8fbd8 = h_6736667cff;
+        let h_e99d301607 = h_8d11b9362b * h_a969118405 * h_e5eaa4473e;
+        let k_aa44bdfbd8 = h_e99d301607;
         let h_b831c30ff8 = h_50af629c46 * h_8d11b9362b;
-        let h_1d49f25d68 = T::c(4.0) * h_a969118405 * h_b831c30ff8;
-        let k_aa44bdfbd8 = h_1d49f25d68;
         let h_8572f812d1 = T::c(-17.0) * ramp_support;
         let h_a082efc4b9 = h_6e33a779b9 + h_8572f812d1;
         let h_877a36d2fd = h_a082efc4b9 * ramp_length;
@@ -20609,8 +20758,8 @@ impl<T: Real> Prepared<T> {
         let k_ac0a451158 = rocket_mass;
         let k_ac0e26ecd2 = h_1fe9c8964e;
         let k_ac1d1c7130 = h_30681fcf3b;
-        let h_6d994b0b52 = T::c(2.0) * h_be24ddf8f3 * h_e7de4569a5;
-        let k_ac1e7cb866 = h_6d994b0b52;
+        let h_b0d55f4e2c = h_55d73d4e9a * h_aaa856d68a;
+        let k_ac1e7cb866 = h_b0d55f4e2c;
         let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
         let k_ac1e7db866 = h_6c9d228ea6;
         let h_f6088629ff = T::c(-0.004761904761904762) * h_9bfb01da30;
@@ -21048,7 +21197,7 @@ impl<T: Real> Prepared<T> {
         let k_b4809e1c31 = h_e440db9e8a;
         let k_b48c7dbd98 = h_1fe9c8964e;
         let k_b48dfd027d = h_b6b2d69505;
-        let k_b48dfe027d = h_4f8333164d;
+        let k_b48dfe027d = h_7260ba8a54;
         let k_b49c1dbed2 = rocket_mass;
         let k_b4c81a6dc0 = h_3e90b964c2;
         let k_b4eb5caedf = h_aa8d9a0527;
@@ -21065,7 +21214,7 @@ impl<T: Real> Prepared<T> {
         let k_b5278bb4fc = h_4f6e71a2e4;
         let k_b556a6c941 = h_e13bded230;
         let k_b562160d09 = h_e440db9e8a;
-        let k_b5621741bc = h_ad604757ef;
+        let k_b5621741bc = h_f73e90d628;
         let k_b56ca77443 = h_0e81779363;
         let k_b57059a22e = h_6f0ba22817;
         let k_b57146c2b1 = h_e440db9e8a;
@@ -21157,7 +21306,7 @@ impl<T: Real> Prepared<T> {
         let k_b6aae9dff2 = h_36b281030b;
         let k_b6b3e7e2b1 = h_0e81779363;
         let k_b6b59a3b3c = h_0e81779363;
-        let k_b6d0dcbf00 = h_4328bdd404;
+        let k_b6d0dcbf00 = h_20e3966df1;
         let k_b6d0dfbf00 = h_e59d76c20d;
         let k_b6d0e0bf00 = h_543772df30;
         let k_b6d0e1bf00 = h_a51ab6fdda;
@@ -21411,11 +21560,6 @@ impl<T: Real> Prepared<T> {
         let h_7411dd6b72 = h_be04306933 + h_eb42354466;
         let h_286040f08a = T::c(-1.8) * h_0901b6becf * h_7411dd6b72;
         let k_bc5cf0bcc9 = h_286040f08a;
-        let h_43c5e7b179 = h_a1b561a869 + h_b769649f0a;
-        let h_635ba76f5a = h_43c5e7b179 * ramp_length;
-        let h_0bfec01717 = h_635ba76f5a + h_b1c7356f88;
-        let h_cfff9228ff = h_0bfec01717 * ramp_length;
-        let h_944ba053bc = h_43d4c6f957 + h_cfff9228ff;
         let h_f3a84d8227 = T::c(-1.5) * h_0901b6becf * h_944ba053bc;
         let k_bc5cf1bcc9 = h_f3a84d8227;
         let h_05bd82cfce = h_17b63dbaa1 * h_adc089819d;
@@ -21785,7 +21929,7 @@ impl<T: Real> Prepared<T> {
         let k_c3cab39a71 = h_db941e9a01;
         let k_c3cc2e173f = h_0e81779363;
         let k_c3cd57f88a = h_0e81779363;
-        let k_c3dc01a3e9 = h_de7834afa7;
+        let k_c3dc01a3e9 = h_5a14a8f231;
         let k_c3e23992d4 = h_0e81779363;
         let k_c403b10b41 = h_1fe9c8964e;
         let k_c408e59c6d = h_14bd3e67c9;
@@ -21990,7 +22134,6 @@ impl<T: Real> Prepared<T> {
         let h_fa7462a06b = h_9fd0b682e0 + h_b3bd2f552a;
         let h_9bfd06c27c = h_c5fef3dd1e * h_fa7462a06b;
         let k_c84540ec11 = h_9bfd06c27c;
-        let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
         let h_240c44a1a4 = h_0b3c1339fb + h_9fd0b682e0;
         let h_6a1c44a891 = h_240c44a1a4 * h_446a32e2b9;
         let k_c84541ec11 = h_6a1c44a891;
@@ -22116,6 +22259,11 @@ impl<T: Real> Prepared<T> {
         let k_cb48018715 = h_95bd4dcc87;
         let k_cb486d6210 = h_db941e9a01;
         let k_cb48deeb66 = h_1fe9c8964e;
+        let k_cb5092eb9d = h_79ad2fc9a5;
+        let k_cb5093eb9d = h_ae40e9357a;
+        let k_cb5094eb9d = h_4d6e97ef7f;
+        let k_cb5095eb9d = h_3d05241dc9;
+        let k_cb5099eb9d = h_6cc2161e71;
         let k_cb5dfb3c12 = h_1fe9c8964e;
         let k_cb5e0206f7 = h_e14fd72b95;
         let k_cb5e0306f7 = h_c66ccfd1ff;
@@ -22271,16 +22419,11 @@ impl<T: Real> Prepared<T> {
         let k_cf05ec29de = h_0e81779363;
         let k_cf0c69c4b6 = h_4f6e71a2e4;
         let k_cf111828d9 = h_1fe9c8964e;
-        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
         let k_cf11399ca0 = h_79ad2fc9a5;
-        let h_9eb6a2d26b = h_528985e245 * h_6e2b3754d3;
-        let k_cf113a9ca0 = h_9eb6a2d26b;
-        let h_cc92d2da3a = h_42527e2bb6 * h_62db1d2df1;
-        let k_cf113b9ca0 = h_cc92d2da3a;
-        let h_05570d5607 = h_21a4b7c538 * h_be7cfea75a;
-        let k_cf113c9ca0 = h_05570d5607;
-        let h_b5353a37a8 = h_c8f2554d78 * h_e5a48edc27;
-        let k_cf11409ca0 = h_b5353a37a8;
+        let k_cf113a9ca0 = h_ae40e9357a;
+        let k_cf113b9ca0 = h_4d6e97ef7f;
+        let k_cf113c9ca0 = h_3d05241dc9;
+        let k_cf11409ca0 = h_6cc2161e71;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1db5e33d = h_0e81779363;
@@ -22292,7 +22435,6 @@ impl<T: Real> Prepared<T> {
         let k_cf3cf14884 = h_810efd8f65;
         let h_7a3628d09b = h_5b5b6c174c * h_b34b77f871;
         let k_cf3cf44884 = h_7a3628d09b;
-        let h_bdf5e76db5 = h_a46c279bd9 + h_b67bef4d7e;
         let h_7b775ea8fd = T::c(-1.5) * h_bdf5e76db5 * h_c4e46491df;
         let k_cf3cf64884 = h_7b775ea8fd;
         let h_77117f4c3a = T::c(-5.4) * h_6b2b0b1f89 * h_c4e46491df;
@@ -22628,7 +22770,7 @@ impl<T: Real> Prepared<T> {
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
         let k_d7a775d64e = h_4f6e71a2e4;
-        let k_d7aa649f92 = h_6d994b0b52;
+        let k_d7aa649f92 = h_b0d55f4e2c;
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7c04e9b92 = h_0e81779363;
         let k_d7c1bd3fda = h_35ac32db74;
@@ -22637,7 +22779,7 @@ impl<T: Real> Prepared<T> {
         let k_d7ec88aeeb = h_0e81779363;
         let k_d7f672e7c3 = h_1da98d1ef8;
         let k_d7f8bc430e = h_58d1e4d40f;
-        let k_d7f8bd430e = h_f90d963617;
+        let k_d7f8bd430e = h_0cedb48a9d;
         let k_d7f8c459d9 = h_e6997e48ff;
         let k_d7f8c659d9 = h_ba4f085720;
         let k_d7f8c759d9 = h_844f12f12e;
@@ -22767,8 +22909,8 @@ impl<T: Real> Prepared<T> {
         let k_dbeeb5a413 = h_6e328098a7;
         let k_dbf32b957a = rocket_mass;
         let k_dbfc4bf18a = rocket_mass;
-        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
-        let k_dc00b01819 = h_202eddb9b7;
+        let h_74e736198f = T::c(-4.0) * h_3133b7405f * h_9de90c5b16;
+        let k_dc00b01819 = h_74e736198f;
         let k_dc0b6e29d3 = h_0e81779363;
         let k_dc13fcb8d3 = h_0e81779363;
         let k_dc1a879fea = h_b9e07c162d;
@@ -23336,17 +23478,17 @@ impl<T: Real> Prepared<T> {
         let k_ea3be3144e = h_eb53bbb13a;
         let k_ea45958062 = h_5043f15532;
         let k_ea494d2ecb = h_55dc08d122;
-        let h_38a3150991 = T::c(12.0) * h_b993f2de82;
-        let k_ea534b4dcc = h_38a3150991;
+        let h_97b7982916 = h_469b1f611c * h_f95a41e4f7;
+        let k_ea534b4dcc = h_97b7982916;
+        let h_594ae3ae18 = h_440152ae9c * h_e5eaa4473e;
         let k_ea534c4dcc = h_594ae3ae18;
         let k_ea534d4dcc = h_a5d0dc9a0a;
-        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
         let k_ea534e4dcc = h_a56d6eca29;
         let k_ea53504dcc = h_e4e1dfedef;
         let k_ea556beec5 = h_21e4471d26;
         let k_ea6bbfb3c4 = h_14bd3e67c9;
         let k_ea7379b339 = h_fcc68df7f1;
-        let k_ea7b1ad917 = h_f90d963617;
+        let k_ea7b1ad917 = h_0cedb48a9d;
         let k_ea80a59228 = h_0e81779363;
         let k_ea8648434e = h_f333e14148;
         let k_ea9443aa99 = h_36b281030b;
@@ -23422,14 +23564,14 @@ impl<T: Real> Prepared<T> {
         let k_ec8601cdfa = rocket_mass;
         let k_eca312d0f6 = h_1fe9c8964e;
         let k_ecb106d1d4 = h_8ddbdcc1b5;
-        let h_bbf34bcec3 = h_445ac66ced * h_b0986e2fe9;
-        let k_ecc58672f7 = h_bbf34bcec3;
-        let h_cf6ce1fe51 = h_445ac66ced * h_a99a2e78eb;
-        let k_ecc58a72f7 = h_cf6ce1fe51;
+        let h_566f1b8f2a = h_9e5ceb6732 * h_f255ca5ab8;
+        let k_ecc58672f7 = h_566f1b8f2a;
+        let h_93ceab92fa = h_523b12a3da * h_58ce700589;
+        let k_ecc58a72f7 = h_93ceab92fa;
         let h_9087410b88 = h_1068cd5df4 * h_445ac66ced;
         let k_ecc58b72f7 = h_9087410b88;
-        let h_72a9f738bf = T::c(-4.0) * h_5262e8f8fe * h_a7f388634c;
-        let k_ecc58c72f7 = h_72a9f738bf;
+        let h_840fec00cc = h_5e053a3a4b * h_a7f388634c;
+        let k_ecc58c72f7 = h_840fec00cc;
         let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
         let k_ecc58d72f7 = h_8218cd2577;
         let k_ecc6457647 = h_4b316daed1;
@@ -23675,8 +23817,8 @@ impl<T: Real> Prepared<T> {
         let k_f2965bd3ee = h_5738f990b6;
         let k_f2965ed3ee = h_7833f6f99f;
         let h_d72e8f0ba5 = T::c(18.0) * h_e26dcacbd0;
-        let h_35f2320b86 = h_84fb8f0af5 + h_d72e8f0ba5;
-        let k_f298cb6260 = h_35f2320b86;
+        let h_17ec2b5a2e = h_d72e8f0ba5 + h_ed7de3c55a;
+        let k_f298cb6260 = h_17ec2b5a2e;
         let k_f29ef41453 = rocket_mass;
         let k_f2a24bc1d1 = rocket_mass;
         let k_f2accf0b2a = h_56f3f6abbe;
@@ -23736,9 +23878,10 @@ impl<T: Real> Prepared<T> {
         let k_f3cdddabcd = h_0e81779363;
         let k_f3ce13a906 = h_35ac32db74;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_403255e2e2 = T::c(-36.0) * h_3afb192d80;
-        let h_8c0814c7c5 = h_403255e2e2 + h_d72e8f0ba5;
-        let k_f3d5bca868 = h_8c0814c7c5;
+        let h_48045c1351 = h_919cbba54a * ramp_support;
+        let h_746b3d1537 = T::c(-36.0) * h_48045c1351 * h_c0a22ca4b2;
+        let h_43fd67f687 = h_746b3d1537 + h_d72e8f0ba5;
+        let k_f3d5bca868 = h_43fd67f687;
         let k_f3e9ae3f23 = h_0e81779363;
         let k_f3ebca7687 = h_1fe9c8964e;
         let k_f3ebd1a068 = h_1fe9c8964e;
@@ -23850,7 +23993,7 @@ impl<T: Real> Prepared<T> {
         let k_f691c09c70 = h_47cdd5f329;
         let k_f691faa711 = h_eb53bbb13a;
         let k_f697b3ee5e = h_fed14a3e65;
-        let k_f69c05683b = h_2a28717d63;
+        let k_f69c05683b = h_346de8ae78;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f6ac60bd63 = h_1fe9c8964e;
         let k_f6acb112eb = h_1fe9c8964e;
@@ -23983,9 +24126,9 @@ impl<T: Real> Prepared<T> {
         let h_a6f9034b70 = gravity * h_cebbce4814;
         let h_1940c30286 = h_54007c3699 + h_a6f9034b70 + h_a8095d87f3 + h_c02e5d6dad;
         let k_f9d9faa03c = h_1940c30286;
-        let h_67ec1b50da = T::c(-72.0) * h_3afb192d80;
-        let h_d0cd5225c2 = h_142b708e01 + h_67ec1b50da;
-        let k_f9e0f46264 = h_d0cd5225c2;
+        let h_187d3a3f52 = h_23929f8f5e * h_48045c1351;
+        let h_23c8c6d3f7 = h_142b708e01 + h_187d3a3f52;
+        let k_f9e0f46264 = h_23c8c6d3f7;
         let k_f9eb55ae80 = pivot_z;
         let k_f9eb8599c9 = h_1fe9c8964e;
         let k_f9f086f221 = h_c57e2a933e;
@@ -23993,10 +24136,10 @@ impl<T: Real> Prepared<T> {
         let k_f9f5584d4d = h_fcc68df7f1;
         let k_f9f7e70195 = h_c331d7b384;
         let k_fa090a7cbd = h_21e4471d26;
-        let h_fb900d028e = h_0dfa16bbbd * h_445ac66ced;
-        let h_17e199c431 = h_c279506a9a + h_fb900d028e;
-        let k_fa15243ec8 = h_17e199c431;
-        let k_fa1e7a4b31 = h_8c0814c7c5;
+        let h_55e7ceb688 = h_16ba14c4a8 * h_2b062210a1;
+        let h_b9bc02f51b = h_55e7ceb688 + h_c279506a9a;
+        let k_fa15243ec8 = h_b9bc02f51b;
+        let k_fa1e7a4b31 = h_43fd67f687;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a63c523 = h_226eace992;
         let k_fa2a64c523 = h_2986915827;
@@ -25084,6 +25227,11 @@ impl<T: Real> Prepared<T> {
             k_1125f1fde6,
             k_1128b0b296,
             k_112e0c6949,
+            k_112e46bfe7,
+            k_112e47bfe7,
+            k_112e48bfe7,
+            k_112e49bfe7,
+            k_112e4cbfe7,
             k_112e75759c,
             k_112efe3986,
             k_1133063885,
@@ -25271,6 +25419,11 @@ impl<T: Real> Prepared<T> {
             k_164495d5be,
             k_1651644750,
             k_1653553140,
+            k_165842469f,
+            k_165843469f,
+            k_165844469f,
+            k_165845469f,
+            k_165846469f,
             k_165cc86c5d,
             k_166ccb116c,
             k_167be61a85,
@@ -25316,6 +25469,7 @@ impl<T: Real> Prepared<T> {
             k_1823ac25dc,
             k_183cda642b,
             k_1848e5990d,
+            k_185017fdab,
             k_185d70daa1,
             k_187608de3d,
             k_1881be8d09,
@@ -25445,6 +25599,11 @@ impl<T: Real> Prepared<T> {
             k_1b972cd27b,
             k_1b98c8316e,
             k_1b9f444978,
+            k_1ba168e51e,
+            k_1ba169e51e,
+            k_1ba16ae51e,
+            k_1ba16be51e,
+            k_1ba16de51e,
             k_1ba676cef9,
             k_1bc83c160d,
             k_1bca2870fa,
@@ -25578,6 +25737,7 @@ impl<T: Real> Prepared<T> {
             k_1f96d94cbd,
             k_1f9b7cb5cf,
             k_1fb126ac33,
+            k_1fb350fdaf,
             k_1fb9d33703,
             k_1fc8ba1e84,
             k_1fd32e2dde,
@@ -25873,6 +26033,11 @@ impl<T: Real> Prepared<T> {
             k_2718030b07,
             k_2745bb2e2b,
             k_27618501a6,
+            k_2762597758,
+            k_27625a7758,
+            k_27625b7758,
+            k_27625c7758,
+            k_27625e7758,
             k_2766ef319f,
             k_27676afdf8,
             k_2772e71809,
@@ -25977,6 +26142,7 @@ impl<T: Real> Prepared<T> {
             k_2a54901bc7,
             k_2a58355157,
             k_2a593de77b,
+            k_2a617dfdb6,
             k_2a6586bcb4,
             k_2a6a576d20,
             k_2a714dde08,
@@ -26247,6 +26413,7 @@ impl<T: Real> Prepared<T> {
             k_3197d85956,
             k_3197d95956,
             k_31a12b8250,
+            k_31a926fdb9,
             k_31b50ad37d,
             k_31be98558e,
             k_31c8a54b6f,
@@ -27148,6 +27315,7 @@ impl<T: Real> Prepared<T> {
             k_4af7cb1c0a,
             k_4afb2e0bc7,
             k_4b019794ee,
+            k_4b0299fdc8,
             k_4b074f8fea,
             k_4b1370c1d2,
             k_4b1377c1d2,
@@ -29273,6 +29441,11 @@ impl<T: Real> Prepared<T> {
             k_86e383a865,
             k_86e384a865,
             k_86e385a865,
+            k_86e8af19f4,
+            k_86e8b019f4,
+            k_86e8b119f4,
+            k_86e8b219f4,
+            k_86e8b319f4,
             k_86e94d627f,
             k_86eeb402f3,
             k_86eeb502f3,
@@ -31738,6 +31911,11 @@ impl<T: Real> Prepared<T> {
             k_cb48018715,
             k_cb486d6210,
             k_cb48deeb66,
+            k_cb5092eb9d,
+            k_cb5093eb9d,
+            k_cb5094eb9d,
+            k_cb5095eb9d,
+            k_cb5099eb9d,
             k_cb5dfb3c12,
             k_cb5e0206f7,
             k_cb5e0306f7,
@@ -33661,7 +33839,7 @@ impl<T: Real> Prepared<T> {
 ///- `42`: f[6] (equation of xi6)
 ///- `43`: f[7] (equation of xi7)
 ///
-///Total ops: 2163 per call (1094 hoisted to `Prepared::new`; 23358 in the expression trees before elimination).
+///Total ops: 2163 per call (1096 hoisted to `Prepared::new`; 23358 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -35372,7 +35550,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 995 per call (1022 hoisted to `Prepared::new`; 10428 in the expression trees before elimination).
+///Total ops: 995 per call (1025 hoisted to `Prepared::new`; 10428 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -36207,7 +36385,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 1101 per call (1002 hoisted to `Prepared::new`; 10413 in the expression trees before elimination).
+///Total ops: 1101 per call (1005 hoisted to `Prepared::new`; 10413 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -37216,7 +37394,7 @@ pub fn forces<T: Real>(
 ///- `34`: K[6][7] = d2V/dxi6dxi7
 ///- `35`: K[7][7] = d2V/dxi7dxi7
 ///
-///Total ops: 834 per call (691 hoisted to `Prepared::new`; 9849 in the expression trees before elimination).
+///Total ops: 834 per call (695 hoisted to `Prepared::new`; 9849 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -37990,7 +38168,7 @@ pub fn stiffness<T: Real>(
 ///- `34`: C[6][7]
 ///- `35`: C[7][7]
 ///
-///Total ops: 10 per call (204 hoisted to `Prepared::new`; 725 in the expression trees before elimination).
+///Total ops: 10 per call (202 hoisted to `Prepared::new`; 725 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -38231,18 +38409,19 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_shear_force_at_pivot
-///- `7`: ramp_shear_force_below_support
-///- `8`: ramp_shear_force_above_support
-///- `9`: ramp_shear_jump_at_support
+///- `6`: ramp_bending_strain_at_support
+///- `7`: ramp_shear_force_at_pivot
+///- `8`: ramp_shear_force_below_support
+///- `9`: ramp_shear_force_above_support
+///- `10`: ramp_shear_jump_at_support
 ///
-///Total ops: 64 per call (112 hoisted to `Prepared::new`; 425 in the expression trees before elimination).
+///Total ops: 73 per call (142 hoisted to `Prepared::new`; 518 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 10] {
+) -> [T; 11] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -38290,6 +38469,13 @@ pub fn observed<T: Real>(
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_96e68e6b62 = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_c2bbd7aad9
         + t_fc7620161a;
+    let t_1312cb5b79 = pre.k_86e8af19f4 * xi7;
+    let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
+    let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
+    let t_232ea13a73 = t_1312cb5b79 + t_4f103bf62d + t_8218b47f8d + t_ad2562bbc1
+        + t_f5b0500412;
     let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
     let t_0ca14deafc = pre.k_7d36771c3b * xi7;
     let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
@@ -38311,6 +38497,7 @@ pub fn observed<T: Real>(
         t_c5f091b627,
         t_d6d1f71f57,
         t_96e68e6b62,
+        t_232ea13a73,
         t_fb1c90c538,
         t_611a531a34,
         t_e2d309366f,
@@ -38326,19 +38513,20 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_shear_force_at_pivot
-///- `7`: d/dt ramp_shear_force_below_support
-///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt ramp_shear_jump_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
+///- `7`: d/dt ramp_shear_force_at_pivot
+///- `8`: d/dt ramp_shear_force_below_support
+///- `9`: d/dt ramp_shear_force_above_support
+///- `10`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 64 per call (112 hoisted to `Prepared::new`; 425 in the expression trees before elimination).
+///Total ops: 73 per call (142 hoisted to `Prepared::new`; 518 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 10] {
+) -> [T; 11] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -38386,6 +38574,13 @@ pub fn observed_rates<T: Real>(
     let t_dc0d441a94 = dxi7 * pre.k_0f0891ee7d;
     let t_c994aff92a = t_2546f6346f + t_4c94ff2e1c + t_749d756a72 + t_a089d9086a
         + t_dc0d441a94;
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let t_0a53040a59 = dxi7 * pre.k_cb5095eb9d;
+    let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
+    let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
+    let t_510df7ea99 = dxi6 * pre.k_cb5094eb9d;
+    let t_4f0b9f8efe = t_038d05b40a + t_0a53040a59 + t_16cdfb9878 + t_275ba1edba
+        + t_510df7ea99;
     let t_03497074ea = dxi5 * pre.k_cf6b891729;
     let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
     let t_f770081a46 = dxi7 * pre.k_cf6b8b1729;
@@ -38407,6 +38602,7 @@ pub fn observed_rates<T: Real>(
         t_da80ddc59a,
         t_c96642a829,
         t_c994aff92a,
+        t_4f0b9f8efe,
         t_33a90df134,
         t_99de9ceb50,
         t_d7f8581c7a,
@@ -39814,7 +40010,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `126`: dr[7]/ddxi6
 ///- `127`: dr[7]/ddxi7
 ///
-///Total ops: 6667 per call (1089 hoisted to `Prepared::new`; 53707 in the expression trees before elimination).
+///Total ops: 6667 per call (1091 hoisted to `Prepared::new`; 53707 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -45028,7 +45224,7 @@ pub fn jacobians<T: Real>(
 ///- `30`: dr[7]/dcontact_a
 ///- `31`: dr[7]/dcontact_d
 ///
-///Total ops: 454 per call (413 hoisted to `Prepared::new`; 810 in the expression trees before elimination).
+///Total ops: 454 per call (415 hoisted to `Prepared::new`; 810 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -45714,7 +45910,7 @@ pub fn input_jacobian<T: Real>(
 ///- `238`: dr[7]/dramp_damping
 ///- `239`: dr[7]/driding_mass
 ///
-///Total ops: 10287 per call (3228 hoisted to `Prepared::new`; 71829 in the expression trees before elimination).
+///Total ops: 10287 per call (3229 hoisted to `Prepared::new`; 71829 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -55591,78 +55787,94 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `93`: d(ramp_bending_stress_at_support)/ddxi5
 ///- `94`: d(ramp_bending_stress_at_support)/ddxi6
 ///- `95`: d(ramp_bending_stress_at_support)/ddxi7
-///- `96`: d(ramp_shear_force_at_pivot)/dxi0
-///- `97`: d(ramp_shear_force_at_pivot)/dxi1
-///- `98`: d(ramp_shear_force_at_pivot)/dxi2
-///- `99`: d(ramp_shear_force_at_pivot)/dxi3
-///- `100`: d(ramp_shear_force_at_pivot)/dxi4
-///- `101`: d(ramp_shear_force_at_pivot)/dxi5
-///- `102`: d(ramp_shear_force_at_pivot)/dxi6
-///- `103`: d(ramp_shear_force_at_pivot)/dxi7
-///- `104`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `105`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `106`: d(ramp_shear_force_at_pivot)/ddxi2
-///- `107`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `108`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `109`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `110`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `111`: d(ramp_shear_force_at_pivot)/ddxi7
-///- `112`: d(ramp_shear_force_below_support)/dxi0
-///- `113`: d(ramp_shear_force_below_support)/dxi1
-///- `114`: d(ramp_shear_force_below_support)/dxi2
-///- `115`: d(ramp_shear_force_below_support)/dxi3
-///- `116`: d(ramp_shear_force_below_support)/dxi4
-///- `117`: d(ramp_shear_force_below_support)/dxi5
-///- `118`: d(ramp_shear_force_below_support)/dxi6
-///- `119`: d(ramp_shear_force_below_support)/dxi7
-///- `120`: d(ramp_shear_force_below_support)/ddxi0
-///- `121`: d(ramp_shear_force_below_support)/ddxi1
-///- `122`: d(ramp_shear_force_below_support)/ddxi2
-///- `123`: d(ramp_shear_force_below_support)/ddxi3
-///- `124`: d(ramp_shear_force_below_support)/ddxi4
-///- `125`: d(ramp_shear_force_below_support)/ddxi5
-///- `126`: d(ramp_shear_force_below_support)/ddxi6
-///- `127`: d(ramp_shear_force_below_support)/ddxi7
-///- `128`: d(ramp_shear_force_above_support)/dxi0
-///- `129`: d(ramp_shear_force_above_support)/dxi1
-///- `130`: d(ramp_shear_force_above_support)/dxi2
-///- `131`: d(ramp_shear_force_above_support)/dxi3
-///- `132`: d(ramp_shear_force_above_support)/dxi4
-///- `133`: d(ramp_shear_force_above_support)/dxi5
-///- `134`: d(ramp_shear_force_above_support)/dxi6
-///- `135`: d(ramp_shear_force_above_support)/dxi7
-///- `136`: d(ramp_shear_force_above_support)/ddxi0
-///- `137`: d(ramp_shear_force_above_support)/ddxi1
-///- `138`: d(ramp_shear_force_above_support)/ddxi2
-///- `139`: d(ramp_shear_force_above_support)/ddxi3
-///- `140`: d(ramp_shear_force_above_support)/ddxi4
-///- `141`: d(ramp_shear_force_above_support)/ddxi5
-///- `142`: d(ramp_shear_force_above_support)/ddxi6
-///- `143`: d(ramp_shear_force_above_support)/ddxi7
-///- `144`: d(ramp_shear_jump_at_support)/dxi0
-///- `145`: d(ramp_shear_jump_at_support)/dxi1
-///- `146`: d(ramp_shear_jump_at_support)/dxi2
-///- `147`: d(ramp_shear_jump_at_support)/dxi3
-///- `148`: d(ramp_shear_jump_at_support)/dxi4
-///- `149`: d(ramp_shear_jump_at_support)/dxi5
-///- `150`: d(ramp_shear_jump_at_support)/dxi6
-///- `151`: d(ramp_shear_jump_at_support)/dxi7
-///- `152`: d(ramp_shear_jump_at_support)/ddxi0
-///- `153`: d(ramp_shear_jump_at_support)/ddxi1
-///- `154`: d(ramp_shear_jump_at_support)/ddxi2
-///- `155`: d(ramp_shear_jump_at_support)/ddxi3
-///- `156`: d(ramp_shear_jump_at_support)/ddxi4
-///- `157`: d(ramp_shear_jump_at_support)/ddxi5
-///- `158`: d(ramp_shear_jump_at_support)/ddxi6
-///- `159`: d(ramp_shear_jump_at_support)/ddxi7
+///- `96`: d(ramp_bending_strain_at_support)/dxi0
+///- `97`: d(ramp_bending_strain_at_support)/dxi1
+///- `98`: d(ramp_bending_strain_at_support)/dxi2
+///- `99`: d(ramp_bending_strain_at_support)/dxi3
+///- `100`: d(ramp_bending_strain_at_support)/dxi4
+///- `101`: d(ramp_bending_strain_at_support)/dxi5
+///- `102`: d(ramp_bending_strain_at_support)/dxi6
+///- `103`: d(ramp_bending_strain_at_support)/dxi7
+///- `104`: d(ramp_bending_strain_at_support)/ddxi0
+///- `105`: d(ramp_bending_strain_at_support)/ddxi1
+///- `106`: d(ramp_bending_strain_at_support)/ddxi2
+///- `107`: d(ramp_bending_strain_at_support)/ddxi3
+///- `108`: d(ramp_bending_strain_at_support)/ddxi4
+///- `109`: d(ramp_bending_strain_at_support)/ddxi5
+///- `110`: d(ramp_bending_strain_at_support)/ddxi6
+///- `111`: d(ramp_bending_strain_at_support)/ddxi7
+///- `112`: d(ramp_shear_force_at_pivot)/dxi0
+///- `113`: d(ramp_shear_force_at_pivot)/dxi1
+///- `114`: d(ramp_shear_force_at_pivot)/dxi2
+///- `115`: d(ramp_shear_force_at_pivot)/dxi3
+///- `116`: d(ramp_shear_force_at_pivot)/dxi4
+///- `117`: d(ramp_shear_force_at_pivot)/dxi5
+///- `118`: d(ramp_shear_force_at_pivot)/dxi6
+///- `119`: d(ramp_shear_force_at_pivot)/dxi7
+///- `120`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `121`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `122`: d(ramp_shear_force_at_pivot)/ddxi2
+///- `123`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `124`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `125`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `126`: d(ramp_shear_force_at_pivot)/ddxi6
+///- `127`: d(ramp_shear_force_at_pivot)/ddxi7
+///- `128`: d(ramp_shear_force_below_support)/dxi0
+///- `129`: d(ramp_shear_force_below_support)/dxi1
+///- `130`: d(ramp_shear_force_below_support)/dxi2
+///- `131`: d(ramp_shear_force_below_support)/dxi3
+///- `132`: d(ramp_shear_force_below_support)/dxi4
+///- `133`: d(ramp_shear_force_below_support)/dxi5
+///- `134`: d(ramp_shear_force_below_support)/dxi6
+///- `135`: d(ramp_shear_force_below_support)/dxi7
+///- `136`: d(ramp_shear_force_below_support)/ddxi0
+///- `137`: d(ramp_shear_force_below_support)/ddxi1
+///- `138`: d(ramp_shear_force_below_support)/ddxi2
+///- `139`: d(ramp_shear_force_below_support)/ddxi3
+///- `140`: d(ramp_shear_force_below_support)/ddxi4
+///- `141`: d(ramp_shear_force_below_support)/ddxi5
+///- `142`: d(ramp_shear_force_below_support)/ddxi6
+///- `143`: d(ramp_shear_force_below_support)/ddxi7
+///- `144`: d(ramp_shear_force_above_support)/dxi0
+///- `145`: d(ramp_shear_force_above_support)/dxi1
+///- `146`: d(ramp_shear_force_above_support)/dxi2
+///- `147`: d(ramp_shear_force_above_support)/dxi3
+///- `148`: d(ramp_shear_force_above_support)/dxi4
+///- `149`: d(ramp_shear_force_above_support)/dxi5
+///- `150`: d(ramp_shear_force_above_support)/dxi6
+///- `151`: d(ramp_shear_force_above_support)/dxi7
+///- `152`: d(ramp_shear_force_above_support)/ddxi0
+///- `153`: d(ramp_shear_force_above_support)/ddxi1
+///- `154`: d(ramp_shear_force_above_support)/ddxi2
+///- `155`: d(ramp_shear_force_above_support)/ddxi3
+///- `156`: d(ramp_shear_force_above_support)/ddxi4
+///- `157`: d(ramp_shear_force_above_support)/ddxi5
+///- `158`: d(ramp_shear_force_above_support)/ddxi6
+///- `159`: d(ramp_shear_force_above_support)/ddxi7
+///- `160`: d(ramp_shear_jump_at_support)/dxi0
+///- `161`: d(ramp_shear_jump_at_support)/dxi1
+///- `162`: d(ramp_shear_jump_at_support)/dxi2
+///- `163`: d(ramp_shear_jump_at_support)/dxi3
+///- `164`: d(ramp_shear_jump_at_support)/dxi4
+///- `165`: d(ramp_shear_jump_at_support)/dxi5
+///- `166`: d(ramp_shear_jump_at_support)/dxi6
+///- `167`: d(ramp_shear_jump_at_support)/dxi7
+///- `168`: d(ramp_shear_jump_at_support)/ddxi0
+///- `169`: d(ramp_shear_jump_at_support)/ddxi1
+///- `170`: d(ramp_shear_jump_at_support)/ddxi2
+///- `171`: d(ramp_shear_jump_at_support)/ddxi3
+///- `172`: d(ramp_shear_jump_at_support)/ddxi4
+///- `173`: d(ramp_shear_jump_at_support)/ddxi5
+///- `174`: d(ramp_shear_jump_at_support)/ddxi6
+///- `175`: d(ramp_shear_jump_at_support)/ddxi7
 ///
-///Total ops: 8 per call (118 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
+///Total ops: 8 per call (150 hoisted to `Prepared::new`; 418 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 160] {
+) -> [T; 176] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -55762,6 +55974,22 @@ pub fn observed_jacobian<T: Real>(
         pre.k_fa15243ec8,
         pre.k_04c2d13ece,
         pre.k_0c0afa3ed2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
+        pre.k_1fb350fdaf,
+        pre.k_185017fdab,
+        pre.k_31a926fdb9,
+        pre.k_2a617dfdb6,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -56019,134 +56247,164 @@ pub fn observed_jacobian<T: Real>(
 ///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
 ///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
 ///- `179`: d(ramp_bending_stress_at_support)/driding_mass
-///- `180`: d(ramp_shear_force_at_pivot)/dgravity
-///- `181`: d(ramp_shear_force_at_pivot)/dchassis_mass
-///- `182`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
-///- `183`: d(ramp_shear_force_at_pivot)/dturret_mass
-///- `184`: d(ramp_shear_force_at_pivot)/dcarriage_mass
-///- `185`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
-///- `186`: d(ramp_shear_force_at_pivot)/drocket_mass
-///- `187`: d(ramp_shear_force_at_pivot)/dground_stiffness
-///- `188`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
-///- `189`: d(ramp_shear_force_at_pivot)/dgirder_arm
-///- `190`: d(ramp_shear_force_at_pivot)/dramp_modulus
-///- `191`: d(ramp_shear_force_at_pivot)/dramp_area_moment
-///- `192`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
-///- `193`: d(ramp_shear_force_at_pivot)/dfriction
-///- `194`: d(ramp_shear_force_at_pivot)/delevation_deg
-///- `195`: d(ramp_shear_force_at_pivot)/dpivot_x
-///- `196`: d(ramp_shear_force_at_pivot)/dpivot_z
-///- `197`: d(ramp_shear_force_at_pivot)/dturret_x
-///- `198`: d(ramp_shear_force_at_pivot)/dturret_z
-///- `199`: d(ramp_shear_force_at_pivot)/dcarriage_z
-///- `200`: d(ramp_shear_force_at_pivot)/dsupport_a
-///- `201`: d(ramp_shear_force_at_pivot)/dsupport_d
-///- `202`: d(ramp_shear_force_at_pivot)/dcm_height
-///- `203`: d(ramp_shear_force_at_pivot)/dramp_support
-///- `204`: d(ramp_shear_force_at_pivot)/dramp_length
-///- `205`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
-///- `206`: d(ramp_shear_force_at_pivot)/dground_damping
-///- `207`: d(ramp_shear_force_at_pivot)/dgirder_damping
-///- `208`: d(ramp_shear_force_at_pivot)/dramp_damping
-///- `209`: d(ramp_shear_force_at_pivot)/driding_mass
-///- `210`: d(ramp_shear_force_below_support)/dgravity
-///- `211`: d(ramp_shear_force_below_support)/dchassis_mass
-///- `212`: d(ramp_shear_force_below_support)/dstabilizer_mass
-///- `213`: d(ramp_shear_force_below_support)/dturret_mass
-///- `214`: d(ramp_shear_force_below_support)/dcarriage_mass
-///- `215`: d(ramp_shear_force_below_support)/dramp_mass_per_length
-///- `216`: d(ramp_shear_force_below_support)/drocket_mass
-///- `217`: d(ramp_shear_force_below_support)/dground_stiffness
-///- `218`: d(ramp_shear_force_below_support)/dgirder_stiffness
-///- `219`: d(ramp_shear_force_below_support)/dgirder_arm
-///- `220`: d(ramp_shear_force_below_support)/dramp_modulus
-///- `221`: d(ramp_shear_force_below_support)/dramp_area_moment
-///- `222`: d(ramp_shear_force_below_support)/dramp_section_modulus
-///- `223`: d(ramp_shear_force_below_support)/dfriction
-///- `224`: d(ramp_shear_force_below_support)/delevation_deg
-///- `225`: d(ramp_shear_force_below_support)/dpivot_x
-///- `226`: d(ramp_shear_force_below_support)/dpivot_z
-///- `227`: d(ramp_shear_force_below_support)/dturret_x
-///- `228`: d(ramp_shear_force_below_support)/dturret_z
-///- `229`: d(ramp_shear_force_below_support)/dcarriage_z
-///- `230`: d(ramp_shear_force_below_support)/dsupport_a
-///- `231`: d(ramp_shear_force_below_support)/dsupport_d
-///- `232`: d(ramp_shear_force_below_support)/dcm_height
-///- `233`: d(ramp_shear_force_below_support)/dramp_support
-///- `234`: d(ramp_shear_force_below_support)/dramp_length
-///- `235`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
-///- `236`: d(ramp_shear_force_below_support)/dground_damping
-///- `237`: d(ramp_shear_force_below_support)/dgirder_damping
-///- `238`: d(ramp_shear_force_below_support)/dramp_damping
-///- `239`: d(ramp_shear_force_below_support)/driding_mass
-///- `240`: d(ramp_shear_force_above_support)/dgravity
-///- `241`: d(ramp_shear_force_above_support)/dchassis_mass
-///- `242`: d(ramp_shear_force_above_support)/dstabilizer_mass
-///- `243`: d(ramp_shear_force_above_support)/dturret_mass
-///- `244`: d(ramp_shear_force_above_support)/dcarriage_mass
-///- `245`: d(ramp_shear_force_above_support)/dramp_mass_per_length
-///- `246`: d(ramp_shear_force_above_support)/drocket_mass
-///- `247`: d(ramp_shear_force_above_support)/dground_stiffness
-///- `248`: d(ramp_shear_force_above_support)/dgirder_stiffness
-///- `249`: d(ramp_shear_force_above_support)/dgirder_arm
-///- `250`: d(ramp_shear_force_above_support)/dramp_modulus
-///- `251`: d(ramp_shear_force_above_support)/dramp_area_moment
-///- `252`: d(ramp_shear_force_above_support)/dramp_section_modulus
-///- `253`: d(ramp_shear_force_above_support)/dfriction
-///- `254`: d(ramp_shear_force_above_support)/delevation_deg
-///- `255`: d(ramp_shear_force_above_support)/dpivot_x
-///- `256`: d(ramp_shear_force_above_support)/dpivot_z
-///- `257`: d(ramp_shear_force_above_support)/dturret_x
-///- `258`: d(ramp_shear_force_above_support)/dturret_z
-///- `259`: d(ramp_shear_force_above_support)/dcarriage_z
-///- `260`: d(ramp_shear_force_above_support)/dsupport_a
-///- `261`: d(ramp_shear_force_above_support)/dsupport_d
-///- `262`: d(ramp_shear_force_above_support)/dcm_height
-///- `263`: d(ramp_shear_force_above_support)/dramp_support
-///- `264`: d(ramp_shear_force_above_support)/dramp_length
-///- `265`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
-///- `266`: d(ramp_shear_force_above_support)/dground_damping
-///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
-///- `268`: d(ramp_shear_force_above_support)/dramp_damping
-///- `269`: d(ramp_shear_force_above_support)/driding_mass
-///- `270`: d(ramp_shear_jump_at_support)/dgravity
-///- `271`: d(ramp_shear_jump_at_support)/dchassis_mass
-///- `272`: d(ramp_shear_jump_at_support)/dstabilizer_mass
-///- `273`: d(ramp_shear_jump_at_support)/dturret_mass
-///- `274`: d(ramp_shear_jump_at_support)/dcarriage_mass
-///- `275`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
-///- `276`: d(ramp_shear_jump_at_support)/drocket_mass
-///- `277`: d(ramp_shear_jump_at_support)/dground_stiffness
-///- `278`: d(ramp_shear_jump_at_support)/dgirder_stiffness
-///- `279`: d(ramp_shear_jump_at_support)/dgirder_arm
-///- `280`: d(ramp_shear_jump_at_support)/dramp_modulus
-///- `281`: d(ramp_shear_jump_at_support)/dramp_area_moment
-///- `282`: d(ramp_shear_jump_at_support)/dramp_section_modulus
-///- `283`: d(ramp_shear_jump_at_support)/dfriction
-///- `284`: d(ramp_shear_jump_at_support)/delevation_deg
-///- `285`: d(ramp_shear_jump_at_support)/dpivot_x
-///- `286`: d(ramp_shear_jump_at_support)/dpivot_z
-///- `287`: d(ramp_shear_jump_at_support)/dturret_x
-///- `288`: d(ramp_shear_jump_at_support)/dturret_z
-///- `289`: d(ramp_shear_jump_at_support)/dcarriage_z
-///- `290`: d(ramp_shear_jump_at_support)/dsupport_a
-///- `291`: d(ramp_shear_jump_at_support)/dsupport_d
-///- `292`: d(ramp_shear_jump_at_support)/dcm_height
-///- `293`: d(ramp_shear_jump_at_support)/dramp_support
-///- `294`: d(ramp_shear_jump_at_support)/dramp_length
-///- `295`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
-///- `296`: d(ramp_shear_jump_at_support)/dground_damping
-///- `297`: d(ramp_shear_jump_at_support)/dgirder_damping
-///- `298`: d(ramp_shear_jump_at_support)/dramp_damping
-///- `299`: d(ramp_shear_jump_at_support)/driding_mass
+///- `180`: d(ramp_bending_strain_at_support)/dgravity
+///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `193`: d(ramp_bending_strain_at_support)/dfriction
+///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `197`: d(ramp_bending_strain_at_support)/dturret_x
+///- `198`: d(ramp_bending_strain_at_support)/dturret_z
+///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `202`: d(ramp_bending_strain_at_support)/dcm_height
+///- `203`: d(ramp_bending_strain_at_support)/dramp_support
+///- `204`: d(ramp_bending_strain_at_support)/dramp_length
+///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `206`: d(ramp_bending_strain_at_support)/dground_damping
+///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `209`: d(ramp_bending_strain_at_support)/driding_mass
+///- `210`: d(ramp_shear_force_at_pivot)/dgravity
+///- `211`: d(ramp_shear_force_at_pivot)/dchassis_mass
+///- `212`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
+///- `213`: d(ramp_shear_force_at_pivot)/dturret_mass
+///- `214`: d(ramp_shear_force_at_pivot)/dcarriage_mass
+///- `215`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
+///- `216`: d(ramp_shear_force_at_pivot)/drocket_mass
+///- `217`: d(ramp_shear_force_at_pivot)/dground_stiffness
+///- `218`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
+///- `219`: d(ramp_shear_force_at_pivot)/dgirder_arm
+///- `220`: d(ramp_shear_force_at_pivot)/dramp_modulus
+///- `221`: d(ramp_shear_force_at_pivot)/dramp_area_moment
+///- `222`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
+///- `223`: d(ramp_shear_force_at_pivot)/dfriction
+///- `224`: d(ramp_shear_force_at_pivot)/delevation_deg
+///- `225`: d(ramp_shear_force_at_pivot)/dpivot_x
+///- `226`: d(ramp_shear_force_at_pivot)/dpivot_z
+///- `227`: d(ramp_shear_force_at_pivot)/dturret_x
+///- `228`: d(ramp_shear_force_at_pivot)/dturret_z
+///- `229`: d(ramp_shear_force_at_pivot)/dcarriage_z
+///- `230`: d(ramp_shear_force_at_pivot)/dsupport_a
+///- `231`: d(ramp_shear_force_at_pivot)/dsupport_d
+///- `232`: d(ramp_shear_force_at_pivot)/dcm_height
+///- `233`: d(ramp_shear_force_at_pivot)/dramp_support
+///- `234`: d(ramp_shear_force_at_pivot)/dramp_length
+///- `235`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
+///- `236`: d(ramp_shear_force_at_pivot)/dground_damping
+///- `237`: d(ramp_shear_force_at_pivot)/dgirder_damping
+///- `238`: d(ramp_shear_force_at_pivot)/dramp_damping
+///- `239`: d(ramp_shear_force_at_pivot)/driding_mass
+///- `240`: d(ramp_shear_force_below_support)/dgravity
+///- `241`: d(ramp_shear_force_below_support)/dchassis_mass
+///- `242`: d(ramp_shear_force_below_support)/dstabilizer_mass
+///- `243`: d(ramp_shear_force_below_support)/dturret_mass
+///- `244`: d(ramp_shear_force_below_support)/dcarriage_mass
+///- `245`: d(ramp_shear_force_below_support)/dramp_mass_per_length
+///- `246`: d(ramp_shear_force_below_support)/drocket_mass
+///- `247`: d(ramp_shear_force_below_support)/dground_stiffness
+///- `248`: d(ramp_shear_force_below_support)/dgirder_stiffness
+///- `249`: d(ramp_shear_force_below_support)/dgirder_arm
+///- `250`: d(ramp_shear_force_below_support)/dramp_modulus
+///- `251`: d(ramp_shear_force_below_support)/dramp_area_moment
+///- `252`: d(ramp_shear_force_below_support)/dramp_section_modulus
+///- `253`: d(ramp_shear_force_below_support)/dfriction
+///- `254`: d(ramp_shear_force_below_support)/delevation_deg
+///- `255`: d(ramp_shear_force_below_support)/dpivot_x
+///- `256`: d(ramp_shear_force_below_support)/dpivot_z
+///- `257`: d(ramp_shear_force_below_support)/dturret_x
+///- `258`: d(ramp_shear_force_below_support)/dturret_z
+///- `259`: d(ramp_shear_force_below_support)/dcarriage_z
+///- `260`: d(ramp_shear_force_below_support)/dsupport_a
+///- `261`: d(ramp_shear_force_below_support)/dsupport_d
+///- `262`: d(ramp_shear_force_below_support)/dcm_height
+///- `263`: d(ramp_shear_force_below_support)/dramp_support
+///- `264`: d(ramp_shear_force_below_support)/dramp_length
+///- `265`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
+///- `266`: d(ramp_shear_force_below_support)/dground_damping
+///- `267`: d(ramp_shear_force_below_support)/dgirder_damping
+///- `268`: d(ramp_shear_force_below_support)/dramp_damping
+///- `269`: d(ramp_shear_force_below_support)/driding_mass
+///- `270`: d(ramp_shear_force_above_support)/dgravity
+///- `271`: d(ramp_shear_force_above_support)/dchassis_mass
+///- `272`: d(ramp_shear_force_above_support)/dstabilizer_mass
+///- `273`: d(ramp_shear_force_above_support)/dturret_mass
+///- `274`: d(ramp_shear_force_above_support)/dcarriage_mass
+///- `275`: d(ramp_shear_force_above_support)/dramp_mass_per_length
+///- `276`: d(ramp_shear_force_above_support)/drocket_mass
+///- `277`: d(ramp_shear_force_above_support)/dground_stiffness
+///- `278`: d(ramp_shear_force_above_support)/dgirder_stiffness
+///- `279`: d(ramp_shear_force_above_support)/dgirder_arm
+///- `280`: d(ramp_shear_force_above_support)/dramp_modulus
+///- `281`: d(ramp_shear_force_above_support)/dramp_area_moment
+///- `282`: d(ramp_shear_force_above_support)/dramp_section_modulus
+///- `283`: d(ramp_shear_force_above_support)/dfriction
+///- `284`: d(ramp_shear_force_above_support)/delevation_deg
+///- `285`: d(ramp_shear_force_above_support)/dpivot_x
+///- `286`: d(ramp_shear_force_above_support)/dpivot_z
+///- `287`: d(ramp_shear_force_above_support)/dturret_x
+///- `288`: d(ramp_shear_force_above_support)/dturret_z
+///- `289`: d(ramp_shear_force_above_support)/dcarriage_z
+///- `290`: d(ramp_shear_force_above_support)/dsupport_a
+///- `291`: d(ramp_shear_force_above_support)/dsupport_d
+///- `292`: d(ramp_shear_force_above_support)/dcm_height
+///- `293`: d(ramp_shear_force_above_support)/dramp_support
+///- `294`: d(ramp_shear_force_above_support)/dramp_length
+///- `295`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
+///- `296`: d(ramp_shear_force_above_support)/dground_damping
+///- `297`: d(ramp_shear_force_above_support)/dgirder_damping
+///- `298`: d(ramp_shear_force_above_support)/dramp_damping
+///- `299`: d(ramp_shear_force_above_support)/driding_mass
+///- `300`: d(ramp_shear_jump_at_support)/dgravity
+///- `301`: d(ramp_shear_jump_at_support)/dchassis_mass
+///- `302`: d(ramp_shear_jump_at_support)/dstabilizer_mass
+///- `303`: d(ramp_shear_jump_at_support)/dturret_mass
+///- `304`: d(ramp_shear_jump_at_support)/dcarriage_mass
+///- `305`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
+///- `306`: d(ramp_shear_jump_at_support)/drocket_mass
+///- `307`: d(ramp_shear_jump_at_support)/dground_stiffness
+///- `308`: d(ramp_shear_jump_at_support)/dgirder_stiffness
+///- `309`: d(ramp_shear_jump_at_support)/dgirder_arm
+///- `310`: d(ramp_shear_jump_at_support)/dramp_modulus
+///- `311`: d(ramp_shear_jump_at_support)/dramp_area_moment
+///- `312`: d(ramp_shear_jump_at_support)/dramp_section_modulus
+///- `313`: d(ramp_shear_jump_at_support)/dfriction
+///- `314`: d(ramp_shear_jump_at_support)/delevation_deg
+///- `315`: d(ramp_shear_jump_at_support)/dpivot_x
+///- `316`: d(ramp_shear_jump_at_support)/dpivot_z
+///- `317`: d(ramp_shear_jump_at_support)/dturret_x
+///- `318`: d(ramp_shear_jump_at_support)/dturret_z
+///- `319`: d(ramp_shear_jump_at_support)/dcarriage_z
+///- `320`: d(ramp_shear_jump_at_support)/dsupport_a
+///- `321`: d(ramp_shear_jump_at_support)/dsupport_d
+///- `322`: d(ramp_shear_jump_at_support)/dcm_height
+///- `323`: d(ramp_shear_jump_at_support)/dramp_support
+///- `324`: d(ramp_shear_jump_at_support)/dramp_length
+///- `325`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
+///- `326`: d(ramp_shear_jump_at_support)/dground_damping
+///- `327`: d(ramp_shear_jump_at_support)/dgirder_damping
+///- `328`: d(ramp_shear_jump_at_support)/dramp_damping
+///- `329`: d(ramp_shear_jump_at_support)/driding_mass
 ///
-///Total ops: 209 per call (315 hoisted to `Prepared::new`; 1501 in the expression trees before elimination).
+///Total ops: 245 per call (376 hoisted to `Prepared::new`; 1851 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 300] {
+) -> [T; 330] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -56275,6 +56533,34 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
     let t_8b28d038b5 = t_9d85a71636 + t_a7238283c1 + t_bf67750b54 + t_c7f3de6280
         + t_da1ad010fd;
+    let t_15f5ced103 = pre.k_27625a7758 * xi7;
+    let t_285320868d = pre.k_27625b7758 * xi4;
+    let t_8fa34f450e = pre.k_2762597758 * xi6;
+    let t_acebe5b68f = pre.k_27625c7758 * xi5;
+    let t_c1c552a05c = pre.k_27625e7758 * xi3;
+    let t_b27bc2ef3f = t_15f5ced103 + t_285320868d + t_8fa34f450e + t_acebe5b68f
+        + t_c1c552a05c;
+    let t_15fc0b64a3 = pre.k_165842469f * xi7;
+    let t_9348e15572 = pre.k_165844469f * xi5;
+    let t_c1b9d81c47 = pre.k_165845469f * xi4;
+    let t_e0e46d4c48 = pre.k_165843469f * xi6;
+    let t_e74432db93 = pre.k_165846469f * xi3;
+    let t_d625b137a0 = t_15fc0b64a3 + t_9348e15572 + t_c1b9d81c47 + t_e0e46d4c48
+        + t_e74432db93;
+    let t_88cf5d51e2 = pre.k_112e46bfe7 * xi5;
+    let t_d07db1df50 = pre.k_112e47bfe7 * xi4;
+    let t_e07febd2ed = pre.k_112e48bfe7 * xi7;
+    let t_e700cbe244 = pre.k_112e49bfe7 * xi6;
+    let t_ff8047073a = pre.k_112e4cbfe7 * xi3;
+    let t_7e47c89400 = t_88cf5d51e2 + t_d07db1df50 + t_e07febd2ed + t_e700cbe244
+        + t_ff8047073a;
+    let t_1b88f9741b = pre.k_1ba16de51e * xi3;
+    let t_30ad87d9bf = pre.k_1ba168e51e * xi6;
+    let t_56ba07007a = pre.k_1ba169e51e * xi7;
+    let t_99fcd704fe = pre.k_1ba16be51e * xi5;
+    let t_dda88ccad3 = pre.k_1ba16ae51e * xi4;
+    let t_fb0f6df0cf = t_1b88f9741b + t_30ad87d9bf + t_56ba07007a + t_99fcd704fe
+        + t_dda88ccad3;
     let t_0ce096c0d6 = pre.k_1d3f1d4f73 * xi7;
     let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
     let t_9579b670f2 = pre.k_1d3f1c4f73 * xi6;
@@ -56504,6 +56790,36 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_6331a285a2,
         t_8b28d038b5,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b27bc2ef3f,
+        t_d625b137a0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_7e47c89400,
+        t_fb0f6df0cf,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -785,6 +785,11 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
         OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
+        OutputInfo {
             key: "ramp_shear_force_at_pivot",
             description: "-E I eta'''(0), the ramp's shear force at the pivot P",
             unit: "N",
@@ -974,7 +979,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_6.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 12391 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 12433 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -2026,6 +2031,12 @@ pub struct Prepared<T> {
     pub k_1125f1fde6: T,
     pub k_1128b0b296: T,
     pub k_112e0c6949: T,
+    pub k_112e43bfe7: T,
+    pub k_112e46bfe7: T,
+    pub k_112e47bfe7: T,
+    pub k_112e48bfe7: T,
+    pub k_112e49bfe7: T,
+    pub k_112e4cbfe7: T,
     pub k_112e75759c: T,
     pub k_112efe3986: T,
     pub k_1133063885: T,
@@ -2281,6 +2292,12 @@ pub struct Prepared<T> {
     pub k_1654d38458: T,
     pub k_1654d58458: T,
     pub k_1654de8458: T,
+    pub k_165842469f: T,
+    pub k_165843469f: T,
+    pub k_165844469f: T,
+    pub k_165845469f: T,
+    pub k_165846469f: T,
+    pub k_165851469f: T,
     pub k_165cc86c5d: T,
     pub k_1668de580a: T,
     pub k_166b8a98e6: T,
@@ -2348,6 +2365,7 @@ pub struct Prepared<T> {
     pub k_1823ac25dc: T,
     pub k_183cda642b: T,
     pub k_1848e5990d: T,
+    pub k_185017fdab: T,
     pub k_185d70daa1: T,
     pub k_18701ccfd2: T,
     pub k_187608de3d: T,
@@ -2515,6 +2533,12 @@ pub struct Prepared<T> {
     pub k_1b98c8316e: T,
     pub k_1b9a9b89bc: T,
     pub k_1b9f444978: T,
+    pub k_1ba168e51e: T,
+    pub k_1ba169e51e: T,
+    pub k_1ba16ae51e: T,
+    pub k_1ba16be51e: T,
+    pub k_1ba16de51e: T,
+    pub k_1ba176e51e: T,
     pub k_1ba676cef9: T,
     pub k_1ba9da786d: T,
     pub k_1bc83c160d: T,
@@ -2700,6 +2724,7 @@ pub struct Prepared<T> {
     pub k_1fa7b4b066: T,
     pub k_1fae8306ec: T,
     pub k_1fb126ac33: T,
+    pub k_1fb350fdaf: T,
     pub k_1fb9d33703: T,
     pub k_1fc0eb8d78: T,
     pub k_1fc8ba1e84: T,
@@ -3084,6 +3109,12 @@ pub struct Prepared<T> {
     pub k_2745bb2e2b: T,
     pub k_274e7a5d9f: T,
     pub k_27618501a6: T,
+    pub k_2762577758: T,
+    pub k_2762597758: T,
+    pub k_27625a7758: T,
+    pub k_27625b7758: T,
+    pub k_27625c7758: T,
+    pub k_27625e7758: T,
     pub k_2766ef319f: T,
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
@@ -3226,6 +3257,7 @@ pub struct Prepared<T> {
     pub k_2a54901bc7: T,
     pub k_2a58355157: T,
     pub k_2a593de77b: T,
+    pub k_2a617dfdb6: T,
     pub k_2a62ba7454: T,
     pub k_2a6586bcb4: T,
     pub k_2a6a576d20: T,
@@ -3567,6 +3599,7 @@ pub struct Prepared<T> {
     pub k_3197da5956: T,
     pub k_31a12b8250: T,
     pub k_31a19674ff: T,
+    pub k_31a926fdb9: T,
     pub k_31b50ad37d: T,
     pub k_31be98558e: T,
     pub k_31c8a54b6f: T,
@@ -4792,6 +4825,7 @@ pub struct Prepared<T> {
     pub k_4af800b5d4: T,
     pub k_4afb2e0bc7: T,
     pub k_4b019794ee: T,
+    pub k_4b0299fdc8: T,
     pub k_4b074f8fea: T,
     pub k_4b0ea77f16: T,
     pub k_4b1370c1d2: T,
@@ -7665,6 +7699,12 @@ pub struct Prepared<T> {
     pub k_86e385a865: T,
     pub k_86e387a865: T,
     pub k_86e60a48b8: T,
+    pub k_86e8ae19f4: T,
+    pub k_86e8af19f4: T,
+    pub k_86e8b019f4: T,
+    pub k_86e8b119f4: T,
+    pub k_86e8b219f4: T,
+    pub k_86e8b319f4: T,
     pub k_86e94d627f: T,
     pub k_86eeb002f3: T,
     pub k_86eeb402f3: T,
@@ -7739,6 +7779,7 @@ pub struct Prepared<T> {
     pub k_8858da7c1b: T,
     pub k_8858efcabb: T,
     pub k_885e5cecc6: T,
+    pub k_886324fdeb: T,
     pub k_886def8bc6: T,
     pub k_886df71680: T,
     pub k_88885da81a: T,
@@ -10950,6 +10991,12 @@ pub struct Prepared<T> {
     pub k_cb486d6210: T,
     pub k_cb48deeb66: T,
     pub k_cb500eb35e: T,
+    pub k_cb508eeb9d: T,
+    pub k_cb5092eb9d: T,
+    pub k_cb5093eb9d: T,
+    pub k_cb5094eb9d: T,
+    pub k_cb5095eb9d: T,
+    pub k_cb5099eb9d: T,
     pub k_cb570d5b5c: T,
     pub k_cb5dfb3c12: T,
     pub k_cb5e0206f7: T,
@@ -13436,7 +13483,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 12421)
+        write!(f, "Prepared {{ {} values }}", 12463)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -14417,15 +14464,17 @@ impl<T: Real> Prepared<T> {
         let h_4292cb7b27 = h_445ac66ced * h_d16e7331ff;
         let h_b91f581ac8 = h_4292cb7b27 * h_c0a22ca4b2;
         let h_01b589d827 = T::c(-12.0) * h_b91f581ac8;
-        let h_8e2f014f9d = T::c(12.0) * h_445ac66ced;
-        let h_eff5771269 = h_3afb192d80 * h_8e2f014f9d;
-        let h_502269b996 = h_01b589d827 + h_eff5771269;
-        let h_111e9eee14 = h_502269b996 * ramp_support;
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
+        let h_a0021b1340 = h_5262e8f8fe * h_c0a22ca4b2;
+        let h_db8671b91c = T::c(12.0) * ramp_support;
+        let h_b983c831c5 = h_a0021b1340 * h_db8671b91c;
+        let h_eba3dd8698 = h_01b589d827 + h_b983c831c5;
+        let h_3d1ece2b6d = h_eba3dd8698 * ramp_support;
         let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
         let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
         let h_b1e5d4b2bf = h_869ba62d08 * h_f27d631fbf;
-        let h_5e7acc558e = h_111e9eee14 + h_b1e5d4b2bf;
-        let k_04c2d13ece = h_5e7acc558e;
+        let h_907a241bce = h_3d1ece2b6d + h_b1e5d4b2bf;
+        let k_04c2d13ece = h_907a241bce;
         let k_04c2e0bd5b = h_0e81779363;
         let k_04cafabe9b = h_c57e2a933e;
         let k_04cb4e0514 = rocket_mass;
@@ -14793,8 +14842,10 @@ impl<T: Real> Prepared<T> {
         let k_07b03028b3 = h_75373af58b;
         let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
         let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
-        let h_36b1baa26d = T::c(-2.0) * h_3133b7405f * h_3ef48005f1;
-        let k_07bb5ce23e = h_36b1baa26d;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
+        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
+        let k_07bb5ce23e = h_8cf8accf79;
         let k_07c1678d02 = h_0e81779363;
         let k_07c2a39407 = h_1fe9c8964e;
         let k_07c5a709e0 = h_32bbf3d76a;
@@ -15085,7 +15136,6 @@ impl<T: Real> Prepared<T> {
         let k_09875e5ee4 = h_9f6c29308b;
         let h_f3a0f8f043 = T::c(30.0) * h_50af629c46;
         let k_098888a1bb = h_f3a0f8f043;
-        let h_db8671b91c = T::c(12.0) * ramp_support;
         let h_f2dc4933c8 = h_7f3adc5b60 + h_db8671b91c;
         let h_97d31ea50d = h_919cbba54a * h_f2dc4933c8;
         let h_4a542596e9 = T::c(3.0) * h_97d31ea50d;
@@ -15408,20 +15458,19 @@ impl<T: Real> Prepared<T> {
         let k_0bfe06a06d = h_8ddbdcc1b5;
         let k_0c04be8406 = rocket_mass;
         let h_909550fadb = h_445ac66ced * h_50af629c46;
-        let h_81802b5f93 = T::c(48.0) * h_2b062210a1 * h_909550fadb;
-        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
-        let h_a0021b1340 = h_5262e8f8fe * h_c0a22ca4b2;
+        let h_8af66cead1 = T::c(48.0) * h_909550fadb;
+        let h_52a4b47228 = h_2b062210a1 * h_8af66cead1;
         let h_c7cabfd33a = T::c(-72.0) * h_a0021b1340;
-        let h_a841049d2d = h_81802b5f93 + h_c7cabfd33a;
-        let h_270316d7f9 = h_a841049d2d * ramp_support;
+        let h_143c7435ee = h_52a4b47228 + h_c7cabfd33a;
+        let h_cb2951a4a5 = h_143c7435ee * ramp_support;
         let h_ff008dce53 = T::c(28.0) * h_b91f581ac8;
-        let h_2a330b6e1e = h_270316d7f9 + h_ff008dce53;
-        let h_454c91db52 = h_2a330b6e1e * ramp_support;
+        let h_e64598a858 = h_cb2951a4a5 + h_ff008dce53;
+        let h_2f96203584 = h_e64598a858 * ramp_support;
         let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
         let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
         let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
-        let h_29e1c15e8a = h_454c91db52 + h_c279506a9a;
-        let k_0c0afa3ed2 = h_29e1c15e8a;
+        let h_d9b92a7d69 = h_2f96203584 + h_c279506a9a;
+        let k_0c0afa3ed2 = h_d9b92a7d69;
         let k_0c1497b63a = h_e440db9e8a;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
         let h_98704c943d = h_5508b30e94 * ramp_length;
@@ -15500,9 +15549,8 @@ impl<T: Real> Prepared<T> {
         let k_0c2f9f2c57 = h_9d04a6d471;
         let k_0c306cca45 = h_30681fcf3b;
         let k_0c3ab0222a = h_0e81779363;
-        let h_28ef3be5fe = h_8d11b9362b * h_9ffefc4aa0;
-        let h_0ad9ba8abc = h_28ef3be5fe * h_3306d3d848;
-        let k_0c3d0259b3 = h_0ad9ba8abc;
+        let h_b666157179 = h_3306d3d848 * h_8d11b9362b * h_9ffefc4aa0;
+        let k_0c3d0259b3 = h_b666157179;
         let h_a12d378b12 = h_4e2ddbc141 * h_b65a71107e;
         let h_ac02f939ff = h_a12d378b12.recip();
         let h_a2bec7c48e = h_9ffefc4aa0 * h_ac02f939ff;
@@ -15594,17 +15642,16 @@ impl<T: Real> Prepared<T> {
         let k_0cbb7f83a2 = h_6881798312;
         let k_0cbd440269 = h_36b281030b;
         let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_e5a48edc27 = h_6a512a8187 * h_869ba62d08;
-        let h_3d7fb6f9bc = h_656c08bec9 * h_e5a48edc27;
-        let k_0cc1480529 = h_3d7fb6f9bc;
-        let h_528985e245 = h_445ac66ced * h_446a32e2b9;
+        let h_c56a406090 = h_656c08bec9 * h_6a512a8187 * h_869ba62d08;
+        let k_0cc1480529 = h_c56a406090;
         let h_f5b612bf1d = ramp_modulus * ramp_support;
         let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
         let h_21ec125b0d = ramp_length * ramp_modulus;
         let h_eaff84a4b3 = -(h_21ec125b0d);
         let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
-        let h_405bf73107 = h_528985e245 * h_b0834ad65e;
-        let k_0cc14a0529 = h_405bf73107;
+        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
+        let h_c6ad1ff377 = h_b0834ad65e * h_b629ce3e57;
+        let k_0cc14a0529 = h_c6ad1ff377;
         let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
         let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
@@ -15897,10 +15944,11 @@ impl<T: Real> Prepared<T> {
         let k_0f088dee7d = h_42160b0de1;
         let h_290d713905 = h_be7cfea75a * h_ff89a99955;
         let k_0f0891ee7d = h_290d713905;
-        let h_e1bc07d6ec = h_62db1d2df1 * h_c6f6414145;
-        let k_0f0892ee7d = h_e1bc07d6ec;
-        let h_41f604d4db = h_528985e245 * h_f95a41e4f7;
-        let k_0f0893ee7d = h_41f604d4db;
+        let h_8f7bfbd3f7 = h_919cbba54a * h_c6f6414145;
+        let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
+        let k_0f0892ee7d = h_d7ed7efd4d;
+        let h_7894a566b0 = h_b629ce3e57 * h_f95a41e4f7;
+        let k_0f0893ee7d = h_7894a566b0;
         let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
         let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
         let k_0f0894ee7d = h_dbe7390e2b;
@@ -16074,6 +16122,50 @@ impl<T: Real> Prepared<T> {
         let k_1125f1fde6 = h_0e81779363;
         let k_1128b0b296 = h_15d1e0a303;
         let k_112e0c6949 = h_1fe9c8964e;
+        let h_db541d4d66 = h_43138696bd * ramp_area_moment;
+        let h_d04c17f389 = T::c(200.0) * h_db541d4d66;
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_c537d5104c = T::c(126.0) * h_8cf0c3a677;
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let h_d1848d7e14 = T::c(-13.0) * h_9fd0b682e0;
+        let h_f6c17f5eed = h_c537d5104c + h_d1848d7e14;
+        let h_3080727c89 = h_f6c17f5eed * ramp_length;
+        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
+        let h_e8b35f8944 = T::c(-300.0) * h_005b7a217a;
+        let h_dc677a4110 = h_3080727c89 + h_e8b35f8944;
+        let h_fbe682df6e = h_dc677a4110 * ramp_length;
+        let h_3f45ff67f6 = h_d04c17f389 + h_fbe682df6e;
+        let h_71c886e4a0 = h_445ac66ced * h_79f1264f85;
+        let h_92d4e2dc14 = T::c(4.0) * h_71c886e4a0;
+        let h_ff1f165d9f = h_3f45ff67f6 * h_92d4e2dc14;
+        let k_112e43bfe7 = h_ff1f165d9f;
+        let h_6c8c1adc3f = h_d16e7331ff * ramp_area_moment;
+        let h_646b27687c = h_445ac66ced * h_6c8c1adc3f;
+        let h_0bed0ae180 = T::c(4.0) * h_646b27687c;
+        let k_112e46bfe7 = h_0bed0ae180;
+        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
+        let h_c43092dcf8 = h_445ac66ced * h_d4f37f5c2b;
+        let k_112e47bfe7 = h_c43092dcf8;
+        let h_28a9914fa1 = T::c(7.0) * h_9fd0b682e0;
+        let h_8cdc0bdc7e = T::c(-36.0) * h_8cf0c3a677;
+        let h_64d6e0f0ff = h_28a9914fa1 + h_8cdc0bdc7e;
+        let h_588333c371 = h_64d6e0f0ff * ramp_length;
+        let h_97bfdb277f = T::c(36.0) * h_005b7a217a;
+        let h_2698c1ec8f = h_588333c371 + h_97bfdb277f;
+        let h_a5c88f2bf5 = T::c(4.0) * h_909550fadb;
+        let h_7c11626923 = h_2698c1ec8f * h_a5c88f2bf5;
+        let k_112e48bfe7 = h_7c11626923;
+        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
+        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
+        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
+        let h_fab9647997 = T::c(12.0) * h_5262e8f8fe;
+        let h_ea48c739e4 = h_6e2b3754d3 * h_fab9647997;
+        let k_112e49bfe7 = h_ea48c739e4;
+        let h_cd766ac6e0 = h_869ba62d08 * h_c8f2554d78;
+        let h_b6145d5acb = h_10abb4c9a9 * h_cd766ac6e0;
+        let k_112e4cbfe7 = h_b6145d5acb;
         let h_9074d45542 = -(h_5a70fe5dde);
         let h_b20c3931b4 = h_5f63e1a108 + h_9074d45542;
         let h_dd4e3fdbc6 = T::c(-2.0) * h_d3b07c2212;
@@ -16321,16 +16413,18 @@ impl<T: Real> Prepared<T> {
         let k_136b398ee7 = h_0e81779363;
         let k_136fd3c041 = rocket_mass;
         let k_137044acdc = h_1fe9c8964e;
-        let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_aa0d6d2df7 = h_4474594de3 * h_c0a22ca4b2;
-        let h_82d18d5d0a = h_23c00a2b54 * h_aa0d6d2df7;
-        let k_137c913399 = h_82d18d5d0a;
-        let k_137c933399 = h_82d18d5d0a;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
+        let h_8150e1b2f8 = h_09e041aa96 * h_aaa856d68a;
+        let k_137c913399 = h_8150e1b2f8;
+        let k_137c933399 = h_8150e1b2f8;
         let h_23f4664f87 = T::c(2.0) * h_d3b07c2212;
         let h_59288cafe7 = h_23f4664f87 * h_b20c3931b4;
         let k_137c943399 = h_59288cafe7;
-        let h_6831bbb6fd = h_aa0d6d2df7 * h_c1578ba6c4;
-        let k_137c953399 = h_6831bbb6fd;
+        let h_4474594de3 = T::c(2.0) * ramp_damping;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
+        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
+        let k_137c953399 = h_6f434fb280;
         let k_137c963399 = h_59288cafe7;
         let k_137d2ce7bf = h_c57e2a933e;
         let h_df947343f0 = T::c(0.016666666666666666) * h_89e613965b;
@@ -16688,6 +16782,54 @@ impl<T: Real> Prepared<T> {
         let k_1654d38458 = h_9339c32a24;
         let k_1654d58458 = h_f7d0dd2651;
         let k_1654de8458 = h_1c84a9faf4;
+        let h_3cb62994ad = T::c(24.0) * h_db541d4d66;
+        let h_efaeaf19a6 = T::c(14.0) * h_8cf0c3a677;
+        let h_af7f807e10 = h_bd0a1eb6f6 + h_efaeaf19a6;
+        let h_1a0ae780a9 = h_af7f807e10 * ramp_length;
+        let h_864bf5186a = T::c(-36.0) * h_005b7a217a;
+        let h_c27a2e244b = h_1a0ae780a9 + h_864bf5186a;
+        let h_83c090f2ec = h_c27a2e244b * ramp_length;
+        let h_8a72ea4426 = h_3cb62994ad + h_83c090f2ec;
+        let h_931dbbc63d = T::c(-2.0) * h_50af629c46;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_deb2d06887 = h_931dbbc63d * h_e3d49f066c;
+        let h_ad9ccf1fdf = h_8a72ea4426 * h_deb2d06887;
+        let k_165842469f = h_ad9ccf1fdf;
+        let h_1b73b72719 = T::c(-2.0) * h_e3d49f066c;
+        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
+        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
+        let h_58456251a7 = h_88e5f6f016 * ramp_length;
+        let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
+        let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
+        let h_c94d234342 = h_42527e2bb6 * h_919cbba54a;
+        let h_81309d816a = h_1b73b72719 * h_c94d234342;
+        let k_165843469f = h_81309d816a;
+        let h_a54a00a041 = h_c5fef3dd1e * h_e3d49f066c;
+        let h_5777df4e9b = h_6e2b3754d3 * h_a54a00a041;
+        let k_165844469f = h_5777df4e9b;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let h_5db2d9cde3 = h_e3d49f066c * h_f91dbb0a8f;
+        let k_165845469f = h_5db2d9cde3;
+        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
+        let h_d226621152 = h_e3d49f066c * h_f07bf053a0;
+        let k_165846469f = h_d226621152;
+        let h_70440f2c0d = h_5175444006 * ramp_area_moment;
+        let h_50b4d97a56 = T::c(100.0) * h_70440f2c0d;
+        let h_9b150be00d = T::c(126.0) * h_005b7a217a;
+        let h_e862e2a304 = T::c(-26.0) * h_8cf0c3a677;
+        let h_8ecfecf0e6 = h_9fd0b682e0 + h_e862e2a304;
+        let h_a5973393c9 = h_8ecfecf0e6 * ramp_length;
+        let h_c2ed199851 = h_9b150be00d + h_a5973393c9;
+        let h_cb6f11ee97 = h_c2ed199851 * ramp_length;
+        let h_d68022422e = T::c(-200.0) * h_db541d4d66;
+        let h_e2ba1a03b2 = h_cb6f11ee97 + h_d68022422e;
+        let h_a6cc251dde = h_e2ba1a03b2 * ramp_length;
+        let h_26cb4ebc07 = h_50b4d97a56 + h_a6cc251dde;
+        let h_1f4e96b936 = h_26cb4ebc07 * h_79f1264f85;
+        let h_af6ae27312 = h_1b73b72719 * h_1f4e96b936;
+        let k_165851469f = h_af6ae27312;
         let k_165cc86c5d = rocket_mass;
         let k_1668de580a = h_4f6e71a2e4;
         let k_166b8a98e6 = h_0e81779363;
@@ -16707,19 +16849,19 @@ impl<T: Real> Prepared<T> {
         let k_169a3562bc = h_eb53bbb13a;
         let k_169fac2a40 = h_1fe9c8964e;
         let k_16b023e0a2 = h_0e81779363;
-        let h_11e5baaa24 = T::c(252.0) * h_a0021b1340;
-        let h_71c886e4a0 = h_445ac66ced * h_79f1264f85;
-        let h_0861b5685d = T::c(200.0) * h_2b062210a1 * h_71c886e4a0;
-        let h_755ea91530 = T::c(-400.0) * h_909550fadb * h_c0a22ca4b2;
-        let h_93effe1853 = h_0861b5685d + h_755ea91530;
-        let h_139a4c6f73 = h_93effe1853 * ramp_support;
-        let h_08afd84b36 = h_11e5baaa24 + h_139a4c6f73;
-        let h_389d707f3b = h_08afd84b36 * ramp_support;
         let h_53aa10709e = T::c(-52.0) * h_b91f581ac8;
-        let h_e0aebb2310 = h_389d707f3b + h_53aa10709e;
-        let h_24a6bd18d5 = h_e0aebb2310 * ramp_support;
-        let h_97d7e29f10 = h_24a6bd18d5 + h_b1e5d4b2bf;
-        let k_16b9273ed9 = h_97d7e29f10;
+        let h_11e5baaa24 = T::c(252.0) * h_a0021b1340;
+        let h_755ea91530 = T::c(-400.0) * h_909550fadb * h_c0a22ca4b2;
+        let h_315a6c0fac = T::c(200.0) * h_71c886e4a0;
+        let h_9d275b26f2 = h_2b062210a1 * h_315a6c0fac;
+        let h_27192556c0 = h_755ea91530 + h_9d275b26f2;
+        let h_9185040705 = h_27192556c0 * ramp_support;
+        let h_c4363d10b5 = h_11e5baaa24 + h_9185040705;
+        let h_b30885e7a8 = h_c4363d10b5 * ramp_support;
+        let h_9610f53dee = h_53aa10709e + h_b30885e7a8;
+        let h_45c2379355 = h_9610f53dee * ramp_support;
+        let h_d439614398 = h_45c2379355 + h_b1e5d4b2bf;
+        let k_16b9273ed9 = h_d439614398;
         let h_d02f7a74bf = T::c(-0.016666666666666666) * h_a7e676ea88;
         let k_16bb183c11 = h_d02f7a74bf;
         let k_16be37dd85 = h_4f6e71a2e4;
@@ -16804,6 +16946,12 @@ impl<T: Real> Prepared<T> {
         let k_1823ac25dc = h_1fe9c8964e;
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_21e4471d26;
+        let h_892c9b640c = h_445ac66ced * ramp_area_moment;
+        let h_967d99265e = h_892c9b640c * h_e6378fb974;
+        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
+        let h_c4572a06e6 = h_16ba14c4a8 * h_8cf0c3a677;
+        let h_0dac17f3de = h_967d99265e + h_c4572a06e6;
+        let k_185017fdab = h_0dac17f3de;
         let k_185d70daa1 = h_0e81779363;
         let h_0f158afe3b = T::c(0.007142857142857143) * h_64a3138809;
         let k_18701ccfd2 = h_0f158afe3b;
@@ -16823,7 +16971,6 @@ impl<T: Real> Prepared<T> {
         let k_189f159754 = h_cb76fc7037;
         let k_18a5040c23 = rocket_mass;
         let k_18a5b8d60f = h_08b2934c2a;
-        let h_931dbbc63d = T::c(-2.0) * h_50af629c46;
         let h_ff302b530c = h_b965e6855f + ramp_length;
         let h_8c75d3ebba = h_931dbbc63d * h_ff302b530c;
         let k_18a6f438e1 = h_8c75d3ebba;
@@ -16877,17 +17024,9 @@ impl<T: Real> Prepared<T> {
         let k_197237bb91 = h_e440db9e8a;
         let k_1974981a66 = h_63cf1e18a9;
         let h_b9cda87c02 = T::c(-4.0) * h_10abb4c9a9;
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
         let k_1975ece2f7 = h_e82a107114;
-        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
-        let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
         let k_1975ede2f7 = h_d4f37f5c2b;
-        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
-        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
-        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
-        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
         let h_e903e5b1b0 = h_6e2b3754d3 * h_dd4e3fdbc6;
         let k_1975eee2f7 = h_e903e5b1b0;
         let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
@@ -17114,6 +17253,53 @@ impl<T: Real> Prepared<T> {
         let k_1b98c8316e = h_56ae37a485;
         let k_1b9a9b89bc = h_21e4471d26;
         let k_1b9f444978 = rocket_mass;
+        let h_75dd16ba71 = T::c(12.0) * h_005b7a217a;
+        let h_f854578b11 = T::c(-9.0) * h_8cf0c3a677;
+        let h_687beb11dc = h_9fd0b682e0 + h_f854578b11;
+        let h_a3bf6f72dc = h_687beb11dc * ramp_length;
+        let h_955f4dbb65 = h_75dd16ba71 + h_a3bf6f72dc;
+        let h_6d89ccf5e8 = h_445ac66ced * h_955f4dbb65 * h_e004a6fd8f;
+        let k_1ba168e51e = h_6d89ccf5e8;
+        let h_4c4670b439 = T::c(-72.0) * h_005b7a217a;
+        let h_88912b6afd = T::c(21.0) * h_8cf0c3a677;
+        let h_d75509de91 = h_88912b6afd + h_bd0a1eb6f6;
+        let h_ab9d04b65b = h_d75509de91 * ramp_length;
+        let h_48ce0d7d99 = h_4c4670b439 + h_ab9d04b65b;
+        let h_669079c2e3 = h_48ce0d7d99 * ramp_length;
+        let h_754e4b127b = T::c(60.0) * h_db541d4d66;
+        let h_1b8bad14c7 = h_669079c2e3 + h_754e4b127b;
+        let h_3664985676 = T::c(-4.0) * h_71c886e4a0;
+        let h_3b53001658 = h_1b8bad14c7 * h_3664985676;
+        let k_1ba169e51e = h_3b53001658;
+        let h_33a45289d6 = -(h_8cf0c3a677);
+        let h_7aef363808 = T::c(2.0) * h_9fd0b682e0;
+        let h_230c2b896a = h_33a45289d6 + h_7aef363808;
+        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
+        let h_ffb9a7bd3c = h_230c2b896a * h_869ba62d08 * h_eda61e6660;
+        let k_1ba16ae51e = h_ffb9a7bd3c;
+        let h_5e053a3a4b = T::c(-4.0) * h_5262e8f8fe;
+        let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
+        let h_e02dfe667f = h_0b3c1339fb + h_bd0a1eb6f6;
+        let h_a4c55e22e2 = h_5e053a3a4b * h_e02dfe667f;
+        let k_1ba16be51e = h_a4c55e22e2;
+        let h_581a6b8ec6 = h_10abb4c9a9 * h_445ac66ced;
+        let h_9e5ceb6732 = h_581a6b8ec6 * h_e6378fb974;
+        let h_ba6ceb3271 = h_230c2b896a * h_9e5ceb6732;
+        let k_1ba16de51e = h_ba6ceb3271;
+        let h_9799571d40 = T::c(300.0) * h_70440f2c0d;
+        let h_bc47a9855e = T::c(-39.0) * h_8cf0c3a677;
+        let h_db8e779a0d = h_9fd0b682e0 + h_bc47a9855e;
+        let h_aca0227eb9 = h_db8e779a0d * ramp_length;
+        let h_fd3f9ffb31 = T::c(252.0) * h_005b7a217a;
+        let h_72f0d43111 = h_aca0227eb9 + h_fd3f9ffb31;
+        let h_290d0f344a = h_72f0d43111 * ramp_length;
+        let h_cca8a2ea82 = T::c(-500.0) * h_db541d4d66;
+        let h_67443b11f8 = h_290d0f344a + h_cca8a2ea82;
+        let h_ddc121341b = h_67443b11f8 * ramp_length;
+        let h_ad9c0c3ad0 = h_9799571d40 + h_ddc121341b;
+        let h_ea13862702 = T::c(-4.0) * h_445ac66ced;
+        let h_df8de08c9b = h_7755beb370 * h_ad9c0c3ad0 * h_ea13862702;
+        let k_1ba176e51e = h_df8de08c9b;
         let k_1ba676cef9 = rocket_mass;
         let k_1ba9da786d = h_1fe9c8964e;
         let k_1bc83c160d = h_1fe9c8964e;
@@ -17219,7 +17405,6 @@ impl<T: Real> Prepared<T> {
         let h_78504a3d84 = h_01c3acdb85 + h_5a35bd2089;
         let h_f8c59e6940 = h_16bf5b07a1 * h_78504a3d84;
         let k_1c9ec91ce8 = h_f8c59e6940;
-        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
         let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
         let h_f92a875391 = T::c(2.0) * h_2b1907e7ee;
@@ -17227,9 +17412,8 @@ impl<T: Real> Prepared<T> {
         let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
         let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
         let k_1c9ecb1ce8 = h_5b064a9454;
-        let h_96be3940cb = h_10abb4c9a9 * h_f255ca5ab8;
-        let h_b0986e2fe9 = h_96be3940cb * h_e6378fb974;
-        let k_1c9ecd1ce8 = h_b0986e2fe9;
+        let h_69143a0c77 = h_f255ca5ab8 * h_faeb232622;
+        let k_1c9ecd1ce8 = h_69143a0c77;
         let h_820ec8175e = h_adc233a78e * h_c0a22ca4b2;
         let h_db45202b99 = h_5a35bd2089 + h_820ec8175e;
         let h_3b5f0212cf = h_569431c7e7 * h_db45202b99;
@@ -17257,14 +17441,12 @@ impl<T: Real> Prepared<T> {
         let h_e9152c69b9 = T::c(6.0) * h_919cbba54a;
         let h_276de44a3f = h_2449fd6e91 * h_e9152c69b9;
         let k_1d3f164f73 = h_276de44a3f;
-        let h_cb7bd1e5d8 = T::c(-6.0) * ramp_area_moment;
-        let h_5368f03341 = h_cb7bd1e5d8 * h_d16e7331ff;
-        let k_1d3f1b4f73 = h_5368f03341;
+        let h_14da2e4fc5 = T::c(-6.0) * h_6c8c1adc3f;
+        let k_1d3f1b4f73 = h_14da2e4fc5;
         let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
         let h_59bb783cbe = h_ca58ee0edd + h_d859ce080d;
         let h_c24b17ca75 = h_59bb783cbe * h_e9152c69b9;
         let k_1d3f1c4f73 = h_c24b17ca75;
-        let h_28a9914fa1 = T::c(7.0) * h_9fd0b682e0;
         let h_d1e9608950 = T::c(12.0) * h_8cf0c3a677;
         let h_04090f8673 = h_28a9914fa1 + h_d1e9608950;
         let h_5f5c70cf7b = h_04090f8673 * h_ca90ec5e20;
@@ -17358,7 +17540,6 @@ impl<T: Real> Prepared<T> {
         let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
         let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
         let k_1e5dfd9f40 = h_7e1b44034d;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
         let k_1e5dff9f40 = h_ba7a1a7754;
         let k_1e638b23f2 = h_0e81779363;
@@ -17446,6 +17627,8 @@ impl<T: Real> Prepared<T> {
         let h_eb4e63d751 = h_aba9b8dc41 * h_e78d1b22dc;
         let k_1fae8306ec = h_eb4e63d751;
         let k_1fb126ac33 = h_1fe9c8964e;
+        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
+        let k_1fb350fdaf = h_79ad2fc9a5;
         let k_1fb9d33703 = h_1fe9c8964e;
         let k_1fc0eb8d78 = h_0e81779363;
         let k_1fc8ba1e84 = h_c57e2a933e;
@@ -17905,9 +18088,8 @@ impl<T: Real> Prepared<T> {
         let k_253dbb1bf2 = h_c57e2a933e;
         let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
         let k_253df32616 = h_c33ebdcc09;
-        let h_9944bb6449 = T::c(-2.0) * h_c1578ba6c4;
-        let h_ad604757ef = h_9944bb6449 * h_c0a22ca4b2;
-        let k_2542b6a979 = h_ad604757ef;
+        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
+        let k_2542b6a979 = h_f73e90d628;
         let k_254589b06a = h_5249c27cc6;
         let k_25466f822e = h_0e81779363;
         let k_25474798c4 = rocket_mass;
@@ -18048,8 +18230,9 @@ impl<T: Real> Prepared<T> {
         let k_267d0b54a5 = h_1fe9c8964e;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
         let k_267de82732 = h_c7bede5489;
-        let h_80c7d533d9 = h_16bb0c2146 * h_be24ddf8f3 * h_e6378fb974;
-        let k_267de92732 = h_80c7d533d9;
+        let h_55d73d4e9a = h_16bb0c2146 * h_be24ddf8f3;
+        let h_5a663cc974 = h_55d73d4e9a * h_e6378fb974;
+        let k_267de92732 = h_5a663cc974;
         let k_267e4f889b = h_1fe9c8964e;
         let k_267fcc1a53 = h_0e81779363;
         let k_2681b544af = h_918b25187f;
@@ -18090,6 +18273,32 @@ impl<T: Real> Prepared<T> {
         let k_2745bb2e2b = h_8726f8b042;
         let k_274e7a5d9f = h_0e81779363;
         let k_27618501a6 = h_8ddbdcc1b5;
+        let h_cc2cce2ff0 = h_e1061834b5 + ramp_length;
+        let h_e1008084a1 = h_cc2cce2ff0 * ramp_length;
+        let h_5ca4e4b843 = h_bed5eac4a7 + h_e1008084a1;
+        let h_3d7090428b = h_5ca4e4b843 * ramp_length;
+        let h_f32af4d92e = h_3d7090428b + h_be1e2c4cf9;
+        let h_2b9081a32e = h_f32af4d92e * ramp_length;
+        let h_24537b9fe1 = h_2b9081a32e + h_35e099a2e4;
+        let h_bebb19c186 = h_24537b9fe1 * h_c1453973f2;
+        let k_2762577758 = h_bebb19c186;
+        let h_bdf5e76db5 = h_a46c279bd9 + h_b67bef4d7e;
+        let h_a905dcedfb = h_62db1d2df1 * h_bdf5e76db5;
+        let k_2762597758 = h_a905dcedfb;
+        let h_43c5e7b179 = h_a1b561a869 + h_b769649f0a;
+        let h_635ba76f5a = h_43c5e7b179 * ramp_length;
+        let h_0bfec01717 = h_635ba76f5a + h_b1c7356f88;
+        let h_cfff9228ff = h_0bfec01717 * ramp_length;
+        let h_944ba053bc = h_43d4c6f957 + h_cfff9228ff;
+        let h_2db4c4ea4b = h_944ba053bc * h_be7cfea75a;
+        let k_27625a7758 = h_2db4c4ea4b;
+        let h_75e4217e04 = h_47e3063220 * h_50ff316469;
+        let k_27625b7758 = h_75e4217e04;
+        let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
+        let h_03e9ee16ee = h_2fd154b1d3 * h_869ba62d08;
+        let k_27625c7758 = h_03e9ee16ee;
+        let h_5c31ba1e61 = h_50ff316469 * h_869ba62d08;
+        let k_27625e7758 = h_5c31ba1e61;
         let k_2766ef319f = h_1229c2313f;
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
@@ -18320,26 +18529,10 @@ impl<T: Real> Prepared<T> {
         let k_28a2caed3d = h_0e81779363;
         let k_28b8cc2f15 = h_4f6e71a2e4;
         let k_28c10a8280 = h_1fe9c8964e;
-        let h_db541d4d66 = h_43138696bd * ramp_area_moment;
-        let h_d04c17f389 = T::c(200.0) * h_db541d4d66;
-        let h_c537d5104c = T::c(126.0) * h_8cf0c3a677;
-        let h_d1848d7e14 = T::c(-13.0) * h_9fd0b682e0;
-        let h_f6c17f5eed = h_c537d5104c + h_d1848d7e14;
-        let h_3080727c89 = h_f6c17f5eed * ramp_length;
-        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
-        let h_e8b35f8944 = T::c(-300.0) * h_005b7a217a;
-        let h_dc677a4110 = h_3080727c89 + h_e8b35f8944;
-        let h_fbe682df6e = h_dc677a4110 * ramp_length;
-        let h_3f45ff67f6 = h_d04c17f389 + h_fbe682df6e;
         let h_8afd6edb12 = T::c(-6.0) * h_79f1264f85;
         let h_2ccdf0e7a9 = h_3f45ff67f6 * h_8afd6edb12;
         let k_28c19e47aa = h_2ccdf0e7a9;
-        let k_28c1a947aa = h_5368f03341;
-        let h_8cdc0bdc7e = T::c(-36.0) * h_8cf0c3a677;
-        let h_64d6e0f0ff = h_28a9914fa1 + h_8cdc0bdc7e;
-        let h_588333c371 = h_64d6e0f0ff * ramp_length;
-        let h_97bfdb277f = T::c(36.0) * h_005b7a217a;
-        let h_2698c1ec8f = h_588333c371 + h_97bfdb277f;
+        let k_28c1a947aa = h_14da2e4fc5;
         let h_ce820db507 = h_2698c1ec8f * h_e3a831c400;
         let k_28c1ab47aa = h_ce820db507;
         let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
@@ -18433,6 +18626,16 @@ impl<T: Real> Prepared<T> {
         let k_2a54901bc7 = pivot_z;
         let k_2a58355157 = h_e13bded230;
         let k_2a593de77b = h_0e81779363;
+        let h_14921cd0ea = T::c(28.0) * h_646b27687c;
+        let h_31139d9c4d = h_8af66cead1 * h_8cf0c3a677;
+        let h_f76b613591 = T::c(-72.0) * h_919cbba54a;
+        let h_462ba51a64 = h_892c9b640c * h_f76b613591;
+        let h_f480519199 = h_31139d9c4d + h_462ba51a64;
+        let h_ffd0f5c2cd = h_f480519199 * ramp_support;
+        let h_08d698e004 = h_14921cd0ea + h_ffd0f5c2cd;
+        let h_92731eae23 = h_08d698e004 * ramp_support;
+        let h_fa4c2f8d97 = h_92731eae23 + h_967d99265e;
+        let k_2a617dfdb6 = h_fa4c2f8d97;
         let k_2a62ba7454 = h_4f6e71a2e4;
         let k_2a6586bcb4 = h_0e81779363;
         let h_345c148df7 = -(stabilizer_mass);
@@ -18490,7 +18693,7 @@ impl<T: Real> Prepared<T> {
         let k_2b7499a428 = h_2f100d3c52;
         let k_2b78ef3f90 = h_1fe9c8964e;
         let k_2b7eb515dc = rocket_mass;
-        let k_2b8af19c00 = h_36b1baa26d;
+        let k_2b8af19c00 = h_8cf8accf79;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2b912981f1 = h_6e328098a7;
@@ -18954,6 +19157,13 @@ impl<T: Real> Prepared<T> {
         let k_3197da5956 = h_0fba614195;
         let k_31a12b8250 = h_e440db9e8a;
         let k_31a19674ff = h_c57e2a933e;
+        let h_33f9984215 = h_892c9b640c * h_aaa856d68a;
+        let h_8fcc55373d = T::c(-12.0) * h_646b27687c;
+        let h_dc397bde88 = h_8cf0c3a677 * h_fab9647997;
+        let h_74bbf28ce0 = h_8fcc55373d + h_dc397bde88;
+        let h_41bc800bce = h_74bbf28ce0 * ramp_support;
+        let h_b4548e12fe = h_33f9984215 + h_41bc800bce;
+        let k_31a926fdb9 = h_b4548e12fe;
         let h_8da9fbb445 = T::c(-15.0) * h_98215528fe;
         let h_cb8e8959e2 = T::c(46.0) * h_af693278f2;
         let h_5dd7c14172 = h_8da9fbb445 + h_cb8e8959e2;
@@ -19347,17 +19557,14 @@ impl<T: Real> Prepared<T> {
         let k_352e9e83ae = h_b9e07c162d;
         let k_352f03c9be = h_0e81779363;
         let k_3530842366 = rocket_mass;
-        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
-        let h_e3d49f066c = h_3570d9021c.recip();
         let h_f305ca63e9 = h_0755ca5e96 * h_e3d49f066c;
         let k_3533ca9351 = h_f305ca63e9;
-        let h_8ce775b34d = h_c5fef3dd1e * h_e3d49f066c * h_f95a41e4f7;
-        let k_3533cb9351 = h_8ce775b34d;
-        let h_fdb5a57026 = h_569431c7e7 * h_c6f6414145 * h_e3d49f066c;
-        let k_3533cc9351 = h_fdb5a57026;
-        let h_8a392feb7c = h_931dbbc63d * h_e3d49f066c * h_ff89a99955;
-        let k_3533cd9351 = h_8a392feb7c;
-        let h_1b73b72719 = T::c(-2.0) * h_e3d49f066c;
+        let h_abf178da4d = h_a54a00a041 * h_f95a41e4f7;
+        let k_3533cb9351 = h_abf178da4d;
+        let h_a69abfcbf5 = h_1b73b72719 * h_8f7bfbd3f7;
+        let k_3533cc9351 = h_a69abfcbf5;
+        let h_6a0a35fb57 = h_deb2d06887 * h_ff89a99955;
+        let k_3533cd9351 = h_6a0a35fb57;
         let h_b0425bea3e = h_1b73b72719 * h_6355f83c98;
         let k_3533d19351 = h_b0425bea3e;
         let h_59d676200b = h_1b73b72719 * h_1f85d86da8;
@@ -19884,8 +20091,6 @@ impl<T: Real> Prepared<T> {
         let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
         let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
         let h_70f124f8e1 = h_45037d739d * h_50ff316469;
-        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
         let h_b5d24255d9 = h_09e041aa96 * h_6916c0587d;
         let h_d8d14cc00e = h_70f124f8e1 + h_b5d24255d9;
         let h_7b1d3e9520 = h_d8d14cc00e * ramp_support;
@@ -20276,14 +20481,14 @@ impl<T: Real> Prepared<T> {
         let h_c550b291d2 = h_50af629c46 * ramp_support;
         let h_938824f3d8 = h_c0a22ca4b2 * h_c550b291d2;
         let h_48bf2bedd3 = T::c(48.0) * h_938824f3d8;
-        let h_949cfcc355 = T::c(-72.0) * h_f2c03e2da9;
-        let h_499d28e863 = h_48bf2bedd3 + h_949cfcc355;
-        let h_0d40b805b3 = h_499d28e863 * ramp_support;
+        let h_c554307696 = h_c0a22ca4b2 * h_f76b613591;
+        let h_dd3768f25e = h_48bf2bedd3 + h_c554307696;
+        let h_2701ac2af3 = h_dd3768f25e * ramp_support;
         let h_54acf27793 = T::c(28.0) * h_e26dcacbd0;
-        let h_906a8f7703 = h_0d40b805b3 + h_54acf27793;
-        let h_fa4c076fab = h_906a8f7703 * ramp_support;
-        let h_86e91dce87 = h_a6ac2f6747 + h_fa4c076fab;
-        let k_3f8d3f1cc2 = h_86e91dce87;
+        let h_e94adc3a06 = h_2701ac2af3 + h_54acf27793;
+        let h_ba2e974fec = h_e94adc3a06 * ramp_support;
+        let h_8ef69c1c46 = h_a6ac2f6747 + h_ba2e974fec;
+        let k_3f8d3f1cc2 = h_8ef69c1c46;
         let k_3f8d5545ec = h_0e81779363;
         let k_3f96967338 = h_0e81779363;
         let h_2a76146ca6 = h_688ecce0a7 * h_aba9b8dc41;
@@ -20383,7 +20588,7 @@ impl<T: Real> Prepared<T> {
         let k_4084e373c0 = h_1da98d1ef8;
         let k_409207c2d0 = h_81bd18424b;
         let k_409629a5e8 = h_35ac32db74;
-        let k_409dc7dd46 = h_5368f03341;
+        let k_409dc7dd46 = h_14da2e4fc5;
         let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
         let k_409dc8dd46 = h_fc2412e012;
         let k_409dc9dd46 = h_ce820db507;
@@ -20442,8 +20647,8 @@ impl<T: Real> Prepared<T> {
         let k_4196e88ddf = h_46953f097e;
         let h_86436afec1 = T::c(-4.0) * h_cde2b714a4 * h_e283b5818b;
         let k_4196e98ddf = h_86436afec1;
-        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
-        let k_41ae618895 = h_de7834afa7;
+        let h_5a14a8f231 = h_3754956b2a * h_6a512a8187;
+        let k_41ae618895 = h_5a14a8f231;
         let h_76a1066a3a = h_9bb1f50d3b * h_a41f084034;
         let k_41af882e5d = h_76a1066a3a;
         let k_41b0b58298 = h_c57e2a933e;
@@ -20880,7 +21085,7 @@ impl<T: Real> Prepared<T> {
         let k_477ebd959b = h_c0a83aec78;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_477ec8959b = h_d292020d06;
-        let k_477ec9959b = h_ad604757ef;
+        let k_477ec9959b = h_f73e90d628;
         let k_477eca959b = h_e9749bbabc;
         let k_477ecb959b = h_c0a83aec78;
         let k_477ecc959b = h_e9749bbabc;
@@ -21067,6 +21272,8 @@ impl<T: Real> Prepared<T> {
         let k_4af800b5d4 = h_e13bded230;
         let k_4afb2e0bc7 = h_6e328098a7;
         let k_4b019794ee = h_fcc68df7f1;
+        let h_6cc2161e71 = h_6a512a8187 * h_cd766ac6e0;
+        let k_4b0299fdc8 = h_6cc2161e71;
         let k_4b074f8fea = rocket_mass;
         let k_4b0ea77f16 = h_c57e2a933e;
         let h_7ab509d32b = h_ac02f939ff * h_adf94cd3c4;
@@ -22040,8 +22247,8 @@ impl<T: Real> Prepared<T> {
         let k_56690e974b = rocket_mass;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
-        let h_4f8333164d = h_941a97c971 * h_a272403f70;
-        let k_566b0e13a0 = h_4f8333164d;
+        let h_7260ba8a54 = h_153e4b73fb * h_e6378fb974;
+        let k_566b0e13a0 = h_7260ba8a54;
         let h_2a4d71cd36 = T::c(6.0) * h_2af7478010;
         let h_e95d01591f = -(h_4caf691911);
         let h_c602293869 = h_2e1d482cea + h_e95d01591f;
@@ -22125,42 +22332,16 @@ impl<T: Real> Prepared<T> {
         let k_5741292a5d = h_0e81779363;
         let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
-        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
         let k_575ce5e652 = h_f07bf053a0;
         let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
         let k_575ce6e652 = h_80964c2109;
-        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
-        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
-        let h_58456251a7 = h_88e5f6f016 * ramp_length;
-        let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
-        let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
         let h_03ff450f43 = h_16bf5b07a1 * h_42527e2bb6;
         let k_575ce7e652 = h_03ff450f43;
-        let h_3cb62994ad = T::c(24.0) * h_db541d4d66;
-        let h_efaeaf19a6 = T::c(14.0) * h_8cf0c3a677;
-        let h_af7f807e10 = h_bd0a1eb6f6 + h_efaeaf19a6;
-        let h_1a0ae780a9 = h_af7f807e10 * ramp_length;
-        let h_864bf5186a = T::c(-36.0) * h_005b7a217a;
-        let h_c27a2e244b = h_1a0ae780a9 + h_864bf5186a;
-        let h_83c090f2ec = h_c27a2e244b * ramp_length;
-        let h_8a72ea4426 = h_3cb62994ad + h_83c090f2ec;
         let h_ff357421f9 = h_8a72ea4426 * h_e62adfdcff;
         let k_575ce8e652 = h_ff357421f9;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
         let k_575cece652 = h_f91dbb0a8f;
-        let h_27db41e740 = h_35e099a2e4 * ramp_area_moment;
-        let h_9b150be00d = T::c(126.0) * h_005b7a217a;
-        let h_e862e2a304 = T::c(-26.0) * h_8cf0c3a677;
-        let h_8ecfecf0e6 = h_9fd0b682e0 + h_e862e2a304;
-        let h_a5973393c9 = h_8ecfecf0e6 * ramp_length;
-        let h_c2ed199851 = h_9b150be00d + h_a5973393c9;
-        let h_cb6f11ee97 = h_c2ed199851 * ramp_length;
-        let h_d68022422e = T::c(-200.0) * h_db541d4d66;
-        let h_e2ba1a03b2 = h_cb6f11ee97 + h_d68022422e;
-        let h_a6cc251dde = h_e2ba1a03b2 * ramp_length;
-        let h_4ad4f14d90 = h_27db41e740 + h_a6cc251dde;
-        let h_7c7c7d4450 = h_4ad4f14d90 * h_6a3524fce2;
-        let k_575cf1e652 = h_7c7c7d4450;
+        let h_20fd109dcf = h_26cb4ebc07 * h_6a3524fce2;
+        let k_575cf1e652 = h_20fd109dcf;
         let k_575f4d89b6 = h_9f6c29308b;
         let k_576708aa28 = h_e440db9e8a;
         let k_577867e72e = h_1fe9c8964e;
@@ -22210,7 +22391,7 @@ impl<T: Real> Prepared<T> {
         let k_57da1fa57f = h_1fe9c8964e;
         let k_57de3dc02a = h_1fe9c8964e;
         let k_57dff443ee = h_0e81779363;
-        let k_57f2eddef9 = h_ad604757ef;
+        let k_57f2eddef9 = h_f73e90d628;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
         let h_50cc29dd68 = h_06c5e6df39 * h_f27d631fbf;
@@ -22637,9 +22818,8 @@ impl<T: Real> Prepared<T> {
         let k_5efc40ee5c = h_c57e2a933e;
         let k_5f10186950 = h_2d778736f7;
         let k_5f162aee21 = rocket_mass;
-        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
-        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
-        let k_5f2274b1b5 = h_7f0df53eb4;
+        let h_665a02d4b1 = h_9de90c5b16 * h_faf0ccf8c8;
+        let k_5f2274b1b5 = h_665a02d4b1;
         let k_5f35f5112c = h_e440db9e8a;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f382d36fa = h_072857ccf1;
@@ -22907,12 +23087,13 @@ impl<T: Real> Prepared<T> {
         let k_6399695572 = rocket_mass;
         let h_2611bf8779 = h_469b1f611c * h_c0a22ca4b2;
         let k_639f967c68 = h_2611bf8779;
-        let k_639f977c68 = h_949cfcc355;
-        let h_6e791fcb25 = T::c(252.0) * h_f2c03e2da9;
-        let k_639fa47c68 = h_6e791fcb25;
+        let k_639f977c68 = h_c554307696;
+        let h_ffff754993 = T::c(252.0) * h_919cbba54a;
+        let h_52e64fd6b8 = h_c0a22ca4b2 * h_ffff754993;
+        let k_639fa47c68 = h_52e64fd6b8;
         let k_63a0f8a0a5 = h_07f01c7cc8;
         let k_63a169ad25 = h_2d778736f7;
-        let k_63a6059774 = h_7f0df53eb4;
+        let k_63a6059774 = h_665a02d4b1;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_63b5ea84fd = h_0e81779363;
@@ -23064,7 +23245,7 @@ impl<T: Real> Prepared<T> {
         let h_3c0a8334ea = h_1bc88ad69d * h_7755beb370;
         let h_57c49e4416 = T::c(-4.0) * h_3c0a8334ea;
         let k_659fd41b53 = h_57c49e4416;
-        let k_659fd91b53 = h_b0986e2fe9;
+        let k_659fd91b53 = h_69143a0c77;
         let h_8981f29611 = h_c0a22ca4b2 * h_de297ed59d;
         let h_4c9b95d7cc = T::c(-72.0) * h_edcf68b115;
         let h_317835c2b6 = h_01c3acdb85 + h_3261eb91fd;
@@ -23171,8 +23352,8 @@ impl<T: Real> Prepared<T> {
         let k_67214f5f11 = h_0e81779363;
         let k_67244878dd = h_1fe9c8964e;
         let k_672b28d3ba = h_8690316cae;
-        let h_2a28717d63 = h_3133b7405f * h_a272403f70;
-        let k_6733ea8ba6 = h_2a28717d63;
+        let h_346de8ae78 = h_faf0ccf8c8 * ramp_support;
+        let k_6733ea8ba6 = h_346de8ae78;
         let k_6736d69731 = h_0755ca5e96;
         let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
         let h_f5f936772f = h_2faa928368 * h_f52c39109a;
@@ -23240,8 +23421,8 @@ impl<T: Real> Prepared<T> {
         let h_1156b86966 = T::c(0.000462962962962963) * h_eac69a8054;
         let k_680af0407c = h_1156b86966;
         let h_fe2a300ce3 = h_6470360c92 * h_7b5d2a98f5 * h_d16e7331ff;
-        let h_eb6c1a7dc3 = h_82d18d5d0a + h_fe2a300ce3;
-        let k_681a0d1d38 = h_eb6c1a7dc3;
+        let h_94ab87bcd6 = h_8150e1b2f8 + h_fe2a300ce3;
+        let k_681a0d1d38 = h_94ab87bcd6;
         let k_681ca18ed8 = h_0e81779363;
         let k_681f43f6c8 = h_1fe9c8964e;
         let k_6837738d78 = h_8c9e997dda;
@@ -23276,15 +23457,15 @@ impl<T: Real> Prepared<T> {
         let k_68f4dc1c56 = h_a78c525189;
         let k_68f610d941 = h_e440db9e8a;
         let k_68f78b781e = h_65d5e89428;
-        let h_8328950d9f = h_8e2f014f9d * h_b993f2de82;
-        let k_68fa902416 = h_8328950d9f;
+        let h_480754e6aa = h_f95a41e4f7 * h_fab9647997;
+        let k_68fa902416 = h_480754e6aa;
         let h_57486b6ad0 = T::c(-36.0) * ramp_support;
         let h_ec9a308ed0 = h_57486b6ad0 * h_c0a22ca4b2;
         let h_e5913f0366 = h_ec9a308ed0 + h_ef92869843;
         let h_38772295de = h_e5913f0366 * ramp_length;
         let h_440152ae9c = h_38772295de + h_f688397234;
-        let h_6b262889ce = T::c(4.0) * h_440152ae9c * h_909550fadb;
-        let k_68fa912416 = h_6b262889ce;
+        let h_7fc4f998f2 = h_440152ae9c * h_a5c88f2bf5;
+        let k_68fa912416 = h_7fc4f998f2;
         let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
         let k_68fa922416 = h_46e0128d6d;
         let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
@@ -23303,8 +23484,8 @@ impl<T: Real> Prepared<T> {
         let h_e517b807d1 = T::c(200.0) * h_43138696bd;
         let h_502f97f09d = h_c0a22ca4b2 * h_e517b807d1;
         let h_40cdc10ff3 = h_4f2c1ff680 + h_502f97f09d;
-        let h_6ae4189923 = T::c(4.0) * h_40cdc10ff3 * h_71c886e4a0;
-        let k_68fa9e2416 = h_6ae4189923;
+        let h_7460742cc1 = h_40cdc10ff3 * h_92d4e2dc14;
+        let k_68fa9e2416 = h_7460742cc1;
         let h_84dc130623 = T::c(0.0007936507936507937) * h_37fa0a507c;
         let k_68fffb0370 = h_84dc130623;
         let h_7018ed3a49 = h_7a858e10cd * h_ffec38ad6d;
@@ -23499,7 +23680,7 @@ impl<T: Real> Prepared<T> {
         let k_6b9d52b63f = h_35ac32db74;
         let k_6b9fba6a8d = h_0e81779363;
         let k_6ba11d5a3c = h_1fe9c8964e;
-        let k_6ba29d0cb2 = h_eb6c1a7dc3;
+        let k_6ba29d0cb2 = h_94ab87bcd6;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6bbe226fba = rocket_mass;
@@ -23803,11 +23984,11 @@ impl<T: Real> Prepared<T> {
         let k_6fc711ef18 = h_e440db9e8a;
         let k_6fc81ca01d = h_4f6e71a2e4;
         let k_6fc89e4e82 = h_a923e8ee32;
-        let k_6fd08b6409 = h_82d18d5d0a;
+        let k_6fd08b6409 = h_8150e1b2f8;
         let k_6fd08c6409 = h_59288cafe7;
-        let k_6fd08d6409 = h_82d18d5d0a;
+        let k_6fd08d6409 = h_8150e1b2f8;
         let k_6fd08e6409 = h_59288cafe7;
-        let k_6fd08f6409 = h_6831bbb6fd;
+        let k_6fd08f6409 = h_6f434fb280;
         let k_6fd39020b8 = h_1fe9c8964e;
         let k_6fdefe8b14 = h_0e81779363;
         let k_6fe0e2cbc9 = h_4280665215;
@@ -23877,7 +24058,6 @@ impl<T: Real> Prepared<T> {
         let k_70e60c853d = h_0cffc69147;
         let k_70e613853d = h_e903e5b1b0;
         let k_70e616853d = h_0cffc69147;
-        let h_33a45289d6 = -(h_8cf0c3a677);
         let h_9c1028fd98 = h_33a45289d6 + h_9fd0b682e0;
         let h_0f6e6b18ce = h_9c1028fd98 * ramp_length;
         let h_b99b50a590 = h_005b7a217a + h_0f6e6b18ce;
@@ -23895,8 +24075,8 @@ impl<T: Real> Prepared<T> {
         let k_70ecae222d = h_1fe9c8964e;
         let k_70efc864d6 = h_024bef8227;
         let k_70f03f8bc7 = h_425cc2405d;
-        let h_09e2a93ce3 = h_28ef3be5fe * h_a272403f70;
-        let k_70f0f40fed = h_09e2a93ce3;
+        let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
+        let k_70f0f40fed = h_f20a55a57c;
         let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
         let k_70f0f50fed = h_5f64975815;
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
@@ -24017,8 +24197,8 @@ impl<T: Real> Prepared<T> {
         let h_7926edacc5 = T::c(-0.016666666666666666) * h_510b13c89f;
         let k_72c4dc4cd4 = h_7926edacc5;
         let k_72cfd08877 = h_1fe9c8964e;
-        let h_4328bdd404 = h_9944bb6449 * h_f8cff2ec95;
-        let k_72d4a81f63 = h_4328bdd404;
+        let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
+        let k_72d4a81f63 = h_20e3966df1;
         let k_72d753bbff = h_8ddbdcc1b5;
         let k_72d8488cb3 = h_1fe9c8964e;
         let h_9c01034b72 = h_18bdeb0a42 * h_73d5722f6c;
@@ -24715,10 +24895,10 @@ impl<T: Real> Prepared<T> {
         let k_7f68ae085d = h_0e81779363;
         let k_7f736f19c9 = h_7b40b2fdf4;
         let k_7f74203e67 = h_9dd44dde0b;
-        let k_7f74213e67 = h_de7834afa7;
+        let k_7f74213e67 = h_5a14a8f231;
         let k_7f74223e67 = h_9dd44dde0b;
         let k_7f74233e67 = h_557d1a4f1d;
-        let k_7f742f3e67 = h_de7834afa7;
+        let k_7f742f3e67 = h_5a14a8f231;
         let k_7f74cfba83 = h_c57e2a933e;
         let k_7f82c56777 = h_2171beb3de;
         let k_7f82ca6777 = h_ac0fe4e25b;
@@ -25095,8 +25275,17 @@ impl<T: Real> Prepared<T> {
         let k_86e385a865 = h_3ebd0d1629;
         let k_86e387a865 = h_ffa33ba28f;
         let k_86e60a48b8 = h_1fe9c8964e;
+        let h_7cf36c0b56 = h_1f4e96b936 * h_869ba62d08;
+        let k_86e8ae19f4 = h_7cf36c0b56;
+        let h_3d05241dc9 = h_8a72ea4426 * h_be7cfea75a;
+        let k_86e8af19f4 = h_3d05241dc9;
+        let h_4d6e97ef7f = h_869ba62d08 * h_c94d234342;
+        let k_86e8b019f4 = h_4d6e97ef7f;
+        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
+        let k_86e8b119f4 = h_ae40e9357a;
+        let k_86e8b219f4 = h_79ad2fc9a5;
+        let k_86e8b319f4 = h_6cc2161e71;
         let k_86e94d627f = h_e14b49c7c3;
-        let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
         let k_86eeb002f3 = h_2fd154b1d3;
         let h_c2d5be42cf = h_a1b561a869 + h_a272403f70;
         let h_914cc2a54d = h_c2d5be42cf * ramp_length;
@@ -25183,8 +25372,21 @@ impl<T: Real> Prepared<T> {
         let k_8858da7c1b = h_0e81779363;
         let k_8858efcabb = h_4f6e71a2e4;
         let k_885e5cecc6 = h_1fe9c8964e;
-        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
-        let k_886def8bc6 = h_980e4b6c77;
+        let h_cb7842cffe = T::c(-400.0) * h_50af629c46;
+        let h_328083e08a = h_892c9b640c * h_cb7842cffe;
+        let h_abe8a44f47 = h_315a6c0fac * h_8cf0c3a677;
+        let h_3aad73568a = h_328083e08a + h_abe8a44f47;
+        let h_479d8e9d97 = h_3aad73568a * ramp_support;
+        let h_b91e82a1ab = h_892c9b640c * h_ffff754993;
+        let h_f93edaf86b = h_479d8e9d97 + h_b91e82a1ab;
+        let h_b208393c73 = h_f93edaf86b * ramp_support;
+        let h_b8ac14b733 = T::c(-52.0) * h_646b27687c;
+        let h_efde2da344 = h_b208393c73 + h_b8ac14b733;
+        let h_16068987fc = h_efde2da344 * ramp_support;
+        let h_53ec2e57f9 = h_16068987fc + h_33f9984215;
+        let k_886324fdeb = h_53ec2e57f9;
+        let h_c4d6cb3691 = h_638d85818b * ramp_area_moment;
+        let k_886def8bc6 = h_c4d6cb3691;
         let k_886df71680 = h_9e18aa160e;
         let k_88885da81a = h_a8863a77ea;
         let k_888860a81a = h_4558e3704c;
@@ -25262,7 +25464,7 @@ impl<T: Real> Prepared<T> {
         let k_89b36b8357 = h_1fe9c8964e;
         let k_89b627dc80 = h_db941e9a01;
         let k_89b850a503 = rocket_mass;
-        let k_89bc7d9c96 = h_4328bdd404;
+        let k_89bc7d9c96 = h_20e3966df1;
         let k_89bd0d6a57 = h_ce967f200c;
         let k_89d270c92f = h_6881798312;
         let k_89dd18f2ce = h_1fe9c8964e;
@@ -26207,10 +26409,10 @@ impl<T: Real> Prepared<T> {
         let k_9740d2eb90 = h_2adb351faf;
         let k_97445e025b = h_6e1cb4f930;
         let k_974465025b = h_42160b0de1;
-        let k_974468025b = h_e1bc07d6ec;
+        let k_974468025b = h_d7ed7efd4d;
         let k_974469025b = h_290d713905;
         let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_41f604d4db;
+        let k_97446b025b = h_7894a566b0;
         let k_9744935789 = h_d64da6613e;
         let k_974bb3a085 = h_0e81779363;
         let k_9757e6d817 = h_14bd3e67c9;
@@ -26338,7 +26540,7 @@ impl<T: Real> Prepared<T> {
         let k_9a3ea08747 = h_1fe9c8964e;
         let k_9a3f3622f7 = h_5832317bce;
         let k_9a405c57bd = h_0e81779363;
-        let k_9a421d24bf = h_82d18d5d0a;
+        let k_9a421d24bf = h_8150e1b2f8;
         let k_9a4944bf7b = h_0e81779363;
         let k_9a4fa28079 = h_1da98d1ef8;
         let k_9a4fa864d1 = h_fc69cb6b99;
@@ -26493,17 +26695,16 @@ impl<T: Real> Prepared<T> {
         let k_9d0d0907f6 = h_db941e9a01;
         let k_9d11e497c9 = h_0e81779363;
         let h_0a197f0955 = T::c(-756.0) * h_f2c03e2da9;
+        let h_07513ae097 = T::c(1800.0) * h_50af629c46 * h_c0a22ca4b2;
         let h_d4519023b0 = h_79f1264f85 * ramp_support;
         let h_30b4395af1 = h_c0a22ca4b2 * h_d4519023b0;
         let h_a23ce60fec = T::c(-1200.0) * h_30b4395af1;
-        let h_48702def50 = h_50af629c46 * h_c0a22ca4b2;
-        let h_e27f0774da = T::c(1800.0) * h_48702def50;
-        let h_944cd37772 = h_a23ce60fec + h_e27f0774da;
-        let h_97232ac16d = h_944cd37772 * ramp_support;
-        let h_d10e0d8613 = h_0a197f0955 + h_97232ac16d;
-        let h_28dbf77a92 = h_d10e0d8613 * ramp_support;
-        let h_24fba63e0b = h_28dbf77a92 + h_9c5528522d;
-        let k_9d1bbea837 = h_24fba63e0b;
+        let h_a0565ea6ab = h_07513ae097 + h_a23ce60fec;
+        let h_74a7b8fe5d = h_a0565ea6ab * ramp_support;
+        let h_59b17bc4b7 = h_0a197f0955 + h_74a7b8fe5d;
+        let h_4cc6772021 = h_59b17bc4b7 * ramp_support;
+        let h_d2d4954d55 = h_4cc6772021 + h_9c5528522d;
+        let k_9d1bbea837 = h_d2d4954d55;
         let k_9d1d3a43c7 = h_3e90b964c2;
         let k_9d1ed203b2 = h_3e90b964c2;
         let k_9d22695754 = h_bb2b81a73a;
@@ -26577,7 +26778,7 @@ impl<T: Real> Prepared<T> {
         let k_9eafb99d04 = h_d68520fedd;
         let k_9eafbc9d04 = h_753234bce5;
         let k_9eafbd9d04 = h_07b3ad83bb;
-        let k_9eafbe9d04 = h_4328bdd404;
+        let k_9eafbe9d04 = h_20e3966df1;
         let k_9eafbf9d04 = h_07b3ad83bb;
         let h_4b316daed1 = T::c(-0.00009259259259259259) * h_eac69a8054;
         let k_9eb7df8fc3 = h_4b316daed1;
@@ -26717,8 +26918,8 @@ impl<T: Real> Prepared<T> {
         let k_a212def8bd = h_9dd44dde0b;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a212e0f8bd = h_9dd44dde0b;
-        let k_a212e1f8bd = h_de7834afa7;
-        let k_a212e3f8bd = h_de7834afa7;
+        let k_a212e1f8bd = h_5a14a8f231;
+        let k_a212e3f8bd = h_5a14a8f231;
         let k_a21c6f4072 = h_0e81779363;
         let k_a21efcaf8b = h_0e81779363;
         let k_a220f97ada = h_1fe9c8964e;
@@ -26831,7 +27032,7 @@ impl<T: Real> Prepared<T> {
         let k_a35bb55239 = rocket_mass;
         let k_a3615b1cec = h_88368562fd;
         let k_a363df7494 = h_ed4a788427;
-        let k_a3647c4b00 = h_24fba63e0b;
+        let k_a3647c4b00 = h_d2d4954d55;
         let k_a3652b37a6 = h_60480b58e3;
         let k_a36b053717 = rocket_mass;
         let k_a36bfedd70 = h_8ddbdcc1b5;
@@ -26903,8 +27104,8 @@ impl<T: Real> Prepared<T> {
         let k_a3f93c8284 = h_81c423dfdc;
         let h_91f11208a4 = T::c(-120.0) * h_7755beb370;
         let k_a3f93f8284 = h_91f11208a4;
-        let h_8121890cc9 = T::c(-2.0) * h_0cc1d1fb2d;
-        let k_a3f9418284 = h_8121890cc9;
+        let h_e04043e1dd = h_6a1f30afa0 * h_72fe97a194;
+        let k_a3f9418284 = h_e04043e1dd;
         let h_0bdb66885c = T::c(10.0) * h_35b2e8764a;
         let k_a3f9428284 = h_0bdb66885c;
         let k_a3f9f4195c = h_0e81779363;
@@ -27243,9 +27444,9 @@ impl<T: Real> Prepared<T> {
         let h_473704012d = h_7e9adc7654 + h_8a95395b99;
         let h_6736667cff = h_0901b6becf * h_473704012d;
         let k_aa44b8fbd8 = h_6736667cff;
+        let h_e99d301607 = h_8d11b9362b * h_a969118405 * h_e5eaa4473e;
+        let k_aa44bdfbd8 = h_e99d301607;
         let h_b831c30ff8 = h_50af629c46 * h_8d11b9362b;
-        let h_1d49f25d68 = T::c(4.0) * h_a969118405 * h_b831c30ff8;
-        let k_aa44bdfbd8 = h_1d49f25d68;
         let h_8572f812d1 = T::c(-17.0) * ramp_support;
         let h_a082efc4b9 = h_6e33a779b9 + h_8572f812d1;
         let h_877a36d2fd = h_a082efc4b9 * ramp_length;
@@ -27392,8 +27593,8 @@ impl<T: Real> Prepared<T> {
         let k_ac0e26ecd2 = h_1fe9c8964e;
         let k_ac1618d8b9 = h_0e81779363;
         let k_ac1d1c7130 = h_30681fcf3b;
-        let h_6d994b0b52 = T::c(2.0) * h_be24ddf8f3 * h_e7de4569a5;
-        let k_ac1e7cb866 = h_6d994b0b52;
+        let h_b0d55f4e2c = h_55d73d4e9a * h_aaa856d68a;
+        let k_ac1e7cb866 = h_b0d55f4e2c;
         let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
         let k_ac1e7db866 = h_6c9d228ea6;
         let k_ac2f6eebed = h_5c2048709b;
@@ -27967,7 +28168,7 @@ impl<T: Real> Prepared<T> {
         let k_b4809e1c31 = h_e440db9e8a;
         let k_b48c7dbd98 = h_1fe9c8964e;
         let k_b48dfd027d = h_b6b2d69505;
-        let k_b48dfe027d = h_4f8333164d;
+        let k_b48dfe027d = h_7260ba8a54;
         let k_b49c1dbed2 = rocket_mass;
         let k_b4c81a6dc0 = h_3e90b964c2;
         let k_b4eb5caedf = h_aa8d9a0527;
@@ -27986,7 +28187,7 @@ impl<T: Real> Prepared<T> {
         let k_b550deef34 = h_6881798312;
         let k_b556a6c941 = h_e13bded230;
         let k_b562160d09 = h_e440db9e8a;
-        let k_b5621741bc = h_ad604757ef;
+        let k_b5621741bc = h_f73e90d628;
         let k_b56ca77443 = h_0e81779363;
         let k_b57059a22e = h_6f0ba22817;
         let k_b57146c2b1 = h_e440db9e8a;
@@ -28116,7 +28317,7 @@ impl<T: Real> Prepared<T> {
         let k_b6c8b0d997 = h_0e81779363;
         let k_b6c900c6aa = h_1da98d1ef8;
         let k_b6ca595254 = rocket_mass;
-        let k_b6d0dcbf00 = h_4328bdd404;
+        let k_b6d0dcbf00 = h_20e3966df1;
         let k_b6d0dfbf00 = h_e59d76c20d;
         let k_b6d0e0bf00 = h_543772df30;
         let k_b6d0e1bf00 = h_a51ab6fdda;
@@ -28477,11 +28678,6 @@ impl<T: Real> Prepared<T> {
         let h_7411dd6b72 = h_be04306933 + h_eb42354466;
         let h_286040f08a = T::c(-1.8) * h_0901b6becf * h_7411dd6b72;
         let k_bc5cf0bcc9 = h_286040f08a;
-        let h_43c5e7b179 = h_a1b561a869 + h_b769649f0a;
-        let h_635ba76f5a = h_43c5e7b179 * ramp_length;
-        let h_0bfec01717 = h_635ba76f5a + h_b1c7356f88;
-        let h_cfff9228ff = h_0bfec01717 * ramp_length;
-        let h_944ba053bc = h_43d4c6f957 + h_cfff9228ff;
         let h_f3a84d8227 = T::c(-1.5) * h_0901b6becf * h_944ba053bc;
         let k_bc5cf1bcc9 = h_f3a84d8227;
         let h_05bd82cfce = h_17b63dbaa1 * h_adc089819d;
@@ -28562,15 +28758,15 @@ impl<T: Real> Prepared<T> {
         let k_bd7c7683ee = h_2a79366943;
         let h_1b528efba8 = T::c(-52.0) * h_e26dcacbd0;
         let h_c779a9451e = T::c(200.0) * h_30b4395af1;
-        let h_dcce5bcefc = T::c(-400.0) * h_48702def50;
-        let h_5a6fc804e5 = h_c779a9451e + h_dcce5bcefc;
-        let h_deececc152 = h_5a6fc804e5 * ramp_support;
-        let h_ae51d57085 = h_6e791fcb25 + h_deececc152;
-        let h_dc2afd1a0e = h_ae51d57085 * ramp_support;
-        let h_6a25646146 = h_1b528efba8 + h_dc2afd1a0e;
-        let h_cb7588aa90 = h_6a25646146 * ramp_support;
-        let h_775f928b9d = h_3754956b2a + h_cb7588aa90;
-        let k_bd83dc1c79 = h_775f928b9d;
+        let h_d6f7a090a2 = h_c0a22ca4b2 * h_cb7842cffe;
+        let h_a007a5a57b = h_c779a9451e + h_d6f7a090a2;
+        let h_2b54149587 = h_a007a5a57b * ramp_support;
+        let h_f3a300e19a = h_2b54149587 + h_52e64fd6b8;
+        let h_4d3d9ca33d = h_f3a300e19a * ramp_support;
+        let h_078b662652 = h_1b528efba8 + h_4d3d9ca33d;
+        let h_fba206bffb = h_078b662652 * ramp_support;
+        let h_077cfbe3a4 = h_3754956b2a + h_fba206bffb;
+        let k_bd83dc1c79 = h_077cfbe3a4;
         let k_bd8816876e = h_0e81779363;
         let k_bd886bee2f = h_0e81779363;
         let k_bd8d333784 = h_1fe9c8964e;
@@ -28978,7 +29174,7 @@ impl<T: Real> Prepared<T> {
         let k_c3cab39a71 = h_db941e9a01;
         let k_c3cc2e173f = h_0e81779363;
         let k_c3cd57f88a = h_0e81779363;
-        let k_c3dc01a3e9 = h_de7834afa7;
+        let k_c3dc01a3e9 = h_5a14a8f231;
         let k_c3dc182439 = h_1fe9c8964e;
         let k_c3e23992d4 = h_0e81779363;
         let h_6da477b505 = T::c(19.085714285714285) * h_10fe4e53e6;
@@ -29264,7 +29460,6 @@ impl<T: Real> Prepared<T> {
         let h_fa7462a06b = h_9fd0b682e0 + h_b3bd2f552a;
         let h_9bfd06c27c = h_c5fef3dd1e * h_fa7462a06b;
         let k_c84540ec11 = h_9bfd06c27c;
-        let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
         let h_240c44a1a4 = h_0b3c1339fb + h_9fd0b682e0;
         let h_6a1c44a891 = h_240c44a1a4 * h_446a32e2b9;
         let k_c84541ec11 = h_6a1c44a891;
@@ -29443,6 +29638,12 @@ impl<T: Real> Prepared<T> {
         let k_cb486d6210 = h_db941e9a01;
         let k_cb48deeb66 = h_1fe9c8964e;
         let k_cb500eb35e = h_0e81779363;
+        let k_cb508eeb9d = h_7cf36c0b56;
+        let k_cb5092eb9d = h_79ad2fc9a5;
+        let k_cb5093eb9d = h_ae40e9357a;
+        let k_cb5094eb9d = h_4d6e97ef7f;
+        let k_cb5095eb9d = h_3d05241dc9;
+        let k_cb5099eb9d = h_6cc2161e71;
         let k_cb570d5b5c = h_603837133e;
         let k_cb5dfb3c12 = h_1fe9c8964e;
         let k_cb5e0206f7 = h_e14fd72b95;
@@ -29640,18 +29841,12 @@ impl<T: Real> Prepared<T> {
         let k_cf05ec29de = h_0e81779363;
         let k_cf0c69c4b6 = h_4f6e71a2e4;
         let k_cf111828d9 = h_1fe9c8964e;
-        let h_a221f9a14a = h_4ad4f14d90 * h_c1453973f2;
-        let k_cf11359ca0 = h_a221f9a14a;
-        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
+        let k_cf11359ca0 = h_7cf36c0b56;
         let k_cf11399ca0 = h_79ad2fc9a5;
-        let h_9eb6a2d26b = h_528985e245 * h_6e2b3754d3;
-        let k_cf113a9ca0 = h_9eb6a2d26b;
-        let h_cc92d2da3a = h_42527e2bb6 * h_62db1d2df1;
-        let k_cf113b9ca0 = h_cc92d2da3a;
-        let h_3d05241dc9 = h_8a72ea4426 * h_be7cfea75a;
+        let k_cf113a9ca0 = h_ae40e9357a;
+        let k_cf113b9ca0 = h_4d6e97ef7f;
         let k_cf113c9ca0 = h_3d05241dc9;
-        let h_b5353a37a8 = h_c8f2554d78 * h_e5a48edc27;
-        let k_cf11409ca0 = h_b5353a37a8;
+        let k_cf11409ca0 = h_6cc2161e71;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1db5e33d = h_0e81779363;
@@ -29663,7 +29858,6 @@ impl<T: Real> Prepared<T> {
         let k_cf3cf14884 = h_810efd8f65;
         let h_7a3628d09b = h_5b5b6c174c * h_b34b77f871;
         let k_cf3cf44884 = h_7a3628d09b;
-        let h_bdf5e76db5 = h_a46c279bd9 + h_b67bef4d7e;
         let h_7b775ea8fd = T::c(-1.5) * h_bdf5e76db5 * h_c4e46491df;
         let k_cf3cf64884 = h_7b775ea8fd;
         let h_77117f4c3a = T::c(-5.4) * h_6b2b0b1f89 * h_c4e46491df;
@@ -30121,7 +30315,7 @@ impl<T: Real> Prepared<T> {
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
         let k_d7a775d64e = h_4f6e71a2e4;
-        let k_d7aa649f92 = h_6d994b0b52;
+        let k_d7aa649f92 = h_b0d55f4e2c;
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7b13e1b62 = h_0e81779363;
         let k_d7bd012e01 = rocket_mass;
@@ -30317,8 +30511,8 @@ impl<T: Real> Prepared<T> {
         let k_dbfa966349 = h_36b281030b;
         let k_dbfc4bf18a = rocket_mass;
         let k_dbfd7f32ff = h_e59d76c20d;
-        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
-        let k_dc00b01819 = h_202eddb9b7;
+        let h_74e736198f = T::c(-4.0) * h_3133b7405f * h_9de90c5b16;
+        let k_dc00b01819 = h_74e736198f;
         let k_dc06f2f19e = h_164f7b4b72;
         let k_dc0b6e29d3 = h_0e81779363;
         let k_dc13fcb8d3 = h_0e81779363;
@@ -31010,13 +31204,6 @@ impl<T: Real> Prepared<T> {
         let k_e7d322bcd4 = rocket_mass;
         let h_736f01b38b = T::c(45.0) * h_5b5b6c174c * h_79f1264f85;
         let k_e7d4be5296 = h_736f01b38b;
-        let h_cc2cce2ff0 = h_e1061834b5 + ramp_length;
-        let h_e1008084a1 = h_cc2cce2ff0 * ramp_length;
-        let h_5ca4e4b843 = h_bed5eac4a7 + h_e1008084a1;
-        let h_3d7090428b = h_5ca4e4b843 * ramp_length;
-        let h_f32af4d92e = h_3d7090428b + h_be1e2c4cf9;
-        let h_2b9081a32e = h_f32af4d92e * ramp_length;
-        let h_24537b9fe1 = h_2b9081a32e + h_35e099a2e4;
         let h_937237beb3 = T::c(-1.5) * h_24537b9fe1 * h_9e2c752ab3;
         let k_e7d4c25296 = h_937237beb3;
         let h_add651eaec = h_19f4b4e2b7 + h_f198de4dfe;
@@ -31264,18 +31451,18 @@ impl<T: Real> Prepared<T> {
         let h_80eedd9f09 = h_5a507b23d5 + h_e6d9a67d59;
         let h_dd715713c6 = T::c(120.0) * h_5bb161594c * h_80eedd9f09;
         let k_ecb580d571 = h_dd715713c6;
-        let h_bbf34bcec3 = h_445ac66ced * h_b0986e2fe9;
-        let k_ecc58672f7 = h_bbf34bcec3;
-        let h_5207693cc3 = T::c(-4.0) * h_523b12a3da * h_71c886e4a0;
-        let k_ecc58a72f7 = h_5207693cc3;
+        let h_566f1b8f2a = h_9e5ceb6732 * h_f255ca5ab8;
+        let k_ecc58672f7 = h_566f1b8f2a;
+        let h_c861b96967 = h_3664985676 * h_523b12a3da;
+        let k_ecc58a72f7 = h_c861b96967;
         let h_9087410b88 = h_1068cd5df4 * h_445ac66ced;
         let k_ecc58b72f7 = h_9087410b88;
-        let h_72a9f738bf = T::c(-4.0) * h_5262e8f8fe * h_a7f388634c;
-        let k_ecc58c72f7 = h_72a9f738bf;
+        let h_840fec00cc = h_5e053a3a4b * h_a7f388634c;
+        let k_ecc58c72f7 = h_840fec00cc;
         let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
         let k_ecc58d72f7 = h_8218cd2577;
-        let h_333cda347f = h_445ac66ced * h_57c49e4416;
-        let k_ecc59172f7 = h_333cda347f;
+        let h_8b8ebb53eb = h_3c0a8334ea * h_ea13862702;
+        let k_ecc59172f7 = h_8b8ebb53eb;
         let k_ecc6457647 = h_4b316daed1;
         let k_ecc786ba6c = h_0e81779363;
         let k_ecc84a75f5 = h_47cdd5f329;
@@ -31828,7 +32015,7 @@ impl<T: Real> Prepared<T> {
         let k_f691c09c70 = h_47cdd5f329;
         let k_f691faa711 = h_eb53bbb13a;
         let k_f697b3ee5e = h_fed14a3e65;
-        let k_f69c05683b = h_2a28717d63;
+        let k_f69c05683b = h_346de8ae78;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f69f5e54e1 = rocket_mass;
         let k_f6a9d941a7 = rocket_mass;
@@ -32019,9 +32206,9 @@ impl<T: Real> Prepared<T> {
         let k_f9f5584d4d = h_fcc68df7f1;
         let k_f9f7e70195 = h_c331d7b384;
         let k_fa090a7cbd = h_21e4471d26;
-        let h_fb900d028e = h_0dfa16bbbd * h_445ac66ced;
-        let h_17e199c431 = h_c279506a9a + h_fb900d028e;
-        let k_fa15243ec8 = h_17e199c431;
+        let h_55e7ceb688 = h_16ba14c4a8 * h_2b062210a1;
+        let h_b9bc02f51b = h_55e7ceb688 + h_c279506a9a;
+        let k_fa15243ec8 = h_b9bc02f51b;
         let k_fa1e7a4b31 = h_8c0814c7c5;
         let k_fa210a5c69 = h_0e81779363;
         let k_fa2a60c523 = h_f7d0dd2651;
@@ -32318,7 +32505,7 @@ impl<T: Real> Prepared<T> {
         let k_fed995e669 = h_0e81779363;
         let k_fedae48d25 = h_0e81779363;
         let k_fef00d7018 = rocket_mass;
-        let k_fef73cb2f2 = h_82d18d5d0a;
+        let k_fef73cb2f2 = h_8150e1b2f8;
         let k_fef74b3281 = h_0e81779363;
         let h_8639d07b81 = T::c(-0.007142857142857143) * h_4d16b8d666;
         let k_fef9be3ada = h_8639d07b81;
@@ -33403,6 +33590,12 @@ impl<T: Real> Prepared<T> {
             k_1125f1fde6,
             k_1128b0b296,
             k_112e0c6949,
+            k_112e43bfe7,
+            k_112e46bfe7,
+            k_112e47bfe7,
+            k_112e48bfe7,
+            k_112e49bfe7,
+            k_112e4cbfe7,
             k_112e75759c,
             k_112efe3986,
             k_1133063885,
@@ -33658,6 +33851,12 @@ impl<T: Real> Prepared<T> {
             k_1654d38458,
             k_1654d58458,
             k_1654de8458,
+            k_165842469f,
+            k_165843469f,
+            k_165844469f,
+            k_165845469f,
+            k_165846469f,
+            k_165851469f,
             k_165cc86c5d,
             k_1668de580a,
             k_166b8a98e6,
@@ -33725,6 +33924,7 @@ impl<T: Real> Prepared<T> {
             k_1823ac25dc,
             k_183cda642b,
             k_1848e5990d,
+            k_185017fdab,
             k_185d70daa1,
             k_18701ccfd2,
             k_187608de3d,
@@ -33892,6 +34092,12 @@ impl<T: Real> Prepared<T> {
             k_1b98c8316e,
             k_1b9a9b89bc,
             k_1b9f444978,
+            k_1ba168e51e,
+            k_1ba169e51e,
+            k_1ba16ae51e,
+            k_1ba16be51e,
+            k_1ba16de51e,
+            k_1ba176e51e,
             k_1ba676cef9,
             k_1ba9da786d,
             k_1bc83c160d,
@@ -34077,6 +34283,7 @@ impl<T: Real> Prepared<T> {
             k_1fa7b4b066,
             k_1fae8306ec,
             k_1fb126ac33,
+            k_1fb350fdaf,
             k_1fb9d33703,
             k_1fc0eb8d78,
             k_1fc8ba1e84,
@@ -34461,6 +34668,12 @@ impl<T: Real> Prepared<T> {
             k_2745bb2e2b,
             k_274e7a5d9f,
             k_27618501a6,
+            k_2762577758,
+            k_2762597758,
+            k_27625a7758,
+            k_27625b7758,
+            k_27625c7758,
+            k_27625e7758,
             k_2766ef319f,
             k_27676afdf8,
             k_2772e71809,
@@ -34603,6 +34816,7 @@ impl<T: Real> Prepared<T> {
             k_2a54901bc7,
             k_2a58355157,
             k_2a593de77b,
+            k_2a617dfdb6,
             k_2a62ba7454,
             k_2a6586bcb4,
             k_2a6a576d20,
@@ -34944,6 +35158,7 @@ impl<T: Real> Prepared<T> {
             k_3197da5956,
             k_31a12b8250,
             k_31a19674ff,
+            k_31a926fdb9,
             k_31b50ad37d,
             k_31be98558e,
             k_31c8a54b6f,
@@ -36169,6 +36384,7 @@ impl<T: Real> Prepared<T> {
             k_4af800b5d4,
             k_4afb2e0bc7,
             k_4b019794ee,
+            k_4b0299fdc8,
             k_4b074f8fea,
             k_4b0ea77f16,
             k_4b1370c1d2,
@@ -39042,6 +39258,12 @@ impl<T: Real> Prepared<T> {
             k_86e385a865,
             k_86e387a865,
             k_86e60a48b8,
+            k_86e8ae19f4,
+            k_86e8af19f4,
+            k_86e8b019f4,
+            k_86e8b119f4,
+            k_86e8b219f4,
+            k_86e8b319f4,
             k_86e94d627f,
             k_86eeb002f3,
             k_86eeb402f3,
@@ -39116,6 +39338,7 @@ impl<T: Real> Prepared<T> {
             k_8858da7c1b,
             k_8858efcabb,
             k_885e5cecc6,
+            k_886324fdeb,
             k_886def8bc6,
             k_886df71680,
             k_88885da81a,
@@ -42327,6 +42550,12 @@ impl<T: Real> Prepared<T> {
             k_cb486d6210,
             k_cb48deeb66,
             k_cb500eb35e,
+            k_cb508eeb9d,
+            k_cb5092eb9d,
+            k_cb5093eb9d,
+            k_cb5094eb9d,
+            k_cb5095eb9d,
+            k_cb5099eb9d,
             k_cb570d5b5c,
             k_cb5dfb3c12,
             k_cb5e0206f7,
@@ -44865,7 +45094,7 @@ impl<T: Real> Prepared<T> {
 ///- `52`: f[7] (equation of xi7)
 ///- `53`: f[8] (equation of xi8)
 ///
-///Total ops: 2942 per call (1551 hoisted to `Prepared::new`; 28639 in the expression trees before elimination).
+///Total ops: 2942 per call (1553 hoisted to `Prepared::new`; 28639 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -47165,7 +47394,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 1343 per call (1445 hoisted to `Prepared::new`; 12384 in the expression trees before elimination).
+///Total ops: 1343 per call (1448 hoisted to `Prepared::new`; 12384 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -48274,7 +48503,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 1463 per call (1425 hoisted to `Prepared::new`; 12369 in the expression trees before elimination).
+///Total ops: 1463 per call (1428 hoisted to `Prepared::new`; 12369 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -49563,7 +49792,7 @@ pub fn forces<T: Real>(
 ///- `43`: K[7][8] = d2V/dxi7dxi8
 ///- `44`: K[8][8] = d2V/dxi8dxi8
 ///
-///Total ops: 1187 per call (1065 hoisted to `Prepared::new`; 12392 in the expression trees before elimination).
+///Total ops: 1187 per call (1068 hoisted to `Prepared::new`; 12392 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -50632,7 +50861,7 @@ pub fn stiffness<T: Real>(
 ///- `43`: C[7][8]
 ///- `44`: C[8][8]
 ///
-///Total ops: 10 per call (217 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
+///Total ops: 10 per call (215 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -50910,18 +51139,19 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_shear_force_at_pivot
-///- `7`: ramp_shear_force_below_support
-///- `8`: ramp_shear_force_above_support
-///- `9`: ramp_shear_jump_at_support
+///- `6`: ramp_bending_strain_at_support
+///- `7`: ramp_shear_force_at_pivot
+///- `8`: ramp_shear_force_below_support
+///- `9`: ramp_shear_force_above_support
+///- `10`: ramp_shear_jump_at_support
 ///
-///Total ops: 76 per call (159 hoisted to `Prepared::new`; 593 in the expression trees before elimination).
+///Total ops: 87 per call (203 hoisted to `Prepared::new`; 728 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 10] {
+) -> [T; 11] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -50973,6 +51203,14 @@ pub fn observed<T: Real>(
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_fdf7d13dae = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_c2bbd7aad9
         + t_f39d54d485 + t_fc7620161a;
+    let t_1312cb5b79 = pre.k_86e8af19f4 * xi7;
+    let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
+    let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
+    let t_87c81c7056 = pre.k_86e8ae19f4 * xi8;
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
+    let t_fedbda0e69 = t_1312cb5b79 + t_4f103bf62d + t_8218b47f8d + t_87c81c7056
+        + t_ad2562bbc1 + t_f5b0500412;
     let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
     let t_0ca14deafc = pre.k_7d36771c3b * xi7;
     let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
@@ -50998,6 +51236,7 @@ pub fn observed<T: Real>(
         t_73bd8ad394,
         t_99228f8002,
         t_fdf7d13dae,
+        t_fedbda0e69,
         t_48773fb827,
         t_19ac7cc9e5,
         t_029cce8005,
@@ -51013,19 +51252,20 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_shear_force_at_pivot
-///- `7`: d/dt ramp_shear_force_below_support
-///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt ramp_shear_jump_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
+///- `7`: d/dt ramp_shear_force_at_pivot
+///- `8`: d/dt ramp_shear_force_below_support
+///- `9`: d/dt ramp_shear_force_above_support
+///- `10`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 76 per call (159 hoisted to `Prepared::new`; 593 in the expression trees before elimination).
+///Total ops: 87 per call (203 hoisted to `Prepared::new`; 728 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 10] {
+) -> [T; 11] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -51077,6 +51317,14 @@ pub fn observed_rates<T: Real>(
     let t_dc0d441a94 = dxi7 * pre.k_0f0891ee7d;
     let t_afa0e8371a = t_2546f6346f + t_4c94ff2e1c + t_5030cc3b27 + t_749d756a72
         + t_a089d9086a + t_dc0d441a94;
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let t_0a53040a59 = dxi7 * pre.k_cb5095eb9d;
+    let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
+    let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
+    let t_510df7ea99 = dxi6 * pre.k_cb5094eb9d;
+    let t_a525530e75 = dxi8 * pre.k_cb508eeb9d;
+    let t_9f71cf5879 = t_038d05b40a + t_0a53040a59 + t_16cdfb9878 + t_275ba1edba
+        + t_510df7ea99 + t_a525530e75;
     let t_03497074ea = dxi5 * pre.k_cf6b891729;
     let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
     let t_505982df1d = dxi8 * pre.k_cf6b961729;
@@ -51102,6 +51350,7 @@ pub fn observed_rates<T: Real>(
         t_8ae32087a9,
         t_c3b076ecac,
         t_afa0e8371a,
+        t_9f71cf5879,
         t_4584d3cc52,
         t_d7c712b27b,
         t_4a4e3d3be5,
@@ -52832,7 +53081,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `160`: dr[8]/ddxi7
 ///- `161`: dr[8]/ddxi8
 ///
-///Total ops: 9063 per call (1561 hoisted to `Prepared::new`; 66976 in the expression trees before elimination).
+///Total ops: 9063 per call (1563 hoisted to `Prepared::new`; 66976 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -59779,7 +60028,7 @@ pub fn jacobians<T: Real>(
 ///- `34`: dr[8]/dcontact_a
 ///- `35`: dr[8]/dcontact_d
 ///
-///Total ops: 655 per call (702 hoisted to `Prepared::new`; 1105 in the expression trees before elimination).
+///Total ops: 655 per call (704 hoisted to `Prepared::new`; 1105 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -60671,7 +60920,7 @@ pub fn input_jacobian<T: Real>(
 ///- `268`: dr[8]/dramp_damping
 ///- `269`: dr[8]/driding_mass
 ///
-///Total ops: 13823 per call (4565 hoisted to `Prepared::new`; 91330 in the expression trees before elimination).
+///Total ops: 13823 per call (4567 hoisted to `Prepared::new`; 91330 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -72301,7 +72550,7 @@ pub fn output_jacobian<T: Real>(
 ///- `358`: d(d/dt rocket_z)/dramp_damping
 ///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 480 per call (214 hoisted to `Prepared::new`; 1699 in the expression trees before elimination).
+///Total ops: 480 per call (215 hoisted to `Prepared::new`; 1699 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -73213,86 +73462,104 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `105`: d(ramp_bending_stress_at_support)/ddxi6
 ///- `106`: d(ramp_bending_stress_at_support)/ddxi7
 ///- `107`: d(ramp_bending_stress_at_support)/ddxi8
-///- `108`: d(ramp_shear_force_at_pivot)/dxi0
-///- `109`: d(ramp_shear_force_at_pivot)/dxi1
-///- `110`: d(ramp_shear_force_at_pivot)/dxi2
-///- `111`: d(ramp_shear_force_at_pivot)/dxi3
-///- `112`: d(ramp_shear_force_at_pivot)/dxi4
-///- `113`: d(ramp_shear_force_at_pivot)/dxi5
-///- `114`: d(ramp_shear_force_at_pivot)/dxi6
-///- `115`: d(ramp_shear_force_at_pivot)/dxi7
-///- `116`: d(ramp_shear_force_at_pivot)/dxi8
-///- `117`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `118`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `119`: d(ramp_shear_force_at_pivot)/ddxi2
-///- `120`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `121`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `122`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `123`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `124`: d(ramp_shear_force_at_pivot)/ddxi7
-///- `125`: d(ramp_shear_force_at_pivot)/ddxi8
-///- `126`: d(ramp_shear_force_below_support)/dxi0
-///- `127`: d(ramp_shear_force_below_support)/dxi1
-///- `128`: d(ramp_shear_force_below_support)/dxi2
-///- `129`: d(ramp_shear_force_below_support)/dxi3
-///- `130`: d(ramp_shear_force_below_support)/dxi4
-///- `131`: d(ramp_shear_force_below_support)/dxi5
-///- `132`: d(ramp_shear_force_below_support)/dxi6
-///- `133`: d(ramp_shear_force_below_support)/dxi7
-///- `134`: d(ramp_shear_force_below_support)/dxi8
-///- `135`: d(ramp_shear_force_below_support)/ddxi0
-///- `136`: d(ramp_shear_force_below_support)/ddxi1
-///- `137`: d(ramp_shear_force_below_support)/ddxi2
-///- `138`: d(ramp_shear_force_below_support)/ddxi3
-///- `139`: d(ramp_shear_force_below_support)/ddxi4
-///- `140`: d(ramp_shear_force_below_support)/ddxi5
-///- `141`: d(ramp_shear_force_below_support)/ddxi6
-///- `142`: d(ramp_shear_force_below_support)/ddxi7
-///- `143`: d(ramp_shear_force_below_support)/ddxi8
-///- `144`: d(ramp_shear_force_above_support)/dxi0
-///- `145`: d(ramp_shear_force_above_support)/dxi1
-///- `146`: d(ramp_shear_force_above_support)/dxi2
-///- `147`: d(ramp_shear_force_above_support)/dxi3
-///- `148`: d(ramp_shear_force_above_support)/dxi4
-///- `149`: d(ramp_shear_force_above_support)/dxi5
-///- `150`: d(ramp_shear_force_above_support)/dxi6
-///- `151`: d(ramp_shear_force_above_support)/dxi7
-///- `152`: d(ramp_shear_force_above_support)/dxi8
-///- `153`: d(ramp_shear_force_above_support)/ddxi0
-///- `154`: d(ramp_shear_force_above_support)/ddxi1
-///- `155`: d(ramp_shear_force_above_support)/ddxi2
-///- `156`: d(ramp_shear_force_above_support)/ddxi3
-///- `157`: d(ramp_shear_force_above_support)/ddxi4
-///- `158`: d(ramp_shear_force_above_support)/ddxi5
-///- `159`: d(ramp_shear_force_above_support)/ddxi6
-///- `160`: d(ramp_shear_force_above_support)/ddxi7
-///- `161`: d(ramp_shear_force_above_support)/ddxi8
-///- `162`: d(ramp_shear_jump_at_support)/dxi0
-///- `163`: d(ramp_shear_jump_at_support)/dxi1
-///- `164`: d(ramp_shear_jump_at_support)/dxi2
-///- `165`: d(ramp_shear_jump_at_support)/dxi3
-///- `166`: d(ramp_shear_jump_at_support)/dxi4
-///- `167`: d(ramp_shear_jump_at_support)/dxi5
-///- `168`: d(ramp_shear_jump_at_support)/dxi6
-///- `169`: d(ramp_shear_jump_at_support)/dxi7
-///- `170`: d(ramp_shear_jump_at_support)/dxi8
-///- `171`: d(ramp_shear_jump_at_support)/ddxi0
-///- `172`: d(ramp_shear_jump_at_support)/ddxi1
-///- `173`: d(ramp_shear_jump_at_support)/ddxi2
-///- `174`: d(ramp_shear_jump_at_support)/ddxi3
-///- `175`: d(ramp_shear_jump_at_support)/ddxi4
-///- `176`: d(ramp_shear_jump_at_support)/ddxi5
-///- `177`: d(ramp_shear_jump_at_support)/ddxi6
-///- `178`: d(ramp_shear_jump_at_support)/ddxi7
-///- `179`: d(ramp_shear_jump_at_support)/ddxi8
+///- `108`: d(ramp_bending_strain_at_support)/dxi0
+///- `109`: d(ramp_bending_strain_at_support)/dxi1
+///- `110`: d(ramp_bending_strain_at_support)/dxi2
+///- `111`: d(ramp_bending_strain_at_support)/dxi3
+///- `112`: d(ramp_bending_strain_at_support)/dxi4
+///- `113`: d(ramp_bending_strain_at_support)/dxi5
+///- `114`: d(ramp_bending_strain_at_support)/dxi6
+///- `115`: d(ramp_bending_strain_at_support)/dxi7
+///- `116`: d(ramp_bending_strain_at_support)/dxi8
+///- `117`: d(ramp_bending_strain_at_support)/ddxi0
+///- `118`: d(ramp_bending_strain_at_support)/ddxi1
+///- `119`: d(ramp_bending_strain_at_support)/ddxi2
+///- `120`: d(ramp_bending_strain_at_support)/ddxi3
+///- `121`: d(ramp_bending_strain_at_support)/ddxi4
+///- `122`: d(ramp_bending_strain_at_support)/ddxi5
+///- `123`: d(ramp_bending_strain_at_support)/ddxi6
+///- `124`: d(ramp_bending_strain_at_support)/ddxi7
+///- `125`: d(ramp_bending_strain_at_support)/ddxi8
+///- `126`: d(ramp_shear_force_at_pivot)/dxi0
+///- `127`: d(ramp_shear_force_at_pivot)/dxi1
+///- `128`: d(ramp_shear_force_at_pivot)/dxi2
+///- `129`: d(ramp_shear_force_at_pivot)/dxi3
+///- `130`: d(ramp_shear_force_at_pivot)/dxi4
+///- `131`: d(ramp_shear_force_at_pivot)/dxi5
+///- `132`: d(ramp_shear_force_at_pivot)/dxi6
+///- `133`: d(ramp_shear_force_at_pivot)/dxi7
+///- `134`: d(ramp_shear_force_at_pivot)/dxi8
+///- `135`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `136`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `137`: d(ramp_shear_force_at_pivot)/ddxi2
+///- `138`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `139`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `140`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `141`: d(ramp_shear_force_at_pivot)/ddxi6
+///- `142`: d(ramp_shear_force_at_pivot)/ddxi7
+///- `143`: d(ramp_shear_force_at_pivot)/ddxi8
+///- `144`: d(ramp_shear_force_below_support)/dxi0
+///- `145`: d(ramp_shear_force_below_support)/dxi1
+///- `146`: d(ramp_shear_force_below_support)/dxi2
+///- `147`: d(ramp_shear_force_below_support)/dxi3
+///- `148`: d(ramp_shear_force_below_support)/dxi4
+///- `149`: d(ramp_shear_force_below_support)/dxi5
+///- `150`: d(ramp_shear_force_below_support)/dxi6
+///- `151`: d(ramp_shear_force_below_support)/dxi7
+///- `152`: d(ramp_shear_force_below_support)/dxi8
+///- `153`: d(ramp_shear_force_below_support)/ddxi0
+///- `154`: d(ramp_shear_force_below_support)/ddxi1
+///- `155`: d(ramp_shear_force_below_support)/ddxi2
+///- `156`: d(ramp_shear_force_below_support)/ddxi3
+///- `157`: d(ramp_shear_force_below_support)/ddxi4
+///- `158`: d(ramp_shear_force_below_support)/ddxi5
+///- `159`: d(ramp_shear_force_below_support)/ddxi6
+///- `160`: d(ramp_shear_force_below_support)/ddxi7
+///- `161`: d(ramp_shear_force_below_support)/ddxi8
+///- `162`: d(ramp_shear_force_above_support)/dxi0
+///- `163`: d(ramp_shear_force_above_support)/dxi1
+///- `164`: d(ramp_shear_force_above_support)/dxi2
+///- `165`: d(ramp_shear_force_above_support)/dxi3
+///- `166`: d(ramp_shear_force_above_support)/dxi4
+///- `167`: d(ramp_shear_force_above_support)/dxi5
+///- `168`: d(ramp_shear_force_above_support)/dxi6
+///- `169`: d(ramp_shear_force_above_support)/dxi7
+///- `170`: d(ramp_shear_force_above_support)/dxi8
+///- `171`: d(ramp_shear_force_above_support)/ddxi0
+///- `172`: d(ramp_shear_force_above_support)/ddxi1
+///- `173`: d(ramp_shear_force_above_support)/ddxi2
+///- `174`: d(ramp_shear_force_above_support)/ddxi3
+///- `175`: d(ramp_shear_force_above_support)/ddxi4
+///- `176`: d(ramp_shear_force_above_support)/ddxi5
+///- `177`: d(ramp_shear_force_above_support)/ddxi6
+///- `178`: d(ramp_shear_force_above_support)/ddxi7
+///- `179`: d(ramp_shear_force_above_support)/ddxi8
+///- `180`: d(ramp_shear_jump_at_support)/dxi0
+///- `181`: d(ramp_shear_jump_at_support)/dxi1
+///- `182`: d(ramp_shear_jump_at_support)/dxi2
+///- `183`: d(ramp_shear_jump_at_support)/dxi3
+///- `184`: d(ramp_shear_jump_at_support)/dxi4
+///- `185`: d(ramp_shear_jump_at_support)/dxi5
+///- `186`: d(ramp_shear_jump_at_support)/dxi6
+///- `187`: d(ramp_shear_jump_at_support)/dxi7
+///- `188`: d(ramp_shear_jump_at_support)/dxi8
+///- `189`: d(ramp_shear_jump_at_support)/ddxi0
+///- `190`: d(ramp_shear_jump_at_support)/ddxi1
+///- `191`: d(ramp_shear_jump_at_support)/ddxi2
+///- `192`: d(ramp_shear_jump_at_support)/ddxi3
+///- `193`: d(ramp_shear_jump_at_support)/ddxi4
+///- `194`: d(ramp_shear_jump_at_support)/ddxi5
+///- `195`: d(ramp_shear_jump_at_support)/ddxi6
+///- `196`: d(ramp_shear_jump_at_support)/ddxi7
+///- `197`: d(ramp_shear_jump_at_support)/ddxi8
 ///
-///Total ops: 8 per call (161 hoisted to `Prepared::new`; 480 in the expression trees before elimination).
+///Total ops: 8 per call (204 hoisted to `Prepared::new`; 594 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 180] {
+) -> [T; 198] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -73403,6 +73670,24 @@ pub fn observed_jacobian<T: Real>(
         pre.k_04c2d13ece,
         pre.k_0c0afa3ed2,
         pre.k_16b9273ed9,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
+        pre.k_1fb350fdaf,
+        pre.k_185017fdab,
+        pre.k_31a926fdb9,
+        pre.k_2a617dfdb6,
+        pre.k_886324fdeb,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -73669,134 +73954,164 @@ pub fn observed_jacobian<T: Real>(
 ///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
 ///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
 ///- `179`: d(ramp_bending_stress_at_support)/driding_mass
-///- `180`: d(ramp_shear_force_at_pivot)/dgravity
-///- `181`: d(ramp_shear_force_at_pivot)/dchassis_mass
-///- `182`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
-///- `183`: d(ramp_shear_force_at_pivot)/dturret_mass
-///- `184`: d(ramp_shear_force_at_pivot)/dcarriage_mass
-///- `185`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
-///- `186`: d(ramp_shear_force_at_pivot)/drocket_mass
-///- `187`: d(ramp_shear_force_at_pivot)/dground_stiffness
-///- `188`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
-///- `189`: d(ramp_shear_force_at_pivot)/dgirder_arm
-///- `190`: d(ramp_shear_force_at_pivot)/dramp_modulus
-///- `191`: d(ramp_shear_force_at_pivot)/dramp_area_moment
-///- `192`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
-///- `193`: d(ramp_shear_force_at_pivot)/dfriction
-///- `194`: d(ramp_shear_force_at_pivot)/delevation_deg
-///- `195`: d(ramp_shear_force_at_pivot)/dpivot_x
-///- `196`: d(ramp_shear_force_at_pivot)/dpivot_z
-///- `197`: d(ramp_shear_force_at_pivot)/dturret_x
-///- `198`: d(ramp_shear_force_at_pivot)/dturret_z
-///- `199`: d(ramp_shear_force_at_pivot)/dcarriage_z
-///- `200`: d(ramp_shear_force_at_pivot)/dsupport_a
-///- `201`: d(ramp_shear_force_at_pivot)/dsupport_d
-///- `202`: d(ramp_shear_force_at_pivot)/dcm_height
-///- `203`: d(ramp_shear_force_at_pivot)/dramp_support
-///- `204`: d(ramp_shear_force_at_pivot)/dramp_length
-///- `205`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
-///- `206`: d(ramp_shear_force_at_pivot)/dground_damping
-///- `207`: d(ramp_shear_force_at_pivot)/dgirder_damping
-///- `208`: d(ramp_shear_force_at_pivot)/dramp_damping
-///- `209`: d(ramp_shear_force_at_pivot)/driding_mass
-///- `210`: d(ramp_shear_force_below_support)/dgravity
-///- `211`: d(ramp_shear_force_below_support)/dchassis_mass
-///- `212`: d(ramp_shear_force_below_support)/dstabilizer_mass
-///- `213`: d(ramp_shear_force_below_support)/dturret_mass
-///- `214`: d(ramp_shear_force_below_support)/dcarriage_mass
-///- `215`: d(ramp_shear_force_below_support)/dramp_mass_per_length
-///- `216`: d(ramp_shear_force_below_support)/drocket_mass
-///- `217`: d(ramp_shear_force_below_support)/dground_stiffness
-///- `218`: d(ramp_shear_force_below_support)/dgirder_stiffness
-///- `219`: d(ramp_shear_force_below_support)/dgirder_arm
-///- `220`: d(ramp_shear_force_below_support)/dramp_modulus
-///- `221`: d(ramp_shear_force_below_support)/dramp_area_moment
-///- `222`: d(ramp_shear_force_below_support)/dramp_section_modulus
-///- `223`: d(ramp_shear_force_below_support)/dfriction
-///- `224`: d(ramp_shear_force_below_support)/delevation_deg
-///- `225`: d(ramp_shear_force_below_support)/dpivot_x
-///- `226`: d(ramp_shear_force_below_support)/dpivot_z
-///- `227`: d(ramp_shear_force_below_support)/dturret_x
-///- `228`: d(ramp_shear_force_below_support)/dturret_z
-///- `229`: d(ramp_shear_force_below_support)/dcarriage_z
-///- `230`: d(ramp_shear_force_below_support)/dsupport_a
-///- `231`: d(ramp_shear_force_below_support)/dsupport_d
-///- `232`: d(ramp_shear_force_below_support)/dcm_height
-///- `233`: d(ramp_shear_force_below_support)/dramp_support
-///- `234`: d(ramp_shear_force_below_support)/dramp_length
-///- `235`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
-///- `236`: d(ramp_shear_force_below_support)/dground_damping
-///- `237`: d(ramp_shear_force_below_support)/dgirder_damping
-///- `238`: d(ramp_shear_force_below_support)/dramp_damping
-///- `239`: d(ramp_shear_force_below_support)/driding_mass
-///- `240`: d(ramp_shear_force_above_support)/dgravity
-///- `241`: d(ramp_shear_force_above_support)/dchassis_mass
-///- `242`: d(ramp_shear_force_above_support)/dstabilizer_mass
-///- `243`: d(ramp_shear_force_above_support)/dturret_mass
-///- `244`: d(ramp_shear_force_above_support)/dcarriage_mass
-///- `245`: d(ramp_shear_force_above_support)/dramp_mass_per_length
-///- `246`: d(ramp_shear_force_above_support)/drocket_mass
-///- `247`: d(ramp_shear_force_above_support)/dground_stiffness
-///- `248`: d(ramp_shear_force_above_support)/dgirder_stiffness
-///- `249`: d(ramp_shear_force_above_support)/dgirder_arm
-///- `250`: d(ramp_shear_force_above_support)/dramp_modulus
-///- `251`: d(ramp_shear_force_above_support)/dramp_area_moment
-///- `252`: d(ramp_shear_force_above_support)/dramp_section_modulus
-///- `253`: d(ramp_shear_force_above_support)/dfriction
-///- `254`: d(ramp_shear_force_above_support)/delevation_deg
-///- `255`: d(ramp_shear_force_above_support)/dpivot_x
-///- `256`: d(ramp_shear_force_above_support)/dpivot_z
-///- `257`: d(ramp_shear_force_above_support)/dturret_x
-///- `258`: d(ramp_shear_force_above_support)/dturret_z
-///- `259`: d(ramp_shear_force_above_support)/dcarriage_z
-///- `260`: d(ramp_shear_force_above_support)/dsupport_a
-///- `261`: d(ramp_shear_force_above_support)/dsupport_d
-///- `262`: d(ramp_shear_force_above_support)/dcm_height
-///- `263`: d(ramp_shear_force_above_support)/dramp_support
-///- `264`: d(ramp_shear_force_above_support)/dramp_length
-///- `265`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
-///- `266`: d(ramp_shear_force_above_support)/dground_damping
-///- `267`: d(ramp_shear_force_above_support)/dgirder_damping
-///- `268`: d(ramp_shear_force_above_support)/dramp_damping
-///- `269`: d(ramp_shear_force_above_support)/driding_mass
-///- `270`: d(ramp_shear_jump_at_support)/dgravity
-///- `271`: d(ramp_shear_jump_at_support)/dchassis_mass
-///- `272`: d(ramp_shear_jump_at_support)/dstabilizer_mass
-///- `273`: d(ramp_shear_jump_at_support)/dturret_mass
-///- `274`: d(ramp_shear_jump_at_support)/dcarriage_mass
-///- `275`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
-///- `276`: d(ramp_shear_jump_at_support)/drocket_mass
-///- `277`: d(ramp_shear_jump_at_support)/dground_stiffness
-///- `278`: d(ramp_shear_jump_at_support)/dgirder_stiffness
-///- `279`: d(ramp_shear_jump_at_support)/dgirder_arm
-///- `280`: d(ramp_shear_jump_at_support)/dramp_modulus
-///- `281`: d(ramp_shear_jump_at_support)/dramp_area_moment
-///- `282`: d(ramp_shear_jump_at_support)/dramp_section_modulus
-///- `283`: d(ramp_shear_jump_at_support)/dfriction
-///- `284`: d(ramp_shear_jump_at_support)/delevation_deg
-///- `285`: d(ramp_shear_jump_at_support)/dpivot_x
-///- `286`: d(ramp_shear_jump_at_support)/dpivot_z
-///- `287`: d(ramp_shear_jump_at_support)/dturret_x
-///- `288`: d(ramp_shear_jump_at_support)/dturret_z
-///- `289`: d(ramp_shear_jump_at_support)/dcarriage_z
-///- `290`: d(ramp_shear_jump_at_support)/dsupport_a
-///- `291`: d(ramp_shear_jump_at_support)/dsupport_d
-///- `292`: d(ramp_shear_jump_at_support)/dcm_height
-///- `293`: d(ramp_shear_jump_at_support)/dramp_support
-///- `294`: d(ramp_shear_jump_at_support)/dramp_length
-///- `295`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
-///- `296`: d(ramp_shear_jump_at_support)/dground_damping
-///- `297`: d(ramp_shear_jump_at_support)/dgirder_damping
-///- `298`: d(ramp_shear_jump_at_support)/dramp_damping
-///- `299`: d(ramp_shear_jump_at_support)/driding_mass
+///- `180`: d(ramp_bending_strain_at_support)/dgravity
+///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `193`: d(ramp_bending_strain_at_support)/dfriction
+///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `197`: d(ramp_bending_strain_at_support)/dturret_x
+///- `198`: d(ramp_bending_strain_at_support)/dturret_z
+///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `202`: d(ramp_bending_strain_at_support)/dcm_height
+///- `203`: d(ramp_bending_strain_at_support)/dramp_support
+///- `204`: d(ramp_bending_strain_at_support)/dramp_length
+///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `206`: d(ramp_bending_strain_at_support)/dground_damping
+///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `209`: d(ramp_bending_strain_at_support)/driding_mass
+///- `210`: d(ramp_shear_force_at_pivot)/dgravity
+///- `211`: d(ramp_shear_force_at_pivot)/dchassis_mass
+///- `212`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
+///- `213`: d(ramp_shear_force_at_pivot)/dturret_mass
+///- `214`: d(ramp_shear_force_at_pivot)/dcarriage_mass
+///- `215`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
+///- `216`: d(ramp_shear_force_at_pivot)/drocket_mass
+///- `217`: d(ramp_shear_force_at_pivot)/dground_stiffness
+///- `218`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
+///- `219`: d(ramp_shear_force_at_pivot)/dgirder_arm
+///- `220`: d(ramp_shear_force_at_pivot)/dramp_modulus
+///- `221`: d(ramp_shear_force_at_pivot)/dramp_area_moment
+///- `222`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
+///- `223`: d(ramp_shear_force_at_pivot)/dfriction
+///- `224`: d(ramp_shear_force_at_pivot)/delevation_deg
+///- `225`: d(ramp_shear_force_at_pivot)/dpivot_x
+///- `226`: d(ramp_shear_force_at_pivot)/dpivot_z
+///- `227`: d(ramp_shear_force_at_pivot)/dturret_x
+///- `228`: d(ramp_shear_force_at_pivot)/dturret_z
+///- `229`: d(ramp_shear_force_at_pivot)/dcarriage_z
+///- `230`: d(ramp_shear_force_at_pivot)/dsupport_a
+///- `231`: d(ramp_shear_force_at_pivot)/dsupport_d
+///- `232`: d(ramp_shear_force_at_pivot)/dcm_height
+///- `233`: d(ramp_shear_force_at_pivot)/dramp_support
+///- `234`: d(ramp_shear_force_at_pivot)/dramp_length
+///- `235`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
+///- `236`: d(ramp_shear_force_at_pivot)/dground_damping
+///- `237`: d(ramp_shear_force_at_pivot)/dgirder_damping
+///- `238`: d(ramp_shear_force_at_pivot)/dramp_damping
+///- `239`: d(ramp_shear_force_at_pivot)/driding_mass
+///- `240`: d(ramp_shear_force_below_support)/dgravity
+///- `241`: d(ramp_shear_force_below_support)/dchassis_mass
+///- `242`: d(ramp_shear_force_below_support)/dstabilizer_mass
+///- `243`: d(ramp_shear_force_below_support)/dturret_mass
+///- `244`: d(ramp_shear_force_below_support)/dcarriage_mass
+///- `245`: d(ramp_shear_force_below_support)/dramp_mass_per_length
+///- `246`: d(ramp_shear_force_below_support)/drocket_mass
+///- `247`: d(ramp_shear_force_below_support)/dground_stiffness
+///- `248`: d(ramp_shear_force_below_support)/dgirder_stiffness
+///- `249`: d(ramp_shear_force_below_support)/dgirder_arm
+///- `250`: d(ramp_shear_force_below_support)/dramp_modulus
+///- `251`: d(ramp_shear_force_below_support)/dramp_area_moment
+///- `252`: d(ramp_shear_force_below_support)/dramp_section_modulus
+///- `253`: d(ramp_shear_force_below_support)/dfriction
+///- `254`: d(ramp_shear_force_below_support)/delevation_deg
+///- `255`: d(ramp_shear_force_below_support)/dpivot_x
+///- `256`: d(ramp_shear_force_below_support)/dpivot_z
+///- `257`: d(ramp_shear_force_below_support)/dturret_x
+///- `258`: d(ramp_shear_force_below_support)/dturret_z
+///- `259`: d(ramp_shear_force_below_support)/dcarriage_z
+///- `260`: d(ramp_shear_force_below_support)/dsupport_a
+///- `261`: d(ramp_shear_force_below_support)/dsupport_d
+///- `262`: d(ramp_shear_force_below_support)/dcm_height
+///- `263`: d(ramp_shear_force_below_support)/dramp_support
+///- `264`: d(ramp_shear_force_below_support)/dramp_length
+///- `265`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
+///- `266`: d(ramp_shear_force_below_support)/dground_damping
+///- `267`: d(ramp_shear_force_below_support)/dgirder_damping
+///- `268`: d(ramp_shear_force_below_support)/dramp_damping
+///- `269`: d(ramp_shear_force_below_support)/driding_mass
+///- `270`: d(ramp_shear_force_above_support)/dgravity
+///- `271`: d(ramp_shear_force_above_support)/dchassis_mass
+///- `272`: d(ramp_shear_force_above_support)/dstabilizer_mass
+///- `273`: d(ramp_shear_force_above_support)/dturret_mass
+///- `274`: d(ramp_shear_force_above_support)/dcarriage_mass
+///- `275`: d(ramp_shear_force_above_support)/dramp_mass_per_length
+///- `276`: d(ramp_shear_force_above_support)/drocket_mass
+///- `277`: d(ramp_shear_force_above_support)/dground_stiffness
+///- `278`: d(ramp_shear_force_above_support)/dgirder_stiffness
+///- `279`: d(ramp_shear_force_above_support)/dgirder_arm
+///- `280`: d(ramp_shear_force_above_support)/dramp_modulus
+///- `281`: d(ramp_shear_force_above_support)/dramp_area_moment
+///- `282`: d(ramp_shear_force_above_support)/dramp_section_modulus
+///- `283`: d(ramp_shear_force_above_support)/dfriction
+///- `284`: d(ramp_shear_force_above_support)/delevation_deg
+///- `285`: d(ramp_shear_force_above_support)/dpivot_x
+///- `286`: d(ramp_shear_force_above_support)/dpivot_z
+///- `287`: d(ramp_shear_force_above_support)/dturret_x
+///- `288`: d(ramp_shear_force_above_support)/dturret_z
+///- `289`: d(ramp_shear_force_above_support)/dcarriage_z
+///- `290`: d(ramp_shear_force_above_support)/dsupport_a
+///- `291`: d(ramp_shear_force_above_support)/dsupport_d
+///- `292`: d(ramp_shear_force_above_support)/dcm_height
+///- `293`: d(ramp_shear_force_above_support)/dramp_support
+///- `294`: d(ramp_shear_force_above_support)/dramp_length
+///- `295`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
+///- `296`: d(ramp_shear_force_above_support)/dground_damping
+///- `297`: d(ramp_shear_force_above_support)/dgirder_damping
+///- `298`: d(ramp_shear_force_above_support)/dramp_damping
+///- `299`: d(ramp_shear_force_above_support)/driding_mass
+///- `300`: d(ramp_shear_jump_at_support)/dgravity
+///- `301`: d(ramp_shear_jump_at_support)/dchassis_mass
+///- `302`: d(ramp_shear_jump_at_support)/dstabilizer_mass
+///- `303`: d(ramp_shear_jump_at_support)/dturret_mass
+///- `304`: d(ramp_shear_jump_at_support)/dcarriage_mass
+///- `305`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
+///- `306`: d(ramp_shear_jump_at_support)/drocket_mass
+///- `307`: d(ramp_shear_jump_at_support)/dground_stiffness
+///- `308`: d(ramp_shear_jump_at_support)/dgirder_stiffness
+///- `309`: d(ramp_shear_jump_at_support)/dgirder_arm
+///- `310`: d(ramp_shear_jump_at_support)/dramp_modulus
+///- `311`: d(ramp_shear_jump_at_support)/dramp_area_moment
+///- `312`: d(ramp_shear_jump_at_support)/dramp_section_modulus
+///- `313`: d(ramp_shear_jump_at_support)/dfriction
+///- `314`: d(ramp_shear_jump_at_support)/delevation_deg
+///- `315`: d(ramp_shear_jump_at_support)/dpivot_x
+///- `316`: d(ramp_shear_jump_at_support)/dpivot_z
+///- `317`: d(ramp_shear_jump_at_support)/dturret_x
+///- `318`: d(ramp_shear_jump_at_support)/dturret_z
+///- `319`: d(ramp_shear_jump_at_support)/dcarriage_z
+///- `320`: d(ramp_shear_jump_at_support)/dsupport_a
+///- `321`: d(ramp_shear_jump_at_support)/dsupport_d
+///- `322`: d(ramp_shear_jump_at_support)/dcm_height
+///- `323`: d(ramp_shear_jump_at_support)/dramp_support
+///- `324`: d(ramp_shear_jump_at_support)/dramp_length
+///- `325`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
+///- `326`: d(ramp_shear_jump_at_support)/dground_damping
+///- `327`: d(ramp_shear_jump_at_support)/dgirder_damping
+///- `328`: d(ramp_shear_jump_at_support)/dramp_damping
+///- `329`: d(ramp_shear_jump_at_support)/driding_mass
 ///
-///Total ops: 259 per call (472 hoisted to `Prepared::new`; 2066 in the expression trees before elimination).
+///Total ops: 303 per call (557 hoisted to `Prepared::new`; 2555 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 300] {
+) -> [T; 330] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -73938,6 +74253,38 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
     let t_cba4d781f3 = t_80420c1d88 + t_9d85a71636 + t_a7238283c1 + t_bf67750b54
         + t_c7f3de6280 + t_da1ad010fd;
+    let t_15f5ced103 = pre.k_27625a7758 * xi7;
+    let t_285320868d = pre.k_27625b7758 * xi4;
+    let t_8fa34f450e = pre.k_2762597758 * xi6;
+    let t_acebe5b68f = pre.k_27625c7758 * xi5;
+    let t_c1c552a05c = pre.k_27625e7758 * xi3;
+    let t_c3e153a88f = pre.k_2762577758 * xi8;
+    let t_21b38392b5 = t_15f5ced103 + t_285320868d + t_8fa34f450e + t_acebe5b68f
+        + t_c1c552a05c + t_c3e153a88f;
+    let t_15fc0b64a3 = pre.k_165842469f * xi7;
+    let t_9348e15572 = pre.k_165844469f * xi5;
+    let t_c1b9d81c47 = pre.k_165845469f * xi4;
+    let t_cdaa1ea39d = pre.k_165851469f * xi8;
+    let t_e0e46d4c48 = pre.k_165843469f * xi6;
+    let t_e74432db93 = pre.k_165846469f * xi3;
+    let t_dfe58b3cbd = t_15fc0b64a3 + t_9348e15572 + t_c1b9d81c47 + t_cdaa1ea39d
+        + t_e0e46d4c48 + t_e74432db93;
+    let t_88cf5d51e2 = pre.k_112e46bfe7 * xi5;
+    let t_9f11ca72ee = pre.k_112e43bfe7 * xi8;
+    let t_d07db1df50 = pre.k_112e47bfe7 * xi4;
+    let t_e07febd2ed = pre.k_112e48bfe7 * xi7;
+    let t_e700cbe244 = pre.k_112e49bfe7 * xi6;
+    let t_ff8047073a = pre.k_112e4cbfe7 * xi3;
+    let t_245139dae4 = t_88cf5d51e2 + t_9f11ca72ee + t_d07db1df50 + t_e07febd2ed
+        + t_e700cbe244 + t_ff8047073a;
+    let t_1b88f9741b = pre.k_1ba16de51e * xi3;
+    let t_30ad87d9bf = pre.k_1ba168e51e * xi6;
+    let t_56ba07007a = pre.k_1ba169e51e * xi7;
+    let t_99fcd704fe = pre.k_1ba16be51e * xi5;
+    let t_dda88ccad3 = pre.k_1ba16ae51e * xi4;
+    let t_f35c20883a = pre.k_1ba176e51e * xi8;
+    let t_47cdbf3f86 = t_1b88f9741b + t_30ad87d9bf + t_56ba07007a + t_99fcd704fe
+        + t_dda88ccad3 + t_f35c20883a;
     let t_0ce096c0d6 = pre.k_1d3f1d4f73 * xi7;
     let t_66fcfe3697 = pre.k_1d3f164f73 * xi8;
     let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
@@ -74182,6 +74529,36 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_93422a3385,
         t_cba4d781f3,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_21b38392b5,
+        t_dfe58b3cbd,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_245139dae4,
+        t_47cdbf3f86,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -659,6 +659,11 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "E I eta''(l9) / W, the bending stress at the cylinder support",
             unit: "Pa",
         },
+        OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
     ],
     accelerated: &[
         OutputInfo {
@@ -817,7 +822,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 289 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 292 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -978,6 +983,7 @@ pub struct Prepared<T> {
     pub k_464cea289b: T,
     pub k_4762ea9c10: T,
     pub k_49eb898936: T,
+    pub k_4b0299fdc8: T,
     pub k_4b26189766: T,
     pub k_4ca08718d7: T,
     pub k_4df8850817: T,
@@ -1048,6 +1054,7 @@ pub struct Prepared<T> {
     pub k_8511a718c4: T,
     pub k_85135d18da: T,
     pub k_86150b2d27: T,
+    pub k_86e8b319f4: T,
     pub k_8a3ed96f2b: T,
     pub k_8ad85435e5: T,
     pub k_8b29212920: T,
@@ -1115,6 +1122,7 @@ pub struct Prepared<T> {
     pub k_c96edd14e0: T,
     pub k_ca48a0bf4f: T,
     pub k_ca594e6ee1: T,
+    pub k_cb5099eb9d: T,
     pub k_ce14e2a217: T,
     pub k_d26a3ef2e6: T,
     pub k_d2cfab1501: T,
@@ -1173,7 +1181,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 317)
+        write!(f, "Prepared {{ {} values }}", 320)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1269,15 +1277,15 @@ impl<T: Real> Prepared<T> {
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_75c8ee565f = T::c(2.0) * ramp_modulus;
-        let h_b3215264af = h_6a512a8187 * h_75c8ee565f;
-        let h_9ffefc4aa0 = ramp_length.recip();
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
-        let h_7534c983c3 = h_b3215264af * h_c8f2554d78;
-        let k_06bd8b5fa6 = h_7534c983c3;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let h_2a77c5a555 = h_f91dbb0a8f * ramp_modulus;
+        let k_06bd8b5fa6 = h_2a77c5a555;
         let k_06c38d7605 = h_ea1fb527ac;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
@@ -1303,7 +1311,7 @@ impl<T: Real> Prepared<T> {
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
         let k_0a743eb88c = support_d;
-        let k_0aaae8fcf8 = h_7534c983c3;
+        let k_0aaae8fcf8 = h_2a77c5a555;
         let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_dd492801b5 = gravity * h_5b80f0e186;
         let h_5e778e8316 = h_04a8f2622c + h_dd492801b5;
@@ -1327,7 +1335,7 @@ impl<T: Real> Prepared<T> {
         let h_87f8210214 = h_158992f1cb + h_95db367490;
         let h_24e2a53a72 = T::c(-0.16666666666666666) * h_87f8210214 * h_b2fb01256c;
         let k_0c1768a99f = h_24e2a53a72;
-        let k_0c8f3d63a9 = h_7534c983c3;
+        let k_0c8f3d63a9 = h_2a77c5a555;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
@@ -1337,8 +1345,9 @@ impl<T: Real> Prepared<T> {
         let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
         let h_445ac66ced = ramp_section_modulus.recip();
-        let h_db5a601667 = h_445ac66ced * h_7534c983c3;
-        let k_0f088dee7d = h_db5a601667;
+        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
+        let h_5e8915c3bf = h_f86299734c * ramp_modulus;
+        let k_0f088dee7d = h_5e8915c3bf;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
@@ -1374,7 +1383,7 @@ impl<T: Real> Prepared<T> {
         let k_148e07b072 = h_1fd36efe21;
         let h_5edc8c90e6 = h_02e55d5bc1 * h_17e1e99b4e * h_9ffefc4aa0;
         let k_152656c4a9 = h_5edc8c90e6;
-        let k_15fcaa0c13 = h_7534c983c3;
+        let k_15fcaa0c13 = h_2a77c5a555;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
         let k_1a90aecf12 = h_c66ccfd1ff;
@@ -1397,7 +1406,7 @@ impl<T: Real> Prepared<T> {
         let k_1d9296dc30 = h_26fd9c9c76;
         let h_69ca79d154 = h_1fee1cc90a + riding_mass;
         let k_1de5bd8b0b = h_69ca79d154;
-        let k_1eec231cb0 = h_7534c983c3;
+        let k_1eec231cb0 = h_2a77c5a555;
         let h_2301d60e2f = gravity * h_5043f15532;
         let k_20166b1629 = h_2301d60e2f;
         let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
@@ -1424,13 +1433,13 @@ impl<T: Real> Prepared<T> {
         let k_25aeb18550 = h_5e862e711c;
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let k_25aeb28550 = h_875ef1f1d0;
-        let k_25fe795489 = h_7534c983c3;
+        let k_25fe795489 = h_2a77c5a555;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
-        let k_2782e972b6 = h_7534c983c3;
+        let k_2782e972b6 = h_2a77c5a555;
         let k_280af17eb8 = h_0ab7e72840;
-        let k_282e0b39c0 = h_7534c983c3;
+        let k_282e0b39c0 = h_2a77c5a555;
         let k_2a86b2f597 = h_2ac9789a07;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
@@ -1448,7 +1457,6 @@ impl<T: Real> Prepared<T> {
         let k_328873d9ea = h_e06828c376;
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_3d025d373e = h_8e27811ffa * h_9ffefc4aa0;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_eb07039ae1 = h_3d025d373e + h_e5dce690ee;
         let k_333bfd77eb = h_eb07039ae1;
         let k_33b8b455b7 = h_c66ccfd1ff;
@@ -1505,6 +1513,7 @@ impl<T: Real> Prepared<T> {
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
         let k_49eb898936 = h_24e2a53a72;
+        let k_4b0299fdc8 = h_f86299734c;
         let k_4b26189766 = h_442555e257;
         let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
         let k_4ca08718d7 = h_9efaf1ec6d;
@@ -1559,7 +1568,7 @@ impl<T: Real> Prepared<T> {
         let k_5c6da56916 = h_5edc8c90e6;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
-        let k_5d4218d49e = h_7534c983c3;
+        let k_5d4218d49e = h_2a77c5a555;
         let k_5e656c378b = h_07915b0ca8;
         let k_5f4aa876e5 = h_0ae4fcfdac;
         let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
@@ -1570,10 +1579,10 @@ impl<T: Real> Prepared<T> {
         let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_631e5a0302 = h_600299e788;
         let k_6359dcd9f7 = h_6a509fe0a2;
-        let k_64ded50da2 = h_7534c983c3;
+        let k_64ded50da2 = h_2a77c5a555;
         let k_65bcc7a525 = h_6a509fe0a2;
         let k_672b28d3ba = h_5d40f640d4;
-        let k_6736d69731 = h_7534c983c3;
+        let k_6736d69731 = h_2a77c5a555;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
         let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
@@ -1605,7 +1614,7 @@ impl<T: Real> Prepared<T> {
         let k_6e6828019d = h_43bde59b47;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
-        let k_71d45ef691 = h_7534c983c3;
+        let k_71d45ef691 = h_2a77c5a555;
         let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
         let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
@@ -1613,7 +1622,7 @@ impl<T: Real> Prepared<T> {
         let k_745805888e = h_d7b8f0a90f;
         let h_71cb4b0129 = h_a6d6f77c49 * h_e2c3773845;
         let k_7623f2db45 = h_71cb4b0129;
-        let k_779b6e5cf6 = h_7534c983c3;
+        let k_779b6e5cf6 = h_2a77c5a555;
         let k_78ec0ac5dd = h_fed14a3e65;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
@@ -1649,20 +1658,21 @@ impl<T: Real> Prepared<T> {
         let k_85135d18da = h_f3d51e4c64;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_86150b2d27 = h_f6f82e23ca;
-        let k_8a3ed96f2b = h_7534c983c3;
+        let k_86e8b319f4 = h_f86299734c;
+        let k_8a3ed96f2b = h_2a77c5a555;
         let k_8ad85435e5 = h_f490559b3d;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
-        let k_8c156f7270 = h_7534c983c3;
+        let k_8c156f7270 = h_2a77c5a555;
         let h_7f2dbfc87a = h_69ca79d154 + h_be18029292;
         let k_8f8d6f1dec = h_7f2dbfc87a;
         let k_8fac629698 = h_6a509fe0a2;
         let k_90b36d5eee = h_74be117e90;
         let k_90c32ae5a7 = h_8f4a3f48d2;
         let k_9178336308 = h_8db51cdd4f;
-        let k_927f9ed8d6 = h_7534c983c3;
-        let k_974465025b = h_db5a601667;
+        let k_927f9ed8d6 = h_2a77c5a555;
+        let k_974465025b = h_5e8915c3bf;
         let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
         let k_98f090558e = h_4865638e11;
         let k_9965549067 = h_6a509fe0a2;
@@ -1674,7 +1684,7 @@ impl<T: Real> Prepared<T> {
         let h_295b5d859c = h_8a5158cc8a * h_a6d6f77c49;
         let k_9d33e15ea2 = h_295b5d859c;
         let k_9dea713861 = h_1a3d66ffaa;
-        let k_a3e7a06b13 = h_7534c983c3;
+        let k_a3e7a06b13 = h_2a77c5a555;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a57a481143 = h_c66ccfd1ff;
         let k_a6e9e3c42c = h_5969861719;
@@ -1683,15 +1693,15 @@ impl<T: Real> Prepared<T> {
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
-        let k_a9f53044fc = h_7534c983c3;
+        let k_a9f53044fc = h_2a77c5a555;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let k_ab7ba30d1c = h_7534c983c3;
-        let k_ac44f88863 = h_7534c983c3;
+        let k_ab7ba30d1c = h_2a77c5a555;
+        let k_ac44f88863 = h_2a77c5a555;
         let h_243bbca7c3 = T::c(-0.08333333333333333) * h_e958d8629f;
         let k_ad58bc26e6 = h_243bbca7c3;
-        let k_addcb2737e = h_7534c983c3;
+        let k_addcb2737e = h_2a77c5a555;
         let k_ae0f881cf2 = h_eb07039ae1;
         let h_c2818d52d4 = T::c(-0.16666666666666666) * h_e958d8629f;
         let k_af9bba298e = h_c2818d52d4;
@@ -1730,7 +1740,7 @@ impl<T: Real> Prepared<T> {
         let k_b93afd5c2c = h_f7d76f185f;
         let h_70e23c53da = T::c(0.5) * h_7f2dbfc87a;
         let k_b9f6876817 = h_70e23c53da;
-        let k_ba53cbb857 = h_7534c983c3;
+        let k_ba53cbb857 = h_2a77c5a555;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
@@ -1749,7 +1759,7 @@ impl<T: Real> Prepared<T> {
         let k_bc7961f750 = h_0fe7073868;
         let k_bd49000970 = h_243bbca7c3;
         let k_be9c746199 = h_f490559b3d;
-        let k_bf4b77373c = h_7534c983c3;
+        let k_bf4b77373c = h_2a77c5a555;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf96d479d8 = h_e14fd72b95;
         let k_c037323efd = h_5700fd6973;
@@ -1764,9 +1774,10 @@ impl<T: Real> Prepared<T> {
         let k_ca48a0bf4f = h_fed14a3e65;
         let h_2c19ec5aaa = h_079fa9776a * h_79f724e5af;
         let k_ca594e6ee1 = h_2c19ec5aaa;
+        let k_cb5099eb9d = h_f86299734c;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
-        let k_d26a3ef2e6 = h_7534c983c3;
+        let k_d26a3ef2e6 = h_2a77c5a555;
         let k_d2cfab1501 = support_d;
         let k_d368dca297 = h_fed14a3e65;
         let k_d4ba4f1c86 = h_a3a3ed8668;
@@ -1789,7 +1800,7 @@ impl<T: Real> Prepared<T> {
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
         let k_ea45958062 = h_5043f15532;
-        let k_eb69de3ec0 = h_db5a601667;
+        let k_eb69de3ec0 = h_5e8915c3bf;
         let h_8e6450c4d8 = chassis_mass * cm_height;
         let h_edab4337ca = gravity * h_8e6450c4d8;
         let k_ec3b1cb028 = h_edab4337ca;
@@ -1801,8 +1812,8 @@ impl<T: Real> Prepared<T> {
         let k_ef839886a3 = h_f0e76e80ac;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
-        let k_f12d728d91 = h_7534c983c3;
-        let k_f1ab2ce7c8 = h_7534c983c3;
+        let k_f12d728d91 = h_2a77c5a555;
+        let k_f1ab2ce7c8 = h_2a77c5a555;
         let k_f21c74fcf0 = h_967e269873;
         let h_c141a87293 = T::c(0.5) * h_ca355debad;
         let k_f41070ea3a = h_c141a87293;
@@ -1827,13 +1838,13 @@ impl<T: Real> Prepared<T> {
         let k_f9d9faa03c = h_09df037661;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
-        let k_fa83c012d4 = h_7534c983c3;
+        let k_fa83c012d4 = h_2a77c5a555;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let h_7b680d2c91 = -(h_511883a9a5);
         let k_fbef89d92a = h_7b680d2c91;
         let k_fdb3eb3897 = h_f0e76e80ac;
-        let k_fe87189fed = h_7534c983c3;
+        let k_fe87189fed = h_2a77c5a555;
         Prepared {
             gravity,
             chassis_mass,
@@ -1966,6 +1977,7 @@ impl<T: Real> Prepared<T> {
             k_464cea289b,
             k_4762ea9c10,
             k_49eb898936,
+            k_4b0299fdc8,
             k_4b26189766,
             k_4ca08718d7,
             k_4df8850817,
@@ -2036,6 +2048,7 @@ impl<T: Real> Prepared<T> {
             k_8511a718c4,
             k_85135d18da,
             k_86150b2d27,
+            k_86e8b319f4,
             k_8a3ed96f2b,
             k_8ad85435e5,
             k_8b29212920,
@@ -2103,6 +2116,7 @@ impl<T: Real> Prepared<T> {
             k_c96edd14e0,
             k_ca48a0bf4f,
             k_ca594e6ee1,
+            k_cb5099eb9d,
             k_ce14e2a217,
             k_d26a3ef2e6,
             k_d2cfab1501,
@@ -2698,14 +2712,15 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_bending_strain_at_support
 ///
-///Total ops: 22 per call (18 hoisted to `Prepared::new`; 66 in the expression trees before elimination).
+///Total ops: 23 per call (19 hoisted to `Prepared::new`; 76 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 6] {
+) -> [T; 7] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -2731,7 +2746,16 @@ pub fn observed<T: Real>(
     let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
     let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
     let t_fc7620161a = pre.k_974465025b * xi3;
-    [t_7cd5f6177a, t_688193caa1, t_1b92fdf2a4, t_fa6cbe8c47, t_f1020ff8b8, t_fc7620161a]
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    [
+        t_7cd5f6177a,
+        t_688193caa1,
+        t_1b92fdf2a4,
+        t_fa6cbe8c47,
+        t_f1020ff8b8,
+        t_fc7620161a,
+        t_ad2562bbc1,
+    ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -2742,15 +2766,16 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 22 per call (18 hoisted to `Prepared::new`; 66 in the expression trees before elimination).
+///Total ops: 23 per call (19 hoisted to `Prepared::new`; 76 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 6] {
+) -> [T; 7] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -2776,7 +2801,16 @@ pub fn observed_rates<T: Real>(
     let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
     let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
     let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    [t_0edc3e2003, t_acef1afb4d, t_dded330566, t_36382557f6, t_a4d3470e40, t_4c94ff2e1c]
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    [
+        t_0edc3e2003,
+        t_acef1afb4d,
+        t_dded330566,
+        t_36382557f6,
+        t_a4d3470e40,
+        t_4c94ff2e1c,
+        t_038d05b40a,
+    ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
 ///
@@ -3227,14 +3261,20 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `33`: d(ramp_bending_stress_at_support)/ddxi0
 ///- `34`: d(ramp_bending_stress_at_support)/ddxi1
 ///- `35`: d(ramp_bending_stress_at_support)/ddxi3
+///- `36`: d(ramp_bending_strain_at_support)/dxi0
+///- `37`: d(ramp_bending_strain_at_support)/dxi1
+///- `38`: d(ramp_bending_strain_at_support)/dxi3
+///- `39`: d(ramp_bending_strain_at_support)/ddxi0
+///- `40`: d(ramp_bending_strain_at_support)/ddxi1
+///- `41`: d(ramp_bending_strain_at_support)/ddxi3
 ///
-///Total ops: 8 per call (18 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
+///Total ops: 8 per call (19 hoisted to `Prepared::new`; 55 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 36] {
+) -> [T; 42] {
     let contact_a = u[0];
     let contact_d = u[1];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -3279,6 +3319,12 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         pre.k_eb69de3ec0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

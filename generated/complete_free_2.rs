@@ -680,6 +680,11 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
         OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
+        OutputInfo {
             key: "ramp_shear_force_at_pivot",
             description: "-E I eta'''(0), the ramp's shear force at the pivot P",
             unit: "N",
@@ -857,7 +862,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 440 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 446 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -986,6 +991,7 @@ pub struct Prepared<T> {
     pub k_1de5bd8b0b: T,
     pub k_1eec231cb0: T,
     pub k_1f53dec66a: T,
+    pub k_1fb350fdaf: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_207be83140: T,
@@ -1058,6 +1064,7 @@ pub struct Prepared<T> {
     pub k_464cea289b: T,
     pub k_4762ea9c10: T,
     pub k_49eb898936: T,
+    pub k_4b0299fdc8: T,
     pub k_4b26189766: T,
     pub k_4ca08618d7: T,
     pub k_4ca08718d7: T,
@@ -1167,6 +1174,8 @@ pub struct Prepared<T> {
     pub k_8511a718c4: T,
     pub k_85135d18da: T,
     pub k_86150b2d27: T,
+    pub k_86e8b219f4: T,
+    pub k_86e8b319f4: T,
     pub k_875d642203: T,
     pub k_8954e53031: T,
     pub k_8a0ec0f2de: T,
@@ -1283,6 +1292,8 @@ pub struct Prepared<T> {
     pub k_ca48a0bf4f: T,
     pub k_ca594e6ee1: T,
     pub k_cabe07458a: T,
+    pub k_cb5092eb9d: T,
+    pub k_cb5099eb9d: T,
     pub k_cb77e50c3a: T,
     pub k_ce14e2a217: T,
     pub k_cf33f712bc: T,
@@ -1364,7 +1375,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 468)
+        write!(f, "Prepared {{ {} values }}", 474)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1780,6 +1791,11 @@ impl<T: Real> Prepared<T> {
         let k_1de5bd8b0b = h_69ca79d154;
         let k_1eec231cb0 = h_3b3ceb8181;
         let k_1f53dec66a = h_7b40b2fdf4;
+        let h_6836eca9ca = h_445ac66ced * h_6a512a8187;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_efb53b6bbd = h_6836eca9ca * h_c8f2554d78;
+        let h_fc405a4310 = T::c(-2.0) * h_efb53b6bbd;
+        let k_1fb350fdaf = h_fc405a4310;
         let k_20166b1629 = h_aa3c533991;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
@@ -1922,6 +1938,8 @@ impl<T: Real> Prepared<T> {
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
         let k_49eb898936 = h_109780b017;
+        let h_525c9b7034 = T::c(2.0) * h_efb53b6bbd;
+        let k_4b0299fdc8 = h_525c9b7034;
         let k_4b26189766 = h_ae038bb605;
         let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
         let k_4ca08618d7 = h_f73e90d628;
@@ -2145,6 +2163,8 @@ impl<T: Real> Prepared<T> {
         let k_85135d18da = h_f3d51e4c64;
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_86150b2d27 = h_0dd1abc304;
+        let k_86e8b219f4 = h_fc405a4310;
+        let k_86e8b319f4 = h_525c9b7034;
         let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
         let k_875d642203 = h_5b5573dfce;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
@@ -2447,6 +2467,8 @@ impl<T: Real> Prepared<T> {
         let k_ca594e6ee1 = h_2c19ec5aaa;
         let h_f5cd241192 = T::c(-4.0) * h_f0be5546eb;
         let k_cabe07458a = h_f5cd241192;
+        let k_cb5092eb9d = h_fc405a4310;
+        let k_cb5099eb9d = h_525c9b7034;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
@@ -2645,6 +2667,7 @@ impl<T: Real> Prepared<T> {
             k_1de5bd8b0b,
             k_1eec231cb0,
             k_1f53dec66a,
+            k_1fb350fdaf,
             k_20166b1629,
             k_203b69e24c,
             k_207be83140,
@@ -2717,6 +2740,7 @@ impl<T: Real> Prepared<T> {
             k_464cea289b,
             k_4762ea9c10,
             k_49eb898936,
+            k_4b0299fdc8,
             k_4b26189766,
             k_4ca08618d7,
             k_4ca08718d7,
@@ -2826,6 +2850,8 @@ impl<T: Real> Prepared<T> {
             k_8511a718c4,
             k_85135d18da,
             k_86150b2d27,
+            k_86e8b219f4,
+            k_86e8b319f4,
             k_875d642203,
             k_8954e53031,
             k_8a0ec0f2de,
@@ -2942,6 +2968,8 @@ impl<T: Real> Prepared<T> {
             k_ca48a0bf4f,
             k_ca594e6ee1,
             k_cabe07458a,
+            k_cb5092eb9d,
+            k_cb5099eb9d,
             k_cb77e50c3a,
             k_ce14e2a217,
             k_cf33f712bc,
@@ -3770,18 +3798,19 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_shear_force_at_pivot
-///- `7`: ramp_shear_force_below_support
-///- `8`: ramp_shear_force_above_support
-///- `9`: ramp_shear_jump_at_support
+///- `6`: ramp_bending_strain_at_support
+///- `7`: ramp_shear_force_at_pivot
+///- `8`: ramp_shear_force_below_support
+///- `9`: ramp_shear_force_above_support
+///- `10`: ramp_shear_jump_at_support
 ///
-///Total ops: 30 per call (29 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
+///Total ops: 33 per call (34 hoisted to `Prepared::new`; 153 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 10] {
+) -> [T; 11] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -3814,6 +3843,9 @@ pub fn observed<T: Real>(
     let t_691ce00b0a = pre.k_97446a025b * xi4;
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_cbc8f0ec78 = t_691ce00b0a + t_fc7620161a;
+    let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let t_9640b4b7be = t_8218b47f8d + t_ad2562bbc1;
     let t_37788ab023 = pre.k_f65623323c * xi4;
     let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     [
@@ -3823,6 +3855,7 @@ pub fn observed<T: Real>(
         t_01ea7f42a4,
         t_d742e78d99,
         t_cbc8f0ec78,
+        t_9640b4b7be,
         T::c(0.0),
         T::c(0.0),
         t_37788ab023,
@@ -3838,19 +3871,20 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_shear_force_at_pivot
-///- `7`: d/dt ramp_shear_force_below_support
-///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt ramp_shear_jump_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
+///- `7`: d/dt ramp_shear_force_at_pivot
+///- `8`: d/dt ramp_shear_force_below_support
+///- `9`: d/dt ramp_shear_force_above_support
+///- `10`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 30 per call (29 hoisted to `Prepared::new`; 132 in the expression trees before elimination).
+///Total ops: 33 per call (34 hoisted to `Prepared::new`; 153 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 10] {
+) -> [T; 11] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -3883,6 +3917,9 @@ pub fn observed_rates<T: Real>(
     let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
     let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
     let t_dd6c063510 = t_4c94ff2e1c + t_a089d9086a;
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
+    let t_a5a1497711 = t_038d05b40a + t_275ba1edba;
     let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
     let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     [
@@ -3892,6 +3929,7 @@ pub fn observed_rates<T: Real>(
         t_82b3370ef5,
         t_646b8b16da,
         t_dd6c063510,
+        t_a5a1497711,
         T::c(0.0),
         T::c(0.0),
         t_3bc7b321b2,
@@ -4482,46 +4520,54 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `45`: d(ramp_bending_stress_at_support)/ddxi1
 ///- `46`: d(ramp_bending_stress_at_support)/ddxi3
 ///- `47`: d(ramp_bending_stress_at_support)/ddxi4
-///- `48`: d(ramp_shear_force_at_pivot)/dxi0
-///- `49`: d(ramp_shear_force_at_pivot)/dxi1
-///- `50`: d(ramp_shear_force_at_pivot)/dxi3
-///- `51`: d(ramp_shear_force_at_pivot)/dxi4
-///- `52`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `53`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `54`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `55`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `56`: d(ramp_shear_force_below_support)/dxi0
-///- `57`: d(ramp_shear_force_below_support)/dxi1
-///- `58`: d(ramp_shear_force_below_support)/dxi3
-///- `59`: d(ramp_shear_force_below_support)/dxi4
-///- `60`: d(ramp_shear_force_below_support)/ddxi0
-///- `61`: d(ramp_shear_force_below_support)/ddxi1
-///- `62`: d(ramp_shear_force_below_support)/ddxi3
-///- `63`: d(ramp_shear_force_below_support)/ddxi4
-///- `64`: d(ramp_shear_force_above_support)/dxi0
-///- `65`: d(ramp_shear_force_above_support)/dxi1
-///- `66`: d(ramp_shear_force_above_support)/dxi3
-///- `67`: d(ramp_shear_force_above_support)/dxi4
-///- `68`: d(ramp_shear_force_above_support)/ddxi0
-///- `69`: d(ramp_shear_force_above_support)/ddxi1
-///- `70`: d(ramp_shear_force_above_support)/ddxi3
-///- `71`: d(ramp_shear_force_above_support)/ddxi4
-///- `72`: d(ramp_shear_jump_at_support)/dxi0
-///- `73`: d(ramp_shear_jump_at_support)/dxi1
-///- `74`: d(ramp_shear_jump_at_support)/dxi3
-///- `75`: d(ramp_shear_jump_at_support)/dxi4
-///- `76`: d(ramp_shear_jump_at_support)/ddxi0
-///- `77`: d(ramp_shear_jump_at_support)/ddxi1
-///- `78`: d(ramp_shear_jump_at_support)/ddxi3
-///- `79`: d(ramp_shear_jump_at_support)/ddxi4
+///- `48`: d(ramp_bending_strain_at_support)/dxi0
+///- `49`: d(ramp_bending_strain_at_support)/dxi1
+///- `50`: d(ramp_bending_strain_at_support)/dxi3
+///- `51`: d(ramp_bending_strain_at_support)/dxi4
+///- `52`: d(ramp_bending_strain_at_support)/ddxi0
+///- `53`: d(ramp_bending_strain_at_support)/ddxi1
+///- `54`: d(ramp_bending_strain_at_support)/ddxi3
+///- `55`: d(ramp_bending_strain_at_support)/ddxi4
+///- `56`: d(ramp_shear_force_at_pivot)/dxi0
+///- `57`: d(ramp_shear_force_at_pivot)/dxi1
+///- `58`: d(ramp_shear_force_at_pivot)/dxi3
+///- `59`: d(ramp_shear_force_at_pivot)/dxi4
+///- `60`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `61`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `62`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `63`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `64`: d(ramp_shear_force_below_support)/dxi0
+///- `65`: d(ramp_shear_force_below_support)/dxi1
+///- `66`: d(ramp_shear_force_below_support)/dxi3
+///- `67`: d(ramp_shear_force_below_support)/dxi4
+///- `68`: d(ramp_shear_force_below_support)/ddxi0
+///- `69`: d(ramp_shear_force_below_support)/ddxi1
+///- `70`: d(ramp_shear_force_below_support)/ddxi3
+///- `71`: d(ramp_shear_force_below_support)/ddxi4
+///- `72`: d(ramp_shear_force_above_support)/dxi0
+///- `73`: d(ramp_shear_force_above_support)/dxi1
+///- `74`: d(ramp_shear_force_above_support)/dxi3
+///- `75`: d(ramp_shear_force_above_support)/dxi4
+///- `76`: d(ramp_shear_force_above_support)/ddxi0
+///- `77`: d(ramp_shear_force_above_support)/ddxi1
+///- `78`: d(ramp_shear_force_above_support)/ddxi3
+///- `79`: d(ramp_shear_force_above_support)/ddxi4
+///- `80`: d(ramp_shear_jump_at_support)/dxi0
+///- `81`: d(ramp_shear_jump_at_support)/dxi1
+///- `82`: d(ramp_shear_jump_at_support)/dxi3
+///- `83`: d(ramp_shear_jump_at_support)/dxi4
+///- `84`: d(ramp_shear_jump_at_support)/ddxi0
+///- `85`: d(ramp_shear_jump_at_support)/ddxi1
+///- `86`: d(ramp_shear_jump_at_support)/ddxi3
+///- `87`: d(ramp_shear_jump_at_support)/ddxi4
 ///
-///Total ops: 8 per call (36 hoisted to `Prepared::new`; 104 in the expression trees before elimination).
+///Total ops: 8 per call (41 hoisted to `Prepared::new`; 122 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 80] {
+) -> [T; 88] {
     let contact_a = u[0];
     let contact_d = u[1];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -4577,6 +4623,14 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         pre.k_eb69de3ec0,
         pre.k_f2b1eb3ec4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
+        pre.k_1fb350fdaf,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

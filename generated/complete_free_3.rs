@@ -688,6 +688,11 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
         OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
+        OutputInfo {
             key: "ramp_shear_force_at_pivot",
             description: "-E I eta'''(0), the ramp's shear force at the pivot P",
             unit: "N",
@@ -865,7 +870,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_3.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 627 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 636 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1009,6 +1014,7 @@ pub struct Prepared<T> {
     pub k_16257c70e1: T,
     pub k_166ccb116c: T,
     pub k_16c39d90ad: T,
+    pub k_185017fdab: T,
     pub k_19e2f34dbb: T,
     pub k_1a3a8d2f54: T,
     pub k_1a4a47a41f: T,
@@ -1024,6 +1030,7 @@ pub struct Prepared<T> {
     pub k_1eec231cb0: T,
     pub k_1f53dec66a: T,
     pub k_1f941fe7ed: T,
+    pub k_1fb350fdaf: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_207be83140: T,
@@ -1130,6 +1137,7 @@ pub struct Prepared<T> {
     pub k_47ea8c388e: T,
     pub k_493dfe51d1: T,
     pub k_49eb898936: T,
+    pub k_4b0299fdc8: T,
     pub k_4b26189766: T,
     pub k_4ca08518d7: T,
     pub k_4ca08618d7: T,
@@ -1282,6 +1290,9 @@ pub struct Prepared<T> {
     pub k_85135d18da: T,
     pub k_85a77af39c: T,
     pub k_86150b2d27: T,
+    pub k_86e8b119f4: T,
+    pub k_86e8b219f4: T,
+    pub k_86e8b319f4: T,
     pub k_875d632203: T,
     pub k_875d642203: T,
     pub k_8954e53031: T,
@@ -1441,6 +1452,9 @@ pub struct Prepared<T> {
     pub k_ca48a0bf4f: T,
     pub k_ca594e6ee1: T,
     pub k_cabe07458a: T,
+    pub k_cb5092eb9d: T,
+    pub k_cb5093eb9d: T,
+    pub k_cb5099eb9d: T,
     pub k_cb77e50c3a: T,
     pub k_ce14e2a217: T,
     pub k_cf33f712bc: T,
@@ -1559,7 +1573,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 655)
+        write!(f, "Prepared {{ {} values }}", 664)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1745,9 +1759,9 @@ impl<T: Real> Prepared<T> {
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
-        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
-        let k_06bd8b5fa6 = h_0755ca5e96;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
+        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
+        let k_06bd8b5fa6 = h_3b3ceb8181;
         let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
         let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
         let h_7c48009786 = T::c(2.0) * h_2b062210a1;
@@ -1834,12 +1848,13 @@ impl<T: Real> Prepared<T> {
         let h_ae8d9da7a4 = T::c(0.03333333333333333) * h_1dcfe6835d;
         let k_0a429ac152 = h_ae8d9da7a4;
         let k_0a743eb88c = support_d;
-        let k_0aaae8fcf8 = h_0755ca5e96;
+        let k_0aaae8fcf8 = h_3b3ceb8181;
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
         let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
         let h_f344f2064c = h_3261eb91fd + h_7c48009786;
-        let h_d206ff543a = h_d16e7331ff * h_f344f2064c;
-        let h_751dc00991 = T::c(2.0) * h_d206ff543a;
-        let k_0aaaeefcf8 = h_751dc00991;
+        let h_8db88c7075 = h_446a32e2b9 * h_f344f2064c;
+        let k_0aaaeefcf8 = h_8db88c7075;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
         let k_0aaaeffcf8 = h_265848e8ff;
         let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
@@ -1876,7 +1891,7 @@ impl<T: Real> Prepared<T> {
         let h_e5d3da12bf = h_2b062210a1 + h_ba6c38f373;
         let h_75002679b5 = h_9c6b370bd3 * h_e5d3da12bf;
         let k_0c8f3763a8 = h_75002679b5;
-        let k_0c8f3d63a9 = h_0755ca5e96;
+        let k_0c8f3d63a9 = h_3b3ceb8181;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
@@ -1886,13 +1901,14 @@ impl<T: Real> Prepared<T> {
         let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
         let h_445ac66ced = ramp_section_modulus.recip();
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
-        let k_0f088dee7d = h_42160b0de1;
-        let h_08b20b9585 = h_869ba62d08 * h_d206ff543a;
-        let k_0f0893ee7d = h_08b20b9585;
-        let h_a344eaefc8 = h_265848e8ff * h_445ac66ced;
-        let k_0f0894ee7d = h_a344eaefc8;
+        let h_0b5b4c60b4 = h_3b3ceb8181 * h_445ac66ced;
+        let k_0f088dee7d = h_0b5b4c60b4;
+        let h_528985e245 = h_445ac66ced * h_446a32e2b9;
+        let h_a4e69bf221 = h_528985e245 * h_f344f2064c;
+        let k_0f0893ee7d = h_a4e69bf221;
+        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
+        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
+        let k_0f0894ee7d = h_dbe7390e2b;
         let h_48ed5ac928 = h_77c8e3be9f * h_f8cff2ec95;
         let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
         let h_f8243c2716 = h_5a70fe5dde + h_8cce935f8e;
@@ -1988,7 +2004,6 @@ impl<T: Real> Prepared<T> {
         let h_0f9b71f856 = h_c32b891d6a * h_d3b07c2212;
         let h_8afec967bd = T::c(0.016666666666666666) * h_0f9b71f856;
         let k_13bc58a2d2 = h_8afec967bd;
-        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
         let h_139461169d = T::c(-2.0) * ramp_length;
@@ -2056,7 +2071,7 @@ impl<T: Real> Prepared<T> {
         let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
         let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
         let k_15fca40c13 = h_a3bacca758;
-        let k_15fcaa0c13 = h_0755ca5e96;
+        let k_15fcaa0c13 = h_3b3ceb8181;
         let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
         let k_15ff8dad59 = h_d8a5cb378c;
         let h_39be5f2a0c = T::c(-6.0) * h_651ec603d0;
@@ -2092,6 +2107,13 @@ impl<T: Real> Prepared<T> {
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_5cf094452b = h_a84415d2f9 * h_fd98ba20ee;
         let k_16c39d90ad = h_5cf094452b;
+        let h_a470a0422a = h_47e3063220 * h_adf94cd3c4 * ramp_area_moment;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_c4572a06e6 = h_16ba14c4a8 * h_8cf0c3a677;
+        let h_3e0c6c8098 = h_a470a0422a + h_c4572a06e6;
+        let k_185017fdab = h_3e0c6c8098;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_15ed1c4874 = T::c(-4.0) * h_9ce569e666;
         let k_19e2f34dbb = h_15ed1c4874;
@@ -2138,10 +2160,13 @@ impl<T: Real> Prepared<T> {
         let h_a7e676ea88 = h_1c7197b2a9 + h_816769d790;
         let h_6d86ecf403 = T::c(0.08333333333333333) * h_a7e676ea88;
         let k_1e7a34baed = h_6d86ecf403;
-        let k_1eec231cb0 = h_0755ca5e96;
+        let k_1eec231cb0 = h_3b3ceb8181;
         let k_1f53dec66a = h_7b40b2fdf4;
         let h_8dce2ea956 = T::c(-0.016666666666666666) * h_63120963a0;
         let k_1f941fe7ed = h_8dce2ea956;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_c4ae018a5d = h_47e3063220 * h_6a512a8187 * h_c8f2554d78;
+        let k_1fb350fdaf = h_c4ae018a5d;
         let k_20166b1629 = h_aa3c533991;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
@@ -2177,7 +2202,7 @@ impl<T: Real> Prepared<T> {
         let k_25aeb18550 = h_5e862e711c;
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let k_25aeb28550 = h_875ef1f1d0;
-        let k_25fe795489 = h_0755ca5e96;
+        let k_25fe795489 = h_3b3ceb8181;
         let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
         let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
         let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
@@ -2201,11 +2226,11 @@ impl<T: Real> Prepared<T> {
         let h_830c63bb9b = h_b8aa779f06 + h_d328da3db7;
         let h_866591b85d = h_830c63bb9b * h_ae57018186;
         let k_2782e772b6 = h_866591b85d;
-        let k_2782e972b6 = h_0755ca5e96;
+        let k_2782e972b6 = h_3b3ceb8181;
         let k_280af17eb8 = h_0ab7e72840;
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
         let k_2817f065f3 = h_0f15556330;
-        let k_282e0b39c0 = h_0755ca5e96;
+        let k_282e0b39c0 = h_3b3ceb8181;
         let k_282e0c39c0 = h_265848e8ff;
         let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
         let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
@@ -2232,7 +2257,6 @@ impl<T: Real> Prepared<T> {
         let h_b3859a9f25 = T::c(0.16666666666666666) * h_17e1e99b4e;
         let h_044b63e788 = h_a84415d2f9 * h_b3859a9f25;
         let k_2e621ca3fb = h_044b63e788;
-        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
         let h_0dfa16bbbd = h_2b062210a1 * h_c1c5c3a5ac;
         let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
         let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
@@ -2381,6 +2405,8 @@ impl<T: Real> Prepared<T> {
         let h_d0a3211f74 = T::c(-4.0) * h_440c648ca8;
         let k_493dfe51d1 = h_d0a3211f74;
         let k_49eb898936 = h_109780b017;
+        let h_45114ea4d9 = h_445ac66ced * h_c8f2554d78 * h_e5dce690ee;
+        let k_4b0299fdc8 = h_45114ea4d9;
         let k_4b26189766 = h_ae038bb605;
         let h_d17bb5b09e = h_d3b07c2212 * h_f344f2064c;
         let h_aff326395d = T::c(-2.0) * h_d17bb5b09e;
@@ -2481,9 +2507,9 @@ impl<T: Real> Prepared<T> {
         let k_5c6da56916 = h_002ca46d64;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
-        let k_5d4218d49e = h_0755ca5e96;
+        let k_5d4218d49e = h_3b3ceb8181;
         let k_5d421dd49e = h_265848e8ff;
-        let k_5d421ed49e = h_751dc00991;
+        let k_5d421ed49e = h_8db88c7075;
         let k_5e656c378b = h_07915b0ca8;
         let k_5edd6c1434 = h_ebb31d8bcf;
         let h_8448303fbf = h_355d873e4c * h_faf0ccf8c8;
@@ -2521,14 +2547,14 @@ impl<T: Real> Prepared<T> {
         let h_00b4570538 = h_2a48a91355 * h_dcda773cf9;
         let k_64ded30da2 = h_00b4570538;
         let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_0755ca5e96;
+        let k_64ded50da2 = h_3b3ceb8181;
         let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_efe7cf7d7a;
         let k_65de8cc44d = h_1fa89cd628;
         let h_bd1f7c3c32 = T::c(-0.03333333333333333) * h_2ef581105c;
         let k_6640df3c58 = h_bd1f7c3c32;
         let k_672b28d3ba = h_5d40f640d4;
-        let k_6736d69731 = h_0755ca5e96;
+        let k_6736d69731 = h_3b3ceb8181;
         let h_26f684d55f = T::c(2.0) * h_1fe61274c2;
         let h_d566645aa3 = h_26f684d55f + h_2b062210a1;
         let h_c7813e42af = T::c(2.0) * h_c2258727ec * h_d566645aa3;
@@ -2598,7 +2624,7 @@ impl<T: Real> Prepared<T> {
         let h_d796b342f6 = h_782f9c2dee * h_dcda773cf9;
         let k_71d458f691 = h_d796b342f6;
         let k_71d459f691 = h_265848e8ff;
-        let k_71d45ef691 = h_0755ca5e96;
+        let k_71d45ef691 = h_3b3ceb8181;
         let k_7209ef9df8 = h_2032e92cf2;
         let h_079fa9776a = h_6116794c7e * pivot_x;
         let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
@@ -2611,7 +2637,7 @@ impl<T: Real> Prepared<T> {
         let k_745805888e = h_d2f4a37bc3;
         let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
         let k_7623f2db45 = h_5c9a2d12c3;
-        let k_779b6e5cf6 = h_0755ca5e96;
+        let k_779b6e5cf6 = h_3b3ceb8181;
         let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
         let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
         let k_779b745cf6 = h_2797c4587f;
@@ -2685,6 +2711,13 @@ impl<T: Real> Prepared<T> {
         let k_85a77af39c = h_ef14e24f19;
         let h_7c55ee7d70 = h_943f5160f8 * h_c2258727ec;
         let k_86150b2d27 = h_7c55ee7d70;
+        let h_10a0578fdd = h_a1b561a869 * ramp_area_moment;
+        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
+        let h_cca9b52c8e = h_10a0578fdd + h_ca58ee0edd;
+        let h_618fb995f8 = h_528985e245 * h_cca9b52c8e;
+        let k_86e8b119f4 = h_618fb995f8;
+        let k_86e8b219f4 = h_c4ae018a5d;
+        let k_86e8b319f4 = h_45114ea4d9;
         let k_875d632203 = h_b04b6307aa;
         let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
         let k_875d642203 = h_5b5573dfce;
@@ -2695,7 +2728,7 @@ impl<T: Real> Prepared<T> {
         let k_8a3ed26f2b = h_265848e8ff;
         let h_e093f746e1 = T::c(-2.0) * h_40547a3567;
         let k_8a3ed36f2b = h_e093f746e1;
-        let k_8a3ed96f2b = h_0755ca5e96;
+        let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8ad85435e5 = h_f490559b3d;
         let h_d667608b8a = T::c(24.0) * h_ead5125a53;
         let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
@@ -2754,7 +2787,7 @@ impl<T: Real> Prepared<T> {
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
-        let k_8c156f7270 = h_0755ca5e96;
+        let k_8c156f7270 = h_3b3ceb8181;
         let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
         let h_9f099b1931 = h_25843c13bd + h_2b062210a1;
         let h_7f27648036 = h_9f099b1931 * h_dcda773cf9;
@@ -2786,13 +2819,13 @@ impl<T: Real> Prepared<T> {
         let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
         let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
         let k_927f9dd8d6 = h_8226bf13d2;
-        let k_927f9ed8d6 = h_0755ca5e96;
+        let k_927f9ed8d6 = h_3b3ceb8181;
         let h_f62bcdd67d = h_31df8b4f21 * h_fcb326f179;
         let k_93993fb1d1 = h_f62bcdd67d;
         let k_96c8eb6803 = h_d1359c9968;
-        let k_974465025b = h_42160b0de1;
-        let k_97446a025b = h_a344eaefc8;
-        let k_97446b025b = h_08b20b9585;
+        let k_974465025b = h_0b5b4c60b4;
+        let k_97446a025b = h_dbe7390e2b;
+        let k_97446b025b = h_a4e69bf221;
         let k_985b3ddcb1 = h_9f1044fcbf;
         let h_0fc17016f9 = h_7d927b1364 * h_a84415d2f9;
         let k_986fdf9086 = h_0fc17016f9;
@@ -2856,7 +2889,7 @@ impl<T: Real> Prepared<T> {
         let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
         let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
         let k_a3e79f6b13 = h_53505917a3;
-        let k_a3e7a06b13 = h_0755ca5e96;
+        let k_a3e7a06b13 = h_3b3ceb8181;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a57a481143 = h_c66ccfd1ff;
         let k_a5d7030855 = h_ebb31d8bcf;
@@ -2871,7 +2904,7 @@ impl<T: Real> Prepared<T> {
         let k_a7a124a1b3 = h_676951ddb0;
         let k_a9f52e44fc = h_e093f746e1;
         let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_0755ca5e96;
+        let k_a9f53044fc = h_3b3ceb8181;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
@@ -2882,8 +2915,8 @@ impl<T: Real> Prepared<T> {
         let h_ffcbf4f995 = h_26f684d55f + h_d7aab8d1ae;
         let h_4422208ade = T::c(-0.4) * h_c2258727ec * h_ffcbf4f995;
         let k_ab7b9e0d1c = h_4422208ade;
-        let k_ab7ba30d1c = h_0755ca5e96;
-        let k_ac44f88863 = h_0755ca5e96;
+        let k_ab7ba30d1c = h_3b3ceb8181;
+        let k_ac44f88863 = h_3b3ceb8181;
         let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
         let h_8d5876792d = T::c(5.0) * h_1fe61274c2;
         let h_7891de06eb = h_7c48009786 + h_8d5876792d;
@@ -2893,8 +2926,8 @@ impl<T: Real> Prepared<T> {
         let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
         let k_ad58bc26e6 = h_eb617e111d;
         let k_adc7eaeda4 = h_d8a5cb378c;
-        let k_addcb2737e = h_0755ca5e96;
-        let k_addcb8737e = h_751dc00991;
+        let k_addcb2737e = h_3b3ceb8181;
+        let k_addcb8737e = h_8db88c7075;
         let k_addcb9737e = h_265848e8ff;
         let k_ae0f881cf2 = h_dfefcad078;
         let h_42b7dfe121 = T::c(-0.16666666666666666) * h_e5223f507b;
@@ -2958,7 +2991,7 @@ impl<T: Real> Prepared<T> {
         let k_ba010f12ee = h_8e6ded5ed2;
         let k_ba53c9b857 = h_e093f746e1;
         let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_0755ca5e96;
+        let k_ba53cbb857 = h_3b3ceb8181;
         let k_ba862a7d80 = h_5cf094452b;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
@@ -2988,7 +3021,7 @@ impl<T: Real> Prepared<T> {
         let k_be9c746199 = h_f490559b3d;
         let h_954820f756 = h_31df8b4f21 * h_b3859a9f25;
         let k_bf3ecbe881 = h_954820f756;
-        let k_bf4b77373c = h_0755ca5e96;
+        let k_bf4b77373c = h_3b3ceb8181;
         let h_6cf0211f90 = h_7c48009786 + h_b8aa779f06;
         let h_18480ac778 = h_1015bd0f3d * h_6cf0211f90;
         let k_bf4b7d373c = h_18480ac778;
@@ -3082,6 +3115,9 @@ impl<T: Real> Prepared<T> {
         let k_ca594e6ee1 = h_2c19ec5aaa;
         let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
         let k_cabe07458a = h_e3a53559db;
+        let k_cb5092eb9d = h_c4ae018a5d;
+        let k_cb5093eb9d = h_618fb995f8;
+        let k_cb5099eb9d = h_45114ea4d9;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
@@ -3092,7 +3128,7 @@ impl<T: Real> Prepared<T> {
         let k_d00d350ca9 = h_b96b74096e;
         let k_d00d360ca9 = h_f1d0748251;
         let k_d177ea5734 = h_b01ef5ea6c;
-        let k_d26a3ef2e6 = h_0755ca5e96;
+        let k_d26a3ef2e6 = h_3b3ceb8181;
         let k_d26a43f2e6 = h_265848e8ff;
         let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
         let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
@@ -3148,7 +3184,7 @@ impl<T: Real> Prepared<T> {
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
         let k_eb509e625d = h_4604118f2b;
-        let k_eb69de3ec0 = h_42160b0de1;
+        let k_eb69de3ec0 = h_0b5b4c60b4;
         let k_eb9bc41a2a = h_8e6ded5ed2;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
@@ -3167,8 +3203,8 @@ impl<T: Real> Prepared<T> {
         let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
         let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
         let k_f12d708d91 = h_a84f32ecbc;
-        let k_f12d728d91 = h_0755ca5e96;
-        let k_f1ab2ce7c8 = h_0755ca5e96;
+        let k_f12d728d91 = h_3b3ceb8181;
+        let k_f1ab2ce7c8 = h_3b3ceb8181;
         let k_f1ab2de7c8 = h_265848e8ff;
         let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
         let h_3e04961a23 = h_9c6b370bd3 * h_f81f4903bb;
@@ -3177,7 +3213,7 @@ impl<T: Real> Prepared<T> {
         let h_baa711eb30 = h_81863e3c45 * h_a7e676ea88;
         let k_f1f04a360b = h_baa711eb30;
         let k_f21c74fcf0 = h_967e269873;
-        let k_f2b1eb3ec4 = h_a344eaefc8;
+        let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
         let k_f41070ea3a = h_5ca9f02105;
@@ -3210,15 +3246,15 @@ impl<T: Real> Prepared<T> {
         let h_6f0c8a7513 = gravity * h_01d7cd8278;
         let h_d94be9a64c = h_6f0c8a7513 + h_986b306633;
         let k_f9d9faa03c = h_d94be9a64c;
-        let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
-        let h_fb900d028e = h_0dfa16bbbd * h_445ac66ced;
-        let h_17e199c431 = h_c279506a9a + h_fb900d028e;
-        let k_fa15243ec8 = h_17e199c431;
+        let h_298a5daa04 = h_47e3063220 * h_f27d631fbf;
+        let h_55e7ceb688 = h_16ba14c4a8 * h_2b062210a1;
+        let h_9916496fe1 = h_298a5daa04 + h_55e7ceb688;
+        let k_fa15243ec8 = h_9916496fe1;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
-        let k_fa83c012d4 = h_0755ca5e96;
+        let k_fa83c012d4 = h_3b3ceb8181;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fadacc146f = h_676951ddb0;
@@ -3236,8 +3272,8 @@ impl<T: Real> Prepared<T> {
         let k_fdb3eb3897 = h_297b7aeb3b;
         let k_fe83e9a86f = h_4604118f2b;
         let k_fe87119fed = h_265848e8ff;
-        let k_fe87129fed = h_751dc00991;
-        let k_fe87189fed = h_0755ca5e96;
+        let k_fe87129fed = h_8db88c7075;
+        let k_fe87189fed = h_3b3ceb8181;
         Prepared {
             gravity,
             chassis_mass,
@@ -3353,6 +3389,7 @@ impl<T: Real> Prepared<T> {
             k_16257c70e1,
             k_166ccb116c,
             k_16c39d90ad,
+            k_185017fdab,
             k_19e2f34dbb,
             k_1a3a8d2f54,
             k_1a4a47a41f,
@@ -3368,6 +3405,7 @@ impl<T: Real> Prepared<T> {
             k_1eec231cb0,
             k_1f53dec66a,
             k_1f941fe7ed,
+            k_1fb350fdaf,
             k_20166b1629,
             k_203b69e24c,
             k_207be83140,
@@ -3474,6 +3512,7 @@ impl<T: Real> Prepared<T> {
             k_47ea8c388e,
             k_493dfe51d1,
             k_49eb898936,
+            k_4b0299fdc8,
             k_4b26189766,
             k_4ca08518d7,
             k_4ca08618d7,
@@ -3626,6 +3665,9 @@ impl<T: Real> Prepared<T> {
             k_85135d18da,
             k_85a77af39c,
             k_86150b2d27,
+            k_86e8b119f4,
+            k_86e8b219f4,
+            k_86e8b319f4,
             k_875d632203,
             k_875d642203,
             k_8954e53031,
@@ -3785,6 +3827,9 @@ impl<T: Real> Prepared<T> {
             k_ca48a0bf4f,
             k_ca594e6ee1,
             k_cabe07458a,
+            k_cb5092eb9d,
+            k_cb5093eb9d,
+            k_cb5099eb9d,
             k_cb77e50c3a,
             k_ce14e2a217,
             k_cf33f712bc,
@@ -4849,18 +4894,19 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_shear_force_at_pivot
-///- `7`: ramp_shear_force_below_support
-///- `8`: ramp_shear_force_above_support
-///- `9`: ramp_shear_jump_at_support
+///- `6`: ramp_bending_strain_at_support
+///- `7`: ramp_shear_force_at_pivot
+///- `8`: ramp_shear_force_below_support
+///- `9`: ramp_shear_force_above_support
+///- `10`: ramp_shear_jump_at_support
 ///
-///Total ops: 40 per call (45 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+///Total ops: 45 per call (58 hoisted to `Prepared::new`; 227 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 10] {
+) -> [T; 11] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -4897,6 +4943,10 @@ pub fn observed<T: Real>(
     let t_691ce00b0a = pre.k_97446a025b * xi4;
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_70c730d376 = t_2e438f408a + t_691ce00b0a + t_fc7620161a;
+    let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
+    let t_a49156bc28 = t_8218b47f8d + t_ad2562bbc1 + t_f5b0500412;
     let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
     let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
     let t_37788ab023 = pre.k_f65623323c * xi4;
@@ -4910,6 +4960,7 @@ pub fn observed<T: Real>(
         t_bda901b8ea,
         t_c9c405f6e5,
         t_70c730d376,
+        t_a49156bc28,
         t_007aeb9e2c,
         t_30dbd71ed6,
         t_2caaab2805,
@@ -4925,19 +4976,20 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_shear_force_at_pivot
-///- `7`: d/dt ramp_shear_force_below_support
-///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt ramp_shear_jump_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
+///- `7`: d/dt ramp_shear_force_at_pivot
+///- `8`: d/dt ramp_shear_force_below_support
+///- `9`: d/dt ramp_shear_force_above_support
+///- `10`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 40 per call (45 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+///Total ops: 45 per call (58 hoisted to `Prepared::new`; 227 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 10] {
+) -> [T; 11] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -4974,6 +5026,10 @@ pub fn observed_rates<T: Real>(
     let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
     let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
     let t_eb8228510a = t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
+    let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
+    let t_5c8a93a0f1 = t_038d05b40a + t_16cdfb9878 + t_275ba1edba;
     let t_03497074ea = dxi5 * pre.k_cf6b891729;
     let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
     let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
@@ -4987,6 +5043,7 @@ pub fn observed_rates<T: Real>(
         t_78a5dbaaf7,
         t_0f9606e5b4,
         t_eb8228510a,
+        t_5c8a93a0f1,
         t_03497074ea,
         t_8441c3fc88,
         t_c08db90456,
@@ -5194,7 +5251,7 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 110 per call (112 hoisted to `Prepared::new`; 821 in the expression trees before elimination).
+///Total ops: 110 per call (113 hoisted to `Prepared::new`; 821 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5691,54 +5748,64 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `57`: d(ramp_bending_stress_at_support)/ddxi3
 ///- `58`: d(ramp_bending_stress_at_support)/ddxi4
 ///- `59`: d(ramp_bending_stress_at_support)/ddxi5
-///- `60`: d(ramp_shear_force_at_pivot)/dxi0
-///- `61`: d(ramp_shear_force_at_pivot)/dxi1
-///- `62`: d(ramp_shear_force_at_pivot)/dxi3
-///- `63`: d(ramp_shear_force_at_pivot)/dxi4
-///- `64`: d(ramp_shear_force_at_pivot)/dxi5
-///- `65`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `66`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `67`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `68`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `69`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `70`: d(ramp_shear_force_below_support)/dxi0
-///- `71`: d(ramp_shear_force_below_support)/dxi1
-///- `72`: d(ramp_shear_force_below_support)/dxi3
-///- `73`: d(ramp_shear_force_below_support)/dxi4
-///- `74`: d(ramp_shear_force_below_support)/dxi5
-///- `75`: d(ramp_shear_force_below_support)/ddxi0
-///- `76`: d(ramp_shear_force_below_support)/ddxi1
-///- `77`: d(ramp_shear_force_below_support)/ddxi3
-///- `78`: d(ramp_shear_force_below_support)/ddxi4
-///- `79`: d(ramp_shear_force_below_support)/ddxi5
-///- `80`: d(ramp_shear_force_above_support)/dxi0
-///- `81`: d(ramp_shear_force_above_support)/dxi1
-///- `82`: d(ramp_shear_force_above_support)/dxi3
-///- `83`: d(ramp_shear_force_above_support)/dxi4
-///- `84`: d(ramp_shear_force_above_support)/dxi5
-///- `85`: d(ramp_shear_force_above_support)/ddxi0
-///- `86`: d(ramp_shear_force_above_support)/ddxi1
-///- `87`: d(ramp_shear_force_above_support)/ddxi3
-///- `88`: d(ramp_shear_force_above_support)/ddxi4
-///- `89`: d(ramp_shear_force_above_support)/ddxi5
-///- `90`: d(ramp_shear_jump_at_support)/dxi0
-///- `91`: d(ramp_shear_jump_at_support)/dxi1
-///- `92`: d(ramp_shear_jump_at_support)/dxi3
-///- `93`: d(ramp_shear_jump_at_support)/dxi4
-///- `94`: d(ramp_shear_jump_at_support)/dxi5
-///- `95`: d(ramp_shear_jump_at_support)/ddxi0
-///- `96`: d(ramp_shear_jump_at_support)/ddxi1
-///- `97`: d(ramp_shear_jump_at_support)/ddxi3
-///- `98`: d(ramp_shear_jump_at_support)/ddxi4
-///- `99`: d(ramp_shear_jump_at_support)/ddxi5
+///- `60`: d(ramp_bending_strain_at_support)/dxi0
+///- `61`: d(ramp_bending_strain_at_support)/dxi1
+///- `62`: d(ramp_bending_strain_at_support)/dxi3
+///- `63`: d(ramp_bending_strain_at_support)/dxi4
+///- `64`: d(ramp_bending_strain_at_support)/dxi5
+///- `65`: d(ramp_bending_strain_at_support)/ddxi0
+///- `66`: d(ramp_bending_strain_at_support)/ddxi1
+///- `67`: d(ramp_bending_strain_at_support)/ddxi3
+///- `68`: d(ramp_bending_strain_at_support)/ddxi4
+///- `69`: d(ramp_bending_strain_at_support)/ddxi5
+///- `70`: d(ramp_shear_force_at_pivot)/dxi0
+///- `71`: d(ramp_shear_force_at_pivot)/dxi1
+///- `72`: d(ramp_shear_force_at_pivot)/dxi3
+///- `73`: d(ramp_shear_force_at_pivot)/dxi4
+///- `74`: d(ramp_shear_force_at_pivot)/dxi5
+///- `75`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `76`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `77`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `78`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `79`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `80`: d(ramp_shear_force_below_support)/dxi0
+///- `81`: d(ramp_shear_force_below_support)/dxi1
+///- `82`: d(ramp_shear_force_below_support)/dxi3
+///- `83`: d(ramp_shear_force_below_support)/dxi4
+///- `84`: d(ramp_shear_force_below_support)/dxi5
+///- `85`: d(ramp_shear_force_below_support)/ddxi0
+///- `86`: d(ramp_shear_force_below_support)/ddxi1
+///- `87`: d(ramp_shear_force_below_support)/ddxi3
+///- `88`: d(ramp_shear_force_below_support)/ddxi4
+///- `89`: d(ramp_shear_force_below_support)/ddxi5
+///- `90`: d(ramp_shear_force_above_support)/dxi0
+///- `91`: d(ramp_shear_force_above_support)/dxi1
+///- `92`: d(ramp_shear_force_above_support)/dxi3
+///- `93`: d(ramp_shear_force_above_support)/dxi4
+///- `94`: d(ramp_shear_force_above_support)/dxi5
+///- `95`: d(ramp_shear_force_above_support)/ddxi0
+///- `96`: d(ramp_shear_force_above_support)/ddxi1
+///- `97`: d(ramp_shear_force_above_support)/ddxi3
+///- `98`: d(ramp_shear_force_above_support)/ddxi4
+///- `99`: d(ramp_shear_force_above_support)/ddxi5
+///- `100`: d(ramp_shear_jump_at_support)/dxi0
+///- `101`: d(ramp_shear_jump_at_support)/dxi1
+///- `102`: d(ramp_shear_jump_at_support)/dxi3
+///- `103`: d(ramp_shear_jump_at_support)/dxi4
+///- `104`: d(ramp_shear_jump_at_support)/dxi5
+///- `105`: d(ramp_shear_jump_at_support)/ddxi0
+///- `106`: d(ramp_shear_jump_at_support)/ddxi1
+///- `107`: d(ramp_shear_jump_at_support)/ddxi3
+///- `108`: d(ramp_shear_jump_at_support)/ddxi4
+///- `109`: d(ramp_shear_jump_at_support)/ddxi5
 ///
-///Total ops: 8 per call (55 hoisted to `Prepared::new`; 150 in the expression trees before elimination).
+///Total ops: 8 per call (68 hoisted to `Prepared::new`; 180 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 100] {
+) -> [T; 110] {
     let contact_a = u[0];
     let contact_d = u[1];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -5805,6 +5872,16 @@ pub fn observed_jacobian<T: Real>(
         pre.k_eb69de3ec0,
         pre.k_f2b1eb3ec4,
         pre.k_fa15243ec8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
+        pre.k_1fb350fdaf,
+        pre.k_185017fdab,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

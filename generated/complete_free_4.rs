@@ -696,6 +696,11 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
         OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
+        OutputInfo {
             key: "ramp_shear_force_at_pivot",
             description: "-E I eta'''(0), the ramp's shear force at the pivot P",
             unit: "N",
@@ -873,7 +878,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_4.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 849 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 861 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1037,6 +1042,7 @@ pub struct Prepared<T> {
     pub k_16257c70e1: T,
     pub k_166ccb116c: T,
     pub k_16c39d90ad: T,
+    pub k_185017fdab: T,
     pub k_19e2f34dbb: T,
     pub k_19e2f44dbb: T,
     pub k_1a3a8d2f54: T,
@@ -1056,6 +1062,7 @@ pub struct Prepared<T> {
     pub k_1eec231cb0: T,
     pub k_1f53dec66a: T,
     pub k_1f941fe7ed: T,
+    pub k_1fb350fdaf: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_205032b956: T,
@@ -1123,6 +1130,7 @@ pub struct Prepared<T> {
     pub k_30fd691cbb: T,
     pub k_3104709fac: T,
     pub k_316c901042: T,
+    pub k_31a926fdb9: T,
     pub k_321604639a: T,
     pub k_3249e41a92: T,
     pub k_3249e51a92: T,
@@ -1206,6 +1214,7 @@ pub struct Prepared<T> {
     pub k_493dfe51d1: T,
     pub k_49a127ab43: T,
     pub k_49eb898936: T,
+    pub k_4b0299fdc8: T,
     pub k_4b26189766: T,
     pub k_4b52294c8c: T,
     pub k_4b794e9bb9: T,
@@ -1417,6 +1426,10 @@ pub struct Prepared<T> {
     pub k_853aa87b41: T,
     pub k_85a77af39c: T,
     pub k_86150b2d27: T,
+    pub k_86e8b019f4: T,
+    pub k_86e8b119f4: T,
+    pub k_86e8b219f4: T,
+    pub k_86e8b319f4: T,
     pub k_875d622203: T,
     pub k_875d632203: T,
     pub k_875d642203: T,
@@ -1626,6 +1639,10 @@ pub struct Prepared<T> {
     pub k_ca48a0bf4f: T,
     pub k_ca594e6ee1: T,
     pub k_cabe07458a: T,
+    pub k_cb5092eb9d: T,
+    pub k_cb5093eb9d: T,
+    pub k_cb5094eb9d: T,
+    pub k_cb5099eb9d: T,
     pub k_cb77e50c3a: T,
     pub k_cc1f52d5a1: T,
     pub k_ce14e2a217: T,
@@ -1789,7 +1806,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 877)
+        write!(f, "Prepared {{ {} values }}", 889)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1904,41 +1921,41 @@ impl<T: Real> Prepared<T> {
         let h_28154c7629 = h_a272403f70 * ramp_length;
         let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
         let h_2318376db4 = h_21e9c9c221.recip();
-        let h_6fa570b832 = ramp_area_moment * ramp_damping;
-        let h_872a9a5ffc = h_2318376db4 * h_6fa570b832;
-        let h_19ea090b62 = T::c(-4.0) * h_872a9a5ffc * h_9ffefc4aa0;
+        let h_999890b5ab = ramp_damping * ramp_modulus;
+        let h_460b73033d = h_2318376db4 * h_999890b5ab;
+        let h_3ef2f4ed27 = T::c(-4.0) * h_460b73033d * h_9ffefc4aa0;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
-        let h_522de4af53 = T::c(3.0) * ramp_length;
-        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
-        let h_0127de4b8b = h_f96e560eac * ramp_support;
-        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
-        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
-        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
-        let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_996f93a27e = h_8cf0c3a677 * h_c538eca1d5;
-        let h_5560eefa0a = h_50ff316469 * h_5b63aa2483 * h_996f93a27e;
         let h_43138696bd = h_77c8e3be9f * ramp_support;
         let h_9923dbf3f1 = -(h_43138696bd);
         let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_a49b7392de = T::c(-12.0) * h_6fa570b832;
-        let h_b5d0cf9a11 = h_42362561ea * h_a49b7392de;
-        let h_d20f630d2a = h_5560eefa0a + h_b5d0cf9a11;
-        let h_f4bc3e77cb = h_d20f630d2a * ramp_support;
-        let h_22479f4979 = h_19ea090b62 + h_f4bc3e77cb;
-        let h_2cb585d506 = h_22479f4979 * ramp_modulus;
+        let h_8a85665b5f = T::c(-12.0) * h_999890b5ab;
+        let h_4d803ff2a6 = h_42362561ea * h_8a85665b5f;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
+        let h_522de4af53 = T::c(3.0) * ramp_length;
+        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
+        let h_0127de4b8b = h_f96e560eac * ramp_support;
+        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
+        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
+        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
+        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
+        let h_c538eca1d5 = h_c79376ad46.recip();
+        let h_f5b612bf1d = ramp_modulus * ramp_support;
+        let h_786d883329 = h_c538eca1d5 * h_f5b612bf1d;
+        let h_e2297b9ba7 = h_50ff316469 * h_5b63aa2483 * h_786d883329;
+        let h_e672a3aa29 = h_4d803ff2a6 + h_e2297b9ba7;
+        let h_da3b7db3ea = h_e672a3aa29 * ramp_support;
+        let h_356c455823 = h_3ef2f4ed27 + h_da3b7db3ea;
+        let h_a27056974b = h_356c455823 * ramp_area_moment;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
@@ -1949,8 +1966,8 @@ impl<T: Real> Prepared<T> {
         let h_da8628fa83 = h_e0aa23bfaa.recip();
         let h_980aed90a6 = h_c0a22ca4b2 * h_da8628fa83;
         let h_e65793227b = h_5b63aa2483 * h_812ea82cd7 * h_980aed90a6;
-        let h_24b905d833 = h_2cb585d506 + h_e65793227b;
-        let k_03aef29aff = h_24b905d833;
+        let h_799f9cf17b = h_a27056974b + h_e65793227b;
+        let k_03aef29aff = h_799f9cf17b;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
@@ -1974,22 +1991,22 @@ impl<T: Real> Prepared<T> {
         let k_046fb40702 = h_1b40491d85;
         let h_445ac66ced = ramp_section_modulus.recip();
         let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
-        let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_6c8c1adc3f = h_d16e7331ff * ramp_area_moment;
-        let h_943a74a971 = T::c(-12.0) * h_6c8c1adc3f;
-        let h_8f27aa2041 = h_445ac66ced * h_943a74a971;
+        let h_ff5c4467ef = h_adf94cd3c4 * ramp_modulus;
+        let h_1ad03671a3 = h_869ba62d08 * h_ff5c4467ef;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_919cbba54a = h_a862679693.recip();
-        let h_469b1f611c = T::c(12.0) * h_919cbba54a;
-        let h_5741880bbb = h_469b1f611c * h_8cf0c3a677;
-        let h_a08538d133 = h_445ac66ced * h_5741880bbb;
-        let h_fcb71f2ce8 = h_8f27aa2041 + h_a08538d133;
-        let h_12e4dfbb09 = h_fcb71f2ce8 * ramp_support;
-        let h_721d5629a2 = h_05fe1f9b6b + h_12e4dfbb09;
-        let h_3d4e8632f0 = h_721d5629a2 * ramp_modulus;
-        let k_04c2d13ece = h_3d4e8632f0;
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
+        let h_aced8134c6 = T::c(12.0) * h_f5b612bf1d;
+        let h_193d0ee5f4 = h_5262e8f8fe * h_aced8134c6;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_36d12c7d21 = h_d16e7331ff * ramp_modulus;
+        let h_42d8bdbdb8 = T::c(-12.0) * h_445ac66ced;
+        let h_c69c7232e0 = h_36d12c7d21 * h_42d8bdbdb8;
+        let h_67bf64369b = h_193d0ee5f4 + h_c69c7232e0;
+        let h_1c598828ef = h_67bf64369b * ramp_support;
+        let h_ccef372be1 = h_1ad03671a3 + h_1c598828ef;
+        let h_a470ca4e6a = h_ccef372be1 * ramp_area_moment;
+        let k_04c2d13ece = h_a470ca4e6a;
         let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
         let h_4604118f2b = h_312d9added * h_d16e7331ff;
         let k_04cca74b37 = h_4604118f2b;
@@ -2134,9 +2151,9 @@ impl<T: Real> Prepared<T> {
         let h_f344f2064c = h_3261eb91fd + h_7c48009786;
         let h_8db88c7075 = h_446a32e2b9 * h_f344f2064c;
         let k_0aaaeefcf8 = h_8db88c7075;
-        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
-        let h_743bc58505 = h_2d571e0cfe * h_50ff316469;
-        let k_0aaaeffcf8 = h_743bc58505;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
+        let k_0aaaeffcf8 = h_265848e8ff;
         let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_ccc2684b0f = h_3b6981f882 + h_3e74a6246f;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
@@ -2194,13 +2211,13 @@ impl<T: Real> Prepared<T> {
         let k_0d5232f899 = h_8f21f83c47;
         let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
         let k_0eb6799831 = h_4927dce37d;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
         let k_0f088dee7d = h_42160b0de1;
         let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
         let k_0f0892ee7d = h_d7ed7efd4d;
-        let h_499fe095a8 = h_445ac66ced * h_8db88c7075;
-        let k_0f0893ee7d = h_499fe095a8;
+        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
+        let h_1d22d58320 = h_b629ce3e57 * h_f344f2064c;
+        let k_0f0893ee7d = h_1d22d58320;
         let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
         let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
         let k_0f0894ee7d = h_dbe7390e2b;
@@ -2286,12 +2303,12 @@ impl<T: Real> Prepared<T> {
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
         let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_04b0929b30 = h_3bd3b66b4b * h_adf94cd3c4;
-        let h_3982b8df8e = h_04b0929b30 * h_e48946fd32;
-        let k_137c933399 = h_3982b8df8e;
+        let h_1abc0dde9e = h_3bd3b66b4b * h_adf94cd3c4 * h_e48946fd32;
+        let k_137c933399 = h_1abc0dde9e;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_a140bdf107 = h_4474594de3 * h_c0a22ca4b2 * h_c1578ba6c4;
-        let k_137c953399 = h_a140bdf107;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
+        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
+        let k_137c953399 = h_6f434fb280;
         let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
         let h_d58cf51b29 = h_2335a33710 + h_4383878e20;
@@ -2376,7 +2393,7 @@ impl<T: Real> Prepared<T> {
         let h_2ef581105c = h_c1578ba6c4 * h_fc83e45c76;
         let h_61cce34515 = T::c(-0.016666666666666666) * h_2ef581105c;
         let k_156e5de194 = h_61cce34515;
-        let k_15fca30c13 = h_743bc58505;
+        let k_15fca30c13 = h_265848e8ff;
         let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
         let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
         let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
@@ -2423,6 +2440,14 @@ impl<T: Real> Prepared<T> {
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_e2d798002a = h_15461ddcb2 * h_fd98ba20ee;
         let k_16c39d90ad = h_e2d798002a;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
+        let h_0f03ee3125 = h_16ba14c4a8 * ramp_support;
+        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
+        let h_8946ccbffe = h_445ac66ced * h_e6378fb974;
+        let h_ba3739ba6c = h_0f03ee3125 + h_8946ccbffe;
+        let h_26a51cb992 = h_ba3739ba6c * ramp_area_moment;
+        let k_185017fdab = h_26a51cb992;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_15ed1c4874 = T::c(-4.0) * h_9ce569e666;
         let k_19e2f34dbb = h_15ed1c4874;
@@ -2448,11 +2473,10 @@ impl<T: Real> Prepared<T> {
         let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_3e0803397d = carriage_mass * cm_height;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
-        let h_62ab13103e = gravity * h_32e5f1cb63;
-        let k_1bf6c900c3 = h_62ab13103e;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
+        let k_1bf6c900c3 = h_c02e5d6dad;
         let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
         let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
         let k_1c12009700 = h_9fa2d313e1;
@@ -2481,6 +2505,10 @@ impl<T: Real> Prepared<T> {
         let h_9bb1f50d3b = T::c(-0.016666666666666666) * h_17e1e99b4e;
         let h_47da5613d7 = h_9bb1f50d3b * h_a32bb48755;
         let k_1f941fe7ed = h_47da5613d7;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_a0dfa2ce24 = h_6a512a8187 * h_c8f2554d78;
+        let h_b39c5d9494 = h_47e3063220 * h_a0dfa2ce24;
+        let k_1fb350fdaf = h_b39c5d9494;
         let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
         let k_20166b1629 = h_aa3c533991;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
@@ -2573,7 +2601,7 @@ impl<T: Real> Prepared<T> {
         let h_9862d02534 = h_74e3e5aeaa + h_7ad1e40871;
         let h_107575d7aa = h_11b068d15e * h_9862d02534;
         let k_25fe7c5489 = h_107575d7aa;
-        let k_2633d01cb4 = h_743bc58505;
+        let k_2633d01cb4 = h_265848e8ff;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
@@ -2598,7 +2626,7 @@ impl<T: Real> Prepared<T> {
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
         let k_2817f065f3 = h_0f15556330;
         let k_282e0b39c0 = h_3b3ceb8181;
-        let k_282e0c39c0 = h_743bc58505;
+        let k_282e0c39c0 = h_265848e8ff;
         let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
         let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
         let h_c9f26efbce = h_ae57018186 * h_aff3865675;
@@ -2658,12 +2686,11 @@ impl<T: Real> Prepared<T> {
         let h_b3859a9f25 = T::c(0.16666666666666666) * h_17e1e99b4e;
         let h_376838e911 = h_15461ddcb2 * h_b3859a9f25;
         let k_2e621ca3fb = h_376838e911;
-        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
-        let h_4cebfd342a = h_8cf0c3a677 * h_c1c5c3a5ac;
-        let h_f2a4083a71 = T::c(-2.0) * h_ff46dbf589;
-        let h_01194aea3a = h_4cebfd342a + h_f2a4083a71;
-        let h_a34bb39d04 = h_01194aea3a * ramp_modulus;
-        let k_30fd691cbb = h_a34bb39d04;
+        let h_7a68704025 = h_c1c5c3a5ac * h_f5b612bf1d;
+        let h_aa7f44b31a = T::c(-2.0) * h_ff5c4467ef;
+        let h_54d44ca700 = h_7a68704025 + h_aa7f44b31a;
+        let h_cef1609038 = h_54d44ca700 * ramp_area_moment;
+        let k_30fd691cbb = h_cef1609038;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
@@ -2674,6 +2701,14 @@ impl<T: Real> Prepared<T> {
         let h_96eb193993 = h_8a73d37dbb * h_adf94cd3c4;
         let h_626f89056a = T::c(0.016666666666666666) * h_96eb193993;
         let k_316c901042 = h_626f89056a;
+        let h_266145965c = T::c(12.0) * h_5262e8f8fe * ramp_support;
+        let h_fdd3f08d1a = h_42d8bdbdb8 * h_d16e7331ff;
+        let h_3950c76951 = h_266145965c + h_fdd3f08d1a;
+        let h_6cb2fe13ea = h_3950c76951 * ramp_support;
+        let h_c60048bb26 = h_869ba62d08 * h_adf94cd3c4;
+        let h_7819996686 = h_6cb2fe13ea + h_c60048bb26;
+        let h_058dedbb9b = h_7819996686 * ramp_area_moment;
+        let k_31a926fdb9 = h_058dedbb9b;
         let k_321604639a = h_de6b709ca0;
         let h_56f5ea10e2 = h_919cbba54a * h_9c3d7da38b;
         let h_cbad3114b2 = h_56f5ea10e2 * h_9e6893b11e;
@@ -2687,13 +2722,13 @@ impl<T: Real> Prepared<T> {
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
-        let h_d455f365d1 = h_8cf0c3a677 * h_d16e7331ff;
-        let h_4674aaace8 = T::c(-4.0) * h_3bd3b66b4b * h_d455f365d1;
-        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_8bff052b72 = T::c(2.0) * h_23c00a2b54 * h_6fa570b832;
-        let h_a2bdc31828 = h_4674aaace8 + h_8bff052b72;
-        let h_94bb247c52 = h_a2bdc31828 * ramp_modulus;
-        let k_3385f2c4b6 = h_94bb247c52;
+        let h_9f381fb480 = h_adf94cd3c4 * h_e5dce690ee;
+        let h_68c37a8f1a = h_999890b5ab * h_9f381fb480;
+        let h_693c8b5f12 = h_d16e7331ff * h_f5b612bf1d;
+        let h_7195428391 = T::c(-4.0) * h_3bd3b66b4b * h_693c8b5f12;
+        let h_6ae03e356e = h_68c37a8f1a + h_7195428391;
+        let h_1b2d672d10 = h_6ae03e356e * ramp_area_moment;
+        let k_3385f2c4b6 = h_1b2d672d10;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -2734,12 +2769,15 @@ impl<T: Real> Prepared<T> {
         let k_37f89fb430 = h_91f4fcda97;
         let h_8a5d9741b8 = T::c(-0.16666666666666666) * h_544aa7e4c7;
         let k_3842eb3abf = h_8a5d9741b8;
-        let h_41714e7cde = T::c(2.0) * h_ff46dbf589;
-        let h_0875d40293 = h_5741880bbb + h_943a74a971;
-        let h_48c116182c = h_0875d40293 * ramp_support;
-        let h_ca15f4c999 = h_41714e7cde + h_48c116182c;
-        let h_1af4046f29 = h_ca15f4c999 * ramp_modulus;
-        let k_3845161cbf = h_1af4046f29;
+        let h_47cadfd2e2 = T::c(-12.0) * h_36d12c7d21;
+        let h_842398283b = h_919cbba54a * h_f5b612bf1d;
+        let h_6e0dba871d = T::c(12.0) * h_842398283b;
+        let h_59896599dc = h_47cadfd2e2 + h_6e0dba871d;
+        let h_145a6740e8 = h_59896599dc * ramp_support;
+        let h_3d05a6284e = T::c(2.0) * h_ff5c4467ef;
+        let h_0b6c0816e8 = h_145a6740e8 + h_3d05a6284e;
+        let h_8e437d5378 = h_0b6c0816e8 * ramp_area_moment;
+        let k_3845161cbf = h_8e437d5378;
         let k_3847a33c15 = h_f0ab53e620;
         let k_38ba9a9c8d = h_6204c7d607;
         let k_38cb5ab00b = h_6204c7d607;
@@ -2761,22 +2799,23 @@ impl<T: Real> Prepared<T> {
         let h_2e86dd6936 = T::c(-0.009523809523809525) * h_a44b44ccd4;
         let k_3a87e4b09c = h_2e86dd6936;
         let k_3a87e6b09c = h_cbad3114b2;
+        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
+        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
+        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
+        let h_66b0c09645 = h_999890b5ab * h_e06b65da08;
         let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
         let h_389a4ea46f = T::c(-12.0) * h_adddec3aa6;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
         let h_0d24b9cb38 = h_389a4ea46f + h_b341cf0263;
-        let h_34b9e3bb6f = h_0d24b9cb38 * h_6fa570b832;
+        let h_1a408ad906 = h_0d24b9cb38 * h_999890b5ab;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_ef25a2f699 = T::c(6.0) * h_75bc08d13f * h_996f93a27e;
-        let h_f7af835eb7 = h_34b9e3bb6f + h_ef25a2f699;
-        let h_20965eecc9 = h_f7af835eb7 * ramp_support;
-        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
-        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_499392303c = h_6fa570b832 * h_e06b65da08;
-        let h_a9bad6207f = h_20965eecc9 + h_499392303c;
-        let h_3f45358a44 = h_a9bad6207f * ramp_modulus;
-        let k_3a968516d6 = h_3f45358a44;
+        let h_53e57556ea = T::c(6.0) * h_75bc08d13f * h_786d883329;
+        let h_6cb21e524b = h_1a408ad906 + h_53e57556ea;
+        let h_ccbb4e3b0c = h_6cb21e524b * ramp_support;
+        let h_734eb2c054 = h_66b0c09645 + h_ccbb4e3b0c;
+        let h_af216b7fe8 = h_734eb2c054 * ramp_area_moment;
+        let k_3a968516d6 = h_af216b7fe8;
         let k_3ac37454b5 = h_de2fcb0209;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
         let h_6b1071c068 = h_589a7f8b25 * h_ab5215f45d;
@@ -2820,16 +2859,15 @@ impl<T: Real> Prepared<T> {
         let k_3dec46ecdb = h_178d45687d;
         let h_685e7f182f = T::c(0.03333333333333333) * h_96eb193993;
         let k_3dfb670e81 = h_685e7f182f;
-        let h_49c0a65191 = T::c(7.2) * h_6fa570b832 * h_d16e7331ff;
+        let h_0247f1acd6 = T::c(7.2) * h_999890b5ab * h_d16e7331ff;
         let h_b7b2b59b1b = h_50af629c46 * ramp_damping;
-        let h_42a395c030 = h_8cf0c3a677 * h_b7b2b59b1b;
-        let h_07aec753fb = T::c(12.0) * h_42a395c030;
-        let h_2234f52823 = h_919cbba54a * h_a49b7392de;
-        let h_f9dc643ca9 = h_07aec753fb + h_2234f52823;
-        let h_4a5b8ef34a = h_f9dc643ca9 * ramp_support;
-        let h_875c5289de = h_49c0a65191 + h_4a5b8ef34a;
-        let h_f42c9a7285 = h_875c5289de * ramp_modulus;
-        let k_3e4a3d2f16 = h_f42c9a7285;
+        let h_4f06646f72 = h_aced8134c6 * h_b7b2b59b1b;
+        let h_a0e2241551 = h_8a85665b5f * h_919cbba54a;
+        let h_0fe7f49ae7 = h_4f06646f72 + h_a0e2241551;
+        let h_834a03348c = h_0fe7f49ae7 * ramp_support;
+        let h_9cd8cba9a7 = h_0247f1acd6 + h_834a03348c;
+        let h_cef2b397b4 = h_9cd8cba9a7 * ramp_area_moment;
+        let k_3e4a3d2f16 = h_cef2b397b4;
         let k_3f2eb3e62c = h_8665c610d0;
         let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
         let k_3feb833930 = h_4fac948ad1;
@@ -2889,13 +2927,14 @@ impl<T: Real> Prepared<T> {
         let k_493dfe51d1 = h_d0a3211f74;
         let k_49a127ab43 = h_fa8c1fda8b;
         let k_49eb898936 = h_f3b242ef10;
+        let h_610e7fad7c = h_869ba62d08 * h_a0dfa2ce24;
+        let k_4b0299fdc8 = h_610e7fad7c;
         let k_4b26189766 = h_ae038bb605;
-        let h_9b14e4a096 = h_8cf0c3a677 * h_919cbba54a;
-        let h_546c9eb6d5 = T::c(-8.0) * h_9b14e4a096 * ramp_damping;
-        let h_7d7507904b = h_6fa570b832 * h_c1c5c3a5ac;
-        let h_ee6c7d27cd = h_546c9eb6d5 + h_7d7507904b;
-        let h_4b82afa627 = h_ee6c7d27cd * ramp_modulus;
-        let k_4b52294c8c = h_4b82afa627;
+        let h_86d0434e99 = h_999890b5ab * h_c1c5c3a5ac;
+        let h_cb3e342605 = T::c(-8.0) * h_842398283b * ramp_damping;
+        let h_c575dbf848 = h_86d0434e99 + h_cb3e342605;
+        let h_7b6993d153 = h_c575dbf848 * ramp_area_moment;
+        let k_4b52294c8c = h_7b6993d153;
         let h_22d6a09d54 = h_1fee1cc90a * h_bd560cfb59;
         let k_4b794e9bb9 = h_22d6a09d54;
         let h_43ec93cddf = T::c(-0.002380952380952381) * h_d5988808a1;
@@ -2903,13 +2942,13 @@ impl<T: Real> Prepared<T> {
         let h_3ebd0d1629 = T::c(-0.0031746031746031746) * h_d5a96b82ca;
         let k_4c35cb9b5e = h_3ebd0d1629;
         let k_4c957077f9 = h_0cddb80685;
-        let h_06cf6afc9a = h_23c00a2b54 * h_2d571e0cfe;
-        let k_4ca08418d7 = h_06cf6afc9a;
+        let h_8c3f49b60b = h_a699831094 * h_c0a22ca4b2;
+        let k_4ca08418d7 = h_8c3f49b60b;
         let h_d17bb5b09e = h_d3b07c2212 * h_f344f2064c;
         let h_aff326395d = T::c(-2.0) * h_d17bb5b09e;
         let k_4ca08518d7 = h_aff326395d;
-        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
-        let k_4ca08618d7 = h_e9efda2a65;
+        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
+        let k_4ca08618d7 = h_f73e90d628;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_4ca08718d7 = h_d292020d06;
         let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
@@ -2968,13 +3007,13 @@ impl<T: Real> Prepared<T> {
         let h_7c86d885a9 = gravity * h_fa35c63abd;
         let h_a5a0e20ea3 = h_28bdd967aa + h_7c86d885a9;
         let k_5183c758dd = h_a5a0e20ea3;
-        let h_1f3b511ea5 = carriage_mass + chassis_mass;
-        let h_36cb7b4bd0 = h_15baeaf1c7 + turret_mass;
-        let h_740f732f7b = h_1f3b511ea5 + h_36cb7b4bd0;
-        let h_68952c6b24 = h_740f732f7b + riding_mass;
-        let h_574a40f039 = gravity * h_68952c6b24;
-        let h_d5bf84c50f = h_2d68f0464a + h_574a40f039;
-        let k_5183c858dd = h_d5bf84c50f;
+        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
+        let h_45f6bfaaf1 = chassis_mass + turret_mass;
+        let h_be18029292 = h_013dfdf834 + h_45f6bfaaf1;
+        let h_d676c6d5df = h_be18029292 + riding_mass;
+        let h_0bd4fb6e90 = gravity * h_d676c6d5df;
+        let h_511883a9a5 = h_0bd4fb6e90 + h_2d68f0464a;
+        let k_5183c858dd = h_511883a9a5;
         let h_4aa70c64fd = h_15461ddcb2 * h_85f032b2d2;
         let k_5186b7ebb5 = h_4aa70c64fd;
         let k_51d602a284 = h_3a1cf01648;
@@ -3016,10 +3055,9 @@ impl<T: Real> Prepared<T> {
         let h_d1570b8c9d = T::c(0.0015873015873015873) * h_0c4e4e8313;
         let k_59487ce716 = h_d1570b8c9d;
         let k_5a4caae0f8 = h_4d007922bb;
-        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_091703fc98 = gravity * h_1a3d66ffaa;
-        let k_5b05ba6a2c = h_091703fc98;
+        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
+        let k_5b05ba6a2c = h_bb75f7d7a1;
         let k_5bca342ef8 = h_f3b242ef10;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c50629770 = h_5e89992dd3;
@@ -3032,7 +3070,7 @@ impl<T: Real> Prepared<T> {
         let k_5cd3f6998c = h_192ecaf778;
         let k_5d4218d49e = h_3b3ceb8181;
         let k_5d421bd49e = h_0557ad8d1b;
-        let k_5d421dd49e = h_743bc58505;
+        let k_5d421dd49e = h_265848e8ff;
         let k_5d421ed49e = h_8db88c7075;
         let k_5e528ba0e1 = h_4558e3704c;
         let k_5e656c378b = h_07915b0ca8;
@@ -3061,7 +3099,7 @@ impl<T: Real> Prepared<T> {
         let k_624e56aa62 = h_17b0f35230;
         let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_631e5a0302 = h_600299e788;
-        let k_633233f381 = h_06cf6afc9a;
+        let k_633233f381 = h_8c3f49b60b;
         let k_633235f381 = h_0eefd52f94;
         let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
         let h_1c7fca54f3 = h_943f5160f8 * h_e63f5de55d;
@@ -3091,7 +3129,7 @@ impl<T: Real> Prepared<T> {
         let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
         let h_00b4570538 = h_2a48a91355 * h_dcda773cf9;
         let k_64ded30da2 = h_00b4570538;
-        let k_64ded40da2 = h_743bc58505;
+        let k_64ded40da2 = h_265848e8ff;
         let k_64ded50da2 = h_3b3ceb8181;
         let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_efe7cf7d7a;
@@ -3114,7 +3152,7 @@ impl<T: Real> Prepared<T> {
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let k_691422cc40 = h_3982b8df8e;
+        let k_691422cc40 = h_1abc0dde9e;
         let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
         let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
         let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
@@ -3160,12 +3198,12 @@ impl<T: Real> Prepared<T> {
         let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
         let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
         let k_6b3b72027e = h_13bd65433e;
-        let h_3b4a62b34d = h_a49b7392de * h_adddec3aa6;
-        let h_484449b342 = h_3b4a62b34d + h_ef25a2f699;
-        let h_f6c419b5a7 = h_484449b342 * ramp_support;
-        let h_12f27d9a41 = h_499392303c + h_f6c419b5a7;
-        let h_f932dd85ff = h_12f27d9a41 * ramp_modulus;
-        let k_6ba29d0cb2 = h_f932dd85ff;
+        let h_402d0bfb36 = h_8a85665b5f * h_adddec3aa6;
+        let h_5590c877f8 = h_402d0bfb36 + h_53e57556ea;
+        let h_39486facaa = h_5590c877f8 * ramp_support;
+        let h_f2dab23866 = h_39486facaa + h_66b0c09645;
+        let h_7d0e90bb09 = h_f2dab23866 * ramp_area_moment;
+        let k_6ba29d0cb2 = h_7d0e90bb09;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6d608cfb59 = h_951a5d69bd;
         let k_6dd3d8ea30 = h_4280665215;
@@ -3174,9 +3212,9 @@ impl<T: Real> Prepared<T> {
         let k_6edd494365 = h_c66ccfd1ff;
         let h_bb97267451 = T::c(-0.016666666666666666) * h_49732751c4;
         let k_6ee3ae054d = h_bb97267451;
-        let k_6fd08d6409 = h_3982b8df8e;
+        let k_6fd08d6409 = h_1abc0dde9e;
         let k_6fd08e6409 = h_7784905b48;
-        let k_6fd08f6409 = h_a140bdf107;
+        let k_6fd08f6409 = h_6f434fb280;
         let k_6fe0e2cbc9 = h_4280665215;
         let k_70e65bedaa = h_63538d2d05;
         let k_70e65eedaa = h_9ffe4d7c86;
@@ -3184,7 +3222,7 @@ impl<T: Real> Prepared<T> {
         let h_782f9c2dee = h_98a223c3bb + h_e2fb1300d7;
         let h_d796b342f6 = h_782f9c2dee * h_dcda773cf9;
         let k_71d458f691 = h_d796b342f6;
-        let k_71d459f691 = h_743bc58505;
+        let k_71d459f691 = h_265848e8ff;
         let h_37756d471d = T::c(18.0) * h_edcf68b115;
         let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
         let h_3af8b6a371 = h_5cf23b92c9 + h_b7eb28a4ba;
@@ -3208,8 +3246,8 @@ impl<T: Real> Prepared<T> {
         let k_75dc4cd170 = h_9e77c3aef0;
         let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
         let k_7623f2db45 = h_5c9a2d12c3;
-        let h_ae22f774f9 = h_04b0929b30 * h_2d571e0cfe;
-        let k_766bd36bab = h_ae22f774f9;
+        let h_b5f388f065 = h_3bd3b66b4b * h_c0a22ca4b2 * h_e6378fb974;
+        let k_766bd36bab = h_b5f388f065;
         let h_8e1d066c18 = T::c(4.0) * h_919cbba54a * h_d58cf51b29;
         let k_766bd56bab = h_8e1d066c18;
         let h_25e31b90dd = h_292a8bb3a8 * h_943f5160f8;
@@ -3230,7 +3268,7 @@ impl<T: Real> Prepared<T> {
         let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
         let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
         let k_779b745cf6 = h_2797c4587f;
-        let k_779b755cf6 = h_743bc58505;
+        let k_779b755cf6 = h_265848e8ff;
         let h_672e5dda99 = T::c(2.4) * h_5fb9ba440a;
         let k_77da37cabe = h_672e5dda99;
         let k_7866e00eda = h_9e77c3aef0;
@@ -3278,8 +3316,8 @@ impl<T: Real> Prepared<T> {
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
-        let k_7f74213e67 = h_de7834afa7;
+        let h_ba7738188d = h_9f381fb480 * h_c0a22ca4b2;
+        let k_7f74213e67 = h_ba7738188d;
         let k_7f74223e67 = h_794afb0764;
         let k_7f74233e67 = h_557d1a4f1d;
         let k_7fbd6549d3 = h_4aa70c64fd;
@@ -3289,14 +3327,14 @@ impl<T: Real> Prepared<T> {
         let k_81ffff7ddf = h_a6ae022208;
         let h_ec0d18d32b = T::c(-4.0) * h_c2258727ec * h_f8cff2ec95;
         let k_83347cd0ab = h_ec0d18d32b;
-        let k_833481d0ab = h_ae22f774f9;
+        let k_833481d0ab = h_b5f388f065;
         let h_bad878cd78 = T::c(-2.0) * h_e41d0932d8;
         let k_833482d0ab = h_bad878cd78;
         let k_833483d0ab = h_20e3966df1;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
-        let h_44101bc23a = h_21b536a3ca * turret_x;
-        let k_837080fca4 = h_44101bc23a;
+        let h_a9c3dae3c1 = gravity * h_56b66b8d62;
+        let k_837080fca4 = h_a9c3dae3c1;
         let k_83aebaf72f = h_43bde59b47;
         let h_3f96888503 = T::c(0.16666666666666666) * h_554b6b84cf;
         let k_83e8d07b3a = h_3f96888503;
@@ -3320,6 +3358,22 @@ impl<T: Real> Prepared<T> {
         let k_85a77af39c = h_5251ce86ba;
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_86150b2d27 = h_0dd1abc304;
+        let h_033c978dd2 = h_a46c279bd9 * ramp_area_moment;
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
+        let h_58456251a7 = h_88e5f6f016 * ramp_length;
+        let h_ceffab7511 = h_033c978dd2 + h_58456251a7;
+        let h_8c346b1e8e = h_869ba62d08 * h_919cbba54a * h_ceffab7511;
+        let k_86e8b019f4 = h_8c346b1e8e;
+        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
+        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
+        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
+        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
+        let k_86e8b119f4 = h_ae40e9357a;
+        let k_86e8b219f4 = h_b39c5d9494;
+        let k_86e8b319f4 = h_610e7fad7c;
         let k_875d622203 = h_dc2241cbd7;
         let k_875d632203 = h_86422b7cd6;
         let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
@@ -3337,7 +3391,7 @@ impl<T: Real> Prepared<T> {
         let k_897853979c = h_96cec234ac;
         let k_897854979c = h_59ba80fc92;
         let k_8a0ec0f2de = h_e2d798002a;
-        let k_8a3ed26f2b = h_743bc58505;
+        let k_8a3ed26f2b = h_265848e8ff;
         let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
         let k_8a3ed36f2b = h_4907387f8b;
         let h_a7fa4d5855 = h_0d2f5495d5 + h_1fe61274c2;
@@ -3345,7 +3399,7 @@ impl<T: Real> Prepared<T> {
         let k_8a3ed46f2b = h_515a6bd81d;
         let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8ad85435e5 = h_f490559b3d;
-        let h_813549e793 = h_1f16b2fed8 * h_872a9a5ffc;
+        let h_65d3197a56 = h_1f16b2fed8 * h_460b73033d;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -3364,20 +3418,16 @@ impl<T: Real> Prepared<T> {
         let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_2653723ed8 = h_0735d39b9b * h_8cf0c3a677 * ramp_damping;
+        let h_38050b8ea1 = h_0735d39b9b * h_f5b612bf1d * ramp_damping;
         let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
-        let h_47aeacd55e = h_5c4f044d50 * h_6fa570b832;
-        let h_3d65d49f36 = h_2653723ed8 + h_47aeacd55e;
-        let h_045b8a1ff5 = T::c(-12.0) * h_3d65d49f36 * ramp_support;
-        let h_c4b9a977c4 = T::c(24.0) * h_42362561ea * h_6fa570b832;
-        let h_fdfb343416 = h_045b8a1ff5 + h_c4b9a977c4;
-        let h_d398caf15c = h_fdfb343416 * ramp_support;
-        let h_9f67ffa80b = h_813549e793 + h_d398caf15c;
-        let h_f952fa6f2a = h_9f67ffa80b * ramp_modulus;
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_0e6b1bdadb = T::c(36.0) * h_3708d58b00 * h_6fa570b832;
-        let h_f85e5e48fd = h_0e6b1bdadb + h_b5d0cf9a11;
-        let h_0c3884602a = h_f85e5e48fd * ramp_modulus;
+        let h_4d90eb426b = h_5c4f044d50 * h_999890b5ab;
+        let h_536fe34bbd = h_38050b8ea1 + h_4d90eb426b;
+        let h_88b11910d8 = T::c(-12.0) * h_536fe34bbd * ramp_support;
+        let h_c6e375bc86 = T::c(24.0) * h_42362561ea * h_999890b5ab;
+        let h_472c61c9ea = h_88b11910d8 + h_c6e375bc86;
+        let h_c2be45eab9 = h_472c61c9ea * ramp_support;
+        let h_6ca9504672 = h_65d3197a56 + h_c2be45eab9;
+        let h_45485bb54d = h_6ca9504672 * ramp_area_moment;
         let h_58059e9f8a = T::c(-36.0) * h_0735d39b9b * h_6470360c92;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
@@ -3397,13 +3447,19 @@ impl<T: Real> Prepared<T> {
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
         let h_c61a0cbea9 = h_58059e9f8a + h_6e9e388f2b;
         let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
-        let h_9d8f9ff493 = h_0c3884602a + h_b8d388ec50;
-        let h_fb0c612bc2 = h_9d8f9ff493 * ramp_length;
-        let h_81034c4e7a = h_f952fa6f2a + h_fb0c612bc2;
-        let k_8b0c54fb19 = h_81034c4e7a;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
-        let k_8b29212920 = h_77d7539ee5;
+        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
+        let h_d973d8bc83 = T::c(36.0) * h_3708d58b00 * h_999890b5ab;
+        let h_e5fb046cf6 = h_4d803ff2a6 + h_d973d8bc83;
+        let h_dae7eec9c0 = h_e5fb046cf6 * ramp_area_moment;
+        let h_651ee50974 = h_b8d388ec50 + h_dae7eec9c0;
+        let h_b6f08c985c = h_651ee50974 * ramp_length;
+        let h_1bac340ef9 = h_45485bb54d + h_b6f08c985c;
+        let k_8b0c54fb19 = h_1bac340ef9;
+        let h_56bd678d62 = turret_mass * turret_z;
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
+        let k_8b29212920 = h_86c0c2746a;
         let k_8c156f7270 = h_3b3ceb8181;
         let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
         let h_9f099b1931 = h_25843c13bd + h_2b062210a1;
@@ -3436,8 +3492,8 @@ impl<T: Real> Prepared<T> {
         let k_8eb1f09c81 = h_3a1976795e;
         let h_8df38cc3ca = h_7d0bb9e9bf * h_81863e3c45;
         let k_8f00dc2736 = h_8df38cc3ca;
-        let h_e7934a32e7 = h_69ca79d154 + h_740f732f7b;
-        let k_8f8d6f1dec = h_e7934a32e7;
+        let h_7f2dbfc87a = h_69ca79d154 + h_be18029292;
+        let k_8f8d6f1dec = h_7f2dbfc87a;
         let k_8fac629698 = h_efe7cf7d7a;
         let k_90b36d5eee = h_9ea006049c;
         let k_90b9b9a685 = h_2e8bc669e9;
@@ -3470,7 +3526,7 @@ impl<T: Real> Prepared<T> {
         let k_974465025b = h_42160b0de1;
         let k_974468025b = h_d7ed7efd4d;
         let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_499fe095a8;
+        let k_97446b025b = h_1d22d58320;
         let h_02a54f4010 = T::c(0.002380952380952381) * h_d5988808a1;
         let k_982b201843 = h_02a54f4010;
         let k_985b3ddcb1 = h_9f1044fcbf;
@@ -3526,7 +3582,7 @@ impl<T: Real> Prepared<T> {
         let k_a12ca8be27 = h_2e8bc669e9;
         let k_a212def8bd = h_794afb0764;
         let k_a212dff8bd = h_557d1a4f1d;
-        let k_a212e1f8bd = h_de7834afa7;
+        let k_a212e1f8bd = h_ba7738188d;
         let k_a3615b1cec = h_88368562fd;
         let h_713e88463b = T::c(24.0) * h_edcf68b115;
         let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
@@ -3565,7 +3621,7 @@ impl<T: Real> Prepared<T> {
         let k_a9b3481820 = h_e085cbcc28;
         let k_a9f52d44fc = h_515a6bd81d;
         let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_743bc58505;
+        let k_a9f52f44fc = h_265848e8ff;
         let k_a9f53044fc = h_3b3ceb8181;
         let k_aaa446a6c6 = h_5c6b809fbf;
         let k_aac76134ae = h_967e269873;
@@ -3590,7 +3646,7 @@ impl<T: Real> Prepared<T> {
         let h_7891de06eb = h_7c48009786 + h_8d5876792d;
         let h_a148f90003 = h_1015bd0f3d * h_7891de06eb;
         let k_ac44fa8863 = h_a148f90003;
-        let k_ac44fb8863 = h_743bc58505;
+        let k_ac44fb8863 = h_265848e8ff;
         let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
         let h_15e1da29ec = h_31f3f06bc3 + h_76d34b8230;
         let h_3658b78016 = h_15e1da29ec * ramp_length;
@@ -3603,7 +3659,7 @@ impl<T: Real> Prepared<T> {
         let k_addcb2737e = h_3b3ceb8181;
         let k_addcb7737e = h_0557ad8d1b;
         let k_addcb8737e = h_8db88c7075;
-        let k_addcb9737e = h_743bc58505;
+        let k_addcb9737e = h_265848e8ff;
         let k_ae0f881cf2 = h_dfefcad078;
         let h_42b7dfe121 = T::c(-0.16666666666666666) * h_e5223f507b;
         let k_af9bba298e = h_42b7dfe121;
@@ -3641,19 +3697,19 @@ impl<T: Real> Prepared<T> {
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_dd98c53862 = turret_x * turret_x;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
         let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_3b4a41325e = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8ebce7ecc8 + h_ea8e0537be;
-        let h_8f5452c937 = T::c(3.0) * h_3b4a41325e;
-        let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
-        let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
-        let k_b2a0e46813 = h_c5dd77580a;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_d91100ce5a = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_831629bf48 + h_ca355debad;
+        let h_91c5ed5b66 = T::c(3.0) * h_d91100ce5a;
+        let h_38cdac9f93 = h_34c9c8f306 + h_91c5ed5b66;
+        let h_d5c07328db = T::c(0.16666666666666666) * h_38cdac9f93;
+        let k_b2a0e46813 = h_d5c07328db;
         let k_b3bb02e25b = h_c53a5efe87;
         let h_4daa6c0177 = T::c(-18.0) * h_a150d63f25;
         let k_b411666d12 = h_4daa6c0177;
@@ -3672,14 +3728,14 @@ impl<T: Real> Prepared<T> {
         let k_b93f3f1bfc = h_2bd273b30d;
         let k_b94b1c3689 = h_ccbed13ec8;
         let k_b98af6a731 = h_c19c48c54a;
-        let h_7f9652e222 = T::c(0.5) * h_e7934a32e7;
-        let k_b9f6876817 = h_7f9652e222;
+        let h_70e23c53da = T::c(0.5) * h_7f2dbfc87a;
+        let k_b9f6876817 = h_70e23c53da;
         let k_ba010f12ee = h_bb97267451;
         let k_ba53c8b857 = h_515a6bd81d;
         let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_743bc58505;
+        let k_ba53cab857 = h_265848e8ff;
         let k_ba53cbb857 = h_3b3ceb8181;
-        let k_ba6ae28fd5 = h_de7834afa7;
+        let k_ba6ae28fd5 = h_ba7738188d;
         let k_ba862a7d80 = h_e2d798002a;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
@@ -3699,8 +3755,8 @@ impl<T: Real> Prepared<T> {
         let k_bbfd3af597 = h_f50623012c;
         let h_938879f3a0 = h_a36231b26a * h_d9d0f4e031;
         let k_bbfd3bf597 = h_938879f3a0;
-        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
-        let k_bc06b311ea = h_43428a18e2;
+        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
+        let k_bc06b311ea = h_e998cb6d91;
         let h_d5deca4552 = T::c(0.3333333333333333) * h_9e53a6b629;
         let k_bc0b12be1a = h_d5deca4552;
         let k_bc29563ea3 = h_9e9cdcf53b;
@@ -3791,7 +3847,7 @@ impl<T: Real> Prepared<T> {
         let h_d20d513c78 = T::c(4.0) * h_836b7923a4;
         let k_c1f7d30697 = h_d20d513c78;
         let k_c1f7d50697 = h_1c7fca54f3;
-        let k_c1f7d80697 = h_e9efda2a65;
+        let k_c1f7d80697 = h_f73e90d628;
         let k_c21836681c = h_70261b61fc;
         let k_c21d458fac = h_43ec93cddf;
         let k_c22c2250c1 = h_96ab2e22b8;
@@ -3807,9 +3863,9 @@ impl<T: Real> Prepared<T> {
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c7085b9f76 = h_e2d798002a;
-        let h_c6cd920fe6 = h_d455f365d1 + h_ff46dbf589;
-        let h_a75643da79 = T::c(-2.0) * h_c6cd920fe6 * ramp_modulus;
-        let k_c7d0be12b8 = h_a75643da79;
+        let h_62fc6ed85e = h_693c8b5f12 + h_ff5c4467ef;
+        let h_11a0ceda5b = T::c(-2.0) * h_62fc6ed85e * ramp_area_moment;
+        let k_c7d0be12b8 = h_11a0ceda5b;
         let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_70261b61fc;
         let k_ca48a0bf4f = h_fed14a3e65;
@@ -3817,13 +3873,17 @@ impl<T: Real> Prepared<T> {
         let k_ca594e6ee1 = h_69b0fa3e21;
         let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
         let k_cabe07458a = h_e3a53559db;
+        let k_cb5092eb9d = h_b39c5d9494;
+        let k_cb5093eb9d = h_ae40e9357a;
+        let k_cb5094eb9d = h_8c346b1e8e;
+        let k_cb5099eb9d = h_610e7fad7c;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let k_cc1f52d5a1 = h_ccbed13ec8;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
         let h_0b1128c74e = T::c(-0.03333333333333333) * h_64a3138809;
         let k_ceb4c6688d = h_0b1128c74e;
-        let k_cf33f712bc = h_743bc58505;
+        let k_cf33f712bc = h_265848e8ff;
         let k_cf6b891729 = h_4604118f2b;
         let k_cf6b8c1729 = h_e5d8a4cfcc;
         let k_d00d2f0ca9 = h_bad878cd78;
@@ -3840,7 +3900,7 @@ impl<T: Real> Prepared<T> {
         let h_f8c31b24ae = h_0728bc6308 + h_d2a01fcdf6;
         let h_3e4a7ee0a6 = h_7ed252d057 * h_f8c31b24ae;
         let k_d26a41f2e6 = h_3e4a7ee0a6;
-        let k_d26a43f2e6 = h_743bc58505;
+        let k_d26a43f2e6 = h_265848e8ff;
         let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
         let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
         let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
@@ -3876,10 +3936,10 @@ impl<T: Real> Prepared<T> {
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
         let k_e0e309ee84 = h_e8fa7f0518;
-        let h_e218a635fb = T::c(6.0) * h_d455f365d1;
-        let h_1254023ec0 = h_41714e7cde + h_e218a635fb;
-        let h_11c6c94ca3 = h_1254023ec0 * ramp_modulus;
-        let k_e12a4d12c6 = h_11c6c94ca3;
+        let h_0d393e0ca4 = T::c(6.0) * h_693c8b5f12;
+        let h_862ac72201 = h_0d393e0ca4 + h_3d05a6284e;
+        let h_f7e4bbff0e = h_862ac72201 * ramp_area_moment;
+        let k_e12a4d12c6 = h_f7e4bbff0e;
         let k_e20ee655a0 = h_9e77c3aef0;
         let k_e21cca2f87 = h_93ba579e5f;
         let k_e296ea8867 = h_4daa6c0177;
@@ -3918,8 +3978,8 @@ impl<T: Real> Prepared<T> {
         let h_d43b69d494 = h_59edad5a7b * h_b04482ee9e;
         let h_feb609498b = h_4b533ed718 + h_d43b69d494;
         let k_e4ac1d53d4 = h_feb609498b;
-        let h_08b014e5d2 = T::c(0.3333333333333333) * h_fd4779c634;
-        let k_e4c7ca6ad2 = h_08b014e5d2;
+        let h_5fadac041e = T::c(0.3333333333333333) * h_38cdac9f93;
+        let k_e4c7ca6ad2 = h_5fadac041e;
         let k_e4ccf296a2 = h_de6b709ca0;
         let h_c4d402a322 = h_f89e6fc9b3 * h_fcb326f179;
         let k_e4eff65be1 = h_c4d402a322;
@@ -3969,14 +4029,14 @@ impl<T: Real> Prepared<T> {
         let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
         let h_454adc84dc = h_11b068d15e * h_28c496f748;
         let k_f12d6d8d91 = h_454adc84dc;
-        let k_f12d6f8d91 = h_743bc58505;
+        let k_f12d6f8d91 = h_265848e8ff;
         let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
         let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
         let k_f12d708d91 = h_a84f32ecbc;
         let k_f12d728d91 = h_3b3ceb8181;
         let k_f189ff523c = h_dc5968d607;
         let k_f1ab2ce7c8 = h_3b3ceb8181;
-        let k_f1ab2de7c8 = h_743bc58505;
+        let k_f1ab2de7c8 = h_265848e8ff;
         let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
         let h_3e04961a23 = h_9c6b370bd3 * h_f81f4903bb;
         let k_f1ab2ee7c8 = h_3e04961a23;
@@ -3990,20 +4050,20 @@ impl<T: Real> Prepared<T> {
         let k_f1f04a360b = h_107d7ba393;
         let k_f21c74fcf0 = h_967e269873;
         let k_f233639235 = h_3b84f8bdb3;
-        let h_9542462624 = T::c(18.0) * h_6c8c1adc3f;
-        let h_c77bb6a39e = h_5741880bbb + h_9542462624;
-        let h_9a3c0165a5 = h_c77bb6a39e * ramp_modulus;
-        let k_f298cb6260 = h_9a3c0165a5;
+        let h_0a04f03bde = T::c(18.0) * h_36d12c7d21;
+        let h_96f2ced844 = h_0a04f03bde + h_6e0dba871d;
+        let h_ac000055da = h_96f2ced844 * ramp_area_moment;
+        let k_f298cb6260 = h_ac000055da;
         let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f39fd44b6d = h_4acff7c92e;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_299089355d = T::c(-36.0) * h_9b14e4a096;
-        let h_5ae2a9da5f = h_299089355d + h_9542462624;
-        let h_800b84b3ec = h_5ae2a9da5f * ramp_modulus;
-        let k_f3d5bca868 = h_800b84b3ec;
-        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
-        let k_f41070ea3a = h_5ca9f02105;
+        let h_d89e5576bd = T::c(-36.0) * h_842398283b;
+        let h_82c14be4e8 = h_0a04f03bde + h_d89e5576bd;
+        let h_7b7f06be8e = h_82c14be4e8 * ramp_area_moment;
+        let k_f3d5bca868 = h_7b7f06be8e;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
         let k_f489a7fecd = h_47da5613d7;
         let k_f4cb9c14f8 = h_2f100d3c52;
         let k_f4de0ae233 = h_f71cf2a27d;
@@ -4030,20 +4090,20 @@ impl<T: Real> Prepared<T> {
         let k_f9c7cabaa5 = h_5c6b809fbf;
         let h_01f1cc8840 = h_a6d6f77c49 * h_ccc2684b0f;
         let k_f9d0b2299f = h_01f1cc8840;
-        let h_5594b27939 = cm_height * h_1f3b511ea5;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_01d7cd8278 = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a1b083d044
-            + h_a8f5659d33;
-        let h_6f0c8a7513 = gravity * h_01d7cd8278;
-        let h_d94be9a64c = h_6f0c8a7513 + h_986b306633;
-        let k_f9d9faa03c = h_d94be9a64c;
-        let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
-        let h_d71beeff0b = h_445ac66ced * h_4cebfd342a;
-        let h_0f05e3acbf = h_8d30b63473 + h_d71beeff0b;
-        let h_6f10438405 = h_0f05e3acbf * ramp_modulus;
-        let k_fa15243ec8 = h_6f10438405;
-        let k_fa1e7a4b31 = h_800b84b3ec;
+        let h_fda8815f00 = h_1b11a9599e + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
+            + h_a1b083d044;
+        let h_e85a9f9b7c = gravity * h_fda8815f00;
+        let h_eeb789a583 = h_986b306633 + h_e85a9f9b7c;
+        let k_f9d9faa03c = h_eeb789a583;
+        let h_3ddf368662 = h_16ba14c4a8 * h_f5b612bf1d;
+        let h_4f6c7d01a3 = h_47e3063220 * h_ff5c4467ef;
+        let h_0a43464980 = h_3ddf368662 + h_4f6c7d01a3;
+        let h_ffcb19b27f = h_0a43464980 * ramp_area_moment;
+        let k_fa15243ec8 = h_ffcb19b27f;
+        let k_fa1e7a4b31 = h_7b7f06be8e;
         let k_fa2a62c523 = h_cd91921143;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
@@ -4055,20 +4115,20 @@ impl<T: Real> Prepared<T> {
         let k_fadac9146f = h_63538d2d05;
         let k_fadacc146f = h_9ffe4d7c86;
         let k_fbc03feabd = h_ccbed13ec8;
-        let h_174f7c7b57 = -(h_d5bf84c50f);
-        let k_fbef89d92a = h_174f7c7b57;
+        let h_7b680d2c91 = -(h_511883a9a5);
+        let k_fbef89d92a = h_7b680d2c91;
         let k_fcad41605f = h_918bad83d3;
-        let h_23cd8134df = h_3f5f94e20c * h_6fa570b832;
-        let h_ff5430dc91 = T::c(4.0) * h_42a395c030;
-        let h_554b4d053d = h_23cd8134df + h_ff5430dc91;
-        let h_9107990479 = h_554b4d053d * ramp_support;
-        let h_e291cd201e = h_7d7507904b + h_9107990479;
-        let h_9bac263a50 = h_e291cd201e * ramp_modulus;
-        let k_fd2d014617 = h_9bac263a50;
+        let h_a4297c7f8a = T::c(4.0) * h_b7b2b59b1b * h_f5b612bf1d;
+        let h_e7efd61a9e = h_3f5f94e20c * h_999890b5ab;
+        let h_6ba68d75f7 = h_a4297c7f8a + h_e7efd61a9e;
+        let h_203720960a = h_6ba68d75f7 * ramp_support;
+        let h_ca31d7fa87 = h_203720960a + h_86d0434e99;
+        let h_300bb36a49 = h_ca31d7fa87 * ramp_area_moment;
+        let k_fd2d014617 = h_300bb36a49;
         let k_fdb3eb3897 = h_297b7aeb3b;
         let k_fe547d31dc = h_96cec234ac;
         let k_fe83e9a86f = h_4604118f2b;
-        let k_fe87119fed = h_743bc58505;
+        let k_fe87119fed = h_265848e8ff;
         let k_fe87129fed = h_8db88c7075;
         let k_fe87139fed = h_0557ad8d1b;
         let k_fe87189fed = h_3b3ceb8181;
@@ -4209,6 +4269,7 @@ impl<T: Real> Prepared<T> {
             k_16257c70e1,
             k_166ccb116c,
             k_16c39d90ad,
+            k_185017fdab,
             k_19e2f34dbb,
             k_19e2f44dbb,
             k_1a3a8d2f54,
@@ -4228,6 +4289,7 @@ impl<T: Real> Prepared<T> {
             k_1eec231cb0,
             k_1f53dec66a,
             k_1f941fe7ed,
+            k_1fb350fdaf,
             k_20166b1629,
             k_203b69e24c,
             k_205032b956,
@@ -4295,6 +4357,7 @@ impl<T: Real> Prepared<T> {
             k_30fd691cbb,
             k_3104709fac,
             k_316c901042,
+            k_31a926fdb9,
             k_321604639a,
             k_3249e41a92,
             k_3249e51a92,
@@ -4378,6 +4441,7 @@ impl<T: Real> Prepared<T> {
             k_493dfe51d1,
             k_49a127ab43,
             k_49eb898936,
+            k_4b0299fdc8,
             k_4b26189766,
             k_4b52294c8c,
             k_4b794e9bb9,
@@ -4589,6 +4653,10 @@ impl<T: Real> Prepared<T> {
             k_853aa87b41,
             k_85a77af39c,
             k_86150b2d27,
+            k_86e8b019f4,
+            k_86e8b119f4,
+            k_86e8b219f4,
+            k_86e8b319f4,
             k_875d622203,
             k_875d632203,
             k_875d642203,
@@ -4798,6 +4866,10 @@ impl<T: Real> Prepared<T> {
             k_ca48a0bf4f,
             k_ca594e6ee1,
             k_cabe07458a,
+            k_cb5092eb9d,
+            k_cb5093eb9d,
+            k_cb5094eb9d,
+            k_cb5099eb9d,
             k_cb77e50c3a,
             k_cc1f52d5a1,
             k_ce14e2a217,
@@ -4986,7 +5058,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of xi5)
 ///- `26`: f[5] (equation of xi6)
 ///
-///Total ops: 391 per call (783 hoisted to `Prepared::new`; 15146 in the expression trees before elimination).
+///Total ops: 391 per call (785 hoisted to `Prepared::new`; 15146 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5330,7 +5402,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 245 per call (499 hoisted to `Prepared::new`; 7423 in the expression trees before elimination).
+///Total ops: 245 per call (500 hoisted to `Prepared::new`; 7423 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5560,7 +5632,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 292 per call (494 hoisted to `Prepared::new`; 7410 in the expression trees before elimination).
+///Total ops: 292 per call (495 hoisted to `Prepared::new`; 7410 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5886,7 +5958,7 @@ pub fn forces<T: Real>(
 ///- `19`: K[4][5] = d2V/dxi5dxi6
 ///- `20`: K[5][5] = d2V/dxi6dxi6
 ///
-///Total ops: 108 per call (218 hoisted to `Prepared::new`; 6125 in the expression trees before elimination).
+///Total ops: 108 per call (219 hoisted to `Prepared::new`; 6125 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6039,7 +6111,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 10 per call (209 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
+///Total ops: 10 per call (211 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6151,18 +6223,19 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_shear_force_at_pivot
-///- `7`: ramp_shear_force_below_support
-///- `8`: ramp_shear_force_above_support
-///- `9`: ramp_shear_jump_at_support
+///- `6`: ramp_bending_strain_at_support
+///- `7`: ramp_shear_force_at_pivot
+///- `8`: ramp_shear_force_below_support
+///- `9`: ramp_shear_force_above_support
+///- `10`: ramp_shear_jump_at_support
 ///
-///Total ops: 52 per call (71 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
+///Total ops: 59 per call (88 hoisted to `Prepared::new`; 351 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 10] {
+) -> [T; 11] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -6203,6 +6276,11 @@ pub fn observed<T: Real>(
     let t_691ce00b0a = pre.k_97446a025b * xi4;
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_813b756dc6 = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_fc7620161a;
+    let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
+    let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
+    let t_f2f6b73984 = t_4f103bf62d + t_8218b47f8d + t_ad2562bbc1 + t_f5b0500412;
     let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
     let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
     let t_1236433268 = t_007aeb9e2c + t_5e23a527e0;
@@ -6221,6 +6299,7 @@ pub fn observed<T: Real>(
         t_9e2e0daf2f,
         t_8ec9b030c9,
         t_813b756dc6,
+        t_f2f6b73984,
         t_1236433268,
         t_de3ecac66e,
         t_28c8f013f9,
@@ -6236,19 +6315,20 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_shear_force_at_pivot
-///- `7`: d/dt ramp_shear_force_below_support
-///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt ramp_shear_jump_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
+///- `7`: d/dt ramp_shear_force_at_pivot
+///- `8`: d/dt ramp_shear_force_below_support
+///- `9`: d/dt ramp_shear_force_above_support
+///- `10`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 52 per call (71 hoisted to `Prepared::new`; 291 in the expression trees before elimination).
+///Total ops: 59 per call (88 hoisted to `Prepared::new`; 351 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 10] {
+) -> [T; 11] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -6289,6 +6369,11 @@ pub fn observed_rates<T: Real>(
     let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
     let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
     let t_1ca06d5bfb = t_2546f6346f + t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
+    let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
+    let t_510df7ea99 = dxi6 * pre.k_cb5094eb9d;
+    let t_65b642259e = t_038d05b40a + t_16cdfb9878 + t_275ba1edba + t_510df7ea99;
     let t_03497074ea = dxi5 * pre.k_cf6b891729;
     let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
     let t_4410c764f2 = t_03497074ea + t_39a161ed78;
@@ -6307,6 +6392,7 @@ pub fn observed_rates<T: Real>(
         t_c9d89885a1,
         t_ca0427195b,
         t_1ca06d5bfb,
+        t_65b642259e,
         t_4410c764f2,
         t_983de48f0b,
         t_b2133b6141,
@@ -7131,62 +7217,74 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `69`: d(ramp_bending_stress_at_support)/ddxi4
 ///- `70`: d(ramp_bending_stress_at_support)/ddxi5
 ///- `71`: d(ramp_bending_stress_at_support)/ddxi6
-///- `72`: d(ramp_shear_force_at_pivot)/dxi0
-///- `73`: d(ramp_shear_force_at_pivot)/dxi1
-///- `74`: d(ramp_shear_force_at_pivot)/dxi3
-///- `75`: d(ramp_shear_force_at_pivot)/dxi4
-///- `76`: d(ramp_shear_force_at_pivot)/dxi5
-///- `77`: d(ramp_shear_force_at_pivot)/dxi6
-///- `78`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `79`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `80`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `81`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `82`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `83`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `84`: d(ramp_shear_force_below_support)/dxi0
-///- `85`: d(ramp_shear_force_below_support)/dxi1
-///- `86`: d(ramp_shear_force_below_support)/dxi3
-///- `87`: d(ramp_shear_force_below_support)/dxi4
-///- `88`: d(ramp_shear_force_below_support)/dxi5
-///- `89`: d(ramp_shear_force_below_support)/dxi6
-///- `90`: d(ramp_shear_force_below_support)/ddxi0
-///- `91`: d(ramp_shear_force_below_support)/ddxi1
-///- `92`: d(ramp_shear_force_below_support)/ddxi3
-///- `93`: d(ramp_shear_force_below_support)/ddxi4
-///- `94`: d(ramp_shear_force_below_support)/ddxi5
-///- `95`: d(ramp_shear_force_below_support)/ddxi6
-///- `96`: d(ramp_shear_force_above_support)/dxi0
-///- `97`: d(ramp_shear_force_above_support)/dxi1
-///- `98`: d(ramp_shear_force_above_support)/dxi3
-///- `99`: d(ramp_shear_force_above_support)/dxi4
-///- `100`: d(ramp_shear_force_above_support)/dxi5
-///- `101`: d(ramp_shear_force_above_support)/dxi6
-///- `102`: d(ramp_shear_force_above_support)/ddxi0
-///- `103`: d(ramp_shear_force_above_support)/ddxi1
-///- `104`: d(ramp_shear_force_above_support)/ddxi3
-///- `105`: d(ramp_shear_force_above_support)/ddxi4
-///- `106`: d(ramp_shear_force_above_support)/ddxi5
-///- `107`: d(ramp_shear_force_above_support)/ddxi6
-///- `108`: d(ramp_shear_jump_at_support)/dxi0
-///- `109`: d(ramp_shear_jump_at_support)/dxi1
-///- `110`: d(ramp_shear_jump_at_support)/dxi3
-///- `111`: d(ramp_shear_jump_at_support)/dxi4
-///- `112`: d(ramp_shear_jump_at_support)/dxi5
-///- `113`: d(ramp_shear_jump_at_support)/dxi6
-///- `114`: d(ramp_shear_jump_at_support)/ddxi0
-///- `115`: d(ramp_shear_jump_at_support)/ddxi1
-///- `116`: d(ramp_shear_jump_at_support)/ddxi3
-///- `117`: d(ramp_shear_jump_at_support)/ddxi4
-///- `118`: d(ramp_shear_jump_at_support)/ddxi5
-///- `119`: d(ramp_shear_jump_at_support)/ddxi6
+///- `72`: d(ramp_bending_strain_at_support)/dxi0
+///- `73`: d(ramp_bending_strain_at_support)/dxi1
+///- `74`: d(ramp_bending_strain_at_support)/dxi3
+///- `75`: d(ramp_bending_strain_at_support)/dxi4
+///- `76`: d(ramp_bending_strain_at_support)/dxi5
+///- `77`: d(ramp_bending_strain_at_support)/dxi6
+///- `78`: d(ramp_bending_strain_at_support)/ddxi0
+///- `79`: d(ramp_bending_strain_at_support)/ddxi1
+///- `80`: d(ramp_bending_strain_at_support)/ddxi3
+///- `81`: d(ramp_bending_strain_at_support)/ddxi4
+///- `82`: d(ramp_bending_strain_at_support)/ddxi5
+///- `83`: d(ramp_bending_strain_at_support)/ddxi6
+///- `84`: d(ramp_shear_force_at_pivot)/dxi0
+///- `85`: d(ramp_shear_force_at_pivot)/dxi1
+///- `86`: d(ramp_shear_force_at_pivot)/dxi3
+///- `87`: d(ramp_shear_force_at_pivot)/dxi4
+///- `88`: d(ramp_shear_force_at_pivot)/dxi5
+///- `89`: d(ramp_shear_force_at_pivot)/dxi6
+///- `90`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `91`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `92`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `93`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `94`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `95`: d(ramp_shear_force_at_pivot)/ddxi6
+///- `96`: d(ramp_shear_force_below_support)/dxi0
+///- `97`: d(ramp_shear_force_below_support)/dxi1
+///- `98`: d(ramp_shear_force_below_support)/dxi3
+///- `99`: d(ramp_shear_force_below_support)/dxi4
+///- `100`: d(ramp_shear_force_below_support)/dxi5
+///- `101`: d(ramp_shear_force_below_support)/dxi6
+///- `102`: d(ramp_shear_force_below_support)/ddxi0
+///- `103`: d(ramp_shear_force_below_support)/ddxi1
+///- `104`: d(ramp_shear_force_below_support)/ddxi3
+///- `105`: d(ramp_shear_force_below_support)/ddxi4
+///- `106`: d(ramp_shear_force_below_support)/ddxi5
+///- `107`: d(ramp_shear_force_below_support)/ddxi6
+///- `108`: d(ramp_shear_force_above_support)/dxi0
+///- `109`: d(ramp_shear_force_above_support)/dxi1
+///- `110`: d(ramp_shear_force_above_support)/dxi3
+///- `111`: d(ramp_shear_force_above_support)/dxi4
+///- `112`: d(ramp_shear_force_above_support)/dxi5
+///- `113`: d(ramp_shear_force_above_support)/dxi6
+///- `114`: d(ramp_shear_force_above_support)/ddxi0
+///- `115`: d(ramp_shear_force_above_support)/ddxi1
+///- `116`: d(ramp_shear_force_above_support)/ddxi3
+///- `117`: d(ramp_shear_force_above_support)/ddxi4
+///- `118`: d(ramp_shear_force_above_support)/ddxi5
+///- `119`: d(ramp_shear_force_above_support)/ddxi6
+///- `120`: d(ramp_shear_jump_at_support)/dxi0
+///- `121`: d(ramp_shear_jump_at_support)/dxi1
+///- `122`: d(ramp_shear_jump_at_support)/dxi3
+///- `123`: d(ramp_shear_jump_at_support)/dxi4
+///- `124`: d(ramp_shear_jump_at_support)/dxi5
+///- `125`: d(ramp_shear_jump_at_support)/dxi6
+///- `126`: d(ramp_shear_jump_at_support)/ddxi0
+///- `127`: d(ramp_shear_jump_at_support)/ddxi1
+///- `128`: d(ramp_shear_jump_at_support)/ddxi3
+///- `129`: d(ramp_shear_jump_at_support)/ddxi4
+///- `130`: d(ramp_shear_jump_at_support)/ddxi5
+///- `131`: d(ramp_shear_jump_at_support)/ddxi6
 ///
-///Total ops: 8 per call (87 hoisted to `Prepared::new`; 230 in the expression trees before elimination).
+///Total ops: 8 per call (106 hoisted to `Prepared::new`; 280 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 120] {
+) -> [T; 132] {
     let contact_a = u[0];
     let contact_d = u[1];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -7264,6 +7362,18 @@ pub fn observed_jacobian<T: Real>(
         pre.k_f2b1eb3ec4,
         pre.k_fa15243ec8,
         pre.k_04c2d13ece,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
+        pre.k_1fb350fdaf,
+        pre.k_185017fdab,
+        pre.k_31a926fdb9,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

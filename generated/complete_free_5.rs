@@ -704,6 +704,11 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
         OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
+        OutputInfo {
             key: "ramp_shear_force_at_pivot",
             description: "-E I eta'''(0), the ramp's shear force at the pivot P",
             unit: "N",
@@ -881,7 +886,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_5.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1090 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1105 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1072,6 +1077,7 @@ pub struct Prepared<T> {
     pub k_16abd3e2e5: T,
     pub k_16c39d90ad: T,
     pub k_16fea7e816: T,
+    pub k_185017fdab: T,
     pub k_198f960247: T,
     pub k_19e2f34dbb: T,
     pub k_19e2f44dbb: T,
@@ -1095,6 +1101,7 @@ pub struct Prepared<T> {
     pub k_1eec231cb0: T,
     pub k_1f53dec66a: T,
     pub k_1f941fe7ed: T,
+    pub k_1fb350fdaf: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_205032b956: T,
@@ -1150,6 +1157,7 @@ pub struct Prepared<T> {
     pub k_2837c38bd1: T,
     pub k_287fbe251b: T,
     pub k_291eaf6fcf: T,
+    pub k_2a617dfdb6: T,
     pub k_2a86b2f597: T,
     pub k_2a917415a4: T,
     pub k_2aa0d3a6cc: T,
@@ -1180,6 +1188,7 @@ pub struct Prepared<T> {
     pub k_30fd691cbb: T,
     pub k_3104709fac: T,
     pub k_316c901042: T,
+    pub k_31a926fdb9: T,
     pub k_321604639a: T,
     pub k_3249e31a92: T,
     pub k_3249e41a92: T,
@@ -1289,6 +1298,7 @@ pub struct Prepared<T> {
     pub k_49a127ab43: T,
     pub k_49eb898936: T,
     pub k_4a8006fdb1: T,
+    pub k_4b0299fdc8: T,
     pub k_4b26189766: T,
     pub k_4b52294c8c: T,
     pub k_4b794e9bb9: T,
@@ -1556,6 +1566,11 @@ pub struct Prepared<T> {
     pub k_85a77af39c: T,
     pub k_86150b2d27: T,
     pub k_865bd533b8: T,
+    pub k_86e8af19f4: T,
+    pub k_86e8b019f4: T,
+    pub k_86e8b119f4: T,
+    pub k_86e8b219f4: T,
+    pub k_86e8b319f4: T,
     pub k_875d612203: T,
     pub k_875d622203: T,
     pub k_875d632203: T,
@@ -1833,6 +1848,11 @@ pub struct Prepared<T> {
     pub k_cabe07458a: T,
     pub k_cacf943c23: T,
     pub k_cb48018715: T,
+    pub k_cb5092eb9d: T,
+    pub k_cb5093eb9d: T,
+    pub k_cb5094eb9d: T,
+    pub k_cb5095eb9d: T,
+    pub k_cb5099eb9d: T,
     pub k_cb77e50c3a: T,
     pub k_cc1f52d5a1: T,
     pub k_cd43dac674: T,
@@ -2038,7 +2058,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1118)
+        write!(f, "Prepared {{ {} values }}", 1133)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2164,41 +2184,41 @@ impl<T: Real> Prepared<T> {
         let h_28154c7629 = h_a272403f70 * ramp_length;
         let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
         let h_2318376db4 = h_21e9c9c221.recip();
-        let h_6fa570b832 = ramp_area_moment * ramp_damping;
-        let h_872a9a5ffc = h_2318376db4 * h_6fa570b832;
-        let h_19ea090b62 = T::c(-4.0) * h_872a9a5ffc * h_9ffefc4aa0;
+        let h_999890b5ab = ramp_damping * ramp_modulus;
+        let h_460b73033d = h_2318376db4 * h_999890b5ab;
+        let h_3ef2f4ed27 = T::c(-4.0) * h_460b73033d * h_9ffefc4aa0;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
-        let h_522de4af53 = T::c(3.0) * ramp_length;
-        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
-        let h_0127de4b8b = h_f96e560eac * ramp_support;
-        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
-        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
-        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
-        let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_996f93a27e = h_8cf0c3a677 * h_c538eca1d5;
-        let h_5560eefa0a = h_50ff316469 * h_5b63aa2483 * h_996f93a27e;
         let h_43138696bd = h_77c8e3be9f * ramp_support;
         let h_9923dbf3f1 = -(h_43138696bd);
         let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_a49b7392de = T::c(-12.0) * h_6fa570b832;
-        let h_b5d0cf9a11 = h_42362561ea * h_a49b7392de;
-        let h_d20f630d2a = h_5560eefa0a + h_b5d0cf9a11;
-        let h_f4bc3e77cb = h_d20f630d2a * ramp_support;
-        let h_22479f4979 = h_19ea090b62 + h_f4bc3e77cb;
-        let h_2cb585d506 = h_22479f4979 * ramp_modulus;
+        let h_8a85665b5f = T::c(-12.0) * h_999890b5ab;
+        let h_4d803ff2a6 = h_42362561ea * h_8a85665b5f;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
+        let h_522de4af53 = T::c(3.0) * ramp_length;
+        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
+        let h_0127de4b8b = h_f96e560eac * ramp_support;
+        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
+        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
+        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
+        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
+        let h_c538eca1d5 = h_c79376ad46.recip();
+        let h_f5b612bf1d = ramp_modulus * ramp_support;
+        let h_786d883329 = h_c538eca1d5 * h_f5b612bf1d;
+        let h_e2297b9ba7 = h_50ff316469 * h_5b63aa2483 * h_786d883329;
+        let h_e672a3aa29 = h_4d803ff2a6 + h_e2297b9ba7;
+        let h_da3b7db3ea = h_e672a3aa29 * ramp_support;
+        let h_356c455823 = h_3ef2f4ed27 + h_da3b7db3ea;
+        let h_a27056974b = h_356c455823 * ramp_area_moment;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
@@ -2209,8 +2229,8 @@ impl<T: Real> Prepared<T> {
         let h_da8628fa83 = h_e0aa23bfaa.recip();
         let h_980aed90a6 = h_c0a22ca4b2 * h_da8628fa83;
         let h_e65793227b = h_5b63aa2483 * h_812ea82cd7 * h_980aed90a6;
-        let h_24b905d833 = h_2cb585d506 + h_e65793227b;
-        let k_03aef29aff = h_24b905d833;
+        let h_799f9cf17b = h_a27056974b + h_e65793227b;
+        let k_03aef29aff = h_799f9cf17b;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
@@ -2233,22 +2253,21 @@ impl<T: Real> Prepared<T> {
         let k_046fb40702 = h_1b40491d85;
         let h_445ac66ced = ramp_section_modulus.recip();
         let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
-        let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_6c8c1adc3f = h_d16e7331ff * ramp_area_moment;
-        let h_646b27687c = h_445ac66ced * h_6c8c1adc3f;
-        let h_8fcc55373d = T::c(-12.0) * h_646b27687c;
+        let h_ff5c4467ef = h_adf94cd3c4 * ramp_modulus;
+        let h_1ad03671a3 = h_869ba62d08 * h_ff5c4467ef;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_919cbba54a = h_a862679693.recip();
-        let h_469b1f611c = T::c(12.0) * h_919cbba54a;
-        let h_931d8560da = h_445ac66ced * h_8cf0c3a677;
-        let h_9699b95dd8 = h_469b1f611c * h_931d8560da;
-        let h_7835e8cb5a = h_8fcc55373d + h_9699b95dd8;
-        let h_699b8c376d = h_7835e8cb5a * ramp_support;
-        let h_d50a008825 = h_05fe1f9b6b + h_699b8c376d;
-        let h_f8d5d9f2c1 = h_d50a008825 * ramp_modulus;
-        let k_04c2d13ece = h_f8d5d9f2c1;
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
+        let h_a879d1078b = T::c(12.0) * h_5262e8f8fe * h_f5b612bf1d;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_36d12c7d21 = h_d16e7331ff * ramp_modulus;
+        let h_c71f87ddcf = h_36d12c7d21 * h_445ac66ced;
+        let h_c4d6b9f4e3 = T::c(-12.0) * h_c71f87ddcf;
+        let h_d6ba5bbcbc = h_a879d1078b + h_c4d6b9f4e3;
+        let h_55c46db152 = h_d6ba5bbcbc * ramp_support;
+        let h_df9f1646de = h_1ad03671a3 + h_55c46db152;
+        let h_72f37ae64f = h_df9f1646de * ramp_area_moment;
+        let k_04c2d13ece = h_72f37ae64f;
         let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
         let h_4604118f2b = h_312d9added * h_d16e7331ff;
         let k_04cca74b37 = h_4604118f2b;
@@ -2320,17 +2339,18 @@ impl<T: Real> Prepared<T> {
         let k_06f02362a2 = h_ef14e24f19;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
-        let h_ccbd12e321 = ramp_damping * ramp_support;
-        let h_4383878e20 = h_ccbd12e321 * h_e48946fd32;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
-        let h_a5f96fc9c3 = h_4383878e20 + h_5a70fe5dde;
+        let h_ccbd12e321 = ramp_damping * ramp_support;
+        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
+        let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
+        let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
         let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
         let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
         let h_16bb0c2146 = h_0c189f0464.recip();
         let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
-        let h_83616769d8 = h_a5f96fc9c3 * h_faf0ccf8c8;
-        let k_07bb5ce23e = h_83616769d8;
+        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
+        let k_07bb5ce23e = h_8cf8accf79;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
@@ -2404,18 +2424,18 @@ impl<T: Real> Prepared<T> {
         let k_0a45f4991f = h_9773bb138b;
         let k_0a743eb88c = support_d;
         let k_0aaae8fcf8 = h_3b3ceb8181;
+        let h_43d4c6f957 = T::c(24.0) * h_43138696bd;
+        let h_29e68abed8 = h_43d4c6f957 * h_c0a22ca4b2;
         let h_6343f65395 = T::c(-36.0) * h_edcf68b115;
         let h_ca9831e4d2 = T::c(14.0) * h_2b062210a1;
         let h_dc472296f5 = h_3261eb91fd + h_ca9831e4d2;
         let h_b9bfb96eea = h_dc472296f5 * ramp_length;
         let h_94563eec6e = h_6343f65395 + h_b9bfb96eea;
         let h_8be1a2e9fc = h_94563eec6e * ramp_length;
-        let h_22a28d3b94 = h_43138696bd * h_c0a22ca4b2;
-        let h_bc836fe19e = T::c(24.0) * h_22a28d3b94;
-        let h_dba2795456 = h_8be1a2e9fc + h_bc836fe19e;
+        let h_a115867c32 = h_29e68abed8 + h_8be1a2e9fc;
         let h_e62adfdcff = T::c(2.0) * h_50af629c46;
-        let h_46f638c80f = h_dba2795456 * h_e62adfdcff;
-        let k_0aaaecfcf8 = h_46f638c80f;
+        let h_041fc148c4 = h_a115867c32 * h_e62adfdcff;
+        let k_0aaaecfcf8 = h_041fc148c4;
         let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
         let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
         let h_3c132b9cde = T::c(-6.0) * ramp_support;
@@ -2430,9 +2450,9 @@ impl<T: Real> Prepared<T> {
         let h_f344f2064c = h_3261eb91fd + h_7c48009786;
         let h_8db88c7075 = h_446a32e2b9 * h_f344f2064c;
         let k_0aaaeefcf8 = h_8db88c7075;
-        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
-        let h_743bc58505 = h_2d571e0cfe * h_50ff316469;
-        let k_0aaaeffcf8 = h_743bc58505;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
+        let k_0aaaeffcf8 = h_265848e8ff;
         let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_ccc2684b0f = h_3b6981f882 + h_3e74a6246f;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
@@ -2443,21 +2463,22 @@ impl<T: Real> Prepared<T> {
         let h_bd560cfb59 = T::c(0.016666666666666666) * h_aba9b8dc41;
         let h_49fb22b8c2 = h_544aa7e4c7 * h_bd560cfb59;
         let k_0bd5112694 = h_49fb22b8c2;
-        let h_14921cd0ea = T::c(28.0) * h_646b27687c;
-        let h_a070bea19e = T::c(48.0) * h_50af629c46;
-        let h_10ae43212b = h_931d8560da * h_a070bea19e;
-        let h_33c8a6ebe2 = h_919cbba54a * ramp_area_moment;
-        let h_55a5ffbcf1 = T::c(-72.0) * h_33c8a6ebe2;
-        let h_12fcf2e986 = h_445ac66ced * h_55a5ffbcf1;
-        let h_1d231dd073 = h_10ae43212b + h_12fcf2e986;
-        let h_bda8c9975a = h_1d231dd073 * ramp_support;
-        let h_4f6beace8a = h_14921cd0ea + h_bda8c9975a;
-        let h_2cafd6e902 = h_4f6beace8a * ramp_support;
         let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
-        let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
-        let h_d7aa5de3c4 = h_2cafd6e902 + h_8d30b63473;
-        let h_5a2af088e2 = h_d7aa5de3c4 * ramp_modulus;
-        let k_0c0afa3ed2 = h_5a2af088e2;
+        let h_4f6c7d01a3 = h_47e3063220 * h_ff5c4467ef;
+        let h_46c0bb1626 = T::c(28.0) * h_c71f87ddcf;
+        let h_909550fadb = h_445ac66ced * h_50af629c46;
+        let h_8af66cead1 = T::c(48.0) * h_909550fadb;
+        let h_a294f22694 = h_8af66cead1 * h_f5b612bf1d;
+        let h_a17fe98301 = h_919cbba54a * ramp_modulus;
+        let h_d6fd3a5b2d = T::c(-72.0) * h_a17fe98301;
+        let h_eeca9b1616 = h_445ac66ced * h_d6fd3a5b2d;
+        let h_06561d74ac = h_a294f22694 + h_eeca9b1616;
+        let h_63b95f5dd1 = h_06561d74ac * ramp_support;
+        let h_d0d12ce987 = h_46c0bb1626 + h_63b95f5dd1;
+        let h_70b3ae4161 = h_d0d12ce987 * ramp_support;
+        let h_dff4081c65 = h_4f6c7d01a3 + h_70b3ae4161;
+        let h_691541e0a6 = h_dff4081c65 * ramp_area_moment;
+        let k_0c0afa3ed2 = h_691541e0a6;
         let h_1f16b2fed8 = T::c(4.0) * h_9ffefc4aa0;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
@@ -2503,6 +2524,7 @@ impl<T: Real> Prepared<T> {
         let h_6c24eb52db = h_7146f3aeec * ramp_length;
         let h_44e7745240 = h_682ee90216 + h_6c24eb52db;
         let h_a3b05321b2 = h_44e7745240 * ramp_length;
+        let h_22a28d3b94 = h_43138696bd * h_c0a22ca4b2;
         let h_e0c2f40cad = T::c(81.0) * h_22a28d3b94;
         let h_715ee1db7a = h_a3b05321b2 + h_e0c2f40cad;
         let h_8f09a0b677 = T::c(-0.04) * h_50af629c46;
@@ -2528,28 +2550,29 @@ impl<T: Real> Prepared<T> {
         let h_1ff7ca02e4 = h_50af629c46 * h_ed2d883284;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_0da0a1a61d = h_b69a26561a;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_9f381fb480 = h_adf94cd3c4 * h_e5dce690ee;
+        let h_68c37a8f1a = h_999890b5ab * h_9f381fb480;
         let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_d455f365d1 = h_8cf0c3a677 * h_d16e7331ff;
-        let h_4674aaace8 = T::c(-4.0) * h_3bd3b66b4b * h_d455f365d1;
-        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_8bff052b72 = T::c(2.0) * h_23c00a2b54 * h_6fa570b832;
-        let h_a2bdc31828 = h_4674aaace8 + h_8bff052b72;
-        let h_94bb247c52 = h_a2bdc31828 * ramp_modulus;
-        let k_0e6262b2f7 = h_94bb247c52;
+        let h_693c8b5f12 = h_d16e7331ff * h_f5b612bf1d;
+        let h_7195428391 = T::c(-4.0) * h_3bd3b66b4b * h_693c8b5f12;
+        let h_6ae03e356e = h_68c37a8f1a + h_7195428391;
+        let h_1b2d672d10 = h_6ae03e356e * ramp_area_moment;
+        let k_0e6262b2f7 = h_1b2d672d10;
         let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
         let k_0eb6799831 = h_4927dce37d;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
         let k_0f088dee7d = h_42160b0de1;
-        let h_6b15be1a01 = h_50af629c46 * h_869ba62d08 * h_dba2795456;
-        let k_0f0891ee7d = h_6b15be1a01;
+        let h_be7cfea75a = h_50af629c46 * h_869ba62d08;
+        let h_dfd7fca4e4 = h_a115867c32 * h_be7cfea75a;
+        let k_0f0891ee7d = h_dfd7fca4e4;
         let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
         let k_0f0892ee7d = h_d7ed7efd4d;
-        let h_755eb7042b = h_869ba62d08 * h_d16e7331ff * h_f344f2064c;
-        let k_0f0893ee7d = h_755eb7042b;
+        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
+        let h_1d22d58320 = h_b629ce3e57 * h_f344f2064c;
+        let k_0f0893ee7d = h_1d22d58320;
         let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
         let k_0f0894ee7d = h_dbe7390e2b;
-        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_89f62efe6c = -(h_6470360c92);
         let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
         let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
@@ -2648,19 +2671,19 @@ impl<T: Real> Prepared<T> {
         let k_12f4a4a41b = h_c19c48c54a;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
-        let h_04b0929b30 = h_3bd3b66b4b * h_adf94cd3c4;
-        let h_3982b8df8e = h_04b0929b30 * h_e48946fd32;
-        let k_137c933399 = h_3982b8df8e;
-        let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
+        let h_1abc0dde9e = h_3bd3b66b4b * h_adf94cd3c4 * h_e48946fd32;
+        let k_137c933399 = h_1abc0dde9e;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
-        let h_d58cf51b29 = h_2335a33710 + h_4383878e20;
-        let h_e41d0932d8 = h_d3b07c2212 * h_d58cf51b29;
-        let h_7784905b48 = T::c(2.0) * h_e41d0932d8;
-        let k_137c943399 = h_7784905b48;
+        let h_d15b438ea2 = h_2335a33710 + h_5f63e1a108;
+        let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
+        let h_0aa4d17692 = h_d15b438ea2 * h_d3b07c2212;
+        let h_e46d6bed32 = T::c(2.0) * h_0aa4d17692;
+        let k_137c943399 = h_e46d6bed32;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_a140bdf107 = h_4474594de3 * h_c0a22ca4b2 * h_c1578ba6c4;
-        let k_137c953399 = h_a140bdf107;
-        let k_137c963399 = h_7784905b48;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
+        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
+        let k_137c953399 = h_6f434fb280;
+        let k_137c963399 = h_e46d6bed32;
         let h_97fe3ca776 = h_5175444006 * h_7a402b5b5c;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
         let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
@@ -2678,14 +2701,14 @@ impl<T: Real> Prepared<T> {
         let k_13bc58a2d2 = h_6204c7d607;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
-        let h_ed4950e449 = h_6fa570b832 * h_d16e7331ff;
-        let h_04736fed5d = T::c(8.8) * h_ed4950e449;
         let h_d8bd336ed0 = h_919cbba54a * ramp_damping;
-        let h_bacbf31eee = h_8cf0c3a677 * h_d8bd336ed0;
-        let h_0b3e5733bc = T::c(-17.6) * h_bacbf31eee;
-        let h_83afe67f89 = h_04736fed5d + h_0b3e5733bc;
-        let h_6458587d15 = h_83afe67f89 * ramp_modulus;
-        let k_142cd528b6 = h_6458587d15;
+        let h_016e058e78 = h_d8bd336ed0 * h_f5b612bf1d;
+        let h_07ef28af39 = T::c(-17.6) * h_016e058e78;
+        let h_08eae360f4 = h_999890b5ab * h_d16e7331ff;
+        let h_b457f7dd08 = T::c(8.8) * h_08eae360f4;
+        let h_4eb42a7ccd = h_07ef28af39 + h_b457f7dd08;
+        let h_88c0fb3923 = h_4eb42a7ccd * ramp_area_moment;
+        let k_142cd528b6 = h_88c0fb3923;
         let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
@@ -2747,7 +2770,7 @@ impl<T: Real> Prepared<T> {
         let h_2fa4c12526 = h_c1578ba6c4 * h_e0caf4f611;
         let h_d9ea58d26c = T::c(-0.016666666666666666) * h_2fa4c12526;
         let k_156e5de194 = h_d9ea58d26c;
-        let k_15fca30c13 = h_743bc58505;
+        let k_15fca30c13 = h_265848e8ff;
         let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
         let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
         let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
@@ -2813,9 +2836,17 @@ impl<T: Real> Prepared<T> {
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_e2d798002a = h_15461ddcb2 * h_fd98ba20ee;
         let k_16c39d90ad = h_e2d798002a;
-        let h_3a333f70c4 = h_919cbba54a * h_d58cf51b29;
-        let h_e3de50881d = T::c(-8.8) * h_3a333f70c4;
-        let k_16fea7e816 = h_e3de50881d;
+        let h_485ff84d12 = h_919cbba54a * h_d15b438ea2;
+        let h_d74aa25af6 = T::c(-8.8) * h_485ff84d12;
+        let k_16fea7e816 = h_d74aa25af6;
+        let h_4292cb7b27 = h_445ac66ced * h_d16e7331ff;
+        let h_46faab9065 = T::c(4.0) * ramp_support;
+        let h_78c877d4ec = h_4292cb7b27 * h_46faab9065;
+        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
+        let h_8946ccbffe = h_445ac66ced * h_e6378fb974;
+        let h_db4762fa6d = h_78c877d4ec + h_8946ccbffe;
+        let h_96de56051d = h_db4762fa6d * ramp_area_moment;
+        let k_185017fdab = h_96de56051d;
         let h_e8cda36565 = T::c(-0.016666666666666666) * h_edf15729da;
         let k_198f960247 = h_e8cda36565;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
@@ -2844,11 +2875,10 @@ impl<T: Real> Prepared<T> {
         let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_3e0803397d = carriage_mass * cm_height;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
-        let h_62ab13103e = gravity * h_32e5f1cb63;
-        let k_1bf6c900c3 = h_62ab13103e;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
+        let k_1bf6c900c3 = h_c02e5d6dad;
         let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
         let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
         let k_1c12009700 = h_9fa2d313e1;
@@ -2883,6 +2913,10 @@ impl<T: Real> Prepared<T> {
         let k_1f53dec66a = h_7b40b2fdf4;
         let h_8dce2ea956 = T::c(-0.016666666666666666) * h_63120963a0;
         let k_1f941fe7ed = h_8dce2ea956;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_a0dfa2ce24 = h_6a512a8187 * h_c8f2554d78;
+        let h_b39c5d9494 = h_47e3063220 * h_a0dfa2ce24;
+        let k_1fb350fdaf = h_b39c5d9494;
         let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
         let k_20166b1629 = h_aa3c533991;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
@@ -3007,7 +3041,7 @@ impl<T: Real> Prepared<T> {
         let h_cd59b3b3b8 = T::c(0.04) * h_50af629c46;
         let h_a4551d03f3 = h_2748e2f833 * h_cd59b3b3b8;
         let k_25fe7d5489 = h_a4551d03f3;
-        let k_2633d01cb4 = h_743bc58505;
+        let k_2633d01cb4 = h_265848e8ff;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
@@ -3042,7 +3076,7 @@ impl<T: Real> Prepared<T> {
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
         let k_2817f065f3 = h_0f15556330;
         let k_282e0b39c0 = h_3b3ceb8181;
-        let k_282e0c39c0 = h_743bc58505;
+        let k_282e0c39c0 = h_265848e8ff;
         let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
         let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
         let h_c9f26efbce = h_ae57018186 * h_aff3865675;
@@ -3077,6 +3111,16 @@ impl<T: Real> Prepared<T> {
         let k_287fbe251b = h_7175920bbd;
         let h_95e65fcc78 = T::c(0.016666666666666666) * h_554b6b84cf;
         let k_291eaf6fcf = h_95e65fcc78;
+        let h_6d79232e35 = T::c(28.0) * h_4292cb7b27;
+        let h_58573365b9 = T::c(-72.0) * h_5262e8f8fe;
+        let h_df3172d650 = h_8af66cead1 * ramp_support;
+        let h_53c1a17abb = h_58573365b9 + h_df3172d650;
+        let h_ba0d3a3417 = h_53c1a17abb * ramp_support;
+        let h_1e3c6d1319 = h_6d79232e35 + h_ba0d3a3417;
+        let h_820505e2be = h_1e3c6d1319 * ramp_support;
+        let h_ccf1e093c4 = h_820505e2be + h_8946ccbffe;
+        let h_078c3f040c = h_ccf1e093c4 * ramp_area_moment;
+        let k_2a617dfdb6 = h_078c3f040c;
         let k_2a86b2f597 = h_bba3033f7f;
         let k_2a917415a4 = h_4280665215;
         let h_b642c0a625 = T::c(5.0) * h_8dbed87d34;
@@ -3087,7 +3131,7 @@ impl<T: Real> Prepared<T> {
         let k_2b4633da29 = h_7d0f1c69d2;
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_2b7499a428 = h_2f100d3c52;
-        let k_2b8af19c00 = h_83616769d8;
+        let k_2b8af19c00 = h_8cf8accf79;
         let k_2c5e9100df = h_f666656f3d;
         let h_d79b3f9e3b = h_544aa7e4c7 * h_dfa1a5199b;
         let k_2c9d4ddaa0 = h_d79b3f9e3b;
@@ -3156,11 +3200,11 @@ impl<T: Real> Prepared<T> {
         let h_23fa3df29c = T::c(0.016666666666666666) * h_7d0bb9e9bf;
         let k_2ffbb7bc6c = h_23fa3df29c;
         let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
-        let h_4cebfd342a = h_8cf0c3a677 * h_c1c5c3a5ac;
-        let h_f2a4083a71 = T::c(-2.0) * h_ff46dbf589;
-        let h_01194aea3a = h_4cebfd342a + h_f2a4083a71;
-        let h_a34bb39d04 = h_01194aea3a * ramp_modulus;
-        let k_30fd691cbb = h_a34bb39d04;
+        let h_7a68704025 = h_c1c5c3a5ac * h_f5b612bf1d;
+        let h_aa7f44b31a = T::c(-2.0) * h_ff5c4467ef;
+        let h_54d44ca700 = h_7a68704025 + h_aa7f44b31a;
+        let h_cef1609038 = h_54d44ca700 * ramp_area_moment;
+        let k_30fd691cbb = h_cef1609038;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
@@ -3171,6 +3215,15 @@ impl<T: Real> Prepared<T> {
         let h_96eb193993 = h_8a73d37dbb * h_adf94cd3c4;
         let h_626f89056a = T::c(0.016666666666666666) * h_96eb193993;
         let k_316c901042 = h_626f89056a;
+        let h_db8671b91c = T::c(12.0) * ramp_support;
+        let h_238157ef1a = h_5262e8f8fe * h_db8671b91c;
+        let h_28b45ad7f4 = T::c(-12.0) * h_4292cb7b27;
+        let h_602db2a8a3 = h_238157ef1a + h_28b45ad7f4;
+        let h_7da92e2843 = h_602db2a8a3 * ramp_support;
+        let h_c60048bb26 = h_869ba62d08 * h_adf94cd3c4;
+        let h_4e9566d54c = h_7da92e2843 + h_c60048bb26;
+        let h_f4b1873ca8 = h_4e9566d54c * ramp_area_moment;
+        let k_31a926fdb9 = h_f4b1873ca8;
         let k_321604639a = h_de6b709ca0;
         let h_966ec232e3 = h_9e6893b11e * h_c5081a6a59;
         let k_3249e31a92 = h_966ec232e3;
@@ -3206,10 +3259,9 @@ impl<T: Real> Prepared<T> {
         let h_bd46f10fe3 = T::c(-0.002380952380952381) * h_1931195a58;
         let k_329c88a56e = h_bd46f10fe3;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
-        let k_3385f2c4b6 = h_94bb247c52;
+        let k_3385f2c4b6 = h_1b2d672d10;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -3230,8 +3282,8 @@ impl<T: Real> Prepared<T> {
         let k_34a5f8cbaf = h_f2c8f51f12;
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
-        let h_ed335443d1 = T::c(-4.0) * h_3a333f70c4;
-        let k_34f87544f2 = h_ed335443d1;
+        let h_f54fe15bd3 = T::c(-4.0) * h_485ff84d12;
+        let k_34f87544f2 = h_f54fe15bd3;
         let h_37bce37eb4 = h_0f7766c036 * h_50af629c46;
         let h_6d25751e1f = T::c(4.0) * h_37bce37eb4;
         let k_34f87644f2 = h_6d25751e1f;
@@ -3265,14 +3317,15 @@ impl<T: Real> Prepared<T> {
         let k_37f89fb430 = h_91f4fcda97;
         let h_8a5d9741b8 = T::c(-0.16666666666666666) * h_544aa7e4c7;
         let k_3842eb3abf = h_8a5d9741b8;
-        let h_41714e7cde = T::c(2.0) * h_ff46dbf589;
-        let h_5741880bbb = h_469b1f611c * h_8cf0c3a677;
-        let h_943a74a971 = T::c(-12.0) * h_6c8c1adc3f;
-        let h_0875d40293 = h_5741880bbb + h_943a74a971;
-        let h_48c116182c = h_0875d40293 * ramp_support;
-        let h_ca15f4c999 = h_41714e7cde + h_48c116182c;
-        let h_1af4046f29 = h_ca15f4c999 * ramp_modulus;
-        let k_3845161cbf = h_1af4046f29;
+        let h_47cadfd2e2 = T::c(-12.0) * h_36d12c7d21;
+        let h_842398283b = h_919cbba54a * h_f5b612bf1d;
+        let h_6e0dba871d = T::c(12.0) * h_842398283b;
+        let h_59896599dc = h_47cadfd2e2 + h_6e0dba871d;
+        let h_145a6740e8 = h_59896599dc * ramp_support;
+        let h_3d05a6284e = T::c(2.0) * h_ff5c4467ef;
+        let h_0b6c0816e8 = h_145a6740e8 + h_3d05a6284e;
+        let h_8e437d5378 = h_0b6c0816e8 * ramp_area_moment;
+        let k_3845161cbf = h_8e437d5378;
         let k_3847a33c15 = h_f0ab53e620;
         let k_38ba9a9c8d = h_6204c7d607;
         let k_38cb5ab00b = h_6204c7d607;
@@ -3295,22 +3348,23 @@ impl<T: Real> Prepared<T> {
         let k_3a87e4b09c = h_2e86dd6936;
         let k_3a87e5b09c = h_966ec232e3;
         let k_3a87e6b09c = h_4a9715a5a0;
+        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
+        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
+        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
+        let h_66b0c09645 = h_999890b5ab * h_e06b65da08;
         let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
         let h_389a4ea46f = T::c(-12.0) * h_adddec3aa6;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
         let h_0d24b9cb38 = h_389a4ea46f + h_b341cf0263;
-        let h_34b9e3bb6f = h_0d24b9cb38 * h_6fa570b832;
+        let h_1a408ad906 = h_0d24b9cb38 * h_999890b5ab;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_ef25a2f699 = T::c(6.0) * h_75bc08d13f * h_996f93a27e;
-        let h_f7af835eb7 = h_34b9e3bb6f + h_ef25a2f699;
-        let h_20965eecc9 = h_f7af835eb7 * ramp_support;
-        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
-        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_499392303c = h_6fa570b832 * h_e06b65da08;
-        let h_a9bad6207f = h_20965eecc9 + h_499392303c;
-        let h_3f45358a44 = h_a9bad6207f * ramp_modulus;
-        let k_3a968516d6 = h_3f45358a44;
+        let h_53e57556ea = T::c(6.0) * h_75bc08d13f * h_786d883329;
+        let h_6cb21e524b = h_1a408ad906 + h_53e57556ea;
+        let h_ccbb4e3b0c = h_6cb21e524b * ramp_support;
+        let h_734eb2c054 = h_66b0c09645 + h_ccbb4e3b0c;
+        let h_af216b7fe8 = h_734eb2c054 * ramp_area_moment;
+        let k_3a968516d6 = h_af216b7fe8;
         let k_3ac37454b5 = h_de2fcb0209;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
         let h_6b1071c068 = h_589a7f8b25 * h_ab5215f45d;
@@ -3374,27 +3428,28 @@ impl<T: Real> Prepared<T> {
         let k_3dfb670e81 = h_685e7f182f;
         let h_620ecbf6be = T::c(-0.016666666666666666) * h_554b6b84cf;
         let k_3e0e0c473f = h_620ecbf6be;
-        let h_306ccb94f7 = T::c(7.2) * h_ed4950e449;
+        let h_7f42ec6981 = T::c(7.2) * h_08eae360f4;
+        let h_7430de8b14 = h_919cbba54a * h_999890b5ab;
+        let h_0303c061fd = T::c(-12.0) * h_7430de8b14;
         let h_b7b2b59b1b = h_50af629c46 * ramp_damping;
-        let h_42a395c030 = h_8cf0c3a677 * h_b7b2b59b1b;
-        let h_07aec753fb = T::c(12.0) * h_42a395c030;
-        let h_b9a5043a6f = h_6fa570b832 * h_919cbba54a;
-        let h_bbe9fb112a = T::c(-12.0) * h_b9a5043a6f;
-        let h_f99137272c = h_07aec753fb + h_bbe9fb112a;
-        let h_313e1ee7a7 = h_f99137272c * ramp_support;
-        let h_a6ee0b8556 = h_306ccb94f7 + h_313e1ee7a7;
-        let h_9fff4c5b6b = h_a6ee0b8556 * ramp_modulus;
-        let k_3e4a3d2f16 = h_9fff4c5b6b;
+        let h_e4e247e152 = h_b7b2b59b1b * h_f5b612bf1d;
+        let h_32d74a046f = T::c(12.0) * h_e4e247e152;
+        let h_2374c71b41 = h_0303c061fd + h_32d74a046f;
+        let h_d1900a878a = h_2374c71b41 * ramp_support;
+        let h_01cb2582ae = h_7f42ec6981 + h_d1900a878a;
+        let h_8514d81ba1 = h_01cb2582ae * ramp_area_moment;
+        let k_3e4a3d2f16 = h_8514d81ba1;
         let k_3f2eb3e62c = h_8665c610d0;
-        let h_14e3cc5cff = T::c(28.0) * h_6c8c1adc3f;
-        let h_2953fc97ab = h_8cf0c3a677 * h_a070bea19e;
-        let h_1c17311c36 = h_2953fc97ab + h_55a5ffbcf1;
-        let h_c7188a5d8c = h_1c17311c36 * ramp_support;
-        let h_fb0936409a = h_14e3cc5cff + h_c7188a5d8c;
-        let h_b7ad8a815e = h_fb0936409a * ramp_support;
-        let h_7be66e1ffa = h_b7ad8a815e + h_f2a4083a71;
-        let h_4467fd7cc5 = h_7be66e1ffa * ramp_modulus;
-        let k_3f8d3f1cc2 = h_4467fd7cc5;
+        let h_9c43ad86f7 = T::c(28.0) * h_36d12c7d21;
+        let h_47f49d2d71 = h_50af629c46 * h_f5b612bf1d;
+        let h_d704c8432c = T::c(48.0) * h_47f49d2d71;
+        let h_c3332fe477 = h_d6fd3a5b2d + h_d704c8432c;
+        let h_ed928339bb = h_c3332fe477 * ramp_support;
+        let h_44341f0e4f = h_9c43ad86f7 + h_ed928339bb;
+        let h_a99985dde6 = h_44341f0e4f * ramp_support;
+        let h_c30ba667da = h_a99985dde6 + h_aa7f44b31a;
+        let h_62112ff073 = h_c30ba667da * ramp_area_moment;
+        let k_3f8d3f1cc2 = h_62112ff073;
         let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
         let k_3feb833930 = h_4fac948ad1;
         let h_f0b5f51835 = T::c(-0.004761904761904762) * h_c47586994b;
@@ -3469,12 +3524,14 @@ impl<T: Real> Prepared<T> {
         let k_49a127ab43 = h_fa8c1fda8b;
         let k_49eb898936 = h_f3b242ef10;
         let k_4a8006fdb1 = h_10cc815aae;
+        let h_610e7fad7c = h_869ba62d08 * h_a0dfa2ce24;
+        let k_4b0299fdc8 = h_610e7fad7c;
         let k_4b26189766 = h_ae038bb605;
-        let h_7d7507904b = h_6fa570b832 * h_c1c5c3a5ac;
-        let h_ac6ebb99e0 = T::c(-8.0) * h_bacbf31eee;
-        let h_bdaf1f17e3 = h_7d7507904b + h_ac6ebb99e0;
-        let h_6451f2812e = h_bdaf1f17e3 * ramp_modulus;
-        let k_4b52294c8c = h_6451f2812e;
+        let h_07237ce59b = T::c(-8.0) * h_016e058e78;
+        let h_86d0434e99 = h_999890b5ab * h_c1c5c3a5ac;
+        let h_3416398f13 = h_07237ce59b + h_86d0434e99;
+        let h_13c147c6b8 = h_3416398f13 * ramp_area_moment;
+        let k_4b52294c8c = h_13c147c6b8;
         let h_22d6a09d54 = h_1fee1cc90a * h_bd560cfb59;
         let k_4b794e9bb9 = h_22d6a09d54;
         let h_43ec93cddf = T::c(-0.002380952380952381) * h_d5988808a1;
@@ -3486,11 +3543,11 @@ impl<T: Real> Prepared<T> {
         let k_4c35cb9b5e = h_3ebd0d1629;
         let k_4c957077f9 = h_0cddb80685;
         let k_4ca08318d7 = h_aff326395d;
-        let h_06cf6afc9a = h_23c00a2b54 * h_2d571e0cfe;
-        let k_4ca08418d7 = h_06cf6afc9a;
+        let h_8c3f49b60b = h_a699831094 * h_c0a22ca4b2;
+        let k_4ca08418d7 = h_8c3f49b60b;
         let k_4ca08518d7 = h_aff326395d;
-        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
-        let k_4ca08618d7 = h_e9efda2a65;
+        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
+        let k_4ca08618d7 = h_f73e90d628;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_4ca08718d7 = h_d292020d06;
         let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
@@ -3545,13 +3602,13 @@ impl<T: Real> Prepared<T> {
         let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
         let h_6ea3907c05 = h_7c86d885a9 + h_ad90fb6c23;
         let k_5183c758dd = h_6ea3907c05;
-        let h_1f3b511ea5 = carriage_mass + chassis_mass;
-        let h_36cb7b4bd0 = h_15baeaf1c7 + turret_mass;
-        let h_740f732f7b = h_1f3b511ea5 + h_36cb7b4bd0;
-        let h_68952c6b24 = h_740f732f7b + riding_mass;
-        let h_574a40f039 = gravity * h_68952c6b24;
-        let h_d5bf84c50f = h_2d68f0464a + h_574a40f039;
-        let k_5183c858dd = h_d5bf84c50f;
+        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
+        let h_45f6bfaaf1 = chassis_mass + turret_mass;
+        let h_be18029292 = h_013dfdf834 + h_45f6bfaaf1;
+        let h_d676c6d5df = h_be18029292 + riding_mass;
+        let h_0bd4fb6e90 = gravity * h_d676c6d5df;
+        let h_511883a9a5 = h_0bd4fb6e90 + h_2d68f0464a;
+        let k_5183c858dd = h_511883a9a5;
         let h_4aa70c64fd = h_15461ddcb2 * h_85f032b2d2;
         let k_5186b7ebb5 = h_4aa70c64fd;
         let k_51d602a284 = h_5906eef1d5;
@@ -3604,10 +3661,9 @@ impl<T: Real> Prepared<T> {
         let k_5a4caae0f8 = h_4d007922bb;
         let h_0f1fe8925b = T::c(0.0004329004329004329) * h_2eddda727f;
         let k_5ae8c8fe9d = h_0f1fe8925b;
-        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_091703fc98 = gravity * h_1a3d66ffaa;
-        let k_5b05ba6a2c = h_091703fc98;
+        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
+        let k_5b05ba6a2c = h_bb75f7d7a1;
         let k_5bca342ef8 = h_f3b242ef10;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c50629770 = h_c5464c5d44;
@@ -3622,8 +3678,8 @@ impl<T: Real> Prepared<T> {
         let k_5cd3f6998c = h_192ecaf778;
         let k_5d4218d49e = h_3b3ceb8181;
         let k_5d421bd49e = h_0557ad8d1b;
-        let k_5d421cd49e = h_46f638c80f;
-        let k_5d421dd49e = h_743bc58505;
+        let k_5d421cd49e = h_041fc148c4;
+        let k_5d421dd49e = h_265848e8ff;
         let k_5d421ed49e = h_8db88c7075;
         let k_5e528aa0e1 = h_babc721d50;
         let k_5e528ba0e1 = h_4558e3704c;
@@ -3644,7 +3700,7 @@ impl<T: Real> Prepared<T> {
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
         let k_6028825eb1 = h_1dbcc7aeef;
-        let k_6034036009 = h_e3de50881d;
+        let k_6034036009 = h_d74aa25af6;
         let k_6098369326 = h_966ec232e3;
         let k_60b17fa53c = h_6b3795c438;
         let k_60e5ca7a14 = h_9ea006049c;
@@ -3661,7 +3717,7 @@ impl<T: Real> Prepared<T> {
         let k_629be3e8ea = h_795bbdbf6e;
         let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_631e5a0302 = h_600299e788;
-        let k_633233f381 = h_06cf6afc9a;
+        let k_633233f381 = h_8c3f49b60b;
         let k_633235f381 = h_0eefd52f94;
         let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
         let h_1c7fca54f3 = h_943f5160f8 * h_e63f5de55d;
@@ -3707,7 +3763,7 @@ impl<T: Real> Prepared<T> {
         let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
         let h_00b4570538 = h_2a48a91355 * h_dcda773cf9;
         let k_64ded30da2 = h_00b4570538;
-        let k_64ded40da2 = h_743bc58505;
+        let k_64ded40da2 = h_265848e8ff;
         let k_64ded50da2 = h_3b3ceb8181;
         let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_efe7cf7d7a;
@@ -3733,7 +3789,7 @@ impl<T: Real> Prepared<T> {
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let k_691422cc40 = h_3982b8df8e;
+        let k_691422cc40 = h_1abc0dde9e;
         let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
         let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
         let h_27108d7381 = h_37767c58ea * ramp_length;
@@ -3782,12 +3838,12 @@ impl<T: Real> Prepared<T> {
         let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
         let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
         let k_6b3b72027e = h_13bd65433e;
-        let h_3b4a62b34d = h_a49b7392de * h_adddec3aa6;
-        let h_484449b342 = h_3b4a62b34d + h_ef25a2f699;
-        let h_f6c419b5a7 = h_484449b342 * ramp_support;
-        let h_12f27d9a41 = h_499392303c + h_f6c419b5a7;
-        let h_f932dd85ff = h_12f27d9a41 * ramp_modulus;
-        let k_6ba29d0cb2 = h_f932dd85ff;
+        let h_402d0bfb36 = h_8a85665b5f * h_adddec3aa6;
+        let h_5590c877f8 = h_402d0bfb36 + h_53e57556ea;
+        let h_39486facaa = h_5590c877f8 * ramp_support;
+        let h_f2dab23866 = h_39486facaa + h_66b0c09645;
+        let h_7d0e90bb09 = h_f2dab23866 * ramp_area_moment;
+        let k_6ba29d0cb2 = h_7d0e90bb09;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6d608cfb59 = h_951a5d69bd;
         let k_6dd3d8ea30 = h_4280665215;
@@ -3803,20 +3859,20 @@ impl<T: Real> Prepared<T> {
         let h_32397db99a = T::c(0.002380952380952381) * h_0a33ada47d * h_6981567c3e;
         let k_6fa6e3a04a = h_32397db99a;
         let k_6fa6e4a04a = h_03ab1f464a;
-        let k_6fd08c6409 = h_7784905b48;
-        let k_6fd08d6409 = h_3982b8df8e;
-        let k_6fd08e6409 = h_7784905b48;
-        let k_6fd08f6409 = h_a140bdf107;
+        let k_6fd08c6409 = h_e46d6bed32;
+        let k_6fd08d6409 = h_1abc0dde9e;
+        let k_6fd08e6409 = h_e46d6bed32;
+        let k_6fd08f6409 = h_6f434fb280;
         let k_6fe0e2cbc9 = h_4280665215;
         let k_707c72d792 = h_21c6c0e49b;
         let k_70e65bedaa = h_c930b0124d;
         let k_70e65cedaa = h_32397db99a;
         let k_70e65eedaa = h_99cbcb30b7;
-        let h_e2fb1300d7 = T::c(4.0) * h_2b062210a1;
-        let h_782f9c2dee = h_98a223c3bb + h_e2fb1300d7;
-        let h_d796b342f6 = h_782f9c2dee * h_dcda773cf9;
-        let k_71d458f691 = h_d796b342f6;
-        let k_71d459f691 = h_743bc58505;
+        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
+        let h_cd19fffce4 = h_98a223c3bb + h_a6b5d2e3ee;
+        let h_a07e36d130 = h_cd19fffce4 * h_dcda773cf9;
+        let k_71d458f691 = h_a07e36d130;
+        let k_71d459f691 = h_265848e8ff;
         let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
         let h_308ff0cd94 = T::c(108.0) * h_edcf68b115;
         let h_a31d0e860d = T::c(-140.0) * h_2b062210a1;
@@ -3850,14 +3906,14 @@ impl<T: Real> Prepared<T> {
         let k_75dc4cd170 = h_9e77c3aef0;
         let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
         let k_7623f2db45 = h_5c9a2d12c3;
-        let h_ae22f774f9 = h_04b0929b30 * h_2d571e0cfe;
-        let k_766bd36bab = h_ae22f774f9;
-        let h_15422837ec = T::c(4.0) * h_3a333f70c4;
-        let k_766bd56bab = h_15422837ec;
+        let h_b5f388f065 = h_3bd3b66b4b * h_c0a22ca4b2 * h_e6378fb974;
+        let k_766bd36bab = h_b5f388f065;
+        let h_5db8cb1a27 = T::c(4.0) * h_485ff84d12;
+        let k_766bd56bab = h_5db8cb1a27;
         let h_25e31b90dd = h_292a8bb3a8 * h_943f5160f8;
         let k_766bd66bab = h_25e31b90dd;
-        let h_f4c14bd4f8 = T::c(8.8) * h_3a333f70c4;
-        let k_766bd76bab = h_f4c14bd4f8;
+        let h_e58d97e090 = T::c(8.8) * h_485ff84d12;
+        let k_766bd76bab = h_e58d97e090;
         let h_053473596b = T::c(-2.4) * h_8d23fc7ce8;
         let k_766bd86bab = h_053473596b;
         let k_768357977f = h_ac66abc986;
@@ -3884,7 +3940,7 @@ impl<T: Real> Prepared<T> {
         let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
         let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
         let k_779b745cf6 = h_2797c4587f;
-        let k_779b755cf6 = h_743bc58505;
+        let k_779b755cf6 = h_265848e8ff;
         let h_672e5dda99 = T::c(2.4) * h_5fb9ba440a;
         let k_77da37cabe = h_672e5dda99;
         let k_7866e00eda = h_9e77c3aef0;
@@ -3907,8 +3963,8 @@ impl<T: Real> Prepared<T> {
         let h_f1d0748251 = T::c(4.0) * h_440c648ca8;
         let k_7abc2e1c3b = h_f1d0748251;
         let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
-        let h_61fcf42bd7 = T::c(4.0) * h_3133b7405f * h_a5f96fc9c3;
-        let k_7abc2f1c3b = h_61fcf42bd7;
+        let h_0d7739a98f = T::c(4.0) * h_3133b7405f * h_3ef48005f1;
+        let k_7abc2f1c3b = h_0d7739a98f;
         let k_7abc301c3b = h_f1d0748251;
         let k_7abc311c3b = h_25e31b90dd;
         let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
@@ -3930,10 +3986,10 @@ impl<T: Real> Prepared<T> {
         let h_da9c1f76bb = h_39b9c42210 + h_7c48009786;
         let h_e5d8a4cfcc = T::c(6.0) * h_919cbba54a * h_da9c1f76bb;
         let k_7d36761c3b = h_e5d8a4cfcc;
-        let h_a57f021254 = T::c(12.0) * h_2b062210a1;
-        let h_141b7037e7 = h_a57f021254 + h_f33279b6a8;
-        let h_69359aba09 = T::c(-6.0) * h_141b7037e7 * h_919cbba54a;
-        let k_7d36771c3b = h_69359aba09;
+        let h_4010bd9353 = h_c0a22ca4b2 * h_db8671b91c;
+        let h_02a000e005 = h_4010bd9353 + h_f33279b6a8;
+        let h_a414776c27 = T::c(-6.0) * h_02a000e005 * h_919cbba54a;
+        let k_7d36771c3b = h_a414776c27;
         let k_7d36791c3b = h_4604118f2b;
         let h_1c7848e56e = T::c(-0.002380952380952381) * h_8c5a733517;
         let k_7dc07bec8d = h_1c7848e56e;
@@ -3945,8 +4001,8 @@ impl<T: Real> Prepared<T> {
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
         let k_7f74203e67 = h_794afb0764;
-        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
-        let k_7f74213e67 = h_de7834afa7;
+        let h_ba7738188d = h_9f381fb480 * h_c0a22ca4b2;
+        let k_7f74213e67 = h_ba7738188d;
         let k_7f74223e67 = h_794afb0764;
         let k_7f74233e67 = h_557d1a4f1d;
         let k_7fbd6549d3 = h_4aa70c64fd;
@@ -3958,15 +4014,15 @@ impl<T: Real> Prepared<T> {
         let k_81ffff7ddf = h_a6ae022208;
         let h_ec0d18d32b = T::c(-4.0) * h_c2258727ec * h_f8cff2ec95;
         let k_83347cd0ab = h_ec0d18d32b;
-        let h_bad878cd78 = T::c(-2.0) * h_e41d0932d8;
-        let k_833480d0ab = h_bad878cd78;
-        let k_833481d0ab = h_ae22f774f9;
-        let k_833482d0ab = h_bad878cd78;
+        let h_d706ea1351 = T::c(-2.0) * h_0aa4d17692;
+        let k_833480d0ab = h_d706ea1351;
+        let k_833481d0ab = h_b5f388f065;
+        let k_833482d0ab = h_d706ea1351;
         let k_833483d0ab = h_20e3966df1;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
-        let h_44101bc23a = h_21b536a3ca * turret_x;
-        let k_837080fca4 = h_44101bc23a;
+        let h_a9c3dae3c1 = gravity * h_56b66b8d62;
+        let k_837080fca4 = h_a9c3dae3c1;
         let k_83aebaf72f = h_43bde59b47;
         let h_3f96888503 = T::c(0.16666666666666666) * h_554b6b84cf;
         let k_83e8d07b3a = h_3f96888503;
@@ -3989,6 +4045,33 @@ impl<T: Real> Prepared<T> {
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_86150b2d27 = h_0dd1abc304;
         let k_865bd533b8 = h_e509241e40;
+        let h_47f780a769 = h_43d4c6f957 * ramp_area_moment;
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_efaeaf19a6 = T::c(14.0) * h_8cf0c3a677;
+        let h_af7f807e10 = h_bd0a1eb6f6 + h_efaeaf19a6;
+        let h_1a0ae780a9 = h_af7f807e10 * ramp_length;
+        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
+        let h_864bf5186a = T::c(-36.0) * h_005b7a217a;
+        let h_c27a2e244b = h_1a0ae780a9 + h_864bf5186a;
+        let h_83c090f2ec = h_c27a2e244b * ramp_length;
+        let h_21a4b7c538 = h_47f780a769 + h_83c090f2ec;
+        let h_05570d5607 = h_21a4b7c538 * h_be7cfea75a;
+        let k_86e8af19f4 = h_05570d5607;
+        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
+        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
+        let h_58456251a7 = h_88e5f6f016 * ramp_length;
+        let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
+        let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
+        let h_ab76fc3a51 = h_42527e2bb6 * h_869ba62d08 * h_919cbba54a;
+        let k_86e8b019f4 = h_ab76fc3a51;
+        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
+        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
+        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
+        let k_86e8b119f4 = h_ae40e9357a;
+        let k_86e8b219f4 = h_b39c5d9494;
+        let k_86e8b319f4 = h_610e7fad7c;
         let k_875d612203 = h_4a883af23c;
         let k_875d622203 = h_a918ce000d;
         let k_875d632203 = h_81537c5c25;
@@ -4011,7 +4094,7 @@ impl<T: Real> Prepared<T> {
         let k_897854979c = h_10973fb6d3;
         let k_8a086c1cdd = h_0cddb80685;
         let k_8a0ec0f2de = h_e2d798002a;
-        let k_8a3ed26f2b = h_743bc58505;
+        let k_8a3ed26f2b = h_265848e8ff;
         let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
         let k_8a3ed36f2b = h_4907387f8b;
         let h_a7fa4d5855 = h_0d2f5495d5 + h_1fe61274c2;
@@ -4022,7 +4105,7 @@ impl<T: Real> Prepared<T> {
         let k_8a3ed56f2b = h_6ec29b6f9d;
         let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8ad85435e5 = h_f490559b3d;
-        let h_813549e793 = h_1f16b2fed8 * h_872a9a5ffc;
+        let h_65d3197a56 = h_1f16b2fed8 * h_460b73033d;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -4041,20 +4124,16 @@ impl<T: Real> Prepared<T> {
         let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_2653723ed8 = h_0735d39b9b * h_8cf0c3a677 * ramp_damping;
+        let h_38050b8ea1 = h_0735d39b9b * h_f5b612bf1d * ramp_damping;
         let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
-        let h_47aeacd55e = h_5c4f044d50 * h_6fa570b832;
-        let h_3d65d49f36 = h_2653723ed8 + h_47aeacd55e;
-        let h_045b8a1ff5 = T::c(-12.0) * h_3d65d49f36 * ramp_support;
-        let h_c4b9a977c4 = T::c(24.0) * h_42362561ea * h_6fa570b832;
-        let h_fdfb343416 = h_045b8a1ff5 + h_c4b9a977c4;
-        let h_d398caf15c = h_fdfb343416 * ramp_support;
-        let h_9f67ffa80b = h_813549e793 + h_d398caf15c;
-        let h_f952fa6f2a = h_9f67ffa80b * ramp_modulus;
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_0e6b1bdadb = T::c(36.0) * h_3708d58b00 * h_6fa570b832;
-        let h_f85e5e48fd = h_0e6b1bdadb + h_b5d0cf9a11;
-        let h_0c3884602a = h_f85e5e48fd * ramp_modulus;
+        let h_4d90eb426b = h_5c4f044d50 * h_999890b5ab;
+        let h_536fe34bbd = h_38050b8ea1 + h_4d90eb426b;
+        let h_88b11910d8 = T::c(-12.0) * h_536fe34bbd * ramp_support;
+        let h_c6e375bc86 = T::c(24.0) * h_42362561ea * h_999890b5ab;
+        let h_472c61c9ea = h_88b11910d8 + h_c6e375bc86;
+        let h_c2be45eab9 = h_472c61c9ea * ramp_support;
+        let h_6ca9504672 = h_65d3197a56 + h_c2be45eab9;
+        let h_45485bb54d = h_6ca9504672 * ramp_area_moment;
         let h_58059e9f8a = T::c(-36.0) * h_0735d39b9b * h_6470360c92;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
@@ -4073,15 +4152,21 @@ impl<T: Real> Prepared<T> {
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
         let h_c61a0cbea9 = h_58059e9f8a + h_6e9e388f2b;
         let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
-        let h_9d8f9ff493 = h_0c3884602a + h_b8d388ec50;
-        let h_fb0c612bc2 = h_9d8f9ff493 * ramp_length;
-        let h_81034c4e7a = h_f952fa6f2a + h_fb0c612bc2;
-        let k_8b0c54fb19 = h_81034c4e7a;
+        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
+        let h_d973d8bc83 = T::c(36.0) * h_3708d58b00 * h_999890b5ab;
+        let h_e5fb046cf6 = h_4d803ff2a6 + h_d973d8bc83;
+        let h_dae7eec9c0 = h_e5fb046cf6 * ramp_area_moment;
+        let h_651ee50974 = h_b8d388ec50 + h_dae7eec9c0;
+        let h_b6f08c985c = h_651ee50974 * ramp_length;
+        let h_1bac340ef9 = h_45485bb54d + h_b6f08c985c;
+        let k_8b0c54fb19 = h_1bac340ef9;
         let h_e6b93ed985 = T::c(-8.8) * h_a150d63f25;
         let k_8b270c08f0 = h_e6b93ed985;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
-        let k_8b29212920 = h_77d7539ee5;
+        let h_56bd678d62 = turret_mass * turret_z;
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
+        let k_8b29212920 = h_86c0c2746a;
         let k_8b82cda309 = h_10cc815aae;
         let k_8c156f7270 = h_3b3ceb8181;
         let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
@@ -4126,8 +4211,8 @@ impl<T: Real> Prepared<T> {
         let k_8eb1f09c81 = h_05adf155d5;
         let h_8df38cc3ca = h_7d0bb9e9bf * h_81863e3c45;
         let k_8f00dc2736 = h_8df38cc3ca;
-        let h_e7934a32e7 = h_69ca79d154 + h_740f732f7b;
-        let k_8f8d6f1dec = h_e7934a32e7;
+        let h_7f2dbfc87a = h_69ca79d154 + h_be18029292;
+        let k_8f8d6f1dec = h_7f2dbfc87a;
         let k_8fac629698 = h_efe7cf7d7a;
         let k_906871ef2e = h_e8cda36565;
         let k_90b36d5eee = h_9ea006049c;
@@ -4152,9 +4237,9 @@ impl<T: Real> Prepared<T> {
         let h_825aab53ae = h_37756d471d + h_7c5a1202c8;
         let h_4739fca8e9 = h_1f9a5055c7 * h_825aab53ae;
         let k_927f9bd8d6 = h_4739fca8e9;
-        let h_5ae6ce453e = h_1fe61274c2 + h_e2fb1300d7;
-        let h_833451c619 = h_5ae6ce453e * h_dcda773cf9;
-        let k_927f9cd8d6 = h_833451c619;
+        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
+        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
+        let k_927f9cd8d6 = h_3a211e55a2;
         let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
         let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
         let k_927f9dd8d6 = h_8226bf13d2;
@@ -4169,9 +4254,9 @@ impl<T: Real> Prepared<T> {
         let k_96c8eb6803 = h_d1359c9968;
         let k_974465025b = h_42160b0de1;
         let k_974468025b = h_d7ed7efd4d;
-        let k_974469025b = h_6b15be1a01;
+        let k_974469025b = h_dfd7fca4e4;
         let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_755eb7042b;
+        let k_97446b025b = h_1d22d58320;
         let k_97b6c4659d = h_bd46f10fe3;
         let h_02a54f4010 = T::c(0.002380952380952381) * h_d5988808a1;
         let k_982b201843 = h_02a54f4010;
@@ -4183,7 +4268,7 @@ impl<T: Real> Prepared<T> {
         let k_9965549067 = h_efe7cf7d7a;
         let k_998a5a97aa = h_d33794a94f;
         let k_9997e824c7 = h_ae24faad01;
-        let k_9a421d24bf = h_3f45358a44;
+        let k_9a421d24bf = h_af216b7fe8;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
         let k_9c19b21ce8 = h_0cddb80685;
@@ -4240,7 +4325,7 @@ impl<T: Real> Prepared<T> {
         let k_a212def8bd = h_794afb0764;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a212e0f8bd = h_794afb0764;
-        let k_a212e1f8bd = h_de7834afa7;
+        let k_a212e1f8bd = h_ba7738188d;
         let k_a3615b1cec = h_88368562fd;
         let h_8bc2061e5c = T::c(99.0) * h_edcf68b115;
         let h_beff64cea2 = T::c(-166.0) * h_1fe61274c2;
@@ -4289,19 +4374,19 @@ impl<T: Real> Prepared<T> {
         let k_a7a126a1b3 = h_32397db99a;
         let k_a8ccbd680d = h_2f100d3c52;
         let k_a902aa8b71 = h_21c6c0e49b;
-        let h_7adcc2160d = T::c(16.34285714285714) * h_ed4950e449;
-        let h_8c58dbe579 = T::c(-32.8) * h_b9a5043a6f;
-        let h_954b612051 = T::c(32.8) * h_42a395c030;
-        let h_41c233289f = h_8c58dbe579 + h_954b612051;
-        let h_ab0fe6c29d = h_41c233289f * ramp_support;
-        let h_22d17e9ed8 = h_7adcc2160d + h_ab0fe6c29d;
-        let h_62d86f4619 = h_22d17e9ed8 * ramp_modulus;
-        let k_a911be875a = h_62d86f4619;
+        let h_af61ec9edc = T::c(-32.8) * h_7430de8b14;
+        let h_cdac300889 = T::c(32.8) * h_e4e247e152;
+        let h_8d80bba3ad = h_af61ec9edc + h_cdac300889;
+        let h_5afc517f5e = h_8d80bba3ad * ramp_support;
+        let h_971cd7c63d = T::c(16.34285714285714) * h_08eae360f4;
+        let h_8a74f100e6 = h_5afc517f5e + h_971cd7c63d;
+        let h_b3d96595bf = h_8a74f100e6 * ramp_area_moment;
+        let k_a911be875a = h_b3d96595bf;
         let k_a9b3481820 = h_2844ca1d71;
         let k_a9f52c44fc = h_6ec29b6f9d;
         let k_a9f52d44fc = h_515a6bd81d;
         let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_743bc58505;
+        let k_a9f52f44fc = h_265848e8ff;
         let k_a9f53044fc = h_3b3ceb8181;
         let k_aaa446a6c6 = h_920f6d3f84;
         let k_aac76134ae = h_967e269873;
@@ -4335,16 +4420,16 @@ impl<T: Real> Prepared<T> {
         let h_7891de06eb = h_7c48009786 + h_8d5876792d;
         let h_a148f90003 = h_1015bd0f3d * h_7891de06eb;
         let k_ac44fa8863 = h_a148f90003;
-        let k_ac44fb8863 = h_743bc58505;
+        let k_ac44fb8863 = h_265848e8ff;
         let h_d92ddcbfd7 = T::c(70.0) * h_2b062210a1;
         let h_cb6f1807ca = h_5cf23b92c9 + h_d92ddcbfd7;
         let h_146eb81fed = h_cb6f1807ca * ramp_length;
         let h_b05b4b00c1 = T::c(-108.0) * h_edcf68b115;
         let h_8c12cc8055 = h_146eb81fed + h_b05b4b00c1;
         let h_8d42f2b9b8 = h_8c12cc8055 * ramp_length;
-        let h_965fbb7713 = h_8d42f2b9b8 + h_bc836fe19e;
-        let h_90df368dc1 = h_965fbb7713 * h_c48218fb3d;
-        let k_ac44fc8863 = h_90df368dc1;
+        let h_98efb9bf94 = h_29e68abed8 + h_8d42f2b9b8;
+        let h_883354460f = h_98efb9bf94 * h_c48218fb3d;
+        let k_ac44fc8863 = h_883354460f;
         let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
         let h_15e1da29ec = h_31f3f06bc3 + h_76d34b8230;
         let h_3658b78016 = h_15e1da29ec * ramp_length;
@@ -4353,19 +4438,19 @@ impl<T: Real> Prepared<T> {
         let k_ac44fd8863 = h_48aef5f482;
         let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
         let k_ad58bc26e6 = h_eb617e111d;
-        let k_ada1397558 = h_bad878cd78;
+        let k_ada1397558 = h_d706ea1351;
         let h_4634a8ea66 = T::c(-0.11428571428571428) * h_6fdf512938;
         let k_ada13d7558 = h_4634a8ea66;
-        let k_ada13e7558 = h_f4c14bd4f8;
+        let k_ada13e7558 = h_e58d97e090;
         let h_4d6a6ba90b = T::c(-4.0) * h_37bce37eb4;
         let k_ada13f7558 = h_4d6a6ba90b;
         let k_ada1407558 = h_f1d0748251;
         let k_adc7eaeda4 = h_d8a5cb378c;
         let k_addcb2737e = h_3b3ceb8181;
-        let k_addcb6737e = h_46f638c80f;
+        let k_addcb6737e = h_041fc148c4;
         let k_addcb7737e = h_0557ad8d1b;
         let k_addcb8737e = h_8db88c7075;
-        let k_addcb9737e = h_743bc58505;
+        let k_addcb9737e = h_265848e8ff;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_af4e0f59bf = h_795bbdbf6e;
         let h_42b7dfe121 = T::c(-0.16666666666666666) * h_e5223f507b;
@@ -4410,19 +4495,19 @@ impl<T: Real> Prepared<T> {
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_dd98c53862 = turret_x * turret_x;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
         let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_3b4a41325e = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8ebce7ecc8 + h_ea8e0537be;
-        let h_8f5452c937 = T::c(3.0) * h_3b4a41325e;
-        let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
-        let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
-        let k_b2a0e46813 = h_c5dd77580a;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_d91100ce5a = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_831629bf48 + h_ca355debad;
+        let h_91c5ed5b66 = T::c(3.0) * h_d91100ce5a;
+        let h_38cdac9f93 = h_34c9c8f306 + h_91c5ed5b66;
+        let h_d5c07328db = T::c(0.16666666666666666) * h_38cdac9f93;
+        let k_b2a0e46813 = h_d5c07328db;
         let k_b3bb02e25b = h_c53a5efe87;
         let h_4daa6c0177 = T::c(-18.0) * h_a150d63f25;
         let k_b411666d12 = h_4daa6c0177;
@@ -4450,16 +4535,16 @@ impl<T: Real> Prepared<T> {
         let k_b93f3f1bfc = h_2bd273b30d;
         let k_b94b1c3689 = h_ccbed13ec8;
         let k_b98af6a731 = h_c19c48c54a;
-        let h_7f9652e222 = T::c(0.5) * h_e7934a32e7;
-        let k_b9f6876817 = h_7f9652e222;
+        let h_70e23c53da = T::c(0.5) * h_7f2dbfc87a;
+        let k_b9f6876817 = h_70e23c53da;
         let k_b9fcaba7ae = h_8637e8d7fd;
         let k_ba010f12ee = h_bb97267451;
         let k_ba53c7b857 = h_6ec29b6f9d;
         let k_ba53c8b857 = h_515a6bd81d;
         let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_743bc58505;
+        let k_ba53cab857 = h_265848e8ff;
         let k_ba53cbb857 = h_3b3ceb8181;
-        let k_ba6ae28fd5 = h_de7834afa7;
+        let k_ba6ae28fd5 = h_ba7738188d;
         let k_ba862a7d80 = h_e2d798002a;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
@@ -4484,8 +4569,8 @@ impl<T: Real> Prepared<T> {
         let h_95679d6b9b = h_ce57e01247 + h_d1183c5748;
         let h_65b2c9dfdb = T::c(0.002380952380952381) * h_084b96851c * h_95679d6b9b;
         let k_bbfd3cf597 = h_65b2c9dfdb;
-        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
-        let k_bc06b311ea = h_43428a18e2;
+        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
+        let k_bc06b311ea = h_e998cb6d91;
         let h_d5deca4552 = T::c(0.3333333333333333) * h_9e53a6b629;
         let k_bc0b12be1a = h_d5deca4552;
         let k_bc29563ea3 = h_cc82ec7dde;
@@ -4505,9 +4590,9 @@ impl<T: Real> Prepared<T> {
         let h_a652f4a7fc = h_4b958ba6fa * ramp_length;
         let h_09c9324e98 = h_0728bc6308 + h_a652f4a7fc;
         let h_1876da220d = h_09c9324e98 * ramp_length;
-        let h_7dcefaa575 = h_1876da220d + h_bc836fe19e;
-        let h_4b82a6a4fa = h_7dcefaa575 * h_c48218fb3d;
-        let k_bf4b7b373c = h_4b82a6a4fa;
+        let h_dfc2cfe781 = h_1876da220d + h_29e68abed8;
+        let h_40eb42ca77 = h_c48218fb3d * h_dfc2cfe781;
+        let k_bf4b7b373c = h_40eb42ca77;
         let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
         let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
         let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
@@ -4590,7 +4675,7 @@ impl<T: Real> Prepared<T> {
         let k_c1f7d30697 = h_d20d513c78;
         let k_c1f7d40697 = h_2d329873b7;
         let k_c1f7d50697 = h_1c7fca54f3;
-        let k_c1f7d80697 = h_e9efda2a65;
+        let k_c1f7d80697 = h_f73e90d628;
         let k_c21836681c = h_70261b61fc;
         let k_c21d458fac = h_43ec93cddf;
         let k_c22c2250c1 = h_96ab2e22b8;
@@ -4609,9 +4694,9 @@ impl<T: Real> Prepared<T> {
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c7085b9f76 = h_e2d798002a;
-        let h_c6cd920fe6 = h_d455f365d1 + h_ff46dbf589;
-        let h_a75643da79 = T::c(-2.0) * h_c6cd920fe6 * ramp_modulus;
-        let k_c7d0be12b8 = h_a75643da79;
+        let h_62fc6ed85e = h_693c8b5f12 + h_ff5c4467ef;
+        let h_11a0ceda5b = T::c(-2.0) * h_62fc6ed85e * ramp_area_moment;
+        let k_c7d0be12b8 = h_11a0ceda5b;
         let h_b0474310f7 = T::c(-0.002380952380952381) * h_1fee1cc90a;
         let h_af58341a91 = T::c(-0.009523809523809525) * h_3211f27028;
         let h_d50811502a = T::c(0.009523809523809525) + h_af58341a91;
@@ -4630,6 +4715,11 @@ impl<T: Real> Prepared<T> {
         let k_cacf943c23 = h_23fa3df29c;
         let h_4eabe27273 = h_7d0bb9e9bf * h_bd560cfb59;
         let k_cb48018715 = h_4eabe27273;
+        let k_cb5092eb9d = h_b39c5d9494;
+        let k_cb5093eb9d = h_ae40e9357a;
+        let k_cb5094eb9d = h_ab76fc3a51;
+        let k_cb5095eb9d = h_05570d5607;
+        let k_cb5099eb9d = h_610e7fad7c;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let k_cc1f52d5a1 = h_ccbed13ec8;
         let h_e81db3a94e = h_7d0bb9e9bf * h_dfa1a5199b;
@@ -4638,13 +4728,13 @@ impl<T: Real> Prepared<T> {
         let k_ce14e2a217 = h_0c8c091ae7;
         let h_0b1128c74e = T::c(-0.03333333333333333) * h_64a3138809;
         let k_ceb4c6688d = h_0b1128c74e;
-        let k_cf33f712bc = h_743bc58505;
+        let k_cf33f712bc = h_265848e8ff;
         let k_cf6b891729 = h_4604118f2b;
-        let k_cf6b8b1729 = h_69359aba09;
+        let k_cf6b8b1729 = h_a414776c27;
         let k_cf6b8c1729 = h_e5d8a4cfcc;
-        let k_d00d2f0ca9 = h_bad878cd78;
+        let k_d00d2f0ca9 = h_d706ea1351;
         let k_d00d330ca9 = h_4d6a6ba90b;
-        let k_d00d340ca9 = h_15422837ec;
+        let k_d00d340ca9 = h_5db8cb1a27;
         let k_d00d350ca9 = h_4d6a6ba90b;
         let k_d00d360ca9 = h_f1d0748251;
         let k_d177ea5734 = h_9ed02cceec;
@@ -4664,7 +4754,7 @@ impl<T: Real> Prepared<T> {
         let h_1e68b0a70f = h_df38a63eed + h_e0c2f40cad;
         let h_ac39505c9c = h_1e68b0a70f * h_8f09a0b677;
         let k_d26a42f2e6 = h_ac39505c9c;
-        let k_d26a43f2e6 = h_743bc58505;
+        let k_d26a43f2e6 = h_265848e8ff;
         let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
         let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
         let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
@@ -4688,10 +4778,10 @@ impl<T: Real> Prepared<T> {
         let k_d8b05b021c = h_92255d1201;
         let k_d92ee356d7 = h_6b3795c438;
         let k_d9b1bc8802 = h_e509241e40;
-        let h_3c61a702d7 = T::c(-14.0) * h_d455f365d1;
-        let h_dd2bcb4249 = h_3c61a702d7 + h_f2a4083a71;
-        let h_57567414c6 = h_dd2bcb4249 * ramp_modulus;
-        let k_d9e22412c2 = h_57567414c6;
+        let h_b8894b0a5c = T::c(-14.0) * h_693c8b5f12;
+        let h_2c1784cb33 = h_aa7f44b31a + h_b8894b0a5c;
+        let h_d956a89743 = h_2c1784cb33 * ramp_area_moment;
+        let k_d9e22412c2 = h_d956a89743;
         let k_da683f172b = h_99cbcb30b7;
         let k_da6840172b = h_51d0331a2c;
         let k_da6841172b = h_32397db99a;
@@ -4712,10 +4802,10 @@ impl<T: Real> Prepared<T> {
         let k_ddf00a1cb8 = h_1c7848e56e;
         let k_de33f100e9 = h_bc0581cdad;
         let k_e0e309ee84 = h_e8fa7f0518;
-        let h_e218a635fb = T::c(6.0) * h_d455f365d1;
-        let h_1254023ec0 = h_41714e7cde + h_e218a635fb;
-        let h_11c6c94ca3 = h_1254023ec0 * ramp_modulus;
-        let k_e12a4d12c6 = h_11c6c94ca3;
+        let h_0d393e0ca4 = T::c(6.0) * h_693c8b5f12;
+        let h_862ac72201 = h_0d393e0ca4 + h_3d05a6284e;
+        let h_f7e4bbff0e = h_862ac72201 * ramp_area_moment;
+        let k_e12a4d12c6 = h_f7e4bbff0e;
         let k_e20d30558a = h_e8cda36565;
         let k_e20ee655a0 = h_9e77c3aef0;
         let k_e21cca2f87 = h_a94a4a76df;
@@ -4755,8 +4845,8 @@ impl<T: Real> Prepared<T> {
         let h_c4637c6418 = h_3d5115f0da * h_b04482ee9e;
         let h_d9afc7c7ab = h_4b533ed718 + h_c4637c6418;
         let k_e4ac1d53d4 = h_d9afc7c7ab;
-        let h_08b014e5d2 = T::c(0.3333333333333333) * h_fd4779c634;
-        let k_e4c7ca6ad2 = h_08b014e5d2;
+        let h_5fadac041e = T::c(0.3333333333333333) * h_38cdac9f93;
+        let k_e4c7ca6ad2 = h_5fadac041e;
         let k_e4ccf296a2 = h_de6b709ca0;
         let h_c4d402a322 = h_f89e6fc9b3 * h_fcb326f179;
         let k_e4eff65be1 = h_c4d402a322;
@@ -4787,7 +4877,7 @@ impl<T: Real> Prepared<T> {
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
         let k_eac81fc486 = h_6d25751e1f;
-        let k_eac820c486 = h_ed335443d1;
+        let k_eac820c486 = h_f54fe15bd3;
         let h_f7c4440924 = T::c(-0.004761904761904762) * h_d5988808a1;
         let k_eb01aa29f1 = h_f7c4440924;
         let k_eb020348e3 = h_bc0581cdad;
@@ -4797,14 +4887,14 @@ impl<T: Real> Prepared<T> {
         let k_eb9bc41a2a = h_bb97267451;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
-        let h_0754c42997 = T::c(216.0) * h_33c8a6ebe2;
-        let h_a869c47af5 = T::c(-216.0) * h_50af629c46 * h_8cf0c3a677;
-        let h_0b95609a98 = h_0754c42997 + h_a869c47af5;
-        let h_84e6041763 = h_0b95609a98 * ramp_support;
-        let h_c992862733 = T::c(-42.0) * h_6c8c1adc3f;
-        let h_0a50757ddb = h_84e6041763 + h_c992862733;
-        let h_13892a9648 = h_0a50757ddb * ramp_modulus;
-        let k_ec72a3a865 = h_13892a9648;
+        let h_6e22a749a7 = T::c(-42.0) * h_36d12c7d21;
+        let h_28d31aaa91 = T::c(216.0) * h_a17fe98301;
+        let h_e5f65e5789 = T::c(-216.0) * h_47f49d2d71;
+        let h_e1a2f0ab14 = h_28d31aaa91 + h_e5f65e5789;
+        let h_8b37a429f4 = h_e1a2f0ab14 * ramp_support;
+        let h_939063447f = h_6e22a749a7 + h_8b37a429f4;
+        let h_ce324dd0c6 = h_939063447f * ramp_area_moment;
+        let k_ec72a3a865 = h_ce324dd0c6;
         let k_ed0984a74e = h_70261b61fc;
         let k_ed75f914f5 = h_782054802d;
         let k_ee8627f565 = h_ddf23ce4ee;
@@ -4863,14 +4953,14 @@ impl<T: Real> Prepared<T> {
         let h_7debe95a71 = h_3c80793648 + h_58d010da12;
         let h_6bef96a8c0 = h_7debe95a71 * h_cd59b3b3b8;
         let k_f12d6e8d91 = h_6bef96a8c0;
-        let k_f12d6f8d91 = h_743bc58505;
+        let k_f12d6f8d91 = h_265848e8ff;
         let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
         let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
         let k_f12d708d91 = h_a84f32ecbc;
         let k_f12d728d91 = h_3b3ceb8181;
         let k_f189ff523c = h_dc5968d607;
         let k_f1ab2ce7c8 = h_3b3ceb8181;
-        let k_f1ab2de7c8 = h_743bc58505;
+        let k_f1ab2de7c8 = h_265848e8ff;
         let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
         let h_3e04961a23 = h_9c6b370bd3 * h_f81f4903bb;
         let k_f1ab2ee7c8 = h_3e04961a23;
@@ -4891,35 +4981,34 @@ impl<T: Real> Prepared<T> {
         let k_f1f04a360b = h_107d7ba393;
         let k_f21c74fcf0 = h_967e269873;
         let k_f233639235 = h_3b84f8bdb3;
-        let h_9542462624 = T::c(18.0) * h_6c8c1adc3f;
-        let h_c77bb6a39e = h_5741880bbb + h_9542462624;
-        let h_9a3c0165a5 = h_c77bb6a39e * ramp_modulus;
-        let k_f298cb6260 = h_9a3c0165a5;
+        let h_0a04f03bde = T::c(18.0) * h_36d12c7d21;
+        let h_96f2ced844 = h_0a04f03bde + h_6e0dba871d;
+        let h_ac000055da = h_96f2ced844 * ramp_area_moment;
+        let k_f298cb6260 = h_ac000055da;
         let k_f2b1eb3ec4 = h_dbe7390e2b;
-        let k_f2bb614b2d = h_13892a9648;
+        let k_f2bb614b2d = h_ce324dd0c6;
         let k_f2f5f13cc1 = h_cbe89b141c;
         let k_f39fd44b6d = h_4acff7c92e;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_9b14e4a096 = h_8cf0c3a677 * h_919cbba54a;
-        let h_299089355d = T::c(-36.0) * h_9b14e4a096;
-        let h_5ae2a9da5f = h_299089355d + h_9542462624;
-        let h_800b84b3ec = h_5ae2a9da5f * ramp_modulus;
-        let k_f3d5bca868 = h_800b84b3ec;
-        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
-        let k_f41070ea3a = h_5ca9f02105;
+        let h_d89e5576bd = T::c(-36.0) * h_842398283b;
+        let h_82c14be4e8 = h_0a04f03bde + h_d89e5576bd;
+        let h_7b7f06be8e = h_82c14be4e8 * ramp_area_moment;
+        let k_f3d5bca868 = h_7b7f06be8e;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
         let k_f489a7fecd = h_8dce2ea956;
         let k_f4cb9c14f8 = h_2f100d3c52;
         let k_f4de0ae233 = h_f71cf2a27d;
         let k_f4f0ad158e = h_e14fd72b95;
         let k_f560e78276 = h_f423f52c83;
-        let h_e5b397606e = T::c(-4.0) * h_b9a5043a6f;
-        let h_ff5430dc91 = T::c(4.0) * h_42a395c030;
-        let h_c3105cd127 = h_e5b397606e + h_ff5430dc91;
-        let h_336779523b = h_c3105cd127 * ramp_support;
-        let h_0470292daa = h_336779523b + h_7d7507904b;
-        let h_74281c20ec = h_0470292daa * ramp_modulus;
-        let k_f63ef1569b = h_74281c20ec;
+        let h_342c00e890 = T::c(4.0) * h_e4e247e152;
+        let h_a1a81cdc50 = T::c(-4.0) * h_7430de8b14;
+        let h_ae000607db = h_342c00e890 + h_a1a81cdc50;
+        let h_e14c2ddc6a = h_ae000607db * ramp_support;
+        let h_ee8dd875f3 = h_86d0434e99 + h_e14c2ddc6a;
+        let h_4218d35462 = h_ee8dd875f3 * ramp_area_moment;
+        let k_f63ef1569b = h_4218d35462;
         let k_f6414e2361 = h_e6b93ed985;
         let k_f65622323c = h_4604118f2b;
         let k_f65623323c = h_4eb40aec39;
@@ -4943,24 +5032,24 @@ impl<T: Real> Prepared<T> {
         let k_f9c7cabaa5 = h_920f6d3f84;
         let h_01f1cc8840 = h_a6d6f77c49 * h_ccc2684b0f;
         let k_f9d0b2299f = h_01f1cc8840;
-        let h_5594b27939 = cm_height * h_1f3b511ea5;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_01d7cd8278 = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a1b083d044
-            + h_a8f5659d33;
-        let h_6f0c8a7513 = gravity * h_01d7cd8278;
-        let h_d94be9a64c = h_6f0c8a7513 + h_986b306633;
-        let k_f9d9faa03c = h_d94be9a64c;
-        let h_039bb42016 = T::c(-72.0) * h_9b14e4a096;
-        let h_f2c2668b35 = h_039bb42016 + h_c992862733;
-        let h_a407303623 = h_f2c2668b35 * ramp_modulus;
-        let k_f9e0f46264 = h_a407303623;
+        let h_fda8815f00 = h_1b11a9599e + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
+            + h_a1b083d044;
+        let h_e85a9f9b7c = gravity * h_fda8815f00;
+        let h_eeb789a583 = h_986b306633 + h_e85a9f9b7c;
+        let k_f9d9faa03c = h_eeb789a583;
+        let h_8efe49d8d8 = T::c(-72.0) * h_842398283b;
+        let h_7ada45965e = h_6e22a749a7 + h_8efe49d8d8;
+        let h_050c30603b = h_7ada45965e * ramp_area_moment;
+        let k_f9e0f46264 = h_050c30603b;
         let k_f9f299db69 = h_6916684d27;
-        let h_afb5465a7b = h_931d8560da * h_c1c5c3a5ac;
-        let h_4e80d3f5b8 = h_8d30b63473 + h_afb5465a7b;
-        let h_9ae64c6ecc = h_4e80d3f5b8 * ramp_modulus;
-        let k_fa15243ec8 = h_9ae64c6ecc;
-        let k_fa1e7a4b31 = h_800b84b3ec;
+        let h_b78b54adc8 = T::c(4.0) * h_4292cb7b27 * h_f5b612bf1d;
+        let h_14bf0ff879 = h_4f6c7d01a3 + h_b78b54adc8;
+        let h_e5c25a5855 = h_14bf0ff879 * ramp_area_moment;
+        let k_fa15243ec8 = h_e5c25a5855;
+        let k_fa1e7a4b31 = h_7b7f06be8e;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a63c523 = h_226eace992;
         let k_fa2a64c523 = h_2986915827;
@@ -4976,17 +5065,17 @@ impl<T: Real> Prepared<T> {
         let h_227c625971 = T::c(-0.0008658008658008658) * h_2eddda727f;
         let k_fbad2885bd = h_227c625971;
         let k_fbc03feabd = h_ccbed13ec8;
-        let h_174f7c7b57 = -(h_d5bf84c50f);
-        let k_fbef89d92a = h_174f7c7b57;
+        let h_7b680d2c91 = -(h_511883a9a5);
+        let k_fbef89d92a = h_7b680d2c91;
         let k_fcad41605f = h_918bad83d3;
-        let k_fd2d014617 = h_74281c20ec;
+        let k_fd2d014617 = h_4218d35462;
         let k_fdb3eb3897 = h_297b7aeb3b;
         let k_fe547d31dc = h_00f9e68c86;
         let k_fe83e9a86f = h_4604118f2b;
-        let k_fe87119fed = h_743bc58505;
+        let k_fe87119fed = h_265848e8ff;
         let k_fe87129fed = h_8db88c7075;
         let k_fe87139fed = h_0557ad8d1b;
-        let k_fe87149fed = h_46f638c80f;
+        let k_fe87149fed = h_041fc148c4;
         let k_fe87189fed = h_3b3ceb8181;
         let h_74c40c27cd = h_2d68f0464a * h_dfa1a5199b;
         let k_ff096635ca = h_74c40c27cd;
@@ -5153,6 +5242,7 @@ impl<T: Real> Prepared<T> {
             k_16abd3e2e5,
             k_16c39d90ad,
             k_16fea7e816,
+            k_185017fdab,
             k_198f960247,
             k_19e2f34dbb,
             k_19e2f44dbb,
@@ -5176,6 +5266,7 @@ impl<T: Real> Prepared<T> {
             k_1eec231cb0,
             k_1f53dec66a,
             k_1f941fe7ed,
+            k_1fb350fdaf,
             k_20166b1629,
             k_203b69e24c,
             k_205032b956,
@@ -5231,6 +5322,7 @@ impl<T: Real> Prepared<T> {
             k_2837c38bd1,
             k_287fbe251b,
             k_291eaf6fcf,
+            k_2a617dfdb6,
             k_2a86b2f597,
             k_2a917415a4,
             k_2aa0d3a6cc,
@@ -5261,6 +5353,7 @@ impl<T: Real> Prepared<T> {
             k_30fd691cbb,
             k_3104709fac,
             k_316c901042,
+            k_31a926fdb9,
             k_321604639a,
             k_3249e31a92,
             k_3249e41a92,
@@ -5370,6 +5463,7 @@ impl<T: Real> Prepared<T> {
             k_49a127ab43,
             k_49eb898936,
             k_4a8006fdb1,
+            k_4b0299fdc8,
             k_4b26189766,
             k_4b52294c8c,
             k_4b794e9bb9,
@@ -5637,6 +5731,11 @@ impl<T: Real> Prepared<T> {
             k_85a77af39c,
             k_86150b2d27,
             k_865bd533b8,
+            k_86e8af19f4,
+            k_86e8b019f4,
+            k_86e8b119f4,
+            k_86e8b219f4,
+            k_86e8b319f4,
             k_875d612203,
             k_875d622203,
             k_875d632203,
@@ -5914,6 +6013,11 @@ impl<T: Real> Prepared<T> {
             k_cabe07458a,
             k_cacf943c23,
             k_cb48018715,
+            k_cb5092eb9d,
+            k_cb5093eb9d,
+            k_cb5094eb9d,
+            k_cb5095eb9d,
+            k_cb5099eb9d,
             k_cb77e50c3a,
             k_cc1f52d5a1,
             k_cd43dac674,
@@ -6152,7 +6256,7 @@ impl<T: Real> Prepared<T> {
 ///- `33`: f[5] (equation of xi6)
 ///- `34`: f[6] (equation of xi7)
 ///
-///Total ops: 522 per call (965 hoisted to `Prepared::new`; 18986 in the expression trees before elimination).
+///Total ops: 522 per call (966 hoisted to `Prepared::new`; 18986 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6603,7 +6707,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 315 per call (619 hoisted to `Prepared::new`; 9003 in the expression trees before elimination).
+///Total ops: 315 per call (620 hoisted to `Prepared::new`; 9003 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6880,7 +6984,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 359 per call (614 hoisted to `Prepared::new`; 8990 in the expression trees before elimination).
+///Total ops: 359 per call (615 hoisted to `Prepared::new`; 8990 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7269,7 +7373,7 @@ pub fn forces<T: Real>(
 ///- `26`: K[5][6] = d2V/dxi6dxi7
 ///- `27`: K[6][6] = d2V/dxi7dxi7
 ///
-///Total ops: 151 per call (286 hoisted to `Prepared::new`; 8027 in the expression trees before elimination).
+///Total ops: 151 per call (287 hoisted to `Prepared::new`; 8027 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7475,7 +7579,7 @@ pub fn stiffness<T: Real>(
 ///- `26`: C[5][6]
 ///- `27`: C[6][6]
 ///
-///Total ops: 10 per call (220 hoisted to `Prepared::new`; 725 in the expression trees before elimination).
+///Total ops: 10 per call (221 hoisted to `Prepared::new`; 725 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7599,18 +7703,19 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_shear_force_at_pivot
-///- `7`: ramp_shear_force_below_support
-///- `8`: ramp_shear_force_above_support
-///- `9`: ramp_shear_jump_at_support
+///- `6`: ramp_bending_strain_at_support
+///- `7`: ramp_shear_force_at_pivot
+///- `8`: ramp_shear_force_below_support
+///- `9`: ramp_shear_force_above_support
+///- `10`: ramp_shear_jump_at_support
 ///
-///Total ops: 64 per call (104 hoisted to `Prepared::new`; 425 in the expression trees before elimination).
+///Total ops: 73 per call (131 hoisted to `Prepared::new`; 518 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 10] {
+) -> [T; 11] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -7658,6 +7763,13 @@ pub fn observed<T: Real>(
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_96e68e6b62 = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_c2bbd7aad9
         + t_fc7620161a;
+    let t_1312cb5b79 = pre.k_86e8af19f4 * xi7;
+    let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
+    let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
+    let t_232ea13a73 = t_1312cb5b79 + t_4f103bf62d + t_8218b47f8d + t_ad2562bbc1
+        + t_f5b0500412;
     let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
     let t_0ca14deafc = pre.k_7d36771c3b * xi7;
     let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
@@ -7679,6 +7791,7 @@ pub fn observed<T: Real>(
         t_c5f091b627,
         t_d6d1f71f57,
         t_96e68e6b62,
+        t_232ea13a73,
         t_fb1c90c538,
         t_611a531a34,
         t_e2d309366f,
@@ -7694,19 +7807,20 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_shear_force_at_pivot
-///- `7`: d/dt ramp_shear_force_below_support
-///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt ramp_shear_jump_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
+///- `7`: d/dt ramp_shear_force_at_pivot
+///- `8`: d/dt ramp_shear_force_below_support
+///- `9`: d/dt ramp_shear_force_above_support
+///- `10`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 64 per call (104 hoisted to `Prepared::new`; 425 in the expression trees before elimination).
+///Total ops: 73 per call (131 hoisted to `Prepared::new`; 518 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 10] {
+) -> [T; 11] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -7754,6 +7868,13 @@ pub fn observed_rates<T: Real>(
     let t_dc0d441a94 = dxi7 * pre.k_0f0891ee7d;
     let t_c994aff92a = t_2546f6346f + t_4c94ff2e1c + t_749d756a72 + t_a089d9086a
         + t_dc0d441a94;
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let t_0a53040a59 = dxi7 * pre.k_cb5095eb9d;
+    let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
+    let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
+    let t_510df7ea99 = dxi6 * pre.k_cb5094eb9d;
+    let t_4f0b9f8efe = t_038d05b40a + t_0a53040a59 + t_16cdfb9878 + t_275ba1edba
+        + t_510df7ea99;
     let t_03497074ea = dxi5 * pre.k_cf6b891729;
     let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
     let t_f770081a46 = dxi7 * pre.k_cf6b8b1729;
@@ -7775,6 +7896,7 @@ pub fn observed_rates<T: Real>(
         t_da80ddc59a,
         t_c96642a829,
         t_c994aff92a,
+        t_4f0b9f8efe,
         t_33a90df134,
         t_99de9ceb50,
         t_d7f8581c7a,
@@ -8092,7 +8214,7 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 198 per call (400 hoisted to `Prepared::new`; 1833 in the expression trees before elimination).
+///Total ops: 198 per call (402 hoisted to `Prepared::new`; 1833 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8745,70 +8867,84 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `81`: d(ramp_bending_stress_at_support)/ddxi5
 ///- `82`: d(ramp_bending_stress_at_support)/ddxi6
 ///- `83`: d(ramp_bending_stress_at_support)/ddxi7
-///- `84`: d(ramp_shear_force_at_pivot)/dxi0
-///- `85`: d(ramp_shear_force_at_pivot)/dxi1
-///- `86`: d(ramp_shear_force_at_pivot)/dxi3
-///- `87`: d(ramp_shear_force_at_pivot)/dxi4
-///- `88`: d(ramp_shear_force_at_pivot)/dxi5
-///- `89`: d(ramp_shear_force_at_pivot)/dxi6
-///- `90`: d(ramp_shear_force_at_pivot)/dxi7
-///- `91`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `92`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `93`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `94`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `95`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `96`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `97`: d(ramp_shear_force_at_pivot)/ddxi7
-///- `98`: d(ramp_shear_force_below_support)/dxi0
-///- `99`: d(ramp_shear_force_below_support)/dxi1
-///- `100`: d(ramp_shear_force_below_support)/dxi3
-///- `101`: d(ramp_shear_force_below_support)/dxi4
-///- `102`: d(ramp_shear_force_below_support)/dxi5
-///- `103`: d(ramp_shear_force_below_support)/dxi6
-///- `104`: d(ramp_shear_force_below_support)/dxi7
-///- `105`: d(ramp_shear_force_below_support)/ddxi0
-///- `106`: d(ramp_shear_force_below_support)/ddxi1
-///- `107`: d(ramp_shear_force_below_support)/ddxi3
-///- `108`: d(ramp_shear_force_below_support)/ddxi4
-///- `109`: d(ramp_shear_force_below_support)/ddxi5
-///- `110`: d(ramp_shear_force_below_support)/ddxi6
-///- `111`: d(ramp_shear_force_below_support)/ddxi7
-///- `112`: d(ramp_shear_force_above_support)/dxi0
-///- `113`: d(ramp_shear_force_above_support)/dxi1
-///- `114`: d(ramp_shear_force_above_support)/dxi3
-///- `115`: d(ramp_shear_force_above_support)/dxi4
-///- `116`: d(ramp_shear_force_above_support)/dxi5
-///- `117`: d(ramp_shear_force_above_support)/dxi6
-///- `118`: d(ramp_shear_force_above_support)/dxi7
-///- `119`: d(ramp_shear_force_above_support)/ddxi0
-///- `120`: d(ramp_shear_force_above_support)/ddxi1
-///- `121`: d(ramp_shear_force_above_support)/ddxi3
-///- `122`: d(ramp_shear_force_above_support)/ddxi4
-///- `123`: d(ramp_shear_force_above_support)/ddxi5
-///- `124`: d(ramp_shear_force_above_support)/ddxi6
-///- `125`: d(ramp_shear_force_above_support)/ddxi7
-///- `126`: d(ramp_shear_jump_at_support)/dxi0
-///- `127`: d(ramp_shear_jump_at_support)/dxi1
-///- `128`: d(ramp_shear_jump_at_support)/dxi3
-///- `129`: d(ramp_shear_jump_at_support)/dxi4
-///- `130`: d(ramp_shear_jump_at_support)/dxi5
-///- `131`: d(ramp_shear_jump_at_support)/dxi6
-///- `132`: d(ramp_shear_jump_at_support)/dxi7
-///- `133`: d(ramp_shear_jump_at_support)/ddxi0
-///- `134`: d(ramp_shear_jump_at_support)/ddxi1
-///- `135`: d(ramp_shear_jump_at_support)/ddxi3
-///- `136`: d(ramp_shear_jump_at_support)/ddxi4
-///- `137`: d(ramp_shear_jump_at_support)/ddxi5
-///- `138`: d(ramp_shear_jump_at_support)/ddxi6
-///- `139`: d(ramp_shear_jump_at_support)/ddxi7
+///- `84`: d(ramp_bending_strain_at_support)/dxi0
+///- `85`: d(ramp_bending_strain_at_support)/dxi1
+///- `86`: d(ramp_bending_strain_at_support)/dxi3
+///- `87`: d(ramp_bending_strain_at_support)/dxi4
+///- `88`: d(ramp_bending_strain_at_support)/dxi5
+///- `89`: d(ramp_bending_strain_at_support)/dxi6
+///- `90`: d(ramp_bending_strain_at_support)/dxi7
+///- `91`: d(ramp_bending_strain_at_support)/ddxi0
+///- `92`: d(ramp_bending_strain_at_support)/ddxi1
+///- `93`: d(ramp_bending_strain_at_support)/ddxi3
+///- `94`: d(ramp_bending_strain_at_support)/ddxi4
+///- `95`: d(ramp_bending_strain_at_support)/ddxi5
+///- `96`: d(ramp_bending_strain_at_support)/ddxi6
+///- `97`: d(ramp_bending_strain_at_support)/ddxi7
+///- `98`: d(ramp_shear_force_at_pivot)/dxi0
+///- `99`: d(ramp_shear_force_at_pivot)/dxi1
+///- `100`: d(ramp_shear_force_at_pivot)/dxi3
+///- `101`: d(ramp_shear_force_at_pivot)/dxi4
+///- `102`: d(ramp_shear_force_at_pivot)/dxi5
+///- `103`: d(ramp_shear_force_at_pivot)/dxi6
+///- `104`: d(ramp_shear_force_at_pivot)/dxi7
+///- `105`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `106`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `107`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `108`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `109`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `110`: d(ramp_shear_force_at_pivot)/ddxi6
+///- `111`: d(ramp_shear_force_at_pivot)/ddxi7
+///- `112`: d(ramp_shear_force_below_support)/dxi0
+///- `113`: d(ramp_shear_force_below_support)/dxi1
+///- `114`: d(ramp_shear_force_below_support)/dxi3
+///- `115`: d(ramp_shear_force_below_support)/dxi4
+///- `116`: d(ramp_shear_force_below_support)/dxi5
+///- `117`: d(ramp_shear_force_below_support)/dxi6
+///- `118`: d(ramp_shear_force_below_support)/dxi7
+///- `119`: d(ramp_shear_force_below_support)/ddxi0
+///- `120`: d(ramp_shear_force_below_support)/ddxi1
+///- `121`: d(ramp_shear_force_below_support)/ddxi3
+///- `122`: d(ramp_shear_force_below_support)/ddxi4
+///- `123`: d(ramp_shear_force_below_support)/ddxi5
+///- `124`: d(ramp_shear_force_below_support)/ddxi6
+///- `125`: d(ramp_shear_force_below_support)/ddxi7
+///- `126`: d(ramp_shear_force_above_support)/dxi0
+///- `127`: d(ramp_shear_force_above_support)/dxi1
+///- `128`: d(ramp_shear_force_above_support)/dxi3
+///- `129`: d(ramp_shear_force_above_support)/dxi4
+///- `130`: d(ramp_shear_force_above_support)/dxi5
+///- `131`: d(ramp_shear_force_above_support)/dxi6
+///- `132`: d(ramp_shear_force_above_support)/dxi7
+///- `133`: d(ramp_shear_force_above_support)/ddxi0
+///- `134`: d(ramp_shear_force_above_support)/ddxi1
+///- `135`: d(ramp_shear_force_above_support)/ddxi3
+///- `136`: d(ramp_shear_force_above_support)/ddxi4
+///- `137`: d(ramp_shear_force_above_support)/ddxi5
+///- `138`: d(ramp_shear_force_above_support)/ddxi6
+///- `139`: d(ramp_shear_force_above_support)/ddxi7
+///- `140`: d(ramp_shear_jump_at_support)/dxi0
+///- `141`: d(ramp_shear_jump_at_support)/dxi1
+///- `142`: d(ramp_shear_jump_at_support)/dxi3
+///- `143`: d(ramp_shear_jump_at_support)/dxi4
+///- `144`: d(ramp_shear_jump_at_support)/dxi5
+///- `145`: d(ramp_shear_jump_at_support)/dxi6
+///- `146`: d(ramp_shear_jump_at_support)/dxi7
+///- `147`: d(ramp_shear_jump_at_support)/ddxi0
+///- `148`: d(ramp_shear_jump_at_support)/ddxi1
+///- `149`: d(ramp_shear_jump_at_support)/ddxi3
+///- `150`: d(ramp_shear_jump_at_support)/ddxi4
+///- `151`: d(ramp_shear_jump_at_support)/ddxi5
+///- `152`: d(ramp_shear_jump_at_support)/ddxi6
+///- `153`: d(ramp_shear_jump_at_support)/ddxi7
 ///
-///Total ops: 8 per call (125 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
+///Total ops: 8 per call (154 hoisted to `Prepared::new`; 418 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 140] {
+) -> [T; 154] {
     let contact_a = u[0];
     let contact_d = u[1];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -8897,6 +9033,20 @@ pub fn observed_jacobian<T: Real>(
         pre.k_fa15243ec8,
         pre.k_04c2d13ece,
         pre.k_0c0afa3ed2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
+        pre.k_1fb350fdaf,
+        pre.k_185017fdab,
+        pre.k_31a926fdb9,
+        pre.k_2a617dfdb6,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -712,6 +712,11 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "Pa",
         },
         OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
+        OutputInfo {
             key: "ramp_shear_force_at_pivot",
             description: "-E I eta'''(0), the ramp's shear force at the pivot P",
             unit: "N",
@@ -889,7 +894,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_6.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1382 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1400 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1105,6 +1110,7 @@ pub struct Prepared<T> {
     pub k_16c39d90ad: T,
     pub k_16fea7e816: T,
     pub k_16feb0e816: T,
+    pub k_185017fdab: T,
     pub k_198f960247: T,
     pub k_19e2f34dbb: T,
     pub k_19e2f44dbb: T,
@@ -1133,6 +1139,7 @@ pub struct Prepared<T> {
     pub k_1f53dec66a: T,
     pub k_1f941fe7ed: T,
     pub k_1fae8306ec: T,
+    pub k_1fb350fdaf: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_205032b956: T,
@@ -1202,6 +1209,7 @@ pub struct Prepared<T> {
     pub k_287fbe251b: T,
     pub k_291eaf6fcf: T,
     pub k_299f66ca0f: T,
+    pub k_2a617dfdb6: T,
     pub k_2a86b2f597: T,
     pub k_2a917415a4: T,
     pub k_2aa0d3a6cc: T,
@@ -1235,6 +1243,7 @@ pub struct Prepared<T> {
     pub k_30fd691cbb: T,
     pub k_3104709fac: T,
     pub k_316c901042: T,
+    pub k_31a926fdb9: T,
     pub k_321604639a: T,
     pub k_324404427b: T,
     pub k_3249e31a92: T,
@@ -1376,6 +1385,7 @@ pub struct Prepared<T> {
     pub k_49a127ab43: T,
     pub k_49eb898936: T,
     pub k_4a8006fdb1: T,
+    pub k_4b0299fdc8: T,
     pub k_4b26189766: T,
     pub k_4b52294c8c: T,
     pub k_4b58adf494: T,
@@ -1719,6 +1729,12 @@ pub struct Prepared<T> {
     pub k_85a77af39c: T,
     pub k_86150b2d27: T,
     pub k_865bd533b8: T,
+    pub k_86e8ae19f4: T,
+    pub k_86e8af19f4: T,
+    pub k_86e8b019f4: T,
+    pub k_86e8b119f4: T,
+    pub k_86e8b219f4: T,
+    pub k_86e8b319f4: T,
     pub k_875d582203: T,
     pub k_875d612203: T,
     pub k_875d622203: T,
@@ -1726,6 +1742,7 @@ pub struct Prepared<T> {
     pub k_875d642203: T,
     pub k_87ad419788: T,
     pub k_88564a888e: T,
+    pub k_886324fdeb: T,
     pub k_88f555a696: T,
     pub k_8954e53031: T,
     pub k_897849979c: T,
@@ -2089,6 +2106,12 @@ pub struct Prepared<T> {
     pub k_cacf943c23: T,
     pub k_cae5421e9b: T,
     pub k_cb48018715: T,
+    pub k_cb508eeb9d: T,
+    pub k_cb5092eb9d: T,
+    pub k_cb5093eb9d: T,
+    pub k_cb5094eb9d: T,
+    pub k_cb5095eb9d: T,
+    pub k_cb5099eb9d: T,
     pub k_cb77e50c3a: T,
     pub k_cc09066709: T,
     pub k_cc1f52d5a1: T,
@@ -2338,7 +2361,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1410)
+        write!(f, "Prepared {{ {} values }}", 1428)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2474,41 +2497,41 @@ impl<T: Real> Prepared<T> {
         let h_28154c7629 = h_a272403f70 * ramp_length;
         let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
         let h_2318376db4 = h_21e9c9c221.recip();
-        let h_6fa570b832 = ramp_area_moment * ramp_damping;
-        let h_872a9a5ffc = h_2318376db4 * h_6fa570b832;
-        let h_19ea090b62 = T::c(-4.0) * h_872a9a5ffc * h_9ffefc4aa0;
+        let h_999890b5ab = ramp_damping * ramp_modulus;
+        let h_460b73033d = h_2318376db4 * h_999890b5ab;
+        let h_3ef2f4ed27 = T::c(-4.0) * h_460b73033d * h_9ffefc4aa0;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
-        let h_522de4af53 = T::c(3.0) * ramp_length;
-        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
-        let h_0127de4b8b = h_f96e560eac * ramp_support;
-        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
-        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
-        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
-        let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_996f93a27e = h_8cf0c3a677 * h_c538eca1d5;
-        let h_5560eefa0a = h_50ff316469 * h_5b63aa2483 * h_996f93a27e;
         let h_43138696bd = h_77c8e3be9f * ramp_support;
         let h_9923dbf3f1 = -(h_43138696bd);
         let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_a49b7392de = T::c(-12.0) * h_6fa570b832;
-        let h_b5d0cf9a11 = h_42362561ea * h_a49b7392de;
-        let h_d20f630d2a = h_5560eefa0a + h_b5d0cf9a11;
-        let h_f4bc3e77cb = h_d20f630d2a * ramp_support;
-        let h_22479f4979 = h_19ea090b62 + h_f4bc3e77cb;
-        let h_2cb585d506 = h_22479f4979 * ramp_modulus;
+        let h_8a85665b5f = T::c(-12.0) * h_999890b5ab;
+        let h_4d803ff2a6 = h_42362561ea * h_8a85665b5f;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
+        let h_522de4af53 = T::c(3.0) * ramp_length;
+        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
+        let h_0127de4b8b = h_f96e560eac * ramp_support;
+        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
+        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
+        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
+        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
+        let h_c538eca1d5 = h_c79376ad46.recip();
+        let h_f5b612bf1d = ramp_modulus * ramp_support;
+        let h_786d883329 = h_c538eca1d5 * h_f5b612bf1d;
+        let h_e2297b9ba7 = h_50ff316469 * h_5b63aa2483 * h_786d883329;
+        let h_e672a3aa29 = h_4d803ff2a6 + h_e2297b9ba7;
+        let h_da3b7db3ea = h_e672a3aa29 * ramp_support;
+        let h_356c455823 = h_3ef2f4ed27 + h_da3b7db3ea;
+        let h_a27056974b = h_356c455823 * ramp_area_moment;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
@@ -2519,8 +2542,8 @@ impl<T: Real> Prepared<T> {
         let h_da8628fa83 = h_e0aa23bfaa.recip();
         let h_980aed90a6 = h_c0a22ca4b2 * h_da8628fa83;
         let h_e65793227b = h_5b63aa2483 * h_812ea82cd7 * h_980aed90a6;
-        let h_24b905d833 = h_2cb585d506 + h_e65793227b;
-        let k_03aef29aff = h_24b905d833;
+        let h_799f9cf17b = h_a27056974b + h_e65793227b;
+        let k_03aef29aff = h_799f9cf17b;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
@@ -2542,29 +2565,28 @@ impl<T: Real> Prepared<T> {
         let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
         let k_046fb40702 = h_1b40491d85;
         let h_d16e7331ff = h_dcc9016816.recip();
-        let h_6c8c1adc3f = h_d16e7331ff * ramp_area_moment;
-        let h_46b6c6197d = T::c(78.0) * h_6c8c1adc3f;
+        let h_36d12c7d21 = h_d16e7331ff * ramp_modulus;
+        let h_f47237709d = T::c(78.0) * h_36d12c7d21;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_919cbba54a = h_a862679693.recip();
-        let h_9b14e4a096 = h_8cf0c3a677 * h_919cbba54a;
-        let h_fe6f0cd913 = T::c(252.0) * h_9b14e4a096;
-        let h_e20b93a737 = h_46b6c6197d + h_fe6f0cd913;
-        let h_95d5415bd7 = h_e20b93a737 * ramp_modulus;
-        let k_048ea1626b = h_95d5415bd7;
+        let h_842398283b = h_919cbba54a * h_f5b612bf1d;
+        let h_fb12b00f85 = T::c(252.0) * h_842398283b;
+        let h_b7abe2cddb = h_f47237709d + h_fb12b00f85;
+        let h_59360963db = h_b7abe2cddb * ramp_area_moment;
+        let k_048ea1626b = h_59360963db;
         let h_445ac66ced = ramp_section_modulus.recip();
         let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
-        let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
-        let h_646b27687c = h_445ac66ced * h_6c8c1adc3f;
-        let h_8fcc55373d = T::c(-12.0) * h_646b27687c;
-        let h_469b1f611c = T::c(12.0) * h_919cbba54a;
-        let h_931d8560da = h_445ac66ced * h_8cf0c3a677;
-        let h_9699b95dd8 = h_469b1f611c * h_931d8560da;
-        let h_7835e8cb5a = h_8fcc55373d + h_9699b95dd8;
-        let h_699b8c376d = h_7835e8cb5a * ramp_support;
-        let h_d50a008825 = h_05fe1f9b6b + h_699b8c376d;
-        let h_f8d5d9f2c1 = h_d50a008825 * ramp_modulus;
-        let k_04c2d13ece = h_f8d5d9f2c1;
+        let h_ff5c4467ef = h_adf94cd3c4 * ramp_modulus;
+        let h_1ad03671a3 = h_869ba62d08 * h_ff5c4467ef;
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
+        let h_a879d1078b = T::c(12.0) * h_5262e8f8fe * h_f5b612bf1d;
+        let h_c71f87ddcf = h_36d12c7d21 * h_445ac66ced;
+        let h_c4d6b9f4e3 = T::c(-12.0) * h_c71f87ddcf;
+        let h_d6ba5bbcbc = h_a879d1078b + h_c4d6b9f4e3;
+        let h_55c46db152 = h_d6ba5bbcbc * ramp_support;
+        let h_df9f1646de = h_1ad03671a3 + h_55c46db152;
+        let h_72f37ae64f = h_df9f1646de * ramp_area_moment;
+        let k_04c2d13ece = h_72f37ae64f;
         let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
         let h_4604118f2b = h_312d9added * h_d16e7331ff;
         let k_04cca74b37 = h_4604118f2b;
@@ -2801,10 +2823,9 @@ impl<T: Real> Prepared<T> {
         let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
         let h_8db88c7075 = h_446a32e2b9 * h_f344f2064c;
         let k_0aaaeefcf8 = h_8db88c7075;
-        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
-        let h_743bc58505 = h_2d571e0cfe * h_50ff316469;
-        let k_0aaaeffcf8 = h_743bc58505;
-        let h_0ea2e35860 = T::c(100.0) * h_30d903e46d;
+        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
+        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
+        let k_0aaaeffcf8 = h_265848e8ff;
         let h_59b7802cf0 = T::c(-200.0) * h_22a28d3b94;
         let h_a27b08021c = T::c(-26.0) * h_2b062210a1;
         let h_4331f2baf9 = h_1fe61274c2 + h_a27b08021c;
@@ -2814,10 +2835,12 @@ impl<T: Real> Prepared<T> {
         let h_ac26b1b38f = h_d7c09db6c8 * ramp_length;
         let h_16c9b26dcd = h_59b7802cf0 + h_ac26b1b38f;
         let h_294ec557a7 = h_16c9b26dcd * ramp_length;
-        let h_e115a598c2 = h_0ea2e35860 + h_294ec557a7;
-        let h_e3858ffee6 = h_79f1264f85 * h_e115a598c2;
-        let h_07eea37deb = T::c(2.0) * h_e3858ffee6;
-        let k_0aaaf3fcf8 = h_07eea37deb;
+        let h_35e099a2e4 = T::c(100.0) * h_5175444006;
+        let h_69822e1f85 = h_35e099a2e4 * h_c0a22ca4b2;
+        let h_8bd5ea8ab8 = h_294ec557a7 + h_69822e1f85;
+        let h_366ef7da51 = h_79f1264f85 * h_8bd5ea8ab8;
+        let h_fbd0540084 = T::c(2.0) * h_366ef7da51;
+        let k_0aaaf3fcf8 = h_fbd0540084;
         let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_ccc2684b0f = h_3b6981f882 + h_3e74a6246f;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
@@ -2827,21 +2850,21 @@ impl<T: Real> Prepared<T> {
         let k_0b9b4aca84 = h_64df4df2b9;
         let h_625d3a6ba4 = T::c(0.016666666666666666) * h_80cc227fdd;
         let k_0bd5112694 = h_625d3a6ba4;
-        let h_14921cd0ea = T::c(28.0) * h_646b27687c;
-        let h_a070bea19e = T::c(48.0) * h_50af629c46;
-        let h_10ae43212b = h_931d8560da * h_a070bea19e;
-        let h_33c8a6ebe2 = h_919cbba54a * ramp_area_moment;
-        let h_20bc93f1e3 = h_33c8a6ebe2 * h_445ac66ced;
-        let h_ced145a9c8 = T::c(-72.0) * h_20bc93f1e3;
-        let h_efec1cfbf2 = h_10ae43212b + h_ced145a9c8;
-        let h_81ce28e2e7 = h_efec1cfbf2 * ramp_support;
-        let h_a03ad633e2 = h_14921cd0ea + h_81ce28e2e7;
-        let h_14f640b69c = h_a03ad633e2 * ramp_support;
         let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
-        let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
-        let h_7b94b57b6e = h_14f640b69c + h_8d30b63473;
-        let h_9cd228dadf = h_7b94b57b6e * ramp_modulus;
-        let k_0c0afa3ed2 = h_9cd228dadf;
+        let h_4f6c7d01a3 = h_47e3063220 * h_ff5c4467ef;
+        let h_46c0bb1626 = T::c(28.0) * h_c71f87ddcf;
+        let h_a17fe98301 = h_919cbba54a * ramp_modulus;
+        let h_f5cca40db9 = h_445ac66ced * h_a17fe98301;
+        let h_a8d906e6ca = T::c(-72.0) * h_f5cca40db9;
+        let h_909550fadb = h_445ac66ced * h_50af629c46;
+        let h_f6b494decb = T::c(48.0) * h_909550fadb * h_f5b612bf1d;
+        let h_32359bd6b3 = h_a8d906e6ca + h_f6b494decb;
+        let h_a5464a81c6 = h_32359bd6b3 * ramp_support;
+        let h_90e2a44475 = h_46c0bb1626 + h_a5464a81c6;
+        let h_d09774062c = h_90e2a44475 * ramp_support;
+        let h_50aeddca44 = h_4f6c7d01a3 + h_d09774062c;
+        let h_e21c8bd4f7 = h_50aeddca44 * ramp_area_moment;
+        let k_0c0afa3ed2 = h_e21c8bd4f7;
         let h_1f16b2fed8 = T::c(4.0) * h_9ffefc4aa0;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
@@ -2933,29 +2956,31 @@ impl<T: Real> Prepared<T> {
         let h_1ff7ca02e4 = h_50af629c46 * h_ed2d883284;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_0da0a1a61d = h_b69a26561a;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_9f381fb480 = h_adf94cd3c4 * h_e5dce690ee;
+        let h_68c37a8f1a = h_999890b5ab * h_9f381fb480;
         let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_d455f365d1 = h_8cf0c3a677 * h_d16e7331ff;
-        let h_4674aaace8 = T::c(-4.0) * h_3bd3b66b4b * h_d455f365d1;
-        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_8bff052b72 = T::c(2.0) * h_23c00a2b54 * h_6fa570b832;
-        let h_a2bdc31828 = h_4674aaace8 + h_8bff052b72;
-        let h_94bb247c52 = h_a2bdc31828 * ramp_modulus;
-        let k_0e6262b2f7 = h_94bb247c52;
+        let h_693c8b5f12 = h_d16e7331ff * h_f5b612bf1d;
+        let h_7195428391 = T::c(-4.0) * h_3bd3b66b4b * h_693c8b5f12;
+        let h_6ae03e356e = h_68c37a8f1a + h_7195428391;
+        let h_1b2d672d10 = h_6ae03e356e * ramp_area_moment;
+        let k_0e6262b2f7 = h_1b2d672d10;
         let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
         let k_0eb6799831 = h_4927dce37d;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
         let k_0f088dee7d = h_42160b0de1;
-        let h_6b15be1a01 = h_50af629c46 * h_869ba62d08 * h_dba2795456;
-        let k_0f0891ee7d = h_6b15be1a01;
+        let h_be7cfea75a = h_50af629c46 * h_869ba62d08;
+        let h_f00471bae5 = h_be7cfea75a * h_dba2795456;
+        let k_0f0891ee7d = h_f00471bae5;
         let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
         let k_0f0892ee7d = h_d7ed7efd4d;
-        let h_755eb7042b = h_869ba62d08 * h_d16e7331ff * h_f344f2064c;
-        let k_0f0893ee7d = h_755eb7042b;
+        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
+        let h_1d22d58320 = h_b629ce3e57 * h_f344f2064c;
+        let k_0f0893ee7d = h_1d22d58320;
         let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
         let k_0f0894ee7d = h_dbe7390e2b;
-        let h_017e07b33d = h_869ba62d08 * h_e3858ffee6;
-        let k_0f0898ee7d = h_017e07b33d;
+        let h_3e1924b301 = h_366ef7da51 * h_869ba62d08;
+        let k_0f0898ee7d = h_3e1924b301;
         let h_89f62efe6c = -(h_6470360c92);
         let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
         let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
@@ -3081,10 +3106,9 @@ impl<T: Real> Prepared<T> {
         let k_12f4a4a41b = h_c19c48c54a;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
-        let h_04b0929b30 = h_3bd3b66b4b * h_adf94cd3c4;
-        let h_3982b8df8e = h_04b0929b30 * h_e48946fd32;
-        let k_137c913399 = h_3982b8df8e;
-        let k_137c933399 = h_3982b8df8e;
+        let h_1abc0dde9e = h_3bd3b66b4b * h_adf94cd3c4 * h_e48946fd32;
+        let k_137c913399 = h_1abc0dde9e;
+        let k_137c933399 = h_1abc0dde9e;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
         let h_d15b438ea2 = h_2335a33710 + h_5f63e1a108;
         let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
@@ -3093,8 +3117,9 @@ impl<T: Real> Prepared<T> {
         let k_137c943399 = h_e46d6bed32;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
         let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
-        let h_a140bdf107 = h_4474594de3 * h_c0a22ca4b2 * h_c1578ba6c4;
-        let k_137c953399 = h_a140bdf107;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
+        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
+        let k_137c953399 = h_6f434fb280;
         let k_137c963399 = h_e46d6bed32;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
         let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
@@ -3111,14 +3136,14 @@ impl<T: Real> Prepared<T> {
         let k_13bc58a2d2 = h_6204c7d607;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
-        let h_ed4950e449 = h_6fa570b832 * h_d16e7331ff;
-        let h_04736fed5d = T::c(8.8) * h_ed4950e449;
         let h_d8bd336ed0 = h_919cbba54a * ramp_damping;
-        let h_bacbf31eee = h_8cf0c3a677 * h_d8bd336ed0;
-        let h_0b3e5733bc = T::c(-17.6) * h_bacbf31eee;
-        let h_83afe67f89 = h_04736fed5d + h_0b3e5733bc;
-        let h_6458587d15 = h_83afe67f89 * ramp_modulus;
-        let k_142cd528b6 = h_6458587d15;
+        let h_016e058e78 = h_d8bd336ed0 * h_f5b612bf1d;
+        let h_07ef28af39 = T::c(-17.6) * h_016e058e78;
+        let h_08eae360f4 = h_999890b5ab * h_d16e7331ff;
+        let h_b457f7dd08 = T::c(8.8) * h_08eae360f4;
+        let h_4eb42a7ccd = h_07ef28af39 + h_b457f7dd08;
+        let h_88c0fb3923 = h_4eb42a7ccd * ramp_area_moment;
+        let k_142cd528b6 = h_88c0fb3923;
         let k_145414977c = h_995f9fc2c7;
         let h_570d78fb70 = T::c(0.003463203463203463) * h_90161f8790;
         let k_147325b886 = h_570d78fb70;
@@ -3192,7 +3217,7 @@ impl<T: Real> Prepared<T> {
         let h_817c7cbbcc = h_78901b14f9 + h_f3cd8b2195;
         let h_57fe0379c9 = h_817c7cbbcc * h_cbe60455c1;
         let k_15fc9f0c13 = h_57fe0379c9;
-        let k_15fca30c13 = h_743bc58505;
+        let k_15fca30c13 = h_265848e8ff;
         let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
         let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
         let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
@@ -3252,22 +3277,23 @@ impl<T: Real> Prepared<T> {
         let h_8c5a733517 = h_9243f372e2 * h_adf94cd3c4;
         let h_f68ae587e8 = T::c(-0.004761904761904762) * h_8c5a733517;
         let k_16abd3e2e5 = h_f68ae587e8;
-        let h_b8ac14b733 = T::c(-52.0) * h_646b27687c;
-        let h_27e6d49833 = h_50af629c46 * ramp_area_moment;
-        let h_a351e7b8c0 = T::c(-400.0) * h_27e6d49833;
-        let h_ca987423ae = h_445ac66ced * h_a351e7b8c0;
+        let h_8c81b02264 = T::c(-52.0) * h_c71f87ddcf;
         let h_e4783fb5f0 = T::c(200.0) * h_79f1264f85;
-        let h_ff36138428 = h_931d8560da * h_e4783fb5f0;
-        let h_790bb98806 = h_ca987423ae + h_ff36138428;
-        let h_8e0bc4ce46 = h_790bb98806 * ramp_support;
-        let h_9f3dce10aa = T::c(252.0) * h_20bc93f1e3;
-        let h_25fd863660 = h_8e0bc4ce46 + h_9f3dce10aa;
-        let h_ea076cac65 = h_25fd863660 * ramp_support;
-        let h_576e330c5d = h_b8ac14b733 + h_ea076cac65;
-        let h_cb8af7e916 = h_576e330c5d * ramp_support;
-        let h_e02fc2719d = h_05fe1f9b6b + h_cb8af7e916;
-        let h_2a6a998932 = h_e02fc2719d * ramp_modulus;
-        let k_16b9273ed9 = h_2a6a998932;
+        let h_1b9af11dd4 = h_e4783fb5f0 * h_f5b612bf1d;
+        let h_a36d8281f3 = h_1b9af11dd4 * h_445ac66ced;
+        let h_16a7fdad8f = h_50af629c46 * ramp_modulus;
+        let h_5123e39720 = T::c(-400.0) * h_16a7fdad8f;
+        let h_a6f9d0f0e3 = h_445ac66ced * h_5123e39720;
+        let h_a66d32d558 = h_a36d8281f3 + h_a6f9d0f0e3;
+        let h_5a8d092ffb = h_a66d32d558 * ramp_support;
+        let h_a03baed941 = T::c(252.0) * h_f5cca40db9;
+        let h_100b4095a9 = h_5a8d092ffb + h_a03baed941;
+        let h_93a85be200 = h_100b4095a9 * ramp_support;
+        let h_e6ba0db9c0 = h_8c81b02264 + h_93a85be200;
+        let h_dc607ed1aa = h_e6ba0db9c0 * ramp_support;
+        let h_911895d037 = h_1ad03671a3 + h_dc607ed1aa;
+        let h_5b2827ffee = h_911895d037 * ramp_area_moment;
+        let k_16b9273ed9 = h_5b2827ffee;
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
         let h_d07418974a = h_475b0c0bd9 * h_66fb5c79bb;
         let h_15461ddcb2 = h_cb787df1b4 + h_d07418974a;
@@ -3286,6 +3312,14 @@ impl<T: Real> Prepared<T> {
         let h_66dd9ae130 = T::c(0.11428571428571428) * h_50af629c46;
         let h_7c5b0a9da7 = h_4ab17934b5 * h_66dd9ae130;
         let k_16feb0e816 = h_7c5b0a9da7;
+        let h_4292cb7b27 = h_445ac66ced * h_d16e7331ff;
+        let h_46faab9065 = T::c(4.0) * ramp_support;
+        let h_78c877d4ec = h_4292cb7b27 * h_46faab9065;
+        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
+        let h_8946ccbffe = h_445ac66ced * h_e6378fb974;
+        let h_db4762fa6d = h_78c877d4ec + h_8946ccbffe;
+        let h_96de56051d = h_db4762fa6d * ramp_area_moment;
+        let k_185017fdab = h_96de56051d;
         let h_e8cda36565 = T::c(-0.016666666666666666) * h_edf15729da;
         let k_198f960247 = h_e8cda36565;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
@@ -3361,6 +3395,10 @@ impl<T: Real> Prepared<T> {
         let h_8ae572c6db = T::c(0.007142857142857143) * h_aba9b8dc41;
         let h_9787308b00 = h_1fee1cc90a * h_8ae572c6db;
         let k_1fae8306ec = h_9787308b00;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_a0dfa2ce24 = h_6a512a8187 * h_c8f2554d78;
+        let h_b39c5d9494 = h_47e3063220 * h_a0dfa2ce24;
+        let k_1fb350fdaf = h_b39c5d9494;
         let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
         let k_20166b1629 = h_aa3c533991;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
@@ -3517,7 +3555,7 @@ impl<T: Real> Prepared<T> {
         let h_cd59b3b3b8 = T::c(0.04) * h_50af629c46;
         let h_a4551d03f3 = h_2748e2f833 * h_cd59b3b3b8;
         let k_25fe7d5489 = h_a4551d03f3;
-        let k_2633d01cb4 = h_743bc58505;
+        let k_2633d01cb4 = h_265848e8ff;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
@@ -3572,7 +3610,7 @@ impl<T: Real> Prepared<T> {
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
         let k_2817f065f3 = h_0f15556330;
         let k_282e0b39c0 = h_3b3ceb8181;
-        let k_282e0c39c0 = h_743bc58505;
+        let k_282e0c39c0 = h_265848e8ff;
         let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
         let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
         let h_c9f26efbce = h_ae57018186 * h_aff3865675;
@@ -3626,6 +3664,18 @@ impl<T: Real> Prepared<T> {
         let h_b0f2b15351 = h_17e1e99b4e * h_997635cca4;
         let h_fae6f64d7a = T::c(0.007142857142857143) * h_b0f2b15351;
         let k_299f66ca0f = h_fae6f64d7a;
+        let h_58573365b9 = T::c(-72.0) * h_5262e8f8fe;
+        let h_9390af3bfe = h_445ac66ced * ramp_support;
+        let h_a070bea19e = T::c(48.0) * h_50af629c46;
+        let h_69eaae5881 = h_9390af3bfe * h_a070bea19e;
+        let h_edf4e4584f = h_58573365b9 + h_69eaae5881;
+        let h_1fb4e715dc = h_edf4e4584f * ramp_support;
+        let h_6d79232e35 = T::c(28.0) * h_4292cb7b27;
+        let h_0022815d57 = h_1fb4e715dc + h_6d79232e35;
+        let h_c1490c1f2d = h_0022815d57 * ramp_support;
+        let h_3562abade8 = h_8946ccbffe + h_c1490c1f2d;
+        let h_be6b1b151c = h_3562abade8 * ramp_area_moment;
+        let k_2a617dfdb6 = h_be6b1b151c;
         let k_2a86b2f597 = h_bba3033f7f;
         let k_2a917415a4 = h_4280665215;
         let h_d5aa54e724 = T::c(-0.016666666666666666) * h_b0f2b15351;
@@ -3727,11 +3777,11 @@ impl<T: Real> Prepared<T> {
         let h_23fa3df29c = T::c(0.016666666666666666) * h_7d0bb9e9bf;
         let k_2ffbb7bc6c = h_23fa3df29c;
         let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
-        let h_4cebfd342a = h_8cf0c3a677 * h_c1c5c3a5ac;
-        let h_f2a4083a71 = T::c(-2.0) * h_ff46dbf589;
-        let h_01194aea3a = h_4cebfd342a + h_f2a4083a71;
-        let h_a34bb39d04 = h_01194aea3a * ramp_modulus;
-        let k_30fd691cbb = h_a34bb39d04;
+        let h_7a68704025 = h_c1c5c3a5ac * h_f5b612bf1d;
+        let h_aa7f44b31a = T::c(-2.0) * h_ff5c4467ef;
+        let h_54d44ca700 = h_7a68704025 + h_aa7f44b31a;
+        let h_cef1609038 = h_54d44ca700 * ramp_area_moment;
+        let k_30fd691cbb = h_cef1609038;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
@@ -3742,6 +3792,15 @@ impl<T: Real> Prepared<T> {
         let h_96eb193993 = h_8a73d37dbb * h_adf94cd3c4;
         let h_626f89056a = T::c(0.016666666666666666) * h_96eb193993;
         let k_316c901042 = h_626f89056a;
+        let h_db8671b91c = T::c(12.0) * ramp_support;
+        let h_238157ef1a = h_5262e8f8fe * h_db8671b91c;
+        let h_28b45ad7f4 = T::c(-12.0) * h_4292cb7b27;
+        let h_602db2a8a3 = h_238157ef1a + h_28b45ad7f4;
+        let h_7da92e2843 = h_602db2a8a3 * ramp_support;
+        let h_c60048bb26 = h_869ba62d08 * h_adf94cd3c4;
+        let h_4e9566d54c = h_7da92e2843 + h_c60048bb26;
+        let h_f4b1873ca8 = h_4e9566d54c * ramp_area_moment;
+        let k_31a926fdb9 = h_f4b1873ca8;
         let k_321604639a = h_de6b709ca0;
         let k_324404427b = h_af9ee6af72;
         let h_966ec232e3 = h_9e6893b11e * h_c5081a6a59;
@@ -3783,10 +3842,9 @@ impl<T: Real> Prepared<T> {
         let h_164f7b4b72 = T::c(0.0007215007215007215) * h_80cc227fdd;
         let k_33065fa776 = h_164f7b4b72;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
-        let k_3385f2c4b6 = h_94bb247c52;
+        let k_3385f2c4b6 = h_1b2d672d10;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -3849,21 +3907,21 @@ impl<T: Real> Prepared<T> {
         let k_3755bf0b4b = h_bb62b76727;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_3755c00b4b = h_3f1ac196f4;
-        let h_41714e7cde = T::c(2.0) * h_ff46dbf589;
-        let h_520d4ab8f2 = T::c(26.0) * h_d455f365d1;
-        let h_dba58b8005 = h_41714e7cde + h_520d4ab8f2;
-        let h_a8ae3dcab7 = h_dba58b8005 * ramp_modulus;
-        let k_37e44b12f7 = h_a8ae3dcab7;
+        let h_3d05a6284e = T::c(2.0) * h_ff5c4467ef;
+        let h_72055238ac = T::c(26.0) * h_693c8b5f12;
+        let h_f53fa91c46 = h_3d05a6284e + h_72055238ac;
+        let h_db5ca8b096 = h_f53fa91c46 * ramp_area_moment;
+        let k_37e44b12f7 = h_db5ca8b096;
         let k_37f89fb430 = h_91f4fcda97;
         let h_8a5d9741b8 = T::c(-0.16666666666666666) * h_544aa7e4c7;
         let k_3842eb3abf = h_8a5d9741b8;
-        let h_5741880bbb = h_469b1f611c * h_8cf0c3a677;
-        let h_943a74a971 = T::c(-12.0) * h_6c8c1adc3f;
-        let h_0875d40293 = h_5741880bbb + h_943a74a971;
-        let h_48c116182c = h_0875d40293 * ramp_support;
-        let h_ca15f4c999 = h_41714e7cde + h_48c116182c;
-        let h_1af4046f29 = h_ca15f4c999 * ramp_modulus;
-        let k_3845161cbf = h_1af4046f29;
+        let h_47cadfd2e2 = T::c(-12.0) * h_36d12c7d21;
+        let h_6e0dba871d = T::c(12.0) * h_842398283b;
+        let h_59896599dc = h_47cadfd2e2 + h_6e0dba871d;
+        let h_145a6740e8 = h_59896599dc * ramp_support;
+        let h_0b6c0816e8 = h_145a6740e8 + h_3d05a6284e;
+        let h_8e437d5378 = h_0b6c0816e8 * ramp_area_moment;
+        let k_3845161cbf = h_8e437d5378;
         let k_3847a33c15 = h_f0ab53e620;
         let h_a092bb8bc2 = T::c(913.0) * h_5259e7fcd5;
         let h_7535b4f174 = T::c(-633.0) * h_8dbed87d34;
@@ -3896,22 +3954,23 @@ impl<T: Real> Prepared<T> {
         let k_3a87e5b09c = h_966ec232e3;
         let k_3a87e6b09c = h_cbad3114b2;
         let k_3a87e8b09c = h_1bd74d7b8c;
+        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
+        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
+        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
+        let h_66b0c09645 = h_999890b5ab * h_e06b65da08;
         let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
         let h_389a4ea46f = T::c(-12.0) * h_adddec3aa6;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
         let h_0d24b9cb38 = h_389a4ea46f + h_b341cf0263;
-        let h_34b9e3bb6f = h_0d24b9cb38 * h_6fa570b832;
+        let h_1a408ad906 = h_0d24b9cb38 * h_999890b5ab;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_ef25a2f699 = T::c(6.0) * h_75bc08d13f * h_996f93a27e;
-        let h_f7af835eb7 = h_34b9e3bb6f + h_ef25a2f699;
-        let h_20965eecc9 = h_f7af835eb7 * ramp_support;
-        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
-        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_499392303c = h_6fa570b832 * h_e06b65da08;
-        let h_a9bad6207f = h_20965eecc9 + h_499392303c;
-        let h_3f45358a44 = h_a9bad6207f * ramp_modulus;
-        let k_3a968516d6 = h_3f45358a44;
+        let h_53e57556ea = T::c(6.0) * h_75bc08d13f * h_786d883329;
+        let h_6cb21e524b = h_1a408ad906 + h_53e57556ea;
+        let h_ccbb4e3b0c = h_6cb21e524b * ramp_support;
+        let h_734eb2c054 = h_66b0c09645 + h_ccbb4e3b0c;
+        let h_af216b7fe8 = h_734eb2c054 * ramp_area_moment;
+        let k_3a968516d6 = h_af216b7fe8;
         let k_3ac37454b5 = h_de2fcb0209;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
         let h_6b1071c068 = h_589a7f8b25 * h_ab5215f45d;
@@ -3988,32 +4047,32 @@ impl<T: Real> Prepared<T> {
         let k_3dfb670e81 = h_685e7f182f;
         let h_620ecbf6be = T::c(-0.016666666666666666) * h_554b6b84cf;
         let k_3e0e0c473f = h_620ecbf6be;
-        let h_306ccb94f7 = T::c(7.2) * h_ed4950e449;
+        let h_7f42ec6981 = T::c(7.2) * h_08eae360f4;
+        let h_7430de8b14 = h_919cbba54a * h_999890b5ab;
+        let h_0303c061fd = T::c(-12.0) * h_7430de8b14;
         let h_b7b2b59b1b = h_50af629c46 * ramp_damping;
-        let h_42a395c030 = h_8cf0c3a677 * h_b7b2b59b1b;
-        let h_07aec753fb = T::c(12.0) * h_42a395c030;
-        let h_b9a5043a6f = h_6fa570b832 * h_919cbba54a;
-        let h_bbe9fb112a = T::c(-12.0) * h_b9a5043a6f;
-        let h_f99137272c = h_07aec753fb + h_bbe9fb112a;
-        let h_313e1ee7a7 = h_f99137272c * ramp_support;
-        let h_a6ee0b8556 = h_306ccb94f7 + h_313e1ee7a7;
-        let h_9fff4c5b6b = h_a6ee0b8556 * ramp_modulus;
-        let k_3e4a3d2f16 = h_9fff4c5b6b;
+        let h_e4e247e152 = h_b7b2b59b1b * h_f5b612bf1d;
+        let h_32d74a046f = T::c(12.0) * h_e4e247e152;
+        let h_2374c71b41 = h_0303c061fd + h_32d74a046f;
+        let h_d1900a878a = h_2374c71b41 * ramp_support;
+        let h_01cb2582ae = h_7f42ec6981 + h_d1900a878a;
+        let h_8514d81ba1 = h_01cb2582ae * ramp_area_moment;
+        let k_3e4a3d2f16 = h_8514d81ba1;
         let h_31a018678d = T::c(-0.007142857142857143) * h_64aa0f8809;
         let k_3ef0caebaa = h_31a018678d;
         let h_12bb968915 = T::c(0.0000222000222000222) * h_b682024567;
         let k_3f29a1d9f2 = h_12bb968915;
         let k_3f2eb3e62c = h_8665c610d0;
-        let h_14e3cc5cff = T::c(28.0) * h_6c8c1adc3f;
-        let h_2953fc97ab = h_8cf0c3a677 * h_a070bea19e;
-        let h_55a5ffbcf1 = T::c(-72.0) * h_33c8a6ebe2;
-        let h_1c17311c36 = h_2953fc97ab + h_55a5ffbcf1;
-        let h_c7188a5d8c = h_1c17311c36 * ramp_support;
-        let h_fb0936409a = h_14e3cc5cff + h_c7188a5d8c;
-        let h_b7ad8a815e = h_fb0936409a * ramp_support;
-        let h_7be66e1ffa = h_b7ad8a815e + h_f2a4083a71;
-        let h_4467fd7cc5 = h_7be66e1ffa * ramp_modulus;
-        let k_3f8d3f1cc2 = h_4467fd7cc5;
+        let h_886c22e5a4 = h_a070bea19e * h_f5b612bf1d;
+        let h_d6fd3a5b2d = T::c(-72.0) * h_a17fe98301;
+        let h_28de289f9e = h_886c22e5a4 + h_d6fd3a5b2d;
+        let h_01bd6bd461 = h_28de289f9e * ramp_support;
+        let h_9c43ad86f7 = T::c(28.0) * h_36d12c7d21;
+        let h_14cb470ac3 = h_01bd6bd461 + h_9c43ad86f7;
+        let h_2b1a4055f9 = h_14cb470ac3 * ramp_support;
+        let h_47e281e4a2 = h_2b1a4055f9 + h_aa7f44b31a;
+        let h_2e86ca6f86 = h_47e281e4a2 * ramp_area_moment;
+        let k_3f8d3f1cc2 = h_2e86ca6f86;
         let h_abba67a742 = h_1fee1cc90a * h_eb3fdecdfa;
         let k_3f99334e14 = h_abba67a742;
         let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
@@ -4064,10 +4123,10 @@ impl<T: Real> Prepared<T> {
         let k_446748a93e = h_09ddeb567f;
         let h_56c2b9f604 = h_3d6b34ae8f * h_63cdc96c9a;
         let k_44ef7fb1a6 = h_56c2b9f604;
-        let h_4408559394 = T::c(8.342857142857143) * h_ed4950e449;
-        let h_dadaf07b9c = h_313e1ee7a7 + h_4408559394;
-        let h_3aabeadac3 = h_dadaf07b9c * ramp_modulus;
-        let k_4538ed1e92 = h_3aabeadac3;
+        let h_dd8eb0f17f = T::c(8.342857142857143) * h_08eae360f4;
+        let h_dea925d4b1 = h_d1900a878a + h_dd8eb0f17f;
+        let h_aecef1801d = h_dea925d4b1 * ramp_area_moment;
+        let k_4538ed1e92 = h_aecef1801d;
         let h_e78d1b22dc = T::c(0.007142857142857143) * h_1fee1cc90a;
         let k_454757800b = h_e78d1b22dc;
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
@@ -4107,12 +4166,14 @@ impl<T: Real> Prepared<T> {
         let k_49a127ab43 = h_fa8c1fda8b;
         let k_49eb898936 = h_f3b242ef10;
         let k_4a8006fdb1 = h_10cc815aae;
+        let h_610e7fad7c = h_869ba62d08 * h_a0dfa2ce24;
+        let k_4b0299fdc8 = h_610e7fad7c;
         let k_4b26189766 = h_ae038bb605;
-        let h_7d7507904b = h_6fa570b832 * h_c1c5c3a5ac;
-        let h_ac6ebb99e0 = T::c(-8.0) * h_bacbf31eee;
-        let h_bdaf1f17e3 = h_7d7507904b + h_ac6ebb99e0;
-        let h_6451f2812e = h_bdaf1f17e3 * ramp_modulus;
-        let k_4b52294c8c = h_6451f2812e;
+        let h_07237ce59b = T::c(-8.0) * h_016e058e78;
+        let h_86d0434e99 = h_999890b5ab * h_c1c5c3a5ac;
+        let h_3416398f13 = h_07237ce59b + h_86d0434e99;
+        let h_13c147c6b8 = h_3416398f13 * ramp_area_moment;
+        let k_4b52294c8c = h_13c147c6b8;
         let k_4b58adf494 = h_995f9fc2c7;
         let h_22d6a09d54 = h_1fee1cc90a * h_bd560cfb59;
         let k_4b794e9bb9 = h_22d6a09d54;
@@ -4130,13 +4191,13 @@ impl<T: Real> Prepared<T> {
         let h_854393b8bf = T::c(0.014285714285714285) * h_64aa0f8809;
         let k_4c97b15d07 = h_854393b8bf;
         let k_4c9f5ce557 = h_362d4aada5;
-        let h_06cf6afc9a = h_23c00a2b54 * h_2d571e0cfe;
-        let k_4ca08218d7 = h_06cf6afc9a;
+        let h_8c3f49b60b = h_a699831094 * h_c0a22ca4b2;
+        let k_4ca08218d7 = h_8c3f49b60b;
         let k_4ca08318d7 = h_aff326395d;
-        let k_4ca08418d7 = h_06cf6afc9a;
+        let k_4ca08418d7 = h_8c3f49b60b;
         let k_4ca08518d7 = h_aff326395d;
-        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
-        let k_4ca08618d7 = h_e9efda2a65;
+        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
+        let k_4ca08618d7 = h_f73e90d628;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_4ca08718d7 = h_d292020d06;
         let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
@@ -4233,8 +4294,8 @@ impl<T: Real> Prepared<T> {
         let k_53366afd4a = h_34f262838a;
         let h_9bb1f3b8b7 = h_4ab17934b5 * h_8bda594220;
         let k_53366bfd4a = h_9bb1f3b8b7;
-        let h_ae22f774f9 = h_04b0929b30 * h_2d571e0cfe;
-        let k_53366efd4a = h_ae22f774f9;
+        let h_b5f388f065 = h_3bd3b66b4b * h_c0a22ca4b2 * h_e6378fb974;
+        let k_53366efd4a = h_b5f388f065;
         let h_a04c3168e7 = h_8bda594220 * h_b18e98a86a;
         let k_533675fd4a = h_a04c3168e7;
         let k_53af721c0f = h_5361d08556;
@@ -4301,9 +4362,9 @@ impl<T: Real> Prepared<T> {
         let k_5d4218d49e = h_3b3ceb8181;
         let k_5d421bd49e = h_0557ad8d1b;
         let k_5d421cd49e = h_46f638c80f;
-        let k_5d421dd49e = h_743bc58505;
+        let k_5d421dd49e = h_265848e8ff;
         let k_5d421ed49e = h_8db88c7075;
-        let k_5d4221d49e = h_07eea37deb;
+        let k_5d4221d49e = h_fbd0540084;
         let h_bad16a6720 = T::c(-19.085714285714285) * h_a150d63f25;
         let k_5dd2201d9b = h_bad16a6720;
         let k_5e527da0e1 = h_2a79366943;
@@ -4321,7 +4382,7 @@ impl<T: Real> Prepared<T> {
         let k_5f8ecbbe60 = h_e509241e40;
         let k_5f955aeb1f = h_426a39f04c;
         let k_5fc98cb69c = h_15ed1c4874;
-        let k_5fed8ab96f = h_3982b8df8e;
+        let k_5fed8ab96f = h_1abc0dde9e;
         let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
         let k_5ff5010676 = h_8aefc886e9;
         let h_24b1f7082b = -(h_812ea82cd7);
@@ -4349,7 +4410,7 @@ impl<T: Real> Prepared<T> {
         let k_629be3e8ea = h_795bbdbf6e;
         let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_631e5a0302 = h_600299e788;
-        let k_633233f381 = h_06cf6afc9a;
+        let k_633233f381 = h_8c3f49b60b;
         let k_633235f381 = h_0eefd52f94;
         let h_1c7fca54f3 = h_943f5160f8 * h_e63f5de55d;
         let k_633236f381 = h_1c7fca54f3;
@@ -4404,7 +4465,7 @@ impl<T: Real> Prepared<T> {
         let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
         let h_00b4570538 = h_2a48a91355 * h_dcda773cf9;
         let k_64ded30da2 = h_00b4570538;
-        let k_64ded40da2 = h_743bc58505;
+        let k_64ded40da2 = h_265848e8ff;
         let k_64ded50da2 = h_3b3ceb8181;
         let h_480a55ee60 = T::c(0.08) * h_79f1264f85;
         let h_7f80058601 = T::c(512.0) * h_30d903e46d;
@@ -4451,17 +4512,17 @@ impl<T: Real> Prepared<T> {
         let k_6736db9731 = h_57bb6e686c;
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_67faa1fff8 = h_4c036e6999;
-        let h_3b4a62b34d = h_a49b7392de * h_adddec3aa6;
-        let h_484449b342 = h_3b4a62b34d + h_ef25a2f699;
-        let h_f6c419b5a7 = h_484449b342 * ramp_support;
-        let h_12f27d9a41 = h_499392303c + h_f6c419b5a7;
-        let h_f932dd85ff = h_12f27d9a41 * ramp_modulus;
-        let k_681a0d1d38 = h_f932dd85ff;
+        let h_402d0bfb36 = h_8a85665b5f * h_adddec3aa6;
+        let h_5590c877f8 = h_402d0bfb36 + h_53e57556ea;
+        let h_39486facaa = h_5590c877f8 * ramp_support;
+        let h_f2dab23866 = h_39486facaa + h_66b0c09645;
+        let h_7d0e90bb09 = h_f2dab23866 * ramp_area_moment;
+        let k_681a0d1d38 = h_7d0e90bb09;
         let h_2b53cc783e = T::c(-0.007142857142857143) * h_e2566b90fc;
         let k_687fe09c6c = h_2b53cc783e;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let k_691422cc40 = h_3982b8df8e;
+        let k_691422cc40 = h_1abc0dde9e;
         let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
         let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
         let h_27108d7381 = h_37767c58ea * ramp_length;
@@ -4512,7 +4573,7 @@ impl<T: Real> Prepared<T> {
         let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
         let h_bc1c66985e = T::c(0.5) * h_aba9b8dc41 * h_ffd7b96ca9;
         let k_6b3b72027e = h_bc1c66985e;
-        let k_6ba29d0cb2 = h_f932dd85ff;
+        let k_6ba29d0cb2 = h_7d0e90bb09;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6be54b776e = h_0f158afe3b;
         let k_6d608cfb59 = h_951a5d69bd;
@@ -4532,11 +4593,11 @@ impl<T: Real> Prepared<T> {
         let k_6fa6e3a04a = h_32397db99a;
         let k_6fa6e4a04a = h_03ab1f464a;
         let k_6fa6efa04a = h_a15a24f7dd;
-        let k_6fd08b6409 = h_3982b8df8e;
+        let k_6fd08b6409 = h_1abc0dde9e;
         let k_6fd08c6409 = h_e46d6bed32;
-        let k_6fd08d6409 = h_3982b8df8e;
+        let k_6fd08d6409 = h_1abc0dde9e;
         let k_6fd08e6409 = h_e46d6bed32;
-        let k_6fd08f6409 = h_a140bdf107;
+        let k_6fd08f6409 = h_6f434fb280;
         let k_6fe0e2cbc9 = h_4280665215;
         let k_707c72d792 = h_21c6c0e49b;
         let k_70e659edaa = h_4a1738f8da;
@@ -4544,11 +4605,11 @@ impl<T: Real> Prepared<T> {
         let k_70e65cedaa = h_32397db99a;
         let k_70e65eedaa = h_99cbcb30b7;
         let k_713b98942f = h_345ff47d1b;
-        let h_e2fb1300d7 = T::c(4.0) * h_2b062210a1;
-        let h_782f9c2dee = h_98a223c3bb + h_e2fb1300d7;
-        let h_d796b342f6 = h_782f9c2dee * h_dcda773cf9;
-        let k_71d458f691 = h_d796b342f6;
-        let k_71d459f691 = h_743bc58505;
+        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
+        let h_cd19fffce4 = h_98a223c3bb + h_a6b5d2e3ee;
+        let h_a07e36d130 = h_cd19fffce4 * h_dcda773cf9;
+        let k_71d458f691 = h_a07e36d130;
+        let k_71d459f691 = h_265848e8ff;
         let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
         let h_308ff0cd94 = T::c(108.0) * h_edcf68b115;
         let h_a31d0e860d = T::c(-140.0) * h_2b062210a1;
@@ -4597,7 +4658,7 @@ impl<T: Real> Prepared<T> {
         let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
         let k_7623f2db45 = h_5c9a2d12c3;
         let k_7627af67f1 = h_5449077a6e;
-        let k_766bd36bab = h_ae22f774f9;
+        let k_766bd36bab = h_b5f388f065;
         let k_766bd56bab = h_5db8cb1a27;
         let k_766bd66bab = h_25e31b90dd;
         let h_e58d97e090 = T::c(8.8) * h_485ff84d12;
@@ -4630,7 +4691,7 @@ impl<T: Real> Prepared<T> {
         let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
         let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
         let k_779b745cf6 = h_2797c4587f;
-        let k_779b755cf6 = h_743bc58505;
+        let k_779b755cf6 = h_265848e8ff;
         let h_682643ecb0 = T::c(252.0) * h_edcf68b115;
         let h_0b4c008a65 = T::c(65.0) * h_2b062210a1;
         let h_af21b66f57 = h_0b4c008a65 + h_76d34b8230;
@@ -4675,8 +4736,8 @@ impl<T: Real> Prepared<T> {
         let k_7abc2f1c3b = h_0d7739a98f;
         let k_7abc301c3b = h_f1d0748251;
         let k_7abc311c3b = h_25e31b90dd;
-        let h_7208b55886 = h_e9efda2a65 * ramp_damping;
-        let k_7abc341c3b = h_7208b55886;
+        let h_67f80fcedf = h_f73e90d628 * ramp_damping;
+        let k_7abc341c3b = h_67f80fcedf;
         let h_7b607956b4 = T::c(-0.007142857142857143) * h_b0f2b15351;
         let k_7ad57edcda = h_7b607956b4;
         let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
@@ -4706,10 +4767,10 @@ impl<T: Real> Prepared<T> {
         let h_da9c1f76bb = h_39b9c42210 + h_7c48009786;
         let h_9c7e0fdeeb = h_da9c1f76bb * h_e9152c69b9;
         let k_7d36761c3b = h_9c7e0fdeeb;
-        let h_a57f021254 = T::c(12.0) * h_2b062210a1;
-        let h_141b7037e7 = h_a57f021254 + h_f33279b6a8;
-        let h_69359aba09 = T::c(-6.0) * h_141b7037e7 * h_919cbba54a;
-        let k_7d36771c3b = h_69359aba09;
+        let h_4010bd9353 = h_c0a22ca4b2 * h_db8671b91c;
+        let h_02a000e005 = h_4010bd9353 + h_f33279b6a8;
+        let h_a414776c27 = T::c(-6.0) * h_02a000e005 * h_919cbba54a;
+        let k_7d36771c3b = h_a414776c27;
         let k_7d36791c3b = h_4604118f2b;
         let h_1c7848e56e = T::c(-0.002380952380952381) * h_8c5a733517;
         let k_7dc07bec8d = h_1c7848e56e;
@@ -4723,11 +4784,11 @@ impl<T: Real> Prepared<T> {
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
         let k_7f74203e67 = h_794afb0764;
-        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
-        let k_7f74213e67 = h_de7834afa7;
+        let h_ba7738188d = h_9f381fb480 * h_c0a22ca4b2;
+        let k_7f74213e67 = h_ba7738188d;
         let k_7f74223e67 = h_794afb0764;
         let k_7f74233e67 = h_557d1a4f1d;
-        let k_7f742f3e67 = h_de7834afa7;
+        let k_7f742f3e67 = h_ba7738188d;
         let k_7f9bd1d609 = h_4ac7760ae9;
         let k_7fbd6549d3 = h_4aa70c64fd;
         let k_802d472999 = h_491ff7d6b3;
@@ -4748,14 +4809,14 @@ impl<T: Real> Prepared<T> {
         let k_825030b1c9 = h_3b729fbe48;
         let k_8278c69f43 = h_9624e96ab8;
         let k_82c03f1cda = h_0cddb80685;
-        let k_833477d0ab = h_ae22f774f9;
+        let k_833477d0ab = h_b5f388f065;
         let h_4909537e38 = h_d292020d06 * ramp_damping;
         let k_83347cd0ab = h_4909537e38;
         let h_d706ea1351 = T::c(-2.0) * h_0aa4d17692;
         let k_833480d0ab = h_d706ea1351;
-        let k_833481d0ab = h_ae22f774f9;
+        let k_833481d0ab = h_b5f388f065;
         let k_833482d0ab = h_d706ea1351;
-        let k_833483d0ab = h_7208b55886;
+        let k_833483d0ab = h_67f80fcedf;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_a9c3dae3c1 = gravity * h_56b66b8d62;
@@ -4785,6 +4846,47 @@ impl<T: Real> Prepared<T> {
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_86150b2d27 = h_0dd1abc304;
         let k_865bd533b8 = h_e509241e40;
+        let h_27db41e740 = h_35e099a2e4 * ramp_area_moment;
+        let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
+        let h_9b150be00d = T::c(126.0) * h_005b7a217a;
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_e862e2a304 = T::c(-26.0) * h_8cf0c3a677;
+        let h_8ecfecf0e6 = h_9fd0b682e0 + h_e862e2a304;
+        let h_a5973393c9 = h_8ecfecf0e6 * ramp_length;
+        let h_c2ed199851 = h_9b150be00d + h_a5973393c9;
+        let h_cb6f11ee97 = h_c2ed199851 * ramp_length;
+        let h_db541d4d66 = h_43138696bd * ramp_area_moment;
+        let h_d68022422e = T::c(-200.0) * h_db541d4d66;
+        let h_e2ba1a03b2 = h_cb6f11ee97 + h_d68022422e;
+        let h_a6cc251dde = h_e2ba1a03b2 * ramp_length;
+        let h_4ad4f14d90 = h_27db41e740 + h_a6cc251dde;
+        let h_79da001de8 = h_4ad4f14d90 * h_79f1264f85 * h_869ba62d08;
+        let k_86e8ae19f4 = h_79da001de8;
+        let h_3cb62994ad = T::c(24.0) * h_db541d4d66;
+        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
+        let h_efaeaf19a6 = T::c(14.0) * h_8cf0c3a677;
+        let h_af7f807e10 = h_bd0a1eb6f6 + h_efaeaf19a6;
+        let h_1a0ae780a9 = h_af7f807e10 * ramp_length;
+        let h_864bf5186a = T::c(-36.0) * h_005b7a217a;
+        let h_c27a2e244b = h_1a0ae780a9 + h_864bf5186a;
+        let h_83c090f2ec = h_c27a2e244b * ramp_length;
+        let h_8a72ea4426 = h_3cb62994ad + h_83c090f2ec;
+        let h_3d05241dc9 = h_8a72ea4426 * h_be7cfea75a;
+        let k_86e8af19f4 = h_3d05241dc9;
+        let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
+        let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
+        let h_58456251a7 = h_88e5f6f016 * ramp_length;
+        let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
+        let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
+        let h_ab76fc3a51 = h_42527e2bb6 * h_869ba62d08 * h_919cbba54a;
+        let k_86e8b019f4 = h_ab76fc3a51;
+        let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
+        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
+        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
+        let k_86e8b119f4 = h_ae40e9357a;
+        let k_86e8b219f4 = h_b39c5d9494;
+        let k_86e8b319f4 = h_610e7fad7c;
         let k_875d582203 = h_2eb0398a20;
         let k_875d612203 = h_4a883af23c;
         let k_875d622203 = h_80e84d59e3;
@@ -4793,6 +4895,19 @@ impl<T: Real> Prepared<T> {
         let k_875d642203 = h_5b5573dfce;
         let k_87ad419788 = h_3b729fbe48;
         let k_88564a888e = h_1fb1276882;
+        let h_6d42216d37 = T::c(-52.0) * h_4292cb7b27;
+        let h_55f4e18808 = T::c(-400.0) * h_909550fadb;
+        let h_a8f38386a6 = h_9390af3bfe * h_e4783fb5f0;
+        let h_68c301cb85 = h_55f4e18808 + h_a8f38386a6;
+        let h_4352fb19b7 = h_68c301cb85 * ramp_support;
+        let h_8c8d7e345a = T::c(252.0) * h_5262e8f8fe;
+        let h_87bb017cb6 = h_4352fb19b7 + h_8c8d7e345a;
+        let h_762bebd11e = h_87bb017cb6 * ramp_support;
+        let h_514547936c = h_6d42216d37 + h_762bebd11e;
+        let h_9c4f7cb33d = h_514547936c * ramp_support;
+        let h_372a53ba60 = h_9c4f7cb33d + h_c60048bb26;
+        let h_646ca71d44 = h_372a53ba60 * ramp_area_moment;
+        let k_886324fdeb = h_646ca71d44;
         let h_abf6941812 = T::c(-0.016666666666666666) * h_6a512a8187;
         let h_50f47225cf = h_abf6941812 * h_b04482ee9e;
         let h_fc478df75a = T::c(0.03333333333333333) * h_6a512a8187;
@@ -4814,7 +4929,7 @@ impl<T: Real> Prepared<T> {
         let h_d43f69ec6c = h_1fe61274c2 + h_e26b7673c4;
         let h_b03df0de51 = h_446a32e2b9 * h_d43f69ec6c;
         let k_8a3ece6f2b = h_b03df0de51;
-        let k_8a3ed26f2b = h_743bc58505;
+        let k_8a3ed26f2b = h_265848e8ff;
         let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
         let k_8a3ed36f2b = h_4907387f8b;
         let h_a7fa4d5855 = h_0d2f5495d5 + h_1fe61274c2;
@@ -4825,7 +4940,7 @@ impl<T: Real> Prepared<T> {
         let k_8a3ed56f2b = h_6ec29b6f9d;
         let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8ad85435e5 = h_f490559b3d;
-        let h_813549e793 = h_1f16b2fed8 * h_872a9a5ffc;
+        let h_65d3197a56 = h_1f16b2fed8 * h_460b73033d;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -4843,20 +4958,16 @@ impl<T: Real> Prepared<T> {
         let h_55c2bdae81 = h_3c1325540e * ramp_support;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_2653723ed8 = h_0735d39b9b * h_8cf0c3a677 * ramp_damping;
+        let h_38050b8ea1 = h_0735d39b9b * h_f5b612bf1d * ramp_damping;
         let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
-        let h_47aeacd55e = h_5c4f044d50 * h_6fa570b832;
-        let h_3d65d49f36 = h_2653723ed8 + h_47aeacd55e;
-        let h_045b8a1ff5 = T::c(-12.0) * h_3d65d49f36 * ramp_support;
-        let h_c4b9a977c4 = T::c(24.0) * h_42362561ea * h_6fa570b832;
-        let h_fdfb343416 = h_045b8a1ff5 + h_c4b9a977c4;
-        let h_d398caf15c = h_fdfb343416 * ramp_support;
-        let h_9f67ffa80b = h_813549e793 + h_d398caf15c;
-        let h_f952fa6f2a = h_9f67ffa80b * ramp_modulus;
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_0e6b1bdadb = T::c(36.0) * h_3708d58b00 * h_6fa570b832;
-        let h_f85e5e48fd = h_0e6b1bdadb + h_b5d0cf9a11;
-        let h_0c3884602a = h_f85e5e48fd * ramp_modulus;
+        let h_4d90eb426b = h_5c4f044d50 * h_999890b5ab;
+        let h_536fe34bbd = h_38050b8ea1 + h_4d90eb426b;
+        let h_88b11910d8 = T::c(-12.0) * h_536fe34bbd * ramp_support;
+        let h_c6e375bc86 = T::c(24.0) * h_42362561ea * h_999890b5ab;
+        let h_472c61c9ea = h_88b11910d8 + h_c6e375bc86;
+        let h_c2be45eab9 = h_472c61c9ea * ramp_support;
+        let h_6ca9504672 = h_65d3197a56 + h_c2be45eab9;
+        let h_45485bb54d = h_6ca9504672 * ramp_area_moment;
         let h_58059e9f8a = T::c(-36.0) * h_0735d39b9b * h_6470360c92;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
@@ -4876,10 +4987,14 @@ impl<T: Real> Prepared<T> {
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
         let h_c61a0cbea9 = h_58059e9f8a + h_6e9e388f2b;
         let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
-        let h_9d8f9ff493 = h_0c3884602a + h_b8d388ec50;
-        let h_fb0c612bc2 = h_9d8f9ff493 * ramp_length;
-        let h_81034c4e7a = h_f952fa6f2a + h_fb0c612bc2;
-        let k_8b0c54fb19 = h_81034c4e7a;
+        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
+        let h_d973d8bc83 = T::c(36.0) * h_3708d58b00 * h_999890b5ab;
+        let h_e5fb046cf6 = h_4d803ff2a6 + h_d973d8bc83;
+        let h_dae7eec9c0 = h_e5fb046cf6 * ramp_area_moment;
+        let h_651ee50974 = h_b8d388ec50 + h_dae7eec9c0;
+        let h_b6f08c985c = h_651ee50974 * ramp_length;
+        let h_1bac340ef9 = h_45485bb54d + h_b6f08c985c;
+        let k_8b0c54fb19 = h_1bac340ef9;
         let h_e6b93ed985 = T::c(-8.8) * h_a150d63f25;
         let k_8b270c08f0 = h_e6b93ed985;
         let h_56bd678d62 = turret_mass * turret_z;
@@ -4938,14 +5053,14 @@ impl<T: Real> Prepared<T> {
         let k_8d16031c6e = h_17fcda650d;
         let h_f36c2bdce8 = T::c(0.004761904761904762) * h_b79322cfa8;
         let k_8d16051c6e = h_f36c2bdce8;
-        let h_7ef4929b4e = T::c(32.34285714285714) * h_ed4950e449;
-        let h_271f3f8f87 = T::c(69.14285714285714) * h_42a395c030;
-        let h_eb1668af4e = T::c(-69.14285714285714) * h_b9a5043a6f;
-        let h_2d0193d992 = h_271f3f8f87 + h_eb1668af4e;
-        let h_d5c48711da = h_2d0193d992 * ramp_support;
-        let h_e554a6ff19 = h_7ef4929b4e + h_d5c48711da;
-        let h_4098ae6469 = h_e554a6ff19 * ramp_modulus;
-        let k_8d243dcc3e = h_4098ae6469;
+        let h_5247c23ffb = T::c(69.14285714285714) * h_e4e247e152;
+        let h_59cf5b89bb = T::c(-69.14285714285714) * h_7430de8b14;
+        let h_5473c0a128 = h_5247c23ffb + h_59cf5b89bb;
+        let h_ae215f8742 = h_5473c0a128 * ramp_support;
+        let h_f0e6e1ed14 = T::c(32.34285714285714) * h_08eae360f4;
+        let h_e790b34882 = h_ae215f8742 + h_f0e6e1ed14;
+        let h_b8e49693d7 = h_e790b34882 * ramp_area_moment;
+        let k_8d243dcc3e = h_b8e49693d7;
         let k_8d8ce5e547 = h_3b84f8bdb3;
         let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
         let k_8dd5a44439 = h_92255d1201;
@@ -4996,9 +5111,9 @@ impl<T: Real> Prepared<T> {
         let h_825aab53ae = h_37756d471d + h_7c5a1202c8;
         let h_4739fca8e9 = h_1f9a5055c7 * h_825aab53ae;
         let k_927f9bd8d6 = h_4739fca8e9;
-        let h_5ae6ce453e = h_1fe61274c2 + h_e2fb1300d7;
-        let h_833451c619 = h_5ae6ce453e * h_dcda773cf9;
-        let k_927f9cd8d6 = h_833451c619;
+        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
+        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
+        let k_927f9cd8d6 = h_3a211e55a2;
         let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
         let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
         let k_927f9dd8d6 = h_8226bf13d2;
@@ -5017,12 +5132,12 @@ impl<T: Real> Prepared<T> {
         let k_9534602a95 = h_fae6f64d7a;
         let k_95d074cd87 = h_6916684d27;
         let k_96c8eb6803 = h_d1359c9968;
-        let k_97445e025b = h_017e07b33d;
+        let k_97445e025b = h_3e1924b301;
         let k_974465025b = h_42160b0de1;
         let k_974468025b = h_d7ed7efd4d;
-        let k_974469025b = h_6b15be1a01;
+        let k_974469025b = h_f00471bae5;
         let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_755eb7042b;
+        let k_97446b025b = h_1d22d58320;
         let k_97b6c4659d = h_767f63540c;
         let h_02a54f4010 = T::c(0.002380952380952381) * h_d5988808a1;
         let k_982b201843 = h_02a54f4010;
@@ -5035,7 +5150,7 @@ impl<T: Real> Prepared<T> {
         let k_9965549067 = h_efe7cf7d7a;
         let k_998a5a97aa = h_d33794a94f;
         let k_9997e824c7 = h_ae24faad01;
-        let k_9a421d24bf = h_3f45358a44;
+        let k_9a421d24bf = h_af216b7fe8;
         let k_9b676ece97 = h_2b53cc783e;
         let k_9ba1f30fd5 = h_362d4aada5;
         let k_9be57bfc41 = h_2b53cc783e;
@@ -5052,16 +5167,16 @@ impl<T: Real> Prepared<T> {
         let k_9c58f905ed = h_8cca8766ab;
         let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d176a6d32 = h_6b3795c438;
-        let h_239936c6ec = T::c(-756.0) * h_33c8a6ebe2;
-        let h_8190c8823c = T::c(-1200.0) * h_79f1264f85 * h_8cf0c3a677;
-        let h_c321e57a08 = T::c(1800.0) * h_27e6d49833;
-        let h_2b12c833fb = h_8190c8823c + h_c321e57a08;
-        let h_e939439a9f = h_2b12c833fb * ramp_support;
-        let h_866b816d3c = h_239936c6ec + h_e939439a9f;
-        let h_01ec87481c = h_866b816d3c * ramp_support;
-        let h_e4d8b924bb = h_01ec87481c + h_46b6c6197d;
-        let h_d16e1810be = h_e4d8b924bb * ramp_modulus;
-        let k_9d1bbea837 = h_d16e1810be;
+        let h_0ff34adb75 = T::c(-1200.0) * h_79f1264f85 * h_f5b612bf1d;
+        let h_1cc01bc131 = T::c(1800.0) * h_16a7fdad8f;
+        let h_b618a6052d = h_0ff34adb75 + h_1cc01bc131;
+        let h_375166a2c6 = h_b618a6052d * ramp_support;
+        let h_cae9f3f283 = T::c(-756.0) * h_a17fe98301;
+        let h_4c31bd4cf1 = h_375166a2c6 + h_cae9f3f283;
+        let h_31d2f816c0 = h_4c31bd4cf1 * ramp_support;
+        let h_de6db4692c = h_31d2f816c0 + h_f47237709d;
+        let h_7e4728ed79 = h_de6db4692c * ramp_area_moment;
+        let k_9d1bbea837 = h_7e4728ed79;
         let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
         let k_9d33e15ea2 = h_8699bac49c;
         let k_9d9bfb1304 = h_2e8bc669e9;
@@ -5111,14 +5226,14 @@ impl<T: Real> Prepared<T> {
         let k_a212def8bd = h_794afb0764;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a212e0f8bd = h_794afb0764;
-        let k_a212e1f8bd = h_de7834afa7;
-        let k_a212e3f8bd = h_de7834afa7;
+        let k_a212e1f8bd = h_ba7738188d;
+        let k_a212e3f8bd = h_ba7738188d;
         let k_a23c5b111e = h_2b53cc783e;
         let k_a2ca411b8a = h_0f158afe3b;
         let h_c840383e03 = T::c(-0.014285714285714285) * h_1fee1cc90a;
         let k_a344c5e1bc = h_c840383e03;
         let k_a3615b1cec = h_88368562fd;
-        let k_a3647c4b00 = h_d16e1810be;
+        let k_a3647c4b00 = h_7e4728ed79;
         let h_d0774f27d0 = T::c(-0.0000111000111000111) * h_b682024567;
         let k_a3909638c2 = h_d0774f27d0;
         let h_8bc2061e5c = T::c(99.0) * h_edcf68b115;
@@ -5161,11 +5276,11 @@ impl<T: Real> Prepared<T> {
         let h_872962e011 = h_63c000f765 + h_dde46e9112;
         let h_4547f6b7de = h_6305a15c10 * h_872962e011;
         let k_a3e7ab6b13 = h_4547f6b7de;
-        let h_4c1ab3a740 = T::c(-38.17142857142857) * h_bacbf31eee;
-        let h_6e15371bd8 = T::c(19.085714285714285) * h_ed4950e449;
-        let h_55a7dadc40 = h_4c1ab3a740 + h_6e15371bd8;
-        let h_032fca0734 = h_55a7dadc40 * ramp_modulus;
-        let k_a4176692ba = h_032fca0734;
+        let h_a07239d56f = T::c(-38.17142857142857) * h_016e058e78;
+        let h_ecaf96afd0 = T::c(19.085714285714285) * h_08eae360f4;
+        let h_08ad92c5a3 = h_a07239d56f + h_ecaf96afd0;
+        let h_50478d4366 = h_08ad92c5a3 * ramp_area_moment;
+        let k_a4176692ba = h_50478d4366;
         let k_a46a18613d = h_570d78fb70;
         let k_a4b7072dd9 = h_4ac7760ae9;
         let k_a54c2fa192 = h_8793907c2c;
@@ -5195,19 +5310,19 @@ impl<T: Real> Prepared<T> {
         let k_a857cf9ce4 = h_1c7fca54f3;
         let k_a857d09ce4 = h_d59628c328;
         let k_a857d19ce4 = h_349e38a69b;
-        let k_a857d49ce4 = h_06cf6afc9a;
+        let k_a857d49ce4 = h_8c3f49b60b;
         let h_98b4d40c94 = h_657626e50c * h_8bda594220;
         let k_a857db9ce4 = h_98b4d40c94;
         let k_a8ccbd680d = h_2f100d3c52;
         let k_a902aa8b71 = h_21c6c0e49b;
-        let h_7adcc2160d = T::c(16.34285714285714) * h_ed4950e449;
-        let h_8c58dbe579 = T::c(-32.8) * h_b9a5043a6f;
-        let h_954b612051 = T::c(32.8) * h_42a395c030;
-        let h_41c233289f = h_8c58dbe579 + h_954b612051;
-        let h_ab0fe6c29d = h_41c233289f * ramp_support;
-        let h_22d17e9ed8 = h_7adcc2160d + h_ab0fe6c29d;
-        let h_62d86f4619 = h_22d17e9ed8 * ramp_modulus;
-        let k_a911be875a = h_62d86f4619;
+        let h_af61ec9edc = T::c(-32.8) * h_7430de8b14;
+        let h_cdac300889 = T::c(32.8) * h_e4e247e152;
+        let h_8d80bba3ad = h_af61ec9edc + h_cdac300889;
+        let h_5afc517f5e = h_8d80bba3ad * ramp_support;
+        let h_971cd7c63d = T::c(16.34285714285714) * h_08eae360f4;
+        let h_8a74f100e6 = h_5afc517f5e + h_971cd7c63d;
+        let h_b3d96595bf = h_8a74f100e6 * ramp_area_moment;
+        let k_a911be875a = h_b3d96595bf;
         let k_a9adca5d5b = h_31a018678d;
         let k_a9b3481820 = h_2844ca1d71;
         let h_57a5a00dbc = T::c(-0.000937950937950938) * h_1fee1cc90a;
@@ -5220,7 +5335,7 @@ impl<T: Real> Prepared<T> {
         let k_a9f52c44fc = h_6ec29b6f9d;
         let k_a9f52d44fc = h_515a6bd81d;
         let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_743bc58505;
+        let k_a9f52f44fc = h_265848e8ff;
         let k_a9f53044fc = h_3b3ceb8181;
         let h_d9330bf453 = T::c(0.00007215007215007215) * h_96aacc87ef;
         let k_a9ffbb0902 = h_d9330bf453;
@@ -5269,7 +5384,7 @@ impl<T: Real> Prepared<T> {
         let h_7891de06eb = h_7c48009786 + h_8d5876792d;
         let h_a148f90003 = h_1015bd0f3d * h_7891de06eb;
         let k_ac44fa8863 = h_a148f90003;
-        let k_ac44fb8863 = h_743bc58505;
+        let k_ac44fb8863 = h_265848e8ff;
         let h_d92ddcbfd7 = T::c(70.0) * h_2b062210a1;
         let h_cb6f1807ca = h_5cf23b92c9 + h_d92ddcbfd7;
         let h_146eb81fed = h_cb6f1807ca * ramp_length;
@@ -5312,8 +5427,8 @@ impl<T: Real> Prepared<T> {
         let k_addcb6737e = h_46f638c80f;
         let k_addcb7737e = h_0557ad8d1b;
         let k_addcb8737e = h_8db88c7075;
-        let k_addcb9737e = h_743bc58505;
-        let k_addcbd737e = h_07eea37deb;
+        let k_addcb9737e = h_265848e8ff;
+        let k_addcbd737e = h_fbd0540084;
         let k_adf7c87603 = h_0817025def;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_af4e0f59bf = h_795bbdbf6e;
@@ -5430,10 +5545,10 @@ impl<T: Real> Prepared<T> {
         let k_ba53c7b857 = h_6ec29b6f9d;
         let k_ba53c8b857 = h_515a6bd81d;
         let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_743bc58505;
+        let k_ba53cab857 = h_265848e8ff;
         let k_ba53cbb857 = h_3b3ceb8181;
         let k_ba53d6b857 = h_b03df0de51;
-        let k_ba6ae28fd5 = h_de7834afa7;
+        let k_ba6ae28fd5 = h_ba7738188d;
         let k_ba862a7d80 = h_e2d798002a;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
@@ -5475,18 +5590,17 @@ impl<T: Real> Prepared<T> {
         let k_bd7c6b83ee = h_babc721d50;
         let k_bd7c6c83ee = h_4558e3704c;
         let k_bd7c7683ee = h_2a79366943;
-        let h_19376672a7 = T::c(-52.0) * h_6c8c1adc3f;
-        let h_90d3a5ac31 = h_8cf0c3a677 * h_e4783fb5f0;
-        let h_d0d6cf2e60 = h_90d3a5ac31 + h_a351e7b8c0;
-        let h_4ae7213329 = h_d0d6cf2e60 * ramp_support;
-        let h_c6e28b6922 = T::c(252.0) * h_33c8a6ebe2;
-        let h_dc3871132f = h_4ae7213329 + h_c6e28b6922;
-        let h_bbed85d210 = h_dc3871132f * ramp_support;
-        let h_103cc718b7 = h_19376672a7 + h_bbed85d210;
-        let h_ad3a20402d = h_103cc718b7 * ramp_support;
-        let h_598fc18559 = h_41714e7cde + h_ad3a20402d;
-        let h_b60482dea8 = h_598fc18559 * ramp_modulus;
-        let k_bd83dc1c79 = h_b60482dea8;
+        let h_78f021e6d9 = h_1b9af11dd4 + h_5123e39720;
+        let h_1fc212acac = h_78f021e6d9 * ramp_support;
+        let h_5306a055da = T::c(252.0) * h_a17fe98301;
+        let h_f9ec4c872f = h_1fc212acac + h_5306a055da;
+        let h_1db7bf3932 = h_f9ec4c872f * ramp_support;
+        let h_aa63ae11ca = T::c(-52.0) * h_36d12c7d21;
+        let h_b62733b625 = h_1db7bf3932 + h_aa63ae11ca;
+        let h_6ffbf6a071 = h_b62733b625 * ramp_support;
+        let h_d330945ec0 = h_3d05a6284e + h_6ffbf6a071;
+        let h_13419d043e = h_d330945ec0 * ramp_area_moment;
+        let k_bd83dc1c79 = h_13419d043e;
         let h_8ca448710a = T::c(-0.0015873015873015873) * h_1fee1cc90a;
         let h_8d7eef0d78 = T::c(0.0031746031746031746) * h_9dcd04426b;
         let h_86e8a37c3d = h_8ca448710a + h_8d7eef0d78;
@@ -5604,7 +5718,7 @@ impl<T: Real> Prepared<T> {
         let k_c1f7d30697 = h_d20d513c78;
         let k_c1f7d40697 = h_2d329873b7;
         let k_c1f7d50697 = h_1c7fca54f3;
-        let k_c1f7d80697 = h_e9efda2a65;
+        let k_c1f7d80697 = h_f73e90d628;
         let k_c21836681c = h_70261b61fc;
         let k_c21d458fac = h_43ec93cddf;
         let k_c22c1850c1 = h_96ab2e22b8;
@@ -5635,9 +5749,9 @@ impl<T: Real> Prepared<T> {
         let k_c742803702 = h_570d78fb70;
         let k_c76a4385b8 = h_6f68d9a5d7;
         let k_c7a4857291 = h_2524dbe44e;
-        let h_c6cd920fe6 = h_d455f365d1 + h_ff46dbf589;
-        let h_a75643da79 = T::c(-2.0) * h_c6cd920fe6 * ramp_modulus;
-        let k_c7d0be12b8 = h_a75643da79;
+        let h_62fc6ed85e = h_693c8b5f12 + h_ff5c4467ef;
+        let h_11a0ceda5b = T::c(-2.0) * h_62fc6ed85e * ramp_area_moment;
+        let k_c7d0be12b8 = h_11a0ceda5b;
         let h_b0474310f7 = T::c(-0.002380952380952381) * h_1fee1cc90a;
         let h_af58341a91 = T::c(-0.009523809523809525) * h_3211f27028;
         let h_d50811502a = T::c(0.009523809523809525) + h_af58341a91;
@@ -5660,21 +5774,27 @@ impl<T: Real> Prepared<T> {
         let k_cae5421e9b = h_5d0d36d708;
         let h_4eabe27273 = h_7d0bb9e9bf * h_bd560cfb59;
         let k_cb48018715 = h_4eabe27273;
+        let k_cb508eeb9d = h_79da001de8;
+        let k_cb5092eb9d = h_b39c5d9494;
+        let k_cb5093eb9d = h_ae40e9357a;
+        let k_cb5094eb9d = h_ab76fc3a51;
+        let k_cb5095eb9d = h_3d05241dc9;
+        let k_cb5099eb9d = h_610e7fad7c;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let k_cc09066709 = h_7d9f5e2591;
         let k_cc1f52d5a1 = h_ccbed13ec8;
         let h_e81db3a94e = h_7d0bb9e9bf * h_dfa1a5199b;
         let k_cd43dac674 = h_e81db3a94e;
-        let k_cd4439ca3b = h_de7834afa7;
+        let k_cd4439ca3b = h_ba7738188d;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
         let h_ff3f261cb1 = T::c(-0.014285714285714285) * h_64aa0f8809;
         let k_ce644f4420 = h_ff3f261cb1;
         let h_0b1128c74e = T::c(-0.03333333333333333) * h_64a3138809;
         let k_ceb4c6688d = h_0b1128c74e;
-        let k_cf33f712bc = h_743bc58505;
+        let k_cf33f712bc = h_265848e8ff;
         let k_cf6b891729 = h_4604118f2b;
-        let k_cf6b8b1729 = h_69359aba09;
+        let k_cf6b8b1729 = h_a414776c27;
         let k_cf6b8c1729 = h_9c7e0fdeeb;
         let k_cf6b961729 = h_82d60ddd73;
         let k_d00d2a0ca9 = h_5db8cb1a27;
@@ -5702,7 +5822,7 @@ impl<T: Real> Prepared<T> {
         let h_1e68b0a70f = h_df38a63eed + h_e0c2f40cad;
         let h_ac39505c9c = h_1e68b0a70f * h_8f09a0b677;
         let k_d26a42f2e6 = h_ac39505c9c;
-        let k_d26a43f2e6 = h_743bc58505;
+        let k_d26a43f2e6 = h_265848e8ff;
         let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
         let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
         let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
@@ -5783,10 +5903,10 @@ impl<T: Real> Prepared<T> {
         let k_d92ee356d7 = h_6b3795c438;
         let k_d95da340a3 = h_0f158afe3b;
         let k_d9b1bc8802 = h_e509241e40;
-        let h_3c61a702d7 = T::c(-14.0) * h_d455f365d1;
-        let h_dd2bcb4249 = h_3c61a702d7 + h_f2a4083a71;
-        let h_57567414c6 = h_dd2bcb4249 * ramp_modulus;
-        let k_d9e22412c2 = h_57567414c6;
+        let h_b8894b0a5c = T::c(-14.0) * h_693c8b5f12;
+        let h_2c1784cb33 = h_aa7f44b31a + h_b8894b0a5c;
+        let h_d956a89743 = h_2c1784cb33 * ramp_area_moment;
+        let k_d9e22412c2 = h_d956a89743;
         let k_da683c172b = h_4a1738f8da;
         let k_da683f172b = h_99cbcb30b7;
         let k_da6840172b = h_51d0331a2c;
@@ -5813,10 +5933,10 @@ impl<T: Real> Prepared<T> {
         let k_de600f52ce = h_a15a24f7dd;
         let k_e022d58ed2 = h_fae6f64d7a;
         let k_e0e309ee84 = h_e8fa7f0518;
-        let h_e218a635fb = T::c(6.0) * h_d455f365d1;
-        let h_1254023ec0 = h_41714e7cde + h_e218a635fb;
-        let h_11c6c94ca3 = h_1254023ec0 * ramp_modulus;
-        let k_e12a4d12c6 = h_11c6c94ca3;
+        let h_0d393e0ca4 = T::c(6.0) * h_693c8b5f12;
+        let h_862ac72201 = h_0d393e0ca4 + h_3d05a6284e;
+        let h_f7e4bbff0e = h_862ac72201 * ramp_area_moment;
+        let k_e12a4d12c6 = h_f7e4bbff0e;
         let k_e20d30558a = h_e8cda36565;
         let k_e20ee655a0 = h_9e77c3aef0;
         let k_e21cca2f87 = h_a94a4a76df;
@@ -5903,14 +6023,14 @@ impl<T: Real> Prepared<T> {
         let k_ebf83dcd43 = h_e67c5204ac;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
-        let h_0754c42997 = T::c(216.0) * h_33c8a6ebe2;
-        let h_a869c47af5 = T::c(-216.0) * h_50af629c46 * h_8cf0c3a677;
-        let h_0b95609a98 = h_0754c42997 + h_a869c47af5;
-        let h_84e6041763 = h_0b95609a98 * ramp_support;
-        let h_c992862733 = T::c(-42.0) * h_6c8c1adc3f;
-        let h_0a50757ddb = h_84e6041763 + h_c992862733;
-        let h_13892a9648 = h_0a50757ddb * ramp_modulus;
-        let k_ec72a3a865 = h_13892a9648;
+        let h_28d31aaa91 = T::c(216.0) * h_a17fe98301;
+        let h_3f1ba7fd79 = T::c(-216.0) * h_50af629c46 * h_f5b612bf1d;
+        let h_93cc499e49 = h_28d31aaa91 + h_3f1ba7fd79;
+        let h_4f677a3a35 = h_93cc499e49 * ramp_support;
+        let h_6e22a749a7 = T::c(-42.0) * h_36d12c7d21;
+        let h_0f788ace80 = h_4f677a3a35 + h_6e22a749a7;
+        let h_15a8c427a6 = h_0f788ace80 * ramp_area_moment;
+        let k_ec72a3a865 = h_15a8c427a6;
         let k_ed0984a74e = h_70261b61fc;
         let k_ed75f914f5 = h_782054802d;
         let k_ee8627f565 = h_ddf23ce4ee;
@@ -5973,7 +6093,7 @@ impl<T: Real> Prepared<T> {
         let h_7debe95a71 = h_3c80793648 + h_58d010da12;
         let h_6bef96a8c0 = h_7debe95a71 * h_cd59b3b3b8;
         let k_f12d6e8d91 = h_6bef96a8c0;
-        let k_f12d6f8d91 = h_743bc58505;
+        let k_f12d6f8d91 = h_265848e8ff;
         let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
         let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
         let k_f12d708d91 = h_a84f32ecbc;
@@ -6004,7 +6124,7 @@ impl<T: Real> Prepared<T> {
         let h_5bc9213169 = h_6305a15c10 * h_ab3838d973;
         let k_f1ab21e7c8 = h_5bc9213169;
         let k_f1ab2ce7c8 = h_3b3ceb8181;
-        let k_f1ab2de7c8 = h_743bc58505;
+        let k_f1ab2de7c8 = h_265848e8ff;
         let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
         let h_3e04961a23 = h_9c6b370bd3 * h_f81f4903bb;
         let k_f1ab2ee7c8 = h_3e04961a23;
@@ -6025,20 +6145,20 @@ impl<T: Real> Prepared<T> {
         let k_f1f04a360b = h_107d7ba393;
         let k_f21c74fcf0 = h_967e269873;
         let k_f233639235 = h_3b84f8bdb3;
-        let h_9542462624 = T::c(18.0) * h_6c8c1adc3f;
-        let h_c77bb6a39e = h_5741880bbb + h_9542462624;
-        let h_9a3c0165a5 = h_c77bb6a39e * ramp_modulus;
-        let k_f298cb6260 = h_9a3c0165a5;
+        let h_0a04f03bde = T::c(18.0) * h_36d12c7d21;
+        let h_96f2ced844 = h_0a04f03bde + h_6e0dba871d;
+        let h_ac000055da = h_96f2ced844 * ramp_area_moment;
+        let k_f298cb6260 = h_ac000055da;
         let k_f2b1eb3ec4 = h_dbe7390e2b;
-        let k_f2bb614b2d = h_13892a9648;
+        let k_f2bb614b2d = h_15a8c427a6;
         let k_f2f5f13cc1 = h_cbe89b141c;
         let k_f39fd44b6d = h_4acff7c92e;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_299089355d = T::c(-36.0) * h_9b14e4a096;
-        let h_5ae2a9da5f = h_299089355d + h_9542462624;
-        let h_800b84b3ec = h_5ae2a9da5f * ramp_modulus;
-        let k_f3d5bca868 = h_800b84b3ec;
+        let h_d89e5576bd = T::c(-36.0) * h_842398283b;
+        let h_82c14be4e8 = h_0a04f03bde + h_d89e5576bd;
+        let h_7b7f06be8e = h_82c14be4e8 * ramp_area_moment;
+        let k_f3d5bca868 = h_7b7f06be8e;
         let h_c141a87293 = T::c(0.5) * h_ca355debad;
         let k_f41070ea3a = h_c141a87293;
         let k_f489a7fecd = h_8dce2ea956;
@@ -6046,13 +6166,13 @@ impl<T: Real> Prepared<T> {
         let k_f4de0ae233 = h_c1c8c6d38a;
         let k_f4f0ad158e = h_e14fd72b95;
         let k_f560e78276 = h_f423f52c83;
-        let h_e5b397606e = T::c(-4.0) * h_b9a5043a6f;
-        let h_ff5430dc91 = T::c(4.0) * h_42a395c030;
-        let h_c3105cd127 = h_e5b397606e + h_ff5430dc91;
-        let h_336779523b = h_c3105cd127 * ramp_support;
-        let h_0470292daa = h_336779523b + h_7d7507904b;
-        let h_74281c20ec = h_0470292daa * ramp_modulus;
-        let k_f63ef1569b = h_74281c20ec;
+        let h_342c00e890 = T::c(4.0) * h_e4e247e152;
+        let h_a1a81cdc50 = T::c(-4.0) * h_7430de8b14;
+        let h_ae000607db = h_342c00e890 + h_a1a81cdc50;
+        let h_e14c2ddc6a = h_ae000607db * ramp_support;
+        let h_ee8dd875f3 = h_86d0434e99 + h_e14c2ddc6a;
+        let h_4218d35462 = h_ee8dd875f3 * ramp_area_moment;
+        let k_f63ef1569b = h_4218d35462;
         let k_f6414e2361 = h_e6b93ed985;
         let k_f641572361 = h_6175684f3b;
         let k_f65622323c = h_4604118f2b;
@@ -6086,16 +6206,16 @@ impl<T: Real> Prepared<T> {
         let h_e85a9f9b7c = gravity * h_fda8815f00;
         let h_eeb789a583 = h_986b306633 + h_e85a9f9b7c;
         let k_f9d9faa03c = h_eeb789a583;
-        let h_039bb42016 = T::c(-72.0) * h_9b14e4a096;
-        let h_f2c2668b35 = h_039bb42016 + h_c992862733;
-        let h_a407303623 = h_f2c2668b35 * ramp_modulus;
-        let k_f9e0f46264 = h_a407303623;
+        let h_8efe49d8d8 = T::c(-72.0) * h_842398283b;
+        let h_7ada45965e = h_6e22a749a7 + h_8efe49d8d8;
+        let h_050c30603b = h_7ada45965e * ramp_area_moment;
+        let k_f9e0f46264 = h_050c30603b;
         let k_f9f299db69 = h_6916684d27;
-        let h_afb5465a7b = h_931d8560da * h_c1c5c3a5ac;
-        let h_4e80d3f5b8 = h_8d30b63473 + h_afb5465a7b;
-        let h_9ae64c6ecc = h_4e80d3f5b8 * ramp_modulus;
-        let k_fa15243ec8 = h_9ae64c6ecc;
-        let k_fa1e7a4b31 = h_800b84b3ec;
+        let h_b78b54adc8 = T::c(4.0) * h_4292cb7b27 * h_f5b612bf1d;
+        let h_14bf0ff879 = h_4f6c7d01a3 + h_b78b54adc8;
+        let h_e5c25a5855 = h_14bf0ff879 * ramp_area_moment;
+        let k_fa15243ec8 = h_e5c25a5855;
+        let k_fa1e7a4b31 = h_7b7f06be8e;
         let k_fa2a60c523 = h_f7d0dd2651;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a63c523 = h_226eace992;
@@ -6117,13 +6237,13 @@ impl<T: Real> Prepared<T> {
         let h_7b680d2c91 = -(h_511883a9a5);
         let k_fbef89d92a = h_7b680d2c91;
         let k_fcad41605f = h_918bad83d3;
-        let k_fd2d014617 = h_74281c20ec;
+        let k_fd2d014617 = h_4218d35462;
         let k_fd4df19a5e = h_31a018678d;
         let k_fdb3eb3897 = h_297b7aeb3b;
         let k_fe547d31dc = h_96cec234ac;
         let k_fe83e9a86f = h_4604118f2b;
-        let k_fe870d9fed = h_07eea37deb;
-        let k_fe87119fed = h_743bc58505;
+        let k_fe870d9fed = h_fbd0540084;
+        let k_fe87119fed = h_265848e8ff;
         let k_fe87129fed = h_8db88c7075;
         let k_fe87139fed = h_0557ad8d1b;
         let k_fe87149fed = h_46f638c80f;
@@ -6133,7 +6253,7 @@ impl<T: Real> Prepared<T> {
         let h_74c40c27cd = h_2d68f0464a * h_dfa1a5199b;
         let k_ff096635ca = h_74c40c27cd;
         let k_ff99cde23a = h_0d3cd899f8;
-        let k_ffbb415ce9 = h_6451f2812e;
+        let k_ffbb415ce9 = h_13c147c6b8;
         Prepared {
             gravity,
             chassis_mass,
@@ -6321,6 +6441,7 @@ impl<T: Real> Prepared<T> {
             k_16c39d90ad,
             k_16fea7e816,
             k_16feb0e816,
+            k_185017fdab,
             k_198f960247,
             k_19e2f34dbb,
             k_19e2f44dbb,
@@ -6349,6 +6470,7 @@ impl<T: Real> Prepared<T> {
             k_1f53dec66a,
             k_1f941fe7ed,
             k_1fae8306ec,
+            k_1fb350fdaf,
             k_20166b1629,
             k_203b69e24c,
             k_205032b956,
@@ -6418,6 +6540,7 @@ impl<T: Real> Prepared<T> {
             k_287fbe251b,
             k_291eaf6fcf,
             k_299f66ca0f,
+            k_2a617dfdb6,
             k_2a86b2f597,
             k_2a917415a4,
             k_2aa0d3a6cc,
@@ -6451,6 +6574,7 @@ impl<T: Real> Prepared<T> {
             k_30fd691cbb,
             k_3104709fac,
             k_316c901042,
+            k_31a926fdb9,
             k_321604639a,
             k_324404427b,
             k_3249e31a92,
@@ -6592,6 +6716,7 @@ impl<T: Real> Prepared<T> {
             k_49a127ab43,
             k_49eb898936,
             k_4a8006fdb1,
+            k_4b0299fdc8,
             k_4b26189766,
             k_4b52294c8c,
             k_4b58adf494,
@@ -6935,6 +7060,12 @@ impl<T: Real> Prepared<T> {
             k_85a77af39c,
             k_86150b2d27,
             k_865bd533b8,
+            k_86e8ae19f4,
+            k_86e8af19f4,
+            k_86e8b019f4,
+            k_86e8b119f4,
+            k_86e8b219f4,
+            k_86e8b319f4,
             k_875d582203,
             k_875d612203,
             k_875d622203,
@@ -6942,6 +7073,7 @@ impl<T: Real> Prepared<T> {
             k_875d642203,
             k_87ad419788,
             k_88564a888e,
+            k_886324fdeb,
             k_88f555a696,
             k_8954e53031,
             k_897849979c,
@@ -7305,6 +7437,12 @@ impl<T: Real> Prepared<T> {
             k_cacf943c23,
             k_cae5421e9b,
             k_cb48018715,
+            k_cb508eeb9d,
+            k_cb5092eb9d,
+            k_cb5093eb9d,
+            k_cb5094eb9d,
+            k_cb5095eb9d,
+            k_cb5099eb9d,
             k_cb77e50c3a,
             k_cc09066709,
             k_cc1f52d5a1,
@@ -7596,7 +7734,7 @@ impl<T: Real> Prepared<T> {
 ///- `42`: f[6] (equation of xi7)
 ///- `43`: f[7] (equation of xi8)
 ///
-///Total ops: 687 per call (1170 hoisted to `Prepared::new`; 22865 in the expression trees before elimination).
+///Total ops: 687 per call (1172 hoisted to `Prepared::new`; 22865 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8168,7 +8306,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 397 per call (755 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
+///Total ops: 397 per call (756 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8501,7 +8639,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 440 per call (750 hoisted to `Prepared::new`; 10552 in the expression trees before elimination).
+///Total ops: 440 per call (751 hoisted to `Prepared::new`; 10552 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8964,7 +9102,7 @@ pub fn forces<T: Real>(
 ///- `34`: K[6][7] = d2V/dxi7dxi8
 ///- `35`: K[7][7] = d2V/dxi8dxi8
 ///
-///Total ops: 202 per call (358 hoisted to `Prepared::new`; 9858 in the expression trees before elimination).
+///Total ops: 202 per call (359 hoisted to `Prepared::new`; 9858 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9225,7 +9363,7 @@ pub fn stiffness<T: Real>(
 ///- `34`: C[6][7]
 ///- `35`: C[7][7]
 ///
-///Total ops: 10 per call (234 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
+///Total ops: 10 per call (235 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9361,18 +9499,19 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_shear_force_at_pivot
-///- `7`: ramp_shear_force_below_support
-///- `8`: ramp_shear_force_above_support
-///- `9`: ramp_shear_jump_at_support
+///- `6`: ramp_bending_strain_at_support
+///- `7`: ramp_shear_force_at_pivot
+///- `8`: ramp_shear_force_below_support
+///- `9`: ramp_shear_force_above_support
+///- `10`: ramp_shear_jump_at_support
 ///
-///Total ops: 76 per call (140 hoisted to `Prepared::new`; 593 in the expression trees before elimination).
+///Total ops: 87 per call (181 hoisted to `Prepared::new`; 728 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 10] {
+) -> [T; 11] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -9424,6 +9563,14 @@ pub fn observed<T: Real>(
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_fdf7d13dae = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_c2bbd7aad9
         + t_f39d54d485 + t_fc7620161a;
+    let t_1312cb5b79 = pre.k_86e8af19f4 * xi7;
+    let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
+    let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
+    let t_87c81c7056 = pre.k_86e8ae19f4 * xi8;
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
+    let t_fedbda0e69 = t_1312cb5b79 + t_4f103bf62d + t_8218b47f8d + t_87c81c7056
+        + t_ad2562bbc1 + t_f5b0500412;
     let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
     let t_0ca14deafc = pre.k_7d36771c3b * xi7;
     let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
@@ -9449,6 +9596,7 @@ pub fn observed<T: Real>(
         t_73bd8ad394,
         t_99228f8002,
         t_fdf7d13dae,
+        t_fedbda0e69,
         t_48773fb827,
         t_19ac7cc9e5,
         t_029cce8005,
@@ -9464,19 +9612,20 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_shear_force_at_pivot
-///- `7`: d/dt ramp_shear_force_below_support
-///- `8`: d/dt ramp_shear_force_above_support
-///- `9`: d/dt ramp_shear_jump_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
+///- `7`: d/dt ramp_shear_force_at_pivot
+///- `8`: d/dt ramp_shear_force_below_support
+///- `9`: d/dt ramp_shear_force_above_support
+///- `10`: d/dt ramp_shear_jump_at_support
 ///
-///Total ops: 76 per call (140 hoisted to `Prepared::new`; 593 in the expression trees before elimination).
+///Total ops: 87 per call (181 hoisted to `Prepared::new`; 728 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 10] {
+) -> [T; 11] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -9528,6 +9677,14 @@ pub fn observed_rates<T: Real>(
     let t_dc0d441a94 = dxi7 * pre.k_0f0891ee7d;
     let t_afa0e8371a = t_2546f6346f + t_4c94ff2e1c + t_5030cc3b27 + t_749d756a72
         + t_a089d9086a + t_dc0d441a94;
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let t_0a53040a59 = dxi7 * pre.k_cb5095eb9d;
+    let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
+    let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
+    let t_510df7ea99 = dxi6 * pre.k_cb5094eb9d;
+    let t_a525530e75 = dxi8 * pre.k_cb508eeb9d;
+    let t_9f71cf5879 = t_038d05b40a + t_0a53040a59 + t_16cdfb9878 + t_275ba1edba
+        + t_510df7ea99 + t_a525530e75;
     let t_03497074ea = dxi5 * pre.k_cf6b891729;
     let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
     let t_505982df1d = dxi8 * pre.k_cf6b961729;
@@ -9553,6 +9710,7 @@ pub fn observed_rates<T: Real>(
         t_8ae32087a9,
         t_c3b076ecac,
         t_afa0e8371a,
+        t_9f71cf5879,
         t_4584d3cc52,
         t_d7c712b27b,
         t_4a4e3d3be5,
@@ -9943,7 +10101,7 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 242 per call (631 hoisted to `Prepared::new`; 2575 in the expression trees before elimination).
+///Total ops: 242 per call (633 hoisted to `Prepared::new`; 2575 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -10663,78 +10821,94 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `93`: d(ramp_bending_stress_at_support)/ddxi6
 ///- `94`: d(ramp_bending_stress_at_support)/ddxi7
 ///- `95`: d(ramp_bending_stress_at_support)/ddxi8
-///- `96`: d(ramp_shear_force_at_pivot)/dxi0
-///- `97`: d(ramp_shear_force_at_pivot)/dxi1
-///- `98`: d(ramp_shear_force_at_pivot)/dxi3
-///- `99`: d(ramp_shear_force_at_pivot)/dxi4
-///- `100`: d(ramp_shear_force_at_pivot)/dxi5
-///- `101`: d(ramp_shear_force_at_pivot)/dxi6
-///- `102`: d(ramp_shear_force_at_pivot)/dxi7
-///- `103`: d(ramp_shear_force_at_pivot)/dxi8
-///- `104`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `105`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `106`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `107`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `108`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `109`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `110`: d(ramp_shear_force_at_pivot)/ddxi7
-///- `111`: d(ramp_shear_force_at_pivot)/ddxi8
-///- `112`: d(ramp_shear_force_below_support)/dxi0
-///- `113`: d(ramp_shear_force_below_support)/dxi1
-///- `114`: d(ramp_shear_force_below_support)/dxi3
-///- `115`: d(ramp_shear_force_below_support)/dxi4
-///- `116`: d(ramp_shear_force_below_support)/dxi5
-///- `117`: d(ramp_shear_force_below_support)/dxi6
-///- `118`: d(ramp_shear_force_below_support)/dxi7
-///- `119`: d(ramp_shear_force_below_support)/dxi8
-///- `120`: d(ramp_shear_force_below_support)/ddxi0
-///- `121`: d(ramp_shear_force_below_support)/ddxi1
-///- `122`: d(ramp_shear_force_below_support)/ddxi3
-///- `123`: d(ramp_shear_force_below_support)/ddxi4
-///- `124`: d(ramp_shear_force_below_support)/ddxi5
-///- `125`: d(ramp_shear_force_below_support)/ddxi6
-///- `126`: d(ramp_shear_force_below_support)/ddxi7
-///- `127`: d(ramp_shear_force_below_support)/ddxi8
-///- `128`: d(ramp_shear_force_above_support)/dxi0
-///- `129`: d(ramp_shear_force_above_support)/dxi1
-///- `130`: d(ramp_shear_force_above_support)/dxi3
-///- `131`: d(ramp_shear_force_above_support)/dxi4
-///- `132`: d(ramp_shear_force_above_support)/dxi5
-///- `133`: d(ramp_shear_force_above_support)/dxi6
-///- `134`: d(ramp_shear_force_above_support)/dxi7
-///- `135`: d(ramp_shear_force_above_support)/dxi8
-///- `136`: d(ramp_shear_force_above_support)/ddxi0
-///- `137`: d(ramp_shear_force_above_support)/ddxi1
-///- `138`: d(ramp_shear_force_above_support)/ddxi3
-///- `139`: d(ramp_shear_force_above_support)/ddxi4
-///- `140`: d(ramp_shear_force_above_support)/ddxi5
-///- `141`: d(ramp_shear_force_above_support)/ddxi6
-///- `142`: d(ramp_shear_force_above_support)/ddxi7
-///- `143`: d(ramp_shear_force_above_support)/ddxi8
-///- `144`: d(ramp_shear_jump_at_support)/dxi0
-///- `145`: d(ramp_shear_jump_at_support)/dxi1
-///- `146`: d(ramp_shear_jump_at_support)/dxi3
-///- `147`: d(ramp_shear_jump_at_support)/dxi4
-///- `148`: d(ramp_shear_jump_at_support)/dxi5
-///- `149`: d(ramp_shear_jump_at_support)/dxi6
-///- `150`: d(ramp_shear_jump_at_support)/dxi7
-///- `151`: d(ramp_shear_jump_at_support)/dxi8
-///- `152`: d(ramp_shear_jump_at_support)/ddxi0
-///- `153`: d(ramp_shear_jump_at_support)/ddxi1
-///- `154`: d(ramp_shear_jump_at_support)/ddxi3
-///- `155`: d(ramp_shear_jump_at_support)/ddxi4
-///- `156`: d(ramp_shear_jump_at_support)/ddxi5
-///- `157`: d(ramp_shear_jump_at_support)/ddxi6
-///- `158`: d(ramp_shear_jump_at_support)/ddxi7
-///- `159`: d(ramp_shear_jump_at_support)/ddxi8
+///- `96`: d(ramp_bending_strain_at_support)/dxi0
+///- `97`: d(ramp_bending_strain_at_support)/dxi1
+///- `98`: d(ramp_bending_strain_at_support)/dxi3
+///- `99`: d(ramp_bending_strain_at_support)/dxi4
+///- `100`: d(ramp_bending_strain_at_support)/dxi5
+///- `101`: d(ramp_bending_strain_at_support)/dxi6
+///- `102`: d(ramp_bending_strain_at_support)/dxi7
+///- `103`: d(ramp_bending_strain_at_support)/dxi8
+///- `104`: d(ramp_bending_strain_at_support)/ddxi0
+///- `105`: d(ramp_bending_strain_at_support)/ddxi1
+///- `106`: d(ramp_bending_strain_at_support)/ddxi3
+///- `107`: d(ramp_bending_strain_at_support)/ddxi4
+///- `108`: d(ramp_bending_strain_at_support)/ddxi5
+///- `109`: d(ramp_bending_strain_at_support)/ddxi6
+///- `110`: d(ramp_bending_strain_at_support)/ddxi7
+///- `111`: d(ramp_bending_strain_at_support)/ddxi8
+///- `112`: d(ramp_shear_force_at_pivot)/dxi0
+///- `113`: d(ramp_shear_force_at_pivot)/dxi1
+///- `114`: d(ramp_shear_force_at_pivot)/dxi3
+///- `115`: d(ramp_shear_force_at_pivot)/dxi4
+///- `116`: d(ramp_shear_force_at_pivot)/dxi5
+///- `117`: d(ramp_shear_force_at_pivot)/dxi6
+///- `118`: d(ramp_shear_force_at_pivot)/dxi7
+///- `119`: d(ramp_shear_force_at_pivot)/dxi8
+///- `120`: d(ramp_shear_force_at_pivot)/ddxi0
+///- `121`: d(ramp_shear_force_at_pivot)/ddxi1
+///- `122`: d(ramp_shear_force_at_pivot)/ddxi3
+///- `123`: d(ramp_shear_force_at_pivot)/ddxi4
+///- `124`: d(ramp_shear_force_at_pivot)/ddxi5
+///- `125`: d(ramp_shear_force_at_pivot)/ddxi6
+///- `126`: d(ramp_shear_force_at_pivot)/ddxi7
+///- `127`: d(ramp_shear_force_at_pivot)/ddxi8
+///- `128`: d(ramp_shear_force_below_support)/dxi0
+///- `129`: d(ramp_shear_force_below_support)/dxi1
+///- `130`: d(ramp_shear_force_below_support)/dxi3
+///- `131`: d(ramp_shear_force_below_support)/dxi4
+///- `132`: d(ramp_shear_force_below_support)/dxi5
+///- `133`: d(ramp_shear_force_below_support)/dxi6
+///- `134`: d(ramp_shear_force_below_support)/dxi7
+///- `135`: d(ramp_shear_force_below_support)/dxi8
+///- `136`: d(ramp_shear_force_below_support)/ddxi0
+///- `137`: d(ramp_shear_force_below_support)/ddxi1
+///- `138`: d(ramp_shear_force_below_support)/ddxi3
+///- `139`: d(ramp_shear_force_below_support)/ddxi4
+///- `140`: d(ramp_shear_force_below_support)/ddxi5
+///- `141`: d(ramp_shear_force_below_support)/ddxi6
+///- `142`: d(ramp_shear_force_below_support)/ddxi7
+///- `143`: d(ramp_shear_force_below_support)/ddxi8
+///- `144`: d(ramp_shear_force_above_support)/dxi0
+///- `145`: d(ramp_shear_force_above_support)/dxi1
+///- `146`: d(ramp_shear_force_above_support)/dxi3
+///- `147`: d(ramp_shear_force_above_support)/dxi4
+///- `148`: d(ramp_shear_force_above_support)/dxi5
+///- `149`: d(ramp_shear_force_above_support)/dxi6
+///- `150`: d(ramp_shear_force_above_support)/dxi7
+///- `151`: d(ramp_shear_force_above_support)/dxi8
+///- `152`: d(ramp_shear_force_above_support)/ddxi0
+///- `153`: d(ramp_shear_force_above_support)/ddxi1
+///- `154`: d(ramp_shear_force_above_support)/ddxi3
+///- `155`: d(ramp_shear_force_above_support)/ddxi4
+///- `156`: d(ramp_shear_force_above_support)/ddxi5
+///- `157`: d(ramp_shear_force_above_support)/ddxi6
+///- `158`: d(ramp_shear_force_above_support)/ddxi7
+///- `159`: d(ramp_shear_force_above_support)/ddxi8
+///- `160`: d(ramp_shear_jump_at_support)/dxi0
+///- `161`: d(ramp_shear_jump_at_support)/dxi1
+///- `162`: d(ramp_shear_jump_at_support)/dxi3
+///- `163`: d(ramp_shear_jump_at_support)/dxi4
+///- `164`: d(ramp_shear_jump_at_support)/dxi5
+///- `165`: d(ramp_shear_jump_at_support)/dxi6
+///- `166`: d(ramp_shear_jump_at_support)/dxi7
+///- `167`: d(ramp_shear_jump_at_support)/dxi8
+///- `168`: d(ramp_shear_jump_at_support)/ddxi0
+///- `169`: d(ramp_shear_jump_at_support)/ddxi1
+///- `170`: d(ramp_shear_jump_at_support)/ddxi3
+///- `171`: d(ramp_shear_jump_at_support)/ddxi4
+///- `172`: d(ramp_shear_jump_at_support)/ddxi5
+///- `173`: d(ramp_shear_jump_at_support)/ddxi6
+///- `174`: d(ramp_shear_jump_at_support)/ddxi7
+///- `175`: d(ramp_shear_jump_at_support)/ddxi8
 ///
-///Total ops: 8 per call (171 hoisted to `Prepared::new`; 480 in the expression trees before elimination).
+///Total ops: 8 per call (214 hoisted to `Prepared::new`; 594 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 160] {
+) -> [T; 176] {
     let contact_a = u[0];
     let contact_d = u[1];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -10834,6 +11008,22 @@ pub fn observed_jacobian<T: Real>(
         pre.k_04c2d13ece,
         pre.k_0c0afa3ed2,
         pre.k_16b9273ed9,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
+        pre.k_1fb350fdaf,
+        pre.k_185017fdab,
+        pre.k_31a926fdb9,
+        pre.k_2a617dfdb6,
+        pre.k_886324fdeb,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

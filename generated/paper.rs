@@ -690,6 +690,11 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "E I eta''(l9) / W, the bending stress at the cylinder support",
             unit: "Pa",
         },
+        OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
     ],
     accelerated: &[],
     fields: &[
@@ -814,7 +819,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("paper.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1835 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1842 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1002,6 +1007,7 @@ pub struct Prepared<T> {
     pub k_106be28676: T,
     pub k_10d66b730b: T,
     pub k_10f0915e61: T,
+    pub k_112e4cbfe7: T,
     pub k_11642986a3: T,
     pub k_116ec0026a: T,
     pub k_11764983bc: T,
@@ -1039,6 +1045,7 @@ pub struct Prepared<T> {
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_1651644750: T,
+    pub k_165846469f: T,
     pub k_16611cbaa6: T,
     pub k_168532cabb: T,
     pub k_16ae257d47: T,
@@ -1077,6 +1084,7 @@ pub struct Prepared<T> {
     pub k_1b77d3c03b: T,
     pub k_1b7b6fe6de: T,
     pub k_1b8a8dec26: T,
+    pub k_1ba16de51e: T,
     pub k_1ba8256692: T,
     pub k_1be09fda5f: T,
     pub k_1be2338f32: T,
@@ -1157,6 +1165,7 @@ pub struct Prepared<T> {
     pub k_2743ecd7ab: T,
     pub k_274b7ed17b: T,
     pub k_27625209e0: T,
+    pub k_27625e7758: T,
     pub k_2776738a1c: T,
     pub k_2782e972b6: T,
     pub k_279965c0fe: T,
@@ -1390,6 +1399,7 @@ pub struct Prepared<T> {
     pub k_4af28bf2f9: T,
     pub k_4af53c60ac: T,
     pub k_4afffd3a7f: T,
+    pub k_4b0299fdc8: T,
     pub k_4b26189766: T,
     pub k_4b37d8364c: T,
     pub k_4b693bbd03: T,
@@ -1845,6 +1855,7 @@ pub struct Prepared<T> {
     pub k_86a89a5fe6: T,
     pub k_86c7a12f64: T,
     pub k_86d7a02c01: T,
+    pub k_86e8b319f4: T,
     pub k_86eebb02f3: T,
     pub k_86f1998914: T,
     pub k_8757e41200: T,
@@ -2322,6 +2333,7 @@ pub struct Prepared<T> {
     pub k_ca48a0bf4f: T,
     pub k_caff84921a: T,
     pub k_cb2498d717: T,
+    pub k_cb5099eb9d: T,
     pub k_cb733d7d20: T,
     pub k_cb9b4496ad: T,
     pub k_cbcdbbdbb5: T,
@@ -2712,7 +2724,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1861)
+        write!(f, "Prepared {{ {} values }}", 1868)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -3135,6 +3147,10 @@ impl<T: Real> Prepared<T> {
         let k_10d66b730b = h_e7f3396f7f;
         let h_9f6c29308b = T::c(2.0) * h_fc69cb6b99;
         let k_10f0915e61 = h_9f6c29308b;
+        let h_c61615b945 = T::c(2.0) * ramp_area_moment;
+        let h_33a610180e = h_445ac66ced * h_c61615b945;
+        let h_5ce7dcfc47 = h_33a610180e * h_c2258727ec;
+        let k_112e4cbfe7 = h_5ce7dcfc47;
         let k_11642986a3 = h_c38524c716;
         let h_e774aaa9dc = T::c(3.141592653589793) * h_b17e10d839;
         let h_94d632cbbd = T::c(-0.007407407407407408) * h_e774aaa9dc;
@@ -3214,6 +3230,11 @@ impl<T: Real> Prepared<T> {
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
         let k_1651644750 = h_a7932e5189;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_1b73b72719 = T::c(-2.0) * h_e3d49f066c;
+        let h_f5a3deee71 = h_1b73b72719 * h_50ff316469 * ramp_area_moment;
+        let k_165846469f = h_f5a3deee71;
         let k_16611cbaa6 = h_e67fd89b87;
         let k_168532cabb = rocket_mass;
         let k_16ae257d47 = h_22b260eab7;
@@ -3281,6 +3302,11 @@ impl<T: Real> Prepared<T> {
         let h_6603cc14c5 = T::c(-0.5) * h_75c6cff25f;
         let k_1b7b6fe6de = h_6603cc14c5;
         let k_1b8a8dec26 = h_42029f4441;
+        let h_b0a2a4f725 = h_6de98724e1 * ramp_area_moment;
+        let h_d9b1a9bc4e = h_3d4163b9a1 * ramp_area_moment;
+        let h_17c0cf18c9 = h_b0a2a4f725 + h_d9b1a9bc4e;
+        let h_9e191e6fc3 = h_17c0cf18c9 * h_445ac66ced * h_57a672095f;
+        let k_1ba16de51e = h_9e191e6fc3;
         let h_ee12c7eebc = friction * gravity;
         let h_98c966d5a9 = h_5e1c5c9d56 * h_ee12c7eebc;
         let k_1ba8256692 = h_98c966d5a9;
@@ -3424,6 +3450,8 @@ impl<T: Real> Prepared<T> {
         let h_911339e16e = h_77c8e3be9f * h_941a97c971;
         let h_65f3db5f14 = T::c(-2.0) * h_911339e16e;
         let k_27625209e0 = h_65f3db5f14;
+        let h_5c31ba1e61 = h_50ff316469 * h_869ba62d08;
+        let k_27625e7758 = h_5c31ba1e61;
         let k_2776738a1c = h_6db2860ba6;
         let k_2782e972b6 = h_0755ca5e96;
         let h_2ff31ba2d2 = T::c(-4.0) * h_b17e10d839;
@@ -3561,10 +3589,8 @@ impl<T: Real> Prepared<T> {
         let h_8e44fb2ea6 = T::c(-2.0) * h_b17e10d839;
         let k_3508c55eb6 = h_8e44fb2ea6;
         let k_350ce11819 = h_6db2860ba6;
-        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
-        let h_e3d49f066c = h_3570d9021c.recip();
-        let h_124ddd2d63 = T::c(-2.0) * h_6355f83c98 * h_e3d49f066c;
-        let k_3533d19351 = h_124ddd2d63;
+        let h_b0425bea3e = h_1b73b72719 * h_6355f83c98;
+        let k_3533d19351 = h_b0425bea3e;
         let k_35a787b21e = h_9f6c29308b;
         let h_da21db54f6 = T::c(1.3333333333333333) * h_b17e10d839;
         let k_35d1c82718 = h_da21db54f6;
@@ -3810,6 +3836,8 @@ impl<T: Real> Prepared<T> {
         let k_4af28bf2f9 = h_50ff316469;
         let k_4af53c60ac = h_0ad4deb00b;
         let k_4afffd3a7f = h_fa095f9cc0;
+        let h_9d7de221eb = h_33a610180e * h_50ff316469;
+        let k_4b0299fdc8 = h_9d7de221eb;
         let k_4b26189766 = h_e4e1dfedef;
         let k_4b37d8364c = h_e440db9e8a;
         let k_4b693bbd03 = rocket_mass;
@@ -3954,7 +3982,6 @@ impl<T: Real> Prepared<T> {
         let h_4df7b165a8 = -(h_80a62b5b9e);
         let k_5739593b70 = h_4df7b165a8;
         let k_57504a3de8 = h_2faa928368;
-        let h_c61615b945 = T::c(2.0) * ramp_area_moment;
         let h_28747164c0 = h_50ff316469 * h_c61615b945;
         let k_575cece652 = h_28747164c0;
         let k_5763927fa8 = h_42029f4441;
@@ -4431,6 +4458,7 @@ impl<T: Real> Prepared<T> {
         let k_86a89a5fe6 = h_7426647354;
         let k_86c7a12f64 = h_eae439a99b;
         let k_86d7a02c01 = h_68e780515a;
+        let k_86e8b319f4 = h_9d7de221eb;
         let h_1963fd2293 = h_6de98724e1 + h_a272403f70;
         let h_7e94665ff0 = h_1963fd2293 * ramp_length;
         let h_f32b8aa75c = h_77c8e3be9f + h_7e94665ff0;
@@ -5024,6 +5052,7 @@ impl<T: Real> Prepared<T> {
         let k_ca48a0bf4f = h_fed14a3e65;
         let k_caff84921a = h_0fa474f7f8;
         let k_cb2498d717 = h_30681fcf3b;
+        let k_cb5099eb9d = h_9d7de221eb;
         let k_cb733d7d20 = h_14bd3e67c9;
         let k_cb9b4496ad = h_0fa474f7f8;
         let k_cbcdbbdbb5 = h_134e4c2537;
@@ -5053,8 +5082,7 @@ impl<T: Real> Prepared<T> {
         let h_a016a828de = T::c(-4.0) * h_d420970f4d;
         let k_cec22c9b76 = h_a016a828de;
         let k_cee3c361fb = h_1fe9c8964e;
-        let h_bacf5b0abd = h_28747164c0 * h_445ac66ced;
-        let k_cf11409ca0 = h_bacf5b0abd;
+        let k_cf11409ca0 = h_9d7de221eb;
         let k_cf28f59bf6 = h_2ff31ba2d2;
         let k_cf5ce8824f = h_bacf01f8a7;
         let k_cf83b54be7 = h_b1474a5231;
@@ -5640,6 +5668,7 @@ impl<T: Real> Prepared<T> {
             k_106be28676,
             k_10d66b730b,
             k_10f0915e61,
+            k_112e4cbfe7,
             k_11642986a3,
             k_116ec0026a,
             k_11764983bc,
@@ -5677,6 +5706,7 @@ impl<T: Real> Prepared<T> {
             k_16257770e1,
             k_16257c70e1,
             k_1651644750,
+            k_165846469f,
             k_16611cbaa6,
             k_168532cabb,
             k_16ae257d47,
@@ -5715,6 +5745,7 @@ impl<T: Real> Prepared<T> {
             k_1b77d3c03b,
             k_1b7b6fe6de,
             k_1b8a8dec26,
+            k_1ba16de51e,
             k_1ba8256692,
             k_1be09fda5f,
             k_1be2338f32,
@@ -5795,6 +5826,7 @@ impl<T: Real> Prepared<T> {
             k_2743ecd7ab,
             k_274b7ed17b,
             k_27625209e0,
+            k_27625e7758,
             k_2776738a1c,
             k_2782e972b6,
             k_279965c0fe,
@@ -6028,6 +6060,7 @@ impl<T: Real> Prepared<T> {
             k_4af28bf2f9,
             k_4af53c60ac,
             k_4afffd3a7f,
+            k_4b0299fdc8,
             k_4b26189766,
             k_4b37d8364c,
             k_4b693bbd03,
@@ -6483,6 +6516,7 @@ impl<T: Real> Prepared<T> {
             k_86a89a5fe6,
             k_86c7a12f64,
             k_86d7a02c01,
+            k_86e8b319f4,
             k_86eebb02f3,
             k_86f1998914,
             k_8757e41200,
@@ -6960,6 +6994,7 @@ impl<T: Real> Prepared<T> {
             k_ca48a0bf4f,
             k_caff84921a,
             k_cb2498d717,
+            k_cb5099eb9d,
             k_cb733d7d20,
             k_cb9b4496ad,
             k_cbcdbbdbb5,
@@ -8506,14 +8541,15 @@ pub fn outputs<T: Real>(
 ///- `3`: ramp_bending_moment_at_support
 ///- `4`: ramp_bending_moment_at_pivot
 ///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_bending_strain_at_support
 ///
-///Total ops: 13 per call (15 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
+///Total ops: 14 per call (18 hoisted to `Prepared::new`; 56 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 6] {
+) -> [T; 7] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -8530,7 +8566,16 @@ pub fn observed<T: Real>(
     let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
     let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
     let t_fc7620161a = pre.k_974465025b * xi3;
-    [t_b6acfe9a8a, t_3078395de0, t_48a4646671, t_fa6cbe8c47, t_f1020ff8b8, t_fc7620161a]
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    [
+        t_b6acfe9a8a,
+        t_3078395de0,
+        t_48a4646671,
+        t_fa6cbe8c47,
+        t_f1020ff8b8,
+        t_fc7620161a,
+        t_ad2562bbc1,
+    ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -8541,15 +8586,16 @@ pub fn observed<T: Real>(
 ///- `3`: d/dt ramp_bending_moment_at_support
 ///- `4`: d/dt ramp_bending_moment_at_pivot
 ///- `5`: d/dt ramp_bending_stress_at_support
+///- `6`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 13 per call (15 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
+///Total ops: 14 per call (18 hoisted to `Prepared::new`; 56 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 6] {
+) -> [T; 7] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -8566,7 +8612,16 @@ pub fn observed_rates<T: Real>(
     let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
     let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
     let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    [t_27df84dd81, t_0c569567de, t_8f847bf9a0, t_36382557f6, t_a4d3470e40, t_4c94ff2e1c]
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    [
+        t_27df84dd81,
+        t_0c569567de,
+        t_8f847bf9a0,
+        t_36382557f6,
+        t_a4d3470e40,
+        t_4c94ff2e1c,
+        t_038d05b40a,
+    ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
 ///
@@ -12589,14 +12644,22 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `45`: d(ramp_bending_stress_at_support)/ddxi1
 ///- `46`: d(ramp_bending_stress_at_support)/ddxi2
 ///- `47`: d(ramp_bending_stress_at_support)/ddxi3
+///- `48`: d(ramp_bending_strain_at_support)/dxi0
+///- `49`: d(ramp_bending_strain_at_support)/dxi1
+///- `50`: d(ramp_bending_strain_at_support)/dxi2
+///- `51`: d(ramp_bending_strain_at_support)/dxi3
+///- `52`: d(ramp_bending_strain_at_support)/ddxi0
+///- `53`: d(ramp_bending_strain_at_support)/ddxi1
+///- `54`: d(ramp_bending_strain_at_support)/ddxi2
+///- `55`: d(ramp_bending_strain_at_support)/ddxi3
 ///
-///Total ops: 4 per call (15 hoisted to `Prepared::new`; 36 in the expression trees before elimination).
+///Total ops: 4 per call (18 hoisted to `Prepared::new`; 45 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 48] {
+) -> [T; 56] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -12648,6 +12711,14 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         pre.k_eb69de3ec0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -12813,14 +12884,40 @@ pub fn observed_jacobian<T: Real>(
 ///- `153`: d(ramp_bending_stress_at_support)/dramp_support
 ///- `154`: d(ramp_bending_stress_at_support)/dramp_length
 ///- `155`: d(ramp_bending_stress_at_support)/dramp_rotary_inertia
+///- `156`: d(ramp_bending_strain_at_support)/dgravity
+///- `157`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `158`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `159`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `160`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `161`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `162`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `163`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `164`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `165`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `166`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `167`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `168`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `169`: d(ramp_bending_strain_at_support)/dfriction
+///- `170`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `171`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `172`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `173`: d(ramp_bending_strain_at_support)/dturret_x
+///- `174`: d(ramp_bending_strain_at_support)/dturret_z
+///- `175`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `176`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `177`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `178`: d(ramp_bending_strain_at_support)/dcm_height
+///- `179`: d(ramp_bending_strain_at_support)/dramp_support
+///- `180`: d(ramp_bending_strain_at_support)/dramp_length
+///- `181`: d(ramp_bending_strain_at_support)/dramp_rotary_inertia
 ///
-///Total ops: 25 per call (37 hoisted to `Prepared::new`; 192 in the expression trees before elimination).
+///Total ops: 29 per call (48 hoisted to `Prepared::new`; 249 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 156] {
+) -> [T; 182] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -12850,6 +12947,10 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_6e5c739b95 = pre.k_3533d19351 * xi3;
     let t_1cbc395460 = pre.k_68fa952416 * xi3;
     let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
+    let t_c1c552a05c = pre.k_27625e7758 * xi3;
+    let t_e74432db93 = pre.k_165846469f * xi3;
+    let t_ff8047073a = pre.k_112e4cbfe7 * xi3;
+    let t_1b88f9741b = pre.k_1ba16de51e * xi3;
     [
         T::c(0.0),
         T::c(0.0),
@@ -13006,6 +13107,32 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_1cbc395460,
         t_da1ad010fd,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_c1c552a05c,
+        t_e74432db93,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ff8047073a,
+        t_1b88f9741b,
         T::c(0.0),
     ]
 }

@@ -34,6 +34,8 @@ fn the_channels_derivatives_are_central_differences_of_whole_launches() {
         ..Settings::default()
     };
     let t: Vec<f64> = (0..=19).map(|k| k as f64 * 0.01).collect();
+    // Transducers of every kind: displacement, rate, accelerometers, a load cell, a strain
+    // gauge.
     let channels = strings(&[
         "ground_compression_a_m",
         "dxi1_rad_s",
@@ -41,6 +43,7 @@ fn the_channels_derivatives_are_central_differences_of_whole_launches() {
         "ground_compression_d_acceleration_m_s2",
         "tip_deflection_acceleration_m_s2",
         "support_force_a_n",
+        "ramp_bending_strain_at_support_m_m",
         "rocket_z_acceleration_m_s2",
     ]);
     let keys = strings(&[

@@ -21,8 +21,9 @@ fn verdict(v: Option<bool>, s: &Summary) -> String {
 
 /// A resting value for people, by the unit its key ends with.
 fn at_rest(key: &str, v: f64) -> String {
-    let units: [(&str, f64, &str); 5] = [
+    let units: [(&str, f64, &str); 6] = [
         ("_n_m", 1e-3, "kN m"),
+        ("_m_m", 1e6, "microstrain"),
         ("_pa", 1e-6, "MPa"),
         ("_n", 1e-3, "kN"),
         ("_m", 1e3, "mm"),
@@ -44,7 +45,11 @@ pub fn summary_text(s: &Summary) -> String {
         .map(|m| format!(", rocket {m} kg"))
         .unwrap_or_default();
     let _ = writeln!(o, "Launch ({} model, {}{mass})", s.model, s.thrust);
-    let is_load = |k: &str| k.ends_with("_n") || k.ends_with("_n_m") || k.ends_with("_pa");
+    let is_load = |k: &str| {
+        ["_n", "_n_m", "_pa", "_m_m"]
+            .iter()
+            .any(|unit| k.ends_with(unit))
+    };
     let shown = |loads: bool| -> Vec<String> {
         s.static_state
             .iter()

@@ -916,6 +916,14 @@ pub fn load_outputs(m: &mut Model, l: &Launcher, dashpots: Option<Dashpots>) {
         "E I eta''(l9) / W, the bending stress at the cylinder support",
         &moment_support / &l.w_r,
     );
+    // What a strain gauge on the ramp's outer fibre over the cylinder reads.
+    m.observe(
+        "ramp_bending_strain_at_support",
+        "m/m",
+        "docs/model.md",
+        "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+        &moment_support / (&l.e_mod * &l.w_r),
+    );
     // A one-term ramp bends uniformly: its shear is zero and tells nothing.
     if l.modes >= 2 {
         shear_outputs(m, l, &ei);
