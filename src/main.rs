@@ -65,6 +65,7 @@ fn main() -> ExitCode {
         Command::Salvo(a) => cli::salvo::salvo_command(a),
         Command::Identify(a) => identify_command(a),
         Command::Fit(a) => cli::fit::fit_command(a),
+        Command::Fmu(a) => cli::fmu::fmu_command(a),
         Command::Models => models_command(),
     };
     match result {

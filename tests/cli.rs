@@ -2320,3 +2320,12 @@ fn fit_recovers_keys_from_a_series_and_refuses_what_it_cannot_fit() {
         stderr(&o)
     );
 }
+
+#[test]
+fn fmu_refuses_a_file_that_is_not_an_fmu_by_name() {
+    refused(
+        &["fmu", "--model", "paper", "--out", "paper.zip"],
+        "--out paper.zip",
+        "ends in .fmu",
+    );
+}

@@ -52,6 +52,8 @@ pub enum Command {
     Identify(IdentifyArgs),
     /// Fit keys to a measured record: estimates, error bars, what the record cannot tell apart.
     Fit(FitArgs),
+    /// Export a model as an FMI 3.0 FMU (Model Exchange and Co-Simulation).
+    Fmu(FmuArgs),
     /// List the generated models.
     Models,
 }
@@ -446,6 +448,29 @@ pub struct FitArgs {
     /// figure (`residuals.svg`/`.png`) into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+}
+
+/// `fmu`.
+#[derive(Args)]
+pub struct FmuArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// The FMU to write (`.fmu`).
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+    /// The interfaces it offers: Model Exchange, Co-Simulation or both.
+    #[arg(long, value_enum, default_value = "both")]
+    pub interface: InterfaceArg,
+}
+
+/// The interfaces of an FMU.
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum InterfaceArg {
+    Me,
+    Cs,
+    Both,
 }
 
 /// `montecarlo`.

@@ -4,5 +4,6 @@ pub mod args;
 pub mod commands;
 pub mod config;
 pub mod fit;
+pub mod fmu;
 pub mod salvo;
 pub mod uncertainty;

@@ -288,6 +288,34 @@ impl<'a, const N: usize> Context<'a, N> {
         out
     }
 
+    /// The mode after an event at (s, y) in `mode`: the rule every integration of a launch
+    /// follows. A release while the launcher's own motion still presses the rocket back (its
+    /// free acceleration negative) keeps it held until that turns, decided here, not by
+    /// whether a dip of 1e-15 m behind the pivot is resolved by the tolerance. (The exit and
+    /// a bilateral lift-off change no mode: the caller ends or records them.)
+    pub fn mode_after(&self, event: Event, s: f64, y: &State<N>, mode: &Mode) -> Mode {
+        let mut after = mode.clone();
+        match event {
+            Event::Leave(k) | Event::Land(k) => after.contact[k] = matches!(event, Event::Land(_)),
+            Event::Release | Event::Rerelease => {
+                let pressed_back =
+                    event == Event::Release && self.g(Event::Rerelease, s, y, mode) < 0.0;
+                if pressed_back {
+                    after.held_again = true;
+                } else {
+                    after.held = false;
+                    after.held_again = false;
+                }
+            }
+            Event::SlideBack => {
+                after.held = true;
+                after.held_again = true;
+            }
+            Event::Exit | Event::LiftOff(_) => {}
+        }
+        after
+    }
+
     /// The event function, zero at the event.
     pub fn g(&self, event: Event, s: f64, y: &State<N>, mode: &Mode) -> f64 {
         self.g_with(event, s, y, mode, None)

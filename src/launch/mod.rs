@@ -3,6 +3,7 @@
 pub mod channels;
 pub mod coast;
 mod context;
+pub mod exchange;
 mod extremes;
 pub mod loads;
 pub mod rest;

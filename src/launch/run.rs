@@ -562,7 +562,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
             }
             Event::Leave(k) | Event::Land(k) => {
                 let on = matches!(event, Event::Land(_));
-                self.mode.contact[k] = on;
+                self.mode = self.ctx.mode_after(event, s_event, &y_event, &self.mode);
                 if !on && self.summary.lift_off.is_none() {
                     self.summary.lift_off = Some(LiftOff {
                         time_s: t_event,
@@ -587,25 +587,13 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
                 }
             }
             Event::Release | Event::Rerelease => {
-                // The thrust may overcome weight and friction while the launcher's own
-                // motion still presses the rocket back (its free acceleration negative):
-                // then it stays held until that turns, decided here, not by whether a
-                // dip of 1e-15 m behind the pivot is resolved by the tolerance.
-                let pressed_back = event == Event::Release
-                    && self.ctx.g(Event::Rerelease, s_event, &y_event, &self.mode) < 0.0;
-                if pressed_back {
-                    self.mode.held_again = true;
-                } else {
-                    self.mode.held = false;
-                    self.mode.held_again = false;
-                    if self.summary.release_time_s.is_none() {
-                        self.summary.release_time_s = Some(t_event);
-                    }
+                self.mode = self.ctx.mode_after(event, s_event, &y_event, &self.mode);
+                if !self.mode.held && self.summary.release_time_s.is_none() {
+                    self.summary.release_time_s = Some(t_event);
                 }
             }
             Event::SlideBack => {
-                self.mode.held = true;
-                self.mode.held_again = true;
+                self.mode = self.ctx.mode_after(event, s_event, &y_event, &self.mode);
             }
         }
         if let Some(trace) = self.trace.as_deref_mut() {

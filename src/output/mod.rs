@@ -3,6 +3,7 @@
 pub mod figures;
 pub mod files;
 pub mod fit;
+pub mod fmu;
 pub mod json;
 pub mod modes;
 pub mod montecarlo;
