@@ -324,14 +324,48 @@ pub fn model_description(
             .map(|(vr, _)| vr)
             .collect()
     };
-    for vr in of(&|r| matches!(r, Role::Thrust | Role::Output(_) | Role::Event(_))) {
-        let _ = writeln!(o, "    <Output valueReference=\"{vr}\"/>");
+    // What each unknown depends on among the states and the input: an output on the states
+    // (the thrust acting on the input), dq/dt on q̇ alone (the identity), dq̇/dt on every state
+    // and the input; an event's output only through the events (listed as depending on all).
+    let states = of(&|r| matches!(r, Role::State(_)));
+    let input = of(&|r| matches!(r, Role::ThrustInput));
+    let list = |vrs: &[usize]| {
+        vrs.iter()
+            .map(|v| v.to_string())
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let kinds = |kind: &str, n: usize| vec![kind; n].join(" ");
+    let n = info.coordinates.len();
+    let mut structure = |element: &str, vr: usize, on: Option<(&[usize], &str)>| {
+        let _ = match on {
+            Some((on, kind)) => writeln!(
+                o,
+                "    <{element} valueReference=\"{vr}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>",
+                list(on),
+                kinds(kind, on.len())
+            ),
+            None => writeln!(o, "    <{element} valueReference=\"{vr}\"/>"),
+        };
+    };
+    for (vr, v) in variables.iter().enumerate() {
+        match v.role {
+            Role::Output(_) => structure("Output", vr, Some((&states, "dependent"))),
+            Role::Thrust => structure("Output", vr, Some((&input, "constant"))),
+            Role::Event(_) => structure("Output", vr, None),
+            _ => {}
+        }
     }
-    for vr in of(&|r| matches!(r, Role::Derivative(_))) {
-        let _ = writeln!(
-            o,
-            "    <ContinuousStateDerivative valueReference=\"{vr}\"/>"
-        );
+    let all: Vec<usize> = states.iter().chain(&input).copied().collect();
+    for (vr, v) in variables.iter().enumerate() {
+        if let Role::Derivative(i) = v.role {
+            if i < n {
+                let rate = of(&|r| *r == Role::State(n + i));
+                structure("ContinuousStateDerivative", vr, Some((&rate, "constant")));
+            } else {
+                structure("ContinuousStateDerivative", vr, Some((&all, "dependent")));
+            }
+        }
     }
     for vr in of(&|r| {
         matches!(
