@@ -227,6 +227,21 @@ fn modes(
     .map_err(value_error)
 }
 
+/// A record from its times and channels, every channel as long as the times.
+fn record_of(
+    t: Vec<f64>,
+    channels: Vec<(String, Vec<f64>)>,
+) -> PyResult<launcher::studies::record::Record> {
+    if let Some((name, v)) = channels.iter().find(|(_, v)| v.len() != t.len()) {
+        return Err(PyValueError::new_err(format!(
+            "channel {name} has {} samples, t_s {}",
+            v.len(),
+            t.len()
+        )));
+    }
+    Ok(launcher::studies::record::Record { t, channels })
+}
+
 /// The modes in a record, as the `identify --json` command prints them.
 #[pyfunction]
 #[pyo3(signature = (t, channels, selected, start, end, order))]
@@ -239,16 +254,10 @@ fn identify(
     end: Option<f64>,
     order: Option<usize>,
 ) -> PyResult<String> {
-    use launcher::studies::{identify::identify, record::Record};
-    if let Some((name, v)) = channels.iter().find(|(_, v)| v.len() != t.len()) {
-        return Err(PyValueError::new_err(format!(
-            "channel {name} has {} samples, t_s {}",
-            v.len(),
-            t.len()
-        )));
-    }
+    use launcher::studies::identify::identify;
+    let record = record_of(t, channels)?;
     py.detach(|| {
-        let record = Record { t, channels }.select(&selected, start, end)?;
+        let record = record.select(&selected, start, end)?;
         identify(&record, order).map(|found| launcher::output::json::pretty(&found))
     })
     .map_err(value_error)
@@ -270,17 +279,10 @@ fn fit(
     max_iterations: usize,
 ) -> PyResult<String> {
     use launcher::studies::fit::{fit, Problem};
-    use launcher::studies::record::Record;
-    if let Some((name, v)) = channels.iter().find(|(_, v)| v.len() != t.len()) {
-        return Err(PyValueError::new_err(format!(
-            "channel {name} has {} samples, t_s {}",
-            v.len(),
-            t.len()
-        )));
-    }
+    let record = record_of(t, channels)?;
     let inputs = options.inputs(None).map_err(value_error)?;
     py.detach(|| {
-        let record = Record { t, channels }.select(&[], start, end)?;
+        let record = record.select(&[], start, end)?;
         fit(&Problem {
             case: &inputs.case,
             model: inputs.model,

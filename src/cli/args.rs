@@ -7,6 +7,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use launcher::error::Error;
 use launcher::launch::{AfterLiftOff, ContactModel, Settings};
 use launcher::studies::montecarlo::FailedRuns;
+use launcher::studies::record::Record;
 
 use super::config::RunOption;
 use launcher::model::{registry, ModelInfo};
@@ -376,19 +377,8 @@ pub struct ModesArgs {
 /// `identify`.
 #[derive(Args)]
 pub struct IdentifyArgs {
-    /// The record: CSV with a `t_s` column and the channels (a `series.csv` will do), evenly
-    /// sampled.
-    #[arg(long, value_name = "FILE")]
-    pub data: PathBuf,
-    /// The channels to use, by column name (default: every column but `t_s`).
-    #[arg(long, value_delimiter = ',', value_name = "NAME,...")]
-    pub channels: Vec<String>,
-    /// Start of the free motion [s] (e.g. the exit time), default the record's start.
-    #[arg(long, value_name = "T")]
-    pub from: Option<f64>,
-    /// End of the span [s], default the record's end.
-    #[arg(long, value_name = "T")]
-    pub to: Option<f64>,
+    #[command(flatten)]
+    pub record: RecordArgs,
     /// The realisation's order (twice the modes, plus any real roots); default where the
     /// singular values drop most.
     #[arg(long, value_name = "K")]
@@ -402,14 +392,41 @@ pub struct IdentifyArgs {
     pub out: Option<PathBuf>,
 }
 
+/// A measured record and the part of it to use (`identify`, `fit`).
+#[derive(Args)]
+pub struct RecordArgs {
+    /// The record: CSV with a `t_s` column (time from ignition) and channels named as a
+    /// series' columns (a `series.csv` of the tool will do; a `[unit]` after a name is
+    /// ignored).
+    #[arg(long, value_name = "FILE")]
+    pub data: PathBuf,
+    /// The channels to use, by column name (default: every column but `t_s`).
+    #[arg(long, value_delimiter = ',', value_name = "NAME,...")]
+    pub channels: Vec<String>,
+    /// Use the record from this time on [s] (for `identify`, the start of the free motion,
+    /// e.g. the exit time).
+    #[arg(long, value_name = "T")]
+    pub from: Option<f64>,
+    /// Use the record up to this time [s] (`fit` compares the launch up to the exit).
+    #[arg(long, value_name = "T")]
+    pub to: Option<f64>,
+}
+
+impl RecordArgs {
+    /// The record's selected part, and its file's name for messages.
+    pub fn load(&self) -> Result<(Record, String), Error> {
+        let what = self.data.display().to_string();
+        let text = read_text(&self.data)?;
+        let record = Record::from_csv(&text, &what)?.select(&self.channels, self.from, self.to)?;
+        Ok((record, what))
+    }
+}
+
 /// `fit`.
 #[derive(Args)]
 pub struct FitArgs {
-    /// The record: CSV with a `t_s` column (time from ignition) and channels named as the
-    /// series' columns (`launcher simulate --output-step` shows them); a `[unit]` after a
-    /// name is ignored.
-    #[arg(long, value_name = "FILE")]
-    pub data: PathBuf,
+    #[command(flatten)]
+    pub record: RecordArgs,
     /// The keys to fit, e.g. `--fit ground_stiffness,ground_damping,ramp_modulus`.
     #[arg(
         long = "fit",
@@ -422,15 +439,6 @@ pub struct FitArgs {
     /// `--weights tip_deflection_acceleration_m_s2=40`; the others from the residuals.
     #[arg(long, value_delimiter = ',', value_name = "CHANNEL=W,...")]
     pub weights: Vec<String>,
-    /// The channels to fit (default: every column but `t_s`).
-    #[arg(long, value_delimiter = ',', value_name = "NAME,...")]
-    pub channels: Vec<String>,
-    /// Use the record from this time on [s].
-    #[arg(long, value_name = "T")]
-    pub from: Option<f64>,
-    /// Use the record up to this time [s] (the fit compares the launch up to the exit).
-    #[arg(long, value_name = "T")]
-    pub to: Option<f64>,
     /// The most Levenberg–Marquardt iterations (one launch each).
     #[arg(long, default_value_t = 100)]
     pub max_iterations: usize,

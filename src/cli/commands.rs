@@ -662,13 +662,11 @@ pub fn modes_command(a: ModesArgs) -> Result<ExitCode, Error> {
 
 /// `identify`.
 pub fn identify_command(a: IdentifyArgs) -> Result<ExitCode, Error> {
-    use launcher::studies::{identify::identify, record::Record};
-    let text = read_text(&a.data)?;
-    let record = Record::from_csv(&text, &a.data.display().to_string())?;
-    let record = record.select(&a.channels, a.from, a.to)?;
+    use launcher::studies::identify::identify;
+    let (record, _) = a.record.load()?;
     let found = identify(&record, a.order)?;
     let json = launcher::output::json::pretty(&found);
-    let text = identify_text(&found, &a.data);
+    let text = identify_text(&found, &a.record.data);
     if let Some(path) = &a.out {
         use launcher::output::plots::{save, Chart, Curve, Mark};
         let dir = OutputDir::create(path)?;

@@ -5,9 +5,8 @@ use std::process::ExitCode;
 use super::args::FitArgs;
 use super::commands::{note_unused, write_case};
 use launcher::error::Error;
-use launcher::output::files::{print, read_text, OutputDir};
+use launcher::output::files::{print, OutputDir};
 use launcher::studies::fit::{fit, Problem};
-use launcher::studies::record::Record;
 
 /// `fit`.
 pub fn fit_command(a: FitArgs) -> Result<ExitCode, Error> {
@@ -16,9 +15,7 @@ pub fn fit_command(a: FitArgs) -> Result<ExitCode, Error> {
     note_unused(&case, model);
     let settings = a.solver.settings(None);
     settings.check()?;
-    let text = read_text(&a.data)?;
-    let what = a.data.display().to_string();
-    let record = Record::from_csv(&text, &what)?.select(&a.channels, a.from, a.to)?;
+    let (record, what) = a.record.load()?;
     let weights = a
         .weights
         .iter()
