@@ -14,7 +14,7 @@ use rayon::prelude::*;
 
 use launcher::case::keys::{describe, model_keys};
 use launcher::error::Error;
-use launcher::launch::{AfterLiftOff, ContactModel, Settings};
+use launcher::launch::Settings;
 use launcher::model::{registry, Default, ModelInfo};
 use launcher::output::montecarlo::{summary, Layout};
 use launcher::output::tables::{csv_line, summary_header, summary_row};
@@ -78,26 +78,16 @@ impl Options {
         if let Some(t) = self.t_max {
             settings.t_max = t;
         }
-        settings.contact = match self.contact.as_deref() {
-            None | Some("bilateral") => ContactModel::Bilateral,
-            Some("unilateral") => ContactModel::Unilateral,
-            Some(other) => {
-                return Err(Error::usage(
-                    "contact",
-                    format!("contact = {other:?}: expected \"bilateral\" or \"unilateral\""),
-                ))
-            }
-        };
-        settings.after_lift_off = match self.after_lift_off.as_deref() {
-            None | Some("continue") => AfterLiftOff::Continue,
-            Some("stop") => AfterLiftOff::Stop,
-            Some(other) => {
-                return Err(Error::usage(
-                    "after_lift_off",
-                    format!("after_lift_off = {other:?}: expected \"stop\" or \"continue\""),
-                ))
-            }
-        };
+        if let Some(c) = &self.contact {
+            settings.contact = c
+                .parse()
+                .map_err(|reason| Error::usage("contact", format!("contact: {reason}")))?;
+        }
+        if let Some(a) = &self.after_lift_off {
+            settings.after_lift_off = a
+                .parse()
+                .map_err(|reason| Error::usage("after_lift_off", format!("after_lift_off: {reason}")))?;
+        }
         settings.check()?;
         case.for_model(model)?;
         Ok(Inputs {

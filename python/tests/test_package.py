@@ -90,7 +90,7 @@ def test_params_models_and_parameters():
         (lambda: launcher.simulate(rocket_mass=-1), "parameter `rocket_mass`: must be positive"),
         (lambda: launcher.simulate(rocket_mass="heavy"), "parameter `rocket_mass`: 'heavy' is not a number"),
         (lambda: launcher.simulate(rtol=1e-20), "--rtol must lie in"),
-        (lambda: launcher.simulate(contact="sticky"), "contact = \"sticky\""),
+        (lambda: launcher.simulate(contact="sticky"), "contact: unknown contact model \"sticky\""),
         (lambda: launcher.simulate(method="rk4"), "method: unknown method \"rk4\""),
         (lambda: launcher.simulate(model="nope"), "nope"),
         (lambda: launcher.simulate(thrust_table=[[0, 1, 2]]), "thrust_table: expected rows"),
@@ -194,3 +194,14 @@ def test_fit_recovers_the_ground_from_noisy_accelerations_as_the_cli_does(cli, t
     assert by_cli["launches"] == found["launches"]
     with pytest.raises(ValueError, match="no such key"):
         launcher.fit(record, ["soil"], model="complete")
+
+
+def test_the_solver_choices_are_read_by_the_library_s_one_table(cli):
+    # The same names, in any case, and the same refusal, from Python and the command line.
+    by_python = launcher.simulate(contact="Unilateral", after_lift_off="STOP", output_step=None).summary
+    by_cli = json.loads(cli("simulate", "--contact", "UNILATERAL", "--after-lift-off", "Stop", "--json").stdout)
+    assert by_python["exit_time_s"] == by_cli["exit_time_s"]
+    with pytest.raises(ValueError, match="unknown contact model \"sideways\": one of bilateral, unilateral"):
+        launcher.simulate(contact="sideways")
+    refused = cli("simulate", "--contact", "sideways", check=False)
+    assert "unknown contact model \"sideways\": one of bilateral, unilateral" in refused.stderr

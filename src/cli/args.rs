@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand};
 
 use launcher::error::Error;
 use launcher::launch::{AfterLiftOff, ContactModel, Settings};
@@ -117,54 +117,56 @@ impl ModelArgs {
     }
 }
 
-/// The name clap gives a value of an option.
-fn value_name(v: impl ValueEnum) -> String {
-    v.to_possible_value()
-        .map(|p| p.get_name().to_string())
-        .unwrap_or_default()
+/// A number shown as `1e-9` (in help and in a launcher file), not as `0.000000001`; one of
+/// everyday size as it is (`5`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scientific(pub f64);
+
+impl std::fmt::Display for Scientific {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        let x = self.0.abs();
+        if x == 0.0 || (1e-3..1e4).contains(&x) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
 }
 
-/// What to do at a lift-off (bilateral springs).
-#[derive(Clone, Copy, ValueEnum)]
-pub enum AfterLiftOffArg {
-    /// End the launch at the lift-off.
-    Stop,
-    /// Go on; results past it are flagged as outside the model.
-    Continue,
-}
-
-/// How the supports meet the ground.
-#[derive(Clone, Copy, ValueEnum)]
-pub enum ContactArg {
-    /// Springs that push and pull (the paper).
-    Bilateral,
-    /// Springs and dashpots that only push: supports can leave the ground and land again.
-    Unilateral,
+impl std::str::FromStr for Scientific {
+    type Err = std::num::ParseFloatError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        s.trim().parse().map(Scientific)
+    }
 }
 
 /// How to integrate.
 #[derive(Args, Clone)]
 pub struct SolverArgs {
+    // Every default is the library's (`Settings::default()`), so that the command line,
+    // Python and the library cannot drift apart.
     /// Runge–Kutta method: dop853 (eighth order, the default) or dopri5 (fifth order).
-    #[arg(long, default_value = "dop853", value_parser = |s: &str| s.parse::<Method>())]
+    #[arg(long, default_value = Settings::default().method.name(), value_parser = |s: &str| s.parse::<Method>())]
     pub method: Method,
     /// Relative tolerance (at least 1e-14).
-    #[arg(long, default_value_t = 1e-9, allow_hyphen_values = true)]
-    pub rtol: f64,
+    #[arg(long, default_value_t = Scientific(Settings::default().rtol), allow_hyphen_values = true)]
+    pub rtol: Scientific,
     /// Absolute tolerance.
-    #[arg(long, default_value_t = 1e-11, allow_hyphen_values = true)]
-    pub atol: f64,
+    #[arg(long, default_value_t = Scientific(Settings::default().atol), allow_hyphen_values = true)]
+    pub atol: Scientific,
     /// Give up if the rocket has not left the ramp by this time [s].
-    #[arg(long, default_value_t = 5.0, allow_hyphen_values = true)]
-    pub t_max: f64,
-    /// At a lift-off with bilateral springs: stop, or continue with the rest flagged.
-    #[arg(long, value_enum, default_value = "continue")]
-    pub after_lift_off: AfterLiftOffArg,
-    /// Supports on bilateral springs (the paper) or unilateral ones that can lift off.
-    #[arg(long, value_enum, default_value = "bilateral")]
-    pub contact: ContactArg,
+    #[arg(long, default_value_t = Scientific(Settings::default().t_max), allow_hyphen_values = true)]
+    pub t_max: Scientific,
+    /// At a lift-off with bilateral springs: stop, or continue with the rest flagged
+    /// (stop, continue).
+    #[arg(long, default_value = Settings::default().after_lift_off.name(), value_parser = |s: &str| s.parse::<AfterLiftOff>())]
+    pub after_lift_off: AfterLiftOff,
+    /// Supports on bilateral springs (the paper) or unilateral ones that can lift off
+    /// (bilateral, unilateral).
+    #[arg(long, default_value = Settings::default().contact.name(), value_parser = |s: &str| s.parse::<ContactModel>())]
+    pub contact: ContactModel,
     /// The most contact changes before a launch is refused as chattering.
-    #[arg(long, default_value_t = 1000)]
+    #[arg(long, default_value_t = Settings::default().max_contact_changes)]
     pub max_contact_changes: usize,
     /// Go on, with a warning, from a resting state outside the model's small-motion range.
     #[arg(long)]
@@ -176,11 +178,14 @@ impl SolverArgs {
     pub fn run_options(&self) -> Vec<RunOption> {
         let mut o: Vec<RunOption> = vec![
             ("method", Some(self.method.name().to_string())),
-            ("rtol", Some(format!("{:e}", self.rtol))),
-            ("atol", Some(format!("{:e}", self.atol))),
-            ("t-max", Some(format!("{:e}", self.t_max))),
-            ("after-lift-off", Some(value_name(self.after_lift_off))),
-            ("contact", Some(value_name(self.contact))),
+            ("rtol", Some(self.rtol.to_string())),
+            ("atol", Some(self.atol.to_string())),
+            ("t-max", Some(self.t_max.to_string())),
+            (
+                "after-lift-off",
+                Some(self.after_lift_off.name().to_string()),
+            ),
+            ("contact", Some(self.contact.name().to_string())),
             (
                 "max-contact-changes",
                 Some(self.max_contact_changes.to_string()),
@@ -196,18 +201,12 @@ impl SolverArgs {
     pub fn settings(&self, output_step: Option<f64>) -> Settings {
         Settings {
             method: self.method,
-            rtol: self.rtol,
-            atol: self.atol,
+            rtol: self.rtol.0,
+            atol: self.atol.0,
             output_step,
-            t_max: self.t_max,
-            after_lift_off: match self.after_lift_off {
-                AfterLiftOffArg::Stop => AfterLiftOff::Stop,
-                AfterLiftOffArg::Continue => AfterLiftOff::Continue,
-            },
-            contact: match self.contact {
-                ContactArg::Bilateral => ContactModel::Bilateral,
-                ContactArg::Unilateral => ContactModel::Unilateral,
-            },
+            t_max: self.t_max.0,
+            after_lift_off: self.after_lift_off,
+            contact: self.contact,
             max_contact_changes: self.max_contact_changes,
             allow_implausible: self.allow_implausible,
             ..Settings::default()

@@ -46,6 +46,64 @@ pub enum ContactModel {
     Unilateral,
 }
 
+impl AfterLiftOff {
+    /// Every choice, by its name.
+    pub const ALL: [(&'static str, AfterLiftOff); 2] = [
+        ("stop", AfterLiftOff::Stop),
+        ("continue", AfterLiftOff::Continue),
+    ];
+
+    /// The choice's name.
+    pub fn name(self) -> &'static str {
+        by_value(&AfterLiftOff::ALL, self)
+    }
+}
+
+impl std::str::FromStr for AfterLiftOff {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        by_name(&AfterLiftOff::ALL, s, "after-lift-off choice")
+    }
+}
+
+impl ContactModel {
+    /// Every contact model, by its name.
+    pub const ALL: [(&'static str, ContactModel); 2] = [
+        ("bilateral", ContactModel::Bilateral),
+        ("unilateral", ContactModel::Unilateral),
+    ];
+
+    /// The contact model's name.
+    pub fn name(self) -> &'static str {
+        by_value(&ContactModel::ALL, self)
+    }
+}
+
+impl std::str::FromStr for ContactModel {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        by_name(&ContactModel::ALL, s, "contact model")
+    }
+}
+
+/// A choice from its table by name (any case), or why not, naming the choices.
+fn by_name<T: Copy>(all: &[(&'static str, T)], s: &str, what: &str) -> Result<T, String> {
+    all.iter()
+        .find(|(name, _)| name.eq_ignore_ascii_case(s))
+        .map(|(_, v)| *v)
+        .ok_or_else(|| {
+            let names: Vec<_> = all.iter().map(|(n, _)| *n).collect();
+            format!("unknown {what} {s:?}: one of {}", names.join(", "))
+        })
+}
+
+/// A choice's name from its table.
+fn by_value<T: Copy + PartialEq>(all: &[(&'static str, T)], v: T) -> &'static str {
+    all.iter()
+        .find(|(_, x)| *x == v)
+        .map_or("", |(name, _)| name)
+}
+
 /// The smallest relative tolerance the arithmetic can honour: a step's round-off is a few
 /// machine epsilons (2.2e-16) per stage.
 pub const MIN_RTOL: f64 = 1e-14;
