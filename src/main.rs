@@ -17,7 +17,7 @@ fn main() -> ExitCode {
     let args = match cli::config::with_run(std::env::args_os().collect()) {
         Ok(args) => args,
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {}", cli::flags::present(&e.to_string()));
             return ExitCode::FAILURE;
         }
     };
@@ -79,9 +79,18 @@ fn main() -> ExitCode {
         Err(e) => {
             use std::io::Write as _;
             // Reporting must not panic on a closed or full stream.
-            let _ = writeln!(std::io::stderr(), "error: {e}");
+            let _ = writeln!(
+                std::io::stderr(),
+                "error: {}",
+                cli::flags::present(&e.to_string())
+            );
             if json {
-                let v = serde_json::json!({ "error": e.to_json() });
+                let mut error = e.to_json();
+                error["message"] = serde_json::json!(cli::flags::present(&e.to_string()));
+                if let Some(flag) = error["key"].as_str().and_then(cli::flags::flag) {
+                    error["key"] = serde_json::json!(flag);
+                }
+                let v = serde_json::json!({ "error": error });
                 let text = serde_json::to_string_pretty(&v).unwrap_or_default();
                 let _ = writeln!(std::io::stdout(), "{text}");
             }

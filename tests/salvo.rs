@@ -270,7 +270,7 @@ fn bad_salvos_are_refused_by_name() {
         End::After(0.0),
     ));
     assert!(
-        e.contains("riding_mass") && e.contains("--rocket-masses"),
+        e.contains("riding_mass") && e.contains("`rocket_masses`"),
         "{e}"
     );
 }

@@ -146,7 +146,7 @@ fn bad_distributions_are_refused_naming_the_key_and_the_reason() {
     )
     .unwrap_err();
     assert!(
-        e.to_string().contains("gravity, which has no --dist"),
+        e.to_string().contains("gravity, which has no `dist`"),
         "{e}"
     );
     assert!(Correlation::parse(bad[1])

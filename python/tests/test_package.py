@@ -89,7 +89,7 @@ def test_params_models_and_parameters():
         (lambda: launcher.simulate(rocket_mas=3), "parameter `rocket_mas`: unknown key"),
         (lambda: launcher.simulate(rocket_mass=-1), "parameter `rocket_mass`: must be positive"),
         (lambda: launcher.simulate(rocket_mass="heavy"), "parameter `rocket_mass`: 'heavy' is not a number"),
-        (lambda: launcher.simulate(rtol=1e-20), "--rtol must lie in"),
+        (lambda: launcher.simulate(rtol=1e-20), "`rtol` must lie in"),
         (lambda: launcher.simulate(contact="sticky"), "contact: unknown contact model \"sticky\""),
         (lambda: launcher.simulate(method="rk4"), "method: unknown method \"rk4\""),
         (lambda: launcher.simulate(model="nope"), "nope"),

@@ -138,7 +138,7 @@ impl Values {
         let v: f64 = value
             .parse()
             .map_err(|_| bad(key, format!("`{value}` is not a number")))?;
-        self.set(key, v, "--set")
+        self.set(key, v, "set")
     }
 
     /// Read a launcher file: `key = number` lines. `file` names it in messages.

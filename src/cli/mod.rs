@@ -4,6 +4,7 @@ pub mod args;
 pub mod commands;
 pub mod config;
 pub mod fit;
+pub mod flags;
 pub mod fmu;
 pub mod salvo;
 pub mod uncertainty;

@@ -193,7 +193,7 @@ pub fn predict<const N: usize>(
         return Err(Error::usage(
             "record",
             format!(
-                "the record runs to t = {:.6} s, past the end of the launch at t = {end:.6} s{}; the fit compares the launch on the ramp (select the record's part with --to)",
+                "the record runs to t = {:.6} s, past the end of the launch at t = {end:.6} s{}; the fit compares the launch on the ramp (select the record's part with `to`)",
                 t[t.len() - 1],
                 if exit_time_s.is_some() { " (the exit)" } else { "" }
             ),

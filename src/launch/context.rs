@@ -105,7 +105,7 @@ impl<'a, const N: usize> Context<'a, N> {
         };
         if !ctx.ramp_length.is_finite() || !ctx.rocket_weight.is_finite() {
             return Err(Error::usage(
-                "--model",
+                "model",
                 format!(
                     "model {} cannot simulate a launch: it lacks rocket_mass, gravity or ramp_length",
                     info.name

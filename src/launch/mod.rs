@@ -158,27 +158,27 @@ impl Settings {
     pub fn check(&self) -> Result<(), Error> {
         if !(self.rtol >= MIN_RTOL && self.rtol < 1.0) {
             return Err(Error::usage(
-                "--rtol",
+                "rtol",
                 format!(
-                    "--rtol must lie in [{MIN_RTOL:e}, 1) (got {:e}): below {MIN_RTOL:e} the round-off of one step (a few times 2.2e-16 per stage) exceeds the tolerance",
+                    "`rtol` must lie in [{MIN_RTOL:e}, 1) (got {:e}): below {MIN_RTOL:e} the round-off of one step (a few times 2.2e-16 per stage) exceeds the tolerance",
                     self.rtol
                 ),
             ));
         }
         if !(self.atol > 0.0 && self.atol.is_finite()) {
             return Err(Error::usage(
-                "--atol",
+                "atol",
                 format!(
-                    "--atol must be a positive finite number (got {})",
+                    "`atol` must be a positive finite number (got {})",
                     self.atol
                 ),
             ));
         }
         if !(self.t_max > 0.0 && self.t_max.is_finite()) {
             return Err(Error::usage(
-                "--t-max",
+                "t_max",
                 format!(
-                    "--t-max must be a positive finite time in seconds (got {})",
+                    "`t_max` must be a positive finite time in seconds (got {})",
                     self.t_max
                 ),
             ));
@@ -186,16 +186,16 @@ impl Settings {
         if let Some(dt) = self.output_step {
             if !(dt > 0.0 && dt.is_finite()) {
                 return Err(Error::usage(
-                    "--output-step",
-                    format!("--output-step must be a positive finite time in seconds (got {dt})"),
+                    "output_step",
+                    format!("`output_step` must be a positive finite time in seconds (got {dt})"),
                 ));
             }
             let rows = self.t_max / dt;
             if rows > MAX_SAMPLES {
                 return Err(Error::usage(
-                    "--output-step",
+                    "output_step",
                     format!(
-                        "--output-step {dt} s over --t-max {} s would record up to {rows:.3e} rows; at most {MAX_SAMPLES:e}: use a larger step or a smaller --t-max",
+                        "`output_step` {dt} s over `t_max` {} s would record up to {rows:.3e} rows; at most {MAX_SAMPLES:e}: use a larger step or a smaller `t_max`",
                         self.t_max
                     ),
                 ));
@@ -273,8 +273,8 @@ pub fn predict(
             ("thrust_scale", _) => Ok(np),
             (_, Some(k)) => Ok(k),
             _ => Err(Error::usage(
-                "--fit",
-                format!("--fit {key}: model {} has no such key", model.name),
+                "fit",
+                format!("`fit` {key}: model {} has no such key", model.name),
             )),
         })
         .collect::<Result<_, _>>()?;

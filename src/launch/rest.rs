@@ -181,7 +181,7 @@ pub fn implausible_error(reason: String, blamed: &[(String, f64)]) -> Error {
         )
     };
     Error::Implausible {
-        reason: format!("{reason} (--allow-implausible goes on with a warning)"),
+        reason: format!("{reason} (`allow_implausible` goes on with a warning)"),
         keys: blamed.iter().take(3).map(|(k, _)| k.clone()).collect(),
     }
 }

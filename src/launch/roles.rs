@@ -42,7 +42,7 @@ impl Roles {
         let need = |what: &str, found: Option<usize>| {
             found.ok_or_else(|| {
                 Error::usage(
-                    "--model",
+                    "model",
                     format!(
                         "model {} cannot simulate a launch: it has no {what}",
                         model.name

@@ -580,7 +580,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
                             time: t_event,
                             step: None,
                             reason: format!(
-                                "the supports changed contact more than {} times (chattering); raise --max-contact-changes or add ground_damping",
+                                "the supports changed contact more than {} times (chattering); raise `max_contact_changes` or add ground_damping",
                                 self.settings.max_contact_changes
                             ),
                         }));

@@ -533,9 +533,9 @@ pub fn sensitivities<const N: usize>(
     let info = model.info;
     if !info.sensitivities {
         return Err(Error::usage(
-            "--model",
+            "model",
             format!(
-                "--model: model {} has no derived Jacobians for sensitivities; these have: {}",
+                "`model`: model {} has no derived Jacobians for sensitivities; these have: {}",
                 info.name,
                 crate::model::registry::models()
                     .iter()

@@ -250,7 +250,7 @@ pub fn equations(name: &str, p: &[f64]) -> Result<Box<dyn Equations>, Error> {
     let info = registry::info(name)?;
     if p.len() != info.parameters.len() {
         return Err(Error::usage(
-            "--model",
+            "model",
             format!(
                 "{name} takes {} parameters, not {}",
                 info.parameters.len(),

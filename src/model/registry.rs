@@ -17,9 +17,9 @@ const STALE: &str = launcher_models::STALE_MODELS;
 fn fresh(model: &'static ModelInfo) -> Result<&'static ModelInfo, Error> {
     if STALE.split(',').any(|s| s == model.name) {
         return Err(Error::usage(
-            "--model",
+            "model",
             format!(
-                "--model {}: generated/{}.rs is stale (its sources, {} or the derivation engine, changed since it was generated); regenerate it with `cargo run --release -p launcher-derive -- write` (or `-- write {}`)",
+                "`model` {}: generated/{}.rs is stale (its sources, {} or the derivation engine, changed since it was generated); regenerate it with `cargo run --release -p launcher-derive -- write` (or `-- write {}`)",
                 model.name, model.name, model.source, model.name
             ),
         ));
@@ -56,9 +56,9 @@ pub fn resolve(family: &str, variant: Option<usize>) -> Result<&'static ModelInf
         .ok_or_else(|| {
             let have: Vec<String> = in_family.iter().map(|m| m.variant.to_string()).collect();
             Error::usage(
-                "--ramp-modes",
+                "ramp_modes",
                 format!(
-                    "--ramp-modes {want}: model {family} has no variant with {want} ramp shape functions (it has {})",
+                    "`ramp_modes` {want}: model {family} has no variant with {want} ramp shape functions (it has {})",
                     have.join(", ")
                 ),
             )
@@ -84,9 +84,9 @@ fn unknown(name: &str) -> Error {
     let mut families: Vec<&str> = models().iter().map(|m| m.family).collect();
     families.dedup();
     Error::usage(
-        "--model",
+        "model",
         format!(
-            "--model {name}: unknown model; the models are {} (see `launcher models`)",
+            "`model` {name}: unknown model; the models are {} (see `launcher models`)",
             families.join(", ")
         ),
     )

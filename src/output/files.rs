@@ -27,7 +27,7 @@ impl OutputDir {
     /// Open (create) a folder for a run's files, removing those an earlier run wrote.
     pub fn create(path: &Path) -> Result<OutputDir, Error> {
         if path.exists() && !path.is_dir() {
-            return Err(file_error(path, "--out names a file, not a folder"));
+            return Err(file_error(path, "`out` names a file, not a folder"));
         }
         std::fs::create_dir_all(path).map_err(|e| file_error(path, e))?;
         let manifest = path.join(MANIFEST);
@@ -52,9 +52,9 @@ impl OutputDir {
             .is_ok_and(|list| list.lines().any(|l| l == results));
         if listed && path.join(results).exists() && !overwrite {
             return Err(Error::usage(
-                "--out",
+                "out",
                 format!(
-                    "{} holds the results of an earlier run ({results}): --resume goes on with it, --overwrite replaces it",
+                    "{} holds the results of an earlier run ({results}): `resume` goes on with it, `overwrite` replaces it",
                     path.display()
                 ),
             ));
@@ -65,7 +65,7 @@ impl OutputDir {
     /// Open a folder to go on with an earlier run's files (a resume): nothing is removed.
     pub fn resume(path: &Path) -> Result<OutputDir, Error> {
         if path.exists() && !path.is_dir() {
-            return Err(file_error(path, "--out names a file, not a folder"));
+            return Err(file_error(path, "`out` names a file, not a folder"));
         }
         std::fs::create_dir_all(path).map_err(|e| file_error(path, e))?;
         Ok(OutputDir {

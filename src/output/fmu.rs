@@ -390,7 +390,7 @@ pub fn archive(
     binary: &[u8],
     resources: &[(&str, &[u8])],
 ) -> Result<Vec<u8>, Error> {
-    let bad = |e: zip::result::ZipError| Error::usage("--out", format!("the FMU archive: {e}"));
+    let bad = |e: zip::result::ZipError| Error::usage("out", format!("the FMU archive: {e}"));
     let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -408,7 +408,7 @@ pub fn archive(
     for (name, bytes) in files {
         zip.start_file(name, options).map_err(bad)?;
         zip.write_all(bytes)
-            .map_err(|e| Error::usage("--out", format!("the FMU archive: {e}")))?;
+            .map_err(|e| Error::usage("out", format!("the FMU archive: {e}")))?;
     }
     Ok(zip.finish().map_err(bad)?.into_inner())
 }

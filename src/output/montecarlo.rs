@@ -92,7 +92,7 @@ impl Layout {
 
     /// Check the text of an earlier run's `cases.csv` (see [`complete_rows`]).
     pub fn complete_rows(&self, text: &str, path: &str) -> Result<(u64, usize), Error> {
-        complete_rows(text, &self.header(), path, "--dist, --importance and model")
+        complete_rows(text, &self.header(), path, "`dist`, `importance` and model")
     }
 
     /// Tally a complete `cases.csv`.
@@ -328,7 +328,7 @@ pub fn summary_text(
     );
     if tally.errors > 0 {
         o.push_str(&format!(
-            "  {} (--failed-runs {}): the probabilities are over {} cases\n",
+            "  {} (`failed_runs` {}): the probabilities are over {} cases\n",
             match tally.failed_runs {
                 FailedRuns::Exclude => "they are left out",
                 FailedRuns::Fail => "they count as failing every event",

@@ -99,7 +99,7 @@ pub fn complete_rows(
         });
         if !ok {
             return Err(damaged(format!(
-                "row {} is not case {rows} of this run; start afresh without --resume",
+                "row {} is not case {rows} of this run; start afresh without `resume`",
                 rows + 1
             )));
         }

@@ -264,7 +264,7 @@ pub fn diff(
     if !expressions {
         let _ = writeln!(
             o,
-            "(--expressions prints both forms of every term that differs)"
+            "(`expressions` prints both forms of every term that differs)"
         );
     }
     Ok(o)

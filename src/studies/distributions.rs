@@ -235,8 +235,8 @@ impl Uncertain {
     pub fn parse(text: &str) -> Result<Uncertain, Error> {
         let (key, spec) = text.split_once('=').ok_or_else(|| {
             Error::usage(
-                "--dist",
-                format!("--dist {text}: expected KEY=normal(mean,sd) (or lognormal, uniform, truncnormal)"),
+                "dist",
+                format!("`dist` {text}: expected KEY=normal(mean,sd) (or lognormal, uniform, truncnormal)"),
             )
         })?;
         Uncertain::new(key.trim(), spec)
@@ -274,8 +274,7 @@ pub struct Correlation {
 impl Correlation {
     /// Parse `KEY1,KEY2=RHO` (the `--correlate` option).
     pub fn parse(text: &str) -> Result<Correlation, Error> {
-        let bad =
-            |reason: &str| Error::usage("--correlate", format!("--correlate {text}: {reason}"));
+        let bad = |reason: &str| Error::usage("correlate", format!("`correlate` {text}: {reason}"));
         let (pair, rho) = text
             .split_once('=')
             .ok_or_else(|| bad("expected KEY1,KEY2=RHO"))?;
@@ -294,8 +293,8 @@ impl Correlation {
     pub fn new(first: &str, second: &str, rho: f64) -> Result<Correlation, Error> {
         if rho.is_nan() || rho.abs() >= 1.0 {
             return Err(Error::usage(
-                "--correlate",
-                format!("--correlate {first},{second}={rho}: RHO must be a number strictly between -1 and 1"),
+                "correlate",
+                format!("`correlate` {first},{second}={rho}: RHO must be a number strictly between -1 and 1"),
             ));
         }
         Ok(Correlation {
@@ -330,15 +329,15 @@ impl Sampler {
     ) -> Result<Sampler, Error> {
         if keys.is_empty() {
             return Err(Error::usage(
-                "--dist",
-                "give at least one uncertain key: --dist KEY=normal(mean,sd)",
+                "dist",
+                "give at least one uncertain key: `dist` KEY=normal(mean,sd)",
             ));
         }
         for (i, k) in keys.iter().enumerate() {
             if keys[..i].iter().any(|o| o.key == k.key) {
                 return Err(Error::usage(
-                    "--dist",
-                    format!("--dist {} is given twice", k.key),
+                    "dist",
+                    format!("`dist` {} is given twice", k.key),
                 ));
             }
         }
@@ -346,8 +345,8 @@ impl Sampler {
         let index = |key: &str| {
             keys.iter().position(|k| k.key == key).ok_or_else(|| {
                 Error::usage(
-                    "--correlate",
-                    format!("--correlate names {key}, which has no --dist"),
+                    "correlate",
+                    format!("`correlate` names {key}, which has no `dist`"),
                 )
             })
         };
@@ -356,9 +355,9 @@ impl Sampler {
             let (i, j) = (index(&c.first)?, index(&c.second)?);
             if i == j {
                 return Err(Error::usage(
-                    "--correlate",
+                    "correlate",
                     format!(
-                        "--correlate {0},{0}: a key is fully correlated with itself",
+                        "`correlate` {0},{0}: a key is fully correlated with itself",
                         c.first
                     ),
                 ));
@@ -368,7 +367,7 @@ impl Sampler {
         }
         let chol = nalgebra::Cholesky::new(r).ok_or_else(|| {
             Error::usage(
-                "--correlate",
+                "correlate",
                 "the correlations are not consistent (the correlation matrix is not positive definite)",
             )
         })?;

@@ -167,7 +167,7 @@ pub fn fit(problem: &Problem) -> Result<Fit, Error> {
         max_iterations,
     } = *problem;
     if keys.is_empty() {
-        return Err(Error::usage("--fit", "--fit: name at least one key to fit"));
+        return Err(Error::usage("fit", "`fit`: name at least one key to fit"));
     }
     if record.t.is_empty() || record.channels.is_empty() {
         return Err(Error::usage(
@@ -177,24 +177,24 @@ pub fn fit(problem: &Problem) -> Result<Fit, Error> {
     }
     for (k, key) in keys.iter().enumerate() {
         if keys[..k].contains(key) {
-            return Err(Error::usage("--fit", format!("--fit {key}: named twice")));
+            return Err(Error::usage("fit", format!("`fit` {key}: named twice")));
         }
     }
     let channels: Vec<String> = record.channels.iter().map(|(n, _)| n.clone()).collect();
     for (name, w) in given {
         if !channels.contains(name) {
             return Err(Error::usage(
-                "--weights",
+                "weights",
                 format!(
-                    "--weights {name}: the record has no such channel (it has {})",
+                    "`weights` {name}: the record has no such channel (it has {})",
                     channels.join(", ")
                 ),
             ));
         }
         if !(w.is_finite() && *w > 0.0) {
             return Err(Error::usage(
-                "--weights",
-                format!("--weights {name}={w}: a weight must be a positive finite number"),
+                "weights",
+                format!("`weights` {name}={w}: a weight must be a positive finite number"),
             ));
         }
     }
@@ -215,8 +215,8 @@ pub fn fit(problem: &Problem) -> Result<Fit, Error> {
     for key in keys {
         let start = resolved.get(key).ok_or_else(|| {
             Error::usage(
-                "--fit",
-                format!("--fit {key}: model {} has no such key", model.name),
+                "fit",
+                format!("`fit` {key}: model {} has no such key", model.name),
             )
         })?;
         let info = model
@@ -229,9 +229,9 @@ pub fn fit(problem: &Problem) -> Result<Fit, Error> {
         let scale = if nonnegative {
             if start <= 0.0 {
                 return Err(Error::usage(
-                    "--fit",
+                    "fit",
                     format!(
-                        "--fit {key}: it starts at {start}, but a key that cannot be negative is fitted in log space and needs a positive start (--set {key}=VALUE)"
+                        "`fit` {key}: it starts at {start}, but a key that cannot be negative is fitted in log space and needs a positive start (`set` {key}=VALUE)"
                     ),
                 ));
             }
@@ -508,7 +508,7 @@ fn marquardt(
             return Ok((
                 point,
                 used,
-                "the most iterations (--max-iterations)".into(),
+                "the most iterations (`max_iterations`)".into(),
                 false,
             ));
         }

@@ -107,7 +107,7 @@ pub fn margin(
 
 /// Parse `KEY=LO:HI` (the `--vary` option of `limit`).
 pub fn parse_range(text: &str) -> Result<(String, (f64, f64)), Error> {
-    let bad = |r: &str| Error::usage("--vary", format!("--vary {text}: {r}"));
+    let bad = |r: &str| Error::usage("vary", format!("`vary` {text}: {r}"));
     let (key, range) = text
         .split_once('=')
         .ok_or_else(|| bad("expected KEY=LO:HI"))?;
@@ -148,7 +148,7 @@ impl LimitSearch<'_> {
     /// to the range.
     pub fn run(&self, xtol: f64) -> Result<Limit, Error> {
         if self.grid < 2 {
-            return Err(Error::usage("--grid", "--grid needs at least 2 points"));
+            return Err(Error::usage("grid", "`grid` needs at least 2 points"));
         }
         let (lo, hi) = self.range;
         // The base case must be valid apart from the varied key; a bad key is an error of
@@ -157,8 +157,8 @@ impl LimitSearch<'_> {
         self.settings.check()?;
         if self.log && lo <= 0.0 {
             return Err(Error::usage(
-                "--log",
-                format!("--log needs a positive range (got LO = {lo})"),
+                "log",
+                format!("`log` needs a positive range (got LO = {lo})"),
             ));
         }
         let xs: Vec<f64> = (0..self.grid)
@@ -179,7 +179,7 @@ impl LimitSearch<'_> {
                 Ok(Some(m)) => points.push((x, Some(m), None)),
                 Ok(None) => {
                     return Err(Error::usage(
-                        "--criterion",
+                        "criterion",
                         format!(
                             "the {} model cannot judge `{}`",
                             self.model.name, self.criterion.key
@@ -223,7 +223,7 @@ impl LimitSearch<'_> {
                 }),
                 Err(_) => {
                     return Err(Error::Usage {
-                        key: Some("--vary".into()),
+                        key: Some("vary".into()),
                         message: format!(
                             "a launch failed while refining the flip between {a} and {b}: {}",
                             failure.unwrap_or_default()

@@ -131,9 +131,9 @@ fn held_at(
     let travel = info.coordinate("xi2");
     match (travel, at_travel) {
         (None, Some(_)) => Err(Error::usage(
-            "--at-travel",
+            "at_travel",
             format!(
-                "--at-travel: model {} has no rocket travel (xi2) to hold",
+                "`at_travel`: model {} has no rocket travel (xi2) to hold",
                 info.name
             ),
         )),
@@ -143,8 +143,8 @@ fn held_at(
             let length = mc.resolved.get("ramp_length").unwrap_or(f64::INFINITY);
             if !x.is_finite() || !(0.0..=length).contains(&x) {
                 return Err(Error::usage(
-                    "--at-travel",
-                    format!("--at-travel: {x} m is off the ramp [0, ramp_length = {length} m]"),
+                    "at_travel",
+                    format!("`at_travel`: {x} m is off the ramp [0, ramp_length = {length} m]"),
                 ));
             }
             Ok(Some((t, x)))
@@ -174,9 +174,9 @@ pub fn linearise_model<const N: usize>(
     let n = keep.len();
     if n == 0 {
         return Err(Error::usage(
-            "--model",
+            "model",
             format!(
-                "model {} has no vibration modes: its only coordinate is the rocket's travel, which is held; use --model paper or complete",
+                "model {} has no vibration modes: its only coordinate is the rocket's travel, which is held; use `model` paper or complete",
                 info.name
             ),
         ));
@@ -448,21 +448,21 @@ pub fn travel_scan(
 ) -> Result<Vec<(f64, Vec<f64>)>, Error> {
     if points < 2 {
         return Err(Error::usage(
-            "--travel-scan",
-            format!("--travel-scan: {points} positions; give at least 2 (both ends of the ramp)"),
+            "travel_scan",
+            format!("`travel_scan`: {points} positions; give at least 2 (both ends of the ramp)"),
         ));
     }
     if model.coordinate("xi2").is_none() {
         return Err(Error::usage(
-            "--travel-scan",
-            format!("--travel-scan: model {} has no rocket travel", model.name),
+            "travel_scan",
+            format!("`travel_scan`: model {} has no rocket travel", model.name),
         ));
     }
     let mc = case.for_model(model)?;
     let length = mc.resolved.get("ramp_length").ok_or_else(|| {
         Error::usage(
-            "--travel-scan",
-            format!("--travel-scan: model {} has no ramp_length", model.name),
+            "travel_scan",
+            format!("`travel_scan`: model {} has no ramp_length", model.name),
         )
     })?;
     let travels: Vec<f64> = (0..points)

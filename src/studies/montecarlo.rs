@@ -157,7 +157,7 @@ pub fn design_point(
         launches += 1;
         margin(&case, run.model, run.settings, criterion)?.ok_or_else(|| {
             Error::usage(
-                "--importance",
+                "importance",
                 format!(
                     "the {} model cannot judge `{}`",
                     run.model.name, criterion.key
@@ -165,7 +165,7 @@ pub fn design_point(
             )
         })
     };
-    let fail = |reason: String| Error::usage("--importance", format!("--importance: {reason}"));
+    let fail = |reason: String| Error::usage("importance", format!("`importance`: {reason}"));
     let mut e = vec![0.0; d];
     let g0 = g(&e)?;
     if g0 < 0.0 {
@@ -386,9 +386,9 @@ impl Sampling {
             .position(|e| e.criterion == Some(d.criterion.as_str()))
             .ok_or_else(|| {
                 Error::usage(
-                    "--importance",
+                    "importance",
                     format!(
-                        "--importance {}: no event is this criterion's failure",
+                        "`importance` {}: no event is this criterion's failure",
                         d.criterion
                     ),
                 )

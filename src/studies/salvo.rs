@@ -111,9 +111,9 @@ pub struct Salvo {
 pub fn free_twin(model: &'static ModelInfo) -> Result<&'static ModelInfo, Error> {
     if model.coordinate("xi2").is_none() {
         return Err(Error::usage(
-            "--model",
+            "model",
             format!(
-                "{} has no sliding rocket (it is the launcher between rockets): a salvo fires from a launch model, use --model complete (any --ramp-modes)",
+                "{} has no sliding rocket (it is the launcher between rockets): a salvo fires from a launch model, use `model` complete (any `ramp_modes`)",
                 model.name
             ),
         ));
@@ -125,9 +125,9 @@ pub fn free_twin(model: &'static ModelInfo) -> Result<&'static ModelInfo, Error>
         .copied()
         .ok_or_else(|| {
             Error::usage(
-                "--model",
+                "model",
                 format!(
-                    "a salvo needs a model with a launcher-only twin ({family}); {} has none: use --model complete (any --ramp-modes)",
+                    "a salvo needs a model with a launcher-only twin ({family}); {} has none: use `model` complete (any `ramp_modes`)",
                     model.name
                 ),
             )
@@ -227,26 +227,26 @@ pub fn salvo(
     end: End,
 ) -> Result<Salvo, Error> {
     if rockets.is_empty() {
-        return Err(Error::usage("--rockets", "--rockets must be at least 1"));
+        return Err(Error::usage("rockets", "`rockets` must be at least 1"));
     }
     if settings.contact == ContactModel::Unilateral {
         return Err(Error::usage(
-            "--contact",
-            "a salvo keeps the supports on bilateral springs between rockets: --contact unilateral is not available for salvos",
+            "contact",
+            "a salvo keeps the supports on bilateral springs between rockets: `contact` unilateral is not available for salvos",
         ));
     }
     if base.values.get("riding_mass").is_some() {
         return Err(Error::Parameter {
             key: "riding_mass".into(),
-            reason: "a salvo sets it from the unfired rockets; give their masses with --rocket-masses instead".into(),
+            reason: "a salvo sets it from the unfired rockets; give their masses with `rocket_masses` instead".into(),
         });
     }
     for (k, r) in rockets.iter().enumerate() {
         if !(r.ignition.is_finite() && r.ignition >= 0.0) {
             return Err(Error::usage(
-                "--schedule",
+                "schedule",
                 format!(
-                    "--schedule: rocket {}: ignition time {} s is not a time ≥ 0",
+                    "`schedule`: rocket {}: ignition time {} s is not a time ≥ 0",
                     k + 1,
                     r.ignition
                 ),
@@ -254,9 +254,9 @@ pub fn salvo(
         }
         if k > 0 && r.ignition <= rockets[k - 1].ignition {
             return Err(Error::usage(
-                "--schedule",
+                "schedule",
                 format!(
-                    "--schedule: rocket {} fires at {} s, not after rocket {} at {} s: give increasing times",
+                    "`schedule`: rocket {} fires at {} s, not after rocket {} at {} s: give increasing times",
                     k + 1,
                     r.ignition,
                     k,
@@ -269,8 +269,8 @@ pub fn salvo(
         let last = rockets[rockets.len() - 1].ignition;
         if at <= last {
             return Err(Error::usage(
-                "--end",
-                format!("--end {at} s is not after the last ignition, at {last} s: a salvo runs at least until its last rocket leaves the ramp"),
+                "end",
+                format!("`end` {at} s is not after the last ignition, at {last} s: a salvo runs at least until its last rocket leaves the ramp"),
             ));
         }
     }
@@ -280,9 +280,9 @@ pub fn salvo(
         // salvo sets from them, `riding_mass` for the unfired ones).
         if !(r.mass.is_finite() && r.mass > 0.0) {
             return Err(Error::usage(
-                "--rocket-masses",
+                "rocket_masses",
                 format!(
-                    "--rocket-masses: rocket {}: mass {} kg is not a positive mass",
+                    "`rocket_masses`: rocket {}: mass {} kg is not a positive mass",
                     k + 1,
                     r.mass
                 ),
@@ -290,9 +290,9 @@ pub fn salvo(
         }
         if !(r.thrust_scale.is_finite() && r.thrust_scale > 0.0) {
             return Err(Error::usage(
-                "--thrust-scales",
+                "thrust_scales",
                 format!(
-                    "--thrust-scales: rocket {}: thrust scale {} is not a positive factor",
+                    "`thrust_scales`: rocket {}: thrust scale {} is not a positive factor",
                     k + 1,
                     r.thrust_scale
                 ),
@@ -319,9 +319,9 @@ pub fn salvo(
         if let Some(s) = &state {
             if t0 < t {
                 return Err(Error::usage(
-                    "--interval",
+                    "interval",
                     format!(
-                        "--interval: rocket {} would fire at {t0} s, before rocket {k} leaves the ramp at {t:.6} s: lengthen the interval",
+                        "`interval`: rocket {} would fire at {t0} s, before rocket {k} leaves the ramp at {t:.6} s: lengthen the interval",
                         k + 1
                     ),
                 ));
@@ -381,8 +381,8 @@ pub fn salvo(
     let end = match end {
         End::At(at) if at < t => {
             return Err(Error::usage(
-                "--end",
-                format!("--end {at} s comes before the last rocket leaves the ramp, at {t:.6} s: a salvo runs at least until then"),
+                "end",
+                format!("`end` {at} s comes before the last rocket leaves the ramp, at {t:.6} s: a salvo runs at least until then"),
             ))
         }
         End::At(at) => at,

@@ -23,7 +23,7 @@ pub struct Vary {
 impl Vary {
     /// Parse `KEY=V1,V2,...` or `KEY=START:STOP:COUNT` (COUNT values, ends included).
     pub fn parse(text: &str) -> Result<Vary, Error> {
-        let bad = |reason: String| Error::usage("--vary", format!("--vary {text}: {reason}"));
+        let bad = |reason: String| Error::usage("vary", format!("`vary` {text}: {reason}"));
         let (key, spec) = text
             .split_once('=')
             .ok_or_else(|| bad("expected KEY=V1,V2,... or KEY=START:STOP:COUNT".into()))?;
@@ -95,18 +95,15 @@ impl Sweep<'_> {
         for (i, v) in self.varies.iter().enumerate() {
             if self.varies[..i].iter().any(|w| w.key == v.key) {
                 return Err(Error::usage(
-                    "--vary",
+                    "vary",
                     format!(
-                        "--vary {} is given twice: give all its values in one --vary",
+                        "`vary` {} is given twice: give all its values in one `vary`",
                         v.key
                     ),
                 ));
             }
             if v.values.is_empty() {
-                return Err(Error::usage(
-                    "--vary",
-                    format!("--vary {}: no values", v.key),
-                ));
+                return Err(Error::usage("vary", format!("`vary` {}: no values", v.key)));
             }
         }
         let total = self
@@ -116,7 +113,7 @@ impl Sweep<'_> {
             .filter(|&n| n <= MAX_CASES)
             .ok_or_else(|| {
                 Error::usage(
-                    "--vary",
+                    "vary",
                     format!("the varied keys make more than {MAX_CASES} cases"),
                 )
             })?;
