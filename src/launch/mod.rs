@@ -359,6 +359,11 @@ fn check_state(model: &ModelInfo, state: &[f64]) -> Result<(), Error> {
 /// left the ramp (what `simulate --out` keeps: nothing lost).
 pub type Outcome = Result<Launch, (Error, Option<Box<Launch>>)>;
 
+/// An error before any launch ran: nothing partial to keep.
+pub fn no_launch(e: Error) -> (Error, Option<Box<Launch>>) {
+    (e, None)
+}
+
 /// Simulate one launch of a case, the launcher starting in the motion `start` (q then q̇ in
 /// the model's order; the rocket held at the pivot) instead of at rest: a salvo's next rocket.
 pub fn simulate_from(
@@ -378,11 +383,10 @@ pub fn simulate_keeping_partial(
     settings: &Settings,
     start: Option<&[f64]>,
 ) -> Outcome {
-    let failed = |e| (e, None);
     if let Some(s) = start {
-        check_state(model, s).map_err(failed)?;
+        check_state(model, s).map_err(no_launch)?;
     }
-    let model_case = case.for_model(model).map_err(failed)?;
+    let model_case = case.for_model(model).map_err(no_launch)?;
     struct Run<'a> {
         case: &'a crate::case::ModelCase,
         settings: &'a Settings,
@@ -403,7 +407,7 @@ pub fn simulate_keeping_partial(
             start,
         },
     )
-    .map_err(failed)?
+    .map_err(no_launch)?
 }
 
 /// The launcher without a rocket (a model without `xi2`) from `start` at `t0` to `t1`.

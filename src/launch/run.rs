@@ -15,7 +15,7 @@ use super::roles::Roles;
 use super::series::{columns, record, unit_key};
 use super::summary::{ContactChange, Diagram, Extremes, Launch, LiftOff, Series, Summary};
 use super::trace::{Item, Trace};
-use super::{AfterLiftOff, Outcome, Settings};
+use super::{no_launch, AfterLiftOff, Outcome, Settings};
 use crate::case::ModelCase;
 use crate::error::{Error, Failure};
 use crate::model::Functions;
@@ -33,11 +33,10 @@ pub fn simulate<const N: usize>(
     trace: Option<&mut Trace<N>>,
     start: Option<&Phase<N>>,
 ) -> Outcome {
-    let failed = |e| (e, None);
-    settings.check().map_err(failed)?;
-    let roles = Roles::of(model.info).map_err(failed)?;
-    let ctx: Context<N> = Context::new(model, case, &roles).map_err(failed)?;
-    let mut run = Run::start(case, settings, &ctx, trace, start).map_err(failed)?;
+    settings.check().map_err(no_launch)?;
+    let roles = Roles::of(model.info).map_err(no_launch)?;
+    let ctx: Context<N> = Context::new(model, case, &roles).map_err(no_launch)?;
+    let mut run = Run::start(case, settings, &ctx, trace, start).map_err(no_launch)?;
     let ended = run.integrate();
     run.finish(ended)
 }
@@ -373,9 +372,6 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
     /// Take in one accepted step: outputs, events, samples, extremes; land on the first event
     /// and change the mode, or end the launch.
     pub fn on_step(&mut self, step: &mut Step<Phase<N>>, ops: &mut impl StepOps<Phase<N>>) -> Next {
-        let roles = self.ctx.roles;
-        let travel = roles.travel;
-        let n_out = self.ctx.model.info.outputs.len();
         // The outputs at the step's ends, once: the start's are the last step's end.
         let o0 = match self.ends.take() {
             Some((x, o)) if x == step.x0 => o,
@@ -383,16 +379,32 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         };
         let o1 = self.ctx.outputs(step.x1, &step.y1, &self.mode);
         self.ends = Some((step.x1, o1));
-        // The first event of the step that changes the mode or ends the launch.
+        let first = self.first_event(step, ops, (&o0, &o1));
+        let s_end = first.map_or(step.x1, |e| e.0);
+        self.sample(step, ops, s_end, (&o0, &o1));
+        self.observe(step, ops, s_end, (&o0, first.is_none().then_some(&o1)));
+        match first {
+            None => self.step_taken(step, ops),
+            Some((located, event)) => self.on_event(step, ops, located, event),
+        }
+    }
+
+    /// The first event inside the step that changes the mode or ends the launch, located.
+    fn first_event(
+        &self,
+        step: &mut Step<Phase<N>>,
+        ops: &mut impl StepOps<Phase<N>>,
+        (o0, o1): (&Outputs, &Outputs),
+    ) -> Option<(f64, Event)> {
         let mut first: Option<(f64, Event)> = None;
         for &(event, direction) in &self.events {
             let g = |x: f64, y: &State<N>| self.ctx.g(event, x, y, &self.mode);
             let g0 = self
                 .ctx
-                .g_with(event, step.x0, &step.y0, &self.mode, Some(&o0));
+                .g_with(event, step.x0, &step.y0, &self.mode, Some(o0));
             let g1 = self
                 .ctx
-                .g_with(event, step.x1, &step.y1, &self.mode, Some(&o1));
+                .g_with(event, step.x1, &step.y1, &self.mode, Some(o1));
             if direction.crosses(g0, g1) {
                 ops.densify(step);
                 let at = locate(step, g, g0, (step.x1, g1), EVENT_TOL);
@@ -401,17 +413,26 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
                 }
             }
         }
-        let s_end = first.map_or(step.x1, |e| e.0);
+        first
+    }
+
+    /// The series' samples up to `s_end`, this part of the step.
+    fn sample(
+        &mut self,
+        step: &mut Step<Phase<N>>,
+        ops: &mut impl StepOps<Phase<N>>,
+        s_end: f64,
+        (o0, o1): (&Outputs, &Outputs),
+    ) {
         // The continuous extension (three more evaluations with DOP853) only where
         // something inside the step is sampled or located.
         let sampled = self
             .settings
             .output_step
             .is_some_and(|dt| (self.next_output as f64 * dt).sqrt() <= s_end);
-        if sampled || interior(self.ctx, (&o0, &o1)) {
+        if sampled || interior(self.ctx, (o0, o1)) {
             ops.densify(step);
         }
-        // Samples of the series up to the end of this part of the step.
         if let Some(dt) = self.settings.output_step {
             while (self.next_output as f64 * dt).sqrt() <= s_end {
                 let t = self.next_output as f64 * dt;
@@ -427,20 +448,29 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
                 self.next_output += 1;
             }
         }
-        // Extremes and sign changes (observers, not events).
+    }
+
+    /// Extremes, loads and sign changes up to `s_end` (observers, not events); `o_end` the
+    /// outputs at the step's end when it is taken whole.
+    fn observe(
+        &mut self,
+        step: &mut Step<Phase<N>>,
+        ops: &mut impl StepOps<Phase<N>>,
+        s_end: f64,
+        (o0, o_end): (&Outputs, Option<&Outputs>),
+    ) {
         let watch = if self.lifted.is_some() {
             &mut self.outside
         } else {
             &mut self.inside
         };
-        let o_end = if first.is_none() { Some(&o1) } else { None };
         scan(
             self.ctx,
             step,
             self.item,
             s_end,
             &self.mode,
-            (&o0, o_end),
+            (o0, o_end),
             watch,
             &mut self.summary.tip_deflection_sign_changes_s,
             EVENT_TOL,
@@ -459,32 +489,49 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
             mode,
             EVENT_TOL,
         );
-        let Some((located, event)) = first else {
-            if let Some(trace) = self.trace.as_deref_mut() {
-                trace.items.push(Item::Step(*step));
-            }
-            self.item += 1;
-            if step.x1 >= self.s_max {
-                self.counters += ops.counters();
-                let reason = match self.summary.release_time_s {
-                    None => "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released"
-                        .to_string(),
-                    Some(r) if self.mode.held => format!(
-                        "the rocket was released at t = {r:.6} s, then slid back to the pivot, where the latch holds it: the thrust no longer overcomes G5(sin β + μ cos β) by t_max = {} s",
-                        self.settings.t_max
-                    ),
-                    Some(_) => format!(
-                        "the rocket has not left the ramp by t_max = {} s",
-                        self.settings.t_max
-                    ),
-                };
-                self.y = step.y1;
-                return Next::Done(Err(Error::NoExit {
-                    reason: stall_reason(&reason, self.settings.t_max, &self.y, travel),
-                }));
-            }
-            return Next::Step;
-        };
+    }
+
+    /// A step taken whole: traced, and the launch given up past t_max.
+    fn step_taken(&mut self, step: &Step<Phase<N>>, ops: &mut impl StepOps<Phase<N>>) -> Next {
+        let travel = self.ctx.roles.travel;
+        if let Some(trace) = self.trace.as_deref_mut() {
+            trace.items.push(Item::Step(*step));
+        }
+        self.item += 1;
+        if step.x1 >= self.s_max {
+            self.counters += ops.counters();
+            let reason = match self.summary.release_time_s {
+                None => "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released"
+                    .to_string(),
+                Some(r) if self.mode.held => format!(
+                    "the rocket was released at t = {r:.6} s, then slid back to the pivot, where the latch holds it: the thrust no longer overcomes G5(sin β + μ cos β) by t_max = {} s",
+                    self.settings.t_max
+                ),
+                Some(_) => format!(
+                    "the rocket has not left the ramp by t_max = {} s",
+                    self.settings.t_max
+                ),
+            };
+            self.y = step.y1;
+            return Next::Done(Err(Error::NoExit {
+                reason: stall_reason(&reason, self.settings.t_max, &self.y, travel),
+            }));
+        }
+        Next::Step
+    }
+
+    /// Land exactly on the event located at `located` in the step, and change the mode or end
+    /// the launch.
+    fn on_event(
+        &mut self,
+        step: &Step<Phase<N>>,
+        ops: &mut impl StepOps<Phase<N>>,
+        located: f64,
+        event: Event,
+    ) -> Next {
+        let roles = self.ctx.roles;
+        let travel = roles.travel;
+        let n_out = self.ctx.model.info.outputs.len();
         // Land exactly on the event with one more Runge–Kutta step from the step's start.
         let (s_event, y_event, stages) = land(ops, step, located, &|x, y: &State<N>| {
             self.ctx.g(event, x, y, &self.mode)
@@ -520,7 +567,13 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
                 }
                 if let Some(trace) = self.trace.as_deref_mut() {
                     trace.items.push(event_item(
-                        step, s_event, stages, y_event, event, &self.mode, true, false,
+                        step,
+                        s_event,
+                        stages,
+                        y_event,
+                        event,
+                        &self.mode,
+                        Effect::Ends,
                     ));
                 }
                 self.y = y_event;
@@ -551,7 +604,13 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
                     }
                     if let Some(trace) = self.trace.as_deref_mut() {
                         trace.items.push(event_item(
-                            step, s_event, stages, y_event, event, &self.mode, true, false,
+                            step,
+                            s_event,
+                            stages,
+                            y_event,
+                            event,
+                            &self.mode,
+                            Effect::Ends,
                         ));
                     }
                     self.y = y_event;
@@ -599,7 +658,13 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         if let Some(trace) = self.trace.as_deref_mut() {
             let releases = !released && self.summary.release_time_s.is_some();
             trace.items.push(event_item(
-                step, s_event, stages, y_event, event, &self.mode, false, releases,
+                step,
+                s_event,
+                stages,
+                y_event,
+                event,
+                &self.mode,
+                Effect::GoesOn { releases },
             ));
         }
         self.item += 1;
@@ -782,6 +847,16 @@ fn land<const N: usize>(
 
 /// The trace item of an event reached from a step's start.
 #[allow(clippy::too_many_arguments)]
+/// What an event does to a launch, as its trace records it.
+#[derive(Clone, Copy)]
+enum Effect {
+    /// It ends the launch.
+    Ends,
+    /// The launch goes on; `releases`: it is the rocket's first release.
+    GoesOn { releases: bool },
+}
+
+/// The trace's item of an event reached by a partial step from the step's start.
 fn event_item<const N: usize>(
     step: &Step<Phase<N>>,
     s_event: f64,
@@ -789,8 +864,7 @@ fn event_item<const N: usize>(
     y: Phase<N>,
     event: Event,
     after: &Mode,
-    ends: bool,
-    releases: bool,
+    effect: Effect,
 ) -> Item<N> {
     Item::Event {
         x0: step.x0,
@@ -801,8 +875,8 @@ fn event_item<const N: usize>(
         y,
         event,
         after: after.clone(),
-        ends,
-        releases,
+        ends: matches!(effect, Effect::Ends),
+        releases: matches!(effect, Effect::GoesOn { releases: true }),
     }
 }
 
