@@ -22,7 +22,7 @@
 //! differences of whole launches to the integration error.
 
 use super::context::{Context, Event, Mode, State};
-use super::extremes::{Place, Reached};
+use super::extremes::{Place, Reached, Watch};
 use super::loads::{Extreme, LOAD_OUTCOMES};
 use super::rest::rest_inputs;
 use super::roles::Roles;
@@ -31,7 +31,7 @@ use super::trace::{Item, Trace};
 use super::Settings;
 use crate::case::ModelCase;
 use crate::error::{Error, Failure};
-use crate::model::{Default, Functions};
+use crate::model::{Default, Functions, ModelInfo};
 use crate::numerics::dopri5::{exact_step, tangent_step, TangentWork};
 use crate::numerics::linalg::{cholesky, cholesky_solve, solve_spd};
 use crate::numerics::vector::{Phase, Vector};
@@ -572,58 +572,7 @@ pub fn sensitivities<const N: usize>(
         ));
     }
 
-    // The extremes inside the model, and where they were reached.
-    let mut requests = vec![];
-    for (name, value, time) in [
-        (
-            "A",
-            "min_ground_compression_a_m",
-            "min_ground_compression_a_time_s",
-        ),
-        (
-            "D",
-            "min_ground_compression_d_m",
-            "min_ground_compression_d_time_s",
-        ),
-    ] {
-        let found = roles.supports.iter().position(|s| s.name == name);
-        if let Some(k) = found {
-            if let Some(reached) = trace.extremes.min_support[k] {
-                requests.push(Request {
-                    value_outcome: value,
-                    time_outcome: Some(time),
-                    row: Row::Output(roles.supports[k].output),
-                    sign: 1.0,
-                    reached,
-                });
-            }
-        }
-    }
-    if let (Some(i), Some(reached)) = (roles.tip, trace.extremes.max_tip) {
-        requests.push(Request {
-            value_outcome: "max_abs_tip_deflection_m",
-            time_outcome: Some("max_abs_tip_deflection_time_s"),
-            row: Row::Output(i),
-            sign: if reached.value < 0.0 { -1.0 } else { 1.0 },
-            reached,
-        });
-    }
-    for outcome in LOAD_OUTCOMES {
-        let (Some(i), Some(reached)) = (
-            info.observed(outcome.observed),
-            trace.extremes.loads.reached(info, outcome),
-        ) else {
-            continue;
-        };
-        let absolute = outcome.extreme == Extreme::Absolute && reached.value < 0.0;
-        requests.push(Request {
-            value_outcome: outcome.key,
-            time_outcome: None,
-            row: Row::Observed(i),
-            sign: if absolute { -1.0 } else { 1.0 },
-            reached,
-        });
-    }
+    let requests = extremes(info, &roles, &trace.extremes);
     let y_rest = Phase { q: q0, v: [0.0; N] };
     for r in requests.iter().filter(|r| r.reached.place == Place::Rest) {
         let d = replay.output(0.0, &y_rest, &mode, r.row, &columns, true);
@@ -813,8 +762,86 @@ pub fn sensitivities<const N: usize>(
         });
     }
 
+    let (parameters, values, outcomes) = by_key(&model, case, summary, &raw)?;
+    Ok(Sensitivities {
+        model: info.name.to_string(),
+        parameters,
+        values,
+        outcomes,
+        launch_evaluations: summary.counters.evaluations,
+        jacobian_evaluations: replay.jacobians,
+    })
+}
+
+/// The extremes inside the model to differentiate, and where they were reached.
+fn extremes(info: &ModelInfo, roles: &Roles, watch: &Watch) -> Vec<Request> {
+    let mut requests = vec![];
+    for (name, value, time) in [
+        (
+            "A",
+            "min_ground_compression_a_m",
+            "min_ground_compression_a_time_s",
+        ),
+        (
+            "D",
+            "min_ground_compression_d_m",
+            "min_ground_compression_d_time_s",
+        ),
+    ] {
+        let found = roles.supports.iter().position(|s| s.name == name);
+        if let Some(k) = found {
+            if let Some(reached) = watch.min_support[k] {
+                requests.push(Request {
+                    value_outcome: value,
+                    time_outcome: Some(time),
+                    row: Row::Output(roles.supports[k].output),
+                    sign: 1.0,
+                    reached,
+                });
+            }
+        }
+    }
+    if let (Some(i), Some(reached)) = (roles.tip, watch.max_tip) {
+        requests.push(Request {
+            value_outcome: "max_abs_tip_deflection_m",
+            time_outcome: Some("max_abs_tip_deflection_time_s"),
+            row: Row::Output(i),
+            sign: if reached.value < 0.0 { -1.0 } else { 1.0 },
+            reached,
+        });
+    }
+    for outcome in LOAD_OUTCOMES {
+        let (Some(i), Some(reached)) = (
+            info.observed(outcome.observed),
+            watch.loads.reached(info, outcome),
+        ) else {
+            continue;
+        };
+        let absolute = outcome.extreme == Extreme::Absolute && reached.value < 0.0;
+        requests.push(Request {
+            value_outcome: outcome.key,
+            time_outcome: None,
+            row: Row::Observed(i),
+            sign: if absolute { -1.0 } else { 1.0 },
+            reached,
+        });
+    }
+    requests
+}
+
+/// The raw derivatives (by the model's parameters, then the thrust scale) as outcomes by the
+/// keys the user sets: the keys, their values and the outcomes.
+#[allow(clippy::type_complexity)]
+fn by_key<const N: usize>(
+    model: &Functions<N>,
+    case: &ModelCase,
+    summary: &super::summary::Summary,
+    raw: &[(&'static str, Vec<f64>, String)],
+) -> Result<(Vec<String>, Vec<f64>, Vec<Outcome>), Error> {
+    let info = model.info;
+    let np = info.parameters.len();
     // Chain to the keys as the user sets them: a derived default follows its keys.
-    let chain = chain_matrix(&model, &case.resolved.parameters, &case.resolved.given);
+    let chain = chain_matrix(model, &case.resolved.parameters, &case.resolved.given);
     let mut keys: Vec<String> = info.parameters.iter().map(|p| p.key.to_string()).collect();
     keys.push("thrust_scale".into());
     let mut values = case.resolved.parameters.clone();
@@ -853,14 +880,7 @@ pub fn sensitivities<const N: usize>(
             at: at.clone(),
         });
     }
-    Ok(Sensitivities {
-        model: info.name.to_string(),
-        parameters: keys,
-        values,
-        outcomes,
-        launch_evaluations: summary.counters.evaluations,
-        jacobian_evaluations: replay.jacobians,
-    })
+    Ok((keys, values, outcomes))
 }
 
 /// d(model parameter or thrust scale)/d(key): the identity, plus, for each derived
