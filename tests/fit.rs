@@ -206,6 +206,11 @@ fn fits_of_noisy_records_recover_the_ground_and_the_ramp_and_their_intervals_cov
         assert!(found.converged, "{}", found.stopped);
         assert!(found.unidentifiable.is_empty());
         assert!(found.within_noise, "{:?}", found.channels);
+        assert!(
+            found.channels.iter().all(|c| c.resolved),
+            "{:?}",
+            found.channels
+        );
         for k in 0..3 {
             let e = &found.estimates[k];
             worst[k] = worst[k].max((e.value / truth[k] - 1.0).abs());
@@ -318,4 +323,30 @@ fn a_poorer_model_fitted_to_a_richer_ones_record_reports_the_misfit() {
     // The model that made the record meets it within its noise.
     let richer = fit_of(&Case::reference(), "complete_4", &record, &keys);
     assert!(richer.within_noise, "{:?}", richer.channels);
+}
+
+#[test]
+fn a_channel_the_record_does_not_resolve_is_flagged() {
+    // The tip's acceleration of a ramp of six shape functions, sampled every 2 ms: its high
+    // modes alias into what looks like white noise, whatever the modulus.
+    let model = registry::resolve("complete_6", None).unwrap();
+    let channel = "tip_deflection_acceleration_m_s2";
+    let record = record_of(&Case::reference(), model, &[channel], 2e-3, 0.19);
+    let start = Case::reference().with("ramp_modulus", 2.3e11).unwrap();
+    let found = fit_of(&start, "complete_6", &record, &["ramp_modulus"]);
+    let c = &found.channels[0];
+    eprintln!(
+        "noise estimate {:e} of spread {:e}",
+        c.noise_estimate, c.spread
+    );
+    assert!(!c.resolved);
+    // The tip's deflection, sampled as sparsely, is resolved and gives the modulus back.
+    let record = record_of(&Case::reference(), model, &["tip_deflection_m"], 2e-3, 0.19);
+    let found = fit_of(&start, "complete_6", &record, &["ramp_modulus"]);
+    assert!(found.channels[0].resolved);
+    assert!(
+        (found.estimates[0].value / 2.1e11 - 1.0).abs() < 1e-6,
+        "{}",
+        found.estimates[0].value
+    );
 }

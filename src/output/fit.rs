@@ -150,6 +150,13 @@ pub fn text(fit: &Fit, data: &str) -> String {
             }
         ));
     }
+    for c in fit.channels.iter().filter(|c| !c.resolved) {
+        o.push_str(&format!(
+            "\nWARNING: the record's steps do not resolve {}: its second differences are {:.0} % of its spread (aliased high modes, or noise above a fifth of the signal). Its residuals look white whatever the keys, so the fit may have stopped in one of many local minima: sample faster, filter, or fit a displacement or a strain instead.\n",
+            c.channel,
+            100.0 * c.noise_estimate / c.spread.max(f64::MIN_POSITIVE)
+        ));
+    }
     if !fit.within_noise {
         o.push_str("\nThe model misses part of the record: the estimates are the best this model can do, and the intervals above, which assume white residuals, are too narrow.\n");
     }

@@ -109,6 +109,8 @@ pub struct ChannelFit {
     /// The record's own noise, from its second differences (RMS/√6), which a smooth signal
     /// sampled finely hardly enters.
     pub noise_estimate: f64,
+    /// The channel's RMS about its mean in the record.
+    pub spread: f64,
     /// The weight used, one over the noise standard deviation.
     pub weight: f64,
     /// Whether the weight was given (else from the residuals).
@@ -119,6 +121,13 @@ pub struct ChannelFit {
     pub autocorrelation_limit: f64,
     /// Whether the residuals are white (within the noise) or hold structure the model misses.
     pub within_noise: bool,
+    /// Whether the record's steps resolve the channel: its noise estimate (second
+    /// differences) below a fifth of its spread about its mean (a smooth signal sampled
+    /// finely has second differences of (ω dt)² its size; white noise at 20 dB, a tenth). A
+    /// channel that is not resolved (aliased high modes, or noise above a fifth of the
+    /// signal) looks white whatever the keys, and the fit may stop in one of many local
+    /// minima.
+    pub resolved: bool,
 }
 
 /// A fit's result.
@@ -456,11 +465,13 @@ pub fn fit(problem: &Problem) -> Result<Fit, Error> {
                 channel: name.clone(),
                 residual_rms: rms(r),
                 noise_estimate: noise_estimate(data),
+                spread: rms_about_mean(data),
                 weight: w[c],
                 weight_given: given_weight(name).is_some(),
                 residual_autocorrelation: rho,
                 autocorrelation_limit: limit,
                 within_noise: n < 8 || rho <= limit,
+                resolved: n < 3 || noise_estimate(data) < 0.2 * rms_about_mean(data),
             }
         })
         .collect();
