@@ -105,7 +105,8 @@ pub fn predict<const N: usize>(
     let launch =
         run::simulate(model, case, settings, Some(&mut trace), None).map_err(|(e, _)| e)?;
     let roles = Roles::of(info)?;
-    let ctx = Context::new(model, case, &roles)?;
+    let pre = (model.prepare)(&case.resolved.parameters);
+    let ctx = Context::new(model, case, &roles, &pre)?;
     // Only the columns the asked keys reach, through the derived defaults.
     let chain = chain_matrix(&model, &case.resolved.parameters, &case.resolved.given);
     let raw: Vec<usize> = (0..=np)
@@ -267,11 +268,11 @@ impl<const N: usize> Reader<'_, N> {
                     replay.output(s, y, mode, Row::Output(n_out + i), columns, true),
                 ),
                 Channel::Observed(i) => (
-                    load_values(self.model, &ctx.pre, y, &u, &a)[i],
+                    load_values(self.model, ctx.pre, y, &u, &a)[i],
                     replay.output(s, y, mode, Row::Observed(i), columns, true),
                 ),
                 Channel::OutputAcceleration(i) => {
-                    let value = output_accelerations(self.model, &ctx.pre, y, &u, &a)[i];
+                    let value = output_accelerations(self.model, ctx.pre, y, &u, &a)[i];
                     (value, self.acceleration(replay, s, y, mode, columns, &a, i))
                 }
             };
@@ -308,7 +309,7 @@ impl<const N: usize> Reader<'_, N> {
         let apply = |g: &[f64], v: &[f64; N], a: &[f64; N]| -> f64 {
             (0..N).map(|j| g[j] * v[j] + g[N + j] * a[j]).sum()
         };
-        let g = g_row(&ctx.pre, &y.q, &y.v);
+        let g = g_row(ctx.pre, &y.q, &y.v);
         let parameters = &self.case.resolved.parameters;
         let mut out = Vec::with_capacity(columns.len());
         for ((d, da), &k) in columns.iter().zip(&da).zip(self.keys) {
@@ -332,7 +333,7 @@ impl<const N: usize> Reader<'_, N> {
                     p[k] += sign * eps;
                     g_row(&(model.prepare)(&p), &q, &v)
                 } else {
-                    g_row(&ctx.pre, &q, &v)
+                    g_row(ctx.pre, &q, &v)
                 };
                 apply(&g, &y.v, a)
             };

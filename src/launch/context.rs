@@ -48,8 +48,8 @@ pub enum Event {
 pub struct Context<'a, const N: usize> {
     /// The model's equations.
     pub model: Functions<N>,
-    /// Its prepared parameters.
-    pub pre: Prepared,
+    /// Its prepared parameters (the caller prepares them, once per case).
+    pub pre: &'a Prepared,
     pub roles: &'a Roles,
     pub thrust: &'a Thrust,
     pub thrust_scale: f64,
@@ -77,15 +77,21 @@ pub const MAX_OUTPUTS: usize = 16;
 pub type Outputs = [f64; 2 * MAX_OUTPUTS];
 
 impl<'a, const N: usize> Context<'a, N> {
-    /// The context of a launch of a case; refused for a model that lacks what a launch needs.
-    pub fn new(model: Functions<N>, case: &'a ModelCase, roles: &'a Roles) -> Result<Self, Error> {
+    /// The context of a launch of a case whose parameters `pre` holds prepared; refused for a
+    /// model that lacks what a launch needs.
+    pub fn new(
+        model: Functions<N>,
+        case: &'a ModelCase,
+        roles: &'a Roles,
+        pre: &'a Prepared,
+    ) -> Result<Self, Error> {
         let info = model.info;
         let r = &case.resolved;
         let key = |k: &str| r.get(k);
         let rocket_mass = key("rocket_mass").unwrap_or(f64::NAN);
         let ctx = Context {
             model,
-            pre: (model.prepare)(&r.parameters),
+            pre,
             roles,
             thrust: &case.thrust,
             thrust_scale: r.thrust_scale,
@@ -161,7 +167,7 @@ impl<'a, const N: usize> Context<'a, N> {
         y: &State<N>,
         mode: &Mode,
     ) -> ([[f64; N]; N], [f64; N]) {
-        let (mut m, mut f) = (self.model.dynamics)(&self.pre, &y.q, &y.v, u);
+        let (mut m, mut f) = (self.model.dynamics)(self.pre, &y.q, &y.v, u);
         if mode.held {
             let t = self.roles.travel;
             for j in 0..N {
@@ -199,7 +205,7 @@ impl<'a, const N: usize> Context<'a, N> {
     #[inline]
     pub fn outputs(&self, s: f64, y: &State<N>, mode: &Mode) -> Outputs {
         let mut out = [0.0; 2 * MAX_OUTPUTS];
-        (self.model.outputs)(&self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut out);
+        (self.model.outputs)(self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut out);
         out
     }
 
@@ -220,7 +226,7 @@ impl<'a, const N: usize> Context<'a, N> {
     fn observed_with(&self, u: &[f64; MAX_INPUTS], y: &State<N>, mode: &Mode) -> Vec<f64> {
         let (m, f) = self.system_with(u, y, mode);
         let a = solve_spd(&m, &f).unwrap_or([f64::NAN; N]);
-        load_values(&self.model, &self.pre, y, u, &a)
+        load_values(&self.model, self.pre, y, u, &a)
     }
 
     /// A field's stations at a state: (positions, values), if the model has the field.
@@ -233,7 +239,7 @@ impl<'a, const N: usize> Context<'a, N> {
     ) -> Option<(&[f64], Vec<f64>)> {
         let (first, field) = self.model.info.field(key)?;
         let mut all = vec![0.0; self.model.info.stations()];
-        (self.model.field_values)(&self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut all);
+        (self.model.field_values)(self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut all);
         let range = first..first + field.stations;
         Some((&self.field_positions[range.clone()], all[range].to_vec()))
     }

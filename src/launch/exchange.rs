@@ -16,9 +16,10 @@ use super::context::{Context, Event, Mode, State};
 use super::loads::load_values;
 use super::rest::static_state;
 use super::roles::Roles;
+use crate::case::thrust::Units;
 use crate::case::{Case, ModelCase, Thrust};
 use crate::error::Error;
-use crate::model::{registry, Functions, ModelInfo, Visitor};
+use crate::model::{registry, Functions, ModelInfo, Prepared, Visitor};
 use crate::numerics::events::locate;
 use crate::numerics::integrator::{Integrator, Method, Options};
 use crate::numerics::linalg::{cholesky, cholesky_solve};
@@ -101,6 +102,8 @@ struct Exchange<const N: usize> {
     model: Functions<N>,
     case: ModelCase,
     roles: Roles,
+    /// The case's parameters prepared once: every call's context borrows them.
+    pre: Prepared,
     /// A thrust of 1 N at every time: an outside thrust F acts as F times it.
     unit: Thrust,
     t: f64,
@@ -114,9 +117,10 @@ struct Exchange<const N: usize> {
 impl<const N: usize> Exchange<N> {
     fn new(model: Functions<N>, case: ModelCase) -> Result<Self, Error> {
         let roles = Roles::of(model.info)?;
+        let pre = (model.prepare)(&case.resolved.parameters);
         let (x, mode) = {
-            let ctx = Context::new(model, &case, &roles)?;
-            let q = static_state(&model, &ctx.pre, Some(roles.travel)).map_err(|reason| {
+            let ctx = Context::new(model, &case, &roles, &pre)?;
+            let q = static_state(&model, ctx.pre, Some(roles.travel)).map_err(|reason| {
                 Error::Implausible {
                     reason,
                     keys: vec![],
@@ -128,7 +132,8 @@ impl<const N: usize> Exchange<N> {
             model,
             case,
             roles,
-            unit: Thrust::from_csv("0,1\n1e9,1")?,
+            pre,
+            unit: Thrust::Table(vec![(0.0, 1.0), (1e9, 1.0)], Units::default()),
             t: 0.0,
             x,
             mode,
@@ -140,7 +145,7 @@ impl<const N: usize> Exchange<N> {
 
     /// The context of the case, with the outside thrust if one drives it.
     fn context(&self) -> Context<'_, N> {
-        let mut ctx = Context::new(self.model, &self.case, &self.roles)
+        let mut ctx = Context::new(self.model, &self.case, &self.roles, &self.pre)
             .expect("the case made a context when the exchange started");
         if let Some(f) = self.thrust_input {
             ctx.thrust = &self.unit;
@@ -310,7 +315,7 @@ impl<const N: usize> System for Exchange<N> {
         let a = ctx
             .accelerations(s, &self.x, &self.mode)
             .unwrap_or([f64::NAN; N]);
-        let loads = load_values(&self.model, &ctx.pre, &self.x, &u, &a);
+        let loads = load_values(&self.model, ctx.pre, &self.x, &u, &a);
         out[..n_out]
             .iter()
             .chain(&loads[..n_obs])
@@ -340,10 +345,10 @@ impl<const N: usize> System for Exchange<N> {
         };
         let a = cholesky_solve(&l, &f);
         // M ∂q̈ = ∂r/∂q dq + ∂r/∂q̇ dq̇ + ∂r/∂u du, r = f − M q̈ at q̈ held.
-        let (jq, jv) = (model.jacobians)(&ctx.pre, &y.q, &y.v, &u, &a);
+        let (jq, jv) = (model.jacobians)(ctx.pre, &y.q, &y.v, &u, &a);
         let nu = info.inputs.len();
         let mut ju = vec![0.0; N * nu];
-        (model.input_jacobian)(&ctx.pre, &y.q, &y.v, &u, &a, &mut ju);
+        (model.input_jacobian)(ctx.pre, &y.q, &y.v, &u, &a, &mut ju);
         let thrust = self.roles.thrust;
         let mut rhs = [0.0; N];
         for i in 0..N {
@@ -360,9 +365,9 @@ impl<const N: usize> System for Exchange<N> {
         // The outputs and loads read (q, q̇) and the inputs only as their contacts jump.
         let (n_out, n_obs) = (info.outputs.len(), info.observed.len());
         let mut oj = vec![0.0; 2 * n_out * 2 * N];
-        (model.output_jacobian)(&ctx.pre, &y.q, &y.v, &u, &mut oj);
+        (model.output_jacobian)(ctx.pre, &y.q, &y.v, &u, &mut oj);
         let mut bj = vec![0.0; n_obs * 2 * N];
-        (model.observed_jacobian)(&ctx.pre, &y.q, &y.v, &u, &mut bj);
+        (model.observed_jacobian)(ctx.pre, &y.q, &y.v, &u, &mut bj);
         let along = |row: &[f64]| -> f64 { (0..2 * N).map(|j| row[j] * dx[j]).sum() };
         let outputs = oj
             .chunks(2 * N)

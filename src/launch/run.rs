@@ -35,7 +35,8 @@ pub fn simulate<const N: usize>(
 ) -> Outcome {
     settings.check().map_err(no_launch)?;
     let roles = Roles::of(model.info).map_err(no_launch)?;
-    let ctx: Context<N> = Context::new(model, case, &roles).map_err(no_launch)?;
+    let pre = (model.prepare)(&case.resolved.parameters);
+    let ctx: Context<N> = Context::new(model, case, &roles, &pre).map_err(no_launch)?;
     let mut run = Run::start(case, settings, &ctx, trace, start).map_err(no_launch)?;
     let ended = run.integrate();
     run.finish(ended)
@@ -129,7 +130,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         // The resting state, and whether the model can describe it.
         let travel = roles.travel;
         let q0 =
-            static_state(model, &ctx.pre, Some(travel)).map_err(|reason| Error::Implausible {
+            static_state(model, ctx.pre, Some(travel)).map_err(|reason| Error::Implausible {
                 reason,
                 keys: vec![],
             })?;

@@ -208,14 +208,14 @@ impl<'a, const N: usize> Replay<'a, N> {
         };
         let a = cholesky_solve(&l, &f);
         let u = ctx.inputs(s, mode);
-        let (jq, jv) = (self.ctx.model.jacobians)(&ctx.pre, &y.q, &y.v, &u, &a);
+        let (jq, jv) = (self.ctx.model.jacobians)(ctx.pre, &y.q, &y.v, &u, &a);
         self.jacobians += 1;
         let nu = self.ctx.model.info.inputs.len();
         if source == Source::Parameters {
-            (self.ctx.model.parameter_jacobian)(&ctx.pre, &y.q, &y.v, &u, &a, &mut self.jp);
+            (self.ctx.model.parameter_jacobian)(ctx.pre, &y.q, &y.v, &u, &a, &mut self.jp);
         }
         if source != Source::State {
-            (self.ctx.model.input_jacobian)(&ctx.pre, &y.q, &y.v, &u, &a, &mut self.ju);
+            (self.ctx.model.input_jacobian)(ctx.pre, &y.q, &y.v, &u, &a, &mut self.ju);
         }
         let thrust = ctx.roles.thrust;
         // ∂u_thrust along the extra direction.
@@ -284,10 +284,10 @@ impl<'a, const N: usize> Replay<'a, N> {
         let u = ctx.inputs(s, mode);
         let (jacobian, parameters, row) = match row {
             Row::Output(row) => {
-                (self.ctx.model.output_jacobian)(&ctx.pre, &y.q, &y.v, &u, &mut self.oj);
+                (self.ctx.model.output_jacobian)(ctx.pre, &y.q, &y.v, &u, &mut self.oj);
                 if with_parameters {
                     (self.ctx.model.output_parameter_jacobian)(
-                        &ctx.pre,
+                        ctx.pre,
                         &y.q,
                         &y.v,
                         &u,
@@ -297,10 +297,10 @@ impl<'a, const N: usize> Replay<'a, N> {
                 (&self.oj, &self.op, row)
             }
             Row::Observed(row) => {
-                (self.ctx.model.observed_jacobian)(&ctx.pre, &y.q, &y.v, &u, &mut self.bj);
+                (self.ctx.model.observed_jacobian)(ctx.pre, &y.q, &y.v, &u, &mut self.bj);
                 if with_parameters {
                     (self.ctx.model.observed_parameter_jacobian)(
-                        &ctx.pre,
+                        ctx.pre,
                         &y.q,
                         &y.v,
                         &u,
@@ -332,13 +332,13 @@ impl<'a, const N: usize> Replay<'a, N> {
         let u = rest_inputs(self.ctx.model.info);
         let v = [0.0; N];
         let travel = ctx.roles.travel;
-        let mut k = (self.ctx.model.stiffness)(&ctx.pre, q0, &v, &u);
+        let mut k = (self.ctx.model.stiffness)(ctx.pre, q0, &v, &u);
         for j in 0..N {
             k[travel][j] = 0.0;
             k[j][travel] = 0.0;
         }
         k[travel][travel] = 1.0;
-        (self.ctx.model.parameter_jacobian)(&ctx.pre, q0, &v, &u, &[0.0; N], &mut self.jp);
+        (self.ctx.model.parameter_jacobian)(ctx.pre, q0, &v, &u, &[0.0; N], &mut self.jp);
         self.jacobians += 1;
         let mut columns = vec![<State<N> as Vector>::zero(); self.keys.len()];
         for (&c, column) in self.keys.iter().zip(columns.iter_mut()) {
@@ -551,7 +551,8 @@ pub fn sensitivities<const N: usize>(
         run::simulate(model, case, settings, Some(&mut trace), None).map_err(|(e, _)| e)?;
     let summary = &launch.summary;
     let roles = Roles::of(info)?;
-    let ctx = Context::new(model, case, &roles)?;
+    let pre = (model.prepare)(&case.resolved.parameters);
+    let ctx = Context::new(model, case, &roles, &pre)?;
     let mut replay = Replay::new(&ctx, (0..=info.parameters.len()).collect());
     let np = replay.np;
     let n_out = info.outputs.len();

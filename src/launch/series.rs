@@ -131,11 +131,11 @@ pub fn record<const N: usize>(
     let u = ctx.inputs(s, mode);
     // The accelerations once, for the outputs' and for the loads.
     let a = ctx.accelerations(s, y, mode).unwrap_or([f64::NAN; N]);
-    row.extend(output_accelerations(model, &ctx.pre, y, &u, &a));
-    row.extend(load_values(model, &ctx.pre, y, &u, &a));
+    row.extend(output_accelerations(model, ctx.pre, y, &u, &a));
+    row.extend(load_values(model, ctx.pre, y, &u, &a));
     row.push(ctx.thrust_scale * ctx.thrust.at(t));
-    let [kinetic, potential, dissipation] = (model.energies)(&ctx.pre, &y.q, &y.v, &u);
-    let forces = (model.forces)(&ctx.pre, &y.q, &y.v, &u);
+    let [kinetic, potential, dissipation] = (model.energies)(ctx.pre, &y.q, &y.v, &u);
+    let forces = (model.forces)(ctx.pre, &y.q, &y.v, &u);
     let power: f64 = forces.iter().zip(&y.v).map(|(f, v)| f * v).sum();
     row.extend([kinetic + potential, power, 2.0 * dissipation]);
     if let Some(i) = ctx.roles.tip {
