@@ -115,8 +115,7 @@ pub fn predict<const N: usize>(
     let mut replay = Replay::new(&ctx, raw.clone());
     let mut reader = Reader {
         model: &model,
-        case,
-        keys: &raw,
+        shifts: shifts(&model, case, &raw),
         values: vec![Vec::with_capacity(t.len()); channels.len()],
         raw: vec![Vec::with_capacity(t.len()); channels.len()],
     };
@@ -229,12 +228,42 @@ pub fn predict<const N: usize>(
     })
 }
 
+/// How a column moves the parameters for the central difference of the outputs' G: the step
+/// and the parameters prepared a step either side (none for the thrust scale, which G does
+/// not read). Once per prediction, not per sample.
+struct Shift {
+    eps: f64,
+    prepared: Option<[Prepared; 2]>,
+}
+
+/// The shift of each column `keys` (a model parameter < P, the thrust scale P): 1e-6 of the
+/// key's value (1e-6 in its unit where the key is zero).
+fn shifts<const N: usize>(model: &Functions<N>, case: &ModelCase, keys: &[usize]) -> Vec<Shift> {
+    let parameters = &case.resolved.parameters;
+    keys.iter()
+        .map(|&k| {
+            let value = parameters
+                .get(k)
+                .copied()
+                .unwrap_or(case.resolved.thrust_scale);
+            let eps = 1e-6 * if value != 0.0 { value.abs() } else { 1.0 };
+            let prepared = (k < parameters.len()).then(|| {
+                [1.0, -1.0].map(|sign| {
+                    let mut p = parameters.clone();
+                    p[k] += sign * eps;
+                    (model.prepare)(&p)
+                })
+            });
+            Shift { eps, prepared }
+        })
+        .collect()
+}
+
 /// Reads the channels at a sample, with their derivatives along the replay's columns.
 struct Reader<'a, const N: usize> {
     model: &'a Functions<N>,
-    case: &'a ModelCase,
-    /// The replay's columns: a model parameter (< P) or the thrust scale (P).
-    keys: &'a [usize],
+    /// Per column of the replay.
+    shifts: Vec<Shift>,
     values: Vec<Vec<f64>>,
     /// raw[channel][sample][column].
     raw: Vec<Vec<Vec<f64>>>,
@@ -255,6 +284,18 @@ impl<const N: usize> Reader<'_, N> {
         let u = ctx.inputs(s, mode);
         let a = ctx.accelerations(s, y, mode).unwrap_or([f64::NAN; N]);
         let outputs = ctx.outputs(s, y, mode);
+        // What several channels share, once per sample.
+        let loads = channels
+            .iter()
+            .any(|c| matches!(c, Channel::Observed(_)))
+            .then(|| load_values(self.model, ctx.pre, y, &u, &a));
+        let accelerations = channels
+            .iter()
+            .any(|c| matches!(c, Channel::OutputAcceleration(_)))
+            .then(|| {
+                let values = output_accelerations(self.model, ctx.pre, y, &u, &a);
+                (values, self.accelerations(replay, s, y, mode, columns, &a))
+            });
         for (c, channel) in channels.iter().enumerate() {
             let (value, d) = match *channel {
                 Channel::Coordinate(j) => (y.q[j], columns.iter().map(|d| d.q[j]).collect()),
@@ -268,12 +309,14 @@ impl<const N: usize> Reader<'_, N> {
                     replay.output(s, y, mode, Row::Output(n_out + i), columns, true),
                 ),
                 Channel::Observed(i) => (
-                    load_values(self.model, ctx.pre, y, &u, &a)[i],
+                    loads.as_ref().expect("computed for an observed channel")[i],
                     replay.output(s, y, mode, Row::Observed(i), columns, true),
                 ),
                 Channel::OutputAcceleration(i) => {
-                    let value = output_accelerations(self.model, ctx.pre, y, &u, &a)[i];
-                    (value, self.acceleration(replay, s, y, mode, columns, &a, i))
+                    let (values, derivatives) = accelerations
+                        .as_ref()
+                        .expect("computed for an acceleration");
+                    (values[i], derivatives[i].clone())
                 }
             };
             self.values[c].push(value);
@@ -281,9 +324,9 @@ impl<const N: usize> Reader<'_, N> {
         }
     }
 
-    /// The derivatives of output i's acceleration G(y, p)·(q̇, q̈) along each column.
-    #[allow(clippy::too_many_arguments)]
-    fn acceleration(
+    /// The derivatives of every output's acceleration G(y, p)·(q̇, q̈) along each column,
+    /// [output][column].
+    fn accelerations(
         &self,
         replay: &mut Replay<N>,
         s: f64,
@@ -291,54 +334,44 @@ impl<const N: usize> Reader<'_, N> {
         mode: &Mode,
         columns: &[State<N>],
         a: &[f64; N],
-        i: usize,
-    ) -> Vec<f64> {
+    ) -> Vec<Vec<f64>> {
         let model = self.model;
         let n_out = model.info.outputs.len();
         let ctx = replay.context();
         let u = ctx.inputs(s, mode);
         let mut da = vec![[0.0; N]; columns.len()];
         replay.accelerations(s, y, mode, columns, Source::Parameters, &mut da);
-        let row = (n_out + i) * 2 * N;
-        let mut jacobian = vec![0.0; 2 * n_out * 2 * N];
-        // Output i's row of G at (pre, q, q̇).
-        let mut g_row = |pre: &Prepared, q: &[f64; N], v: &[f64; N]| -> Vec<f64> {
+        // The output rates' rows of G at (pre, q, q̇).
+        let rates = |pre: &Prepared, q: &[f64; N], v: &[f64; N]| -> Vec<f64> {
+            let mut jacobian = vec![0.0; 2 * n_out * 2 * N];
             (model.output_jacobian)(pre, q, v, &u, &mut jacobian);
-            jacobian[row..row + 2 * N].to_vec()
+            jacobian.split_off(n_out * 2 * N)
         };
         let apply = |g: &[f64], v: &[f64; N], a: &[f64; N]| -> f64 {
             (0..N).map(|j| g[j] * v[j] + g[N + j] * a[j]).sum()
         };
-        let g = g_row(ctx.pre, &y.q, &y.v);
-        let parameters = &self.case.resolved.parameters;
-        let mut out = Vec::with_capacity(columns.len());
-        for ((d, da), &k) in columns.iter().zip(&da).zip(self.keys) {
-            // G·(∂q̇, ∂q̈), exact: G is linear in what it is applied to.
-            let exact = apply(&g, &d.v, da);
+        let g = rates(ctx.pre, &y.q, &y.v);
+        let mut out = vec![Vec::with_capacity(columns.len()); n_out];
+        for ((d, da), shift) in columns.iter().zip(&da).zip(&self.shifts) {
             // The change of G itself along (S, ∂p), applied to the sample's (q̇, q̈): a
-            // central difference moving the state by about 1e-6 of its own change per unit
-            // of the key (by 1e-9 where the key is zero).
-            let p = parameters.get(k).copied().unwrap_or(1.0);
-            let size = d.q.iter().chain(&d.v).fold(0.0f64, |m, x| m.max(x.abs()));
-            let eps = if p != 0.0 {
-                1e-6 * p.abs()
-            } else {
-                1e-9 / size.max(1e-300)
-            };
-            let mut shifted = |sign: f64| {
+            // central difference moving the state by eps times its own change per unit of
+            // the key.
+            let eps = shift.eps;
+            let shifted = |k: usize, sign: f64| {
                 let q = std::array::from_fn(|j| y.q[j] + sign * eps * d.q[j]);
                 let v = std::array::from_fn(|j| y.v[j] + sign * eps * d.v[j]);
-                let g = if k < parameters.len() {
-                    let mut p = parameters.clone();
-                    p[k] += sign * eps;
-                    g_row(&(model.prepare)(&p), &q, &v)
-                } else {
-                    g_row(ctx.pre, &q, &v)
-                };
-                apply(&g, &y.v, a)
+                let pre = shift.prepared.as_ref().map_or(ctx.pre, |p| &p[k]);
+                rates(pre, &q, &v)
             };
-            let change = (shifted(1.0) - shifted(-1.0)) / (2.0 * eps);
-            out.push(exact + change);
+            let (plus, minus) = (shifted(0, 1.0), shifted(1, -1.0));
+            for (i, out) in out.iter_mut().enumerate() {
+                let row = i * 2 * N..(i + 1) * 2 * N;
+                // G·(∂q̇, ∂q̈), exact: G is linear in what it is applied to.
+                let exact = apply(&g[row.clone()], &d.v, da);
+                let change = (apply(&plus[row.clone()], &y.v, a) - apply(&minus[row], &y.v, a))
+                    / (2.0 * eps);
+                out.push(exact + change);
+            }
         }
         out
     }
