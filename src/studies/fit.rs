@@ -24,7 +24,7 @@ use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use serde::Serialize;
 
 use super::distributions::normal_quantile;
-use super::record::Record;
+use super::record::{mean_and_spread, Record};
 use crate::case::{keys::describe, Case};
 use crate::error::Error;
 use crate::launch::{predict, Settings};
@@ -321,7 +321,7 @@ pub fn fit(problem: &Problem) -> Result<Fit, Error> {
         .iter()
         .map(|(name, v)| {
             given_weight(name).unwrap_or_else(|| {
-                let spread = rms_about_mean(v);
+                let spread = mean_and_spread(v).1;
                 let scale = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
                 1.0 / spread.max(1e-12 * scale).max(f64::MIN_POSITIVE)
             })
@@ -358,17 +358,8 @@ pub fn fit(problem: &Problem) -> Result<Fit, Error> {
 
     // The Fisher information in θ, and its directions.
     let p = keys.len();
-    let mut fisher = DMatrix::<f64>::zeros(p, p);
-    for (c, samples) in point.jacobian.iter().enumerate() {
-        for d in samples {
-            for i in 0..p {
-                for j in 0..p {
-                    fisher[(i, j)] += w[c] * w[c] * d[i] * d[j];
-                }
-            }
-        }
-    }
-    let eigen = SymmetricEigen::new(fisher.clone());
+    let (fisher, _) = normal_equations(&point, &w);
+    let eigen = SymmetricEigen::new(fisher);
     let largest = eigen.eigenvalues.iter().fold(0.0f64, |m, x| m.max(*x));
     let smallest = eigen
         .eigenvalues
@@ -465,13 +456,13 @@ pub fn fit(problem: &Problem) -> Result<Fit, Error> {
                 channel: name.clone(),
                 residual_rms: rms(r),
                 noise_estimate: noise_estimate(data),
-                spread: rms_about_mean(data),
+                spread: mean_and_spread(data).1,
                 weight: w[c],
                 weight_given: given_weight(name).is_some(),
                 residual_autocorrelation: rho,
                 autocorrelation_limit: limit,
                 within_noise: n < 8 || rho <= limit,
-                resolved: n < 3 || noise_estimate(data) < 0.2 * rms_about_mean(data),
+                resolved: n < 3 || noise_estimate(data) < 0.2 * mean_and_spread(data).1,
             }
         })
         .collect();
@@ -523,20 +514,7 @@ fn marquardt(
                 false,
             ));
         }
-        // JᵀWJ and JᵀWr.
-        let mut a = DMatrix::<f64>::zeros(p, p);
-        let mut g = DVector::<f64>::zeros(p);
-        for (c, (samples, residuals)) in point.jacobian.iter().zip(&point.residuals).enumerate() {
-            let w2 = w[c] * w[c];
-            for (d, r) in samples.iter().zip(residuals) {
-                for i in 0..p {
-                    g[i] += w2 * d[i] * r;
-                    for j in 0..p {
-                        a[(i, j)] += w2 * d[i] * d[j];
-                    }
-                }
-            }
-        }
+        let (a, g) = normal_equations(&point, w);
         let diag_max = (0..p).fold(0.0f64, |m, i| m.max(a[(i, i)]));
         if diag_max == 0.0 {
             return Ok((
@@ -610,6 +588,26 @@ fn marquardt(
     }
 }
 
+/// JᵀWJ (the Fisher information of the weighted residuals) and JᵀWr at a point, with
+/// channel weights `w`.
+fn normal_equations(point: &Point, w: &[f64]) -> (DMatrix<f64>, DVector<f64>) {
+    let p = point.theta.len();
+    let mut a = DMatrix::<f64>::zeros(p, p);
+    let mut g = DVector::<f64>::zeros(p);
+    for (c, (samples, residuals)) in point.jacobian.iter().zip(&point.residuals).enumerate() {
+        let w2 = w[c] * w[c];
+        for (d, r) in samples.iter().zip(residuals) {
+            for i in 0..p {
+                g[i] += w2 * d[i] * r;
+                for j in 0..p {
+                    a[(i, j)] += w2 * d[i] * d[j];
+                }
+            }
+        }
+    }
+    (a, g)
+}
+
 /// A bound as (value, excluded).
 fn number(b: Bound) -> Option<(f64, bool)> {
     match b {
@@ -621,11 +619,6 @@ fn number(b: Bound) -> Option<(f64, bool)> {
 
 fn rms(v: &[f64]) -> f64 {
     (v.iter().map(|x| x * x).sum::<f64>() / v.len().max(1) as f64).sqrt()
-}
-
-fn rms_about_mean(v: &[f64]) -> f64 {
-    let mean = v.iter().sum::<f64>() / v.len().max(1) as f64;
-    (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / v.len().max(1) as f64).sqrt()
 }
 
 /// White noise of deviation σ has second differences of deviation √6 σ.

@@ -12,7 +12,7 @@
 use nalgebra::{Complex, DMatrix};
 use serde::Serialize;
 
-use super::record::Record;
+use super::record::{mean_and_spread, Record};
 use crate::error::Error;
 
 /// A mode found in a record.
@@ -81,8 +81,7 @@ pub fn identify(record: &Record, order: Option<usize>) -> Result<Identification,
         .channels
         .iter()
         .map(|(name, v)| {
-            let mean = v.iter().sum::<f64>() / n as f64;
-            let rms = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64).sqrt();
+            let (mean, rms) = mean_and_spread(v);
             if !rms.is_finite() {
                 return Err(bad(format!("channel {name} is not finite")));
             }

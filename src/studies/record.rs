@@ -92,3 +92,11 @@ impl Record {
         })
     }
 }
+
+/// A channel's mean and its RMS about that mean (its spread).
+pub fn mean_and_spread(v: &[f64]) -> (f64, f64) {
+    let n = v.len().max(1) as f64;
+    let mean = v.iter().sum::<f64>() / n;
+    let spread = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt();
+    (mean, spread)
+}
