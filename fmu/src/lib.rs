@@ -11,13 +11,15 @@
 
 #![allow(clippy::missing_safety_doc)]
 
+use std::cell::OnceCell;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::PathBuf;
 
+use launcher::case::values::Resolved;
 use launcher::case::Case;
 use launcher::launch::exchange::{system, Snapshot, System};
 use launcher::model::{registry, ModelInfo};
-use launcher::output::fmu::{model_of_token, variables, Role, Variable};
+use launcher::output::fmu::{model_of_token, variables, Role, Variable, EVENT_OUTPUTS};
 
 type Status = i32;
 const OK: Status = 0;
@@ -112,42 +114,6 @@ impl Instance {
         self.system.set_thrust(input);
     }
 
-    fn float(&self, vr: u32) -> Result<f64, String> {
-        let v = self
-            .variables
-            .get(vr as usize)
-            .ok_or_else(|| format!("no variable has value reference {vr}"))?;
-        let snapshot = || self.system.snapshot();
-        let resolved = || {
-            self.case
-                .for_model(self.info)
-                .map(|c| c.resolved)
-                .map_err(|e| e.to_string())
-        };
-        Ok(match v.role {
-            Role::Time => snapshot().t,
-            Role::State(i) => snapshot().x[i],
-            Role::Derivative(i) => self.system.derivatives()[i],
-            Role::Parameter(k) => resolved()?.parameters[k],
-            Role::ThrustScale => resolved()?.thrust_scale,
-            Role::ThrustInput => self.thrust_input,
-            Role::Thrust => self.system.thrust(),
-            Role::Output(k) => self.system.outputs()[k],
-            Role::Indicator(i) => self.system.indicators()[i],
-            Role::Event(i) => {
-                let e = snapshot().events;
-                [
-                    e.release_time_s,
-                    e.exit_time_s,
-                    e.exit_speed_m_s,
-                    e.lift_off_time_s,
-                ][i]
-                    .unwrap_or(-1.0)
-            }
-            Role::UseThrustInput => return Err(format!("{} is a Boolean", v.name)),
-        })
-    }
-
     fn set_float(&mut self, vr: u32, value: f64) -> Result<(), String> {
         let v = self
             .variables
@@ -208,6 +174,63 @@ impl Instance {
         self.system
             .restore(&saved.snapshot)
             .map_err(|e| e.to_string())
+    }
+}
+
+/// The values one `fmi3GetFloat64` call reads, each computed at most once in the call: an
+/// importer asks for many outputs at a time, and every output comes from one evaluation.
+struct Reading<'a> {
+    inst: &'a Instance,
+    snapshot: OnceCell<Snapshot>,
+    derivatives: OnceCell<Vec<f64>>,
+    outputs: OnceCell<Vec<f64>>,
+    indicators: OnceCell<Vec<f64>>,
+    resolved: OnceCell<Result<Resolved, String>>,
+}
+
+impl<'a> Reading<'a> {
+    fn new(inst: &'a Instance) -> Self {
+        Reading {
+            inst,
+            snapshot: OnceCell::new(),
+            derivatives: OnceCell::new(),
+            outputs: OnceCell::new(),
+            indicators: OnceCell::new(),
+            resolved: OnceCell::new(),
+        }
+    }
+
+    fn float(&self, vr: u32) -> Result<f64, String> {
+        let inst = self.inst;
+        let v = inst
+            .variables
+            .get(vr as usize)
+            .ok_or_else(|| format!("no variable has value reference {vr}"))?;
+        let snapshot = || self.snapshot.get_or_init(|| inst.system.snapshot());
+        let resolved = || {
+            self.resolved
+                .get_or_init(|| {
+                    inst.case
+                        .for_model(inst.info)
+                        .map(|c| c.resolved)
+                        .map_err(|e| e.to_string())
+                })
+                .as_ref()
+                .map_err(|e| e.clone())
+        };
+        Ok(match v.role {
+            Role::Time => snapshot().t,
+            Role::State(i) => snapshot().x[i],
+            Role::Derivative(i) => self.derivatives.get_or_init(|| inst.system.derivatives())[i],
+            Role::Parameter(k) => resolved()?.parameters[k],
+            Role::ThrustScale => resolved()?.thrust_scale,
+            Role::ThrustInput => inst.thrust_input,
+            Role::Thrust => inst.system.thrust(),
+            Role::Output(k) => self.outputs.get_or_init(|| inst.system.outputs())[k],
+            Role::Indicator(i) => self.indicators.get_or_init(|| inst.system.indicators())[i],
+            Role::Event(i) => (EVENT_OUTPUTS[i].read)(&snapshot().events).unwrap_or(-1.0),
+            Role::UseThrustInput => return Err(format!("{} is a Boolean", v.name)),
+        })
     }
 }
 
@@ -436,8 +459,9 @@ pub unsafe extern "C" fn fmi3GetFloat64(
         if vrs.len() != values.len() {
             return inst.fail("fmi3GetFloat64: as many values as value references, please");
         }
+        let reading = Reading::new(inst);
         for (vr, out) in vrs.iter().zip(values) {
-            match inst.float(*vr) {
+            match reading.float(*vr) {
                 Ok(v) => *out = v,
                 Err(e) => return inst.fail(&e),
             }

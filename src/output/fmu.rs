@@ -7,6 +7,7 @@ use std::io::Write as _;
 
 use crate::case::ModelCase;
 use crate::error::Error;
+use crate::launch::exchange::Events;
 use crate::model::ModelInfo;
 
 /// What a variable of the FMU is.
@@ -36,24 +37,41 @@ pub enum Role {
     Event(usize),
 }
 
+/// One of the launch's events as an output: its name, unit, description and where the
+/// exchange keeps it.
+pub struct EventOutput {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub description: &'static str,
+    pub read: fn(&Events) -> Option<f64>,
+}
+
 /// The launch's events as outputs: -1 until they happen.
-pub const EVENT_OUTPUTS: &[(&str, &str, &str)] = &[
-    ("release_time", "s", "time of release, -1 before it"),
-    (
-        "exit_time",
-        "s",
-        "time the rocket leaves the ramp, -1 before it",
-    ),
-    (
-        "exit_speed",
-        "m/s",
-        "the rocket's speed along the ramp at the exit, -1 before it",
-    ),
-    (
-        "lift_off_time",
-        "s",
-        "the first time a support's compression reached zero, -1 if none has",
-    ),
+pub const EVENT_OUTPUTS: &[EventOutput] = &[
+    EventOutput {
+        name: "release_time",
+        unit: "s",
+        description: "time of release, -1 before it",
+        read: |e| e.release_time_s,
+    },
+    EventOutput {
+        name: "exit_time",
+        unit: "s",
+        description: "time the rocket leaves the ramp, -1 before it",
+        read: |e| e.exit_time_s,
+    },
+    EventOutput {
+        name: "exit_speed",
+        unit: "m/s",
+        description: "the rocket's speed along the ramp at the exit, -1 before it",
+        read: |e| e.exit_speed_m_s,
+    },
+    EventOutput {
+        name: "lift_off_time",
+        unit: "s",
+        description: "the first time a support's compression reached zero, -1 if none has",
+        read: |e| e.lift_off_time_s,
+    },
 ];
 
 /// One variable.
@@ -195,11 +213,11 @@ pub fn variables(
             None,
         ));
     }
-    for (i, (name, unit, description)) in EVENT_OUTPUTS.iter().enumerate() {
+    for (i, e) in EVENT_OUTPUTS.iter().enumerate() {
         v.push(var(
-            name.to_string(),
-            description.to_string(),
-            unit,
+            e.name.to_string(),
+            e.description.to_string(),
+            e.unit,
             Role::Event(i),
             None,
         ));
