@@ -82,10 +82,6 @@ pub struct Predicted {
     pub values: Vec<Vec<f64>>,
     /// derivatives[channel][sample][key], in the order the keys were asked for.
     pub derivatives: Vec<Vec<Vec<f64>>>,
-    /// The launch's time of exit [s]: no sample may lie beyond it.
-    pub exit_time_s: Option<f64>,
-    /// Right-hand-side evaluations of the launch.
-    pub evaluations: usize,
 }
 
 /// The channels of a launch at the times `t` (ascending), each with its derivatives with
@@ -223,8 +219,6 @@ pub fn predict<const N: usize>(
     Ok(Predicted {
         values: reader.values,
         derivatives,
-        exit_time_s,
-        evaluations: launch.summary.counters.evaluations,
     })
 }
 

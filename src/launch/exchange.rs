@@ -53,8 +53,6 @@ pub struct Snapshot {
 
 /// A launch as equations in time, for any model.
 pub trait System: Send {
-    /// The model.
-    fn info(&self) -> &'static ModelInfo;
     /// The number of event indicators.
     fn indicator_count(&self) -> usize;
     /// What each indicator watches.
@@ -219,10 +217,6 @@ impl<const N: usize> Exchange<N> {
 }
 
 impl<const N: usize> System for Exchange<N> {
-    fn info(&self) -> &'static ModelInfo {
-        self.model.info
-    }
-
     fn indicator_count(&self) -> usize {
         3 + self.roles.supports.len()
     }
