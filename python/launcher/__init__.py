@@ -317,22 +317,38 @@ def montecarlo(
     seed: int = 1,
     correlations: Any = None,
     importance: Optional[str] = None,
+    failed_runs: str = "exclude",
+    out: Optional[str] = None,
+    resume: bool = False,
+    overwrite: bool = False,
     model: str = "paper",
     **options: Any,
 ) -> MonteCarloResult:
     """Sample uncertain keys: ``distributions`` maps keys to ``"normal(mean,sd)"``,
     ``"lognormal(median,sigma)"``, ``"uniform(lo,hi)"`` or ``"truncnormal(mean,sd,lo,hi)"``;
     ``correlations`` maps ``(key1, key2)`` to rho (Gaussian copula); ``importance`` names a
-    criterion whose small failure probability is estimated by importance sampling. Case i of
-    seed S is the CLI's case i of seed S."""
+    criterion whose small failure probability is estimated by importance sampling;
+    ``failed_runs`` says how cases that cannot run count ("exclude", the default, or "fail").
+    Case i of seed S is the CLI's case i of seed S.
+
+    With ``out``, the run is kept in that folder as the CLI's ``montecarlo --out`` keeps it
+    (``cases.csv`` appended a block at a time, so a killed run loses at most one block);
+    ``resume=True`` goes on with the run there, ``overwrite=True`` replaces its results."""
     if int(n) < 1:
         raise ValueError(f"n must be at least 1 (got {n})")
     opts = _options(model, **options)
     dists, pairs = _uncertainty(distributions, correlations)
+    if out is not None:
+        summary = _native.montecarlo_in_folder(opts, dists, pairs, int(seed), importance,
+                                               str(failed_runs), int(n), str(out),
+                                               bool(resume), bool(overwrite))
+        with open(f"{out}/cases.csv", encoding="utf-8") as f:
+            return MonteCarloResult(json.loads(summary), _table(f.read()))
     design = (_native.montecarlo_design(opts, dists, pairs, int(seed), importance)
               if importance else None)
     text = _native.montecarlo_cases(opts, dists, pairs, int(seed), design, 0, int(n))
-    summary = _native.montecarlo_summary(opts, dists, pairs, int(seed), design, text, int(n))
+    summary = _native.montecarlo_summary(opts, dists, pairs, int(seed), design, text, int(n),
+                                         str(failed_runs))
     return MonteCarloResult(json.loads(summary), _table(text))
 
 

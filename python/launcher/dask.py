@@ -65,8 +65,8 @@ def _montecarlo_chunk(opts: dict, dists: list, pairs: list, seed: int,
 
 def montecarlo(client: Any, distributions: Mapping[str, str], n: int = 1000, *,
                chunk_size: int = 5000, seed: int = 1, correlations: Any = None,
-               importance: Optional[str] = None, model: str = "paper",
-               **options: Any) -> MonteCarloResult:
+               importance: Optional[str] = None, failed_runs: str = "exclude",
+               model: str = "paper", **options: Any) -> MonteCarloResult:
     """:func:`launcher.montecarlo` on a Dask cluster: cases ``[a, a + chunk_size)`` per task,
     each drawn from its own random stream, so the result equals the local run's."""
     if int(n) < 1:
@@ -84,5 +84,6 @@ def montecarlo(client: Any, distributions: Mapping[str, str], n: int = 1000, *,
         for a, b in _chunks(int(n), chunk_size)
     ]
     text = _join(client.gather(futures))
-    summary = _native.montecarlo_summary(opts, dists, pairs, int(seed), design, text, int(n))
+    summary = _native.montecarlo_summary(opts, dists, pairs, int(seed), design, text, int(n),
+                                         str(failed_runs))
     return MonteCarloResult(json.loads(summary), _table(text))

@@ -17,10 +17,11 @@ use launcher::error::Error;
 use launcher::launch::Settings;
 use launcher::model::{registry, Default, ModelInfo};
 use launcher::output::montecarlo::{summary, Layout};
+use launcher::output::montecarlo_run::{run_in_folder, Folder};
 use launcher::output::tables::{csv_line, summary_header, summary_row};
 use launcher::studies::criteria::{criterion, criterion_names};
 use launcher::studies::distributions::{Correlation, Sampler, Uncertain};
-use launcher::studies::montecarlo::{design_point, DesignPoint, MonteCarlo};
+use launcher::studies::montecarlo::{design_point, DesignPoint, FailedRuns, MonteCarlo};
 use launcher::{simulate, Case};
 
 /// A library error as Python's ValueError, with the command line's message.
@@ -397,6 +398,11 @@ fn design(json: Option<&str>) -> PyResult<Option<DesignPoint>> {
     .transpose()
 }
 
+fn failed_runs_of(name: &str) -> PyResult<FailedRuns> {
+    name.parse()
+        .map_err(|reason| value_error(Error::usage("failed_runs", format!("failed_runs: {reason}"))))
+}
+
 /// The inputs of a Monte Carlo call: the case, the sampler, the design point, the columns.
 fn plan(
     options: &Options,
@@ -404,6 +410,7 @@ fn plan(
     correlations: &[(String, String, f64)],
     seed: u64,
     design_json: Option<&str>,
+    failed_runs: &str,
 ) -> PyResult<(Inputs, Sampler, Option<DesignPoint>, Layout)> {
     let inputs = options.inputs(None).map_err(value_error)?;
     let sampler = sampler(distributions, correlations, seed, inputs.model)?;
@@ -412,14 +419,14 @@ fn plan(
         keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
         sampling: launcher::studies::montecarlo::Sampling::of(design.as_ref())
             .map_err(value_error)?,
-        failed_runs: launcher::studies::montecarlo::FailedRuns::Exclude,
+        failed_runs: failed_runs_of(failed_runs)?,
     };
     Ok((inputs, sampler, design, layout))
 }
 
 /// Cases `start..end` of a Monte Carlo run: the header and rows of `cases.csv`.
 #[pyfunction]
-#[pyo3(signature = (options, distributions, correlations, seed, design_json, start, end))]
+#[pyo3(signature = (options, distributions, correlations, seed, design_json, start, end, failed_runs = String::from("exclude")))]
 fn montecarlo_cases(
     py: Python<'_>,
     options: Options,
@@ -429,6 +436,7 @@ fn montecarlo_cases(
     design_json: Option<String>,
     start: u64,
     end: u64,
+    failed_runs: String,
 ) -> PyResult<String> {
     let (inputs, sampler, design, layout) = plan(
         &options,
@@ -436,6 +444,7 @@ fn montecarlo_cases(
         &correlations,
         seed,
         design_json.as_deref(),
+        &failed_runs,
     )?;
     let run = MonteCarlo {
         base: &inputs.case,
@@ -459,7 +468,7 @@ fn montecarlo_cases(
 
 /// The summary of a Monte Carlo run from its complete `cases.csv` text, as JSON.
 #[pyfunction]
-#[pyo3(signature = (options, distributions, correlations, seed, design_json, cases_csv, n))]
+#[pyo3(signature = (options, distributions, correlations, seed, design_json, cases_csv, n, failed_runs = String::from("exclude")))]
 fn montecarlo_summary(
     options: Options,
     distributions: Vec<(String, String)>,
@@ -468,6 +477,7 @@ fn montecarlo_summary(
     design_json: Option<String>,
     cases_csv: String,
     n: u64,
+    failed_runs: String,
 ) -> PyResult<String> {
     let (inputs, sampler, design, layout) = plan(
         &options,
@@ -475,6 +485,7 @@ fn montecarlo_summary(
         &correlations,
         seed,
         design_json.as_deref(),
+        &failed_runs,
     )?;
     let tally = layout
         .tally(&cases_csv, (n / 200).max(1))
@@ -488,6 +499,63 @@ fn montecarlo_summary(
         &tally,
     );
     Ok(serde_json::to_string(&s).expect("serialises"))
+}
+
+/// A Monte Carlo run of `n` cases kept in the folder `out`, resumable (the CLI's
+/// `montecarlo --out`: `run.json`, `cases.csv`, `summary.json`, the figures); `resume` goes on
+/// with the run in it. Returns `summary.json`'s content.
+#[pyfunction]
+#[pyo3(signature = (options, distributions, correlations, seed, importance, failed_runs, n, out, resume, overwrite))]
+fn montecarlo_in_folder(
+    py: Python<'_>,
+    options: Options,
+    distributions: Vec<(String, String)>,
+    correlations: Vec<(String, String, f64)>,
+    seed: u64,
+    importance: Option<String>,
+    failed_runs: String,
+    n: u64,
+    out: std::path::PathBuf,
+    resume: bool,
+    overwrite: bool,
+) -> PyResult<String> {
+    let inputs = options.inputs(None).map_err(value_error)?;
+    let sampler = sampler(&distributions, &correlations, seed, inputs.model)?;
+    let importance = importance.as_deref().map(find_criterion).transpose()?;
+    let failed_runs = failed_runs_of(&failed_runs)?;
+    let resolved = inputs.case.for_model(inputs.model).map_err(value_error)?.resolved;
+    let launcher_toml = format!(
+        "# model: {}\n{}",
+        inputs.model.name,
+        inputs.case.values.to_toml(&resolved)
+    );
+    let write_case = |dir: &launcher::output::files::OutputDir| {
+        dir.write("launcher.toml", launcher_toml.as_bytes())?;
+        if let Some(t) = &options.thrust_csv {
+            dir.write("thrust.csv", t.as_bytes())?;
+        }
+        Ok(())
+    };
+    let folder = Folder {
+        out: &out,
+        resume,
+        overwrite,
+        described_by: serde_json::json!({
+            "launcher": launcher_toml,
+            "thrust_table": options.thrust_csv,
+        }),
+        write_case: &write_case,
+    };
+    let run = MonteCarlo {
+        base: &inputs.case,
+        model: inputs.model,
+        settings: &inputs.settings,
+        sampler: &sampler,
+        shift: None,
+    };
+    py.detach(|| run_in_folder(&run, n, importance, failed_runs, &folder, &mut |_| {}))
+        .map(|f| serde_json::to_string(&f.summary).expect("serialises"))
+        .map_err(value_error)
 }
 
 /// A salvo: rockets (mass, thrust factor, ignition time) fired one after another; returns
@@ -562,6 +630,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(montecarlo_design, m)?)?;
     m.add_function(wrap_pyfunction!(montecarlo_cases, m)?)?;
     m.add_function(wrap_pyfunction!(montecarlo_summary, m)?)?;
+    m.add_function(wrap_pyfunction!(montecarlo_in_folder, m)?)?;
     m.add_function(wrap_pyfunction!(models, m)?)?;
     m.add_function(wrap_pyfunction!(salvo, m)?)?;
     m.add_function(wrap_pyfunction!(flags, m)?)?;

@@ -205,3 +205,41 @@ def test_the_solver_choices_are_read_by_the_library_s_one_table(cli):
         launcher.simulate(contact="sideways")
     refused = cli("simulate", "--contact", "sideways", check=False)
     assert "unknown contact model \"sideways\": one of bilateral, unilateral" in refused.stderr
+
+
+def test_a_montecarlo_kept_in_a_folder_resumes_to_the_uninterrupted_run(cli, tmp_path):
+    dists = {"rocket_mass": "lognormal(274,0.3)", "ground_stiffness": "normal(2.58e7,2e6)"}
+    whole = launcher.montecarlo(dists, 600, seed=3, out=tmp_path / "whole")
+    launcher.montecarlo(dists, 250, seed=3, out=tmp_path / "part")
+    # A kill in the middle of a write leaves a torn last line; the resume cuts it off.
+    with open(tmp_path / "part" / "cases.csv", "a", encoding="utf-8") as f:
+        f.write("250,281.5,2.6")
+    with pytest.raises(ValueError, match="holds the results of an earlier run"):
+        launcher.montecarlo(dists, 600, seed=3, out=tmp_path / "part")
+    with pytest.raises(ValueError, match="differs in seed"):
+        launcher.montecarlo(dists, 600, seed=4, out=tmp_path / "part", resume=True)
+    with pytest.raises(ValueError, match="fewer than the 250 cases"):
+        launcher.montecarlo(dists, 100, seed=3, out=tmp_path / "part", resume=True)
+    resumed = launcher.montecarlo(dists, 600, seed=3, out=tmp_path / "part", resume=True)
+    assert resumed.summary == whole.summary
+    for name in ["cases.csv", "summary.json", "summary.txt"]:
+        assert (tmp_path / "part" / name).read_bytes() == (tmp_path / "whole" / name).read_bytes()
+    # The cases are the CLI's and the in-memory run's.
+    cli("montecarlo", "--dist", "rocket_mass=lognormal(274,0.3)", "--dist",
+        "ground_stiffness=normal(2.58e7,2e6)", "--n", "600", "--seed", "3", "--out",
+        tmp_path / "cli")
+    assert (tmp_path / "cli" / "cases.csv").read_bytes() == (tmp_path / "whole" / "cases.csv").read_bytes()
+    assert launcher.montecarlo(dists, 600, seed=3).summary == whole.summary
+
+
+def test_cases_that_cannot_run_count_as_the_user_chooses():
+    # A normal mass of 274 ± 200 kg draws negative masses, which cannot run.
+    dists = {"rocket_mass": "normal(274,200)"}
+    left_out = launcher.montecarlo(dists, 400, seed=2)
+    failing = launcher.montecarlo(dists, 400, seed=2, failed_runs="fail")
+    errors = left_out.summary["errors"]
+    assert errors > 0 and errors == failing.summary["errors"]
+    assert left_out.summary["counted"] == 400 - errors
+    assert failing.summary["counted"] == 400
+    with pytest.raises(ValueError, match="failed_runs: `sometimes`: expected exclude or fail"):
+        launcher.montecarlo(dists, 10, failed_runs="sometimes")

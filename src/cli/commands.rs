@@ -17,6 +17,7 @@ use launcher::output::figures::time_histories;
 use launcher::output::files::{print, read_text, OutputDir};
 use launcher::output::plots::{save, Chart, Curve, Scale};
 use launcher::output::quantities::PLOTS;
+use launcher::output::resumable::{self, Opened, Table};
 use launcher::output::tables::{complete_rows, csv_line, series_csv, summary_header, summary_row};
 use launcher::output::text::summary_text;
 use launcher::studies::sweep::{Sweep, Vary};
@@ -363,68 +364,44 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     case.for_model(model)?;
     let keys: Vec<String> = varies.iter().map(|v| v.key.clone()).collect();
     let header = summary_header(&keys);
-    let summary_path = a.out.join("summary.csv");
-    let resuming = a.resume && summary_path.exists();
-    if a.resume && !resuming {
-        eprintln!(
-            "note: no earlier sweep in {}: starting afresh",
-            a.out.display()
-        );
-    }
     let run_options = a.solver.run_options();
-    let dir = if resuming {
-        // The same case and options as the run it goes on with, or refused.
-        let wanted = launcher_file(&case, &a.case, model, Some(&run_options))?;
-        let had = read_text(&a.out.join("launcher.toml")).unwrap_or_default();
-        if had != wanted {
-            return Err(Error::usage(
-                "--resume",
-                format!(
-                    "--resume: the sweep in {} was run with another case or other options (its launcher.toml differs); give the same ones, or start afresh without --resume",
-                    a.out.display()
-                ),
-            ));
+    let wanted = launcher_file(&case, &a.case, model, Some(&run_options))?;
+    let (dir, how) = resumable::open(
+        &a.out,
+        "launcher.toml",
+        "summary.csv",
+        a.resume,
+        a.overwrite,
+    )?;
+    let mut table = match how {
+        Opened::Resumed => {
+            // The same case and options as the run it goes on with, or refused.
+            if read_text(&a.out.join("launcher.toml"))? != wanted {
+                return Err(resumable::differs(
+                    &a.out,
+                    "its case or options (its launcher.toml)",
+                ));
+            }
+            Table::reopen(&dir, "summary.csv", |text, path| {
+                complete_rows(text, &header, path, "--vary keys")
+            })?
+            .0
         }
-        OutputDir::resume(&a.out)?
-    } else {
-        let dir = OutputDir::create_run(&a.out, "summary.csv", a.overwrite)?;
-        write_case(&dir, &case, &a.case, model, &run_options)?;
-        dir
+        Opened::Afresh | Opened::NothingToResume => {
+            if how == Opened::NothingToResume {
+                eprintln!(
+                    "note: no earlier sweep in {}: starting afresh",
+                    a.out.display()
+                );
+            }
+            write_case(&dir, &case, &a.case, model, &run_options)?;
+            Table::create(&dir, "summary.csv", &header)?
+        }
     };
-    // The summary table grows as the cases finish, in case order.
-    let summary_path = dir.claim("summary.csv")?;
-    let fail = |e: std::io::Error| Error::File {
-        path: summary_path.display().to_string(),
-        reason: e.to_string(),
-    };
-    let done = if resuming {
-        let text = read_text(&summary_path)?;
-        let (rows, length) = complete_rows(
-            &text,
-            &header,
-            &summary_path.display().to_string(),
-            "--vary keys",
-        )?;
-        std::fs::OpenOptions::new()
-            .write(true)
-            .open(&summary_path)
-            .and_then(|f| f.set_len(length as u64))
-            .map_err(fail)?;
-        rows.min(total)
-    } else {
-        std::fs::write(&summary_path, csv_line(&header)).map_err(fail)?;
-        0
-    };
-    let mut summary = std::io::BufWriter::new(
-        std::fs::OpenOptions::new()
-            .append(true)
-            .open(&summary_path)
-            .map_err(fail)?,
-    );
-    use std::io::Write as _;
+    let done = table.rows.min(total);
     // Ctrl-C: say what is kept and how to go on.
     let kept = std::sync::Arc::new(std::sync::atomic::AtomicU64::new(done));
-    interrupted_note(&kept, total, &summary_path, "sweep");
+    interrupted_note(&kept, total, table.path(), "sweep");
     let bar = progress_bar(total, "{bar:40} {pos}/{len} launches, {per_sec}, eta {eta}");
     let every = (total as usize).div_ceil(MAX_CURVES).max(1) as u64;
     let mut curves: Vec<(u64, f64, Launch)> = vec![];
@@ -432,18 +409,14 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     let start = std::time::Instant::now();
     let block = if want_series { 64 } else { 2048 };
     bar.set_position(done);
+    let mut rows = String::new();
     sweep.run((done, block), |i, point, result| {
         let values: Vec<f64> = point.iter().map(|p| p.1).collect();
-        summary
-            .write_all(
-                csv_line(&summary_row(
-                    i as usize,
-                    &values,
-                    result.as_ref().map(|l| &l.summary),
-                ))
-                .as_bytes(),
-            )
-            .map_err(fail)?;
+        rows.push_str(&csv_line(&summary_row(
+            i as usize,
+            &values,
+            result.as_ref().map(|l| &l.summary),
+        )));
         match result {
             Ok(launch) => {
                 if a.series {
@@ -460,13 +433,16 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
         }
         // Whole blocks on disk: what a kill keeps.
         if (i + 1) % block == 0 || i + 1 == total {
-            summary.flush().map_err(fail)?;
+            let count = (i + 1) - table.rows;
+            table.append(&rows, count)?;
+            rows.clear();
             kept.store(i + 1, std::sync::atomic::Ordering::SeqCst);
         }
         bar.inc(1);
         Ok(())
     })?;
-    summary.flush().map_err(fail)?;
+    let summary_path = table.path().to_path_buf();
+    table.finish()?;
     bar.finish_and_clear();
     let elapsed = start.elapsed().as_secs_f64();
     if a.plot {

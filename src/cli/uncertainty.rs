@@ -1,31 +1,22 @@
-//! `montecarlo` and `limit`: read the inputs, run the study, write its files.
-//!
-//! A Monte Carlo run is described by `run.json` (everything that decides its rows, and the
-//! design point of importance sampling); `--resume` goes on only with the same description,
-//! appending to `cases.csv` after its last complete row. The summary is always computed from
-//! `cases.csv` as written, so a resumed run ends with the same summary as an uninterrupted one.
+//! `montecarlo` and `limit`: read the inputs, run the study, write its files (a Monte Carlo
+//! run's folder, and how it resumes, is `output::montecarlo_run`'s).
 
-use std::io::Write as _;
 use std::process::ExitCode;
 
-use serde_json::{json, Value};
+use serde_json::json;
 
 use super::args::{LimitArgs, MonteCarloArgs};
 use super::commands::{interrupted_note, launcher_file, note_unused, progress_bar, write_case};
 use launcher::case::keys::{check_used, describe};
 use launcher::error::Error;
 use launcher::output::files::{print, read_text, OutputDir};
-use launcher::output::montecarlo::{convergence, histograms, summary, summary_text, Layout};
+use launcher::output::montecarlo_run::{run_in_folder, Folder, Progress};
 use launcher::output::plots::{save, Chart, Curve, Mark};
-use launcher::studies::criteria::{criterion, criterion_names, Criterion, EVENTS};
+use launcher::output::resumable::Opened;
+use launcher::studies::criteria::{criterion, criterion_names, Criterion};
 use launcher::studies::distributions::{self, Correlation, Sampler, Uncertain};
 use launcher::studies::limit::{parse_range, LimitSearch};
-use launcher::studies::montecarlo::{
-    design_point, DesignPoint, MonteCarlo, Sampling, Tally, MAX_CASES,
-};
-
-/// Cases launched between two appends to `cases.csv` (what a kill can lose).
-const BLOCK: u64 = 256;
+use launcher::studies::montecarlo::{MonteCarlo, MAX_CASES};
 
 fn find_criterion(name: &str, option: &str) -> Result<&'static Criterion, Error> {
     criterion(name).ok_or_else(|| {
@@ -78,213 +69,80 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
         Some(p) => Some(read_text(p)?),
         None => None,
     };
-    // Everything that decides the rows; --n may grow on a resume.
-    let description = json!({
-        "tool": env!("CARGO_PKG_VERSION"),
-        "model": model.name,
-        "distributions": sampler.keys.iter()
-            .map(|k| json!({ "key": k.key, "distribution": k.distribution.text() }))
-            .collect::<Vec<_>>(),
-        "correlations": sampler.correlations.iter()
-            .map(|c| json!({ "keys": [c.first, c.second], "rho": c.rho }))
-            .collect::<Vec<_>>(),
-        "seed": a.seed,
-        "importance": importance.map(|c| c.key),
-        "settings": format!("{settings:?}"),
-        "launcher": launcher_file(&case, &a.case, model, Some(&a.solver.run_options()))?,
-        "thrust_table": thrust_table,
-    });
-    let plain = MonteCarlo {
+    let run = MonteCarlo {
         base: &case,
         model,
         settings: &settings,
         sampler: &sampler,
         shift: None,
     };
-    let run_file = a.out.join("run.json");
-    let resuming = a.resume && run_file.exists();
-    if a.resume && !resuming {
-        eprintln!(
-            "note: no earlier run in {}: starting afresh",
-            a.out.display()
-        );
-    }
-    let (dir, design) = if resuming {
-        let dir = OutputDir::resume(&a.out)?;
-        let stored: Value =
-            serde_json::from_str(&read_text(&run_file)?).map_err(|e| Error::File {
-                path: run_file.display().to_string(),
-                reason: e.to_string(),
-            })?;
-        if stored["description"] != description {
-            let differs = description
-                .as_object()
-                .into_iter()
-                .flatten()
-                .filter(|(k, v)| &stored["description"][k.as_str()] != *v)
-                .map(|(k, _)| k.as_str())
-                .collect::<Vec<_>>()
-                .join(", ");
-            return Err(Error::usage(
-                "--resume",
-                format!(
-                    "--resume: the run in {} differs in {differs}; give the same options, or start afresh without --resume",
-                    a.out.display()
-                ),
-            ));
-        }
-        let design: Option<DesignPoint> = serde_json::from_value(stored["design_point"].clone())
-            .map_err(|e| Error::File {
-                path: run_file.display().to_string(),
-                reason: format!("design_point: {e}"),
-            })?;
-        (dir, design)
-    } else {
-        let dir = OutputDir::create_run(&a.out, "cases.csv", a.overwrite)?;
-        write_case(&dir, &case, &a.case, model, &a.solver.run_options())?;
-        let design = match importance {
-            Some(c) => {
-                eprintln!("searching the design point of `{}` ...", c.key);
-                Some(design_point(&plain, c)?)
-            }
-            None => None,
-        };
-        let run = json!({ "description": description, "design_point": design });
-        dir.write("run.json", launcher::output::json::pretty(&run).as_bytes())?;
-        (dir, design)
+    let folder = Folder {
+        out: &a.out,
+        resume: a.resume,
+        overwrite: a.overwrite,
+        described_by: json!({
+            "launcher": launcher_file(&case, &a.case, model, Some(&a.solver.run_options()))?,
+            "thrust_table": thrust_table,
+        }),
+        write_case: &|dir| write_case(dir, &case, &a.case, model, &a.solver.run_options()),
     };
-    let layout = Layout {
-        keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
-        sampling: Sampling::of(design.as_ref())?,
-        failed_runs: a.failed_runs,
-    };
-    let run = MonteCarlo {
-        shift: design.as_ref().map(|d| d.scores.as_slice()),
-        ..plain
-    };
-
-    // cases.csv: cut a torn last line off an earlier run's, or start it with the header.
-    let path = dir.claim("cases.csv")?;
-    let file_error = |e: std::io::Error| Error::File {
-        path: path.display().to_string(),
-        reason: e.to_string(),
-    };
-    let mut live = Tally::new(layout.sampling, 0, u64::MAX, layout.failed_runs);
-    let done = if resuming && path.exists() {
-        let text = read_text(&path)?;
-        let (rows, length) = layout.complete_rows(&text, &path.display().to_string())?;
-        if rows > a.n {
-            return Err(Error::usage(
-                "--n",
-                format!(
-                    "--n {} is fewer than the {rows} cases already in {}",
-                    a.n,
-                    path.display()
-                ),
-            ));
-        }
-        std::fs::OpenOptions::new()
-            .write(true)
-            .open(&path)
-            .and_then(|f| f.set_len(length as u64))
-            .map_err(file_error)?;
-        live = layout.tally(&text[..length], u64::MAX)?;
-        rows
-    } else {
-        std::fs::write(&path, launcher::output::tables::csv_line(&layout.header()))
-            .map_err(file_error)?;
-        0
-    };
-    let mut file = std::fs::OpenOptions::new()
-        .append(true)
-        .open(&path)
-        .map_err(file_error)?;
-    let kept = std::sync::Arc::new(std::sync::atomic::AtomicU64::new(done));
-    interrupted_note(&kept, a.n, &path, "montecarlo");
+    let kept = std::sync::Arc::new(std::sync::atomic::AtomicU64::new(0));
     let bar = progress_bar(
         a.n,
         "{bar:30} {pos}/{len} cases, {per_sec}, eta {eta}  {msg}",
     );
-    bar.set_position(done);
     let start = std::time::Instant::now();
-    run.run(done..a.n, BLOCK, |block| {
-        let mut text = String::new();
-        for d in &block {
-            text.push_str(&layout.row(d));
-            let events: Option<Vec<bool>> = d
-                .result
-                .as_ref()
-                .ok()
-                .map(|l| EVENTS.iter().map(|e| (e.happened)(&l.summary)).collect());
-            live.add(d.weight, events.as_deref(), &[]);
-        }
-        // One write per block: a kill leaves whole blocks and at most one torn line.
-        file.write_all(text.as_bytes()).map_err(file_error)?;
-        if let Some(last) = block.last() {
-            kept.store(last.index + 1, std::sync::atomic::Ordering::SeqCst);
-        }
-        bar.inc(block.len() as u64);
-        // The event the sampling estimates: under importance sampling the criterion's own.
-        let shown = match layout.sampling {
-            Sampling::Importance { event, .. } => event,
-            Sampling::Plain => EVENTS.len() - 1,
-        };
-        if let Some(e) = &live.estimates()[shown] {
-            bar.set_message(format!(
-                "P({}) ≈ {:.2e} [{:.2e}, {:.2e}]",
-                EVENTS[shown].key, e.estimate, e.ci95[0], e.ci95[1]
-            ));
-        }
-        Ok(())
-    })?;
-    file.sync_all().map_err(file_error)?;
+    let finished = run_in_folder(
+        &run,
+        a.n,
+        importance,
+        a.failed_runs,
+        &folder,
+        &mut |p| match p {
+            Progress::Opened { how, cases } => {
+                if how == Opened::NothingToResume {
+                    eprintln!(
+                        "note: no earlier run in {}: starting afresh",
+                        a.out.display()
+                    );
+                }
+                interrupted_note(&kept, a.n, cases, "montecarlo");
+            }
+            Progress::DesignPoint(c) => eprintln!("searching the design point of `{}` ...", c.key),
+            Progress::Cases { done, estimate } => {
+                kept.store(done, std::sync::atomic::Ordering::SeqCst);
+                bar.set_position(done);
+                if let Some((event, e)) = estimate {
+                    bar.set_message(format!(
+                        "P({event}) ≈ {:.2e} [{:.2e}, {:.2e}]",
+                        e.estimate, e.ci95[0], e.ci95[1]
+                    ));
+                }
+            }
+        },
+    );
     bar.finish_and_clear();
+    let finished = finished?;
     let elapsed = start.elapsed().as_secs_f64();
-
-    // The summary, from cases.csv as written.
-    let text = read_text(&path)?;
-    let tally = layout.tally(&text, (a.n / 200).max(1))?;
-    let summary = summary(a.n, model.name, &sampler, design.as_ref(), &layout, &tally);
-    let summary_json = launcher::output::json::pretty(&summary);
-    let text_summary = summary_text(&summary, &layout, &tally, design.as_ref());
-    dir.write("summary.json", summary_json.as_bytes())?;
-    dir.write("summary.txt", text_summary.as_bytes())?;
-    if design.is_none() {
-        histograms(&dir, &layout, &tally)?;
-    }
-    convergence(&dir, &tally)?;
-    let launched = a.n - done;
     let speed = format!(
-        "{launched} launches in {elapsed:.2} s ({:.0} per second){}",
-        launched as f64 / elapsed.max(1e-9),
-        if done > 0 {
-            format!(", after {done} from the earlier run")
+        "{} launches in {elapsed:.2} s ({:.0} per second){}",
+        finished.launched,
+        finished.launched as f64 / elapsed.max(1e-9),
+        if finished.earlier > 0 {
+            format!(", after {} from the earlier run", finished.earlier)
         } else {
             String::new()
         }
     );
-    if tally.counted() == 0 {
-        // The files are written (nothing lost), but there is no probability to report.
-        let reasons: Vec<String> = tally
-            .reasons
-            .iter()
-            .map(|(r, n)| format!("{n} × {r}"))
-            .collect();
-        return Err(Error::NothingRan {
-            reason: format!(
-                "none of the {} cases could run, so there is no probability to report ({}); the cases are in {}",
-                tally.cases,
-                reasons.join("; "),
-                dir.path().join("cases.csv").display()
-            ),
-        });
-    }
     if a.json {
-        print(&format!("{summary_json}\n"))?;
+        print(&format!(
+            "{}\n",
+            launcher::output::json::pretty(&finished.summary)
+        ))?;
         eprintln!("{speed}");
     } else {
-        print(&text_summary)?;
-        print(&format!("{speed}; wrote {}\n", dir.path().display()))?;
+        print(&finished.text)?;
+        print(&format!("{speed}; wrote {}\n", finished.dir.display()))?;
     }
     Ok(ExitCode::SUCCESS)
 }
