@@ -5,13 +5,13 @@
 //! reported as a lift-off, with what follows flagged as outside the model.
 
 use super::context::Mode;
-use super::extremes::Place;
-use super::loads::{load_values, peak_along, LoadWatch, Peak, Probe, MOMENT_FIELD};
+use super::extremes::{extreme_inside, minimum_inside, Place, Watch};
+use super::loads::{load_values, peak_along, Peak, Probe, MOMENT_FIELD};
 use super::rest::rest_inputs;
 use super::series::{output_accelerations, state_columns};
 use super::summary::{Column, Extremes, LiftOff, Series};
 use crate::error::{Error, Failure};
-use crate::model::{Functions, ModelInfo};
+use crate::model::{Functions, ModelInfo, Prepared, MAX_INPUTS};
 use crate::numerics::dopri5::Dopri5;
 use crate::numerics::events::{locate, Direction};
 use crate::numerics::integrator::{Counters, Options, Step};
@@ -58,40 +58,10 @@ pub fn coast<const N: usize>(
     atol: f64,
     output_step: Option<f64>,
 ) -> Result<Coast, Error> {
-    let info = model.info;
-    let pre = (model.prepare)(parameters);
-    let u = rest_inputs(info);
-    let n_out = info.outputs.len();
-    let outputs = |y: &Phase<N>| {
-        let mut out = vec![0.0; 2 * n_out];
-        (model.outputs)(&pre, &y.q, &y.v, &u, &mut out);
-        out
-    };
-    let index = |key: &str| info.outputs.iter().position(|o| o.key == key);
-    let supports: Vec<(String, usize)> = info
-        .outputs
-        .iter()
-        .enumerate()
-        .filter_map(|(i, o)| {
-            o.key
-                .strip_prefix("ground_compression_")
-                .map(|s| (s.to_uppercase(), i))
-        })
-        .collect();
-    let tip = index("tip_deflection");
+    let stretch = Stretch::new(model, parameters);
     let mut y = Phase {
         q: std::array::from_fn(|i| start[i]),
         v: std::array::from_fn(|i| start[N + i]),
-    };
-    let rate = |_t: f64, y: &Phase<N>| -> Phase<N> {
-        let (m, f) = (model.dynamics)(&pre, &y.q, &y.v, &u);
-        match solve_spd(&m, &f) {
-            Some(a) => Phase { q: y.v, v: a },
-            None => Phase {
-                q: [f64::NAN; N],
-                v: [f64::NAN; N],
-            },
-        }
     };
     let mut series = Series {
         columns: if output_step.is_some() {
@@ -101,71 +71,20 @@ pub fn coast<const N: usize>(
         },
         rows: vec![],
     };
-    let record = |series: &mut Series, t: f64, y: &Phase<N>| {
-        let mut row = vec![t];
-        row.extend_from_slice(&y.q);
-        row.extend_from_slice(&y.v);
-        let out = outputs(y);
-        row.extend_from_slice(&out);
-        row.extend(output_accelerations(model, &pre, y, &u, &rate(t, y).v));
-        let [kinetic, potential, _] = (model.energies)(&pre, &y.q, &y.v, &u);
-        row.push(kinetic + potential);
-        if let Some(i) = tip {
-            row.push(-out[i]);
-        }
-        series.rows.push(row);
-    };
-    // The smallest compression of each support and the largest |tip|, with their times.
-    let mut lows: Vec<(f64, f64)> = vec![(f64::INFINITY, t0); supports.len()];
-    let mut high: (f64, f64) = (0.0, t0);
-    let mut lift_off: Option<LiftOff> = None;
-    let offer = |lows: &mut Vec<(f64, f64)>, high: &mut (f64, f64), t: f64, o: &[f64]| {
-        for (k, (_, i)) in supports.iter().enumerate() {
-            if o[*i] < lows[k].0 {
-                lows[k] = (o[*i], t);
-            }
-        }
-        if let Some(i) = tip {
-            if o[i].abs() > high.0.abs() {
-                *high = (o[i], t);
-            }
-        }
-    };
-    // The loads: the observed quantities and their rates (which read the accelerations),
-    // and the bending moment's peak along the ramp.
-    let observed = |_: f64, y: &Phase<N>| load_values(model, &pre, y, &u, &rate(0.0, y).v);
-    let mut positions = vec![0.0; info.stations()];
-    (model.field_positions)(parameters, &mut positions);
-    let peak = |_: f64, y: &Phase<N>| {
-        let (first, field) = info.field(MOMENT_FIELD)?;
-        let mut all = vec![0.0; info.stations()];
-        (model.field_values)(&pre, &y.q, &y.v, &u, &mut all);
-        let range = first..first + field.stations;
-        let values = all[range.clone()].to_vec();
-        peak_along(&positions[range], &values).map(|(at, value)| Peak {
-            value,
-            at,
-            t: 0.0,
-            stations: values,
-        })
-    };
-    let with_time = |t: f64, p: Option<Peak>| p.map(|p| Peak { t, ..p });
+    let observed = |_: f64, y: &Phase<N>| stretch.loads(y);
+    let peak = |t: f64, y: &Phase<N>| stretch.peak(t, y);
     let probe = Probe {
         observed: &observed,
-        peak: &|t, y| with_time(t, peak(t, y)),
+        peak: &peak,
         time: |t| t,
     };
-    let steady = Mode {
-        held: false,
-        held_again: false,
-        contact: vec![],
-    };
-    let mut loads = LoadWatch::new(info);
-    loads.offer(&observed(t0, &y), t0, Place::Rest);
-    loads.offer_peak(with_time(t0, peak(t0, &y)));
+    let mut watch = Watch::new(stretch.supports.len(), model.info);
+    watch.loads.offer(&stretch.loads(&y), t0, Place::Rest);
+    watch.loads.offer_peak(stretch.peak(t0, &y));
+    let mut lift_off: Option<LiftOff> = None;
     // The outputs at the current step's start: the last step's end.
-    let mut oa = outputs(&y);
-    offer(&mut lows, &mut high, t0, &oa);
+    let mut oa = stretch.outputs(&y);
+    stretch.offer_ends(&mut watch, t0, &oa);
     let mut counters = Counters::default();
     let mut next = output_step.map(|dt| (t0 / dt).floor() as i64 + 1);
     if t1 > t0 {
@@ -181,61 +100,24 @@ pub fn coast<const N: usize>(
             step: None,
             reason: format!("between rockets: {reason}"),
         };
+        let rate = |_t: f64, y: &Phase<N>| stretch.rate(y);
         let mut integrator = Dopri5::new(rate, t0, y, t1, options)
             .map_err(|e| fail(e.failure, t0, e.to_string()))?;
         loop {
-            let step: Step<Phase<N>> = integrator
+            let mut step: Step<Phase<N>> = integrator
                 .step(t1)
                 .map_err(|e| fail(e.failure, integrator.x(), e.to_string()))?;
-            let ob = outputs(&step.y1);
-            // Extremes where a rate changes sign inside the step, located on the dense output.
-            for (k, (name, i)) in supports.iter().enumerate() {
-                let rate_of = |_: f64, y: &Phase<N>| outputs(y)[n_out + i];
-                if Direction::Rising.crosses(oa[n_out + i], ob[n_out + i]) {
-                    let x = locate(
-                        &step,
-                        rate_of,
-                        oa[n_out + i],
-                        (step.x1, ob[n_out + i]),
-                        1e-15,
-                    );
-                    let value = outputs(&step.at(x))[*i];
-                    if value < lows[k].0 {
-                        lows[k] = (value, x);
-                    }
-                }
-                if lift_off.is_none() && Direction::Falling.crosses(oa[*i], ob[*i]) {
-                    let g = |_: f64, y: &Phase<N>| outputs(y)[*i];
-                    let x = locate(&step, g, oa[*i], (step.x1, ob[*i]), 1e-15);
-                    lift_off = Some(LiftOff {
-                        time_s: x,
-                        support: name.clone(),
-                    });
-                }
-            }
-            if let Some(i) = tip {
-                let rate_of = |_: f64, y: &Phase<N>| outputs(y)[n_out + i];
-                if oa[n_out + i] * ob[n_out + i] < 0.0 {
-                    let x = locate(
-                        &step,
-                        rate_of,
-                        oa[n_out + i],
-                        (step.x1, ob[n_out + i]),
-                        1e-15,
-                    );
-                    let value = outputs(&step.at(x))[i];
-                    if value.abs() > high.0.abs() {
-                        high = (value, x);
-                    }
-                }
-            }
-            offer(&mut lows, &mut high, step.x1, &ob);
-            let (mut step, x1) = (step, step.x1);
-            loads.scan(&probe, &mut step, &mut |_| {}, (0, x1), &steady, 1e-15);
+            let ob = stretch.outputs(&step.y1);
+            stretch.scan(&step, (&oa, &ob), &mut watch, &mut lift_off);
+            stretch.offer_ends(&mut watch, step.x1, &ob);
+            let x1 = step.x1;
+            watch
+                .loads
+                .scan(&probe, &mut step, &mut |_| {}, (0, x1), &STEADY, 1e-15);
             if let (Some(dt), Some(k)) = (output_step, next.as_mut()) {
                 while (*k as f64) * dt <= step.x1 {
                     let t = *k as f64 * dt;
-                    record(&mut series, t, &step.at(t));
+                    series.rows.push(stretch.row(t, &step.at(t)));
                     *k += 1;
                 }
             }
@@ -247,30 +129,191 @@ pub fn coast<const N: usize>(
         }
         counters = integrator.counters;
     }
-    let compression = |name: &str| {
-        supports
-            .iter()
-            .position(|(n, _)| n == name)
-            .map(|k| lows[k])
-    };
-    let extremes = Extremes {
-        min_ground_compression_a_m: compression("A").map(|l| l.0),
-        min_ground_compression_a_time_s: compression("A").map(|l| l.1),
-        min_ground_compression_d_m: compression("D").map(|l| l.0),
-        min_ground_compression_d_time_s: compression("D").map(|l| l.1),
-        max_abs_tip_deflection_m: tip.map(|_| high.0.abs()),
-        max_abs_tip_deflection_time_s: tip.map(|_| high.1),
-        loads: loads.loads(
-            info,
-            info.parameter("ramp_section_modulus")
-                .map(|i| parameters[i]),
-        ),
-    };
     Ok(Coast {
         series,
-        extremes,
+        extremes: stretch.extremes(&watch),
         lift_off,
         final_state: y.q.iter().chain(&y.v).copied().collect(),
         counters,
     })
+}
+
+/// The supports stay in contact and nothing is held between rockets.
+const STEADY: Mode = Mode {
+    held: false,
+    held_again: false,
+    contact: vec![],
+};
+
+/// A model between rockets: its prepared parameters, its inputs at rest, and the outputs
+/// its extremes are taken of.
+struct Stretch<'a, const N: usize> {
+    model: &'a Functions<N>,
+    parameters: &'a [f64],
+    pre: Prepared,
+    u: [f64; MAX_INPUTS],
+    /// Each support's name and output.
+    supports: Vec<(String, usize)>,
+    /// The tip deflection's output.
+    tip: Option<usize>,
+    /// The stations of the bending moment along the ramp.
+    positions: Vec<f64>,
+}
+
+impl<'a, const N: usize> Stretch<'a, N> {
+    fn new(model: &'a Functions<N>, parameters: &'a [f64]) -> Self {
+        let info = model.info;
+        let supports = info
+            .outputs
+            .iter()
+            .enumerate()
+            .filter_map(|(i, o)| {
+                o.key
+                    .strip_prefix("ground_compression_")
+                    .map(|s| (s.to_uppercase(), i))
+            })
+            .collect();
+        let mut positions = vec![0.0; info.stations()];
+        (model.field_positions)(parameters, &mut positions);
+        Stretch {
+            model,
+            parameters,
+            pre: (model.prepare)(parameters),
+            u: rest_inputs(info),
+            supports,
+            tip: info.outputs.iter().position(|o| o.key == "tip_deflection"),
+            positions,
+        }
+    }
+
+    /// The outputs, then their rates.
+    fn outputs(&self, y: &Phase<N>) -> Vec<f64> {
+        let mut out = vec![0.0; 2 * self.model.info.outputs.len()];
+        (self.model.outputs)(&self.pre, &y.q, &y.v, &self.u, &mut out);
+        out
+    }
+
+    /// The state's rate (NaN where M is singular, which the integrator refuses).
+    fn rate(&self, y: &Phase<N>) -> Phase<N> {
+        let (m, f) = (self.model.dynamics)(&self.pre, &y.q, &y.v, &self.u);
+        match solve_spd(&m, &f) {
+            Some(a) => Phase { q: y.v, v: a },
+            None => Phase {
+                q: [f64::NAN; N],
+                v: [f64::NAN; N],
+            },
+        }
+    }
+
+    /// The observed quantities and their rates (which read the accelerations).
+    fn loads(&self, y: &Phase<N>) -> Vec<f64> {
+        load_values(self.model, &self.pre, y, &self.u, &self.rate(y).v)
+    }
+
+    /// The bending moment's peak along the ramp at time t.
+    fn peak(&self, t: f64, y: &Phase<N>) -> Option<Peak> {
+        let info = self.model.info;
+        let (first, field) = info.field(MOMENT_FIELD)?;
+        let mut all = vec![0.0; info.stations()];
+        (self.model.field_values)(&self.pre, &y.q, &y.v, &self.u, &mut all);
+        let range = first..first + field.stations;
+        let values = all[range.clone()].to_vec();
+        peak_along(&self.positions[range], &values).map(|(at, value)| Peak {
+            value,
+            at,
+            t,
+            stations: values,
+        })
+    }
+
+    /// A row of the series at time t.
+    fn row(&self, t: f64, y: &Phase<N>) -> Vec<f64> {
+        let mut row = vec![t];
+        row.extend_from_slice(&y.q);
+        row.extend_from_slice(&y.v);
+        let out = self.outputs(y);
+        row.extend_from_slice(&out);
+        row.extend(output_accelerations(
+            self.model,
+            &self.pre,
+            y,
+            &self.u,
+            &self.rate(y).v,
+        ));
+        let [kinetic, potential, _] = (self.model.energies)(&self.pre, &y.q, &y.v, &self.u);
+        row.push(kinetic + potential);
+        if let Some(i) = self.tip {
+            row.push(-out[i]);
+        }
+        row
+    }
+
+    /// The supports' compressions and the tip at a step's end.
+    fn offer_ends(&self, watch: &mut Watch, t: f64, o: &[f64]) {
+        for (k, (_, i)) in self.supports.iter().enumerate() {
+            watch.offer_support(k, o[*i], t, Place::Rest);
+        }
+        if let Some(i) = self.tip {
+            watch.offer_tip(o[i], t, Place::Rest);
+        }
+    }
+
+    /// Inside a step whose ends have outputs `oa` and `ob`: the supports' minima and the
+    /// tip's extremes where their rates change sign, and the first lift-off, located on the
+    /// dense output.
+    fn scan(
+        &self,
+        step: &Step<Phase<N>>,
+        (oa, ob): (&[f64], &[f64]),
+        watch: &mut Watch,
+        lift_off: &mut Option<LiftOff>,
+    ) {
+        let n_out = self.model.info.outputs.len();
+        let at = |x: f64, i: usize| self.outputs(&step.at(x))[i];
+        let locate_zero = |i: usize| {
+            let g = |_: f64, y: &Phase<N>| self.outputs(y)[i];
+            locate(step, g, oa[i], (step.x1, ob[i]), 1e-15)
+        };
+        for (k, (name, i)) in self.supports.iter().enumerate() {
+            if minimum_inside(oa[n_out + i], ob[n_out + i]) {
+                let x = locate_zero(n_out + i);
+                watch.offer_support(k, at(x, *i), x, Place::Rest);
+            }
+            if lift_off.is_none() && Direction::Falling.crosses(oa[*i], ob[*i]) {
+                *lift_off = Some(LiftOff {
+                    time_s: locate_zero(*i),
+                    support: name.clone(),
+                });
+            }
+        }
+        if let Some(i) = self.tip {
+            if extreme_inside(oa[n_out + i], ob[n_out + i]) {
+                let x = locate_zero(n_out + i);
+                watch.offer_tip(at(x, i), x, Place::Rest);
+            }
+        }
+    }
+
+    /// The extremes for the summary.
+    fn extremes(&self, watch: &Watch) -> Extremes {
+        let compression = |name: &str| {
+            let k = self.supports.iter().position(|(n, _)| n == name)?;
+            watch.min_support[k]
+        };
+        let (a, d) = (compression("A"), compression("D"));
+        let info = self.model.info;
+        Extremes {
+            min_ground_compression_a_m: a.map(|l| l.value),
+            min_ground_compression_a_time_s: a.map(|l| l.t),
+            min_ground_compression_d_m: d.map(|l| l.value),
+            min_ground_compression_d_time_s: d.map(|l| l.t),
+            max_abs_tip_deflection_m: watch.max_tip.map(|h| h.value.abs()),
+            max_abs_tip_deflection_time_s: watch.max_tip.map(|h| h.t),
+            loads: watch.loads.loads(
+                info,
+                info.parameter("ramp_section_modulus")
+                    .map(|i| self.parameters[i]),
+            ),
+        }
+    }
 }

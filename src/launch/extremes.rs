@@ -89,7 +89,7 @@ impl Watch {
 }
 
 /// A support's compression has a minimum inside: its rate turns positive.
-fn minimum_inside(r0: f64, r1: f64) -> bool {
+pub(super) fn minimum_inside(r0: f64, r1: f64) -> bool {
     r0 < 0.0 && r1 >= 0.0
 }
 
@@ -99,7 +99,7 @@ fn sign_change_inside(a0: f64, a1: f64) -> bool {
 }
 
 /// The tip deflection has an extreme inside: its rate changes sign.
-fn extreme_inside(r0: f64, r1: f64) -> bool {
+pub(super) fn extreme_inside(r0: f64, r1: f64) -> bool {
     Direction::Either.crosses(r0, r1) && r0 != 0.0
 }
 
