@@ -33,6 +33,7 @@ use crate::case::ModelCase;
 use crate::error::{Error, Failure};
 use crate::model::{Default, Functions, ModelInfo};
 use crate::numerics::dopri5::{exact_step, tangent_step, TangentWork};
+use crate::numerics::integrator::Step;
 use crate::numerics::linalg::{cholesky, cholesky_solve, solve_spd};
 use crate::numerics::vector::{Phase, Vector};
 
@@ -553,74 +554,20 @@ pub fn sensitivities<const N: usize>(
     let roles = Roles::of(info)?;
     let pre = (model.prepare)(&case.resolved.parameters);
     let ctx = Context::new(model, case, &roles, &pre)?;
-    let mut replay = Replay::new(&ctx, (0..=info.parameters.len()).collect());
-    let np = replay.np;
-    let n_out = info.outputs.len();
-    let travel = roles.travel;
-
-    // Raw derivatives, with respect to the model's parameters then the thrust scale.
-    let mut raw: Vec<(&'static str, Vec<f64>, String)> = vec![];
     let q0 = trace
         .rest
         .expect("a traced launch records its resting state");
-    let mut mode = trace.initial.clone().expect("and its initial mode");
-    let mut columns = replay.rest(&q0);
-    if summary.release_time_s == Some(0.0) {
-        raw.push((
-            "release_time_s",
-            vec![0.0; np + 1],
-            "at ignition: the thrust overcomes weight and friction at once".into(),
-        ));
-    }
-
-    let requests = extremes(info, &roles, &trace.extremes);
-    let y_rest = Phase { q: q0, v: [0.0; N] };
-    for r in requests.iter().filter(|r| r.reached.place == Place::Rest) {
-        let d = replay.output(0.0, &y_rest, &mode, r.row, &columns, true);
-        raw.push((
-            r.value_outcome,
-            d.iter().map(|x| x * r.sign).collect(),
-            "at rest".into(),
-        ));
-        if let Some(time) = r.time_outcome {
-            raw.push((time, vec![0.0; np + 1], "at rest".into()));
-        }
-    }
-
-    let mut work = TangentWork::default();
-    // An extreme inside a stretch that starts at (x0, y0): step to it exactly.
-    let inside = |replay: &mut Replay<N>,
-                  raw: &mut Vec<(&'static str, Vec<f64>, String)>,
-                  work: &mut TangentWork<State<N>>,
-                  mode: &Mode,
-                  (x0, y0, f0): (f64, &State<N>, &State<N>),
-                  columns: &[State<N>],
-                  r: &Request,
-                  s: f64| {
-        let mut rate = |x: f64, y: &State<N>| ctx.rate(x, y, mode);
-        let (y, k) = exact_step(&mut rate, x0, y0, f0, s - x0);
-        let mut at = columns.to_vec();
-        tangent_step(x0, s - x0, y0, &k, &mut at, work, |x, y, dy, dk| {
-            replay.stage(x, y, mode, dy, dk)
-        });
-        let value = replay.output(s, &y, mode, r.row, &at, true);
-        let t = s * s;
-        let how = format!("rate zero at t = {t:.6} s (envelope theorem)");
-        raw.push((
-            r.value_outcome,
-            value.iter().map(|x| x * r.sign).collect(),
-            how.clone(),
-        ));
-        // The time of the rate's zero, by implicit differentiation.
-        if let (Some(time), Row::Output(row)) = (r.time_outcome, r.row) {
-            let rate_row = Row::Output(n_out + row);
-            let n = replay.output(s, &y, mode, rate_row, &at, true);
-            let f = ctx.rate(s, &y, mode);
-            let d = replay.output(s, &y, mode, rate_row, &[f], false)[0];
-            raw.push((time, n.iter().map(|n| -2.0 * s * n / d).collect(), how));
-        }
+    let mut walk = Walk {
+        replay: Replay::new(&ctx, (0..=info.parameters.len()).collect()),
+        ctx: &ctx,
+        case,
+        mode: trace.initial.clone().expect("and its initial mode"),
+        columns: vec![],
+        work: TangentWork::default(),
+        raw: vec![],
     };
-
+    let requests = extremes(info, &roles, &trace.extremes);
+    walk.rest(&q0, &requests, summary.release_time_s == Some(0.0));
     for (index, item) in trace.items.iter().enumerate() {
         let here = |r: &&Request| match r.reached.place {
             Place::Inside { item, .. } | Place::End { item } => item == index,
@@ -628,53 +575,7 @@ pub fn sensitivities<const N: usize>(
         };
         let local: Vec<&Request> = requests.iter().filter(here).collect();
         match item {
-            Item::Step(step) => {
-                for r in &local {
-                    if let Place::Inside { s, .. } = r.reached.place {
-                        inside(
-                            &mut replay,
-                            &mut raw,
-                            &mut work,
-                            &mode,
-                            (step.x0, &step.y0, &step.f0),
-                            &columns,
-                            r,
-                            s,
-                        );
-                    }
-                }
-                let h = step.x1 - step.x0;
-                tangent_step(
-                    step.x0,
-                    h,
-                    &step.y0,
-                    step.dopri5_stages()
-                        .expect("a traced launch integrates with DOPRI5"),
-                    &mut columns,
-                    &mut work,
-                    |x, y, dy, dk| replay.stage(x, y, &mode, dy, dk),
-                );
-                for r in local
-                    .iter()
-                    .filter(|r| matches!(r.reached.place, Place::End { .. }))
-                {
-                    // A step's end that is an extreme: the rate is zero there to the
-                    // integration error, as inside.
-                    let value = replay.output(step.x1, &step.y1, &mode, r.row, &columns, true);
-                    raw.push((
-                        r.value_outcome,
-                        value.iter().map(|x| x * r.sign).collect(),
-                        format!("step end at t = {:.6} s", step.x1 * step.x1),
-                    ));
-                    if let Some(time) = r.time_outcome {
-                        raw.push((
-                            time,
-                            vec![0.0; np + 1],
-                            "at a step's end (time not differentiated)".into(),
-                        ));
-                    }
-                }
-            }
+            Item::Step(step) => walk.step(step, &local),
             Item::Event {
                 x0,
                 h,
@@ -688,73 +589,31 @@ pub fn sensitivities<const N: usize>(
             } => {
                 for r in &local {
                     if let Place::Inside { s, .. } = r.reached.place {
-                        inside(
-                            &mut replay,
-                            &mut raw,
-                            &mut work,
-                            &mode,
-                            (*x0, y0, &k[0]),
-                            &columns,
-                            r,
-                            s,
-                        );
+                        walk.inside((*x0, y0, &k[0]), r, s);
                     }
                 }
-                tangent_step(*x0, *h, y0, k, &mut columns, &mut work, |x, y, dy, dk| {
-                    replay.stage(x, y, &mode, dy, dk)
+                let columns = &mut walk.columns;
+                let (replay, mode) = (&mut walk.replay, &walk.mode);
+                tangent_step(*x0, *h, y0, k, columns, &mut walk.work, |x, y, dy, dk| {
+                    replay.stage(x, y, mode, dy, dk)
                 });
-                let s = x0 + h;
-                let Crossing { ds, total, .. } =
-                    replay.cross(case, *event, s, y, &mode, &columns)?;
-                let dt: Vec<f64> = ds.iter().map(|d| 2.0 * s * d).collect();
-                let t = s * s;
-                let name = event_name(*event, &roles);
-                if *releases {
-                    raw.push((
-                        "release_time_s",
-                        dt.clone(),
-                        format!("{name} at t = {t:.6} s"),
-                    ));
-                }
-                if *event == Event::Exit {
-                    let how = format!("exit at t = {t:.6} s");
-                    raw.push(("exit_time_s", dt.clone(), how.clone()));
-                    raw.push((
-                        "exit_speed_m_s",
-                        total.iter().map(|c| c.v[travel]).collect(),
-                        how.clone(),
-                    ));
-                    if let Some(i) = roles.tip {
-                        let d = replay.output(s, y, &mode, Row::Output(i), &total, true);
-                        raw.push(("tip_deflection_at_exit_m", d, how.clone()));
-                        let d = replay.output(s, y, &mode, Row::Output(n_out + i), &total, true);
-                        raw.push(("tip_velocity_at_exit_m_s", d, how.clone()));
-                    }
-                }
-                for r in local
-                    .iter()
-                    .filter(|r| matches!(r.reached.place, Place::End { .. }))
-                {
-                    let value = replay.output(s, y, &mode, r.row, &total, true);
-                    let how = format!("{name} at t = {t:.6} s");
-                    raw.push((
-                        r.value_outcome,
-                        value.iter().map(|x| x * r.sign).collect(),
-                        how.clone(),
-                    ));
-                    if let Some(time) = r.time_outcome {
-                        raw.push((time, dt.clone(), how));
-                    }
-                }
+                let at = Landed {
+                    s: x0 + h,
+                    y,
+                    event: *event,
+                    releases: *releases,
+                };
+                let (total, ds) = walk.event(&at, &local)?;
                 if *ends {
                     break;
                 }
-                replay.jump(s, y, after, &total, &ds, &mut columns);
-                mode = after.clone();
+                walk.replay
+                    .jump(at.s, y, after, &total, &ds, &mut walk.columns);
+                walk.mode = after.clone();
             }
         }
     }
-    if replay.singular || ctx.singular.get().is_some() {
+    if walk.replay.singular || ctx.singular.get().is_some() {
         return Err(Error::Integration {
             failure: Failure::SingularMassMatrix,
             time: f64::NAN,
@@ -763,15 +622,226 @@ pub fn sensitivities<const N: usize>(
         });
     }
 
-    let (parameters, values, outcomes) = by_key(&model, case, summary, &raw)?;
+    let (parameters, values, outcomes) = by_key(&model, case, summary, &walk.raw)?;
     Ok(Sensitivities {
         model: info.name.to_string(),
         parameters,
         values,
         outcomes,
         launch_evaluations: summary.counters.evaluations,
-        jacobian_evaluations: replay.jacobians,
+        jacobian_evaluations: walk.replay.jacobians,
     })
+}
+
+/// An outcome's raw derivatives (by the model's parameters, then the thrust scale) and how
+/// they were found.
+type Raw = (&'static str, Vec<f64>, String);
+
+/// The walk along a launch's trace: the tangent columns carried from the resting state step
+/// by step, and the raw derivatives of each outcome met on the way.
+struct Walk<'a, const N: usize> {
+    replay: Replay<'a, N>,
+    ctx: &'a Context<'a, N>,
+    case: &'a ModelCase,
+    /// The mode of the stretch being walked.
+    mode: Mode,
+    /// ∂y/∂p, one column per key.
+    columns: Vec<State<N>>,
+    work: TangentWork<State<N>>,
+    raw: Vec<Raw>,
+}
+
+/// An event where the trace landed it.
+struct Landed<'y, const N: usize> {
+    s: f64,
+    y: &'y State<N>,
+    event: Event,
+    releases: bool,
+}
+
+impl<const N: usize> Walk<'_, N> {
+    fn push(&mut self, outcome: &'static str, derivatives: Vec<f64>, how: String) {
+        self.raw.push((outcome, derivatives, how));
+    }
+
+    /// Zeros for an outcome that does not move with the keys.
+    fn zeros(&self) -> Vec<f64> {
+        vec![0.0; self.replay.np + 1]
+    }
+
+    /// The resting state's columns, and the extremes reached at rest.
+    fn rest(&mut self, q0: &[f64; N], requests: &[Request], released_at_ignition: bool) {
+        self.columns = self.replay.rest(q0);
+        if released_at_ignition {
+            let zeros = self.zeros();
+            self.push(
+                "release_time_s",
+                zeros,
+                "at ignition: the thrust overcomes weight and friction at once".into(),
+            );
+        }
+        let y_rest = Phase {
+            q: *q0,
+            v: [0.0; N],
+        };
+        for r in requests.iter().filter(|r| r.reached.place == Place::Rest) {
+            let d = self
+                .replay
+                .output(0.0, &y_rest, &self.mode, r.row, &self.columns, true);
+            self.push(
+                r.value_outcome,
+                d.iter().map(|x| x * r.sign).collect(),
+                "at rest".into(),
+            );
+            if let Some(time) = r.time_outcome {
+                let zeros = self.zeros();
+                self.push(time, zeros, "at rest".into());
+            }
+        }
+    }
+
+    /// An extreme at s inside a stretch that starts at (x0, y0) with rate f0: step to it
+    /// exactly; its value by the envelope theorem, its time by implicit differentiation of
+    /// the rate's zero.
+    fn inside(&mut self, (x0, y0, f0): (f64, &State<N>, &State<N>), r: &Request, s: f64) {
+        let (ctx, mode) = (self.ctx, &self.mode);
+        let mut rate = |x: f64, y: &State<N>| ctx.rate(x, y, mode);
+        let (y, k) = exact_step(&mut rate, x0, y0, f0, s - x0);
+        let mut at = self.columns.clone();
+        let replay = &mut self.replay;
+        tangent_step(
+            x0,
+            s - x0,
+            y0,
+            &k,
+            &mut at,
+            &mut self.work,
+            |x, y, dy, dk| replay.stage(x, y, mode, dy, dk),
+        );
+        let value = replay.output(s, &y, mode, r.row, &at, true);
+        let t = s * s;
+        let how = format!("rate zero at t = {t:.6} s (envelope theorem)");
+        let timed = match (r.time_outcome, r.row) {
+            (Some(time), Row::Output(row)) => {
+                let rate_row = Row::Output(ctx.model.info.outputs.len() + row);
+                let n = replay.output(s, &y, mode, rate_row, &at, true);
+                let f = ctx.rate(s, &y, mode);
+                let d = replay.output(s, &y, mode, rate_row, &[f], false)[0];
+                Some((time, n.iter().map(|n| -2.0 * s * n / d).collect()))
+            }
+            _ => None,
+        };
+        self.push(
+            r.value_outcome,
+            value.iter().map(|x| x * r.sign).collect(),
+            how.clone(),
+        );
+        if let Some((time, d)) = timed {
+            self.push(time, d, how);
+        }
+    }
+
+    /// A whole step: its extremes inside, its columns carried to its end, its extremes at
+    /// the end (where the rate is zero to the integration error, as inside).
+    fn step(&mut self, step: &Step<Phase<N>>, local: &[&Request]) {
+        for r in local {
+            if let Place::Inside { s, .. } = r.reached.place {
+                self.inside((step.x0, &step.y0, &step.f0), r, s);
+            }
+        }
+        let (replay, mode) = (&mut self.replay, &self.mode);
+        tangent_step(
+            step.x0,
+            step.x1 - step.x0,
+            &step.y0,
+            step.dopri5_stages()
+                .expect("a traced launch integrates with DOPRI5"),
+            &mut self.columns,
+            &mut self.work,
+            |x, y, dy, dk| replay.stage(x, y, mode, dy, dk),
+        );
+        for r in local
+            .iter()
+            .filter(|r| matches!(r.reached.place, Place::End { .. }))
+        {
+            let value =
+                self.replay
+                    .output(step.x1, &step.y1, &self.mode, r.row, &self.columns, true);
+            self.push(
+                r.value_outcome,
+                value.iter().map(|x| x * r.sign).collect(),
+                format!("step end at t = {:.6} s", step.x1 * step.x1),
+            );
+            if let Some(time) = r.time_outcome {
+                let zeros = self.zeros();
+                self.push(
+                    time,
+                    zeros,
+                    "at a step's end (time not differentiated)".into(),
+                );
+            }
+        }
+    }
+
+    /// An event landed at `at` (the columns carried to it): how it moves with the keys, the
+    /// outcomes read there, and the columns moving with it (`total`, with ds_e/dp).
+    fn event(
+        &mut self,
+        at: &Landed<'_, N>,
+        local: &[&Request],
+    ) -> Result<(Vec<State<N>>, Vec<f64>), Error> {
+        let (s, y) = (at.s, at.y);
+        let Crossing { ds, total, .. } =
+            self.replay
+                .cross(self.case, at.event, s, y, &self.mode, &self.columns)?;
+        let dt: Vec<f64> = ds.iter().map(|d| 2.0 * s * d).collect();
+        let t = s * s;
+        let roles = self.ctx.roles;
+        let name = event_name(at.event, roles);
+        if at.releases {
+            self.push(
+                "release_time_s",
+                dt.clone(),
+                format!("{name} at t = {t:.6} s"),
+            );
+        }
+        if at.event == Event::Exit {
+            let how = format!("exit at t = {t:.6} s");
+            self.push("exit_time_s", dt.clone(), how.clone());
+            self.push(
+                "exit_speed_m_s",
+                total.iter().map(|c| c.v[roles.travel]).collect(),
+                how.clone(),
+            );
+            if let Some(i) = roles.tip {
+                let n_out = self.ctx.model.info.outputs.len();
+                let d = self
+                    .replay
+                    .output(s, y, &self.mode, Row::Output(i), &total, true);
+                self.push("tip_deflection_at_exit_m", d, how.clone());
+                let d = self
+                    .replay
+                    .output(s, y, &self.mode, Row::Output(n_out + i), &total, true);
+                self.push("tip_velocity_at_exit_m_s", d, how.clone());
+            }
+        }
+        for r in local
+            .iter()
+            .filter(|r| matches!(r.reached.place, Place::End { .. }))
+        {
+            let value = self.replay.output(s, y, &self.mode, r.row, &total, true);
+            let how = format!("{name} at t = {t:.6} s");
+            self.push(
+                r.value_outcome,
+                value.iter().map(|x| x * r.sign).collect(),
+                how.clone(),
+            );
+            if let Some(time) = r.time_outcome {
+                self.push(time, dt.clone(), how);
+            }
+        }
+        Ok((total, ds))
+    }
 }
 
 /// The extremes inside the model to differentiate, and where they were reached.
