@@ -110,10 +110,10 @@ pub fn coast<const N: usize>(
             let ob = stretch.outputs(&step.y1);
             stretch.scan(&step, (&oa, &ob), &mut watch, &mut lift_off);
             stretch.offer_ends(&mut watch, step.x1, &ob);
-            let x1 = step.x1;
+            let (x1, y1) = (step.x1, step.y1);
             watch
                 .loads
-                .scan(&probe, &mut step, &mut |_| {}, (0, x1), &STEADY, 1e-15);
+                .scan(&probe, &mut step, &mut |_| {}, (0, x1, &y1), &STEADY, 1e-15);
             if let (Some(dt), Some(k)) = (output_step, next.as_mut()) {
                 while (*k as f64) * dt <= step.x1 {
                     let t = *k as f64 * dt;

@@ -118,28 +118,24 @@ pub fn interior<const N: usize>(ctx: &Context<N>, (o0, o1): (&Outputs, &Outputs)
 }
 
 /// Extremes of the supports' compressions and of the tip deflection, and the tip's sign
-/// changes, over [x0, s_end] of a step: a minimum is where the rate turns positive, located
-/// on the dense output like any event.
+/// changes, over [x0, s_end] of a step, whose outputs are `o0` at its start and `o1` at
+/// `s_end` (the step's end, or an event landed inside it): a minimum is where the rate turns
+/// positive, located on the dense output like any event.
 /// `item` is the index the step will have on the trace.
 #[allow(clippy::too_many_arguments)]
 pub fn scan<const N: usize>(
     ctx: &Context<N>,
     step: &Step<Phase<N>>,
     item: usize,
-    s_end: f64,
+    (s_end, o1): (f64, &Outputs),
     mode: &Mode,
-    (o0, o_end): (&Outputs, Option<&Outputs>),
+    o0: &Outputs,
     watch: &mut Watch,
     sign_changes: &mut Vec<f64>,
     tol: f64,
 ) {
     let n_out = ctx.model.info.outputs.len();
     let out = |x: f64, y: &Phase<N>| ctx.outputs(x, y, mode);
-    let y_end = step.at(s_end);
-    let o1 = match o_end {
-        Some(o) => *o,
-        None => out(s_end, &y_end),
-    };
     let t_of = |x: f64| x * x;
     for (k, support) in ctx.roles.supports.iter().enumerate() {
         let i = support.output;

@@ -318,14 +318,20 @@ impl LoadWatch {
         out
     }
 
-    /// Take in the part [x0, s_end] of a step: its ends, and every extreme inside (where a
-    /// rate changes sign), located on the dense output. Densifies the step only then.
+    /// Forget the last stretch's end: the next starts elsewhere (an event's state, reset).
+    pub fn forget_ends(&mut self) {
+        self.last = None;
+    }
+
+    /// Take in the part [x0, s_end] of a step, `y_end` the state at s_end (the step's end or
+    /// an event landed inside it): its ends, and every extreme inside (where a rate changes
+    /// sign), located on the dense output. Densifies the step only then.
     pub fn scan<const N: usize>(
         &mut self,
         probe: &Probe<N>,
         step: &mut Step<Phase<N>>,
         densify: &mut dyn FnMut(&mut Step<Phase<N>>),
-        (item, s_end): (usize, f64),
+        (item, s_end, y_end): (usize, f64, &Phase<N>),
         mode: &Mode,
         tol: f64,
     ) {
@@ -338,15 +344,10 @@ impl LoadWatch {
             Some(last) if last.x == step.x0 && last.mode == *mode => last.values,
             _ => (probe.observed)(step.x0, &step.y0),
         };
-        let y_end = if s_end == step.x1 {
-            step.y1
-        } else {
-            step.at(s_end)
-        };
-        let o1 = (probe.observed)(s_end, &y_end);
+        let o1 = (probe.observed)(s_end, y_end);
         self.offer(&o0, t_of(step.x0), Place::End { item });
         self.offer(&o1, t_of(s_end), Place::End { item });
-        self.offer_peak((probe.peak)(s_end, &y_end));
+        self.offer_peak((probe.peak)(s_end, y_end));
         for k in 0..n {
             let (r0, r1) = (o0[n + k], o1[n + k]);
             if Direction::Either.crosses(r0, r1) && r0 != 0.0 {

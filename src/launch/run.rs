@@ -380,13 +380,47 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         };
         let o1 = self.ctx.outputs(step.x1, &step.y1, &self.mode);
         self.ends = Some((step.x1, o1));
-        let first = self.first_event(step, ops, (&o0, &o1));
-        let s_end = first.map_or(step.x1, |e| e.0);
-        self.sample(step, ops, s_end, (&o0, &o1));
-        self.observe(step, ops, s_end, (&o0, first.is_none().then_some(&o1)));
-        match first {
+        // Land on the first event before anything is read of the step, so that the samples,
+        // the extremes and the event itself all end at the landed state.
+        let landed = self
+            .first_event(step, ops, (&o0, &o1))
+            .map(|(located, event)| self.land(step, ops, located, event));
+        let end = match &landed {
+            None => End {
+                s: step.x1,
+                y: step.y1,
+                outputs: o1,
+            },
+            Some(l) => l.end,
+        };
+        self.sample(step, ops, end.s, (&o0, &o1));
+        self.observe(step, ops, &end, &o0);
+        match landed {
             None => self.step_taken(step, ops),
-            Some((located, event)) => self.on_event(step, ops, located, event),
+            Some(landed) => self.on_event(step, ops, landed),
+        }
+    }
+
+    /// Land exactly on the event located at `located` in the step, with one more Runge–Kutta
+    /// step from the step's start.
+    fn land(
+        &self,
+        step: &Step<Phase<N>>,
+        ops: &mut impl StepOps<Phase<N>>,
+        located: f64,
+        event: Event,
+    ) -> Landed<N> {
+        let (s, y, stages) = land(ops, step, located, &|x, y: &State<N>| {
+            self.ctx.g(event, x, y, &self.mode)
+        });
+        Landed {
+            event,
+            end: End {
+                s,
+                y,
+                outputs: self.ctx.outputs(s, &y, &self.mode),
+            },
+            stages,
         }
     }
 
@@ -451,14 +485,14 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         }
     }
 
-    /// Extremes, loads and sign changes up to `s_end` (observers, not events); `o_end` the
-    /// outputs at the step's end when it is taken whole.
+    /// Extremes, loads and sign changes over the step up to its `end` (observers, not
+    /// events).
     fn observe(
         &mut self,
         step: &mut Step<Phase<N>>,
         ops: &mut impl StepOps<Phase<N>>,
-        s_end: f64,
-        (o0, o_end): (&Outputs, Option<&Outputs>),
+        end: &End<N>,
+        o0: &Outputs,
     ) {
         let watch = if self.lifted.is_some() {
             &mut self.outside
@@ -469,9 +503,9 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
             self.ctx,
             step,
             self.item,
-            s_end,
+            (end.s, &end.outputs),
             &self.mode,
-            (o0, o_end),
+            o0,
             watch,
             &mut self.summary.tip_deflection_sign_changes_s,
             EVENT_TOL,
@@ -486,7 +520,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
             &probe,
             step,
             &mut |s| ops.densify(s),
-            (self.item, s_end),
+            (self.item, end.s, &end.y),
             mode,
             EVENT_TOL,
         );
@@ -527,20 +561,24 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         &mut self,
         step: &Step<Phase<N>>,
         ops: &mut impl StepOps<Phase<N>>,
-        located: f64,
-        event: Event,
+        landed: Landed<N>,
     ) -> Next {
         let roles = self.ctx.roles;
         let travel = roles.travel;
         let n_out = self.ctx.model.info.outputs.len();
-        // Land exactly on the event with one more Runge–Kutta step from the step's start.
-        let (s_event, y_event, stages) = land(ops, step, located, &|x, y: &State<N>| {
-            self.ctx.g(event, x, y, &self.mode)
-        });
+        let Landed {
+            event,
+            end:
+                End {
+                    s: s_event,
+                    y: y_event,
+                    outputs: out,
+                },
+            stages,
+        } = landed;
         let released = self.summary.release_time_s.is_some();
         self.counters += ops.counters();
         let t_event = s_event * s_event;
-        let out = self.ctx.outputs(s_event, &y_event, &self.mode);
         match event {
             Event::Exit => {
                 self.summary.exit_time_s = Some(t_event);
@@ -670,6 +708,9 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         }
         self.item += 1;
         self.y = y_event;
+        // The next stretch starts from the event's state, reset where the rocket is held.
+        self.inside.loads.forget_ends();
+        self.outside.loads.forget_ends();
         if self.mode.held {
             self.y.q[travel] = 0.0;
             self.y.v[travel] = 0.0;
@@ -709,22 +750,6 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         }
         if let Some(trace) = trace {
             trace.extremes = inside.clone();
-        }
-        // The exit is the launch's last instant: its tip bounds the largest |tip|, and no
-        // extreme comes after it. (The scan reads the step's end, the exit the landed state:
-        // they differ by rounding, which left the largest |tip| below the tip at exit and a
-        // few ulps later.)
-        if let (Some(t), Some(tip)) = (summary.exit_time_s, summary.tip_deflection_at_exit_m) {
-            if in_model
-                .max_abs_tip_deflection_m
-                .is_some_and(|m| tip.abs() >= m)
-                || in_model
-                    .max_abs_tip_deflection_time_s
-                    .is_some_and(|at| at > t)
-            {
-                in_model.max_abs_tip_deflection_m = Some(tip.abs());
-                in_model.max_abs_tip_deflection_time_s = Some(t);
-            }
         }
         summary.extremes = in_model;
         if lifted.is_some() {
@@ -846,8 +871,22 @@ fn land<const N: usize>(
     landed
 }
 
-/// The trace item of an event reached from a step's start.
-#[allow(clippy::too_many_arguments)]
+/// Where a stretch of a step ends: at the step's end, or at an event landed inside it.
+#[derive(Clone, Copy)]
+struct End<const N: usize> {
+    s: f64,
+    y: Phase<N>,
+    outputs: Outputs,
+}
+
+/// An event landed on.
+struct Landed<const N: usize> {
+    event: Event,
+    end: End<N>,
+    /// The stages of the exact step from the step's start to it (DOPRI5).
+    stages: Option<[Phase<N>; 6]>,
+}
+
 /// What an event does to a launch, as its trace records it.
 #[derive(Clone, Copy)]
 enum Effect {
