@@ -65,39 +65,19 @@ def _thrust_csv(table: ThrustTable) -> Optional[str]:
     return "t_s,thrust_n\n" + "".join(f"{t!r},{f!r}\n" for t, f in rows.tolist())
 
 
-def _options(
-    model: str = "paper",
-    *,
-    ramp_modes: Optional[int] = None,
-    thrust_table: ThrustTable = None,
-    method: Optional[str] = None,
-    rtol: Optional[float] = None,
-    atol: Optional[float] = None,
-    t_max: Optional[float] = None,
-    contact: Optional[str] = None,
-    after_lift_off: Optional[str] = None,
-    allow_implausible: bool = False,
-    **params: float,
-) -> dict:
-    values = []
-    for key, value in params.items():
-        try:
-            values.append((key, float(value)))
-        except (TypeError, ValueError):
-            raise ValueError(f"parameter `{key}`: {value!r} is not a number") from None
+def _options(model: str = "paper", *, thrust_table: ThrustTable = None, **keywords: Any) -> dict:
+    """A call's options for the library: the model, the thrust table's text, and every other
+    keyword by name, each a solver option (``solver_options()``) or a key of the case."""
     return {
         "model": str(model),
-        "ramp_modes": ramp_modes,
-        "params": values,
         "thrust_csv": _thrust_csv(thrust_table),
-        "method": method,
-        "rtol": rtol,
-        "atol": atol,
-        "t_max": t_max,
-        "contact": contact,
-        "after_lift_off": after_lift_off,
-        "allow_implausible": bool(allow_implausible),
+        "keywords": [(k, v) for k, v in keywords.items() if v is not None],
     }
+
+
+def solver_options() -> list:
+    """The keywords that set the solver rather than a key of the case."""
+    return list(_native.solver_options())
 
 
 def _table(text: str) -> pd.DataFrame:
@@ -379,24 +359,22 @@ def salvo(
     (default: one interval after the last exit). As the CLI's ``salvo``."""
     k = int(rockets)
     if k < 1:
-        raise ValueError(f"--rockets must be at least 1 (got {rockets})")
+        raise ValueError(f"rockets must be at least 1 (got {rockets})")
     if schedule is None:
         if interval is None and k > 1:
             raise ValueError("give the firing times: interval=T or schedule=[t1, t2, ...]")
         times = [i * float(interval or 0.0) for i in range(k)]
     else:
         times = [float(t) for t in schedule]
-    base = params(model, **{key: v for key, v in options.items() if key not in _SOLVER})
+    solver = set(solver_options()) | {"thrust_table"}
+    base = params(model, **{key: v for key, v in options.items() if key not in solver})
     masses = [float(m) for m in rocket_masses] if rocket_masses is not None else [base["rocket_mass"]] * k
     scales = [float(s) for s in thrust_scales] if thrust_scales is not None else [base["thrust_scale"]] * k
     for name, values in (("schedule", times), ("rocket_masses", masses), ("thrust_scales", scales)):
         if len(values) != k:
-            raise ValueError(f"--{name.replace('_', '-')} gives {len(values)} values for {k} rockets")
+            raise ValueError(f"{name} gives {len(values)} values for {k} rockets")
     spacing = (times[-1] - times[0]) / (k - 1) if k > 1 else 1.0
     summary, columns, rows = _native.salvo(_options(model, **options), list(zip(masses, scales, times)),
                                            end, spacing, output_step)
     return Salvo(json.loads(summary), pd.DataFrame(rows, columns=columns))
 
-
-_SOLVER = {"ramp_modes", "thrust_table", "method", "rtol", "atol", "t_max", "contact", "after_lift_off",
-           "allow_implausible"}

@@ -29,22 +29,126 @@ fn value_error(e: Error) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
 
-/// What every call takes: the model, the case and the solver.
+/// What every call takes: the model, the thrust table's text, and every other keyword of
+/// the call by name: a solver option of [`SOLVER_OPTIONS`], else a key of the case.
 #[derive(FromPyObject)]
 #[pyo3(from_item_all)]
 struct Options {
     model: String,
-    ramp_modes: Option<usize>,
-    params: Vec<(String, f64)>,
     thrust_csv: Option<String>,
-    method: Option<String>,
-    rtol: Option<f64>,
-    atol: Option<f64>,
-    t_max: Option<f64>,
-    contact: Option<String>,
-    after_lift_off: Option<String>,
-    allow_implausible: bool,
+    keywords: Vec<(String, Keyword)>,
 }
+
+/// A keyword's value as Python gave it.
+#[derive(FromPyObject)]
+enum Keyword {
+    Flag(bool),
+    Whole(i64),
+    Number(f64),
+    Text(String),
+    Other(Py<PyAny>),
+}
+
+impl Keyword {
+    /// The value as Python shows it.
+    fn shown(&self) -> String {
+        match self {
+            Keyword::Flag(b) => if *b { "True" } else { "False" }.into(),
+            Keyword::Whole(n) => n.to_string(),
+            Keyword::Number(x) => x.to_string(),
+            Keyword::Text(t) => format!("'{t}'"),
+            Keyword::Other(o) => Python::attach(|py| {
+                o.bind(py)
+                    .repr()
+                    .map_or_else(|_| "the value".into(), |r| r.to_string())
+            }),
+        }
+    }
+
+    fn number(&self, name: &str) -> Result<f64, Error> {
+        match self {
+            Keyword::Whole(n) => Ok(*n as f64),
+            Keyword::Number(x) => Ok(*x),
+            _ => Err(Error::usage(
+                name,
+                format!("`{name}`: {} is not a number", self.shown()),
+            )),
+        }
+    }
+
+    fn text(&self, name: &str) -> Result<&str, Error> {
+        match self {
+            Keyword::Text(t) => Ok(t),
+            _ => Err(Error::usage(name, format!("`{name}`: expected a name (a string)"))),
+        }
+    }
+
+    fn flag(&self, name: &str) -> Result<bool, Error> {
+        match self {
+            Keyword::Flag(b) => Ok(*b),
+            _ => Err(Error::usage(name, format!("`{name}`: expected True or False"))),
+        }
+    }
+}
+
+/// A call's model choice and solver settings, as the keywords set them.
+struct Solver {
+    ramp_modes: Option<usize>,
+    settings: Settings,
+}
+
+/// Sets one solver option from its keyword.
+type SetOption = fn(&mut Solver, &str, &Keyword) -> Result<(), Error>;
+
+/// The solver options by their Python keyword: the one list of them (`solver_options()`
+/// gives Python the names).
+const SOLVER_OPTIONS: &[(&str, SetOption)] = &[
+    ("ramp_modes", |s, name, k| {
+        let n = k.number(name)?;
+        if n < 1.0 || n.fract() != 0.0 {
+            return Err(Error::usage(name, format!("`{name}` must be a whole number ≥ 1 (got {n})")));
+        }
+        s.ramp_modes = Some(n as usize);
+        Ok(())
+    }),
+    ("method", |s, name, k| {
+        s.settings.method = k
+            .text(name)?
+            .parse()
+            .map_err(|reason| Error::usage(name, format!("{name}: {reason}")))?;
+        Ok(())
+    }),
+    ("rtol", |s, name, k| {
+        s.settings.rtol = k.number(name)?;
+        Ok(())
+    }),
+    ("atol", |s, name, k| {
+        s.settings.atol = k.number(name)?;
+        Ok(())
+    }),
+    ("t_max", |s, name, k| {
+        s.settings.t_max = k.number(name)?;
+        Ok(())
+    }),
+    ("contact", |s, name, k| {
+        s.settings.contact = k
+            .text(name)?
+            .parse()
+            .map_err(|reason| Error::usage(name, format!("{name}: {reason}")))?;
+        Ok(())
+    }),
+    ("after_lift_off", |s, name, k| {
+        s.settings.after_lift_off = k
+            .text(name)?
+            .parse()
+            .map_err(|reason| Error::usage(name, format!("{name}: {reason}")))?;
+        Ok(())
+    }),
+    ("allow_implausible", |s, name, k| {
+        s.settings.allow_implausible = k.flag(name)?;
+        Ok(())
+    }),
+];
 
 /// The resolved inputs of a call.
 struct Inputs {
@@ -55,40 +159,32 @@ struct Inputs {
 
 impl Options {
     fn inputs(&self, output_step: Option<f64>) -> Result<Inputs, Error> {
-        let model = registry::resolve(&self.model, self.ramp_modes)?;
-        let mut case = Case::from_texts(None, &[], self.thrust_csv.as_deref())?;
-        for (k, v) in &self.params {
-            case = case.with(k, *v)?;
-        }
-        let mut settings = Settings {
-            output_step,
-            allow_implausible: self.allow_implausible,
-            ..Settings::default()
+        let mut solver = Solver {
+            ramp_modes: None,
+            settings: Settings {
+                output_step,
+                ..Settings::default()
+            },
         };
-        if let Some(m) = &self.method {
-            settings.method = m
-                .parse()
-                .map_err(|reason| Error::usage("method", format!("method: {reason}")))?;
+        let mut params = vec![];
+        for (name, value) in &self.keywords {
+            match SOLVER_OPTIONS.iter().find(|(n, _)| n == name) {
+                Some((_, set)) => set(&mut solver, name, value)?,
+                None => params.push((name, value)),
+            }
         }
-        if let Some(r) = self.rtol {
-            settings.rtol = r;
+        let model = registry::resolve(&self.model, solver.ramp_modes)?;
+        let mut case = Case::from_texts(None, &[], self.thrust_csv.as_deref())?;
+        for (key, value) in params {
+            let v = value.number(key).map_err(|_| {
+                Error::usage(
+                    key,
+                    format!("parameter `{key}`: {} is not a number", value.shown()),
+                )
+            })?;
+            case = case.with(key, v)?;
         }
-        if let Some(a) = self.atol {
-            settings.atol = a;
-        }
-        if let Some(t) = self.t_max {
-            settings.t_max = t;
-        }
-        if let Some(c) = &self.contact {
-            settings.contact = c
-                .parse()
-                .map_err(|reason| Error::usage("contact", format!("contact: {reason}")))?;
-        }
-        if let Some(a) = &self.after_lift_off {
-            settings.after_lift_off = a
-                .parse()
-                .map_err(|reason| Error::usage("after_lift_off", format!("after_lift_off: {reason}")))?;
-        }
+        let settings = solver.settings;
         settings.check()?;
         case.for_model(model)?;
         Ok(Inputs {
@@ -99,7 +195,6 @@ impl Options {
     }
 }
 
-/// A series as its column keys and a 2-D array of its rows.
 fn series_array<'py>(
     py: Python<'py>,
     series: &launcher::launch::Series,
@@ -607,6 +702,12 @@ fn models() -> String {
     serde_json::to_string(&rows).expect("serialises")
 }
 
+/// The solver options' keywords (the rest of a call's keywords are keys of the case).
+#[pyfunction]
+fn solver_options() -> Vec<&'static str> {
+    SOLVER_OPTIONS.iter().map(|(name, _)| *name).collect()
+}
+
 /// The names of the verdicts and of the Monte Carlo events, the boolean columns of a table.
 #[pyfunction]
 fn flags() -> Vec<&'static str> {
@@ -634,6 +735,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(models, m)?)?;
     m.add_function(wrap_pyfunction!(salvo, m)?)?;
     m.add_function(wrap_pyfunction!(flags, m)?)?;
+    m.add_function(wrap_pyfunction!(solver_options, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -243,3 +243,25 @@ def test_cases_that_cannot_run_count_as_the_user_chooses():
     assert failing.summary["counted"] == 400
     with pytest.raises(ValueError, match="failed_runs: `sometimes`: expected exclude or fail"):
         launcher.montecarlo(dists, 10, failed_runs="sometimes")
+
+
+def test_the_solver_options_are_named_once_by_the_library(cli):
+    assert set(launcher.solver_options()) == {
+        "ramp_modes", "method", "rtol", "atol", "t_max", "contact", "after_lift_off",
+        "allow_implausible"}
+    # Each reaches the launch as the CLI's flag does.
+    given = dict(ramp_modes=2, method="dop853", rtol=1e-8, atol=1e-10, t_max=2.0,
+                 contact="unilateral", after_lift_off="stop")
+    launch = launcher.simulate("complete", output_step=None, **given)
+    flags = [f for k, v in given.items() for f in (f"--{k.replace('_', '-')}", str(v))]
+    assert launch.summary == json.loads(cli("simulate", "--model", "complete", *flags,
+                                            "--json").stdout)
+    assert launch.summary["model"] == "complete_2"
+    with pytest.raises(ValueError, match=r"parameter `rocket_mass`: \[1, 2\] is not a number"):
+        launcher.simulate(rocket_mass=[1, 2])
+    with pytest.raises(ValueError, match="`ramp_modes` must be a whole number"):
+        launcher.simulate(model="complete", ramp_modes=2.5)
+    with pytest.raises(ValueError, match="`allow_implausible`: expected True or False"):
+        launcher.simulate(allow_implausible="yes")
+    with pytest.raises(ValueError, match="`rtol`: 'tight' is not a number"):
+        launcher.simulate(rtol="tight")
