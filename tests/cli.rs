@@ -1853,6 +1853,27 @@ fn a_report_counts_only_the_findings_its_model_can_judge() {
         out.contains("one_dof: 5 of 5 findings of the paper reproduced (12 not judged"),
         "{out}"
     );
+    // The report says which launcher it judged: the reference, or the values set.
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(
+        md.contains("with no value changed; the thrust is the paper's fit"),
+        "{md}"
+    );
+    let o = launcher(&[
+        "report",
+        "--model",
+        "one-dof",
+        "--set",
+        "rocket_mass=300",
+        "--out",
+        p(&dir),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(
+        md.contains("with these values set for this report: rocket_mass = 300;"),
+        "{md}"
+    );
 }
 
 #[test]

@@ -366,6 +366,10 @@ fn write_png(path: &Path, (width, height): (u32, u32), rgb: &[u8]) -> Result<(),
     let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), width, height);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
+    // Figures are mostly flat colour: the best deflate with adaptive filters makes them a
+    // third of the default's size, for a few milliseconds each.
+    encoder.set_compression(png::Compression::Best);
+    encoder.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
     let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
     writer.write_image_data(rgb).map_err(|e| e.to_string())?;
     writer.finish().map_err(|e| e.to_string())
