@@ -19370,19 +19370,31 @@ pub fn outputs<T: Real>(
     let t_6d4b33ae9b = t_08433134ae * t_609dea5a76;
     let t_eb63f7dda6 = dxi1 * pre.k_709ff636ba;
     let t_99e7fa7834 = dxi0 + t_396ee1f773 + t_6d4b33ae9b + t_eb63f7dda6;
+    let ground_compression_a = t_44e6a57713;
+    let ground_compression_d = t_6ff3d09e8b;
+    let tip_deflection = xi3;
+    let tip_direction = t_a4b1727de0;
+    let rocket_x = t_16913b0480;
+    let rocket_z = t_6e7a7ddf75;
+    let rate_of_ground_compression_a = t_347bc1c425;
+    let rate_of_ground_compression_d = t_c2c063f1ed;
+    let rate_of_tip_deflection = dxi3;
+    let rate_of_tip_direction = t_4a74f9effa;
+    let rate_of_rocket_x = t_beca1cdc8c;
+    let rate_of_rocket_z = t_99e7fa7834;
     [
-        t_44e6a57713,
-        t_6ff3d09e8b,
-        xi3,
-        t_a4b1727de0,
-        t_16913b0480,
-        t_6e7a7ddf75,
-        t_347bc1c425,
-        t_c2c063f1ed,
-        dxi3,
-        t_4a74f9effa,
-        t_beca1cdc8c,
-        t_99e7fa7834,
+        ground_compression_a,
+        ground_compression_d,
+        tip_deflection,
+        tip_direction,
+        rocket_x,
+        rocket_z,
+        rate_of_ground_compression_a,
+        rate_of_ground_compression_d,
+        rate_of_tip_deflection,
+        rate_of_tip_direction,
+        rate_of_rocket_x,
+        rate_of_rocket_z,
     ]
 }
 ///The model's observed quantities (loads), which may read the rates q̇.
@@ -19453,18 +19465,29 @@ pub fn observed<T: Real>(
     let t_bc7207f146 = pre.k_f65622323c * xi5;
     let t_2caaab2805 = t_37788ab023 + t_bc7207f146;
     let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
+    let support_force_a = t_7cd5f6177a;
+    let support_force_d = t_688193caa1;
+    let girder_force = t_1b92fdf2a4;
+    let ramp_bending_moment_at_support = t_bda901b8ea;
+    let ramp_bending_moment_at_pivot = t_c9c405f6e5;
+    let ramp_bending_stress_at_support = t_70c730d376;
+    let ramp_bending_strain_at_support = t_a49156bc28;
+    let ramp_shear_force_at_pivot = t_007aeb9e2c;
+    let ramp_shear_force_below_support = t_30dbd71ed6;
+    let ramp_shear_force_above_support = t_2caaab2805;
+    let ramp_shear_jump_at_support = t_f0fda24940;
     [
-        t_7cd5f6177a,
-        t_688193caa1,
-        t_1b92fdf2a4,
-        t_bda901b8ea,
-        t_c9c405f6e5,
-        t_70c730d376,
-        t_a49156bc28,
-        t_007aeb9e2c,
-        t_30dbd71ed6,
-        t_2caaab2805,
-        t_f0fda24940,
+        support_force_a,
+        support_force_d,
+        girder_force,
+        ramp_bending_moment_at_support,
+        ramp_bending_moment_at_pivot,
+        ramp_bending_stress_at_support,
+        ramp_bending_strain_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+        ramp_shear_jump_at_support,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -19536,18 +19559,29 @@ pub fn observed_rates<T: Real>(
     let t_ec8517d277 = dxi5 * pre.k_b411696d12;
     let t_c08db90456 = t_3bc7b321b2 + t_ec8517d277;
     let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
+    let rate_of_support_force_a = t_0edc3e2003;
+    let rate_of_support_force_d = t_acef1afb4d;
+    let rate_of_girder_force = t_dded330566;
+    let rate_of_ramp_bending_moment_at_support = t_78a5dbaaf7;
+    let rate_of_ramp_bending_moment_at_pivot = t_0f9606e5b4;
+    let rate_of_ramp_bending_stress_at_support = t_eb8228510a;
+    let rate_of_ramp_bending_strain_at_support = t_5c8a93a0f1;
+    let rate_of_ramp_shear_force_at_pivot = t_03497074ea;
+    let rate_of_ramp_shear_force_below_support = t_8441c3fc88;
+    let rate_of_ramp_shear_force_above_support = t_c08db90456;
+    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
-        t_0edc3e2003,
-        t_acef1afb4d,
-        t_dded330566,
-        t_78a5dbaaf7,
-        t_0f9606e5b4,
-        t_eb8228510a,
-        t_5c8a93a0f1,
-        t_03497074ea,
-        t_8441c3fc88,
-        t_c08db90456,
-        t_ee9ce559d7,
+        rate_of_support_force_a,
+        rate_of_support_force_d,
+        rate_of_girder_force,
+        rate_of_ramp_bending_moment_at_support,
+        rate_of_ramp_bending_moment_at_pivot,
+        rate_of_ramp_bending_stress_at_support,
+        rate_of_ramp_bending_strain_at_support,
+        rate_of_ramp_shear_force_at_pivot,
+        rate_of_ramp_shear_force_below_support,
+        rate_of_ramp_shear_force_above_support,
+        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -20067,7 +20101,10 @@ pub fn accelerated<T: Real>(
     let t_2526547625 = t_00fb5bcb94 + t_226ea1dbd3 + t_2288df3eb2 + t_3c9491ffa8
         + t_50018b2327 + t_674c22a40f + t_72a111c31a + t_75d28f5fe9 + t_810f03937f
         + t_a2a563920d + t_b3a4774e34 + t_bc5982d0bd + t_e434669e16 + t_f8a3666250;
-    [t_81ad4d8197, t_f96fda58d3, t_2526547625]
+    let cylinder_force = t_81ad4d8197;
+    let pivot_force_along_ramp = t_f96fda58d3;
+    let pivot_force_normal = t_2526547625;
+    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
 }
 ///The values of every field at its stations, field by field.
 ///

@@ -38385,19 +38385,31 @@ pub fn outputs<T: Real>(
     let t_63bd6450fa = t_609dea5a76 * t_85639ae1c5;
     let t_eb63f7dda6 = dxi1 * pre.k_709ff636ba;
     let t_a78f4597dd = dxi0 + t_60f993cd5a + t_63bd6450fa + t_eb63f7dda6;
+    let ground_compression_a = t_44e6a57713;
+    let ground_compression_d = t_6ff3d09e8b;
+    let tip_deflection = xi3;
+    let tip_direction = t_0d823123b3;
+    let rocket_x = t_616e44d4e8;
+    let rocket_z = t_02d0bdfc53;
+    let rate_of_ground_compression_a = t_347bc1c425;
+    let rate_of_ground_compression_d = t_c2c063f1ed;
+    let rate_of_tip_deflection = dxi3;
+    let rate_of_tip_direction = t_903c32c0bc;
+    let rate_of_rocket_x = t_60bb4d56e5;
+    let rate_of_rocket_z = t_a78f4597dd;
     [
-        t_44e6a57713,
-        t_6ff3d09e8b,
-        xi3,
-        t_0d823123b3,
-        t_616e44d4e8,
-        t_02d0bdfc53,
-        t_347bc1c425,
-        t_c2c063f1ed,
-        dxi3,
-        t_903c32c0bc,
-        t_60bb4d56e5,
-        t_a78f4597dd,
+        ground_compression_a,
+        ground_compression_d,
+        tip_deflection,
+        tip_direction,
+        rocket_x,
+        rocket_z,
+        rate_of_ground_compression_a,
+        rate_of_ground_compression_d,
+        rate_of_tip_deflection,
+        rate_of_tip_direction,
+        rate_of_rocket_x,
+        rate_of_rocket_z,
     ]
 }
 ///The model's observed quantities (loads), which may read the rates q̇.
@@ -38490,18 +38502,29 @@ pub fn observed<T: Real>(
     let t_d1a521ece7 = pre.k_f65624323c * xi7;
     let t_e2d309366f = t_1163d11c5b + t_37788ab023 + t_bc7207f146 + t_d1a521ece7;
     let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
+    let support_force_a = t_7cd5f6177a;
+    let support_force_d = t_688193caa1;
+    let girder_force = t_1b92fdf2a4;
+    let ramp_bending_moment_at_support = t_c5f091b627;
+    let ramp_bending_moment_at_pivot = t_d6d1f71f57;
+    let ramp_bending_stress_at_support = t_96e68e6b62;
+    let ramp_bending_strain_at_support = t_232ea13a73;
+    let ramp_shear_force_at_pivot = t_fb1c90c538;
+    let ramp_shear_force_below_support = t_611a531a34;
+    let ramp_shear_force_above_support = t_e2d309366f;
+    let ramp_shear_jump_at_support = t_f0fda24940;
     [
-        t_7cd5f6177a,
-        t_688193caa1,
-        t_1b92fdf2a4,
-        t_c5f091b627,
-        t_d6d1f71f57,
-        t_96e68e6b62,
-        t_232ea13a73,
-        t_fb1c90c538,
-        t_611a531a34,
-        t_e2d309366f,
-        t_f0fda24940,
+        support_force_a,
+        support_force_d,
+        girder_force,
+        ramp_bending_moment_at_support,
+        ramp_bending_moment_at_pivot,
+        ramp_bending_stress_at_support,
+        ramp_bending_strain_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+        ramp_shear_jump_at_support,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -38595,18 +38618,29 @@ pub fn observed_rates<T: Real>(
     let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
     let t_d7f8581c7a = t_3bc7b321b2 + t_8911fb8f0a + t_ec8517d277 + t_ee9d2daf79;
     let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
+    let rate_of_support_force_a = t_0edc3e2003;
+    let rate_of_support_force_d = t_acef1afb4d;
+    let rate_of_girder_force = t_dded330566;
+    let rate_of_ramp_bending_moment_at_support = t_da80ddc59a;
+    let rate_of_ramp_bending_moment_at_pivot = t_c96642a829;
+    let rate_of_ramp_bending_stress_at_support = t_c994aff92a;
+    let rate_of_ramp_bending_strain_at_support = t_4f0b9f8efe;
+    let rate_of_ramp_shear_force_at_pivot = t_33a90df134;
+    let rate_of_ramp_shear_force_below_support = t_99de9ceb50;
+    let rate_of_ramp_shear_force_above_support = t_d7f8581c7a;
+    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
-        t_0edc3e2003,
-        t_acef1afb4d,
-        t_dded330566,
-        t_da80ddc59a,
-        t_c96642a829,
-        t_c994aff92a,
-        t_4f0b9f8efe,
-        t_33a90df134,
-        t_99de9ceb50,
-        t_d7f8581c7a,
-        t_ee9ce559d7,
+        rate_of_support_force_a,
+        rate_of_support_force_d,
+        rate_of_girder_force,
+        rate_of_ramp_bending_moment_at_support,
+        rate_of_ramp_bending_moment_at_pivot,
+        rate_of_ramp_bending_stress_at_support,
+        rate_of_ramp_bending_strain_at_support,
+        rate_of_ramp_shear_force_at_pivot,
+        rate_of_ramp_shear_force_below_support,
+        rate_of_ramp_shear_force_above_support,
+        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -39577,7 +39611,10 @@ pub fn accelerated<T: Real>(
         + t_73222d292c + t_75d28f5fe9 + t_a83308a682 + t_ac2c9aee30 + t_b9c54465b5
         + t_bab31f0bee + t_d1d948bf23 + t_e434669e16 + t_f63569bfbf + t_fa9e3c9b5b
         + t_ffea82f0b4;
-    [t_0e8d7310d2, t_727693505b, t_384bbfe6f7]
+    let cylinder_force = t_0e8d7310d2;
+    let pivot_force_along_ramp = t_727693505b;
+    let pivot_force_normal = t_384bbfe6f7;
+    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
 }
 ///The values of every field at its stations, field by field.
 ///

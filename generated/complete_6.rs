@@ -51115,19 +51115,31 @@ pub fn outputs<T: Real>(
     let t_5aa7ec25bb = t_609dea5a76 * t_ad7337fa98;
     let t_eb63f7dda6 = dxi1 * pre.k_709ff636ba;
     let t_b87949da6e = dxi0 + t_08c524cfec + t_5aa7ec25bb + t_eb63f7dda6;
+    let ground_compression_a = t_44e6a57713;
+    let ground_compression_d = t_6ff3d09e8b;
+    let tip_deflection = xi3;
+    let tip_direction = t_3fddce256e;
+    let rocket_x = t_e88bb7bff2;
+    let rocket_z = t_9f5b4d2ad4;
+    let rate_of_ground_compression_a = t_347bc1c425;
+    let rate_of_ground_compression_d = t_c2c063f1ed;
+    let rate_of_tip_deflection = dxi3;
+    let rate_of_tip_direction = t_02e54c1230;
+    let rate_of_rocket_x = t_07f8c8f56d;
+    let rate_of_rocket_z = t_b87949da6e;
     [
-        t_44e6a57713,
-        t_6ff3d09e8b,
-        xi3,
-        t_3fddce256e,
-        t_e88bb7bff2,
-        t_9f5b4d2ad4,
-        t_347bc1c425,
-        t_c2c063f1ed,
-        dxi3,
-        t_02e54c1230,
-        t_07f8c8f56d,
-        t_b87949da6e,
+        ground_compression_a,
+        ground_compression_d,
+        tip_deflection,
+        tip_direction,
+        rocket_x,
+        rocket_z,
+        rate_of_ground_compression_a,
+        rate_of_ground_compression_d,
+        rate_of_tip_deflection,
+        rate_of_tip_direction,
+        rate_of_rocket_x,
+        rate_of_rocket_z,
     ]
 }
 ///The model's observed quantities (loads), which may read the rates q̇.
@@ -51229,18 +51241,29 @@ pub fn observed<T: Real>(
     let t_029cce8005 = t_1163d11c5b + t_37788ab023 + t_6beb585f50 + t_bc7207f146
         + t_d1a521ece7;
     let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
+    let support_force_a = t_7cd5f6177a;
+    let support_force_d = t_688193caa1;
+    let girder_force = t_1b92fdf2a4;
+    let ramp_bending_moment_at_support = t_73bd8ad394;
+    let ramp_bending_moment_at_pivot = t_99228f8002;
+    let ramp_bending_stress_at_support = t_fdf7d13dae;
+    let ramp_bending_strain_at_support = t_fedbda0e69;
+    let ramp_shear_force_at_pivot = t_48773fb827;
+    let ramp_shear_force_below_support = t_19ac7cc9e5;
+    let ramp_shear_force_above_support = t_029cce8005;
+    let ramp_shear_jump_at_support = t_f0fda24940;
     [
-        t_7cd5f6177a,
-        t_688193caa1,
-        t_1b92fdf2a4,
-        t_73bd8ad394,
-        t_99228f8002,
-        t_fdf7d13dae,
-        t_fedbda0e69,
-        t_48773fb827,
-        t_19ac7cc9e5,
-        t_029cce8005,
-        t_f0fda24940,
+        support_force_a,
+        support_force_d,
+        girder_force,
+        ramp_bending_moment_at_support,
+        ramp_bending_moment_at_pivot,
+        ramp_bending_stress_at_support,
+        ramp_bending_strain_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+        ramp_shear_jump_at_support,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -51343,18 +51366,29 @@ pub fn observed_rates<T: Real>(
     let t_4a4e3d3be5 = t_3bc7b321b2 + t_507e3e8868 + t_8911fb8f0a + t_ec8517d277
         + t_ee9d2daf79;
     let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
+    let rate_of_support_force_a = t_0edc3e2003;
+    let rate_of_support_force_d = t_acef1afb4d;
+    let rate_of_girder_force = t_dded330566;
+    let rate_of_ramp_bending_moment_at_support = t_8ae32087a9;
+    let rate_of_ramp_bending_moment_at_pivot = t_c3b076ecac;
+    let rate_of_ramp_bending_stress_at_support = t_afa0e8371a;
+    let rate_of_ramp_bending_strain_at_support = t_9f71cf5879;
+    let rate_of_ramp_shear_force_at_pivot = t_4584d3cc52;
+    let rate_of_ramp_shear_force_below_support = t_d7c712b27b;
+    let rate_of_ramp_shear_force_above_support = t_4a4e3d3be5;
+    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
-        t_0edc3e2003,
-        t_acef1afb4d,
-        t_dded330566,
-        t_8ae32087a9,
-        t_c3b076ecac,
-        t_afa0e8371a,
-        t_9f71cf5879,
-        t_4584d3cc52,
-        t_d7c712b27b,
-        t_4a4e3d3be5,
-        t_ee9ce559d7,
+        rate_of_support_force_a,
+        rate_of_support_force_d,
+        rate_of_girder_force,
+        rate_of_ramp_bending_moment_at_support,
+        rate_of_ramp_bending_moment_at_pivot,
+        rate_of_ramp_bending_stress_at_support,
+        rate_of_ramp_bending_strain_at_support,
+        rate_of_ramp_shear_force_at_pivot,
+        rate_of_ramp_shear_force_below_support,
+        rate_of_ramp_shear_force_above_support,
+        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -52591,7 +52625,10 @@ pub fn accelerated<T: Real>(
         + t_54fbb0bf92 + t_654b133a0b + t_6aeb7e4348 + t_72a111c31a + t_75d28f5fe9
         + t_78ae0ac2f7 + t_a50dafc62c + t_b22dcd3906 + t_b9c54465b5 + t_e434669e16
         + t_e59c0603eb + t_f51d7d19b3 + t_f63569bfbf + t_fa9e3c9b5b;
-    [t_9fac398444, t_547a987310, t_ff3c4e2f4c]
+    let cylinder_force = t_9fac398444;
+    let pivot_force_along_ramp = t_547a987310;
+    let pivot_force_normal = t_ff3c4e2f4c;
+    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
 }
 ///The values of every field at its stations, field by field.
 ///

@@ -2692,15 +2692,23 @@ pub fn outputs<T: Real>(
     let t_c2c063f1ed = t_18c0a6279b - dxi0;
     let t_8ae7be057f = dxi3 * pre.k_5c6da56916;
     let t_8441aa1077 = t_8ae7be057f - dxi1;
+    let ground_compression_a = t_44e6a57713;
+    let ground_compression_d = t_6ff3d09e8b;
+    let tip_deflection = xi3;
+    let tip_direction = t_88578480f3;
+    let rate_of_ground_compression_a = t_347bc1c425;
+    let rate_of_ground_compression_d = t_c2c063f1ed;
+    let rate_of_tip_deflection = dxi3;
+    let rate_of_tip_direction = t_8441aa1077;
     [
-        t_44e6a57713,
-        t_6ff3d09e8b,
-        xi3,
-        t_88578480f3,
-        t_347bc1c425,
-        t_c2c063f1ed,
-        dxi3,
-        t_8441aa1077,
+        ground_compression_a,
+        ground_compression_d,
+        tip_deflection,
+        tip_direction,
+        rate_of_ground_compression_a,
+        rate_of_ground_compression_d,
+        rate_of_tip_deflection,
+        rate_of_tip_direction,
     ]
 }
 ///The model's observed quantities (loads), which may read the rates q̇.
@@ -2747,14 +2755,21 @@ pub fn observed<T: Real>(
     let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let support_force_a = t_7cd5f6177a;
+    let support_force_d = t_688193caa1;
+    let girder_force = t_1b92fdf2a4;
+    let ramp_bending_moment_at_support = t_fa6cbe8c47;
+    let ramp_bending_moment_at_pivot = t_f1020ff8b8;
+    let ramp_bending_stress_at_support = t_fc7620161a;
+    let ramp_bending_strain_at_support = t_ad2562bbc1;
     [
-        t_7cd5f6177a,
-        t_688193caa1,
-        t_1b92fdf2a4,
-        t_fa6cbe8c47,
-        t_f1020ff8b8,
-        t_fc7620161a,
-        t_ad2562bbc1,
+        support_force_a,
+        support_force_d,
+        girder_force,
+        ramp_bending_moment_at_support,
+        ramp_bending_moment_at_pivot,
+        ramp_bending_stress_at_support,
+        ramp_bending_strain_at_support,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -2802,14 +2817,21 @@ pub fn observed_rates<T: Real>(
     let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
     let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let rate_of_support_force_a = t_0edc3e2003;
+    let rate_of_support_force_d = t_acef1afb4d;
+    let rate_of_girder_force = t_dded330566;
+    let rate_of_ramp_bending_moment_at_support = t_36382557f6;
+    let rate_of_ramp_bending_moment_at_pivot = t_a4d3470e40;
+    let rate_of_ramp_bending_stress_at_support = t_4c94ff2e1c;
+    let rate_of_ramp_bending_strain_at_support = t_038d05b40a;
     [
-        t_0edc3e2003,
-        t_acef1afb4d,
-        t_dded330566,
-        t_36382557f6,
-        t_a4d3470e40,
-        t_4c94ff2e1c,
-        t_038d05b40a,
+        rate_of_support_force_a,
+        rate_of_support_force_d,
+        rate_of_girder_force,
+        rate_of_ramp_bending_moment_at_support,
+        rate_of_ramp_bending_moment_at_pivot,
+        rate_of_ramp_bending_stress_at_support,
+        rate_of_ramp_bending_strain_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -2892,7 +2914,10 @@ pub fn accelerated<T: Real>(
     let t_9d9c9e3e08 = pre.k_6928cd78f8 + t_4c52e10641 + t_4c67a18101 + t_c90bd77888;
     let t_c57b5a6523 = a1 * t_9d9c9e3e08;
     let t_bde060e233 = t_00fb5bcb94 + t_6d96724473 + t_98ee37ecf4 + t_c57b5a6523;
-    [t_55abe643aa, t_b0cc9612b7, t_bde060e233]
+    let cylinder_force = t_55abe643aa;
+    let pivot_force_along_ramp = t_b0cc9612b7;
+    let pivot_force_normal = t_bde060e233;
+    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
 }
 ///The values of every field at its stations, field by field.
 ///

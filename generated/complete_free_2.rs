@@ -3778,15 +3778,23 @@ pub fn outputs<T: Real>(
     let t_8ae7be057f = dxi3 * pre.k_5c6da56916;
     let t_f0e10ea393 = dxi4 * pre.k_5c6da46916;
     let t_ddf982750d = t_8ae7be057f + t_f0e10ea393 - dxi1;
+    let ground_compression_a = t_44e6a57713;
+    let ground_compression_d = t_6ff3d09e8b;
+    let tip_deflection = xi3;
+    let tip_direction = t_23c82c411f;
+    let rate_of_ground_compression_a = t_347bc1c425;
+    let rate_of_ground_compression_d = t_c2c063f1ed;
+    let rate_of_tip_deflection = dxi3;
+    let rate_of_tip_direction = t_ddf982750d;
     [
-        t_44e6a57713,
-        t_6ff3d09e8b,
-        xi3,
-        t_23c82c411f,
-        t_347bc1c425,
-        t_c2c063f1ed,
-        dxi3,
-        t_ddf982750d,
+        ground_compression_a,
+        ground_compression_d,
+        tip_deflection,
+        tip_direction,
+        rate_of_ground_compression_a,
+        rate_of_ground_compression_d,
+        rate_of_tip_deflection,
+        rate_of_tip_direction,
     ]
 }
 ///The model's observed quantities (loads), which may read the rates q̇.
@@ -3848,18 +3856,29 @@ pub fn observed<T: Real>(
     let t_9640b4b7be = t_8218b47f8d + t_ad2562bbc1;
     let t_37788ab023 = pre.k_f65623323c * xi4;
     let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
+    let support_force_a = t_7cd5f6177a;
+    let support_force_d = t_688193caa1;
+    let girder_force = t_1b92fdf2a4;
+    let ramp_bending_moment_at_support = t_01ea7f42a4;
+    let ramp_bending_moment_at_pivot = t_d742e78d99;
+    let ramp_bending_stress_at_support = t_cbc8f0ec78;
+    let ramp_bending_strain_at_support = t_9640b4b7be;
+    let ramp_shear_force_at_pivot = T::c(0.0);
+    let ramp_shear_force_below_support = T::c(0.0);
+    let ramp_shear_force_above_support = t_37788ab023;
+    let ramp_shear_jump_at_support = t_f0fda24940;
     [
-        t_7cd5f6177a,
-        t_688193caa1,
-        t_1b92fdf2a4,
-        t_01ea7f42a4,
-        t_d742e78d99,
-        t_cbc8f0ec78,
-        t_9640b4b7be,
-        T::c(0.0),
-        T::c(0.0),
-        t_37788ab023,
-        t_f0fda24940,
+        support_force_a,
+        support_force_d,
+        girder_force,
+        ramp_bending_moment_at_support,
+        ramp_bending_moment_at_pivot,
+        ramp_bending_stress_at_support,
+        ramp_bending_strain_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+        ramp_shear_jump_at_support,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -3922,18 +3941,29 @@ pub fn observed_rates<T: Real>(
     let t_a5a1497711 = t_038d05b40a + t_275ba1edba;
     let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
     let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
+    let rate_of_support_force_a = t_0edc3e2003;
+    let rate_of_support_force_d = t_acef1afb4d;
+    let rate_of_girder_force = t_dded330566;
+    let rate_of_ramp_bending_moment_at_support = t_82b3370ef5;
+    let rate_of_ramp_bending_moment_at_pivot = t_646b8b16da;
+    let rate_of_ramp_bending_stress_at_support = t_dd6c063510;
+    let rate_of_ramp_bending_strain_at_support = t_a5a1497711;
+    let rate_of_ramp_shear_force_at_pivot = T::c(0.0);
+    let rate_of_ramp_shear_force_below_support = T::c(0.0);
+    let rate_of_ramp_shear_force_above_support = t_3bc7b321b2;
+    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
-        t_0edc3e2003,
-        t_acef1afb4d,
-        t_dded330566,
-        t_82b3370ef5,
-        t_646b8b16da,
-        t_dd6c063510,
-        t_a5a1497711,
-        T::c(0.0),
-        T::c(0.0),
-        t_3bc7b321b2,
-        t_ee9ce559d7,
+        rate_of_support_force_a,
+        rate_of_support_force_d,
+        rate_of_girder_force,
+        rate_of_ramp_bending_moment_at_support,
+        rate_of_ramp_bending_moment_at_pivot,
+        rate_of_ramp_bending_stress_at_support,
+        rate_of_ramp_bending_strain_at_support,
+        rate_of_ramp_shear_force_at_pivot,
+        rate_of_ramp_shear_force_below_support,
+        rate_of_ramp_shear_force_above_support,
+        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -4062,7 +4092,10 @@ pub fn accelerated<T: Real>(
     let t_f865b4429e = t_bbb1dfd47e * xi4;
     let t_7b2faf4fbf = t_00fb5bcb94 + t_3674802482 + t_4a9f05c45e + t_6d96724473
         + t_75d28f5fe9 + t_f865b4429e;
-    [t_914a74efc2, t_2db0aaab12, t_7b2faf4fbf]
+    let cylinder_force = t_914a74efc2;
+    let pivot_force_along_ramp = t_2db0aaab12;
+    let pivot_force_normal = t_7b2faf4fbf;
+    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
 }
 ///The values of every field at its stations, field by field.
 ///

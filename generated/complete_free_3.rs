@@ -4874,15 +4874,23 @@ pub fn outputs<T: Real>(
     let t_e338251c5f = dxi5 * pre.k_5c6da36916;
     let t_f0e10ea393 = dxi4 * pre.k_5c6da46916;
     let t_4a74f9effa = t_8ae7be057f + t_e338251c5f + t_f0e10ea393 - dxi1;
+    let ground_compression_a = t_44e6a57713;
+    let ground_compression_d = t_6ff3d09e8b;
+    let tip_deflection = xi3;
+    let tip_direction = t_a4b1727de0;
+    let rate_of_ground_compression_a = t_347bc1c425;
+    let rate_of_ground_compression_d = t_c2c063f1ed;
+    let rate_of_tip_deflection = dxi3;
+    let rate_of_tip_direction = t_4a74f9effa;
     [
-        t_44e6a57713,
-        t_6ff3d09e8b,
-        xi3,
-        t_a4b1727de0,
-        t_347bc1c425,
-        t_c2c063f1ed,
-        dxi3,
-        t_4a74f9effa,
+        ground_compression_a,
+        ground_compression_d,
+        tip_deflection,
+        tip_direction,
+        rate_of_ground_compression_a,
+        rate_of_ground_compression_d,
+        rate_of_tip_deflection,
+        rate_of_tip_direction,
     ]
 }
 ///The model's observed quantities (loads), which may read the rates q̇.
@@ -4953,18 +4961,29 @@ pub fn observed<T: Real>(
     let t_bc7207f146 = pre.k_f65622323c * xi5;
     let t_2caaab2805 = t_37788ab023 + t_bc7207f146;
     let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
+    let support_force_a = t_7cd5f6177a;
+    let support_force_d = t_688193caa1;
+    let girder_force = t_1b92fdf2a4;
+    let ramp_bending_moment_at_support = t_bda901b8ea;
+    let ramp_bending_moment_at_pivot = t_c9c405f6e5;
+    let ramp_bending_stress_at_support = t_70c730d376;
+    let ramp_bending_strain_at_support = t_a49156bc28;
+    let ramp_shear_force_at_pivot = t_007aeb9e2c;
+    let ramp_shear_force_below_support = t_30dbd71ed6;
+    let ramp_shear_force_above_support = t_2caaab2805;
+    let ramp_shear_jump_at_support = t_f0fda24940;
     [
-        t_7cd5f6177a,
-        t_688193caa1,
-        t_1b92fdf2a4,
-        t_bda901b8ea,
-        t_c9c405f6e5,
-        t_70c730d376,
-        t_a49156bc28,
-        t_007aeb9e2c,
-        t_30dbd71ed6,
-        t_2caaab2805,
-        t_f0fda24940,
+        support_force_a,
+        support_force_d,
+        girder_force,
+        ramp_bending_moment_at_support,
+        ramp_bending_moment_at_pivot,
+        ramp_bending_stress_at_support,
+        ramp_bending_strain_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+        ramp_shear_jump_at_support,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -5036,18 +5055,29 @@ pub fn observed_rates<T: Real>(
     let t_ec8517d277 = dxi5 * pre.k_b411696d12;
     let t_c08db90456 = t_3bc7b321b2 + t_ec8517d277;
     let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
+    let rate_of_support_force_a = t_0edc3e2003;
+    let rate_of_support_force_d = t_acef1afb4d;
+    let rate_of_girder_force = t_dded330566;
+    let rate_of_ramp_bending_moment_at_support = t_78a5dbaaf7;
+    let rate_of_ramp_bending_moment_at_pivot = t_0f9606e5b4;
+    let rate_of_ramp_bending_stress_at_support = t_eb8228510a;
+    let rate_of_ramp_bending_strain_at_support = t_5c8a93a0f1;
+    let rate_of_ramp_shear_force_at_pivot = t_03497074ea;
+    let rate_of_ramp_shear_force_below_support = t_8441c3fc88;
+    let rate_of_ramp_shear_force_above_support = t_c08db90456;
+    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
-        t_0edc3e2003,
-        t_acef1afb4d,
-        t_dded330566,
-        t_78a5dbaaf7,
-        t_0f9606e5b4,
-        t_eb8228510a,
-        t_5c8a93a0f1,
-        t_03497074ea,
-        t_8441c3fc88,
-        t_c08db90456,
-        t_ee9ce559d7,
+        rate_of_support_force_a,
+        rate_of_support_force_d,
+        rate_of_girder_force,
+        rate_of_ramp_bending_moment_at_support,
+        rate_of_ramp_bending_moment_at_pivot,
+        rate_of_ramp_bending_stress_at_support,
+        rate_of_ramp_bending_strain_at_support,
+        rate_of_ramp_shear_force_at_pivot,
+        rate_of_ramp_shear_force_below_support,
+        rate_of_ramp_shear_force_above_support,
+        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -5223,7 +5253,10 @@ pub fn accelerated<T: Real>(
     let t_e434669e16 = a4 * pre.k_6928c878f8;
     let t_d859c4f209 = t_00fb5bcb94 + t_10c66d041d + t_4b253c4fc9 + t_6d96724473
         + t_73744f60e7 + t_75d28f5fe9 + t_e434669e16;
-    [t_ef143247a7, t_ee7fc1fbc7, t_d859c4f209]
+    let cylinder_force = t_ef143247a7;
+    let pivot_force_along_ramp = t_ee7fc1fbc7;
+    let pivot_force_normal = t_d859c4f209;
+    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
 }
 ///The values of every field at its stations, field by field.
 ///

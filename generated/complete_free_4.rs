@@ -6203,15 +6203,23 @@ pub fn outputs<T: Real>(
     let t_e338251c5f = dxi5 * pre.k_5c6da36916;
     let t_f0e10ea393 = dxi4 * pre.k_5c6da46916;
     let t_afb36c93a1 = t_89f53bdc9c + t_8ae7be057f + t_e338251c5f + t_f0e10ea393 - dxi1;
+    let ground_compression_a = t_44e6a57713;
+    let ground_compression_d = t_6ff3d09e8b;
+    let tip_deflection = xi3;
+    let tip_direction = t_fa8fa39567;
+    let rate_of_ground_compression_a = t_347bc1c425;
+    let rate_of_ground_compression_d = t_c2c063f1ed;
+    let rate_of_tip_deflection = dxi3;
+    let rate_of_tip_direction = t_afb36c93a1;
     [
-        t_44e6a57713,
-        t_6ff3d09e8b,
-        xi3,
-        t_fa8fa39567,
-        t_347bc1c425,
-        t_c2c063f1ed,
-        dxi3,
-        t_afb36c93a1,
+        ground_compression_a,
+        ground_compression_d,
+        tip_deflection,
+        tip_direction,
+        rate_of_ground_compression_a,
+        rate_of_ground_compression_d,
+        rate_of_tip_deflection,
+        rate_of_tip_direction,
     ]
 }
 ///The model's observed quantities (loads), which may read the rates q̇.
@@ -6292,18 +6300,29 @@ pub fn observed<T: Real>(
     let t_bc7207f146 = pre.k_f65622323c * xi5;
     let t_28c8f013f9 = t_1163d11c5b + t_37788ab023 + t_bc7207f146;
     let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
+    let support_force_a = t_7cd5f6177a;
+    let support_force_d = t_688193caa1;
+    let girder_force = t_1b92fdf2a4;
+    let ramp_bending_moment_at_support = t_9e2e0daf2f;
+    let ramp_bending_moment_at_pivot = t_8ec9b030c9;
+    let ramp_bending_stress_at_support = t_813b756dc6;
+    let ramp_bending_strain_at_support = t_f2f6b73984;
+    let ramp_shear_force_at_pivot = t_1236433268;
+    let ramp_shear_force_below_support = t_de3ecac66e;
+    let ramp_shear_force_above_support = t_28c8f013f9;
+    let ramp_shear_jump_at_support = t_f0fda24940;
     [
-        t_7cd5f6177a,
-        t_688193caa1,
-        t_1b92fdf2a4,
-        t_9e2e0daf2f,
-        t_8ec9b030c9,
-        t_813b756dc6,
-        t_f2f6b73984,
-        t_1236433268,
-        t_de3ecac66e,
-        t_28c8f013f9,
-        t_f0fda24940,
+        support_force_a,
+        support_force_d,
+        girder_force,
+        ramp_bending_moment_at_support,
+        ramp_bending_moment_at_pivot,
+        ramp_bending_stress_at_support,
+        ramp_bending_strain_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+        ramp_shear_jump_at_support,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -6385,18 +6404,29 @@ pub fn observed_rates<T: Real>(
     let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
     let t_b2133b6141 = t_3bc7b321b2 + t_ec8517d277 + t_ee9d2daf79;
     let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
+    let rate_of_support_force_a = t_0edc3e2003;
+    let rate_of_support_force_d = t_acef1afb4d;
+    let rate_of_girder_force = t_dded330566;
+    let rate_of_ramp_bending_moment_at_support = t_c9d89885a1;
+    let rate_of_ramp_bending_moment_at_pivot = t_ca0427195b;
+    let rate_of_ramp_bending_stress_at_support = t_1ca06d5bfb;
+    let rate_of_ramp_bending_strain_at_support = t_65b642259e;
+    let rate_of_ramp_shear_force_at_pivot = t_4410c764f2;
+    let rate_of_ramp_shear_force_below_support = t_983de48f0b;
+    let rate_of_ramp_shear_force_above_support = t_b2133b6141;
+    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
-        t_0edc3e2003,
-        t_acef1afb4d,
-        t_dded330566,
-        t_c9d89885a1,
-        t_ca0427195b,
-        t_1ca06d5bfb,
-        t_65b642259e,
-        t_4410c764f2,
-        t_983de48f0b,
-        t_b2133b6141,
-        t_ee9ce559d7,
+        rate_of_support_force_a,
+        rate_of_support_force_d,
+        rate_of_girder_force,
+        rate_of_ramp_bending_moment_at_support,
+        rate_of_ramp_bending_moment_at_pivot,
+        rate_of_ramp_bending_stress_at_support,
+        rate_of_ramp_bending_strain_at_support,
+        rate_of_ramp_shear_force_at_pivot,
+        rate_of_ramp_shear_force_below_support,
+        rate_of_ramp_shear_force_above_support,
+        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -6625,7 +6655,10 @@ pub fn accelerated<T: Real>(
     let t_e434669e16 = a4 * pre.k_6928c878f8;
     let t_ac4cfc6a1a = t_00fb5bcb94 + t_045057ed12 + t_39ef417f1b + t_50018b2327
         + t_6d96724473 + t_75d28f5fe9 + t_9caa49ffed + t_e434669e16;
-    [t_a5e1c9d6d2, t_fa0ed3aeec, t_ac4cfc6a1a]
+    let cylinder_force = t_a5e1c9d6d2;
+    let pivot_force_along_ramp = t_fa0ed3aeec;
+    let pivot_force_normal = t_ac4cfc6a1a;
+    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
 }
 ///The values of every field at its stations, field by field.
 ///

@@ -9479,15 +9479,23 @@ pub fn outputs<T: Real>(
     let t_f0e10ea393 = dxi4 * pre.k_5c6da46916;
     let t_02e54c1230 = t_75296bd062 + t_89f53bdc9c + t_8ae7be057f + t_d82fa25cf6
         + t_e338251c5f + t_f0e10ea393 - dxi1;
+    let ground_compression_a = t_44e6a57713;
+    let ground_compression_d = t_6ff3d09e8b;
+    let tip_deflection = xi3;
+    let tip_direction = t_3fddce256e;
+    let rate_of_ground_compression_a = t_347bc1c425;
+    let rate_of_ground_compression_d = t_c2c063f1ed;
+    let rate_of_tip_deflection = dxi3;
+    let rate_of_tip_direction = t_02e54c1230;
     [
-        t_44e6a57713,
-        t_6ff3d09e8b,
-        xi3,
-        t_3fddce256e,
-        t_347bc1c425,
-        t_c2c063f1ed,
-        dxi3,
-        t_02e54c1230,
+        ground_compression_a,
+        ground_compression_d,
+        tip_deflection,
+        tip_direction,
+        rate_of_ground_compression_a,
+        rate_of_ground_compression_d,
+        rate_of_tip_deflection,
+        rate_of_tip_direction,
     ]
 }
 ///The model's observed quantities (loads), which may read the rates q̇.
@@ -9589,18 +9597,29 @@ pub fn observed<T: Real>(
     let t_029cce8005 = t_1163d11c5b + t_37788ab023 + t_6beb585f50 + t_bc7207f146
         + t_d1a521ece7;
     let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
+    let support_force_a = t_7cd5f6177a;
+    let support_force_d = t_688193caa1;
+    let girder_force = t_1b92fdf2a4;
+    let ramp_bending_moment_at_support = t_73bd8ad394;
+    let ramp_bending_moment_at_pivot = t_99228f8002;
+    let ramp_bending_stress_at_support = t_fdf7d13dae;
+    let ramp_bending_strain_at_support = t_fedbda0e69;
+    let ramp_shear_force_at_pivot = t_48773fb827;
+    let ramp_shear_force_below_support = t_19ac7cc9e5;
+    let ramp_shear_force_above_support = t_029cce8005;
+    let ramp_shear_jump_at_support = t_f0fda24940;
     [
-        t_7cd5f6177a,
-        t_688193caa1,
-        t_1b92fdf2a4,
-        t_73bd8ad394,
-        t_99228f8002,
-        t_fdf7d13dae,
-        t_fedbda0e69,
-        t_48773fb827,
-        t_19ac7cc9e5,
-        t_029cce8005,
-        t_f0fda24940,
+        support_force_a,
+        support_force_d,
+        girder_force,
+        ramp_bending_moment_at_support,
+        ramp_bending_moment_at_pivot,
+        ramp_bending_stress_at_support,
+        ramp_bending_strain_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+        ramp_shear_jump_at_support,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -9703,18 +9722,29 @@ pub fn observed_rates<T: Real>(
     let t_4a4e3d3be5 = t_3bc7b321b2 + t_507e3e8868 + t_8911fb8f0a + t_ec8517d277
         + t_ee9d2daf79;
     let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
+    let rate_of_support_force_a = t_0edc3e2003;
+    let rate_of_support_force_d = t_acef1afb4d;
+    let rate_of_girder_force = t_dded330566;
+    let rate_of_ramp_bending_moment_at_support = t_8ae32087a9;
+    let rate_of_ramp_bending_moment_at_pivot = t_c3b076ecac;
+    let rate_of_ramp_bending_stress_at_support = t_afa0e8371a;
+    let rate_of_ramp_bending_strain_at_support = t_9f71cf5879;
+    let rate_of_ramp_shear_force_at_pivot = t_4584d3cc52;
+    let rate_of_ramp_shear_force_below_support = t_d7c712b27b;
+    let rate_of_ramp_shear_force_above_support = t_4a4e3d3be5;
+    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
-        t_0edc3e2003,
-        t_acef1afb4d,
-        t_dded330566,
-        t_8ae32087a9,
-        t_c3b076ecac,
-        t_afa0e8371a,
-        t_9f71cf5879,
-        t_4584d3cc52,
-        t_d7c712b27b,
-        t_4a4e3d3be5,
-        t_ee9ce559d7,
+        rate_of_support_force_a,
+        rate_of_support_force_d,
+        rate_of_girder_force,
+        rate_of_ramp_bending_moment_at_support,
+        rate_of_ramp_bending_moment_at_pivot,
+        rate_of_ramp_bending_stress_at_support,
+        rate_of_ramp_bending_strain_at_support,
+        rate_of_ramp_shear_force_at_pivot,
+        rate_of_ramp_shear_force_below_support,
+        rate_of_ramp_shear_force_above_support,
+        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -10073,7 +10103,10 @@ pub fn accelerated<T: Real>(
     let t_edf40fdf52 = t_00fb5bcb94 + t_0a79a6f570 + t_1936588195 + t_2a3339fb81
         + t_50018b2327 + t_6d96724473 + t_75d28f5fe9 + t_b9c54465b5 + t_e434669e16
         + t_f63569bfbf;
-    [t_a6029f7cc1, t_bc5c8d749c, t_edf40fdf52]
+    let cylinder_force = t_a6029f7cc1;
+    let pivot_force_along_ramp = t_bc5c8d749c;
+    let pivot_force_normal = t_edf40fdf52;
+    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
 }
 ///The values of every field at its stations, field by field.
 ///

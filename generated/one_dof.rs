@@ -659,7 +659,11 @@ pub fn outputs<T: Real>(
     let t_a2161579f7 = pre.k_1da992942e * xi2;
     let t_8c974795be = dxi2 * pre.k_11c8e2e53e;
     let t_adaae08388 = dxi2 * pre.k_709ff536ba;
-    [t_42d70d244f, t_a2161579f7, t_8c974795be, t_adaae08388]
+    let rocket_x = t_42d70d244f;
+    let rocket_z = t_a2161579f7;
+    let rate_of_rocket_x = t_8c974795be;
+    let rate_of_rocket_z = t_adaae08388;
+    [rocket_x, rocket_z, rate_of_rocket_x, rate_of_rocket_z]
 }
 ///The model's observed quantities (loads), which may read the rates q̇.
 ///

@@ -8517,19 +8517,31 @@ pub fn outputs<T: Real>(
     let t_b18ff33a88 = t_5508e45b18 + t_c180454777;
     let t_febc52cf71 = t_b18ff33a88 * xi3;
     let t_e6e3101b6b = dxi0 + t_89f27ca204 + t_e2da6e05e6 + t_e98a671ef6 + t_febc52cf71;
+    let ground_compression_a = t_44e6a57713;
+    let ground_compression_d = t_6ff3d09e8b;
+    let tip_deflection = xi3;
+    let tip_direction = t_88578480f3;
+    let rocket_x = t_8dfd38113e;
+    let rocket_z = t_3e44fe2c0e;
+    let rate_of_ground_compression_a = t_347bc1c425;
+    let rate_of_ground_compression_d = t_c2c063f1ed;
+    let rate_of_tip_deflection = dxi3;
+    let rate_of_tip_direction = t_8441aa1077;
+    let rate_of_rocket_x = t_2a904321f9;
+    let rate_of_rocket_z = t_e6e3101b6b;
     [
-        t_44e6a57713,
-        t_6ff3d09e8b,
-        xi3,
-        t_88578480f3,
-        t_8dfd38113e,
-        t_3e44fe2c0e,
-        t_347bc1c425,
-        t_c2c063f1ed,
-        dxi3,
-        t_8441aa1077,
-        t_2a904321f9,
-        t_e6e3101b6b,
+        ground_compression_a,
+        ground_compression_d,
+        tip_deflection,
+        tip_direction,
+        rocket_x,
+        rocket_z,
+        rate_of_ground_compression_a,
+        rate_of_ground_compression_d,
+        rate_of_tip_deflection,
+        rate_of_tip_direction,
+        rate_of_rocket_x,
+        rate_of_rocket_z,
     ]
 }
 ///The model's observed quantities (loads), which may read the rates q̇.
@@ -8567,14 +8579,21 @@ pub fn observed<T: Real>(
     let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
     let t_fc7620161a = pre.k_974465025b * xi3;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let support_force_a = t_b6acfe9a8a;
+    let support_force_d = t_3078395de0;
+    let girder_force = t_48a4646671;
+    let ramp_bending_moment_at_support = t_fa6cbe8c47;
+    let ramp_bending_moment_at_pivot = t_f1020ff8b8;
+    let ramp_bending_stress_at_support = t_fc7620161a;
+    let ramp_bending_strain_at_support = t_ad2562bbc1;
     [
-        t_b6acfe9a8a,
-        t_3078395de0,
-        t_48a4646671,
-        t_fa6cbe8c47,
-        t_f1020ff8b8,
-        t_fc7620161a,
-        t_ad2562bbc1,
+        support_force_a,
+        support_force_d,
+        girder_force,
+        ramp_bending_moment_at_support,
+        ramp_bending_moment_at_pivot,
+        ramp_bending_stress_at_support,
+        ramp_bending_strain_at_support,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -8613,14 +8632,21 @@ pub fn observed_rates<T: Real>(
     let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
     let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let rate_of_support_force_a = t_27df84dd81;
+    let rate_of_support_force_d = t_0c569567de;
+    let rate_of_girder_force = t_8f847bf9a0;
+    let rate_of_ramp_bending_moment_at_support = t_36382557f6;
+    let rate_of_ramp_bending_moment_at_pivot = t_a4d3470e40;
+    let rate_of_ramp_bending_stress_at_support = t_4c94ff2e1c;
+    let rate_of_ramp_bending_strain_at_support = t_038d05b40a;
     [
-        t_27df84dd81,
-        t_0c569567de,
-        t_8f847bf9a0,
-        t_36382557f6,
-        t_a4d3470e40,
-        t_4c94ff2e1c,
-        t_038d05b40a,
+        rate_of_support_force_a,
+        rate_of_support_force_d,
+        rate_of_girder_force,
+        rate_of_ramp_bending_moment_at_support,
+        rate_of_ramp_bending_moment_at_pivot,
+        rate_of_ramp_bending_stress_at_support,
+        rate_of_ramp_bending_strain_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).

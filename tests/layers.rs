@@ -51,3 +51,29 @@ fn nothing_below_the_command_line_names_a_flag() {
         found.join("\n")
     );
 }
+
+/// The generated code carries the names the model statement gives: each output and each
+/// observed quantity is bound by its key (and its rate as `rate_of_KEY`) before it is
+/// returned, not only listed by index in the doc.
+#[test]
+fn the_generated_code_names_each_output_and_load_by_its_key() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for info in launcher::model::registry::models() {
+        let path = root.join("generated").join(format!("{}.rs", info.name));
+        let text = std::fs::read_to_string(&path).unwrap();
+        let keys = info
+            .outputs
+            .iter()
+            .map(|o| o.key)
+            .chain(info.observed.iter().map(|o| o.key));
+        for key in keys {
+            for name in [key.to_string(), format!("rate_of_{key}")] {
+                assert!(
+                    text.contains(&format!("    let {name} = ")),
+                    "{}: `{name}` is not bound by name",
+                    path.display()
+                );
+            }
+        }
+    }
+}

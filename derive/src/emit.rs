@@ -542,6 +542,21 @@ pub fn tree_ops(e: AtomView) -> usize {
     }
 }
 
+/// A label as a Rust name, where it is one: `tip_deflection`; `d/dt tip_deflection` →
+/// `rate_of_tip_deflection`.
+fn binding_name(label: &str) -> Option<String> {
+    let name = match label.strip_prefix("d/dt ") {
+        Some(rest) => format!("rate_of_{rest}"),
+        None => label.to_string(),
+    };
+    let is_name = name.starts_with(|c: char| c.is_ascii_lowercase())
+        && name
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
+    // Not a keyword (`type`, `move`): those are not names.
+    (is_name && syn::parse_str::<syn::Ident>(&name).is_ok()).then_some(name)
+}
+
 /// The symbols of the state a model's functions take: q, q̇, u, a, plus variables and steps,
 /// each with its Rust name.
 pub fn state_symbols(model: &Model) -> Vec<(Symbol, String)> {
@@ -1005,7 +1020,39 @@ fn render_function(
         let e = graph.expression(n, context);
         body.push(quote!(let #name = #e;));
     }
-    let results = outputs.iter().map(|&o| graph.reference(o, context));
+    // The results by name where the label is one, so that the code reads as the model is
+    // stated (`let tip_deflection = …`); the rest by index, as the doc lists them.
+    let reserved: HashSet<String> = state_symbols(model)
+        .into_iter()
+        .map(|(_, name)| name)
+        .chain(model.parameters.iter().map(|p| p.key.clone()))
+        .chain(["pre", "q", "v", "u", "a", "p"].map(String::from))
+        .collect();
+    let mut named = HashSet::new();
+    let mut bound = vec![];
+    let results: Vec<TokenStream> = f
+        .outputs
+        .iter()
+        .zip(outputs)
+        .map(|((label, _), &o)| {
+            let reference = graph.reference(o, context);
+            let name = binding_name(label).filter(|n| {
+                context != Context::Parameters
+                    && !reserved.contains(n)
+                    && !n.starts_with("t_")
+                    && !n.starts_with("k_")
+                    && named.insert(n.clone())
+            });
+            match name {
+                Some(n) => {
+                    let ident = format_ident!("{n}");
+                    bound.push(quote!(let #ident = #reference;));
+                    quote!(#ident)
+                }
+                None => reference,
+            }
+        })
+        .collect();
 
     // The arguments this function reads, bound by name.
     let leaves = graph.leaves_read(outputs, context);
@@ -1091,6 +1138,7 @@ fn render_function(
             pub fn #name(p: &[f64; NP]) -> [f64; #n_out] {
                 #(#prologue)*
                 #(#body)*
+                #(#bound)*
                 [#(#results),*]
             }
         },
@@ -1102,6 +1150,7 @@ fn render_function(
             pub fn #name<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; NU]) -> [T; #n_out] {
                 #(#prologue)*
                 #(#body)*
+                #(#bound)*
                 [#(#results),*]
             }
         },
@@ -1110,6 +1159,7 @@ fn render_function(
             pub fn #name<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; NU], a: &[T; N]) -> [T; #n_out] {
                 #(#prologue)*
                 #(#body)*
+                #(#bound)*
                 [#(#results),*]
             }
         },
