@@ -44,6 +44,9 @@ pub mod complete_free_6;
 ///The `one_dof` model.
 #[rustfmt::skip]
 pub mod one_dof;
+///The `spatial` model.
+#[rustfmt::skip]
+pub mod spatial;
 /// The description of every model, in the order of `derive/src/models/mod.rs`.
 pub static MODELS: &[&crate::model::ModelInfo] = &[
     &paper::INFO,
@@ -60,6 +63,7 @@ pub static MODELS: &[&crate::model::ModelInfo] = &[
     &complete_free_5::INFO,
     &complete_free_6::INFO,
     &one_dof::INFO,
+    &spatial::INFO,
 ];
 /// Run `visitor` with the model called `name`, if there is one.
 pub fn visit<V: crate::model::Visitor>(name: &str, visitor: V) -> Option<V::Output> {
@@ -78,6 +82,7 @@ pub fn visit<V: crate::model::Visitor>(name: &str, visitor: V) -> Option<V::Outp
         "complete_free_5" => Some(visitor.visit::<7, complete_free_5::Equations>()),
         "complete_free_6" => Some(visitor.visit::<8, complete_free_6::Equations>()),
         "one_dof" => Some(visitor.visit::<1, one_dof::Equations>()),
+        "spatial" => Some(visitor.visit::<7, spatial::Equations>()),
         _ => None,
     }
 }

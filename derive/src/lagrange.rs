@@ -167,9 +167,14 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
     let forces: Vec<Atom> = (0..n)
         .map(|i| {
             let q = model.forces.iter().fold(Atom::num(0), |acc, f| {
-                let dx = partial(&f.point.x, i).expect("positions hold no bare step");
-                let dz = partial(&f.point.z, i).expect("positions hold no bare step");
-                let work = &f.force.x * dx + &f.force.z * dz;
+                // The virtual work F · ∂r/∂q_i, component by component (plane or space).
+                let work = f
+                    .force
+                    .iter()
+                    .zip(&f.point)
+                    .fold(Atom::num(0), |w, (fc, rc)| {
+                        w + fc * partial(rc, i).expect("positions hold no bare step")
+                    });
                 let work = f
                     .material
                     .iter()

@@ -200,10 +200,10 @@ pub struct PointForce {
     pub source: String,
     /// What it represents.
     pub description: String,
-    /// The force vector.
-    pub force: Vec2,
-    /// The position of its point of application.
-    pub point: Vec2,
+    /// The force vector's components.
+    pub force: Vec<Atom>,
+    /// The components of the position of its point of application (as many as the force's).
+    pub point: Vec<Atom>,
     /// For a point of a deformable body: the symbols of its material coordinate, held fixed
     /// while the virtual displacement is taken, then set to these values (a contact point
     /// that moves over the body, such as the ramp under the rocket).
@@ -259,6 +259,63 @@ impl Vec2 {
     /// The plane cross product x1 z2 − z1 x2 (a moment, counter-clockwise in x–z positive).
     pub fn cross(&self, other: &Vec2) -> Atom {
         &self.x * &other.z - &self.z * &other.x
+    }
+}
+
+/// A point or vector in space: x, y horizontal, z vertical.
+#[derive(Clone)]
+pub struct Vec3 {
+    pub x: Atom,
+    pub y: Atom,
+    pub z: Atom,
+}
+
+impl Vec3 {
+    /// A vector from its components.
+    pub fn new(x: Atom, y: Atom, z: Atom) -> Self {
+        Vec3 { x, y, z }
+    }
+    /// The sum of two vectors.
+    pub fn plus(&self, other: &Vec3) -> Vec3 {
+        Vec3::new(&self.x + &other.x, &self.y + &other.y, &self.z + &other.z)
+    }
+    /// The difference of two vectors.
+    pub fn minus(&self, other: &Vec3) -> Vec3 {
+        Vec3::new(&self.x - &other.x, &self.y - &other.y, &self.z - &other.z)
+    }
+    /// The vector scaled by an expression.
+    pub fn scaled(&self, k: &Atom) -> Vec3 {
+        Vec3::new(&self.x * k, &self.y * k, &self.z * k)
+    }
+    /// The scalar product.
+    pub fn dot(&self, other: &Vec3) -> Atom {
+        &self.x * &other.x + &self.y * &other.y + &self.z * &other.z
+    }
+    /// The vector product.
+    pub fn cross(&self, o: &Vec3) -> Vec3 {
+        Vec3::new(
+            &self.y * &o.z - &self.z * &o.y,
+            &self.z * &o.x - &self.x * &o.z,
+            &self.x * &o.y - &self.y * &o.x,
+        )
+    }
+}
+
+/// The components of a point or a vector, plane or space, for the virtual work of a force.
+pub trait Components {
+    /// The components, in a fixed order.
+    fn components(&self) -> Vec<Atom>;
+}
+
+impl Components for Vec2 {
+    fn components(&self) -> Vec<Atom> {
+        vec![self.x.clone(), self.z.clone()]
+    }
+}
+
+impl Components for Vec3 {
+    fn components(&self) -> Vec<Atom> {
+        vec![self.x.clone(), self.y.clone(), self.z.clone()]
     }
 }
 
@@ -657,6 +714,11 @@ impl Model {
         Vec2::new(self.rate(&r.x), self.rate(&r.z))
     }
 
+    /// The exact time derivative of a position in space.
+    pub fn velocity3(&self, r: &Vec3) -> Vec3 {
+        Vec3::new(self.rate(&r.x), self.rate(&r.y), self.rate(&r.z))
+    }
+
     /// The time derivative of a scalar expression of the coordinates.
     pub fn rate(&self, e: &Atom) -> Atom {
         let mut out = Atom::num(0);
@@ -702,46 +764,45 @@ impl Model {
             .push(term(label, source, description, expr));
     }
 
-    /// Add a force acting at a point.
-    pub fn force(
+    /// Add a force acting at a point (in the plane or in space).
+    pub fn force<V: Components>(
         &mut self,
         label: &str,
         source: &str,
         description: &str,
-        force: Vec2,
-        point: Vec2,
+        force: V,
+        point: V,
     ) {
-        self.push_force(label, source, description, force, point, vec![]);
+        self.push_force(label, source, description, (force, point), vec![]);
     }
 
     /// Add a force acting on a material point of a body, whose material coordinate symbols
     /// take the given values once the virtual displacement is taken.
-    pub fn force_on_material_point(
+    pub fn force_on_material_point<V: Components>(
         &mut self,
         label: &str,
         source: &str,
         description: &str,
-        (force, point): (Vec2, Vec2),
+        (force, point): (V, V),
         material: Vec<(Symbol, Atom)>,
     ) {
-        self.push_force(label, source, description, force, point, material);
+        self.push_force(label, source, description, (force, point), material);
     }
 
-    fn push_force(
+    fn push_force<V: Components>(
         &mut self,
         label: &str,
         source: &str,
         description: &str,
-        force: Vec2,
-        point: Vec2,
+        (force, point): (V, V),
         material: Vec<(Symbol, Atom)>,
     ) {
         self.forces.push(PointForce {
             label: label.into(),
             source: source.into(),
             description: description.into(),
-            force,
-            point,
+            force: force.components(),
+            point: point.components(),
             material,
         });
     }

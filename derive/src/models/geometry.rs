@@ -228,7 +228,7 @@ impl Launcher {
 }
 
 /// The Legendre polynomial P_k(y).
-fn legendre(k: usize, y: &Atom) -> Atom {
+pub fn legendre(k: usize, y: &Atom) -> Atom {
     let (mut p0, mut p1) = (Atom::num(1), y.clone());
     if k == 0 {
         return p0;

@@ -5,6 +5,7 @@ pub mod complete;
 pub mod geometry;
 pub mod one_dof;
 pub mod paper;
+pub mod spatial;
 
 use crate::model::Model;
 use geometry::Layout;
@@ -42,6 +43,7 @@ pub fn all() -> Vec<Entry> {
     const PAPER: &str = "derive/src/models/paper.rs";
     const COMPLETE: &str = "derive/src/models/complete.rs";
     const ONE_DOF: &str = "derive/src/models/one_dof.rs";
+    const SPATIAL: &str = "derive/src/models/spatial.rs";
     let mut models = vec![Entry::new("paper", PAPER, paper::model)];
     // The complete model with 1 to 6 ramp shape functions, with and without the rocket.
     for rocket in [true, false] {
@@ -57,6 +59,13 @@ pub fn all() -> Vec<Entry> {
         }
     }
     models.push(Entry::new("one_dof", ONE_DOF, one_dof::model));
+    // The launcher in space (one shape function in each plane: spatial_4 derives in 293 s,
+    // beyond what every regeneration should cost; see docs/dev/spatial-plan.md).
+    for ramp_modes in [1] {
+        models.push(Entry::new(spatial::name(ramp_modes), SPATIAL, move || {
+            spatial::model(ramp_modes)
+        }));
+    }
     models
 }
 

@@ -1,0 +1,824 @@
+//! The spatial launcher: the complete model's launcher in space. The chassis heaves, pitches
+//! and rolls on four supports (left and right at A and at D); the turret turns about the
+//! vertical axis to an azimuth, with a torsional compliance giving a yaw coordinate; the pack
+//! bends in its elevation plane (the complete model's shape functions) and laterally (as a
+//! cantilever from the trunnions); the rocket slides in a tube at lateral and vertical offsets
+//! from the pack's axis. With azimuth 0, the central tube and each side's support at half the
+//! planar support's stiffness and damping, its Lagrangian is even in the lateral coordinates
+//! and equals the complete model's at zero: the planar model is recovered term by term
+//! (docs/dev/spatial-plan.md).
+
+use symbolica::atom::{Atom, AtomCore};
+use symbolica::{parse, symbol};
+
+use crate::model::{Model, ParameterSpec, Vec3};
+use crate::models::geometry::{d_lambda, declare, legendre, slope, At, Launcher, Layout};
+
+/// The model's name for a number of shape functions in each plane: `spatial`, `spatial_4`.
+pub fn name(ramp_modes: usize) -> String {
+    if ramp_modes == 1 {
+        "spatial".into()
+    } else {
+        format!("spatial_{ramp_modes}")
+    }
+}
+
+/// One of the four supports.
+struct Support {
+    name: &'static str,
+    /// At A (x = l3) or at D (x = −l4).
+    a_end: bool,
+    /// Left (y = +b) or right (y = −b).
+    side: i64,
+    /// Its spring's and dashpot's keys and symbols.
+    stiffness: (&'static str, &'static str),
+    damping: (&'static str, &'static str),
+}
+
+const SUPPORTS: [Support; 4] = [
+    Support {
+        name: "a_left",
+        a_end: true,
+        side: 1,
+        stiffness: ("ground_stiffness_a_left", "c_AL"),
+        damping: ("ground_damping_a_left", "cd_AL"),
+    },
+    Support {
+        name: "a_right",
+        a_end: true,
+        side: -1,
+        stiffness: ("ground_stiffness_a_right", "c_AR"),
+        damping: ("ground_damping_a_right", "cd_AR"),
+    },
+    Support {
+        name: "d_left",
+        a_end: false,
+        side: 1,
+        stiffness: ("ground_stiffness_d_left", "c_DL"),
+        damping: ("ground_damping_d_left", "cd_DL"),
+    },
+    Support {
+        name: "d_right",
+        a_end: false,
+        side: -1,
+        stiffness: ("ground_stiffness_d_right", "c_DR"),
+        damping: ("ground_damping_d_right", "cd_DR"),
+    },
+];
+
+/// The turret's frame: x_t along the line of fire's opposite (the planar x at azimuth 0),
+/// turned by the azimuth θ0 from the chassis' frame. Every energy is written in it (a turn by
+/// a constant angle changes no speed and no height), so that θ0 enters only the positions of
+/// the chassis' points and no product of its sine and cosine has to cancel.
+struct Turret {
+    cos: Atom,
+    sin: Atom,
+}
+
+impl Turret {
+    /// A chassis offset (dx, dy) in the turret's frame.
+    fn from_chassis(&self, dx: &Atom, dy: &Atom) -> (Atom, Atom) {
+        (
+            dx * &self.cos + dy * &self.sin,
+            -(dx * &self.sin) + dy * &self.cos,
+        )
+    }
+
+    /// A turret-frame (x, y) in the chassis' frame.
+    fn to_chassis(&self, x: &Atom, y: &Atom) -> (Atom, Atom) {
+        (x * &self.cos - y * &self.sin, x * &self.sin + y * &self.cos)
+    }
+}
+
+/// The spatial kinematics beside the planar launcher's symbols.
+struct Space {
+    /// The roll's rate φ̇, the yaw ψ and its rate.
+    droll: Atom,
+    yaw: Atom,
+    dyaw: Atom,
+    /// The lateral amplitudes ζk (ζ1 the lateral tip deflection) and their rates.
+    lateral: Vec<Atom>,
+    dlateral: Vec<Atom>,
+    /// The pack's unit vectors in the world: tangent e, upper normal n, lateral w = e × n.
+    e: Vec3,
+    n: Vec3,
+    w: Vec3,
+    /// The pivot P.
+    pivot: Vec3,
+    /// The tube's offsets from the pack's axis.
+    tube_y: Atom,
+    tube_z: Atom,
+}
+
+impl Space {
+    /// A point of the launcher with turret-frame offset (u, v, w) from C, carried by the heave
+    /// ξ0 and the tilt (ξ1 about the turret's lateral axis, φ about its x axis), linearised in
+    /// the tilt as the planar model linearises ξ1.
+    fn body(l: &Launcher, roll: &Atom, (u, v, w): (&Atom, &Atom, &Atom)) -> Vec3 {
+        Vec3::new(
+            u - w * &l.xi1,
+            v - w * roll,
+            &l.l6 + &l.xi0 + w + u * &l.xi1 + v * roll,
+        )
+    }
+
+    /// A direction of the pack at elevation β (exact, as the planar β = α − ξ1) in the
+    /// turret's frame, rolled by φ about x_t and yawed by ψ about the vertical, both small and
+    /// linearised: v + φ x̂ × v + ψ ẑ × v.
+    fn direction(roll: &Atom, yaw: &Atom, [x, y, z]: [Atom; 3]) -> Vec3 {
+        Vec3::new(&x - yaw * &y, &y - roll * &z + yaw * &x, &z + roll * &y)
+    }
+
+    /// The lateral shape functions at λ = x: a cantilever from the pivot. χ1 = s²(3 − s)/2
+    /// (χ1(l10) = 1, the tip-load shape), χk = s²(1 − s) P_(k−2)(2s − 1) (zero at the tip).
+    fn lateral_shapes(l: &Launcher, x: &Atom) -> Vec<Atom> {
+        let s = x / &l.l10;
+        let s2 = &s * &s;
+        let mut out = vec![&s2 * (Atom::num(3) - &s) / Atom::num(2)];
+        let y = Atom::num(2) * &s - Atom::num(1);
+        for k in 2..=l.modes {
+            out.push(&s2 * (Atom::num(1) - &s) * legendre(k - 2, &y));
+        }
+        out
+    }
+
+    /// ζ at λ = x.
+    fn zeta(&self, l: &Launcher, x: &Atom) -> Atom {
+        Self::lateral_shapes(l, x)
+            .iter()
+            .zip(&self.lateral)
+            .fold(Atom::num(0), |acc, (chi, z)| acc + chi * z)
+    }
+
+    /// The pack's point at a place along it: P + λ e + η n + ζ w.
+    fn pack_point(&self, l: &Launcher, at: &At, zeta: &Atom) -> Vec3 {
+        let (x, _) = l.resolve(at);
+        self.pivot
+            .plus(&self.e.scaled(&x))
+            .plus(&self.n.scaled(&l.eta(at)))
+            .plus(&self.w.scaled(zeta))
+    }
+
+    /// The rocket in its tube: the pack's point at ξ2, offset in the section.
+    fn rocket(&self, l: &Launcher) -> Vec3 {
+        let zeta = self.zeta(l, &l.xi2);
+        self.pack_point(l, &At::Rocket, &zeta)
+            .plus(&self.w.scaled(&self.tube_y))
+            .plus(&self.n.scaled(&self.tube_z))
+    }
+}
+
+fn kinetic(m: &Model, mass: &Atom, r: &Vec3) -> Atom {
+    let v = m.velocity3(r);
+    Atom::num(1) / Atom::num(2) * mass * v.dot(&v)
+}
+
+/// State the spatial model with N shape functions in each plane.
+pub fn model(ramp_modes: usize) -> Result<Model, String> {
+    let name = name(ramp_modes);
+    let mut m = Model::new(
+        &name,
+        &format!(
+            "Rocket launcher in space: roll, turret yaw at an azimuth, a pack of {ramp_modes} shape function{} in each plane, the rocket in an offset tube (docs/dev/spatial-plan.md)",
+            if ramp_modes == 1 { "" } else { "s" }
+        ),
+        "derive/src/models/spatial.rs",
+    );
+    m.family = "spatial".into();
+    m.variant = ramp_modes;
+    // No sensitivities yet (their parameter Jacobian would double the generated code).
+    m.sensitivities = false;
+    let layout = Layout {
+        rocket: true,
+        ramp_modes,
+        rocket_symbols: true,
+    };
+    let l = declare(&mut m, layout)?;
+    let half = Atom::num(1) / Atom::num(2);
+    let assumed = |key, symbol, latex, unit, value, description| {
+        ParameterSpec::positive(key, symbol, latex, unit, value, description)
+    };
+
+    // The parameters the planar model lacks (docs/dev/spatial-plan.md, all assumed).
+    let b = m.parameter(
+        assumed(
+            "support_half_track",
+            "b",
+            "b",
+            "m",
+            1.1,
+            "half the lateral distance between the left and right supports",
+        )
+        .plausible(0.2, 5.0),
+    );
+    let j_c = m.parameter(
+        assumed(
+            "chassis_pitch_inertia",
+            "JC",
+            "J_C",
+            "kg m^2",
+            0.0,
+            "pitch inertia of the bottom construction about C (a uniform beam over the supports: m1 (l3 + l4)^2/12 unless given)",
+        )
+        .derived(&l.m1 * (&l.l3 + &l.l4).pow(Atom::num(2)) / Atom::num(12)),
+    );
+    let j_roll = m.parameter(
+        assumed(
+            "chassis_roll_inertia",
+            "Jroll",
+            "J_{roll}",
+            "kg m^2",
+            0.0,
+            "roll inertia of the bottom construction about C (a uniform box over the track: m1 (2b)^2/12 unless given)",
+        )
+        .derived(&l.m1 * (Atom::num(2) * &b).pow(Atom::num(2)) / Atom::num(12)),
+    );
+    let j_turret = m.parameter(
+        assumed(
+            "turret_yaw_inertia",
+            "Jt",
+            "J_t",
+            "kg m^2",
+            4000.0,
+            "yaw inertia of the turret about its vertical axis (without the pack and the rocket)",
+        )
+        .plausible(10.0, 1e6),
+    );
+    let k_yaw = m.parameter(
+        assumed(
+            "turret_torsion_stiffness",
+            "kpsi",
+            "k_\\psi",
+            "N m/rad",
+            5e6,
+            "torsional stiffness of the slewing ring and its drive against the turret's yaw",
+        )
+        .plausible(1e4, 1e10),
+    );
+    let i_z = m.parameter(
+        assumed(
+            "ramp_lateral_area_moment",
+            "Iz",
+            "I_{z,r}",
+            "m^4",
+            2.0e-4,
+            "area moment of the pack against lateral bending",
+        )
+        .plausible(1e-7, 0.1),
+    );
+    let azimuth = m.parameter(
+        assumed(
+            "azimuth_deg",
+            "az_deg",
+            "\\theta_0",
+            "deg",
+            0.0,
+            "turret azimuth: 0 fires over the D end along the chassis axis (the planar case), 90 over the right side",
+        )
+        .any()
+        .plausible(-360.0, 360.0),
+    );
+    let offset = |key, symbol, latex, description| {
+        ParameterSpec::positive(key, symbol, latex, "m", 0.0, description)
+            .any()
+            .plausible(-2.0, 2.0)
+    };
+    let tube_y = m.parameter(offset(
+        "tube_lateral_offset",
+        "yt",
+        "y_t",
+        "the rocket's tube from the pack's axis, to the right of the line of fire",
+    ));
+    let tube_z = m.parameter(offset(
+        "tube_vertical_offset",
+        "zt",
+        "z_t",
+        "the rocket's tube from the pack's axis, along the pack's upper normal",
+    ));
+    let zero_ok = |key, symbol, latex, unit, description| {
+        ParameterSpec::positive(key, symbol, latex, unit, 0.0, description).at_least(0.0)
+    };
+    let c_d = m.parameter(zero_ok(
+        "ground_damping",
+        "cd",
+        "c_d",
+        "N s/m",
+        "dashpot under each support of the planar model (each side's support has half unless given)",
+    ));
+    let cs_d = m.parameter(zero_ok(
+        "girder_damping",
+        "csd",
+        "c_{s,d}",
+        "N s/m",
+        "dashpot of the chassis-stabilizer girder connection (arm l5)",
+    ));
+    let beta_r = m.parameter(zero_ok(
+        "ramp_damping",
+        "betar",
+        "\\beta_r",
+        "s",
+        "stiffness-proportional damping of the pack's bending in both planes",
+    ));
+    let m_r = m.parameter(zero_ok(
+        "riding_mass",
+        "mr",
+        "m_r",
+        "kg",
+        "unfired rockets riding in the pack at the pivot P (a salvo)",
+    ));
+    // Each support's spring and dashpot: half the planar support's unless given.
+    let mut springs = vec![];
+    for support in &SUPPORTS {
+        let (key, symbol) = support.stiffness;
+        let k = m.parameter(
+            assumed(
+                key,
+                symbol,
+                symbol,
+                "N/m",
+                0.0,
+                "ground spring under this support (half the planar ground_stiffness unless given)",
+            )
+            .derived(&l.c / Atom::num(2)),
+        );
+        let (key, symbol) = support.damping;
+        let d = m.parameter(
+            zero_ok(
+                key,
+                symbol,
+                symbol,
+                "N s/m",
+                "ground dashpot under this support (half the planar ground_damping unless given)",
+            )
+            .derived(&c_d / Atom::num(2)),
+        );
+        springs.push((k, d));
+    }
+
+    // Coordinates beyond the planar ones.
+    let (roll, droll) = m.coordinate(
+        "roll",
+        "\\varphi",
+        "roll of the bottom construction about the turret's x axis (the chassis axis at azimuth 0), raising the turret's left; xi1 is its pitch about the turret's lateral axis",
+        "rad",
+        Some(Atom::num(1) / Atom::num(20)),
+    );
+    let (yaw, dyaw) = m.coordinate(
+        "yaw",
+        "\\psi",
+        "yaw of the turret against its torsional compliance",
+        "rad",
+        Some(Atom::num(1) / Atom::num(20)),
+    );
+    let mut lateral = vec![];
+    let mut dlateral = vec![];
+    for k in 1..=ramp_modes {
+        let (description, latex) = if k == 1 {
+            (
+                "lateral deflection of the pack's tip, to the right of the line of fire"
+                    .to_string(),
+                "\\zeta_1".to_string(),
+            )
+        } else {
+            (
+                format!("amplitude of lateral shape function {k} (zero at the tip)"),
+                format!("\\zeta_{{{k}}}"),
+            )
+        };
+        let (z, dz) = m.coordinate(
+            &format!("zeta{k}"),
+            &latex,
+            &description,
+            "m",
+            Some(&l.l10 / Atom::num(20)),
+        );
+        lateral.push(z);
+        dlateral.push(dz);
+    }
+    let contacts: Vec<Atom> = SUPPORTS
+        .iter()
+        .map(|s| {
+            m.input(
+                &format!("contact_{}", s.name),
+                &format!("u_{{{}}}", s.name),
+                "1 while this support touches the ground, 0 once it has left it",
+                1.0,
+            )
+        })
+        .collect();
+
+    // The turret's frame at azimuth θ0; the pack's elevation β = α − ξ1, exact, and its
+    // directions rolled and yawed.
+    let deg = parse!("pi") / Atom::num(180);
+    let theta0 = m.shorthand(
+        "theta0",
+        "\\theta_0",
+        &azimuth * deg,
+        "turret azimuth [rad]",
+    );
+    let turret = Turret {
+        cos: theta0.cos(),
+        sin: theta0.sin(),
+    };
+    let alpha = &l.beta + &l.xi1;
+    let (cb, sb) = (l.cos_b.clone(), l.sin_b.clone());
+    let zero = Atom::num(0);
+    let e = Space::direction(&roll, &yaw, [-&cb, zero.clone(), sb.clone()]);
+    let n = Space::direction(&roll, &yaw, [sb.clone(), zero.clone(), cb.clone()]);
+    let w = Space::direction(&roll, &yaw, [zero.clone(), Atom::num(1), zero.clone()]);
+    // The turret's axis, and P on its arm l1 − l2, turned by ψ.
+    let (axis_u, axis_v) = turret.from_chassis(&l.l2, &zero);
+    let arm = &l.l1 - &l.l2;
+    let pivot = Space::body(
+        &l,
+        &roll,
+        (&(&axis_u + &arm), &(&axis_v + &arm * &yaw), &l.l7),
+    );
+    let space = Space {
+        droll,
+        yaw: yaw.clone(),
+        dyaw,
+        lateral,
+        dlateral,
+        e,
+        n,
+        w,
+        pivot,
+        tube_y,
+        tube_z,
+    };
+
+    // The chassis' own pitch and roll (about its y and x axes) from the turret-frame tilt.
+    let (chassis_pitch, chassis_roll) = turret.to_chassis(&l.xi1, &roll);
+    let (chassis_dpitch, chassis_droll) = turret.to_chassis(&l.dxi1, &space.droll);
+
+    // Kinetic energy: the planar points in space, the stabilizers split to each side.
+    let body = |dx: &Atom, dy: &Atom, dz: &Atom| {
+        let (u, v) = turret.from_chassis(dx, dy);
+        Space::body(&l, &roll, (&u, &v, dz))
+    };
+    let on_axis = |w: &Atom| Space::body(&l, &roll, (&axis_u, &axis_v, w));
+    let points = [
+        (
+            "Ek1",
+            "bottom construction C",
+            l.m1.clone(),
+            body(&zero, &zero, &zero),
+        ),
+        ("Ek3", "top construction E", l.m2.clone(), on_axis(&l.l11)),
+        ("Ek4", "carriage L", l.m3.clone(), on_axis(&l.l8)),
+    ];
+    for (label, what, mass, r) in &points {
+        let e = kinetic(&m, mass, r);
+        m.kinetic(label, "paper (4)", what, e);
+    }
+    let end = |s: &Support| if s.a_end { l.l3.clone() } else { -&l.l4 };
+    let support_point = |s: &Support| body(&end(s), &(Atom::num(s.side) * &b), &zero);
+    for support in &SUPPORTS {
+        let e = kinetic(&m, &(&l.m6 / Atom::num(2)), &support_point(support));
+        m.kinetic(
+            "Ek2",
+            "paper (4)",
+            &format!("half stabilizer at {}", support.name),
+            e,
+        );
+    }
+    m.kinetic(
+        "Ek1,pitch",
+        "audit 4",
+        "pitch of the bottom construction about its y axis",
+        &half * &j_c * &chassis_dpitch * &chassis_dpitch,
+    );
+    m.kinetic(
+        "Ek1,roll",
+        "spatial",
+        "roll of the bottom construction about its x axis",
+        &half * &j_roll * &chassis_droll * &chassis_droll,
+    );
+    m.kinetic(
+        "Ek8",
+        "spatial",
+        "turret yaw",
+        &half * &j_turret * &space.dyaw * &space.dyaw,
+    );
+    let s = space.rocket(&l);
+    m.kinetic(
+        "Ek6",
+        "paper (4)",
+        "rocket S in its tube",
+        kinetic(&m, &l.m5, &s),
+    );
+    let zeta_lambda = space.zeta(&l, &l.lam());
+    let pack = space.pack_point(&l, &At::Lambda, &zeta_lambda);
+    let v = m.velocity3(&pack);
+    let ek5 = &half * &l.rho_a * l.integrate_ramp(&v.dot(&v), &l.pivot(), &l.tip())?;
+    m.kinetic("Ek5", "audit 5", "pack (rhoA/2) int |R_dot(lambda)|^2", ek5);
+    m.kinetic(
+        "Ek7",
+        "salvo",
+        "unfired rockets at the pivot P",
+        kinetic(&m, &m_r, &space.pivot),
+    );
+
+    // Potential energy: the ground springs per support, the weights at their heights.
+    let compression =
+        |s: &Support| -(&l.xi0 + end(s) * &chassis_pitch + Atom::num(s.side) * &b * &chassis_roll);
+    let mut ep1 = Atom::num(0);
+    for (support, ((k, _), u)) in SUPPORTS.iter().zip(springs.iter().zip(&contacts)) {
+        ep1 += &half * k * u * compression(support).pow(Atom::num(2));
+    }
+    m.potential(
+        "Ep1",
+        "paper (6)",
+        "ground springs under each support, while it touches the ground",
+        ep1,
+    );
+    let height = |r: &Vec3| r.z.clone();
+    m.potential(
+        "Ep2",
+        "paper (7)",
+        "bottom construction",
+        &l.g1 * height(&points[0].3),
+    );
+    m.potential(
+        "Ep3",
+        "paper (8)",
+        "chassis-stabilizer girder",
+        &half * &l.cs * &l.l5 * &l.l5 * &chassis_pitch * &chassis_pitch,
+    );
+    let mut ep4 = Atom::num(0);
+    for support in &SUPPORTS {
+        ep4 += &l.g6 / Atom::num(2) * height(&support_point(support));
+    }
+    m.potential("Ep4", "paper (9)", "stabilizers, half at each side", ep4);
+    m.potential(
+        "Ep5",
+        "paper (10)",
+        "top construction",
+        &l.g2 * height(&points[1].3),
+    );
+    m.potential(
+        "Ep6",
+        "paper (11)",
+        "carriage",
+        &l.g3 * height(&points[2].3),
+    );
+    let curvature = d_lambda(&l, &slope(&l));
+    let ep71 = &l.e_mod * &l.i_y / Atom::num(2)
+        * l.integrate_ramp(&(&curvature * &curvature), &l.pivot(), &l.tip())?;
+    m.potential(
+        "Ep7,1",
+        "paper (13)",
+        "pack bending in the elevation plane",
+        ep71,
+    );
+    let zeta_slope = zeta_lambda.derivative(l.lambda);
+    let zeta_curvature = zeta_slope.derivative(l.lambda);
+    let ep7l = &l.e_mod * &i_z / Atom::num(2)
+        * l.integrate_ramp(&(&zeta_curvature * &zeta_curvature), &l.pivot(), &l.tip())?;
+    m.potential(
+        "Ep7,l",
+        "spatial",
+        "pack bending in the lateral plane",
+        ep7l,
+    );
+    m.potential("Ep8", "paper (20)", "rocket weight", &l.g5 * &s.z);
+    let ep9 = &l.q4 * l.integrate_ramp(&pack.z, &l.pivot(), &l.tip())?;
+    m.potential("Ep9", "audit 1", "pack weight q4 int z(lambda)", ep9);
+    // Compression softening in both planes from the weight's component along the pack
+    // (planar: q4 sin β (l10 − λ), here e_z for sin β); the friction's tension below the rocket
+    // as the planar model has it, in the elevation plane.
+    let lam = l.lam();
+    let axial = &l.q4 * &space.e.z * (&l.l10 - &lam);
+    let eta_slope2 = slope(&l).pow(Atom::num(2));
+    let mut ep72 = -&half
+        * l.integrate_ramp(
+            &(&axial * (&eta_slope2 + &zeta_slope * &zeta_slope)),
+            &l.pivot(),
+            &l.tip(),
+        )?;
+    {
+        let chain = l
+            .rocket_chain
+            .as_ref()
+            .ok_or("the spatial model uses the rocket chain")?;
+        let slopes: Vec<Atom> = l
+            .shapes(&At::Lambda)
+            .iter()
+            .map(|phi| d_lambda(&l, phi))
+            .collect();
+        let mut tension = Atom::num(0);
+        for i in 0..l.modes {
+            for j in i..l.modes {
+                let integral =
+                    l.integrate_ramp(&(&slopes[i] * &slopes[j]), &l.pivot(), &At::Rocket)?;
+                let g = m.auxiliary(
+                    &format!("slope{}_slope{}_below_rocket", i + 1, j + 1),
+                    &l.xi2,
+                    integral,
+                    Some(&chain[i][1] * &chain[j][1]),
+                    &format!("int_0^xi2 phi{}' phi{}' dlambda", i + 1, j + 1),
+                );
+                let weight = if i == j { Atom::num(1) } else { Atom::num(2) };
+                tension += weight * &l.ramp[i] * &l.ramp[j] * g;
+            }
+        }
+        ep72 += &l.sliding * &l.mu * &l.g5 * &space.n.z * tension / Atom::num(2);
+    }
+    m.potential(
+        "Ep7,2",
+        "audit 3",
+        "pack axial force, compression softening in both planes",
+        ep72,
+    );
+    m.potential(
+        "Ep10",
+        "salvo",
+        "weight of the unfired rockets at P",
+        &m_r * &l.g * &space.pivot.z,
+    );
+    m.potential(
+        "Ep11",
+        "spatial",
+        "turret torsion",
+        &half * &k_yaw * &space.yaw * &space.yaw,
+    );
+
+    // Dissipation: each support's dashpot while it touches the ground, the girder, and
+    // stiffness-proportional damping of the pack's bending in both planes.
+    let mut d1 = Atom::num(0);
+    for (support, ((_, d), u)) in SUPPORTS.iter().zip(springs.iter().zip(&contacts)) {
+        let rate = &l.dxi0
+            + end(support) * &chassis_dpitch
+            + Atom::num(support.side) * &b * &chassis_droll;
+        d1 += &half * d * u * rate.pow(Atom::num(2));
+    }
+    m.dissipation(
+        "D1",
+        "damping",
+        "ground dashpots under each support, while it touches the ground",
+        d1,
+    );
+    m.dissipation(
+        "D2",
+        "damping",
+        "girder connection",
+        &half * &cs_d * &l.l5 * &l.l5 * &chassis_dpitch * &chassis_dpitch,
+    );
+    let mut curvature_rate = curvature.clone();
+    for (a, da) in l.ramp.iter().zip(&l.dramp) {
+        curvature_rate = curvature_rate.replace(a.clone()).with(da.clone());
+    }
+    let mut lateral_rate = zeta_curvature.clone();
+    for (a, da) in space.lateral.iter().zip(&space.dlateral) {
+        lateral_rate = lateral_rate.replace(a.clone()).with(da.clone());
+    }
+    let d3 = &half
+        * &beta_r
+        * &l.e_mod
+        * l.integrate_ramp(
+            &(&l.i_y * &curvature_rate * &curvature_rate + &i_z * &lateral_rate * &lateral_rate),
+            &l.pivot(),
+            &l.tip(),
+        )?;
+    m.dissipation(
+        "D3",
+        "damping",
+        "pack bending in both planes, stiffness-proportional",
+        d3,
+    );
+
+    // Forces: the thrust along the tube at S; the friction (from the weight's component
+    // normal to the pack in the elevation plane) on S and, opposite, on the pack's material
+    // point under it.
+    m.force(
+        "Q thrust",
+        "paper (21)",
+        "thrust F_p along e at S",
+        space.e.scaled(&l.thrust),
+        s.clone(),
+    );
+    let friction = &l.sliding * &l.mu * &l.g5 * &space.n.z;
+    m.force(
+        "Q friction on rocket",
+        "audit 6",
+        "friction against the sliding, at S",
+        space.e.scaled(&(-&friction)),
+        s.clone(),
+    );
+    let at = symbol!("contact_point");
+    let held: Vec<_> = (0..l.modes)
+        .map(|k| symbol!(&format!("contact_shape{}", k + 1)))
+        .collect();
+    let held_lateral: Vec<_> = (0..l.modes)
+        .map(|k| symbol!(&format!("contact_lateral{}", k + 1)))
+        .collect();
+    let material = At::Material(Atom::var(at), held.iter().map(|s| Atom::var(*s)).collect());
+    let zeta_held = held_lateral
+        .iter()
+        .zip(&space.lateral)
+        .fold(Atom::num(0), |acc, (chi, z)| acc + Atom::var(*chi) * z);
+    let under = space
+        .pack_point(&l, &material, &zeta_held)
+        .plus(&space.w.scaled(&space.tube_y))
+        .plus(&space.n.scaled(&space.tube_z));
+    let mut bind = vec![(at, l.xi2.clone())];
+    for (s, phi) in held.iter().zip(l.shapes(&At::Rocket)) {
+        bind.push((*s, phi));
+    }
+    for (s, chi) in held_lateral.iter().zip(Space::lateral_shapes(&l, &l.xi2)) {
+        bind.push((*s, chi));
+    }
+    m.force_on_material_point(
+        "Q friction on pack",
+        "audit 6",
+        "its reaction on the tube's point under the rocket",
+        (space.e.scaled(&friction), under),
+        bind,
+    );
+
+    // Outputs: the compressions of the four supports, the tip in both planes, the rocket.
+    for support in &SUPPORTS {
+        m.output(
+            &format!("ground_compression_{}", support.name),
+            "m",
+            "docs/dev/spatial-plan.md",
+            "compression of the ground under this support",
+            compression(support),
+        );
+    }
+    m.output(
+        "tip_deflection",
+        "m",
+        "docs/model.md",
+        "eta(l10), the pack tip's deflection normal to the pack in the elevation plane",
+        l.eta(&l.tip()),
+    );
+    let tip_slope = slope(&l)
+        .replace(Atom::var(l.lambda_plus))
+        .with(&l.l10 - &l.l9)
+        .replace(l.lam())
+        .with(l.l10.clone());
+    m.output(
+        "tip_direction",
+        "rad",
+        "docs/dev/spatial-plan.md",
+        "the direction of the pack's tip above the horizontal",
+        &l.beta + tip_slope,
+    );
+    let (rocket_x, rocket_y) = turret.to_chassis(&s.x, &s.y);
+    m.output(
+        "rocket_x",
+        "m",
+        "docs/model.md",
+        "position of the rocket S along the chassis' x",
+        rocket_x,
+    );
+    m.output(
+        "rocket_z",
+        "m",
+        "docs/model.md",
+        "height of the rocket S",
+        s.z.clone(),
+    );
+    m.output(
+        "rocket_y",
+        "m",
+        "docs/dev/spatial-plan.md",
+        "position of the rocket S along the chassis' y",
+        rocket_y,
+    );
+    m.output(
+        "chassis_pitch",
+        "rad",
+        "docs/dev/spatial-plan.md",
+        "pitch of the bottom construction about its own y axis",
+        chassis_pitch.clone(),
+    );
+    m.output(
+        "chassis_roll",
+        "rad",
+        "docs/dev/spatial-plan.md",
+        "roll of the bottom construction about its own x axis",
+        chassis_roll.clone(),
+    );
+    let tip = l.l10.clone();
+    m.output(
+        "lateral_tip_deflection",
+        "m",
+        "docs/dev/spatial-plan.md",
+        "zeta(l10), the pack tip's lateral deflection, to the right of the line of fire",
+        space.zeta(&l, &tip),
+    );
+    let lateral_tip_slope = zeta_slope.replace(l.lam()).with(tip);
+    // A lateral slope to the right turns the tip's direction against θ, by the slope over
+    // the horizontal projection cos α (first order; the elevation's change is second order).
+    m.output(
+        "tube_azimuth",
+        "rad",
+        "docs/dev/spatial-plan.md",
+        "azimuth of the pack's tip direction: theta0 + psi less the lateral slope at the tip",
+        &theta0 + &space.yaw - lateral_tip_slope / alpha.cos(),
+    );
+    Ok(m)
+}
