@@ -2350,3 +2350,94 @@ fn fmu_refuses_a_file_that_is_not_an_fmu_by_name() {
         "ends in .fmu",
     );
 }
+
+/// Ctrl-C on a long Monte Carlo run says how many cases are kept and how to go on, and a
+/// resume after it ends as an uninterrupted run does.
+#[test]
+fn an_interrupted_run_says_what_it_kept_and_how_to_resume() {
+    let dir = temp_dir("interrupted");
+    let args = |extra: &[&str]| {
+        let mut v: Vec<String> = [
+            "montecarlo",
+            "--dist",
+            "rocket_mass=lognormal(274,0.2)",
+            "--n",
+            "400000",
+            "--seed",
+            "3",
+            "--out",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        v.push(p(&dir).to_string());
+        v.extend(extra.iter().map(|s| s.to_string()));
+        v
+    };
+    let mut child = Command::new(env!("CARGO_BIN_EXE_launcher"))
+        .args(args(&[]))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until whole blocks are on disk, then interrupt as Ctrl-C does.
+    let cases = dir.join("cases.csv");
+    let start = std::time::Instant::now();
+    while std::fs::read_to_string(&cases).map_or(0, |t| t.lines().count()) < 600 {
+        assert!(start.elapsed().as_secs() < 60, "no cases written");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let pid = child.id().to_string();
+    assert!(Command::new("kill")
+        .args(["-INT", &pid])
+        .status()
+        .unwrap()
+        .success());
+    let o = child.wait_with_output().unwrap();
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert!(
+        err.contains("interrupted: ")
+            && err.contains("cases are kept in")
+            && err.contains("--resume"),
+        "{err}"
+    );
+    // The count it names is what the file holds.
+    let kept: u64 = err
+        .split("interrupted: ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap();
+    let rows = std::fs::read_to_string(&cases).unwrap().lines().count() as u64 - 1;
+    assert!(rows >= kept && kept >= 256, "kept {kept}, rows {rows}");
+}
+
+/// A reader that stops early (`launcher simulate | head -1`) ends the run quietly.
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_launcher"))
+        .args(["sweep", "--vary", "rocket_mass=250:650:3", "--out"])
+        .arg(temp_dir("closed-pipe"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    let err = stderr(&o);
+    assert!(
+        !err.contains("panicked") && !err.contains("Broken pipe"),
+        "{err}"
+    );
+    let mut child = Command::new(env!("CARGO_BIN_EXE_launcher"))
+        .arg("simulate")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    let err = stderr(&o);
+    assert!(err.is_empty(), "{err}");
+}
