@@ -83,6 +83,13 @@ impl Keyword {
         }
     }
 
+    /// One of a setting's named choices (a method, a contact model), parsed by its table.
+    fn choice<T: std::str::FromStr<Err = String>>(&self, name: &str) -> Result<T, Error> {
+        self.text(name)?
+            .parse()
+            .map_err(|reason| Error::usage(name, format!("{name}: {reason}")))
+    }
+
     fn flag(&self, name: &str) -> Result<bool, Error> {
         match self {
             Keyword::Flag(b) => Ok(*b),
@@ -112,10 +119,7 @@ const SOLVER_OPTIONS: &[(&str, SetOption)] = &[
         Ok(())
     }),
     ("method", |s, name, k| {
-        s.settings.method = k
-            .text(name)?
-            .parse()
-            .map_err(|reason| Error::usage(name, format!("{name}: {reason}")))?;
+        s.settings.method = k.choice(name)?;
         Ok(())
     }),
     ("rtol", |s, name, k| {
@@ -131,17 +135,11 @@ const SOLVER_OPTIONS: &[(&str, SetOption)] = &[
         Ok(())
     }),
     ("contact", |s, name, k| {
-        s.settings.contact = k
-            .text(name)?
-            .parse()
-            .map_err(|reason| Error::usage(name, format!("{name}: {reason}")))?;
+        s.settings.contact = k.choice(name)?;
         Ok(())
     }),
     ("after_lift_off", |s, name, k| {
-        s.settings.after_lift_off = k
-            .text(name)?
-            .parse()
-            .map_err(|reason| Error::usage(name, format!("{name}: {reason}")))?;
+        s.settings.after_lift_off = k.choice(name)?;
         Ok(())
     }),
     ("allow_implausible", |s, name, k| {

@@ -296,24 +296,14 @@ impl<'a, const N: usize> Stretch<'a, N> {
 
     /// The extremes for the summary.
     fn extremes(&self, watch: &Watch) -> Extremes {
-        let compression = |name: &str| {
-            let k = self.supports.iter().position(|(n, _)| n == name)?;
-            watch.min_support[k]
-        };
-        let (a, d) = (compression("A"), compression("D"));
         let info = self.model.info;
         Extremes {
-            min_ground_compression_a_m: a.map(|l| l.value),
-            min_ground_compression_a_time_s: a.map(|l| l.t),
-            min_ground_compression_d_m: d.map(|l| l.value),
-            min_ground_compression_d_time_s: d.map(|l| l.t),
-            max_abs_tip_deflection_m: watch.max_tip.map(|h| h.value.abs()),
-            max_abs_tip_deflection_time_s: watch.max_tip.map(|h| h.t),
             loads: watch.loads.loads(
                 info,
                 info.parameter("ramp_section_modulus")
                     .map(|i| self.parameters[i]),
             ),
+            ..watch.extremes_by(|name| self.supports.iter().position(|(n, _)| n == name))
         }
     }
 }

@@ -68,13 +68,12 @@ impl Watch {
     }
     /// The extremes for the summary.
     pub fn extremes(&self, roles: &Roles) -> Extremes {
-        let find = |name: &str| {
-            roles
-                .supports
-                .iter()
-                .position(|s| s.name == name)
-                .and_then(|k| self.min_support[k])
-        };
+        self.extremes_by(|name| roles.supports.iter().position(|s| s.name == name))
+    }
+
+    /// The extremes for the summary, the supports found by name (`A`, `D`) with `position`.
+    pub fn extremes_by(&self, position: impl Fn(&str) -> Option<usize>) -> Extremes {
+        let find = |name: &str| position(name).and_then(|k| self.min_support[k]);
         let (a, d) = (find("A"), find("D"));
         Extremes {
             min_ground_compression_a_m: a.map(|x| x.value),
