@@ -9,8 +9,8 @@ use symbolica::symbol;
 
 use crate::model::{Model, ParameterSpec};
 use crate::models::geometry::{
-    criteria_outputs, curvature, d_lambda, declare, load_outputs, pivot_reaction, point_kinetic,
-    shared_terms, slope, At, Dashpots, Layout,
+    criteria_outputs, curvature, declare, friction_tension, load_outputs, pivot_reaction,
+    point_kinetic, shared_terms, slope, At, Dashpots, Layout,
 };
 
 /// The model's name for a layout: `complete`, `complete_4`, `complete_free`, `complete_free_4`.
@@ -135,34 +135,7 @@ pub fn model(layout: Layout) -> Result<Model, String> {
     let compression = &l.q4 * &l.sin_b * (&l.l10 - &lam);
     let mut ep72 = -l.integrate_ramp(&(&compression * &slope2), &l.pivot(), &l.tip())?;
     if layout.rocket {
-        // The friction tension below the rocket: s μ G5 cos β ½∫₀^ξ2 η′² dλ, with
-        // ∫₀^ξ2 φi′φj′ dλ an auxiliary function of ξ2 whose derivative is φi′(ξ2) φj′(ξ2).
-        let chain = l
-            .rocket_chain
-            .as_ref()
-            .ok_or("the complete model uses the rocket chain")?;
-        let slopes: Vec<Atom> = l
-            .shapes(&At::Lambda)
-            .iter()
-            .map(|phi| d_lambda(&l, phi))
-            .collect();
-        let mut tension = Atom::num(0);
-        for i in 0..l.modes {
-            for j in i..l.modes {
-                let integral =
-                    l.integrate_ramp(&(&slopes[i] * &slopes[j]), &l.pivot(), &At::Rocket)?;
-                let g = m.auxiliary(
-                    &format!("slope{}_slope{}_below_rocket", i + 1, j + 1),
-                    &l.xi2,
-                    integral,
-                    Some(&chain[i][1] * &chain[j][1]),
-                    &format!("int_0^xi2 phi{}' phi{}' dlambda", i + 1, j + 1),
-                );
-                let weight = if i == j { Atom::num(1) } else { Atom::num(2) };
-                tension += weight * &l.ramp[i] * &l.ramp[j] * g;
-            }
-        }
-        ep72 += &l.sliding * &l.mu * &l.g5 * &l.cos_b * tension / Atom::num(2);
+        ep72 += friction_tension(&mut m, &l, &(&l.g5 * &l.cos_b))?;
     }
     m.potential(
         "Ep7,2",

@@ -783,6 +783,46 @@ pub fn slope(l: &Launcher) -> Atom {
     d_lambda(l, &l.eta_lambda())
 }
 
+/// η′ at the tip: the slope of the elastic line, with (λ − l9)₊ = l10 − l9 there.
+pub fn tip_slope(l: &Launcher) -> Atom {
+    slope(l)
+        .replace(Atom::var(l.lambda_plus))
+        .with(&l.l10 - &l.l9)
+        .replace(l.lam())
+        .with(l.l10.clone())
+}
+
+/// The tension of the friction the rocket drags up the ramp below it while sliding, in the
+/// compression softening (audit 3): s μ N ½∫₀^ξ2 η′² dλ, N the rocket's weight normal to the
+/// ramp, with ∫₀^ξ2 φi′φj′ dλ an auxiliary function of ξ2 whose derivative is φi′(ξ2) φj′(ξ2).
+pub fn friction_tension(m: &mut Model, l: &Launcher, normal: &Atom) -> Result<Atom, String> {
+    let chain = l
+        .rocket_chain
+        .as_ref()
+        .ok_or("the friction's tension needs the rocket chain")?;
+    let slopes: Vec<Atom> = l
+        .shapes(&At::Lambda)
+        .iter()
+        .map(|phi| d_lambda(l, phi))
+        .collect();
+    let mut tension = Atom::num(0);
+    for i in 0..l.modes {
+        for j in i..l.modes {
+            let integral = l.integrate_ramp(&(&slopes[i] * &slopes[j]), &l.pivot(), &At::Rocket)?;
+            let g = m.auxiliary(
+                &format!("slope{}_slope{}_below_rocket", i + 1, j + 1),
+                &l.xi2,
+                integral,
+                Some(&chain[i][1] * &chain[j][1]),
+                &format!("int_0^xi2 phi{}' phi{}' dlambda", i + 1, j + 1),
+            );
+            let weight = if i == j { Atom::num(1) } else { Atom::num(2) };
+            tension += weight * &l.ramp[i] * &l.ramp[j] * g;
+        }
+    }
+    Ok(&l.sliding * &l.mu * normal * tension / Atom::num(2))
+}
+
 /// The outputs the stability criteria and the salvo need.
 pub fn criteria_outputs(m: &mut Model, l: &Launcher, rocket: bool) {
     let (xi0, xi1) = (&l.xi0, &l.xi1);
@@ -807,18 +847,12 @@ pub fn criteria_outputs(m: &mut Model, l: &Launcher, rocket: bool) {
         "eta(l10), the ramp tip's deflection normal to the ramp",
         l.eta(&l.tip()),
     );
-    // η′ at the tip: the slope of the elastic line, with (λ − l9)₊ = l10 − l9 there.
-    let tip_slope = slope(l)
-        .replace(Atom::var(l.lambda_plus))
-        .with(&l.l10 - &l.l9)
-        .replace(l.lam())
-        .with(l.l10.clone());
     m.output(
         "tip_direction",
         "rad",
         "docs/model.md",
         "beta + eta'(l10), the direction of the ramp's tip above the horizontal",
-        &l.beta + tip_slope,
+        &l.beta + tip_slope(l),
     );
     if rocket {
         let s = l.rocket();

@@ -12,7 +12,9 @@ use symbolica::atom::{Atom, AtomCore};
 use symbolica::{parse, symbol};
 
 use crate::model::{Model, ParameterSpec, Vec3};
-use crate::models::geometry::{d_lambda, declare, legendre, slope, At, Launcher, Layout};
+use crate::models::geometry::{
+    d_lambda, declare, friction_tension, legendre, slope, tip_slope, At, Launcher, Layout,
+};
 
 /// The model's name for a number of shape functions in each plane: `spatial`, `spatial_4`.
 pub fn name(ramp_modes: usize) -> String {
@@ -597,34 +599,7 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
             &l.pivot(),
             &l.tip(),
         )?;
-    {
-        let chain = l
-            .rocket_chain
-            .as_ref()
-            .ok_or("the spatial model uses the rocket chain")?;
-        let slopes: Vec<Atom> = l
-            .shapes(&At::Lambda)
-            .iter()
-            .map(|phi| d_lambda(&l, phi))
-            .collect();
-        let mut tension = Atom::num(0);
-        for i in 0..l.modes {
-            for j in i..l.modes {
-                let integral =
-                    l.integrate_ramp(&(&slopes[i] * &slopes[j]), &l.pivot(), &At::Rocket)?;
-                let g = m.auxiliary(
-                    &format!("slope{}_slope{}_below_rocket", i + 1, j + 1),
-                    &l.xi2,
-                    integral,
-                    Some(&chain[i][1] * &chain[j][1]),
-                    &format!("int_0^xi2 phi{}' phi{}' dlambda", i + 1, j + 1),
-                );
-                let weight = if i == j { Atom::num(1) } else { Atom::num(2) };
-                tension += weight * &l.ramp[i] * &l.ramp[j] * g;
-            }
-        }
-        ep72 += &l.sliding * &l.mu * &l.g5 * &space.n.z * tension / Atom::num(2);
-    }
+    ep72 += friction_tension(&mut m, &l, &(&l.g5 * &space.n.z))?;
     m.potential(
         "Ep7,2",
         "audit 3",
@@ -754,17 +729,12 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
         "eta(l10), the pack tip's deflection normal to the pack in the elevation plane",
         l.eta(&l.tip()),
     );
-    let tip_slope = slope(&l)
-        .replace(Atom::var(l.lambda_plus))
-        .with(&l.l10 - &l.l9)
-        .replace(l.lam())
-        .with(l.l10.clone());
     m.output(
         "tip_direction",
         "rad",
         "docs/dev/spatial-plan.md",
         "the direction of the pack's tip above the horizontal",
-        &l.beta + tip_slope,
+        &l.beta + tip_slope(&l),
     );
     let (rocket_x, rocket_y) = turret.to_chassis(&s.x, &s.y);
     m.output(
