@@ -101,6 +101,8 @@ fn energy_is_conserved_with_thrust_friction_and_damping_off() {
     // Four shape functions reach 450 Hz: a shorter span at the same tolerance.
     assert!(energy_is_conserved::<14>("complete_4", 0.2) < 1e-9);
     assert!(energy_is_conserved::<12>("complete_free_4", 0.2) < 1e-9);
+    // In space: rolled, yawed and bent laterally from the start.
+    assert!(energy_is_conserved::<14>("spatial", 0.5) < 1e-9);
 }
 
 /// ΔE + ∫2D dt − W over 0.15 s of a launch with thrust (the rocket sliding from the start),
@@ -174,9 +176,19 @@ fn energy_balance_closes_with_thrust_friction_and_damping() {
         .unwrap()
         .with("ramp_damping", 1e-3)
         .unwrap();
+    // In space: over the side at 60°, from an outer tube, so that every lateral term works.
+    let spatial = damped
+        .clone()
+        .with("azimuth_deg", 60.0)
+        .unwrap()
+        .with("tube_lateral_offset", 0.3)
+        .unwrap()
+        .with("tube_vertical_offset", 0.1)
+        .unwrap();
     for (name, gap, dissipated) in [
         ("complete", energy_balance::<10>("complete", &damped)),
         ("complete_4", energy_balance::<16>("complete_4", &damped)),
+        ("spatial", energy_balance::<16>("spatial", &spatial)),
     ]
     .map(|(n, (g, _, d))| (n, g, d))
     {
