@@ -2374,7 +2374,7 @@ fn an_interrupted_run_says_what_it_kept_and_how_to_resume() {
         v.extend(extra.iter().map(|s| s.to_string()));
         v
     };
-    let mut child = Command::new(env!("CARGO_BIN_EXE_launcher"))
+    let child = Command::new(env!("CARGO_BIN_EXE_launcher"))
         .args(args(&[]))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
