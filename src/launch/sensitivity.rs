@@ -574,43 +574,15 @@ pub fn sensitivities<const N: usize>(
             Place::Rest => false,
         };
         let local: Vec<&Request> = requests.iter().filter(here).collect();
-        match item {
-            Item::Step(step) => walk.step(step, &local),
-            Item::Event {
-                x0,
-                h,
-                y0,
-                k,
-                y,
-                event,
-                after,
-                ends,
-                releases,
-            } => {
-                for r in &local {
-                    if let Place::Inside { s, .. } = r.reached.place {
-                        walk.inside((*x0, y0, &k[0]), r, s);
-                    }
-                }
-                let columns = &mut walk.columns;
-                let (replay, mode) = (&mut walk.replay, &walk.mode);
-                tangent_step(*x0, *h, y0, k, columns, &mut walk.work, |x, y, dy, dk| {
-                    replay.stage(x, y, mode, dy, dk)
-                });
-                let at = Landed {
-                    s: x0 + h,
-                    y,
-                    event: *event,
-                    releases: *releases,
-                };
-                let (total, ds) = walk.event(&at, &local)?;
-                if *ends {
-                    break;
-                }
-                walk.replay
-                    .jump(at.s, y, after, &total, &ds, &mut walk.columns);
-                walk.mode = after.clone();
+        let goes_on = match item {
+            Item::Step(step) => {
+                walk.step(step, &local);
+                true
             }
+            Item::Event { .. } => walk.event(item, &local)?,
+        };
+        if !goes_on {
+            break;
         }
     }
     if walk.replay.singular || ctx.singular.get().is_some() {
@@ -649,14 +621,6 @@ struct Walk<'a, const N: usize> {
     columns: Vec<State<N>>,
     work: TangentWork<State<N>>,
     raw: Vec<Raw>,
-}
-
-/// An event where the trace landed it.
-struct Landed<'y, const N: usize> {
-    s: f64,
-    y: &'y State<N>,
-    event: Event,
-    releases: bool,
 }
 
 impl<const N: usize> Walk<'_, N> {
@@ -783,29 +747,55 @@ impl<const N: usize> Walk<'_, N> {
         }
     }
 
-    /// An event landed at `at` (the columns carried to it): how it moves with the keys, the
-    /// outcomes read there, and the columns moving with it (`total`, with ds_e/dp).
-    fn event(
-        &mut self,
-        at: &Landed<'_, N>,
-        local: &[&Request],
-    ) -> Result<(Vec<State<N>>, Vec<f64>), Error> {
-        let (s, y) = (at.s, at.y);
+    /// A traced event: its extremes inside the stretch to it, the columns carried to it, how
+    /// it moves with the keys, the outcomes read there, and the columns' jump into the mode
+    /// after it. Whether the launch goes on past it.
+    fn event(&mut self, item: &Item<N>, local: &[&Request]) -> Result<bool, Error> {
+        let Item::Event {
+            x0,
+            h,
+            y0,
+            k,
+            y,
+            event,
+            after,
+            ends,
+            releases,
+        } = item
+        else {
+            return Ok(true);
+        };
+        for r in local {
+            if let Place::Inside { s, .. } = r.reached.place {
+                self.inside((*x0, y0, &k[0]), r, s);
+            }
+        }
+        let (replay, mode) = (&mut self.replay, &self.mode);
+        tangent_step(
+            *x0,
+            *h,
+            y0,
+            k,
+            &mut self.columns,
+            &mut self.work,
+            |x, y, dy, dk| replay.stage(x, y, mode, dy, dk),
+        );
+        let s = x0 + h;
         let Crossing { ds, total, .. } =
             self.replay
-                .cross(self.case, at.event, s, y, &self.mode, &self.columns)?;
+                .cross(self.case, *event, s, y, &self.mode, &self.columns)?;
         let dt: Vec<f64> = ds.iter().map(|d| 2.0 * s * d).collect();
         let t = s * s;
         let roles = self.ctx.roles;
-        let name = event_name(at.event, roles);
-        if at.releases {
+        let name = event_name(*event, roles);
+        if *releases {
             self.push(
                 "release_time_s",
                 dt.clone(),
                 format!("{name} at t = {t:.6} s"),
             );
         }
-        if at.event == Event::Exit {
+        if *event == Event::Exit {
             let how = format!("exit at t = {t:.6} s");
             self.push("exit_time_s", dt.clone(), how.clone());
             self.push(
@@ -840,7 +830,13 @@ impl<const N: usize> Walk<'_, N> {
                 self.push(time, dt.clone(), how);
             }
         }
-        Ok((total, ds))
+        if *ends {
+            return Ok(false);
+        }
+        self.replay
+            .jump(s, y, after, &total, &ds, &mut self.columns);
+        self.mode = after.clone();
+        Ok(true)
     }
 }
 
