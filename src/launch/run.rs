@@ -566,16 +566,14 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         let roles = self.ctx.roles;
         let travel = roles.travel;
         let n_out = self.ctx.model.info.outputs.len();
-        let Landed {
+        let (
             event,
-            end:
-                End {
-                    s: s_event,
-                    y: y_event,
-                    outputs: out,
-                },
-            stages,
-        } = landed;
+            End {
+                s: s_event,
+                y: y_event,
+                outputs: out,
+            },
+        ) = (landed.event, landed.end);
         let released = self.summary.release_time_s.is_some();
         self.counters += ops.counters();
         let t_event = s_event * s_event;
@@ -604,17 +602,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
                         self.lifted.is_none(),
                     );
                 }
-                if let Some(trace) = self.trace.as_deref_mut() {
-                    trace.items.push(event_item(
-                        step,
-                        s_event,
-                        stages,
-                        y_event,
-                        event,
-                        &self.mode,
-                        Effect::Ends,
-                    ));
-                }
+                self.trace_event(step, &landed, Effect::Ends);
                 self.y = y_event;
                 return Next::Done(Ok(()));
             }
@@ -641,17 +629,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
                             true,
                         );
                     }
-                    if let Some(trace) = self.trace.as_deref_mut() {
-                        trace.items.push(event_item(
-                            step,
-                            s_event,
-                            stages,
-                            y_event,
-                            event,
-                            &self.mode,
-                            Effect::Ends,
-                        ));
-                    }
+                    self.trace_event(step, &landed, Effect::Ends);
                     self.y = y_event;
                     return Next::Done(Ok(()));
                 }
@@ -694,18 +672,8 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
                 self.mode = self.ctx.mode_after(event, s_event, &y_event, &self.mode);
             }
         }
-        if let Some(trace) = self.trace.as_deref_mut() {
-            let releases = !released && self.summary.release_time_s.is_some();
-            trace.items.push(event_item(
-                step,
-                s_event,
-                stages,
-                y_event,
-                event,
-                &self.mode,
-                Effect::GoesOn { releases },
-            ));
-        }
+        let releases = !released && self.summary.release_time_s.is_some();
+        self.trace_event(step, &landed, Effect::GoesOn { releases });
         self.item += 1;
         self.y = y_event;
         // The next stretch starts from the event's state, reset where the rocket is held.
@@ -717,6 +685,15 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         }
         self.s = s_event;
         Next::Restart
+    }
+
+    /// Record an event on the trace, if the launch is traced, with the mode after it.
+    fn trace_event(&mut self, step: &Step<Phase<N>>, landed: &Landed<N>, effect: Effect) {
+        if let Some(trace) = self.trace.as_deref_mut() {
+            trace
+                .items
+                .push(event_item(step, landed, &self.mode, effect));
+        }
     }
 
     /// The launch's result once it has ended (`ended`) or failed: extremes, verdicts and the
@@ -896,24 +873,23 @@ enum Effect {
     GoesOn { releases: bool },
 }
 
-/// The trace's item of an event reached by a partial step from the step's start.
+/// The trace's item of an event landed on by a partial step from the step's start.
 fn event_item<const N: usize>(
     step: &Step<Phase<N>>,
-    s_event: f64,
-    k: Option<[Phase<N>; 6]>,
-    y: Phase<N>,
-    event: Event,
+    landed: &Landed<N>,
     after: &Mode,
     effect: Effect,
 ) -> Item<N> {
     Item::Event {
         x0: step.x0,
-        h: s_event - step.x0,
+        h: landed.end.s - step.x0,
         y0: step.y0,
         // The trace is recorded with DOPRI5 only (see `simulate`).
-        k: k.expect("a traced launch integrates with DOPRI5"),
-        y,
-        event,
+        k: landed
+            .stages
+            .expect("a traced launch integrates with DOPRI5"),
+        y: landed.end.y,
+        event: landed.event,
         after: after.clone(),
         ends: matches!(effect, Effect::Ends),
         releases: matches!(effect, Effect::GoesOn { releases: true }),
