@@ -519,7 +519,7 @@ fn plan(
 
 /// Cases `start..end` of a Monte Carlo run: the header and rows of `cases.csv`.
 #[pyfunction]
-#[pyo3(signature = (options, distributions, correlations, seed, design_json, start, end, failed_runs = String::from("exclude")))]
+#[pyo3(signature = (options, distributions, correlations, seed, design_json, start, end))]
 fn montecarlo_cases(
     py: Python<'_>,
     options: Options,
@@ -529,7 +529,6 @@ fn montecarlo_cases(
     design_json: Option<String>,
     start: u64,
     end: u64,
-    failed_runs: String,
 ) -> PyResult<String> {
     let (inputs, sampler, design, layout) = plan(
         &options,
@@ -537,7 +536,7 @@ fn montecarlo_cases(
         &correlations,
         seed,
         design_json.as_deref(),
-        &failed_runs,
+        "exclude", // the rows do not depend on how failed runs count
     )?;
     let run = MonteCarlo {
         base: &inputs.case,
