@@ -16,7 +16,7 @@ use launcher::output::resumable::Opened;
 use launcher::studies::criteria::{criterion, criterion_names, Criterion};
 use launcher::studies::distributions::{self, Correlation, Sampler, Uncertain};
 use launcher::studies::limit::{parse_range, LimitSearch};
-use launcher::studies::montecarlo::{MonteCarlo, MAX_CASES};
+use launcher::studies::montecarlo::MonteCarlo;
 
 fn find_criterion(name: &str, option: &str) -> Result<&'static Criterion, Error> {
     criterion(name).ok_or_else(|| {
@@ -51,12 +51,6 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
         check_used(&k.key, model)?;
     }
     let sampler = Sampler::new(keys, correlations, a.seed)?;
-    if a.n == 0 || a.n > MAX_CASES {
-        return Err(Error::usage(
-            "--n",
-            format!("--n must lie in [1, {MAX_CASES}] (got {})", a.n),
-        ));
-    }
     let settings = a.solver.settings(None);
     settings.check()?;
     case.for_model(model)?;

@@ -16,7 +16,7 @@ use super::resumable::{self, Opened, Table};
 use crate::error::Error;
 use crate::studies::criteria::{Criterion, EVENTS};
 use crate::studies::montecarlo::{
-    design_point, DesignPoint, Estimate, FailedRuns, MonteCarlo, Sampling, Tally,
+    design_point, DesignPoint, Estimate, FailedRuns, MonteCarlo, Sampling, Tally, MAX_CASES,
 };
 
 /// Cases launched between two appends to `cases.csv` (what a kill can lose).
@@ -73,6 +73,12 @@ pub fn run_in_folder(
     folder: &Folder<'_>,
     progress: &mut dyn FnMut(Progress<'_>),
 ) -> Result<Finished, Error> {
+    if n == 0 || n > MAX_CASES {
+        return Err(Error::usage(
+            "n",
+            format!("`n` must lie in [1, {MAX_CASES}] (got {n})"),
+        ));
+    }
     let description = description(run, importance, &folder.described_by);
     let (dir, how) = resumable::open(
         folder.out,
