@@ -22,7 +22,7 @@ pub const NU: usize = 8;
 /// Number of parameters.
 pub const NP: usize = 46;
 /// Number of named outputs.
-pub const NO: usize = 13;
+pub const NO: usize = 14;
 /// The model, as the runtime sees it: ready-made entry points at f64, compiled here.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Equations;
@@ -925,6 +925,11 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m",
         },
         OutputInfo {
+            key: "rocket_lateral",
+            description: "the rocket S's distance from the plane of fire (vertical, through the turret's axis at its azimuth), to the right looking along the line of fire",
+            unit: "m",
+        },
+        OutputInfo {
             key: "chassis_pitch",
             description: "pitch of the bottom construction about its own y axis",
             unit: "rad",
@@ -945,7 +950,43 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
-    observed: &[],
+    observed: &[
+        OutputInfo {
+            key: "support_force_a_left",
+            description: "force of the ground on this support, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_a_right",
+            description: "force of the ground on this support, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d_left",
+            description: "force of the ground on this support, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d_right",
+            description: "force of the ground on this support, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_a",
+            description: "force of the ground on both supports at A, left and right together (the planar support's)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "support_force_d",
+            description: "force of the ground on both supports at D, left and right together (the planar support's)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "girder_force",
+            description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 pitch + csd l5 pitch_dot",
+            unit: "N",
+        },
+    ],
     accelerated: &[],
     fields: &[],
     terms: &[
@@ -1127,7 +1168,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 3783 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 3988 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1234,6 +1275,7 @@ pub struct Prepared<T> {
     pub k_01124ebade: T,
     pub k_0119d7fb5c: T,
     pub k_0122e2d704: T,
+    pub k_012399802a: T,
     pub k_0138d88787: T,
     pub k_014158868d: T,
     pub k_014beefa7d: T,
@@ -1252,13 +1294,16 @@ pub struct Prepared<T> {
     pub k_0203d25d70: T,
     pub k_02326a1a5e: T,
     pub k_0246c8bfdc: T,
+    pub k_0281b4ae22: T,
     pub k_0286137987: T,
     pub k_02b06be52a: T,
     pub k_02b5e04943: T,
     pub k_02e0010f1a: T,
     pub k_02efcf38df: T,
+    pub k_02f76daf28: T,
     pub k_02f831254e: T,
     pub k_02fd1b0bcf: T,
+    pub k_031e110afe: T,
     pub k_032574d636: T,
     pub k_0332652db6: T,
     pub k_035b110b69: T,
@@ -1289,6 +1334,7 @@ pub struct Prepared<T> {
     pub k_04950157ca: T,
     pub k_04b95e139c: T,
     pub k_04bd823d20: T,
+    pub k_04c9dbc4f8: T,
     pub k_04cc391943: T,
     pub k_04cd758c09: T,
     pub k_04cdd6faac: T,
@@ -1303,6 +1349,9 @@ pub struct Prepared<T> {
     pub k_05c13460e8: T,
     pub k_05cadcdb26: T,
     pub k_05cc8c04e5: T,
+    pub k_05cd42325d: T,
+    pub k_05d58b1d4c: T,
+    pub k_05d58c1d4c: T,
     pub k_060ead1f6b: T,
     pub k_060fb1472e: T,
     pub k_0620c5f795: T,
@@ -1343,6 +1392,7 @@ pub struct Prepared<T> {
     pub k_087b4a064f: T,
     pub k_08874c6792: T,
     pub k_08998864c6: T,
+    pub k_089ae762f3: T,
     pub k_089cd9f817: T,
     pub k_08a740f0d2: T,
     pub k_08b585e245: T,
@@ -1350,6 +1400,7 @@ pub struct Prepared<T> {
     pub k_08e8e62bed: T,
     pub k_08f46e3afe: T,
     pub k_08fe0f2c25: T,
+    pub k_09152d7937: T,
     pub k_0926b30f21: T,
     pub k_094431a28d: T,
     pub k_094c0d48e0: T,
@@ -1367,8 +1418,10 @@ pub struct Prepared<T> {
     pub k_0a2cc534e3: T,
     pub k_0a578ba9a2: T,
     pub k_0a592c8108: T,
+    pub k_0a60529c08: T,
     pub k_0a7234ed1b: T,
     pub k_0a8fa62792: T,
+    pub k_0aad575bed: T,
     pub k_0aaec0b7ec: T,
     pub k_0ab7a84c08: T,
     pub k_0ac34602d0: T,
@@ -1386,6 +1439,7 @@ pub struct Prepared<T> {
     pub k_0b91a0351c: T,
     pub k_0b96b1707c: T,
     pub k_0ba478af22: T,
+    pub k_0ba47c53e9: T,
     pub k_0bb44bfefb: T,
     pub k_0bb59720dd: T,
     pub k_0be1308789: T,
@@ -1420,7 +1474,9 @@ pub struct Prepared<T> {
     pub k_0dd649c4e0: T,
     pub k_0df5a0d53b: T,
     pub k_0e078d1b65: T,
+    pub k_0e09a604dd: T,
     pub k_0e0ce38c53: T,
+    pub k_0e1d288d80: T,
     pub k_0e1efa4534: T,
     pub k_0e31f57948: T,
     pub k_0e4a5112f9: T,
@@ -1428,6 +1484,7 @@ pub struct Prepared<T> {
     pub k_0e5bcb7d24: T,
     pub k_0e6ee49384: T,
     pub k_0e9bb8caa5: T,
+    pub k_0ea873ecdf: T,
     pub k_0eb0986314: T,
     pub k_0eb6799831: T,
     pub k_0edeece3ca: T,
@@ -1464,6 +1521,7 @@ pub struct Prepared<T> {
     pub k_11321f0c29: T,
     pub k_1133063885: T,
     pub k_1147810f26: T,
+    pub k_115e62c7a4: T,
     pub k_1192bcfc0b: T,
     pub k_11b8dc63ba: T,
     pub k_11c8dfe53e: T,
@@ -1484,12 +1542,15 @@ pub struct Prepared<T> {
     pub k_1395f7c711: T,
     pub k_139e4d9e06: T,
     pub k_13a96022d8: T,
+    pub k_13bed73a26: T,
     pub k_13c29eab5a: T,
     pub k_13e537a242: T,
     pub k_13f86b6dd1: T,
     pub k_140499dc2c: T,
     pub k_141ad2e22c: T,
     pub k_143ed1de81: T,
+    pub k_144a7c897b: T,
+    pub k_144a7d897b: T,
     pub k_144fb1ddf0: T,
     pub k_14522ead3e: T,
     pub k_1452830216: T,
@@ -1497,6 +1558,7 @@ pub struct Prepared<T> {
     pub k_1487b030a9: T,
     pub k_14d8e8166b: T,
     pub k_14dace7967: T,
+    pub k_14dfa484ea: T,
     pub k_14e54a2841: T,
     pub k_14fb8a7be3: T,
     pub k_15127c248f: T,
@@ -1521,7 +1583,9 @@ pub struct Prepared<T> {
     pub k_165cc86c5d: T,
     pub k_1683fd634f: T,
     pub k_168532cabb: T,
+    pub k_168f9c996f: T,
     pub k_16dd6a2b44: T,
+    pub k_16fc0ceeba: T,
     pub k_170b6638e8: T,
     pub k_171a3d9891: T,
     pub k_172b4fc321: T,
@@ -1532,11 +1596,13 @@ pub struct Prepared<T> {
     pub k_176487c677: T,
     pub k_176f65469b: T,
     pub k_1792a1184d: T,
+    pub k_17985ae66c: T,
     pub k_179bd6f275: T,
     pub k_179c2cffa7: T,
     pub k_17a53aa18d: T,
     pub k_17bdeef6d8: T,
     pub k_17c3e1eb40: T,
+    pub k_17dd4c9e7a: T,
     pub k_17f6277b16: T,
     pub k_1827449df0: T,
     pub k_1848e5990d: T,
@@ -1561,6 +1627,9 @@ pub struct Prepared<T> {
     pub k_192be39d80: T,
     pub k_1938478109: T,
     pub k_194eeced0c: T,
+    pub k_197ad12e94: T,
+    pub k_197ad42e94: T,
+    pub k_197ad52e94: T,
     pub k_198266bbb6: T,
     pub k_1997444d08: T,
     pub k_19a5000de2: T,
@@ -1599,8 +1668,10 @@ pub struct Prepared<T> {
     pub k_1bf6c900c3: T,
     pub k_1c03f66cad: T,
     pub k_1c079e408f: T,
+    pub k_1c2b357206: T,
     pub k_1c58ab694c: T,
     pub k_1c65d41bb8: T,
+    pub k_1c8302661b: T,
     pub k_1c9f112294: T,
     pub k_1ca04d1f39: T,
     pub k_1cc1d0ab99: T,
@@ -1613,6 +1684,7 @@ pub struct Prepared<T> {
     pub k_1d314cece5: T,
     pub k_1d37050fe9: T,
     pub k_1d45203cc9: T,
+    pub k_1d61822fd5: T,
     pub k_1d668f8049: T,
     pub k_1d7b20fc4e: T,
     pub k_1d7e633a3a: T,
@@ -1674,6 +1746,7 @@ pub struct Prepared<T> {
     pub k_208e968e1c: T,
     pub k_209f93e03c: T,
     pub k_20a85fadc1: T,
+    pub k_20c403b3b2: T,
     pub k_20c87dc7b0: T,
     pub k_20cbca2856: T,
     pub k_20e0fc7ec2: T,
@@ -1683,6 +1756,7 @@ pub struct Prepared<T> {
     pub k_212810d38c: T,
     pub k_216a466d64: T,
     pub k_21855c11cf: T,
+    pub k_21b0873a93: T,
     pub k_220823c2ee: T,
     pub k_221dce3f17: T,
     pub k_221f746d76: T,
@@ -1691,6 +1765,7 @@ pub struct Prepared<T> {
     pub k_2260c3030b: T,
     pub k_2270458f9f: T,
     pub k_2271d464b7: T,
+    pub k_22ae6e592c: T,
     pub k_22c2274076: T,
     pub k_22c4f0d44b: T,
     pub k_22ca6de105: T,
@@ -1713,9 +1788,11 @@ pub struct Prepared<T> {
     pub k_24533faa16: T,
     pub k_24561e38a4: T,
     pub k_2468a32b98: T,
+    pub k_246a4ca02a: T,
     pub k_247f5a0d3c: T,
     pub k_2494eef2bc: T,
     pub k_24b6de609c: T,
+    pub k_24ba1e860b: T,
     pub k_24c4809a6d: T,
     pub k_24ca3909df: T,
     pub k_24ca8456e4: T,
@@ -1749,6 +1826,7 @@ pub struct Prepared<T> {
     pub k_264de74d28: T,
     pub k_266c69c55f: T,
     pub k_266e8601fb: T,
+    pub k_2675bfa2ff: T,
     pub k_267f642021: T,
     pub k_2681c25019: T,
     pub k_26b0192f52: T,
@@ -1790,6 +1868,7 @@ pub struct Prepared<T> {
     pub k_29ac9477e3: T,
     pub k_29ce2a2c19: T,
     pub k_29e99d44f6: T,
+    pub k_29f489a25a: T,
     pub k_2a067f4584: T,
     pub k_2a15798637: T,
     pub k_2a19efb1b2: T,
@@ -1817,6 +1896,7 @@ pub struct Prepared<T> {
     pub k_2c038544e4: T,
     pub k_2c21800824: T,
     pub k_2c2fa20046: T,
+    pub k_2c348dc2f5: T,
     pub k_2c3f530b59: T,
     pub k_2c3fe00c4a: T,
     pub k_2c5cb1cbc7: T,
@@ -1827,9 +1907,11 @@ pub struct Prepared<T> {
     pub k_2c9c3c1f07: T,
     pub k_2ca3d97333: T,
     pub k_2ca4baaf2d: T,
+    pub k_2cd6034175: T,
     pub k_2cd9da6815: T,
     pub k_2cdfd1c1a8: T,
     pub k_2ce8f80da2: T,
+    pub k_2d047bd1ab: T,
     pub k_2d100ab948: T,
     pub k_2d3c6a124c: T,
     pub k_2d480ebb40: T,
@@ -1837,7 +1919,9 @@ pub struct Prepared<T> {
     pub k_2d896363f9: T,
     pub k_2d8ae8e358: T,
     pub k_2d95e46066: T,
+    pub k_2da4127a53: T,
     pub k_2db9217e6a: T,
+    pub k_2db93a25a7: T,
     pub k_2db98a71f2: T,
     pub k_2dc4be4370: T,
     pub k_2de57b5886: T,
@@ -1883,6 +1967,7 @@ pub struct Prepared<T> {
     pub k_301b983adb: T,
     pub k_303485b7c6: T,
     pub k_303c7f83a9: T,
+    pub k_3065f10fc2: T,
     pub k_306f56a56e: T,
     pub k_3072e0bdc7: T,
     pub k_307a9691cd: T,
@@ -1891,6 +1976,7 @@ pub struct Prepared<T> {
     pub k_30cdb0083a: T,
     pub k_30dcd7027a: T,
     pub k_30ea8080df: T,
+    pub k_3104709fac: T,
     pub k_3108746d6f: T,
     pub k_3119a36647: T,
     pub k_311df48e92: T,
@@ -1942,6 +2028,7 @@ pub struct Prepared<T> {
     pub k_349506779d: T,
     pub k_34a5f8cbaf: T,
     pub k_34cfd84b41: T,
+    pub k_34cfeafecf: T,
     pub k_34e88c375e: T,
     pub k_34fdfcf135: T,
     pub k_3500170ad8: T,
@@ -1949,7 +2036,9 @@ pub struct Prepared<T> {
     pub k_352556f231: T,
     pub k_3532390ca7: T,
     pub k_3539a7e8b6: T,
+    pub k_353ee226e2: T,
     pub k_355ba98813: T,
+    pub k_3564de089e: T,
     pub k_3567d2770d: T,
     pub k_357bf7e19d: T,
     pub k_35858f09f0: T,
@@ -1984,6 +2073,7 @@ pub struct Prepared<T> {
     pub k_37615aa7e9: T,
     pub k_376850c393: T,
     pub k_376d9bdc5d: T,
+    pub k_377f32ee22: T,
     pub k_378c2eb3e9: T,
     pub k_37a8271867: T,
     pub k_37b604a05a: T,
@@ -2010,12 +2100,14 @@ pub struct Prepared<T> {
     pub k_38c50e93d4: T,
     pub k_38cffcbbe8: T,
     pub k_38d6552199: T,
+    pub k_38e1b5868d: T,
     pub k_38f0c61ce5: T,
     pub k_39062fb8d2: T,
     pub k_391730b990: T,
     pub k_39195d8725: T,
     pub k_392468b1f2: T,
     pub k_393a274d10: T,
+    pub k_394dd85d3d: T,
     pub k_394fd776df: T,
     pub k_398dccd184: T,
     pub k_39a7d1077a: T,
@@ -2035,6 +2127,7 @@ pub struct Prepared<T> {
     pub k_3ac7595aa8: T,
     pub k_3af5017525: T,
     pub k_3b18d31ad1: T,
+    pub k_3b2062efb5: T,
     pub k_3b216fd5a7: T,
     pub k_3b27a611f1: T,
     pub k_3b3ddb8d0e: T,
@@ -2042,6 +2135,7 @@ pub struct Prepared<T> {
     pub k_3b4e73f0fb: T,
     pub k_3b5dcf07f3: T,
     pub k_3b80e6b52a: T,
+    pub k_3b85f77184: T,
     pub k_3ba4a68505: T,
     pub k_3baddb074a: T,
     pub k_3bcdad3fb7: T,
@@ -2084,6 +2178,7 @@ pub struct Prepared<T> {
     pub k_3f26894f9b: T,
     pub k_3f5055cd49: T,
     pub k_3f5110bcc7: T,
+    pub k_3f61178f32: T,
     pub k_3f69ef6251: T,
     pub k_3f6cd70c76: T,
     pub k_3f705226fa: T,
@@ -2105,6 +2200,7 @@ pub struct Prepared<T> {
     pub k_3feb833930: T,
     pub k_3ffa9f64b2: T,
     pub k_3ffbdbf94c: T,
+    pub k_3ffcc0a028: T,
     pub k_400805837a: T,
     pub k_400e6f1002: T,
     pub k_4016edb7c4: T,
@@ -2122,6 +2218,7 @@ pub struct Prepared<T> {
     pub k_411ca0e708: T,
     pub k_411e15d9e5: T,
     pub k_4126e5e9a6: T,
+    pub k_414347c74c: T,
     pub k_416f383eb3: T,
     pub k_417ab0da1a: T,
     pub k_418c22fab3: T,
@@ -2140,6 +2237,7 @@ pub struct Prepared<T> {
     pub k_42514b6621: T,
     pub k_427f3eb95d: T,
     pub k_42816c3bdf: T,
+    pub k_4283d603a8: T,
     pub k_4292b6df1d: T,
     pub k_42937befac: T,
     pub k_429cd43963: T,
@@ -2149,6 +2247,7 @@ pub struct Prepared<T> {
     pub k_42fc97457d: T,
     pub k_43321fccde: T,
     pub k_433a65891b: T,
+    pub k_434a523a53: T,
     pub k_435271c7bb: T,
     pub k_435e161d47: T,
     pub k_435fa33984: T,
@@ -2192,6 +2291,7 @@ pub struct Prepared<T> {
     pub k_4656094809: T,
     pub k_46563d45d2: T,
     pub k_465cff99e8: T,
+    pub k_465d66f506: T,
     pub k_4667286809: T,
     pub k_4668b5b006: T,
     pub k_466bf572f3: T,
@@ -2233,7 +2333,9 @@ pub struct Prepared<T> {
     pub k_48c5afe98a: T,
     pub k_48d00ece21: T,
     pub k_48d0d7b7e2: T,
+    pub k_48defa50f4: T,
     pub k_49172c14b2: T,
+    pub k_491e9528d1: T,
     pub k_49680d74ae: T,
     pub k_497f65f443: T,
     pub k_498078c927: T,
@@ -2242,6 +2344,7 @@ pub struct Prepared<T> {
     pub k_4994d78802: T,
     pub k_499eca082b: T,
     pub k_49ae7a58b4: T,
+    pub k_49c630c613: T,
     pub k_49de5d4f1d: T,
     pub k_49de9ff8ab: T,
     pub k_49e3e37bbb: T,
@@ -2276,6 +2379,7 @@ pub struct Prepared<T> {
     pub k_4b74fe0d5b: T,
     pub k_4bb93dac60: T,
     pub k_4bd50bc45b: T,
+    pub k_4bed95b029: T,
     pub k_4bf8d21d4b: T,
     pub k_4c15e811f7: T,
     pub k_4c1bc24387: T,
@@ -2288,6 +2392,7 @@ pub struct Prepared<T> {
     pub k_4cb5fa774e: T,
     pub k_4cce9286b1: T,
     pub k_4cd1c3b9f7: T,
+    pub k_4ce14f5e6f: T,
     pub k_4cfd802399: T,
     pub k_4d04d89656: T,
     pub k_4d0adbcd67: T,
@@ -2299,9 +2404,11 @@ pub struct Prepared<T> {
     pub k_4d3c24bfe9: T,
     pub k_4d3cc3df0e: T,
     pub k_4d4d5a22ec: T,
+    pub k_4d6f68c0ee: T,
     pub k_4d73ad570c: T,
     pub k_4d785ffa3d: T,
     pub k_4d7ae54358: T,
+    pub k_4d820c1bc4: T,
     pub k_4d9e2dafb2: T,
     pub k_4d9f467f64: T,
     pub k_4db067005f: T,
@@ -2313,11 +2420,13 @@ pub struct Prepared<T> {
     pub k_4de291d698: T,
     pub k_4de8914623: T,
     pub k_4df138d681: T,
+    pub k_4df8850817: T,
     pub k_4dfdaebc9f: T,
     pub k_4e2118e576: T,
     pub k_4e3c4997f7: T,
     pub k_4e640d2c65: T,
     pub k_4e68d024fa: T,
+    pub k_4e6d411c5f: T,
     pub k_4e6d96eed2: T,
     pub k_4e8f70650e: T,
     pub k_4eb3e5f9d2: T,
@@ -2332,6 +2441,7 @@ pub struct Prepared<T> {
     pub k_4f2987fdce: T,
     pub k_4f5f1bd95b: T,
     pub k_4f5f5065db: T,
+    pub k_4f66cb3f0f: T,
     pub k_4f9105feed: T,
     pub k_4fbe4bd1b4: T,
     pub k_4fc6d3f525: T,
@@ -2341,6 +2451,7 @@ pub struct Prepared<T> {
     pub k_4ff50e546e: T,
     pub k_4ffd8d39bf: T,
     pub k_50159c84f4: T,
+    pub k_5018c2b786: T,
     pub k_503600b3f5: T,
     pub k_50438f6b93: T,
     pub k_504586d0a2: T,
@@ -2414,6 +2525,7 @@ pub struct Prepared<T> {
     pub k_5450124008: T,
     pub k_54a1c2c183: T,
     pub k_54c2c0edd6: T,
+    pub k_54cb78da2b: T,
     pub k_54f28fd1b9: T,
     pub k_54f4ec55b5: T,
     pub k_54f4f27ad9: T,
@@ -2444,9 +2556,11 @@ pub struct Prepared<T> {
     pub k_563043aa8d: T,
     pub k_56377a5756: T,
     pub k_568521cb03: T,
+    pub k_56a073b45b: T,
     pub k_56a8e4d753: T,
     pub k_56a912592a: T,
     pub k_56bfde8de4: T,
+    pub k_56d79e4937: T,
     pub k_56d8b55130: T,
     pub k_56da3c9c18: T,
     pub k_56e9ae7111: T,
@@ -2476,6 +2590,7 @@ pub struct Prepared<T> {
     pub k_581bc6dd7c: T,
     pub k_582507957e: T,
     pub k_5834ce5809: T,
+    pub k_586c595677: T,
     pub k_586e77126e: T,
     pub k_586f0bbfaa: T,
     pub k_5871a61b0a: T,
@@ -2502,6 +2617,7 @@ pub struct Prepared<T> {
     pub k_5a02e1aeb9: T,
     pub k_5a35559164: T,
     pub k_5a449d7d1f: T,
+    pub k_5a4caae0f8: T,
     pub k_5a59fceecf: T,
     pub k_5a6b227a8a: T,
     pub k_5a70304c2e: T,
@@ -2539,6 +2655,7 @@ pub struct Prepared<T> {
     pub k_5bf4a93164: T,
     pub k_5c0b9a1b9f: T,
     pub k_5c1d049a08: T,
+    pub k_5c1fe9d7b9: T,
     pub k_5c21cf72bf: T,
     pub k_5c2bd0b684: T,
     pub k_5c329eeff2: T,
@@ -2550,6 +2667,7 @@ pub struct Prepared<T> {
     pub k_5c9587c8d5: T,
     pub k_5cd3f6998c: T,
     pub k_5cd5bd6616: T,
+    pub k_5cfdf08b22: T,
     pub k_5d037d8a01: T,
     pub k_5d0e8259e3: T,
     pub k_5d2378bd49: T,
@@ -2566,6 +2684,7 @@ pub struct Prepared<T> {
     pub k_5dbdbd04a3: T,
     pub k_5dc47a1de8: T,
     pub k_5dcb17feef: T,
+    pub k_5dd6f678f3: T,
     pub k_5dde149155: T,
     pub k_5df8b39cd6: T,
     pub k_5e0451bb93: T,
@@ -2575,6 +2694,7 @@ pub struct Prepared<T> {
     pub k_5e3cbbbbc3: T,
     pub k_5e3da94206: T,
     pub k_5e3ed968c1: T,
+    pub k_5e494278c4: T,
     pub k_5e656c378b: T,
     pub k_5e6c183e14: T,
     pub k_5e6c5f9969: T,
@@ -2594,6 +2714,8 @@ pub struct Prepared<T> {
     pub k_5f201b4712: T,
     pub k_5f3f273923: T,
     pub k_5f45af3bde: T,
+    pub k_5f4aa876e5: T,
+    pub k_5f4aad76e5: T,
     pub k_5f5a36e047: T,
     pub k_5f62dcb6f2: T,
     pub k_5f8ea908fa: T,
@@ -2615,6 +2737,7 @@ pub struct Prepared<T> {
     pub k_609569b4ee: T,
     pub k_60cc040079: T,
     pub k_60e5ca7a14: T,
+    pub k_6102722d1e: T,
     pub k_6102e560f2: T,
     pub k_6117a50ac0: T,
     pub k_6125eb7acb: T,
@@ -2663,6 +2786,8 @@ pub struct Prepared<T> {
     pub k_6410d6287c: T,
     pub k_641b2ef723: T,
     pub k_641ca0ecc8: T,
+    pub k_642dfdb827: T,
+    pub k_644eefd345: T,
     pub k_647b60c8b3: T,
     pub k_647f48c981: T,
     pub k_6484d9da93: T,
@@ -2680,6 +2805,7 @@ pub struct Prepared<T> {
     pub k_655b6214b4: T,
     pub k_6561b33afe: T,
     pub k_656332554d: T,
+    pub k_658c552de1: T,
     pub k_658fbeffdb: T,
     pub k_65a3fc1f42: T,
     pub k_65a69d8429: T,
@@ -2722,6 +2848,7 @@ pub struct Prepared<T> {
     pub k_6875e2713f: T,
     pub k_687c0d5f28: T,
     pub k_68b1afb73d: T,
+    pub k_68d2e46c62: T,
     pub k_68d9781e25: T,
     pub k_68ec88f9f0: T,
     pub k_68f37a5945: T,
@@ -2739,6 +2866,7 @@ pub struct Prepared<T> {
     pub k_6a21807dae: T,
     pub k_6a3590282c: T,
     pub k_6a5428d233: T,
+    pub k_6a643bfc9a: T,
     pub k_6a6780ad36: T,
     pub k_6a8018103f: T,
     pub k_6aa2f0c7be: T,
@@ -2782,8 +2910,10 @@ pub struct Prepared<T> {
     pub k_6c9d416f46: T,
     pub k_6ca2028287: T,
     pub k_6cf8ca0b21: T,
+    pub k_6d0e4415d2: T,
     pub k_6d2dd51d25: T,
     pub k_6d38956831: T,
+    pub k_6d3923a2bf: T,
     pub k_6d4de1f5bc: T,
     pub k_6d4e7e9ac4: T,
     pub k_6d8973e102: T,
@@ -2806,12 +2936,14 @@ pub struct Prepared<T> {
     pub k_6e3fb7af77: T,
     pub k_6e467e6057: T,
     pub k_6e6828019d: T,
+    pub k_6e71031402: T,
     pub k_6e713c5eba: T,
     pub k_6e7b829cc4: T,
     pub k_6e89ed4545: T,
     pub k_6e8b1da51b: T,
     pub k_6e96ff9667: T,
     pub k_6ea31ddc62: T,
+    pub k_6ebba0ac7b: T,
     pub k_6ecffb4f22: T,
     pub k_6ee306d53b: T,
     pub k_6f1530937f: T,
@@ -2819,6 +2951,7 @@ pub struct Prepared<T> {
     pub k_6f4bd858fa: T,
     pub k_6f7489076d: T,
     pub k_6f748a076d: T,
+    pub k_6f7828f9dd: T,
     pub k_6f81081fee: T,
     pub k_6f84ba23e2: T,
     pub k_6f87592aa3: T,
@@ -2869,6 +3002,7 @@ pub struct Prepared<T> {
     pub k_731171f433: T,
     pub k_7318abfdac: T,
     pub k_731ba435d9: T,
+    pub k_732914bf61: T,
     pub k_732b5cdb63: T,
     pub k_7331065556: T,
     pub k_733a855c35: T,
@@ -2912,6 +3046,7 @@ pub struct Prepared<T> {
     pub k_768bb67991: T,
     pub k_7697f7885e: T,
     pub k_76a5086524: T,
+    pub k_76bf905dd9: T,
     pub k_76dae99b6b: T,
     pub k_770eed7970: T,
     pub k_771b6b7a5b: T,
@@ -2929,6 +3064,7 @@ pub struct Prepared<T> {
     pub k_77b26f6383: T,
     pub k_77b4712167: T,
     pub k_77c1fe84db: T,
+    pub k_77e9b13ee3: T,
     pub k_77ee44b6b4: T,
     pub k_78077b068b: T,
     pub k_7815957d2b: T,
@@ -2938,6 +3074,7 @@ pub struct Prepared<T> {
     pub k_7863415849: T,
     pub k_786ed17f43: T,
     pub k_787970cf25: T,
+    pub k_7888118dcf: T,
     pub k_788c5cc8d6: T,
     pub k_78a1e4d090: T,
     pub k_78e7aa73e9: T,
@@ -2947,6 +3084,7 @@ pub struct Prepared<T> {
     pub k_78f6560c91: T,
     pub k_78f989e05e: T,
     pub k_78fe3c8087: T,
+    pub k_791a736130: T,
     pub k_79231b4745: T,
     pub k_79262b9f20: T,
     pub k_79314250e6: T,
@@ -2969,6 +3107,7 @@ pub struct Prepared<T> {
     pub k_7a8e451b3b: T,
     pub k_7a9a169297: T,
     pub k_7a9bb090ae: T,
+    pub k_7aa18eb07e: T,
     pub k_7ac01a0ee4: T,
     pub k_7ac45c8a56: T,
     pub k_7ac5cbd888: T,
@@ -2983,6 +3122,7 @@ pub struct Prepared<T> {
     pub k_7b33918559: T,
     pub k_7b3596f347: T,
     pub k_7b5d785d46: T,
+    pub k_7b65f2991e: T,
     pub k_7b8ef57007: T,
     pub k_7ba34b3fb8: T,
     pub k_7bab8ef1a6: T,
@@ -3017,6 +3157,7 @@ pub struct Prepared<T> {
     pub k_7d24745b6f: T,
     pub k_7d3097153f: T,
     pub k_7d49ff96b3: T,
+    pub k_7d4b2a84ea: T,
     pub k_7d52e3e831: T,
     pub k_7d59ccbdee: T,
     pub k_7d5df01a7a: T,
@@ -3032,8 +3173,10 @@ pub struct Prepared<T> {
     pub k_7e2f7e84ef: T,
     pub k_7e4a6fc1e5: T,
     pub k_7e58b6c70a: T,
+    pub k_7e5d84b98d: T,
     pub k_7e876e45c5: T,
     pub k_7e877daa06: T,
+    pub k_7e8c8f75ce: T,
     pub k_7e8ec77974: T,
     pub k_7e9bc78aac: T,
     pub k_7eb24103aa: T,
@@ -3051,6 +3194,7 @@ pub struct Prepared<T> {
     pub k_7f8c2cd7b2: T,
     pub k_7fb21488fe: T,
     pub k_7fe2aed827: T,
+    pub k_7fe3940d92: T,
     pub k_800a303d63: T,
     pub k_800ba8389a: T,
     pub k_80264d0485: T,
@@ -3110,6 +3254,7 @@ pub struct Prepared<T> {
     pub k_82a991f98a: T,
     pub k_82c8dff636: T,
     pub k_82cf0f44c7: T,
+    pub k_82d07a2dbb: T,
     pub k_82d68d435b: T,
     pub k_82e1d3d12a: T,
     pub k_82e68bb3ad: T,
@@ -3159,6 +3304,7 @@ pub struct Prepared<T> {
     pub k_85f948fb5f: T,
     pub k_85faa183a8: T,
     pub k_8607c7d3fe: T,
+    pub k_860aae7952: T,
     pub k_862a8d9968: T,
     pub k_8631120de7: T,
     pub k_8636451bdf: T,
@@ -3202,6 +3348,9 @@ pub struct Prepared<T> {
     pub k_888bb80442: T,
     pub k_888c6673f5: T,
     pub k_889b6dad7e: T,
+    pub k_88d39e2d07: T,
+    pub k_88d39f2d07: T,
+    pub k_88d3a32d07: T,
     pub k_88ea42b23d: T,
     pub k_88f08262ca: T,
     pub k_891466ab71: T,
@@ -3223,6 +3372,7 @@ pub struct Prepared<T> {
     pub k_8a52cb362f: T,
     pub k_8a8fac8a29: T,
     pub k_8aa757e33e: T,
+    pub k_8ab44537c1: T,
     pub k_8ac3b423e7: T,
     pub k_8ad48da548: T,
     pub k_8aed2065a7: T,
@@ -3288,6 +3438,7 @@ pub struct Prepared<T> {
     pub k_8df7c06d38: T,
     pub k_8e004fc34c: T,
     pub k_8e12df640b: T,
+    pub k_8e1efc781a: T,
     pub k_8e21418938: T,
     pub k_8e2b85d82c: T,
     pub k_8e36e35540: T,
@@ -3298,6 +3449,7 @@ pub struct Prepared<T> {
     pub k_8ecf5cc22a: T,
     pub k_8ee201fb02: T,
     pub k_8efc657e26: T,
+    pub k_8f0889a1ee: T,
     pub k_8f0d011fb5: T,
     pub k_8f0d02ecf5: T,
     pub k_8f0fe96ef1: T,
@@ -3313,6 +3465,7 @@ pub struct Prepared<T> {
     pub k_8fac629698: T,
     pub k_8fbc350043: T,
     pub k_8fbc84032b: T,
+    pub k_8fc31ead54: T,
     pub k_8fc8fca62f: T,
     pub k_8fcdd692cf: T,
     pub k_8feb1babca: T,
@@ -3327,12 +3480,14 @@ pub struct Prepared<T> {
     pub k_90c1547426: T,
     pub k_90d77ee48c: T,
     pub k_90dc1fe1d5: T,
+    pub k_90dc30a5e6: T,
     pub k_90e7144b90: T,
     pub k_90e8485f6d: T,
     pub k_91043ecfa7: T,
     pub k_9105c6cb30: T,
     pub k_91281b953a: T,
     pub k_914382f6a5: T,
+    pub k_9150789371: T,
     pub k_9178336308: T,
     pub k_919751b402: T,
     pub k_91a2b7bda7: T,
@@ -3360,6 +3515,7 @@ pub struct Prepared<T> {
     pub k_9318760966: T,
     pub k_931ab8e3cf: T,
     pub k_936fe56f24: T,
+    pub k_937abd5b71: T,
     pub k_938d6f0c8c: T,
     pub k_939f694e85: T,
     pub k_93bd463102: T,
@@ -3385,6 +3541,7 @@ pub struct Prepared<T> {
     pub k_9505f86da1: T,
     pub k_950f39c3fd: T,
     pub k_9517eaf05b: T,
+    pub k_952d069b61: T,
     pub k_9535d3716d: T,
     pub k_95409fdd1e: T,
     pub k_954e23bc48: T,
@@ -3399,6 +3556,7 @@ pub struct Prepared<T> {
     pub k_9594c1d94c: T,
     pub k_95a3b64821: T,
     pub k_95ab6c9e7c: T,
+    pub k_95c05d132f: T,
     pub k_95d796c26b: T,
     pub k_95dc587478: T,
     pub k_95e67453f9: T,
@@ -3422,9 +3580,11 @@ pub struct Prepared<T> {
     pub k_9737fa62f6: T,
     pub k_97489deff4: T,
     pub k_974e36169b: T,
+    pub k_977ef420e1: T,
     pub k_9781d63ff4: T,
     pub k_97c6242ea7: T,
     pub k_97e912bfaf: T,
+    pub k_97fb071100: T,
     pub k_9806a7ece3: T,
     pub k_980e74ba20: T,
     pub k_9827629b10: T,
@@ -3470,6 +3630,7 @@ pub struct Prepared<T> {
     pub k_9b2df8285a: T,
     pub k_9b310a2f9e: T,
     pub k_9b3e7dfd50: T,
+    pub k_9b3ec0787b: T,
     pub k_9b5c659f72: T,
     pub k_9b80963225: T,
     pub k_9b94452381: T,
@@ -3482,7 +3643,9 @@ pub struct Prepared<T> {
     pub k_9c5fc045ee: T,
     pub k_9c80cc0b18: T,
     pub k_9c87d256e2: T,
+    pub k_9ca94522d0: T,
     pub k_9cab183963: T,
+    pub k_9ce193844e: T,
     pub k_9d0b9aa6f0: T,
     pub k_9d210a2b95: T,
     pub k_9d3bb052e6: T,
@@ -3493,6 +3656,9 @@ pub struct Prepared<T> {
     pub k_9d986d7891: T,
     pub k_9d998296d1: T,
     pub k_9da49fb384: T,
+    pub k_9daf856f6d: T,
+    pub k_9daf866f6d: T,
+    pub k_9daf8a6f6d: T,
     pub k_9db34a618a: T,
     pub k_9db577dfcb: T,
     pub k_9ddf24abd6: T,
@@ -3512,6 +3678,7 @@ pub struct Prepared<T> {
     pub k_9ede3c331d: T,
     pub k_9ee66eeb7b: T,
     pub k_9eebf992bf: T,
+    pub k_9efb409561: T,
     pub k_9f09a9a0af: T,
     pub k_9f2410f58d: T,
     pub k_9f26f216fd: T,
@@ -3525,6 +3692,9 @@ pub struct Prepared<T> {
     pub k_9f7f138001: T,
     pub k_9f8a6ad3cb: T,
     pub k_9f90988c0b: T,
+    pub k_9f9b9d2364: T,
+    pub k_9f9ba02364: T,
+    pub k_9f9ba12364: T,
     pub k_9fb999e672: T,
     pub k_9fc3522722: T,
     pub k_9fd08e8a49: T,
@@ -3540,6 +3710,7 @@ pub struct Prepared<T> {
     pub k_a06bedd7c7: T,
     pub k_a08347bd68: T,
     pub k_a08e97d497: T,
+    pub k_a09343e46a: T,
     pub k_a09d908a31: T,
     pub k_a0b5b1667d: T,
     pub k_a0b67515f4: T,
@@ -3548,6 +3719,7 @@ pub struct Prepared<T> {
     pub k_a0e0ec0dc4: T,
     pub k_a0ea27fa26: T,
     pub k_a0eb06ebb3: T,
+    pub k_a11200b426: T,
     pub k_a122dd0f19: T,
     pub k_a1283bae29: T,
     pub k_a14c80bb79: T,
@@ -3558,6 +3730,7 @@ pub struct Prepared<T> {
     pub k_a1b2a37159: T,
     pub k_a1b371d38c: T,
     pub k_a1b4b9eaca: T,
+    pub k_a1b99685cd: T,
     pub k_a1bdd31ecd: T,
     pub k_a1c395d1a2: T,
     pub k_a1c48cc18c: T,
@@ -3568,6 +3741,7 @@ pub struct Prepared<T> {
     pub k_a20a59ee06: T,
     pub k_a20fe7925e: T,
     pub k_a228c7a398: T,
+    pub k_a22a79f99a: T,
     pub k_a2359fe62d: T,
     pub k_a25f1bdc13: T,
     pub k_a2672779ed: T,
@@ -3672,6 +3846,7 @@ pub struct Prepared<T> {
     pub k_a901881ca2: T,
     pub k_a90a3b2457: T,
     pub k_a911be875a: T,
+    pub k_a9120de2db: T,
     pub k_a91da6ccee: T,
     pub k_a93ec80fb4: T,
     pub k_a94d026ee6: T,
@@ -3697,6 +3872,7 @@ pub struct Prepared<T> {
     pub k_aab803f9ee: T,
     pub k_aac99ca47f: T,
     pub k_aacaf432d4: T,
+    pub k_aadf77a7b8: T,
     pub k_aae2c7bfaf: T,
     pub k_aaffb9bfbb: T,
     pub k_ab0c5d0f46: T,
@@ -3708,8 +3884,10 @@ pub struct Prepared<T> {
     pub k_ab65cbd2e7: T,
     pub k_ab6d338c55: T,
     pub k_ab790062cf: T,
+    pub k_ab7c133f5e: T,
     pub k_ab834ab61b: T,
     pub k_ab8fa1567c: T,
+    pub k_ab93d56775: T,
     pub k_aba7d1baac: T,
     pub k_abb0cb20c4: T,
     pub k_abb0e50855: T,
@@ -3761,6 +3939,7 @@ pub struct Prepared<T> {
     pub k_aef682427a: T,
     pub k_af039b9854: T,
     pub k_af52f74528: T,
+    pub k_af5b98a28c: T,
     pub k_af629443f8: T,
     pub k_af6ef5d85f: T,
     pub k_af7630834c: T,
@@ -3784,8 +3963,10 @@ pub struct Prepared<T> {
     pub k_b0e366b815: T,
     pub k_b11443e7d6: T,
     pub k_b114e9afe7: T,
+    pub k_b1198fb0cc: T,
     pub k_b121f5fdb8: T,
     pub k_b12c82ab37: T,
+    pub k_b148c4a6d2: T,
     pub k_b15ad16989: T,
     pub k_b15b82f186: T,
     pub k_b16c1d179e: T,
@@ -3794,6 +3975,9 @@ pub struct Prepared<T> {
     pub k_b1ae7216bb: T,
     pub k_b1b8cb0ff4: T,
     pub k_b1c33d82cd: T,
+    pub k_b1e4b5bbea: T,
+    pub k_b1e4b6bbea: T,
+    pub k_b1e4babbea: T,
     pub k_b1f2a9f0d9: T,
     pub k_b1f52362d2: T,
     pub k_b20ea58528: T,
@@ -3806,6 +3990,7 @@ pub struct Prepared<T> {
     pub k_b262f318b4: T,
     pub k_b2860f81e6: T,
     pub k_b2940ca7f5: T,
+    pub k_b29c452af8: T,
     pub k_b2a0e46813: T,
     pub k_b2a83481a7: T,
     pub k_b2dd9c48d5: T,
@@ -3893,6 +4078,7 @@ pub struct Prepared<T> {
     pub k_b8052826bf: T,
     pub k_b8099ca526: T,
     pub k_b80ab4e257: T,
+    pub k_b8286a8205: T,
     pub k_b82c2f7da7: T,
     pub k_b83632c658: T,
     pub k_b83fab1aee: T,
@@ -3908,6 +4094,7 @@ pub struct Prepared<T> {
     pub k_b8fc16c457: T,
     pub k_b90d6f0d00: T,
     pub k_b914e48135: T,
+    pub k_b937a17eaf: T,
     pub k_b93afd5c2c: T,
     pub k_b994f0d3bd: T,
     pub k_b99608cf69: T,
@@ -3939,6 +4126,7 @@ pub struct Prepared<T> {
     pub k_bacf0db469: T,
     pub k_bad3fd814e: T,
     pub k_bad631b096: T,
+    pub k_badf058055: T,
     pub k_bae61fabf9: T,
     pub k_baea86c694: T,
     pub k_baed80a7b1: T,
@@ -3949,6 +4137,7 @@ pub struct Prepared<T> {
     pub k_bb14892243: T,
     pub k_bb2a35140e: T,
     pub k_bb47046e22: T,
+    pub k_bb5db7d6c9: T,
     pub k_bb76a3e951: T,
     pub k_bb79d8b94f: T,
     pub k_bba6e23145: T,
@@ -3986,6 +4175,7 @@ pub struct Prepared<T> {
     pub k_bd86e49cc1: T,
     pub k_bdba064752: T,
     pub k_bdbd741944: T,
+    pub k_bdec921291: T,
     pub k_be0292ef93: T,
     pub k_be0e13be22: T,
     pub k_be0e14be22: T,
@@ -4002,12 +4192,14 @@ pub struct Prepared<T> {
     pub k_bea5afea2a: T,
     pub k_beb6180d07: T,
     pub k_beb8cb0b2f: T,
+    pub k_becbe15cd4: T,
     pub k_bedace2dee: T,
     pub k_bee91ddd74: T,
     pub k_beeaaab27d: T,
     pub k_bef3cb964f: T,
     pub k_bf11839408: T,
     pub k_bf340ca3d0: T,
+    pub k_bf42d6d8f5: T,
     pub k_bf4c0fa013: T,
     pub k_bf6e492c82: T,
     pub k_bf7356acfc: T,
@@ -4031,6 +4223,7 @@ pub struct Prepared<T> {
     pub k_c08b2b2f7d: T,
     pub k_c08ecc9d9f: T,
     pub k_c0a0c84194: T,
+    pub k_c0a45d8e2c: T,
     pub k_c0b24e502e: T,
     pub k_c0dac83c96: T,
     pub k_c0ec0d3e26: T,
@@ -4046,6 +4239,8 @@ pub struct Prepared<T> {
     pub k_c18e3a34c2: T,
     pub k_c1909f57cb: T,
     pub k_c1a0a37ba1: T,
+    pub k_c1a1c57d85: T,
+    pub k_c1d2b135a5: T,
     pub k_c1da557f56: T,
     pub k_c1dadefb22: T,
     pub k_c1e35a26e6: T,
@@ -4080,6 +4275,7 @@ pub struct Prepared<T> {
     pub k_c39b9c42c3: T,
     pub k_c3bd00e9ce: T,
     pub k_c3ca231c50: T,
+    pub k_c3d373b65c: T,
     pub k_c3e4cfdb20: T,
     pub k_c3fb93be16: T,
     pub k_c4008105c9: T,
@@ -4120,6 +4316,7 @@ pub struct Prepared<T> {
     pub k_c5c277cb2b: T,
     pub k_c5e4cb2e76: T,
     pub k_c5f595f437: T,
+    pub k_c601478cd4: T,
     pub k_c616f7a965: T,
     pub k_c61cc9f49e: T,
     pub k_c628974d33: T,
@@ -4153,9 +4350,11 @@ pub struct Prepared<T> {
     pub k_c790ea71c5: T,
     pub k_c791eb0c92: T,
     pub k_c7972322f3: T,
+    pub k_c7bf4d2ed2: T,
     pub k_c7e16a1a34: T,
     pub k_c8006c6393: T,
     pub k_c801d073b4: T,
+    pub k_c80bd13ca8: T,
     pub k_c8136818e0: T,
     pub k_c8256c636b: T,
     pub k_c82b0f8367: T,
@@ -4181,6 +4380,7 @@ pub struct Prepared<T> {
     pub k_c9c6303cb4: T,
     pub k_c9e48604af: T,
     pub k_c9eb048ca0: T,
+    pub k_c9fad79115: T,
     pub k_c9fc7be58d: T,
     pub k_ca0388edd7: T,
     pub k_ca24db2883: T,
@@ -4191,7 +4391,9 @@ pub struct Prepared<T> {
     pub k_ca48599672: T,
     pub k_ca4ef266d6: T,
     pub k_ca56c41b33: T,
+    pub k_ca5ff7ed0a: T,
     pub k_ca615227ed: T,
+    pub k_ca63bf1429: T,
     pub k_ca66e601ca: T,
     pub k_ca69bd82c3: T,
     pub k_ca8cee0455: T,
@@ -4218,6 +4420,7 @@ pub struct Prepared<T> {
     pub k_cc81aa3198: T,
     pub k_cc8d257419: T,
     pub k_cc95d1b079: T,
+    pub k_cc9dbf5938: T,
     pub k_cca5b1adee: T,
     pub k_ccac329e1f: T,
     pub k_ccb25a089c: T,
@@ -4228,6 +4431,7 @@ pub struct Prepared<T> {
     pub k_ccccd46e8a: T,
     pub k_ccd1fe6be0: T,
     pub k_ccd3d96822: T,
+    pub k_cce260baf5: T,
     pub k_ccfd0b2331: T,
     pub k_cd15407fdd: T,
     pub k_cd2b7139cf: T,
@@ -4280,6 +4484,7 @@ pub struct Prepared<T> {
     pub k_cfe4cae038: T,
     pub k_cff566043d: T,
     pub k_d020b3212b: T,
+    pub k_d037191603: T,
     pub k_d041f56e6a: T,
     pub k_d047fe5591: T,
     pub k_d05809c63c: T,
@@ -4298,6 +4503,7 @@ pub struct Prepared<T> {
     pub k_d1298b251b: T,
     pub k_d133f7e52c: T,
     pub k_d140b0019b: T,
+    pub k_d148c5bb7b: T,
     pub k_d153e5f87d: T,
     pub k_d156511a51: T,
     pub k_d172e09c55: T,
@@ -4355,6 +4561,7 @@ pub struct Prepared<T> {
     pub k_d4163bc8c8: T,
     pub k_d4292b33e4: T,
     pub k_d44fb77008: T,
+    pub k_d463c5b5f5: T,
     pub k_d47b335264: T,
     pub k_d47d7f5174: T,
     pub k_d4994b8fbd: T,
@@ -4367,6 +4574,7 @@ pub struct Prepared<T> {
     pub k_d51f0c4aa3: T,
     pub k_d53865b04d: T,
     pub k_d54942ac07: T,
+    pub k_d54977f3d3: T,
     pub k_d58019198f: T,
     pub k_d5829c27c2: T,
     pub k_d58b442fe2: T,
@@ -4393,9 +4601,11 @@ pub struct Prepared<T> {
     pub k_d6a088ddc8: T,
     pub k_d6df4582d4: T,
     pub k_d702ca33a3: T,
+    pub k_d703e3168c: T,
     pub k_d7041e3479: T,
     pub k_d706434b26: T,
     pub k_d724a88fe8: T,
+    pub k_d734e26fb7: T,
     pub k_d73a35c6c4: T,
     pub k_d73a65e288: T,
     pub k_d74935b43c: T,
@@ -4408,6 +4618,7 @@ pub struct Prepared<T> {
     pub k_d79041fef5: T,
     pub k_d799b78fc5: T,
     pub k_d7c73600e2: T,
+    pub k_d7c99300fb: T,
     pub k_d7dc3733e5: T,
     pub k_d7e091c63d: T,
     pub k_d7e9834cde: T,
@@ -4422,6 +4633,8 @@ pub struct Prepared<T> {
     pub k_d894071d56: T,
     pub k_d8997a6578: T,
     pub k_d8b7d1ee79: T,
+    pub k_d8d7e8618f: T,
+    pub k_d8dd969fd1: T,
     pub k_d8feaacfb2: T,
     pub k_d90d6f32b6: T,
     pub k_d92a4fd02e: T,
@@ -4441,11 +4654,13 @@ pub struct Prepared<T> {
     pub k_da0a05e6d6: T,
     pub k_da3280c7a8: T,
     pub k_da42d7e5ae: T,
+    pub k_da45209978: T,
     pub k_da499b5355: T,
     pub k_da548824fb: T,
     pub k_da6f709f25: T,
     pub k_da7dca8f8e: T,
     pub k_da9487c931: T,
+    pub k_da9a3733b1: T,
     pub k_daa4097083: T,
     pub k_dab7019eab: T,
     pub k_db06ea6275: T,
@@ -4492,11 +4707,13 @@ pub struct Prepared<T> {
     pub k_dd5a38949e: T,
     pub k_dd6000fccf: T,
     pub k_dd76d9a252: T,
+    pub k_dd97410db0: T,
     pub k_dd9a7fab67: T,
     pub k_ddbd40ab81: T,
     pub k_ddbd79cfcd: T,
     pub k_ddc78cbd5c: T,
     pub k_ddecfec271: T,
+    pub k_ddf02c4c31: T,
     pub k_ddf2a708c7: T,
     pub k_de11c5228d: T,
     pub k_de27187b8e: T,
@@ -4543,6 +4760,9 @@ pub struct Prepared<T> {
     pub k_e06bb93c69: T,
     pub k_e0822bab22: T,
     pub k_e09456e5e9: T,
+    pub k_e09b026bb7: T,
+    pub k_e09b036bb7: T,
+    pub k_e09b066bb7: T,
     pub k_e09c7ea0d7: T,
     pub k_e09ff1908a: T,
     pub k_e0cfa63d81: T,
@@ -4562,6 +4782,7 @@ pub struct Prepared<T> {
     pub k_e1c979e988: T,
     pub k_e1d0a92b86: T,
     pub k_e1f9b41966: T,
+    pub k_e20079ad91: T,
     pub k_e2015300d7: T,
     pub k_e20935f056: T,
     pub k_e21425ef55: T,
@@ -4569,6 +4790,7 @@ pub struct Prepared<T> {
     pub k_e25bdce7a6: T,
     pub k_e265ca9703: T,
     pub k_e26f7f16ea: T,
+    pub k_e28ae4a6df: T,
     pub k_e29de2d0a8: T,
     pub k_e2b5350864: T,
     pub k_e2e96d40ad: T,
@@ -4578,6 +4800,7 @@ pub struct Prepared<T> {
     pub k_e321400b6e: T,
     pub k_e335d89e8f: T,
     pub k_e3681d743d: T,
+    pub k_e374269d81: T,
     pub k_e39747da8b: T,
     pub k_e39ed7230a: T,
     pub k_e3a7de1ad3: T,
@@ -4658,6 +4881,7 @@ pub struct Prepared<T> {
     pub k_e81236d8f1: T,
     pub k_e8130efc0a: T,
     pub k_e837e575f1: T,
+    pub k_e849d3325b: T,
     pub k_e855f32276: T,
     pub k_e85e33db41: T,
     pub k_e864fee8fb: T,
@@ -4705,9 +4929,11 @@ pub struct Prepared<T> {
     pub k_eb64efa8a9: T,
     pub k_ebae19b7dc: T,
     pub k_ebc0c44682: T,
+    pub k_ebc0fbaae3: T,
     pub k_ebc318e5b4: T,
     pub k_ebe12277f7: T,
     pub k_ec009d65eb: T,
+    pub k_ec2c00d293: T,
     pub k_ec3b1cb028: T,
     pub k_ec57fffe06: T,
     pub k_eca39cbfa1: T,
@@ -4720,6 +4946,7 @@ pub struct Prepared<T> {
     pub k_ed3911d45d: T,
     pub k_ed560b2b8b: T,
     pub k_ed58743d2c: T,
+    pub k_ed766c3846: T,
     pub k_ed80608ad7: T,
     pub k_ed8aa31256: T,
     pub k_ed8ec48a4e: T,
@@ -4732,6 +4959,7 @@ pub struct Prepared<T> {
     pub k_ede877c2fb: T,
     pub k_edf51ac6b7: T,
     pub k_ee0817f292: T,
+    pub k_ee1e18824c: T,
     pub k_ee31e934a6: T,
     pub k_ee321d9ad3: T,
     pub k_ee5f802e8b: T,
@@ -4747,6 +4975,7 @@ pub struct Prepared<T> {
     pub k_ef0dc5d120: T,
     pub k_ef18a75395: T,
     pub k_ef37e7db25: T,
+    pub k_ef38223270: T,
     pub k_ef3a37b3f5: T,
     pub k_ef3db417db: T,
     pub k_ef4144dd36: T,
@@ -4759,6 +4988,7 @@ pub struct Prepared<T> {
     pub k_ef9cf265ce: T,
     pub k_efac015c56: T,
     pub k_efba3e5d6b: T,
+    pub k_efc198cd68: T,
     pub k_efe192c27c: T,
     pub k_eff0a50e51: T,
     pub k_f03b820262: T,
@@ -4810,11 +5040,13 @@ pub struct Prepared<T> {
     pub k_f376ac92ad: T,
     pub k_f38190e6c3: T,
     pub k_f38da25d68: T,
+    pub k_f3920974de: T,
     pub k_f3a7dad2be: T,
     pub k_f3b5ca437d: T,
     pub k_f3b7cb5eec: T,
     pub k_f3d5643225: T,
     pub k_f3f1a13d7c: T,
+    pub k_f3fea40af7: T,
     pub k_f400f6e350: T,
     pub k_f402b1f56c: T,
     pub k_f40d7f93cc: T,
@@ -4824,6 +5056,7 @@ pub struct Prepared<T> {
     pub k_f4345689b2: T,
     pub k_f44639418b: T,
     pub k_f45f27a751: T,
+    pub k_f487876a93: T,
     pub k_f48bb88bf8: T,
     pub k_f49e780a78: T,
     pub k_f4b5dc5a47: T,
@@ -4833,6 +5066,7 @@ pub struct Prepared<T> {
     pub k_f4d47e0e42: T,
     pub k_f4e43ce291: T,
     pub k_f4eb8f4702: T,
+    pub k_f512b622c2: T,
     pub k_f51aefd1fc: T,
     pub k_f521e75d34: T,
     pub k_f528220f4a: T,
@@ -4845,6 +5079,9 @@ pub struct Prepared<T> {
     pub k_f586672695: T,
     pub k_f586682695: T,
     pub k_f58841a4e0: T,
+    pub k_f5913e682a: T,
+    pub k_f5913f682a: T,
+    pub k_f59142682a: T,
     pub k_f5bd10d24f: T,
     pub k_f5c2fd16cb: T,
     pub k_f5eb0834dd: T,
@@ -4863,6 +5100,8 @@ pub struct Prepared<T> {
     pub k_f6b654489a: T,
     pub k_f6d74cf1c2: T,
     pub k_f6e3e092ae: T,
+    pub k_f6e89442b5: T,
+    pub k_f6edbcad74: T,
     pub k_f6fc636014: T,
     pub k_f6ff31d0f8: T,
     pub k_f7238bf3f0: T,
@@ -4917,6 +5156,7 @@ pub struct Prepared<T> {
     pub k_fa851ff085: T,
     pub k_fa8c33ea3d: T,
     pub k_fa8f0441df: T,
+    pub k_fa94a3c3f3: T,
     pub k_fa9e17d568: T,
     pub k_faa3ca6f99: T,
     pub k_faae81860e: T,
@@ -4968,6 +5208,7 @@ pub struct Prepared<T> {
     pub k_fd97c65bf5: T,
     pub k_fd9d96abc6: T,
     pub k_fd9f3c5d93: T,
+    pub k_fda06fa2e6: T,
     pub k_fdb850d962: T,
     pub k_fdc0d3470d: T,
     pub k_fdc53046ce: T,
@@ -4978,6 +5219,7 @@ pub struct Prepared<T> {
     pub k_fdfbf98004: T,
     pub k_fe02d7c1dc: T,
     pub k_fe130a5715: T,
+    pub k_fe32542c81: T,
     pub k_fe45c74e60: T,
     pub k_fe57db8755: T,
     pub k_fe5a5b6a0e: T,
@@ -4988,6 +5230,9 @@ pub struct Prepared<T> {
     pub k_fe9fdd90bf: T,
     pub k_fea2f15878: T,
     pub k_fea6fa2cd8: T,
+    pub k_fea8fe7cdc: T,
+    pub k_fea8ff7cdc: T,
+    pub k_fea9037cdc: T,
     pub k_feced323d8: T,
     pub k_fed116b9c0: T,
     pub k_fee68ce849: T,
@@ -4998,6 +5243,7 @@ pub struct Prepared<T> {
     pub k_ff61265740: T,
     pub k_ff7eb249ce: T,
     pub k_ff8849683d: T,
+    pub k_ff8c287d34: T,
     pub k_ffab080ba6: T,
     pub k_ffaf4d22b1: T,
     pub k_ffd5a6f78d: T,
@@ -5013,7 +5259,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 3829)
+        write!(f, "Prepared {{ {} values }}", 4034)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -5120,6 +5366,13 @@ impl<T: Real> Prepared<T> {
         let h_c3216d2795 = h_d16e7331ff * rocket_mass;
         let h_414286c304 = T::c(-0.5) * h_c3216d2795;
         let k_0122e2d704 = h_414286c304;
+        let h_3ba6c76628 = h_838a925fd1 * support_half_track;
+        let h_67c22fc0ad = -(ground_stiffness_a_left);
+        let h_707c3c1036 = h_3ba6c76628 * h_67c22fc0ad;
+        let h_1ac8088776 = h_3e7d0c87a8 * support_a;
+        let h_e21eec2f32 = ground_stiffness_a_left * h_1ac8088776;
+        let h_9af4807e48 = h_707c3c1036 + h_e21eec2f32;
+        let k_012399802a = h_9af4807e48;
         let h_43c56a2771 = h_54d6940b01 * tube_vertical_offset;
         let k_0138d88787 = h_43c56a2771;
         let h_0167ddd611 = h_c6dfa486a3 * riding_mass;
@@ -5150,8 +5403,6 @@ impl<T: Real> Prepared<T> {
         let h_45777f4ece = T::c(3.0) * tube_vertical_offset;
         let h_9052831990 = h_192dea516d * h_45777f4ece;
         let k_019978ea74 = h_9052831990;
-        let h_1ac8088776 = h_3e7d0c87a8 * support_a;
-        let h_3ba6c76628 = h_838a925fd1 * support_half_track;
         let h_8ce63b7a7c = h_1ac8088776 + h_3ba6c76628;
         let k_01befc25ab = h_8ce63b7a7c;
         let k_01bf969061 = h_4f6e71a2e4;
@@ -5184,6 +5435,11 @@ impl<T: Real> Prepared<T> {
         let h_5c238181b0 = h_082f7c699c + h_a3f0e650e3;
         let h_3e41a5fa15 = -(h_5c238181b0);
         let k_0246c8bfdc = h_3e41a5fa15;
+        let h_029220525f = ground_damping_a_left * h_80431401d9;
+        let h_dba574cb23 = ground_damping_a_left * h_0664e7193c;
+        let h_40b9116e54 = h_029220525f + h_dba574cb23;
+        let h_9f2351509a = -(h_40b9116e54);
+        let k_0281b4ae22 = h_9f2351509a;
         let h_59b15ef696 = T::c(-1.5) * h_adf94cd3c4;
         let h_887ccad056 = h_59b15ef696 * h_838a925fd1;
         let k_0286137987 = h_887ccad056;
@@ -5195,6 +5451,8 @@ impl<T: Real> Prepared<T> {
         let k_02e0010f1a = h_d2933fedf5;
         let h_6fa1acdd8b = T::c(1.5) * h_192dea516d;
         let k_02efcf38df = h_6fa1acdd8b;
+        let h_74ed9f86b6 = -(tube_vertical_offset);
+        let k_02f76daf28 = h_74ed9f86b6;
         let h_9dcd04426b = ramp_mass_per_length * ramp_support;
         let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
         let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
@@ -5213,6 +5471,12 @@ impl<T: Real> Prepared<T> {
         let k_02f831254e = h_ca8622b5e2;
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
         let k_02fd1b0bcf = h_fcc68df7f1;
+        let h_4a03a00ef7 = ground_damping_d_left * h_3ba6c76628;
+        let h_1ad1ec8776 = h_3e7d0c87a8 * support_d;
+        let h_d24c15ba0e = ground_damping_d_left * h_1ad1ec8776;
+        let h_e256f9cc5d = h_4a03a00ef7 + h_d24c15ba0e;
+        let h_e948a557f8 = -(h_e256f9cc5d);
+        let k_031e110afe = h_e948a557f8;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
@@ -5324,6 +5588,8 @@ impl<T: Real> Prepared<T> {
         let h_ea4d1e0150 = T::c(-0.5) * h_1749f7ecef;
         let h_1db5293995 = h_6116794c7e * h_ea4d1e0150;
         let k_04bd823d20 = h_1db5293995;
+        let h_83b8a1ecd0 = -(ground_stiffness_d_right);
+        let k_04c9dbc4f8 = h_83b8a1ecd0;
         let h_7bd940dc30 = h_3e7d0c87a8 * turret_x;
         let h_b255cb4832 = -(tube_lateral_offset);
         let h_ffea31a6de = h_7bd940dc30 + h_b255cb4832;
@@ -5352,6 +5618,14 @@ impl<T: Real> Prepared<T> {
         let k_05cadcdb26 = h_b646aaa391;
         let h_0257a5cc08 = T::c(2.0) * h_05c3f8e106;
         let k_05cc8c04e5 = h_0257a5cc08;
+        let h_53a1e30a2b = ground_damping_a_right * h_1ac8088776;
+        let h_67c29bac14 = ground_damping_a_right * h_3ba6c76628;
+        let h_7ee1aaffde = h_53a1e30a2b + h_67c29bac14;
+        let k_05cd42325d = h_7ee1aaffde;
+        let h_342e9b834a = T::c(-0.5) * h_d16e7331ff;
+        let k_05d58b1d4c = h_342e9b834a;
+        let h_9961dc3858 = T::c(1.5) * h_adf94cd3c4;
+        let k_05d58c1d4c = h_9961dc3858;
         let k_060ead1f6b = rocket_mass;
         let h_52e9c20597 = h_3e7d0c87a8 * tube_vertical_offset;
         let k_060fb1472e = h_52e9c20597;
@@ -5447,6 +5721,7 @@ impl<T: Real> Prepared<T> {
         let h_219e088ffe = T::c(3.0) * h_1749f7ecef;
         let h_24ddf49372 = h_192dea516d * h_219e088ffe;
         let k_08998864c6 = h_24ddf49372;
+        let k_089ae762f3 = h_74ed9f86b6;
         let k_089cd9f817 = h_0257a5cc08;
         let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
         let h_e8a528315a = h_41dd8d5c20 * ramp_support;
@@ -5462,6 +5737,8 @@ impl<T: Real> Prepared<T> {
         let k_08e8e62bed = h_2192bcdeb0;
         let k_08f46e3afe = h_0e81779363;
         let k_08fe0f2c25 = h_838a925fd1;
+        let h_ee5d95c35f = -(ground_stiffness_a_right);
+        let k_09152d7937 = h_ee5d95c35f;
         let h_d63d6eb1e5 = T::c(2.0) * h_ba85c52569;
         let k_0926b30f21 = h_d63d6eb1e5;
         let k_094431a28d = h_b646aaa391;
@@ -5507,8 +5784,14 @@ impl<T: Real> Prepared<T> {
         let k_0a578ba9a2 = h_6f62d805f9;
         let h_14bd3e67c9 = T::c(-2.0) * h_fc69cb6b99;
         let k_0a592c8108 = h_14bd3e67c9;
+        let h_19a575f212 = ground_stiffness_d_left * h_1ad1ec8776;
+        let h_f548089109 = ground_stiffness_d_left * h_3ba6c76628;
+        let h_2e5225029f = h_19a575f212 + h_f548089109;
+        let h_2bedf4cce7 = -(h_2e5225029f);
+        let k_0a60529c08 = h_2bedf4cce7;
         let k_0a7234ed1b = h_0e81779363;
         let k_0a8fa62792 = h_0e81779363;
+        let k_0aad575bed = h_b96cf0865b;
         let k_0aaec0b7ec = h_887ccad056;
         let k_0ab7a84c08 = h_5c2a083736;
         let k_0ac34602d0 = h_b646aaa391;
@@ -5538,6 +5821,11 @@ impl<T: Real> Prepared<T> {
         let k_0b91a0351c = rocket_mass;
         let k_0b96b1707c = h_a34fa831d0;
         let k_0ba478af22 = rocket_mass;
+        let h_6819a3b82d = h_3ba6c76628 * h_83b8a1ecd0;
+        let h_8e2484f1bb = ground_stiffness_d_right * h_1ad1ec8776;
+        let h_04d5412b0f = h_6819a3b82d + h_8e2484f1bb;
+        let h_b603917a24 = -(h_04d5412b0f);
+        let k_0ba47c53e9 = h_b603917a24;
         let k_0bb44bfefb = h_ca8622b5e2;
         let k_0bb59720dd = h_a9be48a29f;
         let k_0be1308789 = h_ca8622b5e2;
@@ -5559,7 +5847,6 @@ impl<T: Real> Prepared<T> {
         let h_8d8f28eba4 = T::c(-0.5) * pivot_z;
         let h_2a3ba44e4e = h_8d8f28eba4 * h_c3216d2795;
         let k_0c56e1d075 = h_2a3ba44e4e;
-        let h_ee5d95c35f = -(ground_stiffness_a_right);
         let k_0c588a483b = h_ee5d95c35f;
         let h_754d895749 = T::c(0.5) * ground_stiffness_a_right;
         let k_0c5a68c1ec = h_754d895749;
@@ -5573,13 +5860,9 @@ impl<T: Real> Prepared<T> {
         let k_0cef269186 = h_bb54ce4fcd;
         let k_0cfc56fb81 = h_1fe9c8964e;
         let k_0d073149cd = h_fc69cb6b99;
-        let h_9961dc3858 = T::c(1.5) * h_adf94cd3c4;
         let k_0d0a6b2578 = h_9961dc3858;
         let h_6421ee7a94 = T::c(-18.0) * h_aaa37f68e1;
         let k_0d0f31ac41 = h_6421ee7a94;
-        let h_53a1e30a2b = ground_damping_a_right * h_1ac8088776;
-        let h_67c29bac14 = ground_damping_a_right * h_3ba6c76628;
-        let h_7ee1aaffde = h_53a1e30a2b + h_67c29bac14;
         let h_112149f8c0 = -(h_7ee1aaffde);
         let k_0d23013a7f = h_112149f8c0;
         let k_0d2941f3f3 = rocket_mass;
@@ -5601,14 +5884,12 @@ impl<T: Real> Prepared<T> {
         let k_0dd649c4e0 = h_6806489c03;
         let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
         let k_0df5a0d53b = h_eb53bbb13a;
-        let h_67c22fc0ad = -(ground_stiffness_a_left);
-        let h_707c3c1036 = h_3ba6c76628 * h_67c22fc0ad;
-        let h_e21eec2f32 = ground_stiffness_a_left * h_1ac8088776;
-        let h_9af4807e48 = h_707c3c1036 + h_e21eec2f32;
         let h_2308d47442 = -(h_9af4807e48);
         let k_0e078d1b65 = h_2308d47442;
+        let k_0e09a604dd = h_563ee8a4dd;
         let h_c3d3a49455 = T::c(0.5) * ground_stiffness_d_right;
         let k_0e0ce38c53 = h_c3d3a49455;
+        let k_0e1d288d80 = h_67c22fc0ad;
         let k_0e1efa4534 = h_d63d6eb1e5;
         let k_0e31f57948 = h_838a925fd1;
         let k_0e4a5112f9 = h_fc69cb6b99;
@@ -5618,6 +5899,7 @@ impl<T: Real> Prepared<T> {
         let k_0e6ee49384 = h_3e7d0c87a8;
         let h_deea358550 = T::c(2.25) * h_aaa37f68e1;
         let k_0e9bb8caa5 = h_deea358550;
+        let k_0ea873ecdf = h_b603917a24;
         let k_0eb0986314 = rocket_mass;
         let h_51468f38a0 = T::c(2.0) * h_838a925fd1;
         let h_7e235bfafe = h_51468f38a0 * tube_vertical_offset;
@@ -5691,6 +5973,8 @@ impl<T: Real> Prepared<T> {
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let h_486e112812 = h_44100a2c53 * h_9b8f73249c;
         let k_1147810f26 = h_486e112812;
+        let h_ac66fe9a7d = -(h_dd8d35eeb9);
+        let k_115e62c7a4 = h_ac66fe9a7d;
         let h_b1604fbc85 = T::c(-6.0) * h_192dea516d;
         let h_69a5c69736 = h_b1604fbc85 * tube_lateral_offset;
         let k_1192bcfc0b = h_69a5c69736;
@@ -5743,12 +6027,15 @@ impl<T: Real> Prepared<T> {
         let h_af07a25562 = h_4ec4df011d * h_c3216d2795;
         let k_139e4d9e06 = h_af07a25562;
         let k_13a96022d8 = h_3e7d0c87a8;
+        let k_13bed73a26 = h_c5db3eb376;
         let k_13c29eab5a = rocket_mass;
         let k_13e537a242 = h_4f6e71a2e4;
         let k_13f86b6dd1 = h_eb53bbb13a;
         let k_140499dc2c = h_07988d776a;
         let k_141ad2e22c = h_b646aaa391;
         let k_143ed1de81 = h_c7f877d7dd;
+        let k_144a7c897b = h_9961dc3858;
+        let k_144a7d897b = h_342e9b834a;
         let k_144fb1ddf0 = h_e83bd05d5c;
         let k_14522ead3e = h_76400593cc;
         let k_1452830216 = h_838a925fd1;
@@ -5757,6 +6044,11 @@ impl<T: Real> Prepared<T> {
         let h_ba3f23eca9 = T::c(0.16666666666666666) * h_d3d9e918be;
         let k_14d8e8166b = h_ba3f23eca9;
         let k_14dace7967 = h_674cab6ed9;
+        let h_0309f9b2f3 = ground_stiffness_a_right * h_0c4694df19;
+        let h_11544a8702 = ground_stiffness_a_right * h_80431401d9;
+        let h_bccc97dcba = h_0309f9b2f3 + h_11544a8702;
+        let h_d2ec550e64 = -(h_bccc97dcba);
+        let k_14dfa484ea = h_d2ec550e64;
         let k_14e54a2841 = h_eb53bbb13a;
         let h_2f19ee1425 = T::c(-2.0) * h_8cf89c6b89;
         let h_59613e4dc3 = riding_mass * turret_x;
@@ -5782,9 +6074,6 @@ impl<T: Real> Prepared<T> {
         let h_092013109a = h_192dea516d * h_4d6ef8dd37;
         let k_1542c6b7de = h_092013109a;
         let k_156de98df0 = h_54d6940b01;
-        let h_0309f9b2f3 = ground_stiffness_a_right * h_0c4694df19;
-        let h_11544a8702 = ground_stiffness_a_right * h_80431401d9;
-        let h_bccc97dcba = h_0309f9b2f3 + h_11544a8702;
         let k_156f7f1d15 = h_bccc97dcba;
         let k_1573047bf5 = h_1fe9c8964e;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
@@ -5819,7 +6108,13 @@ impl<T: Real> Prepared<T> {
         let k_165cc86c5d = rocket_mass;
         let k_1683fd634f = rocket_mass;
         let k_168532cabb = rocket_mass;
+        let h_2b378c02ec = ground_damping_a_left * h_1ac8088776;
+        let h_a44190291d = -(ground_damping_a_left);
+        let h_b96a52fed8 = h_3ba6c76628 * h_a44190291d;
+        let h_7e38f04e81 = h_2b378c02ec + h_b96a52fed8;
+        let k_168f9c996f = h_7e38f04e81;
         let k_16dd6a2b44 = h_eb53bbb13a;
+        let k_16fc0ceeba = h_83b8a1ecd0;
         let k_170b6638e8 = h_43c56a2771;
         let k_171a3d9891 = h_9961dc3858;
         let k_172b4fc321 = h_6fa1acdd8b;
@@ -5832,18 +6127,16 @@ impl<T: Real> Prepared<T> {
         let h_d11d730cc5 = T::c(0.08333333333333333) * h_04238f17a4;
         let k_176f65469b = h_d11d730cc5;
         let k_1792a1184d = h_d11d730cc5;
+        let k_17985ae66c = h_2bedf4cce7;
         let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
         let h_694ef9aa2a = T::c(0.75) * h_066ccc30ed;
         let k_179bd6f275 = h_694ef9aa2a;
         let h_5165983eac = -(ground_stiffness_d_left);
         let k_179c2cffa7 = h_5165983eac;
-        let h_1ad1ec8776 = h_3e7d0c87a8 * support_d;
-        let h_19a575f212 = ground_stiffness_d_left * h_1ad1ec8776;
-        let h_f548089109 = ground_stiffness_d_left * h_3ba6c76628;
-        let h_2e5225029f = h_19a575f212 + h_f548089109;
         let k_17a53aa18d = h_2e5225029f;
         let k_17bdeef6d8 = h_0427c323d5;
         let k_17c3e1eb40 = h_8b4df5ce48;
+        let k_17dd4c9e7a = h_a44190291d;
         let k_17f6277b16 = h_9881866fbd;
         let k_1827449df0 = h_0417d42951;
         let k_1848e5990d = h_d878ba9437;
@@ -5899,6 +6192,10 @@ impl<T: Real> Prepared<T> {
         let k_192be39d80 = h_bcc22469ad;
         let k_1938478109 = h_c3216d2795;
         let k_194eeced0c = h_5c2a083736;
+        let k_197ad12e94 = h_e948a557f8;
+        let k_197ad42e94 = h_b96cf0865b;
+        let h_e89400f551 = -(ground_damping_d_left);
+        let k_197ad52e94 = h_e89400f551;
         let h_14926bf5bd = h_1ad1ec8776 * stabilizer_mass;
         let h_d8e3416e9f = h_345c148df7 * h_3ba6c76628;
         let h_aab91dba54 = h_14926bf5bd + h_d8e3416e9f;
@@ -5909,9 +6206,6 @@ impl<T: Real> Prepared<T> {
         let k_19c1f6fb4b = h_0a1ff207de;
         let k_19ec1b4775 = h_bcaa8d1793;
         let k_1a039e28dc = h_9c9ccaa241;
-        let h_4a03a00ef7 = ground_damping_d_left * h_3ba6c76628;
-        let h_d24c15ba0e = ground_damping_d_left * h_1ad1ec8776;
-        let h_e256f9cc5d = h_4a03a00ef7 + h_d24c15ba0e;
         let k_1a11c58872 = h_e256f9cc5d;
         let k_1a1e4a1632 = h_41fdb95d00;
         let k_1a25b0dca8 = h_e440db9e8a;
@@ -5994,8 +6288,13 @@ impl<T: Real> Prepared<T> {
         let k_1bf6c900c3 = h_62ab13103e;
         let k_1c03f66cad = h_cd0d7af476;
         let k_1c079e408f = h_54d6940b01;
+        let k_1c2b357206 = h_5165983eac;
         let k_1c58ab694c = h_a4ea00574e;
         let k_1c65d41bb8 = h_3e7d0c87a8;
+        let h_0822698921 = ground_stiffness_a_right * h_1ac8088776;
+        let h_f7f80f4437 = ground_stiffness_a_right * h_3ba6c76628;
+        let h_683176ee59 = h_0822698921 + h_f7f80f4437;
+        let k_1c8302661b = h_683176ee59;
         let h_cec296b01f = T::c(2.0) * h_3ab74db1a6;
         let k_1c9f112294 = h_cec296b01f;
         let h_b374044db7 = h_79f1264f85 * h_c04ab01a8d;
@@ -6010,6 +6309,8 @@ impl<T: Real> Prepared<T> {
         let k_1d314cece5 = h_6fa1acdd8b;
         let k_1d37050fe9 = h_3e7d0c87a8;
         let k_1d45203cc9 = tube_vertical_offset;
+        let h_a7932e5189 = -(pivot_z);
+        let k_1d61822fd5 = h_a7932e5189;
         let h_5567f419ad = h_3ba6c76628 * stabilizer_mass;
         let h_80afdb1316 = h_14926bf5bd + h_5567f419ad;
         let h_de7962c9f5 = T::c(0.5) * h_80afdb1316;
@@ -6046,7 +6347,6 @@ impl<T: Real> Prepared<T> {
         let k_1e32f8171f = h_c7f877d7dd;
         let h_9405920eb4 = T::c(-4.5) * h_c515f47adc;
         let k_1e527b6075 = h_9405920eb4;
-        let h_342e9b834a = T::c(-0.5) * h_d16e7331ff;
         let k_1e5b6ea414 = h_342e9b834a;
         let k_1e5c98af19 = h_4f6e71a2e4;
         let h_b7b4672ef1 = T::c(1.5) * tube_vertical_offset;
@@ -6103,6 +6403,10 @@ impl<T: Real> Prepared<T> {
         let k_208e968e1c = h_b646aaa391;
         let k_209f93e03c = h_2a3ba44e4e;
         let k_20a85fadc1 = h_54d6940b01;
+        let h_706ee1bf63 = ground_damping_d_right * h_0664e7193c;
+        let h_a84d9233f8 = ground_damping_d_right * h_80542001d9;
+        let h_88c202e4da = h_706ee1bf63 + h_a84d9233f8;
+        let k_20c403b3b2 = h_88c202e4da;
         let h_d61c8cbefe = h_0664e7193c * h_4578f1667b;
         let h_8cc0e9e4f9 = ground_stiffness_a_left * h_d61c8cbefe;
         let h_4cf7c7a6f3 = ground_stiffness_a_left * h_053f9873be;
@@ -6133,6 +6437,10 @@ impl<T: Real> Prepared<T> {
         let h_b7e37cbdb8 = h_5e862e711c * h_c6dfa486a3;
         let h_45eb917f09 = h_875ef1f1d0 + h_b7e37cbdb8;
         let k_21855c11cf = h_45eb917f09;
+        let h_11ed46ae7d = ground_stiffness_d_right * h_0664e7193c;
+        let h_ece8cb6e69 = ground_stiffness_d_right * h_80542001d9;
+        let h_822b1bf777 = h_11ed46ae7d + h_ece8cb6e69;
+        let k_21b0873a93 = h_822b1bf777;
         let k_220823c2ee = h_ba3f23eca9;
         let k_221dce3f17 = h_fc69cb6b99;
         let k_221f746d76 = h_cb3698a6d5;
@@ -6142,6 +6450,11 @@ impl<T: Real> Prepared<T> {
         let k_2260c3030b = h_8b4df5ce48;
         let k_2270458f9f = h_2e9d529bb9;
         let k_2271d464b7 = h_aef1d2bdd6;
+        let h_1a3ae1dac2 = ground_damping_a_right * h_80431401d9;
+        let h_79c873631c = ground_damping_a_right * h_0c4694df19;
+        let h_1547fcdc37 = h_1a3ae1dac2 + h_79c873631c;
+        let h_10f7cac538 = -(h_1547fcdc37);
+        let k_22ae6e592c = h_10f7cac538;
         let h_8c4fb4d38a = T::c(0.5) * h_582887009c;
         let h_f73e785105 = chassis_pitch_inertia * h_8c4fb4d38a;
         let k_22c2274076 = h_f73e785105;
@@ -6159,7 +6472,6 @@ impl<T: Real> Prepared<T> {
         let k_236196e27b = h_d7dbf548f9;
         let k_236b6cc11d = h_02b3d070aa;
         let k_2378abda8e = h_fecee984c8;
-        let h_a7932e5189 = -(pivot_z);
         let h_94715321c4 = h_05c3f8e106 * h_a7932e5189;
         let k_2386d55861 = h_94715321c4;
         let k_239d94a3be = h_0257a5cc08;
@@ -6178,9 +6490,11 @@ impl<T: Real> Prepared<T> {
         let k_24533faa16 = h_5c00ac70fb;
         let k_24561e38a4 = h_76400593cc;
         let k_2468a32b98 = h_af4a47edaa;
+        let k_246a4ca02a = h_5165983eac;
         let k_247f5a0d3c = h_52e9c20597;
         let k_2494eef2bc = h_fecee984c8;
         let k_24b6de609c = h_e2a5cf2cc2;
+        let k_24ba1e860b = h_822b1bf777;
         let k_24c4809a6d = h_7ee1aaffde;
         let k_24ca3909df = h_1fe9c8964e;
         let k_24ca8456e4 = h_2b1aeb1aa4;
@@ -6198,9 +6512,6 @@ impl<T: Real> Prepared<T> {
         let k_252c56fa91 = h_5ed46ac676;
         let k_252de7c9ec = h_442555e257;
         let k_253b819e62 = h_ba85c52569;
-        let h_706ee1bf63 = ground_damping_d_right * h_0664e7193c;
-        let h_a84d9233f8 = ground_damping_d_right * h_80542001d9;
-        let h_88c202e4da = h_706ee1bf63 + h_a84d9233f8;
         let h_a249893082 = -(h_88c202e4da);
         let k_25467f6d1a = h_a249893082;
         let k_257b2b676a = h_d0db79ab06;
@@ -6228,7 +6539,6 @@ impl<T: Real> Prepared<T> {
         let k_25dbf51b32 = h_0257a5cc08;
         let k_2601cf9c47 = h_de7224b09a;
         let k_2615facf4c = h_3e7d0c87a8;
-        let h_d2ec550e64 = -(h_bccc97dcba);
         let k_2636980f5b = h_d2ec550e64;
         let k_2648becfe8 = h_e440db9e8a;
         let k_264de74d28 = h_5915483ad5;
@@ -6236,6 +6546,7 @@ impl<T: Real> Prepared<T> {
         let h_bc4c41850a = h_3ba6c76628 + h_9611157378;
         let k_266c69c55f = h_bc4c41850a;
         let k_266e8601fb = h_b646aaa391;
+        let k_2675bfa2ff = h_b33d5ae260;
         let k_267f642021 = h_d2933fedf5;
         let k_2681c25019 = h_3e7d0c87a8;
         let k_26b0192f52 = h_eb53bbb13a;
@@ -6295,6 +6606,8 @@ impl<T: Real> Prepared<T> {
         let k_29ac9477e3 = h_838a925fd1;
         let k_29ce2a2c19 = h_1fe9c8964e;
         let k_29e99d44f6 = h_0e81779363;
+        let h_730d63819f = -(ground_damping_d_right);
+        let k_29f489a25a = h_730d63819f;
         let k_2a067f4584 = rocket_mass;
         let k_2a15798637 = h_471e83b59d;
         let k_2a19efb1b2 = rocket_mass;
@@ -6312,10 +6625,6 @@ impl<T: Real> Prepared<T> {
         let k_2abe1b8e7b = h_24ddf49372;
         let h_a410d44c0d = h_342e9b834a * h_838a925fd1;
         let k_2ad3f55bc8 = h_a410d44c0d;
-        let h_83b8a1ecd0 = -(ground_stiffness_d_right);
-        let h_6819a3b82d = h_3ba6c76628 * h_83b8a1ecd0;
-        let h_8e2484f1bb = ground_stiffness_d_right * h_1ad1ec8776;
-        let h_04d5412b0f = h_6819a3b82d + h_8e2484f1bb;
         let k_2ad718bc98 = h_04d5412b0f;
         let h_f7193c1509 = T::c(-2.0) * h_2a40ece2f5;
         let h_0b0d3ee518 = h_b25f6a837f + h_f7193c1509;
@@ -6336,6 +6645,7 @@ impl<T: Real> Prepared<T> {
         let k_2c038544e4 = h_65c08e37da;
         let k_2c21800824 = tube_lateral_offset;
         let k_2c2fa20046 = rocket_mass;
+        let k_2c348dc2f5 = h_1749f7ecef;
         let k_2c3f530b59 = h_d46ae3c195;
         let k_2c3fe00c4a = h_e2a5cf2cc2;
         let k_2c5cb1cbc7 = h_0257a5cc08;
@@ -6346,9 +6656,11 @@ impl<T: Real> Prepared<T> {
         let k_2c9c3c1f07 = h_b33d5ae260;
         let k_2ca3d97333 = h_c3216d2795;
         let k_2ca4baaf2d = h_e0ce1f6678;
+        let k_2cd6034175 = h_ac66fe9a7d;
         let k_2cd9da6815 = h_e2a5cf2cc2;
         let k_2cdfd1c1a8 = h_c1ab2f5ac7;
         let k_2ce8f80da2 = h_6e66ee43b1;
+        let k_2d047bd1ab = h_1749f7ecef;
         let k_2d100ab948 = h_fcc68df7f1;
         let k_2d3c6a124c = h_6fa1acdd8b;
         let k_2d480ebb40 = h_5c2a083736;
@@ -6356,7 +6668,9 @@ impl<T: Real> Prepared<T> {
         let k_2d896363f9 = h_0257a5cc08;
         let k_2d8ae8e358 = h_1fe9c8964e;
         let k_2d95e46066 = h_9452a92541;
+        let k_2da4127a53 = h_67c22fc0ad;
         let k_2db9217e6a = h_6da57666f6;
+        let k_2db93a25a7 = h_74ed9f86b6;
         let k_2db98a71f2 = h_c3216d2795;
         let k_2dc4be4370 = h_fc69cb6b99;
         let k_2de57b5886 = h_03229c8bd9;
@@ -6420,9 +6734,9 @@ impl<T: Real> Prepared<T> {
         let k_3011355546 = h_49d75fafb6;
         let k_3014ce9e3f = h_9c9ccaa241;
         let k_301b983adb = h_54d6940b01;
-        let h_2bedf4cce7 = -(h_2e5225029f);
         let k_303485b7c6 = h_2bedf4cce7;
         let k_303c7f83a9 = rocket_mass;
+        let k_3065f10fc2 = h_9af4807e48;
         let h_73d372cdff = h_6fa1acdd8b * tube_lateral_offset;
         let k_306f56a56e = h_73d372cdff;
         let h_46dd0c38d5 = T::c(-0.16666666666666666) * h_c6b2984f95;
@@ -6433,11 +6747,13 @@ impl<T: Real> Prepared<T> {
         let k_30cdb0083a = h_8942c2c7fa;
         let k_30dcd7027a = rocket_mass;
         let k_30ea8080df = h_0e81779363;
+        let h_71d65b4e5a = girder_arm * h_838a925fd1;
+        let h_cc97cce4d4 = girder_damping * h_71d65b4e5a;
+        let k_3104709fac = h_cc97cce4d4;
         let k_3108746d6f = rocket_mass;
         let k_3119a36647 = h_4f6e71a2e4;
         let h_c821649182 = T::c(0.5) * ground_stiffness_a_left;
         let k_311df48e92 = h_c821649182;
-        let h_74ed9f86b6 = -(tube_vertical_offset);
         let k_31310cd56c = h_74ed9f86b6;
         let k_3156deef06 = h_2bedf4cce7;
         let h_26ad7f5d51 = h_0ab7e72840 * h_4ac831bd9f;
@@ -6516,15 +6832,14 @@ impl<T: Real> Prepared<T> {
         let h_8eb88cc621 = -(h_9958bd9b26);
         let k_34a5f8cbaf = h_8eb88cc621;
         let k_34cfd84b41 = h_ba85c52569;
+        let h_ef4147a03d = girder_stiffness * h_71d65b4e5a;
+        let k_34cfeafecf = h_ef4147a03d;
         let k_34e88c375e = h_b646aaa391;
         let k_34fdfcf135 = h_106d8a5b7b;
         let h_cdf2117279 = h_270792989e * h_3e7d0c87a8;
         let k_3500170ad8 = h_cdf2117279;
         let h_5707da09a6 = T::c(3.0) * h_c515f47adc;
         let k_351e8fd162 = h_5707da09a6;
-        let h_0822698921 = ground_stiffness_a_right * h_1ac8088776;
-        let h_f7f80f4437 = ground_stiffness_a_right * h_3ba6c76628;
-        let h_683176ee59 = h_0822698921 + h_f7f80f4437;
         let h_d9edcc0730 = -(h_683176ee59);
         let k_352556f231 = h_d9edcc0730;
         let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
@@ -6544,7 +6859,9 @@ impl<T: Real> Prepared<T> {
         let h_3c17a5f212 = h_02a763fc32 * h_205bc46b05;
         let k_3532390ca7 = h_3c17a5f212;
         let k_3539a7e8b6 = h_fc3e6c00ca;
+        let k_353ee226e2 = h_e948a557f8;
         let k_355ba98813 = h_2e9d529bb9;
+        let k_3564de089e = h_563ee8a4dd;
         let k_3567d2770d = h_a34fa831d0;
         let k_357bf7e19d = h_d46ae3c195;
         let k_35858f09f0 = h_83b8a1ecd0;
@@ -6589,6 +6906,7 @@ impl<T: Real> Prepared<T> {
         let k_37615aa7e9 = h_04d5412b0f;
         let k_376850c393 = rocket_mass;
         let k_376d9bdc5d = h_1fe9c8964e;
+        let k_377f32ee22 = h_10f7cac538;
         let h_0af14aa356 = T::c(6.0) * h_192dea516d;
         let k_378c2eb3e9 = h_0af14aa356;
         let h_9263971419 = T::c(0.6666666666666666) * h_1e2bf920ef;
@@ -6624,12 +6942,14 @@ impl<T: Real> Prepared<T> {
         let h_1d1d5e2d9f = T::c(0.5) * pivot_z;
         let h_807d543207 = h_1d1d5e2d9f * h_6116794c7e;
         let k_38d6552199 = h_807d543207;
+        let k_38e1b5868d = h_a7932e5189;
         let k_38f0c61ce5 = h_ba85c52569;
         let k_39062fb8d2 = h_ba85c52569;
         let k_391730b990 = h_c13546df7c;
         let k_39195d8725 = h_563ee8a4dd;
         let k_392468b1f2 = h_0257a5cc08;
         let k_393a274d10 = h_b646aaa391;
+        let k_394dd85d3d = h_d2ec550e64;
         let k_394fd776df = h_05c3f8e106;
         let k_398dccd184 = h_b1604fbc85;
         let k_39a7d1077a = h_9ea006049c;
@@ -6652,6 +6972,8 @@ impl<T: Real> Prepared<T> {
         let k_3ac7595aa8 = h_2e5225029f;
         let k_3af5017525 = h_3e90b964c2;
         let k_3b18d31ad1 = h_4f6e71a2e4;
+        let h_37847bcd5b = -(ground_damping_a_right);
+        let k_3b2062efb5 = h_37847bcd5b;
         let k_3b216fd5a7 = h_af4a47edaa;
         let k_3b27a611f1 = h_e83bd05d5c;
         let k_3b3ddb8d0e = h_e4bd843e37;
@@ -6683,6 +7005,7 @@ impl<T: Real> Prepared<T> {
         let h_64fa1e477b = h_062eadae46 + h_6e5ff8d09d + h_8d3b0be5ca + h_c556b4cf16;
         let h_c2bbc3fe4b = T::c(0.3333333333333333) * h_64fa1e477b;
         let k_3b80e6b52a = h_c2bbc3fe4b;
+        let k_3b85f77184 = h_83b8a1ecd0;
         let k_3ba4a68505 = h_4f6e71a2e4;
         let k_3baddb074a = h_4f6e71a2e4;
         let k_3bcdad3fb7 = h_870f52ae1a;
@@ -6739,6 +7062,7 @@ impl<T: Real> Prepared<T> {
         let k_3f26894f9b = tube_vertical_offset;
         let k_3f5055cd49 = h_d46ae3c195;
         let k_3f5110bcc7 = h_e26712f97f;
+        let k_3f61178f32 = h_37847bcd5b;
         let h_42ebe42eec = pivot_x * pivot_z;
         let h_548d83d7a4 = h_c6dfa486a3 * pivot_z;
         let h_5b55f953c6 = h_42ebe42eec + h_548d83d7a4;
@@ -6770,6 +7094,7 @@ impl<T: Real> Prepared<T> {
         let k_3feb833930 = h_8d1ec198ed;
         let k_3ffa9f64b2 = h_85572f982c;
         let k_3ffbdbf94c = rocket_mass;
+        let k_3ffcc0a028 = h_5165983eac;
         let h_8194fe751e = T::c(0.6666666666666666) * h_d3d9e918be;
         let k_400805837a = h_8194fe751e;
         let k_400e6f1002 = h_bb94d8b31d;
@@ -6792,6 +7117,7 @@ impl<T: Real> Prepared<T> {
         let k_411ca0e708 = h_cd0209c29b;
         let k_411e15d9e5 = rocket_mass;
         let k_4126e5e9a6 = h_0e81779363;
+        let k_414347c74c = h_74ed9f86b6;
         let k_416f383eb3 = h_9052831990;
         let k_417ab0da1a = h_9881866fbd;
         let h_852036b1f4 = T::c(-4.5) * h_aaa37f68e1;
@@ -6813,6 +7139,7 @@ impl<T: Real> Prepared<T> {
         let k_42514b6621 = h_f3d873a1d4;
         let k_427f3eb95d = h_1fe9c8964e;
         let k_42816c3bdf = h_e0ce1f6678;
+        let k_4283d603a8 = h_cc97cce4d4;
         let k_4292b6df1d = h_1749f7ecef;
         let k_42937befac = h_0427c323d5;
         let k_429cd43963 = h_54d6940b01;
@@ -6825,6 +7152,7 @@ impl<T: Real> Prepared<T> {
         let k_42fc97457d = h_49fae1af9f;
         let k_43321fccde = h_1fe9c8964e;
         let k_433a65891b = h_5fb60d4c25;
+        let k_434a523a53 = h_b33d5ae260;
         let k_435271c7bb = h_02b3d070aa;
         let k_435e161d47 = h_0257a5cc08;
         let k_437f1027a5 = h_227d569c0f;
@@ -6868,14 +7196,14 @@ impl<T: Real> Prepared<T> {
         let h_6f8608e17b = T::c(0.5) * h_af785457da;
         let k_460ae064cb = h_6f8608e17b;
         let k_4611f1527b = rocket_mass;
-        let h_029220525f = ground_damping_a_left * h_80431401d9;
-        let h_dba574cb23 = ground_damping_a_left * h_0664e7193c;
-        let h_40b9116e54 = h_029220525f + h_dba574cb23;
         let k_464579eff9 = h_40b9116e54;
         let k_46525232fc = h_1fe9c8964e;
         let k_4656094809 = h_1fe9c8964e;
         let k_46563d45d2 = h_c2153e7b57;
         let k_465cff99e8 = h_0257a5cc08;
+        let h_1e4675ee35 = girder_arm * h_54d6940b01;
+        let h_744dcdd0f8 = girder_stiffness * h_1e4675ee35;
+        let k_465d66f506 = h_744dcdd0f8;
         let k_4667286809 = h_0e81779363;
         let k_4668b5b006 = h_838a925fd1;
         let h_10e5f33531 = T::c(-0.6666666666666666) * h_1e2bf920ef;
@@ -6929,7 +7257,9 @@ impl<T: Real> Prepared<T> {
         let k_48c5afe98a = h_9052831990;
         let k_48d00ece21 = h_1fe9c8964e;
         let k_48d0d7b7e2 = h_dda6d7a030;
+        let k_48defa50f4 = h_7ee1aaffde;
         let k_49172c14b2 = h_1fe9c8964e;
+        let k_491e9528d1 = h_c5db3eb376;
         let k_49680d74ae = h_da7cb7fa93;
         let k_497f65f443 = h_54d6940b01;
         let k_498078c927 = h_092013109a;
@@ -6938,6 +7268,7 @@ impl<T: Real> Prepared<T> {
         let k_4994d78802 = h_0167e01b60;
         let k_499eca082b = h_0427c323d5;
         let k_49ae7a58b4 = h_0e81779363;
+        let k_49c630c613 = h_e948a557f8;
         let h_2b1a8a985f = ramp_lateral_area_moment * ramp_modulus;
         let h_c836e5f091 = h_2b1a8a985f * h_738a919b50;
         let k_49de5d4f1d = h_c836e5f091;
@@ -6979,6 +7310,7 @@ impl<T: Real> Prepared<T> {
         let k_4b74fe0d5b = h_f938fe7e8a;
         let k_4bb93dac60 = h_8b4df5ce48;
         let k_4bd50bc45b = h_0af14aa356;
+        let k_4bed95b029 = h_563ee8a4dd;
         let k_4bf8d21d4b = ground_stiffness_a_left;
         let k_4c15e811f7 = h_c7f877d7dd;
         let k_4c1bc24387 = h_471e83b59d;
@@ -6999,6 +7331,7 @@ impl<T: Real> Prepared<T> {
         let h_3f0dab264a = h_4892247045 + h_e19102052c + h_e6b47856e9;
         let h_1c362f6a37 = -(h_3f0dab264a);
         let k_4cd1c3b9f7 = h_1c362f6a37;
+        let k_4ce14f5e6f = h_c5db3eb376;
         let k_4cfd802399 = h_af4a47edaa;
         let k_4d04d89656 = h_852036b1f4;
         let h_5c489d7c8b = h_c3216d2795 * pivot_z;
@@ -7013,9 +7346,11 @@ impl<T: Real> Prepared<T> {
         let k_4d3cc3df0e = h_0257a5cc08;
         let h_e61137f962 = h_6116794c7e * h_a7932e5189;
         let k_4d4d5a22ec = h_e61137f962;
+        let k_4d6f68c0ee = h_1749f7ecef;
         let k_4d73ad570c = h_0e81779363;
         let k_4d785ffa3d = h_af4a47edaa;
         let k_4d7ae54358 = h_bb54ce4fcd;
+        let k_4d820c1bc4 = h_ee5d95c35f;
         let k_4d9e2dafb2 = h_838a925fd1;
         let k_4d9f467f64 = h_03229c8bd9;
         let k_4db067005f = h_066ccc30ed;
@@ -7032,11 +7367,13 @@ impl<T: Real> Prepared<T> {
         let k_4de291d698 = h_bef933d7f3;
         let k_4de8914623 = h_d0db79ab06;
         let k_4df138d681 = h_8d9a2d86a4;
+        let k_4df8850817 = h_ef4147a03d;
         let k_4dfdaebc9f = h_887ccad056;
         let k_4e2118e576 = h_0e8e98aa76;
         let k_4e3c4997f7 = h_05c3f8e106;
         let k_4e640d2c65 = h_1fe9c8964e;
         let k_4e68d024fa = h_54d6940b01;
+        let k_4e6d411c5f = h_ee5d95c35f;
         let k_4e6d96eed2 = h_d11d730cc5;
         let k_4e8f70650e = h_3e7d0c87a8;
         let k_4eb3e5f9d2 = h_4f6e71a2e4;
@@ -7054,6 +7391,7 @@ impl<T: Real> Prepared<T> {
         let k_4f2987fdce = h_aee7163c04;
         let k_4f5f1bd95b = h_0e81779363;
         let k_4f5f5065db = h_410b204de2;
+        let k_4f66cb3f0f = h_e89400f551;
         let h_bf62b07fdd = h_37c75d0421 * h_da6c12bf2c;
         let k_4f9105feed = h_bf62b07fdd;
         let k_4fbe4bd1b4 = h_a410d44c0d;
@@ -7067,6 +7405,11 @@ impl<T: Real> Prepared<T> {
         let k_4ff50e546e = h_24a2ef38cf;
         let k_4ffd8d39bf = h_1fe9c8964e;
         let k_50159c84f4 = h_4e62eb1fea;
+        let h_1f0c1b08e1 = h_3ba6c76628 * h_730d63819f;
+        let h_32c29e46eb = ground_damping_d_right * h_1ad1ec8776;
+        let h_332846e9cb = h_1f0c1b08e1 + h_32c29e46eb;
+        let h_bbbecf19a1 = -(h_332846e9cb);
+        let k_5018c2b786 = h_bbbecf19a1;
         let k_503600b3f5 = h_d46ae3c195;
         let k_50438f6b93 = rocket_mass;
         let k_504586d0a2 = h_4f6e71a2e4;
@@ -7101,21 +7444,19 @@ impl<T: Real> Prepared<T> {
         let h_ee1c6d9a92 = gravity * h_0ab7e72840;
         let h_74434217e8 = h_71c8559fca + h_ee1c6d9a92;
         let h_14f0e8c3f2 = h_74434217e8 * h_838a925fd1;
-        let h_917fb55294 = gravity * h_77872a87cf;
-        let h_ae4f6383d2 = h_5e862e711c + h_917fb55294;
-        let h_155130e483 = h_838a925fd1 * h_ae4f6383d2;
-        let h_d9a8dcbd35 = h_0f9cdd109d + h_155130e483;
-        let h_15e2a61af9 = h_d9a8dcbd35 * turret_x;
+        let h_896dad7033 = h_8b77925ff6 * h_e2033605b6;
+        let h_0a771f75e3 = h_0f9cdd109d + h_896dad7033;
+        let h_bb0d0f5973 = h_0a771f75e3 * turret_x;
         let h_d3790f955c = h_1fee1cc90a * h_abd80ab2ed;
-        let h_8f605ea183 = h_14f0e8c3f2 + h_15e2a61af9 + h_4982ea1935 + h_875ef1f1d0
+        let h_cc837301c0 = h_14f0e8c3f2 + h_4982ea1935 + h_875ef1f1d0 + h_bb0d0f5973
             + h_d3790f955c;
-        let k_5183c758dd = h_8f605ea183;
-        let h_3f1ac196f4 = gravity * h_15baeaf1c7;
+        let k_5183c758dd = h_cc837301c0;
+        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
         let h_f340b20428 = chassis_mass + h_77872a87cf;
-        let h_eecc665978 = gravity * h_f340b20428;
-        let h_a1cf9bc153 = h_2d68f0464a + h_3f1ac196f4 + h_5e862e711c + h_bcaa8d1793
-            + h_eecc665978;
-        let k_5183c858dd = h_a1cf9bc153;
+        let h_7e3fee4dbb = h_7da40c1705 + h_f340b20428;
+        let h_5d7ac289c1 = gravity * h_7e3fee4dbb;
+        let h_aef18f28c2 = h_2d68f0464a + h_5d7ac289c1 + h_bcaa8d1793;
+        let k_5183c858dd = h_aef18f28c2;
         let k_51889439b6 = h_4f6e71a2e4;
         let k_519085ed2d = tube_vertical_offset;
         let k_5195d895df = h_fc69cb6b99;
@@ -7185,11 +7526,9 @@ impl<T: Real> Prepared<T> {
         let h_f507dab804 = -(h_7717d5c0cc);
         let k_54a1c2c183 = h_f507dab804;
         let k_54c2c0edd6 = h_1fe9c8964e;
+        let k_54cb78da2b = h_67c22fc0ad;
         let k_54f28fd1b9 = h_c13546df7c;
         let k_54f4ec55b5 = h_ce74d220b6;
-        let h_1a3ae1dac2 = ground_damping_a_right * h_80431401d9;
-        let h_79c873631c = ground_damping_a_right * h_0c4694df19;
-        let h_1547fcdc37 = h_1a3ae1dac2 + h_79c873631c;
         let k_54f4f27ad9 = h_1547fcdc37;
         let k_55072f0f1f = h_af4a47edaa;
         let k_553b000085 = h_5915483ad5;
@@ -7219,11 +7558,13 @@ impl<T: Real> Prepared<T> {
         let k_563043aa8d = h_49fae1af9f;
         let k_56377a5756 = h_b646aaa391;
         let k_568521cb03 = h_a34fa831d0;
+        let k_56a073b45b = h_83b8a1ecd0;
         let k_56a8e4d753 = h_fcc68df7f1;
         let k_56a912592a = h_4f6e71a2e4;
         let h_b799b9d41a = h_ca2e0a09f7 + h_e4bd843e37;
         let h_eba3043dca = T::c(0.5) * h_b799b9d41a;
         let k_56bfde8de4 = h_eba3043dca;
+        let k_56d79e4937 = h_b33d5ae260;
         let k_56d8b55130 = h_74ed9f86b6;
         let h_999890b5ab = ramp_damping * ramp_modulus;
         let h_f58f793ea5 = h_999890b5ab * h_c8f2554d78;
@@ -7265,6 +7606,7 @@ impl<T: Real> Prepared<T> {
         let k_581bc6dd7c = h_b646aaa391;
         let k_582507957e = h_2deb1a8373;
         let k_5834ce5809 = h_e2a5cf2cc2;
+        let k_586c595677 = h_74ed9f86b6;
         let k_586e77126e = h_5c2a083736;
         let k_586f0bbfaa = h_d9a3f9de78;
         let k_5871a61b0a = h_05c3f8e106;
@@ -7295,6 +7637,7 @@ impl<T: Real> Prepared<T> {
         let k_5a02e1aeb9 = h_e26712f97f;
         let k_5a35559164 = h_c3216d2795;
         let k_5a449d7d1f = h_07915b0ca8;
+        let k_5a4caae0f8 = h_ef4147a03d;
         let k_5a59fceecf = h_0c93488aff;
         let k_5a6b227a8a = h_e26712f97f;
         let k_5a70304c2e = h_dff8589eca;
@@ -7350,6 +7693,7 @@ impl<T: Real> Prepared<T> {
         let k_5bf4a93164 = h_54d6940b01;
         let k_5c0b9a1b9f = h_0427c323d5;
         let k_5c1d049a08 = h_471e83b59d;
+        let k_5c1fe9d7b9 = h_74ed9f86b6;
         let k_5c21cf72bf = h_0427c323d5;
         let k_5c2bd0b684 = h_0af14aa356;
         let k_5c329eeff2 = h_4b1c755709;
@@ -7366,6 +7710,7 @@ impl<T: Real> Prepared<T> {
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
         let k_5cd5bd6616 = h_0e81779363;
+        let k_5cfdf08b22 = h_9af4807e48;
         let k_5d037d8a01 = h_e83bd05d5c;
         let k_5d0e8259e3 = h_8942c2c7fa;
         let k_5d2378bd49 = h_1fe9c8964e;
@@ -7384,6 +7729,7 @@ impl<T: Real> Prepared<T> {
         let k_5dbdbd04a3 = h_342e9b834a;
         let k_5dc47a1de8 = h_88c202e4da;
         let k_5dcb17feef = h_1fe9c8964e;
+        let k_5dd6f678f3 = h_563ee8a4dd;
         let k_5dde149155 = rocket_mass;
         let k_5df8b39cd6 = h_1fe9c8964e;
         let k_5e0451bb93 = h_6fa1acdd8b;
@@ -7393,6 +7739,7 @@ impl<T: Real> Prepared<T> {
         let k_5e3cbbbbc3 = h_fcc68df7f1;
         let k_5e3da94206 = h_0e81779363;
         let k_5e3ed968c1 = rocket_mass;
+        let k_5e494278c4 = h_683176ee59;
         let k_5e656c378b = h_07915b0ca8;
         let h_0943aa896f = T::c(0.3333333333333333) * h_04238f17a4;
         let k_5e6c183e14 = h_0943aa896f;
@@ -7413,11 +7760,13 @@ impl<T: Real> Prepared<T> {
         let k_5f201b4712 = h_6698bfdbff;
         let k_5f3f273923 = rocket_mass;
         let k_5f45af3bde = h_04cfcbd131;
+        let k_5f4aa876e5 = h_cc97cce4d4;
+        let h_63f9a29ce0 = girder_damping * h_1e4675ee35;
+        let k_5f4aad76e5 = h_63f9a29ce0;
         let h_87b7e36d02 = h_3f8f111baf * h_fcc68df7f1;
         let k_5f5a36e047 = h_87b7e36d02;
         let k_5f62dcb6f2 = h_38a01073dc;
         let k_5f8ea908fa = h_d2cf5937f4;
-        let h_37847bcd5b = -(ground_damping_a_right);
         let k_5face2a4f8 = h_37847bcd5b;
         let k_5fc9b2e5f8 = h_b646aaa391;
         let k_5fd28ef9db = h_af4a47edaa;
@@ -7438,6 +7787,7 @@ impl<T: Real> Prepared<T> {
         let k_609569b4ee = h_ee6677d8c6;
         let k_60cc040079 = h_d11d730cc5;
         let k_60e5ca7a14 = h_9ea006049c;
+        let k_6102722d1e = h_730d63819f;
         let k_6102e560f2 = h_0e81779363;
         let k_6117a50ac0 = h_cdf2117279;
         let k_6125eb7acb = h_fc69cb6b99;
@@ -7479,10 +7829,6 @@ impl<T: Real> Prepared<T> {
         let k_634f7bfe52 = h_4f6e71a2e4;
         let k_6359b5e42d = h_2308d47442;
         let k_6359dcd9f7 = h_bf62b07fdd;
-        let h_2b378c02ec = ground_damping_a_left * h_1ac8088776;
-        let h_a44190291d = -(ground_damping_a_left);
-        let h_b96a52fed8 = h_3ba6c76628 * h_a44190291d;
-        let h_7e38f04e81 = h_2b378c02ec + h_b96a52fed8;
         let k_635fb564ea = h_7e38f04e81;
         let h_ea69842ea0 = gravity * pivot_z;
         let h_bb0516a8b8 = h_28e5f36f38 + h_ea69842ea0;
@@ -7500,6 +7846,8 @@ impl<T: Real> Prepared<T> {
         let k_6410d6287c = h_4dea65bf41;
         let k_641b2ef723 = h_0e81779363;
         let k_641ca0ecc8 = h_fc69cb6b99;
+        let k_642dfdb827 = tube_vertical_offset;
+        let k_644eefd345 = tube_vertical_offset;
         let k_647b60c8b3 = h_674cab6ed9;
         let k_647f48c981 = tube_lateral_offset;
         let h_90cf919397 = h_4d223449c4 * riding_mass;
@@ -7516,9 +7864,9 @@ impl<T: Real> Prepared<T> {
         let k_654df8e299 = h_3e90b964c2;
         let k_6553fba0c4 = rocket_mass;
         let k_655b6214b4 = rocket_mass;
-        let h_b603917a24 = -(h_04d5412b0f);
         let k_6561b33afe = h_b603917a24;
         let k_656332554d = h_d63d6eb1e5;
+        let k_658c552de1 = h_bbbecf19a1;
         let k_658fbeffdb = h_b6f9955547;
         let k_65a3fc1f42 = h_6ecace12b4;
         let h_d0b1dfcdf9 = -(h_f1e4d6a2c2);
@@ -7563,6 +7911,7 @@ impl<T: Real> Prepared<T> {
         let k_6875e2713f = h_dda6d7a030;
         let k_687c0d5f28 = h_f473dc9329;
         let k_68b1afb73d = h_d11d730cc5;
+        let k_68d2e46c62 = h_63f9a29ce0;
         let k_68d9781e25 = ground_stiffness_d_right;
         let k_68ec88f9f0 = h_1fe9c8964e;
         let h_fba0d3cdf0 = h_37c75d0421 * h_7b4023691c;
@@ -7582,6 +7931,7 @@ impl<T: Real> Prepared<T> {
         let k_6a21807dae = h_e231e6d1f0;
         let k_6a3590282c = h_c3d3a49455;
         let k_6a5428d233 = h_c3216d2795;
+        let k_6a643bfc9a = h_ac66fe9a7d;
         let k_6a6780ad36 = h_e83bd05d5c;
         let k_6a8018103f = h_ba3f23eca9;
         let k_6aa2f0c7be = h_838a925fd1;
@@ -7631,8 +7981,10 @@ impl<T: Real> Prepared<T> {
         let h_be8cc2cc3b = T::c(0.5) * ground_damping_a_right;
         let k_6ca2028287 = h_be8cc2cc3b;
         let k_6cf8ca0b21 = h_2b1aeb1aa4;
+        let k_6d0e4415d2 = h_9f2351509a;
         let k_6d2dd51d25 = h_ba85c52569;
         let k_6d38956831 = h_5915483ad5;
+        let k_6d3923a2bf = h_b603917a24;
         let k_6d4de1f5bc = h_cd0d7af476;
         let h_35dd0e3a0c = h_b7863b83fb + h_d8e3416e9f;
         let h_7ee39bd911 = T::c(-0.5) * h_35dd0e3a0c;
@@ -7662,12 +8014,14 @@ impl<T: Real> Prepared<T> {
         let h_b04b6ac5d6 = T::c(-0.5) * h_6260b944e2;
         let k_6e467e6057 = h_b04b6ac5d6;
         let k_6e6828019d = h_43bde59b47;
+        let k_6e71031402 = h_9af4807e48;
         let k_6e713c5eba = h_05c3f8e106;
         let k_6e7b829cc4 = h_c1ab2f5ac7;
         let k_6e89ed4545 = h_bb54ce4fcd;
         let k_6e8b1da51b = h_d0db79ab06;
         let k_6e96ff9667 = h_76400593cc;
         let k_6ea31ddc62 = h_af4a47edaa;
+        let k_6ebba0ac7b = h_7ee1aaffde;
         let k_6ecffb4f22 = h_9263971419;
         let h_ace7664689 = h_1ad1ec8776 + h_3ba6c76628;
         let h_f51fbe7f72 = -(h_ace7664689);
@@ -7677,6 +8031,7 @@ impl<T: Real> Prepared<T> {
         let k_6f4bd858fa = h_9c9ccaa241;
         let k_6f7489076d = h_6da57666f6;
         let k_6f748a076d = h_0167e01b60;
+        let k_6f7828f9dd = h_683176ee59;
         let k_6f81081fee = h_1749f7ecef;
         let k_6f84ba23e2 = h_6a9d739c87;
         let k_6f87592aa3 = h_05c3f8e106;
@@ -7737,6 +8092,7 @@ impl<T: Real> Prepared<T> {
         let k_731171f433 = h_be24761d1f;
         let k_7318abfdac = h_af4a47edaa;
         let k_731ba435d9 = h_3e7d0c87a8;
+        let k_732914bf61 = h_9961dc3858;
         let k_732b5cdb63 = h_3e7d0c87a8;
         let k_7331065556 = h_3e7d0c87a8;
         let k_733a855c35 = h_6da57666f6;
@@ -7790,6 +8146,7 @@ impl<T: Real> Prepared<T> {
         let k_768bb67991 = h_1fe9c8964e;
         let k_7697f7885e = h_4f6e71a2e4;
         let k_76a5086524 = h_76400593cc;
+        let k_76bf905dd9 = h_5165983eac;
         let k_76dae99b6b = h_76400593cc;
         let k_770eed7970 = h_b374044db7;
         let k_771b6b7a5b = h_38bc35021e;
@@ -7808,6 +8165,7 @@ impl<T: Real> Prepared<T> {
         let k_77b26f6383 = h_05c3f8e106;
         let k_77b4712167 = h_ca8622b5e2;
         let k_77c1fe84db = h_0943aa896f;
+        let k_77e9b13ee3 = h_b33d5ae260;
         let k_77ee44b6b4 = h_d46ae3c195;
         let k_78077b068b = h_b646aaa391;
         let k_7815957d2b = h_c5db3eb376;
@@ -7818,6 +8176,7 @@ impl<T: Real> Prepared<T> {
         let k_7863415849 = h_ab1d897048;
         let k_786ed17f43 = h_6f8608e17b;
         let k_787970cf25 = h_1749f7ecef;
+        let k_7888118dcf = h_2bedf4cce7;
         let k_788c5cc8d6 = h_0e81779363;
         let k_78a1e4d090 = h_b96cf0865b;
         let k_78e7aa73e9 = h_1fe9c8964e;
@@ -7829,6 +8188,7 @@ impl<T: Real> Prepared<T> {
         let k_78f989e05e = h_07747b6019;
         let h_9a9971c73f = h_1ac8088776 + h_54525e1173;
         let k_78fe3c8087 = h_9a9971c73f;
+        let k_791a736130 = h_b96cf0865b;
         let k_79231b4745 = h_1fe9c8964e;
         let k_79262b9f20 = h_f3d873a1d4;
         let k_79314250e6 = h_6fa1acdd8b;
@@ -7853,6 +8213,7 @@ impl<T: Real> Prepared<T> {
         let k_7a8e451b3b = h_83377db88e;
         let k_7a9a169297 = h_d45a63e34b;
         let k_7a9bb090ae = rocket_mass;
+        let k_7aa18eb07e = h_b96cf0865b;
         let k_7ac01a0ee4 = h_0e81779363;
         let k_7ac45c8a56 = h_4f6e71a2e4;
         let k_7ac5cbd888 = h_471e83b59d;
@@ -7868,9 +8229,7 @@ impl<T: Real> Prepared<T> {
         let h_a4968ab97f = -(h_dceaca17ea);
         let k_7b3596f347 = h_a4968ab97f;
         let k_7b5d785d46 = h_af4a47edaa;
-        let h_11ed46ae7d = ground_stiffness_d_right * h_0664e7193c;
-        let h_ece8cb6e69 = ground_stiffness_d_right * h_80542001d9;
-        let h_822b1bf777 = h_11ed46ae7d + h_ece8cb6e69;
+        let k_7b65f2991e = h_2bedf4cce7;
         let k_7b8ef57007 = h_822b1bf777;
         let k_7ba34b3fb8 = rocket_mass;
         let k_7bab8ef1a6 = h_f674d48aca;
@@ -7911,6 +8270,7 @@ impl<T: Real> Prepared<T> {
         let k_7d24745b6f = h_0427c323d5;
         let k_7d3097153f = h_4f6e71a2e4;
         let k_7d49ff96b3 = h_0257a5cc08;
+        let k_7d4b2a84ea = h_74ed9f86b6;
         let k_7d52e3e831 = h_9f6c29308b;
         let k_7d59ccbdee = h_3e7d0c87a8;
         let k_7d5df01a7a = h_af4a47edaa;
@@ -7931,11 +8291,12 @@ impl<T: Real> Prepared<T> {
         let k_7e2f7e84ef = h_838a925fd1;
         let k_7e4a6fc1e5 = h_af4a47edaa;
         let k_7e58b6c70a = h_9881866fbd;
+        let k_7e5d84b98d = h_d2ec550e64;
         let k_7e876e45c5 = h_852036b1f4;
         let k_7e877daa06 = h_6fa1acdd8b;
+        let k_7e8c8f75ce = h_74ed9f86b6;
         let k_7e8ec77974 = h_c3216d2795;
         let k_7e9bc78aac = h_95383a5465;
-        let h_ac66fe9a7d = -(h_dd8d35eeb9);
         let k_7eb24103aa = h_ac66fe9a7d;
         let h_f828a69d56 = h_b646aaa391 * support_a;
         let h_8bd8b60508 = h_0664e7193c + h_f828a69d56;
@@ -7955,6 +8316,7 @@ impl<T: Real> Prepared<T> {
         let k_7fb21488fe = h_05c3f8e106;
         let h_ad9521e959 = -(h_fc3f44fcdf);
         let k_7fe2aed827 = h_ad9521e959;
+        let k_7fe3940d92 = h_b603917a24;
         let k_800a303d63 = h_4f6e71a2e4;
         let k_800ba8389a = h_9f6c29308b;
         let k_80264d0485 = h_1fe9c8964e;
@@ -8028,6 +8390,7 @@ impl<T: Real> Prepared<T> {
         let h_fc1a8152e7 = h_c3216d2795 * tube_vertical_offset;
         let k_82c8dff636 = h_fc1a8152e7;
         let k_82cf0f44c7 = rocket_mass;
+        let k_82d07a2dbb = tube_lateral_offset;
         let h_d05e6e9e09 = T::c(0.55) * h_6116794c7e;
         let k_82d68d435b = h_d05e6e9e09;
         let k_82e1d3d12a = h_3ab74db1a6;
@@ -8082,6 +8445,7 @@ impl<T: Real> Prepared<T> {
         let k_85f948fb5f = h_febf3614c1;
         let k_85faa183a8 = h_088b5e8f50;
         let k_8607c7d3fe = h_d0db79ab06;
+        let k_860aae7952 = h_e948a557f8;
         let k_862a8d9968 = h_c12cc63e6a;
         let k_8631120de7 = h_fcefd76bd1;
         let k_8636451bdf = h_4f6e71a2e4;
@@ -8150,6 +8514,9 @@ impl<T: Real> Prepared<T> {
         let k_888bb80442 = rocket_mass;
         let k_888c6673f5 = rocket_mass;
         let k_889b6dad7e = h_fc69cb6b99;
+        let k_88d39e2d07 = h_9f2351509a;
+        let k_88d39f2d07 = h_a44190291d;
+        let k_88d3a32d07 = h_7e38f04e81;
         let k_88ea42b23d = h_0e81779363;
         let k_88f08262ca = h_38a01073dc;
         let k_891466ab71 = h_cd34625f37;
@@ -8177,6 +8544,7 @@ impl<T: Real> Prepared<T> {
         let h_c4b7bdf6ba = T::c(0.5) * h_697a615430;
         let k_8a8fac8a29 = h_c4b7bdf6ba;
         let k_8aa757e33e = h_fc69cb6b99;
+        let k_8ab44537c1 = h_9af4807e48;
         let k_8ac3b423e7 = h_54d6940b01;
         let k_8ad48da548 = h_bcaa8d1793;
         let k_8aed2065a7 = h_1749f7ecef;
@@ -8187,9 +8555,11 @@ impl<T: Real> Prepared<T> {
         let h_8848f41800 = h_7b8d99f1a3.recip();
         let h_89ba28ea2a = T::c(4.0) * h_8848f41800 * h_f58f793ea5;
         let k_8b0c54fb19 = h_89ba28ea2a;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
-        let k_8b29212920 = h_77d7539ee5;
+        let h_56bd678d62 = turret_mass * turret_z;
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
+        let k_8b29212920 = h_86c0c2746a;
         let k_8b2e09b825 = h_07747b6019;
         let k_8b314cee64 = h_af4a47edaa;
         let k_8b4ada5fe4 = h_4f6e71a2e4;
@@ -8261,6 +8631,7 @@ impl<T: Real> Prepared<T> {
         let k_8df7c06d38 = h_bcaa8d1793;
         let k_8e004fc34c = h_1fe9c8964e;
         let k_8e12df640b = h_cdc78ca500;
+        let k_8e1efc781a = h_b603917a24;
         let k_8e21418938 = h_6da57666f6;
         let k_8e2b85d82c = h_03229c8bd9;
         let k_8e36e35540 = h_74ed9f86b6;
@@ -8271,6 +8642,7 @@ impl<T: Real> Prepared<T> {
         let k_8ecf5cc22a = h_9c9ccaa241;
         let k_8ee201fb02 = h_088b5e8f50;
         let k_8efc657e26 = h_e83bd05d5c;
+        let k_8f0889a1ee = h_67c22fc0ad;
         let k_8f0d011fb5 = h_65c08e37da;
         let k_8f0d02ecf5 = h_8061ce2014;
         let k_8f0fe96ef1 = h_588ca7c384;
@@ -8278,21 +8650,16 @@ impl<T: Real> Prepared<T> {
         let k_8f24339743 = h_0e81779363;
         let k_8f44587a1a = h_471e83b59d;
         let k_8f55ed173c = h_0417d42951;
-        let h_730d63819f = -(ground_damping_d_right);
-        let h_1f0c1b08e1 = h_3ba6c76628 * h_730d63819f;
-        let h_32c29e46eb = ground_damping_d_right * h_1ad1ec8776;
-        let h_332846e9cb = h_1f0c1b08e1 + h_32c29e46eb;
-        let h_bbbecf19a1 = -(h_332846e9cb);
         let k_8f64aca2b2 = h_bbbecf19a1;
         let k_8f69edac88 = h_d45a63e34b;
         let k_8f6af7e66e = h_0e81779363;
         let k_8f6dc2718e = h_bb6b921306;
-        let h_3aa989c9d7 = chassis_mass + h_15baeaf1c7 + h_1fee1cc90a + h_e2033605b6
-            + rocket_mass;
-        let k_8f8d6f1dec = h_3aa989c9d7;
+        let h_ea9ad2b89a = h_1fee1cc90a + h_7e3fee4dbb + rocket_mass;
+        let k_8f8d6f1dec = h_ea9ad2b89a;
         let k_8fac629698 = h_bf62b07fdd;
         let k_8fbc350043 = h_46dd0c38d5;
         let k_8fbc84032b = h_0a261b1230;
+        let k_8fc31ead54 = h_67c22fc0ad;
         let k_8fc8fca62f = h_5915483ad5;
         let k_8fcdd692cf = h_d2cf5937f4;
         let k_8feb1babca = h_9c9ccaa241;
@@ -8308,12 +8675,14 @@ impl<T: Real> Prepared<T> {
         let k_90d77ee48c = h_54d6940b01;
         let h_fd3f91937e = T::c(-8.0) * rocket_mass;
         let k_90dc1fe1d5 = h_fd3f91937e;
+        let k_90dc30a5e6 = h_a44190291d;
         let k_90e7144b90 = h_43c56a2771;
         let k_90e8485f6d = h_4f6e71a2e4;
         let k_91043ecfa7 = h_741554d047;
         let k_9105c6cb30 = h_471e83b59d;
         let k_91281b953a = h_0257a5cc08;
         let k_914382f6a5 = h_26f75b293c;
+        let k_9150789371 = h_74ed9f86b6;
         let k_9178336308 = h_9fb1b84e7a;
         let k_919751b402 = h_f5cc6a84ff;
         let k_91a2b7bda7 = h_07747b6019;
@@ -8345,6 +8714,7 @@ impl<T: Real> Prepared<T> {
         let k_9318760966 = rocket_mass;
         let k_931ab8e3cf = h_0e81779363;
         let k_936fe56f24 = h_d9a3f9de78;
+        let k_937abd5b71 = h_37847bcd5b;
         let k_938d6f0c8c = h_54d6940b01;
         let k_939f694e85 = h_2deb1a8373;
         let k_93bd463102 = h_c731127b99;
@@ -8373,6 +8743,7 @@ impl<T: Real> Prepared<T> {
         let k_950f39c3fd = h_4f6e71a2e4;
         let h_4d10bcaca4 = -(h_35a48a2f6c);
         let k_9517eaf05b = h_4d10bcaca4;
+        let k_952d069b61 = h_b603917a24;
         let k_9535d3716d = h_b646aaa391;
         let k_95409fdd1e = h_9c9ccaa241;
         let k_954e23bc48 = h_d63d6eb1e5;
@@ -8387,6 +8758,7 @@ impl<T: Real> Prepared<T> {
         let k_9594c1d94c = h_852036b1f4;
         let k_95a3b64821 = h_52e9c20597;
         let k_95ab6c9e7c = h_af4a47edaa;
+        let k_95c05d132f = h_7e38f04e81;
         let k_95d796c26b = h_75de32a03a;
         let k_95dc587478 = h_5c2a083736;
         let k_95e67453f9 = h_088b5e8f50;
@@ -8411,9 +8783,11 @@ impl<T: Real> Prepared<T> {
         let k_9737fa62f6 = h_6a9d739c87;
         let k_97489deff4 = h_0e81779363;
         let k_974e36169b = h_838a925fd1;
+        let k_977ef420e1 = h_822b1bf777;
         let k_9781d63ff4 = h_bfa0db1609;
         let k_97c6242ea7 = h_d63d6eb1e5;
         let k_97e912bfaf = h_bf6a3dfb99;
+        let k_97fb071100 = h_5165983eac;
         let h_2a191666c4 = h_0df838f575 * h_9da1d0b5d7;
         let k_9806a7ece3 = h_2a191666c4;
         let k_980e74ba20 = h_0427c323d5;
@@ -8470,6 +8844,7 @@ impl<T: Real> Prepared<T> {
         let k_9b2df8285a = h_4f6e71a2e4;
         let k_9b310a2f9e = h_8da6df0761;
         let k_9b3e7dfd50 = h_7cb9a47245;
+        let k_9b3ec0787b = h_83b8a1ecd0;
         let k_9b5c659f72 = h_4f6e71a2e4;
         let k_9b80963225 = h_dff8589eca;
         let k_9b94452381 = h_14bd3e67c9;
@@ -8483,7 +8858,9 @@ impl<T: Real> Prepared<T> {
         let k_9c5fc045ee = h_0e81779363;
         let k_9c80cc0b18 = h_be24761d1f;
         let k_9c87d256e2 = h_fcc68df7f1;
+        let k_9ca94522d0 = h_342e9b834a;
         let k_9cab183963 = rocket_mass;
+        let k_9ce193844e = h_b33d5ae260;
         let k_9d0b9aa6f0 = h_4f6e71a2e4;
         let k_9d210a2b95 = h_4f6e71a2e4;
         let k_9d3bb052e6 = h_0e81779363;
@@ -8494,6 +8871,9 @@ impl<T: Real> Prepared<T> {
         let k_9d986d7891 = h_807d543207;
         let k_9d998296d1 = h_937c0370c3;
         let k_9da49fb384 = h_c3216d2795;
+        let k_9daf856f6d = h_10f7cac538;
+        let k_9daf866f6d = h_37847bcd5b;
+        let k_9daf8a6f6d = h_7ee1aaffde;
         let k_9db34a618a = h_e83bd05d5c;
         let k_9db577dfcb = h_85572f982c;
         let k_9ddf24abd6 = h_d2cf5937f4;
@@ -8515,6 +8895,7 @@ impl<T: Real> Prepared<T> {
         let k_9ede3c331d = h_8b4df5ce48;
         let k_9ee66eeb7b = h_77df1381c2;
         let k_9eebf992bf = h_d6361634cc;
+        let k_9efb409561 = h_822b1bf777;
         let k_9f09a9a0af = h_a4ea00574e;
         let k_9f2410f58d = h_0167e01b60;
         let k_9f26f216fd = h_54d6940b01;
@@ -8529,6 +8910,9 @@ impl<T: Real> Prepared<T> {
         let k_9f7f138001 = h_a9be48a29f;
         let k_9f8a6ad3cb = h_0e81779363;
         let k_9f90988c0b = h_852036b1f4;
+        let k_9f9b9d2364 = h_bbbecf19a1;
+        let k_9f9ba02364 = h_88c202e4da;
+        let k_9f9ba12364 = h_730d63819f;
         let k_9fb999e672 = h_8a82c987a4;
         let k_9fc3522722 = h_e256f9cc5d;
         let k_9fd08e8a49 = h_d11d730cc5;
@@ -8545,6 +8929,7 @@ impl<T: Real> Prepared<T> {
         let k_a06bedd7c7 = h_03229c8bd9;
         let k_a08347bd68 = h_fc3e6c00ca;
         let k_a08e97d497 = h_04cfcbd131;
+        let k_a09343e46a = h_b96cf0865b;
         let k_a09d908a31 = h_af4a47edaa;
         let k_a0b5b1667d = h_fc69cb6b99;
         let k_a0b67515f4 = h_2013b37483;
@@ -8553,6 +8938,7 @@ impl<T: Real> Prepared<T> {
         let k_a0e0ec0dc4 = h_aef1d2bdd6;
         let k_a0ea27fa26 = h_af4a47edaa;
         let k_a0eb06ebb3 = h_b646aaa391;
+        let k_a11200b426 = h_10f7cac538;
         let k_a122dd0f19 = h_0af14aa356;
         let k_a1283bae29 = h_3e7d0c87a8;
         let k_a14c80bb79 = h_cd34625f37;
@@ -8563,6 +8949,7 @@ impl<T: Real> Prepared<T> {
         let k_a1b2a37159 = h_8b4df5ce48;
         let k_a1b371d38c = h_4f6e71a2e4;
         let k_a1b4b9eaca = h_ba85c52569;
+        let k_a1b99685cd = h_ac66fe9a7d;
         let k_a1bdd31ecd = h_332846e9cb;
         let k_a1c395d1a2 = h_6fa1acdd8b;
         let k_a1c48cc18c = h_8228bb279f;
@@ -8573,6 +8960,7 @@ impl<T: Real> Prepared<T> {
         let k_a20a59ee06 = rocket_mass;
         let k_a20fe7925e = h_0e81779363;
         let k_a228c7a398 = h_c731127b99;
+        let k_a22a79f99a = h_9961dc3858;
         let k_a2359fe62d = h_0e81779363;
         let k_a25f1bdc13 = h_1819933b4b;
         let k_a2672779ed = h_d273d11c34;
@@ -8690,6 +9078,7 @@ impl<T: Real> Prepared<T> {
         let k_a90a3b2457 = h_0e81779363;
         let h_a6f04cbab3 = h_11f070a5c0 * h_1dcb528c8e;
         let k_a911be875a = h_a6f04cbab3;
+        let k_a9120de2db = tube_vertical_offset;
         let h_522a356472 = h_0e81779363 * h_38758171ef;
         let k_a91da6ccee = h_522a356472;
         let k_a93ec80fb4 = h_5139bcd978;
@@ -8718,6 +9107,7 @@ impl<T: Real> Prepared<T> {
         let k_aab803f9ee = h_563ee8a4dd;
         let k_aac99ca47f = h_0427c323d5;
         let k_aacaf432d4 = h_dff8589eca;
+        let k_aadf77a7b8 = h_e89400f551;
         let k_aae2c7bfaf = h_0257a5cc08;
         let k_aaffb9bfbb = h_5c238181b0;
         let h_c345d98e2f = T::c(0.5) * h_a8a4173369;
@@ -8732,8 +9122,10 @@ impl<T: Real> Prepared<T> {
         let k_ab6d338c55 = h_227d569c0f;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
+        let k_ab7c133f5e = h_1749f7ecef;
         let k_ab834ab61b = h_76400593cc;
         let k_ab8fa1567c = h_f592cb402b;
+        let k_ab93d56775 = h_ee5d95c35f;
         let h_e2ea19723e = h_1dcb528c8e * h_2b1a8a985f;
         let k_aba7d1baac = h_e2ea19723e;
         let k_abb0cb20c4 = h_3ecfff8fae;
@@ -8788,10 +9180,10 @@ impl<T: Real> Prepared<T> {
         let k_aef682427a = h_d2933fedf5;
         let k_af039b9854 = h_05c3f8e106;
         let k_af52f74528 = h_342e9b834a;
+        let k_af5b98a28c = h_67c22fc0ad;
         let k_af629443f8 = h_4f6e71a2e4;
         let k_af6ef5d85f = h_f0a3dd95d0;
         let k_af7630834c = h_f5cc6a84ff;
-        let h_9f2351509a = -(h_40b9116e54);
         let k_af76fe5423 = h_9f2351509a;
         let k_af8250234c = rocket_mass;
         let k_afcc19598a = h_dda6d7a030;
@@ -8814,8 +9206,10 @@ impl<T: Real> Prepared<T> {
         let k_b0e366b815 = h_ceee0311c1;
         let k_b11443e7d6 = h_0e81779363;
         let k_b114e9afe7 = h_0a1ff207de;
+        let k_b1198fb0cc = h_a7932e5189;
         let k_b121f5fdb8 = h_ae3f3b5fca;
         let k_b12c82ab37 = h_0943aa896f;
+        let k_b148c4a6d2 = h_51f2abf901;
         let k_b15ad16989 = h_6e66ee43b1;
         let k_b15b82f186 = rocket_mass;
         let k_b16c1d179e = h_0257a5cc08;
@@ -8824,6 +9218,9 @@ impl<T: Real> Prepared<T> {
         let k_b1ae7216bb = h_088b5e8f50;
         let k_b1b8cb0ff4 = h_414286c304;
         let k_b1c33d82cd = h_4f6e71a2e4;
+        let k_b1e4b5bbea = h_9f2351509a;
+        let k_b1e4b6bbea = h_a44190291d;
+        let k_b1e4babbea = h_7e38f04e81;
         let k_b1f2a9f0d9 = h_3e3fb835ac;
         let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
         let h_13185b17a8 = h_4b5558d0b2 * h_bf02c50133;
@@ -8850,6 +9247,7 @@ impl<T: Real> Prepared<T> {
         let k_b262f318b4 = rocket_mass;
         let k_b2860f81e6 = h_8942c2c7fa;
         let k_b2940ca7f5 = h_54d6940b01;
+        let k_b29c452af8 = h_563ee8a4dd;
         let h_215f4ff8b6 = T::c(6.0) * h_8cf89c6b89;
         let h_567634ebf6 = T::c(6.0) * h_aaaa6d31a9;
         let h_f43ef83b8f = T::c(-6.0) * riding_mass;
@@ -8980,6 +9378,7 @@ impl<T: Real> Prepared<T> {
         let k_b8052826bf = h_0417d42951;
         let k_b8099ca526 = h_d6da8baa7c;
         let k_b80ab4e257 = h_af4a47edaa;
+        let k_b8286a8205 = h_63f9a29ce0;
         let k_b82c2f7da7 = rocket_mass;
         let k_b83632c658 = h_5139bcd978;
         let k_b83fab1aee = h_3e7d0c87a8;
@@ -8995,6 +9394,7 @@ impl<T: Real> Prepared<T> {
         let k_b8fc16c457 = h_1fe9c8964e;
         let k_b90d6f0d00 = h_05c3f8e106;
         let k_b914e48135 = h_0257a5cc08;
+        let k_b937a17eaf = h_683176ee59;
         let k_b93afd5c2c = h_41faea89f9;
         let k_b994f0d3bd = h_eb53bbb13a;
         let k_b99608cf69 = h_694b194bd2;
@@ -9006,8 +9406,8 @@ impl<T: Real> Prepared<T> {
         let k_b9dc23678c = h_0257a5cc08;
         let k_b9e22857db = h_0257a5cc08;
         let k_b9e29dd013 = h_fc3e6c00ca;
-        let h_4c160b9dd9 = T::c(0.5) * h_3aa989c9d7;
-        let k_b9f6876817 = h_4c160b9dd9;
+        let h_2f89a8340e = T::c(0.5) * h_ea9ad2b89a;
+        let k_b9f6876817 = h_2f89a8340e;
         let k_b9f74ae2e7 = h_cd34625f37;
         let k_ba07084628 = h_74ed9f86b6;
         let k_ba10c10b7b = h_4f6e71a2e4;
@@ -9015,7 +9415,6 @@ impl<T: Real> Prepared<T> {
         let k_ba2e89cb6e = h_1fe9c8964e;
         let k_ba43ca68f8 = rocket_mass;
         let k_ba48dc7fb0 = h_e83bd05d5c;
-        let h_10f7cac538 = -(h_1547fcdc37);
         let k_ba4b0c0f2a = h_10f7cac538;
         let h_e25c000abe = h_51468f38a0 * pivot_x;
         let h_60b642ce31 = h_364a3646f1 + h_e25c000abe;
@@ -9034,16 +9433,17 @@ impl<T: Real> Prepared<T> {
         let h_9094745bb4 = h_cc8db15848 + h_cd309f021c;
         let h_71e6c6d001 = h_9094745bb4 * rocket_mass;
         let h_77af79752f = gravity * h_c7010e2ec1;
-        let h_fd740f7cb0 = h_ae4f6383d2 * turret_x;
-        let h_b3c60b60fb = h_74434217e8 + h_fd740f7cb0;
-        let h_d5b92667e3 = h_3e7d0c87a8 * h_b3c60b60fb;
-        let h_68bd88d7e8 = h_71e6c6d001 + h_77af79752f + h_d5b92667e3;
-        let k_baa2c7c6fe = h_68bd88d7e8;
+        let h_9285cce14e = h_0b22b51638 * h_e2033605b6;
+        let h_2398dfd282 = h_74434217e8 + h_9285cce14e;
+        let h_d5c022af40 = h_2398dfd282 * h_3e7d0c87a8;
+        let h_d72f460ffa = h_71e6c6d001 + h_77af79752f + h_d5c022af40;
+        let k_baa2c7c6fe = h_d72f460ffa;
         let k_babcc7da65 = h_4f6e71a2e4;
         let k_bac5db9538 = h_04cfcbd131;
         let k_bacf0db469 = h_880cb924a9;
         let k_bad3fd814e = h_4f6e71a2e4;
         let k_bad631b096 = h_38a01073dc;
+        let k_badf058055 = h_10f7cac538;
         let k_bae61fabf9 = h_0e81779363;
         let k_baea86c694 = h_d0db79ab06;
         let k_baed80a7b1 = h_2491746ada;
@@ -9058,6 +9458,7 @@ impl<T: Real> Prepared<T> {
         let k_bb14892243 = h_647f205e67;
         let k_bb2a35140e = h_6a9d739c87;
         let k_bb47046e22 = h_730d63819f;
+        let k_bb5db7d6c9 = h_a7932e5189;
         let k_bb76a3e951 = h_9452a92541;
         let k_bb79d8b94f = h_af07a25562;
         let k_bba6e23145 = h_1fe9c8964e;
@@ -9101,6 +9502,7 @@ impl<T: Real> Prepared<T> {
         let k_bd86e49cc1 = h_5139bcd978;
         let k_bdba064752 = h_03229c8bd9;
         let k_bdbd741944 = h_65c08e37da;
+        let k_bdec921291 = h_74ed9f86b6;
         let k_be0292ef93 = h_ab1cb347c8;
         let k_be0e13be22 = h_cdf2117279;
         let k_be0e14be22 = h_0e8e98aa76;
@@ -9117,13 +9519,14 @@ impl<T: Real> Prepared<T> {
         let k_bea5afea2a = h_eb53bbb13a;
         let k_beb6180d07 = h_1fe9c8964e;
         let k_beb8cb0b2f = h_1fe9c8964e;
+        let k_becbe15cd4 = h_7e38f04e81;
         let k_bedace2dee = h_c943b299ec;
         let k_bee91ddd74 = h_b646aaa391;
         let k_beeaaab27d = h_0e81779363;
         let k_bef3cb964f = rocket_mass;
         let k_bf11839408 = h_1fe9c8964e;
         let k_bf340ca3d0 = h_05c3f8e106;
-        let h_e948a557f8 = -(h_e256f9cc5d);
+        let k_bf42d6d8f5 = h_822b1bf777;
         let k_bf4c0fa013 = h_e948a557f8;
         let k_bf6e492c82 = h_4f6e71a2e4;
         let k_bf7356acfc = h_fcc68df7f1;
@@ -9147,6 +9550,7 @@ impl<T: Real> Prepared<T> {
         let k_c08b2b2f7d = h_6a9d739c87;
         let k_c08ecc9d9f = h_af4a47edaa;
         let k_c0a0c84194 = h_0e81779363;
+        let k_c0a45d8e2c = h_37847bcd5b;
         let k_c0b24e502e = h_e32ab73017;
         let k_c0dac83c96 = h_4f6e71a2e4;
         let k_c0ec0d3e26 = h_a719ce179a;
@@ -9162,6 +9566,8 @@ impl<T: Real> Prepared<T> {
         let k_c18e3a34c2 = h_52e9c20597;
         let k_c1909f57cb = h_0e81779363;
         let k_c1a0a37ba1 = h_dda6d7a030;
+        let k_c1a1c57d85 = h_d2ec550e64;
+        let k_c1d2b135a5 = h_d2ec550e64;
         let k_c1da557f56 = h_fecee984c8;
         let k_c1dadefb22 = rocket_mass;
         let k_c1e35a26e6 = h_fcc68df7f1;
@@ -9198,6 +9604,7 @@ impl<T: Real> Prepared<T> {
         let k_c39b9c42c3 = h_0257a5cc08;
         let k_c3bd00e9ce = h_880cb924a9;
         let k_c3ca231c50 = h_bf9b27211b;
+        let k_c3d373b65c = h_342e9b834a;
         let k_c3e4cfdb20 = h_4f6e71a2e4;
         let k_c3fb93be16 = h_1fe9c8964e;
         let k_c4008105c9 = h_f674d48aca;
@@ -9230,8 +9637,8 @@ impl<T: Real> Prepared<T> {
         let k_c55ac6763f = tube_vertical_offset;
         let k_c5693f642f = h_7cb9a47245;
         let k_c583fd71d5 = h_fecee984c8;
-        let h_f3afb9f1a3 = -(h_68bd88d7e8);
-        let k_c58409ca4e = h_f3afb9f1a3;
+        let h_f2d1e02b4f = -(h_d72f460ffa);
+        let k_c58409ca4e = h_f2d1e02b4f;
         let k_c585281b03 = h_67c22fc0ad;
         let k_c58e0218f1 = h_342e9b834a;
         let k_c5a2c03aae = h_b646aaa391;
@@ -9242,6 +9649,7 @@ impl<T: Real> Prepared<T> {
         let k_c5c277cb2b = h_4f6e71a2e4;
         let k_c5e4cb2e76 = h_ca8622b5e2;
         let k_c5f595f437 = h_fcc68df7f1;
+        let k_c601478cd4 = h_74ed9f86b6;
         let k_c616f7a965 = h_791daf9140;
         let k_c61cc9f49e = h_4eceae8808;
         let k_c628974d33 = h_9452a92541;
@@ -9282,10 +9690,12 @@ impl<T: Real> Prepared<T> {
         let k_c790ea71c5 = h_3e7d0c87a8;
         let k_c791eb0c92 = rocket_mass;
         let k_c7972322f3 = h_9ea006049c;
+        let k_c7bf4d2ed2 = h_a44190291d;
         let h_28bf60752c = h_192dea516d * h_1b3a4dc9cd;
         let k_c7e16a1a34 = h_28bf60752c;
         let k_c8006c6393 = h_c7b3370d49;
         let k_c801d073b4 = h_fc69cb6b99;
+        let k_c80bd13ca8 = h_a44190291d;
         let k_c8136818e0 = ground_damping_d_right;
         let k_c8256c636b = h_af4a47edaa;
         let k_c82b0f8367 = h_fc3e6c00ca;
@@ -9312,6 +9722,7 @@ impl<T: Real> Prepared<T> {
         let k_c9c6303cb4 = h_9c9ccaa241;
         let k_c9e48604af = h_fcefd76bd1;
         let k_c9eb048ca0 = h_af4a47edaa;
+        let k_c9fad79115 = h_7ee1aaffde;
         let k_c9fc7be58d = h_aa33badc80;
         let k_ca0388edd7 = h_52e9c20597;
         let k_ca24db2883 = h_088b5e8f50;
@@ -9322,7 +9733,9 @@ impl<T: Real> Prepared<T> {
         let k_ca48599672 = h_ba85c52569;
         let k_ca4ef266d6 = rocket_mass;
         let k_ca56c41b33 = h_4f6e71a2e4;
+        let k_ca5ff7ed0a = h_2bedf4cce7;
         let k_ca615227ed = h_9881866fbd;
+        let k_ca63bf1429 = h_744dcdd0f8;
         let k_ca66e601ca = h_d63d6eb1e5;
         let k_ca69bd82c3 = h_1fe9c8964e;
         let h_df71bfde04 = h_6116794c7e * h_6c1c4fa526;
@@ -9352,6 +9765,7 @@ impl<T: Real> Prepared<T> {
         let k_cc81aa3198 = rocket_mass;
         let k_cc8d257419 = h_9052831990;
         let k_cc95d1b079 = h_a34fa831d0;
+        let k_cc9dbf5938 = h_74ed9f86b6;
         let k_cca5b1adee = h_05c3f8e106;
         let k_ccac329e1f = h_03229c8bd9;
         let h_578c4dbf1e = T::c(0.5) * h_5c238181b0;
@@ -9363,6 +9777,7 @@ impl<T: Real> Prepared<T> {
         let k_ccccd46e8a = h_0e81779363;
         let k_ccd1fe6be0 = h_973b48de02;
         let k_ccd3d96822 = h_fcc68df7f1;
+        let k_cce260baf5 = h_683176ee59;
         let k_ccfd0b2331 = h_dda6d7a030;
         let k_cd15407fdd = h_fc3e6c00ca;
         let k_cd2b7139cf = h_74ed9f86b6;
@@ -9420,6 +9835,7 @@ impl<T: Real> Prepared<T> {
         let k_cfe4cae038 = h_ab1cb347c8;
         let k_cff566043d = h_dda6d7a030;
         let k_d020b3212b = h_0ee5199a68;
+        let k_d037191603 = h_744dcdd0f8;
         let k_d041f56e6a = h_76400593cc;
         let k_d047fe5591 = h_9452a92541;
         let k_d05809c63c = h_05c3f8e106;
@@ -9441,6 +9857,7 @@ impl<T: Real> Prepared<T> {
         let h_4974d83a3c = h_35984a0981 * h_5c2a083736;
         let k_d133f7e52c = h_4974d83a3c;
         let k_d140b0019b = h_bb54ce4fcd;
+        let k_d148c5bb7b = h_5165983eac;
         let h_3ea8b4449b = -(h_354a5233c0);
         let k_d153e5f87d = h_3ea8b4449b;
         let k_d156511a51 = h_838a925fd1;
@@ -9507,6 +9924,7 @@ impl<T: Real> Prepared<T> {
         let k_d4163bc8c8 = h_0e81779363;
         let k_d4292b33e4 = h_b646aaa391;
         let k_d44fb77008 = h_088b5e8f50;
+        let k_d463c5b5f5 = h_730d63819f;
         let k_d47b335264 = h_2a3ba44e4e;
         let k_d47d7f5174 = h_6fa1acdd8b;
         let k_d4994b8fbd = h_deea358550;
@@ -9520,6 +9938,7 @@ impl<T: Real> Prepared<T> {
         let k_d51f0c4aa3 = h_414286c304;
         let k_d53865b04d = h_03229c8bd9;
         let k_d54942ac07 = h_07747b6019;
+        let k_d54977f3d3 = h_88c202e4da;
         let k_d58019198f = h_0e81779363;
         let k_d5829c27c2 = h_5915483ad5;
         let h_1e6706905d = h_1fee1cc90a * h_9da1d0b5d7;
@@ -9548,9 +9967,11 @@ impl<T: Real> Prepared<T> {
         let k_d6a088ddc8 = h_9881866fbd;
         let k_d6df4582d4 = h_1fe9c8964e;
         let k_d702ca33a3 = h_c13546df7c;
+        let k_d703e3168c = h_822b1bf777;
         let k_d7041e3479 = h_05c3f8e106;
         let k_d706434b26 = h_9f6c29308b;
         let k_d724a88fe8 = h_05c3f8e106;
+        let k_d734e26fb7 = h_683176ee59;
         let k_d73a35c6c4 = h_0e8e98aa76;
         let k_d73a65e288 = h_3e7d0c87a8;
         let k_d74935b43c = h_e83bd05d5c;
@@ -9564,6 +9985,7 @@ impl<T: Real> Prepared<T> {
         let k_d799b78fc5 = h_0e81779363;
         let h_c1908bc104 = h_c3216d2795 * tube_lateral_offset;
         let k_d7c73600e2 = h_c1908bc104;
+        let k_d7c99300fb = h_74ed9f86b6;
         let k_d7dc3733e5 = h_342e9b834a;
         let k_d7e091c63d = h_9961dc3858;
         let k_d7e9834cde = h_f674d48aca;
@@ -9578,6 +10000,8 @@ impl<T: Real> Prepared<T> {
         let k_d894071d56 = h_9c9ccaa241;
         let k_d8997a6578 = h_088b5e8f50;
         let k_d8b7d1ee79 = rocket_mass;
+        let k_d8d7e8618f = h_bbbecf19a1;
+        let k_d8dd969fd1 = h_74ed9f86b6;
         let k_d8feaacfb2 = h_0e81779363;
         let k_d90d6f32b6 = h_f5cc6a84ff;
         let k_d92a4fd02e = h_0257a5cc08;
@@ -9598,11 +10022,13 @@ impl<T: Real> Prepared<T> {
         let h_f6d8ec7d12 = chassis_roll_inertia * h_8c4fb4d38a;
         let k_da3280c7a8 = h_f6d8ec7d12;
         let k_da42d7e5ae = h_0a1ff207de;
+        let k_da45209978 = h_c5db3eb376;
         let k_da499b5355 = h_ce74d220b6;
         let k_da548824fb = h_fc3e6c00ca;
         let k_da6f709f25 = h_76400593cc;
         let k_da7dca8f8e = h_c3216d2795;
         let k_da9487c931 = h_fc69cb6b99;
+        let k_da9a3733b1 = h_83b8a1ecd0;
         let k_daa4097083 = h_e2a5cf2cc2;
         let h_0e61727e93 = -(h_163f8090c3);
         let k_dab7019eab = h_0e61727e93;
@@ -9651,11 +10077,13 @@ impl<T: Real> Prepared<T> {
         let k_dd5a38949e = h_0417d42951;
         let k_dd6000fccf = h_5c2a083736;
         let k_dd76d9a252 = h_ba85c52569;
+        let k_dd97410db0 = h_9f2351509a;
         let k_dd9a7fab67 = h_4f6e71a2e4;
         let k_ddbd40ab81 = rocket_mass;
         let k_ddbd79cfcd = h_4b1c755709;
         let k_ddc78cbd5c = h_3e7d0c87a8;
         let k_ddecfec271 = h_c94d981927;
+        let k_ddf02c4c31 = h_74ed9f86b6;
         let k_ddf2a708c7 = h_a249893082;
         let k_de11c5228d = h_8061ce2014;
         let k_de27187b8e = h_f5ffdb3043;
@@ -9712,6 +10140,9 @@ impl<T: Real> Prepared<T> {
         let k_e06bb93c69 = h_3e7d0c87a8;
         let k_e0822bab22 = h_4f6e71a2e4;
         let k_e09456e5e9 = h_ca8622b5e2;
+        let k_e09b026bb7 = h_730d63819f;
+        let k_e09b036bb7 = h_88c202e4da;
+        let k_e09b066bb7 = h_bbbecf19a1;
         let k_e09c7ea0d7 = h_03229c8bd9;
         let k_e09ff1908a = rocket_mass;
         let k_e0cfa63d81 = h_4f6e71a2e4;
@@ -9731,6 +10162,7 @@ impl<T: Real> Prepared<T> {
         let k_e1c979e988 = h_9ffd6b002f;
         let k_e1d0a92b86 = h_0167e01b60;
         let k_e1f9b41966 = h_0d7f950da8;
+        let k_e20079ad91 = h_88c202e4da;
         let k_e2015300d7 = h_471e83b59d;
         let k_e20935f056 = rocket_mass;
         let k_e21425ef55 = h_0257a5cc08;
@@ -9738,6 +10170,7 @@ impl<T: Real> Prepared<T> {
         let k_e25bdce7a6 = h_6da57666f6;
         let k_e265ca9703 = h_5915483ad5;
         let k_e26f7f16ea = h_05c3f8e106;
+        let k_e28ae4a6df = h_bbbecf19a1;
         let k_e29de2d0a8 = h_5978a12f0a;
         let k_e2b5350864 = h_c345d98e2f;
         let k_e2e96d40ad = h_0e81779363;
@@ -9747,6 +10180,7 @@ impl<T: Real> Prepared<T> {
         let k_e321400b6e = h_8bd8b60508;
         let k_e335d89e8f = h_0e81779363;
         let k_e3681d743d = h_4f6e71a2e4;
+        let k_e374269d81 = h_d2ec550e64;
         let k_e39747da8b = h_be24761d1f;
         let k_e39ed7230a = h_3e7d0c87a8;
         let k_e3a7de1ad3 = h_4f6e71a2e4;
@@ -9793,8 +10227,8 @@ impl<T: Real> Prepared<T> {
         let k_e5d8b09f8f = h_414286c304;
         let k_e5e2c07f83 = h_de7224b09a;
         let k_e5e4102c8f = h_c3216d2795;
-        let h_9ca38f094d = -(h_8f605ea183);
-        let k_e5eb0af87c = h_9ca38f094d;
+        let h_2559b582d0 = -(h_cc837301c0);
+        let k_e5eb0af87c = h_2559b582d0;
         let k_e5ee38a179 = h_c94d981927;
         let k_e603f94223 = h_14bd3e67c9;
         let h_5ff9530203 = h_066ccc30ed * h_9da1d0b5d7;
@@ -9833,9 +10267,11 @@ impl<T: Real> Prepared<T> {
         let k_e7f8717eb8 = h_cd0d7af476;
         let k_e8027b141c = h_05c3f8e106;
         let k_e81235d8f1 = h_14f0e8c3f2;
+        let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_e81236d8f1 = h_3f1ac196f4;
         let k_e8130efc0a = h_fc3e6c00ca;
         let k_e837e575f1 = h_a125fb4ac3;
+        let k_e849d3325b = h_b33d5ae260;
         let k_e855f32276 = h_0e81779363;
         let k_e85e33db41 = h_05c3f8e106;
         let k_e864fee8fb = h_870f52ae1a;
@@ -9884,9 +10320,11 @@ impl<T: Real> Prepared<T> {
         let k_eb64efa8a9 = h_1fe9c8964e;
         let k_ebae19b7dc = h_46dd0c38d5;
         let k_ebc0c44682 = rocket_mass;
+        let k_ebc0fbaae3 = h_9f2351509a;
         let k_ebc318e5b4 = rocket_mass;
         let k_ebe12277f7 = h_54d6940b01;
         let k_ec009d65eb = h_eb53bbb13a;
+        let k_ec2c00d293 = h_e89400f551;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
         let k_ec57fffe06 = h_1c362f6a37;
@@ -9901,6 +10339,7 @@ impl<T: Real> Prepared<T> {
         let k_ed3911d45d = h_ba3f23eca9;
         let k_ed560b2b8b = rocket_mass;
         let k_ed58743d2c = h_a59d7f56d6;
+        let k_ed766c3846 = h_7e38f04e81;
         let k_ed80608ad7 = h_49d75fafb6;
         let k_ed8aa31256 = h_4974d83a3c;
         let k_ed8ec48a4e = rocket_mass;
@@ -9913,6 +10352,7 @@ impl<T: Real> Prepared<T> {
         let k_ede877c2fb = h_0e81779363;
         let k_edf51ac6b7 = tube_vertical_offset;
         let k_ee0817f292 = h_e83bd05d5c;
+        let k_ee1e18824c = h_ee5d95c35f;
         let k_ee31e934a6 = h_410b204de2;
         let k_ee321d9ad3 = h_57ec95c910;
         let k_ee5f802e8b = pivot_z;
@@ -9928,6 +10368,7 @@ impl<T: Real> Prepared<T> {
         let k_ef0dc5d120 = rocket_mass;
         let k_ef18a75395 = h_eb53bbb13a;
         let k_ef37e7db25 = h_e32ab73017;
+        let k_ef38223270 = tube_vertical_offset;
         let k_ef3a37b3f5 = h_d2cf5937f4;
         let k_ef3db417db = h_cdf2117279;
         let k_ef4144dd36 = h_b646aaa391;
@@ -9940,6 +10381,7 @@ impl<T: Real> Prepared<T> {
         let k_ef9cf265ce = h_d5deca4552;
         let k_efac015c56 = h_54d6940b01;
         let k_efba3e5d6b = h_d05e6e9e09;
+        let k_efc198cd68 = h_ee5d95c35f;
         let k_efe192c27c = h_3e7d0c87a8;
         let k_eff0a50e51 = h_af4a47edaa;
         let k_f03b820262 = h_ca2e0a09f7;
@@ -9949,7 +10391,6 @@ impl<T: Real> Prepared<T> {
         let k_f043187fc9 = h_c943b299ec;
         let k_f043d2ab64 = h_112149f8c0;
         let k_f046be9fd4 = h_4f6e71a2e4;
-        let h_e89400f551 = -(ground_damping_d_left);
         let k_f04e1e8039 = h_e89400f551;
         let k_f06d9dd426 = h_14bd3e67c9;
         let k_f06e8b2961 = h_fcc68df7f1;
@@ -9996,11 +10437,13 @@ impl<T: Real> Prepared<T> {
         let k_f376ac92ad = h_9b5838c44c;
         let k_f38190e6c3 = h_bb54ce4fcd;
         let k_f38da25d68 = h_a9be48a29f;
+        let k_f3920974de = tube_vertical_offset;
         let k_f3a7dad2be = rocket_mass;
         let k_f3b5ca437d = h_088b5e8f50;
         let k_f3b7cb5eec = h_ab1cb347c8;
         let k_f3d5643225 = h_e796bcfd14;
         let k_f3f1a13d7c = h_0e81779363;
+        let k_f3fea40af7 = h_88c202e4da;
         let k_f400f6e350 = h_54d6940b01;
         let h_77d9d79206 = h_54d6940b01 * h_74434217e8;
         let k_f402b1f56c = h_77d9d79206;
@@ -10015,6 +10458,7 @@ impl<T: Real> Prepared<T> {
         let k_f4345689b2 = h_b646aaa391;
         let k_f44639418b = h_75de32a03a;
         let k_f45f27a751 = h_fcc68df7f1;
+        let k_f487876a93 = h_ac66fe9a7d;
         let k_f48bb88bf8 = h_e57ac0c5cc;
         let k_f49e780a78 = h_82984c390d;
         let k_f4b5dc5a47 = h_0e81779363;
@@ -10024,6 +10468,7 @@ impl<T: Real> Prepared<T> {
         let k_f4d47e0e42 = h_b374044db7;
         let k_f4e43ce291 = h_471e83b59d;
         let k_f4eb8f4702 = h_e57ac0c5cc;
+        let k_f512b622c2 = h_e89400f551;
         let k_f51aefd1fc = h_6fa1acdd8b;
         let k_f521e75d34 = h_838a925fd1;
         let k_f528220f4a = rocket_mass;
@@ -10038,6 +10483,9 @@ impl<T: Real> Prepared<T> {
         let k_f586672695 = h_d3790f955c;
         let k_f586682695 = h_2d68f0464a;
         let k_f58841a4e0 = h_af4a47edaa;
+        let k_f5913e682a = h_37847bcd5b;
+        let k_f5913f682a = h_10f7cac538;
+        let k_f59142682a = h_7ee1aaffde;
         let k_f5bd10d24f = h_9c9ccaa241;
         let k_f5c2fd16cb = h_218812d14a;
         let k_f5eb0834dd = rocket_mass;
@@ -10058,6 +10506,8 @@ impl<T: Real> Prepared<T> {
         let k_f6d74cf1c2 = h_1fe9c8964e;
         let h_b2e44db064 = h_2013b37483 * h_9da1d0b5d7;
         let k_f6e3e092ae = h_b2e44db064;
+        let k_f6e89442b5 = h_2bedf4cce7;
+        let k_f6edbcad74 = h_9af4807e48;
         let k_f6fc636014 = h_838a925fd1;
         let k_f6ff31d0f8 = h_414286c304;
         let k_f7238bf3f0 = h_0e81779363;
@@ -10099,14 +10549,14 @@ impl<T: Real> Prepared<T> {
         let k_f9a98f5697 = h_04cfcbd131;
         let k_f9bf758c3c = h_10e5f33531;
         let k_f9c6d2f510 = h_4f6e71a2e4;
-        let h_1f3b511ea5 = carriage_mass + chassis_mass;
-        let h_5594b27939 = cm_height * h_1f3b511ea5;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_dd9dfce356 = h_5594b27939 + h_930be219a3 + h_a8f5659d33;
-        let h_d24093f984 = gravity * h_dd9dfce356;
-        let h_e51f143b13 = h_05d57cd14a + h_4111d76023 + h_47a8feae56 + h_67ec219f52
-            + h_d24093f984;
-        let k_f9d9faa03c = h_e51f143b13;
+        let h_13f2f51ca4 = cm_height * h_f340b20428;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_59f01aaa70 = h_13f2f51ca4 + h_56bd678d62 + h_7f4812e227 + h_a8f5659d33
+            + h_cd3c155089;
+        let h_15a6a06840 = gravity * h_59f01aaa70;
+        let h_9f934e1e74 = h_05d57cd14a + h_15a6a06840 + h_1ac160d3f1 + h_67ec219f52;
+        let k_f9d9faa03c = h_9f934e1e74;
         let k_f9e681d176 = h_deea358550;
         let k_f9e71ef52f = h_fcc68df7f1;
         let k_f9f3f89d3d = h_1fe9c8964e;
@@ -10126,6 +10576,7 @@ impl<T: Real> Prepared<T> {
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fa8f0441df = h_bf6a3dfb99;
+        let k_fa94a3c3f3 = h_730d63819f;
         let k_fa9e17d568 = h_b2e44db064;
         let k_faa3ca6f99 = h_e83bd05d5c;
         let k_faae81860e = h_74ed9f86b6;
@@ -10149,8 +10600,8 @@ impl<T: Real> Prepared<T> {
         let k_fbc39d0c83 = h_674cab6ed9;
         let k_fbe13e4209 = h_af4a47edaa;
         let k_fbed9c4e50 = h_5915483ad5;
-        let h_4b4001ad0d = -(h_a1cf9bc153);
-        let k_fbef89d92a = h_4b4001ad0d;
+        let h_877f15bb14 = -(h_aef18f28c2);
+        let k_fbef89d92a = h_877f15bb14;
         let k_fbf165d4f6 = h_f473dc9329;
         let k_fbf892a602 = h_0e81779363;
         let k_fbfdbe21b6 = h_5915483ad5;
@@ -10181,6 +10632,7 @@ impl<T: Real> Prepared<T> {
         let k_fd97c65bf5 = h_4f6e71a2e4;
         let k_fd9d96abc6 = h_1f0cf6bbce;
         let k_fd9f3c5d93 = h_e83bd05d5c;
+        let k_fda06fa2e6 = h_c5db3eb376;
         let k_fdb850d962 = h_be8cc2cc3b;
         let k_fdc0d3470d = h_be24761d1f;
         let k_fdc53046ce = h_4f6e71a2e4;
@@ -10191,6 +10643,7 @@ impl<T: Real> Prepared<T> {
         let k_fdfbf98004 = h_10f7cac538;
         let k_fe02d7c1dc = h_05c3f8e106;
         let k_fe130a5715 = h_0257a5cc08;
+        let k_fe32542c81 = h_ac66fe9a7d;
         let k_fe45c74e60 = h_822b1bf777;
         let k_fe57db8755 = h_a34fa831d0;
         let k_fe5a5b6a0e = rocket_mass;
@@ -10201,6 +10654,9 @@ impl<T: Real> Prepared<T> {
         let k_fe9fdd90bf = h_a34fa831d0;
         let k_fea2f15878 = h_e2a5cf2cc2;
         let k_fea6fa2cd8 = h_d2ec550e64;
+        let k_fea8fe7cdc = h_b96cf0865b;
+        let k_fea8ff7cdc = h_e89400f551;
+        let k_fea9037cdc = h_e948a557f8;
         let k_feced323d8 = rocket_mass;
         let k_fed116b9c0 = h_838a925fd1;
         let k_fee68ce849 = h_c51fc19586;
@@ -10212,6 +10668,7 @@ impl<T: Real> Prepared<T> {
         let k_ff61265740 = h_0e81779363;
         let k_ff7eb249ce = rocket_mass;
         let k_ff8849683d = h_9881866fbd;
+        let k_ff8c287d34 = h_c5db3eb376;
         let k_ffab080ba6 = h_5ff9530203;
         let k_ffaf4d22b1 = h_4dea65bf41;
         let k_ffd5a6f78d = rocket_mass;
@@ -10278,6 +10735,7 @@ impl<T: Real> Prepared<T> {
             k_01124ebade,
             k_0119d7fb5c,
             k_0122e2d704,
+            k_012399802a,
             k_0138d88787,
             k_014158868d,
             k_014beefa7d,
@@ -10296,13 +10754,16 @@ impl<T: Real> Prepared<T> {
             k_0203d25d70,
             k_02326a1a5e,
             k_0246c8bfdc,
+            k_0281b4ae22,
             k_0286137987,
             k_02b06be52a,
             k_02b5e04943,
             k_02e0010f1a,
             k_02efcf38df,
+            k_02f76daf28,
             k_02f831254e,
             k_02fd1b0bcf,
+            k_031e110afe,
             k_032574d636,
             k_0332652db6,
             k_035b110b69,
@@ -10333,6 +10794,7 @@ impl<T: Real> Prepared<T> {
             k_04950157ca,
             k_04b95e139c,
             k_04bd823d20,
+            k_04c9dbc4f8,
             k_04cc391943,
             k_04cd758c09,
             k_04cdd6faac,
@@ -10347,6 +10809,9 @@ impl<T: Real> Prepared<T> {
             k_05c13460e8,
             k_05cadcdb26,
             k_05cc8c04e5,
+            k_05cd42325d,
+            k_05d58b1d4c,
+            k_05d58c1d4c,
             k_060ead1f6b,
             k_060fb1472e,
             k_0620c5f795,
@@ -10387,6 +10852,7 @@ impl<T: Real> Prepared<T> {
             k_087b4a064f,
             k_08874c6792,
             k_08998864c6,
+            k_089ae762f3,
             k_089cd9f817,
             k_08a740f0d2,
             k_08b585e245,
@@ -10394,6 +10860,7 @@ impl<T: Real> Prepared<T> {
             k_08e8e62bed,
             k_08f46e3afe,
             k_08fe0f2c25,
+            k_09152d7937,
             k_0926b30f21,
             k_094431a28d,
             k_094c0d48e0,
@@ -10411,8 +10878,10 @@ impl<T: Real> Prepared<T> {
             k_0a2cc534e3,
             k_0a578ba9a2,
             k_0a592c8108,
+            k_0a60529c08,
             k_0a7234ed1b,
             k_0a8fa62792,
+            k_0aad575bed,
             k_0aaec0b7ec,
             k_0ab7a84c08,
             k_0ac34602d0,
@@ -10430,6 +10899,7 @@ impl<T: Real> Prepared<T> {
             k_0b91a0351c,
             k_0b96b1707c,
             k_0ba478af22,
+            k_0ba47c53e9,
             k_0bb44bfefb,
             k_0bb59720dd,
             k_0be1308789,
@@ -10464,7 +10934,9 @@ impl<T: Real> Prepared<T> {
             k_0dd649c4e0,
             k_0df5a0d53b,
             k_0e078d1b65,
+            k_0e09a604dd,
             k_0e0ce38c53,
+            k_0e1d288d80,
             k_0e1efa4534,
             k_0e31f57948,
             k_0e4a5112f9,
@@ -10472,6 +10944,7 @@ impl<T: Real> Prepared<T> {
             k_0e5bcb7d24,
             k_0e6ee49384,
             k_0e9bb8caa5,
+            k_0ea873ecdf,
             k_0eb0986314,
             k_0eb6799831,
             k_0edeece3ca,
@@ -10508,6 +10981,7 @@ impl<T: Real> Prepared<T> {
             k_11321f0c29,
             k_1133063885,
             k_1147810f26,
+            k_115e62c7a4,
             k_1192bcfc0b,
             k_11b8dc63ba,
             k_11c8dfe53e,
@@ -10528,12 +11002,15 @@ impl<T: Real> Prepared<T> {
             k_1395f7c711,
             k_139e4d9e06,
             k_13a96022d8,
+            k_13bed73a26,
             k_13c29eab5a,
             k_13e537a242,
             k_13f86b6dd1,
             k_140499dc2c,
             k_141ad2e22c,
             k_143ed1de81,
+            k_144a7c897b,
+            k_144a7d897b,
             k_144fb1ddf0,
             k_14522ead3e,
             k_1452830216,
@@ -10541,6 +11018,7 @@ impl<T: Real> Prepared<T> {
             k_1487b030a9,
             k_14d8e8166b,
             k_14dace7967,
+            k_14dfa484ea,
             k_14e54a2841,
             k_14fb8a7be3,
             k_15127c248f,
@@ -10565,7 +11043,9 @@ impl<T: Real> Prepared<T> {
             k_165cc86c5d,
             k_1683fd634f,
             k_168532cabb,
+            k_168f9c996f,
             k_16dd6a2b44,
+            k_16fc0ceeba,
             k_170b6638e8,
             k_171a3d9891,
             k_172b4fc321,
@@ -10576,11 +11056,13 @@ impl<T: Real> Prepared<T> {
             k_176487c677,
             k_176f65469b,
             k_1792a1184d,
+            k_17985ae66c,
             k_179bd6f275,
             k_179c2cffa7,
             k_17a53aa18d,
             k_17bdeef6d8,
             k_17c3e1eb40,
+            k_17dd4c9e7a,
             k_17f6277b16,
             k_1827449df0,
             k_1848e5990d,
@@ -10605,6 +11087,9 @@ impl<T: Real> Prepared<T> {
             k_192be39d80,
             k_1938478109,
             k_194eeced0c,
+            k_197ad12e94,
+            k_197ad42e94,
+            k_197ad52e94,
             k_198266bbb6,
             k_1997444d08,
             k_19a5000de2,
@@ -10643,8 +11128,10 @@ impl<T: Real> Prepared<T> {
             k_1bf6c900c3,
             k_1c03f66cad,
             k_1c079e408f,
+            k_1c2b357206,
             k_1c58ab694c,
             k_1c65d41bb8,
+            k_1c8302661b,
             k_1c9f112294,
             k_1ca04d1f39,
             k_1cc1d0ab99,
@@ -10657,6 +11144,7 @@ impl<T: Real> Prepared<T> {
             k_1d314cece5,
             k_1d37050fe9,
             k_1d45203cc9,
+            k_1d61822fd5,
             k_1d668f8049,
             k_1d7b20fc4e,
             k_1d7e633a3a,
@@ -10718,6 +11206,7 @@ impl<T: Real> Prepared<T> {
             k_208e968e1c,
             k_209f93e03c,
             k_20a85fadc1,
+            k_20c403b3b2,
             k_20c87dc7b0,
             k_20cbca2856,
             k_20e0fc7ec2,
@@ -10727,6 +11216,7 @@ impl<T: Real> Prepared<T> {
             k_212810d38c,
             k_216a466d64,
             k_21855c11cf,
+            k_21b0873a93,
             k_220823c2ee,
             k_221dce3f17,
             k_221f746d76,
@@ -10735,6 +11225,7 @@ impl<T: Real> Prepared<T> {
             k_2260c3030b,
             k_2270458f9f,
             k_2271d464b7,
+            k_22ae6e592c,
             k_22c2274076,
             k_22c4f0d44b,
             k_22ca6de105,
@@ -10757,9 +11248,11 @@ impl<T: Real> Prepared<T> {
             k_24533faa16,
             k_24561e38a4,
             k_2468a32b98,
+            k_246a4ca02a,
             k_247f5a0d3c,
             k_2494eef2bc,
             k_24b6de609c,
+            k_24ba1e860b,
             k_24c4809a6d,
             k_24ca3909df,
             k_24ca8456e4,
@@ -10793,6 +11286,7 @@ impl<T: Real> Prepared<T> {
             k_264de74d28,
             k_266c69c55f,
             k_266e8601fb,
+            k_2675bfa2ff,
             k_267f642021,
             k_2681c25019,
             k_26b0192f52,
@@ -10834,6 +11328,7 @@ impl<T: Real> Prepared<T> {
             k_29ac9477e3,
             k_29ce2a2c19,
             k_29e99d44f6,
+            k_29f489a25a,
             k_2a067f4584,
             k_2a15798637,
             k_2a19efb1b2,
@@ -10861,6 +11356,7 @@ impl<T: Real> Prepared<T> {
             k_2c038544e4,
             k_2c21800824,
             k_2c2fa20046,
+            k_2c348dc2f5,
             k_2c3f530b59,
             k_2c3fe00c4a,
             k_2c5cb1cbc7,
@@ -10871,9 +11367,11 @@ impl<T: Real> Prepared<T> {
             k_2c9c3c1f07,
             k_2ca3d97333,
             k_2ca4baaf2d,
+            k_2cd6034175,
             k_2cd9da6815,
             k_2cdfd1c1a8,
             k_2ce8f80da2,
+            k_2d047bd1ab,
             k_2d100ab948,
             k_2d3c6a124c,
             k_2d480ebb40,
@@ -10881,7 +11379,9 @@ impl<T: Real> Prepared<T> {
             k_2d896363f9,
             k_2d8ae8e358,
             k_2d95e46066,
+            k_2da4127a53,
             k_2db9217e6a,
+            k_2db93a25a7,
             k_2db98a71f2,
             k_2dc4be4370,
             k_2de57b5886,
@@ -10927,6 +11427,7 @@ impl<T: Real> Prepared<T> {
             k_301b983adb,
             k_303485b7c6,
             k_303c7f83a9,
+            k_3065f10fc2,
             k_306f56a56e,
             k_3072e0bdc7,
             k_307a9691cd,
@@ -10935,6 +11436,7 @@ impl<T: Real> Prepared<T> {
             k_30cdb0083a,
             k_30dcd7027a,
             k_30ea8080df,
+            k_3104709fac,
             k_3108746d6f,
             k_3119a36647,
             k_311df48e92,
@@ -10986,6 +11488,7 @@ impl<T: Real> Prepared<T> {
             k_349506779d,
             k_34a5f8cbaf,
             k_34cfd84b41,
+            k_34cfeafecf,
             k_34e88c375e,
             k_34fdfcf135,
             k_3500170ad8,
@@ -10993,7 +11496,9 @@ impl<T: Real> Prepared<T> {
             k_352556f231,
             k_3532390ca7,
             k_3539a7e8b6,
+            k_353ee226e2,
             k_355ba98813,
+            k_3564de089e,
             k_3567d2770d,
             k_357bf7e19d,
             k_35858f09f0,
@@ -11028,6 +11533,7 @@ impl<T: Real> Prepared<T> {
             k_37615aa7e9,
             k_376850c393,
             k_376d9bdc5d,
+            k_377f32ee22,
             k_378c2eb3e9,
             k_37a8271867,
             k_37b604a05a,
@@ -11054,12 +11560,14 @@ impl<T: Real> Prepared<T> {
             k_38c50e93d4,
             k_38cffcbbe8,
             k_38d6552199,
+            k_38e1b5868d,
             k_38f0c61ce5,
             k_39062fb8d2,
             k_391730b990,
             k_39195d8725,
             k_392468b1f2,
             k_393a274d10,
+            k_394dd85d3d,
             k_394fd776df,
             k_398dccd184,
             k_39a7d1077a,
@@ -11079,6 +11587,7 @@ impl<T: Real> Prepared<T> {
             k_3ac7595aa8,
             k_3af5017525,
             k_3b18d31ad1,
+            k_3b2062efb5,
             k_3b216fd5a7,
             k_3b27a611f1,
             k_3b3ddb8d0e,
@@ -11086,6 +11595,7 @@ impl<T: Real> Prepared<T> {
             k_3b4e73f0fb,
             k_3b5dcf07f3,
             k_3b80e6b52a,
+            k_3b85f77184,
             k_3ba4a68505,
             k_3baddb074a,
             k_3bcdad3fb7,
@@ -11128,6 +11638,7 @@ impl<T: Real> Prepared<T> {
             k_3f26894f9b,
             k_3f5055cd49,
             k_3f5110bcc7,
+            k_3f61178f32,
             k_3f69ef6251,
             k_3f6cd70c76,
             k_3f705226fa,
@@ -11149,6 +11660,7 @@ impl<T: Real> Prepared<T> {
             k_3feb833930,
             k_3ffa9f64b2,
             k_3ffbdbf94c,
+            k_3ffcc0a028,
             k_400805837a,
             k_400e6f1002,
             k_4016edb7c4,
@@ -11166,6 +11678,7 @@ impl<T: Real> Prepared<T> {
             k_411ca0e708,
             k_411e15d9e5,
             k_4126e5e9a6,
+            k_414347c74c,
             k_416f383eb3,
             k_417ab0da1a,
             k_418c22fab3,
@@ -11184,6 +11697,7 @@ impl<T: Real> Prepared<T> {
             k_42514b6621,
             k_427f3eb95d,
             k_42816c3bdf,
+            k_4283d603a8,
             k_4292b6df1d,
             k_42937befac,
             k_429cd43963,
@@ -11193,6 +11707,7 @@ impl<T: Real> Prepared<T> {
             k_42fc97457d,
             k_43321fccde,
             k_433a65891b,
+            k_434a523a53,
             k_435271c7bb,
             k_435e161d47,
             k_435fa33984,
@@ -11236,6 +11751,7 @@ impl<T: Real> Prepared<T> {
             k_4656094809,
             k_46563d45d2,
             k_465cff99e8,
+            k_465d66f506,
             k_4667286809,
             k_4668b5b006,
             k_466bf572f3,
@@ -11277,7 +11793,9 @@ impl<T: Real> Prepared<T> {
             k_48c5afe98a,
             k_48d00ece21,
             k_48d0d7b7e2,
+            k_48defa50f4,
             k_49172c14b2,
+            k_491e9528d1,
             k_49680d74ae,
             k_497f65f443,
             k_498078c927,
@@ -11286,6 +11804,7 @@ impl<T: Real> Prepared<T> {
             k_4994d78802,
             k_499eca082b,
             k_49ae7a58b4,
+            k_49c630c613,
             k_49de5d4f1d,
             k_49de9ff8ab,
             k_49e3e37bbb,
@@ -11320,6 +11839,7 @@ impl<T: Real> Prepared<T> {
             k_4b74fe0d5b,
             k_4bb93dac60,
             k_4bd50bc45b,
+            k_4bed95b029,
             k_4bf8d21d4b,
             k_4c15e811f7,
             k_4c1bc24387,
@@ -11332,6 +11852,7 @@ impl<T: Real> Prepared<T> {
             k_4cb5fa774e,
             k_4cce9286b1,
             k_4cd1c3b9f7,
+            k_4ce14f5e6f,
             k_4cfd802399,
             k_4d04d89656,
             k_4d0adbcd67,
@@ -11343,9 +11864,11 @@ impl<T: Real> Prepared<T> {
             k_4d3c24bfe9,
             k_4d3cc3df0e,
             k_4d4d5a22ec,
+            k_4d6f68c0ee,
             k_4d73ad570c,
             k_4d785ffa3d,
             k_4d7ae54358,
+            k_4d820c1bc4,
             k_4d9e2dafb2,
             k_4d9f467f64,
             k_4db067005f,
@@ -11357,11 +11880,13 @@ impl<T: Real> Prepared<T> {
             k_4de291d698,
             k_4de8914623,
             k_4df138d681,
+            k_4df8850817,
             k_4dfdaebc9f,
             k_4e2118e576,
             k_4e3c4997f7,
             k_4e640d2c65,
             k_4e68d024fa,
+            k_4e6d411c5f,
             k_4e6d96eed2,
             k_4e8f70650e,
             k_4eb3e5f9d2,
@@ -11376,6 +11901,7 @@ impl<T: Real> Prepared<T> {
             k_4f2987fdce,
             k_4f5f1bd95b,
             k_4f5f5065db,
+            k_4f66cb3f0f,
             k_4f9105feed,
             k_4fbe4bd1b4,
             k_4fc6d3f525,
@@ -11385,6 +11911,7 @@ impl<T: Real> Prepared<T> {
             k_4ff50e546e,
             k_4ffd8d39bf,
             k_50159c84f4,
+            k_5018c2b786,
             k_503600b3f5,
             k_50438f6b93,
             k_504586d0a2,
@@ -11458,6 +11985,7 @@ impl<T: Real> Prepared<T> {
             k_5450124008,
             k_54a1c2c183,
             k_54c2c0edd6,
+            k_54cb78da2b,
             k_54f28fd1b9,
             k_54f4ec55b5,
             k_54f4f27ad9,
@@ -11488,9 +12016,11 @@ impl<T: Real> Prepared<T> {
             k_563043aa8d,
             k_56377a5756,
             k_568521cb03,
+            k_56a073b45b,
             k_56a8e4d753,
             k_56a912592a,
             k_56bfde8de4,
+            k_56d79e4937,
             k_56d8b55130,
             k_56da3c9c18,
             k_56e9ae7111,
@@ -11520,6 +12050,7 @@ impl<T: Real> Prepared<T> {
             k_581bc6dd7c,
             k_582507957e,
             k_5834ce5809,
+            k_586c595677,
             k_586e77126e,
             k_586f0bbfaa,
             k_5871a61b0a,
@@ -11546,6 +12077,7 @@ impl<T: Real> Prepared<T> {
             k_5a02e1aeb9,
             k_5a35559164,
             k_5a449d7d1f,
+            k_5a4caae0f8,
             k_5a59fceecf,
             k_5a6b227a8a,
             k_5a70304c2e,
@@ -11583,6 +12115,7 @@ impl<T: Real> Prepared<T> {
             k_5bf4a93164,
             k_5c0b9a1b9f,
             k_5c1d049a08,
+            k_5c1fe9d7b9,
             k_5c21cf72bf,
             k_5c2bd0b684,
             k_5c329eeff2,
@@ -11594,6 +12127,7 @@ impl<T: Real> Prepared<T> {
             k_5c9587c8d5,
             k_5cd3f6998c,
             k_5cd5bd6616,
+            k_5cfdf08b22,
             k_5d037d8a01,
             k_5d0e8259e3,
             k_5d2378bd49,
@@ -11610,6 +12144,7 @@ impl<T: Real> Prepared<T> {
             k_5dbdbd04a3,
             k_5dc47a1de8,
             k_5dcb17feef,
+            k_5dd6f678f3,
             k_5dde149155,
             k_5df8b39cd6,
             k_5e0451bb93,
@@ -11619,6 +12154,7 @@ impl<T: Real> Prepared<T> {
             k_5e3cbbbbc3,
             k_5e3da94206,
             k_5e3ed968c1,
+            k_5e494278c4,
             k_5e656c378b,
             k_5e6c183e14,
             k_5e6c5f9969,
@@ -11638,6 +12174,8 @@ impl<T: Real> Prepared<T> {
             k_5f201b4712,
             k_5f3f273923,
             k_5f45af3bde,
+            k_5f4aa876e5,
+            k_5f4aad76e5,
             k_5f5a36e047,
             k_5f62dcb6f2,
             k_5f8ea908fa,
@@ -11659,6 +12197,7 @@ impl<T: Real> Prepared<T> {
             k_609569b4ee,
             k_60cc040079,
             k_60e5ca7a14,
+            k_6102722d1e,
             k_6102e560f2,
             k_6117a50ac0,
             k_6125eb7acb,
@@ -11707,6 +12246,8 @@ impl<T: Real> Prepared<T> {
             k_6410d6287c,
             k_641b2ef723,
             k_641ca0ecc8,
+            k_642dfdb827,
+            k_644eefd345,
             k_647b60c8b3,
             k_647f48c981,
             k_6484d9da93,
@@ -11724,6 +12265,7 @@ impl<T: Real> Prepared<T> {
             k_655b6214b4,
             k_6561b33afe,
             k_656332554d,
+            k_658c552de1,
             k_658fbeffdb,
             k_65a3fc1f42,
             k_65a69d8429,
@@ -11766,6 +12308,7 @@ impl<T: Real> Prepared<T> {
             k_6875e2713f,
             k_687c0d5f28,
             k_68b1afb73d,
+            k_68d2e46c62,
             k_68d9781e25,
             k_68ec88f9f0,
             k_68f37a5945,
@@ -11783,6 +12326,7 @@ impl<T: Real> Prepared<T> {
             k_6a21807dae,
             k_6a3590282c,
             k_6a5428d233,
+            k_6a643bfc9a,
             k_6a6780ad36,
             k_6a8018103f,
             k_6aa2f0c7be,
@@ -11826,8 +12370,10 @@ impl<T: Real> Prepared<T> {
             k_6c9d416f46,
             k_6ca2028287,
             k_6cf8ca0b21,
+            k_6d0e4415d2,
             k_6d2dd51d25,
             k_6d38956831,
+            k_6d3923a2bf,
             k_6d4de1f5bc,
             k_6d4e7e9ac4,
             k_6d8973e102,
@@ -11850,12 +12396,14 @@ impl<T: Real> Prepared<T> {
             k_6e3fb7af77,
             k_6e467e6057,
             k_6e6828019d,
+            k_6e71031402,
             k_6e713c5eba,
             k_6e7b829cc4,
             k_6e89ed4545,
             k_6e8b1da51b,
             k_6e96ff9667,
             k_6ea31ddc62,
+            k_6ebba0ac7b,
             k_6ecffb4f22,
             k_6ee306d53b,
             k_6f1530937f,
@@ -11863,6 +12411,7 @@ impl<T: Real> Prepared<T> {
             k_6f4bd858fa,
             k_6f7489076d,
             k_6f748a076d,
+            k_6f7828f9dd,
             k_6f81081fee,
             k_6f84ba23e2,
             k_6f87592aa3,
@@ -11913,6 +12462,7 @@ impl<T: Real> Prepared<T> {
             k_731171f433,
             k_7318abfdac,
             k_731ba435d9,
+            k_732914bf61,
             k_732b5cdb63,
             k_7331065556,
             k_733a855c35,
@@ -11956,6 +12506,7 @@ impl<T: Real> Prepared<T> {
             k_768bb67991,
             k_7697f7885e,
             k_76a5086524,
+            k_76bf905dd9,
             k_76dae99b6b,
             k_770eed7970,
             k_771b6b7a5b,
@@ -11973,6 +12524,7 @@ impl<T: Real> Prepared<T> {
             k_77b26f6383,
             k_77b4712167,
             k_77c1fe84db,
+            k_77e9b13ee3,
             k_77ee44b6b4,
             k_78077b068b,
             k_7815957d2b,
@@ -11982,6 +12534,7 @@ impl<T: Real> Prepared<T> {
             k_7863415849,
             k_786ed17f43,
             k_787970cf25,
+            k_7888118dcf,
             k_788c5cc8d6,
             k_78a1e4d090,
             k_78e7aa73e9,
@@ -11991,6 +12544,7 @@ impl<T: Real> Prepared<T> {
             k_78f6560c91,
             k_78f989e05e,
             k_78fe3c8087,
+            k_791a736130,
             k_79231b4745,
             k_79262b9f20,
             k_79314250e6,
@@ -12013,6 +12567,7 @@ impl<T: Real> Prepared<T> {
             k_7a8e451b3b,
             k_7a9a169297,
             k_7a9bb090ae,
+            k_7aa18eb07e,
             k_7ac01a0ee4,
             k_7ac45c8a56,
             k_7ac5cbd888,
@@ -12027,6 +12582,7 @@ impl<T: Real> Prepared<T> {
             k_7b33918559,
             k_7b3596f347,
             k_7b5d785d46,
+            k_7b65f2991e,
             k_7b8ef57007,
             k_7ba34b3fb8,
             k_7bab8ef1a6,
@@ -12061,6 +12617,7 @@ impl<T: Real> Prepared<T> {
             k_7d24745b6f,
             k_7d3097153f,
             k_7d49ff96b3,
+            k_7d4b2a84ea,
             k_7d52e3e831,
             k_7d59ccbdee,
             k_7d5df01a7a,
@@ -12076,8 +12633,10 @@ impl<T: Real> Prepared<T> {
             k_7e2f7e84ef,
             k_7e4a6fc1e5,
             k_7e58b6c70a,
+            k_7e5d84b98d,
             k_7e876e45c5,
             k_7e877daa06,
+            k_7e8c8f75ce,
             k_7e8ec77974,
             k_7e9bc78aac,
             k_7eb24103aa,
@@ -12095,6 +12654,7 @@ impl<T: Real> Prepared<T> {
             k_7f8c2cd7b2,
             k_7fb21488fe,
             k_7fe2aed827,
+            k_7fe3940d92,
             k_800a303d63,
             k_800ba8389a,
             k_80264d0485,
@@ -12154,6 +12714,7 @@ impl<T: Real> Prepared<T> {
             k_82a991f98a,
             k_82c8dff636,
             k_82cf0f44c7,
+            k_82d07a2dbb,
             k_82d68d435b,
             k_82e1d3d12a,
             k_82e68bb3ad,
@@ -12203,6 +12764,7 @@ impl<T: Real> Prepared<T> {
             k_85f948fb5f,
             k_85faa183a8,
             k_8607c7d3fe,
+            k_860aae7952,
             k_862a8d9968,
             k_8631120de7,
             k_8636451bdf,
@@ -12246,6 +12808,9 @@ impl<T: Real> Prepared<T> {
             k_888bb80442,
             k_888c6673f5,
             k_889b6dad7e,
+            k_88d39e2d07,
+            k_88d39f2d07,
+            k_88d3a32d07,
             k_88ea42b23d,
             k_88f08262ca,
             k_891466ab71,
@@ -12267,6 +12832,7 @@ impl<T: Real> Prepared<T> {
             k_8a52cb362f,
             k_8a8fac8a29,
             k_8aa757e33e,
+            k_8ab44537c1,
             k_8ac3b423e7,
             k_8ad48da548,
             k_8aed2065a7,
@@ -12332,6 +12898,7 @@ impl<T: Real> Prepared<T> {
             k_8df7c06d38,
             k_8e004fc34c,
             k_8e12df640b,
+            k_8e1efc781a,
             k_8e21418938,
             k_8e2b85d82c,
             k_8e36e35540,
@@ -12342,6 +12909,7 @@ impl<T: Real> Prepared<T> {
             k_8ecf5cc22a,
             k_8ee201fb02,
             k_8efc657e26,
+            k_8f0889a1ee,
             k_8f0d011fb5,
             k_8f0d02ecf5,
             k_8f0fe96ef1,
@@ -12357,6 +12925,7 @@ impl<T: Real> Prepared<T> {
             k_8fac629698,
             k_8fbc350043,
             k_8fbc84032b,
+            k_8fc31ead54,
             k_8fc8fca62f,
             k_8fcdd692cf,
             k_8feb1babca,
@@ -12371,12 +12940,14 @@ impl<T: Real> Prepared<T> {
             k_90c1547426,
             k_90d77ee48c,
             k_90dc1fe1d5,
+            k_90dc30a5e6,
             k_90e7144b90,
             k_90e8485f6d,
             k_91043ecfa7,
             k_9105c6cb30,
             k_91281b953a,
             k_914382f6a5,
+            k_9150789371,
             k_9178336308,
             k_919751b402,
             k_91a2b7bda7,
@@ -12404,6 +12975,7 @@ impl<T: Real> Prepared<T> {
             k_9318760966,
             k_931ab8e3cf,
             k_936fe56f24,
+            k_937abd5b71,
             k_938d6f0c8c,
             k_939f694e85,
             k_93bd463102,
@@ -12429,6 +13001,7 @@ impl<T: Real> Prepared<T> {
             k_9505f86da1,
             k_950f39c3fd,
             k_9517eaf05b,
+            k_952d069b61,
             k_9535d3716d,
             k_95409fdd1e,
             k_954e23bc48,
@@ -12443,6 +13016,7 @@ impl<T: Real> Prepared<T> {
             k_9594c1d94c,
             k_95a3b64821,
             k_95ab6c9e7c,
+            k_95c05d132f,
             k_95d796c26b,
             k_95dc587478,
             k_95e67453f9,
@@ -12466,9 +13040,11 @@ impl<T: Real> Prepared<T> {
             k_9737fa62f6,
             k_97489deff4,
             k_974e36169b,
+            k_977ef420e1,
             k_9781d63ff4,
             k_97c6242ea7,
             k_97e912bfaf,
+            k_97fb071100,
             k_9806a7ece3,
             k_980e74ba20,
             k_9827629b10,
@@ -12514,6 +13090,7 @@ impl<T: Real> Prepared<T> {
             k_9b2df8285a,
             k_9b310a2f9e,
             k_9b3e7dfd50,
+            k_9b3ec0787b,
             k_9b5c659f72,
             k_9b80963225,
             k_9b94452381,
@@ -12526,7 +13103,9 @@ impl<T: Real> Prepared<T> {
             k_9c5fc045ee,
             k_9c80cc0b18,
             k_9c87d256e2,
+            k_9ca94522d0,
             k_9cab183963,
+            k_9ce193844e,
             k_9d0b9aa6f0,
             k_9d210a2b95,
             k_9d3bb052e6,
@@ -12537,6 +13116,9 @@ impl<T: Real> Prepared<T> {
             k_9d986d7891,
             k_9d998296d1,
             k_9da49fb384,
+            k_9daf856f6d,
+            k_9daf866f6d,
+            k_9daf8a6f6d,
             k_9db34a618a,
             k_9db577dfcb,
             k_9ddf24abd6,
@@ -12556,6 +13138,7 @@ impl<T: Real> Prepared<T> {
             k_9ede3c331d,
             k_9ee66eeb7b,
             k_9eebf992bf,
+            k_9efb409561,
             k_9f09a9a0af,
             k_9f2410f58d,
             k_9f26f216fd,
@@ -12569,6 +13152,9 @@ impl<T: Real> Prepared<T> {
             k_9f7f138001,
             k_9f8a6ad3cb,
             k_9f90988c0b,
+            k_9f9b9d2364,
+            k_9f9ba02364,
+            k_9f9ba12364,
             k_9fb999e672,
             k_9fc3522722,
             k_9fd08e8a49,
@@ -12584,6 +13170,7 @@ impl<T: Real> Prepared<T> {
             k_a06bedd7c7,
             k_a08347bd68,
             k_a08e97d497,
+            k_a09343e46a,
             k_a09d908a31,
             k_a0b5b1667d,
             k_a0b67515f4,
@@ -12592,6 +13179,7 @@ impl<T: Real> Prepared<T> {
             k_a0e0ec0dc4,
             k_a0ea27fa26,
             k_a0eb06ebb3,
+            k_a11200b426,
             k_a122dd0f19,
             k_a1283bae29,
             k_a14c80bb79,
@@ -12602,6 +13190,7 @@ impl<T: Real> Prepared<T> {
             k_a1b2a37159,
             k_a1b371d38c,
             k_a1b4b9eaca,
+            k_a1b99685cd,
             k_a1bdd31ecd,
             k_a1c395d1a2,
             k_a1c48cc18c,
@@ -12612,6 +13201,7 @@ impl<T: Real> Prepared<T> {
             k_a20a59ee06,
             k_a20fe7925e,
             k_a228c7a398,
+            k_a22a79f99a,
             k_a2359fe62d,
             k_a25f1bdc13,
             k_a2672779ed,
@@ -12716,6 +13306,7 @@ impl<T: Real> Prepared<T> {
             k_a901881ca2,
             k_a90a3b2457,
             k_a911be875a,
+            k_a9120de2db,
             k_a91da6ccee,
             k_a93ec80fb4,
             k_a94d026ee6,
@@ -12741,6 +13332,7 @@ impl<T: Real> Prepared<T> {
             k_aab803f9ee,
             k_aac99ca47f,
             k_aacaf432d4,
+            k_aadf77a7b8,
             k_aae2c7bfaf,
             k_aaffb9bfbb,
             k_ab0c5d0f46,
@@ -12752,8 +13344,10 @@ impl<T: Real> Prepared<T> {
             k_ab65cbd2e7,
             k_ab6d338c55,
             k_ab790062cf,
+            k_ab7c133f5e,
             k_ab834ab61b,
             k_ab8fa1567c,
+            k_ab93d56775,
             k_aba7d1baac,
             k_abb0cb20c4,
             k_abb0e50855,
@@ -12805,6 +13399,7 @@ impl<T: Real> Prepared<T> {
             k_aef682427a,
             k_af039b9854,
             k_af52f74528,
+            k_af5b98a28c,
             k_af629443f8,
             k_af6ef5d85f,
             k_af7630834c,
@@ -12828,8 +13423,10 @@ impl<T: Real> Prepared<T> {
             k_b0e366b815,
             k_b11443e7d6,
             k_b114e9afe7,
+            k_b1198fb0cc,
             k_b121f5fdb8,
             k_b12c82ab37,
+            k_b148c4a6d2,
             k_b15ad16989,
             k_b15b82f186,
             k_b16c1d179e,
@@ -12838,6 +13435,9 @@ impl<T: Real> Prepared<T> {
             k_b1ae7216bb,
             k_b1b8cb0ff4,
             k_b1c33d82cd,
+            k_b1e4b5bbea,
+            k_b1e4b6bbea,
+            k_b1e4babbea,
             k_b1f2a9f0d9,
             k_b1f52362d2,
             k_b20ea58528,
@@ -12850,6 +13450,7 @@ impl<T: Real> Prepared<T> {
             k_b262f318b4,
             k_b2860f81e6,
             k_b2940ca7f5,
+            k_b29c452af8,
             k_b2a0e46813,
             k_b2a83481a7,
             k_b2dd9c48d5,
@@ -12937,6 +13538,7 @@ impl<T: Real> Prepared<T> {
             k_b8052826bf,
             k_b8099ca526,
             k_b80ab4e257,
+            k_b8286a8205,
             k_b82c2f7da7,
             k_b83632c658,
             k_b83fab1aee,
@@ -12952,6 +13554,7 @@ impl<T: Real> Prepared<T> {
             k_b8fc16c457,
             k_b90d6f0d00,
             k_b914e48135,
+            k_b937a17eaf,
             k_b93afd5c2c,
             k_b994f0d3bd,
             k_b99608cf69,
@@ -12983,6 +13586,7 @@ impl<T: Real> Prepared<T> {
             k_bacf0db469,
             k_bad3fd814e,
             k_bad631b096,
+            k_badf058055,
             k_bae61fabf9,
             k_baea86c694,
             k_baed80a7b1,
@@ -12993,6 +13597,7 @@ impl<T: Real> Prepared<T> {
             k_bb14892243,
             k_bb2a35140e,
             k_bb47046e22,
+            k_bb5db7d6c9,
             k_bb76a3e951,
             k_bb79d8b94f,
             k_bba6e23145,
@@ -13030,6 +13635,7 @@ impl<T: Real> Prepared<T> {
             k_bd86e49cc1,
             k_bdba064752,
             k_bdbd741944,
+            k_bdec921291,
             k_be0292ef93,
             k_be0e13be22,
             k_be0e14be22,
@@ -13046,12 +13652,14 @@ impl<T: Real> Prepared<T> {
             k_bea5afea2a,
             k_beb6180d07,
             k_beb8cb0b2f,
+            k_becbe15cd4,
             k_bedace2dee,
             k_bee91ddd74,
             k_beeaaab27d,
             k_bef3cb964f,
             k_bf11839408,
             k_bf340ca3d0,
+            k_bf42d6d8f5,
             k_bf4c0fa013,
             k_bf6e492c82,
             k_bf7356acfc,
@@ -13075,6 +13683,7 @@ impl<T: Real> Prepared<T> {
             k_c08b2b2f7d,
             k_c08ecc9d9f,
             k_c0a0c84194,
+            k_c0a45d8e2c,
             k_c0b24e502e,
             k_c0dac83c96,
             k_c0ec0d3e26,
@@ -13090,6 +13699,8 @@ impl<T: Real> Prepared<T> {
             k_c18e3a34c2,
             k_c1909f57cb,
             k_c1a0a37ba1,
+            k_c1a1c57d85,
+            k_c1d2b135a5,
             k_c1da557f56,
             k_c1dadefb22,
             k_c1e35a26e6,
@@ -13124,6 +13735,7 @@ impl<T: Real> Prepared<T> {
             k_c39b9c42c3,
             k_c3bd00e9ce,
             k_c3ca231c50,
+            k_c3d373b65c,
             k_c3e4cfdb20,
             k_c3fb93be16,
             k_c4008105c9,
@@ -13164,6 +13776,7 @@ impl<T: Real> Prepared<T> {
             k_c5c277cb2b,
             k_c5e4cb2e76,
             k_c5f595f437,
+            k_c601478cd4,
             k_c616f7a965,
             k_c61cc9f49e,
             k_c628974d33,
@@ -13197,9 +13810,11 @@ impl<T: Real> Prepared<T> {
             k_c790ea71c5,
             k_c791eb0c92,
             k_c7972322f3,
+            k_c7bf4d2ed2,
             k_c7e16a1a34,
             k_c8006c6393,
             k_c801d073b4,
+            k_c80bd13ca8,
             k_c8136818e0,
             k_c8256c636b,
             k_c82b0f8367,
@@ -13225,6 +13840,7 @@ impl<T: Real> Prepared<T> {
             k_c9c6303cb4,
             k_c9e48604af,
             k_c9eb048ca0,
+            k_c9fad79115,
             k_c9fc7be58d,
             k_ca0388edd7,
             k_ca24db2883,
@@ -13235,7 +13851,9 @@ impl<T: Real> Prepared<T> {
             k_ca48599672,
             k_ca4ef266d6,
             k_ca56c41b33,
+            k_ca5ff7ed0a,
             k_ca615227ed,
+            k_ca63bf1429,
             k_ca66e601ca,
             k_ca69bd82c3,
             k_ca8cee0455,
@@ -13262,6 +13880,7 @@ impl<T: Real> Prepared<T> {
             k_cc81aa3198,
             k_cc8d257419,
             k_cc95d1b079,
+            k_cc9dbf5938,
             k_cca5b1adee,
             k_ccac329e1f,
             k_ccb25a089c,
@@ -13272,6 +13891,7 @@ impl<T: Real> Prepared<T> {
             k_ccccd46e8a,
             k_ccd1fe6be0,
             k_ccd3d96822,
+            k_cce260baf5,
             k_ccfd0b2331,
             k_cd15407fdd,
             k_cd2b7139cf,
@@ -13324,6 +13944,7 @@ impl<T: Real> Prepared<T> {
             k_cfe4cae038,
             k_cff566043d,
             k_d020b3212b,
+            k_d037191603,
             k_d041f56e6a,
             k_d047fe5591,
             k_d05809c63c,
@@ -13342,6 +13963,7 @@ impl<T: Real> Prepared<T> {
             k_d1298b251b,
             k_d133f7e52c,
             k_d140b0019b,
+            k_d148c5bb7b,
             k_d153e5f87d,
             k_d156511a51,
             k_d172e09c55,
@@ -13399,6 +14021,7 @@ impl<T: Real> Prepared<T> {
             k_d4163bc8c8,
             k_d4292b33e4,
             k_d44fb77008,
+            k_d463c5b5f5,
             k_d47b335264,
             k_d47d7f5174,
             k_d4994b8fbd,
@@ -13411,6 +14034,7 @@ impl<T: Real> Prepared<T> {
             k_d51f0c4aa3,
             k_d53865b04d,
             k_d54942ac07,
+            k_d54977f3d3,
             k_d58019198f,
             k_d5829c27c2,
             k_d58b442fe2,
@@ -13437,9 +14061,11 @@ impl<T: Real> Prepared<T> {
             k_d6a088ddc8,
             k_d6df4582d4,
             k_d702ca33a3,
+            k_d703e3168c,
             k_d7041e3479,
             k_d706434b26,
             k_d724a88fe8,
+            k_d734e26fb7,
             k_d73a35c6c4,
             k_d73a65e288,
             k_d74935b43c,
@@ -13452,6 +14078,7 @@ impl<T: Real> Prepared<T> {
             k_d79041fef5,
             k_d799b78fc5,
             k_d7c73600e2,
+            k_d7c99300fb,
             k_d7dc3733e5,
             k_d7e091c63d,
             k_d7e9834cde,
@@ -13466,6 +14093,8 @@ impl<T: Real> Prepared<T> {
             k_d894071d56,
             k_d8997a6578,
             k_d8b7d1ee79,
+            k_d8d7e8618f,
+            k_d8dd969fd1,
             k_d8feaacfb2,
             k_d90d6f32b6,
             k_d92a4fd02e,
@@ -13485,11 +14114,13 @@ impl<T: Real> Prepared<T> {
             k_da0a05e6d6,
             k_da3280c7a8,
             k_da42d7e5ae,
+            k_da45209978,
             k_da499b5355,
             k_da548824fb,
             k_da6f709f25,
             k_da7dca8f8e,
             k_da9487c931,
+            k_da9a3733b1,
             k_daa4097083,
             k_dab7019eab,
             k_db06ea6275,
@@ -13536,11 +14167,13 @@ impl<T: Real> Prepared<T> {
             k_dd5a38949e,
             k_dd6000fccf,
             k_dd76d9a252,
+            k_dd97410db0,
             k_dd9a7fab67,
             k_ddbd40ab81,
             k_ddbd79cfcd,
             k_ddc78cbd5c,
             k_ddecfec271,
+            k_ddf02c4c31,
             k_ddf2a708c7,
             k_de11c5228d,
             k_de27187b8e,
@@ -13587,6 +14220,9 @@ impl<T: Real> Prepared<T> {
             k_e06bb93c69,
             k_e0822bab22,
             k_e09456e5e9,
+            k_e09b026bb7,
+            k_e09b036bb7,
+            k_e09b066bb7,
             k_e09c7ea0d7,
             k_e09ff1908a,
             k_e0cfa63d81,
@@ -13606,6 +14242,7 @@ impl<T: Real> Prepared<T> {
             k_e1c979e988,
             k_e1d0a92b86,
             k_e1f9b41966,
+            k_e20079ad91,
             k_e2015300d7,
             k_e20935f056,
             k_e21425ef55,
@@ -13613,6 +14250,7 @@ impl<T: Real> Prepared<T> {
             k_e25bdce7a6,
             k_e265ca9703,
             k_e26f7f16ea,
+            k_e28ae4a6df,
             k_e29de2d0a8,
             k_e2b5350864,
             k_e2e96d40ad,
@@ -13622,6 +14260,7 @@ impl<T: Real> Prepared<T> {
             k_e321400b6e,
             k_e335d89e8f,
             k_e3681d743d,
+            k_e374269d81,
             k_e39747da8b,
             k_e39ed7230a,
             k_e3a7de1ad3,
@@ -13702,6 +14341,7 @@ impl<T: Real> Prepared<T> {
             k_e81236d8f1,
             k_e8130efc0a,
             k_e837e575f1,
+            k_e849d3325b,
             k_e855f32276,
             k_e85e33db41,
             k_e864fee8fb,
@@ -13749,9 +14389,11 @@ impl<T: Real> Prepared<T> {
             k_eb64efa8a9,
             k_ebae19b7dc,
             k_ebc0c44682,
+            k_ebc0fbaae3,
             k_ebc318e5b4,
             k_ebe12277f7,
             k_ec009d65eb,
+            k_ec2c00d293,
             k_ec3b1cb028,
             k_ec57fffe06,
             k_eca39cbfa1,
@@ -13764,6 +14406,7 @@ impl<T: Real> Prepared<T> {
             k_ed3911d45d,
             k_ed560b2b8b,
             k_ed58743d2c,
+            k_ed766c3846,
             k_ed80608ad7,
             k_ed8aa31256,
             k_ed8ec48a4e,
@@ -13776,6 +14419,7 @@ impl<T: Real> Prepared<T> {
             k_ede877c2fb,
             k_edf51ac6b7,
             k_ee0817f292,
+            k_ee1e18824c,
             k_ee31e934a6,
             k_ee321d9ad3,
             k_ee5f802e8b,
@@ -13791,6 +14435,7 @@ impl<T: Real> Prepared<T> {
             k_ef0dc5d120,
             k_ef18a75395,
             k_ef37e7db25,
+            k_ef38223270,
             k_ef3a37b3f5,
             k_ef3db417db,
             k_ef4144dd36,
@@ -13803,6 +14448,7 @@ impl<T: Real> Prepared<T> {
             k_ef9cf265ce,
             k_efac015c56,
             k_efba3e5d6b,
+            k_efc198cd68,
             k_efe192c27c,
             k_eff0a50e51,
             k_f03b820262,
@@ -13854,11 +14500,13 @@ impl<T: Real> Prepared<T> {
             k_f376ac92ad,
             k_f38190e6c3,
             k_f38da25d68,
+            k_f3920974de,
             k_f3a7dad2be,
             k_f3b5ca437d,
             k_f3b7cb5eec,
             k_f3d5643225,
             k_f3f1a13d7c,
+            k_f3fea40af7,
             k_f400f6e350,
             k_f402b1f56c,
             k_f40d7f93cc,
@@ -13868,6 +14516,7 @@ impl<T: Real> Prepared<T> {
             k_f4345689b2,
             k_f44639418b,
             k_f45f27a751,
+            k_f487876a93,
             k_f48bb88bf8,
             k_f49e780a78,
             k_f4b5dc5a47,
@@ -13877,6 +14526,7 @@ impl<T: Real> Prepared<T> {
             k_f4d47e0e42,
             k_f4e43ce291,
             k_f4eb8f4702,
+            k_f512b622c2,
             k_f51aefd1fc,
             k_f521e75d34,
             k_f528220f4a,
@@ -13889,6 +14539,9 @@ impl<T: Real> Prepared<T> {
             k_f586672695,
             k_f586682695,
             k_f58841a4e0,
+            k_f5913e682a,
+            k_f5913f682a,
+            k_f59142682a,
             k_f5bd10d24f,
             k_f5c2fd16cb,
             k_f5eb0834dd,
@@ -13907,6 +14560,8 @@ impl<T: Real> Prepared<T> {
             k_f6b654489a,
             k_f6d74cf1c2,
             k_f6e3e092ae,
+            k_f6e89442b5,
+            k_f6edbcad74,
             k_f6fc636014,
             k_f6ff31d0f8,
             k_f7238bf3f0,
@@ -13961,6 +14616,7 @@ impl<T: Real> Prepared<T> {
             k_fa851ff085,
             k_fa8c33ea3d,
             k_fa8f0441df,
+            k_fa94a3c3f3,
             k_fa9e17d568,
             k_faa3ca6f99,
             k_faae81860e,
@@ -14012,6 +14668,7 @@ impl<T: Real> Prepared<T> {
             k_fd97c65bf5,
             k_fd9d96abc6,
             k_fd9f3c5d93,
+            k_fda06fa2e6,
             k_fdb850d962,
             k_fdc0d3470d,
             k_fdc53046ce,
@@ -14022,6 +14679,7 @@ impl<T: Real> Prepared<T> {
             k_fdfbf98004,
             k_fe02d7c1dc,
             k_fe130a5715,
+            k_fe32542c81,
             k_fe45c74e60,
             k_fe57db8755,
             k_fe5a5b6a0e,
@@ -14032,6 +14690,9 @@ impl<T: Real> Prepared<T> {
             k_fe9fdd90bf,
             k_fea2f15878,
             k_fea6fa2cd8,
+            k_fea8fe7cdc,
+            k_fea8ff7cdc,
+            k_fea9037cdc,
             k_feced323d8,
             k_fed116b9c0,
             k_fee68ce849,
@@ -14042,6 +14703,7 @@ impl<T: Real> Prepared<T> {
             k_ff61265740,
             k_ff7eb249ce,
             k_ff8849683d,
+            k_ff8c287d34,
             k_ffab080ba6,
             k_ffaf4d22b1,
             k_ffd5a6f78d,
@@ -14090,7 +14752,7 @@ impl<T: Real> Prepared<T> {
 ///- `33`: f[5] (equation of yaw)
 ///- `34`: f[6] (equation of zeta1)
 ///
-///Total ops: 4573 per call (996 hoisted to `Prepared::new`; 37290 in the expression trees before elimination).
+///Total ops: 4573 per call (992 hoisted to `Prepared::new`; 37290 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17891,7 +18553,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 1568 per call (926 hoisted to `Prepared::new`; 14692 in the expression trees before elimination).
+///Total ops: 1568 per call (920 hoisted to `Prepared::new`; 14692 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -19212,7 +19874,7 @@ pub fn energies<T: Real>(
 ///- `27`: D2 [damping]: girder connection
 ///- `28`: D3 [damping]: pack bending in both planes, stiffness-proportional
 ///
-///Total ops: 1851 per call (941 hoisted to `Prepared::new`; 15179 in the expression trees before elimination).
+///Total ops: 1851 per call (943 hoisted to `Prepared::new`; 15179 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -21279,31 +21941,33 @@ pub fn damping<T: Real>(
 ///- `6`: rocket_x
 ///- `7`: rocket_z
 ///- `8`: rocket_y
-///- `9`: chassis_pitch
-///- `10`: chassis_roll
-///- `11`: lateral_tip_deflection
-///- `12`: tube_azimuth
-///- `13`: d/dt ground_compression_a_left
-///- `14`: d/dt ground_compression_a_right
-///- `15`: d/dt ground_compression_d_left
-///- `16`: d/dt ground_compression_d_right
-///- `17`: d/dt tip_deflection
-///- `18`: d/dt tip_direction
-///- `19`: d/dt rocket_x
-///- `20`: d/dt rocket_z
-///- `21`: d/dt rocket_y
-///- `22`: d/dt chassis_pitch
-///- `23`: d/dt chassis_roll
-///- `24`: d/dt lateral_tip_deflection
-///- `25`: d/dt tube_azimuth
+///- `9`: rocket_lateral
+///- `10`: chassis_pitch
+///- `11`: chassis_roll
+///- `12`: lateral_tip_deflection
+///- `13`: tube_azimuth
+///- `14`: d/dt ground_compression_a_left
+///- `15`: d/dt ground_compression_a_right
+///- `16`: d/dt ground_compression_d_left
+///- `17`: d/dt ground_compression_d_right
+///- `18`: d/dt tip_deflection
+///- `19`: d/dt tip_direction
+///- `20`: d/dt rocket_x
+///- `21`: d/dt rocket_z
+///- `22`: d/dt rocket_y
+///- `23`: d/dt rocket_lateral
+///- `24`: d/dt chassis_pitch
+///- `25`: d/dt chassis_roll
+///- `26`: d/dt lateral_tip_deflection
+///- `27`: d/dt tube_azimuth
 ///
-///Total ops: 367 per call (103 hoisted to `Prepared::new`; 1850 in the expression trees before elimination).
+///Total ops: 427 per call (105 hoisted to `Prepared::new`; 2129 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 26] {
+) -> [T; 28] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi2 = q[2];
@@ -21406,6 +22070,23 @@ pub fn outputs<T: Real>(
     let t_fd79dbea76 = t_a9bfdf9e4f * yaw;
     let t_a8d14d9858 = pre.k_d85a040314 + t_1573435ecd + t_58cae45ba1 + t_5f8d591b5a
         + t_9a332068f0 + t_aa672a728d + t_fd79dbea76;
+    let t_0d967c0a1a = pre.k_ab7c133f5e * yaw;
+    let t_2818e1668a = pre.k_a9120de2db + t_a10ed5bcf8;
+    let t_3a3a350a90 = t_2818e1668a * yaw;
+    let t_c1cfb0b238 = roll * (-xi2);
+    let t_55336f7af7 = t_3a3a350a90 + t_c1cfb0b238;
+    let t_2422963da3 = t_55336f7af7 * t_609dea5a76;
+    let t_233ca9a1fc = pre.k_d8dd969fd1 - t_a10ed5bcf8;
+    let t_c019af933f = roll * t_233ca9a1fc;
+    let t_ebc13cea38 = (-xi2) * yaw;
+    let t_d364f60dd5 = t_c019af933f + t_ebc13cea38;
+    let t_433077cd4b = t_8693a5ec29 * t_d364f60dd5;
+    let t_5ad290f640 = pre.k_c3d373b65c * xi2;
+    let t_b7d3382d48 = pre.k_a22a79f99a + t_5ad290f640;
+    let t_9d87d2442e = t_5958d74956 * t_b7d3382d48;
+    let t_c6fe83da59 = pre.k_bb5db7d6c9 * roll;
+    let t_6a76dd8f32 = pre.k_82d07a2dbb + t_0d967c0a1a + t_2422963da3 + t_433077cd4b
+        + t_9d87d2442e + t_c6fe83da59;
     let t_390f09c577 = pre.k_d156511a51 * xi1;
     let t_f51b028b4c = pre.k_747b5c89d0 * roll;
     let t_2b4434f481 = t_390f09c577 + t_f51b028b4c;
@@ -21513,6 +22194,9 @@ pub fn outputs<T: Real>(
     let t_f78622e9db = t_8693a5ec29 * t_a4bfc762ba;
     let t_cdc300ea9e = t_34c0acbd7a + t_5c08def3bf + t_623f38a3ad + t_6ccd2f2c10
         + t_841db25286 + t_97fd6baa99 + t_e65ee37f13 + t_f78622e9db;
+    let t_fb27c98075 = t_761141e269 + t_d0d3e2ca51;
+    let t_22ac540818 = t_fb27c98075 - t_fdd0c76e0f;
+    let t_0eac309a55 = t_22ac540818 * t_8693a5ec29;
     let t_e36b39691f = pre.k_5977186307 * xi2;
     let t_9bf08eca14 = pre.k_725bf83d1c + t_e36b39691f;
     let t_21638a5a54 = droll * t_5958d74956 * t_9bf08eca14;
@@ -21528,15 +22212,13 @@ pub fn outputs<T: Real>(
     let t_40583fa7e1 = t_000dba8031 + t_29674627cb + t_9ea5b67877;
     let t_339ac005b4 = roll * t_40583fa7e1;
     let t_471329a867 = droll * pre.k_5aaa235a6a * yaw;
-    let t_19a69e8990 = t_761141e269 + t_d0d3e2ca51 - t_fdd0c76e0f;
-    let t_80545fb08a = t_19a69e8990 * t_8693a5ec29;
     let t_7bac945af0 = pre.k_f5f95f795b + t_a10ed5bcf8;
     let t_dbef783c42 = dxi1 * t_7bac945af0;
     let t_48cef72249 = dxi2 + t_dbef783c42;
     let t_9ccc6f086d = t_48cef72249 * t_609dea5a76;
     let t_a28500478d = droll * pre.k_9553ecce39;
     let t_eb63f7dda6 = dxi1 * pre.k_709ff636ba;
-    let t_55b490daab = dxi0 + t_21638a5a54 + t_339ac005b4 + t_471329a867 + t_80545fb08a
+    let t_c8e479e072 = dxi0 + t_0eac309a55 + t_21638a5a54 + t_339ac005b4 + t_471329a867
         + t_9ccc6f086d + t_a28500478d + t_eb63f7dda6;
     let t_d83656229b = pre.k_a888332e2b * t_a10ed5bcf8;
     let t_091fc930d7 = pre.k_a57e888c30 + t_d83656229b;
@@ -21609,6 +22291,39 @@ pub fn outputs<T: Real>(
     let t_ebb66ff704 = t_8c4cff8eae * t_984d99ab47;
     let t_3415c24fd4 = t_197901438b + t_3f34e660bc + t_48cb1afac0 + t_67d1b33082
         + t_8267398394 + t_906813a863 + t_dccb4b49ca + t_ebb66ff704;
+    let t_5720cb6a4b = droll * (-xi2);
+    let t_b6cad35238 = t_22ac540818 * yaw;
+    let t_e6d6165920 = dyaw * pre.k_644eefd345;
+    let t_81782aeb14 = pre.k_c601478cd4 - t_a10ed5bcf8;
+    let t_b7c2559163 = dxi1 * t_81782aeb14;
+    let t_6649df6748 = t_b7c2559163 - dxi2;
+    let t_e84fdc5e8c = roll * t_6649df6748;
+    let t_fd416bc4de = dyaw * t_a10ed5bcf8;
+    let t_0b3820794d = t_5720cb6a4b + t_b6cad35238 + t_e6d6165920 + t_e84fdc5e8c
+        + t_fd416bc4de;
+    let t_051a44ec35 = t_0b3820794d * t_609dea5a76;
+    let t_17be720228 = pre.k_4bed95b029 * t_16ec8f6332;
+    let t_560f77e434 = dxi2 * pre.k_fda06fa2e6;
+    let t_7e3e16e82e = t_17be720228 + t_560f77e434;
+    let t_2eef046bce = t_7e3e16e82e * t_bf634ad66c;
+    let t_0a566ffa4d = dzeta1 * pre.k_732914bf61;
+    let t_250d767b61 = pre.k_9ca94522d0 * t_f168e6c166;
+    let t_35d05bfedd = t_0a566ffa4d + t_250d767b61;
+    let t_34d247f2cf = t_35d05bfedd * t_8c4cff8eae;
+    let t_665f5a4a8a = droll * pre.k_1d61822fd5;
+    let t_6f7bc7a7eb = pre.k_7d4b2a84ea - t_a10ed5bcf8;
+    let t_84b9d3bf6c = dxi1 * t_6f7bc7a7eb;
+    let t_b5cf6d6268 = t_84b9d3bf6c - dxi2;
+    let t_25c6f59b08 = t_b5cf6d6268 * yaw;
+    let t_4277ccf90c = droll * pre.k_414347c74c;
+    let t_5a60d05e95 = t_fdd0c76e0f - t_fb27c98075;
+    let t_4f34add85b = roll * t_5a60d05e95;
+    let t_1baa03353e = t_ac661251b4 + t_fc6a01e6d0;
+    let t_ea746fa76f = t_25c6f59b08 + t_4277ccf90c + t_4f34add85b - t_1baa03353e;
+    let t_ab0f2d17b7 = t_8693a5ec29 * t_ea746fa76f;
+    let t_d59fff1de5 = dyaw * pre.k_4d6f68c0ee;
+    let t_4b1c79ac1a = t_051a44ec35 + t_2eef046bce + t_34d247f2cf + t_665f5a4a8a
+        + t_ab0f2d17b7 + t_d59fff1de5;
     let t_3ced3abec9 = dxi1 * pre.k_f6fc636014;
     let t_cc82112bea = droll * pre.k_9d821473bf;
     let t_50a821c5cc = t_3ced3abec9 + t_cc82112bea;
@@ -21626,6 +22341,7 @@ pub fn outputs<T: Real>(
     let rocket_x = t_4ddee2d8a2;
     let rocket_z = t_14e2fa3377;
     let rocket_y = t_a8d14d9858;
+    let rocket_lateral = t_6a76dd8f32;
     let chassis_pitch = t_2b4434f481;
     let chassis_roll = t_c251b7ce15;
     let lateral_tip_deflection = zeta1;
@@ -21637,8 +22353,9 @@ pub fn outputs<T: Real>(
     let rate_of_tip_deflection = dxi3;
     let rate_of_tip_direction = t_8441aa1077;
     let rate_of_rocket_x = t_cdc300ea9e;
-    let rate_of_rocket_z = t_55b490daab;
+    let rate_of_rocket_z = t_c8e479e072;
     let rate_of_rocket_y = t_3415c24fd4;
+    let rate_of_rocket_lateral = t_4b1c79ac1a;
     let rate_of_chassis_pitch = t_50a821c5cc;
     let rate_of_chassis_roll = t_3e1dcec2a1;
     let rate_of_lateral_tip_deflection = dzeta1;
@@ -21653,6 +22370,7 @@ pub fn outputs<T: Real>(
         rocket_x,
         rocket_z,
         rocket_y,
+        rocket_lateral,
         chassis_pitch,
         chassis_roll,
         lateral_tip_deflection,
@@ -21666,6 +22384,7 @@ pub fn outputs<T: Real>(
         rate_of_rocket_x,
         rate_of_rocket_z,
         rate_of_rocket_y,
+        rate_of_rocket_lateral,
         rate_of_chassis_pitch,
         rate_of_chassis_roll,
         rate_of_lateral_tip_deflection,
@@ -21675,29 +22394,251 @@ pub fn outputs<T: Real>(
 ///The model's observed quantities (loads), which may read the rates q̇.
 ///
 ///Outputs, by index:
+///- `0`: support_force_a_left
+///- `1`: support_force_a_right
+///- `2`: support_force_d_left
+///- `3`: support_force_d_right
+///- `4`: support_force_a
+///- `5`: support_force_d
+///- `6`: girder_force
 ///
-///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+///Total ops: 105 per call (82 hoisted to `Prepared::new`; 631 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 0] {
-    []
+) -> [T; 7] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let roll = q[4];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let droll = v[4];
+    let contact_a_left = u[4];
+    let contact_a_right = u[5];
+    let contact_d_left = u[6];
+    let contact_d_right = u[7];
+    let t_2488d68992 = droll * pre.k_95c05d132f;
+    let t_3d6ced886c = pre.k_2cd6034175 * xi1;
+    let t_706da5912c = dxi1 * pre.k_0281b4ae22;
+    let t_8e5472550b = pre.k_8f0889a1ee * xi0;
+    let t_b914f9af49 = dxi0 * pre.k_90dc30a5e6;
+    let t_dd22d3c0fe = pre.k_5cfdf08b22 * roll;
+    let t_a4c2f30e91 = t_2488d68992 + t_3d6ced886c + t_706da5912c + t_8e5472550b
+        + t_b914f9af49 + t_dd22d3c0fe;
+    let t_7eb8d7b56a = contact_a_left * t_a4c2f30e91;
+    let t_1635d7f0ba = pre.k_394dd85d3d * xi1;
+    let t_1fb076e4cc = dxi0 * pre.k_3f61178f32;
+    let t_515c20c1e6 = pre.k_d734e26fb7 * roll;
+    let t_9a8b5de864 = pre.k_ee1e18824c * xi0;
+    let t_e417241da6 = dxi1 * pre.k_a11200b426;
+    let t_fbd9295f6a = droll * pre.k_05cd42325d;
+    let t_f96c5baaf7 = t_1635d7f0ba + t_1fb076e4cc + t_515c20c1e6 + t_9a8b5de864
+        + t_e417241da6 + t_fbd9295f6a;
+    let t_f431ff4eb9 = contact_a_right * t_f96c5baaf7;
+    let t_55eb067515 = dxi0 * pre.k_f512b622c2;
+    let t_829c08c961 = pre.k_7888118dcf * roll;
+    let t_922fbb0605 = dxi1 * pre.k_7aa18eb07e;
+    let t_af77b32494 = pre.k_d148c5bb7b * xi0;
+    let t_c0298bf96e = droll * pre.k_031e110afe;
+    let t_f42c5354bb = pre.k_56d79e4937 * xi1;
+    let t_0494aee29d = t_55eb067515 + t_829c08c961 + t_922fbb0605 + t_af77b32494
+        + t_c0298bf96e + t_f42c5354bb;
+    let t_46d407aa09 = contact_d_left * t_0494aee29d;
+    let t_496aaaa5b4 = pre.k_8e1efc781a * roll;
+    let t_52924acf22 = dxi0 * pre.k_29f489a25a;
+    let t_87b9a6356a = dxi1 * pre.k_d54977f3d3;
+    let t_9dce96259c = droll * pre.k_e28ae4a6df;
+    let t_b1da39a955 = pre.k_9b3ec0787b * xi0;
+    let t_fda91af77b = pre.k_977ef420e1 * xi1;
+    let t_e4db37a52a = t_496aaaa5b4 + t_52924acf22 + t_87b9a6356a + t_9dce96259c
+        + t_b1da39a955 + t_fda91af77b;
+    let t_1d6b363478 = contact_d_right * t_e4db37a52a;
+    let t_2949c583fc = dxi0 * pre.k_c0a45d8e2c;
+    let t_4d1d2416e4 = droll * pre.k_48defa50f4;
+    let t_6d897d0fd1 = pre.k_b937a17eaf * roll;
+    let t_8271527032 = dxi1 * pre.k_22ae6e592c;
+    let t_bba67f12af = pre.k_c1a1c57d85 * xi1;
+    let t_f6a3c664fd = pre.k_09152d7937 * xi0;
+    let t_4271501d21 = t_2949c583fc + t_4d1d2416e4 + t_6d897d0fd1 + t_8271527032
+        + t_bba67f12af + t_f6a3c664fd;
+    let t_2076f687b4 = contact_a_right * t_4271501d21;
+    let t_392fd71c84 = dxi1 * pre.k_6d0e4415d2;
+    let t_3e938b4def = pre.k_f487876a93 * xi1;
+    let t_77178838ad = pre.k_012399802a * roll;
+    let t_8e141e61b1 = droll * pre.k_168f9c996f;
+    let t_bd24d29550 = pre.k_2da4127a53 * xi0;
+    let t_c9be2d4270 = dxi0 * pre.k_17dd4c9e7a;
+    let t_706f994d3e = t_392fd71c84 + t_3e938b4def + t_77178838ad + t_8e141e61b1
+        + t_bd24d29550 + t_c9be2d4270;
+    let t_55a7ea8c2b = contact_a_left * t_706f994d3e;
+    let t_02f3511a94 = t_2076f687b4 + t_55a7ea8c2b;
+    let t_29e3da2447 = dxi0 * pre.k_4f66cb3f0f;
+    let t_38f02fb813 = pre.k_2675bfa2ff * xi1;
+    let t_622e283284 = pre.k_7b65f2991e * roll;
+    let t_93c4eb74ca = dxi1 * pre.k_a09343e46a;
+    let t_d04fc100b9 = droll * pre.k_49c630c613;
+    let t_e9e351b384 = pre.k_246a4ca02a * xi0;
+    let t_839ea069ce = t_29e3da2447 + t_38f02fb813 + t_622e283284 + t_93c4eb74ca
+        + t_d04fc100b9 + t_e9e351b384;
+    let t_33150b33cc = contact_d_left * t_839ea069ce;
+    let t_1aaf6393c4 = pre.k_04c9dbc4f8 * xi0;
+    let t_388a33fa59 = droll * pre.k_5018c2b786;
+    let t_77de639cc4 = dxi1 * pre.k_e20079ad91;
+    let t_7fc892b44b = pre.k_0ba47c53e9 * roll;
+    let t_8ce6c242fa = dxi0 * pre.k_fa94a3c3f3;
+    let t_db59a904eb = pre.k_24ba1e860b * xi1;
+    let t_3593917d13 = t_1aaf6393c4 + t_388a33fa59 + t_77de639cc4 + t_7fc892b44b
+        + t_8ce6c242fa + t_db59a904eb;
+    let t_b9e11b165b = contact_d_right * t_3593917d13;
+    let t_5465a6e710 = t_33150b33cc + t_b9e11b165b;
+    let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
+    let t_65d0d408b3 = droll * pre.k_b8286a8205;
+    let t_9161e5df31 = dxi1 * pre.k_3104709fac;
+    let t_e0ff814ba3 = pre.k_d037191603 * roll;
+    let t_fef02e294d = t_48a4646671 + t_65d0d408b3 + t_9161e5df31 + t_e0ff814ba3;
+    let support_force_a_left = t_7eb8d7b56a;
+    let support_force_a_right = t_f431ff4eb9;
+    let support_force_d_left = t_46d407aa09;
+    let support_force_d_right = t_1d6b363478;
+    let support_force_a = t_02f3511a94;
+    let support_force_d = t_5465a6e710;
+    let girder_force = t_fef02e294d;
+    [
+        support_force_a_left,
+        support_force_a_right,
+        support_force_d_left,
+        support_force_d_right,
+        support_force_a,
+        support_force_d,
+        girder_force,
+    ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
 ///Outputs, by index:
+///- `0`: d/dt support_force_a_left
+///- `1`: d/dt support_force_a_right
+///- `2`: d/dt support_force_d_left
+///- `3`: d/dt support_force_d_right
+///- `4`: d/dt support_force_a
+///- `5`: d/dt support_force_d
+///- `6`: d/dt girder_force
 ///
-///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+///Total ops: 105 per call (82 hoisted to `Prepared::new`; 631 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 0] {
-    []
+) -> [T; 7] {
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let droll = v[4];
+    let contact_a_left = u[4];
+    let contact_a_right = u[5];
+    let contact_d_left = u[6];
+    let contact_d_right = u[7];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a4 = a[4];
+    let t_001e04dc84 = a1 * pre.k_88d39e2d07;
+    let t_23d3234318 = a4 * pre.k_88d3a32d07;
+    let t_3004891f73 = dxi1 * pre.k_fe32542c81;
+    let t_3c1a9715c1 = droll * pre.k_f6edbcad74;
+    let t_443d6af6c5 = dxi0 * pre.k_af5b98a28c;
+    let t_ba669bd5fb = a0 * pre.k_88d39f2d07;
+    let t_c751949407 = t_001e04dc84 + t_23d3234318 + t_3004891f73 + t_3c1a9715c1
+        + t_443d6af6c5 + t_ba669bd5fb;
+    let t_f357dc1f6b = contact_a_left * t_c751949407;
+    let t_080ffa8cdf = dxi1 * pre.k_7e5d84b98d;
+    let t_094cde4c5b = dxi0 * pre.k_4e6d411c5f;
+    let t_20392a32d4 = a1 * pre.k_9daf856f6d;
+    let t_a34427f769 = a0 * pre.k_9daf866f6d;
+    let t_aed5636c3e = droll * pre.k_6f7828f9dd;
+    let t_e28e66805f = a4 * pre.k_9daf8a6f6d;
+    let t_6bdcf90d1a = t_080ffa8cdf + t_094cde4c5b + t_20392a32d4 + t_a34427f769
+        + t_aed5636c3e + t_e28e66805f;
+    let t_8e2ca27526 = contact_a_right * t_6bdcf90d1a;
+    let t_257462c20d = a4 * pre.k_197ad12e94;
+    let t_25d48e82a5 = a0 * pre.k_197ad52e94;
+    let t_8385ab867f = dxi1 * pre.k_77e9b13ee3;
+    let t_919e59fb16 = droll * pre.k_17985ae66c;
+    let t_c584c70d76 = dxi0 * pre.k_76bf905dd9;
+    let t_ec51d3ab9b = a1 * pre.k_197ad42e94;
+    let t_e261696994 = t_257462c20d + t_25d48e82a5 + t_8385ab867f + t_919e59fb16
+        + t_c584c70d76 + t_ec51d3ab9b;
+    let t_715fdb08e0 = contact_d_left * t_e261696994;
+    let t_31d43a9550 = a0 * pre.k_9f9ba12364;
+    let t_8c87694376 = a4 * pre.k_9f9b9d2364;
+    let t_990a3ca8e9 = dxi1 * pre.k_21b0873a93;
+    let t_aa8baafb41 = droll * pre.k_0ea873ecdf;
+    let t_c049edc89b = a1 * pre.k_9f9ba02364;
+    let t_cb96852cec = dxi0 * pre.k_16fc0ceeba;
+    let t_edb49abcaa = t_31d43a9550 + t_8c87694376 + t_990a3ca8e9 + t_aa8baafb41
+        + t_c049edc89b + t_cb96852cec;
+    let t_450506007c = contact_d_right * t_edb49abcaa;
+    let t_0eff9ae756 = dxi0 * pre.k_54cb78da2b;
+    let t_2628407204 = a4 * pre.k_b1e4babbea;
+    let t_a2b1f7d463 = a1 * pre.k_b1e4b5bbea;
+    let t_d5a2305cb2 = droll * pre.k_6e71031402;
+    let t_d74c1e71c8 = a0 * pre.k_b1e4b6bbea;
+    let t_e09bd0395a = dxi1 * pre.k_6a643bfc9a;
+    let t_18cc4b666a = t_0eff9ae756 + t_2628407204 + t_a2b1f7d463 + t_d5a2305cb2
+        + t_d74c1e71c8 + t_e09bd0395a;
+    let t_28ccf96812 = contact_a_left * t_18cc4b666a;
+    let t_047527b029 = dxi1 * pre.k_e374269d81;
+    let t_611d466afc = droll * pre.k_5e494278c4;
+    let t_6a010b650e = dxi0 * pre.k_ab93d56775;
+    let t_6b4069af57 = a0 * pre.k_f5913e682a;
+    let t_8db6759f04 = a4 * pre.k_f59142682a;
+    let t_c9f66dd274 = a1 * pre.k_f5913f682a;
+    let t_3022a83fd6 = t_047527b029 + t_611d466afc + t_6a010b650e + t_6b4069af57
+        + t_8db6759f04 + t_c9f66dd274;
+    let t_7e940420db = contact_a_right * t_3022a83fd6;
+    let t_ad1c79d220 = t_28ccf96812 + t_7e940420db;
+    let t_2b632f8a7a = dxi0 * pre.k_3b85f77184;
+    let t_3a249b8120 = droll * pre.k_952d069b61;
+    let t_62309493aa = a1 * pre.k_e09b036bb7;
+    let t_8bee449d3a = a4 * pre.k_e09b066bb7;
+    let t_c53e32f33a = dxi1 * pre.k_bf42d6d8f5;
+    let t_cb45980668 = a0 * pre.k_e09b026bb7;
+    let t_4122fa4d3a = t_2b632f8a7a + t_3a249b8120 + t_62309493aa + t_8bee449d3a
+        + t_c53e32f33a + t_cb45980668;
+    let t_ae4846e03b = contact_d_right * t_4122fa4d3a;
+    let t_0ed0c4b512 = a4 * pre.k_fea9037cdc;
+    let t_3234befd59 = droll * pre.k_0a60529c08;
+    let t_3d3ef9587a = dxi0 * pre.k_97fb071100;
+    let t_7520103e96 = a0 * pre.k_fea8ff7cdc;
+    let t_d538f49817 = dxi1 * pre.k_e849d3325b;
+    let t_f494471112 = a1 * pre.k_fea8fe7cdc;
+    let t_916c38a4ba = t_0ed0c4b512 + t_3234befd59 + t_3d3ef9587a + t_7520103e96
+        + t_d538f49817 + t_f494471112;
+    let t_d0b17fabb6 = contact_d_left * t_916c38a4ba;
+    let t_f8bf5b6b00 = t_ae4846e03b + t_d0b17fabb6;
+    let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
+    let t_adb4ee8e34 = a4 * pre.k_5f4aad76e5;
+    let t_d5268be8f7 = droll * pre.k_ca63bf1429;
+    let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
+    let t_05e08a0744 = t_8f847bf9a0 + t_adb4ee8e34 + t_d5268be8f7 + t_fb92faeaa4;
+    let rate_of_support_force_a_left = t_f357dc1f6b;
+    let rate_of_support_force_a_right = t_8e2ca27526;
+    let rate_of_support_force_d_left = t_715fdb08e0;
+    let rate_of_support_force_d_right = t_450506007c;
+    let rate_of_support_force_a = t_ad1c79d220;
+    let rate_of_support_force_d = t_f8bf5b6b00;
+    let rate_of_girder_force = t_05e08a0744;
+    [
+        rate_of_support_force_a_left,
+        rate_of_support_force_a_right,
+        rate_of_support_force_d_left,
+        rate_of_support_force_d_right,
+        rate_of_support_force_a,
+        rate_of_support_force_d,
+        rate_of_girder_force,
+    ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
 ///
@@ -21905,252 +22846,280 @@ pub fn parameter_jacobian<T: Real>(
 ///- `123`: d(rocket_y)/ddroll
 ///- `124`: d(rocket_y)/ddyaw
 ///- `125`: d(rocket_y)/ddzeta1
-///- `126`: d(chassis_pitch)/dxi0
-///- `127`: d(chassis_pitch)/dxi1
-///- `128`: d(chassis_pitch)/dxi2
-///- `129`: d(chassis_pitch)/dxi3
-///- `130`: d(chassis_pitch)/droll
-///- `131`: d(chassis_pitch)/dyaw
-///- `132`: d(chassis_pitch)/dzeta1
-///- `133`: d(chassis_pitch)/ddxi0
-///- `134`: d(chassis_pitch)/ddxi1
-///- `135`: d(chassis_pitch)/ddxi2
-///- `136`: d(chassis_pitch)/ddxi3
-///- `137`: d(chassis_pitch)/ddroll
-///- `138`: d(chassis_pitch)/ddyaw
-///- `139`: d(chassis_pitch)/ddzeta1
-///- `140`: d(chassis_roll)/dxi0
-///- `141`: d(chassis_roll)/dxi1
-///- `142`: d(chassis_roll)/dxi2
-///- `143`: d(chassis_roll)/dxi3
-///- `144`: d(chassis_roll)/droll
-///- `145`: d(chassis_roll)/dyaw
-///- `146`: d(chassis_roll)/dzeta1
-///- `147`: d(chassis_roll)/ddxi0
-///- `148`: d(chassis_roll)/ddxi1
-///- `149`: d(chassis_roll)/ddxi2
-///- `150`: d(chassis_roll)/ddxi3
-///- `151`: d(chassis_roll)/ddroll
-///- `152`: d(chassis_roll)/ddyaw
-///- `153`: d(chassis_roll)/ddzeta1
-///- `154`: d(lateral_tip_deflection)/dxi0
-///- `155`: d(lateral_tip_deflection)/dxi1
-///- `156`: d(lateral_tip_deflection)/dxi2
-///- `157`: d(lateral_tip_deflection)/dxi3
-///- `158`: d(lateral_tip_deflection)/droll
-///- `159`: d(lateral_tip_deflection)/dyaw
-///- `160`: d(lateral_tip_deflection)/dzeta1
-///- `161`: d(lateral_tip_deflection)/ddxi0
-///- `162`: d(lateral_tip_deflection)/ddxi1
-///- `163`: d(lateral_tip_deflection)/ddxi2
-///- `164`: d(lateral_tip_deflection)/ddxi3
-///- `165`: d(lateral_tip_deflection)/ddroll
-///- `166`: d(lateral_tip_deflection)/ddyaw
-///- `167`: d(lateral_tip_deflection)/ddzeta1
-///- `168`: d(tube_azimuth)/dxi0
-///- `169`: d(tube_azimuth)/dxi1
-///- `170`: d(tube_azimuth)/dxi2
-///- `171`: d(tube_azimuth)/dxi3
-///- `172`: d(tube_azimuth)/droll
-///- `173`: d(tube_azimuth)/dyaw
-///- `174`: d(tube_azimuth)/dzeta1
-///- `175`: d(tube_azimuth)/ddxi0
-///- `176`: d(tube_azimuth)/ddxi1
-///- `177`: d(tube_azimuth)/ddxi2
-///- `178`: d(tube_azimuth)/ddxi3
-///- `179`: d(tube_azimuth)/ddroll
-///- `180`: d(tube_azimuth)/ddyaw
-///- `181`: d(tube_azimuth)/ddzeta1
-///- `182`: d(d/dt ground_compression_a_left)/dxi0
-///- `183`: d(d/dt ground_compression_a_left)/dxi1
-///- `184`: d(d/dt ground_compression_a_left)/dxi2
-///- `185`: d(d/dt ground_compression_a_left)/dxi3
-///- `186`: d(d/dt ground_compression_a_left)/droll
-///- `187`: d(d/dt ground_compression_a_left)/dyaw
-///- `188`: d(d/dt ground_compression_a_left)/dzeta1
-///- `189`: d(d/dt ground_compression_a_left)/ddxi0
-///- `190`: d(d/dt ground_compression_a_left)/ddxi1
-///- `191`: d(d/dt ground_compression_a_left)/ddxi2
-///- `192`: d(d/dt ground_compression_a_left)/ddxi3
-///- `193`: d(d/dt ground_compression_a_left)/ddroll
-///- `194`: d(d/dt ground_compression_a_left)/ddyaw
-///- `195`: d(d/dt ground_compression_a_left)/ddzeta1
-///- `196`: d(d/dt ground_compression_a_right)/dxi0
-///- `197`: d(d/dt ground_compression_a_right)/dxi1
-///- `198`: d(d/dt ground_compression_a_right)/dxi2
-///- `199`: d(d/dt ground_compression_a_right)/dxi3
-///- `200`: d(d/dt ground_compression_a_right)/droll
-///- `201`: d(d/dt ground_compression_a_right)/dyaw
-///- `202`: d(d/dt ground_compression_a_right)/dzeta1
-///- `203`: d(d/dt ground_compression_a_right)/ddxi0
-///- `204`: d(d/dt ground_compression_a_right)/ddxi1
-///- `205`: d(d/dt ground_compression_a_right)/ddxi2
-///- `206`: d(d/dt ground_compression_a_right)/ddxi3
-///- `207`: d(d/dt ground_compression_a_right)/ddroll
-///- `208`: d(d/dt ground_compression_a_right)/ddyaw
-///- `209`: d(d/dt ground_compression_a_right)/ddzeta1
-///- `210`: d(d/dt ground_compression_d_left)/dxi0
-///- `211`: d(d/dt ground_compression_d_left)/dxi1
-///- `212`: d(d/dt ground_compression_d_left)/dxi2
-///- `213`: d(d/dt ground_compression_d_left)/dxi3
-///- `214`: d(d/dt ground_compression_d_left)/droll
-///- `215`: d(d/dt ground_compression_d_left)/dyaw
-///- `216`: d(d/dt ground_compression_d_left)/dzeta1
-///- `217`: d(d/dt ground_compression_d_left)/ddxi0
-///- `218`: d(d/dt ground_compression_d_left)/ddxi1
-///- `219`: d(d/dt ground_compression_d_left)/ddxi2
-///- `220`: d(d/dt ground_compression_d_left)/ddxi3
-///- `221`: d(d/dt ground_compression_d_left)/ddroll
-///- `222`: d(d/dt ground_compression_d_left)/ddyaw
-///- `223`: d(d/dt ground_compression_d_left)/ddzeta1
-///- `224`: d(d/dt ground_compression_d_right)/dxi0
-///- `225`: d(d/dt ground_compression_d_right)/dxi1
-///- `226`: d(d/dt ground_compression_d_right)/dxi2
-///- `227`: d(d/dt ground_compression_d_right)/dxi3
-///- `228`: d(d/dt ground_compression_d_right)/droll
-///- `229`: d(d/dt ground_compression_d_right)/dyaw
-///- `230`: d(d/dt ground_compression_d_right)/dzeta1
-///- `231`: d(d/dt ground_compression_d_right)/ddxi0
-///- `232`: d(d/dt ground_compression_d_right)/ddxi1
-///- `233`: d(d/dt ground_compression_d_right)/ddxi2
-///- `234`: d(d/dt ground_compression_d_right)/ddxi3
-///- `235`: d(d/dt ground_compression_d_right)/ddroll
-///- `236`: d(d/dt ground_compression_d_right)/ddyaw
-///- `237`: d(d/dt ground_compression_d_right)/ddzeta1
-///- `238`: d(d/dt tip_deflection)/dxi0
-///- `239`: d(d/dt tip_deflection)/dxi1
-///- `240`: d(d/dt tip_deflection)/dxi2
-///- `241`: d(d/dt tip_deflection)/dxi3
-///- `242`: d(d/dt tip_deflection)/droll
-///- `243`: d(d/dt tip_deflection)/dyaw
-///- `244`: d(d/dt tip_deflection)/dzeta1
-///- `245`: d(d/dt tip_deflection)/ddxi0
-///- `246`: d(d/dt tip_deflection)/ddxi1
-///- `247`: d(d/dt tip_deflection)/ddxi2
-///- `248`: d(d/dt tip_deflection)/ddxi3
-///- `249`: d(d/dt tip_deflection)/ddroll
-///- `250`: d(d/dt tip_deflection)/ddyaw
-///- `251`: d(d/dt tip_deflection)/ddzeta1
-///- `252`: d(d/dt tip_direction)/dxi0
-///- `253`: d(d/dt tip_direction)/dxi1
-///- `254`: d(d/dt tip_direction)/dxi2
-///- `255`: d(d/dt tip_direction)/dxi3
-///- `256`: d(d/dt tip_direction)/droll
-///- `257`: d(d/dt tip_direction)/dyaw
-///- `258`: d(d/dt tip_direction)/dzeta1
-///- `259`: d(d/dt tip_direction)/ddxi0
-///- `260`: d(d/dt tip_direction)/ddxi1
-///- `261`: d(d/dt tip_direction)/ddxi2
-///- `262`: d(d/dt tip_direction)/ddxi3
-///- `263`: d(d/dt tip_direction)/ddroll
-///- `264`: d(d/dt tip_direction)/ddyaw
-///- `265`: d(d/dt tip_direction)/ddzeta1
-///- `266`: d(d/dt rocket_x)/dxi0
-///- `267`: d(d/dt rocket_x)/dxi1
-///- `268`: d(d/dt rocket_x)/dxi2
-///- `269`: d(d/dt rocket_x)/dxi3
-///- `270`: d(d/dt rocket_x)/droll
-///- `271`: d(d/dt rocket_x)/dyaw
-///- `272`: d(d/dt rocket_x)/dzeta1
-///- `273`: d(d/dt rocket_x)/ddxi0
-///- `274`: d(d/dt rocket_x)/ddxi1
-///- `275`: d(d/dt rocket_x)/ddxi2
-///- `276`: d(d/dt rocket_x)/ddxi3
-///- `277`: d(d/dt rocket_x)/ddroll
-///- `278`: d(d/dt rocket_x)/ddyaw
-///- `279`: d(d/dt rocket_x)/ddzeta1
-///- `280`: d(d/dt rocket_z)/dxi0
-///- `281`: d(d/dt rocket_z)/dxi1
-///- `282`: d(d/dt rocket_z)/dxi2
-///- `283`: d(d/dt rocket_z)/dxi3
-///- `284`: d(d/dt rocket_z)/droll
-///- `285`: d(d/dt rocket_z)/dyaw
-///- `286`: d(d/dt rocket_z)/dzeta1
-///- `287`: d(d/dt rocket_z)/ddxi0
-///- `288`: d(d/dt rocket_z)/ddxi1
-///- `289`: d(d/dt rocket_z)/ddxi2
-///- `290`: d(d/dt rocket_z)/ddxi3
-///- `291`: d(d/dt rocket_z)/ddroll
-///- `292`: d(d/dt rocket_z)/ddyaw
-///- `293`: d(d/dt rocket_z)/ddzeta1
-///- `294`: d(d/dt rocket_y)/dxi0
-///- `295`: d(d/dt rocket_y)/dxi1
-///- `296`: d(d/dt rocket_y)/dxi2
-///- `297`: d(d/dt rocket_y)/dxi3
-///- `298`: d(d/dt rocket_y)/droll
-///- `299`: d(d/dt rocket_y)/dyaw
-///- `300`: d(d/dt rocket_y)/dzeta1
-///- `301`: d(d/dt rocket_y)/ddxi0
-///- `302`: d(d/dt rocket_y)/ddxi1
-///- `303`: d(d/dt rocket_y)/ddxi2
-///- `304`: d(d/dt rocket_y)/ddxi3
-///- `305`: d(d/dt rocket_y)/ddroll
-///- `306`: d(d/dt rocket_y)/ddyaw
-///- `307`: d(d/dt rocket_y)/ddzeta1
-///- `308`: d(d/dt chassis_pitch)/dxi0
-///- `309`: d(d/dt chassis_pitch)/dxi1
-///- `310`: d(d/dt chassis_pitch)/dxi2
-///- `311`: d(d/dt chassis_pitch)/dxi3
-///- `312`: d(d/dt chassis_pitch)/droll
-///- `313`: d(d/dt chassis_pitch)/dyaw
-///- `314`: d(d/dt chassis_pitch)/dzeta1
-///- `315`: d(d/dt chassis_pitch)/ddxi0
-///- `316`: d(d/dt chassis_pitch)/ddxi1
-///- `317`: d(d/dt chassis_pitch)/ddxi2
-///- `318`: d(d/dt chassis_pitch)/ddxi3
-///- `319`: d(d/dt chassis_pitch)/ddroll
-///- `320`: d(d/dt chassis_pitch)/ddyaw
-///- `321`: d(d/dt chassis_pitch)/ddzeta1
-///- `322`: d(d/dt chassis_roll)/dxi0
-///- `323`: d(d/dt chassis_roll)/dxi1
-///- `324`: d(d/dt chassis_roll)/dxi2
-///- `325`: d(d/dt chassis_roll)/dxi3
-///- `326`: d(d/dt chassis_roll)/droll
-///- `327`: d(d/dt chassis_roll)/dyaw
-///- `328`: d(d/dt chassis_roll)/dzeta1
-///- `329`: d(d/dt chassis_roll)/ddxi0
-///- `330`: d(d/dt chassis_roll)/ddxi1
-///- `331`: d(d/dt chassis_roll)/ddxi2
-///- `332`: d(d/dt chassis_roll)/ddxi3
-///- `333`: d(d/dt chassis_roll)/ddroll
-///- `334`: d(d/dt chassis_roll)/ddyaw
-///- `335`: d(d/dt chassis_roll)/ddzeta1
-///- `336`: d(d/dt lateral_tip_deflection)/dxi0
-///- `337`: d(d/dt lateral_tip_deflection)/dxi1
-///- `338`: d(d/dt lateral_tip_deflection)/dxi2
-///- `339`: d(d/dt lateral_tip_deflection)/dxi3
-///- `340`: d(d/dt lateral_tip_deflection)/droll
-///- `341`: d(d/dt lateral_tip_deflection)/dyaw
-///- `342`: d(d/dt lateral_tip_deflection)/dzeta1
-///- `343`: d(d/dt lateral_tip_deflection)/ddxi0
-///- `344`: d(d/dt lateral_tip_deflection)/ddxi1
-///- `345`: d(d/dt lateral_tip_deflection)/ddxi2
-///- `346`: d(d/dt lateral_tip_deflection)/ddxi3
-///- `347`: d(d/dt lateral_tip_deflection)/ddroll
-///- `348`: d(d/dt lateral_tip_deflection)/ddyaw
-///- `349`: d(d/dt lateral_tip_deflection)/ddzeta1
-///- `350`: d(d/dt tube_azimuth)/dxi0
-///- `351`: d(d/dt tube_azimuth)/dxi1
-///- `352`: d(d/dt tube_azimuth)/dxi2
-///- `353`: d(d/dt tube_azimuth)/dxi3
-///- `354`: d(d/dt tube_azimuth)/droll
-///- `355`: d(d/dt tube_azimuth)/dyaw
-///- `356`: d(d/dt tube_azimuth)/dzeta1
-///- `357`: d(d/dt tube_azimuth)/ddxi0
-///- `358`: d(d/dt tube_azimuth)/ddxi1
-///- `359`: d(d/dt tube_azimuth)/ddxi2
-///- `360`: d(d/dt tube_azimuth)/ddxi3
-///- `361`: d(d/dt tube_azimuth)/ddroll
-///- `362`: d(d/dt tube_azimuth)/ddyaw
-///- `363`: d(d/dt tube_azimuth)/ddzeta1
+///- `126`: d(rocket_lateral)/dxi0
+///- `127`: d(rocket_lateral)/dxi1
+///- `128`: d(rocket_lateral)/dxi2
+///- `129`: d(rocket_lateral)/dxi3
+///- `130`: d(rocket_lateral)/droll
+///- `131`: d(rocket_lateral)/dyaw
+///- `132`: d(rocket_lateral)/dzeta1
+///- `133`: d(rocket_lateral)/ddxi0
+///- `134`: d(rocket_lateral)/ddxi1
+///- `135`: d(rocket_lateral)/ddxi2
+///- `136`: d(rocket_lateral)/ddxi3
+///- `137`: d(rocket_lateral)/ddroll
+///- `138`: d(rocket_lateral)/ddyaw
+///- `139`: d(rocket_lateral)/ddzeta1
+///- `140`: d(chassis_pitch)/dxi0
+///- `141`: d(chassis_pitch)/dxi1
+///- `142`: d(chassis_pitch)/dxi2
+///- `143`: d(chassis_pitch)/dxi3
+///- `144`: d(chassis_pitch)/droll
+///- `145`: d(chassis_pitch)/dyaw
+///- `146`: d(chassis_pitch)/dzeta1
+///- `147`: d(chassis_pitch)/ddxi0
+///- `148`: d(chassis_pitch)/ddxi1
+///- `149`: d(chassis_pitch)/ddxi2
+///- `150`: d(chassis_pitch)/ddxi3
+///- `151`: d(chassis_pitch)/ddroll
+///- `152`: d(chassis_pitch)/ddyaw
+///- `153`: d(chassis_pitch)/ddzeta1
+///- `154`: d(chassis_roll)/dxi0
+///- `155`: d(chassis_roll)/dxi1
+///- `156`: d(chassis_roll)/dxi2
+///- `157`: d(chassis_roll)/dxi3
+///- `158`: d(chassis_roll)/droll
+///- `159`: d(chassis_roll)/dyaw
+///- `160`: d(chassis_roll)/dzeta1
+///- `161`: d(chassis_roll)/ddxi0
+///- `162`: d(chassis_roll)/ddxi1
+///- `163`: d(chassis_roll)/ddxi2
+///- `164`: d(chassis_roll)/ddxi3
+///- `165`: d(chassis_roll)/ddroll
+///- `166`: d(chassis_roll)/ddyaw
+///- `167`: d(chassis_roll)/ddzeta1
+///- `168`: d(lateral_tip_deflection)/dxi0
+///- `169`: d(lateral_tip_deflection)/dxi1
+///- `170`: d(lateral_tip_deflection)/dxi2
+///- `171`: d(lateral_tip_deflection)/dxi3
+///- `172`: d(lateral_tip_deflection)/droll
+///- `173`: d(lateral_tip_deflection)/dyaw
+///- `174`: d(lateral_tip_deflection)/dzeta1
+///- `175`: d(lateral_tip_deflection)/ddxi0
+///- `176`: d(lateral_tip_deflection)/ddxi1
+///- `177`: d(lateral_tip_deflection)/ddxi2
+///- `178`: d(lateral_tip_deflection)/ddxi3
+///- `179`: d(lateral_tip_deflection)/ddroll
+///- `180`: d(lateral_tip_deflection)/ddyaw
+///- `181`: d(lateral_tip_deflection)/ddzeta1
+///- `182`: d(tube_azimuth)/dxi0
+///- `183`: d(tube_azimuth)/dxi1
+///- `184`: d(tube_azimuth)/dxi2
+///- `185`: d(tube_azimuth)/dxi3
+///- `186`: d(tube_azimuth)/droll
+///- `187`: d(tube_azimuth)/dyaw
+///- `188`: d(tube_azimuth)/dzeta1
+///- `189`: d(tube_azimuth)/ddxi0
+///- `190`: d(tube_azimuth)/ddxi1
+///- `191`: d(tube_azimuth)/ddxi2
+///- `192`: d(tube_azimuth)/ddxi3
+///- `193`: d(tube_azimuth)/ddroll
+///- `194`: d(tube_azimuth)/ddyaw
+///- `195`: d(tube_azimuth)/ddzeta1
+///- `196`: d(d/dt ground_compression_a_left)/dxi0
+///- `197`: d(d/dt ground_compression_a_left)/dxi1
+///- `198`: d(d/dt ground_compression_a_left)/dxi2
+///- `199`: d(d/dt ground_compression_a_left)/dxi3
+///- `200`: d(d/dt ground_compression_a_left)/droll
+///- `201`: d(d/dt ground_compression_a_left)/dyaw
+///- `202`: d(d/dt ground_compression_a_left)/dzeta1
+///- `203`: d(d/dt ground_compression_a_left)/ddxi0
+///- `204`: d(d/dt ground_compression_a_left)/ddxi1
+///- `205`: d(d/dt ground_compression_a_left)/ddxi2
+///- `206`: d(d/dt ground_compression_a_left)/ddxi3
+///- `207`: d(d/dt ground_compression_a_left)/ddroll
+///- `208`: d(d/dt ground_compression_a_left)/ddyaw
+///- `209`: d(d/dt ground_compression_a_left)/ddzeta1
+///- `210`: d(d/dt ground_compression_a_right)/dxi0
+///- `211`: d(d/dt ground_compression_a_right)/dxi1
+///- `212`: d(d/dt ground_compression_a_right)/dxi2
+///- `213`: d(d/dt ground_compression_a_right)/dxi3
+///- `214`: d(d/dt ground_compression_a_right)/droll
+///- `215`: d(d/dt ground_compression_a_right)/dyaw
+///- `216`: d(d/dt ground_compression_a_right)/dzeta1
+///- `217`: d(d/dt ground_compression_a_right)/ddxi0
+///- `218`: d(d/dt ground_compression_a_right)/ddxi1
+///- `219`: d(d/dt ground_compression_a_right)/ddxi2
+///- `220`: d(d/dt ground_compression_a_right)/ddxi3
+///- `221`: d(d/dt ground_compression_a_right)/ddroll
+///- `222`: d(d/dt ground_compression_a_right)/ddyaw
+///- `223`: d(d/dt ground_compression_a_right)/ddzeta1
+///- `224`: d(d/dt ground_compression_d_left)/dxi0
+///- `225`: d(d/dt ground_compression_d_left)/dxi1
+///- `226`: d(d/dt ground_compression_d_left)/dxi2
+///- `227`: d(d/dt ground_compression_d_left)/dxi3
+///- `228`: d(d/dt ground_compression_d_left)/droll
+///- `229`: d(d/dt ground_compression_d_left)/dyaw
+///- `230`: d(d/dt ground_compression_d_left)/dzeta1
+///- `231`: d(d/dt ground_compression_d_left)/ddxi0
+///- `232`: d(d/dt ground_compression_d_left)/ddxi1
+///- `233`: d(d/dt ground_compression_d_left)/ddxi2
+///- `234`: d(d/dt ground_compression_d_left)/ddxi3
+///- `235`: d(d/dt ground_compression_d_left)/ddroll
+///- `236`: d(d/dt ground_compression_d_left)/ddyaw
+///- `237`: d(d/dt ground_compression_d_left)/ddzeta1
+///- `238`: d(d/dt ground_compression_d_right)/dxi0
+///- `239`: d(d/dt ground_compression_d_right)/dxi1
+///- `240`: d(d/dt ground_compression_d_right)/dxi2
+///- `241`: d(d/dt ground_compression_d_right)/dxi3
+///- `242`: d(d/dt ground_compression_d_right)/droll
+///- `243`: d(d/dt ground_compression_d_right)/dyaw
+///- `244`: d(d/dt ground_compression_d_right)/dzeta1
+///- `245`: d(d/dt ground_compression_d_right)/ddxi0
+///- `246`: d(d/dt ground_compression_d_right)/ddxi1
+///- `247`: d(d/dt ground_compression_d_right)/ddxi2
+///- `248`: d(d/dt ground_compression_d_right)/ddxi3
+///- `249`: d(d/dt ground_compression_d_right)/ddroll
+///- `250`: d(d/dt ground_compression_d_right)/ddyaw
+///- `251`: d(d/dt ground_compression_d_right)/ddzeta1
+///- `252`: d(d/dt tip_deflection)/dxi0
+///- `253`: d(d/dt tip_deflection)/dxi1
+///- `254`: d(d/dt tip_deflection)/dxi2
+///- `255`: d(d/dt tip_deflection)/dxi3
+///- `256`: d(d/dt tip_deflection)/droll
+///- `257`: d(d/dt tip_deflection)/dyaw
+///- `258`: d(d/dt tip_deflection)/dzeta1
+///- `259`: d(d/dt tip_deflection)/ddxi0
+///- `260`: d(d/dt tip_deflection)/ddxi1
+///- `261`: d(d/dt tip_deflection)/ddxi2
+///- `262`: d(d/dt tip_deflection)/ddxi3
+///- `263`: d(d/dt tip_deflection)/ddroll
+///- `264`: d(d/dt tip_deflection)/ddyaw
+///- `265`: d(d/dt tip_deflection)/ddzeta1
+///- `266`: d(d/dt tip_direction)/dxi0
+///- `267`: d(d/dt tip_direction)/dxi1
+///- `268`: d(d/dt tip_direction)/dxi2
+///- `269`: d(d/dt tip_direction)/dxi3
+///- `270`: d(d/dt tip_direction)/droll
+///- `271`: d(d/dt tip_direction)/dyaw
+///- `272`: d(d/dt tip_direction)/dzeta1
+///- `273`: d(d/dt tip_direction)/ddxi0
+///- `274`: d(d/dt tip_direction)/ddxi1
+///- `275`: d(d/dt tip_direction)/ddxi2
+///- `276`: d(d/dt tip_direction)/ddxi3
+///- `277`: d(d/dt tip_direction)/ddroll
+///- `278`: d(d/dt tip_direction)/ddyaw
+///- `279`: d(d/dt tip_direction)/ddzeta1
+///- `280`: d(d/dt rocket_x)/dxi0
+///- `281`: d(d/dt rocket_x)/dxi1
+///- `282`: d(d/dt rocket_x)/dxi2
+///- `283`: d(d/dt rocket_x)/dxi3
+///- `284`: d(d/dt rocket_x)/droll
+///- `285`: d(d/dt rocket_x)/dyaw
+///- `286`: d(d/dt rocket_x)/dzeta1
+///- `287`: d(d/dt rocket_x)/ddxi0
+///- `288`: d(d/dt rocket_x)/ddxi1
+///- `289`: d(d/dt rocket_x)/ddxi2
+///- `290`: d(d/dt rocket_x)/ddxi3
+///- `291`: d(d/dt rocket_x)/ddroll
+///- `292`: d(d/dt rocket_x)/ddyaw
+///- `293`: d(d/dt rocket_x)/ddzeta1
+///- `294`: d(d/dt rocket_z)/dxi0
+///- `295`: d(d/dt rocket_z)/dxi1
+///- `296`: d(d/dt rocket_z)/dxi2
+///- `297`: d(d/dt rocket_z)/dxi3
+///- `298`: d(d/dt rocket_z)/droll
+///- `299`: d(d/dt rocket_z)/dyaw
+///- `300`: d(d/dt rocket_z)/dzeta1
+///- `301`: d(d/dt rocket_z)/ddxi0
+///- `302`: d(d/dt rocket_z)/ddxi1
+///- `303`: d(d/dt rocket_z)/ddxi2
+///- `304`: d(d/dt rocket_z)/ddxi3
+///- `305`: d(d/dt rocket_z)/ddroll
+///- `306`: d(d/dt rocket_z)/ddyaw
+///- `307`: d(d/dt rocket_z)/ddzeta1
+///- `308`: d(d/dt rocket_y)/dxi0
+///- `309`: d(d/dt rocket_y)/dxi1
+///- `310`: d(d/dt rocket_y)/dxi2
+///- `311`: d(d/dt rocket_y)/dxi3
+///- `312`: d(d/dt rocket_y)/droll
+///- `313`: d(d/dt rocket_y)/dyaw
+///- `314`: d(d/dt rocket_y)/dzeta1
+///- `315`: d(d/dt rocket_y)/ddxi0
+///- `316`: d(d/dt rocket_y)/ddxi1
+///- `317`: d(d/dt rocket_y)/ddxi2
+///- `318`: d(d/dt rocket_y)/ddxi3
+///- `319`: d(d/dt rocket_y)/ddroll
+///- `320`: d(d/dt rocket_y)/ddyaw
+///- `321`: d(d/dt rocket_y)/ddzeta1
+///- `322`: d(d/dt rocket_lateral)/dxi0
+///- `323`: d(d/dt rocket_lateral)/dxi1
+///- `324`: d(d/dt rocket_lateral)/dxi2
+///- `325`: d(d/dt rocket_lateral)/dxi3
+///- `326`: d(d/dt rocket_lateral)/droll
+///- `327`: d(d/dt rocket_lateral)/dyaw
+///- `328`: d(d/dt rocket_lateral)/dzeta1
+///- `329`: d(d/dt rocket_lateral)/ddxi0
+///- `330`: d(d/dt rocket_lateral)/ddxi1
+///- `331`: d(d/dt rocket_lateral)/ddxi2
+///- `332`: d(d/dt rocket_lateral)/ddxi3
+///- `333`: d(d/dt rocket_lateral)/ddroll
+///- `334`: d(d/dt rocket_lateral)/ddyaw
+///- `335`: d(d/dt rocket_lateral)/ddzeta1
+///- `336`: d(d/dt chassis_pitch)/dxi0
+///- `337`: d(d/dt chassis_pitch)/dxi1
+///- `338`: d(d/dt chassis_pitch)/dxi2
+///- `339`: d(d/dt chassis_pitch)/dxi3
+///- `340`: d(d/dt chassis_pitch)/droll
+///- `341`: d(d/dt chassis_pitch)/dyaw
+///- `342`: d(d/dt chassis_pitch)/dzeta1
+///- `343`: d(d/dt chassis_pitch)/ddxi0
+///- `344`: d(d/dt chassis_pitch)/ddxi1
+///- `345`: d(d/dt chassis_pitch)/ddxi2
+///- `346`: d(d/dt chassis_pitch)/ddxi3
+///- `347`: d(d/dt chassis_pitch)/ddroll
+///- `348`: d(d/dt chassis_pitch)/ddyaw
+///- `349`: d(d/dt chassis_pitch)/ddzeta1
+///- `350`: d(d/dt chassis_roll)/dxi0
+///- `351`: d(d/dt chassis_roll)/dxi1
+///- `352`: d(d/dt chassis_roll)/dxi2
+///- `353`: d(d/dt chassis_roll)/dxi3
+///- `354`: d(d/dt chassis_roll)/droll
+///- `355`: d(d/dt chassis_roll)/dyaw
+///- `356`: d(d/dt chassis_roll)/dzeta1
+///- `357`: d(d/dt chassis_roll)/ddxi0
+///- `358`: d(d/dt chassis_roll)/ddxi1
+///- `359`: d(d/dt chassis_roll)/ddxi2
+///- `360`: d(d/dt chassis_roll)/ddxi3
+///- `361`: d(d/dt chassis_roll)/ddroll
+///- `362`: d(d/dt chassis_roll)/ddyaw
+///- `363`: d(d/dt chassis_roll)/ddzeta1
+///- `364`: d(d/dt lateral_tip_deflection)/dxi0
+///- `365`: d(d/dt lateral_tip_deflection)/dxi1
+///- `366`: d(d/dt lateral_tip_deflection)/dxi2
+///- `367`: d(d/dt lateral_tip_deflection)/dxi3
+///- `368`: d(d/dt lateral_tip_deflection)/droll
+///- `369`: d(d/dt lateral_tip_deflection)/dyaw
+///- `370`: d(d/dt lateral_tip_deflection)/dzeta1
+///- `371`: d(d/dt lateral_tip_deflection)/ddxi0
+///- `372`: d(d/dt lateral_tip_deflection)/ddxi1
+///- `373`: d(d/dt lateral_tip_deflection)/ddxi2
+///- `374`: d(d/dt lateral_tip_deflection)/ddxi3
+///- `375`: d(d/dt lateral_tip_deflection)/ddroll
+///- `376`: d(d/dt lateral_tip_deflection)/ddyaw
+///- `377`: d(d/dt lateral_tip_deflection)/ddzeta1
+///- `378`: d(d/dt tube_azimuth)/dxi0
+///- `379`: d(d/dt tube_azimuth)/dxi1
+///- `380`: d(d/dt tube_azimuth)/dxi2
+///- `381`: d(d/dt tube_azimuth)/dxi3
+///- `382`: d(d/dt tube_azimuth)/droll
+///- `383`: d(d/dt tube_azimuth)/dyaw
+///- `384`: d(d/dt tube_azimuth)/dzeta1
+///- `385`: d(d/dt tube_azimuth)/ddxi0
+///- `386`: d(d/dt tube_azimuth)/ddxi1
+///- `387`: d(d/dt tube_azimuth)/ddxi2
+///- `388`: d(d/dt tube_azimuth)/ddxi3
+///- `389`: d(d/dt tube_azimuth)/ddroll
+///- `390`: d(d/dt tube_azimuth)/ddyaw
+///- `391`: d(d/dt tube_azimuth)/ddzeta1
 ///
-///Total ops: 791 per call (106 hoisted to `Prepared::new`; 4262 in the expression trees before elimination).
+///Total ops: 928 per call (107 hoisted to `Prepared::new`; 5088 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 364] {
+) -> [T; 392] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -22188,22 +23157,8 @@ pub fn output_jacobian<T: Real>(
     let t_8003e3ce06 = pre.k_4515da23f9 + t_14d589cf18 + t_272cd7cb9d + t_d7badb60f9;
     let t_a55ce383b0 = t_8003e3ce06 * t_8693a5ec29;
     let t_29b990237f = pre.k_8ba39c7d52 + t_29c50f237b + t_a55ce383b0;
-    let t_bf634ad66c = xi2 * zeta1;
-    let t_4245abdb36 = t_bf634ad66c * yaw;
-    let t_0b15a1d34b = pre.k_a615b13f18 * xi2;
-    let t_552acf44d8 = pre.k_267f642021 + t_0b15a1d34b;
-    let t_1e9d6d729b = t_4245abdb36 * t_552acf44d8;
     let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
     let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_baaa521035 = t_72f1a8122e * xi3;
-    let t_401d9e351a = roll * t_baaa521035;
-    let t_2cf04b5984 = pre.k_cbcf45a451 * t_401d9e351a;
-    let t_a6e1bde838 = pre.k_45727d0b56 * yaw;
-    let t_f4e5ed3073 = pre.k_ecb1a590d5 + t_2cf04b5984 + t_a6e1bde838;
-    let t_875c36c726 = t_8693a5ec29 * t_f4e5ed3073;
-    let t_ae53fe5362 = pre.k_c86cfd8b00 * xi2;
-    let t_af7fec56c5 = pre.k_afe551c115 + t_ae53fe5362;
-    let t_8c49d4bdc7 = t_af7fec56c5 * t_bf634ad66c;
     let t_1ce9a2059c = t_72f1a8122e * yaw;
     let t_3ee25ffe72 = pre.k_c080f69fd1 * t_1ce9a2059c;
     let t_3f2b6fbccc = pre.k_042d401527 * t_72f1a8122e;
@@ -22212,7 +23167,21 @@ pub fn output_jacobian<T: Real>(
     let t_b93c39936a = pre.k_52a0a1a327 * roll;
     let t_d183614384 = t_21d7d5c3be + t_b93c39936a;
     let t_aed7ea35cf = t_609dea5a76 * t_d183614384;
-    let t_4bfe1f87cd = t_1e9d6d729b + t_875c36c726 + t_8c49d4bdc7 + t_aed7ea35cf;
+    let t_0b15a1d34b = pre.k_a615b13f18 * xi2;
+    let t_552acf44d8 = pre.k_267f642021 + t_0b15a1d34b;
+    let t_01228401c5 = t_552acf44d8 * t_a98cfb9597;
+    let t_ae53fe5362 = pre.k_c86cfd8b00 * xi2;
+    let t_af7fec56c5 = pre.k_afe551c115 + t_ae53fe5362;
+    let t_a815d89267 = t_af7fec56c5 * xi2;
+    let t_295d7c9831 = t_01228401c5 + t_a815d89267;
+    let t_ce41a38a19 = t_295d7c9831 * zeta1;
+    let t_4355073fe0 = roll * t_72f1a8122e;
+    let t_0f3e7e3113 = t_4355073fe0 * xi3;
+    let t_8fc6836eaa = pre.k_cbcf45a451 * t_0f3e7e3113;
+    let t_a6e1bde838 = pre.k_45727d0b56 * yaw;
+    let t_6f250377c6 = pre.k_ecb1a590d5 + t_8fc6836eaa + t_a6e1bde838;
+    let t_fb297aa34c = t_6f250377c6 * t_8693a5ec29;
+    let t_76ec1b881e = t_aed7ea35cf + t_ce41a38a19 + t_fb297aa34c;
     let t_a60a120f43 = roll * t_511e3bff32;
     let t_3bdbcfe915 = t_8693a5ec29 * t_a60a120f43;
     let t_e74decbaa8 = pre.k_731ba435d9 * t_3bdbcfe915;
@@ -22249,13 +23218,14 @@ pub fn output_jacobian<T: Real>(
     let t_283a944ea7 = pre.k_519085ed2d + t_a10ed5bcf8;
     let t_a672b809f6 = t_283a944ea7 * t_609dea5a76;
     let t_4c4e134fa5 = pre.k_e63c9d814c + t_a672b809f6 - t_99b46e71ca;
-    let t_d634da4efc = t_8693a5ec29 * t_baaa521035;
-    let t_b00b061b7f = t_609dea5a76 + t_d634da4efc;
-    let t_6a8fa4b7c3 = roll * t_bf634ad66c;
     let t_a047a17b15 = pre.k_39195d8725 * xi2;
     let t_95b6b326e2 = pre.k_7815957d2b + t_a047a17b15;
-    let t_fa810a068d = t_6a8fa4b7c3 * t_95b6b326e2;
-    let t_585693bbfa = t_b00b061b7f + t_fa810a068d;
+    let t_96028aaea4 = t_f5d05e17df * zeta1;
+    let t_848211bf92 = t_95b6b326e2 * t_96028aaea4;
+    let t_baaa521035 = t_72f1a8122e * xi3;
+    let t_d634da4efc = t_8693a5ec29 * t_baaa521035;
+    let t_b00b061b7f = t_609dea5a76 + t_d634da4efc;
+    let t_e512077590 = t_848211bf92 + t_b00b061b7f;
     let t_a647d4ce8b = t_511e3bff32 * t_8693a5ec29;
     let t_2d32c23b46 = pre.k_8aed2065a7 * yaw;
     let t_b1b633bca1 = pre.k_1e5b6ea414 * xi2;
@@ -22282,9 +23252,6 @@ pub fn output_jacobian<T: Real>(
     let t_9cf3b24a26 = t_4e0f8e0965 + t_5eaa041b84 + t_9e224dd737 + t_fa0bc96bf0;
     let t_dd1917e676 = t_609dea5a76 * t_9cf3b24a26;
     let t_ead673161e = pre.k_de11c5228d + t_8d11ceceb5 + t_dd1917e676;
-    let t_5c7fb66d6c = pre.k_90c1547426 * xi2;
-    let t_998aa5cdd1 = pre.k_01fe2b200f + t_5c7fb66d6c;
-    let t_08e6ff9a42 = t_998aa5cdd1 * t_bf634ad66c;
     let t_8ba8b4bdf2 = pre.k_df2295714e * t_1ce9a2059c;
     let t_f25c9db038 = pre.k_40f7abc80a * t_72f1a8122e;
     let t_f7ad7ad32e = t_8ba8b4bdf2 + t_f25c9db038;
@@ -22292,14 +23259,19 @@ pub fn output_jacobian<T: Real>(
     let t_aded67cc77 = pre.k_a001441127 * roll;
     let t_ae7a23d908 = t_96efa067ee + t_aded67cc77;
     let t_093ac0ac97 = t_609dea5a76 * t_ae7a23d908;
+    let t_1633e40565 = pre.k_0f8ce04dc8 * yaw;
+    let t_9bc6806b9e = pre.k_2f07675822 * t_0f3e7e3113;
+    let t_6a5b7a108d = pre.k_efac015c56 + t_1633e40565 + t_9bc6806b9e;
+    let t_511bf4d3cc = t_6a5b7a108d * t_8693a5ec29;
     let t_f7c2b4a169 = pre.k_339140f5f5 * xi2;
     let t_2ea570cd9a = pre.k_c288f76ac8 + t_f7c2b4a169;
-    let t_a39000ec13 = t_2ea570cd9a * t_4245abdb36;
-    let t_1633e40565 = pre.k_0f8ce04dc8 * yaw;
-    let t_8fd2a48100 = pre.k_2f07675822 * t_401d9e351a;
-    let t_c6e1d6b021 = pre.k_efac015c56 + t_1633e40565 + t_8fd2a48100;
-    let t_a66e858f24 = t_8693a5ec29 * t_c6e1d6b021;
-    let t_70a66f8685 = t_08e6ff9a42 + t_093ac0ac97 + t_a39000ec13 + t_a66e858f24;
+    let t_170fdffb5d = t_2ea570cd9a * t_a98cfb9597;
+    let t_5c7fb66d6c = pre.k_90c1547426 * xi2;
+    let t_998aa5cdd1 = pre.k_01fe2b200f + t_5c7fb66d6c;
+    let t_b1395ca120 = t_998aa5cdd1 * xi2;
+    let t_cec41efec3 = t_170fdffb5d + t_b1395ca120;
+    let t_e286f0ed3f = t_cec41efec3 * zeta1;
+    let t_98b73b30c7 = t_093ac0ac97 + t_511bf4d3cc + t_e286f0ed3f;
     let t_5caaaabdc7 = pre.k_8c938b3334 * t_c004e5c3e3;
     let t_8c58252322 = pre.k_1ec225fe89 * t_511e3bff32;
     let t_136a65b780 = t_5caaaabdc7 + t_8c58252322;
@@ -22326,6 +23298,39 @@ pub fn output_jacobian<T: Real>(
     let t_9b78f4061b = pre.k_5eed3d2429 + t_a3d61bcfbe;
     let t_b96c31895f = t_8c4cff8eae * t_9b78f4061b;
     let t_6413f1c822 = t_03b76850d9 + t_b96c31895f;
+    let t_45dd8b88b6 = pre.k_cc9dbf5938 * yaw;
+    let t_c919a877de = (-yaw) * t_a10ed5bcf8;
+    let t_4da5beecb9 = t_c919a877de + t_f5d05e17df;
+    let t_e09821c53d = t_45dd8b88b6 + t_4da5beecb9;
+    let t_7e5b6209a9 = t_8693a5ec29 * t_e09821c53d;
+    let t_e5a36111d7 = t_9498ce8dc7 + t_a98cfb9597;
+    let t_ff788861d6 = pre.k_ddf02c4c31 * roll;
+    let t_f96c42884d = t_ff788861d6 - t_e5a36111d7;
+    let t_bc1b7fb0a0 = t_609dea5a76 * t_f96c42884d;
+    let t_9f56b3c9cb = t_7e5b6209a9 + t_bc1b7fb0a0;
+    let t_ab75dc02b2 = pre.k_3564de089e * xi2;
+    let t_9ef8085480 = pre.k_ff8c287d34 + t_ab75dc02b2;
+    let t_bf634ad66c = xi2 * zeta1;
+    let t_631f88c7ab = t_9ef8085480 * t_bf634ad66c;
+    let t_97edbcce26 = t_0f3e7e3113 + yaw;
+    let t_00f218a862 = (-t_8693a5ec29) * t_97edbcce26;
+    let t_2f87edafed = t_1ce9a2059c * xi3;
+    let t_66161dad7e = t_2f87edafed - roll;
+    let t_861b925af5 = t_609dea5a76 * t_66161dad7e;
+    let t_9614330fe4 = t_00f218a862 + t_861b925af5;
+    let t_02d82896de = t_631f88c7ab + t_9614330fe4;
+    let t_4a6c67408c = (-t_8693a5ec29) * t_a60a120f43;
+    let t_c242a99b2a = t_609dea5a76 * t_c004e5c3e3;
+    let t_ce2d74c489 = t_4a6c67408c + t_c242a99b2a;
+    let t_87458ec8a9 = pre.k_089ae762f3 - t_a10ed5bcf8;
+    let t_9db1310add = t_8693a5ec29 * t_87458ec8a9;
+    let t_7dd120092b = pre.k_b1198fb0cc + t_9db1310add - t_145254724e;
+    let t_d4989616f2 = pre.k_642dfdb827 + t_a10ed5bcf8;
+    let t_3d3d7c3133 = t_609dea5a76 * t_d4989616f2;
+    let t_5d805a1d8d = pre.k_2d047bd1ab + t_3d3d7c3133 - t_99b46e71ca;
+    let t_a9e2176c38 = pre.k_05d58b1d4c * xi2;
+    let t_d749993e0d = pre.k_05d58c1d4c + t_a9e2176c38;
+    let t_c77b069f35 = t_8c4cff8eae * t_d749993e0d;
     let t_6fbf781df0 = dxi2 * pre.k_764333ede3;
     let t_86d3ddc488 = dxi1 * pre.k_170b6638e8;
     let t_f4633c9fd7 = t_6fbf781df0 + t_86d3ddc488;
@@ -22376,23 +23381,30 @@ pub fn output_jacobian<T: Real>(
     let t_ff85774476 = dxi1 * pre.k_f186c61c92;
     let t_b869cdc198 = t_df20879867 + t_ff85774476;
     let t_c1f8f3482d = t_b869cdc198 * yaw;
-    let t_eada931867 = dxi1 * t_f5d05e17df;
-    let t_dbeba6bd45 = pre.k_1c079e408f * t_eada931867;
+    let t_ccaf21bfec = t_5ddc32b9f1 * xi2;
+    let t_c26463157c = pre.k_1c079e408f * t_ccaf21bfec;
     let t_dc7eca0e3d = droll * pre.k_a462323e44;
-    let t_6fdd54611c = t_26391fffeb + t_5b9ec4faf7 + t_5ddd981fdd + t_7c92ec23ec
-        + t_aaf41c84cc + t_c1f8f3482d + t_dbeba6bd45 + t_dc7eca0e3d;
-    let t_976976ab04 = t_609dea5a76 * t_6fdd54611c;
-    let t_65948c19b3 = t_1f0bc88837 + t_976976ab04;
+    let t_d8e210eea3 = t_26391fffeb + t_5b9ec4faf7 + t_5ddd981fdd + t_7c92ec23ec
+        + t_aaf41c84cc + t_c1f8f3482d + t_c26463157c + t_dc7eca0e3d;
+    let t_9449837c76 = t_609dea5a76 * t_d8e210eea3;
+    let t_dd0a968ce5 = t_1f0bc88837 + t_9449837c76;
     let t_358deb6a1d = dxi2 * yaw;
-    let t_7a6958ae04 = t_358deb6a1d * zeta1;
     let t_a64586abbc = pre.k_d643e62759 * xi2;
     let t_fb232ddb21 = pre.k_b37b80e202 + t_a64586abbc;
-    let t_16def3e2ad = t_7a6958ae04 * t_fb232ddb21;
+    let t_804b830fb7 = t_358deb6a1d * t_fb232ddb21;
+    let t_320f9dabcd = pre.k_ed1f0137fe * t_fc6a01e6d0;
+    let t_a4a578c08a = dyaw * pre.k_2527bf1e77;
+    let t_d5bd13dcb0 = t_320f9dabcd + t_a4a578c08a;
+    let t_b489c8426e = t_d5bd13dcb0 * xi2;
+    let t_7279872637 = pre.k_6264f451a3 * xi2;
+    let t_fea189f8f3 = pre.k_ea95faa449 + t_7279872637;
+    let t_fa52e8a295 = dxi2 * t_fea189f8f3;
+    let t_941f37e372 = t_804b830fb7 + t_b489c8426e + t_fa52e8a295;
+    let t_3d30cf05cc = t_941f37e372 * zeta1;
     let t_bb0ba3dadb = dyaw * t_72f1a8122e;
     let t_12c3ae6af2 = pre.k_a7b1d15a70 * t_bb0ba3dadb;
     let t_2a2985a47d = dxi2 * pre.k_435fa33984;
     let t_22b5f6f2c7 = pre.k_8100195d29 * t_2a2985a47d;
-    let t_4355073fe0 = roll * t_72f1a8122e;
     let t_a08e7ec03d = dxi1 * t_4355073fe0;
     let t_6eabe3c6ff = pre.k_a8e434e58d * t_a08e7ec03d;
     let t_9b3fe9635f = pre.k_435fa33984 * t_358deb6a1d;
@@ -22418,14 +23430,6 @@ pub fn output_jacobian<T: Real>(
     let t_f46b3700d1 = t_071a72dcef * xi2;
     let t_0b46dcdcff = t_9396a7319d + t_f46b3700d1;
     let t_647be8a289 = dzeta1 * t_0b46dcdcff;
-    let t_6f4043c8ed = dxi2 * zeta1;
-    let t_7279872637 = pre.k_6264f451a3 * xi2;
-    let t_fea189f8f3 = pre.k_ea95faa449 + t_7279872637;
-    let t_6d800e2b92 = t_6f4043c8ed * t_fea189f8f3;
-    let t_320f9dabcd = pre.k_ed1f0137fe * t_fc6a01e6d0;
-    let t_a4a578c08a = dyaw * pre.k_2527bf1e77;
-    let t_d5bd13dcb0 = t_320f9dabcd + t_a4a578c08a;
-    let t_9214890781 = t_bf634ad66c * t_d5bd13dcb0;
     let t_75488c3dd1 = pre.k_8665dd824b * t_106d3bf6b6;
     let t_f33e51f1fa = dxi1 * pre.k_bfdfe8d56d;
     let t_c87ca5cc37 = t_75488c3dd1 + t_f33e51f1fa;
@@ -22444,8 +23448,7 @@ pub fn output_jacobian<T: Real>(
     let t_a45a419c7c = t_4b1ac62deb * xi3;
     let t_346697cfe3 = t_226ee6c3ad + t_47cf666786 + t_a45a419c7c;
     let t_a64e43ab93 = t_346697cfe3 * t_8693a5ec29;
-    let t_58445ecd5a = t_16def3e2ad + t_59de7494e1 + t_647be8a289 + t_6d800e2b92
-        + t_9214890781 + t_a64e43ab93;
+    let t_a4a6f2a329 = t_3d30cf05cc + t_59de7494e1 + t_647be8a289 + t_a64e43ab93;
     let t_12689dba16 = pre.k_20a85fadc1 * t_d6b881d7cf;
     let t_b8e7bc90bd = pre.k_dbb3525e44 * t_0737af42d9;
     let t_794dc22563 = dyaw * pre.k_5bf4a93164;
@@ -22476,15 +23479,16 @@ pub fn output_jacobian<T: Real>(
     let t_7b7aef2250 = t_1c758c4dfb + t_a10e426224 + t_cbb1b7af70;
     let t_e3ed658d8a = t_7b7aef2250 * t_8693a5ec29;
     let t_797fe134d6 = t_d4d3acddec + t_e3ed658d8a;
+    let t_4f953301a1 = pre.k_a9f0011619 * xi2;
+    let t_0f44e5f388 = pre.k_aef682427a + t_4f953301a1;
+    let t_16ec8f6332 = dxi2 * xi2;
+    let t_41f2286d67 = t_16ec8f6332 * zeta1;
+    let t_549bd836ec = t_0f44e5f388 * t_41f2286d67;
     let t_4efcb4bc97 = pre.k_2615facf4c * t_e10af24d64;
     let t_53e149814d = dxi2 * pre.k_8bbdf26e81;
     let t_66163ec4ab = dxi1 * pre.k_2770fdd59a;
     let t_c28b70c91d = t_4efcb4bc97 + t_53e149814d + t_66163ec4ab;
     let t_613afe46b6 = t_8693a5ec29 * t_c28b70c91d;
-    let t_4f953301a1 = pre.k_a9f0011619 * xi2;
-    let t_0f44e5f388 = pre.k_aef682427a + t_4f953301a1;
-    let t_49251e7595 = dxi2 * t_bf634ad66c;
-    let t_bb1585ffe2 = t_0f44e5f388 * t_49251e7595;
     let t_24675ebf29 = dzeta1 * t_8c4cff8eae;
     let t_74ffbf392c = pre.k_2a35aa2ce4 * xi2;
     let t_c8265bd9e1 = pre.k_de54370acd + t_74ffbf392c;
@@ -22494,12 +23498,11 @@ pub fn output_jacobian<T: Real>(
     let t_ff209b0fae = pre.k_473e11b980 * t_d0d3e2ca51;
     let t_04b98def00 = t_2c6a541aee + t_6b43c275bd + t_ff209b0fae;
     let t_f8f0d8bacf = t_04b98def00 * t_609dea5a76;
-    let t_712a301649 = t_613afe46b6 + t_bb1585ffe2 + t_c8181e1e47 + t_f8f0d8bacf;
+    let t_4e7fa67419 = t_549bd836ec + t_613afe46b6 + t_c8181e1e47 + t_f8f0d8bacf;
     let t_225fb1271e = pre.k_777f5c8a53 * xi2;
     let t_4f4e90dfed = pre.k_e6d84b9b94 + t_225fb1271e;
-    let t_e814258062 = dxi2 * t_a98cfb9597;
-    let t_22525f0e06 = t_4f4e90dfed * t_e814258062;
-    let t_16ec8f6332 = dxi2 * xi2;
+    let t_b9550a1c19 = t_358deb6a1d * xi2;
+    let t_7bc4b0120e = t_4f4e90dfed * t_b9550a1c19;
     let t_29ceb55af8 = pre.k_55ab92bca3 * xi2;
     let t_a1eb0cf659 = pre.k_085c3f9f25 + t_29ceb55af8;
     let t_e2c5e9c9e8 = t_16ec8f6332 * t_a1eb0cf659;
@@ -22507,7 +23510,7 @@ pub fn output_jacobian<T: Real>(
     let t_d3a3af4597 = dyaw * pre.k_4dfdaebc9f;
     let t_5c8975ca1e = t_c67c5f6403 + t_d3a3af4597;
     let t_fb38c8cb99 = t_5c8975ca1e * t_8c4cff8eae;
-    let t_e131adaa8c = t_22525f0e06 + t_e2c5e9c9e8 + t_fb38c8cb99;
+    let t_4fb67c368d = t_7bc4b0120e + t_e2c5e9c9e8 + t_fb38c8cb99;
     let t_9642b56f22 = pre.k_b5ca741b3a * yaw;
     let t_af8c10ed5e = pre.k_40b07b3341 * t_c004e5c3e3;
     let t_c9abd599fc = pre.k_eb2f8f7929 * t_511e3bff32;
@@ -22530,17 +23533,19 @@ pub fn output_jacobian<T: Real>(
     let t_cdb4138922 = t_3fd1926f01 * xi3;
     let t_127807b3f2 = t_b3115421df + t_cdb4138922;
     let t_5c28e65d7b = t_127807b3f2 * t_609dea5a76;
-    let t_6381e24bd0 = pre.k_e9cd204f45 * t_401d9e351a;
-    let t_8e598f729b = pre.k_a04c0bcab9 * yaw;
-    let t_1210e3115d = pre.k_335092d937 + t_6381e24bd0 + t_8e598f729b;
-    let t_8c6e6d2d60 = t_1210e3115d * t_8693a5ec29;
-    let t_5af00da0dd = pre.k_727d56e0a5 * xi2;
-    let t_cb08222934 = pre.k_2270458f9f + t_5af00da0dd;
-    let t_94e4596e21 = t_bf634ad66c * t_cb08222934;
     let t_1884f7ffce = pre.k_d614794396 * xi2;
     let t_fda00e38bb = pre.k_02e0010f1a + t_1884f7ffce;
-    let t_b6630e80c4 = t_4245abdb36 * t_fda00e38bb;
-    let t_eff160b37c = t_5c28e65d7b + t_8c6e6d2d60 + t_94e4596e21 + t_b6630e80c4;
+    let t_472faf092e = t_a98cfb9597 * t_fda00e38bb;
+    let t_5af00da0dd = pre.k_727d56e0a5 * xi2;
+    let t_cb08222934 = pre.k_2270458f9f + t_5af00da0dd;
+    let t_fa22bb53f4 = t_cb08222934 * xi2;
+    let t_ed33446447 = t_472faf092e + t_fa22bb53f4;
+    let t_97bf56e2f7 = t_ed33446447 * zeta1;
+    let t_4049bfbb4c = pre.k_e9cd204f45 * t_0f3e7e3113;
+    let t_8e598f729b = pre.k_a04c0bcab9 * yaw;
+    let t_7e788ae8f4 = pre.k_335092d937 + t_4049bfbb4c + t_8e598f729b;
+    let t_a0abf66842 = t_7e788ae8f4 * t_8693a5ec29;
+    let t_d105f64e0b = t_5c28e65d7b + t_97bf56e2f7 + t_a0abf66842;
     let t_447257c953 = pre.k_13a96022d8 * t_3bdbcfe915;
     let t_74ccf4b8ec = pre.k_301b983adb * t_c004e5c3e3;
     let t_efa1539bad = pre.k_93e093bfcb * t_511e3bff32;
@@ -22567,42 +23572,45 @@ pub fn output_jacobian<T: Real>(
     let t_eee15d0a1b = pre.k_65a7feaac4 + t_b73b184689;
     let t_a8c5997ec9 = t_6803150c76 * t_eee15d0a1b;
     let t_3b1871cb96 = t_07ac67300f + t_a8c5997ec9;
+    let t_fb27c98075 = t_761141e269 + t_d0d3e2ca51;
+    let t_22ac540818 = t_fb27c98075 - t_fdd0c76e0f;
+    let t_1dea4c0cf3 = t_22ac540818 * t_609dea5a76;
     let t_a3a3fd0fa5 = dxi1 * pre.k_ba07084628;
     let t_2db67b8a72 = dxi2 + t_e10af24d64;
     let t_dac7340e2f = t_a3a3fd0fa5 - t_2db67b8a72;
     let t_9b89096719 = t_8693a5ec29 * t_dac7340e2f;
-    let t_19a69e8990 = t_761141e269 + t_d0d3e2ca51 - t_fdd0c76e0f;
-    let t_d67f0d9a4b = t_19a69e8990 * t_609dea5a76;
-    let t_61289c9c4e = t_9b89096719 + t_d67f0d9a4b;
+    let t_45fb27a2a1 = t_1dea4c0cf3 + t_9b89096719;
     let t_9c47b7238f = pre.k_a7f6873ad2 * xi2;
     let t_2532b54c38 = pre.k_1997444d08 + t_9c47b7238f;
     let t_0d9c0e0ee0 = dzeta1 * t_2532b54c38 * t_f5d05e17df;
+    let t_52019acaa9 = t_106d3bf6b6 - dxi1;
+    let t_f1c356b2de = t_2a2985a47d * xi3;
+    let t_8ed32fa3f9 = t_52019acaa9 + t_f1c356b2de;
+    let t_864e2eb3c8 = t_8693a5ec29 * t_8ed32fa3f9;
+    let t_c9655670e8 = dxi1 * t_609dea5a76;
+    let t_e6ae3f039a = t_baaa521035 * t_c9655670e8;
     let t_8c16b5d616 = droll * xi2;
     let t_6274fd4ed8 = pre.k_db06ea6275 * t_8c16b5d616;
     let t_98a0ed17ff = droll * pre.k_d2ebac94cc;
     let t_3d8b2effdd = t_6274fd4ed8 + t_98a0ed17ff;
-    let t_d178bc12e0 = t_3d8b2effdd * t_bf634ad66c;
+    let t_475e07c1e9 = t_3d8b2effdd * xi2;
     let t_9d356ec877 = pre.k_bc0b8dce79 * xi2;
     let t_9b481edf2b = pre.k_d815a2c3a5 + t_9d356ec877;
-    let t_e140bad5fe = roll * t_6f4043c8ed * t_9b481edf2b;
-    let t_c9655670e8 = dxi1 * t_609dea5a76;
-    let t_e6ae3f039a = t_baaa521035 * t_c9655670e8;
-    let t_f1c356b2de = t_2a2985a47d * xi3;
-    let t_59e134f278 = t_106d3bf6b6 + t_f1c356b2de - dxi1;
-    let t_f68400133f = t_59e134f278 * t_8693a5ec29;
-    let t_5492a72fd2 = t_0d9c0e0ee0 + t_d178bc12e0 + t_e140bad5fe + t_e6ae3f039a
-        + t_f68400133f;
+    let t_8eeb5b2538 = t_3b77e7cb48 * t_9b481edf2b;
+    let t_36c5cb0f99 = t_475e07c1e9 + t_8eeb5b2538;
+    let t_fe3f5de5c2 = t_36c5cb0f99 * zeta1;
+    let t_957790ad1e = t_0d9c0e0ee0 + t_864e2eb3c8 + t_e6ae3f039a + t_fe3f5de5c2;
     let t_12872eb9f0 = t_511e3bff32 * t_c9655670e8;
     let t_d3d305e131 = t_0737af42d9 * t_8693a5ec29;
     let t_6238b5eb94 = t_12872eb9f0 + t_d3d305e131;
     let t_11cfe429ff = pre.k_fa851ff085 * xi2;
     let t_83ebc7f936 = pre.k_a69a1bd63d + t_11cfe429ff;
-    let t_6cba2d3def = t_49251e7595 * t_83ebc7f936;
+    let t_47696d0e2b = t_41f2286d67 * t_83ebc7f936;
     let t_b83638bf39 = dyaw * pre.k_850ce59c74;
     let t_0544cc0097 = pre.k_c58e0218f1 * xi2;
     let t_ff9904b67f = pre.k_4cce9286b1 + t_0544cc0097;
     let t_c038dfe865 = t_24675ebf29 * t_ff9904b67f;
-    let t_e3087d9d3b = t_6cba2d3def + t_b83638bf39 + t_c038dfe865;
+    let t_93a4938a0a = t_47696d0e2b + t_b83638bf39 + t_c038dfe865;
     let t_076a25a5e0 = droll * pre.k_aa385bd49f;
     let t_3e55c24590 = pre.k_ae12df11e9 * xi2;
     let t_911726e670 = pre.k_7449ecfc95 + t_3e55c24590;
@@ -22617,8 +23625,8 @@ pub fn output_jacobian<T: Real>(
     let t_a55f3dbae1 = pre.k_5e27398f0c + t_daa6d1ef6f - t_99b46e71ca;
     let t_66234330bd = pre.k_aab803f9ee * xi2;
     let t_7b5aa987c0 = pre.k_6bbb17e199 + t_66234330bd;
-    let t_fc52e08fc7 = t_6a8fa4b7c3 * t_7b5aa987c0;
-    let t_703c955812 = t_b00b061b7f + t_fc52e08fc7;
+    let t_6079921440 = t_7b5aa987c0 * t_96028aaea4;
+    let t_5cfc1f339a = t_6079921440 + t_b00b061b7f;
     let t_bb70f0e324 = pre.k_7c23053842 * yaw;
     let t_734500d0d5 = pre.k_1efdb3d660 * xi2;
     let t_2a661321c8 = pre.k_fd54ba199e + t_734500d0d5;
@@ -22636,6 +23644,7 @@ pub fn output_jacobian<T: Real>(
     let t_e34e5087b5 = t_511e3bff32 * t_f12f72ec07;
     let t_a072e936c8 = t_4b6a2bf67c + t_c2517045dc + t_e34e5087b5;
     let t_04c2274a3d = t_a072e936c8 * xi3;
+    let t_3fdbfbeffa = pre.k_e79f7e89c3 * t_ccaf21bfec;
     let t_457186f512 = dxi2 * pre.k_b2940ca7f5;
     let t_4659863278 = droll * pre.k_0b4c5c472d;
     let t_8dfe9df4c5 = dxi1 * pre.k_0138d88787;
@@ -22644,11 +23653,10 @@ pub fn output_jacobian<T: Real>(
     let t_f339e98e27 = dxi1 * pre.k_7ac5cbd888;
     let t_4528d9995c = t_b03111a31a + t_f339e98e27;
     let t_ae4c548936 = t_4528d9995c * yaw;
-    let t_bc34eda04b = pre.k_e79f7e89c3 * t_eada931867;
     let t_e46ecc1c4d = pre.k_20067d51a3 * t_fc6a01e6d0;
-    let t_3bf13fd52b = t_04c2274a3d + t_457186f512 + t_4659863278 + t_8dfe9df4c5
-        + t_9218b46e9f + t_ae4c548936 + t_bc34eda04b + t_e46ecc1c4d;
-    let t_e90e92aef4 = t_3bf13fd52b * t_609dea5a76;
+    let t_f0b4cbbc31 = t_04c2274a3d + t_3fdbfbeffa + t_457186f512 + t_4659863278
+        + t_8dfe9df4c5 + t_9218b46e9f + t_ae4c548936 + t_e46ecc1c4d;
+    let t_e008ebfb0a = t_609dea5a76 * t_f0b4cbbc31;
     let t_4965028816 = pre.k_e018765cf0 * t_d0d3e2ca51;
     let t_20ff99a306 = pre.k_0e31f57948 * t_5ddc32b9f1;
     let t_40b3092f4c = dyaw * pre.k_f4345689b2;
@@ -22674,7 +23682,7 @@ pub fn output_jacobian<T: Real>(
     let t_30fee8781c = t_4965028816 + t_4b274eca05 + t_65e34aa68a + t_7348fc2a87
         + t_76f0781a23 + t_d4b8ad05a6;
     let t_ea0d55ecce = t_30fee8781c * t_8693a5ec29;
-    let t_7bd330120e = t_e90e92aef4 + t_ea0d55ecce;
+    let t_969aae4f2b = t_e008ebfb0a + t_ea0d55ecce;
     let t_29b4e9b6d0 = pre.k_079ae3883f * xi2;
     let t_935a307ba6 = pre.k_d994cb007c + t_29b4e9b6d0;
     let t_43e365c2ad = t_935a307ba6 * xi2;
@@ -22683,9 +23691,18 @@ pub fn output_jacobian<T: Real>(
     let t_45ff611e18 = t_84db65ac72 * t_a98cfb9597;
     let t_8c7c67ee3d = t_43e365c2ad + t_45ff611e18;
     let t_3408e6c02c = dzeta1 * t_8c7c67ee3d;
+    let t_d4fccd0bdc = dyaw * pre.k_69ab556962;
+    let t_e0817f6906 = pre.k_67b23fa746 * t_fc6a01e6d0;
+    let t_98cd0ed06b = t_d4fccd0bdc + t_e0817f6906;
+    let t_57bbc03d1d = t_98cd0ed06b * xi2;
+    let t_0a6060c1e1 = pre.k_8311e2d773 * xi2;
+    let t_b74c88894d = pre.k_a3c6c89c55 + t_0a6060c1e1;
+    let t_ad9807d3e6 = t_358deb6a1d * t_b74c88894d;
     let t_0b734072d7 = pre.k_45ec6b7920 * xi2;
     let t_c6ac4c865d = pre.k_8b8426d2b8 + t_0b734072d7;
-    let t_63e4c0cb2e = t_6f4043c8ed * t_c6ac4c865d;
+    let t_ba5a70fe0c = dxi2 * t_c6ac4c865d;
+    let t_a5535e4706 = t_57bbc03d1d + t_ad9807d3e6 + t_ba5a70fe0c;
+    let t_3550ee3d6a = t_a5535e4706 * zeta1;
     let t_4cb8253b67 = dxi1 * pre.k_b7dd3ad5ad;
     let t_914336b750 = pre.k_08fe0f2c25 * t_106d3bf6b6;
     let t_4294a00d9d = t_4cb8253b67 + t_914336b750;
@@ -22702,10 +23719,6 @@ pub fn output_jacobian<T: Real>(
     let t_d23edc1285 = t_2560ae5fd6 + t_6068d7ed52 + t_b4921083ba + t_d04d552677
         + t_e25abe876f;
     let t_787ae31b02 = t_609dea5a76 * t_d23edc1285;
-    let t_d4fccd0bdc = dyaw * pre.k_69ab556962;
-    let t_e0817f6906 = pre.k_67b23fa746 * t_fc6a01e6d0;
-    let t_98cd0ed06b = t_d4fccd0bdc + t_e0817f6906;
-    let t_9b8fc28fe8 = t_98cd0ed06b * t_bf634ad66c;
     let t_432413a2d4 = dyaw * pre.k_d1298b251b;
     let t_1de7b62161 = pre.k_9487a8c6bc * t_4d2ac1ebfd;
     let t_3d721a872c = dxi1 * pre.k_90d77ee48c;
@@ -22721,11 +23734,7 @@ pub fn output_jacobian<T: Real>(
     let t_ae8e723678 = roll * t_da81ffbdda;
     let t_f29ce2e437 = t_432413a2d4 + t_941503597e + t_ae8e723678;
     let t_ca2e70a144 = t_8693a5ec29 * t_f29ce2e437;
-    let t_0a6060c1e1 = pre.k_8311e2d773 * xi2;
-    let t_b74c88894d = pre.k_a3c6c89c55 + t_0a6060c1e1;
-    let t_e822d34d2e = t_7a6958ae04 * t_b74c88894d;
-    let t_052f305a75 = t_3408e6c02c + t_63e4c0cb2e + t_787ae31b02 + t_9b8fc28fe8
-        + t_ca2e70a144 + t_e822d34d2e;
+    let t_f13c23d2fa = t_3408e6c02c + t_3550ee3d6a + t_787ae31b02 + t_ca2e70a144;
     let t_0664d466df = dyaw * pre.k_291f46c3db;
     let t_562724832d = pre.k_a8db21defe * t_5ddc32b9f1;
     let t_8c8a25c0da = t_0664d466df + t_562724832d;
@@ -22761,7 +23770,7 @@ pub fn output_jacobian<T: Real>(
     let t_0afb608c64 = t_067667056b * t_8693a5ec29;
     let t_d4179ea0b8 = pre.k_06bde18de8 * xi2;
     let t_d54d666040 = pre.k_c524a7d5ae + t_d4179ea0b8;
-    let t_2a425fc21a = t_49251e7595 * t_d54d666040;
+    let t_87a311e1b1 = t_41f2286d67 * t_d54d666040;
     let t_780210541c = pre.k_fdf948df4e * xi2;
     let t_c89ba6bbb2 = pre.k_84b7f2252e + t_780210541c;
     let t_9787e8726b = t_24675ebf29 * t_c89ba6bbb2;
@@ -22770,18 +23779,18 @@ pub fn output_jacobian<T: Real>(
     let t_fe889f39a3 = pre.k_c4aabc7f6b * t_fdd0c76e0f;
     let t_eddf81cd2d = t_3aa4f3f2ad + t_62754f7380 + t_fe889f39a3;
     let t_bf99b8c373 = t_609dea5a76 * t_eddf81cd2d;
-    let t_bfb9ad02a7 = t_0afb608c64 + t_2a425fc21a + t_9787e8726b + t_bf99b8c373;
+    let t_0d6577fa6e = t_0afb608c64 + t_87a311e1b1 + t_9787e8726b + t_bf99b8c373;
     let t_77c955e867 = pre.k_851ccba37f * t_fc6a01e6d0;
     let t_8254fe6915 = dyaw * pre.k_511189ee9b;
     let t_866388c6b6 = t_77c955e867 + t_8254fe6915;
     let t_237d991c2d = t_866388c6b6 * t_8c4cff8eae;
     let t_1e7c685cc0 = pre.k_9912e7fca2 * xi2;
     let t_174bb1963c = pre.k_73f1685e23 + t_1e7c685cc0;
-    let t_380fb124d9 = t_174bb1963c * t_e814258062;
+    let t_98c3dc9926 = t_174bb1963c * t_b9550a1c19;
     let t_981899760d = pre.k_45fdadee94 * xi2;
     let t_fcdc267c56 = pre.k_73a67329b9 + t_981899760d;
     let t_e993790f87 = t_16ec8f6332 * t_fcdc267c56;
-    let t_e5e70f9731 = t_237d991c2d + t_380fb124d9 + t_e993790f87;
+    let t_874b236f0f = t_237d991c2d + t_98c3dc9926 + t_e993790f87;
     let t_55f2808020 = pre.k_e2015300d7 * yaw;
     let t_46470380a5 = pre.k_f400f6e350 * t_511e3bff32;
     let t_88a3dcfc80 = pre.k_630978c357 * t_c004e5c3e3;
@@ -22797,16 +23806,18 @@ pub fn output_jacobian<T: Real>(
     let t_b9f5a94fc0 = t_0e0151fe0c + t_33be6cf982 + t_43cf7463eb + t_ebbb3b2c22;
     let t_cfcbb4fccb = t_609dea5a76 * t_b9f5a94fc0;
     let t_e291f764d0 = pre.k_50e14abf2c + t_29e2658631 + t_cfcbb4fccb;
+    let t_0a21ba7d99 = pre.k_8b5deadbad * t_0f3e7e3113;
     let t_2ec8d4c98b = pre.k_e9b13dc790 * yaw;
-    let t_47de0b6dbd = pre.k_8b5deadbad * t_401d9e351a;
-    let t_7bfe61918b = pre.k_5c9587c8d5 + t_2ec8d4c98b + t_47de0b6dbd;
-    let t_2fd9ea9037 = t_7bfe61918b * t_8693a5ec29;
-    let t_c9bb39ebd5 = pre.k_647b60c8b3 * xi2;
-    let t_8edcf0f5b3 = pre.k_2811a0f50a + t_c9bb39ebd5;
-    let t_5f717f8776 = t_4245abdb36 * t_8edcf0f5b3;
+    let t_a8f4880eeb = pre.k_5c9587c8d5 + t_0a21ba7d99 + t_2ec8d4c98b;
+    let t_2a32f8b23b = t_8693a5ec29 * t_a8f4880eeb;
     let t_756f36335d = pre.k_f75cde9127 * xi2;
     let t_1f812f4654 = pre.k_658fbeffdb + t_756f36335d;
-    let t_a014faeeda = t_1f812f4654 * t_bf634ad66c;
+    let t_6f3e669247 = t_1f812f4654 * xi2;
+    let t_c9bb39ebd5 = pre.k_647b60c8b3 * xi2;
+    let t_8edcf0f5b3 = pre.k_2811a0f50a + t_c9bb39ebd5;
+    let t_c96457358e = t_8edcf0f5b3 * t_a98cfb9597;
+    let t_c896999b84 = t_6f3e669247 + t_c96457358e;
+    let t_9e52da4172 = t_c896999b84 * zeta1;
     let t_9c68ca1ce9 = pre.k_1b55cfdf50 * roll;
     let t_6c11fcea29 = pre.k_cb055bf014 * t_72f1a8122e;
     let t_e8eaf770f3 = pre.k_2de73cb8f7 * t_1ce9a2059c;
@@ -22814,7 +23825,7 @@ pub fn output_jacobian<T: Real>(
     let t_f39cf31c24 = t_af218ddfb4 * xi3;
     let t_34a785615d = t_9c68ca1ce9 + t_f39cf31c24;
     let t_c9f7ae7577 = t_34a785615d * t_609dea5a76;
-    let t_69639205fc = t_2fd9ea9037 + t_5f717f8776 + t_a014faeeda + t_c9f7ae7577;
+    let t_3160cc7f20 = t_2a32f8b23b + t_9e52da4172 + t_c9f7ae7577;
     let t_1a62aa290c = pre.k_7d59ccbdee * t_511e3bff32;
     let t_6c93bd5278 = pre.k_29ac9477e3 * t_c004e5c3e3;
     let t_45c692f3ca = t_1a62aa290c + t_6c93bd5278;
@@ -22841,6 +23852,91 @@ pub fn output_jacobian<T: Real>(
     let t_3fcecbcdb4 = pre.k_31f18515f2 + t_7b6dd5050f;
     let t_b70a9638c0 = t_3fcecbcdb4 * t_8c4cff8eae;
     let t_a38e1c96f1 = t_01f7484f2a + t_b70a9638c0;
+    let t_9fb26c8f08 = t_fdd0c76e0f - t_d0d3e2ca51;
+    let t_631c7986e1 = t_9fb26c8f08 * yaw;
+    let t_70064595fe = dyaw * pre.k_5c1fe9d7b9;
+    let t_108952935d = t_5ddc32b9f1 - dyaw;
+    let t_8912b8d518 = t_108952935d * t_511e3bff32;
+    let t_950db05590 = t_0737af42d9 * (-yaw);
+    let t_3a7fe392b2 = t_8912b8d518 + t_950db05590;
+    let t_c153463a2d = t_3a7fe392b2 * xi3;
+    let t_c9d639e983 = dxi1 * pre.k_f3920974de;
+    let t_bdf9aa9e09 = dxi2 + t_c9d639e983;
+    let t_db9d6bd3db = roll * t_bdf9aa9e09;
+    let t_b55c6bffba = t_631c7986e1 + t_70064595fe + t_8c16b5d616 + t_c153463a2d
+        + t_db9d6bd3db;
+    let t_defd2b6d68 = t_8693a5ec29 * t_b55c6bffba;
+    let t_ec74102394 = droll * t_511e3bff32;
+    let t_d9c95db9a1 = t_994715ff0a + t_e009f51139 + t_ec74102394;
+    let t_ff26735ff9 = t_d9c95db9a1 * xi3;
+    let t_9d1c71ce36 = t_081393691b + t_fc6a01e6d0 + t_ff26735ff9;
+    let t_2552ffa573 = dxi1 * pre.k_2db93a25a7;
+    let t_733a8c4152 = t_2552ffa573 - dxi2;
+    let t_4061adf671 = t_733a8c4152 * yaw;
+    let t_b163d15f8c = droll * pre.k_7e8c8f75ce;
+    let t_c5d08d8f0b = t_4061adf671 + t_b163d15f8c + t_ccaf21bfec - t_9d1c71ce36;
+    let t_ef6244355e = t_609dea5a76 * t_c5d08d8f0b;
+    let t_e9e6369d0b = t_defd2b6d68 + t_ef6244355e;
+    let t_0549d3a5cb = droll * t_72f1a8122e;
+    let t_579de686b7 = t_0549d3a5cb + t_4116ea0d56 + t_4d2ac1ebfd;
+    let t_973c2be8e9 = t_579de686b7 * xi3;
+    let t_7c576cda54 = dyaw + t_973c2be8e9;
+    let t_de9399caf4 = dxi1 - t_106d3bf6b6;
+    let t_99aaa50c0c = roll * t_de9399caf4;
+    let t_049a28bcc4 = t_99aaa50c0c - t_7c576cda54;
+    let t_0ad839d565 = t_049a28bcc4 * t_8693a5ec29;
+    let t_46bd54746e = pre.k_b148c4a6d2 * xi2;
+    let t_f1cb15efd6 = pre.k_491e9528d1 + t_46bd54746e;
+    let t_0ef6f9e3d6 = dxi2 * t_f1cb15efd6 * zeta1;
+    let t_4f9cb19c5f = t_52019acaa9 * yaw;
+    let t_9251a9afc7 = (-dxi1) * t_4355073fe0;
+    let t_78f438eed0 = t_9251a9afc7 + t_9b3fe9635f + t_bb0ba3dadb;
+    let t_a5c589ab81 = t_78f438eed0 * xi3;
+    let t_eec274156e = t_4f9cb19c5f + t_a5c589ab81 - droll;
+    let t_1beb3134c5 = t_609dea5a76 * t_eec274156e;
+    let t_d2f04c7891 = pre.k_0e09a604dd * xi2;
+    let t_9f98ca4ad5 = pre.k_4ce14f5e6f + t_d2f04c7891;
+    let t_be08da336c = dzeta1 * t_9f98ca4ad5 * xi2;
+    let t_5c8fde4230 = t_0ad839d565 + t_0ef6f9e3d6 + t_1beb3134c5 + t_be08da336c;
+    let t_0e84dc407e = (-t_8693a5ec29) * t_d9c95db9a1;
+    let t_bdf8ff0a33 = dyaw - t_5ddc32b9f1;
+    let t_bef80ab4ae = t_511e3bff32 * t_bdf8ff0a33;
+    let t_8bdb329ec1 = t_bef80ab4ae + t_d6b881d7cf;
+    let t_7dbdf50d48 = t_609dea5a76 * t_8bdb329ec1;
+    let t_1d01dea871 = t_0e84dc407e + t_7dbdf50d48;
+    let t_5a60d05e95 = t_fdd0c76e0f - t_fb27c98075;
+    let t_08e30b3f15 = t_5a60d05e95 * t_8693a5ec29;
+    let t_c3a47f4019 = dxi1 * pre.k_bdec921291;
+    let t_1070d0f09e = t_c3a47f4019 - t_2db67b8a72;
+    let t_e161feb529 = t_1070d0f09e * t_609dea5a76;
+    let t_ad9dd24a8e = t_08e30b3f15 + t_e161feb529;
+    let t_6fbdbd7ec2 = dxi1 * pre.k_02f76daf28;
+    let t_6c61ba2db5 = t_6fbdbd7ec2 - t_2db67b8a72;
+    let t_75bd493bc8 = t_6c61ba2db5 * t_8693a5ec29;
+    let t_aaf5f25337 = t_1dea4c0cf3 + t_75bd493bc8;
+    let t_2d9ff70735 = pre.k_b29c452af8 * xi2;
+    let t_1f48fb279e = pre.k_13bed73a26 + t_2d9ff70735;
+    let t_78b7fe850f = t_16ec8f6332 * t_1f48fb279e;
+    let t_70c71f7c4e = pre.k_9150789371 * roll;
+    let t_2793c592f8 = t_70c71f7c4e - t_e5a36111d7;
+    let t_183d55b5bd = t_2793c592f8 * t_609dea5a76;
+    let t_8f3603f837 = pre.k_d7c99300fb * yaw;
+    let t_37888c09db = t_4da5beecb9 + t_8f3603f837;
+    let t_761d253cb4 = t_37888c09db * t_8693a5ec29;
+    let t_9f68780c7b = t_183d55b5bd + t_761d253cb4;
+    let t_928aca02cb = pre.k_5dd6f678f3 * xi2;
+    let t_0364e73854 = pre.k_da45209978 + t_928aca02cb;
+    let t_b69da466ac = t_0364e73854 * t_bf634ad66c;
+    let t_068d857a1b = t_9614330fe4 + t_b69da466ac;
+    let t_b68e8eaf22 = pre.k_586c595677 - t_a10ed5bcf8;
+    let t_d67fefbc9a = t_8693a5ec29 * t_b68e8eaf22;
+    let t_82f32aeff2 = pre.k_38e1b5868d + t_d67fefbc9a - t_145254724e;
+    let t_1999d3eed3 = pre.k_ef38223270 + t_a10ed5bcf8;
+    let t_2cda8e1fd2 = t_1999d3eed3 * t_609dea5a76;
+    let t_0eeda6dfaf = pre.k_2c348dc2f5 + t_2cda8e1fd2 - t_99b46e71ca;
+    let t_5243ca0ef4 = pre.k_144a7d897b * xi2;
+    let t_5e61f41092 = pre.k_144a7c897b + t_5243ca0ef4;
+    let t_d5af1342c4 = t_5e61f41092 * t_8c4cff8eae;
     [
         T::c(-1.0),
         pre.k_e5e2c07f83,
@@ -22928,7 +24024,7 @@ pub fn output_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_29b990237f,
-        t_4bfe1f87cd,
+        t_76ec1b881e,
         t_f166993751,
         t_bd193274f6,
         t_48fadf87f7,
@@ -22942,7 +24038,7 @@ pub fn output_jacobian<T: Real>(
         T::c(0.0),
         T::c(1.0),
         t_4c4e134fa5,
-        t_585693bbfa,
+        t_e512077590,
         t_a647d4ce8b,
         t_c7ca467a66,
         t_408a1699f7,
@@ -22956,11 +24052,25 @@ pub fn output_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_ead673161e,
-        t_70a66f8685,
+        t_98b73b30c7,
         t_4ffb981126,
         t_e83d453c7d,
         t_38d45142e5,
         t_6413f1c822,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_9f56b3c9cb,
+        t_02d82896de,
+        t_ce2d74c489,
+        t_7dd120092b,
+        t_5d805a1d8d,
+        t_c77b069f35,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -23109,47 +24219,61 @@ pub fn output_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_65948c19b3,
-        t_58445ecd5a,
+        t_dd0a968ce5,
+        t_a4a6f2a329,
         t_4c26b12d52,
         t_797fe134d6,
-        t_712a301649,
-        t_e131adaa8c,
+        t_4e7fa67419,
+        t_4fb67c368d,
         T::c(0.0),
         t_e2b4c6b660,
-        t_eff160b37c,
+        t_d105f64e0b,
         t_7e1c68b4b1,
         t_25b05ea152,
         t_4bd32a9541,
         t_3b1871cb96,
         T::c(0.0),
-        t_61289c9c4e,
-        t_5492a72fd2,
+        t_45fb27a2a1,
+        t_957790ad1e,
         t_6238b5eb94,
-        t_e3087d9d3b,
+        t_93a4938a0a,
         t_076a25a5e0,
         t_0ae702fdc3,
         T::c(1.0),
         t_a55f3dbae1,
-        t_703c955812,
+        t_5cfc1f339a,
         t_a647d4ce8b,
         t_44f5287934,
         t_8ec365a19c,
         t_2b3be7c77c,
         T::c(0.0),
-        t_7bd330120e,
-        t_052f305a75,
+        t_969aae4f2b,
+        t_f13c23d2fa,
         t_8af91d956f,
         t_9c90c0766e,
-        t_bfb9ad02a7,
-        t_e5e70f9731,
+        t_0d6577fa6e,
+        t_874b236f0f,
         T::c(0.0),
         t_e291f764d0,
-        t_69639205fc,
+        t_3160cc7f20,
         t_83d2d92d39,
         t_f25336368e,
         t_eac0bb73f7,
         t_a38e1c96f1,
+        T::c(0.0),
+        t_e9e6369d0b,
+        t_5c8fde4230,
+        t_1d01dea871,
+        t_ad9dd24a8e,
+        t_aaf5f25337,
+        t_78b7fe850f,
+        T::c(0.0),
+        t_9f68780c7b,
+        t_068d857a1b,
+        t_ce2d74c489,
+        t_82f32aeff2,
+        t_0eeda6dfaf,
+        t_d5af1342c4,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -23224,15 +24348,276 @@ pub fn output_parameter_jacobian<T: Real>(
 ///d(observed)/dq then d(observed)/ddq, a row per observed quantity.
 ///
 ///Outputs, by index:
+///- `0`: d(support_force_a_left)/dxi0
+///- `1`: d(support_force_a_left)/dxi1
+///- `2`: d(support_force_a_left)/dxi2
+///- `3`: d(support_force_a_left)/dxi3
+///- `4`: d(support_force_a_left)/droll
+///- `5`: d(support_force_a_left)/dyaw
+///- `6`: d(support_force_a_left)/dzeta1
+///- `7`: d(support_force_a_left)/ddxi0
+///- `8`: d(support_force_a_left)/ddxi1
+///- `9`: d(support_force_a_left)/ddxi2
+///- `10`: d(support_force_a_left)/ddxi3
+///- `11`: d(support_force_a_left)/ddroll
+///- `12`: d(support_force_a_left)/ddyaw
+///- `13`: d(support_force_a_left)/ddzeta1
+///- `14`: d(support_force_a_right)/dxi0
+///- `15`: d(support_force_a_right)/dxi1
+///- `16`: d(support_force_a_right)/dxi2
+///- `17`: d(support_force_a_right)/dxi3
+///- `18`: d(support_force_a_right)/droll
+///- `19`: d(support_force_a_right)/dyaw
+///- `20`: d(support_force_a_right)/dzeta1
+///- `21`: d(support_force_a_right)/ddxi0
+///- `22`: d(support_force_a_right)/ddxi1
+///- `23`: d(support_force_a_right)/ddxi2
+///- `24`: d(support_force_a_right)/ddxi3
+///- `25`: d(support_force_a_right)/ddroll
+///- `26`: d(support_force_a_right)/ddyaw
+///- `27`: d(support_force_a_right)/ddzeta1
+///- `28`: d(support_force_d_left)/dxi0
+///- `29`: d(support_force_d_left)/dxi1
+///- `30`: d(support_force_d_left)/dxi2
+///- `31`: d(support_force_d_left)/dxi3
+///- `32`: d(support_force_d_left)/droll
+///- `33`: d(support_force_d_left)/dyaw
+///- `34`: d(support_force_d_left)/dzeta1
+///- `35`: d(support_force_d_left)/ddxi0
+///- `36`: d(support_force_d_left)/ddxi1
+///- `37`: d(support_force_d_left)/ddxi2
+///- `38`: d(support_force_d_left)/ddxi3
+///- `39`: d(support_force_d_left)/ddroll
+///- `40`: d(support_force_d_left)/ddyaw
+///- `41`: d(support_force_d_left)/ddzeta1
+///- `42`: d(support_force_d_right)/dxi0
+///- `43`: d(support_force_d_right)/dxi1
+///- `44`: d(support_force_d_right)/dxi2
+///- `45`: d(support_force_d_right)/dxi3
+///- `46`: d(support_force_d_right)/droll
+///- `47`: d(support_force_d_right)/dyaw
+///- `48`: d(support_force_d_right)/dzeta1
+///- `49`: d(support_force_d_right)/ddxi0
+///- `50`: d(support_force_d_right)/ddxi1
+///- `51`: d(support_force_d_right)/ddxi2
+///- `52`: d(support_force_d_right)/ddxi3
+///- `53`: d(support_force_d_right)/ddroll
+///- `54`: d(support_force_d_right)/ddyaw
+///- `55`: d(support_force_d_right)/ddzeta1
+///- `56`: d(support_force_a)/dxi0
+///- `57`: d(support_force_a)/dxi1
+///- `58`: d(support_force_a)/dxi2
+///- `59`: d(support_force_a)/dxi3
+///- `60`: d(support_force_a)/droll
+///- `61`: d(support_force_a)/dyaw
+///- `62`: d(support_force_a)/dzeta1
+///- `63`: d(support_force_a)/ddxi0
+///- `64`: d(support_force_a)/ddxi1
+///- `65`: d(support_force_a)/ddxi2
+///- `66`: d(support_force_a)/ddxi3
+///- `67`: d(support_force_a)/ddroll
+///- `68`: d(support_force_a)/ddyaw
+///- `69`: d(support_force_a)/ddzeta1
+///- `70`: d(support_force_d)/dxi0
+///- `71`: d(support_force_d)/dxi1
+///- `72`: d(support_force_d)/dxi2
+///- `73`: d(support_force_d)/dxi3
+///- `74`: d(support_force_d)/droll
+///- `75`: d(support_force_d)/dyaw
+///- `76`: d(support_force_d)/dzeta1
+///- `77`: d(support_force_d)/ddxi0
+///- `78`: d(support_force_d)/ddxi1
+///- `79`: d(support_force_d)/ddxi2
+///- `80`: d(support_force_d)/ddxi3
+///- `81`: d(support_force_d)/ddroll
+///- `82`: d(support_force_d)/ddyaw
+///- `83`: d(support_force_d)/ddzeta1
+///- `84`: d(girder_force)/dxi0
+///- `85`: d(girder_force)/dxi1
+///- `86`: d(girder_force)/dxi2
+///- `87`: d(girder_force)/dxi3
+///- `88`: d(girder_force)/droll
+///- `89`: d(girder_force)/dyaw
+///- `90`: d(girder_force)/dzeta1
+///- `91`: d(girder_force)/ddxi0
+///- `92`: d(girder_force)/ddxi1
+///- `93`: d(girder_force)/ddxi2
+///- `94`: d(girder_force)/ddxi3
+///- `95`: d(girder_force)/ddroll
+///- `96`: d(girder_force)/ddyaw
+///- `97`: d(girder_force)/ddzeta1
 ///
-///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+///Total ops: 60 per call (82 hoisted to `Prepared::new`; 514 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 0] {
-    []
+) -> [T; 98] {
+    let contact_a_left = u[4];
+    let contact_a_right = u[5];
+    let contact_d_left = u[6];
+    let contact_d_right = u[7];
+    let t_c8f8eb881c = contact_a_left * pre.k_0e1d288d80;
+    let t_736571239a = contact_a_left * pre.k_115e62c7a4;
+    let t_96276b703e = contact_a_left * pre.k_8ab44537c1;
+    let t_cbaf4d8beb = contact_a_left * pre.k_c7bf4d2ed2;
+    let t_3c700c5269 = contact_a_left * pre.k_ebc0fbaae3;
+    let t_1da02be169 = contact_a_left * pre.k_becbe15cd4;
+    let t_f90ce427f8 = contact_a_right * pre.k_4d820c1bc4;
+    let t_df082ddfaf = contact_a_right * pre.k_c1d2b135a5;
+    let t_f08def741f = contact_a_right * pre.k_1c8302661b;
+    let t_8983bcb194 = contact_a_right * pre.k_3b2062efb5;
+    let t_4421873551 = contact_a_right * pre.k_377f32ee22;
+    let t_cfc3dfd291 = contact_a_right * pre.k_c9fad79115;
+    let t_48a5203211 = contact_d_left * pre.k_3ffcc0a028;
+    let t_3dc554e46f = contact_d_left * pre.k_9ce193844e;
+    let t_7db3070918 = contact_d_left * pre.k_f6e89442b5;
+    let t_18286f5402 = contact_d_left * pre.k_ec2c00d293;
+    let t_18c41d9535 = contact_d_left * pre.k_0aad575bed;
+    let t_0b2c36e2a7 = contact_d_left * pre.k_353ee226e2;
+    let t_38b0ee79d8 = contact_d_right * pre.k_da9a3733b1;
+    let t_00d23062a1 = contact_d_right * pre.k_d703e3168c;
+    let t_5855387a8e = contact_d_right * pre.k_6d3923a2bf;
+    let t_38c7516bde = contact_d_right * pre.k_6102722d1e;
+    let t_d8b66e5a0e = contact_d_right * pre.k_f3fea40af7;
+    let t_6b8200f8b3 = contact_d_right * pre.k_d8d7e8618f;
+    let t_7f7edd9800 = contact_a_right * pre.k_efc198cd68;
+    let t_842a980afd = contact_a_left * pre.k_8fc31ead54;
+    let t_26441067cf = t_7f7edd9800 + t_842a980afd;
+    let t_64a94a6cd9 = contact_a_right * pre.k_14dfa484ea;
+    let t_e79a4dcb55 = contact_a_left * pre.k_a1b99685cd;
+    let t_6a45414749 = t_64a94a6cd9 + t_e79a4dcb55;
+    let t_712aee3cde = contact_a_left * pre.k_3065f10fc2;
+    let t_a8b32e28a6 = contact_a_right * pre.k_cce260baf5;
+    let t_75ec41d4c5 = t_712aee3cde + t_a8b32e28a6;
+    let t_677ee2dd7c = contact_a_right * pre.k_937abd5b71;
+    let t_a4ce11431a = contact_a_left * pre.k_c80bd13ca8;
+    let t_34508b5dd2 = t_677ee2dd7c + t_a4ce11431a;
+    let t_02c644609b = contact_a_right * pre.k_badf058055;
+    let t_1e0dd12f78 = contact_a_left * pre.k_dd97410db0;
+    let t_3235ad25cb = t_02c644609b + t_1e0dd12f78;
+    let t_54cfb7ccf0 = contact_a_right * pre.k_6ebba0ac7b;
+    let t_f0e28212a8 = contact_a_left * pre.k_ed766c3846;
+    let t_8c24ac5e9e = t_54cfb7ccf0 + t_f0e28212a8;
+    let t_725b1d7116 = contact_d_left * pre.k_1c2b357206;
+    let t_dadc0d3005 = contact_d_right * pre.k_56a073b45b;
+    let t_78f7c2e1ed = t_725b1d7116 + t_dadc0d3005;
+    let t_268aea6cee = contact_d_right * pre.k_9efb409561;
+    let t_5888d1c44c = contact_d_left * pre.k_434a523a53;
+    let t_fa9818c18a = t_268aea6cee + t_5888d1c44c;
+    let t_2529f81fcf = contact_d_left * pre.k_ca5ff7ed0a;
+    let t_36ffb95fd0 = contact_d_right * pre.k_7fe3940d92;
+    let t_bf4ec958d1 = t_2529f81fcf + t_36ffb95fd0;
+    let t_c85272a473 = contact_d_right * pre.k_d463c5b5f5;
+    let t_e433469f8c = contact_d_left * pre.k_aadf77a7b8;
+    let t_fb1e7e7c31 = t_c85272a473 + t_e433469f8c;
+    let t_3091a1e875 = contact_d_right * pre.k_20c403b3b2;
+    let t_fca5592994 = contact_d_left * pre.k_791a736130;
+    let t_b5ce3241fb = t_3091a1e875 + t_fca5592994;
+    let t_663bee56c1 = contact_d_right * pre.k_658c552de1;
+    let t_8842cdf417 = contact_d_left * pre.k_860aae7952;
+    let t_cba92ad72c = t_663bee56c1 + t_8842cdf417;
+    [
+        t_c8f8eb881c,
+        t_736571239a,
+        T::c(0.0),
+        T::c(0.0),
+        t_96276b703e,
+        T::c(0.0),
+        T::c(0.0),
+        t_cbaf4d8beb,
+        t_3c700c5269,
+        T::c(0.0),
+        T::c(0.0),
+        t_1da02be169,
+        T::c(0.0),
+        T::c(0.0),
+        t_f90ce427f8,
+        t_df082ddfaf,
+        T::c(0.0),
+        T::c(0.0),
+        t_f08def741f,
+        T::c(0.0),
+        T::c(0.0),
+        t_8983bcb194,
+        t_4421873551,
+        T::c(0.0),
+        T::c(0.0),
+        t_cfc3dfd291,
+        T::c(0.0),
+        T::c(0.0),
+        t_48a5203211,
+        t_3dc554e46f,
+        T::c(0.0),
+        T::c(0.0),
+        t_7db3070918,
+        T::c(0.0),
+        T::c(0.0),
+        t_18286f5402,
+        t_18c41d9535,
+        T::c(0.0),
+        T::c(0.0),
+        t_0b2c36e2a7,
+        T::c(0.0),
+        T::c(0.0),
+        t_38b0ee79d8,
+        t_00d23062a1,
+        T::c(0.0),
+        T::c(0.0),
+        t_5855387a8e,
+        T::c(0.0),
+        T::c(0.0),
+        t_38c7516bde,
+        t_d8b66e5a0e,
+        T::c(0.0),
+        T::c(0.0),
+        t_6b8200f8b3,
+        T::c(0.0),
+        T::c(0.0),
+        t_26441067cf,
+        t_6a45414749,
+        T::c(0.0),
+        T::c(0.0),
+        t_75ec41d4c5,
+        T::c(0.0),
+        T::c(0.0),
+        t_34508b5dd2,
+        t_3235ad25cb,
+        T::c(0.0),
+        T::c(0.0),
+        t_8c24ac5e9e,
+        T::c(0.0),
+        T::c(0.0),
+        t_78f7c2e1ed,
+        t_fa9818c18a,
+        T::c(0.0),
+        T::c(0.0),
+        t_bf4ec958d1,
+        T::c(0.0),
+        T::c(0.0),
+        t_fb1e7e7c31,
+        t_b5ce3241fb,
+        T::c(0.0),
+        T::c(0.0),
+        t_cba92ad72c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_34cfeafecf,
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_465d66f506,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4283d603a8,
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_68d2e46c62,
+        T::c(0.0),
+        T::c(0.0),
+    ]
 }
 ///d(observed)/dp, a row per observed quantity.
 ///

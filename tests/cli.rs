@@ -75,8 +75,27 @@ fn json_summary_has_every_key_of_the_quantities_table() {
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&o);
     for q in SUMMARY.iter().filter(|q| q.key != "lift_off_time_s") {
-        assert!(v.get(q.key).is_some(), "missing {}", q.key);
+        assert!(v.get(&*q.key).is_some(), "missing {}", q.key);
     }
+    // A model with two supports at each end has each one's keys as well, and its text
+    // summary shows them.
+    let spatial = launcher::model::registry::info("spatial").unwrap();
+    let quantities = launcher::output::quantities::summary_quantities(spatial);
+    let o = launcher(&["simulate", "--json", "--model", "spatial"]);
+    let w = json(&o);
+    for q in quantities.iter().filter(|q| q.key != "lift_off_time_s") {
+        assert!(w.get(&*q.key).is_some(), "spatial: missing {}", q.key);
+    }
+    for key in [
+        "min_ground_compression_a_left_m",
+        "max_support_force_d_right_n",
+        "yaw_rate_at_exit_rad_s",
+    ] {
+        assert!(quantities.iter().any(|q| q.key == key), "{key}");
+        assert!(w[key].is_number(), "spatial: {key} = {}", w[key]);
+    }
+    let text = stdout(&launcher(&["simulate", "--model", "spatial"]));
+    assert!(text.contains("under a_left") && text.contains("max force on d_right"), "{text}");
     for verdict in VERDICTS {
         assert!(v[verdict.key].is_boolean(), "missing {}", verdict.key);
     }

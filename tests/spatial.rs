@@ -99,9 +99,60 @@ fn at_azimuth_zero_the_spatial_launcher_is_the_complete_one() {
     ] {
         report.push((spatial, worst(&column(&s, spatial), &column(&c, complete))));
     }
+    // The summary's supports: each end's smallest compression is the planar support's, each
+    // end's force (both sides together) the planar force, each side's force half of it.
+    let (se, ce) = (&ss.extremes, &cs.extremes);
+    for (key, a, b) in [
+        (
+            "min_ground_compression_a_m",
+            se.min_ground_compression_a_m,
+            ce.min_ground_compression_a_m,
+        ),
+        (
+            "min_ground_compression_d_m",
+            se.min_ground_compression_d_m,
+            ce.min_ground_compression_d_m,
+        ),
+        (
+            "min_ground_compression_a_right_m",
+            se.supports["min_ground_compression_a_right_m"],
+            ce.min_ground_compression_a_m,
+        ),
+        (
+            "min_ground_compression_d_left_m",
+            se.supports["min_ground_compression_d_left_m"],
+            ce.min_ground_compression_d_m,
+        ),
+    ] {
+        report.push((key, rel(a, b)));
+    }
+    for key in [
+        "min_support_force_a_n",
+        "max_support_force_a_n",
+        "min_support_force_d_n",
+        "max_support_force_d_n",
+        "max_girder_force_n",
+    ] {
+        report.push((key, rel(se.loads.get(key), ce.loads.get(key))));
+    }
+    for (side, end) in [
+        ("max_support_force_a_left_n", "max_support_force_a_n"),
+        ("min_support_force_d_right_n", "min_support_force_d_n"),
+    ] {
+        let half = ce.loads.get(end).map(|f| f / 2.0);
+        report.push((side, rel(se.loads.get(side), half)));
+    }
     for (key, r) in &report {
         eprintln!("{key:32} {r:.2e}");
         assert!(*r < 1e-9, "{key}: {r:e} relative");
+    }
+    // What is lateral at exit is zero, and a planar model has none of it.
+    for (key, value) in &ss.at_exit {
+        assert!(
+            value.unwrap().abs() <= 1e-12,
+            "{key} = {value:?} at azimuth 0"
+        );
+        assert_eq!(cs.at_exit[key], None, "{key} of the complete model");
     }
     for key in [
         "roll_rad",
@@ -176,4 +227,86 @@ fn a_mirrored_launch_mirrors_the_lateral_motion() {
     }
     let (r, l) = (&right.summary, &left.summary);
     assert!((r.exit_time_s.unwrap() - l.exit_time_s.unwrap()).abs() < 1e-12);
+    // At exit: the lateral quantities opposite, and not zero.
+    for (key, value) in &r.at_exit {
+        let (a, b) = (value.unwrap(), l.at_exit[key].unwrap());
+        eprintln!("{key:40} {a:+.6e} against {b:+.6e}");
+        assert!(a.abs() > 1e-9, "{key} = {a:e} from an offset tube");
+        assert!(
+            (a + b).abs() <= 1e-9 * a.abs(),
+            "{key}: {a:e} against {b:e}"
+        );
+    }
+    // The summary's supports: the left of the one the right of the other.
+    for (a, b) in [
+        (
+            "min_ground_compression_a_left_m",
+            "min_ground_compression_a_right_m",
+        ),
+        (
+            "min_ground_compression_d_right_m",
+            "min_ground_compression_d_left_m",
+        ),
+    ] {
+        let (x, y) = (
+            r.extremes.supports[a].unwrap(),
+            l.extremes.supports[b].unwrap(),
+        );
+        assert!(
+            (x - y).abs() <= 1e-9 * x.abs(),
+            "{a} {x:e} against {b} {y:e}"
+        );
+    }
+    for (a, b) in [
+        ("max_support_force_a_left_n", "max_support_force_a_right_n"),
+        ("min_support_force_d_right_n", "min_support_force_d_left_n"),
+    ] {
+        let (x, y) = (
+            r.extremes.loads.get(a).unwrap(),
+            l.extremes.loads.get(b).unwrap(),
+        );
+        assert!(
+            (x - y).abs() <= 1e-9 * x.abs(),
+            "{a} {x:e} against {b} {y:e}"
+        );
+    }
+}
+
+#[test]
+fn at_rest_the_four_supports_carry_the_launchers_weight() {
+    // Over the side from an outer tube, so that every support carries its own share.
+    let s = launch(
+        "spatial",
+        &[
+            ("azimuth_deg", 60.0),
+            ("tube_lateral_offset", 0.3),
+            ("tube_vertical_offset", 0.1),
+            ("riding_mass", 500.0),
+        ],
+    )
+    .summary;
+    let case = Case::reference()
+        .for_model(registry::info("spatial").unwrap())
+        .unwrap();
+    let key = |k: &str| case.resolved.get(k).unwrap();
+    let mass = key("chassis_mass")
+        + 2.0 * key("stabilizer_mass")
+        + key("turret_mass")
+        + key("carriage_mass")
+        + key("ramp_mass_per_length") * key("ramp_length")
+        + key("rocket_mass")
+        + 500.0;
+    let weight = key("gravity") * mass;
+    let forces: Vec<f64> = ["a_left", "a_right", "d_left", "d_right"]
+        .iter()
+        .map(|name| s.static_state[&format!("support_force_{name}_n")])
+        .collect();
+    let carried: f64 = forces.iter().sum();
+    eprintln!("weight {weight:.6} N, carried {carried:.6} N by {forces:?}");
+    assert!(
+        (carried - weight).abs() < 1e-9 * weight,
+        "{carried} against {weight}"
+    );
+    // Fired over the right side, the right supports carry more than the left.
+    assert!(forces[1] > forces[0] && forces[3] > forces[2], "{forces:?}");
 }

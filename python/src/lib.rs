@@ -18,6 +18,7 @@ use launcher::launch::Settings;
 use launcher::model::{registry, Default, ModelInfo};
 use launcher::output::montecarlo::{summary, Layout};
 use launcher::output::montecarlo_run::{run_in_folder, Folder};
+use launcher::output::quantities::summary_quantities;
 use launcher::output::tables::{csv_line, summary_header, summary_row};
 use launcher::studies::criteria::{criterion, criterion_names};
 use launcher::studies::distributions::{Correlation, Sampler, Uncertain};
@@ -243,6 +244,7 @@ fn sweep_cases(
             }));
         }
     }
+    let quantities = summary_quantities(inputs.model);
     let text = py.detach(|| {
         let rows: Vec<String> = values
             .par_iter()
@@ -255,13 +257,14 @@ fn sweep_cases(
                     .try_fold(inputs.case.clone(), |c, (k, v)| c.with(k, *v))
                     .and_then(|c| simulate(&c, inputs.model, &inputs.settings));
                 csv_line(&summary_row(
+                    &quantities,
                     first_index as usize + i,
                     row,
                     result.as_ref().map(|l| &l.summary),
                 ))
             })
             .collect();
-        let mut text = csv_line(&summary_header(&columns));
+        let mut text = csv_line(&summary_header(&quantities, &columns));
         for r in rows {
             text.push_str(&r);
         }

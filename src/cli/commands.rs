@@ -16,7 +16,7 @@ use launcher::model::registry;
 use launcher::output::figures::time_histories;
 use launcher::output::files::{print, read_text, OutputDir};
 use launcher::output::plots::{save, Chart, Curve, Scale};
-use launcher::output::quantities::PLOTS;
+use launcher::output::quantities::{summary_quantities, PLOTS};
 use launcher::output::resumable::{self, Opened, Table};
 use launcher::output::tables::{complete_rows, csv_line, series_csv, summary_header, summary_row};
 use launcher::output::text::summary_text;
@@ -363,7 +363,8 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     settings.check()?;
     case.for_model(model)?;
     let keys: Vec<String> = varies.iter().map(|v| v.key.clone()).collect();
-    let header = summary_header(&keys);
+    let quantities = summary_quantities(model);
+    let header = summary_header(&quantities, &keys);
     let run_options = a.solver.run_options();
     let wanted = launcher_file(&case, &a.case, model, Some(&run_options))?;
     let (dir, how) = resumable::open(
@@ -413,6 +414,7 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     sweep.run((done, block), |i, point, result| {
         let values: Vec<f64> = point.iter().map(|p| p.1).collect();
         rows.push_str(&csv_line(&summary_row(
+            &quantities,
             i as usize,
             &values,
             result.as_ref().map(|l| &l.summary),

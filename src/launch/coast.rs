@@ -303,7 +303,7 @@ impl<'a, const N: usize> Stretch<'a, N> {
                 info.parameter("ramp_section_modulus")
                     .map(|i| self.parameters[i]),
             ),
-            ..watch.extremes_by(|name| self.supports.iter().position(|(n, _)| n == name))
+            ..watch.extremes_by(self.supports.iter().map(|(name, _)| name.as_str()))
         }
     }
 }

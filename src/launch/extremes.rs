@@ -68,13 +68,32 @@ impl Watch {
     }
     /// The extremes for the summary.
     pub fn extremes(&self, roles: &Roles) -> Extremes {
-        self.extremes_by(|name| roles.supports.iter().position(|s| s.name == name))
+        self.extremes_by(roles.supports.iter().map(|s| s.name.as_str()))
     }
 
-    /// The extremes for the summary, the supports found by name (`A`, `D`) with `position`.
-    pub fn extremes_by(&self, position: impl Fn(&str) -> Option<usize>) -> Extremes {
-        let find = |name: &str| position(name).and_then(|k| self.min_support[k]);
-        let (a, d) = (find("A"), find("D"));
+    /// The extremes for the summary, `names` the supports' in the watch's order: `A` and `D`,
+    /// or sided ones such as `A_LEFT`, each reported by name, and its end (the name's part
+    /// before `_`) by the smallest of its supports'.
+    pub fn extremes_by<'a>(&self, names: impl Iterator<Item = &'a str>) -> Extremes {
+        let mut ends: [Option<Reached>; 2] = [None, None];
+        let mut supports = std::collections::BTreeMap::new();
+        for (name, reached) in names.zip(&self.min_support) {
+            let (end, side) = name.split_once('_').unwrap_or((name, ""));
+            let Some(k) = ["A", "D"].iter().position(|e| *e == end) else {
+                continue;
+            };
+            if let Some(r) = reached {
+                if ends[k].is_none_or(|e| r.value < e.value) {
+                    ends[k] = Some(*r);
+                }
+            }
+            if !side.is_empty() {
+                let key = format!("min_ground_compression_{}", name.to_lowercase());
+                supports.insert(format!("{key}_m"), reached.map(|x| x.value));
+                supports.insert(format!("{key}_time_s"), reached.map(|x| x.t));
+            }
+        }
+        let [a, d] = ends;
         Extremes {
             min_ground_compression_a_m: a.map(|x| x.value),
             min_ground_compression_a_time_s: a.map(|x| x.t),
@@ -82,6 +101,7 @@ impl Watch {
             min_ground_compression_d_time_s: d.map(|x| x.t),
             max_abs_tip_deflection_m: self.max_tip.map(|x| x.value.abs()),
             max_abs_tip_deflection_time_s: self.max_tip.map(|x| x.t),
+            supports,
             loads: Default::default(),
         }
     }

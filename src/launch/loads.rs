@@ -3,6 +3,8 @@
 //! changes sign (located on the dense output, as the supports' compressions are), and the
 //! largest bending moment along the ramp, with where and when, from the moment's stations.
 
+use std::borrow::Cow;
+
 use super::context::Mode;
 use super::extremes::{Place, Reached};
 use super::summary::Loads;
@@ -35,10 +37,51 @@ pub const PEAK: PeakKeys = PeakKeys {
 pub static LOAD_KEYS: std::sync::LazyLock<Vec<&'static str>> = std::sync::LazyLock::new(|| {
     LOAD_OUTCOMES
         .iter()
-        .flat_map(|o| [o.key, o.time_key])
+        .flat_map(|o| [&*o.key, &*o.time_key])
         .chain([PEAK.moment, PEAK.at, PEAK.time, PEAK.stress])
         .collect()
 });
+
+/// The observed quantity of a support's force: `support_force_<support>`.
+const SUPPORT_FORCE: &str = "support_force_";
+
+/// The outcomes of one support's force beyond the table's (a model with two supports at an
+/// end, `a_left` and `a_right`, observes each one's force as well as the end's): its smallest
+/// and largest force, keyed as the table keys the ends' (`min_support_force_a_left_n`).
+fn support_outcomes(support: &str) -> [LoadOutcome; 2] {
+    let row = |extreme, bound: &str, which: &str| LoadOutcome {
+        key: format!("{bound}_support_force_{support}_n").into(),
+        time_key: format!("{bound}_support_force_{support}_time_s").into(),
+        observed: format!("{SUPPORT_FORCE}{support}").into(),
+        extreme,
+        description: format!("{which} force of the ground on support {support} [N]").into(),
+    };
+    [
+        row(Extreme::Min, "min", "smallest"),
+        row(Extreme::Max, "max", "largest"),
+    ]
+}
+
+/// A model's load outcomes: the table's, then each support's the table lacks.
+pub fn outcomes_of(info: &ModelInfo) -> Vec<LoadOutcome> {
+    let supports = info
+        .observed
+        .iter()
+        .filter_map(|o| o.key.strip_prefix(SUPPORT_FORCE));
+    with_supports(supports)
+}
+
+/// The table's outcomes, then those of each support named.
+fn with_supports<'a>(supports: impl Iterator<Item = &'a str>) -> Vec<LoadOutcome> {
+    let mut out: Vec<LoadOutcome> = LOAD_OUTCOMES.to_vec();
+    for support in supports {
+        let observed = format!("{SUPPORT_FORCE}{support}");
+        if !out.iter().any(|o| o.observed == observed) {
+            out.extend(support_outcomes(support));
+        }
+    }
+    out
+}
 
 impl Loads {
     /// The same loads with every time moved by `t0` (a salvo's launch at its ignition).
@@ -52,6 +95,14 @@ impl Loads {
         out
     }
 
+    /// The supports whose own force outcomes these loads hold (beyond the table's).
+    fn supports(&self) -> impl Iterator<Item = &str> {
+        self.0.keys().filter_map(|k| {
+            let support = k.strip_prefix("min_support_force_")?.strip_suffix("_n")?;
+            (!LOAD_KEYS.contains(&k.as_str())).then_some(support)
+        })
+    }
+
     /// The loads over two stretches: each extreme the more extreme of the two, with its time.
     pub fn combined(&self, other: &Loads) -> Loads {
         let mut out = self.clone();
@@ -60,8 +111,8 @@ impl Loads {
                 out.0.insert(k.to_string(), from.get(k));
             }
         };
-        for o in LOAD_OUTCOMES {
-            let (a, b) = (self.get(o.key), other.get(o.key));
+        for o in with_supports(self.supports().chain(other.supports())) {
+            let (a, b) = (self.get(&o.key), other.get(&o.key));
             let other_wins = match (a, b) {
                 (_, None) => false,
                 (None, Some(_)) => true,
@@ -72,7 +123,7 @@ impl Loads {
                 },
             };
             if other_wins {
-                take(other, &[o.key, o.time_key]);
+                take(other, &[&o.key, &o.time_key]);
             }
         }
         let (a, b) = (self.get(PEAK.moment), other.get(PEAK.moment));
@@ -97,83 +148,84 @@ pub enum Extreme {
 }
 
 /// A load outcome of the summary: the extreme of an observed quantity.
+#[derive(Clone, Debug)]
 pub struct LoadOutcome {
     /// Its summary key.
-    pub key: &'static str,
+    pub key: Cow<'static, str>,
     /// The summary key of its time.
-    pub time_key: &'static str,
+    pub time_key: Cow<'static, str>,
     /// The load: an observed quantity or a quantity of the accelerations.
-    pub observed: &'static str,
+    pub observed: Cow<'static, str>,
     /// Which extreme.
     pub extreme: Extreme,
     /// What it is, for people.
-    pub description: &'static str,
+    pub description: Cow<'static, str>,
 }
 
 /// The load outcomes, one row each (the summary's `Loads` and the sensitivities read it).
 pub static LOAD_OUTCOMES: &[LoadOutcome] = &[
     LoadOutcome {
-        key: "min_support_force_a_n",
-        time_key: "min_support_force_a_time_s",
-        observed: "support_force_a",
+        key: Cow::Borrowed("min_support_force_a_n"),
+        time_key: Cow::Borrowed("min_support_force_a_time_s"),
+        observed: Cow::Borrowed("support_force_a"),
         extreme: Extreme::Min,
-        description: "smallest force of the ground on support A [N]",
+        description: Cow::Borrowed("smallest force of the ground on support A [N]"),
     },
     LoadOutcome {
-        key: "max_support_force_a_n",
-        time_key: "max_support_force_a_time_s",
-        observed: "support_force_a",
+        key: Cow::Borrowed("max_support_force_a_n"),
+        time_key: Cow::Borrowed("max_support_force_a_time_s"),
+        observed: Cow::Borrowed("support_force_a"),
         extreme: Extreme::Max,
-        description: "largest force of the ground on support A [N]",
+        description: Cow::Borrowed("largest force of the ground on support A [N]"),
     },
     LoadOutcome {
-        key: "min_support_force_d_n",
-        time_key: "min_support_force_d_time_s",
-        observed: "support_force_d",
+        key: Cow::Borrowed("min_support_force_d_n"),
+        time_key: Cow::Borrowed("min_support_force_d_time_s"),
+        observed: Cow::Borrowed("support_force_d"),
         extreme: Extreme::Min,
-        description: "smallest force of the ground on support D [N]",
+        description: Cow::Borrowed("smallest force of the ground on support D [N]"),
     },
     LoadOutcome {
-        key: "max_support_force_d_n",
-        time_key: "max_support_force_d_time_s",
-        observed: "support_force_d",
+        key: Cow::Borrowed("max_support_force_d_n"),
+        time_key: Cow::Borrowed("max_support_force_d_time_s"),
+        observed: Cow::Borrowed("support_force_d"),
         extreme: Extreme::Max,
-        description: "largest force of the ground on support D [N]",
+        description: Cow::Borrowed("largest force of the ground on support D [N]"),
     },
     LoadOutcome {
-        key: "max_girder_force_n",
-        time_key: "max_girder_force_time_s",
-        observed: "girder_force",
+        key: Cow::Borrowed("max_girder_force_n"),
+        time_key: Cow::Borrowed("max_girder_force_time_s"),
+        observed: Cow::Borrowed("girder_force"),
         extreme: Extreme::Magnitude,
-        description: "girder force of largest magnitude [N]",
+        description: Cow::Borrowed("girder force of largest magnitude [N]"),
     },
     LoadOutcome {
-        key: "max_cylinder_force_n",
-        time_key: "max_cylinder_force_time_s",
-        observed: "cylinder_force",
+        key: Cow::Borrowed("max_cylinder_force_n"),
+        time_key: Cow::Borrowed("max_cylinder_force_time_s"),
+        observed: Cow::Borrowed("cylinder_force"),
         extreme: Extreme::Max,
-        description: "largest force of the elevating cylinder on the ramp [N]",
+        description: Cow::Borrowed("largest force of the elevating cylinder on the ramp [N]"),
     },
     LoadOutcome {
-        key: "max_pivot_force_along_ramp_n",
-        time_key: "max_pivot_force_along_ramp_time_s",
-        observed: "pivot_force_along_ramp",
+        key: Cow::Borrowed("max_pivot_force_along_ramp_n"),
+        time_key: Cow::Borrowed("max_pivot_force_along_ramp_time_s"),
+        observed: Cow::Borrowed("pivot_force_along_ramp"),
         extreme: Extreme::Magnitude,
-        description: "pivot force along the ramp of largest magnitude [N]",
+        description: Cow::Borrowed("pivot force along the ramp of largest magnitude [N]"),
     },
     LoadOutcome {
-        key: "max_pivot_force_normal_n",
-        time_key: "max_pivot_force_normal_time_s",
-        observed: "pivot_force_normal",
+        key: Cow::Borrowed("max_pivot_force_normal_n"),
+        time_key: Cow::Borrowed("max_pivot_force_normal_time_s"),
+        observed: Cow::Borrowed("pivot_force_normal"),
         extreme: Extreme::Magnitude,
-        description: "pivot force normal to the ramp of largest magnitude [N]",
+        description: Cow::Borrowed("pivot force normal to the ramp of largest magnitude [N]"),
     },
     LoadOutcome {
-        key: "max_abs_ramp_bending_moment_at_support_n_m",
-        time_key: "max_abs_ramp_bending_moment_at_support_time_s",
-        observed: "ramp_bending_moment_at_support",
+        key: Cow::Borrowed("max_abs_ramp_bending_moment_at_support_n_m"),
+        time_key: Cow::Borrowed("max_abs_ramp_bending_moment_at_support_time_s"),
+        observed: Cow::Borrowed("ramp_bending_moment_at_support"),
         extreme: Extreme::Absolute,
-        description: "largest |bending moment| of the ramp over the cylinder [N m]",
+        description: Cow::Borrowed("largest |bending moment| of the ramp over the cylinder [N m]"),
     },
 ];
 
@@ -277,7 +329,7 @@ impl LoadWatch {
 
     /// Where a load outcome was reached (its value signed), if the model has the quantity.
     pub fn reached(&self, info: &ModelInfo, outcome: &LoadOutcome) -> Option<Reached> {
-        let i = info.load(outcome.observed)?;
+        let i = info.load(&outcome.observed)?;
         let (low, high) = (self.min[i]?, self.max[i]?);
         Some(match outcome.extreme {
             Extreme::Min => low,
@@ -292,20 +344,21 @@ impl LoadWatch {
         })
     }
 
-    /// The loads for the summary: every key of `LOAD_KEYS`, null where the model lacks it.
+    /// The loads for the summary: every key of `LOAD_KEYS`, null where the model lacks it,
+    /// and each support's own force outcomes where the model observes them.
     pub fn loads(&self, info: &ModelInfo, section_modulus: Option<f64>) -> Loads {
         let mut out = Loads(LOAD_KEYS.iter().map(|k| (k.to_string(), None)).collect());
         let mut set = |key: &str, value: Option<f64>| {
             out.0.insert(key.to_string(), value);
         };
-        for outcome in LOAD_OUTCOMES {
+        for outcome in &outcomes_of(info) {
             let r = self.reached(info, outcome);
             let value = r.map(|r| match outcome.extreme {
                 Extreme::Absolute => r.value.abs(),
                 _ => r.value,
             });
-            set(outcome.key, value);
-            set(outcome.time_key, r.map(|r| r.t));
+            set(&outcome.key, value);
+            set(&outcome.time_key, r.map(|r| r.t));
         }
         let m = self.moment.as_ref();
         set(PEAK.moment, m.map(|p| p.value.abs()));

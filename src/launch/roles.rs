@@ -3,6 +3,7 @@
 //! output `ground_compression_<s>` with its contact input `contact_<s>`, the tip outputs.
 //! A model without some of them simulates what it can; the summary leaves the rest null.
 
+use super::summary::AT_EXIT;
 use crate::error::Error;
 use crate::model::ModelInfo;
 
@@ -34,6 +35,8 @@ pub struct Roles {
     pub tip_direction: Option<usize>,
     /// The tip deflection coordinate (ξ3), for the static state.
     pub tip_coordinate: Option<usize>,
+    /// The output of each of `summary::AT_EXIT`, where the model has it.
+    pub at_exit: Vec<Option<usize>>,
 }
 
 impl Roles {
@@ -71,6 +74,7 @@ impl Roles {
             tip: model.output("tip_deflection"),
             tip_direction: model.output("tip_direction"),
             tip_coordinate: model.coordinate("xi3"),
+            at_exit: AT_EXIT.iter().map(|a| model.output(a.output)).collect(),
         })
     }
 }

@@ -13,7 +13,7 @@ use super::loads::{Probe, MOMENT_FIELD};
 use super::rest::{blame, implausibility, implausible_error, rest_inputs, static_state};
 use super::roles::Roles;
 use super::series::{columns, record, unit_key};
-use super::summary::{ContactChange, Diagram, Extremes, Launch, LiftOff, Series, Summary};
+use super::summary::{ContactChange, Diagram, Extremes, Launch, LiftOff, Series, Summary, AT_EXIT};
 use super::trace::{Item, Trace};
 use super::{no_launch, AfterLiftOff, Outcome, Settings};
 use crate::case::ModelCase;
@@ -215,6 +215,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
             tip_velocity_at_exit_m_s: None,
             ramp_angle_at_exit_rad: None,
             ramp_rate_at_exit_rad_s: None,
+            at_exit: AT_EXIT.iter().map(|a| (a.key.to_string(), None)).collect(),
             extremes: Extremes::default(),
             allowables: r.allowables(),
             stable: None,
@@ -589,6 +590,12 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
                 if let Some(i) = roles.tip_direction {
                     self.summary.ramp_angle_at_exit_rad = Some(out[i]);
                     self.summary.ramp_rate_at_exit_rad_s = Some(out[n_out + i]);
+                }
+                for (a, i) in AT_EXIT.iter().zip(&roles.at_exit) {
+                    if let Some(i) = i {
+                        let value = out[if a.rate { n_out + i } else { *i }];
+                        self.summary.at_exit.insert(a.key.to_string(), Some(value));
+                    }
                 }
                 if self.settings.output_step.is_some()
                     && self.series.rows.last().is_none_or(|r| r[0] < t_event)

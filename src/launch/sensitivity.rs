@@ -879,14 +879,14 @@ fn extremes(info: &ModelInfo, roles: &Roles, watch: &Watch) -> Vec<Request> {
     }
     for outcome in LOAD_OUTCOMES {
         let (Some(i), Some(reached)) = (
-            info.observed(outcome.observed),
+            info.observed(&outcome.observed),
             watch.loads.reached(info, outcome),
         ) else {
             continue;
         };
         let absolute = outcome.extreme == Extreme::Absolute && reached.value < 0.0;
         requests.push(Request {
-            value_outcome: outcome.key,
+            value_outcome: &outcome.key,
             time_outcome: None,
             row: Row::Observed(i),
             sign: if absolute { -1.0 } else { 1.0 },
@@ -992,7 +992,7 @@ pub fn outcomes() -> impl Iterator<Item = (&'static str, &'static str)> {
     OUTCOMES
         .iter()
         .copied()
-        .chain(LOAD_OUTCOMES.iter().map(|o| (o.key, o.description)))
+        .chain(LOAD_OUTCOMES.iter().map(|o| (&*o.key, &*o.description)))
 }
 
 /// An event in words.

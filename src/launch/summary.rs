@@ -34,7 +34,7 @@ pub struct ContactChange {
 /// Extremes over a stretch of the launch.
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
 pub struct Extremes {
-    /// Smallest Δ_A [m].
+    /// Smallest Δ_A [m] (of any support at A).
     pub min_ground_compression_a_m: Option<f64>,
     /// When [s].
     pub min_ground_compression_a_time_s: Option<f64>,
@@ -46,6 +46,11 @@ pub struct Extremes {
     pub max_abs_tip_deflection_m: Option<f64>,
     /// When [s].
     pub max_abs_tip_deflection_time_s: Option<f64>,
+    /// Each support's smallest compression and when, where an end has more than one
+    /// support (`min_ground_compression_a_left_m`, `..._time_s`); the end's keys above are
+    /// then the smallest of its supports'.
+    #[serde(flatten)]
+    pub supports: BTreeMap<String, Option<f64>>,
     /// The design loads.
     #[serde(flatten)]
     pub loads: Loads,
@@ -111,6 +116,10 @@ pub struct Summary {
     pub ramp_angle_at_exit_rad: Option<f64>,
     /// Its rate at exit [rad/s].
     pub ramp_rate_at_exit_rad_s: Option<f64>,
+    /// The lateral quantities at exit, by the keys of `AT_EXIT` (null where the model lacks
+    /// the output: a planar model).
+    #[serde(flatten)]
+    pub at_exit: BTreeMap<String, Option<f64>>,
     /// The extremes while the launch is inside the model.
     #[serde(flatten)]
     pub extremes: Extremes,
@@ -173,6 +182,40 @@ impl Summary {
         self.verdicts().iter().any(|(_, v)| *v == Some(false))
     }
 }
+
+/// An output's value or rate read at exit into the summary.
+pub struct AtExit {
+    /// The summary key.
+    pub key: &'static str,
+    /// The model's output.
+    pub output: &'static str,
+    /// Its rate (not its value).
+    pub rate: bool,
+}
+
+/// The lateral quantities a summary reads at exit, where the model has the output.
+pub const AT_EXIT: &[AtExit] = &[
+    AtExit {
+        key: "lateral_tip_deflection_at_exit_m",
+        output: "lateral_tip_deflection",
+        rate: false,
+    },
+    AtExit {
+        key: "lateral_tip_velocity_at_exit_m_s",
+        output: "lateral_tip_deflection",
+        rate: true,
+    },
+    AtExit {
+        key: "yaw_rate_at_exit_rad_s",
+        output: "tube_azimuth",
+        rate: true,
+    },
+    AtExit {
+        key: "rocket_lateral_velocity_at_exit_m_s",
+        output: "rocket_lateral",
+        rate: true,
+    },
+];
 
 /// A column of the time series.
 #[derive(Clone, Debug, PartialEq)]

@@ -72,7 +72,7 @@ impl Layout {
         match &d.result {
             Ok(l) => {
                 let s = &l.summary;
-                row.extend(SUMMARY.iter().map(|q| cell((q.read)(s))));
+                row.extend(SUMMARY.iter().map(|q| cell(q.value(s))));
                 row.extend(VERDICTS.iter().map(|v| match (v.read)(s) {
                     Some(b) => b.to_string(),
                     None => String::new(),

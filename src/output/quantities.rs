@@ -2,321 +2,433 @@
 //! read them), the verdicts, and the time-series plots. The summary text, the sweep's CSV
 //! columns, the plots and the command-line tests all read these tables.
 
+use std::borrow::Cow;
+
 use crate::launch::Summary;
+use crate::model::ModelInfo;
 
 /// A number of the summary.
+#[derive(Clone)]
 pub struct Quantity {
     /// Its JSON and CSV key.
-    pub key: &'static str,
+    pub key: Cow<'static, str>,
     /// What it is, for people.
-    pub label: &'static str,
+    pub label: Cow<'static, str>,
     /// The unit it is shown in.
     pub unit: &'static str,
     /// Shown value = value × scale.
     pub scale: f64,
     /// Digits after the point when shown.
     pub digits: usize,
-    /// How to read it.
-    pub read: fn(&Summary) -> Option<f64>,
+    /// How to read it, given its key.
+    pub read: fn(&Summary, &str) -> Option<f64>,
+}
+
+impl Quantity {
+    /// Its value in a summary.
+    pub fn value(&self, s: &Summary) -> Option<f64> {
+        (self.read)(s, &self.key)
+    }
+}
+
+/// The summary's numbers for a model, in the order they are shown: the table's, each
+/// support's own after its end's where an end has more than one support (`a_left`,
+/// `a_right`: their smallest compressions after the end's, their forces after the end's).
+pub fn summary_quantities(info: &ModelInfo) -> Vec<Quantity> {
+    let sided = |prefix: &str, keys: &mut dyn Iterator<Item = &str>| -> Vec<String> {
+        keys.filter_map(|k| k.strip_prefix(prefix))
+            .filter(|name| name.contains('_'))
+            .map(str::to_string)
+            .collect()
+    };
+    let compressed = sided(
+        "ground_compression_",
+        &mut info.outputs.iter().map(|o| o.key),
+    );
+    let forced = sided("support_force_", &mut info.observed.iter().map(|o| o.key));
+    let pair = |key: String, label: String, unit, scale, digits, read| {
+        [
+            Quantity {
+                key: format!("{key}_{}", if unit == "mm" { "m" } else { "n" }).into(),
+                label: label.into(),
+                unit,
+                scale,
+                digits,
+                read,
+            },
+            Quantity {
+                key: format!("{key}_time_s").into(),
+                label: "  at".into(),
+                unit: "s",
+                scale: 1.0,
+                digits: 6,
+                read,
+            },
+        ]
+    };
+    let mut out = vec![];
+    for q in SUMMARY {
+        out.push(q.clone());
+        // After the end's last row, each of its supports'.
+        let end = |k: &str, prefix: &str| {
+            k.strip_prefix(prefix)
+                .and_then(|rest| rest.strip_suffix("_time_s"))
+                .map(str::to_string)
+        };
+        if let Some(e) = end(&q.key, "min_ground_compression_") {
+            for name in compressed
+                .iter()
+                .filter(|n| n.split('_').next() == Some(&e))
+            {
+                out.extend(pair(
+                    format!("min_ground_compression_{name}"),
+                    format!("  under {name}"),
+                    "mm",
+                    1e3,
+                    4,
+                    |s, k| s.extremes.supports.get(k).copied().flatten(),
+                ));
+            }
+        }
+        if let Some(e) = end(&q.key, "max_support_force_") {
+            for name in forced.iter().filter(|n| n.split('_').next() == Some(&e)) {
+                for bound in ["min", "max"] {
+                    out.extend(pair(
+                        format!("{bound}_support_force_{name}"),
+                        format!("  {bound} force on {name}"),
+                        "kN",
+                        1e-3,
+                        3,
+                        |s, k| s.extremes.loads.get(k),
+                    ));
+                }
+            }
+        }
+    }
+    out
 }
 
 /// The summary's numbers, in the order they are shown.
 pub static SUMMARY: &[Quantity] = &[
     Quantity {
-        key: "release_time_s",
-        label: "release",
+        key: Cow::Borrowed("release_time_s"),
+        label: Cow::Borrowed("release"),
         unit: "ms",
         scale: 1e3,
         digits: 6,
-        read: |s| s.release_time_s,
+        read: |s, _| s.release_time_s,
     },
     Quantity {
-        key: "exit_time_s",
-        label: "exit",
+        key: Cow::Borrowed("exit_time_s"),
+        label: Cow::Borrowed("exit"),
         unit: "s",
         scale: 1.0,
         digits: 9,
-        read: |s| s.exit_time_s,
+        read: |s, _| s.exit_time_s,
     },
     Quantity {
-        key: "exit_speed_m_s",
-        label: "exit speed",
+        key: Cow::Borrowed("exit_speed_m_s"),
+        label: Cow::Borrowed("exit speed"),
         unit: "m/s",
         scale: 1.0,
         digits: 4,
-        read: |s| s.exit_speed_m_s,
+        read: |s, _| s.exit_speed_m_s,
     },
     Quantity {
-        key: "tip_deflection_at_exit_m",
-        label: "tip deflection at exit",
+        key: Cow::Borrowed("tip_deflection_at_exit_m"),
+        label: Cow::Borrowed("tip deflection at exit"),
         unit: "mm",
         scale: 1e3,
         digits: 4,
-        read: |s| s.tip_deflection_at_exit_m,
+        read: |s, _| s.tip_deflection_at_exit_m,
     },
     Quantity {
-        key: "tip_velocity_at_exit_m_s",
-        label: "tip velocity at exit",
+        key: Cow::Borrowed("tip_velocity_at_exit_m_s"),
+        label: Cow::Borrowed("tip velocity at exit"),
         unit: "m/s",
         scale: 1.0,
         digits: 5,
-        read: |s| s.tip_velocity_at_exit_m_s,
+        read: |s, _| s.tip_velocity_at_exit_m_s,
     },
     Quantity {
-        key: "ramp_angle_at_exit_rad",
-        label: "tip direction at exit",
+        key: Cow::Borrowed("ramp_angle_at_exit_rad"),
+        label: Cow::Borrowed("tip direction at exit"),
         unit: "deg",
         scale: 180.0 / std::f64::consts::PI,
         digits: 5,
-        read: |s| s.ramp_angle_at_exit_rad,
+        read: |s, _| s.ramp_angle_at_exit_rad,
     },
     Quantity {
-        key: "ramp_rate_at_exit_rad_s",
-        label: "tip turning rate at exit",
+        key: Cow::Borrowed("ramp_rate_at_exit_rad_s"),
+        label: Cow::Borrowed("tip turning rate at exit"),
         unit: "rad/s",
         scale: 1.0,
         digits: 5,
-        read: |s| s.ramp_rate_at_exit_rad_s,
+        read: |s, _| s.ramp_rate_at_exit_rad_s,
     },
     Quantity {
-        key: "min_ground_compression_a_m",
-        label: "min compression under A",
+        key: Cow::Borrowed("lateral_tip_deflection_at_exit_m"),
+        label: Cow::Borrowed("lateral tip at exit"),
         unit: "mm",
         scale: 1e3,
         digits: 4,
-        read: |s| s.extremes.min_ground_compression_a_m,
+        read: |s, k| s.at_exit.get(k).copied().flatten(),
     },
     Quantity {
-        key: "min_ground_compression_a_time_s",
-        label: "  at",
-        unit: "s",
+        key: Cow::Borrowed("lateral_tip_velocity_at_exit_m_s"),
+        label: Cow::Borrowed("lateral tip velocity"),
+        unit: "m/s",
         scale: 1.0,
-        digits: 6,
-        read: |s| s.extremes.min_ground_compression_a_time_s,
+        digits: 5,
+        read: |s, k| s.at_exit.get(k).copied().flatten(),
     },
     Quantity {
-        key: "min_ground_compression_d_m",
-        label: "min compression under D",
+        key: Cow::Borrowed("yaw_rate_at_exit_rad_s"),
+        label: Cow::Borrowed("tube yaw rate at exit"),
+        unit: "rad/s",
+        scale: 1.0,
+        digits: 5,
+        read: |s, k| s.at_exit.get(k).copied().flatten(),
+    },
+    Quantity {
+        key: Cow::Borrowed("rocket_lateral_velocity_at_exit_m_s"),
+        label: Cow::Borrowed("rocket lateral velocity"),
+        unit: "m/s",
+        scale: 1.0,
+        digits: 5,
+        read: |s, k| s.at_exit.get(k).copied().flatten(),
+    },
+    Quantity {
+        key: Cow::Borrowed("min_ground_compression_a_m"),
+        label: Cow::Borrowed("min compression under A"),
         unit: "mm",
         scale: 1e3,
         digits: 4,
-        read: |s| s.extremes.min_ground_compression_d_m,
+        read: |s, _| s.extremes.min_ground_compression_a_m,
     },
     Quantity {
-        key: "min_ground_compression_d_time_s",
-        label: "  at",
+        key: Cow::Borrowed("min_ground_compression_a_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| s.extremes.min_ground_compression_d_time_s,
+        read: |s, _| s.extremes.min_ground_compression_a_time_s,
     },
     Quantity {
-        key: "max_abs_tip_deflection_m",
-        label: "max |tip deflection|",
+        key: Cow::Borrowed("min_ground_compression_d_m"),
+        label: Cow::Borrowed("min compression under D"),
         unit: "mm",
         scale: 1e3,
         digits: 4,
-        read: |s| s.extremes.max_abs_tip_deflection_m,
+        read: |s, _| s.extremes.min_ground_compression_d_m,
     },
     Quantity {
-        key: "max_abs_tip_deflection_time_s",
-        label: "  at",
+        key: Cow::Borrowed("min_ground_compression_d_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| s.extremes.max_abs_tip_deflection_time_s,
+        read: |s, _| s.extremes.min_ground_compression_d_time_s,
     },
     Quantity {
-        key: "min_support_force_a_n",
-        label: "min force on A",
+        key: Cow::Borrowed("max_abs_tip_deflection_m"),
+        label: Cow::Borrowed("max |tip deflection|"),
+        unit: "mm",
+        scale: 1e3,
+        digits: 4,
+        read: |s, _| s.extremes.max_abs_tip_deflection_m,
+    },
+    Quantity {
+        key: Cow::Borrowed("max_abs_tip_deflection_time_s"),
+        label: Cow::Borrowed("  at"),
+        unit: "s",
+        scale: 1.0,
+        digits: 6,
+        read: |s, _| s.extremes.max_abs_tip_deflection_time_s,
+    },
+    Quantity {
+        key: Cow::Borrowed("min_support_force_a_n"),
+        label: Cow::Borrowed("min force on A"),
         unit: "kN",
         scale: 1e-3,
         digits: 3,
-        read: |s| s.extremes.loads.get("min_support_force_a_n"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "min_support_force_a_time_s",
-        label: "  at",
+        key: Cow::Borrowed("min_support_force_a_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| s.extremes.loads.get("min_support_force_a_time_s"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_support_force_a_n",
-        label: "max force on A",
+        key: Cow::Borrowed("max_support_force_a_n"),
+        label: Cow::Borrowed("max force on A"),
         unit: "kN",
         scale: 1e-3,
         digits: 3,
-        read: |s| s.extremes.loads.get("max_support_force_a_n"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_support_force_a_time_s",
-        label: "  at",
+        key: Cow::Borrowed("max_support_force_a_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| s.extremes.loads.get("max_support_force_a_time_s"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "min_support_force_d_n",
-        label: "min force on D",
+        key: Cow::Borrowed("min_support_force_d_n"),
+        label: Cow::Borrowed("min force on D"),
         unit: "kN",
         scale: 1e-3,
         digits: 3,
-        read: |s| s.extremes.loads.get("min_support_force_d_n"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "min_support_force_d_time_s",
-        label: "  at",
+        key: Cow::Borrowed("min_support_force_d_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| s.extremes.loads.get("min_support_force_d_time_s"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_support_force_d_n",
-        label: "max force on D",
+        key: Cow::Borrowed("max_support_force_d_n"),
+        label: Cow::Borrowed("max force on D"),
         unit: "kN",
         scale: 1e-3,
         digits: 3,
-        read: |s| s.extremes.loads.get("max_support_force_d_n"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_support_force_d_time_s",
-        label: "  at",
+        key: Cow::Borrowed("max_support_force_d_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| s.extremes.loads.get("max_support_force_d_time_s"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_girder_force_n",
-        label: "max |girder force|",
+        key: Cow::Borrowed("max_girder_force_n"),
+        label: Cow::Borrowed("max |girder force|"),
         unit: "kN",
         scale: 1e-3,
         digits: 3,
-        read: |s| s.extremes.loads.get("max_girder_force_n"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_girder_force_time_s",
-        label: "  at",
+        key: Cow::Borrowed("max_girder_force_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| s.extremes.loads.get("max_girder_force_time_s"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_cylinder_force_n",
-        label: "max cylinder force",
+        key: Cow::Borrowed("max_cylinder_force_n"),
+        label: Cow::Borrowed("max cylinder force"),
         unit: "kN",
         scale: 1e-3,
         digits: 3,
-        read: |s| s.extremes.loads.get("max_cylinder_force_n"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_cylinder_force_time_s",
-        label: "  at",
+        key: Cow::Borrowed("max_cylinder_force_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| s.extremes.loads.get("max_cylinder_force_time_s"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_pivot_force_along_ramp_n",
-        label: "max pivot force along ramp",
+        key: Cow::Borrowed("max_pivot_force_along_ramp_n"),
+        label: Cow::Borrowed("max pivot force along ramp"),
         unit: "kN",
         scale: 1e-3,
         digits: 3,
-        read: |s| s.extremes.loads.get("max_pivot_force_along_ramp_n"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_pivot_force_along_ramp_time_s",
-        label: "  at",
+        key: Cow::Borrowed("max_pivot_force_along_ramp_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| s.extremes.loads.get("max_pivot_force_along_ramp_time_s"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_pivot_force_normal_n",
-        label: "max pivot force normal",
+        key: Cow::Borrowed("max_pivot_force_normal_n"),
+        label: Cow::Borrowed("max pivot force normal"),
         unit: "kN",
         scale: 1e-3,
         digits: 3,
-        read: |s| s.extremes.loads.get("max_pivot_force_normal_n"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_pivot_force_normal_time_s",
-        label: "  at",
+        key: Cow::Borrowed("max_pivot_force_normal_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| s.extremes.loads.get("max_pivot_force_normal_time_s"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_abs_ramp_bending_moment_at_support_n_m",
-        label: "max |M| over cylinder",
+        key: Cow::Borrowed("max_abs_ramp_bending_moment_at_support_n_m"),
+        label: Cow::Borrowed("max |M| over cylinder"),
         unit: "kN m",
         scale: 1e-3,
         digits: 3,
-        read: |s| {
-            s.extremes
-                .loads
-                .get("max_abs_ramp_bending_moment_at_support_n_m")
-        },
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_abs_ramp_bending_moment_at_support_time_s",
-        label: "  at",
+        key: Cow::Borrowed("max_abs_ramp_bending_moment_at_support_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| {
-            s.extremes
-                .loads
-                .get("max_abs_ramp_bending_moment_at_support_time_s")
-        },
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_abs_ramp_bending_moment_n_m",
-        label: "max |M| along the ramp",
+        key: Cow::Borrowed("max_abs_ramp_bending_moment_n_m"),
+        label: Cow::Borrowed("max |M| along the ramp"),
         unit: "kN m",
         scale: 1e-3,
         digits: 3,
-        read: |s| s.extremes.loads.get("max_abs_ramp_bending_moment_n_m"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_abs_ramp_bending_moment_at_m",
-        label: "  at λ",
+        key: Cow::Borrowed("max_abs_ramp_bending_moment_at_m"),
+        label: Cow::Borrowed("  at λ"),
         unit: "m",
         scale: 1.0,
         digits: 3,
-        read: |s| s.extremes.loads.get("max_abs_ramp_bending_moment_at_m"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_abs_ramp_bending_moment_time_s",
-        label: "  at",
+        key: Cow::Borrowed("max_abs_ramp_bending_moment_time_s"),
+        label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
         digits: 6,
-        read: |s| s.extremes.loads.get("max_abs_ramp_bending_moment_time_s"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "max_ramp_bending_stress_pa",
-        label: "max ramp stress M/W",
+        key: Cow::Borrowed("max_ramp_bending_stress_pa"),
+        label: Cow::Borrowed("max ramp stress M/W"),
         unit: "MPa",
         scale: 1e-6,
         digits: 3,
-        read: |s| s.extremes.loads.get("max_ramp_bending_stress_pa"),
+        read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
-        key: "lift_off_time_s",
-        label: "lift-off",
+        key: Cow::Borrowed("lift_off_time_s"),
+        label: Cow::Borrowed("lift-off"),
         unit: "s",
         scale: 1.0,
         digits: 9,
-        read: |s| s.lift_off.as_ref().map(|l| l.time_s),
+        read: |s, _| s.lift_off.as_ref().map(|l| l.time_s),
     },
 ];
 

@@ -1,6 +1,6 @@
 //! Tables other tools read: the time series and the per-case summary rows as CSV.
 
-use super::quantities::{cell, SUMMARY, VERDICTS};
+use super::quantities::{cell, Quantity, VERDICTS};
 use crate::error::Error;
 use crate::launch::{Series, Summary};
 
@@ -25,11 +25,12 @@ pub fn series_csv(series: &Series) -> Result<String, Error> {
 }
 
 /// The header of a per-case summary table: the case index, the case's own columns, every
-/// summary quantity and verdict, and an error column.
-pub fn summary_header(case_columns: &[String]) -> Vec<String> {
+/// summary quantity (`quantities::summary_quantities` of the model) and verdict, and an error
+/// column.
+pub fn summary_header(quantities: &[Quantity], case_columns: &[String]) -> Vec<String> {
     let mut h = vec!["case".to_string()];
     h.extend(case_columns.iter().cloned());
-    h.extend(SUMMARY.iter().map(|q| q.key.to_string()));
+    h.extend(quantities.iter().map(|q| q.key.to_string()));
     h.extend(VERDICTS.iter().map(|v| v.key.to_string()));
     h.push("error".into());
     h
@@ -37,6 +38,7 @@ pub fn summary_header(case_columns: &[String]) -> Vec<String> {
 
 /// One row of a per-case summary table.
 pub fn summary_row(
+    quantities: &[Quantity],
     index: usize,
     case_values: &[f64],
     result: Result<&Summary, &Error>,
@@ -45,7 +47,7 @@ pub fn summary_row(
     row.extend(case_values.iter().map(|v| cell(Some(*v))));
     match result {
         Ok(s) => {
-            row.extend(SUMMARY.iter().map(|q| cell((q.read)(s))));
+            row.extend(quantities.iter().map(|q| cell(q.value(s))));
             row.extend(VERDICTS.iter().map(|v| match (v.read)(s) {
                 Some(b) => b.to_string(),
                 None => String::new(),
@@ -55,7 +57,7 @@ pub fn summary_row(
         Err(e) => {
             row.extend(std::iter::repeat_n(
                 String::new(),
-                SUMMARY.len() + VERDICTS.len(),
+                quantities.len() + VERDICTS.len(),
             ));
             row.push(e.to_string());
         }

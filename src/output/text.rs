@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use super::quantities::{SUMMARY, VERDICTS};
+use super::quantities::{summary_quantities, SUMMARY, VERDICTS};
 use crate::launch::Summary;
 
 /// A verdict for people; one that was not judged says why: a launch that ended before the exit
@@ -62,8 +62,10 @@ pub fn summary_text(s: &Summary) -> String {
     if !loads.is_empty() {
         let _ = writeln!(o, "  loads at rest       {}", loads.join(", "));
     }
-    for q in SUMMARY {
-        let Some(v) = (q.read)(s) else {
+    let quantities = crate::model::registry::info(&s.model)
+        .map_or_else(|_| SUMMARY.to_vec(), summary_quantities);
+    for q in &quantities {
+        let Some(v) = q.value(s) else {
             continue;
         };
         let _ = writeln!(

@@ -101,7 +101,7 @@ struct Space {
     /// The lateral amplitudes ζk (ζ1 the lateral tip deflection) and their rates.
     lateral: Vec<Atom>,
     dlateral: Vec<Atom>,
-    /// The pack's unit vectors in the world: tangent e, upper normal n, lateral w = e × n.
+    /// The pack's unit vectors in the world: tangent e, upper normal n, lateral w = e × n (to the right looking along the line of fire).
     e: Vec3,
     n: Vec3,
     w: Vec3,
@@ -712,6 +712,43 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
         bind,
     );
 
+    // Loads: the ground's force on each support while it touches the ground, and on each
+    // end (both sides together: the planar support's force), the girder's force.
+    let mut end_force = [Atom::num(0), Atom::num(0)];
+    for (support, ((k, d), u)) in SUPPORTS.iter().zip(springs.iter().zip(&contacts)) {
+        let rate = -(&l.dxi0
+            + end(support) * &chassis_dpitch
+            + Atom::num(support.side) * &b * &chassis_droll);
+        let force = u * (k * compression(support) + d * rate);
+        end_force[usize::from(!support.a_end)] += &force;
+        m.observe(
+            &format!("support_force_{}", support.name),
+            "N",
+            "docs/dev/spatial-plan.md",
+            "force of the ground on this support, c Delta + cd dDelta/dt while it touches the ground (compression positive)",
+            force,
+        );
+    }
+    for (end, force) in ["a", "d"].iter().zip(end_force) {
+        m.observe(
+            &format!("support_force_{end}"),
+            "N",
+            "docs/dev/spatial-plan.md",
+            &format!(
+                "force of the ground on both supports at {}, left and right together (the planar support's)",
+                end.to_uppercase()
+            ),
+            force,
+        );
+    }
+    m.observe(
+        "girder_force",
+        "N",
+        "docs/model.md",
+        "force in the chassis-stabilizer girder connection at arm l5, cs l5 pitch + csd l5 pitch_dot",
+        &l.cs * &l.l5 * &chassis_pitch + &cs_d * &l.l5 * &chassis_dpitch,
+    );
+
     // Outputs: the compressions of the four supports, the tip in both planes, the rocket.
     for support in &SUPPORTS {
         m.output(
@@ -757,6 +794,13 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
         "docs/dev/spatial-plan.md",
         "position of the rocket S along the chassis' y",
         rocket_y,
+    );
+    m.output(
+        "rocket_lateral",
+        "m",
+        "docs/dev/spatial-plan.md",
+        "the rocket S's distance from the plane of fire (vertical, through the turret's axis at its azimuth), to the right looking along the line of fire",
+        &s.y - &axis_v,
     );
     m.output(
         "chassis_pitch",
