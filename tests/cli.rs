@@ -95,7 +95,10 @@ fn json_summary_has_every_key_of_the_quantities_table() {
         assert!(w[key].is_number(), "spatial: {key} = {}", w[key]);
     }
     let text = stdout(&launcher(&["simulate", "--model", "spatial"]));
-    assert!(text.contains("under a_left") && text.contains("max force on d_right"), "{text}");
+    assert!(
+        text.contains("under a_left") && text.contains("max force on d_right"),
+        "{text}"
+    );
     for verdict in VERDICTS {
         assert!(v[verdict.key].is_boolean(), "missing {}", verdict.key);
     }

@@ -310,3 +310,165 @@ fn at_rest_the_four_supports_carry_the_launchers_weight() {
     // Fired over the right side, the right supports carry more than the left.
     assert!(forces[1] > forces[0] && forces[3] > forces[2], "{forces:?}");
 }
+
+fn cli(args: &[&str]) -> serde_json::Value {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_launcher"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).expect("JSON")
+}
+
+/// The azimuths where a heavy rocket from an outer tube starts and stops lifting the launcher.
+fn lift_off_azimuths(range: &str, tube: &str) -> Vec<f64> {
+    let v = cli(&[
+        "limit",
+        "--json",
+        "--model",
+        "spatial",
+        "--vary",
+        &format!("azimuth_deg={range}"),
+        "--criterion",
+        "stable",
+        "--set",
+        "rocket_mass=6000",
+        "--set",
+        "thrust_scale=5",
+        "--set",
+        &format!("tube_lateral_offset={tube}"),
+    ]);
+    v["flips"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["value"].as_f64().unwrap())
+        .collect()
+}
+
+#[test]
+fn a_heavy_rocket_over_the_side_lifts_the_launcher_where_the_mirror_says() {
+    // From the right tube, over the right side; from the left tube, over the left side at the
+    // mirrored azimuths (360° less), found by separate searches.
+    let right = lift_off_azimuths("0:180", "0.3");
+    let left = lift_off_azimuths("180:360", "-0.3");
+    eprintln!("lifts off between {right:?} (right) and {left:?} (left)");
+    assert_eq!(right.len(), 2, "{right:?}");
+    assert!(right[0] > 30.0 && right[0] < 70.0 && right[1] > 90.0 && right[1] < 130.0);
+    assert_eq!(left.len(), 2, "{left:?}");
+    for (r, l) in right.iter().zip(left.iter().rev()) {
+        assert!((r - (360.0 - l)).abs() < 1e-6, "{r} against 360 - {l}");
+    }
+    // Either side of a flip the verdict differs, and what lifts is a support at A.
+    let at = |azimuth: f64| {
+        launch(
+            "spatial",
+            &[
+                ("rocket_mass", 6000.0),
+                ("thrust_scale", 5.0),
+                ("tube_lateral_offset", 0.3),
+                ("azimuth_deg", azimuth),
+            ],
+        )
+        .summary
+    };
+    let (before, after) = (at(right[0] - 1.0), at(right[0] + 1.0));
+    assert_eq!((before.stable, after.stable), (Some(true), Some(false)));
+    let support = &after.lift_off.as_ref().unwrap().support;
+    assert!(support.starts_with("A_"), "{support}");
+}
+
+#[test]
+fn a_sweep_over_the_azimuth_draws_each_supports_margin_around_the_launcher() {
+    let dir = std::env::temp_dir().join(format!("spatial-polar-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_launcher"))
+        .args([
+            "sweep",
+            "--model",
+            "spatial",
+            "--vary",
+            "azimuth_deg=0:360:13",
+            "--set",
+            "tube_lateral_offset=0.3",
+            "--plot",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(dir.join("sweep-polar-compression.svg")).unwrap();
+    for name in ["a_left", "a_right", "d_left", "d_right"] {
+        assert!(svg.contains(&format!("support {name}")), "{name}");
+    }
+    assert!(svg.contains("lift-off") && svg.contains("90° right"));
+    assert!(dir.join("sweep-polar-force.png").exists());
+    // The table holds each support's columns.
+    let table = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
+    assert!(table
+        .lines()
+        .next()
+        .unwrap()
+        .contains("max_support_force_d_right_n"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn at_azimuth_zero_the_planar_modes_are_the_complete_models_and_the_lateral_ones_apart() {
+    let modes = |model: &str| cli(&["modes", "--json", "--model", model]);
+    let (s, c) = (modes("spatial"), modes("complete"));
+    let numbers = |v: &serde_json::Value| -> Vec<f64> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let coordinates: Vec<String> = s["coordinates"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_str().unwrap().to_string())
+        .collect();
+    let lateral = |name: &str| ["roll", "yaw", "zeta1"].contains(&name);
+    let frequencies = numbers(&s["frequencies_hz"]);
+    let mut planar = vec![];
+    for (k, f) in frequencies.iter().enumerate() {
+        let shape = numbers(&s["modes"][k]);
+        let (mut inside, mut outside) = (0.0f64, 0.0f64);
+        for (name, x) in coordinates.iter().zip(&shape) {
+            if lateral(name) {
+                outside = outside.max(x.abs());
+            } else {
+                inside = inside.max(x.abs());
+            }
+        }
+        // Each mode lies in the plane of fire or across it, never both.
+        assert!(
+            inside.min(outside) <= 1e-12 * inside.max(outside),
+            "mode {k}: {shape:?}"
+        );
+        if inside > outside {
+            planar.push(*f);
+        }
+        eprintln!(
+            "{f:12.6} Hz  {}",
+            if inside > outside {
+                "planar"
+            } else {
+                "lateral"
+            }
+        );
+    }
+    let complete = numbers(&c["frequencies_hz"]);
+    assert_eq!(planar.len(), complete.len());
+    for (a, b) in planar.iter().zip(&complete) {
+        assert!(
+            (a - b).abs() <= 1e-9 * b,
+            "{a} Hz against the complete model's {b} Hz"
+        );
+    }
+    // The three lateral modes: the turret's yaw, the chassis' roll, the pack's lateral bending.
+    assert_eq!(frequencies.len() - planar.len(), 3);
+}

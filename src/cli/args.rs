@@ -102,10 +102,10 @@ impl CaseArgs {
 /// Which model.
 #[derive(Args, Clone)]
 pub struct ModelArgs {
-    /// The model: paper, complete, one-dof (see `launcher models`).
+    /// The model: paper, complete, spatial, one-dof (see `launcher models`).
     #[arg(long, default_value = "paper")]
     pub model: String,
-    /// Ramp shape functions of the complete model, 1 to 6 (1: the paper's elastic line).
+    /// Shape functions of the ramp (of each of its planes in the spatial model), 1 to 6 (1: the paper's elastic line).
     #[arg(long, value_name = "N")]
     pub ramp_modes: Option<usize>,
 }

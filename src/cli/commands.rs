@@ -13,9 +13,11 @@ use launcher::launch::rest::rest_inputs;
 use launcher::launch::{simulate_keeping_partial, Launch};
 use launcher::model::dynamic::equations;
 use launcher::model::registry;
+use launcher::output::azimuth::azimuth_figures;
 use launcher::output::figures::time_histories;
 use launcher::output::files::{print, read_text, OutputDir};
 use launcher::output::plots::{save, Chart, Curve, Scale};
+use launcher::output::polar::save_polar;
 use launcher::output::quantities::{summary_quantities, PLOTS};
 use launcher::output::resumable::{self, Opened, Table};
 use launcher::output::tables::{complete_rows, csv_line, series_csv, summary_header, summary_row};
@@ -449,6 +451,17 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     let elapsed = start.elapsed().as_secs_f64();
     if a.plot {
         sweep_figures(&dir, &varies, &curves, total, every)?;
+        // A sweep of one angle: each support's margin and force around the launcher.
+        let unit = launcher::case::keys::describe(&varies[0].key).map(|d| d.unit);
+        if varies.len() == 1 && unit == Some("deg") {
+            let table = read_text(&summary_path)?;
+            for (stem, chart) in azimuth_figures(&table, &varies[0].key)? {
+                for f in [format!("{stem}.svg"), format!("{stem}.png")] {
+                    dir.claim(&f)?;
+                }
+                save_polar(&dir.path().join(stem), &chart)?;
+            }
+        }
     }
     let earlier = if done > 0 {
         format!(" after the {done} of the earlier run")

@@ -86,7 +86,7 @@ fn register_font() {
 }
 
 /// Distinct colours for a handful of curves.
-const COLOURS: [RGBColor; 8] = [
+pub(super) const COLOURS: [RGBColor; 8] = [
     RGBColor(0, 90, 181),
     RGBColor(220, 50, 32),
     RGBColor(0, 150, 80),
@@ -333,7 +333,7 @@ pub fn save(stem: &Path, chart: &Chart) -> Result<[String; 2], Error> {
 }
 
 /// Draw one picture with both backends into `STEM.svg` and `STEM.png`.
-fn save_with(
+pub(super) fn save_with(
     stem: &Path,
     size: (u32, u32),
     svg_draw: impl FnOnce(DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
