@@ -516,6 +516,7 @@ fn plan(
         sampling: launcher::studies::montecarlo::Sampling::of(design.as_ref())
             .map_err(value_error)?,
         failed_runs: failed_runs_of(failed_runs)?,
+        quantities: summary_quantities(inputs.model),
     };
     Ok((inputs, sampler, design, layout))
 }

@@ -13,7 +13,7 @@ use serde_json::{json, Value};
 
 use super::files::OutputDir;
 use super::plots::{save, save_histogram, Chart, Curve, Histogram, Mark};
-use super::quantities::{cell, SUMMARY, VERDICTS};
+use super::quantities::{cell, Quantity, VERDICTS};
 use super::tables::{complete_rows, csv_line};
 use crate::error::Error;
 use crate::studies::criteria::{CRITERIA, EVENTS};
@@ -30,6 +30,8 @@ pub struct Layout {
     pub sampling: Sampling,
     /// How the cases that cannot run count.
     pub failed_runs: FailedRuns,
+    /// The summary's numbers of the model (`quantities::summary_quantities`).
+    pub quantities: Vec<Quantity>,
 }
 
 fn margin_column(key: &str) -> String {
@@ -44,7 +46,7 @@ impl Layout {
             h.push("weight".into());
         }
         h.extend(self.keys.iter().cloned());
-        h.extend(SUMMARY.iter().map(|q| q.key.to_string()));
+        h.extend(self.quantities.iter().map(|q| q.key.to_string()));
         h.extend(VERDICTS.iter().map(|v| v.key.to_string()));
         h.extend(CRITERIA.iter().map(|c| margin_column(c.key)));
         h.extend(EVENTS.iter().map(|e| e.key.to_string()));
@@ -54,7 +56,7 @@ impl Layout {
 
     /// The outcomes whose quantiles are reported: the summary's numbers and the margins.
     pub fn outcomes(&self) -> Vec<String> {
-        SUMMARY
+        self.quantities
             .iter()
             .map(|q| q.key.to_string())
             .chain(CRITERIA.iter().map(|c| margin_column(c.key)))
@@ -68,11 +70,11 @@ impl Layout {
             row.push(cell(Some(d.weight)));
         }
         row.extend(d.values.iter().map(|v| cell(Some(*v))));
-        let blank = SUMMARY.len() + VERDICTS.len() + CRITERIA.len() + EVENTS.len();
+        let blank = self.quantities.len() + VERDICTS.len() + CRITERIA.len() + EVENTS.len();
         match &d.result {
             Ok(l) => {
                 let s = &l.summary;
-                row.extend(SUMMARY.iter().map(|q| cell(q.value(s))));
+                row.extend(self.quantities.iter().map(|q| cell(q.value(s))));
                 row.extend(VERDICTS.iter().map(|v| match (v.read)(s) {
                     Some(b) => b.to_string(),
                     None => String::new(),
@@ -368,12 +370,25 @@ pub fn summary_text(
     }
     if design.is_none() {
         let q = quantiles(layout, tally);
+        // The column as wide as the longest key, so that the numbers line up.
+        let width = q
+            .iter()
+            .map(|(key, _)| key.len())
+            .max()
+            .unwrap_or(0)
+            .max(32);
         o.push_str(&format!(
-            "\n{:<34} {:>13} {:>13} {:>13} {:>13} {:>13}\n",
-            "quantiles", "p01", "p05", "p50", "p95", "p99"
+            "\n{:<w$} {:>13} {:>13} {:>13} {:>13} {:>13}\n",
+            "quantiles",
+            "p01",
+            "p05",
+            "p50",
+            "p95",
+            "p99",
+            w = width + 2
         ));
         for (key, qs) in &q {
-            o.push_str(&format!("  {key:<32}"));
+            o.push_str(&format!("  {key:<width$}"));
             for name in ["p01", "p05", "p50", "p95", "p99"] {
                 o.push_str(&format!(" {:>13.6e}", qs[name]));
             }

@@ -12,6 +12,7 @@ use serde_json::{json, Value};
 
 use super::files::{read_text, OutputDir};
 use super::montecarlo::{convergence, histograms, summary, summary_text, Layout};
+use super::quantities::summary_quantities;
 use super::resumable::{self, Opened, Table};
 use crate::error::Error;
 use crate::studies::criteria::{Criterion, EVENTS};
@@ -109,6 +110,7 @@ pub fn run_in_folder(
         keys: run.sampler.keys.iter().map(|k| k.key.clone()).collect(),
         sampling: Sampling::of(design.as_ref())?,
         failed_runs,
+        quantities: summary_quantities(run.model),
     };
     let run = MonteCarlo {
         shift: design.as_ref().map(|d| d.scores.as_slice()),
