@@ -371,12 +371,7 @@ pub fn summary_text(
     if design.is_none() {
         let q = quantiles(layout, tally);
         // The column as wide as the longest key, so that the numbers line up.
-        let width = q
-            .iter()
-            .map(|(key, _)| key.len())
-            .max()
-            .unwrap_or(0)
-            .max(32);
+        let width = q.keys().map(String::len).max().unwrap_or(0).max(32);
         o.push_str(&format!(
             "\n{:<w$} {:>13} {:>13} {:>13} {:>13} {:>13}\n",
             "quantiles",
