@@ -166,3 +166,99 @@ fn complete_models_agree_with_the_numerical_lagrangian() {
 fn one_dof_model_agrees_with_the_numerical_lagrangian() {
     check(Which::OneDof, &Case::reference(), 100);
 }
+
+/// The spatial model against its numerical Lagrangian in the chassis' frame
+/// (tests/common/spatial.rs): M, f, T, V and D at random states, each support on or off the
+/// ground, at azimuths and tube offsets that leave no term at zero.
+#[test]
+fn spatial_model_agrees_with_the_numerical_lagrangian() {
+    use common::spatial::{equations as numerical, Inputs, Spatial, SUPPORTS};
+    let model = registry::info("spatial").unwrap();
+    let names: Vec<&str> = model.coordinates.iter().map(|c| c.key).collect();
+    for (azimuth, tube_y, tube_z) in [(0.0, 0.0, 0.0), (60.0, 0.3, 0.1), (-135.0, -0.2, 0.25)] {
+        let case = Case::reference()
+            .with("azimuth_deg", azimuth)
+            .unwrap()
+            .with("tube_lateral_offset", tube_y)
+            .unwrap()
+            .with("tube_vertical_offset", tube_z)
+            .unwrap()
+            .with("ground_damping", 3e5)
+            .unwrap()
+            .with("ground_damping_d_right", 1e5)
+            .unwrap()
+            .with("girder_damping", 1e5)
+            .unwrap()
+            .with("ramp_damping", 2e-3)
+            .unwrap()
+            .with("riding_mass", 800.0)
+            .unwrap();
+        let resolved = case.for_model(model).unwrap().resolved;
+        let s = Spatial::new(&resolved);
+        let eq = equations(model.name, &resolved.parameters).unwrap();
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        let (mut worst_m, mut worst_f, mut worst_e) = (0.0f64, 0.0f64, 0.0f64);
+        for k in 0..60 {
+            let mut q: Vec<f64> = names.iter().map(|_| rng.uniform(-0.01, 0.01)).collect();
+            let mut v: Vec<f64> = names.iter().map(|_| rng.uniform(-0.5, 0.5)).collect();
+            let sliding = if k % 2 == 0 { 1.0 } else { 0.0 };
+            let travel = model.coordinate("xi2").unwrap();
+            q[travel] = rng.uniform(0.0, s.planar.l10);
+            if k % 10 == 0 {
+                q[travel] = [0.0, s.planar.l9, s.planar.l10][(k / 10) % 3];
+            }
+            v[travel] = if sliding == 1.0 {
+                rng.uniform(0.0, 90.0)
+            } else {
+                0.0
+            };
+            let u = Inputs {
+                thrust: rng.uniform(0.0, 1.2e5),
+                sliding,
+                contact: [0, 1, 2, 3].map(|b| ((k >> b) & 1) as f64),
+            };
+            let slots: Vec<f64> = model
+                .inputs
+                .iter()
+                .map(|i| match i.key {
+                    "thrust" => u.thrust,
+                    "sliding" => u.sliding,
+                    key => {
+                        let support = key.strip_prefix("contact_").unwrap();
+                        // The planar contacts the spatial model declares and does not use.
+                        SUPPORTS
+                            .iter()
+                            .position(|s| *s == support)
+                            .map_or(0.5, |i| u.contact[i])
+                    }
+                })
+                .collect();
+            let (m_num, f_num, e_num) = numerical(&s, &names, &q, &v, &u);
+            let (m_gen, f_gen) = eq.dynamics(&q, &v, &slots);
+            let scale = m_num.iter().flatten().map(|x| x.abs()).fold(0.0, f64::max);
+            let f_scale = f_num.iter().map(|x| x.abs()).fold(0.0, f64::max);
+            for i in 0..names.len() {
+                for j in 0..names.len() {
+                    worst_m = worst_m.max((m_gen[i][j] - m_num[i][j]).abs() / scale);
+                }
+                let r = relative(f_gen[i], f_num[i], 1e-5 * f_scale);
+                if r > 1e-8 {
+                    println!(
+                        "  state {k} f[{}]: generated {:e}, numerical {:e}",
+                        names[i], f_gen[i], f_num[i]
+                    );
+                }
+                worst_f = worst_f.max(r);
+            }
+            for (a, b) in eq.energies(&q, &v, &slots).iter().zip(&e_num) {
+                worst_e = worst_e.max(relative(*a, *b, 1e-9));
+            }
+        }
+        println!(
+            "spatial at {azimuth}°, tube ({tube_y}, {tube_z}) m: M {worst_m:.2e}, f {worst_f:.2e}, T, V and D {worst_e:.2e}"
+        );
+        assert!(worst_m < 1e-10, "mass matrix disagrees by {worst_m:e}");
+        assert!(worst_f < 1e-8, "right-hand side disagrees by {worst_f:e}");
+        assert!(worst_e < 1e-10, "energies disagree by {worst_e:e}");
+    }
+}

@@ -11,6 +11,8 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use launcher::case::Resolved;
 
+pub mod spatial;
+
 /// A number type the energies can be evaluated in.
 pub trait Scalar:
     Copy
@@ -593,7 +595,7 @@ pub fn forces(p: &P, q: &[f64], u: &[f64], which: Which) -> Vec<f64> {
         .collect()
 }
 
-type H = Dual<Dual<f64>>;
+pub type H = Dual<Dual<f64>>;
 
 fn seed(x: f64, inner: bool, outer: bool) -> H {
     Dual {
@@ -616,6 +618,36 @@ pub fn mass_and_rhs(
     u: &[f64],
     which: Which,
 ) -> (Vec<Vec<f64>>, Vec<f64>) {
+    lagrange(
+        q,
+        v,
+        Lagrangian {
+            kinetic_h: &|q, v| kinetic(p, q, v, which),
+            kinetic_d: &|q, v| kinetic(p, q, v, which),
+            potential_d: &|q| potential(p, q, which, u),
+            dissipation: &|v| dissipation(p, q, v, which, u),
+            forces: forces(p, q, u, which),
+        },
+    )
+}
+
+/// A model's energies at the number types Lagrange's equations need them in, and its
+/// generalised forces at the state.
+pub struct Lagrangian<'a> {
+    /// T in hyper-dual numbers (for ∂²T/∂q̇∂q̇ and ∂²T/∂q̇∂q).
+    pub kinetic_h: &'a dyn Fn(&[H], &[H]) -> H,
+    /// T in dual numbers (for ∂T/∂q).
+    pub kinetic_d: &'a dyn Fn(&[Dual<f64>], &[Dual<f64>]) -> Dual<f64>,
+    /// V in dual numbers (for ∂V/∂q).
+    pub potential_d: &'a dyn Fn(&[Dual<f64>]) -> Dual<f64>,
+    /// D at the state's q for the rates given.
+    pub dissipation: &'a dyn Fn(&[f64]) -> f64,
+    /// Q.
+    pub forces: Vec<f64>,
+}
+
+/// M and f of M q̈ = f: M = ∂²T/∂q̇², f = Q − ∂D/∂q̇ + ∂T/∂q − ∂V/∂q − (∂²T/∂q̇∂q) q̇.
+pub fn lagrange(q: &[f64], v: &[f64], l: Lagrangian) -> (Vec<Vec<f64>>, Vec<f64>) {
     let n = q.len();
     let mut m = vec![vec![0.0; n]; n];
     let mut f = vec![0.0; n];
@@ -623,32 +655,30 @@ pub fn mass_and_rhs(
         for j in 0..n {
             let vh: Vec<H> = (0..n).map(|k| seed(v[k], k == i, k == j)).collect();
             let qh: Vec<H> = (0..n).map(|k| seed(q[k], false, false)).collect();
-            m[i][j] = kinetic(p, &qh, &vh, which).eps.eps;
+            m[i][j] = (l.kinetic_h)(&qh, &vh).eps.eps;
         }
     }
-    let qf = forces(p, q, u, which);
     for i in 0..n {
         let mut convective = 0.0;
         for k in 0..n {
-            let vh: Vec<H> = (0..n).map(|l| seed(v[l], l == i, false)).collect();
-            let qh: Vec<H> = (0..n).map(|l| seed(q[l], false, l == k)).collect();
-            convective += kinetic(p, &qh, &vh, which).eps.eps * v[k];
+            let vh: Vec<H> = (0..n).map(|m| seed(v[m], m == i, false)).collect();
+            let qh: Vec<H> = (0..n).map(|m| seed(q[m], false, m == k)).collect();
+            convective += (l.kinetic_h)(&qh, &vh).eps.eps * v[k];
         }
         let qd: Vec<Dual<f64>> = (0..n)
-            .map(|l| Dual::var(q[l], if l == i { 1.0 } else { 0.0 }))
+            .map(|m| Dual::var(q[m], if m == i { 1.0 } else { 0.0 }))
             .collect();
         let vd: Vec<Dual<f64>> = v.iter().map(|&x| Dual::var(x, 0.0)).collect();
-        let dt_dq = kinetic(p, &qd, &vd, which).eps;
-        let dv_dq = potential(p, &qd, which, u).eps;
+        let dt_dq = (l.kinetic_d)(&qd, &vd).eps;
+        let dv_dq = (l.potential_d)(&qd).eps;
         // −∂D/∂q̇_i by a central difference: D is quadratic in q̇, so it is exact.
         let h = 1e-3;
         let mut up = v.to_vec();
         up[i] += h;
         let mut down = v.to_vec();
         down[i] -= h;
-        let dd =
-            (dissipation(p, q, &up, which, u) - dissipation(p, q, &down, which, u)) / (2.0 * h);
-        f[i] = qf[i] - dd + dt_dq - dv_dq - convective;
+        let dd = ((l.dissipation)(&up) - (l.dissipation)(&down)) / (2.0 * h);
+        f[i] = l.forces[i] - dd + dt_dq - dv_dq - convective;
     }
     (m, f)
 }
