@@ -596,6 +596,8 @@ pub fn forces(p: &P, q: &[f64], u: &[f64], which: Which) -> Vec<f64> {
 }
 
 pub type H = Dual<Dual<f64>>;
+/// A dual number of plain floats.
+pub type D1 = Dual<f64>;
 
 fn seed(x: f64, inner: bool, outer: bool) -> H {
     Dual {
@@ -637,9 +639,9 @@ pub struct Lagrangian<'a> {
     /// T in hyper-dual numbers (for ∂²T/∂q̇∂q̇ and ∂²T/∂q̇∂q).
     pub kinetic_h: &'a dyn Fn(&[H], &[H]) -> H,
     /// T in dual numbers (for ∂T/∂q).
-    pub kinetic_d: &'a dyn Fn(&[Dual<f64>], &[Dual<f64>]) -> Dual<f64>,
+    pub kinetic_d: &'a dyn Fn(&[D1], &[D1]) -> D1,
     /// V in dual numbers (for ∂V/∂q).
-    pub potential_d: &'a dyn Fn(&[Dual<f64>]) -> Dual<f64>,
+    pub potential_d: &'a dyn Fn(&[D1]) -> D1,
     /// D at the state's q for the rates given.
     pub dissipation: &'a dyn Fn(&[f64]) -> f64,
     /// Q.
