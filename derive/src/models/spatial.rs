@@ -110,6 +110,48 @@ struct Space {
     /// The tube's offsets from the pack's axis.
     tube_y: Atom,
     tube_z: Atom,
+    /// χ_k(ξ2), the lateral shapes at the rocket, as auxiliary symbols.
+    chain: Vec<Atom>,
+}
+
+/// χ_k(ξ2) and its derivatives along ξ2 up to the third as auxiliary functions of ξ2 (as the
+/// elevation plane's φ_k(ξ2) are): written out, products of these polynomials in ξ2 make
+/// every term of M and f of the rocket's row many times longer.
+fn lateral_chain(m: &mut Model, l: &Launcher) -> Result<Vec<Atom>, String> {
+    let xi2 = m
+        .coordinates
+        .iter()
+        .find(|c| c.key == "xi2")
+        .map(|c| c.q)
+        .ok_or("the lateral chain needs the coordinate xi2")?;
+    let mut chain = vec![];
+    for (k, chi) in Space::lateral_shapes(l, &l.xi2).into_iter().enumerate() {
+        let mut values = vec![chi];
+        for _ in 0..3 {
+            let next = m.partial(values.last().expect("one value"), xi2)?;
+            values.push(next);
+        }
+        let names = ["", "_slope", "_curvature", "_third"];
+        let what = ["value", "slope", "curvature", "third derivative"];
+        let mut derivative: Option<Atom> = None;
+        let mut symbol = Atom::num(0);
+        for j in (0..4).rev() {
+            symbol = m.auxiliary(
+                &format!("chi{}{}_at_rocket", k + 1, names[j]),
+                &l.xi2,
+                values[j].clone(),
+                derivative,
+                &format!(
+                    "{} of lateral shape function {} at the rocket, lambda = xi2",
+                    what[j],
+                    k + 1
+                ),
+            );
+            derivative = Some(symbol.clone());
+        }
+        chain.push(symbol);
+    }
+    Ok(chain)
 }
 
 impl Space {
@@ -152,6 +194,14 @@ impl Space {
             .fold(Atom::num(0), |acc, (chi, z)| acc + chi * z)
     }
 
+    /// ζ at the rocket, its shape values the auxiliary symbols of `lateral_chain`.
+    fn zeta_at_rocket(&self) -> Atom {
+        self.chain
+            .iter()
+            .zip(&self.lateral)
+            .fold(Atom::num(0), |acc, (chi, z)| acc + chi * z)
+    }
+
     /// The pack's point at a place along it: P + λ e + η n + ζ w.
     fn pack_point(&self, l: &Launcher, at: &At, zeta: &Atom) -> Vec3 {
         let (x, _) = l.resolve(at);
@@ -163,7 +213,7 @@ impl Space {
 
     /// The rocket in its tube: the pack's point at ξ2, offset in the section.
     fn rocket(&self, l: &Launcher) -> Vec3 {
-        let zeta = self.zeta(l, &l.xi2);
+        let zeta = self.zeta_at_rocket();
         self.pack_point(l, &At::Rocket, &zeta)
             .plus(&self.w.scaled(&self.tube_y))
             .plus(&self.n.scaled(&self.tube_z))
@@ -436,7 +486,9 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
         &roll,
         (&(&axis_u + &arm), &(&axis_v + &arm * &yaw), &l.l7),
     );
+    let chain = lateral_chain(&mut m, &l)?;
     let space = Space {
+        chain,
         droll,
         yaw: yaw.clone(),
         dyaw,
@@ -701,8 +753,8 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
     for (s, phi) in held.iter().zip(l.shapes(&At::Rocket)) {
         bind.push((*s, phi));
     }
-    for (s, chi) in held_lateral.iter().zip(Space::lateral_shapes(&l, &l.xi2)) {
-        bind.push((*s, chi));
+    for (s, chi) in held_lateral.iter().zip(&space.chain) {
+        bind.push((*s, chi.clone()));
     }
     m.force_on_material_point(
         "Q friction on pack",
