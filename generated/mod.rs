@@ -47,6 +47,9 @@ pub mod one_dof;
 ///The `spatial` model.
 #[rustfmt::skip]
 pub mod spatial;
+///The `spatial_free` model.
+#[rustfmt::skip]
+pub mod spatial_free;
 /// The description of every model, in the order of `derive/src/models/mod.rs`.
 pub static MODELS: &[&crate::model::ModelInfo] = &[
     &paper::INFO,
@@ -64,6 +67,7 @@ pub static MODELS: &[&crate::model::ModelInfo] = &[
     &complete_free_6::INFO,
     &one_dof::INFO,
     &spatial::INFO,
+    &spatial_free::INFO,
 ];
 /// Run `visitor` with the model called `name`, if there is one.
 pub fn visit<V: crate::model::Visitor>(name: &str, visitor: V) -> Option<V::Output> {
@@ -83,6 +87,7 @@ pub fn visit<V: crate::model::Visitor>(name: &str, visitor: V) -> Option<V::Outp
         "complete_free_6" => Some(visitor.visit::<8, complete_free_6::Equations>()),
         "one_dof" => Some(visitor.visit::<1, one_dof::Equations>()),
         "spatial" => Some(visitor.visit::<7, spatial::Equations>()),
+        "spatial_free" => Some(visitor.visit::<6, spatial_free::Equations>()),
         _ => None,
     }
 }

@@ -28,6 +28,7 @@ fn rockets(n: usize, interval: f64) -> Vec<Rocket> {
             mass: 274.0,
             thrust_scale: 1.0,
             ignition: k as f64 * interval,
+            tube: None,
         })
         .collect()
 }

@@ -472,3 +472,75 @@ fn at_azimuth_zero_the_planar_modes_are_the_complete_models_and_the_lateral_ones
     // The three lateral modes: the turret's yaw, the chassis' roll, the pack's lateral bending.
     assert_eq!(frequencies.len() - planar.len(), 3);
 }
+
+#[test]
+fn a_salvo_from_the_central_tube_at_azimuth_zero_is_the_complete_models() {
+    use launcher::studies::salvo::{salvo, End, Rocket};
+    let settings = Settings {
+        output_step: None,
+        rtol: 1e-11,
+        atol: 1e-14,
+        ..Settings::default()
+    };
+    let rockets = |tubes: &[Option<[f64; 2]>]| -> Vec<Rocket> {
+        tubes
+            .iter()
+            .enumerate()
+            .map(|(k, tube)| Rocket {
+                mass: 274.0,
+                thrust_scale: 1.0,
+                ignition: 0.45 * k as f64,
+                tube: *tube,
+            })
+            .collect()
+    };
+    let run = |model: &str, case: &Case, tubes: &[Option<[f64; 2]>]| {
+        salvo(
+            case,
+            registry::info(model).unwrap(),
+            &settings,
+            &rockets(tubes),
+            End::After(0.3),
+        )
+        .unwrap()
+    };
+    let base = Case::reference();
+    let central = [Some([0.0, 0.0]); 3];
+    let (s, c) = (
+        run("spatial", &base, &central),
+        run("complete", &base, &[None; 3]),
+    );
+    assert_eq!(s.free_model, "spatial_free");
+    let mut worst = 0.0f64;
+    for (a, b) in s.rockets.iter().zip(&c.rockets) {
+        for (x, y) in [
+            (a.exit_time_s, b.exit_time_s),
+            (a.ramp_rate_at_exit_rad_s, b.ramp_rate_at_exit_rad_s),
+            (a.tip_velocity_at_exit_m_s, b.tip_velocity_at_exit_m_s),
+            (a.min_ground_compression_a_m, b.min_ground_compression_a_m),
+        ] {
+            worst = worst.max(((x.unwrap() - y.unwrap()) / y.unwrap()).abs());
+        }
+        assert_eq!(a.at_exit["yaw_rate_at_exit_rad_s"], Some(0.0));
+    }
+    eprintln!("salvo of 3 from the central tube against complete: {worst:.2e}");
+    assert!(worst < 1e-8, "{worst:e}");
+    // From tubes to either side, over either side: each rocket's lateral exit is the other's
+    // mirrored.
+    let right = [Some([0.3, 0.1]), Some([-0.3, 0.1]), Some([0.3, -0.1])];
+    let left = right.map(|t| t.map(|[y, z]| [-y, z]));
+    let (r, l) = (
+        run("spatial", &base.with("azimuth_deg", 70.0).unwrap(), &right),
+        run("spatial", &base.with("azimuth_deg", -70.0).unwrap(), &left),
+    );
+    for (a, b) in r.rockets.iter().zip(&l.rockets) {
+        let (x, y) = (
+            a.at_exit["yaw_rate_at_exit_rad_s"].unwrap(),
+            b.at_exit["yaw_rate_at_exit_rad_s"].unwrap(),
+        );
+        assert!(
+            x.abs() > 1e-5 && (x + y).abs() < 1e-8 * x.abs(),
+            "{x} against {y}"
+        );
+    }
+}

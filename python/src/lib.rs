@@ -674,6 +674,7 @@ fn salvo<'py>(
             mass,
             thrust_scale,
             ignition,
+            tube: None,
         })
         .collect();
     let end = end_at.map_or(End::After(after_last), End::At);

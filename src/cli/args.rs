@@ -589,6 +589,10 @@ pub struct SalvoArgs {
     /// Each rocket's thrust factor: `s1,s2,...` (default: thrust_scale for all).
     #[arg(long, value_name = "S1,S2,...")]
     pub thrust_scales: Option<String>,
+    /// Each rocket's tube, in firing order, as lateral:vertical offsets from the pack's axis
+    /// [m]: `0.3:0.1,-0.3:0.1,...` (a model with tubes: spatial; default: the case's tube).
+    #[arg(long, value_name = "Y1:Z1,Y2:Z2,...", allow_hyphen_values = true)]
+    pub tubes: Option<String>,
     /// Follow the launcher until this time after the first ignition [s] (at least to the
     /// last exit; default: the last exit plus one interval, or 1 s).
     #[arg(long, value_name = "T", allow_hyphen_values = true)]
@@ -596,7 +600,7 @@ pub struct SalvoArgs {
     /// Instead of one salvo: the worst exit disturbance against the interval, `A:B:N`.
     #[arg(long, value_name = "A:B:N")]
     pub interval_scan: Option<String>,
-    /// The model (a launch model with a launcher-only twin: complete).
+    /// The model (a launch model with a launcher-only twin: complete, spatial).
     #[arg(long, default_value = "complete")]
     pub model: String,
     /// Ramp shape functions of the complete model, 1 to 6.

@@ -46,6 +46,40 @@ fn per_rocket(text: &str, option: &str, k: usize) -> Result<Vec<f64>, Error> {
     Ok(values)
 }
 
+/// The tubes given to `--tubes`, `y:z` each, one per rocket.
+fn tubes_of(text: &str, k: usize) -> Result<Vec<[f64; 2]>, Error> {
+    let bad = |t: &str| {
+        Error::usage(
+            "--tubes",
+            format!(
+                "--tubes: `{t}` is not a tube's lateral:vertical offsets in m (such as 0.3:-0.1)"
+            ),
+        )
+    };
+    let tubes = text
+        .split(',')
+        .map(|t| {
+            let t = t.trim();
+            let (y, z) = t.split_once(':').ok_or_else(|| bad(t))?;
+            let number = |v: &str| v.trim().parse::<f64>().ok().filter(|x| x.is_finite());
+            Ok([
+                number(y).ok_or_else(|| bad(t))?,
+                number(z).ok_or_else(|| bad(t))?,
+            ])
+        })
+        .collect::<Result<Vec<_>, Error>>()?;
+    if tubes.len() != k {
+        return Err(Error::usage(
+            "--tubes",
+            format!(
+                "--tubes gives {} tubes for {k} rockets (--rockets {k})",
+                tubes.len()
+            ),
+        ));
+    }
+    Ok(tubes)
+}
+
 /// `salvo`.
 pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
     let case = a.case.load()?;
@@ -65,6 +99,10 @@ pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
         Some(t) => per_rocket(t, "--thrust-scales", k)?,
         None => vec![mc.resolved.thrust_scale; k],
     };
+    let tubes = match &a.tubes {
+        Some(t) => Some(tubes_of(t, k)?),
+        None => None,
+    };
     let settings = a.solver.settings(Some(a.output_step));
     let rockets_at = |times: &[f64]| -> Vec<Rocket> {
         (0..k)
@@ -72,6 +110,7 @@ pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
                 mass: masses[i],
                 thrust_scale: scales[i],
                 ignition: times[i],
+                tube: tubes.as_ref().map(|t| t[i]),
             })
             .collect()
     };
@@ -323,6 +362,29 @@ fn salvo_text(s: &Salvo) -> String {
             n(r.min_ground_compression_a_m, 1e3),
             n(r.min_ground_compression_d_m, 1e3),
         ));
+    }
+    // Across the plane of fire, where the model has it: each rocket's tube and lateral exit.
+    if s.rockets
+        .iter()
+        .any(|r| r.at_exit.values().any(Option::is_some))
+    {
+        o.push_str(" rocket  tube y:z [m]      lateral tip [mm]  its velocity [m/s]  yaw rate [rad/s]  rocket lateral velocity [m/s]\n");
+        for (i, r) in s.rockets.iter().enumerate() {
+            let at = |key: &str| r.at_exit.get(key).copied().flatten();
+            let tube = match (r.tube_lateral_offset_m, r.tube_vertical_offset_m) {
+                (Some(y), Some(z)) => format!("{y:+.3}:{z:+.3}"),
+                _ => "the case's".into(),
+            };
+            o.push_str(&format!(
+                " {:>6}  {:<16}  {:>16}  {:>18}  {:>16}  {:>29}\n",
+                i + 1,
+                tube,
+                n(at("lateral_tip_deflection_at_exit_m"), 1e3),
+                n(at("lateral_tip_velocity_at_exit_m_s"), 1.0),
+                n(at("yaw_rate_at_exit_rad_s"), 1.0),
+                n(at("rocket_lateral_velocity_at_exit_m_s"), 1.0),
+            ));
+        }
     }
     o.push_str(&format!(
         "over the salvo (to {:.3} s): min ΔA {} mm, min ΔD {} mm, max |tip| {} mm\n",

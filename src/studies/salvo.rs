@@ -30,6 +30,9 @@ pub struct Rocket {
     pub thrust_scale: f64,
     /// Its ignition time [s], on the schedule's clock (the launcher rests before the first).
     pub ignition: f64,
+    /// Its tube's offsets from the pack's axis [m], lateral and vertical (a model with tubes,
+    /// `spatial`); None: the case's.
+    pub tube: Option<[f64; 2]>,
 }
 
 /// What one rocket of a salvo did (times on the schedule's clock).
@@ -41,6 +44,10 @@ pub struct RocketResult {
     pub rocket_mass_kg: f64,
     /// The unfired rockets riding at the pivot during its launch [kg].
     pub riding_mass_kg: f64,
+    /// Its tube's lateral offset from the pack's axis [m], where the salvo gives its tube.
+    pub tube_lateral_offset_m: Option<f64>,
+    /// Its tube's vertical offset [m].
+    pub tube_vertical_offset_m: Option<f64>,
     /// When it started to slide [s].
     pub release_time_s: Option<f64>,
     /// When it left the ramp [s].
@@ -55,6 +62,9 @@ pub struct RocketResult {
     pub ramp_angle_at_exit_rad: Option<f64>,
     /// Its rate at exit [rad/s].
     pub ramp_rate_at_exit_rad_s: Option<f64>,
+    /// Its lateral exit disturbance (the summary's `AT_EXIT` keys; null for a planar model).
+    #[serde(flatten)]
+    pub at_exit: std::collections::BTreeMap<String, Option<f64>>,
     /// The smallest Δ_A during its launch [m].
     pub min_ground_compression_a_m: Option<f64>,
     /// The smallest Δ_D during its launch [m].
@@ -275,7 +285,28 @@ pub fn salvo(
         }
     }
     let free = free_twin(model)?;
+    let has_tubes = model.parameter("tube_lateral_offset").is_some();
     for (k, r) in rockets.iter().enumerate() {
+        if let Some(tube) = r.tube {
+            if !has_tubes {
+                return Err(Error::usage(
+                    "tubes",
+                    format!(
+                        "`tubes`: {} has no tubes off the pack's axis: give tubes to a model with them (spatial)",
+                        model.name
+                    ),
+                ));
+            }
+            if !tube.iter().all(|x| x.is_finite()) {
+                return Err(Error::usage(
+                    "tubes",
+                    format!(
+                        "`tubes`: rocket {}: offsets {tube:?} m are not finite",
+                        k + 1
+                    ),
+                ));
+            }
+        }
         // Each rocket's own values, named as the user gave them (not as the case key the
         // salvo sets from them, `riding_mass` for the unfired ones).
         if !(r.mass.is_finite() && r.mass > 0.0) {
@@ -310,10 +341,15 @@ pub fn salvo(
     let mut whole = Whole::default();
     for (k, r) in rockets.iter().enumerate() {
         let riding: f64 = rockets[k + 1..].iter().map(|o| o.mass).sum();
-        let case = base
+        let mut case = base
             .with("rocket_mass", r.mass)?
             .with("thrust_scale", r.thrust_scale)?
             .with("riding_mass", riding)?;
+        if let Some([lateral, vertical]) = r.tube {
+            case = case
+                .with("tube_lateral_offset", lateral)?
+                .with("tube_vertical_offset", vertical)?;
+        }
         let t0 = r.ignition;
         // The launcher between the previous rocket's exit and this ignition.
         if let Some(s) = &state {
@@ -358,6 +394,8 @@ pub fn salvo(
             ignition_time_s: t0,
             rocket_mass_kg: r.mass,
             riding_mass_kg: riding,
+            tube_lateral_offset_m: r.tube.map(|t| t[0]),
+            tube_vertical_offset_m: r.tube.map(|t| t[1]),
             release_time_s: shift(s.release_time_s),
             exit_time_s: shift(s.exit_time_s),
             exit_speed_m_s: s.exit_speed_m_s,
@@ -365,6 +403,7 @@ pub fn salvo(
             tip_velocity_at_exit_m_s: s.tip_velocity_at_exit_m_s,
             ramp_angle_at_exit_rad: s.ramp_angle_at_exit_rad,
             ramp_rate_at_exit_rad_s: s.ramp_rate_at_exit_rad_s,
+            at_exit: s.at_exit.clone(),
             min_ground_compression_a_m: e.min_ground_compression_a_m,
             min_ground_compression_d_m: e.min_ground_compression_d_m,
             max_abs_tip_deflection_m: e.max_abs_tip_deflection_m,

@@ -61,10 +61,14 @@ pub fn all() -> Vec<Entry> {
     models.push(Entry::new("one_dof", ONE_DOF, one_dof::model));
     // The launcher in space (one shape function in each plane: spatial_4 derives in 293 s,
     // beyond what every regeneration should cost; see docs/dev/spatial-plan.md).
-    for ramp_modes in [1] {
-        models.push(Entry::new(spatial::name(ramp_modes), SPATIAL, move || {
-            spatial::model(ramp_modes)
-        }));
+    for rocket in [true, false] {
+        for ramp_modes in [1] {
+            models.push(Entry::new(
+                spatial::name(ramp_modes, rocket),
+                SPATIAL,
+                move || spatial::model(ramp_modes, rocket),
+            ));
+        }
     }
     models
 }

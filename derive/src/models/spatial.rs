@@ -16,12 +16,15 @@ use crate::models::geometry::{
     d_lambda, declare, friction_tension, legendre, slope, tip_slope, At, Launcher, Layout,
 };
 
-/// The model's name for a number of shape functions in each plane: `spatial`, `spatial_4`.
-pub fn name(ramp_modes: usize) -> String {
+/// The model's name for a number of shape functions in each plane, with the sliding rocket
+/// or without (the launcher between the rockets of a salvo): `spatial`, `spatial_4`,
+/// `spatial_free`.
+pub fn name(ramp_modes: usize, rocket: bool) -> String {
+    let base = if rocket { "spatial" } else { "spatial_free" };
     if ramp_modes == 1 {
-        "spatial".into()
+        base.into()
     } else {
-        format!("spatial_{ramp_modes}")
+        format!("{base}_{ramp_modes}")
     }
 }
 
@@ -225,23 +228,29 @@ fn kinetic(m: &Model, mass: &Atom, r: &Vec3) -> Atom {
     Atom::num(1) / Atom::num(2) * mass * v.dot(&v)
 }
 
-/// State the spatial model with N shape functions in each plane.
-pub fn model(ramp_modes: usize) -> Result<Model, String> {
-    let name = name(ramp_modes);
+/// State the spatial model with N shape functions in each plane; without the rocket
+/// (`rocket: false`) the same energies carry the launcher between the rockets of a salvo.
+pub fn model(ramp_modes: usize, rocket: bool) -> Result<Model, String> {
+    let name = name(ramp_modes, rocket);
+    let what = if rocket {
+        "the rocket in an offset tube"
+    } else {
+        "the launcher between rockets (no sliding rocket)"
+    };
     let mut m = Model::new(
         &name,
         &format!(
-            "Rocket launcher in space: roll, turret yaw at an azimuth, a pack of {ramp_modes} shape function{} in each plane, the rocket in an offset tube (docs/dev/spatial-plan.md)",
+            "Rocket launcher in space: roll, turret yaw at an azimuth, a pack of {ramp_modes} shape function{} in each plane, {what} (docs/dev/spatial-plan.md)",
             if ramp_modes == 1 { "" } else { "s" }
         ),
         "derive/src/models/spatial.rs",
     );
-    m.family = "spatial".into();
+    m.family = if rocket { "spatial" } else { "spatial_free" }.into();
     m.variant = ramp_modes;
     // No sensitivities yet (their parameter Jacobian would double the generated code).
     m.sensitivities = false;
     let layout = Layout {
-        rocket: true,
+        rocket,
         ramp_modes,
         rocket_symbols: true,
     };
@@ -335,18 +344,24 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
             .any()
             .plausible(-2.0, 2.0)
     };
-    let tube_y = m.parameter(offset(
-        "tube_lateral_offset",
-        "yt",
-        "y_t",
-        "the rocket's tube from the pack's axis, to the right of the line of fire",
-    ));
-    let tube_z = m.parameter(offset(
-        "tube_vertical_offset",
-        "zt",
-        "z_t",
-        "the rocket's tube from the pack's axis, along the pack's upper normal",
-    ));
+    let (tube_y, tube_z) = if rocket {
+        (
+            m.parameter(offset(
+                "tube_lateral_offset",
+                "yt",
+                "y_t",
+                "the rocket's tube from the pack's axis, to the right of the line of fire",
+            )),
+            m.parameter(offset(
+                "tube_vertical_offset",
+                "zt",
+                "z_t",
+                "the rocket's tube from the pack's axis, along the pack's upper normal",
+            )),
+        )
+    } else {
+        (Atom::num(0), Atom::num(0))
+    };
     let zero_ok = |key, symbol, latex, unit, description| {
         ParameterSpec::positive(key, symbol, latex, unit, 0.0, description).at_least(0.0)
     };
@@ -486,7 +501,11 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
         &roll,
         (&(&axis_u + &arm), &(&axis_v + &arm * &yaw), &l.l7),
     );
-    let chain = lateral_chain(&mut m, &l)?;
+    let chain = if rocket {
+        lateral_chain(&mut m, &l)?
+    } else {
+        vec![]
+    };
     let space = Space {
         chain,
         droll,
@@ -555,13 +574,15 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
         "turret yaw",
         &half * &j_turret * &space.dyaw * &space.dyaw,
     );
-    let s = space.rocket(&l);
-    m.kinetic(
-        "Ek6",
-        "paper (4)",
-        "rocket S in its tube",
-        kinetic(&m, &l.m5, &s),
-    );
+    let s = rocket.then(|| space.rocket(&l));
+    if let Some(s) = &s {
+        m.kinetic(
+            "Ek6",
+            "paper (4)",
+            "rocket S in its tube",
+            kinetic(&m, &l.m5, s),
+        );
+    }
     let zeta_lambda = space.zeta(&l, &l.lam());
     let pack = space.pack_point(&l, &At::Lambda, &zeta_lambda);
     let v = m.velocity3(&pack);
@@ -636,7 +657,9 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
         "pack bending in the lateral plane",
         ep7l,
     );
-    m.potential("Ep8", "paper (20)", "rocket weight", &l.g5 * &s.z);
+    if let Some(s) = &s {
+        m.potential("Ep8", "paper (20)", "rocket weight", &l.g5 * &s.z);
+    }
     let ep9 = &l.q4 * l.integrate_ramp(&pack.z, &l.pivot(), &l.tip())?;
     m.potential("Ep9", "audit 1", "pack weight q4 int z(lambda)", ep9);
     // Compression softening in both planes from the weight's component along the pack
@@ -651,7 +674,9 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
             &l.pivot(),
             &l.tip(),
         )?;
-    ep72 += friction_tension(&mut m, &l, &(&l.g5 * &space.n.z))?;
+    if rocket {
+        ep72 += friction_tension(&mut m, &l, &(&l.g5 * &space.n.z))?;
+    }
     m.potential(
         "Ep7,2",
         "audit 3",
@@ -715,54 +740,9 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
         d3,
     );
 
-    // Forces: the thrust along the tube at S; the friction (from the weight's component
-    // normal to the pack in the elevation plane) on S and, opposite, on the pack's material
-    // point under it.
-    m.force(
-        "Q thrust",
-        "paper (21)",
-        "thrust F_p along e at S",
-        space.e.scaled(&l.thrust),
-        s.clone(),
-    );
-    let friction = &l.sliding * &l.mu * &l.g5 * &space.n.z;
-    m.force(
-        "Q friction on rocket",
-        "audit 6",
-        "friction against the sliding, at S",
-        space.e.scaled(&(-&friction)),
-        s.clone(),
-    );
-    let at = symbol!("contact_point");
-    let held: Vec<_> = (0..l.modes)
-        .map(|k| symbol!(&format!("contact_shape{}", k + 1)))
-        .collect();
-    let held_lateral: Vec<_> = (0..l.modes)
-        .map(|k| symbol!(&format!("contact_lateral{}", k + 1)))
-        .collect();
-    let material = At::Material(Atom::var(at), held.iter().map(|s| Atom::var(*s)).collect());
-    let zeta_held = held_lateral
-        .iter()
-        .zip(&space.lateral)
-        .fold(Atom::num(0), |acc, (chi, z)| acc + Atom::var(*chi) * z);
-    let under = space
-        .pack_point(&l, &material, &zeta_held)
-        .plus(&space.w.scaled(&space.tube_y))
-        .plus(&space.n.scaled(&space.tube_z));
-    let mut bind = vec![(at, l.xi2.clone())];
-    for (s, phi) in held.iter().zip(l.shapes(&At::Rocket)) {
-        bind.push((*s, phi));
+    if let Some(s) = &s {
+        rocket_forces(&mut m, &l, &space, s);
     }
-    for (s, chi) in held_lateral.iter().zip(&space.chain) {
-        bind.push((*s, chi.clone()));
-    }
-    m.force_on_material_point(
-        "Q friction on pack",
-        "audit 6",
-        "its reaction on the tube's point under the rocket",
-        (space.e.scaled(&friction), under),
-        bind,
-    );
 
     // Loads: the ground's force on each support while it touches the ground, and on each
     // end (both sides together: the planar support's force), the girder's force.
@@ -825,35 +805,37 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
         "the direction of the pack's tip above the horizontal",
         &l.beta + tip_slope(&l),
     );
-    let (rocket_x, rocket_y) = turret.to_chassis(&s.x, &s.y);
-    m.output(
-        "rocket_x",
-        "m",
-        "docs/model.md",
-        "position of the rocket S along the chassis' x",
-        rocket_x,
-    );
-    m.output(
-        "rocket_z",
-        "m",
-        "docs/model.md",
-        "height of the rocket S",
-        s.z.clone(),
-    );
-    m.output(
-        "rocket_y",
-        "m",
-        "docs/dev/spatial-plan.md",
-        "position of the rocket S along the chassis' y",
-        rocket_y,
-    );
-    m.output(
-        "rocket_lateral",
-        "m",
-        "docs/dev/spatial-plan.md",
-        "the rocket S's distance from the plane of fire (vertical, through the turret's axis at its azimuth), to the right looking along the line of fire",
-        &s.y - &axis_v,
-    );
+    if let Some(s) = &s {
+        let (rocket_x, rocket_y) = turret.to_chassis(&s.x, &s.y);
+        m.output(
+            "rocket_x",
+            "m",
+            "docs/model.md",
+            "position of the rocket S along the chassis' x",
+            rocket_x,
+        );
+        m.output(
+            "rocket_z",
+            "m",
+            "docs/model.md",
+            "height of the rocket S",
+            s.z.clone(),
+        );
+        m.output(
+            "rocket_y",
+            "m",
+            "docs/dev/spatial-plan.md",
+            "position of the rocket S along the chassis' y",
+            rocket_y,
+        );
+        m.output(
+            "rocket_lateral",
+            "m",
+            "docs/dev/spatial-plan.md",
+            "the rocket S's distance from the plane of fire (vertical, through the turret's axis at its azimuth), to the right looking along the line of fire",
+            &s.y - &axis_v,
+        );
+    }
     m.output(
         "chassis_pitch",
         "rad",
@@ -887,4 +869,54 @@ pub fn model(ramp_modes: usize) -> Result<Model, String> {
         &theta0 + &space.yaw - lateral_tip_slope / alpha.cos(),
     );
     Ok(m)
+}
+
+/// The thrust along the tube at S; the friction (from the weight's component normal to the
+/// pack in the elevation plane) on S and, opposite, on the pack's material point under it.
+fn rocket_forces(m: &mut Model, l: &Launcher, space: &Space, s: &Vec3) {
+    m.force(
+        "Q thrust",
+        "paper (21)",
+        "thrust F_p along e at S",
+        space.e.scaled(&l.thrust),
+        s.clone(),
+    );
+    let friction = &l.sliding * &l.mu * &l.g5 * &space.n.z;
+    m.force(
+        "Q friction on rocket",
+        "audit 6",
+        "friction against the sliding, at S",
+        space.e.scaled(&(-&friction)),
+        s.clone(),
+    );
+    let at = symbol!("contact_point");
+    let held: Vec<_> = (0..l.modes)
+        .map(|k| symbol!(&format!("contact_shape{}", k + 1)))
+        .collect();
+    let held_lateral: Vec<_> = (0..l.modes)
+        .map(|k| symbol!(&format!("contact_lateral{}", k + 1)))
+        .collect();
+    let material = At::Material(Atom::var(at), held.iter().map(|s| Atom::var(*s)).collect());
+    let zeta_held = held_lateral
+        .iter()
+        .zip(&space.lateral)
+        .fold(Atom::num(0), |acc, (chi, z)| acc + Atom::var(*chi) * z);
+    let under = space
+        .pack_point(&l, &material, &zeta_held)
+        .plus(&space.w.scaled(&space.tube_y))
+        .plus(&space.n.scaled(&space.tube_z));
+    let mut bind = vec![(at, l.xi2.clone())];
+    for (s, phi) in held.iter().zip(l.shapes(&At::Rocket)) {
+        bind.push((*s, phi));
+    }
+    for (s, chi) in held_lateral.iter().zip(&space.chain) {
+        bind.push((*s, chi.clone()));
+    }
+    m.force_on_material_point(
+        "Q friction on pack",
+        "audit 6",
+        "its reaction on the tube's point under the rocket",
+        (space.e.scaled(&friction), under),
+        bind,
+    );
 }
