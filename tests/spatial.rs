@@ -544,3 +544,59 @@ fn a_salvo_from_the_central_tube_at_azimuth_zero_is_the_complete_models() {
         );
     }
 }
+
+#[test]
+fn the_best_firing_order_of_a_pack_is_the_best_of_every_order() {
+    use launcher::studies::firing_order::search;
+    use launcher::studies::salvo::{salvo, End, Rocket};
+    let base = Case::reference().with("azimuth_deg", 90.0).unwrap();
+    let model = registry::info("spatial").unwrap();
+    let settings = Settings::default();
+    let tubes = [[0.16, 0.08], [-0.16, 0.08], [0.16, -0.08], [-0.16, -0.08]];
+    let rocket = Rocket {
+        mass: 274.0,
+        thrust_scale: 1.0,
+        ignition: 0.0,
+        tube: None,
+    };
+    let found = search(&base, model, &settings, &tubes, 0.5, rocket).unwrap();
+    assert!(found.exhaustive && found.salvos == 25);
+    // Every order fired here, its disturbance written out from the salvo's own fields.
+    let worst_of = |order: &[usize]| -> f64 {
+        let rockets: Vec<Rocket> = order
+            .iter()
+            .enumerate()
+            .map(|(k, &i)| Rocket {
+                ignition: 0.5 * k as f64,
+                tube: Some(tubes[i]),
+                ..rocket
+            })
+            .collect();
+        let s = salvo(&base, model, &settings, &rockets, End::After(0.0)).unwrap();
+        s.rockets
+            .iter()
+            .map(|r| {
+                let pitch = r.ramp_rate_at_exit_rad_s.unwrap();
+                let yaw = r.at_exit["yaw_rate_at_exit_rad_s"].unwrap();
+                let beta = r.ramp_angle_at_exit_rad.unwrap();
+                (pitch * pitch + (beta.cos() * yaw).powi(2)).sqrt()
+            })
+            .fold(0.0, f64::max)
+    };
+    let mut smallest = f64::INFINITY;
+    for a in 0..4 {
+        for b in (0..4).filter(|&b| b != a) {
+            for c in (0..4).filter(|&c| c != a && c != b) {
+                let d = 6 - a - b - c;
+                smallest = smallest.min(worst_of(&[a, b, c, d]));
+            }
+        }
+    }
+    eprintln!(
+        "row by row {:.6e} rad/s, best {:?} {:.6e} rad/s",
+        found.given.worst_rad_s, found.best.tubes, found.best.worst_rad_s
+    );
+    assert_eq!(found.best.worst_rad_s, smallest);
+    assert_eq!(found.given.worst_rad_s, worst_of(&[0, 1, 2, 3]));
+    assert!(found.best.worst_rad_s < found.given.worst_rad_s);
+}

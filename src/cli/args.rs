@@ -593,6 +593,10 @@ pub struct SalvoArgs {
     /// [m]: `0.3:0.1,-0.3:0.1,...` (a model with tubes: spatial; default: the case's tube).
     #[arg(long, value_name = "Y1:Z1,Y2:Z2,...", allow_hyphen_values = true)]
     pub tubes: Option<String>,
+    /// Instead of one salvo: the order of the --tubes (fired at --interval) whose worst exit
+    /// disturbance is the smallest, against the order given.
+    #[arg(long, requires = "tubes")]
+    pub best_order: bool,
     /// Follow the launcher until this time after the first ignition [s] (at least to the
     /// last exit; default: the last exit plus one interval, or 1 s).
     #[arg(long, value_name = "T", allow_hyphen_values = true)]

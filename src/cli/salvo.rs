@@ -11,6 +11,7 @@ use launcher::output::files::{print, OutputDir};
 use launcher::output::plots::{save, Chart, Curve, Mark};
 use launcher::output::quantities::PLOTS;
 use launcher::output::tables::{csv_line, series_csv};
+use launcher::studies::firing_order::{search, Order, EXHAUSTIVE};
 use launcher::studies::modes::linearise;
 use launcher::studies::salvo::{
     free_twin, interval_scan, intervals_to_avoid, quiet_intervals, salvo, End, Rocket, Salvo,
@@ -44,6 +45,73 @@ fn per_rocket(text: &str, option: &str, k: usize) -> Result<Vec<f64>, Error> {
         ));
     }
     Ok(values)
+}
+
+/// `salvo --best-order`: the firing order of the tubes with the smallest worst exit
+/// disturbance, against firing them in the order given.
+fn best_order(
+    a: &SalvoArgs,
+    case: &launcher::Case,
+    model: &'static launcher::model::ModelInfo,
+    settings: &launcher::launch::Settings,
+    (tubes, times, mass, thrust_scale): (&Option<Vec<[f64; 2]>>, &[f64], f64, f64),
+) -> Result<ExitCode, Error> {
+    let Some(tubes) = tubes else {
+        return Err(Error::usage(
+            "--best-order",
+            "--best-order orders the tubes: give them with --tubes Y1:Z1,Y2:Z2,...",
+        ));
+    };
+    if a.interval.is_none() || a.rocket_masses.is_some() || a.thrust_scales.is_some() {
+        return Err(Error::usage(
+            "--best-order",
+            "--best-order fires alike rockets at one --interval (not --schedule, --rocket-masses or --thrust-scales)",
+        ));
+    }
+    let interval = times.get(1).copied().unwrap_or(1.0);
+    let rocket = Rocket {
+        mass,
+        thrust_scale,
+        ignition: 0.0,
+        tube: None,
+    };
+    let found = search(case, model, settings, tubes, interval, rocket)?;
+    if a.json {
+        print(&format!(
+            "{}\n",
+            launcher::output::json::pretty(&serde_json::json!(found))
+        ))?;
+        return Ok(ExitCode::SUCCESS);
+    }
+    let show = |o: &Order| {
+        let order: Vec<String> = o
+            .tubes
+            .iter()
+            .map(|&i| format!("{}({:+.3}:{:+.3})", i + 1, tubes[i][0], tubes[i][1]))
+            .collect();
+        format!(
+            "{}\n    worst exit disturbance {:.6e} rad/s, {}\n",
+            order.join(" "),
+            o.worst_rad_s,
+            if o.stable { "stable" } else { "UNSTABLE" }
+        )
+    };
+    let how = if found.exhaustive {
+        format!("every order tried, {} salvos", found.salvos)
+    } else {
+        format!(
+            "a local optimum of pairwise swaps from the order given, {} salvos (every order is tried up to {EXHAUSTIVE} tubes)",
+            found.salvos
+        )
+    };
+    print(&format!(
+        "Firing order of {} tubes at {interval} s ({how}); a rocket's exit disturbance is its tube direction's angular rate at exit, elevation and azimuth together\n  as given (row by row): {}  best:                  {}  the best order's worst disturbance is {:.1} % of the order given\n",
+        tubes.len(),
+        show(&found.given),
+        show(&found.best),
+        100.0 * found.best.worst_rad_s / found.given.worst_rad_s
+    ))?;
+    Ok(ExitCode::SUCCESS)
 }
 
 /// The tubes given to `--tubes`, `y:z` each, one per rocket.
@@ -166,6 +234,15 @@ pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
             ))
         }
     };
+    if a.best_order {
+        return best_order(
+            &a,
+            &case,
+            model,
+            &settings,
+            (&tubes, &times, masses[0], scales[0]),
+        );
+    }
     let spacing = if k > 1 {
         (times[k - 1] - times[0]) / (k - 1) as f64
     } else {

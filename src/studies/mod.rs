@@ -6,6 +6,7 @@ pub mod beam;
 pub mod criteria;
 pub mod diff;
 pub mod distributions;
+pub mod firing_order;
 pub mod fit;
 pub mod identify;
 pub mod limit;
