@@ -600,3 +600,54 @@ fn the_best_firing_order_of_a_pack_is_the_best_of_every_order() {
     assert_eq!(found.given.worst_rad_s, worst_of(&[0, 1, 2, 3]));
     assert!(found.best.worst_rad_s < found.given.worst_rad_s);
 }
+
+#[test]
+fn the_forty_tube_example_weighs_what_its_class_weighs_and_fires_its_salvo() {
+    use launcher::studies::salvo::{salvo, End, Rocket};
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/forty-tube.toml");
+    let text = std::fs::read_to_string(path).unwrap();
+    let case = Case::from_texts(Some((&text, path)), &[], None).unwrap();
+    let model = registry::info("spatial").unwrap();
+    // Loaded: one rocket in its tube and 39 riding, 13.7 t in all (the class's public figure).
+    let loaded = case.with("riding_mass", 39.0 * 66.0).unwrap();
+    let s = simulate(&loaded, model, &Settings::default())
+        .unwrap()
+        .summary;
+    let carried: f64 = ["a_left", "a_right", "d_left", "d_right"]
+        .iter()
+        .map(|n| s.static_state[&format!("support_force_{n}_n")])
+        .sum();
+    assert!(
+        (carried / 9.81 - 13_700.0).abs() < 1.0,
+        "{} kg",
+        carried / 9.81
+    );
+    // Its salvo, the first and the last row of the pack, over the side: every rocket leaves,
+    // the launcher stays on its supports, and the outer tubes throw the pack to either side.
+    let tubes: Vec<[f64; 2]> = [0.24, -0.24]
+        .iter()
+        .flat_map(|z| (0..10).map(move |c| [(c as f64 - 4.5) * 0.16, *z]))
+        .collect();
+    let rockets: Vec<Rocket> = tubes
+        .iter()
+        .enumerate()
+        .map(|(k, t)| Rocket {
+            mass: 66.0,
+            thrust_scale: 0.25,
+            ignition: 0.5 * k as f64,
+            tube: Some(*t),
+        })
+        .collect();
+    let base = case.with("azimuth_deg", 90.0).unwrap();
+    let fired = salvo(
+        &base,
+        model,
+        &Settings::default(),
+        &rockets,
+        End::After(0.0),
+    )
+    .unwrap();
+    assert!(fired.stable && fired.rockets.iter().all(|r| r.exit_time_s.is_some()));
+    let yaw = |k: usize| fired.rockets[k].at_exit["yaw_rate_at_exit_rad_s"].unwrap();
+    assert!(yaw(0) * yaw(9) < 0.0, "{} and {}", yaw(0), yaw(9));
+}
