@@ -18,7 +18,7 @@ import io
 import json
 import os
 from dataclasses import dataclass
-from typing import Any, Iterable, Mapping, Optional, Sequence, Union
+from typing import Any, Iterable, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import pandas as pd
@@ -352,11 +352,14 @@ def salvo(
     end: Optional[float] = None,
     model: str = "complete",
     output_step: Optional[float] = 1e-4,
+    tubes: Optional[Sequence[Tuple[float, float]]] = None,
     **options: Any,
 ) -> Salvo:
     """Fire ``rockets`` rockets every ``interval`` seconds (or at the times of ``schedule``);
     each launch starts in the motion the previous one left the launcher in. Followed to ``end``
-    (default: one interval after the last exit). As the CLI's ``salvo``."""
+    (default: one interval after the last exit). ``tubes``: each rocket's tube as (lateral,
+    vertical) offsets from the pack's axis [m], in firing order (``model="spatial"``). As the
+    CLI's ``salvo``."""
     k = int(rockets)
     if k < 1:
         raise ValueError(f"rockets must be at least 1 (got {rockets})")
@@ -374,7 +377,8 @@ def salvo(
         if len(values) != k:
             raise ValueError(f"{name} gives {len(values)} values for {k} rockets")
     spacing = (times[-1] - times[0]) / (k - 1) if k > 1 else 1.0
+    pack = [(float(y), float(z)) for y, z in tubes] if tubes is not None else None
     summary, columns, rows = _native.salvo(_options(model, **options), list(zip(masses, scales, times)),
-                                           end, spacing, output_step)
+                                           end, spacing, output_step, pack)
     return Salvo(json.loads(summary), pd.DataFrame(rows, columns=columns))
 

@@ -654,10 +654,11 @@ fn montecarlo_in_folder(
         .map_err(value_error)
 }
 
-/// A salvo: rockets (mass, thrust factor, ignition time) fired one after another; returns
-/// (the CLI's `salvo --json`, the series' column keys, the series as rows).
+/// A salvo: rockets (mass, thrust factor, ignition time) fired one after another, each from
+/// its tube (lateral, vertical offsets) if `tubes` are given; returns (the CLI's `salvo
+/// --json`, the series' column keys, the series as rows).
 #[pyfunction]
-#[pyo3(signature = (options, rockets, end_at, after_last, output_step))]
+#[pyo3(signature = (options, rockets, end_at, after_last, output_step, tubes=None))]
 fn salvo<'py>(
     py: Python<'py>,
     options: Options,
@@ -665,16 +666,27 @@ fn salvo<'py>(
     end_at: Option<f64>,
     after_last: f64,
     output_step: Option<f64>,
+    tubes: Option<Vec<(f64, f64)>>,
 ) -> PyResult<(String, Vec<String>, Bound<'py, PyArray2<f64>>)> {
     use launcher::studies::salvo::{salvo, End, Rocket};
     let inputs = options.inputs(output_step).map_err(value_error)?;
+    if let Some(t) = &tubes {
+        if t.len() != rockets.len() {
+            return Err(PyValueError::new_err(format!(
+                "tubes gives {} tubes for {} rockets",
+                t.len(),
+                rockets.len()
+            )));
+        }
+    }
     let rockets: Vec<Rocket> = rockets
         .iter()
-        .map(|&(mass, thrust_scale, ignition)| Rocket {
+        .enumerate()
+        .map(|(k, &(mass, thrust_scale, ignition))| Rocket {
             mass,
             thrust_scale,
             ignition,
-            tube: None,
+            tube: tubes.as_ref().map(|t| [t[k].0, t[k].1]),
         })
         .collect();
     let end = end_at.map_or(End::After(after_last), End::At);

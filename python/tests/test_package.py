@@ -132,6 +132,22 @@ def test_salvo_equals_the_cli_salvo(cli, tmp_path):
         launcher.salvo(2, 0.05)
 
 
+def test_a_salvo_from_the_pack_equals_the_cli_salvo(cli):
+    tubes = [(0.3, 0.1), (-0.3, 0.1), (0.3, -0.1)]
+    s = launcher.salvo(3, 0.5, model="spatial", tubes=tubes, azimuth_deg=90)
+    out = cli("salvo", "--model", "spatial", "--rockets", "3", "--interval", "0.5",
+              "--tubes", "0.3:0.1,-0.3:0.1,0.3:-0.1", "--set", "azimuth_deg=90", "--json")
+    assert s.summary == json.loads(out.stdout)
+    assert [r["tube_lateral_offset_m"] for r in s.summary["rockets"]] == [0.3, -0.3, 0.3]
+    # The tubes left and right throw the pack's direction to either side.
+    yaw = [r["yaw_rate_at_exit_rad_s"] for r in s.summary["rockets"]]
+    assert yaw[0] * yaw[1] < 0
+    with pytest.raises(ValueError, match="2 tubes for 3 rockets"):
+        launcher.salvo(3, 0.5, model="spatial", tubes=tubes[:2])
+    with pytest.raises(ValueError, match="has no tubes"):
+        launcher.salvo(3, 0.5, tubes=tubes)
+
+
 def test_the_loads_reach_python_with_their_verdict():
     launch = launcher.simulate(model="complete_4")
     s = launch.summary
