@@ -61,14 +61,13 @@ pub fn all() -> Vec<Entry> {
     models.push(Entry::new("one_dof", ONE_DOF, one_dof::model));
     // The launcher in space (one shape function in each plane: spatial_4 derives in 293 s,
     // beyond what every regeneration should cost; see docs/dev/spatial-plan.md).
+    let ramp_modes = 1;
     for rocket in [true, false] {
-        for ramp_modes in [1] {
-            models.push(Entry::new(
-                spatial::name(ramp_modes, rocket),
-                SPATIAL,
-                move || spatial::model(ramp_modes, rocket),
-            ));
-        }
+        models.push(Entry::new(
+            spatial::name(ramp_modes, rocket),
+            SPATIAL,
+            move || spatial::model(ramp_modes, rocket),
+        ));
     }
     models
 }

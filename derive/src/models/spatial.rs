@@ -82,7 +82,7 @@ struct Turret {
 
 impl Turret {
     /// A chassis offset (dx, dy) in the turret's frame.
-    fn from_chassis(&self, dx: &Atom, dy: &Atom) -> (Atom, Atom) {
+    fn chassis_to_turret(&self, dx: &Atom, dy: &Atom) -> (Atom, Atom) {
         (
             dx * &self.cos + dy * &self.sin,
             -(dx * &self.sin) + dy * &self.cos,
@@ -90,7 +90,7 @@ impl Turret {
     }
 
     /// A turret-frame (x, y) in the chassis' frame.
-    fn to_chassis(&self, x: &Atom, y: &Atom) -> (Atom, Atom) {
+    fn turret_to_chassis(&self, x: &Atom, y: &Atom) -> (Atom, Atom) {
         (x * &self.cos - y * &self.sin, x * &self.sin + y * &self.cos)
     }
 }
@@ -494,7 +494,7 @@ pub fn model(ramp_modes: usize, rocket: bool) -> Result<Model, String> {
     let n = Space::direction(&roll, &yaw, [sb.clone(), zero.clone(), cb.clone()]);
     let w = Space::direction(&roll, &yaw, [zero.clone(), Atom::num(1), zero.clone()]);
     // The turret's axis, and P on its arm l1 − l2, turned by ψ.
-    let (axis_u, axis_v) = turret.from_chassis(&l.l2, &zero);
+    let (axis_u, axis_v) = turret.chassis_to_turret(&l.l2, &zero);
     let arm = &l.l1 - &l.l2;
     let pivot = Space::body(
         &l,
@@ -522,12 +522,12 @@ pub fn model(ramp_modes: usize, rocket: bool) -> Result<Model, String> {
     };
 
     // The chassis' own pitch and roll (about its y and x axes) from the turret-frame tilt.
-    let (chassis_pitch, chassis_roll) = turret.to_chassis(&l.xi1, &roll);
-    let (chassis_dpitch, chassis_droll) = turret.to_chassis(&l.dxi1, &space.droll);
+    let (chassis_pitch, chassis_roll) = turret.turret_to_chassis(&l.xi1, &roll);
+    let (chassis_dpitch, chassis_droll) = turret.turret_to_chassis(&l.dxi1, &space.droll);
 
     // Kinetic energy: the planar points in space, the stabilizers split to each side.
     let body = |dx: &Atom, dy: &Atom, dz: &Atom| {
-        let (u, v) = turret.from_chassis(dx, dy);
+        let (u, v) = turret.chassis_to_turret(dx, dy);
         Space::body(&l, &roll, (&u, &v, dz))
     };
     let on_axis = |w: &Atom| Space::body(&l, &roll, (&axis_u, &axis_v, w));
@@ -806,7 +806,7 @@ pub fn model(ramp_modes: usize, rocket: bool) -> Result<Model, String> {
         &l.beta + tip_slope(&l),
     );
     if let Some(s) = &s {
-        let (rocket_x, rocket_y) = turret.to_chassis(&s.x, &s.y);
+        let (rocket_x, rocket_y) = turret.turret_to_chassis(&s.x, &s.y);
         m.output(
             "rocket_x",
             "m",
@@ -902,7 +902,7 @@ fn rocket_forces(m: &mut Model, l: &Launcher, space: &Space, s: &Vec3) {
         .zip(&space.lateral)
         .fold(Atom::num(0), |acc, (chi, z)| acc + Atom::var(*chi) * z);
     let under = space
-        .pack_point(&l, &material, &zeta_held)
+        .pack_point(l, &material, &zeta_held)
         .plus(&space.w.scaled(&space.tube_y))
         .plus(&space.n.scaled(&space.tube_z));
     let mut bind = vec![(at, l.xi2.clone())];
