@@ -643,16 +643,28 @@ pub fn declare(m: &mut Model, layout: Layout) -> Result<Launcher, String> {
 /// φ_k(ξ2) and its derivatives along ξ2 up to the third as auxiliary functions of ξ2: the
 /// mass matrix needs the first, the right-hand side the second, its Jacobian the third.
 fn declare_rocket_chain(m: &mut Model, l: &Launcher) -> Result<Vec<[Atom; 4]>, String> {
+    let explicit = l.shapes(&At::Rocket);
+    declare_chain(m, l, explicit, ("phi", "shape function"))
+}
+
+/// Functions of ξ2 (shape functions at the rocket) and their derivatives along ξ2 up to the
+/// third as auxiliary symbols `<prefix><k>_at_rocket`, `…_slope_…`, `…_curvature_…`,
+/// `…_third_…`, described as "<what> <k>"; returns each one's value and derivatives.
+pub fn declare_chain(
+    m: &mut Model,
+    l: &Launcher,
+    functions: Vec<Atom>,
+    (prefix, what_each): (&str, &str),
+) -> Result<Vec<[Atom; 4]>, String> {
     let xi2 = m
         .coordinates
         .iter()
         .find(|c| c.key == "xi2")
         .map(|c| c.q)
-        .ok_or("the rocket chain needs the coordinate xi2")?;
-    let explicit = l.shapes(&At::Rocket);
+        .ok_or("a chain at the rocket needs the coordinate xi2")?;
     let mut chain = vec![];
-    for (k, phi) in explicit.iter().enumerate() {
-        let mut values = vec![phi.clone()];
+    for (k, phi) in functions.into_iter().enumerate() {
+        let mut values = vec![phi];
         for _ in 0..3 {
             let next = m.partial(values.last().expect("one value"), xi2)?;
             values.push(next);
@@ -664,12 +676,12 @@ fn declare_rocket_chain(m: &mut Model, l: &Launcher) -> Result<Vec<[Atom; 4]>, S
         let mut symbols: Vec<Atom> = vec![];
         for j in (0..4).rev() {
             let s = m.auxiliary(
-                &format!("phi{}{}_at_rocket", k + 1, names[j]),
+                &format!("{prefix}{}{}_at_rocket", k + 1, names[j]),
                 &l.xi2,
                 values[j].clone(),
                 derivative,
                 &format!(
-                    "{} of shape function {} at the rocket, lambda = xi2",
+                    "{} of {what_each} {} at the rocket, lambda = xi2",
                     what[j],
                     k + 1
                 ),

@@ -13,7 +13,8 @@ use symbolica::{parse, symbol};
 
 use crate::model::{Model, ParameterSpec, Vec3};
 use crate::models::geometry::{
-    d_lambda, declare, friction_tension, legendre, slope, tip_slope, At, Launcher, Layout,
+    d_lambda, declare, declare_chain, friction_tension, legendre, slope, tip_slope, At, Launcher,
+    Layout,
 };
 
 /// The model's name for a number of shape functions in each plane, with the sliding rocket
@@ -121,40 +122,9 @@ struct Space {
 /// elevation plane's φ_k(ξ2) are): written out, products of these polynomials in ξ2 make
 /// every term of M and f of the rocket's row many times longer.
 fn lateral_chain(m: &mut Model, l: &Launcher) -> Result<Vec<Atom>, String> {
-    let xi2 = m
-        .coordinates
-        .iter()
-        .find(|c| c.key == "xi2")
-        .map(|c| c.q)
-        .ok_or("the lateral chain needs the coordinate xi2")?;
-    let mut chain = vec![];
-    for (k, chi) in Space::lateral_shapes(l, &l.xi2).into_iter().enumerate() {
-        let mut values = vec![chi];
-        for _ in 0..3 {
-            let next = m.partial(values.last().expect("one value"), xi2)?;
-            values.push(next);
-        }
-        let names = ["", "_slope", "_curvature", "_third"];
-        let what = ["value", "slope", "curvature", "third derivative"];
-        let mut derivative: Option<Atom> = None;
-        let mut symbol = Atom::num(0);
-        for j in (0..4).rev() {
-            symbol = m.auxiliary(
-                &format!("chi{}{}_at_rocket", k + 1, names[j]),
-                &l.xi2,
-                values[j].clone(),
-                derivative,
-                &format!(
-                    "{} of lateral shape function {} at the rocket, lambda = xi2",
-                    what[j],
-                    k + 1
-                ),
-            );
-            derivative = Some(symbol.clone());
-        }
-        chain.push(symbol);
-    }
-    Ok(chain)
+    let shapes = Space::lateral_shapes(l, &l.xi2);
+    let chain = declare_chain(m, l, shapes, ("chi", "lateral shape function"))?;
+    Ok(chain.into_iter().map(|[value, ..]| value).collect())
 }
 
 impl Space {
