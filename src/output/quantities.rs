@@ -46,10 +46,11 @@ pub fn summary_quantities(info: &ModelInfo) -> Vec<Quantity> {
         &mut info.outputs.iter().map(|o| o.key),
     );
     let forced = sided("support_force_", &mut info.observed.iter().map(|o| o.key));
-    let pair = |key: String, label: String, unit, scale, digits, read| {
+    // A value keyed `<stem>_<SI unit>` and its time `<stem>_time_s`.
+    let pair = |(stem, si): (String, &str), label: String, unit, scale, digits, read| {
         [
             Quantity {
-                key: format!("{key}_{}", if unit == "mm" { "m" } else { "n" }).into(),
+                key: format!("{stem}_{si}").into(),
                 label: label.into(),
                 unit,
                 scale,
@@ -57,7 +58,7 @@ pub fn summary_quantities(info: &ModelInfo) -> Vec<Quantity> {
                 read,
             },
             Quantity {
-                key: format!("{key}_time_s").into(),
+                key: format!("{stem}_time_s").into(),
                 label: "  at".into(),
                 unit: "s",
                 scale: 1.0,
@@ -81,7 +82,7 @@ pub fn summary_quantities(info: &ModelInfo) -> Vec<Quantity> {
                 .filter(|n| n.split('_').next() == Some(&e))
             {
                 out.extend(pair(
-                    format!("min_ground_compression_{name}"),
+                    (format!("min_ground_compression_{name}"), "m"),
                     format!("  under {name}"),
                     "mm",
                     1e3,
@@ -94,7 +95,7 @@ pub fn summary_quantities(info: &ModelInfo) -> Vec<Quantity> {
             for name in forced.iter().filter(|n| n.split('_').next() == Some(&e)) {
                 for bound in ["min", "max"] {
                     out.extend(pair(
-                        format!("{bound}_support_force_{name}"),
+                        (format!("{bound}_support_force_{name}"), "n"),
                         format!("  {bound} force on {name}"),
                         "kN",
                         1e-3,
