@@ -50,6 +50,12 @@ pub mod spatial;
 ///The `spatial_free` model.
 #[rustfmt::skip]
 pub mod spatial_free;
+///The `spatial_4` model.
+#[rustfmt::skip]
+pub mod spatial_4;
+///The `spatial_free_4` model.
+#[rustfmt::skip]
+pub mod spatial_free_4;
 /// The description of every model, in the order of `derive/src/models/mod.rs`.
 pub static MODELS: &[&crate::model::ModelInfo] = &[
     &paper::INFO,
@@ -68,6 +74,8 @@ pub static MODELS: &[&crate::model::ModelInfo] = &[
     &one_dof::INFO,
     &spatial::INFO,
     &spatial_free::INFO,
+    &spatial_4::INFO,
+    &spatial_free_4::INFO,
 ];
 /// Run `visitor` with the model called `name`, if there is one.
 pub fn visit<V: crate::model::Visitor>(name: &str, visitor: V) -> Option<V::Output> {
@@ -88,6 +96,8 @@ pub fn visit<V: crate::model::Visitor>(name: &str, visitor: V) -> Option<V::Outp
         "one_dof" => Some(visitor.visit::<1, one_dof::Equations>()),
         "spatial" => Some(visitor.visit::<7, spatial::Equations>()),
         "spatial_free" => Some(visitor.visit::<6, spatial_free::Equations>()),
+        "spatial_4" => Some(visitor.visit::<13, spatial_4::Equations>()),
+        "spatial_free_4" => Some(visitor.visit::<12, spatial_free_4::Equations>()),
         _ => None,
     }
 }

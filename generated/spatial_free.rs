@@ -904,9 +904,63 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force in the chassis-stabilizer girder connection at arm l5, cs l5 pitch + csd l5 pitch_dot",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_moment_at_pivot",
+            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_bending_strain_at_support",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            unit: "m/m",
+        },
+        OutputInfo {
+            key: "ramp_lateral_bending_moment_at_pivot",
+            description: "E Iz zeta''(0), the pack's lateral bending moment at the trunnions P (the cantilever's largest)",
+            unit: "N m",
+        },
     ],
-    accelerated: &[],
-    fields: &[],
+    accelerated: &[
+        OutputInfo {
+            key: "cylinder_force",
+            description: "force of the elevating cylinder on the pack along its upper normal n, from the pack's balance of the moment of momentum about P (about the trunnions' axis w)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_along_ramp",
+            description: "force of the top construction on the pack at the trunnions P along e, up the pack (momentum balance)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_normal",
+            description: "force of the top construction on the pack at the trunnions P along the upper normal n (momentum balance)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "pivot_force_lateral",
+            description: "force of the top construction on the pack at the trunnions P along w, to the right of the line of fire (momentum balance)",
+            unit: "N",
+        },
+    ],
+    fields: &[
+        FieldInfo {
+            key: "ramp_bending_moment",
+            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            unit: "N m",
+            position_unit: "m",
+            stations: 22,
+        },
+    ],
     terms: &[
         TermInfo {
             kind: "kinetic",
@@ -972,7 +1026,7 @@ pub static INFO: ModelInfo = ModelInfo {
             kind: "kinetic",
             label: "Ek5",
             source: "audit 5",
-            description: "pack (rhoA/2) int |R_dot(lambda)|^2",
+            description: "pack (rhoA/2) int |R_dot(lambda)|^2 = (rhoA/2) sum c_i.c_j W_ij",
         },
         TermInfo {
             kind: "kinetic",
@@ -1074,7 +1128,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1235 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1648 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1162,126 +1216,176 @@ pub struct Prepared<T> {
     pub ground_damping_d_right: T,
     pub h_ea1fb527ac: T,
     pub k_0001217f95: T,
+    pub k_008016d940: T,
+    pub k_00853a620f: T,
     pub k_009b0dbee7: T,
+    pub k_00c3eaa519: T,
     pub k_00ee39f391: T,
+    pub k_011475adfa: T,
     pub k_012399802a: T,
     pub k_014158868d: T,
     pub k_018bb30058: T,
     pub k_01a2dfa606: T,
     pub k_01befc25ab: T,
+    pub k_0213a8f729: T,
+    pub k_0229b2c1a2: T,
     pub k_02653d2846: T,
     pub k_0281b4ae22: T,
+    pub k_029e78e336: T,
     pub k_02b5e04943: T,
     pub k_031e110afe: T,
     pub k_032574d636: T,
+    pub k_032fd33f53: T,
     pub k_0332652db6: T,
+    pub k_0337e8d0f3: T,
+    pub k_036e94b562: T,
     pub k_037826bb7a: T,
+    pub k_037bdca088: T,
+    pub k_03b5f66876: T,
     pub k_03cd25e58a: T,
+    pub k_040dfa93ff: T,
     pub k_041197eb86: T,
     pub k_042b3e0f96: T,
+    pub k_042f094376: T,
     pub k_0469eaef1a: T,
     pub k_04bcc32102: T,
     pub k_04c9dbc4f8: T,
+    pub k_04cd4ee2ca: T,
     pub k_04fde899c4: T,
-    pub k_0562314a47: T,
+    pub k_0515e97079: T,
     pub k_058d03efbd: T,
     pub k_05ad3cc069: T,
     pub k_05cd42325d: T,
+    pub k_05f8574967: T,
+    pub k_0619431fe2: T,
     pub k_0690f171dc: T,
+    pub k_06b75c8d51: T,
+    pub k_06bd50fe1a: T,
+    pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
     pub k_06ca92d589: T,
+    pub k_070a1b4249: T,
     pub k_073392500f: T,
+    pub k_074ee08426: T,
     pub k_0758dd5511: T,
     pub k_0780d2d501: T,
-    pub k_07e70b1063: T,
+    pub k_078b5aebb8: T,
+    pub k_07ac312844: T,
+    pub k_0837cb1ab5: T,
+    pub k_0837ce1ab5: T,
     pub k_083ea53694: T,
     pub k_086506ebc2: T,
     pub k_086a69a91d: T,
     pub k_0892c63a17: T,
+    pub k_08aff70f53: T,
     pub k_08bfc15502: T,
     pub k_08e8e62bed: T,
     pub k_09152d7937: T,
     pub k_091ceb4763: T,
     pub k_09317192f2: T,
     pub k_0956c2ad60: T,
+    pub k_097ef2c603: T,
+    pub k_09be0c5172: T,
     pub k_09eff7b7b4: T,
     pub k_0a13948200: T,
-    pub k_0a2cc534e3: T,
     pub k_0a578ba9a2: T,
     pub k_0a60529c08: T,
+    pub k_0a6cdece52: T,
+    pub k_0a806ad2cb: T,
+    pub k_0aaae8fcf8: T,
     pub k_0aad575bed: T,
+    pub k_0abc80bc1d: T,
     pub k_0acbbc2bc8: T,
     pub k_0acd647afd: T,
+    pub k_0aebaf86b2: T,
     pub k_0af23a9044: T,
     pub k_0af8be3f88: T,
+    pub k_0b0030fd16: T,
+    pub k_0b1130a750: T,
     pub k_0b2893c01f: T,
+    pub k_0b9b4aca84: T,
     pub k_0ba47c53e9: T,
     pub k_0bb59720dd: T,
     pub k_0c08942603: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c1768a99f: T,
+    pub k_0c285652fa: T,
     pub k_0c588a483b: T,
     pub k_0c5a68c1ec: T,
     pub k_0c6fc417e6: T,
+    pub k_0c8f3d63a9: T,
     pub k_0cbb1bbd23: T,
     pub k_0d5232f899: T,
     pub k_0dc29e2dd7: T,
-    pub k_0dd649c4e0: T,
     pub k_0df68e75ef: T,
     pub k_0e078d1b65: T,
+    pub k_0e078ff66c: T,
     pub k_0e0ce38c53: T,
     pub k_0e1d288d80: T,
     pub k_0e2e223249: T,
     pub k_0e5bcb7d24: T,
+    pub k_0e7f318b94: T,
     pub k_0ea873ecdf: T,
     pub k_0eb6799831: T,
+    pub k_0f088dee7d: T,
+    pub k_0f0adcae1b: T,
     pub k_0f41d60f53: T,
-    pub k_0faebdd091: T,
+    pub k_0f59167791: T,
+    pub k_0f850ae6c5: T,
+    pub k_0ff60e4db5: T,
     pub k_109345ba4e: T,
     pub k_10a1f8f0ae: T,
     pub k_10d9cc227e: T,
     pub k_1123be06d2: T,
-    pub k_1147810f26: T,
     pub k_1153187a33: T,
     pub k_115e62c7a4: T,
     pub k_11b2c22017: T,
+    pub k_11d88e0130: T,
+    pub k_11ef4f0fcd: T,
+    pub k_121f33a54c: T,
     pub k_1228aa2da2: T,
     pub k_128da0abbd: T,
-    pub k_1308f0b8f7: T,
+    pub k_135cd0a268: T,
     pub k_137987ac7d: T,
     pub k_13b32e1ad1: T,
+    pub k_13e907f7b8: T,
     pub k_14131c2e79: T,
+    pub k_1473ea3476: T,
     pub k_148e07b072: T,
     pub k_14c6b99675: T,
-    pub k_14d8e8166b: T,
     pub k_14dfa484ea: T,
     pub k_14e1fe17ac: T,
     pub k_14f0f2b024: T,
     pub k_14fb8a7be3: T,
     pub k_152656c4a9: T,
+    pub k_1534a57df9: T,
+    pub k_1547eaab93: T,
     pub k_156bab6e3e: T,
     pub k_156f7f1d15: T,
     pub k_157d07ebf8: T,
     pub k_15877f2bcf: T,
     pub k_15c69dd447: T,
+    pub k_15d128e63f: T,
     pub k_15f64f8447: T,
+    pub k_15fcaa0c13: T,
     pub k_1647d56a60: T,
     pub k_168f9c996f: T,
     pub k_16b5bb50fc: T,
     pub k_16daef1b0c: T,
     pub k_16fc0ceeba: T,
+    pub k_1712cfb11c: T,
+    pub k_1736e53fa6: T,
     pub k_1740882b8d: T,
     pub k_176487c677: T,
     pub k_176dd99f61: T,
     pub k_176f65469b: T,
-    pub k_1792a1184d: T,
     pub k_17985ae66c: T,
     pub k_179c2cffa7: T,
     pub k_17a8057c88: T,
     pub k_17dd4c9e7a: T,
-    pub k_17f6277b16: T,
+    pub k_17fd5639f6: T,
+    pub k_1885a5dc6b: T,
     pub k_18c9141f96: T,
-    pub k_1919b02f7b: T,
     pub k_191d0de7be: T,
     pub k_1926a00cc4: T,
     pub k_192be39d80: T,
@@ -1290,11 +1394,18 @@ pub struct Prepared<T> {
     pub k_197ad52e94: T,
     pub k_198266bbb6: T,
     pub k_198d08370b: T,
+    pub k_19c6a83237: T,
     pub k_1a732436b9: T,
     pub k_1a798b7c2f: T,
+    pub k_1b072af1c6: T,
     pub k_1b2045e2b4: T,
     pub k_1bf6c900c3: T,
+    pub k_1c00f147e6: T,
+    pub k_1c016e6712: T,
+    pub k_1c0987dfe1: T,
+    pub k_1c12009700: T,
     pub k_1c2b357206: T,
+    pub k_1c472fd7ee: T,
     pub k_1c8302661b: T,
     pub k_1cc728e74b: T,
     pub k_1d1bc5aeda: T,
@@ -1302,26 +1413,34 @@ pub struct Prepared<T> {
     pub k_1d8a065dbb: T,
     pub k_1d9296dc30: T,
     pub k_1da195b7fa: T,
+    pub k_1de5bd8b0b: T,
+    pub k_1df281e642: T,
     pub k_1eaeaaf8c7: T,
     pub k_1ec8fde20c: T,
+    pub k_1eec231cb0: T,
     pub k_1f3613593a: T,
     pub k_1f84a8bcf8: T,
     pub k_1fb9e64a63: T,
+    pub k_1ff87a3f33: T,
     pub k_20166b1629: T,
+    pub k_202bd69a70: T,
     pub k_2034ff8ef5: T,
     pub k_2039b2e936: T,
+    pub k_20a269fa01: T,
     pub k_20c403b3b2: T,
     pub k_20c62fc3d7: T,
+    pub k_20c9fb051e: T,
     pub k_20cbca2856: T,
     pub k_20cda9f3c9: T,
     pub k_20e0fc7ec2: T,
+    pub k_20f6ba19a7: T,
     pub k_214b63dab7: T,
+    pub k_217480078f: T,
     pub k_21855c11cf: T,
     pub k_219c8aa81a: T,
     pub k_21b0873a93: T,
-    pub k_220823c2ee: T,
     pub k_224a54449d: T,
-    pub k_2255670c9c: T,
+    pub k_226efd1311: T,
     pub k_22ae6e592c: T,
     pub k_22c2274076: T,
     pub k_22cda6e72c: T,
@@ -1332,24 +1451,31 @@ pub struct Prepared<T> {
     pub k_2378abda8e: T,
     pub k_238e81bd25: T,
     pub k_23ab72d291: T,
+    pub k_2400e3688c: T,
     pub k_2405b708b6: T,
     pub k_242ec39273: T,
+    pub k_24403416af: T,
     pub k_24471643fa: T,
     pub k_244e63b195: T,
     pub k_24533faa16: T,
     pub k_246a4ca02a: T,
-    pub k_2494eef2bc: T,
+    pub k_24ad0a4bb0: T,
     pub k_24b6de609c: T,
     pub k_24ba1e860b: T,
     pub k_24c4809a6d: T,
     pub k_25102d9292: T,
+    pub k_251b290039: T,
     pub k_252de7c9ec: T,
+    pub k_2532af80ff: T,
     pub k_25467f6d1a: T,
+    pub k_2571253cf7: T,
     pub k_258e676cc0: T,
     pub k_25a86f39ac: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
+    pub k_25cd1bf394: T,
     pub k_25d60b5114: T,
+    pub k_25fe795489: T,
     pub k_2601cf9c47: T,
     pub k_2636980f5b: T,
     pub k_265befa7be: T,
@@ -1359,82 +1485,118 @@ pub struct Prepared<T> {
     pub k_2681c25019: T,
     pub k_269cee9e1b: T,
     pub k_2706a5d9d5: T,
+    pub k_272d16b82d: T,
+    pub k_27543dbab2: T,
+    pub k_2782e972b6: T,
+    pub k_27a089f96c: T,
     pub k_27d14ba757: T,
     pub k_27daab6978: T,
     pub k_27de0d1d94: T,
+    pub k_282e0b39c0: T,
     pub k_283ffe828f: T,
     pub k_2844d13888: T,
     pub k_284b2c91b3: T,
     pub k_284c7bd1c7: T,
     pub k_285006d636: T,
+    pub k_285b354373: T,
+    pub k_28bd749b92: T,
     pub k_28e4510dcc: T,
     pub k_28e4515da7: T,
-    pub k_2939bcc030: T,
+    pub k_2909121e50: T,
+    pub k_29278fafd7: T,
+    pub k_295259f580: T,
     pub k_295671f3f7: T,
+    pub k_295ce69f94: T,
     pub k_2979127907: T,
+    pub k_2980211d2b: T,
     pub k_29f489a25a: T,
+    pub k_29f5fb96e0: T,
+    pub k_2a0a44eca5: T,
     pub k_2a238f623c: T,
+    pub k_2a4344698b: T,
+    pub k_2a5ec41127: T,
+    pub k_2a6b32409e: T,
     pub k_2a819ce9cb: T,
     pub k_2a86b2f597: T,
     pub k_2ad718bc98: T,
     pub k_2af5b3cb72: T,
+    pub k_2b0a19427e: T,
     pub k_2b1aa241b9: T,
     pub k_2b950b7bfa: T,
+    pub k_2bdb3dbd6d: T,
     pub k_2c038544e4: T,
+    pub k_2c33712de4: T,
+    pub k_2c38195d18: T,
     pub k_2c488c34b6: T,
     pub k_2c8bbb9709: T,
     pub k_2c8f6a8087: T,
     pub k_2c9c3c1f07: T,
+    pub k_2cab1c06eb: T,
     pub k_2cd6034175: T,
+    pub k_2d48ae1581: T,
     pub k_2d5eb40432: T,
     pub k_2d697dbcdb: T,
     pub k_2d95e46066: T,
     pub k_2da4127a53: T,
     pub k_2de57b5886: T,
-    pub k_2df719dae0: T,
     pub k_2dfca4762c: T,
+    pub k_2e056e3df0: T,
+    pub k_2e16a1c829: T,
+    pub k_2e1a0f9b65: T,
     pub k_2e23562c04: T,
     pub k_2e6800a4e9: T,
+    pub k_2e6f224370: T,
+    pub k_2e71951ca2: T,
+    pub k_2ec39a70f0: T,
+    pub k_2ec852ff75: T,
     pub k_2f4baf2fbc: T,
     pub k_2fb5d2e862: T,
-    pub k_2fc524d357: T,
     pub k_2fe7452e23: T,
     pub k_30223aeb78: T,
     pub k_3065f10fc2: T,
     pub k_3072e0bdc7: T,
-    pub k_307a9691cd: T,
     pub k_307ab4f2e3: T,
+    pub k_30c9774ace: T,
     pub k_3104709fac: T,
+    pub k_311033cf4a: T,
     pub k_311df48e92: T,
     pub k_31373dc83c: T,
     pub k_3156deef06: T,
     pub k_3168c60e00: T,
-    pub k_31dcf8c16c: T,
     pub k_32096d6830: T,
+    pub k_3228d4fa80: T,
     pub k_327f62d76e: T,
     pub k_328873d9ea: T,
+    pub k_331bd4e1cb: T,
     pub k_33373ea130: T,
     pub k_333bfd77eb: T,
     pub k_338363a0e4: T,
+    pub k_33935512b5: T,
     pub k_33c535b19d: T,
+    pub k_33ea046ccc: T,
+    pub k_3442d82aa0: T,
     pub k_347109be7e: T,
-    pub k_34837928b9: T,
     pub k_34a5f8cbaf: T,
     pub k_34cfeafecf: T,
+    pub k_3513a42bec: T,
     pub k_352556f231: T,
-    pub k_3532390ca7: T,
-    pub k_3539a7e8b6: T,
     pub k_353ee226e2: T,
     pub k_357bf7e19d: T,
     pub k_35858f09f0: T,
+    pub k_36483f3020: T,
+    pub k_365645b525: T,
+    pub k_365c29dd0e: T,
     pub k_367142f861: T,
+    pub k_367b64d775: T,
+    pub k_367d45323f: T,
     pub k_36ae57ddd6: T,
     pub k_36ddef2e2f: T,
+    pub k_373b11c34f: T,
     pub k_373bf017e7: T,
-    pub k_37448e0dde: T,
     pub k_37615aa7e9: T,
     pub k_377f32ee22: T,
     pub k_37b604a05a: T,
+    pub k_37d026f9c6: T,
     pub k_37f22363c6: T,
     pub k_38393ce6e4: T,
     pub k_3847a33c15: T,
@@ -1442,45 +1604,63 @@ pub struct Prepared<T> {
     pub k_38b49f2f73: T,
     pub k_38baf1472f: T,
     pub k_38c30b8667: T,
-    pub k_38d6552199: T,
+    pub k_38cafe6c1b: T,
+    pub k_39098f191b: T,
     pub k_391730b990: T,
     pub k_39266f8ab3: T,
     pub k_394dd85d3d: T,
     pub k_39a3e71b53: T,
+    pub k_39aa5af02e: T,
     pub k_39d71e8fdd: T,
-    pub k_3a36785b3f: T,
+    pub k_3a0809f59d: T,
     pub k_3a452fe3f1: T,
     pub k_3aaed6918f: T,
     pub k_3ac7595aa8: T,
     pub k_3b2062efb5: T,
     pub k_3b4b4cc240: T,
     pub k_3b85f77184: T,
+    pub k_3bb0b188c1: T,
+    pub k_3bb7aba5a9: T,
     pub k_3c00d1896f: T,
+    pub k_3c05cf45da: T,
     pub k_3c13ea5d87: T,
     pub k_3c2e64d13d: T,
-    pub k_3c87dc0cab: T,
+    pub k_3c6ce8acd5: T,
+    pub k_3c87be4a47: T,
     pub k_3cce247ac5: T,
     pub k_3cf658c5b4: T,
+    pub k_3d23e538bb: T,
+    pub k_3d67095624: T,
+    pub k_3d69fe317a: T,
+    pub k_3d8d04f017: T,
     pub k_3da9a49b3f: T,
+    pub k_3dbad55486: T,
     pub k_3dbe6dac0d: T,
     pub k_3e4a3d2f16: T,
     pub k_3ed5afef49: T,
     pub k_3ee77940b8: T,
+    pub k_3f4a545736: T,
     pub k_3f5055cd49: T,
     pub k_3f506f60a2: T,
     pub k_3f61178f32: T,
     pub k_3f6cd70c76: T,
+    pub k_3f77b349c3: T,
     pub k_3fa5660be7: T,
     pub k_3fad6e7858: T,
-    pub k_3fb331c728: T,
     pub k_3feb833930: T,
+    pub k_3ffb1967c3: T,
+    pub k_3ffb1b67c3: T,
+    pub k_3ffb1c67c3: T,
     pub k_3ffcc0a028: T,
+    pub k_4033756c56: T,
+    pub k_4039faa73c: T,
     pub k_40a02344ba: T,
     pub k_411b4bf2f4: T,
     pub k_411ca0e708: T,
     pub k_412fef5196: T,
     pub k_413145a3be: T,
     pub k_4131c5b3a2: T,
+    pub k_4154006055: T,
     pub k_417886f1f2: T,
     pub k_41a2f18f86: T,
     pub k_41e076365c: T,
@@ -1488,35 +1668,47 @@ pub struct Prepared<T> {
     pub k_424629a60d: T,
     pub k_424b439936: T,
     pub k_4283d603a8: T,
-    pub k_42937befac: T,
+    pub k_428ec0dcc5: T,
     pub k_42bfc7392a: T,
     pub k_42c4a1f68b: T,
+    pub k_42d807ab23: T,
+    pub k_42f5504b8e: T,
     pub k_42fc97457d: T,
+    pub k_432346373a: T,
+    pub k_4327f78db0: T,
     pub k_434a523a53: T,
     pub k_439386dcca: T,
     pub k_43e25a5cef: T,
+    pub k_43fb61e0d5: T,
     pub k_44260c6f0f: T,
-    pub k_443af8891b: T,
     pub k_44a38777fa: T,
     pub k_44a7a3a1a6: T,
     pub k_44eae0ced0: T,
     pub k_4523ec5c57: T,
     pub k_45bd812ce8: T,
+    pub k_45f959c8e4: T,
     pub k_460ae064cb: T,
+    pub k_4619ba1fe5: T,
     pub k_462dafda47: T,
     pub k_464579eff9: T,
+    pub k_464cea289b: T,
     pub k_46563d45d2: T,
     pub k_465d66f506: T,
-    pub k_468cfdb5b4: T,
+    pub k_46bec18e80: T,
     pub k_46c3afd0a3: T,
     pub k_46fb5108cf: T,
     pub k_4762ea9c10: T,
     pub k_478246c198: T,
     pub k_478b462b5b: T,
     pub k_47ae44d9ee: T,
+    pub k_47b2fc0fdc: T,
+    pub k_47dd9e1e66: T,
+    pub k_4802f55bb1: T,
     pub k_4851ccbef9: T,
+    pub k_4882853a31: T,
     pub k_4887543262: T,
     pub k_488e4f019e: T,
+    pub k_48d8c05fd4: T,
     pub k_48defa50f4: T,
     pub k_49081b1631: T,
     pub k_4983009c09: T,
@@ -1524,19 +1716,26 @@ pub struct Prepared<T> {
     pub k_49c630c613: T,
     pub k_49de5d4f1d: T,
     pub k_49eb898936: T,
-    pub k_4a01d29023: T,
+    pub k_4a116597d2: T,
+    pub k_4a3143922b: T,
     pub k_4a3f791952: T,
+    pub k_4a6625baee: T,
     pub k_4a92064277: T,
-    pub k_4b031fa03a: T,
-    pub k_4b48bab7d0: T,
+    pub k_4a9963eb6c: T,
+    pub k_4aea3e4532: T,
+    pub k_4b0299fdc8: T,
+    pub k_4b9e771356: T,
+    pub k_4ba4253801: T,
+    pub k_4bca00971a: T,
+    pub k_4bca01971a: T,
     pub k_4bf8d21d4b: T,
+    pub k_4c054acfe5: T,
+    pub k_4c9694a5ad: T,
     pub k_4ca08718d7: T,
-    pub k_4d3a924949: T,
     pub k_4d40caee94: T,
     pub k_4d4a745e38: T,
     pub k_4d820c1bc4: T,
     pub k_4d9f467f64: T,
-    pub k_4db067005f: T,
     pub k_4db3ec61f3: T,
     pub k_4ddf1ae89f: T,
     pub k_4de291d698: T,
@@ -1544,156 +1743,212 @@ pub struct Prepared<T> {
     pub k_4e6733c6fa: T,
     pub k_4e6d411c5f: T,
     pub k_4e89570ac5: T,
-    pub k_4eb8669bfa: T,
     pub k_4efab51984: T,
     pub k_4f0c28a342: T,
+    pub k_4f1f100884: T,
+    pub k_4f252f3cfb: T,
     pub k_4f66cb3f0f: T,
+    pub k_4f8fcc6b6a: T,
     pub k_4f9105feed: T,
+    pub k_4fa5ef6d30: T,
+    pub k_4fd42237cd: T,
     pub k_4ff50e546e: T,
     pub k_5018c2b786: T,
     pub k_50190f0d46: T,
     pub k_503600b3f5: T,
     pub k_505158e3a5: T,
-    pub k_5070d7bafc: T,
     pub k_5087d99304: T,
     pub k_509d12b5ad: T,
     pub k_50a048898c: T,
     pub k_50ba404e47: T,
+    pub k_50bf8aea08: T,
+    pub k_50f219b4d2: T,
+    pub k_5165a340c0: T,
+    pub k_5170911b41: T,
+    pub k_51818eda2b: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
-    pub k_520c0db795: T,
+    pub k_51f9d5c017: T,
     pub k_523f28b386: T,
     pub k_524c80b062: T,
+    pub k_526b00e74d: T,
     pub k_526d323c86: T,
     pub k_52a28a38e7: T,
+    pub k_52b0e4e5ba: T,
     pub k_52ca9da504: T,
     pub k_52cea2febe: T,
-    pub k_52fae28296: T,
     pub k_5330b7188d: T,
     pub k_5335fbcc55: T,
-    pub k_5345cc1cfb: T,
     pub k_536f8f57fd: T,
+    pub k_539cdcd9d4: T,
     pub k_53cfebd969: T,
+    pub k_540f4e2316: T,
     pub k_54a1c2c183: T,
     pub k_54cb78da2b: T,
     pub k_54f4f27ad9: T,
+    pub k_54fc88e9c2: T,
     pub k_553b000085: T,
     pub k_55e28d6469: T,
     pub k_5609761ecf: T,
-    pub k_563043aa8d: T,
+    pub k_560fb8edd5: T,
+    pub k_561c9781a5: T,
+    pub k_569688116e: T,
     pub k_56a073b45b: T,
     pub k_56bc13b68d: T,
     pub k_56d79e4937: T,
     pub k_56da3c9c18: T,
+    pub k_5721ecca9b: T,
     pub k_5749571012: T,
     pub k_57647611b5: T,
-    pub k_5773ddaf5c: T,
     pub k_578a167788: T,
+    pub k_57abce358a: T,
+    pub k_57bea0ee12: T,
+    pub k_57f8bcc7fc: T,
+    pub k_58515a1bf5: T,
     pub k_586aaabbc8: T,
+    pub k_58b23dbfba: T,
     pub k_58bf854d3f: T,
     pub k_593f8bd7a0: T,
+    pub k_595bd93330: T,
+    pub k_596b69268b: T,
+    pub k_597bee699d: T,
     pub k_59a33a9ed5: T,
     pub k_59b0f874a2: T,
-    pub k_59dcac7023: T,
+    pub k_59db99eb12: T,
     pub k_5a0f25acd5: T,
     pub k_5a4caae0f8: T,
-    pub k_5a70304c2e: T,
-    pub k_5a765a6cb1: T,
     pub k_5a828b7146: T,
     pub k_5abedf8bb5: T,
+    pub k_5ad4f4f828: T,
     pub k_5adb5e2fb3: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
-    pub k_5b2d852491: T,
     pub k_5b2f5bcc3d: T,
     pub k_5b7033e9c1: T,
     pub k_5bb900b8e7: T,
     pub k_5bca342ef8: T,
+    pub k_5c2ef72356: T,
     pub k_5c6da56916: T,
     pub k_5c6e908e46: T,
     pub k_5c70fb9e19: T,
+    pub k_5c722cf2f0: T,
     pub k_5cb390ada6: T,
     pub k_5cd3f6998c: T,
     pub k_5cfdf08b22: T,
     pub k_5d07b61383: T,
     pub k_5d0e8259e3: T,
+    pub k_5d4218d49e: T,
+    pub k_5d69475000: T,
+    pub k_5d88b2f4d1: T,
     pub k_5db01787ca: T,
     pub k_5dc47a1de8: T,
+    pub k_5dfd85ef1f: T,
+    pub k_5e041c8f6f: T,
     pub k_5e0809310e: T,
     pub k_5e38caaddf: T,
+    pub k_5e38e57e07: T,
     pub k_5e494278c4: T,
     pub k_5e656c378b: T,
     pub k_5e67fcc356: T,
     pub k_5e6c183e14: T,
     pub k_5e839e3968: T,
     pub k_5ee903d891: T,
+    pub k_5f151f6df7: T,
     pub k_5f4aa676e5: T,
     pub k_5f4aa876e5: T,
     pub k_5f7797dc83: T,
-    pub k_5f8ea908fa: T,
     pub k_5f9087bf0b: T,
     pub k_5face2a4f8: T,
+    pub k_5fb584d210: T,
     pub k_5fdfc15f8a: T,
+    pub k_5ff5010676: T,
     pub k_600e3df37d: T,
     pub k_601d658985: T,
+    pub k_6046079a70: T,
+    pub k_606124cde2: T,
+    pub k_609d520237: T,
     pub k_60cc040079: T,
     pub k_60e5ca7a14: T,
     pub k_6102722d1e: T,
+    pub k_61577a5b32: T,
     pub k_61b0b2bddb: T,
     pub k_62028b53d4: T,
+    pub k_620bc77618: T,
     pub k_6227ccdecc: T,
     pub k_6236d7cd82: T,
     pub k_627118de26: T,
     pub k_62b844e03a: T,
-    pub k_62eeb10b63: T,
+    pub k_631e5a0302: T,
     pub k_6332084d84: T,
     pub k_6359dcd9f7: T,
     pub k_6371a2207f: T,
     pub k_63a5ec700b: T,
+    pub k_63cc41a175: T,
     pub k_63fe9d5bd5: T,
     pub k_640b1ccc58: T,
+    pub k_644741de38: T,
     pub k_6484d9da93: T,
     pub k_64a597fa67: T,
+    pub k_64d66b9fc0: T,
+    pub k_64ded50da2: T,
     pub k_64df0ee413: T,
     pub k_6504b5ed8b: T,
+    pub k_65121fd097: T,
+    pub k_653ce4bb38: T,
     pub k_6561b33afe: T,
     pub k_658c552de1: T,
     pub k_65a69d8429: T,
     pub k_65bcc7a525: T,
     pub k_65c4f6d41c: T,
+    pub k_65e8a4fb00: T,
     pub k_667c14d4ed: T,
     pub k_669953bcba: T,
     pub k_672b28d3ba: T,
     pub k_673142e894: T,
+    pub k_6736d69731: T,
     pub k_6760fe26a4: T,
+    pub k_67daac495c: T,
     pub k_67e7aff4a3: T,
     pub k_67f576b2a3: T,
     pub k_67fd3ba448: T,
-    pub k_68b1afb73d: T,
+    pub k_680a1d978c: T,
+    pub k_68779f688d: T,
     pub k_68d2e46c62: T,
     pub k_68d9781e25: T,
+    pub k_68ea57e663: T,
     pub k_68f37a5945: T,
+    pub k_6920dfe3bf: T,
+    pub k_6928cd78f8: T,
+    pub k_6928ce78f8: T,
+    pub k_69a2528aa3: T,
+    pub k_69abbc3f59: T,
+    pub k_69c7cca35b: T,
     pub k_6a3590282c: T,
     pub k_6a643bfc9a: T,
     pub k_6a8018103f: T,
     pub k_6aa2f0c7be: T,
+    pub k_6ab2177e03: T,
+    pub k_6ab75638b6: T,
     pub k_6ad68f5eb8: T,
     pub k_6b2b74ce2b: T,
+    pub k_6b3b72027e: T,
     pub k_6ba99c3cee: T,
     pub k_6be51060c5: T,
     pub k_6be7b2b83d: T,
+    pub k_6c2d8b1231: T,
     pub k_6c38572eb5: T,
     pub k_6c6c1b0b76: T,
     pub k_6c6d8c6673: T,
+    pub k_6c6e5c7dea: T,
     pub k_6c705dac5f: T,
     pub k_6c7193dde3: T,
     pub k_6c9c909b64: T,
     pub k_6ca2028287: T,
+    pub k_6ce153a1e9: T,
     pub k_6d0e4415d2: T,
     pub k_6d3923a2bf: T,
     pub k_6d4e7e9ac4: T,
     pub k_6d92a6aa2e: T,
-    pub k_6e3a3bb155: T,
     pub k_6e63b17bc8: T,
     pub k_6e6828019d: T,
     pub k_6e71031402: T,
@@ -1706,18 +1961,22 @@ pub struct Prepared<T> {
     pub k_6f878cedfa: T,
     pub k_6f90c6a864: T,
     pub k_6fb2ec0688: T,
-    pub k_6fddc49980: T,
-    pub k_709c9027b3: T,
+    pub k_6fefb3eec6: T,
     pub k_70e834d9f2: T,
+    pub k_711295f7b2: T,
     pub k_713c92742d: T,
     pub k_71938c5bac: T,
     pub k_7194c0e094: T,
     pub k_71958d34a5: T,
     pub k_71a4a28c37: T,
+    pub k_71d45ef691: T,
+    pub k_7203111e60: T,
+    pub k_724e28ef43: T,
     pub k_7266749802: T,
     pub k_726ea85237: T,
     pub k_727fa5be11: T,
     pub k_728d62a430: T,
+    pub k_72b954ac0f: T,
     pub k_72dc2bc3d2: T,
     pub k_732b5cdb63: T,
     pub k_73398c7637: T,
@@ -1725,120 +1984,171 @@ pub struct Prepared<T> {
     pub k_7360160a0d: T,
     pub k_73a505a510: T,
     pub k_73ac3a3f0d: T,
+    pub k_73d22a8316: T,
     pub k_743b6804bc: T,
+    pub k_7448c78a2e: T,
     pub k_7455fddeee: T,
     pub k_745805888e: T,
-    pub k_747a8f73c2: T,
     pub k_747b5c89d0: T,
     pub k_74f72bdcb3: T,
     pub k_7578d39d55: T,
+    pub k_75b76377d4: T,
+    pub k_75d8fb8144: T,
+    pub k_7623f2db45: T,
     pub k_7627d0467a: T,
     pub k_76970a3834: T,
     pub k_76bf905dd9: T,
+    pub k_76c11a6084: T,
+    pub k_76dda7862a: T,
+    pub k_770abda792: T,
     pub k_772e8c33d8: T,
+    pub k_7757b72c32: T,
+    pub k_779b6e5cf6: T,
     pub k_77c1fe84db: T,
     pub k_77e9b13ee3: T,
     pub k_77ee44b6b4: T,
     pub k_786ed17f43: T,
     pub k_7888118dcf: T,
+    pub k_78958a1921: T,
     pub k_78a1e4d090: T,
     pub k_78b5586dba: T,
+    pub k_78bf3289ca: T,
     pub k_78fe3c8087: T,
     pub k_791a736130: T,
+    pub k_7927fb59a3: T,
+    pub k_794cf7ae75: T,
     pub k_79a042d71d: T,
+    pub k_79bd772595: T,
     pub k_7a30c57eb2: T,
-    pub k_7a355b6868: T,
     pub k_7a550daa18: T,
     pub k_7aa18eb07e: T,
     pub k_7ac5eae4c0: T,
     pub k_7adfdc1ae3: T,
     pub k_7b22dced88: T,
+    pub k_7b4f580094: T,
     pub k_7b57b31e35: T,
     pub k_7b65f2991e: T,
     pub k_7b8ef57007: T,
-    pub k_7bab8ef1a6: T,
+    pub k_7bc8eb2d02: T,
     pub k_7bdfddf2d0: T,
     pub k_7c01ce2aaf: T,
     pub k_7c59cdd578: T,
     pub k_7c840d5038: T,
-    pub k_7c9445463a: T,
+    pub k_7c98db6640: T,
     pub k_7cc04b326d: T,
     pub k_7cc29a083c: T,
+    pub k_7cebe6ca37: T,
     pub k_7d7867c3f4: T,
     pub k_7e4d39b344: T,
-    pub k_7e58b6c70a: T,
     pub k_7e5d84b98d: T,
+    pub k_7e8a24ac59: T,
     pub k_7eb24103aa: T,
     pub k_7eb3a4d357: T,
     pub k_7efae00220: T,
+    pub k_7f1beb94a3: T,
+    pub k_7f91f64b10: T,
     pub k_7fc9926a39: T,
     pub k_7fe2aed827: T,
     pub k_7fe3940d92: T,
+    pub k_7ff1d4369f: T,
+    pub k_7ff7463a44: T,
     pub k_804d84c221: T,
     pub k_806796a2a3: T,
     pub k_8069cb2272: T,
     pub k_8091a2f1e6: T,
+    pub k_809f3c13e0: T,
     pub k_80a28c94f7: T,
+    pub k_80a755c79b: T,
     pub k_80dca3e500: T,
-    pub k_80f1b8e7b7: T,
+    pub k_80fdd601ab: T,
     pub k_8128a45be6: T,
     pub k_8154307bcb: T,
-    pub k_81b8ff4fc5: T,
     pub k_81e55f5cb6: T,
     pub k_81ffff7ddf: T,
-    pub k_828c7aff5d: T,
+    pub k_8216b45c73: T,
     pub k_828d4fec18: T,
+    pub k_82afa99ad0: T,
+    pub k_82f4061bef: T,
+    pub k_82fd7d4a85: T,
     pub k_832669059f: T,
     pub k_83347cd0ab: T,
     pub k_8334cfbea4: T,
+    pub k_835704c4b7: T,
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
+    pub k_83834376b4: T,
+    pub k_83ab5d3776: T,
     pub k_83aebaf72f: T,
     pub k_83e8f9cf00: T,
     pub k_845ebc582f: T,
+    pub k_8485997b15: T,
     pub k_848d51d289: T,
-    pub k_84a8925824: T,
+    pub k_84b88eadcb: T,
     pub k_84cb58efa4: T,
     pub k_84d6f530cf: T,
-    pub k_8537865433: T,
+    pub k_8511a718c4: T,
+    pub k_85135d18da: T,
     pub k_853e3d1581: T,
     pub k_854976331d: T,
     pub k_8553184c86: T,
+    pub k_8580773fd7: T,
+    pub k_85c2d8992d: T,
     pub k_860aae7952: T,
     pub k_86150b2d27: T,
+    pub k_865edb0ef3: T,
+    pub k_8667de08df: T,
     pub k_8687f60206: T,
     pub k_8692c9390e: T,
-    pub k_86bba4f9f5: T,
+    pub k_86e8b319f4: T,
     pub k_871e189a65: T,
+    pub k_872ea1bce6: T,
     pub k_87409ba671: T,
+    pub k_8744b96b27: T,
+    pub k_878c7d9134: T,
     pub k_87a1f48aa7: T,
     pub k_87a4d3b699: T,
-    pub k_87fc2ca3fb: T,
+    pub k_87fdef5467: T,
+    pub k_88255cd86a: T,
     pub k_882e8991a9: T,
     pub k_886d0c1c9f: T,
+    pub k_88728e043a: T,
+    pub k_88a711d457: T,
+    pub k_88d2128144: T,
     pub k_88d39e2d07: T,
     pub k_88d39f2d07: T,
     pub k_88d3a02d07: T,
+    pub k_88e8fef22e: T,
+    pub k_89537a258b: T,
+    pub k_8965e86ff8: T,
     pub k_89723696cf: T,
-    pub k_89d1e541d8: T,
     pub k_89fdfd913e: T,
-    pub k_8a28bcec1a: T,
     pub k_8a33312af7: T,
+    pub k_8a3ed96f2b: T,
+    pub k_8a6bc2c269: T,
     pub k_8a8fac8a29: T,
     pub k_8ab44537c1: T,
     pub k_8b0c54fb19: T,
     pub k_8b29212920: T,
+    pub k_8b4d76b10f: T,
+    pub k_8c156f7270: T,
     pub k_8c3118a1c9: T,
+    pub k_8c31ff233a: T,
+    pub k_8c36b20170: T,
+    pub k_8c4c10e8f6: T,
     pub k_8c5b8232a5: T,
     pub k_8c6169f81b: T,
     pub k_8cb0126a5d: T,
     pub k_8cb659dd15: T,
     pub k_8d089e33a1: T,
     pub k_8d382d7c32: T,
+    pub k_8d482050f0: T,
     pub k_8e1efc781a: T,
     pub k_8e2b85d82c: T,
     pub k_8ef83d7195: T,
     pub k_8f0889a1ee: T,
+    pub k_8f25e2816a: T,
+    pub k_8f541c8c8f: T,
+    pub k_8f6f6a8fc5: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
     pub k_8fbc84032b: T,
@@ -1848,34 +2158,53 @@ pub struct Prepared<T> {
     pub k_903ff5d260: T,
     pub k_906e20e779: T,
     pub k_90b36d5eee: T,
+    pub k_90b5d55829: T,
+    pub k_90c32ae5a7: T,
     pub k_90dc30a5e6: T,
     pub k_90dd8d5c74: T,
+    pub k_910e56c31b: T,
     pub k_9178336308: T,
+    pub k_919cda39bb: T,
     pub k_91a5744e08: T,
     pub k_91d7b90623: T,
     pub k_91dc331bac: T,
+    pub k_91fd6d1175: T,
     pub k_921e39f913: T,
+    pub k_926574725f: T,
+    pub k_926997e334: T,
+    pub k_927f9ed8d6: T,
     pub k_929a8c8166: T,
     pub k_92cf497bcd: T,
     pub k_92f89d42a6: T,
     pub k_931f787be0: T,
     pub k_9322ad9ba3: T,
+    pub k_9363fab541: T,
     pub k_937abd5b71: T,
     pub k_93bd463102: T,
     pub k_93ef380006: T,
     pub k_941bddf7bf: T,
-    pub k_944c4f7fa6: T,
+    pub k_94d0130509: T,
     pub k_94fea0fafc: T,
     pub k_9505f86da1: T,
+    pub k_95161f75b4: T,
+    pub k_952647b55f: T,
     pub k_952d069b61: T,
+    pub k_9535e61050: T,
     pub k_95409fdd1e: T,
     pub k_955ed4d97b: T,
+    pub k_958c1815ad: T,
     pub k_95c05d132f: T,
+    pub k_95e5d067ab: T,
     pub k_9621e0914d: T,
     pub k_9645adc48f: T,
+    pub k_9646c02392: T,
+    pub k_969cf9e6b6: T,
     pub k_96e8cbbc40: T,
     pub k_96ef543032: T,
+    pub k_970d19b552: T,
     pub k_97168d1680: T,
+    pub k_972f7df8f2: T,
+    pub k_974465025b: T,
     pub k_977d0d2eed: T,
     pub k_977ef420e1: T,
     pub k_978e2e3144: T,
@@ -1883,49 +2212,64 @@ pub struct Prepared<T> {
     pub k_97fb071100: T,
     pub k_9806a7ece3: T,
     pub k_980e74ba20: T,
-    pub k_988254734e: T,
+    pub k_98c9273b4b: T,
+    pub k_98f090558e: T,
     pub k_997564d8f1: T,
     pub k_999365ebfc: T,
+    pub k_99f03e8d96: T,
     pub k_99fce88f89: T,
+    pub k_9a0ce07933: T,
     pub k_9a224a3914: T,
+    pub k_9a60c87d2b: T,
+    pub k_9ab1f6c92c: T,
+    pub k_9ab7ccd35d: T,
     pub k_9ae00377b0: T,
     pub k_9b0842b0b4: T,
     pub k_9b12403609: T,
     pub k_9b310a2f9e: T,
     pub k_9b3ec0787b: T,
+    pub k_9bc7cdf442: T,
     pub k_9c43e85a51: T,
     pub k_9c58f905ed: T,
+    pub k_9c5f18deda: T,
     pub k_9ce193844e: T,
+    pub k_9d33e15ea2: T,
     pub k_9d6bdf479e: T,
+    pub k_9d6da01abf: T,
+    pub k_9d723361b4: T,
     pub k_9d821473bf: T,
-    pub k_9d986d7891: T,
     pub k_9daf856f6d: T,
     pub k_9daf866f6d: T,
     pub k_9daf876f6d: T,
     pub k_9dc31171ee: T,
-    pub k_9ddf24abd6: T,
     pub k_9dea713861: T,
     pub k_9dedead025: T,
-    pub k_9df22e0a1d: T,
+    pub k_9e0223de93: T,
     pub k_9e13b01b25: T,
     pub k_9e48f5d17d: T,
-    pub k_9e60d9c992: T,
     pub k_9efb409561: T,
-    pub k_9f7f138001: T,
     pub k_9f9ba02364: T,
     pub k_9f9ba12364: T,
     pub k_9f9ba22364: T,
     pub k_9fc3522722: T,
     pub k_9ffb304066: T,
-    pub k_a06369f60b: T,
-    pub k_a08347bd68: T,
+    pub k_a01a5fc41f: T,
+    pub k_a04f1b8bdc: T,
+    pub k_a07697bc85: T,
     pub k_a09343e46a: T,
+    pub k_a0a6a9d946: T,
+    pub k_a0ad05fab3: T,
     pub k_a0b67515f4: T,
+    pub k_a0c364c7eb: T,
+    pub k_a1075692b7: T,
     pub k_a10954c6ac: T,
     pub k_a11200b426: T,
     pub k_a1b99685cd: T,
     pub k_a1c48cc18c: T,
     pub k_a1ccae963d: T,
+    pub k_a1e4c9fa8e: T,
+    pub k_a1f2f1e0cf: T,
+    pub k_a20c09dbcb: T,
     pub k_a21b818e95: T,
     pub k_a228c7a398: T,
     pub k_a269088e11: T,
@@ -1934,52 +2278,68 @@ pub struct Prepared<T> {
     pub k_a2e2bded16: T,
     pub k_a2eaf2d0c2: T,
     pub k_a2ebfa926c: T,
-    pub k_a2f3aed0b0: T,
+    pub k_a31de09afe: T,
+    pub k_a324a3d08d: T,
     pub k_a3317fe19c: T,
     pub k_a35f723fe7: T,
-    pub k_a38d65810f: T,
+    pub k_a3abd167b4: T,
     pub k_a3d7b12e20: T,
+    pub k_a3e7a06b13: T,
     pub k_a3fb3a62fd: T,
-    pub k_a4190c3a80: T,
+    pub k_a44da1078d: T,
+    pub k_a49950bb2b: T,
     pub k_a49c20b0c8: T,
+    pub k_a4bab86bac: T,
     pub k_a4d0ebef7c: T,
     pub k_a4ff73b763: T,
     pub k_a5149dc3c9: T,
     pub k_a530385b9c: T,
     pub k_a54c2fa192: T,
+    pub k_a59e8a709c: T,
     pub k_a604743e85: T,
-    pub k_a65fbe50cc: T,
+    pub k_a610aa59fc: T,
     pub k_a66442645f: T,
+    pub k_a6ce0b2e05: T,
     pub k_a702e31bc7: T,
+    pub k_a70461af42: T,
     pub k_a7411e72ca: T,
     pub k_a743268ac5: T,
     pub k_a777827117: T,
+    pub k_a7d3bde85f: T,
     pub k_a8123b2d66: T,
+    pub k_a82154a69a: T,
     pub k_a86685e7c7: T,
     pub k_a87a47b9c9: T,
-    pub k_a94d026ee6: T,
+    pub k_a8a64df845: T,
+    pub k_a921d4311e: T,
+    pub k_a97786b2c8: T,
     pub k_a991fedc05: T,
     pub k_a99ab59fd8: T,
+    pub k_a9bccd20a4: T,
+    pub k_a9ee9fa49f: T,
+    pub k_a9f53044fc: T,
     pub k_a9f8ea24f5: T,
     pub k_aa07a7c5a2: T,
-    pub k_aa91187ce3: T,
+    pub k_aa8172c654: T,
     pub k_aa9bb6bd66: T,
+    pub k_aaba375db7: T,
     pub k_aadf77a7b8: T,
+    pub k_aae5de0977: T,
     pub k_ab0c5d0f46: T,
     pub k_ab0e6f69d6: T,
-    pub k_ab375612dd: T,
     pub k_ab5a3a306e: T,
     pub k_ab790062cf: T,
+    pub k_ab7ba30d1c: T,
     pub k_ab8fa1567c: T,
     pub k_ab93d56775: T,
     pub k_abb0cb20c4: T,
     pub k_abbfb8197b: T,
-    pub k_abdd57ac7a: T,
     pub k_ac3adf910e: T,
-    pub k_ac3edc1b66: T,
+    pub k_ac44f88863: T,
     pub k_ac8fbe1078: T,
-    pub k_ace7e74e44: T,
+    pub k_acc13eb273: T,
     pub k_ad9c37352a: T,
+    pub k_addcb2737e: T,
     pub k_adf07c511d: T,
     pub k_ae0f881cf2: T,
     pub k_ae52a0a596: T,
@@ -1987,25 +2347,28 @@ pub struct Prepared<T> {
     pub k_ae9f63c01e: T,
     pub k_aeb2e152a8: T,
     pub k_aec103c43b: T,
+    pub k_aee6f74022: T,
+    pub k_af1d95a6bd: T,
     pub k_af5b98a28c: T,
     pub k_af76fe5423: T,
     pub k_af9bba298e: T,
     pub k_afb35aadc2: T,
-    pub k_afcc19598a: T,
     pub k_afd4a32be8: T,
-    pub k_afd7900a0f: T,
+    pub k_afebbf2bcb: T,
     pub k_affc9b96c0: T,
+    pub k_affe19eb52: T,
     pub k_b001709141: T,
-    pub k_b015c44496: T,
     pub k_b0447ac049: T,
-    pub k_b051a345b2: T,
+    pub k_b04bf12520: T,
     pub k_b083ca6d85: T,
     pub k_b089fef859: T,
     pub k_b0ba3715b8: T,
     pub k_b0c1aa96af: T,
+    pub k_b0e08419c3: T,
     pub k_b121f5fdb8: T,
     pub k_b12c82ab37: T,
     pub k_b1970a6644: T,
+    pub k_b1e3d58e6f: T,
     pub k_b1e4b5bbea: T,
     pub k_b1e4b6bbea: T,
     pub k_b1e4b7bbea: T,
@@ -2013,13 +2376,16 @@ pub struct Prepared<T> {
     pub k_b2447a8d63: T,
     pub k_b2860f81e6: T,
     pub k_b2a0e46813: T,
-    pub k_b2dd9c48d5: T,
+    pub k_b2c1e9c3ce: T,
     pub k_b2e8f2d805: T,
+    pub k_b2eac0deaa: T,
     pub k_b30fa07b08: T,
     pub k_b3167446fa: T,
-    pub k_b318b40bff: T,
     pub k_b38c9065ff: T,
+    pub k_b394779465: T,
+    pub k_b3c7c19f08: T,
     pub k_b4145c653f: T,
+    pub k_b4dc5af2c1: T,
     pub k_b510a2966b: T,
     pub k_b545b7bd6f: T,
     pub k_b5740a16a6: T,
@@ -2027,23 +2393,25 @@ pub struct Prepared<T> {
     pub k_b5ac12205e: T,
     pub k_b5c2658ac9: T,
     pub k_b5c7e7b234: T,
-    pub k_b60a3d6352: T,
     pub k_b62916c826: T,
+    pub k_b69d9a18bb: T,
     pub k_b6a37c5a97: T,
     pub k_b6b3369303: T,
     pub k_b6c6ae6029: T,
     pub k_b6d3af9b3e: T,
     pub k_b6d79f7313: T,
     pub k_b7078abb1b: T,
-    pub k_b733df26dc: T,
     pub k_b7af367183: T,
     pub k_b7b66bcc8a: T,
     pub k_b7ba49eb1e: T,
     pub k_b7ba9daf4f: T,
     pub k_b7ca1f1aff: T,
-    pub k_b7d56f8bbb: T,
+    pub k_b7ce92ce5e: T,
+    pub k_b7efee8cbe: T,
     pub k_b8286a8205: T,
     pub k_b8875fc019: T,
+    pub k_b89e571413: T,
+    pub k_b89f9fe089: T,
     pub k_b8d85c0a64: T,
     pub k_b8db7ba261: T,
     pub k_b8e8ed2bd3: T,
@@ -2051,35 +2419,50 @@ pub struct Prepared<T> {
     pub k_b937a17eaf: T,
     pub k_b93afd5c2c: T,
     pub k_b96b912d80: T,
+    pub k_b992d87ee5: T,
     pub k_b99608cf69: T,
+    pub k_b9a5683ef5: T,
+    pub k_b9a5693ef5: T,
     pub k_b9b141c13a: T,
-    pub k_b9e29dd013: T,
     pub k_b9f6876817: T,
     pub k_ba4b0c0f2a: T,
     pub k_ba5162b014: T,
+    pub k_ba53cbb857: T,
     pub k_badf058055: T,
+    pub k_baff626aec: T,
     pub k_bb007032fd: T,
     pub k_bb2de757b6: T,
     pub k_bb36ffd1ba: T,
+    pub k_bb3f0bfd73: T,
     pub k_bb47046e22: T,
-    pub k_bb76a3e951: T,
     pub k_bbb3b64e48: T,
     pub k_bbb9f44f80: T,
+    pub k_bbfd37f597: T,
+    pub k_bbfd38f597: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
+    pub k_bc7961f750: T,
     pub k_bcb52a9948: T,
     pub k_bce8c70c01: T,
     pub k_bd49000970: T,
     pub k_bd55cd0910: T,
+    pub k_bd7ebe6940: T,
+    pub k_be735d98e8: T,
     pub k_bebd7678d5: T,
     pub k_becbe15cd4: T,
     pub k_beffc258e9: T,
+    pub k_bf281aed3a: T,
     pub k_bf42d6d8f5: T,
     pub k_bf45edc148: T,
+    pub k_bf4b77373c: T,
+    pub k_bfa910da5e: T,
+    pub k_bfaf70dc7e: T,
     pub k_bfd20ba0aa: T,
     pub k_c056c6f6e1: T,
     pub k_c0786b1d82: T,
     pub k_c0a45d8e2c: T,
+    pub k_c0debce39a: T,
+    pub k_c0f55b948d: T,
     pub k_c1310c4c4c: T,
     pub k_c180c247f8: T,
     pub k_c1a1c57d85: T,
@@ -2087,32 +2470,38 @@ pub struct Prepared<T> {
     pub k_c1d2b135a5: T,
     pub k_c21836681c: T,
     pub k_c228485841: T,
+    pub k_c24f7a93c3: T,
     pub k_c251e9ecac: T,
-    pub k_c2a3474a75: T,
+    pub k_c2f99fc5b0: T,
     pub k_c309b80b05: T,
+    pub k_c32001d9a0: T,
     pub k_c322115b91: T,
     pub k_c3b2f9bd3a: T,
-    pub k_c4008105c9: T,
     pub k_c45becde5e: T,
     pub k_c4882d756c: T,
-    pub k_c4b0cfd841: T,
     pub k_c5691a7ea0: T,
     pub k_c58409ca4e: T,
     pub k_c585281b03: T,
     pub k_c58d5f43e2: T,
-    pub k_c628974d33: T,
+    pub k_c594f65d25: T,
     pub k_c66721ae10: T,
     pub k_c68aef2650: T,
     pub k_c6a27052c5: T,
     pub k_c6c25611f1: T,
+    pub k_c6d39e8db1: T,
     pub k_c6f0a8e18a: T,
+    pub k_c6f76eb68a: T,
     pub k_c7397c1852: T,
     pub k_c7678c7ccf: T,
     pub k_c7972322f3: T,
+    pub k_c7b8d38b50: T,
+    pub k_c7baad06c4: T,
     pub k_c7bf4d2ed2: T,
     pub k_c8006c6393: T,
+    pub k_c80a72bac8: T,
     pub k_c80bd13ca8: T,
     pub k_c8136818e0: T,
+    pub k_c82c964138: T,
     pub k_c84e194c4e: T,
     pub k_c90aa725b4: T,
     pub k_c90ee1ce92: T,
@@ -2124,27 +2513,33 @@ pub struct Prepared<T> {
     pub k_c9cd70f5d2: T,
     pub k_c9d3cfa2f4: T,
     pub k_c9fad79115: T,
+    pub k_ca594e6ee1: T,
     pub k_ca5ff7ed0a: T,
     pub k_ca615227ed: T,
     pub k_ca63bf1429: T,
-    pub k_ca8cee0455: T,
     pub k_cab6997cc5: T,
+    pub k_cac95c7341: T,
     pub k_cb053a657b: T,
     pub k_cb442bf295: T,
+    pub k_cb5099eb9d: T,
     pub k_cb6f8a0ba2: T,
+    pub k_cbb072aa35: T,
     pub k_cbba01ea6d: T,
     pub k_cbd55c470c: T,
     pub k_cbe7dedc1e: T,
+    pub k_cc58ce7317: T,
     pub k_cc5a5dd5e7: T,
     pub k_cc5bd7deb3: T,
     pub k_ccac329e1f: T,
     pub k_ccb25a089c: T,
     pub k_cce260baf5: T,
+    pub k_ccf822679f: T,
     pub k_ccfd0b2331: T,
     pub k_cd15407fdd: T,
+    pub k_cd3b1f97bb: T,
     pub k_cd403e1b33: T,
+    pub k_cdbb489b46: T,
     pub k_cdd4fcb3ac: T,
-    pub k_cdd68294c0: T,
     pub k_cde084462d: T,
     pub k_cdedec9d55: T,
     pub k_cdf81352c9: T,
@@ -2152,55 +2547,67 @@ pub struct Prepared<T> {
     pub k_ce2b9e7334: T,
     pub k_ce4c011aad: T,
     pub k_ced197b1e7: T,
+    pub k_cf5efc160a: T,
     pub k_cf89457328: T,
+    pub k_cfa167bc36: T,
     pub k_cfd1d9a0e5: T,
     pub k_cff566043d: T,
     pub k_d037191603: T,
-    pub k_d047fe5591: T,
-    pub k_d07c61b415: T,
     pub k_d0ef5911d7: T,
+    pub k_d106797af4: T,
     pub k_d11d25f13f: T,
     pub k_d11fea02b4: T,
     pub k_d148c5bb7b: T,
     pub k_d153e5f87d: T,
     pub k_d156511a51: T,
-    pub k_d195418c07: T,
     pub k_d213cca859: T,
-    pub k_d22a8891ac: T,
+    pub k_d26a3ef2e6: T,
     pub k_d2a0e80843: T,
     pub k_d2b0b01b86: T,
+    pub k_d2c77f9d0d: T,
     pub k_d2c7ba618e: T,
     pub k_d2c902025c: T,
     pub k_d2ded5e7f7: T,
     pub k_d2e0afda98: T,
-    pub k_d30e017d57: T,
+    pub k_d3266fab5e: T,
+    pub k_d326f6e15d: T,
     pub k_d339073796: T,
     pub k_d352fc8ab7: T,
-    pub k_d358e3fe9a: T,
     pub k_d37bdfb057: T,
     pub k_d3a25ff8c6: T,
     pub k_d3a51124eb: T,
+    pub k_d3c9bf95a2: T,
     pub k_d403e1c23d: T,
+    pub k_d44ca4a70e: T,
     pub k_d463c5b5f5: T,
     pub k_d4ba477320: T,
     pub k_d4ba4f1c86: T,
-    pub k_d4e654628e: T,
-    pub k_d4eff51269: T,
     pub k_d54977f3d3: T,
+    pub k_d573211b90: T,
     pub k_d5829c27c2: T,
-    pub k_d58b442fe2: T,
     pub k_d59f6019a4: T,
     pub k_d59fac2a06: T,
     pub k_d5c949a9aa: T,
+    pub k_d655d6b010: T,
     pub k_d67d4d2cb4: T,
     pub k_d6a088ddc8: T,
     pub k_d703e3168c: T,
     pub k_d734e26fb7: T,
-    pub k_d75c47b18c: T,
     pub k_d77f180031: T,
+    pub k_d7bf50b96f: T,
+    pub k_d7c17ac725: T,
+    pub k_d7ea2b9ae2: T,
+    pub k_d7f8dd455e: T,
+    pub k_d7f8de455e: T,
+    pub k_d7f8df455e: T,
+    pub k_d8115d5851: T,
     pub k_d81ad48da1: T,
+    pub k_d831717a4c: T,
     pub k_d86d8e1b94: T,
+    pub k_d8c58ed133: T,
     pub k_d8d7e8618f: T,
+    pub k_d949d3f2b4: T,
+    pub k_d9951ec35c: T,
     pub k_d9ec38ee81: T,
     pub k_da151876d8: T,
     pub k_da3280c7a8: T,
@@ -2211,29 +2618,46 @@ pub struct Prepared<T> {
     pub k_db0c38052d: T,
     pub k_db2075f090: T,
     pub k_db7b72c21a: T,
-    pub k_dba7e984e4: T,
+    pub k_dbb47d11cb: T,
     pub k_dbb8a84599: T,
-    pub k_dbc48ad722: T,
+    pub k_dc0ad7ecc7: T,
+    pub k_dc842faa79: T,
     pub k_dc897fb4ea: T,
     pub k_dc8c69b7ed: T,
     pub k_dca7ab2c0e: T,
     pub k_dcb9661508: T,
     pub k_dcd65eb48d: T,
+    pub k_dcec73cebe: T,
+    pub k_dd1d78b053: T,
+    pub k_dd35460ad8: T,
+    pub k_dd60623898: T,
+    pub k_dd797650d7: T,
     pub k_dd97410db0: T,
-    pub k_ddecfec271: T,
+    pub k_ddb559f2c4: T,
     pub k_ddf2a708c7: T,
+    pub k_de09c002ba: T,
     pub k_de27187b8e: T,
+    pub k_de2d20232c: T,
     pub k_de3782b05e: T,
+    pub k_de59a8e8be: T,
+    pub k_de6ec2e170: T,
+    pub k_deb0dd0dc9: T,
     pub k_debfe73184: T,
     pub k_df5300640c: T,
+    pub k_df5b1fde06: T,
     pub k_dfbe24f3b4: T,
+    pub k_dfe8e2a8f2: T,
     pub k_e003bc1c12: T,
     pub k_e04fcf4785: T,
+    pub k_e055c8a18a: T,
     pub k_e09b026bb7: T,
     pub k_e09b036bb7: T,
     pub k_e09b056bb7: T,
     pub k_e09d255ec6: T,
+    pub k_e10ee9b018: T,
+    pub k_e10eecb018: T,
     pub k_e15b1d3d06: T,
+    pub k_e177b9f696: T,
     pub k_e178b9ecb3: T,
     pub k_e1f9b41966: T,
     pub k_e1face43c3: T,
@@ -2241,84 +2665,111 @@ pub struct Prepared<T> {
     pub k_e28ae4a6df: T,
     pub k_e2b5350864: T,
     pub k_e2f8459927: T,
+    pub k_e314b322b7: T,
     pub k_e315a10255: T,
-    pub k_e316f0f39e: T,
     pub k_e321400b6e: T,
     pub k_e374269d81: T,
     pub k_e3e4fa40e7: T,
     pub k_e3ee10001e: T,
     pub k_e3f73c870e: T,
     pub k_e40900c3e7: T,
-    pub k_e47a02c496: T,
-    pub k_e4891ba51e: T,
+    pub k_e41e9f5e95: T,
+    pub k_e44522ce54: T,
+    pub k_e4543f5a5a: T,
+    pub k_e47f961955: T,
+    pub k_e4950c9c10: T,
     pub k_e4c7ca6ad2: T,
-    pub k_e514817048: T,
     pub k_e533494ede: T,
     pub k_e54ba7289d: T,
     pub k_e55283bc2b: T,
+    pub k_e56b843e2d: T,
     pub k_e5e2c07f83: T,
     pub k_e5eb0af87c: T,
     pub k_e60b7fed4c: T,
-    pub k_e612de5b5e: T,
     pub k_e62889e57c: T,
+    pub k_e65d20aa73: T,
     pub k_e6a2006d3a: T,
     pub k_e6de8be0db: T,
     pub k_e6eedf9294: T,
     pub k_e70e780644: T,
     pub k_e7228fd6b6: T,
-    pub k_e75f5da1b5: T,
-    pub k_e7a5ce1d24: T,
+    pub k_e7b76f0405: T,
+    pub k_e7bf594dd2: T,
+    pub k_e7cd3f9892: T,
+    pub k_e7cd409892: T,
     pub k_e81235d8f1: T,
     pub k_e81236d8f1: T,
     pub k_e837e575f1: T,
     pub k_e849d3325b: T,
-    pub k_e8d648d8bb: T,
-    pub k_e8f9618a77: T,
     pub k_e9801b92fc: T,
+    pub k_e9a1a3038b: T,
+    pub k_e9a437ee60: T,
+    pub k_e9b36c8fe3: T,
     pub k_e9bb7885f3: T,
     pub k_ea45958062: T,
+    pub k_ea620a55ba: T,
     pub k_ea8226b646: T,
+    pub k_ea98a94b6c: T,
     pub k_ea9b6e10ee: T,
+    pub k_eabfd09125: T,
+    pub k_ead662ebc8: T,
     pub k_eaf2ee878b: T,
     pub k_eb56e59adc: T,
     pub k_eb5a032185: T,
     pub k_eb5bbcbfa9: T,
+    pub k_eb69de3ec0: T,
+    pub k_eba2e0d13f: T,
     pub k_ebae19b7dc: T,
+    pub k_ebb9f11466: T,
     pub k_ebc0fbaae3: T,
     pub k_ec2c00d293: T,
     pub k_ec3b1cb028: T,
     pub k_ec57fffe06: T,
-    pub k_ed0888085c: T,
+    pub k_ec9017a76a: T,
+    pub k_ecfee8f0da: T,
     pub k_ed0984a74e: T,
-    pub k_ed3911d45d: T,
+    pub k_ed204fc55a: T,
     pub k_ed766c3846: T,
     pub k_ed992f3095: T,
-    pub k_eda1d349bd: T,
     pub k_ee06efb315: T,
     pub k_ee1e18824c: T,
-    pub k_ee9ac339c5: T,
     pub k_eeb39407cd: T,
     pub k_ef3a37b3f5: T,
     pub k_ef8061fd5a: T,
     pub k_ef839886a3: T,
     pub k_efba3e5d6b: T,
     pub k_efc198cd68: T,
+    pub k_efc7f699a7: T,
     pub k_eff8a28c1c: T,
-    pub k_f03f8894cd: T,
+    pub k_f00a3f67fc: T,
+    pub k_f0325770ed: T,
     pub k_f043d2ab64: T,
     pub k_f04e1e8039: T,
+    pub k_f08206d58d: T,
     pub k_f0bbe8f6ff: T,
     pub k_f0ec86d376: T,
+    pub k_f0f6e35da3: T,
+    pub k_f0f6e65da3: T,
     pub k_f0fb85af29: T,
     pub k_f1233814f1: T,
+    pub k_f12d728d91: T,
+    pub k_f1ab2ce7c8: T,
+    pub k_f1b4dc18d6: T,
+    pub k_f1bb017477: T,
     pub k_f1d7aafea2: T,
     pub k_f1d9fb77f1: T,
     pub k_f1ddebe173: T,
+    pub k_f25430856d: T,
     pub k_f25cb9761f: T,
+    pub k_f2a97b65cf: T,
     pub k_f2b15fbfad: T,
-    pub k_f31dcb6964: T,
+    pub k_f2c0eeda40: T,
+    pub k_f2f883d142: T,
+    pub k_f31959f4e5: T,
     pub k_f34411724f: T,
+    pub k_f354765a95: T,
     pub k_f38da25d68: T,
+    pub k_f3c989c421: T,
     pub k_f3fea40af7: T,
     pub k_f402b1f56c: T,
     pub k_f41070ea3a: T,
@@ -2328,6 +2779,7 @@ pub struct Prepared<T> {
     pub k_f4b9750c6d: T,
     pub k_f512b622c2: T,
     pub k_f5601e7ec6: T,
+    pub k_f564391a1b: T,
     pub k_f56f9d3eed: T,
     pub k_f58008b4f5: T,
     pub k_f586672695: T,
@@ -2335,43 +2787,58 @@ pub struct Prepared<T> {
     pub k_f5913e682a: T,
     pub k_f5913f682a: T,
     pub k_f59141682a: T,
-    pub k_f5bd10d24f: T,
     pub k_f5f093b773: T,
     pub k_f617d7c9f8: T,
-    pub k_f659881c57: T,
+    pub k_f6318ded88: T,
+    pub k_f649a03ab1: T,
+    pub k_f6642ed106: T,
     pub k_f66ac1397f: T,
     pub k_f6c3b98000: T,
     pub k_f6e3e092ae: T,
     pub k_f6e89442b5: T,
     pub k_f6edbcad74: T,
     pub k_f6fc636014: T,
+    pub k_f711ced060: T,
+    pub k_f72d2878d9: T,
+    pub k_f73152cb03: T,
     pub k_f7317ca600: T,
-    pub k_f748acda15: T,
+    pub k_f7846c87d0: T,
     pub k_f79660afff: T,
     pub k_f79b549403: T,
     pub k_f7b462e43f: T,
-    pub k_f80bb74898: T,
+    pub k_f85ca64384: T,
     pub k_f8bad3a8e4: T,
+    pub k_f8cc9cbb0b: T,
+    pub k_f8e20f25ac: T,
+    pub k_f8e48b4373: T,
     pub k_f8e9bddd7a: T,
+    pub k_f8ecac0263: T,
+    pub k_f9031d6ceb: T,
+    pub k_f97e3826c6: T,
     pub k_f9c6f75a2c: T,
+    pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_fa216a1603: T,
     pub k_fa27aa694d: T,
     pub k_fa2a67c523: T,
     pub k_fa38934d6a: T,
     pub k_fa73237e99: T,
+    pub k_fa839aeab5: T,
+    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa8f0441df: T,
     pub k_fa94a3c3f3: T,
     pub k_fa9e17d568: T,
     pub k_faf9052d6c: T,
+    pub k_fb32128a1f: T,
     pub k_fb5378e657: T,
     pub k_fb748f000d: T,
-    pub k_fbae0cc435: T,
     pub k_fbb3698cbd: T,
+    pub k_fbb81ad6a7: T,
+    pub k_fbca414f61: T,
     pub k_fbef89d92a: T,
-    pub k_fbfdbe21b6: T,
-    pub k_fc571c35ac: T,
+    pub k_fc0123f810: T,
+    pub k_fc170a97ce: T,
     pub k_fc67a55f27: T,
     pub k_fcfb1d7823: T,
     pub k_fd9d96abc6: T,
@@ -2379,9 +2846,10 @@ pub struct Prepared<T> {
     pub k_fdb850d962: T,
     pub k_fdfbf98004: T,
     pub k_fe32542c81: T,
+    pub k_fe4195d87c: T,
     pub k_fe45c74e60: T,
-    pub k_fe799baca7: T,
-    pub k_fe966aeb4f: T,
+    pub k_fe87189fed: T,
+    pub k_fe87a1e316: T,
     pub k_fea2f15878: T,
     pub k_fea6fa2cd8: T,
     pub k_fea8fe7cdc: T,
@@ -2389,12 +2857,11 @@ pub struct Prepared<T> {
     pub k_fea9007cdc: T,
     pub k_fee68ce849: T,
     pub k_feeadaae83: T,
-    pub k_ff8849683d: T,
+    pub k_ff40f6fdd6: T,
     pub k_ff9dcb5bae: T,
-    pub k_ffab080ba6: T,
-    pub k_ffaf4d22b1: T,
     pub k_ffc6760d2e: T,
-    pub k_fffec960d5: T,
+    pub k_ffdcb0f36e: T,
+    pub k_ffe5d5bf79: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
     fn clone(&self) -> Self {
@@ -2404,7 +2871,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1277)
+        write!(f, "Prepared {{ {} values }}", 1690)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2463,17 +2930,59 @@ impl<T: Real> Prepared<T> {
         let h_c819560757 = h_0664e7193c + h_80431401d9;
         let h_de7224b09a = -(h_c819560757);
         let k_0001217f95 = h_de7224b09a;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
+        let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
+        let h_a1b561a869 = -(ramp_length);
+        let h_b65a71107e = h_a1b561a869 + ramp_support;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_025222eb80 = h_0790dfbda5 * h_17e1e99b4e;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_bb9fa26f7c = ramp_length * ramp_length;
+        let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
+        let h_61f84ddebb = h_025222eb80 * h_b24bae4b43;
+        let h_227cf78477 = T::c(0.16666666666666666) * h_61f84ddebb;
+        let k_008016d940 = h_227cf78477;
+        let h_084b96851c = h_aba9b8dc41 * ramp_length;
+        let h_77c8e3be9f = ramp_support * ramp_support;
+        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
+        let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
+        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
+        let h_259c9bd437 = h_62638cbbdb * ramp_length;
+        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
+        let h_731728ee75 = h_17e1e99b4e * h_5dd2bb53b6;
+        let h_438b43144a = h_084b96851c * h_731728ee75;
+        let h_9954355e45 = T::c(0.16666666666666666) * h_438b43144a;
+        let k_00853a620f = h_9954355e45;
         let h_54d6940b01 = -(h_3e7d0c87a8);
         let h_0c4694df19 = h_54d6940b01 * support_half_track;
         let h_80542001d9 = h_838a925fd1 * support_d;
         let h_4c0de50d04 = h_0c4694df19 + h_80542001d9;
         let k_009b0dbee7 = h_4c0de50d04;
+        let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
+        let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
+        let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
+        let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
+        let h_ab36316764 = h_a69a30e1a3 * ramp_length;
+        let h_782daa6ceb = h_6e3c7a29f3 + h_ab36316764;
+        let h_17e0a4b661 = h_b65a71107e * h_b65a71107e;
+        let h_a4c113b7e6 = h_17e0a4b661.recip();
+        let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
+        let h_64583edd2a = h_4ec611ead7 * ramp_length;
+        let h_70261b61fc = T::c(0.016666666666666666) * h_64583edd2a;
+        let k_00c3eaa519 = h_70261b61fc;
         let h_c6dfa486a3 = -(turret_x);
         let h_1749f7ecef = h_c6dfa486a3 + pivot_x;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
         let h_741554d047 = T::c(-0.75) * h_066ccc30ed;
         let k_00ee39f391 = h_741554d047;
+        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
+        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
+        let k_011475adfa = h_7b29504937;
         let h_3ba6c76628 = h_838a925fd1 * support_half_track;
         let h_67c22fc0ad = -(ground_stiffness_a_left);
         let h_707c3c1036 = h_3ba6c76628 * h_67c22fc0ad;
@@ -2502,22 +3011,36 @@ impl<T: Real> Prepared<T> {
         let k_01a2dfa606 = h_dce209468f;
         let h_8ce63b7a7c = h_1ac8088776 + h_3ba6c76628;
         let k_01befc25ab = h_8ce63b7a7c;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_33745023f6 = h_3bf62ad014 * pivot_z;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
-        let h_6974282898 = h_33745023f6 + h_38c0cf84d2;
-        let h_a1b561a869 = -(ramp_length);
-        let h_b65a71107e = h_a1b561a869 + ramp_support;
-        let h_17e1e99b4e = h_b65a71107e.recip();
         let h_b2fb01256c = h_17e1e99b4e * ramp_length;
-        let h_a1c552d9eb = h_6974282898 * h_b2fb01256c;
-        let h_6d23824cbe = T::c(-0.16666666666666666) * h_a1c552d9eb;
-        let k_02653d2846 = h_6d23824cbe;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_f85dde5574 = T::c(0.3333333333333333) * h_41c798b6b4;
+        let h_c53036643c = h_b2fb01256c * h_f85dde5574;
+        let k_0213a8f729 = h_c53036643c;
+        let h_8513d2bca4 = T::c(26.0) * h_1fee1cc90a;
+        let h_b560c5814a = T::c(-33.0) * h_9dcd04426b;
+        let h_0fbaf7ee7a = h_8513d2bca4 + h_b560c5814a;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_3cb93cdf17 = h_0fbaf7ee7a * h_6a512a8187;
+        let h_4800117ab9 = h_084b96851c * h_3cb93cdf17;
+        let h_46fa54fbe1 = T::c(0.016666666666666666) * h_4800117ab9;
+        let k_0229b2c1a2 = h_46fa54fbe1;
+        let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
+        let h_4befd674b8 = h_38c0cf84d2 + h_55eebc20fd;
+        let h_8cced48f45 = h_4befd674b8 * h_b2fb01256c;
+        let h_74be117e90 = T::c(-0.16666666666666666) * h_8cced48f45;
+        let k_02653d2846 = h_74be117e90;
         let h_a44190291d = -(ground_damping_a_left);
         let h_c5a50b79ea = h_a44190291d * h_c819560757;
         let k_0281b4ae22 = h_c5a50b79ea;
+        let h_0305d1f6d8 = T::c(0.16666666666666666) * h_41c798b6b4;
+        let h_daba540661 = h_0305d1f6d8 * h_b2fb01256c;
+        let k_029e78e336 = h_daba540661;
         let h_9e3d52daa6 = T::c(0.5) * ground_damping_d_right;
         let k_02b5e04943 = h_9e3d52daa6;
         let h_4a03a00ef7 = ground_damping_d_left * h_3ba6c76628;
@@ -2526,43 +3049,53 @@ impl<T: Real> Prepared<T> {
         let h_e256f9cc5d = h_4a03a00ef7 + h_d24c15ba0e;
         let h_e948a557f8 = -(h_e256f9cc5d);
         let k_031e110afe = h_e948a557f8;
-        let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
-        let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
-        let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_025222eb80 = h_0790dfbda5 * h_17e1e99b4e;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_04238f17a4 = h_025222eb80 * h_bb9fa26f7c;
         let h_9881866fbd = T::c(-0.08333333333333333) * h_04238f17a4;
         let k_032574d636 = h_9881866fbd;
-        let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
-        let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
-        let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
-        let h_ab36316764 = h_a69a30e1a3 * ramp_length;
-        let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_e67c6a1ef0 = T::c(10.0) * h_77c8e3be9f * ramp_mass_per_length;
-        let h_6c265df556 = h_ab36316764 + h_e67c6a1ef0;
-        let h_17e0a4b661 = h_b65a71107e * h_b65a71107e;
-        let h_a4c113b7e6 = h_17e0a4b661.recip();
-        let h_92eafe7d51 = h_6c265df556 * h_a4c113b7e6;
-        let h_9870e8aba3 = h_92eafe7d51 * ramp_length;
-        let h_5915483ad5 = T::c(-0.03333333333333333) * h_9870e8aba3;
-        let k_0332652db6 = h_5915483ad5;
-        let h_9c9ccaa241 = T::c(0.03333333333333333) * h_9870e8aba3;
-        let k_037826bb7a = h_9c9ccaa241;
-        let h_6b344bca4f = h_838a925fd1 * turret_x;
-        let h_e1d292994c = h_6b344bca4f + pivot_x;
-        let h_4fc652bba7 = h_c6dfa486a3 + h_e1d292994c;
-        let h_e6a21aad08 = h_1fee1cc90a * h_4fc652bba7;
+        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
+        let k_032fd33f53 = h_4865638e11;
+        let h_bff48ea939 = T::c(-0.03333333333333333) * h_64583edd2a;
+        let k_0332652db6 = h_bff48ea939;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
+        let k_0337e8d0f3 = h_5043f15532;
+        let k_036e94b562 = h_74be117e90;
+        let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
+        let k_037826bb7a = h_30aedd7e67;
+        let h_3f10c1f2c4 = T::c(-0.008333333333333333) * h_4800117ab9;
+        let k_037bdca088 = h_3f10c1f2c4;
+        let h_7bd940dc30 = h_3e7d0c87a8 * turret_x;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_b1ce24d126 = h_a272403f70 * riding_mass;
+        let h_62eb32ff2a = h_7bd940dc30 * h_b1ce24d126;
+        let h_c7010e2ec1 = h_1fee1cc90a * h_7bd940dc30;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_f01be32553 = h_58fec447a9 * h_7bd940dc30;
+        let h_0329b7e806 = h_c7010e2ec1 + h_f01be32553;
+        let h_f4565b1ef9 = h_0329b7e806 * ramp_length;
+        let h_42ee60aacf = h_62eb32ff2a + h_f4565b1ef9;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_e6e0d54da3 = h_42ee60aacf * h_79f724e5af;
+        let k_03b5f66876 = h_e6e0d54da3;
         let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
+        let h_5a09020ec7 = h_838a925fd1 * h_df4771bc26;
         let h_77872a87cf = carriage_mass + turret_mass;
         let h_e2033605b6 = h_77872a87cf + riding_mass;
-        let h_c30ca896bc = h_e2033605b6 * turret_x;
-        let h_345c148df7 = -(stabilizer_mass);
-        let h_e0d2a46915 = h_345c148df7 * support_d;
-        let h_abc77c7efe = h_0ab7e72840 + h_c30ca896bc + h_e0d2a46915;
-        let h_fb7ba3f8b6 = h_838a925fd1 * h_abc77c7efe;
-        let h_30d83f9e19 = h_2013b37483 + h_e6a21aad08 + h_fb7ba3f8b6;
-        let k_03cd25e58a = h_30d83f9e19;
+        let h_8a2d171712 = h_838a925fd1 * h_e2033605b6;
+        let h_bf02c50133 = -(riding_mass);
+        let h_5a1073a39d = h_8a2d171712 + h_bf02c50133;
+        let h_fc048ac4f0 = h_5a1073a39d * turret_x;
+        let h_9cc085d1de = h_8cf89c6b89 + h_fc048ac4f0;
+        let h_591992cf49 = T::c(-1.0) + h_838a925fd1;
+        let h_9954485753 = h_591992cf49 * turret_x;
+        let h_35984a0981 = h_9954485753 + pivot_x;
+        let h_b3acc62bc6 = h_1fee1cc90a * h_35984a0981;
+        let h_cdcbd7dbf5 = h_5a09020ec7 + h_9cc085d1de + h_b3acc62bc6;
+        let k_03cd25e58a = h_cdcbd7dbf5;
+        let k_040dfa93ff = h_daba540661;
         let h_e2a5cf2cc2 = T::c(-0.16666666666666666) * h_04238f17a4;
         let k_041197eb86 = h_e2a5cf2cc2;
         let h_fa1a4e61e3 = support_half_track * support_half_track;
@@ -2581,86 +3114,104 @@ impl<T: Real> Prepared<T> {
         let h_aa33badc80 = h_6373307c15 + h_ba4c96defe;
         let h_694b194bd2 = T::c(0.5) * h_aa33badc80;
         let k_042b3e0f96 = h_694b194bd2;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
+        let h_9ee70312c4 = h_6116794c7e * h_aba9b8dc41;
+        let h_23c5c4cc05 = T::c(-0.275) * h_9ee70312c4;
+        let k_042f094376 = h_23c5c4cc05;
         let h_e06828c376 = h_5043f15532 * pivot_z;
         let k_0469eaef1a = h_e06828c376;
         let k_04bcc32102 = h_e2a5cf2cc2;
         let h_83b8a1ecd0 = -(ground_stiffness_d_right);
         let k_04c9dbc4f8 = h_83b8a1ecd0;
+        let h_36be9d3df0 = T::c(-0.275) * h_6116794c7e;
+        let k_04cd4ee2ca = h_36be9d3df0;
         let h_2bfb94f217 = support_a * support_half_track;
         let h_8cac6afc3d = h_2bfb94f217 * h_67c22fc0ad;
-        let h_77c7027acc = support_a * support_a;
-        let h_8e24fb2da2 = h_77c7027acc * h_838a925fd1;
-        let h_168f79eaa2 = ground_stiffness_a_left * h_8e24fb2da2;
-        let h_b646aaa391 = -(h_838a925fd1);
-        let h_fab555df65 = ground_stiffness_a_left * h_fa1a4e61e3;
-        let h_365185d25d = h_b646aaa391 * h_fab555df65;
         let h_4578f1667b = T::c(2.0) * support_a;
         let h_d61c8cbefe = h_0664e7193c * h_4578f1667b;
         let h_8cc0e9e4f9 = ground_stiffness_a_left * h_d61c8cbefe;
-        let h_270619bd50 = h_168f79eaa2 + h_365185d25d + h_8cc0e9e4f9;
-        let h_d99e450c5e = h_270619bd50 * h_3e7d0c87a8;
-        let h_6ad2933c6d = h_8cac6afc3d + h_d99e450c5e;
-        let k_04fde899c4 = h_6ad2933c6d;
-        let k_0562314a47 = h_9c9ccaa241;
+        let h_4cf7c7a6f3 = ground_stiffness_a_left * h_053f9873be;
+        let h_77c7027acc = support_a * support_a;
+        let h_86a5bfef20 = ground_stiffness_a_left * h_77c7027acc;
+        let h_fd4ea103b6 = h_4cf7c7a6f3 + h_86a5bfef20;
+        let h_95bd390366 = h_838a925fd1 * h_fd4ea103b6;
+        let h_ee8dc410a4 = h_8cc0e9e4f9 + h_95bd390366;
+        let h_8e440c0d0f = h_3e7d0c87a8 * h_ee8dc410a4;
+        let h_9f8a368aa2 = h_8cac6afc3d + h_8e440c0d0f;
+        let k_04fde899c4 = h_9f8a368aa2;
+        let k_0515e97079 = h_daba540661;
         let h_03229c8bd9 = T::c(0.16666666666666666) * h_04238f17a4;
         let k_058d03efbd = h_03229c8bd9;
-        let h_0427c323d5 = T::c(-0.06666666666666667) * h_9870e8aba3;
-        let k_05ad3cc069 = h_0427c323d5;
+        let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
+        let k_05ad3cc069 = h_792752d985;
         let h_53a1e30a2b = ground_damping_a_right * h_1ac8088776;
         let h_67c29bac14 = ground_damping_a_right * h_3ba6c76628;
         let h_7ee1aaffde = h_53a1e30a2b + h_67c29bac14;
         let k_05cd42325d = h_7ee1aaffde;
+        let k_05f8574967 = h_daba540661;
+        let k_0619431fe2 = h_792752d985;
+        let h_129669949c = T::c(3.0) * pivot_x;
         let h_c8f1a16a3c = T::c(-3.0) * turret_x;
-        let h_57553a6fbc = h_c8f1a16a3c * ramp_support;
-        let h_93ec445ea7 = T::c(3.0) * ramp_support;
-        let h_96cc426318 = h_93ec445ea7 * pivot_x;
-        let h_ded148c6ce = h_57553a6fbc + h_96cc426318;
-        let h_93def9c446 = h_ded148c6ce * ramp_mass_per_length;
+        let h_ba524e338c = h_129669949c + h_c8f1a16a3c;
+        let h_f3495c27df = h_9dcd04426b * h_ba524e338c;
         let h_b383e1c80b = T::c(2.0) * turret_x;
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let h_b79b5f70ef = h_b383e1c80b + h_f333e14148;
         let h_fe208ea246 = h_1fee1cc90a * h_b79b5f70ef;
-        let h_880aef9ce2 = h_93def9c446 + h_fe208ea246;
-        let h_44719ce3de = h_880aef9ce2 * h_b2fb01256c;
-        let h_204b198227 = T::c(-0.3333333333333333) * h_44719ce3de;
-        let k_0690f171dc = h_204b198227;
+        let h_8a25d22c65 = h_f3495c27df + h_fe208ea246;
+        let h_c6b2984f95 = h_8a25d22c65 * h_b2fb01256c;
+        let h_eef989612f = T::c(-0.3333333333333333) * h_c6b2984f95;
+        let k_0690f171dc = h_eef989612f;
+        let k_06b75c8d51 = h_c53036643c;
+        let h_674ab0c415 = h_066ccc30ed + h_2013b37483;
+        let h_1d88cca549 = T::c(2.0) * h_674ab0c415;
+        let k_06bd50fe1a = h_1d88cca549;
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
+        let h_2a77c5a555 = h_f91dbb0a8f * ramp_modulus;
+        let k_06bd8b5fa6 = h_2a77c5a555;
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
         let h_9bfc57a3a2 = T::c(0.5) * turret_torsion_stiffness;
         let k_06ca92d589 = h_9bfc57a3a2;
-        let k_073392500f = h_0427c323d5;
+        let h_dbda359092 = h_41c798b6b4 * h_b2fb01256c;
+        let h_f43ac0265a = T::c(0.6666666666666666) * h_dbda359092;
+        let k_070a1b4249 = h_f43ac0265a;
+        let k_073392500f = h_792752d985;
+        let k_074ee08426 = h_674ab0c415;
         let h_6cf4e9f181 = h_0664e7193c * stabilizer_mass;
         let h_85b6764e3e = h_80542001d9 * stabilizer_mass;
         let h_54f166a221 = h_6cf4e9f181 + h_85b6764e3e;
         let h_126bb5841f = T::c(-0.5) * h_54f166a221;
         let k_0758dd5511 = h_126bb5841f;
-        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
-        let h_447253a594 = h_37c75d0421 * h_6974282898;
-        let k_0780d2d501 = h_447253a594;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
-        let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
-        let k_07e70b1063 = h_835a26ae05;
+        let h_b77fa2d52e = T::c(0.16666666666666666) * h_8cced48f45;
+        let k_0780d2d501 = h_b77fa2d52e;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_078b5aebb8 = h_43bde59b47;
+        let h_46dd0c38d5 = T::c(-0.16666666666666666) * h_c6b2984f95;
+        let k_07ac312844 = h_46dd0c38d5;
+        let k_0837cb1ab5 = h_43bde59b47;
+        let k_0837ce1ab5 = h_daba540661;
         let k_083ea53694 = h_3e7d0c87a8;
-        let h_1e28ae4f1d = T::c(-0.16666666666666666) * h_44719ce3de;
-        let k_086506ebc2 = h_1e28ae4f1d;
+        let k_086506ebc2 = h_46dd0c38d5;
         let h_9aa765f4b5 = ground_stiffness_a_left * h_80431401d9;
         let h_e87bf0910b = ground_stiffness_a_left * h_0664e7193c;
         let h_dd8d35eeb9 = h_9aa765f4b5 + h_e87bf0910b;
         let k_086a69a91d = h_dd8d35eeb9;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_2c1ba4780a = T::c(3.0) * h_77c8e3be9f * h_7a402b5b5c;
-        let h_5bc971a167 = T::c(-4.0) * h_7a402b5b5c * ramp_support;
         let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
-        let h_fc7ec5c11c = h_5bc971a167 + h_8076f4d16a;
-        let h_7a3ea034db = h_fc7ec5c11c * ramp_length;
-        let h_513a7752ff = h_2c1ba4780a + h_7a3ea034db;
-        let h_8e868aeae0 = h_513a7752ff * h_a4c113b7e6;
-        let h_0dc4eb62f8 = T::c(0.16666666666666666) * h_8e868aeae0;
-        let k_0892c63a17 = h_0dc4eb62f8;
+        let h_b35df42ad6 = T::c(-4.0) * gravity * h_9dcd04426b;
+        let h_6a5c2b2e42 = h_8076f4d16a + h_b35df42ad6;
+        let h_2484de134a = h_6a5c2b2e42 * ramp_length;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_2c1ba4780a = T::c(3.0) * h_77c8e3be9f * h_7a402b5b5c;
+        let h_a93ac4236a = h_2484de134a + h_2c1ba4780a;
+        let h_547492b274 = h_a4c113b7e6 * h_a93ac4236a;
+        let h_b267fd1a54 = T::c(0.16666666666666666) * h_547492b274;
+        let k_0892c63a17 = h_b267fd1a54;
+        let h_02773fd3db = T::c(-0.55) * h_9ee70312c4;
+        let k_08aff70f53 = h_02773fd3db;
         let h_bb513e3944 = h_1749f7ecef * h_5043f15532;
         let k_08bfc15502 = h_bb513e3944;
         let h_ab03ea6aa6 = ground_stiffness_d_left * h_80542001d9;
@@ -2670,10 +3221,12 @@ impl<T: Real> Prepared<T> {
         let k_08e8e62bed = h_2192bcdeb0;
         let h_ee5d95c35f = -(ground_stiffness_a_right);
         let k_09152d7937 = h_ee5d95c35f;
-        let k_091ceb4763 = h_5915483ad5;
+        let k_091ceb4763 = h_bff48ea939;
         let h_1819933b4b = T::c(0.2357142857142857) * h_1fee1cc90a;
         let k_09317192f2 = h_1819933b4b;
-        let k_0956c2ad60 = h_9c9ccaa241;
+        let k_0956c2ad60 = h_30aedd7e67;
+        let k_097ef2c603 = h_daba540661;
+        let k_09be0c5172 = h_03229c8bd9;
         let h_65e9bf6606 = ground_stiffness_d_right * h_fa1a4e61e3;
         let h_5b2552a301 = ground_stiffness_d_right * h_053f9873be;
         let h_b34676ba57 = ground_stiffness_d_right * h_757b781cd7;
@@ -2692,7 +3245,6 @@ impl<T: Real> Prepared<T> {
         let h_c1d8ee4036 = h_54d6940b01 * h_838a925fd1;
         let h_95383a5465 = h_8793907c2c * h_c1d8ee4036;
         let k_0a13948200 = h_95383a5465;
-        let k_0a2cc534e3 = h_9c9ccaa241;
         let h_9bbe20fdc1 = -(h_757b781cd7);
         let h_5f1ddd7b10 = ground_stiffness_d_left * h_9bbe20fdc1;
         let h_6f62d805f9 = h_5f1ddd7b10 + h_6373307c15;
@@ -2702,7 +3254,14 @@ impl<T: Real> Prepared<T> {
         let h_2e5225029f = h_19a575f212 + h_f548089109;
         let h_2bedf4cce7 = -(h_2e5225029f);
         let k_0a60529c08 = h_2bedf4cce7;
+        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
+        let k_0a6cdece52 = h_afdb3899f9;
+        let h_b9cd1964b1 = T::c(0.55) * h_9ee70312c4;
+        let k_0a806ad2cb = h_b9cd1964b1;
+        let k_0aaae8fcf8 = h_2a77c5a555;
         let k_0aad575bed = h_b96cf0865b;
+        let h_c94d981927 = T::c(-0.375) * h_c7010e2ec1;
+        let k_0abc80bc1d = h_c94d981927;
         let h_e18a96b83f = T::c(0.25) * stabilizer_mass;
         let k_0acbbc2bc8 = h_e18a96b83f;
         let h_065b8c3cd8 = ground_damping_d_left * h_fa1a4e61e3;
@@ -2716,8 +3275,13 @@ impl<T: Real> Prepared<T> {
         let h_0ee5199a68 = h_065b8c3cd8 + h_e60d916d93;
         let h_1c0eb6a959 = T::c(0.5) * h_0ee5199a68;
         let k_0acd647afd = h_1c0eb6a959;
-        let k_0af23a9044 = h_9c9ccaa241;
-        let k_0af8be3f88 = h_5915483ad5;
+        let h_f8742e0ea0 = h_b24bae4b43 * h_f85dde5574;
+        let k_0aebaf86b2 = h_f8742e0ea0;
+        let k_0af23a9044 = h_30aedd7e67;
+        let k_0af8be3f88 = h_bff48ea939;
+        let k_0b0030fd16 = h_5043f15532;
+        let h_ac94811cb3 = T::c(-0.16666666666666666) * h_438b43144a;
+        let k_0b1130a750 = h_ac94811cb3;
         let h_2bd48e67af = T::c(-2.0) * support_a;
         let h_65a4622b39 = h_2bd48e67af * h_3ba6c76628;
         let h_5c39a0d662 = h_053f9873be + h_77c7027acc;
@@ -2727,6 +3291,13 @@ impl<T: Real> Prepared<T> {
         let h_f3cb0588be = h_41913e95a6 + h_fa1a4e61e3;
         let h_cef6ef1e5e = h_a44190291d * h_f3cb0588be;
         let k_0b2893c01f = h_cef6ef1e5e;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_dd492801b5 = gravity * h_5b80f0e186;
+        let h_a2506fd98d = h_8076f4d16a + h_dd492801b5;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
+        let h_fc70512e7e = h_a2506fd98d * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_fc70512e7e;
         let h_6819a3b82d = h_3ba6c76628 * h_83b8a1ecd0;
         let h_8e2484f1bb = ground_stiffness_d_right * h_1ad1ec8776;
         let h_04d5412b0f = h_6819a3b82d + h_8e2484f1bb;
@@ -2735,94 +3306,120 @@ impl<T: Real> Prepared<T> {
         let h_4dea65bf41 = T::c(0.375) * h_1fee1cc90a;
         let h_a9be48a29f = h_4dea65bf41 * pivot_z;
         let k_0bb59720dd = h_a9be48a29f;
-        let k_0c08942603 = h_0427c323d5;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let k_0c08942603 = h_792752d985;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
         let h_999890b5ab = ramp_damping * ramp_modulus;
-        let h_9ffefc4aa0 = ramp_length.recip();
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_f58f793ea5 = h_999890b5ab * h_c8f2554d78;
         let h_89ba28ea2a = T::c(4.0) * h_8848f41800 * h_f58f793ea5;
         let k_0c0f4a8fa2 = h_89ba28ea2a;
-        let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
-        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
-        let h_5a89bf07c7 = h_1cac83880d + h_c12ed620de;
+        let h_158992f1cb = gravity * h_0beb55cc6b;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_87f8210214 = h_158992f1cb + h_95db367490;
         let h_f194c95f93 = T::c(-0.16666666666666666) * h_b2fb01256c;
-        let h_da77ff862d = h_5a89bf07c7 * h_f194c95f93;
-        let k_0c1768a99f = h_da77ff862d;
+        let h_777f05a5dc = h_87f8210214 * h_f194c95f93;
+        let k_0c1768a99f = h_777f05a5dc;
+        let k_0c285652fa = h_daba540661;
         let k_0c588a483b = h_ee5d95c35f;
         let h_754d895749 = T::c(0.5) * ground_stiffness_a_right;
         let k_0c5a68c1ec = h_754d895749;
         let k_0c6fc417e6 = h_e2a5cf2cc2;
-        let h_0c93488aff = T::c(-0.375) * h_1fee1cc90a * pivot_z;
-        let k_0cbb1bbd23 = h_0c93488aff;
+        let k_0c8f3d63a9 = h_2a77c5a555;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_b4b6a7f18a = T::c(-0.375) * h_64aa0f8809;
+        let k_0cbb1bbd23 = h_b4b6a7f18a;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
-        let h_36be9d3df0 = T::c(-0.275) * h_6116794c7e;
         let k_0dc29e2dd7 = h_36be9d3df0;
-        let h_6806489c03 = T::c(0.3333333333333333) * h_d3d9e918be;
-        let k_0dd649c4e0 = h_6806489c03;
-        let h_ca8622b5e2 = T::c(0.06666666666666667) * h_9870e8aba3;
-        let k_0df68e75ef = h_ca8622b5e2;
+        let h_0083bfb883 = T::c(0.06666666666666667) * h_64583edd2a;
+        let k_0df68e75ef = h_0083bfb883;
         let h_2308d47442 = -(h_9af4807e48);
         let k_0e078d1b65 = h_2308d47442;
+        let k_0e078ff66c = h_43bde59b47;
         let h_c3d3a49455 = T::c(0.5) * ground_stiffness_d_right;
         let k_0e0ce38c53 = h_c3d3a49455;
         let k_0e1d288d80 = h_67c22fc0ad;
-        let k_0e2e223249 = h_ca8622b5e2;
+        let k_0e2e223249 = h_0083bfb883;
         let k_0e5bcb7d24 = h_8ce63b7a7c;
+        let h_d3bcb65c9c = T::c(0.16666666666666666) * h_c6b2984f95;
+        let k_0e7f318b94 = h_d3bcb65c9c;
         let k_0ea873ecdf = h_b603917a24;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
-        let k_0f41d60f53 = h_5915483ad5;
-        let k_0faebdd091 = h_03229c8bd9;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
+        let h_5e8915c3bf = h_f86299734c * ramp_modulus;
+        let k_0f088dee7d = h_5e8915c3bf;
+        let k_0f0adcae1b = h_6116794c7e;
+        let k_0f41d60f53 = h_bff48ea939;
+        let h_1b1a1bf3bd = h_0beb55cc6b * h_7bd940dc30;
+        let h_98a0c3fa7b = T::c(-2.0) * h_c7010e2ec1;
+        let h_63d1843e33 = h_1b1a1bf3bd + h_98a0c3fa7b;
+        let h_fecee984c8 = h_63d1843e33 * h_f194c95f93;
+        let k_0f59167791 = h_fecee984c8;
+        let h_0bf3244fb5 = T::c(33.0) * h_9dcd04426b;
+        let h_3ff2f7c703 = T::c(-26.0) * h_1fee1cc90a;
+        let h_028188f412 = h_0bf3244fb5 + h_3ff2f7c703;
+        let h_dd50cc9a6a = h_028188f412 * h_b2fb01256c;
+        let h_fc3e6c00ca = T::c(0.008333333333333333) * h_dd50cc9a6a;
+        let k_0f850ae6c5 = h_fc3e6c00ca;
+        let h_371f48d314 = T::c(-3.0) * pivot_x;
+        let h_58f6fea3a9 = T::c(-3.0) * h_838a925fd1;
+        let h_fa261122d5 = T::c(3.0) + h_58f6fea3a9;
+        let h_6c1f062e28 = h_fa261122d5 * turret_x;
+        let h_3519702f51 = h_371f48d314 + h_6c1f062e28;
+        let h_14647bb36d = h_3519702f51 * h_9dcd04426b;
+        let h_45b443cda4 = T::c(2.0) * pivot_x;
+        let h_51468f38a0 = T::c(2.0) * h_838a925fd1;
+        let h_77be75e47e = T::c(-2.0) + h_51468f38a0;
+        let h_6baf15153d = h_77be75e47e * turret_x;
+        let h_d95c45d277 = h_45b443cda4 + h_6baf15153d;
+        let h_a52588484d = h_1fee1cc90a * h_d95c45d277;
+        let h_c7c2cddd4e = h_14647bb36d + h_a52588484d;
+        let h_14631c6a69 = h_c7c2cddd4e * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_14631c6a69;
         let k_109345ba4e = turret_torsion_stiffness;
         let h_d11d730cc5 = T::c(0.08333333333333333) * h_04238f17a4;
         let k_10a1f8f0ae = h_d11d730cc5;
         let k_10d9cc227e = h_a9be48a29f;
         let k_1123be06d2 = h_9881866fbd;
-        let h_582887009c = h_3e7d0c87a8 * h_3e7d0c87a8;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_4b5558d0b2 = h_582887009c * h_dd98c53862;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_44100a2c53 = h_4b5558d0b2 + h_5971121d5f;
-        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
-        let h_486e112812 = h_44100a2c53 * h_9b8f73249c;
-        let k_1147810f26 = h_486e112812;
-        let h_82d676ce16 = T::c(-0.3333333333333333) * h_a1c552d9eb;
-        let k_1153187a33 = h_82d676ce16;
+        let h_ff414a5c8d = T::c(-0.3333333333333333) * h_8cced48f45;
+        let k_1153187a33 = h_ff414a5c8d;
         let h_ac66fe9a7d = -(h_dd8d35eeb9);
         let k_115e62c7a4 = h_ac66fe9a7d;
         let k_11b2c22017 = h_03229c8bd9;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let h_7b7defd9ee = gravity * h_4f59b373c5;
+        let k_11d88e0130 = h_7b7defd9ee;
+        let k_11ef4f0fcd = h_c53036643c;
+        let k_121f33a54c = h_9954355e45;
         let k_1228aa2da2 = h_9881866fbd;
         let h_2bbc748885 = h_0c4694df19 * stabilizer_mass;
         let h_5d8e6fa8d1 = h_2bbc748885 + h_85b6764e3e;
         let h_d030bdad4b = T::c(-0.5) * h_5d8e6fa8d1;
         let k_128da0abbd = h_d030bdad4b;
-        let h_7bd940dc30 = h_3e7d0c87a8 * turret_x;
-        let h_1b1a1bf3bd = h_0beb55cc6b * h_7bd940dc30;
-        let h_c7010e2ec1 = h_1fee1cc90a * h_7bd940dc30;
-        let h_98a0c3fa7b = T::c(-2.0) * h_c7010e2ec1;
-        let h_63d1843e33 = h_1b1a1bf3bd + h_98a0c3fa7b;
-        let h_fecee984c8 = h_63d1843e33 * h_f194c95f93;
-        let k_1308f0b8f7 = h_fecee984c8;
+        let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
+        let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
+        let k_135cd0a268 = h_defaf12507;
         let k_137987ac7d = h_e2a5cf2cc2;
         let k_13b32e1ad1 = h_e2a5cf2cc2;
+        let h_95af5d52d8 = T::c(-0.16666666666666666) * h_61f84ddebb;
+        let k_13e907f7b8 = h_95af5d52d8;
         let h_ab67d1512a = T::c(-0.75) * h_c7010e2ec1;
         let k_14131c2e79 = h_ab67d1512a;
-        let k_148e07b072 = h_9c9ccaa241;
+        let h_eacda66108 = h_0305d1f6d8 * h_b24bae4b43;
+        let k_1473ea3476 = h_eacda66108;
+        let k_148e07b072 = h_30aedd7e67;
         let k_14c6b99675 = h_03229c8bd9;
-        let h_ba3f23eca9 = T::c(0.16666666666666666) * h_d3d9e918be;
-        let k_14d8e8166b = h_ba3f23eca9;
         let h_0309f9b2f3 = ground_stiffness_a_right * h_0c4694df19;
         let h_11544a8702 = ground_stiffness_a_right * h_80431401d9;
         let h_bccc97dcba = h_0309f9b2f3 + h_11544a8702;
         let h_d2ec550e64 = -(h_bccc97dcba);
         let k_14dfa484ea = h_d2ec550e64;
-        let k_14e1fe17ac = h_9c9ccaa241;
+        let k_14e1fe17ac = h_30aedd7e67;
         let k_14f0f2b024 = h_e256f9cc5d;
         let h_2f19ee1425 = T::c(-2.0) * h_8cf89c6b89;
         let h_59613e4dc3 = riding_mass * turret_x;
@@ -2842,6 +3439,12 @@ impl<T: Real> Prepared<T> {
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_5edc8c90e6 = h_02e55d5bc1 * h_17e1e99b4e * h_9ffefc4aa0;
         let k_152656c4a9 = h_5edc8c90e6;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
+        let h_e46a885902 = T::c(-0.16666666666666666) * h_d3d9e918be;
+        let k_1534a57df9 = h_e46a885902;
+        let h_ba3f23eca9 = T::c(0.16666666666666666) * h_d3d9e918be;
+        let k_1547eaab93 = h_ba3f23eca9;
         let h_aee7163c04 = -(h_aa33badc80);
         let k_156bab6e3e = h_aee7163c04;
         let k_156f7f1d15 = h_bccc97dcba;
@@ -2851,19 +3454,21 @@ impl<T: Real> Prepared<T> {
         let h_35f9f3e806 = h_053f9873be * stabilizer_mass;
         let h_99b158ddc2 = h_2738090a83 + h_35f9f3e806;
         let h_b25f6a837f = h_3e7d0c87a8 * h_99b158ddc2;
-        let h_0aad632840 = stabilizer_mass * support_d;
         let h_2a40ece2f5 = h_0aad632840 * h_3ba6c76628;
         let h_b62e3b8282 = T::c(2.0) * h_2a40ece2f5;
         let h_2f3b290b58 = h_b25f6a837f + h_b62e3b8282;
         let h_1d28fceb27 = h_2f3b290b58 * h_3e7d0c87a8;
+        let h_345c148df7 = -(stabilizer_mass);
         let h_e64068d6ac = h_345c148df7 * h_757b781cd7;
         let h_e6db09537a = h_1d28fceb27 + h_e64068d6ac;
         let h_379f5390ef = T::c(-0.25) * h_e6db09537a;
         let k_15877f2bcf = h_379f5390ef;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let h_c266dd4f69 = h_1749f7ecef * h_43bde59b47;
         let k_15c69dd447 = h_c266dd4f69;
-        let k_15f64f8447 = h_6d23824cbe;
+        let h_0c59177c40 = T::c(-0.016666666666666666) * h_4800117ab9;
+        let k_15d128e63f = h_0c59177c40;
+        let k_15f64f8447 = h_74be117e90;
+        let k_15fcaa0c13 = h_2a77c5a555;
         let k_1647d56a60 = h_9af4807e48;
         let h_54525e1173 = -(h_3ba6c76628);
         let h_9a9971c73f = h_1ac8088776 + h_54525e1173;
@@ -2871,20 +3476,34 @@ impl<T: Real> Prepared<T> {
         let k_168f9c996f = h_7701b6d90c;
         let h_0104f1ce72 = T::c(0.275) * h_6116794c7e;
         let k_16b5bb50fc = h_0104f1ce72;
-        let h_b65e7044f0 = T::c(0.3333333333333333) * h_a1c552d9eb;
-        let k_16daef1b0c = h_b65e7044f0;
+        let h_4ec3dc90f7 = T::c(0.3333333333333333) * h_8cced48f45;
+        let k_16daef1b0c = h_4ec3dc90f7;
         let k_16fc0ceeba = h_83b8a1ecd0;
+        let h_b0be25204b = T::c(0.3333333333333333) * h_61f84ddebb;
+        let k_1712cfb11c = h_b0be25204b;
+        let h_415127c116 = T::c(2.0) * h_59613e4dc3;
+        let h_8e4de8d0dc = h_2f19ee1425 + h_415127c116;
+        let h_0921895493 = h_8e4de8d0dc * ramp_support;
+        let h_cc54d02e39 = h_9dcd04426b * h_b79b5f70ef;
+        let h_fdee2e50a1 = h_066ccc30ed + h_cc54d02e39;
+        let h_7976f7b7f3 = h_fdee2e50a1 * ramp_length;
+        let h_27d9517b5c = h_0921895493 + h_7976f7b7f3;
+        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
+        let h_2f71a40019 = h_27d9517b5c * h_35f8ad207f;
+        let k_1736e53fa6 = h_2f71a40019;
         let k_1740882b8d = h_bccc97dcba;
         let k_176487c677 = h_2afb669cb9;
+        let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
         let k_176dd99f61 = h_835a26ae05;
         let k_176f65469b = h_d11d730cc5;
-        let k_1792a1184d = h_d11d730cc5;
         let k_17985ae66c = h_2bedf4cce7;
         let h_5165983eac = -(ground_stiffness_d_left);
         let k_179c2cffa7 = h_5165983eac;
         let k_17a8057c88 = h_d11d730cc5;
         let k_17dd4c9e7a = h_a44190291d;
-        let k_17f6277b16 = h_9881866fbd;
+        let h_dda6d7a030 = T::c(0.375) * h_066ccc30ed;
+        let k_17fd5639f6 = h_dda6d7a030;
+        let k_1885a5dc6b = h_46fa54fbe1;
         let h_8f216343b0 = h_3ba6c76628 * h_4578f1667b;
         let h_d17d14bf5b = ground_damping_a_right * h_8f216343b0;
         let h_1aa62e5dcd = ground_damping_a_right * h_77c7027acc;
@@ -2897,9 +3516,8 @@ impl<T: Real> Prepared<T> {
         let h_fe2c802c71 = ground_damping_a_right * h_513145bb64;
         let h_fc3f44fcdf = h_bc71db7a05 + h_fe2c802c71;
         let k_18c9141f96 = h_fc3f44fcdf;
-        let k_1919b02f7b = h_d11d730cc5;
         let k_191d0de7be = h_4c0de50d04;
-        let k_1926a00cc4 = h_5915483ad5;
+        let k_1926a00cc4 = h_bff48ea939;
         let h_0b202cdda9 = ground_stiffness_a_right * h_513145bb64;
         let h_8806b5ae49 = ground_stiffness_a_right * h_8f216343b0;
         let h_0ca2b050fa = ground_stiffness_a_right * h_77c7027acc;
@@ -2920,34 +3538,44 @@ impl<T: Real> Prepared<T> {
         let h_aab91dba54 = h_14926bf5bd + h_d8e3416e9f;
         let h_976408dd70 = T::c(0.5) * h_aab91dba54;
         let k_198266bbb6 = h_976408dd70;
-        let h_0bf3244fb5 = T::c(33.0) * h_9dcd04426b;
-        let h_3ff2f7c703 = T::c(-26.0) * h_1fee1cc90a;
-        let h_028188f412 = h_0bf3244fb5 + h_3ff2f7c703;
-        let h_dd50cc9a6a = h_028188f412 * h_b2fb01256c;
-        let h_fc3e6c00ca = T::c(0.008333333333333333) * h_dd50cc9a6a;
         let k_198d08370b = h_fc3e6c00ca;
+        let k_19c6a83237 = h_6116794c7e;
         let k_1a732436b9 = h_e2a5cf2cc2;
         let h_47d8ba04d1 = ground_stiffness_a_right * h_fa1a4e61e3;
         let h_1968ac153e = h_47d8ba04d1 + h_4b10b77434;
         let h_4371990799 = T::c(0.5) * h_1968ac153e;
         let k_1a798b7c2f = h_4371990799;
-        let h_fd29d31163 = h_757b781cd7 * h_838a925fd1;
-        let h_555cc69ef2 = ground_stiffness_d_left * h_fd29d31163;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
+        let h_ef83ce0899 = h_a2506fd98d * h_a6d6f77c49;
+        let k_1b072af1c6 = h_ef83ce0899;
         let h_1d879e599d = h_0664e7193c * h_2be58a67af;
         let h_6c1d757dfc = ground_stiffness_d_left * h_1d879e599d;
-        let h_7aff251450 = h_b646aaa391 * h_ba4c96defe;
-        let h_e5625e9f40 = h_555cc69ef2 + h_6c1d757dfc + h_7aff251450;
-        let h_1d283ca4b0 = h_3e7d0c87a8 * h_e5625e9f40;
+        let h_aee6ba7f57 = h_838a925fd1 * h_a397ddd7be;
+        let h_f12c5f889b = h_6c1d757dfc + h_aee6ba7f57;
+        let h_1ddbc2b648 = h_3e7d0c87a8 * h_f12c5f889b;
         let h_48eac0c880 = support_d * support_half_track;
         let h_5ea62cf80a = ground_stiffness_d_left * h_48eac0c880;
-        let h_2ea9e0e5f3 = h_1d283ca4b0 + h_5ea62cf80a;
-        let h_05821c95a4 = -(h_2ea9e0e5f3);
-        let k_1b2045e2b4 = h_05821c95a4;
+        let h_8228bb279f = h_1ddbc2b648 + h_5ea62cf80a;
+        let h_cbb8fa6f02 = -(h_8228bb279f);
+        let k_1b2045e2b4 = h_cbb8fa6f02;
         let h_7b5538fcbf = carriage_mass * gravity;
         let h_c9d142b208 = carriage_z + cm_height;
         let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
         let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_0cd9a327c8 = h_1749f7ecef * h_aba9b8dc41;
+        let h_830205adbd = h_0cd9a327c8 * h_6116794c7e;
+        let k_1c00f147e6 = h_830205adbd;
+        let k_1c016e6712 = h_4dea65bf41;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
+        let k_1c0987dfe1 = h_f699da74f9;
+        let k_1c12009700 = h_7b7defd9ee;
         let k_1c2b357206 = h_5165983eac;
+        let h_314ed67379 = T::c(-0.3333333333333333) * h_41c798b6b4;
+        let h_e121d97fec = h_314ed67379 * h_b2fb01256c;
+        let k_1c472fd7ee = h_e121d97fec;
         let h_0822698921 = ground_stiffness_a_right * h_1ac8088776;
         let h_f7f80f4437 = ground_stiffness_a_right * h_3ba6c76628;
         let h_683176ee59 = h_0822698921 + h_f7f80f4437;
@@ -2959,97 +3587,114 @@ impl<T: Real> Prepared<T> {
         let h_de7962c9f5 = T::c(0.5) * h_80afdb1316;
         let k_1d668f8049 = h_de7962c9f5;
         let k_1d8a065dbb = h_4dea65bf41;
-        let h_178f1a196c = T::c(-0.3333333333333333) * h_b2fb01256c;
-        let h_75816abd3e = h_6b344bca4f * ramp_support;
-        let h_c67b108f67 = pivot_x * ramp_support;
-        let h_f62423664b = h_75816abd3e + h_c67b108f67;
-        let h_f17b7ed658 = T::c(3.0) * h_f62423664b;
-        let h_2643744d89 = h_57553a6fbc + h_f17b7ed658;
-        let h_74f98e62d7 = h_2643744d89 * ramp_mass_per_length;
-        let h_4e8ffa6647 = T::c(-2.0) * h_e1d292994c;
-        let h_7cbdb258ce = h_4e8ffa6647 + h_b383e1c80b;
-        let h_87bb1b34d3 = h_1fee1cc90a * h_7cbdb258ce;
-        let h_3aeea97535 = h_74f98e62d7 + h_87bb1b34d3;
-        let h_e5e2803eea = h_178f1a196c * h_3aeea97535;
-        let k_1d9296dc30 = h_e5e2803eea;
+        let h_ef4af8166a = T::c(3.0) * h_838a925fd1;
+        let h_fdd4960824 = T::c(-3.0) + h_ef4af8166a;
+        let h_ad2ad90424 = h_fdd4960824 * turret_x;
+        let h_679d3cf35a = h_129669949c + h_ad2ad90424;
+        let h_5b16529e71 = h_679d3cf35a * h_9dcd04426b;
+        let h_c438fbc99a = T::c(-2.0) * h_838a925fd1;
+        let h_c6122ae835 = T::c(2.0) + h_c438fbc99a;
+        let h_b994729345 = h_c6122ae835 * turret_x;
+        let h_364a3646f1 = h_b994729345 + h_f333e14148;
+        let h_5c259c999b = h_1fee1cc90a * h_364a3646f1;
+        let h_da6c12bf2c = h_5b16529e71 + h_5c259c999b;
+        let h_61b4b45dfd = T::c(-0.3333333333333333) * h_b2fb01256c * h_da6c12bf2c;
+        let k_1d9296dc30 = h_61b4b45dfd;
         let k_1da195b7fa = h_e2a5cf2cc2;
+        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
+        let k_1de5bd8b0b = h_69ca79d154;
+        let k_1df281e642 = h_0c59177c40;
         let h_c13546df7c = T::c(-0.3333333333333333) * h_04238f17a4;
         let k_1eaeaaf8c7 = h_c13546df7c;
         let k_1ec8fde20c = h_03229c8bd9;
-        let h_dda6d7a030 = T::c(0.375) * h_066ccc30ed;
+        let k_1eec231cb0 = h_2a77c5a555;
         let k_1f3613593a = h_dda6d7a030;
-        let k_1f84a8bcf8 = h_0427c323d5;
+        let k_1f84a8bcf8 = h_792752d985;
         let h_7ae3d6ebe6 = -(h_2bfb94f217);
-        let h_e76e5c95a8 = h_b646aaa391 * h_fa1a4e61e3;
-        let h_4bd839218b = h_8e24fb2da2 + h_d61c8cbefe + h_e76e5c95a8;
-        let h_f72bf3b026 = h_3e7d0c87a8 * h_4bd839218b;
-        let h_f9c6de5972 = h_7ae3d6ebe6 + h_f72bf3b026;
-        let h_d1c0f7815e = h_a44190291d * h_f9c6de5972;
-        let k_1fb9e64a63 = h_d1c0f7815e;
+        let h_0dca3165b5 = h_5c39a0d662 * h_838a925fd1;
+        let h_d61239395e = h_0dca3165b5 + h_d61c8cbefe;
+        let h_88f39cadaf = h_3e7d0c87a8 * h_d61239395e;
+        let h_a48b7cedd8 = h_7ae3d6ebe6 + h_88f39cadaf;
+        let h_201b9f9c80 = h_a44190291d * h_a48b7cedd8;
+        let k_1fb9e64a63 = h_201b9f9c80;
+        let h_81b9ed4b42 = -(h_27d9517b5c * h_aba9b8dc41);
+        let k_1ff87a3f33 = h_81b9ed4b42;
         let h_2301d60e2f = gravity * h_5043f15532;
         let k_20166b1629 = h_2301d60e2f;
-        let h_674ab0c415 = h_066ccc30ed + h_2013b37483;
+        let k_202bd69a70 = h_e121d97fec;
         let k_2034ff8ef5 = h_674ab0c415;
         let k_2039b2e936 = h_ba3f23eca9;
+        let k_20a269fa01 = h_e121d97fec;
         let h_706ee1bf63 = ground_damping_d_right * h_0664e7193c;
         let h_a84d9233f8 = ground_damping_d_right * h_80542001d9;
         let h_88c202e4da = h_706ee1bf63 + h_a84d9233f8;
         let k_20c403b3b2 = h_88c202e4da;
         let k_20c62fc3d7 = h_e2a5cf2cc2;
+        let h_30c7e18eff = T::c(0.008333333333333333) * h_4800117ab9;
+        let k_20c9fb051e = h_30c7e18eff;
         let h_09d6aaee50 = ground_damping_d_left * h_9bbe20fdc1;
         let h_a5d215c695 = h_09d6aaee50 + h_e60d916d93;
         let h_d4f78c9940 = T::c(-0.5) * h_a5d215c695;
         let k_20cbca2856 = h_d4f78c9940;
-        let h_2618b4d5a8 = ground_damping_a_left * h_f9c6de5972;
-        let k_20cda9f3c9 = h_2618b4d5a8;
+        let h_13baa787a6 = ground_damping_a_left * h_a48b7cedd8;
+        let k_20cda9f3c9 = h_13baa787a6;
         let h_813c2804ce = cm_height + pivot_z;
         let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
         let k_20e0fc7ec2 = h_9dbe4ca36b;
+        let k_20f6ba19a7 = h_02773fd3db;
         let k_214b63dab7 = h_1819933b4b;
+        let h_6792a618a1 = T::c(2.0) * h_c7010e2ec1;
+        let h_7bd046ec16 = h_5b80f0e186 * h_7bd940dc30;
+        let h_b95aa9880d = h_6792a618a1 + h_7bd046ec16;
+        let h_bce79dd568 = h_b95aa9880d * h_fe6ec723d9;
+        let k_217480078f = h_bce79dd568;
         let k_21855c11cf = h_45eb917f09;
         let k_219c8aa81a = h_d11d730cc5;
         let h_11ed46ae7d = ground_stiffness_d_right * h_0664e7193c;
         let h_ece8cb6e69 = ground_stiffness_d_right * h_80542001d9;
         let h_822b1bf777 = h_11ed46ae7d + h_ece8cb6e69;
         let k_21b0873a93 = h_822b1bf777;
-        let k_220823c2ee = h_ba3f23eca9;
         let k_224a54449d = h_9881866fbd;
-        let h_9452a92541 = T::c(0.016666666666666666) * h_9870e8aba3;
-        let k_2255670c9c = h_9452a92541;
+        let k_226efd1311 = h_227cf78477;
         let h_1a3ae1dac2 = ground_damping_a_right * h_80431401d9;
         let h_79c873631c = ground_damping_a_right * h_0c4694df19;
         let h_1547fcdc37 = h_1a3ae1dac2 + h_79c873631c;
         let h_10f7cac538 = -(h_1547fcdc37);
         let k_22ae6e592c = h_10f7cac538;
+        let h_582887009c = h_3e7d0c87a8 * h_3e7d0c87a8;
         let h_8c4fb4d38a = T::c(0.5) * h_582887009c;
         let h_f73e785105 = chassis_pitch_inertia * h_8c4fb4d38a;
         let k_22c2274076 = h_f73e785105;
-        let k_22cda6e72c = h_0427c323d5;
+        let k_22cda6e72c = h_792752d985;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_d7dbf548f9 = h_c1d8ee4036 * h_f0ab53e620;
         let k_236196e27b = h_d7dbf548f9;
-        let k_237526f754 = h_0427c323d5;
+        let k_237526f754 = h_792752d985;
         let k_2376346169 = h_1819933b4b;
-        let h_5959ce0e06 = gravity * h_e0d2a46915;
+        let h_77af79752f = gravity * h_c7010e2ec1;
+        let h_ed4a788427 = -(gravity);
+        let h_71c8559fca = h_0aad632840 * h_ed4a788427;
         let h_ee1c6d9a92 = gravity * h_0ab7e72840;
-        let h_f8de70bc7f = h_5959ce0e06 + h_ee1c6d9a92;
+        let h_74434217e8 = h_71c8559fca + h_ee1c6d9a92;
         let h_917fb55294 = gravity * h_77872a87cf;
         let h_ae4f6383d2 = h_5e862e711c + h_917fb55294;
         let h_fd740f7cb0 = h_ae4f6383d2 * turret_x;
-        let h_429b7cca31 = h_f8de70bc7f + h_fd740f7cb0;
-        let h_032f2465c9 = h_3e7d0c87a8 * h_429b7cca31;
-        let h_77af79752f = gravity * h_c7010e2ec1;
-        let h_449fb4589f = h_032f2465c9 + h_77af79752f;
-        let k_23782f07bd = h_449fb4589f;
+        let h_b3c60b60fb = h_74434217e8 + h_fd740f7cb0;
+        let h_d5b92667e3 = h_3e7d0c87a8 * h_b3c60b60fb;
+        let h_75b91474d1 = h_77af79752f + h_d5b92667e3;
+        let k_23782f07bd = h_75b91474d1;
         let k_2378abda8e = h_fecee984c8;
         let h_e4bd843e37 = h_1749f7ecef * h_6116794c7e;
         let k_238e81bd25 = h_e4bd843e37;
-        let k_23ab72d291 = h_9c9ccaa241;
+        let k_23ab72d291 = h_30aedd7e67;
+        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
+        let h_bf62b07fdd = h_37c75d0421 * h_da6c12bf2c;
+        let k_2400e3688c = h_bf62b07fdd;
         let k_2405b708b6 = h_838a925fd1;
-        let k_242ec39273 = h_9c9ccaa241;
+        let k_242ec39273 = h_30aedd7e67;
+        let h_522f8af5c4 = h_5043f15532 * h_7bd940dc30;
+        let k_24403416af = h_522f8af5c4;
         let k_24471643fa = h_838a925fd1;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
         let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_b883e0f0fd = h_10abb4c9a9 * ramp_modulus;
@@ -3059,32 +3704,42 @@ impl<T: Real> Prepared<T> {
         let h_5c00ac70fb = T::c(0.5) * ground_stiffness_d_left;
         let k_24533faa16 = h_5c00ac70fb;
         let k_246a4ca02a = h_5165983eac;
-        let k_2494eef2bc = h_fecee984c8;
+        let k_24ad0a4bb0 = h_1819933b4b;
         let k_24b6de609c = h_e2a5cf2cc2;
         let k_24ba1e860b = h_822b1bf777;
         let k_24c4809a6d = h_7ee1aaffde;
-        let k_25102d9292 = h_ca8622b5e2;
+        let k_25102d9292 = h_0083bfb883;
+        let k_251b290039 = h_c53036643c;
         let k_252de7c9ec = h_442555e257;
+        let k_2532af80ff = h_c53036643c;
         let h_a249893082 = -(h_88c202e4da);
         let k_25467f6d1a = h_a249893082;
-        let h_082f7c699c = ground_damping_d_right * h_fa1a4e61e3;
-        let h_19ca44eade = h_082f7c699c * h_b646aaa391;
-        let h_62c1cc207a = ground_damping_d_right * h_fd29d31163;
-        let h_b100b6f3b5 = h_0664e7193c * h_4582f5667b;
-        let h_d9a2f871de = ground_damping_d_right * h_b100b6f3b5;
-        let h_11c6066c75 = h_19ca44eade + h_62c1cc207a + h_d9a2f871de;
-        let h_572c4d8e16 = h_11c6066c75 * h_3e7d0c87a8;
+        let k_2571253cf7 = h_02773fd3db;
         let h_730d63819f = -(ground_damping_d_right);
         let h_8fbdcf0c19 = h_48eac0c880 * h_730d63819f;
-        let h_d722eed7e7 = h_572c4d8e16 + h_8fbdcf0c19;
-        let h_f56332de44 = -(h_d722eed7e7);
-        let k_258e676cc0 = h_f56332de44;
+        let h_62e6cffe8c = ground_damping_d_right * h_053f9873be;
+        let h_be0141014e = ground_damping_d_right * h_757b781cd7;
+        let h_0e3c34223b = h_62e6cffe8c + h_be0141014e;
+        let h_9a1a43de5b = h_0e3c34223b * h_838a925fd1;
+        let h_b100b6f3b5 = h_0664e7193c * h_4582f5667b;
+        let h_d9a2f871de = ground_damping_d_right * h_b100b6f3b5;
+        let h_be012b014d = h_9a1a43de5b + h_d9a2f871de;
+        let h_cb300325c3 = h_3e7d0c87a8 * h_be012b014d;
+        let h_d89377d0f4 = h_8fbdcf0c19 + h_cb300325c3;
+        let h_0c75b66fa6 = -(h_d89377d0f4);
+        let k_258e676cc0 = h_0c75b66fa6;
         let k_25a86f39ac = h_9881866fbd;
         let k_25aeb18550 = h_5e862e711c;
-        let h_25e1b7eead = h_5e862e711c * h_6b344bca4f;
-        let h_714f271475 = h_25e1b7eead + h_45eb917f09;
-        let k_25aeb28550 = h_714f271475;
+        let h_aaaa6d31a9 = h_838a925fd1 * riding_mass;
+        let h_39a177dfaf = gravity * h_aaaa6d31a9;
+        let h_e8e7ed3894 = gravity * h_bf02c50133;
+        let h_4953dbd7cf = h_39a177dfaf + h_e8e7ed3894;
+        let h_e3ae574404 = h_4953dbd7cf * turret_x;
+        let h_45a0d3e7e0 = h_875ef1f1d0 + h_e3ae574404;
+        let k_25aeb28550 = h_45a0d3e7e0;
+        let k_25cd1bf394 = h_4865638e11;
         let k_25d60b5114 = h_8ce63b7a7c;
+        let k_25fe795489 = h_2a77c5a555;
         let k_2601cf9c47 = h_de7224b09a;
         let k_2636980f5b = h_d2ec550e64;
         let k_265befa7be = h_f9c73b9136;
@@ -3099,28 +3754,64 @@ impl<T: Real> Prepared<T> {
         let h_a2dc0272fb = -(h_f0a3dd95d0);
         let k_269cee9e1b = h_a2dc0272fb;
         let k_2706a5d9d5 = h_dda6d7a030;
+        let h_72f1e842be = h_4f59b373c5 * pivot_z;
+        let k_272d16b82d = h_72f1e842be;
+        let k_27543dbab2 = h_b77fa2d52e;
+        let k_2782e972b6 = h_2a77c5a555;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
+        let h_db3f4ffc83 = T::c(-0.3333333333333333) * h_8f95cdda4e;
+        let k_27a089f96c = h_db3f4ffc83;
         let h_4d8f56f781 = T::c(0.375) * h_7a402b5b5c;
         let k_27d14ba757 = h_4d8f56f781;
         let k_27daab6978 = h_e2a5cf2cc2;
         let k_27de0d1d94 = h_0104f1ce72;
+        let k_282e0b39c0 = h_2a77c5a555;
         let h_6a2b677f66 = T::c(-0.6666666666666666) * h_d3d9e918be;
         let k_283ffe828f = h_6a2b677f66;
-        let k_2844d13888 = h_9c9ccaa241;
+        let k_2844d13888 = h_30aedd7e67;
         let h_d4a2f056f2 = T::c(-0.1875) * h_7a402b5b5c;
         let k_284b2c91b3 = h_d4a2f056f2;
         let h_632dc6ff37 = T::c(0.5) * h_f0a3dd95d0;
         let k_284c7bd1c7 = h_632dc6ff37;
         let k_285006d636 = h_03229c8bd9;
+        let k_285b354373 = h_7b29504937;
+        let k_28bd749b92 = h_c53036643c;
         let k_28e4510dcc = h_838a925fd1;
         let k_28e4515da7 = h_de7224b09a;
-        let k_2939bcc030 = h_9c9ccaa241;
+        let k_2909121e50 = h_7b29504937;
+        let k_29278fafd7 = h_674ab0c415;
+        let h_0a2d9bd5db = -(h_35984a0981);
+        let h_41e30dfb6e = h_0a2d9bd5db * h_c7010e2ec1;
+        let k_295259f580 = h_41e30dfb6e;
         let k_295671f3f7 = h_03229c8bd9;
+        let h_540136efbd = T::c(3.0) * turret_x;
+        let h_e820fa95a4 = h_371f48d314 + h_540136efbd;
+        let h_66989b5360 = h_9dcd04426b * h_e820fa95a4;
+        let h_84353743fb = T::c(-2.0) * turret_x;
+        let h_3ad0515e7b = h_45b443cda4 + h_84353743fb;
+        let h_e50f939e37 = h_1fee1cc90a * h_3ad0515e7b;
+        let h_251f840563 = h_66989b5360 + h_e50f939e37;
+        let h_aa1e184f9f = h_251f840563 * h_fe6ec723d9;
+        let k_295ce69f94 = h_aa1e184f9f;
         let h_496ba38878 = h_0664e7193c + h_80542001d9;
         let k_2979127907 = h_496ba38878;
+        let k_2980211d2b = h_43bde59b47;
         let k_29f489a25a = h_730d63819f;
-        let k_2a238f623c = h_5915483ad5;
+        let h_3344a2d466 = T::c(-0.6666666666666666) * h_8f95cdda4e;
+        let k_29f5fb96e0 = h_3344a2d466;
+        let k_2a0a44eca5 = h_43bde59b47;
+        let k_2a238f623c = h_bff48ea939;
+        let k_2a4344698b = h_aa1e184f9f;
+        let h_f0a2f24517 = h_1749f7ecef * h_4f59b373c5;
+        let k_2a5ec41127 = h_f0a2f24517;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_de44692ffb = h_2497555b38 + h_8d47030898;
+        let h_0b7d2fcd12 = h_084b96851c * h_de44692ffb;
+        let h_013d63e8f7 = T::c(0.05) * h_0b7d2fcd12;
+        let k_2a6b32409e = h_013d63e8f7;
         let k_2a819ce9cb = h_e2a5cf2cc2;
-        let k_2a86b2f597 = h_0dc4eb62f8;
+        let k_2a86b2f597 = h_b267fd1a54;
         let k_2ad718bc98 = h_04d5412b0f;
         let h_44d1ebbffa = h_fa1a4e61e3 * stabilizer_mass;
         let h_f7193c1509 = T::c(-2.0) * h_2a40ece2f5;
@@ -3129,92 +3820,103 @@ impl<T: Real> Prepared<T> {
         let h_b6b57bc9bd = h_44d1ebbffa + h_88192ca590;
         let h_297a3e9961 = T::c(0.25) * h_b6b57bc9bd;
         let k_2af5b3cb72 = h_297a3e9961;
-        let k_2b1aa241b9 = h_9c9ccaa241;
+        let k_2b0a19427e = h_b3acc62bc6;
+        let k_2b1aa241b9 = h_30aedd7e67;
         let h_75de32a03a = T::c(-0.4714285714285714) * h_1fee1cc90a;
         let k_2b950b7bfa = h_75de32a03a;
+        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
+        let k_2bdb3dbd6d = h_8aefc886e9;
         let h_65c08e37da = T::c(-0.016666666666666666) * h_dd50cc9a6a;
         let k_2c038544e4 = h_65c08e37da;
+        let k_2c33712de4 = h_fc3e6c00ca;
+        let k_2c38195d18 = h_5043f15532;
         let h_112149f8c0 = -(h_7ee1aaffde);
         let k_2c488c34b6 = h_112149f8c0;
         let k_2c8bbb9709 = h_bc4c41850a;
-        let k_2c8f6a8087 = h_ca8622b5e2;
+        let k_2c8f6a8087 = h_0083bfb883;
         let k_2c9c3c1f07 = h_b33d5ae260;
+        let k_2cab1c06eb = h_aa1e184f9f;
         let k_2cd6034175 = h_ac66fe9a7d;
-        let h_a6f0519dc3 = h_37c75d0421 * h_5a89bf07c7;
-        let k_2d5eb40432 = h_a6f0519dc3;
-        let k_2d697dbcdb = h_9c9ccaa241;
-        let k_2d95e46066 = h_9452a92541;
+        let k_2d48ae1581 = h_afdb3899f9;
+        let h_5287236e1c = h_37c75d0421 * h_87f8210214;
+        let k_2d5eb40432 = h_5287236e1c;
+        let k_2d697dbcdb = h_30aedd7e67;
+        let k_2d95e46066 = h_70261b61fc;
         let k_2da4127a53 = h_67c22fc0ad;
         let k_2de57b5886 = h_03229c8bd9;
-        let k_2df719dae0 = h_03229c8bd9;
         let k_2dfca4762c = h_2308d47442;
-        let h_b0e2c65ba9 = h_37c75d0421 * h_880aef9ce2;
-        let k_2e23562c04 = h_b0e2c65ba9;
+        let h_0099c43a37 = T::c(0.275) * h_9ee70312c4;
+        let k_2e056e3df0 = h_0099c43a37;
+        let k_2e16a1c829 = h_7b29504937;
+        let k_2e1a0f9b65 = h_30c7e18eff;
+        let k_2e23562c04 = h_d3bcb65c9c;
         let h_dee5e73394 = h_41913e95a6 + h_513145bb64;
         let h_ff02e982a5 = ground_damping_a_left * h_dee5e73394;
         let h_c70d7d8d8a = T::c(-0.5) * h_ff02e982a5;
         let k_2e6800a4e9 = h_c70d7d8d8a;
+        let k_2e6f224370 = h_4f59b373c5;
+        let h_23078aef22 = h_a6d6f77c49 * h_b95aa9880d;
+        let k_2e71951ca2 = h_23078aef22;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
+        let k_2ec39a70f0 = h_0fe7073868;
+        let k_2ec852ff75 = h_8aefc886e9;
         let k_2f4baf2fbc = h_fecee984c8;
         let k_2fb5d2e862 = h_d11d730cc5;
-        let h_c731127b99 = T::c(0.11785714285714285) * h_1fee1cc90a;
-        let k_2fc524d357 = h_c731127b99;
         let k_2fe7452e23 = h_9881866fbd;
-        let k_30223aeb78 = h_f56332de44;
+        let k_30223aeb78 = h_0c75b66fa6;
         let k_3065f10fc2 = h_9af4807e48;
-        let k_3072e0bdc7 = h_1e28ae4f1d;
-        let k_307a9691cd = h_9452a92541;
+        let k_3072e0bdc7 = h_46dd0c38d5;
         let h_16d21ae2eb = ground_stiffness_a_left * h_65a4622b39;
-        let h_4cf7c7a6f3 = ground_stiffness_a_left * h_053f9873be;
-        let h_86a5bfef20 = ground_stiffness_a_left * h_77c7027acc;
-        let h_fd4ea103b6 = h_4cf7c7a6f3 + h_86a5bfef20;
         let h_73485b8025 = h_3e7d0c87a8 * h_fd4ea103b6;
         let h_d69d03719c = h_16d21ae2eb + h_73485b8025;
         let h_b340634735 = h_3e7d0c87a8 * h_d69d03719c;
+        let h_fab555df65 = ground_stiffness_a_left * h_fa1a4e61e3;
         let h_a8a4173369 = h_b340634735 + h_fab555df65;
         let h_f42091aec2 = -(h_a8a4173369);
         let k_307ab4f2e3 = h_f42091aec2;
+        let k_30c9774ace = h_74be117e90;
         let h_71d65b4e5a = girder_arm * h_838a925fd1;
         let h_cc97cce4d4 = girder_damping * h_71d65b4e5a;
         let k_3104709fac = h_cc97cce4d4;
+        let k_311033cf4a = h_daba540661;
         let h_c821649182 = T::c(0.5) * ground_stiffness_a_left;
         let k_311df48e92 = h_c821649182;
         let h_41fdb95d00 = T::c(0.016666666666666666) * h_dd50cc9a6a;
         let k_31373dc83c = h_41fdb95d00;
         let k_3156deef06 = h_2bedf4cce7;
         let h_069b5184e2 = h_2bfb94f217 * h_345c148df7;
-        let h_09f14a6e01 = h_838a925fd1 * stabilizer_mass;
-        let h_4a4379940b = h_09f14a6e01 * h_77c7027acc;
-        let h_654fd8b678 = h_44d1ebbffa * h_b646aaa391;
-        let h_4cdeb41f24 = h_4a4379940b + h_654fd8b678;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_0dcc7f14ce = h_130d0bbd52 + h_35f9f3e806;
+        let h_2fcce43d8d = h_0dcc7f14ce * h_838a925fd1;
         let h_1c4cae19a8 = h_0664e7193c * h_0ab7e72840;
         let h_82055f0bd6 = T::c(2.0) * h_1c4cae19a8;
-        let h_2f04ded308 = h_4cdeb41f24 + h_82055f0bd6;
-        let h_20714ae68c = h_2f04ded308 * h_3e7d0c87a8;
-        let h_bbe6b796b2 = h_069b5184e2 + h_20714ae68c;
-        let h_6a826c3983 = T::c(-0.5) * h_bbe6b796b2;
-        let k_3168c60e00 = h_6a826c3983;
-        let k_31dcf8c16c = h_5915483ad5;
-        let k_32096d6830 = h_6d23824cbe;
+        let h_71004b275e = h_2fcce43d8d + h_82055f0bd6;
+        let h_41e5f772e3 = h_3e7d0c87a8 * h_71004b275e;
+        let h_f2b371816b = h_069b5184e2 + h_41e5f772e3;
+        let h_224f7899a1 = T::c(-0.5) * h_f2b371816b;
+        let k_3168c60e00 = h_224f7899a1;
+        let k_32096d6830 = h_74be117e90;
+        let k_3228d4fa80 = h_e121d97fec;
         let k_327f62d76e = h_36be9d3df0;
         let k_328873d9ea = h_e06828c376;
+        let k_331bd4e1cb = h_4dea65bf41;
         let h_35183e41da = h_0664e7193c * h_2bd48e67af;
         let h_156ac62a2e = ground_damping_a_right * h_35183e41da;
-        let h_1d0e9c8b44 = h_1007638959 * h_b646aaa391;
-        let h_8e2a49455f = ground_damping_a_right * h_8e24fb2da2;
-        let h_79c33d63a4 = h_156ac62a2e + h_1d0e9c8b44 + h_8e2a49455f;
-        let h_9bcf2da1e2 = h_3e7d0c87a8 * h_79c33d63a4;
+        let h_2c5f326ab5 = h_5183cd4f5b * h_838a925fd1;
+        let h_cc9a71677b = h_156ac62a2e + h_2c5f326ab5;
+        let h_6f592ac3d7 = h_3e7d0c87a8 * h_cc9a71677b;
         let h_9ccfc91d01 = ground_damping_a_right * h_2bfb94f217;
-        let h_772b517d57 = h_9bcf2da1e2 + h_9ccfc91d01;
-        let h_d90b213757 = -(h_772b517d57);
-        let k_33373ea130 = h_d90b213757;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_cba1adccbd = h_6f592ac3d7 + h_9ccfc91d01;
+        let h_1f0cf6bbce = -(h_cba1adccbd);
+        let k_33373ea130 = h_1f0cf6bbce;
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_3d025d373e = h_8e27811ffa * h_9ffefc4aa0;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_eb07039ae1 = h_3d025d373e + h_e5dce690ee;
         let k_333bfd77eb = h_eb07039ae1;
         let h_c6415a8127 = T::c(0.5) * ground_damping_a_left;
         let k_338363a0e4 = h_c6415a8127;
+        let k_33935512b5 = h_835a26ae05;
         let h_9c57153ca8 = -(h_7228565c2c);
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let h_8a97d6d2aa = h_582887009c * h_7228565c2c;
@@ -3222,58 +3924,47 @@ impl<T: Real> Prepared<T> {
         let h_1356244f60 = h_607b696390 + h_dceaca17ea;
         let h_57df6dbd81 = T::c(-0.5) * h_1356244f60;
         let k_33c535b19d = h_57df6dbd81;
+        let h_97e8cc78d4 = h_35f8ad207f * h_6116794c7e;
+        let h_9af0677761 = h_35984a0981 * h_97e8cc78d4;
+        let k_33ea046ccc = h_9af0677761;
+        let k_3442d82aa0 = h_e121d97fec;
         let k_347109be7e = h_41fdb95d00;
-        let k_34837928b9 = h_a9be48a29f;
-        let h_a4d1a10909 = -(h_6116794c7e);
-        let h_c34c97828e = h_4fc652bba7 * h_a4d1a10909;
-        let k_34a5f8cbaf = h_c34c97828e;
+        let h_de89c2bc16 = h_0a2d9bd5db * h_6116794c7e;
+        let k_34a5f8cbaf = h_de89c2bc16;
         let h_ef4147a03d = girder_stiffness * h_71d65b4e5a;
         let k_34cfeafecf = h_ef4147a03d;
+        let h_729f1b17e2 = T::c(0.6666666666666666) * h_8f95cdda4e;
+        let k_3513a42bec = h_729f1b17e2;
         let h_d9edcc0730 = -(h_683176ee59);
         let k_352556f231 = h_d9edcc0730;
-        let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
-        let h_143c63adf9 = T::c(-6.0) * turret_x;
-        let h_676b65d2db = T::c(6.0) * pivot_x;
-        let h_29b685afb2 = h_143c63adf9 + h_676b65d2db;
-        let h_4be4304359 = h_29b685afb2 * h_6b344bca4f;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_4cda444675 = T::c(3.0) * h_5ec9703597;
-        let h_cba3fcd4f0 = T::c(-3.0) * h_4b5558d0b2;
-        let h_10d463d120 = T::c(6.0) * turret_x;
-        let h_c2819db240 = T::c(-6.0) * pivot_x;
-        let h_afeffb09d7 = h_10d463d120 + h_c2819db240;
-        let h_fdc3fd0499 = h_afeffb09d7 * turret_x;
-        let h_ff5e8e5398 = h_4be4304359 + h_4cda444675 + h_cba3fcd4f0 + h_fdc3fd0499;
-        let h_6a66a38cc7 = h_ff5e8e5398 * ramp_mass_per_length;
-        let h_66370724c7 = h_6116794c7e + h_6a66a38cc7;
-        let h_e10cadd878 = h_02a763fc32 * h_66370724c7;
-        let k_3532390ca7 = h_e10cadd878;
-        let k_3539a7e8b6 = h_fc3e6c00ca;
         let k_353ee226e2 = h_e948a557f8;
         let k_357bf7e19d = h_835a26ae05;
         let k_35858f09f0 = h_83b8a1ecd0;
+        let k_36483f3020 = h_830205adbd;
+        let k_365645b525 = h_46fa54fbe1;
+        let k_365c29dd0e = h_729f1b17e2;
         let k_367142f861 = h_838a925fd1;
+        let k_367b64d775 = h_4dea65bf41;
+        let k_367d45323f = h_8aefc886e9;
         let k_36ae57ddd6 = h_d9edcc0730;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
-        let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
-        let k_36ddef2e2f = h_07915b0ca8;
-        let k_373bf017e7 = h_b0e2c65ba9;
-        let k_37448e0dde = h_03229c8bd9;
+        let k_36ddef2e2f = h_daba540661;
+        let k_373b11c34f = h_46dd0c38d5;
+        let k_373bf017e7 = h_d3bcb65c9c;
         let k_37615aa7e9 = h_04d5412b0f;
         let k_377f32ee22 = h_10f7cac538;
         let h_0a261b1230 = -(h_b96cf0865b);
         let k_37b604a05a = h_0a261b1230;
+        let k_37d026f9c6 = h_227cf78477;
         let h_02b6b4c449 = h_1d28fceb27 + h_44d1ebbffa;
         let h_1dcf3567f3 = T::c(0.25) * h_02b6b4c449;
         let k_37f22363c6 = h_1dcf3567f3;
         let h_89f1059eac = ground_stiffness_a_right * h_2bfb94f217;
+        let h_6231a3d7a9 = h_60092932ad * h_838a925fd1;
         let h_802fd93c80 = ground_stiffness_a_right * h_35183e41da;
-        let h_8287c54fce = h_47d8ba04d1 * h_b646aaa391;
-        let h_c29a41784c = ground_stiffness_a_right * h_8e24fb2da2;
-        let h_199710cdf3 = h_802fd93c80 + h_8287c54fce + h_c29a41784c;
-        let h_fc2709fec5 = h_199710cdf3 * h_3e7d0c87a8;
-        let h_8c805944b8 = h_89f1059eac + h_fc2709fec5;
-        let k_38393ce6e4 = h_8c805944b8;
+        let h_7078a071d9 = h_6231a3d7a9 + h_802fd93c80;
+        let h_c9a92a432e = h_3e7d0c87a8 * h_7078a071d9;
+        let h_35a48a2f6c = h_89f1059eac + h_c9a92a432e;
+        let k_38393ce6e4 = h_35a48a2f6c;
         let h_0d748e21c6 = -(h_1356244f60);
         let k_3847a33c15 = h_0d748e21c6;
         let h_1f0c1b08e1 = h_3ba6c76628 * h_730d63819f;
@@ -3281,18 +3972,23 @@ impl<T: Real> Prepared<T> {
         let h_332846e9cb = h_1f0c1b08e1 + h_32c29e46eb;
         let h_bbbecf19a1 = -(h_332846e9cb);
         let k_384f200a22 = h_bbbecf19a1;
+        let h_6806489c03 = T::c(0.3333333333333333) * h_d3d9e918be;
         let k_38b49f2f73 = h_6806489c03;
         let k_38baf1472f = h_65c08e37da;
         let h_f8a050f3d9 = chassis_pitch_inertia * h_c1d8ee4036;
         let k_38c30b8667 = h_f8a050f3d9;
-        let k_38d6552199 = h_e06828c376;
+        let k_38cafe6c1b = h_6e34d6fde1;
+        let k_39098f191b = h_0c59177c40;
         let k_391730b990 = h_c13546df7c;
         let k_39266f8ab3 = h_1819933b4b;
         let k_394dd85d3d = h_d2ec550e64;
         let k_39a3e71b53 = h_dda6d7a030;
+        let h_a4d1a10909 = -(h_6116794c7e);
+        let h_81308bec9d = h_0cd9a327c8 * h_a4d1a10909;
+        let k_39aa5af02e = h_81308bec9d;
         let k_39d71e8fdd = h_36be9d3df0;
-        let k_3a36785b3f = h_9881866fbd;
-        let k_3a452fe3f1 = h_82d676ce16;
+        let k_3a0809f59d = h_5043f15532;
+        let k_3a452fe3f1 = h_ff414a5c8d;
         let k_3aaed6918f = h_2bedf4cce7;
         let k_3ac7595aa8 = h_2e5225029f;
         let h_37847bcd5b = -(ground_damping_a_right);
@@ -3300,110 +3996,152 @@ impl<T: Real> Prepared<T> {
         let h_55aee657c9 = -(h_0ee5199a68);
         let k_3b4b4cc240 = h_55aee657c9;
         let k_3b85f77184 = h_83b8a1ecd0;
+        let k_3bb0b188c1 = h_daba540661;
+        let h_57de490db5 = T::c(-0.6666666666666666) * h_dbda359092;
+        let k_3bb7aba5a9 = h_57de490db5;
         let k_3c00d1896f = h_e2a5cf2cc2;
-        let h_5b0d82e44c = h_3e7d0c87a8 * h_abc77c7efe;
-        let h_8db1c6836e = h_5b0d82e44c + h_c7010e2ec1;
-        let h_6788dd67a0 = -(h_8db1c6836e);
-        let k_3c13ea5d87 = h_6788dd67a0;
-        let k_3c2e64d13d = h_07915b0ca8;
-        let k_3c87dc0cab = h_9b8f73249c;
-        let k_3cce247ac5 = h_5915483ad5;
+        let k_3c05cf45da = h_2f71a40019;
+        let h_c30ca896bc = h_e2033605b6 * turret_x;
+        let h_5c43ef6616 = h_c30ca896bc + h_df4771bc26;
+        let h_20959a3738 = h_3e7d0c87a8 * h_5c43ef6616;
+        let h_90d0043602 = h_20959a3738 + h_c7010e2ec1;
+        let h_016c805b56 = -(h_90d0043602);
+        let k_3c13ea5d87 = h_016c805b56;
+        let k_3c2e64d13d = h_daba540661;
+        let k_3c6ce8acd5 = h_5043f15532;
+        let h_87f6d8d77e = h_35984a0981 * h_4f59b373c5;
+        let k_3c87be4a47 = h_87f6d8d77e;
+        let k_3cce247ac5 = h_bff48ea939;
         let k_3cf658c5b4 = h_36be9d3df0;
+        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
+        let h_52fbb5f104 = T::c(2.0) * h_64aa0f8809;
+        let h_0666cc62b4 = h_0de07d8383 + h_52fbb5f104;
+        let h_684b286d3f = h_0666cc62b4 * h_fe6ec723d9;
+        let k_3d23e538bb = h_684b286d3f;
+        let k_3d67095624 = h_9881866fbd;
+        let k_3d69fe317a = h_6116794c7e;
+        let k_3d8d04f017 = h_daba540661;
         let k_3da9a49b3f = h_6806489c03;
-        let k_3dbe6dac0d = h_ca8622b5e2;
+        let k_3dbad55486 = h_dda6d7a030;
+        let k_3dbe6dac0d = h_0083bfb883;
+        let h_2b1a8a985f = ramp_lateral_area_moment * ramp_modulus;
         let h_d16e7331ff = h_dcc9016816.recip();
-        let h_d286a70a7f = h_d16e7331ff * ramp_lateral_area_moment;
-        let h_18802f8d0a = h_999890b5ab * h_d286a70a7f;
-        let h_85150d27b7 = T::c(3.0) * h_18802f8d0a;
-        let k_3e4a3d2f16 = h_85150d27b7;
-        let k_3ed5afef49 = h_0427c323d5;
-        let h_e46a885902 = T::c(-0.16666666666666666) * h_d3d9e918be;
+        let h_623ebb6ea5 = h_d16e7331ff * ramp_damping;
+        let h_f0bc9892ba = h_2b1a8a985f * h_623ebb6ea5;
+        let h_2364878b08 = T::c(3.0) * h_f0bc9892ba;
+        let k_3e4a3d2f16 = h_2364878b08;
+        let k_3ed5afef49 = h_792752d985;
         let k_3ee77940b8 = h_e46a885902;
+        let k_3f4a545736 = h_d3bcb65c9c;
         let k_3f5055cd49 = h_835a26ae05;
         let h_e231e6d1f0 = T::c(-0.375) * h_2d68f0464a;
         let k_3f506f60a2 = h_e231e6d1f0;
         let k_3f61178f32 = h_37847bcd5b;
-        let k_3f6cd70c76 = h_0427c323d5;
+        let k_3f6cd70c76 = h_792752d985;
+        let k_3f77b349c3 = h_afdb3899f9;
         let h_e8ddbeffcb = T::c(-2.0) * h_f9c73b9136;
         let k_3fa5660be7 = h_e8ddbeffcb;
         let k_3fad6e7858 = h_6806489c03;
-        let h_c94d981927 = T::c(-0.375) * h_c7010e2ec1;
-        let k_3fb331c728 = h_c94d981927;
-        let h_2d271335f0 = h_4fc652bba7 * h_5043f15532;
-        let k_3feb833930 = h_2d271335f0;
+        let h_094fe030c6 = h_35984a0981 * h_5043f15532;
+        let k_3feb833930 = h_094fe030c6;
+        let h_73bacde357 = h_7bd940dc30 * riding_mass;
+        let h_cc6bfb4538 = h_73bacde357 + h_c7010e2ec1;
+        let h_bc254fe86a = -(h_cc6bfb4538);
+        let k_3ffb1967c3 = h_bc254fe86a;
+        let h_26f4aaf980 = h_aaaa6d31a9 + h_bf02c50133;
+        let h_366744dc03 = h_26f4aaf980 * turret_x;
+        let h_0df838f575 = h_366744dc03 + h_8cf89c6b89;
+        let h_c017845c74 = h_0df838f575 + h_b3acc62bc6;
+        let k_3ffb1b67c3 = h_c017845c74;
+        let k_3ffb1c67c3 = h_69ca79d154;
         let k_3ffcc0a028 = h_5165983eac;
+        let k_4033756c56 = h_70261b61fc;
+        let k_4039faa73c = h_c94d981927;
         let h_c7eb7f97c4 = T::c(0.375) * h_2d68f0464a;
         let k_40a02344ba = h_c7eb7f97c4;
-        let k_411b4bf2f4 = h_0c93488aff;
+        let k_411b4bf2f4 = h_b4b6a7f18a;
         let h_36fa6c2663 = h_3e7d0c87a8 * h_838a925fd1;
         let h_cd0209c29b = chassis_roll_inertia * h_36fa6c2663;
         let k_411ca0e708 = h_cd0209c29b;
         let h_7704138b94 = ground_damping_d_left * h_48eac0c880;
         let h_44874227ea = ground_damping_d_left * h_1d879e599d;
-        let h_5dc49cfa17 = ground_damping_d_left * h_fd29d31163;
-        let h_d0dd5d27c1 = h_065b8c3cd8 * h_b646aaa391;
-        let h_fe4a8f0f33 = h_44874227ea + h_5dc49cfa17 + h_d0dd5d27c1;
-        let h_fa68fe1ab4 = h_3e7d0c87a8 * h_fe4a8f0f33;
-        let h_5a5c7468b5 = h_7704138b94 + h_fa68fe1ab4;
-        let h_c95be36deb = -(h_5a5c7468b5);
-        let k_412fef5196 = h_c95be36deb;
-        let h_b1a7673cc5 = h_4dea65bf41 * h_4fc652bba7;
-        let k_413145a3be = h_b1a7673cc5;
-        let k_4131c5b3a2 = h_b0e2c65ba9;
-        let k_417886f1f2 = h_5915483ad5;
+        let h_bacfb537da = h_838a925fd1 * h_e86ea80b11;
+        let h_da959fcb89 = h_44874227ea + h_bacfb537da;
+        let h_7a474f8541 = h_3e7d0c87a8 * h_da959fcb89;
+        let h_fd6cb9a94a = h_7704138b94 + h_7a474f8541;
+        let h_c4d2d491fc = -(h_fd6cb9a94a);
+        let k_412fef5196 = h_c4d2d491fc;
+        let h_461e6fe0c8 = h_35984a0981 * h_4dea65bf41;
+        let k_413145a3be = h_461e6fe0c8;
+        let k_4131c5b3a2 = h_d3bcb65c9c;
+        let h_deedda7570 = -(h_1fee1cc90a);
+        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
+        let h_b73ccda401 = h_084b96851c * h_17699b4622;
+        let h_e63d0b6ae3 = T::c(0.5) * h_b73ccda401;
+        let k_4154006055 = h_e63d0b6ae3;
+        let k_417886f1f2 = h_bff48ea939;
         let h_f674d48aca = T::c(-0.008333333333333333) * h_dd50cc9a6a;
         let k_41a2f18f86 = h_f674d48aca;
-        let k_41e076365c = h_ca8622b5e2;
+        let k_41e076365c = h_0083bfb883;
         let k_4207acf4a1 = h_2301d60e2f;
-        let k_424629a60d = h_5915483ad5;
-        let k_424b439936 = h_b0e2c65ba9;
+        let k_424629a60d = h_bff48ea939;
+        let k_424b439936 = h_d3bcb65c9c;
         let k_4283d603a8 = h_cc97cce4d4;
-        let k_42937befac = h_0427c323d5;
+        let k_428ec0dcc5 = h_3f10c1f2c4;
         let k_42bfc7392a = h_bccc97dcba;
         let h_c7b3370d49 = T::c(-0.75) * h_1fee1cc90a;
         let h_ddcc7e2424 = h_c7b3370d49 * pivot_z;
         let k_42c4a1f68b = h_ddcc7e2424;
-        let h_49fae1af9f = T::c(-0.016666666666666666) * h_9870e8aba3;
-        let k_42fc97457d = h_49fae1af9f;
+        let k_42d807ab23 = h_aa1e184f9f;
+        let k_42f5504b8e = h_afdb3899f9;
+        let h_eeeecea95b = T::c(-0.016666666666666666) * h_64583edd2a;
+        let k_42fc97457d = h_eeeecea95b;
+        let k_432346373a = h_4865638e11;
+        let k_4327f78db0 = h_46fa54fbe1;
         let k_434a523a53 = h_b33d5ae260;
         let h_26b2d3429e = h_8cf89c6b89 * pivot_z;
-        let h_74e2dc70d9 = h_0167ddd611 * pivot_z;
-        let h_4892247045 = h_26b2d3429e + h_74e2dc70d9;
+        let h_77b9dcbcc9 = h_78aa5ab5a7 * h_c6dfa486a3;
+        let h_d0cdf6090e = h_26b2d3429e + h_77b9dcbcc9;
         let h_42ebe42eec = pivot_x * pivot_z;
         let h_548d83d7a4 = h_c6dfa486a3 * pivot_z;
         let h_5b55f953c6 = h_42ebe42eec + h_548d83d7a4;
         let h_e6b47856e9 = h_1fee1cc90a * h_5b55f953c6;
-        let h_942d0ac0b0 = h_4892247045 + h_e6b47856e9;
-        let h_80e867e4b0 = -(h_942d0ac0b0);
-        let k_439386dcca = h_80e867e4b0;
-        let k_43e25a5cef = h_0427c323d5;
+        let h_ae0a53b046 = h_d0cdf6090e + h_e6b47856e9;
+        let h_d921b58b8c = -(h_ae0a53b046);
+        let k_439386dcca = h_d921b58b8c;
+        let k_43e25a5cef = h_792752d985;
+        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
+        let k_43fb61e0d5 = h_c2add4bcfd;
         let k_44260c6f0f = h_c266dd4f69;
-        let k_443af8891b = h_5915483ad5;
         let k_44a38777fa = h_332846e9cb;
-        let k_44a7a3a1a6 = h_1e28ae4f1d;
+        let k_44a7a3a1a6 = h_46dd0c38d5;
         let k_44eae0ced0 = h_f674d48aca;
         let k_4523ec5c57 = h_c266dd4f69;
         let h_6f9ca6530d = h_a44190291d * h_dee5e73394;
         let k_45bd812ce8 = h_6f9ca6530d;
+        let k_45f959c8e4 = h_e2a5cf2cc2;
         let h_2ee35e1cc6 = ground_damping_a_left * h_f3cb0588be;
         let h_339720ee6b = T::c(0.5) * h_2ee35e1cc6;
         let k_460ae064cb = h_339720ee6b;
+        let k_4619ba1fe5 = h_defaf12507;
         let k_462dafda47 = h_9881866fbd;
         let h_ea9ece9b84 = ground_damping_a_left * h_c819560757;
         let k_464579eff9 = h_ea9ece9b84;
-        let h_7baed605e9 = h_48eac0c880 * h_83b8a1ecd0;
-        let h_5eac1e468d = ground_stiffness_d_right * h_fd29d31163;
-        let h_8263a16c79 = h_65e9bf6606 * h_b646aaa391;
+        let h_387f31a67a = h_97e8cc78d4 * pivot_z;
+        let k_464cea289b = h_387f31a67a;
         let h_be2f9f6ba6 = ground_stiffness_d_right * h_b100b6f3b5;
-        let h_f54543f355 = h_5eac1e468d + h_8263a16c79 + h_be2f9f6ba6;
-        let h_c77cfe5803 = h_3e7d0c87a8 * h_f54543f355;
-        let h_a477d9b97a = h_7baed605e9 + h_c77cfe5803;
-        let h_2d0fb6c698 = -(h_a477d9b97a);
-        let k_46563d45d2 = h_2d0fb6c698;
+        let h_f45423f677 = h_3dae184fd4 * h_838a925fd1;
+        let h_6cca5cc814 = h_be2f9f6ba6 + h_f45423f677;
+        let h_60e89c5755 = h_3e7d0c87a8 * h_6cca5cc814;
+        let h_7baed605e9 = h_48eac0c880 * h_83b8a1ecd0;
+        let h_c850d96106 = h_60e89c5755 + h_7baed605e9;
+        let h_f5288e29f5 = -(h_c850d96106);
+        let k_46563d45d2 = h_f5288e29f5;
         let h_1e4675ee35 = girder_arm * h_54d6940b01;
         let h_744dcdd0f8 = girder_stiffness * h_1e4675ee35;
         let k_465d66f506 = h_744dcdd0f8;
-        let k_468cfdb5b4 = h_e2a5cf2cc2;
+        let h_0ecf077132 = h_7bd940dc30 * h_97e8cc78d4;
+        let k_46bec18e80 = h_0ecf077132;
         let k_46c3afd0a3 = h_835a26ae05;
         let k_46fb5108cf = h_41fdb95d00;
         let h_33752465ee = girder_damping * h_9c57153ca8;
@@ -3414,36 +4152,53 @@ impl<T: Real> Prepared<T> {
         let k_478246c198 = h_f9c73b9136;
         let k_478b462b5b = h_bf5b4e2b45;
         let k_47ae44d9ee = h_e2a5cf2cc2;
+        let k_47b2fc0fdc = h_9881866fbd;
+        let k_47dd9e1e66 = h_23c5c4cc05;
+        let k_4802f55bb1 = h_defaf12507;
         let h_d05e6e9e09 = T::c(0.55) * h_6116794c7e;
         let k_4851ccbef9 = h_d05e6e9e09;
+        let h_8b559d6a3c = T::c(-0.5) * h_b73ccda401;
+        let k_4882853a31 = h_8b559d6a3c;
         let k_4887543262 = h_d11d730cc5;
         let k_488e4f019e = h_0104f1ce72;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
+        let h_f5383685ab = h_86c7335ae5 * h_9b8f73249c;
+        let k_48d8c05fd4 = h_f5383685ab;
         let k_48defa50f4 = h_7ee1aaffde;
         let k_49081b1631 = h_9ef40c6928;
         let k_4983009c09 = h_d11d730cc5;
-        let k_499eca082b = h_0427c323d5;
+        let k_499eca082b = h_792752d985;
         let k_49c630c613 = h_e948a557f8;
-        let h_6afd0e6898 = h_d286a70a7f * ramp_modulus;
-        let h_0c96770ac2 = T::c(1.5) * h_6afd0e6898;
-        let k_49de5d4f1d = h_0c96770ac2;
-        let k_49eb898936 = h_da77ff862d;
-        let k_4a01d29023 = h_b0e2c65ba9;
-        let h_9da1d0b5d7 = h_54d6940b01 * turret_x;
-        let h_8f9c713d31 = h_9da1d0b5d7 * turret_mass;
-        let k_4a3f791952 = h_8f9c713d31;
-        let k_4a92064277 = h_5915483ad5;
-        let k_4b031fa03a = h_9452a92541;
-        let k_4b48bab7d0 = h_e06828c376;
+        let h_42c0af9ede = h_2b1a8a985f * h_d16e7331ff;
+        let h_5ce7ffe34d = T::c(1.5) * h_42c0af9ede;
+        let k_49de5d4f1d = h_5ce7ffe34d;
+        let k_49eb898936 = h_777f05a5dc;
+        let k_4a116597d2 = h_4dea65bf41;
+        let k_4a3143922b = h_a4d1a10909;
+        let h_ecb166cf3b = -(h_7bd940dc30);
+        let h_f0de8fabc4 = h_ecb166cf3b * turret_mass;
+        let k_4a3f791952 = h_f0de8fabc4;
+        let h_66f3f53edd = h_1749f7ecef * h_97e8cc78d4;
+        let k_4a6625baee = h_66f3f53edd;
+        let k_4a92064277 = h_bff48ea939;
+        let k_4a9963eb6c = h_3f10c1f2c4;
+        let k_4aea3e4532 = h_7b29504937;
+        let k_4b0299fdc8 = h_f86299734c;
+        let k_4b9e771356 = h_db3f4ffc83;
+        let k_4ba4253801 = h_95af5d52d8;
+        let h_582e398b1c = T::c(0.08333333333333333) * h_61f84ddebb;
+        let k_4bca00971a = h_582e398b1c;
+        let k_4bca01971a = h_db3f4ffc83;
         let k_4bf8d21d4b = ground_stiffness_a_left;
+        let k_4c054acfe5 = h_30aedd7e67;
+        let k_4c9694a5ad = h_461e6fe0c8;
         let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
         let k_4ca08718d7 = h_9efaf1ec6d;
-        let k_4d3a924949 = h_c266dd4f69;
         let k_4d40caee94 = h_03229c8bd9;
         let k_4d4a745e38 = h_674ab0c415;
         let k_4d820c1bc4 = h_ee5d95c35f;
         let k_4d9f467f64 = h_03229c8bd9;
-        let k_4db067005f = h_066ccc30ed;
-        let k_4db3ec61f3 = h_9c9ccaa241;
+        let k_4db3ec61f3 = h_30aedd7e67;
         let h_b94a136e13 = h_80431401d9 * stabilizer_mass;
         let h_fa5bbeb5a5 = h_6cf4e9f181 + h_b94a136e13;
         let h_7bee2609d6 = T::c(0.5) * h_fa5bbeb5a5;
@@ -3454,38 +4209,60 @@ impl<T: Real> Prepared<T> {
         let k_4df8850817 = h_ef4147a03d;
         let k_4e6733c6fa = h_03229c8bd9;
         let k_4e6d411c5f = h_ee5d95c35f;
-        let k_4e89570ac5 = h_b65e7044f0;
-        let k_4eb8669bfa = h_1e28ae4f1d;
-        let k_4efab51984 = h_d722eed7e7;
+        let k_4e89570ac5 = h_4ec3dc90f7;
+        let k_4efab51984 = h_d89377d0f4;
         let h_a421bd4402 = h_36fa6c2663 * h_f0ab53e620;
         let k_4f0c28a342 = h_a421bd4402;
+        let h_3860e7661d = h_251f840563 * h_6a512a8187;
+        let h_e6a1f257be = h_084b96851c * h_3860e7661d;
+        let h_518e221309 = T::c(-0.3333333333333333) * h_e6a1f257be;
+        let k_4f1f100884 = h_518e221309;
+        let h_4d1197e311 = h_5e862e711c * h_a272403f70;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
+        let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
+        let k_4f252f3cfb = h_f45dbfd9e7;
         let k_4f66cb3f0f = h_e89400f551;
-        let h_de883dfa8a = h_37c75d0421 * h_3aeea97535;
-        let k_4f9105feed = h_de883dfa8a;
+        let k_4f8fcc6b6a = h_7b29504937;
+        let k_4f9105feed = h_bf62b07fdd;
+        let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
+        let k_4fa5ef6d30 = h_7c354f82ec;
+        let k_4fd42237cd = h_e06828c376;
         let k_4ff50e546e = h_ba3f23eca9;
         let k_5018c2b786 = h_bbbecf19a1;
         let k_50190f0d46 = h_fecee984c8;
         let k_503600b3f5 = h_835a26ae05;
         let k_505158e3a5 = h_d7dbf548f9;
-        let k_5070d7bafc = h_43bde59b47;
         let k_5087d99304 = h_bef933d7f3;
         let k_509d12b5ad = h_d11d730cc5;
-        let h_9525088a27 = h_178f1a196c * h_41c798b6b4;
-        let k_50a048898c = h_9525088a27;
-        let k_50ba404e47 = h_9452a92541;
-        let h_1ca73de34c = gravity * h_6b344bca4f;
-        let h_57cebde702 = h_1ca73de34c + h_918ccc529f;
-        let h_b8000df9ab = h_1fee1cc90a * h_57cebde702;
-        let h_e51d4b71d9 = h_429b7cca31 * h_838a925fd1;
-        let h_ea478275d1 = h_45eb917f09 + h_b8000df9ab + h_e51d4b71d9;
-        let k_5183c758dd = h_ea478275d1;
+        let k_50a048898c = h_e121d97fec;
+        let k_50ba404e47 = h_70261b61fc;
+        let k_50bf8aea08 = h_23c5c4cc05;
+        let k_50f219b4d2 = h_e121d97fec;
+        let k_5165a340c0 = h_70261b61fc;
+        let k_5170911b41 = h_a4d1a10909;
+        let k_51818eda2b = h_aa1e184f9f;
+        let h_14f0e8c3f2 = h_74434217e8 * h_838a925fd1;
+        let h_155130e483 = h_838a925fd1 * h_ae4f6383d2;
+        let h_a253e3e137 = h_155130e483 + h_e8e7ed3894;
+        let h_c2f3357c01 = h_a253e3e137 * turret_x;
+        let h_8b77925ff6 = gravity * h_838a925fd1;
+        let h_22dc311b91 = h_8b77925ff6 + h_ed4a788427;
+        let h_2eb0d92198 = h_22dc311b91 * turret_x;
+        let h_abd80ab2ed = h_2eb0d92198 + h_ea62f82ea0;
+        let h_d3790f955c = h_1fee1cc90a * h_abd80ab2ed;
+        let h_25734c835a = h_14f0e8c3f2 + h_875ef1f1d0 + h_c2f3357c01 + h_d3790f955c;
+        let k_5183c758dd = h_25734c835a;
+        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
         let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
         let h_b4bc80ee48 = gravity * h_5014c7988d;
-        let h_3a180db53e = h_2d68f0464a + h_5e862e711c + h_b4bc80ee48;
-        let k_5183c858dd = h_3a180db53e;
-        let k_520c0db795 = h_b1a7673cc5;
+        let h_366d899923 = h_600299e788 + h_b4bc80ee48;
+        let k_5183c858dd = h_366d899923;
+        let k_51f9d5c017 = h_684b286d3f;
         let h_276eeedfeb = T::c(-2.0) * h_674ab0c415;
         let k_523f28b386 = h_276eeedfeb;
         let h_a28d8e6c05 = -(chassis_pitch_inertia);
@@ -3493,25 +4270,23 @@ impl<T: Real> Prepared<T> {
         let h_aebb6a2629 = h_a28d8e6c05 + h_decf06a6d0;
         let h_3ba1950172 = T::c(-0.5) * h_aebb6a2629;
         let k_524c80b062 = h_3ba1950172;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_838aafb3ce = h_1fee1cc90a * h_54d6940b01;
-        let h_acb3f30651 = h_0b22b51638 * h_838aafb3ce;
-        let k_526d323c86 = h_acb3f30651;
+        let k_526b00e74d = h_bff48ea939;
+        let h_4af31af377 = h_c7010e2ec1 * h_ed4a788427;
+        let k_526d323c86 = h_4af31af377;
         let h_f57435b751 = T::c(0.5) * ground_damping_d_left;
         let k_52a28a38e7 = h_f57435b751;
-        let k_52ca9da504 = h_d722eed7e7;
+        let k_52b0e4e5ba = h_227cf78477;
+        let k_52ca9da504 = h_d89377d0f4;
         let k_52cea2febe = h_6a2b677f66;
-        let k_52fae28296 = h_5915483ad5;
-        let k_5330b7188d = h_0427c323d5;
+        let k_5330b7188d = h_792752d985;
         let h_b7863b83fb = h_1ac8088776 * stabilizer_mass;
         let h_70f3b99473 = h_5567f419ad + h_b7863b83fb;
         let h_c41096834e = T::c(-0.5) * h_70f3b99473;
         let k_5335fbcc55 = h_c41096834e;
-        let k_5345cc1cfb = h_c731127b99;
         let k_536f8f57fd = ground_stiffness_d_left;
-        let h_b773fb990a = h_6b344bca4f * riding_mass;
-        let h_9f552eafaa = h_2013b37483 + h_b773fb990a;
-        let k_53cfebd969 = h_9f552eafaa;
+        let k_539cdcd9d4 = h_b9cd1964b1;
+        let k_53cfebd969 = h_0df838f575;
+        let k_540f4e2316 = h_c266dd4f69;
         let h_30301d7049 = h_2013b37483 * h_7bd940dc30;
         let h_516c36b080 = h_1749f7ecef * h_c7010e2ec1;
         let h_9f03780c57 = h_30301d7049 + h_516c36b080;
@@ -3519,88 +4294,110 @@ impl<T: Real> Prepared<T> {
         let k_54a1c2c183 = h_60fdaf1ea3;
         let k_54cb78da2b = h_67c22fc0ad;
         let k_54f4f27ad9 = h_1547fcdc37;
-        let k_553b000085 = h_5915483ad5;
+        let k_54fc88e9c2 = h_d11d730cc5;
+        let k_553b000085 = h_bff48ea939;
         let k_55e28d6469 = h_838a925fd1;
         let h_751f0db203 = T::c(0.5) * h_0d7f950da8;
         let k_5609761ecf = h_751f0db203;
-        let k_563043aa8d = h_49fae1af9f;
+        let h_2175fbc515 = -(h_1749f7ecef);
+        let h_b64713f049 = h_2175fbc515 * h_c7010e2ec1;
+        let k_560fb8edd5 = h_b64713f049;
+        let k_561c9781a5 = h_a4d1a10909;
+        let k_569688116e = h_defaf12507;
         let k_56a073b45b = h_83b8a1ecd0;
         let k_56bc13b68d = h_683176ee59;
         let k_56d79e4937 = h_b33d5ae260;
         let h_57573a0ce5 = h_10abb4c9a9 * h_f58f793ea5;
         let h_aa536c807a = T::c(2.0) * h_57573a0ce5;
         let k_56da3c9c18 = h_aa536c807a;
-        let h_7998fec167 = -(h_6ad2933c6d);
-        let k_5749571012 = h_7998fec167;
-        let k_57647611b5 = h_0427c323d5;
-        let k_5773ddaf5c = h_d11d730cc5;
+        let k_5721ecca9b = h_6806489c03;
+        let h_b7a55e67da = -(h_9f8a368aa2);
+        let k_5749571012 = h_b7a55e67da;
+        let k_57647611b5 = h_792752d985;
         let h_9cd3c26249 = h_0ab7e72840 * h_3ba6c76628;
         let h_437e928226 = T::c(2.0) * h_9cd3c26249;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_0dcc7f14ce = h_130d0bbd52 + h_35f9f3e806;
         let h_469109b3a0 = h_0dcc7f14ce * h_3e7d0c87a8;
         let h_b5b5fff819 = h_437e928226 + h_469109b3a0;
         let h_170fa6609b = h_3e7d0c87a8 * h_b5b5fff819;
         let h_7c2855c82c = h_170fa6609b + h_44d1ebbffa;
         let h_1d29958ac2 = T::c(0.25) * h_7c2855c82c;
         let k_578a167788 = h_1d29958ac2;
-        let k_586aaabbc8 = h_0427c323d5;
-        let k_58bf854d3f = h_07915b0ca8;
+        let k_57abce358a = h_b9cd1964b1;
+        let k_57bea0ee12 = h_f699da74f9;
+        let k_57f8bcc7fc = h_aa1e184f9f;
+        let h_6e8c4eba9c = T::c(0.025) * h_0b7d2fcd12;
+        let k_58515a1bf5 = h_6e8c4eba9c;
+        let k_586aaabbc8 = h_792752d985;
+        let k_58b23dbfba = h_c53036643c;
+        let k_58bf854d3f = h_daba540661;
         let h_83cf6184bf = h_1ad1ec8776 + h_54525e1173;
         let h_6e3ab8f168 = -(h_83cf6184bf);
         let k_593f8bd7a0 = h_6e3ab8f168;
+        let k_595bd93330 = h_afdb3899f9;
+        let k_596b69268b = h_defaf12507;
+        let k_597bee699d = h_5043f15532;
         let k_59a33a9ed5 = h_bf5b4e2b45;
         let k_59b0f874a2 = h_aa536c807a;
-        let k_59dcac7023 = h_6e34d6fde1;
+        let k_59db99eb12 = h_bff48ea939;
         let k_5a0f25acd5 = h_4dea65bf41;
         let k_5a4caae0f8 = h_ef4147a03d;
-        let k_5a70304c2e = h_b0e2c65ba9;
-        let k_5a765a6cb1 = h_9881866fbd;
         let k_5a828b7146 = h_88c202e4da;
-        let h_28e5f36f38 = cm_height * gravity;
-        let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
-        let k_5abedf8bb5 = h_47a8feae56;
-        let h_eb54f13e8e = h_838a925fd1 * h_dd98c53862;
-        let h_23544ef5c3 = h_54d6940b01 * h_eb54f13e8e;
-        let h_7e235d548c = h_23544ef5c3 * turret_mass;
-        let k_5adb5e2fb3 = h_7e235d548c;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_16ba9f667e = gravity * h_7f4812e227;
+        let k_5abedf8bb5 = h_16ba9f667e;
+        let k_5ad4f4f828 = h_d3bcb65c9c;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
+        let h_e6ed4f8912 = h_280e070f6d * h_c1d8ee4036;
+        let k_5adb5e2fb3 = h_e6ed4f8912;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_27bcd288b3 = h_6b344bca4f * h_7b5538fcbf;
-        let k_5b05ba6a2c = h_27bcd288b3;
-        let k_5b2d852491 = h_03229c8bd9;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_4d01e30aa7 = h_0b22b51638 * h_838a925fd1;
+        let h_b146ef9c40 = carriage_mass * h_4d01e30aa7;
+        let k_5b05ba6a2c = h_b146ef9c40;
         let h_d1f61f40b1 = -(h_1968ac153e);
         let k_5b2f5bcc3d = h_d1f61f40b1;
         let k_5b7033e9c1 = h_03229c8bd9;
         let h_b220256581 = T::c(0.1875) * h_7a402b5b5c;
         let k_5bb900b8e7 = h_b220256581;
-        let k_5bca342ef8 = h_da77ff862d;
+        let k_5bca342ef8 = h_777f05a5dc;
+        let k_5c2ef72356 = h_03229c8bd9;
         let k_5c6da56916 = h_5edc8c90e6;
-        let h_a1d9f8917d = h_67c22fc0ad * h_77c7027acc;
-        let h_78187c4da0 = h_a1d9f8917d + h_b340634735;
-        let k_5c6e908e46 = h_78187c4da0;
-        let h_9c5483b8fc = carriage_mass * h_9da1d0b5d7;
-        let k_5c70fb9e19 = h_9c5483b8fc;
-        let k_5cb390ada6 = h_0427c323d5;
+        let h_883fef7367 = ground_stiffness_a_left * h_513145bb64;
+        let h_354a5233c0 = h_883fef7367 + h_b340634735;
+        let k_5c6e908e46 = h_354a5233c0;
+        let h_29c2c9617a = carriage_mass * h_ecb166cf3b;
+        let k_5c70fb9e19 = h_29c2c9617a;
+        let k_5c722cf2f0 = h_c53036643c;
+        let k_5cb390ada6 = h_792752d985;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
         let k_5cfdf08b22 = h_9af4807e48;
-        let k_5d07b61383 = h_ca8622b5e2;
+        let k_5d07b61383 = h_0083bfb883;
         let k_5d0e8259e3 = h_6806489c03;
-        let k_5db01787ca = h_447253a594;
+        let k_5d4218d49e = h_2a77c5a555;
+        let k_5d69475000 = h_7b7defd9ee;
+        let k_5d88b2f4d1 = h_70261b61fc;
+        let k_5db01787ca = h_b77fa2d52e;
         let k_5dc47a1de8 = h_88c202e4da;
-        let k_5e0809310e = h_9c9ccaa241;
-        let k_5e38caaddf = h_9c9ccaa241;
+        let k_5dfd85ef1f = h_0c59177c40;
+        let k_5e041c8f6f = h_43bde59b47;
+        let k_5e0809310e = h_30aedd7e67;
+        let k_5e38caaddf = h_30aedd7e67;
+        let k_5e38e57e07 = h_eacda66108;
         let k_5e494278c4 = h_683176ee59;
-        let k_5e656c378b = h_07915b0ca8;
+        let k_5e656c378b = h_daba540661;
         let h_f3fa5bfc04 = h_9a9971c73f * h_a44190291d;
         let k_5e67fcc356 = h_f3fa5bfc04;
         let h_0943aa896f = T::c(0.3333333333333333) * h_04238f17a4;
         let k_5e6c183e14 = h_0943aa896f;
-        let k_5e839e3968 = h_447253a594;
+        let k_5e839e3968 = h_b77fa2d52e;
         let k_5ee903d891 = h_d11d730cc5;
+        let k_5f151f6df7 = h_6806489c03;
         let h_63f9a29ce0 = girder_damping * h_1e4675ee35;
         let k_5f4aa676e5 = h_63f9a29ce0;
         let k_5f4aa876e5 = h_cc97cce4d4;
+        let h_5971121d5f = pivot_z * pivot_z;
         let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_658020e696 = h_15baeaf1c7 * h_fa1a4e61e3;
         let h_f97ec30195 = turret_z * turret_z;
@@ -3608,98 +4405,145 @@ impl<T: Real> Prepared<T> {
         let h_55c67ee7a7 = carriage_z * carriage_z;
         let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
         let h_b39454bc5e = h_653e6e7365 + h_c46e96cf7f;
+        let h_4b5558d0b2 = h_582887009c * h_dd98c53862;
+        let h_44100a2c53 = h_4b5558d0b2 + h_5971121d5f;
         let h_cb81e66b08 = h_1fee1cc90a * h_44100a2c53;
         let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
+        let h_e9213355b5 = T::c(-2.0) * h_44d1ebbffa;
+        let h_e9cff92e6d = -(chassis_roll_inertia);
+        let h_77130e3044 = h_e9213355b5 + h_e9cff92e6d;
+        let h_289214ddce = h_2d0863fb02 + h_77130e3044;
         let h_f4d3a0f4a8 = h_dd98c53862 * h_e2033605b6;
         let h_4cfc57caf7 = chassis_pitch_inertia + h_f4d3a0f4a8;
-        let h_a528e402c4 = h_2d0863fb02 + h_4cfc57caf7;
-        let h_e9cff92e6d = -(chassis_roll_inertia);
-        let h_ccf1897586 = h_a528e402c4 + h_e9cff92e6d;
-        let h_e9213355b5 = T::c(-2.0) * h_44d1ebbffa;
-        let h_240944dfa5 = h_ccf1897586 + h_e9213355b5;
-        let h_f0a8633f7a = h_240944dfa5 * h_582887009c;
-        let h_33ce3e29f5 = chassis_roll_inertia + h_0797f68aef + h_658020e696
-            + h_b39454bc5e + h_cb81e66b08 + h_f0a8633f7a;
-        let k_5f7797dc83 = h_33ce3e29f5;
-        let k_5f8ea908fa = h_447253a594;
+        let h_023a5113b8 = h_289214ddce + h_4cfc57caf7;
+        let h_f23fc8dbe1 = h_023a5113b8 * h_582887009c;
+        let h_e5c9868c52 = chassis_roll_inertia + h_0797f68aef + h_658020e696
+            + h_b39454bc5e + h_cb81e66b08 + h_f23fc8dbe1;
+        let k_5f7797dc83 = h_e5c9868c52;
         let h_7bf1bd4890 = T::c(-0.55) * h_6116794c7e;
         let k_5f9087bf0b = h_7bf1bd4890;
         let k_5face2a4f8 = h_37847bcd5b;
+        let k_5fb584d210 = h_14631c6a69;
         let h_8194fe751e = T::c(0.6666666666666666) * h_d3d9e918be;
         let k_5fdfc15f8a = h_8194fe751e;
+        let k_5ff5010676 = h_8aefc886e9;
         let k_600e3df37d = h_03229c8bd9;
         let k_601d658985 = h_f9c73b9136;
+        let h_4e9061435d = -(h_b73ccda401);
+        let k_6046079a70 = h_4e9061435d;
+        let k_606124cde2 = h_afdb3899f9;
+        let h_fa622a6e64 = T::c(-0.3333333333333333) * h_61f84ddebb;
+        let k_609d520237 = h_fa622a6e64;
         let k_60cc040079 = h_d11d730cc5;
-        let k_60e5ca7a14 = h_6d23824cbe;
+        let k_60e5ca7a14 = h_74be117e90;
         let k_6102722d1e = h_730d63819f;
+        let k_61577a5b32 = h_d11d730cc5;
         let k_61b0b2bddb = h_d11d730cc5;
         let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
-        let h_351d09a15e = h_3aeea97535 * h_e816f7b1e2;
-        let k_62028b53d4 = h_351d09a15e;
+        let h_e5ec14bd34 = h_da6c12bf2c * h_e816f7b1e2;
+        let k_62028b53d4 = h_e5ec14bd34;
+        let h_91531c1d4b = T::c(0.75) * h_1fee1cc90a;
+        let k_620bc77618 = h_91531c1d4b;
         let k_6227ccdecc = h_e2a5cf2cc2;
         let k_6236d7cd82 = h_632dc6ff37;
-        let k_627118de26 = h_5915483ad5;
+        let k_627118de26 = h_bff48ea939;
         let k_62b844e03a = h_03229c8bd9;
-        let k_62eeb10b63 = h_447253a594;
+        let k_631e5a0302 = h_600299e788;
         let k_6332084d84 = h_36be9d3df0;
-        let k_6359dcd9f7 = h_de883dfa8a;
+        let k_6359dcd9f7 = h_bf62b07fdd;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_6371a2207f = h_986b306633;
         let k_63a5ec700b = h_65c08e37da;
-        let k_63fe9d5bd5 = h_c95be36deb;
+        let k_63cc41a175 = h_03229c8bd9;
+        let k_63fe9d5bd5 = h_c4d2d491fc;
         let k_640b1ccc58 = h_e06828c376;
-        let h_61c96ee31c = h_54d6940b01 * h_59613e4dc3;
-        let h_94cf7615e0 = gravity * h_61c96ee31c;
-        let k_6484d9da93 = h_94cf7615e0;
+        let k_644741de38 = h_defaf12507;
+        let h_e6368061be = h_7bd940dc30 * h_bf02c50133;
+        let h_31bc5ce3d5 = gravity * h_e6368061be;
+        let k_6484d9da93 = h_31bc5ce3d5;
         let k_64a597fa67 = h_6806489c03;
+        let k_64d66b9fc0 = h_95af5d52d8;
+        let k_64ded50da2 = h_2a77c5a555;
         let k_64df0ee413 = h_2ee35e1cc6;
         let k_6504b5ed8b = h_c266dd4f69;
+        let k_65121fd097 = h_518e221309;
+        let k_653ce4bb38 = h_95af5d52d8;
         let k_6561b33afe = h_b603917a24;
         let k_658c552de1 = h_bbbecf19a1;
         let h_d0b1dfcdf9 = -(h_f1e4d6a2c2);
         let k_65a69d8429 = h_d0b1dfcdf9;
-        let k_65bcc7a525 = h_de883dfa8a;
+        let k_65bcc7a525 = h_bf62b07fdd;
+        let h_c731127b99 = T::c(0.11785714285714285) * h_1fee1cc90a;
         let k_65c4f6d41c = h_c731127b99;
-        let k_667c14d4ed = h_9c9ccaa241;
-        let k_669953bcba = h_5915483ad5;
-        let k_672b28d3ba = h_30d83f9e19;
-        let k_673142e894 = h_ca8622b5e2;
-        let k_6760fe26a4 = h_ca8622b5e2;
-        let k_67e7aff4a3 = h_a477d9b97a;
+        let h_181e9b0160 = h_0666cc62b4 * h_a6d6f77c49;
+        let k_65e8a4fb00 = h_181e9b0160;
+        let k_667c14d4ed = h_30aedd7e67;
+        let k_669953bcba = h_bff48ea939;
+        let k_672b28d3ba = h_cdcbd7dbf5;
+        let k_673142e894 = h_0083bfb883;
+        let k_6736d69731 = h_2a77c5a555;
+        let k_6760fe26a4 = h_0083bfb883;
+        let h_dc8786c6da = h_251f840563 * h_a6d6f77c49;
+        let k_67daac495c = h_dc8786c6da;
+        let k_67e7aff4a3 = h_c850d96106;
         let k_67f576b2a3 = h_2308d47442;
-        let h_7ed82f6fde = -(h_8c805944b8);
-        let k_67fd3ba448 = h_7ed82f6fde;
-        let k_68b1afb73d = h_d11d730cc5;
+        let h_4d10bcaca4 = -(h_35a48a2f6c);
+        let k_67fd3ba448 = h_4d10bcaca4;
+        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
+        let h_0cb3f514f5 = T::c(3.0) * h_2b1a8a985f * h_adf94cd3c4;
+        let k_680a1d978c = h_0cb3f514f5;
+        let k_68779f688d = h_c53036643c;
         let k_68d2e46c62 = h_63f9a29ce0;
         let k_68d9781e25 = ground_stiffness_d_right;
-        let k_68f37a5945 = h_a6f0519dc3;
+        let k_68ea57e663 = h_0ecf077132;
+        let k_68f37a5945 = h_5287236e1c;
+        let h_a5634d7bc6 = T::c(-0.025) * h_0b7d2fcd12;
+        let k_6920dfe3bf = h_a5634d7bc6;
+        let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
+        let k_6928cd78f8 = h_5fd51aeaa6;
+        let h_a090089864 = T::c(0.08333333333333333) * h_438b43144a;
+        let k_6928ce78f8 = h_a090089864;
+        let k_69a2528aa3 = h_daba540661;
+        let k_69abbc3f59 = h_c731127b99;
+        let k_69c7cca35b = h_7b29504937;
         let k_6a3590282c = h_c3d3a49455;
         let k_6a643bfc9a = h_ac66fe9a7d;
         let k_6a8018103f = h_ba3f23eca9;
         let k_6aa2f0c7be = h_838a925fd1;
+        let k_6ab2177e03 = h_30c7e18eff;
+        let k_6ab75638b6 = h_c266dd4f69;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6b2b74ce2b = h_e4bd843e37;
+        let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
+        let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
+        let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
+        let h_ce10146329 = h_119153e2dd * ramp_length;
+        let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
+        let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
+        let k_6b3b72027e = h_13bd65433e;
         let k_6ba99c3cee = h_e06828c376;
         let k_6be51060c5 = h_03229c8bd9;
         let k_6be7b2b83d = h_e06828c376;
-        let k_6c38572eb5 = h_0427c323d5;
+        let k_6c2d8b1231 = h_0cb3f514f5;
+        let k_6c38572eb5 = h_792752d985;
         let k_6c6c1b0b76 = h_6806489c03;
-        let h_6f72c018fa = T::c(0.3333333333333333) * h_44719ce3de;
-        let k_6c6d8c6673 = h_6f72c018fa;
+        let h_42ea209d43 = T::c(0.3333333333333333) * h_c6b2984f95;
+        let k_6c6d8c6673 = h_42ea209d43;
+        let k_6c6e5c7dea = h_600299e788;
         let k_6c705dac5f = h_a249893082;
         let k_6c7193dde3 = h_754d895749;
         let k_6c9c909b64 = h_f0a3dd95d0;
         let h_be8cc2cc3b = T::c(0.5) * ground_damping_a_right;
         let k_6ca2028287 = h_be8cc2cc3b;
+        let k_6ce153a1e9 = h_30aedd7e67;
         let k_6d0e4415d2 = h_c5a50b79ea;
         let k_6d3923a2bf = h_b603917a24;
         let h_35dd0e3a0c = h_b7863b83fb + h_d8e3416e9f;
         let h_7ee39bd911 = T::c(-0.5) * h_35dd0e3a0c;
         let k_6d4e7e9ac4 = h_7ee39bd911;
-        let k_6d92a6aa2e = h_82d676ce16;
-        let k_6e3a3bb155 = h_de883dfa8a;
+        let k_6d92a6aa2e = h_ff414a5c8d;
         let k_6e63b17bc8 = h_03229c8bd9;
         let k_6e6828019d = h_43bde59b47;
         let k_6e71031402 = h_9af4807e48;
@@ -3708,9 +4552,9 @@ impl<T: Real> Prepared<T> {
         let h_ace7664689 = h_1ad1ec8776 + h_3ba6c76628;
         let h_f51fbe7f72 = -(h_ace7664689);
         let k_6ee306d53b = h_f51fbe7f72;
-        let k_6ee4ccf366 = h_5915483ad5;
+        let k_6ee4ccf366 = h_bff48ea939;
         let h_41cb1b7047 = T::c(3.0) * h_42f2602eec;
-        let h_540136efbd = T::c(3.0) * turret_x;
+        let h_c2819db240 = T::c(-6.0) * pivot_x;
         let h_1a41c7944f = h_540136efbd + h_c2819db240;
         let h_ead535c2b6 = h_1a41c7944f * turret_x;
         let h_f569a4b3a5 = h_41cb1b7047 + h_ead535c2b6;
@@ -3730,202 +4574,278 @@ impl<T: Real> Prepared<T> {
         let k_6f878cedfa = h_c7eb7f97c4;
         let k_6f90c6a864 = h_d11d730cc5;
         let k_6fb2ec0688 = h_dd8d35eeb9;
-        let k_6fddc49980 = h_6806489c03;
-        let k_709c9027b3 = h_9881866fbd;
+        let k_6fefb3eec6 = h_181e9b0160;
         let h_1694bc4c6a = h_d4dff94e2b.cos();
         let h_6edd1eab1e = h_1694bc4c6a.recip();
         let h_ae3f3b5fca = T::c(-1.5) * h_6edd1eab1e * h_9ffefc4aa0;
         let k_70e834d9f2 = h_ae3f3b5fca;
-        let k_713c92742d = h_ca8622b5e2;
+        let k_711295f7b2 = h_b9cd1964b1;
+        let k_713c92742d = h_0083bfb883;
         let k_71938c5bac = h_6806489c03;
-        let h_1b3fceb9f7 = T::c(1.5) * h_18802f8d0a;
-        let k_7194c0e094 = h_1b3fceb9f7;
-        let k_71958d34a5 = h_0c96770ac2;
+        let h_39922a293f = T::c(1.5) * h_f0bc9892ba;
+        let k_7194c0e094 = h_39922a293f;
+        let k_71958d34a5 = h_5ce7ffe34d;
         let k_71a4a28c37 = h_c13546df7c;
+        let k_71d45ef691 = h_2a77c5a555;
+        let k_7203111e60 = h_c53036643c;
+        let k_724e28ef43 = h_3f10c1f2c4;
         let k_7266749802 = h_c266dd4f69;
         let k_726ea85237 = h_57df6dbd81;
-        let k_727fa5be11 = h_b0e2c65ba9;
+        let k_727fa5be11 = h_d3bcb65c9c;
         let k_728d62a430 = h_fc3e6c00ca;
+        let k_72b954ac0f = h_d11d730cc5;
         let k_72dc2bc3d2 = h_6e3ab8f168;
         let k_732b5cdb63 = h_3e7d0c87a8;
         let k_73398c7637 = h_fecee984c8;
         let k_734f15e178 = h_fc3e6c00ca;
-        let k_7360160a0d = h_5915483ad5;
+        let k_7360160a0d = h_bff48ea939;
         let k_73a505a510 = h_03229c8bd9;
-        let k_73ac3a3f0d = h_b0e2c65ba9;
-        let k_743b6804bc = h_0427c323d5;
+        let k_73ac3a3f0d = h_d3bcb65c9c;
+        let k_73d22a8316 = h_582e398b1c;
+        let k_743b6804bc = h_792752d985;
+        let k_7448c78a2e = h_daba540661;
         let k_7455fddeee = h_e2a5cf2cc2;
         let h_d7b8f0a90f = gravity * h_43bde59b47;
         let k_745805888e = h_d7b8f0a90f;
-        let h_63add0bba6 = h_1749f7ecef * h_6b344bca4f;
-        let h_a74c4e0f47 = h_63add0bba6 + h_86c7335ae5;
-        let h_8d0056edd9 = h_1fee1cc90a * h_a74c4e0f47;
-        let k_747a8f73c2 = h_8d0056edd9;
         let k_747b5c89d0 = h_54d6940b01;
-        let k_74f72bdcb3 = h_05821c95a4;
-        let k_7578d39d55 = h_ca8622b5e2;
+        let k_74f72bdcb3 = h_cbb8fa6f02;
+        let k_7578d39d55 = h_0083bfb883;
+        let k_75b76377d4 = h_7b29504937;
+        let k_75d8fb8144 = h_daba540661;
+        let k_7623f2db45 = h_181e9b0160;
         let k_7627d0467a = h_835a26ae05;
         let k_76970a3834 = h_dda6d7a030;
         let k_76bf905dd9 = h_5165983eac;
+        let k_76c11a6084 = h_9881866fbd;
+        let h_eb5487e9b0 = T::c(0.3333333333333333) * h_e6a1f257be;
+        let k_76dda7862a = h_eb5487e9b0;
+        let h_23c1761cd4 = -(h_674ab0c415);
+        let k_770abda792 = h_23c1761cd4;
         let k_772e8c33d8 = h_03229c8bd9;
+        let k_7757b72c32 = h_02773fd3db;
+        let k_779b6e5cf6 = h_2a77c5a555;
         let k_77c1fe84db = h_0943aa896f;
         let k_77e9b13ee3 = h_b33d5ae260;
         let k_77ee44b6b4 = h_835a26ae05;
         let k_786ed17f43 = h_339720ee6b;
         let k_7888118dcf = h_2bedf4cce7;
+        let k_78958a1921 = h_d11d730cc5;
         let k_78a1e4d090 = h_b96cf0865b;
-        let k_78b5586dba = h_5915483ad5;
+        let k_78b5586dba = h_bff48ea939;
+        let k_78bf3289ca = h_e121d97fec;
         let k_78fe3c8087 = h_9a9971c73f;
         let k_791a736130 = h_b96cf0865b;
+        let k_7927fb59a3 = h_fc3e6c00ca;
+        let k_794cf7ae75 = h_4e9061435d;
         let k_79a042d71d = h_6806489c03;
+        let k_79bd772595 = h_23c5c4cc05;
         let k_7a30c57eb2 = h_c266dd4f69;
-        let k_7a355b6868 = h_9c9ccaa241;
-        let k_7a550daa18 = h_82d676ce16;
+        let k_7a550daa18 = h_ff414a5c8d;
         let k_7aa18eb07e = h_b96cf0865b;
         let k_7ac5eae4c0 = h_fecee984c8;
-        let k_7adfdc1ae3 = h_0427c323d5;
-        let k_7b22dced88 = h_9c9ccaa241;
+        let k_7adfdc1ae3 = h_792752d985;
+        let k_7b22dced88 = h_30aedd7e67;
+        let k_7b4f580094 = h_fecee984c8;
         let k_7b57b31e35 = h_6a2b677f66;
         let k_7b65f2991e = h_2bedf4cce7;
         let k_7b8ef57007 = h_822b1bf777;
-        let k_7bab8ef1a6 = h_f674d48aca;
+        let k_7bc8eb2d02 = h_6116794c7e;
         let k_7bdfddf2d0 = h_ff02e982a5;
-        let h_3e0771b093 = T::c(-0.5) * h_78187c4da0;
-        let k_7c01ce2aaf = h_3e0771b093;
+        let h_3d0f0e67c8 = T::c(-0.5) * h_354a5233c0;
+        let k_7c01ce2aaf = h_3d0f0e67c8;
         let k_7c59cdd578 = h_fc3e6c00ca;
         let k_7c840d5038 = h_e948a557f8;
-        let h_c34adbfa59 = h_43bde59b47 * pivot_z;
-        let k_7c9445463a = h_c34adbfa59;
-        let h_479afd083e = h_757b781cd7 * h_83b8a1ecd0;
-        let h_c6d82288c0 = h_479afd083e + h_93f7799f20;
-        let h_6abd75a444 = T::c(-0.5) * h_c6d82288c0;
-        let k_7cc04b326d = h_6abd75a444;
+        let k_7c98db6640 = h_bff48ea939;
+        let h_0139dd96f1 = ground_stiffness_d_right * h_9bbe20fdc1;
+        let h_163f8090c3 = h_0139dd96f1 + h_93f7799f20;
+        let h_badf5db471 = T::c(-0.5) * h_163f8090c3;
+        let k_7cc04b326d = h_badf5db471;
         let k_7cc29a083c = h_e06828c376;
+        let k_7cebe6ca37 = h_dc8786c6da;
         let h_cfd9bbdc98 = chassis_roll_inertia * h_582887009c;
         let h_b379c8b804 = h_cfd9bbdc98 + h_e9cff92e6d;
         let h_d73d131a73 = T::c(-0.5) * h_b379c8b804;
         let k_7d7867c3f4 = h_d73d131a73;
         let k_7e4d39b344 = h_1968ac153e;
-        let k_7e58b6c70a = h_9881866fbd;
         let k_7e5d84b98d = h_d2ec550e64;
+        let k_7e8a24ac59 = h_43bde59b47;
         let k_7eb24103aa = h_ac66fe9a7d;
+        let h_b646aaa391 = -(h_838a925fd1);
         let h_f828a69d56 = h_b646aaa391 * support_a;
         let h_8bd8b60508 = h_0664e7193c + h_f828a69d56;
         let k_7eb3a4d357 = h_8bd8b60508;
         let k_7efae00220 = h_e2a5cf2cc2;
+        let k_7f1beb94a3 = h_dda6d7a030;
+        let k_7f91f64b10 = h_dda6d7a030;
         let k_7fc9926a39 = h_e2a5cf2cc2;
         let h_ad9521e959 = -(h_fc3f44fcdf);
         let k_7fe2aed827 = h_ad9521e959;
         let k_7fe3940d92 = h_b603917a24;
-        let k_804d84c221 = h_61c96ee31c;
+        let k_7ff1d4369f = h_066ccc30ed;
+        let k_7ff7463a44 = h_43bde59b47;
+        let k_804d84c221 = h_e6368061be;
         let h_ea53675b98 = T::c(-0.5) * h_fc3f44fcdf;
         let k_806796a2a3 = h_ea53675b98;
         let h_15c507c707 = ground_damping_d_right * h_204ab8ae4a;
-        let h_62e6cffe8c = ground_damping_d_right * h_053f9873be;
-        let h_be0141014e = ground_damping_d_right * h_757b781cd7;
-        let h_0e3c34223b = h_62e6cffe8c + h_be0141014e;
         let h_7e46d13dc5 = h_0e3c34223b * h_3e7d0c87a8;
         let h_88f58a8bb8 = h_15c507c707 + h_7e46d13dc5;
         let h_a3f0e650e3 = h_3e7d0c87a8 * h_88f58a8bb8;
-        let h_f87d65f20b = h_730d63819f * h_757b781cd7;
-        let h_103674e306 = h_a3f0e650e3 + h_f87d65f20b;
-        let h_a9f7f92ed7 = -(h_103674e306);
-        let k_8069cb2272 = h_a9f7f92ed7;
-        let h_c8813dd492 = h_4fc652bba7 * h_c7b3370d49;
-        let k_8091a2f1e6 = h_c8813dd492;
-        let k_80a28c94f7 = h_103674e306;
-        let k_80dca3e500 = h_6788dd67a0;
-        let k_80f1b8e7b7 = h_4dea65bf41;
+        let h_efa7e2ac31 = ground_damping_d_right * h_9bbe20fdc1;
+        let h_db383ab13d = h_a3f0e650e3 + h_efa7e2ac31;
+        let h_92aed94da3 = -(h_db383ab13d);
+        let k_8069cb2272 = h_92aed94da3;
+        let h_e03a6677bb = h_35984a0981 * h_c7b3370d49;
+        let k_8091a2f1e6 = h_e03a6677bb;
+        let k_809f3c13e0 = h_0c59177c40;
+        let k_80a28c94f7 = h_db383ab13d;
+        let k_80a755c79b = h_f0a2f24517;
+        let k_80dca3e500 = h_016c805b56;
+        let k_80fdd601ab = h_c53036643c;
         let k_8128a45be6 = h_6806489c03;
         let k_8154307bcb = h_ea53675b98;
-        let k_81b8ff4fc5 = h_9881866fbd;
         let k_81e55f5cb6 = h_674ab0c415;
         let k_81ffff7ddf = h_2baffa2e06;
-        let k_828c7aff5d = h_9881866fbd;
-        let k_828d4fec18 = h_49fae1af9f;
+        let h_09bc687d78 = h_a6d6f77c49 * h_c7c2cddd4e;
+        let k_8216b45c73 = h_09bc687d78;
+        let k_828d4fec18 = h_eeeecea95b;
+        let k_82afa99ad0 = h_d11d730cc5;
+        let k_82f4061bef = h_0099c43a37;
+        let k_82fd7d4a85 = h_91531c1d4b;
         let k_832669059f = h_1819933b4b;
         let h_80b9268adc = T::c(-4.0) * h_57573a0ce5;
         let k_83347cd0ab = h_80b9268adc;
         let k_8334cfbea4 = h_c94d981927;
+        let k_835704c4b7 = h_e06828c376;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
-        let h_cc099a827c = h_21b536a3ca * h_6b344bca4f;
-        let k_837080fca4 = h_cc099a827c;
+        let h_e8338372b4 = h_4d01e30aa7 * turret_mass;
+        let k_837080fca4 = h_e8338372b4;
+        let k_83834376b4 = h_0fe7073868;
+        let k_83ab5d3776 = h_c53036643c;
         let k_83aebaf72f = h_43bde59b47;
-        let k_83e8f9cf00 = h_7998fec167;
+        let k_83e8f9cf00 = h_b7a55e67da;
         let k_845ebc582f = h_9881866fbd;
+        let k_8485997b15 = h_c731127b99;
         let k_848d51d289 = h_8ce63b7a7c;
-        let k_84a8925824 = h_1819933b4b;
+        let k_84b88eadcb = h_97e8cc78d4;
         let k_84cb58efa4 = h_1547fcdc37;
         let k_84d6f530cf = h_f674d48aca;
-        let k_8537865433 = h_03229c8bd9;
+        let h_e8784f8593 = h_364a3646f1 * h_9dcd04426b;
+        let h_7761b0ad2d = h_b3acc62bc6 + h_e8784f8593;
+        let h_65af7b9945 = h_7761b0ad2d * ramp_length;
+        let h_916122db96 = T::c(-2.0) * h_aaaa6d31a9;
+        let h_972b710940 = T::c(2.0) * riding_mass;
+        let h_13ce258fa4 = h_916122db96 + h_972b710940;
+        let h_d7050ee280 = h_13ce258fa4 * turret_x;
+        let h_d6c70edfbf = h_2f19ee1425 + h_d7050ee280;
+        let h_77dac1fe31 = h_d6c70edfbf * ramp_support;
+        let h_c308e0b0f6 = h_65af7b9945 + h_77dac1fe31;
+        let h_d2499e312e = h_35f8ad207f * h_c308e0b0f6;
+        let k_8511a718c4 = h_d2499e312e;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
+        let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
+        let k_85135d18da = h_f3d51e4c64;
         let k_853e3d1581 = h_2e5225029f;
-        let k_854976331d = h_447253a594;
-        let k_8553184c86 = h_0427c323d5;
+        let k_854976331d = h_b77fa2d52e;
+        let k_8553184c86 = h_792752d985;
+        let k_8580773fd7 = h_bff48ea939;
+        let k_85c2d8992d = h_c266dd4f69;
         let k_860aae7952 = h_e948a557f8;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_86150b2d27 = h_f6f82e23ca;
+        let k_865edb0ef3 = h_387f31a67a;
+        let k_8667de08df = h_95af5d52d8;
         let k_8687f60206 = h_9881866fbd;
         let k_8692c9390e = h_9881866fbd;
-        let h_f5383685ab = h_86c7335ae5 * h_9b8f73249c;
-        let k_86bba4f9f5 = h_f5383685ab;
+        let k_86e8b319f4 = h_f86299734c;
         let k_871e189a65 = h_1819933b4b;
-        let k_87409ba671 = h_5915483ad5;
+        let k_872ea1bce6 = h_03229c8bd9;
+        let k_87409ba671 = h_bff48ea939;
+        let k_8744b96b27 = h_066ccc30ed;
+        let k_878c7d9134 = h_1d88cca549;
         let k_87a1f48aa7 = h_9ae9ecacbf;
-        let k_87a4d3b699 = h_772b517d57;
-        let k_87fc2ca3fb = h_fc3e6c00ca;
+        let k_87a4d3b699 = h_cba1adccbd;
+        let k_87fdef5467 = h_e121d97fec;
+        let k_88255cd86a = h_afdb3899f9;
         let k_882e8991a9 = h_fc3e6c00ca;
         let k_886d0c1c9f = h_8194fe751e;
+        let k_88728e043a = h_81308bec9d;
+        let k_88a711d457 = h_e2a5cf2cc2;
+        let k_88d2128144 = h_6116794c7e;
         let k_88d39e2d07 = h_c5a50b79ea;
         let k_88d39f2d07 = h_a44190291d;
         let k_88d3a02d07 = h_7701b6d90c;
+        let k_88e8fef22e = h_bff48ea939;
+        let k_89537a258b = h_70261b61fc;
+        let k_8965e86ff8 = h_30c7e18eff;
         let k_89723696cf = h_65c08e37da;
-        let k_89d1e541d8 = h_b0e2c65ba9;
         let k_89fdfd913e = h_e2a5cf2cc2;
-        let k_8a28bcec1a = h_9452a92541;
         let k_8a33312af7 = h_e06828c376;
+        let k_8a3ed96f2b = h_2a77c5a555;
+        let k_8a6bc2c269 = h_3f10c1f2c4;
         let k_8a8fac8a29 = h_e06828c376;
         let k_8ab44537c1 = h_9af4807e48;
         let k_8b0c54fb19 = h_d10d0734c8;
-        let h_56bd678d62 = turret_mass * turret_z;
-        let h_f7ac1ce745 = cm_height * turret_mass;
-        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
-        let h_86c0c2746a = gravity * h_c20fe208e3;
-        let k_8b29212920 = h_86c0c2746a;
-        let k_8c3118a1c9 = h_05821c95a4;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let k_8b29212920 = h_77d7539ee5;
+        let k_8b4d76b10f = h_6116794c7e;
+        let k_8c156f7270 = h_2a77c5a555;
+        let k_8c3118a1c9 = h_cbb8fa6f02;
+        let k_8c31ff233a = h_4dea65bf41;
+        let k_8c36b20170 = h_b4b6a7f18a;
+        let k_8c4c10e8f6 = h_defaf12507;
         let k_8c5b8232a5 = h_fc3e6c00ca;
-        let k_8c6169f81b = h_772b517d57;
-        let h_5abd4c8856 = T::c(-3.0) * h_18802f8d0a;
-        let k_8cb0126a5d = h_5abd4c8856;
+        let k_8c6169f81b = h_cba1adccbd;
+        let h_2ebe614132 = T::c(-3.0) * h_f0bc9892ba;
+        let k_8cb0126a5d = h_2ebe614132;
         let k_8cb659dd15 = h_03229c8bd9;
-        let h_79dda21eb4 = h_09f14a6e01 * h_757b781cd7;
-        let h_26d097f452 = h_654fd8b678 + h_79dda21eb4;
+        let h_4d71bda539 = h_838a925fd1 * h_99b158ddc2;
         let h_faa65547f0 = h_0664e7193c * h_0aad632840;
         let h_7783f6166f = T::c(2.0) * h_faa65547f0;
-        let h_1abdd6ba39 = h_26d097f452 + h_7783f6166f;
-        let h_3df966283f = h_1abdd6ba39 * h_3e7d0c87a8;
+        let h_8e21441283 = h_4d71bda539 + h_7783f6166f;
+        let h_3f5ccbe1d2 = h_3e7d0c87a8 * h_8e21441283;
         let h_a49f3d95dd = h_345c148df7 * h_48eac0c880;
-        let h_55a44945b6 = h_3df966283f + h_a49f3d95dd;
-        let h_4c41ac1f1c = T::c(-0.5) * h_55a44945b6;
-        let k_8d089e33a1 = h_4c41ac1f1c;
+        let h_f8cc506c4d = h_3f5ccbe1d2 + h_a49f3d95dd;
+        let h_fd337d6b0d = T::c(-0.5) * h_f8cc506c4d;
+        let k_8d089e33a1 = h_fd337d6b0d;
         let k_8d382d7c32 = h_d0f1b7b5de;
+        let k_8d482050f0 = h_43bde59b47;
         let k_8e1efc781a = h_b603917a24;
         let k_8e2b85d82c = h_03229c8bd9;
         let k_8ef83d7195 = h_7701b6d90c;
         let k_8f0889a1ee = h_67c22fc0ad;
-        let h_fcfcb5bfe7 = h_1fee1cc90a + h_5014c7988d + riding_mass;
-        let k_8f8d6f1dec = h_fcfcb5bfe7;
-        let k_8fac629698 = h_de883dfa8a;
+        let k_8f25e2816a = h_fc3e6c00ca;
+        let k_8f541c8c8f = h_0099c43a37;
+        let h_f3ff4245d6 = h_838a925fd1 * pivot_x;
+        let h_68fc322dcd = T::c(3.0) * h_f3ff4245d6;
+        let h_b575685cca = h_68fc322dcd + h_6c1f062e28 + h_c2819db240;
+        let h_f03faf0925 = h_b575685cca * turret_x;
+        let h_18f5b4e86a = h_41cb1b7047 + h_f03faf0925;
+        let h_720c2de8af = h_18f5b4e86a * ramp_mass_per_length;
+        let h_0413989dd5 = h_720c2de8af + h_a4d1a10909;
+        let h_062eadae46 = h_0413989dd5 * ramp_length;
+        let h_df441d7ba0 = T::c(0.3333333333333333) * h_062eadae46;
+        let k_8f6f6a8fc5 = h_df441d7ba0;
+        let h_b03e70a550 = h_5014c7988d + h_69ca79d154;
+        let k_8f8d6f1dec = h_b03e70a550;
+        let k_8fac629698 = h_bf62b07fdd;
         let k_8fbc84032b = h_0a261b1230;
         let k_8fc31ead54 = h_67c22fc0ad;
-        let k_8feb1babca = h_9c9ccaa241;
-        let k_8fee0c6543 = h_2d0fb6c698;
+        let k_8feb1babca = h_30aedd7e67;
+        let k_8fee0c6543 = h_f5288e29f5;
         let k_903ff5d260 = h_8194fe751e;
-        let k_906e20e779 = h_447253a594;
-        let k_90b36d5eee = h_6d23824cbe;
+        let k_906e20e779 = h_b77fa2d52e;
+        let k_90b36d5eee = h_74be117e90;
+        let k_90b5d55829 = h_d11d730cc5;
+        let k_90c32ae5a7 = h_c017845c74;
         let k_90dc30a5e6 = h_a44190291d;
-        let k_90dd8d5c74 = h_ca8622b5e2;
+        let k_90dd8d5c74 = h_0083bfb883;
+        let k_910e56c31b = h_dc8786c6da;
         let k_9178336308 = h_9fb1b84e7a;
+        let k_919cda39bb = h_830205adbd;
         let k_91a5744e08 = h_f57435b751;
         let h_c51fc19586 = -(h_822b1bf777);
         let k_91d7b90623 = h_c51fc19586;
@@ -3933,124 +4853,161 @@ impl<T: Real> Prepared<T> {
         let h_8bb2d90cbb = h_0797f68aef + h_be741e9f86;
         let h_50fb730347 = T::c(0.5) * h_8bb2d90cbb;
         let k_91dc331bac = h_50fb730347;
+        let k_91fd6d1175 = h_b77fa2d52e;
         let k_921e39f913 = h_496ba38878;
+        let k_926574725f = h_e121d97fec;
+        let k_926997e334 = h_684b286d3f;
+        let k_927f9ed8d6 = h_2a77c5a555;
         let k_929a8c8166 = h_e2a5cf2cc2;
         let k_92cf497bcd = ground_damping_a_right;
         let k_92f89d42a6 = h_f3fa5bfc04;
         let k_931f787be0 = h_0ee5199a68;
         let k_9322ad9ba3 = h_0104f1ce72;
+        let k_9363fab541 = h_9881866fbd;
         let k_937abd5b71 = h_37847bcd5b;
         let k_93bd463102 = h_c731127b99;
-        let h_4ab277c4ff = h_41cb1b7047 * riding_mass;
-        let h_a7dc5c9c18 = T::c(3.0) * h_8cf89c6b89;
-        let h_f24a21f260 = T::c(-3.0) * h_59613e4dc3;
-        let h_c019045494 = h_a7dc5c9c18 + h_f24a21f260;
-        let h_866b5a92ae = h_6b344bca4f * h_c019045494;
-        let h_129669949c = T::c(3.0) * pivot_x;
-        let h_ba524e338c = h_129669949c + h_c8f1a16a3c;
-        let h_0731b9ab22 = h_6b344bca4f * h_ba524e338c;
-        let h_4f4ff03d6c = h_0731b9ab22 + h_f569a4b3a5;
-        let h_89606d3949 = h_4f4ff03d6c * ramp_mass_per_length;
-        let h_dabdae56b7 = h_89606d3949 + h_a4d1a10909;
-        let h_d524f6ac16 = h_dabdae56b7 * ramp_length;
-        let h_bfc8372086 = h_496cca3b0d + h_4ab277c4ff + h_866b5a92ae + h_d524f6ac16;
-        let h_33ffdf4610 = T::c(0.3333333333333333) * h_bfc8372086;
-        let k_93ef380006 = h_33ffdf4610;
-        let k_941bddf7bf = h_2618b4d5a8;
-        let k_944c4f7fa6 = h_1819933b4b;
+        let h_86ecf4ad54 = T::c(3.0) * riding_mass;
+        let h_8d3b0be5ca = h_42f2602eec * h_86ecf4ad54;
+        let h_2c7cfa8c88 = T::c(-3.0) * h_aaaa6d31a9;
+        let h_1367ce0181 = h_2c7cfa8c88 + h_86ecf4ad54;
+        let h_4b7ffba4e3 = h_1367ce0181 * turret_x;
+        let h_9c9e6ca7c1 = h_129669949c * h_aaaa6d31a9;
+        let h_ea595296f5 = h_4b7ffba4e3 + h_9c9e6ca7c1 + h_a573e3b1e2;
+        let h_c556b4cf16 = h_ea595296f5 * turret_x;
+        let h_9bdf8c1fd9 = h_062eadae46 + h_8d3b0be5ca + h_c556b4cf16;
+        let h_4c5e4500aa = T::c(0.3333333333333333) * h_9bdf8c1fd9;
+        let k_93ef380006 = h_4c5e4500aa;
+        let k_941bddf7bf = h_13baa787a6;
+        let k_94d0130509 = h_f0a2f24517;
         let k_94fea0fafc = h_0a261b1230;
-        let h_522f8af5c4 = h_5043f15532 * h_7bd940dc30;
         let k_9505f86da1 = h_522f8af5c4;
+        let k_95161f75b4 = h_afdb3899f9;
+        let k_952647b55f = h_461e6fe0c8;
         let k_952d069b61 = h_b603917a24;
-        let k_95409fdd1e = h_9c9ccaa241;
+        let k_9535e61050 = h_4dea65bf41;
+        let k_95409fdd1e = h_30aedd7e67;
         let k_955ed4d97b = h_9af4807e48;
+        let k_958c1815ad = h_91531c1d4b;
         let k_95c05d132f = h_7701b6d90c;
-        let k_9621e0914d = h_3e0771b093;
+        let k_95e5d067ab = h_43bde59b47;
+        let k_9621e0914d = h_3d0f0e67c8;
         let k_9645adc48f = h_8194fe751e;
-        let k_96e8cbbc40 = h_0427c323d5;
-        let k_96ef543032 = h_ca8622b5e2;
+        let k_9646c02392 = h_7b29504937;
+        let k_969cf9e6b6 = h_70261b61fc;
+        let k_96e8cbbc40 = h_792752d985;
+        let k_96ef543032 = h_0083bfb883;
+        let k_970d19b552 = h_dda6d7a030;
         let k_97168d1680 = h_c13546df7c;
+        let k_972f7df8f2 = h_4865638e11;
+        let k_974465025b = h_5e8915c3bf;
         let k_977d0d2eed = h_d7dbf548f9;
         let k_977ef420e1 = h_822b1bf777;
-        let h_ac770a39ac = T::c(-3.0) * h_6afd0e6898;
-        let k_978e2e3144 = h_ac770a39ac;
-        let k_97e912bfaf = h_b1a7673cc5;
+        let h_a78e157baa = T::c(-3.0) * h_42c0af9ede;
+        let k_978e2e3144 = h_a78e157baa;
+        let k_97e912bfaf = h_461e6fe0c8;
         let k_97fb071100 = h_5165983eac;
-        let h_4c7263c65d = h_eb54f13e8e * riding_mass;
-        let h_9779da92d5 = h_2013b37483 * turret_x;
-        let h_d753e68a85 = h_4c7263c65d + h_9779da92d5;
-        let h_cb0f252095 = h_54d6940b01 * h_d753e68a85;
-        let k_9806a7ece3 = h_cb0f252095;
-        let k_980e74ba20 = h_0427c323d5;
-        let k_988254734e = h_de883dfa8a;
-        let h_029e9ce6e2 = h_2013b37483 * h_6b344bca4f;
-        let h_fa1e02dc56 = h_029e9ce6e2 + h_0d7f950da8;
-        let h_2da1673d37 = h_8d0056edd9 + h_fa1e02dc56;
-        let k_997564d8f1 = h_2da1673d37;
+        let h_9c6e222be4 = h_0df838f575 * h_ecb166cf3b;
+        let k_9806a7ece3 = h_9c6e222be4;
+        let k_980e74ba20 = h_792752d985;
+        let k_98c9273b4b = h_6806489c03;
+        let k_98f090558e = h_4865638e11;
+        let h_93439fe83a = T::c(1.0) + h_b646aaa391;
+        let h_b58ca53746 = h_93439fe83a * turret_x;
+        let h_9f9dedff93 = h_b58ca53746 + h_f333e14148 + h_f3ff4245d6;
+        let h_2073c9b6f4 = h_9f9dedff93 * turret_x;
+        let h_a91b4fd68d = h_2073c9b6f4 + h_42f2602eec;
+        let h_2f535adf45 = h_1fee1cc90a * h_a91b4fd68d;
+        let h_e30b93824e = h_b646aaa391 * riding_mass;
+        let h_680788d40c = h_e30b93824e + riding_mass;
+        let h_2748f488e3 = h_680788d40c * turret_x;
+        let h_d6b79ff330 = h_aaaa6d31a9 * pivot_x;
+        let h_183320b4d5 = h_2748f488e3 + h_2f19ee1425 + h_d6b79ff330;
+        let h_d5810ea882 = h_183320b4d5 * turret_x;
+        let h_444f2d3ded = h_71797d61e8 + h_d5810ea882;
+        let h_82180e8a65 = h_2f535adf45 + h_444f2d3ded;
+        let k_997564d8f1 = h_82180e8a65;
         let k_999365ebfc = h_674ab0c415;
+        let k_99f03e8d96 = h_5fd51aeaa6;
         let k_99fce88f89 = h_bcc22469ad;
-        let k_9a224a3914 = h_ca8622b5e2;
+        let k_9a0ce07933 = h_ac94811cb3;
+        let k_9a224a3914 = h_0083bfb883;
+        let k_9a60c87d2b = h_9954355e45;
+        let k_9ab1f6c92c = h_defaf12507;
+        let k_9ab7ccd35d = h_e121d97fec;
         let k_9ae00377b0 = h_9a9971c73f;
         let k_9b0842b0b4 = h_7ee1aaffde;
-        let h_8a17f632b6 = -(h_4892247045);
-        let k_9b12403609 = h_8a17f632b6;
+        let h_632a84557f = -(h_d0cdf6090e);
+        let k_9b12403609 = h_632a84557f;
         let k_9b310a2f9e = h_c70d7d8d8a;
         let k_9b3ec0787b = h_83b8a1ecd0;
-        let k_9c43e85a51 = h_6abd75a444;
-        let h_3f90b079e1 = T::c(0.08333333333333333) * h_8e868aeae0;
-        let k_9c58f905ed = h_3f90b079e1;
+        let k_9bc7cdf442 = h_fc70512e7e;
+        let k_9c43e85a51 = h_badf5db471;
+        let h_f9051951c8 = T::c(0.08333333333333333) * h_547492b274;
+        let k_9c58f905ed = h_f9051951c8;
+        let k_9c5f18deda = h_bc254fe86a;
         let k_9ce193844e = h_b33d5ae260;
+        let k_9d33e15ea2 = h_09bc687d78;
         let k_9d6bdf479e = h_6806489c03;
+        let k_9d6da01abf = h_30aedd7e67;
+        let k_9d723361b4 = h_a9be48a29f;
         let k_9d821473bf = h_54d6940b01;
-        let k_9d986d7891 = h_e06828c376;
         let k_9daf856f6d = h_10f7cac538;
         let k_9daf866f6d = h_37847bcd5b;
         let k_9daf876f6d = h_7ee1aaffde;
         let h_532f6a8f01 = h_63d1843e33 * h_e816f7b1e2;
         let k_9dc31171ee = h_532f6a8f01;
-        let k_9ddf24abd6 = h_447253a594;
+        let h_6b344bca4f = h_838a925fd1 * turret_x;
         let h_db4361e46c = carriage_mass * h_6b344bca4f;
         let k_9dea713861 = h_db4361e46c;
         let k_9dedead025 = h_d4a2f056f2;
-        let k_9df22e0a1d = h_49fae1af9f;
-        let k_9e13b01b25 = h_ca8622b5e2;
+        let k_9e0223de93 = h_d3bcb65c9c;
+        let k_9e13b01b25 = h_0083bfb883;
         let k_9e48f5d17d = h_0943aa896f;
-        let k_9e60d9c992 = h_e6a21aad08;
         let k_9efb409561 = h_822b1bf777;
-        let k_9f7f138001 = h_a9be48a29f;
         let k_9f9ba02364 = h_88c202e4da;
         let k_9f9ba12364 = h_730d63819f;
         let k_9f9ba22364 = h_bbbecf19a1;
         let k_9fc3522722 = h_e256f9cc5d;
-        let k_9ffb304066 = h_6f72c018fa;
-        let h_d39d45bc4d = h_1749f7ecef * turret_x;
-        let h_6463ef4975 = h_d39d45bc4d + h_eb54f13e8e;
-        let h_c9c12ca5d3 = h_6463ef4975 * h_838aafb3ce;
-        let k_a06369f60b = h_c9c12ca5d3;
-        let k_a08347bd68 = h_fc3e6c00ca;
+        let k_9ffb304066 = h_42ea209d43;
+        let k_a01a5fc41f = h_3f10c1f2c4;
+        let k_a04f1b8bdc = h_02773fd3db;
+        let k_a07697bc85 = h_ef83ce0899;
         let k_a09343e46a = h_b96cf0865b;
+        let k_a0a6a9d946 = h_ac94811cb3;
+        let k_a0ad05fab3 = h_46fa54fbe1;
         let k_a0b67515f4 = h_2013b37483;
-        let k_a10954c6ac = h_6f72c018fa;
+        let k_a0c364c7eb = h_36be9d3df0;
+        let k_a1075692b7 = h_5043f15532;
+        let k_a10954c6ac = h_42ea209d43;
         let k_a11200b426 = h_10f7cac538;
         let k_a1b99685cd = h_ac66fe9a7d;
-        let k_a1c48cc18c = h_2ea9e0e5f3;
+        let k_a1c48cc18c = h_8228bb279f;
         let k_a1ccae963d = h_e256f9cc5d;
-        let k_a21b818e95 = h_6d23824cbe;
+        let k_a1e4c9fa8e = h_a9be48a29f;
+        let k_a1f2f1e0cf = h_91531c1d4b;
+        let k_a20c09dbcb = h_23078aef22;
+        let k_a21b818e95 = h_74be117e90;
         let k_a228c7a398 = h_c731127b99;
         let k_a269088e11 = h_a9be48a29f;
-        let k_a288dc9e99 = h_447253a594;
+        let k_a288dc9e99 = h_b77fa2d52e;
         let k_a2cefce11c = h_9bfc57a3a2;
-        let k_a2e2bded16 = h_5a5c7468b5;
+        let k_a2e2bded16 = h_fd6cb9a94a;
         let k_a2eaf2d0c2 = h_c731127b99;
         let k_a2ebfa926c = h_f51fbe7f72;
-        let k_a2f3aed0b0 = h_1e28ae4f1d;
+        let k_a31de09afe = h_72f1e842be;
+        let k_a324a3d08d = h_6806489c03;
         let k_a3317fe19c = h_03229c8bd9;
+        let h_c34adbfa59 = h_43bde59b47 * pivot_z;
         let k_a35f723fe7 = h_c34adbfa59;
-        let k_a38d65810f = h_6806489c03;
+        let k_a3abd167b4 = h_0c59177c40;
         let k_a3d7b12e20 = h_9881866fbd;
-        let k_a3fb3a62fd = h_9452a92541;
-        let k_a4190c3a80 = h_6d23824cbe;
+        let k_a3e7a06b13 = h_2a77c5a555;
+        let k_a3fb3a62fd = h_70261b61fc;
+        let k_a44da1078d = h_daba540661;
+        let k_a49950bb2b = h_7b29504937;
         let k_a49c20b0c8 = h_c266dd4f69;
+        let k_a4bab86bac = h_30c7e18eff;
+        let h_082f7c699c = ground_damping_d_right * h_fa1a4e61e3;
         let h_5c238181b0 = h_082f7c699c + h_a3f0e650e3;
         let h_3e41a5fa15 = -(h_5c238181b0);
         let k_a4d0ebef7c = h_3e41a5fa15;
@@ -4059,233 +5016,272 @@ impl<T: Real> Prepared<T> {
         let k_a530385b9c = h_6806489c03;
         let h_2ac1f523a0 = -(h_41faea89f9);
         let k_a54c2fa192 = h_2ac1f523a0;
+        let k_a59e8a709c = h_c731127b99;
         let k_a604743e85 = h_c821649182;
-        let k_a65fbe50cc = h_d11d730cc5;
+        let k_a610aa59fc = h_defaf12507;
         let k_a66442645f = h_03229c8bd9;
+        let k_a6ce0b2e05 = h_b77fa2d52e;
         let k_a702e31bc7 = h_aa33badc80;
-        let k_a7411e72ca = h_9452a92541;
+        let k_a70461af42 = h_f8742e0ea0;
+        let k_a7411e72ca = h_70261b61fc;
         let k_a743268ac5 = h_496ba38878;
-        let k_a777827117 = h_9c9ccaa241;
-        let k_a8123b2d66 = h_9c9ccaa241;
+        let k_a777827117 = h_30aedd7e67;
+        let h_09e604584b = h_314ed67379 * h_b24bae4b43;
+        let k_a7d3bde85f = h_09e604584b;
+        let k_a8123b2d66 = h_30aedd7e67;
+        let k_a82154a69a = h_9881866fbd;
         let k_a86685e7c7 = h_07988d776a;
-        let k_a87a47b9c9 = h_fa1e02dc56;
-        let k_a94d026ee6 = h_dda6d7a030;
+        let k_a87a47b9c9 = h_444f2d3ded;
+        let k_a8a64df845 = h_ba3f23eca9;
+        let k_a921d4311e = h_7b29504937;
+        let k_a97786b2c8 = h_1819933b4b;
         let k_a991fedc05 = h_d11d730cc5;
-        let k_a99ab59fd8 = h_c6d82288c0;
+        let k_a99ab59fd8 = h_163f8090c3;
+        let k_a9bccd20a4 = h_b77fa2d52e;
+        let k_a9ee9fa49f = h_9af0677761;
+        let k_a9f53044fc = h_2a77c5a555;
         let k_a9f8ea24f5 = h_d4f78c9940;
         let k_aa07a7c5a2 = h_ae3f3b5fca;
-        let k_aa91187ce3 = h_5915483ad5;
-        let h_92d6762b47 = T::c(-0.5) * h_103674e306;
-        let k_aa9bb6bd66 = h_92d6762b47;
+        let k_aa8172c654 = h_0cb3f514f5;
+        let h_82984c390d = T::c(-0.5) * h_db383ab13d;
+        let k_aa9bb6bd66 = h_82984c390d;
+        let k_aaba375db7 = h_0fe7073868;
         let k_aadf77a7b8 = h_e89400f551;
+        let k_aae5de0977 = h_74be117e90;
         let h_c345d98e2f = T::c(0.5) * h_a8a4173369;
         let k_ab0c5d0f46 = h_c345d98e2f;
         let h_31b678fd7a = T::c(0.16666666666666666) * h_bd3f7e697e;
         let k_ab0e6f69d6 = h_31b678fd7a;
-        let k_ab375612dd = h_6d23824cbe;
-        let k_ab5a3a306e = h_2d0fb6c698;
+        let k_ab5a3a306e = h_f5288e29f5;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
+        let k_ab7ba30d1c = h_2a77c5a555;
         let k_ab8fa1567c = h_f3fa5bfc04;
         let k_ab93d56775 = h_ee5d95c35f;
         let k_abb0cb20c4 = h_e46a885902;
-        let k_abbfb8197b = h_fa1e02dc56;
-        let k_abdd57ac7a = h_b1a7673cc5;
+        let k_abbfb8197b = h_444f2d3ded;
         let k_ac3adf910e = h_95383a5465;
-        let k_ac3edc1b66 = h_447253a594;
-        let k_ac8fbe1078 = h_ca8622b5e2;
-        let k_ace7e74e44 = h_07915b0ca8;
+        let k_ac44f88863 = h_2a77c5a555;
+        let k_ac8fbe1078 = h_0083bfb883;
+        let k_acc13eb273 = h_09e604584b;
         let k_ad9c37352a = h_6806489c03;
+        let k_addcb2737e = h_2a77c5a555;
         let k_adf07c511d = h_9881866fbd;
         let k_ae0f881cf2 = h_eb07039ae1;
-        let k_ae52a0a596 = h_0427c323d5;
+        let k_ae52a0a596 = h_792752d985;
         let k_ae8ee4740f = h_c6415a8127;
-        let k_ae9f63c01e = h_204b198227;
+        let k_ae9f63c01e = h_eef989612f;
         let h_bee35e674e = T::c(-2.0) * h_9f03780c57;
         let k_aeb2e152a8 = h_bee35e674e;
         let k_aec103c43b = h_496ba38878;
+        let k_aee6f74022 = h_66f3f53edd;
+        let k_af1d95a6bd = h_30aedd7e67;
         let k_af5b98a28c = h_67c22fc0ad;
         let k_af76fe5423 = h_c5a50b79ea;
-        let h_f41c88ba90 = T::c(-0.16666666666666666) * h_8e868aeae0;
-        let k_af9bba298e = h_f41c88ba90;
+        let h_bd6402d872 = T::c(-0.16666666666666666) * h_547492b274;
+        let k_af9bba298e = h_bd6402d872;
         let k_afb35aadc2 = h_741554d047;
-        let k_afcc19598a = h_dda6d7a030;
         let h_b7f77cc6d1 = h_2bbc748885 + h_b94a136e13;
         let h_f3a0352cd6 = T::c(0.5) * h_b7f77cc6d1;
         let k_afd4a32be8 = h_f3a0352cd6;
-        let k_afd7900a0f = h_49fae1af9f;
+        let k_afebbf2bcb = h_30c7e18eff;
         let k_affc9b96c0 = h_d4a2f056f2;
-        let k_b001709141 = h_8c805944b8;
-        let k_b015c44496 = h_5915483ad5;
+        let k_affe19eb52 = h_684b286d3f;
+        let k_b001709141 = h_35a48a2f6c;
         let k_b0447ac049 = h_9881866fbd;
-        let k_b051a345b2 = h_c266dd4f69;
+        let k_b04bf12520 = h_e121d97fec;
         let k_b083ca6d85 = h_9881866fbd;
-        let h_268a666b28 = h_1fee1cc90a * h_3e7d0c87a8 * h_6463ef4975;
-        let h_2d1c0449ae = T::c(-2.0) * h_09f14a6e01 * h_fa1a4e61e3;
-        let h_8558f0b60f = h_838a925fd1 * h_ccf1897586;
-        let h_03287180c4 = h_2d1c0449ae + h_8558f0b60f + h_9779da92d5;
-        let h_a27e5ef75d = h_03287180c4 * h_3e7d0c87a8;
-        let h_83497dcc1e = h_268a666b28 + h_a27e5ef75d;
-        let h_b22b2f51eb = -(h_83497dcc1e);
-        let k_b089fef859 = h_b22b2f51eb;
-        let k_b0ba3715b8 = h_9c9ccaa241;
-        let k_b0c1aa96af = h_d1c0f7815e;
+        let h_044e27a84b = h_35984a0981 * h_c7010e2ec1;
+        let h_185a3892b1 = h_9cc085d1de * turret_x;
+        let h_2265eca4a6 = chassis_pitch_inertia + h_289214ddce;
+        let h_60d6697544 = h_2265eca4a6 * h_838a925fd1;
+        let h_b6e9fd0034 = h_185a3892b1 + h_60d6697544;
+        let h_d695d0fd77 = h_3e7d0c87a8 * h_b6e9fd0034;
+        let h_7a5866bb2a = h_044e27a84b + h_d695d0fd77;
+        let h_34c6b50dc6 = -(h_7a5866bb2a);
+        let k_b089fef859 = h_34c6b50dc6;
+        let k_b0ba3715b8 = h_30aedd7e67;
+        let k_b0c1aa96af = h_201b9f9c80;
+        let k_b0e08419c3 = h_e121d97fec;
         let k_b121f5fdb8 = h_ae3f3b5fca;
         let k_b12c82ab37 = h_0943aa896f;
         let k_b1970a6644 = h_6806489c03;
+        let k_b1e3d58e6f = h_c53036643c;
         let k_b1e4b5bbea = h_c5a50b79ea;
         let k_b1e4b6bbea = h_a44190291d;
         let k_b1e4b7bbea = h_7701b6d90c;
         let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
-        let h_182e8ad180 = -(h_be741e9f86);
-        let h_415127c116 = T::c(2.0) * h_59613e4dc3;
-        let h_8e4de8d0dc = h_2f19ee1425 + h_415127c116;
-        let h_2d81ff15de = h_8e4de8d0dc * turret_x;
-        let h_62cc6b4636 = T::c(-2.0) * h_59613e4dc3;
-        let h_b5aa919f0a = T::c(2.0) * h_8cf89c6b89;
-        let h_e5f899aebb = h_62cc6b4636 + h_b5aa919f0a;
-        let h_8dde68d092 = h_6b344bca4f * h_e5f899aebb;
-        let h_d60ee19a19 = h_0188fd8430 + h_182e8ad180 + h_2d81ff15de + h_8dde68d092;
-        let h_2b1f909fde = T::c(0.5) * h_d60ee19a19;
-        let k_b1f52362d2 = h_2b1f909fde;
-        let h_b690c4c3a1 = carriage_mass * h_23544ef5c3;
-        let k_b2447a8d63 = h_b690c4c3a1;
+        let h_13185b17a8 = h_4b5558d0b2 * h_bf02c50133;
+        let h_9e49f0686e = h_45b443cda4 * h_aaaa6d31a9;
+        let h_f30d47736b = h_9e49f0686e + h_d6c70edfbf;
+        let h_ba196f81f6 = h_f30d47736b * turret_x;
+        let h_cf8d6da76b = h_0188fd8430 + h_13185b17a8 + h_ba196f81f6;
+        let h_4a89acbe31 = T::c(0.5) * h_cf8d6da76b;
+        let k_b1f52362d2 = h_4a89acbe31;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_8c45612c40 = h_3c3146d7d4 * h_c1d8ee4036;
+        let k_b2447a8d63 = h_8c45612c40;
         let k_b2860f81e6 = h_6806489c03;
+        let h_215f4ff8b6 = T::c(6.0) * h_8cf89c6b89;
+        let h_567634ebf6 = T::c(6.0) * h_aaaa6d31a9;
+        let h_f43ef83b8f = T::c(-6.0) * riding_mass;
+        let h_f568a3b2b2 = T::c(-3.0) * h_77872a87cf;
+        let h_36412ba005 = h_567634ebf6 + h_f43ef83b8f + h_f568a3b2b2;
+        let h_759ff49c8a = h_36412ba005 * turret_x;
+        let h_f9a76c7415 = h_aaaa6d31a9 * h_c2819db240;
+        let h_41c3baf7c1 = h_215f4ff8b6 + h_759ff49c8a + h_f9a76c7415;
+        let h_016698ee49 = h_41c3baf7c1 * turret_x;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_62a87de5e1 = T::c(-3.0) * h_5ec9703597;
+        let h_3f443a42d9 = T::c(-6.0) * h_f3ff4245d6;
+        let h_676b65d2db = T::c(6.0) * pivot_x;
+        let h_69a20ac39d = T::c(6.0) * h_838a925fd1;
+        let h_f374acf883 = T::c(-6.0) + h_69a20ac39d;
+        let h_785df76e98 = h_f374acf883 * turret_x;
+        let h_ea988ca451 = h_3f443a42d9 + h_676b65d2db + h_785df76e98;
+        let h_656dbbdaf0 = h_ea988ca451 * turret_x;
+        let h_ec44b5ad32 = T::c(3.0) * h_4b5558d0b2;
+        let h_1d65334a9a = h_62a87de5e1 + h_656dbbdaf0 + h_ec44b5ad32;
+        let h_cac36bf415 = h_1d65334a9a * ramp_mass_per_length;
+        let h_610c5241c2 = h_a4d1a10909 + h_cac36bf415;
+        let h_1a566e14b4 = h_610c5241c2 * ramp_length;
         let h_48a6ff487f = T::c(-3.0) * chassis_roll_inertia;
         let h_6e8f0000d7 = T::c(-6.0) * h_44d1ebbffa;
+        let h_a528e402c4 = h_2d0863fb02 + h_4cfc57caf7;
         let h_cfefc5b7ef = T::c(3.0) * h_a528e402c4;
         let h_1597a7f1c4 = h_48a6ff487f + h_6e8f0000d7 + h_cfefc5b7ef;
         let h_28068d8a4d = h_1597a7f1c4 * h_582887009c;
         let h_1cb8f0375e = chassis_pitch_inertia + h_0188fd8430 + h_2d0863fb02
             + h_b39454bc5e;
         let h_374b95ff17 = T::c(-3.0) * h_1cb8f0375e;
-        let h_e65d133a0d = T::c(6.0) * h_59613e4dc3;
-        let h_4c72706550 = h_a573e3b1e2 + h_e65d133a0d;
-        let h_796fbe8a0e = h_4c72706550 * h_6b344bca4f;
-        let h_62a87de5e1 = T::c(-3.0) * h_5ec9703597;
-        let h_aa09bd928e = h_6b344bca4f * h_afeffb09d7;
-        let h_af4b542859 = h_29b685afb2 * turret_x;
-        let h_ec44b5ad32 = T::c(3.0) * h_4b5558d0b2;
-        let h_32da5db6a8 = h_62a87de5e1 + h_aa09bd928e + h_af4b542859 + h_ec44b5ad32;
-        let h_e82f989ba1 = h_32da5db6a8 * ramp_mass_per_length;
-        let h_b8edddb2c5 = h_a4d1a10909 + h_e82f989ba1;
-        let h_9b433acb27 = h_b8edddb2c5 * ramp_length;
-        let h_215f4ff8b6 = T::c(6.0) * h_8cf89c6b89;
-        let h_f43ef83b8f = T::c(-6.0) * riding_mass;
-        let h_f568a3b2b2 = T::c(-3.0) * h_77872a87cf;
-        let h_3ab2521f9b = h_f43ef83b8f + h_f568a3b2b2;
-        let h_23b7fce002 = h_3ab2521f9b * turret_x;
-        let h_837ea068d6 = h_215f4ff8b6 + h_23b7fce002;
-        let h_b0cf3613ab = h_837ea068d6 * turret_x;
-        let h_3d1a6761e7 = h_28068d8a4d + h_374b95ff17 + h_796fbe8a0e + h_9b433acb27
-            + h_b0cf3613ab;
-        let h_03c14ae19f = T::c(-0.16666666666666666) * h_3d1a6761e7;
-        let k_b2a0e46813 = h_03c14ae19f;
-        let k_b2dd9c48d5 = h_5915483ad5;
+        let h_763e8b99b5 = h_016698ee49 + h_1a566e14b4 + h_28068d8a4d + h_374b95ff17;
+        let h_53060ebf35 = T::c(-0.16666666666666666) * h_763e8b99b5;
+        let k_b2a0e46813 = h_53060ebf35;
+        let k_b2c1e9c3ce = h_b9cd1964b1;
         let k_b2e8f2d805 = h_1819933b4b;
+        let k_b2eac0deaa = h_b77fa2d52e;
         let k_b30fa07b08 = h_4dea65bf41;
-        let k_b3167446fa = h_a477d9b97a;
-        let h_4cfe4d88aa = T::c(0.3333333333333333) * h_d524f6ac16;
-        let k_b318b40bff = h_4cfe4d88aa;
+        let k_b3167446fa = h_c850d96106;
         let h_a4968ab97f = -(h_dceaca17ea);
         let k_b38c9065ff = h_a4968ab97f;
+        let k_b394779465 = h_66f3f53edd;
+        let k_b3c7c19f08 = h_9881866fbd;
         let k_b4145c653f = h_1547fcdc37;
+        let k_b4dc5af2c1 = h_66f3f53edd;
         let k_b510a2966b = h_a44190291d;
         let k_b545b7bd6f = h_95383a5465;
         let k_b5740a16a6 = h_4c0de50d04;
         let k_b5847ed1ff = h_75de32a03a;
         let k_b5ac12205e = h_54d6940b01;
-        let k_b5c2658ac9 = h_204b198227;
+        let k_b5c2658ac9 = h_eef989612f;
         let k_b5c7e7b234 = h_03229c8bd9;
-        let k_b60a3d6352 = h_9881866fbd;
         let k_b62916c826 = h_ee22f96f7d;
-        let k_b6a37c5a97 = h_ca8622b5e2;
+        let k_b69d9a18bb = h_387f31a67a;
+        let k_b6a37c5a97 = h_0083bfb883;
         let k_b6b3369303 = h_4dea65bf41;
         let k_b6c6ae6029 = h_e2a5cf2cc2;
         let k_b6d3af9b3e = h_dda6d7a030;
-        let h_4276d70004 = -(h_e4bd843e37);
-        let k_b6d79f7313 = h_4276d70004;
+        let h_febf3614c1 = h_2175fbc515 * h_6116794c7e;
+        let k_b6d79f7313 = h_febf3614c1;
         let k_b7078abb1b = h_5c00ac70fb;
-        let k_b733df26dc = h_9c9ccaa241;
-        let k_b7af367183 = h_07915b0ca8;
+        let k_b7af367183 = h_daba540661;
         let k_b7b66bcc8a = h_4371990799;
         let k_b7ba49eb1e = ground_stiffness_a_right;
         let k_b7ba9daf4f = h_ae3f3b5fca;
-        let h_71f5d7cb54 = T::c(0.13333333333333333) * h_9870e8aba3;
-        let k_b7ca1f1aff = h_71f5d7cb54;
-        let k_b7d56f8bbb = h_9881866fbd;
+        let h_9b82d82e1e = T::c(0.13333333333333333) * h_64583edd2a;
+        let k_b7ca1f1aff = h_9b82d82e1e;
+        let k_b7ce92ce5e = h_2f535adf45;
+        let k_b7efee8cbe = h_95af5d52d8;
         let k_b8286a8205 = h_63f9a29ce0;
         let k_b8875fc019 = h_d9edcc0730;
+        let k_b89e571413 = h_09bc687d78;
+        let k_b89f9fe089 = h_b64713f049;
         let k_b8d85c0a64 = h_04d5412b0f;
-        let k_b8db7ba261 = h_9452a92541;
+        let k_b8db7ba261 = h_70261b61fc;
         let k_b8e8ed2bd3 = h_c51fc19586;
         let k_b8f6c4d58a = h_9881866fbd;
         let k_b937a17eaf = h_683176ee59;
         let k_b93afd5c2c = h_41faea89f9;
-        let h_0da8b0b1e9 = T::c(3.0) * h_6afd0e6898;
-        let k_b96b912d80 = h_0da8b0b1e9;
+        let h_54b1b004a1 = T::c(3.0) * h_42c0af9ede;
+        let k_b96b912d80 = h_54b1b004a1;
+        let k_b992d87ee5 = h_c53036643c;
         let k_b99608cf69 = h_694b194bd2;
-        let k_b9b141c13a = h_0427c323d5;
-        let k_b9e29dd013 = h_fc3e6c00ca;
-        let h_9f2fa00fff = T::c(0.5) * h_fcfcb5bfe7;
-        let k_b9f6876817 = h_9f2fa00fff;
+        let k_b9a5683ef5 = h_a090089864;
+        let k_b9a5693ef5 = h_5fd51aeaa6;
+        let k_b9b141c13a = h_792752d985;
+        let h_b6f54a28eb = T::c(0.5) * h_b03e70a550;
+        let k_b9f6876817 = h_b6f54a28eb;
         let k_ba4b0c0f2a = h_10f7cac538;
-        let k_ba5162b014 = h_b1a7673cc5;
+        let k_ba5162b014 = h_461e6fe0c8;
+        let k_ba53cbb857 = h_2a77c5a555;
         let k_badf058055 = h_10f7cac538;
+        let h_5a2192fe7b = T::c(-0.08333333333333333) * h_61f84ddebb;
+        let k_baff626aec = h_5a2192fe7b;
         let k_bb007032fd = h_8194fe751e;
-        let k_bb2de757b6 = h_447253a594;
-        let k_bb36ffd1ba = h_b0e2c65ba9;
+        let k_bb2de757b6 = h_b77fa2d52e;
+        let k_bb36ffd1ba = h_d3bcb65c9c;
+        let h_6ba8a5b385 = h_4f59b373c5 * h_7bd940dc30;
+        let k_bb3f0bfd73 = h_6ba8a5b385;
         let k_bb47046e22 = h_730d63819f;
-        let k_bb76a3e951 = h_9452a92541;
         let k_bbb3b64e48 = h_e231e6d1f0;
         let k_bbb9f44f80 = h_9e3d52daa6;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
+        let k_bbfd37f597 = h_db3f4ffc83;
+        let k_bbfd38f597 = h_582e398b1c;
         let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_8325057370 = -(h_831629bf48);
         let h_9487e7459b = h_4b5558d0b2 * turret_mass;
         let h_13ecbff9aa = h_8325057370 + h_9487e7459b;
         let h_1120d20617 = T::c(-0.5) * h_13ecbff9aa;
         let k_bc06b311ea = h_1120d20617;
-        let k_bc0b12be1a = h_b65e7044f0;
+        let k_bc0b12be1a = h_4ec3dc90f7;
+        let k_bc7961f750 = h_0fe7073868;
         let k_bcb52a9948 = h_6806489c03;
         let k_bce8c70c01 = h_fc3e6c00ca;
-        let h_3a35a0843f = T::c(-0.08333333333333333) * h_8e868aeae0;
-        let k_bd49000970 = h_3a35a0843f;
+        let h_99c7328a87 = T::c(-0.08333333333333333) * h_547492b274;
+        let k_bd49000970 = h_99c7328a87;
         let k_bd55cd0910 = h_6a2b677f66;
-        let k_bebd7678d5 = h_9c9ccaa241;
+        let k_bd7ebe6940 = h_bf62b07fdd;
+        let k_be735d98e8 = h_8aefc886e9;
+        let k_bebd7678d5 = h_30aedd7e67;
         let k_becbe15cd4 = h_7701b6d90c;
         let k_beffc258e9 = h_60fdaf1ea3;
+        let k_bf281aed3a = h_bff48ea939;
         let k_bf42d6d8f5 = h_822b1bf777;
         let k_bf45edc148 = h_c94d981927;
-        let k_bfd20ba0aa = h_9c9ccaa241;
-        let k_c056c6f6e1 = h_ca8622b5e2;
-        let k_c0786b1d82 = h_204b198227;
+        let k_bf4b77373c = h_2a77c5a555;
+        let k_bfa910da5e = h_0099c43a37;
+        let k_bfaf70dc7e = h_eb5487e9b0;
+        let k_bfd20ba0aa = h_30aedd7e67;
+        let k_c056c6f6e1 = h_0083bfb883;
+        let k_c0786b1d82 = h_eef989612f;
         let k_c0a45d8e2c = h_37847bcd5b;
+        let k_c0debce39a = h_bff48ea939;
+        let k_c0f55b948d = h_8b559d6a3c;
         let h_caabfae47e = -(turret_torsion_stiffness);
         let k_c1310c4c4c = h_caabfae47e;
-        let k_c180c247f8 = h_6d23824cbe;
+        let k_c180c247f8 = h_74be117e90;
         let k_c1a1c57d85 = h_d2ec550e64;
-        let k_c1ba39178c = h_7998fec167;
+        let k_c1ba39178c = h_b7a55e67da;
         let k_c1d2b135a5 = h_d2ec550e64;
-        let k_c21836681c = h_9452a92541;
-        let k_c228485841 = h_5915483ad5;
-        let k_c251e9ecac = h_0427c323d5;
-        let k_c2a3474a75 = h_dda6d7a030;
+        let k_c21836681c = h_70261b61fc;
+        let k_c228485841 = h_bff48ea939;
+        let k_c24f7a93c3 = h_afdb3899f9;
+        let k_c251e9ecac = h_792752d985;
+        let k_c2f99fc5b0 = h_f674d48aca;
         let k_c309b80b05 = h_3e7d0c87a8;
-        let h_114b1a6ced = T::c(0.5) * h_33ce3e29f5;
-        let k_c322115b91 = h_114b1a6ced;
-        let k_c3b2f9bd3a = h_ca8622b5e2;
-        let k_c4008105c9 = h_f674d48aca;
+        let k_c32001d9a0 = h_afdb3899f9;
+        let h_79e9efacc7 = T::c(0.5) * h_e5c9868c52;
+        let k_c322115b91 = h_79e9efacc7;
+        let k_c3b2f9bd3a = h_0083bfb883;
         let h_ed49151f18 = T::c(0.5) * h_d10d0734c8;
         let k_c45becde5e = h_ed49151f18;
         let k_c4882d756c = h_03229c8bd9;
-        let k_c4b0cfd841 = h_e46a885902;
         let k_c5691a7ea0 = h_65c08e37da;
-        let h_bfb67f4575 = -(h_449fb4589f);
-        let k_c58409ca4e = h_bfb67f4575;
+        let h_2cc0ab38c7 = -(h_75b91474d1);
+        let k_c58409ca4e = h_2cc0ab38c7;
         let k_c585281b03 = h_67c22fc0ad;
-        let k_c58d5f43e2 = h_9c9ccaa241;
-        let k_c628974d33 = h_9452a92541;
+        let k_c58d5f43e2 = h_30aedd7e67;
+        let k_c594f65d25 = h_5043f15532;
         let k_c66721ae10 = h_c13546df7c;
         let h_daf7cfdce0 = carriage_mass * h_4b5558d0b2;
         let h_51a6851508 = h_c46e96cf7f + h_daf7cfdce0;
@@ -4296,88 +5292,101 @@ impl<T: Real> Prepared<T> {
         let k_c6a27052c5 = h_7750b41633;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
+        let k_c6d39e8db1 = h_4dea65bf41;
         let k_c6f0a8e18a = h_9a9971c73f;
-        let k_c7397c1852 = h_b22b2f51eb;
+        let k_c6f76eb68a = h_72f1e842be;
+        let k_c7397c1852 = h_34c6b50dc6;
         let k_c7678c7ccf = h_9a9971c73f;
-        let k_c7972322f3 = h_6d23824cbe;
+        let k_c7972322f3 = h_74be117e90;
+        let k_c7b8d38b50 = h_181e9b0160;
+        let k_c7baad06c4 = h_23078aef22;
         let k_c7bf4d2ed2 = h_a44190291d;
         let k_c8006c6393 = h_c7b3370d49;
+        let k_c80a72bac8 = h_defaf12507;
         let k_c80bd13ca8 = h_a44190291d;
         let k_c8136818e0 = ground_damping_d_right;
+        let k_c82c964138 = h_f8742e0ea0;
         let k_c84e194c4e = h_07988d776a;
         let h_8d193f99ee = -(h_6f62d805f9);
         let k_c90aa725b4 = h_8d193f99ee;
         let k_c90ee1ce92 = h_e2a5cf2cc2;
-        let k_c923cea047 = h_49fae1af9f;
+        let k_c923cea047 = h_eeeecea95b;
         let k_c94098f1d7 = h_dceaca17ea;
         let k_c9696c864a = h_6a2b677f66;
         let k_c98ac8503f = ground_damping_d_left;
-        let k_c9bd514005 = h_9c9ccaa241;
+        let k_c9bd514005 = h_30aedd7e67;
         let h_4d99a37bc7 = T::c(2.0) * h_9f03780c57;
         let k_c9cd70f5d2 = h_4d99a37bc7;
         let k_c9d3cfa2f4 = h_1819933b4b;
         let k_c9fad79115 = h_7ee1aaffde;
+        let k_ca594e6ee1 = h_87f6d8d77e;
         let k_ca5ff7ed0a = h_2bedf4cce7;
         let k_ca615227ed = h_9881866fbd;
         let k_ca63bf1429 = h_744dcdd0f8;
-        let h_fa01ac8fd1 = h_43bde59b47 * h_4fc652bba7;
-        let k_ca8cee0455 = h_fa01ac8fd1;
         let k_cab6997cc5 = h_c5a50b79ea;
+        let k_cac95c7341 = h_387f31a67a;
         let k_cb053a657b = h_112149f8c0;
-        let h_7f0c371c67 = T::c(-0.13333333333333333) * h_9870e8aba3;
-        let k_cb442bf295 = h_7f0c371c67;
+        let h_27d958ef32 = T::c(-0.13333333333333333) * h_64583edd2a;
+        let k_cb442bf295 = h_27d958ef32;
+        let k_cb5099eb9d = h_f86299734c;
         let k_cb6f8a0ba2 = h_03229c8bd9;
+        let h_7f3ebe3c07 = -(h_c7010e2ec1);
+        let k_cbb072aa35 = h_7f3ebe3c07;
         let k_cbba01ea6d = h_332846e9cb;
         let h_d48e27c71c = -(h_a5d215c695);
         let k_cbd55c470c = h_d48e27c71c;
         let k_cbe7dedc1e = h_835a26ae05;
+        let k_cc58ce7317 = h_0ecf077132;
         let k_cc5a5dd5e7 = h_ed49151f18;
-        let k_cc5bd7deb3 = h_82d676ce16;
+        let k_cc5bd7deb3 = h_ff414a5c8d;
         let k_ccac329e1f = h_03229c8bd9;
         let h_578c4dbf1e = T::c(0.5) * h_5c238181b0;
         let k_ccb25a089c = h_578c4dbf1e;
         let k_cce260baf5 = h_683176ee59;
+        let k_ccf822679f = h_87f6d8d77e;
         let k_ccfd0b2331 = h_dda6d7a030;
         let k_cd15407fdd = h_fc3e6c00ca;
+        let k_cd3b1f97bb = h_227cf78477;
         let k_cd403e1b33 = h_332846e9cb;
+        let k_cdbb489b46 = h_f0a2f24517;
         let k_cdd4fcb3ac = h_2192bcdeb0;
-        let k_cdd68294c0 = h_e2a5cf2cc2;
-        let k_cde084462d = h_2da1673d37;
+        let k_cde084462d = h_82180e8a65;
         let k_cdedec9d55 = h_6a2b677f66;
         let k_cdf81352c9 = h_e18a96b83f;
         let k_ce14e2a217 = h_1356244f60;
-        let k_ce2b9e7334 = h_447253a594;
+        let k_ce2b9e7334 = h_b77fa2d52e;
         let k_ce4c011aad = h_c7eb7f97c4;
         let h_3a588f0856 = h_36fa6c2663 * h_8793907c2c;
         let k_ced197b1e7 = h_3a588f0856;
+        let k_cf5efc160a = h_95af5d52d8;
         let k_cf89457328 = h_65c08e37da;
+        let k_cfa167bc36 = h_c731127b99;
         let h_2eda45a09c = -(h_d10d0734c8);
         let k_cfd1d9a0e5 = h_2eda45a09c;
         let k_cff566043d = h_dda6d7a030;
         let k_d037191603 = h_744dcdd0f8;
-        let k_d047fe5591 = h_9452a92541;
-        let k_d07c61b415 = h_07915b0ca8;
-        let k_d0ef5911d7 = h_9c9ccaa241;
+        let k_d0ef5911d7 = h_30aedd7e67;
+        let k_d106797af4 = h_e06828c376;
         let k_d11d25f13f = h_60fdaf1ea3;
         let k_d11fea02b4 = h_741554d047;
         let k_d148c5bb7b = h_5165983eac;
-        let h_6cc342c293 = -(h_78187c4da0);
-        let k_d153e5f87d = h_6cc342c293;
+        let h_3ea8b4449b = -(h_354a5233c0);
+        let k_d153e5f87d = h_3ea8b4449b;
         let k_d156511a51 = h_838a925fd1;
-        let k_d195418c07 = h_9452a92541;
         let k_d213cca859 = h_dd8d35eeb9;
-        let k_d22a8891ac = h_c266dd4f69;
+        let k_d26a3ef2e6 = h_2a77c5a555;
         let k_d2a0e80843 = h_c94d981927;
         let k_d2b0b01b86 = h_751f0db203;
+        let k_d2c77f9d0d = h_684b286d3f;
         let k_d2c7ba618e = h_f1e4d6a2c2;
         let k_d2c902025c = h_e2a5cf2cc2;
         let k_d2ded5e7f7 = h_54d6940b01;
         let k_d2e0afda98 = h_751f0db203;
-        let k_d30e017d57 = h_5915483ad5;
-        let k_d339073796 = h_c95be36deb;
+        let k_d3266fab5e = h_f5383685ab;
+        let k_d326f6e15d = h_4e9061435d;
+        let k_d339073796 = h_c4d2d491fc;
         let h_1b944066ed = T::c(0.5) * h_dceaca17ea;
         let k_d352fc8ab7 = h_1b944066ed;
-        let k_d358e3fe9a = h_5915483ad5;
         let h_10e5fcc32e = h_345c148df7 * h_77c7027acc;
         let h_07ea04b984 = T::c(-2.0) * h_9cd3c26249;
         let h_85668755b4 = h_07ea04b984 + h_469109b3a0;
@@ -4385,267 +5394,353 @@ impl<T: Real> Prepared<T> {
         let h_0ed82517fa = h_10e5fcc32e + h_714b5f3ea3;
         let h_8f6c098b54 = T::c(-0.25) * h_0ed82517fa;
         let k_d37bdfb057 = h_8f6c098b54;
-        let h_4d223449c4 = h_0b22b51638 * h_54d6940b01;
-        let h_907da5ddc6 = h_4d223449c4 * turret_mass;
-        let k_d3a25ff8c6 = h_907da5ddc6;
+        let h_0e0ad2b225 = h_7bd940dc30 * h_ed4a788427;
+        let h_a88f05427e = h_0e0ad2b225 * turret_mass;
+        let k_d3a25ff8c6 = h_a88f05427e;
         let k_d3a51124eb = h_e2a5cf2cc2;
-        let k_d403e1c23d = h_6f72c018fa;
+        let k_d3c9bf95a2 = h_a4d1a10909;
+        let k_d403e1c23d = h_42ea209d43;
+        let k_d44ca4a70e = h_6ba8a5b385;
         let k_d463c5b5f5 = h_730d63819f;
-        let k_d4ba477320 = h_3a35a0843f;
-        let k_d4ba4f1c86 = h_fa01ac8fd1;
-        let k_d4e654628e = h_36be9d3df0;
-        let k_d4eff51269 = h_522f8af5c4;
+        let k_d4ba477320 = h_99c7328a87;
+        let h_da7cf61400 = h_35984a0981 * h_43bde59b47;
+        let k_d4ba4f1c86 = h_da7cf61400;
         let k_d54977f3d3 = h_88c202e4da;
-        let k_d5829c27c2 = h_5915483ad5;
-        let h_b9a1b5bada = h_838aafb3ce * turret_x;
-        let k_d58b442fe2 = h_b9a1b5bada;
-        let k_d59f6019a4 = h_9452a92541;
-        let k_d59fac2a06 = h_ca8622b5e2;
-        let k_d5c949a9aa = h_b0e2c65ba9;
-        let k_d67d4d2cb4 = h_5a5c7468b5;
+        let k_d573211b90 = h_afdb3899f9;
+        let k_d5829c27c2 = h_bff48ea939;
+        let k_d59f6019a4 = h_70261b61fc;
+        let k_d59fac2a06 = h_0083bfb883;
+        let k_d5c949a9aa = h_d3bcb65c9c;
+        let k_d655d6b010 = h_13bd65433e;
+        let k_d67d4d2cb4 = h_fd6cb9a94a;
         let k_d6a088ddc8 = h_9881866fbd;
         let k_d703e3168c = h_822b1bf777;
         let k_d734e26fb7 = h_683176ee59;
-        let k_d75c47b18c = h_6d23824cbe;
         let k_d77f180031 = h_f674d48aca;
+        let k_d7bf50b96f = h_d11d730cc5;
+        let k_d7c17ac725 = h_4f59b373c5;
+        let k_d7ea2b9ae2 = h_c731127b99;
+        let h_482232d1d2 = -(h_0fe7073868);
+        let k_d7f8dd455e = h_482232d1d2;
+        let k_d7f8de455e = h_674ab0c415;
+        let k_d7f8df455e = h_4dea65bf41;
+        let k_d8115d5851 = h_dc8786c6da;
         let k_d81ad48da1 = h_741554d047;
+        let k_d831717a4c = h_30aedd7e67;
         let k_d86d8e1b94 = h_7701b6d90c;
+        let k_d8c58ed133 = h_70261b61fc;
         let k_d8d7e8618f = h_bbbecf19a1;
+        let k_d949d3f2b4 = h_a090089864;
+        let k_d9951ec35c = h_fc70512e7e;
         let k_d9ec38ee81 = h_dda6d7a030;
-        let k_da151876d8 = h_5915483ad5;
+        let k_da151876d8 = h_bff48ea939;
         let h_f6d8ec7d12 = chassis_roll_inertia * h_8c4fb4d38a;
         let k_da3280c7a8 = h_f6d8ec7d12;
         let k_da548824fb = h_fc3e6c00ca;
         let k_da9a3733b1 = h_83b8a1ecd0;
         let k_daa4097083 = h_e2a5cf2cc2;
-        let h_5b79c92bfe = -(h_c6d82288c0);
-        let k_dab7019eab = h_5b79c92bfe;
+        let h_0e61727e93 = -(h_163f8090c3);
+        let k_dab7019eab = h_0e61727e93;
         let k_db0c38052d = h_dce209468f;
         let h_b05a1ed49b = h_6b344bca4f * turret_mass;
         let k_db2075f090 = h_b05a1ed49b;
         let k_db7b72c21a = h_1c0eb6a959;
-        let k_dba7e984e4 = h_c731127b99;
+        let k_dbb47d11cb = h_da7cf61400;
         let k_dbb8a84599 = ground_damping_a_left;
-        let k_dbc48ad722 = h_36be9d3df0;
+        let k_dc0ad7ecc7 = h_70261b61fc;
+        let k_dc842faa79 = h_8b559d6a3c;
         let k_dc897fb4ea = h_2e5225029f;
         let k_dc8c69b7ed = h_d11d730cc5;
         let k_dca7ab2c0e = h_03229c8bd9;
-        let k_dcb9661508 = h_5915483ad5;
+        let k_dcb9661508 = h_bff48ea939;
         let k_dcd65eb48d = h_1b944066ed;
+        let k_dcec73cebe = h_3344a2d466;
+        let k_dd1d78b053 = h_0099c43a37;
+        let k_dd35460ad8 = h_43bde59b47;
+        let k_dd60623898 = h_36be9d3df0;
+        let k_dd797650d7 = h_afdb3899f9;
         let k_dd97410db0 = h_c5a50b79ea;
-        let k_ddecfec271 = h_c94d981927;
+        let k_ddb559f2c4 = h_30aedd7e67;
         let k_ddf2a708c7 = h_a249893082;
-        let k_de27187b8e = h_6ad2933c6d;
+        let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
+        let h_09c7806619 = h_02a763fc32 * h_188a0a2a17;
+        let k_de09c002ba = h_09c7806619;
+        let k_de27187b8e = h_9f8a368aa2;
+        let k_de2d20232c = h_6116794c7e;
         let k_de3782b05e = h_e18a96b83f;
-        let h_7356013821 = T::c(-2.0) * h_1c4cae19a8;
-        let h_a6cfbdef8e = h_4cdeb41f24 + h_7356013821;
-        let h_19f5d2e8d3 = h_3e7d0c87a8 * h_a6cfbdef8e;
+        let k_de59a8e8be = h_c53036643c;
+        let h_6410c848a2 = gravity * h_97e8cc78d4;
+        let k_de6ec2e170 = h_6410c848a2;
+        let k_deb0dd0dc9 = h_e46a885902;
         let h_714a2d19df = h_2bfb94f217 * stabilizer_mass;
-        let h_e0632eac5a = h_19f5d2e8d3 + h_714a2d19df;
-        let h_25ea94284d = T::c(-0.5) * h_e0632eac5a;
-        let k_debfe73184 = h_25ea94284d;
+        let h_7356013821 = T::c(-2.0) * h_1c4cae19a8;
+        let h_1cae6cd94e = h_2fcce43d8d + h_7356013821;
+        let h_e981bc6eb4 = h_1cae6cd94e * h_3e7d0c87a8;
+        let h_7753a899c5 = h_714a2d19df + h_e981bc6eb4;
+        let h_85715093ec = T::c(-0.5) * h_7753a899c5;
+        let k_debfe73184 = h_85715093ec;
         let h_a125fb4ac3 = T::c(-0.5) * h_6f62d805f9;
         let k_df5300640c = h_a125fb4ac3;
+        let k_df5b1fde06 = h_7b29504937;
         let k_dfbe24f3b4 = h_3a588f0856;
-        let k_e003bc1c12 = h_d1c0f7815e;
+        let k_dfe8e2a8f2 = h_97e8cc78d4;
+        let k_e003bc1c12 = h_201b9f9c80;
         let h_c68ff9b185 = -(h_9ef40c6928);
         let k_e04fcf4785 = h_c68ff9b185;
+        let k_e055c8a18a = h_bff48ea939;
         let k_e09b026bb7 = h_730d63819f;
         let k_e09b036bb7 = h_88c202e4da;
         let k_e09b056bb7 = h_bbbecf19a1;
-        let k_e09d255ec6 = h_0427c323d5;
+        let k_e09d255ec6 = h_792752d985;
+        let k_e10ee9b018 = h_7c354f82ec;
+        let k_e10eecb018 = h_5a2192fe7b;
         let k_e15b1d3d06 = h_522f8af5c4;
-        let k_e178b9ecb3 = h_ca8622b5e2;
+        let k_e177b9f696 = h_6410c848a2;
+        let k_e178b9ecb3 = h_0083bfb883;
         let k_e1f9b41966 = h_0d7f950da8;
         let k_e1face43c3 = h_f674d48aca;
         let k_e20079ad91 = h_88c202e4da;
         let k_e28ae4a6df = h_bbbecf19a1;
         let k_e2b5350864 = h_c345d98e2f;
-        let k_e2f8459927 = h_f56332de44;
+        let k_e2f8459927 = h_0c75b66fa6;
+        let k_e314b322b7 = h_7b29504937;
         let k_e315a10255 = h_36be9d3df0;
-        let k_e316f0f39e = h_b0e2c65ba9;
         let k_e321400b6e = h_8bd8b60508;
         let k_e374269d81 = h_d2ec550e64;
-        let h_d63483ac4f = T::c(-2.0) * h_2da1673d37;
-        let k_e3e4fa40e7 = h_d63483ac4f;
+        let h_f34b8f095b = T::c(-2.0) * h_82180e8a65;
+        let k_e3e4fa40e7 = h_f34b8f095b;
         let k_e3ee10001e = h_75de32a03a;
-        let k_e3f73c870e = h_5915483ad5;
-        let k_e40900c3e7 = h_82d676ce16;
-        let k_e47a02c496 = h_dda6d7a030;
-        let k_e4891ba51e = h_c731127b99;
-        let h_75b0e3cdd1 = T::c(-0.3333333333333333) * h_3d1a6761e7;
-        let k_e4c7ca6ad2 = h_75b0e3cdd1;
-        let k_e514817048 = h_e46a885902;
-        let k_e533494ede = h_d90b213757;
+        let k_e3f73c870e = h_bff48ea939;
+        let k_e40900c3e7 = h_ff414a5c8d;
+        let k_e41e9f5e95 = h_c2add4bcfd;
+        let k_e44522ce54 = h_f674d48aca;
+        let k_e4543f5a5a = h_8aefc886e9;
+        let k_e47f961955 = h_0104f1ce72;
+        let k_e4950c9c10 = h_23c5c4cc05;
+        let h_dbf1374274 = T::c(-0.3333333333333333) * h_763e8b99b5;
+        let k_e4c7ca6ad2 = h_dbf1374274;
+        let k_e533494ede = h_1f0cf6bbce;
         let k_e54ba7289d = h_f51fbe7f72;
-        let h_d51ae0a324 = carriage_mass * h_4d223449c4;
-        let k_e55283bc2b = h_d51ae0a324;
+        let h_2a6637a3ee = carriage_mass * h_0e0ad2b225;
+        let k_e55283bc2b = h_2a6637a3ee;
+        let k_e56b843e2d = h_8aefc886e9;
         let k_e5e2c07f83 = h_de7224b09a;
-        let h_6f00427642 = -(h_ea478275d1);
-        let k_e5eb0af87c = h_6f00427642;
-        let k_e60b7fed4c = h_6f72c018fa;
-        let h_1b11f3dfcb = h_838aafb3ce * h_d39d45bc4d;
-        let k_e612de5b5e = h_1b11f3dfcb;
+        let h_791bbf0a47 = -(h_25734c835a);
+        let k_e5eb0af87c = h_791bbf0a47;
+        let k_e60b7fed4c = h_42ea209d43;
         let k_e62889e57c = h_2301d60e2f;
-        let k_e6a2006d3a = h_9c9ccaa241;
-        let k_e6de8be0db = h_3a35a0843f;
-        let k_e6eedf9294 = h_2ea9e0e5f3;
+        let k_e65d20aa73 = h_9881866fbd;
+        let k_e6a2006d3a = h_30aedd7e67;
+        let k_e6de8be0db = h_99c7328a87;
+        let k_e6eedf9294 = h_8228bb279f;
         let k_e70e780644 = h_c13546df7c;
         let k_e7228fd6b6 = h_4c0de50d04;
-        let k_e75f5da1b5 = h_9c9ccaa241;
-        let k_e7a5ce1d24 = h_c731127b99;
-        let h_b205bab456 = h_838a925fd1 * h_f8de70bc7f;
-        let k_e81235d8f1 = h_b205bab456;
+        let k_e7b76f0405 = h_fa622a6e64;
+        let k_e7bf594dd2 = h_f699da74f9;
+        let k_e7cd3f9892 = h_4dea65bf41;
+        let k_e7cd409892 = h_674ab0c415;
+        let k_e81235d8f1 = h_14f0e8c3f2;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_e81236d8f1 = h_3f1ac196f4;
         let k_e837e575f1 = h_a125fb4ac3;
         let k_e849d3325b = h_b33d5ae260;
-        let k_e8d648d8bb = h_447253a594;
-        let k_e8f9618a77 = h_835a26ae05;
-        let k_e9801b92fc = h_b0e2c65ba9;
-        let k_e9bb7885f3 = h_7ed82f6fde;
+        let k_e9801b92fc = h_d3bcb65c9c;
+        let k_e9a1a3038b = h_e06828c376;
+        let k_e9a437ee60 = h_181e9b0160;
+        let h_64fc23edd5 = T::c(-0.05) * h_0b7d2fcd12;
+        let k_e9b36c8fe3 = h_64fc23edd5;
+        let k_e9bb7885f3 = h_4d10bcaca4;
         let k_ea45958062 = h_5043f15532;
+        let k_ea620a55ba = h_43bde59b47;
         let k_ea8226b646 = h_683176ee59;
+        let k_ea98a94b6c = h_46fa54fbe1;
         let k_ea9b6e10ee = h_e948a557f8;
+        let k_eabfd09125 = h_bce79dd568;
+        let k_ead662ebc8 = h_fa622a6e64;
         let k_eaf2ee878b = h_f51fbe7f72;
         let k_eb56e59adc = h_b603917a24;
         let k_eb5a032185 = h_a8a4173369;
         let k_eb5bbcbfa9 = h_e18a96b83f;
-        let k_ebae19b7dc = h_1e28ae4f1d;
+        let k_eb69de3ec0 = h_5e8915c3bf;
+        let h_32fad6361f = T::c(6.0) * h_f3ff4245d6;
+        let h_047e333f59 = T::c(-6.0) * h_838a925fd1;
+        let h_2df333d514 = T::c(6.0) + h_047e333f59;
+        let h_37e06878c6 = h_2df333d514 * turret_x;
+        let h_2deb113a0c = h_32fad6361f + h_37e06878c6 + h_c2819db240;
+        let h_3430645a64 = h_2deb113a0c * turret_x;
+        let h_4cda444675 = T::c(3.0) * h_5ec9703597;
+        let h_cba3fcd4f0 = T::c(-3.0) * h_4b5558d0b2;
+        let h_3a87edf259 = h_3430645a64 + h_4cda444675 + h_cba3fcd4f0;
+        let h_7f1ea78202 = h_3a87edf259 * ramp_mass_per_length;
+        let h_205bc46b05 = h_6116794c7e + h_7f1ea78202;
+        let h_3c17a5f212 = h_02a763fc32 * h_205bc46b05;
+        let k_eba2e0d13f = h_3c17a5f212;
+        let k_ebae19b7dc = h_46dd0c38d5;
+        let k_ebb9f11466 = h_dc8786c6da;
         let k_ebc0fbaae3 = h_c5a50b79ea;
         let k_ec2c00d293 = h_e89400f551;
-        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
-        let k_ec3b1cb028 = h_c9de7fa8bb;
-        let k_ec57fffe06 = h_80e867e4b0;
-        let h_ff99c6eb13 = -(h_e6b47856e9);
-        let k_ed0888085c = h_ff99c6eb13;
-        let k_ed0984a74e = h_9452a92541;
-        let k_ed3911d45d = h_ba3f23eca9;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
+        let k_ec3b1cb028 = h_edab4337ca;
+        let k_ec57fffe06 = h_d921b58b8c;
+        let k_ec9017a76a = h_8aefc886e9;
+        let k_ecfee8f0da = h_518e221309;
+        let k_ed0984a74e = h_70261b61fc;
+        let k_ed204fc55a = h_afdb3899f9;
         let k_ed766c3846 = h_7701b6d90c;
         let k_ed992f3095 = h_a5d215c695;
-        let k_eda1d349bd = h_0104f1ce72;
         let k_ee06efb315 = h_dda6d7a030;
         let k_ee1e18824c = h_ee5d95c35f;
-        let k_ee9ac339c5 = h_d11d730cc5;
-        let k_eeb39407cd = h_a6f0519dc3;
-        let k_ef3a37b3f5 = h_447253a594;
+        let k_eeb39407cd = h_5287236e1c;
+        let k_ef3a37b3f5 = h_b77fa2d52e;
         let k_ef8061fd5a = h_bbbecf19a1;
         let k_ef839886a3 = h_9881866fbd;
         let k_efba3e5d6b = h_d05e6e9e09;
         let k_efc198cd68 = h_ee5d95c35f;
-        let k_eff8a28c1c = h_9c9ccaa241;
-        let h_09c7806619 = h_02a763fc32 * h_188a0a2a17;
-        let k_f03f8894cd = h_09c7806619;
+        let k_efc7f699a7 = h_bff48ea939;
+        let k_eff8a28c1c = h_30aedd7e67;
+        let h_21c0bcfacd = h_35f8ad207f * h_ffd7b96ca9;
+        let k_f00a3f67fc = h_21c0bcfacd;
+        let k_f0325770ed = h_9881866fbd;
         let k_f043d2ab64 = h_112149f8c0;
         let k_f04e1e8039 = h_e89400f551;
+        let k_f08206d58d = h_582e398b1c;
         let k_f0bbe8f6ff = h_e06828c376;
-        let k_f0ec86d376 = h_9c9ccaa241;
-        let k_f0fb85af29 = h_5915483ad5;
+        let k_f0ec86d376 = h_30aedd7e67;
+        let k_f0f6e35da3 = h_db3f4ffc83;
+        let k_f0f6e65da3 = h_582e398b1c;
+        let k_f0fb85af29 = h_bff48ea939;
         let k_f1233814f1 = h_578c4dbf1e;
+        let k_f12d728d91 = h_2a77c5a555;
+        let k_f1ab2ce7c8 = h_2a77c5a555;
+        let k_f1b4dc18d6 = h_4865638e11;
+        let k_f1bb017477 = h_729f1b17e2;
         let k_f1d7aafea2 = h_b33d5ae260;
         let k_f1d9fb77f1 = h_7bf1bd4890;
         let h_852c5ca325 = h_43bde59b47 * h_7bd940dc30;
         let k_f1ddebe173 = h_852c5ca325;
-        let k_f25cb9761f = h_1b3fceb9f7;
+        let k_f25430856d = h_9881866fbd;
+        let k_f25cb9761f = h_39922a293f;
+        let k_f2a97b65cf = h_b73ccda401;
         let h_21acc3bac4 = h_10e5fcc32e + h_170fa6609b;
         let h_05699ac28a = T::c(-0.25) * h_21acc3bac4;
         let k_f2b15fbfad = h_05699ac28a;
-        let k_f31dcb6964 = h_e06828c376;
+        let k_f2c0eeda40 = h_4865638e11;
+        let k_f2f883d142 = h_9b8f73249c;
+        let k_f31959f4e5 = h_f0a2f24517;
         let k_f34411724f = h_4d8f56f781;
+        let k_f354765a95 = h_9881866fbd;
         let k_f38da25d68 = h_a9be48a29f;
+        let k_f3c989c421 = h_c34adbfa59;
         let k_f3fea40af7 = h_88c202e4da;
-        let h_5b26982725 = h_54d6940b01 * h_f8de70bc7f;
-        let k_f402b1f56c = h_5b26982725;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_77d9d79206 = h_54d6940b01 * h_74434217e8;
+        let k_f402b1f56c = h_77d9d79206;
         let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
         let h_cd9d09fe81 = -(h_ea8e0537be);
         let h_ed35e873cc = h_cd9d09fe81 + h_daf7cfdce0;
         let h_ca1ffa7471 = T::c(-0.5) * h_ed35e873cc;
         let k_f41070ea3a = h_ca1ffa7471;
-        let h_59545ee321 = h_a4d1a10909 * pivot_z;
-        let k_f443656504 = h_59545ee321;
+        let h_3c132b72b2 = -(h_07988d776a);
+        let k_f443656504 = h_3c132b72b2;
         let k_f487876a93 = h_ac66fe9a7d;
-        let k_f49e780a78 = h_92d6762b47;
+        let k_f49e780a78 = h_82984c390d;
         let k_f4b9750c6d = h_ea9ece9b84;
         let k_f512b622c2 = h_e89400f551;
         let h_87b15f4574 = h_44d1ebbffa + h_714b5f3ea3;
         let h_b64c914e85 = T::c(0.25) * h_87b15f4574;
         let k_f5601e7ec6 = h_b64c914e85;
-        let k_f56f9d3eed = h_7ed82f6fde;
-        let k_f58008b4f5 = h_33ffdf4610;
-        let k_f586672695 = h_b8000df9ab;
+        let k_f564391a1b = h_daba540661;
+        let k_f56f9d3eed = h_4d10bcaca4;
+        let k_f58008b4f5 = h_4c5e4500aa;
+        let k_f586672695 = h_d3790f955c;
         let k_f586682695 = h_2d68f0464a;
         let k_f5913e682a = h_37847bcd5b;
         let k_f5913f682a = h_10f7cac538;
         let k_f59141682a = h_7ee1aaffde;
-        let k_f5bd10d24f = h_9c9ccaa241;
         let h_55ef427941 = T::c(0.5) * turret_yaw_inertia;
         let k_f5f093b773 = h_55ef427941;
-        let k_f617d7c9f8 = h_0427c323d5;
-        let k_f659881c57 = h_dda6d7a030;
-        let k_f66ac1397f = h_5915483ad5;
-        let k_f6c3b98000 = h_5915483ad5;
-        let h_499c62fa21 = h_54d6940b01 * h_9779da92d5;
-        let k_f6e3e092ae = h_499c62fa21;
+        let k_f617d7c9f8 = h_792752d985;
+        let k_f6318ded88 = h_eb5487e9b0;
+        let k_f649a03ab1 = h_eeeecea95b;
+        let k_f6642ed106 = h_7c354f82ec;
+        let k_f66ac1397f = h_bff48ea939;
+        let k_f6c3b98000 = h_bff48ea939;
+        let h_a9141cd437 = h_2013b37483 * h_ecb166cf3b;
+        let k_f6e3e092ae = h_a9141cd437;
         let k_f6e89442b5 = h_2bedf4cce7;
         let k_f6edbcad74 = h_9af4807e48;
         let k_f6fc636014 = h_838a925fd1;
+        let k_f711ced060 = h_835a26ae05;
+        let k_f72d2878d9 = h_30aedd7e67;
+        let k_f73152cb03 = h_c2add4bcfd;
         let k_f7317ca600 = h_a421bd4402;
-        let k_f748acda15 = h_d11d730cc5;
+        let k_f7846c87d0 = h_5fd51aeaa6;
         let k_f79660afff = h_c13546df7c;
         let h_6e001cb0d9 = T::c(0.75) * h_c7010e2ec1;
         let k_f79b549403 = h_6e001cb0d9;
         let k_f7b462e43f = h_41fdb95d00;
-        let k_f80bb74898 = h_c266dd4f69;
-        let k_f8bad3a8e4 = h_ca8622b5e2;
+        let k_f85ca64384 = h_4f59b373c5;
+        let k_f8bad3a8e4 = h_0083bfb883;
+        let k_f8cc9cbb0b = h_14631c6a69;
+        let k_f8e20f25ac = h_ba3f23eca9;
+        let h_7ec933bad5 = h_5b55f953c6 * h_deedda7570;
+        let k_f8e48b4373 = h_7ec933bad5;
         let k_f8e9bddd7a = h_c266dd4f69;
+        let k_f8ecac0263 = h_4865638e11;
+        let k_f9031d6ceb = h_c266dd4f69;
+        let k_f97e3826c6 = h_db3f4ffc83;
         let k_f9c6f75a2c = h_75de32a03a;
+        let k_f9d0b2299f = h_ef83ce0899;
         let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_f6a3d53c73 = h_1b11a9599e + h_5358e64d45 + h_56bd678d62 + h_7f4812e227;
-        let h_ea4c147975 = gravity * h_f6a3d53c73;
-        let h_e436328b3a = h_986b306633 + h_9dbe4ca36b + h_ea4c147975;
-        let k_f9d9faa03c = h_e436328b3a;
-        let k_fa216a1603 = h_4276d70004;
-        let h_3ba40570da = h_48eac0c880 * stabilizer_mass;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
+        let h_b46b65e18a = gravity * h_3e3af65253;
+        let h_38f116721f = h_986b306633 + h_9dbe4ca36b + h_b46b65e18a;
+        let k_f9d9faa03c = h_38f116721f;
+        let k_fa216a1603 = h_febf3614c1;
         let h_ff35aaa6af = T::c(-2.0) * h_faa65547f0;
-        let h_ee0dca8a01 = h_26d097f452 + h_ff35aaa6af;
-        let h_d225b616b8 = h_3e7d0c87a8 * h_ee0dca8a01;
-        let h_eac728d576 = h_3ba40570da + h_d225b616b8;
-        let h_01b82a303c = T::c(-0.5) * h_eac728d576;
-        let k_fa27aa694d = h_01b82a303c;
-        let k_fa2a67c523 = h_0427c323d5;
+        let h_7e3162a53e = h_4d71bda539 + h_ff35aaa6af;
+        let h_0340d82eae = h_3e7d0c87a8 * h_7e3162a53e;
+        let h_3ba40570da = h_48eac0c880 * stabilizer_mass;
+        let h_ccf44102ed = h_0340d82eae + h_3ba40570da;
+        let h_97eca3b4b0 = T::c(-0.5) * h_ccf44102ed;
+        let k_fa27aa694d = h_97eca3b4b0;
+        let k_fa2a67c523 = h_792752d985;
         let k_fa38934d6a = h_c731127b99;
         let k_fa73237e99 = h_e8ddbeffcb;
+        let h_486e112812 = h_44100a2c53 * h_9b8f73249c;
+        let k_fa839aeab5 = h_486e112812;
+        let k_fa83c012d4 = h_2a77c5a555;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let k_fa8f0441df = h_b1a7673cc5;
+        let k_fa8f0441df = h_461e6fe0c8;
         let k_fa94a3c3f3 = h_730d63819f;
-        let k_fa9e17d568 = h_499c62fa21;
+        let k_fa9e17d568 = h_a9141cd437;
         let h_101884f5fb = T::c(-0.375) * h_7a402b5b5c;
         let k_faf9052d6c = h_101884f5fb;
+        let k_fb32128a1f = h_defaf12507;
         let k_fb5378e657 = h_ea9ece9b84;
         let k_fb748f000d = h_6806489c03;
-        let k_fbae0cc435 = h_f5383685ab;
         let k_fbb3698cbd = h_e2a5cf2cc2;
-        let h_44c75dd479 = -(h_3a180db53e);
-        let k_fbef89d92a = h_44c75dd479;
-        let k_fbfdbe21b6 = h_5915483ad5;
-        let k_fc571c35ac = h_0c93488aff;
+        let k_fbb81ad6a7 = h_dc8786c6da;
+        let k_fbca414f61 = h_defaf12507;
+        let h_be2b6b803a = -(h_366d899923);
+        let k_fbef89d92a = h_be2b6b803a;
+        let k_fc0123f810 = h_bce79dd568;
+        let k_fc170a97ce = h_eeeecea95b;
         let h_6261663a5c = h_653e6e7365 + h_9487e7459b;
         let h_36cba5ea0e = T::c(0.5) * h_6261663a5c;
         let k_fc67a55f27 = h_36cba5ea0e;
         let k_fcfb1d7823 = h_5c238181b0;
-        let k_fd9d96abc6 = h_d90b213757;
+        let k_fd9d96abc6 = h_1f0cf6bbce;
         let k_fdb3eb3897 = h_9881866fbd;
         let k_fdb850d962 = h_be8cc2cc3b;
         let k_fdfbf98004 = h_10f7cac538;
         let k_fe32542c81 = h_ac66fe9a7d;
+        let k_fe4195d87c = h_03229c8bd9;
         let k_fe45c74e60 = h_822b1bf777;
-        let k_fe799baca7 = h_36be9d3df0;
-        let k_fe966aeb4f = h_066ccc30ed;
+        let k_fe87189fed = h_2a77c5a555;
+        let k_fe87a1e316 = h_5fd51aeaa6;
         let k_fea2f15878 = h_e2a5cf2cc2;
         let k_fea6fa2cd8 = h_d2ec550e64;
         let k_fea8fe7cdc = h_b96cf0865b;
@@ -4653,12 +5748,11 @@ impl<T: Real> Prepared<T> {
         let k_fea9007cdc = h_e948a557f8;
         let k_fee68ce849 = h_c51fc19586;
         let k_feeadaae83 = h_1819933b4b;
-        let k_ff8849683d = h_9881866fbd;
+        let k_ff40f6fdd6 = h_f0a2f24517;
         let k_ff9dcb5bae = h_d11d730cc5;
-        let k_ffab080ba6 = h_1b11f3dfcb;
-        let k_ffaf4d22b1 = h_4dea65bf41;
         let k_ffc6760d2e = h_c34adbfa59;
-        let k_fffec960d5 = h_6806489c03;
+        let k_ffdcb0f36e = h_defaf12507;
+        let k_ffe5d5bf79 = h_eeeecea95b;
         Prepared {
             gravity,
             chassis_mass,
@@ -4704,126 +5798,176 @@ impl<T: Real> Prepared<T> {
             ground_damping_d_right,
             h_ea1fb527ac,
             k_0001217f95,
+            k_008016d940,
+            k_00853a620f,
             k_009b0dbee7,
+            k_00c3eaa519,
             k_00ee39f391,
+            k_011475adfa,
             k_012399802a,
             k_014158868d,
             k_018bb30058,
             k_01a2dfa606,
             k_01befc25ab,
+            k_0213a8f729,
+            k_0229b2c1a2,
             k_02653d2846,
             k_0281b4ae22,
+            k_029e78e336,
             k_02b5e04943,
             k_031e110afe,
             k_032574d636,
+            k_032fd33f53,
             k_0332652db6,
+            k_0337e8d0f3,
+            k_036e94b562,
             k_037826bb7a,
+            k_037bdca088,
+            k_03b5f66876,
             k_03cd25e58a,
+            k_040dfa93ff,
             k_041197eb86,
             k_042b3e0f96,
+            k_042f094376,
             k_0469eaef1a,
             k_04bcc32102,
             k_04c9dbc4f8,
+            k_04cd4ee2ca,
             k_04fde899c4,
-            k_0562314a47,
+            k_0515e97079,
             k_058d03efbd,
             k_05ad3cc069,
             k_05cd42325d,
+            k_05f8574967,
+            k_0619431fe2,
             k_0690f171dc,
+            k_06b75c8d51,
+            k_06bd50fe1a,
+            k_06bd8b5fa6,
             k_06c38d7605,
             k_06ca92d589,
+            k_070a1b4249,
             k_073392500f,
+            k_074ee08426,
             k_0758dd5511,
             k_0780d2d501,
-            k_07e70b1063,
+            k_078b5aebb8,
+            k_07ac312844,
+            k_0837cb1ab5,
+            k_0837ce1ab5,
             k_083ea53694,
             k_086506ebc2,
             k_086a69a91d,
             k_0892c63a17,
+            k_08aff70f53,
             k_08bfc15502,
             k_08e8e62bed,
             k_09152d7937,
             k_091ceb4763,
             k_09317192f2,
             k_0956c2ad60,
+            k_097ef2c603,
+            k_09be0c5172,
             k_09eff7b7b4,
             k_0a13948200,
-            k_0a2cc534e3,
             k_0a578ba9a2,
             k_0a60529c08,
+            k_0a6cdece52,
+            k_0a806ad2cb,
+            k_0aaae8fcf8,
             k_0aad575bed,
+            k_0abc80bc1d,
             k_0acbbc2bc8,
             k_0acd647afd,
+            k_0aebaf86b2,
             k_0af23a9044,
             k_0af8be3f88,
+            k_0b0030fd16,
+            k_0b1130a750,
             k_0b2893c01f,
+            k_0b9b4aca84,
             k_0ba47c53e9,
             k_0bb59720dd,
             k_0c08942603,
             k_0c0f4a8fa2,
             k_0c1768a99f,
+            k_0c285652fa,
             k_0c588a483b,
             k_0c5a68c1ec,
             k_0c6fc417e6,
+            k_0c8f3d63a9,
             k_0cbb1bbd23,
             k_0d5232f899,
             k_0dc29e2dd7,
-            k_0dd649c4e0,
             k_0df68e75ef,
             k_0e078d1b65,
+            k_0e078ff66c,
             k_0e0ce38c53,
             k_0e1d288d80,
             k_0e2e223249,
             k_0e5bcb7d24,
+            k_0e7f318b94,
             k_0ea873ecdf,
             k_0eb6799831,
+            k_0f088dee7d,
+            k_0f0adcae1b,
             k_0f41d60f53,
-            k_0faebdd091,
+            k_0f59167791,
+            k_0f850ae6c5,
+            k_0ff60e4db5,
             k_109345ba4e,
             k_10a1f8f0ae,
             k_10d9cc227e,
             k_1123be06d2,
-            k_1147810f26,
             k_1153187a33,
             k_115e62c7a4,
             k_11b2c22017,
+            k_11d88e0130,
+            k_11ef4f0fcd,
+            k_121f33a54c,
             k_1228aa2da2,
             k_128da0abbd,
-            k_1308f0b8f7,
+            k_135cd0a268,
             k_137987ac7d,
             k_13b32e1ad1,
+            k_13e907f7b8,
             k_14131c2e79,
+            k_1473ea3476,
             k_148e07b072,
             k_14c6b99675,
-            k_14d8e8166b,
             k_14dfa484ea,
             k_14e1fe17ac,
             k_14f0f2b024,
             k_14fb8a7be3,
             k_152656c4a9,
+            k_1534a57df9,
+            k_1547eaab93,
             k_156bab6e3e,
             k_156f7f1d15,
             k_157d07ebf8,
             k_15877f2bcf,
             k_15c69dd447,
+            k_15d128e63f,
             k_15f64f8447,
+            k_15fcaa0c13,
             k_1647d56a60,
             k_168f9c996f,
             k_16b5bb50fc,
             k_16daef1b0c,
             k_16fc0ceeba,
+            k_1712cfb11c,
+            k_1736e53fa6,
             k_1740882b8d,
             k_176487c677,
             k_176dd99f61,
             k_176f65469b,
-            k_1792a1184d,
             k_17985ae66c,
             k_179c2cffa7,
             k_17a8057c88,
             k_17dd4c9e7a,
-            k_17f6277b16,
+            k_17fd5639f6,
+            k_1885a5dc6b,
             k_18c9141f96,
-            k_1919b02f7b,
             k_191d0de7be,
             k_1926a00cc4,
             k_192be39d80,
@@ -4832,11 +5976,18 @@ impl<T: Real> Prepared<T> {
             k_197ad52e94,
             k_198266bbb6,
             k_198d08370b,
+            k_19c6a83237,
             k_1a732436b9,
             k_1a798b7c2f,
+            k_1b072af1c6,
             k_1b2045e2b4,
             k_1bf6c900c3,
+            k_1c00f147e6,
+            k_1c016e6712,
+            k_1c0987dfe1,
+            k_1c12009700,
             k_1c2b357206,
+            k_1c472fd7ee,
             k_1c8302661b,
             k_1cc728e74b,
             k_1d1bc5aeda,
@@ -4844,26 +5995,34 @@ impl<T: Real> Prepared<T> {
             k_1d8a065dbb,
             k_1d9296dc30,
             k_1da195b7fa,
+            k_1de5bd8b0b,
+            k_1df281e642,
             k_1eaeaaf8c7,
             k_1ec8fde20c,
+            k_1eec231cb0,
             k_1f3613593a,
             k_1f84a8bcf8,
             k_1fb9e64a63,
+            k_1ff87a3f33,
             k_20166b1629,
+            k_202bd69a70,
             k_2034ff8ef5,
             k_2039b2e936,
+            k_20a269fa01,
             k_20c403b3b2,
             k_20c62fc3d7,
+            k_20c9fb051e,
             k_20cbca2856,
             k_20cda9f3c9,
             k_20e0fc7ec2,
+            k_20f6ba19a7,
             k_214b63dab7,
+            k_217480078f,
             k_21855c11cf,
             k_219c8aa81a,
             k_21b0873a93,
-            k_220823c2ee,
             k_224a54449d,
-            k_2255670c9c,
+            k_226efd1311,
             k_22ae6e592c,
             k_22c2274076,
             k_22cda6e72c,
@@ -4874,24 +6033,31 @@ impl<T: Real> Prepared<T> {
             k_2378abda8e,
             k_238e81bd25,
             k_23ab72d291,
+            k_2400e3688c,
             k_2405b708b6,
             k_242ec39273,
+            k_24403416af,
             k_24471643fa,
             k_244e63b195,
             k_24533faa16,
             k_246a4ca02a,
-            k_2494eef2bc,
+            k_24ad0a4bb0,
             k_24b6de609c,
             k_24ba1e860b,
             k_24c4809a6d,
             k_25102d9292,
+            k_251b290039,
             k_252de7c9ec,
+            k_2532af80ff,
             k_25467f6d1a,
+            k_2571253cf7,
             k_258e676cc0,
             k_25a86f39ac,
             k_25aeb18550,
             k_25aeb28550,
+            k_25cd1bf394,
             k_25d60b5114,
+            k_25fe795489,
             k_2601cf9c47,
             k_2636980f5b,
             k_265befa7be,
@@ -4901,82 +6067,118 @@ impl<T: Real> Prepared<T> {
             k_2681c25019,
             k_269cee9e1b,
             k_2706a5d9d5,
+            k_272d16b82d,
+            k_27543dbab2,
+            k_2782e972b6,
+            k_27a089f96c,
             k_27d14ba757,
             k_27daab6978,
             k_27de0d1d94,
+            k_282e0b39c0,
             k_283ffe828f,
             k_2844d13888,
             k_284b2c91b3,
             k_284c7bd1c7,
             k_285006d636,
+            k_285b354373,
+            k_28bd749b92,
             k_28e4510dcc,
             k_28e4515da7,
-            k_2939bcc030,
+            k_2909121e50,
+            k_29278fafd7,
+            k_295259f580,
             k_295671f3f7,
+            k_295ce69f94,
             k_2979127907,
+            k_2980211d2b,
             k_29f489a25a,
+            k_29f5fb96e0,
+            k_2a0a44eca5,
             k_2a238f623c,
+            k_2a4344698b,
+            k_2a5ec41127,
+            k_2a6b32409e,
             k_2a819ce9cb,
             k_2a86b2f597,
             k_2ad718bc98,
             k_2af5b3cb72,
+            k_2b0a19427e,
             k_2b1aa241b9,
             k_2b950b7bfa,
+            k_2bdb3dbd6d,
             k_2c038544e4,
+            k_2c33712de4,
+            k_2c38195d18,
             k_2c488c34b6,
             k_2c8bbb9709,
             k_2c8f6a8087,
             k_2c9c3c1f07,
+            k_2cab1c06eb,
             k_2cd6034175,
+            k_2d48ae1581,
             k_2d5eb40432,
             k_2d697dbcdb,
             k_2d95e46066,
             k_2da4127a53,
             k_2de57b5886,
-            k_2df719dae0,
             k_2dfca4762c,
+            k_2e056e3df0,
+            k_2e16a1c829,
+            k_2e1a0f9b65,
             k_2e23562c04,
             k_2e6800a4e9,
+            k_2e6f224370,
+            k_2e71951ca2,
+            k_2ec39a70f0,
+            k_2ec852ff75,
             k_2f4baf2fbc,
             k_2fb5d2e862,
-            k_2fc524d357,
             k_2fe7452e23,
             k_30223aeb78,
             k_3065f10fc2,
             k_3072e0bdc7,
-            k_307a9691cd,
             k_307ab4f2e3,
+            k_30c9774ace,
             k_3104709fac,
+            k_311033cf4a,
             k_311df48e92,
             k_31373dc83c,
             k_3156deef06,
             k_3168c60e00,
-            k_31dcf8c16c,
             k_32096d6830,
+            k_3228d4fa80,
             k_327f62d76e,
             k_328873d9ea,
+            k_331bd4e1cb,
             k_33373ea130,
             k_333bfd77eb,
             k_338363a0e4,
+            k_33935512b5,
             k_33c535b19d,
+            k_33ea046ccc,
+            k_3442d82aa0,
             k_347109be7e,
-            k_34837928b9,
             k_34a5f8cbaf,
             k_34cfeafecf,
+            k_3513a42bec,
             k_352556f231,
-            k_3532390ca7,
-            k_3539a7e8b6,
             k_353ee226e2,
             k_357bf7e19d,
             k_35858f09f0,
+            k_36483f3020,
+            k_365645b525,
+            k_365c29dd0e,
             k_367142f861,
+            k_367b64d775,
+            k_367d45323f,
             k_36ae57ddd6,
             k_36ddef2e2f,
+            k_373b11c34f,
             k_373bf017e7,
-            k_37448e0dde,
             k_37615aa7e9,
             k_377f32ee22,
             k_37b604a05a,
+            k_37d026f9c6,
             k_37f22363c6,
             k_38393ce6e4,
             k_3847a33c15,
@@ -4984,45 +6186,63 @@ impl<T: Real> Prepared<T> {
             k_38b49f2f73,
             k_38baf1472f,
             k_38c30b8667,
-            k_38d6552199,
+            k_38cafe6c1b,
+            k_39098f191b,
             k_391730b990,
             k_39266f8ab3,
             k_394dd85d3d,
             k_39a3e71b53,
+            k_39aa5af02e,
             k_39d71e8fdd,
-            k_3a36785b3f,
+            k_3a0809f59d,
             k_3a452fe3f1,
             k_3aaed6918f,
             k_3ac7595aa8,
             k_3b2062efb5,
             k_3b4b4cc240,
             k_3b85f77184,
+            k_3bb0b188c1,
+            k_3bb7aba5a9,
             k_3c00d1896f,
+            k_3c05cf45da,
             k_3c13ea5d87,
             k_3c2e64d13d,
-            k_3c87dc0cab,
+            k_3c6ce8acd5,
+            k_3c87be4a47,
             k_3cce247ac5,
             k_3cf658c5b4,
+            k_3d23e538bb,
+            k_3d67095624,
+            k_3d69fe317a,
+            k_3d8d04f017,
             k_3da9a49b3f,
+            k_3dbad55486,
             k_3dbe6dac0d,
             k_3e4a3d2f16,
             k_3ed5afef49,
             k_3ee77940b8,
+            k_3f4a545736,
             k_3f5055cd49,
             k_3f506f60a2,
             k_3f61178f32,
             k_3f6cd70c76,
+            k_3f77b349c3,
             k_3fa5660be7,
             k_3fad6e7858,
-            k_3fb331c728,
             k_3feb833930,
+            k_3ffb1967c3,
+            k_3ffb1b67c3,
+            k_3ffb1c67c3,
             k_3ffcc0a028,
+            k_4033756c56,
+            k_4039faa73c,
             k_40a02344ba,
             k_411b4bf2f4,
             k_411ca0e708,
             k_412fef5196,
             k_413145a3be,
             k_4131c5b3a2,
+            k_4154006055,
             k_417886f1f2,
             k_41a2f18f86,
             k_41e076365c,
@@ -5030,35 +6250,47 @@ impl<T: Real> Prepared<T> {
             k_424629a60d,
             k_424b439936,
             k_4283d603a8,
-            k_42937befac,
+            k_428ec0dcc5,
             k_42bfc7392a,
             k_42c4a1f68b,
+            k_42d807ab23,
+            k_42f5504b8e,
             k_42fc97457d,
+            k_432346373a,
+            k_4327f78db0,
             k_434a523a53,
             k_439386dcca,
             k_43e25a5cef,
+            k_43fb61e0d5,
             k_44260c6f0f,
-            k_443af8891b,
             k_44a38777fa,
             k_44a7a3a1a6,
             k_44eae0ced0,
             k_4523ec5c57,
             k_45bd812ce8,
+            k_45f959c8e4,
             k_460ae064cb,
+            k_4619ba1fe5,
             k_462dafda47,
             k_464579eff9,
+            k_464cea289b,
             k_46563d45d2,
             k_465d66f506,
-            k_468cfdb5b4,
+            k_46bec18e80,
             k_46c3afd0a3,
             k_46fb5108cf,
             k_4762ea9c10,
             k_478246c198,
             k_478b462b5b,
             k_47ae44d9ee,
+            k_47b2fc0fdc,
+            k_47dd9e1e66,
+            k_4802f55bb1,
             k_4851ccbef9,
+            k_4882853a31,
             k_4887543262,
             k_488e4f019e,
+            k_48d8c05fd4,
             k_48defa50f4,
             k_49081b1631,
             k_4983009c09,
@@ -5066,19 +6298,26 @@ impl<T: Real> Prepared<T> {
             k_49c630c613,
             k_49de5d4f1d,
             k_49eb898936,
-            k_4a01d29023,
+            k_4a116597d2,
+            k_4a3143922b,
             k_4a3f791952,
+            k_4a6625baee,
             k_4a92064277,
-            k_4b031fa03a,
-            k_4b48bab7d0,
+            k_4a9963eb6c,
+            k_4aea3e4532,
+            k_4b0299fdc8,
+            k_4b9e771356,
+            k_4ba4253801,
+            k_4bca00971a,
+            k_4bca01971a,
             k_4bf8d21d4b,
+            k_4c054acfe5,
+            k_4c9694a5ad,
             k_4ca08718d7,
-            k_4d3a924949,
             k_4d40caee94,
             k_4d4a745e38,
             k_4d820c1bc4,
             k_4d9f467f64,
-            k_4db067005f,
             k_4db3ec61f3,
             k_4ddf1ae89f,
             k_4de291d698,
@@ -5086,156 +6325,212 @@ impl<T: Real> Prepared<T> {
             k_4e6733c6fa,
             k_4e6d411c5f,
             k_4e89570ac5,
-            k_4eb8669bfa,
             k_4efab51984,
             k_4f0c28a342,
+            k_4f1f100884,
+            k_4f252f3cfb,
             k_4f66cb3f0f,
+            k_4f8fcc6b6a,
             k_4f9105feed,
+            k_4fa5ef6d30,
+            k_4fd42237cd,
             k_4ff50e546e,
             k_5018c2b786,
             k_50190f0d46,
             k_503600b3f5,
             k_505158e3a5,
-            k_5070d7bafc,
             k_5087d99304,
             k_509d12b5ad,
             k_50a048898c,
             k_50ba404e47,
+            k_50bf8aea08,
+            k_50f219b4d2,
+            k_5165a340c0,
+            k_5170911b41,
+            k_51818eda2b,
             k_5183c758dd,
             k_5183c858dd,
-            k_520c0db795,
+            k_51f9d5c017,
             k_523f28b386,
             k_524c80b062,
+            k_526b00e74d,
             k_526d323c86,
             k_52a28a38e7,
+            k_52b0e4e5ba,
             k_52ca9da504,
             k_52cea2febe,
-            k_52fae28296,
             k_5330b7188d,
             k_5335fbcc55,
-            k_5345cc1cfb,
             k_536f8f57fd,
+            k_539cdcd9d4,
             k_53cfebd969,
+            k_540f4e2316,
             k_54a1c2c183,
             k_54cb78da2b,
             k_54f4f27ad9,
+            k_54fc88e9c2,
             k_553b000085,
             k_55e28d6469,
             k_5609761ecf,
-            k_563043aa8d,
+            k_560fb8edd5,
+            k_561c9781a5,
+            k_569688116e,
             k_56a073b45b,
             k_56bc13b68d,
             k_56d79e4937,
             k_56da3c9c18,
+            k_5721ecca9b,
             k_5749571012,
             k_57647611b5,
-            k_5773ddaf5c,
             k_578a167788,
+            k_57abce358a,
+            k_57bea0ee12,
+            k_57f8bcc7fc,
+            k_58515a1bf5,
             k_586aaabbc8,
+            k_58b23dbfba,
             k_58bf854d3f,
             k_593f8bd7a0,
+            k_595bd93330,
+            k_596b69268b,
+            k_597bee699d,
             k_59a33a9ed5,
             k_59b0f874a2,
-            k_59dcac7023,
+            k_59db99eb12,
             k_5a0f25acd5,
             k_5a4caae0f8,
-            k_5a70304c2e,
-            k_5a765a6cb1,
             k_5a828b7146,
             k_5abedf8bb5,
+            k_5ad4f4f828,
             k_5adb5e2fb3,
             k_5b05b96a2c,
             k_5b05ba6a2c,
-            k_5b2d852491,
             k_5b2f5bcc3d,
             k_5b7033e9c1,
             k_5bb900b8e7,
             k_5bca342ef8,
+            k_5c2ef72356,
             k_5c6da56916,
             k_5c6e908e46,
             k_5c70fb9e19,
+            k_5c722cf2f0,
             k_5cb390ada6,
             k_5cd3f6998c,
             k_5cfdf08b22,
             k_5d07b61383,
             k_5d0e8259e3,
+            k_5d4218d49e,
+            k_5d69475000,
+            k_5d88b2f4d1,
             k_5db01787ca,
             k_5dc47a1de8,
+            k_5dfd85ef1f,
+            k_5e041c8f6f,
             k_5e0809310e,
             k_5e38caaddf,
+            k_5e38e57e07,
             k_5e494278c4,
             k_5e656c378b,
             k_5e67fcc356,
             k_5e6c183e14,
             k_5e839e3968,
             k_5ee903d891,
+            k_5f151f6df7,
             k_5f4aa676e5,
             k_5f4aa876e5,
             k_5f7797dc83,
-            k_5f8ea908fa,
             k_5f9087bf0b,
             k_5face2a4f8,
+            k_5fb584d210,
             k_5fdfc15f8a,
+            k_5ff5010676,
             k_600e3df37d,
             k_601d658985,
+            k_6046079a70,
+            k_606124cde2,
+            k_609d520237,
             k_60cc040079,
             k_60e5ca7a14,
             k_6102722d1e,
+            k_61577a5b32,
             k_61b0b2bddb,
             k_62028b53d4,
+            k_620bc77618,
             k_6227ccdecc,
             k_6236d7cd82,
             k_627118de26,
             k_62b844e03a,
-            k_62eeb10b63,
+            k_631e5a0302,
             k_6332084d84,
             k_6359dcd9f7,
             k_6371a2207f,
             k_63a5ec700b,
+            k_63cc41a175,
             k_63fe9d5bd5,
             k_640b1ccc58,
+            k_644741de38,
             k_6484d9da93,
             k_64a597fa67,
+            k_64d66b9fc0,
+            k_64ded50da2,
             k_64df0ee413,
             k_6504b5ed8b,
+            k_65121fd097,
+            k_653ce4bb38,
             k_6561b33afe,
             k_658c552de1,
             k_65a69d8429,
             k_65bcc7a525,
             k_65c4f6d41c,
+            k_65e8a4fb00,
             k_667c14d4ed,
             k_669953bcba,
             k_672b28d3ba,
             k_673142e894,
+            k_6736d69731,
             k_6760fe26a4,
+            k_67daac495c,
             k_67e7aff4a3,
             k_67f576b2a3,
             k_67fd3ba448,
-            k_68b1afb73d,
+            k_680a1d978c,
+            k_68779f688d,
             k_68d2e46c62,
             k_68d9781e25,
+            k_68ea57e663,
             k_68f37a5945,
+            k_6920dfe3bf,
+            k_6928cd78f8,
+            k_6928ce78f8,
+            k_69a2528aa3,
+            k_69abbc3f59,
+            k_69c7cca35b,
             k_6a3590282c,
             k_6a643bfc9a,
             k_6a8018103f,
             k_6aa2f0c7be,
+            k_6ab2177e03,
+            k_6ab75638b6,
             k_6ad68f5eb8,
             k_6b2b74ce2b,
+            k_6b3b72027e,
             k_6ba99c3cee,
             k_6be51060c5,
             k_6be7b2b83d,
+            k_6c2d8b1231,
             k_6c38572eb5,
             k_6c6c1b0b76,
             k_6c6d8c6673,
+            k_6c6e5c7dea,
             k_6c705dac5f,
             k_6c7193dde3,
             k_6c9c909b64,
             k_6ca2028287,
+            k_6ce153a1e9,
             k_6d0e4415d2,
             k_6d3923a2bf,
             k_6d4e7e9ac4,
             k_6d92a6aa2e,
-            k_6e3a3bb155,
             k_6e63b17bc8,
             k_6e6828019d,
             k_6e71031402,
@@ -5248,18 +6543,22 @@ impl<T: Real> Prepared<T> {
             k_6f878cedfa,
             k_6f90c6a864,
             k_6fb2ec0688,
-            k_6fddc49980,
-            k_709c9027b3,
+            k_6fefb3eec6,
             k_70e834d9f2,
+            k_711295f7b2,
             k_713c92742d,
             k_71938c5bac,
             k_7194c0e094,
             k_71958d34a5,
             k_71a4a28c37,
+            k_71d45ef691,
+            k_7203111e60,
+            k_724e28ef43,
             k_7266749802,
             k_726ea85237,
             k_727fa5be11,
             k_728d62a430,
+            k_72b954ac0f,
             k_72dc2bc3d2,
             k_732b5cdb63,
             k_73398c7637,
@@ -5267,120 +6566,171 @@ impl<T: Real> Prepared<T> {
             k_7360160a0d,
             k_73a505a510,
             k_73ac3a3f0d,
+            k_73d22a8316,
             k_743b6804bc,
+            k_7448c78a2e,
             k_7455fddeee,
             k_745805888e,
-            k_747a8f73c2,
             k_747b5c89d0,
             k_74f72bdcb3,
             k_7578d39d55,
+            k_75b76377d4,
+            k_75d8fb8144,
+            k_7623f2db45,
             k_7627d0467a,
             k_76970a3834,
             k_76bf905dd9,
+            k_76c11a6084,
+            k_76dda7862a,
+            k_770abda792,
             k_772e8c33d8,
+            k_7757b72c32,
+            k_779b6e5cf6,
             k_77c1fe84db,
             k_77e9b13ee3,
             k_77ee44b6b4,
             k_786ed17f43,
             k_7888118dcf,
+            k_78958a1921,
             k_78a1e4d090,
             k_78b5586dba,
+            k_78bf3289ca,
             k_78fe3c8087,
             k_791a736130,
+            k_7927fb59a3,
+            k_794cf7ae75,
             k_79a042d71d,
+            k_79bd772595,
             k_7a30c57eb2,
-            k_7a355b6868,
             k_7a550daa18,
             k_7aa18eb07e,
             k_7ac5eae4c0,
             k_7adfdc1ae3,
             k_7b22dced88,
+            k_7b4f580094,
             k_7b57b31e35,
             k_7b65f2991e,
             k_7b8ef57007,
-            k_7bab8ef1a6,
+            k_7bc8eb2d02,
             k_7bdfddf2d0,
             k_7c01ce2aaf,
             k_7c59cdd578,
             k_7c840d5038,
-            k_7c9445463a,
+            k_7c98db6640,
             k_7cc04b326d,
             k_7cc29a083c,
+            k_7cebe6ca37,
             k_7d7867c3f4,
             k_7e4d39b344,
-            k_7e58b6c70a,
             k_7e5d84b98d,
+            k_7e8a24ac59,
             k_7eb24103aa,
             k_7eb3a4d357,
             k_7efae00220,
+            k_7f1beb94a3,
+            k_7f91f64b10,
             k_7fc9926a39,
             k_7fe2aed827,
             k_7fe3940d92,
+            k_7ff1d4369f,
+            k_7ff7463a44,
             k_804d84c221,
             k_806796a2a3,
             k_8069cb2272,
             k_8091a2f1e6,
+            k_809f3c13e0,
             k_80a28c94f7,
+            k_80a755c79b,
             k_80dca3e500,
-            k_80f1b8e7b7,
+            k_80fdd601ab,
             k_8128a45be6,
             k_8154307bcb,
-            k_81b8ff4fc5,
             k_81e55f5cb6,
             k_81ffff7ddf,
-            k_828c7aff5d,
+            k_8216b45c73,
             k_828d4fec18,
+            k_82afa99ad0,
+            k_82f4061bef,
+            k_82fd7d4a85,
             k_832669059f,
             k_83347cd0ab,
             k_8334cfbea4,
+            k_835704c4b7,
             k_83707ffca4,
             k_837080fca4,
+            k_83834376b4,
+            k_83ab5d3776,
             k_83aebaf72f,
             k_83e8f9cf00,
             k_845ebc582f,
+            k_8485997b15,
             k_848d51d289,
-            k_84a8925824,
+            k_84b88eadcb,
             k_84cb58efa4,
             k_84d6f530cf,
-            k_8537865433,
+            k_8511a718c4,
+            k_85135d18da,
             k_853e3d1581,
             k_854976331d,
             k_8553184c86,
+            k_8580773fd7,
+            k_85c2d8992d,
             k_860aae7952,
             k_86150b2d27,
+            k_865edb0ef3,
+            k_8667de08df,
             k_8687f60206,
             k_8692c9390e,
-            k_86bba4f9f5,
+            k_86e8b319f4,
             k_871e189a65,
+            k_872ea1bce6,
             k_87409ba671,
+            k_8744b96b27,
+            k_878c7d9134,
             k_87a1f48aa7,
             k_87a4d3b699,
-            k_87fc2ca3fb,
+            k_87fdef5467,
+            k_88255cd86a,
             k_882e8991a9,
             k_886d0c1c9f,
+            k_88728e043a,
+            k_88a711d457,
+            k_88d2128144,
             k_88d39e2d07,
             k_88d39f2d07,
             k_88d3a02d07,
+            k_88e8fef22e,
+            k_89537a258b,
+            k_8965e86ff8,
             k_89723696cf,
-            k_89d1e541d8,
             k_89fdfd913e,
-            k_8a28bcec1a,
             k_8a33312af7,
+            k_8a3ed96f2b,
+            k_8a6bc2c269,
             k_8a8fac8a29,
             k_8ab44537c1,
             k_8b0c54fb19,
             k_8b29212920,
+            k_8b4d76b10f,
+            k_8c156f7270,
             k_8c3118a1c9,
+            k_8c31ff233a,
+            k_8c36b20170,
+            k_8c4c10e8f6,
             k_8c5b8232a5,
             k_8c6169f81b,
             k_8cb0126a5d,
             k_8cb659dd15,
             k_8d089e33a1,
             k_8d382d7c32,
+            k_8d482050f0,
             k_8e1efc781a,
             k_8e2b85d82c,
             k_8ef83d7195,
             k_8f0889a1ee,
+            k_8f25e2816a,
+            k_8f541c8c8f,
+            k_8f6f6a8fc5,
             k_8f8d6f1dec,
             k_8fac629698,
             k_8fbc84032b,
@@ -5390,34 +6740,53 @@ impl<T: Real> Prepared<T> {
             k_903ff5d260,
             k_906e20e779,
             k_90b36d5eee,
+            k_90b5d55829,
+            k_90c32ae5a7,
             k_90dc30a5e6,
             k_90dd8d5c74,
+            k_910e56c31b,
             k_9178336308,
+            k_919cda39bb,
             k_91a5744e08,
             k_91d7b90623,
             k_91dc331bac,
+            k_91fd6d1175,
             k_921e39f913,
+            k_926574725f,
+            k_926997e334,
+            k_927f9ed8d6,
             k_929a8c8166,
             k_92cf497bcd,
             k_92f89d42a6,
             k_931f787be0,
             k_9322ad9ba3,
+            k_9363fab541,
             k_937abd5b71,
             k_93bd463102,
             k_93ef380006,
             k_941bddf7bf,
-            k_944c4f7fa6,
+            k_94d0130509,
             k_94fea0fafc,
             k_9505f86da1,
+            k_95161f75b4,
+            k_952647b55f,
             k_952d069b61,
+            k_9535e61050,
             k_95409fdd1e,
             k_955ed4d97b,
+            k_958c1815ad,
             k_95c05d132f,
+            k_95e5d067ab,
             k_9621e0914d,
             k_9645adc48f,
+            k_9646c02392,
+            k_969cf9e6b6,
             k_96e8cbbc40,
             k_96ef543032,
+            k_970d19b552,
             k_97168d1680,
+            k_972f7df8f2,
+            k_974465025b,
             k_977d0d2eed,
             k_977ef420e1,
             k_978e2e3144,
@@ -5425,49 +6794,64 @@ impl<T: Real> Prepared<T> {
             k_97fb071100,
             k_9806a7ece3,
             k_980e74ba20,
-            k_988254734e,
+            k_98c9273b4b,
+            k_98f090558e,
             k_997564d8f1,
             k_999365ebfc,
+            k_99f03e8d96,
             k_99fce88f89,
+            k_9a0ce07933,
             k_9a224a3914,
+            k_9a60c87d2b,
+            k_9ab1f6c92c,
+            k_9ab7ccd35d,
             k_9ae00377b0,
             k_9b0842b0b4,
             k_9b12403609,
             k_9b310a2f9e,
             k_9b3ec0787b,
+            k_9bc7cdf442,
             k_9c43e85a51,
             k_9c58f905ed,
+            k_9c5f18deda,
             k_9ce193844e,
+            k_9d33e15ea2,
             k_9d6bdf479e,
+            k_9d6da01abf,
+            k_9d723361b4,
             k_9d821473bf,
-            k_9d986d7891,
             k_9daf856f6d,
             k_9daf866f6d,
             k_9daf876f6d,
             k_9dc31171ee,
-            k_9ddf24abd6,
             k_9dea713861,
             k_9dedead025,
-            k_9df22e0a1d,
+            k_9e0223de93,
             k_9e13b01b25,
             k_9e48f5d17d,
-            k_9e60d9c992,
             k_9efb409561,
-            k_9f7f138001,
             k_9f9ba02364,
             k_9f9ba12364,
             k_9f9ba22364,
             k_9fc3522722,
             k_9ffb304066,
-            k_a06369f60b,
-            k_a08347bd68,
+            k_a01a5fc41f,
+            k_a04f1b8bdc,
+            k_a07697bc85,
             k_a09343e46a,
+            k_a0a6a9d946,
+            k_a0ad05fab3,
             k_a0b67515f4,
+            k_a0c364c7eb,
+            k_a1075692b7,
             k_a10954c6ac,
             k_a11200b426,
             k_a1b99685cd,
             k_a1c48cc18c,
             k_a1ccae963d,
+            k_a1e4c9fa8e,
+            k_a1f2f1e0cf,
+            k_a20c09dbcb,
             k_a21b818e95,
             k_a228c7a398,
             k_a269088e11,
@@ -5476,52 +6860,68 @@ impl<T: Real> Prepared<T> {
             k_a2e2bded16,
             k_a2eaf2d0c2,
             k_a2ebfa926c,
-            k_a2f3aed0b0,
+            k_a31de09afe,
+            k_a324a3d08d,
             k_a3317fe19c,
             k_a35f723fe7,
-            k_a38d65810f,
+            k_a3abd167b4,
             k_a3d7b12e20,
+            k_a3e7a06b13,
             k_a3fb3a62fd,
-            k_a4190c3a80,
+            k_a44da1078d,
+            k_a49950bb2b,
             k_a49c20b0c8,
+            k_a4bab86bac,
             k_a4d0ebef7c,
             k_a4ff73b763,
             k_a5149dc3c9,
             k_a530385b9c,
             k_a54c2fa192,
+            k_a59e8a709c,
             k_a604743e85,
-            k_a65fbe50cc,
+            k_a610aa59fc,
             k_a66442645f,
+            k_a6ce0b2e05,
             k_a702e31bc7,
+            k_a70461af42,
             k_a7411e72ca,
             k_a743268ac5,
             k_a777827117,
+            k_a7d3bde85f,
             k_a8123b2d66,
+            k_a82154a69a,
             k_a86685e7c7,
             k_a87a47b9c9,
-            k_a94d026ee6,
+            k_a8a64df845,
+            k_a921d4311e,
+            k_a97786b2c8,
             k_a991fedc05,
             k_a99ab59fd8,
+            k_a9bccd20a4,
+            k_a9ee9fa49f,
+            k_a9f53044fc,
             k_a9f8ea24f5,
             k_aa07a7c5a2,
-            k_aa91187ce3,
+            k_aa8172c654,
             k_aa9bb6bd66,
+            k_aaba375db7,
             k_aadf77a7b8,
+            k_aae5de0977,
             k_ab0c5d0f46,
             k_ab0e6f69d6,
-            k_ab375612dd,
             k_ab5a3a306e,
             k_ab790062cf,
+            k_ab7ba30d1c,
             k_ab8fa1567c,
             k_ab93d56775,
             k_abb0cb20c4,
             k_abbfb8197b,
-            k_abdd57ac7a,
             k_ac3adf910e,
-            k_ac3edc1b66,
+            k_ac44f88863,
             k_ac8fbe1078,
-            k_ace7e74e44,
+            k_acc13eb273,
             k_ad9c37352a,
+            k_addcb2737e,
             k_adf07c511d,
             k_ae0f881cf2,
             k_ae52a0a596,
@@ -5529,25 +6929,28 @@ impl<T: Real> Prepared<T> {
             k_ae9f63c01e,
             k_aeb2e152a8,
             k_aec103c43b,
+            k_aee6f74022,
+            k_af1d95a6bd,
             k_af5b98a28c,
             k_af76fe5423,
             k_af9bba298e,
             k_afb35aadc2,
-            k_afcc19598a,
             k_afd4a32be8,
-            k_afd7900a0f,
+            k_afebbf2bcb,
             k_affc9b96c0,
+            k_affe19eb52,
             k_b001709141,
-            k_b015c44496,
             k_b0447ac049,
-            k_b051a345b2,
+            k_b04bf12520,
             k_b083ca6d85,
             k_b089fef859,
             k_b0ba3715b8,
             k_b0c1aa96af,
+            k_b0e08419c3,
             k_b121f5fdb8,
             k_b12c82ab37,
             k_b1970a6644,
+            k_b1e3d58e6f,
             k_b1e4b5bbea,
             k_b1e4b6bbea,
             k_b1e4b7bbea,
@@ -5555,13 +6958,16 @@ impl<T: Real> Prepared<T> {
             k_b2447a8d63,
             k_b2860f81e6,
             k_b2a0e46813,
-            k_b2dd9c48d5,
+            k_b2c1e9c3ce,
             k_b2e8f2d805,
+            k_b2eac0deaa,
             k_b30fa07b08,
             k_b3167446fa,
-            k_b318b40bff,
             k_b38c9065ff,
+            k_b394779465,
+            k_b3c7c19f08,
             k_b4145c653f,
+            k_b4dc5af2c1,
             k_b510a2966b,
             k_b545b7bd6f,
             k_b5740a16a6,
@@ -5569,23 +6975,25 @@ impl<T: Real> Prepared<T> {
             k_b5ac12205e,
             k_b5c2658ac9,
             k_b5c7e7b234,
-            k_b60a3d6352,
             k_b62916c826,
+            k_b69d9a18bb,
             k_b6a37c5a97,
             k_b6b3369303,
             k_b6c6ae6029,
             k_b6d3af9b3e,
             k_b6d79f7313,
             k_b7078abb1b,
-            k_b733df26dc,
             k_b7af367183,
             k_b7b66bcc8a,
             k_b7ba49eb1e,
             k_b7ba9daf4f,
             k_b7ca1f1aff,
-            k_b7d56f8bbb,
+            k_b7ce92ce5e,
+            k_b7efee8cbe,
             k_b8286a8205,
             k_b8875fc019,
+            k_b89e571413,
+            k_b89f9fe089,
             k_b8d85c0a64,
             k_b8db7ba261,
             k_b8e8ed2bd3,
@@ -5593,35 +7001,50 @@ impl<T: Real> Prepared<T> {
             k_b937a17eaf,
             k_b93afd5c2c,
             k_b96b912d80,
+            k_b992d87ee5,
             k_b99608cf69,
+            k_b9a5683ef5,
+            k_b9a5693ef5,
             k_b9b141c13a,
-            k_b9e29dd013,
             k_b9f6876817,
             k_ba4b0c0f2a,
             k_ba5162b014,
+            k_ba53cbb857,
             k_badf058055,
+            k_baff626aec,
             k_bb007032fd,
             k_bb2de757b6,
             k_bb36ffd1ba,
+            k_bb3f0bfd73,
             k_bb47046e22,
-            k_bb76a3e951,
             k_bbb3b64e48,
             k_bbb9f44f80,
+            k_bbfd37f597,
+            k_bbfd38f597,
             k_bc06b311ea,
             k_bc0b12be1a,
+            k_bc7961f750,
             k_bcb52a9948,
             k_bce8c70c01,
             k_bd49000970,
             k_bd55cd0910,
+            k_bd7ebe6940,
+            k_be735d98e8,
             k_bebd7678d5,
             k_becbe15cd4,
             k_beffc258e9,
+            k_bf281aed3a,
             k_bf42d6d8f5,
             k_bf45edc148,
+            k_bf4b77373c,
+            k_bfa910da5e,
+            k_bfaf70dc7e,
             k_bfd20ba0aa,
             k_c056c6f6e1,
             k_c0786b1d82,
             k_c0a45d8e2c,
+            k_c0debce39a,
+            k_c0f55b948d,
             k_c1310c4c4c,
             k_c180c247f8,
             k_c1a1c57d85,
@@ -5629,32 +7052,38 @@ impl<T: Real> Prepared<T> {
             k_c1d2b135a5,
             k_c21836681c,
             k_c228485841,
+            k_c24f7a93c3,
             k_c251e9ecac,
-            k_c2a3474a75,
+            k_c2f99fc5b0,
             k_c309b80b05,
+            k_c32001d9a0,
             k_c322115b91,
             k_c3b2f9bd3a,
-            k_c4008105c9,
             k_c45becde5e,
             k_c4882d756c,
-            k_c4b0cfd841,
             k_c5691a7ea0,
             k_c58409ca4e,
             k_c585281b03,
             k_c58d5f43e2,
-            k_c628974d33,
+            k_c594f65d25,
             k_c66721ae10,
             k_c68aef2650,
             k_c6a27052c5,
             k_c6c25611f1,
+            k_c6d39e8db1,
             k_c6f0a8e18a,
+            k_c6f76eb68a,
             k_c7397c1852,
             k_c7678c7ccf,
             k_c7972322f3,
+            k_c7b8d38b50,
+            k_c7baad06c4,
             k_c7bf4d2ed2,
             k_c8006c6393,
+            k_c80a72bac8,
             k_c80bd13ca8,
             k_c8136818e0,
+            k_c82c964138,
             k_c84e194c4e,
             k_c90aa725b4,
             k_c90ee1ce92,
@@ -5666,27 +7095,33 @@ impl<T: Real> Prepared<T> {
             k_c9cd70f5d2,
             k_c9d3cfa2f4,
             k_c9fad79115,
+            k_ca594e6ee1,
             k_ca5ff7ed0a,
             k_ca615227ed,
             k_ca63bf1429,
-            k_ca8cee0455,
             k_cab6997cc5,
+            k_cac95c7341,
             k_cb053a657b,
             k_cb442bf295,
+            k_cb5099eb9d,
             k_cb6f8a0ba2,
+            k_cbb072aa35,
             k_cbba01ea6d,
             k_cbd55c470c,
             k_cbe7dedc1e,
+            k_cc58ce7317,
             k_cc5a5dd5e7,
             k_cc5bd7deb3,
             k_ccac329e1f,
             k_ccb25a089c,
             k_cce260baf5,
+            k_ccf822679f,
             k_ccfd0b2331,
             k_cd15407fdd,
+            k_cd3b1f97bb,
             k_cd403e1b33,
+            k_cdbb489b46,
             k_cdd4fcb3ac,
-            k_cdd68294c0,
             k_cde084462d,
             k_cdedec9d55,
             k_cdf81352c9,
@@ -5694,55 +7129,67 @@ impl<T: Real> Prepared<T> {
             k_ce2b9e7334,
             k_ce4c011aad,
             k_ced197b1e7,
+            k_cf5efc160a,
             k_cf89457328,
+            k_cfa167bc36,
             k_cfd1d9a0e5,
             k_cff566043d,
             k_d037191603,
-            k_d047fe5591,
-            k_d07c61b415,
             k_d0ef5911d7,
+            k_d106797af4,
             k_d11d25f13f,
             k_d11fea02b4,
             k_d148c5bb7b,
             k_d153e5f87d,
             k_d156511a51,
-            k_d195418c07,
             k_d213cca859,
-            k_d22a8891ac,
+            k_d26a3ef2e6,
             k_d2a0e80843,
             k_d2b0b01b86,
+            k_d2c77f9d0d,
             k_d2c7ba618e,
             k_d2c902025c,
             k_d2ded5e7f7,
             k_d2e0afda98,
-            k_d30e017d57,
+            k_d3266fab5e,
+            k_d326f6e15d,
             k_d339073796,
             k_d352fc8ab7,
-            k_d358e3fe9a,
             k_d37bdfb057,
             k_d3a25ff8c6,
             k_d3a51124eb,
+            k_d3c9bf95a2,
             k_d403e1c23d,
+            k_d44ca4a70e,
             k_d463c5b5f5,
             k_d4ba477320,
             k_d4ba4f1c86,
-            k_d4e654628e,
-            k_d4eff51269,
             k_d54977f3d3,
+            k_d573211b90,
             k_d5829c27c2,
-            k_d58b442fe2,
             k_d59f6019a4,
             k_d59fac2a06,
             k_d5c949a9aa,
+            k_d655d6b010,
             k_d67d4d2cb4,
             k_d6a088ddc8,
             k_d703e3168c,
             k_d734e26fb7,
-            k_d75c47b18c,
             k_d77f180031,
+            k_d7bf50b96f,
+            k_d7c17ac725,
+            k_d7ea2b9ae2,
+            k_d7f8dd455e,
+            k_d7f8de455e,
+            k_d7f8df455e,
+            k_d8115d5851,
             k_d81ad48da1,
+            k_d831717a4c,
             k_d86d8e1b94,
+            k_d8c58ed133,
             k_d8d7e8618f,
+            k_d949d3f2b4,
+            k_d9951ec35c,
             k_d9ec38ee81,
             k_da151876d8,
             k_da3280c7a8,
@@ -5753,29 +7200,46 @@ impl<T: Real> Prepared<T> {
             k_db0c38052d,
             k_db2075f090,
             k_db7b72c21a,
-            k_dba7e984e4,
+            k_dbb47d11cb,
             k_dbb8a84599,
-            k_dbc48ad722,
+            k_dc0ad7ecc7,
+            k_dc842faa79,
             k_dc897fb4ea,
             k_dc8c69b7ed,
             k_dca7ab2c0e,
             k_dcb9661508,
             k_dcd65eb48d,
+            k_dcec73cebe,
+            k_dd1d78b053,
+            k_dd35460ad8,
+            k_dd60623898,
+            k_dd797650d7,
             k_dd97410db0,
-            k_ddecfec271,
+            k_ddb559f2c4,
             k_ddf2a708c7,
+            k_de09c002ba,
             k_de27187b8e,
+            k_de2d20232c,
             k_de3782b05e,
+            k_de59a8e8be,
+            k_de6ec2e170,
+            k_deb0dd0dc9,
             k_debfe73184,
             k_df5300640c,
+            k_df5b1fde06,
             k_dfbe24f3b4,
+            k_dfe8e2a8f2,
             k_e003bc1c12,
             k_e04fcf4785,
+            k_e055c8a18a,
             k_e09b026bb7,
             k_e09b036bb7,
             k_e09b056bb7,
             k_e09d255ec6,
+            k_e10ee9b018,
+            k_e10eecb018,
             k_e15b1d3d06,
+            k_e177b9f696,
             k_e178b9ecb3,
             k_e1f9b41966,
             k_e1face43c3,
@@ -5783,84 +7247,111 @@ impl<T: Real> Prepared<T> {
             k_e28ae4a6df,
             k_e2b5350864,
             k_e2f8459927,
+            k_e314b322b7,
             k_e315a10255,
-            k_e316f0f39e,
             k_e321400b6e,
             k_e374269d81,
             k_e3e4fa40e7,
             k_e3ee10001e,
             k_e3f73c870e,
             k_e40900c3e7,
-            k_e47a02c496,
-            k_e4891ba51e,
+            k_e41e9f5e95,
+            k_e44522ce54,
+            k_e4543f5a5a,
+            k_e47f961955,
+            k_e4950c9c10,
             k_e4c7ca6ad2,
-            k_e514817048,
             k_e533494ede,
             k_e54ba7289d,
             k_e55283bc2b,
+            k_e56b843e2d,
             k_e5e2c07f83,
             k_e5eb0af87c,
             k_e60b7fed4c,
-            k_e612de5b5e,
             k_e62889e57c,
+            k_e65d20aa73,
             k_e6a2006d3a,
             k_e6de8be0db,
             k_e6eedf9294,
             k_e70e780644,
             k_e7228fd6b6,
-            k_e75f5da1b5,
-            k_e7a5ce1d24,
+            k_e7b76f0405,
+            k_e7bf594dd2,
+            k_e7cd3f9892,
+            k_e7cd409892,
             k_e81235d8f1,
             k_e81236d8f1,
             k_e837e575f1,
             k_e849d3325b,
-            k_e8d648d8bb,
-            k_e8f9618a77,
             k_e9801b92fc,
+            k_e9a1a3038b,
+            k_e9a437ee60,
+            k_e9b36c8fe3,
             k_e9bb7885f3,
             k_ea45958062,
+            k_ea620a55ba,
             k_ea8226b646,
+            k_ea98a94b6c,
             k_ea9b6e10ee,
+            k_eabfd09125,
+            k_ead662ebc8,
             k_eaf2ee878b,
             k_eb56e59adc,
             k_eb5a032185,
             k_eb5bbcbfa9,
+            k_eb69de3ec0,
+            k_eba2e0d13f,
             k_ebae19b7dc,
+            k_ebb9f11466,
             k_ebc0fbaae3,
             k_ec2c00d293,
             k_ec3b1cb028,
             k_ec57fffe06,
-            k_ed0888085c,
+            k_ec9017a76a,
+            k_ecfee8f0da,
             k_ed0984a74e,
-            k_ed3911d45d,
+            k_ed204fc55a,
             k_ed766c3846,
             k_ed992f3095,
-            k_eda1d349bd,
             k_ee06efb315,
             k_ee1e18824c,
-            k_ee9ac339c5,
             k_eeb39407cd,
             k_ef3a37b3f5,
             k_ef8061fd5a,
             k_ef839886a3,
             k_efba3e5d6b,
             k_efc198cd68,
+            k_efc7f699a7,
             k_eff8a28c1c,
-            k_f03f8894cd,
+            k_f00a3f67fc,
+            k_f0325770ed,
             k_f043d2ab64,
             k_f04e1e8039,
+            k_f08206d58d,
             k_f0bbe8f6ff,
             k_f0ec86d376,
+            k_f0f6e35da3,
+            k_f0f6e65da3,
             k_f0fb85af29,
             k_f1233814f1,
+            k_f12d728d91,
+            k_f1ab2ce7c8,
+            k_f1b4dc18d6,
+            k_f1bb017477,
             k_f1d7aafea2,
             k_f1d9fb77f1,
             k_f1ddebe173,
+            k_f25430856d,
             k_f25cb9761f,
+            k_f2a97b65cf,
             k_f2b15fbfad,
-            k_f31dcb6964,
+            k_f2c0eeda40,
+            k_f2f883d142,
+            k_f31959f4e5,
             k_f34411724f,
+            k_f354765a95,
             k_f38da25d68,
+            k_f3c989c421,
             k_f3fea40af7,
             k_f402b1f56c,
             k_f41070ea3a,
@@ -5870,6 +7361,7 @@ impl<T: Real> Prepared<T> {
             k_f4b9750c6d,
             k_f512b622c2,
             k_f5601e7ec6,
+            k_f564391a1b,
             k_f56f9d3eed,
             k_f58008b4f5,
             k_f586672695,
@@ -5877,43 +7369,58 @@ impl<T: Real> Prepared<T> {
             k_f5913e682a,
             k_f5913f682a,
             k_f59141682a,
-            k_f5bd10d24f,
             k_f5f093b773,
             k_f617d7c9f8,
-            k_f659881c57,
+            k_f6318ded88,
+            k_f649a03ab1,
+            k_f6642ed106,
             k_f66ac1397f,
             k_f6c3b98000,
             k_f6e3e092ae,
             k_f6e89442b5,
             k_f6edbcad74,
             k_f6fc636014,
+            k_f711ced060,
+            k_f72d2878d9,
+            k_f73152cb03,
             k_f7317ca600,
-            k_f748acda15,
+            k_f7846c87d0,
             k_f79660afff,
             k_f79b549403,
             k_f7b462e43f,
-            k_f80bb74898,
+            k_f85ca64384,
             k_f8bad3a8e4,
+            k_f8cc9cbb0b,
+            k_f8e20f25ac,
+            k_f8e48b4373,
             k_f8e9bddd7a,
+            k_f8ecac0263,
+            k_f9031d6ceb,
+            k_f97e3826c6,
             k_f9c6f75a2c,
+            k_f9d0b2299f,
             k_f9d9faa03c,
             k_fa216a1603,
             k_fa27aa694d,
             k_fa2a67c523,
             k_fa38934d6a,
             k_fa73237e99,
+            k_fa839aeab5,
+            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa8f0441df,
             k_fa94a3c3f3,
             k_fa9e17d568,
             k_faf9052d6c,
+            k_fb32128a1f,
             k_fb5378e657,
             k_fb748f000d,
-            k_fbae0cc435,
             k_fbb3698cbd,
+            k_fbb81ad6a7,
+            k_fbca414f61,
             k_fbef89d92a,
-            k_fbfdbe21b6,
-            k_fc571c35ac,
+            k_fc0123f810,
+            k_fc170a97ce,
             k_fc67a55f27,
             k_fcfb1d7823,
             k_fd9d96abc6,
@@ -5921,9 +7428,10 @@ impl<T: Real> Prepared<T> {
             k_fdb850d962,
             k_fdfbf98004,
             k_fe32542c81,
+            k_fe4195d87c,
             k_fe45c74e60,
-            k_fe799baca7,
-            k_fe966aeb4f,
+            k_fe87189fed,
+            k_fe87a1e316,
             k_fea2f15878,
             k_fea6fa2cd8,
             k_fea8fe7cdc,
@@ -5931,12 +7439,11 @@ impl<T: Real> Prepared<T> {
             k_fea9007cdc,
             k_fee68ce849,
             k_feeadaae83,
-            k_ff8849683d,
+            k_ff40f6fdd6,
             k_ff9dcb5bae,
-            k_ffab080ba6,
-            k_ffaf4d22b1,
             k_ffc6760d2e,
-            k_fffec960d5,
+            k_ffdcb0f36e,
+            k_ffe5d5bf79,
         }
     }
 }
@@ -5971,7 +7478,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of yaw)
 ///- `26`: f[5] (equation of zeta1)
 ///
-///Total ops: 1010 per call (668 hoisted to `Prepared::new`; 16615 in the expression trees before elimination).
+///Total ops: 1010 per call (684 hoisted to `Prepared::new`; 13136 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6834,7 +8341,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 502 per call (668 hoisted to `Prepared::new`; 8034 in the expression trees before elimination).
+///Total ops: 502 per call (681 hoisted to `Prepared::new`; 6725 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7254,7 +8761,7 @@ pub fn energies<T: Real>(
 ///- `7`: Ek1,pitch [audit 4]: pitch of the bottom construction about its y axis
 ///- `8`: Ek1,roll [spatial]: roll of the bottom construction about its x axis
 ///- `9`: Ek8 [spatial]: turret yaw
-///- `10`: Ek5 [audit 5]: pack (rhoA/2) int |R_dot(lambda)|^2
+///- `10`: Ek5 [audit 5]: pack (rhoA/2) int |R_dot(lambda)|^2 = (rhoA/2) sum c_i.c_j W_ij
 ///- `11`: Ek7 [salvo]: unfired rockets at the pivot P
 ///- `12`: Ep1 [paper (6)]: ground springs under each support, while it touches the ground
 ///- `13`: Ep2 [paper (7)]: bottom construction
@@ -7272,7 +8779,7 @@ pub fn energies<T: Real>(
 ///- `25`: D2 [damping]: girder connection
 ///- `26`: D3 [damping]: pack bending in both planes, stiffness-proportional
 ///
-///Total ops: 676 per call (740 hoisted to `Prepared::new`; 8523 in the expression trees before elimination).
+///Total ops: 676 per call (741 hoisted to `Prepared::new`; 7214 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7378,286 +8885,286 @@ pub fn terms<T: Real>(
     let t_184cdb954c = t_11deb0ec64 + t_c4e46fedae;
     let t_ffcf8f10eb = dyaw * dyaw;
     let t_17d6b0efa9 = pre.k_f5f093b773 * t_ffcf8f10eb;
-    let t_8f26c2cbff = dzeta1 * yaw;
-    let t_2115cc3b9e = pre.k_9f7f138001 * t_8f26c2cbff;
-    let t_29e167e8cd = pre.k_34837928b9 * zeta1;
+    let t_86cba7fe27 = dxi3 * dxi3;
+    let t_05ff9efea5 = pre.k_4033756c56 * t_86cba7fe27;
+    let t_cdf39e2628 = dzeta1 * dzeta1;
+    let t_34f221937a = pre.k_a59e8a709c * t_cdf39e2628;
+    let t_4c9660c819 = t_05ff9efea5 + t_34f221937a;
+    let t_5adcde80df = roll * roll;
+    let t_1537d51dc5 = t_4c9660c819 * t_5adcde80df;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_ed569b1637 = pre.k_4eb8669bfa * t_8693a5ec29;
-    let t_5f91880209 = pre.k_ee9ac339c5 + t_ed569b1637;
-    let t_02437f8c34 = t_5f91880209 * yaw;
-    let t_5f82ee82e8 = pre.k_3539a7e8b6 * t_8693a5ec29 * zeta1;
-    let t_dbd8149239 = t_02437f8c34 + t_5f82ee82e8;
-    let t_9ebfe8c162 = t_dbd8149239 * xi3;
-    let t_fc1d78cde5 = pre.k_0dd649c4e0 * t_8693a5ec29;
-    let t_ac94a75779 = pre.k_d22a8891ac + t_fc1d78cde5;
-    let t_77240634d1 = t_ac94a75779 * yaw;
-    let t_7a99a27dfa = pre.k_eda1d349bd * zeta1;
-    let t_7b2e926adf = t_8693a5ec29 * yaw;
-    let t_7fa195a0e4 = pre.k_fbfdbe21b6 * t_7b2e926adf * xi3;
     let t_6466ba2957 = roll * t_8693a5ec29;
-    let t_8465e7ebdb = pre.k_0faebdd091 * t_6466ba2957;
-    let t_60e1bd79d8 = t_7fa195a0e4 + t_8465e7ebdb;
-    let t_aababe3696 = t_60e1bd79d8 * xi3;
-    let t_a7145e0fd6 = pre.k_31dcf8c16c * roll * xi3;
-    let t_d012e8b136 = pre.k_468cfdb5b4 * yaw;
-    let t_e789ba0a4b = t_a7145e0fd6 + t_d012e8b136;
-    let t_249b3d32c9 = t_e789ba0a4b * xi3;
-    let t_6267c84f14 = pre.k_6fddc49980 * roll;
-    let t_f1b8602ed5 = t_249b3d32c9 + t_6267c84f14;
-    let t_f11fb3dec9 = t_609dea5a76 * t_f1b8602ed5;
-    let t_fd88975a24 = t_77240634d1 + t_7a99a27dfa + t_aababe3696 + t_f11fb3dec9;
-    let t_b2f7e43913 = t_609dea5a76 * t_fd88975a24;
-    let t_f3a8730d5f = pre.k_b318b40bff * roll;
-    let t_c46e79e229 = t_29e167e8cd + t_9ebfe8c162 + t_b2f7e43913 + t_f3a8730d5f;
-    let t_35dcf32310 = dyaw * t_c46e79e229;
-    let t_5e388e43d5 = dxi3 * t_8693a5ec29;
-    let t_3affd837ed = pre.k_6e3a3bb155 * t_5e388e43d5;
-    let t_70f532c319 = pre.k_5070d7bafc * t_8693a5ec29;
-    let t_7046fc7719 = pre.k_9e60d9c992 + t_70f532c319;
-    let t_94e7a66e61 = dxi0 * t_7046fc7719;
-    let t_e9f79a1d8f = roll * yaw;
-    let t_567ba10c25 = pre.k_5b2d852491 * t_5e388e43d5 * t_e9f79a1d8f;
-    let t_7251b95ce0 = xi3 * yaw;
-    let t_9776fbc1e2 = dxi3 * roll;
-    let t_86c2300dce = t_7251b95ce0 * t_9776fbc1e2;
-    let t_329f48deee = pre.k_42937befac * t_86c2300dce;
-    let t_5adcde80df = roll * roll;
-    let t_6edf164cf8 = dxi3 * pre.k_1919b02f7b * t_5adcde80df;
-    let t_047290bc1a = yaw * yaw;
-    let t_e8a3b9f41a = dxi3 * pre.k_828c7aff5d * t_047290bc1a;
-    let t_3887548a25 = t_329f48deee + t_6edf164cf8 + t_e8a3b9f41a;
-    let t_58b8a98500 = t_3887548a25 * t_609dea5a76;
-    let t_d9bf059cb2 = dxi3 * pre.k_a4190c3a80;
-    let t_5ecc9a4175 = pre.k_b2dd9c48d5 * t_047290bc1a * t_5e388e43d5;
-    let t_bd35bb3cf0 = pre.k_f5bd10d24f * t_5adcde80df * t_5e388e43d5;
-    let t_ddfb72e6d9 = dxi0 * pre.k_ace7e74e44;
-    let t_3bbad96254 = t_5ecc9a4175 + t_bd35bb3cf0 + t_ddfb72e6d9;
-    let t_dd60324e5b = t_3bbad96254 * xi3;
-    let t_154844f194 = t_567ba10c25 + t_58b8a98500 + t_d9bf059cb2 + t_dd60324e5b;
-    let t_a890a5f100 = t_154844f194 * t_609dea5a76;
-    let t_cc6d993599 = pre.k_0a2cc534e3 * t_86c2300dce;
-    let t_081788d861 = pre.k_e8d648d8bb * t_8693a5ec29;
-    let t_6055e28b19 = pre.k_b7d56f8bbb * t_e9f79a1d8f;
-    let t_4d9fb2d3f8 = pre.k_d195418c07 * t_047290bc1a;
-    let t_776121934b = pre.k_bb76a3e951 + t_4d9fb2d3f8;
-    let t_e24352a660 = t_776121934b * xi3;
-    let t_d2ee7f2e99 = t_081788d861 + t_6055e28b19 + t_e24352a660;
-    let t_436ac059fb = t_d2ee7f2e99 * xi3;
-    let t_ce8456c5e7 = pre.k_14d8e8166b * t_5adcde80df;
-    let t_d0972a8185 = pre.k_ca8cee0455 * t_8693a5ec29;
-    let t_4def682395 = pre.k_220823c2ee * t_047290bc1a;
-    let t_54cb773579 = pre.k_2df719dae0 * t_e9f79a1d8f;
-    let t_0f7345d7bb = pre.k_c628974d33 * t_5adcde80df;
-    let t_dee60170ae = pre.k_563043aa8d * t_047290bc1a;
-    let t_ba973a26a8 = t_0f7345d7bb + t_dee60170ae;
-    let t_ebf2107da6 = t_ba973a26a8 * xi3;
-    let t_6a42e7fc64 = t_54cb773579 + t_ebf2107da6;
-    let t_5b9dde830c = t_6a42e7fc64 * xi3;
-    let t_b797f9b418 = pre.k_c4b0cfd841 * t_5adcde80df;
-    let t_b723450712 = t_4def682395 + t_5b9dde830c + t_b797f9b418;
-    let t_5b1d4e58db = t_609dea5a76 * t_b723450712;
-    let t_3a3f6e4a0b = pre.k_5a765a6cb1 * t_5adcde80df * t_8693a5ec29;
-    let t_bdfd072d40 = pre.k_7a355b6868 * t_6466ba2957 * t_7251b95ce0;
-    let t_c7898e1585 = pre.k_a65fbe50cc * t_047290bc1a * t_8693a5ec29;
-    let t_6fa1804552 = pre.k_988254734e + t_3a3f6e4a0b + t_bdfd072d40 + t_c7898e1585;
-    let t_873c14eee3 = t_6fa1804552 * xi3;
     let t_c300c9cdbc = t_6466ba2957 * yaw;
-    let t_f107c72b25 = pre.k_e8f9618a77 * t_c300c9cdbc;
-    let t_2fdd4338a1 = pre.k_9d986d7891 + t_5b1d4e58db + t_873c14eee3 + t_f107c72b25;
-    let t_da92035494 = t_2fdd4338a1 * t_609dea5a76;
-    let t_edd24f3d78 = pre.k_3532390ca7 + t_436ac059fb + t_ce8456c5e7 + t_d0972a8185
-        + t_da92035494;
-    let t_db19de13cb = dxi1 * t_edd24f3d78;
-    let t_dfa7355626 = dxi3 * pre.k_17f6277b16;
-    let t_67af7e417d = dzeta1 * pre.k_520c0db795;
-    let t_6a8cc49dee = pre.k_b60a3d6352 * t_9776fbc1e2;
-    let t_94ceabc8fd = t_67af7e417d + t_6a8cc49dee;
-    let t_eda3aa5be0 = roll * t_94ceabc8fd;
-    let t_b19acc2374 = t_2115cc3b9e + t_35dcf32310 + t_3affd837ed + t_94e7a66e61
-        + t_a890a5f100 + t_cc6d993599 + t_db19de13cb + t_dfa7355626 + t_eda3aa5be0;
-    let t_5d5f98e297 = dxi1 * t_b19acc2374;
-    let t_03fb377146 = pre.k_7c9445463a * t_6466ba2957;
-    let t_4ab0ed322d = pre.k_abdd57ac7a * zeta1;
-    let t_adc56fdfeb = pre.k_dbc48ad722 * zeta1;
-    let t_45b4e4149a = pre.k_d4eff51269 + t_adc56fdfeb;
-    let t_5ea1c43bb6 = t_45b4e4149a * t_8693a5ec29;
-    let t_01591564fc = pre.k_9ddf24abd6 * t_7b2e926adf;
-    let t_0f139e8203 = pre.k_2939bcc030 * t_7251b95ce0;
-    let t_8df5d2de89 = pre.k_3a36785b3f * roll;
-    let t_8930da0b38 = t_01591564fc + t_0f139e8203 + t_8df5d2de89;
-    let t_70acc0c0a2 = t_8930da0b38 * xi3;
-    let t_612338ddcb = pre.k_b051a345b2 * t_8693a5ec29;
-    let t_351ab6d85e = pre.k_747a8f73c2 + t_612338ddcb;
-    let t_7bae92afa5 = t_351ab6d85e * yaw;
-    let t_a08a880ec2 = pre.k_37448e0dde * roll;
-    let t_df04dfd5a4 = pre.k_d358e3fe9a * t_7251b95ce0;
-    let t_dfa9dcb093 = t_a08a880ec2 + t_df04dfd5a4;
-    let t_1946b30fd4 = t_dfa9dcb093 * xi3;
-    let t_79ac6e40dd = pre.k_a38d65810f * yaw;
-    let t_0039fe5316 = t_1946b30fd4 + t_79ac6e40dd;
-    let t_0a59808e8c = t_0039fe5316 * t_609dea5a76;
-    let t_3190a35aa7 = pre.k_07e70b1063 * t_6466ba2957;
-    let t_4e2b8fd0cd = pre.k_38d6552199 * yaw;
-    let t_3757cefc1d = pre.k_e75f5da1b5 * t_6466ba2957 * xi3;
-    let t_4e5962ff9b = pre.k_ac3edc1b66 * roll;
-    let t_87dd804f83 = pre.k_8537865433 * t_8693a5ec29;
-    let t_de21e15068 = pre.k_4a01d29023 + t_87dd804f83;
-    let t_59ba657730 = t_de21e15068 * yaw;
-    let t_654d6c00ce = pre.k_b9e29dd013 * zeta1;
-    let t_cbe5dfc0e6 = pre.k_2494eef2bc + t_3757cefc1d + t_4e5962ff9b + t_59ba657730
-        + t_654d6c00ce;
-    let t_ee7e2af952 = t_cbe5dfc0e6 * xi3;
-    let t_65e9e07903 = t_0a59808e8c + t_3190a35aa7 + t_4e2b8fd0cd + t_ee7e2af952;
-    let t_7bfdb10823 = t_609dea5a76 * t_65e9e07903;
-    let t_044b1fb89a = pre.k_a06369f60b + t_03fb377146 + t_4ab0ed322d + t_5ea1c43bb6
-        + t_70acc0c0a2 + t_7bae92afa5 + t_7bfdb10823;
-    let t_0e89c283ac = dxi1 * t_044b1fb89a;
-    let t_55fe6d5060 = pre.k_e4891ba51e * zeta1;
-    let t_efae1de292 = pre.k_3fb331c728 + t_55fe6d5060;
-    let t_7ac58427ca = t_efae1de292 * zeta1;
-    let t_8245b0ca4a = pre.k_62eeb10b63 * t_8693a5ec29;
-    let t_c85ba17eee = pre.k_8a28bcec1a * xi3;
-    let t_b56cd89407 = t_8245b0ca4a + t_c85ba17eee;
-    let t_993e793c15 = t_b56cd89407 * xi3;
-    let t_636164497c = pre.k_a94d026ee6 * zeta1;
-    let t_a8690cae83 = pre.k_86bba4f9f5 * yaw;
-    let t_dda28ba1ca = pre.k_ffab080ba6 + t_636164497c + t_a8690cae83;
-    let t_9de324a516 = t_dda28ba1ca * yaw;
-    let t_f3340962e1 = xi3 * xi3;
-    let t_f395a2c175 = pre.k_9df22e0a1d * t_f3340962e1;
-    let t_5a2660d94e = pre.k_ed3911d45d + t_f395a2c175;
-    let t_0d82339f1e = t_5a2660d94e * t_609dea5a76;
-    let t_99b81271ca = t_8693a5ec29 * xi3;
-    let t_ff88c273bc = pre.k_68b1afb73d * t_99b81271ca;
-    let t_cf64355395 = pre.k_f31dcb6964 + t_0d82339f1e + t_ff88c273bc;
-    let t_e5dc531e70 = t_609dea5a76 * t_cf64355395;
-    let t_860ed800ef = pre.k_1147810f26 + t_7ac58427ca + t_993e793c15 + t_9de324a516
-        + t_e5dc531e70;
-    let t_3503916b67 = droll * t_860ed800ef;
-    let t_9860f71fe9 = pre.k_ffaf4d22b1 * zeta1;
-    let t_aa5017b1d6 = pre.k_fe966aeb4f * yaw;
-    let t_2933d21065 = pre.k_d58b442fe2 + t_9860f71fe9 + t_aa5017b1d6;
-    let t_404d567dec = dxi0 * t_2933d21065;
-    let t_1a23a597da = dzeta1 * t_8693a5ec29;
-    let t_ce603cbb79 = pre.k_7bab8ef1a6 * t_1a23a597da;
-    let t_deaa790a04 = pre.k_0562314a47 * t_9776fbc1e2;
-    let t_30a2217021 = t_ce603cbb79 + t_deaa790a04;
-    let t_50043df3e0 = t_30a2217021 * xi3;
+    let t_c1ecf5a691 = pre.k_526b00e74d * t_86cba7fe27 * t_c300c9cdbc;
+    let t_9146e6506a = pre.k_f649a03ab1 * t_5adcde80df * t_86cba7fe27;
+    let t_047290bc1a = yaw * yaw;
+    let t_a3206bea6a = pre.k_5d88b2f4d1 * t_047290bc1a * t_86cba7fe27;
+    let t_06ac8fca02 = t_9146e6506a + t_a3206bea6a;
+    let t_d36aee2494 = t_06ac8fca02 * t_609dea5a76;
+    let t_9673f0bff5 = t_c1ecf5a691 + t_d36aee2494;
+    let t_1fe65e7e7b = t_609dea5a76 * t_9673f0bff5;
     let t_d7aa65631f = dxi3 * zeta1;
-    let t_1de5f548e8 = pre.k_87fc2ca3fb * t_d7aa65631f;
-    let t_e5446acf37 = dxi3 * pre.k_1308f0b8f7;
-    let t_847f04ef03 = t_1de5f548e8 + t_e5446acf37;
-    let t_6ce013502b = t_847f04ef03 * t_8693a5ec29;
-    let t_085f174ce9 = pre.k_aa91187ce3 * t_5e388e43d5 * t_7251b95ce0;
+    let t_805b24261f = pre.k_c2f99fc5b0 * t_d7aa65631f;
+    let t_9776fbc1e2 = dxi3 * roll;
+    let t_118bc00ee6 = pre.k_76c11a6084 * t_9776fbc1e2;
     let t_0efc80f2b1 = dxi3 * yaw;
-    let t_fd2847b624 = pre.k_ff8849683d * t_0efc80f2b1;
-    let t_fda9bc2ed8 = pre.k_443af8891b * t_9776fbc1e2 * xi3;
-    let t_34c12ad7c2 = t_fd2847b624 + t_fda9bc2ed8;
-    let t_4b06c91f68 = t_34c12ad7c2 * t_609dea5a76;
-    let t_6b53f0e060 = dzeta1 * pre.k_fe799baca7;
+    let t_ee2e3aafd6 = pre.k_ddb559f2c4 * t_0efc80f2b1 * xi3;
+    let t_70224a4de7 = t_118bc00ee6 + t_ee2e3aafd6;
+    let t_a68d4e265a = t_609dea5a76 * t_70224a4de7;
+    let t_7cbf664d32 = dzeta1 * pre.k_0f850ae6c5;
+    let t_5e388e43d5 = dxi3 * t_8693a5ec29;
     let t_34dfb67d31 = roll * t_5e388e43d5;
-    let t_8037653a69 = pre.k_5773ddaf5c * t_34dfb67d31;
-    let t_d719f3afaa = pre.k_d75c47b18c * t_0efc80f2b1;
-    let t_9db9956235 = t_085f174ce9 + t_4b06c91f68 + t_6b53f0e060 + t_8037653a69
-        + t_d719f3afaa;
-    let t_8770dcb4c5 = t_609dea5a76 * t_9db9956235;
-    let t_8be3bf0fd3 = dzeta1 * pre.k_fc571c35ac;
-    let t_0503b5471b = pre.k_fffec960d5 * t_8693a5ec29;
-    let t_1ec8c292cd = pre.k_52fae28296 * t_99b81271ca;
-    let t_ab57d0b33c = pre.k_ab375612dd + t_1ec8c292cd;
-    let t_34477fabab = t_ab57d0b33c * xi3;
-    let t_7978bdf381 = pre.k_cdd68294c0 * t_609dea5a76 * xi3;
-    let t_df62059f5e = pre.k_4d3a924949 + t_0503b5471b + t_34477fabab + t_7978bdf381;
-    let t_07d7299f13 = t_609dea5a76 * t_df62059f5e;
-    let t_184b3ef8ea = pre.k_afcc19598a * zeta1;
-    let t_5316267d46 = pre.k_59dcac7023 * yaw;
-    let t_d8b093b2f1 = pre.k_e612de5b5e + t_184b3ef8ea + t_5316267d46;
-    let t_1a21efec72 = roll * t_d8b093b2f1;
-    let t_00eec56cfb = pre.k_a2f3aed0b0 * t_8693a5ec29;
-    let t_4f84f3d8f5 = pre.k_1792a1184d + t_00eec56cfb;
-    let t_8d731c1a09 = t_4f84f3d8f5 * xi3;
-    let t_bfc71a93d0 = pre.k_4b48bab7d0 * t_8693a5ec29;
-    let t_a65fa44c87 = pre.k_ed0888085c + t_07d7299f13 + t_1a21efec72 + t_8d731c1a09
-        + t_bfc71a93d0;
-    let t_96390cbfdc = dyaw * t_a65fa44c87;
-    let t_20a4816668 = pre.k_5f8ea908fa * t_5e388e43d5;
-    let t_25239812b5 = dzeta1 * pre.k_84a8925824 * zeta1;
-    let t_2c0d5cad91 = pre.k_e47a02c496 * t_8f26c2cbff;
-    let t_62c679c428 = dzeta1 * pre.k_ddecfec271;
-    let t_23724a4920 = t_20a4816668 + t_25239812b5 + t_2c0d5cad91 + t_62c679c428;
-    let t_c6ec12e0ac = roll * t_23724a4920;
-    let t_f51bcf05bd = pre.k_e316f0f39e * t_5e388e43d5 * yaw;
-    let t_7502d13996 = t_0e89c283ac + t_3503916b67 + t_404d567dec + t_50043df3e0
-        + t_6ce013502b + t_8770dcb4c5 + t_8be3bf0fd3 + t_96390cbfdc + t_c6ec12e0ac
-        + t_f51bcf05bd;
-    let t_6444d760ae = droll * t_7502d13996;
-    let t_cdf39e2628 = dzeta1 * dzeta1;
-    let t_05459ffa00 = pre.k_5345cc1cfb * t_cdf39e2628;
-    let t_86cba7fe27 = dxi3 * dxi3;
-    let t_e5c188d781 = pre.k_4b031fa03a * t_86cba7fe27;
-    let t_d0c759846c = t_05459ffa00 + t_e5c188d781;
-    let t_6789a6a475 = t_5adcde80df * t_d0c759846c;
-    let t_36bcb5d9e7 = pre.k_d07c61b415 * t_5e388e43d5;
-    let t_8f27dbaa20 = dxi0 * pre.k_3c87dc0cab;
-    let t_e5f4307994 = dzeta1 * roll;
-    let t_f576bb14ea = pre.k_80f1b8e7b7 * t_e5f4307994;
-    let t_2b0c67c238 = t_36bcb5d9e7 + t_8f27dbaa20 + t_f576bb14ea;
-    let t_78e2f8a6bd = dxi0 * t_2b0c67c238;
-    let t_76a7a2ad54 = pre.k_b015c44496 * t_86cba7fe27 * t_c300c9cdbc;
-    let t_057a85c53a = pre.k_307a9691cd * t_047290bc1a * t_86cba7fe27;
-    let t_0baaa3d61e = pre.k_afd7900a0f * t_5adcde80df * t_86cba7fe27;
-    let t_3ba398c889 = t_057a85c53a + t_0baaa3d61e;
-    let t_c3b7525214 = t_3ba398c889 * t_609dea5a76;
-    let t_9d7f934f59 = t_76a7a2ad54 + t_c3b7525214;
-    let t_90c232c205 = t_609dea5a76 * t_9d7f934f59;
-    let t_a4b39c8a0e = pre.k_dba7e984e4 * t_047290bc1a * t_cdf39e2628;
-    let t_ad98fb44f0 = pre.k_2fc524d357 * t_cdf39e2628;
-    let t_0e16024381 = pre.k_944c4f7fa6 * t_8f26c2cbff * zeta1;
-    let t_25e2f4b8e8 = pre.k_d4e654628e * t_1a23a597da;
-    let t_29e81f3207 = dzeta1 * pre.k_c2a3474a75;
-    let t_4950584ffc = dxi3 * pre.k_f748acda15;
-    let t_d500236042 = pre.k_f659881c57 * t_e5f4307994;
-    let t_90f4f103ea = t_4950584ffc + t_d500236042;
-    let t_380c4f9df2 = roll * t_90f4f103ea;
-    let t_198c878458 = pre.k_c4008105c9 * t_d7aa65631f;
-    let t_031aca2563 = dzeta1 * pre.k_a08347bd68;
-    let t_08b003decd = pre.k_d30e017d57 * t_34dfb67d31;
-    let t_12344985ea = t_031aca2563 + t_08b003decd;
-    let t_f5a4a118e9 = t_12344985ea * xi3;
-    let t_cc43a878a1 = dxi3 * pre.k_5a70304c2e;
-    let t_fcaa9dd336 = pre.k_709c9027b3 * t_5e388e43d5;
-    let t_bca38f8dc7 = t_cc43a878a1 + t_fcaa9dd336;
-    let t_fa6e1e2388 = t_bca38f8dc7 * yaw;
-    let t_2e4d68bb94 = pre.k_b733df26dc * t_0efc80f2b1 * xi3;
-    let t_fad4cfcee1 = pre.k_81b8ff4fc5 * t_9776fbc1e2;
-    let t_f87f330383 = t_2e4d68bb94 + t_fad4cfcee1;
-    let t_fac4254ff2 = t_609dea5a76 * t_f87f330383;
-    let t_a042100a1c = t_198c878458 + t_f5a4a118e9 + t_fa6e1e2388 + t_fac4254ff2;
-    let t_75e1c1e15c = t_609dea5a76 * t_a042100a1c;
-    let t_07aed8570d = pre.k_fbae0cc435 * t_5adcde80df;
-    let t_2cab439c17 = pre.k_f80bb74898 * t_8693a5ec29;
-    let t_8ff922eadd = pre.k_d047fe5591 * t_f3340962e1;
-    let t_5798fc505c = pre.k_e514817048 + t_8ff922eadd;
-    let t_631c20d053 = t_5798fc505c * t_609dea5a76;
-    let t_ac9f473254 = pre.k_7e58b6c70a * t_8693a5ec29;
-    let t_fa1c2f3f4f = pre.k_89d1e541d8 + t_ac9f473254;
-    let t_a1d20363bf = t_fa1c2f3f4f * xi3;
-    let t_d58ced6fe9 = t_631c20d053 + t_a1d20363bf;
-    let t_3cbdddd3e1 = t_609dea5a76 * t_d58ced6fe9;
-    let t_9a179bc952 = zeta1 * zeta1;
-    let t_f7b12525a7 = pre.k_e7a5ce1d24 * t_9a179bc952;
-    let t_540f1a4146 = pre.k_f03f8894cd + t_07aed8570d + t_2cab439c17 + t_3cbdddd3e1
-        + t_f7b12525a7;
-    let t_c9be47246a = dyaw * t_540f1a4146;
+    let t_a0b5f48adc = pre.k_59db99eb12 * t_34dfb67d31;
+    let t_9a07212102 = t_7cbf664d32 + t_a0b5f48adc;
+    let t_bb608ab772 = t_9a07212102 * xi3;
+    let t_aa56341f94 = pre.k_3d67095624 * t_5e388e43d5;
+    let t_b76d17bbea = dxi3 * pre.k_0e7f318b94;
+    let t_73c7376a7f = t_aa56341f94 + t_b76d17bbea;
+    let t_cb4e9883c7 = t_73c7376a7f * yaw;
+    let t_97b818ef95 = t_805b24261f + t_a68d4e265a + t_bb608ab772 + t_cb4e9883c7;
+    let t_26af09747c = t_609dea5a76 * t_97b818ef95;
     let t_34421447d4 = dxi0 * roll;
-    let t_cb49137d25 = pre.k_4db067005f * t_34421447d4;
-    let t_e4c4a5b9c1 = t_0e16024381 + t_25e2f4b8e8 + t_29e81f3207 + t_380c4f9df2
-        + t_75e1c1e15c + t_c9be47246a + t_cb49137d25;
-    let t_d970882854 = dyaw * t_e4c4a5b9c1;
-    let t_dc183dd646 = pre.k_2255670c9c * t_86cba7fe27;
-    let t_1976c43115 = t_5d5f98e297 + t_6444d760ae + t_6789a6a475 + t_78e2f8a6bd
-        + t_90c232c205 + t_a4b39c8a0e + t_ad98fb44f0 + t_d970882854 + t_dc183dd646;
+    let t_2e0e3795fb = pre.k_7ff1d4369f * t_34421447d4;
+    let t_8f26c2cbff = dzeta1 * yaw;
+    let t_4863b57183 = pre.k_a97786b2c8 * t_8f26c2cbff * zeta1;
+    let t_1a23a597da = dzeta1 * t_8693a5ec29;
+    let t_5e7566ec69 = pre.k_dd60623898 * t_1a23a597da;
+    let t_740554cafd = dzeta1 * pre.k_3dbad55486;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_ecde9e0619 = pre.k_969cf9e6b6 * t_f3340962e1;
+    let t_38bea44426 = pre.k_1534a57df9 + t_ecde9e0619;
+    let t_75964da7ff = t_38bea44426 * t_609dea5a76;
+    let t_e479c0a7f0 = pre.k_47b2fc0fdc * t_8693a5ec29;
+    let t_09cc41a5e1 = pre.k_3f4a545736 + t_e479c0a7f0;
+    let t_e86c22809e = t_09cc41a5e1 * xi3;
+    let t_471064c389 = t_75964da7ff + t_e86c22809e;
+    let t_41cc2c45c2 = t_471064c389 * t_609dea5a76;
+    let t_9a179bc952 = zeta1 * zeta1;
+    let t_4548702388 = pre.k_69abbc3f59 * t_9a179bc952;
+    let t_584fac3e0a = pre.k_6ab75638b6 * t_8693a5ec29;
+    let t_5b2b6357c4 = pre.k_48d8c05fd4 * t_5adcde80df;
+    let t_e6ed06d97e = pre.k_de09c002ba + t_41cc2c45c2 + t_4548702388 + t_584fac3e0a
+        + t_5b2b6357c4;
+    let t_794be752ee = dyaw * t_e6ed06d97e;
+    let t_e5f4307994 = dzeta1 * roll;
+    let t_a8f5835103 = pre.k_17fd5639f6 * t_e5f4307994;
+    let t_e19e736475 = dxi3 * pre.k_d7bf50b96f;
+    let t_514e5914e9 = t_a8f5835103 + t_e19e736475;
+    let t_8f02613b31 = roll * t_514e5914e9;
+    let t_817a41aa48 = t_26af09747c + t_2e0e3795fb + t_4863b57183 + t_5e7566ec69
+        + t_740554cafd + t_794be752ee + t_8f02613b31;
+    let t_32938cde42 = dyaw * t_817a41aa48;
+    let t_e739406a1f = dxi0 * pre.k_f2f883d142;
+    let t_e791310cbc = pre.k_4a116597d2 * t_e5f4307994;
+    let t_f6580f147e = pre.k_0515e97079 * t_5e388e43d5;
+    let t_8926abe8fc = t_e739406a1f + t_e791310cbc + t_f6580f147e;
+    let t_33280736c9 = dxi0 * t_8926abe8fc;
+    let t_2d31d2eb60 = pre.k_9d723361b4 * t_8f26c2cbff;
+    let t_9e38ac4612 = pre.k_e47f961955 * zeta1;
+    let t_7b2e926adf = t_8693a5ec29 * yaw;
+    let t_ccb72ab221 = pre.k_e055c8a18a * t_7b2e926adf * xi3;
+    let t_d2e0b244a8 = pre.k_fe4195d87c * t_6466ba2957;
+    let t_b134a03629 = t_ccb72ab221 + t_d2e0b244a8;
+    let t_ab8d1aeb27 = t_b134a03629 * xi3;
+    let t_bc3f2883ca = pre.k_5721ecca9b * t_8693a5ec29;
+    let t_8dcb4d9e53 = pre.k_540f4e2316 + t_bc3f2883ca;
+    let t_df889f2921 = t_8dcb4d9e53 * yaw;
+    let t_0107eb42ff = pre.k_98c9273b4b * roll;
+    let t_39487f37c3 = pre.k_88a711d457 * yaw;
+    let t_6d443e52f3 = pre.k_bf281aed3a * roll * xi3;
+    let t_139a60af22 = t_39487f37c3 + t_6d443e52f3;
+    let t_c60cf09b60 = t_139a60af22 * xi3;
+    let t_314fcadeab = t_0107eb42ff + t_c60cf09b60;
+    let t_fc245f461a = t_314fcadeab * t_609dea5a76;
+    let t_d4b6aec12f = t_9e38ac4612 + t_ab8d1aeb27 + t_df889f2921 + t_fc245f461a;
+    let t_2602bb38f7 = t_609dea5a76 * t_d4b6aec12f;
+    let t_bfb2b04e07 = pre.k_8f6f6a8fc5 * roll;
+    let t_c5d0558c58 = pre.k_a1e4c9fa8e * zeta1;
+    let t_26acbfc00f = pre.k_2c33712de4 * t_8693a5ec29 * zeta1;
+    let t_71563ff15a = pre.k_373b11c34f * t_8693a5ec29;
+    let t_0c13a04589 = pre.k_72b954ac0f + t_71563ff15a;
+    let t_ec0d661d90 = t_0c13a04589 * yaw;
+    let t_8134d7458b = t_26acbfc00f + t_ec0d661d90;
+    let t_e3fcc314d1 = t_8134d7458b * xi3;
+    let t_c9da6bdc7c = t_2602bb38f7 + t_bfb2b04e07 + t_c5d0558c58 + t_e3fcc314d1;
+    let t_49095e3537 = dyaw * t_c9da6bdc7c;
+    let t_47365e96fa = pre.k_a8a64df845 * t_5adcde80df;
+    let t_fd39221d75 = pre.k_5165a340c0 * t_047290bc1a;
+    let t_ab0d154e34 = pre.k_dc0ad7ecc7 + t_fd39221d75;
+    let t_cebb8374c4 = t_ab0d154e34 * xi3;
+    let t_e9f79a1d8f = roll * yaw;
+    let t_d788097c0e = pre.k_f354765a95 * t_e9f79a1d8f;
+    let t_fd569e82dc = pre.k_91fd6d1175 * t_8693a5ec29;
+    let t_7004bc07dd = t_cebb8374c4 + t_d788097c0e + t_fd569e82dc;
+    let t_81fec63e79 = t_7004bc07dd * xi3;
+    let t_197f7a14af = pre.k_f8e20f25ac * t_047290bc1a;
+    let t_bcfd4a5b65 = pre.k_ffe5d5bf79 * t_047290bc1a;
+    let t_e761fe2d3a = pre.k_00c3eaa519 * t_5adcde80df;
+    let t_e716209506 = t_bcfd4a5b65 + t_e761fe2d3a;
+    let t_5939263965 = t_e716209506 * xi3;
+    let t_98304d3d6a = pre.k_09be0c5172 * t_e9f79a1d8f;
+    let t_531a68785b = t_5939263965 + t_98304d3d6a;
+    let t_87b70b5605 = t_531a68785b * xi3;
+    let t_de00feba21 = pre.k_deb0dd0dc9 * t_5adcde80df;
+    let t_0fdc78bb1f = t_197f7a14af + t_87b70b5605 + t_de00feba21;
+    let t_4431149f18 = t_0fdc78bb1f * t_609dea5a76;
+    let t_6c982eafad = pre.k_54fc88e9c2 * t_047290bc1a * t_8693a5ec29;
+    let t_8555dffd9a = pre.k_a82154a69a * t_5adcde80df * t_8693a5ec29;
+    let t_7251b95ce0 = xi3 * yaw;
+    let t_90453e785b = pre.k_af1d95a6bd * t_6466ba2957 * t_7251b95ce0;
+    let t_62e477842a = pre.k_2400e3688c + t_6c982eafad + t_8555dffd9a + t_90453e785b;
+    let t_a0b0c6c893 = t_62e477842a * xi3;
+    let t_f63fa0846c = pre.k_33935512b5 * t_c300c9cdbc;
+    let t_a771916592 = pre.k_4fd42237cd + t_4431149f18 + t_a0b0c6c893 + t_f63fa0846c;
+    let t_f2d7a44ee8 = t_609dea5a76 * t_a771916592;
+    let t_f9e5a25ba3 = pre.k_dbb47d11cb * t_8693a5ec29;
+    let t_6818dd92f1 = pre.k_eba2e0d13f + t_47365e96fa + t_81fec63e79 + t_f2d7a44ee8
+        + t_f9e5a25ba3;
+    let t_5cb4236034 = dxi1 * t_6818dd92f1;
+    let t_697193c6e5 = dxi3 * pre.k_e65d20aa73;
+    let t_32109ffea9 = dxi3 * pre.k_036e94b562;
+    let t_54c760e53c = dxi3 * pre.k_78958a1921 * t_5adcde80df;
+    let t_86c2300dce = t_7251b95ce0 * t_9776fbc1e2;
+    let t_6686428934 = pre.k_0619431fe2 * t_86c2300dce;
+    let t_88fd082fc9 = dxi3 * pre.k_f0325770ed * t_047290bc1a;
+    let t_ee43472622 = t_54c760e53c + t_6686428934 + t_88fd082fc9;
+    let t_394e60a737 = t_609dea5a76 * t_ee43472622;
+    let t_58b0d3e61a = pre.k_63cc41a175 * t_5e388e43d5 * t_e9f79a1d8f;
+    let t_449e7ad216 = pre.k_d831717a4c * t_5adcde80df * t_5e388e43d5;
+    let t_d533421cfc = dxi0 * pre.k_69a2528aa3;
+    let t_e23ae1a5ec = pre.k_c0debce39a * t_047290bc1a * t_5e388e43d5;
+    let t_6de7ab7e85 = t_449e7ad216 + t_d533421cfc + t_e23ae1a5ec;
+    let t_78a0c3be4f = t_6de7ab7e85 * xi3;
+    let t_975a224639 = t_32109ffea9 + t_394e60a737 + t_58b0d3e61a + t_78a0c3be4f;
+    let t_ae3b56f816 = t_609dea5a76 * t_975a224639;
+    let t_77541d7681 = pre.k_9363fab541 * t_9776fbc1e2;
+    let t_99ceac340e = dzeta1 * pre.k_952647b55f;
+    let t_d9347ca787 = t_77541d7681 + t_99ceac340e;
+    let t_b88e6f22d2 = roll * t_d9347ca787;
+    let t_be912bf2a8 = pre.k_4c054acfe5 * t_86c2300dce;
+    let t_91008ca8ff = pre.k_95e5d067ab * t_8693a5ec29;
+    let t_1981600587 = pre.k_2b0a19427e + t_91008ca8ff;
+    let t_c01079a392 = dxi0 * t_1981600587;
+    let t_f557e253e9 = pre.k_bd7ebe6940 * t_5e388e43d5;
+    let t_e8d4558f3c = t_2d31d2eb60 + t_49095e3537 + t_5cb4236034 + t_697193c6e5
+        + t_ae3b56f816 + t_b88e6f22d2 + t_be912bf2a8 + t_c01079a392 + t_f557e253e9;
+    let t_379dcac005 = dxi1 * t_e8d4558f3c;
+    let t_a0b4728dbd = pre.k_d8c58ed133 * t_86cba7fe27;
+    let t_ab352fd445 = pre.k_d7ea2b9ae2 * t_047290bc1a * t_cdf39e2628;
+    let t_0c7d0cfc74 = dzeta1 * pre.k_8c36b20170;
+    let t_86855eb29a = pre.k_8485997b15 * zeta1;
+    let t_84ae203bc3 = pre.k_4039faa73c + t_86855eb29a;
+    let t_027609dcd2 = t_84ae203bc3 * zeta1;
+    let t_931a8ee3a3 = pre.k_fc170a97ce * t_f3340962e1;
+    let t_971b17499d = pre.k_1547eaab93 + t_931a8ee3a3;
+    let t_2e70d77a1e = t_609dea5a76 * t_971b17499d;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_c63dce57e8 = pre.k_90b5d55829 * t_99b81271ca;
+    let t_5d682a3517 = pre.k_835704c4b7 + t_2e70d77a1e + t_c63dce57e8;
+    let t_02f24de35c = t_5d682a3517 * t_609dea5a76;
+    let t_a3a6124424 = pre.k_7f91f64b10 * zeta1;
+    let t_a3b1868231 = pre.k_d3266fab5e * yaw;
+    let t_46d33bb7dc = pre.k_560fb8edd5 + t_a3a6124424 + t_a3b1868231;
+    let t_24a473f2b6 = t_46d33bb7dc * yaw;
+    let t_1e7fe07fba = pre.k_a6ce0b2e05 * t_8693a5ec29;
+    let t_cf7963b18d = pre.k_89537a258b * xi3;
+    let t_503c7d36ec = t_1e7fe07fba + t_cf7963b18d;
+    let t_ae2e57db2f = t_503c7d36ec * xi3;
+    let t_bcb0f651e0 = pre.k_fa839aeab5 + t_027609dcd2 + t_02f24de35c + t_24a473f2b6
+        + t_ae2e57db2f;
+    let t_0fec0e1a80 = droll * t_bcb0f651e0;
+    let t_49b766d656 = pre.k_85c2d8992d * t_8693a5ec29;
+    let t_170028d7be = pre.k_b7ce92ce5e + t_49b766d656;
+    let t_0a170ec92a = t_170028d7be * yaw;
+    let t_04d055c802 = pre.k_f711ced060 * t_6466ba2957;
+    let t_e266d39376 = pre.k_efc7f699a7 * t_7251b95ce0;
+    let t_ed77f03081 = pre.k_5c2ef72356 * roll;
+    let t_7f7462c561 = t_e266d39376 + t_ed77f03081;
+    let t_14e320ea75 = t_7f7462c561 * xi3;
+    let t_bd328d0b93 = pre.k_a324a3d08d * yaw;
+    let t_425b2d6932 = t_14e320ea75 + t_bd328d0b93;
+    let t_49a1733c1c = t_425b2d6932 * t_609dea5a76;
+    let t_57901bad29 = pre.k_e9a1a3038b * yaw;
+    let t_943e622706 = pre.k_7927fb59a3 * zeta1;
+    let t_c32fc32ac6 = pre.k_b2eac0deaa * roll;
+    let t_d19f27b2cd = pre.k_6ce153a1e9 * t_6466ba2957 * xi3;
+    let t_8e28bb2b28 = pre.k_872ea1bce6 * t_8693a5ec29;
+    let t_3bea187894 = pre.k_9e0223de93 + t_8e28bb2b28;
+    let t_d5f7ff2730 = t_3bea187894 * yaw;
+    let t_1abee80fb7 = pre.k_7b4f580094 + t_943e622706 + t_c32fc32ac6 + t_d19f27b2cd
+        + t_d5f7ff2730;
+    let t_c7e35aa907 = t_1abee80fb7 * xi3;
+    let t_a0e8433376 = t_04d055c802 + t_49a1733c1c + t_57901bad29 + t_c7e35aa907;
+    let t_592d87093a = t_609dea5a76 * t_a0e8433376;
+    let t_0d5e6a47f0 = pre.k_a9bccd20a4 * t_7b2e926adf;
+    let t_2eac73529a = pre.k_b3c7c19f08 * roll;
+    let t_7d4e24ae1a = pre.k_9d6da01abf * t_7251b95ce0;
+    let t_dabd48dcd4 = t_0d5e6a47f0 + t_2eac73529a + t_7d4e24ae1a;
+    let t_9c430be092 = t_dabd48dcd4 * xi3;
+    let t_c9da88e344 = pre.k_f3c989c421 * t_6466ba2957;
+    let t_d686d4b7a7 = pre.k_4c9694a5ad * zeta1;
+    let t_ddf117b316 = pre.k_a0c364c7eb * zeta1;
+    let t_9a7739792d = pre.k_24403416af + t_ddf117b316;
+    let t_ead899d142 = t_8693a5ec29 * t_9a7739792d;
+    let t_1bf61e78b4 = pre.k_295259f580 + t_0a170ec92a + t_592d87093a + t_9c430be092
+        + t_c9da88e344 + t_d686d4b7a7 + t_ead899d142;
+    let t_1f0e6f4e90 = dxi1 * t_1bf61e78b4;
+    let t_37df57c08b = pre.k_61577a5b32 * t_34dfb67d31;
+    let t_a28ab71795 = pre.k_f25430856d * t_0efc80f2b1;
+    let t_ef55bfddda = pre.k_7c98db6640 * t_9776fbc1e2 * xi3;
+    let t_445cef8c40 = t_a28ab71795 + t_ef55bfddda;
+    let t_7ccfc42e22 = t_445cef8c40 * t_609dea5a76;
+    let t_af3e980b87 = dzeta1 * pre.k_04cd4ee2ca;
+    let t_e1ad89b88a = pre.k_aae5de0977 * t_0efc80f2b1;
+    let t_f3cc05c0d6 = pre.k_88e8fef22e * t_5e388e43d5 * t_7251b95ce0;
+    let t_cfdae73ddd = t_37df57c08b + t_7ccfc42e22 + t_af3e980b87 + t_e1ad89b88a
+        + t_f3cc05c0d6;
+    let t_5608dc5a5b = t_609dea5a76 * t_cfdae73ddd;
+    let t_49dafe602d = pre.k_7f1beb94a3 * t_8f26c2cbff;
+    let t_56a546776d = dzeta1 * pre.k_0abc80bc1d;
+    let t_6b4beae7a1 = pre.k_27543dbab2 * t_5e388e43d5;
+    let t_ee2e498b60 = dzeta1 * pre.k_24ad0a4bb0 * zeta1;
+    let t_7ca2178ff2 = t_49dafe602d + t_56a546776d + t_6b4beae7a1 + t_ee2e498b60;
+    let t_8becdcf88e = roll * t_7ca2178ff2;
+    let t_a85d56f637 = pre.k_5ad4f4f828 * t_5e388e43d5 * yaw;
+    let t_c7aa284f35 = dxi3 * pre.k_0f59167791;
+    let t_ef193053cb = pre.k_8f25e2816a * t_d7aa65631f;
+    let t_1a0558bf98 = t_c7aa284f35 + t_ef193053cb;
+    let t_c32fa63059 = t_1a0558bf98 * t_8693a5ec29;
+    let t_86fb8dd58a = pre.k_8744b96b27 * yaw;
+    let t_96c4b45606 = pre.k_9535e61050 * zeta1;
+    let t_92a39e7265 = pre.k_cbb072aa35 + t_86fb8dd58a + t_96c4b45606;
+    let t_cb30af9c8b = dxi0 * t_92a39e7265;
+    let t_0f2bcd7e65 = pre.k_8580773fd7 * t_99b81271ca;
+    let t_a3a0b4e343 = pre.k_30c9774ace + t_0f2bcd7e65;
+    let t_0787755afe = t_a3a0b4e343 * xi3;
+    let t_3de4f805d7 = pre.k_5f151f6df7 * t_8693a5ec29;
+    let t_49151c06ae = pre.k_45f959c8e4 * t_609dea5a76 * xi3;
+    let t_c8e7c62100 = pre.k_f9031d6ceb + t_0787755afe + t_3de4f805d7 + t_49151c06ae;
+    let t_26c9da6fff = t_609dea5a76 * t_c8e7c62100;
+    let t_7c0b7b1dba = pre.k_970d19b552 * zeta1;
+    let t_fd9476c100 = pre.k_38cafe6c1b * yaw;
+    let t_a216fb3d3d = pre.k_b89f9fe089 + t_7c0b7b1dba + t_fd9476c100;
+    let t_760a9956d5 = roll * t_a216fb3d3d;
+    let t_5e48413c51 = pre.k_07ac312844 * t_8693a5ec29;
+    let t_3b975d9471 = pre.k_82afa99ad0 + t_5e48413c51;
+    let t_881883390b = t_3b975d9471 * xi3;
+    let t_b56aeb2dc1 = pre.k_d106797af4 * t_8693a5ec29;
+    let t_8d0503cf84 = pre.k_f8e48b4373 + t_26c9da6fff + t_760a9956d5 + t_881883390b
+        + t_b56aeb2dc1;
+    let t_ce1a946607 = dyaw * t_8d0503cf84;
+    let t_4f847c92bb = pre.k_e44522ce54 * t_1a23a597da;
+    let t_9e39b4490d = pre.k_f72d2878d9 * t_9776fbc1e2;
+    let t_dd42336dce = t_4f847c92bb + t_9e39b4490d;
+    let t_e9653eab71 = t_dd42336dce * xi3;
+    let t_6ba7ce72c3 = t_0c7d0cfc74 + t_0fec0e1a80 + t_1f0e6f4e90 + t_5608dc5a5b
+        + t_8becdcf88e + t_a85d56f637 + t_c32fa63059 + t_cb30af9c8b + t_ce1a946607
+        + t_e9653eab71;
+    let t_d0cf49b22e = droll * t_6ba7ce72c3;
+    let t_e95c2f8537 = pre.k_cfa167bc36 * t_cdf39e2628;
+    let t_87a0cb391d = t_1537d51dc5 + t_1fe65e7e7b + t_32938cde42 + t_33280736c9
+        + t_379dcac005 + t_a0b4728dbd + t_ab352fd445 + t_d0cf49b22e + t_e95c2f8537;
     let t_3abc71a606 = pre.k_014158868d * t_34421447d4;
     let t_d440f59cc2 = pre.k_5609761ecf * t_5adcde80df;
     let t_066abe5157 = pre.k_d2e0afda98 + t_d440f59cc2;
@@ -7834,7 +9341,7 @@ pub fn terms<T: Real>(
         t_2a2c9a8ead,
         t_184cdb954c,
         t_17d6b0efa9,
-        t_1976c43115,
+        t_87a0cb391d,
         t_aeeb14ea2e,
         t_3b3cc03912,
         t_2ded98c541,
@@ -7897,7 +9404,7 @@ pub fn forces<T: Real>(
 ///- `19`: K[4][5] = d2V/dyawdzeta1
 ///- `20`: K[5][5] = d2V/dzeta1dzeta1
 ///
-///Total ops: 68 per call (225 hoisted to `Prepared::new`; 915 in the expression trees before elimination).
+///Total ops: 68 per call (216 hoisted to `Prepared::new`; 915 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8011,7 +9518,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 45 per call (170 hoisted to `Prepared::new`; 618 in the expression trees before elimination).
+///Total ops: 45 per call (161 hoisted to `Prepared::new`; 618 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8219,17 +9726,24 @@ pub fn outputs<T: Real>(
 ///- `4`: support_force_a
 ///- `5`: support_force_d
 ///- `6`: girder_force
+///- `7`: ramp_bending_moment_at_support
+///- `8`: ramp_bending_moment_at_pivot
+///- `9`: ramp_bending_stress_at_support
+///- `10`: ramp_bending_strain_at_support
+///- `11`: ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 105 per call (80 hoisted to `Prepared::new`; 631 in the expression trees before elimination).
+///Total ops: 110 per call (96 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 7] {
+) -> [T; 12] {
     let xi0 = q[0];
     let xi1 = q[1];
+    let xi3 = q[2];
     let roll = q[3];
+    let zeta1 = q[5];
     let dxi0 = v[0];
     let dxi1 = v[1];
     let droll = v[3];
@@ -8316,6 +9830,11 @@ pub fn observed<T: Real>(
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_e0ff814ba3 = pre.k_d037191603 * roll;
     let t_fef02e294d = t_48a4646671 + t_65d0d408b3 + t_9161e5df31 + t_e0ff814ba3;
+    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
+    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
+    let t_fc7620161a = pre.k_974465025b * xi3;
+    let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
+    let t_98c9b5cf34 = pre.k_6c2d8b1231 * zeta1;
     let support_force_a_left = t_7eb8d7b56a;
     let support_force_a_right = t_f431ff4eb9;
     let support_force_d_left = t_46d407aa09;
@@ -8323,6 +9842,11 @@ pub fn observed<T: Real>(
     let support_force_a = t_02f3511a94;
     let support_force_d = t_5465a6e710;
     let girder_force = t_fef02e294d;
+    let ramp_bending_moment_at_support = t_fa6cbe8c47;
+    let ramp_bending_moment_at_pivot = t_f1020ff8b8;
+    let ramp_bending_stress_at_support = t_fc7620161a;
+    let ramp_bending_strain_at_support = t_ad2562bbc1;
+    let ramp_lateral_bending_moment_at_pivot = t_98c9b5cf34;
     [
         support_force_a_left,
         support_force_a_right,
@@ -8331,6 +9855,11 @@ pub fn observed<T: Real>(
         support_force_a,
         support_force_d,
         girder_force,
+        ramp_bending_moment_at_support,
+        ramp_bending_moment_at_pivot,
+        ramp_bending_stress_at_support,
+        ramp_bending_strain_at_support,
+        ramp_lateral_bending_moment_at_pivot,
     ]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
@@ -8343,18 +9872,25 @@ pub fn observed<T: Real>(
 ///- `4`: d/dt support_force_a
 ///- `5`: d/dt support_force_d
 ///- `6`: d/dt girder_force
+///- `7`: d/dt ramp_bending_moment_at_support
+///- `8`: d/dt ramp_bending_moment_at_pivot
+///- `9`: d/dt ramp_bending_stress_at_support
+///- `10`: d/dt ramp_bending_strain_at_support
+///- `11`: d/dt ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 105 per call (80 hoisted to `Prepared::new`; 631 in the expression trees before elimination).
+///Total ops: 110 per call (96 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 7] {
+) -> [T; 12] {
     let dxi0 = v[0];
     let dxi1 = v[1];
+    let dxi3 = v[2];
     let droll = v[3];
+    let dzeta1 = v[5];
     let contact_a_left = u[2];
     let contact_a_right = u[3];
     let contact_d_left = u[4];
@@ -8441,6 +9977,11 @@ pub fn observed_rates<T: Real>(
     let t_f173bd79cb = a3 * pre.k_5f4aa676e5;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_51f8ab750b = t_8f847bf9a0 + t_d5268be8f7 + t_f173bd79cb + t_fb92faeaa4;
+    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
+    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
+    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
+    let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
+    let t_f57da659eb = dzeta1 * pre.k_680a1d978c;
     let rate_of_support_force_a_left = t_abf50bef99;
     let rate_of_support_force_a_right = t_8f4cb4df7e;
     let rate_of_support_force_d_left = t_e2ca73ff71;
@@ -8448,6 +9989,11 @@ pub fn observed_rates<T: Real>(
     let rate_of_support_force_a = t_88d90d7725;
     let rate_of_support_force_d = t_cc77e3f9e6;
     let rate_of_girder_force = t_51f8ab750b;
+    let rate_of_ramp_bending_moment_at_support = t_36382557f6;
+    let rate_of_ramp_bending_moment_at_pivot = t_a4d3470e40;
+    let rate_of_ramp_bending_stress_at_support = t_4c94ff2e1c;
+    let rate_of_ramp_bending_strain_at_support = t_038d05b40a;
+    let rate_of_ramp_lateral_bending_moment_at_pivot = t_f57da659eb;
     [
         rate_of_support_force_a_left,
         rate_of_support_force_a_right,
@@ -8456,42 +10002,963 @@ pub fn observed_rates<T: Real>(
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
+        rate_of_ramp_bending_moment_at_support,
+        rate_of_ramp_bending_moment_at_pivot,
+        rate_of_ramp_bending_stress_at_support,
+        rate_of_ramp_bending_strain_at_support,
+        rate_of_ramp_lateral_bending_moment_at_pivot,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
 ///
 ///Outputs, by index:
+///- `0`: cylinder_force
+///- `1`: pivot_force_along_ramp
+///- `2`: pivot_force_normal
+///- `3`: pivot_force_lateral
 ///
-///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+///Total ops: 918 per call (274 hoisted to `Prepared::new`; 11634 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 0] {
-    []
+) -> [T; 4] {
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let roll = q[3];
+    let yaw = q[4];
+    let zeta1 = q[5];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let droll = v[3];
+    let dyaw = v[4];
+    let dzeta1 = v[5];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let t_4162dee1ff = dxi1 * dxi3;
+    let t_9496664cbe = pre.k_2e16a1c829 * t_4162dee1ff;
+    let t_dcee9abcdc = a1 * pre.k_98f090558e;
+    let t_5adcde80df = roll * roll;
+    let t_6b07e5b11c = a1 * t_5adcde80df;
+    let t_fd29fab414 = pre.k_f2c0eeda40 * t_6b07e5b11c;
+    let t_84517a4091 = t_dcee9abcdc + t_fd29fab414;
+    let t_d2906d14ae = t_84517a4091 * xi3;
+    let t_75dcea3639 = a3 * pre.k_f08206d58d;
+    let t_248c5edb15 = dxi1 * dyaw;
+    let t_75eb1d9d12 = pre.k_cd3b1f97bb * t_248c5edb15;
+    let t_5ddc32b9f1 = dxi1 * roll;
+    let t_bc865c3bde = dxi3 * pre.k_4aea3e4532 * t_5ddc32b9f1;
+    let t_9a1fae652b = t_75dcea3639 + t_75eb1d9d12 + t_bc865c3bde;
+    let t_d9297330cc = roll * t_9a1fae652b;
+    let t_5586c4f2f2 = t_9496664cbe + t_d2906d14ae + t_d9297330cc;
+    let t_0f318dc72d = t_5586c4f2f2 * xi3;
+    let t_61bf7d227a = a1 * pre.k_bbfd37f597;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_16c49b8215 = a4 * pre.k_4b9e771356;
+    let t_363c3156bd = dxi1 * pre.k_365c29dd0e;
+    let t_3d614bf07d = dxi3 * pre.k_b7efee8cbe;
+    let t_205202ff57 = t_363c3156bd + t_3d614bf07d;
+    let t_3ff760216a = droll * t_205202ff57;
+    let t_41b061275a = t_16c49b8215 + t_3ff760216a;
+    let t_19e0b08dd9 = roll * t_41b061275a;
+    let t_8e783d3898 = dxi1 * pre.k_e7b76f0405;
+    let t_c6c5c08cef = dxi3 * pre.k_c32001d9a0;
+    let t_3f02c906b9 = t_8e783d3898 + t_c6c5c08cef;
+    let t_51431c8639 = droll * t_3f02c906b9;
+    let t_3a866f8406 = pre.k_606124cde2 * t_248c5edb15;
+    let t_8b682d5049 = a3 * pre.k_2ec852ff75;
+    let t_379dd44146 = t_3a866f8406 + t_8b682d5049;
+    let t_62ef3b614c = t_379dd44146 * xi3;
+    let t_f587b8ef4f = a4 * pre.k_37d026f9c6;
+    let t_433f6b579b = t_51431c8639 + t_62ef3b614c + t_f587b8ef4f;
+    let t_5442af7e96 = t_433f6b579b * xi3;
+    let t_c154dbe8de = pre.k_dcec73cebe * t_248c5edb15;
+    let t_d4e29403d2 = a3 * pre.k_f97e3826c6;
+    let t_bcf937f253 = dxi3 * dyaw;
+    let t_e390fc73b9 = pre.k_008016d940 * t_bcf937f253;
+    let t_f7f9d6d759 = t_5442af7e96 + t_c154dbe8de + t_d4e29403d2 + t_e390fc73b9;
+    let t_23fc234740 = t_f7f9d6d759 * yaw;
+    let t_0660f40f95 = droll * dxi1;
+    let t_0134d27c3e = pre.k_4f8fcc6b6a * t_0660f40f95;
+    let t_0afa60d593 = a4 * pre.k_ec9017a76a;
+    let t_6842e3a495 = t_0134d27c3e + t_0afa60d593;
+    let t_f5ccfa17df = roll * xi3;
+    let t_4266d7c688 = t_6842e3a495 * t_f5ccfa17df;
+    let t_7d2c6950d3 = pre.k_609d520237 * t_248c5edb15;
+    let t_a66e3bb787 = pre.k_88255cd86a * t_bcf937f253;
+    let t_f73045f19e = a3 * pre.k_653ce4bb38;
+    let t_0582547b5a = t_7d2c6950d3 + t_a66e3bb787 + t_f73045f19e;
+    let t_9f96388ea5 = roll * t_0582547b5a;
+    let t_562b5869d5 = t_4266d7c688 + t_9f96388ea5;
+    let t_27a640c5e8 = t_562b5869d5 * xi3;
+    let t_db49bddea1 = t_19e0b08dd9 + t_23fc234740 + t_27a640c5e8;
+    let t_18502adcab = t_609dea5a76 * t_db49bddea1;
+    let t_8f0385cd83 = dyaw * dzeta1;
+    let t_409438e349 = pre.k_a04f1b8bdc * t_8f0385cd83;
+    let t_3a439f445b = dzeta1 * pre.k_39098f191b;
+    let t_a6d5d0d49e = dyaw * pre.k_65121fd097;
+    let t_e0c0dbc64a = t_3a439f445b + t_a6d5d0d49e;
+    let t_180a98bece = droll * t_e0c0dbc64a;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_68647f0457 = a1 * pre.k_9d33e15ea2;
+    let t_a39dc55f6b = a3 * roll;
+    let t_91c3dbc7b9 = pre.k_6fefb3eec6 * t_a39dc55f6b;
+    let t_987b610365 = pre.k_724e28ef43 * zeta1;
+    let t_454c39ca50 = pre.k_eabfd09125 + t_987b610365;
+    let t_bc1a4ad97b = a3 * t_454c39ca50;
+    let t_99343b37f8 = pre.k_f9d0b2299f + t_180a98bece + t_1a39f2134f + t_68647f0457
+        + t_91c3dbc7b9 + t_bc1a4ad97b;
+    let t_4754383973 = t_99343b37f8 * xi3;
+    let t_93653d3332 = a1 * pre.k_865edb0ef3;
+    let t_c133178cb3 = pre.k_2571253cf7 * t_8f0385cd83;
+    let t_d555f13c23 = a4 * zeta1;
+    let t_d603651784 = pre.k_79bd772595 * t_d555f13c23;
+    let t_d005a68cf8 = t_93653d3332 + t_c133178cb3 + t_d603651784;
+    let t_68fee9d4b1 = t_5adcde80df * t_d005a68cf8;
+    let t_7ef6004814 = pre.k_50bf8aea08 * t_d555f13c23;
+    let t_c1422f9b13 = a1 * pre.k_464cea289b;
+    let t_0fd1e7eaba = a4 * pre.k_94d0130509;
+    let t_55f81b1068 = pre.k_ff40f6fdd6 * t_a39dc55f6b;
+    let t_7b0156ab60 = a4 * roll;
+    let t_670b9f2056 = pre.k_d8115d5851 * t_7b0156ab60;
+    let t_8055621aa0 = a0 * pre.k_1c0987dfe1;
+    let t_92cf0adbdf = a1 * pre.k_b89e571413;
+    let t_821bb3a443 = dzeta1 * pre.k_5dfd85ef1f;
+    let t_d1754ce2a9 = dyaw * pre.k_4f1f100884;
+    let t_470cf26424 = t_821bb3a443 + t_d1754ce2a9;
+    let t_bea6cb11d8 = droll * t_470cf26424;
+    let t_cc8c02e55f = pre.k_4a9963eb6c * zeta1;
+    let t_a901c72f6c = pre.k_217480078f + t_cc8c02e55f;
+    let t_c2b0aba584 = a3 * t_a901c72f6c;
+    let t_7296d043f0 = pre.k_1b072af1c6 + t_670b9f2056 + t_8055621aa0 + t_92cf0adbdf
+        + t_bea6cb11d8 + t_c2b0aba584;
+    let t_591ed96336 = t_7296d043f0 * xi3;
+    let t_38201ff33f = a3 * yaw;
+    let t_2b63835884 = t_38201ff33f * xi3;
+    let t_d00d8af90d = pre.k_67daac495c * t_2b63835884;
+    let t_e886552dba = t_55f81b1068 + t_591ed96336 + t_d00d8af90d;
+    let t_14f6a3e14d = t_e886552dba * yaw;
+    let t_41196f41d0 = a3 * pre.k_cac95c7341;
+    let t_2423374afc = a3 * pre.k_ebb9f11466;
+    let t_62c0862b49 = a1 * pre.k_926997e334;
+    let t_9a3aaafc18 = pre.k_0229b2c1a2 * t_8f0385cd83;
+    let t_fb68c1e1d1 = pre.k_2e1a0f9b65 * t_d555f13c23;
+    let t_eb307d982b = t_62c0862b49 + t_9a3aaafc18 + t_fb68c1e1d1;
+    let t_e6fd278130 = roll * t_eb307d982b;
+    let t_be9a9587d6 = t_2423374afc + t_e6fd278130;
+    let t_c4a22cee4e = t_be9a9587d6 * xi3;
+    let t_7a4a126ccb = dyaw * pre.k_36483f3020;
+    let t_81657d3122 = dzeta1 * pre.k_0a806ad2cb;
+    let t_5ed5f90a33 = t_7a4a126ccb + t_81657d3122;
+    let t_4e199b9198 = droll * t_5ed5f90a33;
+    let t_b97d454fa6 = pre.k_f31959f4e5 * t_7b0156ab60;
+    let t_e00fe0f350 = a1 * pre.k_3c87be4a47;
+    let t_f5477d7186 = a0 * pre.k_2e6f224370;
+    let t_cab85a5b9e = pre.k_8f541c8c8f * zeta1;
+    let t_8ec3b0b415 = pre.k_cc58ce7317 + t_cab85a5b9e;
+    let t_fab51e71de = a3 * t_8ec3b0b415;
+    let t_ec64854df1 = pre.k_5d69475000 + t_4e199b9198 + t_b97d454fa6 + t_e00fe0f350
+        + t_f5477d7186 + t_fab51e71de;
+    let t_f40d1b3dc6 = roll * t_ec64854df1;
+    let t_0317454a6b = t_0fd1e7eaba + t_14f6a3e14d + t_41196f41d0 + t_c4a22cee4e
+        + t_f40d1b3dc6;
+    let t_eca8c6ed10 = t_0317454a6b * yaw;
+    let t_067946f52d = t_18502adcab + t_409438e349 + t_4754383973 + t_68fee9d4b1
+        + t_7ef6004814 + t_c1422f9b13 + t_eca8c6ed10;
+    let t_74b5dad798 = t_067946f52d * t_609dea5a76;
+    let t_7887fd3dcd = a1 * pre.k_4bca01971a;
+    let t_9bc8344437 = a2 * pre.k_4bca00971a;
+    let t_b7c9273080 = t_7887fd3dcd + t_9bc8344437;
+    let t_4acf3c82a5 = roll * t_b7c9273080;
+    let t_5e99623432 = a4 * pre.k_f6642ed106;
+    let t_c36f9e0e08 = dxi1 * pre.k_29f5fb96e0;
+    let t_dd2cc54227 = dxi3 * pre.k_52b0e4e5ba;
+    let t_ddfbb87b4d = t_c36f9e0e08 + t_dd2cc54227;
+    let t_d92b2d7c82 = droll * t_ddfbb87b4d;
+    let t_f9649296c4 = t_4acf3c82a5 + t_5e99623432 + t_d92b2d7c82;
+    let t_781845666c = roll * t_f9649296c4;
+    let t_03d2646faf = a1 * pre.k_ca594e6ee1;
+    let t_89691d33c5 = pre.k_dd1d78b053 * zeta1;
+    let t_23da9b1ba3 = pre.k_68ea57e663 + t_89691d33c5;
+    let t_0aef313efc = a3 * t_23da9b1ba3;
+    let t_1632f705c2 = pre.k_64d66b9fc0 * t_bcf937f253;
+    let t_98723e514f = a3 * pre.k_4fa5ef6d30;
+    let t_c613a86fbd = pre.k_3513a42bec * t_248c5edb15;
+    let t_fe860eae28 = t_1632f705c2 + t_98723e514f + t_c613a86fbd;
+    let t_027abadc3e = roll * t_fe860eae28;
+    let t_1bbedb1a92 = a3 * pre.k_25cd1bf394;
+    let t_8fbaee41af = pre.k_a921d4311e * t_248c5edb15;
+    let t_38c4875dec = t_1bbedb1a92 + t_8fbaee41af;
+    let t_84e4c6cc09 = t_38c4875dec * t_f5ccfa17df;
+    let t_0be372fef3 = dxi1 * pre.k_1712cfb11c;
+    let t_8ad17f0f4f = dxi3 * pre.k_2909121e50;
+    let t_89454d2ed7 = t_0be372fef3 + t_8ad17f0f4f;
+    let t_19d2fea7a7 = droll * t_89454d2ed7;
+    let t_ddd124919c = a4 * pre.k_13e907f7b8;
+    let t_9ce387a357 = t_19d2fea7a7 + t_ddd124919c;
+    let t_9bfedb30cd = roll * t_9ce387a357;
+    let t_12754baa4b = t_84e4c6cc09 + t_9bfedb30cd;
+    let t_72dd83d77f = t_12754baa4b * xi3;
+    let t_b714dc659a = dxi1 * pre.k_f1bb017477;
+    let t_e413b48222 = dxi3 * pre.k_4ba4253801;
+    let t_9408e6364f = t_b714dc659a + t_e413b48222;
+    let t_0f11f7d26c = droll * t_9408e6364f;
+    let t_bb7f6b5c77 = a4 * pre.k_27a089f96c;
+    let t_3009719ff0 = pre.k_ead662ebc8 * t_248c5edb15;
+    let t_8c90ee066e = pre.k_2d48ae1581 * t_bcf937f253;
+    let t_6eefc1c472 = a4 * pre.k_2bdb3dbd6d;
+    let t_9281e5e4db = pre.k_285b354373 * t_0660f40f95;
+    let t_7320afaada = t_6eefc1c472 + t_9281e5e4db;
+    let t_c245c670c4 = t_7320afaada * xi3;
+    let t_d4a325d0ec = a3 * pre.k_8667de08df;
+    let t_540c243e5f = t_3009719ff0 + t_8c90ee066e + t_c245c670c4 + t_d4a325d0ec;
+    let t_f887b2e682 = t_540c243e5f * xi3;
+    let t_bdf62de6b6 = t_0f11f7d26c + t_bb7f6b5c77 + t_f887b2e682;
+    let t_bc52f638af = t_bdf62de6b6 * yaw;
+    let t_60db13486c = t_027abadc3e + t_72dd83d77f + t_bc52f638af;
+    let t_50c9ea0c48 = t_609dea5a76 * t_60db13486c;
+    let t_287faa3f71 = pre.k_80a755c79b * t_7b0156ab60;
+    let t_09e6cca383 = dzeta1 * pre.k_539cdcd9d4;
+    let t_a65bd569ad = dyaw * pre.k_919cda39bb;
+    let t_2519e313cf = t_09e6cca383 + t_a65bd569ad;
+    let t_300e2627b5 = droll * t_2519e313cf;
+    let t_c84f710c0b = t_a39dc55f6b * xi3;
+    let t_9f5545d93e = pre.k_2cab1c06eb * t_c84f710c0b;
+    let t_a5e8a76df2 = pre.k_2a5ec41127 * t_38201ff33f;
+    let t_bf211cef19 = a1 * pre.k_ccf822679f;
+    let t_50f7ebe459 = pre.k_bfa910da5e * zeta1;
+    let t_4283280e90 = pre.k_46bec18e80 + t_50f7ebe459;
+    let t_ef4a831d67 = a3 * t_4283280e90;
+    let t_f17a81d4ed = a0 * pre.k_d7c17ac725;
+    let t_57ce78da22 = pre.k_11d88e0130 + t_287faa3f71 + t_300e2627b5 + t_9f5545d93e
+        + t_a5e8a76df2 + t_bf211cef19 + t_ef4a831d67 + t_f17a81d4ed;
+    let t_03739962c9 = t_57ce78da22 * yaw;
+    let t_98cd3cf190 = a3 * pre.k_cdbb489b46;
+    let t_51070bf3bb = a4 * pre.k_57f8bcc7fc;
+    let t_709d0a2b02 = a1 * pre.k_5fb584d210;
+    let t_a4ea63de96 = a0 * pre.k_e41e9f5e95;
+    let t_8459fc7e6b = dzeta1 * pre.k_a0ad05fab3;
+    let t_fe06d84c3a = dyaw * pre.k_f6318ded88;
+    let t_e06c93ffb6 = t_8459fc7e6b + t_fe06d84c3a;
+    let t_ad4358bc92 = droll * t_e06c93ffb6;
+    let t_dd91047e1d = pre.k_2a4344698b * t_7b0156ab60;
+    let t_b4a66210af = pre.k_afebbf2bcb * zeta1;
+    let t_71df6cc4e7 = pre.k_a20c09dbcb + t_b4a66210af;
+    let t_eccee94af2 = a3 * t_71df6cc4e7;
+    let t_88007fdb1a = pre.k_d9951ec35c + t_709d0a2b02 + t_a4ea63de96 + t_ad4358bc92
+        + t_dd91047e1d + t_eccee94af2;
+    let t_5d55666b25 = roll * t_88007fdb1a;
+    let t_640886c0d3 = a3 * pre.k_c7b8d38b50;
+    let t_2f69102d5d = t_51070bf3bb + t_5d55666b25 + t_640886c0d3;
+    let t_bcc122d5e2 = t_2f69102d5d * xi3;
+    let t_2340516dc3 = pre.k_47dd9e1e66 * t_d555f13c23;
+    let t_6350b06730 = pre.k_7757b72c32 * t_8f0385cd83;
+    let t_e7c13aac4b = a1 * pre.k_b69d9a18bb;
+    let t_4e07caaf87 = t_2340516dc3 + t_6350b06730 + t_e7c13aac4b;
+    let t_cac4a086b4 = roll * t_4e07caaf87;
+    let t_6a33b868bf = t_03739962c9 + t_98cd3cf190 + t_bcc122d5e2 + t_cac4a086b4;
+    let t_72af2e5711 = t_6a33b868bf * yaw;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_d7dcbb71c1 = pre.k_c6f76eb68a * t_a39dc55f6b;
+    let t_a2c5efbd4b = dzeta1 * pre.k_711295f7b2;
+    let t_db3c5a2b10 = dyaw * pre.k_1c00f147e6;
+    let t_5f8d48b645 = t_a2c5efbd4b + t_db3c5a2b10;
+    let t_e8f34d9762 = droll * t_5f8d48b645;
+    let t_4bedd53ce1 = pre.k_15d128e63f * t_8f0385cd83;
+    let t_53e221f52b = a1 * pre.k_7623f2db45;
+    let t_a785e7dd2f = pre.k_428ec0dcc5 * t_d555f13c23;
+    let t_1d14be91b3 = pre.k_a01a5fc41f * t_d555f13c23;
+    let t_381c95843e = pre.k_809f3c13e0 * t_8f0385cd83;
+    let t_6137224219 = a1 * pre.k_65e8a4fb00;
+    let t_55437f7c4c = t_1d14be91b3 + t_381c95843e + t_6137224219;
+    let t_f621d3d66f = t_55437f7c4c * t_5adcde80df;
+    let t_188e17442a = t_4bedd53ce1 + t_53e221f52b + t_a785e7dd2f + t_f621d3d66f;
+    let t_f5cf0a034e = t_188e17442a * xi3;
+    let t_1eab8ade93 = pre.k_1c12009700 + t_03d2646faf + t_0aef313efc + t_50c9ea0c48
+        + t_72af2e5711 + t_9be307c619 + t_d7dcbb71c1 + t_e8f34d9762 + t_f5cf0a034e;
+    let t_a17e757e56 = t_1eab8ade93 * t_8693a5ec29;
+    let t_d7e3254976 = a2 * pre.k_bbfd38f597;
+    let t_09a6cfe8a5 = a2 * pre.k_f0f6e65da3;
+    let t_8c626f2dd9 = a1 * pre.k_f0f6e35da3;
+    let t_d30c3cd9bd = a1 * xi3;
+    let t_92ca413a34 = pre.k_432346373a * t_d30c3cd9bd;
+    let t_ab876c4d68 = pre.k_df5b1fde06 * t_4162dee1ff;
+    let t_8af1b84162 = t_92ca413a34 + t_ab876c4d68;
+    let t_d1cc250d7e = t_8af1b84162 * xi3;
+    let t_9d2a79a3d4 = t_09a6cfe8a5 + t_8c626f2dd9 + t_d1cc250d7e;
+    let t_413352abf5 = t_9d2a79a3d4 * yaw;
+    let t_67a12dcd1c = dxi3 * pre.k_9646c02392;
+    let t_c27a7fbc7d = dxi1 * pre.k_226efd1311;
+    let t_272f89e42b = t_67a12dcd1c + t_c27a7fbc7d;
+    let t_82821bd3bd = droll * t_272f89e42b;
+    let t_e42138740c = a4 * pre.k_baff626aec;
+    let t_94014ceb77 = pre.k_69c7cca35b * t_248c5edb15;
+    let t_c0aa774c1b = a3 * pre.k_f8ecac0263;
+    let t_a8215f8f2c = t_94014ceb77 + t_c0aa774c1b;
+    let t_f47203091a = t_a8215f8f2c * xi3;
+    let t_6121afe8ff = t_82821bd3bd + t_e42138740c + t_f47203091a;
+    let t_63ca8757b3 = t_6121afe8ff * xi3;
+    let t_ca76741ad6 = t_413352abf5 + t_63ca8757b3;
+    let t_da53ca18ec = t_ca76741ad6 * yaw;
+    let t_99113514c3 = t_0f318dc72d + t_61bf7d227a + t_74b5dad798 + t_781845666c
+        + t_a17e757e56 + t_d7e3254976 + t_da53ca18ec;
+    let t_67ed2d9811 = a4 * pre.k_770abda792;
+    let t_96115aefec = a3 * pre.k_2ec39a70f0;
+    let t_7faeca4a52 = t_67ed2d9811 + t_96115aefec;
+    let t_1020e0f0a8 = t_7faeca4a52 * yaw;
+    let t_24afd5b63e = a1 * pre.k_bc7961f750;
+    let t_85bb71cc47 = pre.k_367b64d775 * t_d555f13c23;
+    let t_8f962b3918 = pre.k_a1f2f1e0cf * t_8f0385cd83;
+    let t_4287f7cf2a = a1 * pre.k_c594f65d25;
+    let t_9a5784cb0a = a2 * pre.k_fb32128a1f;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_32de912aae = t_4169bae1ff * xi3;
+    let t_abc876d2e6 = pre.k_05f8574967 * t_32de912aae;
+    let t_06a9aca702 = t_4287f7cf2a + t_9a5784cb0a + t_abc876d2e6;
+    let t_2808e9e84c = t_06a9aca702 * yaw;
+    let t_039a271751 = a4 * pre.k_569688116e;
+    let t_82b928ecbe = pre.k_b992d87ee5 * t_0660f40f95;
+    let t_6fede86332 = a1 * roll;
+    let t_90dd9407ae = pre.k_5c722cf2f0 * t_6fede86332;
+    let t_43d088f934 = t_039a271751 + t_82b928ecbe + t_90dd9407ae;
+    let t_2cf600ba87 = t_43d088f934 * xi3;
+    let t_be607117ec = a3 * pre.k_0337e8d0f3;
+    let t_d6cf4d5e87 = pre.k_b04bf12520 * t_bcf937f253;
+    let t_dbf8f49852 = pre.k_7bc8eb2d02 * t_248c5edb15;
+    let t_5eba19f42a = dxi1 * pre.k_4a3143922b;
+    let t_b0f291f413 = dxi3 * pre.k_070a1b4249;
+    let t_4ea509fd0b = t_5eba19f42a + t_b0f291f413;
+    let t_feb8564a66 = t_4ea509fd0b * t_5ddc32b9f1;
+    let t_6ba6bce573 = t_2808e9e84c + t_2cf600ba87 + t_be607117ec + t_d6cf4d5e87
+        + t_dbf8f49852 + t_feb8564a66;
+    let t_2d5c57682f = t_6ba6bce573 * yaw;
+    let t_6403e3cb23 = a4 * pre.k_0b0030fd16;
+    let t_c8445a9ff2 = dxi1 * pre.k_561c9781a5;
+    let t_d43beab047 = dxi3 * pre.k_251b290039;
+    let t_4adc02735c = t_c8445a9ff2 + t_d43beab047;
+    let t_9c2a41e4e0 = droll * t_4adc02735c;
+    let t_1f58966379 = a1 * pre.k_0e078ff66c;
+    let t_ac0a9dd62b = a2 * pre.k_7448c78a2e;
+    let t_92f33070f8 = t_1f58966379 + t_ac0a9dd62b;
+    let t_f12c73662a = roll * t_92f33070f8;
+    let t_d1058e62c9 = t_6403e3cb23 + t_9c2a41e4e0 + t_f12c73662a;
+    let t_67b154d398 = roll * t_d1058e62c9;
+    let t_4d79b1089c = roll * t_4169bae1ff;
+    let t_000d0dafb2 = pre.k_c80a72bac8 * t_4d79b1089c;
+    let t_1284e6a9f1 = pre.k_2532af80ff * t_248c5edb15;
+    let t_38b4b019ca = a3 * pre.k_040dfa93ff;
+    let t_e37037ef2b = t_000d0dafb2 + t_1284e6a9f1 + t_38b4b019ca;
+    let t_9a14c831a3 = t_e37037ef2b * t_f5ccfa17df;
+    let t_b93371519a = t_2d5c57682f + t_67b154d398 + t_9a14c831a3;
+    let t_ca9d633f15 = t_609dea5a76 * t_b93371519a;
+    let t_37ea5707fa = t_1020e0f0a8 + t_24afd5b63e + t_85bb71cc47 + t_8f962b3918
+        + t_ca9d633f15;
+    let t_205726ad13 = t_37ea5707fa * t_8693a5ec29;
+    let t_1f46dd9285 = dxi1 * pre.k_078b5aebb8;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
+    let t_61dd8195ce = t_1f46dd9285 + t_29e54b96ce;
+    let t_3afdbe6649 = dxi1 * t_61dd8195ce;
+    let t_c7655bcd34 = pre.k_3d8d04f017 * t_d30c3cd9bd;
+    let t_1211b4bef7 = a1 * pre.k_90c32ae5a7;
+    let t_bf9fdc6d3f = dzeta1 * pre.k_620bc77618;
+    let t_fec6e3d53c = dyaw * pre.k_878c7d9134;
+    let t_e6629d7242 = t_bf9fdc6d3f + t_fec6e3d53c;
+    let t_2fc74d7941 = droll * t_e6629d7242;
+    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
+    let t_55a597de82 = pre.k_aaba375db7 * t_a39dc55f6b;
+    let t_5f62d01611 = pre.k_29278fafd7 * t_38201ff33f;
+    let t_0a483e7e59 = pre.k_20a269fa01 * t_bcf937f253;
+    let t_26c855a49f = a3 * pre.k_2c38195d18;
+    let t_dc868381f8 = pre.k_19c6a83237 * t_248c5edb15;
+    let t_2d5a2ef5f4 = dxi1 * pre.k_7e8a24ac59;
+    let t_b83e41e5fc = dxi3 * pre.k_b1e3d58e6f;
+    let t_759398358a = t_2d5a2ef5f4 + t_b83e41e5fc;
+    let t_e773d82952 = t_5ddc32b9f1 * t_759398358a;
+    let t_1cdf68ae5b = t_0a483e7e59 + t_26c855a49f + t_dc868381f8 + t_e773d82952;
+    let t_0e4264b111 = roll * t_1cdf68ae5b;
+    let t_861106c01e = dxi3 * pre.k_78bf3289ca;
+    let t_b74efaf3d6 = dxi1 * pre.k_597bee699d;
+    let t_88eec929c4 = t_861106c01e + t_b74efaf3d6;
+    let t_15c689ce0b = dxi1 * t_88eec929c4;
+    let t_ba3eb98fc1 = pre.k_135cd0a268 * t_d30c3cd9bd;
+    let t_af6d97c15e = t_15c689ce0b + t_ba3eb98fc1;
+    let t_1c280f663c = t_af6d97c15e * yaw;
+    let t_2f03f35a72 = a1 * pre.k_88d2128144;
+    let t_d223370b21 = a2 * pre.k_202bd69a70;
+    let t_1b33824ae6 = t_2f03f35a72 + t_d223370b21;
+    let t_32bb0914af = roll * t_1b33824ae6;
+    let t_2b7d19b547 = dxi3 * pre.k_1c472fd7ee;
+    let t_cc4be8aa71 = dxi1 * pre.k_8b4d76b10f;
+    let t_f5d2292314 = t_2b7d19b547 + t_cc4be8aa71;
+    let t_353258d2e7 = droll * t_f5d2292314;
+    let t_b055f60059 = a4 * pre.k_7ff7463a44;
+    let t_68d7106b1b = pre.k_11ef4f0fcd * t_4d79b1089c;
+    let t_70b10b72bf = pre.k_3228d4fa80 * t_248c5edb15;
+    let t_a6344041f1 = a3 * pre.k_a610aa59fc;
+    let t_c8d4519038 = t_68d7106b1b + t_70b10b72bf + t_a6344041f1;
+    let t_e0075da4f2 = t_c8d4519038 * xi3;
+    let t_4076c748a0 = t_1c280f663c + t_32bb0914af + t_353258d2e7 + t_b055f60059
+        + t_e0075da4f2;
+    let t_2cff6f7031 = t_4076c748a0 * yaw;
+    let t_23a3a7e133 = pre.k_de59a8e8be * t_0660f40f95;
+    let t_5051f63746 = pre.k_f564391a1b * t_6fede86332;
+    let t_d5a53b47c1 = a4 * pre.k_644741de38;
+    let t_25bbb5bc7b = t_23a3a7e133 + t_5051f63746 + t_d5a53b47c1;
+    let t_9060a8a00a = t_25bbb5bc7b * t_f5ccfa17df;
+    let t_a4847bf162 = t_0e4264b111 + t_2cff6f7031 + t_9060a8a00a;
+    let t_bfa07e5656 = t_609dea5a76 * t_a4847bf162;
+    let t_fea734173e = pre.k_331bd4e1cb * zeta1;
+    let t_051967a931 = pre.k_9c5f18deda + t_fea734173e;
+    let t_ebc369704e = a3 * t_051967a931;
+    let t_4b5aed0baa = pre.k_631e5a0302 + t_1211b4bef7 + t_2fc74d7941 + t_4613f87cf6
+        + t_55a597de82 + t_5f62d01611 + t_bfa07e5656 + t_ebc369704e;
+    let t_e103dfd162 = t_4b5aed0baa * t_609dea5a76;
+    let t_65cfbd99ca = a2 * pre.k_0837ce1ab5;
+    let t_f92e985f8f = a1 * pre.k_0837cb1ab5;
+    let t_04f60a2439 = t_65cfbd99ca + t_f92e985f8f;
+    let t_115c223cdb = roll * t_04f60a2439;
+    let t_74237408f9 = dxi1 * pre.k_d3c9bf95a2;
+    let t_97af7cc6c9 = dxi3 * pre.k_68779f688d;
+    let t_b2bdd1fad6 = t_74237408f9 + t_97af7cc6c9;
+    let t_3c95b71fa6 = droll * t_b2bdd1fad6;
+    let t_6db3c1e6ff = pre.k_4802f55bb1 * t_4d79b1089c;
+    let t_874dae67e9 = a3 * pre.k_311033cf4a;
+    let t_f55306015f = pre.k_06b75c8d51 * t_248c5edb15;
+    let t_8bd8aa97e6 = t_6db3c1e6ff + t_874dae67e9 + t_f55306015f;
+    let t_5d628cb281 = t_8bd8aa97e6 * xi3;
+    let t_678e231a92 = a4 * pre.k_a1075692b7;
+    let t_83f8e83a8e = dxi1 * pre.k_2980211d2b;
+    let t_cd056f4d38 = dxi3 * pre.k_80fdd601ab;
+    let t_919d453c03 = t_83f8e83a8e + t_cd056f4d38;
+    let t_0378e72c09 = dxi1 * t_919d453c03;
+    let t_f41b55ec68 = pre.k_0c285652fa * t_d30c3cd9bd;
+    let t_96317997d7 = t_0378e72c09 + t_f41b55ec68;
+    let t_95e4165291 = t_96317997d7 * yaw;
+    let t_fec09bb722 = t_115c223cdb + t_3c95b71fa6 + t_5d628cb281 + t_678e231a92
+        + t_95e4165291;
+    let t_ee1d8ff08f = t_fec09bb722 * yaw;
+    let t_1383a2758c = t_205726ad13 + t_3afdbe6649 + t_c7655bcd34 + t_e103dfd162
+        + t_ee1d8ff08f;
+    let t_3ef0b7123e = pre.k_596b69268b * t_d30c3cd9bd;
+    let t_0cb6dc38a4 = dxi1 * pre.k_3c6ce8acd5;
+    let t_a3743b61b3 = dxi3 * pre.k_926574725f;
+    let t_8c15ee2363 = t_0cb6dc38a4 + t_a3743b61b3;
+    let t_87682afe3b = dxi1 * t_8c15ee2363;
+    let t_8b2fc9a621 = t_3ef0b7123e + t_87682afe3b;
+    let t_2096556de5 = t_8b2fc9a621 * yaw;
+    let t_25b36be217 = a1 * pre.k_3d69fe317a;
+    let t_6d77415103 = a2 * pre.k_b0e08419c3;
+    let t_53f67f1519 = t_25b36be217 + t_6d77415103;
+    let t_4db47baa56 = roll * t_53f67f1519;
+    let t_0c0ce5432b = pre.k_0a6cdece52 * t_0660f40f95;
+    let t_64b70db96c = a4 * pre.k_972f7df8f2;
+    let t_2d0dcfabba = t_0c0ce5432b + t_64b70db96c;
+    let t_3f336163e3 = t_2d0dcfabba * xi3;
+    let t_518fc7a651 = pre.k_83ab5d3776 * t_4d79b1089c;
+    let t_6cbeef5519 = a3 * pre.k_4882853a31;
+    let t_b14595d7c3 = pre.k_75b76377d4 * t_bcf937f253;
+    let t_debcdffd5c = pre.k_6046079a70 * t_248c5edb15;
+    let t_541f04ae85 = t_3f336163e3 + t_518fc7a651 + t_6cbeef5519 + t_b14595d7c3
+        + t_debcdffd5c;
+    let t_927110f7bf = t_541f04ae85 * xi3;
+    let t_560fcfa537 = dxi1 * pre.k_a70461af42;
+    let t_9a65ddb0a5 = dxi3 * pre.k_9a0ce07933;
+    let t_a9f571db45 = t_560fcfa537 + t_9a65ddb0a5;
+    let t_97f80ff932 = droll * t_a9f571db45;
+    let t_f7df56debb = a4 * pre.k_fe87a1e316;
+    let t_a9f3335c2d = t_2096556de5 + t_4db47baa56 + t_927110f7bf + t_97f80ff932
+        + t_f7df56debb;
+    let t_2160531fef = t_a9f3335c2d * yaw;
+    let t_6dcef74248 = a3 * pre.k_be735d98e8;
+    let t_dd274a6f02 = pre.k_dd797650d7 * t_248c5edb15;
+    let t_6229e030d4 = t_6dcef74248 + t_dd274a6f02;
+    let t_8bf8ab4f48 = t_6229e030d4 * t_f5ccfa17df;
+    let t_7b94453578 = a4 * pre.k_c0f55b948d;
+    let t_60bade932f = dxi1 * pre.k_f2a97b65cf;
+    let t_f5738b6dbc = dxi3 * pre.k_3f77b349c3;
+    let t_87fa2fb004 = t_60bade932f + t_f5738b6dbc;
+    let t_b9ff38326b = droll * t_87fa2fb004;
+    let t_cc82fde885 = pre.k_097ef2c603 * t_6fede86332;
+    let t_a20717ab92 = t_7b94453578 + t_b9ff38326b + t_cc82fde885;
+    let t_bc131302fb = roll * t_a20717ab92;
+    let t_e8d4dfb17c = t_8bf8ab4f48 + t_bc131302fb;
+    let t_28d612638a = t_e8d4dfb17c * xi3;
+    let t_4b1a33f371 = pre.k_0b1130a750 * t_bcf937f253;
+    let t_0a16c97856 = dxi3 * pre.k_28bd749b92;
+    let t_2859fa7f17 = dxi1 * pre.k_2a0a44eca5;
+    let t_42ed15fd4b = t_0a16c97856 + t_2859fa7f17;
+    let t_5a58f13443 = t_42ed15fd4b * t_5ddc32b9f1;
+    let t_c8ac74b09f = pre.k_0aebaf86b2 * t_248c5edb15;
+    let t_d3b74b31b3 = a3 * pre.k_5e38e57e07;
+    let t_41336e2b6c = t_4b1a33f371 + t_5a58f13443 + t_c8ac74b09f + t_d3b74b31b3;
+    let t_4ff8526d07 = roll * t_41336e2b6c;
+    let t_b29e381cd0 = t_2160531fef + t_28d612638a + t_4ff8526d07;
+    let t_02e05954fa = t_609dea5a76 * t_b29e381cd0;
+    let t_8b5f2ca585 = pre.k_6920dfe3bf * zeta1;
+    let t_8a31857842 = pre.k_03b5f66876 + t_8b5f2ca585;
+    let t_0b2d944215 = a3 * t_8a31857842;
+    let t_0288b40794 = a0 * pre.k_dfe8e2a8f2;
+    let t_184f9300fb = pre.k_aee6f74022 * t_7b0156ab60;
+    let t_dced974763 = pre.k_e4950c9c10 * zeta1;
+    let t_0e67df0a3d = pre.k_bb3f0bfd73 + t_dced974763;
+    let t_3f12bf7b8e = a3 * t_0e67df0a3d;
+    let t_75b09e7954 = pre.k_fbb81ad6a7 * t_c84f710c0b;
+    let t_8a567afbd0 = pre.k_4a6625baee * t_38201ff33f;
+    let t_a0ab18849e = a1 * pre.k_a9ee9fa49f;
+    let t_04c2e80570 = dyaw * pre.k_39aa5af02e;
+    let t_e2c1d9bed7 = dzeta1 * pre.k_20f6ba19a7;
+    let t_d403ff36c0 = t_04c2e80570 + t_e2c1d9bed7;
+    let t_f17e37a4bb = droll * t_d403ff36c0;
+    let t_9327d34142 = pre.k_de6ec2e170 + t_0288b40794 + t_184f9300fb + t_3f12bf7b8e
+        + t_75b09e7954 + t_8a567afbd0 + t_a0ab18849e + t_f17e37a4bb;
+    let t_8d556c7aca = t_9327d34142 * yaw;
+    let t_00b3772dce = pre.k_82f4061bef * t_d555f13c23;
+    let t_5fe7a77743 = a1 * pre.k_a31de09afe;
+    let t_fd313a4286 = pre.k_b2c1e9c3ce * t_8f0385cd83;
+    let t_a52a01e104 = t_00b3772dce + t_5fe7a77743 + t_fd313a4286;
+    let t_c3cc390f91 = roll * t_a52a01e104;
+    let t_e80582046d = a3 * pre.k_3c05cf45da;
+    let t_0266699dc3 = a4 * pre.k_7cebe6ca37;
+    let t_02e7044556 = a1 * pre.k_8216b45c73;
+    let t_04be78b451 = pre.k_910e56c31b * t_7b0156ab60;
+    let t_16bf248363 = a0 * pre.k_e7bf594dd2;
+    let t_d7000474a5 = pre.k_8a6bc2c269 * zeta1;
+    let t_6d7d270a4f = pre.k_fc0123f810 + t_d7000474a5;
+    let t_bb2435824e = a3 * t_6d7d270a4f;
+    let t_f1d08384d2 = dzeta1 * pre.k_1df281e642;
+    let t_fc780ac7e7 = dyaw * pre.k_ecfee8f0da;
+    let t_112bd70ed9 = t_f1d08384d2 + t_fc780ac7e7;
+    let t_dbbad590f4 = droll * t_112bd70ed9;
+    let t_aa9ce9853d = pre.k_a07697bc85 + t_02e7044556 + t_04be78b451 + t_16bf248363
+        + t_bb2435824e + t_dbbad590f4;
+    let t_05e279282c = roll * t_aa9ce9853d;
+    let t_e9910a02e1 = a3 * pre.k_d2c77f9d0d;
+    let t_946e949816 = t_0266699dc3 + t_05e279282c + t_e9910a02e1;
+    let t_ec130f3158 = t_946e949816 * xi3;
+    let t_0b3d8a7632 = t_8d556c7aca + t_c3cc390f91 + t_e80582046d + t_ec130f3158;
+    let t_155fe2a530 = t_0b3d8a7632 * yaw;
+    let t_61dd77eba7 = dzeta1 * pre.k_e9b36c8fe3;
+    let t_9f230513b2 = dyaw * pre.k_1ff87a3f33;
+    let t_39da56f9c7 = t_61dd77eba7 + t_9f230513b2;
+    let t_24f6978e42 = droll * t_39da56f9c7;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_4d465caf9a = a1 * pre.k_51f9d5c017;
+    let t_541619800c = pre.k_6ab2177e03 * t_d555f13c23;
+    let t_826da82753 = pre.k_1885a5dc6b * t_8f0385cd83;
+    let t_2a9e2f0e01 = a1 * pre.k_affe19eb52;
+    let t_422ad6ca28 = pre.k_4327f78db0 * t_8f0385cd83;
+    let t_e4056dc31e = pre.k_8965e86ff8 * t_d555f13c23;
+    let t_6aea51a4ff = t_2a9e2f0e01 + t_422ad6ca28 + t_e4056dc31e;
+    let t_d8837d430c = t_5adcde80df * t_6aea51a4ff;
+    let t_e3804fbcca = t_4d465caf9a + t_541619800c + t_826da82753 + t_d8837d430c;
+    let t_b477b000d6 = t_e3804fbcca * xi3;
+    let t_d22b6efb72 = a1 * pre.k_8511a718c4;
+    let t_e2c13605cf = pre.k_f00a3f67fc * t_a39dc55f6b;
+    let t_484b7a5cdb = pre.k_4f252f3cfb + t_02e05954fa + t_0b2d944215 + t_155fe2a530
+        + t_24f6978e42 + t_80a36aa460 + t_b477b000d6 + t_d22b6efb72 + t_e2c13605cf;
+    let t_03afde7816 = t_484b7a5cdb * t_8693a5ec29;
+    let t_056ce0503d = a4 * pre.k_1473ea3476;
+    let t_7077641fb4 = dxi1 * pre.k_acc13eb273;
+    let t_c010f118ef = dxi3 * pre.k_9a60c87d2b;
+    let t_5b3da0ba21 = t_7077641fb4 + t_c010f118ef;
+    let t_6c4e6f5130 = droll * t_5b3da0ba21;
+    let t_5e55ffe3eb = a2 * pre.k_b9a5683ef5;
+    let t_64b12a4cb4 = a1 * pre.k_b9a5693ef5;
+    let t_cb1fd9b076 = t_5e55ffe3eb + t_64b12a4cb4;
+    let t_df469b9818 = roll * t_cb1fd9b076;
+    let t_5e4f2c8c7a = t_056ce0503d + t_6c4e6f5130 + t_df469b9818;
+    let t_1356dcae0e = roll * t_5e4f2c8c7a;
+    let t_8b440ca60d = a1 * pre.k_272d16b82d;
+    let t_90d16de17b = pre.k_2e056e3df0 * t_d555f13c23;
+    let t_efff79db20 = pre.k_57abce358a * t_8f0385cd83;
+    let t_f617560c41 = t_8b440ca60d + t_90d16de17b + t_efff79db20;
+    let t_0f25c9f292 = t_5adcde80df * t_f617560c41;
+    let t_2b0746c7df = dxi3 * pre.k_3bb7aba5a9;
+    let t_f7c2f146ca = dxi1 * pre.k_de2d20232c;
+    let t_c7cb2c165c = t_2b0746c7df + t_f7c2f146ca;
+    let t_3f380545e8 = t_5ddc32b9f1 * t_c7cb2c165c;
+    let t_4482e7795d = pre.k_00853a620f * t_bcf937f253;
+    let t_064a80aaa5 = a4 * pre.k_4154006055;
+    let t_114a6134c9 = pre.k_a49950bb2b * t_248c5edb15;
+    let t_f32b4c04d7 = a3 * pre.k_032fd33f53;
+    let t_ec23072ab4 = t_114a6134c9 + t_f32b4c04d7;
+    let t_2c49e31ed6 = t_ec23072ab4 * xi3;
+    let t_4ab661ef29 = pre.k_3442d82aa0 * t_6fede86332;
+    let t_9d2df374af = dxi3 * pre.k_e314b322b7;
+    let t_afc367f3ae = dxi1 * pre.k_794cf7ae75;
+    let t_2bc30e60b7 = t_9d2df374af + t_afc367f3ae;
+    let t_910d9fedd4 = droll * t_2bc30e60b7;
+    let t_46b8797bab = t_064a80aaa5 + t_2c49e31ed6 + t_4ab661ef29 + t_910d9fedd4;
+    let t_4ca1292423 = t_46b8797bab * xi3;
+    let t_a88783572f = a3 * pre.k_f7846c87d0;
+    let t_cb5a6f90a2 = pre.k_a7d3bde85f * t_248c5edb15;
+    let t_35bbad7072 = a1 * pre.k_8d482050f0;
+    let t_77968bb263 = a2 * pre.k_a44da1078d;
+    let t_bc7350e1cf = pre.k_8c4c10e8f6 * t_32de912aae;
+    let t_ae2f1ad925 = t_35bbad7072 + t_77968bb263 + t_bc7350e1cf;
+    let t_eff4c861c7 = t_ae2f1ad925 * yaw;
+    let t_aaf3a9eb95 = t_3f380545e8 + t_4482e7795d + t_4ca1292423 + t_a88783572f
+        + t_cb5a6f90a2 + t_eff4c861c7;
+    let t_38fc7c7118 = t_aaf3a9eb95 * yaw;
+    let t_31c84711d7 = pre.k_d326f6e15d * t_248c5edb15;
+    let t_4489e8b1ed = a3 * pre.k_dc842faa79;
+    let t_5c634a2417 = pre.k_011475adfa * t_bcf937f253;
+    let t_83772ac587 = pre.k_3bb0b188c1 * t_4d79b1089c;
+    let t_0a20af2d17 = t_31c84711d7 + t_4489e8b1ed + t_5c634a2417 + t_83772ac587;
+    let t_20b8da4105 = roll * t_0a20af2d17;
+    let t_767c6db8c1 = a4 * pre.k_f1b4dc18d6;
+    let t_ee3701679f = pre.k_ed204fc55a * t_0660f40f95;
+    let t_581acc0618 = t_767c6db8c1 + t_ee3701679f;
+    let t_e3257b4645 = t_581acc0618 * t_f5ccfa17df;
+    let t_3b739bb943 = t_20b8da4105 + t_e3257b4645;
+    let t_9a84b259d0 = t_3b739bb943 * xi3;
+    let t_0f9529176c = dxi1 * pre.k_c82c964138;
+    let t_d7af3a04ae = dxi3 * pre.k_a0a6a9d946;
+    let t_b5e532ed79 = t_0f9529176c + t_d7af3a04ae;
+    let t_0f4ac9bef5 = droll * t_b5e532ed79;
+    let t_cb3184fdb8 = a4 * pre.k_99f03e8d96;
+    let t_2dcf93262d = a1 * pre.k_3a0809f59d;
+    let t_50c762bf3a = a2 * pre.k_ffdcb0f36e;
+    let t_23db310db1 = t_2dcf93262d + t_50c762bf3a;
+    let t_f0d4267294 = roll * t_23db310db1;
+    let t_65bbbcc8f7 = t_0f4ac9bef5 + t_cb3184fdb8 + t_f0d4267294;
+    let t_dacb2c8f4e = roll * t_65bbbcc8f7;
+    let t_db3fcd70b2 = t_38fc7c7118 + t_9a84b259d0 + t_dacb2c8f4e;
+    let t_26ca18df72 = t_609dea5a76 * t_db3fcd70b2;
+    let t_31f148d6b7 = pre.k_2a6b32409e * t_8f0385cd83;
+    let t_40d0a6efb0 = a1 * pre.k_6b3b72027e;
+    let t_62cf0c1513 = dyaw * pre.k_76dda7862a;
+    let t_69029a6a23 = dzeta1 * pre.k_ea98a94b6c;
+    let t_471115c9f7 = t_62cf0c1513 + t_69029a6a23;
+    let t_0de4b1555b = droll * t_471115c9f7;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_bd5752dd88 = pre.k_3d23e538bb * t_a39dc55f6b;
+    let t_d798777976 = a1 * pre.k_0ff60e4db5;
+    let t_78e72135e1 = pre.k_a4bab86bac * zeta1;
+    let t_bc0913431b = pre.k_2e71951ca2 + t_78e72135e1;
+    let t_ed636e4281 = a3 * t_bc0913431b;
+    let t_d8c7326784 = pre.k_0b9b4aca84 + t_0de4b1555b + t_6216d3a3c7 + t_bd5752dd88
+        + t_d798777976 + t_ed636e4281;
+    let t_5a53534c22 = t_d8c7326784 * xi3;
+    let t_2f12ae91cf = a0 * pre.k_84b88eadcb;
+    let t_5de16cc0cc = dzeta1 * pre.k_08aff70f53;
+    let t_6cc08abecb = dyaw * pre.k_88728e043a;
+    let t_29cf8135a0 = t_5de16cc0cc + t_6cc08abecb;
+    let t_53f7ca6084 = droll * t_29cf8135a0;
+    let t_e1482d379a = a1 * pre.k_33ea046ccc;
+    let t_dcd02e2fe9 = pre.k_042f094376 * zeta1;
+    let t_178c10baa4 = pre.k_d44ca4a70e + t_dcd02e2fe9;
+    let t_e512edc4db = a3 * t_178c10baa4;
+    let t_eb2fe11f3a = pre.k_b4dc5af2c1 * t_7b0156ab60;
+    let t_47da2faae5 = pre.k_e177b9f696 + t_2f12ae91cf + t_53f7ca6084 + t_e1482d379a
+        + t_e512edc4db + t_eb2fe11f3a;
+    let t_12f861a007 = roll * t_47da2faae5;
+    let t_1c0a5453e1 = a3 * pre.k_42d807ab23;
+    let t_0b49c72770 = a1 * pre.k_e9a437ee60;
+    let t_6c316cae75 = pre.k_a3abd167b4 * t_8f0385cd83;
+    let t_b29090b83c = pre.k_037bdca088 * t_d555f13c23;
+    let t_e765ed1f1c = t_0b49c72770 + t_6c316cae75 + t_b29090b83c;
+    let t_82b76a1218 = roll * t_e765ed1f1c;
+    let t_ae9e08d836 = t_1c0a5453e1 + t_82b76a1218;
+    let t_77a6a1869c = t_ae9e08d836 * xi3;
+    let t_237a3c4735 = pre.k_51818eda2b * t_7b0156ab60;
+    let t_8a50a21305 = a0 * pre.k_43fb61e0d5;
+    let t_8ef38b6c00 = a1 * pre.k_f8cc9cbb0b;
+    let t_c13823d203 = pre.k_20c9fb051e * zeta1;
+    let t_a6f1a539e0 = pre.k_c7baad06c4 + t_c13823d203;
+    let t_b450baaab3 = a3 * t_a6f1a539e0;
+    let t_9d2af661cb = dzeta1 * pre.k_365645b525;
+    let t_cfc955173f = dyaw * pre.k_bfaf70dc7e;
+    let t_31157124a5 = t_9d2af661cb + t_cfc955173f;
+    let t_f71a29c754 = droll * t_31157124a5;
+    let t_e4d8c9ee35 = pre.k_9bc7cdf442 + t_237a3c4735 + t_8a50a21305 + t_8ef38b6c00
+        + t_b450baaab3 + t_f71a29c754;
+    let t_90d162d3b5 = t_e4d8c9ee35 * xi3;
+    let t_944773b7e6 = pre.k_295ce69f94 * t_2b63835884;
+    let t_fb9f87483c = pre.k_b394779465 * t_a39dc55f6b;
+    let t_f456fc73ee = t_90d162d3b5 + t_944773b7e6 + t_fb9f87483c;
+    let t_9ae8131ed2 = t_f456fc73ee * yaw;
+    let t_abcd6d5f33 = a4 * pre.k_1736e53fa6;
+    let t_e76a5771f2 = a3 * pre.k_d655d6b010;
+    let t_95fceec5e7 = t_12f861a007 + t_77a6a1869c + t_9ae8131ed2 + t_abcd6d5f33
+        + t_e76a5771f2;
+    let t_733c49a21f = t_95fceec5e7 * yaw;
+    let t_f3a617e5da = pre.k_58515a1bf5 * t_d555f13c23;
+    let t_c7962f2501 = t_0f25c9f292 + t_26ca18df72 + t_31f148d6b7 + t_40d0a6efb0
+        + t_5a53534c22 + t_733c49a21f + t_f3a617e5da;
+    let t_4de8c1ee2f = t_609dea5a76 * t_c7962f2501;
+    let t_6d96724473 = a2 * pre.k_6928ce78f8;
+    let t_8f25565861 = a1 * pre.k_6928cd78f8;
+    let t_9d1139b0d6 = dxi1 * pre.k_4619ba1fe5;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_8b4c83ef84 = t_9d1139b0d6 + t_e0eaa11971;
+    let t_032d547697 = dxi1 * t_8b4c83ef84;
+    let t_08e9c0291a = pre.k_e56b843e2d * t_6b07e5b11c;
+    let t_d1f42b1e2a = a1 * pre.k_5ff5010676;
+    let t_00bd9bce8f = t_08e9c0291a + t_d1f42b1e2a;
+    let t_22e0747da6 = t_00bd9bce8f * xi3;
+    let t_b638e7fdd0 = pre.k_121f33a54c * t_248c5edb15;
+    let t_3ffa3f7f96 = dxi3 * pre.k_d573211b90;
+    let t_d8cc46ce2f = dxi1 * pre.k_fbca414f61;
+    let t_f9df60b10f = t_3ffa3f7f96 + t_d8cc46ce2f;
+    let t_e1e0bf4578 = t_5ddc32b9f1 * t_f9df60b10f;
+    let t_f14f1ffda9 = a3 * pre.k_d949d3f2b4;
+    let t_776c854f68 = t_b638e7fdd0 + t_e1e0bf4578 + t_f14f1ffda9;
+    let t_8bb2fc559e = roll * t_776c854f68;
+    let t_9873039831 = t_032d547697 + t_22e0747da6 + t_8bb2fc559e;
+    let t_a6934ee6ea = t_9873039831 * xi3;
+    let t_7ce5da1faa = dxi1 * pre.k_dd35460ad8;
+    let t_d3e1799ff2 = dxi3 * pre.k_58b23dbfba;
+    let t_cb912f18a4 = t_7ce5da1faa + t_d3e1799ff2;
+    let t_2ebb442f87 = t_5ddc32b9f1 * t_cb912f18a4;
+    let t_2da83df775 = a1 * pre.k_e10ee9b018;
+    let t_2936839162 = pre.k_e4543f5a5a * t_d30c3cd9bd;
+    let t_b2deecc33c = pre.k_c24f7a93c3 * t_4162dee1ff;
+    let t_7f6ba76d98 = t_2936839162 + t_b2deecc33c;
+    let t_b1bb921860 = t_7f6ba76d98 * xi3;
+    let t_d912fcbf9d = a2 * pre.k_e10eecb018;
+    let t_6918fc4bda = t_2da83df775 + t_b1bb921860 + t_d912fcbf9d;
+    let t_68308440be = t_6918fc4bda * yaw;
+    let t_5c6d0f6214 = pre.k_75d8fb8144 * t_6fede86332;
+    let t_1740731a9b = dxi3 * pre.k_95161f75b4;
+    let t_4632b0b3a8 = dxi1 * pre.k_cf5efc160a;
+    let t_bbfb252be6 = t_1740731a9b + t_4632b0b3a8;
+    let t_8ba66a2d19 = droll * t_bbfb252be6;
+    let t_95a1670b7f = a4 * pre.k_73d22a8316;
+    let t_20b729f4ef = pre.k_595bd93330 * t_248c5edb15;
+    let t_ff60c419e1 = a3 * pre.k_367d45323f;
+    let t_6e20d213f6 = t_20b729f4ef + t_ff60c419e1;
+    let t_b225720557 = t_6e20d213f6 * xi3;
+    let t_bc9a0d7997 = t_5c6d0f6214 + t_8ba66a2d19 + t_95a1670b7f + t_b225720557;
+    let t_adc3bf2e4e = t_bc9a0d7997 * xi3;
+    let t_84ea14a52b = t_2ebb442f87 + t_68308440be + t_adc3bf2e4e;
+    let t_e55c6df5d1 = t_84ea14a52b * yaw;
+    let t_9aa879c9fb = t_03afde7816 + t_1356dcae0e + t_4de8c1ee2f + t_6d96724473
+        + t_8f25565861 + t_a6934ee6ea + t_e55c6df5d1;
+    let t_02c86303b7 = a4 * pre.k_029e78e336;
+    let t_69e76297a1 = pre.k_9ab7ccd35d * t_0660f40f95;
+    let t_4fe93b5a84 = t_02c86303b7 + t_69e76297a1;
+    let t_57cad06f07 = t_4fe93b5a84 * xi3;
+    let t_775978e058 = a3 * pre.k_5e041c8f6f;
+    let t_783fdb6377 = pre.k_5170911b41 * t_248c5edb15;
+    let t_eeb38bed1c = pre.k_7203111e60 * t_bcf937f253;
+    let t_98afd84966 = t_57cad06f07 + t_775978e058 + t_783fdb6377 + t_eeb38bed1c;
+    let t_5b840e1d8b = t_609dea5a76 * t_98afd84966;
+    let t_5c8208efb2 = a5 * pre.k_d7f8df455e;
+    let t_2099d1fcb5 = a1 * pre.k_83834376b4;
+    let t_3d2cb96765 = pre.k_074ee08426 * t_a39dc55f6b;
+    let t_482f3730f0 = pre.k_8c31ff233a * t_d555f13c23;
+    let t_58d533ec03 = a5 * pre.k_c6d39e8db1 * yaw;
+    let t_fbf1c35ca7 = pre.k_82fd7d4a85 * t_8f0385cd83;
+    let t_0a8da18489 = t_2099d1fcb5 + t_3d2cb96765 + t_482f3730f0 + t_58d533ec03
+        + t_fbf1c35ca7;
+    let t_60405ecb8a = t_0a8da18489 * yaw;
+    let t_c1f10cbb32 = dyaw * pre.k_06bd50fe1a;
+    let t_cdca8cb987 = dzeta1 * pre.k_958c1815ad;
+    let t_c3738f95f6 = t_c1f10cbb32 + t_cdca8cb987;
+    let t_73a79a6549 = droll * t_c3738f95f6;
+    let t_8576ab04fd = a1 * pre.k_3ffb1b67c3;
+    let t_111a0dc45c = a4 * pre.k_e7cd409892;
+    let t_c5dd5a51ce = a5 * pre.k_e7cd3f9892;
+    let t_377a0cfe9c = t_111a0dc45c + t_c5dd5a51ce;
+    let t_91cfa6d298 = roll * t_377a0cfe9c;
+    let t_ca3e1ac61b = pre.k_1c016e6712 * zeta1;
+    let t_1bf1ac5616 = pre.k_3ffb1967c3 + t_ca3e1ac61b;
+    let t_a48b5c458e = a3 * t_1bf1ac5616;
+    let t_e07921ccbc = a0 * pre.k_3ffb1c67c3;
+    let t_2007934823 = pre.k_6c6e5c7dea + t_73a79a6549 + t_8576ab04fd + t_91cfa6d298
+        + t_a48b5c458e + t_e07921ccbc;
+    let t_64a404234b = roll * t_2007934823;
+    let t_a82ee87e6e = a4 * pre.k_d7f8de455e;
+    let t_234d4db869 = dxi1 * pre.k_0f0adcae1b;
+    let t_3cc8049351 = dxi3 * pre.k_50f219b4d2;
+    let t_d571212790 = t_234d4db869 + t_3cc8049351;
+    let t_3e3391c939 = droll * t_d571212790;
+    let t_2711787dbb = pre.k_87fdef5467 * t_248c5edb15;
+    let t_88369a94d0 = a3 * pre.k_9ab1f6c92c;
+    let t_5cf8020c7e = t_2711787dbb + t_88369a94d0;
+    let t_8fcb83de91 = t_5cf8020c7e * xi3;
+    let t_ecb42a5e9f = a4 * pre.k_ea620a55ba;
+    let t_49b1a7e78f = t_3e3391c939 + t_8fcb83de91 + t_ecb42a5e9f;
+    let t_c156183789 = t_49b1a7e78f * t_8693a5ec29;
+    let t_d7058490dc = a3 * pre.k_d7f8dd455e;
+    let t_d7e3be8309 = t_5b840e1d8b + t_5c8208efb2 + t_60405ecb8a + t_64a404234b
+        + t_a82ee87e6e + t_c156183789 + t_d7058490dc;
+    let cylinder_force = t_99113514c3;
+    let pivot_force_along_ramp = t_1383a2758c;
+    let pivot_force_normal = t_9aa879c9fb;
+    let pivot_force_lateral = t_d7e3be8309;
+    [cylinder_force, pivot_force_along_ramp, pivot_force_normal, pivot_force_lateral]
 }
 ///The values of every field at its stations, field by field.
 ///
 ///Outputs, by index:
+///- `0`: ramp_bending_moment[0]
+///- `1`: ramp_bending_moment[1]
+///- `2`: ramp_bending_moment[2]
+///- `3`: ramp_bending_moment[3]
+///- `4`: ramp_bending_moment[4]
+///- `5`: ramp_bending_moment[5]
+///- `6`: ramp_bending_moment[6]
+///- `7`: ramp_bending_moment[7]
+///- `8`: ramp_bending_moment[8]
+///- `9`: ramp_bending_moment[9]
+///- `10`: ramp_bending_moment[10]
+///- `11`: ramp_bending_moment[11]
+///- `12`: ramp_bending_moment[12]
+///- `13`: ramp_bending_moment[13]
+///- `14`: ramp_bending_moment[14]
+///- `15`: ramp_bending_moment[15]
+///- `16`: ramp_bending_moment[16]
+///- `17`: ramp_bending_moment[17]
+///- `18`: ramp_bending_moment[18]
+///- `19`: ramp_bending_moment[19]
+///- `20`: ramp_bending_moment[20]
+///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+///Total ops: 22 per call (8 hoisted to `Prepared::new`; 198 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 0] {
-    []
+) -> [T; 22] {
+    let xi3 = q[2];
+    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
+    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
+    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
+    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
+    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
+    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
+    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
+    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
+    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
+    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
+    let t_84a277091c = pre.k_fe87189fed * xi3;
+    let t_159228a50b = pre.k_addcb2737e * xi3;
+    let t_51fac20eef = pre.k_2782e972b6 * xi3;
+    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
+    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
+    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
+    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
+    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
+    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
+    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
+    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
+    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    [
+        t_d519c4bc8d,
+        t_1e6c678dd5,
+        t_e844a24b05,
+        t_20c78c1e0c,
+        t_abffb0b85d,
+        t_89cf42c479,
+        t_0d5e288f57,
+        t_dbee9a58ad,
+        t_aa5e637b41,
+        t_2948086b4b,
+        t_84a277091c,
+        t_159228a50b,
+        t_51fac20eef,
+        t_d55c126845,
+        t_9cd064e7ef,
+        t_296c29fc89,
+        t_33e13e10b8,
+        t_175803d8e8,
+        t_d6509ff84c,
+        t_ad6c3fa8b3,
+        t_6d2432e40a,
+        t_db12fbac09,
+    ]
 }
 ///The positions of every field's stations, field by field.
 ///
 ///Outputs, by index:
+///- `0`: position of ramp_bending_moment[0]
+///- `1`: position of ramp_bending_moment[1]
+///- `2`: position of ramp_bending_moment[2]
+///- `3`: position of ramp_bending_moment[3]
+///- `4`: position of ramp_bending_moment[4]
+///- `5`: position of ramp_bending_moment[5]
+///- `6`: position of ramp_bending_moment[6]
+///- `7`: position of ramp_bending_moment[7]
+///- `8`: position of ramp_bending_moment[8]
+///- `9`: position of ramp_bending_moment[9]
+///- `10`: position of ramp_bending_moment[10]
+///- `11`: position of ramp_bending_moment[11]
+///- `12`: position of ramp_bending_moment[12]
+///- `13`: position of ramp_bending_moment[13]
+///- `14`: position of ramp_bending_moment[14]
+///- `15`: position of ramp_bending_moment[15]
+///- `16`: position of ramp_bending_moment[16]
+///- `17`: position of ramp_bending_moment[17]
+///- `18`: position of ramp_bending_moment[18]
+///- `19`: position of ramp_bending_moment[19]
+///- `20`: position of ramp_bending_moment[20]
+///- `21`: position of ramp_bending_moment[21]
 ///
-///Total ops: 0.
-pub fn field_positions(p: &[f64; NP]) -> [f64; 0] {
-    []
+///Total ops: 27.
+pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
+    let ramp_support = p[21];
+    let ramp_length = p[22];
+    let h_1216232577 = (0.1) * ramp_support;
+    let h_41a805b4b4 = (0.2) * ramp_support;
+    let h_8051dbfe31 = (0.3) * ramp_support;
+    let h_deaf70676f = (0.4) * ramp_support;
+    let h_9c581a8c16 = (0.5) * ramp_support;
+    let h_1e32817d27 = (0.6) * ramp_support;
+    let h_1cc72701a9 = (0.7) * ramp_support;
+    let h_d640a048c9 = (0.8) * ramp_support;
+    let h_2367970aa5 = (0.9) * ramp_support;
+    let h_27117c4d8e = (0.1) * ramp_length;
+    let h_ca9c4f6bcd = h_2367970aa5 + h_27117c4d8e;
+    let h_f8031009e3 = (0.2) * ramp_length;
+    let h_5f63efd6d2 = h_d640a048c9 + h_f8031009e3;
+    let h_cbbdc0896c = (0.3) * ramp_length;
+    let h_442b074579 = h_1cc72701a9 + h_cbbdc0896c;
+    let h_ce6b343fab = (0.4) * ramp_length;
+    let h_77ff0bcc49 = h_1e32817d27 + h_ce6b343fab;
+    let h_be24ddf8f3 = ramp_length + ramp_support;
+    let h_48a4567267 = (0.5) * h_be24ddf8f3;
+    let h_48722c1651 = (0.6) * ramp_length;
+    let h_2bc4b74d3b = h_48722c1651 + h_deaf70676f;
+    let h_632bf82fca = (0.7) * ramp_length;
+    let h_6ab8b61329 = h_632bf82fca + h_8051dbfe31;
+    let h_4c3e525441 = (0.8) * ramp_length;
+    let h_1150506114 = h_41a805b4b4 + h_4c3e525441;
+    let h_2814050955 = (0.9) * ramp_length;
+    let h_987da8ccf9 = h_1216232577 + h_2814050955;
+    [
+        (0.0),
+        h_1216232577,
+        h_41a805b4b4,
+        h_8051dbfe31,
+        h_deaf70676f,
+        h_9c581a8c16,
+        h_1e32817d27,
+        h_1cc72701a9,
+        h_d640a048c9,
+        h_2367970aa5,
+        ramp_support,
+        ramp_support,
+        h_ca9c4f6bcd,
+        h_5f63efd6d2,
+        h_442b074579,
+        h_77ff0bcc49,
+        h_48a4567267,
+        h_2bc4b74d3b,
+        h_6ab8b61329,
+        h_1150506114,
+        h_987da8ccf9,
+        ramp_length,
+    ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
 ///
@@ -9129,14 +11596,74 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `81`: d(girder_force)/ddroll
 ///- `82`: d(girder_force)/ddyaw
 ///- `83`: d(girder_force)/ddzeta1
+///- `84`: d(ramp_bending_moment_at_support)/dxi0
+///- `85`: d(ramp_bending_moment_at_support)/dxi1
+///- `86`: d(ramp_bending_moment_at_support)/dxi3
+///- `87`: d(ramp_bending_moment_at_support)/droll
+///- `88`: d(ramp_bending_moment_at_support)/dyaw
+///- `89`: d(ramp_bending_moment_at_support)/dzeta1
+///- `90`: d(ramp_bending_moment_at_support)/ddxi0
+///- `91`: d(ramp_bending_moment_at_support)/ddxi1
+///- `92`: d(ramp_bending_moment_at_support)/ddxi3
+///- `93`: d(ramp_bending_moment_at_support)/ddroll
+///- `94`: d(ramp_bending_moment_at_support)/ddyaw
+///- `95`: d(ramp_bending_moment_at_support)/ddzeta1
+///- `96`: d(ramp_bending_moment_at_pivot)/dxi0
+///- `97`: d(ramp_bending_moment_at_pivot)/dxi1
+///- `98`: d(ramp_bending_moment_at_pivot)/dxi3
+///- `99`: d(ramp_bending_moment_at_pivot)/droll
+///- `100`: d(ramp_bending_moment_at_pivot)/dyaw
+///- `101`: d(ramp_bending_moment_at_pivot)/dzeta1
+///- `102`: d(ramp_bending_moment_at_pivot)/ddxi0
+///- `103`: d(ramp_bending_moment_at_pivot)/ddxi1
+///- `104`: d(ramp_bending_moment_at_pivot)/ddxi3
+///- `105`: d(ramp_bending_moment_at_pivot)/ddroll
+///- `106`: d(ramp_bending_moment_at_pivot)/ddyaw
+///- `107`: d(ramp_bending_moment_at_pivot)/ddzeta1
+///- `108`: d(ramp_bending_stress_at_support)/dxi0
+///- `109`: d(ramp_bending_stress_at_support)/dxi1
+///- `110`: d(ramp_bending_stress_at_support)/dxi3
+///- `111`: d(ramp_bending_stress_at_support)/droll
+///- `112`: d(ramp_bending_stress_at_support)/dyaw
+///- `113`: d(ramp_bending_stress_at_support)/dzeta1
+///- `114`: d(ramp_bending_stress_at_support)/ddxi0
+///- `115`: d(ramp_bending_stress_at_support)/ddxi1
+///- `116`: d(ramp_bending_stress_at_support)/ddxi3
+///- `117`: d(ramp_bending_stress_at_support)/ddroll
+///- `118`: d(ramp_bending_stress_at_support)/ddyaw
+///- `119`: d(ramp_bending_stress_at_support)/ddzeta1
+///- `120`: d(ramp_bending_strain_at_support)/dxi0
+///- `121`: d(ramp_bending_strain_at_support)/dxi1
+///- `122`: d(ramp_bending_strain_at_support)/dxi3
+///- `123`: d(ramp_bending_strain_at_support)/droll
+///- `124`: d(ramp_bending_strain_at_support)/dyaw
+///- `125`: d(ramp_bending_strain_at_support)/dzeta1
+///- `126`: d(ramp_bending_strain_at_support)/ddxi0
+///- `127`: d(ramp_bending_strain_at_support)/ddxi1
+///- `128`: d(ramp_bending_strain_at_support)/ddxi3
+///- `129`: d(ramp_bending_strain_at_support)/ddroll
+///- `130`: d(ramp_bending_strain_at_support)/ddyaw
+///- `131`: d(ramp_bending_strain_at_support)/ddzeta1
+///- `132`: d(ramp_lateral_bending_moment_at_pivot)/dxi0
+///- `133`: d(ramp_lateral_bending_moment_at_pivot)/dxi1
+///- `134`: d(ramp_lateral_bending_moment_at_pivot)/dxi3
+///- `135`: d(ramp_lateral_bending_moment_at_pivot)/droll
+///- `136`: d(ramp_lateral_bending_moment_at_pivot)/dyaw
+///- `137`: d(ramp_lateral_bending_moment_at_pivot)/dzeta1
+///- `138`: d(ramp_lateral_bending_moment_at_pivot)/ddxi0
+///- `139`: d(ramp_lateral_bending_moment_at_pivot)/ddxi1
+///- `140`: d(ramp_lateral_bending_moment_at_pivot)/ddxi3
+///- `141`: d(ramp_lateral_bending_moment_at_pivot)/ddroll
+///- `142`: d(ramp_lateral_bending_moment_at_pivot)/ddyaw
+///- `143`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta1
 ///
-///Total ops: 60 per call (80 hoisted to `Prepared::new`; 514 in the expression trees before elimination).
+///Total ops: 60 per call (96 hoisted to `Prepared::new`; 553 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 84] {
+) -> [T; 144] {
     let contact_a_left = u[2];
     let contact_a_right = u[3];
     let contact_d_left = u[4];
@@ -9284,6 +11811,66 @@ pub fn observed_jacobian<T: Real>(
         pre.k_4283d603a8,
         T::c(0.0),
         pre.k_68d2e46c62,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_1eec231cb0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_fa83c012d4,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_eb69de3ec0,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_4b0299fdc8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_aa8172c654,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
     ]

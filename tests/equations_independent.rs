@@ -172,7 +172,13 @@ fn one_dof_model_agrees_with_the_numerical_lagrangian() {
 /// ground, at azimuths and tube offsets that leave no term at zero.
 #[test]
 fn spatial_model_agrees_with_the_numerical_lagrangian() {
-    use common::spatial::{equations as numerical, Inputs, Spatial, SUPPORTS};
+    use common::spatial::{equations as numerical, pack_loads, Inputs, Spatial, SUPPORTS};
+    const LOADS: [&str; 4] = [
+        "cylinder_force",
+        "pivot_force_along_ramp",
+        "pivot_force_normal",
+        "pivot_force_lateral",
+    ];
     let model = registry::info("spatial").unwrap();
     let names: Vec<&str> = model.coordinates.iter().map(|c| c.key).collect();
     for (azimuth, tube_y, tube_z) in [(0.0, 0.0, 0.0), (60.0, 0.3, 0.1), (-135.0, -0.2, 0.25)] {
@@ -198,6 +204,7 @@ fn spatial_model_agrees_with_the_numerical_lagrangian() {
         let eq = equations(model.name, &resolved.parameters).unwrap();
         let mut rng = Rng(0x2545_f491_4f6c_dd1d);
         let (mut worst_m, mut worst_f, mut worst_e) = (0.0f64, 0.0f64, 0.0f64);
+        let mut worst_loads = 0.0f64;
         for k in 0..60 {
             let mut q: Vec<f64> = names.iter().map(|_| rng.uniform(-0.01, 0.01)).collect();
             let mut v: Vec<f64> = names.iter().map(|_| rng.uniform(-0.5, 0.5)).collect();
@@ -253,9 +260,33 @@ fn spatial_model_agrees_with_the_numerical_lagrangian() {
             for (a, b) in eq.energies(&q, &v, &slots).iter().zip(&e_num) {
                 worst_e = worst_e.max(relative(*a, *b, 1e-9));
             }
+            // The pack's loads at random accelerations.
+            let a: Vec<f64> = names.iter().map(|_| rng.uniform(-50.0, 50.0)).collect();
+            let loads_num = pack_loads(&s, &names, (&q, &v, &a), &u);
+            let loads_gen = eq.accelerated(&q, &v, &slots, &a);
+            let load_scale = loads_num.iter().map(|x| x.abs()).fold(0.0, f64::max);
+            for (key, want) in LOADS.iter().zip(loads_num) {
+                let i = model
+                    .accelerated
+                    .iter()
+                    .position(|o| o.key == *key)
+                    .unwrap();
+                let r = relative(loads_gen[i], want, 1e-6 * load_scale);
+                if r > 1e-8 {
+                    println!(
+                        "  state {k} {key}: generated {:e}, numerical {want:e}",
+                        loads_gen[i]
+                    );
+                }
+                worst_loads = worst_loads.max(r);
+            }
         }
         println!(
-            "spatial at {azimuth}°, tube ({tube_y}, {tube_z}) m: M {worst_m:.2e}, f {worst_f:.2e}, T, V and D {worst_e:.2e}"
+            "spatial at {azimuth}°, tube ({tube_y}, {tube_z}) m: M {worst_m:.2e}, f {worst_f:.2e}, T, V and D {worst_e:.2e}, the pack's loads {worst_loads:.2e}"
+        );
+        assert!(
+            worst_loads < 1e-8,
+            "the pack's loads disagree by {worst_loads:e}"
         );
         assert!(worst_m < 1e-10, "mass matrix disagrees by {worst_m:e}");
         assert!(worst_f < 1e-8, "right-hand side disagrees by {worst_f:e}");

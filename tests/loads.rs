@@ -293,7 +293,8 @@ fn at_rest_the_pivot_and_cylinder_forces_are_the_ramps_statics() {
 
 /// The outcomes the sensitivities report are found in the summary by their keys: a key
 /// misspelt in a table fails here instead of dropping the outcome. The complete model with
-/// four ramp functions has every load.
+/// four ramp functions has every load in its plane (the lateral ones null), the spatial one
+/// with four in each plane every load.
 #[test]
 fn every_load_and_sensitivity_outcome_is_a_key_of_the_summary() {
     let (l, _) = launch("complete", Some(4), None);
@@ -305,7 +306,18 @@ fn every_load_and_sensitivity_outcome_is_a_key_of_the_summary() {
         );
     }
     for key in launcher::launch::loads::LOAD_KEYS.iter() {
-        assert!(json[key].is_number(), "load {key}: {}", json[key]);
+        let lateral = key.contains("lateral");
+        assert_eq!(
+            json[key].is_number(),
+            !lateral,
+            "complete_4 load {key}: {}",
+            json[key]
+        );
+    }
+    let (spatial, _) = launch("spatial", Some(4), None);
+    let json = serde_json::to_value(&spatial.summary).unwrap();
+    for key in launcher::launch::loads::LOAD_KEYS.iter() {
+        assert!(json[key].is_number(), "spatial_4 load {key}: {}", json[key]);
     }
     // The one-degree model has no loads: every key is there, null.
     let one_dof = simulate(

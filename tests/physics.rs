@@ -103,6 +103,7 @@ fn energy_is_conserved_with_thrust_friction_and_damping_off() {
     assert!(energy_is_conserved::<12>("complete_free_4", 0.2) < 1e-9);
     // In space: rolled, yawed and bent laterally from the start.
     assert!(energy_is_conserved::<14>("spatial", 0.5) < 1e-9);
+    assert!(energy_is_conserved::<26>("spatial_4", 0.2) < 1e-9);
 }
 
 /// ΔE + ∫2D dt − W over 0.15 s of a launch with thrust (the rocket sliding from the start),
@@ -189,6 +190,7 @@ fn energy_balance_closes_with_thrust_friction_and_damping() {
         ("complete", energy_balance::<10>("complete", &damped)),
         ("complete_4", energy_balance::<16>("complete_4", &damped)),
         ("spatial", energy_balance::<16>("spatial", &spatial)),
+        ("spatial_4", energy_balance::<28>("spatial_4", &spatial)),
     ]
     .map(|(n, (g, _, d))| (n, g, d))
     {

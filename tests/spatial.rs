@@ -44,13 +44,24 @@ fn worst(a: &[f64], b: &[f64]) -> f64 {
 
 #[test]
 fn at_azimuth_zero_the_spatial_launcher_is_the_complete_one() {
+    reduces_to("spatial", "complete");
+}
+
+#[test]
+fn at_azimuth_zero_the_spatial_launcher_with_four_shapes_is_the_complete_one() {
+    reduces_to("spatial_4", "complete_4");
+}
+
+/// At azimuth 0, from the central tube, each side's support with half the planar one's
+/// spring and dashpot: every planar quantity the complete model's, every lateral one 0.
+fn reduces_to(spatial: &str, complete: &str) {
     // Damping on, so that the dashpots' halves are checked too.
     let set = [
         ("ground_damping", 5e4),
         ("girder_damping", 5e4),
         ("ramp_damping", 6.4e-4),
     ];
-    let (s, c) = (launch("spatial", &set), launch("complete", &set));
+    let (s, c) = (launch(spatial, &set), launch(complete, &set));
     let (ss, cs) = (&s.summary, &c.summary);
     let rel = |a: Option<f64>, b: Option<f64>| ((a.unwrap() - b.unwrap()) / b.unwrap()).abs();
     let mut report = vec![];
@@ -83,12 +94,17 @@ fn at_azimuth_zero_the_spatial_launcher_is_the_complete_one() {
     }
     // The series of every planar coordinate and output; each side's compression is the
     // planar support's.
+    let series_key = |c: &launcher::model::CoordinateInfo| format!("{}_{}", c.key, c.unit);
+    let planar: Vec<String> = registry::info(complete)
+        .unwrap()
+        .coordinates
+        .iter()
+        .map(series_key)
+        .collect();
+    for key in &planar {
+        report.push((key, worst(&column(&s, key), &column(&c, key))));
+    }
     for (spatial, complete) in [
-        ("xi0_m", "xi0_m"),
-        ("xi1_rad", "xi1_rad"),
-        ("xi2_m", "xi2_m"),
-        ("xi3_m", "xi3_m"),
-        ("rocket_x_m", "rocket_x_m"),
         ("rocket_z_m", "rocket_z_m"),
         ("tip_direction_rad", "tip_direction_rad"),
         ("ground_compression_a_left_m", "ground_compression_a_m"),
@@ -142,9 +158,46 @@ fn at_azimuth_zero_the_spatial_launcher_is_the_complete_one() {
         let half = ce.loads.get(end).map(|f| f / 2.0);
         report.push((side, rel(se.loads.get(side), half)));
     }
+    // The pack's loads: the planar ones the complete model's (the cylinder, the pivot, the
+    // bending over the cylinder and along the ramp), series and extremes; the lateral ones 0.
+    let weight = cs.extremes.loads.get("max_support_force_a_n").unwrap();
+    for key in launcher::launch::loads::LOAD_KEYS.iter() {
+        if key.contains("lateral") {
+            let value = se.loads.get(key).unwrap();
+            let zero = if key.ends_with("_time_s") {
+                continue;
+            } else {
+                value.abs() / weight
+            };
+            report.push((key, zero));
+        } else if key.ends_with("_time_s") || key.ends_with("_at_m") {
+            // A time or a place may be 0 (an extreme at rest, at the pivot): compared in s, m.
+            let (a, b) = (se.loads.get(key).unwrap(), ce.loads.get(key).unwrap());
+            report.push((key, (a - b).abs()));
+        } else if !key.contains("support_force") && !key.contains("girder") {
+            report.push((key, rel(se.loads.get(key), ce.loads.get(key))));
+        }
+    }
+    for key in [
+        "cylinder_force_n",
+        "pivot_force_along_ramp_n",
+        "pivot_force_normal_n",
+        "ramp_bending_moment_at_support_n_m",
+    ] {
+        report.push((key, worst(&column(&s, key), &column(&c, key))));
+    }
+    for key in [
+        "pivot_force_lateral_n",
+        "ramp_lateral_bending_moment_at_pivot_n_m",
+    ] {
+        let largest = column(&s, key).iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        report.push((key, largest / weight));
+    }
+    eprintln!("{spatial} against {complete}:");
     for (key, r) in &report {
-        eprintln!("{key:32} {r:.2e}");
-        assert!(*r < 1e-9, "{key}: {r:e} relative");
+        eprintln!("{key:48} {r:.2e}");
+        let bound = if key.contains("lateral") { 1e-12 } else { 1e-9 };
+        assert!(*r < bound, "{key}: {r:e} relative");
     }
     // What is lateral at exit is zero, and a planar model has none of it.
     for (key, value) in &ss.at_exit {
@@ -154,14 +207,14 @@ fn at_azimuth_zero_the_spatial_launcher_is_the_complete_one() {
         );
         assert_eq!(cs.at_exit[key], None, "{key} of the complete model");
     }
-    for key in [
-        "roll_rad",
-        "yaw_rad",
-        "zeta1_m",
-        "rocket_y_m",
-        "lateral_tip_deflection_m",
-    ] {
-        let largest = column(&s, key).iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let lateral_coordinates = registry::info(spatial)
+        .unwrap()
+        .coordinates
+        .iter()
+        .map(series_key)
+        .filter(|k| !planar.contains(k));
+    for key in lateral_coordinates.chain(["rocket_y_m".into(), "lateral_tip_deflection_m".into()]) {
+        let largest = column(&s, &key).iter().fold(0.0f64, |m, x| m.max(x.abs()));
         assert!(largest <= 1e-12, "{key} = {largest:e} at azimuth 0");
     }
 }
@@ -200,12 +253,25 @@ fn a_mirrored_launch_mirrors_the_lateral_motion() {
         assert!(r < 1e-9, "{key}: {r:e}");
     }
     for key in [
+        "pivot_force_lateral_n",
+        "ramp_lateral_bending_moment_at_pivot_n_m",
+    ] {
+        let flipped: Vec<f64> = column(&left, key).iter().map(|x| -x).collect();
+        let r = worst(&column(&right, key), &flipped);
+        eprintln!("{key:32} mirrored to {r:.2e}");
+        assert!(r < 1e-9, "{key}: {r:e}");
+    }
+    for key in [
         "xi0_m",
         "xi1_rad",
         "xi2_m",
         "xi3_m",
         "rocket_z_m",
         "energy_j",
+        "cylinder_force_n",
+        "pivot_force_along_ramp_n",
+        "pivot_force_normal_n",
+        "ramp_bending_moment_at_support_n_m",
     ] {
         let r = worst(&column(&right, key), &column(&left, key));
         eprintln!("{key:32} equal to {r:.2e}");
@@ -309,6 +375,65 @@ fn at_rest_the_four_supports_carry_the_launchers_weight() {
     );
     // Fired over the right side, the right supports carry more than the left.
     assert!(forces[1] > forces[0] && forces[3] > forces[2], "{forces:?}");
+}
+
+/// At rest the pack is a beam on the trunnions P and the cylinder at l9. About the trunnions'
+/// axis the cylinder carries the pack's weight moment q4 cos β l10²/2 less the rocket's, which
+/// sits in a tube above the axis at P + z_t n, in front of the trunnions (n = (sin β, 0, cos β)
+/// in the turret's frame): l9 F = q4 cos β l10²/2 − G5 z_t sin β. The trunnions take the rest of
+/// the weights along n and all of them along e; across the pack, along w = (0, 1, φ), only the
+/// weights' share of the roll.
+#[test]
+fn at_rest_the_cylinder_and_the_trunnions_carry_the_packs_statics() {
+    let z_t = 0.25;
+    for model in ["spatial", "spatial_4"] {
+        let set = [
+            ("azimuth_deg", 60.0),
+            ("tube_lateral_offset", 0.3),
+            ("tube_vertical_offset", z_t),
+            ("riding_mass", 500.0),
+        ];
+        let s = launch(model, &set).summary;
+        let mut case = Case::reference();
+        for (k, v) in set {
+            case = case.with(k, v).unwrap();
+        }
+        let case = case.for_model(registry::info(model).unwrap()).unwrap();
+        let key = |k: &str| case.resolved.get(k).unwrap();
+        let rest = |k: &str| s.static_state[k];
+        let (g, l9, l10) = (key("gravity"), key("ramp_support"), key("ramp_length"));
+        let q4 = key("ramp_mass_per_length") * g;
+        let g5 = key("rocket_mass") * g;
+        let carried = q4 * l10 + g5 + 500.0 * g;
+        let beta = key("elevation_deg").to_radians() - rest("xi1_rad");
+        let cylinder = (q4 * beta.cos() * l10 * l10 / 2.0 - g5 * z_t * beta.sin()) / l9;
+        let expected = [
+            ("cylinder_force_n", cylinder),
+            ("pivot_force_normal_n", carried * beta.cos() - cylinder),
+            ("pivot_force_along_ramp_n", carried * beta.sin()),
+        ];
+        for (k, want) in expected {
+            let got = rest(k);
+            eprintln!("{model}: {k} {got:.1} N, statics {want:.1} N");
+            // The deflected pack moves the weights' arms by ~1e-4 of its length.
+            assert!(
+                (got - want).abs() < 3e-4 * carried,
+                "{k}: {got} against {want}"
+            );
+        }
+        // What the tube's height takes off the cylinder, well above that tolerance.
+        let rocket_share = g5 * z_t * beta.sin() / l9;
+        eprintln!("{model}: the rocket above the axis relieves the cylinder by {rocket_share:.1} N of {carried:.1} N carried");
+        assert!(rocket_share > 1e-3 * carried);
+        let lateral = rest("pivot_force_lateral_n");
+        let share = carried * rest("roll_rad");
+        eprintln!("{model}: pivot_force_lateral_n {lateral:.4} N, the weights' share of the roll {share:.4} N");
+        assert!(share.abs() > 1e-3, "the pack rolls at rest ({share} N)");
+        assert!(
+            (lateral - share).abs() < 1e-9 * carried,
+            "{lateral} against {share}"
+        );
+    }
 }
 
 fn cli(args: &[&str]) -> serde_json::Value {

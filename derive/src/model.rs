@@ -535,6 +535,7 @@ impl Model {
             }
         }
         let mut through = false;
+        let mut follows = false;
         for p in self.plus_variables.iter().filter(|p| p.coordinate == q) {
             if e.contains_symbol(p.step) && self.simplify_steps(e).contains_symbol(p.step) {
                 return Err(format!(
@@ -544,10 +545,15 @@ impl Model {
                 ));
             }
             out += e.derivative(p.symbol) * Atom::var(p.step);
-            through = true;
+            // Only a derivative that holds u or h needs their rules (on a large expression
+            // without them the pass is a costly no-op).
+            through |= out.contains_symbol(p.symbol) || out.contains_symbol(p.step);
+            follows = true;
         }
         Ok(if through {
             self.simplify_steps(&out)
+        } else if follows {
+            out.expand()
         } else {
             out
         })

@@ -221,11 +221,29 @@ pub static LOAD_OUTCOMES: &[LoadOutcome] = &[
         description: Cow::Borrowed("pivot force normal to the ramp of largest magnitude [N]"),
     },
     LoadOutcome {
+        key: Cow::Borrowed("max_pivot_force_lateral_n"),
+        time_key: Cow::Borrowed("max_pivot_force_lateral_time_s"),
+        observed: Cow::Borrowed("pivot_force_lateral"),
+        extreme: Extreme::Magnitude,
+        description: Cow::Borrowed(
+            "pivot force across the ramp (to the right of the line of fire) of largest magnitude [N]",
+        ),
+    },
+    LoadOutcome {
         key: Cow::Borrowed("max_abs_ramp_bending_moment_at_support_n_m"),
         time_key: Cow::Borrowed("max_abs_ramp_bending_moment_at_support_time_s"),
         observed: Cow::Borrowed("ramp_bending_moment_at_support"),
         extreme: Extreme::Absolute,
         description: Cow::Borrowed("largest |bending moment| of the ramp over the cylinder [N m]"),
+    },
+    LoadOutcome {
+        key: Cow::Borrowed("max_abs_ramp_lateral_bending_moment_at_pivot_n_m"),
+        time_key: Cow::Borrowed("max_abs_ramp_lateral_bending_moment_at_pivot_time_s"),
+        observed: Cow::Borrowed("ramp_lateral_bending_moment_at_pivot"),
+        extreme: Extreme::Absolute,
+        description: Cow::Borrowed(
+            "largest |lateral bending moment| of the ramp at the pivot [N m]",
+        ),
     },
 ];
 

@@ -376,6 +376,22 @@ pub static SUMMARY: &[Quantity] = &[
         read: |s, k| s.extremes.loads.get(k),
     },
     Quantity {
+        key: Cow::Borrowed("max_pivot_force_lateral_n"),
+        label: Cow::Borrowed("max pivot force across"),
+        unit: "kN",
+        scale: 1e-3,
+        digits: 3,
+        read: |s, k| s.extremes.loads.get(k),
+    },
+    Quantity {
+        key: Cow::Borrowed("max_pivot_force_lateral_time_s"),
+        label: Cow::Borrowed("  at"),
+        unit: "s",
+        scale: 1.0,
+        digits: 6,
+        read: |s, k| s.extremes.loads.get(k),
+    },
+    Quantity {
         key: Cow::Borrowed("max_abs_ramp_bending_moment_at_support_n_m"),
         label: Cow::Borrowed("max |M| over cylinder"),
         unit: "kN m",
@@ -385,6 +401,22 @@ pub static SUMMARY: &[Quantity] = &[
     },
     Quantity {
         key: Cow::Borrowed("max_abs_ramp_bending_moment_at_support_time_s"),
+        label: Cow::Borrowed("  at"),
+        unit: "s",
+        scale: 1.0,
+        digits: 6,
+        read: |s, k| s.extremes.loads.get(k),
+    },
+    Quantity {
+        key: Cow::Borrowed("max_abs_ramp_lateral_bending_moment_at_pivot_n_m"),
+        label: Cow::Borrowed("max |lateral M| at pivot"),
+        unit: "kN m",
+        scale: 1e-3,
+        digits: 3,
+        read: |s, k| s.extremes.loads.get(k),
+    },
+    Quantity {
+        key: Cow::Borrowed("max_abs_ramp_lateral_bending_moment_at_pivot_time_s"),
         label: Cow::Borrowed("  at"),
         unit: "s",
         scale: 1.0,
@@ -623,6 +655,18 @@ pub static PLOTS: &[Plot] = &[
         allowable: false,
     },
     Plot {
+        name: "pivot-force-lateral",
+        title: "Force of the pivot on the ramp across it (to the right of the line of fire)",
+        y_label: "force [kN]",
+        scale: 1e-3,
+        lines: &[Line {
+            column: "pivot_force_lateral_n",
+            legend: "across the ramp",
+        }],
+        include_zero: true,
+        allowable: false,
+    },
+    Plot {
         name: "ramp-bending-moment",
         title: "Bending moment of the ramp over the elevating cylinder (negative: hogging)",
         y_label: "moment [kN m]",
@@ -632,6 +676,18 @@ pub static PLOTS: &[Plot] = &[
             legend: "at l9",
         }],
         include_zero: false,
+        allowable: false,
+    },
+    Plot {
+        name: "ramp-lateral-bending-moment",
+        title: "Lateral bending moment of the ramp at the pivot",
+        y_label: "moment [kN m]",
+        scale: 1e-3,
+        lines: &[Line {
+            column: "ramp_lateral_bending_moment_at_pivot_n_m",
+            legend: "at P",
+        }],
+        include_zero: true,
         allowable: false,
     },
 ];

@@ -391,3 +391,81 @@ pub fn equations(
     ];
     (m, f, energies)
 }
+
+/// The pack's loads at a state with accelerations `a`, from the balance of everything the
+/// pack holds (itself, the rocket, the riding rockets at P), here in the chassis' frame: the
+/// momentum p and the moment of momentum H_P about the trunnions by quadrature, their rates by
+/// a dual number in time over the one in the velocities. The cylinder at l9 pushes along n and
+/// alone has a moment about the trunnions' axis w: l9 F = w · (dH_P/dt + v_P × p − M_P); the
+/// trunnions take R = dp/dt − (thrust − weight ẑ) − F n. Returns the cylinder's force and R
+/// along e, n and w.
+pub fn pack_loads(
+    s: &Spatial,
+    names: &[&str],
+    (q, v, a): (&[f64], &[f64], &[f64]),
+    u: &Inputs,
+) -> [f64; 4] {
+    type T = Dual<f64>;
+    let p = &s.planar;
+    let k = T::c;
+    let qt: Vec<Dual<T>> = (0..q.len())
+        .map(|i| Dual::var(Dual::var(q[i], v[i]), Dual::var(v[i], a[i])))
+        .collect();
+    let c = Coordinates::of(names, &qt);
+    let f = Frame::new(s, &c);
+    let position = |r: V3<Dual<T>>| r.map(|x| x.re);
+    let velocity = |r: V3<Dual<T>>| r.map(|x| x.eps);
+    let minus = |a: V3<T>, b: V3<T>| add(a, scale(k(-1.0), b));
+    let (pivot, v_p) = (position(f.pivot), velocity(f.pivot));
+    let along_pack = |g: &dyn Fn(V3<Dual<T>>) -> V3<T>| -> V3<T> {
+        [0, 1, 2].map(|i| {
+            quad(k(0.0), k(p.l10), &[p.l9], |lam| {
+                g(pack(s, &f, &c, Dual::var(lam, k(0.0))))[i]
+            })
+        })
+    };
+    let up = constant([0.0, 0.0, 1.0]);
+    let rocket_at = rocket(s, &f, &c);
+    let (arm, v_s) = (minus(position(rocket_at), pivot), velocity(rocket_at));
+    let momentum = add(
+        add(
+            scale(k(p.rho_a), along_pack(&|r| velocity(r))),
+            scale(k(p.m5), v_s),
+        ),
+        scale(k(p.mr), v_p),
+    );
+    let moment_of_momentum = add(
+        scale(
+            k(p.rho_a),
+            along_pack(&|r| cross(minus(position(r), pivot), velocity(r))),
+        ),
+        scale(k(p.m5), cross(arm, v_s)),
+    );
+    let e = f.e.map(|x| x.re);
+    let thrust = scale(k(u.thrust), e);
+    let q4 = p.rho_a * p.g;
+    let moment = add(
+        scale(
+            k(-q4),
+            cross(along_pack(&|r| minus(position(r), pivot)), up),
+        ),
+        cross(arm, minus(thrust, scale(k(p.m5 * p.g), up))),
+    );
+    // At the instant: values and rates in time.
+    let now = |x: V3<T>| x.map(|c| c.re);
+    let rate = |x: V3<T>| x.map(|c| c.eps);
+    let (e, n, w) = (now(e), now(f.n.map(|x| x.re)), now(f.w.map(|x| x.re)));
+    let turning = add(
+        add(rate(moment_of_momentum), cross(now(v_p), now(momentum))),
+        scale(-1.0, now(moment)),
+    );
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let cylinder = dot(w, turning) / p.l9;
+    let weight = q4 * p.l10 + p.m5 * p.g + p.mr * p.g;
+    let unbalanced = add(
+        add(rate(momentum), scale(-1.0, now(thrust))),
+        scale(weight, [0.0, 0.0, 1.0]),
+    );
+    let on = |d: [f64; 3]| dot(d, unbalanced);
+    [cylinder, on(e), on(n) - cylinder, on(w)]
+}

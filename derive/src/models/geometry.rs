@@ -935,6 +935,14 @@ pub fn load_outputs(m: &mut Model, l: &Launcher, dashpots: Option<Dashpots>) {
         "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
         &l.cs * &l.l5 * xi1 + &cs_d * &l.l5 * dxi1,
     );
+    bending_outputs(m, l);
+}
+
+/// The ramp's bending in its elevation plane: the bending moment, stress and strain over the
+/// cylinder and at the pivot, the shear where the ramp is supported, and the bending moment
+/// along the ramp.
+pub fn bending_outputs(m: &mut Model, l: &Launcher) {
+    let zero = Atom::num(0);
     // M = E I η″ and V = −E I η‴, one-sided at the cylinder where the shear jumps.
     let ei = &l.e_mod * &l.i_y;
     let d = |e: &Atom, times: usize| (0..times).fold(e.clone(), |e, _| e.derivative(l.lambda));

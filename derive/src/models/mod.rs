@@ -59,15 +59,16 @@ pub fn all() -> Vec<Entry> {
         }
     }
     models.push(Entry::new("one_dof", ONE_DOF, one_dof::model));
-    // The launcher in space (one shape function in each plane: spatial_4 derives in 293 s,
-    // beyond what every regeneration should cost; see docs/dev/spatial-plan.md).
-    let ramp_modes = 1;
-    for rocket in [true, false] {
-        models.push(Entry::new(
-            spatial::name(ramp_modes, rocket),
-            SPATIAL,
-            move || spatial::model(ramp_modes, rocket),
-        ));
+    // The launcher in space with one and with four shape functions in each plane, and the
+    // launcher between rockets of each (for salvos).
+    for ramp_modes in [1, 4] {
+        for rocket in [true, false] {
+            models.push(Entry::new(
+                spatial::name(ramp_modes, rocket),
+                SPATIAL,
+                move || spatial::model(ramp_modes, rocket),
+            ));
+        }
     }
     models
 }

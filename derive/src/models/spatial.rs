@@ -13,8 +13,8 @@ use symbolica::{parse, symbol};
 
 use crate::model::{Model, ParameterSpec, Vec3};
 use crate::models::geometry::{
-    d_lambda, declare, declare_chain, friction_tension, legendre, slope, tip_slope, At, Launcher,
-    Layout,
+    bending_outputs, d_lambda, declare, declare_chain, friction_tension, legendre, slope,
+    tip_slope, At, Launcher, Layout,
 };
 
 /// The model's name for a number of shape functions in each plane, with the sliding rocket
@@ -190,6 +190,142 @@ impl Space {
         self.pack_point(l, &At::Rocket, &zeta)
             .plus(&self.w.scaled(&self.tube_y))
             .plus(&self.n.scaled(&self.tube_z))
+    }
+}
+
+/// One function g(λ) of the pack's deflected line R(λ) = P + λ e + Σ a_k φ_k n + Σ ζ_k χ_k w,
+/// with what it multiplies in R − P and in Ṙ.
+struct PackTerm {
+    name: String,
+    latex: String,
+    g: Atom,
+    /// b in R − P = Σ g b.
+    position: Vec3,
+    /// c in Ṙ = Σ g c.
+    velocity: Vec3,
+}
+
+/// The pack's line as a sum over functions of λ alone, g = (1, λ, φ_k, χ_k), with the
+/// weights W_ij = ∫ g_i g_j dλ as shorthands of the lengths. Every integral over the pack of
+/// a product of positions and velocities is then a sum over pairs of terms times a weight:
+/// expanding such a product before integrating multiplies every pair of these sums out with
+/// the weights written in full, which with four shape functions in each plane took minutes.
+struct PackBasis {
+    terms: Vec<PackTerm>,
+    /// W_ij, symmetric; zero where the integral vanishes.
+    weights: Vec<Vec<Atom>>,
+}
+
+impl PackBasis {
+    fn new(m: &mut Model, l: &Launcher, space: &Space) -> Result<PackBasis, String> {
+        let lam = l.lam();
+        let zero = Vec3::new(Atom::num(0), Atom::num(0), Atom::num(0));
+        let (dn, dw) = (m.velocity3(&space.n), m.velocity3(&space.w));
+        let mut terms = vec![
+            PackTerm {
+                name: "1".into(),
+                latex: "1".into(),
+                g: Atom::num(1),
+                position: zero,
+                velocity: m.velocity3(&space.pivot),
+            },
+            PackTerm {
+                name: "lam".into(),
+                latex: "\\lambda".into(),
+                g: lam.clone(),
+                position: space.e.clone(),
+                velocity: m.velocity3(&space.e),
+            },
+        ];
+        for (k, phi) in l.shapes(&At::Lambda).into_iter().enumerate() {
+            terms.push(PackTerm {
+                name: format!("phi{}", k + 1),
+                latex: format!("\\varphi_{}", k + 1),
+                g: phi,
+                position: space.n.scaled(&l.ramp[k]),
+                velocity: space.n.scaled(&l.dramp[k]).plus(&dn.scaled(&l.ramp[k])),
+            });
+        }
+        for (k, chi) in Space::lateral_shapes(l, &lam).into_iter().enumerate() {
+            terms.push(PackTerm {
+                name: format!("chi{}", k + 1),
+                latex: format!("\\chi_{}", k + 1),
+                g: chi,
+                position: space.w.scaled(&space.lateral[k]),
+                velocity: space
+                    .w
+                    .scaled(&space.dlateral[k])
+                    .plus(&dw.scaled(&space.lateral[k])),
+            });
+        }
+        let n = terms.len();
+        let mut weights = vec![vec![Atom::num(0); n]; n];
+        for i in 0..n {
+            for j in i..n {
+                let (a, b) = (&terms[i], &terms[j]);
+                let weight = l.integrate_ramp(&(&a.g * &b.g), &l.pivot(), &l.tip())?;
+                if weight == Atom::num(0) {
+                    continue;
+                }
+                let weight = m.shorthand(
+                    &format!("W_{}_{}", a.name, b.name),
+                    &format!("W_{{{} {}}}", a.latex, b.latex),
+                    weight,
+                    &format!("pack weight int {} {} dlambda", a.name, b.name),
+                );
+                weights[i][j] = weight.clone();
+                weights[j][i] = weight;
+            }
+        }
+        Ok(PackBasis { terms, weights })
+    }
+
+    /// Σ_ij W_ij f(i, j), over each unordered pair once when f is symmetric.
+    fn pairs(&self, symmetric: bool, f: impl Fn(&PackTerm, &PackTerm) -> Atom) -> Atom {
+        let mut total = Atom::num(0);
+        for (i, a) in self.terms.iter().enumerate() {
+            for (j, b) in self.terms.iter().enumerate() {
+                let w = &self.weights[i][j];
+                if *w == Atom::num(0) || (symmetric && j < i) {
+                    continue;
+                }
+                let times = if symmetric && i != j { 2 } else { 1 };
+                total += Atom::num(times) * w * f(a, b);
+            }
+        }
+        total
+    }
+
+    /// ∫ |Ṙ|² dλ.
+    fn speed_squared(&self) -> Atom {
+        self.pairs(true, |a, b| a.velocity.dot(&b.velocity))
+    }
+
+    /// ∫ v(λ) dλ for v = Σ g_j v_j: Σ_j W_1j v_j (g_1 = 1).
+    fn integral(&self, of: impl Fn(&PackTerm) -> &Vec3) -> Vec3 {
+        let component = |c: fn(&Vec3) -> &Atom| {
+            self.terms
+                .iter()
+                .zip(&self.weights[0])
+                .fold(Atom::num(0), |acc, (t, w)| acc + w * c(of(t)))
+        };
+        Vec3::new(
+            component(|v| &v.x),
+            component(|v| &v.y),
+            component(|v| &v.z),
+        )
+    }
+
+    /// ∫ (R − P) × Ṙ dλ.
+    fn moment_of_velocity(&self) -> Vec3 {
+        let component = |c: fn(&Vec3) -> &Atom| {
+            self.pairs(false, |a, b| c(&a.position.cross(&b.velocity)).clone())
+        };
+        Vec3::new(
+            component(|v| &v.x),
+            component(|v| &v.y),
+            component(|v| &v.z),
+        )
     }
 }
 
@@ -555,9 +691,14 @@ pub fn model(ramp_modes: usize, rocket: bool) -> Result<Model, String> {
     }
     let zeta_lambda = space.zeta(&l, &l.lam());
     let pack = space.pack_point(&l, &At::Lambda, &zeta_lambda);
-    let v = m.velocity3(&pack);
-    let ek5 = &half * &l.rho_a * l.integrate_ramp(&v.dot(&v), &l.pivot(), &l.tip())?;
-    m.kinetic("Ek5", "audit 5", "pack (rhoA/2) int |R_dot(lambda)|^2", ek5);
+    let basis = PackBasis::new(&mut m, &l, &space)?;
+    let ek5 = &half * &l.rho_a * basis.speed_squared();
+    m.kinetic(
+        "Ek5",
+        "audit 5",
+        "pack (rhoA/2) int |R_dot(lambda)|^2 = (rhoA/2) sum c_i.c_j W_ij",
+        ek5,
+    );
     m.kinetic(
         "Ek7",
         "salvo",
@@ -751,6 +892,19 @@ pub fn model(ramp_modes: usize, rocket: bool) -> Result<Model, String> {
         &l.cs * &l.l5 * &chassis_pitch + &cs_d * &l.l5 * &chassis_dpitch,
     );
 
+    // The pack's bending in its elevation plane as the planar model's, laterally its moment
+    // at the trunnions (a cantilever's largest); what holds the pack.
+    bending_outputs(&mut m, &l);
+    let lateral_curvature_at = |x: &Atom| zeta_curvature.replace(l.lam()).with(x.clone());
+    m.observe(
+        "ramp_lateral_bending_moment_at_pivot",
+        "N m",
+        "docs/dev/spatial-plan.md",
+        "E Iz zeta''(0), the pack's lateral bending moment at the trunnions P (the cantilever's largest)",
+        &l.e_mod * &i_z * lateral_curvature_at(&Atom::num(0)),
+    );
+    pack_balance(&mut m, &l, (&space, &basis), s.as_ref(), &m_r)?;
+
     // Outputs: the compressions of the four supports, the tip in both planes, the rocket.
     for support in &SUPPORTS {
         m.output(
@@ -839,6 +993,83 @@ pub fn model(ramp_modes: usize, rocket: bool) -> Result<Model, String> {
         &theta0 + &space.yaw - lateral_tip_slope / alpha.cos(),
     );
     Ok(m)
+}
+
+/// The pack as one body, held at the trunnions P (free to turn about w only) and by the
+/// elevating cylinder at l9, pushing along n: the cylinder's force and the trunnions' force,
+/// from the balance of the momentum and of the moment of momentum about P of everything the
+/// pack carries (itself, the rocket in its tube, unfired rockets of mass `riding` at P), as
+/// `geometry::pivot_reaction` for the plane. The weights and the thrust are the forces from
+/// outside; the tube's hold on the rocket and the friction are inside.
+fn pack_balance(
+    m: &mut Model,
+    l: &Launcher,
+    (space, basis): (&Space, &PackBasis),
+    rocket: Option<&Vec3>,
+    riding: &Atom,
+) -> Result<(), String> {
+    let up = Vec3::new(Atom::num(0), Atom::num(0), Atom::num(1));
+    let v_p = m.velocity3(&space.pivot);
+    // Momentum p and moment of momentum H_P = Σ (r − P) × m v.
+    let mut momentum = basis
+        .integral(|t| &t.velocity)
+        .scaled(&l.rho_a)
+        .plus(&v_p.scaled(riding));
+    let mut moment_of_momentum = basis.moment_of_velocity().scaled(&l.rho_a);
+    // The weights' moment about P, (r − P) × (−w ẑ) for a weight w, and the thrust.
+    let mut weight = &l.q4 * &l.l10 + riding * &l.g;
+    let mut moment = basis.integral(|t| &t.position).cross(&up).scaled(&-(&l.q4));
+    let mut thrust = Vec3::new(Atom::num(0), Atom::num(0), Atom::num(0));
+    if let Some(s) = rocket {
+        let v_s = m.velocity3(s);
+        let arm = s.minus(&space.pivot);
+        momentum = momentum.plus(&v_s.scaled(&l.m5));
+        moment_of_momentum = moment_of_momentum.plus(&arm.cross(&v_s).scaled(&l.m5));
+        weight += &l.g5;
+        thrust = space.e.scaled(&l.thrust);
+        moment = moment.plus(&arm.cross(&thrust.minus(&up.scaled(&l.g5))));
+    }
+    let rate = |v: &Vec3| -> Result<Vec3, String> {
+        Ok(Vec3::new(
+            m.time_derivative(&v.x)?,
+            m.time_derivative(&v.y)?,
+            m.time_derivative(&v.z)?,
+        ))
+    };
+    let (dp, dh) = (rate(&momentum)?, rate(&moment_of_momentum)?);
+    // Moments about the moving P: M_P + M_trunnions + (l9 e + ζ(l9) w) × F n
+    // = dH_P/dt + v_P × p. The trunnions carry no moment about w, and the cylinder's is l9 F
+    // about it (e × n = w, w × n = −e).
+    let unturned = dh.plus(&v_p.cross(&momentum)).minus(&moment);
+    let cylinder = space.w.dot(&unturned) / &l.l9;
+    // R + F n = dp/dt − (thrust − weight ẑ), along e, n and w.
+    let unbalanced = dp.minus(&thrust).plus(&up.scaled(&weight));
+    let components = [
+        (
+            "cylinder_force",
+            "force of the elevating cylinder on the pack along its upper normal n, from the pack's balance of the moment of momentum about P (about the trunnions' axis w)",
+            cylinder.clone(),
+        ),
+        (
+            "pivot_force_along_ramp",
+            "force of the top construction on the pack at the trunnions P along e, up the pack (momentum balance)",
+            unbalanced.dot(&space.e),
+        ),
+        (
+            "pivot_force_normal",
+            "force of the top construction on the pack at the trunnions P along the upper normal n (momentum balance)",
+            unbalanced.dot(&space.n) - &cylinder,
+        ),
+        (
+            "pivot_force_lateral",
+            "force of the top construction on the pack at the trunnions P along w, to the right of the line of fire (momentum balance)",
+            unbalanced.dot(&space.w),
+        ),
+    ];
+    for (key, description, force) in components {
+        m.observe_accelerated(key, "N", "docs/dev/spatial-plan.md", description, force);
+    }
+    Ok(())
 }
 
 /// The thrust along the tube at S; the friction (from the weight's component normal to the
