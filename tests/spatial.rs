@@ -541,8 +541,16 @@ fn a_sweep_over_the_azimuth_draws_each_supports_margin_around_the_launcher() {
 
 #[test]
 fn at_azimuth_zero_the_planar_modes_are_the_complete_models_and_the_lateral_ones_apart() {
+    for (spatial, complete, n) in [("spatial", "complete", 1), ("spatial_4", "complete_4", 4)] {
+        modes_split(spatial, complete, n);
+    }
+}
+
+/// The modes of a spatial model at azimuth 0: each in the plane of fire or across it, the
+/// planar ones the complete model's, the lateral ones the yaw, the roll and N of bending.
+fn modes_split(spatial: &str, complete: &str, n: usize) {
     let modes = |model: &str| cli(&["modes", "--json", "--model", model]);
-    let (s, c) = (modes("spatial"), modes("complete"));
+    let (s, c) = (modes(spatial), modes(complete));
     let numbers = |v: &serde_json::Value| -> Vec<f64> {
         v.as_array()
             .unwrap()
@@ -556,7 +564,7 @@ fn at_azimuth_zero_the_planar_modes_are_the_complete_models_and_the_lateral_ones
         .iter()
         .map(|x| x.as_str().unwrap().to_string())
         .collect();
-    let lateral = |name: &str| ["roll", "yaw", "zeta1"].contains(&name);
+    let lateral = |name: &str| name == "roll" || name == "yaw" || name.starts_with("zeta");
     let frequencies = numbers(&s["frequencies_hz"]);
     let mut planar = vec![];
     for (k, f) in frequencies.iter().enumerate() {
@@ -594,8 +602,8 @@ fn at_azimuth_zero_the_planar_modes_are_the_complete_models_and_the_lateral_ones
             "{a} Hz against the complete model's {b} Hz"
         );
     }
-    // The three lateral modes: the turret's yaw, the chassis' roll, the pack's lateral bending.
-    assert_eq!(frequencies.len() - planar.len(), 3);
+    // The lateral modes: the turret's yaw, the chassis' roll, the pack's lateral bending.
+    assert_eq!(frequencies.len() - planar.len(), 2 + n, "{spatial}");
 }
 
 #[test]
