@@ -162,14 +162,11 @@ fn reduces_to(spatial: &str, complete: &str) {
     // bending over the cylinder and along the ramp), series and extremes; the lateral ones 0.
     let weight = cs.extremes.loads.get("max_support_force_a_n").unwrap();
     for key in launcher::launch::loads::LOAD_KEYS.iter() {
-        if key.contains("lateral") {
-            let value = se.loads.get(key).unwrap();
-            let zero = if key.ends_with("_time_s") {
-                continue;
-            } else {
-                value.abs() / weight
-            };
-            report.push((key, zero));
+        let lateral = key.contains("lateral");
+        if lateral && key.ends_with("_time_s") {
+            // The time of a load that stays 0 says nothing.
+        } else if lateral {
+            report.push((key, se.loads.get(key).unwrap().abs() / weight));
         } else if key.ends_with("_time_s") || key.ends_with("_at_m") {
             // A time or a place may be 0 (an extreme at rest, at the pivot): compared in s, m.
             let (a, b) = (se.loads.get(key).unwrap(), ce.loads.get(key).unwrap());

@@ -193,6 +193,10 @@ impl Space {
     }
 }
 
+fn zero_vector() -> Vec3 {
+    Vec3::new(Atom::num(0), Atom::num(0), Atom::num(0))
+}
+
 /// One function g(λ) of the pack's deflected line R(λ) = P + λ e + Σ a_k φ_k n + Σ ζ_k χ_k w,
 /// with what it multiplies in R − P and in Ṙ.
 struct PackTerm {
@@ -219,14 +223,13 @@ struct PackBasis {
 impl PackBasis {
     fn new(m: &mut Model, l: &Launcher, space: &Space) -> Result<PackBasis, String> {
         let lam = l.lam();
-        let zero = Vec3::new(Atom::num(0), Atom::num(0), Atom::num(0));
         let (dn, dw) = (m.velocity3(&space.n), m.velocity3(&space.w));
         let mut terms = vec![
             PackTerm {
                 name: "1".into(),
                 latex: "1".into(),
                 g: Atom::num(1),
-                position: zero,
+                position: zero_vector(),
                 velocity: m.velocity3(&space.pivot),
             },
             PackTerm {
@@ -280,52 +283,45 @@ impl PackBasis {
         Ok(PackBasis { terms, weights })
     }
 
-    /// Σ_ij W_ij f(i, j), over each unordered pair once when f is symmetric.
-    fn pairs(&self, symmetric: bool, f: impl Fn(&PackTerm, &PackTerm) -> Atom) -> Atom {
+    /// The pairs of terms (i, j) whose weight is not zero, with the weight.
+    fn weighted_pairs(&self) -> impl Iterator<Item = (&Atom, &PackTerm, &PackTerm)> {
+        self.terms.iter().enumerate().flat_map(move |(i, a)| {
+            self.terms
+                .iter()
+                .enumerate()
+                .map(move |(j, b)| (&self.weights[i][j], a, b))
+                .filter(|(w, _, _)| **w != Atom::num(0))
+        })
+    }
+
+    /// ∫ |Ṙ|² dλ, each unordered pair once.
+    fn speed_squared(&self) -> Atom {
         let mut total = Atom::num(0);
         for (i, a) in self.terms.iter().enumerate() {
-            for (j, b) in self.terms.iter().enumerate() {
+            for (j, b) in self.terms.iter().enumerate().skip(i) {
                 let w = &self.weights[i][j];
-                if *w == Atom::num(0) || (symmetric && j < i) {
-                    continue;
+                if *w != Atom::num(0) {
+                    let times = if i == j { 1 } else { 2 };
+                    total += Atom::num(times) * w * a.velocity.dot(&b.velocity);
                 }
-                let times = if symmetric && i != j { 2 } else { 1 };
-                total += Atom::num(times) * w * f(a, b);
             }
         }
         total
     }
 
-    /// ∫ |Ṙ|² dλ.
-    fn speed_squared(&self) -> Atom {
-        self.pairs(true, |a, b| a.velocity.dot(&b.velocity))
-    }
-
     /// ∫ v(λ) dλ for v = Σ g_j v_j: Σ_j W_1j v_j (g_1 = 1).
     fn integral(&self, of: impl Fn(&PackTerm) -> &Vec3) -> Vec3 {
-        let component = |c: fn(&Vec3) -> &Atom| {
-            self.terms
-                .iter()
-                .zip(&self.weights[0])
-                .fold(Atom::num(0), |acc, (t, w)| acc + w * c(of(t)))
-        };
-        Vec3::new(
-            component(|v| &v.x),
-            component(|v| &v.y),
-            component(|v| &v.z),
-        )
+        self.terms
+            .iter()
+            .zip(&self.weights[0])
+            .fold(zero_vector(), |acc, (t, w)| acc.plus(&of(t).scaled(w)))
     }
 
     /// ∫ (R − P) × Ṙ dλ.
     fn moment_of_velocity(&self) -> Vec3 {
-        let component = |c: fn(&Vec3) -> &Atom| {
-            self.pairs(false, |a, b| c(&a.position.cross(&b.velocity)).clone())
-        };
-        Vec3::new(
-            component(|v| &v.x),
-            component(|v| &v.y),
-            component(|v| &v.z),
-        )
+        self.weighted_pairs().fold(zero_vector(), |acc, (w, a, b)| {
+            acc.plus(&a.position.cross(&b.velocity).scaled(w))
+        })
     }
 }
 
@@ -895,13 +891,12 @@ pub fn model(ramp_modes: usize, rocket: bool) -> Result<Model, String> {
     // The pack's bending in its elevation plane as the planar model's, laterally its moment
     // at the trunnions (a cantilever's largest); what holds the pack.
     bending_outputs(&mut m, &l);
-    let lateral_curvature_at = |x: &Atom| zeta_curvature.replace(l.lam()).with(x.clone());
     m.observe(
         "ramp_lateral_bending_moment_at_pivot",
         "N m",
         "docs/dev/spatial-plan.md",
         "E Iz zeta''(0), the pack's lateral bending moment at the trunnions P (the cantilever's largest)",
-        &l.e_mod * &i_z * lateral_curvature_at(&Atom::num(0)),
+        &l.e_mod * &i_z * zeta_curvature.replace(l.lam()).with(Atom::num(0)),
     );
     pack_balance(&mut m, &l, (&space, &basis), s.as_ref(), &m_r)?;
 
@@ -1019,7 +1014,7 @@ fn pack_balance(
     // The weights' moment about P, (r − P) × (−w ẑ) for a weight w, and the thrust.
     let mut weight = &l.q4 * &l.l10 + riding * &l.g;
     let mut moment = basis.integral(|t| &t.position).cross(&up).scaled(&-(&l.q4));
-    let mut thrust = Vec3::new(Atom::num(0), Atom::num(0), Atom::num(0));
+    let mut thrust = zero_vector();
     if let Some(s) = rocket {
         let v_s = m.velocity3(s);
         let arm = s.minus(&space.pivot);
