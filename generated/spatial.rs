@@ -1222,7 +1222,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 4733 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 3595 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1316,26 +1316,27 @@ pub struct Prepared<T> {
     pub ground_stiffness_d_right: T,
     ///ground dashpot under this support (half the planar ground_damping unless given) [N s/m].
     pub ground_damping_d_right: T,
-    pub h_23242ad07c: T,
-    pub h_28e162b963: T,
-    pub h_2bf131b070: T,
-    pub h_3f6dd3510f: T,
+    pub h_027e90dfcf: T,
+    pub h_1140a219b9: T,
+    pub h_4378cac724: T,
     pub h_4658648d10: T,
-    pub h_53b05a50e5: T,
-    pub h_543c216a64: T,
-    pub h_57d350c24c: T,
-    pub h_6cb1ccb8ad: T,
-    pub h_87ecb52ae7: T,
+    pub h_64280893a2: T,
+    pub h_82df84f6d2: T,
     pub h_8b0881d439: T,
-    pub h_8ff04edeeb: T,
-    pub h_a7a3a344f6: T,
-    pub h_a817105b14: T,
-    pub h_c4fe00c049: T,
+    pub h_938a3aa57c: T,
+    pub h_a26c25d5d5: T,
+    pub h_aaadf66579: T,
+    pub h_b4dc68e5dd: T,
+    pub h_b6aa18c303: T,
+    pub h_c933cc15a0: T,
+    pub h_d6ce0bb19e: T,
+    pub h_df5dbe535e: T,
+    pub h_dff0a30b23: T,
     pub h_ea1fb527ac: T,
+    pub h_fa4f7316bd: T,
     pub k_0001217f95: T,
     pub k_000a5770e8: T,
     pub k_0031340211: T,
-    pub k_0039e7167c: T,
     pub k_003afb2170: T,
     pub k_0079d09364: T,
     pub k_008016d940: T,
@@ -1347,7 +1348,6 @@ pub struct Prepared<T> {
     pub k_00c3eaa519: T,
     pub k_00e02beb50: T,
     pub k_0104190512: T,
-    pub k_010ec1eb57: T,
     pub k_01124ebade: T,
     pub k_011475adfa: T,
     pub k_0119d7fb5c: T,
@@ -1355,7 +1355,6 @@ pub struct Prepared<T> {
     pub k_01369bc970: T,
     pub k_0138d88787: T,
     pub k_014158868d: T,
-    pub k_014beefa7d: T,
     pub k_014d36ef04: T,
     pub k_01526b1ea9: T,
     pub k_016798b22c: T,
@@ -1364,77 +1363,58 @@ pub struct Prepared<T> {
     pub k_018bb30058: T,
     pub k_019506f5f3: T,
     pub k_01acc8185c: T,
+    pub k_01bd64ede6: T,
     pub k_01befc25ab: T,
-    pub k_01bf969061: T,
     pub k_01c2dc4b0a: T,
+    pub k_01ca2e3417: T,
     pub k_01e2103f75: T,
     pub k_01e7e7a357: T,
     pub k_01efdf48fc: T,
-    pub k_0203d25d70: T,
     pub k_0213a8f729: T,
     pub k_0229b2c1a2: T,
-    pub k_02326a1a5e: T,
     pub k_0246c8bfdc: T,
     pub k_024a62f927: T,
     pub k_0281b4ae22: T,
     pub k_02b06be52a: T,
     pub k_02b5e04943: T,
     pub k_02f76daf28: T,
-    pub k_02f831254e: T,
     pub k_02fca53eb5: T,
+    pub k_02fcdb0a6c: T,
     pub k_02fd1b0bcf: T,
     pub k_0304e91af3: T,
     pub k_031e110afe: T,
     pub k_032574d636: T,
     pub k_0332652db6: T,
     pub k_034577ff4f: T,
-    pub k_035b110b69: T,
     pub k_036e94b562: T,
-    pub k_037826bb7a: T,
-    pub k_0378cea28f: T,
-    pub k_03934f57e6: T,
-    pub k_039f048d0e: T,
+    pub k_03766e14fa: T,
     pub k_03cd25e58a: T,
     pub k_03e7b2fe60: T,
-    pub k_03e8924ee3: T,
     pub k_03f4d7418d: T,
-    pub k_0404065e99: T,
     pub k_040c0c3abb: T,
-    pub k_041197eb86: T,
     pub k_04207aee37: T,
     pub k_042201fd17: T,
     pub k_042396a99b: T,
     pub k_0427d6e8b9: T,
     pub k_042b3e0f96: T,
     pub k_042d401527: T,
-    pub k_043d0d3071: T,
-    pub k_04485c92b0: T,
-    pub k_044f69e8a8: T,
-    pub k_04517c415c: T,
     pub k_0453150195: T,
     pub k_0469eaef1a: T,
     pub k_0499af0c30: T,
     pub k_04abeb9806: T,
     pub k_04b95e139c: T,
-    pub k_04bd823d20: T,
     pub k_04c9dbc4f8: T,
     pub k_04cd4ee2ca: T,
-    pub k_04cdd6faac: T,
     pub k_04df84dcae: T,
-    pub k_04e082e6f3: T,
     pub k_04e6fb2102: T,
     pub k_0515e97079: T,
     pub k_055198433f: T,
     pub k_055b52157c: T,
-    pub k_05679b3e61: T,
-    pub k_057b6c94b6: T,
-    pub k_05c13460e8: T,
+    pub k_05913856b7: T,
     pub k_05cadcdb26: T,
-    pub k_05cc8c04e5: T,
     pub k_05cd42325d: T,
     pub k_05e662f2a0: T,
     pub k_05f8574967: T,
-    pub k_060ead1f6b: T,
     pub k_060fb1472e: T,
     pub k_0619431fe2: T,
     pub k_062493b65e: T,
@@ -1444,8 +1424,6 @@ pub struct Prepared<T> {
     pub k_067725b201: T,
     pub k_067814e86b: T,
     pub k_068060828e: T,
-    pub k_06965ddbc4: T,
-    pub k_06a0422bcb: T,
     pub k_06b75c8d51: T,
     pub k_06bd50fe1a: T,
     pub k_06bd8b5fa6: T,
@@ -1458,66 +1436,46 @@ pub struct Prepared<T> {
     pub k_074edd8426: T,
     pub k_0758dd5511: T,
     pub k_075def7bf7: T,
-    pub k_076d53ebf4: T,
+    pub k_077ba1169b: T,
     pub k_07820b1610: T,
-    pub k_078a7a0697: T,
     pub k_078b5aebb8: T,
     pub k_07ac312844: T,
-    pub k_07b0097e7f: T,
     pub k_07b579da4d: T,
-    pub k_07c3c7c4df: T,
     pub k_07d174c5fe: T,
-    pub k_07e1a40c37: T,
-    pub k_0808d96a61: T,
     pub k_0837cb1ab5: T,
     pub k_0837cd1ab5: T,
-    pub k_083d7b7351: T,
     pub k_083ea53694: T,
-    pub k_083fdf39b4: T,
     pub k_08480f9827: T,
-    pub k_0857ae6935: T,
     pub k_086a69a91d: T,
     pub k_08874c6792: T,
     pub k_0897ce687e: T,
     pub k_089ae762f3: T,
-    pub k_089cd9f817: T,
     pub k_08a740f0d2: T,
     pub k_08ac4d694b: T,
     pub k_08aff70f53: T,
     pub k_08b4efcd32: T,
-    pub k_08b585e245: T,
-    pub k_08dfa31587: T,
     pub k_08e8e62bed: T,
-    pub k_08f46e3afe: T,
     pub k_08fe0f2c25: T,
     pub k_090e33feaa: T,
     pub k_09152d7937: T,
-    pub k_0926b30f21: T,
-    pub k_09425b1cc8: T,
     pub k_094431a28d: T,
-    pub k_094bc9c86a: T,
     pub k_097ef2c603: T,
     pub k_09a1d26f07: T,
     pub k_09a3036fa0: T,
     pub k_09ad63ce96: T,
     pub k_09be0c5172: T,
     pub k_09cd028d50: T,
-    pub k_09d719b102: T,
-    pub k_09dfc0a5b2: T,
+    pub k_09e476b937: T,
     pub k_09e9d3666a: T,
     pub k_09eff7b7b4: T,
     pub k_09fbdbfa54: T,
     pub k_09fbdcfa54: T,
-    pub k_0a0331feea: T,
     pub k_0a13948200: T,
     pub k_0a578ba9a2: T,
-    pub k_0a592c8108: T,
     pub k_0a60529c08: T,
     pub k_0a6cdece52: T,
-    pub k_0a7234ed1b: T,
     pub k_0a806ad2cb: T,
     pub k_0a8aafd59f: T,
-    pub k_0a8fa62792: T,
     pub k_0a99b9477f: T,
     pub k_0aaae8fcf8: T,
     pub k_0aad575bed: T,
@@ -1526,36 +1484,30 @@ pub struct Prepared<T> {
     pub k_0acbbc2bc8: T,
     pub k_0acd647afd: T,
     pub k_0ad4003a49: T,
-    pub k_0ae3994d85: T,
     pub k_0aebaf86b2: T,
     pub k_0af23a9044: T,
     pub k_0afdbed7c1: T,
     pub k_0b0030fd16: T,
     pub k_0b1130a750: T,
-    pub k_0b14d777ca: T,
-    pub k_0b2cba5161: T,
     pub k_0b43dfc9e8: T,
     pub k_0b4c5c472d: T,
     pub k_0b66761de4: T,
     pub k_0b7cffb3cb: T,
     pub k_0b91a0351c: T,
+    pub k_0b93e0bae2: T,
     pub k_0b96b1707c: T,
     pub k_0b9b4aca84: T,
     pub k_0ba478af22: T,
     pub k_0ba47c53e9: T,
     pub k_0ba996493b: T,
     pub k_0bad9ad503: T,
-    pub k_0bb44bfefb: T,
     pub k_0bb59720dd: T,
-    pub k_0bbe866da3: T,
     pub k_0bc377f994: T,
     pub k_0bc4d798ae: T,
     pub k_0bd9ed8ac1: T,
-    pub k_0be1308789: T,
-    pub k_0c0463f45f: T,
+    pub k_0be1c24820: T,
     pub k_0c04be8406: T,
     pub k_0c0cd1c566: T,
-    pub k_0c0d3963fb: T,
     pub k_0c1768a99f: T,
     pub k_0c285652fa: T,
     pub k_0c2bb981cf: T,
@@ -1563,7 +1515,6 @@ pub struct Prepared<T> {
     pub k_0c31340da3: T,
     pub k_0c588a483b: T,
     pub k_0c5a68c1ec: T,
-    pub k_0c5e88e3ca: T,
     pub k_0c7d1c9df8: T,
     pub k_0c8f3d63a9: T,
     pub k_0cb0694f98: T,
@@ -1572,42 +1523,34 @@ pub struct Prepared<T> {
     pub k_0cca98a90d: T,
     pub k_0ce4a43c23: T,
     pub k_0cebcf674b: T,
-    pub k_0cfc56fb81: T,
-    pub k_0d073149cd: T,
     pub k_0d23013a7f: T,
     pub k_0d2941f3f3: T,
-    pub k_0d44c6dadc: T,
     pub k_0d5232f899: T,
-    pub k_0d53ad60a8: T,
     pub k_0d5ab09993: T,
     pub k_0d65228b8e: T,
     pub k_0d6dc8f5af: T,
-    pub k_0d84720044: T,
+    pub k_0d729a3932: T,
     pub k_0dae345f8a: T,
     pub k_0dae662e63: T,
     pub k_0db11dacda: T,
     pub k_0dc4d5805f: T,
     pub k_0dc96bacc0: T,
-    pub k_0df5a0d53b: T,
     pub k_0e078d1b65: T,
     pub k_0e078ff66c: T,
     pub k_0e0ce38c53: T,
     pub k_0e176262c6: T,
     pub k_0e1bcd7465: T,
     pub k_0e1d288d80: T,
-    pub k_0e1dd2b572: T,
-    pub k_0e1efa4534: T,
     pub k_0e31f57948: T,
     pub k_0e487a01de: T,
     pub k_0e4a5112f9: T,
-    pub k_0e51a50ac4: T,
     pub k_0e5bcb7d24: T,
     pub k_0e68600524: T,
     pub k_0e6ee49384: T,
     pub k_0e7f318b94: T,
     pub k_0ea873ecdf: T,
-    pub k_0eb0986314: T,
     pub k_0eb6799831: T,
+    pub k_0ed1232b40: T,
     pub k_0eea52c54d: T,
     pub k_0eeeb0fa0e: T,
     pub k_0ef7244edf: T,
@@ -1616,12 +1559,10 @@ pub struct Prepared<T> {
     pub k_0f41d60f53: T,
     pub k_0f5915228a: T,
     pub k_0f59167791: T,
-    pub k_0f6203717e: T,
     pub k_0f72141cd7: T,
     pub k_0f850ae6c5: T,
     pub k_0f8ce04dc8: T,
     pub k_0fb8afac65: T,
-    pub k_0fe2e27dd8: T,
     pub k_0ff60e4db5: T,
     pub k_101ad36c40: T,
     pub k_1034c58dd5: T,
@@ -1630,74 +1571,52 @@ pub struct Prepared<T> {
     pub k_106507cafd: T,
     pub k_108dc20fb9: T,
     pub k_10924048f1: T,
-    pub k_109b3c5f91: T,
-    pub k_10a81b1ed0: T,
     pub k_10abb81cc3: T,
     pub k_10abb91cc3: T,
     pub k_10ac52637d: T,
     pub k_10b735d7b7: T,
-    pub k_10cbc351a1: T,
-    pub k_10dd9abd6b: T,
-    pub k_10eb32942f: T,
     pub k_10ed8d9ee5: T,
     pub k_10ee706711: T,
-    pub k_10f0915e61: T,
     pub k_10f622b5f7: T,
     pub k_10f8a975bc: T,
     pub k_110486b518: T,
     pub k_1123be06d2: T,
-    pub k_112ec7cee8: T,
     pub k_11321f0c29: T,
-    pub k_1133063885: T,
     pub k_1135816c5d: T,
-    pub k_1155c5c3ce: T,
     pub k_115606cb78: T,
     pub k_115e62c7a4: T,
-    pub k_11852dd191: T,
     pub k_11c8185bea: T,
     pub k_11c8dfe53e: T,
     pub k_11d88e0130: T,
-    pub k_11e047f7df: T,
     pub k_11ef4f0fcd: T,
-    pub k_121c155fff: T,
     pub k_121f33a54c: T,
     pub k_1228aa2da2: T,
     pub k_123602a0cb: T,
     pub k_123e81a9ca: T,
     pub k_1251aedaa7: T,
-    pub k_1267e75222: T,
-    pub k_1278129700: T,
     pub k_127bdd714b: T,
     pub k_127d1ee37d: T,
     pub k_128da0abbd: T,
     pub k_12b8f2d8e1: T,
     pub k_12c28288d1: T,
-    pub k_12c3669492: T,
-    pub k_12c49726ab: T,
     pub k_12c61624c1: T,
-    pub k_12c6826cf8: T,
     pub k_130e38aac8: T,
     pub k_1314cc3a49: T,
     pub k_1328c3a28a: T,
-    pub k_1333142f8c: T,
     pub k_135714255f: T,
     pub k_135cd0a268: T,
     pub k_1366e54344: T,
     pub k_136f1aab99: T,
     pub k_1395f7c711: T,
     pub k_13a96022d8: T,
-    pub k_13c29eab5a: T,
-    pub k_13c38cdc01: T,
-    pub k_13e537a242: T,
     pub k_13f86b6dd1: T,
-    pub k_140499dc2c: T,
+    pub k_1401bf0fbd: T,
     pub k_141ad2e22c: T,
     pub k_1421b599f7: T,
     pub k_1452830216: T,
     pub k_1473e93476: T,
     pub k_1473ea3476: T,
     pub k_147db3958d: T,
-    pub k_1487b030a9: T,
     pub k_149611478b: T,
     pub k_14a36c2cf8: T,
     pub k_14c9d67dea: T,
@@ -1712,16 +1631,12 @@ pub struct Prepared<T> {
     pub k_15686d1c40: T,
     pub k_156de98df0: T,
     pub k_156f7f1d15: T,
-    pub k_1573047bf5: T,
     pub k_15877f2bcf: T,
     pub k_159f9888bd: T,
     pub k_15b2e23b90: T,
-    pub k_15cf159373: T,
     pub k_15d128e63f: T,
     pub k_15fcaa0c13: T,
-    pub k_1603a114d6: T,
     pub k_160da1c568: T,
-    pub k_16105f2028: T,
     pub k_1618df8721: T,
     pub k_16331241a3: T,
     pub k_163a93cae2: T,
@@ -1730,7 +1645,6 @@ pub struct Prepared<T> {
     pub k_1647fe64c5: T,
     pub k_165cc86c5d: T,
     pub k_1683fd634f: T,
-    pub k_168532cabb: T,
     pub k_168f9c996f: T,
     pub k_16dd6a2b44: T,
     pub k_16f2446e36: T,
@@ -1741,17 +1655,14 @@ pub struct Prepared<T> {
     pub k_1736e53fa6: T,
     pub k_1740882b8d: T,
     pub k_17498738e3: T,
-    pub k_174accee9d: T,
     pub k_174c6d5966: T,
-    pub k_175a642083: T,
-    pub k_1762ef5bae: T,
     pub k_176487c677: T,
     pub k_176f65469b: T,
+    pub k_177a401326: T,
     pub k_17985ae66c: T,
-    pub k_179bd6f275: T,
     pub k_179c2cffa7: T,
     pub k_17a53aa18d: T,
-    pub k_17bdeef6d8: T,
+    pub k_17bb40cdd6: T,
     pub k_17ca8caaed: T,
     pub k_17dd4c9e7a: T,
     pub k_17de880ebf: T,
@@ -1761,21 +1672,14 @@ pub struct Prepared<T> {
     pub k_187a573050: T,
     pub k_1885a5dc6b: T,
     pub k_189d5ee541: T,
-    pub k_18a505acfb: T,
-    pub k_18b4388c9b: T,
     pub k_18b4bf26e9: T,
-    pub k_18b71c103f: T,
-    pub k_18b8677105: T,
-    pub k_18c1726de2: T,
     pub k_18c9141f96: T,
     pub k_18d5e870bb: T,
     pub k_18f17f6caf: T,
     pub k_18f420aaeb: T,
-    pub k_1909bfd279: T,
     pub k_191d0de7be: T,
     pub k_191d2c4f8f: T,
     pub k_192be39d80: T,
-    pub k_192de3a11e: T,
     pub k_193c6c0aae: T,
     pub k_197ad12e94: T,
     pub k_197ad42e94: T,
@@ -1784,47 +1688,35 @@ pub struct Prepared<T> {
     pub k_198266bbb6: T,
     pub k_19943fc9a4: T,
     pub k_19a485a980: T,
-    pub k_19a5000de2: T,
     pub k_19c6a83237: T,
     pub k_19e32eecff: T,
     pub k_19ec1b4775: T,
-    pub k_1a039e28dc: T,
     pub k_1a11c58872: T,
-    pub k_1a1e4a1632: T,
     pub k_1a25b0dca8: T,
-    pub k_1a27b2b02c: T,
-    pub k_1a30365e06: T,
     pub k_1a46b5fa44: T,
-    pub k_1a732436b9: T,
     pub k_1a73bfd9b5: T,
+    pub k_1a760c6ac0: T,
     pub k_1a798b7c2f: T,
     pub k_1a7b0a5e47: T,
     pub k_1a7fd207e3: T,
-    pub k_1a921a4e9a: T,
     pub k_1a9545cd71: T,
     pub k_1abe1d42f9: T,
     pub k_1ac5648f81: T,
-    pub k_1acb406bee: T,
     pub k_1ace37baf9: T,
     pub k_1ad55b3cc0: T,
-    pub k_1ad6160b94: T,
     pub k_1b04955661: T,
     pub k_1b072af1c6: T,
     pub k_1b1b33d1fe: T,
     pub k_1b2045e2b4: T,
-    pub k_1b26726050: T,
-    pub k_1b38cc97ec: T,
-    pub k_1b3b47fadc: T,
-    pub k_1b3b6a74d7: T,
+    pub k_1b208e1cf5: T,
     pub k_1b43fda181: T,
     pub k_1b44adee88: T,
     pub k_1b513734f7: T,
     pub k_1b55cfdf50: T,
     pub k_1b63c97897: T,
     pub k_1b663adec7: T,
-    pub k_1b6954f26b: T,
     pub k_1b7ba37eac: T,
-    pub k_1bbfbd93db: T,
+    pub k_1b871d7cb2: T,
     pub k_1bca617737: T,
     pub k_1bf6c900c3: T,
     pub k_1c00f147e6: T,
@@ -1840,10 +1732,6 @@ pub struct Prepared<T> {
     pub k_1c774e8017: T,
     pub k_1c8302661b: T,
     pub k_1c94812cae: T,
-    pub k_1c9f112294: T,
-    pub k_1cc1d0ab99: T,
-    pub k_1cc3431f6f: T,
-    pub k_1cc514d4a0: T,
     pub k_1cc592ad53: T,
     pub k_1cd16dd442: T,
     pub k_1ceed36935: T,
@@ -1851,70 +1739,53 @@ pub struct Prepared<T> {
     pub k_1d37050fe9: T,
     pub k_1d45203cc9: T,
     pub k_1d4a5960d5: T,
+    pub k_1d5b762d93: T,
     pub k_1d61822fd5: T,
     pub k_1d668f8049: T,
     pub k_1d7b20fc4e: T,
-    pub k_1d7e633a3a: T,
     pub k_1d8a065dbb: T,
-    pub k_1d928ea3d3: T,
-    pub k_1d9296dc30: T,
     pub k_1d92f98eee: T,
-    pub k_1da195b7fa: T,
     pub k_1da995942e: T,
     pub k_1db96005c5: T,
     pub k_1dbd8f9866: T,
     pub k_1dccbf0a7c: T,
-    pub k_1ddf18ebab: T,
     pub k_1de1d22419: T,
     pub k_1de5bd8b0b: T,
     pub k_1df281e642: T,
-    pub k_1e14f16861: T,
+    pub k_1e1cc2b370: T,
     pub k_1e1fb840c6: T,
     pub k_1e5ac3ff51: T,
-    pub k_1e5c98af19: T,
     pub k_1e6ebef44b: T,
     pub k_1e73e25408: T,
-    pub k_1e8f77487a: T,
-    pub k_1e8f88947e: T,
     pub k_1eac6c5ffb: T,
-    pub k_1eaeaaf8c7: T,
     pub k_1eb1e6876d: T,
     pub k_1ec225fe89: T,
     pub k_1ec7c403ab: T,
-    pub k_1ec8fde20c: T,
     pub k_1ecd31284d: T,
     pub k_1eec231cb0: T,
     pub k_1f1fd02fb2: T,
     pub k_1f3613593a: T,
-    pub k_1f443ccb07: T,
-    pub k_1f464a03e5: T,
-    pub k_1f4f728ea4: T,
-    pub k_1f540b02ac: T,
     pub k_1f84a8bcf8: T,
     pub k_1f9557582e: T,
     pub k_1f9963daba: T,
     pub k_1fa5943a59: T,
-    pub k_1fb698ecaf: T,
-    pub k_1fca1c7e03: T,
     pub k_1fea70c549: T,
     pub k_1ff04cdaaf: T,
+    pub k_1ff6e7271d: T,
     pub k_1ff87a3f33: T,
     pub k_20067d51a3: T,
-    pub k_200a8e7f6e: T,
     pub k_200d39ae8e: T,
     pub k_20166b1629: T,
     pub k_201e8cd89e: T,
     pub k_2034ff8ef5: T,
     pub k_2039b2e936: T,
     pub k_203dca3f36: T,
-    pub k_2043e4e200: T,
     pub k_204d5db8af: T,
     pub k_205c3c0dd9: T,
     pub k_2071da28dd: T,
     pub k_208e968e1c: T,
     pub k_20a269fa01: T,
     pub k_20a85fadc1: T,
-    pub k_20b58e167a: T,
     pub k_20bfc7f04d: T,
     pub k_20c1fa9d16: T,
     pub k_20c403b3b2: T,
@@ -1924,13 +1795,10 @@ pub struct Prepared<T> {
     pub k_20e9d253e4: T,
     pub k_20f0b6f274: T,
     pub k_20f6ba19a7: T,
-    pub k_20f99d8c39: T,
     pub k_212345a6a1: T,
     pub k_2127b9493d: T,
     pub k_212810d38c: T,
     pub k_21285a9306: T,
-    pub k_215ac9210b: T,
-    pub k_216046de31: T,
     pub k_216a466d64: T,
     pub k_21855c11cf: T,
     pub k_21b0873a93: T,
@@ -1941,18 +1809,13 @@ pub struct Prepared<T> {
     pub k_2257cc4200: T,
     pub k_226417518d: T,
     pub k_226efd1311: T,
-    pub k_22831f9113: T,
+    pub k_22817822aa: T,
     pub k_2298ff7f80: T,
     pub k_22ae6e592c: T,
     pub k_22c2274076: T,
-    pub k_22c4f0d44b: T,
-    pub k_22ca6de105: T,
-    pub k_22d4c9f437: T,
-    pub k_22e2063e57: T,
     pub k_22e9afdf08: T,
     pub k_230c0dedfb: T,
     pub k_232451083e: T,
-    pub k_23290c6627: T,
     pub k_232eda08fc: T,
     pub k_2344222a64: T,
     pub k_234b6bd582: T,
@@ -1961,35 +1824,29 @@ pub struct Prepared<T> {
     pub k_2378abda8e: T,
     pub k_237daefb90: T,
     pub k_2386d55861: T,
-    pub k_239d94a3be: T,
     pub k_23fd8092f3: T,
     pub k_2400e3688c: T,
     pub k_24028ba952: T,
     pub k_2405b708b6: T,
     pub k_242ec39273: T,
     pub k_24313a45e1: T,
-    pub k_243edafc26: T,
     pub k_24403416af: T,
     pub k_24471643fa: T,
     pub k_244e63b195: T,
     pub k_24533faa16: T,
+    pub k_245cae540a: T,
     pub k_245d21e11c: T,
-    pub k_2468a32b98: T,
     pub k_246a4ca02a: T,
     pub k_247f5a0d3c: T,
+    pub k_248de62259: T,
     pub k_24ad0a4bb0: T,
     pub k_24b6de609c: T,
     pub k_24ba1e860b: T,
     pub k_24c4809a6d: T,
-    pub k_24ca3909df: T,
     pub k_24cd2f8863: T,
     pub k_24cf7db373: T,
-    pub k_24d3fbb702: T,
     pub k_24d97125f0: T,
-    pub k_24f1d11e6b: T,
-    pub k_25102d9292: T,
     pub k_251b290039: T,
-    pub k_252c56fa91: T,
     pub k_252de7c9ec: T,
     pub k_2532af80ff: T,
     pub k_253b819e62: T,
@@ -2002,14 +1859,11 @@ pub struct Prepared<T> {
     pub k_258e676cc0: T,
     pub k_2590d1619a: T,
     pub k_25a1170065: T,
-    pub k_25a586385c: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
     pub k_25b61c9919: T,
     pub k_25bf8f66c3: T,
-    pub k_25c44d3731: T,
     pub k_25d60b5114: T,
-    pub k_25dbf51b32: T,
     pub k_25e37716e1: T,
     pub k_25fe795489: T,
     pub k_2601cf9c47: T,
@@ -2017,43 +1871,33 @@ pub struct Prepared<T> {
     pub k_2617001176: T,
     pub k_2636980f5b: T,
     pub k_2648becfe8: T,
-    pub k_264de74d28: T,
     pub k_266c69c55f: T,
     pub k_266e8601fb: T,
     pub k_2675bfa2ff: T,
     pub k_2681c25019: T,
-    pub k_2696c2f199: T,
-    pub k_26b0192f52: T,
     pub k_26d6b91604: T,
+    pub k_26e6419615: T,
     pub k_26ea3cbb0a: T,
-    pub k_26f337f373: T,
-    pub k_26fe2873ca: T,
     pub k_2706a5d9d5: T,
-    pub k_27296f99d8: T,
     pub k_272d16b82d: T,
     pub k_273a793fef: T,
     pub k_27543dbab2: T,
-    pub k_2761bb2b70: T,
+    pub k_2762188b96: T,
     pub k_276b734b08: T,
     pub k_2770fdd59a: T,
     pub k_2782e972b6: T,
-    pub k_27967e62db: T,
     pub k_27de0d1d94: T,
-    pub k_27e7c4f713: T,
     pub k_280e72ed4a: T,
     pub k_281b674a31: T,
     pub k_281e8c92b0: T,
+    pub k_2827366d03: T,
     pub k_282e0b39c0: T,
     pub k_282fbe0134: T,
-    pub k_283fdc5469: T,
     pub k_284b2c91b3: T,
     pub k_284c7bd1c7: T,
-    pub k_285006d636: T,
-    pub k_2857d0d897: T,
     pub k_285b354373: T,
     pub k_287921ce6b: T,
     pub k_288221718e: T,
-    pub k_28867f9a7f: T,
     pub k_2886ff3e39: T,
     pub k_28bd749b92: T,
     pub k_28c1ee58e8: T,
@@ -2062,72 +1906,52 @@ pub struct Prepared<T> {
     pub k_28e4510dcc: T,
     pub k_28e4515da7: T,
     pub k_28ecc33d88: T,
-    pub k_290273f2e6: T,
     pub k_2909121e50: T,
-    pub k_291a3feafc: T,
     pub k_291bff0f33: T,
     pub k_291f46c3db: T,
     pub k_2922d92990: T,
     pub k_292ab858a9: T,
-    pub k_2935a980dc: T,
     pub k_29424e5416: T,
     pub k_295259f580: T,
-    pub k_295671f3f7: T,
     pub k_2979127907: T,
     pub k_297f8f7b77: T,
     pub k_2980211d2b: T,
     pub k_29a7cba1de: T,
     pub k_29ac9477e3: T,
-    pub k_29af7a4538: T,
     pub k_29ce2a2c19: T,
-    pub k_29e99d44f6: T,
     pub k_29f489a25a: T,
     pub k_29f5fb96e0: T,
     pub k_2a067f4584: T,
     pub k_2a0a44eca5: T,
     pub k_2a15798637: T,
-    pub k_2a19efb1b2: T,
-    pub k_2a25fd2ea8: T,
     pub k_2a29bdff00: T,
     pub k_2a35382565: T,
-    pub k_2a4119b3dc: T,
-    pub k_2a434ad514: T,
-    pub k_2a4ccf70ed: T,
     pub k_2a5ea8ac43: T,
     pub k_2a6b32409e: T,
     pub k_2a9289dd19: T,
+    pub k_2a93e14562: T,
     pub k_2a98b1d902: T,
     pub k_2aa146c7ab: T,
     pub k_2abfe975a4: T,
+    pub k_2acb1df45f: T,
     pub k_2ad718bc98: T,
     pub k_2af5b3cb72: T,
     pub k_2b0a19427e: T,
-    pub k_2b0e5c1de2: T,
-    pub k_2b1aa241b9: T,
     pub k_2b49cc5126: T,
     pub k_2b522624ea: T,
     pub k_2b8d2b1ff1: T,
     pub k_2b99792f0c: T,
-    pub k_2be82a783d: T,
-    pub k_2c038544e4: T,
     pub k_2c04eeaa0e: T,
     pub k_2c21800824: T,
     pub k_2c2fa20046: T,
+    pub k_2c2fd5d7f6: T,
     pub k_2c33712de4: T,
     pub k_2c348dc2f5: T,
-    pub k_2c3f530b59: T,
-    pub k_2c3fe00c4a: T,
-    pub k_2c509329ae: T,
-    pub k_2c5cb1cbc7: T,
-    pub k_2c63d213ec: T,
     pub k_2c8bbb9709: T,
-    pub k_2c8f6a8087: T,
     pub k_2c9c3c1f07: T,
     pub k_2cd6034175: T,
     pub k_2cd6cded43: T,
-    pub k_2cd9da6815: T,
     pub k_2ce8f80da2: T,
-    pub k_2cf054a073: T,
     pub k_2d047bd1ab: T,
     pub k_2d100ab948: T,
     pub k_2d145b743e: T,
@@ -2135,12 +1959,12 @@ pub struct Prepared<T> {
     pub k_2d48ae1581: T,
     pub k_2d697dbcdb: T,
     pub k_2d6f60a655: T,
-    pub k_2d896363f9: T,
     pub k_2d8ae8e358: T,
     pub k_2d95e46066: T,
     pub k_2da4127a53: T,
     pub k_2db93a25a7: T,
     pub k_2dc4be4370: T,
+    pub k_2dce00cba1: T,
     pub k_2de57b5886: T,
     pub k_2de73cb8f7: T,
     pub k_2dea56de44: T,
@@ -2151,32 +1975,22 @@ pub struct Prepared<T> {
     pub k_2e00777f41: T,
     pub k_2e16a1c829: T,
     pub k_2e48655646: T,
-    pub k_2e4986cb45: T,
-    pub k_2e5123e3b2: T,
     pub k_2e5565ca02: T,
     pub k_2e5acec263: T,
     pub k_2e5d269a94: T,
     pub k_2e6800a4e9: T,
     pub k_2e6f224370: T,
-    pub k_2e83fef50b: T,
-    pub k_2e8d7a3a84: T,
     pub k_2ea3c54029: T,
-    pub k_2eaa56ca8b: T,
     pub k_2eab25b781: T,
     pub k_2ecbd302b3: T,
     pub k_2ed91a8c2e: T,
-    pub k_2ee58307cc: T,
     pub k_2ee9182192: T,
     pub k_2ef96e753b: T,
     pub k_2f07675822: T,
     pub k_2f0e8c2593: T,
     pub k_2f31eade53: T,
-    pub k_2f488f86a6: T,
     pub k_2f4baf2fbc: T,
-    pub k_2f5d417544: T,
     pub k_2f6719d591: T,
-    pub k_2f75f45b53: T,
-    pub k_2f926a054f: T,
     pub k_2f93934ed3: T,
     pub k_2fa94c8866: T,
     pub k_2fb5d2e862: T,
@@ -2188,32 +2002,26 @@ pub struct Prepared<T> {
     pub k_2fe7452e23: T,
     pub k_2ff4ecafa9: T,
     pub k_2ff61c6851: T,
-    pub k_2ffa0589a1: T,
     pub k_2ffb488680: T,
     pub k_300b00f178: T,
     pub k_3011355546: T,
-    pub k_3014ce9e3f: T,
     pub k_301b983adb: T,
     pub k_30342c9e33: T,
     pub k_303485b7c6: T,
-    pub k_303c7f83a9: T,
     pub k_304936735d: T,
     pub k_3065f10fc2: T,
     pub k_3072e0bdc7: T,
     pub k_307a6171df: T,
-    pub k_30a38289f7: T,
+    pub k_3086925491: T,
     pub k_30ae664927: T,
     pub k_30c9774ace: T,
-    pub k_30cdb0083a: T,
-    pub k_30dcd7027a: T,
-    pub k_30ea8080df: T,
     pub k_30f43e4ff7: T,
     pub k_3104709fac: T,
     pub k_3108746d6f: T,
+    pub k_3109c12297: T,
+    pub k_310aea81bf: T,
     pub k_311030cf4a: T,
-    pub k_3119a36647: T,
     pub k_311df48e92: T,
-    pub k_311ec84ebd: T,
     pub k_31310cd56c: T,
     pub k_313228143f: T,
     pub k_3156deef06: T,
@@ -2221,15 +2029,14 @@ pub struct Prepared<T> {
     pub k_3179eb1cde: T,
     pub k_317f8167f8: T,
     pub k_31820a39bc: T,
+    pub k_3186dd1920: T,
     pub k_31a0cf241c: T,
-    pub k_31aa92f489: T,
-    pub k_31c60ef358: T,
+    pub k_31cf2a0bf7: T,
     pub k_31d14b70d5: T,
-    pub k_320843afa6: T,
+    pub k_31d1fab143: T,
     pub k_32096d6830: T,
     pub k_321791e959: T,
     pub k_3228d4fa80: T,
-    pub k_324f2004c7: T,
     pub k_325b51a716: T,
     pub k_3283cd9517: T,
     pub k_328873d9ea: T,
@@ -2241,17 +2048,13 @@ pub struct Prepared<T> {
     pub k_32ffd1e760: T,
     pub k_3301932aee: T,
     pub k_33170b31b4: T,
-    pub k_33259c21d6: T,
     pub k_333bfd77eb: T,
     pub k_335092d937: T,
-    pub k_3353b32c3d: T,
-    pub k_336011eaeb: T,
-    pub k_33763013d6: T,
     pub k_338363a0e4: T,
-    pub k_338a7bf0a5: T,
     pub k_33935512b5: T,
-    pub k_33ae94f0e8: T,
     pub k_33c535b19d: T,
+    pub k_33d4085413: T,
+    pub k_33e418de3d: T,
     pub k_33e586c05d: T,
     pub k_33ea046ccc: T,
     pub k_340227ea60: T,
@@ -2259,63 +2062,45 @@ pub struct Prepared<T> {
     pub k_3418beaee7: T,
     pub k_342851c3e5: T,
     pub k_3442d82aa0: T,
-    pub k_344e80cfd3: T,
     pub k_345293bd40: T,
     pub k_346b269aec: T,
-    pub k_34a5f8cbaf: T,
     pub k_34cfd84b41: T,
     pub k_34cfeafecf: T,
     pub k_34e88c375e: T,
-    pub k_34fdfcf135: T,
     pub k_3513a42bec: T,
     pub k_352556f231: T,
-    pub k_35296cf80d: T,
     pub k_35350742e5: T,
     pub k_353ee226e2: T,
+    pub k_354ce13413: T,
     pub k_3567d2770d: T,
     pub k_357bf7e19d: T,
     pub k_35858f09f0: T,
-    pub k_35941c43b3: T,
-    pub k_35a6e2126a: T,
     pub k_35cc8efed2: T,
-    pub k_35cc92e661: T,
     pub k_35d40b09e1: T,
     pub k_35e69d8045: T,
-    pub k_35f2f9f649: T,
     pub k_35fcd6de62: T,
-    pub k_3606979e1e: T,
     pub k_36095349be: T,
-    pub k_361c5da547: T,
     pub k_363ad7b98f: T,
-    pub k_363fff5744: T,
     pub k_36483f3020: T,
     pub k_36513f6dae: T,
     pub k_365645b525: T,
     pub k_365c29dd0e: T,
-    pub k_36641b897e: T,
     pub k_367142f861: T,
     pub k_367a7f95d1: T,
     pub k_367d4c323f: T,
     pub k_36acbaa938: T,
     pub k_36ae57ddd6: T,
-    pub k_36b1e4f76c: T,
-    pub k_36dea72ecd: T,
     pub k_36e12b62c3: T,
     pub k_3721f63818: T,
     pub k_373b11c34f: T,
     pub k_373bf017e7: T,
     pub k_3757f3d1df: T,
-    pub k_3759196e05: T,
     pub k_37615aa7e9: T,
-    pub k_376850c393: T,
     pub k_376d9bdc5d: T,
     pub k_377f32ee22: T,
-    pub k_37a8271867: T,
     pub k_37b604a05a: T,
     pub k_37c3644146: T,
-    pub k_37ca390e89: T,
     pub k_37cea5a44c: T,
-    pub k_37d732c50b: T,
     pub k_37eeb0ccc7: T,
     pub k_37f22363c6: T,
     pub k_3800c8334c: T,
@@ -2328,73 +2113,55 @@ pub struct Prepared<T> {
     pub k_3854d33ced: T,
     pub k_3871e4b7cc: T,
     pub k_38884c6006: T,
-    pub k_389d68fdd3: T,
     pub k_38a1af1e2d: T,
     pub k_38b298ef02: T,
     pub k_38b7c55cf9: T,
     pub k_38c30b8667: T,
-    pub k_38c50e93d4: T,
     pub k_38cafe6c1b: T,
     pub k_38cffcbbe8: T,
     pub k_38d7955e3e: T,
     pub k_38e1b5868d: T,
-    pub k_38f0c61ce5: T,
     pub k_39062fb8d2: T,
     pub k_39098f191b: T,
     pub k_39128bb670: T,
-    pub k_391730b990: T,
-    pub k_392468b1f2: T,
     pub k_393a274d10: T,
     pub k_394dd85d3d: T,
     pub k_394fd776df: T,
     pub k_3964f1f895: T,
     pub k_397ab21225: T,
+    pub k_397eed9007: T,
+    pub k_399f9921ed: T,
     pub k_39a7d1077a: T,
     pub k_39aa5af02e: T,
     pub k_39ad670d6d: T,
     pub k_39bcd1256d: T,
-    pub k_39c3b59cba: T,
     pub k_39d651c15d: T,
     pub k_39d71e8fdd: T,
     pub k_39db567cda: T,
     pub k_3a07788130: T,
     pub k_3a0809f59d: T,
     pub k_3a085bc4f5: T,
-    pub k_3a23042e24: T,
-    pub k_3a355f9acf: T,
     pub k_3a3e4b67f7: T,
     pub k_3a5af673dd: T,
-    pub k_3a5f8afeb7: T,
-    pub k_3a6d3dbf09: T,
-    pub k_3a7d9f16d3: T,
     pub k_3a7ed6abf7: T,
     pub k_3aa7c2dcf5: T,
     pub k_3ac7595aa8: T,
-    pub k_3af5017525: T,
-    pub k_3b18d31ad1: T,
+    pub k_3b05ef3d45: T,
     pub k_3b2062efb5: T,
     pub k_3b216fd5a7: T,
-    pub k_3b27a611f1: T,
     pub k_3b2cbbe688: T,
     pub k_3b2cbce688: T,
-    pub k_3b3ddb8d0e: T,
+    pub k_3b4381714b: T,
     pub k_3b4524fd8c: T,
-    pub k_3b5dcf07f3: T,
-    pub k_3b5e85715e: T,
     pub k_3b68c77099: T,
     pub k_3b7728aa1d: T,
     pub k_3b80e6b52a: T,
     pub k_3b85f77184: T,
     pub k_3b9f311e38: T,
-    pub k_3ba4a68505: T,
-    pub k_3baddb074a: T,
     pub k_3bb0b188c1: T,
     pub k_3bb7aba5a9: T,
-    pub k_3bd31c32a3: T,
     pub k_3bdd5e7c40: T,
-    pub k_3c04c83dae: T,
     pub k_3c0c70294c: T,
-    pub k_3c1190e0a3: T,
     pub k_3c13ea5d87: T,
     pub k_3c1ed722b8: T,
     pub k_3c2e64d13d: T,
@@ -2405,12 +2172,12 @@ pub struct Prepared<T> {
     pub k_3c87be4a47: T,
     pub k_3c9b07b279: T,
     pub k_3ca3d7ece4: T,
-    pub k_3cce247ac5: T,
+    pub k_3cb22d7420: T,
     pub k_3cf31f385f: T,
     pub k_3cf658c5b4: T,
     pub k_3d0e57c09d: T,
     pub k_3d34bc4c65: T,
-    pub k_3d4903ce96: T,
+    pub k_3d4957bba7: T,
     pub k_3d525ba3b1: T,
     pub k_3d54088810: T,
     pub k_3d67095624: T,
@@ -2418,98 +2185,68 @@ pub struct Prepared<T> {
     pub k_3d69fe317a: T,
     pub k_3d8d04f017: T,
     pub k_3d8e1ab230: T,
-    pub k_3d96e4218e: T,
     pub k_3da9a49b3f: T,
     pub k_3dbad55486: T,
-    pub k_3dbe4a6d8d: T,
-    pub k_3dbe6dac0d: T,
-    pub k_3de73893c6: T,
-    pub k_3e06bd582d: T,
-    pub k_3e2870ee1d: T,
-    pub k_3e39acfd19: T,
     pub k_3e40e83c3c: T,
     pub k_3e4776b8df: T,
-    pub k_3e52d76f04: T,
-    pub k_3e5b58043c: T,
-    pub k_3e60cd2d90: T,
     pub k_3e6b35f9b9: T,
     pub k_3e6f47530f: T,
     pub k_3e8ca8aa81: T,
     pub k_3eb3f5db47: T,
     pub k_3eb467cf7f: T,
-    pub k_3ed5afef49: T,
+    pub k_3ec62c74af: T,
     pub k_3ee47c21f1: T,
     pub k_3ee77940b8: T,
-    pub k_3ef2f7f65f: T,
+    pub k_3efe9684c4: T,
     pub k_3f26894f9b: T,
     pub k_3f2c7045f6: T,
     pub k_3f4871eeb5: T,
     pub k_3f4a545736: T,
-    pub k_3f5055cd49: T,
     pub k_3f5110bcc7: T,
     pub k_3f61178f32: T,
     pub k_3f69ef6251: T,
-    pub k_3f6cd70c76: T,
-    pub k_3f705226fa: T,
     pub k_3f779c0954: T,
     pub k_3f77b349c3: T,
     pub k_3f80f3bf70: T,
-    pub k_3f8c18fb1d: T,
     pub k_3f8e5dbec2: T,
-    pub k_3f910f1220: T,
     pub k_3f94159962: T,
     pub k_3f965c7e67: T,
     pub k_3f98526d0f: T,
     pub k_3fa550258a: T,
-    pub k_3fabb60a08: T,
+    pub k_3fad17c8e0: T,
+    pub k_3fb6d0ca16: T,
     pub k_3fc68cda2c: T,
-    pub k_3fcbbee9b5: T,
     pub k_3fcde9c601: T,
     pub k_3fe8367757: T,
-    pub k_3feb833930: T,
     pub k_3ffb1b67c3: T,
     pub k_3ffb1c67c3: T,
     pub k_3ffb2067c3: T,
-    pub k_3ffbdbf94c: T,
     pub k_3ffcc0a028: T,
-    pub k_400805837a: T,
     pub k_4033756c56: T,
     pub k_40345842d4: T,
     pub k_4039faa73c: T,
     pub k_4045dc3152: T,
-    pub k_4068314c62: T,
     pub k_407f7cccd1: T,
     pub k_4084e373c0: T,
     pub k_409fc86ab3: T,
     pub k_40a02344ba: T,
-    pub k_40a04a9e8a: T,
     pub k_40b07b3341: T,
     pub k_40b188a14e: T,
+    pub k_40b62a10f5: T,
     pub k_40d433088c: T,
     pub k_40f57732a7: T,
     pub k_40f7abc80a: T,
-    pub k_410d3f7407: T,
     pub k_411ca0e708: T,
-    pub k_411e15d9e5: T,
-    pub k_4120a60ce2: T,
-    pub k_4125a9c2e3: T,
-    pub k_4126e5e9a6: T,
-    pub k_4127b00853: T,
     pub k_414347c74c: T,
-    pub k_417ab0da1a: T,
-    pub k_419892ee54: T,
     pub k_41a4102f7c: T,
     pub k_41a5188a2b: T,
-    pub k_41be064de1: T,
     pub k_41c130b499: T,
-    pub k_41cc2538c6: T,
+    pub k_41c52847ce: T,
     pub k_41e03415c2: T,
-    pub k_41feb6478e: T,
+    pub k_41e7511bc3: T,
     pub k_4207acf4a1: T,
     pub k_424629a60d: T,
     pub k_424b439936: T,
-    pub k_42514b6621: T,
-    pub k_42780bc112: T,
     pub k_427f3eb95d: T,
     pub k_4283d603a8: T,
     pub k_42843eac0c: T,
@@ -2518,9 +2255,7 @@ pub struct Prepared<T> {
     pub k_429717eb86: T,
     pub k_429cd43963: T,
     pub k_42a4e0eb49: T,
-    pub k_42b5aaedbf: T,
     pub k_42bfc7392a: T,
-    pub k_42c4a1f68b: T,
     pub k_42e18926ea: T,
     pub k_42f5504b8e: T,
     pub k_42fc97457d: T,
@@ -2535,11 +2270,13 @@ pub struct Prepared<T> {
     pub k_435e161d47: T,
     pub k_435fa33984: T,
     pub k_439d748e3f: T,
+    pub k_43e70b22a2: T,
     pub k_43fb61e0d5: T,
     pub k_44050fa9c4: T,
     pub k_44260c6f0f: T,
     pub k_4426aff7cc: T,
-    pub k_4447200e37: T,
+    pub k_443d86aa43: T,
+    pub k_4454397892: T,
     pub k_445c1aa08e: T,
     pub k_4479da571f: T,
     pub k_4486afbd9f: T,
@@ -2550,71 +2287,47 @@ pub struct Prepared<T> {
     pub k_44d5e8485d: T,
     pub k_44e70c5f1e: T,
     pub k_44eae0ced0: T,
-    pub k_44f134c4e6: T,
     pub k_44f5669dac: T,
     pub k_44f5679dac: T,
-    pub k_450f23b30e: T,
-    pub k_4513cba03f: T,
     pub k_4515da23f9: T,
     pub k_4523ec5c57: T,
     pub k_453904fbaa: T,
     pub k_45417d2cdb: T,
-    pub k_456db2fa43: T,
     pub k_45727d0b56: T,
     pub k_45881d7f0c: T,
     pub k_458a9c91cf: T,
-    pub k_459fff434e: T,
-    pub k_45ae4e5b41: T,
     pub k_45bd812ce8: T,
     pub k_45c3cc53d2: T,
-    pub k_45c65df18f: T,
-    pub k_45ec02bf5d: T,
     pub k_45f959c8e4: T,
     pub k_45f95f22ed: T,
     pub k_460472366a: T,
-    pub k_4609025da6: T,
     pub k_460ae064cb: T,
-    pub k_4611f1527b: T,
     pub k_46184237b4: T,
     pub k_4619ba1fe5: T,
     pub k_461f886300: T,
-    pub k_4627e84c0d: T,
     pub k_46375b721a: T,
-    pub k_463b2ef301: T,
     pub k_464579eff9: T,
     pub k_46462928eb: T,
     pub k_464cea289b: T,
-    pub k_46525232fc: T,
     pub k_4656094809: T,
     pub k_46563d45d2: T,
-    pub k_465cff99e8: T,
     pub k_465d66f506: T,
-    pub k_4667286809: T,
     pub k_4668b5b006: T,
-    pub k_466bf572f3: T,
     pub k_466c647793: T,
-    pub k_4672a8e8c7: T,
     pub k_467feecfd8: T,
     pub k_4699c67bf7: T,
-    pub k_469a1288a4: T,
     pub k_469b233152: T,
     pub k_46b73df583: T,
     pub k_46c2e47bdd: T,
-    pub k_46c3afd0a3: T,
-    pub k_46e5d7936f: T,
-    pub k_46f31ef675: T,
-    pub k_46ffe69e67: T,
-    pub k_47045b380e: T,
     pub k_47123b2c6b: T,
     pub k_471b4c51b1: T,
     pub k_473e11b980: T,
     pub k_4744d7712c: T,
     pub k_47557ead0c: T,
-    pub k_475ccf45f3: T,
     pub k_4762ea9c10: T,
     pub k_477ec8959b: T,
     pub k_478246c198: T,
-    pub k_478c63d277: T,
+    pub k_478e98c1f5: T,
     pub k_47af86b280: T,
     pub k_47b2fc0fdc: T,
     pub k_47b4ad61c9: T,
@@ -2625,29 +2338,25 @@ pub struct Prepared<T> {
     pub k_4802f55bb1: T,
     pub k_480404fe93: T,
     pub k_48100f229b: T,
+    pub k_482092fcb6: T,
     pub k_483f0e54cd: T,
-    pub k_484c73be32: T,
     pub k_486d495496: T,
     pub k_48788bf282: T,
     pub k_489a21c0c9: T,
     pub k_48cb0f1520: T,
     pub k_48d00ece21: T,
-    pub k_48d0d7b7e2: T,
     pub k_48d8c05fd4: T,
     pub k_48defa50f4: T,
-    pub k_49172c14b2: T,
     pub k_49199d0a28: T,
     pub k_49569f64b7: T,
     pub k_49601205dd: T,
     pub k_497f65f443: T,
-    pub k_4983009c09: T,
-    pub k_499eca082b: T,
-    pub k_49ae7a58b4: T,
+    pub k_49909a7cf3: T,
     pub k_49bc21c02e: T,
     pub k_49c630c613: T,
-    pub k_49ce083f66: T,
+    pub k_49c77dc17b: T,
+    pub k_49d3ddb279: T,
     pub k_49de5d4f1d: T,
-    pub k_49de9ff8ab: T,
     pub k_49e3e37bbb: T,
     pub k_49eb898936: T,
     pub k_49ff77441a: T,
@@ -2657,41 +2366,33 @@ pub struct Prepared<T> {
     pub k_4a34cf5222: T,
     pub k_4a3f791952: T,
     pub k_4a5564e539: T,
-    pub k_4a597c2900: T,
-    pub k_4a63bb8832: T,
     pub k_4a64c0f742: T,
     pub k_4a8a767468: T,
-    pub k_4a8b5d94ba: T,
-    pub k_4a8d59e200: T,
-    pub k_4a98f7d543: T,
-    pub k_4aa0e5c6bf: T,
-    pub k_4aa25bcf68: T,
+    pub k_4a8fdabe75: T,
     pub k_4aaf1adb57: T,
     pub k_4ab7750558: T,
-    pub k_4ac09ea3a9: T,
     pub k_4acf128588: T,
     pub k_4ae22b122e: T,
     pub k_4aea3e4532: T,
     pub k_4af4e40c17: T,
     pub k_4b0299fdc8: T,
     pub k_4b14f60cff: T,
-    pub k_4b1c0f2f82: T,
-    pub k_4b1fe04f15: T,
+    pub k_4b265cde88: T,
     pub k_4b3a833b7e: T,
     pub k_4b46d0dd81: T,
-    pub k_4b4bc4a6b1: T,
-    pub k_4b4c4e5083: T,
     pub k_4b5347e2d7: T,
     pub k_4b5f7ded5e: T,
     pub k_4b64f82da2: T,
     pub k_4b92ac957b: T,
     pub k_4ba4253801: T,
     pub k_4ba71e826e: T,
+    pub k_4bba201cd3: T,
     pub k_4bc29dd165: T,
     pub k_4bc9ff971a: T,
     pub k_4bca00971a: T,
     pub k_4bca01971a: T,
     pub k_4bea3941ae: T,
+    pub k_4bf58b11c6: T,
     pub k_4bf8d21d4b: T,
     pub k_4c054acfe5: T,
     pub k_4c084c874b: T,
@@ -2699,64 +2400,44 @@ pub struct Prepared<T> {
     pub k_4c1561abb6: T,
     pub k_4c1bc24387: T,
     pub k_4c28951c60: T,
-    pub k_4c34d2fb6f: T,
     pub k_4c44b5ba1b: T,
     pub k_4c6631c1e6: T,
-    pub k_4c69271819: T,
     pub k_4c9694a5ad: T,
     pub k_4c97d2c451: T,
-    pub k_4ca3c8e233: T,
     pub k_4cada032b2: T,
-    pub k_4cd1c3b9f7: T,
-    pub k_4cfd802399: T,
     pub k_4d1201abe5: T,
-    pub k_4d16114eec: T,
     pub k_4d166e845d: T,
     pub k_4d1f2cec1c: T,
     pub k_4d20e63b5e: T,
     pub k_4d21358866: T,
-    pub k_4d31007845: T,
-    pub k_4d3c24bfe9: T,
-    pub k_4d3cc3df0e: T,
-    pub k_4d4d5a22ec: T,
-    pub k_4d61d732d3: T,
     pub k_4d6f68c0ee: T,
-    pub k_4d73ad570c: T,
     pub k_4d785ffa3d: T,
     pub k_4d820c1bc4: T,
     pub k_4d954b96ae: T,
     pub k_4d9e2dafb2: T,
-    pub k_4d9f467f64: T,
-    pub k_4dbba9b42c: T,
-    pub k_4dbbf5bec5: T,
     pub k_4dbcea7815: T,
     pub k_4ddf1ae89f: T,
     pub k_4de291d698: T,
     pub k_4de8914623: T,
-    pub k_4df138d681: T,
     pub k_4df8850817: T,
     pub k_4e05ae890a: T,
     pub k_4e1779ab5a: T,
     pub k_4e177aab5a: T,
     pub k_4e31438f53: T,
-    pub k_4e3c4997f7: T,
     pub k_4e5707c7fc: T,
     pub k_4e634a6198: T,
     pub k_4e640d2c65: T,
     pub k_4e65cb7754: T,
     pub k_4e68d024fa: T,
     pub k_4e6d411c5f: T,
-    pub k_4e6d96eed2: T,
     pub k_4e8f70650e: T,
     pub k_4eafa9be28: T,
-    pub k_4eb3e5f9d2: T,
     pub k_4efab51984: T,
     pub k_4f0c28a342: T,
     pub k_4f0e56b11e: T,
     pub k_4f1f100884: T,
     pub k_4f252f3cfb: T,
     pub k_4f2987fdce: T,
-    pub k_4f5f1bd95b: T,
     pub k_4f66cb3f0f: T,
     pub k_4f8fcc6b6a: T,
     pub k_4f9105feed: T,
@@ -2767,96 +2448,77 @@ pub struct Prepared<T> {
     pub k_4fe16f2452: T,
     pub k_4fe807ef29: T,
     pub k_4ff50e546e: T,
-    pub k_4ffd8d39bf: T,
-    pub k_5002a27a58: T,
     pub k_5013be9e1d: T,
     pub k_5018c2b786: T,
-    pub k_503600b3f5: T,
     pub k_50392fc5b9: T,
+    pub k_503bededa0: T,
     pub k_50438f6b93: T,
-    pub k_504586d0a2: T,
-    pub k_504ee866dd: T,
     pub k_505158e3a5: T,
-    pub k_505f065ad5: T,
     pub k_506dff9f0b: T,
     pub k_507b55e425: T,
     pub k_5087d8fe15: T,
     pub k_5087d99304: T,
-    pub k_50953112eb: T,
     pub k_509d12b5ad: T,
-    pub k_50a048898c: T,
+    pub k_509fe43b4c: T,
     pub k_50a5ad844c: T,
+    pub k_50ba26d042: T,
     pub k_50ba404e47: T,
     pub k_50da15e03f: T,
-    pub k_50dadb3877: T,
     pub k_50e14abf2c: T,
     pub k_50f219b4d2: T,
     pub k_50fb7fecbe: T,
     pub k_512519e65d: T,
-    pub k_513d7d64cf: T,
     pub k_516252395d: T,
     pub k_5165a340c0: T,
     pub k_516c327e3b: T,
     pub k_516e7219e6: T,
     pub k_5170911b41: T,
-    pub k_5174c4d643: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
-    pub k_51889439b6: T,
     pub k_519085ed2d: T,
     pub k_5195d895df: T,
     pub k_5196e438d5: T,
     pub k_519c7ee26d: T,
-    pub k_51c08a80a5: T,
-    pub k_51c255f132: T,
-    pub k_51c2ab27fb: T,
     pub k_51c4b67871: T,
+    pub k_51dbe084cf: T,
     pub k_51f9d5c017: T,
     pub k_52011e3a56: T,
     pub k_523f28b386: T,
     pub k_524c80b062: T,
+    pub k_525d7b9193: T,
     pub k_526b00e74d: T,
     pub k_526d323c86: T,
-    pub k_526d6954ce: T,
     pub k_5284521792: T,
     pub k_52a0a1a327: T,
     pub k_52a28a38e7: T,
     pub k_52ae7e18e0: T,
     pub k_52b0e4e5ba: T,
     pub k_52e6088eb6: T,
-    pub k_52f7567618: T,
     pub k_52fb520f41: T,
     pub k_52fb929007: T,
     pub k_52ffb2f79a: T,
-    pub k_5312b4c22b: T,
     pub k_531c9a25e2: T,
     pub k_5335fbcc55: T,
     pub k_533afaf83e: T,
     pub k_535c014628: T,
     pub k_5360079a0f: T,
     pub k_536f8f57fd: T,
-    pub k_538bded259: T,
-    pub k_539115a729: T,
     pub k_539cdcd9d4: T,
     pub k_53c745c02e: T,
     pub k_53cfebd969: T,
     pub k_53f641a872: T,
-    pub k_5404450d6a: T,
     pub k_540f4e2316: T,
-    pub k_5433211a98: T,
+    pub k_541e2f3db7: T,
     pub k_543a73ca83: T,
     pub k_543c506ac2: T,
     pub k_5445f546b7: T,
-    pub k_5450124008: T,
     pub k_5465925c34: T,
     pub k_54792ba3ff: T,
     pub k_54a1c2c183: T,
     pub k_54acbda35c: T,
-    pub k_54c2c0edd6: T,
     pub k_54c416a514: T,
     pub k_54cb78da2b: T,
     pub k_54d2eedc2e: T,
-    pub k_54f28fd1b9: T,
     pub k_54f4ec55b5: T,
     pub k_54f4f27ad9: T,
     pub k_54fc88e9c2: T,
@@ -2864,30 +2526,21 @@ pub struct Prepared<T> {
     pub k_55388bf810: T,
     pub k_553b000085: T,
     pub k_5541a13a35: T,
-    pub k_5554fec2dc: T,
     pub k_5575149348: T,
     pub k_557ac25e38: T,
-    pub k_557fcc24db: T,
-    pub k_5589715ec6: T,
     pub k_559d4b64ec: T,
     pub k_55a07c7d22: T,
     pub k_55b5e37f46: T,
-    pub k_55d152cd6a: T,
-    pub k_55dd118cc8: T,
     pub k_55e28d6469: T,
     pub k_55e2c4a321: T,
     pub k_55e49cc4f5: T,
-    pub k_55f2cb56d1: T,
     pub k_55fac160f3: T,
-    pub k_55fdeb0955: T,
     pub k_5609761ecf: T,
     pub k_560fb8edd5: T,
     pub k_5610ca20cf: T,
     pub k_561c3c3808: T,
-    pub k_561c5b486d: T,
     pub k_561c9781a5: T,
     pub k_5621d401c8: T,
-    pub k_56251918a0: T,
     pub k_56377a5756: T,
     pub k_5657e1a1f7: T,
     pub k_568521cb03: T,
@@ -2895,25 +2548,20 @@ pub struct Prepared<T> {
     pub k_56a073b45b: T,
     pub k_56a8e4d753: T,
     pub k_56a912592a: T,
-    pub k_56bfde8de4: T,
-    pub k_56c327b35a: T,
     pub k_56d79e4937: T,
     pub k_56d8b55130: T,
     pub k_56da3c9c18: T,
     pub k_56db7c1ce3: T,
-    pub k_56fafea395: T,
-    pub k_57060aaf75: T,
     pub k_570a252352: T,
     pub k_5721ecca9b: T,
     pub k_572dc4cdac: T,
     pub k_573ae89c37: T,
     pub k_573c17eaa5: T,
     pub k_5749571012: T,
+    pub k_575d97a612: T,
     pub k_576426ec6a: T,
-    pub k_57647611b5: T,
     pub k_5789dad491: T,
     pub k_578a167788: T,
-    pub k_57a3b96bc7: T,
     pub k_57a846d61c: T,
     pub k_57abce358a: T,
     pub k_57b7d094c0: T,
@@ -2922,27 +2570,22 @@ pub struct Prepared<T> {
     pub k_57bea0ee12: T,
     pub k_57d0cc461c: T,
     pub k_57df4af871: T,
+    pub k_57ee5b4902: T,
     pub k_57f8bcc7fc: T,
     pub k_57fcdd75ed: T,
-    pub k_58099d5a78: T,
     pub k_580b664eb2: T,
-    pub k_580b8d1370: T,
     pub k_581bc6dd7c: T,
     pub k_582d5ee167: T,
-    pub k_5834ce5809: T,
     pub k_58408650f9: T,
     pub k_58408950f9: T,
-    pub k_585b3da3ce: T,
     pub k_586c595677: T,
     pub k_5871a61b0a: T,
     pub k_58b23dbfba: T,
-    pub k_58b648a8bb: T,
     pub k_58bf854d3f: T,
-    pub k_58ce8d0b6e: T,
+    pub k_58e57952b9: T,
     pub k_58f6cd983d: T,
     pub k_58f8ed3981: T,
     pub k_590d8eba6d: T,
-    pub k_592826c29e: T,
     pub k_593f8bd7a0: T,
     pub k_5944f62e9a: T,
     pub k_5947e29709: T,
@@ -2962,22 +2605,18 @@ pub struct Prepared<T> {
     pub k_59db99eb12: T,
     pub k_59de097297: T,
     pub k_59e745fcab: T,
+    pub k_59f492971e: T,
     pub k_5a02e1aeb9: T,
     pub k_5a449d7d1f: T,
     pub k_5a4caae0f8: T,
     pub k_5a59fceecf: T,
     pub k_5a6b227a8a: T,
-    pub k_5a6e7bbdf8: T,
     pub k_5a828b7146: T,
-    pub k_5a9b5f3856: T,
-    pub k_5a9b7528df: T,
     pub k_5a9f22e889: T,
     pub k_5aa3b66193: T,
-    pub k_5aa9d13703: T,
     pub k_5aaa235a6a: T,
     pub k_5aad9770c0: T,
     pub k_5abedf8bb5: T,
-    pub k_5abeec30c9: T,
     pub k_5aced63166: T,
     pub k_5ad0851f36: T,
     pub k_5ad4f4f828: T,
@@ -2985,24 +2624,18 @@ pub struct Prepared<T> {
     pub k_5ae6e86557: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
-    pub k_5b0f4a00c9: T,
     pub k_5b2b4a2459: T,
     pub k_5b40fef686: T,
-    pub k_5b6fdb91ca: T,
     pub k_5b7033e9c1: T,
     pub k_5b7514138e: T,
-    pub k_5b906c7b4f: T,
     pub k_5ba5f85d62: T,
     pub k_5bb900b8e7: T,
     pub k_5bc31d5f38: T,
-    pub k_5bceab1b17: T,
     pub k_5bdb77614b: T,
     pub k_5bf4a93164: T,
     pub k_5bf7cc472f: T,
-    pub k_5c0b9a1b9f: T,
     pub k_5c1d049a08: T,
     pub k_5c1fe9d7b9: T,
-    pub k_5c21cf72bf: T,
     pub k_5c2ef72356: T,
     pub k_5c6da56916: T,
     pub k_5c6e908e46: T,
@@ -3010,69 +2643,50 @@ pub struct Prepared<T> {
     pub k_5c722cf2f0: T,
     pub k_5c94d53b5c: T,
     pub k_5c9587c8d5: T,
+    pub k_5c99f8e99a: T,
     pub k_5c9feb5103: T,
     pub k_5ca88d380a: T,
-    pub k_5cb1ba0635: T,
     pub k_5cd0b9f1d1: T,
     pub k_5cd353d54a: T,
     pub k_5cd3f6998c: T,
-    pub k_5cd5bd6616: T,
+    pub k_5ce2144050: T,
     pub k_5cfdf08b22: T,
     pub k_5d037d8a01: T,
-    pub k_5d0e8259e3: T,
-    pub k_5d2378bd49: T,
     pub k_5d4218d49e: T,
     pub k_5d563d6809: T,
     pub k_5d69475000: T,
-    pub k_5d84c7727e: T,
     pub k_5d88b2f4d1: T,
-    pub k_5d934e540a: T,
     pub k_5d98fa8008: T,
-    pub k_5da6bad206: T,
     pub k_5dad2a38bd: T,
-    pub k_5dadcd4237: T,
     pub k_5db01787ca: T,
-    pub k_5dbc68dfff: T,
     pub k_5dc47a1de8: T,
-    pub k_5dcb17feef: T,
-    pub k_5dde149155: T,
     pub k_5deb33ad9f: T,
     pub k_5df8b39cd6: T,
     pub k_5dfd85ef1f: T,
     pub k_5e0809310e: T,
     pub k_5e27398f0c: T,
-    pub k_5e34ba64b7: T,
     pub k_5e371d83cb: T,
     pub k_5e3cbbbbc3: T,
-    pub k_5e3da94206: T,
     pub k_5e3ed968c1: T,
     pub k_5e420da489: T,
     pub k_5e494278c4: T,
     pub k_5e49f054e5: T,
     pub k_5e61424071: T,
-    pub k_5e656c378b: T,
-    pub k_5e6a64ff15: T,
-    pub k_5e6c183e14: T,
     pub k_5e6c5f9969: T,
-    pub k_5e76ee48ff: T,
     pub k_5e786ca279: T,
     pub k_5e839e3968: T,
     pub k_5ea6c6431f: T,
     pub k_5eb406f304: T,
     pub k_5ec62adab2: T,
     pub k_5ed9e96c6a: T,
+    pub k_5eda46bcc9: T,
     pub k_5edc44c057: T,
     pub k_5ee903d891: T,
     pub k_5ef280ec5c: T,
-    pub k_5ef607e6c5: T,
-    pub k_5f02e01713: T,
     pub k_5f10983ba7: T,
     pub k_5f151f6df7: T,
-    pub k_5f1ebb93dd: T,
-    pub k_5f1f87c195: T,
     pub k_5f3f273923: T,
     pub k_5f3fa83dc7: T,
-    pub k_5f45af3bde: T,
     pub k_5f4aa876e5: T,
     pub k_5f4aad76e5: T,
     pub k_5f5a36e047: T,
@@ -3081,71 +2695,53 @@ pub struct Prepared<T> {
     pub k_5face2a4f8: T,
     pub k_5fadc1b64a: T,
     pub k_5fb584d210: T,
-    pub k_5fc8640cef: T,
     pub k_5fc9b2e5f8: T,
-    pub k_5fd28ef9db: T,
     pub k_5fe5a5d2c5: T,
-    pub k_5fe6c6a508: T,
     pub k_5fe8d57a5c: T,
     pub k_5ff5010676: T,
-    pub k_60097d6e5a: T,
-    pub k_600e3df37d: T,
     pub k_600e8066f2: T,
-    pub k_6017856a96: T,
     pub k_6019f137b4: T,
     pub k_601ebb3668: T,
-    pub k_6035ebdbe0: T,
-    pub k_603c7287f3: T,
-    pub k_603f978337: T,
     pub k_6046079a70: T,
     pub k_60579cdfc3: T,
     pub k_605a024b69: T,
     pub k_605e734ceb: T,
     pub k_606124cde2: T,
     pub k_6062d66a3c: T,
+    pub k_607aa382c6: T,
     pub k_607f0ed573: T,
     pub k_609d520237: T,
     pub k_60ca25c97b: T,
     pub k_60cc040079: T,
+    pub k_60d88e9103: T,
     pub k_60e5ca7a14: T,
     pub k_6102722d1e: T,
-    pub k_6102e560f2: T,
     pub k_6111e3ffb7: T,
     pub k_6125eb7acb: T,
     pub k_61577a5b32: T,
     pub k_615ea1d7b9: T,
-    pub k_6171e9f1e1: T,
     pub k_61767d7a8e: T,
     pub k_618d5f65de: T,
     pub k_619e9e9a69: T,
     pub k_61a3279899: T,
     pub k_61a493fb90: T,
     pub k_61b0b2bddb: T,
+    pub k_61b9e20259: T,
     pub k_61bcde3ec9: T,
     pub k_61d4508cb6: T,
     pub k_61d9236e33: T,
-    pub k_61fad0adc9: T,
     pub k_61fd5f992a: T,
-    pub k_62028b53d4: T,
     pub k_620bc77618: T,
     pub k_6222e556cd: T,
     pub k_6229212235: T,
-    pub k_622c979d45: T,
-    pub k_6234d83c81: T,
     pub k_6236d7cd82: T,
     pub k_624e0528e4: T,
-    pub k_62540bbb1e: T,
     pub k_626f37e3f1: T,
     pub k_627118de26: T,
-    pub k_6293b7d0df: T,
     pub k_62b0f44542: T,
     pub k_62b6f62cb7: T,
     pub k_62b810df3b: T,
-    pub k_62b844e03a: T,
     pub k_62bcd8526d: T,
-    pub k_62c73ac545: T,
-    pub k_62dd65e64f: T,
-    pub k_62f2f596cc: T,
     pub k_630978c357: T,
     pub k_631e5a0302: T,
     pub k_6332084d84: T,
@@ -3154,20 +2750,15 @@ pub struct Prepared<T> {
     pub k_6359b5e42d: T,
     pub k_6359dcd9f7: T,
     pub k_635fb564ea: T,
-    pub k_636b883304: T,
     pub k_6371a2207f: T,
     pub k_639a91a93e: T,
-    pub k_63a9fa865c: T,
     pub k_63ba893872: T,
-    pub k_63be5b5161: T,
     pub k_63cc41a175: T,
     pub k_63e36b3114: T,
+    pub k_63e3b4a934: T,
     pub k_63fe9d5bd5: T,
     pub k_6408aab5d7: T,
-    pub k_640fad0cde: T,
     pub k_6410d6287c: T,
-    pub k_641b2ef723: T,
-    pub k_641ca0ecc8: T,
     pub k_642dfdb827: T,
     pub k_644eefd345: T,
     pub k_6464b7ac62: T,
@@ -3175,81 +2766,58 @@ pub struct Prepared<T> {
     pub k_6484d9da93: T,
     pub k_6485390b32: T,
     pub k_6487e25d7f: T,
-    pub k_648a09f49c: T,
-    pub k_64ce672149: T,
     pub k_64d66b9fc0: T,
     pub k_64ded50da2: T,
     pub k_64df5e7750: T,
     pub k_64e9a1a637: T,
-    pub k_64ee516804: T,
     pub k_64f241da3f: T,
     pub k_64f5620c71: T,
-    pub k_64ffec326a: T,
     pub k_6500d5fe31: T,
     pub k_65121fd097: T,
     pub k_6538240756: T,
     pub k_653b67872b: T,
-    pub k_654df8e299: T,
-    pub k_6553fba0c4: T,
-    pub k_655b6214b4: T,
     pub k_6561b33afe: T,
-    pub k_656332554d: T,
     pub k_658c552de1: T,
     pub k_65a3fc1f42: T,
     pub k_65a69d8429: T,
     pub k_65aaffecdd: T,
-    pub k_65b9f66f8b: T,
     pub k_65c4f6d41c: T,
     pub k_65ded5c295: T,
     pub k_65e32286cb: T,
     pub k_65e71a9c8a: T,
     pub k_65e8a4fb00: T,
     pub k_65ecd791a5: T,
-    pub k_65ed511ca8: T,
-    pub k_65f008d42f: T,
-    pub k_6604d8668b: T,
     pub k_662510e463: T,
+    pub k_667075d14a: T,
     pub k_667c14d4ed: T,
     pub k_6692305b71: T,
     pub k_66c596b5da: T,
     pub k_66e1b66211: T,
     pub k_66ec523b2e: T,
-    pub k_6720b72aab: T,
-    pub k_672b28d3ba: T,
     pub k_6736d69731: T,
-    pub k_673c5f2bc0: T,
     pub k_67556b7c98: T,
-    pub k_6764959bb0: T,
+    pub k_678d231dfa: T,
     pub k_679890f82b: T,
     pub k_67b6da7f5f: T,
-    pub k_67c373c40b: T,
-    pub k_67c621afa3: T,
     pub k_67e7aff4a3: T,
     pub k_67f33b0ee0: T,
-    pub k_67fff62b0f: T,
     pub k_680a1d978c: T,
-    pub k_680c9515df: T,
     pub k_680f3bfda5: T,
     pub k_6816bb7277: T,
-    pub k_684109d05d: T,
-    pub k_6875e2713f: T,
     pub k_68779f688d: T,
     pub k_687c0d5f28: T,
-    pub k_68827c7cf9: T,
     pub k_68a920953f: T,
     pub k_68d2d690b8: T,
     pub k_68d2e46c62: T,
+    pub k_68d791505e: T,
     pub k_68d9781e25: T,
-    pub k_68ec88f9f0: T,
     pub k_68f37a5945: T,
     pub k_6907544243: T,
-    pub k_691366b2a9: T,
     pub k_6920e87eea: T,
     pub k_6928cd78f8: T,
     pub k_6928ce78f8: T,
     pub k_6928cf78f8: T,
     pub k_69632379f0: T,
-    pub k_6965ac09bd: T,
     pub k_69802e6932: T,
     pub k_69a2528aa3: T,
     pub k_69a9c91b79: T,
@@ -3257,57 +2825,43 @@ pub struct Prepared<T> {
     pub k_69b95be9ee: T,
     pub k_69c7cca35b: T,
     pub k_69d5b6e24c: T,
-    pub k_69ef40398a: T,
     pub k_6a0687523b: T,
+    pub k_6a1c773ace: T,
     pub k_6a21807dae: T,
     pub k_6a3590282c: T,
     pub k_6a47173099: T,
     pub k_6a4e85ca67: T,
     pub k_6a57596339: T,
     pub k_6a643bfc9a: T,
-    pub k_6a6780ad36: T,
     pub k_6a8018103f: T,
+    pub k_6a83480a2c: T,
     pub k_6a9ac1bd05: T,
-    pub k_6aa267a37d: T,
     pub k_6aa2f0c7be: T,
-    pub k_6aa5d5df36: T,
-    pub k_6ab423dceb: T,
     pub k_6ab75638b6: T,
     pub k_6ac5a82667: T,
     pub k_6ad0795d57: T,
     pub k_6ad68f5eb8: T,
-    pub k_6adc3b6059: T,
     pub k_6ae2317386: T,
-    pub k_6b04c025e7: T,
+    pub k_6af43748ed: T,
     pub k_6b09323496: T,
+    pub k_6b0ca11054: T,
     pub k_6b15247ccd: T,
-    pub k_6b171842ed: T,
-    pub k_6b2b74ce2b: T,
     pub k_6b2c699b36: T,
     pub k_6b2ee8166a: T,
-    pub k_6b39c16926: T,
     pub k_6b3b72027e: T,
-    pub k_6b5d021d4d: T,
-    pub k_6b710cfdd5: T,
+    pub k_6b736b0975: T,
     pub k_6b7e7b0bb8: T,
     pub k_6b7f4d0cc4: T,
     pub k_6b8e883be2: T,
-    pub k_6b8f89b9be: T,
     pub k_6ba7bc50c3: T,
-    pub k_6ba99c3cee: T,
     pub k_6bbc4e2abe: T,
+    pub k_6bc254ab69: T,
     pub k_6bcef97916: T,
-    pub k_6bcf954769: T,
     pub k_6be51060c5: T,
     pub k_6be7b2b83d: T,
-    pub k_6bf3f49b62: T,
-    pub k_6bfd5a63ea: T,
+    pub k_6c077b3966: T,
     pub k_6c2d8b1231: T,
-    pub k_6c38eaf163: T,
-    pub k_6c3ab4e73d: T,
-    pub k_6c41c150e5: T,
     pub k_6c572c9ee1: T,
-    pub k_6c6c1b0b76: T,
     pub k_6c6e5c7dea: T,
     pub k_6c705dac5f: T,
     pub k_6c7193dde3: T,
@@ -3317,93 +2871,62 @@ pub struct Prepared<T> {
     pub k_6ce153a1e9: T,
     pub k_6d0e4415d2: T,
     pub k_6d26b78d5d: T,
-    pub k_6d2dd51d25: T,
-    pub k_6d38956831: T,
     pub k_6d3923a2bf: T,
     pub k_6d4e7e9ac4: T,
     pub k_6d70af6b53: T,
-    pub k_6d950c91af: T,
     pub k_6daa50e79f: T,
-    pub k_6daf977c32: T,
     pub k_6ddebf3cbb: T,
-    pub k_6ddfbd81c1: T,
-    pub k_6de9f24ef4: T,
     pub k_6def568ae8: T,
-    pub k_6e04aae736: T,
-    pub k_6e065b5ac1: T,
-    pub k_6e1916c751: T,
     pub k_6e1e9dea01: T,
     pub k_6e20c9869a: T,
     pub k_6e225b4164: T,
-    pub k_6e2b0d5fd3: T,
     pub k_6e3664d249: T,
-    pub k_6e3b2da709: T,
     pub k_6e3fb7af77: T,
-    pub k_6e467e6057: T,
     pub k_6e4fd6113a: T,
     pub k_6e54a30748: T,
     pub k_6e5fc4b3e6: T,
     pub k_6e6828019d: T,
     pub k_6e71031402: T,
-    pub k_6e713c5eba: T,
     pub k_6e841f44c3: T,
-    pub k_6e8b1da51b: T,
     pub k_6e8f9d9778: T,
-    pub k_6ea31ddc62: T,
     pub k_6ebba0ac7b: T,
+    pub k_6ec1c4f1cf: T,
     pub k_6ecfcdda0b: T,
-    pub k_6ecffb4f22: T,
     pub k_6eddeeabea: T,
     pub k_6ee306d53b: T,
     pub k_6ef59439ee: T,
-    pub k_6f1530937f: T,
-    pub k_6f1aa73922: T,
-    pub k_6f4bd858fa: T,
-    pub k_6f4f92b3b6: T,
     pub k_6f53a62186: T,
     pub k_6f5b9a7b19: T,
     pub k_6f7828f9dd: T,
     pub k_6f81081fee: T,
-    pub k_6f84ba23e2: T,
     pub k_6f8754d93f: T,
     pub k_6f87592aa3: T,
     pub k_6f98aaf9d1: T,
-    pub k_6fa4964524: T,
     pub k_6fa52f1382: T,
     pub k_6faacbe846: T,
     pub k_6fada60dcd: T,
     pub k_6fb2ec0688: T,
-    pub k_6fc9e2be96: T,
     pub k_6fd1506f38: T,
     pub k_6fe33664a1: T,
     pub k_70269c0525: T,
     pub k_702d576713: T,
-    pub k_7048d3a88e: T,
-    pub k_705c7767e6: T,
-    pub k_706482fef0: T,
     pub k_7067fabc51: T,
     pub k_707306f39b: T,
     pub k_7079c5ae71: T,
-    pub k_708df1f821: T,
-    pub k_709f34797d: T,
     pub k_709ff636ba: T,
     pub k_70ca689018: T,
     pub k_70e834d9f2: T,
     pub k_710bf2bad9: T,
     pub k_711295f7b2: T,
     pub k_713283144b: T,
-    pub k_713ae31b85: T,
+    pub k_714fb42166: T,
+    pub k_7159bc1001: T,
     pub k_71938c5bac: T,
     pub k_7194c0e094: T,
     pub k_71958d34a5: T,
-    pub k_71a0b9cfdf: T,
-    pub k_71a4a28c37: T,
-    pub k_71b48ad0ca: T,
     pub k_71d45ef691: T,
-    pub k_71d4f3d15d: T,
-    pub k_71d823114c: T,
+    pub k_71e3ebf4d0: T,
     pub k_71e4b9d7d1: T,
-    pub k_71f65c6aab: T,
     pub k_71ff79909e: T,
     pub k_7203111e60: T,
     pub k_7216d05009: T,
@@ -3413,70 +2936,59 @@ pub struct Prepared<T> {
     pub k_72416760cf: T,
     pub k_72666b737e: T,
     pub k_7266749802: T,
+    pub k_726768d36d: T,
     pub k_726ea85237: T,
-    pub k_728d28b3a6: T,
     pub k_7297c5502d: T,
     pub k_72b954ac0f: T,
-    pub k_72cb83367e: T,
     pub k_72dc2bc3d2: T,
     pub k_72ffd60707: T,
-    pub k_7318abfdac: T,
     pub k_731ba435d9: T,
     pub k_732b5cdb63: T,
     pub k_7331065556: T,
-    pub k_733c0cbb26: T,
     pub k_7351e95bc3: T,
     pub k_7360160a0d: T,
     pub k_7376af2e2f: T,
     pub k_737cd481a3: T,
-    pub k_73968097a3: T,
     pub k_73ac3a3f0d: T,
     pub k_73b9f5f132: T,
     pub k_73bd84d87f: T,
     pub k_73bdac272c: T,
     pub k_73d2298316: T,
-    pub k_73e389b25f: T,
     pub k_73ee1c6384: T,
     pub k_73f2823405: T,
+    pub k_73f35194a5: T,
     pub k_73f8e51c83: T,
-    pub k_7425869b32: T,
-    pub k_742dddf190: T,
+    pub k_7404a33aac: T,
     pub k_742e5b409f: T,
-    pub k_743b6804bc: T,
     pub k_7449f1f90a: T,
-    pub k_74507b62c6: T,
     pub k_74534dbf53: T,
     pub k_745805888e: T,
     pub k_747b5c89d0: T,
     pub k_748434298a: T,
-    pub k_7491e162f5: T,
     pub k_7498149104: T,
     pub k_749cc1a832: T,
     pub k_74a049593e: T,
     pub k_74a7c8189b: T,
     pub k_74b1228060: T,
     pub k_74c1c3d05e: T,
-    pub k_74e2feffa2: T,
+    pub k_74e3a13f33: T,
+    pub k_74fcefdcaa: T,
     pub k_750b05e922: T,
     pub k_751566e7dc: T,
     pub k_75284b4691: T,
     pub k_7552e00316: T,
     pub k_759dba48a6: T,
     pub k_759f971cd1: T,
+    pub k_75a1fa0fe0: T,
     pub k_75b76377d4: T,
-    pub k_75be0ac317: T,
     pub k_75d8fb8144: T,
+    pub k_75db391e0c: T,
     pub k_7623f2db45: T,
     pub k_762d69c6ff: T,
     pub k_764194d5d9: T,
     pub k_764333ede3: T,
-    pub k_76466526d5: T,
-    pub k_764e5b5d1b: T,
     pub k_766145733a: T,
-    pub k_7666be3117: T,
     pub k_767915b0ae: T,
-    pub k_768bb67991: T,
-    pub k_7697f7885e: T,
     pub k_76a9eb6cdc: T,
     pub k_76bf905dd9: T,
     pub k_76c11a6084: T,
@@ -3488,20 +3000,12 @@ pub struct Prepared<T> {
     pub k_773e5bc809: T,
     pub k_7750942d90: T,
     pub k_7757b72c32: T,
-    pub k_7768de9020: T,
     pub k_7778f1c899: T,
-    pub k_7783e9e982: T,
+    pub k_77967816c6: T,
     pub k_779b6e5cf6: T,
-    pub k_779f7fed2d: T,
-    pub k_77b26f6383: T,
-    pub k_77b4712167: T,
-    pub k_77c1fe84db: T,
     pub k_77e9b13ee3: T,
     pub k_77ee44b6b4: T,
     pub k_78077b068b: T,
-    pub k_780a0d1211: T,
-    pub k_782c357f76: T,
-    pub k_784021989b: T,
     pub k_7863415849: T,
     pub k_786ed17f43: T,
     pub k_787970cf25: T,
@@ -3515,67 +3019,46 @@ pub struct Prepared<T> {
     pub k_78c3739726: T,
     pub k_78e7aa73e9: T,
     pub k_78ebe5f08b: T,
-    pub k_78ef0f49c8: T,
-    pub k_78f6560c91: T,
     pub k_78fe3c8087: T,
     pub k_791892bf3c: T,
     pub k_791a736130: T,
-    pub k_79231b4745: T,
-    pub k_79262b9f20: T,
     pub k_7927fb59a3: T,
     pub k_7931536842: T,
     pub k_794cf7ae75: T,
     pub k_7954ff1851: T,
     pub k_7988caf5b8: T,
-    pub k_799cd914d5: T,
     pub k_79bd43a525: T,
-    pub k_79c1a24462: T,
+    pub k_79cd2a82d4: T,
     pub k_79e3772375: T,
-    pub k_79e5c0c6fb: T,
-    pub k_7a08fa6186: T,
     pub k_7a08ffab7e: T,
     pub k_7a137d0f3c: T,
     pub k_7a4bf32277: T,
     pub k_7a71c0846a: T,
     pub k_7a8372ef1e: T,
     pub k_7a8e451b3b: T,
-    pub k_7a9a169297: T,
     pub k_7a9bb090ae: T,
     pub k_7aa18eb07e: T,
-    pub k_7ac01a0ee4: T,
-    pub k_7ac45c8a56: T,
     pub k_7ac5cbd888: T,
     pub k_7ac60e89be: T,
-    pub k_7ac736afc4: T,
-    pub k_7ade848841: T,
-    pub k_7af1501de9: T,
     pub k_7b13976e12: T,
-    pub k_7b1e270893: T,
     pub k_7b22dced88: T,
     pub k_7b2cdd2303: T,
     pub k_7b2d435807: T,
-    pub k_7b33918559: T,
     pub k_7b3596f347: T,
     pub k_7b4f580094: T,
-    pub k_7b5d785d46: T,
     pub k_7b65f2991e: T,
     pub k_7b84594842: T,
     pub k_7b8ef57007: T,
     pub k_7ba34b3fb8: T,
-    pub k_7bb843f11f: T,
     pub k_7bc8eb2d02: T,
+    pub k_7bda620f42: T,
     pub k_7bdfddf2d0: T,
     pub k_7c01ce2aaf: T,
-    pub k_7c12d911ba: T,
     pub k_7c23053842: T,
     pub k_7c2e5f6f5b: T,
     pub k_7c333c98a0: T,
-    pub k_7c56171a34: T,
     pub k_7c59cdd578: T,
-    pub k_7c5e4d447a: T,
-    pub k_7c5fc8e298: T,
     pub k_7c666e6e49: T,
-    pub k_7c6b9bedb2: T,
     pub k_7c74e76b9e: T,
     pub k_7c98db6640: T,
     pub k_7ca5272080: T,
@@ -3585,31 +3068,20 @@ pub struct Prepared<T> {
     pub k_7cd12270d0: T,
     pub k_7ce019cc84: T,
     pub k_7ce1fcf43b: T,
-    pub k_7ce81b3667: T,
     pub k_7cebe6ca37: T,
     pub k_7cf01879d1: T,
-    pub k_7d1867d95a: T,
-    pub k_7d1e26c321: T,
-    pub k_7d24745b6f: T,
-    pub k_7d3097153f: T,
     pub k_7d40343356: T,
     pub k_7d49ff96b3: T,
     pub k_7d4b2a84ea: T,
-    pub k_7d52e3e831: T,
     pub k_7d59ccbdee: T,
-    pub k_7d5df01a7a: T,
     pub k_7d5f37385d: T,
     pub k_7d66cd9260: T,
     pub k_7d69db90bf: T,
     pub k_7d7867c3f4: T,
-    pub k_7d8b11abf8: T,
-    pub k_7dd299a3b6: T,
-    pub k_7dd34f787b: T,
     pub k_7dd39a937b: T,
     pub k_7df59c1f07: T,
     pub k_7dfcc0840c: T,
     pub k_7e2f7e84ef: T,
-    pub k_7e4a6fc1e5: T,
     pub k_7e4c37e372: T,
     pub k_7e5d84b98d: T,
     pub k_7e8a24ac59: T,
@@ -3617,24 +3089,18 @@ pub struct Prepared<T> {
     pub k_7e9bc78aac: T,
     pub k_7eb24103aa: T,
     pub k_7eb3a4d357: T,
-    pub k_7eb5f6a041: T,
-    pub k_7ec87630cf: T,
     pub k_7ee70ff6cd: T,
     pub k_7efa83b26f: T,
-    pub k_7efc5fb0f0: T,
-    pub k_7f0b67e358: T,
+    pub k_7efbb1bb74: T,
     pub k_7f184a96f9: T,
     pub k_7f1beb94a3: T,
     pub k_7f2c1574fe: T,
     pub k_7f35a23268: T,
     pub k_7f3f344fd7: T,
     pub k_7f460ccf68: T,
-    pub k_7f4ea9d436: T,
     pub k_7f748a2203: T,
     pub k_7f872b77f1: T,
-    pub k_7f8c2cd7b2: T,
     pub k_7f91f64b10: T,
-    pub k_7fb21488fe: T,
     pub k_7fbcb6d246: T,
     pub k_7fe2aed827: T,
     pub k_7fe3940d92: T,
@@ -3643,9 +3109,8 @@ pub struct Prepared<T> {
     pub k_7ff7463a44: T,
     pub k_800110798e: T,
     pub k_800a303d63: T,
-    pub k_800ba8389a: T,
     pub k_801bf35801: T,
-    pub k_80264d0485: T,
+    pub k_803b98f95b: T,
     pub k_804d84c221: T,
     pub k_804f2cd34b: T,
     pub k_805f1649a4: T,
@@ -3653,74 +3118,59 @@ pub struct Prepared<T> {
     pub k_8069cb2272: T,
     pub k_808351d921: T,
     pub k_8086a8bc5a: T,
-    pub k_8088ca704a: T,
-    pub k_8091a2f1e6: T,
     pub k_809f3c13e0: T,
+    pub k_80a1c06539: T,
     pub k_80a28c94f7: T,
     pub k_80a755c79b: T,
     pub k_80a8d2df9c: T,
-    pub k_80aa09a358: T,
     pub k_80afc09f91: T,
     pub k_80c3581a63: T,
     pub k_80c7c59d6a: T,
-    pub k_80d29fae45: T,
     pub k_80e3b88d42: T,
     pub k_80e77f7e5c: T,
-    pub k_80f3ddf1e2: T,
-    pub k_80f5e6a19c: T,
     pub k_80f78d6add: T,
     pub k_80f90c8389: T,
     pub k_80fdd601ab: T,
+    pub k_80ff8d452c: T,
     pub k_8100195d29: T,
     pub k_810612d114: T,
     pub k_8116486497: T,
     pub k_8127dc8343: T,
-    pub k_81289ee4e4: T,
-    pub k_812bb15c46: T,
     pub k_812ee57a14: T,
-    pub k_814873a115: T,
     pub k_8152fc6e97: T,
     pub k_8154307bcb: T,
     pub k_8164744e3b: T,
     pub k_8199cf1483: T,
     pub k_81a5f7dedf: T,
-    pub k_81b18c5381: T,
     pub k_81d741574b: T,
     pub k_81fd74fffd: T,
     pub k_81ffff7ddf: T,
     pub k_8216b45c73: T,
     pub k_8226e4ee75: T,
     pub k_8231daad5a: T,
-    pub k_8233cdcbd5: T,
     pub k_8233f0105a: T,
     pub k_82472f4ae7: T,
-    pub k_824ce055f7: T,
     pub k_824d565449: T,
-    pub k_824f03015b: T,
     pub k_82645b5ae9: T,
     pub k_827435353e: T,
-    pub k_82789fed8c: T,
-    pub k_827d48cafb: T,
+    pub k_8279fe2170: T,
     pub k_8289736ff6: T,
     pub k_828d4fec18: T,
-    pub k_82969b3b00: T,
     pub k_829bf43454: T,
     pub k_82a78c2b70: T,
     pub k_82a991f98a: T,
     pub k_82afa99ad0: T,
     pub k_82cf0f44c7: T,
     pub k_82d07a2dbb: T,
-    pub k_82d68d435b: T,
     pub k_82e1d3d12a: T,
-    pub k_82e68bb3ad: T,
     pub k_82e80939a2: T,
     pub k_82fb2324d0: T,
     pub k_82fd7d4a85: T,
     pub k_82ffea6127: T,
     pub k_830b0bb9b6: T,
     pub k_830fba2162: T,
-    pub k_831290fc01: T,
     pub k_8317478e54: T,
+    pub k_83207bdd9f: T,
     pub k_8334cfbea4: T,
     pub k_8340d74f2b: T,
     pub k_834e9a1270: T,
@@ -3730,8 +3180,6 @@ pub struct Prepared<T> {
     pub k_837080fca4: T,
     pub k_83834376b4: T,
     pub k_83834776b4: T,
-    pub k_83a03c2991: T,
-    pub k_83a45d0df6: T,
     pub k_83ab5d3776: T,
     pub k_83aebaf72f: T,
     pub k_83cb036d34: T,
@@ -3739,20 +3187,14 @@ pub struct Prepared<T> {
     pub k_83e8f9cf00: T,
     pub k_83e974c5b4: T,
     pub k_840306ef6e: T,
-    pub k_8407974770: T,
-    pub k_841698e809: T,
     pub k_841699e809: T,
     pub k_84272a1020: T,
-    pub k_842ab9cf8c: T,
-    pub k_842bc1513d: T,
     pub k_8485997b15: T,
+    pub k_8486120d08: T,
     pub k_848d51d289: T,
-    pub k_84985251c0: T,
     pub k_84a67b34e0: T,
-    pub k_84b287f5a6: T,
     pub k_84b88eadcb: T,
     pub k_84cb58efa4: T,
-    pub k_84cf6fe0fa: T,
     pub k_84edb59279: T,
     pub k_84ff3aefcc: T,
     pub k_850013d0d0: T,
@@ -3765,56 +3207,42 @@ pub struct Prepared<T> {
     pub k_854a8ebb20: T,
     pub k_855a8ee982: T,
     pub k_8580773fd7: T,
-    pub k_85b80b15d9: T,
     pub k_85c2d8992d: T,
     pub k_85c3f62673: T,
     pub k_85c41ce16f: T,
-    pub k_85cc47a089: T,
-    pub k_85ecd6b467: T,
     pub k_85f2895dc3: T,
-    pub k_85f6c4afd5: T,
-    pub k_85f948fb5f: T,
-    pub k_8607c7d3fe: T,
     pub k_860aae7952: T,
-    pub k_8610c2e1a9: T,
     pub k_8633e32488: T,
-    pub k_8636451bdf: T,
     pub k_86495d4aa8: T,
     pub k_86495e4aa8: T,
     pub k_865253b35c: T,
     pub k_865edb0ef3: T,
     pub k_8665dd824b: T,
     pub k_866d8df932: T,
-    pub k_86730aad51: T,
     pub k_8687f60206: T,
+    pub k_868a139d14: T,
     pub k_868b9b9b5c: T,
-    pub k_86957b949a: T,
     pub k_86965c3af4: T,
     pub k_86db852ce0: T,
     pub k_86ddb92ee1: T,
-    pub k_86e44556d9: T,
     pub k_86e8797776: T,
     pub k_86e8b319f4: T,
-    pub k_86f3f8f748: T,
     pub k_87077b6408: T,
     pub k_871e189a65: T,
     pub k_872b231032: T,
     pub k_872bddd4f5: T,
-    pub k_872cc65bea: T,
     pub k_872ea1bce6: T,
     pub k_87409ba671: T,
     pub k_8744b96b27: T,
     pub k_874a2b0608: T,
     pub k_874a44da32: T,
     pub k_875fa3ecf1: T,
-    pub k_8760396237: T,
     pub k_876d39946f: T,
     pub k_876e3aef8c: T,
-    pub k_8779b79587: T,
+    pub k_87703aa290: T,
     pub k_8787aa016e: T,
-    pub k_878834ac35: T,
     pub k_878c7d9134: T,
-    pub k_878e6e9b30: T,
+    pub k_878f48e13c: T,
     pub k_87a1f48aa7: T,
     pub k_87a4d3b699: T,
     pub k_87e31acab8: T,
@@ -3827,10 +3255,8 @@ pub struct Prepared<T> {
     pub k_881f6144d9: T,
     pub k_881f839c58: T,
     pub k_88255cd86a: T,
-    pub k_8842eca103: T,
     pub k_8849115729: T,
     pub k_885f0706b4: T,
-    pub k_886d0c1c9f: T,
     pub k_88728e043a: T,
     pub k_888bb80442: T,
     pub k_888c6673f5: T,
@@ -3844,14 +3270,12 @@ pub struct Prepared<T> {
     pub k_88d39f2d07: T,
     pub k_88d3a32d07: T,
     pub k_88e8fef22e: T,
-    pub k_88ea42b23d: T,
     pub k_88f08262ca: T,
     pub k_8903b9c6f0: T,
     pub k_892b2bc538: T,
     pub k_8943a454d8: T,
     pub k_8948600ffb: T,
     pub k_89537a258b: T,
-    pub k_89723696cf: T,
     pub k_89a774ca87: T,
     pub k_89ad74df23: T,
     pub k_89b4b21679: T,
@@ -3859,13 +3283,8 @@ pub struct Prepared<T> {
     pub k_89eff1ebc2: T,
     pub k_89f025d5dd: T,
     pub k_89f6fe299c: T,
-    pub k_8a0370bab0: T,
-    pub k_8a27341d93: T,
-    pub k_8a305e2a3e: T,
-    pub k_8a319ca284: T,
     pub k_8a3ed96f2b: T,
     pub k_8a4b25ada5: T,
-    pub k_8a4ecfe2dd: T,
     pub k_8a724995b1: T,
     pub k_8a8fac8a29: T,
     pub k_8aa757e33e: T,
@@ -3877,25 +3296,16 @@ pub struct Prepared<T> {
     pub k_8b0c54fb19: T,
     pub k_8b29212920: T,
     pub k_8b2e961d5a: T,
-    pub k_8b314cee64: T,
-    pub k_8b4ada5fe4: T,
     pub k_8b4d76b10f: T,
     pub k_8b5deadbad: T,
     pub k_8b6802993f: T,
-    pub k_8b692963fe: T,
     pub k_8b84ca3749: T,
-    pub k_8ba26df4ae: T,
-    pub k_8ba376059c: T,
+    pub k_8b99af3bcf: T,
     pub k_8ba39c7d52: T,
-    pub k_8bab90fc89: T,
     pub k_8bbdf26e81: T,
-    pub k_8bc8244f71: T,
     pub k_8bc97d3074: T,
     pub k_8bd288568f: T,
-    pub k_8bd9f4b96e: T,
-    pub k_8be71de100: T,
     pub k_8bf7d9b4b1: T,
-    pub k_8bff23141b: T,
     pub k_8c14e0db5c: T,
     pub k_8c156f7270: T,
     pub k_8c256bf488: T,
@@ -3903,67 +3313,43 @@ pub struct Prepared<T> {
     pub k_8c3200233a: T,
     pub k_8c36b20170: T,
     pub k_8c3a0b5a38: T,
-    pub k_8c401b5de4: T,
     pub k_8c47b07884: T,
     pub k_8c4c10e8f6: T,
     pub k_8c4e9c4627: T,
     pub k_8c50231416: T,
-    pub k_8c5079b820: T,
-    pub k_8c509c620c: T,
-    pub k_8c58157b62: T,
     pub k_8c5b8232a5: T,
-    pub k_8c5c413bdc: T,
-    pub k_8c6760fbe8: T,
-    pub k_8c6c17ac03: T,
     pub k_8c6deebc86: T,
     pub k_8c8d4740ac: T,
-    pub k_8c8f6f1cbb: T,
-    pub k_8c90978112: T,
     pub k_8c938b3334: T,
     pub k_8c9eb3d154: T,
-    pub k_8ca0310104: T,
-    pub k_8ca4d5c52c: T,
     pub k_8ca8f7d4df: T,
-    pub k_8ccb1b916d: T,
     pub k_8ce64ba509: T,
     pub k_8cf315693a: T,
     pub k_8d07713bc2: T,
     pub k_8d089e33a1: T,
     pub k_8d0dd0d7df: T,
-    pub k_8d16d1224d: T,
     pub k_8d382d7c32: T,
     pub k_8d482050f0: T,
-    pub k_8d506c178a: T,
-    pub k_8d82da163b: T,
+    pub k_8d4b2f999b: T,
     pub k_8da47b90e9: T,
-    pub k_8dc803bf97: T,
-    pub k_8dd416cde4: T,
     pub k_8dda90c150: T,
-    pub k_8de5d43dd1: T,
     pub k_8de7e4258d: T,
-    pub k_8df35340e5: T,
-    pub k_8df4dc2c0e: T,
     pub k_8df7c06d38: T,
-    pub k_8e004fc34c: T,
     pub k_8e12df640b: T,
     pub k_8e1efc781a: T,
     pub k_8e1f8da198: T,
     pub k_8e2b85d82c: T,
     pub k_8e308a256e: T,
     pub k_8e36e35540: T,
-    pub k_8e4a570cd9: T,
     pub k_8e81d9a368: T,
     pub k_8e8c21a7c6: T,
-    pub k_8e8c7d564e: T,
     pub k_8ea8ac25f5: T,
     pub k_8eb173ba02: T,
     pub k_8eb5ec11d0: T,
     pub k_8ec6ee61a6: T,
-    pub k_8ecf5cc22a: T,
     pub k_8ee4e186d9: T,
     pub k_8efc657e26: T,
     pub k_8f0889a1ee: T,
-    pub k_8f0d011fb5: T,
     pub k_8f0d02ecf5: T,
     pub k_8f1622a0cf: T,
     pub k_8f20c4dd9e: T,
@@ -3975,46 +3361,32 @@ pub struct Prepared<T> {
     pub k_8f57396fee: T,
     pub k_8f64aca2b2: T,
     pub k_8f69edac88: T,
-    pub k_8f6af7e66e: T,
     pub k_8f6f6a8fc5: T,
     pub k_8f741fe604: T,
     pub k_8f8d6f1dec: T,
-    pub k_8f8e710441: T,
     pub k_8f914b6ecf: T,
-    pub k_8fac629698: T,
     pub k_8fada04f8f: T,
     pub k_8fb1e73b86: T,
-    pub k_8fbc350043: T,
     pub k_8fbc84032b: T,
     pub k_8fc31ead54: T,
-    pub k_8fc8fca62f: T,
     pub k_8fcdccfc8a: T,
-    pub k_8fcdd692cf: T,
     pub k_8fddb480c3: T,
     pub k_8feb1babca: T,
-    pub k_8ff02fc20d: T,
-    pub k_8ffe7271b0: T,
     pub k_9002676c37: T,
+    pub k_9007c01e1a: T,
     pub k_9008b4e8ee: T,
-    pub k_903ff5d260: T,
+    pub k_9024b57345: T,
     pub k_9068276180: T,
-    pub k_906b55316b: T,
-    pub k_90a0399c1d: T,
-    pub k_90a1d0a4b0: T,
     pub k_90b5d55829: T,
     pub k_90c32ae5a7: T,
     pub k_90c5a7aa9b: T,
     pub k_90d77ee48c: T,
-    pub k_90dc1fe1d5: T,
     pub k_90dc30a5e6: T,
     pub k_90e65d785e: T,
     pub k_90e7144b90: T,
-    pub k_90e8485f6d: T,
     pub k_90f15d5736: T,
-    pub k_91043ecfa7: T,
     pub k_9105c6cb30: T,
-    pub k_9125e059fd: T,
-    pub k_91281b953a: T,
+    pub k_9124fb727b: T,
     pub k_91455ea3e7: T,
     pub k_9150789371: T,
     pub k_9178336308: T,
@@ -4033,42 +3405,35 @@ pub struct Prepared<T> {
     pub k_9221129fcd: T,
     pub k_9222d6c5b2: T,
     pub k_923b700017: T,
+    pub k_9248ba2492: T,
     pub k_926574725f: T,
     pub k_926997e334: T,
-    pub k_926c3f8bd3: T,
-    pub k_926fc893ca: T,
+    pub k_9274604b11: T,
     pub k_927f9ed8d6: T,
     pub k_92911d6197: T,
     pub k_929a8c8166: T,
-    pub k_929d176b7b: T,
     pub k_92b9cb512a: T,
     pub k_92bd34e6f9: T,
     pub k_92c20e2f1d: T,
     pub k_92cf497bcd: T,
-    pub k_92d03b6b19: T,
     pub k_92dbd244fb: T,
     pub k_92f89d42a6: T,
     pub k_93065cc0f0: T,
     pub k_9308facac2: T,
     pub k_9318760966: T,
-    pub k_931ab8e3cf: T,
     pub k_9363fab541: T,
     pub k_936b961777: T,
     pub k_937abd5b71: T,
     pub k_938d6f0c8c: T,
-    pub k_93a8a6a093: T,
     pub k_93b0734bc5: T,
     pub k_93bd463102: T,
     pub k_93d5606075: T,
     pub k_93dcab979c: T,
-    pub k_93dde7ba43: T,
     pub k_93e093bfcb: T,
     pub k_93f6d80907: T,
     pub k_940c59f45f: T,
     pub k_9410f1aa3e: T,
     pub k_941bddf7bf: T,
-    pub k_94466231c3: T,
-    pub k_944ac57a87: T,
     pub k_9453fea959: T,
     pub k_94623c1293: T,
     pub k_947855a7fd: T,
@@ -4086,38 +3451,25 @@ pub struct Prepared<T> {
     pub k_94d92af874: T,
     pub k_94d956fdd7: T,
     pub k_94e6a0f86c: T,
-    pub k_94e8194729: T,
-    pub k_94f287a745: T,
     pub k_94fea0fafc: T,
     pub k_9505f86da1: T,
     pub k_950f20e664: T,
-    pub k_950f39c3fd: T,
     pub k_95161f75b4: T,
     pub k_9517eaf05b: T,
     pub k_952647b55f: T,
     pub k_952d069b61: T,
     pub k_9535d3716d: T,
     pub k_9535e61050: T,
-    pub k_95409fdd1e: T,
-    pub k_954e23bc48: T,
-    pub k_954fce6f69: T,
-    pub k_9550443e2b: T,
     pub k_9553ecce39: T,
-    pub k_9561210c85: T,
-    pub k_9563139c63: T,
     pub k_956d600b3a: T,
-    pub k_9579d66af1: T,
     pub k_958c1815ad: T,
     pub k_95a3b64821: T,
-    pub k_95ab6c9e7c: T,
     pub k_95af700bbd: T,
     pub k_95c05d132f: T,
-    pub k_95d796c26b: T,
-    pub k_95e49ca5f9: T,
     pub k_95e5d067ab: T,
     pub k_95e76d543d: T,
+    pub k_95f8c82c97: T,
     pub k_960bbb7bd1: T,
-    pub k_9618e71089: T,
     pub k_9621e0914d: T,
     pub k_963b94b79e: T,
     pub k_9646c02392: T,
@@ -4127,57 +3479,38 @@ pub struct Prepared<T> {
     pub k_96941b017d: T,
     pub k_969cf9e6b6: T,
     pub k_96a8cb3e83: T,
-    pub k_96ad4a725b: T,
     pub k_96e19aa42b: T,
-    pub k_96e2458ef0: T,
-    pub k_96e8cbbc40: T,
     pub k_96ed39e401: T,
-    pub k_96f120c1dd: T,
     pub k_970d19b552: T,
-    pub k_9737fa62f6: T,
     pub k_974465025b: T,
-    pub k_97489deff4: T,
     pub k_974e36169b: T,
     pub k_97611727dc: T,
     pub k_977ef420e1: T,
     pub k_97815f16ca: T,
     pub k_979e0d5b3c: T,
-    pub k_97c6242ea7: T,
     pub k_97e912bfaf: T,
     pub k_97fb071100: T,
     pub k_9806a7ece3: T,
-    pub k_980e74ba20: T,
     pub k_9827629b10: T,
     pub k_9829c959ad: T,
-    pub k_9833ecc382: T,
-    pub k_98536b9314: T,
+    pub k_983dce8457: T,
     pub k_98588f9020: T,
-    pub k_98786a1a5d: T,
     pub k_9879247fd0: T,
     pub k_9892264ce8: T,
     pub k_989a3d3083: T,
-    pub k_98b66c79d6: T,
     pub k_98c9273b4b: T,
     pub k_98dcc75b93: T,
-    pub k_98dfd01989: T,
     pub k_98e2053b6b: T,
     pub k_98f090558e: T,
     pub k_9916371c93: T,
     pub k_99279d0a86: T,
-    pub k_9938f42e2b: T,
     pub k_993c1e537b: T,
     pub k_994949f4e9: T,
-    pub k_994c7cd5f8: T,
-    pub k_9951516cb6: T,
     pub k_9952fd7ad3: T,
-    pub k_996a9a08c3: T,
     pub k_997564d8f1: T,
-    pub k_998871c355: T,
     pub k_998bc03e2a: T,
     pub k_9991f7f990: T,
     pub k_999365ebfc: T,
-    pub k_99c7d2390b: T,
-    pub k_99ebdbe033: T,
     pub k_99f03e8d96: T,
     pub k_99fce88f89: T,
     pub k_9a0a7c27d7: T,
@@ -4190,84 +3523,56 @@ pub struct Prepared<T> {
     pub k_9a894bf2c6: T,
     pub k_9a9dec5b69: T,
     pub k_9aa34fdd98: T,
-    pub k_9aacd8348a: T,
     pub k_9ab7ccd35d: T,
     pub k_9ab8520f23: T,
     pub k_9add09d27a: T,
     pub k_9ae00377b0: T,
-    pub k_9ae20fcb65: T,
     pub k_9aed824290: T,
-    pub k_9afc108d18: T,
     pub k_9afd0aba6e: T,
     pub k_9b12403609: T,
-    pub k_9b145f0804: T,
     pub k_9b21815e94: T,
     pub k_9b26efa5b1: T,
     pub k_9b29ce42bd: T,
-    pub k_9b2df8285a: T,
     pub k_9b310a2f9e: T,
     pub k_9b3ec0787b: T,
-    pub k_9b5c659f72: T,
-    pub k_9b80963225: T,
-    pub k_9b94452381: T,
     pub k_9bc5d7f436: T,
     pub k_9bc7cdf442: T,
     pub k_9be94717d7: T,
     pub k_9c13891dde: T,
     pub k_9c2efde360: T,
-    pub k_9c30105624: T,
     pub k_9c38fb73a9: T,
     pub k_9c3f23e412: T,
     pub k_9c43e85a51: T,
     pub k_9c488434c3: T,
     pub k_9c58f905ed: T,
-    pub k_9c5fc045ee: T,
     pub k_9c7338b88d: T,
     pub k_9c7de0ae8c: T,
     pub k_9c87d256e2: T,
-    pub k_9cab183963: T,
-    pub k_9cbeea115b: T,
     pub k_9ce193844e: T,
-    pub k_9d0b9aa6f0: T,
-    pub k_9d210a2b95: T,
+    pub k_9d108f4c44: T,
     pub k_9d33e15ea2: T,
-    pub k_9d3bb052e6: T,
-    pub k_9d6bdf479e: T,
     pub k_9d6da01abf: T,
     pub k_9d723361b4: T,
-    pub k_9d7f755f12: T,
     pub k_9d821473bf: T,
     pub k_9d998296d1: T,
-    pub k_9d9cb59059: T,
     pub k_9daf856f6d: T,
     pub k_9daf866f6d: T,
     pub k_9daf8a6f6d: T,
-    pub k_9db34a618a: T,
     pub k_9dea713861: T,
     pub k_9dedead025: T,
-    pub k_9df815546f: T,
     pub k_9e0223de93: T,
-    pub k_9e13b01b25: T,
     pub k_9e5a542e16: T,
     pub k_9e63230ed2: T,
     pub k_9e642e378f: T,
-    pub k_9e653f5981: T,
     pub k_9e6e107125: T,
-    pub k_9e765fb526: T,
-    pub k_9e8e79fb31: T,
     pub k_9e95541f24: T,
     pub k_9eafb99d04: T,
     pub k_9eb5c76408: T,
-    pub k_9eebf992bf: T,
     pub k_9efb409561: T,
     pub k_9f0327c9a5: T,
     pub k_9f26f216fd: T,
-    pub k_9f29b84772: T,
     pub k_9f2c72afca: T,
     pub k_9f2e423715: T,
-    pub k_9f37c0ee33: T,
-    pub k_9f38935ff6: T,
-    pub k_9f574af8a2: T,
     pub k_9f8a6ad3cb: T,
     pub k_9f9b9d2364: T,
     pub k_9f9ba02364: T,
@@ -4275,33 +3580,22 @@ pub struct Prepared<T> {
     pub k_9fb0f95be7: T,
     pub k_9fc3522722: T,
     pub k_9fcca052aa: T,
-    pub k_9fd08e8a49: T,
     pub k_9fda6555f1: T,
-    pub k_9fee029153: T,
+    pub k_9fef7054e0: T,
     pub k_a001441127: T,
-    pub k_a00970367d: T,
-    pub k_a0373f7441: T,
     pub k_a04c0bcab9: T,
     pub k_a04f1b8bdc: T,
     pub k_a057814c9b: T,
-    pub k_a0590150d2: T,
-    pub k_a069231175: T,
-    pub k_a06bedd7c7: T,
     pub k_a0757917ca: T,
     pub k_a07697bc85: T,
-    pub k_a08e97d497: T,
     pub k_a09343e46a: T,
-    pub k_a09d908a31: T,
     pub k_a0a6a9d946: T,
     pub k_a0ad05fab3: T,
     pub k_a0b5b1667d: T,
     pub k_a0b67515f4: T,
     pub k_a0c364c7eb: T,
     pub k_a0c808e62d: T,
-    pub k_a0d6dc8eee: T,
     pub k_a0d8612dfe: T,
-    pub k_a0e318b61f: T,
-    pub k_a0ea27fa26: T,
     pub k_a0eb06ebb3: T,
     pub k_a0ef446395: T,
     pub k_a1075692b7: T,
@@ -4309,29 +3603,20 @@ pub struct Prepared<T> {
     pub k_a11200b426: T,
     pub k_a1283bae29: T,
     pub k_a14609708b: T,
-    pub k_a16716f489: T,
     pub k_a16e7bcd16: T,
     pub k_a17e90d2b2: T,
-    pub k_a18b39a34b: T,
     pub k_a19ce13348: T,
-    pub k_a1b371d38c: T,
     pub k_a1b4b9eaca: T,
     pub k_a1b99685cd: T,
     pub k_a1bdd31ecd: T,
-    pub k_a1c36b12e1: T,
     pub k_a1c48cc18c: T,
     pub k_a1ca79d05e: T,
     pub k_a1ccae963d: T,
     pub k_a1e4c9fa8e: T,
     pub k_a1e5808493: T,
     pub k_a1f2f1e0cf: T,
-    pub k_a1f9764acd: T,
-    pub k_a1ff92b903: T,
-    pub k_a20519bfc5: T,
     pub k_a20a59ee06: T,
-    pub k_a20fe7925e: T,
     pub k_a228c7a398: T,
-    pub k_a2359fe62d: T,
     pub k_a249de4f65: T,
     pub k_a25f1bdc13: T,
     pub k_a2672779ed: T,
@@ -4349,38 +3634,29 @@ pub struct Prepared<T> {
     pub k_a2eaf2d0c2: T,
     pub k_a2ebfa926c: T,
     pub k_a31de09afe: T,
-    pub k_a31e56fb85: T,
     pub k_a324a3d08d: T,
     pub k_a32de57d4c: T,
-    pub k_a32e04daf6: T,
     pub k_a32eb908df: T,
     pub k_a353700677: T,
     pub k_a35f723fe7: T,
     pub k_a3abd167b4: T,
     pub k_a3d2e77cf9: T,
-    pub k_a3d7b12e20: T,
     pub k_a3e7a06b13: T,
     pub k_a3eba18ea5: T,
-    pub k_a3f0008b05: T,
     pub k_a3f7e38028: T,
+    pub k_a3f8044cc3: T,
     pub k_a3fb3a62fd: T,
     pub k_a404984fd6: T,
-    pub k_a40513ba43: T,
     pub k_a44750993f: T,
     pub k_a451d44a7d: T,
-    pub k_a45f7411c8: T,
     pub k_a462323e44: T,
-    pub k_a468985986: T,
+    pub k_a46234b57d: T,
     pub k_a46e0006e3: T,
     pub k_a49950bb2b: T,
     pub k_a49c20b0c8: T,
-    pub k_a4a93c1d7a: T,
-    pub k_a4b3fc7ba1: T,
     pub k_a4ff73b763: T,
     pub k_a5149dc3c9: T,
-    pub k_a53f677a3d: T,
     pub k_a54c2fa192: T,
-    pub k_a553393635: T,
     pub k_a55a52bd5f: T,
     pub k_a55b2dcec3: T,
     pub k_a57e888c30: T,
@@ -4390,9 +3666,8 @@ pub struct Prepared<T> {
     pub k_a62df694d3: T,
     pub k_a6370cf521: T,
     pub k_a6426e9832: T,
-    pub k_a657355586: T,
+    pub k_a653a62228: T,
     pub k_a69938a1c1: T,
-    pub k_a69a1b50c1: T,
     pub k_a6ce0b2e05: T,
     pub k_a6e5abe0d1: T,
     pub k_a6f3955f87: T,
@@ -4402,29 +3677,18 @@ pub struct Prepared<T> {
     pub k_a7152461e1: T,
     pub k_a71d2625d9: T,
     pub k_a72afb17b2: T,
-    pub k_a72dd32d9c: T,
     pub k_a7411e72ca: T,
     pub k_a743268ac5: T,
     pub k_a74a680d1d: T,
     pub k_a759ea09ad: T,
-    pub k_a762a257db: T,
     pub k_a76b66ebe3: T,
-    pub k_a76e2461fe: T,
-    pub k_a770753149: T,
-    pub k_a776b4d29b: T,
-    pub k_a782b4265d: T,
-    pub k_a784cace60: T,
     pub k_a795c6b518: T,
-    pub k_a7a7e3baf5: T,
+    pub k_a7a42482d5: T,
     pub k_a7b1d15a70: T,
-    pub k_a7cbba4549: T,
     pub k_a7d3bde85f: T,
     pub k_a813f4736b: T,
-    pub k_a81ab1c500: T,
-    pub k_a81b20b0ea: T,
     pub k_a82154a69a: T,
     pub k_a829d6dffa: T,
-    pub k_a83f1b3bfb: T,
     pub k_a8652a4527: T,
     pub k_a87a47b9c9: T,
     pub k_a87fe1745d: T,
@@ -4434,28 +3698,24 @@ pub struct Prepared<T> {
     pub k_a8ab3caa34: T,
     pub k_a8b2acbfc7: T,
     pub k_a8bf90832b: T,
+    pub k_a8d5a220fa: T,
     pub k_a8db21defe: T,
     pub k_a8e434e58d: T,
     pub k_a901881ca2: T,
-    pub k_a90a3b2457: T,
     pub k_a90f0d26e1: T,
     pub k_a911be875a: T,
     pub k_a9120de2db: T,
-    pub k_a91da6ccee: T,
     pub k_a921d4311e: T,
     pub k_a9287a26bf: T,
     pub k_a9317f0e3a: T,
     pub k_a93ec80fb4: T,
-    pub k_a958116b21: T,
-    pub k_a958b207d0: T,
-    pub k_a970fab7be: T,
     pub k_a97786b2c8: T,
+    pub k_a97f28f7aa: T,
     pub k_a991fedc05: T,
     pub k_a99ab59fd8: T,
     pub k_a9bb920344: T,
     pub k_a9bccd20a4: T,
     pub k_a9bdc2c078: T,
-    pub k_a9cd5562f0: T,
     pub k_a9d66addfd: T,
     pub k_a9da13b937: T,
     pub k_a9edb108e9: T,
@@ -4463,22 +3723,18 @@ pub struct Prepared<T> {
     pub k_a9f1dd5368: T,
     pub k_a9f53044fc: T,
     pub k_a9f8ea24f5: T,
-    pub k_a9fb10fc25: T,
-    pub k_a9fc5301d6: T,
     pub k_aa07a7c5a2: T,
     pub k_aa276351be: T,
     pub k_aa385bd49f: T,
     pub k_aa4693baa4: T,
     pub k_aa4d5df5b7: T,
     pub k_aa4f790f90: T,
-    pub k_aa759ab3cd: T,
+    pub k_aa678c14dc: T,
+    pub k_aa75727fc5: T,
     pub k_aa8172c654: T,
     pub k_aa82840a51: T,
     pub k_aa9bb6bd66: T,
-    pub k_aac99ca47f: T,
-    pub k_aacaf432d4: T,
     pub k_aadf77a7b8: T,
-    pub k_aae2c7bfaf: T,
     pub k_aae5de0977: T,
     pub k_aaffb9bfbb: T,
     pub k_ab0c5d0f46: T,
@@ -4502,56 +3758,38 @@ pub struct Prepared<T> {
     pub k_abc479d049: T,
     pub k_abcdc4e1c1: T,
     pub k_abf68eb06c: T,
-    pub k_ac0d7d0cb2: T,
-    pub k_ac0dcd4840: T,
     pub k_ac2c14fff7: T,
     pub k_ac3d7ba506: T,
     pub k_ac44f88863: T,
     pub k_ac54f73a3b: T,
     pub k_ac554850d6: T,
     pub k_ac5ca4a747: T,
-    pub k_ac71c1122a: T,
-    pub k_aca010a2fc: T,
+    pub k_ac7bd0313f: T,
     pub k_acc13eb273: T,
-    pub k_acc4b8ed38: T,
     pub k_acc5d451a4: T,
-    pub k_ace11b3f6b: T,
     pub k_ad079eac87: T,
-    pub k_ad37bc21fe: T,
-    pub k_ad4ba2d203: T,
-    pub k_ad6d1fcaa9: T,
-    pub k_ad7c7e954a: T,
     pub k_ad80eddc1c: T,
     pub k_ad925c02b4: T,
+    pub k_ad936dd5e7: T,
     pub k_adb2249b42: T,
-    pub k_adba36d1fb: T,
     pub k_adc498185d: T,
     pub k_adca001630: T,
     pub k_adcc986dce: T,
     pub k_adcd7d5f9e: T,
-    pub k_add30df11f: T,
     pub k_addcb2737e: T,
-    pub k_ade06ac4b3: T,
     pub k_ade10381c2: T,
     pub k_ade2f9816e: T,
     pub k_adef87b095: T,
     pub k_adf07c511d: T,
     pub k_adfa4491b3: T,
-    pub k_adfe5e4472: T,
     pub k_ae0f881cf2: T,
-    pub k_ae13b395d8: T,
     pub k_ae23afacaa: T,
-    pub k_ae25b71cdb: T,
+    pub k_ae315bb744: T,
     pub k_ae3ce16d1f: T,
-    pub k_ae3d34f14f: T,
     pub k_ae3ecf75ff: T,
-    pub k_ae43a95fea: T,
-    pub k_ae52a0a596: T,
     pub k_ae689c5acf: T,
     pub k_ae7b45723b: T,
     pub k_ae7f085e3d: T,
-    pub k_ae82902606: T,
-    pub k_ae84bc1659: T,
     pub k_ae8ee4740f: T,
     pub k_ae9df215c8: T,
     pub k_aec103c43b: T,
@@ -4564,10 +3802,8 @@ pub struct Prepared<T> {
     pub k_af3799650e: T,
     pub k_af4f2d46b4: T,
     pub k_af5b98a28c: T,
-    pub k_af629443f8: T,
     pub k_af6ef5d85f: T,
     pub k_af76fe5423: T,
-    pub k_af8250234c: T,
     pub k_af86830967: T,
     pub k_afb8a47a61: T,
     pub k_afd4a32be8: T,
@@ -4579,26 +3815,19 @@ pub struct Prepared<T> {
     pub k_b07a256145: T,
     pub k_b0820c087a: T,
     pub k_b089fef859: T,
-    pub k_b0961adc23: T,
     pub k_b0c1aa96af: T,
     pub k_b0e0f4ed75: T,
     pub k_b0e366b815: T,
     pub k_b0f0aa0f93: T,
     pub k_b108f7e16f: T,
-    pub k_b11443e7d6: T,
     pub k_b1198fb0cc: T,
     pub k_b121f5fdb8: T,
-    pub k_b12c82ab37: T,
+    pub k_b135827d9a: T,
     pub k_b15ad16989: T,
-    pub k_b15b82f186: T,
-    pub k_b16c1d179e: T,
-    pub k_b176b0690c: T,
-    pub k_b17903add3: T,
     pub k_b17d43ce9c: T,
     pub k_b18eef196f: T,
     pub k_b1ae853d13: T,
     pub k_b1bf14d79c: T,
-    pub k_b1c33d82cd: T,
     pub k_b1c6a7e63c: T,
     pub k_b1c7f6c126: T,
     pub k_b1d2fb08f4: T,
@@ -4611,9 +3840,7 @@ pub struct Prepared<T> {
     pub k_b223893ff4: T,
     pub k_b22d29912d: T,
     pub k_b2447a8d63: T,
-    pub k_b247aa3c1d: T,
     pub k_b249c5e6cd: T,
-    pub k_b255d3654d: T,
     pub k_b257531800: T,
     pub k_b262f318b4: T,
     pub k_b26719c5be: T,
@@ -4625,110 +3852,76 @@ pub struct Prepared<T> {
     pub k_b2c1e9c3ce: T,
     pub k_b2e8f2d805: T,
     pub k_b2eac0deaa: T,
-    pub k_b2f6060bf4: T,
     pub k_b31ee42b61: T,
     pub k_b331833ac6: T,
     pub k_b33a164598: T,
     pub k_b33ec20590: T,
     pub k_b343062a2e: T,
-    pub k_b345eeb05e: T,
     pub k_b34a905817: T,
-    pub k_b364782847: T,
     pub k_b39171d32d: T,
-    pub k_b3a0587e94: T,
     pub k_b3a7b6832c: T,
     pub k_b3bb1ba342: T,
     pub k_b3c7c19f08: T,
     pub k_b3d8a832e3: T,
     pub k_b3eb38699a: T,
-    pub k_b40b40f6b3: T,
     pub k_b4145c653f: T,
     pub k_b416645ca2: T,
-    pub k_b4317a0ff3: T,
     pub k_b44c5926f5: T,
     pub k_b460f96965: T,
     pub k_b47e999caf: T,
     pub k_b4819e53cd: T,
-    pub k_b486a5afbd: T,
     pub k_b48dfd027d: T,
     pub k_b48dfe027d: T,
     pub k_b4a1e6eec5: T,
-    pub k_b4b0b293ad: T,
-    pub k_b4bcc4093e: T,
-    pub k_b4c3e20309: T,
     pub k_b510a2966b: T,
-    pub k_b524abb104: T,
-    pub k_b53cd2a873: T,
     pub k_b545b7bd6f: T,
     pub k_b55b43f89f: T,
     pub k_b5740a16a6: T,
-    pub k_b57464b9cf: T,
-    pub k_b596c641e6: T,
-    pub k_b5a1f1e287: T,
     pub k_b5a6b97dfe: T,
     pub k_b5ac12205e: T,
     pub k_b5b585112f: T,
-    pub k_b5c2658ac9: T,
     pub k_b5c5c9579c: T,
     pub k_b5ca741b3a: T,
     pub k_b5e204da66: T,
-    pub k_b5e58f0070: T,
     pub k_b5e64f0697: T,
-    pub k_b600678374: T,
     pub k_b60a5e65a0: T,
-    pub k_b6128eba58: T,
     pub k_b61618157c: T,
-    pub k_b61d4b8e16: T,
     pub k_b62916c826: T,
     pub k_b64c4aa5c7: T,
     pub k_b655cad5e2: T,
     pub k_b659989e3f: T,
     pub k_b65c3e5b0a: T,
-    pub k_b66db958fd: T,
-    pub k_b6733e06a1: T,
-    pub k_b6786b1c53: T,
     pub k_b6848d80e2: T,
     pub k_b68dfa932a: T,
     pub k_b6917b39df: T,
     pub k_b69d9a18bb: T,
     pub k_b6b3369303: T,
-    pub k_b6c6ae6029: T,
     pub k_b6e27d3fed: T,
-    pub k_b6e7dadfec: T,
-    pub k_b6f18655df: T,
     pub k_b700c8ad94: T,
     pub k_b7078abb1b: T,
-    pub k_b7126040a2: T,
     pub k_b723e922dd: T,
-    pub k_b744869b1c: T,
-    pub k_b75dbcecc9: T,
     pub k_b76498165a: T,
-    pub k_b7740274c3: T,
-    pub k_b77d6991f4: T,
-    pub k_b7805e55e2: T,
     pub k_b79a3c3197: T,
     pub k_b7af367183: T,
     pub k_b7b66bcc8a: T,
     pub k_b7b8cb03da: T,
     pub k_b7ba49eb1e: T,
     pub k_b7ba9daf4f: T,
-    pub k_b7c21c6456: T,
+    pub k_b7bf2588fe: T,
     pub k_b7ce92ce5e: T,
     pub k_b7dd3ad5ad: T,
     pub k_b7efee8cbe: T,
     pub k_b800516e94: T,
+    pub k_b8020f98ff: T,
     pub k_b8099ca526: T,
-    pub k_b80ab4e257: T,
     pub k_b815c76f91: T,
     pub k_b825ee4d12: T,
     pub k_b8261256ff: T,
     pub k_b8286a8205: T,
-    pub k_b82c2f7da7: T,
     pub k_b83632c658: T,
     pub k_b83fab1aee: T,
     pub k_b84d177abe: T,
     pub k_b8691d388b: T,
-    pub k_b86c9398cf: T,
     pub k_b87ab8ee4b: T,
     pub k_b8828dea2a: T,
     pub k_b883fe2205: T,
@@ -4736,22 +3929,17 @@ pub struct Prepared<T> {
     pub k_b89f9fe089: T,
     pub k_b8b1c48e92: T,
     pub k_b8c90229b5: T,
-    pub k_b8d13e9e15: T,
     pub k_b8db7ba261: T,
     pub k_b8e8ed2bd3: T,
-    pub k_b8ee483a63: T,
     pub k_b8f6c4d58a: T,
     pub k_b8f89fe3af: T,
     pub k_b8fc16c457: T,
     pub k_b90d6f0d00: T,
-    pub k_b914e48135: T,
-    pub k_b91db814dc: T,
     pub k_b932c5490e: T,
     pub k_b937a17eaf: T,
     pub k_b93afd5c2c: T,
     pub k_b957ea88e5: T,
     pub k_b96aeb94f3: T,
-    pub k_b96b533181: T,
     pub k_b98c7e11a2: T,
     pub k_b992d87ee5: T,
     pub k_b994f0d3bd: T,
@@ -4760,48 +3948,34 @@ pub struct Prepared<T> {
     pub k_b9a5683ef5: T,
     pub k_b9a5693ef5: T,
     pub k_b9a814f5ef: T,
-    pub k_b9b141c13a: T,
     pub k_b9b3246752: T,
     pub k_b9bf4aa4be: T,
     pub k_b9c30752b7: T,
     pub k_b9d4086e0a: T,
-    pub k_b9dc23678c: T,
     pub k_b9df12a267: T,
     pub k_b9e22857db: T,
     pub k_b9f6876817: T,
     pub k_ba07084628: T,
-    pub k_ba10c10b7b: T,
-    pub k_ba147107e5: T,
     pub k_ba43ca68f8: T,
-    pub k_ba48dc7fb0: T,
     pub k_ba4b0c0f2a: T,
     pub k_ba53cbb857: T,
     pub k_ba5e3006ea: T,
     pub k_ba76185ddc: T,
     pub k_baa2c7c6fe: T,
-    pub k_babcc7da65: T,
     pub k_bac3168fa0: T,
-    pub k_bac5db9538: T,
     pub k_bacf0db469: T,
-    pub k_bad3fd814e: T,
     pub k_bad631b096: T,
     pub k_badf058055: T,
-    pub k_bae61fabf9: T,
     pub k_baea86c694: T,
-    pub k_baf252884a: T,
-    pub k_baf40b91a3: T,
     pub k_baff616aec: T,
-    pub k_bb007032fd: T,
     pub k_bb14892243: T,
-    pub k_bb2a35140e: T,
     pub k_bb2e34e14a: T,
     pub k_bb42ad9623: T,
     pub k_bb47046e22: T,
     pub k_bb5db7d6c9: T,
-    pub k_bba6e23145: T,
     pub k_bbb9f44f80: T,
     pub k_bbcfa45bc3: T,
-    pub k_bbf4d89939: T,
+    pub k_bbf32a6fb5: T,
     pub k_bbf76dc3b3: T,
     pub k_bbfd37f597: T,
     pub k_bbfd38f597: T,
@@ -4810,271 +3984,187 @@ pub struct Prepared<T> {
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc10e6f285: T,
-    pub k_bc17a831b5: T,
-    pub k_bc2fe773b6: T,
     pub k_bc35ab28df: T,
     pub k_bc36d9a038: T,
-    pub k_bc3f6131fc: T,
     pub k_bc4620a7ba: T,
     pub k_bc59f255e2: T,
     pub k_bc5a344cb1: T,
     pub k_bc7961f750: T,
     pub k_bc8317c1dd: T,
     pub k_bc8f4e1c32: T,
-    pub k_bc95fff0c7: T,
     pub k_bc9f3a8070: T,
-    pub k_bcb4905383: T,
     pub k_bcb52a9948: T,
     pub k_bccfd7714a: T,
+    pub k_bd224b3bbd: T,
     pub k_bd2fc72f38: T,
-    pub k_bd333fd584: T,
     pub k_bd41184aaf: T,
     pub k_bd49000970: T,
-    pub k_bd55cd0910: T,
     pub k_bd7ebe6940: T,
     pub k_bd86c2a5ec: T,
     pub k_bd86e49cc1: T,
-    pub k_bdba064752: T,
-    pub k_bdbd741944: T,
     pub k_bdd1b12505: T,
     pub k_bde2580563: T,
     pub k_bde663b076: T,
     pub k_bdec35693a: T,
     pub k_bdec921291: T,
-    pub k_be2229e4ce: T,
     pub k_be2e95b3ca: T,
-    pub k_be403e566e: T,
     pub k_be5badb629: T,
     pub k_be768e13bb: T,
-    pub k_be98d2fc04: T,
-    pub k_be9c39d520: T,
-    pub k_bea045e41c: T,
-    pub k_bea5afea2a: T,
     pub k_beb6180d07: T,
-    pub k_beb8cb0b2f: T,
     pub k_becbe15cd4: T,
     pub k_bed3d1deb9: T,
     pub k_bee91ddd74: T,
-    pub k_beeaaab27d: T,
     pub k_bef3cb964f: T,
     pub k_bf0b3cf1c5: T,
-    pub k_bf11839408: T,
     pub k_bf1740c1fd: T,
     pub k_bf281aed3a: T,
-    pub k_bf340ca3d0: T,
+    pub k_bf37ac300e: T,
     pub k_bf42d6d8f5: T,
     pub k_bf4ab4b69f: T,
     pub k_bf4b77373c: T,
     pub k_bf4c0fa013: T,
     pub k_bf53408c65: T,
-    pub k_bf6e492c82: T,
     pub k_bf7356acfc: T,
-    pub k_bf789d0671: T,
     pub k_bfa3401fa6: T,
     pub k_bfaf70dc7e: T,
     pub k_bfd6bf2d15: T,
     pub k_bfdfe8d56d: T,
-    pub k_bff4be38ea: T,
     pub k_c00053b76f: T,
-    pub k_c0047f085b: T,
-    pub k_c00d7fa1d2: T,
     pub k_c011feaef8: T,
     pub k_c01745f29b: T,
-    pub k_c04885e79a: T,
-    pub k_c056c6f6e1: T,
     pub k_c07630811c: T,
     pub k_c080f69fd1: T,
     pub k_c087e6ff48: T,
-    pub k_c08b2b2f7d: T,
-    pub k_c08ecc9d9f: T,
-    pub k_c0a0c84194: T,
     pub k_c0a45d8e2c: T,
-    pub k_c0dac83c96: T,
     pub k_c0debce39a: T,
     pub k_c0ec0d3e26: T,
-    pub k_c1066e8df9: T,
     pub k_c123fccd44: T,
-    pub k_c1244e6c7c: T,
     pub k_c1402c6cf1: T,
-    pub k_c141ab9e15: T,
-    pub k_c17645f438: T,
-    pub k_c177241718: T,
-    pub k_c180c247f8: T,
     pub k_c184f20be9: T,
     pub k_c18c63154d: T,
     pub k_c18e3a34c2: T,
-    pub k_c1909f57cb: T,
     pub k_c1936c4aae: T,
-    pub k_c1a0a37ba1: T,
     pub k_c1a1c57d85: T,
     pub k_c1a9cb5205: T,
     pub k_c1b7feb449: T,
     pub k_c1c1939bc9: T,
     pub k_c1d2b135a5: T,
-    pub k_c1da557f56: T,
+    pub k_c1d79aa0fa: T,
     pub k_c1dadefb22: T,
     pub k_c1e35a26e6: T,
     pub k_c1f68dd363: T,
-    pub k_c20fe88e53: T,
-    pub k_c2171a4fef: T,
     pub k_c21836681c: T,
     pub k_c221795e79: T,
     pub k_c223a26bbc: T,
     pub k_c223a56bbc: T,
     pub k_c228485841: T,
-    pub k_c2347da220: T,
     pub k_c23b4dbded: T,
     pub k_c24f7a93c3: T,
-    pub k_c2549fd7fa: T,
-    pub k_c254bb6feb: T,
-    pub k_c26ba5e394: T,
     pub k_c279245b1f: T,
     pub k_c291cf9680: T,
     pub k_c297617367: T,
     pub k_c2a9491ce2: T,
     pub k_c2d545eae4: T,
-    pub k_c2ec94fc63: T,
     pub k_c2f99fc5b0: T,
     pub k_c30039d20d: T,
     pub k_c309b80b05: T,
     pub k_c30db12317: T,
+    pub k_c314c797a3: T,
     pub k_c31cdc4033: T,
     pub k_c32001d9a0: T,
     pub k_c322115b91: T,
     pub k_c34df9768a: T,
     pub k_c3652c9ba9: T,
     pub k_c368e20f47: T,
-    pub k_c387419dc6: T,
     pub k_c39049b2c7: T,
-    pub k_c39b9c42c3: T,
-    pub k_c3bd00e9ce: T,
-    pub k_c3e4cfdb20: T,
     pub k_c3fb93be16: T,
     pub k_c4032ee392: T,
     pub k_c4405306f0: T,
     pub k_c45becde5e: T,
     pub k_c45d0f802a: T,
-    pub k_c46e134c3b: T,
-    pub k_c472b2fcad: T,
     pub k_c47ed765ed: T,
     pub k_c4888a4054: T,
-    pub k_c49a97c6f6: T,
     pub k_c4aabc7f6b: T,
     pub k_c4bc6351cb: T,
     pub k_c4c85692d5: T,
-    pub k_c4d894e3f4: T,
     pub k_c4eef78359: T,
     pub k_c502ed3ddf: T,
-    pub k_c51c2baad0: T,
     pub k_c54323719d: T,
     pub k_c543d59034: T,
-    pub k_c54915b4b9: T,
     pub k_c553178d15: T,
     pub k_c555029a87: T,
     pub k_c55ac6763f: T,
-    pub k_c583fd71d5: T,
     pub k_c58409ca4e: T,
     pub k_c585281b03: T,
     pub k_c5859ca15e: T,
     pub k_c594f65d25: T,
     pub k_c595849a68: T,
     pub k_c5a2c03aae: T,
-    pub k_c5a8fb0141: T,
-    pub k_c5a9d5faa3: T,
     pub k_c5aebdc710: T,
     pub k_c5b8337e83: T,
-    pub k_c5c277cb2b: T,
-    pub k_c5e4cb2e76: T,
+    pub k_c5c1879941: T,
     pub k_c5ea1ad4ff: T,
     pub k_c5f595f437: T,
     pub k_c601478cd4: T,
     pub k_c62af460d8: T,
-    pub k_c664af4605: T,
+    pub k_c6672ccf47: T,
     pub k_c66b8aff67: T,
-    pub k_c68459330b: T,
     pub k_c68aecb8a0: T,
     pub k_c68aef2650: T,
     pub k_c68cdf268d: T,
-    pub k_c68e9e771a: T,
     pub k_c69049e39d: T,
     pub k_c6a27052c5: T,
     pub k_c6b0ca882d: T,
     pub k_c6b598094d: T,
     pub k_c6c25611f1: T,
-    pub k_c6c99e8509: T,
     pub k_c6ca3d7423: T,
     pub k_c6ce1d3cae: T,
-    pub k_c6ce775e55: T,
     pub k_c6d3a18db1: T,
-    pub k_c6dd44b246: T,
     pub k_c6e185b97f: T,
-    pub k_c6ef8dac21: T,
     pub k_c6f0a8e18a: T,
     pub k_c70d7984da: T,
     pub k_c7105bfff3: T,
     pub k_c71ae9a65d: T,
     pub k_c7219a2c1a: T,
     pub k_c747d29dd8: T,
-    pub k_c74b8b4bc7: T,
     pub k_c75050f550: T,
     pub k_c751bcdf2f: T,
     pub k_c7605f630f: T,
     pub k_c76299e768: T,
     pub k_c7678c7ccf: T,
-    pub k_c77cd09d4c: T,
+    pub k_c78476b621: T,
     pub k_c790ea71c5: T,
     pub k_c791eb0c92: T,
     pub k_c7972322f3: T,
-    pub k_c7a2d36ba9: T,
     pub k_c7bf4d2ed2: T,
-    pub k_c7db7c8bd1: T,
-    pub k_c8006c6393: T,
     pub k_c801d073b4: T,
     pub k_c80a72bac8: T,
     pub k_c80bd13ca8: T,
     pub k_c8136818e0: T,
-    pub k_c8256c636b: T,
-    pub k_c82b0f8367: T,
     pub k_c82c964138: T,
     pub k_c8921b4129: T,
-    pub k_c8b5ff074c: T,
-    pub k_c8cad99946: T,
-    pub k_c8d6f52ba9: T,
     pub k_c8daec9f2c: T,
     pub k_c8dfab861a: T,
     pub k_c8ec491848: T,
     pub k_c8fce6dc7e: T,
     pub k_c90aa725b4: T,
-    pub k_c9105ab1bf: T,
     pub k_c923cea047: T,
     pub k_c92a822968: T,
-    pub k_c94523c779: T,
-    pub k_c954881aeb: T,
-    pub k_c955b158dc: T,
-    pub k_c9696c864a: T,
     pub k_c98ac8503f: T,
-    pub k_c992a6855e: T,
     pub k_c9bd514005: T,
-    pub k_c9c37a622b: T,
     pub k_c9c446d870: T,
-    pub k_c9c6303cb4: T,
     pub k_c9eb048ca0: T,
     pub k_c9fad79115: T,
     pub k_c9fc7be58d: T,
     pub k_ca01c9e9a7: T,
     pub k_ca0388edd7: T,
-    pub k_ca33a77cd8: T,
     pub k_ca4261d31e: T,
-    pub k_ca48599672: T,
+    pub k_ca42a27dd9: T,
     pub k_ca4ef266d6: T,
-    pub k_ca56c41b33: T,
     pub k_ca594e6ee1: T,
     pub k_ca5ff7ed0a: T,
     pub k_ca615227ed: T,
     pub k_ca63bf1429: T,
-    pub k_ca66e601ca: T,
-    pub k_ca69bd82c3: T,
-    pub k_ca8f753229: T,
     pub k_caa0bb96cf: T,
     pub k_caacb00c92: T,
     pub k_cab6997cc5: T,
@@ -5082,11 +4172,9 @@ pub struct Prepared<T> {
     pub k_cb055bf014: T,
     pub k_cb17f223f2: T,
     pub k_cb1f7be342: T,
-    pub k_cb442bf295: T,
     pub k_cb5099eb9d: T,
     pub k_cb5c1631de: T,
     pub k_cb6ba6eee0: T,
-    pub k_cb6df8106d: T,
     pub k_cb767ea0cf: T,
     pub k_cb7961cba4: T,
     pub k_cbb072aa35: T,
@@ -5097,26 +4185,20 @@ pub struct Prepared<T> {
     pub k_cbcf45a451: T,
     pub k_cbd55c470c: T,
     pub k_cbe9bee0f3: T,
-    pub k_cc019bfd24: T,
-    pub k_cc19b42d01: T,
     pub k_cc30213437: T,
+    pub k_cc3a03ef04: T,
     pub k_cc5a5dd5e7: T,
     pub k_cc60f3422d: T,
     pub k_cc74867951: T,
-    pub k_cc81aa3198: T,
     pub k_cc8e107284: T,
     pub k_cc95d1b079: T,
     pub k_cc9dbf5938: T,
-    pub k_cca5b1adee: T,
-    pub k_ccac329e1f: T,
     pub k_ccb25a089c: T,
     pub k_ccb4fab74c: T,
+    pub k_ccc0ff7354: T,
     pub k_ccc83ad4eb: T,
-    pub k_cccb1dbfcd: T,
-    pub k_ccccd46e8a: T,
     pub k_ccd1fe6be0: T,
     pub k_ccd3d96822: T,
-    pub k_ccdb386bdc: T,
     pub k_ccdc6badca: T,
     pub k_cce260baf5: T,
     pub k_ccf822679f: T,
@@ -5125,22 +4207,16 @@ pub struct Prepared<T> {
     pub k_cd01084d86: T,
     pub k_cd15407fdd: T,
     pub k_cd1b51d4f4: T,
-    pub k_cd1bb7e982: T,
     pub k_cd250027c0: T,
     pub k_cd2b7139cf: T,
     pub k_cd2c43491e: T,
     pub k_cd3b1f97bb: T,
     pub k_cd403e1b33: T,
-    pub k_cd63e1fa5e: T,
     pub k_cd64be62a9: T,
-    pub k_cd759f4fe0: T,
-    pub k_cd7d44ff01: T,
     pub k_cd8f8fb91c: T,
     pub k_cdabd7030d: T,
     pub k_cdb247d086: T,
-    pub k_cdbdba44d0: T,
     pub k_cdd4fcb3ac: T,
-    pub k_cdedec9d55: T,
     pub k_cdf81352c9: T,
     pub k_cdf87b4c8b: T,
     pub k_ce14d949b9: T,
@@ -5150,22 +4226,16 @@ pub struct Prepared<T> {
     pub k_ce2b9e7334: T,
     pub k_ce3e22bf59: T,
     pub k_ce4c011aad: T,
-    pub k_ce5a467fd3: T,
     pub k_ce76e3a1a8: T,
-    pub k_ce94a1492d: T,
     pub k_cec3dc6fa7: T,
     pub k_cec6972f57: T,
-    pub k_cee3c361fb: T,
     pub k_cef4c5844a: T,
     pub k_cef7ffb517: T,
-    pub k_cf438031ae: T,
+    pub k_cf2fc61e5a: T,
     pub k_cf5efc160a: T,
-    pub k_cf661018b0: T,
     pub k_cf69e69e4f: T,
     pub k_cf812bb4aa: T,
-    pub k_cf8edf42e4: T,
     pub k_cfa167bc36: T,
-    pub k_cfb6d0210d: T,
     pub k_cfc0c9546e: T,
     pub k_cfc98b77dc: T,
     pub k_cfd778e5f4: T,
@@ -5176,16 +4246,13 @@ pub struct Prepared<T> {
     pub k_d037191603: T,
     pub k_d05809c63c: T,
     pub k_d081a62650: T,
-    pub k_d089fb7361: T,
     pub k_d08c11015a: T,
     pub k_d096ac0af4: T,
     pub k_d0b78eb7b8: T,
     pub k_d0b7de2696: T,
-    pub k_d0c0a759a0: T,
-    pub k_d0ca3f3a3f: T,
     pub k_d0ccb3387b: T,
-    pub k_d0d0cbd324: T,
     pub k_d0d736637b: T,
+    pub k_d0f1fbd79b: T,
     pub k_d106797af4: T,
     pub k_d11460db61: T,
     pub k_d11d25f13f: T,
@@ -5196,52 +4263,42 @@ pub struct Prepared<T> {
     pub k_d156511a51: T,
     pub k_d15fcaa8e6: T,
     pub k_d172e09c55: T,
-    pub k_d17315acac: T,
-    pub k_d1751b4d5d: T,
-    pub k_d186a9edbc: T,
     pub k_d18d737128: T,
     pub k_d1918cb3d3: T,
+    pub k_d19c1fc8fe: T,
     pub k_d1a0f4b23a: T,
     pub k_d1a2ef94b4: T,
-    pub k_d1b27a66e0: T,
-    pub k_d1b37bf388: T,
     pub k_d1b504492b: T,
     pub k_d20707d60d: T,
     pub k_d213cca859: T,
     pub k_d22e313add: T,
-    pub k_d24343c432: T,
     pub k_d260a20ca0: T,
-    pub k_d262b2e439: T,
     pub k_d26a3ef2e6: T,
-    pub k_d276797b97: T,
     pub k_d281939916: T,
     pub k_d281f8396b: T,
+    pub k_d28298b288: T,
     pub k_d2a0e80843: T,
     pub k_d2a5b12f9c: T,
     pub k_d2ae71f18e: T,
     pub k_d2b0b01b86: T,
     pub k_d2c7ba618e: T,
-    pub k_d2cbd2bb80: T,
     pub k_d2ded5e7f7: T,
     pub k_d2dfc330e3: T,
     pub k_d2e0afda98: T,
-    pub k_d2e37e11d4: T,
     pub k_d30146cbfe: T,
     pub k_d3266fab5e: T,
     pub k_d326f6e15d: T,
     pub k_d3299fc862: T,
     pub k_d337b19f4e: T,
+    pub k_d337de32a8: T,
     pub k_d339073796: T,
-    pub k_d33a2ca113: T,
     pub k_d34532149f: T,
     pub k_d352fc8ab7: T,
-    pub k_d362cd77be: T,
     pub k_d37bdfb057: T,
     pub k_d38da573d2: T,
     pub k_d38f4aa606: T,
     pub k_d394d9c594: T,
     pub k_d3a25ff8c6: T,
-    pub k_d3a51124eb: T,
     pub k_d3ab3415fa: T,
     pub k_d3b48c7395: T,
     pub k_d3baa35d95: T,
@@ -5251,11 +4308,9 @@ pub struct Prepared<T> {
     pub k_d3e931f772: T,
     pub k_d4138520de: T,
     pub k_d415b4c1c0: T,
-    pub k_d4163bc8c8: T,
     pub k_d420619df3: T,
     pub k_d42168f101: T,
     pub k_d4292b33e4: T,
-    pub k_d44c989d6b: T,
     pub k_d452cfed7e: T,
     pub k_d45374dcf4: T,
     pub k_d463c5b5f5: T,
@@ -5264,50 +4319,35 @@ pub struct Prepared<T> {
     pub k_d4ba4f1c86: T,
     pub k_d4da1b6783: T,
     pub k_d4e5d94954: T,
-    pub k_d4f4d083e8: T,
-    pub k_d53865b04d: T,
+    pub k_d539ad90e0: T,
     pub k_d54977f3d3: T,
     pub k_d54ad45063: T,
+    pub k_d556fcb201: T,
     pub k_d55709619e: T,
-    pub k_d56a8e9b31: T,
     pub k_d573211b90: T,
     pub k_d57afdc5d1: T,
-    pub k_d58019198f: T,
-    pub k_d5829c27c2: T,
     pub k_d59f6019a4: T,
     pub k_d5a69bad83: T,
     pub k_d5a94fc12c: T,
-    pub k_d5acab393c: T,
     pub k_d5b3512cb5: T,
     pub k_d5c07acd31: T,
     pub k_d5c949a9aa: T,
-    pub k_d5ce1b1517: T,
     pub k_d5d3c5f24a: T,
     pub k_d5efd8ddea: T,
-    pub k_d60b523e02: T,
     pub k_d63ad55ba8: T,
     pub k_d643789f3d: T,
     pub k_d6442506fb: T,
     pub k_d6762e5ce8: T,
-    pub k_d6923f7133: T,
     pub k_d69c80756c: T,
     pub k_d6a088ddc8: T,
-    pub k_d6be493232: T,
     pub k_d6d8bf0674: T,
-    pub k_d6df4582d4: T,
     pub k_d6f2ae9fbc: T,
-    pub k_d702ca33a3: T,
     pub k_d703e3168c: T,
     pub k_d7041e3479: T,
-    pub k_d706434b26: T,
-    pub k_d724a88fe8: T,
     pub k_d734e26fb7: T,
     pub k_d73a65e288: T,
     pub k_d74935b43c: T,
-    pub k_d7707fcdc3: T,
     pub k_d77f180031: T,
-    pub k_d79041fef5: T,
-    pub k_d799b78fc5: T,
     pub k_d7bf50b96f: T,
     pub k_d7c17ac725: T,
     pub k_d7c99300fb: T,
@@ -5323,93 +4363,65 @@ pub struct Prepared<T> {
     pub k_d86d8e1b94: T,
     pub k_d8792dcfd5: T,
     pub k_d885da9313: T,
-    pub k_d888f0905d: T,
-    pub k_d894071d56: T,
+    pub k_d88c38aa54: T,
     pub k_d8b7d1ee79: T,
     pub k_d8c58ed133: T,
     pub k_d8d7e8618f: T,
     pub k_d8dd969fd1: T,
-    pub k_d8feaacfb2: T,
-    pub k_d92a4fd02e: T,
     pub k_d9338f90c0: T,
-    pub k_d944849aa7: T,
     pub k_d949d6f2b4: T,
     pub k_d965fd4396: T,
     pub k_d972931c02: T,
-    pub k_d977a7d022: T,
     pub k_d97cacbdaa: T,
     pub k_d98132c0ac: T,
-    pub k_d983bb7bbc: T,
-    pub k_d988e61859: T,
     pub k_d99456768b: T,
     pub k_d9951ec35c: T,
-    pub k_d9c29b2c24: T,
-    pub k_d9de6fce05: T,
     pub k_d9ec38ee81: T,
     pub k_d9f99d07e6: T,
     pub k_da3280c7a8: T,
-    pub k_da499b5355: T,
     pub k_da548824fb: T,
     pub k_da9487c931: T,
     pub k_da9a3733b1: T,
     pub k_da9f049b65: T,
-    pub k_daa4097083: T,
     pub k_dab7019eab: T,
     pub k_dad55efc16: T,
-    pub k_dae1b63b4d: T,
     pub k_dae82346e5: T,
     pub k_dafd167769: T,
     pub k_db177631a9: T,
-    pub k_db1b9c1f4b: T,
     pub k_db2075f090: T,
     pub k_db370415f9: T,
     pub k_db393c3a85: T,
     pub k_db49b7d174: T,
-    pub k_db4c137607: T,
-    pub k_db70bab7d2: T,
     pub k_db7b72c21a: T,
-    pub k_dba4662acb: T,
     pub k_dbb3525e44: T,
     pub k_dbb47d11cb: T,
     pub k_dbb8a84599: T,
     pub k_dbe646d1b6: T,
-    pub k_dbf6a1c4ef: T,
     pub k_dbf9587bd0: T,
-    pub k_dc0626cb72: T,
-    pub k_dc080c101e: T,
     pub k_dc0ad7ecc7: T,
     pub k_dc141e5df7: T,
-    pub k_dc2599ce3a: T,
-    pub k_dc280e7c97: T,
     pub k_dc298ede61: T,
     pub k_dc2c473738: T,
     pub k_dc2feb1971: T,
     pub k_dc54d8364b: T,
-    pub k_dc58c93701: T,
-    pub k_dc77f80984: T,
-    pub k_dc82ac201a: T,
-    pub k_dca7ab2c0e: T,
     pub k_dcb95d0546: T,
+    pub k_dcb9611b85: T,
     pub k_dcb9661508: T,
     pub k_dcbf859ce3: T,
-    pub k_dcc2d78240: T,
     pub k_dcd65eb48d: T,
-    pub k_dcebefeb32: T,
+    pub k_dcda33d7e6: T,
     pub k_dcec73cebe: T,
+    pub k_dd24872649: T,
     pub k_dd25627bb8: T,
     pub k_dd35460ad8: T,
     pub k_dd397417d0: T,
     pub k_dd438071f1: T,
-    pub k_dd4a6fdcd2: T,
     pub k_dd60623898: T,
-    pub k_dd6fe8fab8: T,
     pub k_dd76d9a252: T,
     pub k_dd797650d7: T,
     pub k_dd97410db0: T,
-    pub k_dd9a7fab67: T,
     pub k_ddb559f2c4: T,
     pub k_ddbcd1d833: T,
-    pub k_ddbd40ab81: T,
     pub k_ddc78cbd5c: T,
     pub k_ddf02c4c31: T,
     pub k_ddf2a708c7: T,
@@ -5418,32 +4430,20 @@ pub struct Prepared<T> {
     pub k_de27187b8e: T,
     pub k_de2d20232c: T,
     pub k_de3782b05e: T,
-    pub k_de38880c2b: T,
     pub k_de552c0ae7: T,
     pub k_de56a4ac26: T,
     pub k_de59a8e8be: T,
     pub k_de6ec2e170: T,
-    pub k_de79fbe64e: T,
-    pub k_de7ac44638: T,
-    pub k_de9190d966: T,
     pub k_de99eb7542: T,
     pub k_deb0dd0dc9: T,
     pub k_deb31b239a: T,
     pub k_deb3b90bc3: T,
     pub k_debfe73184: T,
-    pub k_dec83e3c9a: T,
     pub k_decf538f2c: T,
-    pub k_ded2d09946: T,
-    pub k_ded5f58b24: T,
-    pub k_dee5d05a3d: T,
     pub k_df119fba57: T,
     pub k_df2295714e: T,
-    pub k_df2ab574f0: T,
     pub k_df31990eb9: T,
-    pub k_df45bc32c6: T,
-    pub k_df512e6de6: T,
     pub k_df5300640c: T,
-    pub k_df57c629d4: T,
     pub k_df5b1fde06: T,
     pub k_df6a67a222: T,
     pub k_df6d7cd651: T,
@@ -5451,46 +4451,35 @@ pub struct Prepared<T> {
     pub k_dfa22d0317: T,
     pub k_dfac5a120d: T,
     pub k_dfbe24f3b4: T,
-    pub k_dfbf11afb8: T,
     pub k_dfd47a9199: T,
+    pub k_dfd49a787b: T,
     pub k_dfe8e2a8f2: T,
-    pub k_dff6cc107c: T,
+    pub k_dff7560fde: T,
     pub k_e003bc1c12: T,
     pub k_e007515284: T,
     pub k_e008fdf413: T,
     pub k_e013547b7d: T,
     pub k_e018765cf0: T,
-    pub k_e020fad5ba: T,
     pub k_e03cd4858b: T,
-    pub k_e04175252a: T,
-    pub k_e04b0a0be9: T,
     pub k_e055c8a18a: T,
-    pub k_e05c07602c: T,
     pub k_e06bb93c69: T,
-    pub k_e0822bab22: T,
+    pub k_e076959ba4: T,
     pub k_e083a1a5da: T,
-    pub k_e09456e5e9: T,
     pub k_e09b026bb7: T,
     pub k_e09b036bb7: T,
     pub k_e09b066bb7: T,
-    pub k_e09c7ea0d7: T,
-    pub k_e09ff1908a: T,
-    pub k_e0a091cad2: T,
     pub k_e0a8c6e73f: T,
     pub k_e0b6091e46: T,
     pub k_e0cfa63d81: T,
-    pub k_e0de11b8d7: T,
     pub k_e0e8a96941: T,
+    pub k_e0e905a237: T,
     pub k_e0f24b4429: T,
     pub k_e10ee9b018: T,
     pub k_e10eebb018: T,
     pub k_e10eecb018: T,
-    pub k_e14a371efd: T,
-    pub k_e14d5f1961: T,
     pub k_e150aaba54: T,
     pub k_e177b9f696: T,
-    pub k_e17842fef8: T,
-    pub k_e178b9ecb3: T,
+    pub k_e18eb1a240: T,
     pub k_e1b0782f1f: T,
     pub k_e1b7d8b0b5: T,
     pub k_e1c979e988: T,
@@ -5499,18 +4488,13 @@ pub struct Prepared<T> {
     pub k_e20079ad91: T,
     pub k_e2015300d7: T,
     pub k_e20935f056: T,
-    pub k_e21425ef55: T,
-    pub k_e238f0f665: T,
     pub k_e265ca9703: T,
-    pub k_e26f7f16ea: T,
     pub k_e27d285289: T,
     pub k_e28ae4a6df: T,
     pub k_e28eea30e7: T,
     pub k_e292d26a00: T,
     pub k_e29de2d0a8: T,
     pub k_e2b5350864: T,
-    pub k_e2e7667afb: T,
-    pub k_e2e96d40ad: T,
     pub k_e2eed7f71b: T,
     pub k_e2f080aa9c: T,
     pub k_e2f8459927: T,
@@ -5518,83 +4502,59 @@ pub struct Prepared<T> {
     pub k_e314b322b7: T,
     pub k_e319bf38b5: T,
     pub k_e321400b6e: T,
-    pub k_e335d89e8f: T,
     pub k_e3615fdbd1: T,
-    pub k_e3681d743d: T,
     pub k_e374269d81: T,
     pub k_e39ed7230a: T,
+    pub k_e3a0ec2aeb: T,
     pub k_e3a6d7d612: T,
-    pub k_e3a7de1ad3: T,
     pub k_e3ad72fb62: T,
     pub k_e3df99b632: T,
     pub k_e3e4fa40e7: T,
-    pub k_e3f5872083: T,
-    pub k_e40900c3e7: T,
     pub k_e41e9f5e95: T,
-    pub k_e42ea5ce3e: T,
     pub k_e43f6f6e50: T,
     pub k_e44522ce54: T,
     pub k_e445d61d2c: T,
     pub k_e4543c271b: T,
     pub k_e4543f5a5a: T,
-    pub k_e47c1c8de8: T,
     pub k_e47f961955: T,
     pub k_e4904e5559: T,
-    pub k_e490a4c885: T,
     pub k_e4996cda0d: T,
     pub k_e4a0901d82: T,
-    pub k_e4c7ca6ad2: T,
     pub k_e4da55eeef: T,
-    pub k_e4de5392c6: T,
     pub k_e4e2b0e837: T,
     pub k_e4ee128868: T,
-    pub k_e4f0aa1447: T,
-    pub k_e52e829f5d: T,
     pub k_e533494ede: T,
     pub k_e535340647: T,
     pub k_e54ba7289d: T,
     pub k_e55283bc2b: T,
+    pub k_e55aae17c3: T,
     pub k_e560cb07e0: T,
     pub k_e56b843e2d: T,
     pub k_e57a66b558: T,
     pub k_e58c4db8ac: T,
-    pub k_e58dbc74e2: T,
     pub k_e5b47121d3: T,
     pub k_e5d713852a: T,
     pub k_e5e2c07f83: T,
     pub k_e5e6e35422: T,
     pub k_e5eb0af87c: T,
-    pub k_e5ee38a179: T,
-    pub k_e603f94223: T,
+    pub k_e61093d8fc: T,
     pub k_e62889e57c: T,
-    pub k_e631976ad0: T,
-    pub k_e634d85780: T,
     pub k_e63c9d814c: T,
     pub k_e6461007b8: T,
     pub k_e65d20aa73: T,
     pub k_e67f0ced84: T,
     pub k_e68a134a6d: T,
-    pub k_e68a973906: T,
     pub k_e68e076f16: T,
-    pub k_e6ab697038: T,
-    pub k_e6ab99777a: T,
-    pub k_e6bea5722f: T,
     pub k_e6cf741428: T,
-    pub k_e6dbc866f6: T,
     pub k_e6de8be0db: T,
-    pub k_e6eec3dbfa: T,
-    pub k_e71337de18: T,
+    pub k_e7077eabc4: T,
     pub k_e719933d13: T,
     pub k_e7228fd6b6: T,
-    pub k_e731a8cc11: T,
-    pub k_e7404ac3c5: T,
     pub k_e7431a075a: T,
     pub k_e748e630f6: T,
     pub k_e74ee81114: T,
-    pub k_e788253209: T,
-    pub k_e78a1d3e91: T,
+    pub k_e77408fef8: T,
     pub k_e79abb5a55: T,
-    pub k_e79afb5756: T,
     pub k_e79f7e89c3: T,
     pub k_e7a777d49c: T,
     pub k_e7abc311e1: T,
@@ -5603,7 +4563,6 @@ pub struct Prepared<T> {
     pub k_e7cd3e9892: T,
     pub k_e7cd3f9892: T,
     pub k_e8021d7160: T,
-    pub k_e8027b141c: T,
     pub k_e81235d8f1: T,
     pub k_e81236d8f1: T,
     pub k_e8130efc0a: T,
@@ -5611,56 +4570,40 @@ pub struct Prepared<T> {
     pub k_e837e575f1: T,
     pub k_e849d3325b: T,
     pub k_e855f32276: T,
-    pub k_e85e33db41: T,
     pub k_e86409597e: T,
     pub k_e8b2d1b304: T,
     pub k_e8c87e343b: T,
-    pub k_e8d0a43637: T,
-    pub k_e8d3c607e6: T,
     pub k_e8d84cf0f7: T,
     pub k_e8ecf3b32a: T,
-    pub k_e8f0ba8ce7: T,
     pub k_e90dcf643a: T,
     pub k_e945b1456d: T,
     pub k_e958736a80: T,
     pub k_e95c27cd0d: T,
     pub k_e965c5d3c4: T,
-    pub k_e96f6d4a4d: T,
+    pub k_e982751ea2: T,
     pub k_e9875ca94b: T,
     pub k_e99c3a0aa6: T,
     pub k_e9a1a3038b: T,
     pub k_e9a437ee60: T,
     pub k_e9b13dc790: T,
     pub k_e9b1993133: T,
-    pub k_e9b1e73461: T,
     pub k_e9b36c8fe3: T,
-    pub k_e9b7a39548: T,
-    pub k_e9babe3b5d: T,
     pub k_e9bb7885f3: T,
     pub k_e9bca1fcca: T,
     pub k_e9cd204f45: T,
-    pub k_e9fe1df3fe: T,
     pub k_e9fe57c0f1: T,
     pub k_ea00632b29: T,
-    pub k_ea0963c6ad: T,
-    pub k_ea1b835c1e: T,
-    pub k_ea24f9ffc1: T,
     pub k_ea29480f17: T,
-    pub k_ea45958062: T,
-    pub k_ea465ceda2: T,
+    pub k_ea4cf01cdb: T,
     pub k_ea620a55ba: T,
     pub k_ea7e6e77c7: T,
     pub k_ea8226b646: T,
-    pub k_ea8f655842: T,
     pub k_ea98a94b6c: T,
     pub k_ea9ab0d43c: T,
     pub k_ea9b6e10ee: T,
     pub k_eaaf495455: T,
-    pub k_eab7120a00: T,
     pub k_eacd464e57: T,
-    pub k_ead28c8a6f: T,
     pub k_ead662ebc8: T,
-    pub k_ead94eb934: T,
     pub k_eaf2ee878b: T,
     pub k_eb03b332cf: T,
     pub k_eb051bef70: T,
@@ -5670,7 +4613,6 @@ pub struct Prepared<T> {
     pub k_eb64efa8a9: T,
     pub k_eb694d2fcc: T,
     pub k_eb69de3ec0: T,
-    pub k_eb73e90d25: T,
     pub k_eb8ca2fbe1: T,
     pub k_eb91953651: T,
     pub k_eb94696997: T,
@@ -5679,27 +4621,22 @@ pub struct Prepared<T> {
     pub k_ebae19b7dc: T,
     pub k_ebc0c44682: T,
     pub k_ebc0fbaae3: T,
-    pub k_ebc318e5b4: T,
     pub k_ebe12277f7: T,
-    pub k_ec009d65eb: T,
     pub k_ec2c00d293: T,
     pub k_ec37d4877b: T,
     pub k_ec3b1cb028: T,
     pub k_ec57fffe06: T,
     pub k_ec5affd133: T,
-    pub k_eca39cbfa1: T,
+    pub k_ec7e5d9139: T,
     pub k_eca400ca7e: T,
-    pub k_ecaded7f4b: T,
     pub k_ecb1a590d5: T,
     pub k_ecc5258ea0: T,
-    pub k_ece5bfad9c: T,
     pub k_ecfee8f0da: T,
     pub k_ed0984a74e: T,
     pub k_ed204fc55a: T,
     pub k_ed35c14ee5: T,
     pub k_ed36770329: T,
     pub k_ed3d924914: T,
-    pub k_ed560b2b8b: T,
     pub k_ed58743d2c: T,
     pub k_ed766c3846: T,
     pub k_ed80608ad7: T,
@@ -5711,8 +4648,6 @@ pub struct Prepared<T> {
     pub k_edb136a604: T,
     pub k_edd9fbd33f: T,
     pub k_edda72eaa6: T,
-    pub k_eddba45da4: T,
-    pub k_ede877c2fb: T,
     pub k_edf51ac6b7: T,
     pub k_ee0817f292: T,
     pub k_ee12410452: T,
@@ -5720,8 +4655,6 @@ pub struct Prepared<T> {
     pub k_ee321d9ad3: T,
     pub k_ee3b6e8ac0: T,
     pub k_ee5f802e8b: T,
-    pub k_ee634a0f94: T,
-    pub k_ee91b6aec3: T,
     pub k_eea69951bb: T,
     pub k_eeb39407cd: T,
     pub k_eed4b9340a: T,
@@ -5729,7 +4662,6 @@ pub struct Prepared<T> {
     pub k_eee504ab8a: T,
     pub k_eee6282ba7: T,
     pub k_ef0dc5d120: T,
-    pub k_ef18a75395: T,
     pub k_ef1f19b901: T,
     pub k_ef38223270: T,
     pub k_ef3a37b3f5: T,
@@ -5741,25 +4673,18 @@ pub struct Prepared<T> {
     pub k_ef839986a3: T,
     pub k_ef9cf265ce: T,
     pub k_efac015c56: T,
-    pub k_efba3e5d6b: T,
     pub k_efc11ef3e1: T,
     pub k_efc198cd68: T,
     pub k_efc7f699a7: T,
     pub k_efe192c27c: T,
-    pub k_eff0a50e51: T,
-    pub k_f0257af79b: T,
+    pub k_f012cb5875: T,
     pub k_f0325770ed: T,
-    pub k_f03b820262: T,
     pub k_f043d2ab64: T,
-    pub k_f046be9fd4: T,
     pub k_f04e1e8039: T,
-    pub k_f06d9dd426: T,
     pub k_f06e8b2961: T,
     pub k_f07a906d38: T,
     pub k_f08201d58d: T,
-    pub k_f0c502f2a0: T,
     pub k_f0cb028836: T,
-    pub k_f0ec86d376: T,
     pub k_f0f38c58b6: T,
     pub k_f0f6e35da3: T,
     pub k_f0f6e55da3: T,
@@ -5769,24 +4694,21 @@ pub struct Prepared<T> {
     pub k_f12843271d: T,
     pub k_f12d728d91: T,
     pub k_f13b61b731: T,
-    pub k_f1573826a2: T,
     pub k_f15c4a77b0: T,
     pub k_f1637e5274: T,
+    pub k_f16a5c10ad: T,
     pub k_f186c61c92: T,
     pub k_f19c2d9379: T,
     pub k_f1ab2ce7c8: T,
     pub k_f1b2ac3ae3: T,
     pub k_f1bb017477: T,
-    pub k_f1bf398ecd: T,
+    pub k_f1c5188801: T,
     pub k_f1d7aafea2: T,
-    pub k_f1d9fb77f1: T,
     pub k_f1ddaf6670: T,
     pub k_f2045c2c77: T,
     pub k_f210fe3e20: T,
     pub k_f25430856d: T,
     pub k_f25cb9761f: T,
-    pub k_f28fcfb8e7: T,
-    pub k_f2a118fbe7: T,
     pub k_f2a33cf86f: T,
     pub k_f2a60b743e: T,
     pub k_f2a97b65cf: T,
@@ -5794,40 +4716,31 @@ pub struct Prepared<T> {
     pub k_f2b15fbfad: T,
     pub k_f2b92b6a07: T,
     pub k_f2c0eeda40: T,
-    pub k_f2ca41d3a3: T,
     pub k_f2df71f164: T,
     pub k_f2f883d142: T,
-    pub k_f31276e8ec: T,
-    pub k_f331beeb72: T,
+    pub k_f33b6b7f76: T,
     pub k_f33ed9c65f: T,
-    pub k_f346c8ed45: T,
     pub k_f354765a95: T,
     pub k_f35f1356ea: T,
     pub k_f376ac92ad: T,
     pub k_f387805071: T,
     pub k_f38da25d68: T,
     pub k_f3920974de: T,
-    pub k_f3a7dad2be: T,
     pub k_f3c989c421: T,
-    pub k_f3f1a13d7c: T,
-    pub k_f3f2066188: T,
     pub k_f3fea40af7: T,
     pub k_f400f6e350: T,
     pub k_f402b1f56c: T,
     pub k_f40d7f93cc: T,
-    pub k_f40f759b70: T,
     pub k_f41070ea3a: T,
-    pub k_f411673c88: T,
     pub k_f4345689b2: T,
-    pub k_f44639418b: T,
     pub k_f44cc40e11: T,
+    pub k_f45d6cb2ca: T,
     pub k_f45f27a751: T,
     pub k_f473a0c4c0: T,
     pub k_f487876a93: T,
     pub k_f48a938c5b: T,
     pub k_f48df56684: T,
     pub k_f49e780a78: T,
-    pub k_f4b5dc5a47: T,
     pub k_f4b7babbc4: T,
     pub k_f4b9750c6d: T,
     pub k_f4ba47fdf8: T,
@@ -5840,78 +4753,60 @@ pub struct Prepared<T> {
     pub k_f528220f4a: T,
     pub k_f52b250fa5: T,
     pub k_f52e3684b8: T,
-    pub k_f5453830d8: T,
-    pub k_f553d50f52: T,
     pub k_f5601e7ec6: T,
     pub k_f564391a1b: T,
     pub k_f56f9d3eed: T,
-    pub k_f5782ea9bb: T,
     pub k_f57b5dc892: T,
     pub k_f58008b4f5: T,
     pub k_f586672695: T,
     pub k_f586682695: T,
-    pub k_f58841a4e0: T,
     pub k_f5913e682a: T,
     pub k_f5913f682a: T,
     pub k_f59142682a: T,
     pub k_f5a0637b97: T,
-    pub k_f5a69aeae6: T,
-    pub k_f5eb0834dd: T,
     pub k_f5f093b773: T,
     pub k_f5f95f795b: T,
     pub k_f600d3392a: T,
     pub k_f61768a89c: T,
     pub k_f618d173ba: T,
     pub k_f6318ded88: T,
-    pub k_f63af1d6ba: T,
     pub k_f649a03ab1: T,
-    pub k_f64d3ef293: T,
     pub k_f64fcd9e94: T,
     pub k_f653fdfde1: T,
     pub k_f6642dd106: T,
     pub k_f676404b9c: T,
-    pub k_f697f56c7d: T,
+    pub k_f6aabe0efd: T,
+    pub k_f6cba02a76: T,
     pub k_f6d74cf1c2: T,
     pub k_f6e3e092ae: T,
     pub k_f6e89442b5: T,
     pub k_f6edbcad74: T,
     pub k_f6fc636014: T,
     pub k_f711ced060: T,
-    pub k_f7238bf3f0: T,
     pub k_f72aa42745: T,
     pub k_f72d2878d9: T,
     pub k_f73152cb03: T,
     pub k_f7317d86a7: T,
+    pub k_f733929140: T,
     pub k_f73cd7abc4: T,
     pub k_f74bcf41a2: T,
     pub k_f76300dfc1: T,
-    pub k_f77cee39c9: T,
-    pub k_f784cfb1a4: T,
     pub k_f784e8a32f: T,
-    pub k_f7885b36f3: T,
     pub k_f794f62139: T,
-    pub k_f79660afff: T,
     pub k_f7ab2c5be9: T,
     pub k_f7ad2b0583: T,
     pub k_f7b2c74d1e: T,
     pub k_f7b8f42cd4: T,
-    pub k_f7be91203b: T,
-    pub k_f7ef573ccc: T,
-    pub k_f7ff0ed6d4: T,
+    pub k_f7eef28a42: T,
     pub k_f8086bc3a2: T,
-    pub k_f8090fe129: T,
     pub k_f80e21678b: T,
     pub k_f8129447af: T,
-    pub k_f834e5b4c1: T,
     pub k_f85ca64384: T,
     pub k_f8641385dd: T,
     pub k_f8a9e4e66f: T,
-    pub k_f8b49a2f97: T,
     pub k_f8b9b5195a: T,
-    pub k_f8ba416033: T,
     pub k_f8c215272c: T,
     pub k_f8cc9cbb0b: T,
-    pub k_f8ce533930: T,
     pub k_f8d3ff70da: T,
     pub k_f8dc20c3dc: T,
     pub k_f8e20f25ac: T,
@@ -5919,102 +4814,74 @@ pub struct Prepared<T> {
     pub k_f8ecab0263: T,
     pub k_f8f5c46c3b: T,
     pub k_f9031d6ceb: T,
-    pub k_f90fcb1a7f: T,
+    pub k_f91163e619: T,
     pub k_f91b8ead41: T,
-    pub k_f93bfcaeba: T,
-    pub k_f93faa7ab4: T,
     pub k_f950c9b502: T,
     pub k_f9515413bf: T,
     pub k_f9a030111e: T,
-    pub k_f9a98f5697: T,
-    pub k_f9bf758c3c: T,
-    pub k_f9c6d2f510: T,
     pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_f9e71ef52f: T,
     pub k_f9f3f89d3d: T,
     pub k_fa207e8cc2: T,
     pub k_fa27aa694d: T,
-    pub k_fa2a67c523: T,
     pub k_fa36db5465: T,
     pub k_fa38934d6a: T,
-    pub k_fa62dc7a86: T,
     pub k_fa839aeab5: T,
     pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa8f0441df: T,
     pub k_fa94a3c3f3: T,
     pub k_fa9e17d568: T,
-    pub k_faa3ca6f99: T,
     pub k_faae81860e: T,
     pub k_faaf31c321: T,
     pub k_faca87b8ca: T,
     pub k_fad49ec94a: T,
     pub k_fadb018f04: T,
-    pub k_faf4bf47a4: T,
     pub k_fb03f3b7f6: T,
-    pub k_fb0529e06c: T,
     pub k_fb14a24918: T,
     pub k_fb19e0a737: T,
     pub k_fb1de8c6a4: T,
     pub k_fb328276b1: T,
-    pub k_fb4253172f: T,
-    pub k_fb42f8e13a: T,
+    pub k_fb3c10ac70: T,
     pub k_fb5378e657: T,
-    pub k_fb5877eba8: T,
     pub k_fb6e68b41f: T,
     pub k_fb978b9162: T,
-    pub k_fba54ac3f1: T,
     pub k_fbb20bc1f2: T,
-    pub k_fbb778b20e: T,
     pub k_fbca414f61: T,
     pub k_fbd275d27f: T,
-    pub k_fbd368c630: T,
     pub k_fbdc75cdec: T,
-    pub k_fbe13e4209: T,
     pub k_fbed9c4e50: T,
     pub k_fbef89d92a: T,
-    pub k_fbf165d4f6: T,
-    pub k_fbf892a602: T,
     pub k_fc04ed2021: T,
-    pub k_fc0cf416f7: T,
     pub k_fc170a97ce: T,
     pub k_fc67a55f27: T,
     pub k_fc6ab81417: T,
+    pub k_fc7a3d8807: T,
     pub k_fc7bd82bca: T,
     pub k_fc8e4fae59: T,
-    pub k_fca4d00511: T,
     pub k_fcbcffd116: T,
-    pub k_fce38bb669: T,
-    pub k_fce77eaf24: T,
     pub k_fce9a3caf5: T,
     pub k_fd01c6cdb2: T,
-    pub k_fd0281cdaf: T,
     pub k_fd0ff8bf50: T,
     pub k_fd11673185: T,
     pub k_fd2d014617: T,
     pub k_fd5066ade8: T,
     pub k_fd6159ce60: T,
     pub k_fd86c749f7: T,
-    pub k_fd97c65bf5: T,
     pub k_fd9d96abc6: T,
-    pub k_fd9f3c5d93: T,
     pub k_fd9fd5fb8f: T,
     pub k_fdb850d962: T,
-    pub k_fdc53046ce: T,
-    pub k_fdcf7bc4ef: T,
     pub k_fddb9895c9: T,
     pub k_fddc60fee8: T,
     pub k_fdfbf98004: T,
     pub k_fe02d7c1dc: T,
     pub k_fe10591937: T,
-    pub k_fe130a5715: T,
     pub k_fe17938eae: T,
     pub k_fe32542c81: T,
     pub k_fe4195d87c: T,
     pub k_fe45c74e60: T,
     pub k_fe4f500557: T,
-    pub k_fe57db8755: T,
     pub k_fe5a5b6a0e: T,
     pub k_fe6b2abaa4: T,
     pub k_fe71c90230: T,
@@ -6022,9 +4889,6 @@ pub struct Prepared<T> {
     pub k_fe87a1e316: T,
     pub k_fe8e25a70f: T,
     pub k_fe8e2dac6d: T,
-    pub k_fe8e872749: T,
-    pub k_fe9fdd90bf: T,
-    pub k_fea2f15878: T,
     pub k_fea6fa2cd8: T,
     pub k_fea873bf17: T,
     pub k_fea8fe7cdc: T,
@@ -6033,15 +4897,13 @@ pub struct Prepared<T> {
     pub k_feaf8390cf: T,
     pub k_feced323d8: T,
     pub k_fed116b9c0: T,
-    pub k_fedbaa8030: T,
     pub k_fee68ce849: T,
+    pub k_fefad691b2: T,
     pub k_ff27bbbfbb: T,
     pub k_ff2909e3f6: T,
     pub k_ff49e4c19d: T,
     pub k_ff55ec1220: T,
-    pub k_ff61265740: T,
     pub k_ff6c9d54c6: T,
-    pub k_ff7eb249ce: T,
     pub k_ffcc51c187: T,
     pub k_ffd025d9e6: T,
     pub k_ffd2d423f1: T,
@@ -6058,7 +4920,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 4779)
+        write!(f, "Prepared {{ {} values }}", 3641)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -6110,6 +4972,33 @@ impl<T: Real> Prepared<T> {
         let ground_damping_d_left = p[43];
         let ground_stiffness_d_right = p[44];
         let ground_damping_d_right = p[45];
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_0305d1f6d8 = T::c(0.16666666666666666) * h_41c798b6b4;
+        let h_a1b561a869 = -(ramp_length);
+        let h_b65a71107e = h_a1b561a869 + ramp_support;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_daba540661 = h_0305d1f6d8 * h_b2fb01256c;
+        let k_4d563751a3 = h_daba540661;
+        let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
+        let h_ee22f96f7d = azimuth_deg * h_5249c27cc6;
+        let h_838a925fd1 = h_ee22f96f7d.cos();
+        let h_591992cf49 = T::c(-1.0) + h_838a925fd1;
+        let h_9954485753 = h_591992cf49 * turret_x;
+        let h_35984a0981 = h_9954485753 + pivot_x;
+        let k_57ee5b4902 = h_35984a0981;
+        let h_027e90dfcf = k_4d563751a3 * k_57ee5b4902;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_a4d1a10909 = -(h_6116794c7e);
+        let k_61f34f9216 = h_a4d1a10909;
+        let h_1140a219b9 = k_57ee5b4902 * k_61f34f9216;
+        let k_b5f3970746 = h_1fee1cc90a;
+        let h_4378cac724 = k_57ee5b4902 * k_b5f3970746;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
@@ -6117,56 +5006,137 @@ impl<T: Real> Prepared<T> {
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
         let k_435fa33984 = h_e1ac83d9e3;
-        let h_1fe9c8964e = -(rocket_mass);
-        let k_ba2e89cb6e = h_1fe9c8964e;
-        let h_23242ad07c = k_435fa33984 * k_ba2e89cb6e;
-        let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
-        let h_ee22f96f7d = azimuth_deg * h_5249c27cc6;
-        let h_3e7d0c87a8 = h_ee22f96f7d.sin();
-        let h_7bd940dc30 = h_3e7d0c87a8 * turret_x;
-        let h_b255cb4832 = -(tube_lateral_offset);
-        let h_ffea31a6de = h_7bd940dc30 + h_b255cb4832;
-        let h_da7cb7fa93 = h_ffea31a6de * rocket_mass;
-        let k_49680d74ae = h_da7cb7fa93;
-        let h_28e162b963 = k_435fa33984 * k_49680d74ae;
-        let k_e5c149729f = rocket_mass;
-        let h_2bf131b070 = k_435fa33984 * k_e5c149729f;
-        let k_e99798ced4 = h_1fe9c8964e;
-        let h_3f6dd3510f = k_435fa33984 * k_e99798ced4;
         let h_bcaa8d1793 = gravity * rocket_mass;
         let h_e440db9e8a = friction * h_bcaa8d1793;
         let k_c682c7e7d8 = h_e440db9e8a;
         let h_4658648d10 = k_435fa33984 * k_c682c7e7d8;
-        let h_880cb924a9 = rocket_mass * tube_lateral_offset;
-        let k_ad034afc8e = h_880cb924a9;
-        let h_53b05a50e5 = k_435fa33984 * k_ad034afc8e;
-        let k_5ac7f980aa = h_1fe9c8964e;
-        let h_543c216a64 = k_435fa33984 * k_5ac7f980aa;
-        let h_fc69cb6b99 = pivot_z * rocket_mass;
-        let k_3f9d89e9c1 = h_fc69cb6b99;
-        let h_57d350c24c = k_3f9d89e9c1 * k_435fa33984;
-        let h_0fb52f0d8e = h_1fe9c8964e * tube_vertical_offset;
-        let k_b47ea466cb = h_0fb52f0d8e;
-        let h_6cb1ccb8ad = k_435fa33984 * k_b47ea466cb;
-        let k_3319d00f6e = h_1fe9c8964e;
-        let h_87ecb52ae7 = k_3319d00f6e * k_435fa33984;
-        let k_42a6eb8b78 = h_bcaa8d1793;
-        let h_8b0881d439 = k_42a6eb8b78 * k_435fa33984;
+        let h_4dea65bf41 = T::c(0.375) * h_1fee1cc90a;
+        let k_45bfeb4b82 = h_4dea65bf41;
+        let h_64280893a2 = k_45bfeb4b82 * k_57ee5b4902;
         let h_c6dfa486a3 = -(turret_x);
         let h_1749f7ecef = h_c6dfa486a3 + pivot_x;
-        let h_a34fa831d0 = h_1749f7ecef * h_1fe9c8964e;
-        let k_a7545dfe2b = h_a34fa831d0;
-        let h_8ff04edeeb = k_435fa33984 * k_a7545dfe2b;
-        let k_9269a3c92f = h_1fe9c8964e;
-        let h_a7a3a344f6 = k_435fa33984 * k_9269a3c92f;
-        let k_8c2b4d65ef = h_1fe9c8964e;
-        let h_a817105b14 = k_435fa33984 * k_8c2b4d65ef;
-        let k_144fb1ddf0 = h_0fb52f0d8e;
-        let h_c4fe00c049 = k_144fb1ddf0 * k_435fa33984;
+        let k_80a1c06539 = h_1749f7ecef;
+        let k_d7054cdc6a = h_daba540661;
+        let h_82df84f6d2 = k_80a1c06539 * k_d7054cdc6a;
+        let k_42a6eb8b78 = h_bcaa8d1793;
+        let h_8b0881d439 = k_42a6eb8b78 * k_435fa33984;
+        let k_f8a96f303c = h_a4d1a10909;
+        let h_938a3aa57c = k_80a1c06539 * k_f8a96f303c;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_ca112b05d4 = h_43bde59b47;
+        let h_a26c25d5d5 = k_80a1c06539 * k_ca112b05d4;
+        let k_edcb508ecc = h_1fee1cc90a;
+        let h_cc3c84e293 = k_57ee5b4902 * k_edcb508ecc;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
+        let h_5a09020ec7 = h_838a925fd1 * h_df4771bc26;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_e2033605b6 = h_77872a87cf + riding_mass;
+        let h_8a2d171712 = h_838a925fd1 * h_e2033605b6;
+        let h_bf02c50133 = -(riding_mass);
+        let h_5a1073a39d = h_8a2d171712 + h_bf02c50133;
+        let h_fc048ac4f0 = h_5a1073a39d * turret_x;
+        let h_9cc085d1de = h_8cf89c6b89 + h_fc048ac4f0;
+        let h_7de2b9591d = h_5a09020ec7 + h_9cc085d1de;
+        let k_672b28d3ba = h_7de2b9591d;
+        let h_aaadf66579 = h_cc3c84e293 + k_672b28d3ba;
+        let k_228b894dfe = h_4dea65bf41;
+        let h_b4dc68e5dd = k_228b894dfe * k_57ee5b4902;
+        let h_a7932e5189 = -(pivot_z);
+        let h_870fd99aa3 = h_1fee1cc90a * h_a7932e5189;
+        let k_c9625c16f3 = h_870fd99aa3;
+        let h_68d5aabef0 = k_80a1c06539 * k_c9625c16f3;
+        let h_26b2d3429e = h_8cf89c6b89 * pivot_z;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_77b9dcbcc9 = h_78aa5ab5a7 * h_c6dfa486a3;
+        let h_d0cdf6090e = h_26b2d3429e + h_77b9dcbcc9;
+        let h_632a84557f = -(h_d0cdf6090e);
+        let k_4cd1c3b9f7 = h_632a84557f;
+        let h_b6aa18c303 = h_68d5aabef0 + k_4cd1c3b9f7;
+        let h_cdaa3ad4fe = k_80a1c06539 * k_80a1c06539;
+        let k_a8b27a9773 = h_1fee1cc90a;
+        let h_26f9277e1b = h_cdaa3ad4fe * k_a8b27a9773;
+        let h_59613e4dc3 = riding_mass * turret_x;
+        let h_1bb87b671a = T::c(3.0) * h_59613e4dc3;
+        let h_a573e3b1e2 = T::c(-6.0) * h_8cf89c6b89;
+        let h_c7904128a0 = h_1bb87b671a + h_a573e3b1e2;
+        let h_496cca3b0d = h_c7904128a0 * turret_x;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_d1224c347c = h_71797d61e8 + turret_yaw_inertia;
+        let h_b66beb7635 = T::c(3.0) * h_d1224c347c;
+        let h_1526aae6ec = h_496cca3b0d + h_b66beb7635;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
+        let h_5b31d6cf8e = h_1526aae6ec + h_d3d9e918be;
+        let h_35f1555dbf = T::c(0.3333333333333333) * h_5b31d6cf8e;
+        let k_878834ac35 = h_35f1555dbf;
+        let h_c933cc15a0 = h_26f9277e1b + k_878834ac35;
+        let k_a308ad8577 = h_4dea65bf41;
+        let h_d6ce0bb19e = k_80a1c06539 * k_a308ad8577;
+        let k_443b241317 = h_1fee1cc90a;
+        let h_df5dbe535e = k_443b241317 * k_57ee5b4902;
+        let h_dbda359092 = h_41c798b6b4 * h_b2fb01256c;
+        let h_0c6fbebb35 = T::c(0.3333333333333333) * h_dbda359092;
+        let k_d5633937ff = h_0c6fbebb35;
+        let h_dff0a30b23 = k_57ee5b4902 * k_d5633937ff;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
+        let h_c7018faeb6 = k_57ee5b4902 * k_57ee5b4902;
+        let k_f1fa176377 = h_1fee1cc90a;
+        let h_2489fc77e3 = h_c7018faeb6 * k_f1fa176377;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_78983d3ae0 = T::c(-3.0) * h_5971121d5f * ramp_mass_per_length;
+        let h_d6b165d9f4 = h_78983d3ae0 + h_a4d1a10909;
+        let h_5770443e3c = h_d6b165d9f4 * ramp_length;
+        let h_215f4ff8b6 = T::c(6.0) * h_8cf89c6b89;
+        let h_aaaa6d31a9 = h_838a925fd1 * riding_mass;
+        let h_567634ebf6 = T::c(6.0) * h_aaaa6d31a9;
+        let h_f43ef83b8f = T::c(-6.0) * riding_mass;
+        let h_f568a3b2b2 = T::c(-3.0) * h_77872a87cf;
+        let h_36412ba005 = h_567634ebf6 + h_f43ef83b8f + h_f568a3b2b2;
+        let h_759ff49c8a = h_36412ba005 * turret_x;
+        let h_c2819db240 = T::c(-6.0) * pivot_x;
+        let h_f9a76c7415 = h_aaaa6d31a9 * h_c2819db240;
+        let h_41c3baf7c1 = h_215f4ff8b6 + h_759ff49c8a + h_f9a76c7415;
+        let h_016698ee49 = h_41c3baf7c1 * turret_x;
+        let h_48a6ff487f = T::c(-3.0) * chassis_roll_inertia;
+        let h_fa1a4e61e3 = support_half_track * support_half_track;
+        let h_44d1ebbffa = h_fa1a4e61e3 * stabilizer_mass;
+        let h_6e8f0000d7 = T::c(-6.0) * h_44d1ebbffa;
+        let h_77c7027acc = support_a * support_a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_757b781cd7 = support_d * support_d;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f4d3a0f4a8 = h_dd98c53862 * h_e2033605b6;
+        let h_4cfc57caf7 = chassis_pitch_inertia + h_f4d3a0f4a8;
+        let h_a528e402c4 = h_2d0863fb02 + h_4cfc57caf7;
+        let h_cfefc5b7ef = T::c(3.0) * h_a528e402c4;
+        let h_1597a7f1c4 = h_48a6ff487f + h_6e8f0000d7 + h_cfefc5b7ef;
+        let h_3e7d0c87a8 = h_ee22f96f7d.sin();
+        let h_582887009c = h_3e7d0c87a8 * h_3e7d0c87a8;
+        let h_28068d8a4d = h_1597a7f1c4 * h_582887009c;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_8fc7a64dd9 = h_0797f68aef + h_c46e96cf7f;
+        let h_23427d88be = chassis_pitch_inertia + h_2d0863fb02 + h_653e6e7365
+            + h_71797d61e8 + h_8fc7a64dd9;
+        let h_7ec8182588 = T::c(-3.0) * h_23427d88be;
+        let h_ce9a48445b = h_28068d8a4d + h_7ec8182588;
+        let h_c5b511fc9b = h_016698ee49 + h_ce9a48445b;
+        let h_bb80bee502 = h_5770443e3c + h_c5b511fc9b;
+        let h_66bcee1a6d = T::c(-0.3333333333333333) * h_bb80bee502;
+        let k_e4c7ca6ad2 = h_66bcee1a6d;
+        let h_fa4f7316bd = h_2489fc77e3 + k_e4c7ca6ad2;
         let h_0664e7193c = h_3e7d0c87a8 * support_half_track;
-        let h_838a925fd1 = h_ee22f96f7d.cos();
         let h_80431401d9 = h_838a925fd1 * support_a;
         let h_c819560757 = h_0664e7193c + h_80431401d9;
         let h_de7224b09a = -(h_c819560757);
@@ -6174,21 +5144,14 @@ impl<T: Real> Prepared<T> {
         let h_0e81779363 = T::c(-2.0) * rocket_mass;
         let k_000a5770e8 = h_0e81779363;
         let k_0031340211 = h_bcaa8d1793;
-        let k_0039e7167c = h_0e81779363;
         let h_2175fbc515 = -(h_1749f7ecef);
         let k_003afb2170 = h_2175fbc515;
         let k_0079d09364 = tube_vertical_offset;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_a1b561a869 = -(ramp_length);
-        let h_b65a71107e = h_a1b561a869 + ramp_support;
-        let h_17e1e99b4e = h_b65a71107e.recip();
         let h_025222eb80 = h_0790dfbda5 * h_17e1e99b4e;
         let h_aba9b8dc41 = ramp_support.recip();
-        let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
         let h_61f84ddebb = h_025222eb80 * h_b24bae4b43;
         let h_227cf78477 = T::c(0.16666666666666666) * h_61f84ddebb;
@@ -6238,7 +5201,7 @@ impl<T: Real> Prepared<T> {
         let h_4bcb93bd62 = h_5832317bce * h_d6da8baa7c;
         let k_00e02beb50 = h_4bcb93bd62;
         let k_0104190512 = h_1da98d1ef8;
-        let k_010ec1eb57 = h_0e81779363;
+        let h_fc69cb6b99 = pivot_z * rocket_mass;
         let k_01124ebade = h_fc69cb6b99;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
@@ -6255,23 +5218,14 @@ impl<T: Real> Prepared<T> {
         let h_43c56a2771 = h_54d6940b01 * tube_vertical_offset;
         let k_0138d88787 = h_43c56a2771;
         let h_0167ddd611 = h_c6dfa486a3 * riding_mass;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_2013b37483 = h_0167ddd611 + h_8cf89c6b89;
         let k_014158868d = h_2013b37483;
-        let h_38758171ef = tube_vertical_offset * tube_vertical_offset;
-        let h_44c80418b1 = h_38758171ef * rocket_mass;
-        let h_a76cc8eadb = T::c(-3.0) * h_44c80418b1;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
-        let h_1e2bf920ef = h_a76cc8eadb + h_d3d9e918be;
-        let h_8942c2c7fa = T::c(0.3333333333333333) * h_1e2bf920ef;
-        let k_014beefa7d = h_8942c2c7fa;
         let h_5978a12f0a = T::c(-0.5) * h_e440db9e8a;
         let k_014d36ef04 = h_5978a12f0a;
-        let h_4dea65bf41 = T::c(0.375) * h_1fee1cc90a;
         let h_a9be48a29f = h_4dea65bf41 * pivot_z;
         let k_01526b1ea9 = h_a9be48a29f;
         let k_016798b22c = rocket_mass;
+        let h_1fe9c8964e = -(rocket_mass);
         let k_016b9e5e65 = h_1fe9c8964e;
         let k_018b48b5e4 = h_54d6940b01;
         let h_606dacf1eb = ground_damping_d_left * h_0c4694df19;
@@ -6281,25 +5235,19 @@ impl<T: Real> Prepared<T> {
         let k_019506f5f3 = h_fc69cb6b99;
         let h_532b717602 = h_5832317bce * pivot_z;
         let k_01acc8185c = h_532b717602;
+        let k_01bd64ede6 = rocket_mass;
         let h_8ce63b7a7c = h_1ac8088776 + h_3ba6c76628;
         let k_01befc25ab = h_8ce63b7a7c;
-        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
-        let k_01bf969061 = h_4f6e71a2e4;
         let h_05c3f8e106 = rocket_mass * tube_vertical_offset;
         let k_01c2dc4b0a = h_05c3f8e106;
+        let k_01ca2e3417 = h_1749f7ecef;
         let k_01e2103f75 = h_838a925fd1;
         let k_01e7e7a357 = h_838a925fd1;
+        let h_38758171ef = tube_vertical_offset * tube_vertical_offset;
+        let h_44c80418b1 = h_38758171ef * rocket_mass;
         let h_64240ec366 = T::c(-0.5) * h_44c80418b1;
         let k_01efdf48fc = h_64240ec366;
-        let h_769b7c5fcd = h_05c3f8e106 * pivot_z;
-        let k_0203d25d70 = h_769b7c5fcd;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
-        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
-        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
-        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
-        let k_0213a8f729 = h_f8304ce48d;
+        let k_0213a8f729 = h_0c6fbebb35;
         let h_8513d2bca4 = T::c(26.0) * h_1fee1cc90a;
         let h_b560c5814a = T::c(-33.0) * h_9dcd04426b;
         let h_0fbaf7ee7a = h_8513d2bca4 + h_b560c5814a;
@@ -6307,16 +5255,12 @@ impl<T: Real> Prepared<T> {
         let h_4800117ab9 = h_084b96851c * h_3cb93cdf17;
         let h_46fa54fbe1 = T::c(0.016666666666666666) * h_4800117ab9;
         let k_0229b2c1a2 = h_46fa54fbe1;
-        let h_75de32a03a = T::c(-0.4714285714285714) * h_1fee1cc90a;
-        let k_02326a1a5e = h_75de32a03a;
-        let h_fa1a4e61e3 = support_half_track * support_half_track;
         let h_082f7c699c = ground_damping_d_right * h_fa1a4e61e3;
         let h_2be58a67af = T::c(-2.0) * support_d;
         let h_204ab8ae4a = h_2be58a67af * h_3ba6c76628;
         let h_15c507c707 = ground_damping_d_right * h_204ab8ae4a;
         let h_053f9873be = -(h_fa1a4e61e3);
         let h_62e6cffe8c = ground_damping_d_right * h_053f9873be;
-        let h_757b781cd7 = support_d * support_d;
         let h_be0141014e = ground_damping_d_right * h_757b781cd7;
         let h_0e3c34223b = h_62e6cffe8c + h_be0141014e;
         let h_7e46d13dc5 = h_0e3c34223b * h_3e7d0c87a8;
@@ -6337,11 +5281,12 @@ impl<T: Real> Prepared<T> {
         let k_02b5e04943 = h_9e3d52daa6;
         let h_74ed9f86b6 = -(tube_vertical_offset);
         let k_02f76daf28 = h_74ed9f86b6;
-        let h_0083bfb883 = T::c(0.06666666666666667) * h_64583edd2a;
-        let k_02f831254e = h_0083bfb883;
         let k_02fca53eb5 = h_4bcb93bd62;
+        let h_bff48ea939 = T::c(-0.03333333333333333) * h_64583edd2a;
+        let k_02fcdb0a6c = h_bff48ea939;
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
         let k_02fd1b0bcf = h_fcc68df7f1;
+        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
         let k_0304e91af3 = h_4f6e71a2e4;
         let h_4a03a00ef7 = ground_damping_d_left * h_3ba6c76628;
         let h_1ad1ec8776 = h_3e7d0c87a8 * support_d;
@@ -6352,14 +5297,9 @@ impl<T: Real> Prepared<T> {
         let h_04238f17a4 = h_025222eb80 * h_bb9fa26f7c;
         let h_9881866fbd = T::c(-0.08333333333333333) * h_04238f17a4;
         let k_032574d636 = h_9881866fbd;
-        let h_bff48ea939 = T::c(-0.03333333333333333) * h_64583edd2a;
         let k_0332652db6 = h_bff48ea939;
-        let h_591992cf49 = T::c(-1.0) + h_838a925fd1;
-        let h_9954485753 = h_591992cf49 * turret_x;
-        let h_35984a0981 = h_9954485753 + pivot_x;
         let h_584a904873 = h_35984a0981 * h_5832317bce;
         let k_034577ff4f = h_584a904873;
-        let k_035b110b69 = h_4f6e71a2e4;
         let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
@@ -6367,33 +5307,14 @@ impl<T: Real> Prepared<T> {
         let h_f194c95f93 = T::c(-0.16666666666666666) * h_b2fb01256c;
         let h_07539831b3 = h_4befd674b8 * h_f194c95f93;
         let k_036e94b562 = h_07539831b3;
-        let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
-        let k_037826bb7a = h_30aedd7e67;
-        let h_af4a47edaa = T::c(-2.0) * h_05c3f8e106;
-        let k_0378cea28f = h_af4a47edaa;
-        let k_03934f57e6 = h_05c3f8e106;
-        let k_039f048d0e = h_0e81779363;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_367da36714 = -(h_0aad632840);
-        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
-        let h_5a09020ec7 = h_838a925fd1 * h_df4771bc26;
+        let k_03766e14fa = pivot_z;
         let h_3ab74db1a6 = h_35984a0981 * rocket_mass;
         let h_b3acc62bc6 = h_1fee1cc90a * h_35984a0981;
         let h_8c376b4c0f = h_3ab74db1a6 + h_b3acc62bc6;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_e2033605b6 = h_77872a87cf + riding_mass;
-        let h_8a2d171712 = h_838a925fd1 * h_e2033605b6;
-        let h_bf02c50133 = -(riding_mass);
-        let h_5a1073a39d = h_8a2d171712 + h_bf02c50133;
-        let h_fc048ac4f0 = h_5a1073a39d * turret_x;
-        let h_320286a699 = h_5a09020ec7 + h_8c376b4c0f + h_8cf89c6b89 + h_fc048ac4f0;
-        let k_03cd25e58a = h_320286a699;
+        let h_2e88f1fc04 = h_7de2b9591d + h_8c376b4c0f;
+        let k_03cd25e58a = h_2e88f1fc04;
         let k_03e7b2fe60 = h_54d6940b01;
-        let k_03e8924ee3 = rocket_mass;
         let k_03f4d7418d = rocket_mass;
-        let h_e2a5cf2cc2 = T::c(-0.16666666666666666) * h_04238f17a4;
-        let k_0404065e99 = h_e2a5cf2cc2;
         let h_4582f5667b = T::c(2.0) * support_d;
         let h_b100b6f3b5 = h_0664e7193c * h_4582f5667b;
         let h_be2f9f6ba6 = ground_stiffness_d_right * h_b100b6f3b5;
@@ -6408,7 +5329,6 @@ impl<T: Real> Prepared<T> {
         let h_7baed605e9 = h_48eac0c880 * h_83b8a1ecd0;
         let h_c850d96106 = h_60e89c5755 + h_7baed605e9;
         let k_040c0c3abb = h_c850d96106;
-        let k_041197eb86 = h_e2a5cf2cc2;
         let h_ba85c52569 = h_1749f7ecef * rocket_mass;
         let k_04207aee37 = h_ba85c52569;
         let k_042201fd17 = h_05c3f8e106;
@@ -6427,65 +5347,48 @@ impl<T: Real> Prepared<T> {
         let h_694b194bd2 = T::c(0.5) * h_aa33badc80;
         let k_042b3e0f96 = h_694b194bd2;
         let k_042d401527 = h_838a925fd1;
-        let k_043d0d3071 = rocket_mass;
-        let k_04485c92b0 = h_1fe9c8964e;
-        let k_044f69e8a8 = rocket_mass;
-        let h_ca2e0a09f7 = h_05c3f8e106 * h_f32cd54148;
-        let k_04517c415c = h_ca2e0a09f7;
         let k_0453150195 = h_aba9b8dc41;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
         let h_07988d776a = h_6116794c7e * pivot_z;
-        let h_9c6251c8bc = tube_vertical_offset * turret_x;
-        let h_4497547afe = T::c(-2.0) * h_9c6251c8bc;
         let h_6603b3b77e = h_d6da8baa7c * pivot_x;
-        let h_088667c9d0 = h_4497547afe + h_6603b3b77e;
-        let h_917bc1bd4b = h_088667c9d0 * rocket_mass;
-        let h_4bb367b966 = h_07988d776a + h_917bc1bd4b;
-        let h_c950958e2f = T::c(0.5) * h_4bb367b966;
-        let k_0469eaef1a = h_c950958e2f;
+        let h_c5070e4871 = T::c(-2.0) * tube_vertical_offset;
+        let h_e0ccfe79c2 = h_c5070e4871 * turret_x;
+        let h_d43ac305cb = h_6603b3b77e + h_e0ccfe79c2;
+        let h_e26d2622bc = h_d43ac305cb * rocket_mass;
+        let h_d6ce2ada16 = h_07988d776a + h_e26d2622bc;
+        let h_39fd430f2d = T::c(0.5) * h_d6ce2ada16;
+        let k_0469eaef1a = h_39fd430f2d;
         let h_6e0eb18b4c = h_5832317bce * tube_vertical_offset;
         let h_1fe100bc2e = T::c(4.0) * h_6e0eb18b4c;
         let k_0499af0c30 = h_1fe100bc2e;
         let k_04abeb9806 = h_5832317bce;
         let h_f5288e29f5 = -(h_c850d96106);
         let k_04b95e139c = h_f5288e29f5;
-        let h_e4bd843e37 = h_1749f7ecef * h_6116794c7e;
-        let h_4f71783a81 = T::c(-0.5) * h_e4bd843e37;
-        let k_04bd823d20 = h_4f71783a81;
         let k_04c9dbc4f8 = h_83b8a1ecd0;
         let h_36be9d3df0 = T::c(-0.275) * h_6116794c7e;
         let k_04cd4ee2ca = h_36be9d3df0;
-        let k_04cdd6faac = h_bff48ea939;
         let k_04df84dcae = h_4f6e71a2e4;
-        let k_04e082e6f3 = h_1fe9c8964e;
         let h_ed4a788427 = -(gravity);
         let h_56bb665b96 = h_5832317bce * h_ed4a788427;
         let k_04e6fb2102 = h_56bb665b96;
-        let h_0305d1f6d8 = T::c(0.16666666666666666) * h_41c798b6b4;
-        let h_daba540661 = h_0305d1f6d8 * h_b2fb01256c;
         let k_0515e97079 = h_daba540661;
         let h_29a37f5a5f = h_1749f7ecef * h_5832317bce;
         let k_055198433f = h_29a37f5a5f;
         let h_b646aaa391 = -(h_838a925fd1);
         let k_055b52157c = h_b646aaa391;
-        let k_05679b3e61 = rocket_mass;
-        let k_057b6c94b6 = h_4f6e71a2e4;
-        let k_05c13460e8 = h_1fe9c8964e;
+        let k_05913856b7 = rocket_mass;
         let k_05cadcdb26 = h_b646aaa391;
-        let h_0257a5cc08 = T::c(2.0) * h_05c3f8e106;
-        let k_05cc8c04e5 = h_0257a5cc08;
         let h_53a1e30a2b = ground_damping_a_right * h_1ac8088776;
         let h_67c29bac14 = ground_damping_a_right * h_3ba6c76628;
         let h_7ee1aaffde = h_53a1e30a2b + h_67c29bac14;
         let k_05cd42325d = h_7ee1aaffde;
         let k_05e662f2a0 = h_1fe9c8964e;
         let k_05f8574967 = h_daba540661;
-        let k_060ead1f6b = rocket_mass;
         let h_52e9c20597 = h_3e7d0c87a8 * tube_vertical_offset;
         let k_060fb1472e = h_52e9c20597;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_0619431fe2 = h_792752d985;
         let k_062493b65e = h_8ddbdcc1b5;
+        let h_880cb924a9 = rocket_mass * tube_lateral_offset;
         let k_064177cf7f = h_880cb924a9;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let k_0643875ce0 = h_7e2b8bbce4;
@@ -6498,9 +5401,7 @@ impl<T: Real> Prepared<T> {
         let k_067725b201 = h_4bcb93bd62;
         let k_067814e86b = h_ba85c52569;
         let k_068060828e = h_4bcb93bd62;
-        let k_06965ddbc4 = h_792752d985;
-        let k_06a0422bcb = h_0257a5cc08;
-        let k_06b75c8d51 = h_f8304ce48d;
+        let k_06b75c8d51 = h_0c6fbebb35;
         let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
         let h_6ecace12b4 = h_066ccc30ed + h_2013b37483 + h_ba85c52569;
         let h_28d97991a7 = T::c(2.0) * h_6ecace12b4;
@@ -6514,7 +5415,6 @@ impl<T: Real> Prepared<T> {
         let k_06c38d7605 = h_d4dff94e2b;
         let h_9bfc57a3a2 = T::c(0.5) * turret_torsion_stiffness;
         let k_06ca92d589 = h_9bfc57a3a2;
-        let h_dbda359092 = h_41c798b6b4 * h_b2fb01256c;
         let h_f43ac0265a = T::c(0.6666666666666666) * h_dbda359092;
         let k_070a1b4249 = h_f43ac0265a;
         let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
@@ -6546,10 +5446,8 @@ impl<T: Real> Prepared<T> {
         let h_126bb5841f = T::c(-0.5) * h_54f166a221;
         let k_0758dd5511 = h_126bb5841f;
         let k_075def7bf7 = h_1749f7ecef;
-        let k_076d53ebf4 = h_0e81779363;
+        let k_077ba1169b = h_43bde59b47;
         let k_07820b1610 = h_880cb924a9;
-        let k_078a7a0697 = h_1fe9c8964e;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
         let h_129669949c = T::c(3.0) * pivot_x;
         let h_c8f1a16a3c = T::c(-3.0) * turret_x;
@@ -6562,28 +5460,22 @@ impl<T: Real> Prepared<T> {
         let h_8a25d22c65 = h_f3495c27df + h_fe208ea246;
         let h_05cc097735 = h_8a25d22c65 * h_f194c95f93;
         let k_07ac312844 = h_05cc097735;
-        let k_07b0097e7f = h_0083bfb883;
         let k_07b579da4d = h_1fe9c8964e;
-        let k_07c3c7c4df = h_0e81779363;
         let k_07d174c5fe = h_fcc68df7f1;
-        let k_07e1a40c37 = rocket_mass;
-        let k_0808d96a61 = h_05c3f8e106;
         let k_0837cb1ab5 = h_43bde59b47;
         let k_0837cd1ab5 = h_daba540661;
-        let k_083d7b7351 = h_af4a47edaa;
         let k_083ea53694 = h_3e7d0c87a8;
-        let k_083fdf39b4 = h_4f6e71a2e4;
+        let h_a76cc8eadb = T::c(-3.0) * h_44c80418b1;
+        let h_1e2bf920ef = h_a76cc8eadb + h_d3d9e918be;
         let h_fd8eef7eed = T::c(-0.3333333333333333) * h_aba9b8dc41;
         let h_576d29fbb9 = h_1e2bf920ef * h_fd8eef7eed;
         let k_08480f9827 = h_576d29fbb9;
-        let k_0857ae6935 = h_ba85c52569;
         let h_fb1af1934b = ground_stiffness_a_left * h_c819560757;
         let k_086a69a91d = h_fb1af1934b;
         let h_38a01073dc = h_838a925fd1 * tube_vertical_offset;
         let k_08874c6792 = h_38a01073dc;
         let k_0897ce687e = h_4f6e71a2e4;
         let k_089ae762f3 = h_74ed9f86b6;
-        let k_089cd9f817 = h_0257a5cc08;
         let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
         let h_e8a528315a = h_41dd8d5c20 * ramp_support;
         let k_08a740f0d2 = h_e8a528315a;
@@ -6592,40 +5484,28 @@ impl<T: Real> Prepared<T> {
         let h_02773fd3db = T::c(-0.55) * h_9ee70312c4;
         let k_08aff70f53 = h_02773fd3db;
         let k_08b4efcd32 = rocket_mass;
-        let h_03229c8bd9 = T::c(0.16666666666666666) * h_04238f17a4;
-        let k_08b585e245 = h_03229c8bd9;
-        let h_f3d873a1d4 = T::c(4.0) * rocket_mass;
-        let k_08dfa31587 = h_f3d873a1d4;
         let h_ab03ea6aa6 = ground_stiffness_d_left * h_80542001d9;
         let h_e879823276 = ground_stiffness_d_left * h_0c4694df19;
         let h_b33d5ae260 = h_ab03ea6aa6 + h_e879823276;
         let h_2192bcdeb0 = -(h_b33d5ae260);
         let k_08e8e62bed = h_2192bcdeb0;
-        let k_08f46e3afe = h_0e81779363;
         let k_08fe0f2c25 = h_838a925fd1;
         let k_090e33feaa = h_6ecace12b4;
         let h_ee5d95c35f = -(ground_stiffness_a_right);
         let k_09152d7937 = h_ee5d95c35f;
-        let h_eda47261ac = h_1749f7ecef * h_4f6e71a2e4;
-        let k_0926b30f21 = h_eda47261ac;
-        let h_3b5206eeb3 = h_0e81779363 * tube_lateral_offset;
-        let k_09425b1cc8 = h_3b5206eeb3;
         let k_094431a28d = h_b646aaa391;
-        let k_094bc9c86a = h_880cb924a9;
         let k_097ef2c603 = h_daba540661;
         let k_09a1d26f07 = h_1da98d1ef8;
         let h_d878ba9437 = gravity * h_1fe9c8964e;
         let k_09a3036fa0 = h_d878ba9437;
-        let h_a7932e5189 = -(pivot_z);
         let h_425cc2405d = h_5832317bce * h_a7932e5189;
         let k_09ad63ce96 = h_425cc2405d;
+        let h_03229c8bd9 = T::c(0.16666666666666666) * h_04238f17a4;
         let k_09be0c5172 = h_03229c8bd9;
         let k_09cd028d50 = h_1fe9c8964e;
-        let k_09d719b102 = rocket_mass;
-        let k_09dfc0a5b2 = h_0e81779363;
-        let h_ee12c7eebc = friction * gravity;
-        let h_02b7c72896 = h_0e81779363 * h_ee12c7eebc;
-        let k_09e9d3666a = h_02b7c72896;
+        let k_09e476b937 = h_36be9d3df0;
+        let h_c66bf3c707 = T::c(-2.0) * h_e440db9e8a;
+        let k_09e9d3666a = h_c66bf3c707;
         let h_65e9bf6606 = ground_stiffness_d_right * h_fa1a4e61e3;
         let h_5a1f53b7ab = h_3dae184fd4 * h_3e7d0c87a8;
         let h_6b8f12debc = ground_stiffness_d_right * h_204ab8ae4a;
@@ -6642,7 +5522,6 @@ impl<T: Real> Prepared<T> {
         let h_abd80ab2ed = h_2eb0d92198 + h_ea62f82ea0;
         let h_4982ea1935 = h_abd80ab2ed * rocket_mass;
         let k_09fbdcfa54 = h_4982ea1935;
-        let k_0a0331feea = h_4f6e71a2e4;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_c1d8ee4036 = h_54d6940b01 * h_838a925fd1;
@@ -6652,8 +5531,6 @@ impl<T: Real> Prepared<T> {
         let h_5f1ddd7b10 = ground_stiffness_d_left * h_9bbe20fdc1;
         let h_6f62d805f9 = h_5f1ddd7b10 + h_6373307c15;
         let k_0a578ba9a2 = h_6f62d805f9;
-        let h_6bf39f23d7 = h_0e81779363 * pivot_z;
-        let k_0a592c8108 = h_6bf39f23d7;
         let h_19a575f212 = ground_stiffness_d_left * h_1ad1ec8776;
         let h_f548089109 = ground_stiffness_d_left * h_3ba6c76628;
         let h_2e5225029f = h_19a575f212 + h_f548089109;
@@ -6661,14 +5538,14 @@ impl<T: Real> Prepared<T> {
         let k_0a60529c08 = h_2bedf4cce7;
         let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
         let k_0a6cdece52 = h_afdb3899f9;
-        let k_0a7234ed1b = h_0e81779363;
         let h_b9cd1964b1 = T::c(0.55) * h_9ee70312c4;
         let k_0a806ad2cb = h_b9cd1964b1;
         let k_0a8aafd59f = h_4bcb93bd62;
-        let k_0a8fa62792 = h_0e81779363;
+        let h_0fb52f0d8e = h_1fe9c8964e * tube_vertical_offset;
         let k_0a99b9477f = h_0fb52f0d8e;
         let k_0aaae8fcf8 = h_2a77c5a555;
         let k_0aad575bed = h_b96cf0865b;
+        let h_7bd940dc30 = h_3e7d0c87a8 * turret_x;
         let h_c7010e2ec1 = h_1fee1cc90a * h_7bd940dc30;
         let h_c94d981927 = T::c(-0.375) * h_c7010e2ec1;
         let k_0abc80bc1d = h_c94d981927;
@@ -6684,27 +5561,27 @@ impl<T: Real> Prepared<T> {
         let h_1c0eb6a959 = T::c(0.5) * h_0ee5199a68;
         let k_0acd647afd = h_1c0eb6a959;
         let k_0ad4003a49 = rocket_mass;
-        let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
-        let k_0ae3994d85 = h_3e90b964c2;
         let h_16206cdebf = T::c(0.3333333333333333) * h_aba9b8dc41;
         let h_91a89fd084 = h_41c798b6b4 * h_bb9fa26f7c;
         let h_c8f111b9ba = T::c(6.0) * h_44c80418b1;
         let h_9bd3a67734 = h_91a89fd084 + h_c8f111b9ba;
         let h_ee48474cc9 = h_16206cdebf * h_9bd3a67734;
         let k_0aebaf86b2 = h_ee48474cc9;
+        let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
         let k_0af23a9044 = h_30aedd7e67;
         let k_0afdbed7c1 = h_ba85c52569;
         let k_0b0030fd16 = h_05c3f8e106;
         let h_ac94811cb3 = T::c(-0.16666666666666666) * h_438b43144a;
         let k_0b1130a750 = h_ac94811cb3;
-        let k_0b14d777ca = h_a34fa831d0;
-        let k_0b2cba5161 = h_af4a47edaa;
+        let h_769b7c5fcd = h_05c3f8e106 * pivot_z;
         let k_0b43dfc9e8 = h_769b7c5fcd;
         let h_471e83b59d = h_b646aaa391 * tube_vertical_offset;
         let k_0b4c5c472d = h_471e83b59d;
         let k_0b66761de4 = h_1fe9c8964e;
         let k_0b7cffb3cb = h_4bcb93bd62;
         let k_0b91a0351c = rocket_mass;
+        let k_0b93e0bae2 = rocket_mass;
+        let h_a34fa831d0 = h_1749f7ecef * h_1fe9c8964e;
         let k_0b96b1707c = h_a34fa831d0;
         let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
@@ -6721,18 +5598,14 @@ impl<T: Real> Prepared<T> {
         let h_6881798312 = -(h_5832317bce);
         let k_0ba996493b = h_6881798312;
         let k_0bad9ad503 = h_6881798312;
-        let k_0bb44bfefb = h_0083bfb883;
         let k_0bb59720dd = h_a9be48a29f;
-        let k_0bbe866da3 = h_0e81779363;
         let k_0bc377f994 = h_425cc2405d;
         let k_0bc4d798ae = h_3ab74db1a6;
         let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
         let k_0bd9ed8ac1 = h_fa5a6f9328;
-        let k_0be1308789 = h_0083bfb883;
-        let k_0c0463f45f = h_3ab74db1a6;
+        let k_0be1c24820 = rocket_mass;
         let k_0c04be8406 = rocket_mass;
         let k_0c0cd1c566 = h_29a37f5a5f;
-        let k_0c0d3963fb = h_0083bfb883;
         let h_158992f1cb = gravity * h_0beb55cc6b;
         let h_225734decc = T::c(-2.0) * gravity;
         let h_95db367490 = h_1fee1cc90a * h_225734decc;
@@ -6750,9 +5623,10 @@ impl<T: Real> Prepared<T> {
         let k_0c588a483b = h_ee5d95c35f;
         let h_754d895749 = T::c(0.5) * ground_stiffness_a_right;
         let k_0c5a68c1ec = h_754d895749;
-        let k_0c5e88e3ca = h_0257a5cc08;
         let k_0c7d1c9df8 = h_0e81779363;
         let k_0c8f3d63a9 = h_2a77c5a555;
+        let h_b255cb4832 = -(tube_lateral_offset);
+        let h_ffea31a6de = h_7bd940dc30 + h_b255cb4832;
         let h_d0db79ab06 = h_1fe9c8964e * h_ffea31a6de;
         let k_0cb0694f98 = h_d0db79ab06;
         let h_a59d7f56d6 = -(h_ffea31a6de);
@@ -6764,22 +5638,19 @@ impl<T: Real> Prepared<T> {
         let k_0cca98a90d = h_fcc68df7f1;
         let k_0ce4a43c23 = h_8ddbdcc1b5;
         let k_0cebcf674b = h_5832317bce;
-        let k_0cfc56fb81 = h_1fe9c8964e;
-        let k_0d073149cd = h_fc69cb6b99;
         let h_112149f8c0 = -(h_7ee1aaffde);
         let k_0d23013a7f = h_112149f8c0;
         let k_0d2941f3f3 = rocket_mass;
-        let k_0d44c6dadc = h_c950958e2f;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
-        let k_0d53ad60a8 = h_4f6e71a2e4;
         let k_0d5ab09993 = h_8ddbdcc1b5;
         let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
         let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
         let h_72f1e842be = h_4f59b373c5 * pivot_z;
         let k_0d65228b8e = h_72f1e842be;
+        let h_0257a5cc08 = T::c(2.0) * h_05c3f8e106;
         let k_0d6dc8f5af = h_0257a5cc08;
-        let k_0d84720044 = h_af4a47edaa;
+        let k_0d729a3932 = rocket_mass;
         let k_0dae345f8a = h_0fb52f0d8e;
         let k_0dae662e63 = h_1fe9c8964e;
         let h_c92aa5d181 = h_38758171ef * h_5832317bce;
@@ -6787,47 +5658,35 @@ impl<T: Real> Prepared<T> {
         let k_0db11dacda = h_a5cf74f389;
         let k_0dc4d5805f = h_838a925fd1;
         let k_0dc96bacc0 = h_1fe9c8964e;
-        let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
-        let k_0df5a0d53b = h_eb53bbb13a;
         let h_67c22fc0ad = -(ground_stiffness_a_left);
         let h_da84d9cc34 = h_67c22fc0ad * h_9a9971c73f;
         let k_0e078d1b65 = h_da84d9cc34;
         let k_0e078ff66c = h_43bde59b47;
         let h_c3d3a49455 = T::c(0.5) * ground_stiffness_d_right;
         let k_0e0ce38c53 = h_c3d3a49455;
-        let h_13e2fa0a23 = h_35984a0981 * h_6881798312;
-        let k_0e176262c6 = h_13e2fa0a23;
+        let h_0a2d9bd5db = -(h_35984a0981);
+        let h_1d06280286 = h_0a2d9bd5db * h_5832317bce;
+        let k_0e176262c6 = h_1d06280286;
         let k_0e1bcd7465 = h_1da98d1ef8;
         let k_0e1d288d80 = h_67c22fc0ad;
-        let k_0e1dd2b572 = h_1fe9c8964e;
-        let k_0e1efa4534 = h_eda47261ac;
         let k_0e31f57948 = h_838a925fd1;
         let k_0e487a01de = h_56bb665b96;
         let k_0e4a5112f9 = h_fc69cb6b99;
-        let h_68b8b6e65a = h_0e81779363 * h_1749f7ecef;
-        let k_0e51a50ac4 = h_68b8b6e65a;
         let k_0e5bcb7d24 = h_8ce63b7a7c;
         let k_0e68600524 = h_8ddbdcc1b5;
         let k_0e6ee49384 = h_3e7d0c87a8;
-        let h_c6b2984f95 = h_8a25d22c65 * h_b2fb01256c;
-        let h_d3bcb65c9c = T::c(0.16666666666666666) * h_c6b2984f95;
-        let k_0e7f318b94 = h_d3bcb65c9c;
+        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
+        let h_dff8589eca = h_37c75d0421 * h_8a25d22c65;
+        let k_0e7f318b94 = h_dff8589eca;
         let k_0ea873ecdf = h_b603917a24;
-        let k_0eb0986314 = rocket_mass;
-        let h_51468f38a0 = T::c(2.0) * h_838a925fd1;
-        let h_77be75e47e = T::c(-2.0) + h_51468f38a0;
-        let h_f49a7d35fb = h_77be75e47e * h_9c6251c8bc;
-        let h_facfce0e79 = h_6603b3b77e + h_f49a7d35fb;
-        let h_3de64a4b42 = h_facfce0e79 * rocket_mass;
-        let h_d437ceffe2 = h_07988d776a + h_3de64a4b42;
-        let k_0eb6799831 = h_d437ceffe2;
+        let k_0eb6799831 = h_07988d776a;
+        let k_0ed1232b40 = rocket_mass;
         let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
         let k_0eea52c54d = h_4865638e11;
         let h_47d8ba04d1 = ground_stiffness_a_right * h_fa1a4e61e3;
         let h_4578f1667b = T::c(2.0) * support_a;
         let h_8f216343b0 = h_3ba6c76628 * h_4578f1667b;
         let h_8806b5ae49 = ground_stiffness_a_right * h_8f216343b0;
-        let h_77c7027acc = support_a * support_a;
         let h_0ca2b050fa = ground_stiffness_a_right * h_77c7027acc;
         let h_14a36c08a6 = ground_stiffness_a_right * h_053f9873be;
         let h_60092932ad = h_0ca2b050fa + h_14a36c08a6;
@@ -6849,14 +5708,11 @@ impl<T: Real> Prepared<T> {
         let h_63d1843e33 = h_1b1a1bf3bd + h_98a0c3fa7b;
         let h_fecee984c8 = h_63d1843e33 * h_f194c95f93;
         let k_0f59167791 = h_fecee984c8;
-        let k_0f6203717e = rocket_mass;
         let k_0f72141cd7 = h_fcc68df7f1;
         let k_0f850ae6c5 = h_fc3e6c00ca;
         let k_0f8ce04dc8 = h_b646aaa391;
-        let h_c5070e4871 = T::c(-2.0) * tube_vertical_offset;
         let h_a3877d21b7 = h_5832317bce * h_c5070e4871;
         let k_0fb8afac65 = h_a3877d21b7;
-        let k_0fe2e27dd8 = h_05c3f8e106;
         let h_371f48d314 = T::c(-3.0) * pivot_x;
         let h_58f6fea3a9 = T::c(-3.0) * h_838a925fd1;
         let h_fa261122d5 = T::c(3.0) + h_58f6fea3a9;
@@ -6864,6 +5720,8 @@ impl<T: Real> Prepared<T> {
         let h_3519702f51 = h_371f48d314 + h_6c1f062e28;
         let h_14647bb36d = h_3519702f51 * h_9dcd04426b;
         let h_45b443cda4 = T::c(2.0) * pivot_x;
+        let h_51468f38a0 = T::c(2.0) * h_838a925fd1;
+        let h_77be75e47e = T::c(-2.0) + h_51468f38a0;
         let h_6baf15153d = h_77be75e47e * turret_x;
         let h_d95c45d277 = h_45b443cda4 + h_6baf15153d;
         let h_a52588484d = h_1fee1cc90a * h_d95c45d277;
@@ -6880,9 +5738,6 @@ impl<T: Real> Prepared<T> {
         let h_e5bd404ff8 = h_918ccc529f * rocket_mass;
         let k_108dc20fb9 = h_e5bd404ff8;
         let k_10924048f1 = h_1da98d1ef8;
-        let k_109b3c5f91 = h_0e81779363;
-        let h_04cfcbd131 = T::c(-4.0) * h_05c3f8e106;
-        let k_10a81b1ed0 = h_04cfcbd131;
         let h_d16e7331ff = h_dcc9016816.recip();
         let h_342e9b834a = T::c(-0.5) * h_d16e7331ff;
         let k_10abb81cc3 = h_342e9b834a;
@@ -6891,27 +5746,19 @@ impl<T: Real> Prepared<T> {
         let k_10abb91cc3 = h_9961dc3858;
         let h_f0a2f24517 = h_1749f7ecef * h_4f59b373c5;
         let k_10ac52637d = h_f0a2f24517;
+        let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
         let k_10b735d7b7 = h_eb53bbb13a;
-        let k_10cbc351a1 = h_4f6e71a2e4;
-        let k_10dd9abd6b = h_0083bfb883;
-        let k_10eb32942f = h_0fb52f0d8e;
         let k_10ed8d9ee5 = h_4f6e71a2e4;
         let k_10ee706711 = h_a3877d21b7;
-        let h_950e2de82d = h_4f6e71a2e4 * pivot_z;
-        let k_10f0915e61 = h_950e2de82d;
         let k_10f622b5f7 = tube_vertical_offset;
         let k_10f8a975bc = h_a3877d21b7;
         let k_110486b518 = h_5832317bce;
         let k_1123be06d2 = h_9881866fbd;
-        let k_112ec7cee8 = h_f3d873a1d4;
         let k_11321f0c29 = h_fcc68df7f1;
-        let k_1133063885 = h_0e81779363;
         let k_1135816c5d = h_1da98d1ef8;
-        let k_1155c5c3ce = h_1fe9c8964e;
         let k_115606cb78 = h_4f6e71a2e4;
         let h_6e62ce2500 = h_67c22fc0ad * h_c819560757;
         let k_115e62c7a4 = h_6e62ce2500;
-        let k_11852dd191 = h_1fe9c8964e;
         let h_6f16c35e5f = h_5832317bce * h_74ed9f86b6;
         let h_7fdebdcbcb = h_6f16c35e5f * tube_lateral_offset;
         let k_11c8185bea = h_7fdebdcbcb;
@@ -6919,17 +5766,13 @@ impl<T: Real> Prepared<T> {
         let k_11c8dfe53e = h_6e66ee43b1;
         let h_7b7defd9ee = gravity * h_4f59b373c5;
         let k_11d88e0130 = h_7b7defd9ee;
-        let h_ef58b042d1 = h_8a25d22c65 * h_e816f7b1e2;
-        let k_11e047f7df = h_ef58b042d1;
-        let k_11ef4f0fcd = h_f8304ce48d;
-        let k_121c155fff = h_e2a5cf2cc2;
+        let k_11ef4f0fcd = h_0c6fbebb35;
         let k_121f33a54c = h_9954355e45;
         let k_1228aa2da2 = h_9881866fbd;
         let k_123602a0cb = h_54d6940b01;
         let k_123e81a9ca = h_1da98d1ef8;
         let k_1251aedaa7 = h_a3877d21b7;
-        let k_1267e75222 = h_0e81779363;
-        let k_1278129700 = rocket_mass;
+        let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
         let k_127bdd714b = h_3e90b964c2;
         let k_127d1ee37d = h_425cc2405d;
         let h_2bbc748885 = h_0c4694df19 * stabilizer_mass;
@@ -6938,21 +5781,15 @@ impl<T: Real> Prepared<T> {
         let k_128da0abbd = h_d030bdad4b;
         let k_12b8f2d8e1 = rocket_mass;
         let k_12c28288d1 = h_5832317bce;
-        let k_12c3669492 = h_fc69cb6b99;
-        let h_6a9d739c87 = T::c(4.0) * h_05c3f8e106;
-        let k_12c49726ab = h_6a9d739c87;
-        let h_582887009c = h_3e7d0c87a8 * h_3e7d0c87a8;
         let h_8a97d6d2aa = h_582887009c * h_7228565c2c;
         let h_dceaca17ea = girder_stiffness * h_8a97d6d2aa;
         let k_12c61624c1 = h_dceaca17ea;
-        let k_12c6826cf8 = h_1fe9c8964e;
         let k_130e38aac8 = rocket_mass;
         let k_1314cc3a49 = h_a34fa831d0;
         let k_1328c3a28a = rocket_mass;
-        let k_1333142f8c = h_af4a47edaa;
         let k_135714255f = h_0e81779363;
         let k_135cd0a268 = h_fa5a6f9328;
-        let k_1366e54344 = h_13e2fa0a23;
+        let k_1366e54344 = h_1d06280286;
         let h_d0a8aa71f4 = h_6e0eb18b4c * h_ed4a788427;
         let k_136f1aab99 = h_d0a8aa71f4;
         let h_10bca8b7b5 = h_c6dfa486a3 * tube_vertical_offset;
@@ -6961,11 +5798,8 @@ impl<T: Real> Prepared<T> {
         let h_80c880110c = h_0fa7a92448 * rocket_mass;
         let k_1395f7c711 = h_80c880110c;
         let k_13a96022d8 = h_3e7d0c87a8;
-        let k_13c29eab5a = rocket_mass;
-        let k_13c38cdc01 = h_1fe9c8964e;
-        let k_13e537a242 = h_4f6e71a2e4;
         let k_13f86b6dd1 = h_eb53bbb13a;
-        let k_140499dc2c = h_07988d776a;
+        let k_1401bf0fbd = pivot_z;
         let k_141ad2e22c = h_b646aaa391;
         let k_1421b599f7 = rocket_mass;
         let k_1452830216 = h_838a925fd1;
@@ -6974,7 +5808,6 @@ impl<T: Real> Prepared<T> {
         let k_1473ea3476 = h_05c3f8e106;
         let h_e5fe13bef5 = h_1749f7ecef * h_8ddbdcc1b5;
         let k_147db3958d = h_e5fe13bef5;
-        let k_1487b030a9 = h_3e90b964c2;
         let k_149611478b = h_686f6adf4c;
         let k_14a36c2cf8 = h_1da98d1ef8;
         let k_14c9d67dea = h_4865638e11;
@@ -6986,11 +5819,8 @@ impl<T: Real> Prepared<T> {
         let k_14dfa484ea = h_d2ec550e64;
         let k_14e54a2841 = h_eb53bbb13a;
         let h_2f19ee1425 = T::c(-2.0) * h_8cf89c6b89;
-        let h_59613e4dc3 = riding_mass * turret_x;
         let h_2326e3fbf0 = h_2f19ee1425 + h_59613e4dc3;
         let h_17838b15f8 = h_2326e3fbf0 * turret_x;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_71797d61e8 = h_42f2602eec * riding_mass;
         let h_0d7f950da8 = h_17838b15f8 + h_71797d61e8;
         let h_17f65e57bd = h_f333e14148 + turret_x;
         let h_3d01055f82 = h_17f65e57bd * turret_x;
@@ -7008,45 +5838,40 @@ impl<T: Real> Prepared<T> {
         let k_1534a57df9 = h_e46a885902;
         let h_ba3f23eca9 = T::c(0.16666666666666666) * h_d3d9e918be;
         let k_1547eaab93 = h_ba3f23eca9;
+        let h_af4a47edaa = T::c(-2.0) * h_05c3f8e106;
         let k_155ad59adb = h_af4a47edaa;
         let k_15686d1c40 = h_5832317bce;
         let k_156de98df0 = h_54d6940b01;
         let k_156f7f1d15 = h_bccc97dcba;
-        let k_1573047bf5 = h_1fe9c8964e;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_dffaa93e02 = h_15baeaf1c7 * h_3ba6c76628;
+        let h_a2b1124e44 = h_dffaa93e02 * support_d;
         let h_35f9f3e806 = h_053f9873be * stabilizer_mass;
         let h_99b158ddc2 = h_2738090a83 + h_35f9f3e806;
         let h_b25f6a837f = h_3e7d0c87a8 * h_99b158ddc2;
-        let h_2a40ece2f5 = h_0aad632840 * h_3ba6c76628;
-        let h_b62e3b8282 = T::c(2.0) * h_2a40ece2f5;
-        let h_2f3b290b58 = h_b25f6a837f + h_b62e3b8282;
-        let h_1d28fceb27 = h_2f3b290b58 * h_3e7d0c87a8;
+        let h_07d307ecaa = h_a2b1124e44 + h_b25f6a837f;
+        let h_923e08b4d5 = h_07d307ecaa * h_3e7d0c87a8;
         let h_345c148df7 = -(stabilizer_mass);
         let h_e64068d6ac = h_345c148df7 * h_757b781cd7;
-        let h_e6db09537a = h_1d28fceb27 + h_e64068d6ac;
-        let h_379f5390ef = T::c(-0.25) * h_e6db09537a;
-        let k_15877f2bcf = h_379f5390ef;
+        let h_3d05a387bf = h_923e08b4d5 + h_e64068d6ac;
+        let h_a8860d701f = T::c(-0.25) * h_3d05a387bf;
+        let k_15877f2bcf = h_a8860d701f;
         let k_159f9888bd = h_8aefc886e9;
         let k_15b2e23b90 = h_d0db79ab06;
-        let k_15cf159373 = h_4f6e71a2e4;
         let h_0c59177c40 = T::c(-0.016666666666666666) * h_4800117ab9;
         let k_15d128e63f = h_0c59177c40;
         let k_15fcaa0c13 = h_2a77c5a555;
-        let k_1603a114d6 = h_0083bfb883;
         let k_160da1c568 = h_5832317bce;
-        let k_16105f2028 = h_af4a47edaa;
         let k_1618df8721 = h_b646aaa391;
         let k_16331241a3 = h_a3877d21b7;
-        let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
         let k_163a93cae2 = h_e8c025052e;
-        let h_d46ae3c195 = T::c(-0.3333333333333333) * h_1e2bf920ef;
-        let k_16469fcddc = h_d46ae3c195;
+        let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
+        let k_16469fcddc = h_835a26ae05;
         let k_1647d56a60 = h_2a21e6af15;
         let k_1647fe64c5 = h_44c80418b1;
         let k_165cc86c5d = rocket_mass;
         let k_1683fd634f = rocket_mass;
-        let k_168532cabb = rocket_mass;
         let h_2b378c02ec = ground_damping_a_left * h_1ac8088776;
         let h_a44190291d = -(ground_damping_a_left);
         let h_b96a52fed8 = h_3ba6c76628 * h_a44190291d;
@@ -7060,6 +5885,7 @@ impl<T: Real> Prepared<T> {
         let h_b0be25204b = T::c(0.3333333333333333) * h_61f84ddebb;
         let k_1712cfb11c = h_b0be25204b;
         let h_940f4603c4 = pivot_z * ramp_support;
+        let h_9c6251c8bc = tube_vertical_offset * turret_x;
         let h_8b9db9e83c = h_940f4603c4 + h_9c6251c8bc;
         let h_8a08d8b50f = T::c(-2.0) * h_8b9db9e83c;
         let h_cc1fe73b8e = h_6603b3b77e + h_8a08d8b50f;
@@ -7077,21 +5903,17 @@ impl<T: Real> Prepared<T> {
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_101884f5fb = T::c(-0.375) * h_7a402b5b5c;
         let k_17498738e3 = h_101884f5fb;
-        let k_174accee9d = h_a34fa831d0;
         let h_f2ceb83dbb = h_0fa7a92448 * h_6881798312;
         let k_174c6d5966 = h_f2ceb83dbb;
-        let k_175a642083 = h_44c80418b1;
-        let k_1762ef5bae = h_0257a5cc08;
         let k_176487c677 = h_2afb669cb9;
         let h_d11d730cc5 = T::c(0.08333333333333333) * h_04238f17a4;
         let k_176f65469b = h_d11d730cc5;
+        let k_177a401326 = rocket_mass;
         let k_17985ae66c = h_2bedf4cce7;
-        let h_694ef9aa2a = T::c(0.75) * h_066ccc30ed;
-        let k_179bd6f275 = h_694ef9aa2a;
         let h_5165983eac = -(ground_stiffness_d_left);
         let k_179c2cffa7 = h_5165983eac;
         let k_17a53aa18d = h_2e5225029f;
-        let k_17bdeef6d8 = h_792752d985;
+        let k_17bb40cdd6 = h_1fe9c8964e;
         let k_17ca8caaed = h_6881798312;
         let k_17dd4c9e7a = h_a44190291d;
         let k_17de880ebf = h_1da98d1ef8;
@@ -7101,23 +5923,12 @@ impl<T: Real> Prepared<T> {
         let k_1854b066f7 = h_05c3f8e106;
         let k_187a573050 = h_471e83b59d;
         let k_1885a5dc6b = h_46fa54fbe1;
+        let h_680b033e9b = h_1749f7ecef * h_3e7d0c87a8;
         let h_a04b2978fc = h_838a925fd1 * tube_lateral_offset;
-        let h_cee78711c1 = h_3e7d0c87a8 * pivot_x;
-        let h_ecb166cf3b = -(h_7bd940dc30);
-        let h_dc4a177662 = h_cee78711c1 + h_ecb166cf3b;
-        let h_a33e7f1be6 = h_a04b2978fc + h_dc4a177662;
-        let h_012456d770 = -(h_a33e7f1be6);
-        let k_189d5ee541 = h_012456d770;
-        let h_89d2d76981 = h_0e81779363 * h_ffea31a6de;
-        let k_18a505acfb = h_89d2d76981;
-        let h_8cced48f45 = h_4befd674b8 * h_b2fb01256c;
-        let h_ff414a5c8d = T::c(-0.3333333333333333) * h_8cced48f45;
-        let k_18b4388c9b = h_ff414a5c8d;
+        let h_f803af832f = h_680b033e9b + h_a04b2978fc;
+        let h_e26712f97f = -(h_f803af832f);
+        let k_189d5ee541 = h_e26712f97f;
         let k_18b4bf26e9 = h_43bde59b47;
-        let h_41fdb95d00 = T::c(0.016666666666666666) * h_dd50cc9a6a;
-        let k_18b71c103f = h_41fdb95d00;
-        let k_18b8677105 = h_4f6e71a2e4;
-        let k_18c1726de2 = h_eda47261ac;
         let h_d17d14bf5b = ground_damping_a_right * h_8f216343b0;
         let h_1aa62e5dcd = ground_damping_a_right * h_77c7027acc;
         let h_d45d871ac8 = ground_damping_a_right * h_053f9873be;
@@ -7132,19 +5943,17 @@ impl<T: Real> Prepared<T> {
         let k_18d5e870bb = h_1fe9c8964e;
         let k_18f17f6caf = h_54d6940b01;
         let k_18f420aaeb = h_54d6940b01;
-        let k_1909bfd279 = h_4f6e71a2e4;
         let k_191d0de7be = h_4c0de50d04;
+        let h_1dfe88cf69 = h_1749f7ecef * h_7bd940dc30;
         let h_3aaaafc221 = h_b255cb4832 * pivot_x;
-        let h_4c73c61276 = h_dc4a177662 + tube_lateral_offset;
-        let h_f1162c2c1c = h_4c73c61276 * turret_x;
-        let h_c63cc13594 = h_3aaaafc221 + h_f1162c2c1c;
-        let h_93c22cdab4 = h_1fe9c8964e * h_c63cc13594;
-        let k_191d2c4f8f = h_93c22cdab4;
+        let h_700b29dbb3 = tube_lateral_offset * turret_x;
+        let h_28627dbf34 = h_1dfe88cf69 + h_3aaaafc221 + h_700b29dbb3;
+        let h_9ffd6b002f = h_1fe9c8964e * h_28627dbf34;
+        let k_191d2c4f8f = h_9ffd6b002f;
         let h_0b202cdda9 = ground_stiffness_a_right * h_513145bb64;
         let h_f1e4d6a2c2 = h_0b202cdda9 + h_4b10b77434;
         let h_bcc22469ad = T::c(-0.5) * h_f1e4d6a2c2;
         let k_192be39d80 = h_bcc22469ad;
-        let k_192de3a11e = h_1fe9c8964e;
         let k_193c6c0aae = h_4f6e71a2e4;
         let k_197ad12e94 = h_e948a557f8;
         let k_197ad42e94 = h_b96cf0865b;
@@ -7166,43 +5975,35 @@ impl<T: Real> Prepared<T> {
         let h_251f840563 = h_66989b5360 + h_e50f939e37;
         let h_aa1e184f9f = h_251f840563 * h_fe6ec723d9;
         let k_19a485a980 = h_aa1e184f9f;
-        let k_19a5000de2 = rocket_mass;
         let k_19c6a83237 = h_6116794c7e;
         let h_30c7e18eff = T::c(0.008333333333333333) * h_4800117ab9;
         let k_19e32eecff = h_30c7e18eff;
         let k_19ec1b4775 = h_bcaa8d1793;
-        let k_1a039e28dc = h_30aedd7e67;
         let k_1a11c58872 = h_e256f9cc5d;
-        let k_1a1e4a1632 = h_41fdb95d00;
         let k_1a25b0dca8 = h_e440db9e8a;
-        let k_1a27b2b02c = h_0e81779363;
-        let k_1a30365e06 = h_eb53bbb13a;
         let k_1a46b5fa44 = h_b646aaa391;
-        let k_1a732436b9 = h_e2a5cf2cc2;
         let h_3f10c1f2c4 = T::c(-0.008333333333333333) * h_4800117ab9;
         let k_1a73bfd9b5 = h_3f10c1f2c4;
+        let h_9ce85bfb65 = T::c(0.4714285714285714) * h_1fee1cc90a;
+        let k_1a760c6ac0 = h_9ce85bfb65;
         let h_4371990799 = T::c(0.5) * h_1968ac153e;
         let k_1a798b7c2f = h_4371990799;
         let h_36fa6c2663 = h_3e7d0c87a8 * h_838a925fd1;
         let h_3a588f0856 = h_36fa6c2663 * h_8793907c2c;
         let k_1a7b0a5e47 = h_3a588f0856;
         let k_1a7fd207e3 = h_a3877d21b7;
-        let k_1a921a4e9a = h_4f6e71a2e4;
         let k_1a9545cd71 = h_1fe9c8964e;
         let k_1abe1d42f9 = h_5832317bce;
         let k_1ac5648f81 = h_6f16c35e5f;
-        let h_ab1d897048 = h_05c3f8e106 * tube_lateral_offset;
-        let k_1acb406bee = h_ab1d897048;
         let k_1ace37baf9 = h_6881798312;
         let k_1ad55b3cc0 = h_8ddbdcc1b5;
-        let k_1ad6160b94 = h_880cb924a9;
         let k_1b04955661 = h_ba85c52569;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_ef83ce0899 = h_a2506fd98d * h_a6d6f77c49;
         let k_1b072af1c6 = h_ef83ce0899;
-        let h_db4892d56c = h_1fe9c8964e * h_ee12c7eebc;
-        let k_1b1b33d1fe = h_db4892d56c;
+        let h_5139bcd978 = friction * h_d878ba9437;
+        let k_1b1b33d1fe = h_5139bcd978;
         let h_6c1d757dfc = ground_stiffness_d_left * h_1d879e599d;
         let h_aee6ba7f57 = h_838a925fd1 * h_a397ddd7be;
         let h_f12c5f889b = h_6c1d757dfc + h_aee6ba7f57;
@@ -7211,11 +6012,7 @@ impl<T: Real> Prepared<T> {
         let h_8228bb279f = h_1ddbc2b648 + h_5ea62cf80a;
         let h_cbb8fa6f02 = -(h_8228bb279f);
         let k_1b2045e2b4 = h_cbb8fa6f02;
-        let k_1b26726050 = h_1fe9c8964e;
-        let h_eef989612f = T::c(-0.3333333333333333) * h_c6b2984f95;
-        let k_1b38cc97ec = h_eef989612f;
-        let k_1b3b47fadc = h_3e90b964c2;
-        let k_1b3b6a74d7 = h_f3d873a1d4;
+        let k_1b208e1cf5 = h_1fee1cc90a;
         let k_1b43fda181 = h_0fb52f0d8e;
         let k_1b44adee88 = h_4f6e71a2e4;
         let k_1b513734f7 = h_1fe9c8964e;
@@ -7223,48 +6020,28 @@ impl<T: Real> Prepared<T> {
         let k_1b63c97897 = h_54d6940b01;
         let h_ce74d220b6 = h_1fe9c8964e * tube_lateral_offset;
         let k_1b663adec7 = h_ce74d220b6;
-        let h_bada1b5ff4 = h_0e81779363 * h_35984a0981;
-        let k_1b6954f26b = h_bada1b5ff4;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_0797f68aef = h_5971121d5f * riding_mass;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_4b5558d0b2 = h_582887009c * h_dd98c53862;
-        let h_4a7f457a1f = h_4b5558d0b2 * h_e2033605b6;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_3c254e7244 = chassis_roll_inertia + h_653e6e7365;
         let h_658020e696 = h_15baeaf1c7 * h_fa1a4e61e3;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
-        let h_d5549c4ce2 = chassis_pitch_inertia + h_2d0863fb02;
-        let h_44d1ebbffa = h_fa1a4e61e3 * stabilizer_mass;
         let h_e9213355b5 = T::c(-2.0) * h_44d1ebbffa;
         let h_e9cff92e6d = -(chassis_roll_inertia);
-        let h_8c22c1ee57 = h_d5549c4ce2 + h_e9213355b5 + h_e9cff92e6d;
-        let h_69b338b34b = h_582887009c * h_8c22c1ee57;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_b39454bc5e = h_653e6e7365 + h_c46e96cf7f;
-        let h_44100a2c53 = h_4b5558d0b2 + h_5971121d5f;
-        let h_cb81e66b08 = h_1fee1cc90a * h_44100a2c53;
-        let h_418f9d9ebf = tube_lateral_offset * tube_lateral_offset;
-        let h_b55d6d6da3 = h_38758171ef + h_5971121d5f;
-        let h_1dc8246f03 = T::c(-2.0) * h_3d0779ca35;
-        let h_87b7b3bbc2 = h_582887009c * turret_x;
-        let h_8d7daf37fc = h_1dc8246f03 + h_87b7b3bbc2;
-        let h_fb97c8266d = h_8d7daf37fc * turret_x;
-        let h_3985428a4f = h_418f9d9ebf + h_b55d6d6da3 + h_fb97c8266d;
-        let h_ee383adf25 = h_3985428a4f * rocket_mass;
-        let h_cbdf4cf5b4 = chassis_roll_inertia + h_0797f68aef + h_4a7f457a1f
-            + h_658020e696 + h_69b338b34b + h_b39454bc5e + h_cb81e66b08 + h_ee383adf25;
-        let k_1b7ba37eac = h_cbdf4cf5b4;
-        let k_1bbfbd93db = h_0257a5cc08;
+        let h_77130e3044 = h_e9213355b5 + h_e9cff92e6d;
+        let h_289214ddce = h_2d0863fb02 + h_77130e3044;
+        let h_023a5113b8 = h_289214ddce + h_4cfc57caf7;
+        let h_f23fc8dbe1 = h_023a5113b8 * h_582887009c;
+        let h_f742b1b3b0 = h_658020e696 + h_f23fc8dbe1;
+        let h_e94902c3e4 = h_3c254e7244 + h_f742b1b3b0;
+        let h_11f7d47ed7 = h_8fc7a64dd9 + h_e94902c3e4;
+        let h_5f35ead487 = h_1fee1cc90a * h_5971121d5f;
+        let h_f5054fee16 = h_11f7d47ed7 + h_5f35ead487;
+        let k_1b7ba37eac = h_f5054fee16;
+        let k_1b871d7cb2 = h_4dea65bf41;
         let k_1bca617737 = h_a3877d21b7;
         let h_3e0803397d = carriage_mass * cm_height;
         let h_a8f5659d33 = carriage_mass * carriage_z;
         let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
         let h_62ab13103e = gravity * h_32e5f1cb63;
         let k_1bf6c900c3 = h_62ab13103e;
+        let h_e4bd843e37 = h_1749f7ecef * h_6116794c7e;
         let h_108ba134fd = h_aba9b8dc41 * h_e4bd843e37;
         let k_1c00f147e6 = h_108ba134fd;
         let k_1c016f6712 = h_4dea65bf41;
@@ -7287,74 +6064,46 @@ impl<T: Real> Prepared<T> {
         let h_683176ee59 = h_0822698921 + h_f7f80f4437;
         let k_1c8302661b = h_683176ee59;
         let k_1c94812cae = h_4f6e71a2e4;
-        let h_2c3df897b4 = h_35984a0981 * h_4f6e71a2e4;
-        let k_1c9f112294 = h_2c3df897b4;
-        let k_1cc1d0ab99 = h_4f6e71a2e4;
-        let k_1cc3431f6f = h_1fe9c8964e;
-        let k_1cc514d4a0 = h_3e90b964c2;
         let k_1cc592ad53 = h_4f6e71a2e4;
         let k_1cd16dd442 = h_fcc68df7f1;
         let h_5fb60d4c25 = T::c(-0.5) * rocket_mass;
         let k_1ceed36935 = h_5fb60d4c25;
-        let k_1cfee43f5a = h_973b48de02;
+        let k_1cfee43f5a = h_0d7f950da8;
         let k_1d37050fe9 = h_3e7d0c87a8;
         let k_1d45203cc9 = tube_vertical_offset;
         let k_1d4a5960d5 = h_a3877d21b7;
+        let k_1d5b762d93 = h_fc3e6c00ca;
         let k_1d61822fd5 = h_a7932e5189;
         let h_5567f419ad = h_3ba6c76628 * stabilizer_mass;
         let h_80afdb1316 = h_14926bf5bd + h_5567f419ad;
         let h_de7962c9f5 = T::c(0.5) * h_80afdb1316;
         let k_1d668f8049 = h_de7962c9f5;
         let k_1d7b20fc4e = h_4f6e71a2e4;
-        let k_1d7e633a3a = h_f3d873a1d4;
         let k_1d8a065dbb = h_4dea65bf41;
-        let k_1d928ea3d3 = rocket_mass;
-        let h_ef4af8166a = T::c(3.0) * h_838a925fd1;
-        let h_fdd4960824 = T::c(-3.0) + h_ef4af8166a;
-        let h_ad2ad90424 = h_fdd4960824 * turret_x;
-        let h_679d3cf35a = h_129669949c + h_ad2ad90424;
-        let h_5b16529e71 = h_679d3cf35a * h_9dcd04426b;
-        let h_c438fbc99a = T::c(-2.0) * h_838a925fd1;
-        let h_c6122ae835 = T::c(2.0) + h_c438fbc99a;
-        let h_b994729345 = h_c6122ae835 * turret_x;
-        let h_364a3646f1 = h_b994729345 + h_f333e14148;
-        let h_5c259c999b = h_1fee1cc90a * h_364a3646f1;
-        let h_da6c12bf2c = h_5b16529e71 + h_5c259c999b;
-        let h_61b4b45dfd = T::c(-0.3333333333333333) * h_b2fb01256c * h_da6c12bf2c;
-        let k_1d9296dc30 = h_61b4b45dfd;
         let h_47e0313b47 = h_5832317bce * tube_lateral_offset;
         let k_1d92f98eee = h_47e0313b47;
-        let k_1da195b7fa = h_e2a5cf2cc2;
         let k_1da995942e = h_35984a0981;
         let h_efd80b25f5 = -(h_aba9b8dc41);
         let k_1db96005c5 = h_efd80b25f5;
         let k_1dbd8f9866 = pivot_z;
         let k_1dccbf0a7c = h_30aedd7e67;
-        let k_1ddf18ebab = rocket_mass;
         let k_1de1d22419 = h_daba540661;
         let h_69ca79d154 = h_1fee1cc90a + riding_mass;
         let h_e41728780e = h_69ca79d154 + rocket_mass;
         let k_1de5bd8b0b = h_e41728780e;
         let k_1df281e642 = h_0c59177c40;
-        let k_1e14f16861 = h_4f6e71a2e4;
+        let h_6806489c03 = T::c(0.3333333333333333) * h_d3d9e918be;
+        let k_1e1cc2b370 = h_6806489c03;
         let k_1e1fb840c6 = h_1fe9c8964e;
         let k_1e5ac3ff51 = h_54d6940b01;
-        let k_1e5c98af19 = h_4f6e71a2e4;
         let h_deedda7570 = -(h_1fee1cc90a);
         let h_17699b4622 = h_9dcd04426b + h_deedda7570;
         let h_b73ccda401 = h_084b96851c * h_17699b4622;
         let h_8b559d6a3c = T::c(-0.5) * h_b73ccda401;
         let k_1e6ebef44b = h_8b559d6a3c;
         let k_1e73e25408 = rocket_mass;
-        let k_1e8f77487a = h_ff414a5c8d;
-        let h_5cbed94512 = h_05c3f8e106 * h_45ad47cda4;
-        let h_e23b911bc8 = h_5cbed94512 + h_e4bd843e37;
-        let h_8a6eb580a1 = T::c(-0.5) * h_e23b911bc8;
-        let k_1e8f88947e = h_8a6eb580a1;
         let h_ceee0311c1 = h_3e7d0c87a8 * pivot_z;
         let k_1eac6c5ffb = h_ceee0311c1;
-        let h_c13546df7c = T::c(-0.3333333333333333) * h_04238f17a4;
-        let k_1eaeaaf8c7 = h_c13546df7c;
         let k_1eb1e6876d = h_0e81779363;
         let k_1ec225fe89 = h_3e7d0c87a8;
         let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
@@ -7362,23 +6111,17 @@ impl<T: Real> Prepared<T> {
         let h_0b7d2fcd12 = h_084b96851c * h_de44692ffb;
         let h_a5634d7bc6 = T::c(-0.025) * h_0b7d2fcd12;
         let k_1ec7c403ab = h_a5634d7bc6;
-        let k_1ec8fde20c = h_03229c8bd9;
         let k_1ecd31284d = h_4dea65bf41;
         let k_1eec231cb0 = h_2a77c5a555;
         let k_1f1fd02fb2 = h_a3877d21b7;
         let k_1f3613593a = h_97d1aee53b;
-        let k_1f443ccb07 = rocket_mass;
-        let k_1f464a03e5 = h_bff48ea939;
-        let k_1f4f728ea4 = h_4f6e71a2e4;
-        let k_1f540b02ac = h_3e90b964c2;
         let k_1f84a8bcf8 = h_792752d985;
         let k_1f9557582e = h_eb53bbb13a;
         let k_1f9963daba = h_54d6940b01;
         let k_1fa5943a59 = rocket_mass;
-        let k_1fb698ecaf = h_0e81779363;
-        let k_1fca1c7e03 = rocket_mass;
         let k_1fea70c549 = h_8ddbdcc1b5;
         let k_1ff04cdaaf = h_4f6e71a2e4;
+        let k_1ff6e7271d = h_07539831b3;
         let h_415127c116 = T::c(2.0) * h_59613e4dc3;
         let h_8e4de8d0dc = h_2f19ee1425 + h_415127c116;
         let h_0921895493 = h_8e4de8d0dc * ramp_support;
@@ -7392,7 +6135,6 @@ impl<T: Real> Prepared<T> {
         let h_a4d87f6ac6 = h_9af1ac30e0 * h_efd80b25f5;
         let k_1ff87a3f33 = h_a4d87f6ac6;
         let k_20067d51a3 = h_b646aaa391;
-        let k_200a8e7f6e = h_4f6e71a2e4;
         let k_200d39ae8e = h_5832317bce;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_2301d60e2f = gravity * h_5043f15532;
@@ -7402,14 +6144,12 @@ impl<T: Real> Prepared<T> {
         let h_24a2ef38cf = T::c(0.16666666666666666) * h_1e2bf920ef;
         let k_2039b2e936 = h_24a2ef38cf;
         let k_203dca3f36 = h_838a925fd1;
-        let k_2043e4e200 = rocket_mass;
         let k_204d5db8af = h_0e81779363;
-        let k_205c3c0dd9 = h_973b48de02;
+        let k_205c3c0dd9 = h_0d7f950da8;
         let k_2071da28dd = rocket_mass;
         let k_208e968e1c = h_b646aaa391;
         let k_20a269fa01 = h_e121d97fec;
         let k_20a85fadc1 = h_54d6940b01;
-        let k_20b58e167a = rocket_mass;
         let k_20bfc7f04d = h_4f6e71a2e4;
         let k_20c1fa9d16 = h_1da98d1ef8;
         let h_706ee1bf63 = ground_damping_d_right * h_0664e7193c;
@@ -7430,23 +6170,20 @@ impl<T: Real> Prepared<T> {
         let h_a5d215c695 = h_09d6aaee50 + h_e60d916d93;
         let h_d4f78c9940 = T::c(-0.5) * h_a5d215c695;
         let k_20cbca2856 = h_d4f78c9940;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_1ac160d3f1 = h_5e862e711c * pivot_z;
-        let h_99cf544ff5 = cm_height * h_5e862e711c;
-        let h_4111d76023 = h_1ac160d3f1 + h_99cf544ff5;
-        let k_20e0fc7ec2 = h_4111d76023;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
+        let k_20e0fc7ec2 = h_334b2f8871;
         let k_20e9d253e4 = h_b646aaa391;
         let k_20f0b6f274 = h_0cf00b455f;
         let k_20f6ba19a7 = h_02773fd3db;
-        let k_20f99d8c39 = h_0e81779363;
         let k_212345a6a1 = h_6881798312;
         let k_2127b9493d = h_eb53bbb13a;
         let k_212810d38c = h_fc69cb6b99;
         let k_21285a9306 = h_0fb52f0d8e;
-        let k_215ac9210b = h_eb53bbb13a;
-        let k_216046de31 = h_0e81779363;
         let k_216a466d64 = h_4f6e71a2e4;
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
+        let h_5e862e711c = gravity * riding_mass;
         let h_b7e37cbdb8 = h_5e862e711c * h_c6dfa486a3;
         let h_45eb917f09 = h_875ef1f1d0 + h_b7e37cbdb8;
         let k_21855c11cf = h_45eb917f09;
@@ -7463,7 +6200,7 @@ impl<T: Real> Prepared<T> {
         let h_f0eb11a11f = T::c(-4.0) * h_5832317bce;
         let k_226417518d = h_f0eb11a11f;
         let k_226efd1311 = h_227cf78477;
-        let k_22831f9113 = h_1fe9c8964e;
+        let k_22817822aa = h_1fe9c8964e;
         let k_2298ff7f80 = h_0e81779363;
         let h_1a3ae1dac2 = ground_damping_a_right * h_80431401d9;
         let h_79c873631c = ground_damping_a_right * h_0c4694df19;
@@ -7473,14 +6210,9 @@ impl<T: Real> Prepared<T> {
         let h_8c4fb4d38a = T::c(0.5) * h_582887009c;
         let h_f73e785105 = chassis_pitch_inertia * h_8c4fb4d38a;
         let k_22c2274076 = h_f73e785105;
-        let k_22c4f0d44b = h_04cfcbd131;
-        let k_22ca6de105 = h_3ab74db1a6;
-        let k_22d4c9f437 = h_4f6e71a2e4;
-        let k_22e2063e57 = h_e2a5cf2cc2;
         let k_22e9afdf08 = h_8ddbdcc1b5;
         let k_230c0dedfb = rocket_mass;
         let k_232451083e = h_5832317bce;
-        let k_23290c6627 = h_950e2de82d;
         let h_dc8786c6da = h_251f840563 * h_a6d6f77c49;
         let k_232eda08fc = h_dc8786c6da;
         let k_2344222a64 = h_3f10c1f2c4;
@@ -7494,9 +6226,18 @@ impl<T: Real> Prepared<T> {
         let h_4f47dc0ccb = pivot_z * tube_vertical_offset;
         let h_6ea4dc2213 = h_1fe9c8964e * h_4f47dc0ccb;
         let k_2386d55861 = h_6ea4dc2213;
-        let k_239d94a3be = h_0257a5cc08;
         let k_23fd8092f3 = h_a3877d21b7;
-        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
+        let h_ef4af8166a = T::c(3.0) * h_838a925fd1;
+        let h_fdd4960824 = T::c(-3.0) + h_ef4af8166a;
+        let h_ad2ad90424 = h_fdd4960824 * turret_x;
+        let h_679d3cf35a = h_129669949c + h_ad2ad90424;
+        let h_5b16529e71 = h_679d3cf35a * h_9dcd04426b;
+        let h_c438fbc99a = T::c(-2.0) * h_838a925fd1;
+        let h_c6122ae835 = T::c(2.0) + h_c438fbc99a;
+        let h_b994729345 = h_c6122ae835 * turret_x;
+        let h_364a3646f1 = h_b994729345 + h_f333e14148;
+        let h_5c259c999b = h_1fee1cc90a * h_364a3646f1;
+        let h_da6c12bf2c = h_5b16529e71 + h_5c259c999b;
         let h_bf62b07fdd = h_37c75d0421 * h_da6c12bf2c;
         let k_2400e3688c = h_bf62b07fdd;
         let k_24028ba952 = h_1da98d1ef8;
@@ -7504,7 +6245,6 @@ impl<T: Real> Prepared<T> {
         let k_242ec39273 = h_30aedd7e67;
         let h_391d061b4a = h_6f16c35e5f * pivot_z;
         let k_24313a45e1 = h_391d061b4a;
-        let k_243edafc26 = h_0e81779363;
         let h_522f8af5c4 = h_5043f15532 * h_7bd940dc30;
         let k_24403416af = h_522f8af5c4;
         let k_24471643fa = h_838a925fd1;
@@ -7516,27 +6256,23 @@ impl<T: Real> Prepared<T> {
         let k_244e63b195 = h_442555e257;
         let h_5c00ac70fb = T::c(0.5) * ground_stiffness_d_left;
         let k_24533faa16 = h_5c00ac70fb;
+        let k_245cae540a = h_fc3e6c00ca;
         let k_245d21e11c = h_576d29fbb9;
-        let k_2468a32b98 = h_af4a47edaa;
         let k_246a4ca02a = h_5165983eac;
         let k_247f5a0d3c = h_52e9c20597;
+        let k_248de62259 = h_1fe9c8964e;
         let h_1819933b4b = T::c(0.2357142857142857) * h_1fee1cc90a;
         let k_24ad0a4bb0 = h_1819933b4b;
+        let h_e2a5cf2cc2 = T::c(-0.16666666666666666) * h_04238f17a4;
         let k_24b6de609c = h_e2a5cf2cc2;
         let k_24ba1e860b = h_822b1bf777;
         let k_24c4809a6d = h_7ee1aaffde;
-        let k_24ca3909df = h_1fe9c8964e;
         let k_24cd2f8863 = h_1fe9c8964e;
         let k_24cf7db373 = h_5fb60d4c25;
-        let k_24d3fbb702 = h_3b5206eeb3;
         let k_24d97125f0 = h_eb53bbb13a;
-        let k_24f1d11e6b = h_e2a5cf2cc2;
-        let k_25102d9292 = h_0083bfb883;
-        let k_251b290039 = h_f8304ce48d;
-        let h_f287717f5e = h_4f6e71a2e4 * tube_lateral_offset;
-        let k_252c56fa91 = h_f287717f5e;
+        let k_251b290039 = h_0c6fbebb35;
         let k_252de7c9ec = h_442555e257;
-        let k_2532af80ff = h_f8304ce48d;
+        let k_2532af80ff = h_0c6fbebb35;
         let k_253b819e62 = h_ba85c52569;
         let h_a249893082 = -(h_88c202e4da);
         let k_25467f6d1a = h_a249893082;
@@ -7558,10 +6294,8 @@ impl<T: Real> Prepared<T> {
         let h_13541082ca = h_64ee92a72e * h_9bd3a67734;
         let k_2590d1619a = h_13541082ca;
         let k_25a1170065 = h_af4a47edaa;
-        let k_25a586385c = h_0e81779363;
         let k_25aeb18550 = h_5e862e711c;
         let h_0f9cdd109d = h_ed4a788427 * riding_mass;
-        let h_aaaa6d31a9 = h_838a925fd1 * riding_mass;
         let h_39a177dfaf = gravity * h_aaaa6d31a9;
         let h_95438d32f9 = h_0f9cdd109d + h_39a177dfaf;
         let h_6786a1d62c = h_95438d32f9 * turret_x;
@@ -7569,9 +6303,7 @@ impl<T: Real> Prepared<T> {
         let k_25aeb28550 = h_08f5766669;
         let k_25b61c9919 = h_dc8786c6da;
         let k_25bf8f66c3 = h_3e7d0c87a8;
-        let k_25c44d3731 = h_ef58b042d1;
         let k_25d60b5114 = h_8ce63b7a7c;
-        let k_25dbf51b32 = h_0257a5cc08;
         let k_25e37716e1 = h_1da98d1ef8;
         let k_25fe795489 = h_2a77c5a555;
         let k_2601cf9c47 = h_de7224b09a;
@@ -7579,35 +6311,28 @@ impl<T: Real> Prepared<T> {
         let k_2617001176 = h_8ddbdcc1b5;
         let k_2636980f5b = h_d2ec550e64;
         let k_2648becfe8 = h_e440db9e8a;
-        let k_264de74d28 = h_bff48ea939;
         let h_9611157378 = h_54d6940b01 * support_d;
         let h_bc4c41850a = h_3ba6c76628 + h_9611157378;
         let k_266c69c55f = h_bc4c41850a;
         let k_266e8601fb = h_b646aaa391;
         let k_2675bfa2ff = h_b33d5ae260;
         let k_2681c25019 = h_3e7d0c87a8;
-        let k_2696c2f199 = h_0e81779363;
-        let k_26b0192f52 = h_eb53bbb13a;
         let h_d1f61f40b1 = -(h_1968ac153e);
         let k_26d6b91604 = h_d1f61f40b1;
+        let k_26e6419615 = h_1749f7ecef;
         let h_ff50d981a6 = gravity * h_5832317bce;
         let k_26ea3cbb0a = h_ff50d981a6;
-        let k_26f337f373 = h_f3d873a1d4;
-        let k_26fe2873ca = h_1fe9c8964e;
         let k_2706a5d9d5 = h_97d1aee53b;
-        let k_27296f99d8 = rocket_mass;
         let k_272d16b82d = h_72f1e842be;
         let k_273a793fef = h_0ecf077132;
-        let h_b77fa2d52e = T::c(0.16666666666666666) * h_8cced48f45;
-        let k_27543dbab2 = h_b77fa2d52e;
-        let k_2761bb2b70 = h_eb53bbb13a;
+        let h_abbe452a97 = h_37c75d0421 * h_4befd674b8;
+        let k_27543dbab2 = h_abbe452a97;
+        let k_2762188b96 = h_1fe9c8964e;
         let k_276b734b08 = rocket_mass;
         let k_2770fdd59a = h_52e9c20597;
         let k_2782e972b6 = h_2a77c5a555;
-        let k_27967e62db = h_4f6e71a2e4;
         let h_0104f1ce72 = T::c(0.275) * h_6116794c7e;
         let k_27de0d1d94 = h_0104f1ce72;
-        let k_27e7c4f713 = h_0e81779363;
         let k_280e72ed4a = h_227cf78477;
         let k_281b674a31 = h_0e81779363;
         let h_2bd48e67af = T::c(-2.0) * support_a;
@@ -7618,24 +6343,20 @@ impl<T: Real> Prepared<T> {
         let h_f3cb0588be = h_41913e95a6 + h_fa1a4e61e3;
         let h_806009e34c = ground_stiffness_a_left * h_f3cb0588be;
         let k_281e8c92b0 = h_806009e34c;
+        let k_2827366d03 = h_74ed9f86b6;
         let k_282e0b39c0 = h_2a77c5a555;
         let k_282fbe0134 = h_0e81779363;
-        let k_283fdc5469 = h_0e81779363;
         let h_d4a2f056f2 = T::c(-0.1875) * h_7a402b5b5c;
         let k_284b2c91b3 = h_d4a2f056f2;
         let h_1007638959 = ground_damping_a_right * h_fa1a4e61e3;
         let h_f0a3dd95d0 = h_1007638959 + h_bc71db7a05;
         let h_632dc6ff37 = T::c(0.5) * h_f0a3dd95d0;
         let k_284c7bd1c7 = h_632dc6ff37;
-        let k_285006d636 = h_03229c8bd9;
-        let k_2857d0d897 = rocket_mass;
         let k_285b354373 = h_7b29504937;
         let k_287921ce6b = h_fc69cb6b99;
         let k_288221718e = h_05c3f8e106;
-        let h_461e6fe0c8 = h_35984a0981 * h_4dea65bf41;
-        let k_28867f9a7f = h_461e6fe0c8;
         let k_2886ff3e39 = h_e5fe13bef5;
-        let k_28bd749b92 = h_f8304ce48d;
+        let k_28bd749b92 = h_0c6fbebb35;
         let k_28c1ee58e8 = h_3e7d0c87a8;
         let h_9d667669a5 = h_67c22fc0ad * h_f3cb0588be;
         let k_28c64104d7 = h_9d667669a5;
@@ -7643,30 +6364,21 @@ impl<T: Real> Prepared<T> {
         let k_28e4510dcc = h_838a925fd1;
         let k_28e4515da7 = h_de7224b09a;
         let k_28ecc33d88 = h_fcc68df7f1;
-        let k_290273f2e6 = h_1fe9c8964e;
         let k_2909121e50 = h_7b29504937;
-        let k_291a3feafc = h_d11d730cc5;
         let k_291bff0f33 = h_5832317bce;
         let k_291f46c3db = h_838a925fd1;
         let k_2922d92990 = h_4f6e71a2e4;
         let k_292ab858a9 = h_0e81779363;
-        let k_2935a980dc = h_68b8b6e65a;
         let k_29424e5416 = h_0e81779363;
-        let h_cf4e43156d = h_591992cf49 * h_7bd940dc30;
-        let h_33d9f09edb = h_cee78711c1 + h_cf4e43156d;
-        let h_95336eda0e = h_1fee1cc90a * h_33d9f09edb;
-        let h_ee94d15601 = h_95336eda0e * h_c6dfa486a3;
-        let k_295259f580 = h_ee94d15601;
-        let k_295671f3f7 = h_03229c8bd9;
+        let h_41e30dfb6e = h_0a2d9bd5db * h_c7010e2ec1;
+        let k_295259f580 = h_41e30dfb6e;
         let h_496ba38878 = h_0664e7193c + h_80542001d9;
         let k_2979127907 = h_496ba38878;
         let k_297f8f7b77 = h_af4a47edaa;
         let k_2980211d2b = h_43bde59b47;
         let k_29a7cba1de = h_fcc68df7f1;
         let k_29ac9477e3 = h_838a925fd1;
-        let k_29af7a4538 = rocket_mass;
         let k_29ce2a2c19 = h_1fe9c8964e;
-        let k_29e99d44f6 = h_0e81779363;
         let k_29f489a25a = h_730d63819f;
         let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
         let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
@@ -7675,56 +6387,42 @@ impl<T: Real> Prepared<T> {
         let k_2a067f4584 = rocket_mass;
         let k_2a0a44eca5 = h_43bde59b47;
         let k_2a15798637 = h_471e83b59d;
-        let k_2a19efb1b2 = rocket_mass;
-        let k_2a25fd2ea8 = h_4f6e71a2e4;
         let k_2a29bdff00 = h_3e7d0c87a8;
         let k_2a35382565 = h_54d6940b01;
-        let k_2a4119b3dc = rocket_mass;
-        let k_2a434ad514 = h_4f6e71a2e4;
-        let k_2a4ccf70ed = h_eda47261ac;
         let k_2a5ea8ac43 = h_0257a5cc08;
         let h_013d63e8f7 = T::c(0.05) * h_0b7d2fcd12;
         let k_2a6b32409e = h_013d63e8f7;
         let k_2a9289dd19 = h_6881798312;
+        let k_2a93e14562 = h_fc3e6c00ca;
         let k_2a98b1d902 = h_0fb52f0d8e;
         let k_2aa146c7ab = h_838a925fd1;
         let k_2abfe975a4 = h_f0eb11a11f;
+        let k_2acb1df45f = h_5043f15532;
         let k_2ad718bc98 = h_04d5412b0f;
-        let h_f7193c1509 = T::c(-2.0) * h_2a40ece2f5;
-        let h_0b0d3ee518 = h_b25f6a837f + h_f7193c1509;
-        let h_88192ca590 = h_0b0d3ee518 * h_3e7d0c87a8;
-        let h_b6b57bc9bd = h_44d1ebbffa + h_88192ca590;
-        let h_297a3e9961 = T::c(0.25) * h_b6b57bc9bd;
-        let k_2af5b3cb72 = h_297a3e9961;
+        let h_c45d5a185b = T::c(-2.0) * h_3ba6c76628;
+        let h_d543dcaeed = h_0aad632840 * h_c45d5a185b;
+        let h_6a52611a05 = h_b25f6a837f + h_d543dcaeed;
+        let h_11b281291a = h_3e7d0c87a8 * h_6a52611a05;
+        let h_315c19ef8e = h_11b281291a + h_44d1ebbffa;
+        let h_a1a7ee90e1 = T::c(0.25) * h_315c19ef8e;
+        let k_2af5b3cb72 = h_a1a7ee90e1;
         let k_2b0a19427e = h_b3acc62bc6;
-        let k_2b0e5c1de2 = rocket_mass;
-        let k_2b1aa241b9 = h_30aedd7e67;
         let k_2b49cc5126 = h_b646aaa391;
         let k_2b522624ea = h_3ab74db1a6;
         let k_2b8d2b1ff1 = h_8ddbdcc1b5;
         let k_2b99792f0c = h_0fb52f0d8e;
-        let k_2be82a783d = h_0257a5cc08;
-        let h_65c08e37da = T::c(-0.016666666666666666) * h_dd50cc9a6a;
-        let k_2c038544e4 = h_65c08e37da;
         let h_98705c04a4 = h_5832317bce * h_ffea31a6de;
         let k_2c04eeaa0e = h_98705c04a4;
         let k_2c21800824 = tube_lateral_offset;
         let k_2c2fa20046 = rocket_mass;
+        let k_2c2fd5d7f6 = h_b255cb4832;
         let k_2c33712de4 = h_fc3e6c00ca;
         let k_2c348dc2f5 = h_1749f7ecef;
-        let k_2c3f530b59 = h_d46ae3c195;
-        let k_2c3fe00c4a = h_e2a5cf2cc2;
-        let k_2c509329ae = h_4f6e71a2e4;
-        let k_2c5cb1cbc7 = h_0257a5cc08;
-        let k_2c63d213ec = h_0e81779363;
         let k_2c8bbb9709 = h_bc4c41850a;
-        let k_2c8f6a8087 = h_0083bfb883;
         let k_2c9c3c1f07 = h_b33d5ae260;
         let k_2cd6034175 = h_6e62ce2500;
         let k_2cd6cded43 = h_1da98d1ef8;
-        let k_2cd9da6815 = h_e2a5cf2cc2;
         let k_2ce8f80da2 = h_6e66ee43b1;
-        let k_2cf054a073 = h_0e81779363;
         let k_2d047bd1ab = h_1749f7ecef;
         let k_2d100ab948 = h_fcc68df7f1;
         let k_2d145b743e = rocket_mass;
@@ -7732,12 +6430,12 @@ impl<T: Real> Prepared<T> {
         let k_2d48ae1581 = h_afdb3899f9;
         let k_2d697dbcdb = h_30aedd7e67;
         let k_2d6f60a655 = h_fc69cb6b99;
-        let k_2d896363f9 = h_0257a5cc08;
         let k_2d8ae8e358 = h_1fe9c8964e;
         let k_2d95e46066 = h_70261b61fc;
         let k_2da4127a53 = h_67c22fc0ad;
         let k_2db93a25a7 = h_74ed9f86b6;
         let k_2dc4be4370 = h_fc69cb6b99;
+        let k_2dce00cba1 = h_74ed9f86b6;
         let k_2de57b5886 = h_03229c8bd9;
         let k_2de73cb8f7 = h_838a925fd1;
         let h_89f1059eac = ground_stiffness_a_right * h_2bfb94f217;
@@ -7755,8 +6453,6 @@ impl<T: Real> Prepared<T> {
         let k_2e00777f41 = h_5832317bce;
         let k_2e16a1c829 = h_7b29504937;
         let k_2e48655646 = rocket_mass;
-        let k_2e4986cb45 = h_af4a47edaa;
-        let k_2e5123e3b2 = h_af4a47edaa;
         let k_2e5565ca02 = rocket_mass;
         let k_2e5acec263 = h_4f6e71a2e4;
         let k_2e5d269a94 = h_05c3f8e106;
@@ -7772,25 +6468,17 @@ impl<T: Real> Prepared<T> {
         let h_8da6df0761 = T::c(-0.5) * h_cc01b55508;
         let k_2e6800a4e9 = h_8da6df0761;
         let k_2e6f224370 = h_4f59b373c5;
-        let k_2e83fef50b = h_4f6e71a2e4;
-        let k_2e8d7a3a84 = h_0257a5cc08;
         let k_2ea3c54029 = rocket_mass;
-        let k_2eaa56ca8b = h_792752d985;
         let k_2eab25b781 = h_05c3f8e106;
         let k_2ecbd302b3 = h_1da98d1ef8;
         let k_2ed91a8c2e = h_fc69cb6b99;
-        let k_2ee58307cc = h_0257a5cc08;
         let k_2ee9182192 = rocket_mass;
         let k_2ef96e753b = h_838a925fd1;
         let k_2f07675822 = h_b646aaa391;
         let k_2f0e8c2593 = h_880cb924a9;
         let k_2f31eade53 = h_05c3f8e106;
-        let k_2f488f86a6 = rocket_mass;
         let k_2f4baf2fbc = h_fecee984c8;
-        let k_2f5d417544 = h_1fe9c8964e;
         let k_2f6719d591 = h_fcc68df7f1;
-        let k_2f75f45b53 = h_4f6e71a2e4;
-        let k_2f926a054f = h_03229c8bd9;
         let k_2f93934ed3 = h_fc69cb6b99;
         let h_2471dc8671 = T::c(2.0) * tube_lateral_offset;
         let h_de487f6f32 = T::c(-2.0) * h_7bd940dc30;
@@ -7814,100 +6502,95 @@ impl<T: Real> Prepared<T> {
         let k_2fe7452e23 = h_9881866fbd;
         let k_2ff4ecafa9 = h_0e81779363;
         let k_2ff61c6851 = h_ba85c52569;
-        let k_2ffa0589a1 = h_0257a5cc08;
         let k_2ffb488680 = h_d0db79ab06;
         let k_300b00f178 = h_05c3f8e106;
         let h_bd9d799d55 = T::c(0.5) * h_44c80418b1;
         let k_3011355546 = h_bd9d799d55;
-        let k_3014ce9e3f = h_30aedd7e67;
         let k_301b983adb = h_54d6940b01;
         let k_30342c9e33 = h_8ddbdcc1b5;
         let k_303485b7c6 = h_2bedf4cce7;
-        let k_303c7f83a9 = rocket_mass;
         let k_304936735d = h_4f6e71a2e4;
         let k_3065f10fc2 = h_2a21e6af15;
         let k_3072e0bdc7 = h_05cc097735;
         let k_307a6171df = h_1da98d1ef8;
-        let k_30a38289f7 = h_792752d985;
+        let k_3086925491 = h_9881866fbd;
         let k_30ae664927 = h_98705c04a4;
         let k_30c9774ace = h_07539831b3;
-        let k_30cdb0083a = h_8942c2c7fa;
-        let k_30dcd7027a = rocket_mass;
-        let k_30ea8080df = h_0e81779363;
         let k_30f43e4ff7 = h_05c3f8e106;
         let h_71d65b4e5a = girder_arm * h_838a925fd1;
         let h_cc97cce4d4 = girder_damping * h_71d65b4e5a;
         let k_3104709fac = h_cc97cce4d4;
         let k_3108746d6f = rocket_mass;
+        let k_3109c12297 = h_5043f15532;
+        let k_310aea81bf = h_30aedd7e67;
         let k_311030cf4a = h_daba540661;
-        let k_3119a36647 = h_4f6e71a2e4;
         let h_c821649182 = T::c(0.5) * ground_stiffness_a_left;
         let k_311df48e92 = h_c821649182;
-        let k_311ec84ebd = rocket_mass;
         let k_31310cd56c = h_74ed9f86b6;
         let k_313228143f = h_a3877d21b7;
         let k_3156deef06 = h_2bedf4cce7;
         let h_069b5184e2 = h_2bfb94f217 * h_345c148df7;
         let h_0dcc7f14ce = h_130d0bbd52 + h_35f9f3e806;
         let h_2fcce43d8d = h_0dcc7f14ce * h_838a925fd1;
-        let h_1c4cae19a8 = h_0664e7193c * h_0ab7e72840;
-        let h_82055f0bd6 = T::c(2.0) * h_1c4cae19a8;
-        let h_71004b275e = h_2fcce43d8d + h_82055f0bd6;
-        let h_41e5f772e3 = h_3e7d0c87a8 * h_71004b275e;
-        let h_f2b371816b = h_069b5184e2 + h_41e5f772e3;
-        let h_224f7899a1 = T::c(-0.5) * h_f2b371816b;
-        let k_3168c60e00 = h_224f7899a1;
+        let h_2bfe1769a5 = h_0664e7193c * h_15baeaf1c7;
+        let h_c9a23bb1e6 = h_2bfe1769a5 * support_a;
+        let h_83d3c1e3ea = h_2fcce43d8d + h_c9a23bb1e6;
+        let h_d675e9acf0 = h_3e7d0c87a8 * h_83d3c1e3ea;
+        let h_fb42c6d413 = h_069b5184e2 + h_d675e9acf0;
+        let h_a781949356 = T::c(-0.5) * h_fb42c6d413;
+        let k_3168c60e00 = h_a781949356;
         let k_3179eb1cde = rocket_mass;
         let k_317f8167f8 = h_b646aaa391;
         let k_31820a39bc = h_1fe9c8964e;
+        let k_3186dd1920 = h_fc3e6c00ca;
         let k_31a0cf241c = h_aa1e184f9f;
-        let k_31aa92f489 = h_68b8b6e65a;
-        let k_31c60ef358 = h_ba85c52569;
+        let k_31cf2a0bf7 = rocket_mass;
         let k_31d14b70d5 = h_1fe9c8964e;
-        let k_320843afa6 = h_0e81779363;
+        let k_31d1fab143 = h_1fe9c8964e;
         let k_32096d6830 = h_07539831b3;
         let k_321791e959 = h_ceee0311c1;
         let k_3228d4fa80 = h_e121d97fec;
-        let k_324f2004c7 = h_1fe9c8964e;
+        let h_35a695bcdd = h_35984a0981 * h_7bd940dc30;
         let h_d6282e1a44 = h_b646aaa391 * tube_lateral_offset;
-        let h_edccfd5d49 = h_33d9f09edb + h_d6282e1a44 + tube_lateral_offset;
-        let h_2c66ddda68 = h_edccfd5d49 * turret_x;
-        let h_c0b5066eb4 = h_2c66ddda68 + h_3aaaafc221;
-        let h_584be1426b = h_1fe9c8964e * h_c0b5066eb4;
-        let k_325b51a716 = h_584be1426b;
+        let h_141037fac8 = h_d6282e1a44 + tube_lateral_offset;
+        let h_6137d9167c = h_141037fac8 * turret_x;
+        let h_f68044ccf6 = h_35a695bcdd + h_3aaaafc221 + h_6137d9167c;
+        let h_638a7d762c = h_1fe9c8964e * h_f68044ccf6;
+        let k_325b51a716 = h_638a7d762c;
         let k_3283cd9517 = h_1da98d1ef8;
-        let h_32ce67e0ee = T::c(0.5) * h_d437ceffe2;
-        let k_328873d9ea = h_32ce67e0ee;
+        let h_7e235bfafe = h_51468f38a0 * tube_vertical_offset;
+        let h_f91f735032 = h_7e235bfafe + h_c5070e4871;
+        let h_71c8e6e12a = h_f91f735032 * turret_x;
+        let h_cec25c90c9 = h_6603b3b77e + h_71c8e6e12a;
+        let h_5bf0c480f7 = h_cec25c90c9 * rocket_mass;
+        let h_fb35072567 = h_07988d776a + h_5bf0c480f7;
+        let h_3684a5635d = T::c(0.5) * h_fb35072567;
+        let k_328873d9ea = h_3684a5635d;
         let k_3295345f6f = h_3e7d0c87a8;
-        let h_c67d70d766 = tube_lateral_offset * tube_vertical_offset;
-        let h_ecd4f9c822 = h_5832317bce * h_c67d70d766;
-        let k_32b0d959d2 = h_ecd4f9c822;
+        let h_dfa0d38a5e = h_6e0eb18b4c * tube_lateral_offset;
+        let k_32b0d959d2 = h_dfa0d38a5e;
         let k_32c43d4b7b = h_fa5a6f9328;
         let k_32dce3d406 = h_98705c04a4;
         let k_32ef082101 = h_0fb52f0d8e;
         let k_32ffd1e760 = h_b646aaa391;
         let k_3301932aee = h_80c880110c;
         let k_33170b31b4 = h_4f6e71a2e4;
-        let k_33259c21d6 = h_6bf39f23d7;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
         let k_335092d937 = h_b646aaa391;
-        let k_3353b32c3d = h_4f6e71a2e4;
-        let k_336011eaeb = h_1fe9c8964e;
-        let k_33763013d6 = h_0e81779363;
         let h_c6415a8127 = T::c(0.5) * ground_damping_a_left;
         let k_338363a0e4 = h_c6415a8127;
-        let k_338a7bf0a5 = h_4f6e71a2e4;
-        let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
         let k_33935512b5 = h_835a26ae05;
-        let k_33ae94f0e8 = h_0fb52f0d8e;
         let h_9c57153ca8 = -(h_7228565c2c);
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let h_1356244f60 = h_607b696390 + h_dceaca17ea;
         let h_57df6dbd81 = T::c(-0.5) * h_1356244f60;
         let k_33c535b19d = h_57df6dbd81;
+        let k_33d4085413 = h_4dea65bf41;
+        let k_33e418de3d = rocket_mass;
         let k_33e586c05d = h_d878ba9437;
+        let h_5cbed94512 = h_05c3f8e106 * h_45ad47cda4;
         let h_920ad67ada = h_35984a0981 * h_6116794c7e;
         let h_de80ca23d1 = h_5cbed94512 + h_920ad67ada;
         let h_54fedabcfb = h_35f8ad207f * h_de80ca23d1;
@@ -7917,77 +6600,57 @@ impl<T: Real> Prepared<T> {
         let k_3418beaee7 = h_0e81779363;
         let k_342851c3e5 = h_4f6e71a2e4;
         let k_3442d82aa0 = h_e121d97fec;
-        let k_344e80cfd3 = rocket_mass;
         let k_345293bd40 = h_05c3f8e106;
         let k_346b269aec = h_0257a5cc08;
-        let h_9958bd9b26 = h_920ad67ada + h_ca2e0a09f7;
-        let h_8eb88cc621 = -(h_9958bd9b26);
-        let k_34a5f8cbaf = h_8eb88cc621;
         let k_34cfd84b41 = h_ba85c52569;
         let h_ef4147a03d = girder_stiffness * h_71d65b4e5a;
         let k_34cfeafecf = h_ef4147a03d;
         let k_34e88c375e = h_b646aaa391;
-        let k_34fdfcf135 = h_5cbed94512;
         let h_d6e50350bc = h_1e2bf920ef * h_aba9b8dc41;
         let h_cb1008dc04 = T::c(0.6666666666666666) * h_d6e50350bc;
         let k_3513a42bec = h_cb1008dc04;
         let h_d9edcc0730 = -(h_683176ee59);
         let k_352556f231 = h_d9edcc0730;
-        let k_35296cf80d = h_0e81779363;
         let k_35350742e5 = h_aa1e184f9f;
         let k_353ee226e2 = h_e948a557f8;
+        let k_354ce13413 = rocket_mass;
         let k_3567d2770d = h_a34fa831d0;
+        let h_d46ae3c195 = T::c(-0.3333333333333333) * h_1e2bf920ef;
         let k_357bf7e19d = h_d46ae3c195;
         let k_35858f09f0 = h_83b8a1ecd0;
-        let k_35941c43b3 = h_0e81779363;
-        let k_35a6e2126a = h_fc69cb6b99;
         let k_35cc8efed2 = h_05c3f8e106;
-        let k_35cc92e661 = h_0e81779363;
         let k_35d40b09e1 = h_4f6e71a2e4;
         let k_35e69d8045 = h_1fe9c8964e;
-        let k_35f2f9f649 = h_0e81779363;
         let k_35fcd6de62 = h_5fb60d4c25;
-        let k_3606979e1e = h_68b8b6e65a;
         let k_36095349be = h_daba540661;
-        let k_361c5da547 = h_792752d985;
-        let k_363ad7b98f = h_13e2fa0a23;
-        let k_363fff5744 = h_792752d985;
+        let k_363ad7b98f = h_1d06280286;
         let k_36483f3020 = h_108ba134fd;
         let k_36513f6dae = h_838a925fd1;
         let k_365645b525 = h_46fa54fbe1;
         let k_365c29dd0e = h_cb1008dc04;
-        let k_36641b897e = h_0e81779363;
         let k_367142f861 = h_838a925fd1;
         let k_367a7f95d1 = h_b646aaa391;
         let k_367d4c323f = h_8aefc886e9;
         let k_36acbaa938 = h_532b717602;
         let k_36ae57ddd6 = h_d9edcc0730;
-        let k_36b1e4f76c = h_0083bfb883;
-        let k_36dea72ecd = h_0e81779363;
         let k_36e12b62c3 = h_36be9d3df0;
         let k_3721f63818 = h_b646aaa391;
         let k_373b11c34f = h_05cc097735;
-        let k_373bf017e7 = h_d3bcb65c9c;
+        let k_373bf017e7 = h_dff8589eca;
         let k_3757f3d1df = h_1da98d1ef8;
-        let k_3759196e05 = h_1fe9c8964e;
         let k_37615aa7e9 = h_04d5412b0f;
-        let k_376850c393 = rocket_mass;
         let k_376d9bdc5d = h_1fe9c8964e;
         let k_377f32ee22 = h_10f7cac538;
-        let h_9263971419 = T::c(0.6666666666666666) * h_1e2bf920ef;
-        let k_37a8271867 = h_9263971419;
         let h_0a261b1230 = -(h_b96cf0865b);
         let k_37b604a05a = h_0a261b1230;
         let k_37c3644146 = h_0257a5cc08;
-        let k_37ca390e89 = h_bff48ea939;
         let k_37cea5a44c = h_fc3e6c00ca;
-        let k_37d732c50b = h_792752d985;
         let k_37eeb0ccc7 = h_0ec31d8044;
-        let h_02b6b4c449 = h_1d28fceb27 + h_44d1ebbffa;
-        let h_1dcf3567f3 = T::c(0.25) * h_02b6b4c449;
-        let k_37f22363c6 = h_1dcf3567f3;
+        let h_c13d288c81 = h_44d1ebbffa + h_923e08b4d5;
+        let h_156e1c78b1 = T::c(0.25) * h_c13d288c81;
+        let k_37f22363c6 = h_156e1c78b1;
         let k_3800c8334c = h_fcc68df7f1;
-        let k_381d99ec97 = h_db4892d56c;
+        let k_381d99ec97 = h_5139bcd978;
         let k_38274d5834 = rocket_mass;
         let k_3827bae6a6 = h_1fe9c8964e;
         let k_38393ce6e4 = h_35a48a2f6c;
@@ -7997,23 +6660,18 @@ impl<T: Real> Prepared<T> {
         let k_3854d33ced = h_471e83b59d;
         let k_3871e4b7cc = rocket_mass;
         let k_38884c6006 = h_4f6e71a2e4;
-        let k_389d68fdd3 = h_4f6e71a2e4;
         let k_38a1af1e2d = h_6881798312;
         let k_38b298ef02 = h_686f6adf4c;
         let k_38b7c55cf9 = rocket_mass;
         let h_f8a050f3d9 = chassis_pitch_inertia * h_c1d8ee4036;
         let k_38c30b8667 = h_f8a050f3d9;
-        let k_38c50e93d4 = h_04cfcbd131;
         let k_38cafe6c1b = h_6e34d6fde1;
         let k_38cffcbbe8 = h_0e81779363;
         let k_38d7955e3e = h_8ddbdcc1b5;
         let k_38e1b5868d = h_a7932e5189;
-        let k_38f0c61ce5 = h_ba85c52569;
         let k_39062fb8d2 = h_ba85c52569;
         let k_39098f191b = h_0c59177c40;
         let k_39128bb670 = h_aa1e184f9f;
-        let k_391730b990 = h_c13546df7c;
-        let k_392468b1f2 = h_0257a5cc08;
         let k_393a274d10 = h_b646aaa391;
         let k_394dd85d3d = h_d2ec550e64;
         let k_394fd776df = h_05c3f8e106;
@@ -8021,6 +6679,8 @@ impl<T: Real> Prepared<T> {
         let h_1ba7c891ef = T::c(-2.0) * h_338747bcbc;
         let k_3964f1f895 = h_1ba7c891ef;
         let k_397ab21225 = h_4bcb93bd62;
+        let k_397eed9007 = rocket_mass;
+        let k_399f9921ed = h_1fe9c8964e;
         let k_39a7d1077a = h_07539831b3;
         let h_0ac8d47cea = h_e4bd843e37 * h_efd80b25f5;
         let k_39aa5af02e = h_0ac8d47cea;
@@ -8028,7 +6688,6 @@ impl<T: Real> Prepared<T> {
         let h_0ab257403d = gravity * tube_vertical_offset;
         let h_b70269bdb5 = h_0ab257403d * h_1fe9c8964e;
         let k_39bcd1256d = h_b70269bdb5;
-        let k_39c3b59cba = h_3e90b964c2;
         let k_39d651c15d = h_05c3f8e106;
         let k_39d71e8fdd = h_36be9d3df0;
         let k_39db567cda = h_391d061b4a;
@@ -8037,71 +6696,44 @@ impl<T: Real> Prepared<T> {
         let k_3a07788130 = h_af785457da;
         let k_3a0809f59d = h_5043f15532;
         let k_3a085bc4f5 = h_da2c9e1c13;
-        let k_3a23042e24 = h_0e81779363;
-        let k_3a355f9acf = h_4f6e71a2e4;
         let k_3a3e4b67f7 = rocket_mass;
         let k_3a5af673dd = h_4f6e71a2e4;
-        let k_3a5f8afeb7 = h_0fb52f0d8e;
-        let k_3a6d3dbf09 = h_4f6e71a2e4;
-        let k_3a7d9f16d3 = h_6bf39f23d7;
         let k_3a7ed6abf7 = h_0ecf077132;
         let k_3aa7c2dcf5 = h_05c3f8e106;
         let k_3ac7595aa8 = h_2e5225029f;
-        let k_3af5017525 = h_3e90b964c2;
-        let k_3b18d31ad1 = h_4f6e71a2e4;
+        let k_3b05ef3d45 = h_d11d730cc5;
         let h_37847bcd5b = -(ground_damping_a_right);
         let k_3b2062efb5 = h_37847bcd5b;
         let k_3b216fd5a7 = h_af4a47edaa;
-        let k_3b27a611f1 = h_0fb52f0d8e;
         let k_3b2cbbe688 = h_4bcb93bd62;
         let k_3b2cbce688 = h_5832317bce;
-        let k_3b3ddb8d0e = h_e4bd843e37;
+        let k_3b4381714b = h_1fe9c8964e;
         let k_3b4524fd8c = h_0fb52f0d8e;
-        let k_3b5dcf07f3 = h_0257a5cc08;
-        let k_3b5e85715e = h_1fe9c8964e;
         let k_3b68c77099 = h_576d29fbb9;
         let k_3b7728aa1d = h_5832317bce;
-        let h_41cb1b7047 = T::c(3.0) * h_42f2602eec;
-        let h_68fc322dcd = T::c(3.0) * h_f3ff4245d6;
-        let h_c2819db240 = T::c(-6.0) * pivot_x;
-        let h_b575685cca = h_68fc322dcd + h_6c1f062e28 + h_c2819db240;
-        let h_f03faf0925 = h_b575685cca * turret_x;
-        let h_18f5b4e86a = h_41cb1b7047 + h_f03faf0925;
-        let h_720c2de8af = h_18f5b4e86a * ramp_mass_per_length;
-        let h_a4d1a10909 = -(h_6116794c7e);
-        let h_0413989dd5 = h_720c2de8af + h_a4d1a10909;
-        let h_062eadae46 = h_0413989dd5 * ramp_length;
-        let h_2c7cfa8c88 = T::c(-3.0) * h_aaaa6d31a9;
-        let h_86ecf4ad54 = T::c(3.0) * riding_mass;
-        let h_1367ce0181 = h_2c7cfa8c88 + h_86ecf4ad54;
-        let h_4b7ffba4e3 = h_1367ce0181 * turret_x;
-        let h_a573e3b1e2 = T::c(-6.0) * h_8cf89c6b89;
-        let h_c59ed16497 = h_8cf89c6b89 * h_ef4af8166a;
-        let h_d69ed80c5c = h_4b7ffba4e3 + h_a573e3b1e2 + h_c59ed16497;
-        let h_3f9151ebe1 = h_d69ed80c5c * turret_x;
-        let h_6e5ff8d09d = h_18f5b4e86a * rocket_mass;
-        let h_8d3b0be5ca = h_42f2602eec * h_86ecf4ad54;
-        let h_b9c5a260db = h_062eadae46 + h_3f9151ebe1 + h_6e5ff8d09d + h_8d3b0be5ca;
-        let h_066954118b = T::c(0.3333333333333333) * h_b9c5a260db;
-        let k_3b80e6b52a = h_066954118b;
+        let h_e30b93824e = h_b646aaa391 * riding_mass;
+        let h_680788d40c = h_e30b93824e + riding_mass;
+        let h_2748f488e3 = h_680788d40c * turret_x;
+        let h_d6b79ff330 = h_aaaa6d31a9 * pivot_x;
+        let h_183320b4d5 = h_2748f488e3 + h_2f19ee1425 + h_d6b79ff330;
+        let h_d5810ea882 = h_183320b4d5 * turret_x;
+        let h_444f2d3ded = h_71797d61e8 + h_d5810ea882;
+        let k_3b80e6b52a = h_444f2d3ded;
         let k_3b85f77184 = h_83b8a1ecd0;
         let k_3b9f311e38 = h_4f6e71a2e4;
-        let k_3ba4a68505 = h_4f6e71a2e4;
-        let k_3baddb074a = h_4f6e71a2e4;
         let k_3bb0b188c1 = h_daba540661;
         let h_57de490db5 = T::c(-0.6666666666666666) * h_dbda359092;
         let k_3bb7aba5a9 = h_57de490db5;
-        let k_3bd31c32a3 = h_f3d873a1d4;
         let k_3bdd5e7c40 = h_ff50d981a6;
-        let k_3c04c83dae = h_0257a5cc08;
         let k_3c0c70294c = h_5832317bce;
-        let k_3c1190e0a3 = h_0fb52f0d8e;
-        let h_1857b64735 = h_7bd940dc30 * h_e2033605b6;
-        let h_293fbfb542 = h_3e7d0c87a8 * h_df4771bc26;
+        let h_c30ca896bc = h_e2033605b6 * turret_x;
+        let h_5c43ef6616 = h_c30ca896bc + h_df4771bc26;
+        let h_20959a3738 = h_3e7d0c87a8 * h_5c43ef6616;
+        let h_da7cb7fa93 = h_ffea31a6de * rocket_mass;
         let h_c5d826d928 = h_c7010e2ec1 + h_da7cb7fa93;
-        let h_209afcada6 = h_1857b64735 + h_293fbfb542 + h_c5d826d928;
-        let h_454df5dadf = -(h_209afcada6);
-        let k_3c13ea5d87 = h_454df5dadf;
+        let h_640bd0fb95 = h_20959a3738 + h_c5d826d928;
+        let h_4fa30342da = -(h_640bd0fb95);
+        let k_3c13ea5d87 = h_4fa30342da;
         let k_3c1ed722b8 = h_05c3f8e106;
         let k_3c2e64d13d = h_daba540661;
         let k_3c569b00f5 = h_1fe9c8964e;
@@ -8113,13 +6745,13 @@ impl<T: Real> Prepared<T> {
         let h_8061ce2014 = h_54d6940b01 * pivot_z;
         let k_3c9b07b279 = h_8061ce2014;
         let k_3ca3d7ece4 = h_bcaa8d1793;
-        let k_3cce247ac5 = h_bff48ea939;
+        let k_3cb22d7420 = h_30aedd7e67;
         let k_3cf31f385f = h_ba85c52569;
         let k_3cf658c5b4 = h_36be9d3df0;
         let h_48c329c9b1 = T::c(4.0) * h_5832317bce;
         let k_3d0e57c09d = h_48c329c9b1;
         let k_3d34bc4c65 = h_4f6e71a2e4;
-        let k_3d4903ce96 = h_af4a47edaa;
+        let k_3d4957bba7 = rocket_mass;
         let k_3d525ba3b1 = h_a3877d21b7;
         let k_3d54088810 = rocket_mass;
         let k_3d67095624 = h_9881866fbd;
@@ -8127,68 +6759,51 @@ impl<T: Real> Prepared<T> {
         let k_3d69fe317a = h_6116794c7e;
         let k_3d8d04f017 = h_daba540661;
         let k_3d8e1ab230 = h_6e0eb18b4c;
-        let k_3d96e4218e = rocket_mass;
+        let h_8942c2c7fa = T::c(0.3333333333333333) * h_1e2bf920ef;
         let k_3da9a49b3f = h_8942c2c7fa;
         let k_3dbad55486 = h_97d1aee53b;
-        let k_3dbe4a6d8d = h_05c3f8e106;
-        let k_3dbe6dac0d = h_0083bfb883;
-        let k_3de73893c6 = h_4f6e71a2e4;
-        let k_3e06bd582d = h_4f6e71a2e4;
-        let k_3e2870ee1d = h_0e81779363;
-        let k_3e39acfd19 = h_0257a5cc08;
         let k_3e40e83c3c = h_b646aaa391;
         let k_3e4776b8df = h_8ddbdcc1b5;
-        let k_3e52d76f04 = h_f3d873a1d4;
-        let h_7bf1bd4890 = T::c(-0.55) * h_6116794c7e;
-        let k_3e5b58043c = h_7bf1bd4890;
-        let k_3e60cd2d90 = h_0e81779363;
         let k_3e6b35f9b9 = h_fcc68df7f1;
         let h_563ee8a4dd = T::c(-1.5) * h_d16e7331ff;
         let k_3e6f47530f = h_563ee8a4dd;
         let k_3e8ca8aa81 = h_da2c9e1c13;
         let k_3eb3f5db47 = rocket_mass;
         let k_3eb467cf7f = h_532b717602;
-        let k_3ed5afef49 = h_792752d985;
+        let k_3ec62c74af = rocket_mass;
         let h_88851a87f1 = h_5832317bce * h_b255cb4832;
         let k_3ee47c21f1 = h_88851a87f1;
         let h_3ecfff8fae = T::c(-0.16666666666666666) * h_1e2bf920ef;
         let k_3ee77940b8 = h_3ecfff8fae;
-        let k_3ef2f7f65f = h_af4a47edaa;
+        let k_3efe9684c4 = h_daba540661;
         let k_3f26894f9b = tube_vertical_offset;
         let k_3f2c7045f6 = h_a3877d21b7;
         let k_3f4871eeb5 = h_1fe9c8964e;
-        let k_3f4a545736 = h_d3bcb65c9c;
-        let k_3f5055cd49 = h_d46ae3c195;
-        let k_3f5110bcc7 = h_012456d770;
+        let k_3f4a545736 = h_dff8589eca;
+        let k_3f5110bcc7 = h_e26712f97f;
         let k_3f61178f32 = h_37847bcd5b;
         let h_42ebe42eec = pivot_x * pivot_z;
         let h_548d83d7a4 = h_c6dfa486a3 * pivot_z;
         let h_5b55f953c6 = h_42ebe42eec + h_548d83d7a4;
         let h_1b0455c49e = h_1fe9c8964e * h_5b55f953c6;
         let k_3f69ef6251 = h_1b0455c49e;
-        let k_3f6cd70c76 = h_792752d985;
-        let h_532f6a8f01 = h_63d1843e33 * h_e816f7b1e2;
-        let k_3f705226fa = h_532f6a8f01;
-        let h_ef30e5df13 = h_591992cf49 * h_9c6251c8bc;
-        let h_1be13c722b = h_11a2d2a6a8 + h_ef30e5df13;
-        let h_23aa41bf19 = h_1be13c722b * h_5832317bce;
-        let k_3f779c0954 = h_23aa41bf19;
+        let h_c637716f81 = h_38a01073dc + h_74ed9f86b6;
+        let h_1886c1c628 = h_c637716f81 * turret_x;
+        let h_1b81f8af93 = h_11a2d2a6a8 + h_1886c1c628;
+        let h_6f80fe14cc = h_1b81f8af93 * h_5832317bce;
+        let k_3f779c0954 = h_6f80fe14cc;
         let k_3f77b349c3 = h_afdb3899f9;
         let k_3f80f3bf70 = h_1fe9c8964e;
-        let k_3f8c18fb1d = rocket_mass;
         let k_3f8e5dbec2 = h_f0a2f24517;
-        let k_3f910f1220 = h_4f6e71a2e4;
         let k_3f94159962 = h_54d6940b01;
         let k_3f965c7e67 = h_471e83b59d;
         let k_3f98526d0f = h_0fb52f0d8e;
         let k_3fa550258a = h_777f05a5dc;
-        let k_3fabb60a08 = rocket_mass;
+        let k_3fad17c8e0 = h_1fe9c8964e;
+        let k_3fb6d0ca16 = h_daba540661;
         let k_3fc68cda2c = h_e440db9e8a;
-        let k_3fcbbee9b5 = h_ba85c52569;
         let k_3fcde9c601 = h_fcc68df7f1;
         let k_3fe8367757 = h_8ddbdcc1b5;
-        let h_8d1ec198ed = T::c(0.5) * h_9958bd9b26;
-        let k_3feb833930 = h_8d1ec198ed;
         let h_26f4aaf980 = h_aaaa6d31a9 + h_bf02c50133;
         let h_366744dc03 = h_26f4aaf980 * turret_x;
         let h_0df838f575 = h_366744dc03 + h_8cf89c6b89;
@@ -8198,53 +6813,36 @@ impl<T: Real> Prepared<T> {
         let h_1aa4aca93b = h_73bacde357 + h_c5d826d928;
         let h_8a445d405c = -(h_1aa4aca93b);
         let k_3ffb2067c3 = h_8a445d405c;
-        let k_3ffbdbf94c = rocket_mass;
         let k_3ffcc0a028 = h_5165983eac;
-        let h_8194fe751e = T::c(0.6666666666666666) * h_d3d9e918be;
-        let k_400805837a = h_8194fe751e;
         let k_4033756c56 = h_70261b61fc;
         let h_4d8f56f781 = T::c(0.375) * h_7a402b5b5c;
         let k_40345842d4 = h_4d8f56f781;
         let k_4039faa73c = h_c94d981927;
         let k_4045dc3152 = h_1819933b4b;
-        let k_4068314c62 = rocket_mass;
         let k_407f7cccd1 = h_838a925fd1;
         let k_4084e373c0 = h_1da98d1ef8;
         let k_409fc86ab3 = h_fcc68df7f1;
-        let h_c08b5c9fbe = gravity * h_4dea65bf41;
-        let k_40a02344ba = h_c08b5c9fbe;
-        let k_40a04a9e8a = rocket_mass;
+        let h_c7eb7f97c4 = T::c(0.375) * h_2d68f0464a;
+        let k_40a02344ba = h_c7eb7f97c4;
         let k_40b07b3341 = h_3e7d0c87a8;
         let k_40b188a14e = h_0fb52f0d8e;
+        let k_40b62a10f5 = h_74ed9f86b6;
         let k_40d433088c = h_0e81779363;
         let k_40f57732a7 = h_54d6940b01;
         let k_40f7abc80a = h_3e7d0c87a8;
-        let k_410d3f7407 = h_9881866fbd;
         let h_cd0209c29b = chassis_roll_inertia * h_36fa6c2663;
         let k_411ca0e708 = h_cd0209c29b;
-        let k_411e15d9e5 = rocket_mass;
-        let k_4120a60ce2 = h_1fe9c8964e;
-        let k_4125a9c2e3 = h_ba85c52569;
-        let k_4126e5e9a6 = h_0e81779363;
-        let k_4127b00853 = h_0e81779363;
         let k_414347c74c = h_74ed9f86b6;
-        let k_417ab0da1a = h_9881866fbd;
-        let k_419892ee54 = h_a34fa831d0;
         let k_41a4102f7c = h_1fe9c8964e;
         let h_23c5c4cc05 = T::c(-0.275) * h_9ee70312c4;
         let k_41a5188a2b = h_23c5c4cc05;
-        let k_41be064de1 = h_4f6e71a2e4;
-        let k_41c130b499 = h_db4892d56c;
-        let h_5bf1657ee9 = h_1fe9c8964e * h_c67d70d766;
-        let k_41cc2538c6 = h_5bf1657ee9;
+        let k_41c130b499 = h_5139bcd978;
+        let k_41c52847ce = h_43bde59b47;
         let k_41e03415c2 = h_b646aaa391;
-        let h_9b82d82e1e = T::c(0.13333333333333333) * h_64583edd2a;
-        let k_41feb6478e = h_9b82d82e1e;
+        let k_41e7511bc3 = h_74ed9f86b6;
         let k_4207acf4a1 = h_2301d60e2f;
         let k_424629a60d = h_bff48ea939;
-        let k_424b439936 = h_d3bcb65c9c;
-        let k_42514b6621 = h_f3d873a1d4;
-        let k_42780bc112 = h_4f6e71a2e4;
+        let k_424b439936 = h_dff8589eca;
         let k_427f3eb95d = h_1fe9c8964e;
         let k_4283d603a8 = h_cc97cce4d4;
         let k_42843eac0c = h_a3877d21b7;
@@ -8253,11 +6851,7 @@ impl<T: Real> Prepared<T> {
         let k_429717eb86 = h_29a37f5a5f;
         let k_429cd43963 = h_54d6940b01;
         let k_42a4e0eb49 = h_4bcb93bd62;
-        let k_42b5aaedbf = h_0e81779363;
         let k_42bfc7392a = h_bccc97dcba;
-        let h_c7b3370d49 = T::c(-0.75) * h_1fee1cc90a;
-        let h_ddcc7e2424 = h_c7b3370d49 * pivot_z;
-        let k_42c4a1f68b = h_ddcc7e2424;
         let k_42e18926ea = h_fcc68df7f1;
         let k_42f5504b8e = h_afdb3899f9;
         let h_eeeecea95b = T::c(-0.016666666666666666) * h_64583edd2a;
@@ -8272,13 +6866,15 @@ impl<T: Real> Prepared<T> {
         let k_4356be0b8c = h_6f16c35e5f;
         let k_435e161d47 = h_0257a5cc08;
         let k_439d748e3f = h_05c3f8e106;
+        let k_43e70b22a2 = h_d11d730cc5;
         let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
         let k_43fb61e0d5 = h_c2add4bcfd;
         let k_44050fa9c4 = h_1fe9c8964e;
+        let h_4f71783a81 = T::c(-0.5) * h_e4bd843e37;
         let k_44260c6f0f = h_4f71783a81;
         let k_4426aff7cc = h_13541082ca;
-        let h_f674d48aca = T::c(-0.008333333333333333) * h_dd50cc9a6a;
-        let k_4447200e37 = h_f674d48aca;
+        let k_443d86aa43 = rocket_mass;
+        let k_4454397892 = rocket_mass;
         let k_445c1aa08e = h_1fe100bc2e;
         let k_4479da571f = h_5043f15532;
         let k_4486afbd9f = h_4bcb93bd62;
@@ -8288,74 +6884,50 @@ impl<T: Real> Prepared<T> {
         let k_44c9d9c207 = h_1fe9c8964e;
         let k_44d5e8485d = pivot_z;
         let k_44e70c5f1e = h_1fe9c8964e;
+        let h_f674d48aca = T::c(-0.008333333333333333) * h_dd50cc9a6a;
         let k_44eae0ced0 = h_f674d48aca;
-        let k_44f134c4e6 = h_af4a47edaa;
         let k_44f5669dac = h_4bcb93bd62;
         let k_44f5679dac = h_5832317bce;
-        let k_450f23b30e = h_0083bfb883;
-        let k_4513cba03f = h_0e81779363;
         let k_4515da23f9 = h_471e83b59d;
         let k_4523ec5c57 = h_4f71783a81;
         let k_453904fbaa = h_1fe9c8964e;
         let k_45417d2cdb = h_0e81779363;
-        let k_456db2fa43 = h_eda47261ac;
         let k_45727d0b56 = h_3e7d0c87a8;
         let k_45881d7f0c = h_4f6e71a2e4;
         let k_458a9c91cf = rocket_mass;
-        let k_459fff434e = rocket_mass;
-        let k_45ae4e5b41 = h_68b8b6e65a;
         let h_edd573688a = -(h_cc01b55508);
         let k_45bd812ce8 = h_edd573688a;
         let k_45c3cc53d2 = h_1fe100bc2e;
-        let k_45c65df18f = h_d3bcb65c9c;
-        let k_45ec02bf5d = h_4f6e71a2e4;
         let k_45f959c8e4 = h_e2a5cf2cc2;
         let k_45f95f22ed = h_0cf00b455f;
         let k_460472366a = h_a3877d21b7;
-        let k_4609025da6 = h_6bf39f23d7;
         let h_6f8608e17b = T::c(0.5) * h_af785457da;
         let k_460ae064cb = h_6f8608e17b;
-        let k_4611f1527b = rocket_mass;
         let k_46184237b4 = h_b646aaa391;
         let k_4619ba1fe5 = h_fa5a6f9328;
         let k_461f886300 = h_4bcb93bd62;
-        let k_4627e84c0d = h_0e81779363;
         let k_46375b721a = h_6e0eb18b4c;
-        let k_463b2ef301 = h_4f6e71a2e4;
         let k_464579eff9 = h_40b9116e54;
         let k_46462928eb = h_6881798312;
-        let h_cd7dc30703 = h_35f8ad207f * h_d437ceffe2;
-        let k_464cea289b = h_cd7dc30703;
-        let k_46525232fc = h_1fe9c8964e;
+        let h_b3d6c9233f = h_35f8ad207f * h_fb35072567;
+        let k_464cea289b = h_b3d6c9233f;
         let k_4656094809 = h_1fe9c8964e;
         let k_46563d45d2 = h_f5288e29f5;
-        let k_465cff99e8 = h_0257a5cc08;
         let h_1e4675ee35 = girder_arm * h_54d6940b01;
         let h_744dcdd0f8 = girder_stiffness * h_1e4675ee35;
         let k_465d66f506 = h_744dcdd0f8;
-        let k_4667286809 = h_0e81779363;
         let k_4668b5b006 = h_838a925fd1;
-        let h_10e5f33531 = T::c(-0.6666666666666666) * h_1e2bf920ef;
-        let k_466bf572f3 = h_10e5f33531;
         let k_466c647793 = h_4f6e71a2e4;
-        let k_4672a8e8c7 = h_41fdb95d00;
         let k_467feecfd8 = h_b646aaa391;
         let k_4699c67bf7 = h_1fe9c8964e;
-        let k_469a1288a4 = h_0e81779363;
         let k_469b233152 = h_4bcb93bd62;
         let k_46b73df583 = h_5fb60d4c25;
         let k_46c2e47bdd = h_0fb52f0d8e;
-        let k_46c3afd0a3 = h_d46ae3c195;
-        let k_46e5d7936f = h_0104f1ce72;
-        let k_46f31ef675 = h_fc69cb6b99;
-        let k_46ffe69e67 = h_0e81779363;
-        let k_47045b380e = h_30aedd7e67;
         let k_47123b2c6b = h_54d6940b01;
         let k_471b4c51b1 = h_0fb52f0d8e;
         let k_473e11b980 = h_54d6940b01;
         let k_4744d7712c = h_3e7d0c87a8;
         let k_47557ead0c = h_5fb60d4c25;
-        let k_475ccf45f3 = rocket_mass;
         let h_33752465ee = girder_damping * h_9c57153ca8;
         let h_d10d0734c8 = girder_damping * h_8a97d6d2aa;
         let h_41faea89f9 = h_33752465ee + h_d10d0734c8;
@@ -8364,7 +6936,7 @@ impl<T: Real> Prepared<T> {
         let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
         let k_477ec8959b = h_9efaf1ec6d;
         let k_478246c198 = h_973b48de02;
-        let k_478c63d277 = h_a34fa831d0;
+        let k_478e98c1f5 = rocket_mass;
         let k_47af86b280 = h_37b9be8a20;
         let k_47b2fc0fdc = h_9881866fbd;
         let k_47b4ad61c9 = h_3e7d0c87a8;
@@ -8375,34 +6947,30 @@ impl<T: Real> Prepared<T> {
         let k_4802f55bb1 = h_fa5a6f9328;
         let k_480404fe93 = h_1da98d1ef8;
         let k_48100f229b = h_0257a5cc08;
+        let k_482092fcb6 = h_36be9d3df0;
         let k_483f0e54cd = h_3e90b964c2;
-        let k_484c73be32 = rocket_mass;
         let k_486d495496 = h_05c3f8e106;
         let k_48788bf282 = h_0e81779363;
         let k_489a21c0c9 = h_1da98d1ef8;
         let k_48cb0f1520 = rocket_mass;
         let k_48d00ece21 = h_1fe9c8964e;
-        let k_48d0d7b7e2 = h_97d1aee53b;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let h_f5383685ab = h_86c7335ae5 * h_9b8f73249c;
         let k_48d8c05fd4 = h_f5383685ab;
         let k_48defa50f4 = h_7ee1aaffde;
-        let k_49172c14b2 = h_1fe9c8964e;
         let k_49199d0a28 = h_fa5a6f9328;
         let k_49569f64b7 = h_0e81779363;
         let k_49601205dd = h_5043f15532;
         let k_497f65f443 = h_54d6940b01;
-        let k_4983009c09 = h_d11d730cc5;
-        let k_499eca082b = h_792752d985;
-        let k_49ae7a58b4 = h_0e81779363;
+        let k_49909a7cf3 = h_835a26ae05;
         let k_49bc21c02e = rocket_mass;
         let k_49c630c613 = h_e948a557f8;
-        let k_49ce083f66 = rocket_mass;
+        let k_49c77dc17b = h_d11d730cc5;
+        let k_49d3ddb279 = rocket_mass;
         let h_2b1a8a985f = ramp_lateral_area_moment * ramp_modulus;
         let h_42c0af9ede = h_2b1a8a985f * h_d16e7331ff;
         let h_5ce7ffe34d = T::c(1.5) * h_42c0af9ede;
         let k_49de5d4f1d = h_5ce7ffe34d;
-        let k_49de9ff8ab = h_522f8af5c4;
         let k_49e3e37bbb = h_1819933b4b;
         let k_49eb898936 = h_777f05a5dc;
         let k_49ff77441a = h_0e81779363;
@@ -8410,34 +6978,24 @@ impl<T: Real> Prepared<T> {
         let k_4a1aa3e721 = h_0fb52f0d8e;
         let k_4a3143922b = h_a4d1a10909;
         let k_4a34cf5222 = h_1da98d1ef8;
-        let h_871d4ee147 = -(turret_mass);
-        let h_9f665459d1 = h_7bd940dc30 * h_871d4ee147;
-        let k_4a3f791952 = h_9f665459d1;
+        let h_ecb166cf3b = -(h_7bd940dc30);
+        let h_f0de8fabc4 = h_ecb166cf3b * turret_mass;
+        let k_4a3f791952 = h_f0de8fabc4;
         let k_4a5564e539 = h_4bcb93bd62;
-        let k_4a597c2900 = h_0e81779363;
-        let k_4a63bb8832 = h_0e81779363;
         let k_4a64c0f742 = h_1da98d1ef8;
         let k_4a8a767468 = h_eb53bbb13a;
-        let k_4a8b5d94ba = h_0e81779363;
-        let k_4a8d59e200 = rocket_mass;
-        let k_4a98f7d543 = h_9881866fbd;
-        let k_4aa0e5c6bf = h_0e81779363;
-        let k_4aa25bcf68 = h_0e81779363;
+        let k_4a8fdabe75 = h_30aedd7e67;
         let k_4aaf1adb57 = h_0fb52f0d8e;
         let k_4ab7750558 = h_1da98d1ef8;
-        let k_4ac09ea3a9 = h_0e81779363;
         let k_4acf128588 = h_1fe9c8964e;
         let k_4ae22b122e = h_3e7d0c87a8;
         let k_4aea3e4532 = h_7b29504937;
         let k_4af4e40c17 = h_1fe9c8964e;
         let k_4b0299fdc8 = h_f86299734c;
         let k_4b14f60cff = h_da2c9e1c13;
-        let k_4b1c0f2f82 = h_4f6e71a2e4;
-        let k_4b1fe04f15 = h_05c3f8e106;
+        let k_4b265cde88 = h_9881866fbd;
         let k_4b3a833b7e = h_54d6940b01;
         let k_4b46d0dd81 = h_4bcb93bd62;
-        let k_4b4bc4a6b1 = h_4f6e71a2e4;
-        let k_4b4c4e5083 = rocket_mass;
         let k_4b5347e2d7 = h_1da98d1ef8;
         let k_4b5f7ded5e = h_6881798312;
         let k_4b64f82da2 = h_3ab74db1a6;
@@ -8445,6 +7003,8 @@ impl<T: Real> Prepared<T> {
         let h_95af5d52d8 = T::c(-0.16666666666666666) * h_61f84ddebb;
         let k_4ba4253801 = h_95af5d52d8;
         let k_4ba71e826e = h_1fe9c8964e;
+        let k_4bba201cd3 = rocket_mass;
+        let h_f3d873a1d4 = T::c(4.0) * rocket_mass;
         let k_4bc29dd165 = h_f3d873a1d4;
         let h_582e398b1c = T::c(0.08333333333333333) * h_61f84ddebb;
         let k_4bc9ff971a = h_582e398b1c;
@@ -8454,6 +7014,7 @@ impl<T: Real> Prepared<T> {
         let h_fa537ef80f = h_7ac0fa005a * h_fd8eef7eed;
         let k_4bca01971a = h_fa537ef80f;
         let k_4bea3941ae = h_584a904873;
+        let k_4bf58b11c6 = rocket_mass;
         let k_4bf8d21d4b = ground_stiffness_a_left;
         let k_4c054acfe5 = h_30aedd7e67;
         let k_4c084c874b = h_0cf00b455f;
@@ -8461,45 +7022,24 @@ impl<T: Real> Prepared<T> {
         let k_4c1561abb6 = h_f0eb11a11f;
         let k_4c1bc24387 = h_471e83b59d;
         let k_4c28951c60 = h_54d6940b01;
-        let k_4c34d2fb6f = h_0e81779363;
-        let h_9b451609f8 = h_1749f7ecef * h_1da98d1ef8;
-        let k_4c44b5ba1b = h_9b451609f8;
+        let h_8a62814471 = T::c(2.0) * h_1749f7ecef;
+        let h_8be9bc3d03 = h_5832317bce * h_8a62814471;
+        let k_4c44b5ba1b = h_8be9bc3d03;
         let k_4c6631c1e6 = h_8ddbdcc1b5;
-        let k_4c69271819 = h_0e81779363;
+        let h_461e6fe0c8 = h_35984a0981 * h_4dea65bf41;
         let k_4c9694a5ad = h_461e6fe0c8;
         let k_4c97d2c451 = h_54d6940b01;
-        let k_4ca3c8e233 = h_0e81779363;
         let k_4cada032b2 = h_838a925fd1;
-        let h_26b2d3429e = h_8cf89c6b89 * pivot_z;
-        let h_77b9dcbcc9 = h_78aa5ab5a7 * h_c6dfa486a3;
-        let h_d0cdf6090e = h_26b2d3429e + h_77b9dcbcc9;
-        let h_e19102052c = h_5b55f953c6 * rocket_mass;
-        let h_e6b47856e9 = h_1fee1cc90a * h_5b55f953c6;
-        let h_4b3dc8d569 = h_d0cdf6090e + h_e19102052c + h_e6b47856e9;
-        let h_77d97c84e6 = -(h_4b3dc8d569);
-        let k_4cd1c3b9f7 = h_77d97c84e6;
-        let k_4cfd802399 = h_af4a47edaa;
         let k_4d1201abe5 = h_b646aaa391;
-        let k_4d16114eec = h_97d1aee53b;
         let k_4d166e845d = h_1fe9c8964e;
         let k_4d1f2cec1c = h_a3877d21b7;
         let k_4d20e63b5e = h_2175fbc515;
         let k_4d21358866 = h_5832317bce;
-        let k_4d31007845 = h_0e81779363;
-        let k_4d3c24bfe9 = h_1fe9c8964e;
-        let k_4d3cc3df0e = h_0257a5cc08;
-        let h_e61137f962 = h_6116794c7e * h_a7932e5189;
-        let k_4d4d5a22ec = h_e61137f962;
-        let k_4d61d732d3 = h_1fe9c8964e;
         let k_4d6f68c0ee = h_1749f7ecef;
-        let k_4d73ad570c = h_0e81779363;
         let k_4d785ffa3d = h_af4a47edaa;
         let k_4d820c1bc4 = h_ee5d95c35f;
         let k_4d954b96ae = h_1fe9c8964e;
         let k_4d9e2dafb2 = h_838a925fd1;
-        let k_4d9f467f64 = h_03229c8bd9;
-        let k_4dbba9b42c = h_4f6e71a2e4;
-        let k_4dbbf5bec5 = rocket_mass;
         let k_4dbcea7815 = h_da7cb7fa93;
         let h_b94a136e13 = h_80431401d9 * stabilizer_mass;
         let h_fa5bbeb5a5 = h_6cf4e9f181 + h_b94a136e13;
@@ -8509,23 +7049,19 @@ impl<T: Real> Prepared<T> {
         let h_bef933d7f3 = -(h_a94640953e);
         let k_4de291d698 = h_bef933d7f3;
         let k_4de8914623 = h_d0db79ab06;
-        let k_4df138d681 = h_68b8b6e65a;
         let k_4df8850817 = h_ef4147a03d;
         let k_4e05ae890a = rocket_mass;
         let k_4e1779ab5a = h_a3877d21b7;
         let k_4e177aab5a = h_6881798312;
         let k_4e31438f53 = h_1da98d1ef8;
-        let k_4e3c4997f7 = h_05c3f8e106;
         let k_4e5707c7fc = h_1da98d1ef8;
         let k_4e634a6198 = h_4f6e71a2e4;
         let k_4e640d2c65 = h_1fe9c8964e;
         let k_4e65cb7754 = rocket_mass;
         let k_4e68d024fa = h_54d6940b01;
         let k_4e6d411c5f = h_ee5d95c35f;
-        let k_4e6d96eed2 = h_d11d730cc5;
         let k_4e8f70650e = h_3e7d0c87a8;
         let k_4eafa9be28 = h_88851a87f1;
-        let k_4eb3e5f9d2 = h_4f6e71a2e4;
         let k_4efab51984 = h_d89377d0f4;
         let h_a421bd4402 = h_36fa6c2663 * h_f0ab53e620;
         let k_4f0c28a342 = h_a421bd4402;
@@ -8546,7 +7082,6 @@ impl<T: Real> Prepared<T> {
         let k_4f252f3cfb = h_eff977e254;
         let h_aee7163c04 = -(h_aa33badc80);
         let k_4f2987fdce = h_aee7163c04;
-        let k_4f5f1bd95b = h_0e81779363;
         let k_4f66cb3f0f = h_e89400f551;
         let k_4f8fcc6b6a = h_7b29504937;
         let k_4f9105feed = h_bf62b07fdd;
@@ -8561,86 +7096,71 @@ impl<T: Real> Prepared<T> {
         let k_4fe16f2452 = h_9393749dfa;
         let k_4fe807ef29 = h_fc69cb6b99;
         let k_4ff50e546e = h_24a2ef38cf;
-        let k_4ffd8d39bf = h_1fe9c8964e;
-        let k_5002a27a58 = h_0e81779363;
         let k_5013be9e1d = h_1fe100bc2e;
         let h_1f0c1b08e1 = h_3ba6c76628 * h_730d63819f;
         let h_32c29e46eb = ground_damping_d_right * h_1ad1ec8776;
         let h_332846e9cb = h_1f0c1b08e1 + h_32c29e46eb;
         let h_bbbecf19a1 = -(h_332846e9cb);
         let k_5018c2b786 = h_bbbecf19a1;
-        let k_503600b3f5 = h_d46ae3c195;
         let k_50392fc5b9 = h_6881798312;
+        let k_503bededa0 = h_1fe9c8964e;
         let k_50438f6b93 = rocket_mass;
-        let k_504586d0a2 = h_4f6e71a2e4;
-        let k_504ee866dd = rocket_mass;
         let k_505158e3a5 = h_d7dbf548f9;
-        let k_505f065ad5 = rocket_mass;
         let k_506dff9f0b = h_b646aaa391;
         let h_f473dc9329 = h_0fa7a92448 * h_1fe9c8964e;
         let k_507b55e425 = h_f473dc9329;
         let k_5087d8fe15 = h_4dea65bf41;
         let k_5087d99304 = h_bef933d7f3;
-        let k_50953112eb = h_bada1b5ff4;
         let k_509d12b5ad = h_d11d730cc5;
-        let k_50a048898c = h_e121d97fec;
+        let k_509fe43b4c = h_1fe9c8964e;
         let k_50a5ad844c = h_6881798312;
+        let k_50ba26d042 = rocket_mass;
         let k_50ba404e47 = h_70261b61fc;
         let k_50da15e03f = h_05c3f8e106;
-        let k_50dadb3877 = h_6bf39f23d7;
         let k_50e14abf2c = h_8061ce2014;
         let k_50f219b4d2 = h_e121d97fec;
+        let h_ab1d897048 = h_05c3f8e106 * tube_lateral_offset;
         let k_50fb7fecbe = h_ab1d897048;
         let k_512519e65d = h_0e81779363;
-        let k_513d7d64cf = h_af4a47edaa;
         let k_516252395d = h_efd80b25f5;
         let k_5165a340c0 = h_70261b61fc;
         let k_516c327e3b = h_8ddbdcc1b5;
         let k_516e7219e6 = rocket_mass;
         let k_5170911b41 = h_a4d1a10909;
-        let k_5174c4d643 = h_4f6e71a2e4;
-        let h_71c8559fca = h_0aad632840 * h_ed4a788427;
-        let h_ee1c6d9a92 = gravity * h_0ab7e72840;
-        let h_74434217e8 = h_71c8559fca + h_ee1c6d9a92;
-        let h_14f0e8c3f2 = h_74434217e8 * h_838a925fd1;
-        let h_917fb55294 = gravity * h_77872a87cf;
-        let h_ae4f6383d2 = h_5e862e711c + h_917fb55294;
-        let h_155130e483 = h_838a925fd1 * h_ae4f6383d2;
-        let h_d9a8dcbd35 = h_0f9cdd109d + h_155130e483;
-        let h_15e2a61af9 = h_d9a8dcbd35 * turret_x;
+        let h_896dad7033 = h_8b77925ff6 * h_e2033605b6;
+        let h_0a771f75e3 = h_0f9cdd109d + h_896dad7033;
+        let h_bb0d0f5973 = h_0a771f75e3 * turret_x;
+        let h_c9ed83bc96 = h_8b77925ff6 * h_df4771bc26;
         let h_d3790f955c = h_1fee1cc90a * h_abd80ab2ed;
-        let h_8f605ea183 = h_14f0e8c3f2 + h_15e2a61af9 + h_4982ea1935 + h_875ef1f1d0
+        let h_adc7136366 = h_4982ea1935 + h_875ef1f1d0 + h_bb0d0f5973 + h_c9ed83bc96
             + h_d3790f955c;
-        let k_5183c758dd = h_8f605ea183;
-        let h_3f1ac196f4 = gravity * h_15baeaf1c7;
-        let h_f340b20428 = chassis_mass + h_77872a87cf;
-        let h_eecc665978 = gravity * h_f340b20428;
-        let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
-        let h_f2b85a9d4c = h_2d68f0464a + h_5590ed627d;
-        let h_50e26f7091 = h_3f1ac196f4 + h_eecc665978 + h_f2b85a9d4c;
-        let k_5183c858dd = h_50e26f7091;
-        let k_51889439b6 = h_4f6e71a2e4;
+        let k_5183c758dd = h_adc7136366;
+        let h_9ce77a9969 = h_2d68f0464a + h_bcaa8d1793;
+        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
+        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
+        let h_556fc126fb = h_5014c7988d + riding_mass;
+        let h_b9b9bf9313 = gravity * h_556fc126fb;
+        let h_2cbc6cbeb4 = h_9ce77a9969 + h_b9b9bf9313;
+        let k_5183c858dd = h_2cbc6cbeb4;
         let k_519085ed2d = tube_vertical_offset;
         let k_5195d895df = h_fc69cb6b99;
         let k_5196e438d5 = h_5fb60d4c25;
         let k_519c7ee26d = rocket_mass;
-        let k_51c08a80a5 = h_af4a47edaa;
-        let k_51c255f132 = h_41fdb95d00;
-        let k_51c2ab27fb = h_ba85c52569;
         let k_51c4b67871 = h_1fe9c8964e;
+        let k_51dbe084cf = h_30aedd7e67;
         let k_51f9d5c017 = h_117249cd2e;
         let k_52011e3a56 = h_0fb52f0d8e;
-        let h_9ebbd1722c = T::c(-2.0) * h_6ecace12b4;
-        let k_523f28b386 = h_9ebbd1722c;
+        let h_9ab3d9ae70 = T::c(-2.0) * h_2013b37483;
+        let k_523f28b386 = h_9ab3d9ae70;
         let h_a28d8e6c05 = -(chassis_pitch_inertia);
         let h_decf06a6d0 = chassis_pitch_inertia * h_582887009c;
         let h_aebb6a2629 = h_a28d8e6c05 + h_decf06a6d0;
         let h_3ba1950172 = T::c(-0.5) * h_aebb6a2629;
         let k_524c80b062 = h_3ba1950172;
+        let k_525d7b9193 = rocket_mass;
         let k_526b00e74d = h_bff48ea939;
         let h_4af31af377 = h_c7010e2ec1 * h_ed4a788427;
         let k_526d323c86 = h_4af31af377;
-        let k_526d6954ce = h_0e81779363;
         let k_5284521792 = h_ba85c52569;
         let k_52a0a1a327 = h_3e7d0c87a8;
         let h_f57435b751 = T::c(0.5) * ground_damping_d_left;
@@ -8648,11 +7168,9 @@ impl<T: Real> Prepared<T> {
         let k_52ae7e18e0 = h_0e81779363;
         let k_52b0e4e5ba = h_227cf78477;
         let k_52e6088eb6 = h_1fe9c8964e;
-        let k_52f7567618 = h_0e81779363;
         let k_52fb520f41 = h_8ddbdcc1b5;
         let k_52fb929007 = h_b646aaa391;
         let k_52ffb2f79a = h_e5fe13bef5;
-        let k_5312b4c22b = rocket_mass;
         let h_2c5ec07af2 = -(h_af785457da);
         let k_531c9a25e2 = h_2c5ec07af2;
         let h_b7863b83fb = h_1ac8088776 * stabilizer_mass;
@@ -8663,37 +7181,27 @@ impl<T: Real> Prepared<T> {
         let k_535c014628 = h_8ddbdcc1b5;
         let k_5360079a0f = h_d0db79ab06;
         let k_536f8f57fd = ground_stiffness_d_left;
-        let k_538bded259 = h_0257a5cc08;
-        let k_539115a729 = h_4f6e71a2e4;
         let k_539cdcd9d4 = h_b9cd1964b1;
         let k_53c745c02e = h_0e81779363;
         let k_53cfebd969 = h_0df838f575;
         let k_53f641a872 = h_ba85c52569;
-        let k_5404450d6a = h_fc69cb6b99;
         let k_540f4e2316 = h_4f71783a81;
-        let k_5433211a98 = h_ce74d220b6;
+        let k_541e2f3db7 = h_8a62814471;
         let k_543a73ca83 = h_1fe9c8964e;
         let k_543c506ac2 = h_1da98d1ef8;
         let k_5445f546b7 = h_4bcb93bd62;
-        let k_5450124008 = h_0257a5cc08;
         let k_5465925c34 = h_3ab74db1a6;
         let k_54792ba3ff = h_da2c9e1c13;
-        let h_53d9c7180c = h_c63cc13594 * rocket_mass;
-        let h_61bd3ac8fe = h_3e7d0c87a8 * h_8cf89c6b89;
-        let h_e6368061be = h_7bd940dc30 * h_bf02c50133;
-        let h_12208e917b = h_61bd3ac8fe + h_e6368061be;
-        let h_5d02cbc8f1 = h_12208e917b * turret_x;
-        let h_293721df21 = h_1fee1cc90a * h_dc4a177662;
-        let h_d0c9bfd6bb = h_293721df21 * turret_x;
-        let h_b9a68cde3e = h_53d9c7180c + h_5d02cbc8f1 + h_d0c9bfd6bb;
-        let h_e6664eb6ef = -(h_b9a68cde3e);
-        let k_54a1c2c183 = h_e6664eb6ef;
+        let h_30301d7049 = h_2013b37483 * h_7bd940dc30;
+        let h_4273203fed = h_28627dbf34 * rocket_mass;
+        let h_516c36b080 = h_1749f7ecef * h_c7010e2ec1;
+        let h_7717d5c0cc = h_30301d7049 + h_4273203fed + h_516c36b080;
+        let h_f507dab804 = -(h_7717d5c0cc);
+        let k_54a1c2c183 = h_f507dab804;
         let k_54acbda35c = h_686f6adf4c;
-        let k_54c2c0edd6 = h_1fe9c8964e;
         let k_54c416a514 = h_0e81779363;
         let k_54cb78da2b = h_67c22fc0ad;
         let k_54d2eedc2e = h_e5fe13bef5;
-        let k_54f28fd1b9 = h_c13546df7c;
         let k_54f4ec55b5 = h_ce74d220b6;
         let k_54f4f27ad9 = h_1547fcdc37;
         let k_54fc88e9c2 = h_d11d730cc5;
@@ -8701,32 +7209,23 @@ impl<T: Real> Prepared<T> {
         let k_55388bf810 = h_f2ceb83dbb;
         let k_553b000085 = h_bff48ea939;
         let k_5541a13a35 = rocket_mass;
-        let k_5554fec2dc = h_0e81779363;
         let k_5575149348 = h_425cc2405d;
         let k_557ac25e38 = h_4bcb93bd62;
-        let k_557fcc24db = h_af4a47edaa;
-        let k_5589715ec6 = h_1fe9c8964e;
         let k_559d4b64ec = h_fcc68df7f1;
         let k_55a07c7d22 = h_43c56a2771;
-        let k_55b5e37f46 = h_db4892d56c;
-        let k_55d152cd6a = h_0fb52f0d8e;
-        let k_55dd118cc8 = h_68b8b6e65a;
+        let k_55b5e37f46 = h_5139bcd978;
         let k_55e28d6469 = h_838a925fd1;
         let k_55e2c4a321 = h_0e81779363;
         let k_55e49cc4f5 = h_fcc68df7f1;
-        let k_55f2cb56d1 = h_9881866fbd;
         let k_55fac160f3 = h_6f16c35e5f;
-        let k_55fdeb0955 = h_68b8b6e65a;
         let h_751f0db203 = T::c(0.5) * h_0d7f950da8;
         let k_5609761ecf = h_751f0db203;
-        let h_034891a2f2 = h_293721df21 * h_c6dfa486a3;
-        let k_560fb8edd5 = h_034891a2f2;
+        let h_b64713f049 = h_2175fbc515 * h_c7010e2ec1;
+        let k_560fb8edd5 = h_b64713f049;
         let k_5610ca20cf = h_1fe9c8964e;
         let k_561c3c3808 = rocket_mass;
-        let k_561c5b486d = h_0fb52f0d8e;
         let k_561c9781a5 = h_a4d1a10909;
         let k_5621d401c8 = h_5fb60d4c25;
-        let k_56251918a0 = h_af4a47edaa;
         let k_56377a5756 = h_b646aaa391;
         let k_5657e1a1f7 = h_ff50d981a6;
         let k_568521cb03 = h_a34fa831d0;
@@ -8734,10 +7233,6 @@ impl<T: Real> Prepared<T> {
         let k_56a073b45b = h_83b8a1ecd0;
         let k_56a8e4d753 = h_fcc68df7f1;
         let k_56a912592a = h_4f6e71a2e4;
-        let h_b799b9d41a = h_ca2e0a09f7 + h_e4bd843e37;
-        let h_eba3043dca = T::c(0.5) * h_b799b9d41a;
-        let k_56bfde8de4 = h_eba3043dca;
-        let k_56c327b35a = h_0e81779363;
         let k_56d79e4937 = h_b33d5ae260;
         let k_56d8b55130 = h_74ed9f86b6;
         let h_999890b5ab = ramp_damping * ramp_modulus;
@@ -8746,28 +7241,23 @@ impl<T: Real> Prepared<T> {
         let h_aa536c807a = T::c(2.0) * h_57573a0ce5;
         let k_56da3c9c18 = h_aa536c807a;
         let k_56db7c1ce3 = h_d0db79ab06;
-        let k_56fafea395 = h_af4a47edaa;
-        let k_57060aaf75 = h_0e81779363;
         let k_570a252352 = h_cbb8fa6f02;
-        let h_6806489c03 = T::c(0.3333333333333333) * h_d3d9e918be;
         let k_5721ecca9b = h_6806489c03;
         let k_572dc4cdac = h_da7cb7fa93;
         let k_573ae89c37 = rocket_mass;
         let k_573c17eaa5 = h_a59d7f56d6;
         let h_664ffb17ea = h_67c22fc0ad * h_a48b7cedd8;
         let k_5749571012 = h_664ffb17ea;
+        let k_575d97a612 = h_daba540661;
         let k_576426ec6a = h_4bcb93bd62;
-        let k_57647611b5 = h_792752d985;
         let k_5789dad491 = h_d0db79ab06;
-        let h_9cd3c26249 = h_0ab7e72840 * h_3ba6c76628;
-        let h_437e928226 = T::c(2.0) * h_9cd3c26249;
         let h_469109b3a0 = h_0dcc7f14ce * h_3e7d0c87a8;
-        let h_b5b5fff819 = h_437e928226 + h_469109b3a0;
-        let h_170fa6609b = h_3e7d0c87a8 * h_b5b5fff819;
-        let h_7c2855c82c = h_170fa6609b + h_44d1ebbffa;
-        let h_1d29958ac2 = T::c(0.25) * h_7c2855c82c;
-        let k_578a167788 = h_1d29958ac2;
-        let k_57a3b96bc7 = h_0fb52f0d8e;
+        let h_a2baf64e44 = h_dffaa93e02 * support_a;
+        let h_b0a871d939 = h_469109b3a0 + h_a2baf64e44;
+        let h_7bfe4ee21d = h_3e7d0c87a8 * h_b0a871d939;
+        let h_c198b6caec = h_44d1ebbffa + h_7bfe4ee21d;
+        let h_23ea61ea78 = T::c(0.25) * h_c198b6caec;
+        let k_578a167788 = h_23ea61ea78;
         let k_57a846d61c = h_ba85c52569;
         let k_57abce358a = h_b9cd1964b1;
         let k_57b7d094c0 = h_5832317bce;
@@ -8779,25 +7269,19 @@ impl<T: Real> Prepared<T> {
         let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
         let k_57f8bcc7fc = h_5c9a2d12c3;
         let k_57fcdd75ed = h_8ddbdcc1b5;
-        let k_58099d5a78 = h_f3d873a1d4;
         let k_580b664eb2 = h_0fb52f0d8e;
-        let k_580b8d1370 = h_04cfcbd131;
         let k_581bc6dd7c = h_b646aaa391;
         let k_582d5ee167 = h_30c7e18eff;
-        let k_5834ce5809 = h_e2a5cf2cc2;
         let k_58408650f9 = rocket_mass;
         let k_58408950f9 = h_05c3f8e106;
-        let k_585b3da3ce = h_0e81779363;
         let k_586c595677 = h_74ed9f86b6;
         let k_5871a61b0a = h_05c3f8e106;
-        let k_58b23dbfba = h_f8304ce48d;
-        let k_58b648a8bb = h_0e81779363;
+        let k_58b23dbfba = h_0c6fbebb35;
         let k_58bf854d3f = h_daba540661;
-        let k_58ce8d0b6e = h_04cfcbd131;
+        let k_58e57952b9 = h_a7932e5189;
         let k_58f6cd983d = h_1fe9c8964e;
         let k_58f8ed3981 = h_da2c9e1c13;
         let k_590d8eba6d = rocket_mass;
-        let k_592826c29e = h_0e81779363;
         let h_83cf6184bf = h_1ad1ec8776 + h_54525e1173;
         let h_6e3ab8f168 = -(h_83cf6184bf);
         let k_593f8bd7a0 = h_6e3ab8f168;
@@ -8820,32 +7304,27 @@ impl<T: Real> Prepared<T> {
         let k_59db99eb12 = h_bff48ea939;
         let k_59de097297 = h_0fb52f0d8e;
         let k_59e745fcab = h_29a37f5a5f;
-        let k_5a02e1aeb9 = h_012456d770;
+        let k_59f492971e = h_daba540661;
+        let k_5a02e1aeb9 = h_e26712f97f;
         let k_5a449d7d1f = h_daba540661;
         let k_5a4caae0f8 = h_ef4147a03d;
         let k_5a59fceecf = h_b4b6a7f18a;
-        let k_5a6b227a8a = h_012456d770;
-        let k_5a6e7bbdf8 = h_fc69cb6b99;
+        let k_5a6b227a8a = h_e26712f97f;
         let k_5a828b7146 = h_88c202e4da;
-        let k_5a9b5f3856 = h_3ab74db1a6;
-        let k_5a9b7528df = h_04cfcbd131;
         let k_5a9f22e889 = h_b646aaa391;
         let k_5aa3b66193 = h_a34fa831d0;
-        let k_5aa9d13703 = h_1fe9c8964e;
         let k_5aaa235a6a = h_1749f7ecef;
         let k_5aad9770c0 = h_532b717602;
         let h_28e5f36f38 = cm_height * gravity;
         let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
         let k_5abedf8bb5 = h_47a8feae56;
-        let k_5abeec30c9 = h_af4a47edaa;
         let k_5aced63166 = h_e440db9e8a;
         let h_caabfae47e = -(turret_torsion_stiffness);
         let k_5ad0851f36 = h_caabfae47e;
-        let k_5ad4f4f828 = h_d3bcb65c9c;
-        let h_55c02e3384 = h_54d6940b01 * h_dd98c53862;
-        let h_8c79c10cf5 = h_838a925fd1 * turret_mass;
-        let h_131259505a = h_55c02e3384 * h_8c79c10cf5;
-        let k_5adb5e2fb3 = h_131259505a;
+        let k_5ad4f4f828 = h_dff8589eca;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
+        let h_e6ed4f8912 = h_280e070f6d * h_c1d8ee4036;
+        let k_5adb5e2fb3 = h_e6ed4f8912;
         let h_b35df42ad6 = T::c(-4.0) * gravity * h_9dcd04426b;
         let h_6a5c2b2e42 = h_8076f4d16a + h_b35df42ad6;
         let h_2484de134a = h_6a5c2b2e42 * ramp_length;
@@ -8857,67 +7336,51 @@ impl<T: Real> Prepared<T> {
         let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_0b22b51638 = gravity * turret_x;
-        let h_307c9384a3 = carriage_mass * h_838a925fd1;
-        let h_588ba29bad = h_0b22b51638 * h_307c9384a3;
-        let k_5b05ba6a2c = h_588ba29bad;
-        let k_5b0f4a00c9 = h_eb53bbb13a;
+        let h_4d01e30aa7 = h_0b22b51638 * h_838a925fd1;
+        let h_b146ef9c40 = carriage_mass * h_4d01e30aa7;
+        let k_5b05ba6a2c = h_b146ef9c40;
         let k_5b2b4a2459 = h_a421bd4402;
         let h_a6388191fb = h_38758171ef * h_6881798312;
         let k_5b40fef686 = h_a6388191fb;
-        let k_5b6fdb91ca = h_2c3df897b4;
         let k_5b7033e9c1 = h_03229c8bd9;
         let k_5b7514138e = h_769b7c5fcd;
-        let k_5b906c7b4f = h_0e81779363;
         let k_5ba5f85d62 = h_d0db79ab06;
         let h_b220256581 = T::c(0.1875) * h_7a402b5b5c;
         let k_5bb900b8e7 = h_b220256581;
         let k_5bc31d5f38 = h_56bb665b96;
-        let k_5bceab1b17 = rocket_mass;
         let k_5bdb77614b = h_5832317bce;
         let k_5bf4a93164 = h_54d6940b01;
         let k_5bf7cc472f = h_6881798312;
-        let k_5c0b9a1b9f = h_792752d985;
         let k_5c1d049a08 = h_471e83b59d;
         let k_5c1fe9d7b9 = h_74ed9f86b6;
-        let k_5c21cf72bf = h_792752d985;
         let k_5c2ef72356 = h_03229c8bd9;
         let k_5c6da56916 = h_002ca46d64;
         let h_dee5e73394 = h_41913e95a6 + h_513145bb64;
         let h_6d16427bbc = ground_stiffness_a_left * h_dee5e73394;
         let k_5c6e908e46 = h_6d16427bbc;
-        let h_6fce3c842d = -(carriage_mass);
-        let h_ca02157d29 = h_6fce3c842d * h_7bd940dc30;
-        let k_5c70fb9e19 = h_ca02157d29;
-        let k_5c722cf2f0 = h_f8304ce48d;
+        let h_29c2c9617a = carriage_mass * h_ecb166cf3b;
+        let k_5c70fb9e19 = h_29c2c9617a;
+        let k_5c722cf2f0 = h_0c6fbebb35;
         let k_5c94d53b5c = rocket_mass;
         let k_5c9587c8d5 = h_54d6940b01;
+        let k_5c99f8e99a = rocket_mass;
         let k_5c9feb5103 = h_1da98d1ef8;
-        let k_5ca88d380a = h_9b451609f8;
-        let k_5cb1ba0635 = h_bada1b5ff4;
+        let k_5ca88d380a = h_8be9bc3d03;
         let k_5cd0b9f1d1 = h_a3877d21b7;
         let k_5cd353d54a = h_a3877d21b7;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
-        let k_5cd5bd6616 = h_0e81779363;
+        let k_5ce2144050 = h_07539831b3;
         let k_5cfdf08b22 = h_2a21e6af15;
         let k_5d037d8a01 = h_0fb52f0d8e;
-        let k_5d0e8259e3 = h_8942c2c7fa;
-        let k_5d2378bd49 = h_1fe9c8964e;
         let k_5d4218d49e = h_2a77c5a555;
         let k_5d563d6809 = h_0e81779363;
         let k_5d69475000 = h_7b7defd9ee;
-        let k_5d84c7727e = h_0e81779363;
         let k_5d88b2f4d1 = h_70261b61fc;
-        let k_5d934e540a = h_bff48ea939;
         let k_5d98fa8008 = h_4bcb93bd62;
-        let k_5da6bad206 = h_0e81779363;
         let k_5dad2a38bd = rocket_mass;
-        let k_5dadcd4237 = h_c950958e2f;
-        let k_5db01787ca = h_b77fa2d52e;
-        let k_5dbc68dfff = rocket_mass;
+        let k_5db01787ca = h_abbe452a97;
         let k_5dc47a1de8 = h_88c202e4da;
-        let k_5dcb17feef = h_1fe9c8964e;
-        let k_5dde149155 = rocket_mass;
         let h_6792a618a1 = T::c(2.0) * h_c7010e2ec1;
         let h_7bd046ec16 = h_5b80f0e186 * h_7bd940dc30;
         let h_b95aa9880d = h_6792a618a1 + h_7bd046ec16;
@@ -8927,65 +7390,51 @@ impl<T: Real> Prepared<T> {
         let k_5dfd85ef1f = h_0c59177c40;
         let k_5e0809310e = h_30aedd7e67;
         let k_5e27398f0c = h_35984a0981;
-        let k_5e34ba64b7 = h_0257a5cc08;
         let k_5e371d83cb = rocket_mass;
         let k_5e3cbbbbc3 = h_fcc68df7f1;
-        let k_5e3da94206 = h_0e81779363;
         let k_5e3ed968c1 = rocket_mass;
         let k_5e420da489 = h_ba85c52569;
         let k_5e494278c4 = h_683176ee59;
         let k_5e49f054e5 = h_8ddbdcc1b5;
         let k_5e61424071 = h_d878ba9437;
-        let k_5e656c378b = h_daba540661;
-        let k_5e6a64ff15 = h_0e81779363;
-        let h_0943aa896f = T::c(0.3333333333333333) * h_04238f17a4;
-        let k_5e6c183e14 = h_0943aa896f;
         let k_5e6c5f9969 = h_05c3f8e106;
-        let k_5e76ee48ff = h_05c3f8e106;
         let k_5e786ca279 = h_3f10c1f2c4;
-        let k_5e839e3968 = h_b77fa2d52e;
-        let k_5ea6c6431f = h_02b7c72896;
+        let k_5e839e3968 = h_abbe452a97;
+        let k_5ea6c6431f = h_c66bf3c707;
         let k_5eb406f304 = h_1fe9c8964e;
         let k_5ec62adab2 = h_880cb924a9;
         let k_5ed9e96c6a = h_8ddbdcc1b5;
+        let k_5eda46bcc9 = rocket_mass;
         let k_5edc44c057 = h_54d6940b01;
         let k_5ee903d891 = h_d11d730cc5;
         let k_5ef280ec5c = h_d878ba9437;
-        let k_5ef607e6c5 = h_05cc097735;
-        let k_5f02e01713 = h_0e81779363;
         let k_5f10983ba7 = h_43c56a2771;
         let k_5f151f6df7 = h_6806489c03;
-        let k_5f1ebb93dd = h_fc69cb6b99;
-        let k_5f1f87c195 = h_04cfcbd131;
         let k_5f3f273923 = rocket_mass;
         let k_5f3fa83dc7 = h_8aefc886e9;
-        let k_5f45af3bde = h_04cfcbd131;
         let k_5f4aa876e5 = h_cc97cce4d4;
         let h_63f9a29ce0 = girder_damping * h_1e4675ee35;
         let k_5f4aad76e5 = h_63f9a29ce0;
-        let h_18c2819690 = h_3985428a4f * h_fcc68df7f1;
-        let k_5f5a36e047 = h_18c2819690;
+        let h_418f9d9ebf = tube_lateral_offset * tube_lateral_offset;
+        let h_d13e3f6cbd = h_3e7d0c87a8 * h_dd98c53862;
+        let h_e6f334e63c = h_84353743fb * tube_lateral_offset;
+        let h_1aaaac4f69 = h_d13e3f6cbd + h_e6f334e63c;
+        let h_43b0f31e25 = h_1aaaac4f69 * h_3e7d0c87a8;
+        let h_e838807ada = h_38758171ef + h_418f9d9ebf + h_43b0f31e25 + h_5971121d5f;
+        let h_02c9f65941 = h_e838807ada * h_fcc68df7f1;
+        let k_5f5a36e047 = h_02c9f65941;
         let k_5f62dcb6f2 = h_38a01073dc;
         let k_5f918ce0d9 = h_8ddbdcc1b5;
         let k_5face2a4f8 = h_37847bcd5b;
         let k_5fadc1b64a = h_6881798312;
         let k_5fb584d210 = h_14631c6a69;
-        let k_5fc8640cef = h_6bf39f23d7;
         let k_5fc9b2e5f8 = h_b646aaa391;
-        let k_5fd28ef9db = h_af4a47edaa;
         let k_5fe5a5d2c5 = h_0fb52f0d8e;
-        let k_5fe6c6a508 = h_0e81779363;
         let k_5fe8d57a5c = h_eb53bbb13a;
         let k_5ff5010676 = h_8aefc886e9;
-        let k_60097d6e5a = h_3e90b964c2;
-        let k_600e3df37d = h_03229c8bd9;
         let k_600e8066f2 = h_b646aaa391;
-        let k_6017856a96 = h_4f6e71a2e4;
         let k_6019f137b4 = h_4f6e71a2e4;
         let k_601ebb3668 = h_8ddbdcc1b5;
-        let k_6035ebdbe0 = h_6bf39f23d7;
-        let k_603c7287f3 = h_0e81779363;
-        let k_603f978337 = h_3e90b964c2;
         let h_4e9061435d = -(h_b73ccda401);
         let k_6046079a70 = h_4e9061435d;
         let k_60579cdfc3 = h_4f6e71a2e4;
@@ -8993,20 +7442,20 @@ impl<T: Real> Prepared<T> {
         let k_605e734ceb = h_1da98d1ef8;
         let k_606124cde2 = h_afdb3899f9;
         let k_6062d66a3c = h_1da98d1ef8;
+        let k_607aa382c6 = h_d11d730cc5;
         let k_607f0ed573 = h_54d6940b01;
         let h_fa622a6e64 = T::c(-0.3333333333333333) * h_61f84ddebb;
         let k_609d520237 = h_fa622a6e64;
         let k_60ca25c97b = h_4f6e71a2e4;
         let k_60cc040079 = h_d11d730cc5;
+        let k_60d88e9103 = h_a7932e5189;
         let k_60e5ca7a14 = h_07539831b3;
         let k_6102722d1e = h_730d63819f;
-        let k_6102e560f2 = h_0e81779363;
         let h_d400e063e1 = h_0ab257403d * h_5832317bce;
         let k_6111e3ffb7 = h_d400e063e1;
         let k_6125eb7acb = h_fc69cb6b99;
         let k_61577a5b32 = h_d11d730cc5;
         let k_615ea1d7b9 = h_b646aaa391;
-        let k_6171e9f1e1 = h_0e81779363;
         let k_61767d7a8e = h_6e66ee43b1;
         let k_618d5f65de = h_1fe9c8964e;
         let h_ab1796f4a5 = h_7bd940dc30 * tube_vertical_offset;
@@ -9017,62 +7466,47 @@ impl<T: Real> Prepared<T> {
         let k_61a3279899 = h_6881798312;
         let k_61a493fb90 = rocket_mass;
         let k_61b0b2bddb = h_d11d730cc5;
+        let k_61b9e20259 = rocket_mass;
         let h_51f2abf901 = T::c(-3.0) * h_d16e7331ff;
         let k_61bcde3ec9 = h_51f2abf901;
         let h_0099c43a37 = T::c(0.275) * h_9ee70312c4;
         let k_61d4508cb6 = h_0099c43a37;
         let k_61d9236e33 = h_1fe9c8964e;
-        let k_61fad0adc9 = h_05c3f8e106;
         let k_61fd5f992a = rocket_mass;
-        let h_e5ec14bd34 = h_da6c12bf2c * h_e816f7b1e2;
-        let k_62028b53d4 = h_e5ec14bd34;
         let h_91531c1d4b = T::c(0.75) * h_1fee1cc90a;
         let k_620bc77618 = h_91531c1d4b;
         let k_6222e556cd = h_bcaa8d1793;
         let k_6229212235 = h_aba9b8dc41;
-        let k_622c979d45 = h_af4a47edaa;
-        let k_6234d83c81 = h_05c3f8e106;
         let k_6236d7cd82 = h_632dc6ff37;
         let k_624e0528e4 = h_d0a8aa71f4;
-        let k_62540bbb1e = h_0257a5cc08;
         let k_626f37e3f1 = h_4bcb93bd62;
         let k_627118de26 = h_bff48ea939;
-        let k_6293b7d0df = h_0e81779363;
         let k_62b0f44542 = h_3e7d0c87a8;
         let h_c11d0d6e34 = h_35f8ad207f * h_9af1ac30e0;
         let k_62b6f62cb7 = h_c11d0d6e34;
         let k_62b810df3b = h_bd9d799d55;
-        let k_62b844e03a = h_03229c8bd9;
         let k_62bcd8526d = h_6881798312;
-        let k_62c73ac545 = h_68b8b6e65a;
-        let k_62dd65e64f = rocket_mass;
-        let k_62f2f596cc = rocket_mass;
         let k_630978c357 = h_b646aaa391;
-        let k_631e5a0302 = h_f2b85a9d4c;
+        let h_dc0b45988e = h_5e862e711c + h_9ce77a9969;
+        let k_631e5a0302 = h_dc0b45988e;
         let k_6332084d84 = h_36be9d3df0;
         let k_634f7bfe52 = h_4f6e71a2e4;
         let k_63595f973e = h_8ddbdcc1b5;
         let k_6359b5e42d = h_da84d9cc34;
         let k_6359dcd9f7 = h_bf62b07fdd;
         let k_635fb564ea = h_7e38f04e81;
-        let k_636b883304 = rocket_mass;
-        let h_ea69842ea0 = gravity * pivot_z;
-        let h_bb0516a8b8 = h_28e5f36f38 + h_ea69842ea0;
-        let h_05d57cd14a = h_1fee1cc90a * h_bb0516a8b8;
-        let k_6371a2207f = h_05d57cd14a;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_986b306633 = h_2d68f0464a * h_813c2804ce;
+        let k_6371a2207f = h_986b306633;
         let k_639a91a93e = h_05c3f8e106;
-        let k_63a9fa865c = h_4f6e71a2e4;
         let k_63ba893872 = h_a59d7f56d6;
-        let k_63be5b5161 = h_03229c8bd9;
         let k_63cc41a175 = h_03229c8bd9;
         let k_63e36b3114 = rocket_mass;
+        let k_63e3b4a934 = h_1fe9c8964e;
         let k_63fe9d5bd5 = h_c4d2d491fc;
         let h_1f8fd54c4c = h_1fe9c8964e * h_38758171ef;
         let k_6408aab5d7 = h_1f8fd54c4c;
-        let k_640fad0cde = h_0e81779363;
         let k_6410d6287c = h_4dea65bf41;
-        let k_641b2ef723 = h_0e81779363;
-        let k_641ca0ecc8 = h_fc69cb6b99;
         let k_642dfdb827 = tube_vertical_offset;
         let k_644eefd345 = tube_vertical_offset;
         let k_6464b7ac62 = h_a3877d21b7;
@@ -9082,31 +7516,22 @@ impl<T: Real> Prepared<T> {
         let k_6484d9da93 = h_6b2f3bc785;
         let k_6485390b32 = h_ce74d220b6;
         let k_6487e25d7f = h_a3877d21b7;
-        let k_648a09f49c = h_1fe9c8964e;
-        let k_64ce672149 = h_4f6e71a2e4;
         let k_64d66b9fc0 = h_95af5d52d8;
         let k_64ded50da2 = h_2a77c5a555;
         let k_64df5e7750 = h_05c3f8e106;
         let k_64e9a1a637 = h_4f6e71a2e4;
-        let k_64ee516804 = h_04cfcbd131;
         let k_64f241da3f = h_f674d48aca;
         let k_64f5620c71 = rocket_mass;
-        let k_64ffec326a = h_0e81779363;
         let k_6500d5fe31 = h_d0db79ab06;
         let k_65121fd097 = h_518e221309;
         let k_6538240756 = h_b646aaa391;
         let k_653b67872b = h_ba85c52569;
-        let k_654df8e299 = h_3e90b964c2;
-        let k_6553fba0c4 = rocket_mass;
-        let k_655b6214b4 = rocket_mass;
         let k_6561b33afe = h_b603917a24;
-        let k_656332554d = h_eda47261ac;
         let k_658c552de1 = h_bbbecf19a1;
-        let k_65a3fc1f42 = h_6ecace12b4;
+        let k_65a3fc1f42 = h_2013b37483;
         let h_d0b1dfcdf9 = -(h_f1e4d6a2c2);
         let k_65a69d8429 = h_d0b1dfcdf9;
         let k_65aaffecdd = h_50ff316469;
-        let k_65b9f66f8b = h_0e81779363;
         let h_c731127b99 = T::c(0.11785714285714285) * h_1fee1cc90a;
         let k_65c4f6d41c = h_c731127b99;
         let k_65ded5c295 = h_2a21e6af15;
@@ -9114,48 +7539,35 @@ impl<T: Real> Prepared<T> {
         let k_65e71a9c8a = rocket_mass;
         let k_65e8a4fb00 = h_5c9a2d12c3;
         let k_65ecd791a5 = h_52e9c20597;
-        let k_65ed511ca8 = h_0257a5cc08;
-        let k_65f008d42f = h_4f6e71a2e4;
-        let k_6604d8668b = rocket_mass;
         let k_662510e463 = h_8ddbdcc1b5;
+        let k_667075d14a = h_1fe9c8964e;
         let k_667c14d4ed = h_30aedd7e67;
         let k_6692305b71 = rocket_mass;
         let k_66c596b5da = h_3e7d0c87a8;
         let k_66e1b66211 = h_1fe9c8964e;
         let k_66ec523b2e = h_fc69cb6b99;
-        let k_6720b72aab = h_b77fa2d52e;
-        let k_672b28d3ba = h_320286a699;
         let k_6736d69731 = h_2a77c5a555;
-        let k_673c5f2bc0 = h_8942c2c7fa;
         let k_67556b7c98 = rocket_mass;
-        let k_6764959bb0 = h_0e81779363;
+        let k_678d231dfa = rocket_mass;
         let k_679890f82b = h_0e81779363;
         let k_67b6da7f5f = h_1fe9c8964e;
-        let k_67c373c40b = h_950e2de82d;
-        let k_67c621afa3 = h_4f6e71a2e4;
         let k_67e7aff4a3 = h_c850d96106;
         let k_67f33b0ee0 = rocket_mass;
-        let k_67fff62b0f = h_6a9d739c87;
         let h_c5db3eb376 = T::c(3.0) * h_adf94cd3c4;
         let h_ba9353e942 = h_2b1a8a985f * h_c5db3eb376;
         let k_680a1d978c = h_ba9353e942;
-        let k_680c9515df = h_1fe9c8964e;
         let k_680f3bfda5 = h_8ddbdcc1b5;
         let k_6816bb7277 = h_8ddbdcc1b5;
-        let k_684109d05d = h_1fe9c8964e;
-        let k_6875e2713f = h_97d1aee53b;
-        let k_68779f688d = h_f8304ce48d;
+        let k_68779f688d = h_0c6fbebb35;
         let k_687c0d5f28 = h_f473dc9329;
-        let k_68827c7cf9 = rocket_mass;
         let k_68a920953f = h_54d6940b01;
         let k_68d2d690b8 = rocket_mass;
         let k_68d2e46c62 = h_63f9a29ce0;
+        let k_68d791505e = h_835a26ae05;
         let k_68d9781e25 = ground_stiffness_d_right;
-        let k_68ec88f9f0 = h_1fe9c8964e;
         let h_5287236e1c = h_37c75d0421 * h_87f8210214;
         let k_68f37a5945 = h_5287236e1c;
         let k_6907544243 = h_29a37f5a5f;
-        let k_691366b2a9 = h_4f6e71a2e4;
         let k_6920e87eea = h_0fb52f0d8e;
         let h_bfd6cea2dc = T::c(-6.0) * h_44c80418b1;
         let h_496512eb76 = h_91a89fd084 + h_bfd6cea2dc;
@@ -9165,7 +7577,6 @@ impl<T: Real> Prepared<T> {
         let h_a090089864 = T::c(0.08333333333333333) * h_438b43144a;
         let k_6928cf78f8 = h_a090089864;
         let k_69632379f0 = h_af4a47edaa;
-        let k_6965ac09bd = h_b77fa2d52e;
         let k_69802e6932 = rocket_mass;
         let k_69a2528aa3 = h_daba540661;
         let k_69a9c91b79 = h_584a904873;
@@ -9173,8 +7584,8 @@ impl<T: Real> Prepared<T> {
         let k_69b95be9ee = h_a3877d21b7;
         let k_69c7cca35b = h_7b29504937;
         let k_69d5b6e24c = h_4f6e71a2e4;
-        let k_69ef40398a = h_0257a5cc08;
         let k_6a0687523b = h_8ddbdcc1b5;
+        let k_6a1c773ace = h_c5070e4871;
         let h_e231e6d1f0 = T::c(-0.375) * h_2d68f0464a;
         let k_6a21807dae = h_e231e6d1f0;
         let k_6a3590282c = h_c3d3a49455;
@@ -9182,13 +7593,10 @@ impl<T: Real> Prepared<T> {
         let k_6a4e85ca67 = h_54d6940b01;
         let k_6a57596339 = h_8ddbdcc1b5;
         let k_6a643bfc9a = h_6e62ce2500;
-        let k_6a6780ad36 = h_0fb52f0d8e;
         let k_6a8018103f = h_ba3f23eca9;
+        let k_6a83480a2c = h_1fe9c8964e;
         let k_6a9ac1bd05 = h_a3877d21b7;
-        let k_6aa267a37d = h_0e81779363;
         let k_6aa2f0c7be = h_838a925fd1;
-        let k_6aa5d5df36 = h_4f6e71a2e4;
-        let k_6ab423dceb = h_0e81779363;
         let k_6ab75638b6 = h_4f71783a81;
         let k_6ac5a82667 = h_0257a5cc08;
         let k_6ad0795d57 = h_1fe9c8964e;
@@ -9196,131 +7604,90 @@ impl<T: Real> Prepared<T> {
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
-        let k_6adc3b6059 = h_0e81779363;
         let k_6ae2317386 = h_1da98d1ef8;
-        let k_6b04c025e7 = h_68b8b6e65a;
+        let k_6af43748ed = h_ecb166cf3b;
         let k_6b09323496 = tube_vertical_offset;
+        let k_6b0ca11054 = h_1fe9c8964e;
         let k_6b15247ccd = h_1819933b4b;
-        let k_6b171842ed = h_461e6fe0c8;
-        let k_6b2b74ce2b = h_e4bd843e37;
         let k_6b2c699b36 = h_1da98d1ef8;
         let k_6b2ee8166a = h_769b7c5fcd;
-        let k_6b39c16926 = h_0257a5cc08;
         let h_b090d6c74c = h_a272403f70 * pivot_z;
-        let h_6b66c999c0 = h_b090d6c74c + h_facfce0e79;
-        let h_0bc81324a1 = h_6b66c999c0 * rocket_mass;
-        let h_4430fdbb95 = h_0bc81324a1 + h_ffd7b96ca9;
-        let h_934d03d8c2 = h_4430fdbb95 * h_79f724e5af;
-        let k_6b3b72027e = h_934d03d8c2;
-        let k_6b5d021d4d = h_af4a47edaa;
-        let k_6b710cfdd5 = h_1fe9c8964e;
+        let h_580d82694c = h_b090d6c74c + h_cec25c90c9;
+        let h_39407f2d41 = h_580d82694c * rocket_mass;
+        let h_6c9102d48f = h_39407f2d41 + h_ffd7b96ca9;
+        let h_07815b16ee = h_6c9102d48f * h_79f724e5af;
+        let k_6b3b72027e = h_07815b16ee;
+        let k_6b736b0975 = h_1fe9c8964e;
         let k_6b7e7b0bb8 = h_1f8fd54c4c;
         let k_6b7f4d0cc4 = h_b646aaa391;
         let k_6b8e883be2 = h_30c7e18eff;
-        let k_6b8f89b9be = h_4f6e71a2e4;
         let k_6ba7bc50c3 = rocket_mass;
-        let k_6ba99c3cee = h_32ce67e0ee;
         let k_6bbc4e2abe = h_4f6e71a2e4;
+        let k_6bc254ab69 = h_1fee1cc90a;
         let k_6bcef97916 = h_1fe9c8964e;
-        let h_a3ae5c4a80 = h_0fa7a92448 * h_4f6e71a2e4;
-        let k_6bcf954769 = h_a3ae5c4a80;
         let k_6be51060c5 = h_03229c8bd9;
         let k_6be7b2b83d = h_49694d9b9c;
-        let k_6bf3f49b62 = h_68b8b6e65a;
-        let k_6bfd5a63ea = h_0e81779363;
+        let k_6c077b3966 = rocket_mass;
         let k_6c2d8b1231 = h_ba9353e942;
-        let k_6c38eaf163 = rocket_mass;
-        let k_6c3ab4e73d = h_3e90b964c2;
-        let k_6c41c150e5 = h_0e81779363;
         let k_6c572c9ee1 = h_4bcb93bd62;
-        let k_6c6c1b0b76 = h_6806489c03;
-        let k_6c6e5c7dea = h_f2b85a9d4c;
+        let k_6c6e5c7dea = h_dc0b45988e;
         let k_6c705dac5f = h_a249893082;
         let k_6c7193dde3 = h_754d895749;
-        let h_67ec219f52 = h_bb0516a8b8 * rocket_mass;
-        let k_6c9b764687 = h_67ec219f52;
+        let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
+        let k_6c9b764687 = h_a8095d87f3;
         let h_be8cc2cc3b = T::c(0.5) * ground_damping_a_right;
         let k_6ca2028287 = h_be8cc2cc3b;
         let k_6cbe265d16 = h_4bcb93bd62;
         let k_6ce153a1e9 = h_30aedd7e67;
         let k_6d0e4415d2 = h_9f2351509a;
         let k_6d26b78d5d = h_af4a47edaa;
-        let k_6d2dd51d25 = h_ba85c52569;
-        let k_6d38956831 = h_bff48ea939;
         let k_6d3923a2bf = h_b603917a24;
         let h_35dd0e3a0c = h_b7863b83fb + h_d8e3416e9f;
         let h_7ee39bd911 = T::c(-0.5) * h_35dd0e3a0c;
         let k_6d4e7e9ac4 = h_7ee39bd911;
         let k_6d70af6b53 = h_5832317bce;
-        let k_6d950c91af = h_1fe9c8964e;
         let k_6daa50e79f = h_95af5d52d8;
-        let k_6daf977c32 = h_0e81779363;
         let k_6ddebf3cbb = h_30c7e18eff;
-        let h_d45a63e34b = h_1fe9c8964e * h_d0632c8608;
-        let k_6ddfbd81c1 = h_d45a63e34b;
-        let k_6de9f24ef4 = h_0e81779363;
         let k_6def568ae8 = h_3ab74db1a6;
-        let k_6e04aae736 = h_d11d730cc5;
-        let k_6e065b5ac1 = h_0fb52f0d8e;
-        let k_6e1916c751 = h_4f6e71a2e4;
         let k_6e1e9dea01 = h_36be9d3df0;
         let k_6e20c9869a = pivot_z;
         let k_6e225b4164 = h_0fb52f0d8e;
-        let k_6e2b0d5fd3 = h_4f6e71a2e4;
         let k_6e3664d249 = h_880cb924a9;
-        let k_6e3b2da709 = h_4f6e71a2e4;
         let k_6e3fb7af77 = h_838a925fd1;
-        let h_852c5ca325 = h_43bde59b47 * h_7bd940dc30;
-        let k_6e467e6057 = h_852c5ca325;
         let k_6e4fd6113a = h_e121d97fec;
         let k_6e54a30748 = h_4f6e71a2e4;
         let k_6e5fc4b3e6 = h_4f6e71a2e4;
         let k_6e6828019d = h_43bde59b47;
         let k_6e71031402 = h_2a21e6af15;
-        let k_6e713c5eba = h_05c3f8e106;
         let k_6e841f44c3 = h_1da98d1ef8;
-        let k_6e8b1da51b = h_d0db79ab06;
         let k_6e8f9d9778 = h_6f16c35e5f;
-        let k_6ea31ddc62 = h_af4a47edaa;
         let k_6ebba0ac7b = h_7ee1aaffde;
+        let k_6ec1c4f1cf = h_fc3e6c00ca;
         let k_6ecfcdda0b = h_29a37f5a5f;
-        let k_6ecffb4f22 = h_9263971419;
         let k_6eddeeabea = h_fcc68df7f1;
         let h_ace7664689 = h_1ad1ec8776 + h_3ba6c76628;
         let h_f51fbe7f72 = -(h_ace7664689);
         let k_6ee306d53b = h_f51fbe7f72;
         let k_6ef59439ee = rocket_mass;
-        let k_6f1530937f = h_4f6e71a2e4;
-        let k_6f1aa73922 = h_0257a5cc08;
-        let k_6f4bd858fa = h_30aedd7e67;
-        let k_6f4f92b3b6 = h_ba85c52569;
         let k_6f53a62186 = h_1fe9c8964e;
         let k_6f5b9a7b19 = h_8ddbdcc1b5;
         let k_6f7828f9dd = h_683176ee59;
         let k_6f81081fee = h_1749f7ecef;
-        let k_6f84ba23e2 = h_6a9d739c87;
         let k_6f8754d93f = h_1fe9c8964e;
         let k_6f87592aa3 = h_05c3f8e106;
         let k_6f98aaf9d1 = h_3e7d0c87a8;
-        let k_6fa4964524 = h_0083bfb883;
         let k_6fa52f1382 = h_6881798312;
         let k_6faacbe846 = h_fa5a6f9328;
         let k_6fada60dcd = h_48c329c9b1;
         let k_6fb2ec0688 = h_fb1af1934b;
-        let k_6fc9e2be96 = h_05c3f8e106;
         let k_6fd1506f38 = h_54d6940b01;
         let k_6fe33664a1 = h_44c80418b1;
         let h_bd6402d872 = T::c(-0.16666666666666666) * h_547492b274;
         let k_70269c0525 = h_bd6402d872;
         let k_702d576713 = rocket_mass;
-        let k_7048d3a88e = h_af4a47edaa;
-        let k_705c7767e6 = h_769b7c5fcd;
-        let k_706482fef0 = h_4f6e71a2e4;
         let k_7067fabc51 = h_1fe9c8964e;
         let k_707306f39b = h_6881798312;
         let k_7079c5ae71 = h_1fe9c8964e;
-        let k_708df1f821 = rocket_mass;
-        let k_709f34797d = h_0257a5cc08;
         let k_709ff636ba = h_35984a0981;
         let k_70ca689018 = h_ba85c52569;
         let h_1694bc4c6a = h_d4dff94e2b.cos();
@@ -9330,71 +7697,62 @@ impl<T: Real> Prepared<T> {
         let k_710bf2bad9 = h_8ddbdcc1b5;
         let k_711295f7b2 = h_b9cd1964b1;
         let k_713283144b = h_4f6e71a2e4;
-        let k_713ae31b85 = h_fecee984c8;
+        let k_714fb42166 = h_daba540661;
+        let h_41fdb95d00 = T::c(0.016666666666666666) * h_dd50cc9a6a;
+        let k_7159bc1001 = h_41fdb95d00;
         let k_71938c5bac = h_8942c2c7fa;
         let h_623ebb6ea5 = h_d16e7331ff * ramp_damping;
         let h_f0bc9892ba = h_2b1a8a985f * h_623ebb6ea5;
         let h_39922a293f = T::c(1.5) * h_f0bc9892ba;
         let k_7194c0e094 = h_39922a293f;
         let k_71958d34a5 = h_5ce7ffe34d;
-        let k_71a0b9cfdf = h_d0db79ab06;
-        let k_71a4a28c37 = h_c13546df7c;
-        let k_71b48ad0ca = h_1fe9c8964e;
         let k_71d45ef691 = h_2a77c5a555;
-        let k_71d4f3d15d = h_30aedd7e67;
-        let k_71d823114c = h_1fe9c8964e;
+        let k_71e3ebf4d0 = h_4dea65bf41;
         let k_71e4b9d7d1 = tube_vertical_offset;
-        let k_71f65c6aab = rocket_mass;
         let k_71ff79909e = h_4f6e71a2e4;
-        let k_7203111e60 = h_f8304ce48d;
+        let k_7203111e60 = h_0c6fbebb35;
         let k_7216d05009 = h_0e81779363;
         let k_72187f35db = h_1fe9c8964e;
         let k_721bf864c8 = h_838a925fd1;
-        let k_7227209183 = h_9b451609f8;
+        let k_7227209183 = h_8be9bc3d03;
         let k_72416760cf = rocket_mass;
         let k_72666b737e = h_b646aaa391;
+        let h_ca2e0a09f7 = h_05c3f8e106 * h_f32cd54148;
+        let h_b799b9d41a = h_ca2e0a09f7 + h_e4bd843e37;
         let h_ed4287f106 = T::c(-0.5) * h_b799b9d41a;
         let k_7266749802 = h_ed4287f106;
+        let k_726768d36d = tube_vertical_offset;
         let k_726ea85237 = h_57df6dbd81;
-        let k_728d28b3a6 = rocket_mass;
         let k_7297c5502d = h_6881798312;
         let k_72b954ac0f = h_d11d730cc5;
-        let k_72cb83367e = h_4f6e71a2e4;
         let k_72dc2bc3d2 = h_6e3ab8f168;
         let k_72ffd60707 = h_eb53bbb13a;
-        let k_7318abfdac = h_af4a47edaa;
         let k_731ba435d9 = h_3e7d0c87a8;
         let k_732b5cdb63 = h_3e7d0c87a8;
         let k_7331065556 = h_3e7d0c87a8;
-        let k_733c0cbb26 = h_ba85c52569;
         let k_7351e95bc3 = h_4f6e71a2e4;
         let k_7360160a0d = h_bff48ea939;
         let h_44fb8b42bc = h_5832317bce * h_d0632c8608;
         let k_7376af2e2f = h_44fb8b42bc;
         let k_737cd481a3 = h_a3877d21b7;
-        let k_73968097a3 = h_af4a47edaa;
-        let k_73ac3a3f0d = h_d3bcb65c9c;
+        let k_73ac3a3f0d = h_dff8589eca;
         let k_73b9f5f132 = h_5832317bce;
         let h_66f3f53edd = h_1749f7ecef * h_97e8cc78d4;
         let k_73bd84d87f = h_66f3f53edd;
         let k_73bdac272c = h_4f6e71a2e4;
         let k_73d2298316 = h_582e398b1c;
-        let k_73e389b25f = h_fc69cb6b99;
         let k_73ee1c6384 = h_a34fa831d0;
         let k_73f2823405 = h_0fb52f0d8e;
+        let k_73f35194a5 = rocket_mass;
         let k_73f8e51c83 = rocket_mass;
-        let k_7425869b32 = rocket_mass;
-        let k_742dddf190 = h_44c80418b1;
+        let k_7404a33aac = rocket_mass;
         let k_742e5b409f = h_4f6e71a2e4;
-        let k_743b6804bc = h_792752d985;
         let k_7449f1f90a = h_fcc68df7f1;
-        let k_74507b62c6 = h_0e81779363;
         let k_74534dbf53 = h_3e7d0c87a8;
         let h_d7b8f0a90f = gravity * h_43bde59b47;
         let k_745805888e = h_d7b8f0a90f;
         let k_747b5c89d0 = h_54d6940b01;
         let k_748434298a = h_e8a528315a;
-        let k_7491e162f5 = h_05c3f8e106;
         let k_7498149104 = rocket_mass;
         let k_749cc1a832 = h_a3877d21b7;
         let k_74a049593e = h_532b717602;
@@ -9402,27 +7760,24 @@ impl<T: Real> Prepared<T> {
         let k_74b1228060 = h_6881798312;
         let h_f592cb402b = -(h_7e38f04e81);
         let k_74c1c3d05e = h_f592cb402b;
-        let k_74e2feffa2 = h_eb53bbb13a;
+        let k_74e3a13f33 = h_1fe9c8964e;
+        let k_74fcefdcaa = rocket_mass;
         let k_750b05e922 = h_fc3e6c00ca;
         let k_751566e7dc = turret_torsion_stiffness;
         let k_75284b4691 = h_a3877d21b7;
         let k_7552e00316 = h_8ddbdcc1b5;
         let k_759dba48a6 = h_0257a5cc08;
         let k_759f971cd1 = h_4bcb93bd62;
+        let k_75a1fa0fe0 = rocket_mass;
         let k_75b76377d4 = h_7b29504937;
-        let k_75be0ac317 = h_da7cb7fa93;
         let k_75d8fb8144 = h_daba540661;
+        let k_75db391e0c = h_fc3e6c00ca;
         let k_7623f2db45 = h_5c9a2d12c3;
         let k_762d69c6ff = h_0e81779363;
         let k_764194d5d9 = h_6e0eb18b4c;
         let k_764333ede3 = h_54d6940b01;
-        let k_76466526d5 = rocket_mass;
-        let k_764e5b5d1b = h_ce74d220b6;
         let k_766145733a = h_8ddbdcc1b5;
-        let k_7666be3117 = h_af4a47edaa;
         let k_767915b0ae = rocket_mass;
-        let k_768bb67991 = h_1fe9c8964e;
-        let k_7697f7885e = h_4f6e71a2e4;
         let k_76a9eb6cdc = h_da2c9e1c13;
         let k_76bf905dd9 = h_5165983eac;
         let k_76c11a6084 = h_9881866fbd;
@@ -9435,21 +7790,12 @@ impl<T: Real> Prepared<T> {
         let k_773e5bc809 = h_1fe9c8964e;
         let k_7750942d90 = h_05c3f8e106;
         let k_7757b72c32 = h_02773fd3db;
-        let k_7768de9020 = h_e2a5cf2cc2;
         let k_7778f1c899 = h_0fb52f0d8e;
-        let k_7783e9e982 = h_0e81779363;
+        let k_77967816c6 = h_fc3e6c00ca;
         let k_779b6e5cf6 = h_2a77c5a555;
-        let k_779f7fed2d = h_0257a5cc08;
-        let k_77b26f6383 = h_05c3f8e106;
-        let k_77b4712167 = h_0083bfb883;
-        let k_77c1fe84db = h_0943aa896f;
         let k_77e9b13ee3 = h_b33d5ae260;
         let k_77ee44b6b4 = h_d46ae3c195;
         let k_78077b068b = h_b646aaa391;
-        let k_780a0d1211 = h_0fb52f0d8e;
-        let k_782c357f76 = rocket_mass;
-        let h_494d40c27e = h_1749f7ecef * h_c7b3370d49;
-        let k_784021989b = h_494d40c27e;
         let k_7863415849 = h_ab1d897048;
         let k_786ed17f43 = h_6f8608e17b;
         let k_787970cf25 = h_1749f7ecef;
@@ -9463,73 +7809,52 @@ impl<T: Real> Prepared<T> {
         let k_78c3739726 = h_880cb924a9;
         let k_78e7aa73e9 = h_1fe9c8964e;
         let k_78ebe5f08b = h_838a925fd1;
-        let k_78ef0f49c8 = h_0e81779363;
-        let k_78f6560c91 = h_4f6e71a2e4;
         let k_78fe3c8087 = h_9a9971c73f;
         let k_791892bf3c = h_4bcb93bd62;
         let k_791a736130 = h_b96cf0865b;
-        let k_79231b4745 = h_1fe9c8964e;
-        let k_79262b9f20 = h_f3d873a1d4;
         let k_7927fb59a3 = h_fc3e6c00ca;
-        let k_7931536842 = h_ecd4f9c822;
+        let k_7931536842 = h_dfa0d38a5e;
         let k_794cf7ae75 = h_4e9061435d;
         let k_7954ff1851 = h_8ddbdcc1b5;
         let k_7988caf5b8 = h_5832317bce;
-        let h_8cb797783f = h_4f6e71a2e4 * h_ffea31a6de;
-        let k_799cd914d5 = h_8cb797783f;
         let k_79bd43a525 = h_4bcb93bd62;
-        let k_79c1a24462 = h_880cb924a9;
+        let k_79cd2a82d4 = h_30aedd7e67;
         let h_d7d35304fc = h_aba9b8dc41 * tube_vertical_offset;
         let k_79e3772375 = h_d7d35304fc;
-        let k_79e5c0c6fb = h_4f6e71a2e4;
-        let k_7a08fa6186 = h_0e81779363;
         let k_7a08ffab7e = h_54d6940b01;
         let k_7a137d0f3c = h_471e83b59d;
         let k_7a4bf32277 = rocket_mass;
+        let h_d45a63e34b = h_1fe9c8964e * h_d0632c8608;
         let k_7a71c0846a = h_d45a63e34b;
         let k_7a8372ef1e = h_af4a47edaa;
         let h_83377db88e = h_86c7335ae5 * h_fcc68df7f1;
         let k_7a8e451b3b = h_83377db88e;
-        let k_7a9a169297 = h_d45a63e34b;
         let k_7a9bb090ae = rocket_mass;
         let k_7aa18eb07e = h_b96cf0865b;
-        let k_7ac01a0ee4 = h_0e81779363;
-        let k_7ac45c8a56 = h_4f6e71a2e4;
         let k_7ac5cbd888 = h_471e83b59d;
         let k_7ac60e89be = rocket_mass;
-        let k_7ac736afc4 = h_05c3f8e106;
-        let k_7ade848841 = h_0e81779363;
-        let k_7af1501de9 = h_4f6e71a2e4;
         let k_7b13976e12 = rocket_mass;
-        let k_7b1e270893 = rocket_mass;
         let k_7b22dced88 = h_30aedd7e67;
         let k_7b2cdd2303 = rocket_mass;
         let k_7b2d435807 = rocket_mass;
-        let k_7b33918559 = rocket_mass;
         let h_a4968ab97f = -(h_dceaca17ea);
         let k_7b3596f347 = h_a4968ab97f;
         let k_7b4f580094 = h_fecee984c8;
-        let k_7b5d785d46 = h_af4a47edaa;
         let k_7b65f2991e = h_2bedf4cce7;
         let k_7b84594842 = h_dc8786c6da;
         let k_7b8ef57007 = h_822b1bf777;
         let k_7ba34b3fb8 = rocket_mass;
-        let k_7bb843f11f = rocket_mass;
         let k_7bc8eb2d02 = h_6116794c7e;
+        let k_7bda620f42 = h_1fe9c8964e;
         let k_7bdfddf2d0 = h_cc01b55508;
         let h_f5677a15f1 = T::c(-0.5) * h_6d16427bbc;
         let k_7c01ce2aaf = h_f5677a15f1;
-        let k_7c12d911ba = h_af4a47edaa;
         let k_7c23053842 = h_1749f7ecef;
         let k_7c2e5f6f5b = h_4f6e71a2e4;
         let k_7c333c98a0 = h_3e7d0c87a8;
-        let k_7c56171a34 = rocket_mass;
         let k_7c59cdd578 = h_fc3e6c00ca;
-        let k_7c5e4d447a = h_0e81779363;
-        let h_cdc78ca500 = h_fc69cb6b99 * tube_lateral_offset;
-        let k_7c5fc8e298 = h_cdc78ca500;
-        let k_7c666e6e49 = h_454df5dadf;
-        let k_7c6b9bedb2 = h_05c3f8e106;
+        let h_c23cd9729a = h_54d6940b01 * h_5c43ef6616;
+        let k_7c666e6e49 = h_c23cd9729a;
         let k_7c74e76b9e = h_6f16c35e5f;
         let k_7c98db6640 = h_bff48ea939;
         let k_7ca5272080 = h_fcc68df7f1;
@@ -9542,35 +7867,24 @@ impl<T: Real> Prepared<T> {
         let k_7cd12270d0 = h_ceee0311c1;
         let k_7ce019cc84 = h_1749f7ecef;
         let k_7ce1fcf43b = h_e231e6d1f0;
-        let k_7ce81b3667 = h_0e81779363;
         let k_7cebe6ca37 = h_117249cd2e;
         let k_7cf01879d1 = h_6e66ee43b1;
-        let k_7d1867d95a = h_4f6e71a2e4;
-        let k_7d1e26c321 = h_0e81779363;
-        let k_7d24745b6f = h_792752d985;
-        let k_7d3097153f = h_4f6e71a2e4;
         let k_7d40343356 = h_f3d873a1d4;
         let k_7d49ff96b3 = h_0257a5cc08;
         let k_7d4b2a84ea = h_74ed9f86b6;
-        let k_7d52e3e831 = h_950e2de82d;
         let k_7d59ccbdee = h_3e7d0c87a8;
-        let k_7d5df01a7a = h_af4a47edaa;
-        let h_c168939a04 = h_4f6e71a2e4 * h_ee12c7eebc;
-        let k_7d5f37385d = h_c168939a04;
+        let h_75cb423c4e = T::c(2.0) * h_e440db9e8a;
+        let k_7d5f37385d = h_75cb423c4e;
         let k_7d66cd9260 = h_6e0eb18b4c;
         let k_7d69db90bf = h_fa5a6f9328;
         let h_cfd9bbdc98 = chassis_roll_inertia * h_582887009c;
         let h_b379c8b804 = h_cfd9bbdc98 + h_e9cff92e6d;
         let h_d73d131a73 = T::c(-0.5) * h_b379c8b804;
         let k_7d7867c3f4 = h_d73d131a73;
-        let k_7d8b11abf8 = h_3ab74db1a6;
-        let k_7dd299a3b6 = h_bff48ea939;
-        let k_7dd34f787b = h_68b8b6e65a;
         let k_7dd39a937b = h_fcc68df7f1;
         let k_7df59c1f07 = h_a59d7f56d6;
-        let k_7dfcc0840c = h_db4892d56c;
+        let k_7dfcc0840c = h_5139bcd978;
         let k_7e2f7e84ef = h_838a925fd1;
-        let k_7e4a6fc1e5 = h_af4a47edaa;
         let k_7e4c37e372 = rocket_mass;
         let k_7e5d84b98d = h_d2ec550e64;
         let k_7e8a24ac59 = h_43bde59b47;
@@ -9580,12 +7894,9 @@ impl<T: Real> Prepared<T> {
         let h_f828a69d56 = h_b646aaa391 * support_a;
         let h_8bd8b60508 = h_0664e7193c + h_f828a69d56;
         let k_7eb3a4d357 = h_8bd8b60508;
-        let k_7eb5f6a041 = h_0e81779363;
-        let k_7ec87630cf = h_af4a47edaa;
         let k_7ee70ff6cd = h_1da98d1ef8;
         let k_7efa83b26f = h_5fb60d4c25;
-        let k_7efc5fb0f0 = h_792752d985;
-        let k_7f0b67e358 = h_1fe9c8964e;
+        let k_7efbb1bb74 = h_9881866fbd;
         let k_7f184a96f9 = h_fc69cb6b99;
         let k_7f1beb94a3 = h_97d1aee53b;
         let k_7f2c1574fe = h_6e66ee43b1;
@@ -9593,12 +7904,9 @@ impl<T: Real> Prepared<T> {
         let h_44c7b00753 = h_1fe9c8964e * h_35984a0981;
         let k_7f3f344fd7 = h_44c7b00753;
         let k_7f460ccf68 = h_da2c9e1c13;
-        let k_7f4ea9d436 = h_68b8b6e65a;
         let k_7f748a2203 = h_fcc68df7f1;
         let k_7f872b77f1 = h_fc69cb6b99;
-        let k_7f8c2cd7b2 = h_950e2de82d;
         let k_7f91f64b10 = h_97d1aee53b;
-        let k_7fb21488fe = h_05c3f8e106;
         let k_7fbcb6d246 = rocket_mass;
         let h_ad9521e959 = -(h_fc3f44fcdf);
         let k_7fe2aed827 = h_ad9521e959;
@@ -9608,10 +7916,10 @@ impl<T: Real> Prepared<T> {
         let k_7ff7463a44 = h_0fb52f0d8e;
         let k_800110798e = h_8ddbdcc1b5;
         let k_800a303d63 = h_4f6e71a2e4;
-        let k_800ba8389a = h_950e2de82d;
         let h_2334d70168 = T::c(0.16666666666666666) * h_9bd3a67734 * h_aba9b8dc41;
         let k_801bf35801 = h_2334d70168;
-        let k_80264d0485 = h_1fe9c8964e;
+        let k_803b98f95b = rocket_mass;
+        let h_e6368061be = h_7bd940dc30 * h_bf02c50133;
         let k_804d84c221 = h_e6368061be;
         let k_804f2cd34b = h_b603917a24;
         let k_805f1649a4 = h_3e7d0c87a8;
@@ -9623,26 +7931,20 @@ impl<T: Real> Prepared<T> {
         let k_8069cb2272 = h_92aed94da3;
         let k_808351d921 = h_8228bb279f;
         let k_8086a8bc5a = h_ba85c52569;
-        let k_8088ca704a = h_44c7b00753;
-        let h_e03a6677bb = h_35984a0981 * h_c7b3370d49;
-        let k_8091a2f1e6 = h_e03a6677bb;
         let k_809f3c13e0 = h_0c59177c40;
         let k_80a28c94f7 = h_db383ab13d;
         let k_80a755c79b = h_338747bcbc;
         let k_80a8d2df9c = h_6881798312;
-        let k_80aa09a358 = h_4f6e71a2e4;
         let k_80afc09f91 = h_f0eb11a11f;
         let k_80c3581a63 = h_4bcb93bd62;
         let h_6e8c4eba9c = T::c(0.025) * h_0b7d2fcd12;
         let k_80c7c59d6a = h_6e8c4eba9c;
-        let k_80d29fae45 = h_4f6e71a2e4;
         let k_80e3b88d42 = h_1fe9c8964e;
         let k_80e77f7e5c = h_1fe9c8964e;
-        let k_80f3ddf1e2 = h_30aedd7e67;
-        let k_80f5e6a19c = h_ef58b042d1;
         let k_80f78d6add = h_425cc2405d;
         let k_80f90c8389 = h_5832317bce;
-        let k_80fdd601ab = h_f8304ce48d;
+        let k_80fdd601ab = h_0c6fbebb35;
+        let k_80ff8d452c = h_daba540661;
         let k_8100195d29 = h_838a925fd1;
         let k_810612d114 = h_532b717602;
         let h_2ab7e6576d = h_2bfb94f217 * h_a44190291d;
@@ -9654,16 +7956,12 @@ impl<T: Real> Prepared<T> {
         let h_200771c981 = -(h_e59c1c715c);
         let k_8116486497 = h_200771c981;
         let k_8127dc8343 = h_b646aaa391;
-        let k_81289ee4e4 = rocket_mass;
-        let k_812bb15c46 = h_03229c8bd9;
         let k_812ee57a14 = h_0257a5cc08;
-        let k_814873a115 = h_ff414a5c8d;
         let k_8152fc6e97 = h_3e7d0c87a8;
         let k_8154307bcb = h_ea53675b98;
         let k_8164744e3b = h_0fb52f0d8e;
         let k_8199cf1483 = h_3e7d0c87a8;
         let k_81a5f7dedf = h_5832317bce;
-        let k_81b18c5381 = h_af4a47edaa;
         let k_81d741574b = h_af4a47edaa;
         let k_81fd74fffd = h_3e7d0c87a8;
         let k_81ffff7ddf = h_2baffa2e06;
@@ -9671,37 +7969,29 @@ impl<T: Real> Prepared<T> {
         let k_8216b45c73 = h_09bc687d78;
         let k_8226e4ee75 = h_838a925fd1;
         let k_8231daad5a = h_5fb60d4c25;
-        let k_8233cdcbd5 = h_f3d873a1d4;
         let k_8233f0105a = h_54d6940b01;
         let k_82472f4ae7 = rocket_mass;
-        let k_824ce055f7 = h_4f6e71a2e4;
         let k_824d565449 = h_fcc68df7f1;
-        let k_824f03015b = h_05c3f8e106;
         let k_82645b5ae9 = h_4f6e71a2e4;
         let k_827435353e = h_880cb924a9;
-        let k_82789fed8c = rocket_mass;
-        let k_827d48cafb = h_0e81779363;
+        let k_8279fe2170 = h_1fee1cc90a;
         let k_8289736ff6 = h_8aefc886e9;
         let k_828d4fec18 = h_eeeecea95b;
-        let k_82969b3b00 = h_04cfcbd131;
         let k_829bf43454 = h_a3877d21b7;
         let k_82a78c2b70 = rocket_mass;
         let k_82a991f98a = rocket_mass;
         let k_82afa99ad0 = h_d11d730cc5;
         let k_82cf0f44c7 = rocket_mass;
         let k_82d07a2dbb = tube_lateral_offset;
-        let h_d05e6e9e09 = T::c(0.55) * h_6116794c7e;
-        let k_82d68d435b = h_d05e6e9e09;
         let k_82e1d3d12a = h_3ab74db1a6;
-        let k_82e68bb3ad = h_0fb52f0d8e;
         let k_82e80939a2 = h_bcaa8d1793;
         let k_82fb2324d0 = h_4f6e71a2e4;
         let k_82fd7d4a85 = h_91531c1d4b;
         let k_82ffea6127 = h_ff50d981a6;
         let k_830b0bb9b6 = h_1fe9c8964e;
         let k_830fba2162 = h_471e83b59d;
-        let k_831290fc01 = h_1fe9c8964e;
         let k_8317478e54 = rocket_mass;
+        let k_83207bdd9f = rocket_mass;
         let k_8334cfbea4 = h_c94d981927;
         let k_8340d74f2b = h_4f6e71a2e4;
         let k_834e9a1270 = h_b646aaa391;
@@ -9709,33 +7999,25 @@ impl<T: Real> Prepared<T> {
         let k_836bfacffb = h_5832317bce;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
-        let h_17272da590 = h_0b22b51638 * h_8c79c10cf5;
-        let k_837080fca4 = h_17272da590;
+        let h_e8338372b4 = h_4d01e30aa7 * turret_mass;
+        let k_837080fca4 = h_e8338372b4;
         let k_83834376b4 = h_e8c025052e;
         let k_83834776b4 = h_880cb924a9;
-        let k_83a03c2991 = h_0e81779363;
-        let k_83a45d0df6 = h_ba85c52569;
-        let k_83ab5d3776 = h_f8304ce48d;
+        let k_83ab5d3776 = h_0c6fbebb35;
         let k_83aebaf72f = h_43bde59b47;
         let k_83cb036d34 = h_fcc68df7f1;
         let k_83e155549a = h_0fb52f0d8e;
         let k_83e8f9cf00 = h_664ffb17ea;
         let k_83e974c5b4 = h_e5fe13bef5;
         let k_840306ef6e = h_1fe9c8964e;
-        let k_8407974770 = h_0e81779363;
-        let k_841698e809 = h_05c3f8e106;
         let k_841699e809 = h_d11d730cc5;
         let k_84272a1020 = rocket_mass;
-        let k_842ab9cf8c = h_4f6e71a2e4;
-        let k_842bc1513d = h_1fe9c8964e;
         let k_8485997b15 = h_c731127b99;
+        let k_8486120d08 = h_a59d7f56d6;
         let k_848d51d289 = h_8ce63b7a7c;
-        let k_84985251c0 = h_4f6e71a2e4;
         let k_84a67b34e0 = h_0fb52f0d8e;
-        let k_84b287f5a6 = h_0e81779363;
         let k_84b88eadcb = h_97e8cc78d4;
         let k_84cb58efa4 = h_1547fcdc37;
-        let k_84cf6fe0fa = h_0e81779363;
         let k_84edb59279 = h_1da98d1ef8;
         let k_84ff3aefcc = h_5978a12f0a;
         let k_850013d0d0 = rocket_mass;
@@ -9750,13 +8032,13 @@ impl<T: Real> Prepared<T> {
         let h_d7050ee280 = h_13ce258fa4 * turret_x;
         let h_d6c70edfbf = h_2f19ee1425 + h_d7050ee280;
         let h_77dac1fe31 = h_d6c70edfbf * ramp_support;
-        let h_83c9e2b757 = h_f32cd54148 * tube_vertical_offset;
         let h_dae89ab832 = h_364a3646f1 * ramp_support;
-        let h_c048d29029 = h_83c9e2b757 + h_dae89ab832;
-        let h_7fc104da3d = h_c048d29029 * rocket_mass;
-        let h_35f71d1ba2 = h_65af7b9945 + h_77dac1fe31 + h_7fc104da3d;
-        let h_df418da15d = h_35f71d1ba2 * h_35f8ad207f;
-        let k_8511a718c4 = h_df418da15d;
+        let h_e0791b6115 = h_c5070e4871 * pivot_z;
+        let h_cb8dfa584b = h_dae89ab832 + h_e0791b6115;
+        let h_af52bcf14d = h_cb8dfa584b * rocket_mass;
+        let h_fa0c6e263a = h_65af7b9945 + h_77dac1fe31 + h_af52bcf14d;
+        let h_7777876693 = h_35f8ad207f * h_fa0c6e263a;
+        let k_8511a718c4 = h_7777876693;
         let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
         let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
         let h_7e3b695fcd = h_2410d47faf * ramp_length;
@@ -9767,25 +8049,16 @@ impl<T: Real> Prepared<T> {
         let h_d396d9a038 = h_35f8ad207f * h_719c2c9132;
         let k_85135d18da = h_d396d9a038;
         let k_853e3d1581 = h_2e5225029f;
-        let k_854976331d = h_b77fa2d52e;
+        let k_854976331d = h_abbe452a97;
         let k_854a8ebb20 = h_664ffb17ea;
         let k_855a8ee982 = h_838a925fd1;
         let k_8580773fd7 = h_bff48ea939;
-        let k_85b80b15d9 = h_3e90b964c2;
         let k_85c2d8992d = h_4f71783a81;
-        let k_85c3f62673 = h_db4892d56c;
+        let k_85c3f62673 = h_5139bcd978;
         let k_85c41ce16f = rocket_mass;
-        let k_85cc47a089 = h_0e81779363;
-        let k_85ecd6b467 = h_0e81779363;
         let k_85f2895dc3 = h_29a37f5a5f;
-        let k_85f6c4afd5 = h_05c3f8e106;
-        let h_febf3614c1 = h_2175fbc515 * h_6116794c7e;
-        let k_85f948fb5f = h_febf3614c1;
-        let k_8607c7d3fe = h_d0db79ab06;
         let k_860aae7952 = h_e948a557f8;
-        let k_8610c2e1a9 = h_4f6e71a2e4;
         let k_8633e32488 = h_d400e063e1;
-        let k_8636451bdf = h_4f6e71a2e4;
         let k_86495d4aa8 = h_05c3f8e106;
         let k_86495e4aa8 = rocket_mass;
         let k_865253b35c = rocket_mass;
@@ -9793,53 +8066,30 @@ impl<T: Real> Prepared<T> {
         let k_865edb0ef3 = h_387f31a67a;
         let k_8665dd824b = h_3e7d0c87a8;
         let k_866d8df932 = h_5832317bce;
-        let k_86730aad51 = h_0257a5cc08;
         let k_8687f60206 = h_9881866fbd;
+        let k_868a139d14 = h_835a26ae05;
         let k_868b9b9b5c = h_b646aaa391;
-        let k_86957b949a = h_05c3f8e106;
         let k_86965c3af4 = h_e121d97fec;
         let k_86db852ce0 = h_fcc68df7f1;
         let k_86ddb92ee1 = h_b646aaa391;
-        let k_86e44556d9 = h_6bf39f23d7;
         let k_86e8797776 = h_eb53bbb13a;
         let k_86e8b319f4 = h_f86299734c;
-        let k_86f3f8f748 = h_0257a5cc08;
         let k_87077b6408 = h_05c3f8e106;
         let k_871e189a65 = h_1819933b4b;
         let k_872b231032 = h_5832317bce;
         let k_872bddd4f5 = rocket_mass;
-        let k_872cc65bea = h_3ab74db1a6;
         let k_872ea1bce6 = h_03229c8bd9;
         let k_87409ba671 = h_bff48ea939;
         let k_8744b96b27 = h_066ccc30ed;
         let k_874a2b0608 = h_0e81779363;
         let k_874a44da32 = h_4bcb93bd62;
         let k_875fa3ecf1 = h_37b9be8a20;
-        let k_8760396237 = rocket_mass;
         let k_876d39946f = h_af4a47edaa;
         let k_876e3aef8c = h_0fb52f0d8e;
-        let k_8779b79587 = h_04cfcbd131;
+        let k_87703aa290 = h_daba540661;
         let k_8787aa016e = h_fcc68df7f1;
-        let h_1a41c7944f = h_540136efbd + h_c2819db240;
-        let h_ead535c2b6 = h_1a41c7944f * turret_x;
-        let h_f569a4b3a5 = h_41cb1b7047 + h_ead535c2b6;
-        let h_a0edc8be0c = h_f569a4b3a5 * ramp_mass_per_length;
-        let h_188a0a2a17 = h_6116794c7e + h_a0edc8be0c;
-        let h_37c857702c = h_188a0a2a17 * ramp_length;
-        let h_1bb87b671a = T::c(3.0) * h_59613e4dc3;
-        let h_c7904128a0 = h_1bb87b671a + h_a573e3b1e2;
-        let h_496cca3b0d = h_c7904128a0 * turret_x;
-        let h_d1224c347c = h_71797d61e8 + turret_yaw_inertia;
-        let h_b66beb7635 = T::c(3.0) * h_d1224c347c;
-        let h_e56c764d9d = h_418f9d9ebf + h_42f2602eec;
-        let h_c0132895be = T::c(3.0) * h_e56c764d9d;
-        let h_211a7768fa = h_c0132895be + h_ead535c2b6;
-        let h_cd9d8323cd = h_211a7768fa * rocket_mass;
-        let h_e841bab53f = h_37c857702c + h_496cca3b0d + h_b66beb7635 + h_cd9d8323cd;
-        let h_c234a9701e = T::c(0.3333333333333333) * h_e841bab53f;
-        let k_878834ac35 = h_c234a9701e;
         let k_878c7d9134 = h_28d97991a7;
-        let k_878e6e9b30 = h_af4a47edaa;
+        let k_878f48e13c = rocket_mass;
         let k_87a1f48aa7 = h_9ae9ecacbf;
         let h_156ac62a2e = ground_damping_a_right * h_35183e41da;
         let h_2c5f326ab5 = h_5183cd4f5b * h_838a925fd1;
@@ -9858,10 +8108,8 @@ impl<T: Real> Prepared<T> {
         let k_881f6144d9 = h_56bb665b96;
         let k_881f839c58 = rocket_mass;
         let k_88255cd86a = h_afdb3899f9;
-        let k_8842eca103 = h_4f6e71a2e4;
         let k_8849115729 = tube_vertical_offset;
         let k_885f0706b4 = h_4f6e71a2e4;
-        let k_886d0c1c9f = h_9263971419;
         let k_88728e043a = h_0ac8d47cea;
         let k_888bb80442 = rocket_mass;
         let k_888c6673f5 = rocket_mass;
@@ -9875,7 +8123,6 @@ impl<T: Real> Prepared<T> {
         let k_88d39f2d07 = h_a44190291d;
         let k_88d3a32d07 = h_7e38f04e81;
         let k_88e8fef22e = h_bff48ea939;
-        let k_88ea42b23d = h_0e81779363;
         let k_88f08262ca = h_38a01073dc;
         let h_5295656921 = h_79f724e5af * h_b799b9d41a;
         let k_8903b9c6f0 = h_5295656921;
@@ -9883,7 +8130,6 @@ impl<T: Real> Prepared<T> {
         let k_8943a454d8 = h_1fe100bc2e;
         let k_8948600ffb = h_3e90b964c2;
         let k_89537a258b = h_70261b61fc;
-        let k_89723696cf = h_65c08e37da;
         let k_89a774ca87 = h_8ddbdcc1b5;
         let k_89ad74df23 = h_1fe9c8964e;
         let k_89b4b21679 = rocket_mass;
@@ -9891,21 +8137,16 @@ impl<T: Real> Prepared<T> {
         let k_89eff1ebc2 = h_daba540661;
         let k_89f025d5dd = h_8ddbdcc1b5;
         let k_89f6fe299c = h_1819933b4b;
-        let k_8a0370bab0 = h_30aedd7e67;
-        let k_8a27341d93 = h_6806489c03;
-        let k_8a305e2a3e = h_4f6e71a2e4;
-        let k_8a319ca284 = h_d11d730cc5;
         let k_8a3ed96f2b = h_2a77c5a555;
         let k_8a4b25ada5 = h_1fe9c8964e;
-        let k_8a4ecfe2dd = h_fc69cb6b99;
         let k_8a724995b1 = rocket_mass;
-        let h_ccf3d9ce05 = T::c(2.0) * h_9c6251c8bc;
+        let h_ac327fff71 = h_d6da8baa7c * turret_x;
         let h_e0729f6115 = h_c5070e4871 * pivot_x;
-        let h_6bee510b55 = h_ccf3d9ce05 + h_e0729f6115;
-        let h_d83683c879 = h_6bee510b55 * rocket_mass;
-        let h_7e05cdf745 = h_07988d776a + h_d83683c879;
-        let h_cb6d3f5b86 = T::c(0.5) * h_7e05cdf745;
-        let k_8a8fac8a29 = h_cb6d3f5b86;
+        let h_e0f4b7cc55 = h_ac327fff71 + h_e0729f6115;
+        let h_c861d52318 = h_e0f4b7cc55 * rocket_mass;
+        let h_697a615430 = h_07988d776a + h_c861d52318;
+        let h_c4b7bdf6ba = T::c(0.5) * h_697a615430;
+        let k_8a8fac8a29 = h_c4b7bdf6ba;
         let k_8aa757e33e = h_fc69cb6b99;
         let k_8ab44537c1 = h_2a21e6af15;
         let k_8abb7e5d90 = h_8ddbdcc1b5;
@@ -9924,25 +8165,16 @@ impl<T: Real> Prepared<T> {
         let h_86c0c2746a = gravity * h_c20fe208e3;
         let k_8b29212920 = h_86c0c2746a;
         let k_8b2e961d5a = h_425cc2405d;
-        let k_8b314cee64 = h_af4a47edaa;
-        let k_8b4ada5fe4 = h_4f6e71a2e4;
         let k_8b4d76b10f = h_6116794c7e;
         let k_8b5deadbad = h_b646aaa391;
         let k_8b6802993f = h_d878ba9437;
-        let k_8b692963fe = h_30aedd7e67;
         let k_8b84ca3749 = h_35984a0981;
-        let k_8ba26df4ae = rocket_mass;
-        let k_8ba376059c = h_6bf39f23d7;
+        let k_8b99af3bcf = h_1fee1cc90a;
         let k_8ba39c7d52 = h_6e66ee43b1;
-        let k_8bab90fc89 = h_6bf39f23d7;
         let k_8bbdf26e81 = h_3e7d0c87a8;
-        let k_8bc8244f71 = h_d11d730cc5;
         let k_8bc97d3074 = h_3e7d0c87a8;
         let k_8bd288568f = h_1da98d1ef8;
-        let k_8bd9f4b96e = h_d0db79ab06;
-        let k_8be71de100 = h_0257a5cc08;
         let k_8bf7d9b4b1 = h_4f6e71a2e4;
-        let k_8bff23141b = h_494d40c27e;
         let k_8c14e0db5c = h_54d6940b01;
         let k_8c156f7270 = h_2a77c5a555;
         let k_8c256bf488 = h_683176ee59;
@@ -9950,79 +8182,55 @@ impl<T: Real> Prepared<T> {
         let k_8c3200233a = h_4dea65bf41;
         let k_8c36b20170 = h_b4b6a7f18a;
         let k_8c3a0b5a38 = h_54d6940b01;
-        let k_8c401b5de4 = h_0e81779363;
         let k_8c47b07884 = rocket_mass;
         let k_8c4c10e8f6 = h_fa5a6f9328;
-        let h_cc6570e5cb = T::c(-2.0) * h_973b48de02;
-        let k_8c4e9c4627 = h_cc6570e5cb;
+        let h_35e2cd07d8 = T::c(-2.0) * h_0d7f950da8;
+        let k_8c4e9c4627 = h_35e2cd07d8;
         let k_8c50231416 = h_3e7d0c87a8;
-        let k_8c5079b820 = h_4f6e71a2e4;
-        let k_8c509c620c = h_1fe9c8964e;
-        let k_8c58157b62 = h_ef58b042d1;
         let k_8c5b8232a5 = h_fc3e6c00ca;
-        let k_8c5c413bdc = h_4f6e71a2e4;
-        let k_8c6760fbe8 = h_4f6e71a2e4;
-        let k_8c6c17ac03 = h_950e2de82d;
         let k_8c6deebc86 = h_0e81779363;
         let k_8c8d4740ac = h_3e7d0c87a8;
-        let k_8c8f6f1cbb = h_0e81779363;
-        let k_8c90978112 = h_0e81779363;
         let k_8c938b3334 = h_838a925fd1;
         let k_8c9eb3d154 = h_4f6e71a2e4;
-        let k_8ca0310104 = h_0e81779363;
-        let k_8ca4d5c52c = h_fc69cb6b99;
         let k_8ca8f7d4df = h_e440db9e8a;
-        let k_8ccb1b916d = h_1fe9c8964e;
         let k_8ce64ba509 = rocket_mass;
         let k_8cf315693a = h_8ddbdcc1b5;
         let k_8d07713bc2 = h_3ab74db1a6;
-        let h_4d71bda539 = h_838a925fd1 * h_99b158ddc2;
-        let h_faa65547f0 = h_0664e7193c * h_0aad632840;
-        let h_7783f6166f = T::c(2.0) * h_faa65547f0;
-        let h_8e21441283 = h_4d71bda539 + h_7783f6166f;
-        let h_3f5ccbe1d2 = h_3e7d0c87a8 * h_8e21441283;
         let h_a49f3d95dd = h_345c148df7 * h_48eac0c880;
-        let h_f8cc506c4d = h_3f5ccbe1d2 + h_a49f3d95dd;
-        let h_fd337d6b0d = T::c(-0.5) * h_f8cc506c4d;
-        let k_8d089e33a1 = h_fd337d6b0d;
+        let h_4d71bda539 = h_838a925fd1 * h_99b158ddc2;
+        let h_c9914fb1e6 = h_2bfe1769a5 * support_d;
+        let h_5f663a5c7b = h_4d71bda539 + h_c9914fb1e6;
+        let h_e47d8a8d63 = h_3e7d0c87a8 * h_5f663a5c7b;
+        let h_78bfdffe91 = h_a49f3d95dd + h_e47d8a8d63;
+        let h_82dd46b9e5 = T::c(-0.5) * h_78bfdffe91;
+        let k_8d089e33a1 = h_82dd46b9e5;
         let k_8d0dd0d7df = h_1da98d1ef8;
-        let k_8d16d1224d = h_af4a47edaa;
         let k_8d382d7c32 = h_d72b35069f;
         let k_8d482050f0 = h_43bde59b47;
-        let k_8d506c178a = h_4f6e71a2e4;
-        let k_8d82da163b = h_f287717f5e;
+        let k_8d4b2f999b = rocket_mass;
         let k_8da47b90e9 = h_5832317bce;
-        let k_8dc803bf97 = h_0e81779363;
-        let k_8dd416cde4 = h_4f6e71a2e4;
-        let h_ff756083f2 = T::c(2.0) * h_b9a68cde3e;
-        let k_8dda90c150 = h_ff756083f2;
-        let k_8de5d43dd1 = rocket_mass;
+        let h_910259abcd = T::c(2.0) * h_30301d7049;
+        let k_8dda90c150 = h_910259abcd;
         let k_8de7e4258d = h_1fe9c8964e;
-        let k_8df35340e5 = h_05c3f8e106;
-        let k_8df4dc2c0e = h_4f71783a81;
         let k_8df7c06d38 = h_bcaa8d1793;
-        let k_8e004fc34c = h_1fe9c8964e;
+        let h_cdc78ca500 = h_fc69cb6b99 * tube_lateral_offset;
         let k_8e12df640b = h_cdc78ca500;
         let k_8e1efc781a = h_b603917a24;
         let k_8e1f8da198 = h_23c5c4cc05;
         let k_8e2b85d82c = h_03229c8bd9;
         let k_8e308a256e = h_1da98d1ef8;
         let k_8e36e35540 = h_74ed9f86b6;
-        let k_8e4a570cd9 = h_4f6e71a2e4;
         let k_8e81d9a368 = h_54d6940b01;
         let k_8e8c21a7c6 = h_1da98d1ef8;
-        let k_8e8c7d564e = h_9881866fbd;
         let k_8ea8ac25f5 = h_ba85c52569;
         let k_8eb173ba02 = h_95af5d52d8;
         let k_8eb5ec11d0 = h_f0a2f24517;
         let k_8ec6ee61a6 = h_fc69cb6b99;
-        let k_8ecf5cc22a = h_30aedd7e67;
         let k_8ee4e186d9 = h_fcc68df7f1;
         let k_8efc657e26 = h_0fb52f0d8e;
         let k_8f0889a1ee = h_67c22fc0ad;
-        let k_8f0d011fb5 = h_65c08e37da;
         let k_8f0d02ecf5 = h_8061ce2014;
-        let k_8f1622a0cf = h_cc6570e5cb;
+        let k_8f1622a0cf = h_35e2cd07d8;
         let h_bce79dd568 = h_b95aa9880d * h_fe6ec723d9;
         let k_8f20c4dd9e = h_bce79dd568;
         let k_8f24339743 = h_0e81779363;
@@ -10033,49 +8241,42 @@ impl<T: Real> Prepared<T> {
         let k_8f57396fee = h_4f6e71a2e4;
         let k_8f64aca2b2 = h_bbbecf19a1;
         let k_8f69edac88 = h_d45a63e34b;
-        let k_8f6af7e66e = h_0e81779363;
+        let h_41cb1b7047 = T::c(3.0) * h_42f2602eec;
+        let h_68fc322dcd = T::c(3.0) * h_f3ff4245d6;
+        let h_b575685cca = h_68fc322dcd + h_6c1f062e28 + h_c2819db240;
+        let h_f03faf0925 = h_b575685cca * turret_x;
+        let h_18f5b4e86a = h_41cb1b7047 + h_f03faf0925;
+        let h_720c2de8af = h_18f5b4e86a * ramp_mass_per_length;
+        let h_0413989dd5 = h_720c2de8af + h_a4d1a10909;
+        let h_062eadae46 = h_0413989dd5 * ramp_length;
         let h_df441d7ba0 = T::c(0.3333333333333333) * h_062eadae46;
         let k_8f6f6a8fc5 = h_df441d7ba0;
         let k_8f741fe604 = h_8ddbdcc1b5;
-        let h_99a084e1e1 = h_15baeaf1c7 + h_e41728780e + h_f340b20428;
-        let k_8f8d6f1dec = h_99a084e1e1;
-        let k_8f8e710441 = h_3ab74db1a6;
+        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
+        let k_8f8d6f1dec = h_442a4a8258;
         let k_8f914b6ecf = h_47e0313b47;
-        let k_8fac629698 = h_bf62b07fdd;
         let k_8fada04f8f = h_1fe9c8964e;
         let k_8fb1e73b86 = h_05c3f8e106;
-        let k_8fbc350043 = h_05cc097735;
         let k_8fbc84032b = h_0a261b1230;
         let k_8fc31ead54 = h_67c22fc0ad;
-        let k_8fc8fca62f = h_bff48ea939;
         let k_8fcdccfc8a = h_a3877d21b7;
-        let k_8fcdd692cf = h_b77fa2d52e;
         let k_8fddb480c3 = h_1da98d1ef8;
         let k_8feb1babca = h_30aedd7e67;
-        let k_8ff02fc20d = h_03229c8bd9;
-        let k_8ffe7271b0 = h_05c3f8e106;
         let k_9002676c37 = h_fc69cb6b99;
+        let k_9007c01e1a = h_0104f1ce72;
         let k_9008b4e8ee = rocket_mass;
-        let k_903ff5d260 = h_9263971419;
+        let k_9024b57345 = tube_vertical_offset;
         let k_9068276180 = rocket_mass;
-        let k_906b55316b = h_4f6e71a2e4;
-        let k_90a0399c1d = h_0257a5cc08;
-        let k_90a1d0a4b0 = h_4f6e71a2e4;
         let k_90b5d55829 = h_d11d730cc5;
         let k_90c32ae5a7 = h_8872ace36f;
         let k_90c5a7aa9b = h_1fe9c8964e;
         let k_90d77ee48c = h_54d6940b01;
-        let h_fd3f91937e = T::c(-8.0) * rocket_mass;
-        let k_90dc1fe1d5 = h_fd3f91937e;
         let k_90dc30a5e6 = h_a44190291d;
         let k_90e65d785e = h_0fb52f0d8e;
         let k_90e7144b90 = h_43c56a2771;
-        let k_90e8485f6d = h_4f6e71a2e4;
         let k_90f15d5736 = h_1da98d1ef8;
-        let k_91043ecfa7 = h_494d40c27e;
         let k_9105c6cb30 = h_471e83b59d;
-        let k_9125e059fd = h_1fe9c8964e;
-        let k_91281b953a = h_0257a5cc08;
+        let k_9124fb727b = h_c5070e4871;
         let k_91455ea3e7 = h_1fe9c8964e;
         let k_9150789371 = h_74ed9f86b6;
         let k_9178336308 = h_9fb1b84e7a;
@@ -10087,6 +8288,7 @@ impl<T: Real> Prepared<T> {
         let k_91d122111e = h_52e9c20597;
         let h_c51fc19586 = -(h_822b1bf777);
         let k_91d7b90623 = h_c51fc19586;
+        let h_4b5558d0b2 = h_582887009c * h_dd98c53862;
         let h_be741e9f86 = h_4b5558d0b2 * riding_mass;
         let h_8bb2d90cbb = h_0797f68aef + h_be741e9f86;
         let h_50fb730347 = T::c(0.5) * h_8bb2d90cbb;
@@ -10094,49 +8296,43 @@ impl<T: Real> Prepared<T> {
         let k_91e26b9072 = h_efd80b25f5;
         let h_2ce48858ff = -(h_6ecace12b4);
         let k_91e97e0a11 = h_2ce48858ff;
-        let k_91fd6d1175 = h_b77fa2d52e;
+        let k_91fd6d1175 = h_abbe452a97;
         let k_921e39f913 = h_496ba38878;
         let k_9221129fcd = h_0e81779363;
         let k_9222d6c5b2 = h_66f3f53edd;
         let k_923b700017 = h_3e7d0c87a8;
+        let h_c7b3370d49 = T::c(-0.75) * h_1fee1cc90a;
+        let k_9248ba2492 = h_c7b3370d49;
         let k_926574725f = h_e121d97fec;
         let k_926997e334 = h_117249cd2e;
-        let k_926c3f8bd3 = rocket_mass;
-        let k_926fc893ca = h_0e81779363;
+        let k_9274604b11 = h_1749f7ecef;
         let k_927f9ed8d6 = h_2a77c5a555;
         let k_92911d6197 = h_838a925fd1;
         let k_929a8c8166 = h_e2a5cf2cc2;
-        let k_929d176b7b = h_eda47261ac;
-        let k_92b9cb512a = h_c168939a04;
+        let k_92b9cb512a = h_75cb423c4e;
         let k_92bd34e6f9 = h_d6da8baa7c;
         let k_92c20e2f1d = h_1fe9c8964e;
         let k_92cf497bcd = ground_damping_a_right;
-        let k_92d03b6b19 = h_4f6e71a2e4;
         let k_92dbd244fb = h_4f6e71a2e4;
         let k_92f89d42a6 = h_f592cb402b;
         let k_93065cc0f0 = h_af4a47edaa;
         let k_9308facac2 = h_3f10c1f2c4;
         let k_9318760966 = rocket_mass;
-        let k_931ab8e3cf = h_0e81779363;
         let k_9363fab541 = h_9881866fbd;
         let h_6ba8a5b385 = h_4f59b373c5 * h_7bd940dc30;
         let k_936b961777 = h_6ba8a5b385;
         let k_937abd5b71 = h_37847bcd5b;
         let k_938d6f0c8c = h_54d6940b01;
-        let k_93a8a6a093 = h_0e81779363;
         let k_93b0734bc5 = h_a3877d21b7;
         let k_93bd463102 = h_c731127b99;
         let k_93d5606075 = h_4f6e71a2e4;
         let k_93dcab979c = rocket_mass;
-        let k_93dde7ba43 = h_0e81779363;
         let k_93e093bfcb = h_838a925fd1;
         let k_93f6d80907 = h_1fe9c8964e;
         let k_940c59f45f = rocket_mass;
         let k_9410f1aa3e = h_ba85c52569;
         let k_941bddf7bf = h_e59c1c715c;
-        let k_94466231c3 = h_a34fa831d0;
-        let k_944ac57a87 = h_0257a5cc08;
-        let k_9453fea959 = h_13e2fa0a23;
+        let k_9453fea959 = h_1d06280286;
         let k_94623c1293 = h_7ee1aaffde;
         let k_947855a7fd = h_a34fa831d0;
         let k_9479dcaade = h_b646aaa391;
@@ -10147,27 +8343,24 @@ impl<T: Real> Prepared<T> {
         let k_948becfb11 = h_daba540661;
         let k_94b5d95b2a = h_c5db3eb376;
         let k_94c36b2bc3 = rocket_mass;
+        let h_1e2f60640f = h_38758171ef + h_42f2602eec;
         let h_93439fe83a = T::c(1.0) + h_b646aaa391;
         let h_b58ca53746 = h_93439fe83a * turret_x;
         let h_677a624854 = h_b58ca53746 + h_f3ff4245d6;
         let h_eda56ac6f7 = h_677a624854 + h_f333e14148;
         let h_d5e0d1e825 = h_eda56ac6f7 * turret_x;
-        let h_0e4f7a3278 = h_42f2602eec + h_d5e0d1e825;
-        let h_4ea74090a8 = h_0e4f7a3278 + h_38758171ef;
-        let h_c61722a94b = h_4ea74090a8 * rocket_mass;
-        let k_94c50eda8d = h_c61722a94b;
-        let h_4b09ce8a46 = h_35f8ad207f * h_4bb367b966;
-        let k_94d0130509 = h_4b09ce8a46;
+        let h_fb56446204 = h_1e2f60640f + h_d5e0d1e825;
+        let h_3bef119dea = h_fb56446204 * rocket_mass;
+        let k_94c50eda8d = h_3bef119dea;
+        let h_45a19dc5bd = h_35f8ad207f * h_d6ce2ada16;
+        let k_94d0130509 = h_45a19dc5bd;
         let k_94d6b6692a = h_0257a5cc08;
         let k_94d92af874 = h_fc69cb6b99;
         let k_94d956fdd7 = h_ce74d220b6;
         let k_94e6a0f86c = h_0fb52f0d8e;
-        let k_94e8194729 = h_f3d873a1d4;
-        let k_94f287a745 = h_0104f1ce72;
         let k_94fea0fafc = h_0a261b1230;
         let k_9505f86da1 = h_522f8af5c4;
         let k_950f20e664 = h_54d6940b01;
-        let k_950f39c3fd = h_4f6e71a2e4;
         let k_95161f75b4 = h_afdb3899f9;
         let h_4d10bcaca4 = -(h_35a48a2f6c);
         let k_9517eaf05b = h_4d10bcaca4;
@@ -10175,26 +8368,16 @@ impl<T: Real> Prepared<T> {
         let k_952d069b61 = h_b603917a24;
         let k_9535d3716d = h_b646aaa391;
         let k_9535e61050 = h_4dea65bf41;
-        let k_95409fdd1e = h_30aedd7e67;
-        let k_954e23bc48 = h_eda47261ac;
-        let k_954fce6f69 = h_05c3f8e106;
-        let k_9550443e2b = h_0e81779363;
         let k_9553ecce39 = h_a59d7f56d6;
-        let k_9561210c85 = h_4f6e71a2e4;
-        let k_9563139c63 = h_0e81779363;
         let k_956d600b3a = h_3e7d0c87a8;
-        let k_9579d66af1 = h_05c3f8e106;
         let k_958c1815ad = h_91531c1d4b;
         let k_95a3b64821 = h_52e9c20597;
-        let k_95ab6c9e7c = h_af4a47edaa;
         let k_95af700bbd = h_1fe9c8964e;
         let k_95c05d132f = h_7e38f04e81;
-        let k_95d796c26b = h_75de32a03a;
-        let k_95e49ca5f9 = h_1fe9c8964e;
         let k_95e5d067ab = h_43bde59b47;
         let k_95e76d543d = h_05c3f8e106;
+        let k_95f8c82c97 = h_1fee1cc90a;
         let k_960bbb7bd1 = h_6e66ee43b1;
-        let k_9618e71089 = h_0fb52f0d8e;
         let k_9621e0914d = h_f5677a15f1;
         let k_963b94b79e = h_0e81779363;
         let k_9646c02392 = h_7b29504937;
@@ -10204,76 +8387,48 @@ impl<T: Real> Prepared<T> {
         let k_96941b017d = h_8ddbdcc1b5;
         let k_969cf9e6b6 = h_70261b61fc;
         let k_96a8cb3e83 = h_3e7d0c87a8;
-        let k_96ad4a725b = h_1fe9c8964e;
         let h_a2dc0272fb = -(h_f0a3dd95d0);
         let k_96e19aa42b = h_a2dc0272fb;
-        let k_96e2458ef0 = h_0257a5cc08;
-        let k_96e8cbbc40 = h_792752d985;
         let k_96ed39e401 = pivot_z;
-        let k_96f120c1dd = h_05c3f8e106;
         let k_970d19b552 = h_97d1aee53b;
-        let k_9737fa62f6 = h_6a9d739c87;
         let k_974465025b = h_5e8915c3bf;
-        let k_97489deff4 = h_0e81779363;
         let k_974e36169b = h_838a925fd1;
         let k_97611727dc = h_8ddbdcc1b5;
         let k_977ef420e1 = h_822b1bf777;
         let k_97815f16ca = h_1da98d1ef8;
         let k_979e0d5b3c = h_f3d873a1d4;
-        let k_97c6242ea7 = h_eda47261ac;
         let k_97e912bfaf = h_461e6fe0c8;
         let k_97fb071100 = h_5165983eac;
-        let h_a1acbdd6a4 = h_26f4aaf980 * h_7bd940dc30;
-        let h_6de6b2eaa7 = h_61bd3ac8fe + h_a1acbdd6a4;
-        let h_89a4192155 = h_6de6b2eaa7 * h_c6dfa486a3;
-        let k_9806a7ece3 = h_89a4192155;
-        let k_980e74ba20 = h_792752d985;
+        let h_9c6e222be4 = h_0df838f575 * h_ecb166cf3b;
+        let k_9806a7ece3 = h_9c6e222be4;
         let k_9827629b10 = rocket_mass;
         let k_9829c959ad = h_fcc68df7f1;
-        let k_9833ecc382 = h_0257a5cc08;
-        let k_98536b9314 = h_af4a47edaa;
+        let k_983dce8457 = rocket_mass;
         let k_98588f9020 = h_0e81779363;
-        let k_98786a1a5d = h_1fe9c8964e;
         let k_9879247fd0 = h_1fe9c8964e;
-        let k_9892264ce8 = h_9b451609f8;
+        let k_9892264ce8 = h_8be9bc3d03;
         let k_989a3d3083 = h_1da98d1ef8;
-        let k_98b66c79d6 = h_8cb797783f;
         let k_98c9273b4b = h_6806489c03;
         let k_98dcc75b93 = h_07988d776a;
-        let k_98dfd01989 = h_65c08e37da;
         let k_98e2053b6b = h_0e81779363;
         let k_98f090558e = h_4865638e11;
         let k_9916371c93 = h_532b717602;
         let k_99279d0a86 = h_0e81779363;
-        let k_9938f42e2b = h_792752d985;
         let k_993c1e537b = h_98705c04a4;
         let k_994949f4e9 = rocket_mass;
-        let k_994c7cd5f8 = h_eda47261ac;
-        let k_9951516cb6 = h_0e81779363;
         let k_9952fd7ad3 = h_338747bcbc;
-        let k_996a9a08c3 = h_e2a5cf2cc2;
-        let h_e30b93824e = h_b646aaa391 * riding_mass;
-        let h_680788d40c = h_e30b93824e + riding_mass;
-        let h_2748f488e3 = h_680788d40c * turret_x;
-        let h_30f6ff3ba9 = h_838a925fd1 * h_8cf89c6b89;
-        let h_d63411763f = h_2748f488e3 + h_2f19ee1425 + h_30f6ff3ba9;
-        let h_c5a39b108a = h_d63411763f * turret_x;
-        let h_04c03b5411 = h_71797d61e8 + h_c5a39b108a;
+        let h_0e4f7a3278 = h_42f2602eec + h_d5e0d1e825;
         let h_06ea41773a = h_0e4f7a3278 * h_1fee1cc90a;
-        let h_f113a0db7c = h_04c03b5411 + h_06ea41773a;
-        let h_a375146640 = h_c61722a94b + h_f113a0db7c;
-        let k_997564d8f1 = h_a375146640;
-        let k_998871c355 = h_0e81779363;
+        let h_ed3aced103 = h_06ea41773a + h_3bef119dea + h_444f2d3ded;
+        let k_997564d8f1 = h_ed3aced103;
         let k_998bc03e2a = h_4bcb93bd62;
         let k_9991f7f990 = h_d7dbf548f9;
         let k_999365ebfc = h_6ecace12b4;
-        let k_99c7d2390b = rocket_mass;
-        let k_99ebdbe033 = h_a3ae5c4a80;
         let k_99f03e8d96 = h_0fb52f0d8e;
         let k_99fce88f89 = h_bcc22469ad;
         let k_9a0a7c27d7 = h_6881798312;
         let k_9a0ce07933 = h_ac94811cb3;
-        let k_9a1f9c6bed = h_db4892d56c;
+        let k_9a1f9c6bed = h_5139bcd978;
         let k_9a60c87d2b = h_9954355e45;
         let k_9a6a5d5793 = h_52e9c20597;
         let k_9a6aa97594 = rocket_mass;
@@ -10281,88 +8436,59 @@ impl<T: Real> Prepared<T> {
         let k_9a894bf2c6 = h_43c56a2771;
         let k_9a9dec5b69 = h_838a925fd1;
         let k_9aa34fdd98 = h_8ddbdcc1b5;
-        let k_9aacd8348a = h_0e81779363;
         let k_9ab7ccd35d = h_e121d97fec;
-        let k_9ab8520f23 = h_db4892d56c;
+        let k_9ab8520f23 = h_5139bcd978;
         let k_9add09d27a = h_c208a3be8f;
         let k_9ae00377b0 = h_9a9971c73f;
-        let k_9ae20fcb65 = h_4f6e71a2e4;
         let k_9aed824290 = h_8ddbdcc1b5;
-        let k_9afc108d18 = h_af4a47edaa;
         let k_9afd0aba6e = h_1fe9c8964e;
-        let h_632a84557f = -(h_d0cdf6090e);
         let k_9b12403609 = h_632a84557f;
-        let k_9b145f0804 = h_af4a47edaa;
         let k_9b21815e94 = h_8ddbdcc1b5;
         let k_9b26efa5b1 = h_0099c43a37;
         let k_9b29ce42bd = h_1fe9c8964e;
-        let k_9b2df8285a = h_4f6e71a2e4;
         let k_9b310a2f9e = h_8da6df0761;
         let k_9b3ec0787b = h_83b8a1ecd0;
-        let k_9b5c659f72 = h_4f6e71a2e4;
-        let k_9b80963225 = h_d3bcb65c9c;
-        let k_9b94452381 = h_6bf39f23d7;
         let k_9bc5d7f436 = h_a3877d21b7;
         let k_9bc7cdf442 = h_fc70512e7e;
         let k_9be94717d7 = h_1fe9c8964e;
         let k_9c13891dde = h_4bcb93bd62;
         let k_9c2efde360 = h_4bcb93bd62;
-        let k_9c30105624 = h_d3bcb65c9c;
         let k_9c38fb73a9 = h_d0db79ab06;
         let k_9c3f23e412 = h_fc69cb6b99;
         let k_9c43e85a51 = h_badf5db471;
         let k_9c488434c3 = rocket_mass;
         let h_f9051951c8 = T::c(0.08333333333333333) * h_547492b274;
         let k_9c58f905ed = h_f9051951c8;
-        let k_9c5fc045ee = h_0e81779363;
         let k_9c7338b88d = h_1fe9c8964e;
         let k_9c7de0ae8c = h_29a37f5a5f;
         let k_9c87d256e2 = h_fcc68df7f1;
-        let k_9cab183963 = rocket_mass;
-        let k_9cbeea115b = h_d0db79ab06;
         let k_9ce193844e = h_b33d5ae260;
-        let k_9d0b9aa6f0 = h_4f6e71a2e4;
-        let k_9d210a2b95 = h_4f6e71a2e4;
+        let k_9d108f4c44 = h_fc3e6c00ca;
         let k_9d33e15ea2 = h_09bc687d78;
-        let k_9d3bb052e6 = h_0e81779363;
-        let k_9d6bdf479e = h_8942c2c7fa;
         let k_9d6da01abf = h_30aedd7e67;
         let k_9d723361b4 = h_a9be48a29f;
-        let k_9d7f755f12 = h_0e81779363;
         let k_9d821473bf = h_54d6940b01;
         let k_9d998296d1 = h_64240ec366;
-        let k_9d9cb59059 = h_0fb52f0d8e;
         let k_9daf856f6d = h_10f7cac538;
         let k_9daf866f6d = h_37847bcd5b;
         let k_9daf8a6f6d = h_7ee1aaffde;
-        let k_9db34a618a = h_0fb52f0d8e;
         let h_db4361e46c = carriage_mass * h_6b344bca4f;
         let k_9dea713861 = h_db4361e46c;
         let k_9dedead025 = h_d4a2f056f2;
-        let k_9df815546f = h_af4a47edaa;
-        let k_9e0223de93 = h_d3bcb65c9c;
-        let k_9e13b01b25 = h_0083bfb883;
+        let k_9e0223de93 = h_dff8589eca;
         let k_9e5a542e16 = h_b646aaa391;
         let k_9e63230ed2 = rocket_mass;
         let k_9e642e378f = h_52e9c20597;
-        let k_9e653f5981 = rocket_mass;
         let k_9e6e107125 = h_b646aaa391;
-        let k_9e765fb526 = h_0257a5cc08;
-        let k_9e8e79fb31 = h_0e81779363;
         let k_9e95541f24 = h_05c3f8e106;
         let h_80b9268adc = T::c(-4.0) * h_57573a0ce5;
         let k_9eafb99d04 = h_80b9268adc;
         let k_9eb5c76408 = h_ef5bf9e5a2;
-        let k_9eebf992bf = h_3b5206eeb3;
         let k_9efb409561 = h_822b1bf777;
         let k_9f0327c9a5 = h_8ddbdcc1b5;
         let k_9f26f216fd = h_54d6940b01;
-        let k_9f29b84772 = h_af4a47edaa;
         let k_9f2c72afca = h_1fe9c8964e;
         let k_9f2e423715 = h_da2c9e1c13;
-        let k_9f37c0ee33 = rocket_mass;
-        let k_9f38935ff6 = h_0257a5cc08;
-        let k_9f574af8a2 = h_4f6e71a2e4;
         let k_9f8a6ad3cb = h_0e81779363;
         let k_9f9b9d2364 = h_bbbecf19a1;
         let k_9f9ba02364 = h_88c202e4da;
@@ -10370,33 +8496,22 @@ impl<T: Real> Prepared<T> {
         let k_9fb0f95be7 = h_6881798312;
         let k_9fc3522722 = h_e256f9cc5d;
         let k_9fcca052aa = h_66f3f53edd;
-        let k_9fd08e8a49 = h_d11d730cc5;
         let k_9fda6555f1 = h_338747bcbc;
-        let k_9fee029153 = h_0e81779363;
+        let k_9fef7054e0 = h_30aedd7e67;
         let k_a001441127 = h_b646aaa391;
-        let k_a00970367d = h_0e81779363;
-        let k_a0373f7441 = h_3b5206eeb3;
         let k_a04c0bcab9 = h_3e7d0c87a8;
         let k_a04f1b8bdc = h_02773fd3db;
         let k_a057814c9b = h_6881798312;
-        let k_a0590150d2 = h_75de32a03a;
-        let k_a069231175 = h_1fe9c8964e;
-        let k_a06bedd7c7 = h_03229c8bd9;
         let k_a0757917ca = h_4f6e71a2e4;
         let k_a07697bc85 = h_ef83ce0899;
-        let k_a08e97d497 = h_04cfcbd131;
         let k_a09343e46a = h_b96cf0865b;
-        let k_a09d908a31 = h_af4a47edaa;
         let k_a0a6a9d946 = h_ac94811cb3;
         let k_a0ad05fab3 = h_46fa54fbe1;
         let k_a0b5b1667d = h_fc69cb6b99;
         let k_a0b67515f4 = h_2013b37483;
         let k_a0c364c7eb = h_36be9d3df0;
         let k_a0c808e62d = h_a3877d21b7;
-        let k_a0d6dc8eee = h_3e90b964c2;
         let k_a0d8612dfe = h_0fb52f0d8e;
-        let k_a0e318b61f = h_1fe9c8964e;
-        let k_a0ea27fa26 = h_af4a47edaa;
         let k_a0eb06ebb3 = h_b646aaa391;
         let k_a0ef446395 = h_1da98d1ef8;
         let k_a1075692b7 = h_05c3f8e106;
@@ -10404,16 +8519,12 @@ impl<T: Real> Prepared<T> {
         let k_a11200b426 = h_10f7cac538;
         let k_a1283bae29 = h_3e7d0c87a8;
         let k_a14609708b = h_1fe9c8964e;
-        let k_a16716f489 = rocket_mass;
         let k_a16e7bcd16 = h_54d6940b01;
         let k_a17e90d2b2 = h_3f10c1f2c4;
-        let k_a18b39a34b = rocket_mass;
         let k_a19ce13348 = h_8b559d6a3c;
-        let k_a1b371d38c = h_4f6e71a2e4;
         let k_a1b4b9eaca = h_ba85c52569;
         let k_a1b99685cd = h_6e62ce2500;
         let k_a1bdd31ecd = h_332846e9cb;
-        let k_a1c36b12e1 = h_4f6e71a2e4;
         let k_a1c48cc18c = h_8228bb279f;
         let k_a1ca79d05e = h_5fb60d4c25;
         let k_a1ccae963d = h_e256f9cc5d;
@@ -10421,13 +8532,8 @@ impl<T: Real> Prepared<T> {
         let h_02b43aabb8 = T::c(-2.0) * h_c92aa5d181;
         let k_a1e5808493 = h_02b43aabb8;
         let k_a1f2f1e0cf = h_91531c1d4b;
-        let k_a1f9764acd = rocket_mass;
-        let k_a1ff92b903 = h_44c7b00753;
-        let k_a20519bfc5 = h_1fe9c8964e;
         let k_a20a59ee06 = rocket_mass;
-        let k_a20fe7925e = h_0e81779363;
         let k_a228c7a398 = h_c731127b99;
-        let k_a2359fe62d = h_0e81779363;
         let k_a249de4f65 = h_8ddbdcc1b5;
         let k_a25f1bdc13 = h_1819933b4b;
         let k_a2672779ed = h_e59c1c715c;
@@ -10446,47 +8552,41 @@ impl<T: Real> Prepared<T> {
         let k_a2e2bded16 = h_fd6cb9a94a;
         let k_a2eaf2d0c2 = h_c731127b99;
         let k_a2ebfa926c = h_f51fbe7f72;
-        let h_cf014331d7 = h_9c6251c8bc * h_c6122ae835;
-        let h_cd696fedaf = h_cf014331d7 + h_e0729f6115;
-        let h_ec4a8900a7 = h_cd696fedaf * rocket_mass;
-        let h_7fec98f06d = h_07988d776a + h_ec4a8900a7;
-        let h_bcf63632cd = h_79f724e5af * h_7fec98f06d;
-        let k_a31de09afe = h_bcf63632cd;
-        let k_a31e56fb85 = h_e2a5cf2cc2;
+        let h_b8f27ac41b = h_c438fbc99a * tube_vertical_offset;
+        let h_1a2645ddb9 = h_b8f27ac41b + h_d6da8baa7c;
+        let h_2cd0b85264 = h_1a2645ddb9 * turret_x;
+        let h_dff9863360 = h_2cd0b85264 + h_e0729f6115;
+        let h_2898daaa40 = h_dff9863360 * rocket_mass;
+        let h_df9a1959ec = h_07988d776a + h_2898daaa40;
+        let h_aa00bf8b70 = h_79f724e5af * h_df9a1959ec;
+        let k_a31de09afe = h_aa00bf8b70;
         let k_a324a3d08d = h_6806489c03;
         let k_a32de57d4c = h_6881798312;
-        let k_a32e04daf6 = h_ff414a5c8d;
         let k_a32eb908df = h_dc8786c6da;
         let k_a353700677 = h_4f6e71a2e4;
         let h_c34adbfa59 = h_43bde59b47 * pivot_z;
         let k_a35f723fe7 = h_c34adbfa59;
         let k_a3abd167b4 = h_0c59177c40;
         let k_a3d2e77cf9 = h_30c7e18eff;
-        let k_a3d7b12e20 = h_9881866fbd;
         let k_a3e7a06b13 = h_2a77c5a555;
         let k_a3eba18ea5 = h_0e81779363;
-        let k_a3f0008b05 = h_0943aa896f;
         let k_a3f7e38028 = h_1819933b4b;
+        let k_a3f8044cc3 = h_4dea65bf41;
         let k_a3fb3a62fd = h_70261b61fc;
         let k_a404984fd6 = h_1fe9c8964e;
-        let k_a40513ba43 = h_3e90b964c2;
         let k_a44750993f = h_dc8786c6da;
         let k_a451d44a7d = h_1da98d1ef8;
-        let h_fc9eec446f = h_4befd674b8 * h_e816f7b1e2;
-        let k_a45f7411c8 = h_fc9eec446f;
         let k_a462323e44 = h_52e9c20597;
-        let k_a468985986 = h_4f6e71a2e4;
+        let k_a46234b57d = tube_vertical_offset;
         let k_a46e0006e3 = h_1fe9c8964e;
         let k_a49950bb2b = h_7b29504937;
+        let h_e23b911bc8 = h_5cbed94512 + h_e4bd843e37;
+        let h_8a6eb580a1 = T::c(-0.5) * h_e23b911bc8;
         let k_a49c20b0c8 = h_8a6eb580a1;
-        let k_a4a93c1d7a = h_1fe9c8964e;
-        let k_a4b3fc7ba1 = h_4f6e71a2e4;
         let k_a4ff73b763 = h_2192bcdeb0;
         let k_a5149dc3c9 = h_6e62ce2500;
-        let k_a53f677a3d = h_6bf39f23d7;
         let h_2ac1f523a0 = -(h_41faea89f9);
         let k_a54c2fa192 = h_2ac1f523a0;
-        let k_a553393635 = h_4f6e71a2e4;
         let k_a55a52bd5f = h_5287236e1c;
         let k_a55b2dcec3 = h_5832317bce;
         let k_a57e888c30 = h_43c56a2771;
@@ -10496,10 +8596,9 @@ impl<T: Real> Prepared<T> {
         let k_a62df694d3 = h_8b559d6a3c;
         let k_a6370cf521 = h_1fe9c8964e;
         let k_a6426e9832 = h_6e0eb18b4c;
-        let k_a657355586 = h_0e81779363;
-        let k_a69938a1c1 = h_db4892d56c;
-        let k_a69a1b50c1 = h_0e81779363;
-        let k_a6ce0b2e05 = h_b77fa2d52e;
+        let k_a653a62228 = h_74ed9f86b6;
+        let k_a69938a1c1 = h_5139bcd978;
+        let k_a6ce0b2e05 = h_abbe452a97;
         let k_a6e5abe0d1 = h_a34fa831d0;
         let h_5757e72f5d = h_efd80b25f5 * tube_vertical_offset;
         let k_a6f3955f87 = h_5757e72f5d;
@@ -10508,41 +8607,27 @@ impl<T: Real> Prepared<T> {
         let k_a70be2c641 = h_584a904873;
         let k_a7152461e1 = h_686f6adf4c;
         let k_a71d2625d9 = h_23c5c4cc05;
-        let h_8f956dbf96 = h_c0b5066eb4 * rocket_mass;
-        let h_b4da23cf73 = h_95336eda0e * turret_x;
-        let h_2e6beeec18 = h_5a1073a39d * h_7bd940dc30;
-        let h_df519fc073 = h_2e6beeec18 + h_61bd3ac8fe;
-        let h_cca9943a10 = h_df519fc073 * turret_x;
-        let h_e9d0de2f73 = h_36fa6c2663 * h_8c22c1ee57;
-        let h_a8f1594552 = h_8f956dbf96 + h_b4da23cf73 + h_cca9943a10 + h_e9d0de2f73;
-        let h_680f44a320 = -(h_a8f1594552);
-        let k_a72afb17b2 = h_680f44a320;
-        let k_a72dd32d9c = h_792752d985;
+        let h_185a3892b1 = h_9cc085d1de * turret_x;
+        let h_2265eca4a6 = chassis_pitch_inertia + h_289214ddce;
+        let h_60d6697544 = h_2265eca4a6 * h_838a925fd1;
+        let h_b6e9fd0034 = h_185a3892b1 + h_60d6697544;
+        let h_1c350b16cd = h_54d6940b01 * h_b6e9fd0034;
+        let k_a72afb17b2 = h_1c350b16cd;
         let k_a7411e72ca = h_70261b61fc;
         let k_a743268ac5 = h_496ba38878;
         let k_a74a680d1d = h_a59d7f56d6;
-        let k_a759ea09ad = h_cb6d3f5b86;
-        let k_a762a257db = h_6bf39f23d7;
+        let k_a759ea09ad = h_49694d9b9c;
         let k_a76b66ebe3 = h_af4a47edaa;
-        let k_a76e2461fe = h_af4a47edaa;
-        let k_a770753149 = h_880cb924a9;
-        let k_a776b4d29b = h_4f6e71a2e4;
-        let k_a782b4265d = h_68b8b6e65a;
-        let k_a784cace60 = h_d0db79ab06;
         let k_a795c6b518 = h_fc69cb6b99;
-        let k_a7a7e3baf5 = h_0e81779363;
+        let k_a7a42482d5 = rocket_mass;
         let k_a7b1d15a70 = h_54d6940b01;
-        let k_a7cbba4549 = h_1fe9c8964e;
         let h_58d68a0bc7 = h_9bd3a67734 * h_fd8eef7eed;
         let k_a7d3bde85f = h_58d68a0bc7;
         let k_a813f4736b = h_b646aaa391;
-        let k_a81ab1c500 = h_b77fa2d52e;
-        let k_a81b20b0ea = h_0e81779363;
         let k_a82154a69a = h_9881866fbd;
         let k_a829d6dffa = h_5832317bce;
-        let k_a83f1b3bfb = h_9881866fbd;
         let k_a8652a4527 = h_0fb52f0d8e;
-        let k_a87a47b9c9 = h_04c03b5411;
+        let k_a87a47b9c9 = h_444f2d3ded;
         let k_a87fe1745d = h_d0a8aa71f4;
         let k_a888332e2b = h_54d6940b01;
         let k_a8a1602af2 = h_38a01073dc;
@@ -10550,63 +8635,65 @@ impl<T: Real> Prepared<T> {
         let k_a8ab3caa34 = h_4f6e71a2e4;
         let k_a8b2acbfc7 = h_0c75b66fa6;
         let k_a8bf90832b = rocket_mass;
+        let k_a8d5a220fa = rocket_mass;
         let k_a8db21defe = h_b646aaa391;
         let k_a8e434e58d = h_3e7d0c87a8;
         let k_a901881ca2 = h_4d8f56f781;
-        let k_a90a3b2457 = h_0e81779363;
         let k_a90f0d26e1 = h_1da98d1ef8;
         let h_2364878b08 = T::c(3.0) * h_f0bc9892ba;
         let k_a911be875a = h_2364878b08;
         let k_a9120de2db = tube_vertical_offset;
-        let h_522a356472 = h_0e81779363 * h_38758171ef;
-        let k_a91da6ccee = h_522a356472;
         let k_a921d4311e = h_7b29504937;
         let h_138e8cec5f = h_16206cdebf * h_1e2bf920ef;
         let k_a9287a26bf = h_138e8cec5f;
         let k_a9317f0e3a = h_3e90b964c2;
-        let k_a93ec80fb4 = h_db4892d56c;
-        let k_a958116b21 = h_3e90b964c2;
-        let k_a958b207d0 = h_0257a5cc08;
-        let k_a970fab7be = h_0257a5cc08;
+        let k_a93ec80fb4 = h_5139bcd978;
         let k_a97786b2c8 = h_1819933b4b;
+        let k_a97f28f7aa = h_35984a0981;
         let k_a991fedc05 = h_d11d730cc5;
         let k_a99ab59fd8 = h_163f8090c3;
         let k_a9bb920344 = rocket_mass;
-        let k_a9bccd20a4 = h_b77fa2d52e;
+        let k_a9bccd20a4 = h_abbe452a97;
         let k_a9bdc2c078 = h_8ddbdcc1b5;
-        let k_a9cd5562f0 = h_f3d873a1d4;
-        let h_ec141946fe = T::c(-2.0) * h_b9a68cde3e;
-        let k_a9d66addfd = h_ec141946fe;
-        let k_a9da13b937 = h_c08b5c9fbe;
+        let h_8d49987a91 = h_7bd940dc30 * h_9ab3d9ae70;
+        let k_a9d66addfd = h_8d49987a91;
+        let k_a9da13b937 = h_c7eb7f97c4;
         let k_a9edb108e9 = h_5832317bce;
         let h_9af0677761 = h_35984a0981 * h_97e8cc78d4;
         let k_a9ee9fa49f = h_9af0677761;
         let k_a9f1dd5368 = h_05c3f8e106;
         let k_a9f53044fc = h_2a77c5a555;
         let k_a9f8ea24f5 = h_d4f78c9940;
-        let k_a9fb10fc25 = h_0e81779363;
-        let k_a9fc5301d6 = h_0e81779363;
         let k_aa07a7c5a2 = h_ae3f3b5fca;
         let k_aa276351be = h_6e0eb18b4c;
         let k_aa385bd49f = h_1749f7ecef;
         let k_aa4693baa4 = h_6881798312;
         let k_aa4d5df5b7 = h_47e0313b47;
         let k_aa4f790f90 = h_4f6e71a2e4;
-        let k_aa759ab3cd = rocket_mass;
+        let k_aa678c14dc = h_bff48ea939;
+        let k_aa75727fc5 = h_1749f7ecef;
         let k_aa8172c654 = h_ba9353e942;
         let k_aa82840a51 = h_74ed9f86b6;
         let h_82984c390d = T::c(-0.5) * h_db383ab13d;
         let k_aa9bb6bd66 = h_82984c390d;
-        let k_aac99ca47f = h_792752d985;
-        let k_aacaf432d4 = h_d3bcb65c9c;
         let k_aadf77a7b8 = h_e89400f551;
-        let k_aae2c7bfaf = h_0257a5cc08;
         let k_aae5de0977 = h_07539831b3;
         let k_aaffb9bfbb = h_5c238181b0;
         let h_ba2983afea = T::c(0.5) * h_806009e34c;
         let k_ab0c5d0f46 = h_ba2983afea;
-        let h_768172f4ae = T::c(0.16666666666666666) * h_e841bab53f;
-        let k_ab0e6f69d6 = h_768172f4ae;
+        let h_1a41c7944f = h_540136efbd + h_c2819db240;
+        let h_ead535c2b6 = h_1a41c7944f * turret_x;
+        let h_f569a4b3a5 = h_41cb1b7047 + h_ead535c2b6;
+        let h_a0edc8be0c = h_f569a4b3a5 * ramp_mass_per_length;
+        let h_188a0a2a17 = h_6116794c7e + h_a0edc8be0c;
+        let h_37c857702c = h_188a0a2a17 * ramp_length;
+        let h_e56c764d9d = h_418f9d9ebf + h_42f2602eec;
+        let h_c0132895be = T::c(3.0) * h_e56c764d9d;
+        let h_211a7768fa = h_c0132895be + h_ead535c2b6;
+        let h_cd9d8323cd = h_211a7768fa * rocket_mass;
+        let h_63668b87bd = h_1526aae6ec + h_37c857702c + h_cd9d8323cd;
+        let h_26da8644fd = T::c(0.16666666666666666) * h_63668b87bd;
+        let k_ab0e6f69d6 = h_26da8644fd;
         let k_ab382a5c46 = h_4f6e71a2e4;
         let k_ab50fcdb5a = h_b646aaa391;
         let k_ab5a3a306e = h_f5288e29f5;
@@ -10624,66 +8711,49 @@ impl<T: Real> Prepared<T> {
         let k_aba7d1baac = h_54b1b004a1;
         let k_abb0cb20c4 = h_3ecfff8fae;
         let k_abbda87eb6 = h_1da98d1ef8;
-        let k_abbfb8197b = h_04c03b5411;
+        let k_abbfb8197b = h_444f2d3ded;
         let k_abc479d049 = h_56bb665b96;
         let k_abcdc4e1c1 = h_88851a87f1;
         let k_abf68eb06c = h_9393749dfa;
-        let k_ac0d7d0cb2 = h_0fb52f0d8e;
-        let k_ac0dcd4840 = rocket_mass;
         let k_ac2c14fff7 = h_1da98d1ef8;
         let k_ac3d7ba506 = h_0257a5cc08;
         let k_ac44f88863 = h_2a77c5a555;
         let k_ac54f73a3b = rocket_mass;
         let k_ac554850d6 = h_54d6940b01;
         let k_ac5ca4a747 = h_68aef676c0;
-        let k_ac71c1122a = h_1fe9c8964e;
-        let k_aca010a2fc = rocket_mass;
+        let k_ac7bd0313f = h_74ed9f86b6;
         let h_09e604584b = h_314ed67379 * h_b24bae4b43;
         let k_acc13eb273 = h_09e604584b;
-        let k_acc4b8ed38 = h_fc69cb6b99;
         let k_acc5d451a4 = h_d9edcc0730;
-        let k_ace11b3f6b = h_1fe9c8964e;
         let k_ad079eac87 = h_d89377d0f4;
-        let k_ad37bc21fe = h_bff48ea939;
-        let k_ad4ba2d203 = h_4f6e71a2e4;
-        let k_ad6d1fcaa9 = h_ba85c52569;
-        let k_ad7c7e954a = h_792752d985;
         let k_ad80eddc1c = h_d878ba9437;
         let k_ad925c02b4 = h_1fe9c8964e;
+        let h_d05e6e9e09 = T::c(0.55) * h_6116794c7e;
+        let k_ad936dd5e7 = h_d05e6e9e09;
         let k_adb2249b42 = h_23078aef22;
-        let k_adba36d1fb = h_4f6e71a2e4;
         let k_adc498185d = h_532b717602;
         let k_adca001630 = h_0fef511423;
         let h_55aee657c9 = -(h_0ee5199a68);
         let k_adcc986dce = h_55aee657c9;
         let k_adcd7d5f9e = h_6881798312;
-        let k_add30df11f = h_8cb797783f;
         let k_addcb2737e = h_2a77c5a555;
-        let k_ade06ac4b3 = h_1fe9c8964e;
         let k_ade10381c2 = h_838a925fd1;
         let k_ade2f9816e = h_686f6adf4c;
         let k_adef87b095 = h_838a925fd1;
         let k_adf07c511d = h_9881866fbd;
-        let k_adfa4491b3 = h_13e2fa0a23;
-        let k_adfe5e4472 = h_1fe9c8964e;
+        let k_adfa4491b3 = h_1d06280286;
         let k_ae0f881cf2 = h_dfefcad078;
-        let k_ae13b395d8 = h_d0db79ab06;
         let k_ae23afacaa = h_e5fe13bef5;
-        let k_ae25b71cdb = h_4f6e71a2e4;
+        let k_ae315bb744 = rocket_mass;
         let k_ae3ce16d1f = h_4f6e71a2e4;
-        let k_ae3d34f14f = h_eef989612f;
         let k_ae3ecf75ff = h_4f6e71a2e4;
-        let k_ae43a95fea = h_0e81779363;
-        let k_ae52a0a596 = h_792752d985;
         let k_ae689c5acf = h_0e81779363;
         let k_ae7b45723b = rocket_mass;
         let k_ae7f085e3d = h_0fb52f0d8e;
-        let k_ae82902606 = h_4f6e71a2e4;
-        let k_ae84bc1659 = h_4f6e71a2e4;
         let k_ae8ee4740f = h_c6415a8127;
         let k_ae9df215c8 = h_6881798312;
         let k_aec103c43b = h_496ba38878;
-        let k_aeca1de599 = h_db4892d56c;
+        let k_aeca1de599 = h_5139bcd978;
         let k_aee6f74022 = h_f2ceb83dbb;
         let k_aef6def29e = h_6f16c35e5f;
         let k_af039b9854 = h_05c3f8e106;
@@ -10692,12 +8762,10 @@ impl<T: Real> Prepared<T> {
         let k_af3799650e = h_a3877d21b7;
         let k_af4f2d46b4 = h_05c3f8e106;
         let k_af5b98a28c = h_67c22fc0ad;
-        let k_af629443f8 = h_4f6e71a2e4;
         let k_af6ef5d85f = h_f0a3dd95d0;
         let k_af76fe5423 = h_9f2351509a;
-        let k_af8250234c = rocket_mass;
         let k_af86830967 = h_532b717602;
-        let k_afb8a47a61 = h_ecd4f9c822;
+        let k_afb8a47a61 = h_dfa0d38a5e;
         let h_b7f77cc6d1 = h_2bbc748885 + h_b94a136e13;
         let h_f3a0352cd6 = T::c(0.5) * h_b7f77cc6d1;
         let k_afd4a32be8 = h_f3a0352cd6;
@@ -10708,601 +8776,444 @@ impl<T: Real> Prepared<T> {
         let k_b04bf12520 = h_e121d97fec;
         let k_b07a256145 = h_b646aaa391;
         let k_b0820c087a = h_1da98d1ef8;
-        let k_b089fef859 = h_680f44a320;
-        let k_b0961adc23 = h_a34fa831d0;
+        let h_044e27a84b = h_35984a0981 * h_c7010e2ec1;
+        let h_0bc85cc010 = h_f68044ccf6 * rocket_mass;
+        let h_d695d0fd77 = h_3e7d0c87a8 * h_b6e9fd0034;
+        let h_14911e9252 = h_044e27a84b + h_0bc85cc010 + h_d695d0fd77;
+        let h_493e4c5633 = -(h_14911e9252);
+        let k_b089fef859 = h_493e4c5633;
         let k_b0c1aa96af = h_200771c981;
         let k_b0e0f4ed75 = h_0fb52f0d8e;
         let k_b0e366b815 = h_ceee0311c1;
         let k_b0f0aa0f93 = h_d400e063e1;
         let k_b108f7e16f = rocket_mass;
-        let k_b11443e7d6 = h_0e81779363;
         let k_b1198fb0cc = h_a7932e5189;
         let k_b121f5fdb8 = h_ae3f3b5fca;
-        let k_b12c82ab37 = h_0943aa896f;
+        let k_b135827d9a = h_d11d730cc5;
         let k_b15ad16989 = h_6e66ee43b1;
-        let k_b15b82f186 = rocket_mass;
-        let k_b16c1d179e = h_0257a5cc08;
-        let k_b176b0690c = rocket_mass;
-        let k_b17903add3 = rocket_mass;
         let k_b17d43ce9c = h_54d6940b01;
         let k_b18eef196f = h_6881798312;
         let k_b1ae853d13 = h_1fe9c8964e;
         let k_b1bf14d79c = rocket_mass;
-        let k_b1c33d82cd = h_4f6e71a2e4;
         let k_b1c6a7e63c = h_838a925fd1;
         let k_b1c7f6c126 = h_aa1e184f9f;
         let k_b1d2fb08f4 = h_1da98d1ef8;
-        let k_b1e3d58e6f = h_f8304ce48d;
+        let k_b1e3d58e6f = h_0c6fbebb35;
         let k_b1e4b5bbea = h_9f2351509a;
         let k_b1e4b6bbea = h_a44190291d;
         let k_b1e4babbea = h_7e38f04e81;
-        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
+        let h_13185b17a8 = h_4b5558d0b2 * h_bf02c50133;
         let h_2222b3eb61 = h_51468f38a0 * h_8cf89c6b89;
-        let h_20144a002a = h_582887009c * h_bf02c50133;
-        let h_87809a2449 = h_13ce258fa4 + h_20144a002a;
-        let h_cb476b1627 = h_87809a2449 * turret_x;
-        let h_5042e6babd = h_2222b3eb61 + h_2f19ee1425 + h_cb476b1627;
-        let h_c6b7a560ee = h_5042e6babd * turret_x;
-        let h_55b92cf623 = h_0188fd8430 + h_c6b7a560ee;
-        let h_3892096e26 = T::c(0.5) * h_55b92cf623;
-        let k_b1f52362d2 = h_3892096e26;
+        let h_640d869109 = h_2222b3eb61 + h_d6c70edfbf;
+        let h_6dcce10f42 = h_640d869109 * turret_x;
+        let h_8ddb4fc106 = h_0797f68aef + h_13185b17a8 + h_6dcce10f42 + h_71797d61e8;
+        let h_ce9276ea00 = T::c(0.5) * h_8ddb4fc106;
+        let k_b1f52362d2 = h_ce9276ea00;
         let k_b20ea58528 = h_3ab74db1a6;
         let k_b223893ff4 = h_0e81779363;
         let k_b22d29912d = h_1da98d1ef8;
-        let h_f817f6edb2 = h_307c9384a3 * h_55c02e3384;
-        let k_b2447a8d63 = h_f817f6edb2;
-        let k_b247aa3c1d = h_8cb797783f;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_8c45612c40 = h_3c3146d7d4 * h_c1d8ee4036;
+        let k_b2447a8d63 = h_8c45612c40;
         let k_b249c5e6cd = h_d878ba9437;
-        let k_b255d3654d = h_fc69cb6b99;
         let k_b257531800 = h_af4a47edaa;
         let k_b262f318b4 = rocket_mass;
         let k_b26719c5be = h_44fb8b42bc;
         let k_b2860f81e6 = h_8942c2c7fa;
         let k_b2940ca7f5 = h_54d6940b01;
-        let h_215f4ff8b6 = T::c(6.0) * h_8cf89c6b89;
-        let h_047e333f59 = T::c(-6.0) * h_838a925fd1;
-        let h_22fd8a6bba = h_047e333f59 * h_8cf89c6b89;
-        let h_567634ebf6 = T::c(6.0) * h_aaaa6d31a9;
-        let h_1af674c011 = T::c(3.0) * h_582887009c;
-        let h_ded753e336 = h_1af674c011 * h_e2033605b6;
-        let h_f43ef83b8f = T::c(-6.0) * riding_mass;
-        let h_f568a3b2b2 = T::c(-3.0) * h_77872a87cf;
-        let h_4d64f16d50 = h_567634ebf6 + h_ded753e336 + h_f43ef83b8f + h_f568a3b2b2;
-        let h_3293a2a316 = h_4d64f16d50 * turret_x;
-        let h_61d17e7005 = h_215f4ff8b6 + h_22fd8a6bba + h_3293a2a316;
-        let h_2fe1ccd24f = h_61d17e7005 * turret_x;
-        let h_864429ad80 = h_0188fd8430 + h_b39454bc5e + h_d5549c4ce2;
-        let h_b664374b77 = T::c(-3.0) * h_864429ad80;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_62a87de5e1 = T::c(-3.0) * h_5ec9703597;
         let h_3f443a42d9 = T::c(-6.0) * h_f3ff4245d6;
         let h_676b65d2db = T::c(6.0) * pivot_x;
         let h_69a20ac39d = T::c(6.0) * h_838a925fd1;
-        let h_3fb1f8fe1f = T::c(-6.0) + h_1af674c011 + h_69a20ac39d;
-        let h_ec8a0948a9 = h_3fb1f8fe1f * turret_x;
-        let h_aefe6a578a = h_3f443a42d9 + h_676b65d2db + h_ec8a0948a9;
-        let h_2a8d61e6fa = h_aefe6a578a * turret_x;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_62a87de5e1 = T::c(-3.0) * h_5ec9703597;
-        let h_2c5534ca36 = h_2a8d61e6fa + h_62a87de5e1;
-        let h_523d74fa71 = h_2c5534ca36 * ramp_mass_per_length;
-        let h_aedcde6771 = h_523d74fa71 + h_a4d1a10909;
-        let h_bf4bbf687f = h_aedcde6771 * ramp_length;
-        let h_115298e112 = T::c(3.0) * h_d5549c4ce2;
-        let h_48a6ff487f = T::c(-3.0) * chassis_roll_inertia;
-        let h_6e8f0000d7 = T::c(-6.0) * h_44d1ebbffa;
-        let h_ad3a77603d = h_115298e112 + h_48a6ff487f + h_6e8f0000d7;
-        let h_bf9aa8fc77 = h_582887009c * h_ad3a77603d;
-        let h_ba1e9da46e = h_42f2602eec + h_b55d6d6da3;
-        let h_5b2bb2f8f0 = T::c(-3.0) * h_ba1e9da46e;
-        let h_d9f2b338bc = h_2a8d61e6fa + h_5b2bb2f8f0;
-        let h_e5f82f86ef = h_d9f2b338bc * rocket_mass;
-        let h_898b7ea915 = h_2fe1ccd24f + h_b664374b77 + h_bf4bbf687f + h_bf9aa8fc77
-            + h_e5f82f86ef;
-        let h_477df23384 = T::c(-0.16666666666666666) * h_898b7ea915;
-        let k_b2a0e46813 = h_477df23384;
+        let h_f374acf883 = T::c(-6.0) + h_69a20ac39d;
+        let h_785df76e98 = h_f374acf883 * turret_x;
+        let h_ea988ca451 = h_3f443a42d9 + h_676b65d2db + h_785df76e98;
+        let h_656dbbdaf0 = h_ea988ca451 * turret_x;
+        let h_ec44b5ad32 = T::c(3.0) * h_4b5558d0b2;
+        let h_d9e7ed9a04 = h_656dbbdaf0 + h_ec44b5ad32;
+        let h_916cc0f956 = h_62a87de5e1 + h_d9e7ed9a04;
+        let h_3e79a1b572 = h_916cc0f956 * ramp_mass_per_length;
+        let h_f335ca4da2 = h_3e79a1b572 + h_a4d1a10909;
+        let h_10b9d6af63 = h_f335ca4da2 * ramp_length;
+        let h_afd338869c = h_1e2f60640f + h_5971121d5f;
+        let h_d0a20301cf = T::c(-3.0) * h_afd338869c;
+        let h_baf8d4cee3 = h_d0a20301cf + h_d9e7ed9a04;
+        let h_3e9dccc7ee = h_baf8d4cee3 * rocket_mass;
+        let h_b421aa4952 = h_10b9d6af63 + h_3e9dccc7ee + h_c5b511fc9b;
+        let h_9fac82d616 = T::c(-0.16666666666666666) * h_b421aa4952;
+        let k_b2a0e46813 = h_9fac82d616;
         let k_b2a5af1e0b = h_5832317bce;
         let k_b2a83481a7 = h_1fe9c8964e;
         let k_b2c1e9c3ce = h_b9cd1964b1;
         let k_b2e8f2d805 = h_1819933b4b;
-        let k_b2eac0deaa = h_b77fa2d52e;
-        let k_b2f6060bf4 = h_0e81779363;
+        let k_b2eac0deaa = h_abbe452a97;
         let k_b31ee42b61 = h_1da98d1ef8;
         let k_b331833ac6 = h_aba9b8dc41;
         let k_b33a164598 = rocket_mass;
         let k_b33ec20590 = h_b646aaa391;
         let k_b343062a2e = h_a3877d21b7;
-        let k_b345eeb05e = h_0e81779363;
         let k_b34a905817 = h_6e0eb18b4c;
-        let k_b364782847 = h_0e81779363;
         let k_b39171d32d = h_3e7d0c87a8;
-        let k_b3a0587e94 = h_950e2de82d;
         let k_b3a7b6832c = h_eb53bbb13a;
         let k_b3bb1ba342 = h_8ddbdcc1b5;
         let k_b3c7c19f08 = h_9881866fbd;
         let k_b3d8a832e3 = h_6881798312;
         let k_b3eb38699a = h_bcaa8d1793;
-        let k_b40b40f6b3 = h_4f6e71a2e4;
         let k_b4145c653f = h_1547fcdc37;
         let k_b416645ca2 = rocket_mass;
-        let k_b4317a0ff3 = h_0257a5cc08;
         let k_b44c5926f5 = h_7fdebdcbcb;
         let k_b460f96965 = h_1fe9c8964e;
         let k_b47e999caf = h_8ddbdcc1b5;
         let k_b4819e53cd = h_1fe9c8964e;
-        let k_b486a5afbd = rocket_mass;
         let h_90cdaf8514 = T::c(1.3333333333333333) * h_10abb4c9a9 * h_adf94cd3c4;
         let k_b48dfd027d = h_90cdaf8514;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
         let h_4f8333164d = h_941a97c971 * h_a272403f70;
         let k_b48dfe027d = h_4f8333164d;
         let k_b4a1e6eec5 = h_1da98d1ef8;
-        let k_b4b0b293ad = h_ba85c52569;
-        let k_b4bcc4093e = h_0e81779363;
-        let k_b4c3e20309 = h_d0db79ab06;
         let k_b510a2966b = h_a44190291d;
-        let k_b524abb104 = h_0e81779363;
-        let k_b53cd2a873 = h_0e81779363;
         let k_b545b7bd6f = h_95383a5465;
         let k_b55b43f89f = h_5c9a2d12c3;
         let k_b5740a16a6 = h_4c0de50d04;
-        let k_b57464b9cf = h_0e81779363;
-        let k_b596c641e6 = h_0e81779363;
-        let k_b5a1f1e287 = h_4f6e71a2e4;
         let k_b5a6b97dfe = h_0099c43a37;
         let k_b5ac12205e = h_54d6940b01;
         let k_b5b585112f = h_1fe9c8964e;
-        let k_b5c2658ac9 = h_eef989612f;
         let k_b5c5c9579c = h_1fe9c8964e;
         let k_b5ca741b3a = h_52e9c20597;
         let k_b5e204da66 = h_838a925fd1;
-        let k_b5e58f0070 = h_3e90b964c2;
         let k_b5e64f0697 = h_07539831b3;
-        let k_b600678374 = h_0e81779363;
         let k_b60a5e65a0 = h_8ddbdcc1b5;
-        let k_b6128eba58 = rocket_mass;
         let k_b61618157c = h_0fb52f0d8e;
-        let k_b61d4b8e16 = h_6a9d739c87;
         let k_b62916c826 = h_ee22f96f7d;
         let k_b64c4aa5c7 = h_838a925fd1;
         let k_b655cad5e2 = h_1fe9c8964e;
         let k_b659989e3f = h_98705c04a4;
         let k_b65c3e5b0a = h_1da98d1ef8;
-        let k_b66db958fd = h_05c3f8e106;
-        let k_b6733e06a1 = h_30aedd7e67;
-        let k_b6786b1c53 = h_05c3f8e106;
         let k_b6848d80e2 = h_a34fa831d0;
         let k_b68dfa932a = h_0257a5cc08;
         let k_b6917b39df = h_af4a47edaa;
-        let h_1633a2bc1a = h_35f8ad207f * h_7fec98f06d;
-        let k_b69d9a18bb = h_1633a2bc1a;
+        let h_78f333d896 = h_35f8ad207f * h_df9a1959ec;
+        let k_b69d9a18bb = h_78f333d896;
         let k_b6b3369303 = h_4dea65bf41;
-        let k_b6c6ae6029 = h_e2a5cf2cc2;
         let k_b6e27d3fed = h_1da98d1ef8;
-        let k_b6e7dadfec = rocket_mass;
-        let k_b6f18655df = h_07539831b3;
         let k_b700c8ad94 = h_0257a5cc08;
         let k_b7078abb1b = h_5c00ac70fb;
-        let k_b7126040a2 = h_522a356472;
         let k_b723e922dd = h_1da98d1ef8;
-        let k_b744869b1c = h_880cb924a9;
-        let k_b75dbcecc9 = h_0e81779363;
         let k_b76498165a = h_eb53bbb13a;
-        let k_b7740274c3 = h_bada1b5ff4;
-        let k_b77d6991f4 = h_a34fa831d0;
-        let k_b7805e55e2 = h_0e81779363;
         let k_b79a3c3197 = h_1fe9c8964e;
         let k_b7af367183 = h_daba540661;
         let k_b7b66bcc8a = h_4371990799;
         let k_b7b8cb03da = h_686f6adf4c;
         let k_b7ba49eb1e = ground_stiffness_a_right;
         let k_b7ba9daf4f = h_ae3f3b5fca;
-        let k_b7c21c6456 = h_0257a5cc08;
+        let k_b7bf2588fe = rocket_mass;
         let k_b7ce92ce5e = h_06ea41773a;
         let k_b7dd3ad5ad = h_b646aaa391;
         let k_b7efee8cbe = h_95af5d52d8;
         let k_b800516e94 = h_05c3f8e106;
+        let k_b8020f98ff = h_03229c8bd9;
         let k_b8099ca526 = h_d6da8baa7c;
-        let k_b80ab4e257 = h_af4a47edaa;
         let k_b815c76f91 = h_6881798312;
         let k_b825ee4d12 = h_bcaa8d1793;
         let k_b8261256ff = h_4f6e71a2e4;
         let k_b8286a8205 = h_63f9a29ce0;
-        let k_b82c2f7da7 = rocket_mass;
-        let k_b83632c658 = h_db4892d56c;
+        let k_b83632c658 = h_5139bcd978;
         let k_b83fab1aee = h_3e7d0c87a8;
         let k_b84d177abe = h_3f10c1f2c4;
         let k_b8691d388b = h_4bcb93bd62;
-        let k_b86c9398cf = h_4f6e71a2e4;
         let k_b87ab8ee4b = h_3e7d0c87a8;
         let k_b8828dea2a = h_8ddbdcc1b5;
         let k_b883fe2205 = h_ba85c52569;
         let k_b89e571413 = h_09bc687d78;
-        let k_b89f9fe089 = h_034891a2f2;
+        let k_b89f9fe089 = h_b64713f049;
         let k_b8b1c48e92 = h_54d6940b01;
         let k_b8c90229b5 = rocket_mass;
-        let k_b8d13e9e15 = h_4f6e71a2e4;
         let k_b8db7ba261 = h_70261b61fc;
         let k_b8e8ed2bd3 = h_c51fc19586;
-        let k_b8ee483a63 = h_4f6e71a2e4;
         let k_b8f6c4d58a = h_9881866fbd;
         let k_b8f89fe3af = h_0e81779363;
         let k_b8fc16c457 = h_1fe9c8964e;
         let k_b90d6f0d00 = h_05c3f8e106;
-        let k_b914e48135 = h_0257a5cc08;
-        let k_b91db814dc = h_1fe9c8964e;
         let k_b932c5490e = h_338747bcbc;
         let k_b937a17eaf = h_683176ee59;
         let k_b93afd5c2c = h_41faea89f9;
-        let h_338c09b8f8 = h_1be13c722b * h_6881798312;
-        let k_b957ea88e5 = h_338c09b8f8;
+        let h_456cf4ca8d = h_1b81f8af93 * h_6881798312;
+        let k_b957ea88e5 = h_456cf4ca8d;
         let k_b96aeb94f3 = rocket_mass;
-        let k_b96b533181 = rocket_mass;
         let k_b98c7e11a2 = h_ba85c52569;
-        let k_b992d87ee5 = h_f8304ce48d;
+        let k_b992d87ee5 = h_0c6fbebb35;
         let k_b994f0d3bd = h_eb53bbb13a;
         let k_b99608cf69 = h_694b194bd2;
         let k_b9a5673ef5 = h_a090089864;
         let k_b9a5683ef5 = h_6e0eb18b4c;
         let k_b9a5693ef5 = h_080519ef9d;
         let k_b9a814f5ef = h_6881798312;
-        let k_b9b141c13a = h_792752d985;
         let k_b9b3246752 = h_8ddbdcc1b5;
         let k_b9bf4aa4be = h_0cf00b455f;
         let h_3a070ba11a = h_b79b5f70ef * ramp_support;
-        let h_03e846045a = h_3a070ba11a + h_83c9e2b757;
-        let h_5d374ff793 = h_03e846045a * rocket_mass;
-        let h_e651bc3e26 = h_27d9517b5c + h_5d374ff793;
-        let h_bfc0ace8de = h_35f8ad207f * h_e651bc3e26;
-        let k_b9c30752b7 = h_bfc0ace8de;
+        let h_d0edef345f = h_3a070ba11a + h_e0791b6115;
+        let h_2244e959f0 = h_d0edef345f * rocket_mass;
+        let h_ba4b0af9a9 = h_2244e959f0 + h_27d9517b5c;
+        let h_84ff3fc0fa = h_35f8ad207f * h_ba4b0af9a9;
+        let k_b9c30752b7 = h_84ff3fc0fa;
         let k_b9d4086e0a = tube_vertical_offset;
-        let k_b9dc23678c = h_0257a5cc08;
         let k_b9df12a267 = h_bcaa8d1793;
         let k_b9e22857db = h_0257a5cc08;
-        let h_8798ee2320 = T::c(0.5) * h_99a084e1e1;
-        let k_b9f6876817 = h_8798ee2320;
+        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
+        let k_b9f6876817 = h_6d0a480813;
         let k_ba07084628 = h_74ed9f86b6;
-        let k_ba10c10b7b = h_4f6e71a2e4;
-        let k_ba147107e5 = h_0257a5cc08;
         let k_ba43ca68f8 = rocket_mass;
-        let k_ba48dc7fb0 = h_0fb52f0d8e;
         let k_ba4b0c0f2a = h_10f7cac538;
         let k_ba53cbb857 = h_2a77c5a555;
-        let h_f232be6f19 = -(h_582887009c);
-        let h_da035fc250 = h_c6122ae835 + h_f232be6f19;
-        let h_2ef37fd650 = h_da035fc250 * turret_x;
         let h_e25c000abe = h_51468f38a0 * pivot_x;
-        let h_d5ea69b188 = h_2ef37fd650 + h_e25c000abe + h_f333e14148;
-        let h_5c2d0cf5ba = h_d5ea69b188 * turret_x;
-        let h_b4046ca945 = h_5c2d0cf5ba + h_ba1e9da46e;
-        let h_04e40472b3 = h_b4046ca945 * h_fcc68df7f1;
-        let k_ba5e3006ea = h_04e40472b3;
+        let h_60b642ce31 = h_364a3646f1 + h_e25c000abe;
+        let h_cfb8380a00 = h_60b642ce31 * turret_x;
+        let h_de5af00145 = -(h_4b5558d0b2);
+        let h_920e956810 = h_afd338869c + h_cfb8380a00 + h_de5af00145;
+        let h_a0ab427ee9 = h_920e956810 * h_fcc68df7f1;
+        let k_ba5e3006ea = h_a0ab427ee9;
         let k_ba76185ddc = h_9881866fbd;
-        let h_27abd04141 = h_3e7d0c87a8 * h_74434217e8;
+        let h_85babebe71 = gravity * h_df4771bc26;
+        let h_9285cce14e = h_0b22b51638 * h_e2033605b6;
+        let h_0daa546a8f = h_85babebe71 + h_9285cce14e;
+        let h_688d9af723 = h_0daa546a8f * h_3e7d0c87a8;
         let h_cc8db15848 = h_ed4a788427 * tube_lateral_offset;
         let h_cd309f021c = gravity * h_7bd940dc30;
         let h_9094745bb4 = h_cc8db15848 + h_cd309f021c;
         let h_71e6c6d001 = h_9094745bb4 * rocket_mass;
         let h_77af79752f = gravity * h_c7010e2ec1;
-        let h_daa489bfe2 = h_7bd940dc30 * h_ae4f6383d2;
-        let h_82157db579 = h_27abd04141 + h_71e6c6d001 + h_77af79752f + h_daa489bfe2;
-        let k_baa2c7c6fe = h_82157db579;
-        let k_babcc7da65 = h_4f6e71a2e4;
+        let h_1f4b321b84 = h_688d9af723 + h_71e6c6d001 + h_77af79752f;
+        let k_baa2c7c6fe = h_1f4b321b84;
         let k_bac3168fa0 = h_fcc68df7f1;
-        let k_bac5db9538 = h_04cfcbd131;
         let k_bacf0db469 = h_880cb924a9;
-        let k_bad3fd814e = h_4f6e71a2e4;
         let k_bad631b096 = h_38a01073dc;
         let k_badf058055 = h_10f7cac538;
-        let k_bae61fabf9 = h_0e81779363;
         let k_baea86c694 = h_d0db79ab06;
-        let k_baf252884a = rocket_mass;
-        let k_baf40b91a3 = h_0e81779363;
         let h_5a2192fe7b = T::c(-0.08333333333333333) * h_61f84ddebb;
         let k_baff616aec = h_5a2192fe7b;
-        let k_bb007032fd = h_9263971419;
-        let h_0b27449823 = h_1be13c722b * rocket_mass;
-        let k_bb14892243 = h_0b27449823;
-        let k_bb2a35140e = h_6a9d739c87;
+        let h_647f205e67 = h_1b81f8af93 * rocket_mass;
+        let k_bb14892243 = h_647f205e67;
         let k_bb2e34e14a = h_8ddbdcc1b5;
         let k_bb42ad9623 = h_1fe100bc2e;
         let k_bb47046e22 = h_730d63819f;
         let k_bb5db7d6c9 = h_a7932e5189;
-        let k_bba6e23145 = h_1fe9c8964e;
         let k_bbb9f44f80 = h_9e3d52daa6;
         let k_bbcfa45bc3 = rocket_mass;
-        let k_bbf4d89939 = h_68b8b6e65a;
+        let k_bbf32a6fb5 = rocket_mass;
         let k_bbf76dc3b3 = h_8ddbdcc1b5;
         let k_bbfd37f597 = h_fa537ef80f;
         let k_bbfd38f597 = h_6f16c35e5f;
         let k_bbfd39f597 = h_582e398b1c;
         let k_bc045fe843 = h_4bcb93bd62;
-        let h_70846abf37 = h_871d4ee147 * h_f97ec30195;
-        let h_0e124ce826 = h_582887009c * turret_mass;
-        let h_8c9818404d = h_0e124ce826 + h_871d4ee147;
-        let h_957afe1e13 = h_8c9818404d * h_dd98c53862;
-        let h_3a7c417231 = h_70846abf37 + h_957afe1e13;
-        let h_7e93c2cc08 = T::c(-0.5) * h_3a7c417231;
-        let k_bc06b311ea = h_7e93c2cc08;
-        let k_bc0b12be1a = h_fc9eec446f;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
+        let h_8325057370 = -(h_831629bf48);
+        let h_9487e7459b = h_4b5558d0b2 * turret_mass;
+        let h_13ecbff9aa = h_8325057370 + h_9487e7459b;
+        let h_1120d20617 = T::c(-0.5) * h_13ecbff9aa;
+        let k_bc06b311ea = h_1120d20617;
+        let h_0b8589ed25 = T::c(0.3333333333333333) * h_4befd674b8 * h_b2fb01256c;
+        let k_bc0b12be1a = h_0b8589ed25;
         let k_bc10e6f285 = rocket_mass;
-        let k_bc17a831b5 = h_03229c8bd9;
-        let k_bc2fe773b6 = h_0257a5cc08;
         let k_bc35ab28df = rocket_mass;
         let k_bc36d9a038 = h_5fb60d4c25;
-        let k_bc3f6131fc = h_0e81779363;
         let k_bc4620a7ba = h_ba85c52569;
         let k_bc59f255e2 = h_b646aaa391;
         let k_bc5a344cb1 = h_0fb52f0d8e;
         let k_bc7961f750 = h_e8c025052e;
         let k_bc8317c1dd = h_e440db9e8a;
         let k_bc8f4e1c32 = h_47e0313b47;
-        let k_bc95fff0c7 = h_1fe9c8964e;
         let k_bc9f3a8070 = h_f473dc9329;
-        let k_bcb4905383 = h_0257a5cc08;
         let k_bcb52a9948 = h_8942c2c7fa;
         let k_bccfd7714a = h_4bcb93bd62;
+        let k_bd224b3bbd = h_0c6fbebb35;
         let k_bd2fc72f38 = h_05c3f8e106;
-        let k_bd333fd584 = h_10e5f33531;
         let k_bd41184aaf = h_1fe9c8964e;
         let h_99c7328a87 = T::c(-0.08333333333333333) * h_547492b274;
         let k_bd49000970 = h_99c7328a87;
-        let k_bd55cd0910 = h_10e5f33531;
         let k_bd7ebe6940 = h_bf62b07fdd;
         let k_bd86c2a5ec = h_66f3f53edd;
-        let k_bd86e49cc1 = h_db4892d56c;
-        let k_bdba064752 = h_03229c8bd9;
-        let k_bdbd741944 = h_65c08e37da;
+        let k_bd86e49cc1 = h_5139bcd978;
         let k_bdd1b12505 = h_6e0eb18b4c;
         let k_bde2580563 = h_4f6e71a2e4;
         let k_bde663b076 = h_5832317bce;
         let k_bdec35693a = h_0e81779363;
         let k_bdec921291 = h_74ed9f86b6;
-        let k_be2229e4ce = h_494d40c27e;
         let k_be2e95b3ca = h_6881798312;
-        let k_be403e566e = h_80c880110c;
         let k_be5badb629 = rocket_mass;
         let k_be768e13bb = h_52e9c20597;
-        let k_be98d2fc04 = h_e2a5cf2cc2;
-        let k_be9c39d520 = h_1fe9c8964e;
-        let k_bea045e41c = h_af4a47edaa;
-        let k_bea5afea2a = h_eb53bbb13a;
         let k_beb6180d07 = h_1fe9c8964e;
-        let k_beb8cb0b2f = h_1fe9c8964e;
         let k_becbe15cd4 = h_7e38f04e81;
         let k_bed3d1deb9 = h_1da98d1ef8;
         let k_bee91ddd74 = h_b646aaa391;
-        let k_beeaaab27d = h_0e81779363;
         let k_bef3cb964f = rocket_mass;
         let k_bf0b3cf1c5 = h_4bcb93bd62;
-        let k_bf11839408 = h_1fe9c8964e;
         let k_bf1740c1fd = h_a3877d21b7;
         let k_bf281aed3a = h_bff48ea939;
-        let k_bf340ca3d0 = h_05c3f8e106;
+        let k_bf37ac300e = h_9881866fbd;
         let k_bf42d6d8f5 = h_822b1bf777;
         let k_bf4ab4b69f = h_6881798312;
         let k_bf4b77373c = h_2a77c5a555;
         let k_bf4c0fa013 = h_e948a557f8;
         let k_bf53408c65 = h_ba85c52569;
-        let k_bf6e492c82 = h_4f6e71a2e4;
         let k_bf7356acfc = h_fcc68df7f1;
-        let k_bf789d0671 = h_4f6e71a2e4;
         let k_bfa3401fa6 = h_6881798312;
         let k_bfaf70dc7e = h_eb5487e9b0;
         let k_bfd6bf2d15 = h_9ef40c6928;
         let k_bfdfe8d56d = h_54d6940b01;
-        let k_bff4be38ea = h_4f6e71a2e4;
         let k_c00053b76f = h_1da98d1ef8;
-        let k_c0047f085b = h_0e81779363;
-        let k_c00d7fa1d2 = h_3ab74db1a6;
         let k_c011feaef8 = h_88851a87f1;
         let k_c01745f29b = h_1fe9c8964e;
-        let k_c04885e79a = rocket_mass;
-        let k_c056c6f6e1 = h_0083bfb883;
         let k_c07630811c = h_fd6cb9a94a;
         let k_c080f69fd1 = h_54d6940b01;
         let k_c087e6ff48 = h_e440db9e8a;
-        let k_c08b2b2f7d = h_6a9d739c87;
-        let k_c08ecc9d9f = h_af4a47edaa;
-        let k_c0a0c84194 = h_0e81779363;
         let k_c0a45d8e2c = h_37847bcd5b;
-        let k_c0dac83c96 = h_4f6e71a2e4;
         let k_c0debce39a = h_bff48ea939;
         let k_c0ec0d3e26 = h_a719ce179a;
-        let k_c1066e8df9 = h_af4a47edaa;
         let k_c123fccd44 = h_ba85c52569;
-        let k_c1244e6c7c = rocket_mass;
         let k_c1402c6cf1 = h_1749f7ecef;
-        let k_c141ab9e15 = h_0257a5cc08;
-        let k_c17645f438 = h_af4a47edaa;
-        let k_c177241718 = h_6a9d739c87;
-        let k_c180c247f8 = h_07539831b3;
         let k_c184f20be9 = h_05c3f8e106;
         let k_c18c63154d = h_880cb924a9;
         let k_c18e3a34c2 = h_52e9c20597;
-        let k_c1909f57cb = h_0e81779363;
         let k_c1936c4aae = h_54d6940b01;
-        let k_c1a0a37ba1 = h_97d1aee53b;
         let k_c1a1c57d85 = h_d2ec550e64;
         let k_c1a9cb5205 = rocket_mass;
         let k_c1b7feb449 = h_88851a87f1;
         let k_c1c1939bc9 = h_30c7e18eff;
         let k_c1d2b135a5 = h_d2ec550e64;
-        let k_c1da557f56 = h_fecee984c8;
+        let k_c1d79aa0fa = h_f674d48aca;
         let k_c1dadefb22 = rocket_mass;
         let k_c1e35a26e6 = h_fcc68df7f1;
         let k_c1f68dd363 = h_fcc68df7f1;
-        let k_c20fe88e53 = rocket_mass;
-        let k_c2171a4fef = h_4f6e71a2e4;
         let k_c21836681c = h_70261b61fc;
         let k_c221795e79 = h_0257a5cc08;
         let k_c223a26bbc = h_05c3f8e106;
         let k_c223a56bbc = rocket_mass;
         let k_c228485841 = h_bff48ea939;
-        let k_c2347da220 = h_4f6e71a2e4;
         let k_c23b4dbded = h_fcc68df7f1;
         let k_c24f7a93c3 = h_afdb3899f9;
-        let k_c2549fd7fa = h_0e81779363;
-        let k_c254bb6feb = h_bada1b5ff4;
-        let k_c26ba5e394 = h_0fb52f0d8e;
         let k_c279245b1f = h_1fe9c8964e;
         let k_c291cf9680 = h_471e83b59d;
         let k_c297617367 = h_ba85c52569;
         let k_c2a9491ce2 = h_35984a0981;
         let k_c2d545eae4 = rocket_mass;
-        let k_c2ec94fc63 = h_1fe9c8964e;
         let k_c2f99fc5b0 = h_f674d48aca;
         let k_c30039d20d = h_95af5d52d8;
         let k_c309b80b05 = h_3e7d0c87a8;
         let k_c30db12317 = h_1fe100bc2e;
+        let k_c314c797a3 = h_91531c1d4b;
         let k_c31cdc4033 = h_05c3f8e106;
         let k_c32001d9a0 = h_afdb3899f9;
-        let h_e2d66c0ef0 = T::c(0.5) * h_cbdf4cf5b4;
-        let k_c322115b91 = h_e2d66c0ef0;
+        let h_7976e02bc4 = h_e838807ada * rocket_mass;
+        let h_44100a2c53 = h_4b5558d0b2 + h_5971121d5f;
+        let h_cb81e66b08 = h_1fee1cc90a * h_44100a2c53;
+        let h_bac5c35036 = h_11f7d47ed7 + h_7976e02bc4 + h_cb81e66b08;
+        let h_13a486a372 = T::c(0.5) * h_bac5c35036;
+        let k_c322115b91 = h_13a486a372;
         let k_c34df9768a = h_0e81779363;
         let k_c3652c9ba9 = h_0fb52f0d8e;
         let k_c368e20f47 = h_b646aaa391;
-        let k_c387419dc6 = rocket_mass;
         let k_c39049b2c7 = rocket_mass;
-        let k_c39b9c42c3 = h_0257a5cc08;
-        let k_c3bd00e9ce = h_880cb924a9;
-        let k_c3e4cfdb20 = h_4f6e71a2e4;
         let k_c3fb93be16 = h_1fe9c8964e;
         let k_c4032ee392 = h_3e7d0c87a8;
         let k_c4405306f0 = h_fcc68df7f1;
         let h_ed49151f18 = T::c(0.5) * h_d10d0734c8;
         let k_c45becde5e = h_ed49151f18;
         let k_c45d0f802a = rocket_mass;
-        let k_c46e134c3b = h_0e81779363;
-        let k_c472b2fcad = h_0e81779363;
         let k_c47ed765ed = rocket_mass;
         let k_c4888a4054 = h_05c3f8e106;
-        let k_c49a97c6f6 = h_0083bfb883;
         let k_c4aabc7f6b = h_b646aaa391;
         let k_c4bc6351cb = h_54d6940b01;
         let k_c4c85692d5 = h_b646aaa391;
-        let h_6e001cb0d9 = T::c(0.75) * h_c7010e2ec1;
-        let k_c4d894e3f4 = h_6e001cb0d9;
         let k_c4eef78359 = h_6e0eb18b4c;
         let k_c502ed3ddf = h_ba85c52569;
-        let k_c51c2baad0 = rocket_mass;
         let k_c54323719d = h_fcc68df7f1;
         let k_c543d59034 = h_f0a2f24517;
-        let k_c54915b4b9 = h_04cfcbd131;
         let k_c553178d15 = h_1fe9c8964e;
         let k_c555029a87 = h_b646aaa391;
         let k_c55ac6763f = tube_vertical_offset;
-        let k_c583fd71d5 = h_fecee984c8;
-        let h_a9e4c2c0a9 = -(h_82157db579);
-        let k_c58409ca4e = h_a9e4c2c0a9;
+        let h_11b653a16d = -(h_1f4b321b84);
+        let k_c58409ca4e = h_11b653a16d;
         let k_c585281b03 = h_67c22fc0ad;
         let k_c5859ca15e = h_da2c9e1c13;
         let k_c594f65d25 = h_5043f15532;
         let k_c595849a68 = h_1da98d1ef8;
         let k_c5a2c03aae = h_b646aaa391;
-        let k_c5a8fb0141 = h_af4a47edaa;
-        let k_c5a9d5faa3 = h_af4a47edaa;
         let k_c5aebdc710 = h_fcc68df7f1;
         let k_c5b8337e83 = rocket_mass;
-        let k_c5c277cb2b = h_4f6e71a2e4;
-        let k_c5e4cb2e76 = h_0083bfb883;
+        let k_c5c1879941 = h_91531c1d4b;
         let k_c5ea1ad4ff = h_a3877d21b7;
         let k_c5f595f437 = h_fcc68df7f1;
         let k_c601478cd4 = h_74ed9f86b6;
         let k_c62af460d8 = h_5832317bce;
-        let k_c664af4605 = h_af4a47edaa;
+        let k_c6672ccf47 = rocket_mass;
         let h_2eda45a09c = -(h_d10d0734c8);
         let k_c66b8aff67 = h_2eda45a09c;
-        let k_c68459330b = rocket_mass;
         let k_c68aecb8a0 = h_4bcb93bd62;
         let h_daf7cfdce0 = carriage_mass * h_4b5558d0b2;
         let h_51a6851508 = h_c46e96cf7f + h_daf7cfdce0;
         let h_fdcd658580 = T::c(0.5) * h_51a6851508;
         let k_c68aef2650 = h_fdcd658580;
         let k_c68cdf268d = rocket_mass;
-        let k_c68e9e771a = h_1fe9c8964e;
-        let k_c69049e39d = h_db4892d56c;
-        let h_2b5aad6d96 = h_88192ca590 + h_e64068d6ac;
-        let h_7750b41633 = T::c(-0.25) * h_2b5aad6d96;
-        let k_c6a27052c5 = h_7750b41633;
+        let k_c69049e39d = h_5139bcd978;
+        let h_aefab84fa3 = h_11b281291a + h_e64068d6ac;
+        let h_58a374ec8c = T::c(-0.25) * h_aefab84fa3;
+        let k_c6a27052c5 = h_58a374ec8c;
         let k_c6b0ca882d = h_b267fd1a54;
         let k_c6b598094d = h_56bb665b96;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
-        let k_c6c99e8509 = rocket_mass;
         let k_c6ca3d7423 = h_3e7d0c87a8;
         let k_c6ce1d3cae = h_3e7d0c87a8;
-        let k_c6ce775e55 = h_d3bcb65c9c;
         let k_c6d3a18db1 = h_4dea65bf41;
-        let k_c6dd44b246 = h_07539831b3;
         let k_c6e185b97f = h_5832317bce;
-        let k_c6ef8dac21 = h_8cb797783f;
         let k_c6f0a8e18a = h_9a9971c73f;
         let k_c70d7984da = h_05c3f8e106;
         let k_c7105bfff3 = h_0e81779363;
         let k_c71ae9a65d = h_0e81779363;
         let k_c7219a2c1a = h_1fe9c8964e;
         let k_c747d29dd8 = h_bd9d799d55;
-        let k_c74b8b4bc7 = rocket_mass;
         let k_c75050f550 = rocket_mass;
         let k_c751bcdf2f = h_fc69cb6b99;
         let k_c7605f630f = rocket_mass;
         let k_c76299e768 = h_1da98d1ef8;
         let k_c7678c7ccf = h_9a9971c73f;
-        let k_c77cd09d4c = rocket_mass;
+        let k_c78476b621 = rocket_mass;
         let k_c790ea71c5 = h_3e7d0c87a8;
         let k_c791eb0c92 = rocket_mass;
         let k_c7972322f3 = h_07539831b3;
-        let k_c7a2d36ba9 = h_1fe9c8964e;
         let k_c7bf4d2ed2 = h_a44190291d;
-        let k_c7db7c8bd1 = h_0fb52f0d8e;
-        let k_c8006c6393 = h_c7b3370d49;
         let k_c801d073b4 = h_fc69cb6b99;
         let k_c80a72bac8 = h_fa5a6f9328;
         let k_c80bd13ca8 = h_a44190291d;
         let k_c8136818e0 = ground_damping_d_right;
-        let k_c8256c636b = h_af4a47edaa;
-        let k_c82b0f8367 = h_fc3e6c00ca;
         let k_c82c964138 = h_ee48474cc9;
         let k_c8921b4129 = h_6881798312;
-        let k_c8b5ff074c = h_4f6e71a2e4;
-        let k_c8cad99946 = h_1fe9c8964e;
-        let k_c8d6f52ba9 = h_4f6e71a2e4;
         let k_c8daec9f2c = rocket_mass;
         let k_c8dfab861a = h_36be9d3df0;
         let k_c8ec491848 = h_5832317bce;
         let k_c8fce6dc7e = h_d0db79ab06;
         let h_8d193f99ee = -(h_6f62d805f9);
         let k_c90aa725b4 = h_8d193f99ee;
-        let k_c9105ab1bf = h_e2a5cf2cc2;
         let k_c923cea047 = h_eeeecea95b;
         let k_c92a822968 = rocket_mass;
-        let k_c94523c779 = h_3b5206eeb3;
-        let k_c954881aeb = h_0fb52f0d8e;
-        let k_c955b158dc = h_c13546df7c;
-        let k_c9696c864a = h_10e5f33531;
         let k_c98ac8503f = ground_damping_d_left;
-        let k_c992a6855e = h_950e2de82d;
         let k_c9bd514005 = h_30aedd7e67;
-        let k_c9c37a622b = rocket_mass;
         let k_c9c446d870 = h_6881798312;
-        let k_c9c6303cb4 = h_30aedd7e67;
         let k_c9eb048ca0 = h_af4a47edaa;
         let k_c9fad79115 = h_7ee1aaffde;
         let k_c9fc7be58d = h_aa33badc80;
         let k_ca01c9e9a7 = rocket_mass;
         let k_ca0388edd7 = h_52e9c20597;
-        let k_ca33a77cd8 = rocket_mass;
         let k_ca4261d31e = h_a34fa831d0;
-        let k_ca48599672 = h_ba85c52569;
+        let k_ca42a27dd9 = h_30aedd7e67;
         let k_ca4ef266d6 = rocket_mass;
-        let k_ca56c41b33 = h_4f6e71a2e4;
+        let h_9958bd9b26 = h_920ad67ada + h_ca2e0a09f7;
         let h_c9f073dd9b = h_79f724e5af * h_9958bd9b26;
         let k_ca594e6ee1 = h_c9f073dd9b;
         let k_ca5ff7ed0a = h_2bedf4cce7;
         let k_ca615227ed = h_9881866fbd;
         let k_ca63bf1429 = h_744dcdd0f8;
-        let k_ca66e601ca = h_eda47261ac;
-        let k_ca69bd82c3 = h_1fe9c8964e;
-        let k_ca8f753229 = h_ba85c52569;
         let k_caa0bb96cf = rocket_mass;
         let k_caacb00c92 = h_ba85c52569;
         let k_cab6997cc5 = h_9f2351509a;
@@ -11310,12 +9221,9 @@ impl<T: Real> Prepared<T> {
         let k_cb055bf014 = h_3e7d0c87a8;
         let k_cb17f223f2 = h_6f16c35e5f;
         let k_cb1f7be342 = h_43c56a2771;
-        let h_27d958ef32 = T::c(-0.13333333333333333) * h_64583edd2a;
-        let k_cb442bf295 = h_27d958ef32;
         let k_cb5099eb9d = h_f86299734c;
         let k_cb5c1631de = h_769b7c5fcd;
         let k_cb6ba6eee0 = h_8ddbdcc1b5;
-        let k_cb6df8106d = h_4f6e71a2e4;
         let k_cb767ea0cf = h_1fe100bc2e;
         let k_cb7961cba4 = h_05c3f8e106;
         let h_7f3ebe3c07 = -(h_c7010e2ec1);
@@ -11328,27 +9236,21 @@ impl<T: Real> Prepared<T> {
         let h_d48e27c71c = -(h_a5d215c695);
         let k_cbd55c470c = h_d48e27c71c;
         let k_cbe9bee0f3 = h_0257a5cc08;
-        let k_cc019bfd24 = h_0e81779363;
-        let k_cc19b42d01 = h_0257a5cc08;
         let k_cc30213437 = h_3e7d0c87a8;
+        let k_cc3a03ef04 = h_0104f1ce72;
         let k_cc5a5dd5e7 = h_ed49151f18;
         let k_cc60f3422d = h_4f6e71a2e4;
         let k_cc74867951 = h_1fe9c8964e;
-        let k_cc81aa3198 = rocket_mass;
         let k_cc8e107284 = h_bce79dd568;
         let k_cc95d1b079 = h_a34fa831d0;
         let k_cc9dbf5938 = h_74ed9f86b6;
-        let k_cca5b1adee = h_05c3f8e106;
-        let k_ccac329e1f = h_03229c8bd9;
         let h_578c4dbf1e = T::c(0.5) * h_5c238181b0;
         let k_ccb25a089c = h_578c4dbf1e;
         let k_ccb4fab74c = h_1f8fd54c4c;
-        let k_ccc83ad4eb = h_db4892d56c;
-        let k_cccb1dbfcd = h_af4a47edaa;
-        let k_ccccd46e8a = h_0e81779363;
-        let k_ccd1fe6be0 = h_973b48de02;
+        let k_ccc0ff7354 = h_daba540661;
+        let k_ccc83ad4eb = h_5139bcd978;
+        let k_ccd1fe6be0 = h_0d7f950da8;
         let k_ccd3d96822 = h_fcc68df7f1;
-        let k_ccdb386bdc = h_fc69cb6b99;
         let k_ccdc6badca = h_29a37f5a5f;
         let k_cce260baf5 = h_683176ee59;
         let h_87f6d8d77e = h_35984a0981 * h_4f59b373c5;
@@ -11358,50 +9260,35 @@ impl<T: Real> Prepared<T> {
         let k_cd01084d86 = h_8ddbdcc1b5;
         let k_cd15407fdd = h_fc3e6c00ca;
         let k_cd1b51d4f4 = h_a3877d21b7;
-        let k_cd1bb7e982 = h_da7cb7fa93;
         let k_cd250027c0 = h_8ddbdcc1b5;
         let k_cd2b7139cf = h_74ed9f86b6;
         let k_cd2c43491e = h_5832317bce;
         let k_cd3b1f97bb = h_227cf78477;
         let k_cd403e1b33 = h_332846e9cb;
-        let k_cd63e1fa5e = h_a3ae5c4a80;
-        let k_cd64be62a9 = h_8942c2c7fa;
-        let h_ab67d1512a = T::c(-0.75) * h_c7010e2ec1;
-        let k_cd759f4fe0 = h_ab67d1512a;
-        let k_cd7d44ff01 = h_0e81779363;
+        let k_cd64be62a9 = h_6806489c03;
         let k_cd8f8fb91c = h_fcc68df7f1;
-        let h_813c2804ce = cm_height + pivot_z;
         let k_cdabd7030d = h_813c2804ce;
         let k_cdb247d086 = h_0099c43a37;
-        let k_cdbdba44d0 = h_0257a5cc08;
         let k_cdd4fcb3ac = h_2192bcdeb0;
-        let h_6a2b677f66 = T::c(-0.6666666666666666) * h_d3d9e918be;
-        let k_cdedec9d55 = h_6a2b677f66;
         let k_cdf81352c9 = h_e18a96b83f;
         let k_cdf87b4c8b = h_5832317bce;
         let k_ce14d949b9 = h_1fe9c8964e;
         let k_ce14e2a217 = h_1356244f60;
         let k_ce1fad9b57 = rocket_mass;
         let k_ce22c0114b = h_425cc2405d;
-        let k_ce2b9e7334 = h_b77fa2d52e;
+        let k_ce2b9e7334 = h_abbe452a97;
         let k_ce3e22bf59 = rocket_mass;
-        let k_ce4c011aad = h_c08b5c9fbe;
-        let k_ce5a467fd3 = h_0083bfb883;
+        let k_ce4c011aad = h_c7eb7f97c4;
         let k_ce76e3a1a8 = h_fcc68df7f1;
-        let k_ce94a1492d = h_9881866fbd;
         let k_cec3dc6fa7 = h_0fb52f0d8e;
         let k_cec6972f57 = h_b646aaa391;
-        let k_cee3c361fb = h_1fe9c8964e;
         let k_cef4c5844a = h_8ddbdcc1b5;
         let k_cef7ffb517 = h_bcaa8d1793;
-        let k_cf438031ae = h_af4a47edaa;
+        let k_cf2fc61e5a = h_d11d730cc5;
         let k_cf5efc160a = h_95af5d52d8;
-        let k_cf661018b0 = h_03229c8bd9;
         let k_cf69e69e4f = h_1da98d1ef8;
         let k_cf812bb4aa = h_0257a5cc08;
-        let k_cf8edf42e4 = rocket_mass;
         let k_cfa167bc36 = h_c731127b99;
-        let k_cfb6d0210d = h_0257a5cc08;
         let k_cfc0c9546e = rocket_mass;
         let k_cfc98b77dc = h_0e81779363;
         let k_cfd778e5f4 = h_471e83b59d;
@@ -11413,21 +9300,18 @@ impl<T: Real> Prepared<T> {
         let k_d037191603 = h_744dcdd0f8;
         let k_d05809c63c = h_05c3f8e106;
         let k_d081a62650 = h_3e7d0c87a8;
-        let k_d089fb7361 = h_4f6e71a2e4;
         let k_d08c11015a = h_af4a47edaa;
         let k_d096ac0af4 = h_0257a5cc08;
         let k_d0b78eb7b8 = h_eb53bbb13a;
         let k_d0b7de2696 = h_584a904873;
-        let k_d0c0a759a0 = h_4f6e71a2e4;
-        let k_d0ca3f3a3f = h_0e81779363;
         let h_9f86bb7f87 = h_418f9d9ebf + h_86c7335ae5;
         let h_e439c35be2 = h_9f86bb7f87 * h_fcc68df7f1;
         let k_d0ccb3387b = h_e439c35be2;
-        let k_d0d0cbd324 = h_af4a47edaa;
         let k_d0d736637b = h_4f6e71a2e4;
+        let k_d0f1fbd79b = rocket_mass;
         let k_d106797af4 = h_49694d9b9c;
         let k_d11460db61 = rocket_mass;
-        let k_d11d25f13f = h_e6664eb6ef;
+        let k_d11d25f13f = h_f507dab804;
         let k_d1298b251b = h_b646aaa391;
         let k_d14829c718 = h_5832317bce;
         let k_d148c5bb7b = h_5165983eac;
@@ -11435,61 +9319,52 @@ impl<T: Real> Prepared<T> {
         let k_d153e5f87d = h_b1fc0ea75b;
         let k_d156511a51 = h_838a925fd1;
         let k_d15fcaa8e6 = h_fcc68df7f1;
-        let k_d172e09c55 = h_e6664eb6ef;
-        let k_d17315acac = h_68b8b6e65a;
-        let k_d1751b4d5d = h_4f6e71a2e4;
-        let k_d186a9edbc = h_0e81779363;
+        let h_a9141cd437 = h_2013b37483 * h_ecb166cf3b;
+        let k_d172e09c55 = h_a9141cd437;
         let k_d18d737128 = h_5832317bce;
         let k_d1918cb3d3 = h_3e7d0c87a8;
+        let k_d19c1fc8fe = h_74ed9f86b6;
         let k_d1a0f4b23a = h_1fe9c8964e;
         let k_d1a2ef94b4 = h_b646aaa391;
-        let k_d1b27a66e0 = h_3b5206eeb3;
-        let k_d1b37bf388 = h_1fe9c8964e;
         let k_d1b504492b = h_05c3f8e106;
         let k_d20707d60d = h_0fb52f0d8e;
         let k_d213cca859 = h_fb1af1934b;
         let k_d22e313add = h_7e2b8bbce4;
-        let k_d24343c432 = h_0e81779363;
         let k_d260a20ca0 = h_0e81779363;
-        let k_d262b2e439 = h_8942c2c7fa;
         let k_d26a3ef2e6 = h_2a77c5a555;
-        let k_d276797b97 = h_eb53bbb13a;
-        let k_d281939916 = h_8942c2c7fa;
+        let k_d281939916 = h_6806489c03;
         let k_d281f8396b = pivot_z;
+        let k_d28298b288 = rocket_mass;
         let k_d2a0e80843 = h_c94d981927;
         let k_d2a5b12f9c = h_3e7d0c87a8;
         let k_d2ae71f18e = h_3e7d0c87a8;
         let k_d2b0b01b86 = h_751f0db203;
         let k_d2c7ba618e = h_f1e4d6a2c2;
-        let k_d2cbd2bb80 = h_0e81779363;
         let k_d2ded5e7f7 = h_54d6940b01;
         let k_d2dfc330e3 = h_d8d2072bca;
         let k_d2e0afda98 = h_751f0db203;
-        let k_d2e37e11d4 = h_0e81779363;
         let k_d30146cbfe = h_838a925fd1;
         let k_d3266fab5e = h_f5383685ab;
         let k_d326f6e15d = h_4e9061435d;
         let k_d3299fc862 = h_fcc68df7f1;
         let k_d337b19f4e = h_471e83b59d;
+        let k_d337de32a8 = h_0104f1ce72;
         let k_d339073796 = h_c4d2d491fc;
-        let k_d33a2ca113 = h_f3d873a1d4;
         let k_d34532149f = h_a3877d21b7;
         let h_1b944066ed = T::c(0.5) * h_dceaca17ea;
         let k_d352fc8ab7 = h_1b944066ed;
-        let k_d362cd77be = h_d11d730cc5;
         let h_10e5fcc32e = h_345c148df7 * h_77c7027acc;
-        let h_07ea04b984 = T::c(-2.0) * h_9cd3c26249;
-        let h_85668755b4 = h_07ea04b984 + h_469109b3a0;
-        let h_714b5f3ea3 = h_3e7d0c87a8 * h_85668755b4;
-        let h_0ed82517fa = h_10e5fcc32e + h_714b5f3ea3;
-        let h_8f6c098b54 = T::c(-0.25) * h_0ed82517fa;
-        let k_d37bdfb057 = h_8f6c098b54;
+        let h_fede54f945 = h_0ab7e72840 * h_c45d5a185b;
+        let h_a69d372d0c = h_469109b3a0 + h_fede54f945;
+        let h_fc78b3738c = h_3e7d0c87a8 * h_a69d372d0c;
+        let h_3b5dcda269 = h_10e5fcc32e + h_fc78b3738c;
+        let h_d2dffdeb62 = T::c(-0.25) * h_3b5dcda269;
+        let k_d37bdfb057 = h_d2dffdeb62;
         let k_d38da573d2 = h_4f6e71a2e4;
         let k_d38f4aa606 = h_af4a47edaa;
         let k_d394d9c594 = h_1fe9c8964e;
         let h_a88f05427e = h_0e0ad2b225 * turret_mass;
         let k_d3a25ff8c6 = h_a88f05427e;
-        let k_d3a51124eb = h_e2a5cf2cc2;
         let k_d3ab3415fa = h_af4a47edaa;
         let k_d3b48c7395 = h_e2a5cf2cc2;
         let k_d3baa35d95 = h_8ddbdcc1b5;
@@ -11499,11 +9374,9 @@ impl<T: Real> Prepared<T> {
         let k_d3e931f772 = h_4f6e71a2e4;
         let k_d4138520de = h_1fe9c8964e;
         let k_d415b4c1c0 = h_4f6e71a2e4;
-        let k_d4163bc8c8 = h_0e81779363;
         let k_d420619df3 = h_0e81779363;
         let k_d42168f101 = h_6f16c35e5f;
         let k_d4292b33e4 = h_b646aaa391;
-        let k_d44c989d6b = h_8cb797783f;
         let k_d452cfed7e = h_d0db79ab06;
         let k_d45374dcf4 = h_a3877d21b7;
         let k_d463c5b5f5 = h_730d63819f;
@@ -11513,50 +9386,35 @@ impl<T: Real> Prepared<T> {
         let k_d4ba4f1c86 = h_6062abd1bd;
         let k_d4da1b6783 = h_838a925fd1;
         let k_d4e5d94954 = h_6881798312;
-        let k_d4f4d083e8 = h_0083bfb883;
-        let k_d53865b04d = h_03229c8bd9;
+        let k_d539ad90e0 = rocket_mass;
         let k_d54977f3d3 = h_88c202e4da;
         let k_d54ad45063 = h_4bcb93bd62;
+        let k_d556fcb201 = h_1fe9c8964e;
         let k_d55709619e = rocket_mass;
-        let k_d56a8e9b31 = rocket_mass;
         let k_d573211b90 = h_afdb3899f9;
         let k_d57afdc5d1 = h_8ddbdcc1b5;
-        let k_d58019198f = h_0e81779363;
-        let k_d5829c27c2 = h_bff48ea939;
         let k_d59f6019a4 = h_70261b61fc;
         let k_d5a69bad83 = h_1f8fd54c4c;
         let k_d5a94fc12c = h_fcc68df7f1;
-        let k_d5acab393c = h_65c08e37da;
         let k_d5b3512cb5 = h_1fe9c8964e;
         let k_d5c07acd31 = h_0fb52f0d8e;
-        let k_d5c949a9aa = h_d3bcb65c9c;
-        let k_d5ce1b1517 = h_0e81779363;
+        let k_d5c949a9aa = h_dff8589eca;
         let k_d5d3c5f24a = h_74ed9f86b6;
         let k_d5efd8ddea = rocket_mass;
-        let k_d60b523e02 = h_fc69cb6b99;
         let k_d63ad55ba8 = h_a34fa831d0;
         let k_d643789f3d = h_fc69cb6b99;
         let k_d6442506fb = h_fcc68df7f1;
         let k_d6762e5ce8 = h_3ab74db1a6;
-        let k_d6923f7133 = h_4f6e71a2e4;
         let k_d69c80756c = h_74ed9f86b6;
         let k_d6a088ddc8 = h_9881866fbd;
-        let k_d6be493232 = h_0e81779363;
         let k_d6d8bf0674 = h_23c5c4cc05;
-        let k_d6df4582d4 = h_1fe9c8964e;
         let k_d6f2ae9fbc = h_1da98d1ef8;
-        let k_d702ca33a3 = h_c13546df7c;
         let k_d703e3168c = h_822b1bf777;
         let k_d7041e3479 = h_05c3f8e106;
-        let k_d706434b26 = h_950e2de82d;
-        let k_d724a88fe8 = h_05c3f8e106;
         let k_d734e26fb7 = h_683176ee59;
         let k_d73a65e288 = h_3e7d0c87a8;
         let k_d74935b43c = h_0fb52f0d8e;
-        let k_d7707fcdc3 = h_0e81779363;
         let k_d77f180031 = h_f674d48aca;
-        let k_d79041fef5 = h_8942c2c7fa;
-        let k_d799b78fc5 = h_0e81779363;
         let k_d7bf50b96f = h_d11d730cc5;
         let k_d7c17ac725 = h_4f59b373c5;
         let k_d7c99300fb = h_74ed9f86b6;
@@ -11568,103 +9426,75 @@ impl<T: Real> Prepared<T> {
         let k_d7f8e0455e = h_4dea65bf41;
         let k_d831717a4c = h_30aedd7e67;
         let k_d84ace779b = h_6881798312;
-        let k_d85a040314 = h_a33e7f1be6;
+        let k_d85a040314 = h_f803af832f;
         let k_d8637892af = h_a3877d21b7;
         let k_d86d8e1b94 = h_7e38f04e81;
         let k_d8792dcfd5 = h_b646aaa391;
         let k_d885da9313 = h_8ddbdcc1b5;
-        let k_d888f0905d = h_0e81779363;
-        let k_d894071d56 = h_30aedd7e67;
+        let k_d88c38aa54 = h_43bde59b47;
         let k_d8b7d1ee79 = rocket_mass;
         let k_d8c58ed133 = h_70261b61fc;
         let k_d8d7e8618f = h_bbbecf19a1;
         let k_d8dd969fd1 = h_74ed9f86b6;
-        let k_d8feaacfb2 = h_0e81779363;
-        let k_d92a4fd02e = h_0257a5cc08;
         let k_d9338f90c0 = rocket_mass;
-        let k_d944849aa7 = h_8942c2c7fa;
         let k_d949d6f2b4 = h_a090089864;
         let k_d965fd4396 = h_ba85c52569;
         let k_d972931c02 = h_1fe9c8964e;
-        let k_d977a7d022 = h_bada1b5ff4;
         let k_d97cacbdaa = h_3e7d0c87a8;
         let k_d98132c0ac = h_fa5a6f9328;
-        let k_d983bb7bbc = h_6bf39f23d7;
-        let k_d988e61859 = h_05c3f8e106;
         let k_d99456768b = h_6881798312;
         let k_d9951ec35c = h_fc70512e7e;
-        let k_d9c29b2c24 = h_0e81779363;
-        let k_d9de6fce05 = h_3e90b964c2;
         let k_d9ec38ee81 = h_97d1aee53b;
         let k_d9f99d07e6 = h_48c329c9b1;
         let h_f6d8ec7d12 = chassis_roll_inertia * h_8c4fb4d38a;
         let k_da3280c7a8 = h_f6d8ec7d12;
-        let k_da499b5355 = h_ce74d220b6;
         let k_da548824fb = h_fc3e6c00ca;
         let k_da9487c931 = h_fc69cb6b99;
         let k_da9a3733b1 = h_83b8a1ecd0;
         let k_da9f049b65 = h_3ab74db1a6;
-        let k_daa4097083 = h_e2a5cf2cc2;
         let h_0e61727e93 = -(h_163f8090c3);
         let k_dab7019eab = h_0e61727e93;
         let k_dad55efc16 = h_a3877d21b7;
-        let k_dae1b63b4d = h_4f6e71a2e4;
         let k_dae82346e5 = rocket_mass;
         let k_dafd167769 = h_6e0eb18b4c;
         let k_db177631a9 = h_da2c9e1c13;
-        let k_db1b9c1f4b = h_1fe9c8964e;
         let h_b05a1ed49b = h_6b344bca4f * turret_mass;
         let k_db2075f090 = h_b05a1ed49b;
         let k_db370415f9 = h_3e7d0c87a8;
         let k_db393c3a85 = h_1fe9c8964e;
         let k_db49b7d174 = rocket_mass;
-        let k_db4c137607 = h_0e81779363;
-        let k_db70bab7d2 = h_1fe9c8964e;
         let k_db7b72c21a = h_1c0eb6a959;
-        let k_dba4662acb = h_04cfcbd131;
         let k_dbb3525e44 = h_838a925fd1;
         let h_da7cf61400 = h_35984a0981 * h_43bde59b47;
         let k_dbb47d11cb = h_da7cf61400;
         let k_dbb8a84599 = ground_damping_a_left;
         let k_dbe646d1b6 = h_a34fa831d0;
-        let k_dbf6a1c4ef = h_e2a5cf2cc2;
         let k_dbf9587bd0 = h_3e7d0c87a8;
-        let k_dc0626cb72 = h_68b8b6e65a;
-        let k_dc080c101e = h_1fe9c8964e;
         let k_dc0ad7ecc7 = h_70261b61fc;
         let k_dc141e5df7 = h_5757e72f5d;
-        let k_dc2599ce3a = h_68b8b6e65a;
-        let k_dc280e7c97 = h_4f6e71a2e4;
         let k_dc298ede61 = h_1fe9c8964e;
         let k_dc2c473738 = h_88851a87f1;
         let k_dc2feb1971 = h_0257a5cc08;
         let k_dc54d8364b = h_6e0eb18b4c;
-        let k_dc58c93701 = h_6a9d739c87;
-        let k_dc77f80984 = h_4f6e71a2e4;
-        let k_dc82ac201a = rocket_mass;
-        let k_dca7ab2c0e = h_03229c8bd9;
         let k_dcb95d0546 = h_0e81779363;
+        let k_dcb9611b85 = h_1fe9c8964e;
         let k_dcb9661508 = h_bff48ea939;
         let k_dcbf859ce3 = h_0257a5cc08;
-        let k_dcc2d78240 = h_05c3f8e106;
         let k_dcd65eb48d = h_1b944066ed;
-        let k_dcebefeb32 = h_0257a5cc08;
+        let k_dcda33d7e6 = h_30aedd7e67;
         let h_c35bc0663c = T::c(-0.6666666666666666) * h_d6e50350bc;
         let k_dcec73cebe = h_c35bc0663c;
+        let k_dd24872649 = rocket_mass;
         let k_dd25627bb8 = h_5832317bce;
         let k_dd35460ad8 = h_43bde59b47;
         let k_dd397417d0 = h_af4a47edaa;
         let k_dd438071f1 = h_0e81779363;
-        let k_dd4a6fdcd2 = h_0e81779363;
         let k_dd60623898 = h_36be9d3df0;
-        let k_dd6fe8fab8 = h_0e81779363;
         let k_dd76d9a252 = h_ba85c52569;
         let k_dd797650d7 = h_afdb3899f9;
         let k_dd97410db0 = h_9f2351509a;
-        let k_dd9a7fab67 = h_4f6e71a2e4;
         let k_ddb559f2c4 = h_30aedd7e67;
         let k_ddbcd1d833 = h_1da98d1ef8;
-        let k_ddbd40ab81 = rocket_mass;
         let k_ddc78cbd5c = h_3e7d0c87a8;
         let k_ddf02c4c31 = h_74ed9f86b6;
         let k_ddf2a708c7 = h_a249893082;
@@ -11675,41 +9505,29 @@ impl<T: Real> Prepared<T> {
         let k_de27187b8e = h_472f00a5fc;
         let k_de2d20232c = h_6116794c7e;
         let k_de3782b05e = h_e18a96b83f;
-        let k_de38880c2b = h_0257a5cc08;
         let k_de552c0ae7 = rocket_mass;
         let k_de56a4ac26 = h_0e81779363;
-        let k_de59a8e8be = h_f8304ce48d;
+        let k_de59a8e8be = h_0c6fbebb35;
         let h_6410c848a2 = gravity * h_97e8cc78d4;
         let k_de6ec2e170 = h_6410c848a2;
-        let k_de79fbe64e = h_0e81779363;
-        let h_7e7fdfdbe3 = h_0e81779363 * h_0fa7a92448;
-        let k_de7ac44638 = h_7e7fdfdbe3;
-        let k_de9190d966 = h_6bf39f23d7;
         let k_de99eb7542 = h_1fe9c8964e;
         let k_deb0dd0dc9 = h_e46a885902;
         let k_deb31b239a = h_05c3f8e106;
         let k_deb3b90bc3 = h_5832317bce;
+        let h_bbe38790fb = T::c(-2.0) * h_0664e7193c;
+        let h_0a5d36aaee = h_0ab7e72840 * h_bbe38790fb;
+        let h_e837e0cd7a = h_0a5d36aaee + h_2fcce43d8d;
+        let h_6e675c5f6a = h_3e7d0c87a8 * h_e837e0cd7a;
         let h_714a2d19df = h_2bfb94f217 * stabilizer_mass;
-        let h_7356013821 = T::c(-2.0) * h_1c4cae19a8;
-        let h_1cae6cd94e = h_2fcce43d8d + h_7356013821;
-        let h_e981bc6eb4 = h_1cae6cd94e * h_3e7d0c87a8;
-        let h_7753a899c5 = h_714a2d19df + h_e981bc6eb4;
-        let h_85715093ec = T::c(-0.5) * h_7753a899c5;
-        let k_debfe73184 = h_85715093ec;
-        let k_dec83e3c9a = h_4f6e71a2e4;
+        let h_5ccdf32e78 = h_6e675c5f6a + h_714a2d19df;
+        let h_23c6969fdc = T::c(-0.5) * h_5ccdf32e78;
+        let k_debfe73184 = h_23c6969fdc;
         let k_decf538f2c = h_5832317bce;
-        let k_ded2d09946 = h_05c3f8e106;
-        let k_ded5f58b24 = h_0e81779363;
-        let k_dee5d05a3d = h_fc69cb6b99;
         let k_df119fba57 = h_b646aaa391;
         let k_df2295714e = h_838a925fd1;
-        let k_df2ab574f0 = h_4f6e71a2e4;
         let k_df31990eb9 = rocket_mass;
-        let k_df45bc32c6 = h_af4a47edaa;
-        let k_df512e6de6 = h_febf3614c1;
         let h_a125fb4ac3 = T::c(-0.5) * h_6f62d805f9;
         let k_df5300640c = h_a125fb4ac3;
-        let k_df57c629d4 = h_05c3f8e106;
         let k_df5b1fde06 = h_7b29504937;
         let k_df6a67a222 = h_bce79dd568;
         let k_df6d7cd651 = h_05c3f8e106;
@@ -11719,67 +9537,51 @@ impl<T: Real> Prepared<T> {
         let k_dfa22d0317 = h_812e260bab;
         let k_dfac5a120d = h_fc69cb6b99;
         let k_dfbe24f3b4 = h_3a588f0856;
-        let k_dfbf11afb8 = h_0e81779363;
         let k_dfd47a9199 = h_47e0313b47;
+        let k_dfd49a787b = rocket_mass;
         let k_dfe8e2a8f2 = h_97e8cc78d4;
-        let k_dff6cc107c = h_4f6e71a2e4;
+        let k_dff7560fde = h_9881866fbd;
         let k_e003bc1c12 = h_200771c981;
         let k_e007515284 = h_1da98d1ef8;
         let k_e008fdf413 = h_30aedd7e67;
         let k_e013547b7d = h_b646aaa391;
         let k_e018765cf0 = h_54d6940b01;
-        let k_e020fad5ba = h_0257a5cc08;
         let k_e03cd4858b = h_b646aaa391;
-        let k_e04175252a = h_af4a47edaa;
-        let k_e04b0a0be9 = rocket_mass;
         let k_e055c8a18a = h_bff48ea939;
-        let k_e05c07602c = h_af4a47edaa;
         let k_e06bb93c69 = h_3e7d0c87a8;
-        let k_e0822bab22 = h_4f6e71a2e4;
+        let k_e076959ba4 = h_1fe9c8964e;
         let k_e083a1a5da = h_0e81779363;
-        let k_e09456e5e9 = h_0083bfb883;
         let k_e09b026bb7 = h_730d63819f;
         let k_e09b036bb7 = h_88c202e4da;
         let k_e09b066bb7 = h_bbbecf19a1;
-        let k_e09c7ea0d7 = h_03229c8bd9;
-        let k_e09ff1908a = rocket_mass;
-        let k_e0a091cad2 = h_68b8b6e65a;
         let k_e0a8c6e73f = h_4f6e71a2e4;
         let k_e0b6091e46 = h_5043f15532;
         let k_e0cfa63d81 = h_4f6e71a2e4;
-        let k_e0de11b8d7 = rocket_mass;
         let k_e0e8a96941 = h_1fe9c8964e;
+        let k_e0e905a237 = h_c34adbfa59;
         let k_e0f24b4429 = h_4bcb93bd62;
         let h_0b76a8706b = h_16206cdebf * h_7ac0fa005a;
         let k_e10ee9b018 = h_0b76a8706b;
         let k_e10eebb018 = h_5a2192fe7b;
         let k_e10eecb018 = h_6e0eb18b4c;
-        let k_e14a371efd = h_4f6e71a2e4;
-        let k_e14d5f1961 = h_1fe9c8964e;
         let k_e150aaba54 = h_1da98d1ef8;
         let k_e177b9f696 = h_6410c848a2;
-        let k_e17842fef8 = h_0e81779363;
-        let k_e178b9ecb3 = h_0083bfb883;
+        let k_e18eb1a240 = h_0104f1ce72;
         let k_e1b0782f1f = h_38a01073dc;
         let k_e1b7d8b0b5 = h_0fb52f0d8e;
-        let k_e1c979e988 = h_93c22cdab4;
+        let k_e1c979e988 = h_9ffd6b002f;
         let k_e1ea1c0503 = h_8ddbdcc1b5;
         let k_e1f9b41966 = h_0d7f950da8;
         let k_e20079ad91 = h_88c202e4da;
         let k_e2015300d7 = h_471e83b59d;
         let k_e20935f056 = rocket_mass;
-        let k_e21425ef55 = h_0257a5cc08;
-        let k_e238f0f665 = h_af4a47edaa;
         let k_e265ca9703 = h_bff48ea939;
-        let k_e26f7f16ea = h_05c3f8e106;
         let k_e27d285289 = h_3ab74db1a6;
         let k_e28ae4a6df = h_bbbecf19a1;
         let k_e28eea30e7 = h_4f6e71a2e4;
         let k_e292d26a00 = h_b646aaa391;
         let k_e29de2d0a8 = h_5978a12f0a;
         let k_e2b5350864 = h_ba2983afea;
-        let k_e2e7667afb = h_89d2d76981;
-        let k_e2e96d40ad = h_0e81779363;
         let k_e2eed7f71b = h_8ddbdcc1b5;
         let k_e2f080aa9c = rocket_mass;
         let k_e2f8459927 = h_0c75b66fa6;
@@ -11787,91 +9589,64 @@ impl<T: Real> Prepared<T> {
         let k_e314b322b7 = h_7b29504937;
         let k_e319bf38b5 = h_4f6e71a2e4;
         let k_e321400b6e = h_8bd8b60508;
-        let k_e335d89e8f = h_0e81779363;
         let k_e3615fdbd1 = h_5832317bce;
-        let k_e3681d743d = h_4f6e71a2e4;
         let k_e374269d81 = h_d2ec550e64;
         let k_e39ed7230a = h_3e7d0c87a8;
+        let k_e3a0ec2aeb = rocket_mass;
         let k_e3a6d7d612 = h_6f16c35e5f;
-        let k_e3a7de1ad3 = h_4f6e71a2e4;
         let k_e3ad72fb62 = h_1fe9c8964e;
         let k_e3df99b632 = h_fcc68df7f1;
-        let h_b1d4a97cff = h_0e4f7a3278 * rocket_mass;
-        let h_1ea85d6696 = h_b1d4a97cff + h_f113a0db7c;
-        let h_e717940bd4 = T::c(-2.0) * h_1ea85d6696;
-        let k_e3e4fa40e7 = h_e717940bd4;
-        let k_e3f5872083 = h_4f6e71a2e4;
-        let k_e40900c3e7 = h_ff414a5c8d;
+        let h_dae4cde91b = T::c(-2.0) * h_444f2d3ded;
+        let k_e3e4fa40e7 = h_dae4cde91b;
         let k_e41e9f5e95 = h_c2add4bcfd;
-        let k_e42ea5ce3e = h_ce74d220b6;
         let h_911339e16e = h_77c8e3be9f * h_941a97c971;
         let k_e43f6f6e50 = h_911339e16e;
         let k_e44522ce54 = h_f674d48aca;
         let k_e445d61d2c = h_8ddbdcc1b5;
         let k_e4543c271b = h_0cf00b455f;
         let k_e4543f5a5a = h_8aefc886e9;
-        let k_e47c1c8de8 = h_49694d9b9c;
         let k_e47f961955 = h_0104f1ce72;
         let k_e4904e5559 = h_fcc68df7f1;
-        let k_e490a4c885 = h_af4a47edaa;
-        let k_e4996cda0d = h_9b451609f8;
+        let k_e4996cda0d = h_8be9bc3d03;
         let k_e4a0901d82 = h_4bcb93bd62;
-        let h_37c59d93dd = T::c(-0.3333333333333333) * h_898b7ea915;
-        let k_e4c7ca6ad2 = h_37c59d93dd;
         let k_e4da55eeef = h_1fe9c8964e;
-        let k_e4de5392c6 = h_3e90b964c2;
         let k_e4e2b0e837 = h_3ab74db1a6;
         let k_e4ee128868 = h_3e7d0c87a8;
-        let k_e4f0aa1447 = h_0fb52f0d8e;
-        let k_e52e829f5d = h_ef58b042d1;
         let h_1f0cf6bbce = -(h_cba1adccbd);
         let k_e533494ede = h_1f0cf6bbce;
         let k_e535340647 = h_54d6940b01;
         let k_e54ba7289d = h_f51fbe7f72;
         let h_2a6637a3ee = carriage_mass * h_0e0ad2b225;
         let k_e55283bc2b = h_2a6637a3ee;
+        let k_e55aae17c3 = h_8a62814471;
         let k_e560cb07e0 = tube_vertical_offset;
         let k_e56b843e2d = h_8aefc886e9;
         let k_e57a66b558 = h_52e9c20597;
         let k_e58c4db8ac = h_4dea65bf41;
-        let k_e58dbc74e2 = h_1fe9c8964e;
         let k_e5b47121d3 = h_8a445d405c;
         let k_e5d713852a = h_d7d35304fc;
         let k_e5e2c07f83 = h_de7224b09a;
         let k_e5e6e35422 = h_532b717602;
-        let h_9ca38f094d = -(h_8f605ea183);
-        let k_e5eb0af87c = h_9ca38f094d;
-        let k_e5ee38a179 = h_c94d981927;
-        let k_e603f94223 = h_6bf39f23d7;
+        let h_038134ec80 = -(h_adc7136366);
+        let k_e5eb0af87c = h_038134ec80;
+        let k_e61093d8fc = rocket_mass;
         let k_e62889e57c = h_2301d60e2f;
-        let k_e631976ad0 = h_bff48ea939;
-        let k_e634d85780 = h_ed4287f106;
         let k_e63c9d814c = h_35984a0981;
         let k_e6461007b8 = h_3e7d0c87a8;
         let k_e65d20aa73 = h_9881866fbd;
         let k_e67f0ced84 = h_05c3f8e106;
         let k_e68a134a6d = h_aa1e184f9f;
-        let k_e68a973906 = h_0e81779363;
         let k_e68e076f16 = h_b646aaa391;
-        let k_e6ab697038 = h_eb53bbb13a;
-        let k_e6ab99777a = h_4f6e71a2e4;
-        let k_e6bea5722f = h_d11d730cc5;
         let k_e6cf741428 = h_43bde59b47;
-        let k_e6dbc866f6 = h_bf62b07fdd;
         let k_e6de8be0db = h_99c7328a87;
-        let k_e6eec3dbfa = h_af4a47edaa;
-        let k_e71337de18 = h_bada1b5ff4;
+        let k_e7077eabc4 = h_1749f7ecef;
         let k_e719933d13 = rocket_mass;
         let k_e7228fd6b6 = h_4c0de50d04;
-        let k_e731a8cc11 = rocket_mass;
-        let k_e7404ac3c5 = h_0e81779363;
         let k_e7431a075a = h_b646aaa391;
         let k_e748e630f6 = h_1fe9c8964e;
         let k_e74ee81114 = h_54d6940b01;
-        let k_e788253209 = h_e2a5cf2cc2;
-        let k_e78a1d3e91 = h_e2a5cf2cc2;
+        let k_e77408fef8 = rocket_mass;
         let k_e79abb5a55 = h_0257a5cc08;
-        let k_e79afb5756 = h_0e81779363;
         let k_e79f7e89c3 = h_838a925fd1;
         let k_e7a777d49c = h_04d5412b0f;
         let k_e7abc311e1 = h_838a925fd1;
@@ -11880,65 +9655,49 @@ impl<T: Real> Prepared<T> {
         let k_e7cd3e9892 = h_4dea65bf41;
         let k_e7cd3f9892 = h_6ecace12b4;
         let k_e8021d7160 = h_1fe9c8964e;
-        let k_e8027b141c = h_05c3f8e106;
-        let k_e81235d8f1 = h_14f0e8c3f2;
+        let k_e81235d8f1 = h_c9ed83bc96;
+        let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_e81236d8f1 = h_3f1ac196f4;
         let k_e8130efc0a = h_fc3e6c00ca;
         let k_e833a88576 = rocket_mass;
         let k_e837e575f1 = h_a125fb4ac3;
         let k_e849d3325b = h_b33d5ae260;
         let k_e855f32276 = h_0e81779363;
-        let k_e85e33db41 = h_05c3f8e106;
         let k_e86409597e = h_1fe9c8964e;
         let k_e8b2d1b304 = h_1fe9c8964e;
         let k_e8c87e343b = h_338747bcbc;
-        let k_e8d0a43637 = rocket_mass;
-        let k_e8d3c607e6 = h_0e81779363;
         let k_e8d84cf0f7 = h_d878ba9437;
         let k_e8ecf3b32a = h_838a925fd1;
-        let k_e8f0ba8ce7 = h_6bf39f23d7;
         let k_e90dcf643a = h_fcc68df7f1;
         let k_e945b1456d = h_1fe9c8964e;
         let k_e958736a80 = h_37b9be8a20;
         let k_e95c27cd0d = h_fc69cb6b99;
         let k_e965c5d3c4 = h_b646aaa391;
-        let k_e96f6d4a4d = h_1fe9c8964e;
+        let k_e982751ea2 = h_9881866fbd;
         let k_e9875ca94b = h_0099c43a37;
         let k_e99c3a0aa6 = h_af4a47edaa;
         let k_e9a1a3038b = h_49694d9b9c;
         let k_e9a437ee60 = h_5c9a2d12c3;
         let k_e9b13dc790 = h_b646aaa391;
         let k_e9b1993133 = h_b646aaa391;
-        let k_e9b1e73461 = h_a34fa831d0;
         let h_64fc23edd5 = T::c(-0.05) * h_0b7d2fcd12;
         let k_e9b36c8fe3 = h_64fc23edd5;
-        let k_e9b7a39548 = h_bff48ea939;
-        let k_e9babe3b5d = h_4f6e71a2e4;
         let k_e9bb7885f3 = h_4d10bcaca4;
         let k_e9bca1fcca = h_880cb924a9;
         let k_e9cd204f45 = h_3e7d0c87a8;
-        let k_e9fe1df3fe = h_68b8b6e65a;
         let k_e9fe57c0f1 = h_05c3f8e106;
         let k_ea00632b29 = h_1fe9c8964e;
-        let k_ea0963c6ad = h_0257a5cc08;
-        let k_ea1b835c1e = h_0e81779363;
-        let k_ea24f9ffc1 = h_0257a5cc08;
         let k_ea29480f17 = h_3e7d0c87a8;
-        let k_ea45958062 = h_5043f15532;
-        let k_ea465ceda2 = h_1fe9c8964e;
+        let k_ea4cf01cdb = h_1fe9c8964e;
         let k_ea620a55ba = h_0fb52f0d8e;
         let k_ea7e6e77c7 = h_6881798312;
         let k_ea8226b646 = h_683176ee59;
-        let k_ea8f655842 = rocket_mass;
         let k_ea98a94b6c = h_46fa54fbe1;
         let k_ea9ab0d43c = rocket_mass;
         let k_ea9b6e10ee = h_e948a557f8;
         let k_eaaf495455 = h_1ba7c891ef;
-        let k_eab7120a00 = h_0e81779363;
         let k_eacd464e57 = h_54d6940b01;
-        let k_ead28c8a6f = h_0257a5cc08;
         let k_ead662ebc8 = h_fa622a6e64;
-        let k_ead94eb934 = h_eef989612f;
         let k_eaf2ee878b = h_f51fbe7f72;
         let k_eb03b332cf = h_1fe9c8964e;
         let k_eb051bef70 = h_6881798312;
@@ -11948,48 +9707,47 @@ impl<T: Real> Prepared<T> {
         let k_eb64efa8a9 = h_1fe9c8964e;
         let k_eb694d2fcc = h_6f16c35e5f;
         let k_eb69de3ec0 = h_5e8915c3bf;
-        let k_eb73e90d25 = h_0e81779363;
         let k_eb8ca2fbe1 = h_29a37f5a5f;
         let k_eb91953651 = h_5832317bce;
         let k_eb94696997 = h_4bcb93bd62;
         let k_eb946c6997 = h_5832317bce;
-        let h_4cda444675 = T::c(3.0) * h_5ec9703597;
         let h_32fad6361f = T::c(6.0) * h_f3ff4245d6;
-        let h_53602e30ba = T::c(-3.0) * h_582887009c;
-        let h_24cad6895e = T::c(6.0) + h_047e333f59 + h_53602e30ba;
-        let h_cf3bb6c659 = h_24cad6895e * turret_x;
-        let h_9d362167bb = h_32fad6361f + h_c2819db240 + h_cf3bb6c659;
-        let h_a07cda4ffa = h_9d362167bb * turret_x;
-        let h_790b535f1a = h_4cda444675 + h_a07cda4ffa;
-        let h_a4bf9f2952 = h_790b535f1a * ramp_mass_per_length;
-        let h_d5b7c44f74 = h_6116794c7e + h_a4bf9f2952;
-        let h_3229a3b07d = h_02a763fc32 * h_d5b7c44f74;
-        let k_eba2e0d13f = h_3229a3b07d;
+        let h_047e333f59 = T::c(-6.0) * h_838a925fd1;
+        let h_2df333d514 = T::c(6.0) + h_047e333f59;
+        let h_37e06878c6 = h_2df333d514 * turret_x;
+        let h_2deb113a0c = h_32fad6361f + h_37e06878c6 + h_c2819db240;
+        let h_3430645a64 = h_2deb113a0c * turret_x;
+        let h_4cda444675 = T::c(3.0) * h_5ec9703597;
+        let h_cba3fcd4f0 = T::c(-3.0) * h_4b5558d0b2;
+        let h_3a87edf259 = h_3430645a64 + h_4cda444675 + h_cba3fcd4f0;
+        let h_7f1ea78202 = h_3a87edf259 * ramp_mass_per_length;
+        let h_205bc46b05 = h_6116794c7e + h_7f1ea78202;
+        let h_3c17a5f212 = h_02a763fc32 * h_205bc46b05;
+        let k_eba2e0d13f = h_3c17a5f212;
         let k_ebae19b7dc = h_05cc097735;
         let k_ebc0c44682 = rocket_mass;
         let k_ebc0fbaae3 = h_9f2351509a;
-        let k_ebc318e5b4 = rocket_mass;
         let k_ebe12277f7 = h_54d6940b01;
-        let k_ec009d65eb = h_eb53bbb13a;
         let k_ec2c00d293 = h_e89400f551;
         let k_ec37d4877b = h_b646aaa391;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
+        let h_e19102052c = h_5b55f953c6 * rocket_mass;
+        let h_e6b47856e9 = h_1fee1cc90a * h_5b55f953c6;
+        let h_4b3dc8d569 = h_d0cdf6090e + h_e19102052c + h_e6b47856e9;
+        let h_77d97c84e6 = -(h_4b3dc8d569);
         let k_ec57fffe06 = h_77d97c84e6;
         let k_ec5affd133 = h_4865638e11;
-        let k_eca39cbfa1 = h_ba85c52569;
+        let k_ec7e5d9139 = h_6806489c03;
         let k_eca400ca7e = h_43c56a2771;
-        let k_ecaded7f4b = h_0e81779363;
         let k_ecb1a590d5 = h_b646aaa391;
         let k_ecc5258ea0 = h_1fe9c8964e;
-        let k_ece5bfad9c = h_af4a47edaa;
         let k_ecfee8f0da = h_518e221309;
         let k_ed0984a74e = h_70261b61fc;
         let k_ed204fc55a = h_afdb3899f9;
         let k_ed35c14ee5 = h_4f6e71a2e4;
         let k_ed36770329 = h_a3877d21b7;
         let k_ed3d924914 = h_0e81779363;
-        let k_ed560b2b8b = rocket_mass;
         let k_ed58743d2c = h_a59d7f56d6;
         let k_ed766c3846 = h_7e38f04e81;
         let k_ed80608ad7 = h_bd9d799d55;
@@ -12001,17 +9759,13 @@ impl<T: Real> Prepared<T> {
         let k_edb136a604 = h_4f6e71a2e4;
         let k_edd9fbd33f = h_8ddbdcc1b5;
         let k_edda72eaa6 = h_8ddbdcc1b5;
-        let k_eddba45da4 = h_0e81779363;
-        let k_ede877c2fb = h_0e81779363;
         let k_edf51ac6b7 = tube_vertical_offset;
         let k_ee0817f292 = h_0fb52f0d8e;
         let k_ee12410452 = rocket_mass;
         let k_ee1e18824c = h_ee5d95c35f;
-        let k_ee321d9ad3 = h_a375146640;
+        let k_ee321d9ad3 = h_444f2d3ded;
         let k_ee3b6e8ac0 = h_4f6e71a2e4;
         let k_ee5f802e8b = pivot_z;
-        let k_ee634a0f94 = h_eda47261ac;
-        let k_ee91b6aec3 = h_f3d873a1d4;
         let k_eea69951bb = h_b646aaa391;
         let k_eeb39407cd = h_5287236e1c;
         let k_eed4b9340a = h_ff50d981a6;
@@ -12019,50 +9773,44 @@ impl<T: Real> Prepared<T> {
         let k_eee504ab8a = h_425cc2405d;
         let k_eee6282ba7 = h_1fe9c8964e;
         let k_ef0dc5d120 = rocket_mass;
-        let k_ef18a75395 = h_eb53bbb13a;
         let k_ef1f19b901 = h_a3877d21b7;
         let k_ef38223270 = tube_vertical_offset;
-        let k_ef3a37b3f5 = h_b77fa2d52e;
+        let k_ef3a37b3f5 = h_abbe452a97;
         let k_ef4144dd36 = h_b646aaa391;
         let k_ef52855ecf = rocket_mass;
         let k_ef69409caf = h_da2c9e1c13;
         let k_ef8061fd5a = h_bbbecf19a1;
         let k_ef839886a3 = h_9881866fbd;
         let k_ef839986a3 = h_05c3f8e106;
-        let k_ef9cf265ce = h_fc9eec446f;
+        let k_ef9cf265ce = h_0b8589ed25;
         let k_efac015c56 = h_54d6940b01;
-        let k_efba3e5d6b = h_d05e6e9e09;
         let k_efc11ef3e1 = h_1fe9c8964e;
         let k_efc198cd68 = h_ee5d95c35f;
         let k_efc7f699a7 = h_bff48ea939;
         let k_efe192c27c = h_3e7d0c87a8;
-        let k_eff0a50e51 = h_af4a47edaa;
-        let k_f0257af79b = rocket_mass;
+        let k_f012cb5875 = h_6806489c03;
         let k_f0325770ed = h_9881866fbd;
-        let k_f03b820262 = h_ca2e0a09f7;
         let k_f043d2ab64 = h_112149f8c0;
-        let k_f046be9fd4 = h_4f6e71a2e4;
         let k_f04e1e8039 = h_e89400f551;
-        let k_f06d9dd426 = h_6bf39f23d7;
         let k_f06e8b2961 = h_fcc68df7f1;
         let k_f07a906d38 = h_54d6940b01;
         let k_f08201d58d = h_582e398b1c;
-        let k_f0c502f2a0 = h_0e81779363;
         let k_f0cb028836 = h_1fe9c8964e;
-        let k_f0ec86d376 = h_30aedd7e67;
         let k_f0f38c58b6 = h_8ddbdcc1b5;
         let k_f0f6e35da3 = h_fa537ef80f;
         let k_f0f6e55da3 = h_582e398b1c;
         let k_f0f6e65da3 = h_6f16c35e5f;
         let k_f11b85b79e = h_54d6940b01;
         let k_f1233814f1 = h_578c4dbf1e;
-        let k_f12843271d = h_9b451609f8;
+        let k_f12843271d = h_8be9bc3d03;
         let k_f12d728d91 = h_2a77c5a555;
-        let k_f13b61b731 = h_6ecace12b4;
-        let k_f1573826a2 = h_af4a47edaa;
+        let k_f13b61b731 = h_2013b37483;
         let k_f15c4a77b0 = h_0257a5cc08;
         let k_f1637e5274 = h_686f6adf4c;
+        let h_65c08e37da = T::c(-0.016666666666666666) * h_dd50cc9a6a;
+        let k_f16a5c10ad = h_65c08e37da;
         let k_f186c61c92 = h_52e9c20597;
+        let h_b1d4a97cff = h_0e4f7a3278 * rocket_mass;
         let k_f19c2d9379 = h_b1d4a97cff;
         let k_f1ab2ce7c8 = h_2a77c5a555;
         let h_9f1a3c4124 = h_fc69cb6b99 * ramp_support;
@@ -12073,33 +9821,27 @@ impl<T: Real> Prepared<T> {
         let h_715c7ec255 = h_35f8ad207f * h_c24b065fa2;
         let k_f1b2ac3ae3 = h_715c7ec255;
         let k_f1bb017477 = h_cb1008dc04;
-        let k_f1bf398ecd = h_1fe9c8964e;
+        let k_f1c5188801 = h_daba540661;
         let k_f1d7aafea2 = h_b33d5ae260;
-        let k_f1d9fb77f1 = h_7bf1bd4890;
         let k_f1ddaf6670 = h_e440db9e8a;
         let k_f2045c2c77 = h_ba85c52569;
         let k_f210fe3e20 = rocket_mass;
         let k_f25430856d = h_9881866fbd;
         let k_f25cb9761f = h_39922a293f;
-        let k_f28fcfb8e7 = h_4f6e71a2e4;
-        let k_f2a118fbe7 = rocket_mass;
         let k_f2a33cf86f = h_b646aaa391;
         let k_f2a60b743e = h_03229c8bd9;
         let k_f2a97b65cf = h_b73ccda401;
         let k_f2b0d92939 = rocket_mass;
-        let h_21acc3bac4 = h_10e5fcc32e + h_170fa6609b;
-        let h_05699ac28a = T::c(-0.25) * h_21acc3bac4;
-        let k_f2b15fbfad = h_05699ac28a;
+        let h_650727c375 = h_10e5fcc32e + h_7bfe4ee21d;
+        let h_cdbd2f02c6 = T::c(-0.25) * h_650727c375;
+        let k_f2b15fbfad = h_cdbd2f02c6;
         let k_f2b92b6a07 = h_0e81779363;
         let k_f2c0eeda40 = h_4865638e11;
-        let k_f2ca41d3a3 = h_1fe9c8964e;
         let k_f2df71f164 = h_05c3f8e106;
         let k_f2f883d142 = h_9b8f73249c;
-        let k_f31276e8ec = h_0e81779363;
-        let k_f331beeb72 = h_eda47261ac;
+        let k_f33b6b7f76 = h_1fee1cc90a;
         let h_e63d0b6ae3 = T::c(0.5) * h_b73ccda401;
         let k_f33ed9c65f = h_e63d0b6ae3;
-        let k_f346c8ed45 = rocket_mass;
         let k_f354765a95 = h_9881866fbd;
         let k_f35f1356ea = h_fc69cb6b99;
         let h_9b5838c44c = h_1fe9c8964e * h_9094745bb4;
@@ -12107,34 +9849,26 @@ impl<T: Real> Prepared<T> {
         let k_f387805071 = h_ff50d981a6;
         let k_f38da25d68 = h_a9be48a29f;
         let k_f3920974de = tube_vertical_offset;
-        let k_f3a7dad2be = rocket_mass;
         let k_f3c989c421 = h_c34adbfa59;
-        let k_f3f1a13d7c = h_0e81779363;
-        let k_f3f2066188 = rocket_mass;
         let k_f3fea40af7 = h_88c202e4da;
         let k_f400f6e350 = h_54d6940b01;
-        let h_77d9d79206 = h_54d6940b01 * h_74434217e8;
-        let k_f402b1f56c = h_77d9d79206;
+        let h_c380ac6965 = h_54d6940b01 * h_85babebe71;
+        let k_f402b1f56c = h_c380ac6965;
         let k_f40d7f93cc = h_3e7d0c87a8;
-        let k_f40f759b70 = h_fc69cb6b99;
-        let h_92b1eb6953 = h_55c67ee7a7 * h_6fce3c842d;
-        let h_90a2ffb589 = carriage_mass * h_582887009c;
-        let h_632c1cd28e = h_6fce3c842d + h_90a2ffb589;
-        let h_c76ed7767c = h_632c1cd28e * h_dd98c53862;
-        let h_de266cb612 = h_92b1eb6953 + h_c76ed7767c;
-        let h_963fc2896b = T::c(-0.5) * h_de266cb612;
-        let k_f41070ea3a = h_963fc2896b;
-        let k_f411673c88 = h_f3d873a1d4;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_cd9d09fe81 = -(h_ea8e0537be);
+        let h_ed35e873cc = h_cd9d09fe81 + h_daf7cfdce0;
+        let h_ca1ffa7471 = T::c(-0.5) * h_ed35e873cc;
+        let k_f41070ea3a = h_ca1ffa7471;
         let k_f4345689b2 = h_b646aaa391;
-        let k_f44639418b = h_75de32a03a;
         let k_f44cc40e11 = h_0fb52f0d8e;
+        let k_f45d6cb2ca = h_fa5a6f9328;
         let k_f45f27a751 = h_fcc68df7f1;
         let k_f473a0c4c0 = h_1da98d1ef8;
         let k_f487876a93 = h_6e62ce2500;
         let k_f48a938c5b = h_8ddbdcc1b5;
         let k_f48df56684 = h_4f6e71a2e4;
         let k_f49e780a78 = h_82984c390d;
-        let k_f4b5dc5a47 = h_0e81779363;
         let k_f4b7babbc4 = h_5757e72f5d;
         let k_f4b9750c6d = h_40b9116e54;
         let k_f4ba47fdf8 = h_1fe9c8964e;
@@ -12147,25 +9881,30 @@ impl<T: Real> Prepared<T> {
         let k_f528220f4a = rocket_mass;
         let k_f52b250fa5 = h_0e81779363;
         let k_f52e3684b8 = h_6881798312;
-        let k_f5453830d8 = h_ba85c52569;
-        let k_f553d50f52 = h_fc69cb6b99;
-        let h_87b15f4574 = h_44d1ebbffa + h_714b5f3ea3;
-        let h_b64c914e85 = T::c(0.25) * h_87b15f4574;
-        let k_f5601e7ec6 = h_b64c914e85;
+        let h_fcbdc52d83 = h_44d1ebbffa + h_fc78b3738c;
+        let h_e03f68e0f8 = T::c(0.25) * h_fcbdc52d83;
+        let k_f5601e7ec6 = h_e03f68e0f8;
         let k_f564391a1b = h_daba540661;
         let k_f56f9d3eed = h_4d10bcaca4;
-        let k_f5782ea9bb = h_0e81779363;
         let k_f57b5dc892 = h_a34fa831d0;
-        let k_f58008b4f5 = h_066954118b;
+        let h_6e5ff8d09d = h_18f5b4e86a * rocket_mass;
+        let h_86ecf4ad54 = T::c(3.0) * riding_mass;
+        let h_8d3b0be5ca = h_42f2602eec * h_86ecf4ad54;
+        let h_2c7cfa8c88 = T::c(-3.0) * h_aaaa6d31a9;
+        let h_1367ce0181 = h_2c7cfa8c88 + h_86ecf4ad54;
+        let h_4b7ffba4e3 = h_1367ce0181 * turret_x;
+        let h_9c9e6ca7c1 = h_129669949c * h_aaaa6d31a9;
+        let h_ea595296f5 = h_4b7ffba4e3 + h_9c9e6ca7c1 + h_a573e3b1e2;
+        let h_c556b4cf16 = h_ea595296f5 * turret_x;
+        let h_64fa1e477b = h_062eadae46 + h_6e5ff8d09d + h_8d3b0be5ca + h_c556b4cf16;
+        let h_c2bbc3fe4b = T::c(0.3333333333333333) * h_64fa1e477b;
+        let k_f58008b4f5 = h_c2bbc3fe4b;
         let k_f586672695 = h_d3790f955c;
         let k_f586682695 = h_2d68f0464a;
-        let k_f58841a4e0 = h_af4a47edaa;
         let k_f5913e682a = h_37847bcd5b;
         let k_f5913f682a = h_10f7cac538;
         let k_f59142682a = h_7ee1aaffde;
         let k_f5a0637b97 = h_8ddbdcc1b5;
-        let k_f5a69aeae6 = h_4f6e71a2e4;
-        let k_f5eb0834dd = rocket_mass;
         let h_55ef427941 = T::c(0.5) * turret_yaw_inertia;
         let k_f5f093b773 = h_55ef427941;
         let k_f5f95f795b = tube_vertical_offset;
@@ -12173,57 +9912,46 @@ impl<T: Real> Prepared<T> {
         let k_f61768a89c = h_0e81779363;
         let k_f618d173ba = h_52e9c20597;
         let k_f6318ded88 = h_eb5487e9b0;
-        let k_f63af1d6ba = h_4f6e71a2e4;
         let k_f649a03ab1 = h_eeeecea95b;
-        let k_f64d3ef293 = h_af4a47edaa;
         let k_f64fcd9e94 = h_0fb52f0d8e;
         let k_f653fdfde1 = rocket_mass;
         let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
         let k_f6642dd106 = h_7c354f82ec;
         let k_f676404b9c = h_b646aaa391;
-        let k_f697f56c7d = h_03229c8bd9;
+        let h_75de32a03a = T::c(-0.4714285714285714) * h_1fee1cc90a;
+        let k_f6aabe0efd = h_75de32a03a;
+        let h_7bf1bd4890 = T::c(-0.55) * h_6116794c7e;
+        let k_f6cba02a76 = h_7bf1bd4890;
         let k_f6d74cf1c2 = h_1fe9c8964e;
-        let h_1129b84112 = h_12208e917b * h_c6dfa486a3;
-        let k_f6e3e092ae = h_1129b84112;
+        let k_f6e3e092ae = h_a9141cd437;
         let k_f6e89442b5 = h_2bedf4cce7;
         let k_f6edbcad74 = h_2a21e6af15;
         let k_f6fc636014 = h_838a925fd1;
         let k_f711ced060 = h_835a26ae05;
-        let k_f7238bf3f0 = h_0e81779363;
         let k_f72aa42745 = h_4f6e71a2e4;
         let k_f72d2878d9 = h_30aedd7e67;
         let k_f73152cb03 = h_c2add4bcfd;
         let k_f7317d86a7 = h_cdc78ca500;
+        let k_f733929140 = h_d11d730cc5;
         let k_f73cd7abc4 = h_e440db9e8a;
         let k_f74bcf41a2 = h_b70269bdb5;
         let k_f76300dfc1 = h_54d6940b01;
-        let k_f77cee39c9 = h_6a9d739c87;
-        let k_f784cfb1a4 = rocket_mass;
         let k_f784e8a32f = h_f3d873a1d4;
-        let k_f7885b36f3 = h_05c3f8e106;
         let k_f794f62139 = rocket_mass;
-        let k_f79660afff = h_c13546df7c;
         let k_f7ab2c5be9 = h_80c880110c;
         let k_f7ad2b0583 = h_ce74d220b6;
         let k_f7b2c74d1e = h_1da98d1ef8;
         let k_f7b8f42cd4 = h_83377db88e;
-        let k_f7be91203b = h_4f6e71a2e4;
-        let k_f7ef573ccc = h_4f6e71a2e4;
-        let k_f7ff0ed6d4 = h_1fe9c8964e;
+        let k_f7eef28a42 = rocket_mass;
         let k_f8086bc3a2 = rocket_mass;
-        let k_f8090fe129 = h_4f6e71a2e4;
         let k_f80e21678b = h_6881798312;
         let k_f8129447af = h_1fe9c8964e;
-        let k_f834e5b4c1 = h_4f6e71a2e4;
         let k_f85ca64384 = h_4f59b373c5;
         let k_f8641385dd = h_0e81779363;
         let k_f8a9e4e66f = h_fcc68df7f1;
-        let k_f8b49a2f97 = h_0257a5cc08;
         let k_f8b9b5195a = rocket_mass;
-        let k_f8ba416033 = h_bff48ea939;
         let k_f8c215272c = h_1da98d1ef8;
         let k_f8cc9cbb0b = h_14631c6a69;
-        let k_f8ce533930 = h_68b8b6e65a;
         let k_f8d3ff70da = h_05c3f8e106;
         let k_f8dc20c3dc = h_30aedd7e67;
         let k_f8e20f25ac = h_ba3f23eca9;
@@ -12232,37 +9960,32 @@ impl<T: Real> Prepared<T> {
         let k_f8ecab0263 = h_4865638e11;
         let k_f8f5c46c3b = h_a3877d21b7;
         let k_f9031d6ceb = h_4f71783a81;
-        let k_f90fcb1a7f = h_0e81779363;
+        let k_f91163e619 = h_5043f15532;
         let k_f91b8ead41 = h_44fb8b42bc;
-        let k_f93bfcaeba = h_af4a47edaa;
-        let k_f93faa7ab4 = rocket_mass;
         let k_f950c9b502 = h_838a925fd1;
         let k_f9515413bf = h_1fe9c8964e;
         let k_f9a030111e = h_0e81779363;
-        let k_f9a98f5697 = h_04cfcbd131;
-        let k_f9bf758c3c = h_10e5f33531;
-        let k_f9c6d2f510 = h_4f6e71a2e4;
         let k_f9d0b2299f = h_ef83ce0899;
+        let h_f340b20428 = chassis_mass + h_77872a87cf;
         let h_13f2f51ca4 = cm_height * h_f340b20428;
-        let h_2a149e2941 = h_13f2f51ca4 + h_56bd678d62 + h_a8f5659d33;
-        let h_4386644d4f = gravity * h_2a149e2941;
-        let h_e03608445c = h_05d57cd14a + h_4111d76023 + h_4386644d4f + h_47a8feae56
-            + h_67ec219f52;
-        let k_f9d9faa03c = h_e03608445c;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_0844ddde1d = h_13f2f51ca4 + h_56bd678d62 + h_7f4812e227 + h_a1b083d044
+            + h_a8f5659d33;
+        let h_0e96eaab55 = gravity * h_0844ddde1d;
+        let h_1a79606d1e = h_0e96eaab55 + h_986b306633 + h_a8095d87f3;
+        let k_f9d9faa03c = h_1a79606d1e;
         let k_f9e71ef52f = h_fcc68df7f1;
         let k_f9f3f89d3d = h_1fe9c8964e;
         let k_fa207e8cc2 = h_1f0cf6bbce;
-        let h_ff35aaa6af = T::c(-2.0) * h_faa65547f0;
-        let h_7e3162a53e = h_4d71bda539 + h_ff35aaa6af;
-        let h_0340d82eae = h_3e7d0c87a8 * h_7e3162a53e;
         let h_3ba40570da = h_48eac0c880 * stabilizer_mass;
-        let h_ccf44102ed = h_0340d82eae + h_3ba40570da;
-        let h_97eca3b4b0 = T::c(-0.5) * h_ccf44102ed;
-        let k_fa27aa694d = h_97eca3b4b0;
-        let k_fa2a67c523 = h_792752d985;
+        let h_9d514183ff = h_0aad632840 * h_bbe38790fb;
+        let h_31415ba015 = h_4d71bda539 + h_9d514183ff;
+        let h_c30e6833d6 = h_31415ba015 * h_3e7d0c87a8;
+        let h_7d370cc519 = h_3ba40570da + h_c30e6833d6;
+        let h_21ffc7c34f = T::c(-0.5) * h_7d370cc519;
+        let k_fa27aa694d = h_21ffc7c34f;
         let k_fa36db5465 = h_05c3f8e106;
         let k_fa38934d6a = h_c731127b99;
-        let k_fa62dc7a86 = h_a34fa831d0;
         let h_486e112812 = h_44100a2c53 * h_9b8f73249c;
         let k_fa839aeab5 = h_486e112812;
         let k_fa83c012d4 = h_2a77c5a555;
@@ -12270,82 +9993,60 @@ impl<T: Real> Prepared<T> {
         let k_fa8c33ea3d = h_131c27094f;
         let k_fa8f0441df = h_461e6fe0c8;
         let k_fa94a3c3f3 = h_730d63819f;
-        let k_fa9e17d568 = h_1129b84112;
-        let k_faa3ca6f99 = h_0fb52f0d8e;
+        let k_fa9e17d568 = h_a9141cd437;
         let k_faae81860e = h_74ed9f86b6;
         let k_faaf31c321 = h_c5db3eb376;
         let k_faca87b8ca = h_880cb924a9;
         let k_fad49ec94a = h_471e83b59d;
         let k_fadb018f04 = h_4f6e71a2e4;
-        let k_faf4bf47a4 = h_d46ae3c195;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_fb03f3b7f6 = h_f6f82e23ca;
-        let k_fb0529e06c = h_950e2de82d;
         let k_fb14a24918 = h_0fb52f0d8e;
         let k_fb19e0a737 = h_0e81779363;
         let k_fb1de8c6a4 = h_8ddbdcc1b5;
         let k_fb328276b1 = h_1fe9c8964e;
-        let k_fb4253172f = h_c34adbfa59;
-        let k_fb42f8e13a = h_3ab74db1a6;
+        let k_fb3c10ac70 = rocket_mass;
         let k_fb5378e657 = h_40b9116e54;
-        let k_fb5877eba8 = h_f3d873a1d4;
         let k_fb6e68b41f = h_0e81779363;
         let k_fb978b9162 = h_1fe9c8964e;
-        let k_fba54ac3f1 = h_ff414a5c8d;
         let k_fbb20bc1f2 = rocket_mass;
-        let k_fbb778b20e = h_6bf39f23d7;
         let k_fbca414f61 = h_fa5a6f9328;
         let k_fbd275d27f = rocket_mass;
-        let k_fbd368c630 = h_0e81779363;
         let k_fbdc75cdec = h_7fdebdcbcb;
-        let k_fbe13e4209 = h_af4a47edaa;
         let k_fbed9c4e50 = h_bff48ea939;
-        let h_5593fd98b6 = -(h_50e26f7091);
-        let k_fbef89d92a = h_5593fd98b6;
-        let k_fbf165d4f6 = h_f473dc9329;
-        let k_fbf892a602 = h_0e81779363;
+        let h_765cdb4bcc = -(h_2cbc6cbeb4);
+        let k_fbef89d92a = h_765cdb4bcc;
         let k_fc04ed2021 = h_0e81779363;
-        let k_fc0cf416f7 = h_4f6e71a2e4;
         let k_fc170a97ce = h_eeeecea95b;
-        let h_9487e7459b = h_4b5558d0b2 * turret_mass;
         let h_6261663a5c = h_653e6e7365 + h_9487e7459b;
         let h_36cba5ea0e = T::c(0.5) * h_6261663a5c;
         let k_fc67a55f27 = h_36cba5ea0e;
         let k_fc6ab81417 = h_8ddbdcc1b5;
+        let k_fc7a3d8807 = h_5043f15532;
         let k_fc7bd82bca = h_0fb52f0d8e;
         let k_fc8e4fae59 = h_4f6e71a2e4;
-        let k_fca4d00511 = h_68b8b6e65a;
         let k_fcbcffd116 = h_05c3f8e106;
-        let k_fce38bb669 = h_4f6e71a2e4;
-        let k_fce77eaf24 = h_0257a5cc08;
         let k_fce9a3caf5 = rocket_mass;
         let k_fd01c6cdb2 = h_43bde59b47;
-        let k_fd0281cdaf = h_1fe9c8964e;
         let k_fd0ff8bf50 = h_1fe9c8964e;
         let k_fd11673185 = h_54d6940b01;
         let k_fd2d014617 = h_d10d0734c8;
         let k_fd5066ade8 = h_0fef511423;
         let k_fd6159ce60 = h_a9be48a29f;
         let k_fd86c749f7 = rocket_mass;
-        let k_fd97c65bf5 = h_4f6e71a2e4;
         let k_fd9d96abc6 = h_1f0cf6bbce;
-        let k_fd9f3c5d93 = h_0fb52f0d8e;
         let k_fd9fd5fb8f = h_ef5bf9e5a2;
         let k_fdb850d962 = h_be8cc2cc3b;
-        let k_fdc53046ce = h_4f6e71a2e4;
-        let k_fdcf7bc4ef = h_0e81779363;
         let k_fddb9895c9 = rocket_mass;
         let k_fddc60fee8 = h_3ab74db1a6;
         let k_fdfbf98004 = h_10f7cac538;
         let k_fe02d7c1dc = h_05c3f8e106;
         let k_fe10591937 = h_8ddbdcc1b5;
-        let k_fe130a5715 = h_0257a5cc08;
-        let k_fe17938eae = h_13e2fa0a23;
+        let k_fe17938eae = h_1d06280286;
         let k_fe32542c81 = h_6e62ce2500;
         let k_fe4195d87c = h_03229c8bd9;
         let k_fe45c74e60 = h_822b1bf777;
         let k_fe4f500557 = h_1fe9c8964e;
-        let k_fe57db8755 = h_a34fa831d0;
         let k_fe5a5b6a0e = rocket_mass;
         let k_fe6b2abaa4 = h_1fe9c8964e;
         let k_fe71c90230 = tube_vertical_offset;
@@ -12353,9 +10054,6 @@ impl<T: Real> Prepared<T> {
         let k_fe87a1e316 = h_0fb52f0d8e;
         let k_fe8e25a70f = h_0e81779363;
         let k_fe8e2dac6d = rocket_mass;
-        let k_fe8e872749 = h_30aedd7e67;
-        let k_fe9fdd90bf = h_a34fa831d0;
-        let k_fea2f15878 = h_e2a5cf2cc2;
         let k_fea6fa2cd8 = h_d2ec550e64;
         let k_fea873bf17 = h_1da98d1ef8;
         let k_fea8fe7cdc = h_b96cf0865b;
@@ -12364,16 +10062,14 @@ impl<T: Real> Prepared<T> {
         let k_feaf8390cf = h_838a925fd1;
         let k_feced323d8 = rocket_mass;
         let k_fed116b9c0 = h_838a925fd1;
-        let k_fedbaa8030 = h_eda47261ac;
         let k_fee68ce849 = h_c51fc19586;
+        let k_fefad691b2 = rocket_mass;
         let h_c68ff9b185 = -(h_9ef40c6928);
         let k_ff27bbbfbb = h_c68ff9b185;
         let k_ff2909e3f6 = h_e1ac83d9e3;
         let k_ff49e4c19d = h_eb53bbb13a;
         let k_ff55ec1220 = h_1da98d1ef8;
-        let k_ff61265740 = h_0e81779363;
         let k_ff6c9d54c6 = h_d7d35304fc;
-        let k_ff7eb249ce = rocket_mass;
         let k_ffcc51c187 = rocket_mass;
         let k_ffd025d9e6 = h_425cc2405d;
         let k_ffd2d423f1 = h_0e81779363;
@@ -12428,26 +10124,27 @@ impl<T: Real> Prepared<T> {
             ground_damping_d_left,
             ground_stiffness_d_right,
             ground_damping_d_right,
-            h_23242ad07c,
-            h_28e162b963,
-            h_2bf131b070,
-            h_3f6dd3510f,
+            h_027e90dfcf,
+            h_1140a219b9,
+            h_4378cac724,
             h_4658648d10,
-            h_53b05a50e5,
-            h_543c216a64,
-            h_57d350c24c,
-            h_6cb1ccb8ad,
-            h_87ecb52ae7,
+            h_64280893a2,
+            h_82df84f6d2,
             h_8b0881d439,
-            h_8ff04edeeb,
-            h_a7a3a344f6,
-            h_a817105b14,
-            h_c4fe00c049,
+            h_938a3aa57c,
+            h_a26c25d5d5,
+            h_aaadf66579,
+            h_b4dc68e5dd,
+            h_b6aa18c303,
+            h_c933cc15a0,
+            h_d6ce0bb19e,
+            h_df5dbe535e,
+            h_dff0a30b23,
             h_ea1fb527ac,
+            h_fa4f7316bd,
             k_0001217f95,
             k_000a5770e8,
             k_0031340211,
-            k_0039e7167c,
             k_003afb2170,
             k_0079d09364,
             k_008016d940,
@@ -12459,7 +10156,6 @@ impl<T: Real> Prepared<T> {
             k_00c3eaa519,
             k_00e02beb50,
             k_0104190512,
-            k_010ec1eb57,
             k_01124ebade,
             k_011475adfa,
             k_0119d7fb5c,
@@ -12467,7 +10163,6 @@ impl<T: Real> Prepared<T> {
             k_01369bc970,
             k_0138d88787,
             k_014158868d,
-            k_014beefa7d,
             k_014d36ef04,
             k_01526b1ea9,
             k_016798b22c,
@@ -12476,77 +10171,58 @@ impl<T: Real> Prepared<T> {
             k_018bb30058,
             k_019506f5f3,
             k_01acc8185c,
+            k_01bd64ede6,
             k_01befc25ab,
-            k_01bf969061,
             k_01c2dc4b0a,
+            k_01ca2e3417,
             k_01e2103f75,
             k_01e7e7a357,
             k_01efdf48fc,
-            k_0203d25d70,
             k_0213a8f729,
             k_0229b2c1a2,
-            k_02326a1a5e,
             k_0246c8bfdc,
             k_024a62f927,
             k_0281b4ae22,
             k_02b06be52a,
             k_02b5e04943,
             k_02f76daf28,
-            k_02f831254e,
             k_02fca53eb5,
+            k_02fcdb0a6c,
             k_02fd1b0bcf,
             k_0304e91af3,
             k_031e110afe,
             k_032574d636,
             k_0332652db6,
             k_034577ff4f,
-            k_035b110b69,
             k_036e94b562,
-            k_037826bb7a,
-            k_0378cea28f,
-            k_03934f57e6,
-            k_039f048d0e,
+            k_03766e14fa,
             k_03cd25e58a,
             k_03e7b2fe60,
-            k_03e8924ee3,
             k_03f4d7418d,
-            k_0404065e99,
             k_040c0c3abb,
-            k_041197eb86,
             k_04207aee37,
             k_042201fd17,
             k_042396a99b,
             k_0427d6e8b9,
             k_042b3e0f96,
             k_042d401527,
-            k_043d0d3071,
-            k_04485c92b0,
-            k_044f69e8a8,
-            k_04517c415c,
             k_0453150195,
             k_0469eaef1a,
             k_0499af0c30,
             k_04abeb9806,
             k_04b95e139c,
-            k_04bd823d20,
             k_04c9dbc4f8,
             k_04cd4ee2ca,
-            k_04cdd6faac,
             k_04df84dcae,
-            k_04e082e6f3,
             k_04e6fb2102,
             k_0515e97079,
             k_055198433f,
             k_055b52157c,
-            k_05679b3e61,
-            k_057b6c94b6,
-            k_05c13460e8,
+            k_05913856b7,
             k_05cadcdb26,
-            k_05cc8c04e5,
             k_05cd42325d,
             k_05e662f2a0,
             k_05f8574967,
-            k_060ead1f6b,
             k_060fb1472e,
             k_0619431fe2,
             k_062493b65e,
@@ -12556,8 +10232,6 @@ impl<T: Real> Prepared<T> {
             k_067725b201,
             k_067814e86b,
             k_068060828e,
-            k_06965ddbc4,
-            k_06a0422bcb,
             k_06b75c8d51,
             k_06bd50fe1a,
             k_06bd8b5fa6,
@@ -12570,66 +10244,46 @@ impl<T: Real> Prepared<T> {
             k_074edd8426,
             k_0758dd5511,
             k_075def7bf7,
-            k_076d53ebf4,
+            k_077ba1169b,
             k_07820b1610,
-            k_078a7a0697,
             k_078b5aebb8,
             k_07ac312844,
-            k_07b0097e7f,
             k_07b579da4d,
-            k_07c3c7c4df,
             k_07d174c5fe,
-            k_07e1a40c37,
-            k_0808d96a61,
             k_0837cb1ab5,
             k_0837cd1ab5,
-            k_083d7b7351,
             k_083ea53694,
-            k_083fdf39b4,
             k_08480f9827,
-            k_0857ae6935,
             k_086a69a91d,
             k_08874c6792,
             k_0897ce687e,
             k_089ae762f3,
-            k_089cd9f817,
             k_08a740f0d2,
             k_08ac4d694b,
             k_08aff70f53,
             k_08b4efcd32,
-            k_08b585e245,
-            k_08dfa31587,
             k_08e8e62bed,
-            k_08f46e3afe,
             k_08fe0f2c25,
             k_090e33feaa,
             k_09152d7937,
-            k_0926b30f21,
-            k_09425b1cc8,
             k_094431a28d,
-            k_094bc9c86a,
             k_097ef2c603,
             k_09a1d26f07,
             k_09a3036fa0,
             k_09ad63ce96,
             k_09be0c5172,
             k_09cd028d50,
-            k_09d719b102,
-            k_09dfc0a5b2,
+            k_09e476b937,
             k_09e9d3666a,
             k_09eff7b7b4,
             k_09fbdbfa54,
             k_09fbdcfa54,
-            k_0a0331feea,
             k_0a13948200,
             k_0a578ba9a2,
-            k_0a592c8108,
             k_0a60529c08,
             k_0a6cdece52,
-            k_0a7234ed1b,
             k_0a806ad2cb,
             k_0a8aafd59f,
-            k_0a8fa62792,
             k_0a99b9477f,
             k_0aaae8fcf8,
             k_0aad575bed,
@@ -12638,36 +10292,30 @@ impl<T: Real> Prepared<T> {
             k_0acbbc2bc8,
             k_0acd647afd,
             k_0ad4003a49,
-            k_0ae3994d85,
             k_0aebaf86b2,
             k_0af23a9044,
             k_0afdbed7c1,
             k_0b0030fd16,
             k_0b1130a750,
-            k_0b14d777ca,
-            k_0b2cba5161,
             k_0b43dfc9e8,
             k_0b4c5c472d,
             k_0b66761de4,
             k_0b7cffb3cb,
             k_0b91a0351c,
+            k_0b93e0bae2,
             k_0b96b1707c,
             k_0b9b4aca84,
             k_0ba478af22,
             k_0ba47c53e9,
             k_0ba996493b,
             k_0bad9ad503,
-            k_0bb44bfefb,
             k_0bb59720dd,
-            k_0bbe866da3,
             k_0bc377f994,
             k_0bc4d798ae,
             k_0bd9ed8ac1,
-            k_0be1308789,
-            k_0c0463f45f,
+            k_0be1c24820,
             k_0c04be8406,
             k_0c0cd1c566,
-            k_0c0d3963fb,
             k_0c1768a99f,
             k_0c285652fa,
             k_0c2bb981cf,
@@ -12675,7 +10323,6 @@ impl<T: Real> Prepared<T> {
             k_0c31340da3,
             k_0c588a483b,
             k_0c5a68c1ec,
-            k_0c5e88e3ca,
             k_0c7d1c9df8,
             k_0c8f3d63a9,
             k_0cb0694f98,
@@ -12684,42 +10331,34 @@ impl<T: Real> Prepared<T> {
             k_0cca98a90d,
             k_0ce4a43c23,
             k_0cebcf674b,
-            k_0cfc56fb81,
-            k_0d073149cd,
             k_0d23013a7f,
             k_0d2941f3f3,
-            k_0d44c6dadc,
             k_0d5232f899,
-            k_0d53ad60a8,
             k_0d5ab09993,
             k_0d65228b8e,
             k_0d6dc8f5af,
-            k_0d84720044,
+            k_0d729a3932,
             k_0dae345f8a,
             k_0dae662e63,
             k_0db11dacda,
             k_0dc4d5805f,
             k_0dc96bacc0,
-            k_0df5a0d53b,
             k_0e078d1b65,
             k_0e078ff66c,
             k_0e0ce38c53,
             k_0e176262c6,
             k_0e1bcd7465,
             k_0e1d288d80,
-            k_0e1dd2b572,
-            k_0e1efa4534,
             k_0e31f57948,
             k_0e487a01de,
             k_0e4a5112f9,
-            k_0e51a50ac4,
             k_0e5bcb7d24,
             k_0e68600524,
             k_0e6ee49384,
             k_0e7f318b94,
             k_0ea873ecdf,
-            k_0eb0986314,
             k_0eb6799831,
+            k_0ed1232b40,
             k_0eea52c54d,
             k_0eeeb0fa0e,
             k_0ef7244edf,
@@ -12728,12 +10367,10 @@ impl<T: Real> Prepared<T> {
             k_0f41d60f53,
             k_0f5915228a,
             k_0f59167791,
-            k_0f6203717e,
             k_0f72141cd7,
             k_0f850ae6c5,
             k_0f8ce04dc8,
             k_0fb8afac65,
-            k_0fe2e27dd8,
             k_0ff60e4db5,
             k_101ad36c40,
             k_1034c58dd5,
@@ -12742,74 +10379,52 @@ impl<T: Real> Prepared<T> {
             k_106507cafd,
             k_108dc20fb9,
             k_10924048f1,
-            k_109b3c5f91,
-            k_10a81b1ed0,
             k_10abb81cc3,
             k_10abb91cc3,
             k_10ac52637d,
             k_10b735d7b7,
-            k_10cbc351a1,
-            k_10dd9abd6b,
-            k_10eb32942f,
             k_10ed8d9ee5,
             k_10ee706711,
-            k_10f0915e61,
             k_10f622b5f7,
             k_10f8a975bc,
             k_110486b518,
             k_1123be06d2,
-            k_112ec7cee8,
             k_11321f0c29,
-            k_1133063885,
             k_1135816c5d,
-            k_1155c5c3ce,
             k_115606cb78,
             k_115e62c7a4,
-            k_11852dd191,
             k_11c8185bea,
             k_11c8dfe53e,
             k_11d88e0130,
-            k_11e047f7df,
             k_11ef4f0fcd,
-            k_121c155fff,
             k_121f33a54c,
             k_1228aa2da2,
             k_123602a0cb,
             k_123e81a9ca,
             k_1251aedaa7,
-            k_1267e75222,
-            k_1278129700,
             k_127bdd714b,
             k_127d1ee37d,
             k_128da0abbd,
             k_12b8f2d8e1,
             k_12c28288d1,
-            k_12c3669492,
-            k_12c49726ab,
             k_12c61624c1,
-            k_12c6826cf8,
             k_130e38aac8,
             k_1314cc3a49,
             k_1328c3a28a,
-            k_1333142f8c,
             k_135714255f,
             k_135cd0a268,
             k_1366e54344,
             k_136f1aab99,
             k_1395f7c711,
             k_13a96022d8,
-            k_13c29eab5a,
-            k_13c38cdc01,
-            k_13e537a242,
             k_13f86b6dd1,
-            k_140499dc2c,
+            k_1401bf0fbd,
             k_141ad2e22c,
             k_1421b599f7,
             k_1452830216,
             k_1473e93476,
             k_1473ea3476,
             k_147db3958d,
-            k_1487b030a9,
             k_149611478b,
             k_14a36c2cf8,
             k_14c9d67dea,
@@ -12824,16 +10439,12 @@ impl<T: Real> Prepared<T> {
             k_15686d1c40,
             k_156de98df0,
             k_156f7f1d15,
-            k_1573047bf5,
             k_15877f2bcf,
             k_159f9888bd,
             k_15b2e23b90,
-            k_15cf159373,
             k_15d128e63f,
             k_15fcaa0c13,
-            k_1603a114d6,
             k_160da1c568,
-            k_16105f2028,
             k_1618df8721,
             k_16331241a3,
             k_163a93cae2,
@@ -12842,7 +10453,6 @@ impl<T: Real> Prepared<T> {
             k_1647fe64c5,
             k_165cc86c5d,
             k_1683fd634f,
-            k_168532cabb,
             k_168f9c996f,
             k_16dd6a2b44,
             k_16f2446e36,
@@ -12853,17 +10463,14 @@ impl<T: Real> Prepared<T> {
             k_1736e53fa6,
             k_1740882b8d,
             k_17498738e3,
-            k_174accee9d,
             k_174c6d5966,
-            k_175a642083,
-            k_1762ef5bae,
             k_176487c677,
             k_176f65469b,
+            k_177a401326,
             k_17985ae66c,
-            k_179bd6f275,
             k_179c2cffa7,
             k_17a53aa18d,
-            k_17bdeef6d8,
+            k_17bb40cdd6,
             k_17ca8caaed,
             k_17dd4c9e7a,
             k_17de880ebf,
@@ -12873,21 +10480,14 @@ impl<T: Real> Prepared<T> {
             k_187a573050,
             k_1885a5dc6b,
             k_189d5ee541,
-            k_18a505acfb,
-            k_18b4388c9b,
             k_18b4bf26e9,
-            k_18b71c103f,
-            k_18b8677105,
-            k_18c1726de2,
             k_18c9141f96,
             k_18d5e870bb,
             k_18f17f6caf,
             k_18f420aaeb,
-            k_1909bfd279,
             k_191d0de7be,
             k_191d2c4f8f,
             k_192be39d80,
-            k_192de3a11e,
             k_193c6c0aae,
             k_197ad12e94,
             k_197ad42e94,
@@ -12896,47 +10496,35 @@ impl<T: Real> Prepared<T> {
             k_198266bbb6,
             k_19943fc9a4,
             k_19a485a980,
-            k_19a5000de2,
             k_19c6a83237,
             k_19e32eecff,
             k_19ec1b4775,
-            k_1a039e28dc,
             k_1a11c58872,
-            k_1a1e4a1632,
             k_1a25b0dca8,
-            k_1a27b2b02c,
-            k_1a30365e06,
             k_1a46b5fa44,
-            k_1a732436b9,
             k_1a73bfd9b5,
+            k_1a760c6ac0,
             k_1a798b7c2f,
             k_1a7b0a5e47,
             k_1a7fd207e3,
-            k_1a921a4e9a,
             k_1a9545cd71,
             k_1abe1d42f9,
             k_1ac5648f81,
-            k_1acb406bee,
             k_1ace37baf9,
             k_1ad55b3cc0,
-            k_1ad6160b94,
             k_1b04955661,
             k_1b072af1c6,
             k_1b1b33d1fe,
             k_1b2045e2b4,
-            k_1b26726050,
-            k_1b38cc97ec,
-            k_1b3b47fadc,
-            k_1b3b6a74d7,
+            k_1b208e1cf5,
             k_1b43fda181,
             k_1b44adee88,
             k_1b513734f7,
             k_1b55cfdf50,
             k_1b63c97897,
             k_1b663adec7,
-            k_1b6954f26b,
             k_1b7ba37eac,
-            k_1bbfbd93db,
+            k_1b871d7cb2,
             k_1bca617737,
             k_1bf6c900c3,
             k_1c00f147e6,
@@ -12952,10 +10540,6 @@ impl<T: Real> Prepared<T> {
             k_1c774e8017,
             k_1c8302661b,
             k_1c94812cae,
-            k_1c9f112294,
-            k_1cc1d0ab99,
-            k_1cc3431f6f,
-            k_1cc514d4a0,
             k_1cc592ad53,
             k_1cd16dd442,
             k_1ceed36935,
@@ -12963,70 +10547,53 @@ impl<T: Real> Prepared<T> {
             k_1d37050fe9,
             k_1d45203cc9,
             k_1d4a5960d5,
+            k_1d5b762d93,
             k_1d61822fd5,
             k_1d668f8049,
             k_1d7b20fc4e,
-            k_1d7e633a3a,
             k_1d8a065dbb,
-            k_1d928ea3d3,
-            k_1d9296dc30,
             k_1d92f98eee,
-            k_1da195b7fa,
             k_1da995942e,
             k_1db96005c5,
             k_1dbd8f9866,
             k_1dccbf0a7c,
-            k_1ddf18ebab,
             k_1de1d22419,
             k_1de5bd8b0b,
             k_1df281e642,
-            k_1e14f16861,
+            k_1e1cc2b370,
             k_1e1fb840c6,
             k_1e5ac3ff51,
-            k_1e5c98af19,
             k_1e6ebef44b,
             k_1e73e25408,
-            k_1e8f77487a,
-            k_1e8f88947e,
             k_1eac6c5ffb,
-            k_1eaeaaf8c7,
             k_1eb1e6876d,
             k_1ec225fe89,
             k_1ec7c403ab,
-            k_1ec8fde20c,
             k_1ecd31284d,
             k_1eec231cb0,
             k_1f1fd02fb2,
             k_1f3613593a,
-            k_1f443ccb07,
-            k_1f464a03e5,
-            k_1f4f728ea4,
-            k_1f540b02ac,
             k_1f84a8bcf8,
             k_1f9557582e,
             k_1f9963daba,
             k_1fa5943a59,
-            k_1fb698ecaf,
-            k_1fca1c7e03,
             k_1fea70c549,
             k_1ff04cdaaf,
+            k_1ff6e7271d,
             k_1ff87a3f33,
             k_20067d51a3,
-            k_200a8e7f6e,
             k_200d39ae8e,
             k_20166b1629,
             k_201e8cd89e,
             k_2034ff8ef5,
             k_2039b2e936,
             k_203dca3f36,
-            k_2043e4e200,
             k_204d5db8af,
             k_205c3c0dd9,
             k_2071da28dd,
             k_208e968e1c,
             k_20a269fa01,
             k_20a85fadc1,
-            k_20b58e167a,
             k_20bfc7f04d,
             k_20c1fa9d16,
             k_20c403b3b2,
@@ -13036,13 +10603,10 @@ impl<T: Real> Prepared<T> {
             k_20e9d253e4,
             k_20f0b6f274,
             k_20f6ba19a7,
-            k_20f99d8c39,
             k_212345a6a1,
             k_2127b9493d,
             k_212810d38c,
             k_21285a9306,
-            k_215ac9210b,
-            k_216046de31,
             k_216a466d64,
             k_21855c11cf,
             k_21b0873a93,
@@ -13053,18 +10617,13 @@ impl<T: Real> Prepared<T> {
             k_2257cc4200,
             k_226417518d,
             k_226efd1311,
-            k_22831f9113,
+            k_22817822aa,
             k_2298ff7f80,
             k_22ae6e592c,
             k_22c2274076,
-            k_22c4f0d44b,
-            k_22ca6de105,
-            k_22d4c9f437,
-            k_22e2063e57,
             k_22e9afdf08,
             k_230c0dedfb,
             k_232451083e,
-            k_23290c6627,
             k_232eda08fc,
             k_2344222a64,
             k_234b6bd582,
@@ -13073,35 +10632,29 @@ impl<T: Real> Prepared<T> {
             k_2378abda8e,
             k_237daefb90,
             k_2386d55861,
-            k_239d94a3be,
             k_23fd8092f3,
             k_2400e3688c,
             k_24028ba952,
             k_2405b708b6,
             k_242ec39273,
             k_24313a45e1,
-            k_243edafc26,
             k_24403416af,
             k_24471643fa,
             k_244e63b195,
             k_24533faa16,
+            k_245cae540a,
             k_245d21e11c,
-            k_2468a32b98,
             k_246a4ca02a,
             k_247f5a0d3c,
+            k_248de62259,
             k_24ad0a4bb0,
             k_24b6de609c,
             k_24ba1e860b,
             k_24c4809a6d,
-            k_24ca3909df,
             k_24cd2f8863,
             k_24cf7db373,
-            k_24d3fbb702,
             k_24d97125f0,
-            k_24f1d11e6b,
-            k_25102d9292,
             k_251b290039,
-            k_252c56fa91,
             k_252de7c9ec,
             k_2532af80ff,
             k_253b819e62,
@@ -13114,14 +10667,11 @@ impl<T: Real> Prepared<T> {
             k_258e676cc0,
             k_2590d1619a,
             k_25a1170065,
-            k_25a586385c,
             k_25aeb18550,
             k_25aeb28550,
             k_25b61c9919,
             k_25bf8f66c3,
-            k_25c44d3731,
             k_25d60b5114,
-            k_25dbf51b32,
             k_25e37716e1,
             k_25fe795489,
             k_2601cf9c47,
@@ -13129,43 +10679,33 @@ impl<T: Real> Prepared<T> {
             k_2617001176,
             k_2636980f5b,
             k_2648becfe8,
-            k_264de74d28,
             k_266c69c55f,
             k_266e8601fb,
             k_2675bfa2ff,
             k_2681c25019,
-            k_2696c2f199,
-            k_26b0192f52,
             k_26d6b91604,
+            k_26e6419615,
             k_26ea3cbb0a,
-            k_26f337f373,
-            k_26fe2873ca,
             k_2706a5d9d5,
-            k_27296f99d8,
             k_272d16b82d,
             k_273a793fef,
             k_27543dbab2,
-            k_2761bb2b70,
+            k_2762188b96,
             k_276b734b08,
             k_2770fdd59a,
             k_2782e972b6,
-            k_27967e62db,
             k_27de0d1d94,
-            k_27e7c4f713,
             k_280e72ed4a,
             k_281b674a31,
             k_281e8c92b0,
+            k_2827366d03,
             k_282e0b39c0,
             k_282fbe0134,
-            k_283fdc5469,
             k_284b2c91b3,
             k_284c7bd1c7,
-            k_285006d636,
-            k_2857d0d897,
             k_285b354373,
             k_287921ce6b,
             k_288221718e,
-            k_28867f9a7f,
             k_2886ff3e39,
             k_28bd749b92,
             k_28c1ee58e8,
@@ -13174,72 +10714,52 @@ impl<T: Real> Prepared<T> {
             k_28e4510dcc,
             k_28e4515da7,
             k_28ecc33d88,
-            k_290273f2e6,
             k_2909121e50,
-            k_291a3feafc,
             k_291bff0f33,
             k_291f46c3db,
             k_2922d92990,
             k_292ab858a9,
-            k_2935a980dc,
             k_29424e5416,
             k_295259f580,
-            k_295671f3f7,
             k_2979127907,
             k_297f8f7b77,
             k_2980211d2b,
             k_29a7cba1de,
             k_29ac9477e3,
-            k_29af7a4538,
             k_29ce2a2c19,
-            k_29e99d44f6,
             k_29f489a25a,
             k_29f5fb96e0,
             k_2a067f4584,
             k_2a0a44eca5,
             k_2a15798637,
-            k_2a19efb1b2,
-            k_2a25fd2ea8,
             k_2a29bdff00,
             k_2a35382565,
-            k_2a4119b3dc,
-            k_2a434ad514,
-            k_2a4ccf70ed,
             k_2a5ea8ac43,
             k_2a6b32409e,
             k_2a9289dd19,
+            k_2a93e14562,
             k_2a98b1d902,
             k_2aa146c7ab,
             k_2abfe975a4,
+            k_2acb1df45f,
             k_2ad718bc98,
             k_2af5b3cb72,
             k_2b0a19427e,
-            k_2b0e5c1de2,
-            k_2b1aa241b9,
             k_2b49cc5126,
             k_2b522624ea,
             k_2b8d2b1ff1,
             k_2b99792f0c,
-            k_2be82a783d,
-            k_2c038544e4,
             k_2c04eeaa0e,
             k_2c21800824,
             k_2c2fa20046,
+            k_2c2fd5d7f6,
             k_2c33712de4,
             k_2c348dc2f5,
-            k_2c3f530b59,
-            k_2c3fe00c4a,
-            k_2c509329ae,
-            k_2c5cb1cbc7,
-            k_2c63d213ec,
             k_2c8bbb9709,
-            k_2c8f6a8087,
             k_2c9c3c1f07,
             k_2cd6034175,
             k_2cd6cded43,
-            k_2cd9da6815,
             k_2ce8f80da2,
-            k_2cf054a073,
             k_2d047bd1ab,
             k_2d100ab948,
             k_2d145b743e,
@@ -13247,12 +10767,12 @@ impl<T: Real> Prepared<T> {
             k_2d48ae1581,
             k_2d697dbcdb,
             k_2d6f60a655,
-            k_2d896363f9,
             k_2d8ae8e358,
             k_2d95e46066,
             k_2da4127a53,
             k_2db93a25a7,
             k_2dc4be4370,
+            k_2dce00cba1,
             k_2de57b5886,
             k_2de73cb8f7,
             k_2dea56de44,
@@ -13263,32 +10783,22 @@ impl<T: Real> Prepared<T> {
             k_2e00777f41,
             k_2e16a1c829,
             k_2e48655646,
-            k_2e4986cb45,
-            k_2e5123e3b2,
             k_2e5565ca02,
             k_2e5acec263,
             k_2e5d269a94,
             k_2e6800a4e9,
             k_2e6f224370,
-            k_2e83fef50b,
-            k_2e8d7a3a84,
             k_2ea3c54029,
-            k_2eaa56ca8b,
             k_2eab25b781,
             k_2ecbd302b3,
             k_2ed91a8c2e,
-            k_2ee58307cc,
             k_2ee9182192,
             k_2ef96e753b,
             k_2f07675822,
             k_2f0e8c2593,
             k_2f31eade53,
-            k_2f488f86a6,
             k_2f4baf2fbc,
-            k_2f5d417544,
             k_2f6719d591,
-            k_2f75f45b53,
-            k_2f926a054f,
             k_2f93934ed3,
             k_2fa94c8866,
             k_2fb5d2e862,
@@ -13300,32 +10810,26 @@ impl<T: Real> Prepared<T> {
             k_2fe7452e23,
             k_2ff4ecafa9,
             k_2ff61c6851,
-            k_2ffa0589a1,
             k_2ffb488680,
             k_300b00f178,
             k_3011355546,
-            k_3014ce9e3f,
             k_301b983adb,
             k_30342c9e33,
             k_303485b7c6,
-            k_303c7f83a9,
             k_304936735d,
             k_3065f10fc2,
             k_3072e0bdc7,
             k_307a6171df,
-            k_30a38289f7,
+            k_3086925491,
             k_30ae664927,
             k_30c9774ace,
-            k_30cdb0083a,
-            k_30dcd7027a,
-            k_30ea8080df,
             k_30f43e4ff7,
             k_3104709fac,
             k_3108746d6f,
+            k_3109c12297,
+            k_310aea81bf,
             k_311030cf4a,
-            k_3119a36647,
             k_311df48e92,
-            k_311ec84ebd,
             k_31310cd56c,
             k_313228143f,
             k_3156deef06,
@@ -13333,15 +10837,14 @@ impl<T: Real> Prepared<T> {
             k_3179eb1cde,
             k_317f8167f8,
             k_31820a39bc,
+            k_3186dd1920,
             k_31a0cf241c,
-            k_31aa92f489,
-            k_31c60ef358,
+            k_31cf2a0bf7,
             k_31d14b70d5,
-            k_320843afa6,
+            k_31d1fab143,
             k_32096d6830,
             k_321791e959,
             k_3228d4fa80,
-            k_324f2004c7,
             k_325b51a716,
             k_3283cd9517,
             k_328873d9ea,
@@ -13353,17 +10856,13 @@ impl<T: Real> Prepared<T> {
             k_32ffd1e760,
             k_3301932aee,
             k_33170b31b4,
-            k_33259c21d6,
             k_333bfd77eb,
             k_335092d937,
-            k_3353b32c3d,
-            k_336011eaeb,
-            k_33763013d6,
             k_338363a0e4,
-            k_338a7bf0a5,
             k_33935512b5,
-            k_33ae94f0e8,
             k_33c535b19d,
+            k_33d4085413,
+            k_33e418de3d,
             k_33e586c05d,
             k_33ea046ccc,
             k_340227ea60,
@@ -13371,63 +10870,45 @@ impl<T: Real> Prepared<T> {
             k_3418beaee7,
             k_342851c3e5,
             k_3442d82aa0,
-            k_344e80cfd3,
             k_345293bd40,
             k_346b269aec,
-            k_34a5f8cbaf,
             k_34cfd84b41,
             k_34cfeafecf,
             k_34e88c375e,
-            k_34fdfcf135,
             k_3513a42bec,
             k_352556f231,
-            k_35296cf80d,
             k_35350742e5,
             k_353ee226e2,
+            k_354ce13413,
             k_3567d2770d,
             k_357bf7e19d,
             k_35858f09f0,
-            k_35941c43b3,
-            k_35a6e2126a,
             k_35cc8efed2,
-            k_35cc92e661,
             k_35d40b09e1,
             k_35e69d8045,
-            k_35f2f9f649,
             k_35fcd6de62,
-            k_3606979e1e,
             k_36095349be,
-            k_361c5da547,
             k_363ad7b98f,
-            k_363fff5744,
             k_36483f3020,
             k_36513f6dae,
             k_365645b525,
             k_365c29dd0e,
-            k_36641b897e,
             k_367142f861,
             k_367a7f95d1,
             k_367d4c323f,
             k_36acbaa938,
             k_36ae57ddd6,
-            k_36b1e4f76c,
-            k_36dea72ecd,
             k_36e12b62c3,
             k_3721f63818,
             k_373b11c34f,
             k_373bf017e7,
             k_3757f3d1df,
-            k_3759196e05,
             k_37615aa7e9,
-            k_376850c393,
             k_376d9bdc5d,
             k_377f32ee22,
-            k_37a8271867,
             k_37b604a05a,
             k_37c3644146,
-            k_37ca390e89,
             k_37cea5a44c,
-            k_37d732c50b,
             k_37eeb0ccc7,
             k_37f22363c6,
             k_3800c8334c,
@@ -13440,73 +10921,55 @@ impl<T: Real> Prepared<T> {
             k_3854d33ced,
             k_3871e4b7cc,
             k_38884c6006,
-            k_389d68fdd3,
             k_38a1af1e2d,
             k_38b298ef02,
             k_38b7c55cf9,
             k_38c30b8667,
-            k_38c50e93d4,
             k_38cafe6c1b,
             k_38cffcbbe8,
             k_38d7955e3e,
             k_38e1b5868d,
-            k_38f0c61ce5,
             k_39062fb8d2,
             k_39098f191b,
             k_39128bb670,
-            k_391730b990,
-            k_392468b1f2,
             k_393a274d10,
             k_394dd85d3d,
             k_394fd776df,
             k_3964f1f895,
             k_397ab21225,
+            k_397eed9007,
+            k_399f9921ed,
             k_39a7d1077a,
             k_39aa5af02e,
             k_39ad670d6d,
             k_39bcd1256d,
-            k_39c3b59cba,
             k_39d651c15d,
             k_39d71e8fdd,
             k_39db567cda,
             k_3a07788130,
             k_3a0809f59d,
             k_3a085bc4f5,
-            k_3a23042e24,
-            k_3a355f9acf,
             k_3a3e4b67f7,
             k_3a5af673dd,
-            k_3a5f8afeb7,
-            k_3a6d3dbf09,
-            k_3a7d9f16d3,
             k_3a7ed6abf7,
             k_3aa7c2dcf5,
             k_3ac7595aa8,
-            k_3af5017525,
-            k_3b18d31ad1,
+            k_3b05ef3d45,
             k_3b2062efb5,
             k_3b216fd5a7,
-            k_3b27a611f1,
             k_3b2cbbe688,
             k_3b2cbce688,
-            k_3b3ddb8d0e,
+            k_3b4381714b,
             k_3b4524fd8c,
-            k_3b5dcf07f3,
-            k_3b5e85715e,
             k_3b68c77099,
             k_3b7728aa1d,
             k_3b80e6b52a,
             k_3b85f77184,
             k_3b9f311e38,
-            k_3ba4a68505,
-            k_3baddb074a,
             k_3bb0b188c1,
             k_3bb7aba5a9,
-            k_3bd31c32a3,
             k_3bdd5e7c40,
-            k_3c04c83dae,
             k_3c0c70294c,
-            k_3c1190e0a3,
             k_3c13ea5d87,
             k_3c1ed722b8,
             k_3c2e64d13d,
@@ -13517,12 +10980,12 @@ impl<T: Real> Prepared<T> {
             k_3c87be4a47,
             k_3c9b07b279,
             k_3ca3d7ece4,
-            k_3cce247ac5,
+            k_3cb22d7420,
             k_3cf31f385f,
             k_3cf658c5b4,
             k_3d0e57c09d,
             k_3d34bc4c65,
-            k_3d4903ce96,
+            k_3d4957bba7,
             k_3d525ba3b1,
             k_3d54088810,
             k_3d67095624,
@@ -13530,98 +10993,68 @@ impl<T: Real> Prepared<T> {
             k_3d69fe317a,
             k_3d8d04f017,
             k_3d8e1ab230,
-            k_3d96e4218e,
             k_3da9a49b3f,
             k_3dbad55486,
-            k_3dbe4a6d8d,
-            k_3dbe6dac0d,
-            k_3de73893c6,
-            k_3e06bd582d,
-            k_3e2870ee1d,
-            k_3e39acfd19,
             k_3e40e83c3c,
             k_3e4776b8df,
-            k_3e52d76f04,
-            k_3e5b58043c,
-            k_3e60cd2d90,
             k_3e6b35f9b9,
             k_3e6f47530f,
             k_3e8ca8aa81,
             k_3eb3f5db47,
             k_3eb467cf7f,
-            k_3ed5afef49,
+            k_3ec62c74af,
             k_3ee47c21f1,
             k_3ee77940b8,
-            k_3ef2f7f65f,
+            k_3efe9684c4,
             k_3f26894f9b,
             k_3f2c7045f6,
             k_3f4871eeb5,
             k_3f4a545736,
-            k_3f5055cd49,
             k_3f5110bcc7,
             k_3f61178f32,
             k_3f69ef6251,
-            k_3f6cd70c76,
-            k_3f705226fa,
             k_3f779c0954,
             k_3f77b349c3,
             k_3f80f3bf70,
-            k_3f8c18fb1d,
             k_3f8e5dbec2,
-            k_3f910f1220,
             k_3f94159962,
             k_3f965c7e67,
             k_3f98526d0f,
             k_3fa550258a,
-            k_3fabb60a08,
+            k_3fad17c8e0,
+            k_3fb6d0ca16,
             k_3fc68cda2c,
-            k_3fcbbee9b5,
             k_3fcde9c601,
             k_3fe8367757,
-            k_3feb833930,
             k_3ffb1b67c3,
             k_3ffb1c67c3,
             k_3ffb2067c3,
-            k_3ffbdbf94c,
             k_3ffcc0a028,
-            k_400805837a,
             k_4033756c56,
             k_40345842d4,
             k_4039faa73c,
             k_4045dc3152,
-            k_4068314c62,
             k_407f7cccd1,
             k_4084e373c0,
             k_409fc86ab3,
             k_40a02344ba,
-            k_40a04a9e8a,
             k_40b07b3341,
             k_40b188a14e,
+            k_40b62a10f5,
             k_40d433088c,
             k_40f57732a7,
             k_40f7abc80a,
-            k_410d3f7407,
             k_411ca0e708,
-            k_411e15d9e5,
-            k_4120a60ce2,
-            k_4125a9c2e3,
-            k_4126e5e9a6,
-            k_4127b00853,
             k_414347c74c,
-            k_417ab0da1a,
-            k_419892ee54,
             k_41a4102f7c,
             k_41a5188a2b,
-            k_41be064de1,
             k_41c130b499,
-            k_41cc2538c6,
+            k_41c52847ce,
             k_41e03415c2,
-            k_41feb6478e,
+            k_41e7511bc3,
             k_4207acf4a1,
             k_424629a60d,
             k_424b439936,
-            k_42514b6621,
-            k_42780bc112,
             k_427f3eb95d,
             k_4283d603a8,
             k_42843eac0c,
@@ -13630,9 +11063,7 @@ impl<T: Real> Prepared<T> {
             k_429717eb86,
             k_429cd43963,
             k_42a4e0eb49,
-            k_42b5aaedbf,
             k_42bfc7392a,
-            k_42c4a1f68b,
             k_42e18926ea,
             k_42f5504b8e,
             k_42fc97457d,
@@ -13647,11 +11078,13 @@ impl<T: Real> Prepared<T> {
             k_435e161d47,
             k_435fa33984,
             k_439d748e3f,
+            k_43e70b22a2,
             k_43fb61e0d5,
             k_44050fa9c4,
             k_44260c6f0f,
             k_4426aff7cc,
-            k_4447200e37,
+            k_443d86aa43,
+            k_4454397892,
             k_445c1aa08e,
             k_4479da571f,
             k_4486afbd9f,
@@ -13662,71 +11095,47 @@ impl<T: Real> Prepared<T> {
             k_44d5e8485d,
             k_44e70c5f1e,
             k_44eae0ced0,
-            k_44f134c4e6,
             k_44f5669dac,
             k_44f5679dac,
-            k_450f23b30e,
-            k_4513cba03f,
             k_4515da23f9,
             k_4523ec5c57,
             k_453904fbaa,
             k_45417d2cdb,
-            k_456db2fa43,
             k_45727d0b56,
             k_45881d7f0c,
             k_458a9c91cf,
-            k_459fff434e,
-            k_45ae4e5b41,
             k_45bd812ce8,
             k_45c3cc53d2,
-            k_45c65df18f,
-            k_45ec02bf5d,
             k_45f959c8e4,
             k_45f95f22ed,
             k_460472366a,
-            k_4609025da6,
             k_460ae064cb,
-            k_4611f1527b,
             k_46184237b4,
             k_4619ba1fe5,
             k_461f886300,
-            k_4627e84c0d,
             k_46375b721a,
-            k_463b2ef301,
             k_464579eff9,
             k_46462928eb,
             k_464cea289b,
-            k_46525232fc,
             k_4656094809,
             k_46563d45d2,
-            k_465cff99e8,
             k_465d66f506,
-            k_4667286809,
             k_4668b5b006,
-            k_466bf572f3,
             k_466c647793,
-            k_4672a8e8c7,
             k_467feecfd8,
             k_4699c67bf7,
-            k_469a1288a4,
             k_469b233152,
             k_46b73df583,
             k_46c2e47bdd,
-            k_46c3afd0a3,
-            k_46e5d7936f,
-            k_46f31ef675,
-            k_46ffe69e67,
-            k_47045b380e,
             k_47123b2c6b,
             k_471b4c51b1,
             k_473e11b980,
             k_4744d7712c,
             k_47557ead0c,
-            k_475ccf45f3,
             k_4762ea9c10,
             k_477ec8959b,
             k_478246c198,
-            k_478c63d277,
+            k_478e98c1f5,
             k_47af86b280,
             k_47b2fc0fdc,
             k_47b4ad61c9,
@@ -13737,29 +11146,25 @@ impl<T: Real> Prepared<T> {
             k_4802f55bb1,
             k_480404fe93,
             k_48100f229b,
+            k_482092fcb6,
             k_483f0e54cd,
-            k_484c73be32,
             k_486d495496,
             k_48788bf282,
             k_489a21c0c9,
             k_48cb0f1520,
             k_48d00ece21,
-            k_48d0d7b7e2,
             k_48d8c05fd4,
             k_48defa50f4,
-            k_49172c14b2,
             k_49199d0a28,
             k_49569f64b7,
             k_49601205dd,
             k_497f65f443,
-            k_4983009c09,
-            k_499eca082b,
-            k_49ae7a58b4,
+            k_49909a7cf3,
             k_49bc21c02e,
             k_49c630c613,
-            k_49ce083f66,
+            k_49c77dc17b,
+            k_49d3ddb279,
             k_49de5d4f1d,
-            k_49de9ff8ab,
             k_49e3e37bbb,
             k_49eb898936,
             k_49ff77441a,
@@ -13769,41 +11174,33 @@ impl<T: Real> Prepared<T> {
             k_4a34cf5222,
             k_4a3f791952,
             k_4a5564e539,
-            k_4a597c2900,
-            k_4a63bb8832,
             k_4a64c0f742,
             k_4a8a767468,
-            k_4a8b5d94ba,
-            k_4a8d59e200,
-            k_4a98f7d543,
-            k_4aa0e5c6bf,
-            k_4aa25bcf68,
+            k_4a8fdabe75,
             k_4aaf1adb57,
             k_4ab7750558,
-            k_4ac09ea3a9,
             k_4acf128588,
             k_4ae22b122e,
             k_4aea3e4532,
             k_4af4e40c17,
             k_4b0299fdc8,
             k_4b14f60cff,
-            k_4b1c0f2f82,
-            k_4b1fe04f15,
+            k_4b265cde88,
             k_4b3a833b7e,
             k_4b46d0dd81,
-            k_4b4bc4a6b1,
-            k_4b4c4e5083,
             k_4b5347e2d7,
             k_4b5f7ded5e,
             k_4b64f82da2,
             k_4b92ac957b,
             k_4ba4253801,
             k_4ba71e826e,
+            k_4bba201cd3,
             k_4bc29dd165,
             k_4bc9ff971a,
             k_4bca00971a,
             k_4bca01971a,
             k_4bea3941ae,
+            k_4bf58b11c6,
             k_4bf8d21d4b,
             k_4c054acfe5,
             k_4c084c874b,
@@ -13811,64 +11208,44 @@ impl<T: Real> Prepared<T> {
             k_4c1561abb6,
             k_4c1bc24387,
             k_4c28951c60,
-            k_4c34d2fb6f,
             k_4c44b5ba1b,
             k_4c6631c1e6,
-            k_4c69271819,
             k_4c9694a5ad,
             k_4c97d2c451,
-            k_4ca3c8e233,
             k_4cada032b2,
-            k_4cd1c3b9f7,
-            k_4cfd802399,
             k_4d1201abe5,
-            k_4d16114eec,
             k_4d166e845d,
             k_4d1f2cec1c,
             k_4d20e63b5e,
             k_4d21358866,
-            k_4d31007845,
-            k_4d3c24bfe9,
-            k_4d3cc3df0e,
-            k_4d4d5a22ec,
-            k_4d61d732d3,
             k_4d6f68c0ee,
-            k_4d73ad570c,
             k_4d785ffa3d,
             k_4d820c1bc4,
             k_4d954b96ae,
             k_4d9e2dafb2,
-            k_4d9f467f64,
-            k_4dbba9b42c,
-            k_4dbbf5bec5,
             k_4dbcea7815,
             k_4ddf1ae89f,
             k_4de291d698,
             k_4de8914623,
-            k_4df138d681,
             k_4df8850817,
             k_4e05ae890a,
             k_4e1779ab5a,
             k_4e177aab5a,
             k_4e31438f53,
-            k_4e3c4997f7,
             k_4e5707c7fc,
             k_4e634a6198,
             k_4e640d2c65,
             k_4e65cb7754,
             k_4e68d024fa,
             k_4e6d411c5f,
-            k_4e6d96eed2,
             k_4e8f70650e,
             k_4eafa9be28,
-            k_4eb3e5f9d2,
             k_4efab51984,
             k_4f0c28a342,
             k_4f0e56b11e,
             k_4f1f100884,
             k_4f252f3cfb,
             k_4f2987fdce,
-            k_4f5f1bd95b,
             k_4f66cb3f0f,
             k_4f8fcc6b6a,
             k_4f9105feed,
@@ -13879,96 +11256,77 @@ impl<T: Real> Prepared<T> {
             k_4fe16f2452,
             k_4fe807ef29,
             k_4ff50e546e,
-            k_4ffd8d39bf,
-            k_5002a27a58,
             k_5013be9e1d,
             k_5018c2b786,
-            k_503600b3f5,
             k_50392fc5b9,
+            k_503bededa0,
             k_50438f6b93,
-            k_504586d0a2,
-            k_504ee866dd,
             k_505158e3a5,
-            k_505f065ad5,
             k_506dff9f0b,
             k_507b55e425,
             k_5087d8fe15,
             k_5087d99304,
-            k_50953112eb,
             k_509d12b5ad,
-            k_50a048898c,
+            k_509fe43b4c,
             k_50a5ad844c,
+            k_50ba26d042,
             k_50ba404e47,
             k_50da15e03f,
-            k_50dadb3877,
             k_50e14abf2c,
             k_50f219b4d2,
             k_50fb7fecbe,
             k_512519e65d,
-            k_513d7d64cf,
             k_516252395d,
             k_5165a340c0,
             k_516c327e3b,
             k_516e7219e6,
             k_5170911b41,
-            k_5174c4d643,
             k_5183c758dd,
             k_5183c858dd,
-            k_51889439b6,
             k_519085ed2d,
             k_5195d895df,
             k_5196e438d5,
             k_519c7ee26d,
-            k_51c08a80a5,
-            k_51c255f132,
-            k_51c2ab27fb,
             k_51c4b67871,
+            k_51dbe084cf,
             k_51f9d5c017,
             k_52011e3a56,
             k_523f28b386,
             k_524c80b062,
+            k_525d7b9193,
             k_526b00e74d,
             k_526d323c86,
-            k_526d6954ce,
             k_5284521792,
             k_52a0a1a327,
             k_52a28a38e7,
             k_52ae7e18e0,
             k_52b0e4e5ba,
             k_52e6088eb6,
-            k_52f7567618,
             k_52fb520f41,
             k_52fb929007,
             k_52ffb2f79a,
-            k_5312b4c22b,
             k_531c9a25e2,
             k_5335fbcc55,
             k_533afaf83e,
             k_535c014628,
             k_5360079a0f,
             k_536f8f57fd,
-            k_538bded259,
-            k_539115a729,
             k_539cdcd9d4,
             k_53c745c02e,
             k_53cfebd969,
             k_53f641a872,
-            k_5404450d6a,
             k_540f4e2316,
-            k_5433211a98,
+            k_541e2f3db7,
             k_543a73ca83,
             k_543c506ac2,
             k_5445f546b7,
-            k_5450124008,
             k_5465925c34,
             k_54792ba3ff,
             k_54a1c2c183,
             k_54acbda35c,
-            k_54c2c0edd6,
             k_54c416a514,
             k_54cb78da2b,
             k_54d2eedc2e,
-            k_54f28fd1b9,
             k_54f4ec55b5,
             k_54f4f27ad9,
             k_54fc88e9c2,
@@ -13976,30 +11334,21 @@ impl<T: Real> Prepared<T> {
             k_55388bf810,
             k_553b000085,
             k_5541a13a35,
-            k_5554fec2dc,
             k_5575149348,
             k_557ac25e38,
-            k_557fcc24db,
-            k_5589715ec6,
             k_559d4b64ec,
             k_55a07c7d22,
             k_55b5e37f46,
-            k_55d152cd6a,
-            k_55dd118cc8,
             k_55e28d6469,
             k_55e2c4a321,
             k_55e49cc4f5,
-            k_55f2cb56d1,
             k_55fac160f3,
-            k_55fdeb0955,
             k_5609761ecf,
             k_560fb8edd5,
             k_5610ca20cf,
             k_561c3c3808,
-            k_561c5b486d,
             k_561c9781a5,
             k_5621d401c8,
-            k_56251918a0,
             k_56377a5756,
             k_5657e1a1f7,
             k_568521cb03,
@@ -14007,25 +11356,20 @@ impl<T: Real> Prepared<T> {
             k_56a073b45b,
             k_56a8e4d753,
             k_56a912592a,
-            k_56bfde8de4,
-            k_56c327b35a,
             k_56d79e4937,
             k_56d8b55130,
             k_56da3c9c18,
             k_56db7c1ce3,
-            k_56fafea395,
-            k_57060aaf75,
             k_570a252352,
             k_5721ecca9b,
             k_572dc4cdac,
             k_573ae89c37,
             k_573c17eaa5,
             k_5749571012,
+            k_575d97a612,
             k_576426ec6a,
-            k_57647611b5,
             k_5789dad491,
             k_578a167788,
-            k_57a3b96bc7,
             k_57a846d61c,
             k_57abce358a,
             k_57b7d094c0,
@@ -14034,27 +11378,22 @@ impl<T: Real> Prepared<T> {
             k_57bea0ee12,
             k_57d0cc461c,
             k_57df4af871,
+            k_57ee5b4902,
             k_57f8bcc7fc,
             k_57fcdd75ed,
-            k_58099d5a78,
             k_580b664eb2,
-            k_580b8d1370,
             k_581bc6dd7c,
             k_582d5ee167,
-            k_5834ce5809,
             k_58408650f9,
             k_58408950f9,
-            k_585b3da3ce,
             k_586c595677,
             k_5871a61b0a,
             k_58b23dbfba,
-            k_58b648a8bb,
             k_58bf854d3f,
-            k_58ce8d0b6e,
+            k_58e57952b9,
             k_58f6cd983d,
             k_58f8ed3981,
             k_590d8eba6d,
-            k_592826c29e,
             k_593f8bd7a0,
             k_5944f62e9a,
             k_5947e29709,
@@ -14074,22 +11413,18 @@ impl<T: Real> Prepared<T> {
             k_59db99eb12,
             k_59de097297,
             k_59e745fcab,
+            k_59f492971e,
             k_5a02e1aeb9,
             k_5a449d7d1f,
             k_5a4caae0f8,
             k_5a59fceecf,
             k_5a6b227a8a,
-            k_5a6e7bbdf8,
             k_5a828b7146,
-            k_5a9b5f3856,
-            k_5a9b7528df,
             k_5a9f22e889,
             k_5aa3b66193,
-            k_5aa9d13703,
             k_5aaa235a6a,
             k_5aad9770c0,
             k_5abedf8bb5,
-            k_5abeec30c9,
             k_5aced63166,
             k_5ad0851f36,
             k_5ad4f4f828,
@@ -14097,24 +11432,18 @@ impl<T: Real> Prepared<T> {
             k_5ae6e86557,
             k_5b05b96a2c,
             k_5b05ba6a2c,
-            k_5b0f4a00c9,
             k_5b2b4a2459,
             k_5b40fef686,
-            k_5b6fdb91ca,
             k_5b7033e9c1,
             k_5b7514138e,
-            k_5b906c7b4f,
             k_5ba5f85d62,
             k_5bb900b8e7,
             k_5bc31d5f38,
-            k_5bceab1b17,
             k_5bdb77614b,
             k_5bf4a93164,
             k_5bf7cc472f,
-            k_5c0b9a1b9f,
             k_5c1d049a08,
             k_5c1fe9d7b9,
-            k_5c21cf72bf,
             k_5c2ef72356,
             k_5c6da56916,
             k_5c6e908e46,
@@ -14122,69 +11451,50 @@ impl<T: Real> Prepared<T> {
             k_5c722cf2f0,
             k_5c94d53b5c,
             k_5c9587c8d5,
+            k_5c99f8e99a,
             k_5c9feb5103,
             k_5ca88d380a,
-            k_5cb1ba0635,
             k_5cd0b9f1d1,
             k_5cd353d54a,
             k_5cd3f6998c,
-            k_5cd5bd6616,
+            k_5ce2144050,
             k_5cfdf08b22,
             k_5d037d8a01,
-            k_5d0e8259e3,
-            k_5d2378bd49,
             k_5d4218d49e,
             k_5d563d6809,
             k_5d69475000,
-            k_5d84c7727e,
             k_5d88b2f4d1,
-            k_5d934e540a,
             k_5d98fa8008,
-            k_5da6bad206,
             k_5dad2a38bd,
-            k_5dadcd4237,
             k_5db01787ca,
-            k_5dbc68dfff,
             k_5dc47a1de8,
-            k_5dcb17feef,
-            k_5dde149155,
             k_5deb33ad9f,
             k_5df8b39cd6,
             k_5dfd85ef1f,
             k_5e0809310e,
             k_5e27398f0c,
-            k_5e34ba64b7,
             k_5e371d83cb,
             k_5e3cbbbbc3,
-            k_5e3da94206,
             k_5e3ed968c1,
             k_5e420da489,
             k_5e494278c4,
             k_5e49f054e5,
             k_5e61424071,
-            k_5e656c378b,
-            k_5e6a64ff15,
-            k_5e6c183e14,
             k_5e6c5f9969,
-            k_5e76ee48ff,
             k_5e786ca279,
             k_5e839e3968,
             k_5ea6c6431f,
             k_5eb406f304,
             k_5ec62adab2,
             k_5ed9e96c6a,
+            k_5eda46bcc9,
             k_5edc44c057,
             k_5ee903d891,
             k_5ef280ec5c,
-            k_5ef607e6c5,
-            k_5f02e01713,
             k_5f10983ba7,
             k_5f151f6df7,
-            k_5f1ebb93dd,
-            k_5f1f87c195,
             k_5f3f273923,
             k_5f3fa83dc7,
-            k_5f45af3bde,
             k_5f4aa876e5,
             k_5f4aad76e5,
             k_5f5a36e047,
@@ -14193,71 +11503,53 @@ impl<T: Real> Prepared<T> {
             k_5face2a4f8,
             k_5fadc1b64a,
             k_5fb584d210,
-            k_5fc8640cef,
             k_5fc9b2e5f8,
-            k_5fd28ef9db,
             k_5fe5a5d2c5,
-            k_5fe6c6a508,
             k_5fe8d57a5c,
             k_5ff5010676,
-            k_60097d6e5a,
-            k_600e3df37d,
             k_600e8066f2,
-            k_6017856a96,
             k_6019f137b4,
             k_601ebb3668,
-            k_6035ebdbe0,
-            k_603c7287f3,
-            k_603f978337,
             k_6046079a70,
             k_60579cdfc3,
             k_605a024b69,
             k_605e734ceb,
             k_606124cde2,
             k_6062d66a3c,
+            k_607aa382c6,
             k_607f0ed573,
             k_609d520237,
             k_60ca25c97b,
             k_60cc040079,
+            k_60d88e9103,
             k_60e5ca7a14,
             k_6102722d1e,
-            k_6102e560f2,
             k_6111e3ffb7,
             k_6125eb7acb,
             k_61577a5b32,
             k_615ea1d7b9,
-            k_6171e9f1e1,
             k_61767d7a8e,
             k_618d5f65de,
             k_619e9e9a69,
             k_61a3279899,
             k_61a493fb90,
             k_61b0b2bddb,
+            k_61b9e20259,
             k_61bcde3ec9,
             k_61d4508cb6,
             k_61d9236e33,
-            k_61fad0adc9,
             k_61fd5f992a,
-            k_62028b53d4,
             k_620bc77618,
             k_6222e556cd,
             k_6229212235,
-            k_622c979d45,
-            k_6234d83c81,
             k_6236d7cd82,
             k_624e0528e4,
-            k_62540bbb1e,
             k_626f37e3f1,
             k_627118de26,
-            k_6293b7d0df,
             k_62b0f44542,
             k_62b6f62cb7,
             k_62b810df3b,
-            k_62b844e03a,
             k_62bcd8526d,
-            k_62c73ac545,
-            k_62dd65e64f,
-            k_62f2f596cc,
             k_630978c357,
             k_631e5a0302,
             k_6332084d84,
@@ -14266,20 +11558,15 @@ impl<T: Real> Prepared<T> {
             k_6359b5e42d,
             k_6359dcd9f7,
             k_635fb564ea,
-            k_636b883304,
             k_6371a2207f,
             k_639a91a93e,
-            k_63a9fa865c,
             k_63ba893872,
-            k_63be5b5161,
             k_63cc41a175,
             k_63e36b3114,
+            k_63e3b4a934,
             k_63fe9d5bd5,
             k_6408aab5d7,
-            k_640fad0cde,
             k_6410d6287c,
-            k_641b2ef723,
-            k_641ca0ecc8,
             k_642dfdb827,
             k_644eefd345,
             k_6464b7ac62,
@@ -14287,81 +11574,58 @@ impl<T: Real> Prepared<T> {
             k_6484d9da93,
             k_6485390b32,
             k_6487e25d7f,
-            k_648a09f49c,
-            k_64ce672149,
             k_64d66b9fc0,
             k_64ded50da2,
             k_64df5e7750,
             k_64e9a1a637,
-            k_64ee516804,
             k_64f241da3f,
             k_64f5620c71,
-            k_64ffec326a,
             k_6500d5fe31,
             k_65121fd097,
             k_6538240756,
             k_653b67872b,
-            k_654df8e299,
-            k_6553fba0c4,
-            k_655b6214b4,
             k_6561b33afe,
-            k_656332554d,
             k_658c552de1,
             k_65a3fc1f42,
             k_65a69d8429,
             k_65aaffecdd,
-            k_65b9f66f8b,
             k_65c4f6d41c,
             k_65ded5c295,
             k_65e32286cb,
             k_65e71a9c8a,
             k_65e8a4fb00,
             k_65ecd791a5,
-            k_65ed511ca8,
-            k_65f008d42f,
-            k_6604d8668b,
             k_662510e463,
+            k_667075d14a,
             k_667c14d4ed,
             k_6692305b71,
             k_66c596b5da,
             k_66e1b66211,
             k_66ec523b2e,
-            k_6720b72aab,
-            k_672b28d3ba,
             k_6736d69731,
-            k_673c5f2bc0,
             k_67556b7c98,
-            k_6764959bb0,
+            k_678d231dfa,
             k_679890f82b,
             k_67b6da7f5f,
-            k_67c373c40b,
-            k_67c621afa3,
             k_67e7aff4a3,
             k_67f33b0ee0,
-            k_67fff62b0f,
             k_680a1d978c,
-            k_680c9515df,
             k_680f3bfda5,
             k_6816bb7277,
-            k_684109d05d,
-            k_6875e2713f,
             k_68779f688d,
             k_687c0d5f28,
-            k_68827c7cf9,
             k_68a920953f,
             k_68d2d690b8,
             k_68d2e46c62,
+            k_68d791505e,
             k_68d9781e25,
-            k_68ec88f9f0,
             k_68f37a5945,
             k_6907544243,
-            k_691366b2a9,
             k_6920e87eea,
             k_6928cd78f8,
             k_6928ce78f8,
             k_6928cf78f8,
             k_69632379f0,
-            k_6965ac09bd,
             k_69802e6932,
             k_69a2528aa3,
             k_69a9c91b79,
@@ -14369,57 +11633,43 @@ impl<T: Real> Prepared<T> {
             k_69b95be9ee,
             k_69c7cca35b,
             k_69d5b6e24c,
-            k_69ef40398a,
             k_6a0687523b,
+            k_6a1c773ace,
             k_6a21807dae,
             k_6a3590282c,
             k_6a47173099,
             k_6a4e85ca67,
             k_6a57596339,
             k_6a643bfc9a,
-            k_6a6780ad36,
             k_6a8018103f,
+            k_6a83480a2c,
             k_6a9ac1bd05,
-            k_6aa267a37d,
             k_6aa2f0c7be,
-            k_6aa5d5df36,
-            k_6ab423dceb,
             k_6ab75638b6,
             k_6ac5a82667,
             k_6ad0795d57,
             k_6ad68f5eb8,
-            k_6adc3b6059,
             k_6ae2317386,
-            k_6b04c025e7,
+            k_6af43748ed,
             k_6b09323496,
+            k_6b0ca11054,
             k_6b15247ccd,
-            k_6b171842ed,
-            k_6b2b74ce2b,
             k_6b2c699b36,
             k_6b2ee8166a,
-            k_6b39c16926,
             k_6b3b72027e,
-            k_6b5d021d4d,
-            k_6b710cfdd5,
+            k_6b736b0975,
             k_6b7e7b0bb8,
             k_6b7f4d0cc4,
             k_6b8e883be2,
-            k_6b8f89b9be,
             k_6ba7bc50c3,
-            k_6ba99c3cee,
             k_6bbc4e2abe,
+            k_6bc254ab69,
             k_6bcef97916,
-            k_6bcf954769,
             k_6be51060c5,
             k_6be7b2b83d,
-            k_6bf3f49b62,
-            k_6bfd5a63ea,
+            k_6c077b3966,
             k_6c2d8b1231,
-            k_6c38eaf163,
-            k_6c3ab4e73d,
-            k_6c41c150e5,
             k_6c572c9ee1,
-            k_6c6c1b0b76,
             k_6c6e5c7dea,
             k_6c705dac5f,
             k_6c7193dde3,
@@ -14429,93 +11679,62 @@ impl<T: Real> Prepared<T> {
             k_6ce153a1e9,
             k_6d0e4415d2,
             k_6d26b78d5d,
-            k_6d2dd51d25,
-            k_6d38956831,
             k_6d3923a2bf,
             k_6d4e7e9ac4,
             k_6d70af6b53,
-            k_6d950c91af,
             k_6daa50e79f,
-            k_6daf977c32,
             k_6ddebf3cbb,
-            k_6ddfbd81c1,
-            k_6de9f24ef4,
             k_6def568ae8,
-            k_6e04aae736,
-            k_6e065b5ac1,
-            k_6e1916c751,
             k_6e1e9dea01,
             k_6e20c9869a,
             k_6e225b4164,
-            k_6e2b0d5fd3,
             k_6e3664d249,
-            k_6e3b2da709,
             k_6e3fb7af77,
-            k_6e467e6057,
             k_6e4fd6113a,
             k_6e54a30748,
             k_6e5fc4b3e6,
             k_6e6828019d,
             k_6e71031402,
-            k_6e713c5eba,
             k_6e841f44c3,
-            k_6e8b1da51b,
             k_6e8f9d9778,
-            k_6ea31ddc62,
             k_6ebba0ac7b,
+            k_6ec1c4f1cf,
             k_6ecfcdda0b,
-            k_6ecffb4f22,
             k_6eddeeabea,
             k_6ee306d53b,
             k_6ef59439ee,
-            k_6f1530937f,
-            k_6f1aa73922,
-            k_6f4bd858fa,
-            k_6f4f92b3b6,
             k_6f53a62186,
             k_6f5b9a7b19,
             k_6f7828f9dd,
             k_6f81081fee,
-            k_6f84ba23e2,
             k_6f8754d93f,
             k_6f87592aa3,
             k_6f98aaf9d1,
-            k_6fa4964524,
             k_6fa52f1382,
             k_6faacbe846,
             k_6fada60dcd,
             k_6fb2ec0688,
-            k_6fc9e2be96,
             k_6fd1506f38,
             k_6fe33664a1,
             k_70269c0525,
             k_702d576713,
-            k_7048d3a88e,
-            k_705c7767e6,
-            k_706482fef0,
             k_7067fabc51,
             k_707306f39b,
             k_7079c5ae71,
-            k_708df1f821,
-            k_709f34797d,
             k_709ff636ba,
             k_70ca689018,
             k_70e834d9f2,
             k_710bf2bad9,
             k_711295f7b2,
             k_713283144b,
-            k_713ae31b85,
+            k_714fb42166,
+            k_7159bc1001,
             k_71938c5bac,
             k_7194c0e094,
             k_71958d34a5,
-            k_71a0b9cfdf,
-            k_71a4a28c37,
-            k_71b48ad0ca,
             k_71d45ef691,
-            k_71d4f3d15d,
-            k_71d823114c,
+            k_71e3ebf4d0,
             k_71e4b9d7d1,
-            k_71f65c6aab,
             k_71ff79909e,
             k_7203111e60,
             k_7216d05009,
@@ -14525,70 +11744,59 @@ impl<T: Real> Prepared<T> {
             k_72416760cf,
             k_72666b737e,
             k_7266749802,
+            k_726768d36d,
             k_726ea85237,
-            k_728d28b3a6,
             k_7297c5502d,
             k_72b954ac0f,
-            k_72cb83367e,
             k_72dc2bc3d2,
             k_72ffd60707,
-            k_7318abfdac,
             k_731ba435d9,
             k_732b5cdb63,
             k_7331065556,
-            k_733c0cbb26,
             k_7351e95bc3,
             k_7360160a0d,
             k_7376af2e2f,
             k_737cd481a3,
-            k_73968097a3,
             k_73ac3a3f0d,
             k_73b9f5f132,
             k_73bd84d87f,
             k_73bdac272c,
             k_73d2298316,
-            k_73e389b25f,
             k_73ee1c6384,
             k_73f2823405,
+            k_73f35194a5,
             k_73f8e51c83,
-            k_7425869b32,
-            k_742dddf190,
+            k_7404a33aac,
             k_742e5b409f,
-            k_743b6804bc,
             k_7449f1f90a,
-            k_74507b62c6,
             k_74534dbf53,
             k_745805888e,
             k_747b5c89d0,
             k_748434298a,
-            k_7491e162f5,
             k_7498149104,
             k_749cc1a832,
             k_74a049593e,
             k_74a7c8189b,
             k_74b1228060,
             k_74c1c3d05e,
-            k_74e2feffa2,
+            k_74e3a13f33,
+            k_74fcefdcaa,
             k_750b05e922,
             k_751566e7dc,
             k_75284b4691,
             k_7552e00316,
             k_759dba48a6,
             k_759f971cd1,
+            k_75a1fa0fe0,
             k_75b76377d4,
-            k_75be0ac317,
             k_75d8fb8144,
+            k_75db391e0c,
             k_7623f2db45,
             k_762d69c6ff,
             k_764194d5d9,
             k_764333ede3,
-            k_76466526d5,
-            k_764e5b5d1b,
             k_766145733a,
-            k_7666be3117,
             k_767915b0ae,
-            k_768bb67991,
-            k_7697f7885e,
             k_76a9eb6cdc,
             k_76bf905dd9,
             k_76c11a6084,
@@ -14600,20 +11808,12 @@ impl<T: Real> Prepared<T> {
             k_773e5bc809,
             k_7750942d90,
             k_7757b72c32,
-            k_7768de9020,
             k_7778f1c899,
-            k_7783e9e982,
+            k_77967816c6,
             k_779b6e5cf6,
-            k_779f7fed2d,
-            k_77b26f6383,
-            k_77b4712167,
-            k_77c1fe84db,
             k_77e9b13ee3,
             k_77ee44b6b4,
             k_78077b068b,
-            k_780a0d1211,
-            k_782c357f76,
-            k_784021989b,
             k_7863415849,
             k_786ed17f43,
             k_787970cf25,
@@ -14627,67 +11827,46 @@ impl<T: Real> Prepared<T> {
             k_78c3739726,
             k_78e7aa73e9,
             k_78ebe5f08b,
-            k_78ef0f49c8,
-            k_78f6560c91,
             k_78fe3c8087,
             k_791892bf3c,
             k_791a736130,
-            k_79231b4745,
-            k_79262b9f20,
             k_7927fb59a3,
             k_7931536842,
             k_794cf7ae75,
             k_7954ff1851,
             k_7988caf5b8,
-            k_799cd914d5,
             k_79bd43a525,
-            k_79c1a24462,
+            k_79cd2a82d4,
             k_79e3772375,
-            k_79e5c0c6fb,
-            k_7a08fa6186,
             k_7a08ffab7e,
             k_7a137d0f3c,
             k_7a4bf32277,
             k_7a71c0846a,
             k_7a8372ef1e,
             k_7a8e451b3b,
-            k_7a9a169297,
             k_7a9bb090ae,
             k_7aa18eb07e,
-            k_7ac01a0ee4,
-            k_7ac45c8a56,
             k_7ac5cbd888,
             k_7ac60e89be,
-            k_7ac736afc4,
-            k_7ade848841,
-            k_7af1501de9,
             k_7b13976e12,
-            k_7b1e270893,
             k_7b22dced88,
             k_7b2cdd2303,
             k_7b2d435807,
-            k_7b33918559,
             k_7b3596f347,
             k_7b4f580094,
-            k_7b5d785d46,
             k_7b65f2991e,
             k_7b84594842,
             k_7b8ef57007,
             k_7ba34b3fb8,
-            k_7bb843f11f,
             k_7bc8eb2d02,
+            k_7bda620f42,
             k_7bdfddf2d0,
             k_7c01ce2aaf,
-            k_7c12d911ba,
             k_7c23053842,
             k_7c2e5f6f5b,
             k_7c333c98a0,
-            k_7c56171a34,
             k_7c59cdd578,
-            k_7c5e4d447a,
-            k_7c5fc8e298,
             k_7c666e6e49,
-            k_7c6b9bedb2,
             k_7c74e76b9e,
             k_7c98db6640,
             k_7ca5272080,
@@ -14697,31 +11876,20 @@ impl<T: Real> Prepared<T> {
             k_7cd12270d0,
             k_7ce019cc84,
             k_7ce1fcf43b,
-            k_7ce81b3667,
             k_7cebe6ca37,
             k_7cf01879d1,
-            k_7d1867d95a,
-            k_7d1e26c321,
-            k_7d24745b6f,
-            k_7d3097153f,
             k_7d40343356,
             k_7d49ff96b3,
             k_7d4b2a84ea,
-            k_7d52e3e831,
             k_7d59ccbdee,
-            k_7d5df01a7a,
             k_7d5f37385d,
             k_7d66cd9260,
             k_7d69db90bf,
             k_7d7867c3f4,
-            k_7d8b11abf8,
-            k_7dd299a3b6,
-            k_7dd34f787b,
             k_7dd39a937b,
             k_7df59c1f07,
             k_7dfcc0840c,
             k_7e2f7e84ef,
-            k_7e4a6fc1e5,
             k_7e4c37e372,
             k_7e5d84b98d,
             k_7e8a24ac59,
@@ -14729,24 +11897,18 @@ impl<T: Real> Prepared<T> {
             k_7e9bc78aac,
             k_7eb24103aa,
             k_7eb3a4d357,
-            k_7eb5f6a041,
-            k_7ec87630cf,
             k_7ee70ff6cd,
             k_7efa83b26f,
-            k_7efc5fb0f0,
-            k_7f0b67e358,
+            k_7efbb1bb74,
             k_7f184a96f9,
             k_7f1beb94a3,
             k_7f2c1574fe,
             k_7f35a23268,
             k_7f3f344fd7,
             k_7f460ccf68,
-            k_7f4ea9d436,
             k_7f748a2203,
             k_7f872b77f1,
-            k_7f8c2cd7b2,
             k_7f91f64b10,
-            k_7fb21488fe,
             k_7fbcb6d246,
             k_7fe2aed827,
             k_7fe3940d92,
@@ -14755,9 +11917,8 @@ impl<T: Real> Prepared<T> {
             k_7ff7463a44,
             k_800110798e,
             k_800a303d63,
-            k_800ba8389a,
             k_801bf35801,
-            k_80264d0485,
+            k_803b98f95b,
             k_804d84c221,
             k_804f2cd34b,
             k_805f1649a4,
@@ -14765,74 +11926,59 @@ impl<T: Real> Prepared<T> {
             k_8069cb2272,
             k_808351d921,
             k_8086a8bc5a,
-            k_8088ca704a,
-            k_8091a2f1e6,
             k_809f3c13e0,
+            k_80a1c06539,
             k_80a28c94f7,
             k_80a755c79b,
             k_80a8d2df9c,
-            k_80aa09a358,
             k_80afc09f91,
             k_80c3581a63,
             k_80c7c59d6a,
-            k_80d29fae45,
             k_80e3b88d42,
             k_80e77f7e5c,
-            k_80f3ddf1e2,
-            k_80f5e6a19c,
             k_80f78d6add,
             k_80f90c8389,
             k_80fdd601ab,
+            k_80ff8d452c,
             k_8100195d29,
             k_810612d114,
             k_8116486497,
             k_8127dc8343,
-            k_81289ee4e4,
-            k_812bb15c46,
             k_812ee57a14,
-            k_814873a115,
             k_8152fc6e97,
             k_8154307bcb,
             k_8164744e3b,
             k_8199cf1483,
             k_81a5f7dedf,
-            k_81b18c5381,
             k_81d741574b,
             k_81fd74fffd,
             k_81ffff7ddf,
             k_8216b45c73,
             k_8226e4ee75,
             k_8231daad5a,
-            k_8233cdcbd5,
             k_8233f0105a,
             k_82472f4ae7,
-            k_824ce055f7,
             k_824d565449,
-            k_824f03015b,
             k_82645b5ae9,
             k_827435353e,
-            k_82789fed8c,
-            k_827d48cafb,
+            k_8279fe2170,
             k_8289736ff6,
             k_828d4fec18,
-            k_82969b3b00,
             k_829bf43454,
             k_82a78c2b70,
             k_82a991f98a,
             k_82afa99ad0,
             k_82cf0f44c7,
             k_82d07a2dbb,
-            k_82d68d435b,
             k_82e1d3d12a,
-            k_82e68bb3ad,
             k_82e80939a2,
             k_82fb2324d0,
             k_82fd7d4a85,
             k_82ffea6127,
             k_830b0bb9b6,
             k_830fba2162,
-            k_831290fc01,
             k_8317478e54,
+            k_83207bdd9f,
             k_8334cfbea4,
             k_8340d74f2b,
             k_834e9a1270,
@@ -14842,8 +11988,6 @@ impl<T: Real> Prepared<T> {
             k_837080fca4,
             k_83834376b4,
             k_83834776b4,
-            k_83a03c2991,
-            k_83a45d0df6,
             k_83ab5d3776,
             k_83aebaf72f,
             k_83cb036d34,
@@ -14851,20 +11995,14 @@ impl<T: Real> Prepared<T> {
             k_83e8f9cf00,
             k_83e974c5b4,
             k_840306ef6e,
-            k_8407974770,
-            k_841698e809,
             k_841699e809,
             k_84272a1020,
-            k_842ab9cf8c,
-            k_842bc1513d,
             k_8485997b15,
+            k_8486120d08,
             k_848d51d289,
-            k_84985251c0,
             k_84a67b34e0,
-            k_84b287f5a6,
             k_84b88eadcb,
             k_84cb58efa4,
-            k_84cf6fe0fa,
             k_84edb59279,
             k_84ff3aefcc,
             k_850013d0d0,
@@ -14877,56 +12015,42 @@ impl<T: Real> Prepared<T> {
             k_854a8ebb20,
             k_855a8ee982,
             k_8580773fd7,
-            k_85b80b15d9,
             k_85c2d8992d,
             k_85c3f62673,
             k_85c41ce16f,
-            k_85cc47a089,
-            k_85ecd6b467,
             k_85f2895dc3,
-            k_85f6c4afd5,
-            k_85f948fb5f,
-            k_8607c7d3fe,
             k_860aae7952,
-            k_8610c2e1a9,
             k_8633e32488,
-            k_8636451bdf,
             k_86495d4aa8,
             k_86495e4aa8,
             k_865253b35c,
             k_865edb0ef3,
             k_8665dd824b,
             k_866d8df932,
-            k_86730aad51,
             k_8687f60206,
+            k_868a139d14,
             k_868b9b9b5c,
-            k_86957b949a,
             k_86965c3af4,
             k_86db852ce0,
             k_86ddb92ee1,
-            k_86e44556d9,
             k_86e8797776,
             k_86e8b319f4,
-            k_86f3f8f748,
             k_87077b6408,
             k_871e189a65,
             k_872b231032,
             k_872bddd4f5,
-            k_872cc65bea,
             k_872ea1bce6,
             k_87409ba671,
             k_8744b96b27,
             k_874a2b0608,
             k_874a44da32,
             k_875fa3ecf1,
-            k_8760396237,
             k_876d39946f,
             k_876e3aef8c,
-            k_8779b79587,
+            k_87703aa290,
             k_8787aa016e,
-            k_878834ac35,
             k_878c7d9134,
-            k_878e6e9b30,
+            k_878f48e13c,
             k_87a1f48aa7,
             k_87a4d3b699,
             k_87e31acab8,
@@ -14939,10 +12063,8 @@ impl<T: Real> Prepared<T> {
             k_881f6144d9,
             k_881f839c58,
             k_88255cd86a,
-            k_8842eca103,
             k_8849115729,
             k_885f0706b4,
-            k_886d0c1c9f,
             k_88728e043a,
             k_888bb80442,
             k_888c6673f5,
@@ -14956,14 +12078,12 @@ impl<T: Real> Prepared<T> {
             k_88d39f2d07,
             k_88d3a32d07,
             k_88e8fef22e,
-            k_88ea42b23d,
             k_88f08262ca,
             k_8903b9c6f0,
             k_892b2bc538,
             k_8943a454d8,
             k_8948600ffb,
             k_89537a258b,
-            k_89723696cf,
             k_89a774ca87,
             k_89ad74df23,
             k_89b4b21679,
@@ -14971,13 +12091,8 @@ impl<T: Real> Prepared<T> {
             k_89eff1ebc2,
             k_89f025d5dd,
             k_89f6fe299c,
-            k_8a0370bab0,
-            k_8a27341d93,
-            k_8a305e2a3e,
-            k_8a319ca284,
             k_8a3ed96f2b,
             k_8a4b25ada5,
-            k_8a4ecfe2dd,
             k_8a724995b1,
             k_8a8fac8a29,
             k_8aa757e33e,
@@ -14989,25 +12104,16 @@ impl<T: Real> Prepared<T> {
             k_8b0c54fb19,
             k_8b29212920,
             k_8b2e961d5a,
-            k_8b314cee64,
-            k_8b4ada5fe4,
             k_8b4d76b10f,
             k_8b5deadbad,
             k_8b6802993f,
-            k_8b692963fe,
             k_8b84ca3749,
-            k_8ba26df4ae,
-            k_8ba376059c,
+            k_8b99af3bcf,
             k_8ba39c7d52,
-            k_8bab90fc89,
             k_8bbdf26e81,
-            k_8bc8244f71,
             k_8bc97d3074,
             k_8bd288568f,
-            k_8bd9f4b96e,
-            k_8be71de100,
             k_8bf7d9b4b1,
-            k_8bff23141b,
             k_8c14e0db5c,
             k_8c156f7270,
             k_8c256bf488,
@@ -15015,67 +12121,43 @@ impl<T: Real> Prepared<T> {
             k_8c3200233a,
             k_8c36b20170,
             k_8c3a0b5a38,
-            k_8c401b5de4,
             k_8c47b07884,
             k_8c4c10e8f6,
             k_8c4e9c4627,
             k_8c50231416,
-            k_8c5079b820,
-            k_8c509c620c,
-            k_8c58157b62,
             k_8c5b8232a5,
-            k_8c5c413bdc,
-            k_8c6760fbe8,
-            k_8c6c17ac03,
             k_8c6deebc86,
             k_8c8d4740ac,
-            k_8c8f6f1cbb,
-            k_8c90978112,
             k_8c938b3334,
             k_8c9eb3d154,
-            k_8ca0310104,
-            k_8ca4d5c52c,
             k_8ca8f7d4df,
-            k_8ccb1b916d,
             k_8ce64ba509,
             k_8cf315693a,
             k_8d07713bc2,
             k_8d089e33a1,
             k_8d0dd0d7df,
-            k_8d16d1224d,
             k_8d382d7c32,
             k_8d482050f0,
-            k_8d506c178a,
-            k_8d82da163b,
+            k_8d4b2f999b,
             k_8da47b90e9,
-            k_8dc803bf97,
-            k_8dd416cde4,
             k_8dda90c150,
-            k_8de5d43dd1,
             k_8de7e4258d,
-            k_8df35340e5,
-            k_8df4dc2c0e,
             k_8df7c06d38,
-            k_8e004fc34c,
             k_8e12df640b,
             k_8e1efc781a,
             k_8e1f8da198,
             k_8e2b85d82c,
             k_8e308a256e,
             k_8e36e35540,
-            k_8e4a570cd9,
             k_8e81d9a368,
             k_8e8c21a7c6,
-            k_8e8c7d564e,
             k_8ea8ac25f5,
             k_8eb173ba02,
             k_8eb5ec11d0,
             k_8ec6ee61a6,
-            k_8ecf5cc22a,
             k_8ee4e186d9,
             k_8efc657e26,
             k_8f0889a1ee,
-            k_8f0d011fb5,
             k_8f0d02ecf5,
             k_8f1622a0cf,
             k_8f20c4dd9e,
@@ -15087,46 +12169,32 @@ impl<T: Real> Prepared<T> {
             k_8f57396fee,
             k_8f64aca2b2,
             k_8f69edac88,
-            k_8f6af7e66e,
             k_8f6f6a8fc5,
             k_8f741fe604,
             k_8f8d6f1dec,
-            k_8f8e710441,
             k_8f914b6ecf,
-            k_8fac629698,
             k_8fada04f8f,
             k_8fb1e73b86,
-            k_8fbc350043,
             k_8fbc84032b,
             k_8fc31ead54,
-            k_8fc8fca62f,
             k_8fcdccfc8a,
-            k_8fcdd692cf,
             k_8fddb480c3,
             k_8feb1babca,
-            k_8ff02fc20d,
-            k_8ffe7271b0,
             k_9002676c37,
+            k_9007c01e1a,
             k_9008b4e8ee,
-            k_903ff5d260,
+            k_9024b57345,
             k_9068276180,
-            k_906b55316b,
-            k_90a0399c1d,
-            k_90a1d0a4b0,
             k_90b5d55829,
             k_90c32ae5a7,
             k_90c5a7aa9b,
             k_90d77ee48c,
-            k_90dc1fe1d5,
             k_90dc30a5e6,
             k_90e65d785e,
             k_90e7144b90,
-            k_90e8485f6d,
             k_90f15d5736,
-            k_91043ecfa7,
             k_9105c6cb30,
-            k_9125e059fd,
-            k_91281b953a,
+            k_9124fb727b,
             k_91455ea3e7,
             k_9150789371,
             k_9178336308,
@@ -15145,42 +12213,35 @@ impl<T: Real> Prepared<T> {
             k_9221129fcd,
             k_9222d6c5b2,
             k_923b700017,
+            k_9248ba2492,
             k_926574725f,
             k_926997e334,
-            k_926c3f8bd3,
-            k_926fc893ca,
+            k_9274604b11,
             k_927f9ed8d6,
             k_92911d6197,
             k_929a8c8166,
-            k_929d176b7b,
             k_92b9cb512a,
             k_92bd34e6f9,
             k_92c20e2f1d,
             k_92cf497bcd,
-            k_92d03b6b19,
             k_92dbd244fb,
             k_92f89d42a6,
             k_93065cc0f0,
             k_9308facac2,
             k_9318760966,
-            k_931ab8e3cf,
             k_9363fab541,
             k_936b961777,
             k_937abd5b71,
             k_938d6f0c8c,
-            k_93a8a6a093,
             k_93b0734bc5,
             k_93bd463102,
             k_93d5606075,
             k_93dcab979c,
-            k_93dde7ba43,
             k_93e093bfcb,
             k_93f6d80907,
             k_940c59f45f,
             k_9410f1aa3e,
             k_941bddf7bf,
-            k_94466231c3,
-            k_944ac57a87,
             k_9453fea959,
             k_94623c1293,
             k_947855a7fd,
@@ -15198,38 +12259,25 @@ impl<T: Real> Prepared<T> {
             k_94d92af874,
             k_94d956fdd7,
             k_94e6a0f86c,
-            k_94e8194729,
-            k_94f287a745,
             k_94fea0fafc,
             k_9505f86da1,
             k_950f20e664,
-            k_950f39c3fd,
             k_95161f75b4,
             k_9517eaf05b,
             k_952647b55f,
             k_952d069b61,
             k_9535d3716d,
             k_9535e61050,
-            k_95409fdd1e,
-            k_954e23bc48,
-            k_954fce6f69,
-            k_9550443e2b,
             k_9553ecce39,
-            k_9561210c85,
-            k_9563139c63,
             k_956d600b3a,
-            k_9579d66af1,
             k_958c1815ad,
             k_95a3b64821,
-            k_95ab6c9e7c,
             k_95af700bbd,
             k_95c05d132f,
-            k_95d796c26b,
-            k_95e49ca5f9,
             k_95e5d067ab,
             k_95e76d543d,
+            k_95f8c82c97,
             k_960bbb7bd1,
-            k_9618e71089,
             k_9621e0914d,
             k_963b94b79e,
             k_9646c02392,
@@ -15239,57 +12287,38 @@ impl<T: Real> Prepared<T> {
             k_96941b017d,
             k_969cf9e6b6,
             k_96a8cb3e83,
-            k_96ad4a725b,
             k_96e19aa42b,
-            k_96e2458ef0,
-            k_96e8cbbc40,
             k_96ed39e401,
-            k_96f120c1dd,
             k_970d19b552,
-            k_9737fa62f6,
             k_974465025b,
-            k_97489deff4,
             k_974e36169b,
             k_97611727dc,
             k_977ef420e1,
             k_97815f16ca,
             k_979e0d5b3c,
-            k_97c6242ea7,
             k_97e912bfaf,
             k_97fb071100,
             k_9806a7ece3,
-            k_980e74ba20,
             k_9827629b10,
             k_9829c959ad,
-            k_9833ecc382,
-            k_98536b9314,
+            k_983dce8457,
             k_98588f9020,
-            k_98786a1a5d,
             k_9879247fd0,
             k_9892264ce8,
             k_989a3d3083,
-            k_98b66c79d6,
             k_98c9273b4b,
             k_98dcc75b93,
-            k_98dfd01989,
             k_98e2053b6b,
             k_98f090558e,
             k_9916371c93,
             k_99279d0a86,
-            k_9938f42e2b,
             k_993c1e537b,
             k_994949f4e9,
-            k_994c7cd5f8,
-            k_9951516cb6,
             k_9952fd7ad3,
-            k_996a9a08c3,
             k_997564d8f1,
-            k_998871c355,
             k_998bc03e2a,
             k_9991f7f990,
             k_999365ebfc,
-            k_99c7d2390b,
-            k_99ebdbe033,
             k_99f03e8d96,
             k_99fce88f89,
             k_9a0a7c27d7,
@@ -15302,84 +12331,56 @@ impl<T: Real> Prepared<T> {
             k_9a894bf2c6,
             k_9a9dec5b69,
             k_9aa34fdd98,
-            k_9aacd8348a,
             k_9ab7ccd35d,
             k_9ab8520f23,
             k_9add09d27a,
             k_9ae00377b0,
-            k_9ae20fcb65,
             k_9aed824290,
-            k_9afc108d18,
             k_9afd0aba6e,
             k_9b12403609,
-            k_9b145f0804,
             k_9b21815e94,
             k_9b26efa5b1,
             k_9b29ce42bd,
-            k_9b2df8285a,
             k_9b310a2f9e,
             k_9b3ec0787b,
-            k_9b5c659f72,
-            k_9b80963225,
-            k_9b94452381,
             k_9bc5d7f436,
             k_9bc7cdf442,
             k_9be94717d7,
             k_9c13891dde,
             k_9c2efde360,
-            k_9c30105624,
             k_9c38fb73a9,
             k_9c3f23e412,
             k_9c43e85a51,
             k_9c488434c3,
             k_9c58f905ed,
-            k_9c5fc045ee,
             k_9c7338b88d,
             k_9c7de0ae8c,
             k_9c87d256e2,
-            k_9cab183963,
-            k_9cbeea115b,
             k_9ce193844e,
-            k_9d0b9aa6f0,
-            k_9d210a2b95,
+            k_9d108f4c44,
             k_9d33e15ea2,
-            k_9d3bb052e6,
-            k_9d6bdf479e,
             k_9d6da01abf,
             k_9d723361b4,
-            k_9d7f755f12,
             k_9d821473bf,
             k_9d998296d1,
-            k_9d9cb59059,
             k_9daf856f6d,
             k_9daf866f6d,
             k_9daf8a6f6d,
-            k_9db34a618a,
             k_9dea713861,
             k_9dedead025,
-            k_9df815546f,
             k_9e0223de93,
-            k_9e13b01b25,
             k_9e5a542e16,
             k_9e63230ed2,
             k_9e642e378f,
-            k_9e653f5981,
             k_9e6e107125,
-            k_9e765fb526,
-            k_9e8e79fb31,
             k_9e95541f24,
             k_9eafb99d04,
             k_9eb5c76408,
-            k_9eebf992bf,
             k_9efb409561,
             k_9f0327c9a5,
             k_9f26f216fd,
-            k_9f29b84772,
             k_9f2c72afca,
             k_9f2e423715,
-            k_9f37c0ee33,
-            k_9f38935ff6,
-            k_9f574af8a2,
             k_9f8a6ad3cb,
             k_9f9b9d2364,
             k_9f9ba02364,
@@ -15387,33 +12388,22 @@ impl<T: Real> Prepared<T> {
             k_9fb0f95be7,
             k_9fc3522722,
             k_9fcca052aa,
-            k_9fd08e8a49,
             k_9fda6555f1,
-            k_9fee029153,
+            k_9fef7054e0,
             k_a001441127,
-            k_a00970367d,
-            k_a0373f7441,
             k_a04c0bcab9,
             k_a04f1b8bdc,
             k_a057814c9b,
-            k_a0590150d2,
-            k_a069231175,
-            k_a06bedd7c7,
             k_a0757917ca,
             k_a07697bc85,
-            k_a08e97d497,
             k_a09343e46a,
-            k_a09d908a31,
             k_a0a6a9d946,
             k_a0ad05fab3,
             k_a0b5b1667d,
             k_a0b67515f4,
             k_a0c364c7eb,
             k_a0c808e62d,
-            k_a0d6dc8eee,
             k_a0d8612dfe,
-            k_a0e318b61f,
-            k_a0ea27fa26,
             k_a0eb06ebb3,
             k_a0ef446395,
             k_a1075692b7,
@@ -15421,29 +12411,20 @@ impl<T: Real> Prepared<T> {
             k_a11200b426,
             k_a1283bae29,
             k_a14609708b,
-            k_a16716f489,
             k_a16e7bcd16,
             k_a17e90d2b2,
-            k_a18b39a34b,
             k_a19ce13348,
-            k_a1b371d38c,
             k_a1b4b9eaca,
             k_a1b99685cd,
             k_a1bdd31ecd,
-            k_a1c36b12e1,
             k_a1c48cc18c,
             k_a1ca79d05e,
             k_a1ccae963d,
             k_a1e4c9fa8e,
             k_a1e5808493,
             k_a1f2f1e0cf,
-            k_a1f9764acd,
-            k_a1ff92b903,
-            k_a20519bfc5,
             k_a20a59ee06,
-            k_a20fe7925e,
             k_a228c7a398,
-            k_a2359fe62d,
             k_a249de4f65,
             k_a25f1bdc13,
             k_a2672779ed,
@@ -15461,38 +12442,29 @@ impl<T: Real> Prepared<T> {
             k_a2eaf2d0c2,
             k_a2ebfa926c,
             k_a31de09afe,
-            k_a31e56fb85,
             k_a324a3d08d,
             k_a32de57d4c,
-            k_a32e04daf6,
             k_a32eb908df,
             k_a353700677,
             k_a35f723fe7,
             k_a3abd167b4,
             k_a3d2e77cf9,
-            k_a3d7b12e20,
             k_a3e7a06b13,
             k_a3eba18ea5,
-            k_a3f0008b05,
             k_a3f7e38028,
+            k_a3f8044cc3,
             k_a3fb3a62fd,
             k_a404984fd6,
-            k_a40513ba43,
             k_a44750993f,
             k_a451d44a7d,
-            k_a45f7411c8,
             k_a462323e44,
-            k_a468985986,
+            k_a46234b57d,
             k_a46e0006e3,
             k_a49950bb2b,
             k_a49c20b0c8,
-            k_a4a93c1d7a,
-            k_a4b3fc7ba1,
             k_a4ff73b763,
             k_a5149dc3c9,
-            k_a53f677a3d,
             k_a54c2fa192,
-            k_a553393635,
             k_a55a52bd5f,
             k_a55b2dcec3,
             k_a57e888c30,
@@ -15502,9 +12474,8 @@ impl<T: Real> Prepared<T> {
             k_a62df694d3,
             k_a6370cf521,
             k_a6426e9832,
-            k_a657355586,
+            k_a653a62228,
             k_a69938a1c1,
-            k_a69a1b50c1,
             k_a6ce0b2e05,
             k_a6e5abe0d1,
             k_a6f3955f87,
@@ -15514,29 +12485,18 @@ impl<T: Real> Prepared<T> {
             k_a7152461e1,
             k_a71d2625d9,
             k_a72afb17b2,
-            k_a72dd32d9c,
             k_a7411e72ca,
             k_a743268ac5,
             k_a74a680d1d,
             k_a759ea09ad,
-            k_a762a257db,
             k_a76b66ebe3,
-            k_a76e2461fe,
-            k_a770753149,
-            k_a776b4d29b,
-            k_a782b4265d,
-            k_a784cace60,
             k_a795c6b518,
-            k_a7a7e3baf5,
+            k_a7a42482d5,
             k_a7b1d15a70,
-            k_a7cbba4549,
             k_a7d3bde85f,
             k_a813f4736b,
-            k_a81ab1c500,
-            k_a81b20b0ea,
             k_a82154a69a,
             k_a829d6dffa,
-            k_a83f1b3bfb,
             k_a8652a4527,
             k_a87a47b9c9,
             k_a87fe1745d,
@@ -15546,28 +12506,24 @@ impl<T: Real> Prepared<T> {
             k_a8ab3caa34,
             k_a8b2acbfc7,
             k_a8bf90832b,
+            k_a8d5a220fa,
             k_a8db21defe,
             k_a8e434e58d,
             k_a901881ca2,
-            k_a90a3b2457,
             k_a90f0d26e1,
             k_a911be875a,
             k_a9120de2db,
-            k_a91da6ccee,
             k_a921d4311e,
             k_a9287a26bf,
             k_a9317f0e3a,
             k_a93ec80fb4,
-            k_a958116b21,
-            k_a958b207d0,
-            k_a970fab7be,
             k_a97786b2c8,
+            k_a97f28f7aa,
             k_a991fedc05,
             k_a99ab59fd8,
             k_a9bb920344,
             k_a9bccd20a4,
             k_a9bdc2c078,
-            k_a9cd5562f0,
             k_a9d66addfd,
             k_a9da13b937,
             k_a9edb108e9,
@@ -15575,22 +12531,18 @@ impl<T: Real> Prepared<T> {
             k_a9f1dd5368,
             k_a9f53044fc,
             k_a9f8ea24f5,
-            k_a9fb10fc25,
-            k_a9fc5301d6,
             k_aa07a7c5a2,
             k_aa276351be,
             k_aa385bd49f,
             k_aa4693baa4,
             k_aa4d5df5b7,
             k_aa4f790f90,
-            k_aa759ab3cd,
+            k_aa678c14dc,
+            k_aa75727fc5,
             k_aa8172c654,
             k_aa82840a51,
             k_aa9bb6bd66,
-            k_aac99ca47f,
-            k_aacaf432d4,
             k_aadf77a7b8,
-            k_aae2c7bfaf,
             k_aae5de0977,
             k_aaffb9bfbb,
             k_ab0c5d0f46,
@@ -15614,56 +12566,38 @@ impl<T: Real> Prepared<T> {
             k_abc479d049,
             k_abcdc4e1c1,
             k_abf68eb06c,
-            k_ac0d7d0cb2,
-            k_ac0dcd4840,
             k_ac2c14fff7,
             k_ac3d7ba506,
             k_ac44f88863,
             k_ac54f73a3b,
             k_ac554850d6,
             k_ac5ca4a747,
-            k_ac71c1122a,
-            k_aca010a2fc,
+            k_ac7bd0313f,
             k_acc13eb273,
-            k_acc4b8ed38,
             k_acc5d451a4,
-            k_ace11b3f6b,
             k_ad079eac87,
-            k_ad37bc21fe,
-            k_ad4ba2d203,
-            k_ad6d1fcaa9,
-            k_ad7c7e954a,
             k_ad80eddc1c,
             k_ad925c02b4,
+            k_ad936dd5e7,
             k_adb2249b42,
-            k_adba36d1fb,
             k_adc498185d,
             k_adca001630,
             k_adcc986dce,
             k_adcd7d5f9e,
-            k_add30df11f,
             k_addcb2737e,
-            k_ade06ac4b3,
             k_ade10381c2,
             k_ade2f9816e,
             k_adef87b095,
             k_adf07c511d,
             k_adfa4491b3,
-            k_adfe5e4472,
             k_ae0f881cf2,
-            k_ae13b395d8,
             k_ae23afacaa,
-            k_ae25b71cdb,
+            k_ae315bb744,
             k_ae3ce16d1f,
-            k_ae3d34f14f,
             k_ae3ecf75ff,
-            k_ae43a95fea,
-            k_ae52a0a596,
             k_ae689c5acf,
             k_ae7b45723b,
             k_ae7f085e3d,
-            k_ae82902606,
-            k_ae84bc1659,
             k_ae8ee4740f,
             k_ae9df215c8,
             k_aec103c43b,
@@ -15676,10 +12610,8 @@ impl<T: Real> Prepared<T> {
             k_af3799650e,
             k_af4f2d46b4,
             k_af5b98a28c,
-            k_af629443f8,
             k_af6ef5d85f,
             k_af76fe5423,
-            k_af8250234c,
             k_af86830967,
             k_afb8a47a61,
             k_afd4a32be8,
@@ -15691,26 +12623,19 @@ impl<T: Real> Prepared<T> {
             k_b07a256145,
             k_b0820c087a,
             k_b089fef859,
-            k_b0961adc23,
             k_b0c1aa96af,
             k_b0e0f4ed75,
             k_b0e366b815,
             k_b0f0aa0f93,
             k_b108f7e16f,
-            k_b11443e7d6,
             k_b1198fb0cc,
             k_b121f5fdb8,
-            k_b12c82ab37,
+            k_b135827d9a,
             k_b15ad16989,
-            k_b15b82f186,
-            k_b16c1d179e,
-            k_b176b0690c,
-            k_b17903add3,
             k_b17d43ce9c,
             k_b18eef196f,
             k_b1ae853d13,
             k_b1bf14d79c,
-            k_b1c33d82cd,
             k_b1c6a7e63c,
             k_b1c7f6c126,
             k_b1d2fb08f4,
@@ -15723,9 +12648,7 @@ impl<T: Real> Prepared<T> {
             k_b223893ff4,
             k_b22d29912d,
             k_b2447a8d63,
-            k_b247aa3c1d,
             k_b249c5e6cd,
-            k_b255d3654d,
             k_b257531800,
             k_b262f318b4,
             k_b26719c5be,
@@ -15737,110 +12660,76 @@ impl<T: Real> Prepared<T> {
             k_b2c1e9c3ce,
             k_b2e8f2d805,
             k_b2eac0deaa,
-            k_b2f6060bf4,
             k_b31ee42b61,
             k_b331833ac6,
             k_b33a164598,
             k_b33ec20590,
             k_b343062a2e,
-            k_b345eeb05e,
             k_b34a905817,
-            k_b364782847,
             k_b39171d32d,
-            k_b3a0587e94,
             k_b3a7b6832c,
             k_b3bb1ba342,
             k_b3c7c19f08,
             k_b3d8a832e3,
             k_b3eb38699a,
-            k_b40b40f6b3,
             k_b4145c653f,
             k_b416645ca2,
-            k_b4317a0ff3,
             k_b44c5926f5,
             k_b460f96965,
             k_b47e999caf,
             k_b4819e53cd,
-            k_b486a5afbd,
             k_b48dfd027d,
             k_b48dfe027d,
             k_b4a1e6eec5,
-            k_b4b0b293ad,
-            k_b4bcc4093e,
-            k_b4c3e20309,
             k_b510a2966b,
-            k_b524abb104,
-            k_b53cd2a873,
             k_b545b7bd6f,
             k_b55b43f89f,
             k_b5740a16a6,
-            k_b57464b9cf,
-            k_b596c641e6,
-            k_b5a1f1e287,
             k_b5a6b97dfe,
             k_b5ac12205e,
             k_b5b585112f,
-            k_b5c2658ac9,
             k_b5c5c9579c,
             k_b5ca741b3a,
             k_b5e204da66,
-            k_b5e58f0070,
             k_b5e64f0697,
-            k_b600678374,
             k_b60a5e65a0,
-            k_b6128eba58,
             k_b61618157c,
-            k_b61d4b8e16,
             k_b62916c826,
             k_b64c4aa5c7,
             k_b655cad5e2,
             k_b659989e3f,
             k_b65c3e5b0a,
-            k_b66db958fd,
-            k_b6733e06a1,
-            k_b6786b1c53,
             k_b6848d80e2,
             k_b68dfa932a,
             k_b6917b39df,
             k_b69d9a18bb,
             k_b6b3369303,
-            k_b6c6ae6029,
             k_b6e27d3fed,
-            k_b6e7dadfec,
-            k_b6f18655df,
             k_b700c8ad94,
             k_b7078abb1b,
-            k_b7126040a2,
             k_b723e922dd,
-            k_b744869b1c,
-            k_b75dbcecc9,
             k_b76498165a,
-            k_b7740274c3,
-            k_b77d6991f4,
-            k_b7805e55e2,
             k_b79a3c3197,
             k_b7af367183,
             k_b7b66bcc8a,
             k_b7b8cb03da,
             k_b7ba49eb1e,
             k_b7ba9daf4f,
-            k_b7c21c6456,
+            k_b7bf2588fe,
             k_b7ce92ce5e,
             k_b7dd3ad5ad,
             k_b7efee8cbe,
             k_b800516e94,
+            k_b8020f98ff,
             k_b8099ca526,
-            k_b80ab4e257,
             k_b815c76f91,
             k_b825ee4d12,
             k_b8261256ff,
             k_b8286a8205,
-            k_b82c2f7da7,
             k_b83632c658,
             k_b83fab1aee,
             k_b84d177abe,
             k_b8691d388b,
-            k_b86c9398cf,
             k_b87ab8ee4b,
             k_b8828dea2a,
             k_b883fe2205,
@@ -15848,22 +12737,17 @@ impl<T: Real> Prepared<T> {
             k_b89f9fe089,
             k_b8b1c48e92,
             k_b8c90229b5,
-            k_b8d13e9e15,
             k_b8db7ba261,
             k_b8e8ed2bd3,
-            k_b8ee483a63,
             k_b8f6c4d58a,
             k_b8f89fe3af,
             k_b8fc16c457,
             k_b90d6f0d00,
-            k_b914e48135,
-            k_b91db814dc,
             k_b932c5490e,
             k_b937a17eaf,
             k_b93afd5c2c,
             k_b957ea88e5,
             k_b96aeb94f3,
-            k_b96b533181,
             k_b98c7e11a2,
             k_b992d87ee5,
             k_b994f0d3bd,
@@ -15872,48 +12756,34 @@ impl<T: Real> Prepared<T> {
             k_b9a5683ef5,
             k_b9a5693ef5,
             k_b9a814f5ef,
-            k_b9b141c13a,
             k_b9b3246752,
             k_b9bf4aa4be,
             k_b9c30752b7,
             k_b9d4086e0a,
-            k_b9dc23678c,
             k_b9df12a267,
             k_b9e22857db,
             k_b9f6876817,
             k_ba07084628,
-            k_ba10c10b7b,
-            k_ba147107e5,
             k_ba43ca68f8,
-            k_ba48dc7fb0,
             k_ba4b0c0f2a,
             k_ba53cbb857,
             k_ba5e3006ea,
             k_ba76185ddc,
             k_baa2c7c6fe,
-            k_babcc7da65,
             k_bac3168fa0,
-            k_bac5db9538,
             k_bacf0db469,
-            k_bad3fd814e,
             k_bad631b096,
             k_badf058055,
-            k_bae61fabf9,
             k_baea86c694,
-            k_baf252884a,
-            k_baf40b91a3,
             k_baff616aec,
-            k_bb007032fd,
             k_bb14892243,
-            k_bb2a35140e,
             k_bb2e34e14a,
             k_bb42ad9623,
             k_bb47046e22,
             k_bb5db7d6c9,
-            k_bba6e23145,
             k_bbb9f44f80,
             k_bbcfa45bc3,
-            k_bbf4d89939,
+            k_bbf32a6fb5,
             k_bbf76dc3b3,
             k_bbfd37f597,
             k_bbfd38f597,
@@ -15922,271 +12792,187 @@ impl<T: Real> Prepared<T> {
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc10e6f285,
-            k_bc17a831b5,
-            k_bc2fe773b6,
             k_bc35ab28df,
             k_bc36d9a038,
-            k_bc3f6131fc,
             k_bc4620a7ba,
             k_bc59f255e2,
             k_bc5a344cb1,
             k_bc7961f750,
             k_bc8317c1dd,
             k_bc8f4e1c32,
-            k_bc95fff0c7,
             k_bc9f3a8070,
-            k_bcb4905383,
             k_bcb52a9948,
             k_bccfd7714a,
+            k_bd224b3bbd,
             k_bd2fc72f38,
-            k_bd333fd584,
             k_bd41184aaf,
             k_bd49000970,
-            k_bd55cd0910,
             k_bd7ebe6940,
             k_bd86c2a5ec,
             k_bd86e49cc1,
-            k_bdba064752,
-            k_bdbd741944,
             k_bdd1b12505,
             k_bde2580563,
             k_bde663b076,
             k_bdec35693a,
             k_bdec921291,
-            k_be2229e4ce,
             k_be2e95b3ca,
-            k_be403e566e,
             k_be5badb629,
             k_be768e13bb,
-            k_be98d2fc04,
-            k_be9c39d520,
-            k_bea045e41c,
-            k_bea5afea2a,
             k_beb6180d07,
-            k_beb8cb0b2f,
             k_becbe15cd4,
             k_bed3d1deb9,
             k_bee91ddd74,
-            k_beeaaab27d,
             k_bef3cb964f,
             k_bf0b3cf1c5,
-            k_bf11839408,
             k_bf1740c1fd,
             k_bf281aed3a,
-            k_bf340ca3d0,
+            k_bf37ac300e,
             k_bf42d6d8f5,
             k_bf4ab4b69f,
             k_bf4b77373c,
             k_bf4c0fa013,
             k_bf53408c65,
-            k_bf6e492c82,
             k_bf7356acfc,
-            k_bf789d0671,
             k_bfa3401fa6,
             k_bfaf70dc7e,
             k_bfd6bf2d15,
             k_bfdfe8d56d,
-            k_bff4be38ea,
             k_c00053b76f,
-            k_c0047f085b,
-            k_c00d7fa1d2,
             k_c011feaef8,
             k_c01745f29b,
-            k_c04885e79a,
-            k_c056c6f6e1,
             k_c07630811c,
             k_c080f69fd1,
             k_c087e6ff48,
-            k_c08b2b2f7d,
-            k_c08ecc9d9f,
-            k_c0a0c84194,
             k_c0a45d8e2c,
-            k_c0dac83c96,
             k_c0debce39a,
             k_c0ec0d3e26,
-            k_c1066e8df9,
             k_c123fccd44,
-            k_c1244e6c7c,
             k_c1402c6cf1,
-            k_c141ab9e15,
-            k_c17645f438,
-            k_c177241718,
-            k_c180c247f8,
             k_c184f20be9,
             k_c18c63154d,
             k_c18e3a34c2,
-            k_c1909f57cb,
             k_c1936c4aae,
-            k_c1a0a37ba1,
             k_c1a1c57d85,
             k_c1a9cb5205,
             k_c1b7feb449,
             k_c1c1939bc9,
             k_c1d2b135a5,
-            k_c1da557f56,
+            k_c1d79aa0fa,
             k_c1dadefb22,
             k_c1e35a26e6,
             k_c1f68dd363,
-            k_c20fe88e53,
-            k_c2171a4fef,
             k_c21836681c,
             k_c221795e79,
             k_c223a26bbc,
             k_c223a56bbc,
             k_c228485841,
-            k_c2347da220,
             k_c23b4dbded,
             k_c24f7a93c3,
-            k_c2549fd7fa,
-            k_c254bb6feb,
-            k_c26ba5e394,
             k_c279245b1f,
             k_c291cf9680,
             k_c297617367,
             k_c2a9491ce2,
             k_c2d545eae4,
-            k_c2ec94fc63,
             k_c2f99fc5b0,
             k_c30039d20d,
             k_c309b80b05,
             k_c30db12317,
+            k_c314c797a3,
             k_c31cdc4033,
             k_c32001d9a0,
             k_c322115b91,
             k_c34df9768a,
             k_c3652c9ba9,
             k_c368e20f47,
-            k_c387419dc6,
             k_c39049b2c7,
-            k_c39b9c42c3,
-            k_c3bd00e9ce,
-            k_c3e4cfdb20,
             k_c3fb93be16,
             k_c4032ee392,
             k_c4405306f0,
             k_c45becde5e,
             k_c45d0f802a,
-            k_c46e134c3b,
-            k_c472b2fcad,
             k_c47ed765ed,
             k_c4888a4054,
-            k_c49a97c6f6,
             k_c4aabc7f6b,
             k_c4bc6351cb,
             k_c4c85692d5,
-            k_c4d894e3f4,
             k_c4eef78359,
             k_c502ed3ddf,
-            k_c51c2baad0,
             k_c54323719d,
             k_c543d59034,
-            k_c54915b4b9,
             k_c553178d15,
             k_c555029a87,
             k_c55ac6763f,
-            k_c583fd71d5,
             k_c58409ca4e,
             k_c585281b03,
             k_c5859ca15e,
             k_c594f65d25,
             k_c595849a68,
             k_c5a2c03aae,
-            k_c5a8fb0141,
-            k_c5a9d5faa3,
             k_c5aebdc710,
             k_c5b8337e83,
-            k_c5c277cb2b,
-            k_c5e4cb2e76,
+            k_c5c1879941,
             k_c5ea1ad4ff,
             k_c5f595f437,
             k_c601478cd4,
             k_c62af460d8,
-            k_c664af4605,
+            k_c6672ccf47,
             k_c66b8aff67,
-            k_c68459330b,
             k_c68aecb8a0,
             k_c68aef2650,
             k_c68cdf268d,
-            k_c68e9e771a,
             k_c69049e39d,
             k_c6a27052c5,
             k_c6b0ca882d,
             k_c6b598094d,
             k_c6c25611f1,
-            k_c6c99e8509,
             k_c6ca3d7423,
             k_c6ce1d3cae,
-            k_c6ce775e55,
             k_c6d3a18db1,
-            k_c6dd44b246,
             k_c6e185b97f,
-            k_c6ef8dac21,
             k_c6f0a8e18a,
             k_c70d7984da,
             k_c7105bfff3,
             k_c71ae9a65d,
             k_c7219a2c1a,
             k_c747d29dd8,
-            k_c74b8b4bc7,
             k_c75050f550,
             k_c751bcdf2f,
             k_c7605f630f,
             k_c76299e768,
             k_c7678c7ccf,
-            k_c77cd09d4c,
+            k_c78476b621,
             k_c790ea71c5,
             k_c791eb0c92,
             k_c7972322f3,
-            k_c7a2d36ba9,
             k_c7bf4d2ed2,
-            k_c7db7c8bd1,
-            k_c8006c6393,
             k_c801d073b4,
             k_c80a72bac8,
             k_c80bd13ca8,
             k_c8136818e0,
-            k_c8256c636b,
-            k_c82b0f8367,
             k_c82c964138,
             k_c8921b4129,
-            k_c8b5ff074c,
-            k_c8cad99946,
-            k_c8d6f52ba9,
             k_c8daec9f2c,
             k_c8dfab861a,
             k_c8ec491848,
             k_c8fce6dc7e,
             k_c90aa725b4,
-            k_c9105ab1bf,
             k_c923cea047,
             k_c92a822968,
-            k_c94523c779,
-            k_c954881aeb,
-            k_c955b158dc,
-            k_c9696c864a,
             k_c98ac8503f,
-            k_c992a6855e,
             k_c9bd514005,
-            k_c9c37a622b,
             k_c9c446d870,
-            k_c9c6303cb4,
             k_c9eb048ca0,
             k_c9fad79115,
             k_c9fc7be58d,
             k_ca01c9e9a7,
             k_ca0388edd7,
-            k_ca33a77cd8,
             k_ca4261d31e,
-            k_ca48599672,
+            k_ca42a27dd9,
             k_ca4ef266d6,
-            k_ca56c41b33,
             k_ca594e6ee1,
             k_ca5ff7ed0a,
             k_ca615227ed,
             k_ca63bf1429,
-            k_ca66e601ca,
-            k_ca69bd82c3,
-            k_ca8f753229,
             k_caa0bb96cf,
             k_caacb00c92,
             k_cab6997cc5,
@@ -16194,11 +12980,9 @@ impl<T: Real> Prepared<T> {
             k_cb055bf014,
             k_cb17f223f2,
             k_cb1f7be342,
-            k_cb442bf295,
             k_cb5099eb9d,
             k_cb5c1631de,
             k_cb6ba6eee0,
-            k_cb6df8106d,
             k_cb767ea0cf,
             k_cb7961cba4,
             k_cbb072aa35,
@@ -16209,26 +12993,20 @@ impl<T: Real> Prepared<T> {
             k_cbcf45a451,
             k_cbd55c470c,
             k_cbe9bee0f3,
-            k_cc019bfd24,
-            k_cc19b42d01,
             k_cc30213437,
+            k_cc3a03ef04,
             k_cc5a5dd5e7,
             k_cc60f3422d,
             k_cc74867951,
-            k_cc81aa3198,
             k_cc8e107284,
             k_cc95d1b079,
             k_cc9dbf5938,
-            k_cca5b1adee,
-            k_ccac329e1f,
             k_ccb25a089c,
             k_ccb4fab74c,
+            k_ccc0ff7354,
             k_ccc83ad4eb,
-            k_cccb1dbfcd,
-            k_ccccd46e8a,
             k_ccd1fe6be0,
             k_ccd3d96822,
-            k_ccdb386bdc,
             k_ccdc6badca,
             k_cce260baf5,
             k_ccf822679f,
@@ -16237,22 +13015,16 @@ impl<T: Real> Prepared<T> {
             k_cd01084d86,
             k_cd15407fdd,
             k_cd1b51d4f4,
-            k_cd1bb7e982,
             k_cd250027c0,
             k_cd2b7139cf,
             k_cd2c43491e,
             k_cd3b1f97bb,
             k_cd403e1b33,
-            k_cd63e1fa5e,
             k_cd64be62a9,
-            k_cd759f4fe0,
-            k_cd7d44ff01,
             k_cd8f8fb91c,
             k_cdabd7030d,
             k_cdb247d086,
-            k_cdbdba44d0,
             k_cdd4fcb3ac,
-            k_cdedec9d55,
             k_cdf81352c9,
             k_cdf87b4c8b,
             k_ce14d949b9,
@@ -16262,22 +13034,16 @@ impl<T: Real> Prepared<T> {
             k_ce2b9e7334,
             k_ce3e22bf59,
             k_ce4c011aad,
-            k_ce5a467fd3,
             k_ce76e3a1a8,
-            k_ce94a1492d,
             k_cec3dc6fa7,
             k_cec6972f57,
-            k_cee3c361fb,
             k_cef4c5844a,
             k_cef7ffb517,
-            k_cf438031ae,
+            k_cf2fc61e5a,
             k_cf5efc160a,
-            k_cf661018b0,
             k_cf69e69e4f,
             k_cf812bb4aa,
-            k_cf8edf42e4,
             k_cfa167bc36,
-            k_cfb6d0210d,
             k_cfc0c9546e,
             k_cfc98b77dc,
             k_cfd778e5f4,
@@ -16288,16 +13054,13 @@ impl<T: Real> Prepared<T> {
             k_d037191603,
             k_d05809c63c,
             k_d081a62650,
-            k_d089fb7361,
             k_d08c11015a,
             k_d096ac0af4,
             k_d0b78eb7b8,
             k_d0b7de2696,
-            k_d0c0a759a0,
-            k_d0ca3f3a3f,
             k_d0ccb3387b,
-            k_d0d0cbd324,
             k_d0d736637b,
+            k_d0f1fbd79b,
             k_d106797af4,
             k_d11460db61,
             k_d11d25f13f,
@@ -16308,52 +13071,42 @@ impl<T: Real> Prepared<T> {
             k_d156511a51,
             k_d15fcaa8e6,
             k_d172e09c55,
-            k_d17315acac,
-            k_d1751b4d5d,
-            k_d186a9edbc,
             k_d18d737128,
             k_d1918cb3d3,
+            k_d19c1fc8fe,
             k_d1a0f4b23a,
             k_d1a2ef94b4,
-            k_d1b27a66e0,
-            k_d1b37bf388,
             k_d1b504492b,
             k_d20707d60d,
             k_d213cca859,
             k_d22e313add,
-            k_d24343c432,
             k_d260a20ca0,
-            k_d262b2e439,
             k_d26a3ef2e6,
-            k_d276797b97,
             k_d281939916,
             k_d281f8396b,
+            k_d28298b288,
             k_d2a0e80843,
             k_d2a5b12f9c,
             k_d2ae71f18e,
             k_d2b0b01b86,
             k_d2c7ba618e,
-            k_d2cbd2bb80,
             k_d2ded5e7f7,
             k_d2dfc330e3,
             k_d2e0afda98,
-            k_d2e37e11d4,
             k_d30146cbfe,
             k_d3266fab5e,
             k_d326f6e15d,
             k_d3299fc862,
             k_d337b19f4e,
+            k_d337de32a8,
             k_d339073796,
-            k_d33a2ca113,
             k_d34532149f,
             k_d352fc8ab7,
-            k_d362cd77be,
             k_d37bdfb057,
             k_d38da573d2,
             k_d38f4aa606,
             k_d394d9c594,
             k_d3a25ff8c6,
-            k_d3a51124eb,
             k_d3ab3415fa,
             k_d3b48c7395,
             k_d3baa35d95,
@@ -16363,11 +13116,9 @@ impl<T: Real> Prepared<T> {
             k_d3e931f772,
             k_d4138520de,
             k_d415b4c1c0,
-            k_d4163bc8c8,
             k_d420619df3,
             k_d42168f101,
             k_d4292b33e4,
-            k_d44c989d6b,
             k_d452cfed7e,
             k_d45374dcf4,
             k_d463c5b5f5,
@@ -16376,50 +13127,35 @@ impl<T: Real> Prepared<T> {
             k_d4ba4f1c86,
             k_d4da1b6783,
             k_d4e5d94954,
-            k_d4f4d083e8,
-            k_d53865b04d,
+            k_d539ad90e0,
             k_d54977f3d3,
             k_d54ad45063,
+            k_d556fcb201,
             k_d55709619e,
-            k_d56a8e9b31,
             k_d573211b90,
             k_d57afdc5d1,
-            k_d58019198f,
-            k_d5829c27c2,
             k_d59f6019a4,
             k_d5a69bad83,
             k_d5a94fc12c,
-            k_d5acab393c,
             k_d5b3512cb5,
             k_d5c07acd31,
             k_d5c949a9aa,
-            k_d5ce1b1517,
             k_d5d3c5f24a,
             k_d5efd8ddea,
-            k_d60b523e02,
             k_d63ad55ba8,
             k_d643789f3d,
             k_d6442506fb,
             k_d6762e5ce8,
-            k_d6923f7133,
             k_d69c80756c,
             k_d6a088ddc8,
-            k_d6be493232,
             k_d6d8bf0674,
-            k_d6df4582d4,
             k_d6f2ae9fbc,
-            k_d702ca33a3,
             k_d703e3168c,
             k_d7041e3479,
-            k_d706434b26,
-            k_d724a88fe8,
             k_d734e26fb7,
             k_d73a65e288,
             k_d74935b43c,
-            k_d7707fcdc3,
             k_d77f180031,
-            k_d79041fef5,
-            k_d799b78fc5,
             k_d7bf50b96f,
             k_d7c17ac725,
             k_d7c99300fb,
@@ -16435,93 +13171,65 @@ impl<T: Real> Prepared<T> {
             k_d86d8e1b94,
             k_d8792dcfd5,
             k_d885da9313,
-            k_d888f0905d,
-            k_d894071d56,
+            k_d88c38aa54,
             k_d8b7d1ee79,
             k_d8c58ed133,
             k_d8d7e8618f,
             k_d8dd969fd1,
-            k_d8feaacfb2,
-            k_d92a4fd02e,
             k_d9338f90c0,
-            k_d944849aa7,
             k_d949d6f2b4,
             k_d965fd4396,
             k_d972931c02,
-            k_d977a7d022,
             k_d97cacbdaa,
             k_d98132c0ac,
-            k_d983bb7bbc,
-            k_d988e61859,
             k_d99456768b,
             k_d9951ec35c,
-            k_d9c29b2c24,
-            k_d9de6fce05,
             k_d9ec38ee81,
             k_d9f99d07e6,
             k_da3280c7a8,
-            k_da499b5355,
             k_da548824fb,
             k_da9487c931,
             k_da9a3733b1,
             k_da9f049b65,
-            k_daa4097083,
             k_dab7019eab,
             k_dad55efc16,
-            k_dae1b63b4d,
             k_dae82346e5,
             k_dafd167769,
             k_db177631a9,
-            k_db1b9c1f4b,
             k_db2075f090,
             k_db370415f9,
             k_db393c3a85,
             k_db49b7d174,
-            k_db4c137607,
-            k_db70bab7d2,
             k_db7b72c21a,
-            k_dba4662acb,
             k_dbb3525e44,
             k_dbb47d11cb,
             k_dbb8a84599,
             k_dbe646d1b6,
-            k_dbf6a1c4ef,
             k_dbf9587bd0,
-            k_dc0626cb72,
-            k_dc080c101e,
             k_dc0ad7ecc7,
             k_dc141e5df7,
-            k_dc2599ce3a,
-            k_dc280e7c97,
             k_dc298ede61,
             k_dc2c473738,
             k_dc2feb1971,
             k_dc54d8364b,
-            k_dc58c93701,
-            k_dc77f80984,
-            k_dc82ac201a,
-            k_dca7ab2c0e,
             k_dcb95d0546,
+            k_dcb9611b85,
             k_dcb9661508,
             k_dcbf859ce3,
-            k_dcc2d78240,
             k_dcd65eb48d,
-            k_dcebefeb32,
+            k_dcda33d7e6,
             k_dcec73cebe,
+            k_dd24872649,
             k_dd25627bb8,
             k_dd35460ad8,
             k_dd397417d0,
             k_dd438071f1,
-            k_dd4a6fdcd2,
             k_dd60623898,
-            k_dd6fe8fab8,
             k_dd76d9a252,
             k_dd797650d7,
             k_dd97410db0,
-            k_dd9a7fab67,
             k_ddb559f2c4,
             k_ddbcd1d833,
-            k_ddbd40ab81,
             k_ddc78cbd5c,
             k_ddf02c4c31,
             k_ddf2a708c7,
@@ -16530,32 +13238,20 @@ impl<T: Real> Prepared<T> {
             k_de27187b8e,
             k_de2d20232c,
             k_de3782b05e,
-            k_de38880c2b,
             k_de552c0ae7,
             k_de56a4ac26,
             k_de59a8e8be,
             k_de6ec2e170,
-            k_de79fbe64e,
-            k_de7ac44638,
-            k_de9190d966,
             k_de99eb7542,
             k_deb0dd0dc9,
             k_deb31b239a,
             k_deb3b90bc3,
             k_debfe73184,
-            k_dec83e3c9a,
             k_decf538f2c,
-            k_ded2d09946,
-            k_ded5f58b24,
-            k_dee5d05a3d,
             k_df119fba57,
             k_df2295714e,
-            k_df2ab574f0,
             k_df31990eb9,
-            k_df45bc32c6,
-            k_df512e6de6,
             k_df5300640c,
-            k_df57c629d4,
             k_df5b1fde06,
             k_df6a67a222,
             k_df6d7cd651,
@@ -16563,46 +13259,35 @@ impl<T: Real> Prepared<T> {
             k_dfa22d0317,
             k_dfac5a120d,
             k_dfbe24f3b4,
-            k_dfbf11afb8,
             k_dfd47a9199,
+            k_dfd49a787b,
             k_dfe8e2a8f2,
-            k_dff6cc107c,
+            k_dff7560fde,
             k_e003bc1c12,
             k_e007515284,
             k_e008fdf413,
             k_e013547b7d,
             k_e018765cf0,
-            k_e020fad5ba,
             k_e03cd4858b,
-            k_e04175252a,
-            k_e04b0a0be9,
             k_e055c8a18a,
-            k_e05c07602c,
             k_e06bb93c69,
-            k_e0822bab22,
+            k_e076959ba4,
             k_e083a1a5da,
-            k_e09456e5e9,
             k_e09b026bb7,
             k_e09b036bb7,
             k_e09b066bb7,
-            k_e09c7ea0d7,
-            k_e09ff1908a,
-            k_e0a091cad2,
             k_e0a8c6e73f,
             k_e0b6091e46,
             k_e0cfa63d81,
-            k_e0de11b8d7,
             k_e0e8a96941,
+            k_e0e905a237,
             k_e0f24b4429,
             k_e10ee9b018,
             k_e10eebb018,
             k_e10eecb018,
-            k_e14a371efd,
-            k_e14d5f1961,
             k_e150aaba54,
             k_e177b9f696,
-            k_e17842fef8,
-            k_e178b9ecb3,
+            k_e18eb1a240,
             k_e1b0782f1f,
             k_e1b7d8b0b5,
             k_e1c979e988,
@@ -16611,18 +13296,13 @@ impl<T: Real> Prepared<T> {
             k_e20079ad91,
             k_e2015300d7,
             k_e20935f056,
-            k_e21425ef55,
-            k_e238f0f665,
             k_e265ca9703,
-            k_e26f7f16ea,
             k_e27d285289,
             k_e28ae4a6df,
             k_e28eea30e7,
             k_e292d26a00,
             k_e29de2d0a8,
             k_e2b5350864,
-            k_e2e7667afb,
-            k_e2e96d40ad,
             k_e2eed7f71b,
             k_e2f080aa9c,
             k_e2f8459927,
@@ -16630,83 +13310,59 @@ impl<T: Real> Prepared<T> {
             k_e314b322b7,
             k_e319bf38b5,
             k_e321400b6e,
-            k_e335d89e8f,
             k_e3615fdbd1,
-            k_e3681d743d,
             k_e374269d81,
             k_e39ed7230a,
+            k_e3a0ec2aeb,
             k_e3a6d7d612,
-            k_e3a7de1ad3,
             k_e3ad72fb62,
             k_e3df99b632,
             k_e3e4fa40e7,
-            k_e3f5872083,
-            k_e40900c3e7,
             k_e41e9f5e95,
-            k_e42ea5ce3e,
             k_e43f6f6e50,
             k_e44522ce54,
             k_e445d61d2c,
             k_e4543c271b,
             k_e4543f5a5a,
-            k_e47c1c8de8,
             k_e47f961955,
             k_e4904e5559,
-            k_e490a4c885,
             k_e4996cda0d,
             k_e4a0901d82,
-            k_e4c7ca6ad2,
             k_e4da55eeef,
-            k_e4de5392c6,
             k_e4e2b0e837,
             k_e4ee128868,
-            k_e4f0aa1447,
-            k_e52e829f5d,
             k_e533494ede,
             k_e535340647,
             k_e54ba7289d,
             k_e55283bc2b,
+            k_e55aae17c3,
             k_e560cb07e0,
             k_e56b843e2d,
             k_e57a66b558,
             k_e58c4db8ac,
-            k_e58dbc74e2,
             k_e5b47121d3,
             k_e5d713852a,
             k_e5e2c07f83,
             k_e5e6e35422,
             k_e5eb0af87c,
-            k_e5ee38a179,
-            k_e603f94223,
+            k_e61093d8fc,
             k_e62889e57c,
-            k_e631976ad0,
-            k_e634d85780,
             k_e63c9d814c,
             k_e6461007b8,
             k_e65d20aa73,
             k_e67f0ced84,
             k_e68a134a6d,
-            k_e68a973906,
             k_e68e076f16,
-            k_e6ab697038,
-            k_e6ab99777a,
-            k_e6bea5722f,
             k_e6cf741428,
-            k_e6dbc866f6,
             k_e6de8be0db,
-            k_e6eec3dbfa,
-            k_e71337de18,
+            k_e7077eabc4,
             k_e719933d13,
             k_e7228fd6b6,
-            k_e731a8cc11,
-            k_e7404ac3c5,
             k_e7431a075a,
             k_e748e630f6,
             k_e74ee81114,
-            k_e788253209,
-            k_e78a1d3e91,
+            k_e77408fef8,
             k_e79abb5a55,
-            k_e79afb5756,
             k_e79f7e89c3,
             k_e7a777d49c,
             k_e7abc311e1,
@@ -16715,7 +13371,6 @@ impl<T: Real> Prepared<T> {
             k_e7cd3e9892,
             k_e7cd3f9892,
             k_e8021d7160,
-            k_e8027b141c,
             k_e81235d8f1,
             k_e81236d8f1,
             k_e8130efc0a,
@@ -16723,56 +13378,40 @@ impl<T: Real> Prepared<T> {
             k_e837e575f1,
             k_e849d3325b,
             k_e855f32276,
-            k_e85e33db41,
             k_e86409597e,
             k_e8b2d1b304,
             k_e8c87e343b,
-            k_e8d0a43637,
-            k_e8d3c607e6,
             k_e8d84cf0f7,
             k_e8ecf3b32a,
-            k_e8f0ba8ce7,
             k_e90dcf643a,
             k_e945b1456d,
             k_e958736a80,
             k_e95c27cd0d,
             k_e965c5d3c4,
-            k_e96f6d4a4d,
+            k_e982751ea2,
             k_e9875ca94b,
             k_e99c3a0aa6,
             k_e9a1a3038b,
             k_e9a437ee60,
             k_e9b13dc790,
             k_e9b1993133,
-            k_e9b1e73461,
             k_e9b36c8fe3,
-            k_e9b7a39548,
-            k_e9babe3b5d,
             k_e9bb7885f3,
             k_e9bca1fcca,
             k_e9cd204f45,
-            k_e9fe1df3fe,
             k_e9fe57c0f1,
             k_ea00632b29,
-            k_ea0963c6ad,
-            k_ea1b835c1e,
-            k_ea24f9ffc1,
             k_ea29480f17,
-            k_ea45958062,
-            k_ea465ceda2,
+            k_ea4cf01cdb,
             k_ea620a55ba,
             k_ea7e6e77c7,
             k_ea8226b646,
-            k_ea8f655842,
             k_ea98a94b6c,
             k_ea9ab0d43c,
             k_ea9b6e10ee,
             k_eaaf495455,
-            k_eab7120a00,
             k_eacd464e57,
-            k_ead28c8a6f,
             k_ead662ebc8,
-            k_ead94eb934,
             k_eaf2ee878b,
             k_eb03b332cf,
             k_eb051bef70,
@@ -16782,7 +13421,6 @@ impl<T: Real> Prepared<T> {
             k_eb64efa8a9,
             k_eb694d2fcc,
             k_eb69de3ec0,
-            k_eb73e90d25,
             k_eb8ca2fbe1,
             k_eb91953651,
             k_eb94696997,
@@ -16791,27 +13429,22 @@ impl<T: Real> Prepared<T> {
             k_ebae19b7dc,
             k_ebc0c44682,
             k_ebc0fbaae3,
-            k_ebc318e5b4,
             k_ebe12277f7,
-            k_ec009d65eb,
             k_ec2c00d293,
             k_ec37d4877b,
             k_ec3b1cb028,
             k_ec57fffe06,
             k_ec5affd133,
-            k_eca39cbfa1,
+            k_ec7e5d9139,
             k_eca400ca7e,
-            k_ecaded7f4b,
             k_ecb1a590d5,
             k_ecc5258ea0,
-            k_ece5bfad9c,
             k_ecfee8f0da,
             k_ed0984a74e,
             k_ed204fc55a,
             k_ed35c14ee5,
             k_ed36770329,
             k_ed3d924914,
-            k_ed560b2b8b,
             k_ed58743d2c,
             k_ed766c3846,
             k_ed80608ad7,
@@ -16823,8 +13456,6 @@ impl<T: Real> Prepared<T> {
             k_edb136a604,
             k_edd9fbd33f,
             k_edda72eaa6,
-            k_eddba45da4,
-            k_ede877c2fb,
             k_edf51ac6b7,
             k_ee0817f292,
             k_ee12410452,
@@ -16832,8 +13463,6 @@ impl<T: Real> Prepared<T> {
             k_ee321d9ad3,
             k_ee3b6e8ac0,
             k_ee5f802e8b,
-            k_ee634a0f94,
-            k_ee91b6aec3,
             k_eea69951bb,
             k_eeb39407cd,
             k_eed4b9340a,
@@ -16841,7 +13470,6 @@ impl<T: Real> Prepared<T> {
             k_eee504ab8a,
             k_eee6282ba7,
             k_ef0dc5d120,
-            k_ef18a75395,
             k_ef1f19b901,
             k_ef38223270,
             k_ef3a37b3f5,
@@ -16853,25 +13481,18 @@ impl<T: Real> Prepared<T> {
             k_ef839986a3,
             k_ef9cf265ce,
             k_efac015c56,
-            k_efba3e5d6b,
             k_efc11ef3e1,
             k_efc198cd68,
             k_efc7f699a7,
             k_efe192c27c,
-            k_eff0a50e51,
-            k_f0257af79b,
+            k_f012cb5875,
             k_f0325770ed,
-            k_f03b820262,
             k_f043d2ab64,
-            k_f046be9fd4,
             k_f04e1e8039,
-            k_f06d9dd426,
             k_f06e8b2961,
             k_f07a906d38,
             k_f08201d58d,
-            k_f0c502f2a0,
             k_f0cb028836,
-            k_f0ec86d376,
             k_f0f38c58b6,
             k_f0f6e35da3,
             k_f0f6e55da3,
@@ -16881,24 +13502,21 @@ impl<T: Real> Prepared<T> {
             k_f12843271d,
             k_f12d728d91,
             k_f13b61b731,
-            k_f1573826a2,
             k_f15c4a77b0,
             k_f1637e5274,
+            k_f16a5c10ad,
             k_f186c61c92,
             k_f19c2d9379,
             k_f1ab2ce7c8,
             k_f1b2ac3ae3,
             k_f1bb017477,
-            k_f1bf398ecd,
+            k_f1c5188801,
             k_f1d7aafea2,
-            k_f1d9fb77f1,
             k_f1ddaf6670,
             k_f2045c2c77,
             k_f210fe3e20,
             k_f25430856d,
             k_f25cb9761f,
-            k_f28fcfb8e7,
-            k_f2a118fbe7,
             k_f2a33cf86f,
             k_f2a60b743e,
             k_f2a97b65cf,
@@ -16906,40 +13524,31 @@ impl<T: Real> Prepared<T> {
             k_f2b15fbfad,
             k_f2b92b6a07,
             k_f2c0eeda40,
-            k_f2ca41d3a3,
             k_f2df71f164,
             k_f2f883d142,
-            k_f31276e8ec,
-            k_f331beeb72,
+            k_f33b6b7f76,
             k_f33ed9c65f,
-            k_f346c8ed45,
             k_f354765a95,
             k_f35f1356ea,
             k_f376ac92ad,
             k_f387805071,
             k_f38da25d68,
             k_f3920974de,
-            k_f3a7dad2be,
             k_f3c989c421,
-            k_f3f1a13d7c,
-            k_f3f2066188,
             k_f3fea40af7,
             k_f400f6e350,
             k_f402b1f56c,
             k_f40d7f93cc,
-            k_f40f759b70,
             k_f41070ea3a,
-            k_f411673c88,
             k_f4345689b2,
-            k_f44639418b,
             k_f44cc40e11,
+            k_f45d6cb2ca,
             k_f45f27a751,
             k_f473a0c4c0,
             k_f487876a93,
             k_f48a938c5b,
             k_f48df56684,
             k_f49e780a78,
-            k_f4b5dc5a47,
             k_f4b7babbc4,
             k_f4b9750c6d,
             k_f4ba47fdf8,
@@ -16952,78 +13561,60 @@ impl<T: Real> Prepared<T> {
             k_f528220f4a,
             k_f52b250fa5,
             k_f52e3684b8,
-            k_f5453830d8,
-            k_f553d50f52,
             k_f5601e7ec6,
             k_f564391a1b,
             k_f56f9d3eed,
-            k_f5782ea9bb,
             k_f57b5dc892,
             k_f58008b4f5,
             k_f586672695,
             k_f586682695,
-            k_f58841a4e0,
             k_f5913e682a,
             k_f5913f682a,
             k_f59142682a,
             k_f5a0637b97,
-            k_f5a69aeae6,
-            k_f5eb0834dd,
             k_f5f093b773,
             k_f5f95f795b,
             k_f600d3392a,
             k_f61768a89c,
             k_f618d173ba,
             k_f6318ded88,
-            k_f63af1d6ba,
             k_f649a03ab1,
-            k_f64d3ef293,
             k_f64fcd9e94,
             k_f653fdfde1,
             k_f6642dd106,
             k_f676404b9c,
-            k_f697f56c7d,
+            k_f6aabe0efd,
+            k_f6cba02a76,
             k_f6d74cf1c2,
             k_f6e3e092ae,
             k_f6e89442b5,
             k_f6edbcad74,
             k_f6fc636014,
             k_f711ced060,
-            k_f7238bf3f0,
             k_f72aa42745,
             k_f72d2878d9,
             k_f73152cb03,
             k_f7317d86a7,
+            k_f733929140,
             k_f73cd7abc4,
             k_f74bcf41a2,
             k_f76300dfc1,
-            k_f77cee39c9,
-            k_f784cfb1a4,
             k_f784e8a32f,
-            k_f7885b36f3,
             k_f794f62139,
-            k_f79660afff,
             k_f7ab2c5be9,
             k_f7ad2b0583,
             k_f7b2c74d1e,
             k_f7b8f42cd4,
-            k_f7be91203b,
-            k_f7ef573ccc,
-            k_f7ff0ed6d4,
+            k_f7eef28a42,
             k_f8086bc3a2,
-            k_f8090fe129,
             k_f80e21678b,
             k_f8129447af,
-            k_f834e5b4c1,
             k_f85ca64384,
             k_f8641385dd,
             k_f8a9e4e66f,
-            k_f8b49a2f97,
             k_f8b9b5195a,
-            k_f8ba416033,
             k_f8c215272c,
             k_f8cc9cbb0b,
-            k_f8ce533930,
             k_f8d3ff70da,
             k_f8dc20c3dc,
             k_f8e20f25ac,
@@ -17031,102 +13622,74 @@ impl<T: Real> Prepared<T> {
             k_f8ecab0263,
             k_f8f5c46c3b,
             k_f9031d6ceb,
-            k_f90fcb1a7f,
+            k_f91163e619,
             k_f91b8ead41,
-            k_f93bfcaeba,
-            k_f93faa7ab4,
             k_f950c9b502,
             k_f9515413bf,
             k_f9a030111e,
-            k_f9a98f5697,
-            k_f9bf758c3c,
-            k_f9c6d2f510,
             k_f9d0b2299f,
             k_f9d9faa03c,
             k_f9e71ef52f,
             k_f9f3f89d3d,
             k_fa207e8cc2,
             k_fa27aa694d,
-            k_fa2a67c523,
             k_fa36db5465,
             k_fa38934d6a,
-            k_fa62dc7a86,
             k_fa839aeab5,
             k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa8f0441df,
             k_fa94a3c3f3,
             k_fa9e17d568,
-            k_faa3ca6f99,
             k_faae81860e,
             k_faaf31c321,
             k_faca87b8ca,
             k_fad49ec94a,
             k_fadb018f04,
-            k_faf4bf47a4,
             k_fb03f3b7f6,
-            k_fb0529e06c,
             k_fb14a24918,
             k_fb19e0a737,
             k_fb1de8c6a4,
             k_fb328276b1,
-            k_fb4253172f,
-            k_fb42f8e13a,
+            k_fb3c10ac70,
             k_fb5378e657,
-            k_fb5877eba8,
             k_fb6e68b41f,
             k_fb978b9162,
-            k_fba54ac3f1,
             k_fbb20bc1f2,
-            k_fbb778b20e,
             k_fbca414f61,
             k_fbd275d27f,
-            k_fbd368c630,
             k_fbdc75cdec,
-            k_fbe13e4209,
             k_fbed9c4e50,
             k_fbef89d92a,
-            k_fbf165d4f6,
-            k_fbf892a602,
             k_fc04ed2021,
-            k_fc0cf416f7,
             k_fc170a97ce,
             k_fc67a55f27,
             k_fc6ab81417,
+            k_fc7a3d8807,
             k_fc7bd82bca,
             k_fc8e4fae59,
-            k_fca4d00511,
             k_fcbcffd116,
-            k_fce38bb669,
-            k_fce77eaf24,
             k_fce9a3caf5,
             k_fd01c6cdb2,
-            k_fd0281cdaf,
             k_fd0ff8bf50,
             k_fd11673185,
             k_fd2d014617,
             k_fd5066ade8,
             k_fd6159ce60,
             k_fd86c749f7,
-            k_fd97c65bf5,
             k_fd9d96abc6,
-            k_fd9f3c5d93,
             k_fd9fd5fb8f,
             k_fdb850d962,
-            k_fdc53046ce,
-            k_fdcf7bc4ef,
             k_fddb9895c9,
             k_fddc60fee8,
             k_fdfbf98004,
             k_fe02d7c1dc,
             k_fe10591937,
-            k_fe130a5715,
             k_fe17938eae,
             k_fe32542c81,
             k_fe4195d87c,
             k_fe45c74e60,
             k_fe4f500557,
-            k_fe57db8755,
             k_fe5a5b6a0e,
             k_fe6b2abaa4,
             k_fe71c90230,
@@ -17134,9 +13697,6 @@ impl<T: Real> Prepared<T> {
             k_fe87a1e316,
             k_fe8e25a70f,
             k_fe8e2dac6d,
-            k_fe8e872749,
-            k_fe9fdd90bf,
-            k_fea2f15878,
             k_fea6fa2cd8,
             k_fea873bf17,
             k_fea8fe7cdc,
@@ -17145,15 +13705,13 @@ impl<T: Real> Prepared<T> {
             k_feaf8390cf,
             k_feced323d8,
             k_fed116b9c0,
-            k_fedbaa8030,
             k_fee68ce849,
+            k_fefad691b2,
             k_ff27bbbfbb,
             k_ff2909e3f6,
             k_ff49e4c19d,
             k_ff55ec1220,
-            k_ff61265740,
             k_ff6c9d54c6,
-            k_ff7eb249ce,
             k_ffcc51c187,
             k_ffd025d9e6,
             k_ffd2d423f1,
@@ -17203,7 +13761,7 @@ impl<T: Real> Prepared<T> {
 ///- `33`: f[5] (equation of yaw)
 ///- `34`: f[6] (equation of zeta1)
 ///
-///Total ops: 3888 per call (884 hoisted to `Prepared::new`; 30011 in the expression trees before elimination).
+///Total ops: 1238 per call (610 hoisted to `Prepared::new`; 6398 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17232,1638 +13790,704 @@ pub fn dynamics<T: Real>(
     let contact_d_right = u[7];
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_3ae8978915 = pre.k_6e713c5eba * t_609dea5a76;
+    let t_144ef0724e = t_609dea5a76 * xi3;
+    let t_13c7f620b8 = pre.k_b7af367183 * t_144ef0724e;
     let t_562f47eec9 = pre.k_83aebaf72f * t_8693a5ec29;
-    let t_99b46e71ca = t_8693a5ec29 * xi2;
-    let t_764cd17d3a = pre.k_cee3c361fb * t_99b46e71ca;
     let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
     let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
     let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_f4f6cdc134 = t_511e3bff32 * t_609dea5a76;
-    let t_3992fa8a34 = pre.k_cf8edf42e4 * t_f4f6cdc134;
-    let t_bfbc8e7b17 = pre.k_b7af367183 * t_609dea5a76;
-    let t_ab6da03087 = t_3992fa8a34 + t_bfbc8e7b17;
-    let t_df9107bbea = t_ab6da03087 * xi3;
-    let t_f6a3846b1c = pre.k_672b28d3ba + t_3ae8978915 + t_562f47eec9 + t_764cd17d3a
-        + t_df9107bbea;
-    let t_069c59847b = pre.k_f784cfb1a4 * t_609dea5a76;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_4d97b28b52 = pre.k_a46234b57d + t_a10ed5bcf8;
+    let t_99365510e9 = t_4d97b28b52 * t_609dea5a76;
+    let t_f35fa7d120 = (-t_8693a5ec29) * xi2;
+    let t_60614118a9 = pre.k_a97f28f7aa + t_99365510e9 + t_f35fa7d120;
+    let t_7b04a976f5 = pre.k_5c99f8e99a * t_60614118a9;
+    let t_05e44647af = pre.h_aaadf66579 + t_13c7f620b8 + t_562f47eec9 + t_7b04a976f5;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_baaa521035 = t_72f1a8122e * xi3;
+    let t_d634da4efc = t_8693a5ec29 * t_baaa521035;
+    let t_b00b061b7f = t_609dea5a76 + t_d634da4efc;
     let t_93b4dd519d = pre.k_3e6f47530f * xi2;
     let t_4573b3894c = pre.k_94b5d95b2a + t_93b4dd519d;
     let t_3100017771 = t_4573b3894c * xi2;
     let t_a7db014ed9 = t_3100017771 * zeta1;
     let t_cdc2292fff = roll * t_a7db014ed9;
-    let t_22d3be37b7 = pre.k_f3f2066188 * t_cdc2292fff;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_baaa521035 = t_72f1a8122e * xi3;
-    let t_f802d750ce = pre.k_655b6214b4 * t_8693a5ec29 * t_baaa521035;
-    let t_69ea984adc = t_069c59847b + t_22d3be37b7 + t_f802d750ce;
-    let t_0195a63156 = pre.k_5a449d7d1f * t_8693a5ec29;
-    let t_a647d4ce8b = t_511e3bff32 * t_8693a5ec29;
-    let t_7e17d7a1db = pre.k_888c6673f5 * t_a647d4ce8b;
-    let t_95db39f67b = t_0195a63156 + t_7e17d7a1db;
+    let t_f8ba44c537 = t_b00b061b7f + t_cdc2292fff;
+    let t_d0bad641f4 = pre.k_fefad691b2 * t_f8ba44c537;
+    let t_31d246c54e = pre.k_888c6673f5 * t_511e3bff32;
+    let t_0beefba209 = pre.k_5a449d7d1f + t_31d246c54e;
+    let t_d024de69e0 = t_0beefba209 * t_8693a5ec29;
     let t_14c84d0747 = pre.k_65a3fc1f42 * yaw;
+    let t_9db9d1a6db = pre.k_9274604b11 * yaw;
+    let t_23018eee84 = pre.k_6af43748ed + t_9db9d1a6db;
+    let t_222c94f724 = pre.k_95f8c82c97 * t_23018eee84;
+    let t_5e916ef5ad = pre.k_6410d6287c * zeta1;
     let t_a2b4e8c5a8 = pre.k_10abb81cc3 * xi2;
     let t_1bcd448024 = pre.k_10abb91cc3 + t_a2b4e8c5a8;
     let t_8c4cff8eae = xi2 * xi2;
     let t_cf138fe393 = t_1bcd448024 * t_8c4cff8eae;
-    let t_7a0489fcf3 = pre.k_c74b8b4bc7 * t_cf138fe393;
-    let t_a9df7f2421 = pre.k_6410d6287c + t_7a0489fcf3;
-    let t_ad83470cfc = t_a9df7f2421 * zeta1;
-    let t_5a6ba4abdd = pre.k_7c666e6e49 + t_14c84d0747 + t_ad83470cfc;
-    let t_5d9f70d75e = pre.k_f13b61b731 * roll;
-    let t_5803c95380 = pre.k_f210fe3e20 * t_cf138fe393;
-    let t_aaa222f44b = pre.k_1ecd31284d + t_5803c95380;
-    let t_07b9521f1d = roll * t_aaa222f44b;
-    let t_1b3ce4a1b5 = pre.k_bc0b12be1a * t_8693a5ec29;
-    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_c8f2b12af1 = pre.k_b12c82ab37 * t_eaec3b5d05;
-    let t_e93dd4527e = pre.k_1d7e633a3a * t_eaec3b5d05;
-    let t_3fef99ec81 = pre.k_93dde7ba43 + t_e93dd4527e;
-    let t_b8724d9e30 = t_3fef99ec81 * xi2;
-    let t_bf94203fd8 = t_609dea5a76 * t_8693a5ec29;
-    let t_c4abb15371 = pre.k_dc58c93701 * t_bf94203fd8;
-    let t_393854fed0 = t_b8724d9e30 + t_c4abb15371;
-    let t_d48184afc9 = t_393854fed0 * t_511e3bff32;
-    let t_05902a1d73 = pre.k_b6c6ae6029 + t_c8f2b12af1 + t_d48184afc9;
-    let t_3e240df421 = t_05902a1d73 * yaw;
-    let t_bfe540ab13 = pre.k_69ef40398a * t_eaec3b5d05;
-    let t_cf6c99a134 = t_bf94203fd8 * xi2;
-    let t_d41097dae8 = pre.k_a00970367d * t_cf6c99a134;
-    let t_c1c116078d = t_bfe540ab13 + t_d41097dae8;
-    let t_021f6ce3f7 = t_511e3bff32 * t_c1c116078d;
-    let t_afa117c4e0 = pre.k_1da195b7fa * t_bf94203fd8;
-    let t_a5c07305db = t_021f6ce3f7 + t_afa117c4e0;
-    let t_bca684a2dd = roll * t_a5c07305db;
-    let t_e0973c3404 = t_3e240df421 + t_bca684a2dd;
-    let t_362aaa38ef = roll * t_e0973c3404;
-    let t_047290bc1a = yaw * yaw;
-    let t_2a15f0d51c = pre.k_d5829c27c2 * t_eaec3b5d05;
-    let t_79533f0576 = pre.k_04e082e6f3 * t_eaec3b5d05;
-    let t_23d90cdb59 = pre.k_3f8c18fb1d + t_79533f0576;
-    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
-    let t_d1d309cc47 = t_23d90cdb59 * t_eb103ff6da;
-    let t_629542588b = pre.k_037826bb7a + t_2a15f0d51c + t_d1d309cc47;
-    let t_0506637f5b = t_047290bc1a * t_629542588b;
-    let t_07ea8446b9 = pre.k_aa759ab3cd * t_eb103ff6da;
-    let t_5fe35f7bb2 = pre.k_95409fdd1e * t_eaec3b5d05;
-    let t_ab3740a94a = t_eaec3b5d05 * t_eb103ff6da;
-    let t_e754586c5b = pre.k_7bb843f11f * t_ab3740a94a;
-    let t_88ce991897 = t_5fe35f7bb2 + t_e754586c5b;
-    let t_457dcf5a44 = roll * t_88ce991897;
-    let t_3552026842 = pre.k_2c8f6a8087 * t_bf94203fd8;
-    let t_9fb96e079f = t_bf94203fd8 * t_eb103ff6da;
-    let t_596d33f4a6 = pre.k_7ac45c8a56 * t_9fb96e079f;
-    let t_b881d79a06 = t_3552026842 + t_596d33f4a6;
-    let t_5e5edfc143 = t_b881d79a06 * yaw;
-    let t_b137e415be = t_457dcf5a44 + t_5e5edfc143;
-    let t_f311b38879 = roll * t_b137e415be;
-    let t_a9f8b39b19 = pre.k_7b22dced88 + t_0506637f5b + t_07ea8446b9 + t_f311b38879;
-    let t_39c7de63bd = t_a9f8b39b19 * xi3;
-    let t_4a6bfffa99 = pre.k_6b8f89b9be * t_cf6c99a134;
-    let t_e38232bb9d = pre.k_9afc108d18 * t_eaec3b5d05;
-    let t_b6935f1f1a = pre.k_ba147107e5 + t_4a6bfffa99 + t_e38232bb9d;
-    let t_47184e736c = t_511e3bff32 * t_b6935f1f1a;
-    let t_d448383e18 = pre.k_ccac329e1f * t_bf94203fd8;
-    let t_0cb5c61f30 = t_47184e736c + t_d448383e18;
-    let t_a7a9d543c9 = t_047290bc1a * t_0cb5c61f30;
-    let t_c3c592fcb5 = pre.k_62028b53d4 * t_609dea5a76;
-    let t_7bd1f8a4ba = pre.k_67c373c40b * t_8693a5ec29;
-    let t_d79be5c470 = pre.k_5b6fdb91ca * t_609dea5a76;
-    let t_eccb61ff04 = pre.k_6f1aa73922 + t_7bd1f8a4ba + t_d79be5c470;
-    let t_dd999e897f = t_511e3bff32 * t_eccb61ff04;
-    let t_9e43ac35f8 = t_1b3ce4a1b5 + t_362aaa38ef + t_39c7de63bd + t_a7a9d543c9
-        + t_c3c592fcb5 + t_dd999e897f;
-    let t_6dde4eabcb = t_9e43ac35f8 * xi3;
-    let t_8667d726b1 = pre.k_2f5d417544 * t_eaec3b5d05;
-    let t_a5bb17794d = pre.k_6553fba0c4 + t_8667d726b1;
-    let t_1e8dbb21d5 = t_a5bb17794d * xi2;
-    let t_715b7bb794 = pre.k_a0ea27fa26 * t_bf94203fd8;
-    let t_d74b2d2b0b = t_1e8dbb21d5 + t_715b7bb794;
-    let t_a22ae76b3b = t_d74b2d2b0b * xi2;
-    let t_a7c4a1331a = pre.k_3f5055cd49 * t_eaec3b5d05;
-    let t_ac0d05ab18 = pre.k_6c6c1b0b76 + t_a22ae76b3b + t_a7c4a1331a;
-    let t_088eb3ad14 = roll * t_ac0d05ab18;
-    let t_0098ad22d4 = pre.k_bd55cd0910 * t_bf94203fd8;
-    let t_862c1cff96 = pre.k_9737fa62f6 * t_eaec3b5d05;
-    let t_e9d6e726d8 = pre.k_b600678374 * t_cf6c99a134;
-    let t_0052daddb2 = pre.k_7ec87630cf + t_862c1cff96 + t_e9d6e726d8;
-    let t_1df10705f9 = t_0052daddb2 * xi2;
-    let t_3b8ed46290 = t_0098ad22d4 + t_1df10705f9;
-    let t_fe57d14609 = t_3b8ed46290 * yaw;
-    let t_9f0503be3e = t_088eb3ad14 + t_fe57d14609;
-    let t_79c35b4f59 = roll * t_9f0503be3e;
-    let t_3aab65849f = pre.k_aae2c7bfaf * t_bf94203fd8;
-    let t_a20e7c38e6 = t_eaec3b5d05 * xi2;
-    let t_fdc84a15a5 = pre.k_baf252884a * t_a20e7c38e6;
-    let t_d523c3280e = t_3aab65849f + t_fdc84a15a5;
-    let t_a74461d837 = t_d523c3280e * xi2;
-    let t_d945e26bb2 = pre.k_5d0e8259e3 * t_eaec3b5d05;
-    let t_d01559b6e0 = pre.k_742dddf190 + t_a74461d837 + t_d945e26bb2;
-    let t_bc12abfdf9 = t_047290bc1a * t_d01559b6e0;
-    let t_2275c3229c = pre.k_82789fed8c * xi2;
-    let t_41393ecebc = pre.k_d977a7d022 * t_8693a5ec29;
-    let t_eeebf04819 = pre.k_10f0915e61 * t_609dea5a76;
-    let t_8f950d51ba = t_2275c3229c + t_41393ecebc + t_eeebf04819;
-    let t_cbab0e3825 = t_8f950d51ba * xi2;
-    let t_d5a9cab757 = pre.k_0eb6799831 * t_609dea5a76;
-    let t_d7de0259b3 = pre.k_34a5f8cbaf * t_8693a5ec29;
-    let t_5409935dcb = pre.k_e4c7ca6ad2 + t_6dde4eabcb + t_79c35b4f59 + t_bc12abfdf9
-        + t_cbab0e3825 + t_d5a9cab757 + t_d7de0259b3;
-    let t_9954fe6478 = pre.k_d60b523e02 * t_a7db014ed9;
-    let t_44b86632ca = pre.k_33ae94f0e8 * t_eaec3b5d05;
-    let t_7cf9f92e9f = pre.k_2f488f86a6 * t_cf6c99a134;
-    let t_cbf0640c17 = pre.k_b6786b1c53 + t_44b86632ca + t_7cf9f92e9f;
-    let t_a3ed25c618 = t_cbf0640c17 * yaw;
-    let t_0975c2584e = t_9954fe6478 + t_a3ed25c618;
-    let t_1d847fc140 = t_0975c2584e * yaw;
-    let t_bf201b1531 = pre.k_67c621afa3 * t_eaec3b5d05;
-    let t_ca5216c830 = pre.k_49172c14b2 + t_bf201b1531;
-    let t_e33a828b88 = t_ca5216c830 * xi2;
-    let t_ed3bfc03d0 = pre.k_1762ef5bae * t_bf94203fd8;
-    let t_555007d4b6 = t_e33a828b88 + t_ed3bfc03d0;
-    let t_22a8cc8d4e = t_555007d4b6 * yaw;
-    let t_23a4dc60ed = pre.k_8f8e710441 * t_a7db014ed9;
-    let t_82d17125c1 = pre.k_7ac736afc4 * t_eaec3b5d05;
-    let t_e338633cbc = pre.k_c2ec94fc63 * t_cf6c99a134;
-    let t_0990f07798 = t_82d17125c1 + t_e338633cbc;
-    let t_47bc4ad501 = roll * t_0990f07798;
-    let t_64684573a3 = t_22a8cc8d4e + t_23a4dc60ed + t_47bc4ad501;
-    let t_2a2a0094b6 = roll * t_64684573a3;
-    let t_8b3b4eb18f = pre.k_8760396237 * t_511e3bff32;
-    let t_8cf0a84f34 = t_511e3bff32 * t_eaec3b5d05;
-    let t_2d9d350974 = roll * t_8cf0a84f34;
-    let t_798d893bd4 = pre.k_3fabb60a08 * t_2d9d350974;
-    let t_c004e5c3e3 = t_511e3bff32 * yaw;
-    let t_7b6f9c55e2 = t_bf94203fd8 * t_c004e5c3e3;
-    let t_f962600a05 = pre.k_8842eca103 * t_7b6f9c55e2;
-    let t_e9e5d7c048 = t_798d893bd4 + t_f962600a05;
-    let t_ae03698097 = roll * t_e9e5d7c048;
-    let t_264cbbeb43 = pre.k_d1b37bf388 * t_eaec3b5d05;
-    let t_89b7e13474 = pre.k_ed560b2b8b + t_264cbbeb43;
-    let t_f59e5a3e7e = t_047290bc1a * t_511e3bff32;
-    let t_b3a465f078 = t_89b7e13474 * t_f59e5a3e7e;
-    let t_eee573510f = t_8b3b4eb18f + t_ae03698097 + t_b3a465f078;
-    let t_ad2e671084 = t_eee573510f * xi3;
-    let t_44b791983a = pre.k_336011eaeb * t_a20e7c38e6;
-    let t_7075858027 = pre.k_faa3ca6f99 * t_bf94203fd8;
-    let t_2853e7eea9 = t_44b791983a + t_7075858027;
-    let t_1eedc86edf = t_047290bc1a * t_2853e7eea9;
-    let t_598fe36541 = pre.k_f1bf398ecd * xi2;
-    let t_1068ea0569 = pre.k_81289ee4e4 * t_eaec3b5d05;
-    let t_f3ed7c0353 = pre.k_79231b4745 + t_1068ea0569;
-    let t_4920db53da = t_f3ed7c0353 * xi2;
-    let t_b7810e9762 = pre.k_85f6c4afd5 * t_bf94203fd8;
-    let t_f4af45064b = t_4920db53da + t_b7810e9762;
-    let t_2d52d1d294 = roll * t_f4af45064b;
-    let t_80980e4f69 = pre.k_691366b2a9 * t_cf6c99a134;
-    let t_d5fb229a41 = pre.k_7666be3117 * t_eaec3b5d05;
-    let t_7d2c7d0b24 = pre.k_3dbe4a6d8d + t_80980e4f69 + t_d5fb229a41;
-    let t_2db354bc22 = t_7d2c7d0b24 * yaw;
-    let t_882f514248 = t_2d52d1d294 + t_2db354bc22;
-    let t_7d646bb7ee = roll * t_882f514248;
-    let t_a60a120f43 = roll * t_511e3bff32;
-    let t_29d27e38be = t_a60a120f43 * t_bf94203fd8;
-    let t_5aa5f0469d = pre.k_4b4c4e5083 * t_29d27e38be;
-    let t_5cf146a30b = pre.k_6102e560f2 * t_eaec3b5d05;
-    let t_e32a7ed72f = pre.k_4dbbf5bec5 + t_5cf146a30b;
-    let t_e076b8fa97 = t_c004e5c3e3 * t_e32a7ed72f;
-    let t_bc03e4851e = t_5aa5f0469d + t_e076b8fa97;
-    let t_5ee1da8a72 = roll * t_bc03e4851e;
-    let t_463781437c = t_bf94203fd8 * t_f59e5a3e7e;
-    let t_925f788404 = pre.k_e58dbc74e2 * t_463781437c;
-    let t_a2c478f3f1 = t_5ee1da8a72 + t_925f788404;
-    let t_9043f3d18b = t_a2c478f3f1 * xi3;
-    let t_9d2ec48a5a = pre.k_0df5a0d53b * t_609dea5a76;
-    let t_9eb6a99b4f = pre.k_fb42f8e13a * t_8693a5ec29;
-    let t_197043d081 = t_1eedc86edf + t_598fe36541 + t_7d646bb7ee + t_9043f3d18b
-        + t_9d2ec48a5a + t_9eb6a99b4f;
-    let t_de23e521f4 = t_197043d081 * t_baaa521035;
-    let t_df81bf2a87 = pre.k_c00d7fa1d2 * t_609dea5a76;
-    let t_f785e8a426 = pre.k_acc4b8ed38 * t_8693a5ec29;
-    let t_a53f927b32 = pre.k_8df35340e5 + t_1d847fc140 + t_2a2a0094b6 + t_ad2e671084
-        + t_de23e521f4 + t_df81bf2a87 + t_f785e8a426;
-    let t_3d3c1c79cd = pre.k_872cc65bea * t_8693a5ec29;
-    let t_8bf23e4bb3 = pre.k_71d823114c * xi2;
-    let t_e31d7cc899 = pre.k_bea5afea2a * t_609dea5a76;
-    let t_5e842ed4d9 = t_3d3c1c79cd + t_8bf23e4bb3 + t_e31d7cc899;
-    let t_217ed17370 = t_511e3bff32 * t_5e842ed4d9;
-    let t_459db39149 = pre.k_e6dbc866f6 * t_8693a5ec29;
-    let t_53c4b13a7a = pre.k_b5e64f0697 * t_609dea5a76;
-    let t_35bc87b0d3 = pre.k_410d3f7407 * t_eaec3b5d05;
-    let t_a77a0e7045 = pre.k_c954881aeb * t_bf94203fd8;
-    let t_f2636f4a23 = pre.k_a7cbba4549 * t_a20e7c38e6;
-    let t_0a6e3bc295 = t_a77a0e7045 + t_f2636f4a23;
-    let t_84249beef9 = t_0a6e3bc295 * t_511e3bff32;
-    let t_32e8f58ff8 = t_35bc87b0d3 + t_84249beef9;
-    let t_73aa89f9bf = t_047290bc1a * t_32e8f58ff8;
-    let t_30ae20f6ad = pre.k_9ae20fcb65 * t_cf6c99a134;
-    let t_cdc474f61f = pre.k_7048d3a88e * t_eaec3b5d05;
-    let t_ecf71ad101 = pre.k_f7885b36f3 + t_30ae20f6ad + t_cdc474f61f;
-    let t_c5f2fff763 = t_511e3bff32 * t_ecf71ad101;
-    let t_cb37ef677a = pre.k_f697f56c7d * t_bf94203fd8;
-    let t_2f9590ce0d = t_c5f2fff763 + t_cb37ef677a;
-    let t_1dec2b92b6 = t_2f9590ce0d * yaw;
-    let t_0f9959813f = pre.k_4e6d96eed2 * t_eaec3b5d05;
-    let t_4395352941 = pre.k_c6c99e8509 * t_eaec3b5d05;
-    let t_a52f94cf0c = pre.k_768bb67991 + t_4395352941;
-    let t_4d6ad13aa3 = t_a52f94cf0c * xi2;
-    let t_bc399d369c = pre.k_824f03015b * t_bf94203fd8;
-    let t_a5dc788064 = t_4d6ad13aa3 + t_bc399d369c;
-    let t_456afeaafe = t_511e3bff32 * t_a5dc788064;
-    let t_6e6a68267c = pre.k_4a98f7d543 + t_0f9959813f + t_456afeaafe;
-    let t_92caa9b6a0 = roll * t_6e6a68267c;
-    let t_73e5c67f03 = t_1dec2b92b6 + t_92caa9b6a0;
-    let t_ac525df628 = roll * t_73e5c67f03;
-    let t_0e9fa96fcb = pre.k_80f3ddf1e2 * t_bf94203fd8;
-    let t_7cfcdb3eb1 = pre.k_044f69e8a8 * t_9fb96e079f;
-    let t_d7028c454f = t_0e9fa96fcb + t_7cfcdb3eb1;
-    let t_0d75777738 = roll * t_d7028c454f;
-    let t_7a9ca56167 = pre.k_d5ce1b1517 * t_eaec3b5d05;
-    let t_f37cc59247 = pre.k_376850c393 + t_7a9ca56167;
-    let t_869fe71aaf = t_eb103ff6da * t_f37cc59247;
-    let t_bac9632c8b = pre.k_ad7c7e954a * t_eaec3b5d05;
-    let t_c4f9692e03 = pre.k_fe8e872749 + t_869fe71aaf + t_bac9632c8b;
-    let t_62f8f1b011 = t_c4f9692e03 * yaw;
-    let t_2312cc20ab = t_0d75777738 + t_62f8f1b011;
-    let t_4dcf3b4b4c = roll * t_2312cc20ab;
-    let t_1797cc3ee9 = pre.k_5dcb17feef * t_9fb96e079f;
-    let t_4cff397d1b = pre.k_1f464a03e5 * t_bf94203fd8;
-    let t_ac91d33766 = t_1797cc3ee9 + t_4cff397d1b;
-    let t_bd77e20f4a = t_047290bc1a * t_ac91d33766;
-    let t_ad4d6eb68f = t_4dcf3b4b4c + t_bd77e20f4a;
-    let t_be56601e33 = t_ad4d6eb68f * xi3;
-    let t_30370f70d5 = pre.k_ba76185ddc + t_217ed17370 + t_459db39149 + t_53c4b13a7a
-        + t_73aa89f9bf + t_ac525df628 + t_be56601e33;
-    let t_d5cada1c80 = pre.k_2c3f530b59 * t_8693a5ec29;
-    let t_e9923a0ca3 = pre.k_0203d25d70 + t_d5cada1c80;
-    let t_3af03e3ca3 = t_609dea5a76 * t_e9923a0ca3;
-    let t_7205e6072e = pre.k_fb4253172f * t_8693a5ec29;
-    let t_29c7d7004c = pre.k_684109d05d * t_cf6c99a134;
-    let t_4454c3edd0 = pre.k_a958b207d0 * t_eaec3b5d05;
-    let t_9cef6d5d6d = pre.k_ec009d65eb * t_8693a5ec29;
-    let t_e583debf8d = pre.k_561c5b486d + t_29c7d7004c + t_4454c3edd0 + t_9cef6d5d6d;
-    let t_92050051e4 = t_e583debf8d * xi2;
-    let t_168766f5e0 = t_3af03e3ca3 + t_7205e6072e + t_92050051e4;
-    let t_49b5d9dce9 = roll * t_168766f5e0;
-    let t_ab0090a2f1 = pre.k_f553d50f52 * t_8693a5ec29;
-    let t_4a1c443d65 = pre.k_9df815546f * t_609dea5a76;
-    let t_a87554afb1 = pre.k_eca39cbfa1 + t_4a1c443d65;
-    let t_e2018d26b3 = t_609dea5a76 * t_a87554afb1;
-    let t_f1043201fe = pre.k_9b5c659f72 * t_cf6c99a134;
-    let t_62c33abfcc = pre.k_ead28c8a6f + t_ab0090a2f1 + t_e2018d26b3 + t_f1043201fe;
-    let t_724a5cab8d = t_511e3bff32 * t_62c33abfcc;
-    let t_b50bd95aa9 = pre.k_8fcdd692cf * t_8693a5ec29;
-    let t_8df38dd3ec = pre.k_2f926a054f * t_8693a5ec29;
-    let t_706fc44c07 = pre.k_9c30105624 + t_8df38dd3ec;
-    let t_c732c3592c = t_609dea5a76 * t_706fc44c07;
-    let t_18d4170d4e = t_724a5cab8d + t_b50bd95aa9 + t_c732c3592c;
-    let t_64ab0713ce = t_18d4170d4e * yaw;
-    let t_247d824b0b = pre.k_a06bedd7c7 * t_609dea5a76;
-    let t_29e9f265f3 = pre.k_6965ac09bd + t_247d824b0b;
-    let t_82e3316562 = t_29e9f265f3 * t_609dea5a76;
-    let t_afbbf7c3f4 = pre.k_2a434ad514 * t_eaec3b5d05;
-    let t_6fb20af3a8 = pre.k_71b48ad0ca + t_afbbf7c3f4;
-    let t_4f62765655 = t_6fb20af3a8 * xi2;
-    let t_8adb4fed5a = pre.k_b9dc23678c * t_8693a5ec29;
-    let t_bae021865b = pre.k_f40f759b70 + t_8adb4fed5a;
-    let t_ba5b6f82ec = t_609dea5a76 * t_bae021865b;
-    let t_ef71baa927 = t_4f62765655 + t_ba5b6f82ec;
-    let t_8cb105a24d = t_511e3bff32 * t_ef71baa927;
-    let t_490a737382 = pre.k_a83f1b3bfb + t_82e3316562 + t_8cb105a24d;
-    let t_aab14e1a7b = roll * t_490a737382;
-    let t_9a0c939aa5 = pre.k_e8130efc0a * zeta1;
-    let t_bd5174ea17 = pre.k_c1da557f56 + t_9a0c939aa5;
-    let t_d7b0f6b39a = t_609dea5a76 * t_bd5174ea17;
     let t_8f50ad47e7 = t_cf138fe393 * zeta1;
-    let t_45b1ff03c6 = pre.k_4068314c62 * t_8f50ad47e7;
-    let t_a6fd93acf4 = pre.k_a784cace60 + t_45b1ff03c6;
-    let t_ea0a3413da = t_a6fd93acf4 * t_f4f6cdc134;
-    let t_2c171db4ec = pre.k_b6733e06a1 * t_bf94203fd8;
-    let t_8296af5516 = pre.k_f5eb0834dd * t_9fb96e079f;
-    let t_9843cddae7 = t_2c171db4ec + t_8296af5516;
-    let t_124de6214e = roll * t_9843cddae7;
-    let t_d207d4eb5f = pre.k_ad37bc21fe * t_eaec3b5d05;
-    let t_4326b93717 = pre.k_c68e9e771a * t_eaec3b5d05;
-    let t_482057a1d8 = pre.k_9cab183963 + t_4326b93717;
-    let t_fc7c67813d = t_482057a1d8 * t_eb103ff6da;
-    let t_51199d79c0 = pre.k_d894071d56 + t_d207d4eb5f + t_fc7c67813d;
-    let t_1fd6665c29 = t_51199d79c0 * yaw;
-    let t_77e9632f9c = t_124de6214e + t_1fd6665c29;
-    let t_f5175fd51c = t_77e9632f9c * xi3;
-    let t_6d6979ee52 = t_64ab0713ce + t_aab14e1a7b + t_d7b0f6b39a + t_ea0a3413da
-        + t_f5175fd51c;
-    let t_4dfc17b790 = t_6d6979ee52 * xi3;
-    let t_35d3e3ca34 = pre.k_36e12b62c3 * zeta1;
-    let t_ef10c63f77 = pre.k_49de9ff8ab + t_35d3e3ca34;
-    let t_5ec0cc0ad0 = t_8693a5ec29 * t_ef10c63f77;
-    let t_172a62050b = pre.k_6fc9e2be96 * t_8f50ad47e7;
-    let t_fd4a4af885 = pre.k_6ddfbd81c1 + t_172a62050b;
-    let t_88e168cb0b = t_609dea5a76 * t_fd4a4af885;
-    let t_6c311061be = pre.k_b91db814dc * t_8f50ad47e7;
-    let t_8bbaf4c83e = pre.k_75be0ac317 + t_6c311061be;
-    let t_8beb9351c2 = t_8bbaf4c83e * t_99b46e71ca;
-    let t_c8637262e6 = pre.k_0c0463f45f * t_cf138fe393;
-    let t_6016ad0177 = pre.k_28867f9a7f + t_c8637262e6;
-    let t_b88b6b4881 = t_6016ad0177 * zeta1;
-    let t_07524fa4f5 = pre.k_478c63d277 * t_8693a5ec29;
-    let t_9c718d95d2 = pre.k_2be82a783d * t_8693a5ec29;
-    let t_c818f23fd8 = pre.k_641ca0ecc8 + t_9c718d95d2;
-    let t_11ae95bd90 = t_609dea5a76 * t_c818f23fd8;
-    let t_2ccc8662e8 = pre.k_c20fe88e53 * t_a20e7c38e6;
-    let t_d04d3e5c9a = t_07524fa4f5 + t_11ae95bd90 + t_2ccc8662e8;
-    let t_129254ab4b = t_d04d3e5c9a * xi2;
-    let t_56313c813b = pre.k_e634d85780 * t_8693a5ec29;
-    let t_ce4baad2ca = pre.k_014beefa7d * t_609dea5a76;
-    let t_78f9779fb9 = pre.k_0d44c6dadc + t_ce4baad2ca;
-    let t_8764f532f9 = t_609dea5a76 * t_78f9779fb9;
-    let t_400b95cab6 = pre.k_ee321d9ad3 + t_129254ab4b + t_56313c813b + t_8764f532f9;
-    let t_bef112eb6e = t_400b95cab6 * yaw;
-    let t_1e9660a32c = pre.k_a72afb17b2 + t_49b5d9dce9 + t_4dfc17b790 + t_5ec0cc0ad0
-        + t_88e168cb0b + t_8beb9351c2 + t_b88b6b4881 + t_bef112eb6e;
-    let t_e7476f88d2 = pre.k_b17903add3 * t_8f50ad47e7;
-    let t_11fcb9b7ce = pre.k_c3bd00e9ce + t_e7476f88d2;
-    let t_145254724e = t_609dea5a76 * xi2;
-    let t_1d8d814f49 = t_11fcb9b7ce * t_145254724e;
-    let t_1b43c6a762 = t_8693a5ec29 * zeta1;
-    let t_00ad3bd4e8 = pre.k_37cea5a44c * t_1b43c6a762;
-    let t_0f734900d5 = pre.k_e78a1d3e91 * t_eaec3b5d05;
-    let t_52898afca3 = pre.k_0b14d777ca * t_8693a5ec29;
-    let t_5dff481a20 = pre.k_09dfc0a5b2 * t_eaec3b5d05;
-    let t_6e579f4fee = pre.k_2b0e5c1de2 + t_5dff481a20;
-    let t_880791b07d = t_6e579f4fee * xi2;
-    let t_a1dff1b922 = pre.k_8b314cee64 * t_bf94203fd8;
-    let t_bcb505603e = t_52898afca3 + t_880791b07d + t_a1dff1b922;
-    let t_57e6f8f51f = t_511e3bff32 * t_bcb505603e;
-    let t_6390b0ee32 = pre.k_8fbc350043 * t_8693a5ec29;
-    let t_354143e801 = pre.k_9fd08e8a49 + t_0f734900d5 + t_57e6f8f51f + t_6390b0ee32;
-    let t_5135ff6602 = t_354143e801 * yaw;
-    let t_0bf7bdb119 = pre.k_e9b7a39548 * t_bf94203fd8;
-    let t_27c07efe4b = pre.k_be9c39d520 * t_9fb96e079f;
-    let t_7bf532184e = t_0bf7bdb119 + t_27c07efe4b;
-    let t_31cd85df65 = t_7bf532184e * yaw;
-    let t_7bd153311a = pre.k_37ca390e89 * t_eaec3b5d05;
-    let t_d9b64bc478 = pre.k_4d3c24bfe9 * t_ab3740a94a;
-    let t_c738d1ef7d = t_7bd153311a + t_d9b64bc478;
-    let t_a64b7b0bb5 = roll * t_c738d1ef7d;
-    let t_1c621a8dd9 = t_31cd85df65 + t_a64b7b0bb5;
-    let t_7977c1cbbe = t_1c621a8dd9 * xi3;
-    let t_de646a6610 = pre.k_bdba064752 * t_bf94203fd8;
-    let t_3970867e7d = pre.k_f64d3ef293 * t_eaec3b5d05;
-    let t_c6c7cd6d0b = pre.k_3a355f9acf * t_cf6c99a134;
-    let t_3644581629 = t_3970867e7d + t_c6c7cd6d0b;
-    let t_e2f5c10596 = t_3644581629 * t_511e3bff32;
-    let t_9ee569b3bc = t_de646a6610 + t_e2f5c10596;
-    let t_bbf47478cb = roll * t_9ee569b3bc;
-    let t_c3d1287b33 = pre.k_f0257af79b * t_8f50ad47e7;
-    let t_65b8de478e = pre.k_a770753149 + t_c3d1287b33;
-    let t_fee3a89c81 = t_65b8de478e * t_a647d4ce8b;
-    let t_bd6519b8eb = t_00ad3bd4e8 + t_5135ff6602 + t_7977c1cbbe + t_bbf47478cb
-        + t_fee3a89c81;
-    let t_2d33904a0f = t_bd6519b8eb * xi3;
-    let t_489d6feffd = pre.k_ccdb386bdc * t_cf138fe393;
-    let t_095c0fd411 = pre.k_fd6159ce60 + t_489d6feffd;
-    let t_5b981b0075 = t_095c0fd411 * zeta1;
-    let t_17301887fb = pre.k_fbf165d4f6 * t_8693a5ec29;
-    let t_00e63d9101 = pre.k_708df1f821 * t_cf6c99a134;
-    let t_39f34e8b96 = pre.k_e05c07602c * t_609dea5a76;
-    let t_a9a9108bcc = pre.k_b77d6991f4 + t_39f34e8b96;
-    let t_78eddddaf3 = t_609dea5a76 * t_a9a9108bcc;
-    let t_c450be3e99 = pre.k_4e3c4997f7 + t_00e63d9101 + t_78eddddaf3;
-    let t_7966dc959c = t_c450be3e99 * xi2;
-    let t_652b5bc512 = pre.k_30cdb0083a * t_8693a5ec29;
-    let t_486dd3ae50 = pre.k_8df4dc2c0e + t_652b5bc512;
-    let t_d4f1942eeb = t_486dd3ae50 * t_609dea5a76;
-    let t_ef1a6fd5d1 = t_17301887fb + t_7966dc959c + t_d4f1942eeb;
-    let t_996cd8b3a5 = t_ef1a6fd5d1 * yaw;
-    let t_51f5847aec = pre.k_d79041fef5 * t_eaec3b5d05;
-    let t_16a5c7bbd9 = pre.k_2a4119b3dc * t_eaec3b5d05;
-    let t_8c95e01f18 = pre.k_54c2c0edd6 + t_16a5c7bbd9;
-    let t_345b321747 = t_8c95e01f18 * xi2;
-    let t_bad3741756 = pre.k_2d896363f9 * t_bf94203fd8;
-    let t_572de97408 = t_345b321747 + t_bad3741756;
-    let t_613f5e6e1b = t_572de97408 * xi2;
-    let t_711e427815 = pre.k_3b80e6b52a + t_51f5847aec + t_613f5e6e1b;
-    let t_9dd51b0f47 = roll * t_711e427815;
-    let t_829437aceb = pre.k_4b1fe04f15 * t_8f50ad47e7;
-    let t_b91910a67c = pre.k_1acb406bee + t_829437aceb;
-    let t_b2cce92123 = t_8693a5ec29 * t_b91910a67c;
-    let t_f7076ff4a5 = t_609dea5a76 * zeta1;
-    let t_bfa24bfa65 = pre.k_57b98c47b4 * t_f7076ff4a5;
-    let t_ed7c2784a7 = pre.k_7c5fc8e298 + t_1d8d814f49 + t_2d33904a0f + t_5b981b0075
-        + t_996cd8b3a5 + t_9dd51b0f47 + t_b2cce92123 + t_bfa24bfa65;
-    let t_0d401c5c34 = pre.k_5f1ebb93dd * t_cf138fe393;
-    let t_b20b275fb0 = pre.k_01526b1ea9 + t_0d401c5c34;
-    let t_aa8047631a = t_b20b275fb0 * yaw;
-    let t_9bdf346092 = pre.k_7d8b11abf8 * t_cf138fe393;
-    let t_1ca1799daa = pre.k_6b171842ed + t_9bdf346092;
-    let t_c1430f474f = roll * t_1ca1799daa;
-    let t_8e5a806bec = t_aa8047631a + t_c1430f474f;
-    let t_9a179bc952 = zeta1 * zeta1;
-    let t_bd71301ea9 = t_3100017771 * t_3100017771;
-    let t_c62d175f19 = t_9a179bc952 * t_bd71301ea9;
-    let t_64982933fb = pre.k_6c38eaf163 * t_c62d175f19;
-    let t_73f79c079a = pre.k_8de5d43dd1 * t_eaec3b5d05;
-    let t_0b67059f11 = t_64982933fb + t_73f79c079a;
-    let t_e3deaaf487 = roll * t_0b67059f11;
-    let t_c39455a6e5 = t_bf94203fd8 * yaw;
-    let t_f57dc32ce9 = pre.k_15cf159373 * t_c39455a6e5;
-    let t_bb8042f8d5 = t_e3deaaf487 + t_f57dc32ce9;
-    let t_44de5e07b3 = roll * t_bb8042f8d5;
-    let t_4b78b4ee10 = pre.k_b96b533181 * t_c62d175f19;
-    let t_c39cee7d3e = t_047290bc1a * t_bf94203fd8;
-    let t_d8665eabe1 = pre.k_7783e9e982 * t_c39cee7d3e;
-    let t_a3fdc613b9 = roll * t_bf94203fd8;
-    let t_8fa3c345be = pre.k_d089fb7361 * t_a3fdc613b9;
-    let t_b8df82e7a6 = pre.k_654df8e299 * t_eaec3b5d05;
-    let t_06b1c3b597 = pre.k_7d3097153f + t_b8df82e7a6;
-    let t_fe623f9079 = t_06b1c3b597 * yaw;
-    let t_45a4679b61 = t_8fa3c345be + t_fe623f9079;
-    let t_f6c91a7673 = roll * t_45a4679b61;
-    let t_2ef6e76ccb = t_d8665eabe1 + t_f6c91a7673;
-    let t_5717baaee1 = t_2ef6e76ccb * xi3;
-    let t_6dfdaa9add = pre.k_a069231175 * t_eaec3b5d05;
-    let t_4c88685636 = pre.k_ea8f655842 + t_6dfdaa9add;
-    let t_0688b3d147 = roll * t_4c88685636;
-    let t_905941c32a = pre.k_35cc92e661 * t_c39455a6e5;
-    let t_3af663d2df = t_0688b3d147 + t_905941c32a;
-    let t_1756e8cf14 = roll * t_3af663d2df;
-    let t_51839acd9c = t_047290bc1a * t_eaec3b5d05;
-    let t_a9e0e77bf1 = pre.k_b486a5afbd * t_51839acd9c;
-    let t_02ff4a533b = pre.k_b6e7dadfec + t_1756e8cf14 + t_a9e0e77bf1;
+    let t_db4ce83434 = pre.k_aa75727fc5 * yaw;
+    let t_6749d3f9fe = pre.k_8486120d08 + t_8f50ad47e7 + t_db4ce83434;
+    let t_ec721b9e01 = pre.k_bbf32a6fb5 * t_6749d3f9fe;
+    let t_198cfc95f3 = pre.k_7c666e6e49 + t_14c84d0747 + t_222c94f724 + t_5e916ef5ad
+        + t_ec721b9e01;
+    let t_86d6c5c7a2 = pre.k_26e6419615 * roll;
+    let t_080c5582e3 = pre.k_83207bdd9f * t_86d6c5c7a2;
+    let t_d9fed1c1ea = pre.k_e7077eabc4 * roll;
+    let t_41d6909a72 = pre.k_1b208e1cf5 * t_d9fed1c1ea;
+    let t_5d9f70d75e = pre.k_f13b61b731 * roll;
+    let t_c9c9adc9d5 = t_080c5582e3 + t_41d6909a72 + t_5d9f70d75e;
+    let t_18ed5b3a4e = pre.k_1ecd31284d * roll;
+    let t_a2d185a39c = roll * t_cf138fe393;
+    let t_e5594c6c09 = pre.k_f210fe3e20 * t_a2d185a39c;
+    let t_1d3d254977 = t_18ed5b3a4e + t_e5594c6c09;
+    let t_15125499a2 = (-t_609dea5a76) * yaw;
+    let t_6466ba2957 = roll * t_8693a5ec29;
+    let t_f8de43b168 = t_15125499a2 + t_6466ba2957;
+    let t_309b218024 = t_f8de43b168 * t_f8de43b168;
+    let t_0b5c23f0f6 = pre.k_f012cb5875 * t_309b218024;
+    let t_7251b95ce0 = xi3 * yaw;
+    let t_1e7290fc36 = t_7251b95ce0 * t_8693a5ec29;
+    let t_7c3c96dc19 = roll * t_609dea5a76 * xi3;
+    let t_50849c2c93 = t_1e7290fc36 + t_7c3c96dc19;
+    let t_146f9b6a24 = pre.k_dcda33d7e6 * (-t_50849c2c93);
+    let t_9dd843f37c = pre.k_b8020f98ff * t_f8de43b168;
+    let t_0ced27efe5 = t_146f9b6a24 + t_9dd843f37c;
+    let t_2465574b37 = t_0ced27efe5 * (-t_50849c2c93);
+    let t_5dae29fdb9 = pre.h_dff0a30b23 * xi3;
+    let t_d57d1ffa6a = pre.k_0eb6799831 + t_5dae29fdb9;
+    let t_355591a36d = t_609dea5a76 * t_d57d1ffa6a;
+    let t_285df59b28 = pre.k_bc0b12be1a * xi3;
+    let t_45e2722a94 = pre.h_1140a219b9 + t_285df59b28;
+    let t_3d34470fe3 = t_45e2722a94 * t_8693a5ec29;
+    let t_325230a08c = (-t_609dea5a76) * xi2;
+    let t_197b6a7bdf = t_325230a08c * yaw;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_ad191fd3b4 = t_511e3bff32 * (-xi3);
+    let t_11881a3fdf = pre.k_a653a62228 + t_ad191fd3b4;
+    let t_9ce3ce23d3 = t_11881a3fdf * t_609dea5a76;
+    let t_3c68788801 = t_99b46e71ca + t_9ce3ce23d3;
+    let t_879948ff82 = roll * t_3c68788801;
+    let t_2272d9ca1a = pre.k_d19c1fc8fe * yaw;
+    let t_7ddc16eb74 = t_ad191fd3b4 * yaw;
+    let t_63c72ba4eb = t_2272d9ca1a + t_7ddc16eb74;
+    let t_f6fa8f2d30 = t_63c72ba4eb * t_8693a5ec29;
+    let t_4d64b8d46a = t_197b6a7bdf + t_879948ff82 + t_f6fa8f2d30;
+    let t_482cda7a66 = t_4d64b8d46a * t_4d64b8d46a;
+    let t_44fda1a8cf = pre.k_0be1c24820 * t_482cda7a66;
     let t_f3340962e1 = xi3 * xi3;
-    let t_687c20a2e8 = t_02ff4a533b * t_72f1a8122e * t_f3340962e1;
-    let t_0e8dc0245b = t_5717baaee1 + t_687c20a2e8;
-    let t_5114166a18 = t_0e8dc0245b * t_72f1a8122e;
-    let t_031bf2e78d = pre.k_e14d5f1961 * t_eaec3b5d05;
-    let t_f179271bb0 = pre.k_1278129700 * t_c62d175f19;
-    let t_d5dd25e17a = pre.k_ac0dcd4840 + t_031bf2e78d + t_f179271bb0;
-    let t_573ac25c49 = t_047290bc1a * t_d5dd25e17a;
-    let t_1941226fd7 = pre.k_c387419dc6 + t_44de5e07b3 + t_4b78b4ee10 + t_5114166a18
-        + t_573ac25c49;
-    let t_0094666aa3 = pre.k_411e15d9e5 * t_29d27e38be;
-    let t_80a7612721 = pre.k_c0a0c84194 * t_eaec3b5d05;
-    let t_f9bcc98cd4 = pre.k_2a19efb1b2 + t_80a7612721;
-    let t_1546013e63 = t_c004e5c3e3 * t_f9bcc98cd4;
-    let t_66538e53ae = t_0094666aa3 + t_1546013e63;
-    let t_d3a2a88da0 = roll * t_66538e53ae;
-    let t_83b9a2fe67 = t_047290bc1a * t_8cf0a84f34;
-    let t_545ffb58ba = pre.k_ebc318e5b4 * t_83b9a2fe67;
-    let t_8fcac9408f = pre.k_e68a973906 * t_7b6f9c55e2;
-    let t_5084ed509e = pre.k_1573047bf5 * t_eaec3b5d05;
-    let t_568865fe59 = pre.k_344e80cfd3 + t_5084ed509e;
-    let t_c5e9b447d8 = t_568865fe59 * t_a60a120f43;
-    let t_99393b54be = t_8fcac9408f + t_c5e9b447d8;
-    let t_85d42e373b = roll * t_99393b54be;
-    let t_cd44b93e5c = pre.k_060ead1f6b * t_511e3bff32;
-    let t_4bc5289789 = t_545ffb58ba + t_85d42e373b + t_cd44b93e5c;
-    let t_dc84771844 = t_4bc5289789 * t_baaa521035;
-    let t_e576b50be0 = pre.k_24ca3909df * t_463781437c;
-    let t_e413e62b46 = t_d3a2a88da0 + t_dc84771844 + t_e576b50be0;
-    let t_e9ab3e0f05 = pre.k_07e1a40c37 * t_8f50ad47e7;
-    let t_18538c60fd = pre.k_6e8b1da51b + t_e9ab3e0f05;
-    let t_56b718ec98 = t_18538c60fd * t_609dea5a76;
-    let t_1a03053b08 = t_145254724e * t_a7db014ed9;
-    let t_9c30daeade = pre.k_a0e318b61f * t_1a03053b08;
-    let t_a6ed2c36a7 = pre.k_2761bb2b70 * t_a7db014ed9;
-    let t_9026459d24 = pre.k_8ba26df4ae * t_cf6c99a134;
-    let t_04ec539cb6 = pre.k_9618e71089 * t_609dea5a76;
-    let t_5af08d1f6f = pre.k_ca48599672 + t_04ec539cb6;
-    let t_a174099bd3 = t_5af08d1f6f * t_609dea5a76;
-    let t_fcf4649e0a = pre.k_12c3669492 * t_8693a5ec29;
-    let t_231af86d93 = pre.k_e85e33db41 + t_9026459d24 + t_a174099bd3 + t_fcf4649e0a;
-    let t_bb59dc6d68 = t_231af86d93 * yaw;
-    let t_59df48d1c0 = pre.k_c77cd09d4c * t_cf6c99a134;
-    let t_c4c07e8f50 = pre.k_46f31ef675 * t_8693a5ec29;
-    let t_da6a4ee1cd = pre.k_c26ba5e394 * t_eaec3b5d05;
-    let t_0377481d7e = pre.k_8ffe7271b0 + t_59df48d1c0 + t_c4c07e8f50 + t_da6a4ee1cd;
-    let t_073bcc6b00 = roll * t_0377481d7e;
-    let t_4d37846a82 = pre.k_29af7a4538 * t_8f50ad47e7;
-    let t_e30f418d06 = pre.k_ae13b395d8 + t_4d37846a82;
-    let t_1054fc462d = t_8693a5ec29 * t_e30f418d06;
-    let t_2da65e6f3c = pre.k_a4a93c1d7a * t_a20e7c38e6;
-    let t_ba1251a40e = pre.k_3a5f8afeb7 * t_8693a5ec29;
-    let t_3753ae74ac = pre.k_26b0192f52 + t_ba1251a40e;
-    let t_3234579dec = t_3753ae74ac * t_609dea5a76;
-    let t_9eee096fed = pre.k_0857ae6935 * t_8693a5ec29;
-    let t_d43dc56cc0 = t_2da65e6f3c + t_3234579dec + t_9eee096fed;
-    let t_171185f2d5 = t_d43dc56cc0 * yaw;
-    let t_9e6aa53048 = pre.k_bf11839408 * t_eaec3b5d05;
-    let t_38d8017eb1 = pre.k_f93faa7ab4 + t_9e6aa53048;
-    let t_9280b84fda = t_38d8017eb1 * t_a60a120f43;
-    let t_98e09656a8 = pre.k_ace11b3f6b * t_7b6f9c55e2;
-    let t_6313127ff8 = t_9280b84fda + t_98e09656a8;
-    let t_2d8849eba1 = t_6313127ff8 * xi3;
-    let t_887aa6fb42 = t_073bcc6b00 + t_1054fc462d + t_171185f2d5 + t_2d8849eba1;
-    let t_c444d05db4 = t_887aa6fb42 * t_baaa521035;
-    let t_86833cc44c = pre.k_bf340ca3d0 * t_8693a5ec29;
-    let t_29b390235f = pre.k_35a6e2126a + t_86833cc44c;
-    let t_3847c9cd94 = t_29b390235f * t_609dea5a76;
-    let t_3eb040474e = pre.k_3d96e4218e * t_a20e7c38e6;
-    let t_9d56eef963 = pre.k_f5453830d8 * t_a7db014ed9 * yaw;
-    let t_4861e5fe75 = t_a7db014ed9 * t_cf138fe393;
-    let t_8fb3583531 = pre.k_504ee866dd * t_4861e5fe75;
-    let t_c03db29bb6 = pre.k_8bd9f4b96e * t_3100017771;
-    let t_bc0e01826d = t_8fb3583531 + t_c03db29bb6;
-    let t_feff086a57 = t_bc0e01826d * zeta1;
-    let t_3d994f0b96 = t_3847c9cd94 + t_3eb040474e + t_9d56eef963 + t_feff086a57;
-    let t_d64e0f8614 = roll * t_3d994f0b96;
-    let t_97d14c331b = t_8693a5ec29 * t_a7db014ed9;
-    let t_dc8ca44062 = pre.k_c7db7c8bd1 * t_97d14c331b;
-    let t_791afd09e9 = t_a647d4ce8b * t_a7db014ed9;
-    let t_2119a5d97a = pre.k_c7a2d36ba9 * t_791afd09e9;
-    let t_7b2314b59f = pre.k_30dcd7027a * t_29d27e38be;
-    let t_981b158769 = pre.k_5589715ec6 * t_eaec3b5d05;
-    let t_244590d55a = pre.k_76466526d5 + t_981b158769;
-    let t_a934ec23fc = t_244590d55a * t_c004e5c3e3;
-    let t_7ab203a7b7 = t_2119a5d97a + t_7b2314b59f + t_a934ec23fc;
-    let t_f15b49f1da = t_7ab203a7b7 * xi3;
-    let t_310371d2e6 = t_56b718ec98 + t_9c30daeade + t_a6ed2c36a7 + t_bb59dc6d68
-        + t_c444d05db4 + t_d64e0f8614 + t_dc8ca44062 + t_f15b49f1da;
-    let t_403de1f899 = pre.k_3fcbbee9b5 * t_cdc2292fff;
-    let t_8f6a27a8a2 = pre.k_459fff434e * t_cf6c99a134;
-    let t_b57af4eace = pre.k_10eb32942f * t_eaec3b5d05;
-    let t_0008214d13 = t_403de1f899 + t_8f6a27a8a2 + t_b57af4eace;
-    let t_134c98f083 = roll * t_0008214d13;
-    let t_160e99ecd3 = pre.k_6234d83c81 * t_609dea5a76 * t_a7db014ed9;
-    let t_5057c7adb9 = pre.k_6e065b5ac1 * t_bf94203fd8;
-    let t_87df18181b = pre.k_8e004fc34c * t_eaec3b5d05;
-    let t_bff726e4ee = pre.k_19a5000de2 + t_87df18181b;
-    let t_814c453944 = t_bff726e4ee * xi2;
-    let t_d1ccc3c22d = t_5057c7adb9 + t_814c453944;
-    let t_23efd104f0 = roll * t_d1ccc3c22d;
-    let t_997b44bf1d = pre.k_3759196e05 * t_8f50ad47e7;
-    let t_71bec0ec2a = pre.k_e42ea5ce3e + t_997b44bf1d;
-    let t_2e707650b9 = t_609dea5a76 * t_71bec0ec2a;
-    let t_494a14b831 = pre.k_04485c92b0 * t_29d27e38be;
-    let t_214442c635 = t_8cf0a84f34 * yaw;
-    let t_ee2298b4bc = pre.k_5312b4c22b * t_214442c635;
-    let t_50e8622354 = t_494a14b831 + t_ee2298b4bc;
-    let t_b3d36671f6 = t_50e8622354 * xi3;
-    let t_67488acb21 = pre.k_e26f7f16ea * t_609dea5a76;
-    let t_bc34c62ea7 = pre.k_6d2dd51d25 + t_67488acb21;
-    let t_63a6db8cc7 = t_609dea5a76 * t_bc34c62ea7;
-    let t_e38ec51244 = pre.k_fd0281cdaf * t_cf6c99a134;
-    let t_c194df2f25 = t_63a6db8cc7 + t_e38ec51244;
-    let t_b6232b2249 = t_c194df2f25 * yaw;
-    let t_8e223b2bc8 = t_23efd104f0 + t_2e707650b9 + t_b3d36671f6 + t_b6232b2249;
-    let t_24ebdc7a49 = t_8e223b2bc8 * t_baaa521035;
-    let t_79aa52248e = pre.k_c9c37a622b * t_a7db014ed9 * t_f4f6cdc134;
-    let t_870423f4ea = pre.k_46525232fc * t_2d9d350974;
-    let t_fc9beb89f2 = pre.k_05c13460e8 * t_7b6f9c55e2;
-    let t_f3d2b1b746 = t_79aa52248e + t_870423f4ea + t_fc9beb89f2;
-    let t_581d010ea1 = t_f3d2b1b746 * xi3;
-    let t_6cab41ae43 = pre.k_1fca1c7e03 * t_8f50ad47e7;
-    let t_e3e60cd3c5 = pre.k_79c1a24462 + t_6cab41ae43;
-    let t_a743dd09de = t_8693a5ec29 * t_e3e60cd3c5;
-    let t_caeafdd45f = pre.k_22831f9113 * t_99b46e71ca * t_a7db014ed9;
-    let t_d08a1a4868 = pre.k_6f4f92b3b6 * t_a7db014ed9;
-    let t_5346efb472 = pre.k_d6df4582d4 * t_eaec3b5d05;
-    let t_6d3b60c2f5 = pre.k_484c73be32 + t_5346efb472;
-    let t_2b6a4654ba = t_6d3b60c2f5 * xi2;
-    let t_3949937d03 = pre.k_20b58e167a * t_4861e5fe75;
-    let t_474e0eb04f = pre.k_094bc9c86a * t_3100017771;
-    let t_d4c706da76 = t_3949937d03 + t_474e0eb04f;
-    let t_58503fee44 = t_d4c706da76 * zeta1;
-    let t_ac5e59b477 = pre.k_fe9fdd90bf * t_8693a5ec29;
-    let t_e5546bce7e = pre.k_ba48dc7fb0 * t_bf94203fd8;
-    let t_28845ddd21 = t_2b6a4654ba + t_58503fee44 + t_ac5e59b477 + t_e5546bce7e;
-    let t_fe8f1d1239 = t_28845ddd21 * yaw;
-    let t_d5b0cc25e8 = t_134c98f083 + t_160e99ecd3 + t_24ebdc7a49 + t_581d010ea1
-        + t_a743dd09de + t_caeafdd45f + t_d08a1a4868 + t_fe8f1d1239;
-    let t_72b04ff0fe = pre.k_99c7d2390b * t_4861e5fe75;
-    let t_b3c6a22bf8 = pre.k_311ec84ebd * t_047290bc1a * t_4861e5fe75;
-    let t_5adcde80df = roll * roll;
-    let t_eb7c123200 = pre.k_636b883304 * t_4861e5fe75 * t_5adcde80df;
-    let t_3ea0712328 = t_72b04ff0fe + t_b3c6a22bf8 + t_eb7c123200;
-    let t_25e9884ba5 = pre.k_db1b9c1f4b * t_eaec3b5d05;
-    let t_29ba178d16 = pre.k_782c357f76 + t_25e9884ba5;
-    let t_9d0a05ce50 = t_29ba178d16 * t_eb103ff6da;
-    let t_dbf96e8fd2 = pre.k_6d38956831 * t_eaec3b5d05;
-    let t_8385fbdc87 = pre.k_c9c6303cb4 + t_9d0a05ce50 + t_dbf96e8fd2;
-    let t_7530bc7244 = roll * t_8385fbdc87;
-    let t_2e7295c272 = pre.k_37d732c50b * t_bf94203fd8;
-    let t_dc06d887ed = pre.k_a7a7e3baf5 * t_9fb96e079f;
-    let t_b4212f0c93 = t_2e7295c272 + t_dc06d887ed;
-    let t_7c9ba7174e = t_b4212f0c93 * yaw;
-    let t_357948f2b7 = t_7530bc7244 + t_7c9ba7174e;
-    let t_0ffe3bcd0b = roll * t_357948f2b7;
-    let t_44d3b94bd0 = pre.k_8a0370bab0 * t_eaec3b5d05;
-    let t_db294286e7 = pre.k_e04b0a0be9 * t_ab3740a94a;
-    let t_01655672c9 = t_44d3b94bd0 + t_db294286e7;
-    let t_261738c092 = t_01655672c9 * t_047290bc1a;
+    let t_8bbbbb46de = pre.k_7b22dced88 * t_f3340962e1;
+    let t_443b3e7cdf = pre.k_2dce00cba1 + t_ad191fd3b4;
+    let t_832c57511c = t_443b3e7cdf * t_8693a5ec29;
+    let t_abb8d61312 = pre.k_60d88e9103 + t_325230a08c + t_832c57511c;
+    let t_0e7d01e6de = t_abb8d61312 * t_abb8d61312;
+    let t_9d340f041d = pre.k_f7eef28a42 * t_0e7d01e6de;
+    let t_5a46bfcf8d = t_60614118a9 * t_60614118a9;
+    let t_e4d3a4cea4 = pre.k_0d729a3932 * t_5a46bfcf8d;
+    let t_583664959e = pre.h_fa4f7316bd + t_0b5c23f0f6 + t_2465574b37 + t_355591a36d
+        + t_3d34470fe3 + t_44fda1a8cf + t_8bbbbb46de + t_9d340f041d + t_e4d3a4cea4;
+    let t_5f2964b732 = t_609dea5a76 * t_baaa521035;
+    let t_9ce2048ad1 = t_a7db014ed9 * yaw;
+    let t_515800e957 = t_8693a5ec29 + t_9ce2048ad1;
+    let t_31cf938c5b = t_5f2964b732 - t_515800e957;
+    let t_0b645b2c1b = pre.k_3ec62c74af * t_31cf938c5b * t_abb8d61312;
+    let t_3d65a07d36 = t_609dea5a76 * yaw;
+    let t_47242c2892 = t_3d65a07d36 * t_baaa521035;
+    let t_7b2e926adf = t_8693a5ec29 * yaw;
+    let t_838a8e4e79 = roll * t_b00b061b7f;
+    let t_b19c394557 = t_7b2e926adf + t_838a8e4e79;
+    let t_4ed3a41a89 = t_47242c2892 + t_a7db014ed9 - t_b19c394557;
+    let t_57afdc9f3f = pre.k_73f35194a5 * t_4d64b8d46a * t_4ed3a41a89;
+    let t_b04d6bd35b = pre.k_a7a42482d5 * t_60614118a9 * t_f8ba44c537;
+    let t_f13f8f648d = t_0b645b2c1b + t_57afdc9f3f + t_b04d6bd35b;
+    let t_2609bf7113 = pre.k_983dce8457 * t_511e3bff32 * t_60614118a9;
+    let t_57972f7828 = pre.h_027e90dfcf + t_2609bf7113;
+    let t_415db7d0bc = t_57972f7828 * t_8693a5ec29;
+    let t_88044a8803 = pre.k_8d4b2f999b * t_511e3bff32 * t_abb8d61312;
+    let t_32df3e0a30 = pre.k_b5e64f0697 + t_88044a8803;
+    let t_470fa3b8ef = t_32df3e0a30 * t_609dea5a76;
+    let t_fc8d9a3a98 = roll * (-t_8693a5ec29);
+    let t_80117c628c = t_3d65a07d36 + t_fc8d9a3a98;
+    let t_a5db5790f2 = pre.k_3cb22d7420 * t_80117c628c * (-t_50849c2c93);
+    let t_d7a45c49f9 = pre.k_49c77dc17b * t_80117c628c * t_f8de43b168;
+    let t_01e6e960b6 = t_511e3bff32 * t_fc8d9a3a98;
+    let t_84862da91a = t_3d65a07d36 * t_511e3bff32;
+    let t_303c60c98f = t_01e6e960b6 + t_84862da91a;
+    let t_de8dc86b2f = pre.k_3d4957bba7 * t_303c60c98f * t_4d64b8d46a;
+    let t_f8bcac6f53 = pre.k_ba76185ddc + t_415db7d0bc + t_470fa3b8ef + t_a5db5790f2
+        + t_d7a45c49f9 + t_de8dc86b2f;
+    let t_0a91920faa = pre.k_c78476b621 * t_60614118a9 * t_6749d3f9fe;
+    let t_0bcd1bbf1c = pre.k_ee321d9ad3 * yaw;
+    let t_201c6f799a = pre.k_077ba1169b * t_23018eee84;
+    let t_35d3e3ca34 = pre.k_36e12b62c3 * zeta1;
+    let t_a38db44c87 = pre.k_02fcdb0a6c * (-t_50849c2c93);
+    let t_e9763ca79f = pre.k_e982751ea2 * t_f8de43b168;
+    let t_e34147dae0 = t_a38db44c87 + t_e9763ca79f;
+    let t_ca02d0e741 = t_e34147dae0 * xi3;
+    let t_921d987dd8 = t_201c6f799a + t_35d3e3ca34 + t_ca02d0e741;
+    let t_18b964e086 = t_8693a5ec29 * t_921d987dd8;
+    let t_4eccaed4c7 = pre.k_e0e905a237 * t_f8de43b168;
+    let t_83da91b1e6 = pre.k_1ff6e7271d * (-t_50849c2c93);
+    let t_2d23dd849a = pre.k_868a139d14 * t_f8de43b168;
+    let t_2e9cfb6013 = pre.k_87703aa290 * t_23018eee84;
+    let t_9a0c939aa5 = pre.k_e8130efc0a * zeta1;
+    let t_8add06b7a1 = t_2e9cfb6013 + t_9a0c939aa5;
+    let t_4465c22d80 = t_8add06b7a1 * xi3;
+    let t_9f744f3fce = pre.k_dff7560fde * (-t_50849c2c93);
+    let t_1442a1d4da = t_2d23dd849a + t_4465c22d80 + t_9f744f3fce;
+    let t_99c234b7ca = t_1442a1d4da * t_609dea5a76;
+    let t_a79e1eb5df = pre.h_b4dc68e5dd * zeta1;
+    let t_385a4978f9 = pre.k_40b62a10f5 + t_ad191fd3b4;
+    let t_8040a433c4 = t_385a4978f9 * t_8693a5ec29;
+    let t_3a27cc20f9 = pre.k_58e57952b9 + t_325230a08c + t_8040a433c4;
+    let t_af1784e2e0 = pre.k_74fcefdcaa * t_3a27cc20f9 * t_4d64b8d46a;
+    let t_b454ea40f0 = pre.h_4378cac724 * t_23018eee84;
+    let t_87f807c1c5 = pre.k_a72afb17b2 + t_0a91920faa + t_0bcd1bbf1c + t_18b964e086
+        + t_4eccaed4c7 + t_83da91b1e6 + t_99c234b7ca + t_a79e1eb5df + t_af1784e2e0
+        + t_b454ea40f0;
+    let t_1c7be56ab6 = pre.k_d539ad90e0 * t_60614118a9 * t_86d6c5c7a2;
+    let t_4032275198 = pre.k_575d97a612 * t_d9fed1c1ea;
+    let t_ab0bc1b588 = pre.k_b135827d9a * t_f8de43b168;
+    let t_ae3281d903 = pre.k_9fef7054e0 * (-t_50849c2c93);
+    let t_010f154e2d = t_4032275198 + t_ab0bc1b588 + t_ae3281d903;
+    let t_a361087591 = t_010f154e2d * xi3;
+    let t_ee84fde1af = pre.k_57b98c47b4 * zeta1;
+    let t_1e895fc983 = t_a361087591 + t_ee84fde1af;
+    let t_2417cf9405 = t_1e895fc983 * t_609dea5a76;
+    let t_48ce14107b = pre.k_fd6159ce60 * zeta1;
+    let t_67c1a4f370 = pre.k_2acb1df45f * t_f8de43b168;
+    let t_7b4fe86fed = pre.k_59f492971e * (-t_50849c2c93);
+    let t_f25649ceb6 = t_67c1a4f370 + t_7b4fe86fed;
+    let t_6cba1431e4 = pre.k_80a1c06539 * t_f25649ceb6;
+    let t_58e972f78d = pre.k_37cea5a44c * xi3 * zeta1;
+    let t_64b8eb1711 = pre.k_49909a7cf3 * t_f8de43b168;
+    let t_6d9b36936a = pre.k_d88c38aa54 * t_d9fed1c1ea;
+    let t_a6ac415eab = pre.k_7efbb1bb74 * (-t_50849c2c93);
+    let t_83dd489026 = t_58e972f78d + t_64b8eb1711 + t_6d9b36936a + t_a6ac415eab;
+    let t_a53211120c = t_83dd489026 * t_8693a5ec29;
+    let t_bdc6ba7bd4 = pre.k_9024b57345 + t_a10ed5bcf8;
+    let t_9dadde69e9 = t_609dea5a76 * t_bdc6ba7bd4;
+    let t_c811a6bf0b = pre.k_01ca2e3417 + t_9dadde69e9 + t_f35fa7d120;
+    let t_ae6433534a = pre.k_ae315bb744 * t_4d64b8d46a * t_c811a6bf0b;
+    let t_e251a61952 = (-zeta1) * t_cf138fe393;
+    let t_202b786be7 = pre.k_2c2fd5d7f6 + t_e251a61952;
+    let t_b6fee4aee6 = pre.k_dfd49a787b * t_202b786be7 * t_abb8d61312;
+    let t_e667d49244 = pre.h_df5dbe535e * t_d9fed1c1ea;
+    let t_f53722c1cc = pre.k_3b80e6b52a * roll;
+    let t_501874a75f = t_1c7be56ab6 + t_2417cf9405 + t_48ce14107b + t_6cba1431e4
+        + t_a53211120c + t_ae6433534a + t_b6fee4aee6 + t_e667d49244 + t_f53722c1cc;
+    let t_01b148c3c9 = pre.k_cc3a03ef04 * t_f8de43b168;
+    let t_07817b5fe2 = pre.k_9d108f4c44 * (-t_50849c2c93);
+    let t_0ca0e661fe = pre.h_64280893a2 * roll;
+    let t_b41944dc36 = pre.k_7bda620f42 * t_abb8d61312 * t_cf138fe393;
+    let t_bd015c8796 = pre.k_01526b1ea9 + t_b41944dc36;
+    let t_1ba27f30a6 = t_bd015c8796 * yaw;
+    let t_a0c967d776 = pre.k_77967816c6 * xi3 * yaw;
+    let t_a14e5d56ce = pre.k_482092fcb6 * roll;
+    let t_560c091f80 = t_a0c967d776 + t_a14e5d56ce;
+    let t_e520938995 = t_560c091f80 * t_8693a5ec29;
+    let t_4d3f1e98d9 = pre.k_61b9e20259 * roll * t_60614118a9;
+    let t_ca0f2eb3e9 = pre.k_878f48e13c * t_4d64b8d46a;
+    let t_3be0c6d13b = t_4d3f1e98d9 + t_ca0f2eb3e9;
+    let t_e97007c0cc = t_3be0c6d13b * t_cf138fe393;
+    let t_f5ccfa17df = roll * xi3;
+    let t_75594889e4 = pre.k_2a93e14562 * t_f5ccfa17df;
+    let t_ad24b4a30c = pre.k_e18eb1a240 * yaw;
+    let t_39717dd7b3 = t_75594889e4 + t_ad24b4a30c;
+    let t_fd3dc49981 = t_39717dd7b3 * t_609dea5a76;
+    let t_2b395c0b4f = t_01b148c3c9 + t_07817b5fe2 + t_0ca0e661fe + t_1ba27f30a6
+        + t_e520938995 + t_e97007c0cc + t_fd3dc49981;
+    let t_8958f89b87 = t_f8ba44c537 * t_f8ba44c537;
+    let t_84e3c6d953 = pre.k_c6672ccf47 * t_8958f89b87;
+    let t_b94fff6b36 = t_31cf938c5b * t_31cf938c5b;
+    let t_927fac99ed = pre.k_5eda46bcc9 * t_b94fff6b36;
+    let t_cd0619e28a = t_4ed3a41a89 * t_4ed3a41a89;
+    let t_fe97c1ee4b = pre.k_33e418de3d * t_cd0619e28a;
+    let t_31f827a2af = t_84e3c6d953 + t_927fac99ed + t_fe97c1ee4b;
+    let t_1d6aed8145 = pre.k_0ed1232b40 * t_303c60c98f * t_4ed3a41a89;
+    let t_772555f9bf = pre.k_05913856b7 * t_31cf938c5b * t_511e3bff32 * t_609dea5a76;
+    let t_d6d93b97c4 = pre.k_d0f1fbd79b * t_511e3bff32 * t_8693a5ec29 * t_f8ba44c537;
+    let t_5f841b6fb0 = t_1d6aed8145 + t_772555f9bf + t_d6d93b97c4;
+    let t_284916d909 = pre.k_397eed9007 * t_3a27cc20f9 * t_4ed3a41a89;
+    let t_ad053ae435 = pre.k_354ce13413 * t_6749d3f9fe * t_f8ba44c537;
+    let t_db27fc2e61 = t_284916d909 + t_ad053ae435;
+    let t_764fb1ad8d = pre.k_e77408fef8 * t_4ed3a41a89 * t_c811a6bf0b;
+    let t_b66857af89 = pre.k_e3a0ec2aeb * t_202b786be7 * t_31cf938c5b;
+    let t_c2fab40c50 = pre.k_31cf2a0bf7 * t_86d6c5c7a2 * t_f8ba44c537;
+    let t_facb841830 = t_764fb1ad8d + t_b66857af89 + t_c2fab40c50;
+    let t_f0e78b19c1 = pre.k_0b93e0bae2 * roll * t_f8ba44c537;
+    let t_ffaffe724d = pre.k_75a1fa0fe0 * t_4ed3a41a89;
+    let t_4a3073eaea = t_f0e78b19c1 + t_ffaffe724d;
+    let t_6e241e865a = t_4a3073eaea * t_cf138fe393;
+    let t_e0570f62f5 = pre.k_399f9921ed * t_31cf938c5b * t_cf138fe393 * yaw;
+    let t_b66f48b53f = t_6e241e865a + t_e0570f62f5;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
     let t_d893a50fe2 = pre.k_ca4ef266d6 * t_eb103ff6da;
-    let t_65b7e9c289 = pre.k_e008fdf413 + t_0ffe3bcd0b + t_261738c092 + t_d893a50fe2;
-    let t_d27fb9a8cc = pre.k_264de74d28 * t_bf94203fd8;
-    let t_f2499f277f = pre.k_adfe5e4472 * t_9fb96e079f;
-    let t_2e49a7072f = t_d27fb9a8cc + t_f2499f277f;
-    let t_e86bcc5019 = t_2e49a7072f * yaw;
-    let t_ca899458d1 = pre.k_12c6826cf8 * t_eaec3b5d05;
-    let t_dfc22e9181 = pre.k_9f37c0ee33 + t_ca899458d1;
-    let t_53fd5b9c6a = t_dfc22e9181 * t_eb103ff6da;
-    let t_dee11cbd59 = pre.k_5d934e540a * t_eaec3b5d05;
-    let t_c858a93b4f = pre.k_3014ce9e3f + t_53fd5b9c6a + t_dee11cbd59;
-    let t_f47d6c76f9 = roll * t_c858a93b4f;
-    let t_f9bdd980b0 = t_e86bcc5019 + t_f47d6c76f9;
-    let t_0aafab8f34 = t_f9bdd980b0 * xi3;
-    let t_68891f5b56 = pre.k_aacaf432d4 * t_8693a5ec29;
-    let t_0f3bcde7a0 = pre.k_fd9f3c5d93 * t_8693a5ec29;
-    let t_ebdf96e32f = pre.k_5b0f4a00c9 + t_0f3bcde7a0;
-    let t_32f84f64d0 = t_609dea5a76 * t_ebdf96e32f;
-    let t_dadbea0087 = pre.k_b4b0b293ad * t_8693a5ec29;
-    let t_fa6c19e9a2 = pre.k_68ec88f9f0 * t_a20e7c38e6;
-    let t_c82cfd1a09 = t_32f84f64d0 + t_dadbea0087 + t_fa6c19e9a2;
-    let t_80fcb654d7 = t_511e3bff32 * t_c82cfd1a09;
-    let t_392f12600b = pre.k_417ab0da1a * t_609dea5a76;
-    let t_303c6097f4 = pre.k_b6f18655df + t_392f12600b;
-    let t_e7a0de1704 = t_303c6097f4 * t_609dea5a76;
-    let t_6c22edb73d = t_68891f5b56 + t_80fcb654d7 + t_e7a0de1704;
-    let t_155a6c2d1e = t_6c22edb73d * yaw;
-    let t_4c4d58ac69 = pre.k_71f65c6aab * t_8f50ad47e7;
-    let t_3d3745c157 = pre.k_71a0b9cfdf + t_4c4d58ac69;
-    let t_2d70b6e089 = t_3d3745c157 * t_a647d4ce8b;
+    let t_fa0593ae96 = t_80117c628c * t_80117c628c;
+    let t_ecac2406d4 = pre.k_310aea81bf * t_fa0593ae96;
+    let t_dea5ca739a = t_303c60c98f * t_303c60c98f;
+    let t_fb8f6ed926 = pre.k_d28298b288 * t_dea5ca739a;
+    let t_394a5bd8c4 = pre.k_e008fdf413 + t_d893a50fe2 + t_ecac2406d4 + t_fb8f6ed926;
+    let t_03dd87ccc5 = pre.k_80ff8d452c * t_23018eee84;
+    let t_87e96c52f0 = t_80117c628c * xi3;
+    let t_79ebcc8b65 = pre.k_aa678c14dc * t_87e96c52f0;
+    let t_b21956c6f8 = pre.k_b7bf2588fe * t_511e3bff32 * t_6749d3f9fe;
     let t_d62be0b60d = pre.k_0671962fb1 * zeta1;
-    let t_04ce8aa17d = pre.k_c583fd71d5 + t_d62be0b60d;
-    let t_82a49979b9 = t_04ce8aa17d * t_8693a5ec29;
-    let t_28f6453661 = pre.k_a81ab1c500 * t_8693a5ec29;
-    let t_92f0115add = pre.k_d362cd77be * t_bf94203fd8;
-    let t_2d90a58e49 = pre.k_ddbd40ab81 * t_cf6c99a134;
-    let t_9e96bb65f8 = pre.k_8a4ecfe2dd * t_8693a5ec29;
-    let t_b1b4bac22a = pre.k_9db34a618a * t_eaec3b5d05;
-    let t_250eef63f0 = pre.k_61fad0adc9 + t_2d90a58e49 + t_9e96bb65f8 + t_b1b4bac22a;
-    let t_f2201016b2 = t_250eef63f0 * t_511e3bff32;
-    let t_2e387749c0 = t_28f6453661 + t_92f0115add + t_f2201016b2;
-    let t_d605dbcb98 = roll * t_2e387749c0;
-    let t_debeb99448 = t_0aafab8f34 + t_155a6c2d1e + t_2d70b6e089 + t_82a49979b9
-        + t_d605dbcb98;
-    let t_5f546ec8fc = pre.k_d7e9834cde * t_f7076ff4a5;
-    let t_6e31dbce33 = pre.k_55f2cb56d1 * t_eaec3b5d05;
-    let t_2fdd5f90fa = pre.k_beb8cb0b2f * t_eaec3b5d05;
-    let t_ad614add83 = pre.k_7b1e270893 + t_2fdd5f90fa;
-    let t_042ada8d4d = t_ad614add83 * xi2;
-    let t_584255b3e5 = pre.k_3c1190e0a3 * t_bf94203fd8;
-    let t_13ce627dca = t_042ada8d4d + t_584255b3e5;
-    let t_bc312ad15a = t_13ce627dca * t_511e3bff32;
-    let t_d5879b7536 = pre.k_6e04aae736 + t_6e31dbce33 + t_bc312ad15a;
-    let t_656be9ddc0 = roll * t_d5879b7536;
-    let t_3169511371 = pre.k_ce94a1492d * t_8693a5ec29;
-    let t_779a49e648 = pre.k_9b80963225 + t_3169511371;
-    let t_20f9dcdbea = t_609dea5a76 * t_779a49e648;
-    let t_8bd8470943 = pre.k_9579d66af1 * t_609dea5a76;
-    let t_441bcfd584 = pre.k_38f0c61ce5 + t_8bd8470943;
-    let t_4931082dd1 = t_441bcfd584 * t_609dea5a76;
-    let t_5ba855a65d = pre.k_290273f2e6 * t_cf6c99a134;
-    let t_71c3607345 = t_4931082dd1 + t_5ba855a65d;
-    let t_5de99f5033 = t_511e3bff32 * t_71c3607345;
-    let t_80f820f1b7 = t_20f9dcdbea + t_5de99f5033;
-    let t_b6701f7df0 = t_80f820f1b7 * yaw;
-    let t_316a1cf5f3 = pre.k_475ccf45f3 * t_ab3740a94a;
-    let t_c433ce2fdd = pre.k_6f4bd858fa * t_eaec3b5d05;
-    let t_9b5069ceaa = t_316a1cf5f3 + t_c433ce2fdd;
-    let t_3a6b083a89 = t_9b5069ceaa * yaw;
-    let t_9c60421140 = pre.k_04cdd6faac * t_bf94203fd8;
-    let t_fc06603b35 = pre.k_0cfc56fb81 * t_9fb96e079f;
-    let t_15c3a86e6e = t_9c60421140 + t_fc06603b35;
-    let t_fedbdb09b1 = roll * t_15c3a86e6e;
-    let t_cd5d928a7e = t_3a6b083a89 + t_fedbdb09b1;
-    let t_c5488ad51f = t_cd5d928a7e * xi3;
-    let t_a597aff4ed = pre.k_842bc1513d * t_8f50ad47e7;
-    let t_8c7f178f4a = pre.k_da499b5355 + t_a597aff4ed;
-    let t_e7248b6159 = t_8c7f178f4a * t_f4f6cdc134;
-    let t_a620faca5b = t_5f546ec8fc + t_656be9ddc0 + t_b6701f7df0 + t_c5488ad51f
-        + t_e7248b6159;
-    let t_57bbca234c = pre.k_34fdfcf135 * t_8693a5ec29;
-    let t_3f33dfa076 = pre.k_d281939916 * t_609dea5a76;
-    let t_a1662f1bd4 = pre.k_98dcc75b93 + t_3f33dfa076;
-    let t_621c9ea8b8 = t_609dea5a76 * t_a1662f1bd4;
-    let t_c38c0b777c = pre.k_392468b1f2 * t_8693a5ec29;
-    let t_0593987858 = pre.k_800ba8389a + t_c38c0b777c;
-    let t_376a3e3342 = t_0593987858 * t_609dea5a76;
-    let t_d3e4801861 = pre.k_728d28b3a6 * t_a20e7c38e6;
-    let t_f35fc962b1 = t_376a3e3342 + t_d3e4801861;
-    let t_63cc593085 = t_f35fc962b1 * xi2;
-    let t_63806be67f = pre.k_e2e7667afb * t_cf138fe393;
-    let t_0c2b6ba8ce = t_cf138fe393 * t_cf138fe393;
-    let t_2294f53589 = pre.k_40a04a9e8a * t_0c2b6ba8ce;
-    let t_935e94d1c3 = pre.k_49e3e37bbb + t_2294f53589;
-    let t_ac90d0f3e5 = t_935e94d1c3 * zeta1;
-    let t_58a7048d5c = pre.k_cd759f4fe0 + t_63806be67f + t_ac90d0f3e5;
-    let t_7598a112a1 = t_58a7048d5c * zeta1;
-    let t_fe5500339e = pre.k_fedbaa8030 * t_cf138fe393;
-    let t_0e40863b29 = pre.k_179bd6f275 + t_fe5500339e;
-    let t_be22a3a266 = t_0e40863b29 * zeta1;
+    let t_13ef42d96b = t_03dd87ccc5 + t_79ebcc8b65 + t_b21956c6f8 + t_d62be0b60d;
+    let t_25981071e9 = t_13ef42d96b * t_8693a5ec29;
+    let t_baba1f5ba5 = pre.k_a8d5a220fa * t_303c60c98f * t_3a27cc20f9;
+    let t_e81fb41cfa = pre.k_3086925491 * t_609dea5a76 * t_80117c628c;
+    let t_f8951b0c7e = pre.k_5ce2144050 * t_80117c628c;
+    let t_2a86b89b54 = t_25981071e9 + t_baba1f5ba5 + t_e81fb41cfa + t_f8951b0c7e;
+    let t_1c0ec458d8 = pre.k_01bd64ede6 * t_303c60c98f * t_c811a6bf0b;
+    let t_2f702e74ea = pre.k_bf37ac300e * t_80117c628c;
+    let t_4ec2559ca0 = pre.k_443d86aa43 * t_511e3bff32 * t_86d6c5c7a2;
+    let t_927d8e6f30 = pre.k_3fb6d0ca16 * t_d9fed1c1ea;
+    let t_8bf7544dfe = t_2f702e74ea + t_4ec2559ca0 + t_927d8e6f30;
+    let t_5e21562662 = t_8693a5ec29 * t_8bf7544dfe;
+    let t_5fec62ed1c = pre.h_82df84f6d2 * t_80117c628c;
+    let t_4c61ea392f = pre.k_ca42a27dd9 * t_87e96c52f0;
+    let t_70c3a1fd70 = pre.k_49d3ddb279 * t_202b786be7 * t_511e3bff32;
+    let t_ec10c3598e = pre.k_d7e9834cde * zeta1;
+    let t_9930423ad3 = t_4c61ea392f + t_70c3a1fd70 + t_ec10c3598e;
+    let t_bb03199e4e = t_609dea5a76 * t_9930423ad3;
+    let t_fa7011628a = t_1c0ec458d8 + t_5e21562662 + t_5fec62ed1c + t_bb03199e4e;
+    let t_0696adbc41 = pre.k_803b98f95b * t_303c60c98f * t_cf138fe393;
+    let t_4092fbe61e = pre.k_1d5b762d93 * t_80117c628c;
+    let t_2130d5f945 = pre.k_3186dd1920 * roll;
+    let t_a60a120f43 = roll * t_511e3bff32;
+    let t_87d4664c14 = pre.k_4bba201cd3 * t_a60a120f43 * t_cf138fe393;
+    let t_f56bdbd79d = t_2130d5f945 + t_87d4664c14;
+    let t_65e2898e15 = t_8693a5ec29 * t_f56bdbd79d;
+    let t_6cee9d67f7 = pre.k_6b736b0975 * t_511e3bff32 * t_cf138fe393;
+    let t_a18649a418 = pre.k_c1d79aa0fa + t_6cee9d67f7;
+    let t_c0af150cc9 = t_609dea5a76 * t_a18649a418 * yaw;
+    let t_16d895937a = t_0696adbc41 + t_4092fbe61e + t_65e2898e15 + t_c0af150cc9;
+    let t_9a179bc952 = zeta1 * zeta1;
+    let t_16e1cb242f = pre.k_49e3e37bbb * t_9a179bc952;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_2a4612f2c9 = pre.k_f2a60b743e * t_99b81271ca;
+    let t_4ffd287341 = pre.k_e265ca9703 * t_f3340962e1;
+    let t_a436f6de31 = pre.k_d281939916 + t_4ffd287341;
+    let t_f3ace43dcb = t_609dea5a76 * t_a436f6de31;
+    let t_fe6ca4fe62 = pre.k_98dcc75b93 + t_2a4612f2c9 + t_f3ace43dcb;
+    let t_2e4dbfe697 = t_609dea5a76 * t_fe6ca4fe62;
+    let t_3439ce2afc = pre.k_f8dc20c3dc * t_f3340962e1;
     let t_e8fd353291 = pre.k_205c3c0dd9 * yaw;
-    let t_c20b6c7a63 = pre.k_a9d66addfd + t_be22a3a266 + t_e8fd353291;
-    let t_98e52c105c = t_c20b6c7a63 * yaw;
-    let t_b2d2c30583 = pre.k_1b26726050 * t_eaec3b5d05;
-    let t_dcce751414 = pre.k_ca33a77cd8 + t_b2d2c30583;
-    let t_18f10d4aa1 = t_dcce751414 * t_eb103ff6da;
-    let t_d998e8d06c = pre.k_e265ca9703 * t_eaec3b5d05;
-    let t_0e402148f8 = pre.k_f8dc20c3dc + t_18f10d4aa1 + t_d998e8d06c;
-    let t_7082340f7f = t_0e402148f8 * xi3;
-    let t_851ccf28fc = pre.k_f2a60b743e * t_bf94203fd8;
-    let t_3aa63098c6 = pre.k_fbe13e4209 * t_eaec3b5d05;
-    let t_7eff2f2257 = pre.k_ba10c10b7b * t_cf6c99a134;
-    let t_b06ad97b19 = pre.k_fb0529e06c * t_8693a5ec29;
-    let t_c60698ae0c = pre.k_90a0399c1d + t_3aa63098c6 + t_7eff2f2257 + t_b06ad97b19;
-    let t_972cd3ede5 = t_511e3bff32 * t_c60698ae0c;
-    let t_d6ebb92391 = pre.k_ef9cf265ce * t_8693a5ec29;
-    let t_27ce00fb50 = t_7082340f7f + t_851ccf28fc + t_972cd3ede5 + t_d6ebb92391;
-    let t_fd60709492 = t_27ce00fb50 * xi3;
-    let t_d431d07eb0 = pre.k_1b7ba37eac + t_57bbca234c + t_621c9ea8b8 + t_63cc593085
-        + t_7598a112a1 + t_98e52c105c + t_fd60709492;
-    let t_02c01724a5 = pre.k_ccd1fe6be0 * yaw;
-    let t_883ceb4ec7 = pre.k_ca8f753229 * t_cf138fe393;
-    let t_09cf331418 = pre.k_48d0d7b7e2 + t_883ceb4ec7;
-    let t_b69a777380 = t_09cf331418 * zeta1;
-    let t_b15b261277 = pre.k_d172e09c55 + t_02c01724a5 + t_b69a777380;
-    let t_02da7e9fd7 = roll * t_b15b261277;
-    let t_8b12ba142a = pre.k_a759ea09ad * t_8693a5ec29;
-    let t_7e33aef73d = pre.k_c68459330b * t_cf6c99a134;
-    let t_a7f9d3f429 = pre.k_5404450d6a * t_8693a5ec29;
-    let t_63b0c055c8 = pre.k_bea045e41c * t_609dea5a76;
-    let t_985fa6dfe5 = pre.k_fa62dc7a86 + t_63b0c055c8;
-    let t_acf49e1118 = t_609dea5a76 * t_985fa6dfe5;
-    let t_dd11ba52da = pre.k_841698e809 + t_7e33aef73d + t_a7f9d3f429 + t_acf49e1118;
-    let t_a23257b1f3 = t_dd11ba52da * xi2;
-    let t_ae065d046e = pre.k_cd64be62a9 * t_8693a5ec29;
-    let t_c8506b8a97 = pre.k_1e8f88947e + t_ae065d046e;
-    let t_b50e5448f1 = t_609dea5a76 * t_c8506b8a97;
-    let t_a4b6cc30b0 = pre.k_f600d3392a * t_609dea5a76;
-    let t_7f22cde5ca = pre.k_39a7d1077a + t_a4b6cc30b0;
-    let t_230f81f146 = t_609dea5a76 * t_7f22cde5ca;
-    let t_d6d23d81f4 = pre.k_0b2cba5161 * t_8693a5ec29;
-    let t_c225464f9e = pre.k_74e2feffa2 + t_d6d23d81f4;
-    let t_4934eaf0a5 = t_609dea5a76 * t_c225464f9e;
-    let t_28844f7f57 = pre.k_010ec1eb57 * t_eaec3b5d05;
-    let t_4ca311d6a1 = pre.k_1ddf18ebab + t_28844f7f57;
-    let t_bc05e7498f = t_4ca311d6a1 * xi2;
-    let t_c62dbc8425 = pre.k_fe57db8755 * t_8693a5ec29;
-    let t_53a47f4073 = t_4934eaf0a5 + t_bc05e7498f + t_c62dbc8425;
-    let t_5a4db88841 = t_511e3bff32 * t_53a47f4073;
-    let t_286de69506 = pre.k_a20519bfc5 * t_9fb96e079f;
-    let t_68d0af82ee = pre.k_fbed9c4e50 * t_bf94203fd8;
-    let t_0f93c7c2ce = t_286de69506 + t_68d0af82ee;
-    let t_87e31400d3 = t_0f93c7c2ce * xi3;
-    let t_990c80c001 = pre.k_5ef607e6c5 * t_8693a5ec29;
-    let t_47ab0702f9 = pre.k_841699e809 + t_230f81f146 + t_5a4db88841 + t_87e31400d3
-        + t_990c80c001;
-    let t_bff9a82784 = t_47ab0702f9 * xi3;
-    let t_4a573fc403 = pre.k_4cd1c3b9f7 + t_02da7e9fd7 + t_8b12ba142a + t_a23257b1f3
-        + t_b50e5448f1 + t_bff9a82784;
+    let t_1bf15d2bc1 = pre.k_a9d66addfd + t_e8fd353291;
+    let t_35d6f758a2 = t_1bf15d2bc1 * yaw;
+    let t_3c29f1d8fa = pre.k_ef9cf265ce * t_99b81271ca;
+    let t_d5426a2bc0 = t_3a27cc20f9 * t_3a27cc20f9;
+    let t_3fa3637d97 = pre.k_4bf58b11c6 * t_d5426a2bc0;
+    let t_7524550502 = t_6749d3f9fe * t_6749d3f9fe;
+    let t_aa67da6ef3 = pre.k_525d7b9193 * t_7524550502;
+    let t_7d2609eb65 = pre.k_f33b6b7f76 * t_23018eee84;
+    let t_d5897d082c = pre.k_c314c797a3 * zeta1;
+    let t_a3dbb254f3 = t_7d2609eb65 + t_d5897d082c;
+    let t_adab71d630 = t_23018eee84 * t_a3dbb254f3;
+    let t_ebd5e48d68 = pre.k_1b7ba37eac + t_16e1cb242f + t_2e4dbfe697 + t_3439ce2afc
+        + t_35d6f758a2 + t_3c29f1d8fa + t_3fa3637d97 + t_aa67da6ef3 + t_adab71d630;
+    let t_f7c47b8eab = pre.k_80a1c06539 * xi3;
+    let t_d597b019db = pre.k_f45d6cb2ca * t_f7c47b8eab;
+    let t_d6380ba4c5 = pre.k_a759ea09ad + t_d597b019db;
+    let t_1ba6d90a9d = t_8693a5ec29 * t_d6380ba4c5;
+    let t_203499c6ed = pre.k_d172e09c55 * roll;
+    let t_810544a9eb = pre.k_6bc254ab69 * t_23018eee84 * t_d9fed1c1ea;
+    let t_8689707e9d = pre.k_1b871d7cb2 * t_d9fed1c1ea * zeta1;
+    let t_de72f78c1c = pre.k_fbed9c4e50 * t_f3340962e1;
+    let t_f9cab94b2b = pre.k_cd64be62a9 + t_de72f78c1c;
+    let t_0331efc82f = t_8693a5ec29 * t_f9cab94b2b;
+    let t_8d660145e8 = pre.k_39a7d1077a * xi3;
+    let t_c046d95493 = pre.k_f600d3392a * t_144ef0724e;
+    let t_7d38af0424 = pre.h_a26c25d5d5 + t_0331efc82f + t_8d660145e8 + t_c046d95493;
+    let t_8fc5ac111b = t_609dea5a76 * t_7d38af0424;
+    let t_e9f79a1d8f = roll * yaw;
+    let t_af4534ecc2 = pre.k_ccd1fe6be0 * t_e9f79a1d8f;
+    let t_b8f6fefa86 = pre.k_6c077b3966 * t_3a27cc20f9 * t_c811a6bf0b;
+    let t_cc233f4f17 = pre.k_841699e809 * xi3;
+    let t_d1faeb218f = pre.k_e61093d8fc * t_6749d3f9fe * t_86d6c5c7a2;
+    let t_7750d6999b = pre.h_b6aa18c303 + t_1ba6d90a9d + t_203499c6ed + t_810544a9eb
+        + t_8689707e9d + t_8fc5ac111b + t_af4534ecc2 + t_b8f6fefa86 + t_cc233f4f17
+        + t_d1faeb218f;
+    let t_502cfe86a7 = pre.k_89f6fe299c * zeta1;
+    let t_7737571d53 = pre.k_71e3ebf4d0 * t_23018eee84;
+    let t_5bdf24208c = t_502cfe86a7 + t_7737571d53;
+    let t_0682ef3ecd = roll * t_5bdf24208c;
     let t_35fb11649a = pre.k_c8dfab861a * t_609dea5a76;
-    let t_8444259c58 = t_145254724e * t_cf138fe393;
-    let t_6bc74338d2 = pre.k_95e49ca5f9 * t_8444259c58;
-    let t_afc52f6b82 = t_8693a5ec29 * t_cf138fe393;
-    let t_9536b37555 = pre.k_ac0d7d0cb2 * t_afc52f6b82;
-    let t_b3f853fae4 = pre.k_9cbeea115b * t_cf138fe393;
-    let t_ab7d5d5586 = pre.k_9e653f5981 * t_0c2b6ba8ce;
-    let t_e05d494eda = pre.k_89f6fe299c + t_ab7d5d5586;
-    let t_cd25c0ecdc = t_e05d494eda * zeta1;
-    let t_0e60a04ba2 = pre.k_4125a9c2e3 * t_cf138fe393;
-    let t_bef1a0ed44 = pre.k_6875e2713f + t_0e60a04ba2;
-    let t_fa0d298422 = t_bef1a0ed44 * yaw;
-    let t_e4dab5eccc = pre.k_e5ee38a179 + t_b3f853fae4 + t_cd25c0ecdc + t_fa0d298422;
-    let t_a3d440258b = roll * t_e4dab5eccc;
-    let t_b4957d3de1 = pre.k_e6ab697038 * t_cf138fe393;
-    let t_8227a50c30 = pre.k_64f241da3f * t_8693a5ec29;
-    let t_2e5f715dfc = t_a647d4ce8b * t_cf138fe393;
-    let t_d3642ccb7b = pre.k_192de3a11e * t_2e5f715dfc;
-    let t_bbf73e6fba = t_8227a50c30 + t_d3642ccb7b;
-    let t_f2b9173f66 = t_bbf73e6fba * xi3;
-    let t_267b7741ff = pre.k_5a59fceecf + t_35fb11649a + t_6bc74338d2 + t_9536b37555
-        + t_a3d440258b + t_b4957d3de1 + t_f2b9173f66;
+    let t_85c1d3ccc2 = pre.k_fb3c10ac70 * t_3a27cc20f9;
+    let t_a5c55fc1bb = pre.k_7404a33aac * roll * t_6749d3f9fe;
+    let t_9adbe2222e = t_85c1d3ccc2 + t_a5c55fc1bb;
+    let t_5efefac33a = t_9adbe2222e * t_cf138fe393;
+    let t_62994c3396 = pre.k_64f241da3f * t_99b81271ca;
+    let t_a2b502ad2b = pre.k_5a59fceecf + t_0682ef3ecd + t_35fb11649a + t_5efefac33a
+        + t_62994c3396;
+    let t_dc232c5e3a = t_202b786be7 * t_202b786be7;
+    let t_059b244c0c = pre.k_478e98c1f5 * t_dc232c5e3a;
+    let t_5adcde80df = roll * roll;
     let t_3be1682318 = pre.k_1cfee43f5a * t_5adcde80df;
-    let t_b073e1de38 = pre.k_ac71c1122a * t_eaec3b5d05;
-    let t_5d7a1cd7ef = pre.k_dc82ac201a + t_b073e1de38;
-    let t_0d264fe714 = t_5d7a1cd7ef * xi2;
-    let t_af1d4e3635 = pre.k_6b5d021d4d * t_bf94203fd8;
-    let t_da776c9260 = pre.k_bbf4d89939 * t_8693a5ec29;
-    let t_f2f29190be = t_0d264fe714 + t_af1d4e3635 + t_da776c9260;
-    let t_61b2406aa8 = t_f2f29190be * xi2;
-    let t_8086bab99c = pre.k_85ecd6b467 * t_cf6c99a134;
-    let t_1e5f9b832c = pre.k_c39b9c42c3 * t_609dea5a76;
-    let t_a3daf85845 = pre.k_0926b30f21 + t_1e5f9b832c;
-    let t_e3f798935c = t_609dea5a76 * t_a3daf85845;
-    let t_3eae3d3dc1 = t_8086bab99c + t_e3f798935c;
-    let t_dc0477cbb9 = t_3eae3d3dc1 * t_511e3bff32;
-    let t_394c183933 = pre.k_a16716f489 * t_ab3740a94a;
-    let t_81b81fdbbe = pre.k_1dccbf0a7c * t_eaec3b5d05;
-    let t_4df44ef39e = t_394c183933 + t_81b81fdbbe;
-    let t_ed1a4a61b5 = t_4df44ef39e * xi3;
-    let t_6d42ff0187 = pre.k_d3b48c7395 * t_8693a5ec29;
-    let t_9c7929402d = pre.k_11e047f7df + t_6d42ff0187;
-    let t_f5fd4de3a0 = t_609dea5a76 * t_9c7929402d;
-    let t_a8b55fcd52 = t_dc0477cbb9 + t_ed1a4a61b5 + t_f5fd4de3a0;
-    let t_634da92e53 = t_a8b55fcd52 * xi3;
-    let t_69c49cc800 = pre.k_85f948fb5f * t_8693a5ec29;
-    let t_0e04e42e7d = pre.k_16469fcddc * t_609dea5a76;
-    let t_882c835155 = pre.k_99ebdbe033 + t_0e04e42e7d;
-    let t_7ba4e9329b = t_609dea5a76 * t_882c835155;
-    let t_6055340468 = pre.k_8d82da163b * t_cf138fe393;
-    let t_5bae333b4f = pre.k_d56a8e9b31 * t_0c2b6ba8ce;
-    let t_039658f36a = pre.k_6b15247ccd + t_5bae333b4f;
-    let t_7529edb7bf = t_039658f36a * zeta1;
-    let t_a0ec0f0b2c = t_6055340468 + t_7529edb7bf;
-    let t_b6403c27e9 = t_a0ec0f0b2c * zeta1;
-    let t_c2346f4088 = pre.k_878834ac35 + t_3be1682318 + t_61b2406aa8 + t_634da92e53
-        + t_69c49cc800 + t_7ba4e9329b + t_b6403c27e9;
-    let t_1baa85675f = pre.k_7491e162f5 * t_609dea5a76 * t_cf138fe393;
-    let t_427a88a1a0 = pre.k_83a45d0df6 * t_cf138fe393;
-    let t_d4f1f3722f = pre.k_31c60ef358 * t_cf138fe393;
-    let t_42ba0e7e17 = pre.k_c1a0a37ba1 + t_d4f1f3722f;
-    let t_4e361e6025 = t_42ba0e7e17 * t_5adcde80df;
-    let t_f06d0a2fd9 = t_99b46e71ca * t_cf138fe393;
-    let t_a6cba89e42 = pre.k_0e1dd2b572 * t_f06d0a2fd9;
+    let t_a5451fcdbf = pre.k_1dccbf0a7c * t_f3340962e1;
+    let t_1935d4c4cf = pre.k_16469fcddc + t_a5451fcdbf;
+    let t_28329a18bc = t_1935d4c4cf * t_609dea5a76;
+    let t_c4d734ae3c = pre.k_d3b48c7395 * t_99b81271ca;
+    let t_dc6f586070 = pre.k_bd224b3bbd * t_f7c47b8eab;
+    let t_158f0482bf = t_28329a18bc + t_c4d734ae3c + t_dc6f586070;
+    let t_6bf9b7d8d8 = t_158f0482bf * t_609dea5a76;
+    let t_f0d2cd6878 = t_86d6c5c7a2 * t_86d6c5c7a2;
+    let t_8985f67bb7 = pre.k_4454397892 * t_f0d2cd6878;
+    let t_a5444e80f3 = pre.k_6b15247ccd * t_9a179bc952;
+    let t_9b6162a81b = t_d9fed1c1ea * t_d9fed1c1ea;
+    let t_e28f6bfbb5 = pre.k_8b99af3bcf * t_9b6162a81b;
+    let t_f7d86a53ec = pre.h_938a3aa57c * t_8693a5ec29;
+    let t_a748b6262f = t_c811a6bf0b * t_c811a6bf0b;
+    let t_fe8918ff6e = pre.k_678d231dfa * t_a748b6262f;
+    let t_d8c1d9154b = pre.h_c933cc15a0 + t_059b244c0c + t_3be1682318 + t_6bf9b7d8d8
+        + t_8985f67bb7 + t_a5444e80f3 + t_e28f6bfbb5 + t_f7d86a53ec + t_fe8918ff6e;
+    let t_3516a066fc = pre.k_a3f8044cc3 * roll * t_d9fed1c1ea;
+    let t_3c4052f1b2 = pre.k_177a401326 * t_86d6c5c7a2 * t_a2d185a39c;
+    let t_52ac3ebed2 = pre.k_3fad17c8e0 * t_202b786be7 * t_cf138fe393;
+    let t_704718c2d5 = pre.k_4045dc3152 * zeta1;
+    let t_d6110239e6 = t_52ac3ebed2 + t_704718c2d5;
+    let t_64b56b972a = t_d6110239e6 * yaw;
+    let t_940dc973a4 = pre.k_50ba26d042 * t_c811a6bf0b * t_cf138fe393;
+    let t_ab4a6ece9c = pre.k_750b05e922 * t_144ef0724e;
     let t_d2e3ac56d9 = pre.k_6e1e9dea01 * t_8693a5ec29;
-    let t_534854ef52 = pre.k_1ad6160b94 * t_cf138fe393;
-    let t_4f7f03b9d1 = pre.k_b176b0690c * t_0c2b6ba8ce;
-    let t_300c1fb9fd = pre.k_4045dc3152 + t_4f7f03b9d1;
-    let t_beaccd7fa8 = t_300c1fb9fd * zeta1;
-    let t_867d9458e1 = t_534854ef52 + t_beaccd7fa8;
-    let t_e6cc9a802b = t_867d9458e1 * yaw;
-    let t_5b46686296 = pre.k_750b05e922 * t_609dea5a76;
-    let t_e8242ae838 = pre.k_49ce083f66 * t_cf138fe393 * t_f4f6cdc134;
-    let t_8c220b9995 = t_5b46686296 + t_e8242ae838;
-    let t_fd5c1464b0 = t_8c220b9995 * xi3;
-    let t_62450ff43b = pre.k_4d16114eec + t_1baa85675f + t_427a88a1a0 + t_4e361e6025
-        + t_a6cba89e42 + t_d2e3ac56d9 + t_e6cc9a802b + t_fd5c1464b0;
-    let t_d3a0a42624 = pre.k_a8bf90832b * t_0c2b6ba8ce;
-    let t_b5477d875d = pre.k_5944f62e9a + t_d3a0a42624;
-    let t_1831cae4af = t_5adcde80df * t_b5477d875d;
+    let t_b3486029e8 = pre.h_d6ce0bb19e + t_3516a066fc + t_3c4052f1b2 + t_64b56b972a
+        + t_940dc973a4 + t_ab4a6ece9c + t_d2e3ac56d9;
+    let t_047290bc1a = yaw * yaw;
+    let t_0c2b6ba8ce = t_cf138fe393 * t_cf138fe393;
     let t_8042bcf54d = pre.k_4e65cb7754 * t_0c2b6ba8ce;
     let t_e2b42d9655 = pre.k_a3f7e38028 + t_8042bcf54d;
     let t_9961406f69 = t_047290bc1a * t_e2b42d9655;
-    let t_d7540b9886 = pre.k_84272a1020 * t_0c2b6ba8ce;
-    let t_8afd24c895 = pre.k_a25f1bdc13 + t_1831cae4af + t_9961406f69 + t_d7540b9886;
-    let t_066b140f95 = droll * dxi2;
-    let t_3e0aa081d5 = t_066b140f95 * t_a7db014ed9;
-    let t_0992ed4063 = pre.k_b4bcc4093e * t_3e0aa081d5;
+    let t_f56855636b = pre.k_5944f62e9a * t_5adcde80df;
+    let t_45ac3b283c = pre.k_a8bf90832b * t_5adcde80df;
+    let t_4934848de9 = pre.k_84272a1020 + t_45ac3b283c;
+    let t_fef78d3045 = t_0c2b6ba8ce * t_4934848de9;
+    let t_7150ebc8ba = pre.k_a25f1bdc13 + t_9961406f69 + t_f56855636b + t_fef78d3045;
+    let t_23ae1a48de = T::c(2.0) * dxi3;
+    let t_c9655670e8 = dxi1 * t_609dea5a76;
+    let t_94081e94f2 = t_23ae1a48de * t_c9655670e8;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_a7f565ddb8 = t_8480f2e73e * (-xi3);
+    let t_36151e714e = t_94081e94f2 + t_a7f565ddb8;
+    let t_0d2e7fef1e = pre.k_714fb42166 * t_36151e714e;
+    let t_23ab10167f = droll * dyaw;
+    let t_4d2fe85e39 = pre.k_541e2f3db7 * t_23ab10167f;
+    let t_6e36f9e8b5 = pre.k_8279fe2170 * t_4d2fe85e39;
+    let t_42fcaf401d = droll * dzeta1;
+    let t_8b7942372b = pre.k_c5c1879941 * t_42fcaf401d;
+    let t_1917c7cad0 = t_4169bae1ff * t_609dea5a76;
+    let t_ab45835743 = pre.k_41c52847ce * t_1917c7cad0;
+    let t_b396d56913 = t_0d2e7fef1e + t_6e36f9e8b5 + t_8b7942372b + t_ab45835743;
+    let t_3eeaff9bf9 = pre.k_1647d56a60 * roll;
+    let t_430a44d090 = dxi1 * pre.k_af76fe5423;
+    let t_b6e5427c01 = pre.k_c585281b03 * xi0;
+    let t_c13e57dcdf = dxi0 * pre.k_b510a2966b;
+    let t_4f0a509dfa = t_3eeaff9bf9 + t_430a44d090 + t_b6e5427c01 + t_c13e57dcdf;
+    let t_44df9006f8 = contact_a_left * t_4f0a509dfa;
+    let t_642cba4a1e = t_609dea5a76 * thrust;
+    let t_22c912b776 = dyaw * pre.k_523f28b386;
     let t_3af661868f = contact_d_right * pre.k_ef8061fd5a;
     let t_3f8ee6faad = contact_a_right * pre.k_24c4809a6d;
-    let t_a4a5cac76d = dzeta1 * t_cf138fe393;
-    let t_686a8eac83 = pre.k_cc019bfd24 * t_a4a5cac76d;
-    let t_a865c90d90 = dzeta1 * pre.k_c8006c6393;
     let t_b5d5acae2e = contact_a_left * pre.k_d86d8e1b94;
     let t_f057a823aa = contact_d_left * pre.k_ea9b6e10ee;
-    let t_107b5529ee = t_3af661868f + t_3f8ee6faad + t_686a8eac83 + t_a865c90d90
-        + t_b5d5acae2e + t_f057a823aa;
-    let t_168771c8c7 = droll * t_107b5529ee;
-    let t_5013fb5b43 = dxi2 * t_8693a5ec29;
-    let t_14b7108a08 = pre.k_fdc53046ce * t_5013fb5b43;
-    let t_33907df43e = contact_a_left * pre.k_af76fe5423;
-    let t_33bcb140e0 = dxi3 * t_609dea5a76;
-    let t_0ae71bf43a = t_33bcb140e0 * t_511e3bff32;
-    let t_64ee509bee = pre.k_7c5e4d447a * t_0ae71bf43a;
-    let t_7c75b2a982 = contact_a_right * pre.k_fdfbf98004;
-    let t_89ec68c07a = pre.k_50a048898c * t_33bcb140e0;
-    let t_5941ffb81b = pre.k_3ffbdbf94c * t_145254724e;
-    let t_f65ffc7114 = pre.k_ea45958062 * t_609dea5a76;
-    let t_f77d6c49d8 = pre.k_7c6b9bedb2 * t_8693a5ec29;
-    let t_52b46306f5 = t_5941ffb81b + t_f65ffc7114 + t_f77d6c49d8;
-    let t_8c9b096a14 = dxi1 * t_52b46306f5;
-    let t_c52e50ac9b = contact_d_left * pre.k_78a1e4d090;
-    let t_f428ef890c = contact_d_right * pre.k_5a828b7146;
-    let t_11b2cd8975 = t_14b7108a08 + t_33907df43e + t_64ee509bee + t_7c75b2a982
-        + t_89ec68c07a + t_8c9b096a14 + t_c52e50ac9b + t_f428ef890c;
-    let t_1aa31d3dd4 = dxi1 * t_11b2cd8975;
-    let t_c20abcb0bf = pre.k_435fa33984 * t_8693a5ec29;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_7555e182c7 = pre.k_324f2004c7 * t_c20abcb0bf * t_cf5445d804;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_58f3fa9f46 = pre.k_5e656c378b * t_8693a5ec29;
-    let t_836b4f74d8 = pre.k_b15b82f186 * t_a647d4ce8b;
-    let t_8922929b6e = t_58f3fa9f46 + t_836b4f74d8;
-    let t_f4bade8d05 = t_4169bae1ff * t_8922929b6e;
-    let t_f4e32cd7c2 = t_7555e182c7 + t_f4bade8d05;
-    let t_46167eee26 = t_f4e32cd7c2 * xi3;
-    let t_642cba4a1e = t_609dea5a76 * thrust;
-    let t_75401908fb = pre.k_35858f09f0 * xi0;
-    let t_9a489a0b06 = dxi0 * pre.k_bb47046e22;
-    let t_631ba10977 = t_75401908fb + t_9a489a0b06;
-    let t_73fdb3de9f = contact_d_right * t_631ba10977;
-    let t_0964cdc2bd = dxi0 * pre.k_5face2a4f8;
-    let t_14cb76d2b5 = pre.k_0c588a483b * xi0;
-    let t_5f3b3ea51d = t_0964cdc2bd + t_14cb76d2b5;
-    let t_7a4d55e0d2 = contact_a_right * t_5f3b3ea51d;
-    let t_23ab10167f = droll * dyaw;
-    let t_838a7f02d2 = pre.k_523f28b386 * t_23ab10167f;
-    let t_3df587d34d = pre.k_179c2cffa7 * xi0;
-    let t_97dc70e2dd = dxi0 * pre.k_f04e1e8039;
-    let t_90fcaa9a16 = t_3df587d34d + t_97dc70e2dd;
-    let t_87c0da1786 = contact_d_left * t_90fcaa9a16;
-    let t_40272a3b8e = contact_d_left * pre.k_3156deef06;
-    let t_517f1a5942 = contact_a_right * pre.k_ea8226b646;
-    let t_ce828c1362 = dzeta1 * t_3100017771;
-    let t_58c66a144b = pre.k_6daf977c32 * t_ce828c1362;
-    let t_6f4043c8ed = dxi2 * zeta1;
+    let t_73ac25732d = t_22c912b776 + t_3af661868f + t_3f8ee6faad + t_b5d5acae2e
+        + t_f057a823aa;
+    let t_7865e7de6f = droll * t_73ac25732d;
+    let t_130b1d6c2c = pre.k_e55aae17c3 * t_23ab10167f;
     let t_dc555f0908 = pre.k_61bcde3ec9 * xi2;
     let t_8efc99323f = pre.k_faaf31c321 + t_dc555f0908;
-    let t_1552fc75ab = t_6f4043c8ed * t_8efc99323f;
-    let t_7dc83d0755 = pre.k_4120a60ce2 * t_1552fc75ab;
-    let t_2f662c20f3 = t_58c66a144b + t_7dc83d0755;
-    let t_9588229544 = dxi2 * t_2f662c20f3;
-    let t_a4304fc55d = contact_a_left * pre.k_1647d56a60;
-    let t_e84a5b8b9f = contact_d_right * pre.k_6561b33afe;
-    let t_7c6d69e371 = t_40272a3b8e + t_517f1a5942 + t_9588229544 + t_a4304fc55d
-        + t_e84a5b8b9f;
-    let t_c41e9934ef = roll * t_7c6d69e371;
+    let t_3369dc8676 = dxi2 * t_8efc99323f * zeta1;
+    let t_ce828c1362 = dzeta1 * t_3100017771;
+    let t_6cf44832ff = T::c(2.0) * t_ce828c1362;
+    let t_b8145e9a1e = t_3369dc8676 + t_6cf44832ff;
+    let t_1fc252ead6 = dxi2 * t_b8145e9a1e;
+    let t_67523e977c = roll * t_1fc252ead6;
+    let t_69a62aed34 = t_325230a08c * t_4169bae1ff;
+    let t_a4a5cac76d = dzeta1 * t_cf138fe393;
+    let t_0faa762eb6 = droll * t_a4a5cac76d;
+    let t_b20963f024 = dxi2 * t_baaa521035;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_2cb8ffe6d8 = t_b20963f024 + t_d0d3e2ca51;
+    let t_9d305a4e90 = t_2cb8ffe6d8 * t_c9655670e8;
+    let t_b08bcf81c3 = droll * dxi2 * t_a7db014ed9;
+    let t_91b1af04c4 = t_0faa762eb6 + t_9d305a4e90 + t_b08bcf81c3;
+    let t_7c610faf70 = T::c(2.0) * t_91b1af04c4;
+    let t_c2b93ce6ff = T::c(-2.0) * dxi2;
+    let t_414db8b1c2 = pre.k_2827366d03 + t_ad191fd3b4;
+    let t_e90dde010c = dxi1 * t_414db8b1c2;
+    let t_9b89f7ab7c = t_c2b93ce6ff + t_e90dde010c;
+    let t_2e85572ea6 = dxi1 * t_9b89f7ab7c;
+    let t_19a2f34410 = t_23ae1a48de * t_72f1a8122e;
+    let t_2a2985a47d = dxi2 * pre.k_435fa33984;
+    let t_f1c356b2de = t_2a2985a47d * xi3;
+    let t_e392dd4330 = t_19a2f34410 + t_f1c356b2de;
+    let t_f6e534bf19 = dxi2 * t_e392dd4330;
+    let t_35f2af6932 = t_2e85572ea6 + t_f6e534bf19;
+    let t_7d1d88048d = t_35f2af6932 * t_8693a5ec29;
+    let t_06da42da2c = t_130b1d6c2c + t_67523e977c + t_69a62aed34 + t_7c610faf70
+        + t_7d1d88048d;
+    let t_b40fcc019a = pre.k_503bededa0 * t_06da42da2c;
     let t_66f3ba1fed = contact_d_left * pre.k_2c9c3c1f07;
     let t_a19f27181e = contact_a_right * pre.k_fea6fa2cd8;
     let t_cf6e0ab90f = contact_a_left * pre.k_7eb24103aa;
     let t_fc27382d61 = contact_d_right * pre.k_7b8ef57007;
     let t_12ba191318 = t_66f3ba1fed + t_a19f27181e + t_cf6e0ab90f + t_fc27382d61;
     let t_c67421227c = t_12ba191318 * xi1;
-    let t_e98a671ef6 = dxi2 * t_609dea5a76;
-    let t_fdd3eb6e0f = dxi1 * xi3;
-    let t_2d7b68df2b = pre.k_a2359fe62d * t_e98a671ef6 * t_fdd3eb6e0f;
-    let t_5e388e43d5 = dxi3 * t_8693a5ec29;
-    let t_8f23eb916a = dxi2 * t_5e388e43d5;
-    let t_d93fc994fa = pre.k_33763013d6 * t_8f23eb916a;
-    let t_611539139d = t_2d7b68df2b + t_d93fc994fa;
-    let t_d22fe99dec = t_611539139d * t_72f1a8122e;
-    let t_b6e5427c01 = pre.k_c585281b03 * xi0;
-    let t_c13e57dcdf = dxi0 * pre.k_b510a2966b;
-    let t_cea54441a5 = t_b6e5427c01 + t_c13e57dcdf;
-    let t_fb05f082c6 = contact_a_left * t_cea54441a5;
-    let t_01fa0fac25 = pre.k_fbef89d92a + t_0992ed4063 + t_168771c8c7 + t_1aa31d3dd4
-        + t_46167eee26 + t_642cba4a1e + t_73fdb3de9f + t_7a4d55e0d2 + t_838a7f02d2
-        + t_87c0da1786 + t_c41e9934ef + t_c67421227c + t_d22fe99dec + t_fb05f082c6;
-    let t_c4ef2aa7bf = dxi0 * pre.k_ba4b0c0f2a;
-    let t_e11502ae59 = pre.k_2636980f5b * xi0;
-    let t_c2d787a2f1 = t_c4ef2aa7bf + t_e11502ae59;
-    let t_0b729dd1e0 = contact_a_right * t_c2d787a2f1;
-    let t_01c344a45b = pre.k_8b84ca3749 * thrust;
-    let t_0faa762eb6 = droll * t_a4a5cac76d;
-    let t_5f941fa5e1 = pre.k_513d7d64cf * t_0faa762eb6;
-    let t_d042cb5f60 = pre.k_f74bcf41a2 + t_01c344a45b + t_5f941fa5e1;
-    let t_2b46c73f76 = t_609dea5a76 * t_d042cb5f60;
-    let t_93c5d76bb0 = pre.k_6e20c9869a * thrust;
-    let t_d9ed46f88d = pre.k_9dedead025 * t_9a179bc952;
-    let t_cfb57eac3c = pre.k_20166b1629 + t_93c5d76bb0 + t_d9ed46f88d;
-    let t_2cbd115fb9 = t_8693a5ec29 * t_cfb57eac3c;
-    let t_52c229ffc8 = droll * t_a7db014ed9;
-    let t_6d93ad7fd6 = pre.k_e71337de18 * t_52c229ffc8;
-    let t_6d3ba21276 = droll * t_609dea5a76;
-    let t_61b2878381 = t_6d3ba21276 * t_a7db014ed9;
-    let t_d6416f6931 = pre.k_ece5bfad9c * t_61b2878381;
-    let t_4df0ac9a04 = t_52c229ffc8 * t_99b46e71ca;
-    let t_dbe4d89760 = pre.k_f5a69aeae6 * t_4df0ac9a04;
-    let t_3d2bf099dc = t_6d93ad7fd6 + t_d6416f6931 + t_dbe4d89760;
-    let t_34d2d9391a = dxi2 * t_3d2bf099dc;
-    let t_0668000f95 = droll * dxi3;
-    let t_acfdb99372 = t_0668000f95 * t_bf94203fd8;
-    let t_4ed2c28ded = pre.k_f58841a4e0 * t_acfdb99372;
-    let t_d1f180cfea = dxi3 * t_eaec3b5d05;
-    let t_fb76ff256d = droll * t_d1f180cfea;
-    let t_1a622e7f46 = pre.k_e335d89e8f * t_fb76ff256d;
-    let t_83c6f4d7a3 = pre.k_1e14f16861 * t_0668000f95;
-    let t_7a1814a97d = t_1a622e7f46 + t_83c6f4d7a3;
-    let t_6e4084730d = t_7a1814a97d * xi2;
-    let t_53cc567f9b = t_4ed2c28ded + t_6e4084730d;
-    let t_0ece721dd1 = t_511e3bff32 * t_53cc567f9b;
-    let t_481db420a1 = (-thrust) * t_cf6c99a134;
-    let t_1c62857276 = t_eaec3b5d05 * thrust;
-    let t_bb6298a126 = pre.k_71e4b9d7d1 * t_1c62857276;
-    let t_1b6828ba12 = pre.k_62540bbb1e * t_bf94203fd8;
-    let t_bae6a44b75 = pre.k_78f6560c91 * t_eaec3b5d05;
-    let t_8a5dfce9af = pre.k_f31276e8ec + t_bae6a44b75;
-    let t_4bbd54f962 = t_8a5dfce9af * xi2;
-    let t_c2535f8cb7 = t_1b6828ba12 + t_4bbd54f962;
-    let t_0ee3fedc18 = dxi2 * t_c2535f8cb7;
-    let t_cefc8d34aa = dxi3 * t_bf94203fd8;
-    let t_4d65219471 = pre.k_295671f3f7 * t_cefc8d34aa;
-    let t_15dcb3310a = pre.k_622c979d45 * t_d1f180cfea;
-    let t_2f509cf99d = dxi3 * xi2;
-    let t_dc1739917a = t_2f509cf99d * t_bf94203fd8;
-    let t_401b776b48 = pre.k_3b18d31ad1 * t_dc1739917a;
-    let t_f12ff5956c = t_15dcb3310a + t_401b776b48;
-    let t_bcaf428fd2 = t_511e3bff32 * t_f12ff5956c;
-    let t_120cfa5ef5 = pre.k_46c3afd0a3 * t_bf94203fd8;
-    let t_506f78006e = pre.k_f2ca41d3a3 * t_cf6c99a134;
-    let t_6366359b5f = pre.k_8be71de100 * t_eaec3b5d05;
-    let t_dc146cf21b = pre.k_55d152cd6a + t_506f78006e + t_6366359b5f;
-    let t_678f2f81c0 = t_dc146cf21b * xi2;
-    let t_8deeb505ff = t_120cfa5ef5 + t_678f2f81c0;
-    let t_c7bf79fc07 = dxi1 * t_8deeb505ff;
-    let t_513dba3518 = t_0ee3fedc18 + t_4d65219471 + t_bcaf428fd2 + t_c7bf79fc07;
-    let t_db6bda5de1 = dxi1 * t_513dba3518;
-    let t_fffd4a2c05 = t_481db420a1 + t_bb6298a126 + t_db6bda5de1;
-    let t_18285fa064 = roll * t_fffd4a2c05;
-    let t_2f5b63c561 = contact_d_right * pre.k_67e7aff4a3;
-    let t_1d4f86a94e = pre.k_c254bb6feb * t_ce828c1362;
-    let t_8c16b5d616 = droll * xi2;
-    let t_1ac569c346 = t_8c16b5d616 * t_bf94203fd8;
-    let t_55f0897169 = pre.k_51889439b6 * t_1ac569c346;
-    let t_7836490cf7 = pre.k_a1ff92b903 * t_1552fc75ab;
-    let t_a82ea82739 = droll * t_eaec3b5d05;
-    let t_a02e2587b5 = pre.k_4cfd802399 * t_a82ea82739;
-    let t_693e0ec97d = t_1d4f86a94e + t_55f0897169 + t_7836490cf7 + t_a02e2587b5;
-    let t_6cda24acfa = dxi2 * t_693e0ec97d;
-    let t_8f4ac8bd6c = pre.k_d3a51124eb * t_fb76ff256d;
-    let t_6cb4521064 = T::c(2.0) * t_1c62857276;
-    let t_65761d0797 = t_6cb4521064 - thrust;
-    let t_4019b7d064 = t_65761d0797 * xi2;
-    let t_ae4ffac00a = t_bf94203fd8 * thrust;
-    let t_dcc6524a29 = pre.k_b8099ca526 * t_ae4ffac00a;
-    let t_a669bbbfd9 = t_4019b7d064 + t_dcc6524a29;
-    let t_a21e15d090 = t_a669bbbfd9 * yaw;
-    let t_07f91e7c70 = pre.k_f4b5dc5a47 * t_eaec3b5d05;
-    let t_e2a5da1349 = pre.k_92d03b6b19 + t_07f91e7c70;
-    let t_07fd30c304 = t_e2a5da1349 * xi2;
-    let t_ae84b2c616 = pre.k_c17645f438 * t_bf94203fd8;
-    let t_eabbd5c16c = t_07fd30c304 + t_ae84b2c616;
-    let t_a0ebe80f2f = dxi2 * t_eabbd5c16c;
-    let t_0872b2265e = pre.k_84b287f5a6 * t_dc1739917a;
-    let t_61466648ab = pre.k_86f3f8f748 * t_d1f180cfea;
-    let t_81d7e256cb = t_0872b2265e + t_61466648ab;
-    let t_eb0e1a3053 = t_511e3bff32 * t_81d7e256cb;
-    let t_ecda01935e = pre.k_daa4097083 * t_cefc8d34aa;
-    let t_b92349e8a2 = t_a0ebe80f2f + t_eb0e1a3053 + t_ecda01935e;
-    let t_a3c9fe1f72 = dyaw * t_b92349e8a2;
-    let t_affb1ffa6e = pre.k_285006d636 * t_0668000f95;
-    let t_b92272a837 = contact_d_left * pre.k_a1c48cc18c;
-    let t_cd3e34d747 = contact_a_left * pre.k_de27187b8e;
-    let t_b9aa92b43a = pre.k_6ecffb4f22 * t_bf94203fd8;
-    let t_5544c47d56 = pre.k_8779b79587 * t_eaec3b5d05;
-    let t_d12bbe1eed = pre.k_8a305e2a3e * t_cf6c99a134;
-    let t_85c93a283c = pre.k_dcebefeb32 + t_5544c47d56 + t_d12bbe1eed;
-    let t_ba86e78a49 = t_85c93a283c * xi2;
-    let t_fda487a01f = t_b9aa92b43a + t_ba86e78a49;
-    let t_185222b063 = dyaw * t_fda487a01f;
-    let t_3cb68f7305 = pre.k_dba4662acb * t_cefc8d34aa;
-    let t_26ffbd0b82 = pre.k_b5e58f0070 * t_d1f180cfea;
-    let t_cf3ad64a3d = dxi3 * pre.k_9f574af8a2;
-    let t_eb11dbc953 = t_26ffbd0b82 + t_cf3ad64a3d;
-    let t_ad75ee98ff = t_eb11dbc953 * xi2;
-    let t_54bf5bf543 = t_3cb68f7305 + t_ad75ee98ff;
-    let t_0b9b07ad73 = t_511e3bff32 * t_54bf5bf543;
-    let t_340c8f3851 = pre.k_c54915b4b9 * t_eaec3b5d05;
-    let t_b286554376 = pre.k_94e8194729 * t_cf6c99a134;
-    let t_cebf328931 = pre.k_ea24f9ffc1 + t_340c8f3851 + t_b286554376;
-    let t_787132b893 = dxi2 * t_cebf328931;
-    let t_a11eac3f8a = pre.k_391730b990 * t_d1f180cfea;
-    let t_a6a1b6d976 = dxi3 * pre.k_dca7ab2c0e;
-    let t_a03c237752 = t_0b9b07ad73 + t_787132b893 + t_a11eac3f8a + t_a6a1b6d976;
-    let t_1ddb67961a = t_a03c237752 * yaw;
-    let t_7cf19b680e = dxi1 * yaw;
-    let t_6b42485619 = pre.k_bb007032fd * t_eaec3b5d05;
-    let t_9873c998dc = pre.k_f77cee39c9 * t_bf94203fd8;
-    let t_5d57ecf6e2 = pre.k_45ec02bf5d * t_eaec3b5d05;
-    let t_9f4c28d8f3 = pre.k_5aa9d13703 + t_5d57ecf6e2;
-    let t_a2d9622d43 = t_9f4c28d8f3 * xi2;
-    let t_7188f5d9d0 = t_9873c998dc + t_a2d9622d43;
-    let t_ac62263181 = t_7188f5d9d0 * xi2;
-    let t_e0388de2e3 = pre.k_503600b3f5 + t_6b42485619 + t_ac62263181;
-    let t_2082f23448 = t_7cf19b680e * t_e0388de2e3;
-    let t_9ea6bf07e8 = droll * pre.k_cdedec9d55;
-    let t_697c019452 = droll * pre.k_dd4a6fdcd2;
-    let t_99be266b17 = pre.k_a776b4d29b * t_a82ea82739;
-    let t_2c9d83cb61 = t_697c019452 + t_99be266b17;
-    let t_67fbc7dcf3 = t_2c9d83cb61 * xi2;
-    let t_8f9255af10 = droll * t_bf94203fd8;
-    let t_7478bdde54 = pre.k_b61d4b8e16 * t_8f9255af10;
-    let t_ee4293163c = t_67fbc7dcf3 + t_7478bdde54;
-    let t_9f570d7541 = t_ee4293163c * xi2;
-    let t_d824e190c5 = pre.k_903ff5d260 * t_a82ea82739;
-    let t_6c3f114e66 = t_185222b063 + t_1ddb67961a + t_2082f23448 + t_9ea6bf07e8
-        + t_9f570d7541 + t_d824e190c5;
-    let t_e17dcb99cc = dxi1 * t_6c3f114e66;
-    let t_fe8a885955 = contact_a_right * pre.k_38393ce6e4;
-    let t_3117533c3d = pre.k_4f0c28a342 + t_0ece721dd1 + t_18285fa064 + t_2f5b63c561
-        + t_6cda24acfa + t_8f4ac8bd6c + t_a21e15d090 + t_a3c9fe1f72 + t_affb1ffa6e
-        + t_b92272a837 + t_cd3e34d747 + t_e17dcb99cc + t_fe8a885955;
-    let t_3552b320d3 = roll * t_3117533c3d;
+    let t_3df587d34d = pre.k_179c2cffa7 * xi0;
+    let t_40eb0a93af = dxi1 * pre.k_78a1e4d090;
+    let t_97dc70e2dd = dxi0 * pre.k_f04e1e8039;
+    let t_9c93878694 = pre.k_3156deef06 * roll;
+    let t_f50dea33a9 = t_3df587d34d + t_40eb0a93af + t_97dc70e2dd + t_9c93878694;
+    let t_ca47977f44 = contact_d_left * t_f50dea33a9;
+    let t_0964cdc2bd = dxi0 * pre.k_5face2a4f8;
+    let t_14cb76d2b5 = pre.k_0c588a483b * xi0;
+    let t_9a388d9f17 = dxi1 * pre.k_fdfbf98004;
+    let t_cb384d8d60 = pre.k_ea8226b646 * roll;
+    let t_a6b4a806d8 = t_0964cdc2bd + t_14cb76d2b5 + t_9a388d9f17 + t_cb384d8d60;
+    let t_ed0705696e = contact_a_right * t_a6b4a806d8;
+    let t_0aa188869a = dxi1 * pre.k_5a828b7146;
+    let t_75401908fb = pre.k_35858f09f0 * xi0;
+    let t_9a489a0b06 = dxi0 * pre.k_bb47046e22;
+    let t_db183fe515 = pre.k_6561b33afe * roll;
+    let t_364f936486 = t_0aa188869a + t_75401908fb + t_9a489a0b06 + t_db183fe515;
+    let t_efe8147d85 = contact_d_right * t_364f936486;
+    let t_9513792a95 = pre.k_fbef89d92a + t_44df9006f8 + t_642cba4a1e + t_7865e7de6f
+        + t_b40fcc019a + t_c67421227c + t_ca47977f44 + t_ed0705696e + t_efe8147d85
+        - t_b396d56913;
+    let t_1b03ca2a5f = dxi0 * pre.k_cab6997cc5;
+    let t_58b957c16f = pre.k_de27187b8e * roll;
+    let t_a0f4dcccd2 = pre.k_a5149dc3c9 * xi0;
+    let t_ce6348885a = dxi1 * pre.k_7bdfddf2d0;
+    let t_d7dc7f1992 = t_1b03ca2a5f + t_58b957c16f + t_a0f4dcccd2 + t_ce6348885a;
+    let t_0929b26bc2 = contact_a_left * t_d7dc7f1992;
     let t_25ea7e19e2 = dxi0 * pre.k_018bb30058;
+    let t_6a3ab9fb16 = dxi1 * pre.k_ed992f3095;
+    let t_b368b774ed = pre.k_a1c48cc18c * roll;
     let t_d43d8aa6e5 = pre.k_f1d7aafea2 * xi0;
-    let t_99d44e16b0 = t_25ea7e19e2 + t_d43d8aa6e5;
-    let t_3d835ff075 = contact_d_left * t_99d44e16b0;
-    let t_245e749961 = contact_d_right * pre.k_4efab51984;
-    let t_1a23a597da = dzeta1 * t_8693a5ec29;
-    let t_37b318e8a8 = pre.k_efba3e5d6b * t_1a23a597da;
-    let t_87da6d4dd3 = contact_d_left * pre.k_a2e2bded16;
-    let t_8c13f93abc = contact_a_right * pre.k_87a4d3b699;
-    let t_9065ba42c2 = dzeta1 * pre.k_8091a2f1e6;
-    let t_9501bb3404 = pre.k_5cb1ba0635 * t_a4a5cac76d;
-    let t_ba5a0116ee = contact_a_left * pre.k_941bddf7bf;
-    let t_75fa9e5a08 = pre.k_dfbe24f3b4 + t_245e749961 + t_37b318e8a8 + t_87da6d4dd3
-        + t_8c13f93abc + t_9065ba42c2 + t_9501bb3404 + t_ba5a0116ee;
-    let t_547ff4ae75 = droll * t_75fa9e5a08;
-    let t_b88b54a9f4 = pre.k_fe45c74e60 * xi0;
-    let t_d0a21c947a = dxi0 * pre.k_5dc47a1de8;
-    let t_67a7306173 = t_b88b54a9f4 + t_d0a21c947a;
-    let t_598c7a2b6d = contact_d_right * t_67a7306173;
-    let t_76ebf9f2fd = droll * dzeta1 * pre.k_89723696cf;
-    let t_d988600eac = pre.k_49eb898936 + t_76ebf9f2fd;
-    let t_0b4f4a2bdc = t_609dea5a76 * t_d988600eac;
-    let t_3629880813 = pre.k_ae52a0a596 * t_0668000f95;
-    let t_2d30fe6b22 = thrust - t_1c62857276;
-    let t_0e34800d0e = t_2d30fe6b22 * t_511e3bff32;
-    let t_61bace8557 = pre.k_435fa33984 * t_bf94203fd8;
-    let t_9fcb8de565 = pre.k_954fce6f69 * t_61bace8557;
-    let t_699a00214e = pre.k_435fa33984 * t_a20e7c38e6;
-    let t_baff9090da = pre.k_7425869b32 * t_699a00214e;
-    let t_9cbd4094fe = t_9fcb8de565 + t_baff9090da;
-    let t_1ce33b55c5 = t_9cbd4094fe * t_cf5445d804;
-    let t_9d370e5515 = t_0e34800d0e + t_1ce33b55c5;
-    let t_4eb17735e0 = t_9d370e5515 * yaw;
-    let t_28ed1262f0 = pre.k_6aa5d5df36 * t_eaec3b5d05;
-    let t_02a6ce008e = pre.k_4aa0e5c6bf + t_28ed1262f0;
-    let t_1dd6558c1f = dxi2 * t_02a6ce008e;
-    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
-    let t_58947ed8ee = t_bf94203fd8 * t_d0d3e2ca51;
-    let t_ab9229d125 = pre.k_6f1530937f * t_58947ed8ee;
-    let t_620a6f2797 = t_1dd6558c1f + t_ab9229d125;
-    let t_3bb195d87f = t_511e3bff32 * t_620a6f2797;
-    let t_8d2b3b8a92 = pre.k_e178b9ecb3 * t_cefc8d34aa;
-    let t_339f227210 = t_3bb195d87f + t_8d2b3b8a92;
-    let t_668150db5e = dyaw * t_339f227210;
-    let t_f227441849 = pre.k_9e13b01b25 * t_fb76ff256d;
-    let t_5a71c878ee = t_066b140f95 * t_bf94203fd8;
-    let t_288dea6e56 = pre.k_1a27b2b02c * t_5a71c878ee;
-    let t_70cac6d79c = pre.k_ccccd46e8a * t_0668000f95;
-    let t_b80de197c2 = pre.k_df2ab574f0 * t_fb76ff256d;
-    let t_4f8f39b1cb = t_70cac6d79c + t_b80de197c2;
-    let t_41a4c693f1 = t_4f8f39b1cb * t_511e3bff32;
-    let t_bb319bcc5b = t_288dea6e56 + t_41a4c693f1;
-    let t_ff86bf5c60 = t_511e3bff32 * t_bb319bcc5b;
-    let t_9a9a29ab1b = t_3629880813 + t_4eb17735e0 + t_668150db5e + t_f227441849
-        + t_ff86bf5c60;
-    let t_0d976e3483 = t_9a9a29ab1b * yaw;
-    let t_2a44be4522 = dxi3 * pre.k_fa2a67c523;
-    let t_7c3774a264 = pre.k_c180c247f8 * t_609dea5a76;
-    let t_49ed5e34c5 = pre.k_d276797b97 * t_609dea5a76;
-    let t_a87b23c507 = pre.k_22ca6de105 * t_8693a5ec29;
-    let t_eeaa8697e6 = t_49ed5e34c5 + t_a87b23c507;
-    let t_b594f14b92 = t_511e3bff32 * t_eeaa8697e6;
-    let t_c1812bf40d = pre.k_8fac629698 * t_8693a5ec29;
-    let t_5d63de7bb1 = pre.k_8ca0310104 * t_eaec3b5d05;
-    let t_19b723a91d = pre.k_62f2f596cc + t_5d63de7bb1;
-    let t_11514f3922 = t_19b723a91d * xi2;
-    let t_865a112890 = pre.k_df45bc32c6 * t_bf94203fd8;
-    let t_19c37b1ed6 = t_11514f3922 + t_865a112890;
-    let t_0aeefd328e = t_19c37b1ed6 * t_511e3bff32;
-    let t_8af34c04c2 = pre.k_1a732436b9 * t_eaec3b5d05;
-    let t_9ef6f84a25 = pre.k_4983009c09 + t_0aeefd328e + t_8af34c04c2;
-    let t_f041db54ea = t_047290bc1a * t_9ef6f84a25;
-    let t_1a567f1516 = t_7c3774a264 + t_b594f14b92 + t_c1812bf40d + t_f041db54ea;
-    let t_77bdf3c90e = dxi1 * t_1a567f1516;
-    let t_7d93846d69 = dxi3 * pre.k_8c8f6f1cbb * t_eb103ff6da;
-    let t_3bd0ca71ed = dxi3 * pre.k_3a23042e24;
-    let t_5bc3c61173 = pre.k_706482fef0 * t_d1f180cfea;
-    let t_1a6f125097 = t_3bd0ca71ed + t_5bc3c61173;
-    let t_3b5ba6d9fb = t_1a6f125097 * t_511e3bff32;
-    let t_04178b9e51 = dxi2 * t_bf94203fd8;
-    let t_ccc897bfed = pre.k_e7404ac3c5 * t_04178b9e51;
-    let t_cb72652925 = t_3b5ba6d9fb + t_ccc897bfed;
-    let t_2b5c585a84 = t_511e3bff32 * t_cb72652925;
-    let t_6425a69151 = dxi3 * pre.k_980e74ba20;
-    let t_ab49110e4a = pre.k_3dbe6dac0d * t_d1f180cfea;
-    let t_31609831f6 = t_2b5c585a84 + t_6425a69151 + t_ab49110e4a;
-    let t_297f53d98a = t_31609831f6 * yaw;
-    let t_0c74445205 = pre.k_f79660afff * t_bf94203fd8;
-    let t_9c4dae72c5 = pre.k_c177241718 * t_eaec3b5d05;
-    let t_e269b45587 = pre.k_1487b030a9 * t_cf6c99a134;
-    let t_f313373102 = pre.k_bac5db9538 + t_9c4dae72c5 + t_e269b45587;
-    let t_8993103707 = t_511e3bff32 * t_f313373102;
-    let t_3cedce2054 = t_0c74445205 + t_8993103707;
-    let t_3b234d5144 = dyaw * t_3cedce2054;
-    let t_5bed510a2a = pre.k_71a4a28c37 * t_a82ea82739;
-    let t_6926cbc0aa = droll * pre.k_62b844e03a;
-    let t_bfb2104b29 = droll * pre.k_824ce055f7;
-    let t_e2c6c57afb = pre.k_a0d6dc8eee * t_a82ea82739;
-    let t_15f373dc57 = t_bfb2104b29 + t_e2c6c57afb;
-    let t_4427c69494 = t_15f373dc57 * xi2;
-    let t_e667e580fe = pre.k_82969b3b00 * t_8f9255af10;
-    let t_3e0f7aed41 = t_4427c69494 + t_e667e580fe;
-    let t_798734e68c = t_3e0f7aed41 * t_511e3bff32;
-    let t_16639abdc1 = t_297f53d98a + t_3b234d5144 + t_5bed510a2a + t_6926cbc0aa
-        + t_798734e68c;
-    let t_938a300c08 = t_16639abdc1 * yaw;
-    let t_e5827dc0e7 = t_2a44be4522 + t_77bdf3c90e + t_7d93846d69 + t_938a300c08;
-    let t_0fb9cfda6b = dxi1 * t_e5827dc0e7;
-    let t_23e62c314e = pre.k_8088ca704a * t_c20abcb0bf;
-    let t_7973a0354d = pre.k_435fa33984 * t_609dea5a76;
-    let t_789d204cfd = pre.k_0d073149cd * t_7973a0354d;
-    let t_269c2b6978 = pre.k_435fa33984 * xi2;
-    let t_f41d3fc707 = pre.k_aca010a2fc * t_269c2b6978;
-    let t_faa8f42264 = t_23e62c314e + t_789d204cfd + t_f41d3fc707;
-    let t_3227299481 = t_cf5445d804 * t_faa8f42264;
-    let t_075dc3eae6 = pre.k_e6de8be0db * t_8693a5ec29;
+    let t_07f6da223b = t_25ea7e19e2 + t_6a3ab9fb16 + t_b368b774ed + t_d43d8aa6e5;
+    let t_0ab697042b = contact_d_left * t_07f6da223b;
+    let t_ea8ca81ccc = pre.k_ac7bd0313f + t_ad191fd3b4;
+    let t_f9765afefe = dxi1 * t_ea8ca81ccc;
+    let t_06f5bdecbb = t_c2b93ce6ff + t_f9765afefe;
+    let t_1b487e372c = dxi1 * t_06f5bdecbb;
+    let t_1803f07744 = t_1b487e372c + t_f6e534bf19;
+    let t_16e5abe289 = t_1803f07744 * t_609dea5a76;
+    let t_43fda7884d = dxi1 * t_8693a5ec29;
+    let t_8755dc62fd = t_2cb8ffe6d8 * t_43fda7884d;
+    let t_f20b8bb12a = dyaw * t_a4a5cac76d;
+    let t_d9880de465 = t_8755dc62fd + t_f20b8bb12a;
+    let t_4ab9fe6e52 = T::c(-2.0) * t_d9880de465;
+    let t_358deb6a1d = dxi2 * yaw;
+    let t_2bd0f97aa2 = t_358deb6a1d * (-zeta1) * t_8efc99323f;
+    let t_cebe1d66e0 = t_ce828c1362 * yaw;
+    let t_e7cd068e0c = dyaw * t_a7db014ed9;
+    let t_f6a0e48feb = t_cebe1d66e0 + t_e7cd068e0c;
+    let t_3737652f35 = T::c(-2.0) * t_f6a0e48feb;
+    let t_18a1a7398f = t_2bd0f97aa2 + t_3737652f35;
+    let t_642bb730f3 = dxi2 * t_18a1a7398f;
+    let t_e9ddafa034 = t_8480f2e73e * xi2;
+    let t_10a6365473 = t_16e5abe289 + t_4ab9fe6e52 + t_642bb730f3 + t_e9ddafa034;
+    let t_1a6c4badbf = pre.k_e076959ba4 * t_10a6365473 * t_abb8d61312;
+    let t_bb1956d09c = pre.k_e6de8be0db * xi3;
+    let t_8bf593c157 = t_1917c7cad0 * (-xi3);
+    let t_c2bce0e6ff = T::c(-2.0) * dxi3;
+    let t_99929d5d69 = t_43fda7884d * t_c2bce0e6ff;
+    let t_d4c9bb5f84 = t_8bf593c157 + t_99929d5d69;
+    let t_13eac97cab = pre.k_4a8fdabe75 * t_d4c9bb5f84;
+    let t_8f0385cd83 = dyaw * dzeta1;
+    let t_82ca222799 = pre.k_f16a5c10ad * t_8f0385cd83;
+    let t_ebf5711ebf = pre.k_cf2fc61e5a * t_8480f2e73e;
+    let t_dbaa8aa8c6 = t_13eac97cab + t_82ca222799 + t_ebf5711ebf;
+    let t_8cd96826de = t_bb1956d09c + t_dbaa8aa8c6;
+    let t_34c927a0fc = t_8cd96826de * xi3;
+    let t_42ec6fe554 = pre.k_ad936dd5e7 * t_42fcaf401d;
+    let t_8b1c93854e = pre.k_3109c12297 * t_4d2fe85e39;
+    let t_e1d54c6a7c = pre.k_43e70b22a2 * t_36151e714e;
+    let t_ecadc3450e = pre.k_68d791505e * t_1917c7cad0;
+    let t_7666da1e0e = t_42ec6fe554 + t_8b1c93854e + t_e1d54c6a7c + t_ecadc3450e;
+    let t_93c5d76bb0 = pre.k_6e20c9869a * thrust;
+    let t_a35b925703 = pre.k_19ec1b4775 * xi2;
+    let t_d9ed46f88d = pre.k_9dedead025 * t_9a179bc952;
+    let t_544f232c7b = pre.k_20166b1629 + t_34c927a0fc + t_7666da1e0e + t_93c5d76bb0
+        + t_a35b925703 + t_d9ed46f88d;
+    let t_1e0facdc5d = t_544f232c7b * t_8693a5ec29;
+    let t_01c344a45b = pre.k_8b84ca3749 * thrust;
+    let t_26bd3822d8 = pre.k_1e1cc2b370 * t_8480f2e73e;
+    let t_9b13b2f461 = pre.k_f6cba02a76 * t_8f0385cd83;
+    let t_dcb64d1485 = pre.k_3b05ef3d45 * t_d4c9bb5f84;
+    let t_637cec37b5 = t_26bd3822d8 + t_9b13b2f461 + t_dcb64d1485;
+    let t_9bacab2269 = pre.k_1848e5990d * t_511e3bff32;
+    let t_737b9f93dc = pre.k_7159bc1001 * t_42fcaf401d;
+    let t_769c26e636 = pre.k_51dbe084cf * t_36151e714e;
+    let t_791c76f1a2 = pre.k_4b265cde88 * t_1917c7cad0;
+    let t_ef7a07da6f = pre.k_3efe9684c4 * t_4d2fe85e39;
+    let t_c1e3c8dc60 = t_737b9f93dc + t_769c26e636 + t_791c76f1a2 + t_ef7a07da6f;
     let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
     let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
     let t_c1949e0ed6 = t_158ebc961e * xi2;
     let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
     let t_cfe9eea767 = t_6c42f45df2 * xi2;
-    let t_1824286c95 = pre.k_014d36ef04 * sliding * t_609dea5a76 * t_cfe9eea767;
-    let t_501989476c = pre.k_80264d0485 * t_9fb96e079f;
-    let t_9ac5f1dc85 = pre.k_3cce247ac5 * t_bf94203fd8;
-    let t_2fba4c1367 = t_501989476c + t_9ac5f1dc85;
-    let t_51c7462999 = dxi1 * t_047290bc1a;
-    let t_18cf497f54 = t_2fba4c1367 * t_51c7462999;
-    let t_cc9e05ac00 = droll * t_eb103ff6da;
-    let t_d3513728d5 = t_bf94203fd8 * t_cc9e05ac00;
-    let t_a25ab7156e = pre.k_30ea8080df * t_d3513728d5;
-    let t_b7566745d9 = pre.k_499eca082b * t_8f9255af10;
-    let t_f820876b74 = pre.k_ae82902606 * t_eaec3b5d05;
-    let t_10b6990949 = pre.k_07c3c7c4df + t_f820876b74;
-    let t_5899df4487 = t_10b6990949 * t_eb103ff6da;
-    let t_a681cffad2 = pre.k_c056c6f6e1 * t_eaec3b5d05;
-    let t_82e9263881 = pre.k_743b6804bc + t_5899df4487 + t_a681cffad2;
-    let t_db75cbde83 = dyaw * t_82e9263881;
-    let t_b1accd9845 = t_a25ab7156e + t_b7566745d9 + t_db75cbde83;
-    let t_99bba776f3 = t_b1accd9845 * yaw;
-    let t_442a6d2cfa = t_18cf497f54 + t_99bba776f3;
-    let t_1aa12d4398 = dxi1 * t_442a6d2cfa;
-    let t_108c96e071 = pre.k_435fa33984 * t_eaec3b5d05;
-    let t_6cb3a711d0 = pre.k_035b110b69 * t_108c96e071;
-    let t_f13642f74d = pre.h_87ecb52ae7 + t_6cb3a711d0;
-    let t_01e3e61e4e = t_c004e5c3e3 * t_cf5445d804 * t_f13642f74d;
-    let t_2288a3157b = pre.k_2b1aa241b9 * t_bf94203fd8;
-    let t_2f54fbc7f6 = pre.k_4a8d59e200 * t_9fb96e079f;
-    let t_d29466cb22 = t_2288a3157b + t_2f54fbc7f6;
-    let t_2dba056d12 = t_4169bae1ff * t_d29466cb22;
-    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
-    let t_c3be8f319f = t_5adf8a1a4c * t_bf94203fd8;
-    let t_4c8d23e835 = t_511e3bff32 * t_c3be8f319f;
-    let t_f3779ae518 = pre.k_bc95fff0c7 * t_4c8d23e835;
-    let t_9a4a94af92 = t_2dba056d12 + t_f3779ae518;
-    let t_164be88f73 = roll * t_9a4a94af92;
-    let t_5ced60def6 = t_a82ea82739 * t_eb103ff6da;
-    let t_12027d96c2 = pre.k_beeaaab27d * t_5ced60def6;
-    let t_53a26b63d4 = pre.k_3ed5afef49 * t_a82ea82739;
-    let t_0397f8e003 = pre.k_57647611b5 * t_bf94203fd8;
-    let t_1f98e111e7 = pre.k_eddba45da4 * t_9fb96e079f;
-    let t_a4f79947e7 = t_0397f8e003 + t_1f98e111e7;
-    let t_9ac40276c5 = dyaw * t_a4f79947e7;
-    let t_39f48b6392 = pre.k_b9b141c13a * t_eaec3b5d05;
-    let t_50210ba417 = pre.k_6c41c150e5 * t_eaec3b5d05;
-    let t_a99e355fe4 = pre.k_f2a118fbe7 + t_50210ba417;
-    let t_bd27389916 = t_a99e355fe4 * t_eb103ff6da;
-    let t_4bf90ccd64 = pre.k_f0ec86d376 + t_39f48b6392 + t_bd27389916;
-    let t_a707f65e45 = t_4bf90ccd64 * t_7cf19b680e;
-    let t_ddefffc03f = t_12027d96c2 + t_53a26b63d4 + t_9ac40276c5 + t_a707f65e45;
-    let t_2e77990de6 = dxi1 * t_ddefffc03f;
-    let t_274d513d23 = t_01e3e61e4e + t_164be88f73 + t_2e77990de6;
-    let t_2a8c5b2395 = roll * t_274d513d23;
-    let t_41ce8885c9 = pre.k_2043e4e200 * t_c3be8f319f * t_f59e5a3e7e;
-    let t_b1babc5003 = t_075dc3eae6 + t_1824286c95 + t_1aa12d4398 + t_2a8c5b2395
-        + t_41ce8885c9;
-    let t_7804f60fc3 = t_b1babc5003 * xi3;
-    let t_1ba1633371 = pre.k_2c038544e4 * t_1a23a597da;
-    let t_4ad11326a5 = pre.k_0e51a50ac4 * t_6d3ba21276;
-    let t_b0219cc706 = t_8693a5ec29 * t_a4a5cac76d;
-    let t_8bac03b46f = pre.k_a9fb10fc25 * t_b0219cc706;
-    let t_8c5baf9f57 = pre.k_b524abb104 * t_5013fb5b43 * t_a7db014ed9;
-    let t_4a86530de8 = t_4ad11326a5 + t_8bac03b46f + t_8c5baf9f57;
-    let t_96da297418 = t_4a86530de8 * t_511e3bff32;
-    let t_9fe7b8dc4c = pre.k_b5c2658ac9 * t_6d3ba21276;
-    let t_2c06b336da = t_1ba1633371 + t_96da297418 + t_9fe7b8dc4c;
-    let t_824d3dc59b = dyaw * t_2c06b336da;
-    let t_033b32f1ca = pre.k_25102d9292 * t_d1f180cfea;
-    let t_abc14bd1de = t_511e3bff32 * t_d1f180cfea;
-    let t_960fa213c0 = pre.k_0d53ad60a8 * t_abc14bd1de;
-    let t_abd4c39494 = pre.k_c46e134c3b * t_04178b9e51;
-    let t_e66adb38f9 = t_960fa213c0 + t_abd4c39494;
-    let t_f0f2c5c2a2 = t_511e3bff32 * t_e66adb38f9;
-    let t_69d6e2a4ee = t_033b32f1ca + t_f0f2c5c2a2;
-    let t_3e61b3de56 = dyaw * t_69d6e2a4ee;
-    let t_445fe4656c = pre.k_64ee516804 * t_eaec3b5d05;
-    let t_87a6a688f2 = pre.k_42514b6621 * t_cf6c99a134;
-    let t_360ba71e44 = pre.k_cc19b42d01 + t_445fe4656c + t_87a6a688f2;
-    let t_b5732d937e = t_360ba71e44 * t_511e3bff32;
-    let t_e156e5e6df = pre.k_77c1fe84db * t_bf94203fd8;
-    let t_7156e86291 = t_b5732d937e + t_e156e5e6df;
-    let t_1a51111e44 = t_7156e86291 * t_7cf19b680e;
-    let t_45270f81f4 = pre.k_ee91b6aec3 * t_1ac569c346;
-    let t_721c492b5f = pre.k_a08e97d497 * t_a82ea82739;
-    let t_2021575ead = t_45270f81f4 + t_721c492b5f;
-    let t_202a59e7da = t_2021575ead * t_511e3bff32;
-    let t_8a57b1a49f = pre.k_5e6c183e14 * t_8f9255af10;
-    let t_6c9b5c0d67 = pre.k_1eaeaaf8c7 * t_eaec3b5d05;
-    let t_9dcb9e6cf4 = pre.k_39c3b59cba * t_eaec3b5d05;
-    let t_ca36ca47b6 = pre.k_e3a7de1ad3 + t_9dcb9e6cf4;
-    let t_6e052c3ce2 = t_ca36ca47b6 * xi2;
-    let t_8a5a924d46 = pre.k_f9a98f5697 * t_bf94203fd8;
-    let t_f6a582f33a = t_6e052c3ce2 + t_8a5a924d46;
-    let t_8f54d145d1 = t_511e3bff32 * t_f6a582f33a;
-    let t_b0bae83538 = pre.k_4d9f467f64 + t_6c9b5c0d67 + t_8f54d145d1;
-    let t_a079c863ab = dyaw * t_b0bae83538;
-    let t_1374f3f98b = pre.k_cb442bf295 * t_cefc8d34aa;
-    let t_34315a2952 = pre.k_1f540b02ac * t_58947ed8ee;
-    let t_37cabdf21e = pre.k_a40513ba43 * t_eaec3b5d05;
-    let t_9284072d5b = pre.k_6e1916c751 + t_37cabdf21e;
-    let t_cbf79e5848 = dxi2 * t_9284072d5b;
-    let t_785377d532 = t_34315a2952 + t_cbf79e5848;
-    let t_a27fd4c56a = t_511e3bff32 * t_785377d532;
-    let t_4e7e8332a1 = t_1374f3f98b + t_a27fd4c56a;
-    let t_fc56013a56 = t_4e7e8332a1 * yaw;
-    let t_dfc853e8d5 = t_1a51111e44 + t_202a59e7da + t_8a57b1a49f + t_a079c863ab
-        + t_fc56013a56;
-    let t_4d90841c6e = dxi1 * t_dfc853e8d5;
-    let t_64ae0dbe26 = pre.k_831290fc01 * t_108c96e071;
-    let t_1bccf2b2d6 = pre.h_2bf131b070 + t_64ae0dbe26;
-    let t_b196b51b63 = t_1bccf2b2d6 * xi2;
-    let t_b641f8e955 = pre.k_e4f0aa1447 * t_61bace8557;
-    let t_3b3f590f9d = t_b196b51b63 + t_b641f8e955;
-    let t_2446408a60 = t_3b3f590f9d * t_cf5445d804;
-    let t_90f71623a6 = pre.k_600e3df37d * t_eaec3b5d05;
-    let t_2533655eea = pre.k_6b39c16926 * t_bf94203fd8;
-    let t_2def56ac4a = pre.k_1cc1d0ab99 * t_eaec3b5d05;
-    let t_409c9f3817 = pre.k_8ccb1b916d + t_2def56ac4a;
-    let t_8916510e71 = t_409c9f3817 * xi2;
-    let t_b6a6b8ab50 = t_2533655eea + t_8916510e71;
-    let t_9cfbcacf28 = t_511e3bff32 * t_b6a6b8ab50;
-    let t_ee5b47c870 = pre.k_a3d7b12e20 + t_90f71623a6 + t_9cfbcacf28;
-    let t_3afc60441f = dxi1 * t_ee5b47c870;
-    let t_87db835cc8 = pre.k_96e8cbbc40 * t_d1f180cfea;
-    let t_136f01b7fb = pre.k_5554fec2dc * t_abc14bd1de;
-    let t_564a28da9a = pre.k_2a25fd2ea8 * t_04178b9e51;
-    let t_7489c37b9a = t_136f01b7fb + t_564a28da9a;
-    let t_99967bc869 = t_511e3bff32 * t_7489c37b9a;
-    let t_2c5c44f4dd = t_3afc60441f + t_87db835cc8 + t_99967bc869;
-    let t_6763ff531a = dxi1 * t_2c5c44f4dd;
-    let t_95db32cb6e = t_8cf0a84f34 * thrust;
-    let t_767720b377 = t_2446408a60 + t_6763ff531a + t_95db32cb6e;
-    let t_76e8c850c3 = roll * t_767720b377;
-    let t_7d081a8f70 = pre.k_3f6cd70c76 * t_acfdb99372;
+    let t_fca8cb8cca = sliding * xi3;
+    let t_afea73dfc8 = t_cfe9eea767 * t_fca8cb8cca;
+    let t_ab3acad594 = pre.k_014d36ef04 * t_afea73dfc8;
+    let t_dee9df9019 = pre.k_49eb898936 + t_9bacab2269 + t_ab3acad594 - t_c1e3c8dc60;
+    let t_839712be47 = t_dee9df9019 * xi3;
+    let t_b84e3b8ab9 = thrust * yaw;
+    let t_12142b7a15 = pre.k_aa82840a51 * t_b84e3b8ab9;
+    let t_d53691f869 = roll * thrust;
+    let t_2f572bc044 = t_d53691f869 * xi2;
+    let t_52b17976be = T::c(2.0) * t_2f572bc044;
+    let t_ef2f105864 = t_12142b7a15 + t_52b17976be;
+    let t_7cf927a583 = t_ef2f105864 * yaw;
+    let t_cdc74454ae = t_5adcde80df * thrust;
+    let t_b9f6971fad = pre.k_71e4b9d7d1 * t_cdc74454ae;
     let t_f15017cccb = t_511e3bff32 * thrust;
-    let t_6f1d122164 = t_bf94203fd8 * t_f15017cccb;
-    let t_a09bdb365d = T::c(2.0) * t_6f1d122164;
-    let t_597e03cb70 = pre.k_779f7fed2d * t_108c96e071;
-    let t_950d9bcf9c = t_269c2b6978 * t_bf94203fd8;
-    let t_e321ecf258 = pre.k_109b3c5f91 * t_950d9bcf9c;
-    let t_ee2cf7719a = pre.h_6cb1ccb8ad + t_597e03cb70 + t_e321ecf258;
-    let t_f824f89eb8 = t_cf5445d804 * t_ee2cf7719a;
-    let t_708c9c48a3 = t_a09bdb365d + t_f824f89eb8;
-    let t_7e15c1f2cd = t_708c9c48a3 * yaw;
-    let t_59dcb022f4 = dxi2 * t_a82ea82739;
-    let t_2a04536234 = pre.k_ede877c2fb * t_59dcb022f4;
-    let t_31ef0b1942 = t_511e3bff32 * t_acfdb99372;
-    let t_72def3d3b6 = pre.k_f7238bf3f0 * t_31ef0b1942;
-    let t_32949dba16 = t_2a04536234 + t_72def3d3b6;
-    let t_f99f493bf6 = t_32949dba16 * t_511e3bff32;
-    let t_82dd1bc0fa = t_3e61b3de56 + t_4d90841c6e + t_76e8c850c3 + t_7d081a8f70
-        + t_7e15c1f2cd + t_f99f493bf6;
-    let t_a166a1ebaf = roll * t_82dd1bc0fa;
-    let t_050d25139d = dxi2 * pre.k_5002a27a58 * t_61b2878381;
-    let t_faeee9f47a = pre.k_2cf054a073 * t_0faa762eb6;
-    let t_2ba8eb6faa = pre.k_1848e5990d + t_faeee9f47a;
-    let t_976674c048 = t_2ba8eb6faa * t_609dea5a76;
-    let t_88b30f0553 = t_050d25139d + t_976674c048 + thrust;
-    let t_afe8cec53f = t_511e3bff32 * t_88b30f0553;
-    let t_2495ba5e79 = t_0b4f4a2bdc + t_0d976e3483 + t_0fb9cfda6b + t_3227299481
-        + t_7804f60fc3 + t_824d3dc59b + t_a166a1ebaf + t_afe8cec53f;
-    let t_8923a87a8a = t_2495ba5e79 * xi3;
-    let t_1b03ca2a5f = dxi0 * pre.k_cab6997cc5;
-    let t_a0f4dcccd2 = pre.k_a5149dc3c9 * xi0;
-    let t_207868767d = t_1b03ca2a5f + t_a0f4dcccd2;
-    let t_94af3876a9 = contact_a_left * t_207868767d;
-    let t_a26cff38ea = pre.k_19ec1b4775 * t_8693a5ec29;
-    let t_0544cb42a3 = droll * t_8693a5ec29;
-    let t_71e8a3365f = t_0544cb42a3 * t_a4a5cac76d;
-    let t_e24807bfe5 = pre.k_2c509329ae * t_71e8a3365f;
-    let t_882e57fd82 = t_a26cff38ea + t_e24807bfe5;
-    let t_a41614eaea = t_882e57fd82 * xi2;
+    let t_e92aa5b048 = t_047290bc1a * t_f15017cccb;
+    let t_d42ca17c71 = t_5adcde80df * t_f15017cccb;
+    let t_9693062943 = t_d42ca17c71 - t_e92aa5b048;
+    let t_c0b39a0c7d = t_9693062943 * xi3;
+    let t_bb2da9c86c = t_7cf927a583 + t_b9f6971fad + t_c0b39a0c7d;
+    let t_9a65973c95 = t_609dea5a76 * t_bb2da9c86c;
+    let t_78d8dd6463 = pre.k_b8099ca526 * t_d53691f869;
+    let t_d9c5865972 = t_b84e3b8ab9 * xi2;
+    let t_aa9ee4ab17 = t_78d8dd6463 + t_d9c5865972;
+    let t_1744848b2f = t_aa9ee4ab17 * yaw;
+    let t_3411d35513 = t_b84e3b8ab9 * t_f5ccfa17df;
+    let t_8744386df9 = T::c(2.0) * t_3411d35513 * t_511e3bff32;
+    let t_fc6dfcb19b = t_5adcde80df * (-thrust) * xi2;
+    let t_17d1fc4aea = t_1744848b2f + t_8744386df9 + t_fc6dfcb19b;
+    let t_f39295dd8b = t_17d1fc4aea * t_8693a5ec29;
+    let t_fbf48e8099 = pre.k_f74bcf41a2 + t_01c344a45b + t_637cec37b5 + t_839712be47
+        + t_9a65973c95 + t_f39295dd8b;
+    let t_1fa64a5dbf = t_609dea5a76 * t_fbf48e8099;
+    let t_34253e400d = pre.k_9248ba2492 * t_8f0385cd83;
+    let t_9da2ea5c7d = pre.k_ccc0ff7354 * t_d4c9bb5f84;
+    let t_b0f1133b48 = pre.k_f91163e619 * t_8480f2e73e;
+    let t_88629c4a14 = t_34253e400d + t_9da2ea5c7d + t_b0f1133b48;
+    let t_289c670668 = pre.k_1401bf0fbd * t_88629c4a14;
+    let t_245e749961 = contact_d_right * pre.k_4efab51984;
+    let t_36d8a56e5e = dyaw * pre.k_e3e4fa40e7;
+    let t_87da6d4dd3 = contact_d_left * pre.k_a2e2bded16;
+    let t_8c13f93abc = contact_a_right * pre.k_87a4d3b699;
+    let t_ba5a0116ee = contact_a_left * pre.k_941bddf7bf;
+    let t_51f67535a9 = pre.k_dfbe24f3b4 + t_245e749961 + t_36d8a56e5e + t_87da6d4dd3
+        + t_8c13f93abc + t_ba5a0116ee;
+    let t_28c53e465f = droll * t_51f67535a9;
+    let t_cb3648b477 = t_e92aa5b048 + t_f15017cccb;
+    let t_365eeeedfe = t_cb3648b477 * xi3;
+    let t_84a8b71a81 = t_72f1a8122e * t_c2bce0e6ff;
+    let t_cf3f450a8a = t_2a2985a47d * (-xi3);
+    let t_63b293893d = t_84a8b71a81 + t_cf3f450a8a;
+    let t_6c4566bdc7 = dxi2 * t_63b293893d;
+    let t_23b17e48de = T::c(2.0) * dxi2;
+    let t_5cee39c865 = pre.k_726768d36d + t_a10ed5bcf8;
+    let t_4b7e2f7185 = dxi1 * t_5cee39c865;
+    let t_8b14a9f8d6 = t_23b17e48de + t_4b7e2f7185;
+    let t_c784af6dee = dxi1 * t_8b14a9f8d6;
+    let t_3fda1e7f4b = t_6c4566bdc7 + t_c784af6dee;
+    let t_1860033894 = t_3fda1e7f4b * t_8693a5ec29;
+    let t_5aa02c8c19 = t_1917c7cad0 * xi2;
+    let t_7cf12fb685 = T::c(-2.0) * t_9d305a4e90;
+    let t_ea0bb817e3 = t_1860033894 + t_5aa02c8c19 + t_7cf12fb685;
+    let t_6d979bf13d = roll * t_ea0bb817e3;
+    let t_7cf19b680e = dxi1 * yaw;
+    let t_8d792ba925 = T::c(2.0) * droll;
+    let t_04dd7efec8 = t_7cf19b680e + t_8d792ba925;
+    let t_5ab873ba8f = t_04dd7efec8 * t_43fda7884d;
+    let t_e8b3bf1715 = T::c(-2.0) * dyaw * t_c9655670e8;
+    let t_685904f031 = t_5ab873ba8f + t_e8b3bf1715;
+    let t_9b64fcfbdd = t_685904f031 * xi2;
+    let t_1a0284b723 = droll * t_baaa521035;
+    let t_ede9ea9e98 = dyaw + t_1a0284b723;
+    let t_500b8b2492 = dxi2 * t_ede9ea9e98;
+    let t_7ef8268491 = droll * t_d0d3e2ca51;
+    let t_604dad56dd = t_500b8b2492 + t_7ef8268491;
+    let t_36fed0ee4e = T::c(-2.0) * t_604dad56dd;
+    let t_6a897f6d4e = dyaw * pre.k_6a1c773ace;
+    let t_b3e5377472 = t_358deb6a1d * t_baaa521035;
+    let t_0efc80f2b1 = dxi3 * yaw;
+    let t_fc669de6d0 = dyaw * xi3;
+    let t_dbe00f28dc = t_0efc80f2b1 + t_fc669de6d0;
+    let t_e2f6ed445f = t_511e3bff32 * t_dbe00f28dc;
+    let t_f6d3ac938b = t_b3e5377472 + t_e2f6ed445f;
+    let t_8bcf332e69 = T::c(-2.0) * t_f6d3ac938b;
+    let t_22cb6f29ff = t_6a897f6d4e + t_8bcf332e69;
+    let t_5545f901d3 = dxi1 * t_22cb6f29ff;
+    let t_1731785c0a = t_36fed0ee4e + t_5545f901d3;
+    let t_b95e2df777 = t_1731785c0a * t_8693a5ec29;
+    let t_b37c2c1e4c = T::c(-2.0) * droll;
+    let t_b53622f3d6 = t_2a2985a47d * t_7251b95ce0;
+    let t_134db20821 = dyaw * t_baaa521035;
+    let t_27b3f02a9e = t_0efc80f2b1 * t_72f1a8122e;
+    let t_775e15fdf2 = t_134db20821 + t_27b3f02a9e;
+    let t_eb2389e230 = T::c(2.0) * t_775e15fdf2;
+    let t_80e12758f4 = t_b37c2c1e4c + t_b53622f3d6 + t_eb2389e230;
+    let t_09a7dfbefb = dxi2 * t_80e12758f4;
+    let t_04a3c5e644 = dyaw * t_23ae1a48de;
+    let t_a8794f20d3 = t_04a3c5e644 * t_511e3bff32;
+    let t_70aa5f1e61 = pre.k_41e7511bc3 * yaw;
+    let t_2749fd89ed = t_70aa5f1e61 + t_7ddc16eb74;
+    let t_198ee568d3 = dxi1 * t_2749fd89ed;
+    let t_ac661251b4 = droll * t_a10ed5bcf8;
+    let t_ba2462f924 = t_358deb6a1d + t_ac661251b4;
+    let t_28a6d39626 = T::c(-2.0) * t_ba2462f924;
+    let t_da9c68ea4d = droll * pre.k_9124fb727b;
+    let t_8b732092af = t_198ee568d3 + t_28a6d39626 + t_da9c68ea4d;
+    let t_b032bf7a86 = dxi1 * t_8b732092af;
+    let t_92cf77b67d = t_09a7dfbefb + t_a8794f20d3 + t_b032bf7a86;
+    let t_fda13dabf6 = t_609dea5a76 * t_92cf77b67d;
+    let t_801b4b1333 = t_1fc252ead6 + t_6d979bf13d + t_9b64fcfbdd + t_b95e2df777
+        + t_fda13dabf6;
+    let t_5943d88a03 = pre.k_22817822aa * t_4d64b8d46a * t_801b4b1333;
+    let t_0395cbe834 = dxi1 * pre.k_80a28c94f7;
+    let t_0bded57fc5 = pre.k_67e7aff4a3 * roll;
+    let t_b88b54a9f4 = pre.k_fe45c74e60 * xi0;
+    let t_d0a21c947a = dxi0 * pre.k_5dc47a1de8;
+    let t_90ba271d21 = t_0395cbe834 + t_0bded57fc5 + t_b88b54a9f4 + t_d0a21c947a;
+    let t_6c2a9db6be = contact_d_right * t_90ba271d21;
+    let t_ae5191942d = pre.k_38393ce6e4 * roll;
+    let t_c4ef2aa7bf = dxi0 * pre.k_ba4b0c0f2a;
+    let t_c73ae5d044 = dxi1 * pre.k_18c9141f96;
+    let t_e11502ae59 = pre.k_2636980f5b * xi0;
+    let t_c4a1c39483 = t_ae5191942d + t_c4ef2aa7bf + t_c73ae5d044 + t_e11502ae59;
+    let t_8be1821219 = contact_a_right * t_c4a1c39483;
+    let t_9267e3e1fc = dxi1 * pre.k_b93afd5c2c;
+    let t_98bed80c87 = pre.k_4f0c28a342 * roll;
+    let t_cc0a13ffc7 = pre.k_0079d09364 * t_b84e3b8ab9;
+    let t_5757ff1d97 = t_cc0a13ffc7 - t_2f572bc044;
+    let t_9e5d2d9380 = t_5757ff1d97 * yaw;
     let t_b25d662b57 = pre.k_8849115729 * thrust;
-    let t_31efa854b5 = droll * pre.k_de7ac44638;
-    let t_bb237f5110 = dzeta1 * pre.k_f1d9fb77f1;
-    let t_beb2ad5d82 = t_31efa854b5 + t_bb237f5110;
-    let t_1d35461aae = t_609dea5a76 * t_beb2ad5d82;
-    let t_406902e19c = pre.k_86e44556d9 * t_a4a5cac76d;
-    let t_4a23035a7e = dzeta1 * pre.k_42c4a1f68b;
-    let t_175cdd4f68 = pre.k_6b2b74ce2b * t_8693a5ec29;
-    let t_4e83ddb417 = pre.k_e3e4fa40e7 + t_175cdd4f68;
-    let t_943ee97b32 = droll * t_4e83ddb417;
-    let t_a41c49ef61 = pre.k_5abeec30c9 * t_b0219cc706;
-    let t_4890903d3c = pre.k_8c90978112 * t_1a03053b08;
-    let t_56c27016b9 = pre.k_5fc8640cef * t_a7db014ed9;
-    let t_a07040824a = pre.k_c1066e8df9 * t_97d14c331b;
-    let t_67d1152f69 = t_4890903d3c + t_56c27016b9 + t_a07040824a;
-    let t_ad9a8de6a5 = dxi2 * t_67d1152f69;
-    let t_38afcf7232 = pre.k_954e23bc48 * t_0544cb42a3;
-    let t_f8ef9fdd59 = t_609dea5a76 * t_a4a5cac76d;
-    let t_e97884cb81 = pre.k_4ca3c8e233 * t_f8ef9fdd59;
-    let t_80a0df5096 = t_38afcf7232 + t_e97884cb81;
-    let t_c45a31e89d = t_80a0df5096 * xi2;
-    let t_3d23d0dcd9 = t_1d35461aae + t_406902e19c + t_4a23035a7e + t_943ee97b32
-        + t_a41c49ef61 + t_ad9a8de6a5 + t_c45a31e89d;
-    let t_b620aefce7 = dyaw * t_3d23d0dcd9;
-    let t_358deb6a1d = dxi2 * yaw;
-    let t_bdd56778f7 = dxi3 * pre.k_44f134c4e6;
-    let t_d566c9711f = pre.k_c08b2b2f7d * t_d1f180cfea;
-    let t_e2567a46b5 = pre.k_1b3b47fadc * t_dc1739917a;
-    let t_ff20746428 = t_bdd56778f7 + t_d566c9711f + t_e2567a46b5;
-    let t_7cc7658c3d = t_358deb6a1d * t_ff20746428;
-    let t_3b77e7cb48 = dxi2 * roll;
-    let t_3247d06c83 = dxi3 * pre.k_1f4f728ea4;
-    let t_e012aaec59 = pre.k_db4c137607 * t_d1f180cfea;
-    let t_cb9e8fd8b4 = t_3247d06c83 + t_e012aaec59;
-    let t_de9f8bb00c = t_cb9e8fd8b4 * xi2;
-    let t_e76d571c4f = pre.k_95ab6c9e7c * t_cefc8d34aa;
-    let t_e4efd1bfa9 = t_de9f8bb00c + t_e76d571c4f;
-    let t_804b95c0af = t_3b77e7cb48 * t_e4efd1bfa9;
-    let t_ad926b70b3 = t_7cc7658c3d + t_804b95c0af;
-    let t_844c7c9637 = roll * t_ad926b70b3;
-    let t_653b46a31a = pre.k_7f8c2cd7b2 * t_33bcb140e0;
-    let t_b6f7bd01a4 = pre.k_fd97c65bf5 * t_2f509cf99d;
-    let t_bfa00a9a55 = pre.k_b7740274c3 * t_5e388e43d5;
-    let t_abb4a77915 = t_653b46a31a + t_b6f7bd01a4 + t_bfa00a9a55;
-    let t_c5fedcc45b = dxi2 * t_abb4a77915;
-    let t_1be2460d69 = dxi2 * t_047290bc1a;
-    let t_16b01064c0 = t_d1f180cfea * xi2;
-    let t_01779b336d = pre.k_b40b40f6b3 * t_16b01064c0;
-    let t_98776956f1 = pre.k_2ee58307cc * t_cefc8d34aa;
-    let t_fbdb54b787 = t_01779b336d + t_98776956f1;
-    let t_c95e4e5da7 = t_1be2460d69 * t_fbdb54b787;
-    let t_49965af2e6 = t_358deb6a1d * t_58947ed8ee;
-    let t_19e12e7b1c = pre.k_057b6c94b6 * t_49965af2e6;
-    let t_4d3a11de03 = dxi2 * dyaw;
-    let t_6ce53439e7 = pre.k_fe130a5715 * t_bf94203fd8;
-    let t_8cf7bc9d10 = pre.k_3ba4a68505 * t_a20e7c38e6;
-    let t_52fa6910dc = t_6ce53439e7 + t_8cf7bc9d10;
-    let t_394ad46727 = t_4d3a11de03 * t_52fa6910dc;
-    let t_389426e690 = droll * pre.k_9f29b84772;
-    let t_4daa34943a = pre.k_b7c21c6456 * t_a82ea82739;
-    let t_c3a4e3aae6 = pre.k_4667286809 * t_1ac569c346;
-    let t_370be905e8 = t_389426e690 + t_4daa34943a + t_c3a4e3aae6;
-    let t_5c66d31bb6 = dxi2 * t_370be905e8;
-    let t_cafcc486dd = t_19e12e7b1c + t_394ad46727 + t_5c66d31bb6;
-    let t_30ecc8abe2 = t_cafcc486dd * yaw;
-    let t_5a181e5ba9 = pre.k_97489deff4 * t_cf6c99a134;
-    let t_72a068de9f = pre.k_cfb6d0210d * t_eaec3b5d05;
-    let t_5f2754dcfe = t_5a181e5ba9 + t_72a068de9f;
-    let t_28531882b9 = t_4d3a11de03 * t_5f2754dcfe;
-    let t_8678298d8c = pre.k_5f45af3bde * t_bf94203fd8;
-    let t_2bdaa762f7 = pre.k_d9de6fce05 * t_eaec3b5d05;
-    let t_2bd3b2b78d = pre.k_c2347da220 + t_2bdaa762f7;
-    let t_906362fb42 = t_2bd3b2b78d * xi2;
-    let t_26c92c0223 = t_8678298d8c + t_906362fb42;
-    let t_c2d0b17433 = dxi1 * t_358deb6a1d;
-    let t_3a4a036152 = t_26c92c0223 * t_c2d0b17433;
-    let t_0ebaae192e = pre.k_d33a2ca113 * t_d1f180cfea;
-    let t_adc58d210f = dxi3 * pre.k_320843afa6;
-    let t_570f772f70 = t_0ebaae192e + t_adc58d210f;
-    let t_7dba43ba10 = dxi2 * t_511e3bff32;
-    let t_668b369b4e = t_570f772f70 * t_7dba43ba10 * yaw;
-    let t_bbb2f05e18 = dxi2 * t_58947ed8ee;
-    let t_444dcbf3b4 = pre.k_35f2f9f649 * t_bbb2f05e18;
-    let t_415fbae1ff = dxi1 * dxi2;
-    let t_045fc8ab69 = pre.k_dec83e3c9a * t_cf6c99a134;
-    let t_eac68cbf7a = pre.k_f1573826a2 * t_eaec3b5d05;
-    let t_9649b1999a = t_045fc8ab69 + t_eac68cbf7a;
-    let t_8970d4b464 = t_415fbae1ff * t_9649b1999a;
-    let t_c53a9158d7 = t_444dcbf3b4 + t_8970d4b464;
-    let t_aaf37892f4 = roll * t_c53a9158d7;
-    let t_0ce4679d7c = pre.k_e04175252a * t_8f9255af10;
-    let t_5abe15d33d = pre.k_d58019198f * t_a82ea82739;
-    let t_e2431ba644 = droll * pre.k_c3e4cfdb20;
-    let t_8f782a4d6e = t_5abe15d33d + t_e2431ba644;
-    let t_e5272464a6 = t_8f782a4d6e * xi2;
-    let t_2518ca5021 = t_0ce4679d7c + t_e5272464a6;
-    let t_b9b92096b7 = dxi2 * t_2518ca5021;
-    let t_2a78a8e12a = t_28531882b9 + t_3a4a036152 + t_668b369b4e + t_aaf37892f4
-        + t_b9b92096b7;
-    let t_bdeace5208 = roll * t_2a78a8e12a;
-    let t_8f3603b050 = pre.k_039f048d0e * t_cf6c99a134;
-    let t_cdd6914772 = pre.k_538bded259 * t_eaec3b5d05;
-    let t_73fc80502e = pre.k_e490a4c885 + t_8f3603b050 + t_cdd6914772;
-    let t_b75513cc6c = t_1be2460d69 * t_73fc80502e;
-    let t_11a48bc20b = pre.k_50953112eb * t_609dea5a76;
-    let t_8278ecdde3 = pre.k_0a592c8108 * t_8693a5ec29;
-    let t_51ce885037 = pre.k_878e6e9b30 + t_11a48bc20b + t_8278ecdde3;
-    let t_fc747d67ae = dxi2 * t_51ce885037;
-    let t_cdb7475a63 = t_b75513cc6c + t_fc747d67ae;
-    let t_c871240ee3 = dxi1 * t_cdb7475a63;
-    let t_99e7158609 = t_7dba43ba10 * t_bf94203fd8;
-    let t_2aff76fdf4 = dyaw * t_99e7158609;
-    let t_06ab676d79 = pre.k_01bf969061 * t_2aff76fdf4;
-    let t_51b5b456f4 = pre.k_3e06bd582d * t_a82ea82739;
-    let t_6304d9d500 = droll * pre.k_076d53ebf4;
-    let t_2826cb3e86 = t_51b5b456f4 + t_6304d9d500;
-    let t_9065c8409c = t_2826cb3e86 * t_7dba43ba10;
-    let t_f722a76c65 = t_06ab676d79 + t_9065c8409c;
-    let t_3eaabc0711 = t_f722a76c65 * yaw;
-    let t_9d23fc2910 = t_7cf19b680e * t_99e7158609;
-    let t_8aa6caffa4 = pre.k_60097d6e5a * t_9d23fc2910;
-    let t_5ddc32b9f1 = dxi1 * roll;
-    let t_86f15e49e8 = t_5ddc32b9f1 * t_7dba43ba10;
-    let t_de0c6ff9da = t_86f15e49e8 * t_eaec3b5d05;
-    let t_92aae0d944 = pre.k_8f6af7e66e * t_de0c6ff9da;
-    let t_03392df753 = t_7dba43ba10 * t_8f9255af10;
-    let t_937c657821 = pre.k_eab7120a00 * t_03392df753;
-    let t_5379f0f544 = dyaw * t_eaec3b5d05;
-    let t_34913dceea = t_5379f0f544 * t_7dba43ba10;
-    let t_e287844ac5 = pre.k_cb6df8106d * t_34913dceea;
-    let t_a84b91c441 = t_8aa6caffa4 + t_92aae0d944 + t_937c657821 + t_e287844ac5;
-    let t_4ffb781460 = roll * t_a84b91c441;
-    let t_1b821e5f28 = pre.k_1133063885 * t_7dba43ba10;
-    let t_4583ee9310 = pre.k_950f39c3fd * t_eaec3b5d05;
-    let t_369109cb9d = pre.k_5cd5bd6616 + t_4583ee9310;
-    let t_8610052d57 = t_047290bc1a * t_369109cb9d * t_7dba43ba10;
-    let t_95472b0700 = t_1b821e5f28 + t_8610052d57;
-    let t_83cc9fb80f = dxi1 * t_95472b0700;
-    let t_9a1ae2f6e3 = t_3eaabc0711 + t_4ffb781460 + t_83cc9fb80f;
-    let t_f9af9ae6b6 = t_9a1ae2f6e3 * xi3;
-    let t_04a82dee38 = t_30ecc8abe2 + t_bdeace5208 + t_c871240ee3 + t_f9af9ae6b6;
-    let t_f99b3cf8aa = t_04a82dee38 * xi3;
-    let t_6c7794ebae = t_844c7c9637 + t_c5fedcc45b + t_c95e4e5da7 + t_f99b3cf8aa;
-    let t_ba664eef4e = t_6c7794ebae * t_72f1a8122e;
-    let t_56d56b1fb8 = pre.k_0079d09364 * thrust;
-    let t_64ca890ccb = pre.k_aa82840a51 * t_1c62857276;
-    let t_73b4677ac0 = t_cf6c99a134 * thrust;
-    let t_f1091d4ccf = t_56d56b1fb8 + t_64ca890ccb + t_73b4677ac0;
-    let t_0bbce485c1 = t_f1091d4ccf * yaw;
-    let t_4a76349e6a = pre.k_e8f0ba8ce7 * t_ce828c1362;
-    let t_604bd5c52e = pre.k_215ac9210b * t_1552fc75ab;
-    let t_8cf3928377 = pre.k_2e5123e3b2 * t_8f9255af10;
-    let t_a6fa31ac75 = pre.k_c0047f085b * t_a82ea82739 * xi2;
-    let t_756405e3f8 = t_4a76349e6a + t_604bd5c52e + t_8cf3928377 + t_a6fa31ac75;
-    let t_0db82fc657 = dxi2 * t_756405e3f8;
-    let t_2bb0ed2075 = pre.k_fea2f15878 * t_acfdb99372;
-    let t_2d9efc206e = pre.k_1ec8fde20c * t_d1f180cfea;
-    let t_a714041303 = pre.k_bc3f6131fc * t_cf6c99a134;
-    let t_ea320b083b = pre.k_06a0422bcb * t_eaec3b5d05;
-    let t_7119483069 = pre.k_e238f0f665 + t_a714041303 + t_ea320b083b;
-    let t_79c069b875 = dxi2 * t_7119483069;
-    let t_48e16873b7 = pre.k_7697f7885e * t_16b01064c0;
-    let t_fbb015a66a = pre.k_465cff99e8 * t_cefc8d34aa;
-    let t_ccb7e39abd = t_48e16873b7 + t_fbb015a66a;
-    let t_809d19a988 = t_511e3bff32 * t_ccb7e39abd;
-    let t_c26ea805eb = t_2d9efc206e + t_79c069b875 + t_809d19a988;
-    let t_a8dc8028cb = dyaw * t_c26ea805eb;
-    let t_4482a0bd8a = t_0668000f95 * t_cf6c99a134;
-    let t_0c6ee595e4 = pre.k_243edafc26 * t_4482a0bd8a;
-    let t_9844ca14a2 = pre.k_7318abfdac * t_0668000f95;
-    let t_cc26cf196b = pre.k_25dbf51b32 * t_fb76ff256d;
-    let t_7bba393780 = t_0c6ee595e4 + t_9844ca14a2 + t_cc26cf196b;
-    let t_e388ba1e7c = t_511e3bff32 * t_7bba393780;
-    let t_08ee21a0d1 = t_0bbce485c1 + t_0db82fc657 + t_2bb0ed2075 + t_a8dc8028cb
-        + t_e388ba1e7c;
-    let t_d22d34a44e = t_08ee21a0d1 * yaw;
-    let t_1abc166ec3 = pre.k_886d0c1c9f * t_8f9255af10;
-    let t_5cfa1182ef = droll * pre.k_d92a4fd02e;
-    let t_9202c3ebfd = pre.k_f834e5b4c1 * t_1ac569c346;
-    let t_be94bfa424 = pre.k_38c50e93d4 * t_a82ea82739;
-    let t_021f02f75a = t_5cfa1182ef + t_9202c3ebfd + t_be94bfa424;
-    let t_5dacf6419b = t_021f02f75a * xi2;
-    let t_5988287be1 = pre.k_041197eb86 * t_cefc8d34aa;
-    let t_5c0cd7e69f = pre.k_8c401b5de4 * t_a20e7c38e6;
-    let t_bea5a032e5 = pre.k_1333142f8c * t_bf94203fd8;
-    let t_9404a0d5fa = t_5c0cd7e69f + t_bea5a032e5;
-    let t_78aa03a2b6 = dxi2 * t_9404a0d5fa;
-    let t_085deb6166 = pre.k_0a8fa62792 * t_dc1739917a;
-    let t_1e3620893d = pre.k_089cd9f817 * t_d1f180cfea;
-    let t_5062cdc5e1 = dxi3 * pre.k_557fcc24db;
-    let t_ff6b141d2f = t_085deb6166 + t_1e3620893d + t_5062cdc5e1;
-    let t_7d9b313656 = t_511e3bff32 * t_ff6b141d2f;
-    let t_8f7d551075 = t_5988287be1 + t_78aa03a2b6 + t_7d9b313656;
-    let t_c6731fcbf9 = t_8f7d551075 * yaw;
-    let t_d03d3656f2 = pre.k_c9696c864a * t_eaec3b5d05;
-    let t_0f3080f4d0 = pre.k_4d73ad570c * t_a20e7c38e6;
-    let t_f74f526208 = pre.k_5f1f87c195 * t_bf94203fd8;
-    let t_caa779cc99 = t_0f3080f4d0 + t_f74f526208;
-    let t_ec577d9c80 = t_caa779cc99 * xi2;
-    let t_d2cb4ddca8 = pre.k_b7126040a2 + t_d03d3656f2 + t_ec577d9c80;
-    let t_cd707433a7 = dyaw * t_d2cb4ddca8;
-    let t_f1c4d08870 = t_1abc166ec3 + t_5dacf6419b + t_c6731fcbf9 + t_cd707433a7;
-    let t_070afdb90a = t_f1c4d08870 * yaw;
-    let t_1c93f433ed = contact_a_left * pre.k_7bdfddf2d0;
-    let t_7d2613cc02 = pre.k_33259c21d6 * t_8693a5ec29;
-    let t_84715e8471 = pre.k_7e4a6fc1e5 + t_7d2613cc02;
-    let t_18c34de456 = dxi3 * t_84715e8471;
-    let t_cafb4be80e = pre.k_1b6954f26b * t_33bcb140e0;
-    let t_ee79b0a937 = t_18c34de456 + t_cafb4be80e;
-    let t_28b8a69f88 = t_511e3bff32 * t_ee79b0a937;
-    let t_33eb4018a7 = pre.k_1c9f112294 * t_8693a5ec29;
-    let t_35a5a9b499 = pre.k_6ab423dceb * xi2;
-    let t_cc5476aff6 = pre.k_4609025da6 * t_609dea5a76;
-    let t_3a588c6ff6 = t_33eb4018a7 + t_35a5a9b499 + t_cc5476aff6;
-    let t_3b5847c8c0 = dxi2 * t_3a588c6ff6;
-    let t_50b6d03c68 = contact_d_right * pre.k_80a28c94f7;
-    let t_708037fe1a = pre.k_e40900c3e7 * t_5e388e43d5;
-    let t_4f65b99109 = pre.k_27296f99d8 * t_cf6c99a134;
-    let t_de80f80391 = pre.k_7b5d785d46 * t_eaec3b5d05;
-    let t_9e8959b7c0 = pre.k_86957b949a + t_4f65b99109 + t_de80f80391;
-    let t_4fbc5a9878 = t_9e8959b7c0 * xi2;
-    let t_b5b42a4e66 = pre.k_9d6bdf479e * t_bf94203fd8;
-    let t_1ea6e3248e = t_4fbc5a9878 + t_b5b42a4e66;
-    let t_268b428f54 = t_047290bc1a * t_1ea6e3248e;
-    let t_623aa5494c = pre.k_6ba99c3cee * t_8693a5ec29;
-    let t_27a3808aa2 = pre.k_8ca4d5c52c * t_8693a5ec29;
-    let t_7ddc3748f4 = pre.k_5a9b5f3856 * t_609dea5a76;
-    let t_044dde3636 = t_27a3808aa2 + t_7ddc3748f4;
-    let t_c4e7e47343 = t_044dde3636 * xi2;
-    let t_ece7803100 = pre.k_3feb833930 * t_609dea5a76;
-    let t_cb6d9d1d7f = t_268b428f54 + t_623aa5494c + t_c4e7e47343 + t_ece7803100;
-    let t_787af8673a = dxi1 * t_cb6d9d1d7f;
-    let t_c58b553706 = contact_d_left * pre.k_ed992f3095;
-    let t_e8712f295d = pre.k_1d9296dc30 * t_33bcb140e0;
-    let t_fe0aec09ef = contact_a_right * pre.k_18c9141f96;
-    let t_7791ea3b8e = pre.k_b93afd5c2c + t_070afdb90a + t_1c93f433ed + t_28b8a69f88
-        + t_3b5847c8c0 + t_50b6d03c68 + t_708037fe1a + t_787af8673a + t_c58b553706
-        + t_e8712f295d + t_fe0aec09ef;
-    let t_e12f2b55e1 = dxi1 * t_7791ea3b8e;
+    let t_d2a2b163a1 = pre.k_248de62259 * t_06da42da2c * t_60614118a9;
+    let t_96d8d98a8b = t_c2bce0e6ff * t_c9655670e8;
+    let t_e9da5ba034 = t_8480f2e73e * xi3;
+    let t_ea6d0c73a9 = t_96d8d98a8b + t_e9da5ba034;
+    let t_0dcf0ee23a = roll * t_ea6d0c73a9;
+    let t_0668000f95 = droll * dxi3;
+    let t_cfb13197a0 = dxi1 * t_dbe00f28dc;
+    let t_d4d58ea08f = t_0668000f95 + t_cfb13197a0;
+    let t_bc919202c9 = T::c(-2.0) * t_8693a5ec29 * t_d4d58ea08f;
+    let t_84b073b69a = t_b37c2c1e4c * xi3;
+    let t_c25229e4db = t_7cf19b680e * (-xi3);
+    let t_10693dfe61 = t_84b073b69a + t_c25229e4db;
+    let t_38aff967b2 = dxi1 * t_10693dfe61;
+    let t_de4606f235 = t_04a3c5e644 + t_38aff967b2;
+    let t_d00f6b505a = t_609dea5a76 * t_de4606f235;
+    let t_5fd7217610 = t_0dcf0ee23a + t_bc919202c9 + t_d00f6b505a;
+    let t_2e680c2c54 = pre.k_f733929140 * t_5fd7217610;
+    let t_3276c3c7a2 = roll * t_1917c7cad0;
+    let t_44ac9a7cae = t_3276c3c7a2 + t_685904f031;
+    let t_e0f4b9a3a8 = pre.k_ec7e5d9139 * t_44ac9a7cae;
+    let t_cc56b8bb77 = t_2e680c2c54 + t_e0f4b9a3a8;
+    let t_58e962b54b = t_cc56b8bb77 * t_f8de43b168;
+    let t_7115064ee0 = pre.k_57ee5b4902 * t_b396d56913;
+    let t_1eca670733 = pre.k_79cd2a82d4 * t_5fd7217610;
+    let t_ba6a882779 = pre.k_607aa382c6 * t_44ac9a7cae;
+    let t_2160bfabd7 = t_1eca670733 + t_ba6a882779;
+    let t_c106fde3cc = t_2160bfabd7 * (-t_50849c2c93);
+    let t_fff82bb77b = t_58e962b54b + t_7115064ee0 + t_c106fde3cc;
     let t_224b22bd5e = contact_a_left * pre.k_5c6e908e46;
     let t_6cd7b2ab3c = contact_d_right * pre.k_a99ab59fd8;
     let t_ca551cb46d = contact_a_right * pre.k_d2c7ba618e;
@@ -18871,681 +14495,90 @@ pub fn dynamics<T: Real>(
     let t_27ce856928 = pre.k_ce14e2a217 + t_224b22bd5e + t_6cd7b2ab3c + t_ca551cb46d
         + t_cf208cc8ea;
     let t_f3091417b2 = t_27ce856928 * xi1;
-    let t_d8dc1bc2b3 = pre.k_e5eb0af87c + t_0b729dd1e0 + t_2b46c73f76 + t_2cbd115fb9
-        + t_34d2d9391a + t_3552b320d3 + t_3d835ff075 + t_547ff4ae75 + t_598c7a2b6d
-        + t_8923a87a8a + t_94af3876a9 + t_a41614eaea + t_b25d662b57 + t_b620aefce7
-        + t_ba664eef4e + t_d22d34a44e + t_e12f2b55e1 + t_f3091417b2;
-    let t_6b879bb1db = pre.k_7dfcc0840c * sliding * t_bf94203fd8;
-    let t_f758245c07 = pre.k_6171e9f1e1 * t_0faa762eb6;
-    let t_77fd27c0d8 = pre.k_8b6802993f + t_6b879bb1db + t_f758245c07;
-    let t_2ad6fbb30c = t_609dea5a76 * t_77fd27c0d8;
-    let t_1c56eaaee0 = pre.k_bf6e492c82 * t_58947ed8ee;
-    let t_622bb8d80c = t_a4a5cac76d * t_a7db014ed9;
-    let t_272c961744 = pre.k_56c327b35a * t_622bb8d80c;
-    let t_a454a795c2 = pre.k_6017856a96 * t_eaec3b5d05;
-    let t_ac49f0859c = pre.k_5e6a64ff15 * t_c62d175f19;
-    let t_366152d101 = pre.k_7ce81b3667 + t_a454a795c2 + t_ac49f0859c;
-    let t_e35f647f95 = dxi2 * t_366152d101;
-    let t_490066b23b = t_1c56eaaee0 + t_272c961744 + t_e35f647f95;
-    let t_327aba7d00 = dyaw * t_490066b23b;
-    let t_77f050c8b3 = dzeta1 * zeta1;
-    let t_09421693bf = t_77f050c8b3 * t_bd71301ea9;
-    let t_3156a1d43f = pre.k_3e2870ee1d * t_09421693bf;
-    let t_2488bc28cc = dxi2 * t_8efc99323f;
-    let t_4c9f87255e = t_3100017771 * t_9a179bc952;
-    let t_b6604ee9b9 = t_2488bc28cc * t_4c9f87255e;
-    let t_c04fdde85e = pre.k_11852dd191 * t_b6604ee9b9;
-    let t_ef9977a31b = t_3156a1d43f + t_c04fdde85e;
-    let t_22cf88793e = dxi2 * t_ef9977a31b;
-    let t_c4229f3341 = t_8693a5ec29 * t_8693a5ec29 * t_8693a5ec29;
-    let t_e618a1b2a7 = sliding * t_c4229f3341;
-    let t_bd355d37ba = pre.k_ccc83ad4eb * t_e618a1b2a7;
-    let t_5efcb770a7 = t_22cf88793e + t_2d30fe6b22 + t_bd355d37ba;
-    let t_62b8b222d1 = t_5efcb770a7 * yaw;
-    let t_97ad0da674 = pre.k_7d1e26c321 * t_5a71c878ee;
-    let t_921ac0f84e = pre.k_c2171a4fef * t_fb76ff256d;
-    let t_db0398368c = pre.k_57060aaf75 * t_0668000f95;
-    let t_9b9a09b4d2 = t_921ac0f84e + t_db0398368c;
-    let t_9ce1060ee7 = t_511e3bff32 * t_9b9a09b4d2;
-    let t_346493a3be = t_327aba7d00 + t_62b8b222d1 + t_97ad0da674 + t_9ce1060ee7;
-    let t_698f670e95 = t_346493a3be * yaw;
-    let t_70cf8c77a0 = pre.k_c69049e39d * t_e618a1b2a7;
-    let t_42df161005 = pre.k_5bceab1b17 * t_047290bc1a * t_c3be8f319f;
-    let t_ec74102394 = droll * t_511e3bff32;
-    let t_e98e2e8fbd = t_bf94203fd8 * t_ec74102394;
-    let t_25038300ee = pre.k_4a8b5d94ba * t_e98e2e8fbd;
-    let t_38b12c7b2a = pre.k_c0dac83c96 * t_eaec3b5d05;
-    let t_32a34205ee = pre.k_27e7c4f713 + t_38b12c7b2a;
-    let t_7835ec61aa = dyaw * t_511e3bff32;
-    let t_bcc986e5e2 = t_32a34205ee * t_7835ec61aa;
-    let t_fa0b65563b = t_25038300ee + t_bcc986e5e2;
-    let t_0b02ea2f55 = t_fa0b65563b * yaw;
-    let t_1dde8b4f7a = pre.k_4b1c0f2f82 * t_511e3bff32 * t_61b2878381;
-    let t_49ee46ae4e = dyaw * pre.k_3de73893c6 * t_791afd09e9;
-    let t_c5d1b9bc52 = dxi1 * pre.k_96ad4a725b * t_463781437c;
-    let t_f7a0dc54bc = t_0b02ea2f55 + t_1dde8b4f7a + t_49ee46ae4e + t_c5d1b9bc52;
-    let t_47386fae7b = dxi1 * t_f7a0dc54bc;
-    let t_285dca8328 = pre.k_bba6e23145 * t_c3be8f319f;
-    let t_72e809fd34 = t_4169bae1ff * t_511e3bff32;
-    let t_6f739e55d3 = pre.k_05679b3e61 * t_72e809fd34 * t_bf94203fd8;
-    let t_59cd13375d = t_285dca8328 + t_6f739e55d3;
-    let t_103ec93679 = roll * t_59cd13375d;
-    let t_dec026fd60 = t_7835ec61aa * t_bf94203fd8;
-    let t_01d85bcf1d = pre.k_52f7567618 * t_dec026fd60;
-    let t_cd16efa1ba = t_511e3bff32 * t_a82ea82739;
-    let t_482c752547 = pre.k_4a63bb8832 * t_cd16efa1ba;
-    let t_a8721645b8 = pre.k_d7707fcdc3 * t_eaec3b5d05;
-    let t_7f75fc00f9 = pre.k_ff7eb249ce + t_a8721645b8;
-    let t_73ef584072 = dxi1 * t_7f75fc00f9 * t_c004e5c3e3;
-    let t_ec716eb9a8 = t_01d85bcf1d + t_482c752547 + t_73ef584072;
-    let t_3fca4ca94e = dxi1 * t_ec716eb9a8;
-    let t_b232f3012c = pre.k_ad4ba2d203 * t_108c96e071;
-    let t_304d064d3e = pre.h_543c216a64 + t_b232f3012c;
-    let t_ee32a2cbd7 = t_304d064d3e * t_cf5445d804 * yaw;
-    let t_3dcaa3e80f = t_103ec93679 + t_3fca4ca94e + t_ee32a2cbd7;
-    let t_579a457251 = roll * t_3dcaa3e80f;
-    let t_52761e7695 = t_42df161005 + t_47386fae7b + t_579a457251;
-    let t_8fb50946f6 = t_52761e7695 * xi3;
-    let t_1472d464a7 = pre.k_a81b20b0ea * t_d0d3e2ca51;
-    let t_c31d991eb1 = pre.k_5d2378bd49 * t_eaec3b5d05;
-    let t_34b67ae1c3 = pre.k_af8250234c + t_c31d991eb1;
-    let t_4c32079a24 = t_34b67ae1c3 * xi2;
-    let t_c03d85d20a = pre.k_82e68bb3ad * t_bf94203fd8;
-    let t_e5d0edbd80 = t_4c32079a24 + t_c03d85d20a;
-    let t_c07f356bd1 = t_047290bc1a * t_e5d0edbd80;
-    let t_f3fd80f564 = pre.k_168532cabb * xi2;
-    let t_0d4af5301f = t_c07f356bd1 + t_f3fd80f564;
-    let t_494f4089e6 = dxi1 * t_0d4af5301f;
-    let t_38b36c26ba = pre.k_4b4bc4a6b1 * t_1a03053b08;
-    let t_7524c13218 = pre.k_f8b49a2f97 * t_97d14c331b;
-    let t_ff87fcc32f = t_38b36c26ba + t_7524c13218;
-    let t_4abf872a0d = dyaw * t_ff87fcc32f;
-    let t_4f4bbf4dea = pre.k_0bbe866da3 * t_4df0ac9a04;
-    let t_7b42a3de70 = pre.k_b4317a0ff3 * t_61b2878381;
-    let t_730a4b674d = pre.k_0d84720044 * t_8f9255af10;
-    let t_188b353f3a = pre.k_d4163bc8c8 * t_cf6c99a134;
-    let t_58415b93c8 = pre.k_9f38935ff6 * t_eaec3b5d05;
-    let t_506ec65d9d = pre.k_51c08a80a5 + t_188b353f3a + t_58415b93c8;
-    let t_7640b26345 = dyaw * t_506ec65d9d;
-    let t_a2bde34f18 = pre.k_6293b7d0df * t_04178b9e51;
-    let t_0ce82c69cf = dxi3 * pre.k_d9c29b2c24;
-    let t_b518f0e24c = pre.k_1a921a4e9a * t_d1f180cfea;
-    let t_26a779b0c0 = t_0ce82c69cf + t_b518f0e24c;
-    let t_f967dd43d6 = t_26a779b0c0 * t_511e3bff32;
-    let t_cdc8f8db0a = t_a2bde34f18 + t_f967dd43d6;
-    let t_81f3ae7154 = t_cdc8f8db0a * yaw;
-    let t_6c2493809c = droll * pre.k_bad3fd814e;
-    let t_cc06a9b4d2 = pre.k_ea1b835c1e * t_a82ea82739;
-    let t_a1e0646b8d = t_6c2493809c + t_cc06a9b4d2;
-    let t_ca76b7e9f8 = t_a1e0646b8d * xi2;
-    let t_a39d8423ee = t_730a4b674d + t_7640b26345 + t_81f3ae7154 + t_ca76b7e9f8;
-    let t_f385ea02bd = t_a39d8423ee * yaw;
-    let t_0ee9d36a5d = t_1472d464a7 + t_494f4089e6 + t_4abf872a0d + t_4f4bbf4dea
-        + t_7b42a3de70 + t_f385ea02bd;
-    let t_9394c791ea = dxi1 * t_0ee9d36a5d;
-    let t_1c701bf7d7 = pre.k_62c73ac545 * t_52c229ffc8;
-    let t_2ea6f2d22c = pre.k_10cbc351a1 * t_abc14bd1de;
-    let t_6f0b900ba8 = pre.k_931ab8e3cf * t_04178b9e51;
-    let t_786b67145a = t_1c701bf7d7 + t_2ea6f2d22c + t_6f0b900ba8;
-    let t_1f8cbcfdbe = dyaw * t_786b67145a;
-    let t_25a66302ca = pre.k_73968097a3 * t_a82ea82739;
-    let t_a99a54e685 = pre.k_b86c9398cf * t_cf6c99a134;
-    let t_da617b5226 = pre.k_0378cea28f * t_eaec3b5d05;
-    let t_28721c9253 = pre.k_cca5b1adee + t_a99a54e685 + t_da617b5226;
-    let t_457541ab4d = t_28721c9253 * t_7cf19b680e;
-    let t_0f5410f69c = pre.k_a958116b21 * t_58947ed8ee;
-    let t_886955d6a7 = pre.k_1cc514d4a0 * t_eaec3b5d05;
-    let t_e728e82360 = pre.k_63a9fa865c + t_886955d6a7;
-    let t_f27a203bff = dxi2 * t_e728e82360;
-    let t_afd46c3a35 = t_0f5410f69c + t_f27a203bff;
-    let t_6203d63fd6 = t_afd46c3a35 * yaw;
-    let t_84ce086ee9 = pre.k_65f008d42f * t_1ac569c346;
-    let t_551c191d64 = pre.k_e17842fef8 * t_a20e7c38e6;
-    let t_8ab7c3e316 = pre.k_c5a8fb0141 * t_bf94203fd8;
-    let t_ec11cccb34 = t_551c191d64 + t_8ab7c3e316;
-    let t_8f97719321 = dyaw * t_ec11cccb34;
-    let t_64cac88059 = t_25a66302ca + t_457541ab4d + t_6203d63fd6 + t_84ce086ee9
-        + t_8f97719321;
-    let t_3634e2f9a4 = dxi1 * t_64cac88059;
-    let t_49731b6ac9 = pre.k_592826c29e * t_52c229ffc8 * t_a4a5cac76d;
-    let t_2a638a6e40 = pre.k_9563139c63 * t_a82ea82739;
-    let t_78aedc3c12 = droll * pre.k_35296cf80d * t_c62d175f19;
-    let t_03a86aa2cd = t_2a638a6e40 + t_78aedc3c12;
-    let t_5f446f4b9b = dxi2 * t_03a86aa2cd;
-    let t_32eb67e36e = sliding * t_eaec3b5d05;
-    let t_07b93588c8 = pre.k_92b9cb512a * t_32eb67e36e;
-    let t_210052d206 = pre.k_09e9d3666a * sliding;
-    let t_a2e0214447 = t_8693a5ec29 * thrust;
-    let t_7b340c1cef = T::c(2.0) * t_a2e0214447;
-    let t_3302cbe159 = t_07b93588c8 + t_210052d206 + t_7b340c1cef;
-    let t_3d65a07d36 = t_609dea5a76 * yaw;
-    let t_6b450ae12a = t_3302cbe159 * t_3d65a07d36;
-    let t_7ea74c29ce = pre.k_b249c5e6cd * t_a7db014ed9;
-    let t_969388dfe8 = pre.k_ecaded7f4b * t_31ef0b1942;
-    let t_155a9713e6 = sliding * t_8693a5ec29;
-    let t_f3c06019ee = pre.k_1b1b33d1fe * t_155a9713e6;
-    let t_ad330fc02e = t_f3c06019ee + thrust;
-    let t_340391f1d5 = t_ad330fc02e * t_eaec3b5d05;
-    let t_1409cea9a5 = pre.k_0eb0986314 * t_a20e7c38e6;
-    let t_7a2d9d180c = pre.k_77b26f6383 * t_bf94203fd8;
-    let t_38d1d9f193 = t_1409cea9a5 + t_7a2d9d180c;
-    let t_4745173b98 = dxi1 * t_38d1d9f193;
-    let t_5f2a383547 = pre.k_b57464b9cf * t_abc14bd1de;
-    let t_e1a80abd1f = pre.k_dd9a7fab67 * t_04178b9e51;
-    let t_f5493fcea7 = t_4745173b98 + t_5f2a383547 + t_e1a80abd1f;
-    let t_d26ecd5df7 = dxi1 * t_f5493fcea7;
-    let t_0747b9bd0c = pre.k_98786a1a5d * t_b6604ee9b9;
-    let t_efdcadc2c9 = pre.k_93a8a6a093 * t_09421693bf;
-    let t_abbc83c021 = t_0747b9bd0c + t_efdcadc2c9;
-    let t_e323b04dc4 = dxi2 * t_abbc83c021;
-    let t_28ab1e731f = t_340391f1d5 + t_d26ecd5df7 + t_e323b04dc4;
-    let t_9f46287b32 = roll * t_28ab1e731f;
-    let t_6230ba374e = t_1f8cbcfdbe + t_3634e2f9a4 + t_49731b6ac9 + t_5f446f4b9b
-        + t_6b450ae12a + t_7ea74c29ce + t_969388dfe8 + t_9f46287b32;
-    let t_a3c9675e20 = roll * t_6230ba374e;
-    let t_cf50e1d804 = dxi2 * dxi3;
-    let t_9463b36ddd = pre.k_1fb698ecaf * t_a3fdc613b9 * t_cf50e1d804;
-    let t_eefae50c2b = pre.k_1b3b6a74d7 * t_d1f180cfea;
-    let t_f29f17a714 = dxi3 * pre.k_7a08fa6186;
-    let t_7b9d2ddbf5 = t_eefae50c2b + t_f29f17a714;
-    let t_ae0732c819 = t_358deb6a1d * t_7b9d2ddbf5;
-    let t_81f9b603a3 = t_9463b36ddd + t_ae0732c819;
-    let t_2c00f9cbad = roll * t_81f9b603a3;
-    let t_7dca29de7e = pre.k_f7ef573ccc * t_c39cee7d3e * t_cf50e1d804;
-    let t_203ad0d748 = pre.k_ae43a95fea * t_1be2460d69 * t_d1f180cfea;
-    let t_1d7cec82bc = pre.k_3e52d76f04 * t_358deb6a1d * t_cefc8d34aa;
-    let t_070b6a5ee9 = dxi3 * pre.k_e2e96d40ad;
-    let t_fbddeaf063 = pre.k_d0c0a759a0 * t_d1f180cfea;
-    let t_9cb757550d = t_070b6a5ee9 + t_fbddeaf063;
-    let t_bb7e9b8809 = t_3b77e7cb48 * t_9cb757550d;
-    let t_7c6db46e8e = t_1d7cec82bc + t_bb7e9b8809;
-    let t_2c8c50109a = roll * t_7c6db46e8e;
-    let t_376d89b205 = pre.k_6e2b0d5fd3 * t_415fbae1ff * t_c39cee7d3e;
-    let t_16264917d6 = pre.k_f0c502f2a0 * t_415fbae1ff * t_a3fdc613b9;
-    let t_16c2ff9c3d = pre.k_3353b32c3d * t_4d3a11de03 * t_bf94203fd8;
-    let t_e5bdd885a9 = pre.k_f411673c88 * t_eaec3b5d05;
-    let t_a5ab687a08 = pre.k_29e99d44f6 + t_e5bdd885a9;
-    let t_2b1333c23d = t_a5ab687a08 * t_c2d0b17433;
-    let t_2085d6114a = droll * pre.k_f90fcb1a7f;
-    let t_cb87656bfb = pre.k_ca56c41b33 * t_a82ea82739;
-    let t_a27ae44617 = t_2085d6114a + t_cb87656bfb;
-    let t_887a9334f5 = dxi2 * t_a27ae44617;
-    let t_d29fa6cfe1 = t_16264917d6 + t_16c2ff9c3d + t_2b1333c23d + t_887a9334f5;
-    let t_4687f96bd8 = roll * t_d29fa6cfe1;
-    let t_6fd79d659f = dxi2 * t_eaec3b5d05;
-    let t_947bb946de = dyaw * pre.k_65b9f66f8b * t_6fd79d659f;
-    let t_c943ec0957 = pre.k_27967e62db * t_5a71c878ee;
-    let t_1ded781f4e = t_947bb946de + t_c943ec0957;
-    let t_59c1aefaf9 = t_1ded781f4e * yaw;
-    let t_d943001811 = pre.k_84ff3aefcc * t_155a9713e6;
-    let t_738f7c6d06 = t_376d89b205 + t_4687f96bd8 + t_59c1aefaf9 + t_d943001811;
-    let t_47d9b1abe9 = t_738f7c6d06 * xi3;
-    let t_cc9405311e = pre.k_4ac09ea3a9 * t_cf50e1d804;
-    let t_9a01c8480a = t_203ad0d748 + t_2c8c50109a + t_47d9b1abe9 + t_cc9405311e;
-    let t_d28d6dab5f = t_9a01c8480a * t_baaa521035;
-    let t_90802822eb = pre.k_d6923f7133 * t_f8ef9fdd59;
-    let t_ae8add2bff = pre.k_2935a980dc * t_0544cb42a3;
-    let t_1453e20d27 = t_90802822eb + t_ae8add2bff;
-    let t_0bad242a7a = dyaw * t_1453e20d27;
-    let t_215c13a6af = pre.k_8c509c620c * t_cf6c99a134;
-    let t_271de3b52a = pre.k_0fe2e27dd8 * t_eaec3b5d05;
-    let t_6d25d27c02 = t_215c13a6af + t_271de3b52a;
-    let t_98dace378e = t_047290bc1a * t_6d25d27c02;
-    let t_8f509b4b3f = pre.k_d988e61859 + t_98dace378e;
-    let t_b23c2b93d9 = dxi1 * t_8f509b4b3f;
-    let t_3fd686ec63 = pre.k_2ffa0589a1 * t_a82ea82739;
-    let t_49f9fc12b7 = pre.k_c472b2fcad * t_1ac569c346;
-    let t_b7b7d7c17c = pre.k_3f910f1220 * t_a20e7c38e6;
-    let t_d841dfe4b9 = pre.k_cdbdba44d0 * t_bf94203fd8;
-    let t_73d3f2f947 = t_b7b7d7c17c + t_d841dfe4b9;
-    let t_6133fca059 = dyaw * t_73d3f2f947;
-    let t_a5efc1b450 = pre.k_3bd31c32a3 * t_eaec3b5d05;
-    let t_b5f714f635 = pre.k_b7805e55e2 + t_a5efc1b450;
-    let t_a3d5be6556 = dxi2 * t_b5f714f635;
-    let t_fd539d11ec = pre.k_c5c277cb2b * t_58947ed8ee;
-    let t_9c76f3340e = t_a3d5be6556 + t_fd539d11ec;
-    let t_c5e62d23d3 = t_9c76f3340e * yaw;
-    let t_8045e33278 = t_3fd686ec63 + t_49f9fc12b7 + t_6133fca059 + t_c5e62d23d3;
-    let t_f6bee61998 = t_8045e33278 * yaw;
-    let t_ed61cae882 = t_b23c2b93d9 + t_f6bee61998;
-    let t_7005d8b228 = dxi1 * t_ed61cae882;
-    let t_70b2f9983e = pre.k_5947e29709 * t_8693a5ec29;
-    let t_221c094d3c = pre.k_9d210a2b95 * t_31ef0b1942;
-    let t_1d5a5ab214 = pre.k_83a03c2991 * t_abc14bd1de;
-    let t_2b1ee0f1ac = pre.k_8233cdcbd5 * t_04178b9e51;
-    let t_7167ac2e47 = t_1d5a5ab214 + t_2b1ee0f1ac;
-    let t_68da7a0b17 = dyaw * t_7167ac2e47;
-    let t_09a083ff38 = droll * pre.k_5da6bad206;
-    let t_d8fd239a8a = pre.k_58099d5a78 * t_a82ea82739;
-    let t_d9e9c28b15 = t_09a083ff38 + t_d8fd239a8a;
-    let t_a5bcb38d31 = dxi2 * t_d9e9c28b15;
-    let t_3f3c283ab2 = pre.k_1a25b0dca8 * sliding;
-    let t_94f8ce7e3b = pre.k_381d99ec97 * t_32eb67e36e;
-    let t_0bafdd3372 = t_3f3c283ab2 + t_94f8ce7e3b - t_a2e0214447;
-    let t_fd3acca3fb = t_0bafdd3372 * t_3d65a07d36;
-    let t_7068208f3d = t_221c094d3c + t_68da7a0b17 + t_a5bcb38d31 + t_fd3acca3fb;
-    let t_7491bb972b = t_7068208f3d * yaw;
-    let t_3bfb7b2675 = pre.k_dc080c101e * t_eaec3b5d05;
-    let t_e0eb5cf55d = pre.k_09d719b102 + t_3bfb7b2675;
-    let t_06591d9a54 = t_72e809fd34 * t_e0eb5cf55d;
-    let t_b36d3f8f50 = pre.k_f346c8ed45 * t_108c96e071;
-    let t_3e1c951ef7 = pre.h_3f6dd3510f + t_b36d3f8f50;
-    let t_9390e87488 = t_3e1c951ef7 * t_cf5445d804;
-    let t_d52fca9987 = t_06591d9a54 + t_9390e87488;
-    let t_42367d697e = roll * t_d52fca9987;
-    let t_2132d1d81a = pre.k_88ea42b23d * t_e98e2e8fbd;
-    let t_793eed5aa2 = pre.k_fce38bb669 * t_eaec3b5d05;
-    let t_9ea4b5665e = pre.k_7ac01a0ee4 + t_793eed5aa2;
-    let t_a533065b49 = t_7835ec61aa * t_9ea4b5665e;
-    let t_cc397574d6 = dxi1 * pre.k_d799b78fc5 * t_7b6f9c55e2;
-    let t_3526d17209 = t_2132d1d81a + t_a533065b49 + t_cc397574d6;
-    let t_9e9898e73a = dxi1 * t_3526d17209;
-    let t_bcf1ac07ef = pre.k_7d1867d95a * t_c3be8f319f * yaw;
-    let t_3005e3d397 = t_42367d697e + t_9e9898e73a + t_bcf1ac07ef;
-    let t_13e8f4e914 = roll * t_3005e3d397;
-    let t_487ea3e364 = pre.k_648a09f49c * t_5adf8a1a4c;
-    let t_eab1141b0c = pre.k_6b710cfdd5 * t_51839acd9c * t_5adf8a1a4c;
-    let t_37ed761d00 = pre.k_b8d13e9e15 * t_dec026fd60;
-    let t_a6dbb81f3b = pre.k_64ce672149 * t_cd16efa1ba;
-    let t_94a288c1ec = t_37ed761d00 + t_a6dbb81f3b;
-    let t_1ad48d7311 = t_94a288c1ec * yaw;
-    let t_c0aeb2b4b6 = pre.k_cc81aa3198 * t_83b9a2fe67;
-    let t_f341057407 = pre.k_4611f1527b * t_511e3bff32;
-    let t_598c94c8ac = t_c0aeb2b4b6 + t_f341057407;
-    let t_7e1c1894b4 = dxi1 * t_598c94c8ac;
-    let t_13378d3090 = t_1ad48d7311 + t_7e1c1894b4;
-    let t_efcdf663a8 = dxi1 * t_13378d3090;
-    let t_e9fe7df8d0 = t_13e8f4e914 + t_487ea3e364 + t_eab1141b0c + t_efcdf663a8;
-    let t_82d528b13d = t_e9fe7df8d0 * xi3;
-    let t_14a6ebc0a9 = pre.k_f28fcfb8e7 * t_58947ed8ee;
-    let t_ca2006ab7a = pre.k_112ec7cee8 * t_eaec3b5d05;
-    let t_cebed99121 = pre.k_526d6954ce + t_ca2006ab7a;
-    let t_959c65fcaf = dxi2 * t_cebed99121;
-    let t_5374f341a0 = t_14a6ebc0a9 + t_959c65fcaf;
-    let t_0931f909be = dyaw * t_5374f341a0;
-    let t_b794e852ab = pre.k_f73cd7abc4 * t_32eb67e36e;
-    let t_de61b90596 = pre.k_9a1f9c6bed * sliding;
-    let t_7aa2d7d6df = t_a2e0214447 + t_b794e852ab + t_de61b90596;
-    let t_198d6aca8e = t_609dea5a76 * t_7aa2d7d6df;
-    let t_25e0a962d9 = pre.k_57a3b96bc7 * t_eaec3b5d05;
-    let t_dbd8f117a1 = pre.k_b6128eba58 * t_cf6c99a134;
-    let t_519943f8d1 = pre.k_e8027b141c + t_25e0a962d9 + t_dbd8f117a1;
-    let t_4a92a8a050 = dxi1 * t_519943f8d1;
-    let t_8482c6c1be = pre.k_7ade848841 * t_58947ed8ee;
-    let t_c14cbdc946 = pre.k_3af5017525 * t_eaec3b5d05;
-    let t_6f6cb3ea50 = pre.k_babcc7da65 + t_c14cbdc946;
-    let t_fda854771a = dxi2 * t_6f6cb3ea50;
-    let t_c48d2d5baf = t_4a92a8a050 + t_8482c6c1be + t_fda854771a;
-    let t_be35039ede = dxi1 * t_c48d2d5baf;
-    let t_7f0eb80566 = t_198d6aca8e + t_be35039ede;
-    let t_393f849455 = roll * t_7f0eb80566;
-    let t_8b0c6254b1 = pre.k_d0d0cbd324 * t_bf94203fd8;
-    let t_4c9fd20012 = pre.k_5e3da94206 * t_eaec3b5d05;
-    let t_fe8c7330e8 = pre.k_b82c2f7da7 + t_4c9fd20012;
-    let t_a7b9b919c8 = t_fe8c7330e8 * xi2;
-    let t_47c68eee2b = t_8b0c6254b1 + t_a7b9b919c8;
-    let t_5145a67fc6 = t_47c68eee2b * t_7cf19b680e;
-    let t_b7d7c8e473 = pre.k_79262b9f20 * t_d1f180cfea;
-    let t_d86daca001 = dxi3 * pre.k_85cc47a089;
-    let t_30ce7d6738 = t_b7d7c8e473 + t_d86daca001;
-    let t_2d7a91b37c = t_30ce7d6738 * t_511e3bff32;
-    let t_4f5bf389fd = pre.k_90dc1fe1d5 * t_04178b9e51;
-    let t_dcf0724bbb = t_2d7a91b37c + t_4f5bf389fd;
-    let t_5b1a913f41 = t_dcf0724bbb * yaw;
-    let t_54cc6e8a57 = pre.k_709f34797d * t_eaec3b5d05;
-    let t_9893a009fe = pre.k_4c69271819 * t_cf6c99a134;
-    let t_ee6a552e12 = pre.k_56fafea395 + t_54cc6e8a57 + t_9893a009fe;
-    let t_bb70127766 = dyaw * t_ee6a552e12;
-    let t_cf0de7a0e2 = pre.k_98536b9314 * t_8f9255af10;
-    let t_3480756205 = droll * pre.k_3baddb074a;
-    let t_7286591fd1 = pre.k_d0ca3f3a3f * t_a82ea82739;
-    let t_47845e0aeb = t_3480756205 + t_7286591fd1;
-    let t_fbceb18f38 = t_47845e0aeb * xi2;
-    let t_5d482258b7 = t_5145a67fc6 + t_5b1a913f41 + t_bb70127766 + t_cf0de7a0e2
-        + t_fbceb18f38;
-    let t_3b5733d3ee = dxi1 * t_5d482258b7;
-    let t_6c092a0ce2 = pre.k_603f978337 * t_5a71c878ee;
-    let t_192f0fbe46 = pre.k_a468985986 * t_fb76ff256d;
-    let t_d0733323ca = pre.k_4126e5e9a6 * t_0668000f95;
-    let t_319282a3e1 = t_192f0fbe46 + t_d0733323ca;
-    let t_bf3f60016b = t_319282a3e1 * t_511e3bff32;
-    let t_2779d62c17 = T::c(-2.0) * thrust;
-    let t_64beda8a44 = pre.k_bc8317c1dd * t_155a9713e6;
-    let t_49cd8834c9 = t_2779d62c17 + t_64beda8a44;
-    let t_0f33139b4c = t_49cd8834c9 * t_eaec3b5d05;
-    let t_83fc7cb0ca = pre.k_a69938a1c1 * t_e618a1b2a7;
-    let t_681c5f3c94 = t_0f33139b4c + t_83fc7cb0ca + thrust;
-    let t_c5c0730866 = t_681c5f3c94 * yaw;
-    let t_c6f580ca1a = t_0931f909be + t_393f849455 + t_3b5733d3ee + t_6c092a0ce2
-        + t_bf3f60016b + t_c5c0730866;
-    let t_e2ef2fb292 = roll * t_c6f580ca1a;
-    let t_e358b932b2 = pre.k_216046de31 * t_71e8a3365f;
-    let t_639d614583 = t_0bad242a7a + t_7005d8b228 + t_70b2f9983e + t_7491bb972b
-        + t_82d528b13d + t_e2ef2fb292 + t_e358b932b2;
-    let t_de601443f6 = t_639d614583 * xi3;
-    let t_3fdfd454a4 = t_2c00f9cbad + t_7dca29de7e + t_d28d6dab5f + t_de601443f6;
-    let t_b9b9bde61d = t_3fdfd454a4 * t_72f1a8122e;
-    let t_da5aa817b4 = t_5e388e43d5 * t_ec74102394;
-    let t_e136590959 = pre.k_42780bc112 * t_a7db014ed9 * t_da5aa817b4;
-    let t_43532d211e = pre.k_42b5aaedbf * t_09421693bf;
-    let t_a90b7a0a1d = pre.k_680c9515df * t_b6604ee9b9;
-    let t_15002ccec5 = t_43532d211e + t_a90b7a0a1d;
-    let t_e2eee1968e = dxi2 * t_15002ccec5;
-    let t_5c1216bad6 = pre.k_4627e84c0d * t_b0219cc706;
-    let t_af09533a43 = pre.k_7f4ea9d436 * t_6d3ba21276;
-    let t_e85bfb8f8e = pre.k_ded5f58b24 * t_0ae71bf43a * t_a7db014ed9;
-    let t_898d4c18bb = t_5c1216bad6 + t_af09533a43 + t_e85bfb8f8e;
-    let t_ea4d821335 = dyaw * t_898d4c18bb;
-    let t_c3656d9136 = t_2ad6fbb30c + t_698f670e95 + t_70cf8c77a0 + t_8fb50946f6
-        + t_9394c791ea + t_a3c9675e20 + t_b9b9bde61d + t_e136590959 + t_e2eee1968e
-        + t_ea4d821335 + thrust;
-    let t_0c79802ffc = dzeta1 * pre.k_8f0d011fb5 * t_0544cb42a3;
-    let t_3483016b1d = pre.k_5174c4d643 * t_fb76ff256d;
-    let t_7cebd536ce = pre.k_fdcf7bc4ef * t_0668000f95;
-    let t_5a5b8b500d = t_3483016b1d + t_7cebd536ce;
-    let t_4bd741963a = t_511e3bff32 * t_5a5b8b500d;
-    let t_f33877282f = pre.k_c2549fd7fa * t_5a71c878ee;
-    let t_50825beca9 = t_4bd741963a + t_f33877282f;
-    let t_34eaa6ca7a = t_50825beca9 * t_511e3bff32;
-    let t_6d0258cd99 = pre.k_5dbc68dfff * t_cf6c99a134;
-    let t_ee39300ddf = pre.k_3b27a611f1 * t_eaec3b5d05;
-    let t_b1f45aa00d = pre.k_dcc2d78240 + t_6d0258cd99 + t_ee39300ddf;
-    let t_d2adaf04c2 = t_511e3bff32 * t_b1f45aa00d;
-    let t_d3c3fad190 = pre.k_e6bea5722f * t_bf94203fd8;
-    let t_b5588c1f52 = t_d2adaf04c2 + t_d3c3fad190;
-    let t_504f74451a = dxi1 * t_b5588c1f52;
-    let t_7ee4f91338 = pre.k_bae61fabf9 * t_eaec3b5d05;
-    let t_622c5e8039 = pre.k_8b4ada5fe4 + t_7ee4f91338;
-    let t_02ab10348e = dxi2 * t_622c5e8039;
-    let t_457a816547 = pre.k_baf40b91a3 * t_58947ed8ee;
-    let t_2a1e9ba08b = t_02ab10348e + t_457a816547;
-    let t_859b44262c = t_2a1e9ba08b * t_511e3bff32;
-    let t_a41f9700c2 = pre.k_5c0b9a1b9f * t_cefc8d34aa;
-    let t_0624aa95cb = t_504f74451a + t_859b44262c + t_a41f9700c2;
-    let t_09ecd341aa = dxi1 * t_0624aa95cb;
-    let t_02eb150733 = t_09ecd341aa + t_6f1d122164;
-    let t_4c54eee1af = roll * t_02eb150733;
-    let t_83c5cad7a3 = pre.k_361c5da547 * t_0668000f95;
-    let t_84ea8536f4 = pre.k_0be1308789 * t_fb76ff256d;
-    let t_1b8754f8b9 = droll * pre.k_d53865b04d;
-    let t_ccbbfe4502 = pre.k_8407974770 * t_eaec3b5d05;
-    let t_c0190c6f24 = pre.k_f3a7dad2be + t_ccbbfe4502;
-    let t_f0c4594145 = t_c0190c6f24 * xi2;
-    let t_f26a91bbe2 = pre.k_6ea31ddc62 * t_bf94203fd8;
-    let t_1e3cb97283 = t_f0c4594145 + t_f26a91bbe2;
-    let t_063ac3becc = t_1e3cb97283 * t_511e3bff32;
-    let t_5a4151e504 = pre.k_996a9a08c3 * t_eaec3b5d05;
-    let t_696ca06a8a = pre.k_291a3feafc + t_063ac3becc + t_5a4151e504;
-    let t_2bf4072140 = t_696ca06a8a * t_7cf19b680e;
-    let t_55130b9796 = dxi3 * pre.k_aac99ca47f;
-    let t_2c6bd69d94 = pre.k_26f337f373 * t_d1f180cfea;
-    let t_3ed5434b78 = dxi3 * pre.k_9951516cb6;
-    let t_b16e53f61a = t_2c6bd69d94 + t_3ed5434b78;
-    let t_429ea6524a = t_511e3bff32 * t_b16e53f61a;
-    let t_87d7ff7bd9 = pre.k_e4de5392c6 * t_04178b9e51;
-    let t_da5da0698f = t_429ea6524a + t_87d7ff7bd9;
-    let t_94b740814b = t_511e3bff32 * t_da5da0698f;
-    let t_a21a0ada94 = pre.k_41feb6478e * t_d1f180cfea;
-    let t_1e5bda6ab8 = t_55130b9796 + t_94b740814b + t_a21a0ada94;
-    let t_44ae03a992 = t_1e5bda6ab8 * yaw;
-    let t_51c8f598d5 = pre.k_5834ce5809 * t_a82ea82739;
-    let t_26373f9698 = pre.k_e6eec3dbfa * t_8f9255af10;
-    let t_6793ec462a = droll * pre.k_9d0b9aa6f0;
-    let t_f4f130778d = pre.k_fbf892a602 * t_a82ea82739;
-    let t_55067595d2 = t_6793ec462a + t_f4f130778d;
-    let t_e425ecfb37 = t_55067595d2 * xi2;
-    let t_522a503e06 = t_26373f9698 + t_e425ecfb37;
-    let t_67414b34e1 = t_511e3bff32 * t_522a503e06;
-    let t_c1f87a03ec = pre.k_9fee029153 * t_cf6c99a134;
-    let t_f33614cc18 = pre.k_2c5cb1cbc7 * t_eaec3b5d05;
-    let t_6f14e62ccc = pre.k_5fd28ef9db + t_c1f87a03ec + t_f33614cc18;
-    let t_4de9b54b04 = t_511e3bff32 * t_6f14e62ccc;
-    let t_ed800d444b = pre.k_2cd9da6815 * t_bf94203fd8;
-    let t_3a88f22747 = t_4de9b54b04 + t_ed800d444b;
-    let t_fefc787e43 = dyaw * t_3a88f22747;
-    let t_8e347d6605 = t_1b8754f8b9 + t_2bf4072140 + t_44ae03a992 + t_51c8f598d5
-        + t_67414b34e1 + t_fefc787e43;
-    let t_b1f4e2f631 = dxi1 * t_8e347d6605;
-    let t_b3e985141b = pre.k_e9babe3b5d * t_58947ed8ee;
-    let t_91618e9ad5 = pre.k_8e4a570cd9 * t_eaec3b5d05;
-    let t_c8728ff46b = pre.k_4a597c2900 + t_91618e9ad5;
-    let t_cf85379c55 = dxi2 * t_c8728ff46b;
-    let t_f05ea38117 = t_b3e985141b + t_cf85379c55;
-    let t_898827b89c = t_511e3bff32 * t_f05ea38117;
-    let t_d8ff984030 = pre.k_450f23b30e * t_cefc8d34aa;
-    let t_687d248c20 = t_898827b89c + t_d8ff984030;
-    let t_c8dd76a7ee = dyaw * t_687d248c20;
-    let t_9f4916abc4 = T::c(-2.0) * t_1c62857276;
-    let t_e96ea33b34 = t_9f4916abc4 + thrust;
-    let t_fbeeec7b7d = t_c004e5c3e3 * t_e96ea33b34;
-    let t_dab6e7620b = t_34eaa6ca7a + t_4c54eee1af + t_83c5cad7a3 + t_84ea8536f4
-        + t_b1f4e2f631 + t_c8dd76a7ee + t_fbeeec7b7d;
-    let t_723073faac = roll * t_dab6e7620b;
-    let t_2036f89da4 = pre.k_36b1e4f76c * t_acfdb99372;
-    let t_9f66fd3931 = t_7b6f9c55e2 * (-thrust);
-    let t_b24d6e8172 = pre.k_e14a371efd * t_31ef0b1942;
-    let t_be22280561 = pre.k_3119a36647 * t_59dcb022f4;
-    let t_418c0d9600 = t_b24d6e8172 + t_be22280561;
-    let t_a3ca18ca6e = t_418c0d9600 * t_511e3bff32;
-    let t_00eb2298fb = pre.k_a72dd32d9c * t_d1f180cfea;
-    let t_d7d898f2e6 = pre.k_74507b62c6 * t_abc14bd1de;
-    let t_e73f446eca = pre.k_a1b371d38c * t_04178b9e51;
-    let t_3c94315d5e = t_d7d898f2e6 + t_e73f446eca;
-    let t_bdd4dec19f = t_3c94315d5e * t_511e3bff32;
-    let t_bfc1889acf = t_00eb2298fb + t_bdd4dec19f;
-    let t_b27b5d4c17 = dyaw * t_bfc1889acf;
-    let t_0bae572b00 = t_2036f89da4 + t_9f66fd3931 + t_a3ca18ca6e + t_b27b5d4c17;
-    let t_b081addbb0 = t_0bae572b00 * yaw;
+    let t_9071bc699e = pre.k_e5eb0af87c + t_0929b26bc2 + t_0ab697042b + t_1a6c4badbf
+        + t_1e0facdc5d + t_1fa64a5dbf + t_289c670668 + t_28c53e465f + t_365eeeedfe
+        + t_5943d88a03 + t_6c2a9db6be + t_8be1821219 + t_9267e3e1fc + t_98bed80c87
+        + t_9e5d2d9380 + t_b25d662b57 + t_d2a2b163a1 + t_f3091417b2 - t_fff82bb77b;
+    let t_0909969e7f = t_047290bc1a * thrust;
+    let t_1c68a10bc8 = pre.k_b249c5e6cd * roll * t_3100017771 * zeta1;
+    let t_392d635482 = t_3411d35513 * t_72f1a8122e;
+    let t_4703b91974 = pre.k_667075d14a * t_10a6365473 * t_31cf938c5b;
+    let t_6d3b541205 = pre.k_6b0ca11054 * t_4ed3a41a89 * t_801b4b1333;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
+    let t_0a9ed8fa1b = pre.k_84ff3aefcc * t_bc3db0bdc4 * t_fca8cb8cca;
+    let t_682e867a84 = pre.k_5947e29709 * t_72f1a8122e;
+    let t_b583a00511 = t_0a9ed8fa1b + t_682e867a84;
+    let t_04a47d922b = t_b583a00511 * xi3;
+    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
+    let t_036418cb95 = pre.k_c69049e39d * sliding;
+    let t_363891f9a3 = sliding * t_72f1a8122e;
+    let t_1ac422f961 = t_363891f9a3 * t_e9f79a1d8f;
+    let t_6e398b7eea = t_1ac422f961 * xi3;
+    let t_5cd85c178e = pre.k_a69938a1c1 * t_6e398b7eea;
+    let t_ece70b7228 = pre.k_ccc83ad4eb * sliding * t_047290bc1a;
+    let t_d0463640de = t_036418cb95 + t_5cd85c178e + t_ece70b7228;
+    let t_301a3e2a92 = t_9d412dc3b2 * t_d0463640de;
+    let t_e66e6d8329 = t_04a47d922b + t_301a3e2a92;
+    let t_70fa8dcab8 = t_8693a5ec29 * t_e66e6d8329;
+    let t_bfbb70a78c = sliding * t_e9f79a1d8f;
+    let t_5235073e81 = pre.k_09e9d3666a * t_bfbb70a78c;
+    let t_eb0a421c72 = t_363891f9a3 * t_5adcde80df;
+    let t_af1b1f92e2 = pre.k_f73cd7abc4 * t_eb0a421c72;
+    let t_3eea3d3a09 = t_047290bc1a * t_363891f9a3;
+    let t_af7cccb015 = pre.k_381d99ec97 * t_3eea3d3a09;
+    let t_feac68aec5 = t_af1b1f92e2 + t_af7cccb015;
+    let t_a18f7accb5 = t_feac68aec5 * xi3;
+    let t_e314b3a287 = pre.k_92b9cb512a * t_bfbb70a78c;
+    let t_e731333cd1 = t_a18f7accb5 + t_e314b3a287;
+    let t_2738bf8e7f = t_609dea5a76 * t_e731333cd1;
+    let t_c85c4611e3 = pre.k_1b1b33d1fe * t_5adcde80df;
+    let t_fdc3ed3f10 = pre.k_7dfcc0840c + t_c85c4611e3;
+    let t_3c6a3739be = sliding * t_fdc3ed3f10;
+    let t_dbc06910af = pre.k_bc8317c1dd * t_6e398b7eea;
+    let t_70b79e1b43 = t_3c6a3739be + t_dbc06910af;
+    let t_8aff8ec53a = t_70b79e1b43 * t_8693a5ec29;
+    let t_dc5e12639c = t_047290bc1a * (-thrust);
+    let t_f199b3d3fd = T::c(-2.0) * t_392d635482;
+    let t_2965780157 = t_2738bf8e7f + t_8aff8ec53a + t_cdc74454ae + t_dc5e12639c
+        + t_f199b3d3fd;
+    let t_52c4f421ac = t_2965780157 * t_609dea5a76;
+    let t_0e4c017dc8 = pre.k_9a1f9c6bed * t_eb0a421c72;
+    let t_c2f82e5942 = pre.k_1a25b0dca8 * t_3eea3d3a09;
+    let t_df5e936866 = t_0e4c017dc8 + t_c2f82e5942;
+    let t_9640225614 = t_df5e936866 * xi3;
+    let t_685817e5b4 = T::c(2.0) * roll * t_b84e3b8ab9;
+    let t_2691c89e31 = t_72f1a8122e * t_cdc74454ae;
+    let t_3ba69a251e = t_72f1a8122e * t_dc5e12639c;
+    let t_6cd2a0f822 = t_2691c89e31 + t_3ba69a251e;
+    let t_e6117939ee = t_6cd2a0f822 * xi3;
+    let t_995afbfb75 = t_685817e5b4 + t_e6117939ee;
+    let t_f7babe5e4d = t_8693a5ec29 * t_995afbfb75;
+    let t_ddb951efa5 = pre.k_8b6802993f + t_5235073e81 + t_52c4f421ac + t_9640225614
+        + t_f7babe5e4d;
+    let t_b93e91a9f2 = t_609dea5a76 * t_ddb951efa5;
+    let t_e645d0fb26 = pre.k_6a83480a2c * t_06da42da2c * t_f8ba44c537;
+    let t_a71a1d9251 = t_0909969e7f + t_1c68a10bc8 + t_392d635482 + t_4703b91974
+        + t_6d3b541205 + t_70fa8dcab8 + t_b93e91a9f2 + t_e645d0fb26 + thrust;
+    let t_2a303fd7a5 = t_8693a5ec29 * t_9693062943;
+    let t_3e05f9e05d = t_a60a120f43 * t_b84e3b8ab9;
+    let t_3b9d6bb583 = T::c(-2.0) * t_3e05f9e05d * t_609dea5a76;
+    let t_5fd9c0c945 = pre.k_17bb40cdd6 * t_10a6365473 * t_511e3bff32;
+    let t_6d3e26c68a = pre.k_c6b0ca882d * xi3;
+    let t_94980d4d0c = t_2a303fd7a5 + t_3b9d6bb583 + t_5fd9c0c945 + t_6d3e26c68a
+        - t_dbaa8aa8c6;
+    let t_2c1037fb6d = t_609dea5a76 * t_94980d4d0c;
+    let t_7189233fbd = pre.k_477ec8959b * xi3;
+    let t_8f23b2a837 = t_80117c628c * (-t_2160bfabd7);
+    let t_9fab95fb03 = pre.k_31d1fab143 * t_303c60c98f * t_801b4b1333;
     let t_b32d09d71c = dxi3 * pre.k_9eafb99d04;
-    let t_3fa1e9618d = dzeta1 * pre.k_1a1e4a1632 * t_609dea5a76;
-    let t_52797b6034 = pre.k_dc0626cb72 * t_0544cb42a3;
-    let t_8943c138f8 = pre.k_8c5c413bdc * t_f8ef9fdd59;
-    let t_f9e6d32213 = pre.k_a553393635 * t_a7db014ed9 * t_e98a671ef6;
-    let t_2d37718681 = t_52797b6034 + t_8943c138f8 + t_f9e6d32213;
-    let t_86523d0d45 = t_2d37718681 * t_511e3bff32;
-    let t_d2b6ffb9cc = pre.k_1b38cc97ec * t_0544cb42a3;
-    let t_c93697a40f = t_3fa1e9618d + t_86523d0d45 + t_d2b6ffb9cc;
-    let t_b770e47f38 = dyaw * t_c93697a40f;
-    let t_14e269b9fa = pre.k_6e3b2da709 * t_7dba43ba10;
-    let t_036118200d = pre.k_0808d96a61 * t_511e3bff32;
-    let t_874d32d3b5 = pre.k_8e8c7d564e * t_bf94203fd8;
-    let t_738cbcfab4 = pre.k_ade06ac4b3 * t_cf6c99a134;
-    let t_f6582bf811 = pre.k_96f120c1dd * t_eaec3b5d05;
-    let t_5cba1e06e4 = t_738cbcfab4 + t_f6582bf811;
-    let t_f78c1c20b9 = t_511e3bff32 * t_5cba1e06e4;
-    let t_b1fa742569 = t_874d32d3b5 + t_f78c1c20b9;
-    let t_0424a223cf = t_047290bc1a * t_b1fa742569;
-    let t_da99bb0cf0 = t_036118200d + t_0424a223cf;
-    let t_255537bb36 = dxi1 * t_da99bb0cf0;
-    let t_2addbf1b7a = pre.k_121c155fff * t_8f9255af10;
-    let t_6c71efb724 = pre.k_2e8d7a3a84 * t_a82ea82739;
-    let t_ca32f43b8b = pre.k_3e60cd2d90 * t_1ac569c346;
-    let t_a1c7cc034f = t_6c71efb724 + t_ca32f43b8b;
-    let t_788761adfc = t_511e3bff32 * t_a1c7cc034f;
-    let t_216a1beeb7 = pre.k_3c04c83dae * t_bf94203fd8;
-    let t_a40db00a49 = pre.k_4eb3e5f9d2 * t_a20e7c38e6;
-    let t_6bad60c9a2 = t_216a1beeb7 + t_a40db00a49;
-    let t_20965e6d65 = t_511e3bff32 * t_6bad60c9a2;
-    let t_22ab106fdc = pre.k_812bb15c46 * t_eaec3b5d05;
-    let t_6638af70d5 = t_20965e6d65 + t_22ab106fdc;
-    let t_7971c53f67 = dyaw * t_6638af70d5;
-    let t_ef1fed0de8 = pre.k_200a8e7f6e * t_58947ed8ee;
-    let t_f54e3e2934 = pre.k_72cb83367e * t_6fd79d659f;
-    let t_a1d043c680 = t_ef1fed0de8 + t_f54e3e2934;
-    let t_2e216827cd = t_511e3bff32 * t_a1d043c680;
-    let t_f5dad23d2e = pre.k_02f831254e * t_cefc8d34aa;
-    let t_2f03a0df21 = t_2e216827cd + t_f5dad23d2e;
-    let t_cb9dc202a1 = t_2f03a0df21 * yaw;
-    let t_8685f433db = t_2addbf1b7a + t_788761adfc + t_7971c53f67 + t_cb9dc202a1;
-    let t_5da3a45e09 = t_8685f433db * yaw;
-    let t_64f2ef0521 = t_14e269b9fa + t_255537bb36 + t_5da3a45e09;
-    let t_c1c90d6ab9 = dxi1 * t_64f2ef0521;
-    let t_8ac2238dcb = pre.k_8dc803bf97 * t_71e8a3365f;
-    let t_c92ab13ef9 = dxi2 * pre.k_7eb5f6a041 * t_0544cb42a3 * t_a7db014ed9;
-    let t_e3217bc1b1 = pre.k_09a3036fa0 * t_8693a5ec29;
-    let t_830713acc9 = t_8ac2238dcb + t_c92ab13ef9 + t_e3217bc1b1;
-    let t_cd6a17f634 = t_511e3bff32 * t_830713acc9;
-    let t_2bbdf86df0 = pre.k_641b2ef723 * t_34913dceea;
-    let t_a040ebbee5 = pre.k_9b2df8285a * t_03392df753;
-    let t_dbb4b70085 = t_2bbdf86df0 + t_a040ebbee5;
-    let t_979b3fa046 = t_dbb4b70085 * yaw;
-    let t_6da1f98809 = t_7cf19b680e * t_7dba43ba10;
-    let t_8f79915e3b = pre.k_08dfa31587 * t_eaec3b5d05;
-    let t_fa4592c5bc = pre.k_f5782ea9bb + t_8f79915e3b;
-    let t_0b7b65ab25 = t_6da1f98809 * t_fa4592c5bc;
-    let t_3071ee8b72 = pre.k_338a7bf0a5 * t_2aff76fdf4;
-    let t_dd4c09ec58 = t_5ddc32b9f1 * t_99e7158609;
-    let t_7cd9630828 = pre.k_1267e75222 * t_dd4c09ec58;
-    let t_56fbbd66e4 = droll * pre.k_c1909f57cb;
-    let t_8e210ecda7 = pre.k_2e83fef50b * t_a82ea82739;
-    let t_d7e276fe0e = t_56fbbd66e4 + t_8e210ecda7;
-    let t_eae149c648 = t_7dba43ba10 * t_d7e276fe0e;
-    let t_8ce48b32ed = t_0b7b65ab25 + t_3071ee8b72 + t_7cd9630828 + t_eae149c648;
-    let t_cecf87f814 = roll * t_8ce48b32ed;
-    let t_df284af6f9 = pre.k_80d29fae45 * t_51c7462999 * t_99e7158609;
-    let t_7ad8d4946e = t_979b3fa046 + t_cecf87f814 + t_df284af6f9;
-    let t_511e592a98 = t_7ad8d4946e * xi3;
-    let t_aae68b5e77 = dxi2 * pre.k_a90a3b2457 * t_d0d3e2ca51;
-    let t_841f1371d9 = t_7dba43ba10 * t_d1f180cfea;
-    let t_d43e8615fc = pre.k_6de9f24ef4 * t_047290bc1a * t_841f1371d9;
-    let t_c2fb34cdc1 = pre.k_fb5877eba8 * t_49965af2e6;
-    let t_54dd9f6365 = pre.k_8636451bdf * t_d1f180cfea;
-    let t_e084fe8ffc = dxi3 * pre.k_283fdc5469;
-    let t_fd3a483ffd = t_54dd9f6365 + t_e084fe8ffc;
-    let t_fb4c50635e = roll * t_7dba43ba10 * t_fd3a483ffd;
-    let t_d105b3056c = t_c2fb34cdc1 + t_fb4c50635e;
-    let t_dc953bb58e = roll * t_d105b3056c;
-    let t_cf29500d74 = t_511e592a98 + t_aae68b5e77 + t_d43e8615fc + t_dc953bb58e;
-    let t_db78c78a25 = t_72f1a8122e * t_cf29500d74;
-    let t_e5faba1c74 = pre.k_3fa550258a * t_8693a5ec29;
-    let t_5586502fd8 = pre.k_f7ff0ed6d4 * t_511e3bff32 * t_5adf8a1a4c;
-    let t_5a9d87b960 = pre.k_078a7a0697 * t_5adf8a1a4c * t_83b9a2fe67;
-    let t_a4ffaa1dfb = pre.k_1e5c98af19 * t_eaec3b5d05;
-    let t_4e59e5f1b2 = pre.k_78ef0f49c8 + t_a4ffaa1dfb;
-    let t_61f7964c3b = t_4e59e5f1b2 * t_eb103ff6da;
-    let t_7244f7e84b = pre.k_c5e4cb2e76 * t_eaec3b5d05;
-    let t_2fd0ea4c5b = pre.k_5c21cf72bf + t_61f7964c3b + t_7244f7e84b;
-    let t_5da3c926c3 = dyaw * t_2fd0ea4c5b;
-    let t_5301d68d36 = pre.k_4f5f1bd95b * t_9fb96e079f;
-    let t_f419738322 = pre.k_363fff5744 * t_bf94203fd8;
-    let t_ca1df9da3f = t_5301d68d36 + t_f419738322;
-    let t_79c421ca30 = t_7cf19b680e * t_ca1df9da3f;
-    let t_801d3839d6 = pre.k_9550443e2b * t_d3513728d5;
-    let t_8bc2b47e36 = pre.k_17bdeef6d8 * t_8f9255af10;
-    let t_ffbf164e09 = t_5da3c926c3 + t_79c421ca30 + t_801d3839d6 + t_8bc2b47e36;
-    let t_2ed23aceef = dxi1 * t_ffbf164e09;
-    let t_6a3607b96b = t_511e3bff32 * t_cf5445d804;
-    let t_29fde30161 = pre.k_0f6203717e * t_108c96e071;
-    let t_f69d67c402 = pre.h_23242ad07c + t_29fde30161;
-    let t_29cbfb8cde = t_6a3607b96b * t_f69d67c402;
-    let t_eee19b6fa1 = pre.k_ca69bd82c3 * t_eaec3b5d05;
-    let t_76ca481d7a = pre.k_03e8924ee3 + t_eee19b6fa1;
-    let t_9a8adddc48 = t_76ca481d7a * t_eb103ff6da;
-    let t_f06d8de5fc = pre.k_8fc8fca62f * t_eaec3b5d05;
-    let t_cb6e59ece0 = pre.k_47045b380e + t_9a8adddc48 + t_f06d8de5fc;
-    let t_559b75c0ad = t_4169bae1ff * t_cb6e59ece0;
-    let t_2596c2caca = t_29cbfb8cde + t_559b75c0ad;
-    let t_32a7dbcc86 = roll * t_2596c2caca;
-    let t_f580f8416d = t_c004e5c3e3 * t_c3be8f319f;
-    let t_a6a8a69b39 = pre.k_fc0cf416f7 * t_f580f8416d;
-    let t_665720c5ea = t_2ed23aceef + t_32a7dbcc86 + t_a6a8a69b39;
-    let t_97b446aec8 = roll * t_665720c5ea;
-    let t_aa1dac03c9 = pre.k_85c3f62673 * t_155a9713e6 * t_cfe9eea767;
-    let t_231b8d4031 = pre.k_7b33918559 * t_eb103ff6da;
-    let t_10a270c8d9 = pre.k_1d928ea3d3 * t_ab3740a94a;
-    let t_e42e917455 = pre.k_1a039e28dc * t_eaec3b5d05;
-    let t_7553d138dd = t_10a270c8d9 + t_e42e917455;
-    let t_68828dfe71 = t_047290bc1a * t_7553d138dd;
-    let t_0351856816 = pre.k_8ecf5cc22a + t_231b8d4031 + t_68828dfe71;
-    let t_365cb22461 = dxi1 * t_0351856816;
-    let t_1483f1f416 = pre.k_c49a97c6f6 * t_a82ea82739;
-    let t_68a274ea19 = pre.k_ae25b71cdb * t_5ced60def6;
-    let t_5058166bb7 = pre.k_0c0d3963fb * t_bf94203fd8;
-    let t_f8bcb27847 = pre.k_af629443f8 * t_9fb96e079f;
-    let t_6551be3152 = t_5058166bb7 + t_f8bcb27847;
-    let t_a5d3a9bfd5 = dyaw * t_6551be3152;
-    let t_0aa9892549 = t_1483f1f416 + t_68a274ea19 + t_a5d3a9bfd5;
-    let t_5fbfc883ce = t_0aa9892549 * yaw;
-    let t_3a70503471 = t_365cb22461 + t_5fbfc883ce;
-    let t_c8b531a010 = dxi1 * t_3a70503471;
-    let t_e2a061724c = pre.k_c6b0ca882d * t_609dea5a76;
-    let t_52c8498eb8 = pre.k_477ec8959b + t_5586502fd8 + t_5a9d87b960 + t_97b446aec8
-        + t_aa1dac03c9 + t_c8b531a010 + t_e2a061724c;
-    let t_ea22d1f2c5 = t_52c8498eb8 * xi3;
-    let t_b4511f2ac0 = t_0c79802ffc + t_723073faac + t_b081addbb0 + t_b32d09d71c
-        + t_b770e47f38 + t_c1c90d6ab9 + t_cd6a17f634 + t_db78c78a25 + t_e5faba1c74
-        + t_ea22d1f2c5;
-    let t_ac2a8a858d = pre.k_f06d9dd426 * t_8693a5ec29;
-    let t_d00b4550da = pre.k_9b145f0804 + t_ac2a8a858d;
-    let t_1f24880d74 = dxi3 * t_d00b4550da;
-    let t_3f50139576 = pre.k_4aa25bcf68 * t_dc1739917a;
-    let t_6e3604314f = pre.k_b914e48135 * t_d1f180cfea;
-    let t_52fb6fe76b = t_1f24880d74 + t_3f50139576 + t_6e3604314f;
-    let t_2c83afaf3e = t_3b77e7cb48 * t_52fb6fe76b;
-    let t_8df92ddd83 = droll * pre.k_b2f6060bf4;
-    let t_99c36fec1d = pre.k_3a6d3dbf09 * t_a82ea82739;
-    let t_2ff98975a6 = t_8df92ddd83 + t_99c36fec1d;
-    let t_0004fb9c85 = t_2ff98975a6 * t_7dba43ba10;
-    let t_1286a4feae = pre.k_1909bfd279 * t_eaec3b5d05;
-    let t_4577edd368 = pre.k_603c7287f3 + t_1286a4feae;
-    let t_0330d40c42 = t_4577edd368 * t_6da1f98809;
-    let t_103f00d3c7 = pre.k_13e537a242 * t_2aff76fdf4;
-    let t_40014fe67b = pre.k_0a7234ed1b * t_dd4c09ec58;
-    let t_ff0735f612 = t_0004fb9c85 + t_0330d40c42 + t_103f00d3c7 + t_40014fe67b;
-    let t_005279f252 = t_ff0735f612 * xi3;
-    let t_8acaf76f94 = pre.k_5e34ba64b7 * t_609dea5a76;
-    let t_ef6bca65e6 = pre.k_d17315acac + t_8acaf76f94;
-    let t_12daf15f87 = t_609dea5a76 * t_ef6bca65e6;
-    let t_364f0c9478 = pre.k_9b94452381 * t_8693a5ec29;
-    let t_bdac284042 = pre.k_46ffe69e67 * t_cf6c99a134;
-    let t_e1313953c8 = pre.k_b80ab4e257 + t_12daf15f87 + t_364f0c9478 + t_bdac284042;
-    let t_60b4cbe608 = t_358deb6a1d * t_e1313953c8;
-    let t_6f7e847cf7 = pre.k_4c34d2fb6f * t_8f50ad47e7;
-    let t_2010d57933 = pre.k_799cd914d5 + t_6f7e847cf7;
-    let t_e4a6ba0e2a = t_2010d57933 * t_e98a671ef6;
-    let t_9d8d854b80 = t_60b4cbe608 + t_e4a6ba0e2a;
-    let t_0b6c58fb7c = dxi1 * t_9d8d854b80;
-    let t_02dc7a52af = pre.k_36641b897e * t_1ac569c346;
-    let t_88bc2f4959 = pre.k_50dadb3877 * t_8693a5ec29;
-    let t_c5ccbcc74d = pre.k_cf438031ae + t_88bc2f4959;
-    let t_1402ba793f = droll * t_c5ccbcc74d;
-    let t_f8403bd0c2 = pre.k_3b5dcf07f3 * t_a82ea82739;
-    let t_8df4ec0a1a = t_02dc7a52af + t_1402ba793f + t_f8403bd0c2;
-    let t_0f8c6e74da = dxi2 * t_8df4ec0a1a;
-    let t_304b03d578 = pre.k_22d4c9f437 * t_d1f180cfea;
-    let t_907043e819 = dxi3 * pre.k_d8feaacfb2;
-    let t_92d886dea1 = t_304b03d578 + t_907043e819;
-    let t_34de40cb9b = t_7dba43ba10 * t_92d886dea1;
-    let t_fe556a03ac = pre.k_a09d908a31 * t_8693a5ec29;
-    let t_59ab8e207c = pre.k_3a7d9f16d3 + t_fe556a03ac;
-    let t_97e15f44de = t_59ab8e207c * t_609dea5a76;
-    let t_9806986c24 = pre.k_9aacd8348a * t_a20e7c38e6;
-    let t_2f1f7693bb = t_97e15f44de + t_9806986c24;
-    let t_da46ae3cc2 = t_2f1f7693bb * t_415fbae1ff;
-    let t_78e4a1ba43 = t_34de40cb9b + t_da46ae3cc2;
-    let t_64e4bb0150 = roll * t_78e4a1ba43;
-    let t_6feaca1d59 = pre.k_906b55316b * t_a20e7c38e6;
-    let t_c542d58c21 = pre.k_e21425ef55 * t_8693a5ec29;
-    let t_00d27e8003 = pre.k_8c6c17ac03 + t_c542d58c21;
-    let t_cd3774164a = t_00d27e8003 * t_609dea5a76;
-    let t_35c1c1e6f1 = t_6feaca1d59 + t_cd3774164a;
-    let t_a16b3b054a = t_35c1c1e6f1 * t_4d3a11de03;
-    let t_c59ac8104e = pre.k_389d68fdd3 * t_49965af2e6;
-    let t_c4b2d5c40c = t_005279f252 + t_0b6c58fb7c + t_0f8c6e74da + t_64e4bb0150
-        + t_a16b3b054a + t_c59ac8104e;
-    let t_4271a357e8 = t_c4b2d5c40c * xi3;
-    let t_48ddf033af = pre.k_fbd368c630 * t_8f50ad47e7;
-    let t_f2a3656b5b = pre.k_c6ef8dac21 + t_48ddf033af;
-    let t_54902b83af = t_8f23eb916a * t_f2a3656b5b;
-    let t_5134090e3d = pre.k_f8ce533930 * t_5e388e43d5;
-    let t_5ff1057a4d = pre.k_504586d0a2 * t_16b01064c0;
-    let t_46227f14f3 = pre.k_b16c1d179e * t_8693a5ec29;
-    let t_8d5cd40d21 = pre.k_c992a6855e + t_46227f14f3;
-    let t_bfde77eaa7 = t_33bcb140e0 * t_8d5cd40d21;
-    let t_a837b05af0 = t_5134090e3d + t_5ff1057a4d + t_bfde77eaa7;
-    let t_796fc4d9e2 = t_358deb6a1d * t_a837b05af0;
-    let t_f47edab052 = t_2c83afaf3e + t_4271a357e8 + t_54902b83af + t_796fc4d9e2;
-    let t_02c9ba9d1b = t_72f1a8122e * t_f47edab052;
+    let t_f2f607638b = pre.k_85c3f62673 * t_afea73dfc8;
+    let t_1cf29f2ffd = pre.k_3b4381714b * t_06da42da2c;
+    let t_e8eb8a0903 = pre.k_09a3036fa0 + t_1cf29f2ffd;
+    let t_fd7ee377ce = t_511e3bff32 * t_e8eb8a0903;
+    let t_281294242b = pre.k_3fa550258a + t_f2f607638b + t_fd7ee377ce - t_c1e3c8dc60;
+    let t_eb5a9c215b = t_281294242b * t_8693a5ec29;
+    let t_c26993aa41 = t_2c1037fb6d + t_3e05f9e05d + t_7189233fbd + t_8f23b2a837
+        + t_9fab95fb03 + t_b32d09d71c + t_eb5a9c215b;
     let t_5631fb4213 = contact_a_left * pre.k_20c87dc7b0;
     let t_949db3bcd3 = contact_a_right * pre.k_2dea56de44;
     let t_b45d45995f = contact_d_left * pre.k_808351d921;
@@ -19553,901 +14586,172 @@ pub fn dynamics<T: Real>(
     let t_a17e8f7387 = pre.k_5b2b4a2459 + t_5631fb4213 + t_949db3bcd3 + t_b45d45995f
         + t_f59d722740;
     let t_05e7906efe = t_a17e8f7387 * xi1;
-    let t_b016b7cbfd = dzeta1 * pre.k_be2229e4ce;
-    let t_c2c5828759 = pre.k_6b04c025e7 * t_a4a5cac76d;
-    let t_ffa2605422 = t_b016b7cbfd + t_c2c5828759;
-    let t_26ba3b6afd = droll * t_ffa2605422;
-    let t_67faf44042 = pre.k_3606979e1e * t_3e0aa081d5;
-    let t_6e2f9c6f73 = pre.k_d281f8396b * t_a2e0214447;
-    let t_44379d3d3a = pre.k_787970cf25 * thrust;
-    let t_aae4d2f6d5 = pre.k_d5d3c5f24a * t_642cba4a1e;
-    let t_95f71bfd5d = t_44379d3d3a + t_aae4d2f6d5;
-    let t_7f218aae2c = t_609dea5a76 * t_95f71bfd5d;
-    let t_962f0cfe80 = pre.k_8c4e9c4627 * t_23ab10167f;
-    let t_f17eb3d660 = pre.k_1d45203cc9 * thrust;
-    let t_9fefbd8740 = pre.k_4fe16f2452 + t_26ba3b6afd + t_67faf44042 + t_6e2f9c6f73
-        + t_73b4677ac0 + t_7f218aae2c + t_962f0cfe80 + t_f17eb3d660;
-    let t_29f7e458cd = t_9fefbd8740 * yaw;
-    let t_04a5b461f4 = pre.k_7d24745b6f * t_0668000f95;
-    let t_985d612ccf = pre.k_df57c629d4 * t_c20abcb0bf;
-    let t_6b78d9b4c3 = pre.h_57d350c24c + t_985d612ccf;
-    let t_3d94f3fd51 = t_609dea5a76 * t_6b78d9b4c3;
-    let t_6505ff8af9 = pre.k_b0961adc23 * t_c20abcb0bf;
-    let t_727db9281f = pre.k_e09ff1908a * t_699a00214e;
-    let t_cd367fbf98 = t_3d94f3fd51 + t_6505ff8af9 + t_727db9281f;
-    let t_126fcb7ffd = t_cd367fbf98 * t_cf5445d804;
-    let t_f4b92fd85f = t_0e34800d0e + t_126fcb7ffd;
-    let t_10d64dc24d = t_f4b92fd85f * yaw;
-    let t_5a2193b8a1 = droll * pre.k_a32e04daf6;
-    let t_dc9cb97b12 = pre.k_54f28fd1b9 * t_6d3ba21276;
-    let t_30fe326bab = t_5a2193b8a1 + t_dc9cb97b12;
-    let t_121af705e8 = t_30fe326bab * t_609dea5a76;
-    let t_17cedf1a74 = droll * pre.k_08b585e245;
-    let t_e123c42c26 = pre.k_c82b0f8367 * zeta1;
-    let t_3a60365726 = pre.k_713ae31b85 + t_e123c42c26;
-    let t_2b259b8163 = t_3a60365726 * t_8693a5ec29;
-    let t_a91a198c46 = pre.k_c04885e79a * t_8f50ad47e7;
-    let t_5c44c77be9 = pre.k_8607c7d3fe + t_a91a198c46;
-    let t_60155c251c = t_5c44c77be9 * t_a647d4ce8b;
-    let t_e86b047be8 = pre.k_7768de9020 * t_609dea5a76;
-    let t_53e11ffb3b = pre.k_c6dd44b246 + t_e86b047be8;
-    let t_21b755b543 = t_53e11ffb3b * t_609dea5a76;
-    let t_3c34eb0c56 = pre.k_733c0cbb26 * t_8693a5ec29;
-    let t_b0cd13ea0d = pre.k_c664af4605 * t_8693a5ec29;
-    let t_872a761fc5 = pre.k_1a30365e06 + t_b0cd13ea0d;
-    let t_44322efeb7 = t_609dea5a76 * t_872a761fc5;
-    let t_c78289f724 = pre.k_dfbf11afb8 * t_eaec3b5d05;
-    let t_f0c4f58097 = pre.k_a1f9764acd + t_c78289f724;
-    let t_ddb320bd45 = t_f0c4f58097 * xi2;
-    let t_10d11bb924 = t_3c34eb0c56 + t_44322efeb7 + t_ddb320bd45;
-    let t_8af402d8cb = t_10d11bb924 * t_511e3bff32;
-    let t_e20214ec82 = pre.k_45c65df18f * t_8693a5ec29;
-    let t_119da9c7b4 = pre.k_8bc8244f71 + t_21b755b543 + t_8af402d8cb + t_e20214ec82;
-    let t_76e3880b00 = t_119da9c7b4 * yaw;
-    let t_f7149241a9 = t_2b259b8163 + t_60155c251c + t_76e3880b00;
-    let t_20fb360441 = dxi1 * t_f7149241a9;
-    let t_bb3ba43f1f = pre.k_10a81b1ed0 * t_8693a5ec29;
-    let t_8277305705 = pre.k_fbb778b20e + t_bb3ba43f1f;
-    let t_12de682f43 = t_6d3ba21276 * t_8277305705;
-    let t_0c0c89e775 = pre.k_0ae3994d85 * t_a82ea82739;
-    let t_a8f5835976 = droll * pre.k_539115a729;
-    let t_804c87fd42 = t_0c0c89e775 + t_a8f5835976;
-    let t_b016aee18c = t_804c87fd42 * xi2;
-    let t_369dacdd91 = t_12de682f43 + t_b016aee18c;
-    let t_70318f3089 = t_369dacdd91 * t_511e3bff32;
-    let t_28c305bb71 = pre.k_de9190d966 * t_8693a5ec29;
-    let t_70ed3210c5 = pre.k_67fff62b0f * t_eaec3b5d05;
-    let t_cf2e10f7bd = pre.k_6c3ab4e73d * t_cf6c99a134;
-    let t_ca35e1db5c = pre.k_58ce8d0b6e + t_28c305bb71 + t_70ed3210c5 + t_cf2e10f7bd;
-    let t_86ad3adeb0 = t_511e3bff32 * t_ca35e1db5c;
-    let t_92aedde0d0 = pre.k_d702ca33a3 * t_bf94203fd8;
-    let t_f0f088d716 = pre.k_1e8f77487a * t_8693a5ec29;
-    let t_f3057a7815 = t_86ad3adeb0 + t_92aedde0d0 + t_f0f088d716;
-    let t_799e82ed7d = dyaw * t_f3057a7815;
-    let t_2f448dac94 = pre.k_6fa4964524 * t_d1f180cfea;
-    let t_daff594343 = dxi3 * pre.k_7efc5fb0f0;
-    let t_8ba4d1e910 = pre.k_08f46e3afe * t_04178b9e51;
-    let t_4f855734dd = pre.k_90a1d0a4b0 * t_d1f180cfea;
-    let t_7ec150970e = dxi3 * pre.k_f3f1a13d7c;
-    let t_677398402d = t_4f855734dd + t_7ec150970e;
-    let t_e6584d8884 = t_511e3bff32 * t_677398402d;
-    let t_dbe8b547a2 = t_8ba4d1e910 + t_e6584d8884;
-    let t_ff493568fd = t_511e3bff32 * t_dbe8b547a2;
-    let t_b11879d119 = t_2f448dac94 + t_daff594343 + t_ff493568fd;
-    let t_dc8c4d72f9 = t_b11879d119 * yaw;
-    let t_49025408a9 = t_121af705e8 + t_17cedf1a74 + t_20fb360441 + t_70318f3089
-        + t_799e82ed7d + t_dc8c4d72f9;
-    let t_1a5ec042a6 = dxi1 * t_49025408a9;
-    let t_27f7689d47 = pre.k_30a38289f7 * t_8f9255af10;
-    let t_30b2d13fb5 = pre.k_07b0097e7f * t_eaec3b5d05;
-    let t_fb998157bb = pre.k_8d506c178a * t_eaec3b5d05;
-    let t_978e7b5183 = pre.k_998871c355 + t_fb998157bb;
-    let t_f68f22ec06 = t_978e7b5183 * t_eb103ff6da;
-    let t_7f120a7eed = pre.k_2eaa56ca8b + t_30b2d13fb5 + t_f68f22ec06;
-    let t_714a8d13f7 = dyaw * t_7f120a7eed;
-    let t_049596d2cb = pre.k_4ffd8d39bf * t_9fb96e079f;
-    let t_3af8f17b1e = pre.k_f8ba416033 * t_bf94203fd8;
-    let t_2ae4e007f2 = t_049596d2cb + t_3af8f17b1e;
-    let t_b87cbe3de2 = t_2ae4e007f2 * t_7cf19b680e;
-    let t_db663eae18 = pre.k_2c63d213ec * t_d3513728d5;
-    let t_c37e6e69f6 = t_27f7689d47 + t_714a8d13f7 + t_b87cbe3de2 + t_db663eae18;
-    let t_02bd02b72d = dxi1 * t_c37e6e69f6;
-    let t_a16c8b39e5 = pre.k_7dd299a3b6 * t_eaec3b5d05;
-    let t_41062de7ce = pre.k_7f0b67e358 * t_eaec3b5d05;
-    let t_370562fbb5 = pre.k_e8d0a43637 + t_41062de7ce;
-    let t_a1acd58a3d = t_370562fbb5 * t_eb103ff6da;
-    let t_5af1763a4b = pre.k_8b692963fe + t_a16c8b39e5 + t_a1acd58a3d;
-    let t_15ce90bf96 = t_4169bae1ff * t_5af1763a4b;
-    let t_198bcda77b = pre.k_2857d0d897 * t_108c96e071;
-    let t_e4ef9b95aa = pre.h_a7a3a344f6 + t_198bcda77b;
-    let t_4881ec97b1 = t_6a3607b96b * t_e4ef9b95aa;
-    let t_4e5dd51722 = t_15ce90bf96 + t_4881ec97b1;
-    let t_415979c644 = roll * t_4e5dd51722;
-    let t_55d6f8f7f9 = pre.k_926c3f8bd3 * t_f580f8416d;
-    let t_8ee2669cfd = t_02bd02b72d + t_415979c644 + t_55d6f8f7f9;
-    let t_3d9c3dfdfb = t_8ee2669cfd * xi3;
-    let t_41ab2a2318 = t_8693a5ec29 * t_ce828c1362;
-    let t_564b37129c = pre.k_0a0331feea * t_41ab2a2318;
-    let t_5e92f5766a = pre.k_a657355586 * t_8f9255af10;
-    let t_db12a2a2f2 = t_8efc99323f * zeta1;
-    let t_93b55d75e4 = pre.k_a18b39a34b * t_5013fb5b43 * t_db12a2a2f2;
-    let t_5cd133c8a6 = t_564b37129c + t_5e92f5766a + t_93b55d75e4;
-    let t_1d7aa91a81 = dxi2 * t_5cd133c8a6;
-    let t_4eec6d0f19 = pre.k_6adc3b6059 * t_0668000f95;
-    let t_703024d7d3 = pre.k_adba36d1fb * t_fb76ff256d;
-    let t_2b4f9b0577 = t_4eec6d0f19 + t_703024d7d3;
-    let t_6d6464441a = t_2b4f9b0577 * t_511e3bff32;
-    let t_cb6ebea517 = t_1d7aa91a81 + t_6d6464441a;
-    let t_62f8ade884 = t_511e3bff32 * t_cb6ebea517;
-    let t_a69518e8ad = pre.k_1603a114d6 * t_fb76ff256d;
-    let t_6cd1de465d = pre.k_435fa33984 * t_8f50ad47e7;
-    let t_216f3b426d = pre.k_6d950c91af * t_6cd1de465d;
-    let t_02431aa6ce = pre.h_28e162b963 + t_216f3b426d;
-    let t_b8e59e63b2 = t_02431aa6ce * t_8693a5ec29 * t_cf5445d804;
-    let t_e1c09f4d9a = pre.k_e79afb5756 * t_eaec3b5d05;
-    let t_c2af30f176 = pre.k_e3681d743d + t_e1c09f4d9a;
-    let t_b997a20132 = dxi2 * t_c2af30f176;
-    let t_d0908b0d7b = pre.k_9c5fc045ee * t_58947ed8ee;
-    let t_6b5818bede = t_b997a20132 + t_d0908b0d7b;
-    let t_4fb6cced3e = t_511e3bff32 * t_6b5818bede;
-    let t_99f9eb041f = pre.k_06965ddbc4 * t_cefc8d34aa;
-    let t_46fb4b10cc = pre.k_6720b72aab * t_8693a5ec29;
-    let t_719fd03ce4 = pre.k_e09c7ea0d7 * t_bf94203fd8;
-    let t_06aea0fcc0 = pre.k_dee5d05a3d * t_8693a5ec29;
-    let t_503e419bda = pre.k_c8d6f52ba9 * t_cf6c99a134;
-    let t_8cf36b6950 = pre.k_56251918a0 * t_eaec3b5d05;
-    let t_0d57e46b39 = pre.k_86730aad51 + t_06aea0fcc0 + t_503e419bda + t_8cf36b6950;
-    let t_d254ed9cfa = t_0d57e46b39 * t_511e3bff32;
-    let t_f14b7dbcea = t_46fb4b10cc + t_719fd03ce4 + t_d254ed9cfa;
-    let t_d1991fe08d = dxi1 * t_f14b7dbcea;
-    let t_96c7c22a03 = t_4fb6cced3e + t_99f9eb041f + t_d1991fe08d;
-    let t_8112790b4d = dxi1 * t_96c7c22a03;
-    let t_04215c4d50 = pre.k_ef18a75395 * t_c20abcb0bf;
-    let t_0855e4a491 = pre.k_ded2d09946 * t_108c96e071;
-    let t_58c6067909 = pre.k_c8cad99946 * t_950d9bcf9c;
-    let t_5040f176ac = pre.h_c4fe00c049 + t_04215c4d50 + t_0855e4a491 + t_58c6067909;
-    let t_ec5daefcf3 = t_5040f176ac * t_cf5445d804;
-    let t_1434b75ae6 = t_6f1d122164 + t_8112790b4d + t_ec5daefcf3;
-    let t_d48ad59ee0 = roll * t_1434b75ae6;
-    let t_940a50f033 = pre.k_dc280e7c97 * t_58947ed8ee;
-    let t_37f8ebb973 = pre.k_ae84bc1659 * t_eaec3b5d05;
-    let t_b772506aa9 = pre.k_a69a1b50c1 + t_37f8ebb973;
-    let t_f82533d89d = dxi2 * t_b772506aa9;
-    let t_98087855ee = t_940a50f033 + t_f82533d89d;
-    let t_848d8688cc = t_511e3bff32 * t_98087855ee;
-    let t_c04aaa8084 = pre.k_d4f4d083e8 * t_cefc8d34aa;
-    let t_fe1b43bbbc = t_848d8688cc + t_c04aaa8084;
-    let t_e012f97244 = dyaw * t_fe1b43bbbc;
-    let t_7bb6ad2738 = t_04a5b461f4 + t_10d64dc24d + t_1a5ec042a6 + t_3d9c3dfdfb
-        + t_62f8ade884 + t_a69518e8ad + t_b8e59e63b2 + t_d48ad59ee0 + t_e012f97244;
-    let t_34b7210cf1 = t_7bb6ad2738 * xi3;
-    let t_0a800d489f = dzeta1 * pre.k_f44639418b;
-    let t_ea9dfbf7eb = dzeta1 * t_0c2b6ba8ce;
-    let t_a9ec8d3b31 = pre.k_64ffec326a * t_ea9dfbf7eb;
-    let t_6b664bf780 = t_0a800d489f + t_a9ec8d3b31;
-    let t_90063ec791 = t_6b664bf780 * zeta1;
-    let t_93d341c811 = pre.k_d44c989d6b * t_a4a5cac76d;
+    let t_abe84b630d = dyaw * pre.k_8dda90c150;
     let t_ad005b1844 = contact_d_right * pre.k_0246c8bfdc;
-    let t_bf9ca14ef1 = dzeta1 * pre.k_c4d894e3f4;
     let t_cbd6744e26 = contact_a_left * pre.k_531c9a25e2;
-    let t_d6c6bee749 = pre.k_fba54ac3f1 * t_5e388e43d5;
     let t_d858cb44f2 = contact_a_right * pre.k_96e19aa42b;
     let t_eed9056374 = contact_d_left * pre.k_adcc986dce;
-    let t_a28f1df6a5 = pre.k_c66b8aff67 + t_90063ec791 + t_93d341c811 + t_ad005b1844
-        + t_bf9ca14ef1 + t_cbd6744e26 + t_d6c6bee749 + t_d858cb44f2 + t_eed9056374;
-    let t_368c30593c = droll * t_a28f1df6a5;
-    let t_061710d92d = pre.k_84cf6fe0fa * t_cf6c99a134;
-    let t_945f435dd2 = pre.k_d983bb7bbc * t_8693a5ec29;
-    let t_ce6c0d01fd = pre.k_bcb4905383 * t_eaec3b5d05;
-    let t_a6472f2dfa = pre.k_f93bfcaeba + t_061710d92d + t_945f435dd2 + t_ce6c0d01fd;
-    let t_0cbdeedfea = dxi2 * t_a6472f2dfa;
-    let t_991284f04d = pre.k_31aa92f489 * t_cf138fe393;
-    let t_2469ee86be = pre.k_91043ecfa7 + t_991284f04d;
-    let t_5f3e7b01c9 = t_2469ee86be * zeta1;
-    let t_2469e98214 = pre.k_8dda90c150 + t_5f3e7b01c9;
-    let t_9b30581fea = droll * t_2469e98214;
-    let t_09fe3ed8b9 = dxi3 * pre.k_a45f7411c8;
-    let t_dff52fb7b9 = pre.k_8ff02fc20d * t_33bcb140e0;
-    let t_21ae394af2 = t_09fe3ed8b9 + t_dff52fb7b9;
-    let t_bf18cc9c4e = t_21ae394af2 * t_609dea5a76;
-    let t_f229188529 = pre.k_a970fab7be * t_8693a5ec29;
-    let t_74bc722efb = pre.k_b3a0587e94 + t_f229188529;
-    let t_4ddf0c5ea5 = t_33bcb140e0 * t_74bc722efb;
-    let t_cf328105db = pre.k_b8ee483a63 * t_16b01064c0;
-    let t_ddae2f8bd7 = t_4ddf0c5ea5 + t_cf328105db;
-    let t_e02a4d8236 = t_511e3bff32 * t_ddae2f8bd7;
-    let t_8513bd5291 = t_0cbdeedfea + t_9b30581fea + t_bf18cc9c4e + t_e02a4d8236;
-    let t_406bbf52cd = dyaw * t_8513bd5291;
-    let t_335125f875 = dxi0 * pre.k_bf4c0fa013;
-    let t_6eb0d3da01 = pre.k_303485b7c6 * xi0;
-    let t_d0d4afca51 = t_335125f875 + t_6eb0d3da01;
-    let t_7a255d27f1 = contact_d_left * t_d0d4afca51;
-    let t_03c46c98e7 = contact_a_right * pre.k_26d6b91604;
-    let t_98c545c67d = pre.k_add30df11f * t_ce828c1362;
-    let t_98d3445d1b = pre.k_cd1bb7e982 * t_8efc99323f;
-    let t_618a65765e = t_8efc99323f * t_8f50ad47e7;
-    let t_f05554d3af = pre.k_26fe2873ca * t_618a65765e;
-    let t_a0213fbecf = t_98d3445d1b + t_f05554d3af;
-    let t_aadd790536 = t_6f4043c8ed * t_a0213fbecf;
-    let t_d516e60491 = pre.k_5f02e01713 * t_622bb8d80c;
-    let t_70175d1f0d = t_98c545c67d + t_aadd790536 + t_d516e60491;
-    let t_0f77cf7c40 = dxi2 * t_70175d1f0d;
-    let t_1dc8ecdf22 = contact_d_right * pre.k_ff27bbbfbb;
-    let t_27e803706c = contact_a_left * pre.k_28c64104d7;
-    let t_12385575fb = dxi3 * pre.k_814873a115;
-    let t_bd5a5f1939 = pre.k_be98d2fc04 * t_33bcb140e0;
-    let t_3b36ed818a = t_12385575fb + t_bd5a5f1939;
-    let t_bf6a37a219 = t_3b36ed818a * t_609dea5a76;
-    let t_394032cd65 = pre.k_d944849aa7 * t_609dea5a76;
-    let t_3b1c536736 = pre.k_e47c1c8de8 + t_394032cd65;
-    let t_4fd1a50f1f = t_3b1c536736 * t_609dea5a76;
-    let t_6182499e7d = pre.k_705c7767e6 * t_8693a5ec29;
-    let t_d5f0133175 = pre.k_9833ecc382 * t_8693a5ec29;
-    let t_9ec3de1ae4 = pre.k_b255d3654d + t_d5f0133175;
-    let t_3d8137a1fe = t_609dea5a76 * t_9ec3de1ae4;
-    let t_9bbc681143 = pre.k_303c7f83a9 * t_a20e7c38e6;
-    let t_812dc643d9 = t_3d8137a1fe + t_9bbc681143;
-    let t_e57785fe23 = t_812dc643d9 * xi2;
-    let t_6ff70814d1 = pre.k_175a642083 + t_4fd1a50f1f + t_6182499e7d + t_e57785fe23;
-    let t_ce16969779 = dxi1 * t_6ff70814d1;
-    let t_b5ee7575ae = pre.k_cccb1dbfcd * t_8693a5ec29;
-    let t_c474ef4b8a = pre.k_a762a257db + t_b5ee7575ae;
-    let t_3a3026e806 = t_33bcb140e0 * t_c474ef4b8a;
-    let t_637b9872b2 = pre.k_b75dbcecc9 * t_16b01064c0;
-    let t_51f39f8f69 = t_3a3026e806 + t_637b9872b2;
-    let t_dccc25eeb8 = t_511e3bff32 * t_51f39f8f69;
-    let t_2d42a5a802 = pre.k_dff6cc107c * t_cf6c99a134;
-    let t_811a9dd561 = pre.k_7d52e3e831 * t_8693a5ec29;
-    let t_aa50c4924a = pre.k_7d5df01a7a * t_eaec3b5d05;
-    let t_f2b89c52c9 = pre.k_ea0963c6ad + t_2d42a5a802 + t_811a9dd561 + t_aa50c4924a;
-    let t_f5e9c3a2c1 = dxi2 * t_f2b89c52c9;
-    let t_0927e2431f = t_bf6a37a219 + t_ce16969779 + t_dccc25eeb8 + t_f5e9c3a2c1;
-    let t_6225c7057f = dxi1 * t_0927e2431f;
-    let t_6413f9ae81 = contact_d_left * pre.k_4f2987fdce;
-    let t_95927b150e = t_a20e7c38e6 * thrust;
-    let t_4159e46205 = pre.k_96ed39e401 * thrust;
-    let t_65c2f63dae = pre.k_10f622b5f7 * t_a2e0214447;
-    let t_a3c259c5ec = t_4159e46205 + t_65c2f63dae;
-    let t_c6eed2cf5a = t_609dea5a76 * t_a3c259c5ec;
-    let t_836b11a2ec = pre.k_94466231c3 * t_1552fc75ab;
-    let t_d14c9cb0c4 = pre.k_7dd34f787b * t_ce828c1362;
-    let t_64413060db = t_836b11a2ec + t_d14c9cb0c4;
-    let t_ea4c3121df = t_358deb6a1d * t_64413060db;
-    let t_145cd3778a = pre.k_7b3596f347 + t_03c46c98e7 + t_0f77cf7c40 + t_1dc8ecdf22
-        + t_27e803706c + t_6225c7057f + t_6413f9ae81 + t_95927b150e + t_c6eed2cf5a
-        + t_ea4c3121df;
-    let t_7ac47fd02f = roll * t_145cd3778a;
-    let t_0d38405476 = pre.k_804f2cd34b * xi0;
-    let t_73acebc6bb = dxi0 * pre.k_8f64aca2b2;
-    let t_19c1330143 = t_0d38405476 + t_73acebc6bb;
-    let t_832e6396f5 = contact_d_right * t_19c1330143;
-    let t_6bff45c5d6 = dxi0 * pre.k_94623c1293;
-    let t_a214588ccc = pre.k_8c256bf488 * xi0;
-    let t_87777a1325 = t_6bff45c5d6 + t_a214588ccc;
-    let t_afd04f1724 = contact_a_right * t_87777a1325;
-    let t_0f4213936c = pre.k_63ba893872 * thrust;
-    let t_421d8a3f7a = t_8f50ad47e7 * thrust;
-    let t_28187549cf = droll * t_5e388e43d5;
-    let t_c0d25ef2bd = pre.k_c9105ab1bf * t_28187549cf;
-    let t_5e7ae132d5 = t_0f4213936c + t_421d8a3f7a + t_c0d25ef2bd;
-    let t_b9a97f8a1c = t_5e7ae132d5 * t_609dea5a76;
-    let t_06181c11fe = pre.k_0c5e88e3ca * t_fb76ff256d;
-    let t_024e78abbc = pre.k_8bab90fc89 * t_8693a5ec29;
-    let t_277c2b7a4f = pre.k_3ef2f7f65f + t_024e78abbc;
-    let t_53c0241c6a = t_0668000f95 * t_277c2b7a4f;
-    let t_b3d9630eca = pre.k_e8d3c607e6 * t_4482a0bd8a;
-    let t_3324f5d960 = t_06181c11fe + t_53c0241c6a + t_b3d9630eca;
-    let t_c303dad80f = t_3324f5d960 * t_511e3bff32;
-    let t_3072d6707b = pre.k_98b66c79d6 * t_3100017771;
-    let t_ada96d3ac9 = pre.k_eb73e90d25 * t_4861e5fe75;
-    let t_12f0b1e058 = t_3072d6707b + t_ada96d3ac9;
-    let t_182f826b9d = droll * t_12f0b1e058 * zeta1;
-    let t_158881187a = pre.k_d1751b4d5d * t_ce828c1362;
-    let t_49ea8c0060 = pre.k_a20fe7925e * t_6d3ba21276;
-    let t_c2a1518d9f = t_158881187a + t_49ea8c0060;
-    let t_960e97f3c7 = t_145254724e * t_c2a1518d9f;
-    let t_9cb84b225e = pre.k_e020fad5ba * t_41ab2a2318;
-    let t_527346a6c4 = pre.k_e731a8cc11 * t_145254724e * t_db12a2a2f2;
-    let t_5ef50a6c00 = pre.k_5a6e7bbdf8 * t_db12a2a2f2;
-    let t_e7f75723c0 = pre.k_5e76ee48ff * t_8693a5ec29 * t_db12a2a2f2;
-    let t_b10b1ff6a3 = t_527346a6c4 + t_5ef50a6c00 + t_e7f75723c0;
-    let t_ad22819bd7 = dxi2 * t_b10b1ff6a3;
-    let t_e8ade93f01 = pre.k_23290c6627 * t_ce828c1362;
-    let t_96936299cd = pre.k_c08ecc9d9f * t_8693a5ec29;
-    let t_b764d9f8b1 = pre.k_6035ebdbe0 + t_96936299cd;
-    let t_e8ec94eb4c = t_6d3ba21276 * t_b764d9f8b1;
-    let t_23d603aa8e = t_182f826b9d + t_960e97f3c7 + t_9cb84b225e + t_ad22819bd7
-        + t_e8ade93f01 + t_e8ec94eb4c;
-    let t_cf7e0a46c0 = dxi2 * t_23d603aa8e;
+    let t_5220a71e0c = pre.k_c66b8aff67 + t_abe84b630d + t_ad005b1844 + t_cbd6744e26
+        + t_d858cb44f2 + t_eed9056374;
+    let t_4225a0f74d = droll * t_5220a71e0c;
+    let t_50af5682fc = dxi1 * pre.k_1a7b0a5e47;
+    let t_5d84a784a5 = pre.k_7b3596f347 * roll;
+    let t_6739f2092e = dxi1 * pre.k_a2672779ed;
     let t_d771884394 = pre.k_65ded5c295 * xi0;
     let t_f098e43b67 = dxi0 * pre.k_635fb564ea;
-    let t_23663b330a = t_d771884394 + t_f098e43b67;
-    let t_e5d8c95ce6 = contact_a_left * t_23663b330a;
-    let t_cd02048040 = pre.k_5e61424071 * t_cf138fe393;
-    let t_c67e6d190a = pre.k_7ce1fcf43b + t_cd02048040;
-    let t_ec74c168bb = t_c67e6d190a * zeta1;
-    let t_1f2c637bf9 = pre.k_04517c415c * t_8693a5ec29;
-    let t_3d9fc164ca = pre.k_580b8d1370 * t_8693a5ec29;
-    let t_4e9975e072 = pre.k_a53f677a3d + t_3d9fc164ca;
-    let t_0335b33fdb = t_4e9975e072 * t_609dea5a76;
-    let t_c2ea1ca187 = pre.k_9e8e79fb31 * t_a20e7c38e6;
-    let t_f3a6d03287 = t_0335b33fdb + t_c2ea1ca187;
-    let t_7baef66278 = t_f3a6d03287 * xi2;
-    let t_e2432df72d = pre.k_f9bf758c3c * t_609dea5a76;
-    let t_1279337cbc = pre.k_4d4d5a22ec + t_e2432df72d;
-    let t_9932074477 = t_1279337cbc * t_609dea5a76;
-    let t_3046cf070b = pre.k_a91da6ccee + t_1f2c637bf9 + t_7baef66278 + t_9932074477;
-    let t_1084c487e9 = dyaw * t_3046cf070b;
-    let t_202ea1b0ab = contact_a_right * pre.k_b01ca2623f;
-    let t_62c773e5e9 = pre.k_8610c2e1a9 * t_8f50ad47e7;
-    let t_0ec7eef1d0 = pre.k_18a505acfb + t_62c773e5e9;
-    let t_2931a7375a = t_0ec7eef1d0 * t_5013fb5b43;
-    let t_ca74edebb6 = pre.k_d2e37e11d4 * t_8f50ad47e7;
-    let t_fc6232c25a = pre.k_b247aa3c1d + t_ca74edebb6;
-    let t_2e29371d6f = t_0ae71bf43a * t_fc6232c25a;
-    let t_2f3efde1e5 = pre.k_8c5079b820 * t_1ac569c346;
-    let t_4c40bdcf7b = pre.k_d706434b26 * t_8693a5ec29;
-    let t_e699e63d01 = pre.k_65ed511ca8 + t_4c40bdcf7b;
-    let t_364880b593 = droll * t_e699e63d01;
-    let t_9205682d3b = pre.k_22c4f0d44b * t_a82ea82739;
-    let t_81304b2ac0 = t_2f3efde1e5 + t_364880b593 + t_9205682d3b;
-    let t_4d22097b5a = t_81304b2ac0 * xi2;
-    let t_4e981df2b4 = contact_a_left * pre.k_a2672779ed;
-    let t_5d4efa3639 = pre.k_505f065ad5 * t_8f50ad47e7;
-    let t_c62e3e8574 = pre.k_b4c3e20309 + t_5d4efa3639;
-    let t_4e4933643c = t_145254724e * t_c62e3e8574;
-    let t_9bd7a2df35 = pre.k_94f287a745 * zeta1;
-    let t_2aa3c63456 = pre.k_6e467e6057 + t_9bd7a2df35;
-    let t_4e91ce9908 = t_2aa3c63456 * t_609dea5a76;
-    let t_c901851e4d = pre.k_b66db958fd * t_8f50ad47e7;
-    let t_9814e4493e = pre.k_7a9a169297 + t_c901851e4d;
-    let t_6933fd4fa7 = t_8693a5ec29 * t_9814e4493e;
-    let t_23c67e0e54 = pre.k_c1244e6c7c * t_cf6c99a134;
-    let t_2fd4ca178d = pre.k_73e389b25f * t_8693a5ec29;
-    let t_52dd6c4c63 = pre.k_8d16d1224d * t_609dea5a76;
-    let t_e084dd55c9 = pre.k_ad6d1fcaa9 + t_52dd6c4c63;
-    let t_6b470de10c = t_609dea5a76 * t_e084dd55c9;
-    let t_f59d61437f = pre.k_03934f57e6 + t_23c67e0e54 + t_2fd4ca178d + t_6b470de10c;
-    let t_ccd01b388c = t_f59d61437f * xi2;
-    let t_5c4e78cfec = pre.k_673c5f2bc0 * t_8693a5ec29;
-    let t_44300935fb = pre.k_56bfde8de4 + t_5c4e78cfec;
-    let t_d24c7b5131 = t_44300935fb * t_609dea5a76;
-    let t_d41e6d1e51 = pre.k_5dadcd4237 * t_8693a5ec29;
-    let t_b71e9f77b9 = t_ccd01b388c + t_d24c7b5131 + t_d41e6d1e51;
-    let t_dc954626d0 = t_b71e9f77b9 * yaw;
-    let t_d57b3f9f5d = t_4e4933643c + t_4e91ce9908 + t_6933fd4fa7 + t_dc954626d0;
-    let t_5c4ebf3bb0 = dxi1 * t_d57b3f9f5d;
-    let t_766952fcd7 = contact_d_left * pre.k_c07630811c;
-    let t_a0942a8592 = contact_d_right * pre.k_ad079eac87;
-    let t_270575da34 = pre.k_6bfd5a63ea * t_dc1739917a;
-    let t_40b1d23bb9 = pre.k_8ba376059c * t_8693a5ec29;
-    let t_9293f2f3f4 = pre.k_7c12d911ba + t_40b1d23bb9;
-    let t_2896f240cf = dxi3 * t_9293f2f3f4;
-    let t_3fce251d38 = dxi3 * pre.k_fca4d00511;
-    let t_f323b5a002 = pre.k_c141ab9e15 * t_33bcb140e0;
-    let t_f982809e3b = t_3fce251d38 + t_f323b5a002;
-    let t_a2dde85702 = t_609dea5a76 * t_f982809e3b;
-    let t_798ed180b0 = t_270575da34 + t_2896f240cf + t_a2dde85702;
-    let t_17a6649cd8 = t_511e3bff32 * t_798ed180b0;
-    let t_1cd8742a81 = pre.k_18b4388c9b * t_5e388e43d5;
-    let t_bba7273ae4 = pre.k_a31e56fb85 * t_8693a5ec29;
-    let t_804f5727f4 = pre.k_ae3d34f14f + t_bba7273ae4;
-    let t_5d13261ab1 = t_33bcb140e0 * t_804f5727f4;
-    let t_3975726f6d = pre.k_469a1288a4 * t_a20e7c38e6;
-    let t_d4935a99fb = pre.k_2468a32b98 * t_8693a5ec29;
-    let t_6d9dfdfdc2 = pre.k_e603f94223 + t_d4935a99fb;
-    let t_87eddd2d58 = t_609dea5a76 * t_6d9dfdfdc2;
-    let t_ae0f3b166e = pre.k_0e1efa4534 * t_8693a5ec29;
-    let t_1aedf80021 = t_3975726f6d + t_87eddd2d58 + t_ae0f3b166e;
-    let t_8bff208f7d = dxi2 * t_1aedf80021;
-    let t_9fbf918469 = t_17a6649cd8 + t_1cd8742a81 + t_5d13261ab1 + t_8bff208f7d;
-    let t_b571f5e497 = t_9fbf918469 * yaw;
-    let t_c12a53904c = pre.k_140499dc2c * t_0544cb42a3;
-    let t_290b4e1ecc = pre.k_37a8271867 * t_8693a5ec29;
-    let t_80f165a7c1 = pre.k_f03b820262 + t_290b4e1ecc;
-    let t_16c21ea0ac = droll * t_80f165a7c1;
-    let t_ba08a113df = pre.k_bdbd741944 * zeta1;
-    let t_7734ee66cb = pre.k_3f705226fa + t_ba08a113df;
-    let t_2293abe283 = dxi3 * t_7734ee66cb;
-    let t_45a6c4ee49 = t_16c21ea0ac + t_2293abe283;
-    let t_d0215661bb = t_45a6c4ee49 * t_609dea5a76;
-    let t_ec6e0a117a = pre.k_1a7b0a5e47 + t_1084c487e9 + t_202ea1b0ab + t_2931a7375a
-        + t_2e29371d6f + t_4d22097b5a + t_4e981df2b4 + t_5c4ebf3bb0 + t_766952fcd7
-        + t_a0942a8592 + t_b571f5e497 + t_c12a53904c + t_d0215661bb;
-    let t_f932e21afd = dxi1 * t_ec6e0a117a;
-    let t_cfbd2c482e = pre.k_baa2c7c6fe + t_02c9ba9d1b + t_05e7906efe + t_29f7e458cd
-        + t_34b7210cf1 + t_368c30593c + t_406bbf52cd + t_7a255d27f1 + t_7ac47fd02f
-        + t_832e6396f5 + t_afd04f1724 + t_b9a97f8a1c + t_c303dad80f + t_cf7e0a46c0
-        + t_e5d8c95ce6 + t_ec74c168bb + t_f932e21afd;
-    let t_69e7011c64 = pre.k_bc17a831b5 * t_fb76ff256d;
-    let t_4849dcfdb5 = pre.k_8c58157b62 * t_8693a5ec29;
-    let t_674e9093b6 = pre.k_dbf6a1c4ef + t_4849dcfdb5;
-    let t_027e83fcf8 = dxi3 * t_674e9093b6;
-    let t_32851d086d = pre.k_cf661018b0 * t_d1f180cfea;
-    let t_2f26607e23 = pre.k_05cc8c04e5 * t_609dea5a76;
-    let t_94136d51ad = pre.k_f331beeb72 + t_2f26607e23;
-    let t_831a54ccff = t_609dea5a76 * t_94136d51ad;
-    let t_daabce08b7 = pre.k_20f99d8c39 * t_cf6c99a134;
-    let t_a13c580c11 = t_831a54ccff + t_daabce08b7;
-    let t_4652c38e7c = dxi2 * t_a13c580c11;
-    let t_4dd4026894 = pre.k_4dbba9b42c * t_d1f180cfea;
-    let t_9eb7d39ac2 = dxi3 * pre.k_b364782847;
-    let t_b45470972a = t_4dd4026894 + t_9eb7d39ac2;
-    let t_38f739672e = t_b45470972a * xi2;
-    let t_41eaeadc92 = pre.k_18c1726de2 * t_5e388e43d5;
-    let t_cad109641e = pre.k_5450124008 * t_cefc8d34aa;
-    let t_1458c24c79 = t_38f739672e + t_41eaeadc92 + t_cad109641e;
-    let t_93e439cb99 = t_1458c24c79 * t_511e3bff32;
-    let t_d00ff1d33b = t_027e83fcf8 + t_32851d086d + t_4652c38e7c + t_93e439cb99;
-    let t_6010bccdd6 = t_d00ff1d33b * yaw;
-    let t_301b1d0785 = pre.k_a782b4265d * t_0544cb42a3;
-    let t_c8afea68c1 = droll * pre.k_f9c6d2f510;
-    let t_d8d26be9a4 = pre.k_ff61265740 * t_a82ea82739;
-    let t_a6dc478831 = t_c8afea68c1 + t_d8d26be9a4;
-    let t_460613039e = t_a6dc478831 * xi2;
-    let t_824efd33b6 = pre.k_5a9b7528df * t_8f9255af10;
-    let t_d88e9ad13a = t_301b1d0785 + t_460613039e + t_824efd33b6;
-    let t_93c56ea323 = t_d88e9ad13a * xi2;
-    let t_bd9b638e4f = pre.k_d24343c432 * t_8f50ad47e7;
-    let t_284817b2e9 = pre.k_d1b27a66e0 + t_bd9b638e4f;
-    let t_a45d2b2fea = t_284817b2e9 * t_511e3bff32 * t_5e388e43d5;
-    let t_9726bb5813 = pre.k_780a0d1211 * t_8f50ad47e7;
-    let t_07cad391ae = pre.k_41cc2538c6 + t_9726bb5813;
-    let t_2d3482e40b = t_07cad391ae * t_609dea5a76;
-    let t_0c708e106b = pre.k_419892ee54 * t_8693a5ec29;
-    let t_86d5a7acde = pre.k_eff0a50e51 * t_bf94203fd8;
-    let t_8c5ca7fcc0 = pre.k_e96f6d4a4d * t_eaec3b5d05;
-    let t_38dea9956f = pre.k_7c56171a34 + t_8c5ca7fcc0;
-    let t_d28d8ae73a = t_38dea9956f * xi2;
-    let t_14113d6d1f = t_0c708e106b + t_86d5a7acde + t_d28d8ae73a;
-    let t_314ddd98f2 = t_14113d6d1f * xi2;
-    let t_e7c628b981 = pre.k_04bd823d20 * t_8693a5ec29;
-    let t_d0e458efc8 = pre.k_faf4bf47a4 * t_609dea5a76;
-    let t_bb09791106 = pre.k_be403e566e + t_d0e458efc8;
-    let t_eb6a83c0f2 = t_609dea5a76 * t_bb09791106;
-    let t_8a0c183785 = pre.k_8a27341d93 + t_314ddd98f2 + t_e7c628b981 + t_eb6a83c0f2;
-    let t_68fd4783f7 = t_8a0c183785 * yaw;
-    let t_d16d4e7911 = pre.k_1f443ccb07 * t_8f50ad47e7;
-    let t_6b2686aa7d = pre.k_b744869b1c + t_d16d4e7911;
-    let t_8152558882 = t_6b2686aa7d * t_99b46e71ca;
-    let t_d85c914433 = pre.k_46e5d7936f * t_1b43c6a762;
-    let t_a4d82656ef = t_2d3482e40b + t_68fd4783f7 + t_8152558882 + t_d85c914433;
-    let t_b3982b9f6d = dxi1 * t_a4d82656ef;
-    let t_5ec7af2941 = pre.k_466bf572f3 * t_8693a5ec29;
-    let t_15674fe330 = pre.k_3b3ddb8d0e + t_5ec7af2941;
-    let t_3cc4185a46 = t_15674fe330 * t_609dea5a76;
-    let t_09844a61e2 = pre.k_bb2a35140e * t_609dea5a76;
-    let t_452baffa22 = pre.k_ca66e601ca + t_09844a61e2;
-    let t_18a4ce8aca = t_452baffa22 * t_609dea5a76;
-    let t_ccfde1b641 = pre.k_d2cbd2bb80 * t_cf6c99a134;
-    let t_9fa4bb2826 = pre.k_083d7b7351 + t_18a4ce8aca + t_ccfde1b641;
-    let t_68f4b3fcd1 = t_9fa4bb2826 * xi2;
-    let t_de0198859e = pre.k_cd63e1fa5e * t_8693a5ec29;
-    let t_090f6ef798 = t_3cc4185a46 + t_68f4b3fcd1 + t_de0198859e;
-    let t_b550539f8d = dyaw * t_090f6ef798;
-    let t_7429b057eb = pre.k_df512e6de6 * t_8693a5ec29;
-    let t_79712b26fe = pre.k_400805837a + t_7429b057eb;
-    let t_f2c3541b0b = droll * t_79712b26fe;
-    let t_1700728128 = pre.k_bd333fd584 * t_6d3ba21276;
-    let t_eb2ce12055 = droll * pre.k_6bcf954769;
-    let t_41780f3525 = t_1700728128 + t_eb2ce12055;
-    let t_f4d7ae5da7 = t_41780f3525 * t_609dea5a76;
-    let t_f9c76c727f = pre.k_98dfd01989 * t_5e388e43d5 * zeta1;
-    let t_122a83aa0c = pre.k_585b3da3ce * t_8f50ad47e7;
-    let t_9946b1fad2 = pre.k_24d3fbb702 + t_122a83aa0c;
-    let t_ff8053029d = t_9946b1fad2 * t_e98a671ef6;
-    let t_351127e371 = t_6010bccdd6 + t_93c56ea323 + t_a45d2b2fea + t_b3982b9f6d
-        + t_b550539f8d + t_f2c3541b0b + t_f4d7ae5da7 + t_f9c76c727f + t_ff8053029d;
-    let t_6aafe779e8 = dxi1 * t_351127e371;
-    let t_ef1e4c425f = pre.k_9d7f755f12 * t_0668000f95;
-    let t_fe1449e8e9 = pre.k_2f75f45b53 * t_fb76ff256d;
-    let t_076a73e357 = t_ef1e4c425f + t_fe1449e8e9;
-    let t_bc6a020de7 = t_076a73e357 * xi2;
-    let t_c8a49858cd = pre.k_96e2458ef0 * t_acfdb99372;
-    let t_ea11f929e3 = pre.k_994c7cd5f8 * t_28187549cf;
-    let t_132e30d2fc = t_bc6a020de7 + t_c8a49858cd + t_ea11f929e3;
-    let t_6db933be61 = t_132e30d2fc * t_511e3bff32;
-    let t_2b3d81196e = pre.k_842ab9cf8c * t_31ef0b1942;
-    let t_6609a6eb65 = pre.k_5fe6c6a508 * t_ce828c1362;
-    let t_e022b55914 = pre.k_e3f5872083 * t_6d3ba21276;
-    let t_b737e2e2df = t_6609a6eb65 + t_e022b55914;
-    let t_4714a31ea0 = t_609dea5a76 * t_b737e2e2df;
-    let t_95b9994841 = pre.k_db70bab7d2 * t_db12a2a2f2 * t_e98a671ef6;
-    let t_5013630834 = t_4714a31ea0 + t_95b9994841;
-    let t_58bdc21ba4 = dxi2 * t_5013630834;
-    let t_ffaf426f74 = t_2b3d81196e + t_58bdc21ba4;
-    let t_07f5eec0ad = t_511e3bff32 * t_ffaf426f74;
-    let t_2467ae86c9 = pre.k_ce5a467fd3 * t_a82ea82739;
-    let t_a844878c21 = pre.k_e09456e5e9 * t_bf94203fd8;
-    let t_c9fe1bee25 = pre.k_e6ab99777a * t_9fb96e079f;
-    let t_42de1d5ead = t_a844878c21 + t_c9fe1bee25;
-    let t_430bbe70df = dyaw * t_42de1d5ead;
-    let t_8cd629363a = pre.k_41be064de1 * t_5ced60def6;
-    let t_ae7a4bb4e5 = pre.k_5dde149155 * t_ab3740a94a;
-    let t_ea43b918b5 = pre.k_71d4f3d15d * t_eaec3b5d05;
-    let t_39b6705848 = t_ae7a4bb4e5 + t_ea43b918b5;
-    let t_a87f10ac27 = t_39b6705848 * t_7cf19b680e;
-    let t_851bdb07a4 = t_2467ae86c9 + t_430bbe70df + t_8cd629363a + t_a87f10ac27;
-    let t_2f8baae360 = dxi1 * t_851bdb07a4;
-    let t_35945edb56 = pre.k_ea465ceda2 * t_214442c635 * t_5adf8a1a4c;
-    let t_0545683740 = pre.k_13c29eab5a * t_4c8d23e835;
-    let t_1840aaf8a9 = pre.k_e631976ad0 * t_bf94203fd8;
-    let t_e691d7a291 = pre.k_1cc3431f6f * t_9fb96e079f;
-    let t_40c84f2b1c = t_1840aaf8a9 + t_e691d7a291;
-    let t_99bc20ef6c = t_40c84f2b1c * t_4169bae1ff;
-    let t_4ba323f5ad = t_0545683740 + t_99bc20ef6c;
-    let t_80ce26c5bc = roll * t_4ba323f5ad;
-    let t_d7290e45b2 = t_2f8baae360 + t_35945edb56 + t_80ce26c5bc;
-    let t_08e1e227df = t_d7290e45b2 * xi3;
-    let t_7b42c22a97 = pre.k_d724a88fe8 * t_61bace8557;
-    let t_40fbf2a65f = pre.k_043d0d3071 * t_108c96e071;
-    let t_5833bca5b9 = pre.h_a817105b14 + t_40fbf2a65f;
-    let t_930059c46a = t_5833bca5b9 * xi2;
-    let t_05e0eceabb = t_7b42c22a97 + t_930059c46a;
-    let t_3334cfcb96 = t_05e0eceabb * t_cf5445d804;
-    let t_70add56c0c = t_8cf0a84f34 * (-thrust);
-    let t_02232d611d = pre.k_9d3bb052e6 * t_04178b9e51;
-    let t_f287876ce0 = pre.k_e0822bab22 * t_abc14bd1de;
-    let t_e4f057290a = t_02232d611d + t_f287876ce0;
-    let t_562cac1f95 = t_511e3bff32 * t_e4f057290a;
-    let t_90efd1c8e1 = pre.k_10dd9abd6b * t_d1f180cfea;
-    let t_bf91cae492 = pre.k_c8256c636b * t_bf94203fd8;
-    let t_400f62b2d3 = pre.k_b596c641e6 * t_eaec3b5d05;
-    let t_f8032a5c1a = pre.k_6604d8668b + t_400f62b2d3;
-    let t_e75e91da96 = t_f8032a5c1a * xi2;
-    let t_df8abacabc = t_bf91cae492 + t_e75e91da96;
-    let t_69c5da92a8 = t_511e3bff32 * t_df8abacabc;
-    let t_a01f3fc436 = pre.k_e788253209 * t_eaec3b5d05;
-    let t_fea41fb4a4 = pre.k_8a319ca284 + t_69c5da92a8 + t_a01f3fc436;
-    let t_ab91ba7be7 = dxi1 * t_fea41fb4a4;
-    let t_3a351eb84d = t_562cac1f95 + t_90efd1c8e1 + t_ab91ba7be7;
-    let t_badcb11109 = dxi1 * t_3a351eb84d;
-    let t_194b1309a9 = t_3334cfcb96 + t_70add56c0c + t_badcb11109;
-    let t_481dc83254 = roll * t_194b1309a9;
-    let t_2039bc7ba9 = pre.k_35941c43b3 * t_abc14bd1de;
-    let t_9d61e71f1f = pre.k_80aa09a358 * t_04178b9e51;
-    let t_f902479a32 = t_2039bc7ba9 + t_9d61e71f1f;
-    let t_39c233540b = t_511e3bff32 * t_f902479a32;
-    let t_900769ba23 = pre.k_9938f42e2b * t_d1f180cfea;
-    let t_10b7f80fb3 = t_39c233540b + t_900769ba23;
-    let t_cf1bb1a9e2 = dyaw * t_10b7f80fb3;
-    let t_74b8650814 = pre.k_c51c2baad0 * t_6cd1de465d;
-    let t_dea830442d = pre.h_53b05a50e5 + t_74b8650814;
-    let t_d8492c6aeb = t_609dea5a76 * t_cf5445d804 * t_dea830442d;
-    let t_e2543c2930 = pre.k_a9cd5562f0 * t_eaec3b5d05;
-    let t_875646a50e = pre.k_d888f0905d + t_e2543c2930;
-    let t_30e0099e9a = t_875646a50e * xi2;
-    let t_4f9393ea40 = pre.k_ee634a0f94 * t_8693a5ec29;
-    let t_50fdf2908b = pre.k_12c49726ab * t_bf94203fd8;
-    let t_91cf65fdd5 = t_30e0099e9a + t_4f9393ea40 + t_50fdf2908b;
-    let t_11462a700e = t_511e3bff32 * t_91cf65fdd5;
-    let t_68374e8064 = pre.k_80f5e6a19c * t_8693a5ec29;
-    let t_b5fd54edeb = pre.k_a3f0008b05 * t_eaec3b5d05;
-    let t_e8018ee0c4 = pre.k_24f1d11e6b + t_11462a700e + t_68374e8064 + t_b5fd54edeb;
-    let t_419a8e7ad4 = dyaw * t_e8018ee0c4;
-    let t_eea26429c2 = pre.k_c955b158dc * t_8693a5ec29;
-    let t_4c2f206e30 = pre.k_e52e829f5d + t_eea26429c2;
-    let t_62c373b32e = t_4c2f206e30 * t_6d3ba21276;
-    let t_10a4427731 = pre.k_4447200e37 * t_f7076ff4a5;
-    let t_c9278c65d6 = pre.k_4d61d732d3 * t_8f50ad47e7;
-    let t_a2cd30091f = pre.k_5433211a98 + t_c9278c65d6;
-    let t_2aa49a2824 = t_a2cd30091f * t_f4f6cdc134;
-    let t_1f028c4454 = pre.k_de38880c2b * t_609dea5a76;
-    let t_dbf282ad95 = pre.k_51c2ab27fb + t_1f028c4454;
-    let t_24c2ba22af = t_609dea5a76 * t_dbf282ad95;
-    let t_7530a3c3f1 = pre.k_b11443e7d6 * t_cf6c99a134;
-    let t_0d79faa51c = t_24c2ba22af + t_7530a3c3f1;
-    let t_1802777679 = t_0d79faa51c * t_511e3bff32;
-    let t_27a7b4630d = pre.k_22e2063e57 * t_8693a5ec29;
-    let t_2c1e28e3b8 = pre.k_c6ce775e55 + t_27a7b4630d;
-    let t_22ac57fa48 = t_2c1e28e3b8 * t_609dea5a76;
-    let t_c5a723b20a = t_1802777679 + t_22ac57fa48;
-    let t_d6c607c6e7 = t_c5a723b20a * yaw;
-    let t_d3e192060a = t_10a4427731 + t_2aa49a2824 + t_d6c607c6e7;
-    let t_b6d6600596 = dxi1 * t_d3e192060a;
-    let t_336b1eb279 = pre.k_79e5c0c6fb * t_58947ed8ee;
-    let t_948d154945 = pre.k_8c6760fbe8 * t_6fd79d659f;
-    let t_193e5e3d37 = t_336b1eb279 + t_948d154945;
-    let t_18e788e522 = t_193e5e3d37 * t_511e3bff32;
-    let t_a2deddb984 = pre.k_77b4712167 * t_cefc8d34aa;
-    let t_7e07e16c86 = t_18e788e522 + t_a2deddb984;
-    let t_cce7536795 = t_7e07e16c86 * yaw;
-    let t_6e3cb307fd = pre.k_85b80b15d9 * t_1ac569c346;
-    let t_5740603cc0 = pre.k_6f84ba23e2 * t_6d3ba21276;
-    let t_a03a2109c4 = droll * pre.k_929d176b7b;
-    let t_b129f507e6 = t_5740603cc0 + t_a03a2109c4;
-    let t_d9586821f1 = t_609dea5a76 * t_b129f507e6;
-    let t_d9df8cc8b9 = t_6e3cb307fd + t_d9586821f1;
-    let t_f61876fa6f = t_511e3bff32 * t_d9df8cc8b9;
-    let t_0b90fdf5a4 = t_419a8e7ad4 + t_62c373b32e + t_b6d6600596 + t_cce7536795
-        + t_f61876fa6f;
-    let t_e4ec67bc01 = dxi1 * t_0b90fdf5a4;
-    let t_f9119a98d8 = pre.k_0bb44bfefb * t_acfdb99372;
-    let t_9a32cf0d0c = t_511e3bff32 * (-thrust) * t_bf94203fd8;
-    let t_26fc3bf349 = pre.k_6a6780ad36 * t_7973a0354d;
-    let t_ed9a7fc7f1 = pre.h_8ff04edeeb + t_26fc3bf349;
-    let t_60a0fc0958 = t_609dea5a76 * t_ed9a7fc7f1;
-    let t_c1765cba44 = pre.k_e0de11b8d7 * t_950d9bcf9c;
-    let t_93d1183f88 = t_60a0fc0958 + t_c1765cba44;
-    let t_ebb1cf852b = t_93d1183f88 * t_cf5445d804;
-    let t_4bafee92dc = t_9a32cf0d0c + t_ebb1cf852b;
-    let t_fbe15c2aca = t_4bafee92dc * yaw;
-    let t_7078518598 = t_07f5eec0ad + t_08e1e227df + t_481dc83254 + t_cf1bb1a9e2
-        + t_d8492c6aeb + t_e4ec67bc01 + t_f9119a98d8 + t_fbe15c2aca;
-    let t_871f956979 = t_7078518598 * xi3;
-    let t_1e34ea9297 = pre.k_8f1622a0cf * t_23ab10167f;
-    let t_7255e2a651 = pre.k_55dd118cc8 * t_a4a5cac76d;
-    let t_8b33b3b227 = dzeta1 * pre.k_8bff23141b;
-    let t_a435f8f8ac = t_7255e2a651 + t_8b33b3b227;
-    let t_5dd9531267 = droll * t_a435f8f8ac;
-    let t_7b4a0ef95e = pre.k_cd2b7139cf * t_1c62857276;
-    let t_e08dcd47d1 = pre.k_dc2599ce3a * t_3e0aa081d5;
-    let t_1b0ce05b58 = pre.k_62dd65e64f * t_cf6c99a134;
-    let t_feed7b665e = pre.k_c5a9d5faa3 * t_eaec3b5d05;
-    let t_c1cc566d21 = pre.k_7fb21488fe + t_1b0ce05b58 + t_feed7b665e;
-    let t_31a9a25641 = t_c1cc566d21 * xi2;
-    let t_435453cda8 = pre.k_d262b2e439 * t_bf94203fd8;
-    let t_053431ada6 = t_31a9a25641 + t_435453cda8;
-    let t_2e6a4ede27 = dxi1 * t_053431ada6;
-    let t_9c97555bce = pre.k_2c3fe00c4a * t_cefc8d34aa;
-    let t_8b8c777478 = pre.k_926fc893ca * t_eaec3b5d05;
-    let t_99f98319e6 = pre.k_b1c33d82cd + t_8b8c777478;
-    let t_6562a15a9b = t_99f98319e6 * xi2;
-    let t_bc0302cc42 = pre.k_3d4903ce96 * t_bf94203fd8;
-    let t_4e7af3087f = t_6562a15a9b + t_bc0302cc42;
-    let t_cd456ab25b = dxi2 * t_4e7af3087f;
-    let t_af434d999d = pre.k_4513cba03f * t_dc1739917a;
-    let t_ff860d835d = pre.k_91281b953a * t_d1f180cfea;
-    let t_184fbd7390 = t_af434d999d + t_ff860d835d;
-    let t_e8e8be3129 = t_184fbd7390 * t_511e3bff32;
-    let t_991b3a2a73 = t_2e6a4ede27 + t_9c97555bce + t_cd456ab25b + t_e8e8be3129;
-    let t_e53c16fe34 = dxi1 * t_991b3a2a73;
-    let t_4ef361ed9d = pre.k_174accee9d * t_1552fc75ab;
-    let t_5ce386fc8e = pre.k_e0a091cad2 * t_ce828c1362;
-    let t_b1dd66ae3e = t_4ef361ed9d + t_5ce386fc8e;
-    let t_edc188247f = t_3b77e7cb48 * t_b1dd66ae3e;
-    let t_ae05cf1f1c = pre.k_abf68eb06c + t_1e34ea9297 + t_5dd9531267 + t_73b4677ac0
-        + t_7b4a0ef95e + t_e08dcd47d1 + t_e53c16fe34 + t_edc188247f;
-    let t_8cdbe6d6af = roll * t_ae05cf1f1c;
-    let t_6814322ab2 = pre.k_1bbfbd93db * t_6d3ba21276;
-    let t_816c898689 = pre.k_a76e2461fe * t_ce828c1362;
-    let t_89b5e2584a = droll * pre.k_97c6242ea7;
-    let t_155ab88192 = t_6814322ab2 + t_816c898689 + t_89b5e2584a;
-    let t_1433b26588 = t_155ab88192 * t_609dea5a76;
-    let t_301ed505d3 = pre.k_45ae4e5b41 * t_ce828c1362;
-    let t_1d4ca825c0 = pre.k_463b2ef301 * t_41ab2a2318;
-    let t_af9019be53 = pre.k_b345eeb05e * t_8f9255af10;
-    let t_810920a995 = t_1d4ca825c0 + t_af9019be53;
-    let t_afddccf104 = t_810920a995 * xi2;
-    let t_51f13d78b0 = pre.k_68827c7cf9 * t_99b46e71ca * t_db12a2a2f2;
-    let t_87ad561cd9 = pre.k_e9b1e73461 * t_db12a2a2f2;
-    let t_d96ed3c99c = pre.k_9d9cb59059 * t_8efc99323f * t_f7076ff4a5;
-    let t_bc40be0c8b = t_51f13d78b0 + t_87ad561cd9 + t_d96ed3c99c;
-    let t_ebf8314138 = dxi2 * t_bc40be0c8b;
-    let t_21c521b66b = t_1433b26588 + t_301ed505d3 + t_afddccf104 + t_ebf8314138;
-    let t_942f0e4422 = dxi2 * t_21c521b66b;
-    let t_eba1be1142 = pre.k_25c44d3731 * t_8693a5ec29;
-    let t_07e7a586ad = pre.k_0404065e99 + t_eba1be1142;
-    let t_a868bd712f = t_0668000f95 * t_07e7a586ad;
-    let t_b47adf5534 = pre.k_4127b00853 * t_4861e5fe75;
-    let t_f905539040 = pre.k_09425b1cc8 * t_3100017771;
-    let t_25bfe2db4a = t_b47adf5534 + t_f905539040;
-    let t_14b94d73f5 = t_25bfe2db4a * zeta1;
-    let t_23b1dc1ff5 = pre.k_239d94a3be * t_bf94203fd8;
-    let t_6f558d5c25 = pre.k_9561210c85 * t_eaec3b5d05;
-    let t_1318827117 = pre.k_de79fbe64e + t_6f558d5c25;
-    let t_5901a6a08d = t_1318827117 * xi2;
-    let t_a52e535338 = pre.k_656332554d * t_8693a5ec29;
-    let t_2b0947f337 = t_14b94d73f5 + t_23b1dc1ff5 + t_5901a6a08d + t_a52e535338;
-    let t_2fad9ff67f = dxi2 * t_2b0947f337;
-    let t_1b9032482b = pre.k_63be5b5161 * t_8693a5ec29;
-    let t_a5a0796754 = pre.k_ead94eb934 + t_1b9032482b;
-    let t_a102cba8d8 = t_33bcb140e0 * t_a5a0796754;
-    let t_af5443db4c = pre.k_c94523c779 * t_a4a5cac76d;
-    let t_120523dfe6 = pre.k_5b906c7b4f * t_ea9dfbf7eb;
-    let t_4129e1358d = dzeta1 * pre.k_02326a1a5e;
-    let t_94ab7d82a2 = t_120523dfe6 + t_4129e1358d;
-    let t_cbe5985f43 = t_94ab7d82a2 * zeta1;
-    let t_9449e367ec = pre.k_dc77f80984 * t_dc1739917a;
-    let t_1ca23bceae = dxi3 * pre.k_6bf3f49b62;
-    let t_be32752377 = pre.k_2e4986cb45 * t_33bcb140e0;
-    let t_6b54900692 = t_1ca23bceae + t_be32752377;
-    let t_ea17c36a69 = t_609dea5a76 * t_6b54900692;
-    let t_ef398de6fb = t_9449e367ec + t_ea17c36a69;
-    let t_ec24e4769e = t_511e3bff32 * t_ef398de6fb;
-    let t_33e1459b5e = t_2fad9ff67f + t_a102cba8d8 + t_af5443db4c + t_cbe5985f43
-        + t_ec24e4769e;
-    let t_cf16feff77 = dyaw * t_33e1459b5e;
-    let t_7bd2a64165 = pre.k_647f48c981 * thrust;
-    let t_f5488a422c = t_421d8a3f7a + t_7bd2a64165;
-    let t_dac652681b = t_8693a5ec29 * t_f5488a422c;
-    let t_1e3879342c = pre.k_c8b5ff074c * t_8f50ad47e7;
-    let t_c7da10be6a = pre.k_252c56fa91 + t_1e3879342c;
-    let t_0fb9bd7976 = dxi2 * t_33bcb140e0 * t_c7da10be6a;
-    let t_2d3e570d1d = pre.k_2696c2f199 * t_8f50ad47e7;
-    let t_08ce3ec9b9 = pre.k_9eebf992bf + t_2d3e570d1d;
-    let t_1aaa894700 = t_08ce3ec9b9 * t_5013fb5b43;
-    let t_482a79582c = pre.k_456db2fa43 * t_8693a5ec29;
-    let t_dcfac1ffb0 = pre.k_18b8677105 * t_eaec3b5d05;
-    let t_6aac234f39 = pre.k_49ae7a58b4 + t_dcfac1ffb0;
-    let t_d03570b15a = t_6aac234f39 * xi2;
-    let t_d516da3ee1 = pre.k_4d3cc3df0e * t_bf94203fd8;
-    let t_c61ed6b9ae = t_482a79582c + t_d03570b15a + t_d516da3ee1;
-    let t_c5d23cb0b0 = t_358deb6a1d * t_c61ed6b9ae;
-    let t_00b168c389 = t_1aaa894700 + t_c5d23cb0b0;
-    let t_51bd354c23 = dxi1 * t_00b168c389;
-    let t_10763b7141 = pre.k_2a4ccf70ed * t_0544cb42a3;
-    let t_22bc911915 = pre.k_f046be9fd4 * t_a82ea82739;
-    let t_9d826c3b68 = droll * pre.k_cd7d44ff01;
-    let t_f056a674ed = t_22bc911915 + t_9d826c3b68;
-    let t_441c718317 = t_f056a674ed * xi2;
-    let t_454c5993a2 = pre.k_3e39acfd19 * t_8f9255af10;
-    let t_bef91032d9 = t_10763b7141 + t_441c718317 + t_454c5993a2;
-    let t_6e7384ba5d = dxi2 * t_bef91032d9;
-    let t_39a57c85a5 = pre.k_bf789d0671 * t_de0c6ff9da;
-    let t_6d6fcd95be = pre.k_8dd416cde4 * t_03392df753;
-    let t_830ff926fa = pre.k_b53cd2a873 * t_34913dceea;
-    let t_d2bb56b9dc = pre.k_90e8485f6d * t_9d23fc2910;
-    let t_f91f4fb258 = t_39a57c85a5 + t_6d6fcd95be + t_830ff926fa + t_d2bb56b9dc;
-    let t_89840d1e58 = t_f91f4fb258 * xi3;
-    let t_3040cd7ff4 = pre.k_fce77eaf24 * t_eaec3b5d05;
-    let t_3ba597d9b3 = pre.k_5d84c7727e * t_cf6c99a134;
-    let t_9db9c423ed = t_3040cd7ff4 + t_3ba597d9b3;
-    let t_b6f8c52f00 = t_415fbae1ff * t_9db9c423ed;
-    let t_da14abcb49 = pre.k_bff4be38ea * t_bbb2f05e18;
-    let t_46b7a92c7c = t_b6f8c52f00 + t_da14abcb49;
-    let t_97903d5f1b = roll * t_46b7a92c7c;
-    let t_19acc0a804 = pre.k_f8090fe129 * t_cf6c99a134;
-    let t_e5fab126b1 = pre.k_16105f2028 * t_609dea5a76;
-    let t_7041d0f578 = pre.k_55fdeb0955 + t_e5fab126b1;
-    let t_1eec51e560 = t_609dea5a76 * t_7041d0f578;
-    let t_f98f3f8640 = t_19acc0a804 + t_1eec51e560;
-    let t_dcce5fb55e = t_4d3a11de03 * t_f98f3f8640;
-    let t_fca0f52a65 = pre.k_d186a9edbc * t_841f1371d9 * yaw;
-    let t_eb33f51fe3 = t_51bd354c23 + t_6e7384ba5d + t_89840d1e58 + t_97903d5f1b
-        + t_dcce5fb55e + t_fca0f52a65;
-    let t_6b3793451a = t_eb33f51fe3 * xi3;
-    let t_53d9347993 = pre.k_a4b3fc7ba1 * t_d1f180cfea;
-    let t_bc55f65bf7 = dxi3 * pre.k_36dea72ecd;
-    let t_cdd316fe50 = t_53d9347993 + t_bc55f65bf7;
-    let t_84f6b3a689 = t_cdd316fe50 * xi2;
-    let t_a30332a25f = pre.k_bc2fe773b6 * t_cefc8d34aa;
-    let t_f6d24ea5ca = t_84f6b3a689 + t_a30332a25f;
-    let t_899b9c11e0 = t_3b77e7cb48 * t_f6d24ea5ca;
-    let t_2380ca8a37 = pre.k_81b18c5381 * t_33bcb140e0;
-    let t_28e4ce24f2 = dxi3 * pre.k_4df138d681;
-    let t_0c8e56cea8 = t_2380ca8a37 + t_28e4ce24f2;
-    let t_8aa4ebad28 = t_0c8e56cea8 * t_609dea5a76;
-    let t_f03f1a5735 = pre.k_f63af1d6ba * t_dc1739917a;
-    let t_9021bd03dc = t_8aa4ebad28 + t_f03f1a5735;
-    let t_c863e35a3e = t_358deb6a1d * t_9021bd03dc;
-    let t_16aff52b75 = t_0fb9bd7976 + t_6b3793451a + t_899b9c11e0 + t_c863e35a3e;
-    let t_dfff17bb60 = t_16aff52b75 * t_72f1a8122e;
-    let t_c1b4aeb0b9 = pre.k_d6be493232 * t_622bb8d80c;
-    let t_377321b830 = pre.k_1155c5c3ce * t_618a65765e;
-    let t_63d907ad17 = pre.k_764e5b5d1b * t_8efc99323f;
-    let t_c7083f2953 = t_377321b830 + t_63d907ad17;
-    let t_dbf42c8e9b = t_6f4043c8ed * t_c7083f2953;
-    let t_f478b61075 = pre.k_a0373f7441 * t_ce828c1362;
-    let t_d7f88151c5 = t_c1b4aeb0b9 + t_dbf42c8e9b + t_f478b61075;
-    let t_2f64218ecb = dxi2 * t_d7f88151c5;
-    let t_30d5c35ddc = pre.k_003afb2170 * t_a2e0214447;
-    let t_88a5cab603 = pre.k_faae81860e * t_ae4ffac00a;
-    let t_b8570daf77 = t_2d30fe6b22 * xi2;
-    let t_6d98ac2093 = pre.k_5ad0851f36 + t_2f64218ecb + t_30d5c35ddc + t_88a5cab603
-        + t_b8570daf77;
-    let t_e0412ad0ae = t_6d98ac2093 * yaw;
-    let t_f98d8d3472 = t_69e7011c64 + t_6aafe779e8 + t_6db933be61 + t_871f956979
-        + t_8cdbe6d6af + t_942f0e4422 + t_a868bd712f + t_cf16feff77 + t_dac652681b
-        + t_dfff17bb60 + t_e0412ad0ae;
-    let t_dcf6e7c912 = pre.k_4d31007845 * t_ea9dfbf7eb;
-    let t_f9a3d1760e = dzeta1 * pre.k_95d796c26b;
-    let t_6c44431bba = t_dcf6e7c912 + t_f9a3d1760e;
-    let t_1410aa7de8 = droll * t_6c44431bba;
-    let t_4c31487bb1 = pre.k_e9fe1df3fe * t_cf138fe393;
-    let t_08a163c449 = pre.k_784021989b + t_4c31487bb1;
-    let t_2f3914370e = t_08a163c449 * t_23ab10167f;
-    let t_3abcf3f07c = pre.k_e8d84cf0f7 * t_cf138fe393;
-    let t_8ad14c4e18 = pre.k_a9fc5301d6 * t_066b140f95 * t_4861e5fe75;
-    let t_66fd037459 = t_2488bc28cc * t_8f50ad47e7;
-    let t_09e586a7bc = pre.k_13c38cdc01 * t_66fd037459;
-    let t_749dc685b7 = t_3100017771 * t_a4a5cac76d;
-    let t_af3948d3fd = pre.k_6764959bb0 * t_749dc685b7;
-    let t_a590a89f0b = t_09e586a7bc + t_af3948d3fd;
-    let t_db8276a684 = t_3b77e7cb48 * t_a590a89f0b;
-    let t_b755bd15e9 = pre.k_6a21807dae + t_1410aa7de8 + t_2f3914370e + t_3abcf3f07c
-        + t_8ad14c4e18 + t_db8276a684;
-    let t_0dfadd54a7 = roll * t_b755bd15e9;
-    let t_25fa24322c = pre.k_a901881ca2 * t_f7076ff4a5;
+    let t_f37415a7c8 = pre.k_28c64104d7 * roll;
+    let t_543ae5800a = t_6739f2092e + t_d771884394 + t_f098e43b67 + t_f37415a7c8;
+    let t_6d4261ee24 = contact_a_left * t_543ae5800a;
+    let t_0d38405476 = pre.k_804f2cd34b * xi0;
+    let t_73acebc6bb = dxi0 * pre.k_8f64aca2b2;
+    let t_84796efeca = dxi1 * pre.k_ad079eac87;
+    let t_990f8c464d = pre.k_ff27bbbfbb * roll;
+    let t_6733b25aa0 = t_0d38405476 + t_73acebc6bb + t_84796efeca + t_990f8c464d;
+    let t_75d5c9277d = contact_d_right * t_6733b25aa0;
+    let t_7c0588a509 = pre.k_dcb9611b85 * t_3a27cc20f9 * t_801b4b1333;
+    let t_07b74cc3b1 = pre.k_f1c5188801 * t_5fd7217610;
+    let t_50b2d0f48e = pre.k_fc7a3d8807 * t_44ac9a7cae;
+    let t_11456197b9 = t_07b74cc3b1 + t_50b2d0f48e;
+    let t_8bb59bac61 = pre.k_03766e14fa * t_11456197b9;
+    let t_8dbb7cdc45 = pre.k_ea4cf01cdb * t_06da42da2c * t_6749d3f9fe;
+    let t_d0fc15bb98 = t_a10ed5bcf8 * t_b84e3b8ab9;
+    let t_4b8829c135 = t_2f572bc044 - t_d0fc15bb98;
+    let t_bb66b7240b = pre.k_d5d3c5f24a * t_b84e3b8ab9;
+    let t_28070d2a8e = t_4b8829c135 + t_bb66b7240b;
+    let t_1dbf0dee3d = t_28070d2a8e * t_609dea5a76;
+    let t_aa1a09afa7 = pre.k_96ed39e401 * roll;
+    let t_b2aa432e2d = pre.k_63ba893872 + t_8f50ad47e7 + t_aa1a09afa7;
+    let t_a7ffdc113e = t_b2aa432e2d * thrust;
+    let t_b692780d8a = pre.k_10f622b5f7 * t_d53691f869;
+    let t_a53e11b283 = t_a10ed5bcf8 * t_d53691f869;
+    let t_df943f4814 = t_a53e11b283 + t_d9c5865972;
+    let t_2f266debbf = t_b692780d8a + t_df943f4814;
+    let t_b8ffe0a025 = t_2f266debbf * t_8693a5ec29;
+    let t_ce3b66309a = pre.k_787970cf25 * t_b84e3b8ab9;
+    let t_404c889b2e = t_1dbf0dee3d + t_a7ffdc113e + t_b8ffe0a025 + t_cc56b8bb77
+        + t_ce3b66309a;
+    let t_8dd119fde0 = t_404c889b2e * t_609dea5a76;
+    let t_962f0cfe80 = pre.k_8c4e9c4627 * t_23ab10167f;
+    let t_f17eb3d660 = pre.k_1d45203cc9 * thrust;
+    let t_810e811106 = pre.k_4fe16f2452 + t_962f0cfe80 + t_f17eb3d660;
+    let t_943ec80480 = t_810e811106 * yaw;
+    let t_9d7bfff39d = (-t_b396d56913) * t_23018eee84;
+    let t_de309557bd = t_2160bfabd7 * xi3;
+    let t_e84bf9c618 = pre.k_d281f8396b * t_b84e3b8ab9;
+    let t_3c23cb5306 = t_de309557bd + t_e84bf9c618;
+    let t_a98da15085 = t_3c23cb5306 * t_8693a5ec29;
+    let t_c9d124df7c = pre.k_5e61424071 * t_8f50ad47e7;
+    let t_335125f875 = dxi0 * pre.k_bf4c0fa013;
+    let t_6eb0d3da01 = pre.k_303485b7c6 * xi0;
+    let t_a8ea131285 = dxi1 * pre.k_c07630811c;
+    let t_dd7d591318 = pre.k_4f2987fdce * roll;
+    let t_48b518e816 = t_335125f875 + t_6eb0d3da01 + t_a8ea131285 + t_dd7d591318;
+    let t_d7bda3d7b4 = contact_d_left * t_48b518e816;
+    let t_6bff45c5d6 = dxi0 * pre.k_94623c1293;
+    let t_94a10c48c9 = dxi1 * pre.k_b01ca2623f;
+    let t_a214588ccc = pre.k_8c256bf488 * xi0;
+    let t_b2430d9866 = pre.k_26d6b91604 * roll;
+    let t_e19ff23929 = t_6bff45c5d6 + t_94a10c48c9 + t_a214588ccc + t_b2430d9866;
+    let t_e2efc5dada = contact_a_right * t_e19ff23929;
+    let t_04ef11248b = pre.k_33d4085413 * t_4d2fe85e39;
+    let t_13107be926 = pre.k_245cae540a * t_36151e714e;
+    let t_53733e0a86 = pre.k_1a760c6ac0 * t_42fcaf401d;
+    let t_dfd1a4cdce = pre.k_09e476b937 * t_1917c7cad0;
+    let t_432181d18b = t_04ef11248b + t_13107be926 + t_53733e0a86 + t_dfd1a4cdce;
+    let t_0cbb5e08fa = pre.k_7ce1fcf43b - t_432181d18b;
+    let t_fde4fc486d = t_0cbb5e08fa * zeta1;
+    let t_14a4021f02 = pre.k_baa2c7c6fe + t_05e7906efe + t_4225a0f74d + t_50af5682fc
+        + t_5d84a784a5 + t_6d4261ee24 + t_75d5c9277d + t_7c0588a509 + t_8bb59bac61
+        + t_8dbb7cdc45 + t_8dd119fde0 + t_943ec80480 + t_9d7bfff39d + t_a98da15085
+        + t_c9d124df7c + t_d0fc15bb98 + t_d7bda3d7b4 + t_e2efc5dada + t_fde4fc486d;
+    let t_01e0516e9f = pre.k_abf68eb06c * roll;
+    let t_9f5e8cc104 = pre.k_cd2b7139cf * t_d53691f869;
+    let t_59a1a90a72 = t_9f5e8cc104 - t_df943f4814;
+    let t_0bcbd49740 = t_59a1a90a72 * t_609dea5a76;
+    let t_1d2db0821a = pre.k_faae81860e * t_b84e3b8ab9;
+    let t_189a5918ac = t_1d2db0821a + t_4b8829c135;
+    let t_359d91a58d = t_189a5918ac * t_8693a5ec29;
+    let t_380f870a8b = (-t_2160bfabd7) * xi3;
+    let t_a6ab5d02ae = t_0bcbd49740 + t_359d91a58d + t_380f870a8b;
+    let t_07b98ddd0e = t_609dea5a76 * t_a6ab5d02ae;
+    let t_24d047d5f7 = pre.k_d556fcb201 * t_801b4b1333 * t_c811a6bf0b;
+    let t_7251326560 = pre.k_63e3b4a934 * t_06da42da2c * t_86d6c5c7a2;
+    let t_780d82af45 = pre.k_2762188b96 * t_10a6365473 * t_202b786be7;
+    let t_8af15317f0 = pre.k_8f1622a0cf * roll * t_23ab10167f;
+    let t_6e42a499d6 = pre.k_f6aabe0efd * t_8f0385cd83;
+    let t_72a75b2acd = pre.k_6ec1c4f1cf * t_d4c9bb5f84;
+    let t_adb6b07b7f = pre.k_d337de32a8 * t_8480f2e73e;
+    let t_a592d2a5ae = t_6e42a499d6 + t_72a75b2acd + t_adb6b07b7f;
+    let t_c02716c789 = t_a592d2a5ae * zeta1;
+    let t_d58e1791a2 = thrust * xi2;
+    let t_b2674a3cbb = pre.k_5ad0851f36 + t_d58e1791a2;
+    let t_c428ec875e = t_b2674a3cbb * yaw;
+    let t_cf604a16c4 = pre.k_80a1c06539 * t_11456197b9;
+    let t_dd91ab6dc2 = t_b396d56913 * t_d9fed1c1ea;
+    let t_8a5467ce34 = t_cf604a16c4 + t_dd91ab6dc2;
+    let t_058b3e7057 = pre.k_003afb2170 * t_b84e3b8ab9;
+    let t_97a4a15896 = pre.k_647f48c981 + t_8f50ad47e7;
+    let t_f0e556b928 = t_97a4a15896 * thrust;
+    let t_442f57d3b3 = t_058b3e7057 + t_cc56b8bb77 + t_f0e556b928;
+    let t_f3c1862957 = t_442f57d3b3 * t_8693a5ec29;
+    let t_29fa3ee83c = t_01e0516e9f + t_07b98ddd0e + t_24d047d5f7 + t_7251326560
+        + t_780d82af45 + t_8af15317f0 + t_c02716c789 + t_c428ec875e + t_f3c1862957
+        - t_8a5467ce34;
     let t_29905f3353 = dzeta1 * pre.k_a289654e84;
-    let t_744eba6e1a = pre.k_4672a8e8c7 * t_28187549cf;
-    let t_b94f95a22c = t_511e3bff32 * t_cf138fe393;
-    let t_4f0ac95d47 = pre.k_25a586385c * t_33bcb140e0 * t_b94f95a22c;
-    let t_8db5311267 = pre.k_d5acab393c * t_33bcb140e0;
-    let t_d2dfacbf2a = pre.k_7af1501de9 * t_5013fb5b43 * t_cf138fe393;
-    let t_3f66fa937a = t_4f0ac95d47 + t_8db5311267 + t_d2dfacbf2a;
-    let t_7feb38e03a = dyaw * t_3f66fa937a;
-    let t_16949c375b = droll * pre.k_58b648a8bb * t_f06d0a2fd9;
-    let t_345babeb82 = pre.k_3e5b58043c * t_0544cb42a3;
-    let t_2a45c4963e = t_6d3ba21276 * t_cf138fe393;
-    let t_6f59253e74 = pre.k_9e765fb526 * t_2a45c4963e;
-    let t_34124a4083 = pre.k_944ac57a87 * t_afc52f6b82;
-    let t_9690be6006 = pre.k_b5a1f1e287 * t_8444259c58;
-    let t_b4e6ed9228 = pre.k_82d68d435b * t_609dea5a76;
-    let t_ef1758c461 = t_34124a4083 + t_9690be6006 + t_b4e6ed9228;
-    let t_fe6638410b = dyaw * t_ef1758c461;
-    let t_24d7257ffe = t_16949c375b + t_345babeb82 + t_6f59253e74 + t_fe6638410b;
-    let t_85f23603e4 = dxi1 * t_24d7257ffe;
-    let t_c070fa0c2e = pre.k_84985251c0 * t_cf138fe393 * t_da5aa817b4;
-    let t_0a1954f259 = dyaw * pre.k_640fad0cde * t_cf138fe393 * t_e98a671ef6;
-    let t_fbd60353fb = dxi2 * t_cf138fe393;
-    let t_5c530b4fc8 = pre.k_083fdf39b4 * t_0544cb42a3 * t_fbd60353fb;
-    let t_5f073526a6 = t_0a1954f259 + t_5c530b4fc8;
-    let t_c180c92253 = t_5f073526a6 * t_baaa521035;
-    let t_6e16e38938 = pre.k_dd6fe8fab8 * t_749dc685b7;
-    let t_ba4075834e = pre.k_9125e059fd * t_66fd037459;
-    let t_ff01619869 = t_6e16e38938 + t_ba4075834e;
-    let t_3760fd62a2 = t_358deb6a1d * t_ff01619869;
-    let t_07aadabeb8 = pre.k_6aa267a37d * t_a7db014ed9 * t_fbd60353fb;
-    let t_38cc04983a = dzeta1 * pre.k_a0590150d2;
-    let t_a8065db544 = pre.k_827d48cafb * t_ea9dfbf7eb;
-    let t_0f03ee89b3 = t_07aadabeb8 + t_38cc04983a + t_a8065db544;
-    let t_b6efe48bb3 = dyaw * t_0f03ee89b3;
-    let t_b2373af6de = t_3760fd62a2 + t_b6efe48bb3;
-    let t_ec5e97f7c1 = t_b2373af6de * yaw;
+    let t_2b24df09dc = pre.k_509fe43b4c * t_801b4b1333;
+    let t_b6911be1de = pre.k_74e3a13f33 * t_06da42da2c;
+    let t_2103d0feac = pre.k_e8d84cf0f7 + t_b6911be1de;
+    let t_a87d789acc = roll * t_2103d0feac;
+    let t_4366759c3d = t_2b24df09dc + t_a87d789acc;
+    let t_5ade03ba11 = t_4366759c3d * t_cf138fe393;
+    let t_36dd37a36d = pre.k_75db391e0c * t_5fd7217610;
+    let t_ff469bafeb = pre.k_9007c01e1a * t_44ac9a7cae;
+    let t_bf3338ad74 = t_36dd37a36d + t_ff469bafeb;
+    let t_284c545c85 = pre.k_6a21807dae - t_432181d18b;
+    let t_7d36a09ce8 = roll * t_284c545c85;
+    let t_a1ead1e3cf = pre.k_dd24872649 * t_10a6365473 * t_cf138fe393;
+    let t_86d9c60371 = t_a1ead1e3cf + t_a592d2a5ae;
+    let t_c47bd61a45 = t_86d9c60371 * yaw;
+    let t_d30475ce49 = pre.k_a901881ca2 * t_609dea5a76 * zeta1;
     let t_ef4a924a16 = pre.k_ac5ca4a747 * zeta1;
-    let t_274cc4a602 = pre.k_f7be91203b * t_6d3ba21276 * t_b94f95a22c;
-    let t_100afb991d = pre.k_dae1b63b4d * t_2e5f715dfc;
-    let t_bf074207cd = pre.k_18b71c103f * t_8693a5ec29;
-    let t_2d3f9b42a8 = t_100afb991d + t_bf074207cd;
-    let t_7f4ce82173 = dyaw * t_2d3f9b42a8;
-    let t_dfda394244 = pre.k_51c255f132 * t_6d3ba21276;
-    let t_662832ff67 = t_274cc4a602 + t_7f4ce82173 + t_dfda394244;
-    let t_f4cbd18d01 = t_662832ff67 * t_fdd3eb6e0f;
-    let t_8de089ac59 = pre.k_3b5e85715e * t_66fd037459;
-    let t_a7e9fd2747 = pre.k_0039e7167c * t_749dc685b7;
-    let t_cae3798428 = pre.k_a1c36b12e1 * t_2a45c4963e;
-    let t_c2edb4bc56 = t_8de089ac59 + t_a7e9fd2747 + t_cae3798428;
-    let t_ffdbea2d13 = dxi2 * t_c2edb4bc56;
-    let t_31dde66f15 = t_0dfadd54a7 + t_25fa24322c + t_29905f3353 + t_744eba6e1a
-        + t_7feb38e03a + t_85f23603e4 + t_c070fa0c2e + t_c180c92253 + t_ec5e97f7c1
-        + t_ef4a924a16 + t_f4cbd18d01 + t_ffdbea2d13;
+    let t_7336284d3c = t_29905f3353 + t_5ade03ba11 + t_7d36a09ce8 + t_c47bd61a45
+        + t_d30475ce49 + t_ef4a924a16 - t_bf3338ad74;
     [
         pre.k_8f8d6f1dec,
-        t_f6a3846b1c,
-        t_69ea984adc,
-        t_95db39f67b,
-        t_5a6ba4abdd,
-        t_5d9f70d75e,
-        t_07b9521f1d,
-        t_5409935dcb,
-        t_a53f927b32,
-        t_30370f70d5,
-        t_1e9660a32c,
-        t_ed7c2784a7,
-        t_8e5a806bec,
-        t_1941226fd7,
-        t_e413e62b46,
-        t_310371d2e6,
-        t_d5b0cc25e8,
-        t_3ea0712328,
-        t_65b7e9c289,
-        t_debeb99448,
-        t_a620faca5b,
-        T::c(0.0),
-        t_d431d07eb0,
-        t_4a573fc403,
-        t_267b7741ff,
-        t_c2346f4088,
-        t_62450ff43b,
-        t_8afd24c895,
-        t_01fa0fac25,
-        t_d8dc1bc2b3,
-        t_c3656d9136,
-        t_b4511f2ac0,
-        t_cfbd2c482e,
-        t_f98d8d3472,
-        t_31dde66f15,
+        t_05e44647af,
+        t_d0bad641f4,
+        t_d024de69e0,
+        t_198cfc95f3,
+        t_c9c9adc9d5,
+        t_1d3d254977,
+        t_583664959e,
+        t_f13f8f648d,
+        t_f8bcac6f53,
+        t_87f807c1c5,
+        t_501874a75f,
+        t_2b395c0b4f,
+        t_31f827a2af,
+        t_5f841b6fb0,
+        t_db27fc2e61,
+        t_facb841830,
+        t_b66f48b53f,
+        t_394a5bd8c4,
+        t_2a86b89b54,
+        t_fa7011628a,
+        t_16d895937a,
+        t_ebd5e48d68,
+        t_7750d6999b,
+        t_a2b502ad2b,
+        t_d8c1d9154b,
+        t_b3486029e8,
+        t_7150ebc8ba,
+        t_9513792a95,
+        t_9071bc699e,
+        t_a71a1d9251,
+        t_c26993aa41,
+        t_14a4021f02,
+        t_29fa3ee83c,
+        t_7336284d3c,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -20457,7 +14761,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 1316 per call (849 hoisted to `Prepared::new`; 12033 in the expression trees before elimination).
+///Total ops: 1316 per call (831 hoisted to `Prepared::new`; 12033 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -21571,7 +15875,7 @@ pub fn energies<T: Real>(
 ///- `27`: D2 [damping]: girder connection
 ///- `28`: D3 [damping]: pack bending in both planes, stiffness-proportional
 ///
-///Total ops: 1591 per call (874 hoisted to `Prepared::new`; 12520 in the expression trees before elimination).
+///Total ops: 1591 per call (859 hoisted to `Prepared::new`; 12520 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -22919,7 +17223,7 @@ pub fn terms<T: Real>(
 ///- `5`: Q[5] (along yaw)
 ///- `6`: Q[6] (along zeta1)
 ///
-///Total ops: 153 per call (44 hoisted to `Prepared::new`; 790 in the expression trees before elimination).
+///Total ops: 153 per call (42 hoisted to `Prepared::new`; 790 in the expression trees before elimination).
 pub fn forces<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -23110,7 +17414,7 @@ pub fn forces<T: Real>(
 ///- `26`: K[5][6] = d2V/dyawdzeta1
 ///- `27`: K[6][6] = d2V/dzeta1dzeta1
 ///
-///Total ops: 135 per call (239 hoisted to `Prepared::new`; 1090 in the expression trees before elimination).
+///Total ops: 135 per call (238 hoisted to `Prepared::new`; 1090 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -23400,7 +17704,7 @@ pub fn damping<T: Real>(
 ///- `26`: d/dt lateral_tip_deflection
 ///- `27`: d/dt tube_azimuth
 ///
-///Total ops: 384 per call (91 hoisted to `Prepared::new`; 1862 in the expression trees before elimination).
+///Total ops: 384 per call (89 hoisted to `Prepared::new`; 1862 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -24096,7 +18400,7 @@ pub fn observed_rates<T: Real>(
 ///- `2`: pivot_force_normal
 ///- `3`: pivot_force_lateral
 ///
-///Total ops: 2856 per call (468 hoisted to `Prepared::new`; 25776 in the expression trees before elimination).
+///Total ops: 2856 per call (474 hoisted to `Prepared::new`; 25776 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -26997,7 +21301,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `390`: d(d/dt tube_azimuth)/ddyaw
 ///- `391`: d(d/dt tube_azimuth)/ddzeta1
 ///
-///Total ops: 775 per call (89 hoisted to `Prepared::new`; 4388 in the expression trees before elimination).
+///Total ops: 775 per call (87 hoisted to `Prepared::new`; 4388 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],

@@ -1128,7 +1128,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1648 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1475 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1214,13 +1214,28 @@ pub struct Prepared<T> {
     pub ground_stiffness_d_right: T,
     ///ground dashpot under this support (half the planar ground_damping unless given) [N s/m].
     pub ground_damping_d_right: T,
+    pub h_1140a219b9: T,
+    pub h_44443e08cb: T,
+    pub h_461ef910d2: T,
+    pub h_49b46ad9fa: T,
+    pub h_6d4cce8fe2: T,
+    pub h_7f7b7fb0ba: T,
+    pub h_898f4e8ed0: T,
+    pub h_96bc031560: T,
+    pub h_a2444f2afc: T,
+    pub h_aaadf66579: T,
+    pub h_d4b11aac55: T,
+    pub h_dd7c6e3c4a: T,
+    pub h_dff0a30b23: T,
     pub h_ea1fb527ac: T,
+    pub h_ed0348963e: T,
+    pub h_fa4f7316bd: T,
     pub k_0001217f95: T,
+    pub k_0006f61f83: T,
     pub k_008016d940: T,
     pub k_00853a620f: T,
     pub k_009b0dbee7: T,
     pub k_00c3eaa519: T,
-    pub k_00ee39f391: T,
     pub k_011475adfa: T,
     pub k_012399802a: T,
     pub k_014158868d: T,
@@ -1229,7 +1244,6 @@ pub struct Prepared<T> {
     pub k_01befc25ab: T,
     pub k_0213a8f729: T,
     pub k_0229b2c1a2: T,
-    pub k_02653d2846: T,
     pub k_0281b4ae22: T,
     pub k_029e78e336: T,
     pub k_02b5e04943: T,
@@ -1239,53 +1253,44 @@ pub struct Prepared<T> {
     pub k_0332652db6: T,
     pub k_0337e8d0f3: T,
     pub k_036e94b562: T,
-    pub k_037826bb7a: T,
     pub k_037bdca088: T,
     pub k_03b5f66876: T,
     pub k_03cd25e58a: T,
     pub k_040dfa93ff: T,
-    pub k_041197eb86: T,
+    pub k_0410541983: T,
     pub k_042b3e0f96: T,
     pub k_042f094376: T,
     pub k_0469eaef1a: T,
-    pub k_04bcc32102: T,
     pub k_04c9dbc4f8: T,
     pub k_04cd4ee2ca: T,
     pub k_04fde899c4: T,
     pub k_0515e97079: T,
-    pub k_058d03efbd: T,
-    pub k_05ad3cc069: T,
     pub k_05cd42325d: T,
     pub k_05f8574967: T,
     pub k_0619431fe2: T,
-    pub k_0690f171dc: T,
     pub k_06b75c8d51: T,
     pub k_06bd50fe1a: T,
     pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
     pub k_06ca92d589: T,
     pub k_070a1b4249: T,
-    pub k_073392500f: T,
     pub k_074ee08426: T,
     pub k_0758dd5511: T,
-    pub k_0780d2d501: T,
     pub k_078b5aebb8: T,
     pub k_07ac312844: T,
+    pub k_082c8586bf: T,
     pub k_0837cb1ab5: T,
     pub k_0837ce1ab5: T,
     pub k_083ea53694: T,
-    pub k_086506ebc2: T,
     pub k_086a69a91d: T,
     pub k_0892c63a17: T,
     pub k_08aff70f53: T,
-    pub k_08bfc15502: T,
     pub k_08e8e62bed: T,
     pub k_09152d7937: T,
-    pub k_091ceb4763: T,
     pub k_09317192f2: T,
-    pub k_0956c2ad60: T,
     pub k_097ef2c603: T,
     pub k_09be0c5172: T,
+    pub k_09e476b937: T,
     pub k_09eff7b7b4: T,
     pub k_0a13948200: T,
     pub k_0a578ba9a2: T,
@@ -1306,23 +1311,20 @@ pub struct Prepared<T> {
     pub k_0b9b4aca84: T,
     pub k_0ba47c53e9: T,
     pub k_0bb59720dd: T,
-    pub k_0c08942603: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c1768a99f: T,
     pub k_0c285652fa: T,
     pub k_0c588a483b: T,
     pub k_0c5a68c1ec: T,
-    pub k_0c6fc417e6: T,
     pub k_0c8f3d63a9: T,
     pub k_0cbb1bbd23: T,
     pub k_0d5232f899: T,
+    pub k_0d7bf74700: T,
     pub k_0dc29e2dd7: T,
-    pub k_0df68e75ef: T,
     pub k_0e078d1b65: T,
     pub k_0e078ff66c: T,
     pub k_0e0ce38c53: T,
     pub k_0e1d288d80: T,
-    pub k_0e2e223249: T,
     pub k_0e5bcb7d24: T,
     pub k_0e7f318b94: T,
     pub k_0ea873ecdf: T,
@@ -1334,12 +1336,9 @@ pub struct Prepared<T> {
     pub k_0f850ae6c5: T,
     pub k_0ff60e4db5: T,
     pub k_109345ba4e: T,
-    pub k_10a1f8f0ae: T,
     pub k_10d9cc227e: T,
     pub k_1123be06d2: T,
-    pub k_1153187a33: T,
     pub k_115e62c7a4: T,
-    pub k_11b2c22017: T,
     pub k_11d88e0130: T,
     pub k_11ef4f0fcd: T,
     pub k_121f33a54c: T,
@@ -1347,14 +1346,12 @@ pub struct Prepared<T> {
     pub k_128da0abbd: T,
     pub k_135cd0a268: T,
     pub k_137987ac7d: T,
-    pub k_13b32e1ad1: T,
+    pub k_13b79c9b56: T,
     pub k_13e907f7b8: T,
-    pub k_14131c2e79: T,
+    pub k_1401bf0fbd: T,
     pub k_1473ea3476: T,
     pub k_148e07b072: T,
-    pub k_14c6b99675: T,
     pub k_14dfa484ea: T,
-    pub k_14e1fe17ac: T,
     pub k_14f0f2b024: T,
     pub k_14fb8a7be3: T,
     pub k_152656c4a9: T,
@@ -1362,11 +1359,9 @@ pub struct Prepared<T> {
     pub k_1547eaab93: T,
     pub k_156bab6e3e: T,
     pub k_156f7f1d15: T,
-    pub k_157d07ebf8: T,
     pub k_15877f2bcf: T,
-    pub k_15c69dd447: T,
+    pub k_158c57d52f: T,
     pub k_15d128e63f: T,
-    pub k_15f64f8447: T,
     pub k_15fcaa0c13: T,
     pub k_1647d56a60: T,
     pub k_168f9c996f: T,
@@ -1377,17 +1372,14 @@ pub struct Prepared<T> {
     pub k_1736e53fa6: T,
     pub k_1740882b8d: T,
     pub k_176487c677: T,
-    pub k_176dd99f61: T,
     pub k_176f65469b: T,
     pub k_17985ae66c: T,
     pub k_179c2cffa7: T,
-    pub k_17a8057c88: T,
     pub k_17dd4c9e7a: T,
     pub k_17fd5639f6: T,
     pub k_1885a5dc6b: T,
     pub k_18c9141f96: T,
     pub k_191d0de7be: T,
-    pub k_1926a00cc4: T,
     pub k_192be39d80: T,
     pub k_197ad22e94: T,
     pub k_197ad42e94: T,
@@ -1395,7 +1387,7 @@ pub struct Prepared<T> {
     pub k_198266bbb6: T,
     pub k_198d08370b: T,
     pub k_19c6a83237: T,
-    pub k_1a732436b9: T,
+    pub k_1a760c6ac0: T,
     pub k_1a798b7c2f: T,
     pub k_1b072af1c6: T,
     pub k_1b2045e2b4: T,
@@ -1407,16 +1399,12 @@ pub struct Prepared<T> {
     pub k_1c2b357206: T,
     pub k_1c472fd7ee: T,
     pub k_1c8302661b: T,
-    pub k_1cc728e74b: T,
     pub k_1d1bc5aeda: T,
     pub k_1d668f8049: T,
     pub k_1d8a065dbb: T,
-    pub k_1d9296dc30: T,
-    pub k_1da195b7fa: T,
     pub k_1de5bd8b0b: T,
     pub k_1df281e642: T,
-    pub k_1eaeaaf8c7: T,
-    pub k_1ec8fde20c: T,
+    pub k_1e1cc2b370: T,
     pub k_1eec231cb0: T,
     pub k_1f3613593a: T,
     pub k_1f84a8bcf8: T,
@@ -1428,7 +1416,6 @@ pub struct Prepared<T> {
     pub k_2039b2e936: T,
     pub k_20a269fa01: T,
     pub k_20c403b3b2: T,
-    pub k_20c62fc3d7: T,
     pub k_20c9fb051e: T,
     pub k_20cbca2856: T,
     pub k_20cda9f3c9: T,
@@ -1437,20 +1424,14 @@ pub struct Prepared<T> {
     pub k_214b63dab7: T,
     pub k_217480078f: T,
     pub k_21855c11cf: T,
-    pub k_219c8aa81a: T,
     pub k_21b0873a93: T,
-    pub k_224a54449d: T,
     pub k_226efd1311: T,
     pub k_22ae6e592c: T,
     pub k_22c2274076: T,
-    pub k_22cda6e72c: T,
     pub k_236196e27b: T,
-    pub k_237526f754: T,
     pub k_2376346169: T,
     pub k_23782f07bd: T,
     pub k_2378abda8e: T,
-    pub k_238e81bd25: T,
-    pub k_23ab72d291: T,
     pub k_2400e3688c: T,
     pub k_2405b708b6: T,
     pub k_242ec39273: T,
@@ -1458,19 +1439,18 @@ pub struct Prepared<T> {
     pub k_24471643fa: T,
     pub k_244e63b195: T,
     pub k_24533faa16: T,
+    pub k_245cae540a: T,
     pub k_246a4ca02a: T,
     pub k_24ad0a4bb0: T,
     pub k_24b6de609c: T,
     pub k_24ba1e860b: T,
     pub k_24c4809a6d: T,
-    pub k_25102d9292: T,
     pub k_251b290039: T,
     pub k_252de7c9ec: T,
     pub k_2532af80ff: T,
     pub k_25467f6d1a: T,
     pub k_2571253cf7: T,
     pub k_258e676cc0: T,
-    pub k_25a86f39ac: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
     pub k_25cd1bf394: T,
@@ -1479,7 +1459,6 @@ pub struct Prepared<T> {
     pub k_2601cf9c47: T,
     pub k_2636980f5b: T,
     pub k_265befa7be: T,
-    pub k_2660ef181c: T,
     pub k_266c69c55f: T,
     pub k_2675bfa2ff: T,
     pub k_2681c25019: T,
@@ -1490,14 +1469,10 @@ pub struct Prepared<T> {
     pub k_2782e972b6: T,
     pub k_27a089f96c: T,
     pub k_27d14ba757: T,
-    pub k_27daab6978: T,
     pub k_27de0d1d94: T,
     pub k_282e0b39c0: T,
-    pub k_283ffe828f: T,
-    pub k_2844d13888: T,
     pub k_284b2c91b3: T,
     pub k_284c7bd1c7: T,
-    pub k_285006d636: T,
     pub k_285b354373: T,
     pub k_28bd749b92: T,
     pub k_28e4510dcc: T,
@@ -1505,31 +1480,26 @@ pub struct Prepared<T> {
     pub k_2909121e50: T,
     pub k_29278fafd7: T,
     pub k_295259f580: T,
-    pub k_295671f3f7: T,
     pub k_295ce69f94: T,
     pub k_2979127907: T,
     pub k_2980211d2b: T,
     pub k_29f489a25a: T,
     pub k_29f5fb96e0: T,
     pub k_2a0a44eca5: T,
-    pub k_2a238f623c: T,
     pub k_2a4344698b: T,
+    pub k_2a5ba57bf6: T,
     pub k_2a5ec41127: T,
     pub k_2a6b32409e: T,
-    pub k_2a819ce9cb: T,
+    pub k_2a8352e106: T,
     pub k_2a86b2f597: T,
     pub k_2ad718bc98: T,
     pub k_2af5b3cb72: T,
     pub k_2b0a19427e: T,
-    pub k_2b1aa241b9: T,
-    pub k_2b950b7bfa: T,
     pub k_2bdb3dbd6d: T,
-    pub k_2c038544e4: T,
     pub k_2c33712de4: T,
     pub k_2c38195d18: T,
     pub k_2c488c34b6: T,
     pub k_2c8bbb9709: T,
-    pub k_2c8f6a8087: T,
     pub k_2c9c3c1f07: T,
     pub k_2cab1c06eb: T,
     pub k_2cd6034175: T,
@@ -1543,7 +1513,6 @@ pub struct Prepared<T> {
     pub k_2e056e3df0: T,
     pub k_2e16a1c829: T,
     pub k_2e1a0f9b65: T,
-    pub k_2e23562c04: T,
     pub k_2e6800a4e9: T,
     pub k_2e6f224370: T,
     pub k_2e71951ca2: T,
@@ -1554,13 +1523,15 @@ pub struct Prepared<T> {
     pub k_2fe7452e23: T,
     pub k_30223aeb78: T,
     pub k_3065f10fc2: T,
+    pub k_3068fabefc: T,
     pub k_3072e0bdc7: T,
     pub k_307ab4f2e3: T,
     pub k_30c9774ace: T,
+    pub k_30cf2a94ca: T,
     pub k_3104709fac: T,
+    pub k_3109c12297: T,
     pub k_311033cf4a: T,
     pub k_311df48e92: T,
-    pub k_31373dc83c: T,
     pub k_3156deef06: T,
     pub k_3168c60e00: T,
     pub k_32096d6830: T,
@@ -1573,10 +1544,9 @@ pub struct Prepared<T> {
     pub k_338363a0e4: T,
     pub k_33935512b5: T,
     pub k_33c535b19d: T,
+    pub k_33d4085413: T,
     pub k_33ea046ccc: T,
     pub k_3442d82aa0: T,
-    pub k_347109be7e: T,
-    pub k_34a5f8cbaf: T,
     pub k_34cfeafecf: T,
     pub k_3513a42bec: T,
     pub k_352556f231: T,
@@ -1601,33 +1571,27 @@ pub struct Prepared<T> {
     pub k_38393ce6e4: T,
     pub k_3847a33c15: T,
     pub k_384f200a22: T,
-    pub k_38b49f2f73: T,
-    pub k_38baf1472f: T,
     pub k_38c30b8667: T,
     pub k_38cafe6c1b: T,
     pub k_39098f191b: T,
-    pub k_391730b990: T,
     pub k_39266f8ab3: T,
     pub k_394dd85d3d: T,
-    pub k_39a3e71b53: T,
     pub k_39aa5af02e: T,
     pub k_39d71e8fdd: T,
     pub k_3a0809f59d: T,
-    pub k_3a452fe3f1: T,
     pub k_3aaed6918f: T,
     pub k_3ac7595aa8: T,
+    pub k_3b05ef3d45: T,
     pub k_3b2062efb5: T,
     pub k_3b4b4cc240: T,
     pub k_3b85f77184: T,
     pub k_3bb0b188c1: T,
     pub k_3bb7aba5a9: T,
-    pub k_3c00d1896f: T,
     pub k_3c05cf45da: T,
     pub k_3c13ea5d87: T,
     pub k_3c2e64d13d: T,
     pub k_3c6ce8acd5: T,
     pub k_3c87be4a47: T,
-    pub k_3cce247ac5: T,
     pub k_3cf658c5b4: T,
     pub k_3d23e538bb: T,
     pub k_3d67095624: T,
@@ -1635,19 +1599,14 @@ pub struct Prepared<T> {
     pub k_3d8d04f017: T,
     pub k_3da9a49b3f: T,
     pub k_3dbad55486: T,
-    pub k_3dbe6dac0d: T,
     pub k_3e4a3d2f16: T,
-    pub k_3ed5afef49: T,
     pub k_3ee77940b8: T,
+    pub k_3efe9684c4: T,
     pub k_3f4a545736: T,
-    pub k_3f5055cd49: T,
     pub k_3f506f60a2: T,
     pub k_3f61178f32: T,
-    pub k_3f6cd70c76: T,
     pub k_3f77b349c3: T,
     pub k_3fa5660be7: T,
-    pub k_3fad6e7858: T,
-    pub k_3feb833930: T,
     pub k_3ffb1967c3: T,
     pub k_3ffb1b67c3: T,
     pub k_3ffb1c67c3: T,
@@ -1655,64 +1614,51 @@ pub struct Prepared<T> {
     pub k_4033756c56: T,
     pub k_4039faa73c: T,
     pub k_40a02344ba: T,
+    pub k_40a2d0d7c4: T,
     pub k_411b4bf2f4: T,
     pub k_411ca0e708: T,
+    pub k_411ea07466: T,
     pub k_412fef5196: T,
-    pub k_413145a3be: T,
-    pub k_4131c5b3a2: T,
     pub k_4154006055: T,
-    pub k_417886f1f2: T,
-    pub k_41a2f18f86: T,
-    pub k_41e076365c: T,
+    pub k_41c52847ce: T,
     pub k_4207acf4a1: T,
     pub k_424629a60d: T,
     pub k_424b439936: T,
     pub k_4283d603a8: T,
     pub k_428ec0dcc5: T,
     pub k_42bfc7392a: T,
-    pub k_42c4a1f68b: T,
     pub k_42d807ab23: T,
     pub k_42f5504b8e: T,
     pub k_42fc97457d: T,
     pub k_432346373a: T,
     pub k_4327f78db0: T,
     pub k_434a523a53: T,
-    pub k_439386dcca: T,
-    pub k_43e25a5cef: T,
+    pub k_43e70b22a2: T,
     pub k_43fb61e0d5: T,
     pub k_44260c6f0f: T,
     pub k_44a38777fa: T,
-    pub k_44a7a3a1a6: T,
     pub k_44eae0ced0: T,
     pub k_4523ec5c57: T,
     pub k_45bd812ce8: T,
     pub k_45f959c8e4: T,
     pub k_460ae064cb: T,
     pub k_4619ba1fe5: T,
-    pub k_462dafda47: T,
     pub k_464579eff9: T,
     pub k_464cea289b: T,
     pub k_46563d45d2: T,
     pub k_465d66f506: T,
     pub k_46bec18e80: T,
-    pub k_46c3afd0a3: T,
-    pub k_46fb5108cf: T,
     pub k_4762ea9c10: T,
     pub k_478246c198: T,
     pub k_478b462b5b: T,
-    pub k_47ae44d9ee: T,
     pub k_47b2fc0fdc: T,
     pub k_47dd9e1e66: T,
     pub k_4802f55bb1: T,
-    pub k_4851ccbef9: T,
     pub k_4882853a31: T,
-    pub k_4887543262: T,
-    pub k_488e4f019e: T,
     pub k_48d8c05fd4: T,
     pub k_48defa50f4: T,
     pub k_49081b1631: T,
-    pub k_4983009c09: T,
-    pub k_499eca082b: T,
+    pub k_49c06469d4: T,
     pub k_49c630c613: T,
     pub k_49de5d4f1d: T,
     pub k_49eb898936: T,
@@ -1720,10 +1666,11 @@ pub struct Prepared<T> {
     pub k_4a3143922b: T,
     pub k_4a3f791952: T,
     pub k_4a6625baee: T,
-    pub k_4a92064277: T,
+    pub k_4a8fdabe75: T,
     pub k_4a9963eb6c: T,
     pub k_4aea3e4532: T,
     pub k_4b0299fdc8: T,
+    pub k_4b265cde88: T,
     pub k_4b9e771356: T,
     pub k_4ba4253801: T,
     pub k_4bca00971a: T,
@@ -1732,17 +1679,13 @@ pub struct Prepared<T> {
     pub k_4c054acfe5: T,
     pub k_4c9694a5ad: T,
     pub k_4ca08718d7: T,
-    pub k_4d40caee94: T,
     pub k_4d4a745e38: T,
     pub k_4d820c1bc4: T,
-    pub k_4d9f467f64: T,
-    pub k_4db3ec61f3: T,
     pub k_4ddf1ae89f: T,
     pub k_4de291d698: T,
     pub k_4df8850817: T,
     pub k_4e6733c6fa: T,
     pub k_4e6d411c5f: T,
-    pub k_4e89570ac5: T,
     pub k_4efab51984: T,
     pub k_4f0c28a342: T,
     pub k_4f1f100884: T,
@@ -1754,12 +1697,9 @@ pub struct Prepared<T> {
     pub k_4fd42237cd: T,
     pub k_4ff50e546e: T,
     pub k_5018c2b786: T,
-    pub k_50190f0d46: T,
-    pub k_503600b3f5: T,
     pub k_505158e3a5: T,
     pub k_5087d99304: T,
     pub k_509d12b5ad: T,
-    pub k_50a048898c: T,
     pub k_50ba404e47: T,
     pub k_50bf8aea08: T,
     pub k_50f219b4d2: T,
@@ -1768,6 +1708,7 @@ pub struct Prepared<T> {
     pub k_51818eda2b: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
+    pub k_51dbe084cf: T,
     pub k_51f9d5c017: T,
     pub k_523f28b386: T,
     pub k_524c80b062: T,
@@ -1776,13 +1717,12 @@ pub struct Prepared<T> {
     pub k_52a28a38e7: T,
     pub k_52b0e4e5ba: T,
     pub k_52ca9da504: T,
-    pub k_52cea2febe: T,
-    pub k_5330b7188d: T,
     pub k_5335fbcc55: T,
     pub k_536f8f57fd: T,
     pub k_539cdcd9d4: T,
     pub k_53cfebd969: T,
     pub k_540f4e2316: T,
+    pub k_541e2f3db7: T,
     pub k_54a1c2c183: T,
     pub k_54cb78da2b: T,
     pub k_54f4f27ad9: T,
@@ -1799,13 +1739,12 @@ pub struct Prepared<T> {
     pub k_56da3c9c18: T,
     pub k_5721ecca9b: T,
     pub k_5749571012: T,
-    pub k_57647611b5: T,
     pub k_578a167788: T,
     pub k_57abce358a: T,
     pub k_57bea0ee12: T,
+    pub k_57ee5b4902: T,
     pub k_57f8bcc7fc: T,
     pub k_58515a1bf5: T,
-    pub k_586aaabbc8: T,
     pub k_58b23dbfba: T,
     pub k_58bf854d3f: T,
     pub k_593f8bd7a0: T,
@@ -1832,11 +1771,8 @@ pub struct Prepared<T> {
     pub k_5c6e908e46: T,
     pub k_5c70fb9e19: T,
     pub k_5c722cf2f0: T,
-    pub k_5cb390ada6: T,
     pub k_5cd3f6998c: T,
     pub k_5cfdf08b22: T,
-    pub k_5d07b61383: T,
-    pub k_5d0e8259e3: T,
     pub k_5d4218d49e: T,
     pub k_5d69475000: T,
     pub k_5d88b2f4d1: T,
@@ -1845,68 +1781,53 @@ pub struct Prepared<T> {
     pub k_5dfd85ef1f: T,
     pub k_5e041c8f6f: T,
     pub k_5e0809310e: T,
-    pub k_5e38caaddf: T,
     pub k_5e38e57e07: T,
     pub k_5e494278c4: T,
-    pub k_5e656c378b: T,
     pub k_5e67fcc356: T,
-    pub k_5e6c183e14: T,
     pub k_5e839e3968: T,
     pub k_5ee903d891: T,
     pub k_5f151f6df7: T,
     pub k_5f4aa676e5: T,
     pub k_5f4aa876e5: T,
     pub k_5f7797dc83: T,
-    pub k_5f9087bf0b: T,
     pub k_5face2a4f8: T,
     pub k_5fb584d210: T,
-    pub k_5fdfc15f8a: T,
     pub k_5ff5010676: T,
-    pub k_600e3df37d: T,
     pub k_601d658985: T,
     pub k_6046079a70: T,
     pub k_606124cde2: T,
+    pub k_607aa382c6: T,
     pub k_609d520237: T,
     pub k_60cc040079: T,
     pub k_60e5ca7a14: T,
     pub k_6102722d1e: T,
     pub k_61577a5b32: T,
+    pub k_6192d64d62: T,
     pub k_61b0b2bddb: T,
-    pub k_62028b53d4: T,
     pub k_620bc77618: T,
-    pub k_6227ccdecc: T,
     pub k_6236d7cd82: T,
     pub k_627118de26: T,
-    pub k_62b844e03a: T,
     pub k_631e5a0302: T,
     pub k_6332084d84: T,
     pub k_6359dcd9f7: T,
     pub k_6371a2207f: T,
-    pub k_63a5ec700b: T,
     pub k_63cc41a175: T,
     pub k_63fe9d5bd5: T,
-    pub k_640b1ccc58: T,
     pub k_644741de38: T,
     pub k_6484d9da93: T,
-    pub k_64a597fa67: T,
     pub k_64d66b9fc0: T,
     pub k_64ded50da2: T,
     pub k_64df0ee413: T,
-    pub k_6504b5ed8b: T,
     pub k_65121fd097: T,
     pub k_653ce4bb38: T,
     pub k_6561b33afe: T,
     pub k_658c552de1: T,
     pub k_65a69d8429: T,
-    pub k_65bcc7a525: T,
     pub k_65c4f6d41c: T,
+    pub k_65cafa59e2: T,
     pub k_65e8a4fb00: T,
     pub k_667c14d4ed: T,
-    pub k_669953bcba: T,
-    pub k_672b28d3ba: T,
-    pub k_673142e894: T,
     pub k_6736d69731: T,
-    pub k_6760fe26a4: T,
     pub k_67daac495c: T,
     pub k_67e7aff4a3: T,
     pub k_67f576b2a3: T,
@@ -1914,6 +1835,7 @@ pub struct Prepared<T> {
     pub k_680a1d978c: T,
     pub k_68779f688d: T,
     pub k_68d2e46c62: T,
+    pub k_68d791505e: T,
     pub k_68d9781e25: T,
     pub k_68ea57e663: T,
     pub k_68f37a5945: T,
@@ -1930,15 +1852,11 @@ pub struct Prepared<T> {
     pub k_6ab2177e03: T,
     pub k_6ab75638b6: T,
     pub k_6ad68f5eb8: T,
-    pub k_6b2b74ce2b: T,
+    pub k_6af43748ed: T,
     pub k_6b3b72027e: T,
-    pub k_6ba99c3cee: T,
     pub k_6be51060c5: T,
     pub k_6be7b2b83d: T,
     pub k_6c2d8b1231: T,
-    pub k_6c38572eb5: T,
-    pub k_6c6c1b0b76: T,
-    pub k_6c6d8c6673: T,
     pub k_6c6e5c7dea: T,
     pub k_6c705dac5f: T,
     pub k_6c7193dde3: T,
@@ -1948,55 +1866,43 @@ pub struct Prepared<T> {
     pub k_6d0e4415d2: T,
     pub k_6d3923a2bf: T,
     pub k_6d4e7e9ac4: T,
-    pub k_6d92a6aa2e: T,
-    pub k_6e63b17bc8: T,
     pub k_6e6828019d: T,
     pub k_6e71031402: T,
     pub k_6ebba0ac7b: T,
-    pub k_6ecffb4f22: T,
+    pub k_6ec1c4f1cf: T,
     pub k_6ee306d53b: T,
-    pub k_6ee4ccf366: T,
-    pub k_6f6073edfd: T,
     pub k_6f7828f9dd: T,
     pub k_6f878cedfa: T,
-    pub k_6f90c6a864: T,
     pub k_6fb2ec0688: T,
     pub k_6fefb3eec6: T,
     pub k_70e834d9f2: T,
     pub k_711295f7b2: T,
-    pub k_713c92742d: T,
+    pub k_714fb42166: T,
+    pub k_7159bc1001: T,
     pub k_71938c5bac: T,
     pub k_7194c0e094: T,
     pub k_71958d34a5: T,
-    pub k_71a4a28c37: T,
     pub k_71d45ef691: T,
     pub k_7203111e60: T,
     pub k_724e28ef43: T,
     pub k_7266749802: T,
     pub k_726ea85237: T,
-    pub k_727fa5be11: T,
     pub k_728d62a430: T,
     pub k_72b954ac0f: T,
     pub k_72dc2bc3d2: T,
     pub k_732b5cdb63: T,
-    pub k_73398c7637: T,
-    pub k_734f15e178: T,
+    pub k_734247c873: T,
     pub k_7360160a0d: T,
-    pub k_73a505a510: T,
     pub k_73ac3a3f0d: T,
     pub k_73d22a8316: T,
-    pub k_743b6804bc: T,
     pub k_7448c78a2e: T,
-    pub k_7455fddeee: T,
     pub k_745805888e: T,
     pub k_747b5c89d0: T,
     pub k_74f72bdcb3: T,
-    pub k_7578d39d55: T,
     pub k_75b76377d4: T,
     pub k_75d8fb8144: T,
+    pub k_75db391e0c: T,
     pub k_7623f2db45: T,
-    pub k_7627d0467a: T,
-    pub k_76970a3834: T,
     pub k_76bf905dd9: T,
     pub k_76c11a6084: T,
     pub k_76dda7862a: T,
@@ -2004,7 +1910,6 @@ pub struct Prepared<T> {
     pub k_772e8c33d8: T,
     pub k_7757b72c32: T,
     pub k_779b6e5cf6: T,
-    pub k_77c1fe84db: T,
     pub k_77e9b13ee3: T,
     pub k_77ee44b6b4: T,
     pub k_786ed17f43: T,
@@ -2017,16 +1922,12 @@ pub struct Prepared<T> {
     pub k_791a736130: T,
     pub k_7927fb59a3: T,
     pub k_794cf7ae75: T,
-    pub k_79a042d71d: T,
     pub k_79bd772595: T,
-    pub k_7a30c57eb2: T,
-    pub k_7a550daa18: T,
+    pub k_79cd2a82d4: T,
+    pub k_7a5e76fba3: T,
     pub k_7aa18eb07e: T,
-    pub k_7ac5eae4c0: T,
-    pub k_7adfdc1ae3: T,
     pub k_7b22dced88: T,
     pub k_7b4f580094: T,
-    pub k_7b57b31e35: T,
     pub k_7b65f2991e: T,
     pub k_7b8ef57007: T,
     pub k_7bc8eb2d02: T,
@@ -2036,7 +1937,6 @@ pub struct Prepared<T> {
     pub k_7c840d5038: T,
     pub k_7c98db6640: T,
     pub k_7cc04b326d: T,
-    pub k_7cc29a083c: T,
     pub k_7cebe6ca37: T,
     pub k_7d7867c3f4: T,
     pub k_7e4d39b344: T,
@@ -2044,8 +1944,8 @@ pub struct Prepared<T> {
     pub k_7e8a24ac59: T,
     pub k_7eb24103aa: T,
     pub k_7eb3a4d357: T,
-    pub k_7efae00220: T,
     pub k_7f1beb94a3: T,
+    pub k_7f7593f9b6: T,
     pub k_7f91f64b10: T,
     pub k_7fc9926a39: T,
     pub k_7fe2aed827: T,
@@ -2055,17 +1955,17 @@ pub struct Prepared<T> {
     pub k_804d84c221: T,
     pub k_806796a2a3: T,
     pub k_8069cb2272: T,
-    pub k_8091a2f1e6: T,
     pub k_809f3c13e0: T,
+    pub k_80a1c06539: T,
     pub k_80a28c94f7: T,
     pub k_80a755c79b: T,
     pub k_80dca3e500: T,
     pub k_80fdd601ab: T,
-    pub k_8128a45be6: T,
     pub k_8154307bcb: T,
     pub k_81e55f5cb6: T,
     pub k_81ffff7ddf: T,
     pub k_8216b45c73: T,
+    pub k_8279fe2170: T,
     pub k_828d4fec18: T,
     pub k_82afa99ad0: T,
     pub k_82f4061bef: T,
@@ -2080,7 +1980,6 @@ pub struct Prepared<T> {
     pub k_83ab5d3776: T,
     pub k_83aebaf72f: T,
     pub k_83e8f9cf00: T,
-    pub k_845ebc582f: T,
     pub k_8485997b15: T,
     pub k_848d51d289: T,
     pub k_84b88eadcb: T,
@@ -2090,15 +1989,14 @@ pub struct Prepared<T> {
     pub k_85135d18da: T,
     pub k_853e3d1581: T,
     pub k_854976331d: T,
-    pub k_8553184c86: T,
     pub k_8580773fd7: T,
     pub k_85c2d8992d: T,
     pub k_860aae7952: T,
     pub k_86150b2d27: T,
+    pub k_863a7666ec: T,
     pub k_865edb0ef3: T,
     pub k_8667de08df: T,
     pub k_8687f60206: T,
-    pub k_8692c9390e: T,
     pub k_86e8b319f4: T,
     pub k_871e189a65: T,
     pub k_872ea1bce6: T,
@@ -2110,7 +2008,6 @@ pub struct Prepared<T> {
     pub k_87fdef5467: T,
     pub k_88255cd86a: T,
     pub k_882e8991a9: T,
-    pub k_886d0c1c9f: T,
     pub k_88728e043a: T,
     pub k_88a711d457: T,
     pub k_88d2128144: T,
@@ -2120,16 +2017,18 @@ pub struct Prepared<T> {
     pub k_88e8fef22e: T,
     pub k_89537a258b: T,
     pub k_8965e86ff8: T,
-    pub k_89723696cf: T,
-    pub k_89fdfd913e: T,
+    pub k_89e7486cbf: T,
     pub k_8a33312af7: T,
     pub k_8a3ed96f2b: T,
     pub k_8a6bc2c269: T,
     pub k_8a8fac8a29: T,
     pub k_8ab44537c1: T,
     pub k_8b0c54fb19: T,
+    pub k_8b2088d4ab: T,
+    pub k_8b2847d5b3: T,
     pub k_8b29212920: T,
     pub k_8b4d76b10f: T,
+    pub k_8bc02630bd: T,
     pub k_8c156f7270: T,
     pub k_8c3118a1c9: T,
     pub k_8c31ff233a: T,
@@ -2138,7 +2037,6 @@ pub struct Prepared<T> {
     pub k_8c5b8232a5: T,
     pub k_8c6169f81b: T,
     pub k_8cb0126a5d: T,
-    pub k_8cb659dd15: T,
     pub k_8d089e33a1: T,
     pub k_8d382d7c32: T,
     pub k_8d482050f0: T,
@@ -2150,18 +2048,15 @@ pub struct Prepared<T> {
     pub k_8f541c8c8f: T,
     pub k_8f6f6a8fc5: T,
     pub k_8f8d6f1dec: T,
-    pub k_8fac629698: T,
     pub k_8fbc84032b: T,
     pub k_8fc31ead54: T,
     pub k_8feb1babca: T,
     pub k_8fee0c6543: T,
-    pub k_903ff5d260: T,
-    pub k_906e20e779: T,
+    pub k_9007c01e1a: T,
     pub k_90b36d5eee: T,
     pub k_90b5d55829: T,
     pub k_90c32ae5a7: T,
     pub k_90dc30a5e6: T,
-    pub k_90dd8d5c74: T,
     pub k_910e56c31b: T,
     pub k_9178336308: T,
     pub k_919cda39bb: T,
@@ -2170,14 +2065,15 @@ pub struct Prepared<T> {
     pub k_91dc331bac: T,
     pub k_91fd6d1175: T,
     pub k_921e39f913: T,
+    pub k_9248ba2492: T,
     pub k_926574725f: T,
     pub k_926997e334: T,
+    pub k_9274604b11: T,
     pub k_927f9ed8d6: T,
     pub k_929a8c8166: T,
     pub k_92cf497bcd: T,
     pub k_92f89d42a6: T,
     pub k_931f787be0: T,
-    pub k_9322ad9ba3: T,
     pub k_9363fab541: T,
     pub k_937abd5b71: T,
     pub k_93bd463102: T,
@@ -2190,28 +2086,25 @@ pub struct Prepared<T> {
     pub k_952647b55f: T,
     pub k_952d069b61: T,
     pub k_9535e61050: T,
-    pub k_95409fdd1e: T,
     pub k_955ed4d97b: T,
     pub k_958c1815ad: T,
     pub k_95c05d132f: T,
     pub k_95e5d067ab: T,
     pub k_9621e0914d: T,
-    pub k_9645adc48f: T,
     pub k_9646c02392: T,
+    pub k_967607550c: T,
     pub k_969cf9e6b6: T,
-    pub k_96e8cbbc40: T,
-    pub k_96ef543032: T,
     pub k_970d19b552: T,
-    pub k_97168d1680: T,
     pub k_972f7df8f2: T,
     pub k_974465025b: T,
+    pub k_976a4bc291: T,
     pub k_977d0d2eed: T,
     pub k_977ef420e1: T,
     pub k_978e2e3144: T,
     pub k_97e912bfaf: T,
     pub k_97fb071100: T,
     pub k_9806a7ece3: T,
-    pub k_980e74ba20: T,
+    pub k_9825a3fb21: T,
     pub k_98c9273b4b: T,
     pub k_98f090558e: T,
     pub k_997564d8f1: T,
@@ -2219,7 +2112,6 @@ pub struct Prepared<T> {
     pub k_99f03e8d96: T,
     pub k_99fce88f89: T,
     pub k_9a0ce07933: T,
-    pub k_9a224a3914: T,
     pub k_9a60c87d2b: T,
     pub k_9ab1f6c92c: T,
     pub k_9ab7ccd35d: T,
@@ -2229,30 +2121,26 @@ pub struct Prepared<T> {
     pub k_9b310a2f9e: T,
     pub k_9b3ec0787b: T,
     pub k_9bc7cdf442: T,
+    pub k_9bfe2930b1: T,
     pub k_9c43e85a51: T,
     pub k_9c58f905ed: T,
     pub k_9c5f18deda: T,
     pub k_9ce193844e: T,
     pub k_9d33e15ea2: T,
-    pub k_9d6bdf479e: T,
     pub k_9d6da01abf: T,
     pub k_9d723361b4: T,
     pub k_9d821473bf: T,
     pub k_9daf856f6d: T,
     pub k_9daf866f6d: T,
     pub k_9daf876f6d: T,
-    pub k_9dc31171ee: T,
     pub k_9dea713861: T,
     pub k_9dedead025: T,
     pub k_9e0223de93: T,
-    pub k_9e13b01b25: T,
-    pub k_9e48f5d17d: T,
     pub k_9efb409561: T,
     pub k_9f9ba02364: T,
     pub k_9f9ba12364: T,
     pub k_9f9ba22364: T,
     pub k_9fc3522722: T,
-    pub k_9ffb304066: T,
     pub k_a01a5fc41f: T,
     pub k_a04f1b8bdc: T,
     pub k_a07697bc85: T,
@@ -2262,7 +2150,6 @@ pub struct Prepared<T> {
     pub k_a0b67515f4: T,
     pub k_a0c364c7eb: T,
     pub k_a1075692b7: T,
-    pub k_a10954c6ac: T,
     pub k_a11200b426: T,
     pub k_a1b99685cd: T,
     pub k_a1c48cc18c: T,
@@ -2273,17 +2160,14 @@ pub struct Prepared<T> {
     pub k_a21b818e95: T,
     pub k_a228c7a398: T,
     pub k_a269088e11: T,
-    pub k_a288dc9e99: T,
     pub k_a2cefce11c: T,
     pub k_a2e2bded16: T,
     pub k_a2eaf2d0c2: T,
     pub k_a2ebfa926c: T,
     pub k_a31de09afe: T,
     pub k_a324a3d08d: T,
-    pub k_a3317fe19c: T,
     pub k_a35f723fe7: T,
     pub k_a3abd167b4: T,
-    pub k_a3d7b12e20: T,
     pub k_a3e7a06b13: T,
     pub k_a3fb3a62fd: T,
     pub k_a44da1078d: T,
@@ -2293,29 +2177,26 @@ pub struct Prepared<T> {
     pub k_a4d0ebef7c: T,
     pub k_a4ff73b763: T,
     pub k_a5149dc3c9: T,
-    pub k_a530385b9c: T,
     pub k_a54c2fa192: T,
     pub k_a59e8a709c: T,
     pub k_a604743e85: T,
     pub k_a610aa59fc: T,
-    pub k_a66442645f: T,
     pub k_a6ce0b2e05: T,
     pub k_a702e31bc7: T,
     pub k_a70461af42: T,
     pub k_a7411e72ca: T,
     pub k_a743268ac5: T,
-    pub k_a777827117: T,
     pub k_a7d3bde85f: T,
-    pub k_a8123b2d66: T,
     pub k_a82154a69a: T,
-    pub k_a86685e7c7: T,
     pub k_a87a47b9c9: T,
     pub k_a8a64df845: T,
+    pub k_a8cc3e524d: T,
     pub k_a921d4311e: T,
     pub k_a97786b2c8: T,
     pub k_a991fedc05: T,
     pub k_a99ab59fd8: T,
     pub k_a9bccd20a4: T,
+    pub k_a9d01eb85a: T,
     pub k_a9ee9fa49f: T,
     pub k_a9f53044fc: T,
     pub k_a9f8ea24f5: T,
@@ -2325,6 +2206,7 @@ pub struct Prepared<T> {
     pub k_aaba375db7: T,
     pub k_aadf77a7b8: T,
     pub k_aae5de0977: T,
+    pub k_aaffb17acf: T,
     pub k_ab0c5d0f46: T,
     pub k_ab0e6f69d6: T,
     pub k_ab5a3a306e: T,
@@ -2336,38 +2218,33 @@ pub struct Prepared<T> {
     pub k_abbfb8197b: T,
     pub k_ac3adf910e: T,
     pub k_ac44f88863: T,
-    pub k_ac8fbe1078: T,
     pub k_acc13eb273: T,
+    pub k_ad936dd5e7: T,
     pub k_ad9c37352a: T,
     pub k_addcb2737e: T,
     pub k_adf07c511d: T,
     pub k_ae0f881cf2: T,
-    pub k_ae52a0a596: T,
     pub k_ae8ee4740f: T,
-    pub k_ae9f63c01e: T,
     pub k_aeb2e152a8: T,
     pub k_aec103c43b: T,
+    pub k_aedd352399: T,
     pub k_aee6f74022: T,
     pub k_af1d95a6bd: T,
+    pub k_af30cf3696: T,
     pub k_af5b98a28c: T,
     pub k_af76fe5423: T,
     pub k_af9bba298e: T,
-    pub k_afb35aadc2: T,
+    pub k_afa8e57d6a: T,
     pub k_afd4a32be8: T,
     pub k_afebbf2bcb: T,
     pub k_affc9b96c0: T,
     pub k_affe19eb52: T,
     pub k_b001709141: T,
-    pub k_b0447ac049: T,
     pub k_b04bf12520: T,
-    pub k_b083ca6d85: T,
     pub k_b089fef859: T,
-    pub k_b0ba3715b8: T,
     pub k_b0c1aa96af: T,
     pub k_b0e08419c3: T,
     pub k_b121f5fdb8: T,
-    pub k_b12c82ab37: T,
-    pub k_b1970a6644: T,
     pub k_b1e3d58e6f: T,
     pub k_b1e4b5bbea: T,
     pub k_b1e4b6bbea: T,
@@ -2389,25 +2266,18 @@ pub struct Prepared<T> {
     pub k_b510a2966b: T,
     pub k_b545b7bd6f: T,
     pub k_b5740a16a6: T,
-    pub k_b5847ed1ff: T,
     pub k_b5ac12205e: T,
-    pub k_b5c2658ac9: T,
-    pub k_b5c7e7b234: T,
     pub k_b62916c826: T,
     pub k_b69d9a18bb: T,
-    pub k_b6a37c5a97: T,
     pub k_b6b3369303: T,
-    pub k_b6c6ae6029: T,
-    pub k_b6d3af9b3e: T,
-    pub k_b6d79f7313: T,
     pub k_b7078abb1b: T,
     pub k_b7af367183: T,
     pub k_b7b66bcc8a: T,
     pub k_b7ba49eb1e: T,
     pub k_b7ba9daf4f: T,
-    pub k_b7ca1f1aff: T,
     pub k_b7ce92ce5e: T,
     pub k_b7efee8cbe: T,
+    pub k_b8020f98ff: T,
     pub k_b8286a8205: T,
     pub k_b8875fc019: T,
     pub k_b89e571413: T,
@@ -2423,16 +2293,12 @@ pub struct Prepared<T> {
     pub k_b99608cf69: T,
     pub k_b9a5683ef5: T,
     pub k_b9a5693ef5: T,
-    pub k_b9b141c13a: T,
     pub k_b9f6876817: T,
     pub k_ba4b0c0f2a: T,
-    pub k_ba5162b014: T,
     pub k_ba53cbb857: T,
+    pub k_ba709b9694: T,
     pub k_badf058055: T,
     pub k_baff626aec: T,
-    pub k_bb007032fd: T,
-    pub k_bb2de757b6: T,
-    pub k_bb36ffd1ba: T,
     pub k_bb3f0bfd73: T,
     pub k_bb47046e22: T,
     pub k_bbb3b64e48: T,
@@ -2445,46 +2311,36 @@ pub struct Prepared<T> {
     pub k_bcb52a9948: T,
     pub k_bce8c70c01: T,
     pub k_bd49000970: T,
-    pub k_bd55cd0910: T,
     pub k_bd7ebe6940: T,
     pub k_be735d98e8: T,
     pub k_bebd7678d5: T,
     pub k_becbe15cd4: T,
     pub k_beffc258e9: T,
+    pub k_bf1fb06411: T,
     pub k_bf281aed3a: T,
     pub k_bf42d6d8f5: T,
-    pub k_bf45edc148: T,
     pub k_bf4b77373c: T,
     pub k_bfa910da5e: T,
     pub k_bfaf70dc7e: T,
-    pub k_bfd20ba0aa: T,
-    pub k_c056c6f6e1: T,
-    pub k_c0786b1d82: T,
     pub k_c0a45d8e2c: T,
     pub k_c0debce39a: T,
     pub k_c0f55b948d: T,
     pub k_c1310c4c4c: T,
-    pub k_c180c247f8: T,
     pub k_c1a1c57d85: T,
     pub k_c1ba39178c: T,
     pub k_c1d2b135a5: T,
     pub k_c21836681c: T,
     pub k_c228485841: T,
     pub k_c24f7a93c3: T,
-    pub k_c251e9ecac: T,
     pub k_c2f99fc5b0: T,
     pub k_c309b80b05: T,
     pub k_c32001d9a0: T,
     pub k_c322115b91: T,
-    pub k_c3b2f9bd3a: T,
     pub k_c45becde5e: T,
-    pub k_c4882d756c: T,
-    pub k_c5691a7ea0: T,
     pub k_c58409ca4e: T,
     pub k_c585281b03: T,
-    pub k_c58d5f43e2: T,
     pub k_c594f65d25: T,
-    pub k_c66721ae10: T,
+    pub k_c5c1879941: T,
     pub k_c68aef2650: T,
     pub k_c6a27052c5: T,
     pub k_c6c25611f1: T,
@@ -2497,17 +2353,14 @@ pub struct Prepared<T> {
     pub k_c7b8d38b50: T,
     pub k_c7baad06c4: T,
     pub k_c7bf4d2ed2: T,
-    pub k_c8006c6393: T,
     pub k_c80a72bac8: T,
     pub k_c80bd13ca8: T,
     pub k_c8136818e0: T,
     pub k_c82c964138: T,
     pub k_c84e194c4e: T,
     pub k_c90aa725b4: T,
-    pub k_c90ee1ce92: T,
     pub k_c923cea047: T,
     pub k_c94098f1d7: T,
-    pub k_c9696c864a: T,
     pub k_c98ac8503f: T,
     pub k_c9bd514005: T,
     pub k_c9cd70f5d2: T,
@@ -2520,73 +2373,69 @@ pub struct Prepared<T> {
     pub k_cab6997cc5: T,
     pub k_cac95c7341: T,
     pub k_cb053a657b: T,
-    pub k_cb442bf295: T,
+    pub k_cb30a52158: T,
     pub k_cb5099eb9d: T,
-    pub k_cb6f8a0ba2: T,
     pub k_cbb072aa35: T,
     pub k_cbba01ea6d: T,
     pub k_cbd55c470c: T,
     pub k_cbe7dedc1e: T,
     pub k_cc58ce7317: T,
     pub k_cc5a5dd5e7: T,
-    pub k_cc5bd7deb3: T,
-    pub k_ccac329e1f: T,
     pub k_ccb25a089c: T,
+    pub k_ccc0ff7354: T,
     pub k_cce260baf5: T,
     pub k_ccf822679f: T,
     pub k_ccfd0b2331: T,
     pub k_cd15407fdd: T,
     pub k_cd3b1f97bb: T,
     pub k_cd403e1b33: T,
+    pub k_cd816a5291: T,
     pub k_cdbb489b46: T,
     pub k_cdd4fcb3ac: T,
     pub k_cde084462d: T,
-    pub k_cdedec9d55: T,
     pub k_cdf81352c9: T,
     pub k_ce14e2a217: T,
     pub k_ce2b9e7334: T,
     pub k_ce4c011aad: T,
     pub k_ced197b1e7: T,
+    pub k_cf2fc61e5a: T,
     pub k_cf5efc160a: T,
-    pub k_cf89457328: T,
     pub k_cfa167bc36: T,
     pub k_cfd1d9a0e5: T,
     pub k_cff566043d: T,
     pub k_d037191603: T,
-    pub k_d0ef5911d7: T,
     pub k_d106797af4: T,
     pub k_d11d25f13f: T,
-    pub k_d11fea02b4: T,
     pub k_d148c5bb7b: T,
     pub k_d153e5f87d: T,
     pub k_d156511a51: T,
+    pub k_d1ad2e6be1: T,
+    pub k_d211c79ab6: T,
     pub k_d213cca859: T,
+    pub k_d22320afb0: T,
     pub k_d26a3ef2e6: T,
     pub k_d2a0e80843: T,
     pub k_d2b0b01b86: T,
     pub k_d2c77f9d0d: T,
     pub k_d2c7ba618e: T,
-    pub k_d2c902025c: T,
     pub k_d2ded5e7f7: T,
     pub k_d2e0afda98: T,
     pub k_d3266fab5e: T,
     pub k_d326f6e15d: T,
+    pub k_d337de32a8: T,
     pub k_d339073796: T,
     pub k_d352fc8ab7: T,
     pub k_d37bdfb057: T,
     pub k_d3a25ff8c6: T,
-    pub k_d3a51124eb: T,
     pub k_d3c9bf95a2: T,
-    pub k_d403e1c23d: T,
     pub k_d44ca4a70e: T,
+    pub k_d45aa098f4: T,
     pub k_d463c5b5f5: T,
     pub k_d4ba477320: T,
     pub k_d4ba4f1c86: T,
     pub k_d54977f3d3: T,
     pub k_d573211b90: T,
-    pub k_d5829c27c2: T,
     pub k_d59f6019a4: T,
-    pub k_d59fac2a06: T,
     pub k_d5c949a9aa: T,
     pub k_d655d6b010: T,
     pub k_d67d4d2cb4: T,
@@ -2597,23 +2446,22 @@ pub struct Prepared<T> {
     pub k_d7bf50b96f: T,
     pub k_d7c17ac725: T,
     pub k_d7ea2b9ae2: T,
+    pub k_d7f3e4961a: T,
     pub k_d7f8dd455e: T,
     pub k_d7f8de455e: T,
     pub k_d7f8df455e: T,
     pub k_d8115d5851: T,
-    pub k_d81ad48da1: T,
     pub k_d831717a4c: T,
     pub k_d86d8e1b94: T,
     pub k_d8c58ed133: T,
     pub k_d8d7e8618f: T,
+    pub k_d90ad998e3: T,
     pub k_d949d3f2b4: T,
     pub k_d9951ec35c: T,
     pub k_d9ec38ee81: T,
-    pub k_da151876d8: T,
     pub k_da3280c7a8: T,
     pub k_da548824fb: T,
     pub k_da9a3733b1: T,
-    pub k_daa4097083: T,
     pub k_dab7019eab: T,
     pub k_db0c38052d: T,
     pub k_db2075f090: T,
@@ -2624,9 +2472,9 @@ pub struct Prepared<T> {
     pub k_dc842faa79: T,
     pub k_dc897fb4ea: T,
     pub k_dc8c69b7ed: T,
-    pub k_dca7ab2c0e: T,
     pub k_dcb9661508: T,
     pub k_dcd65eb48d: T,
+    pub k_dcda33d7e6: T,
     pub k_dcec73cebe: T,
     pub k_dd1d78b053: T,
     pub k_dd35460ad8: T,
@@ -2653,12 +2501,9 @@ pub struct Prepared<T> {
     pub k_e09b026bb7: T,
     pub k_e09b036bb7: T,
     pub k_e09b056bb7: T,
-    pub k_e09d255ec6: T,
     pub k_e10ee9b018: T,
     pub k_e10eecb018: T,
-    pub k_e15b1d3d06: T,
     pub k_e177b9f696: T,
-    pub k_e178b9ecb3: T,
     pub k_e1f9b41966: T,
     pub k_e1face43c3: T,
     pub k_e20079ad91: T,
@@ -2670,28 +2515,24 @@ pub struct Prepared<T> {
     pub k_e321400b6e: T,
     pub k_e374269d81: T,
     pub k_e3e4fa40e7: T,
-    pub k_e3ee10001e: T,
-    pub k_e3f73c870e: T,
-    pub k_e40900c3e7: T,
     pub k_e41e9f5e95: T,
     pub k_e44522ce54: T,
     pub k_e4543f5a5a: T,
     pub k_e47f961955: T,
     pub k_e4950c9c10: T,
-    pub k_e4c7ca6ad2: T,
     pub k_e533494ede: T,
     pub k_e54ba7289d: T,
     pub k_e55283bc2b: T,
     pub k_e56b843e2d: T,
     pub k_e5e2c07f83: T,
     pub k_e5eb0af87c: T,
-    pub k_e60b7fed4c: T,
     pub k_e62889e57c: T,
     pub k_e65d20aa73: T,
     pub k_e6a2006d3a: T,
+    pub k_e6dc27215d: T,
     pub k_e6de8be0db: T,
     pub k_e6eedf9294: T,
-    pub k_e70e780644: T,
+    pub k_e7077eabc4: T,
     pub k_e7228fd6b6: T,
     pub k_e7b76f0405: T,
     pub k_e7bf594dd2: T,
@@ -2701,12 +2542,11 @@ pub struct Prepared<T> {
     pub k_e81236d8f1: T,
     pub k_e837e575f1: T,
     pub k_e849d3325b: T,
-    pub k_e9801b92fc: T,
+    pub k_e8f334a997: T,
     pub k_e9a1a3038b: T,
     pub k_e9a437ee60: T,
     pub k_e9b36c8fe3: T,
     pub k_e9bb7885f3: T,
-    pub k_ea45958062: T,
     pub k_ea620a55ba: T,
     pub k_ea8226b646: T,
     pub k_ea98a94b6c: T,
@@ -2725,40 +2565,36 @@ pub struct Prepared<T> {
     pub k_ec2c00d293: T,
     pub k_ec3b1cb028: T,
     pub k_ec57fffe06: T,
+    pub k_ec7e5d9139: T,
     pub k_ec9017a76a: T,
     pub k_ecfee8f0da: T,
     pub k_ed0984a74e: T,
     pub k_ed204fc55a: T,
     pub k_ed766c3846: T,
     pub k_ed992f3095: T,
-    pub k_ee06efb315: T,
     pub k_ee1e18824c: T,
     pub k_eeb39407cd: T,
     pub k_ef3a37b3f5: T,
     pub k_ef8061fd5a: T,
     pub k_ef839886a3: T,
-    pub k_efba3e5d6b: T,
     pub k_efc198cd68: T,
     pub k_efc7f699a7: T,
-    pub k_eff8a28c1c: T,
     pub k_f00a3f67fc: T,
+    pub k_f012cb5875: T,
     pub k_f0325770ed: T,
     pub k_f043d2ab64: T,
     pub k_f04e1e8039: T,
     pub k_f08206d58d: T,
-    pub k_f0bbe8f6ff: T,
-    pub k_f0ec86d376: T,
     pub k_f0f6e35da3: T,
     pub k_f0f6e65da3: T,
-    pub k_f0fb85af29: T,
     pub k_f1233814f1: T,
     pub k_f12d728d91: T,
+    pub k_f16a5c10ad: T,
     pub k_f1ab2ce7c8: T,
     pub k_f1b4dc18d6: T,
     pub k_f1bb017477: T,
+    pub k_f1c5188801: T,
     pub k_f1d7aafea2: T,
-    pub k_f1d9fb77f1: T,
-    pub k_f1ddebe173: T,
     pub k_f25430856d: T,
     pub k_f25cb9761f: T,
     pub k_f2a97b65cf: T,
@@ -2769,11 +2605,11 @@ pub struct Prepared<T> {
     pub k_f34411724f: T,
     pub k_f354765a95: T,
     pub k_f38da25d68: T,
+    pub k_f3c81a04fc: T,
     pub k_f3c989c421: T,
     pub k_f3fea40af7: T,
     pub k_f402b1f56c: T,
     pub k_f41070ea3a: T,
-    pub k_f443656504: T,
     pub k_f487876a93: T,
     pub k_f49e780a78: T,
     pub k_f4b9750c6d: T,
@@ -2788,12 +2624,11 @@ pub struct Prepared<T> {
     pub k_f5913f682a: T,
     pub k_f59141682a: T,
     pub k_f5f093b773: T,
-    pub k_f617d7c9f8: T,
     pub k_f6318ded88: T,
     pub k_f649a03ab1: T,
     pub k_f6642ed106: T,
-    pub k_f66ac1397f: T,
-    pub k_f6c3b98000: T,
+    pub k_f6aabe0efd: T,
+    pub k_f6cba02a76: T,
     pub k_f6e3e092ae: T,
     pub k_f6e89442b5: T,
     pub k_f6edbcad74: T,
@@ -2802,25 +2637,19 @@ pub struct Prepared<T> {
     pub k_f72d2878d9: T,
     pub k_f73152cb03: T,
     pub k_f7317ca600: T,
+    pub k_f733929140: T,
     pub k_f7846c87d0: T,
-    pub k_f79660afff: T,
-    pub k_f79b549403: T,
-    pub k_f7b462e43f: T,
     pub k_f85ca64384: T,
-    pub k_f8bad3a8e4: T,
     pub k_f8cc9cbb0b: T,
     pub k_f8e20f25ac: T,
     pub k_f8e48b4373: T,
-    pub k_f8e9bddd7a: T,
     pub k_f8ecac0263: T,
     pub k_f9031d6ceb: T,
+    pub k_f91163e619: T,
     pub k_f97e3826c6: T,
-    pub k_f9c6f75a2c: T,
     pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
-    pub k_fa216a1603: T,
     pub k_fa27aa694d: T,
-    pub k_fa2a67c523: T,
     pub k_fa38934d6a: T,
     pub k_fa73237e99: T,
     pub k_fa839aeab5: T,
@@ -2833,14 +2662,15 @@ pub struct Prepared<T> {
     pub k_fb32128a1f: T,
     pub k_fb5378e657: T,
     pub k_fb748f000d: T,
-    pub k_fbb3698cbd: T,
     pub k_fbb81ad6a7: T,
     pub k_fbca414f61: T,
     pub k_fbef89d92a: T,
     pub k_fc0123f810: T,
     pub k_fc170a97ce: T,
     pub k_fc67a55f27: T,
+    pub k_fc7a3d8807: T,
     pub k_fcfb1d7823: T,
+    pub k_fd580f63ab: T,
     pub k_fd9d96abc6: T,
     pub k_fdb3eb3897: T,
     pub k_fdb850d962: T,
@@ -2850,7 +2680,6 @@ pub struct Prepared<T> {
     pub k_fe45c74e60: T,
     pub k_fe87189fed: T,
     pub k_fe87a1e316: T,
-    pub k_fea2f15878: T,
     pub k_fea6fa2cd8: T,
     pub k_fea8fe7cdc: T,
     pub k_fea8ff7cdc: T,
@@ -2858,8 +2687,6 @@ pub struct Prepared<T> {
     pub k_fee68ce849: T,
     pub k_feeadaae83: T,
     pub k_ff40f6fdd6: T,
-    pub k_ff9dcb5bae: T,
-    pub k_ffc6760d2e: T,
     pub k_ffdcb0f36e: T,
     pub k_ffe5d5bf79: T,
 }
@@ -2871,7 +2698,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1690)
+        write!(f, "Prepared {{ {} values }}", 1517)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2919,28 +2746,168 @@ impl<T: Real> Prepared<T> {
         let ground_damping_d_left = p[39];
         let ground_stiffness_d_right = p[40];
         let ground_damping_d_right = p[41];
-        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
-            * elevation_deg;
+        let h_c6dfa486a3 = -(turret_x);
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_ee22f96f7d = azimuth_deg * h_5249c27cc6;
-        let h_3e7d0c87a8 = h_ee22f96f7d.sin();
-        let h_0664e7193c = h_3e7d0c87a8 * support_half_track;
         let h_838a925fd1 = h_ee22f96f7d.cos();
+        let h_6b344bca4f = h_838a925fd1 * turret_x;
+        let h_e1d292994c = h_6b344bca4f + pivot_x;
+        let h_4fc652bba7 = h_c6dfa486a3 + h_e1d292994c;
+        let k_57ee5b4902 = h_4fc652bba7;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_a4d1a10909 = -(h_6116794c7e);
+        let k_61f34f9216 = h_a4d1a10909;
+        let h_1140a219b9 = k_57ee5b4902 * k_61f34f9216;
+        let h_1749f7ecef = h_c6dfa486a3 + pivot_x;
+        let k_80a1c06539 = h_1749f7ecef;
+        let h_cdaa3ad4fe = k_80a1c06539 * k_80a1c06539;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let k_868a99666f = h_1fee1cc90a;
+        let h_8382a9ed38 = h_cdaa3ad4fe * k_868a99666f;
+        let h_59613e4dc3 = riding_mass * turret_x;
+        let h_1bb87b671a = T::c(3.0) * h_59613e4dc3;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_a573e3b1e2 = T::c(-6.0) * h_8cf89c6b89;
+        let h_c7904128a0 = h_1bb87b671a + h_a573e3b1e2;
+        let h_496cca3b0d = h_c7904128a0 * turret_x;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_d1224c347c = h_71797d61e8 + turret_yaw_inertia;
+        let h_b66beb7635 = T::c(3.0) * h_d1224c347c;
+        let h_1526aae6ec = h_496cca3b0d + h_b66beb7635;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
+        let h_5b31d6cf8e = h_1526aae6ec + h_d3d9e918be;
+        let h_35f1555dbf = T::c(0.3333333333333333) * h_5b31d6cf8e;
+        let k_6f6073edfd = h_35f1555dbf;
+        let h_44443e08cb = h_8382a9ed38 + k_6f6073edfd;
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_0305d1f6d8 = T::c(0.16666666666666666) * h_41c798b6b4;
+        let h_a1b561a869 = -(ramp_length);
+        let h_b65a71107e = h_a1b561a869 + ramp_support;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_daba540661 = h_0305d1f6d8 * h_b2fb01256c;
+        let k_db28baacbb = h_daba540661;
+        let h_461ef910d2 = k_57ee5b4902 * k_db28baacbb;
+        let k_985587a6ca = h_1fee1cc90a;
+        let h_49b46ad9fa = k_57ee5b4902 * k_985587a6ca;
+        let h_4dea65bf41 = T::c(0.375) * h_1fee1cc90a;
+        let k_a27e39a48e = h_4dea65bf41;
+        let h_6d4cce8fe2 = k_57ee5b4902 * k_a27e39a48e;
+        let k_2669d8d9ef = h_1fee1cc90a;
+        let h_7f7b7fb0ba = k_2669d8d9ef * k_57ee5b4902;
+        let k_acb6db2f44 = h_a4d1a10909;
+        let h_898f4e8ed0 = k_80a1c06539 * k_acb6db2f44;
+        let k_5006e1428f = h_4dea65bf41;
+        let h_96bc031560 = k_5006e1428f * k_57ee5b4902;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_cbfb7ccbae = -(h_64aa0f8809);
+        let k_38512c0733 = h_cbfb7ccbae;
+        let h_b7685e86c6 = k_38512c0733 * k_80a1c06539;
+        let h_26b2d3429e = h_8cf89c6b89 * pivot_z;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_77b9dcbcc9 = h_78aa5ab5a7 * h_c6dfa486a3;
+        let h_d0cdf6090e = h_26b2d3429e + h_77b9dcbcc9;
+        let h_632a84557f = -(h_d0cdf6090e);
+        let k_439386dcca = h_632a84557f;
+        let h_a2444f2afc = h_b7685e86c6 + k_439386dcca;
+        let k_edcb508ecc = h_1fee1cc90a;
+        let h_cc3c84e293 = k_57ee5b4902 * k_edcb508ecc;
+        let h_0167ddd611 = h_c6dfa486a3 * riding_mass;
+        let h_2013b37483 = h_0167ddd611 + h_8cf89c6b89;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_e2033605b6 = h_77872a87cf + riding_mass;
+        let h_c30ca896bc = h_e2033605b6 * turret_x;
+        let h_345c148df7 = -(stabilizer_mass);
+        let h_e0d2a46915 = h_345c148df7 * support_d;
+        let h_abc77c7efe = h_0ab7e72840 + h_c30ca896bc + h_e0d2a46915;
+        let h_fb7ba3f8b6 = h_838a925fd1 * h_abc77c7efe;
+        let h_a759713f88 = h_2013b37483 + h_fb7ba3f8b6;
+        let k_672b28d3ba = h_a759713f88;
+        let h_aaadf66579 = h_cc3c84e293 + k_672b28d3ba;
+        let k_f90db8a0b3 = h_4dea65bf41;
+        let h_d4b11aac55 = k_80a1c06539 * k_f90db8a0b3;
+        let k_86de7710ce = h_daba540661;
+        let h_dd7c6e3c4a = k_80a1c06539 * k_86de7710ce;
+        let h_f85dde5574 = T::c(0.3333333333333333) * h_41c798b6b4;
+        let h_c53036643c = h_b2fb01256c * h_f85dde5574;
+        let k_d5633937ff = h_c53036643c;
+        let h_dff0a30b23 = k_57ee5b4902 * k_d5633937ff;
+        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
+            * elevation_deg;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_560c626ffe = h_43bde59b47;
+        let h_ed0348963e = k_560c626ffe * k_80a1c06539;
+        let h_c7018faeb6 = k_57ee5b4902 * k_57ee5b4902;
+        let k_f1fa176377 = h_1fee1cc90a;
+        let h_2489fc77e3 = h_c7018faeb6 * k_f1fa176377;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_78983d3ae0 = T::c(-3.0) * h_5971121d5f * ramp_mass_per_length;
+        let h_d6b165d9f4 = h_78983d3ae0 + h_a4d1a10909;
+        let h_5770443e3c = h_d6b165d9f4 * ramp_length;
+        let h_e65d133a0d = T::c(6.0) * h_59613e4dc3;
+        let h_4c72706550 = h_a573e3b1e2 + h_e65d133a0d;
+        let h_796fbe8a0e = h_4c72706550 * h_6b344bca4f;
+        let h_215f4ff8b6 = T::c(6.0) * h_8cf89c6b89;
+        let h_f43ef83b8f = T::c(-6.0) * riding_mass;
+        let h_f568a3b2b2 = T::c(-3.0) * h_77872a87cf;
+        let h_3ab2521f9b = h_f43ef83b8f + h_f568a3b2b2;
+        let h_23b7fce002 = h_3ab2521f9b * turret_x;
+        let h_837ea068d6 = h_215f4ff8b6 + h_23b7fce002;
+        let h_b0cf3613ab = h_837ea068d6 * turret_x;
+        let h_2545dc7842 = h_796fbe8a0e + h_b0cf3613ab;
+        let h_48a6ff487f = T::c(-3.0) * chassis_roll_inertia;
+        let h_fa1a4e61e3 = support_half_track * support_half_track;
+        let h_44d1ebbffa = h_fa1a4e61e3 * stabilizer_mass;
+        let h_6e8f0000d7 = T::c(-6.0) * h_44d1ebbffa;
+        let h_77c7027acc = support_a * support_a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_757b781cd7 = support_d * support_d;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f4d3a0f4a8 = h_dd98c53862 * h_e2033605b6;
+        let h_4cfc57caf7 = chassis_pitch_inertia + h_f4d3a0f4a8;
+        let h_a528e402c4 = h_2d0863fb02 + h_4cfc57caf7;
+        let h_cfefc5b7ef = T::c(3.0) * h_a528e402c4;
+        let h_1597a7f1c4 = h_48a6ff487f + h_6e8f0000d7 + h_cfefc5b7ef;
+        let h_3e7d0c87a8 = h_ee22f96f7d.sin();
+        let h_582887009c = h_3e7d0c87a8 * h_3e7d0c87a8;
+        let h_28068d8a4d = h_1597a7f1c4 * h_582887009c;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_8fc7a64dd9 = h_0797f68aef + h_c46e96cf7f;
+        let h_23427d88be = chassis_pitch_inertia + h_2d0863fb02 + h_653e6e7365
+            + h_71797d61e8 + h_8fc7a64dd9;
+        let h_7ec8182588 = T::c(-3.0) * h_23427d88be;
+        let h_ce9a48445b = h_28068d8a4d + h_7ec8182588;
+        let h_d19fe3ed78 = h_2545dc7842 + h_ce9a48445b;
+        let h_27e66b1a23 = h_5770443e3c + h_d19fe3ed78;
+        let h_e2f2057417 = T::c(-0.3333333333333333) * h_27e66b1a23;
+        let k_e4c7ca6ad2 = h_e2f2057417;
+        let h_fa4f7316bd = h_2489fc77e3 + k_e4c7ca6ad2;
+        let h_0664e7193c = h_3e7d0c87a8 * support_half_track;
         let h_80431401d9 = h_838a925fd1 * support_a;
         let h_c819560757 = h_0664e7193c + h_80431401d9;
         let h_de7224b09a = -(h_c819560757);
         let k_0001217f95 = h_de7224b09a;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_a1b561a869 = -(ramp_length);
-        let h_b65a71107e = h_a1b561a869 + ramp_support;
-        let h_17e1e99b4e = h_b65a71107e.recip();
         let h_025222eb80 = h_0790dfbda5 * h_17e1e99b4e;
+        let h_04238f17a4 = h_025222eb80 * h_bb9fa26f7c;
+        let h_9881866fbd = T::c(-0.08333333333333333) * h_04238f17a4;
+        let k_0006f61f83 = h_9881866fbd;
         let h_aba9b8dc41 = ramp_support.recip();
-        let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
         let h_61f84ddebb = h_025222eb80 * h_b24bae4b43;
         let h_227cf78477 = T::c(0.16666666666666666) * h_61f84ddebb;
@@ -2975,11 +2942,6 @@ impl<T: Real> Prepared<T> {
         let h_64583edd2a = h_4ec611ead7 * ramp_length;
         let h_70261b61fc = T::c(0.016666666666666666) * h_64583edd2a;
         let k_00c3eaa519 = h_70261b61fc;
-        let h_c6dfa486a3 = -(turret_x);
-        let h_1749f7ecef = h_c6dfa486a3 + pivot_x;
-        let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
-        let h_741554d047 = T::c(-0.75) * h_066ccc30ed;
-        let k_00ee39f391 = h_741554d047;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
         let k_011475adfa = h_7b29504937;
@@ -2990,9 +2952,6 @@ impl<T: Real> Prepared<T> {
         let h_e21eec2f32 = ground_stiffness_a_left * h_1ac8088776;
         let h_9af4807e48 = h_707c3c1036 + h_e21eec2f32;
         let k_012399802a = h_9af4807e48;
-        let h_0167ddd611 = h_c6dfa486a3 * riding_mass;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_2013b37483 = h_0167ddd611 + h_8cf89c6b89;
         let k_014158868d = h_2013b37483;
         let h_606dacf1eb = ground_damping_d_left * h_0c4694df19;
         let h_c8e7995c1a = ground_damping_d_left * h_80542001d9;
@@ -3011,12 +2970,6 @@ impl<T: Real> Prepared<T> {
         let k_01a2dfa606 = h_dce209468f;
         let h_8ce63b7a7c = h_1ac8088776 + h_3ba6c76628;
         let k_01befc25ab = h_8ce63b7a7c;
-        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
-        let h_f85dde5574 = T::c(0.3333333333333333) * h_41c798b6b4;
-        let h_c53036643c = h_b2fb01256c * h_f85dde5574;
         let k_0213a8f729 = h_c53036643c;
         let h_8513d2bca4 = T::c(26.0) * h_1fee1cc90a;
         let h_b560c5814a = T::c(-33.0) * h_9dcd04426b;
@@ -3028,18 +2981,9 @@ impl<T: Real> Prepared<T> {
         let h_4800117ab9 = h_084b96851c * h_3cb93cdf17;
         let h_46fa54fbe1 = T::c(0.016666666666666666) * h_4800117ab9;
         let k_0229b2c1a2 = h_46fa54fbe1;
-        let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
-        let h_f32cd54148 = T::c(-2.0) * pivot_z;
-        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
-        let h_4befd674b8 = h_38c0cf84d2 + h_55eebc20fd;
-        let h_8cced48f45 = h_4befd674b8 * h_b2fb01256c;
-        let h_74be117e90 = T::c(-0.16666666666666666) * h_8cced48f45;
-        let k_02653d2846 = h_74be117e90;
         let h_a44190291d = -(ground_damping_a_left);
         let h_c5a50b79ea = h_a44190291d * h_c819560757;
         let k_0281b4ae22 = h_c5a50b79ea;
-        let h_0305d1f6d8 = T::c(0.16666666666666666) * h_41c798b6b4;
-        let h_daba540661 = h_0305d1f6d8 * h_b2fb01256c;
         let k_029e78e336 = h_daba540661;
         let h_9e3d52daa6 = T::c(0.5) * ground_damping_d_right;
         let k_02b5e04943 = h_9e3d52daa6;
@@ -3049,19 +2993,20 @@ impl<T: Real> Prepared<T> {
         let h_e256f9cc5d = h_4a03a00ef7 + h_d24c15ba0e;
         let h_e948a557f8 = -(h_e256f9cc5d);
         let k_031e110afe = h_e948a557f8;
-        let h_04238f17a4 = h_025222eb80 * h_bb9fa26f7c;
-        let h_9881866fbd = T::c(-0.08333333333333333) * h_04238f17a4;
         let k_032574d636 = h_9881866fbd;
         let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
         let k_032fd33f53 = h_4865638e11;
         let h_bff48ea939 = T::c(-0.03333333333333333) * h_64583edd2a;
         let k_0332652db6 = h_bff48ea939;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_0337e8d0f3 = h_5043f15532;
-        let k_036e94b562 = h_74be117e90;
-        let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
-        let k_037826bb7a = h_30aedd7e67;
+        let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
+        let h_4befd674b8 = h_38c0cf84d2 + h_55eebc20fd;
+        let h_f194c95f93 = T::c(-0.16666666666666666) * h_b2fb01256c;
+        let h_07539831b3 = h_4befd674b8 * h_f194c95f93;
+        let k_036e94b562 = h_07539831b3;
         let h_3f10c1f2c4 = T::c(-0.008333333333333333) * h_4800117ab9;
         let k_037bdca088 = h_3f10c1f2c4;
         let h_7bd940dc30 = h_3e7d0c87a8 * turret_x;
@@ -3077,31 +3022,13 @@ impl<T: Real> Prepared<T> {
         let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
         let h_e6e0d54da3 = h_42ee60aacf * h_79f724e5af;
         let k_03b5f66876 = h_e6e0d54da3;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_367da36714 = -(h_0aad632840);
-        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
-        let h_5a09020ec7 = h_838a925fd1 * h_df4771bc26;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_e2033605b6 = h_77872a87cf + riding_mass;
-        let h_8a2d171712 = h_838a925fd1 * h_e2033605b6;
-        let h_bf02c50133 = -(riding_mass);
-        let h_5a1073a39d = h_8a2d171712 + h_bf02c50133;
-        let h_fc048ac4f0 = h_5a1073a39d * turret_x;
-        let h_9cc085d1de = h_8cf89c6b89 + h_fc048ac4f0;
-        let h_591992cf49 = T::c(-1.0) + h_838a925fd1;
-        let h_9954485753 = h_591992cf49 * turret_x;
-        let h_35984a0981 = h_9954485753 + pivot_x;
-        let h_b3acc62bc6 = h_1fee1cc90a * h_35984a0981;
-        let h_cdcbd7dbf5 = h_5a09020ec7 + h_9cc085d1de + h_b3acc62bc6;
-        let k_03cd25e58a = h_cdcbd7dbf5;
+        let h_e6a21aad08 = h_1fee1cc90a * h_4fc652bba7;
+        let h_344f00a8d4 = h_a759713f88 + h_e6a21aad08;
+        let k_03cd25e58a = h_344f00a8d4;
         let k_040dfa93ff = h_daba540661;
-        let h_e2a5cf2cc2 = T::c(-0.16666666666666666) * h_04238f17a4;
-        let k_041197eb86 = h_e2a5cf2cc2;
-        let h_fa1a4e61e3 = support_half_track * support_half_track;
+        let k_0410541983 = h_bff48ea939;
         let h_053f9873be = -(h_fa1a4e61e3);
         let h_84beb696a5 = ground_stiffness_d_left * h_053f9873be;
-        let h_757b781cd7 = support_d * support_d;
         let h_ade1e1daa4 = ground_stiffness_d_left * h_757b781cd7;
         let h_a397ddd7be = h_84beb696a5 + h_ade1e1daa4;
         let h_024981e301 = h_3e7d0c87a8 * h_a397ddd7be;
@@ -3117,51 +3044,37 @@ impl<T: Real> Prepared<T> {
         let h_9ee70312c4 = h_6116794c7e * h_aba9b8dc41;
         let h_23c5c4cc05 = T::c(-0.275) * h_9ee70312c4;
         let k_042f094376 = h_23c5c4cc05;
-        let h_e06828c376 = h_5043f15532 * pivot_z;
-        let k_0469eaef1a = h_e06828c376;
-        let k_04bcc32102 = h_e2a5cf2cc2;
+        let h_07988d776a = h_6116794c7e * pivot_z;
+        let h_49694d9b9c = T::c(0.5) * h_07988d776a;
+        let k_0469eaef1a = h_49694d9b9c;
         let h_83b8a1ecd0 = -(ground_stiffness_d_right);
         let k_04c9dbc4f8 = h_83b8a1ecd0;
         let h_36be9d3df0 = T::c(-0.275) * h_6116794c7e;
         let k_04cd4ee2ca = h_36be9d3df0;
         let h_2bfb94f217 = support_a * support_half_track;
         let h_8cac6afc3d = h_2bfb94f217 * h_67c22fc0ad;
+        let h_8e24fb2da2 = h_77c7027acc * h_838a925fd1;
+        let h_168f79eaa2 = ground_stiffness_a_left * h_8e24fb2da2;
+        let h_b646aaa391 = -(h_838a925fd1);
+        let h_fab555df65 = ground_stiffness_a_left * h_fa1a4e61e3;
+        let h_365185d25d = h_b646aaa391 * h_fab555df65;
         let h_4578f1667b = T::c(2.0) * support_a;
         let h_d61c8cbefe = h_0664e7193c * h_4578f1667b;
         let h_8cc0e9e4f9 = ground_stiffness_a_left * h_d61c8cbefe;
-        let h_4cf7c7a6f3 = ground_stiffness_a_left * h_053f9873be;
-        let h_77c7027acc = support_a * support_a;
-        let h_86a5bfef20 = ground_stiffness_a_left * h_77c7027acc;
-        let h_fd4ea103b6 = h_4cf7c7a6f3 + h_86a5bfef20;
-        let h_95bd390366 = h_838a925fd1 * h_fd4ea103b6;
-        let h_ee8dc410a4 = h_8cc0e9e4f9 + h_95bd390366;
-        let h_8e440c0d0f = h_3e7d0c87a8 * h_ee8dc410a4;
-        let h_9f8a368aa2 = h_8cac6afc3d + h_8e440c0d0f;
-        let k_04fde899c4 = h_9f8a368aa2;
+        let h_270619bd50 = h_168f79eaa2 + h_365185d25d + h_8cc0e9e4f9;
+        let h_d99e450c5e = h_270619bd50 * h_3e7d0c87a8;
+        let h_6ad2933c6d = h_8cac6afc3d + h_d99e450c5e;
+        let k_04fde899c4 = h_6ad2933c6d;
         let k_0515e97079 = h_daba540661;
-        let h_03229c8bd9 = T::c(0.16666666666666666) * h_04238f17a4;
-        let k_058d03efbd = h_03229c8bd9;
-        let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
-        let k_05ad3cc069 = h_792752d985;
         let h_53a1e30a2b = ground_damping_a_right * h_1ac8088776;
         let h_67c29bac14 = ground_damping_a_right * h_3ba6c76628;
         let h_7ee1aaffde = h_53a1e30a2b + h_67c29bac14;
         let k_05cd42325d = h_7ee1aaffde;
         let k_05f8574967 = h_daba540661;
+        let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_0619431fe2 = h_792752d985;
-        let h_129669949c = T::c(3.0) * pivot_x;
-        let h_c8f1a16a3c = T::c(-3.0) * turret_x;
-        let h_ba524e338c = h_129669949c + h_c8f1a16a3c;
-        let h_f3495c27df = h_9dcd04426b * h_ba524e338c;
-        let h_b383e1c80b = T::c(2.0) * turret_x;
-        let h_f333e14148 = T::c(-2.0) * pivot_x;
-        let h_b79b5f70ef = h_b383e1c80b + h_f333e14148;
-        let h_fe208ea246 = h_1fee1cc90a * h_b79b5f70ef;
-        let h_8a25d22c65 = h_f3495c27df + h_fe208ea246;
-        let h_c6b2984f95 = h_8a25d22c65 * h_b2fb01256c;
-        let h_eef989612f = T::c(-0.3333333333333333) * h_c6b2984f95;
-        let k_0690f171dc = h_eef989612f;
         let k_06b75c8d51 = h_c53036643c;
+        let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
         let h_674ab0c415 = h_066ccc30ed + h_2013b37483;
         let h_1d88cca549 = T::c(2.0) * h_674ab0c415;
         let k_06bd50fe1a = h_1d88cca549;
@@ -3178,23 +3091,28 @@ impl<T: Real> Prepared<T> {
         let h_dbda359092 = h_41c798b6b4 * h_b2fb01256c;
         let h_f43ac0265a = T::c(0.6666666666666666) * h_dbda359092;
         let k_070a1b4249 = h_f43ac0265a;
-        let k_073392500f = h_792752d985;
         let k_074ee08426 = h_674ab0c415;
         let h_6cf4e9f181 = h_0664e7193c * stabilizer_mass;
         let h_85b6764e3e = h_80542001d9 * stabilizer_mass;
         let h_54f166a221 = h_6cf4e9f181 + h_85b6764e3e;
         let h_126bb5841f = T::c(-0.5) * h_54f166a221;
         let k_0758dd5511 = h_126bb5841f;
-        let h_b77fa2d52e = T::c(0.16666666666666666) * h_8cced48f45;
-        let k_0780d2d501 = h_b77fa2d52e;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
-        let h_46dd0c38d5 = T::c(-0.16666666666666666) * h_c6b2984f95;
-        let k_07ac312844 = h_46dd0c38d5;
+        let h_129669949c = T::c(3.0) * pivot_x;
+        let h_c8f1a16a3c = T::c(-3.0) * turret_x;
+        let h_ba524e338c = h_129669949c + h_c8f1a16a3c;
+        let h_f3495c27df = h_9dcd04426b * h_ba524e338c;
+        let h_b383e1c80b = T::c(2.0) * turret_x;
+        let h_f333e14148 = T::c(-2.0) * pivot_x;
+        let h_b79b5f70ef = h_b383e1c80b + h_f333e14148;
+        let h_fe208ea246 = h_1fee1cc90a * h_b79b5f70ef;
+        let h_8a25d22c65 = h_f3495c27df + h_fe208ea246;
+        let h_05cc097735 = h_8a25d22c65 * h_f194c95f93;
+        let k_07ac312844 = h_05cc097735;
+        let k_082c8586bf = h_daba540661;
         let k_0837cb1ab5 = h_43bde59b47;
         let k_0837ce1ab5 = h_daba540661;
         let k_083ea53694 = h_3e7d0c87a8;
-        let k_086506ebc2 = h_46dd0c38d5;
         let h_9aa765f4b5 = ground_stiffness_a_left * h_80431401d9;
         let h_e87bf0910b = ground_stiffness_a_left * h_0664e7193c;
         let h_dd8d35eeb9 = h_9aa765f4b5 + h_e87bf0910b;
@@ -3212,8 +3130,6 @@ impl<T: Real> Prepared<T> {
         let k_0892c63a17 = h_b267fd1a54;
         let h_02773fd3db = T::c(-0.55) * h_9ee70312c4;
         let k_08aff70f53 = h_02773fd3db;
-        let h_bb513e3944 = h_1749f7ecef * h_5043f15532;
-        let k_08bfc15502 = h_bb513e3944;
         let h_ab03ea6aa6 = ground_stiffness_d_left * h_80542001d9;
         let h_e879823276 = ground_stiffness_d_left * h_0c4694df19;
         let h_b33d5ae260 = h_ab03ea6aa6 + h_e879823276;
@@ -3221,12 +3137,12 @@ impl<T: Real> Prepared<T> {
         let k_08e8e62bed = h_2192bcdeb0;
         let h_ee5d95c35f = -(ground_stiffness_a_right);
         let k_09152d7937 = h_ee5d95c35f;
-        let k_091ceb4763 = h_bff48ea939;
         let h_1819933b4b = T::c(0.2357142857142857) * h_1fee1cc90a;
         let k_09317192f2 = h_1819933b4b;
-        let k_0956c2ad60 = h_30aedd7e67;
         let k_097ef2c603 = h_daba540661;
+        let h_03229c8bd9 = T::c(0.16666666666666666) * h_04238f17a4;
         let k_09be0c5172 = h_03229c8bd9;
+        let k_09e476b937 = h_36be9d3df0;
         let h_65e9bf6606 = ground_stiffness_d_right * h_fa1a4e61e3;
         let h_5b2552a301 = ground_stiffness_d_right * h_053f9873be;
         let h_b34676ba57 = ground_stiffness_d_right * h_757b781cd7;
@@ -3277,6 +3193,7 @@ impl<T: Real> Prepared<T> {
         let k_0acd647afd = h_1c0eb6a959;
         let h_f8742e0ea0 = h_b24bae4b43 * h_f85dde5574;
         let k_0aebaf86b2 = h_f8742e0ea0;
+        let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
         let k_0af23a9044 = h_30aedd7e67;
         let k_0af8be3f88 = h_bff48ea939;
         let k_0b0030fd16 = h_5043f15532;
@@ -3303,10 +3220,8 @@ impl<T: Real> Prepared<T> {
         let h_04d5412b0f = h_6819a3b82d + h_8e2484f1bb;
         let h_b603917a24 = -(h_04d5412b0f);
         let k_0ba47c53e9 = h_b603917a24;
-        let h_4dea65bf41 = T::c(0.375) * h_1fee1cc90a;
         let h_a9be48a29f = h_4dea65bf41 * pivot_z;
         let k_0bb59720dd = h_a9be48a29f;
-        let k_0c08942603 = h_792752d985;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
@@ -3319,35 +3234,31 @@ impl<T: Real> Prepared<T> {
         let h_225734decc = T::c(-2.0) * gravity;
         let h_95db367490 = h_1fee1cc90a * h_225734decc;
         let h_87f8210214 = h_158992f1cb + h_95db367490;
-        let h_f194c95f93 = T::c(-0.16666666666666666) * h_b2fb01256c;
         let h_777f05a5dc = h_87f8210214 * h_f194c95f93;
         let k_0c1768a99f = h_777f05a5dc;
         let k_0c285652fa = h_daba540661;
         let k_0c588a483b = h_ee5d95c35f;
         let h_754d895749 = T::c(0.5) * ground_stiffness_a_right;
         let k_0c5a68c1ec = h_754d895749;
-        let k_0c6fc417e6 = h_e2a5cf2cc2;
         let k_0c8f3d63a9 = h_2a77c5a555;
-        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
         let h_b4b6a7f18a = T::c(-0.375) * h_64aa0f8809;
         let k_0cbb1bbd23 = h_b4b6a7f18a;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
+        let h_91531c1d4b = T::c(0.75) * h_1fee1cc90a;
+        let k_0d7bf74700 = h_91531c1d4b;
         let k_0dc29e2dd7 = h_36be9d3df0;
-        let h_0083bfb883 = T::c(0.06666666666666667) * h_64583edd2a;
-        let k_0df68e75ef = h_0083bfb883;
         let h_2308d47442 = -(h_9af4807e48);
         let k_0e078d1b65 = h_2308d47442;
         let k_0e078ff66c = h_43bde59b47;
         let h_c3d3a49455 = T::c(0.5) * ground_stiffness_d_right;
         let k_0e0ce38c53 = h_c3d3a49455;
         let k_0e1d288d80 = h_67c22fc0ad;
-        let k_0e2e223249 = h_0083bfb883;
         let k_0e5bcb7d24 = h_8ce63b7a7c;
-        let h_d3bcb65c9c = T::c(0.16666666666666666) * h_c6b2984f95;
-        let k_0e7f318b94 = h_d3bcb65c9c;
+        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
+        let h_dff8589eca = h_37c75d0421 * h_8a25d22c65;
+        let k_0e7f318b94 = h_dff8589eca;
         let k_0ea873ecdf = h_b603917a24;
-        let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
         let h_445ac66ced = ramp_section_modulus.recip();
         let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
@@ -3366,31 +3277,22 @@ impl<T: Real> Prepared<T> {
         let h_dd50cc9a6a = h_028188f412 * h_b2fb01256c;
         let h_fc3e6c00ca = T::c(0.008333333333333333) * h_dd50cc9a6a;
         let k_0f850ae6c5 = h_fc3e6c00ca;
-        let h_371f48d314 = T::c(-3.0) * pivot_x;
-        let h_58f6fea3a9 = T::c(-3.0) * h_838a925fd1;
-        let h_fa261122d5 = T::c(3.0) + h_58f6fea3a9;
-        let h_6c1f062e28 = h_fa261122d5 * turret_x;
-        let h_3519702f51 = h_371f48d314 + h_6c1f062e28;
-        let h_14647bb36d = h_3519702f51 * h_9dcd04426b;
-        let h_45b443cda4 = T::c(2.0) * pivot_x;
-        let h_51468f38a0 = T::c(2.0) * h_838a925fd1;
-        let h_77be75e47e = T::c(-2.0) + h_51468f38a0;
-        let h_6baf15153d = h_77be75e47e * turret_x;
-        let h_d95c45d277 = h_45b443cda4 + h_6baf15153d;
-        let h_a52588484d = h_1fee1cc90a * h_d95c45d277;
-        let h_c7c2cddd4e = h_14647bb36d + h_a52588484d;
-        let h_14631c6a69 = h_c7c2cddd4e * h_fe6ec723d9;
-        let k_0ff60e4db5 = h_14631c6a69;
+        let h_55718d8669 = T::c(2.0) * h_e1d292994c;
+        let h_84353743fb = T::c(-2.0) * turret_x;
+        let h_d7a9147109 = h_55718d8669 + h_84353743fb;
+        let h_4489089230 = h_1fee1cc90a * h_d7a9147109;
+        let h_325f8de941 = T::c(-3.0) * h_e1d292994c;
+        let h_540136efbd = T::c(3.0) * turret_x;
+        let h_fe89162d1c = h_325f8de941 + h_540136efbd;
+        let h_af516a65ab = h_9dcd04426b * h_fe89162d1c;
+        let h_fbd92d10f0 = h_4489089230 + h_af516a65ab;
+        let h_7f01868d01 = h_fbd92d10f0 * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_7f01868d01;
         let k_109345ba4e = turret_torsion_stiffness;
-        let h_d11d730cc5 = T::c(0.08333333333333333) * h_04238f17a4;
-        let k_10a1f8f0ae = h_d11d730cc5;
         let k_10d9cc227e = h_a9be48a29f;
         let k_1123be06d2 = h_9881866fbd;
-        let h_ff414a5c8d = T::c(-0.3333333333333333) * h_8cced48f45;
-        let k_1153187a33 = h_ff414a5c8d;
         let h_ac66fe9a7d = -(h_dd8d35eeb9);
         let k_115e62c7a4 = h_ac66fe9a7d;
-        let k_11b2c22017 = h_03229c8bd9;
         let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
         let h_7b7defd9ee = gravity * h_4f59b373c5;
         let k_11d88e0130 = h_7b7defd9ee;
@@ -3404,29 +3306,24 @@ impl<T: Real> Prepared<T> {
         let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
         let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
         let k_135cd0a268 = h_defaf12507;
+        let h_e2a5cf2cc2 = T::c(-0.16666666666666666) * h_04238f17a4;
         let k_137987ac7d = h_e2a5cf2cc2;
-        let k_13b32e1ad1 = h_e2a5cf2cc2;
+        let k_13b79c9b56 = h_fc3e6c00ca;
         let h_95af5d52d8 = T::c(-0.16666666666666666) * h_61f84ddebb;
         let k_13e907f7b8 = h_95af5d52d8;
-        let h_ab67d1512a = T::c(-0.75) * h_c7010e2ec1;
-        let k_14131c2e79 = h_ab67d1512a;
+        let k_1401bf0fbd = pivot_z;
         let h_eacda66108 = h_0305d1f6d8 * h_b24bae4b43;
         let k_1473ea3476 = h_eacda66108;
         let k_148e07b072 = h_30aedd7e67;
-        let k_14c6b99675 = h_03229c8bd9;
         let h_0309f9b2f3 = ground_stiffness_a_right * h_0c4694df19;
         let h_11544a8702 = ground_stiffness_a_right * h_80431401d9;
         let h_bccc97dcba = h_0309f9b2f3 + h_11544a8702;
         let h_d2ec550e64 = -(h_bccc97dcba);
         let k_14dfa484ea = h_d2ec550e64;
-        let k_14e1fe17ac = h_30aedd7e67;
         let k_14f0f2b024 = h_e256f9cc5d;
         let h_2f19ee1425 = T::c(-2.0) * h_8cf89c6b89;
-        let h_59613e4dc3 = riding_mass * turret_x;
         let h_2326e3fbf0 = h_2f19ee1425 + h_59613e4dc3;
         let h_17838b15f8 = h_2326e3fbf0 * turret_x;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_71797d61e8 = h_42f2602eec * riding_mass;
         let h_0d7f950da8 = h_17838b15f8 + h_71797d61e8;
         let h_17f65e57bd = h_f333e14148 + turret_x;
         let h_3d01055f82 = h_17f65e57bd * turret_x;
@@ -3439,8 +3336,6 @@ impl<T: Real> Prepared<T> {
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_5edc8c90e6 = h_02e55d5bc1 * h_17e1e99b4e * h_9ffefc4aa0;
         let k_152656c4a9 = h_5edc8c90e6;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
         let h_e46a885902 = T::c(-0.16666666666666666) * h_d3d9e918be;
         let k_1534a57df9 = h_e46a885902;
         let h_ba3f23eca9 = T::c(0.16666666666666666) * h_d3d9e918be;
@@ -3448,26 +3343,21 @@ impl<T: Real> Prepared<T> {
         let h_aee7163c04 = -(h_aa33badc80);
         let k_156bab6e3e = h_aee7163c04;
         let k_156f7f1d15 = h_bccc97dcba;
-        let h_694ef9aa2a = T::c(0.75) * h_066ccc30ed;
-        let k_157d07ebf8 = h_694ef9aa2a;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_35f9f3e806 = h_053f9873be * stabilizer_mass;
         let h_99b158ddc2 = h_2738090a83 + h_35f9f3e806;
         let h_b25f6a837f = h_3e7d0c87a8 * h_99b158ddc2;
+        let h_0aad632840 = stabilizer_mass * support_d;
         let h_2a40ece2f5 = h_0aad632840 * h_3ba6c76628;
         let h_b62e3b8282 = T::c(2.0) * h_2a40ece2f5;
         let h_2f3b290b58 = h_b25f6a837f + h_b62e3b8282;
         let h_1d28fceb27 = h_2f3b290b58 * h_3e7d0c87a8;
-        let h_345c148df7 = -(stabilizer_mass);
         let h_e64068d6ac = h_345c148df7 * h_757b781cd7;
         let h_e6db09537a = h_1d28fceb27 + h_e64068d6ac;
         let h_379f5390ef = T::c(-0.25) * h_e6db09537a;
         let k_15877f2bcf = h_379f5390ef;
-        let h_c266dd4f69 = h_1749f7ecef * h_43bde59b47;
-        let k_15c69dd447 = h_c266dd4f69;
+        let k_158c57d52f = h_07539831b3;
         let h_0c59177c40 = T::c(-0.016666666666666666) * h_4800117ab9;
         let k_15d128e63f = h_0c59177c40;
-        let k_15f64f8447 = h_74be117e90;
         let k_15fcaa0c13 = h_2a77c5a555;
         let k_1647d56a60 = h_9af4807e48;
         let h_54525e1173 = -(h_3ba6c76628);
@@ -3476,8 +3366,8 @@ impl<T: Real> Prepared<T> {
         let k_168f9c996f = h_7701b6d90c;
         let h_0104f1ce72 = T::c(0.275) * h_6116794c7e;
         let k_16b5bb50fc = h_0104f1ce72;
-        let h_4ec3dc90f7 = T::c(0.3333333333333333) * h_8cced48f45;
-        let k_16daef1b0c = h_4ec3dc90f7;
+        let h_0b8589ed25 = T::c(0.3333333333333333) * h_4befd674b8 * h_b2fb01256c;
+        let k_16daef1b0c = h_0b8589ed25;
         let k_16fc0ceeba = h_83b8a1ecd0;
         let h_b0be25204b = T::c(0.3333333333333333) * h_61f84ddebb;
         let k_1712cfb11c = h_b0be25204b;
@@ -3493,16 +3383,14 @@ impl<T: Real> Prepared<T> {
         let k_1736e53fa6 = h_2f71a40019;
         let k_1740882b8d = h_bccc97dcba;
         let k_176487c677 = h_2afb669cb9;
-        let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
-        let k_176dd99f61 = h_835a26ae05;
+        let h_d11d730cc5 = T::c(0.08333333333333333) * h_04238f17a4;
         let k_176f65469b = h_d11d730cc5;
         let k_17985ae66c = h_2bedf4cce7;
         let h_5165983eac = -(ground_stiffness_d_left);
         let k_179c2cffa7 = h_5165983eac;
-        let k_17a8057c88 = h_d11d730cc5;
         let k_17dd4c9e7a = h_a44190291d;
-        let h_dda6d7a030 = T::c(0.375) * h_066ccc30ed;
-        let k_17fd5639f6 = h_dda6d7a030;
+        let h_97d1aee53b = h_1749f7ecef * h_4dea65bf41;
+        let k_17fd5639f6 = h_97d1aee53b;
         let k_1885a5dc6b = h_46fa54fbe1;
         let h_8f216343b0 = h_3ba6c76628 * h_4578f1667b;
         let h_d17d14bf5b = ground_damping_a_right * h_8f216343b0;
@@ -3517,7 +3405,6 @@ impl<T: Real> Prepared<T> {
         let h_fc3f44fcdf = h_bc71db7a05 + h_fe2c802c71;
         let k_18c9141f96 = h_fc3f44fcdf;
         let k_191d0de7be = h_4c0de50d04;
-        let k_1926a00cc4 = h_bff48ea939;
         let h_0b202cdda9 = ground_stiffness_a_right * h_513145bb64;
         let h_8806b5ae49 = ground_stiffness_a_right * h_8f216343b0;
         let h_0ca2b050fa = ground_stiffness_a_right * h_77c7027acc;
@@ -3540,7 +3427,8 @@ impl<T: Real> Prepared<T> {
         let k_198266bbb6 = h_976408dd70;
         let k_198d08370b = h_fc3e6c00ca;
         let k_19c6a83237 = h_6116794c7e;
-        let k_1a732436b9 = h_e2a5cf2cc2;
+        let h_9ce85bfb65 = T::c(0.4714285714285714) * h_1fee1cc90a;
+        let k_1a760c6ac0 = h_9ce85bfb65;
         let h_47d8ba04d1 = ground_stiffness_a_right * h_fa1a4e61e3;
         let h_1968ac153e = h_47d8ba04d1 + h_4b10b77434;
         let h_4371990799 = T::c(0.5) * h_1968ac153e;
@@ -3549,16 +3437,18 @@ impl<T: Real> Prepared<T> {
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_ef83ce0899 = h_a2506fd98d * h_a6d6f77c49;
         let k_1b072af1c6 = h_ef83ce0899;
+        let h_fd29d31163 = h_757b781cd7 * h_838a925fd1;
+        let h_555cc69ef2 = ground_stiffness_d_left * h_fd29d31163;
         let h_1d879e599d = h_0664e7193c * h_2be58a67af;
         let h_6c1d757dfc = ground_stiffness_d_left * h_1d879e599d;
-        let h_aee6ba7f57 = h_838a925fd1 * h_a397ddd7be;
-        let h_f12c5f889b = h_6c1d757dfc + h_aee6ba7f57;
-        let h_1ddbc2b648 = h_3e7d0c87a8 * h_f12c5f889b;
+        let h_7aff251450 = h_b646aaa391 * h_ba4c96defe;
+        let h_e5625e9f40 = h_555cc69ef2 + h_6c1d757dfc + h_7aff251450;
+        let h_1d283ca4b0 = h_3e7d0c87a8 * h_e5625e9f40;
         let h_48eac0c880 = support_d * support_half_track;
         let h_5ea62cf80a = ground_stiffness_d_left * h_48eac0c880;
-        let h_8228bb279f = h_1ddbc2b648 + h_5ea62cf80a;
-        let h_cbb8fa6f02 = -(h_8228bb279f);
-        let k_1b2045e2b4 = h_cbb8fa6f02;
+        let h_2ea9e0e5f3 = h_1d283ca4b0 + h_5ea62cf80a;
+        let h_05821c95a4 = -(h_2ea9e0e5f3);
+        let k_1b2045e2b4 = h_05821c95a4;
         let h_7b5538fcbf = carriage_mass * gravity;
         let h_c9d142b208 = carriage_z + cm_height;
         let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
@@ -3580,43 +3470,27 @@ impl<T: Real> Prepared<T> {
         let h_f7f80f4437 = ground_stiffness_a_right * h_3ba6c76628;
         let h_683176ee59 = h_0822698921 + h_f7f80f4437;
         let k_1c8302661b = h_683176ee59;
-        let k_1cc728e74b = h_d11d730cc5;
-        let k_1d1bc5aeda = h_f9c73b9136;
+        let k_1d1bc5aeda = h_0d7f950da8;
         let h_5567f419ad = h_3ba6c76628 * stabilizer_mass;
         let h_80afdb1316 = h_14926bf5bd + h_5567f419ad;
         let h_de7962c9f5 = T::c(0.5) * h_80afdb1316;
         let k_1d668f8049 = h_de7962c9f5;
         let k_1d8a065dbb = h_4dea65bf41;
-        let h_ef4af8166a = T::c(3.0) * h_838a925fd1;
-        let h_fdd4960824 = T::c(-3.0) + h_ef4af8166a;
-        let h_ad2ad90424 = h_fdd4960824 * turret_x;
-        let h_679d3cf35a = h_129669949c + h_ad2ad90424;
-        let h_5b16529e71 = h_679d3cf35a * h_9dcd04426b;
-        let h_c438fbc99a = T::c(-2.0) * h_838a925fd1;
-        let h_c6122ae835 = T::c(2.0) + h_c438fbc99a;
-        let h_b994729345 = h_c6122ae835 * turret_x;
-        let h_364a3646f1 = h_b994729345 + h_f333e14148;
-        let h_5c259c999b = h_1fee1cc90a * h_364a3646f1;
-        let h_da6c12bf2c = h_5b16529e71 + h_5c259c999b;
-        let h_61b4b45dfd = T::c(-0.3333333333333333) * h_b2fb01256c * h_da6c12bf2c;
-        let k_1d9296dc30 = h_61b4b45dfd;
-        let k_1da195b7fa = h_e2a5cf2cc2;
         let h_69ca79d154 = h_1fee1cc90a + riding_mass;
         let k_1de5bd8b0b = h_69ca79d154;
         let k_1df281e642 = h_0c59177c40;
-        let h_c13546df7c = T::c(-0.3333333333333333) * h_04238f17a4;
-        let k_1eaeaaf8c7 = h_c13546df7c;
-        let k_1ec8fde20c = h_03229c8bd9;
+        let h_6806489c03 = T::c(0.3333333333333333) * h_d3d9e918be;
+        let k_1e1cc2b370 = h_6806489c03;
         let k_1eec231cb0 = h_2a77c5a555;
-        let k_1f3613593a = h_dda6d7a030;
+        let k_1f3613593a = h_97d1aee53b;
         let k_1f84a8bcf8 = h_792752d985;
         let h_7ae3d6ebe6 = -(h_2bfb94f217);
-        let h_0dca3165b5 = h_5c39a0d662 * h_838a925fd1;
-        let h_d61239395e = h_0dca3165b5 + h_d61c8cbefe;
-        let h_88f39cadaf = h_3e7d0c87a8 * h_d61239395e;
-        let h_a48b7cedd8 = h_7ae3d6ebe6 + h_88f39cadaf;
-        let h_201b9f9c80 = h_a44190291d * h_a48b7cedd8;
-        let k_1fb9e64a63 = h_201b9f9c80;
+        let h_e76e5c95a8 = h_b646aaa391 * h_fa1a4e61e3;
+        let h_4bd839218b = h_8e24fb2da2 + h_d61c8cbefe + h_e76e5c95a8;
+        let h_f72bf3b026 = h_3e7d0c87a8 * h_4bd839218b;
+        let h_f9c6de5972 = h_7ae3d6ebe6 + h_f72bf3b026;
+        let h_d1c0f7815e = h_a44190291d * h_f9c6de5972;
+        let k_1fb9e64a63 = h_d1c0f7815e;
         let h_81b9ed4b42 = -(h_27d9517b5c * h_aba9b8dc41);
         let k_1ff87a3f33 = h_81b9ed4b42;
         let h_2301d60e2f = gravity * h_5043f15532;
@@ -3629,18 +3503,18 @@ impl<T: Real> Prepared<T> {
         let h_a84d9233f8 = ground_damping_d_right * h_80542001d9;
         let h_88c202e4da = h_706ee1bf63 + h_a84d9233f8;
         let k_20c403b3b2 = h_88c202e4da;
-        let k_20c62fc3d7 = h_e2a5cf2cc2;
         let h_30c7e18eff = T::c(0.008333333333333333) * h_4800117ab9;
         let k_20c9fb051e = h_30c7e18eff;
         let h_09d6aaee50 = ground_damping_d_left * h_9bbe20fdc1;
         let h_a5d215c695 = h_09d6aaee50 + h_e60d916d93;
         let h_d4f78c9940 = T::c(-0.5) * h_a5d215c695;
         let k_20cbca2856 = h_d4f78c9940;
-        let h_13baa787a6 = ground_damping_a_left * h_a48b7cedd8;
-        let k_20cda9f3c9 = h_13baa787a6;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let k_20e0fc7ec2 = h_9dbe4ca36b;
+        let h_2618b4d5a8 = ground_damping_a_left * h_f9c6de5972;
+        let k_20cda9f3c9 = h_2618b4d5a8;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
+        let k_20e0fc7ec2 = h_334b2f8871;
         let k_20f6ba19a7 = h_02773fd3db;
         let k_214b63dab7 = h_1819933b4b;
         let h_6792a618a1 = T::c(2.0) * h_c7010e2ec1;
@@ -3649,47 +3523,43 @@ impl<T: Real> Prepared<T> {
         let h_bce79dd568 = h_b95aa9880d * h_fe6ec723d9;
         let k_217480078f = h_bce79dd568;
         let k_21855c11cf = h_45eb917f09;
-        let k_219c8aa81a = h_d11d730cc5;
         let h_11ed46ae7d = ground_stiffness_d_right * h_0664e7193c;
         let h_ece8cb6e69 = ground_stiffness_d_right * h_80542001d9;
         let h_822b1bf777 = h_11ed46ae7d + h_ece8cb6e69;
         let k_21b0873a93 = h_822b1bf777;
-        let k_224a54449d = h_9881866fbd;
         let k_226efd1311 = h_227cf78477;
         let h_1a3ae1dac2 = ground_damping_a_right * h_80431401d9;
         let h_79c873631c = ground_damping_a_right * h_0c4694df19;
         let h_1547fcdc37 = h_1a3ae1dac2 + h_79c873631c;
         let h_10f7cac538 = -(h_1547fcdc37);
         let k_22ae6e592c = h_10f7cac538;
-        let h_582887009c = h_3e7d0c87a8 * h_3e7d0c87a8;
         let h_8c4fb4d38a = T::c(0.5) * h_582887009c;
         let h_f73e785105 = chassis_pitch_inertia * h_8c4fb4d38a;
         let k_22c2274076 = h_f73e785105;
-        let k_22cda6e72c = h_792752d985;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_d7dbf548f9 = h_c1d8ee4036 * h_f0ab53e620;
         let k_236196e27b = h_d7dbf548f9;
-        let k_237526f754 = h_792752d985;
         let k_2376346169 = h_1819933b4b;
         let h_77af79752f = gravity * h_c7010e2ec1;
-        let h_ed4a788427 = -(gravity);
-        let h_71c8559fca = h_0aad632840 * h_ed4a788427;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_9285cce14e = h_0b22b51638 * h_e2033605b6;
+        let h_5959ce0e06 = gravity * h_e0d2a46915;
         let h_ee1c6d9a92 = gravity * h_0ab7e72840;
-        let h_74434217e8 = h_71c8559fca + h_ee1c6d9a92;
-        let h_917fb55294 = gravity * h_77872a87cf;
-        let h_ae4f6383d2 = h_5e862e711c + h_917fb55294;
-        let h_fd740f7cb0 = h_ae4f6383d2 * turret_x;
-        let h_b3c60b60fb = h_74434217e8 + h_fd740f7cb0;
-        let h_d5b92667e3 = h_3e7d0c87a8 * h_b3c60b60fb;
-        let h_75b91474d1 = h_77af79752f + h_d5b92667e3;
-        let k_23782f07bd = h_75b91474d1;
+        let h_f8de70bc7f = h_5959ce0e06 + h_ee1c6d9a92;
+        let h_e04b22655a = h_9285cce14e + h_f8de70bc7f;
+        let h_daf7f026bf = h_3e7d0c87a8 * h_e04b22655a;
+        let h_7b30b53d10 = h_77af79752f + h_daf7f026bf;
+        let k_23782f07bd = h_7b30b53d10;
         let k_2378abda8e = h_fecee984c8;
-        let h_e4bd843e37 = h_1749f7ecef * h_6116794c7e;
-        let k_238e81bd25 = h_e4bd843e37;
-        let k_23ab72d291 = h_30aedd7e67;
-        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
-        let h_bf62b07fdd = h_37c75d0421 * h_da6c12bf2c;
-        let k_2400e3688c = h_bf62b07fdd;
+        let h_4e8ffa6647 = T::c(-2.0) * h_e1d292994c;
+        let h_7cbdb258ce = h_4e8ffa6647 + h_b383e1c80b;
+        let h_87bb1b34d3 = h_1fee1cc90a * h_7cbdb258ce;
+        let h_2954180b0e = T::c(3.0) * h_e1d292994c;
+        let h_9077b0f82d = h_2954180b0e + h_c8f1a16a3c;
+        let h_c0d62154ed = h_9077b0f82d * h_9dcd04426b;
+        let h_961dfaf80e = h_87bb1b34d3 + h_c0d62154ed;
+        let h_e3e74ea28b = h_37c75d0421 * h_961dfaf80e;
+        let k_2400e3688c = h_e3e74ea28b;
         let k_2405b708b6 = h_838a925fd1;
         let k_242ec39273 = h_30aedd7e67;
         let h_522f8af5c4 = h_5043f15532 * h_7bd940dc30;
@@ -3703,47 +3573,40 @@ impl<T: Real> Prepared<T> {
         let k_244e63b195 = h_442555e257;
         let h_5c00ac70fb = T::c(0.5) * ground_stiffness_d_left;
         let k_24533faa16 = h_5c00ac70fb;
+        let k_245cae540a = h_fc3e6c00ca;
         let k_246a4ca02a = h_5165983eac;
         let k_24ad0a4bb0 = h_1819933b4b;
         let k_24b6de609c = h_e2a5cf2cc2;
         let k_24ba1e860b = h_822b1bf777;
         let k_24c4809a6d = h_7ee1aaffde;
-        let k_25102d9292 = h_0083bfb883;
         let k_251b290039 = h_c53036643c;
         let k_252de7c9ec = h_442555e257;
         let k_2532af80ff = h_c53036643c;
         let h_a249893082 = -(h_88c202e4da);
         let k_25467f6d1a = h_a249893082;
         let k_2571253cf7 = h_02773fd3db;
-        let h_730d63819f = -(ground_damping_d_right);
-        let h_8fbdcf0c19 = h_48eac0c880 * h_730d63819f;
-        let h_62e6cffe8c = ground_damping_d_right * h_053f9873be;
-        let h_be0141014e = ground_damping_d_right * h_757b781cd7;
-        let h_0e3c34223b = h_62e6cffe8c + h_be0141014e;
-        let h_9a1a43de5b = h_0e3c34223b * h_838a925fd1;
+        let h_082f7c699c = ground_damping_d_right * h_fa1a4e61e3;
+        let h_19ca44eade = h_082f7c699c * h_b646aaa391;
+        let h_62c1cc207a = ground_damping_d_right * h_fd29d31163;
         let h_b100b6f3b5 = h_0664e7193c * h_4582f5667b;
         let h_d9a2f871de = ground_damping_d_right * h_b100b6f3b5;
-        let h_be012b014d = h_9a1a43de5b + h_d9a2f871de;
-        let h_cb300325c3 = h_3e7d0c87a8 * h_be012b014d;
-        let h_d89377d0f4 = h_8fbdcf0c19 + h_cb300325c3;
-        let h_0c75b66fa6 = -(h_d89377d0f4);
-        let k_258e676cc0 = h_0c75b66fa6;
-        let k_25a86f39ac = h_9881866fbd;
+        let h_11c6066c75 = h_19ca44eade + h_62c1cc207a + h_d9a2f871de;
+        let h_572c4d8e16 = h_11c6066c75 * h_3e7d0c87a8;
+        let h_730d63819f = -(ground_damping_d_right);
+        let h_8fbdcf0c19 = h_48eac0c880 * h_730d63819f;
+        let h_d722eed7e7 = h_572c4d8e16 + h_8fbdcf0c19;
+        let h_f56332de44 = -(h_d722eed7e7);
+        let k_258e676cc0 = h_f56332de44;
         let k_25aeb18550 = h_5e862e711c;
-        let h_aaaa6d31a9 = h_838a925fd1 * riding_mass;
-        let h_39a177dfaf = gravity * h_aaaa6d31a9;
-        let h_e8e7ed3894 = gravity * h_bf02c50133;
-        let h_4953dbd7cf = h_39a177dfaf + h_e8e7ed3894;
-        let h_e3ae574404 = h_4953dbd7cf * turret_x;
-        let h_45a0d3e7e0 = h_875ef1f1d0 + h_e3ae574404;
-        let k_25aeb28550 = h_45a0d3e7e0;
+        let h_25e1b7eead = h_5e862e711c * h_6b344bca4f;
+        let h_714f271475 = h_25e1b7eead + h_45eb917f09;
+        let k_25aeb28550 = h_714f271475;
         let k_25cd1bf394 = h_4865638e11;
         let k_25d60b5114 = h_8ce63b7a7c;
         let k_25fe795489 = h_2a77c5a555;
         let k_2601cf9c47 = h_de7224b09a;
         let k_2636980f5b = h_d2ec550e64;
-        let k_265befa7be = h_f9c73b9136;
-        let k_2660ef181c = h_d11d730cc5;
+        let k_265befa7be = h_0d7f950da8;
         let h_9611157378 = h_54d6940b01 * support_d;
         let h_bc4c41850a = h_3ba6c76628 + h_9611157378;
         let k_266c69c55f = h_bc4c41850a;
@@ -3753,10 +3616,11 @@ impl<T: Real> Prepared<T> {
         let h_f0a3dd95d0 = h_1007638959 + h_bc71db7a05;
         let h_a2dc0272fb = -(h_f0a3dd95d0);
         let k_269cee9e1b = h_a2dc0272fb;
-        let k_2706a5d9d5 = h_dda6d7a030;
+        let k_2706a5d9d5 = h_97d1aee53b;
         let h_72f1e842be = h_4f59b373c5 * pivot_z;
         let k_272d16b82d = h_72f1e842be;
-        let k_27543dbab2 = h_b77fa2d52e;
+        let h_abbe452a97 = h_37c75d0421 * h_4befd674b8;
+        let k_27543dbab2 = h_abbe452a97;
         let k_2782e972b6 = h_2a77c5a555;
         let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
         let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
@@ -3764,31 +3628,28 @@ impl<T: Real> Prepared<T> {
         let k_27a089f96c = h_db3f4ffc83;
         let h_4d8f56f781 = T::c(0.375) * h_7a402b5b5c;
         let k_27d14ba757 = h_4d8f56f781;
-        let k_27daab6978 = h_e2a5cf2cc2;
         let k_27de0d1d94 = h_0104f1ce72;
         let k_282e0b39c0 = h_2a77c5a555;
-        let h_6a2b677f66 = T::c(-0.6666666666666666) * h_d3d9e918be;
-        let k_283ffe828f = h_6a2b677f66;
-        let k_2844d13888 = h_30aedd7e67;
         let h_d4a2f056f2 = T::c(-0.1875) * h_7a402b5b5c;
         let k_284b2c91b3 = h_d4a2f056f2;
         let h_632dc6ff37 = T::c(0.5) * h_f0a3dd95d0;
         let k_284c7bd1c7 = h_632dc6ff37;
-        let k_285006d636 = h_03229c8bd9;
         let k_285b354373 = h_7b29504937;
         let k_28bd749b92 = h_c53036643c;
         let k_28e4510dcc = h_838a925fd1;
         let k_28e4515da7 = h_de7224b09a;
         let k_2909121e50 = h_7b29504937;
         let k_29278fafd7 = h_674ab0c415;
-        let h_0a2d9bd5db = -(h_35984a0981);
-        let h_41e30dfb6e = h_0a2d9bd5db * h_c7010e2ec1;
-        let k_295259f580 = h_41e30dfb6e;
-        let k_295671f3f7 = h_03229c8bd9;
-        let h_540136efbd = T::c(3.0) * turret_x;
+        let h_d39d45bc4d = h_1749f7ecef * turret_x;
+        let h_eb54f13e8e = h_838a925fd1 * h_dd98c53862;
+        let h_6463ef4975 = h_d39d45bc4d + h_eb54f13e8e;
+        let h_838aafb3ce = h_1fee1cc90a * h_54d6940b01;
+        let h_c9c12ca5d3 = h_6463ef4975 * h_838aafb3ce;
+        let k_295259f580 = h_c9c12ca5d3;
+        let h_371f48d314 = T::c(-3.0) * pivot_x;
         let h_e820fa95a4 = h_371f48d314 + h_540136efbd;
         let h_66989b5360 = h_9dcd04426b * h_e820fa95a4;
-        let h_84353743fb = T::c(-2.0) * turret_x;
+        let h_45b443cda4 = T::c(2.0) * pivot_x;
         let h_3ad0515e7b = h_45b443cda4 + h_84353743fb;
         let h_e50f939e37 = h_1fee1cc90a * h_3ad0515e7b;
         let h_251f840563 = h_66989b5360 + h_e50f939e37;
@@ -3801,8 +3662,8 @@ impl<T: Real> Prepared<T> {
         let h_3344a2d466 = T::c(-0.6666666666666666) * h_8f95cdda4e;
         let k_29f5fb96e0 = h_3344a2d466;
         let k_2a0a44eca5 = h_43bde59b47;
-        let k_2a238f623c = h_bff48ea939;
         let k_2a4344698b = h_aa1e184f9f;
+        let k_2a5ba57bf6 = h_4dea65bf41;
         let h_f0a2f24517 = h_1749f7ecef * h_4f59b373c5;
         let k_2a5ec41127 = h_f0a2f24517;
         let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
@@ -3810,30 +3671,23 @@ impl<T: Real> Prepared<T> {
         let h_0b7d2fcd12 = h_084b96851c * h_de44692ffb;
         let h_013d63e8f7 = T::c(0.05) * h_0b7d2fcd12;
         let k_2a6b32409e = h_013d63e8f7;
-        let k_2a819ce9cb = h_e2a5cf2cc2;
+        let k_2a8352e106 = h_9881866fbd;
         let k_2a86b2f597 = h_b267fd1a54;
         let k_2ad718bc98 = h_04d5412b0f;
-        let h_44d1ebbffa = h_fa1a4e61e3 * stabilizer_mass;
         let h_f7193c1509 = T::c(-2.0) * h_2a40ece2f5;
         let h_0b0d3ee518 = h_b25f6a837f + h_f7193c1509;
         let h_88192ca590 = h_0b0d3ee518 * h_3e7d0c87a8;
         let h_b6b57bc9bd = h_44d1ebbffa + h_88192ca590;
         let h_297a3e9961 = T::c(0.25) * h_b6b57bc9bd;
         let k_2af5b3cb72 = h_297a3e9961;
-        let k_2b0a19427e = h_b3acc62bc6;
-        let k_2b1aa241b9 = h_30aedd7e67;
-        let h_75de32a03a = T::c(-0.4714285714285714) * h_1fee1cc90a;
-        let k_2b950b7bfa = h_75de32a03a;
+        let k_2b0a19427e = h_e6a21aad08;
         let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
         let k_2bdb3dbd6d = h_8aefc886e9;
-        let h_65c08e37da = T::c(-0.016666666666666666) * h_dd50cc9a6a;
-        let k_2c038544e4 = h_65c08e37da;
         let k_2c33712de4 = h_fc3e6c00ca;
         let k_2c38195d18 = h_5043f15532;
         let h_112149f8c0 = -(h_7ee1aaffde);
         let k_2c488c34b6 = h_112149f8c0;
         let k_2c8bbb9709 = h_bc4c41850a;
-        let k_2c8f6a8087 = h_0083bfb883;
         let k_2c9c3c1f07 = h_b33d5ae260;
         let k_2cab1c06eb = h_aa1e184f9f;
         let k_2cd6034175 = h_ac66fe9a7d;
@@ -3849,7 +3703,6 @@ impl<T: Real> Prepared<T> {
         let k_2e056e3df0 = h_0099c43a37;
         let k_2e16a1c829 = h_7b29504937;
         let k_2e1a0f9b65 = h_30c7e18eff;
-        let k_2e23562c04 = h_d3bcb65c9c;
         let h_dee5e73394 = h_41913e95a6 + h_513145bb64;
         let h_ff02e982a5 = ground_damping_a_left * h_dee5e73394;
         let h_c70d7d8d8a = T::c(-0.5) * h_ff02e982a5;
@@ -3857,65 +3710,70 @@ impl<T: Real> Prepared<T> {
         let k_2e6f224370 = h_4f59b373c5;
         let h_23078aef22 = h_a6d6f77c49 * h_b95aa9880d;
         let k_2e71951ca2 = h_23078aef22;
-        let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
         let k_2ec39a70f0 = h_0fe7073868;
         let k_2ec852ff75 = h_8aefc886e9;
         let k_2f4baf2fbc = h_fecee984c8;
         let k_2fb5d2e862 = h_d11d730cc5;
         let k_2fe7452e23 = h_9881866fbd;
-        let k_30223aeb78 = h_0c75b66fa6;
+        let k_30223aeb78 = h_f56332de44;
         let k_3065f10fc2 = h_9af4807e48;
-        let k_3072e0bdc7 = h_46dd0c38d5;
+        let k_3068fabefc = h_daba540661;
+        let k_3072e0bdc7 = h_05cc097735;
         let h_16d21ae2eb = ground_stiffness_a_left * h_65a4622b39;
+        let h_4cf7c7a6f3 = ground_stiffness_a_left * h_053f9873be;
+        let h_86a5bfef20 = ground_stiffness_a_left * h_77c7027acc;
+        let h_fd4ea103b6 = h_4cf7c7a6f3 + h_86a5bfef20;
         let h_73485b8025 = h_3e7d0c87a8 * h_fd4ea103b6;
         let h_d69d03719c = h_16d21ae2eb + h_73485b8025;
         let h_b340634735 = h_3e7d0c87a8 * h_d69d03719c;
-        let h_fab555df65 = ground_stiffness_a_left * h_fa1a4e61e3;
         let h_a8a4173369 = h_b340634735 + h_fab555df65;
         let h_f42091aec2 = -(h_a8a4173369);
         let k_307ab4f2e3 = h_f42091aec2;
-        let k_30c9774ace = h_74be117e90;
+        let k_30c9774ace = h_07539831b3;
+        let k_30cf2a94ca = h_defaf12507;
         let h_71d65b4e5a = girder_arm * h_838a925fd1;
         let h_cc97cce4d4 = girder_damping * h_71d65b4e5a;
         let k_3104709fac = h_cc97cce4d4;
+        let k_3109c12297 = h_5043f15532;
         let k_311033cf4a = h_daba540661;
         let h_c821649182 = T::c(0.5) * ground_stiffness_a_left;
         let k_311df48e92 = h_c821649182;
-        let h_41fdb95d00 = T::c(0.016666666666666666) * h_dd50cc9a6a;
-        let k_31373dc83c = h_41fdb95d00;
         let k_3156deef06 = h_2bedf4cce7;
         let h_069b5184e2 = h_2bfb94f217 * h_345c148df7;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_0dcc7f14ce = h_130d0bbd52 + h_35f9f3e806;
-        let h_2fcce43d8d = h_0dcc7f14ce * h_838a925fd1;
+        let h_09f14a6e01 = h_838a925fd1 * stabilizer_mass;
+        let h_4a4379940b = h_09f14a6e01 * h_77c7027acc;
+        let h_654fd8b678 = h_44d1ebbffa * h_b646aaa391;
+        let h_4cdeb41f24 = h_4a4379940b + h_654fd8b678;
         let h_1c4cae19a8 = h_0664e7193c * h_0ab7e72840;
         let h_82055f0bd6 = T::c(2.0) * h_1c4cae19a8;
-        let h_71004b275e = h_2fcce43d8d + h_82055f0bd6;
-        let h_41e5f772e3 = h_3e7d0c87a8 * h_71004b275e;
-        let h_f2b371816b = h_069b5184e2 + h_41e5f772e3;
-        let h_224f7899a1 = T::c(-0.5) * h_f2b371816b;
-        let k_3168c60e00 = h_224f7899a1;
-        let k_32096d6830 = h_74be117e90;
+        let h_2f04ded308 = h_4cdeb41f24 + h_82055f0bd6;
+        let h_20714ae68c = h_2f04ded308 * h_3e7d0c87a8;
+        let h_bbe6b796b2 = h_069b5184e2 + h_20714ae68c;
+        let h_6a826c3983 = T::c(-0.5) * h_bbe6b796b2;
+        let k_3168c60e00 = h_6a826c3983;
+        let k_32096d6830 = h_07539831b3;
         let k_3228d4fa80 = h_e121d97fec;
         let k_327f62d76e = h_36be9d3df0;
-        let k_328873d9ea = h_e06828c376;
+        let k_328873d9ea = h_49694d9b9c;
         let k_331bd4e1cb = h_4dea65bf41;
         let h_35183e41da = h_0664e7193c * h_2bd48e67af;
         let h_156ac62a2e = ground_damping_a_right * h_35183e41da;
-        let h_2c5f326ab5 = h_5183cd4f5b * h_838a925fd1;
-        let h_cc9a71677b = h_156ac62a2e + h_2c5f326ab5;
-        let h_6f592ac3d7 = h_3e7d0c87a8 * h_cc9a71677b;
+        let h_1d0e9c8b44 = h_1007638959 * h_b646aaa391;
+        let h_8e2a49455f = ground_damping_a_right * h_8e24fb2da2;
+        let h_79c33d63a4 = h_156ac62a2e + h_1d0e9c8b44 + h_8e2a49455f;
+        let h_9bcf2da1e2 = h_3e7d0c87a8 * h_79c33d63a4;
         let h_9ccfc91d01 = ground_damping_a_right * h_2bfb94f217;
-        let h_cba1adccbd = h_6f592ac3d7 + h_9ccfc91d01;
-        let h_1f0cf6bbce = -(h_cba1adccbd);
-        let k_33373ea130 = h_1f0cf6bbce;
+        let h_772b517d57 = h_9bcf2da1e2 + h_9ccfc91d01;
+        let h_d90b213757 = -(h_772b517d57);
+        let k_33373ea130 = h_d90b213757;
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_3d025d373e = h_8e27811ffa * h_9ffefc4aa0;
         let h_eb07039ae1 = h_3d025d373e + h_e5dce690ee;
         let k_333bfd77eb = h_eb07039ae1;
         let h_c6415a8127 = T::c(0.5) * ground_damping_a_left;
         let k_338363a0e4 = h_c6415a8127;
+        let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
         let k_33935512b5 = h_835a26ae05;
         let h_9c57153ca8 = -(h_7228565c2c);
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
@@ -3924,13 +3782,11 @@ impl<T: Real> Prepared<T> {
         let h_1356244f60 = h_607b696390 + h_dceaca17ea;
         let h_57df6dbd81 = T::c(-0.5) * h_1356244f60;
         let k_33c535b19d = h_57df6dbd81;
+        let k_33d4085413 = h_4dea65bf41;
         let h_97e8cc78d4 = h_35f8ad207f * h_6116794c7e;
-        let h_9af0677761 = h_35984a0981 * h_97e8cc78d4;
-        let k_33ea046ccc = h_9af0677761;
+        let h_92ba099cbd = h_4fc652bba7 * h_97e8cc78d4;
+        let k_33ea046ccc = h_92ba099cbd;
         let k_3442d82aa0 = h_e121d97fec;
-        let k_347109be7e = h_41fdb95d00;
-        let h_de89c2bc16 = h_0a2d9bd5db * h_6116794c7e;
-        let k_34a5f8cbaf = h_de89c2bc16;
         let h_ef4147a03d = girder_stiffness * h_71d65b4e5a;
         let k_34cfeafecf = h_ef4147a03d;
         let h_729f1b17e2 = T::c(0.6666666666666666) * h_8f95cdda4e;
@@ -3948,8 +3804,8 @@ impl<T: Real> Prepared<T> {
         let k_367d45323f = h_8aefc886e9;
         let k_36ae57ddd6 = h_d9edcc0730;
         let k_36ddef2e2f = h_daba540661;
-        let k_373b11c34f = h_46dd0c38d5;
-        let k_373bf017e7 = h_d3bcb65c9c;
+        let k_373b11c34f = h_05cc097735;
+        let k_373bf017e7 = h_dff8589eca;
         let k_37615aa7e9 = h_04d5412b0f;
         let k_377f32ee22 = h_10f7cac538;
         let h_0a261b1230 = -(h_b96cf0865b);
@@ -3959,12 +3815,13 @@ impl<T: Real> Prepared<T> {
         let h_1dcf3567f3 = T::c(0.25) * h_02b6b4c449;
         let k_37f22363c6 = h_1dcf3567f3;
         let h_89f1059eac = ground_stiffness_a_right * h_2bfb94f217;
-        let h_6231a3d7a9 = h_60092932ad * h_838a925fd1;
         let h_802fd93c80 = ground_stiffness_a_right * h_35183e41da;
-        let h_7078a071d9 = h_6231a3d7a9 + h_802fd93c80;
-        let h_c9a92a432e = h_3e7d0c87a8 * h_7078a071d9;
-        let h_35a48a2f6c = h_89f1059eac + h_c9a92a432e;
-        let k_38393ce6e4 = h_35a48a2f6c;
+        let h_8287c54fce = h_47d8ba04d1 * h_b646aaa391;
+        let h_c29a41784c = ground_stiffness_a_right * h_8e24fb2da2;
+        let h_199710cdf3 = h_802fd93c80 + h_8287c54fce + h_c29a41784c;
+        let h_fc2709fec5 = h_199710cdf3 * h_3e7d0c87a8;
+        let h_8c805944b8 = h_89f1059eac + h_fc2709fec5;
+        let k_38393ce6e4 = h_8c805944b8;
         let h_0d748e21c6 = -(h_1356244f60);
         let k_3847a33c15 = h_0d748e21c6;
         let h_1f0c1b08e1 = h_3ba6c76628 * h_730d63819f;
@@ -3972,25 +3829,19 @@ impl<T: Real> Prepared<T> {
         let h_332846e9cb = h_1f0c1b08e1 + h_32c29e46eb;
         let h_bbbecf19a1 = -(h_332846e9cb);
         let k_384f200a22 = h_bbbecf19a1;
-        let h_6806489c03 = T::c(0.3333333333333333) * h_d3d9e918be;
-        let k_38b49f2f73 = h_6806489c03;
-        let k_38baf1472f = h_65c08e37da;
         let h_f8a050f3d9 = chassis_pitch_inertia * h_c1d8ee4036;
         let k_38c30b8667 = h_f8a050f3d9;
         let k_38cafe6c1b = h_6e34d6fde1;
         let k_39098f191b = h_0c59177c40;
-        let k_391730b990 = h_c13546df7c;
         let k_39266f8ab3 = h_1819933b4b;
         let k_394dd85d3d = h_d2ec550e64;
-        let k_39a3e71b53 = h_dda6d7a030;
-        let h_a4d1a10909 = -(h_6116794c7e);
-        let h_81308bec9d = h_0cd9a327c8 * h_a4d1a10909;
-        let k_39aa5af02e = h_81308bec9d;
+        let h_d63c57834b = -(h_830205adbd);
+        let k_39aa5af02e = h_d63c57834b;
         let k_39d71e8fdd = h_36be9d3df0;
         let k_3a0809f59d = h_5043f15532;
-        let k_3a452fe3f1 = h_ff414a5c8d;
         let k_3aaed6918f = h_2bedf4cce7;
         let k_3ac7595aa8 = h_2e5225029f;
+        let k_3b05ef3d45 = h_d11d730cc5;
         let h_37847bcd5b = -(ground_damping_a_right);
         let k_3b2062efb5 = h_37847bcd5b;
         let h_55aee657c9 = -(h_0ee5199a68);
@@ -3999,19 +3850,15 @@ impl<T: Real> Prepared<T> {
         let k_3bb0b188c1 = h_daba540661;
         let h_57de490db5 = T::c(-0.6666666666666666) * h_dbda359092;
         let k_3bb7aba5a9 = h_57de490db5;
-        let k_3c00d1896f = h_e2a5cf2cc2;
         let k_3c05cf45da = h_2f71a40019;
-        let h_c30ca896bc = h_e2033605b6 * turret_x;
-        let h_5c43ef6616 = h_c30ca896bc + h_df4771bc26;
-        let h_20959a3738 = h_3e7d0c87a8 * h_5c43ef6616;
-        let h_90d0043602 = h_20959a3738 + h_c7010e2ec1;
-        let h_016c805b56 = -(h_90d0043602);
-        let k_3c13ea5d87 = h_016c805b56;
+        let h_5b0d82e44c = h_3e7d0c87a8 * h_abc77c7efe;
+        let h_8db1c6836e = h_5b0d82e44c + h_c7010e2ec1;
+        let h_6788dd67a0 = -(h_8db1c6836e);
+        let k_3c13ea5d87 = h_6788dd67a0;
         let k_3c2e64d13d = h_daba540661;
         let k_3c6ce8acd5 = h_5043f15532;
-        let h_87f6d8d77e = h_35984a0981 * h_4f59b373c5;
-        let k_3c87be4a47 = h_87f6d8d77e;
-        let k_3cce247ac5 = h_bff48ea939;
+        let h_0fffd7fbb6 = h_4f59b373c5 * h_4fc652bba7;
+        let k_3c87be4a47 = h_0fffd7fbb6;
         let k_3cf658c5b4 = h_36be9d3df0;
         let h_0de07d8383 = h_5b80f0e186 * pivot_z;
         let h_52fbb5f104 = T::c(2.0) * h_64aa0f8809;
@@ -4022,76 +3869,63 @@ impl<T: Real> Prepared<T> {
         let k_3d69fe317a = h_6116794c7e;
         let k_3d8d04f017 = h_daba540661;
         let k_3da9a49b3f = h_6806489c03;
-        let k_3dbad55486 = h_dda6d7a030;
-        let k_3dbe6dac0d = h_0083bfb883;
+        let k_3dbad55486 = h_97d1aee53b;
         let h_2b1a8a985f = ramp_lateral_area_moment * ramp_modulus;
         let h_d16e7331ff = h_dcc9016816.recip();
         let h_623ebb6ea5 = h_d16e7331ff * ramp_damping;
         let h_f0bc9892ba = h_2b1a8a985f * h_623ebb6ea5;
         let h_2364878b08 = T::c(3.0) * h_f0bc9892ba;
         let k_3e4a3d2f16 = h_2364878b08;
-        let k_3ed5afef49 = h_792752d985;
         let k_3ee77940b8 = h_e46a885902;
-        let k_3f4a545736 = h_d3bcb65c9c;
-        let k_3f5055cd49 = h_835a26ae05;
+        let k_3efe9684c4 = h_daba540661;
+        let k_3f4a545736 = h_dff8589eca;
         let h_e231e6d1f0 = T::c(-0.375) * h_2d68f0464a;
         let k_3f506f60a2 = h_e231e6d1f0;
         let k_3f61178f32 = h_37847bcd5b;
-        let k_3f6cd70c76 = h_792752d985;
         let k_3f77b349c3 = h_afdb3899f9;
-        let h_e8ddbeffcb = T::c(-2.0) * h_f9c73b9136;
-        let k_3fa5660be7 = h_e8ddbeffcb;
-        let k_3fad6e7858 = h_6806489c03;
-        let h_094fe030c6 = h_35984a0981 * h_5043f15532;
-        let k_3feb833930 = h_094fe030c6;
+        let h_35e2cd07d8 = T::c(-2.0) * h_0d7f950da8;
+        let k_3fa5660be7 = h_35e2cd07d8;
         let h_73bacde357 = h_7bd940dc30 * riding_mass;
         let h_cc6bfb4538 = h_73bacde357 + h_c7010e2ec1;
         let h_bc254fe86a = -(h_cc6bfb4538);
         let k_3ffb1967c3 = h_bc254fe86a;
-        let h_26f4aaf980 = h_aaaa6d31a9 + h_bf02c50133;
-        let h_366744dc03 = h_26f4aaf980 * turret_x;
-        let h_0df838f575 = h_366744dc03 + h_8cf89c6b89;
-        let h_c017845c74 = h_0df838f575 + h_b3acc62bc6;
-        let k_3ffb1b67c3 = h_c017845c74;
+        let h_b773fb990a = h_6b344bca4f * riding_mass;
+        let h_9f552eafaa = h_2013b37483 + h_b773fb990a;
+        let h_368bf4fc11 = h_9f552eafaa + h_e6a21aad08;
+        let k_3ffb1b67c3 = h_368bf4fc11;
         let k_3ffb1c67c3 = h_69ca79d154;
         let k_3ffcc0a028 = h_5165983eac;
         let k_4033756c56 = h_70261b61fc;
         let k_4039faa73c = h_c94d981927;
         let h_c7eb7f97c4 = T::c(0.375) * h_2d68f0464a;
         let k_40a02344ba = h_c7eb7f97c4;
+        let k_40a2d0d7c4 = h_4dea65bf41;
         let k_411b4bf2f4 = h_b4b6a7f18a;
         let h_36fa6c2663 = h_3e7d0c87a8 * h_838a925fd1;
         let h_cd0209c29b = chassis_roll_inertia * h_36fa6c2663;
         let k_411ca0e708 = h_cd0209c29b;
+        let k_411ea07466 = h_30aedd7e67;
         let h_7704138b94 = ground_damping_d_left * h_48eac0c880;
         let h_44874227ea = ground_damping_d_left * h_1d879e599d;
-        let h_bacfb537da = h_838a925fd1 * h_e86ea80b11;
-        let h_da959fcb89 = h_44874227ea + h_bacfb537da;
-        let h_7a474f8541 = h_3e7d0c87a8 * h_da959fcb89;
-        let h_fd6cb9a94a = h_7704138b94 + h_7a474f8541;
-        let h_c4d2d491fc = -(h_fd6cb9a94a);
-        let k_412fef5196 = h_c4d2d491fc;
-        let h_461e6fe0c8 = h_35984a0981 * h_4dea65bf41;
-        let k_413145a3be = h_461e6fe0c8;
-        let k_4131c5b3a2 = h_d3bcb65c9c;
+        let h_5dc49cfa17 = ground_damping_d_left * h_fd29d31163;
+        let h_d0dd5d27c1 = h_065b8c3cd8 * h_b646aaa391;
+        let h_fe4a8f0f33 = h_44874227ea + h_5dc49cfa17 + h_d0dd5d27c1;
+        let h_fa68fe1ab4 = h_3e7d0c87a8 * h_fe4a8f0f33;
+        let h_5a5c7468b5 = h_7704138b94 + h_fa68fe1ab4;
+        let h_c95be36deb = -(h_5a5c7468b5);
+        let k_412fef5196 = h_c95be36deb;
         let h_deedda7570 = -(h_1fee1cc90a);
         let h_17699b4622 = h_9dcd04426b + h_deedda7570;
         let h_b73ccda401 = h_084b96851c * h_17699b4622;
         let h_e63d0b6ae3 = T::c(0.5) * h_b73ccda401;
         let k_4154006055 = h_e63d0b6ae3;
-        let k_417886f1f2 = h_bff48ea939;
-        let h_f674d48aca = T::c(-0.008333333333333333) * h_dd50cc9a6a;
-        let k_41a2f18f86 = h_f674d48aca;
-        let k_41e076365c = h_0083bfb883;
+        let k_41c52847ce = h_43bde59b47;
         let k_4207acf4a1 = h_2301d60e2f;
         let k_424629a60d = h_bff48ea939;
-        let k_424b439936 = h_d3bcb65c9c;
+        let k_424b439936 = h_dff8589eca;
         let k_4283d603a8 = h_cc97cce4d4;
         let k_428ec0dcc5 = h_3f10c1f2c4;
         let k_42bfc7392a = h_bccc97dcba;
-        let h_c7b3370d49 = T::c(-0.75) * h_1fee1cc90a;
-        let h_ddcc7e2424 = h_c7b3370d49 * pivot_z;
-        let k_42c4a1f68b = h_ddcc7e2424;
         let k_42d807ab23 = h_aa1e184f9f;
         let k_42f5504b8e = h_afdb3899f9;
         let h_eeeecea95b = T::c(-0.016666666666666666) * h_64583edd2a;
@@ -4099,22 +3933,13 @@ impl<T: Real> Prepared<T> {
         let k_432346373a = h_4865638e11;
         let k_4327f78db0 = h_46fa54fbe1;
         let k_434a523a53 = h_b33d5ae260;
-        let h_26b2d3429e = h_8cf89c6b89 * pivot_z;
-        let h_77b9dcbcc9 = h_78aa5ab5a7 * h_c6dfa486a3;
-        let h_d0cdf6090e = h_26b2d3429e + h_77b9dcbcc9;
-        let h_42ebe42eec = pivot_x * pivot_z;
-        let h_548d83d7a4 = h_c6dfa486a3 * pivot_z;
-        let h_5b55f953c6 = h_42ebe42eec + h_548d83d7a4;
-        let h_e6b47856e9 = h_1fee1cc90a * h_5b55f953c6;
-        let h_ae0a53b046 = h_d0cdf6090e + h_e6b47856e9;
-        let h_d921b58b8c = -(h_ae0a53b046);
-        let k_439386dcca = h_d921b58b8c;
-        let k_43e25a5cef = h_792752d985;
+        let k_43e70b22a2 = h_d11d730cc5;
         let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
         let k_43fb61e0d5 = h_c2add4bcfd;
+        let h_c266dd4f69 = h_1749f7ecef * h_43bde59b47;
         let k_44260c6f0f = h_c266dd4f69;
         let k_44a38777fa = h_332846e9cb;
-        let k_44a7a3a1a6 = h_46dd0c38d5;
+        let h_f674d48aca = T::c(-0.008333333333333333) * h_dd50cc9a6a;
         let k_44eae0ced0 = h_f674d48aca;
         let k_4523ec5c57 = h_c266dd4f69;
         let h_6f9ca6530d = h_a44190291d * h_dee5e73394;
@@ -4124,26 +3949,24 @@ impl<T: Real> Prepared<T> {
         let h_339720ee6b = T::c(0.5) * h_2ee35e1cc6;
         let k_460ae064cb = h_339720ee6b;
         let k_4619ba1fe5 = h_defaf12507;
-        let k_462dafda47 = h_9881866fbd;
         let h_ea9ece9b84 = ground_damping_a_left * h_c819560757;
         let k_464579eff9 = h_ea9ece9b84;
         let h_387f31a67a = h_97e8cc78d4 * pivot_z;
         let k_464cea289b = h_387f31a67a;
-        let h_be2f9f6ba6 = ground_stiffness_d_right * h_b100b6f3b5;
-        let h_f45423f677 = h_3dae184fd4 * h_838a925fd1;
-        let h_6cca5cc814 = h_be2f9f6ba6 + h_f45423f677;
-        let h_60e89c5755 = h_3e7d0c87a8 * h_6cca5cc814;
         let h_7baed605e9 = h_48eac0c880 * h_83b8a1ecd0;
-        let h_c850d96106 = h_60e89c5755 + h_7baed605e9;
-        let h_f5288e29f5 = -(h_c850d96106);
-        let k_46563d45d2 = h_f5288e29f5;
+        let h_5eac1e468d = ground_stiffness_d_right * h_fd29d31163;
+        let h_8263a16c79 = h_65e9bf6606 * h_b646aaa391;
+        let h_be2f9f6ba6 = ground_stiffness_d_right * h_b100b6f3b5;
+        let h_f54543f355 = h_5eac1e468d + h_8263a16c79 + h_be2f9f6ba6;
+        let h_c77cfe5803 = h_3e7d0c87a8 * h_f54543f355;
+        let h_a477d9b97a = h_7baed605e9 + h_c77cfe5803;
+        let h_2d0fb6c698 = -(h_a477d9b97a);
+        let k_46563d45d2 = h_2d0fb6c698;
         let h_1e4675ee35 = girder_arm * h_54d6940b01;
         let h_744dcdd0f8 = girder_stiffness * h_1e4675ee35;
         let k_465d66f506 = h_744dcdd0f8;
         let h_0ecf077132 = h_7bd940dc30 * h_97e8cc78d4;
         let k_46bec18e80 = h_0ecf077132;
-        let k_46c3afd0a3 = h_835a26ae05;
-        let k_46fb5108cf = h_41fdb95d00;
         let h_33752465ee = girder_damping * h_9c57153ca8;
         let h_d10d0734c8 = girder_damping * h_8a97d6d2aa;
         let h_41faea89f9 = h_33752465ee + h_d10d0734c8;
@@ -4151,23 +3974,17 @@ impl<T: Real> Prepared<T> {
         let k_4762ea9c10 = h_9fb1b84e7a;
         let k_478246c198 = h_f9c73b9136;
         let k_478b462b5b = h_bf5b4e2b45;
-        let k_47ae44d9ee = h_e2a5cf2cc2;
         let k_47b2fc0fdc = h_9881866fbd;
         let k_47dd9e1e66 = h_23c5c4cc05;
         let k_4802f55bb1 = h_defaf12507;
-        let h_d05e6e9e09 = T::c(0.55) * h_6116794c7e;
-        let k_4851ccbef9 = h_d05e6e9e09;
         let h_8b559d6a3c = T::c(-0.5) * h_b73ccda401;
         let k_4882853a31 = h_8b559d6a3c;
-        let k_4887543262 = h_d11d730cc5;
-        let k_488e4f019e = h_0104f1ce72;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let h_f5383685ab = h_86c7335ae5 * h_9b8f73249c;
         let k_48d8c05fd4 = h_f5383685ab;
         let k_48defa50f4 = h_7ee1aaffde;
         let k_49081b1631 = h_9ef40c6928;
-        let k_4983009c09 = h_d11d730cc5;
-        let k_499eca082b = h_792752d985;
+        let k_49c06469d4 = h_1fee1cc90a;
         let k_49c630c613 = h_e948a557f8;
         let h_42c0af9ede = h_2b1a8a985f * h_d16e7331ff;
         let h_5ce7ffe34d = T::c(1.5) * h_42c0af9ede;
@@ -4175,15 +3992,16 @@ impl<T: Real> Prepared<T> {
         let k_49eb898936 = h_777f05a5dc;
         let k_4a116597d2 = h_4dea65bf41;
         let k_4a3143922b = h_a4d1a10909;
-        let h_ecb166cf3b = -(h_7bd940dc30);
-        let h_f0de8fabc4 = h_ecb166cf3b * turret_mass;
-        let k_4a3f791952 = h_f0de8fabc4;
+        let h_9da1d0b5d7 = h_54d6940b01 * turret_x;
+        let h_8f9c713d31 = h_9da1d0b5d7 * turret_mass;
+        let k_4a3f791952 = h_8f9c713d31;
         let h_66f3f53edd = h_1749f7ecef * h_97e8cc78d4;
         let k_4a6625baee = h_66f3f53edd;
-        let k_4a92064277 = h_bff48ea939;
+        let k_4a8fdabe75 = h_30aedd7e67;
         let k_4a9963eb6c = h_3f10c1f2c4;
         let k_4aea3e4532 = h_7b29504937;
         let k_4b0299fdc8 = h_f86299734c;
+        let k_4b265cde88 = h_9881866fbd;
         let k_4b9e771356 = h_db3f4ffc83;
         let k_4ba4253801 = h_95af5d52d8;
         let h_582e398b1c = T::c(0.08333333333333333) * h_61f84ddebb;
@@ -4191,14 +4009,12 @@ impl<T: Real> Prepared<T> {
         let k_4bca01971a = h_db3f4ffc83;
         let k_4bf8d21d4b = ground_stiffness_a_left;
         let k_4c054acfe5 = h_30aedd7e67;
-        let k_4c9694a5ad = h_461e6fe0c8;
+        let h_b1a7673cc5 = h_4dea65bf41 * h_4fc652bba7;
+        let k_4c9694a5ad = h_b1a7673cc5;
         let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
         let k_4ca08718d7 = h_9efaf1ec6d;
-        let k_4d40caee94 = h_03229c8bd9;
-        let k_4d4a745e38 = h_674ab0c415;
+        let k_4d4a745e38 = h_2013b37483;
         let k_4d820c1bc4 = h_ee5d95c35f;
-        let k_4d9f467f64 = h_03229c8bd9;
-        let k_4db3ec61f3 = h_30aedd7e67;
         let h_b94a136e13 = h_80431401d9 * stabilizer_mass;
         let h_fa5bbeb5a5 = h_6cf4e9f181 + h_b94a136e13;
         let h_7bee2609d6 = T::c(0.5) * h_fa5bbeb5a5;
@@ -4209,8 +4025,7 @@ impl<T: Real> Prepared<T> {
         let k_4df8850817 = h_ef4147a03d;
         let k_4e6733c6fa = h_03229c8bd9;
         let k_4e6d411c5f = h_ee5d95c35f;
-        let k_4e89570ac5 = h_4ec3dc90f7;
-        let k_4efab51984 = h_d89377d0f4;
+        let k_4efab51984 = h_d722eed7e7;
         let h_a421bd4402 = h_36fa6c2663 * h_f0ab53e620;
         let k_4f0c28a342 = h_a421bd4402;
         let h_3860e7661d = h_251f840563 * h_6a512a8187;
@@ -4226,67 +4041,60 @@ impl<T: Real> Prepared<T> {
         let k_4f252f3cfb = h_f45dbfd9e7;
         let k_4f66cb3f0f = h_e89400f551;
         let k_4f8fcc6b6a = h_7b29504937;
-        let k_4f9105feed = h_bf62b07fdd;
+        let k_4f9105feed = h_e3e74ea28b;
         let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
         let k_4fa5ef6d30 = h_7c354f82ec;
-        let k_4fd42237cd = h_e06828c376;
+        let k_4fd42237cd = h_49694d9b9c;
         let k_4ff50e546e = h_ba3f23eca9;
         let k_5018c2b786 = h_bbbecf19a1;
-        let k_50190f0d46 = h_fecee984c8;
-        let k_503600b3f5 = h_835a26ae05;
         let k_505158e3a5 = h_d7dbf548f9;
         let k_5087d99304 = h_bef933d7f3;
         let k_509d12b5ad = h_d11d730cc5;
-        let k_50a048898c = h_e121d97fec;
         let k_50ba404e47 = h_70261b61fc;
         let k_50bf8aea08 = h_23c5c4cc05;
         let k_50f219b4d2 = h_e121d97fec;
         let k_5165a340c0 = h_70261b61fc;
         let k_5170911b41 = h_a4d1a10909;
         let k_51818eda2b = h_aa1e184f9f;
-        let h_14f0e8c3f2 = h_74434217e8 * h_838a925fd1;
-        let h_155130e483 = h_838a925fd1 * h_ae4f6383d2;
-        let h_a253e3e137 = h_155130e483 + h_e8e7ed3894;
-        let h_c2f3357c01 = h_a253e3e137 * turret_x;
-        let h_8b77925ff6 = gravity * h_838a925fd1;
-        let h_22dc311b91 = h_8b77925ff6 + h_ed4a788427;
-        let h_2eb0d92198 = h_22dc311b91 * turret_x;
-        let h_abd80ab2ed = h_2eb0d92198 + h_ea62f82ea0;
-        let h_d3790f955c = h_1fee1cc90a * h_abd80ab2ed;
-        let h_25734c835a = h_14f0e8c3f2 + h_875ef1f1d0 + h_c2f3357c01 + h_d3790f955c;
-        let k_5183c758dd = h_25734c835a;
-        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
+        let h_532b47a177 = h_838a925fd1 * h_e04b22655a;
+        let h_1ca73de34c = gravity * h_6b344bca4f;
+        let h_57cebde702 = h_1ca73de34c + h_918ccc529f;
+        let h_b8000df9ab = h_1fee1cc90a * h_57cebde702;
+        let h_c7fa6f5852 = h_45eb917f09 + h_532b47a177 + h_b8000df9ab;
+        let k_5183c758dd = h_c7fa6f5852;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
         let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
-        let h_b4bc80ee48 = gravity * h_5014c7988d;
-        let h_366d899923 = h_600299e788 + h_b4bc80ee48;
-        let k_5183c858dd = h_366d899923;
+        let h_556fc126fb = h_5014c7988d + riding_mass;
+        let h_b9b9bf9313 = gravity * h_556fc126fb;
+        let h_1d07ec5361 = h_2d68f0464a + h_b9b9bf9313;
+        let k_5183c858dd = h_1d07ec5361;
+        let k_51dbe084cf = h_30aedd7e67;
         let k_51f9d5c017 = h_684b286d3f;
-        let h_276eeedfeb = T::c(-2.0) * h_674ab0c415;
-        let k_523f28b386 = h_276eeedfeb;
+        let h_9ab3d9ae70 = T::c(-2.0) * h_2013b37483;
+        let k_523f28b386 = h_9ab3d9ae70;
         let h_a28d8e6c05 = -(chassis_pitch_inertia);
         let h_decf06a6d0 = chassis_pitch_inertia * h_582887009c;
         let h_aebb6a2629 = h_a28d8e6c05 + h_decf06a6d0;
         let h_3ba1950172 = T::c(-0.5) * h_aebb6a2629;
         let k_524c80b062 = h_3ba1950172;
         let k_526b00e74d = h_bff48ea939;
-        let h_4af31af377 = h_c7010e2ec1 * h_ed4a788427;
-        let k_526d323c86 = h_4af31af377;
+        let h_acb3f30651 = h_0b22b51638 * h_838aafb3ce;
+        let k_526d323c86 = h_acb3f30651;
         let h_f57435b751 = T::c(0.5) * ground_damping_d_left;
         let k_52a28a38e7 = h_f57435b751;
         let k_52b0e4e5ba = h_227cf78477;
-        let k_52ca9da504 = h_d89377d0f4;
-        let k_52cea2febe = h_6a2b677f66;
-        let k_5330b7188d = h_792752d985;
+        let k_52ca9da504 = h_d722eed7e7;
         let h_b7863b83fb = h_1ac8088776 * stabilizer_mass;
         let h_70f3b99473 = h_5567f419ad + h_b7863b83fb;
         let h_c41096834e = T::c(-0.5) * h_70f3b99473;
         let k_5335fbcc55 = h_c41096834e;
         let k_536f8f57fd = ground_stiffness_d_left;
         let k_539cdcd9d4 = h_b9cd1964b1;
-        let k_53cfebd969 = h_0df838f575;
+        let k_53cfebd969 = h_9f552eafaa;
         let k_540f4e2316 = h_c266dd4f69;
+        let h_8a62814471 = T::c(2.0) * h_1749f7ecef;
+        let k_541e2f3db7 = h_8a62814471;
         let h_30301d7049 = h_2013b37483 * h_7bd940dc30;
         let h_516c36b080 = h_1749f7ecef * h_c7010e2ec1;
         let h_9f03780c57 = h_30301d7049 + h_516c36b080;
@@ -4299,9 +4107,8 @@ impl<T: Real> Prepared<T> {
         let k_55e28d6469 = h_838a925fd1;
         let h_751f0db203 = T::c(0.5) * h_0d7f950da8;
         let k_5609761ecf = h_751f0db203;
-        let h_2175fbc515 = -(h_1749f7ecef);
-        let h_b64713f049 = h_2175fbc515 * h_c7010e2ec1;
-        let k_560fb8edd5 = h_b64713f049;
+        let h_1b11f3dfcb = h_838aafb3ce * h_d39d45bc4d;
+        let k_560fb8edd5 = h_1b11f3dfcb;
         let k_561c9781a5 = h_a4d1a10909;
         let k_569688116e = h_defaf12507;
         let k_56a073b45b = h_83b8a1ecd0;
@@ -4311,11 +4118,11 @@ impl<T: Real> Prepared<T> {
         let h_aa536c807a = T::c(2.0) * h_57573a0ce5;
         let k_56da3c9c18 = h_aa536c807a;
         let k_5721ecca9b = h_6806489c03;
-        let h_b7a55e67da = -(h_9f8a368aa2);
-        let k_5749571012 = h_b7a55e67da;
-        let k_57647611b5 = h_792752d985;
+        let h_7998fec167 = -(h_6ad2933c6d);
+        let k_5749571012 = h_7998fec167;
         let h_9cd3c26249 = h_0ab7e72840 * h_3ba6c76628;
         let h_437e928226 = T::c(2.0) * h_9cd3c26249;
+        let h_0dcc7f14ce = h_130d0bbd52 + h_35f9f3e806;
         let h_469109b3a0 = h_0dcc7f14ce * h_3e7d0c87a8;
         let h_b5b5fff819 = h_437e928226 + h_469109b3a0;
         let h_170fa6609b = h_3e7d0c87a8 * h_b5b5fff819;
@@ -4327,7 +4134,6 @@ impl<T: Real> Prepared<T> {
         let k_57f8bcc7fc = h_aa1e184f9f;
         let h_6e8c4eba9c = T::c(0.025) * h_0b7d2fcd12;
         let k_58515a1bf5 = h_6e8c4eba9c;
-        let k_586aaabbc8 = h_792752d985;
         let k_58b23dbfba = h_c53036643c;
         let k_58bf854d3f = h_daba540661;
         let h_83cf6184bf = h_1ad1ec8776 + h_54525e1173;
@@ -4345,16 +4151,13 @@ impl<T: Real> Prepared<T> {
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_16ba9f667e = gravity * h_7f4812e227;
         let k_5abedf8bb5 = h_16ba9f667e;
-        let k_5ad4f4f828 = h_d3bcb65c9c;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
-        let h_e6ed4f8912 = h_280e070f6d * h_c1d8ee4036;
-        let k_5adb5e2fb3 = h_e6ed4f8912;
+        let k_5ad4f4f828 = h_dff8589eca;
+        let h_23544ef5c3 = h_54d6940b01 * h_eb54f13e8e;
+        let h_7e235d548c = h_23544ef5c3 * turret_mass;
+        let k_5adb5e2fb3 = h_7e235d548c;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_4d01e30aa7 = h_0b22b51638 * h_838a925fd1;
-        let h_b146ef9c40 = carriage_mass * h_4d01e30aa7;
-        let k_5b05ba6a2c = h_b146ef9c40;
+        let h_27bcd288b3 = h_6b344bca4f * h_7b5538fcbf;
+        let k_5b05ba6a2c = h_27bcd288b3;
         let h_d1f61f40b1 = -(h_1968ac153e);
         let k_5b2f5bcc3d = h_d1f61f40b1;
         let k_5b7033e9c1 = h_03229c8bd9;
@@ -4363,137 +4166,106 @@ impl<T: Real> Prepared<T> {
         let k_5bca342ef8 = h_777f05a5dc;
         let k_5c2ef72356 = h_03229c8bd9;
         let k_5c6da56916 = h_5edc8c90e6;
-        let h_883fef7367 = ground_stiffness_a_left * h_513145bb64;
-        let h_354a5233c0 = h_883fef7367 + h_b340634735;
-        let k_5c6e908e46 = h_354a5233c0;
-        let h_29c2c9617a = carriage_mass * h_ecb166cf3b;
-        let k_5c70fb9e19 = h_29c2c9617a;
+        let h_a1d9f8917d = h_67c22fc0ad * h_77c7027acc;
+        let h_78187c4da0 = h_a1d9f8917d + h_b340634735;
+        let k_5c6e908e46 = h_78187c4da0;
+        let h_9c5483b8fc = carriage_mass * h_9da1d0b5d7;
+        let k_5c70fb9e19 = h_9c5483b8fc;
         let k_5c722cf2f0 = h_c53036643c;
-        let k_5cb390ada6 = h_792752d985;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
         let k_5cfdf08b22 = h_9af4807e48;
-        let k_5d07b61383 = h_0083bfb883;
-        let k_5d0e8259e3 = h_6806489c03;
         let k_5d4218d49e = h_2a77c5a555;
         let k_5d69475000 = h_7b7defd9ee;
         let k_5d88b2f4d1 = h_70261b61fc;
-        let k_5db01787ca = h_b77fa2d52e;
+        let k_5db01787ca = h_abbe452a97;
         let k_5dc47a1de8 = h_88c202e4da;
         let k_5dfd85ef1f = h_0c59177c40;
         let k_5e041c8f6f = h_43bde59b47;
         let k_5e0809310e = h_30aedd7e67;
-        let k_5e38caaddf = h_30aedd7e67;
         let k_5e38e57e07 = h_eacda66108;
         let k_5e494278c4 = h_683176ee59;
-        let k_5e656c378b = h_daba540661;
         let h_f3fa5bfc04 = h_9a9971c73f * h_a44190291d;
         let k_5e67fcc356 = h_f3fa5bfc04;
-        let h_0943aa896f = T::c(0.3333333333333333) * h_04238f17a4;
-        let k_5e6c183e14 = h_0943aa896f;
-        let k_5e839e3968 = h_b77fa2d52e;
+        let k_5e839e3968 = h_abbe452a97;
         let k_5ee903d891 = h_d11d730cc5;
         let k_5f151f6df7 = h_6806489c03;
         let h_63f9a29ce0 = girder_damping * h_1e4675ee35;
         let k_5f4aa676e5 = h_63f9a29ce0;
         let k_5f4aa876e5 = h_cc97cce4d4;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_5f35ead487 = h_1fee1cc90a * h_5971121d5f;
+        let h_3c254e7244 = chassis_roll_inertia + h_653e6e7365;
         let h_658020e696 = h_15baeaf1c7 * h_fa1a4e61e3;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_b39454bc5e = h_653e6e7365 + h_c46e96cf7f;
-        let h_4b5558d0b2 = h_582887009c * h_dd98c53862;
-        let h_44100a2c53 = h_4b5558d0b2 + h_5971121d5f;
-        let h_cb81e66b08 = h_1fee1cc90a * h_44100a2c53;
-        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
-        let h_e9213355b5 = T::c(-2.0) * h_44d1ebbffa;
         let h_e9cff92e6d = -(chassis_roll_inertia);
-        let h_77130e3044 = h_e9213355b5 + h_e9cff92e6d;
-        let h_289214ddce = h_2d0863fb02 + h_77130e3044;
-        let h_f4d3a0f4a8 = h_dd98c53862 * h_e2033605b6;
-        let h_4cfc57caf7 = chassis_pitch_inertia + h_f4d3a0f4a8;
-        let h_023a5113b8 = h_289214ddce + h_4cfc57caf7;
-        let h_f23fc8dbe1 = h_023a5113b8 * h_582887009c;
-        let h_e5c9868c52 = chassis_roll_inertia + h_0797f68aef + h_658020e696
-            + h_b39454bc5e + h_cb81e66b08 + h_f23fc8dbe1;
-        let k_5f7797dc83 = h_e5c9868c52;
-        let h_7bf1bd4890 = T::c(-0.55) * h_6116794c7e;
-        let k_5f9087bf0b = h_7bf1bd4890;
+        let h_ccf1897586 = h_a528e402c4 + h_e9cff92e6d;
+        let h_e9213355b5 = T::c(-2.0) * h_44d1ebbffa;
+        let h_240944dfa5 = h_ccf1897586 + h_e9213355b5;
+        let h_f0a8633f7a = h_240944dfa5 * h_582887009c;
+        let h_c1b990eb8a = h_658020e696 + h_f0a8633f7a;
+        let h_41095992d2 = h_3c254e7244 + h_c1b990eb8a;
+        let h_730434f668 = h_41095992d2 + h_8fc7a64dd9;
+        let h_1083185403 = h_5f35ead487 + h_730434f668;
+        let k_5f7797dc83 = h_1083185403;
         let k_5face2a4f8 = h_37847bcd5b;
-        let k_5fb584d210 = h_14631c6a69;
-        let h_8194fe751e = T::c(0.6666666666666666) * h_d3d9e918be;
-        let k_5fdfc15f8a = h_8194fe751e;
+        let k_5fb584d210 = h_7f01868d01;
         let k_5ff5010676 = h_8aefc886e9;
-        let k_600e3df37d = h_03229c8bd9;
-        let k_601d658985 = h_f9c73b9136;
+        let k_601d658985 = h_0d7f950da8;
         let h_4e9061435d = -(h_b73ccda401);
         let k_6046079a70 = h_4e9061435d;
         let k_606124cde2 = h_afdb3899f9;
+        let k_607aa382c6 = h_d11d730cc5;
         let h_fa622a6e64 = T::c(-0.3333333333333333) * h_61f84ddebb;
         let k_609d520237 = h_fa622a6e64;
         let k_60cc040079 = h_d11d730cc5;
-        let k_60e5ca7a14 = h_74be117e90;
+        let k_60e5ca7a14 = h_07539831b3;
         let k_6102722d1e = h_730d63819f;
         let k_61577a5b32 = h_d11d730cc5;
+        let k_6192d64d62 = h_c53036643c;
         let k_61b0b2bddb = h_d11d730cc5;
-        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
-        let h_e5ec14bd34 = h_da6c12bf2c * h_e816f7b1e2;
-        let k_62028b53d4 = h_e5ec14bd34;
-        let h_91531c1d4b = T::c(0.75) * h_1fee1cc90a;
         let k_620bc77618 = h_91531c1d4b;
-        let k_6227ccdecc = h_e2a5cf2cc2;
         let k_6236d7cd82 = h_632dc6ff37;
         let k_627118de26 = h_bff48ea939;
-        let k_62b844e03a = h_03229c8bd9;
+        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_631e5a0302 = h_600299e788;
         let k_6332084d84 = h_36be9d3df0;
-        let k_6359dcd9f7 = h_bf62b07fdd;
+        let k_6359dcd9f7 = h_e3e74ea28b;
+        let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_6371a2207f = h_986b306633;
-        let k_63a5ec700b = h_65c08e37da;
         let k_63cc41a175 = h_03229c8bd9;
-        let k_63fe9d5bd5 = h_c4d2d491fc;
-        let k_640b1ccc58 = h_e06828c376;
+        let k_63fe9d5bd5 = h_c95be36deb;
         let k_644741de38 = h_defaf12507;
-        let h_e6368061be = h_7bd940dc30 * h_bf02c50133;
-        let h_31bc5ce3d5 = gravity * h_e6368061be;
-        let k_6484d9da93 = h_31bc5ce3d5;
-        let k_64a597fa67 = h_6806489c03;
+        let h_61c96ee31c = h_54d6940b01 * h_59613e4dc3;
+        let h_94cf7615e0 = gravity * h_61c96ee31c;
+        let k_6484d9da93 = h_94cf7615e0;
         let k_64d66b9fc0 = h_95af5d52d8;
         let k_64ded50da2 = h_2a77c5a555;
         let k_64df0ee413 = h_2ee35e1cc6;
-        let k_6504b5ed8b = h_c266dd4f69;
         let k_65121fd097 = h_518e221309;
         let k_653ce4bb38 = h_95af5d52d8;
         let k_6561b33afe = h_b603917a24;
         let k_658c552de1 = h_bbbecf19a1;
         let h_d0b1dfcdf9 = -(h_f1e4d6a2c2);
         let k_65a69d8429 = h_d0b1dfcdf9;
-        let k_65bcc7a525 = h_bf62b07fdd;
         let h_c731127b99 = T::c(0.11785714285714285) * h_1fee1cc90a;
         let k_65c4f6d41c = h_c731127b99;
+        let k_65cafa59e2 = h_30aedd7e67;
         let h_181e9b0160 = h_0666cc62b4 * h_a6d6f77c49;
         let k_65e8a4fb00 = h_181e9b0160;
         let k_667c14d4ed = h_30aedd7e67;
-        let k_669953bcba = h_bff48ea939;
-        let k_672b28d3ba = h_cdcbd7dbf5;
-        let k_673142e894 = h_0083bfb883;
         let k_6736d69731 = h_2a77c5a555;
-        let k_6760fe26a4 = h_0083bfb883;
         let h_dc8786c6da = h_251f840563 * h_a6d6f77c49;
         let k_67daac495c = h_dc8786c6da;
-        let k_67e7aff4a3 = h_c850d96106;
+        let k_67e7aff4a3 = h_a477d9b97a;
         let k_67f576b2a3 = h_2308d47442;
-        let h_4d10bcaca4 = -(h_35a48a2f6c);
-        let k_67fd3ba448 = h_4d10bcaca4;
+        let h_7ed82f6fde = -(h_8c805944b8);
+        let k_67fd3ba448 = h_7ed82f6fde;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
         let h_0cb3f514f5 = T::c(3.0) * h_2b1a8a985f * h_adf94cd3c4;
         let k_680a1d978c = h_0cb3f514f5;
         let k_68779f688d = h_c53036643c;
         let k_68d2e46c62 = h_63f9a29ce0;
+        let k_68d791505e = h_835a26ae05;
         let k_68d9781e25 = ground_stiffness_d_right;
         let k_68ea57e663 = h_0ecf077132;
         let k_68f37a5945 = h_5287236e1c;
@@ -4515,7 +4287,7 @@ impl<T: Real> Prepared<T> {
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
-        let k_6b2b74ce2b = h_e4bd843e37;
+        let k_6af43748ed = h_9da1d0b5d7;
         let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
         let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
@@ -4523,14 +4295,9 @@ impl<T: Real> Prepared<T> {
         let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
         let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
         let k_6b3b72027e = h_13bd65433e;
-        let k_6ba99c3cee = h_e06828c376;
         let k_6be51060c5 = h_03229c8bd9;
-        let k_6be7b2b83d = h_e06828c376;
+        let k_6be7b2b83d = h_49694d9b9c;
         let k_6c2d8b1231 = h_0cb3f514f5;
-        let k_6c38572eb5 = h_792752d985;
-        let k_6c6c1b0b76 = h_6806489c03;
-        let h_42ea209d43 = T::c(0.3333333333333333) * h_c6b2984f95;
-        let k_6c6d8c6673 = h_42ea209d43;
         let k_6c6e5c7dea = h_600299e788;
         let k_6c705dac5f = h_a249893082;
         let k_6c7193dde3 = h_754d895749;
@@ -4543,36 +4310,15 @@ impl<T: Real> Prepared<T> {
         let h_35dd0e3a0c = h_b7863b83fb + h_d8e3416e9f;
         let h_7ee39bd911 = T::c(-0.5) * h_35dd0e3a0c;
         let k_6d4e7e9ac4 = h_7ee39bd911;
-        let k_6d92a6aa2e = h_ff414a5c8d;
-        let k_6e63b17bc8 = h_03229c8bd9;
         let k_6e6828019d = h_43bde59b47;
         let k_6e71031402 = h_9af4807e48;
         let k_6ebba0ac7b = h_7ee1aaffde;
-        let k_6ecffb4f22 = h_8194fe751e;
+        let k_6ec1c4f1cf = h_fc3e6c00ca;
         let h_ace7664689 = h_1ad1ec8776 + h_3ba6c76628;
         let h_f51fbe7f72 = -(h_ace7664689);
         let k_6ee306d53b = h_f51fbe7f72;
-        let k_6ee4ccf366 = h_bff48ea939;
-        let h_41cb1b7047 = T::c(3.0) * h_42f2602eec;
-        let h_c2819db240 = T::c(-6.0) * pivot_x;
-        let h_1a41c7944f = h_540136efbd + h_c2819db240;
-        let h_ead535c2b6 = h_1a41c7944f * turret_x;
-        let h_f569a4b3a5 = h_41cb1b7047 + h_ead535c2b6;
-        let h_a0edc8be0c = h_f569a4b3a5 * ramp_mass_per_length;
-        let h_188a0a2a17 = h_6116794c7e + h_a0edc8be0c;
-        let h_37c857702c = h_188a0a2a17 * ramp_length;
-        let h_1bb87b671a = T::c(3.0) * h_59613e4dc3;
-        let h_a573e3b1e2 = T::c(-6.0) * h_8cf89c6b89;
-        let h_c7904128a0 = h_1bb87b671a + h_a573e3b1e2;
-        let h_496cca3b0d = h_c7904128a0 * turret_x;
-        let h_d1224c347c = h_71797d61e8 + turret_yaw_inertia;
-        let h_b66beb7635 = T::c(3.0) * h_d1224c347c;
-        let h_bd3f7e697e = h_37c857702c + h_496cca3b0d + h_b66beb7635;
-        let h_f146801f49 = T::c(0.3333333333333333) * h_bd3f7e697e;
-        let k_6f6073edfd = h_f146801f49;
         let k_6f7828f9dd = h_683176ee59;
         let k_6f878cedfa = h_c7eb7f97c4;
-        let k_6f90c6a864 = h_d11d730cc5;
         let k_6fb2ec0688 = h_dd8d35eeb9;
         let k_6fefb3eec6 = h_181e9b0160;
         let h_1694bc4c6a = h_d4dff94e2b.cos();
@@ -4580,41 +4326,35 @@ impl<T: Real> Prepared<T> {
         let h_ae3f3b5fca = T::c(-1.5) * h_6edd1eab1e * h_9ffefc4aa0;
         let k_70e834d9f2 = h_ae3f3b5fca;
         let k_711295f7b2 = h_b9cd1964b1;
-        let k_713c92742d = h_0083bfb883;
+        let k_714fb42166 = h_daba540661;
+        let h_41fdb95d00 = T::c(0.016666666666666666) * h_dd50cc9a6a;
+        let k_7159bc1001 = h_41fdb95d00;
         let k_71938c5bac = h_6806489c03;
         let h_39922a293f = T::c(1.5) * h_f0bc9892ba;
         let k_7194c0e094 = h_39922a293f;
         let k_71958d34a5 = h_5ce7ffe34d;
-        let k_71a4a28c37 = h_c13546df7c;
         let k_71d45ef691 = h_2a77c5a555;
         let k_7203111e60 = h_c53036643c;
         let k_724e28ef43 = h_3f10c1f2c4;
         let k_7266749802 = h_c266dd4f69;
         let k_726ea85237 = h_57df6dbd81;
-        let k_727fa5be11 = h_d3bcb65c9c;
         let k_728d62a430 = h_fc3e6c00ca;
         let k_72b954ac0f = h_d11d730cc5;
         let k_72dc2bc3d2 = h_6e3ab8f168;
         let k_732b5cdb63 = h_3e7d0c87a8;
-        let k_73398c7637 = h_fecee984c8;
-        let k_734f15e178 = h_fc3e6c00ca;
+        let k_734247c873 = h_f674d48aca;
         let k_7360160a0d = h_bff48ea939;
-        let k_73a505a510 = h_03229c8bd9;
-        let k_73ac3a3f0d = h_d3bcb65c9c;
+        let k_73ac3a3f0d = h_dff8589eca;
         let k_73d22a8316 = h_582e398b1c;
-        let k_743b6804bc = h_792752d985;
         let k_7448c78a2e = h_daba540661;
-        let k_7455fddeee = h_e2a5cf2cc2;
         let h_d7b8f0a90f = gravity * h_43bde59b47;
         let k_745805888e = h_d7b8f0a90f;
         let k_747b5c89d0 = h_54d6940b01;
-        let k_74f72bdcb3 = h_cbb8fa6f02;
-        let k_7578d39d55 = h_0083bfb883;
+        let k_74f72bdcb3 = h_05821c95a4;
         let k_75b76377d4 = h_7b29504937;
         let k_75d8fb8144 = h_daba540661;
+        let k_75db391e0c = h_fc3e6c00ca;
         let k_7623f2db45 = h_181e9b0160;
-        let k_7627d0467a = h_835a26ae05;
-        let k_76970a3834 = h_dda6d7a030;
         let k_76bf905dd9 = h_5165983eac;
         let k_76c11a6084 = h_9881866fbd;
         let h_eb5487e9b0 = T::c(0.3333333333333333) * h_e6a1f257be;
@@ -4624,7 +4364,6 @@ impl<T: Real> Prepared<T> {
         let k_772e8c33d8 = h_03229c8bd9;
         let k_7757b72c32 = h_02773fd3db;
         let k_779b6e5cf6 = h_2a77c5a555;
-        let k_77c1fe84db = h_0943aa896f;
         let k_77e9b13ee3 = h_b33d5ae260;
         let k_77ee44b6b4 = h_835a26ae05;
         let k_786ed17f43 = h_339720ee6b;
@@ -4637,30 +4376,25 @@ impl<T: Real> Prepared<T> {
         let k_791a736130 = h_b96cf0865b;
         let k_7927fb59a3 = h_fc3e6c00ca;
         let k_794cf7ae75 = h_4e9061435d;
-        let k_79a042d71d = h_6806489c03;
         let k_79bd772595 = h_23c5c4cc05;
-        let k_7a30c57eb2 = h_c266dd4f69;
-        let k_7a550daa18 = h_ff414a5c8d;
+        let k_79cd2a82d4 = h_30aedd7e67;
+        let k_7a5e76fba3 = h_9881866fbd;
         let k_7aa18eb07e = h_b96cf0865b;
-        let k_7ac5eae4c0 = h_fecee984c8;
-        let k_7adfdc1ae3 = h_792752d985;
         let k_7b22dced88 = h_30aedd7e67;
         let k_7b4f580094 = h_fecee984c8;
-        let k_7b57b31e35 = h_6a2b677f66;
         let k_7b65f2991e = h_2bedf4cce7;
         let k_7b8ef57007 = h_822b1bf777;
         let k_7bc8eb2d02 = h_6116794c7e;
         let k_7bdfddf2d0 = h_ff02e982a5;
-        let h_3d0f0e67c8 = T::c(-0.5) * h_354a5233c0;
-        let k_7c01ce2aaf = h_3d0f0e67c8;
+        let h_3e0771b093 = T::c(-0.5) * h_78187c4da0;
+        let k_7c01ce2aaf = h_3e0771b093;
         let k_7c59cdd578 = h_fc3e6c00ca;
         let k_7c840d5038 = h_e948a557f8;
         let k_7c98db6640 = h_bff48ea939;
-        let h_0139dd96f1 = ground_stiffness_d_right * h_9bbe20fdc1;
-        let h_163f8090c3 = h_0139dd96f1 + h_93f7799f20;
-        let h_badf5db471 = T::c(-0.5) * h_163f8090c3;
-        let k_7cc04b326d = h_badf5db471;
-        let k_7cc29a083c = h_e06828c376;
+        let h_479afd083e = h_757b781cd7 * h_83b8a1ecd0;
+        let h_c6d82288c0 = h_479afd083e + h_93f7799f20;
+        let h_6abd75a444 = T::c(-0.5) * h_c6d82288c0;
+        let k_7cc04b326d = h_6abd75a444;
         let k_7cebe6ca37 = h_dc8786c6da;
         let h_cfd9bbdc98 = chassis_roll_inertia * h_582887009c;
         let h_b379c8b804 = h_cfd9bbdc98 + h_e9cff92e6d;
@@ -4670,43 +4404,44 @@ impl<T: Real> Prepared<T> {
         let k_7e5d84b98d = h_d2ec550e64;
         let k_7e8a24ac59 = h_43bde59b47;
         let k_7eb24103aa = h_ac66fe9a7d;
-        let h_b646aaa391 = -(h_838a925fd1);
         let h_f828a69d56 = h_b646aaa391 * support_a;
         let h_8bd8b60508 = h_0664e7193c + h_f828a69d56;
         let k_7eb3a4d357 = h_8bd8b60508;
-        let k_7efae00220 = h_e2a5cf2cc2;
-        let k_7f1beb94a3 = h_dda6d7a030;
-        let k_7f91f64b10 = h_dda6d7a030;
+        let k_7f1beb94a3 = h_97d1aee53b;
+        let k_7f7593f9b6 = h_d11d730cc5;
+        let k_7f91f64b10 = h_97d1aee53b;
         let k_7fc9926a39 = h_e2a5cf2cc2;
         let h_ad9521e959 = -(h_fc3f44fcdf);
         let k_7fe2aed827 = h_ad9521e959;
         let k_7fe3940d92 = h_b603917a24;
         let k_7ff1d4369f = h_066ccc30ed;
         let k_7ff7463a44 = h_43bde59b47;
-        let k_804d84c221 = h_e6368061be;
+        let k_804d84c221 = h_61c96ee31c;
         let h_ea53675b98 = T::c(-0.5) * h_fc3f44fcdf;
         let k_806796a2a3 = h_ea53675b98;
         let h_15c507c707 = ground_damping_d_right * h_204ab8ae4a;
+        let h_62e6cffe8c = ground_damping_d_right * h_053f9873be;
+        let h_be0141014e = ground_damping_d_right * h_757b781cd7;
+        let h_0e3c34223b = h_62e6cffe8c + h_be0141014e;
         let h_7e46d13dc5 = h_0e3c34223b * h_3e7d0c87a8;
         let h_88f58a8bb8 = h_15c507c707 + h_7e46d13dc5;
         let h_a3f0e650e3 = h_3e7d0c87a8 * h_88f58a8bb8;
-        let h_efa7e2ac31 = ground_damping_d_right * h_9bbe20fdc1;
-        let h_db383ab13d = h_a3f0e650e3 + h_efa7e2ac31;
-        let h_92aed94da3 = -(h_db383ab13d);
-        let k_8069cb2272 = h_92aed94da3;
-        let h_e03a6677bb = h_35984a0981 * h_c7b3370d49;
-        let k_8091a2f1e6 = h_e03a6677bb;
+        let h_f87d65f20b = h_730d63819f * h_757b781cd7;
+        let h_103674e306 = h_a3f0e650e3 + h_f87d65f20b;
+        let h_a9f7f92ed7 = -(h_103674e306);
+        let k_8069cb2272 = h_a9f7f92ed7;
         let k_809f3c13e0 = h_0c59177c40;
-        let k_80a28c94f7 = h_db383ab13d;
+        let k_80a28c94f7 = h_103674e306;
         let k_80a755c79b = h_f0a2f24517;
-        let k_80dca3e500 = h_016c805b56;
+        let h_3db940bc94 = h_54d6940b01 * h_abc77c7efe;
+        let k_80dca3e500 = h_3db940bc94;
         let k_80fdd601ab = h_c53036643c;
-        let k_8128a45be6 = h_6806489c03;
         let k_8154307bcb = h_ea53675b98;
-        let k_81e55f5cb6 = h_674ab0c415;
+        let k_81e55f5cb6 = h_2013b37483;
         let k_81ffff7ddf = h_2baffa2e06;
-        let h_09bc687d78 = h_a6d6f77c49 * h_c7c2cddd4e;
-        let k_8216b45c73 = h_09bc687d78;
+        let h_2ed240b7ce = h_a6d6f77c49 * h_fbd92d10f0;
+        let k_8216b45c73 = h_2ed240b7ce;
+        let k_8279fe2170 = h_1fee1cc90a;
         let k_828d4fec18 = h_eeeecea95b;
         let k_82afa99ad0 = h_d11d730cc5;
         let k_82f4061bef = h_0099c43a37;
@@ -4715,50 +4450,46 @@ impl<T: Real> Prepared<T> {
         let h_80b9268adc = T::c(-4.0) * h_57573a0ce5;
         let k_83347cd0ab = h_80b9268adc;
         let k_8334cfbea4 = h_c94d981927;
-        let k_835704c4b7 = h_e06828c376;
+        let k_835704c4b7 = h_49694d9b9c;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
-        let h_e8338372b4 = h_4d01e30aa7 * turret_mass;
-        let k_837080fca4 = h_e8338372b4;
+        let h_cc099a827c = h_21b536a3ca * h_6b344bca4f;
+        let k_837080fca4 = h_cc099a827c;
         let k_83834376b4 = h_0fe7073868;
         let k_83ab5d3776 = h_c53036643c;
         let k_83aebaf72f = h_43bde59b47;
-        let k_83e8f9cf00 = h_b7a55e67da;
-        let k_845ebc582f = h_9881866fbd;
+        let k_83e8f9cf00 = h_7998fec167;
         let k_8485997b15 = h_c731127b99;
         let k_848d51d289 = h_8ce63b7a7c;
         let k_84b88eadcb = h_97e8cc78d4;
         let k_84cb58efa4 = h_1547fcdc37;
         let k_84d6f530cf = h_f674d48aca;
-        let h_e8784f8593 = h_364a3646f1 * h_9dcd04426b;
-        let h_7761b0ad2d = h_b3acc62bc6 + h_e8784f8593;
-        let h_65af7b9945 = h_7761b0ad2d * ramp_length;
-        let h_916122db96 = T::c(-2.0) * h_aaaa6d31a9;
-        let h_972b710940 = T::c(2.0) * riding_mass;
-        let h_13ce258fa4 = h_916122db96 + h_972b710940;
-        let h_d7050ee280 = h_13ce258fa4 * turret_x;
-        let h_d6c70edfbf = h_2f19ee1425 + h_d7050ee280;
-        let h_77dac1fe31 = h_d6c70edfbf * ramp_support;
-        let h_c308e0b0f6 = h_65af7b9945 + h_77dac1fe31;
-        let h_d2499e312e = h_35f8ad207f * h_c308e0b0f6;
-        let k_8511a718c4 = h_d2499e312e;
+        let h_e5f391dfb9 = h_8cf89c6b89 + h_b773fb990a;
+        let h_6cdb4a083d = T::c(-2.0) * h_e5f391dfb9;
+        let h_ee774a3193 = h_415127c116 + h_6cdb4a083d;
+        let h_846ba3da97 = h_ee774a3193 * ramp_support;
+        let h_481e130ca6 = h_7cbdb258ce * h_9dcd04426b;
+        let h_af7d4558c1 = h_481e130ca6 + h_e6a21aad08;
+        let h_b23972b766 = h_af7d4558c1 * ramp_length;
+        let h_2140a42d70 = h_846ba3da97 + h_b23972b766;
+        let h_6296216b69 = h_2140a42d70 * h_35f8ad207f;
+        let k_8511a718c4 = h_6296216b69;
         let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
         let h_7e3b695fcd = h_2410d47faf * ramp_length;
         let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
         let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
         let k_85135d18da = h_f3d51e4c64;
         let k_853e3d1581 = h_2e5225029f;
-        let k_854976331d = h_b77fa2d52e;
-        let k_8553184c86 = h_792752d985;
+        let k_854976331d = h_abbe452a97;
         let k_8580773fd7 = h_bff48ea939;
         let k_85c2d8992d = h_c266dd4f69;
         let k_860aae7952 = h_e948a557f8;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_86150b2d27 = h_f6f82e23ca;
+        let k_863a7666ec = h_9881866fbd;
         let k_865edb0ef3 = h_387f31a67a;
         let k_8667de08df = h_95af5d52d8;
         let k_8687f60206 = h_9881866fbd;
-        let k_8692c9390e = h_9881866fbd;
         let k_86e8b319f4 = h_f86299734c;
         let k_871e189a65 = h_1819933b4b;
         let k_872ea1bce6 = h_03229c8bd9;
@@ -4766,12 +4497,11 @@ impl<T: Real> Prepared<T> {
         let k_8744b96b27 = h_066ccc30ed;
         let k_878c7d9134 = h_1d88cca549;
         let k_87a1f48aa7 = h_9ae9ecacbf;
-        let k_87a4d3b699 = h_cba1adccbd;
+        let k_87a4d3b699 = h_772b517d57;
         let k_87fdef5467 = h_e121d97fec;
         let k_88255cd86a = h_afdb3899f9;
         let k_882e8991a9 = h_fc3e6c00ca;
-        let k_886d0c1c9f = h_8194fe751e;
-        let k_88728e043a = h_81308bec9d;
+        let k_88728e043a = h_d63c57834b;
         let k_88a711d457 = h_e2a5cf2cc2;
         let k_88d2128144 = h_6116794c7e;
         let k_88d39e2d07 = h_c5a50b79ea;
@@ -4780,37 +4510,39 @@ impl<T: Real> Prepared<T> {
         let k_88e8fef22e = h_bff48ea939;
         let k_89537a258b = h_70261b61fc;
         let k_8965e86ff8 = h_30c7e18eff;
-        let k_89723696cf = h_65c08e37da;
-        let k_89fdfd913e = h_e2a5cf2cc2;
-        let k_8a33312af7 = h_e06828c376;
+        let k_89e7486cbf = h_1fee1cc90a;
+        let k_8a33312af7 = h_49694d9b9c;
         let k_8a3ed96f2b = h_2a77c5a555;
         let k_8a6bc2c269 = h_3f10c1f2c4;
-        let k_8a8fac8a29 = h_e06828c376;
+        let k_8a8fac8a29 = h_49694d9b9c;
         let k_8ab44537c1 = h_9af4807e48;
         let k_8b0c54fb19 = h_d10d0734c8;
+        let k_8b2088d4ab = h_835a26ae05;
+        let k_8b2847d5b3 = h_bff48ea939;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
         let k_8b4d76b10f = h_6116794c7e;
+        let k_8bc02630bd = h_30aedd7e67;
         let k_8c156f7270 = h_2a77c5a555;
-        let k_8c3118a1c9 = h_cbb8fa6f02;
+        let k_8c3118a1c9 = h_05821c95a4;
         let k_8c31ff233a = h_4dea65bf41;
         let k_8c36b20170 = h_b4b6a7f18a;
         let k_8c4c10e8f6 = h_defaf12507;
         let k_8c5b8232a5 = h_fc3e6c00ca;
-        let k_8c6169f81b = h_cba1adccbd;
+        let k_8c6169f81b = h_772b517d57;
         let h_2ebe614132 = T::c(-3.0) * h_f0bc9892ba;
         let k_8cb0126a5d = h_2ebe614132;
-        let k_8cb659dd15 = h_03229c8bd9;
-        let h_4d71bda539 = h_838a925fd1 * h_99b158ddc2;
+        let h_79dda21eb4 = h_09f14a6e01 * h_757b781cd7;
+        let h_26d097f452 = h_654fd8b678 + h_79dda21eb4;
         let h_faa65547f0 = h_0664e7193c * h_0aad632840;
         let h_7783f6166f = T::c(2.0) * h_faa65547f0;
-        let h_8e21441283 = h_4d71bda539 + h_7783f6166f;
-        let h_3f5ccbe1d2 = h_3e7d0c87a8 * h_8e21441283;
+        let h_1abdd6ba39 = h_26d097f452 + h_7783f6166f;
+        let h_3df966283f = h_1abdd6ba39 * h_3e7d0c87a8;
         let h_a49f3d95dd = h_345c148df7 * h_48eac0c880;
-        let h_f8cc506c4d = h_3f5ccbe1d2 + h_a49f3d95dd;
-        let h_fd337d6b0d = T::c(-0.5) * h_f8cc506c4d;
-        let k_8d089e33a1 = h_fd337d6b0d;
+        let h_55a44945b6 = h_3df966283f + h_a49f3d95dd;
+        let h_4c41ac1f1c = T::c(-0.5) * h_55a44945b6;
+        let k_8d089e33a1 = h_4c41ac1f1c;
         let k_8d382d7c32 = h_d0f1b7b5de;
         let k_8d482050f0 = h_43bde59b47;
         let k_8e1efc781a = h_b603917a24;
@@ -4819,156 +4551,132 @@ impl<T: Real> Prepared<T> {
         let k_8f0889a1ee = h_67c22fc0ad;
         let k_8f25e2816a = h_fc3e6c00ca;
         let k_8f541c8c8f = h_0099c43a37;
-        let h_f3ff4245d6 = h_838a925fd1 * pivot_x;
-        let h_68fc322dcd = T::c(3.0) * h_f3ff4245d6;
-        let h_b575685cca = h_68fc322dcd + h_6c1f062e28 + h_c2819db240;
-        let h_f03faf0925 = h_b575685cca * turret_x;
-        let h_18f5b4e86a = h_41cb1b7047 + h_f03faf0925;
-        let h_720c2de8af = h_18f5b4e86a * ramp_mass_per_length;
-        let h_0413989dd5 = h_720c2de8af + h_a4d1a10909;
-        let h_062eadae46 = h_0413989dd5 * ramp_length;
-        let h_df441d7ba0 = T::c(0.3333333333333333) * h_062eadae46;
-        let k_8f6f6a8fc5 = h_df441d7ba0;
+        let h_0731b9ab22 = h_6b344bca4f * h_ba524e338c;
+        let h_41cb1b7047 = T::c(3.0) * h_42f2602eec;
+        let h_c2819db240 = T::c(-6.0) * pivot_x;
+        let h_1a41c7944f = h_540136efbd + h_c2819db240;
+        let h_ead535c2b6 = h_1a41c7944f * turret_x;
+        let h_f569a4b3a5 = h_41cb1b7047 + h_ead535c2b6;
+        let h_4f4ff03d6c = h_0731b9ab22 + h_f569a4b3a5;
+        let h_89606d3949 = h_4f4ff03d6c * ramp_mass_per_length;
+        let h_dabdae56b7 = h_89606d3949 + h_a4d1a10909;
+        let h_d524f6ac16 = h_dabdae56b7 * ramp_length;
+        let h_4cfe4d88aa = T::c(0.3333333333333333) * h_d524f6ac16;
+        let k_8f6f6a8fc5 = h_4cfe4d88aa;
         let h_b03e70a550 = h_5014c7988d + h_69ca79d154;
         let k_8f8d6f1dec = h_b03e70a550;
-        let k_8fac629698 = h_bf62b07fdd;
         let k_8fbc84032b = h_0a261b1230;
         let k_8fc31ead54 = h_67c22fc0ad;
         let k_8feb1babca = h_30aedd7e67;
-        let k_8fee0c6543 = h_f5288e29f5;
-        let k_903ff5d260 = h_8194fe751e;
-        let k_906e20e779 = h_b77fa2d52e;
-        let k_90b36d5eee = h_74be117e90;
+        let k_8fee0c6543 = h_2d0fb6c698;
+        let k_9007c01e1a = h_0104f1ce72;
+        let k_90b36d5eee = h_07539831b3;
         let k_90b5d55829 = h_d11d730cc5;
-        let k_90c32ae5a7 = h_c017845c74;
+        let k_90c32ae5a7 = h_368bf4fc11;
         let k_90dc30a5e6 = h_a44190291d;
-        let k_90dd8d5c74 = h_0083bfb883;
         let k_910e56c31b = h_dc8786c6da;
         let k_9178336308 = h_9fb1b84e7a;
         let k_919cda39bb = h_830205adbd;
         let k_91a5744e08 = h_f57435b751;
         let h_c51fc19586 = -(h_822b1bf777);
         let k_91d7b90623 = h_c51fc19586;
+        let h_4b5558d0b2 = h_582887009c * h_dd98c53862;
         let h_be741e9f86 = h_4b5558d0b2 * riding_mass;
         let h_8bb2d90cbb = h_0797f68aef + h_be741e9f86;
         let h_50fb730347 = T::c(0.5) * h_8bb2d90cbb;
         let k_91dc331bac = h_50fb730347;
-        let k_91fd6d1175 = h_b77fa2d52e;
+        let k_91fd6d1175 = h_abbe452a97;
         let k_921e39f913 = h_496ba38878;
+        let h_c7b3370d49 = T::c(-0.75) * h_1fee1cc90a;
+        let k_9248ba2492 = h_c7b3370d49;
         let k_926574725f = h_e121d97fec;
         let k_926997e334 = h_684b286d3f;
+        let k_9274604b11 = h_1749f7ecef;
         let k_927f9ed8d6 = h_2a77c5a555;
         let k_929a8c8166 = h_e2a5cf2cc2;
         let k_92cf497bcd = ground_damping_a_right;
         let k_92f89d42a6 = h_f3fa5bfc04;
         let k_931f787be0 = h_0ee5199a68;
-        let k_9322ad9ba3 = h_0104f1ce72;
         let k_9363fab541 = h_9881866fbd;
         let k_937abd5b71 = h_37847bcd5b;
         let k_93bd463102 = h_c731127b99;
-        let h_86ecf4ad54 = T::c(3.0) * riding_mass;
-        let h_8d3b0be5ca = h_42f2602eec * h_86ecf4ad54;
-        let h_2c7cfa8c88 = T::c(-3.0) * h_aaaa6d31a9;
-        let h_1367ce0181 = h_2c7cfa8c88 + h_86ecf4ad54;
-        let h_4b7ffba4e3 = h_1367ce0181 * turret_x;
-        let h_9c9e6ca7c1 = h_129669949c * h_aaaa6d31a9;
-        let h_ea595296f5 = h_4b7ffba4e3 + h_9c9e6ca7c1 + h_a573e3b1e2;
-        let h_c556b4cf16 = h_ea595296f5 * turret_x;
-        let h_9bdf8c1fd9 = h_062eadae46 + h_8d3b0be5ca + h_c556b4cf16;
-        let h_4c5e4500aa = T::c(0.3333333333333333) * h_9bdf8c1fd9;
-        let k_93ef380006 = h_4c5e4500aa;
-        let k_941bddf7bf = h_13baa787a6;
+        let h_029e9ce6e2 = h_2013b37483 * h_6b344bca4f;
+        let h_fa1e02dc56 = h_029e9ce6e2 + h_0d7f950da8;
+        let k_93ef380006 = h_fa1e02dc56;
+        let k_941bddf7bf = h_2618b4d5a8;
         let k_94d0130509 = h_f0a2f24517;
         let k_94fea0fafc = h_0a261b1230;
         let k_9505f86da1 = h_522f8af5c4;
         let k_95161f75b4 = h_afdb3899f9;
-        let k_952647b55f = h_461e6fe0c8;
+        let k_952647b55f = h_b1a7673cc5;
         let k_952d069b61 = h_b603917a24;
         let k_9535e61050 = h_4dea65bf41;
-        let k_95409fdd1e = h_30aedd7e67;
         let k_955ed4d97b = h_9af4807e48;
         let k_958c1815ad = h_91531c1d4b;
         let k_95c05d132f = h_7701b6d90c;
         let k_95e5d067ab = h_43bde59b47;
-        let k_9621e0914d = h_3d0f0e67c8;
-        let k_9645adc48f = h_8194fe751e;
+        let k_9621e0914d = h_3e0771b093;
         let k_9646c02392 = h_7b29504937;
+        let k_967607550c = h_07539831b3;
         let k_969cf9e6b6 = h_70261b61fc;
-        let k_96e8cbbc40 = h_792752d985;
-        let k_96ef543032 = h_0083bfb883;
-        let k_970d19b552 = h_dda6d7a030;
-        let k_97168d1680 = h_c13546df7c;
+        let k_970d19b552 = h_97d1aee53b;
         let k_972f7df8f2 = h_4865638e11;
         let k_974465025b = h_5e8915c3bf;
+        let k_976a4bc291 = h_43bde59b47;
         let k_977d0d2eed = h_d7dbf548f9;
         let k_977ef420e1 = h_822b1bf777;
         let h_a78e157baa = T::c(-3.0) * h_42c0af9ede;
         let k_978e2e3144 = h_a78e157baa;
-        let k_97e912bfaf = h_461e6fe0c8;
+        let k_97e912bfaf = h_b1a7673cc5;
         let k_97fb071100 = h_5165983eac;
-        let h_9c6e222be4 = h_0df838f575 * h_ecb166cf3b;
-        let k_9806a7ece3 = h_9c6e222be4;
-        let k_980e74ba20 = h_792752d985;
+        let h_4c7263c65d = h_eb54f13e8e * riding_mass;
+        let h_9779da92d5 = h_2013b37483 * turret_x;
+        let h_d753e68a85 = h_4c7263c65d + h_9779da92d5;
+        let h_cb0f252095 = h_54d6940b01 * h_d753e68a85;
+        let k_9806a7ece3 = h_cb0f252095;
+        let k_9825a3fb21 = h_fc3e6c00ca;
         let k_98c9273b4b = h_6806489c03;
         let k_98f090558e = h_4865638e11;
-        let h_93439fe83a = T::c(1.0) + h_b646aaa391;
-        let h_b58ca53746 = h_93439fe83a * turret_x;
-        let h_9f9dedff93 = h_b58ca53746 + h_f333e14148 + h_f3ff4245d6;
-        let h_2073c9b6f4 = h_9f9dedff93 * turret_x;
-        let h_a91b4fd68d = h_2073c9b6f4 + h_42f2602eec;
-        let h_2f535adf45 = h_1fee1cc90a * h_a91b4fd68d;
-        let h_e30b93824e = h_b646aaa391 * riding_mass;
-        let h_680788d40c = h_e30b93824e + riding_mass;
-        let h_2748f488e3 = h_680788d40c * turret_x;
-        let h_d6b79ff330 = h_aaaa6d31a9 * pivot_x;
-        let h_183320b4d5 = h_2748f488e3 + h_2f19ee1425 + h_d6b79ff330;
-        let h_d5810ea882 = h_183320b4d5 * turret_x;
-        let h_444f2d3ded = h_71797d61e8 + h_d5810ea882;
-        let h_82180e8a65 = h_2f535adf45 + h_444f2d3ded;
-        let k_997564d8f1 = h_82180e8a65;
+        let h_63add0bba6 = h_1749f7ecef * h_6b344bca4f;
+        let h_a74c4e0f47 = h_63add0bba6 + h_86c7335ae5;
+        let h_8d0056edd9 = h_1fee1cc90a * h_a74c4e0f47;
+        let h_2da1673d37 = h_8d0056edd9 + h_fa1e02dc56;
+        let k_997564d8f1 = h_2da1673d37;
         let k_999365ebfc = h_674ab0c415;
         let k_99f03e8d96 = h_5fd51aeaa6;
         let k_99fce88f89 = h_bcc22469ad;
         let k_9a0ce07933 = h_ac94811cb3;
-        let k_9a224a3914 = h_0083bfb883;
         let k_9a60c87d2b = h_9954355e45;
         let k_9ab1f6c92c = h_defaf12507;
         let k_9ab7ccd35d = h_e121d97fec;
         let k_9ae00377b0 = h_9a9971c73f;
         let k_9b0842b0b4 = h_7ee1aaffde;
-        let h_632a84557f = -(h_d0cdf6090e);
         let k_9b12403609 = h_632a84557f;
         let k_9b310a2f9e = h_c70d7d8d8a;
         let k_9b3ec0787b = h_83b8a1ecd0;
         let k_9bc7cdf442 = h_fc70512e7e;
-        let k_9c43e85a51 = h_badf5db471;
+        let k_9bfe2930b1 = h_0104f1ce72;
+        let k_9c43e85a51 = h_6abd75a444;
         let h_f9051951c8 = T::c(0.08333333333333333) * h_547492b274;
         let k_9c58f905ed = h_f9051951c8;
         let k_9c5f18deda = h_bc254fe86a;
         let k_9ce193844e = h_b33d5ae260;
-        let k_9d33e15ea2 = h_09bc687d78;
-        let k_9d6bdf479e = h_6806489c03;
+        let k_9d33e15ea2 = h_2ed240b7ce;
         let k_9d6da01abf = h_30aedd7e67;
         let k_9d723361b4 = h_a9be48a29f;
         let k_9d821473bf = h_54d6940b01;
         let k_9daf856f6d = h_10f7cac538;
         let k_9daf866f6d = h_37847bcd5b;
         let k_9daf876f6d = h_7ee1aaffde;
-        let h_532f6a8f01 = h_63d1843e33 * h_e816f7b1e2;
-        let k_9dc31171ee = h_532f6a8f01;
-        let h_6b344bca4f = h_838a925fd1 * turret_x;
         let h_db4361e46c = carriage_mass * h_6b344bca4f;
         let k_9dea713861 = h_db4361e46c;
         let k_9dedead025 = h_d4a2f056f2;
-        let k_9e0223de93 = h_d3bcb65c9c;
-        let k_9e13b01b25 = h_0083bfb883;
-        let k_9e48f5d17d = h_0943aa896f;
+        let k_9e0223de93 = h_dff8589eca;
         let k_9efb409561 = h_822b1bf777;
         let k_9f9ba02364 = h_88c202e4da;
         let k_9f9ba12364 = h_730d63819f;
         let k_9f9ba22364 = h_bbbecf19a1;
         let k_9fc3522722 = h_e256f9cc5d;
-        let k_9ffb304066 = h_42ea209d43;
         let k_a01a5fc41f = h_3f10c1f2c4;
         let k_a04f1b8bdc = h_02773fd3db;
         let k_a07697bc85 = h_ef83ce0899;
@@ -4978,190 +4686,165 @@ impl<T: Real> Prepared<T> {
         let k_a0b67515f4 = h_2013b37483;
         let k_a0c364c7eb = h_36be9d3df0;
         let k_a1075692b7 = h_5043f15532;
-        let k_a10954c6ac = h_42ea209d43;
         let k_a11200b426 = h_10f7cac538;
         let k_a1b99685cd = h_ac66fe9a7d;
-        let k_a1c48cc18c = h_8228bb279f;
+        let k_a1c48cc18c = h_2ea9e0e5f3;
         let k_a1ccae963d = h_e256f9cc5d;
         let k_a1e4c9fa8e = h_a9be48a29f;
         let k_a1f2f1e0cf = h_91531c1d4b;
         let k_a20c09dbcb = h_23078aef22;
-        let k_a21b818e95 = h_74be117e90;
+        let k_a21b818e95 = h_07539831b3;
         let k_a228c7a398 = h_c731127b99;
         let k_a269088e11 = h_a9be48a29f;
-        let k_a288dc9e99 = h_b77fa2d52e;
         let k_a2cefce11c = h_9bfc57a3a2;
-        let k_a2e2bded16 = h_fd6cb9a94a;
+        let k_a2e2bded16 = h_5a5c7468b5;
         let k_a2eaf2d0c2 = h_c731127b99;
         let k_a2ebfa926c = h_f51fbe7f72;
         let k_a31de09afe = h_72f1e842be;
         let k_a324a3d08d = h_6806489c03;
-        let k_a3317fe19c = h_03229c8bd9;
         let h_c34adbfa59 = h_43bde59b47 * pivot_z;
         let k_a35f723fe7 = h_c34adbfa59;
         let k_a3abd167b4 = h_0c59177c40;
-        let k_a3d7b12e20 = h_9881866fbd;
         let k_a3e7a06b13 = h_2a77c5a555;
         let k_a3fb3a62fd = h_70261b61fc;
         let k_a44da1078d = h_daba540661;
         let k_a49950bb2b = h_7b29504937;
         let k_a49c20b0c8 = h_c266dd4f69;
         let k_a4bab86bac = h_30c7e18eff;
-        let h_082f7c699c = ground_damping_d_right * h_fa1a4e61e3;
         let h_5c238181b0 = h_082f7c699c + h_a3f0e650e3;
         let h_3e41a5fa15 = -(h_5c238181b0);
         let k_a4d0ebef7c = h_3e41a5fa15;
         let k_a4ff73b763 = h_2192bcdeb0;
         let k_a5149dc3c9 = h_ac66fe9a7d;
-        let k_a530385b9c = h_6806489c03;
         let h_2ac1f523a0 = -(h_41faea89f9);
         let k_a54c2fa192 = h_2ac1f523a0;
         let k_a59e8a709c = h_c731127b99;
         let k_a604743e85 = h_c821649182;
         let k_a610aa59fc = h_defaf12507;
-        let k_a66442645f = h_03229c8bd9;
-        let k_a6ce0b2e05 = h_b77fa2d52e;
+        let k_a6ce0b2e05 = h_abbe452a97;
         let k_a702e31bc7 = h_aa33badc80;
         let k_a70461af42 = h_f8742e0ea0;
         let k_a7411e72ca = h_70261b61fc;
         let k_a743268ac5 = h_496ba38878;
-        let k_a777827117 = h_30aedd7e67;
         let h_09e604584b = h_314ed67379 * h_b24bae4b43;
         let k_a7d3bde85f = h_09e604584b;
-        let k_a8123b2d66 = h_30aedd7e67;
         let k_a82154a69a = h_9881866fbd;
-        let k_a86685e7c7 = h_07988d776a;
-        let k_a87a47b9c9 = h_444f2d3ded;
+        let k_a87a47b9c9 = h_fa1e02dc56;
         let k_a8a64df845 = h_ba3f23eca9;
+        let k_a8cc3e524d = h_835a26ae05;
         let k_a921d4311e = h_7b29504937;
         let k_a97786b2c8 = h_1819933b4b;
         let k_a991fedc05 = h_d11d730cc5;
-        let k_a99ab59fd8 = h_163f8090c3;
-        let k_a9bccd20a4 = h_b77fa2d52e;
-        let k_a9ee9fa49f = h_9af0677761;
+        let k_a99ab59fd8 = h_c6d82288c0;
+        let k_a9bccd20a4 = h_abbe452a97;
+        let k_a9d01eb85a = h_daba540661;
+        let k_a9ee9fa49f = h_92ba099cbd;
         let k_a9f53044fc = h_2a77c5a555;
         let k_a9f8ea24f5 = h_d4f78c9940;
         let k_aa07a7c5a2 = h_ae3f3b5fca;
         let k_aa8172c654 = h_0cb3f514f5;
-        let h_82984c390d = T::c(-0.5) * h_db383ab13d;
-        let k_aa9bb6bd66 = h_82984c390d;
+        let h_92d6762b47 = T::c(-0.5) * h_103674e306;
+        let k_aa9bb6bd66 = h_92d6762b47;
         let k_aaba375db7 = h_0fe7073868;
         let k_aadf77a7b8 = h_e89400f551;
-        let k_aae5de0977 = h_74be117e90;
+        let k_aae5de0977 = h_07539831b3;
+        let k_aaffb17acf = h_fc3e6c00ca;
         let h_c345d98e2f = T::c(0.5) * h_a8a4173369;
         let k_ab0c5d0f46 = h_c345d98e2f;
-        let h_31b678fd7a = T::c(0.16666666666666666) * h_bd3f7e697e;
-        let k_ab0e6f69d6 = h_31b678fd7a;
-        let k_ab5a3a306e = h_f5288e29f5;
+        let h_a0edc8be0c = h_f569a4b3a5 * ramp_mass_per_length;
+        let h_188a0a2a17 = h_6116794c7e + h_a0edc8be0c;
+        let h_37c857702c = h_188a0a2a17 * ramp_length;
+        let h_a9ce15e319 = h_1526aae6ec + h_37c857702c;
+        let h_9e2228a74d = T::c(0.16666666666666666) * h_a9ce15e319;
+        let k_ab0e6f69d6 = h_9e2228a74d;
+        let k_ab5a3a306e = h_2d0fb6c698;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let k_ab7ba30d1c = h_2a77c5a555;
         let k_ab8fa1567c = h_f3fa5bfc04;
         let k_ab93d56775 = h_ee5d95c35f;
         let k_abb0cb20c4 = h_e46a885902;
-        let k_abbfb8197b = h_444f2d3ded;
+        let k_abbfb8197b = h_fa1e02dc56;
         let k_ac3adf910e = h_95383a5465;
         let k_ac44f88863 = h_2a77c5a555;
-        let k_ac8fbe1078 = h_0083bfb883;
         let k_acc13eb273 = h_09e604584b;
+        let h_d05e6e9e09 = T::c(0.55) * h_6116794c7e;
+        let k_ad936dd5e7 = h_d05e6e9e09;
         let k_ad9c37352a = h_6806489c03;
         let k_addcb2737e = h_2a77c5a555;
         let k_adf07c511d = h_9881866fbd;
         let k_ae0f881cf2 = h_eb07039ae1;
-        let k_ae52a0a596 = h_792752d985;
         let k_ae8ee4740f = h_c6415a8127;
-        let k_ae9f63c01e = h_eef989612f;
-        let h_bee35e674e = T::c(-2.0) * h_9f03780c57;
-        let k_aeb2e152a8 = h_bee35e674e;
+        let h_8d49987a91 = h_7bd940dc30 * h_9ab3d9ae70;
+        let k_aeb2e152a8 = h_8d49987a91;
         let k_aec103c43b = h_496ba38878;
+        let k_aedd352399 = h_5043f15532;
         let k_aee6f74022 = h_66f3f53edd;
         let k_af1d95a6bd = h_30aedd7e67;
+        let k_af30cf3696 = pivot_z;
         let k_af5b98a28c = h_67c22fc0ad;
         let k_af76fe5423 = h_c5a50b79ea;
         let h_bd6402d872 = T::c(-0.16666666666666666) * h_547492b274;
         let k_af9bba298e = h_bd6402d872;
-        let k_afb35aadc2 = h_741554d047;
+        let k_afa8e57d6a = h_43bde59b47;
         let h_b7f77cc6d1 = h_2bbc748885 + h_b94a136e13;
         let h_f3a0352cd6 = T::c(0.5) * h_b7f77cc6d1;
         let k_afd4a32be8 = h_f3a0352cd6;
         let k_afebbf2bcb = h_30c7e18eff;
         let k_affc9b96c0 = h_d4a2f056f2;
         let k_affe19eb52 = h_684b286d3f;
-        let k_b001709141 = h_35a48a2f6c;
-        let k_b0447ac049 = h_9881866fbd;
+        let k_b001709141 = h_8c805944b8;
         let k_b04bf12520 = h_e121d97fec;
-        let k_b083ca6d85 = h_9881866fbd;
-        let h_044e27a84b = h_35984a0981 * h_c7010e2ec1;
-        let h_185a3892b1 = h_9cc085d1de * turret_x;
-        let h_2265eca4a6 = chassis_pitch_inertia + h_289214ddce;
-        let h_60d6697544 = h_2265eca4a6 * h_838a925fd1;
-        let h_b6e9fd0034 = h_185a3892b1 + h_60d6697544;
-        let h_d695d0fd77 = h_3e7d0c87a8 * h_b6e9fd0034;
-        let h_7a5866bb2a = h_044e27a84b + h_d695d0fd77;
-        let h_34c6b50dc6 = -(h_7a5866bb2a);
-        let k_b089fef859 = h_34c6b50dc6;
-        let k_b0ba3715b8 = h_30aedd7e67;
-        let k_b0c1aa96af = h_201b9f9c80;
+        let h_268a666b28 = h_1fee1cc90a * h_3e7d0c87a8 * h_6463ef4975;
+        let h_2d1c0449ae = T::c(-2.0) * h_09f14a6e01 * h_fa1a4e61e3;
+        let h_8558f0b60f = h_838a925fd1 * h_ccf1897586;
+        let h_03287180c4 = h_2d1c0449ae + h_8558f0b60f + h_9779da92d5;
+        let h_a27e5ef75d = h_03287180c4 * h_3e7d0c87a8;
+        let h_83497dcc1e = h_268a666b28 + h_a27e5ef75d;
+        let h_b22b2f51eb = -(h_83497dcc1e);
+        let k_b089fef859 = h_b22b2f51eb;
+        let k_b0c1aa96af = h_d1c0f7815e;
         let k_b0e08419c3 = h_e121d97fec;
         let k_b121f5fdb8 = h_ae3f3b5fca;
-        let k_b12c82ab37 = h_0943aa896f;
-        let k_b1970a6644 = h_6806489c03;
         let k_b1e3d58e6f = h_c53036643c;
         let k_b1e4b5bbea = h_c5a50b79ea;
         let k_b1e4b6bbea = h_a44190291d;
         let k_b1e4b7bbea = h_7701b6d90c;
-        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
-        let h_13185b17a8 = h_4b5558d0b2 * h_bf02c50133;
-        let h_9e49f0686e = h_45b443cda4 * h_aaaa6d31a9;
-        let h_f30d47736b = h_9e49f0686e + h_d6c70edfbf;
-        let h_ba196f81f6 = h_f30d47736b * turret_x;
-        let h_cf8d6da76b = h_0188fd8430 + h_13185b17a8 + h_ba196f81f6;
-        let h_4a89acbe31 = T::c(0.5) * h_cf8d6da76b;
-        let k_b1f52362d2 = h_4a89acbe31;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
-        let h_8c45612c40 = h_3c3146d7d4 * h_c1d8ee4036;
-        let k_b2447a8d63 = h_8c45612c40;
+        let h_182e8ad180 = -(h_be741e9f86);
+        let h_2d81ff15de = h_8e4de8d0dc * turret_x;
+        let h_62cc6b4636 = T::c(-2.0) * h_59613e4dc3;
+        let h_b5aa919f0a = T::c(2.0) * h_8cf89c6b89;
+        let h_e5f899aebb = h_62cc6b4636 + h_b5aa919f0a;
+        let h_8dde68d092 = h_6b344bca4f * h_e5f899aebb;
+        let h_b298a17f3e = h_0797f68aef + h_182e8ad180 + h_2d81ff15de + h_71797d61e8
+            + h_8dde68d092;
+        let h_7fe6f15bc2 = T::c(0.5) * h_b298a17f3e;
+        let k_b1f52362d2 = h_7fe6f15bc2;
+        let h_b690c4c3a1 = carriage_mass * h_23544ef5c3;
+        let k_b2447a8d63 = h_b690c4c3a1;
         let k_b2860f81e6 = h_6806489c03;
-        let h_215f4ff8b6 = T::c(6.0) * h_8cf89c6b89;
-        let h_567634ebf6 = T::c(6.0) * h_aaaa6d31a9;
-        let h_f43ef83b8f = T::c(-6.0) * riding_mass;
-        let h_f568a3b2b2 = T::c(-3.0) * h_77872a87cf;
-        let h_36412ba005 = h_567634ebf6 + h_f43ef83b8f + h_f568a3b2b2;
-        let h_759ff49c8a = h_36412ba005 * turret_x;
-        let h_f9a76c7415 = h_aaaa6d31a9 * h_c2819db240;
-        let h_41c3baf7c1 = h_215f4ff8b6 + h_759ff49c8a + h_f9a76c7415;
-        let h_016698ee49 = h_41c3baf7c1 * turret_x;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_62a87de5e1 = T::c(-3.0) * h_5ec9703597;
-        let h_3f443a42d9 = T::c(-6.0) * h_f3ff4245d6;
+        let h_10d463d120 = T::c(6.0) * turret_x;
+        let h_afeffb09d7 = h_10d463d120 + h_c2819db240;
+        let h_aa09bd928e = h_6b344bca4f * h_afeffb09d7;
+        let h_143c63adf9 = T::c(-6.0) * turret_x;
         let h_676b65d2db = T::c(6.0) * pivot_x;
-        let h_69a20ac39d = T::c(6.0) * h_838a925fd1;
-        let h_f374acf883 = T::c(-6.0) + h_69a20ac39d;
-        let h_785df76e98 = h_f374acf883 * turret_x;
-        let h_ea988ca451 = h_3f443a42d9 + h_676b65d2db + h_785df76e98;
-        let h_656dbbdaf0 = h_ea988ca451 * turret_x;
+        let h_29b685afb2 = h_143c63adf9 + h_676b65d2db;
+        let h_af4b542859 = h_29b685afb2 * turret_x;
         let h_ec44b5ad32 = T::c(3.0) * h_4b5558d0b2;
-        let h_1d65334a9a = h_62a87de5e1 + h_656dbbdaf0 + h_ec44b5ad32;
-        let h_cac36bf415 = h_1d65334a9a * ramp_mass_per_length;
-        let h_610c5241c2 = h_a4d1a10909 + h_cac36bf415;
-        let h_1a566e14b4 = h_610c5241c2 * ramp_length;
-        let h_48a6ff487f = T::c(-3.0) * chassis_roll_inertia;
-        let h_6e8f0000d7 = T::c(-6.0) * h_44d1ebbffa;
-        let h_a528e402c4 = h_2d0863fb02 + h_4cfc57caf7;
-        let h_cfefc5b7ef = T::c(3.0) * h_a528e402c4;
-        let h_1597a7f1c4 = h_48a6ff487f + h_6e8f0000d7 + h_cfefc5b7ef;
-        let h_28068d8a4d = h_1597a7f1c4 * h_582887009c;
-        let h_1cb8f0375e = chassis_pitch_inertia + h_0188fd8430 + h_2d0863fb02
-            + h_b39454bc5e;
-        let h_374b95ff17 = T::c(-3.0) * h_1cb8f0375e;
-        let h_763e8b99b5 = h_016698ee49 + h_1a566e14b4 + h_28068d8a4d + h_374b95ff17;
-        let h_53060ebf35 = T::c(-0.16666666666666666) * h_763e8b99b5;
-        let k_b2a0e46813 = h_53060ebf35;
+        let h_32da5db6a8 = h_62a87de5e1 + h_aa09bd928e + h_af4b542859 + h_ec44b5ad32;
+        let h_e82f989ba1 = h_32da5db6a8 * ramp_mass_per_length;
+        let h_b8edddb2c5 = h_a4d1a10909 + h_e82f989ba1;
+        let h_9b433acb27 = h_b8edddb2c5 * ramp_length;
+        let h_de03c54e8c = h_9b433acb27 + h_d19fe3ed78;
+        let h_8d779dd694 = T::c(-0.16666666666666666) * h_de03c54e8c;
+        let k_b2a0e46813 = h_8d779dd694;
         let k_b2c1e9c3ce = h_b9cd1964b1;
         let k_b2e8f2d805 = h_1819933b4b;
-        let k_b2eac0deaa = h_b77fa2d52e;
+        let k_b2eac0deaa = h_abbe452a97;
         let k_b30fa07b08 = h_4dea65bf41;
-        let k_b3167446fa = h_c850d96106;
+        let k_b3167446fa = h_a477d9b97a;
         let h_a4968ab97f = -(h_dceaca17ea);
         let k_b38c9065ff = h_a4968ab97f;
         let k_b394779465 = h_66f3f53edd;
@@ -5171,31 +4854,22 @@ impl<T: Real> Prepared<T> {
         let k_b510a2966b = h_a44190291d;
         let k_b545b7bd6f = h_95383a5465;
         let k_b5740a16a6 = h_4c0de50d04;
-        let k_b5847ed1ff = h_75de32a03a;
         let k_b5ac12205e = h_54d6940b01;
-        let k_b5c2658ac9 = h_eef989612f;
-        let k_b5c7e7b234 = h_03229c8bd9;
         let k_b62916c826 = h_ee22f96f7d;
         let k_b69d9a18bb = h_387f31a67a;
-        let k_b6a37c5a97 = h_0083bfb883;
         let k_b6b3369303 = h_4dea65bf41;
-        let k_b6c6ae6029 = h_e2a5cf2cc2;
-        let k_b6d3af9b3e = h_dda6d7a030;
-        let h_febf3614c1 = h_2175fbc515 * h_6116794c7e;
-        let k_b6d79f7313 = h_febf3614c1;
         let k_b7078abb1b = h_5c00ac70fb;
         let k_b7af367183 = h_daba540661;
         let k_b7b66bcc8a = h_4371990799;
         let k_b7ba49eb1e = ground_stiffness_a_right;
         let k_b7ba9daf4f = h_ae3f3b5fca;
-        let h_9b82d82e1e = T::c(0.13333333333333333) * h_64583edd2a;
-        let k_b7ca1f1aff = h_9b82d82e1e;
-        let k_b7ce92ce5e = h_2f535adf45;
+        let k_b7ce92ce5e = h_8d0056edd9;
         let k_b7efee8cbe = h_95af5d52d8;
+        let k_b8020f98ff = h_03229c8bd9;
         let k_b8286a8205 = h_63f9a29ce0;
         let k_b8875fc019 = h_d9edcc0730;
-        let k_b89e571413 = h_09bc687d78;
-        let k_b89f9fe089 = h_b64713f049;
+        let k_b89e571413 = h_2ed240b7ce;
+        let k_b89f9fe089 = h_1b11f3dfcb;
         let k_b8d85c0a64 = h_04d5412b0f;
         let k_b8db7ba261 = h_70261b61fc;
         let k_b8e8ed2bd3 = h_c51fc19586;
@@ -5208,18 +4882,14 @@ impl<T: Real> Prepared<T> {
         let k_b99608cf69 = h_694b194bd2;
         let k_b9a5683ef5 = h_a090089864;
         let k_b9a5693ef5 = h_5fd51aeaa6;
-        let k_b9b141c13a = h_792752d985;
         let h_b6f54a28eb = T::c(0.5) * h_b03e70a550;
         let k_b9f6876817 = h_b6f54a28eb;
         let k_ba4b0c0f2a = h_10f7cac538;
-        let k_ba5162b014 = h_461e6fe0c8;
         let k_ba53cbb857 = h_2a77c5a555;
+        let k_ba709b9694 = h_9881866fbd;
         let k_badf058055 = h_10f7cac538;
         let h_5a2192fe7b = T::c(-0.08333333333333333) * h_61f84ddebb;
         let k_baff626aec = h_5a2192fe7b;
-        let k_bb007032fd = h_8194fe751e;
-        let k_bb2de757b6 = h_b77fa2d52e;
-        let k_bb36ffd1ba = h_d3bcb65c9c;
         let h_6ba8a5b385 = h_4f59b373c5 * h_7bd940dc30;
         let k_bb3f0bfd73 = h_6ba8a5b385;
         let k_bb47046e22 = h_730d63819f;
@@ -5227,62 +4897,57 @@ impl<T: Real> Prepared<T> {
         let k_bbb9f44f80 = h_9e3d52daa6;
         let k_bbfd37f597 = h_db3f4ffc83;
         let k_bbfd38f597 = h_582e398b1c;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
         let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_8325057370 = -(h_831629bf48);
         let h_9487e7459b = h_4b5558d0b2 * turret_mass;
         let h_13ecbff9aa = h_8325057370 + h_9487e7459b;
         let h_1120d20617 = T::c(-0.5) * h_13ecbff9aa;
         let k_bc06b311ea = h_1120d20617;
-        let k_bc0b12be1a = h_4ec3dc90f7;
+        let k_bc0b12be1a = h_0b8589ed25;
         let k_bc7961f750 = h_0fe7073868;
         let k_bcb52a9948 = h_6806489c03;
         let k_bce8c70c01 = h_fc3e6c00ca;
         let h_99c7328a87 = T::c(-0.08333333333333333) * h_547492b274;
         let k_bd49000970 = h_99c7328a87;
-        let k_bd55cd0910 = h_6a2b677f66;
-        let k_bd7ebe6940 = h_bf62b07fdd;
+        let k_bd7ebe6940 = h_e3e74ea28b;
         let k_be735d98e8 = h_8aefc886e9;
         let k_bebd7678d5 = h_30aedd7e67;
         let k_becbe15cd4 = h_7701b6d90c;
-        let k_beffc258e9 = h_60fdaf1ea3;
+        let h_499c62fa21 = h_54d6940b01 * h_9779da92d5;
+        let k_beffc258e9 = h_499c62fa21;
+        let k_bf1fb06411 = h_4dea65bf41;
         let k_bf281aed3a = h_bff48ea939;
         let k_bf42d6d8f5 = h_822b1bf777;
-        let k_bf45edc148 = h_c94d981927;
         let k_bf4b77373c = h_2a77c5a555;
         let k_bfa910da5e = h_0099c43a37;
         let k_bfaf70dc7e = h_eb5487e9b0;
-        let k_bfd20ba0aa = h_30aedd7e67;
-        let k_c056c6f6e1 = h_0083bfb883;
-        let k_c0786b1d82 = h_eef989612f;
         let k_c0a45d8e2c = h_37847bcd5b;
         let k_c0debce39a = h_bff48ea939;
         let k_c0f55b948d = h_8b559d6a3c;
         let h_caabfae47e = -(turret_torsion_stiffness);
         let k_c1310c4c4c = h_caabfae47e;
-        let k_c180c247f8 = h_74be117e90;
         let k_c1a1c57d85 = h_d2ec550e64;
-        let k_c1ba39178c = h_b7a55e67da;
+        let k_c1ba39178c = h_7998fec167;
         let k_c1d2b135a5 = h_d2ec550e64;
         let k_c21836681c = h_70261b61fc;
         let k_c228485841 = h_bff48ea939;
         let k_c24f7a93c3 = h_afdb3899f9;
-        let k_c251e9ecac = h_792752d985;
         let k_c2f99fc5b0 = h_f674d48aca;
         let k_c309b80b05 = h_3e7d0c87a8;
         let k_c32001d9a0 = h_afdb3899f9;
-        let h_79e9efacc7 = T::c(0.5) * h_e5c9868c52;
-        let k_c322115b91 = h_79e9efacc7;
-        let k_c3b2f9bd3a = h_0083bfb883;
+        let h_44100a2c53 = h_4b5558d0b2 + h_5971121d5f;
+        let h_cb81e66b08 = h_1fee1cc90a * h_44100a2c53;
+        let h_187daf0184 = h_730434f668 + h_cb81e66b08;
+        let h_4d0e18c282 = T::c(0.5) * h_187daf0184;
+        let k_c322115b91 = h_4d0e18c282;
         let h_ed49151f18 = T::c(0.5) * h_d10d0734c8;
         let k_c45becde5e = h_ed49151f18;
-        let k_c4882d756c = h_03229c8bd9;
-        let k_c5691a7ea0 = h_65c08e37da;
-        let h_2cc0ab38c7 = -(h_75b91474d1);
-        let k_c58409ca4e = h_2cc0ab38c7;
+        let h_162d3364af = -(h_7b30b53d10);
+        let k_c58409ca4e = h_162d3364af;
         let k_c585281b03 = h_67c22fc0ad;
-        let k_c58d5f43e2 = h_30aedd7e67;
         let k_c594f65d25 = h_5043f15532;
-        let k_c66721ae10 = h_c13546df7c;
+        let k_c5c1879941 = h_91531c1d4b;
         let h_daf7cfdce0 = carriage_mass * h_4b5558d0b2;
         let h_51a6851508 = h_c46e96cf7f + h_daf7cfdce0;
         let h_fdcd658580 = T::c(0.5) * h_51a6851508;
@@ -5295,13 +4960,13 @@ impl<T: Real> Prepared<T> {
         let k_c6d39e8db1 = h_4dea65bf41;
         let k_c6f0a8e18a = h_9a9971c73f;
         let k_c6f76eb68a = h_72f1e842be;
-        let k_c7397c1852 = h_34c6b50dc6;
+        let h_441b9d8b77 = h_03287180c4 * h_54d6940b01;
+        let k_c7397c1852 = h_441b9d8b77;
         let k_c7678c7ccf = h_9a9971c73f;
-        let k_c7972322f3 = h_74be117e90;
+        let k_c7972322f3 = h_07539831b3;
         let k_c7b8d38b50 = h_181e9b0160;
         let k_c7baad06c4 = h_23078aef22;
         let k_c7bf4d2ed2 = h_a44190291d;
-        let k_c8006c6393 = h_c7b3370d49;
         let k_c80a72bac8 = h_defaf12507;
         let k_c80bd13ca8 = h_a44190291d;
         let k_c8136818e0 = ground_damping_d_right;
@@ -5309,82 +4974,78 @@ impl<T: Real> Prepared<T> {
         let k_c84e194c4e = h_07988d776a;
         let h_8d193f99ee = -(h_6f62d805f9);
         let k_c90aa725b4 = h_8d193f99ee;
-        let k_c90ee1ce92 = h_e2a5cf2cc2;
         let k_c923cea047 = h_eeeecea95b;
         let k_c94098f1d7 = h_dceaca17ea;
-        let k_c9696c864a = h_6a2b677f66;
         let k_c98ac8503f = ground_damping_d_left;
         let k_c9bd514005 = h_30aedd7e67;
-        let h_4d99a37bc7 = T::c(2.0) * h_9f03780c57;
-        let k_c9cd70f5d2 = h_4d99a37bc7;
+        let h_910259abcd = T::c(2.0) * h_30301d7049;
+        let k_c9cd70f5d2 = h_910259abcd;
         let k_c9d3cfa2f4 = h_1819933b4b;
         let k_c9fad79115 = h_7ee1aaffde;
-        let k_ca594e6ee1 = h_87f6d8d77e;
+        let k_ca594e6ee1 = h_0fffd7fbb6;
         let k_ca5ff7ed0a = h_2bedf4cce7;
         let k_ca615227ed = h_9881866fbd;
         let k_ca63bf1429 = h_744dcdd0f8;
         let k_cab6997cc5 = h_c5a50b79ea;
         let k_cac95c7341 = h_387f31a67a;
         let k_cb053a657b = h_112149f8c0;
-        let h_27d958ef32 = T::c(-0.13333333333333333) * h_64583edd2a;
-        let k_cb442bf295 = h_27d958ef32;
+        let k_cb30a52158 = h_fc3e6c00ca;
         let k_cb5099eb9d = h_f86299734c;
-        let k_cb6f8a0ba2 = h_03229c8bd9;
-        let h_7f3ebe3c07 = -(h_c7010e2ec1);
-        let k_cbb072aa35 = h_7f3ebe3c07;
+        let h_b9a1b5bada = h_838aafb3ce * turret_x;
+        let k_cbb072aa35 = h_b9a1b5bada;
         let k_cbba01ea6d = h_332846e9cb;
         let h_d48e27c71c = -(h_a5d215c695);
         let k_cbd55c470c = h_d48e27c71c;
         let k_cbe7dedc1e = h_835a26ae05;
         let k_cc58ce7317 = h_0ecf077132;
         let k_cc5a5dd5e7 = h_ed49151f18;
-        let k_cc5bd7deb3 = h_ff414a5c8d;
-        let k_ccac329e1f = h_03229c8bd9;
         let h_578c4dbf1e = T::c(0.5) * h_5c238181b0;
         let k_ccb25a089c = h_578c4dbf1e;
+        let k_ccc0ff7354 = h_daba540661;
         let k_cce260baf5 = h_683176ee59;
-        let k_ccf822679f = h_87f6d8d77e;
-        let k_ccfd0b2331 = h_dda6d7a030;
+        let k_ccf822679f = h_0fffd7fbb6;
+        let k_ccfd0b2331 = h_97d1aee53b;
         let k_cd15407fdd = h_fc3e6c00ca;
         let k_cd3b1f97bb = h_227cf78477;
         let k_cd403e1b33 = h_332846e9cb;
+        let k_cd816a5291 = h_c34adbfa59;
         let k_cdbb489b46 = h_f0a2f24517;
         let k_cdd4fcb3ac = h_2192bcdeb0;
-        let k_cde084462d = h_82180e8a65;
-        let k_cdedec9d55 = h_6a2b677f66;
+        let k_cde084462d = h_fa1e02dc56;
         let k_cdf81352c9 = h_e18a96b83f;
         let k_ce14e2a217 = h_1356244f60;
-        let k_ce2b9e7334 = h_b77fa2d52e;
+        let k_ce2b9e7334 = h_abbe452a97;
         let k_ce4c011aad = h_c7eb7f97c4;
         let h_3a588f0856 = h_36fa6c2663 * h_8793907c2c;
         let k_ced197b1e7 = h_3a588f0856;
+        let k_cf2fc61e5a = h_d11d730cc5;
         let k_cf5efc160a = h_95af5d52d8;
-        let k_cf89457328 = h_65c08e37da;
         let k_cfa167bc36 = h_c731127b99;
         let h_2eda45a09c = -(h_d10d0734c8);
         let k_cfd1d9a0e5 = h_2eda45a09c;
-        let k_cff566043d = h_dda6d7a030;
+        let k_cff566043d = h_97d1aee53b;
         let k_d037191603 = h_744dcdd0f8;
-        let k_d0ef5911d7 = h_30aedd7e67;
-        let k_d106797af4 = h_e06828c376;
+        let k_d106797af4 = h_49694d9b9c;
         let k_d11d25f13f = h_60fdaf1ea3;
-        let k_d11fea02b4 = h_741554d047;
         let k_d148c5bb7b = h_5165983eac;
-        let h_3ea8b4449b = -(h_354a5233c0);
-        let k_d153e5f87d = h_3ea8b4449b;
+        let h_6cc342c293 = -(h_78187c4da0);
+        let k_d153e5f87d = h_6cc342c293;
         let k_d156511a51 = h_838a925fd1;
+        let k_d1ad2e6be1 = h_30aedd7e67;
+        let k_d211c79ab6 = h_1fee1cc90a;
         let k_d213cca859 = h_dd8d35eeb9;
+        let k_d22320afb0 = h_0104f1ce72;
         let k_d26a3ef2e6 = h_2a77c5a555;
         let k_d2a0e80843 = h_c94d981927;
         let k_d2b0b01b86 = h_751f0db203;
         let k_d2c77f9d0d = h_684b286d3f;
         let k_d2c7ba618e = h_f1e4d6a2c2;
-        let k_d2c902025c = h_e2a5cf2cc2;
         let k_d2ded5e7f7 = h_54d6940b01;
         let k_d2e0afda98 = h_751f0db203;
         let k_d3266fab5e = h_f5383685ab;
         let k_d326f6e15d = h_4e9061435d;
-        let k_d339073796 = h_c4d2d491fc;
+        let k_d337de32a8 = h_0104f1ce72;
+        let k_d339073796 = h_c95be36deb;
         let h_1b944066ed = T::c(0.5) * h_dceaca17ea;
         let k_d352fc8ab7 = h_1b944066ed;
         let h_10e5fcc32e = h_345c148df7 * h_77c7027acc;
@@ -5394,25 +5055,22 @@ impl<T: Real> Prepared<T> {
         let h_0ed82517fa = h_10e5fcc32e + h_714b5f3ea3;
         let h_8f6c098b54 = T::c(-0.25) * h_0ed82517fa;
         let k_d37bdfb057 = h_8f6c098b54;
-        let h_0e0ad2b225 = h_7bd940dc30 * h_ed4a788427;
-        let h_a88f05427e = h_0e0ad2b225 * turret_mass;
-        let k_d3a25ff8c6 = h_a88f05427e;
-        let k_d3a51124eb = h_e2a5cf2cc2;
+        let h_4d223449c4 = h_0b22b51638 * h_54d6940b01;
+        let h_907da5ddc6 = h_4d223449c4 * turret_mass;
+        let k_d3a25ff8c6 = h_907da5ddc6;
         let k_d3c9bf95a2 = h_a4d1a10909;
-        let k_d403e1c23d = h_42ea209d43;
         let k_d44ca4a70e = h_6ba8a5b385;
+        let k_d45aa098f4 = h_d11d730cc5;
         let k_d463c5b5f5 = h_730d63819f;
         let k_d4ba477320 = h_99c7328a87;
-        let h_da7cf61400 = h_35984a0981 * h_43bde59b47;
-        let k_d4ba4f1c86 = h_da7cf61400;
+        let h_fa01ac8fd1 = h_43bde59b47 * h_4fc652bba7;
+        let k_d4ba4f1c86 = h_fa01ac8fd1;
         let k_d54977f3d3 = h_88c202e4da;
         let k_d573211b90 = h_afdb3899f9;
-        let k_d5829c27c2 = h_bff48ea939;
         let k_d59f6019a4 = h_70261b61fc;
-        let k_d59fac2a06 = h_0083bfb883;
-        let k_d5c949a9aa = h_d3bcb65c9c;
+        let k_d5c949a9aa = h_dff8589eca;
         let k_d655d6b010 = h_13bd65433e;
-        let k_d67d4d2cb4 = h_fd6cb9a94a;
+        let k_d67d4d2cb4 = h_5a5c7468b5;
         let k_d6a088ddc8 = h_9881866fbd;
         let k_d703e3168c = h_822b1bf777;
         let k_d734e26fb7 = h_683176ee59;
@@ -5420,40 +5078,39 @@ impl<T: Real> Prepared<T> {
         let k_d7bf50b96f = h_d11d730cc5;
         let k_d7c17ac725 = h_4f59b373c5;
         let k_d7ea2b9ae2 = h_c731127b99;
+        let k_d7f3e4961a = h_daba540661;
         let h_482232d1d2 = -(h_0fe7073868);
         let k_d7f8dd455e = h_482232d1d2;
         let k_d7f8de455e = h_674ab0c415;
         let k_d7f8df455e = h_4dea65bf41;
         let k_d8115d5851 = h_dc8786c6da;
-        let k_d81ad48da1 = h_741554d047;
         let k_d831717a4c = h_30aedd7e67;
         let k_d86d8e1b94 = h_7701b6d90c;
         let k_d8c58ed133 = h_70261b61fc;
         let k_d8d7e8618f = h_bbbecf19a1;
+        let k_d90ad998e3 = h_fc3e6c00ca;
         let k_d949d3f2b4 = h_a090089864;
         let k_d9951ec35c = h_fc70512e7e;
-        let k_d9ec38ee81 = h_dda6d7a030;
-        let k_da151876d8 = h_bff48ea939;
+        let k_d9ec38ee81 = h_97d1aee53b;
         let h_f6d8ec7d12 = chassis_roll_inertia * h_8c4fb4d38a;
         let k_da3280c7a8 = h_f6d8ec7d12;
         let k_da548824fb = h_fc3e6c00ca;
         let k_da9a3733b1 = h_83b8a1ecd0;
-        let k_daa4097083 = h_e2a5cf2cc2;
-        let h_0e61727e93 = -(h_163f8090c3);
-        let k_dab7019eab = h_0e61727e93;
+        let h_5b79c92bfe = -(h_c6d82288c0);
+        let k_dab7019eab = h_5b79c92bfe;
         let k_db0c38052d = h_dce209468f;
         let h_b05a1ed49b = h_6b344bca4f * turret_mass;
         let k_db2075f090 = h_b05a1ed49b;
         let k_db7b72c21a = h_1c0eb6a959;
-        let k_dbb47d11cb = h_da7cf61400;
+        let k_dbb47d11cb = h_fa01ac8fd1;
         let k_dbb8a84599 = ground_damping_a_left;
         let k_dc0ad7ecc7 = h_70261b61fc;
         let k_dc842faa79 = h_8b559d6a3c;
         let k_dc897fb4ea = h_2e5225029f;
         let k_dc8c69b7ed = h_d11d730cc5;
-        let k_dca7ab2c0e = h_03229c8bd9;
         let k_dcb9661508 = h_bff48ea939;
         let k_dcd65eb48d = h_1b944066ed;
+        let k_dcda33d7e6 = h_30aedd7e67;
         let k_dcec73cebe = h_3344a2d466;
         let k_dd1d78b053 = h_0099c43a37;
         let k_dd35460ad8 = h_43bde59b47;
@@ -5465,92 +5122,84 @@ impl<T: Real> Prepared<T> {
         let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
         let h_09c7806619 = h_02a763fc32 * h_188a0a2a17;
         let k_de09c002ba = h_09c7806619;
-        let k_de27187b8e = h_9f8a368aa2;
+        let k_de27187b8e = h_6ad2933c6d;
         let k_de2d20232c = h_6116794c7e;
         let k_de3782b05e = h_e18a96b83f;
         let k_de59a8e8be = h_c53036643c;
         let h_6410c848a2 = gravity * h_97e8cc78d4;
         let k_de6ec2e170 = h_6410c848a2;
         let k_deb0dd0dc9 = h_e46a885902;
-        let h_714a2d19df = h_2bfb94f217 * stabilizer_mass;
         let h_7356013821 = T::c(-2.0) * h_1c4cae19a8;
-        let h_1cae6cd94e = h_2fcce43d8d + h_7356013821;
-        let h_e981bc6eb4 = h_1cae6cd94e * h_3e7d0c87a8;
-        let h_7753a899c5 = h_714a2d19df + h_e981bc6eb4;
-        let h_85715093ec = T::c(-0.5) * h_7753a899c5;
-        let k_debfe73184 = h_85715093ec;
+        let h_a6cfbdef8e = h_4cdeb41f24 + h_7356013821;
+        let h_19f5d2e8d3 = h_3e7d0c87a8 * h_a6cfbdef8e;
+        let h_714a2d19df = h_2bfb94f217 * stabilizer_mass;
+        let h_e0632eac5a = h_19f5d2e8d3 + h_714a2d19df;
+        let h_25ea94284d = T::c(-0.5) * h_e0632eac5a;
+        let k_debfe73184 = h_25ea94284d;
         let h_a125fb4ac3 = T::c(-0.5) * h_6f62d805f9;
         let k_df5300640c = h_a125fb4ac3;
         let k_df5b1fde06 = h_7b29504937;
         let k_dfbe24f3b4 = h_3a588f0856;
         let k_dfe8e2a8f2 = h_97e8cc78d4;
-        let k_e003bc1c12 = h_201b9f9c80;
+        let k_e003bc1c12 = h_d1c0f7815e;
         let h_c68ff9b185 = -(h_9ef40c6928);
         let k_e04fcf4785 = h_c68ff9b185;
         let k_e055c8a18a = h_bff48ea939;
         let k_e09b026bb7 = h_730d63819f;
         let k_e09b036bb7 = h_88c202e4da;
         let k_e09b056bb7 = h_bbbecf19a1;
-        let k_e09d255ec6 = h_792752d985;
         let k_e10ee9b018 = h_7c354f82ec;
         let k_e10eecb018 = h_5a2192fe7b;
-        let k_e15b1d3d06 = h_522f8af5c4;
         let k_e177b9f696 = h_6410c848a2;
-        let k_e178b9ecb3 = h_0083bfb883;
         let k_e1f9b41966 = h_0d7f950da8;
         let k_e1face43c3 = h_f674d48aca;
         let k_e20079ad91 = h_88c202e4da;
         let k_e28ae4a6df = h_bbbecf19a1;
         let k_e2b5350864 = h_c345d98e2f;
-        let k_e2f8459927 = h_0c75b66fa6;
+        let k_e2f8459927 = h_f56332de44;
         let k_e314b322b7 = h_7b29504937;
         let k_e315a10255 = h_36be9d3df0;
         let k_e321400b6e = h_8bd8b60508;
         let k_e374269d81 = h_d2ec550e64;
-        let h_f34b8f095b = T::c(-2.0) * h_82180e8a65;
-        let k_e3e4fa40e7 = h_f34b8f095b;
-        let k_e3ee10001e = h_75de32a03a;
-        let k_e3f73c870e = h_bff48ea939;
-        let k_e40900c3e7 = h_ff414a5c8d;
+        let h_5060a9f84d = T::c(-2.0) * h_fa1e02dc56;
+        let k_e3e4fa40e7 = h_5060a9f84d;
         let k_e41e9f5e95 = h_c2add4bcfd;
         let k_e44522ce54 = h_f674d48aca;
         let k_e4543f5a5a = h_8aefc886e9;
         let k_e47f961955 = h_0104f1ce72;
         let k_e4950c9c10 = h_23c5c4cc05;
-        let h_dbf1374274 = T::c(-0.3333333333333333) * h_763e8b99b5;
-        let k_e4c7ca6ad2 = h_dbf1374274;
-        let k_e533494ede = h_1f0cf6bbce;
+        let k_e533494ede = h_d90b213757;
         let k_e54ba7289d = h_f51fbe7f72;
-        let h_2a6637a3ee = carriage_mass * h_0e0ad2b225;
-        let k_e55283bc2b = h_2a6637a3ee;
+        let h_d51ae0a324 = carriage_mass * h_4d223449c4;
+        let k_e55283bc2b = h_d51ae0a324;
         let k_e56b843e2d = h_8aefc886e9;
         let k_e5e2c07f83 = h_de7224b09a;
-        let h_791bbf0a47 = -(h_25734c835a);
-        let k_e5eb0af87c = h_791bbf0a47;
-        let k_e60b7fed4c = h_42ea209d43;
+        let h_012039cbaf = -(h_c7fa6f5852);
+        let k_e5eb0af87c = h_012039cbaf;
         let k_e62889e57c = h_2301d60e2f;
         let k_e65d20aa73 = h_9881866fbd;
         let k_e6a2006d3a = h_30aedd7e67;
+        let k_e6dc27215d = h_daba540661;
         let k_e6de8be0db = h_99c7328a87;
-        let k_e6eedf9294 = h_8228bb279f;
-        let k_e70e780644 = h_c13546df7c;
+        let k_e6eedf9294 = h_2ea9e0e5f3;
+        let k_e7077eabc4 = h_1749f7ecef;
         let k_e7228fd6b6 = h_4c0de50d04;
         let k_e7b76f0405 = h_fa622a6e64;
         let k_e7bf594dd2 = h_f699da74f9;
         let k_e7cd3f9892 = h_4dea65bf41;
         let k_e7cd409892 = h_674ab0c415;
-        let k_e81235d8f1 = h_14f0e8c3f2;
+        let h_b205bab456 = h_838a925fd1 * h_f8de70bc7f;
+        let k_e81235d8f1 = h_b205bab456;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_e81236d8f1 = h_3f1ac196f4;
         let k_e837e575f1 = h_a125fb4ac3;
         let k_e849d3325b = h_b33d5ae260;
-        let k_e9801b92fc = h_d3bcb65c9c;
-        let k_e9a1a3038b = h_e06828c376;
+        let k_e8f334a997 = h_1fee1cc90a;
+        let k_e9a1a3038b = h_49694d9b9c;
         let k_e9a437ee60 = h_181e9b0160;
         let h_64fc23edd5 = T::c(-0.05) * h_0b7d2fcd12;
         let k_e9b36c8fe3 = h_64fc23edd5;
-        let k_e9bb7885f3 = h_4d10bcaca4;
-        let k_ea45958062 = h_5043f15532;
+        let k_e9bb7885f3 = h_7ed82f6fde;
         let k_ea620a55ba = h_43bde59b47;
         let k_ea8226b646 = h_683176ee59;
         let k_ea98a94b6c = h_46fa54fbe1;
@@ -5562,63 +5211,61 @@ impl<T: Real> Prepared<T> {
         let k_eb5a032185 = h_a8a4173369;
         let k_eb5bbcbfa9 = h_e18a96b83f;
         let k_eb69de3ec0 = h_5e8915c3bf;
-        let h_32fad6361f = T::c(6.0) * h_f3ff4245d6;
-        let h_047e333f59 = T::c(-6.0) * h_838a925fd1;
-        let h_2df333d514 = T::c(6.0) + h_047e333f59;
-        let h_37e06878c6 = h_2df333d514 * turret_x;
-        let h_2deb113a0c = h_32fad6361f + h_37e06878c6 + h_c2819db240;
-        let h_3430645a64 = h_2deb113a0c * turret_x;
+        let h_4be4304359 = h_29b685afb2 * h_6b344bca4f;
         let h_4cda444675 = T::c(3.0) * h_5ec9703597;
         let h_cba3fcd4f0 = T::c(-3.0) * h_4b5558d0b2;
-        let h_3a87edf259 = h_3430645a64 + h_4cda444675 + h_cba3fcd4f0;
-        let h_7f1ea78202 = h_3a87edf259 * ramp_mass_per_length;
-        let h_205bc46b05 = h_6116794c7e + h_7f1ea78202;
-        let h_3c17a5f212 = h_02a763fc32 * h_205bc46b05;
-        let k_eba2e0d13f = h_3c17a5f212;
-        let k_ebae19b7dc = h_46dd0c38d5;
+        let h_fdc3fd0499 = h_afeffb09d7 * turret_x;
+        let h_ff5e8e5398 = h_4be4304359 + h_4cda444675 + h_cba3fcd4f0 + h_fdc3fd0499;
+        let h_6a66a38cc7 = h_ff5e8e5398 * ramp_mass_per_length;
+        let h_66370724c7 = h_6116794c7e + h_6a66a38cc7;
+        let h_e10cadd878 = h_02a763fc32 * h_66370724c7;
+        let k_eba2e0d13f = h_e10cadd878;
+        let k_ebae19b7dc = h_05cc097735;
         let k_ebb9f11466 = h_dc8786c6da;
         let k_ebc0fbaae3 = h_c5a50b79ea;
         let k_ec2c00d293 = h_e89400f551;
         let h_8e6450c4d8 = chassis_mass * cm_height;
         let h_edab4337ca = gravity * h_8e6450c4d8;
         let k_ec3b1cb028 = h_edab4337ca;
+        let h_42ebe42eec = pivot_x * pivot_z;
+        let h_548d83d7a4 = h_c6dfa486a3 * pivot_z;
+        let h_5b55f953c6 = h_42ebe42eec + h_548d83d7a4;
+        let h_e6b47856e9 = h_1fee1cc90a * h_5b55f953c6;
+        let h_ae0a53b046 = h_d0cdf6090e + h_e6b47856e9;
+        let h_d921b58b8c = -(h_ae0a53b046);
         let k_ec57fffe06 = h_d921b58b8c;
+        let k_ec7e5d9139 = h_6806489c03;
         let k_ec9017a76a = h_8aefc886e9;
         let k_ecfee8f0da = h_518e221309;
         let k_ed0984a74e = h_70261b61fc;
         let k_ed204fc55a = h_afdb3899f9;
         let k_ed766c3846 = h_7701b6d90c;
         let k_ed992f3095 = h_a5d215c695;
-        let k_ee06efb315 = h_dda6d7a030;
         let k_ee1e18824c = h_ee5d95c35f;
         let k_eeb39407cd = h_5287236e1c;
-        let k_ef3a37b3f5 = h_b77fa2d52e;
+        let k_ef3a37b3f5 = h_abbe452a97;
         let k_ef8061fd5a = h_bbbecf19a1;
         let k_ef839886a3 = h_9881866fbd;
-        let k_efba3e5d6b = h_d05e6e9e09;
         let k_efc198cd68 = h_ee5d95c35f;
         let k_efc7f699a7 = h_bff48ea939;
-        let k_eff8a28c1c = h_30aedd7e67;
         let h_21c0bcfacd = h_35f8ad207f * h_ffd7b96ca9;
         let k_f00a3f67fc = h_21c0bcfacd;
+        let k_f012cb5875 = h_6806489c03;
         let k_f0325770ed = h_9881866fbd;
         let k_f043d2ab64 = h_112149f8c0;
         let k_f04e1e8039 = h_e89400f551;
         let k_f08206d58d = h_582e398b1c;
-        let k_f0bbe8f6ff = h_e06828c376;
-        let k_f0ec86d376 = h_30aedd7e67;
         let k_f0f6e35da3 = h_db3f4ffc83;
         let k_f0f6e65da3 = h_582e398b1c;
-        let k_f0fb85af29 = h_bff48ea939;
         let k_f1233814f1 = h_578c4dbf1e;
         let k_f12d728d91 = h_2a77c5a555;
+        let h_65c08e37da = T::c(-0.016666666666666666) * h_dd50cc9a6a;
+        let k_f16a5c10ad = h_65c08e37da;
         let k_f1ab2ce7c8 = h_2a77c5a555;
         let k_f1b4dc18d6 = h_4865638e11;
         let k_f1bb017477 = h_729f1b17e2;
+        let k_f1c5188801 = h_daba540661;
         let k_f1d7aafea2 = h_b33d5ae260;
-        let k_f1d9fb77f1 = h_7bf1bd4890;
-        let h_852c5ca325 = h_43bde59b47 * h_7bd940dc30;
-        let k_f1ddebe173 = h_852c5ca325;
         let k_f25430856d = h_9881866fbd;
         let k_f25cb9761f = h_39922a293f;
         let k_f2a97b65cf = h_b73ccda401;
@@ -5631,42 +5278,49 @@ impl<T: Real> Prepared<T> {
         let k_f34411724f = h_4d8f56f781;
         let k_f354765a95 = h_9881866fbd;
         let k_f38da25d68 = h_a9be48a29f;
+        let k_f3c81a04fc = h_1fee1cc90a;
         let k_f3c989c421 = h_c34adbfa59;
         let k_f3fea40af7 = h_88c202e4da;
-        let h_77d9d79206 = h_54d6940b01 * h_74434217e8;
-        let k_f402b1f56c = h_77d9d79206;
+        let h_5b26982725 = h_54d6940b01 * h_f8de70bc7f;
+        let k_f402b1f56c = h_5b26982725;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
         let h_cd9d09fe81 = -(h_ea8e0537be);
         let h_ed35e873cc = h_cd9d09fe81 + h_daf7cfdce0;
         let h_ca1ffa7471 = T::c(-0.5) * h_ed35e873cc;
         let k_f41070ea3a = h_ca1ffa7471;
-        let h_3c132b72b2 = -(h_07988d776a);
-        let k_f443656504 = h_3c132b72b2;
         let k_f487876a93 = h_ac66fe9a7d;
-        let k_f49e780a78 = h_82984c390d;
+        let k_f49e780a78 = h_92d6762b47;
         let k_f4b9750c6d = h_ea9ece9b84;
         let k_f512b622c2 = h_e89400f551;
         let h_87b15f4574 = h_44d1ebbffa + h_714b5f3ea3;
         let h_b64c914e85 = T::c(0.25) * h_87b15f4574;
         let k_f5601e7ec6 = h_b64c914e85;
         let k_f564391a1b = h_daba540661;
-        let k_f56f9d3eed = h_4d10bcaca4;
-        let k_f58008b4f5 = h_4c5e4500aa;
-        let k_f586672695 = h_d3790f955c;
+        let k_f56f9d3eed = h_7ed82f6fde;
+        let h_4ab277c4ff = h_41cb1b7047 * riding_mass;
+        let h_a7dc5c9c18 = T::c(3.0) * h_8cf89c6b89;
+        let h_f24a21f260 = T::c(-3.0) * h_59613e4dc3;
+        let h_c019045494 = h_a7dc5c9c18 + h_f24a21f260;
+        let h_866b5a92ae = h_6b344bca4f * h_c019045494;
+        let h_bfc8372086 = h_496cca3b0d + h_4ab277c4ff + h_866b5a92ae + h_d524f6ac16;
+        let h_33ffdf4610 = T::c(0.3333333333333333) * h_bfc8372086;
+        let k_f58008b4f5 = h_33ffdf4610;
+        let k_f586672695 = h_b8000df9ab;
         let k_f586682695 = h_2d68f0464a;
         let k_f5913e682a = h_37847bcd5b;
         let k_f5913f682a = h_10f7cac538;
         let k_f59141682a = h_7ee1aaffde;
         let h_55ef427941 = T::c(0.5) * turret_yaw_inertia;
         let k_f5f093b773 = h_55ef427941;
-        let k_f617d7c9f8 = h_792752d985;
         let k_f6318ded88 = h_eb5487e9b0;
         let k_f649a03ab1 = h_eeeecea95b;
         let k_f6642ed106 = h_7c354f82ec;
-        let k_f66ac1397f = h_bff48ea939;
-        let k_f6c3b98000 = h_bff48ea939;
-        let h_a9141cd437 = h_2013b37483 * h_ecb166cf3b;
-        let k_f6e3e092ae = h_a9141cd437;
+        let h_75de32a03a = T::c(-0.4714285714285714) * h_1fee1cc90a;
+        let k_f6aabe0efd = h_75de32a03a;
+        let h_7bf1bd4890 = T::c(-0.55) * h_6116794c7e;
+        let k_f6cba02a76 = h_7bf1bd4890;
+        let k_f6e3e092ae = h_499c62fa21;
         let k_f6e89442b5 = h_2bedf4cce7;
         let k_f6edbcad74 = h_9af4807e48;
         let k_f6fc636014 = h_838a925fd1;
@@ -5674,65 +5328,60 @@ impl<T: Real> Prepared<T> {
         let k_f72d2878d9 = h_30aedd7e67;
         let k_f73152cb03 = h_c2add4bcfd;
         let k_f7317ca600 = h_a421bd4402;
+        let k_f733929140 = h_d11d730cc5;
         let k_f7846c87d0 = h_5fd51aeaa6;
-        let k_f79660afff = h_c13546df7c;
-        let h_6e001cb0d9 = T::c(0.75) * h_c7010e2ec1;
-        let k_f79b549403 = h_6e001cb0d9;
-        let k_f7b462e43f = h_41fdb95d00;
         let k_f85ca64384 = h_4f59b373c5;
-        let k_f8bad3a8e4 = h_0083bfb883;
-        let k_f8cc9cbb0b = h_14631c6a69;
+        let k_f8cc9cbb0b = h_7f01868d01;
         let k_f8e20f25ac = h_ba3f23eca9;
         let h_7ec933bad5 = h_5b55f953c6 * h_deedda7570;
         let k_f8e48b4373 = h_7ec933bad5;
-        let k_f8e9bddd7a = h_c266dd4f69;
         let k_f8ecac0263 = h_4865638e11;
         let k_f9031d6ceb = h_c266dd4f69;
+        let k_f91163e619 = h_5043f15532;
         let k_f97e3826c6 = h_db3f4ffc83;
-        let k_f9c6f75a2c = h_75de32a03a;
         let k_f9d0b2299f = h_ef83ce0899;
         let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
-        let h_b46b65e18a = gravity * h_3e3af65253;
-        let h_38f116721f = h_986b306633 + h_9dbe4ca36b + h_b46b65e18a;
-        let k_f9d9faa03c = h_38f116721f;
-        let k_fa216a1603 = h_febf3614c1;
-        let h_ff35aaa6af = T::c(-2.0) * h_faa65547f0;
-        let h_7e3162a53e = h_4d71bda539 + h_ff35aaa6af;
-        let h_0340d82eae = h_3e7d0c87a8 * h_7e3162a53e;
+        let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
+            + h_a1b083d044;
+        let h_3311ad1c93 = gravity * h_31928e0e60;
+        let h_09df037661 = h_3311ad1c93 + h_986b306633;
+        let k_f9d9faa03c = h_09df037661;
         let h_3ba40570da = h_48eac0c880 * stabilizer_mass;
-        let h_ccf44102ed = h_0340d82eae + h_3ba40570da;
-        let h_97eca3b4b0 = T::c(-0.5) * h_ccf44102ed;
-        let k_fa27aa694d = h_97eca3b4b0;
-        let k_fa2a67c523 = h_792752d985;
+        let h_ff35aaa6af = T::c(-2.0) * h_faa65547f0;
+        let h_ee0dca8a01 = h_26d097f452 + h_ff35aaa6af;
+        let h_d225b616b8 = h_3e7d0c87a8 * h_ee0dca8a01;
+        let h_eac728d576 = h_3ba40570da + h_d225b616b8;
+        let h_01b82a303c = T::c(-0.5) * h_eac728d576;
+        let k_fa27aa694d = h_01b82a303c;
         let k_fa38934d6a = h_c731127b99;
-        let k_fa73237e99 = h_e8ddbeffcb;
+        let k_fa73237e99 = h_35e2cd07d8;
         let h_486e112812 = h_44100a2c53 * h_9b8f73249c;
         let k_fa839aeab5 = h_486e112812;
         let k_fa83c012d4 = h_2a77c5a555;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let k_fa8f0441df = h_461e6fe0c8;
+        let k_fa8f0441df = h_b1a7673cc5;
         let k_fa94a3c3f3 = h_730d63819f;
-        let k_fa9e17d568 = h_a9141cd437;
+        let k_fa9e17d568 = h_499c62fa21;
         let h_101884f5fb = T::c(-0.375) * h_7a402b5b5c;
         let k_faf9052d6c = h_101884f5fb;
         let k_fb32128a1f = h_defaf12507;
         let k_fb5378e657 = h_ea9ece9b84;
         let k_fb748f000d = h_6806489c03;
-        let k_fbb3698cbd = h_e2a5cf2cc2;
         let k_fbb81ad6a7 = h_dc8786c6da;
         let k_fbca414f61 = h_defaf12507;
-        let h_be2b6b803a = -(h_366d899923);
-        let k_fbef89d92a = h_be2b6b803a;
+        let h_dfc795683c = -(h_1d07ec5361);
+        let k_fbef89d92a = h_dfc795683c;
         let k_fc0123f810 = h_bce79dd568;
         let k_fc170a97ce = h_eeeecea95b;
         let h_6261663a5c = h_653e6e7365 + h_9487e7459b;
         let h_36cba5ea0e = T::c(0.5) * h_6261663a5c;
         let k_fc67a55f27 = h_36cba5ea0e;
+        let k_fc7a3d8807 = h_5043f15532;
         let k_fcfb1d7823 = h_5c238181b0;
-        let k_fd9d96abc6 = h_1f0cf6bbce;
+        let k_fd580f63ab = h_36be9d3df0;
+        let k_fd9d96abc6 = h_d90b213757;
         let k_fdb3eb3897 = h_9881866fbd;
         let k_fdb850d962 = h_be8cc2cc3b;
         let k_fdfbf98004 = h_10f7cac538;
@@ -5741,7 +5390,6 @@ impl<T: Real> Prepared<T> {
         let k_fe45c74e60 = h_822b1bf777;
         let k_fe87189fed = h_2a77c5a555;
         let k_fe87a1e316 = h_5fd51aeaa6;
-        let k_fea2f15878 = h_e2a5cf2cc2;
         let k_fea6fa2cd8 = h_d2ec550e64;
         let k_fea8fe7cdc = h_b96cf0865b;
         let k_fea8ff7cdc = h_e89400f551;
@@ -5749,8 +5397,6 @@ impl<T: Real> Prepared<T> {
         let k_fee68ce849 = h_c51fc19586;
         let k_feeadaae83 = h_1819933b4b;
         let k_ff40f6fdd6 = h_f0a2f24517;
-        let k_ff9dcb5bae = h_d11d730cc5;
-        let k_ffc6760d2e = h_c34adbfa59;
         let k_ffdcb0f36e = h_defaf12507;
         let k_ffe5d5bf79 = h_eeeecea95b;
         Prepared {
@@ -5796,13 +5442,28 @@ impl<T: Real> Prepared<T> {
             ground_damping_d_left,
             ground_stiffness_d_right,
             ground_damping_d_right,
+            h_1140a219b9,
+            h_44443e08cb,
+            h_461ef910d2,
+            h_49b46ad9fa,
+            h_6d4cce8fe2,
+            h_7f7b7fb0ba,
+            h_898f4e8ed0,
+            h_96bc031560,
+            h_a2444f2afc,
+            h_aaadf66579,
+            h_d4b11aac55,
+            h_dd7c6e3c4a,
+            h_dff0a30b23,
             h_ea1fb527ac,
+            h_ed0348963e,
+            h_fa4f7316bd,
             k_0001217f95,
+            k_0006f61f83,
             k_008016d940,
             k_00853a620f,
             k_009b0dbee7,
             k_00c3eaa519,
-            k_00ee39f391,
             k_011475adfa,
             k_012399802a,
             k_014158868d,
@@ -5811,7 +5472,6 @@ impl<T: Real> Prepared<T> {
             k_01befc25ab,
             k_0213a8f729,
             k_0229b2c1a2,
-            k_02653d2846,
             k_0281b4ae22,
             k_029e78e336,
             k_02b5e04943,
@@ -5821,53 +5481,44 @@ impl<T: Real> Prepared<T> {
             k_0332652db6,
             k_0337e8d0f3,
             k_036e94b562,
-            k_037826bb7a,
             k_037bdca088,
             k_03b5f66876,
             k_03cd25e58a,
             k_040dfa93ff,
-            k_041197eb86,
+            k_0410541983,
             k_042b3e0f96,
             k_042f094376,
             k_0469eaef1a,
-            k_04bcc32102,
             k_04c9dbc4f8,
             k_04cd4ee2ca,
             k_04fde899c4,
             k_0515e97079,
-            k_058d03efbd,
-            k_05ad3cc069,
             k_05cd42325d,
             k_05f8574967,
             k_0619431fe2,
-            k_0690f171dc,
             k_06b75c8d51,
             k_06bd50fe1a,
             k_06bd8b5fa6,
             k_06c38d7605,
             k_06ca92d589,
             k_070a1b4249,
-            k_073392500f,
             k_074ee08426,
             k_0758dd5511,
-            k_0780d2d501,
             k_078b5aebb8,
             k_07ac312844,
+            k_082c8586bf,
             k_0837cb1ab5,
             k_0837ce1ab5,
             k_083ea53694,
-            k_086506ebc2,
             k_086a69a91d,
             k_0892c63a17,
             k_08aff70f53,
-            k_08bfc15502,
             k_08e8e62bed,
             k_09152d7937,
-            k_091ceb4763,
             k_09317192f2,
-            k_0956c2ad60,
             k_097ef2c603,
             k_09be0c5172,
+            k_09e476b937,
             k_09eff7b7b4,
             k_0a13948200,
             k_0a578ba9a2,
@@ -5888,23 +5539,20 @@ impl<T: Real> Prepared<T> {
             k_0b9b4aca84,
             k_0ba47c53e9,
             k_0bb59720dd,
-            k_0c08942603,
             k_0c0f4a8fa2,
             k_0c1768a99f,
             k_0c285652fa,
             k_0c588a483b,
             k_0c5a68c1ec,
-            k_0c6fc417e6,
             k_0c8f3d63a9,
             k_0cbb1bbd23,
             k_0d5232f899,
+            k_0d7bf74700,
             k_0dc29e2dd7,
-            k_0df68e75ef,
             k_0e078d1b65,
             k_0e078ff66c,
             k_0e0ce38c53,
             k_0e1d288d80,
-            k_0e2e223249,
             k_0e5bcb7d24,
             k_0e7f318b94,
             k_0ea873ecdf,
@@ -5916,12 +5564,9 @@ impl<T: Real> Prepared<T> {
             k_0f850ae6c5,
             k_0ff60e4db5,
             k_109345ba4e,
-            k_10a1f8f0ae,
             k_10d9cc227e,
             k_1123be06d2,
-            k_1153187a33,
             k_115e62c7a4,
-            k_11b2c22017,
             k_11d88e0130,
             k_11ef4f0fcd,
             k_121f33a54c,
@@ -5929,14 +5574,12 @@ impl<T: Real> Prepared<T> {
             k_128da0abbd,
             k_135cd0a268,
             k_137987ac7d,
-            k_13b32e1ad1,
+            k_13b79c9b56,
             k_13e907f7b8,
-            k_14131c2e79,
+            k_1401bf0fbd,
             k_1473ea3476,
             k_148e07b072,
-            k_14c6b99675,
             k_14dfa484ea,
-            k_14e1fe17ac,
             k_14f0f2b024,
             k_14fb8a7be3,
             k_152656c4a9,
@@ -5944,11 +5587,9 @@ impl<T: Real> Prepared<T> {
             k_1547eaab93,
             k_156bab6e3e,
             k_156f7f1d15,
-            k_157d07ebf8,
             k_15877f2bcf,
-            k_15c69dd447,
+            k_158c57d52f,
             k_15d128e63f,
-            k_15f64f8447,
             k_15fcaa0c13,
             k_1647d56a60,
             k_168f9c996f,
@@ -5959,17 +5600,14 @@ impl<T: Real> Prepared<T> {
             k_1736e53fa6,
             k_1740882b8d,
             k_176487c677,
-            k_176dd99f61,
             k_176f65469b,
             k_17985ae66c,
             k_179c2cffa7,
-            k_17a8057c88,
             k_17dd4c9e7a,
             k_17fd5639f6,
             k_1885a5dc6b,
             k_18c9141f96,
             k_191d0de7be,
-            k_1926a00cc4,
             k_192be39d80,
             k_197ad22e94,
             k_197ad42e94,
@@ -5977,7 +5615,7 @@ impl<T: Real> Prepared<T> {
             k_198266bbb6,
             k_198d08370b,
             k_19c6a83237,
-            k_1a732436b9,
+            k_1a760c6ac0,
             k_1a798b7c2f,
             k_1b072af1c6,
             k_1b2045e2b4,
@@ -5989,16 +5627,12 @@ impl<T: Real> Prepared<T> {
             k_1c2b357206,
             k_1c472fd7ee,
             k_1c8302661b,
-            k_1cc728e74b,
             k_1d1bc5aeda,
             k_1d668f8049,
             k_1d8a065dbb,
-            k_1d9296dc30,
-            k_1da195b7fa,
             k_1de5bd8b0b,
             k_1df281e642,
-            k_1eaeaaf8c7,
-            k_1ec8fde20c,
+            k_1e1cc2b370,
             k_1eec231cb0,
             k_1f3613593a,
             k_1f84a8bcf8,
@@ -6010,7 +5644,6 @@ impl<T: Real> Prepared<T> {
             k_2039b2e936,
             k_20a269fa01,
             k_20c403b3b2,
-            k_20c62fc3d7,
             k_20c9fb051e,
             k_20cbca2856,
             k_20cda9f3c9,
@@ -6019,20 +5652,14 @@ impl<T: Real> Prepared<T> {
             k_214b63dab7,
             k_217480078f,
             k_21855c11cf,
-            k_219c8aa81a,
             k_21b0873a93,
-            k_224a54449d,
             k_226efd1311,
             k_22ae6e592c,
             k_22c2274076,
-            k_22cda6e72c,
             k_236196e27b,
-            k_237526f754,
             k_2376346169,
             k_23782f07bd,
             k_2378abda8e,
-            k_238e81bd25,
-            k_23ab72d291,
             k_2400e3688c,
             k_2405b708b6,
             k_242ec39273,
@@ -6040,19 +5667,18 @@ impl<T: Real> Prepared<T> {
             k_24471643fa,
             k_244e63b195,
             k_24533faa16,
+            k_245cae540a,
             k_246a4ca02a,
             k_24ad0a4bb0,
             k_24b6de609c,
             k_24ba1e860b,
             k_24c4809a6d,
-            k_25102d9292,
             k_251b290039,
             k_252de7c9ec,
             k_2532af80ff,
             k_25467f6d1a,
             k_2571253cf7,
             k_258e676cc0,
-            k_25a86f39ac,
             k_25aeb18550,
             k_25aeb28550,
             k_25cd1bf394,
@@ -6061,7 +5687,6 @@ impl<T: Real> Prepared<T> {
             k_2601cf9c47,
             k_2636980f5b,
             k_265befa7be,
-            k_2660ef181c,
             k_266c69c55f,
             k_2675bfa2ff,
             k_2681c25019,
@@ -6072,14 +5697,10 @@ impl<T: Real> Prepared<T> {
             k_2782e972b6,
             k_27a089f96c,
             k_27d14ba757,
-            k_27daab6978,
             k_27de0d1d94,
             k_282e0b39c0,
-            k_283ffe828f,
-            k_2844d13888,
             k_284b2c91b3,
             k_284c7bd1c7,
-            k_285006d636,
             k_285b354373,
             k_28bd749b92,
             k_28e4510dcc,
@@ -6087,31 +5708,26 @@ impl<T: Real> Prepared<T> {
             k_2909121e50,
             k_29278fafd7,
             k_295259f580,
-            k_295671f3f7,
             k_295ce69f94,
             k_2979127907,
             k_2980211d2b,
             k_29f489a25a,
             k_29f5fb96e0,
             k_2a0a44eca5,
-            k_2a238f623c,
             k_2a4344698b,
+            k_2a5ba57bf6,
             k_2a5ec41127,
             k_2a6b32409e,
-            k_2a819ce9cb,
+            k_2a8352e106,
             k_2a86b2f597,
             k_2ad718bc98,
             k_2af5b3cb72,
             k_2b0a19427e,
-            k_2b1aa241b9,
-            k_2b950b7bfa,
             k_2bdb3dbd6d,
-            k_2c038544e4,
             k_2c33712de4,
             k_2c38195d18,
             k_2c488c34b6,
             k_2c8bbb9709,
-            k_2c8f6a8087,
             k_2c9c3c1f07,
             k_2cab1c06eb,
             k_2cd6034175,
@@ -6125,7 +5741,6 @@ impl<T: Real> Prepared<T> {
             k_2e056e3df0,
             k_2e16a1c829,
             k_2e1a0f9b65,
-            k_2e23562c04,
             k_2e6800a4e9,
             k_2e6f224370,
             k_2e71951ca2,
@@ -6136,13 +5751,15 @@ impl<T: Real> Prepared<T> {
             k_2fe7452e23,
             k_30223aeb78,
             k_3065f10fc2,
+            k_3068fabefc,
             k_3072e0bdc7,
             k_307ab4f2e3,
             k_30c9774ace,
+            k_30cf2a94ca,
             k_3104709fac,
+            k_3109c12297,
             k_311033cf4a,
             k_311df48e92,
-            k_31373dc83c,
             k_3156deef06,
             k_3168c60e00,
             k_32096d6830,
@@ -6155,10 +5772,9 @@ impl<T: Real> Prepared<T> {
             k_338363a0e4,
             k_33935512b5,
             k_33c535b19d,
+            k_33d4085413,
             k_33ea046ccc,
             k_3442d82aa0,
-            k_347109be7e,
-            k_34a5f8cbaf,
             k_34cfeafecf,
             k_3513a42bec,
             k_352556f231,
@@ -6183,33 +5799,27 @@ impl<T: Real> Prepared<T> {
             k_38393ce6e4,
             k_3847a33c15,
             k_384f200a22,
-            k_38b49f2f73,
-            k_38baf1472f,
             k_38c30b8667,
             k_38cafe6c1b,
             k_39098f191b,
-            k_391730b990,
             k_39266f8ab3,
             k_394dd85d3d,
-            k_39a3e71b53,
             k_39aa5af02e,
             k_39d71e8fdd,
             k_3a0809f59d,
-            k_3a452fe3f1,
             k_3aaed6918f,
             k_3ac7595aa8,
+            k_3b05ef3d45,
             k_3b2062efb5,
             k_3b4b4cc240,
             k_3b85f77184,
             k_3bb0b188c1,
             k_3bb7aba5a9,
-            k_3c00d1896f,
             k_3c05cf45da,
             k_3c13ea5d87,
             k_3c2e64d13d,
             k_3c6ce8acd5,
             k_3c87be4a47,
-            k_3cce247ac5,
             k_3cf658c5b4,
             k_3d23e538bb,
             k_3d67095624,
@@ -6217,19 +5827,14 @@ impl<T: Real> Prepared<T> {
             k_3d8d04f017,
             k_3da9a49b3f,
             k_3dbad55486,
-            k_3dbe6dac0d,
             k_3e4a3d2f16,
-            k_3ed5afef49,
             k_3ee77940b8,
+            k_3efe9684c4,
             k_3f4a545736,
-            k_3f5055cd49,
             k_3f506f60a2,
             k_3f61178f32,
-            k_3f6cd70c76,
             k_3f77b349c3,
             k_3fa5660be7,
-            k_3fad6e7858,
-            k_3feb833930,
             k_3ffb1967c3,
             k_3ffb1b67c3,
             k_3ffb1c67c3,
@@ -6237,64 +5842,51 @@ impl<T: Real> Prepared<T> {
             k_4033756c56,
             k_4039faa73c,
             k_40a02344ba,
+            k_40a2d0d7c4,
             k_411b4bf2f4,
             k_411ca0e708,
+            k_411ea07466,
             k_412fef5196,
-            k_413145a3be,
-            k_4131c5b3a2,
             k_4154006055,
-            k_417886f1f2,
-            k_41a2f18f86,
-            k_41e076365c,
+            k_41c52847ce,
             k_4207acf4a1,
             k_424629a60d,
             k_424b439936,
             k_4283d603a8,
             k_428ec0dcc5,
             k_42bfc7392a,
-            k_42c4a1f68b,
             k_42d807ab23,
             k_42f5504b8e,
             k_42fc97457d,
             k_432346373a,
             k_4327f78db0,
             k_434a523a53,
-            k_439386dcca,
-            k_43e25a5cef,
+            k_43e70b22a2,
             k_43fb61e0d5,
             k_44260c6f0f,
             k_44a38777fa,
-            k_44a7a3a1a6,
             k_44eae0ced0,
             k_4523ec5c57,
             k_45bd812ce8,
             k_45f959c8e4,
             k_460ae064cb,
             k_4619ba1fe5,
-            k_462dafda47,
             k_464579eff9,
             k_464cea289b,
             k_46563d45d2,
             k_465d66f506,
             k_46bec18e80,
-            k_46c3afd0a3,
-            k_46fb5108cf,
             k_4762ea9c10,
             k_478246c198,
             k_478b462b5b,
-            k_47ae44d9ee,
             k_47b2fc0fdc,
             k_47dd9e1e66,
             k_4802f55bb1,
-            k_4851ccbef9,
             k_4882853a31,
-            k_4887543262,
-            k_488e4f019e,
             k_48d8c05fd4,
             k_48defa50f4,
             k_49081b1631,
-            k_4983009c09,
-            k_499eca082b,
+            k_49c06469d4,
             k_49c630c613,
             k_49de5d4f1d,
             k_49eb898936,
@@ -6302,10 +5894,11 @@ impl<T: Real> Prepared<T> {
             k_4a3143922b,
             k_4a3f791952,
             k_4a6625baee,
-            k_4a92064277,
+            k_4a8fdabe75,
             k_4a9963eb6c,
             k_4aea3e4532,
             k_4b0299fdc8,
+            k_4b265cde88,
             k_4b9e771356,
             k_4ba4253801,
             k_4bca00971a,
@@ -6314,17 +5907,13 @@ impl<T: Real> Prepared<T> {
             k_4c054acfe5,
             k_4c9694a5ad,
             k_4ca08718d7,
-            k_4d40caee94,
             k_4d4a745e38,
             k_4d820c1bc4,
-            k_4d9f467f64,
-            k_4db3ec61f3,
             k_4ddf1ae89f,
             k_4de291d698,
             k_4df8850817,
             k_4e6733c6fa,
             k_4e6d411c5f,
-            k_4e89570ac5,
             k_4efab51984,
             k_4f0c28a342,
             k_4f1f100884,
@@ -6336,12 +5925,9 @@ impl<T: Real> Prepared<T> {
             k_4fd42237cd,
             k_4ff50e546e,
             k_5018c2b786,
-            k_50190f0d46,
-            k_503600b3f5,
             k_505158e3a5,
             k_5087d99304,
             k_509d12b5ad,
-            k_50a048898c,
             k_50ba404e47,
             k_50bf8aea08,
             k_50f219b4d2,
@@ -6350,6 +5936,7 @@ impl<T: Real> Prepared<T> {
             k_51818eda2b,
             k_5183c758dd,
             k_5183c858dd,
+            k_51dbe084cf,
             k_51f9d5c017,
             k_523f28b386,
             k_524c80b062,
@@ -6358,13 +5945,12 @@ impl<T: Real> Prepared<T> {
             k_52a28a38e7,
             k_52b0e4e5ba,
             k_52ca9da504,
-            k_52cea2febe,
-            k_5330b7188d,
             k_5335fbcc55,
             k_536f8f57fd,
             k_539cdcd9d4,
             k_53cfebd969,
             k_540f4e2316,
+            k_541e2f3db7,
             k_54a1c2c183,
             k_54cb78da2b,
             k_54f4f27ad9,
@@ -6381,13 +5967,12 @@ impl<T: Real> Prepared<T> {
             k_56da3c9c18,
             k_5721ecca9b,
             k_5749571012,
-            k_57647611b5,
             k_578a167788,
             k_57abce358a,
             k_57bea0ee12,
+            k_57ee5b4902,
             k_57f8bcc7fc,
             k_58515a1bf5,
-            k_586aaabbc8,
             k_58b23dbfba,
             k_58bf854d3f,
             k_593f8bd7a0,
@@ -6414,11 +5999,8 @@ impl<T: Real> Prepared<T> {
             k_5c6e908e46,
             k_5c70fb9e19,
             k_5c722cf2f0,
-            k_5cb390ada6,
             k_5cd3f6998c,
             k_5cfdf08b22,
-            k_5d07b61383,
-            k_5d0e8259e3,
             k_5d4218d49e,
             k_5d69475000,
             k_5d88b2f4d1,
@@ -6427,68 +6009,53 @@ impl<T: Real> Prepared<T> {
             k_5dfd85ef1f,
             k_5e041c8f6f,
             k_5e0809310e,
-            k_5e38caaddf,
             k_5e38e57e07,
             k_5e494278c4,
-            k_5e656c378b,
             k_5e67fcc356,
-            k_5e6c183e14,
             k_5e839e3968,
             k_5ee903d891,
             k_5f151f6df7,
             k_5f4aa676e5,
             k_5f4aa876e5,
             k_5f7797dc83,
-            k_5f9087bf0b,
             k_5face2a4f8,
             k_5fb584d210,
-            k_5fdfc15f8a,
             k_5ff5010676,
-            k_600e3df37d,
             k_601d658985,
             k_6046079a70,
             k_606124cde2,
+            k_607aa382c6,
             k_609d520237,
             k_60cc040079,
             k_60e5ca7a14,
             k_6102722d1e,
             k_61577a5b32,
+            k_6192d64d62,
             k_61b0b2bddb,
-            k_62028b53d4,
             k_620bc77618,
-            k_6227ccdecc,
             k_6236d7cd82,
             k_627118de26,
-            k_62b844e03a,
             k_631e5a0302,
             k_6332084d84,
             k_6359dcd9f7,
             k_6371a2207f,
-            k_63a5ec700b,
             k_63cc41a175,
             k_63fe9d5bd5,
-            k_640b1ccc58,
             k_644741de38,
             k_6484d9da93,
-            k_64a597fa67,
             k_64d66b9fc0,
             k_64ded50da2,
             k_64df0ee413,
-            k_6504b5ed8b,
             k_65121fd097,
             k_653ce4bb38,
             k_6561b33afe,
             k_658c552de1,
             k_65a69d8429,
-            k_65bcc7a525,
             k_65c4f6d41c,
+            k_65cafa59e2,
             k_65e8a4fb00,
             k_667c14d4ed,
-            k_669953bcba,
-            k_672b28d3ba,
-            k_673142e894,
             k_6736d69731,
-            k_6760fe26a4,
             k_67daac495c,
             k_67e7aff4a3,
             k_67f576b2a3,
@@ -6496,6 +6063,7 @@ impl<T: Real> Prepared<T> {
             k_680a1d978c,
             k_68779f688d,
             k_68d2e46c62,
+            k_68d791505e,
             k_68d9781e25,
             k_68ea57e663,
             k_68f37a5945,
@@ -6512,15 +6080,11 @@ impl<T: Real> Prepared<T> {
             k_6ab2177e03,
             k_6ab75638b6,
             k_6ad68f5eb8,
-            k_6b2b74ce2b,
+            k_6af43748ed,
             k_6b3b72027e,
-            k_6ba99c3cee,
             k_6be51060c5,
             k_6be7b2b83d,
             k_6c2d8b1231,
-            k_6c38572eb5,
-            k_6c6c1b0b76,
-            k_6c6d8c6673,
             k_6c6e5c7dea,
             k_6c705dac5f,
             k_6c7193dde3,
@@ -6530,55 +6094,43 @@ impl<T: Real> Prepared<T> {
             k_6d0e4415d2,
             k_6d3923a2bf,
             k_6d4e7e9ac4,
-            k_6d92a6aa2e,
-            k_6e63b17bc8,
             k_6e6828019d,
             k_6e71031402,
             k_6ebba0ac7b,
-            k_6ecffb4f22,
+            k_6ec1c4f1cf,
             k_6ee306d53b,
-            k_6ee4ccf366,
-            k_6f6073edfd,
             k_6f7828f9dd,
             k_6f878cedfa,
-            k_6f90c6a864,
             k_6fb2ec0688,
             k_6fefb3eec6,
             k_70e834d9f2,
             k_711295f7b2,
-            k_713c92742d,
+            k_714fb42166,
+            k_7159bc1001,
             k_71938c5bac,
             k_7194c0e094,
             k_71958d34a5,
-            k_71a4a28c37,
             k_71d45ef691,
             k_7203111e60,
             k_724e28ef43,
             k_7266749802,
             k_726ea85237,
-            k_727fa5be11,
             k_728d62a430,
             k_72b954ac0f,
             k_72dc2bc3d2,
             k_732b5cdb63,
-            k_73398c7637,
-            k_734f15e178,
+            k_734247c873,
             k_7360160a0d,
-            k_73a505a510,
             k_73ac3a3f0d,
             k_73d22a8316,
-            k_743b6804bc,
             k_7448c78a2e,
-            k_7455fddeee,
             k_745805888e,
             k_747b5c89d0,
             k_74f72bdcb3,
-            k_7578d39d55,
             k_75b76377d4,
             k_75d8fb8144,
+            k_75db391e0c,
             k_7623f2db45,
-            k_7627d0467a,
-            k_76970a3834,
             k_76bf905dd9,
             k_76c11a6084,
             k_76dda7862a,
@@ -6586,7 +6138,6 @@ impl<T: Real> Prepared<T> {
             k_772e8c33d8,
             k_7757b72c32,
             k_779b6e5cf6,
-            k_77c1fe84db,
             k_77e9b13ee3,
             k_77ee44b6b4,
             k_786ed17f43,
@@ -6599,16 +6150,12 @@ impl<T: Real> Prepared<T> {
             k_791a736130,
             k_7927fb59a3,
             k_794cf7ae75,
-            k_79a042d71d,
             k_79bd772595,
-            k_7a30c57eb2,
-            k_7a550daa18,
+            k_79cd2a82d4,
+            k_7a5e76fba3,
             k_7aa18eb07e,
-            k_7ac5eae4c0,
-            k_7adfdc1ae3,
             k_7b22dced88,
             k_7b4f580094,
-            k_7b57b31e35,
             k_7b65f2991e,
             k_7b8ef57007,
             k_7bc8eb2d02,
@@ -6618,7 +6165,6 @@ impl<T: Real> Prepared<T> {
             k_7c840d5038,
             k_7c98db6640,
             k_7cc04b326d,
-            k_7cc29a083c,
             k_7cebe6ca37,
             k_7d7867c3f4,
             k_7e4d39b344,
@@ -6626,8 +6172,8 @@ impl<T: Real> Prepared<T> {
             k_7e8a24ac59,
             k_7eb24103aa,
             k_7eb3a4d357,
-            k_7efae00220,
             k_7f1beb94a3,
+            k_7f7593f9b6,
             k_7f91f64b10,
             k_7fc9926a39,
             k_7fe2aed827,
@@ -6637,17 +6183,17 @@ impl<T: Real> Prepared<T> {
             k_804d84c221,
             k_806796a2a3,
             k_8069cb2272,
-            k_8091a2f1e6,
             k_809f3c13e0,
+            k_80a1c06539,
             k_80a28c94f7,
             k_80a755c79b,
             k_80dca3e500,
             k_80fdd601ab,
-            k_8128a45be6,
             k_8154307bcb,
             k_81e55f5cb6,
             k_81ffff7ddf,
             k_8216b45c73,
+            k_8279fe2170,
             k_828d4fec18,
             k_82afa99ad0,
             k_82f4061bef,
@@ -6662,7 +6208,6 @@ impl<T: Real> Prepared<T> {
             k_83ab5d3776,
             k_83aebaf72f,
             k_83e8f9cf00,
-            k_845ebc582f,
             k_8485997b15,
             k_848d51d289,
             k_84b88eadcb,
@@ -6672,15 +6217,14 @@ impl<T: Real> Prepared<T> {
             k_85135d18da,
             k_853e3d1581,
             k_854976331d,
-            k_8553184c86,
             k_8580773fd7,
             k_85c2d8992d,
             k_860aae7952,
             k_86150b2d27,
+            k_863a7666ec,
             k_865edb0ef3,
             k_8667de08df,
             k_8687f60206,
-            k_8692c9390e,
             k_86e8b319f4,
             k_871e189a65,
             k_872ea1bce6,
@@ -6692,7 +6236,6 @@ impl<T: Real> Prepared<T> {
             k_87fdef5467,
             k_88255cd86a,
             k_882e8991a9,
-            k_886d0c1c9f,
             k_88728e043a,
             k_88a711d457,
             k_88d2128144,
@@ -6702,16 +6245,18 @@ impl<T: Real> Prepared<T> {
             k_88e8fef22e,
             k_89537a258b,
             k_8965e86ff8,
-            k_89723696cf,
-            k_89fdfd913e,
+            k_89e7486cbf,
             k_8a33312af7,
             k_8a3ed96f2b,
             k_8a6bc2c269,
             k_8a8fac8a29,
             k_8ab44537c1,
             k_8b0c54fb19,
+            k_8b2088d4ab,
+            k_8b2847d5b3,
             k_8b29212920,
             k_8b4d76b10f,
+            k_8bc02630bd,
             k_8c156f7270,
             k_8c3118a1c9,
             k_8c31ff233a,
@@ -6720,7 +6265,6 @@ impl<T: Real> Prepared<T> {
             k_8c5b8232a5,
             k_8c6169f81b,
             k_8cb0126a5d,
-            k_8cb659dd15,
             k_8d089e33a1,
             k_8d382d7c32,
             k_8d482050f0,
@@ -6732,18 +6276,15 @@ impl<T: Real> Prepared<T> {
             k_8f541c8c8f,
             k_8f6f6a8fc5,
             k_8f8d6f1dec,
-            k_8fac629698,
             k_8fbc84032b,
             k_8fc31ead54,
             k_8feb1babca,
             k_8fee0c6543,
-            k_903ff5d260,
-            k_906e20e779,
+            k_9007c01e1a,
             k_90b36d5eee,
             k_90b5d55829,
             k_90c32ae5a7,
             k_90dc30a5e6,
-            k_90dd8d5c74,
             k_910e56c31b,
             k_9178336308,
             k_919cda39bb,
@@ -6752,14 +6293,15 @@ impl<T: Real> Prepared<T> {
             k_91dc331bac,
             k_91fd6d1175,
             k_921e39f913,
+            k_9248ba2492,
             k_926574725f,
             k_926997e334,
+            k_9274604b11,
             k_927f9ed8d6,
             k_929a8c8166,
             k_92cf497bcd,
             k_92f89d42a6,
             k_931f787be0,
-            k_9322ad9ba3,
             k_9363fab541,
             k_937abd5b71,
             k_93bd463102,
@@ -6772,28 +6314,25 @@ impl<T: Real> Prepared<T> {
             k_952647b55f,
             k_952d069b61,
             k_9535e61050,
-            k_95409fdd1e,
             k_955ed4d97b,
             k_958c1815ad,
             k_95c05d132f,
             k_95e5d067ab,
             k_9621e0914d,
-            k_9645adc48f,
             k_9646c02392,
+            k_967607550c,
             k_969cf9e6b6,
-            k_96e8cbbc40,
-            k_96ef543032,
             k_970d19b552,
-            k_97168d1680,
             k_972f7df8f2,
             k_974465025b,
+            k_976a4bc291,
             k_977d0d2eed,
             k_977ef420e1,
             k_978e2e3144,
             k_97e912bfaf,
             k_97fb071100,
             k_9806a7ece3,
-            k_980e74ba20,
+            k_9825a3fb21,
             k_98c9273b4b,
             k_98f090558e,
             k_997564d8f1,
@@ -6801,7 +6340,6 @@ impl<T: Real> Prepared<T> {
             k_99f03e8d96,
             k_99fce88f89,
             k_9a0ce07933,
-            k_9a224a3914,
             k_9a60c87d2b,
             k_9ab1f6c92c,
             k_9ab7ccd35d,
@@ -6811,30 +6349,26 @@ impl<T: Real> Prepared<T> {
             k_9b310a2f9e,
             k_9b3ec0787b,
             k_9bc7cdf442,
+            k_9bfe2930b1,
             k_9c43e85a51,
             k_9c58f905ed,
             k_9c5f18deda,
             k_9ce193844e,
             k_9d33e15ea2,
-            k_9d6bdf479e,
             k_9d6da01abf,
             k_9d723361b4,
             k_9d821473bf,
             k_9daf856f6d,
             k_9daf866f6d,
             k_9daf876f6d,
-            k_9dc31171ee,
             k_9dea713861,
             k_9dedead025,
             k_9e0223de93,
-            k_9e13b01b25,
-            k_9e48f5d17d,
             k_9efb409561,
             k_9f9ba02364,
             k_9f9ba12364,
             k_9f9ba22364,
             k_9fc3522722,
-            k_9ffb304066,
             k_a01a5fc41f,
             k_a04f1b8bdc,
             k_a07697bc85,
@@ -6844,7 +6378,6 @@ impl<T: Real> Prepared<T> {
             k_a0b67515f4,
             k_a0c364c7eb,
             k_a1075692b7,
-            k_a10954c6ac,
             k_a11200b426,
             k_a1b99685cd,
             k_a1c48cc18c,
@@ -6855,17 +6388,14 @@ impl<T: Real> Prepared<T> {
             k_a21b818e95,
             k_a228c7a398,
             k_a269088e11,
-            k_a288dc9e99,
             k_a2cefce11c,
             k_a2e2bded16,
             k_a2eaf2d0c2,
             k_a2ebfa926c,
             k_a31de09afe,
             k_a324a3d08d,
-            k_a3317fe19c,
             k_a35f723fe7,
             k_a3abd167b4,
-            k_a3d7b12e20,
             k_a3e7a06b13,
             k_a3fb3a62fd,
             k_a44da1078d,
@@ -6875,29 +6405,26 @@ impl<T: Real> Prepared<T> {
             k_a4d0ebef7c,
             k_a4ff73b763,
             k_a5149dc3c9,
-            k_a530385b9c,
             k_a54c2fa192,
             k_a59e8a709c,
             k_a604743e85,
             k_a610aa59fc,
-            k_a66442645f,
             k_a6ce0b2e05,
             k_a702e31bc7,
             k_a70461af42,
             k_a7411e72ca,
             k_a743268ac5,
-            k_a777827117,
             k_a7d3bde85f,
-            k_a8123b2d66,
             k_a82154a69a,
-            k_a86685e7c7,
             k_a87a47b9c9,
             k_a8a64df845,
+            k_a8cc3e524d,
             k_a921d4311e,
             k_a97786b2c8,
             k_a991fedc05,
             k_a99ab59fd8,
             k_a9bccd20a4,
+            k_a9d01eb85a,
             k_a9ee9fa49f,
             k_a9f53044fc,
             k_a9f8ea24f5,
@@ -6907,6 +6434,7 @@ impl<T: Real> Prepared<T> {
             k_aaba375db7,
             k_aadf77a7b8,
             k_aae5de0977,
+            k_aaffb17acf,
             k_ab0c5d0f46,
             k_ab0e6f69d6,
             k_ab5a3a306e,
@@ -6918,38 +6446,33 @@ impl<T: Real> Prepared<T> {
             k_abbfb8197b,
             k_ac3adf910e,
             k_ac44f88863,
-            k_ac8fbe1078,
             k_acc13eb273,
+            k_ad936dd5e7,
             k_ad9c37352a,
             k_addcb2737e,
             k_adf07c511d,
             k_ae0f881cf2,
-            k_ae52a0a596,
             k_ae8ee4740f,
-            k_ae9f63c01e,
             k_aeb2e152a8,
             k_aec103c43b,
+            k_aedd352399,
             k_aee6f74022,
             k_af1d95a6bd,
+            k_af30cf3696,
             k_af5b98a28c,
             k_af76fe5423,
             k_af9bba298e,
-            k_afb35aadc2,
+            k_afa8e57d6a,
             k_afd4a32be8,
             k_afebbf2bcb,
             k_affc9b96c0,
             k_affe19eb52,
             k_b001709141,
-            k_b0447ac049,
             k_b04bf12520,
-            k_b083ca6d85,
             k_b089fef859,
-            k_b0ba3715b8,
             k_b0c1aa96af,
             k_b0e08419c3,
             k_b121f5fdb8,
-            k_b12c82ab37,
-            k_b1970a6644,
             k_b1e3d58e6f,
             k_b1e4b5bbea,
             k_b1e4b6bbea,
@@ -6971,25 +6494,18 @@ impl<T: Real> Prepared<T> {
             k_b510a2966b,
             k_b545b7bd6f,
             k_b5740a16a6,
-            k_b5847ed1ff,
             k_b5ac12205e,
-            k_b5c2658ac9,
-            k_b5c7e7b234,
             k_b62916c826,
             k_b69d9a18bb,
-            k_b6a37c5a97,
             k_b6b3369303,
-            k_b6c6ae6029,
-            k_b6d3af9b3e,
-            k_b6d79f7313,
             k_b7078abb1b,
             k_b7af367183,
             k_b7b66bcc8a,
             k_b7ba49eb1e,
             k_b7ba9daf4f,
-            k_b7ca1f1aff,
             k_b7ce92ce5e,
             k_b7efee8cbe,
+            k_b8020f98ff,
             k_b8286a8205,
             k_b8875fc019,
             k_b89e571413,
@@ -7005,16 +6521,12 @@ impl<T: Real> Prepared<T> {
             k_b99608cf69,
             k_b9a5683ef5,
             k_b9a5693ef5,
-            k_b9b141c13a,
             k_b9f6876817,
             k_ba4b0c0f2a,
-            k_ba5162b014,
             k_ba53cbb857,
+            k_ba709b9694,
             k_badf058055,
             k_baff626aec,
-            k_bb007032fd,
-            k_bb2de757b6,
-            k_bb36ffd1ba,
             k_bb3f0bfd73,
             k_bb47046e22,
             k_bbb3b64e48,
@@ -7027,46 +6539,36 @@ impl<T: Real> Prepared<T> {
             k_bcb52a9948,
             k_bce8c70c01,
             k_bd49000970,
-            k_bd55cd0910,
             k_bd7ebe6940,
             k_be735d98e8,
             k_bebd7678d5,
             k_becbe15cd4,
             k_beffc258e9,
+            k_bf1fb06411,
             k_bf281aed3a,
             k_bf42d6d8f5,
-            k_bf45edc148,
             k_bf4b77373c,
             k_bfa910da5e,
             k_bfaf70dc7e,
-            k_bfd20ba0aa,
-            k_c056c6f6e1,
-            k_c0786b1d82,
             k_c0a45d8e2c,
             k_c0debce39a,
             k_c0f55b948d,
             k_c1310c4c4c,
-            k_c180c247f8,
             k_c1a1c57d85,
             k_c1ba39178c,
             k_c1d2b135a5,
             k_c21836681c,
             k_c228485841,
             k_c24f7a93c3,
-            k_c251e9ecac,
             k_c2f99fc5b0,
             k_c309b80b05,
             k_c32001d9a0,
             k_c322115b91,
-            k_c3b2f9bd3a,
             k_c45becde5e,
-            k_c4882d756c,
-            k_c5691a7ea0,
             k_c58409ca4e,
             k_c585281b03,
-            k_c58d5f43e2,
             k_c594f65d25,
-            k_c66721ae10,
+            k_c5c1879941,
             k_c68aef2650,
             k_c6a27052c5,
             k_c6c25611f1,
@@ -7079,17 +6581,14 @@ impl<T: Real> Prepared<T> {
             k_c7b8d38b50,
             k_c7baad06c4,
             k_c7bf4d2ed2,
-            k_c8006c6393,
             k_c80a72bac8,
             k_c80bd13ca8,
             k_c8136818e0,
             k_c82c964138,
             k_c84e194c4e,
             k_c90aa725b4,
-            k_c90ee1ce92,
             k_c923cea047,
             k_c94098f1d7,
-            k_c9696c864a,
             k_c98ac8503f,
             k_c9bd514005,
             k_c9cd70f5d2,
@@ -7102,73 +6601,69 @@ impl<T: Real> Prepared<T> {
             k_cab6997cc5,
             k_cac95c7341,
             k_cb053a657b,
-            k_cb442bf295,
+            k_cb30a52158,
             k_cb5099eb9d,
-            k_cb6f8a0ba2,
             k_cbb072aa35,
             k_cbba01ea6d,
             k_cbd55c470c,
             k_cbe7dedc1e,
             k_cc58ce7317,
             k_cc5a5dd5e7,
-            k_cc5bd7deb3,
-            k_ccac329e1f,
             k_ccb25a089c,
+            k_ccc0ff7354,
             k_cce260baf5,
             k_ccf822679f,
             k_ccfd0b2331,
             k_cd15407fdd,
             k_cd3b1f97bb,
             k_cd403e1b33,
+            k_cd816a5291,
             k_cdbb489b46,
             k_cdd4fcb3ac,
             k_cde084462d,
-            k_cdedec9d55,
             k_cdf81352c9,
             k_ce14e2a217,
             k_ce2b9e7334,
             k_ce4c011aad,
             k_ced197b1e7,
+            k_cf2fc61e5a,
             k_cf5efc160a,
-            k_cf89457328,
             k_cfa167bc36,
             k_cfd1d9a0e5,
             k_cff566043d,
             k_d037191603,
-            k_d0ef5911d7,
             k_d106797af4,
             k_d11d25f13f,
-            k_d11fea02b4,
             k_d148c5bb7b,
             k_d153e5f87d,
             k_d156511a51,
+            k_d1ad2e6be1,
+            k_d211c79ab6,
             k_d213cca859,
+            k_d22320afb0,
             k_d26a3ef2e6,
             k_d2a0e80843,
             k_d2b0b01b86,
             k_d2c77f9d0d,
             k_d2c7ba618e,
-            k_d2c902025c,
             k_d2ded5e7f7,
             k_d2e0afda98,
             k_d3266fab5e,
             k_d326f6e15d,
+            k_d337de32a8,
             k_d339073796,
             k_d352fc8ab7,
             k_d37bdfb057,
             k_d3a25ff8c6,
-            k_d3a51124eb,
             k_d3c9bf95a2,
-            k_d403e1c23d,
             k_d44ca4a70e,
+            k_d45aa098f4,
             k_d463c5b5f5,
             k_d4ba477320,
             k_d4ba4f1c86,
             k_d54977f3d3,
             k_d573211b90,
-            k_d5829c27c2,
             k_d59f6019a4,
-            k_d59fac2a06,
             k_d5c949a9aa,
             k_d655d6b010,
             k_d67d4d2cb4,
@@ -7179,23 +6674,22 @@ impl<T: Real> Prepared<T> {
             k_d7bf50b96f,
             k_d7c17ac725,
             k_d7ea2b9ae2,
+            k_d7f3e4961a,
             k_d7f8dd455e,
             k_d7f8de455e,
             k_d7f8df455e,
             k_d8115d5851,
-            k_d81ad48da1,
             k_d831717a4c,
             k_d86d8e1b94,
             k_d8c58ed133,
             k_d8d7e8618f,
+            k_d90ad998e3,
             k_d949d3f2b4,
             k_d9951ec35c,
             k_d9ec38ee81,
-            k_da151876d8,
             k_da3280c7a8,
             k_da548824fb,
             k_da9a3733b1,
-            k_daa4097083,
             k_dab7019eab,
             k_db0c38052d,
             k_db2075f090,
@@ -7206,9 +6700,9 @@ impl<T: Real> Prepared<T> {
             k_dc842faa79,
             k_dc897fb4ea,
             k_dc8c69b7ed,
-            k_dca7ab2c0e,
             k_dcb9661508,
             k_dcd65eb48d,
+            k_dcda33d7e6,
             k_dcec73cebe,
             k_dd1d78b053,
             k_dd35460ad8,
@@ -7235,12 +6729,9 @@ impl<T: Real> Prepared<T> {
             k_e09b026bb7,
             k_e09b036bb7,
             k_e09b056bb7,
-            k_e09d255ec6,
             k_e10ee9b018,
             k_e10eecb018,
-            k_e15b1d3d06,
             k_e177b9f696,
-            k_e178b9ecb3,
             k_e1f9b41966,
             k_e1face43c3,
             k_e20079ad91,
@@ -7252,28 +6743,24 @@ impl<T: Real> Prepared<T> {
             k_e321400b6e,
             k_e374269d81,
             k_e3e4fa40e7,
-            k_e3ee10001e,
-            k_e3f73c870e,
-            k_e40900c3e7,
             k_e41e9f5e95,
             k_e44522ce54,
             k_e4543f5a5a,
             k_e47f961955,
             k_e4950c9c10,
-            k_e4c7ca6ad2,
             k_e533494ede,
             k_e54ba7289d,
             k_e55283bc2b,
             k_e56b843e2d,
             k_e5e2c07f83,
             k_e5eb0af87c,
-            k_e60b7fed4c,
             k_e62889e57c,
             k_e65d20aa73,
             k_e6a2006d3a,
+            k_e6dc27215d,
             k_e6de8be0db,
             k_e6eedf9294,
-            k_e70e780644,
+            k_e7077eabc4,
             k_e7228fd6b6,
             k_e7b76f0405,
             k_e7bf594dd2,
@@ -7283,12 +6770,11 @@ impl<T: Real> Prepared<T> {
             k_e81236d8f1,
             k_e837e575f1,
             k_e849d3325b,
-            k_e9801b92fc,
+            k_e8f334a997,
             k_e9a1a3038b,
             k_e9a437ee60,
             k_e9b36c8fe3,
             k_e9bb7885f3,
-            k_ea45958062,
             k_ea620a55ba,
             k_ea8226b646,
             k_ea98a94b6c,
@@ -7307,40 +6793,36 @@ impl<T: Real> Prepared<T> {
             k_ec2c00d293,
             k_ec3b1cb028,
             k_ec57fffe06,
+            k_ec7e5d9139,
             k_ec9017a76a,
             k_ecfee8f0da,
             k_ed0984a74e,
             k_ed204fc55a,
             k_ed766c3846,
             k_ed992f3095,
-            k_ee06efb315,
             k_ee1e18824c,
             k_eeb39407cd,
             k_ef3a37b3f5,
             k_ef8061fd5a,
             k_ef839886a3,
-            k_efba3e5d6b,
             k_efc198cd68,
             k_efc7f699a7,
-            k_eff8a28c1c,
             k_f00a3f67fc,
+            k_f012cb5875,
             k_f0325770ed,
             k_f043d2ab64,
             k_f04e1e8039,
             k_f08206d58d,
-            k_f0bbe8f6ff,
-            k_f0ec86d376,
             k_f0f6e35da3,
             k_f0f6e65da3,
-            k_f0fb85af29,
             k_f1233814f1,
             k_f12d728d91,
+            k_f16a5c10ad,
             k_f1ab2ce7c8,
             k_f1b4dc18d6,
             k_f1bb017477,
+            k_f1c5188801,
             k_f1d7aafea2,
-            k_f1d9fb77f1,
-            k_f1ddebe173,
             k_f25430856d,
             k_f25cb9761f,
             k_f2a97b65cf,
@@ -7351,11 +6833,11 @@ impl<T: Real> Prepared<T> {
             k_f34411724f,
             k_f354765a95,
             k_f38da25d68,
+            k_f3c81a04fc,
             k_f3c989c421,
             k_f3fea40af7,
             k_f402b1f56c,
             k_f41070ea3a,
-            k_f443656504,
             k_f487876a93,
             k_f49e780a78,
             k_f4b9750c6d,
@@ -7370,12 +6852,11 @@ impl<T: Real> Prepared<T> {
             k_f5913f682a,
             k_f59141682a,
             k_f5f093b773,
-            k_f617d7c9f8,
             k_f6318ded88,
             k_f649a03ab1,
             k_f6642ed106,
-            k_f66ac1397f,
-            k_f6c3b98000,
+            k_f6aabe0efd,
+            k_f6cba02a76,
             k_f6e3e092ae,
             k_f6e89442b5,
             k_f6edbcad74,
@@ -7384,25 +6865,19 @@ impl<T: Real> Prepared<T> {
             k_f72d2878d9,
             k_f73152cb03,
             k_f7317ca600,
+            k_f733929140,
             k_f7846c87d0,
-            k_f79660afff,
-            k_f79b549403,
-            k_f7b462e43f,
             k_f85ca64384,
-            k_f8bad3a8e4,
             k_f8cc9cbb0b,
             k_f8e20f25ac,
             k_f8e48b4373,
-            k_f8e9bddd7a,
             k_f8ecac0263,
             k_f9031d6ceb,
+            k_f91163e619,
             k_f97e3826c6,
-            k_f9c6f75a2c,
             k_f9d0b2299f,
             k_f9d9faa03c,
-            k_fa216a1603,
             k_fa27aa694d,
-            k_fa2a67c523,
             k_fa38934d6a,
             k_fa73237e99,
             k_fa839aeab5,
@@ -7415,14 +6890,15 @@ impl<T: Real> Prepared<T> {
             k_fb32128a1f,
             k_fb5378e657,
             k_fb748f000d,
-            k_fbb3698cbd,
             k_fbb81ad6a7,
             k_fbca414f61,
             k_fbef89d92a,
             k_fc0123f810,
             k_fc170a97ce,
             k_fc67a55f27,
+            k_fc7a3d8807,
             k_fcfb1d7823,
+            k_fd580f63ab,
             k_fd9d96abc6,
             k_fdb3eb3897,
             k_fdb850d962,
@@ -7432,7 +6908,6 @@ impl<T: Real> Prepared<T> {
             k_fe45c74e60,
             k_fe87189fed,
             k_fe87a1e316,
-            k_fea2f15878,
             k_fea6fa2cd8,
             k_fea8fe7cdc,
             k_fea8ff7cdc,
@@ -7440,8 +6915,6 @@ impl<T: Real> Prepared<T> {
             k_fee68ce849,
             k_feeadaae83,
             k_ff40f6fdd6,
-            k_ff9dcb5bae,
-            k_ffc6760d2e,
             k_ffdcb0f36e,
             k_ffe5d5bf79,
         }
@@ -7478,7 +6951,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of yaw)
 ///- `26`: f[5] (equation of zeta1)
 ///
-///Total ops: 1010 per call (684 hoisted to `Prepared::new`; 13136 in the expression trees before elimination).
+///Total ops: 635 per call (568 hoisted to `Prepared::new`; 5102 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7506,473 +6979,372 @@ pub fn dynamics<T: Real>(
     let t_144ef0724e = t_609dea5a76 * xi3;
     let t_13c7f620b8 = pre.k_b7af367183 * t_144ef0724e;
     let t_562f47eec9 = pre.k_83aebaf72f * t_8693a5ec29;
-    let t_3194b3343e = pre.k_672b28d3ba + t_13c7f620b8 + t_562f47eec9;
+    let t_69bec207ff = pre.h_aaadf66579 + t_13c7f620b8 + t_562f47eec9;
     let t_c2b3703e54 = pre.k_36ddef2e2f * t_8693a5ec29;
+    let t_9db9d1a6db = pre.k_9274604b11 * yaw;
+    let t_23018eee84 = pre.k_6af43748ed + t_9db9d1a6db;
+    let t_378c55932b = pre.k_49c06469d4 * t_23018eee84;
     let t_41c9785f06 = pre.k_81e55f5cb6 * yaw;
     let t_44da533083 = pre.k_5a0f25acd5 * zeta1;
-    let t_5b831b3d49 = pre.k_80dca3e500 + t_41c9785f06 + t_44da533083;
+    let t_315a143beb = pre.k_80dca3e500 + t_378c55932b + t_41c9785f06 + t_44da533083;
     let t_1210ed1d4b = pre.k_4d4a745e38 * roll;
+    let t_d9fed1c1ea = pre.k_e7077eabc4 * roll;
+    let t_ed057cd523 = pre.k_d211c79ab6 * t_d9fed1c1ea;
+    let t_f4c35b1088 = t_1210ed1d4b + t_ed057cd523;
     let t_08d06ae483 = pre.k_b30fa07b08 * roll;
-    let t_5adcde80df = roll * roll;
-    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_a7c4a1331a = pre.k_3f5055cd49 * t_eaec3b5d05;
-    let t_fc0f879f2c = pre.k_6c6c1b0b76 + t_a7c4a1331a;
-    let t_0bac6e8438 = t_5adcde80df * t_fc0f879f2c;
-    let t_047290bc1a = yaw * yaw;
-    let t_2a15f0d51c = pre.k_d5829c27c2 * t_eaec3b5d05;
-    let t_500ced9129 = pre.k_037826bb7a + t_2a15f0d51c;
-    let t_905db3ee87 = t_047290bc1a * t_500ced9129;
-    let t_b711ff28d1 = pre.k_95409fdd1e * t_5adcde80df * t_eaec3b5d05;
-    let t_d734d1b9ac = pre.k_7b22dced88 + t_905db3ee87 + t_b711ff28d1;
-    let t_82f8f355d6 = t_d734d1b9ac * xi3;
-    let t_c3c592fcb5 = pre.k_62028b53d4 * t_609dea5a76;
-    let t_c8f2b12af1 = pre.k_b12c82ab37 * t_eaec3b5d05;
-    let t_804ac47d3c = pre.k_b6c6ae6029 + t_c8f2b12af1;
-    let t_e9f79a1d8f = roll * yaw;
-    let t_f28f2f0432 = t_804ac47d3c * t_e9f79a1d8f;
-    let t_33f977b0b6 = t_82f8f355d6 + t_c3c592fcb5 + t_f28f2f0432;
-    let t_87aefb7f90 = t_33f977b0b6 * xi3;
-    let t_95e5056d58 = t_047290bc1a * t_609dea5a76;
-    let t_2d8e14f842 = pre.k_ccac329e1f * t_95e5056d58;
-    let t_3d65a07d36 = t_609dea5a76 * yaw;
-    let t_f5ccfa17df = roll * xi3;
-    let t_f81d0bbc54 = t_3d65a07d36 * t_f5ccfa17df;
-    let t_4c8a2fe525 = pre.k_2c8f6a8087 * t_f81d0bbc54;
-    let t_febf48a571 = t_5adcde80df * t_609dea5a76;
-    let t_8bf050a18b = pre.k_1da195b7fa * t_febf48a571;
-    let t_7917ea8b5f = pre.k_bc0b12be1a + t_2d8e14f842 + t_4c8a2fe525 + t_8bf050a18b;
-    let t_1957e88521 = t_7917ea8b5f * xi3;
-    let t_9d2ce04afb = roll * t_3d65a07d36;
-    let t_cac7553574 = pre.k_bd55cd0910 * t_9d2ce04afb;
-    let t_a9b593f823 = pre.k_34a5f8cbaf + t_1957e88521 + t_cac7553574;
-    let t_99e3c9f91d = t_8693a5ec29 * t_a9b593f823;
-    let t_51839acd9c = t_047290bc1a * t_eaec3b5d05;
-    let t_c20894fd7d = pre.k_5d0e8259e3 * t_51839acd9c;
-    let t_d5a9cab757 = pre.k_0eb6799831 * t_609dea5a76;
-    let t_e2ecbdfa0e = pre.k_e4c7ca6ad2 + t_0bac6e8438 + t_87aefb7f90 + t_99e3c9f91d
-        + t_c20894fd7d + t_d5a9cab757;
-    let t_239ca21caf = pre.k_237526f754 * t_eaec3b5d05;
-    let t_0d52d43f3b = pre.k_2844d13888 + t_239ca21caf;
-    let t_9a340a965a = t_e9f79a1d8f * xi3;
-    let t_645d7b80b5 = t_0d52d43f3b * t_9a340a965a;
+    let t_5dae29fdb9 = pre.h_dff0a30b23 * xi3;
+    let t_d57d1ffa6a = pre.k_0eb6799831 + t_5dae29fdb9;
+    let t_355591a36d = t_609dea5a76 * t_d57d1ffa6a;
+    let t_285df59b28 = pre.k_bc0b12be1a * xi3;
+    let t_45e2722a94 = pre.h_1140a219b9 + t_285df59b28;
+    let t_3d34470fe3 = t_45e2722a94 * t_8693a5ec29;
+    let t_1635243af2 = t_8693a5ec29 * xi3 * yaw;
+    let t_7c3c96dc19 = roll * t_609dea5a76 * xi3;
+    let t_f55107df42 = t_1635243af2 + t_7c3c96dc19;
+    let t_c76050d0e4 = (-t_f55107df42) * (-t_f55107df42);
+    let t_490acdcf5f = pre.k_dcda33d7e6 * t_c76050d0e4;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_8bbbbb46de = pre.k_7b22dced88 * t_f3340962e1;
+    let t_15125499a2 = (-t_609dea5a76) * yaw;
+    let t_6466ba2957 = roll * t_8693a5ec29;
+    let t_f8de43b168 = t_15125499a2 + t_6466ba2957;
+    let t_5e58677f3a = pre.k_f012cb5875 * t_f8de43b168;
+    let t_ee891c93e5 = pre.k_b8020f98ff * (-t_f55107df42);
+    let t_a4ea73d234 = t_5e58677f3a + t_ee891c93e5;
+    let t_aa4f9ec017 = t_a4ea73d234 * t_f8de43b168;
+    let t_16fc192577 = pre.h_fa4f7316bd + t_355591a36d + t_3d34470fe3 + t_490acdcf5f
+        + t_8bbbbb46de + t_aa4f9ec017;
+    let t_4c472ccb69 = pre.h_461ef910d2 * t_8693a5ec29;
     let t_8b0265dc19 = pre.k_90b36d5eee * t_609dea5a76;
-    let t_333215ca77 = pre.k_10a1f8f0ae * t_eaec3b5d05;
-    let t_b22ccb2d88 = pre.k_462dafda47 + t_333215ca77;
-    let t_b0dbd92c87 = t_5adcde80df * t_b22ccb2d88;
-    let t_d78ca36d89 = pre.k_b0447ac049 * t_51839acd9c;
-    let t_71cbe99145 = pre.k_4a92064277 * t_95e5056d58;
-    let t_ca44552cd7 = pre.k_bfd20ba0aa * t_febf48a571;
-    let t_0dd7a6dd45 = t_71cbe99145 + t_ca44552cd7;
-    let t_3e5b04e3fd = t_0dd7a6dd45 * xi3;
-    let t_db01367f98 = pre.k_cb6f8a0ba2 * t_9d2ce04afb;
-    let t_e903f3299b = pre.k_65bcc7a525 + t_3e5b04e3fd + t_db01367f98;
-    let t_d9e4563c42 = t_8693a5ec29 * t_e903f3299b;
-    let t_6edd765759 = pre.k_fdb3eb3897 + t_645d7b80b5 + t_8b0265dc19 + t_b0dbd92c87
-        + t_d78ca36d89 + t_d9e4563c42;
-    let t_57a5f16d11 = pre.k_bce8c70c01 * t_144ef0724e;
-    let t_55365ab3f5 = pre.k_ba5162b014 + t_57a5f16d11;
-    let t_16b837948c = t_55365ab3f5 * zeta1;
-    let t_f32bb9f58d = pre.k_38b49f2f73 * t_609dea5a76;
-    let t_e6202f4fd7 = pre.k_f0bbe8f6ff + t_f32bb9f58d;
-    let t_192e7030d4 = t_609dea5a76 * t_e6202f4fd7;
-    let t_90bd93c3e0 = pre.k_cde084462d + t_192e7030d4;
-    let t_50d3e4c8d2 = t_90bd93c3e0 * yaw;
-    let t_f89886486e = pre.k_176dd99f61 * t_609dea5a76;
-    let t_ccdf31c649 = pre.k_ffc6760d2e + t_f89886486e;
-    let t_02e43a148d = roll * t_ccdf31c649;
-    let t_355516656d = pre.k_c4882d756c * t_609dea5a76;
-    let t_032b4e84f3 = pre.k_906e20e779 + t_355516656d;
-    let t_3ca7f5d6eb = t_032b4e84f3 * yaw;
-    let t_ab2f5ccbbb = roll * t_609dea5a76;
-    let t_52a0e48fe6 = t_ab2f5ccbbb * xi3;
-    let t_9b28fbbea3 = pre.k_4db3ec61f3 * t_52a0e48fe6;
-    let t_9b401b3729 = t_3ca7f5d6eb + t_9b28fbbea3;
-    let t_4c41b3ef0c = t_9b401b3729 * xi3;
+    let t_1a840a0230 = pre.k_d45aa098f4 * t_f8de43b168;
+    let t_80d044860f = pre.k_8bc02630bd * (-t_f55107df42);
+    let t_6ca00702e2 = t_1a840a0230 + t_80d044860f;
+    let t_3d65a07d36 = t_609dea5a76 * yaw;
+    let t_9e776ebe40 = t_3d65a07d36 - t_6466ba2957;
+    let t_913b09fb84 = t_6ca00702e2 * t_9e776ebe40;
+    let t_3ee563ce9f = pre.k_fdb3eb3897 + t_4c472ccb69 + t_8b0265dc19 + t_913b09fb84;
+    let t_00bd069e32 = pre.k_cde084462d * yaw;
+    let t_4a025ad949 = pre.k_863a7666ec * (-t_f55107df42);
+    let t_6412eb5c5c = pre.k_8b2088d4ab * t_f8de43b168;
+    let t_4147fb6319 = pre.k_bce8c70c01 * zeta1;
+    let t_51ff6f6a30 = pre.k_d7f3e4961a * t_23018eee84;
+    let t_8203fd5e1d = t_4147fb6319 + t_51ff6f6a30;
+    let t_7bf096ea15 = t_8203fd5e1d * xi3;
+    let t_1f92f5b227 = t_4a025ad949 + t_6412eb5c5c + t_7bf096ea15;
+    let t_0f044c176a = t_1f92f5b227 * t_609dea5a76;
+    let t_20c1df9af9 = pre.k_967607550c * (-t_f55107df42);
+    let t_4d3160118b = pre.h_6d4cce8fe2 * zeta1;
     let t_4dd81ae731 = pre.k_327f62d76e * zeta1;
-    let t_b105bdad33 = pre.k_7a30c57eb2 * yaw;
-    let t_c2bfb6d61b = pre.k_e15b1d3d06 + t_02e43a148d + t_4c41b3ef0c + t_4dd81ae731
-        + t_b105bdad33;
-    let t_5ec8044419 = t_8693a5ec29 * t_c2bfb6d61b;
-    let t_b2bd25601e = pre.k_058d03efbd * t_609dea5a76;
-    let t_c0ebe370d4 = pre.k_bb2de757b6 + t_b2bd25601e;
-    let t_cd7fbe6542 = t_609dea5a76 * t_c0ebe370d4;
-    let t_9005828fd6 = pre.k_25a86f39ac + t_cd7fbe6542;
-    let t_4590e82867 = roll * t_9005828fd6;
-    let t_4f86f3054b = pre.k_73398c7637 * t_609dea5a76;
-    let t_7251b95ce0 = xi3 * yaw;
-    let t_7f797d0c1a = pre.k_e3f73c870e * t_eaec3b5d05;
-    let t_9774321dbb = pre.k_b0ba3715b8 + t_7f797d0c1a;
-    let t_a98d862fe6 = t_7251b95ce0 * t_9774321dbb;
-    let t_b10d3e22ef = pre.k_727fa5be11 * t_3d65a07d36;
-    let t_530a363ce9 = t_4590e82867 + t_4f86f3054b + t_a98d862fe6 + t_b10d3e22ef;
-    let t_792aa45397 = t_530a363ce9 * xi3;
-    let t_84d5c8676f = pre.k_c7397c1852 + t_16b837948c + t_50d3e4c8d2 + t_5ec8044419
-        + t_792aa45397;
+    let t_2691dec9d8 = pre.k_ba709b9694 * t_f8de43b168;
+    let t_7d362750df = pre.k_8b2847d5b3 * (-t_f55107df42);
+    let t_e17708ccff = t_2691dec9d8 + t_7d362750df;
+    let t_b02b03e680 = t_e17708ccff * xi3;
+    let t_c9cd907964 = pre.k_976a4bc291 * t_23018eee84;
+    let t_5035e379d8 = t_4dd81ae731 + t_b02b03e680 + t_c9cd907964;
+    let t_93782daac2 = t_5035e379d8 * t_8693a5ec29;
+    let t_9590f0ecdd = pre.k_cd816a5291 * t_f8de43b168;
+    let t_da585e9f13 = pre.h_7f7b7fb0ba * t_23018eee84;
+    let t_f49bba4369 = pre.k_c7397c1852 + t_00bd069e32 + t_0f044c176a + t_20c1df9af9
+        + t_4d3160118b + t_93782daac2 + t_9590f0ecdd + t_da585e9f13;
+    let t_0f14a38aef = pre.h_49b46ad9fa * t_d9fed1c1ea;
     let t_17b379699a = pre.k_882e8991a9 * xi3 * zeta1;
-    let t_434fb22873 = pre.k_086506ebc2 * yaw;
-    let t_13761d0887 = t_3d65a07d36 * xi3;
-    let t_446565e508 = pre.k_669953bcba * t_13761d0887;
-    let t_722a415656 = pre.k_73a505a510 * t_ab2f5ccbbb;
-    let t_386a6da1fd = t_434fb22873 + t_446565e508 + t_722a415656;
-    let t_29898ca89f = t_386a6da1fd * xi3;
-    let t_ee0461ee19 = pre.k_64a597fa67 * t_3d65a07d36;
-    let t_f285a588b4 = t_17b379699a + t_29898ca89f + t_ee0461ee19;
-    let t_09467ebc6c = t_8693a5ec29 * t_f285a588b4;
-    let t_316ead4c49 = pre.k_16b5bb50fc * t_609dea5a76;
-    let t_9eb27907c0 = pre.k_10d9cc227e + t_316ead4c49;
-    let t_4307875d73 = t_9eb27907c0 * zeta1;
-    let t_5c102b10d3 = pre.k_8128a45be6 * t_eaec3b5d05;
-    let t_d0c06d050d = pre.k_93ef380006 + t_5c102b10d3;
-    let t_866ba699dd = roll * t_d0c06d050d;
-    let t_0e7a2e0870 = pre.k_7455fddeee * t_eaec3b5d05;
-    let t_c4b5eb2905 = pre.k_219c8aa81a + t_0e7a2e0870;
-    let t_191070cf01 = t_c4b5eb2905 * yaw;
-    let t_daf1bfe3d8 = pre.k_f0fb85af29 * t_eaec3b5d05 * t_f5ccfa17df;
-    let t_f2f80ecb34 = t_191070cf01 + t_daf1bfe3d8;
-    let t_ee2b702aa5 = t_f2f80ecb34 * xi3;
-    let t_f5bc1ccdb5 = pre.k_6504b5ed8b * t_3d65a07d36;
-    let t_745ea66aab = t_09467ebc6c + t_4307875d73 + t_866ba699dd + t_ee2b702aa5
-        + t_f5bc1ccdb5;
-    let t_5372bedd3f = pre.k_413145a3be * roll;
+    let t_42d8f88d22 = pre.k_a8cc3e524d * t_f8de43b168;
+    let t_484ecc8b97 = pre.k_afa8e57d6a * t_d9fed1c1ea;
+    let t_942fcd4a1d = pre.k_7a5e76fba3 * (-t_f55107df42);
+    let t_4cde95011a = t_17b379699a + t_42d8f88d22 + t_484ecc8b97 + t_942fcd4a1d;
+    let t_178e754817 = t_4cde95011a * t_8693a5ec29;
+    let t_9acc10dbe0 = pre.k_aedd352399 * t_f8de43b168;
+    let t_f3e5c7f8a5 = pre.k_082c8586bf * (-t_f55107df42);
+    let t_d8c1cd200f = t_9acc10dbe0 + t_f3e5c7f8a5;
+    let t_1db0ce008c = pre.k_80a1c06539 * t_d8c1cd200f;
+    let t_3fd89575fe = pre.k_93ef380006 * roll;
+    let t_1200e71b3c = pre.k_16b5bb50fc * zeta1;
+    let t_0dcdcebf19 = pre.k_d1ad2e6be1 * (-t_f55107df42);
+    let t_9f0cb357ca = pre.k_e6dc27215d * t_d9fed1c1ea;
+    let t_ff59acc524 = pre.k_7f7593f9b6 * t_f8de43b168;
+    let t_79a72859b2 = t_0dcdcebf19 + t_9f0cb357ca + t_ff59acc524;
+    let t_5555c46155 = t_79a72859b2 * xi3;
+    let t_0a5b27d8ce = t_1200e71b3c + t_5555c46155;
+    let t_86a8fe24e1 = t_0a5b27d8ce * t_609dea5a76;
+    let t_9313759f3f = pre.k_10d9cc227e * zeta1;
+    let t_ae4f98fc3e = t_0f14a38aef + t_178e754817 + t_1db0ce008c + t_3fd89575fe
+        + t_86a8fe24e1 + t_9313759f3f;
+    let t_31dc92db23 = pre.h_96bc031560 * roll;
+    let t_91d190fc37 = pre.k_9bfe2930b1 * t_f8de43b168;
+    let t_51f7edc22b = pre.k_13b79c9b56 * xi3 * yaw;
+    let t_a73b40f7ea = pre.k_fd580f63ab * roll;
+    let t_34640836b1 = t_51f7edc22b + t_a73b40f7ea;
+    let t_94867c6f59 = t_34640836b1 * t_8693a5ec29;
+    let t_8585b2a438 = pre.k_d22320afb0 * yaw;
+    let t_beb80f1cd6 = pre.k_d90ad998e3 * roll * xi3;
+    let t_f3469b47f5 = t_8585b2a438 + t_beb80f1cd6;
+    let t_9e80b36ebc = t_609dea5a76 * t_f3469b47f5;
     let t_d7a04ca450 = pre.k_a269088e11 * yaw;
-    let t_97d36358a6 = t_5372bedd3f + t_d7a04ca450;
-    let t_1c4c4e9eb5 = pre.k_43e25a5cef * t_8693a5ec29 * t_9d2ce04afb;
-    let t_4a905b9823 = pre.k_0956c2ad60 * t_51839acd9c;
-    let t_33e062fa74 = pre.k_2a238f623c * t_eaec3b5d05;
-    let t_53c6cb3de1 = pre.k_5e38caaddf + t_33e062fa74;
-    let t_efa4ba8559 = t_53c6cb3de1 * t_5adcde80df;
-    let t_c9cd930fc4 = pre.k_148e07b072 + t_1c4c4e9eb5 + t_4a905b9823 + t_efa4ba8559;
-    let t_5638e4ad75 = pre.k_f6c3b98000 * t_eaec3b5d05;
-    let t_f1e1da143e = pre.k_d0ef5911d7 + t_5638e4ad75;
-    let t_2a24d63dc0 = t_f1e1da143e * t_f5ccfa17df;
-    let t_229bd22b84 = pre.k_e9801b92fc * yaw;
+    let t_e332c333ae = pre.k_9825a3fb21 * (-t_f55107df42);
+    let t_68a87c7ad7 = t_31dc92db23 + t_91d190fc37 + t_94867c6f59 + t_9e80b36ebc
+        + t_d7a04ca450 + t_e332c333ae;
+    let t_bb59edb559 = t_9e776ebe40 * t_9e776ebe40;
+    let t_5d1e4d2bdf = pre.k_65cafa59e2 * t_bb59edb559;
+    let t_1e861767c7 = pre.k_148e07b072 + t_5d1e4d2bdf;
     let t_4996a46fed = pre.k_198d08370b * zeta1;
-    let t_657c8b0401 = pre.k_6ee4ccf366 * t_13761d0887;
-    let t_c79b4e8ce4 = pre.k_17a8057c88 * t_609dea5a76;
-    let t_e7097bdc94 = pre.k_a288dc9e99 + t_c79b4e8ce4;
-    let t_ca129a8753 = roll * t_e7097bdc94;
-    let t_d131708cbf = pre.k_7ac5eae4c0 + t_229bd22b84 + t_4996a46fed + t_657c8b0401
-        + t_ca129a8753;
-    let t_4e27f48074 = t_8693a5ec29 * t_d131708cbf;
-    let t_b0bdc91dca = pre.k_8692c9390e * t_609dea5a76;
-    let t_8049556512 = pre.k_15f64f8447 + t_b0bdc91dca;
-    let t_6a4becd707 = t_3d65a07d36 * t_8049556512;
-    let t_35da79ead0 = t_2a24d63dc0 + t_4e27f48074 + t_6a4becd707;
-    let t_43244813e7 = pre.k_bb36ffd1ba * t_3d65a07d36;
-    let t_4f2f476474 = pre.k_84d6f530cf * t_609dea5a76 * zeta1;
-    let t_778f56a29d = pre.k_f66ac1397f * t_52a0e48fe6;
-    let t_da5bfcd547 = pre.k_b083ca6d85 * t_3d65a07d36;
-    let t_5d59ce7a42 = t_778f56a29d + t_da5bfcd547;
-    let t_60228e35bb = t_5d59ce7a42 * t_8693a5ec29;
-    let t_34d0b971fb = t_7251b95ce0 * t_eaec3b5d05;
-    let t_811b6af7a8 = pre.k_23ab72d291 * t_34d0b971fb;
-    let t_989966badc = pre.k_845ebc582f * t_eaec3b5d05;
-    let t_ae16497113 = pre.k_4887543262 + t_989966badc;
-    let t_89332f6024 = roll * t_ae16497113;
-    let t_c675557e81 = t_43244813e7 + t_4f2f476474 + t_60228e35bb + t_811b6af7a8
-        + t_89332f6024;
+    let t_61111db5bf = pre.k_3068fabefc * t_23018eee84;
+    let t_008a34f38e = t_4996a46fed + t_61111db5bf;
+    let t_4d52376bca = t_008a34f38e * t_8693a5ec29;
+    let t_b8d5efb4c7 = pre.k_2a8352e106 * t_609dea5a76 * t_9e776ebe40;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_bef4bccaf0 = pre.k_0410541983 * t_99b81271ca;
+    let t_33b70ba66c = pre.k_158c57d52f + t_bef4bccaf0;
+    let t_efb56f77a6 = t_33b70ba66c * t_9e776ebe40;
+    let t_89694d85fd = t_4d52376bca + t_b8d5efb4c7 + t_efb56f77a6;
+    let t_b3b233db8a = pre.k_0006f61f83 * t_8693a5ec29;
+    let t_244b0e3a57 = pre.h_dd7c6e3c4a + t_b3b233db8a;
+    let t_0c27590c99 = t_244b0e3a57 * t_9e776ebe40;
+    let t_dfb4a49e55 = pre.k_411ea07466 * t_9e776ebe40 * xi3;
+    let t_ff211f1ec7 = pre.k_84d6f530cf * zeta1;
+    let t_9f0ebe3003 = t_dfb4a49e55 + t_ff211f1ec7;
+    let t_6f086da067 = t_609dea5a76 * t_9f0ebe3003;
+    let t_b1dab04578 = pre.k_a9d01eb85a * t_8693a5ec29 * t_d9fed1c1ea;
+    let t_3f0bb07e5c = t_0c27590c99 + t_6f086da067 + t_b1dab04578;
+    let t_033110b437 = pre.k_734247c873 * t_609dea5a76 * yaw;
+    let t_7cd70d0751 = pre.k_cb30a52158 * roll * t_8693a5ec29;
+    let t_dde593a103 = pre.k_aaffb17acf * t_9e776ebe40;
+    let t_2369d661d4 = t_033110b437 + t_7cd70d0751 + t_dde593a103;
     let t_bca64a6933 = pre.k_265befa7be * yaw;
     let t_59be7bde01 = pre.k_aeb2e152a8 + t_bca64a6933;
     let t_0daeb2a304 = t_59be7bde01 * yaw;
-    let t_c3f5d09943 = pre.k_0af8be3f88 * t_eaec3b5d05;
-    let t_ee68878616 = pre.k_bebd7678d5 + t_c3f5d09943;
-    let t_f3340962e1 = xi3 * xi3;
-    let t_5ff3d76299 = t_ee68878616 * t_f3340962e1;
-    let t_7be0f0daed = pre.k_4e6733c6fa * t_609dea5a76;
-    let t_14a25e9d4f = pre.k_16daef1b0c + t_7be0f0daed;
-    let t_99b81271ca = t_8693a5ec29 * xi3;
-    let t_9a0b94b728 = t_14a25e9d4f * t_99b81271ca;
-    let t_10e9d2a8e5 = pre.k_157d07ebf8 * yaw;
+    let t_da139a52fe = t_23018eee84 * t_23018eee84;
+    let t_60205bbaf8 = pre.k_f3c81a04fc * t_da139a52fe;
+    let t_7c4c3fe8a2 = pre.k_bebd7678d5 * t_f3340962e1;
+    let t_8a2272c474 = pre.k_16daef1b0c * t_99b81271ca;
+    let t_5461d78f23 = pre.k_4e6733c6fa * t_99b81271ca;
+    let t_d3d04aa47d = pre.k_0af8be3f88 * t_f3340962e1;
+    let t_16c8b2c410 = pre.k_fb748f000d + t_d3d04aa47d;
+    let t_60dbd69298 = t_16c8b2c410 * t_609dea5a76;
+    let t_0e4395799f = pre.k_c84e194c4e + t_5461d78f23 + t_60dbd69298;
+    let t_b84acff6cc = t_0e4395799f * t_609dea5a76;
     let t_9c1dcf301a = pre.k_39266f8ab3 * zeta1;
-    let t_0b1977da91 = pre.k_14131c2e79 + t_10e9d2a8e5 + t_9c1dcf301a;
-    let t_9d834d0089 = t_0b1977da91 * zeta1;
-    let t_4683ed73a9 = pre.k_fb748f000d * t_609dea5a76;
-    let t_9211b4d502 = pre.k_c84e194c4e + t_4683ed73a9;
-    let t_f5d1f22da9 = t_609dea5a76 * t_9211b4d502;
-    let t_e580cc48ad = pre.k_5f7797dc83 + t_0daeb2a304 + t_5ff3d76299 + t_9a0b94b728
-        + t_9d834d0089 + t_f5d1f22da9;
+    let t_c8900949cd = pre.k_0d7bf74700 * t_23018eee84;
+    let t_96d8c63048 = t_9c1dcf301a + t_c8900949cd;
+    let t_f17b1a85bb = t_96d8c63048 * zeta1;
+    let t_eb8ff6f6a7 = pre.k_5f7797dc83 + t_0daeb2a304 + t_60205bbaf8 + t_7c4c3fe8a2
+        + t_8a2272c474 + t_b84acff6cc + t_f17b1a85bb;
     let t_14c7219dfc = pre.k_1d1bc5aeda * yaw;
     let t_65ccdb3546 = pre.k_beffc258e9 + t_14c7219dfc;
     let t_123d689a26 = roll * t_65ccdb3546;
-    let t_1746a7548f = pre.k_f8e9bddd7a * t_609dea5a76;
-    let t_f354639062 = pre.k_78b5586dba * t_144ef0724e;
-    let t_2dd1343aae = pre.k_44a7a3a1a6 + t_f354639062;
-    let t_c4a9e2f3b5 = t_2dd1343aae * xi3;
-    let t_d9241b6757 = pre.k_ad9c37352a * t_609dea5a76;
-    let t_234df94222 = pre.k_8a33312af7 + t_c4a9e2f3b5 + t_d9241b6757;
-    let t_5be125fba0 = t_234df94222 * t_8693a5ec29;
-    let t_012387ee75 = roll * zeta1;
-    let t_822a79519c = pre.k_76970a3834 * t_012387ee75;
-    let t_e63bd5fac8 = pre.k_7fc9926a39 * t_609dea5a76;
-    let t_6c7fc87dcc = pre.k_a21b818e95 + t_e63bd5fac8;
-    let t_360ed74a4a = t_609dea5a76 * t_6c7fc87dcc;
-    let t_035a3424ea = pre.k_dc8c69b7ed + t_360ed74a4a;
-    let t_b8cc393e72 = t_035a3424ea * xi3;
-    let t_63ffe99c08 = pre.k_439386dcca + t_123d689a26 + t_1746a7548f + t_5be125fba0
-        + t_822a79519c + t_b8cc393e72;
+    let t_7fb03a0c0c = pre.k_78b5586dba * t_f3340962e1;
+    let t_0b3fb3eb83 = pre.k_ad9c37352a + t_7fb03a0c0c;
+    let t_1c2ef59212 = t_0b3fb3eb83 * t_8693a5ec29;
+    let t_55d4e5efbc = pre.k_a21b818e95 * xi3;
+    let t_6034504d7d = pre.k_7fc9926a39 * t_144ef0724e;
+    let t_43282517aa = pre.h_ed0348963e + t_1c2ef59212 + t_55d4e5efbc + t_6034504d7d;
+    let t_1c35f5f671 = t_43282517aa * t_609dea5a76;
+    let t_f7c47b8eab = pre.k_80a1c06539 * xi3;
+    let t_b01081dd4e = pre.k_30cf2a94ca * t_f7c47b8eab;
+    let t_20ce402a58 = pre.k_8a33312af7 + t_b01081dd4e;
+    let t_28d0b38506 = t_20ce402a58 * t_8693a5ec29;
+    let t_5e1f135a1c = pre.k_dc8c69b7ed * xi3;
+    let t_7af4c21979 = pre.k_bf1fb06411 * t_d9fed1c1ea * zeta1;
+    let t_9eeb929162 = pre.k_e8f334a997 * t_23018eee84 * t_d9fed1c1ea;
+    let t_93accb9abf = pre.h_a2444f2afc + t_123d689a26 + t_1c35f5f671 + t_28d0b38506
+        + t_5e1f135a1c + t_7af4c21979 + t_9eeb929162;
     let t_0c2932af8b = pre.k_e1face43c3 * t_99b81271ca;
-    let t_e20a72ea8d = pre.k_b6d3af9b3e * yaw;
-    let t_fb646c9866 = pre.k_bf45edc148 + t_e20a72ea8d;
-    let t_24632d3055 = roll * t_fb646c9866;
-    let t_bb540ca18e = pre.k_09317192f2 * t_012387ee75;
+    let t_3b50d8fb69 = pre.k_09317192f2 * zeta1;
+    let t_8f1d7ec91f = pre.k_2a5ba57bf6 * t_23018eee84;
+    let t_859a1b76ca = t_3b50d8fb69 + t_8f1d7ec91f;
+    let t_6c1e440786 = roll * t_859a1b76ca;
     let t_c4ecd60b5f = pre.k_e315a10255 * t_609dea5a76;
-    let t_ba178cb9d7 = pre.k_411b4bf2f4 + t_0c2932af8b + t_24632d3055 + t_bb540ca18e
-        + t_c4ecd60b5f;
+    let t_d354c3666c = pre.k_411b4bf2f4 + t_0c2932af8b + t_6c1e440786 + t_c4ecd60b5f;
     let t_9a179bc952 = zeta1 * zeta1;
     let t_08904fed64 = pre.k_832669059f * t_9a179bc952;
+    let t_5adcde80df = roll * roll;
     let t_269d24b72e = pre.k_601d658985 * t_5adcde80df;
-    let t_6cfdf70ec8 = pre.k_137987ac7d * t_144ef0724e;
-    let t_b083007d82 = pre.k_fa216a1603 + t_6cfdf70ec8;
-    let t_611f75f0ef = t_8693a5ec29 * t_b083007d82;
-    let t_a211e038e6 = t_eaec3b5d05 * xi3;
-    let t_0ff10131fa = pre.k_e6a2006d3a * t_a211e038e6;
-    let t_115dd77261 = pre.k_9ffb304066 * t_609dea5a76;
-    let t_c36be4e592 = t_0ff10131fa + t_115dd77261;
-    let t_7eee18fa26 = t_c36be4e592 * xi3;
-    let t_cdb3f6d309 = pre.k_cbe7dedc1e * t_eaec3b5d05;
-    let t_687025266e = pre.k_6f6073edfd + t_08904fed64 + t_269d24b72e + t_611f75f0ef
-        + t_7eee18fa26 + t_cdb3f6d309;
+    let t_3342f89534 = pre.h_898f4e8ed0 * t_8693a5ec29;
+    let t_9957cbbb20 = pre.k_e6a2006d3a * t_f3340962e1;
+    let t_18de62e97f = pre.k_cbe7dedc1e + t_9957cbbb20;
+    let t_ddd79f0193 = t_18de62e97f * t_609dea5a76;
+    let t_e1c8b55f86 = pre.k_6192d64d62 * t_f7c47b8eab;
+    let t_f84c2def36 = pre.k_137987ac7d * t_99b81271ca;
+    let t_934a838b49 = t_ddd79f0193 + t_e1c8b55f86 + t_f84c2def36;
+    let t_b902393f10 = t_609dea5a76 * t_934a838b49;
+    let t_9b6162a81b = t_d9fed1c1ea * t_d9fed1c1ea;
+    let t_f4361710db = pre.k_89e7486cbf * t_9b6162a81b;
+    let t_2ed860a806 = pre.h_44443e08cb + t_08904fed64 + t_269d24b72e + t_3342f89534
+        + t_b902393f10 + t_f4361710db;
     let t_20499eeb46 = pre.k_2376346169 * yaw * zeta1;
-    let t_714abf90a6 = pre.k_ee06efb315 * t_5adcde80df;
     let t_8b5af1f274 = pre.k_0dc29e2dd7 * t_8693a5ec29;
     let t_a97ac66dc6 = pre.k_728d62a430 * t_144ef0724e;
-    let t_efefd1360e = pre.k_39a3e71b53 + t_20499eeb46 + t_714abf90a6 + t_8b5af1f274
-        + t_a97ac66dc6;
+    let t_c0dc664db7 = pre.k_40a2d0d7c4 * roll * t_d9fed1c1ea;
+    let t_70c84f68d2 = pre.h_d4b11aac55 + t_20499eeb46 + t_8b5af1f274 + t_a97ac66dc6
+        + t_c0dc664db7;
+    let t_047290bc1a = yaw * yaw;
     let t_c15541adbe = pre.k_214b63dab7 * t_047290bc1a;
     let t_eaae59048a = pre.k_feeadaae83 * t_5adcde80df;
     let t_0714405220 = pre.k_c9d3cfa2f4 + t_c15541adbe + t_eaae59048a;
-    let t_40272a3b8e = contact_d_left * pre.k_3156deef06;
-    let t_a4304fc55d = contact_a_left * pre.k_1647d56a60;
-    let t_e84a5b8b9f = contact_d_right * pre.k_6561b33afe;
-    let t_1fdbd636a3 = t_40272a3b8e + t_a4304fc55d + t_e84a5b8b9f;
-    let t_3986cc655d = roll * t_1fdbd636a3;
-    let t_75401908fb = pre.k_35858f09f0 * xi0;
-    let t_9a489a0b06 = dxi0 * pre.k_bb47046e22;
-    let t_631ba10977 = t_75401908fb + t_9a489a0b06;
-    let t_73fdb3de9f = contact_d_right * t_631ba10977;
-    let t_3df587d34d = pre.k_179c2cffa7 * xi0;
-    let t_97dc70e2dd = dxi0 * pre.k_f04e1e8039;
-    let t_90fcaa9a16 = t_3df587d34d + t_97dc70e2dd;
-    let t_87c0da1786 = contact_d_left * t_90fcaa9a16;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_32de912aae = t_4169bae1ff * xi3;
-    let t_8cca790399 = pre.k_5e656c378b * t_32de912aae * t_8693a5ec29;
     let t_0964cdc2bd = dxi0 * pre.k_5face2a4f8;
     let t_14cb76d2b5 = pre.k_0c588a483b * xi0;
-    let t_62412a184f = droll * pre.k_24c4809a6d;
     let t_9a388d9f17 = dxi1 * pre.k_fdfbf98004;
-    let t_cb384d8d60 = pre.k_ea8226b646 * roll;
-    let t_2395ad7588 = t_0964cdc2bd + t_14cb76d2b5 + t_62412a184f + t_9a388d9f17
-        + t_cb384d8d60;
-    let t_c439e13acf = contact_a_right * t_2395ad7588;
-    let t_33907df43e = contact_a_left * pre.k_af76fe5423;
+    let t_120ec6b373 = t_0964cdc2bd + t_14cb76d2b5 + t_9a388d9f17;
+    let t_001efbf522 = contact_a_right * t_120ec6b373;
+    let t_0aa188869a = dxi1 * pre.k_5a828b7146;
+    let t_75401908fb = pre.k_35858f09f0 * xi0;
+    let t_9a489a0b06 = dxi0 * pre.k_bb47046e22;
+    let t_7972c7d99d = t_0aa188869a + t_75401908fb + t_9a489a0b06;
+    let t_36e6209165 = contact_d_right * t_7972c7d99d;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_5571894e3f = -(t_8480f2e73e * xi3);
+    let t_23ae1a48de = T::c(2.0) * dxi3;
     let t_c9655670e8 = dxi1 * t_609dea5a76;
-    let t_77647d05cd = pre.k_ea45958062 * t_c9655670e8;
-    let t_33bcb140e0 = dxi3 * t_609dea5a76;
-    let t_89ec68c07a = pre.k_50a048898c * t_33bcb140e0;
-    let t_c52e50ac9b = contact_d_left * pre.k_78a1e4d090;
-    let t_f428ef890c = contact_d_right * pre.k_5a828b7146;
-    let t_fc75a6758a = t_33907df43e + t_77647d05cd + t_89ec68c07a + t_c52e50ac9b
-        + t_f428ef890c;
-    let t_c5b715a253 = dxi1 * t_fc75a6758a;
+    let t_94081e94f2 = t_23ae1a48de * t_c9655670e8;
+    let t_7935483ae8 = t_5571894e3f + t_94081e94f2;
+    let t_09ebbfef70 = pre.k_714fb42166 * t_7935483ae8;
+    let t_b25e2fc3ff = droll * dyaw * pre.k_541e2f3db7;
+    let t_20ae22124c = pre.k_8279fe2170 * t_b25e2fc3ff;
+    let t_42fcaf401d = droll * dzeta1;
+    let t_8b7942372b = pre.k_c5c1879941 * t_42fcaf401d;
+    let t_1917c7cad0 = t_4169bae1ff * t_609dea5a76;
+    let t_ab45835743 = pre.k_41c52847ce * t_1917c7cad0;
+    let t_a8a01cd057 = t_09ebbfef70 + t_20ae22124c + t_8b7942372b + t_ab45835743;
+    let t_22c912b776 = dyaw * pre.k_523f28b386;
+    let t_3af661868f = contact_d_right * pre.k_ef8061fd5a;
+    let t_3f8ee6faad = contact_a_right * pre.k_24c4809a6d;
+    let t_b5d5acae2e = contact_a_left * pre.k_d86d8e1b94;
+    let t_f057a823aa = contact_d_left * pre.k_ea9b6e10ee;
+    let t_73ac25732d = t_22c912b776 + t_3af661868f + t_3f8ee6faad + t_b5d5acae2e
+        + t_f057a823aa;
+    let t_7865e7de6f = droll * t_73ac25732d;
+    let t_3df587d34d = pre.k_179c2cffa7 * xi0;
+    let t_40eb0a93af = dxi1 * pre.k_78a1e4d090;
+    let t_97dc70e2dd = dxi0 * pre.k_f04e1e8039;
+    let t_9aa1a54cb7 = t_3df587d34d + t_40eb0a93af + t_97dc70e2dd;
+    let t_88d7327b15 = contact_d_left * t_9aa1a54cb7;
+    let t_40272a3b8e = contact_d_left * pre.k_3156deef06;
+    let t_517f1a5942 = contact_a_right * pre.k_ea8226b646;
+    let t_a4304fc55d = contact_a_left * pre.k_1647d56a60;
+    let t_e84a5b8b9f = contact_d_right * pre.k_6561b33afe;
+    let t_42af45efff = t_40272a3b8e + t_517f1a5942 + t_a4304fc55d + t_e84a5b8b9f;
+    let t_c072799c51 = roll * t_42af45efff;
     let t_66f3ba1fed = contact_d_left * pre.k_2c9c3c1f07;
     let t_a19f27181e = contact_a_right * pre.k_fea6fa2cd8;
     let t_cf6e0ab90f = contact_a_left * pre.k_7eb24103aa;
     let t_fc27382d61 = contact_d_right * pre.k_7b8ef57007;
     let t_12ba191318 = t_66f3ba1fed + t_a19f27181e + t_cf6e0ab90f + t_fc27382d61;
     let t_c67421227c = t_12ba191318 * xi1;
+    let t_430a44d090 = dxi1 * pre.k_af76fe5423;
     let t_b6e5427c01 = pre.k_c585281b03 * xi0;
     let t_c13e57dcdf = dxi0 * pre.k_b510a2966b;
-    let t_cea54441a5 = t_b6e5427c01 + t_c13e57dcdf;
-    let t_fb05f082c6 = contact_a_left * t_cea54441a5;
-    let t_22c912b776 = dyaw * pre.k_523f28b386;
-    let t_3af661868f = contact_d_right * pre.k_ef8061fd5a;
-    let t_a865c90d90 = dzeta1 * pre.k_c8006c6393;
-    let t_b5d5acae2e = contact_a_left * pre.k_d86d8e1b94;
-    let t_f057a823aa = contact_d_left * pre.k_ea9b6e10ee;
-    let t_75da2c9aea = t_22c912b776 + t_3af661868f + t_a865c90d90 + t_b5d5acae2e
-        + t_f057a823aa;
-    let t_fe883be1cc = droll * t_75da2c9aea;
-    let t_07ae8a32ef = pre.k_fbef89d92a + t_3986cc655d + t_73fdb3de9f + t_87c0da1786
-        + t_8cca790399 + t_c439e13acf + t_c5b715a253 + t_c67421227c + t_fb05f082c6
-        + t_fe883be1cc;
+    let t_2b6edbdb3e = t_430a44d090 + t_b6e5427c01 + t_c13e57dcdf;
+    let t_f50cbf01a0 = contact_a_left * t_2b6edbdb3e;
+    let t_c939da0e89 = pre.k_fbef89d92a + t_001efbf522 + t_36e6209165 + t_7865e7de6f
+        + t_88d7327b15 + t_c072799c51 + t_c67421227c + t_f50cbf01a0 - t_a8a01cd057;
     let t_245e749961 = contact_d_right * pre.k_4efab51984;
     let t_36d8a56e5e = dyaw * pre.k_e3e4fa40e7;
     let t_87da6d4dd3 = contact_d_left * pre.k_a2e2bded16;
-    let t_9065ba42c2 = dzeta1 * pre.k_8091a2f1e6;
+    let t_8c13f93abc = contact_a_right * pre.k_87a4d3b699;
     let t_ba5a0116ee = contact_a_left * pre.k_941bddf7bf;
-    let t_86623850c2 = pre.k_dfbe24f3b4 + t_245e749961 + t_36d8a56e5e + t_87da6d4dd3
-        + t_9065ba42c2 + t_ba5a0116ee;
-    let t_3826c5273d = droll * t_86623850c2;
+    let t_51f67535a9 = pre.k_dfbe24f3b4 + t_245e749961 + t_36d8a56e5e + t_87da6d4dd3
+        + t_8c13f93abc + t_ba5a0116ee;
+    let t_28c53e465f = droll * t_51f67535a9;
+    let t_04a3c5e644 = dyaw * t_23ae1a48de;
+    let t_8c1361d616 = droll * xi3;
+    let t_9776fbc1e2 = dxi3 * roll;
+    let t_6888bc6940 = t_8c1361d616 + t_9776fbc1e2;
+    let t_6bf3e28fcb = T::c(-2.0) * dxi1 * t_6888bc6940;
+    let t_13b6d21c0d = t_04a3c5e644 + t_6bf3e28fcb;
+    let t_0fc1a014ce = t_13b6d21c0d * t_609dea5a76;
+    let t_97a06e3dea = t_4169bae1ff * (-t_609dea5a76) * xi3;
+    let t_43fda7884d = dxi1 * t_8693a5ec29;
+    let t_c2bce0e6ff = T::c(-2.0) * dxi3;
+    let t_99929d5d69 = t_43fda7884d * t_c2bce0e6ff;
+    let t_7ef0c7c229 = t_97a06e3dea + t_99929d5d69;
+    let t_dc12e44ec1 = t_7ef0c7c229 * yaw;
+    let t_24fba0dc66 = T::c(-2.0) * dyaw;
+    let t_b6f10ce132 = t_24fba0dc66 * xi3;
+    let t_5ddc32b9f1 = dxi1 * roll;
+    let t_ccb285bfec = t_5ddc32b9f1 * xi3;
+    let t_0ef9b2fc13 = t_b6f10ce132 + t_ccb285bfec;
+    let t_4f10739ea2 = dxi1 * t_0ef9b2fc13;
+    let t_80574493ae = droll * t_c2bce0e6ff;
+    let t_7d2b1ddd93 = t_4f10739ea2 + t_80574493ae;
+    let t_fcc3b12875 = t_7d2b1ddd93 * t_8693a5ec29;
+    let t_f8145d20b2 = t_0fc1a014ce + t_dc12e44ec1 + t_fcc3b12875;
+    let t_6a8bd49f7a = pre.k_f733929140 * t_f8145d20b2;
+    let t_de71eba5e5 = t_8480f2e73e * yaw;
+    let t_bb6cfbfa5a = t_24fba0dc66 + t_5ddc32b9f1;
+    let t_e24fd757ae = t_bb6cfbfa5a * t_c9655670e8;
+    let t_f0def47e28 = T::c(2.0) * droll * t_43fda7884d;
+    let t_120ac4b3ba = t_de71eba5e5 + t_e24fd757ae + t_f0def47e28;
+    let t_79ffa484b8 = pre.k_ec7e5d9139 * t_120ac4b3ba;
+    let t_c7bd2c04cd = t_6a8bd49f7a + t_79ffa484b8;
+    let t_19ac8fe2e9 = t_c7bd2c04cd * t_f8de43b168;
+    let t_72ec36bd6a = pre.k_57ee5b4902 * t_a8a01cd057;
+    let t_71de95a18b = pre.k_79cd2a82d4 * t_f8145d20b2;
+    let t_dab4bdc16f = pre.k_607aa382c6 * t_120ac4b3ba;
+    let t_32755a2cef = t_71de95a18b + t_dab4bdc16f;
+    let t_8d1c7bee8f = t_32755a2cef * (-t_f55107df42);
+    let t_c28c1a7444 = t_19ac8fe2e9 + t_72ec36bd6a + t_8d1c7bee8f;
     let t_25ea7e19e2 = dxi0 * pre.k_018bb30058;
+    let t_6a3ab9fb16 = dxi1 * pre.k_ed992f3095;
     let t_d43d8aa6e5 = pre.k_f1d7aafea2 * xi0;
-    let t_99d44e16b0 = t_25ea7e19e2 + t_d43d8aa6e5;
-    let t_3d835ff075 = contact_d_left * t_99d44e16b0;
-    let t_0efc80f2b1 = dxi3 * yaw;
-    let t_5379f0f544 = dyaw * t_eaec3b5d05;
-    let t_4517a36043 = pre.k_1ec8fde20c * t_0efc80f2b1 * t_5379f0f544;
-    let t_26ae203ee0 = droll * pre.k_87a4d3b699;
-    let t_ae5191942d = pre.k_38393ce6e4 * roll;
+    let t_5b519a7ce5 = t_25ea7e19e2 + t_6a3ab9fb16 + t_d43d8aa6e5;
+    let t_609238d5f8 = contact_d_left * t_5b519a7ce5;
     let t_c4ef2aa7bf = dxi0 * pre.k_ba4b0c0f2a;
     let t_c73ae5d044 = dxi1 * pre.k_18c9141f96;
     let t_e11502ae59 = pre.k_2636980f5b * xi0;
-    let t_501f20d3e8 = t_26ae203ee0 + t_ae5191942d + t_c4ef2aa7bf + t_c73ae5d044
-        + t_e11502ae59;
-    let t_49cda13c44 = contact_a_right * t_501f20d3e8;
-    let t_b88b54a9f4 = pre.k_fe45c74e60 * xi0;
-    let t_d0a21c947a = dxi0 * pre.k_5dc47a1de8;
-    let t_67a7306173 = t_b88b54a9f4 + t_d0a21c947a;
-    let t_598c7a2b6d = contact_d_right * t_67a7306173;
-    let t_1c93f433ed = contact_a_left * pre.k_7bdfddf2d0;
-    let t_50b6d03c68 = contact_d_right * pre.k_80a28c94f7;
-    let t_6b42485619 = pre.k_bb007032fd * t_eaec3b5d05;
-    let t_11a1a8c53f = pre.k_503600b3f5 + t_6b42485619;
-    let t_327fb4a69d = t_11a1a8c53f * t_e9f79a1d8f;
-    let t_8af34c04c2 = pre.k_1a732436b9 * t_eaec3b5d05;
-    let t_733ceb6595 = pre.k_4983009c09 + t_8af34c04c2;
-    let t_2083705342 = t_047290bc1a * t_733ceb6595;
-    let t_7c3774a264 = pre.k_c180c247f8 * t_609dea5a76;
-    let t_39f48b6392 = pre.k_b9b141c13a * t_eaec3b5d05;
-    let t_3876e2f6f6 = pre.k_f0ec86d376 + t_39f48b6392;
-    let t_8100ab4283 = t_3876e2f6f6 * t_9a340a965a;
-    let t_90f71623a6 = pre.k_600e3df37d * t_eaec3b5d05;
-    let t_cc8d27b67a = pre.k_a3d7b12e20 + t_90f71623a6;
-    let t_e200625bd5 = t_5adcde80df * t_cc8d27b67a;
-    let t_c1577f57b7 = t_2083705342 + t_7c3774a264 + t_8100ab4283 + t_e200625bd5;
-    let t_5d225cfc04 = t_c1577f57b7 * xi3;
-    let t_ece7803100 = pre.k_3feb833930 * t_609dea5a76;
-    let t_7bd21f59c7 = t_327fb4a69d + t_5d225cfc04 + t_ece7803100;
-    let t_69fa41b6fe = dxi1 * t_7bd21f59c7;
-    let t_98745df167 = dyaw * yaw;
-    let t_40eb0cba83 = t_98745df167 * t_eaec3b5d05;
-    let t_85ae6c8396 = pre.k_c9696c864a * t_40eb0cba83;
-    let t_fd6d41ab83 = pre.k_903ff5d260 * t_eaec3b5d05;
-    let t_3aa042aedb = pre.k_cdedec9d55 + t_fd6d41ab83;
-    let t_3ae32e0a5c = droll * t_3aa042aedb;
-    let t_b27cca0342 = pre.k_391730b990 * t_eaec3b5d05;
-    let t_4f885f4195 = pre.k_dca7ab2c0e + t_b27cca0342;
-    let t_e300150e3e = t_0efc80f2b1 * t_4f885f4195;
-    let t_0b64e591ef = t_3ae32e0a5c + t_e300150e3e;
-    let t_aa26a79c86 = roll * t_0b64e591ef;
-    let t_c58b553706 = contact_d_left * pre.k_ed992f3095;
-    let t_2872f1e0ad = droll * yaw;
-    let t_7ca95e94af = pre.k_71a4a28c37 * t_eaec3b5d05;
-    let t_727f905386 = pre.k_62b844e03a + t_7ca95e94af;
-    let t_1d64ee5f4c = t_2872f1e0ad * t_727f905386;
-    let t_b5f4b0c67d = pre.k_3dbe6dac0d * t_eaec3b5d05;
-    let t_b3bf99f37d = pre.k_980e74ba20 + t_b5f4b0c67d;
-    let t_5480c86ea7 = t_047290bc1a * t_b3bf99f37d;
-    let t_7014874767 = pre.k_fa2a67c523 + t_5480c86ea7;
-    let t_2b48ca8f04 = dxi3 * t_7014874767;
-    let t_6c9b5c0d67 = pre.k_1eaeaaf8c7 * t_eaec3b5d05;
-    let t_2632479ca6 = pre.k_4d9f467f64 + t_6c9b5c0d67;
-    let t_500c784c6a = dyaw * t_2632479ca6;
-    let t_9776fbc1e2 = dxi3 * roll;
-    let t_f1139a8afb = t_9776fbc1e2 * t_eaec3b5d05;
-    let t_ccead73f59 = pre.k_96e8cbbc40 * t_f1139a8afb;
-    let t_ce6e31672e = t_500c784c6a + t_ccead73f59;
-    let t_a47bb0d4a8 = roll * t_ce6e31672e;
-    let t_a681cffad2 = pre.k_c056c6f6e1 * t_eaec3b5d05;
-    let t_e1e9e851f0 = pre.k_743b6804bc + t_a681cffad2;
-    let t_6c41fb7415 = t_98745df167 * t_e1e9e851f0;
-    let t_a5ea99eac1 = droll * pre.k_3ed5afef49 * roll * t_eaec3b5d05;
-    let t_eef1e5e931 = t_6c41fb7415 + t_a5ea99eac1;
-    let t_d1283376f6 = t_eef1e5e931 * xi3;
-    let t_404c0d2db5 = t_1d64ee5f4c + t_2b48ca8f04 + t_a47bb0d4a8 + t_d1283376f6;
-    let t_d124152e67 = t_404c0d2db5 * xi3;
-    let t_e8712f295d = pre.k_1d9296dc30 * t_33bcb140e0;
-    let t_16bba601b0 = pre.k_b93afd5c2c + t_1c93f433ed + t_50b6d03c68 + t_69fa41b6fe
-        + t_85ae6c8396 + t_aa26a79c86 + t_c58b553706 + t_d124152e67 + t_e8712f295d;
-    let t_8ad3dd72e7 = dxi1 * t_16bba601b0;
+    let t_9fa0298371 = t_c4ef2aa7bf + t_c73ae5d044 + t_e11502ae59;
+    let t_79d9d77191 = contact_a_right * t_9fa0298371;
     let t_1b03ca2a5f = dxi0 * pre.k_cab6997cc5;
     let t_a0f4dcccd2 = pre.k_a5149dc3c9 * xi0;
-    let t_207868767d = t_1b03ca2a5f + t_a0f4dcccd2;
-    let t_94af3876a9 = contact_a_left * t_207868767d;
+    let t_ce6348885a = dxi1 * pre.k_7bdfddf2d0;
+    let t_c82942cf50 = t_1b03ca2a5f + t_a0f4dcccd2 + t_ce6348885a;
+    let t_7b86d90b3c = contact_a_left * t_c82942cf50;
+    let t_9267e3e1fc = dxi1 * pre.k_b93afd5c2c;
+    let t_8f0385cd83 = dyaw * dzeta1;
+    let t_34253e400d = pre.k_9248ba2492 * t_8f0385cd83;
+    let t_b0f1133b48 = pre.k_f91163e619 * t_8480f2e73e;
+    let t_bebe292f51 = pre.k_ccc0ff7354 * t_7ef0c7c229;
+    let t_7f20b5c9f0 = t_34253e400d + t_b0f1133b48 + t_bebe292f51;
+    let t_ba346e2796 = pre.k_1401bf0fbd * t_7f20b5c9f0;
+    let t_737b9f93dc = pre.k_7159bc1001 * t_42fcaf401d;
+    let t_791c76f1a2 = pre.k_4b265cde88 * t_1917c7cad0;
+    let t_85fbfdd90f = pre.k_3efe9684c4 * t_b25e2fc3ff;
+    let t_ee2b0bc4d5 = pre.k_51dbe084cf * t_7935483ae8;
+    let t_d6e2b4a2cc = t_737b9f93dc + t_791c76f1a2 + t_85fbfdd90f + t_ee2b0bc4d5;
+    let t_e7f1b25823 = pre.k_49eb898936 - t_d6e2b4a2cc;
+    let t_a473c607a5 = t_e7f1b25823 * xi3;
+    let t_26bd3822d8 = pre.k_1e1cc2b370 * t_8480f2e73e;
+    let t_6b1c2dfb81 = pre.k_3b05ef3d45 * t_7ef0c7c229;
+    let t_9b13b2f461 = pre.k_f6cba02a76 * t_8f0385cd83;
+    let t_b835a90ca0 = t_26bd3822d8 + t_6b1c2dfb81 + t_9b13b2f461;
+    let t_74f8e21e37 = t_a473c607a5 + t_b835a90ca0;
+    let t_bb33ea0a98 = t_609dea5a76 * t_74f8e21e37;
+    let t_62237730c4 = pre.k_4a8fdabe75 * t_7ef0c7c229;
+    let t_82ca222799 = pre.k_f16a5c10ad * t_8f0385cd83;
+    let t_ebf5711ebf = pre.k_cf2fc61e5a * t_8480f2e73e;
+    let t_b66d2c0e45 = t_62237730c4 + t_82ca222799 + t_ebf5711ebf;
+    let t_bb1956d09c = pre.k_e6de8be0db * xi3;
+    let t_b1a70c25cf = t_b66d2c0e45 + t_bb1956d09c;
+    let t_0092fac3d4 = t_b1a70c25cf * xi3;
+    let t_d9ed46f88d = pre.k_9dedead025 * t_9a179bc952;
+    let t_42ec6fe554 = pre.k_ad936dd5e7 * t_42fcaf401d;
+    let t_4f8ac7216d = pre.k_43e70b22a2 * t_7935483ae8;
+    let t_e1325c0c9a = pre.k_3109c12297 * t_b25e2fc3ff;
+    let t_ecadc3450e = pre.k_68d791505e * t_1917c7cad0;
+    let t_da3cb64283 = t_42ec6fe554 + t_4f8ac7216d + t_e1325c0c9a + t_ecadc3450e;
+    let t_11e4103077 = pre.k_20166b1629 + t_0092fac3d4 + t_d9ed46f88d + t_da3cb64283;
+    let t_d24ca1c384 = t_11e4103077 * t_8693a5ec29;
     let t_2f5b63c561 = contact_d_right * pre.k_67e7aff4a3;
-    let t_0668000f95 = droll * dxi3;
-    let t_f1892700eb = pre.k_d3a51124eb * t_eaec3b5d05;
-    let t_70a247f975 = pre.k_285006d636 + t_f1892700eb;
-    let t_65e404ee29 = t_0668000f95 * t_70a247f975;
     let t_b92272a837 = contact_d_left * pre.k_a1c48cc18c;
     let t_cd3e34d747 = contact_a_left * pre.k_de27187b8e;
-    let t_af6b54c49a = pre.k_4f0c28a342 + t_2f5b63c561 + t_65e404ee29 + t_b92272a837
-        + t_cd3e34d747;
-    let t_c051a8ef9b = roll * t_af6b54c49a;
-    let t_38ff844eeb = pre.k_25102d9292 * t_5379f0f544 * t_9776fbc1e2;
-    let t_14e2270ad3 = pre.k_9e13b01b25 * t_eaec3b5d05;
-    let t_b838aeee97 = pre.k_ae52a0a596 + t_14e2270ad3;
-    let t_7f95e60047 = droll * t_0efc80f2b1 * t_b838aeee97;
-    let t_af169aa2ad = pre.k_49eb898936 * t_609dea5a76;
-    let t_51841b6eac = dzeta1 * t_609dea5a76;
-    let t_efe446a867 = pre.k_89723696cf * t_51841b6eac;
-    let t_c56e6008df = dyaw * t_609dea5a76;
-    let t_f01334eef1 = pre.k_b5c2658ac9 * t_c56e6008df;
-    let t_b7456a8a3c = t_efe446a867 + t_f01334eef1;
-    let t_cd4bff8dfe = droll * t_b7456a8a3c;
-    let t_4580d3ae03 = t_38ff844eeb + t_7f95e60047 + t_af169aa2ad + t_cd4bff8dfe;
-    let t_caeb4051c5 = t_4580d3ae03 * xi3;
-    let t_e424db26e4 = droll * t_3d65a07d36;
-    let t_000299221d = pre.k_886d0c1c9f * t_e424db26e4;
-    let t_5d5cf0292d = pre.k_3cce247ac5 * t_95e5056d58;
-    let t_a7c680efb6 = pre.k_2b1aa241b9 * t_febf48a571;
-    let t_9dc7d4abaa = t_5d5cf0292d + t_a7c680efb6;
-    let t_4b703ace8a = t_9dc7d4abaa * xi3;
-    let t_dd7f4c073c = pre.k_77c1fe84db * t_9d2ce04afb;
-    let t_6183fbb419 = pre.k_8fac629698 + t_4b703ace8a + t_dd7f4c073c;
-    let t_21ef1d2b68 = t_6183fbb419 * xi3;
-    let t_452459548f = pre.k_9d6bdf479e * t_95e5056d58;
-    let t_c7c7c63858 = pre.k_46c3afd0a3 * t_febf48a571;
-    let t_eb66a275d9 = pre.k_6ba99c3cee + t_21ef1d2b68 + t_452459548f + t_c7c7c63858;
-    let t_27b893c140 = dxi1 * t_eb66a275d9;
-    let t_9928e00b46 = pre.k_041197eb86 * t_95e5056d58;
-    let t_caf231188d = pre.k_e40900c3e7 + t_9928e00b46;
-    let t_40ad1f4a5a = dxi3 * t_caf231188d;
-    let t_a0055f0f3f = dyaw * t_3d65a07d36;
-    let t_52bea40f36 = pre.k_f79660afff * t_a0055f0f3f;
-    let t_b23acebc67 = dyaw * pre.k_57647611b5 * t_ab2f5ccbbb;
-    let t_c2e91da719 = pre.k_499eca082b * t_e424db26e4;
-    let t_9014b8e187 = t_b23acebc67 + t_c2e91da719;
-    let t_82b662b310 = t_9014b8e187 * xi3;
-    let t_6d3ba21276 = droll * t_609dea5a76;
-    let t_de3a1f790a = pre.k_5e6c183e14 * t_6d3ba21276;
-    let t_3ed36bf497 = dxi3 * t_3d65a07d36;
-    let t_f75229ed12 = pre.k_cb442bf295 * t_3ed36bf497;
-    let t_f4e191374e = t_de3a1f790a + t_f75229ed12;
-    let t_afcb0b01ec = roll * t_f4e191374e;
-    let t_d728503b31 = t_52bea40f36 + t_82b662b310 + t_afcb0b01ec;
-    let t_8115ca8fd7 = t_d728503b31 * xi3;
-    let t_8a04c5fe35 = pre.k_6ecffb4f22 * t_c56e6008df;
-    let t_d6a809ef44 = dxi3 * t_ab2f5ccbbb;
-    let t_ccd414f655 = pre.k_295671f3f7 * t_d6a809ef44;
-    let t_1e4aa313fc = t_8a04c5fe35 + t_ccd414f655;
-    let t_de0914a626 = roll * t_1e4aa313fc;
-    let t_12add471a5 = t_000299221d + t_27b893c140 + t_40ad1f4a5a + t_8115ca8fd7
-        + t_de0914a626;
-    let t_11d5e68640 = dxi1 * t_12add471a5;
-    let t_4f552ba9cd = dyaw * pre.k_6b2b74ce2b;
-    let t_52df1db1ee = dzeta1 * pre.k_efba3e5d6b;
-    let t_0bb1051472 = t_4f552ba9cd + t_52df1db1ee;
-    let t_38434e089a = droll * t_0bb1051472;
-    let t_8f0385cd83 = dyaw * dzeta1;
-    let t_0906bddf6d = pre.k_2c038544e4 * t_8f0385cd83;
-    let t_510ad61a80 = pre.k_3f6cd70c76 * t_0668000f95 * t_ab2f5ccbbb;
-    let t_bcf937f253 = dxi3 * dyaw;
-    let t_baaca71532 = pre.k_e178b9ecb3 * t_3d65a07d36 * t_bcf937f253;
-    let t_bb1956d09c = pre.k_e6de8be0db * xi3;
-    let t_5d088bbd82 = t_0906bddf6d + t_510ad61a80 + t_baaca71532 + t_bb1956d09c;
-    let t_8d45a63abf = t_5d088bbd82 * xi3;
-    let t_d9ed46f88d = pre.k_9dedead025 * t_9a179bc952;
-    let t_f71838fba3 = t_0668000f95 * t_3d65a07d36;
-    let t_de6de09768 = pre.k_fea2f15878 * t_f71838fba3;
-    let t_e1ef3f0d90 = t_ab2f5ccbbb * t_bcf937f253;
-    let t_dfa20f32da = pre.k_daa4097083 * t_e1ef3f0d90;
-    let t_93cc2bd4b5 = pre.k_20166b1629 + t_11d5e68640 + t_38434e089a + t_8d45a63abf
-        + t_d9ed46f88d + t_de6de09768 + t_dfa20f32da;
-    let t_eb6b82011d = t_8693a5ec29 * t_93cc2bd4b5;
-    let t_3b5f2066e5 = pre.k_f1d9fb77f1 * t_51841b6eac;
-    let t_4a23035a7e = dzeta1 * pre.k_42c4a1f68b;
-    let t_70f6ecf91b = t_3b5f2066e5 + t_4a23035a7e;
-    let t_efd2f33f00 = dyaw * t_70f6ecf91b;
+    let t_fe8a885955 = contact_a_right * pre.k_38393ce6e4;
+    let t_f7e52310c0 = pre.k_4f0c28a342 + t_2f5b63c561 + t_b92272a837 + t_cd3e34d747
+        + t_fe8a885955;
+    let t_de1828035e = roll * t_f7e52310c0;
+    let t_0395cbe834 = dxi1 * pre.k_80a28c94f7;
+    let t_b88b54a9f4 = pre.k_fe45c74e60 * xi0;
+    let t_d0a21c947a = dxi0 * pre.k_5dc47a1de8;
+    let t_ff7d235925 = t_0395cbe834 + t_b88b54a9f4 + t_d0a21c947a;
+    let t_e67bcbc921 = contact_d_right * t_ff7d235925;
     let t_224b22bd5e = contact_a_left * pre.k_5c6e908e46;
     let t_6cd7b2ab3c = contact_d_right * pre.k_a99ab59fd8;
     let t_ca551cb46d = contact_a_right * pre.k_d2c7ba618e;
@@ -7980,80 +7352,26 @@ pub fn dynamics<T: Real>(
     let t_27ce856928 = pre.k_ce14e2a217 + t_224b22bd5e + t_6cd7b2ab3c + t_ca551cb46d
         + t_cf208cc8ea;
     let t_f3091417b2 = t_27ce856928 * xi1;
-    let t_994dda1cb2 = pre.k_e5eb0af87c + t_3826c5273d + t_3d835ff075 + t_4517a36043
-        + t_49cda13c44 + t_598c7a2b6d + t_8ad3dd72e7 + t_94af3876a9 + t_c051a8ef9b
-        + t_caeb4051c5 + t_eb6b82011d + t_efd2f33f00 + t_f3091417b2;
-    let t_fe555dc5c8 = pre.k_2a86b2f597 * t_609dea5a76;
-    let t_597453bbb3 = pre.k_4ca08718d7 + t_fe555dc5c8;
-    let t_08759d64cd = t_597453bbb3 * xi3;
-    let t_27633b5465 = dzeta1 * pre.k_31373dc83c * t_c56e6008df;
-    let t_ed452c87d7 = pre.k_41e076365c * t_eaec3b5d05;
-    let t_334d44f2a4 = pre.k_6c38572eb5 + t_ed452c87d7;
-    let t_8dca88814e = dyaw * roll * t_334d44f2a4;
-    let t_cb672969b7 = pre.k_0df68e75ef * t_2872f1e0ad * t_eaec3b5d05;
-    let t_608bad1260 = t_8dca88814e + t_cb672969b7;
-    let t_0e078480ec = t_608bad1260 * xi3;
-    let t_1fbdec0c98 = pre.k_a8123b2d66 * t_51839acd9c;
-    let t_3f0503b4b5 = pre.k_091ceb4763 * t_eaec3b5d05;
-    let t_4a58c9cd0b = pre.k_14e1fe17ac + t_3f0503b4b5;
-    let t_8f2b769b80 = t_4a58c9cd0b * t_5adcde80df;
-    let t_632db2e2eb = pre.k_c58d5f43e2 + t_1fbdec0c98 + t_8f2b769b80;
-    let t_436fb22a03 = t_632db2e2eb * xi3;
-    let t_c22e735cb8 = pre.k_6227ccdecc * t_eaec3b5d05;
-    let t_c6b5a28324 = pre.k_2660ef181c + t_c22e735cb8;
-    let t_7f383ddb88 = t_c6b5a28324 * t_e9f79a1d8f;
-    let t_81275c78d3 = t_436fb22a03 + t_7f383ddb88;
-    let t_613285f4cd = dxi1 * t_81275c78d3;
-    let t_647e220d05 = pre.k_6e63b17bc8 * t_40eb0cba83;
-    let t_22b7262195 = pre.k_b7ca1f1aff * t_eaec3b5d05;
-    let t_01faef66b8 = pre.k_0c08942603 + t_22b7262195;
-    let t_61a5c9059f = t_01faef66b8 * t_0efc80f2b1;
-    let t_72f8d7c325 = pre.k_27daab6978 * t_eaec3b5d05;
-    let t_21f24b28c6 = pre.k_14c6b99675 + t_72f8d7c325;
-    let t_e842be8892 = droll * t_21f24b28c6;
-    let t_59b82099ca = t_61a5c9059f + t_e842be8892;
-    let t_fb5fd63fa4 = roll * t_59b82099ca;
-    let t_5a64379519 = t_0e078480ec + t_613285f4cd + t_647e220d05 + t_fb5fd63fa4;
-    let t_6ddd83ed71 = dxi1 * t_5a64379519;
-    let t_dd44606d0e = pre.k_5330b7188d * t_40eb0cba83;
-    let t_a8de4ba316 = pre.k_83347cd0ab + t_dd44606d0e;
-    let t_8d7a430bcc = dxi3 * t_a8de4ba316;
-    let t_512befb4e6 = pre.k_f8bad3a8e4 * t_eaec3b5d05;
-    let t_e17058fe7a = pre.k_c251e9ecac + t_512befb4e6;
-    let t_b4d138ae08 = droll * t_9776fbc1e2 * t_e17058fe7a;
-    let t_77406aee48 = pre.k_d2c902025c * t_c56e6008df;
-    let t_9f13951e65 = pre.k_7adfdc1ae3 * t_d6a809ef44;
-    let t_f019c02b5d = t_77406aee48 + t_9f13951e65;
-    let t_077a92fa77 = roll * t_f019c02b5d;
-    let t_9bcfa0cf63 = pre.k_96ef543032 * t_a0055f0f3f;
-    let t_fe14b4ca16 = droll * pre.k_073392500f * t_ab2f5ccbbb;
-    let t_146769a341 = t_9bcfa0cf63 + t_fe14b4ca16;
-    let t_5301700742 = t_146769a341 * xi3;
-    let t_5c8ccfef4c = pre.k_5d07b61383 * t_047290bc1a * t_33bcb140e0;
-    let t_1c3cb41f71 = pre.k_1cc728e74b * t_febf48a571;
-    let t_8f865e1e7e = pre.k_224a54449d * t_95e5056d58;
-    let t_9ac3ac9c2b = pre.k_586aaabbc8 * t_f81d0bbc54;
-    let t_c02c6b7357 = t_1c3cb41f71 + t_8f865e1e7e + t_9ac3ac9c2b;
-    let t_e459373c64 = dxi1 * t_c02c6b7357;
-    let t_e8a12602aa = pre.k_2a819ce9cb * t_e424db26e4;
-    let t_d97fc48c6f = t_077a92fa77 + t_5301700742 + t_5c8ccfef4c + t_e459373c64
-        + t_e8a12602aa;
-    let t_b63eefc473 = dxi1 * t_d97fc48c6f;
-    let t_a1f03baf7e = dyaw * pre.k_c0786b1d82;
-    let t_ab537a3bf0 = dzeta1 * pre.k_38baf1472f;
-    let t_df398928d1 = t_a1f03baf7e + t_ab537a3bf0;
-    let t_bca2dee9f8 = droll * t_df398928d1;
-    let t_f15e4ad2ed = pre.k_d59fac2a06 * t_f71838fba3;
-    let t_fdb1a90d68 = pre.k_7578d39d55 * t_e1ef3f0d90;
-    let t_1c7a72c451 = pre.k_5bca342ef8 + t_b63eefc473 + t_bca2dee9f8 + t_f15e4ad2ed
-        + t_fdb1a90d68;
-    let t_d8a49e8bfc = t_1c7a72c451 * t_8693a5ec29;
-    let t_eacb4a860b = t_08759d64cd + t_27633b5465 + t_6ddd83ed71 + t_8d7a430bcc
-        + t_b4d138ae08 + t_d8a49e8bfc;
-    let t_6f1a60f77c = pre.k_eb56e59adc * xi0;
-    let t_d2be16753c = dxi0 * pre.k_384f200a22;
-    let t_c3ded25ac0 = t_6f1a60f77c + t_d2be16753c;
-    let t_0a175029d5 = contact_d_right * t_c3ded25ac0;
+    let t_374db3b453 = pre.k_e5eb0af87c + t_28c53e465f + t_609238d5f8 + t_79d9d77191
+        + t_7b86d90b3c + t_9267e3e1fc + t_ba346e2796 + t_bb33ea0a98 + t_d24ca1c384
+        + t_de1828035e + t_e67bcbc921 + t_f3091417b2 - t_c28c1a7444;
+    let t_0f98e77ace = pre.k_5bca342ef8 - t_d6e2b4a2cc;
+    let t_095f81fd26 = t_0f98e77ace * t_8693a5ec29;
+    let t_1a3341da0a = -(t_32755a2cef * t_9e776ebe40);
+    let t_2fedf6e0fb = dxi3 * pre.k_83347cd0ab;
+    let t_b95d7f2865 = pre.k_4ca08718d7 * xi3;
+    let t_bc0f01e944 = pre.k_2a86b2f597 * xi3;
+    let t_fc4fa3fba5 = t_bc0f01e944 - t_b66d2c0e45;
+    let t_c2754026ce = t_609dea5a76 * t_fc4fa3fba5;
+    let t_f3fd9695e9 = t_095f81fd26 + t_1a3341da0a + t_2fedf6e0fb + t_b95d7f2865
+        + t_c2754026ce;
+    let t_13f2ba36b0 = pre.k_245cae540a * t_7935483ae8;
+    let t_53733e0a86 = pre.k_1a760c6ac0 * t_42fcaf401d;
+    let t_dfd1a4cdce = pre.k_09e476b937 * t_1917c7cad0;
+    let t_e4f1895c45 = pre.k_33d4085413 * t_b25e2fc3ff;
+    let t_b5f5bef070 = t_13f2ba36b0 + t_53733e0a86 + t_dfd1a4cdce + t_e4f1895c45;
+    let t_d824b42c71 = pre.k_bbb3b64e48 - t_b5f5bef070;
+    let t_0e6fe91dfc = t_d824b42c71 * zeta1;
     let t_259a8244c5 = contact_a_left * pre.k_04fde899c4;
     let t_6128117a85 = contact_d_left * pre.k_e6eedf9294;
     let t_7f7f3ff0b1 = contact_d_right * pre.k_b3167446fa;
@@ -8061,277 +7379,110 @@ pub fn dynamics<T: Real>(
     let t_db4e531d9a = pre.k_f7317ca600 + t_259a8244c5 + t_6128117a85 + t_7f7f3ff0b1
         + t_86dca59253;
     let t_1b327380d2 = t_db4e531d9a * xi1;
-    let t_1cd65c4385 = pre.k_955ed4d97b * xi0;
-    let t_91e5643257 = dxi0 * pre.k_8ef83d7195;
-    let t_38c7216497 = t_1cd65c4385 + t_91e5643257;
-    let t_2376ed9d88 = contact_a_left * t_38c7216497;
     let t_064b5f1b29 = contact_a_left * pre.k_307ab4f2e3;
     let t_963e9ec769 = contact_d_left * pre.k_156bab6e3e;
     let t_9642059bfc = contact_d_right * pre.k_e04fcf4785;
-    let t_c30bc05dda = pre.k_b38c9065ff + t_064b5f1b29 + t_963e9ec769 + t_9642059bfc;
-    let t_58006109dc = roll * t_c30bc05dda;
+    let t_c88f8544a9 = contact_a_right * pre.k_5b2f5bcc3d;
+    let t_67ed4a6e36 = pre.k_b38c9065ff + t_064b5f1b29 + t_963e9ec769 + t_9642059bfc
+        + t_c88f8544a9;
+    let t_209a29e8ea = roll * t_67ed4a6e36;
+    let t_0bf63dd746 = pre.k_3aaed6918f * xi0;
+    let t_3582b88f50 = dxi1 * pre.k_d67d4d2cb4;
+    let t_4c64ac9dcf = dxi0 * pre.k_7c840d5038;
+    let t_e9092cfcaa = t_0bf63dd746 + t_3582b88f50 + t_4c64ac9dcf;
+    let t_325ceee8ec = contact_d_left * t_e9092cfcaa;
+    let t_449b1009af = dxi1 * pre.k_ced197b1e7;
+    let t_456e0e7d46 = t_609dea5a76 * t_c7bd2c04cd;
     let t_5940222e7d = pre.k_01a2dfa606 * yaw;
-    let t_508f6da032 = dzeta1 * pre.k_e3ee10001e;
-    let t_e056ba5521 = dyaw * pre.k_00ee39f391;
-    let t_859a459a3d = t_508f6da032 + t_e056ba5521;
-    let t_351dcc0bb4 = droll * t_859a459a3d;
-    let t_8799421aa2 = pre.k_cf89457328 * t_33bcb140e0;
-    let t_bb7147ffa3 = pre.k_9322ad9ba3 * t_c9655670e8;
-    let t_a84d18e03e = t_8799421aa2 + t_bb7147ffa3;
-    let t_55dee4ad4c = dxi1 * t_a84d18e03e;
-    let t_9e010d543c = pre.k_bbb3b64e48 + t_351dcc0bb4 + t_55dee4ad4c;
-    let t_64277bea5b = t_9e010d543c * zeta1;
-    let t_1c4690233e = pre.k_b6a37c5a97 * t_eaec3b5d05;
-    let t_4f3046a83b = pre.k_05ad3cc069 + t_1c4690233e;
-    let t_8add687aab = t_0668000f95 * t_4f3046a83b * xi3;
-    let t_fc669de6d0 = dyaw * xi3;
-    let t_2d92670d9c = pre.k_90dd8d5c74 * t_33bcb140e0 * t_fc669de6d0;
-    let t_82a657b3e1 = pre.k_734f15e178 * t_32de912aae * zeta1;
-    let t_52a476300b = pre.k_fbb3698cbd * t_609dea5a76;
-    let t_61df8db736 = pre.k_1153187a33 + t_52a476300b;
-    let t_91741b30b4 = t_0668000f95 * t_61df8db736;
-    let t_8f0bad6e27 = pre.k_5fdfc15f8a * t_609dea5a76;
-    let t_89d84d7bdc = pre.k_a86685e7c7 + t_8f0bad6e27;
-    let t_913a9dca67 = droll * t_89d84d7bdc;
-    let t_0d7b79f395 = pre.k_c90ee1ce92 * t_609dea5a76;
-    let t_dbcf4210ab = pre.k_cc5bd7deb3 + t_0d7b79f395;
-    let t_9b838acd5f = t_0efc80f2b1 * t_dbcf4210ab;
-    let t_4fb66b6652 = droll * t_144ef0724e;
-    let t_0e54f25572 = pre.k_22cda6e72c * t_4fb66b6652;
-    let t_169b7bdccc = pre.k_97168d1680 * t_609dea5a76;
-    let t_212f62e5b2 = pre.k_3a452fe3f1 + t_169b7bdccc;
-    let t_4d24304bac = dyaw * t_212f62e5b2;
-    let t_bb9790ea76 = pre.k_5cb390ada6 * t_d6a809ef44;
-    let t_5a9a877506 = t_0e54f25572 + t_4d24304bac + t_bb9790ea76;
-    let t_cc741316e7 = t_5a9a877506 * xi3;
-    let t_d77af8f198 = pre.k_b1970a6644 * t_609dea5a76;
-    let t_2dde5be3f0 = pre.k_7cc29a083c + t_d77af8f198;
-    let t_8f790a1e75 = t_2dde5be3f0 * yaw;
-    let t_ef546921f6 = pre.k_a3317fe19c * t_609dea5a76;
-    let t_4fc3035efb = pre.k_0780d2d501 + t_ef546921f6;
-    let t_2661bbfa59 = roll * t_4fc3035efb;
-    let t_c0bde7c63b = pre.k_417886f1f2 * t_13761d0887;
-    let t_d0ceab4921 = pre.k_2e23562c04 * yaw;
-    let t_583579bd80 = pre.k_50190f0d46 + t_2661bbfa59 + t_c0bde7c63b + t_d0ceab4921;
-    let t_fb4d26b73d = t_583579bd80 * xi3;
-    let t_fad3f90bb3 = t_8f790a1e75 + t_fb4d26b73d;
-    let t_ce0266893e = dxi1 * t_fad3f90bb3;
-    let t_f400daa0be = t_913a9dca67 + t_9b838acd5f + t_cc741316e7 + t_ce0266893e;
-    let t_f8d766dfbe = dxi1 * t_f400daa0be;
-    let t_84a7718eb5 = t_2d92670d9c + t_82a657b3e1 + t_91741b30b4 + t_f8d766dfbe;
-    let t_9a819b74df = t_84a7718eb5 * t_8693a5ec29;
-    let t_21e6ffc171 = contact_d_left * pre.k_d67d4d2cb4;
-    let t_69b9ca502d = contact_d_right * pre.k_52ca9da504;
-    let t_73e1c0ea85 = pre.k_13b32e1ad1 * t_609dea5a76;
-    let t_e358f0b305 = pre.k_6d92a6aa2e + t_73e1c0ea85;
-    let t_6f32496806 = t_d6a809ef44 * t_e358f0b305;
-    let t_c76343a23b = pre.k_52cea2febe * t_609dea5a76;
-    let t_e6e5b02522 = pre.k_f443656504 + t_c76343a23b;
-    let t_ae388f5b71 = t_c56e6008df * t_e6e5b02522;
-    let t_0c1c4bd2d1 = pre.k_9dc31171ee * t_609dea5a76;
-    let t_a517111473 = pre.k_0690f171dc * t_3d65a07d36;
-    let t_14b5896f3f = t_0c1c4bd2d1 + t_a517111473;
-    let t_c58adb7a4a = dxi3 * t_14b5896f3f;
-    let t_cbe75eae8c = contact_a_left * pre.k_20cda9f3c9;
-    let t_d01cf21223 = pre.k_79a042d71d * t_609dea5a76;
-    let t_9b45de8e61 = pre.k_640b1ccc58 + t_d01cf21223;
-    let t_0d4346ee31 = t_9b45de8e61 * t_ab2f5ccbbb;
-    let t_5a78b7a7ec = pre.k_08bfc15502 * t_3d65a07d36;
-    let t_2b427b63cf = pre.k_1926a00cc4 * t_eaec3b5d05;
-    let t_598dbbd0aa = pre.k_a777827117 + t_2b427b63cf;
-    let t_5b160a4907 = t_598dbbd0aa * t_f5ccfa17df;
-    let t_e531f3bd27 = pre.k_3c00d1896f * t_609dea5a76;
-    let t_28a406918b = pre.k_02653d2846 + t_e531f3bd27;
-    let t_cf6ff5fc04 = t_28a406918b * t_609dea5a76;
-    let t_6fb22a74cf = pre.k_6f90c6a864 + t_cf6ff5fc04;
-    let t_5e929c31b7 = t_6fb22a74cf * yaw;
-    let t_59b452d60b = t_5b160a4907 + t_5e929c31b7;
-    let t_b36dd71a11 = t_59b452d60b * xi3;
-    let t_ffaae40028 = pre.k_f1ddebe173 * t_609dea5a76;
-    let t_a88821f2dc = t_0d4346ee31 + t_5a78b7a7ec + t_b36dd71a11 + t_ffaae40028;
-    let t_ec20c252b3 = dxi1 * t_a88821f2dc;
-    let t_88d8b29d3c = pre.k_c3b2f9bd3a * t_eaec3b5d05;
-    let t_7ea3018048 = pre.k_e09d255ec6 + t_88d8b29d3c;
-    let t_14019dd13f = t_7ea3018048 * t_fc669de6d0;
-    let t_d585c095e7 = pre.k_713c92742d * t_eaec3b5d05;
-    let t_5820009185 = pre.k_8553184c86 + t_d585c095e7;
-    let t_73b76eee98 = t_0efc80f2b1 * t_5820009185;
-    let t_30a6b92cc6 = pre.k_e70e780644 * t_609dea5a76;
-    let t_159d345c26 = pre.k_7a550daa18 + t_30a6b92cc6;
-    let t_9694b19c7f = t_159d345c26 * t_609dea5a76;
-    let t_bf41f01f63 = pre.k_4d40caee94 + t_9694b19c7f;
-    let t_756b40aa9f = droll * t_bf41f01f63;
-    let t_477d3376b3 = t_14019dd13f + t_73b76eee98 + t_756b40aa9f;
-    let t_f80c02187b = t_477d3376b3 * xi3;
-    let t_a45b280ea7 = pre.k_ced197b1e7 + t_21e6ffc171 + t_69b9ca502d + t_6f32496806
-        + t_ae388f5b71 + t_c58adb7a4a + t_cbe75eae8c + t_ec20c252b3 + t_f80c02187b;
-    let t_ad552f04a6 = dxi1 * t_a45b280ea7;
-    let t_93a7d431f2 = pre.k_11b2c22017 * t_609dea5a76;
-    let t_4909b4b16e = pre.k_4e89570ac5 + t_93a7d431f2;
-    let t_e5955923f1 = dyaw * t_33bcb140e0;
-    let t_b143bb98a6 = t_4909b4b16e * t_e5955923f1;
-    let t_8821aaf5ca = droll * pre.k_269cee9e1b;
-    let t_8db7c1de08 = pre.k_5b2f5bcc3d * roll;
+    let t_0abf7d9859 = dxi1 * pre.k_52ca9da504;
+    let t_6f1a60f77c = pre.k_eb56e59adc * xi0;
+    let t_d2be16753c = dxi0 * pre.k_384f200a22;
+    let t_4b994cbee5 = t_0abf7d9859 + t_6f1a60f77c + t_d2be16753c;
+    let t_5b3434579c = contact_d_right * t_4b994cbee5;
+    let t_62710e0148 = t_23018eee84 * (-t_a8a01cd057);
+    let t_71987832cb = t_32755a2cef * t_99b81271ca;
+    let t_0e3e357167 = dyaw * pre.k_fa73237e99 * yaw;
+    let t_13013d3c63 = contact_a_right * pre.k_269cee9e1b;
+    let t_4eb7c4c9ee = contact_d_right * pre.k_a4d0ebef7c;
+    let t_5ae44f2435 = contact_a_left * pre.k_0b2893c01f;
+    let t_bd428d8245 = dyaw * pre.k_c9cd70f5d2;
+    let t_e3e9a50ef4 = contact_d_left * pre.k_3b4b4cc240;
+    let t_323bb289f7 = pre.k_cfd1d9a0e5 + t_0e3e357167 + t_13013d3c63 + t_4eb7c4c9ee
+        + t_5ae44f2435 + t_bd428d8245 + t_e3e9a50ef4;
+    let t_bfd1733db5 = droll * t_323bb289f7;
+    let t_1cd65c4385 = pre.k_955ed4d97b * xi0;
+    let t_5d60790e53 = dxi1 * pre.k_20cda9f3c9;
+    let t_91e5643257 = dxi0 * pre.k_8ef83d7195;
+    let t_b1c8feebd0 = t_1cd65c4385 + t_5d60790e53 + t_91e5643257;
+    let t_d221716477 = contact_a_left * t_b1c8feebd0;
     let t_951f70771d = dxi0 * pre.k_9b0842b0b4;
     let t_a7829f6956 = dxi1 * pre.k_8c6169f81b;
     let t_b9f32192b6 = pre.k_56bc13b68d * xi0;
-    let t_a5e6db11da = t_8821aaf5ca + t_8db7c1de08 + t_951f70771d + t_a7829f6956
-        + t_b9f32192b6;
-    let t_b5bbb6f883 = contact_a_right * t_a5e6db11da;
-    let t_4eb7c4c9ee = contact_d_right * pre.k_a4d0ebef7c;
-    let t_5ae44f2435 = contact_a_left * pre.k_0b2893c01f;
-    let t_baf5302398 = dzeta1 * pre.k_f79b549403;
-    let t_bd428d8245 = dyaw * pre.k_c9cd70f5d2;
-    let t_ae478186c0 = dzeta1 * pre.k_d81ad48da1;
-    let t_c12fa8d3e3 = dyaw * pre.k_fa73237e99;
-    let t_7517c345a7 = t_ae478186c0 + t_c12fa8d3e3;
-    let t_d819962359 = t_7517c345a7 * yaw;
-    let t_e3e9a50ef4 = contact_d_left * pre.k_3b4b4cc240;
-    let t_3c63c5b14f = pre.k_cfd1d9a0e5 + t_4eb7c4c9ee + t_5ae44f2435 + t_baf5302398
-        + t_bd428d8245 + t_d819962359 + t_e3e9a50ef4;
-    let t_b6c5c1818a = droll * t_3c63c5b14f;
-    let t_0bf63dd746 = pre.k_3aaed6918f * xi0;
-    let t_4c64ac9dcf = dxi0 * pre.k_7c840d5038;
-    let t_cec565414b = t_0bf63dd746 + t_4c64ac9dcf;
-    let t_fbf9b17dbc = contact_d_left * t_cec565414b;
-    let t_e4616474d7 = pre.k_23782f07bd + t_0a175029d5 + t_1b327380d2 + t_2376ed9d88
-        + t_58006109dc + t_5940222e7d + t_64277bea5b + t_8add687aab + t_9a819b74df
-        + t_ad552f04a6 + t_b143bb98a6 + t_b5bbb6f883 + t_b6c5c1818a + t_fbf9b17dbc;
+    let t_ead4038168 = t_951f70771d + t_a7829f6956 + t_b9f32192b6;
+    let t_ef68d56678 = contact_a_right * t_ead4038168;
+    let t_5b2fadadbc = pre.k_f1c5188801 * t_f8145d20b2;
+    let t_ddf682836c = pre.k_fc7a3d8807 * t_120ac4b3ba;
+    let t_0827b1bef1 = t_5b2fadadbc + t_ddf682836c;
+    let t_f9a842e798 = pre.k_af30cf3696 * t_0827b1bef1;
+    let t_e26606199c = pre.k_23782f07bd + t_0e6fe91dfc + t_1b327380d2 + t_209a29e8ea
+        + t_325ceee8ec + t_449b1009af + t_456e0e7d46 + t_5940222e7d + t_5b3434579c
+        + t_62710e0148 + t_71987832cb + t_bfd1733db5 + t_d221716477 + t_ef68d56678
+        + t_f9a842e798;
     let t_0a661bc0e4 = pre.k_c1310c4c4c * yaw;
-    let t_11ad009c5f = pre.k_f617d7c9f8 * t_a211e038e6 * t_bcf937f253;
-    let t_0457554205 = pre.k_ae9f63c01e * t_c56e6008df;
-    let t_76a7446893 = pre.k_b5c7e7b234 * t_eaec3b5d05;
-    let t_92ae450bda = pre.k_7efae00220 + t_76a7446893;
-    let t_cc32ab712b = droll * t_92ae450bda;
-    let t_ecb06ce48f = t_0457554205 + t_cc32ab712b;
-    let t_12bb83c37e = dxi3 * t_ecb06ce48f;
-    let t_b4ddac6f2d = droll * pre.k_6c6d8c6673;
-    let t_db653cade6 = pre.k_a66442645f * t_c56e6008df;
-    let t_d0f944cedd = t_b4ddac6f2d + t_db653cade6;
-    let t_126c9afb97 = dxi3 * t_d0f944cedd;
-    let t_296aea1d48 = droll * pre.k_ac8fbe1078 * t_33bcb140e0 * xi3;
-    let t_1817dff88d = pre.k_47ae44d9ee * t_d6a809ef44;
-    let t_3e28775ff3 = pre.k_a10954c6ac * t_0efc80f2b1;
-    let t_9d5dfdf665 = pre.k_673142e894 * t_3ed36bf497;
-    let t_a1910aed3c = pre.k_6760fe26a4 * t_c56e6008df * xi3;
-    let t_a34cf53c55 = pre.k_c66721ae10 * t_6d3ba21276;
-    let t_cef4b86b01 = dyaw * pre.k_e60b7fed4c;
-    let t_333cfc4b42 = t_9d5dfdf665 + t_a1910aed3c + t_a34cf53c55 + t_cef4b86b01;
-    let t_48a0a56983 = t_333cfc4b42 * xi3;
-    let t_5613fcdeae = droll * pre.k_b6d79f7313;
-    let t_7ff9746745 = pre.k_7b57b31e35 * t_c56e6008df;
-    let t_6ffe0532a3 = pre.k_15c69dd447 * yaw;
-    let t_1809d2d15b = pre.k_20c62fc3d7 * t_3d65a07d36;
-    let t_5b68f1f640 = pre.k_da151876d8 * t_52a0e48fe6;
-    let t_4e5400506f = t_1809d2d15b + t_5b68f1f640;
-    let t_8e334bac6a = t_4e5400506f * xi3;
-    let t_9f1b69edc6 = pre.k_3fad6e7858 * t_ab2f5ccbbb;
-    let t_18f3b0fc79 = t_6ffe0532a3 + t_8e334bac6a + t_9f1b69edc6;
-    let t_9895d5ee1b = dxi1 * t_18f3b0fc79;
-    let t_7cac642725 = t_1817dff88d + t_3e28775ff3 + t_48a0a56983 + t_5613fcdeae
-        + t_7ff9746745 + t_9895d5ee1b;
-    let t_79a072ab79 = dxi1 * t_7cac642725;
-    let t_84fb343128 = dxi3 * pre.k_c5691a7ea0;
-    let t_ee53013341 = dxi1 * pre.k_488e4f019e;
-    let t_18095d96b0 = t_84fb343128 + t_ee53013341;
-    let t_a66a7b20a6 = dxi1 * t_18095d96b0 * zeta1;
-    let t_f8683d480f = t_126c9afb97 + t_296aea1d48 + t_79a072ab79 + t_a66a7b20a6;
-    let t_41452133ff = t_8693a5ec29 * t_f8683d480f;
-    let t_d290c18a6a = dzeta1 * pre.k_afb35aadc2;
-    let t_f0aaee5da1 = dyaw * pre.k_3fa5660be7;
-    let t_f72d0050ed = t_d290c18a6a + t_f0aaee5da1;
-    let t_12f58dcb69 = droll * t_f72d0050ed;
-    let t_8a485ecf5c = pre.k_db0c38052d + t_12f58dcb69;
-    let t_5d28b94f56 = roll * t_8a485ecf5c;
-    let t_4ba0314e28 = pre.k_b5847ed1ff * t_8f0385cd83;
-    let t_b10c4d7a45 = pre.k_41a2f18f86 * t_144ef0724e * t_4169bae1ff;
-    let t_f19959cdfd = t_4ba0314e28 + t_b10c4d7a45;
-    let t_5fa7ac0cec = t_f19959cdfd * zeta1;
-    let t_517cc2f148 = pre.k_283ffe828f * t_eaec3b5d05;
-    let t_1cc74246d1 = pre.k_9645adc48f + t_517cc2f148;
-    let t_0f7dfd3926 = droll * t_1cc74246d1;
-    let t_cc9c8a1c8d = pre.k_9e48f5d17d * t_eaec3b5d05;
-    let t_ffd1448f1a = pre.k_0c6fc417e6 + t_cc9c8a1c8d;
-    let t_0687bfc551 = dyaw * t_ffd1448f1a;
-    let t_0887e277a8 = droll * pre.k_9a224a3914 * t_a211e038e6;
-    let t_742ed169fd = pre.k_d403e1c23d * t_6d3ba21276;
-    let t_9ae4f7b7a3 = pre.k_0e2e223249 * t_f1139a8afb;
-    let t_8449c971ce = t_0687bfc551 + t_0887e277a8 + t_742ed169fd + t_9ae4f7b7a3;
-    let t_1fac4fe4ec = t_8449c971ce * xi3;
-    let t_0d6b0f5712 = pre.k_04bcc32102 * t_eaec3b5d05;
-    let t_f2e393700a = pre.k_ff9dcb5bae + t_0d6b0f5712;
-    let t_0e785e00af = roll * t_f2e393700a;
-    let t_62d6fac00a = pre.k_eff8a28c1c * t_34d0b971fb;
-    let t_69f7a3330e = pre.k_4131c5b3a2 * t_3d65a07d36;
-    let t_3cfd150c79 = t_0e785e00af + t_62d6fac00a + t_69f7a3330e;
-    let t_ac64b9ac06 = t_3cfd150c79 * xi3;
-    let t_4d54deb9e4 = pre.k_7627d0467a * t_eaec3b5d05;
-    let t_6a145e510f = pre.k_a530385b9c + t_4d54deb9e4;
-    let t_fbe3686e28 = t_6a145e510f * yaw;
-    let t_71b99c9f60 = t_ac64b9ac06 + t_fbe3686e28;
-    let t_375babfdaa = dxi1 * t_71b99c9f60;
-    let t_2bc893f645 = pre.k_8cb659dd15 * t_eaec3b5d05;
-    let t_7424a4f423 = pre.k_89fdfd913e + t_2bc893f645;
-    let t_d904a1b995 = t_0efc80f2b1 * t_7424a4f423;
-    let t_efa2677a77 = pre.k_238e81bd25 * t_c56e6008df;
-    let t_cbe57917dc = t_0f7dfd3926 + t_1fac4fe4ec + t_375babfdaa + t_d904a1b995
-        + t_efa2677a77;
-    let t_847ada6621 = dxi1 * t_cbe57917dc;
-    let t_01365869eb = t_0a661bc0e4 + t_11ad009c5f + t_12bb83c37e + t_41452133ff
-        + t_5d28b94f56 + t_5fa7ac0cec + t_847ada6621;
-    let t_0b9345ee86 = pre.k_63a5ec700b * t_e5955923f1;
-    let t_06f597a4e1 = pre.k_347109be7e * t_4fb66b6652;
-    let t_bc904e2464 = pre.k_4851ccbef9 * t_c56e6008df;
-    let t_1af959b565 = t_06f597a4e1 + t_bc904e2464;
-    let t_0ee8f9cd51 = dxi1 * t_1af959b565;
-    let t_85a5f5e667 = pre.k_f7b462e43f * t_fc669de6d0;
-    let t_e7fdfc69f6 = droll * pre.k_5f9087bf0b;
-    let t_ac20425680 = t_85a5f5e667 + t_e7fdfc69f6;
-    let t_5a4d36ae23 = dxi1 * t_ac20425680;
-    let t_bab50e4a59 = pre.k_46fb5108cf * t_0668000f95;
-    let t_d056a61215 = t_5a4d36ae23 + t_bab50e4a59;
-    let t_515f8dfb76 = t_8693a5ec29 * t_d056a61215;
+    let t_28872d19b0 = t_8693a5ec29 * t_c7bd2c04cd;
+    let t_173137f74f = t_144ef0724e * t_32755a2cef;
+    let t_230b3c4c2b = pre.k_80a1c06539 * t_0827b1bef1;
+    let t_76f4eb26fc = t_a8a01cd057 * t_d9fed1c1ea;
+    let t_5de64f79bc = t_173137f74f + t_230b3c4c2b + t_76f4eb26fc;
+    let t_6e42a499d6 = pre.k_f6aabe0efd * t_8f0385cd83;
+    let t_72b836c518 = pre.k_6ec1c4f1cf * t_7ef0c7c229;
+    let t_adb6b07b7f = pre.k_d337de32a8 * t_8480f2e73e;
+    let t_5c7b57a55d = t_6e42a499d6 + t_72b836c518 + t_adb6b07b7f;
+    let t_c8d9bf8e62 = t_5c7b57a55d * zeta1;
+    let t_e3d43dca52 = droll * dyaw * pre.k_3fa5660be7;
+    let t_9627bcb15d = pre.k_db0c38052d + t_e3d43dca52;
+    let t_e53e47f970 = roll * t_9627bcb15d;
+    let t_9ae5248477 = t_0a661bc0e4 + t_28872d19b0 + t_c8d9bf8e62 + t_e53e47f970
+        - t_5de64f79bc;
+    let t_164643a867 = t_5c7b57a55d * yaw;
+    let t_2e1c4fd1c5 = pre.k_978e2e3144 * zeta1;
+    let t_369d779b83 = pre.k_f34411724f * t_609dea5a76 * zeta1;
+    let t_64f42070d4 = pre.k_75db391e0c * t_f8145d20b2;
+    let t_6eb18a287b = pre.k_9007c01e1a * t_120ac4b3ba;
+    let t_232dba94b9 = t_64f42070d4 + t_6eb18a287b;
     let t_7bbfafc009 = dzeta1 * pre.k_8cb0126a5d;
-    let t_0262bedcec = dzeta1 * pre.k_f9c6f75a2c;
-    let t_e696ba508f = dyaw * pre.k_d11fea02b4;
-    let t_bd551eb453 = t_0262bedcec + t_e696ba508f;
-    let t_187b8498f3 = droll * t_bd551eb453;
-    let t_b91a00d1d9 = pre.k_3f506f60a2 + t_187b8498f3;
-    let t_d7a6cfd8bb = roll * t_b91a00d1d9;
-    let t_acfc2ae7cd = pre.k_f34411724f * t_609dea5a76;
-    let t_b1647c9e4f = pre.k_978e2e3144 + t_acfc2ae7cd;
-    let t_ddde2e6616 = t_b1647c9e4f * zeta1;
-    let t_e70bd104d4 = dzeta1 * pre.k_2b950b7bfa * t_98745df167;
-    let t_f3e36355e2 = t_0b9345ee86 + t_0ee8f9cd51 + t_515f8dfb76 + t_7bbfafc009
-        + t_d7a6cfd8bb + t_ddde2e6616 + t_e70bd104d4;
+    let t_214414f6e8 = pre.k_3f506f60a2 - t_b5f5bef070;
+    let t_83e265133d = roll * t_214414f6e8;
+    let t_d0689be7bf = t_164643a867 + t_2e1c4fd1c5 + t_369d779b83 + t_7bbfafc009
+        + t_83e265133d - t_232dba94b9;
     [
         pre.k_8f8d6f1dec,
-        t_3194b3343e,
+        t_69bec207ff,
         t_c2b3703e54,
-        t_5b831b3d49,
-        t_1210ed1d4b,
+        t_315a143beb,
+        t_f4c35b1088,
         t_08d06ae483,
-        t_e2ecbdfa0e,
-        t_6edd765759,
-        t_84d5c8676f,
-        t_745ea66aab,
-        t_97d36358a6,
-        t_c9cd930fc4,
-        t_35da79ead0,
-        t_c675557e81,
-        T::c(0.0),
-        t_e580cc48ad,
-        t_63ffe99c08,
-        t_ba178cb9d7,
-        t_687025266e,
-        t_efefd1360e,
+        t_16fc192577,
+        t_3ee563ce9f,
+        t_f49bba4369,
+        t_ae4f98fc3e,
+        t_68a87c7ad7,
+        t_1e861767c7,
+        t_89694d85fd,
+        t_3f0bb07e5c,
+        t_2369d661d4,
+        t_eb8ff6f6a7,
+        t_93accb9abf,
+        t_d354c3666c,
+        t_2ed860a806,
+        t_70c84f68d2,
         t_0714405220,
-        t_07ae8a32ef,
-        t_994dda1cb2,
-        t_eacb4a860b,
-        t_e4616474d7,
-        t_01365869eb,
-        t_f3e36355e2,
+        t_c939da0e89,
+        t_374db3b453,
+        t_f3fd9695e9,
+        t_e26606199c,
+        t_9ae5248477,
+        t_d0689be7bf,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -8341,7 +7492,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 502 per call (681 hoisted to `Prepared::new`; 6725 in the expression trees before elimination).
+///Total ops: 502 per call (665 hoisted to `Prepared::new`; 6725 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8779,7 +7930,7 @@ pub fn energies<T: Real>(
 ///- `25`: D2 [damping]: girder connection
 ///- `26`: D3 [damping]: pack bending in both planes, stiffness-proportional
 ///
-///Total ops: 676 per call (741 hoisted to `Prepared::new`; 7214 in the expression trees before elimination).
+///Total ops: 676 per call (738 hoisted to `Prepared::new`; 7214 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9404,7 +8555,7 @@ pub fn forces<T: Real>(
 ///- `19`: K[4][5] = d2V/dyawdzeta1
 ///- `20`: K[5][5] = d2V/dzeta1dzeta1
 ///
-///Total ops: 68 per call (216 hoisted to `Prepared::new`; 915 in the expression trees before elimination).
+///Total ops: 68 per call (227 hoisted to `Prepared::new`; 915 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9518,7 +8669,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 45 per call (161 hoisted to `Prepared::new`; 618 in the expression trees before elimination).
+///Total ops: 45 per call (171 hoisted to `Prepared::new`; 618 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -10017,7 +9168,7 @@ pub fn observed_rates<T: Real>(
 ///- `2`: pivot_force_normal
 ///- `3`: pivot_force_lateral
 ///
-///Total ops: 918 per call (274 hoisted to `Prepared::new`; 11634 in the expression trees before elimination).
+///Total ops: 918 per call (263 hoisted to `Prepared::new`; 11634 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],

@@ -167,11 +167,19 @@ fn one_dof_model_agrees_with_the_numerical_lagrangian() {
     check(Which::OneDof, &Case::reference(), 100);
 }
 
-/// The spatial model against its numerical Lagrangian in the chassis' frame
-/// (tests/common/spatial.rs): M, f, T, V and D at random states, each support on or off the
-/// ground, at azimuths and tube offsets that leave no term at zero.
+/// The spatial model, with one and with four shape functions in each plane, against its
+/// numerical Lagrangian in the chassis' frame (tests/common/spatial.rs): M, f, T, V and D at
+/// random states, each support on or off the ground, at azimuths and tube offsets that leave
+/// no term at zero. The generated f takes the rocket and the pack in Kane's form; the
+/// numerical one differentiates their kinetic energy.
 #[test]
 fn spatial_model_agrees_with_the_numerical_lagrangian() {
+    for name in ["spatial", "spatial_4"] {
+        spatial_agrees(name);
+    }
+}
+
+fn spatial_agrees(name: &str) {
     use common::spatial::{equations as numerical, pack_loads, Inputs, Spatial, SUPPORTS};
     const LOADS: [&str; 4] = [
         "cylinder_force",
@@ -179,7 +187,7 @@ fn spatial_model_agrees_with_the_numerical_lagrangian() {
         "pivot_force_normal",
         "pivot_force_lateral",
     ];
-    let model = registry::info("spatial").unwrap();
+    let model = registry::info(name).unwrap();
     let names: Vec<&str> = model.coordinates.iter().map(|c| c.key).collect();
     for (azimuth, tube_y, tube_z) in [(0.0, 0.0, 0.0), (60.0, 0.3, 0.1), (-135.0, -0.2, 0.25)] {
         let case = Case::reference()
@@ -282,7 +290,7 @@ fn spatial_model_agrees_with_the_numerical_lagrangian() {
             }
         }
         println!(
-            "spatial at {azimuth}°, tube ({tube_y}, {tube_z}) m: M {worst_m:.2e}, f {worst_f:.2e}, T, V and D {worst_e:.2e}, the pack's loads {worst_loads:.2e}"
+            "{name} at {azimuth}°, tube ({tube_y}, {tube_z}) m: M {worst_m:.2e}, f {worst_f:.2e}, T, V and D {worst_e:.2e}, the pack's loads {worst_loads:.2e}"
         );
         assert!(
             worst_loads < 1e-8,

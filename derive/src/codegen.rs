@@ -302,7 +302,7 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
 
 /// Emit every function of a model.
 pub fn emit_all(model: &Model, d: &Derived) -> Result<(Vec<Emitted>, TokenStream), String> {
-    let emission = emit_functions(model, &functions(model, d))?;
+    let emission = emit_functions(model, &d.intermediates, &functions(model, d))?;
     Ok((emission.functions, emission.prepared))
 }
 

@@ -22,7 +22,7 @@ use symbolica::atom::{Atom, AtomCore, AtomView, Symbol};
 use symbolica::evaluate::{Instruction, Slot};
 use symbolica::symbol;
 
-use crate::model::Model;
+use crate::model::{Intermediate, Model};
 
 /// Hex digits of a value's name: 40 bits, so that a collision among a few thousand values
 /// is a one-in-a-hundred-million event (and is detected, not ignored).
@@ -631,10 +631,11 @@ pub struct Coefficients {
 }
 
 impl Coefficients {
-    /// No coefficients yet.
-    pub fn new(model: &Model) -> Coefficients {
+    /// No coefficients yet; the state is the model's and the intermediates' symbols.
+    pub fn new(model: &Model, intermediates: &[Intermediate]) -> Coefficients {
         let mut state: Vec<Symbol> = state_symbols(model).into_iter().map(|(s, _)| s).collect();
         state.extend(model.auxiliaries.iter().map(|a| a.symbol));
+        state.extend(intermediates.iter().map(|i| i.symbol));
         Coefficients {
             state,
             values: vec![],
@@ -723,7 +724,7 @@ pub fn parameter_derivatives(
     motions: &[crate::model::Motion],
     e: &Atom,
 ) -> Result<Vec<Atom>, String> {
-    let coefficients = Coefficients::new(model);
+    let coefficients = Coefficients::new(model, &[]);
     let terms = coefficients.terms(model, e)?;
     motions
         .iter()
@@ -765,10 +766,15 @@ pub struct Emission {
 }
 
 /// Emit every function of a model: separate the state functions into coefficients and
-/// monomials, evaluate the coefficients once per launch, and emit each function.
-pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission, String> {
+/// monomials, evaluate the coefficients once per launch, and emit each function, the
+/// intermediates its expressions read evaluated before them.
+pub fn emit_functions(
+    model: &Model,
+    intermediates: &[Intermediate],
+    functions: &[Function],
+) -> Result<Emission, String> {
     let mut graph = Graph::new(model);
-    let mut coefficients = Coefficients::new(model);
+    let mut coefficients = Coefficients::new(model, intermediates);
     let state = state_symbols(model);
     let params: Vec<(Atom, Leaf)> = model
         .parameters
@@ -800,7 +806,7 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
                 "  {}: {} state monomials {:?}",
                 f.name,
                 terms.iter().sum::<usize>(),
-                &terms[..terms.len().min(40)]
+                &terms
             );
         }
         separated.push(exprs);
@@ -814,6 +820,38 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
             coefficients.separate(model, &place, &a.definition)
         })
         .collect::<Result<Vec<_>, _>>()?;
+    // The intermediates, by levels: each after the ones its definition reads.
+    let mut levels: Vec<usize> = vec![];
+    for (k, im) in intermediates.iter().enumerate() {
+        let level = intermediates[..k]
+            .iter()
+            .zip(&levels)
+            .filter(|(earlier, _)| im.definition.contains_symbol(earlier.symbol))
+            .map(|(_, l)| l + 1)
+            .max()
+            .unwrap_or(0);
+        levels.push(level);
+    }
+    let intermediate_values = intermediates
+        .iter()
+        .map(|im| {
+            let place = format!("intermediate/{}", im.symbol.get_stripped_name());
+            coefficients.separate(model, &place, &im.definition)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    if std::env::var_os("LAUNCHER_DERIVE_VERBOSE").is_some() && !intermediates.is_empty() {
+        let terms = |e: &Atom| coefficients.terms(model, e).map_or(0, |t| t.len());
+        let mut by_kind: BTreeMap<&str, (usize, usize)> = BTreeMap::new();
+        for im in intermediates {
+            let name = im.symbol.get_stripped_name();
+            let kind = by_kind
+                .entry(name.split('_').next().unwrap_or(name))
+                .or_default();
+            kind.0 += 1;
+            kind.1 += terms(&im.definition);
+        }
+        eprintln!("  intermediates (count, state monomials): {by_kind:?}");
+    }
     // The coefficients, once per launch, in one evaluator, each under its name.
     let (kappa_values, _) = graph.add_evaluator("coefficients", &coefficients.values, &params)?;
     let kappa_values = coefficients
@@ -843,6 +881,23 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
             .zip(&aux_values)
             .map(|(a, &v)| (Atom::var(a.symbol), Leaf::Value(v))),
     );
+    for level in 0..levels.iter().max().map_or(0, |l| l + 1) {
+        let members: Vec<usize> = (0..intermediates.len())
+            .filter(|&k| levels[k] == level)
+            .collect();
+        let exprs: Vec<Atom> = members
+            .iter()
+            .map(|&k| intermediate_values[k].clone())
+            .collect();
+        let (values, _) =
+            graph.add_evaluator(&format!("intermediates {level}"), &exprs, &call_inputs)?;
+        call_inputs.extend(
+            members
+                .iter()
+                .zip(values)
+                .map(|(&k, v)| (Atom::var(intermediates[k].symbol), Leaf::Value(v))),
+        );
+    }
     let mut hoisted = HashSet::new();
     let mut emitted = vec![];
     for (f, exprs) in functions.iter().zip(&separated) {

@@ -5,7 +5,9 @@
 //!
 //! written as M(q) q̈ = f(q, q̇, u) with M_ij = ∂²T/∂q̇_i∂q̇_j and
 //! f_i = Q_i − ∂D/∂q̇_i + ∂T/∂q_i − ∂V/∂q_i − Σ_k ∂²T/∂q̇_i∂q_k · q̇_k.
-//! Coordinates and velocities are independent symbols; d/dt is the chain rule.
+//! Coordinates and velocities are independent symbols; d/dt is the chain rule. Kinetic
+//! terms stated as masses carried by points (`Model::kinetic_of_points`) enter in Kane's form
+//! instead, through named Jacobians and convective accelerations (`kane_shares`).
 //!
 //! Beside M and f it derives what linearisation and sensitivities need: the stiffness
 //! K = ∂²V/∂q², the damping C = ∂²D/∂q̇², and the Jacobians of the residual
@@ -15,7 +17,9 @@
 use symbolica::atom::{Atom, AtomCore, Symbol};
 use symbolica::parse;
 
-use crate::model::{DefaultValue, Model, Term};
+use symbolica::symbol;
+
+use crate::model::{DefaultValue, Intermediate, Model, Term};
 
 /// A term of the model after expansion, beside its statement.
 pub struct DerivedTerm {
@@ -62,6 +66,9 @@ pub struct Derived {
     pub mass: Vec<Vec<Atom>>,
     /// f_i.
     pub rhs: Vec<Atom>,
+    /// The quantities M and f read by name, in evaluation order (the carried masses'
+    /// Jacobians and convective accelerations).
+    pub intermediates: Vec<Intermediate>,
     /// K_ij = ∂²V/∂q_i∂q_j.
     pub stiffness: Vec<Vec<Atom>>,
     /// C_ij = ∂²D/∂q̇_i∂q̇_j.
@@ -186,17 +193,41 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         .collect();
 
     let momenta: Vec<Atom> = coords.iter().map(|c| kinetic.derivative(c.v)).collect();
-    let mass = grid(n, n, |i, j| simplify(&momenta[i].derivative(coords[j].v)));
+    if model.sensitivities && !model.carried.is_empty() {
+        return Err(
+            "sensitivities are not derived through the intermediates of carried masses".into(),
+        );
+    }
+    // The terms not stated as carried masses go through ∂T/∂q and d/dt ∂T/∂q̇; the carried
+    // ones come in Kane's form.
+    let (free_kinetic, free_momenta) = if model.carried.is_empty() {
+        (kinetic.clone(), momenta)
+    } else {
+        let carried: Vec<usize> = model.carried.iter().map(|c| c.term).collect();
+        let free = kinetic_terms
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| !carried.contains(k))
+            .fold(Atom::num(0), |acc, (_, t)| acc + &t.expanded);
+        let free = simplify(&free);
+        let momenta = coords.iter().map(|c| free.derivative(c.v)).collect();
+        (free, momenta)
+    };
+    let (intermediates, kane) = kane_shares(model)?;
+    let mass = grid(n, n, |i, j| {
+        simplify(&(free_momenta[i].derivative(coords[j].v) + &kane.mass[i][j]))
+    });
     let rhs: Vec<Atom> = (0..n)
         .map(|i| {
             let mut convective = Atom::num(0);
             for k in 0..n {
-                convective += partial(&momenta[i], k)? * Atom::var(coords[k].v);
+                convective += partial(&free_momenta[i], k)? * Atom::var(coords[k].v);
             }
             Ok(simplify(
-                &(&forces[i] - dissipation.derivative(coords[i].v) + partial(&kinetic, i)?
+                &(&forces[i] - dissipation.derivative(coords[i].v) + partial(&free_kinetic, i)?
                     - partial(&potential, i)?
-                    - convective),
+                    - convective
+                    - &kane.rhs[i]),
             ))
         })
         .collect::<Result<_, String>>()?;
@@ -385,6 +416,7 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         forces,
         mass,
         rhs,
+        intermediates,
         stiffness,
         damping,
         outputs,
@@ -409,6 +441,127 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         defaults,
         coincidences,
     })
+}
+
+/// The carried masses' share of M and f.
+struct KaneShares {
+    /// Σ_ij W_ij J_ik·J_jl, added to M_kl.
+    mass: Vec<Vec<Atom>>,
+    /// Σ_i J_ik·H_i, subtracted from f_k.
+    rhs: Vec<Atom>,
+}
+
+/// The carried masses' share of the equations in Kane's form: for each set of points with
+/// T = ½ Σ_ij W_ij ṙ_i·ṙ_j, d/dt ∂T/∂q̇_k − ∂T/∂q_k = Σ_ij W_ij J_ik·(J_j q̈ + h_j) with
+/// J_ik = ∂r_i/∂q_k and h_j = Σ_l ∂ṙ_j/∂q_l q̇_l (the terms in ∂²r/∂q_k∂q_l cancel, the
+/// mixed partial derivatives being equal). Each h_j, each J_ik of more than one term and,
+/// for more than one point, each H_i = Σ_j W_ij h_j is an intermediate symbol.
+fn kane_shares(model: &Model) -> Result<(Vec<Intermediate>, KaneShares), String> {
+    let n = model.coordinates.len();
+    let mut intermediates = vec![];
+    let mut shares = KaneShares {
+        mass: vec![vec![Atom::num(0); n]; n],
+        rhs: vec![Atom::num(0); n],
+    };
+    let name = |what: &str, set: &str, point: usize, c: usize, dims: usize| {
+        let axis = if dims == 3 {
+            ["x", "y", "z"][c]
+        } else {
+            ["x", "z"][c]
+        };
+        let set: String = set.chars().filter(|c| c.is_ascii_alphanumeric()).collect();
+        format!("{what}_{set}_{point}_{axis}")
+    };
+    let mut named = |key: String, definition: Atom, description: String| {
+        let long = matches!(definition.as_view(), symbolica::atom::AtomView::Add(_));
+        if !long {
+            return definition;
+        }
+        let symbol = symbol!(&key);
+        intermediates.push(Intermediate {
+            symbol,
+            definition,
+            description,
+        });
+        Atom::var(symbol)
+    };
+    for set in &model.carried {
+        let label = &model.kinetic[set.term].label;
+        let mut jacobians = vec![];
+        let mut accelerations = vec![];
+        for (p, point) in set.points.iter().enumerate() {
+            let dims = point.len();
+            let mut rows = vec![];
+            let mut h = vec![];
+            for (c, r) in point.iter().enumerate() {
+                let exact = (0..n)
+                    .map(|k| {
+                        model
+                            .partial(r, model.coordinates[k].q)
+                            .map(|e| simplify(&e))
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                let velocity = exact
+                    .iter()
+                    .zip(&model.coordinates)
+                    .fold(Atom::num(0), |acc, (j, co)| acc + j * Atom::var(co.v));
+                let convective = simplify(&model.rate(&velocity));
+                h.push(named(
+                    name("convective", label, p, c, dims),
+                    convective,
+                    format!(
+                        "convective acceleration of point {p} of {label}, component {}",
+                        c + 1
+                    ),
+                ));
+                let row = exact
+                    .into_iter()
+                    .zip(&model.coordinates)
+                    .map(|(j, co)| {
+                        named(
+                            format!("{}_{}", name("jacobian", label, p, c, dims), co.key),
+                            j,
+                            format!("d/d{} of point {p} of {label}, component {}", co.key, c + 1),
+                        )
+                    })
+                    .collect::<Vec<_>>();
+                rows.push(row);
+            }
+            jacobians.push(rows);
+            accelerations.push(h);
+        }
+        let single = set.points.len() == 1;
+        for (i, rows) in jacobians.iter().enumerate() {
+            for (c, row) in rows.iter().enumerate() {
+                // H_i = Σ_j W_ij h_j, named when it sums more than one point's.
+                let weighted = accelerations
+                    .iter()
+                    .enumerate()
+                    .fold(Atom::num(0), |acc, (j, h)| acc + &set.weights[i][j] * &h[c]);
+                let weighted = if single {
+                    weighted
+                } else {
+                    named(
+                        name("inertia", label, i, c, rows.len()),
+                        weighted,
+                        format!(
+                            "weighted convective acceleration at point {i} of {label}, component {}",
+                            c + 1
+                        ),
+                    )
+                };
+                for (k, jk) in row.iter().enumerate() {
+                    shares.rhs[k] += jk * &weighted;
+                    for (j, other) in jacobians.iter().enumerate() {
+                        for (l, jl) in other[c].iter().enumerate() {
+                            shares.mass[k][l] += &set.weights[i][j] * jk * jl;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok((intermediates, shares))
 }
 
 /// A model's named quantities (outputs, observed ones, quantities of the accelerations), each

@@ -185,6 +185,15 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
             push((s.expr)(m));
         }
     }
+    if !d.intermediates.is_empty() {
+        push((s.heading)(
+            "Intermediates of M and f: the carried masses' Jacobians and convective accelerations (Kane's form)",
+        ));
+        for im in &d.intermediates {
+            push((s.item)(im.symbol.get_stripped_name(), &im.description));
+            push((s.expr)(&im.definition));
+        }
+    }
     push((s.heading)("f_i, right-hand side (M q'' = f)"));
     for (i, f) in d.rhs.iter().enumerate() {
         push((s.item)(

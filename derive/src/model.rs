@@ -210,6 +210,37 @@ pub struct PointForce {
     pub material: Vec<(Symbol, Atom)>,
 }
 
+/// Masses carried by points r_i(q) of a body, stated as a term of the kinetic energy
+/// T = ½ Σ_ij W_ij ṙ_i·ṙ_j (a point mass: one point and W = m; a deformable body: the vectors
+/// of a basis of its deflected shape and the weights W_ij = ∫ρ g_i g_j of its functions).
+/// Stated so, their share of f comes in Kane's form −Σ_i J_iᵀ Σ_j W_ij h_j, with
+/// J_i = ∂r_i/∂q and the convective accelerations h_j = Σ_kl ∂²r_j/∂q_k∂q_l q̇_k q̇_l named
+/// once (`Intermediate`): the same equations as d/dt ∂T/∂q̇ − ∂T/∂q, without the expanded
+/// products of two velocities that make a fast-moving point's terms long. M is ∂²T/∂q̇²
+/// either way.
+#[derive(Clone)]
+pub struct CarriedMasses {
+    /// The index of its term in `Model::kinetic`.
+    pub term: usize,
+    /// The points' components, point by point (plane or space).
+    pub points: Vec<Vec<Atom>>,
+    /// W_ij, symmetric, a row per point.
+    pub weights: Vec<Vec<Atom>>,
+}
+
+/// A quantity of the state that the derivation names once and the equations read by its
+/// symbol (a carried point's Jacobian or convective acceleration), evaluated before them.
+#[derive(Clone)]
+pub struct Intermediate {
+    /// The symbol standing for it.
+    pub symbol: Symbol,
+    /// Its value: an expression of the state, the parameters, the plus variables, the
+    /// auxiliary functions and earlier intermediates.
+    pub definition: Atom,
+    /// What it is.
+    pub description: String,
+}
+
 /// Two expressions claimed equal (two regimes of a piecewise term); the engine decides.
 #[derive(Clone)]
 pub struct Coincidence {
@@ -345,6 +376,8 @@ pub struct Model {
     pub auxiliaries: Vec<Auxiliary>,
     /// Terms of the kinetic energy.
     pub kinetic: Vec<Term>,
+    /// The kinetic terms stated as masses carried by points (their share of f in Kane's form).
+    pub carried: Vec<CarriedMasses>,
     /// Terms of the potential energy.
     pub potential: Vec<Term>,
     /// Terms of the Rayleigh dissipation function D(q, q̇), quadratic in q̇.
@@ -387,6 +420,7 @@ impl Model {
             plus_variables: vec![],
             auxiliaries: vec![],
             kinetic: vec![],
+            carried: vec![],
             potential: vec![],
             dissipation: vec![],
             forces: vec![],
@@ -757,6 +791,40 @@ impl Model {
     /// Add a kinetic energy term.
     pub fn kinetic(&mut self, label: &str, source: &str, description: &str, expr: Atom) {
         self.kinetic.push(term(label, source, description, expr));
+    }
+
+    /// Add a kinetic energy term of masses carried by points: T = ½ Σ_ij W_ij ṙ_i·ṙ_j
+    /// (`CarriedMasses`), `weights` symmetric with a row per point.
+    pub fn kinetic_of_points<V: Components>(
+        &mut self,
+        (label, source, description): (&str, &str, &str),
+        points: &[V],
+        weights: Vec<Vec<Atom>>,
+    ) {
+        let points: Vec<Vec<Atom>> = points.iter().map(|p| p.components()).collect();
+        let rates: Vec<Vec<Atom>> = points
+            .iter()
+            .map(|p| p.iter().map(|c| self.rate(c)).collect())
+            .collect();
+        let dot = |a: &[Atom], b: &[Atom]| {
+            a.iter()
+                .zip(b)
+                .fold(Atom::num(0), |acc, (x, y)| acc + x * y)
+        };
+        // Each unordered pair once: W_ii/2 |ṙ_i|², W_ij ṙ_i·ṙ_j for i < j.
+        let mut t = Atom::num(0);
+        for (i, ri) in rates.iter().enumerate() {
+            t += &weights[i][i] * dot(ri, ri) / Atom::num(2);
+            for (j, rj) in rates.iter().enumerate().skip(i + 1) {
+                t += &weights[i][j] * dot(ri, rj);
+            }
+        }
+        self.carried.push(CarriedMasses {
+            term: self.kinetic.len(),
+            points,
+            weights,
+        });
+        self.kinetic(label, source, description, t);
     }
 
     /// Add a potential energy term.

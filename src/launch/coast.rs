@@ -6,7 +6,7 @@
 
 use super::context::Mode;
 use super::extremes::{extreme_inside, minimum_inside, Place, Watch};
-use super::loads::{load_values, peak_along, Peak, Probe, MOMENT_FIELD};
+use super::loads::{load_rates, load_values, peak_along, Peak, Probe, MOMENT_FIELD};
 use super::rest::rest_inputs;
 use super::series::{output_accelerations, state_columns};
 use super::summary::{Column, Extremes, LiftOff, Series};
@@ -72,9 +72,11 @@ pub fn coast<const N: usize>(
         rows: vec![],
     };
     let observed = |_: f64, y: &Phase<N>| stretch.loads(y);
+    let rates = |_: f64, y: &Phase<N>| stretch.load_rates(y);
     let peak = |t: f64, y: &Phase<N>| stretch.peak(t, y);
     let probe = Probe {
         observed: &observed,
+        rates: &rates,
         peak: &peak,
         time: |t| t,
     };
@@ -208,6 +210,11 @@ impl<'a, const N: usize> Stretch<'a, N> {
     /// The observed quantities and their rates (which read the accelerations).
     fn loads(&self, y: &Phase<N>) -> Vec<f64> {
         load_values(self.model, &self.pre, y, &self.u, &self.rate(y).v)
+    }
+
+    /// The rates of the observed quantities alone at a state.
+    fn load_rates(&self, y: &Phase<N>) -> Vec<f64> {
+        load_rates(self.model, &self.pre, y, &self.u, &self.rate(y).v)
     }
 
     /// The bending moment's peak along the ramp at time t.

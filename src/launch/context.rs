@@ -2,7 +2,7 @@
 //! the ground), the events that change it, and the per-launch context that turns a model's
 //! equations into the right-hand side dy/ds and the event functions.
 
-use super::loads::{load_values, peak_along, Peak};
+use super::loads::{load_rates, load_values, peak_along, Peak};
 use super::rest::rest_inputs;
 use super::roles::Roles;
 use super::ContactModel;
@@ -213,6 +213,14 @@ impl<'a, const N: usize> Context<'a, N> {
     /// state (the last two read the accelerations).
     pub fn observed(&self, s: f64, y: &State<N>, mode: &Mode) -> Vec<f64> {
         self.observed_with(&self.inputs(s, mode), y, mode)
+    }
+
+    /// The rates of the observed quantities alone at a state (`load_rates`).
+    pub fn observed_rates(&self, s: f64, y: &State<N>, mode: &Mode) -> Vec<f64> {
+        let u = self.inputs(s, mode);
+        let (m, f) = self.system_with(&u, y, mode);
+        let a = solve_spd(&m, &f).unwrap_or([f64::NAN; N]);
+        load_rates(&self.model, self.pre, y, &u, &a)
     }
 
     /// The observed quantities as `Context::observed` gives them, before ignition: the thrust

@@ -264,6 +264,20 @@ pub fn load_values<const N: usize>(
     out
 }
 
+/// The rates of the observed quantities alone at a state with its accelerations `a`: what
+/// locating an extreme reads, without the quantities of the accelerations.
+pub fn load_rates<const N: usize>(
+    model: &Functions<N>,
+    pre: &Prepared,
+    y: &Phase<N>,
+    u: &[f64; MAX_INPUTS],
+    a: &[f64; N],
+) -> Vec<f64> {
+    let mut out = vec![0.0; model.info.observed.len()];
+    (model.observed_rates)(pre, &y.q, &y.v, u, a, &mut out);
+    out
+}
+
 /// The values and rates of the observed quantities at one state.
 #[derive(Clone, Debug)]
 pub struct Observed {
@@ -423,7 +437,7 @@ impl LoadWatch {
             let (r0, r1) = (o0[n + k], o1[n + k]);
             if Direction::Either.crosses(r0, r1) && r0 != 0.0 {
                 densify(step);
-                let rate = |x: f64, y: &Phase<N>| (probe.observed)(x, y)[n + k];
+                let rate = |x: f64, y: &Phase<N>| (probe.rates)(x, y)[k];
                 let x = locate(step, rate, r0, (s_end, r1), tol);
                 let y = step.at(x);
                 let o = (probe.observed)(x, &y);
@@ -442,8 +456,10 @@ impl LoadWatch {
 /// How a stretch of integration evaluates the loads: the observed quantities then their
 /// rates at (x, y), the bending moment's peak along the ramp there, and the time at x.
 pub struct Probe<'a, const N: usize> {
-    /// Values then rates.
+    /// Values, rates, then the quantities of the accelerations.
     pub observed: &'a dyn Fn(f64, &Phase<N>) -> Vec<f64>,
+    /// The rates alone (`load_rates`).
+    pub rates: &'a dyn Fn(f64, &Phase<N>) -> Vec<f64>,
     /// The largest |M| along the ramp.
     pub peak: &'a dyn Fn(f64, &Phase<N>) -> Option<Peak>,
     /// t at x (s² on a launch's axis s = √t).

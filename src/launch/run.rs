@@ -514,6 +514,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         let (ctx, mode) = (self.ctx, &self.mode);
         let probe = Probe {
             observed: &|x, y| ctx.observed(x, y, mode),
+            rates: &|x, y| ctx.observed_rates(x, y, mode),
             peak: &|x, y| ctx.field_peak(MOMENT_FIELD, x, y, mode),
             time: |s| s * s,
         };

@@ -294,19 +294,19 @@ impl PackBasis {
         })
     }
 
-    /// ∫ |Ṙ|² dλ, each unordered pair once.
-    fn speed_squared(&self) -> Atom {
-        let mut total = Atom::num(0);
-        for (i, a) in self.terms.iter().enumerate() {
-            for (j, b) in self.terms.iter().enumerate().skip(i) {
-                let w = &self.weights[i][j];
-                if *w != Atom::num(0) {
-                    let times = if i == j { 1 } else { 2 };
-                    total += Atom::num(times) * w * a.velocity.dot(&b.velocity);
+    /// The points whose velocities are the c of Ṙ = Σ g c: the pivot P for g = 1, b in
+    /// R − P = Σ g b for the others.
+    fn carriers(&self, pivot: &Vec3) -> Vec<Vec3> {
+        self.terms
+            .iter()
+            .map(|t| {
+                if t.g == Atom::num(1) {
+                    pivot.clone()
+                } else {
+                    t.position.clone()
                 }
-            }
-        }
-        total
+            })
+            .collect()
     }
 
     /// ∫ v(λ) dλ for v = Σ g_j v_j: Σ_j W_1j v_j (g_1 = 1).
@@ -678,22 +678,32 @@ pub fn model(ramp_modes: usize, rocket: bool) -> Result<Model, String> {
     );
     let s = rocket.then(|| space.rocket(&l));
     if let Some(s) = &s {
-        m.kinetic(
-            "Ek6",
-            "paper (4)",
-            "rocket S in its tube",
-            kinetic(&m, &l.m5, s),
+        // A point carried fast along the pack: in Kane's form its equations are a few
+        // hundred terms, written out through ∂T/∂q̇ several thousand.
+        m.kinetic_of_points(
+            ("Ek6", "paper (4)", "rocket S in its tube"),
+            std::slice::from_ref(s),
+            vec![vec![l.m5.clone()]],
         );
     }
     let zeta_lambda = space.zeta(&l, &l.lam());
     let pack = space.pack_point(&l, &At::Lambda, &zeta_lambda);
     let basis = PackBasis::new(&mut m, &l, &space)?;
-    let ek5 = &half * &l.rho_a * basis.speed_squared();
-    m.kinetic(
-        "Ek5",
-        "audit 5",
-        "pack (rhoA/2) int |R_dot(lambda)|^2 = (rhoA/2) sum c_i.c_j W_ij",
-        ek5,
+    // The pack as masses carried by its basis' points with the weights ρA W_ij:
+    // (ρA/2) ∫ |Ṙ|² dλ = (ρA/2) Σ W_ij c_i·c_j, in Kane's form.
+    let weights = basis
+        .weights
+        .iter()
+        .map(|row| row.iter().map(|w| &l.rho_a * w).collect())
+        .collect();
+    m.kinetic_of_points(
+        (
+            "Ek5",
+            "audit 5",
+            "pack (rhoA/2) int |R_dot(lambda)|^2 = (rhoA/2) sum c_i.c_j W_ij",
+        ),
+        &basis.carriers(&space.pivot),
+        weights,
     );
     m.kinetic(
         "Ek7",
