@@ -1222,7 +1222,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 3595 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 3580 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1321,7 +1321,6 @@ pub struct Prepared<T> {
     pub h_4378cac724: T,
     pub h_4658648d10: T,
     pub h_64280893a2: T,
-    pub h_82df84f6d2: T,
     pub h_8b0881d439: T,
     pub h_938a3aa57c: T,
     pub h_a26c25d5d5: T,
@@ -1494,7 +1493,6 @@ pub struct Prepared<T> {
     pub k_0b66761de4: T,
     pub k_0b7cffb3cb: T,
     pub k_0b91a0351c: T,
-    pub k_0b93e0bae2: T,
     pub k_0b96b1707c: T,
     pub k_0b9b4aca84: T,
     pub k_0ba478af22: T,
@@ -1739,7 +1737,6 @@ pub struct Prepared<T> {
     pub k_1d37050fe9: T,
     pub k_1d45203cc9: T,
     pub k_1d4a5960d5: T,
-    pub k_1d5b762d93: T,
     pub k_1d61822fd5: T,
     pub k_1d668f8049: T,
     pub k_1d7b20fc4e: T,
@@ -1929,11 +1926,9 @@ pub struct Prepared<T> {
     pub k_2a5ea8ac43: T,
     pub k_2a6b32409e: T,
     pub k_2a9289dd19: T,
-    pub k_2a93e14562: T,
     pub k_2a98b1d902: T,
     pub k_2aa146c7ab: T,
     pub k_2abfe975a4: T,
-    pub k_2acb1df45f: T,
     pub k_2ad718bc98: T,
     pub k_2af5b3cb72: T,
     pub k_2b0a19427e: T,
@@ -2022,6 +2017,7 @@ pub struct Prepared<T> {
     pub k_310aea81bf: T,
     pub k_311030cf4a: T,
     pub k_311df48e92: T,
+    pub k_311ec84ebd: T,
     pub k_31310cd56c: T,
     pub k_313228143f: T,
     pub k_3156deef06: T,
@@ -2029,7 +2025,6 @@ pub struct Prepared<T> {
     pub k_3179eb1cde: T,
     pub k_317f8167f8: T,
     pub k_31820a39bc: T,
-    pub k_3186dd1920: T,
     pub k_31a0cf241c: T,
     pub k_31cf2a0bf7: T,
     pub k_31d14b70d5: T,
@@ -2130,7 +2125,6 @@ pub struct Prepared<T> {
     pub k_3964f1f895: T,
     pub k_397ab21225: T,
     pub k_397eed9007: T,
-    pub k_399f9921ed: T,
     pub k_39a7d1077a: T,
     pub k_39aa5af02e: T,
     pub k_39ad670d6d: T,
@@ -2214,7 +2208,6 @@ pub struct Prepared<T> {
     pub k_3f98526d0f: T,
     pub k_3fa550258a: T,
     pub k_3fad17c8e0: T,
-    pub k_3fb6d0ca16: T,
     pub k_3fc68cda2c: T,
     pub k_3fcde9c601: T,
     pub k_3fe8367757: T,
@@ -2338,7 +2331,6 @@ pub struct Prepared<T> {
     pub k_4802f55bb1: T,
     pub k_480404fe93: T,
     pub k_48100f229b: T,
-    pub k_482092fcb6: T,
     pub k_483f0e54cd: T,
     pub k_486d495496: T,
     pub k_48788bf282: T,
@@ -2386,7 +2378,6 @@ pub struct Prepared<T> {
     pub k_4b92ac957b: T,
     pub k_4ba4253801: T,
     pub k_4ba71e826e: T,
-    pub k_4bba201cd3: T,
     pub k_4bc29dd165: T,
     pub k_4bc9ff971a: T,
     pub k_4bca00971a: T,
@@ -2558,7 +2549,6 @@ pub struct Prepared<T> {
     pub k_573ae89c37: T,
     pub k_573c17eaa5: T,
     pub k_5749571012: T,
-    pub k_575d97a612: T,
     pub k_576426ec6a: T,
     pub k_5789dad491: T,
     pub k_578a167788: T,
@@ -2605,7 +2595,6 @@ pub struct Prepared<T> {
     pub k_59db99eb12: T,
     pub k_59de097297: T,
     pub k_59e745fcab: T,
-    pub k_59f492971e: T,
     pub k_5a02e1aeb9: T,
     pub k_5a449d7d1f: T,
     pub k_5a4caae0f8: T,
@@ -2750,6 +2739,7 @@ pub struct Prepared<T> {
     pub k_6359b5e42d: T,
     pub k_6359dcd9f7: T,
     pub k_635fb564ea: T,
+    pub k_636b883304: T,
     pub k_6371a2207f: T,
     pub k_639a91a93e: T,
     pub k_63ba893872: T,
@@ -2849,7 +2839,6 @@ pub struct Prepared<T> {
     pub k_6b2c699b36: T,
     pub k_6b2ee8166a: T,
     pub k_6b3b72027e: T,
-    pub k_6b736b0975: T,
     pub k_6b7e7b0bb8: T,
     pub k_6b7f4d0cc4: T,
     pub k_6b8e883be2: T,
@@ -2979,7 +2968,6 @@ pub struct Prepared<T> {
     pub k_7552e00316: T,
     pub k_759dba48a6: T,
     pub k_759f971cd1: T,
-    pub k_75a1fa0fe0: T,
     pub k_75b76377d4: T,
     pub k_75d8fb8144: T,
     pub k_75db391e0c: T,
@@ -3001,7 +2989,6 @@ pub struct Prepared<T> {
     pub k_7750942d90: T,
     pub k_7757b72c32: T,
     pub k_7778f1c899: T,
-    pub k_77967816c6: T,
     pub k_779b6e5cf6: T,
     pub k_77e9b13ee3: T,
     pub k_77ee44b6b4: T,
@@ -3110,7 +3097,6 @@ pub struct Prepared<T> {
     pub k_800110798e: T,
     pub k_800a303d63: T,
     pub k_801bf35801: T,
-    pub k_803b98f95b: T,
     pub k_804d84c221: T,
     pub k_804f2cd34b: T,
     pub k_805f1649a4: T,
@@ -3334,6 +3320,7 @@ pub struct Prepared<T> {
     pub k_8da47b90e9: T,
     pub k_8dda90c150: T,
     pub k_8de7e4258d: T,
+    pub k_8df4dc2c0e: T,
     pub k_8df7c06d38: T,
     pub k_8e12df640b: T,
     pub k_8e1efc781a: T,
@@ -3367,6 +3354,7 @@ pub struct Prepared<T> {
     pub k_8f914b6ecf: T,
     pub k_8fada04f8f: T,
     pub k_8fb1e73b86: T,
+    pub k_8fbc350043: T,
     pub k_8fbc84032b: T,
     pub k_8fc31ead54: T,
     pub k_8fcdccfc8a: T,
@@ -3511,6 +3499,7 @@ pub struct Prepared<T> {
     pub k_998bc03e2a: T,
     pub k_9991f7f990: T,
     pub k_999365ebfc: T,
+    pub k_99c7d2390b: T,
     pub k_99f03e8d96: T,
     pub k_99fce88f89: T,
     pub k_9a0a7c27d7: T,
@@ -3535,6 +3524,7 @@ pub struct Prepared<T> {
     pub k_9b29ce42bd: T,
     pub k_9b310a2f9e: T,
     pub k_9b3ec0787b: T,
+    pub k_9b80963225: T,
     pub k_9bc5d7f436: T,
     pub k_9bc7cdf442: T,
     pub k_9be94717d7: T,
@@ -3549,7 +3539,6 @@ pub struct Prepared<T> {
     pub k_9c7de0ae8c: T,
     pub k_9c87d256e2: T,
     pub k_9ce193844e: T,
-    pub k_9d108f4c44: T,
     pub k_9d33e15ea2: T,
     pub k_9d6da01abf: T,
     pub k_9d723361b4: T,
@@ -4049,7 +4038,6 @@ pub struct Prepared<T> {
     pub k_c1b7feb449: T,
     pub k_c1c1939bc9: T,
     pub k_c1d2b135a5: T,
-    pub k_c1d79aa0fa: T,
     pub k_c1dadefb22: T,
     pub k_c1e35a26e6: T,
     pub k_c1f68dd363: T,
@@ -4186,7 +4174,6 @@ pub struct Prepared<T> {
     pub k_cbd55c470c: T,
     pub k_cbe9bee0f3: T,
     pub k_cc30213437: T,
-    pub k_cc3a03ef04: T,
     pub k_cc5a5dd5e7: T,
     pub k_cc60f3422d: T,
     pub k_cc74867951: T,
@@ -4363,7 +4350,6 @@ pub struct Prepared<T> {
     pub k_d86d8e1b94: T,
     pub k_d8792dcfd5: T,
     pub k_d885da9313: T,
-    pub k_d88c38aa54: T,
     pub k_d8b7d1ee79: T,
     pub k_d8c58ed133: T,
     pub k_d8d7e8618f: T,
@@ -4479,7 +4465,6 @@ pub struct Prepared<T> {
     pub k_e10eecb018: T,
     pub k_e150aaba54: T,
     pub k_e177b9f696: T,
-    pub k_e18eb1a240: T,
     pub k_e1b0782f1f: T,
     pub k_e1b7d8b0b5: T,
     pub k_e1c979e988: T,
@@ -4920,7 +4905,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 3641)
+        write!(f, "Prepared {{ {} values }}", 3626)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -5013,13 +4998,11 @@ impl<T: Real> Prepared<T> {
         let h_4dea65bf41 = T::c(0.375) * h_1fee1cc90a;
         let k_45bfeb4b82 = h_4dea65bf41;
         let h_64280893a2 = k_45bfeb4b82 * k_57ee5b4902;
+        let k_42a6eb8b78 = h_bcaa8d1793;
+        let h_8b0881d439 = k_42a6eb8b78 * k_435fa33984;
         let h_c6dfa486a3 = -(turret_x);
         let h_1749f7ecef = h_c6dfa486a3 + pivot_x;
         let k_80a1c06539 = h_1749f7ecef;
-        let k_d7054cdc6a = h_daba540661;
-        let h_82df84f6d2 = k_80a1c06539 * k_d7054cdc6a;
-        let k_42a6eb8b78 = h_bcaa8d1793;
-        let h_8b0881d439 = k_42a6eb8b78 * k_435fa33984;
         let k_f8a96f303c = h_a4d1a10909;
         let h_938a3aa57c = k_80a1c06539 * k_f8a96f303c;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
@@ -5580,7 +5563,6 @@ impl<T: Real> Prepared<T> {
         let k_0b66761de4 = h_1fe9c8964e;
         let k_0b7cffb3cb = h_4bcb93bd62;
         let k_0b91a0351c = rocket_mass;
-        let k_0b93e0bae2 = rocket_mass;
         let h_a34fa831d0 = h_1749f7ecef * h_1fe9c8964e;
         let k_0b96b1707c = h_a34fa831d0;
         let h_2d68f0464a = gravity * h_1fee1cc90a;
@@ -6072,7 +6054,6 @@ impl<T: Real> Prepared<T> {
         let k_1d37050fe9 = h_3e7d0c87a8;
         let k_1d45203cc9 = tube_vertical_offset;
         let k_1d4a5960d5 = h_a3877d21b7;
-        let k_1d5b762d93 = h_fc3e6c00ca;
         let k_1d61822fd5 = h_a7932e5189;
         let h_5567f419ad = h_3ba6c76628 * stabilizer_mass;
         let h_80afdb1316 = h_14926bf5bd + h_5567f419ad;
@@ -6393,11 +6374,9 @@ impl<T: Real> Prepared<T> {
         let h_013d63e8f7 = T::c(0.05) * h_0b7d2fcd12;
         let k_2a6b32409e = h_013d63e8f7;
         let k_2a9289dd19 = h_6881798312;
-        let k_2a93e14562 = h_fc3e6c00ca;
         let k_2a98b1d902 = h_0fb52f0d8e;
         let k_2aa146c7ab = h_838a925fd1;
         let k_2abfe975a4 = h_f0eb11a11f;
-        let k_2acb1df45f = h_5043f15532;
         let k_2ad718bc98 = h_04d5412b0f;
         let h_c45d5a185b = T::c(-2.0) * h_3ba6c76628;
         let h_d543dcaeed = h_0aad632840 * h_c45d5a185b;
@@ -6526,6 +6505,7 @@ impl<T: Real> Prepared<T> {
         let k_311030cf4a = h_daba540661;
         let h_c821649182 = T::c(0.5) * ground_stiffness_a_left;
         let k_311df48e92 = h_c821649182;
+        let k_311ec84ebd = rocket_mass;
         let k_31310cd56c = h_74ed9f86b6;
         let k_313228143f = h_a3877d21b7;
         let k_3156deef06 = h_2bedf4cce7;
@@ -6542,7 +6522,6 @@ impl<T: Real> Prepared<T> {
         let k_3179eb1cde = rocket_mass;
         let k_317f8167f8 = h_b646aaa391;
         let k_31820a39bc = h_1fe9c8964e;
-        let k_3186dd1920 = h_fc3e6c00ca;
         let k_31a0cf241c = h_aa1e184f9f;
         let k_31cf2a0bf7 = rocket_mass;
         let k_31d14b70d5 = h_1fe9c8964e;
@@ -6680,7 +6659,6 @@ impl<T: Real> Prepared<T> {
         let k_3964f1f895 = h_1ba7c891ef;
         let k_397ab21225 = h_4bcb93bd62;
         let k_397eed9007 = rocket_mass;
-        let k_399f9921ed = h_1fe9c8964e;
         let k_39a7d1077a = h_07539831b3;
         let h_0ac8d47cea = h_e4bd843e37 * h_efd80b25f5;
         let k_39aa5af02e = h_0ac8d47cea;
@@ -6800,7 +6778,6 @@ impl<T: Real> Prepared<T> {
         let k_3f98526d0f = h_0fb52f0d8e;
         let k_3fa550258a = h_777f05a5dc;
         let k_3fad17c8e0 = h_1fe9c8964e;
-        let k_3fb6d0ca16 = h_daba540661;
         let k_3fc68cda2c = h_e440db9e8a;
         let k_3fcde9c601 = h_fcc68df7f1;
         let k_3fe8367757 = h_8ddbdcc1b5;
@@ -6947,7 +6924,6 @@ impl<T: Real> Prepared<T> {
         let k_4802f55bb1 = h_fa5a6f9328;
         let k_480404fe93 = h_1da98d1ef8;
         let k_48100f229b = h_0257a5cc08;
-        let k_482092fcb6 = h_36be9d3df0;
         let k_483f0e54cd = h_3e90b964c2;
         let k_486d495496 = h_05c3f8e106;
         let k_48788bf282 = h_0e81779363;
@@ -7003,7 +6979,6 @@ impl<T: Real> Prepared<T> {
         let h_95af5d52d8 = T::c(-0.16666666666666666) * h_61f84ddebb;
         let k_4ba4253801 = h_95af5d52d8;
         let k_4ba71e826e = h_1fe9c8964e;
-        let k_4bba201cd3 = rocket_mass;
         let h_f3d873a1d4 = T::c(4.0) * rocket_mass;
         let k_4bc29dd165 = h_f3d873a1d4;
         let h_582e398b1c = T::c(0.08333333333333333) * h_61f84ddebb;
@@ -7248,7 +7223,6 @@ impl<T: Real> Prepared<T> {
         let k_573c17eaa5 = h_a59d7f56d6;
         let h_664ffb17ea = h_67c22fc0ad * h_a48b7cedd8;
         let k_5749571012 = h_664ffb17ea;
-        let k_575d97a612 = h_daba540661;
         let k_576426ec6a = h_4bcb93bd62;
         let k_5789dad491 = h_d0db79ab06;
         let h_469109b3a0 = h_0dcc7f14ce * h_3e7d0c87a8;
@@ -7304,7 +7278,6 @@ impl<T: Real> Prepared<T> {
         let k_59db99eb12 = h_bff48ea939;
         let k_59de097297 = h_0fb52f0d8e;
         let k_59e745fcab = h_29a37f5a5f;
-        let k_59f492971e = h_daba540661;
         let k_5a02e1aeb9 = h_e26712f97f;
         let k_5a449d7d1f = h_daba540661;
         let k_5a4caae0f8 = h_ef4147a03d;
@@ -7495,6 +7468,7 @@ impl<T: Real> Prepared<T> {
         let k_6359b5e42d = h_da84d9cc34;
         let k_6359dcd9f7 = h_bf62b07fdd;
         let k_635fb564ea = h_7e38f04e81;
+        let k_636b883304 = rocket_mass;
         let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_6371a2207f = h_986b306633;
@@ -7617,7 +7591,6 @@ impl<T: Real> Prepared<T> {
         let h_6c9102d48f = h_39407f2d41 + h_ffd7b96ca9;
         let h_07815b16ee = h_6c9102d48f * h_79f724e5af;
         let k_6b3b72027e = h_07815b16ee;
-        let k_6b736b0975 = h_1fe9c8964e;
         let k_6b7e7b0bb8 = h_1f8fd54c4c;
         let k_6b7f4d0cc4 = h_b646aaa391;
         let k_6b8e883be2 = h_30c7e18eff;
@@ -7768,7 +7741,6 @@ impl<T: Real> Prepared<T> {
         let k_7552e00316 = h_8ddbdcc1b5;
         let k_759dba48a6 = h_0257a5cc08;
         let k_759f971cd1 = h_4bcb93bd62;
-        let k_75a1fa0fe0 = rocket_mass;
         let k_75b76377d4 = h_7b29504937;
         let k_75d8fb8144 = h_daba540661;
         let k_75db391e0c = h_fc3e6c00ca;
@@ -7791,7 +7763,6 @@ impl<T: Real> Prepared<T> {
         let k_7750942d90 = h_05c3f8e106;
         let k_7757b72c32 = h_02773fd3db;
         let k_7778f1c899 = h_0fb52f0d8e;
-        let k_77967816c6 = h_fc3e6c00ca;
         let k_779b6e5cf6 = h_2a77c5a555;
         let k_77e9b13ee3 = h_b33d5ae260;
         let k_77ee44b6b4 = h_d46ae3c195;
@@ -7918,7 +7889,6 @@ impl<T: Real> Prepared<T> {
         let k_800a303d63 = h_4f6e71a2e4;
         let h_2334d70168 = T::c(0.16666666666666666) * h_9bd3a67734 * h_aba9b8dc41;
         let k_801bf35801 = h_2334d70168;
-        let k_803b98f95b = rocket_mass;
         let h_e6368061be = h_7bd940dc30 * h_bf02c50133;
         let k_804d84c221 = h_e6368061be;
         let k_804f2cd34b = h_b603917a24;
@@ -8212,6 +8182,7 @@ impl<T: Real> Prepared<T> {
         let h_910259abcd = T::c(2.0) * h_30301d7049;
         let k_8dda90c150 = h_910259abcd;
         let k_8de7e4258d = h_1fe9c8964e;
+        let k_8df4dc2c0e = h_4f71783a81;
         let k_8df7c06d38 = h_bcaa8d1793;
         let h_cdc78ca500 = h_fc69cb6b99 * tube_lateral_offset;
         let k_8e12df640b = h_cdc78ca500;
@@ -8257,6 +8228,7 @@ impl<T: Real> Prepared<T> {
         let k_8f914b6ecf = h_47e0313b47;
         let k_8fada04f8f = h_1fe9c8964e;
         let k_8fb1e73b86 = h_05c3f8e106;
+        let k_8fbc350043 = h_05cc097735;
         let k_8fbc84032b = h_0a261b1230;
         let k_8fc31ead54 = h_67c22fc0ad;
         let k_8fcdccfc8a = h_a3877d21b7;
@@ -8424,6 +8396,7 @@ impl<T: Real> Prepared<T> {
         let k_998bc03e2a = h_4bcb93bd62;
         let k_9991f7f990 = h_d7dbf548f9;
         let k_999365ebfc = h_6ecace12b4;
+        let k_99c7d2390b = rocket_mass;
         let k_99f03e8d96 = h_0fb52f0d8e;
         let k_99fce88f89 = h_bcc22469ad;
         let k_9a0a7c27d7 = h_6881798312;
@@ -8448,6 +8421,7 @@ impl<T: Real> Prepared<T> {
         let k_9b29ce42bd = h_1fe9c8964e;
         let k_9b310a2f9e = h_8da6df0761;
         let k_9b3ec0787b = h_83b8a1ecd0;
+        let k_9b80963225 = h_dff8589eca;
         let k_9bc5d7f436 = h_a3877d21b7;
         let k_9bc7cdf442 = h_fc70512e7e;
         let k_9be94717d7 = h_1fe9c8964e;
@@ -8463,7 +8437,6 @@ impl<T: Real> Prepared<T> {
         let k_9c7de0ae8c = h_29a37f5a5f;
         let k_9c87d256e2 = h_fcc68df7f1;
         let k_9ce193844e = h_b33d5ae260;
-        let k_9d108f4c44 = h_fc3e6c00ca;
         let k_9d33e15ea2 = h_09bc687d78;
         let k_9d6da01abf = h_30aedd7e67;
         let k_9d723361b4 = h_a9be48a29f;
@@ -9081,7 +9054,6 @@ impl<T: Real> Prepared<T> {
         let k_c1b7feb449 = h_88851a87f1;
         let k_c1c1939bc9 = h_30c7e18eff;
         let k_c1d2b135a5 = h_d2ec550e64;
-        let k_c1d79aa0fa = h_f674d48aca;
         let k_c1dadefb22 = rocket_mass;
         let k_c1e35a26e6 = h_fcc68df7f1;
         let k_c1f68dd363 = h_fcc68df7f1;
@@ -9237,7 +9209,6 @@ impl<T: Real> Prepared<T> {
         let k_cbd55c470c = h_d48e27c71c;
         let k_cbe9bee0f3 = h_0257a5cc08;
         let k_cc30213437 = h_3e7d0c87a8;
-        let k_cc3a03ef04 = h_0104f1ce72;
         let k_cc5a5dd5e7 = h_ed49151f18;
         let k_cc60f3422d = h_4f6e71a2e4;
         let k_cc74867951 = h_1fe9c8964e;
@@ -9431,7 +9402,6 @@ impl<T: Real> Prepared<T> {
         let k_d86d8e1b94 = h_7e38f04e81;
         let k_d8792dcfd5 = h_b646aaa391;
         let k_d885da9313 = h_8ddbdcc1b5;
-        let k_d88c38aa54 = h_43bde59b47;
         let k_d8b7d1ee79 = rocket_mass;
         let k_d8c58ed133 = h_70261b61fc;
         let k_d8d7e8618f = h_bbbecf19a1;
@@ -9566,7 +9536,6 @@ impl<T: Real> Prepared<T> {
         let k_e10eecb018 = h_6e0eb18b4c;
         let k_e150aaba54 = h_1da98d1ef8;
         let k_e177b9f696 = h_6410c848a2;
-        let k_e18eb1a240 = h_0104f1ce72;
         let k_e1b0782f1f = h_38a01073dc;
         let k_e1b7d8b0b5 = h_0fb52f0d8e;
         let k_e1c979e988 = h_9ffd6b002f;
@@ -10129,7 +10098,6 @@ impl<T: Real> Prepared<T> {
             h_4378cac724,
             h_4658648d10,
             h_64280893a2,
-            h_82df84f6d2,
             h_8b0881d439,
             h_938a3aa57c,
             h_a26c25d5d5,
@@ -10302,7 +10270,6 @@ impl<T: Real> Prepared<T> {
             k_0b66761de4,
             k_0b7cffb3cb,
             k_0b91a0351c,
-            k_0b93e0bae2,
             k_0b96b1707c,
             k_0b9b4aca84,
             k_0ba478af22,
@@ -10547,7 +10514,6 @@ impl<T: Real> Prepared<T> {
             k_1d37050fe9,
             k_1d45203cc9,
             k_1d4a5960d5,
-            k_1d5b762d93,
             k_1d61822fd5,
             k_1d668f8049,
             k_1d7b20fc4e,
@@ -10737,11 +10703,9 @@ impl<T: Real> Prepared<T> {
             k_2a5ea8ac43,
             k_2a6b32409e,
             k_2a9289dd19,
-            k_2a93e14562,
             k_2a98b1d902,
             k_2aa146c7ab,
             k_2abfe975a4,
-            k_2acb1df45f,
             k_2ad718bc98,
             k_2af5b3cb72,
             k_2b0a19427e,
@@ -10830,6 +10794,7 @@ impl<T: Real> Prepared<T> {
             k_310aea81bf,
             k_311030cf4a,
             k_311df48e92,
+            k_311ec84ebd,
             k_31310cd56c,
             k_313228143f,
             k_3156deef06,
@@ -10837,7 +10802,6 @@ impl<T: Real> Prepared<T> {
             k_3179eb1cde,
             k_317f8167f8,
             k_31820a39bc,
-            k_3186dd1920,
             k_31a0cf241c,
             k_31cf2a0bf7,
             k_31d14b70d5,
@@ -10938,7 +10902,6 @@ impl<T: Real> Prepared<T> {
             k_3964f1f895,
             k_397ab21225,
             k_397eed9007,
-            k_399f9921ed,
             k_39a7d1077a,
             k_39aa5af02e,
             k_39ad670d6d,
@@ -11022,7 +10985,6 @@ impl<T: Real> Prepared<T> {
             k_3f98526d0f,
             k_3fa550258a,
             k_3fad17c8e0,
-            k_3fb6d0ca16,
             k_3fc68cda2c,
             k_3fcde9c601,
             k_3fe8367757,
@@ -11146,7 +11108,6 @@ impl<T: Real> Prepared<T> {
             k_4802f55bb1,
             k_480404fe93,
             k_48100f229b,
-            k_482092fcb6,
             k_483f0e54cd,
             k_486d495496,
             k_48788bf282,
@@ -11194,7 +11155,6 @@ impl<T: Real> Prepared<T> {
             k_4b92ac957b,
             k_4ba4253801,
             k_4ba71e826e,
-            k_4bba201cd3,
             k_4bc29dd165,
             k_4bc9ff971a,
             k_4bca00971a,
@@ -11366,7 +11326,6 @@ impl<T: Real> Prepared<T> {
             k_573ae89c37,
             k_573c17eaa5,
             k_5749571012,
-            k_575d97a612,
             k_576426ec6a,
             k_5789dad491,
             k_578a167788,
@@ -11413,7 +11372,6 @@ impl<T: Real> Prepared<T> {
             k_59db99eb12,
             k_59de097297,
             k_59e745fcab,
-            k_59f492971e,
             k_5a02e1aeb9,
             k_5a449d7d1f,
             k_5a4caae0f8,
@@ -11558,6 +11516,7 @@ impl<T: Real> Prepared<T> {
             k_6359b5e42d,
             k_6359dcd9f7,
             k_635fb564ea,
+            k_636b883304,
             k_6371a2207f,
             k_639a91a93e,
             k_63ba893872,
@@ -11657,7 +11616,6 @@ impl<T: Real> Prepared<T> {
             k_6b2c699b36,
             k_6b2ee8166a,
             k_6b3b72027e,
-            k_6b736b0975,
             k_6b7e7b0bb8,
             k_6b7f4d0cc4,
             k_6b8e883be2,
@@ -11787,7 +11745,6 @@ impl<T: Real> Prepared<T> {
             k_7552e00316,
             k_759dba48a6,
             k_759f971cd1,
-            k_75a1fa0fe0,
             k_75b76377d4,
             k_75d8fb8144,
             k_75db391e0c,
@@ -11809,7 +11766,6 @@ impl<T: Real> Prepared<T> {
             k_7750942d90,
             k_7757b72c32,
             k_7778f1c899,
-            k_77967816c6,
             k_779b6e5cf6,
             k_77e9b13ee3,
             k_77ee44b6b4,
@@ -11918,7 +11874,6 @@ impl<T: Real> Prepared<T> {
             k_800110798e,
             k_800a303d63,
             k_801bf35801,
-            k_803b98f95b,
             k_804d84c221,
             k_804f2cd34b,
             k_805f1649a4,
@@ -12142,6 +12097,7 @@ impl<T: Real> Prepared<T> {
             k_8da47b90e9,
             k_8dda90c150,
             k_8de7e4258d,
+            k_8df4dc2c0e,
             k_8df7c06d38,
             k_8e12df640b,
             k_8e1efc781a,
@@ -12175,6 +12131,7 @@ impl<T: Real> Prepared<T> {
             k_8f914b6ecf,
             k_8fada04f8f,
             k_8fb1e73b86,
+            k_8fbc350043,
             k_8fbc84032b,
             k_8fc31ead54,
             k_8fcdccfc8a,
@@ -12319,6 +12276,7 @@ impl<T: Real> Prepared<T> {
             k_998bc03e2a,
             k_9991f7f990,
             k_999365ebfc,
+            k_99c7d2390b,
             k_99f03e8d96,
             k_99fce88f89,
             k_9a0a7c27d7,
@@ -12343,6 +12301,7 @@ impl<T: Real> Prepared<T> {
             k_9b29ce42bd,
             k_9b310a2f9e,
             k_9b3ec0787b,
+            k_9b80963225,
             k_9bc5d7f436,
             k_9bc7cdf442,
             k_9be94717d7,
@@ -12357,7 +12316,6 @@ impl<T: Real> Prepared<T> {
             k_9c7de0ae8c,
             k_9c87d256e2,
             k_9ce193844e,
-            k_9d108f4c44,
             k_9d33e15ea2,
             k_9d6da01abf,
             k_9d723361b4,
@@ -12857,7 +12815,6 @@ impl<T: Real> Prepared<T> {
             k_c1b7feb449,
             k_c1c1939bc9,
             k_c1d2b135a5,
-            k_c1d79aa0fa,
             k_c1dadefb22,
             k_c1e35a26e6,
             k_c1f68dd363,
@@ -12994,7 +12951,6 @@ impl<T: Real> Prepared<T> {
             k_cbd55c470c,
             k_cbe9bee0f3,
             k_cc30213437,
-            k_cc3a03ef04,
             k_cc5a5dd5e7,
             k_cc60f3422d,
             k_cc74867951,
@@ -13171,7 +13127,6 @@ impl<T: Real> Prepared<T> {
             k_d86d8e1b94,
             k_d8792dcfd5,
             k_d885da9313,
-            k_d88c38aa54,
             k_d8b7d1ee79,
             k_d8c58ed133,
             k_d8d7e8618f,
@@ -13287,7 +13242,6 @@ impl<T: Real> Prepared<T> {
             k_e10eecb018,
             k_e150aaba54,
             k_e177b9f696,
-            k_e18eb1a240,
             k_e1b0782f1f,
             k_e1b7d8b0b5,
             k_e1c979e988,
@@ -13761,7 +13715,7 @@ impl<T: Real> Prepared<T> {
 ///- `33`: f[5] (equation of yaw)
 ///- `34`: f[6] (equation of zeta1)
 ///
-///Total ops: 1238 per call (610 hoisted to `Prepared::new`; 6398 in the expression trees before elimination).
+///Total ops: 1197 per call (623 hoisted to `Prepared::new`; 6253 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -13840,22 +13794,14 @@ pub fn dynamics<T: Real>(
     let t_5d9f70d75e = pre.k_f13b61b731 * roll;
     let t_c9c9adc9d5 = t_080c5582e3 + t_41d6909a72 + t_5d9f70d75e;
     let t_18ed5b3a4e = pre.k_1ecd31284d * roll;
-    let t_a2d185a39c = roll * t_cf138fe393;
-    let t_e5594c6c09 = pre.k_f210fe3e20 * t_a2d185a39c;
-    let t_1d3d254977 = t_18ed5b3a4e + t_e5594c6c09;
-    let t_15125499a2 = (-t_609dea5a76) * yaw;
-    let t_6466ba2957 = roll * t_8693a5ec29;
-    let t_f8de43b168 = t_15125499a2 + t_6466ba2957;
-    let t_309b218024 = t_f8de43b168 * t_f8de43b168;
-    let t_0b5c23f0f6 = pre.k_f012cb5875 * t_309b218024;
+    let t_96fa62e86b = pre.k_f210fe3e20 * roll * t_cf138fe393;
+    let t_4c68eb3859 = t_18ed5b3a4e + t_96fa62e86b;
     let t_7251b95ce0 = xi3 * yaw;
     let t_1e7290fc36 = t_7251b95ce0 * t_8693a5ec29;
     let t_7c3c96dc19 = roll * t_609dea5a76 * xi3;
     let t_50849c2c93 = t_1e7290fc36 + t_7c3c96dc19;
-    let t_146f9b6a24 = pre.k_dcda33d7e6 * (-t_50849c2c93);
-    let t_9dd843f37c = pre.k_b8020f98ff * t_f8de43b168;
-    let t_0ced27efe5 = t_146f9b6a24 + t_9dd843f37c;
-    let t_2465574b37 = t_0ced27efe5 * (-t_50849c2c93);
+    let t_9b0b0975a3 = (-t_50849c2c93) * (-t_50849c2c93);
+    let t_182a4ce2cd = pre.k_dcda33d7e6 * t_9b0b0975a3;
     let t_5dae29fdb9 = pre.h_dff0a30b23 * xi3;
     let t_d57d1ffa6a = pre.k_0eb6799831 + t_5dae29fdb9;
     let t_355591a36d = t_609dea5a76 * t_d57d1ffa6a;
@@ -13879,6 +13825,13 @@ pub fn dynamics<T: Real>(
     let t_44fda1a8cf = pre.k_0be1c24820 * t_482cda7a66;
     let t_f3340962e1 = xi3 * xi3;
     let t_8bbbbb46de = pre.k_7b22dced88 * t_f3340962e1;
+    let t_1f14278ecc = pre.k_b8020f98ff * (-t_50849c2c93);
+    let t_15125499a2 = (-t_609dea5a76) * yaw;
+    let t_6466ba2957 = roll * t_8693a5ec29;
+    let t_f8de43b168 = t_15125499a2 + t_6466ba2957;
+    let t_5e58677f3a = pre.k_f012cb5875 * t_f8de43b168;
+    let t_7fe8b72a9a = t_1f14278ecc + t_5e58677f3a;
+    let t_8c45f4cfc7 = t_7fe8b72a9a * t_f8de43b168;
     let t_443b3e7cdf = pre.k_2dce00cba1 + t_ad191fd3b4;
     let t_832c57511c = t_443b3e7cdf * t_8693a5ec29;
     let t_abb8d61312 = pre.k_60d88e9103 + t_325230a08c + t_832c57511c;
@@ -13886,8 +13839,8 @@ pub fn dynamics<T: Real>(
     let t_9d340f041d = pre.k_f7eef28a42 * t_0e7d01e6de;
     let t_5a46bfcf8d = t_60614118a9 * t_60614118a9;
     let t_e4d3a4cea4 = pre.k_0d729a3932 * t_5a46bfcf8d;
-    let t_583664959e = pre.h_fa4f7316bd + t_0b5c23f0f6 + t_2465574b37 + t_355591a36d
-        + t_3d34470fe3 + t_44fda1a8cf + t_8bbbbb46de + t_9d340f041d + t_e4d3a4cea4;
+    let t_8a54f8c009 = pre.h_fa4f7316bd + t_182a4ce2cd + t_355591a36d + t_3d34470fe3
+        + t_44fda1a8cf + t_8bbbbb46de + t_8c45f4cfc7 + t_9d340f041d + t_e4d3a4cea4;
     let t_5f2964b732 = t_609dea5a76 * t_baaa521035;
     let t_9ce2048ad1 = t_a7db014ed9 * yaw;
     let t_515800e957 = t_8693a5ec29 + t_9ce2048ad1;
@@ -13948,57 +13901,43 @@ pub fn dynamics<T: Real>(
         + t_4eccaed4c7 + t_83da91b1e6 + t_99c234b7ca + t_a79e1eb5df + t_af1784e2e0
         + t_b454ea40f0;
     let t_1c7be56ab6 = pre.k_d539ad90e0 * t_60614118a9 * t_86d6c5c7a2;
-    let t_4032275198 = pre.k_575d97a612 * t_d9fed1c1ea;
+    let t_48ce14107b = pre.k_fd6159ce60 * zeta1;
     let t_ab0bc1b588 = pre.k_b135827d9a * t_f8de43b168;
     let t_ae3281d903 = pre.k_9fef7054e0 * (-t_50849c2c93);
-    let t_010f154e2d = t_4032275198 + t_ab0bc1b588 + t_ae3281d903;
-    let t_a361087591 = t_010f154e2d * xi3;
+    let t_ac33209ac4 = t_ab0bc1b588 + t_ae3281d903;
+    let t_040fd4d51d = t_ac33209ac4 * xi3;
+    let t_2aaab412a9 = pre.k_8df4dc2c0e * yaw;
     let t_ee84fde1af = pre.k_57b98c47b4 * zeta1;
-    let t_1e895fc983 = t_a361087591 + t_ee84fde1af;
-    let t_2417cf9405 = t_1e895fc983 * t_609dea5a76;
-    let t_48ce14107b = pre.k_fd6159ce60 * zeta1;
-    let t_67c1a4f370 = pre.k_2acb1df45f * t_f8de43b168;
-    let t_7b4fe86fed = pre.k_59f492971e * (-t_50849c2c93);
-    let t_f25649ceb6 = t_67c1a4f370 + t_7b4fe86fed;
-    let t_6cba1431e4 = pre.k_80a1c06539 * t_f25649ceb6;
-    let t_58e972f78d = pre.k_37cea5a44c * xi3 * zeta1;
-    let t_64b8eb1711 = pre.k_49909a7cf3 * t_f8de43b168;
-    let t_6d9b36936a = pre.k_d88c38aa54 * t_d9fed1c1ea;
-    let t_a6ac415eab = pre.k_7efbb1bb74 * (-t_50849c2c93);
-    let t_83dd489026 = t_58e972f78d + t_64b8eb1711 + t_6d9b36936a + t_a6ac415eab;
-    let t_a53211120c = t_83dd489026 * t_8693a5ec29;
+    let t_94ef7663ba = t_040fd4d51d + t_2aaab412a9 + t_ee84fde1af;
+    let t_6b3b414c71 = t_609dea5a76 * t_94ef7663ba;
     let t_bdc6ba7bd4 = pre.k_9024b57345 + t_a10ed5bcf8;
     let t_9dadde69e9 = t_609dea5a76 * t_bdc6ba7bd4;
     let t_c811a6bf0b = pre.k_01ca2e3417 + t_9dadde69e9 + t_f35fa7d120;
     let t_ae6433534a = pre.k_ae315bb744 * t_4d64b8d46a * t_c811a6bf0b;
+    let t_633844c0f7 = pre.k_8fbc350043 * yaw;
+    let t_9da8dbd2eb = pre.k_37cea5a44c * zeta1;
+    let t_d95129e1e0 = t_633844c0f7 + t_9da8dbd2eb;
+    let t_2445019047 = t_d95129e1e0 * xi3;
+    let t_64b8eb1711 = pre.k_49909a7cf3 * t_f8de43b168;
+    let t_a6ac415eab = pre.k_7efbb1bb74 * (-t_50849c2c93);
+    let t_ae0453fcb0 = t_2445019047 + t_64b8eb1711 + t_a6ac415eab;
+    let t_b511d8a340 = t_8693a5ec29 * t_ae0453fcb0;
     let t_e251a61952 = (-zeta1) * t_cf138fe393;
     let t_202b786be7 = pre.k_2c2fd5d7f6 + t_e251a61952;
     let t_b6fee4aee6 = pre.k_dfd49a787b * t_202b786be7 * t_abb8d61312;
     let t_e667d49244 = pre.h_df5dbe535e * t_d9fed1c1ea;
     let t_f53722c1cc = pre.k_3b80e6b52a * roll;
-    let t_501874a75f = t_1c7be56ab6 + t_2417cf9405 + t_48ce14107b + t_6cba1431e4
-        + t_a53211120c + t_ae6433534a + t_b6fee4aee6 + t_e667d49244 + t_f53722c1cc;
-    let t_01b148c3c9 = pre.k_cc3a03ef04 * t_f8de43b168;
-    let t_07817b5fe2 = pre.k_9d108f4c44 * (-t_50849c2c93);
+    let t_a0a28fd3e3 = t_1c7be56ab6 + t_48ce14107b + t_6b3b414c71 + t_ae6433534a
+        + t_b511d8a340 + t_b6fee4aee6 + t_e667d49244 + t_f53722c1cc;
     let t_0ca0e661fe = pre.h_64280893a2 * roll;
     let t_b41944dc36 = pre.k_7bda620f42 * t_abb8d61312 * t_cf138fe393;
     let t_bd015c8796 = pre.k_01526b1ea9 + t_b41944dc36;
     let t_1ba27f30a6 = t_bd015c8796 * yaw;
-    let t_a0c967d776 = pre.k_77967816c6 * xi3 * yaw;
-    let t_a14e5d56ce = pre.k_482092fcb6 * roll;
-    let t_560c091f80 = t_a0c967d776 + t_a14e5d56ce;
-    let t_e520938995 = t_560c091f80 * t_8693a5ec29;
     let t_4d3f1e98d9 = pre.k_61b9e20259 * roll * t_60614118a9;
     let t_ca0f2eb3e9 = pre.k_878f48e13c * t_4d64b8d46a;
     let t_3be0c6d13b = t_4d3f1e98d9 + t_ca0f2eb3e9;
     let t_e97007c0cc = t_3be0c6d13b * t_cf138fe393;
-    let t_f5ccfa17df = roll * xi3;
-    let t_75594889e4 = pre.k_2a93e14562 * t_f5ccfa17df;
-    let t_ad24b4a30c = pre.k_e18eb1a240 * yaw;
-    let t_39717dd7b3 = t_75594889e4 + t_ad24b4a30c;
-    let t_fd3dc49981 = t_39717dd7b3 * t_609dea5a76;
-    let t_2b395c0b4f = t_01b148c3c9 + t_07817b5fe2 + t_0ca0e661fe + t_1ba27f30a6
-        + t_e520938995 + t_e97007c0cc + t_fd3dc49981;
+    let t_76c1b2f010 = t_0ca0e661fe + t_1ba27f30a6 + t_e97007c0cc;
     let t_8958f89b87 = t_f8ba44c537 * t_f8ba44c537;
     let t_84e3c6d953 = pre.k_c6672ccf47 * t_8958f89b87;
     let t_b94fff6b36 = t_31cf938c5b * t_31cf938c5b;
@@ -14017,12 +13956,14 @@ pub fn dynamics<T: Real>(
     let t_b66857af89 = pre.k_e3a0ec2aeb * t_202b786be7 * t_31cf938c5b;
     let t_c2fab40c50 = pre.k_31cf2a0bf7 * t_86d6c5c7a2 * t_f8ba44c537;
     let t_facb841830 = t_764fb1ad8d + t_b66857af89 + t_c2fab40c50;
-    let t_f0e78b19c1 = pre.k_0b93e0bae2 * roll * t_f8ba44c537;
-    let t_ffaffe724d = pre.k_75a1fa0fe0 * t_4ed3a41a89;
-    let t_4a3073eaea = t_f0e78b19c1 + t_ffaffe724d;
-    let t_6e241e865a = t_4a3073eaea * t_cf138fe393;
-    let t_e0570f62f5 = pre.k_399f9921ed * t_31cf938c5b * t_cf138fe393 * yaw;
-    let t_b66f48b53f = t_6e241e865a + t_e0570f62f5;
+    let t_6c58871af5 = pre.k_99c7d2390b * t_3100017771;
+    let t_5adcde80df = roll * roll;
+    let t_b6231e4191 = pre.k_636b883304 * t_3100017771 * t_5adcde80df;
+    let t_f99b214cca = t_6c58871af5 + t_b6231e4191;
+    let t_c73a51db9c = t_8f50ad47e7 * t_f99b214cca;
+    let t_047290bc1a = yaw * yaw;
+    let t_cf62e0a10f = pre.k_311ec84ebd * t_047290bc1a * t_3100017771 * t_8f50ad47e7;
+    let t_1290c69eed = t_c73a51db9c + t_cf62e0a10f;
     let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
     let t_d893a50fe2 = pre.k_ca4ef266d6 * t_eb103ff6da;
     let t_fa0593ae96 = t_80117c628c * t_80117c628c;
@@ -14042,31 +13983,17 @@ pub fn dynamics<T: Real>(
     let t_f8951b0c7e = pre.k_5ce2144050 * t_80117c628c;
     let t_2a86b89b54 = t_25981071e9 + t_baba1f5ba5 + t_e81fb41cfa + t_f8951b0c7e;
     let t_1c0ec458d8 = pre.k_01bd64ede6 * t_303c60c98f * t_c811a6bf0b;
-    let t_2f702e74ea = pre.k_bf37ac300e * t_80117c628c;
-    let t_4ec2559ca0 = pre.k_443d86aa43 * t_511e3bff32 * t_86d6c5c7a2;
-    let t_927d8e6f30 = pre.k_3fb6d0ca16 * t_d9fed1c1ea;
-    let t_8bf7544dfe = t_2f702e74ea + t_4ec2559ca0 + t_927d8e6f30;
-    let t_5e21562662 = t_8693a5ec29 * t_8bf7544dfe;
-    let t_5fec62ed1c = pre.h_82df84f6d2 * t_80117c628c;
     let t_4c61ea392f = pre.k_ca42a27dd9 * t_87e96c52f0;
     let t_70c3a1fd70 = pre.k_49d3ddb279 * t_202b786be7 * t_511e3bff32;
     let t_ec10c3598e = pre.k_d7e9834cde * zeta1;
-    let t_9930423ad3 = t_4c61ea392f + t_70c3a1fd70 + t_ec10c3598e;
-    let t_bb03199e4e = t_609dea5a76 * t_9930423ad3;
-    let t_fa7011628a = t_1c0ec458d8 + t_5e21562662 + t_5fec62ed1c + t_bb03199e4e;
-    let t_0696adbc41 = pre.k_803b98f95b * t_303c60c98f * t_cf138fe393;
-    let t_4092fbe61e = pre.k_1d5b762d93 * t_80117c628c;
-    let t_2130d5f945 = pre.k_3186dd1920 * roll;
-    let t_a60a120f43 = roll * t_511e3bff32;
-    let t_87d4664c14 = pre.k_4bba201cd3 * t_a60a120f43 * t_cf138fe393;
-    let t_f56bdbd79d = t_2130d5f945 + t_87d4664c14;
-    let t_65e2898e15 = t_8693a5ec29 * t_f56bdbd79d;
-    let t_6cee9d67f7 = pre.k_6b736b0975 * t_511e3bff32 * t_cf138fe393;
-    let t_a18649a418 = pre.k_c1d79aa0fa + t_6cee9d67f7;
-    let t_c0af150cc9 = t_609dea5a76 * t_a18649a418 * yaw;
-    let t_16d895937a = t_0696adbc41 + t_4092fbe61e + t_65e2898e15 + t_c0af150cc9;
-    let t_9a179bc952 = zeta1 * zeta1;
-    let t_16e1cb242f = pre.k_49e3e37bbb * t_9a179bc952;
+    let t_ff1a866f3c = pre.k_9b80963225 * yaw;
+    let t_e82154bd13 = t_4c61ea392f + t_70c3a1fd70 + t_ec10c3598e + t_ff1a866f3c;
+    let t_94c8ceaabc = t_609dea5a76 * t_e82154bd13;
+    let t_2f702e74ea = pre.k_bf37ac300e * t_80117c628c;
+    let t_4ec2559ca0 = pre.k_443d86aa43 * t_511e3bff32 * t_86d6c5c7a2;
+    let t_60a4ef9ae7 = t_2f702e74ea + t_4ec2559ca0;
+    let t_bca6e3c2ae = t_60a4ef9ae7 * t_8693a5ec29;
+    let t_950e1c3549 = t_1c0ec458d8 + t_94c8ceaabc + t_bca6e3c2ae;
     let t_99b81271ca = t_8693a5ec29 * xi3;
     let t_2a4612f2c9 = pre.k_f2a60b743e * t_99b81271ca;
     let t_4ffd287341 = pre.k_e265ca9703 * t_f3340962e1;
@@ -14081,14 +14008,16 @@ pub fn dynamics<T: Real>(
     let t_3c29f1d8fa = pre.k_ef9cf265ce * t_99b81271ca;
     let t_d5426a2bc0 = t_3a27cc20f9 * t_3a27cc20f9;
     let t_3fa3637d97 = pre.k_4bf58b11c6 * t_d5426a2bc0;
+    let t_da139a52fe = t_23018eee84 * t_23018eee84;
+    let t_794651f94d = pre.k_f33b6b7f76 * t_da139a52fe;
     let t_7524550502 = t_6749d3f9fe * t_6749d3f9fe;
     let t_aa67da6ef3 = pre.k_525d7b9193 * t_7524550502;
-    let t_7d2609eb65 = pre.k_f33b6b7f76 * t_23018eee84;
-    let t_d5897d082c = pre.k_c314c797a3 * zeta1;
-    let t_a3dbb254f3 = t_7d2609eb65 + t_d5897d082c;
-    let t_adab71d630 = t_23018eee84 * t_a3dbb254f3;
-    let t_ebd5e48d68 = pre.k_1b7ba37eac + t_16e1cb242f + t_2e4dbfe697 + t_3439ce2afc
-        + t_35d6f758a2 + t_3c29f1d8fa + t_3fa3637d97 + t_aa67da6ef3 + t_adab71d630;
+    let t_a910221c64 = pre.k_49e3e37bbb * zeta1;
+    let t_e0b1a2d214 = pre.k_c314c797a3 * t_23018eee84;
+    let t_f6c23855a4 = t_a910221c64 + t_e0b1a2d214;
+    let t_e7f4101a4a = t_f6c23855a4 * zeta1;
+    let t_bf13729c71 = pre.k_1b7ba37eac + t_2e4dbfe697 + t_3439ce2afc + t_35d6f758a2
+        + t_3c29f1d8fa + t_3fa3637d97 + t_794651f94d + t_aa67da6ef3 + t_e7f4101a4a;
     let t_f7c47b8eab = pre.k_80a1c06539 * xi3;
     let t_d597b019db = pre.k_f45d6cb2ca * t_f7c47b8eab;
     let t_d6380ba4c5 = pre.k_a759ea09ad + t_d597b019db;
@@ -14111,21 +14040,19 @@ pub fn dynamics<T: Real>(
     let t_7750d6999b = pre.h_b6aa18c303 + t_1ba6d90a9d + t_203499c6ed + t_810544a9eb
         + t_8689707e9d + t_8fc5ac111b + t_af4534ecc2 + t_b8f6fefa86 + t_cc233f4f17
         + t_d1faeb218f;
-    let t_502cfe86a7 = pre.k_89f6fe299c * zeta1;
-    let t_7737571d53 = pre.k_71e3ebf4d0 * t_23018eee84;
-    let t_5bdf24208c = t_502cfe86a7 + t_7737571d53;
-    let t_0682ef3ecd = roll * t_5bdf24208c;
+    let t_0f12000fee = pre.k_71e3ebf4d0 * roll * t_23018eee84;
     let t_35fb11649a = pre.k_c8dfab861a * t_609dea5a76;
     let t_85c1d3ccc2 = pre.k_fb3c10ac70 * t_3a27cc20f9;
     let t_a5c55fc1bb = pre.k_7404a33aac * roll * t_6749d3f9fe;
     let t_9adbe2222e = t_85c1d3ccc2 + t_a5c55fc1bb;
     let t_5efefac33a = t_9adbe2222e * t_cf138fe393;
     let t_62994c3396 = pre.k_64f241da3f * t_99b81271ca;
-    let t_a2b502ad2b = pre.k_5a59fceecf + t_0682ef3ecd + t_35fb11649a + t_5efefac33a
-        + t_62994c3396;
+    let t_012387ee75 = roll * zeta1;
+    let t_e8a56c65ad = pre.k_89f6fe299c * t_012387ee75;
+    let t_0223baa69b = pre.k_5a59fceecf + t_0f12000fee + t_35fb11649a + t_5efefac33a
+        + t_62994c3396 + t_e8a56c65ad;
     let t_dc232c5e3a = t_202b786be7 * t_202b786be7;
     let t_059b244c0c = pre.k_478e98c1f5 * t_dc232c5e3a;
-    let t_5adcde80df = roll * roll;
     let t_3be1682318 = pre.k_1cfee43f5a * t_5adcde80df;
     let t_a5451fcdbf = pre.k_1dccbf0a7c * t_f3340962e1;
     let t_1935d4c4cf = pre.k_16469fcddc + t_a5451fcdbf;
@@ -14136,6 +14063,7 @@ pub fn dynamics<T: Real>(
     let t_6bf9b7d8d8 = t_158f0482bf * t_609dea5a76;
     let t_f0d2cd6878 = t_86d6c5c7a2 * t_86d6c5c7a2;
     let t_8985f67bb7 = pre.k_4454397892 * t_f0d2cd6878;
+    let t_9a179bc952 = zeta1 * zeta1;
     let t_a5444e80f3 = pre.k_6b15247ccd * t_9a179bc952;
     let t_9b6162a81b = t_d9fed1c1ea * t_d9fed1c1ea;
     let t_e28f6bfbb5 = pre.k_8b99af3bcf * t_9b6162a81b;
@@ -14145,17 +14073,18 @@ pub fn dynamics<T: Real>(
     let t_d8c1d9154b = pre.h_c933cc15a0 + t_059b244c0c + t_3be1682318 + t_6bf9b7d8d8
         + t_8985f67bb7 + t_a5444e80f3 + t_e28f6bfbb5 + t_f7d86a53ec + t_fe8918ff6e;
     let t_3516a066fc = pre.k_a3f8044cc3 * roll * t_d9fed1c1ea;
-    let t_3c4052f1b2 = pre.k_177a401326 * t_86d6c5c7a2 * t_a2d185a39c;
     let t_52ac3ebed2 = pre.k_3fad17c8e0 * t_202b786be7 * t_cf138fe393;
     let t_704718c2d5 = pre.k_4045dc3152 * zeta1;
     let t_d6110239e6 = t_52ac3ebed2 + t_704718c2d5;
     let t_64b56b972a = t_d6110239e6 * yaw;
-    let t_940dc973a4 = pre.k_50ba26d042 * t_c811a6bf0b * t_cf138fe393;
     let t_ab4a6ece9c = pre.k_750b05e922 * t_144ef0724e;
+    let t_5f146da2c4 = pre.k_50ba26d042 * t_c811a6bf0b;
+    let t_a4d0e32e97 = pre.k_177a401326 * roll * t_86d6c5c7a2;
+    let t_4820ebec8c = t_5f146da2c4 + t_a4d0e32e97;
+    let t_be8cf3fe9d = t_4820ebec8c * t_cf138fe393;
     let t_d2e3ac56d9 = pre.k_6e1e9dea01 * t_8693a5ec29;
-    let t_b3486029e8 = pre.h_d6ce0bb19e + t_3516a066fc + t_3c4052f1b2 + t_64b56b972a
-        + t_940dc973a4 + t_ab4a6ece9c + t_d2e3ac56d9;
-    let t_047290bc1a = yaw * yaw;
+    let t_44f288d239 = pre.h_d6ce0bb19e + t_3516a066fc + t_64b56b972a + t_ab4a6ece9c
+        + t_be8cf3fe9d + t_d2e3ac56d9;
     let t_0c2b6ba8ce = t_cf138fe393 * t_cf138fe393;
     let t_8042bcf54d = pre.k_4e65cb7754 * t_0c2b6ba8ce;
     let t_e2b42d9655 = pre.k_a3f7e38028 + t_8042bcf54d;
@@ -14314,7 +14243,38 @@ pub fn dynamics<T: Real>(
     let t_544f232c7b = pre.k_20166b1629 + t_34c927a0fc + t_7666da1e0e + t_93c5d76bb0
         + t_a35b925703 + t_d9ed46f88d;
     let t_1e0facdc5d = t_544f232c7b * t_8693a5ec29;
+    let t_0909969e7f = t_047290bc1a * thrust;
+    let t_26abce232e = pre.k_0079d09364 * t_0909969e7f;
+    let t_34253e400d = pre.k_9248ba2492 * t_8f0385cd83;
+    let t_9da2ea5c7d = pre.k_ccc0ff7354 * t_d4c9bb5f84;
+    let t_b0f1133b48 = pre.k_f91163e619 * t_8480f2e73e;
+    let t_88629c4a14 = t_34253e400d + t_9da2ea5c7d + t_b0f1133b48;
+    let t_289c670668 = pre.k_1401bf0fbd * t_88629c4a14;
+    let t_245e749961 = contact_d_right * pre.k_4efab51984;
+    let t_36d8a56e5e = dyaw * pre.k_e3e4fa40e7;
+    let t_87da6d4dd3 = contact_d_left * pre.k_a2e2bded16;
+    let t_8c13f93abc = contact_a_right * pre.k_87a4d3b699;
+    let t_ba5a0116ee = contact_a_left * pre.k_941bddf7bf;
+    let t_51f67535a9 = pre.k_dfbe24f3b4 + t_245e749961 + t_36d8a56e5e + t_87da6d4dd3
+        + t_8c13f93abc + t_ba5a0116ee;
+    let t_28c53e465f = droll * t_51f67535a9;
+    let t_f15017cccb = t_511e3bff32 * thrust;
+    let t_e92aa5b048 = t_047290bc1a * t_f15017cccb;
+    let t_cb3648b477 = t_e92aa5b048 + t_f15017cccb;
+    let t_365eeeedfe = t_cb3648b477 * xi3;
     let t_01c344a45b = pre.k_8b84ca3749 * thrust;
+    let t_025476a7dd = T::c(2.0) * roll;
+    let t_b84e3b8ab9 = thrust * yaw;
+    let t_d9c5865972 = t_b84e3b8ab9 * xi2;
+    let t_683e1f5390 = t_025476a7dd * t_d9c5865972;
+    let t_cdc74454ae = t_5adcde80df * thrust;
+    let t_b9f6971fad = pre.k_71e4b9d7d1 * t_cdc74454ae;
+    let t_d42ca17c71 = t_5adcde80df * t_f15017cccb;
+    let t_9693062943 = t_d42ca17c71 - t_e92aa5b048;
+    let t_c0b39a0c7d = t_9693062943 * xi3;
+    let t_e49b8d9d81 = pre.k_aa82840a51 * t_0909969e7f;
+    let t_9343030d20 = t_683e1f5390 + t_b9f6971fad + t_c0b39a0c7d + t_e49b8d9d81;
+    let t_09ff1dc160 = t_609dea5a76 * t_9343030d20;
     let t_26bd3822d8 = pre.k_1e1cc2b370 * t_8480f2e73e;
     let t_9b13b2f461 = pre.k_f6cba02a76 * t_8f0385cd83;
     let t_dcb64d1485 = pre.k_3b05ef3d45 * t_d4c9bb5f84;
@@ -14335,49 +14295,17 @@ pub fn dynamics<T: Real>(
     let t_ab3acad594 = pre.k_014d36ef04 * t_afea73dfc8;
     let t_dee9df9019 = pre.k_49eb898936 + t_9bacab2269 + t_ab3acad594 - t_c1e3c8dc60;
     let t_839712be47 = t_dee9df9019 * xi3;
-    let t_b84e3b8ab9 = thrust * yaw;
-    let t_12142b7a15 = pre.k_aa82840a51 * t_b84e3b8ab9;
-    let t_d53691f869 = roll * thrust;
-    let t_2f572bc044 = t_d53691f869 * xi2;
-    let t_52b17976be = T::c(2.0) * t_2f572bc044;
-    let t_ef2f105864 = t_12142b7a15 + t_52b17976be;
-    let t_7cf927a583 = t_ef2f105864 * yaw;
-    let t_cdc74454ae = t_5adcde80df * thrust;
-    let t_b9f6971fad = pre.k_71e4b9d7d1 * t_cdc74454ae;
-    let t_f15017cccb = t_511e3bff32 * thrust;
-    let t_e92aa5b048 = t_047290bc1a * t_f15017cccb;
-    let t_d42ca17c71 = t_5adcde80df * t_f15017cccb;
-    let t_9693062943 = t_d42ca17c71 - t_e92aa5b048;
-    let t_c0b39a0c7d = t_9693062943 * xi3;
-    let t_bb2da9c86c = t_7cf927a583 + t_b9f6971fad + t_c0b39a0c7d;
-    let t_9a65973c95 = t_609dea5a76 * t_bb2da9c86c;
-    let t_78d8dd6463 = pre.k_b8099ca526 * t_d53691f869;
-    let t_d9c5865972 = t_b84e3b8ab9 * xi2;
-    let t_aa9ee4ab17 = t_78d8dd6463 + t_d9c5865972;
-    let t_1744848b2f = t_aa9ee4ab17 * yaw;
+    let t_22e2ba8802 = pre.k_b8099ca526 * roll * t_b84e3b8ab9;
+    let t_f5ccfa17df = roll * xi3;
     let t_3411d35513 = t_b84e3b8ab9 * t_f5ccfa17df;
     let t_8744386df9 = T::c(2.0) * t_3411d35513 * t_511e3bff32;
-    let t_fc6dfcb19b = t_5adcde80df * (-thrust) * xi2;
-    let t_17d1fc4aea = t_1744848b2f + t_8744386df9 + t_fc6dfcb19b;
-    let t_f39295dd8b = t_17d1fc4aea * t_8693a5ec29;
-    let t_fbf48e8099 = pre.k_f74bcf41a2 + t_01c344a45b + t_637cec37b5 + t_839712be47
-        + t_9a65973c95 + t_f39295dd8b;
-    let t_1fa64a5dbf = t_609dea5a76 * t_fbf48e8099;
-    let t_34253e400d = pre.k_9248ba2492 * t_8f0385cd83;
-    let t_9da2ea5c7d = pre.k_ccc0ff7354 * t_d4c9bb5f84;
-    let t_b0f1133b48 = pre.k_f91163e619 * t_8480f2e73e;
-    let t_88629c4a14 = t_34253e400d + t_9da2ea5c7d + t_b0f1133b48;
-    let t_289c670668 = pre.k_1401bf0fbd * t_88629c4a14;
-    let t_245e749961 = contact_d_right * pre.k_4efab51984;
-    let t_36d8a56e5e = dyaw * pre.k_e3e4fa40e7;
-    let t_87da6d4dd3 = contact_d_left * pre.k_a2e2bded16;
-    let t_8c13f93abc = contact_a_right * pre.k_87a4d3b699;
-    let t_ba5a0116ee = contact_a_left * pre.k_941bddf7bf;
-    let t_51f67535a9 = pre.k_dfbe24f3b4 + t_245e749961 + t_36d8a56e5e + t_87da6d4dd3
-        + t_8c13f93abc + t_ba5a0116ee;
-    let t_28c53e465f = droll * t_51f67535a9;
-    let t_cb3648b477 = t_e92aa5b048 + t_f15017cccb;
-    let t_365eeeedfe = t_cb3648b477 * xi3;
+    let t_1c4b00bc12 = t_0909969e7f - t_cdc74454ae;
+    let t_e3afe4ca60 = t_1c4b00bc12 * xi2;
+    let t_e720d44eb2 = t_22e2ba8802 + t_8744386df9 + t_e3afe4ca60;
+    let t_b7529608c0 = t_8693a5ec29 * t_e720d44eb2;
+    let t_bfb6a3c6c7 = pre.k_f74bcf41a2 + t_01c344a45b + t_09ff1dc160 + t_637cec37b5
+        + t_839712be47 + t_b7529608c0;
+    let t_543cbb3182 = t_609dea5a76 * t_bfb6a3c6c7;
     let t_84a8b71a81 = t_72f1a8122e * t_c2bce0e6ff;
     let t_cf3f450a8a = t_2a2985a47d * (-xi3);
     let t_63b293893d = t_84a8b71a81 + t_cf3f450a8a;
@@ -14456,11 +14384,6 @@ pub fn dynamics<T: Real>(
     let t_8be1821219 = contact_a_right * t_c4a1c39483;
     let t_9267e3e1fc = dxi1 * pre.k_b93afd5c2c;
     let t_98bed80c87 = pre.k_4f0c28a342 * roll;
-    let t_cc0a13ffc7 = pre.k_0079d09364 * t_b84e3b8ab9;
-    let t_5757ff1d97 = t_cc0a13ffc7 - t_2f572bc044;
-    let t_9e5d2d9380 = t_5757ff1d97 * yaw;
-    let t_b25d662b57 = pre.k_8849115729 * thrust;
-    let t_d2a2b163a1 = pre.k_248de62259 * t_06da42da2c * t_60614118a9;
     let t_96d8d98a8b = t_c2bce0e6ff * t_c9655670e8;
     let t_e9da5ba034 = t_8480f2e73e * xi3;
     let t_ea6d0c73a9 = t_96d8d98a8b + t_e9da5ba034;
@@ -14487,7 +14410,10 @@ pub fn dynamics<T: Real>(
     let t_ba6a882779 = pre.k_607aa382c6 * t_44ac9a7cae;
     let t_2160bfabd7 = t_1eca670733 + t_ba6a882779;
     let t_c106fde3cc = t_2160bfabd7 * (-t_50849c2c93);
-    let t_fff82bb77b = t_58e962b54b + t_7115064ee0 + t_c106fde3cc;
+    let t_f968c3ed7c = roll * t_d9c5865972;
+    let t_b8e002c372 = t_58e962b54b + t_7115064ee0 + t_c106fde3cc + t_f968c3ed7c;
+    let t_b25d662b57 = pre.k_8849115729 * thrust;
+    let t_d2a2b163a1 = pre.k_248de62259 * t_06da42da2c * t_60614118a9;
     let t_224b22bd5e = contact_a_left * pre.k_5c6e908e46;
     let t_6cd7b2ab3c = contact_d_right * pre.k_a99ab59fd8;
     let t_ca551cb46d = contact_a_right * pre.k_d2c7ba618e;
@@ -14495,12 +14421,10 @@ pub fn dynamics<T: Real>(
     let t_27ce856928 = pre.k_ce14e2a217 + t_224b22bd5e + t_6cd7b2ab3c + t_ca551cb46d
         + t_cf208cc8ea;
     let t_f3091417b2 = t_27ce856928 * xi1;
-    let t_9071bc699e = pre.k_e5eb0af87c + t_0929b26bc2 + t_0ab697042b + t_1a6c4badbf
-        + t_1e0facdc5d + t_1fa64a5dbf + t_289c670668 + t_28c53e465f + t_365eeeedfe
-        + t_5943d88a03 + t_6c2a9db6be + t_8be1821219 + t_9267e3e1fc + t_98bed80c87
-        + t_9e5d2d9380 + t_b25d662b57 + t_d2a2b163a1 + t_f3091417b2 - t_fff82bb77b;
-    let t_0909969e7f = t_047290bc1a * thrust;
-    let t_1c68a10bc8 = pre.k_b249c5e6cd * roll * t_3100017771 * zeta1;
+    let t_9121ee6619 = pre.k_e5eb0af87c + t_0929b26bc2 + t_0ab697042b + t_1a6c4badbf
+        + t_1e0facdc5d + t_26abce232e + t_289c670668 + t_28c53e465f + t_365eeeedfe
+        + t_543cbb3182 + t_5943d88a03 + t_6c2a9db6be + t_8be1821219 + t_9267e3e1fc
+        + t_98bed80c87 + t_b25d662b57 + t_d2a2b163a1 + t_f3091417b2 - t_b8e002c372;
     let t_392d635482 = t_3411d35513 * t_72f1a8122e;
     let t_4703b91974 = pre.k_667075d14a * t_10a6365473 * t_31cf938c5b;
     let t_6d3b541205 = pre.k_6b0ca11054 * t_4ed3a41a89 * t_801b4b1333;
@@ -14523,8 +14447,19 @@ pub fn dynamics<T: Real>(
     let t_bfbb70a78c = sliding * t_e9f79a1d8f;
     let t_5235073e81 = pre.k_09e9d3666a * t_bfbb70a78c;
     let t_eb0a421c72 = t_363891f9a3 * t_5adcde80df;
-    let t_af1b1f92e2 = pre.k_f73cd7abc4 * t_eb0a421c72;
+    let t_0e4c017dc8 = pre.k_9a1f9c6bed * t_eb0a421c72;
     let t_3eea3d3a09 = t_047290bc1a * t_363891f9a3;
+    let t_c2f82e5942 = pre.k_1a25b0dca8 * t_3eea3d3a09;
+    let t_df5e936866 = t_0e4c017dc8 + t_c2f82e5942;
+    let t_9640225614 = t_df5e936866 * xi3;
+    let t_2691c89e31 = t_72f1a8122e * t_cdc74454ae;
+    let t_d782a7943f = (-t_0909969e7f) * t_72f1a8122e;
+    let t_90dcb82790 = t_2691c89e31 + t_d782a7943f;
+    let t_7c8e0a0ea8 = t_90dcb82790 * xi3;
+    let t_f712cd60ac = t_025476a7dd * t_b84e3b8ab9;
+    let t_9345807ee4 = t_7c8e0a0ea8 + t_f712cd60ac;
+    let t_ddaea643b9 = t_8693a5ec29 * t_9345807ee4;
+    let t_af1b1f92e2 = pre.k_f73cd7abc4 * t_eb0a421c72;
     let t_af7cccb015 = pre.k_381d99ec97 * t_3eea3d3a09;
     let t_feac68aec5 = t_af1b1f92e2 + t_af7cccb015;
     let t_a18f7accb5 = t_feac68aec5 * xi3;
@@ -14537,29 +14472,19 @@ pub fn dynamics<T: Real>(
     let t_dbc06910af = pre.k_bc8317c1dd * t_6e398b7eea;
     let t_70b79e1b43 = t_3c6a3739be + t_dbc06910af;
     let t_8aff8ec53a = t_70b79e1b43 * t_8693a5ec29;
-    let t_dc5e12639c = t_047290bc1a * (-thrust);
     let t_f199b3d3fd = T::c(-2.0) * t_392d635482;
-    let t_2965780157 = t_2738bf8e7f + t_8aff8ec53a + t_cdc74454ae + t_dc5e12639c
-        + t_f199b3d3fd;
-    let t_52c4f421ac = t_2965780157 * t_609dea5a76;
-    let t_0e4c017dc8 = pre.k_9a1f9c6bed * t_eb0a421c72;
-    let t_c2f82e5942 = pre.k_1a25b0dca8 * t_3eea3d3a09;
-    let t_df5e936866 = t_0e4c017dc8 + t_c2f82e5942;
-    let t_9640225614 = t_df5e936866 * xi3;
-    let t_685817e5b4 = T::c(2.0) * roll * t_b84e3b8ab9;
-    let t_2691c89e31 = t_72f1a8122e * t_cdc74454ae;
-    let t_3ba69a251e = t_72f1a8122e * t_dc5e12639c;
-    let t_6cd2a0f822 = t_2691c89e31 + t_3ba69a251e;
-    let t_e6117939ee = t_6cd2a0f822 * xi3;
-    let t_995afbfb75 = t_685817e5b4 + t_e6117939ee;
-    let t_f7babe5e4d = t_8693a5ec29 * t_995afbfb75;
-    let t_ddb951efa5 = pre.k_8b6802993f + t_5235073e81 + t_52c4f421ac + t_9640225614
-        + t_f7babe5e4d;
-    let t_b93e91a9f2 = t_609dea5a76 * t_ddb951efa5;
+    let t_b5c6eb0a69 = t_2738bf8e7f + t_8aff8ec53a + t_cdc74454ae + t_f199b3d3fd
+        - t_0909969e7f;
+    let t_ddca66dcb2 = t_609dea5a76 * t_b5c6eb0a69;
+    let t_1a0a4dbbdf = pre.k_8b6802993f + t_5235073e81 + t_9640225614 + t_ddaea643b9
+        + t_ddca66dcb2;
+    let t_c105a5edd6 = t_1a0a4dbbdf * t_609dea5a76;
     let t_e645d0fb26 = pre.k_6a83480a2c * t_06da42da2c * t_f8ba44c537;
-    let t_a71a1d9251 = t_0909969e7f + t_1c68a10bc8 + t_392d635482 + t_4703b91974
-        + t_6d3b541205 + t_70fa8dcab8 + t_b93e91a9f2 + t_e645d0fb26 + thrust;
+    let t_f97fea70ba = pre.k_b249c5e6cd * t_012387ee75 * t_3100017771;
+    let t_f6b255f79e = t_0909969e7f + t_392d635482 + t_4703b91974 + t_6d3b541205
+        + t_70fa8dcab8 + t_c105a5edd6 + t_e645d0fb26 + t_f97fea70ba + thrust;
     let t_2a303fd7a5 = t_8693a5ec29 * t_9693062943;
+    let t_a60a120f43 = roll * t_511e3bff32;
     let t_3e05f9e05d = t_a60a120f43 * t_b84e3b8ab9;
     let t_3b9d6bb583 = T::c(-2.0) * t_3e05f9e05d * t_609dea5a76;
     let t_5fd9c0c945 = pre.k_17bb40cdd6 * t_10a6365473 * t_511e3bff32;
@@ -14614,6 +14539,8 @@ pub fn dynamics<T: Real>(
     let t_11456197b9 = t_07b74cc3b1 + t_50b2d0f48e;
     let t_8bb59bac61 = pre.k_03766e14fa * t_11456197b9;
     let t_8dbb7cdc45 = pre.k_ea4cf01cdb * t_06da42da2c * t_6749d3f9fe;
+    let t_d53691f869 = roll * thrust;
+    let t_2f572bc044 = t_d53691f869 * xi2;
     let t_d0fc15bb98 = t_a10ed5bcf8 * t_b84e3b8ab9;
     let t_4b8829c135 = t_2f572bc044 - t_d0fc15bb98;
     let t_bb66b7240b = pre.k_d5d3c5f24a * t_b84e3b8ab9;
@@ -14640,7 +14567,6 @@ pub fn dynamics<T: Real>(
     let t_e84bf9c618 = pre.k_d281f8396b * t_b84e3b8ab9;
     let t_3c23cb5306 = t_de309557bd + t_e84bf9c618;
     let t_a98da15085 = t_3c23cb5306 * t_8693a5ec29;
-    let t_c9d124df7c = pre.k_5e61424071 * t_8f50ad47e7;
     let t_335125f875 = dxi0 * pre.k_bf4c0fa013;
     let t_6eb0d3da01 = pre.k_303485b7c6 * xi0;
     let t_a8ea131285 = dxi1 * pre.k_c07630811c;
@@ -14653,17 +14579,18 @@ pub fn dynamics<T: Real>(
     let t_b2430d9866 = pre.k_26d6b91604 * roll;
     let t_e19ff23929 = t_6bff45c5d6 + t_94a10c48c9 + t_a214588ccc + t_b2430d9866;
     let t_e2efc5dada = contact_a_right * t_e19ff23929;
+    let t_cd02048040 = pre.k_5e61424071 * t_cf138fe393;
     let t_04ef11248b = pre.k_33d4085413 * t_4d2fe85e39;
     let t_13107be926 = pre.k_245cae540a * t_36151e714e;
     let t_53733e0a86 = pre.k_1a760c6ac0 * t_42fcaf401d;
     let t_dfd1a4cdce = pre.k_09e476b937 * t_1917c7cad0;
     let t_432181d18b = t_04ef11248b + t_13107be926 + t_53733e0a86 + t_dfd1a4cdce;
-    let t_0cbb5e08fa = pre.k_7ce1fcf43b - t_432181d18b;
-    let t_fde4fc486d = t_0cbb5e08fa * zeta1;
-    let t_14a4021f02 = pre.k_baa2c7c6fe + t_05e7906efe + t_4225a0f74d + t_50af5682fc
+    let t_da78964dc9 = pre.k_7ce1fcf43b + t_cd02048040 - t_432181d18b;
+    let t_f2a9fe174a = t_da78964dc9 * zeta1;
+    let t_e232ea0a6c = pre.k_baa2c7c6fe + t_05e7906efe + t_4225a0f74d + t_50af5682fc
         + t_5d84a784a5 + t_6d4261ee24 + t_75d5c9277d + t_7c0588a509 + t_8bb59bac61
         + t_8dbb7cdc45 + t_8dd119fde0 + t_943ec80480 + t_9d7bfff39d + t_a98da15085
-        + t_c9d124df7c + t_d0fc15bb98 + t_d7bda3d7b4 + t_e2efc5dada + t_fde4fc486d;
+        + t_d0fc15bb98 + t_d7bda3d7b4 + t_e2efc5dada + t_f2a9fe174a;
     let t_01e0516e9f = pre.k_abf68eb06c * roll;
     let t_9f5e8cc104 = pre.k_cd2b7139cf * t_d53691f869;
     let t_59a1a90a72 = t_9f5e8cc104 - t_df943f4814;
@@ -14675,6 +14602,7 @@ pub fn dynamics<T: Real>(
     let t_a6ab5d02ae = t_0bcbd49740 + t_359d91a58d + t_380f870a8b;
     let t_07b98ddd0e = t_609dea5a76 * t_a6ab5d02ae;
     let t_24d047d5f7 = pre.k_d556fcb201 * t_801b4b1333 * t_c811a6bf0b;
+    let t_3afa82aa98 = pre.k_5ad0851f36 * yaw;
     let t_7251326560 = pre.k_63e3b4a934 * t_06da42da2c * t_86d6c5c7a2;
     let t_780d82af45 = pre.k_2762188b96 * t_10a6365473 * t_202b786be7;
     let t_8af15317f0 = pre.k_8f1622a0cf * roll * t_23ab10167f;
@@ -14683,9 +14611,6 @@ pub fn dynamics<T: Real>(
     let t_adb6b07b7f = pre.k_d337de32a8 * t_8480f2e73e;
     let t_a592d2a5ae = t_6e42a499d6 + t_72a75b2acd + t_adb6b07b7f;
     let t_c02716c789 = t_a592d2a5ae * zeta1;
-    let t_d58e1791a2 = thrust * xi2;
-    let t_b2674a3cbb = pre.k_5ad0851f36 + t_d58e1791a2;
-    let t_c428ec875e = t_b2674a3cbb * yaw;
     let t_cf604a16c4 = pre.k_80a1c06539 * t_11456197b9;
     let t_dd91ab6dc2 = t_b396d56913 * t_d9fed1c1ea;
     let t_8a5467ce34 = t_cf604a16c4 + t_dd91ab6dc2;
@@ -14694,9 +14619,9 @@ pub fn dynamics<T: Real>(
     let t_f0e556b928 = t_97a4a15896 * thrust;
     let t_442f57d3b3 = t_058b3e7057 + t_cc56b8bb77 + t_f0e556b928;
     let t_f3c1862957 = t_442f57d3b3 * t_8693a5ec29;
-    let t_29fa3ee83c = t_01e0516e9f + t_07b98ddd0e + t_24d047d5f7 + t_7251326560
-        + t_780d82af45 + t_8af15317f0 + t_c02716c789 + t_c428ec875e + t_f3c1862957
-        - t_8a5467ce34;
+    let t_623bf223bc = t_01e0516e9f + t_07b98ddd0e + t_24d047d5f7 + t_3afa82aa98
+        + t_7251326560 + t_780d82af45 + t_8af15317f0 + t_c02716c789 + t_d9c5865972
+        + t_f3c1862957 - t_8a5467ce34;
     let t_29905f3353 = dzeta1 * pre.k_a289654e84;
     let t_2b24df09dc = pre.k_509fe43b4c * t_801b4b1333;
     let t_b6911be1de = pre.k_74e3a13f33 * t_06da42da2c;
@@ -14723,34 +14648,34 @@ pub fn dynamics<T: Real>(
         t_d024de69e0,
         t_198cfc95f3,
         t_c9c9adc9d5,
-        t_1d3d254977,
-        t_583664959e,
+        t_4c68eb3859,
+        t_8a54f8c009,
         t_f13f8f648d,
         t_f8bcac6f53,
         t_87f807c1c5,
-        t_501874a75f,
-        t_2b395c0b4f,
+        t_a0a28fd3e3,
+        t_76c1b2f010,
         t_31f827a2af,
         t_5f841b6fb0,
         t_db27fc2e61,
         t_facb841830,
-        t_b66f48b53f,
+        t_1290c69eed,
         t_394a5bd8c4,
         t_2a86b89b54,
-        t_fa7011628a,
-        t_16d895937a,
-        t_ebd5e48d68,
+        t_950e1c3549,
+        T::c(0.0),
+        t_bf13729c71,
         t_7750d6999b,
-        t_a2b502ad2b,
+        t_0223baa69b,
         t_d8c1d9154b,
-        t_b3486029e8,
+        t_44f288d239,
         t_7150ebc8ba,
         t_9513792a95,
-        t_9071bc699e,
-        t_a71a1d9251,
+        t_9121ee6619,
+        t_f6b255f79e,
         t_c26993aa41,
-        t_14a4021f02,
-        t_29fa3ee83c,
+        t_e232ea0a6c,
+        t_623bf223bc,
         t_7336284d3c,
     ]
 }

@@ -1128,7 +1128,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1475 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1463 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1214,18 +1214,15 @@ pub struct Prepared<T> {
     pub ground_stiffness_d_right: T,
     ///ground dashpot under this support (half the planar ground_damping unless given) [N s/m].
     pub ground_damping_d_right: T,
-    pub h_1140a219b9: T,
     pub h_44443e08cb: T,
-    pub h_461ef910d2: T,
     pub h_49b46ad9fa: T,
+    pub h_5e59e602ba: T,
     pub h_6d4cce8fe2: T,
     pub h_7f7b7fb0ba: T,
-    pub h_898f4e8ed0: T,
     pub h_96bc031560: T,
     pub h_a2444f2afc: T,
     pub h_aaadf66579: T,
     pub h_d4b11aac55: T,
-    pub h_dd7c6e3c4a: T,
     pub h_dff0a30b23: T,
     pub h_ea1fb527ac: T,
     pub h_ed0348963e: T,
@@ -1278,10 +1275,10 @@ pub struct Prepared<T> {
     pub k_0758dd5511: T,
     pub k_078b5aebb8: T,
     pub k_07ac312844: T,
-    pub k_082c8586bf: T,
     pub k_0837cb1ab5: T,
     pub k_0837ce1ab5: T,
     pub k_083ea53694: T,
+    pub k_086506ebc2: T,
     pub k_086a69a91d: T,
     pub k_0892c63a17: T,
     pub k_08aff70f53: T,
@@ -1346,7 +1343,6 @@ pub struct Prepared<T> {
     pub k_128da0abbd: T,
     pub k_135cd0a268: T,
     pub k_137987ac7d: T,
-    pub k_13b79c9b56: T,
     pub k_13e907f7b8: T,
     pub k_1401bf0fbd: T,
     pub k_1473ea3476: T,
@@ -1802,8 +1798,8 @@ pub struct Prepared<T> {
     pub k_60e5ca7a14: T,
     pub k_6102722d1e: T,
     pub k_61577a5b32: T,
-    pub k_6192d64d62: T,
     pub k_61b0b2bddb: T,
+    pub k_61f34f9216: T,
     pub k_620bc77618: T,
     pub k_6236d7cd82: T,
     pub k_627118de26: T,
@@ -1818,6 +1814,7 @@ pub struct Prepared<T> {
     pub k_64d66b9fc0: T,
     pub k_64ded50da2: T,
     pub k_64df0ee413: T,
+    pub k_6504b5ed8b: T,
     pub k_65121fd097: T,
     pub k_653ce4bb38: T,
     pub k_6561b33afe: T,
@@ -1891,7 +1888,6 @@ pub struct Prepared<T> {
     pub k_72b954ac0f: T,
     pub k_72dc2bc3d2: T,
     pub k_732b5cdb63: T,
-    pub k_734247c873: T,
     pub k_7360160a0d: T,
     pub k_73ac3a3f0d: T,
     pub k_73d22a8316: T,
@@ -2104,7 +2100,6 @@ pub struct Prepared<T> {
     pub k_97e912bfaf: T,
     pub k_97fb071100: T,
     pub k_9806a7ece3: T,
-    pub k_9825a3fb21: T,
     pub k_98c9273b4b: T,
     pub k_98f090558e: T,
     pub k_997564d8f1: T,
@@ -2121,7 +2116,6 @@ pub struct Prepared<T> {
     pub k_9b310a2f9e: T,
     pub k_9b3ec0787b: T,
     pub k_9bc7cdf442: T,
-    pub k_9bfe2930b1: T,
     pub k_9c43e85a51: T,
     pub k_9c58f905ed: T,
     pub k_9c5f18deda: T,
@@ -2196,7 +2190,6 @@ pub struct Prepared<T> {
     pub k_a991fedc05: T,
     pub k_a99ab59fd8: T,
     pub k_a9bccd20a4: T,
-    pub k_a9d01eb85a: T,
     pub k_a9ee9fa49f: T,
     pub k_a9f53044fc: T,
     pub k_a9f8ea24f5: T,
@@ -2206,7 +2199,6 @@ pub struct Prepared<T> {
     pub k_aaba375db7: T,
     pub k_aadf77a7b8: T,
     pub k_aae5de0977: T,
-    pub k_aaffb17acf: T,
     pub k_ab0c5d0f46: T,
     pub k_ab0e6f69d6: T,
     pub k_ab5a3a306e: T,
@@ -2218,6 +2210,7 @@ pub struct Prepared<T> {
     pub k_abbfb8197b: T,
     pub k_ac3adf910e: T,
     pub k_ac44f88863: T,
+    pub k_acb6db2f44: T,
     pub k_acc13eb273: T,
     pub k_ad936dd5e7: T,
     pub k_ad9c37352a: T,
@@ -2227,14 +2220,12 @@ pub struct Prepared<T> {
     pub k_ae8ee4740f: T,
     pub k_aeb2e152a8: T,
     pub k_aec103c43b: T,
-    pub k_aedd352399: T,
     pub k_aee6f74022: T,
     pub k_af1d95a6bd: T,
     pub k_af30cf3696: T,
     pub k_af5b98a28c: T,
     pub k_af76fe5423: T,
     pub k_af9bba298e: T,
-    pub k_afa8e57d6a: T,
     pub k_afd4a32be8: T,
     pub k_afebbf2bcb: T,
     pub k_affc9b96c0: T,
@@ -2299,6 +2290,7 @@ pub struct Prepared<T> {
     pub k_ba709b9694: T,
     pub k_badf058055: T,
     pub k_baff626aec: T,
+    pub k_bb36ffd1ba: T,
     pub k_bb3f0bfd73: T,
     pub k_bb47046e22: T,
     pub k_bbb3b64e48: T,
@@ -2373,7 +2365,6 @@ pub struct Prepared<T> {
     pub k_cab6997cc5: T,
     pub k_cac95c7341: T,
     pub k_cb053a657b: T,
-    pub k_cb30a52158: T,
     pub k_cb5099eb9d: T,
     pub k_cbb072aa35: T,
     pub k_cbba01ea6d: T,
@@ -2412,7 +2403,6 @@ pub struct Prepared<T> {
     pub k_d1ad2e6be1: T,
     pub k_d211c79ab6: T,
     pub k_d213cca859: T,
-    pub k_d22320afb0: T,
     pub k_d26a3ef2e6: T,
     pub k_d2a0e80843: T,
     pub k_d2b0b01b86: T,
@@ -2455,7 +2445,6 @@ pub struct Prepared<T> {
     pub k_d86d8e1b94: T,
     pub k_d8c58ed133: T,
     pub k_d8d7e8618f: T,
-    pub k_d90ad998e3: T,
     pub k_d949d3f2b4: T,
     pub k_d9951ec35c: T,
     pub k_d9ec38ee81: T,
@@ -2465,6 +2454,7 @@ pub struct Prepared<T> {
     pub k_dab7019eab: T,
     pub k_db0c38052d: T,
     pub k_db2075f090: T,
+    pub k_db28baacbb: T,
     pub k_db7b72c21a: T,
     pub k_dbb47d11cb: T,
     pub k_dbb8a84599: T,
@@ -2529,7 +2519,6 @@ pub struct Prepared<T> {
     pub k_e62889e57c: T,
     pub k_e65d20aa73: T,
     pub k_e6a2006d3a: T,
-    pub k_e6dc27215d: T,
     pub k_e6de8be0db: T,
     pub k_e6eedf9294: T,
     pub k_e7077eabc4: T,
@@ -2670,7 +2659,6 @@ pub struct Prepared<T> {
     pub k_fc67a55f27: T,
     pub k_fc7a3d8807: T,
     pub k_fcfb1d7823: T,
-    pub k_fd580f63ab: T,
     pub k_fd9d96abc6: T,
     pub k_fdb3eb3897: T,
     pub k_fdb850d962: T,
@@ -2698,7 +2686,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1517)
+        write!(f, "Prepared {{ {} values }}", 1505)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2747,18 +2735,6 @@ impl<T: Real> Prepared<T> {
         let ground_stiffness_d_right = p[40];
         let ground_damping_d_right = p[41];
         let h_c6dfa486a3 = -(turret_x);
-        let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
-        let h_ee22f96f7d = azimuth_deg * h_5249c27cc6;
-        let h_838a925fd1 = h_ee22f96f7d.cos();
-        let h_6b344bca4f = h_838a925fd1 * turret_x;
-        let h_e1d292994c = h_6b344bca4f + pivot_x;
-        let h_4fc652bba7 = h_c6dfa486a3 + h_e1d292994c;
-        let k_57ee5b4902 = h_4fc652bba7;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_a4d1a10909 = -(h_6116794c7e);
-        let k_61f34f9216 = h_a4d1a10909;
-        let h_1140a219b9 = k_57ee5b4902 * k_61f34f9216;
         let h_1749f7ecef = h_c6dfa486a3 + pivot_x;
         let k_80a1c06539 = h_1749f7ecef;
         let h_cdaa3ad4fe = k_80a1c06539 * k_80a1c06539;
@@ -2776,33 +2752,39 @@ impl<T: Real> Prepared<T> {
         let h_d1224c347c = h_71797d61e8 + turret_yaw_inertia;
         let h_b66beb7635 = T::c(3.0) * h_d1224c347c;
         let h_1526aae6ec = h_496cca3b0d + h_b66beb7635;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
         let h_5b31d6cf8e = h_1526aae6ec + h_d3d9e918be;
         let h_35f1555dbf = T::c(0.3333333333333333) * h_5b31d6cf8e;
         let k_6f6073edfd = h_35f1555dbf;
         let h_44443e08cb = h_8382a9ed38 + k_6f6073edfd;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
-        let h_0305d1f6d8 = T::c(0.16666666666666666) * h_41c798b6b4;
+        let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
+        let h_ee22f96f7d = azimuth_deg * h_5249c27cc6;
+        let h_838a925fd1 = h_ee22f96f7d.cos();
+        let h_6b344bca4f = h_838a925fd1 * turret_x;
+        let h_e1d292994c = h_6b344bca4f + pivot_x;
+        let h_4fc652bba7 = h_c6dfa486a3 + h_e1d292994c;
+        let k_57ee5b4902 = h_4fc652bba7;
+        let k_985587a6ca = h_1fee1cc90a;
+        let h_49b46ad9fa = k_57ee5b4902 * k_985587a6ca;
         let h_a1b561a869 = -(ramp_length);
         let h_b65a71107e = h_a1b561a869 + ramp_support;
         let h_17e1e99b4e = h_b65a71107e.recip();
         let h_b2fb01256c = h_17e1e99b4e * ramp_length;
-        let h_daba540661 = h_0305d1f6d8 * h_b2fb01256c;
-        let k_db28baacbb = h_daba540661;
-        let h_461ef910d2 = k_57ee5b4902 * k_db28baacbb;
-        let k_985587a6ca = h_1fee1cc90a;
-        let h_49b46ad9fa = k_57ee5b4902 * k_985587a6ca;
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_f85dde5574 = T::c(0.3333333333333333) * h_41c798b6b4;
+        let h_c53036643c = h_b2fb01256c * h_f85dde5574;
+        let k_6192d64d62 = h_c53036643c;
+        let h_5e59e602ba = k_6192d64d62 * k_80a1c06539;
         let h_4dea65bf41 = T::c(0.375) * h_1fee1cc90a;
         let k_a27e39a48e = h_4dea65bf41;
         let h_6d4cce8fe2 = k_57ee5b4902 * k_a27e39a48e;
         let k_2669d8d9ef = h_1fee1cc90a;
         let h_7f7b7fb0ba = k_2669d8d9ef * k_57ee5b4902;
-        let k_acb6db2f44 = h_a4d1a10909;
-        let h_898f4e8ed0 = k_80a1c06539 * k_acb6db2f44;
         let k_5006e1428f = h_4dea65bf41;
         let h_96bc031560 = k_5006e1428f * k_57ee5b4902;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
@@ -2833,14 +2815,11 @@ impl<T: Real> Prepared<T> {
         let h_aaadf66579 = h_cc3c84e293 + k_672b28d3ba;
         let k_f90db8a0b3 = h_4dea65bf41;
         let h_d4b11aac55 = k_80a1c06539 * k_f90db8a0b3;
-        let k_86de7710ce = h_daba540661;
-        let h_dd7c6e3c4a = k_80a1c06539 * k_86de7710ce;
-        let h_f85dde5574 = T::c(0.3333333333333333) * h_41c798b6b4;
-        let h_c53036643c = h_b2fb01256c * h_f85dde5574;
         let k_d5633937ff = h_c53036643c;
         let h_dff0a30b23 = k_57ee5b4902 * k_d5633937ff;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_560c626ffe = h_43bde59b47;
         let h_ed0348963e = k_560c626ffe * k_80a1c06539;
@@ -2849,6 +2828,7 @@ impl<T: Real> Prepared<T> {
         let h_2489fc77e3 = h_c7018faeb6 * k_f1fa176377;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_78983d3ae0 = T::c(-3.0) * h_5971121d5f * ramp_mass_per_length;
+        let h_a4d1a10909 = -(h_6116794c7e);
         let h_d6b165d9f4 = h_78983d3ae0 + h_a4d1a10909;
         let h_5770443e3c = h_d6b165d9f4 * ramp_length;
         let h_e65d133a0d = T::c(6.0) * h_59613e4dc3;
@@ -2984,6 +2964,8 @@ impl<T: Real> Prepared<T> {
         let h_a44190291d = -(ground_damping_a_left);
         let h_c5a50b79ea = h_a44190291d * h_c819560757;
         let k_0281b4ae22 = h_c5a50b79ea;
+        let h_0305d1f6d8 = T::c(0.16666666666666666) * h_41c798b6b4;
+        let h_daba540661 = h_0305d1f6d8 * h_b2fb01256c;
         let k_029e78e336 = h_daba540661;
         let h_9e3d52daa6 = T::c(0.5) * ground_damping_d_right;
         let k_02b5e04943 = h_9e3d52daa6;
@@ -3109,10 +3091,10 @@ impl<T: Real> Prepared<T> {
         let h_8a25d22c65 = h_f3495c27df + h_fe208ea246;
         let h_05cc097735 = h_8a25d22c65 * h_f194c95f93;
         let k_07ac312844 = h_05cc097735;
-        let k_082c8586bf = h_daba540661;
         let k_0837cb1ab5 = h_43bde59b47;
         let k_0837ce1ab5 = h_daba540661;
         let k_083ea53694 = h_3e7d0c87a8;
+        let k_086506ebc2 = h_05cc097735;
         let h_9aa765f4b5 = ground_stiffness_a_left * h_80431401d9;
         let h_e87bf0910b = ground_stiffness_a_left * h_0664e7193c;
         let h_dd8d35eeb9 = h_9aa765f4b5 + h_e87bf0910b;
@@ -3308,7 +3290,6 @@ impl<T: Real> Prepared<T> {
         let k_135cd0a268 = h_defaf12507;
         let h_e2a5cf2cc2 = T::c(-0.16666666666666666) * h_04238f17a4;
         let k_137987ac7d = h_e2a5cf2cc2;
-        let k_13b79c9b56 = h_fc3e6c00ca;
         let h_95af5d52d8 = T::c(-0.16666666666666666) * h_61f84ddebb;
         let k_13e907f7b8 = h_95af5d52d8;
         let k_1401bf0fbd = pivot_z;
@@ -4220,8 +4201,8 @@ impl<T: Real> Prepared<T> {
         let k_60e5ca7a14 = h_07539831b3;
         let k_6102722d1e = h_730d63819f;
         let k_61577a5b32 = h_d11d730cc5;
-        let k_6192d64d62 = h_c53036643c;
         let k_61b0b2bddb = h_d11d730cc5;
+        let k_61f34f9216 = h_a4d1a10909;
         let k_620bc77618 = h_91531c1d4b;
         let k_6236d7cd82 = h_632dc6ff37;
         let k_627118de26 = h_bff48ea939;
@@ -4241,6 +4222,7 @@ impl<T: Real> Prepared<T> {
         let k_64d66b9fc0 = h_95af5d52d8;
         let k_64ded50da2 = h_2a77c5a555;
         let k_64df0ee413 = h_2ee35e1cc6;
+        let k_6504b5ed8b = h_c266dd4f69;
         let k_65121fd097 = h_518e221309;
         let k_653ce4bb38 = h_95af5d52d8;
         let k_6561b33afe = h_b603917a24;
@@ -4342,7 +4324,6 @@ impl<T: Real> Prepared<T> {
         let k_72b954ac0f = h_d11d730cc5;
         let k_72dc2bc3d2 = h_6e3ab8f168;
         let k_732b5cdb63 = h_3e7d0c87a8;
-        let k_734247c873 = h_f674d48aca;
         let k_7360160a0d = h_bff48ea939;
         let k_73ac3a3f0d = h_dff8589eca;
         let k_73d22a8316 = h_582e398b1c;
@@ -4634,7 +4615,6 @@ impl<T: Real> Prepared<T> {
         let h_d753e68a85 = h_4c7263c65d + h_9779da92d5;
         let h_cb0f252095 = h_54d6940b01 * h_d753e68a85;
         let k_9806a7ece3 = h_cb0f252095;
-        let k_9825a3fb21 = h_fc3e6c00ca;
         let k_98c9273b4b = h_6806489c03;
         let k_98f090558e = h_4865638e11;
         let h_63add0bba6 = h_1749f7ecef * h_6b344bca4f;
@@ -4655,7 +4635,6 @@ impl<T: Real> Prepared<T> {
         let k_9b310a2f9e = h_c70d7d8d8a;
         let k_9b3ec0787b = h_83b8a1ecd0;
         let k_9bc7cdf442 = h_fc70512e7e;
-        let k_9bfe2930b1 = h_0104f1ce72;
         let k_9c43e85a51 = h_6abd75a444;
         let h_f9051951c8 = T::c(0.08333333333333333) * h_547492b274;
         let k_9c58f905ed = h_f9051951c8;
@@ -4737,7 +4716,6 @@ impl<T: Real> Prepared<T> {
         let k_a991fedc05 = h_d11d730cc5;
         let k_a99ab59fd8 = h_c6d82288c0;
         let k_a9bccd20a4 = h_abbe452a97;
-        let k_a9d01eb85a = h_daba540661;
         let k_a9ee9fa49f = h_92ba099cbd;
         let k_a9f53044fc = h_2a77c5a555;
         let k_a9f8ea24f5 = h_d4f78c9940;
@@ -4748,7 +4726,6 @@ impl<T: Real> Prepared<T> {
         let k_aaba375db7 = h_0fe7073868;
         let k_aadf77a7b8 = h_e89400f551;
         let k_aae5de0977 = h_07539831b3;
-        let k_aaffb17acf = h_fc3e6c00ca;
         let h_c345d98e2f = T::c(0.5) * h_a8a4173369;
         let k_ab0c5d0f46 = h_c345d98e2f;
         let h_a0edc8be0c = h_f569a4b3a5 * ramp_mass_per_length;
@@ -4767,6 +4744,7 @@ impl<T: Real> Prepared<T> {
         let k_abbfb8197b = h_fa1e02dc56;
         let k_ac3adf910e = h_95383a5465;
         let k_ac44f88863 = h_2a77c5a555;
+        let k_acb6db2f44 = h_a4d1a10909;
         let k_acc13eb273 = h_09e604584b;
         let h_d05e6e9e09 = T::c(0.55) * h_6116794c7e;
         let k_ad936dd5e7 = h_d05e6e9e09;
@@ -4778,7 +4756,6 @@ impl<T: Real> Prepared<T> {
         let h_8d49987a91 = h_7bd940dc30 * h_9ab3d9ae70;
         let k_aeb2e152a8 = h_8d49987a91;
         let k_aec103c43b = h_496ba38878;
-        let k_aedd352399 = h_5043f15532;
         let k_aee6f74022 = h_66f3f53edd;
         let k_af1d95a6bd = h_30aedd7e67;
         let k_af30cf3696 = pivot_z;
@@ -4786,7 +4763,6 @@ impl<T: Real> Prepared<T> {
         let k_af76fe5423 = h_c5a50b79ea;
         let h_bd6402d872 = T::c(-0.16666666666666666) * h_547492b274;
         let k_af9bba298e = h_bd6402d872;
-        let k_afa8e57d6a = h_43bde59b47;
         let h_b7f77cc6d1 = h_2bbc748885 + h_b94a136e13;
         let h_f3a0352cd6 = T::c(0.5) * h_b7f77cc6d1;
         let k_afd4a32be8 = h_f3a0352cd6;
@@ -4890,6 +4866,7 @@ impl<T: Real> Prepared<T> {
         let k_badf058055 = h_10f7cac538;
         let h_5a2192fe7b = T::c(-0.08333333333333333) * h_61f84ddebb;
         let k_baff626aec = h_5a2192fe7b;
+        let k_bb36ffd1ba = h_dff8589eca;
         let h_6ba8a5b385 = h_4f59b373c5 * h_7bd940dc30;
         let k_bb3f0bfd73 = h_6ba8a5b385;
         let k_bb47046e22 = h_730d63819f;
@@ -4989,7 +4966,6 @@ impl<T: Real> Prepared<T> {
         let k_cab6997cc5 = h_c5a50b79ea;
         let k_cac95c7341 = h_387f31a67a;
         let k_cb053a657b = h_112149f8c0;
-        let k_cb30a52158 = h_fc3e6c00ca;
         let k_cb5099eb9d = h_f86299734c;
         let h_b9a1b5bada = h_838aafb3ce * turret_x;
         let k_cbb072aa35 = h_b9a1b5bada;
@@ -5034,7 +5010,6 @@ impl<T: Real> Prepared<T> {
         let k_d1ad2e6be1 = h_30aedd7e67;
         let k_d211c79ab6 = h_1fee1cc90a;
         let k_d213cca859 = h_dd8d35eeb9;
-        let k_d22320afb0 = h_0104f1ce72;
         let k_d26a3ef2e6 = h_2a77c5a555;
         let k_d2a0e80843 = h_c94d981927;
         let k_d2b0b01b86 = h_751f0db203;
@@ -5088,7 +5063,6 @@ impl<T: Real> Prepared<T> {
         let k_d86d8e1b94 = h_7701b6d90c;
         let k_d8c58ed133 = h_70261b61fc;
         let k_d8d7e8618f = h_bbbecf19a1;
-        let k_d90ad998e3 = h_fc3e6c00ca;
         let k_d949d3f2b4 = h_a090089864;
         let k_d9951ec35c = h_fc70512e7e;
         let k_d9ec38ee81 = h_97d1aee53b;
@@ -5101,6 +5075,7 @@ impl<T: Real> Prepared<T> {
         let k_db0c38052d = h_dce209468f;
         let h_b05a1ed49b = h_6b344bca4f * turret_mass;
         let k_db2075f090 = h_b05a1ed49b;
+        let k_db28baacbb = h_daba540661;
         let k_db7b72c21a = h_1c0eb6a959;
         let k_dbb47d11cb = h_fa01ac8fd1;
         let k_dbb8a84599 = ground_damping_a_left;
@@ -5179,7 +5154,6 @@ impl<T: Real> Prepared<T> {
         let k_e62889e57c = h_2301d60e2f;
         let k_e65d20aa73 = h_9881866fbd;
         let k_e6a2006d3a = h_30aedd7e67;
-        let k_e6dc27215d = h_daba540661;
         let k_e6de8be0db = h_99c7328a87;
         let k_e6eedf9294 = h_2ea9e0e5f3;
         let k_e7077eabc4 = h_1749f7ecef;
@@ -5380,7 +5354,6 @@ impl<T: Real> Prepared<T> {
         let k_fc67a55f27 = h_36cba5ea0e;
         let k_fc7a3d8807 = h_5043f15532;
         let k_fcfb1d7823 = h_5c238181b0;
-        let k_fd580f63ab = h_36be9d3df0;
         let k_fd9d96abc6 = h_d90b213757;
         let k_fdb3eb3897 = h_9881866fbd;
         let k_fdb850d962 = h_be8cc2cc3b;
@@ -5442,18 +5415,15 @@ impl<T: Real> Prepared<T> {
             ground_damping_d_left,
             ground_stiffness_d_right,
             ground_damping_d_right,
-            h_1140a219b9,
             h_44443e08cb,
-            h_461ef910d2,
             h_49b46ad9fa,
+            h_5e59e602ba,
             h_6d4cce8fe2,
             h_7f7b7fb0ba,
-            h_898f4e8ed0,
             h_96bc031560,
             h_a2444f2afc,
             h_aaadf66579,
             h_d4b11aac55,
-            h_dd7c6e3c4a,
             h_dff0a30b23,
             h_ea1fb527ac,
             h_ed0348963e,
@@ -5506,10 +5476,10 @@ impl<T: Real> Prepared<T> {
             k_0758dd5511,
             k_078b5aebb8,
             k_07ac312844,
-            k_082c8586bf,
             k_0837cb1ab5,
             k_0837ce1ab5,
             k_083ea53694,
+            k_086506ebc2,
             k_086a69a91d,
             k_0892c63a17,
             k_08aff70f53,
@@ -5574,7 +5544,6 @@ impl<T: Real> Prepared<T> {
             k_128da0abbd,
             k_135cd0a268,
             k_137987ac7d,
-            k_13b79c9b56,
             k_13e907f7b8,
             k_1401bf0fbd,
             k_1473ea3476,
@@ -6030,8 +5999,8 @@ impl<T: Real> Prepared<T> {
             k_60e5ca7a14,
             k_6102722d1e,
             k_61577a5b32,
-            k_6192d64d62,
             k_61b0b2bddb,
+            k_61f34f9216,
             k_620bc77618,
             k_6236d7cd82,
             k_627118de26,
@@ -6046,6 +6015,7 @@ impl<T: Real> Prepared<T> {
             k_64d66b9fc0,
             k_64ded50da2,
             k_64df0ee413,
+            k_6504b5ed8b,
             k_65121fd097,
             k_653ce4bb38,
             k_6561b33afe,
@@ -6119,7 +6089,6 @@ impl<T: Real> Prepared<T> {
             k_72b954ac0f,
             k_72dc2bc3d2,
             k_732b5cdb63,
-            k_734247c873,
             k_7360160a0d,
             k_73ac3a3f0d,
             k_73d22a8316,
@@ -6332,7 +6301,6 @@ impl<T: Real> Prepared<T> {
             k_97e912bfaf,
             k_97fb071100,
             k_9806a7ece3,
-            k_9825a3fb21,
             k_98c9273b4b,
             k_98f090558e,
             k_997564d8f1,
@@ -6349,7 +6317,6 @@ impl<T: Real> Prepared<T> {
             k_9b310a2f9e,
             k_9b3ec0787b,
             k_9bc7cdf442,
-            k_9bfe2930b1,
             k_9c43e85a51,
             k_9c58f905ed,
             k_9c5f18deda,
@@ -6424,7 +6391,6 @@ impl<T: Real> Prepared<T> {
             k_a991fedc05,
             k_a99ab59fd8,
             k_a9bccd20a4,
-            k_a9d01eb85a,
             k_a9ee9fa49f,
             k_a9f53044fc,
             k_a9f8ea24f5,
@@ -6434,7 +6400,6 @@ impl<T: Real> Prepared<T> {
             k_aaba375db7,
             k_aadf77a7b8,
             k_aae5de0977,
-            k_aaffb17acf,
             k_ab0c5d0f46,
             k_ab0e6f69d6,
             k_ab5a3a306e,
@@ -6446,6 +6411,7 @@ impl<T: Real> Prepared<T> {
             k_abbfb8197b,
             k_ac3adf910e,
             k_ac44f88863,
+            k_acb6db2f44,
             k_acc13eb273,
             k_ad936dd5e7,
             k_ad9c37352a,
@@ -6455,14 +6421,12 @@ impl<T: Real> Prepared<T> {
             k_ae8ee4740f,
             k_aeb2e152a8,
             k_aec103c43b,
-            k_aedd352399,
             k_aee6f74022,
             k_af1d95a6bd,
             k_af30cf3696,
             k_af5b98a28c,
             k_af76fe5423,
             k_af9bba298e,
-            k_afa8e57d6a,
             k_afd4a32be8,
             k_afebbf2bcb,
             k_affc9b96c0,
@@ -6527,6 +6491,7 @@ impl<T: Real> Prepared<T> {
             k_ba709b9694,
             k_badf058055,
             k_baff626aec,
+            k_bb36ffd1ba,
             k_bb3f0bfd73,
             k_bb47046e22,
             k_bbb3b64e48,
@@ -6601,7 +6566,6 @@ impl<T: Real> Prepared<T> {
             k_cab6997cc5,
             k_cac95c7341,
             k_cb053a657b,
-            k_cb30a52158,
             k_cb5099eb9d,
             k_cbb072aa35,
             k_cbba01ea6d,
@@ -6640,7 +6604,6 @@ impl<T: Real> Prepared<T> {
             k_d1ad2e6be1,
             k_d211c79ab6,
             k_d213cca859,
-            k_d22320afb0,
             k_d26a3ef2e6,
             k_d2a0e80843,
             k_d2b0b01b86,
@@ -6683,7 +6646,6 @@ impl<T: Real> Prepared<T> {
             k_d86d8e1b94,
             k_d8c58ed133,
             k_d8d7e8618f,
-            k_d90ad998e3,
             k_d949d3f2b4,
             k_d9951ec35c,
             k_d9ec38ee81,
@@ -6693,6 +6655,7 @@ impl<T: Real> Prepared<T> {
             k_dab7019eab,
             k_db0c38052d,
             k_db2075f090,
+            k_db28baacbb,
             k_db7b72c21a,
             k_dbb47d11cb,
             k_dbb8a84599,
@@ -6757,7 +6720,6 @@ impl<T: Real> Prepared<T> {
             k_e62889e57c,
             k_e65d20aa73,
             k_e6a2006d3a,
-            k_e6dc27215d,
             k_e6de8be0db,
             k_e6eedf9294,
             k_e7077eabc4,
@@ -6898,7 +6860,6 @@ impl<T: Real> Prepared<T> {
             k_fc67a55f27,
             k_fc7a3d8807,
             k_fcfb1d7823,
-            k_fd580f63ab,
             k_fd9d96abc6,
             k_fdb3eb3897,
             k_fdb850d962,
@@ -6951,7 +6912,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of yaw)
 ///- `26`: f[5] (equation of zeta1)
 ///
-///Total ops: 635 per call (568 hoisted to `Prepared::new`; 5102 in the expression trees before elimination).
+///Total ops: 611 per call (578 hoisted to `Prepared::new`; 4977 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6992,37 +6953,37 @@ pub fn dynamics<T: Real>(
     let t_ed057cd523 = pre.k_d211c79ab6 * t_d9fed1c1ea;
     let t_f4c35b1088 = t_1210ed1d4b + t_ed057cd523;
     let t_08d06ae483 = pre.k_b30fa07b08 * roll;
-    let t_5dae29fdb9 = pre.h_dff0a30b23 * xi3;
-    let t_d57d1ffa6a = pre.k_0eb6799831 + t_5dae29fdb9;
-    let t_355591a36d = t_609dea5a76 * t_d57d1ffa6a;
-    let t_285df59b28 = pre.k_bc0b12be1a * xi3;
-    let t_45e2722a94 = pre.h_1140a219b9 + t_285df59b28;
-    let t_3d34470fe3 = t_45e2722a94 * t_8693a5ec29;
-    let t_1635243af2 = t_8693a5ec29 * xi3 * yaw;
-    let t_7c3c96dc19 = roll * t_609dea5a76 * xi3;
-    let t_f55107df42 = t_1635243af2 + t_7c3c96dc19;
-    let t_c76050d0e4 = (-t_f55107df42) * (-t_f55107df42);
-    let t_490acdcf5f = pre.k_dcda33d7e6 * t_c76050d0e4;
-    let t_f3340962e1 = xi3 * xi3;
-    let t_8bbbbb46de = pre.k_7b22dced88 * t_f3340962e1;
     let t_15125499a2 = (-t_609dea5a76) * yaw;
     let t_6466ba2957 = roll * t_8693a5ec29;
     let t_f8de43b168 = t_15125499a2 + t_6466ba2957;
-    let t_5e58677f3a = pre.k_f012cb5875 * t_f8de43b168;
-    let t_ee891c93e5 = pre.k_b8020f98ff * (-t_f55107df42);
-    let t_a4ea73d234 = t_5e58677f3a + t_ee891c93e5;
-    let t_aa4f9ec017 = t_a4ea73d234 * t_f8de43b168;
-    let t_16fc192577 = pre.h_fa4f7316bd + t_355591a36d + t_3d34470fe3 + t_490acdcf5f
-        + t_8bbbbb46de + t_aa4f9ec017;
-    let t_4c472ccb69 = pre.h_461ef910d2 * t_8693a5ec29;
-    let t_8b0265dc19 = pre.k_90b36d5eee * t_609dea5a76;
-    let t_1a840a0230 = pre.k_d45aa098f4 * t_f8de43b168;
-    let t_80d044860f = pre.k_8bc02630bd * (-t_f55107df42);
-    let t_6ca00702e2 = t_1a840a0230 + t_80d044860f;
+    let t_309b218024 = t_f8de43b168 * t_f8de43b168;
+    let t_0b5c23f0f6 = pre.k_f012cb5875 * t_309b218024;
+    let t_5dae29fdb9 = pre.h_dff0a30b23 * xi3;
+    let t_d57d1ffa6a = pre.k_0eb6799831 + t_5dae29fdb9;
+    let t_355591a36d = t_609dea5a76 * t_d57d1ffa6a;
+    let t_b47f2d1256 = pre.k_57ee5b4902 * t_8693a5ec29;
+    let t_46c3f53d56 = pre.k_61f34f9216 * t_b47f2d1256;
+    let t_1b3ce4a1b5 = pre.k_bc0b12be1a * t_8693a5ec29;
+    let t_5f1a4319a3 = pre.k_7b22dced88 * xi3;
+    let t_20b6b8a0cb = t_1b3ce4a1b5 + t_5f1a4319a3;
+    let t_a689e177bf = t_20b6b8a0cb * xi3;
+    let t_1635243af2 = t_8693a5ec29 * xi3 * yaw;
+    let t_7c3c96dc19 = roll * t_609dea5a76 * xi3;
+    let t_f55107df42 = t_1635243af2 + t_7c3c96dc19;
+    let t_9dd843f37c = pre.k_b8020f98ff * t_f8de43b168;
+    let t_bd5a0bb754 = pre.k_dcda33d7e6 * (-t_f55107df42);
+    let t_d382e46095 = t_9dd843f37c + t_bd5a0bb754;
+    let t_e280c23a5c = (-t_f55107df42) * t_d382e46095;
+    let t_b260b87ea7 = pre.h_fa4f7316bd + t_0b5c23f0f6 + t_355591a36d + t_46c3f53d56
+        + t_a689e177bf + t_e280c23a5c;
     let t_3d65a07d36 = t_609dea5a76 * yaw;
     let t_9e776ebe40 = t_3d65a07d36 - t_6466ba2957;
-    let t_913b09fb84 = t_6ca00702e2 * t_9e776ebe40;
-    let t_3ee563ce9f = pre.k_fdb3eb3897 + t_4c472ccb69 + t_8b0265dc19 + t_913b09fb84;
+    let t_052d07a503 = pre.k_d45aa098f4 * t_9e776ebe40 * t_f8de43b168;
+    let t_34d0784d54 = pre.k_db28baacbb * t_b47f2d1256;
+    let t_8b0265dc19 = pre.k_90b36d5eee * t_609dea5a76;
+    let t_b213c7a30b = pre.k_8bc02630bd * (-t_f55107df42) * t_9e776ebe40;
+    let t_67d003222c = pre.k_fdb3eb3897 + t_052d07a503 + t_34d0784d54 + t_8b0265dc19
+        + t_b213c7a30b;
     let t_00bd069e32 = pre.k_cde084462d * yaw;
     let t_4a025ad949 = pre.k_863a7666ec * (-t_f55107df42);
     let t_6412eb5c5c = pre.k_8b2088d4ab * t_f8de43b168;
@@ -7033,120 +6994,103 @@ pub fn dynamics<T: Real>(
     let t_1f92f5b227 = t_4a025ad949 + t_6412eb5c5c + t_7bf096ea15;
     let t_0f044c176a = t_1f92f5b227 * t_609dea5a76;
     let t_20c1df9af9 = pre.k_967607550c * (-t_f55107df42);
-    let t_4d3160118b = pre.h_6d4cce8fe2 * zeta1;
-    let t_4dd81ae731 = pre.k_327f62d76e * zeta1;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
     let t_2691dec9d8 = pre.k_ba709b9694 * t_f8de43b168;
     let t_7d362750df = pre.k_8b2847d5b3 * (-t_f55107df42);
     let t_e17708ccff = t_2691dec9d8 + t_7d362750df;
-    let t_b02b03e680 = t_e17708ccff * xi3;
+    let t_226e544c6c = t_99b81271ca * t_e17708ccff;
+    let t_4d3160118b = pre.h_6d4cce8fe2 * zeta1;
+    let t_4dd81ae731 = pre.k_327f62d76e * zeta1;
     let t_c9cd907964 = pre.k_976a4bc291 * t_23018eee84;
-    let t_5035e379d8 = t_4dd81ae731 + t_b02b03e680 + t_c9cd907964;
-    let t_93782daac2 = t_5035e379d8 * t_8693a5ec29;
+    let t_02f843a965 = t_4dd81ae731 + t_c9cd907964;
+    let t_9413e83ec7 = t_02f843a965 * t_8693a5ec29;
     let t_9590f0ecdd = pre.k_cd816a5291 * t_f8de43b168;
     let t_da585e9f13 = pre.h_7f7b7fb0ba * t_23018eee84;
-    let t_f49bba4369 = pre.k_c7397c1852 + t_00bd069e32 + t_0f044c176a + t_20c1df9af9
-        + t_4d3160118b + t_93782daac2 + t_9590f0ecdd + t_da585e9f13;
+    let t_a6ebb1483a = pre.k_c7397c1852 + t_00bd069e32 + t_0f044c176a + t_20c1df9af9
+        + t_226e544c6c + t_4d3160118b + t_9413e83ec7 + t_9590f0ecdd + t_da585e9f13;
     let t_0f14a38aef = pre.h_49b46ad9fa * t_d9fed1c1ea;
-    let t_17b379699a = pre.k_882e8991a9 * xi3 * zeta1;
-    let t_42d8f88d22 = pre.k_a8cc3e524d * t_f8de43b168;
-    let t_484ecc8b97 = pre.k_afa8e57d6a * t_d9fed1c1ea;
-    let t_942fcd4a1d = pre.k_7a5e76fba3 * (-t_f55107df42);
-    let t_4cde95011a = t_17b379699a + t_42d8f88d22 + t_484ecc8b97 + t_942fcd4a1d;
-    let t_178e754817 = t_4cde95011a * t_8693a5ec29;
-    let t_9acc10dbe0 = pre.k_aedd352399 * t_f8de43b168;
-    let t_f3e5c7f8a5 = pre.k_082c8586bf * (-t_f55107df42);
-    let t_d8c1cd200f = t_9acc10dbe0 + t_f3e5c7f8a5;
-    let t_1db0ce008c = pre.k_80a1c06539 * t_d8c1cd200f;
-    let t_3fd89575fe = pre.k_93ef380006 * roll;
     let t_1200e71b3c = pre.k_16b5bb50fc * zeta1;
     let t_0dcdcebf19 = pre.k_d1ad2e6be1 * (-t_f55107df42);
-    let t_9f0cb357ca = pre.k_e6dc27215d * t_d9fed1c1ea;
     let t_ff59acc524 = pre.k_7f7593f9b6 * t_f8de43b168;
-    let t_79a72859b2 = t_0dcdcebf19 + t_9f0cb357ca + t_ff59acc524;
-    let t_5555c46155 = t_79a72859b2 * xi3;
-    let t_0a5b27d8ce = t_1200e71b3c + t_5555c46155;
-    let t_86a8fe24e1 = t_0a5b27d8ce * t_609dea5a76;
+    let t_252d14ee28 = t_0dcdcebf19 + t_ff59acc524;
+    let t_d209fb39ea = t_252d14ee28 * xi3;
+    let t_dc801e3567 = pre.k_6504b5ed8b * yaw;
+    let t_4cbaa48aac = t_1200e71b3c + t_d209fb39ea + t_dc801e3567;
+    let t_24d39916d1 = t_4cbaa48aac * t_609dea5a76;
+    let t_3fd89575fe = pre.k_93ef380006 * roll;
+    let t_42d8f88d22 = pre.k_a8cc3e524d * t_f8de43b168;
+    let t_942fcd4a1d = pre.k_7a5e76fba3 * (-t_f55107df42);
+    let t_c605856677 = t_42d8f88d22 + t_942fcd4a1d;
+    let t_5abc4cc5f4 = t_8693a5ec29 * t_c605856677;
     let t_9313759f3f = pre.k_10d9cc227e * zeta1;
-    let t_ae4f98fc3e = t_0f14a38aef + t_178e754817 + t_1db0ce008c + t_3fd89575fe
-        + t_86a8fe24e1 + t_9313759f3f;
+    let t_434fb22873 = pre.k_086506ebc2 * yaw;
+    let t_9fd89061e9 = pre.k_882e8991a9 * zeta1;
+    let t_53b7bbd12f = t_434fb22873 + t_9fd89061e9;
+    let t_fab3f03c1a = t_53b7bbd12f * t_99b81271ca;
+    let t_9019669c54 = t_0f14a38aef + t_24d39916d1 + t_3fd89575fe + t_5abc4cc5f4
+        + t_9313759f3f + t_fab3f03c1a;
     let t_31dc92db23 = pre.h_96bc031560 * roll;
-    let t_91d190fc37 = pre.k_9bfe2930b1 * t_f8de43b168;
-    let t_51f7edc22b = pre.k_13b79c9b56 * xi3 * yaw;
-    let t_a73b40f7ea = pre.k_fd580f63ab * roll;
-    let t_34640836b1 = t_51f7edc22b + t_a73b40f7ea;
-    let t_94867c6f59 = t_34640836b1 * t_8693a5ec29;
-    let t_8585b2a438 = pre.k_d22320afb0 * yaw;
-    let t_beb80f1cd6 = pre.k_d90ad998e3 * roll * xi3;
-    let t_f3469b47f5 = t_8585b2a438 + t_beb80f1cd6;
-    let t_9e80b36ebc = t_609dea5a76 * t_f3469b47f5;
     let t_d7a04ca450 = pre.k_a269088e11 * yaw;
-    let t_e332c333ae = pre.k_9825a3fb21 * (-t_f55107df42);
-    let t_68a87c7ad7 = t_31dc92db23 + t_91d190fc37 + t_94867c6f59 + t_9e80b36ebc
-        + t_d7a04ca450 + t_e332c333ae;
+    let t_432667c35d = t_31dc92db23 + t_d7a04ca450;
     let t_bb59edb559 = t_9e776ebe40 * t_9e776ebe40;
     let t_5d1e4d2bdf = pre.k_65cafa59e2 * t_bb59edb559;
     let t_1e861767c7 = pre.k_148e07b072 + t_5d1e4d2bdf;
+    let t_3c25b7c982 = pre.k_158c57d52f * t_9e776ebe40;
     let t_4996a46fed = pre.k_198d08370b * zeta1;
     let t_61111db5bf = pre.k_3068fabefc * t_23018eee84;
     let t_008a34f38e = t_4996a46fed + t_61111db5bf;
     let t_4d52376bca = t_008a34f38e * t_8693a5ec29;
+    let t_9e6e9161f9 = pre.k_0410541983 * t_99b81271ca * t_9e776ebe40;
     let t_b8d5efb4c7 = pre.k_2a8352e106 * t_609dea5a76 * t_9e776ebe40;
-    let t_99b81271ca = t_8693a5ec29 * xi3;
-    let t_bef4bccaf0 = pre.k_0410541983 * t_99b81271ca;
-    let t_33b70ba66c = pre.k_158c57d52f + t_bef4bccaf0;
-    let t_efb56f77a6 = t_33b70ba66c * t_9e776ebe40;
-    let t_89694d85fd = t_4d52376bca + t_b8d5efb4c7 + t_efb56f77a6;
-    let t_b3b233db8a = pre.k_0006f61f83 * t_8693a5ec29;
-    let t_244b0e3a57 = pre.h_dd7c6e3c4a + t_b3b233db8a;
-    let t_0c27590c99 = t_244b0e3a57 * t_9e776ebe40;
+    let t_34261c2d44 = t_3c25b7c982 + t_4d52376bca + t_9e6e9161f9 + t_b8d5efb4c7;
+    let t_507fa68712 = pre.k_bb36ffd1ba * yaw;
     let t_dfb4a49e55 = pre.k_411ea07466 * t_9e776ebe40 * xi3;
     let t_ff211f1ec7 = pre.k_84d6f530cf * zeta1;
-    let t_9f0ebe3003 = t_dfb4a49e55 + t_ff211f1ec7;
-    let t_6f086da067 = t_609dea5a76 * t_9f0ebe3003;
-    let t_b1dab04578 = pre.k_a9d01eb85a * t_8693a5ec29 * t_d9fed1c1ea;
-    let t_3f0bb07e5c = t_0c27590c99 + t_6f086da067 + t_b1dab04578;
-    let t_033110b437 = pre.k_734247c873 * t_609dea5a76 * yaw;
-    let t_7cd70d0751 = pre.k_cb30a52158 * roll * t_8693a5ec29;
-    let t_dde593a103 = pre.k_aaffb17acf * t_9e776ebe40;
-    let t_2369d661d4 = t_033110b437 + t_7cd70d0751 + t_dde593a103;
+    let t_b5ddbed3b0 = t_507fa68712 + t_dfb4a49e55 + t_ff211f1ec7;
+    let t_a02e402914 = t_609dea5a76 * t_b5ddbed3b0;
+    let t_cc790ef541 = pre.k_0006f61f83 * t_8693a5ec29 * t_9e776ebe40;
+    let t_d1e340aabb = t_a02e402914 + t_cc790ef541;
     let t_bca64a6933 = pre.k_265befa7be * yaw;
     let t_59be7bde01 = pre.k_aeb2e152a8 + t_bca64a6933;
     let t_0daeb2a304 = t_59be7bde01 * yaw;
     let t_da139a52fe = t_23018eee84 * t_23018eee84;
     let t_60205bbaf8 = pre.k_f3c81a04fc * t_da139a52fe;
-    let t_7c4c3fe8a2 = pre.k_bebd7678d5 * t_f3340962e1;
-    let t_8a2272c474 = pre.k_16daef1b0c * t_99b81271ca;
     let t_5461d78f23 = pre.k_4e6733c6fa * t_99b81271ca;
+    let t_f3340962e1 = xi3 * xi3;
     let t_d3d04aa47d = pre.k_0af8be3f88 * t_f3340962e1;
     let t_16c8b2c410 = pre.k_fb748f000d + t_d3d04aa47d;
     let t_60dbd69298 = t_16c8b2c410 * t_609dea5a76;
     let t_0e4395799f = pre.k_c84e194c4e + t_5461d78f23 + t_60dbd69298;
     let t_b84acff6cc = t_0e4395799f * t_609dea5a76;
+    let t_86475b3973 = pre.k_16daef1b0c * t_8693a5ec29;
+    let t_c1324f069c = pre.k_bebd7678d5 * xi3;
+    let t_3119448a5e = t_86475b3973 + t_c1324f069c;
+    let t_d6d3cc2363 = t_3119448a5e * xi3;
     let t_9c1dcf301a = pre.k_39266f8ab3 * zeta1;
     let t_c8900949cd = pre.k_0d7bf74700 * t_23018eee84;
     let t_96d8c63048 = t_9c1dcf301a + t_c8900949cd;
     let t_f17b1a85bb = t_96d8c63048 * zeta1;
-    let t_eb8ff6f6a7 = pre.k_5f7797dc83 + t_0daeb2a304 + t_60205bbaf8 + t_7c4c3fe8a2
-        + t_8a2272c474 + t_b84acff6cc + t_f17b1a85bb;
+    let t_a053c91d49 = pre.k_5f7797dc83 + t_0daeb2a304 + t_60205bbaf8 + t_b84acff6cc
+        + t_d6d3cc2363 + t_f17b1a85bb;
     let t_14c7219dfc = pre.k_1d1bc5aeda * yaw;
     let t_65ccdb3546 = pre.k_beffc258e9 + t_14c7219dfc;
     let t_123d689a26 = roll * t_65ccdb3546;
-    let t_7fb03a0c0c = pre.k_78b5586dba * t_f3340962e1;
-    let t_0b3fb3eb83 = pre.k_ad9c37352a + t_7fb03a0c0c;
-    let t_1c2ef59212 = t_0b3fb3eb83 * t_8693a5ec29;
-    let t_55d4e5efbc = pre.k_a21b818e95 * xi3;
-    let t_6034504d7d = pre.k_7fc9926a39 * t_144ef0724e;
-    let t_43282517aa = pre.h_ed0348963e + t_1c2ef59212 + t_55d4e5efbc + t_6034504d7d;
-    let t_1c35f5f671 = t_43282517aa * t_609dea5a76;
-    let t_f7c47b8eab = pre.k_80a1c06539 * xi3;
-    let t_b01081dd4e = pre.k_30cf2a94ca * t_f7c47b8eab;
-    let t_20ce402a58 = pre.k_8a33312af7 + t_b01081dd4e;
-    let t_28d0b38506 = t_20ce402a58 * t_8693a5ec29;
-    let t_5e1f135a1c = pre.k_dc8c69b7ed * xi3;
+    let t_1aa736a9e2 = pre.k_8a33312af7 * t_8693a5ec29;
     let t_7af4c21979 = pre.k_bf1fb06411 * t_d9fed1c1ea * zeta1;
     let t_9eeb929162 = pre.k_e8f334a997 * t_23018eee84 * t_d9fed1c1ea;
-    let t_93accb9abf = pre.h_a2444f2afc + t_123d689a26 + t_1c35f5f671 + t_28d0b38506
-        + t_5e1f135a1c + t_7af4c21979 + t_9eeb929162;
+    let t_039ff86a4d = pre.k_ad9c37352a * t_8693a5ec29;
+    let t_6034504d7d = pre.k_7fc9926a39 * t_144ef0724e;
+    let t_58c08e14f6 = pre.k_78b5586dba * t_99b81271ca;
+    let t_4a570798a7 = pre.k_a21b818e95 + t_58c08e14f6;
+    let t_72cafeabed = t_4a570798a7 * xi3;
+    let t_e12ea41c2a = pre.h_ed0348963e + t_039ff86a4d + t_6034504d7d + t_72cafeabed;
+    let t_a58d4b936c = t_609dea5a76 * t_e12ea41c2a;
+    let t_28d299b0ba = pre.k_80a1c06539 * t_8693a5ec29;
+    let t_d4d7debc19 = pre.k_30cf2a94ca * t_28d299b0ba;
+    let t_69171721e9 = pre.k_dc8c69b7ed + t_d4d7debc19;
+    let t_a8edd23604 = t_69171721e9 * xi3;
+    let t_b35362dc91 = pre.h_a2444f2afc + t_123d689a26 + t_1aa736a9e2 + t_7af4c21979
+        + t_9eeb929162 + t_a58d4b936c + t_a8edd23604;
     let t_0c2932af8b = pre.k_e1face43c3 * t_99b81271ca;
     let t_3b50d8fb69 = pre.k_09317192f2 * zeta1;
     let t_8f1d7ec91f = pre.k_2a5ba57bf6 * t_23018eee84;
@@ -7158,18 +7102,19 @@ pub fn dynamics<T: Real>(
     let t_08904fed64 = pre.k_832669059f * t_9a179bc952;
     let t_5adcde80df = roll * roll;
     let t_269d24b72e = pre.k_601d658985 * t_5adcde80df;
-    let t_3342f89534 = pre.h_898f4e8ed0 * t_8693a5ec29;
+    let t_460e8176e3 = pre.k_acb6db2f44 * t_28d299b0ba;
+    let t_0505a328bc = pre.k_137987ac7d * t_8693a5ec29;
+    let t_c82f73366f = pre.h_5e59e602ba + t_0505a328bc;
+    let t_c8d5d67125 = t_c82f73366f * xi3;
     let t_9957cbbb20 = pre.k_e6a2006d3a * t_f3340962e1;
     let t_18de62e97f = pre.k_cbe7dedc1e + t_9957cbbb20;
     let t_ddd79f0193 = t_18de62e97f * t_609dea5a76;
-    let t_e1c8b55f86 = pre.k_6192d64d62 * t_f7c47b8eab;
-    let t_f84c2def36 = pre.k_137987ac7d * t_99b81271ca;
-    let t_934a838b49 = t_ddd79f0193 + t_e1c8b55f86 + t_f84c2def36;
-    let t_b902393f10 = t_609dea5a76 * t_934a838b49;
+    let t_8a1d695f21 = t_c8d5d67125 + t_ddd79f0193;
+    let t_79d6faf747 = t_609dea5a76 * t_8a1d695f21;
     let t_9b6162a81b = t_d9fed1c1ea * t_d9fed1c1ea;
     let t_f4361710db = pre.k_89e7486cbf * t_9b6162a81b;
-    let t_2ed860a806 = pre.h_44443e08cb + t_08904fed64 + t_269d24b72e + t_3342f89534
-        + t_b902393f10 + t_f4361710db;
+    let t_9c31714a86 = pre.h_44443e08cb + t_08904fed64 + t_269d24b72e + t_460e8176e3
+        + t_79d6faf747 + t_f4361710db;
     let t_20499eeb46 = pre.k_2376346169 * yaw * zeta1;
     let t_8b5af1f274 = pre.k_0dc29e2dd7 * t_8693a5ec29;
     let t_a97ac66dc6 = pre.k_728d62a430 * t_144ef0724e;
@@ -7245,6 +7190,20 @@ pub fn dynamics<T: Real>(
     let t_51f67535a9 = pre.k_dfbe24f3b4 + t_245e749961 + t_36d8a56e5e + t_87da6d4dd3
         + t_8c13f93abc + t_ba5a0116ee;
     let t_28c53e465f = droll * t_51f67535a9;
+    let t_97a06e3dea = t_4169bae1ff * (-t_609dea5a76) * xi3;
+    let t_43fda7884d = dxi1 * t_8693a5ec29;
+    let t_c2bce0e6ff = T::c(-2.0) * dxi3;
+    let t_99929d5d69 = t_43fda7884d * t_c2bce0e6ff;
+    let t_7ef0c7c229 = t_97a06e3dea + t_99929d5d69;
+    let t_62237730c4 = pre.k_4a8fdabe75 * t_7ef0c7c229;
+    let t_8f0385cd83 = dyaw * dzeta1;
+    let t_82ca222799 = pre.k_f16a5c10ad * t_8f0385cd83;
+    let t_ebf5711ebf = pre.k_cf2fc61e5a * t_8480f2e73e;
+    let t_b66d2c0e45 = t_62237730c4 + t_82ca222799 + t_ebf5711ebf;
+    let t_62adeba3a4 = t_8693a5ec29 * t_b66d2c0e45;
+    let t_944e95ca3e = pre.k_e6de8be0db * t_99b81271ca;
+    let t_eaf6839ebd = t_62adeba3a4 + t_944e95ca3e;
+    let t_2c392b16d0 = t_eaf6839ebd * xi3;
     let t_04a3c5e644 = dyaw * t_23ae1a48de;
     let t_8c1361d616 = droll * xi3;
     let t_9776fbc1e2 = dxi3 * roll;
@@ -7252,11 +7211,6 @@ pub fn dynamics<T: Real>(
     let t_6bf3e28fcb = T::c(-2.0) * dxi1 * t_6888bc6940;
     let t_13b6d21c0d = t_04a3c5e644 + t_6bf3e28fcb;
     let t_0fc1a014ce = t_13b6d21c0d * t_609dea5a76;
-    let t_97a06e3dea = t_4169bae1ff * (-t_609dea5a76) * xi3;
-    let t_43fda7884d = dxi1 * t_8693a5ec29;
-    let t_c2bce0e6ff = T::c(-2.0) * dxi3;
-    let t_99929d5d69 = t_43fda7884d * t_c2bce0e6ff;
-    let t_7ef0c7c229 = t_97a06e3dea + t_99929d5d69;
     let t_dc12e44ec1 = t_7ef0c7c229 * yaw;
     let t_24fba0dc66 = T::c(-2.0) * dyaw;
     let t_b6f10ce132 = t_24fba0dc66 * xi3;
@@ -7299,7 +7253,6 @@ pub fn dynamics<T: Real>(
     let t_c82942cf50 = t_1b03ca2a5f + t_a0f4dcccd2 + t_ce6348885a;
     let t_7b86d90b3c = contact_a_left * t_c82942cf50;
     let t_9267e3e1fc = dxi1 * pre.k_b93afd5c2c;
-    let t_8f0385cd83 = dyaw * dzeta1;
     let t_34253e400d = pre.k_9248ba2492 * t_8f0385cd83;
     let t_b0f1133b48 = pre.k_f91163e619 * t_8480f2e73e;
     let t_bebe292f51 = pre.k_ccc0ff7354 * t_7ef0c7c229;
@@ -7318,21 +7271,14 @@ pub fn dynamics<T: Real>(
     let t_b835a90ca0 = t_26bd3822d8 + t_6b1c2dfb81 + t_9b13b2f461;
     let t_74f8e21e37 = t_a473c607a5 + t_b835a90ca0;
     let t_bb33ea0a98 = t_609dea5a76 * t_74f8e21e37;
-    let t_62237730c4 = pre.k_4a8fdabe75 * t_7ef0c7c229;
-    let t_82ca222799 = pre.k_f16a5c10ad * t_8f0385cd83;
-    let t_ebf5711ebf = pre.k_cf2fc61e5a * t_8480f2e73e;
-    let t_b66d2c0e45 = t_62237730c4 + t_82ca222799 + t_ebf5711ebf;
-    let t_bb1956d09c = pre.k_e6de8be0db * xi3;
-    let t_b1a70c25cf = t_b66d2c0e45 + t_bb1956d09c;
-    let t_0092fac3d4 = t_b1a70c25cf * xi3;
     let t_d9ed46f88d = pre.k_9dedead025 * t_9a179bc952;
     let t_42ec6fe554 = pre.k_ad936dd5e7 * t_42fcaf401d;
     let t_4f8ac7216d = pre.k_43e70b22a2 * t_7935483ae8;
     let t_e1325c0c9a = pre.k_3109c12297 * t_b25e2fc3ff;
     let t_ecadc3450e = pre.k_68d791505e * t_1917c7cad0;
     let t_da3cb64283 = t_42ec6fe554 + t_4f8ac7216d + t_e1325c0c9a + t_ecadc3450e;
-    let t_11e4103077 = pre.k_20166b1629 + t_0092fac3d4 + t_d9ed46f88d + t_da3cb64283;
-    let t_d24ca1c384 = t_11e4103077 * t_8693a5ec29;
+    let t_05c0121cb9 = pre.k_20166b1629 + t_d9ed46f88d + t_da3cb64283;
+    let t_c73a12540d = t_05c0121cb9 * t_8693a5ec29;
     let t_2f5b63c561 = contact_d_right * pre.k_67e7aff4a3;
     let t_b92272a837 = contact_d_left * pre.k_a1c48cc18c;
     let t_cd3e34d747 = contact_a_left * pre.k_de27187b8e;
@@ -7352,9 +7298,9 @@ pub fn dynamics<T: Real>(
     let t_27ce856928 = pre.k_ce14e2a217 + t_224b22bd5e + t_6cd7b2ab3c + t_ca551cb46d
         + t_cf208cc8ea;
     let t_f3091417b2 = t_27ce856928 * xi1;
-    let t_374db3b453 = pre.k_e5eb0af87c + t_28c53e465f + t_609238d5f8 + t_79d9d77191
-        + t_7b86d90b3c + t_9267e3e1fc + t_ba346e2796 + t_bb33ea0a98 + t_d24ca1c384
-        + t_de1828035e + t_e67bcbc921 + t_f3091417b2 - t_c28c1a7444;
+    let t_0b9b75f19a = pre.k_e5eb0af87c + t_28c53e465f + t_2c392b16d0 + t_609238d5f8
+        + t_79d9d77191 + t_7b86d90b3c + t_9267e3e1fc + t_ba346e2796 + t_bb33ea0a98
+        + t_c73a12540d + t_de1828035e + t_e67bcbc921 + t_f3091417b2 - t_c28c1a7444;
     let t_0f98e77ace = pre.k_5bca342ef8 - t_d6e2b4a2cc;
     let t_095f81fd26 = t_0f98e77ace * t_8693a5ec29;
     let t_1a3341da0a = -(t_32755a2cef * t_9e776ebe40);
@@ -7462,23 +7408,23 @@ pub fn dynamics<T: Real>(
         t_315a143beb,
         t_f4c35b1088,
         t_08d06ae483,
-        t_16fc192577,
-        t_3ee563ce9f,
-        t_f49bba4369,
-        t_ae4f98fc3e,
-        t_68a87c7ad7,
+        t_b260b87ea7,
+        t_67d003222c,
+        t_a6ebb1483a,
+        t_9019669c54,
+        t_432667c35d,
         t_1e861767c7,
-        t_89694d85fd,
-        t_3f0bb07e5c,
-        t_2369d661d4,
-        t_eb8ff6f6a7,
-        t_93accb9abf,
+        t_34261c2d44,
+        t_d1e340aabb,
+        T::c(0.0),
+        t_a053c91d49,
+        t_b35362dc91,
         t_d354c3666c,
-        t_2ed860a806,
+        t_9c31714a86,
         t_70c84f68d2,
         t_0714405220,
         t_c939da0e89,
-        t_374db3b453,
+        t_0b9b75f19a,
         t_f3fd9695e9,
         t_e26606199c,
         t_9ae5248477,

@@ -1651,7 +1651,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial_free_4.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 5323 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 5212 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1740,27 +1740,23 @@ pub struct Prepared<T> {
     pub h_060ecc5259: T,
     pub h_1140a219b9: T,
     pub h_117506d6fb: T,
-    pub h_19c3264990: T,
     pub h_1db2fcda6f: T,
     pub h_4536cdd936: T,
     pub h_4d42c120b4: T,
-    pub h_681f742784: T,
+    pub h_5905e6f35a: T,
     pub h_73de38caea: T,
     pub h_89ea1ce6da: T,
-    pub h_96ce16cf3c: T,
     pub h_a76fb9284a: T,
     pub h_aaadf66579: T,
     pub h_aee665fe08: T,
     pub h_c09d29916b: T,
     pub h_cd786b7d53: T,
     pub h_d450ae67ff: T,
-    pub h_d5e9dfb446: T,
     pub h_d6f2c94419: T,
     pub h_debe546213: T,
     pub h_dff0a30b23: T,
     pub h_ea1fb527ac: T,
     pub h_fa4f7316bd: T,
-    pub h_fd459dbde4: T,
     pub k_0001217f95: T,
     pub k_00070f2e64: T,
     pub k_00170753ea: T,
@@ -1796,7 +1792,6 @@ pub struct Prepared<T> {
     pub k_014e8f8c76: T,
     pub k_01503dd8fd: T,
     pub k_015914bdcf: T,
-    pub k_01605db95c: T,
     pub k_0165908837: T,
     pub k_016b17c484: T,
     pub k_01866c5bdb: T,
@@ -1804,7 +1799,6 @@ pub struct Prepared<T> {
     pub k_019b8862c1: T,
     pub k_01a4783abb: T,
     pub k_01befc25ab: T,
-    pub k_01c2065a0b: T,
     pub k_01c252c163: T,
     pub k_01f3ef6b21: T,
     pub k_01fbabb4f9: T,
@@ -1828,7 +1822,6 @@ pub struct Prepared<T> {
     pub k_02b5e04943: T,
     pub k_02d735f2e4: T,
     pub k_02dcc2fa99: T,
-    pub k_031729bfcb: T,
     pub k_03183d80a5: T,
     pub k_031e110afe: T,
     pub k_032574d636: T,
@@ -1889,7 +1882,6 @@ pub struct Prepared<T> {
     pub k_05ecc0b5dc: T,
     pub k_05f5b515a7: T,
     pub k_05f8574967: T,
-    pub k_060f72afde: T,
     pub k_0619431fe2: T,
     pub k_064f332638: T,
     pub k_066feab06d: T,
@@ -2001,7 +1993,6 @@ pub struct Prepared<T> {
     pub k_0aebaf86b2: T,
     pub k_0af23a9044: T,
     pub k_0b1130a750: T,
-    pub k_0b1e1c63fd: T,
     pub k_0b62654d74: T,
     pub k_0b66b3a656: T,
     pub k_0b9b4aca84: T,
@@ -2014,7 +2005,6 @@ pub struct Prepared<T> {
     pub k_0bb59620dd: T,
     pub k_0bb59720dd: T,
     pub k_0bd9ed8ac1: T,
-    pub k_0bdbcba1bf: T,
     pub k_0bebb2adf6: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c0f579269: T,
@@ -2041,7 +2031,6 @@ pub struct Prepared<T> {
     pub k_0cbb1dbd23: T,
     pub k_0cbb1ebd23: T,
     pub k_0cbb20bd23: T,
-    pub k_0cbc0ebee2: T,
     pub k_0cbdd3b132: T,
     pub k_0cbf9d1eea: T,
     pub k_0cc9c12e8c: T,
@@ -2068,7 +2057,6 @@ pub struct Prepared<T> {
     pub k_0e0ce38c53: T,
     pub k_0e1d288d80: T,
     pub k_0e37ba4686: T,
-    pub k_0e5257eb47: T,
     pub k_0e5bcb7d24: T,
     pub k_0e63324061: T,
     pub k_0e63334061: T,
@@ -2135,7 +2123,6 @@ pub struct Prepared<T> {
     pub k_118374bc64: T,
     pub k_119eb0e3bd: T,
     pub k_11a1a6c016: T,
-    pub k_11b5c3737d: T,
     pub k_11bb9f6fb7: T,
     pub k_11d55a9440: T,
     pub k_11d88e0130: T,
@@ -2186,7 +2173,6 @@ pub struct Prepared<T> {
     pub k_14d0878e9f: T,
     pub k_14dd0e77e6: T,
     pub k_14dfa484ea: T,
-    pub k_14e170caf1: T,
     pub k_14e2ba1d09: T,
     pub k_14e33d3228: T,
     pub k_14f8aa42e1: T,
@@ -2274,6 +2260,7 @@ pub struct Prepared<T> {
     pub k_18a379fd98: T,
     pub k_18aae02eb3: T,
     pub k_18c9141f96: T,
+    pub k_18e29784fb: T,
     pub k_1909896e12: T,
     pub k_191d0de7be: T,
     pub k_192813cb92: T,
@@ -2287,7 +2274,6 @@ pub struct Prepared<T> {
     pub k_197ad52e94: T,
     pub k_198266bbb6: T,
     pub k_199590c44c: T,
-    pub k_19b61ee0ed: T,
     pub k_19c14f116c: T,
     pub k_19c6a83237: T,
     pub k_19cabb4bc4: T,
@@ -2327,7 +2313,6 @@ pub struct Prepared<T> {
     pub k_1b715fd908: T,
     pub k_1b8a69419c: T,
     pub k_1b8fcd9ffa: T,
-    pub k_1b96ee3608: T,
     pub k_1baf87246a: T,
     pub k_1bbbe70a87: T,
     pub k_1bd48d3204: T,
@@ -2381,7 +2366,6 @@ pub struct Prepared<T> {
     pub k_1e068ca366: T,
     pub k_1e1cc2b370: T,
     pub k_1e3b73067e: T,
-    pub k_1e40248f63: T,
     pub k_1e539ebcf2: T,
     pub k_1e6c8d715d: T,
     pub k_1e756db331: T,
@@ -2543,7 +2527,6 @@ pub struct Prepared<T> {
     pub k_25aeb28550: T,
     pub k_25ba44e8ea: T,
     pub k_25c6b1fa07: T,
-    pub k_25c9756fbf: T,
     pub k_25cba7a05a: T,
     pub k_25d60b5114: T,
     pub k_25d6525e16: T,
@@ -2623,7 +2606,6 @@ pub struct Prepared<T> {
     pub k_282e0d39c0: T,
     pub k_282e0e39c0: T,
     pub k_283059e1fa: T,
-    pub k_2831892c35: T,
     pub k_284a918557: T,
     pub k_284b2c91b3: T,
     pub k_284c7bd1c7: T,
@@ -2682,7 +2664,6 @@ pub struct Prepared<T> {
     pub k_2b0a19427e: T,
     pub k_2b155cebce: T,
     pub k_2b294c52ce: T,
-    pub k_2b5393d938: T,
     pub k_2b80d84c3d: T,
     pub k_2b85d7a2d1: T,
     pub k_2b8af19c00: T,
@@ -2744,7 +2725,6 @@ pub struct Prepared<T> {
     pub k_2e6f224370: T,
     pub k_2e7db4c45a: T,
     pub k_2e9065f069: T,
-    pub k_2e9a9ef87f: T,
     pub k_2ea80be8c4: T,
     pub k_2eae130aaf: T,
     pub k_2eaed9516a: T,
@@ -2790,7 +2770,6 @@ pub struct Prepared<T> {
     pub k_312be4bdf9: T,
     pub k_313bb3fdb6: T,
     pub k_3156deef06: T,
-    pub k_315e72aef5: T,
     pub k_3168c60e00: T,
     pub k_316c901042: T,
     pub k_317dadbb3a: T,
@@ -2846,7 +2825,6 @@ pub struct Prepared<T> {
     pub k_3423a8b10f: T,
     pub k_3442d82aa0: T,
     pub k_344b141648: T,
-    pub k_3451698aba: T,
     pub k_34530786ba: T,
     pub k_345901a39d: T,
     pub k_3461195bf4: T,
@@ -2860,7 +2838,6 @@ pub struct Prepared<T> {
     pub k_34e79c16a2: T,
     pub k_34f4730cec: T,
     pub k_35104da636: T,
-    pub k_351131afc0: T,
     pub k_3513a42bec: T,
     pub k_352556f231: T,
     pub k_353ee226e2: T,
@@ -2874,7 +2851,6 @@ pub struct Prepared<T> {
     pub k_3584757b4f: T,
     pub k_35858f09f0: T,
     pub k_358960795f: T,
-    pub k_359c38ddd0: T,
     pub k_35ab0aceb7: T,
     pub k_35b36fbc0b: T,
     pub k_35bf8cb16d: T,
@@ -2888,7 +2864,6 @@ pub struct Prepared<T> {
     pub k_36483f3020: T,
     pub k_365645b525: T,
     pub k_365c29dd0e: T,
-    pub k_366be7414b: T,
     pub k_366d2373ca: T,
     pub k_367142f861: T,
     pub k_367d4a323f: T,
@@ -2960,7 +2935,7 @@ pub struct Prepared<T> {
     pub k_3a0bf918f9: T,
     pub k_3a103d2930: T,
     pub k_3a20479b0b: T,
-    pub k_3a2d485f5e: T,
+    pub k_3a260d7131: T,
     pub k_3a39c4e20f: T,
     pub k_3a548b3a9d: T,
     pub k_3a73681dde: T,
@@ -2993,7 +2968,6 @@ pub struct Prepared<T> {
     pub k_3bb7aba5a9: T,
     pub k_3bbf8353d6: T,
     pub k_3bc381a5fe: T,
-    pub k_3bde344c0a: T,
     pub k_3c070d6f4e: T,
     pub k_3c13ea5d87: T,
     pub k_3c246cd09b: T,
@@ -3050,7 +3024,6 @@ pub struct Prepared<T> {
     pub k_3e506e69b3: T,
     pub k_3e664fc4cf: T,
     pub k_3e7f3045f7: T,
-    pub k_3e82f066b3: T,
     pub k_3e93ce0e91: T,
     pub k_3eb89f192e: T,
     pub k_3edec4f6f9: T,
@@ -3070,7 +3043,6 @@ pub struct Prepared<T> {
     pub k_3f72709930: T,
     pub k_3f77b349c3: T,
     pub k_3f7d241076: T,
-    pub k_3f8655dafe: T,
     pub k_3fa483cbcf: T,
     pub k_3fc72b2655: T,
     pub k_3fc8dc6b22: T,
@@ -3132,7 +3104,6 @@ pub struct Prepared<T> {
     pub k_42b3dc943e: T,
     pub k_42bfc7392a: T,
     pub k_42d36137c3: T,
-    pub k_42d4d4fa92: T,
     pub k_42d8b0d752: T,
     pub k_42dae0536f: T,
     pub k_42e4cfaabf: T,
@@ -3143,7 +3114,6 @@ pub struct Prepared<T> {
     pub k_42fbcacc8c: T,
     pub k_42fc97457d: T,
     pub k_43021da686: T,
-    pub k_43118c71e6: T,
     pub k_432346373a: T,
     pub k_4327f78db0: T,
     pub k_434a523a53: T,
@@ -3171,9 +3141,7 @@ pub struct Prepared<T> {
     pub k_449ca49415: T,
     pub k_44bb49c21c: T,
     pub k_44d07b730e: T,
-    pub k_44da1364e1: T,
     pub k_44e28b71e2: T,
-    pub k_44e93b2768: T,
     pub k_44eae0ced0: T,
     pub k_44fe0b0697: T,
     pub k_4523ec5c57: T,
@@ -3205,7 +3173,6 @@ pub struct Prepared<T> {
     pub k_465d66f506: T,
     pub k_4666855ff4: T,
     pub k_46742f066f: T,
-    pub k_46745d7662: T,
     pub k_46802e363d: T,
     pub k_4686c6ce4a: T,
     pub k_46ae76f51c: T,
@@ -3318,8 +3285,6 @@ pub struct Prepared<T> {
     pub k_4c00beb676: T,
     pub k_4c054acfe5: T,
     pub k_4c1506d877: T,
-    pub k_4c3a277ba5: T,
-    pub k_4c50f0372d: T,
     pub k_4c5eadac5a: T,
     pub k_4c6845d337: T,
     pub k_4c957077f9: T,
@@ -3340,7 +3305,6 @@ pub struct Prepared<T> {
     pub k_4d500b9e6d: T,
     pub k_4d5260c526: T,
     pub k_4d5e9f9afa: T,
-    pub k_4d6c837867: T,
     pub k_4d81e861ea: T,
     pub k_4d820c1bc4: T,
     pub k_4d9e7ca03d: T,
@@ -3444,13 +3408,10 @@ pub struct Prepared<T> {
     pub k_521d5d4857: T,
     pub k_52264998cc: T,
     pub k_523f28b386: T,
-    pub k_5242f212fe: T,
     pub k_524c80b062: T,
-    pub k_525ecb3cd2: T,
     pub k_526b00e74d: T,
     pub k_526d323c86: T,
     pub k_5273863cbb: T,
-    pub k_527bdbef58: T,
     pub k_52a28a38e7: T,
     pub k_52a727a47b: T,
     pub k_52b0e4e5ba: T,
@@ -3558,10 +3519,10 @@ pub struct Prepared<T> {
     pub k_5827adeffb: T,
     pub k_582bf09d93: T,
     pub k_5838b632ea: T,
-    pub k_5838bed450: T,
     pub k_585bc22247: T,
     pub k_5860e72edc: T,
     pub k_587924bdf8: T,
+    pub k_587f87790c: T,
     pub k_5882c7c353: T,
     pub k_5884d96d6d: T,
     pub k_589813396a: T,
@@ -3573,7 +3534,6 @@ pub struct Prepared<T> {
     pub k_58de58c37f: T,
     pub k_58fbe08127: T,
     pub k_59037443f1: T,
-    pub k_59057b70f1: T,
     pub k_590df24c54: T,
     pub k_5915f83497: T,
     pub k_59191c32ff: T,
@@ -3605,7 +3565,6 @@ pub struct Prepared<T> {
     pub k_5a405722bc: T,
     pub k_5a405a22bc: T,
     pub k_5a4caae0f8: T,
-    pub k_5a6c73dfad: T,
     pub k_5a81461227: T,
     pub k_5a828b7146: T,
     pub k_5a878e1adb: T,
@@ -3697,14 +3656,12 @@ pub struct Prepared<T> {
     pub k_5e6fb11a00: T,
     pub k_5e839e3968: T,
     pub k_5e873fcb2d: T,
-    pub k_5e8f8c0b5d: T,
     pub k_5e917a091a: T,
     pub k_5ea51b88b0: T,
     pub k_5ec1126970: T,
     pub k_5edd6c1434: T,
     pub k_5ee903d891: T,
     pub k_5f00a78d74: T,
-    pub k_5f1170dd69: T,
     pub k_5f151f6df7: T,
     pub k_5f2274b1b5: T,
     pub k_5f2aec4d65: T,
@@ -3712,7 +3669,6 @@ pub struct Prepared<T> {
     pub k_5f4aa876e5: T,
     pub k_5f4aab76e5: T,
     pub k_5f5cd0a93a: T,
-    pub k_5f70213448: T,
     pub k_5f9170abb8: T,
     pub k_5f91bb349a: T,
     pub k_5face2a4f8: T,
@@ -3756,7 +3712,6 @@ pub struct Prepared<T> {
     pub k_6135fca62c: T,
     pub k_61577a5b32: T,
     pub k_6157c2a3e7: T,
-    pub k_615d51f0f0: T,
     pub k_616c22e2fc: T,
     pub k_6182981a7e: T,
     pub k_6191c971a6: T,
@@ -3812,7 +3767,6 @@ pub struct Prepared<T> {
     pub k_63f6c52227: T,
     pub k_63fd01cd5e: T,
     pub k_63fe9d5bd5: T,
-    pub k_6409c56395: T,
     pub k_640afd5cbe: T,
     pub k_642f9426b1: T,
     pub k_6431512996: T,
@@ -3875,7 +3829,6 @@ pub struct Prepared<T> {
     pub k_670375d1bb: T,
     pub k_671095504e: T,
     pub k_67142ac33d: T,
-    pub k_671f5cf89d: T,
     pub k_6725ac0538: T,
     pub k_6736d69731: T,
     pub k_6736d79731: T,
@@ -3886,7 +3839,6 @@ pub struct Prepared<T> {
     pub k_6798b78cf3: T,
     pub k_679b21231f: T,
     pub k_67cc5bc4e6: T,
-    pub k_67d376de82: T,
     pub k_67d4872c3a: T,
     pub k_67db667554: T,
     pub k_67e7aff4a3: T,
@@ -3936,7 +3888,6 @@ pub struct Prepared<T> {
     pub k_69df914115: T,
     pub k_69f7dcb99d: T,
     pub k_6a09de4456: T,
-    pub k_6a22b8c67c: T,
     pub k_6a321548ef: T,
     pub k_6a3590282c: T,
     pub k_6a46bc9374: T,
@@ -3996,7 +3947,6 @@ pub struct Prepared<T> {
     pub k_6c6e5c7dea: T,
     pub k_6c705dac5f: T,
     pub k_6c7193dde3: T,
-    pub k_6c89c95fbd: T,
     pub k_6c8dde8369: T,
     pub k_6c9d272228: T,
     pub k_6ca2028287: T,
@@ -4065,7 +4015,6 @@ pub struct Prepared<T> {
     pub k_70e832d9f2: T,
     pub k_70e833d9f2: T,
     pub k_70e834d9f2: T,
-    pub k_70f66c0b1f: T,
     pub k_710a5bf242: T,
     pub k_711295f7b2: T,
     pub k_712319974a: T,
@@ -4141,7 +4090,6 @@ pub struct Prepared<T> {
     pub k_747b5c89d0: T,
     pub k_74889b236c: T,
     pub k_7495748ebf: T,
-    pub k_74a1e934b9: T,
     pub k_74b05b86a4: T,
     pub k_74d0a5c8f8: T,
     pub k_74dc4db159: T,
@@ -4151,11 +4099,9 @@ pub struct Prepared<T> {
     pub k_7526445bd2: T,
     pub k_7552d9aacb: T,
     pub k_7564650770: T,
-    pub k_7564e09143: T,
     pub k_756c0fc28f: T,
     pub k_7575af77da: T,
     pub k_7581cdbc0e: T,
-    pub k_758555117c: T,
     pub k_759b9e96fe: T,
     pub k_75a6e1e631: T,
     pub k_75b26834ae: T,
@@ -4191,7 +4137,6 @@ pub struct Prepared<T> {
     pub k_76ea05a590: T,
     pub k_76ef48d426: T,
     pub k_76f79035b6: T,
-    pub k_7704c2435c: T,
     pub k_770aab3b5e: T,
     pub k_7713d886e9: T,
     pub k_77144f2182: T,
@@ -4200,7 +4145,6 @@ pub struct Prepared<T> {
     pub k_7722f2421b: T,
     pub k_772e8c33d8: T,
     pub k_773596d814: T,
-    pub k_774765180e: T,
     pub k_775344a2e8: T,
     pub k_7757b72c32: T,
     pub k_776b0c17f6: T,
@@ -4220,7 +4164,6 @@ pub struct Prepared<T> {
     pub k_77e1963ea1: T,
     pub k_77e9b13ee3: T,
     pub k_77ee44b6b4: T,
-    pub k_7825c44a55: T,
     pub k_782f8809df: T,
     pub k_783070d4c2: T,
     pub k_785f9cab86: T,
@@ -4339,7 +4282,6 @@ pub struct Prepared<T> {
     pub k_7d3446143a: T,
     pub k_7d36761c3b: T,
     pub k_7d36791c3b: T,
-    pub k_7d4c90607a: T,
     pub k_7d5d7111b5: T,
     pub k_7d616f455d: T,
     pub k_7d642b55b9: T,
@@ -4488,7 +4430,6 @@ pub struct Prepared<T> {
     pub k_83ab5d3776: T,
     pub k_83aebaf72f: T,
     pub k_83b36ea7e4: T,
-    pub k_83bef42970: T,
     pub k_83befb285d: T,
     pub k_83e8d07b3a: T,
     pub k_83e8f9cf00: T,
@@ -4538,7 +4479,6 @@ pub struct Prepared<T> {
     pub k_85e09c86bb: T,
     pub k_85e35308b5: T,
     pub k_85e7b774bb: T,
-    pub k_85ed3cfd86: T,
     pub k_86069fb162: T,
     pub k_860aae7952: T,
     pub k_86150b2d27: T,
@@ -4559,6 +4499,7 @@ pub struct Prepared<T> {
     pub k_86a5d7e7ac: T,
     pub k_86a7dae9cb: T,
     pub k_86cd23fb06: T,
+    pub k_86e5dd54e6: T,
     pub k_86e8b019f4: T,
     pub k_86e8b119f4: T,
     pub k_86e8b219f4: T,
@@ -4579,7 +4520,6 @@ pub struct Prepared<T> {
     pub k_8751b542e0: T,
     pub k_8757728ba9: T,
     pub k_877d6715e9: T,
-    pub k_878190c5dc: T,
     pub k_878c7d9134: T,
     pub k_87a1f48aa7: T,
     pub k_87a4d3b699: T,
@@ -4624,7 +4564,6 @@ pub struct Prepared<T> {
     pub k_8958a15c76: T,
     pub k_897853979c: T,
     pub k_897854979c: T,
-    pub k_8988313ba5: T,
     pub k_899dcdc841: T,
     pub k_89a96c6aca: T,
     pub k_89cc40b463: T,
@@ -4645,7 +4584,6 @@ pub struct Prepared<T> {
     pub k_8a8a93b369: T,
     pub k_8a8fac8a29: T,
     pub k_8a91ddb263: T,
-    pub k_8a9f187f70: T,
     pub k_8aa1109b5f: T,
     pub k_8aafb44faa: T,
     pub k_8ab44537c1: T,
@@ -4653,7 +4591,6 @@ pub struct Prepared<T> {
     pub k_8ae18634b3: T,
     pub k_8ae1d089f4: T,
     pub k_8ae3481d2e: T,
-    pub k_8af1daf4ed: T,
     pub k_8af5ba97f6: T,
     pub k_8b0c54fb19: T,
     pub k_8b147e203c: T,
@@ -4666,7 +4603,6 @@ pub struct Prepared<T> {
     pub k_8b4d76b10f: T,
     pub k_8b4edd0052: T,
     pub k_8b56fb7604: T,
-    pub k_8b5f9f99d4: T,
     pub k_8b6512c99e: T,
     pub k_8b7417fa98: T,
     pub k_8ba7a1b2d8: T,
@@ -4692,7 +4628,6 @@ pub struct Prepared<T> {
     pub k_8c36b70170: T,
     pub k_8c3a522a26: T,
     pub k_8c4c10e8f6: T,
-    pub k_8c4cca5352: T,
     pub k_8c59b9dc2e: T,
     pub k_8c5b8232a5: T,
     pub k_8c6ad8af37: T,
@@ -4710,6 +4645,7 @@ pub struct Prepared<T> {
     pub k_8d0c004069: T,
     pub k_8d16021c6e: T,
     pub k_8d16051c6e: T,
+    pub k_8d2b55b0b6: T,
     pub k_8d2fe674bf: T,
     pub k_8d382d7c32: T,
     pub k_8d46915059: T,
@@ -4718,7 +4654,6 @@ pub struct Prepared<T> {
     pub k_8d6fa18189: T,
     pub k_8d92ad6834: T,
     pub k_8daa7ec085: T,
-    pub k_8db160f573: T,
     pub k_8db6d36d8c: T,
     pub k_8dbafe34e5: T,
     pub k_8dbba52b22: T,
@@ -4837,10 +4772,8 @@ pub struct Prepared<T> {
     pub k_92f89d42a6: T,
     pub k_92fa81913e: T,
     pub k_92fb4145a8: T,
-    pub k_92fdc310e0: T,
     pub k_930cee6f77: T,
     pub k_9322ac5c7e: T,
-    pub k_9338e7e612: T,
     pub k_93404d821e: T,
     pub k_9363fab541: T,
     pub k_936f1a6f33: T,
@@ -4868,6 +4801,7 @@ pub struct Prepared<T> {
     pub k_94acf34829: T,
     pub k_94bc0cb14f: T,
     pub k_94c3db1c13: T,
+    pub k_94c7b59cef: T,
     pub k_94cde5f25b: T,
     pub k_94e735df22: T,
     pub k_94eae586e8: T,
@@ -4949,7 +4883,6 @@ pub struct Prepared<T> {
     pub k_9762642f90: T,
     pub k_9762eb7b20: T,
     pub k_976c5cc5e3: T,
-    pub k_9778c027a9: T,
     pub k_977ef420e1: T,
     pub k_97804f6f30: T,
     pub k_9787656cae: T,
@@ -5069,7 +5002,6 @@ pub struct Prepared<T> {
     pub k_9d1159b5f6: T,
     pub k_9d118d5950: T,
     pub k_9d1f43f497: T,
-    pub k_9d2a573297: T,
     pub k_9d33e15ea2: T,
     pub k_9d42e4d42d: T,
     pub k_9d461b3078: T,
@@ -5101,10 +5033,8 @@ pub struct Prepared<T> {
     pub k_9e48f91aa4: T,
     pub k_9e4e6def29: T,
     pub k_9e4f7d22d2: T,
-    pub k_9e50397fc2: T,
     pub k_9e610eaf41: T,
     pub k_9e760391cd: T,
-    pub k_9e90d809e0: T,
     pub k_9e9f22e63c: T,
     pub k_9ea43f5faa: T,
     pub k_9eaa189f96: T,
@@ -5125,7 +5055,6 @@ pub struct Prepared<T> {
     pub k_9f76f42920: T,
     pub k_9f8d4d476f: T,
     pub k_9f93aef4d9: T,
-    pub k_9f9805e03b: T,
     pub k_9f9b9f2364: T,
     pub k_9f9ba02364: T,
     pub k_9f9ba12364: T,
@@ -5149,7 +5078,6 @@ pub struct Prepared<T> {
     pub k_a0778a6852: T,
     pub k_a084f05d88: T,
     pub k_a09343e46a: T,
-    pub k_a0943a0994: T,
     pub k_a0a6a9d946: T,
     pub k_a0ad05fab3: T,
     pub k_a0b04e1571: T,
@@ -5241,14 +5169,12 @@ pub struct Prepared<T> {
     pub k_a44da1078d: T,
     pub k_a44f12d975: T,
     pub k_a453600f79: T,
-    pub k_a47740e794: T,
     pub k_a49950bb2b: T,
     pub k_a49c20b0c8: T,
     pub k_a4b44afe34: T,
     pub k_a4c2c1b1a5: T,
     pub k_a4c70b4bd2: T,
     pub k_a4c7e78028: T,
-    pub k_a4dd23f5fc: T,
     pub k_a4e9d4e794: T,
     pub k_a4f606eda5: T,
     pub k_a4ff73b763: T,
@@ -5307,7 +5233,6 @@ pub struct Prepared<T> {
     pub k_a7717a401e: T,
     pub k_a774c974b6: T,
     pub k_a79d2981e5: T,
-    pub k_a7a7a3554a: T,
     pub k_a7a99dc9c4: T,
     pub k_a7b50788e4: T,
     pub k_a7bf182294: T,
@@ -5330,7 +5255,6 @@ pub struct Prepared<T> {
     pub k_a8a64df845: T,
     pub k_a8c686531a: T,
     pub k_a8ccbd680d: T,
-    pub k_a90f46e5b5: T,
     pub k_a911be875a: T,
     pub k_a921d4311e: T,
     pub k_a92a47af48: T,
@@ -5349,7 +5273,6 @@ pub struct Prepared<T> {
     pub k_a99d19899b: T,
     pub k_a9a4b769cd: T,
     pub k_a9b3481820: T,
-    pub k_a9b9adcbe2: T,
     pub k_a9bccd20a4: T,
     pub k_a9d9c8fdb4: T,
     pub k_a9e58b344c: T,
@@ -5363,12 +5286,10 @@ pub struct Prepared<T> {
     pub k_a9f8ea24f5: T,
     pub k_a9fa6d1849: T,
     pub k_a9fcd10bc6: T,
-    pub k_aa02f534fd: T,
     pub k_aa07a2c5a2: T,
     pub k_aa07a4c5a2: T,
     pub k_aa07a5c5a2: T,
     pub k_aa07a7c5a2: T,
-    pub k_aa0ef6dbd5: T,
     pub k_aa28cb5356: T,
     pub k_aa2f0d3664: T,
     pub k_aa34ac0f00: T,
@@ -5413,7 +5334,6 @@ pub struct Prepared<T> {
     pub k_ac44fd8863: T,
     pub k_ac56b2c82d: T,
     pub k_ac88e2f363: T,
-    pub k_ac8fdcf053: T,
     pub k_aca9b5abaf: T,
     pub k_acc13eb273: T,
     pub k_acc5b6e224: T,
@@ -5450,7 +5370,6 @@ pub struct Prepared<T> {
     pub k_ae365f7015: T,
     pub k_ae38676db8: T,
     pub k_ae3e76c888: T,
-    pub k_ae5953b58d: T,
     pub k_ae62facd60: T,
     pub k_ae77c84707: T,
     pub k_ae8ee4740f: T,
@@ -5501,7 +5420,6 @@ pub struct Prepared<T> {
     pub k_b11e9a3f38: T,
     pub k_b121f5fdb8: T,
     pub k_b12259445c: T,
-    pub k_b123ebc673: T,
     pub k_b1366bd78e: T,
     pub k_b14a696df2: T,
     pub k_b154587153: T,
@@ -5546,8 +5464,8 @@ pub struct Prepared<T> {
     pub k_b331fea450: T,
     pub k_b332a9b933: T,
     pub k_b33a5dae06: T,
+    pub k_b34c9b6a6f: T,
     pub k_b371f68796: T,
-    pub k_b3a131bdad: T,
     pub k_b3aa42ef41: T,
     pub k_b3b69206dc: T,
     pub k_b3bb02e25b: T,
@@ -5579,7 +5497,6 @@ pub struct Prepared<T> {
     pub k_b510a2966b: T,
     pub k_b51b77e003: T,
     pub k_b51f1c50d7: T,
-    pub k_b52b9c01b8: T,
     pub k_b52f9fc65b: T,
     pub k_b54514bbf3: T,
     pub k_b545b7bd6f: T,
@@ -5601,7 +5518,6 @@ pub struct Prepared<T> {
     pub k_b638640b4f: T,
     pub k_b65b7a4c97: T,
     pub k_b65b7b4c97: T,
-    pub k_b65f1776f6: T,
     pub k_b67e3cef65: T,
     pub k_b69d9a18bb: T,
     pub k_b6b3339303: T,
@@ -5675,7 +5591,6 @@ pub struct Prepared<T> {
     pub k_b9fa3d5220: T,
     pub k_b9ffa16bb0: T,
     pub k_ba010f12ee: T,
-    pub k_ba013977cd: T,
     pub k_ba0a4da792: T,
     pub k_ba0b6e048c: T,
     pub k_ba49a658b2: T,
@@ -5769,7 +5684,6 @@ pub struct Prepared<T> {
     pub k_bfaf70dc7e: T,
     pub k_bfea8c3227: T,
     pub k_bfea8f3227: T,
-    pub k_bfed3d40ea: T,
     pub k_c0163b05bb: T,
     pub k_c022710a12: T,
     pub k_c028461f76: T,
@@ -5871,7 +5785,6 @@ pub struct Prepared<T> {
     pub k_c5c1889941: T,
     pub k_c5c1899941: T,
     pub k_c5c18a9941: T,
-    pub k_c5d4c61212: T,
     pub k_c5d6814e5d: T,
     pub k_c5daf2e207: T,
     pub k_c5ed6782fd: T,
@@ -5892,7 +5805,6 @@ pub struct Prepared<T> {
     pub k_c6f0a8e18a: T,
     pub k_c70334b8d2: T,
     pub k_c713a34ccd: T,
-    pub k_c725d32cc0: T,
     pub k_c72fec79d8: T,
     pub k_c7671c973a: T,
     pub k_c7678c7ccf: T,
@@ -5976,7 +5888,6 @@ pub struct Prepared<T> {
     pub k_cb9ec4fef9: T,
     pub k_cba133ca87: T,
     pub k_cbb072aa35: T,
-    pub k_cbb9f0a404: T,
     pub k_cbba01ea6d: T,
     pub k_cbc8ff97ba: T,
     pub k_cbd55c470c: T,
@@ -6003,7 +5914,6 @@ pub struct Prepared<T> {
     pub k_ccfd082331: T,
     pub k_ccfd092331: T,
     pub k_ccfd0b2331: T,
-    pub k_ccfdf79557: T,
     pub k_cd15407fdd: T,
     pub k_cd2c800663: T,
     pub k_cd3b1f97bb: T,
@@ -6012,7 +5922,6 @@ pub struct Prepared<T> {
     pub k_cd556316bf: T,
     pub k_cd5db0e40e: T,
     pub k_cd5e71ca01: T,
-    pub k_cd6fe0769d: T,
     pub k_cd750462a1: T,
     pub k_cd7602ae14: T,
     pub k_cd85a6a3b1: T,
@@ -6062,7 +5971,6 @@ pub struct Prepared<T> {
     pub k_cfb42d4c8e: T,
     pub k_cfbd087f74: T,
     pub k_cfc25cd35d: T,
-    pub k_cfcbbab0e1: T,
     pub k_cfd317ff69: T,
     pub k_cfda6ddb99: T,
     pub k_cff566043d: T,
@@ -6074,7 +5982,6 @@ pub struct Prepared<T> {
     pub k_d00d340ca9: T,
     pub k_d00d350ca9: T,
     pub k_d00d360ca9: T,
-    pub k_d031bb1536: T,
     pub k_d037191603: T,
     pub k_d03d20806e: T,
     pub k_d05197760d: T,
@@ -6120,7 +6027,6 @@ pub struct Prepared<T> {
     pub k_d26a44f2e6: T,
     pub k_d27af361db: T,
     pub k_d28b9ca329: T,
-    pub k_d295336702: T,
     pub k_d2a0e60843: T,
     pub k_d2a0e70843: T,
     pub k_d2a0e80843: T,
@@ -6201,7 +6107,6 @@ pub struct Prepared<T> {
     pub k_d6973aaeee: T,
     pub k_d6a088ddc8: T,
     pub k_d6a7f7c3fe: T,
-    pub k_d6aaee8bff: T,
     pub k_d6cec14545: T,
     pub k_d6dd3a3404: T,
     pub k_d6ddc6538b: T,
@@ -6272,7 +6177,6 @@ pub struct Prepared<T> {
     pub k_da2502c4c9: T,
     pub k_da2a94624e: T,
     pub k_da3280c7a8: T,
-    pub k_da54490e4f: T,
     pub k_da548824fb: T,
     pub k_da73d8c37a: T,
     pub k_da93107645: T,
@@ -6303,7 +6207,6 @@ pub struct Prepared<T> {
     pub k_dbd76c4e50: T,
     pub k_dbd9da5455: T,
     pub k_dbda613b13: T,
-    pub k_dbea377950: T,
     pub k_dbf2d0cb05: T,
     pub k_dbfe5a7068: T,
     pub k_dc0ad7ecc7: T,
@@ -6370,7 +6273,6 @@ pub struct Prepared<T> {
     pub k_df45162bc9: T,
     pub k_df5300640c: T,
     pub k_df5b1fde06: T,
-    pub k_df65b00497: T,
     pub k_df66a24c24: T,
     pub k_df6b20ac1a: T,
     pub k_df7ec04cfa: T,
@@ -6444,12 +6346,11 @@ pub struct Prepared<T> {
     pub k_e2f8459927: T,
     pub k_e30acfd8f7: T,
     pub k_e313da44f7: T,
-    pub k_e31411b559: T,
     pub k_e314b322b7: T,
+    pub k_e31555e9b7: T,
     pub k_e31ba8f2c5: T,
     pub k_e321400b6e: T,
     pub k_e35d97a2dd: T,
-    pub k_e361733358: T,
     pub k_e3652a825a: T,
     pub k_e3705f9a8e: T,
     pub k_e374269d81: T,
@@ -6563,7 +6464,6 @@ pub struct Prepared<T> {
     pub k_e90f689ee2: T,
     pub k_e91d6d76e6: T,
     pub k_e93788a35e: T,
-    pub k_e96a0a1a94: T,
     pub k_e973b51657: T,
     pub k_e97deba518: T,
     pub k_e987f3cc0c: T,
@@ -6624,7 +6524,6 @@ pub struct Prepared<T> {
     pub k_eb8a8625c3: T,
     pub k_eb8a8725c3: T,
     pub k_eb9bc41a2a: T,
-    pub k_eb9c7dddc5: T,
     pub k_eba2e0d13f: T,
     pub k_ebae19b7dc: T,
     pub k_ebb51fc7af: T,
@@ -6673,7 +6572,6 @@ pub struct Prepared<T> {
     pub k_eeb2939f0e: T,
     pub k_eeb39407cd: T,
     pub k_eebfee640d: T,
-    pub k_eed78a95bb: T,
     pub k_eef3e76b6e: T,
     pub k_eef67bad96: T,
     pub k_eefea2f2e7: T,
@@ -6745,7 +6643,6 @@ pub struct Prepared<T> {
     pub k_f1a781291e: T,
     pub k_f1a9d160fb: T,
     pub k_f1a9f758d6: T,
-    pub k_f1aa9a33f9: T,
     pub k_f1ab2ce7c8: T,
     pub k_f1ab2de7c8: T,
     pub k_f1ab2ee7c8: T,
@@ -6755,6 +6652,7 @@ pub struct Prepared<T> {
     pub k_f1c5188801: T,
     pub k_f1d7aafea2: T,
     pub k_f1f04a360b: T,
+    pub k_f205fad576: T,
     pub k_f22ca3a94f: T,
     pub k_f22d49b4fa: T,
     pub k_f233639235: T,
@@ -6767,7 +6665,6 @@ pub struct Prepared<T> {
     pub k_f26f9cce2a: T,
     pub k_f28d3557f5: T,
     pub k_f298cb6260: T,
-    pub k_f2a3415de7: T,
     pub k_f2a97b65cf: T,
     pub k_f2b15fbfad: T,
     pub k_f2b1eb3ec4: T,
@@ -6812,9 +6709,7 @@ pub struct Prepared<T> {
     pub k_f4a3b48265: T,
     pub k_f4a90b43da: T,
     pub k_f4afe8aa55: T,
-    pub k_f4b825947e: T,
     pub k_f4b9750c6d: T,
-    pub k_f4e9ecbb7c: T,
     pub k_f501d6c2e0: T,
     pub k_f502729665: T,
     pub k_f512b622c2: T,
@@ -6844,9 +6739,7 @@ pub struct Prepared<T> {
     pub k_f594ec65f9: T,
     pub k_f5a4d8fd81: T,
     pub k_f5af37182a: T,
-    pub k_f5bef36f87: T,
     pub k_f5f093b773: T,
-    pub k_f5fd460ada: T,
     pub k_f622fde97d: T,
     pub k_f625189e98: T,
     pub k_f6318ded88: T,
@@ -6904,12 +6797,12 @@ pub struct Prepared<T> {
     pub k_f8eca90263: T,
     pub k_f8fba43a36: T,
     pub k_f8ff24c9b4: T,
-    pub k_f9027b61b5: T,
     pub k_f9031d6ceb: T,
     pub k_f91163e619: T,
     pub k_f94138e0f4: T,
     pub k_f95312a276: T,
     pub k_f9646c2d8c: T,
+    pub k_f993d66e56: T,
     pub k_f99daf8d7b: T,
     pub k_f9c7cabaa5: T,
     pub k_f9d0b2299f: T,
@@ -6973,7 +6866,6 @@ pub struct Prepared<T> {
     pub k_fbf11a68c7: T,
     pub k_fc162c5faf: T,
     pub k_fc170a97ce: T,
-    pub k_fc31766ad2: T,
     pub k_fc32d1cd4f: T,
     pub k_fc456fbac2: T,
     pub k_fc4a11c734: T,
@@ -6986,7 +6878,6 @@ pub struct Prepared<T> {
     pub k_fc7961a3cc: T,
     pub k_fc7a3d8807: T,
     pub k_fcad41605f: T,
-    pub k_fcbcc200d5: T,
     pub k_fcc3524202: T,
     pub k_fcd736f20e: T,
     pub k_fcd738f20e: T,
@@ -7014,7 +6905,6 @@ pub struct Prepared<T> {
     pub k_fdfbf98004: T,
     pub k_fe0d7dc623: T,
     pub k_fe133e8710: T,
-    pub k_fe1f46f2b4: T,
     pub k_fe32542c81: T,
     pub k_fe4195d87c: T,
     pub k_fe45c74e60: T,
@@ -7039,7 +6929,6 @@ pub struct Prepared<T> {
     pub k_fea8ff7cdc: T,
     pub k_fea9057cdc: T,
     pub k_febe664ad9: T,
-    pub k_fec5596801: T,
     pub k_fee68ce849: T,
     pub k_feee1d93ea: T,
     pub k_ff096635ca: T,
@@ -7069,7 +6958,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 5365)
+        write!(f, "Prepared {{ {} values }}", 5254)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -7137,9 +7026,6 @@ impl<T: Real> Prepared<T> {
         let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let k_51dffa2f42 = h_1fee1cc90a;
         let h_117506d6fb = k_51dffa2f42 * k_57ee5b4902;
-        let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
-        let k_4f541a1f5e = h_ccbed13ec8;
-        let h_19c3264990 = k_4f541a1f5e * k_80a1c06539;
         let h_cdaa3ad4fe = k_80a1c06539 * k_80a1c06539;
         let k_864fdc796c = h_1fee1cc90a;
         let h_8131b2726d = h_cdaa3ad4fe * k_864fdc796c;
@@ -7178,22 +7064,15 @@ impl<T: Real> Prepared<T> {
         let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
         let k_c5200d9cbc = h_4d4e096633;
         let h_4d42c120b4 = k_57ee5b4902 * k_c5200d9cbc;
-        let h_2e8bc669e9 = T::c(0.08333333333333333) * h_544aa7e4c7;
-        let k_16e8c3d69b = h_2e8bc669e9;
-        let h_681f742784 = k_16e8c3d69b * k_80a1c06539;
+        let h_4dea65bf41 = T::c(0.375) * h_1fee1cc90a;
+        let k_d031bb1536 = h_4dea65bf41;
+        let h_5905e6f35a = k_57ee5b4902 * k_d031bb1536;
+        let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
         let k_875f8dc3f9 = h_ccbed13ec8;
         let h_73de38caea = k_57ee5b4902 * k_875f8dc3f9;
         let h_acbc9f70b9 = T::c(0.08333333333333333) * h_1fee1cc90a;
         let k_6bb3d6731d = h_acbc9f70b9;
         let h_89ea1ce6da = k_57ee5b4902 * k_6bb3d6731d;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
-        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
-        let h_0305d1f6d8 = T::c(0.16666666666666666) * h_41c798b6b4;
-        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
-        let h_daba540661 = h_0305d1f6d8 * h_b2fb01256c;
-        let k_fac1b4ce89 = h_daba540661;
-        let h_96ce16cf3c = k_80a1c06539 * k_fac1b4ce89;
         let k_bb45b7178b = h_acbc9f70b9;
         let h_a76fb9284a = k_80a1c06539 * k_bb45b7178b;
         let k_edcb508ecc = h_1fee1cc90a;
@@ -7232,16 +7111,15 @@ impl<T: Real> Prepared<T> {
         let h_9c3740e1d7 = T::c(-0.03333333333333333) * h_1fee1cc90a;
         let k_effe5c392b = h_9c3740e1d7;
         let h_d450ae67ff = k_57ee5b4902 * k_effe5c392b;
-        let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
-        let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
-        let k_79bfa9df1d = h_7b40b2fdf4;
-        let h_d5e9dfb446 = k_79bfa9df1d * k_80a1c06539;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_0ba6b09237 = h_43bde59b47;
         let h_d6f2c94419 = k_0ba6b09237 * k_80a1c06539;
-        let h_4dea65bf41 = T::c(0.375) * h_1fee1cc90a;
         let k_5524e49255 = h_4dea65bf41;
         let h_debe546213 = k_5524e49255 * k_80a1c06539;
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_f85dde5574 = T::c(0.3333333333333333) * h_41c798b6b4;
         let h_c53036643c = h_b2fb01256c * h_f85dde5574;
         let k_d5633937ff = h_c53036643c;
@@ -7298,8 +7176,6 @@ impl<T: Real> Prepared<T> {
         let h_ef0bc496cc = T::c(-0.3333333333333333) * h_4ed9927249;
         let k_e4c7ca6ad2 = h_ef0bc496cc;
         let h_fa4f7316bd = h_2489fc77e3 + k_e4c7ca6ad2;
-        let k_587f87790c = h_df58037708;
-        let h_fd459dbde4 = k_57ee5b4902 * k_587f87790c;
         let h_0664e7193c = h_3e7d0c87a8 * support_half_track;
         let h_80431401d9 = h_838a925fd1 * support_a;
         let h_c819560757 = h_0664e7193c + h_80431401d9;
@@ -7563,7 +7439,6 @@ impl<T: Real> Prepared<T> {
         let h_f6301272dc = h_aef45950f4 * h_d8b1c5eb64;
         let h_27df46201f = T::c(0.002380952380952381) * h_f6301272dc;
         let k_015914bdcf = h_27df46201f;
-        let k_01605db95c = h_43bde59b47;
         let h_1789bd1dc5 = T::c(-0.004761904761904762) * h_c8789e46c4;
         let k_0165908837 = h_1789bd1dc5;
         let h_7584fddfba = h_3bcfb6839d * h_d8b1c5eb64;
@@ -7582,8 +7457,6 @@ impl<T: Real> Prepared<T> {
         let k_01a4783abb = h_11dac7b477;
         let h_8ce63b7a7c = h_1ac8088776 + h_3ba6c76628;
         let k_01befc25ab = h_8ce63b7a7c;
-        let h_338a7ea06e = h_73f2097f18 * h_d47617c847;
-        let k_01c2065a0b = h_338a7ea06e;
         let h_4f998bcb15 = h_18bdeb0a42 * h_9ffefc4aa0;
         let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
         let k_01c252c163 = h_d8a5cb378c;
@@ -7591,6 +7464,7 @@ impl<T: Real> Prepared<T> {
         let h_893a598749 = h_6116794c7e * h_bd560cfb59;
         let k_01fbabb4f9 = h_893a598749;
         let k_01ffc077db = h_88e7f20072;
+        let h_2e8bc669e9 = T::c(0.08333333333333333) * h_544aa7e4c7;
         let k_0201bc30d3 = h_2e8bc669e9;
         let h_d64ad68159 = T::c(0.004761904761904762) * h_d8b1c5eb64;
         let h_59ba80fc92 = h_d64ad68159 * h_f9e79d6df8;
@@ -7668,7 +7542,6 @@ impl<T: Real> Prepared<T> {
         let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
         let h_aa1e184f9f = h_251f840563 * h_fe6ec723d9;
         let k_02dcc2fa99 = h_aa1e184f9f;
-        let k_031729bfcb = h_338a7ea06e;
         let h_21922de358 = T::c(0.03333333333333333) * h_1fee1cc90a;
         let k_03183d80a5 = h_21922de358;
         let h_4a03a00ef7 = ground_damping_d_left * h_3ba6c76628;
@@ -7677,6 +7550,7 @@ impl<T: Real> Prepared<T> {
         let h_e256f9cc5d = h_4a03a00ef7 + h_d24c15ba0e;
         let h_e948a557f8 = -(h_e256f9cc5d);
         let k_031e110afe = h_e948a557f8;
+        let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
         let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
         let k_032574d636 = h_297b7aeb3b;
         let h_cfc552bb78 = h_285f076621 * h_4ec611ead7;
@@ -7855,6 +7729,8 @@ impl<T: Real> Prepared<T> {
         let k_04cd4ee2ca = h_36be9d3df0;
         let h_9aac40d422 = T::c(-0.5) * h_07988d776a;
         let k_04d42c0c95 = h_9aac40d422;
+        let h_0305d1f6d8 = T::c(0.16666666666666666) * h_41c798b6b4;
+        let h_daba540661 = h_0305d1f6d8 * h_b2fb01256c;
         let k_0515e97079 = h_daba540661;
         let h_86dc0d2cd6 = T::c(-0.004761904761904762) * h_17e1e99b4e;
         let h_71fb84c7f7 = h_3bcfb6839d * h_86dc0d2cd6;
@@ -7906,8 +7782,6 @@ impl<T: Real> Prepared<T> {
         let h_72242bea61 = h_56256cb73a * h_fcb326f179;
         let k_05f5b515a7 = h_72242bea61;
         let k_05f8574967 = h_daba540661;
-        let h_b0a55fd1ff = T::c(0.0011904761904761906) * h_a0223c079b;
-        let k_060f72afde = h_b0a55fd1ff;
         let h_08336a11ef = T::c(-0.06666666666666667) * h_4ec611ead7 * ramp_length;
         let k_0619431fe2 = h_08336a11ef;
         let h_a04e85ce7c = h_867a4d325d * h_aba9b8dc41;
@@ -8010,6 +7884,7 @@ impl<T: Real> Prepared<T> {
         let k_0837c71ab5 = h_ccbed13ec8;
         let k_0837c81ab5 = h_2e8bc669e9;
         let k_0837cb1ab5 = h_43bde59b47;
+        let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_0837cd1ab5 = h_7b40b2fdf4;
         let k_0837ce1ab5 = h_daba540661;
         let k_083ea53694 = h_3e7d0c87a8;
@@ -8201,6 +8076,17 @@ impl<T: Real> Prepared<T> {
         let k_0af23a9044 = h_3ed6305940;
         let h_bef0c92be7 = h_7d927b1364 * h_ead3b1af0f;
         let k_0b1130a750 = h_bef0c92be7;
+        let h_f096561aba = T::c(0.0007936507936507937) * h_1fee1cc90a;
+        let k_0b62654d74 = h_f096561aba;
+        let h_5fccd63af1 = h_919744caf7 * h_d3b07c2212;
+        let h_8c01f4abda = T::c(-0.0011904761904761906) * h_5fccd63af1;
+        let k_0b66b3a656 = h_8c01f4abda;
+        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
+        let h_d4be5c3937 = h_8076f4d16a + h_a5b2328583;
+        let h_2b32956083 = h_d4be5c3937 * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_2b32956083;
+        let k_0b9bc591f0 = h_ccbed13ec8;
+        let k_0ba1992d4c = h_4d4e096633;
         let h_8a264ec910 = h_17ed79aea5 * h_a86135c5da;
         let h_1cd4cbc362 = T::c(-2.0) * h_651ec603d0;
         let h_5d0158f431 = h_1fee1cc90a + h_9dcd04426b;
@@ -8215,18 +8101,6 @@ impl<T: Real> Prepared<T> {
         let h_051df76e2a = h_766728a1a3 + h_b52cb79227;
         let h_ca5d6df6c4 = h_051df76e2a * h_0e0a93b717;
         let h_abd2ec68d8 = T::c(0.002380952380952381) * h_ca5d6df6c4;
-        let k_0b1e1c63fd = h_abd2ec68d8;
-        let h_f096561aba = T::c(0.0007936507936507937) * h_1fee1cc90a;
-        let k_0b62654d74 = h_f096561aba;
-        let h_5fccd63af1 = h_919744caf7 * h_d3b07c2212;
-        let h_8c01f4abda = T::c(-0.0011904761904761906) * h_5fccd63af1;
-        let k_0b66b3a656 = h_8c01f4abda;
-        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
-        let h_d4be5c3937 = h_8076f4d16a + h_a5b2328583;
-        let h_2b32956083 = h_d4be5c3937 * h_fe6ec723d9;
-        let k_0b9b4aca84 = h_2b32956083;
-        let k_0b9bc591f0 = h_ccbed13ec8;
-        let k_0ba1992d4c = h_4d4e096633;
         let k_0ba411c5ee = h_abd2ec68d8;
         let h_6819a3b82d = h_3ba6c76628 * h_83b8a1ecd0;
         let h_8e2484f1bb = ground_stiffness_d_right * h_1ad1ec8776;
@@ -8241,8 +8115,6 @@ impl<T: Real> Prepared<T> {
         let h_2fe29b77fe = T::c(0.375) * h_64aa0f8809;
         let k_0bb59720dd = h_2fe29b77fe;
         let k_0bd9ed8ac1 = h_aa8d9a0527;
-        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
-        let k_0bdbcba1bf = h_5043f15532;
         let k_0bebb2adf6 = h_9b880d2e26;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
@@ -8310,7 +8182,6 @@ impl<T: Real> Prepared<T> {
         let h_1eda133e93 = T::c(-0.08333333333333333) * h_64aa0f8809;
         let k_0cbb1ebd23 = h_1eda133e93;
         let k_0cbb20bd23 = h_91f4fcda97;
-        let k_0cbc0ebee2 = h_338a7ea06e;
         let k_0cbdd3b132 = h_91f4fcda97;
         let k_0cbf9d1eea = h_91f4fcda97;
         let k_0cc9c12e8c = h_ccbed13ec8;
@@ -8366,8 +8237,6 @@ impl<T: Real> Prepared<T> {
         let k_0e0ce38c53 = h_c3d3a49455;
         let k_0e1d288d80 = h_67c22fc0ad;
         let k_0e37ba4686 = h_1aca25bf5c;
-        let h_fc3e6c00ca = T::c(0.008333333333333333) * h_dd50cc9a6a;
-        let k_0e5257eb47 = h_fc3e6c00ca;
         let k_0e5bcb7d24 = h_8ce63b7a7c;
         let k_0e63324061 = h_df58037708;
         let k_0e63334061 = h_ccbed13ec8;
@@ -8427,6 +8296,7 @@ impl<T: Real> Prepared<T> {
         let k_0f76afd0c2 = h_45961e1235;
         let h_545d61752b = T::c(0.009523809523809525) * h_c24d344446;
         let k_0f7d234672 = h_545d61752b;
+        let h_fc3e6c00ca = T::c(0.008333333333333333) * h_dd50cc9a6a;
         let k_0f850ae6c5 = h_fc3e6c00ca;
         let k_0f91709310 = h_d196bb87a4;
         let k_0f91739310 = h_9a66ca9b61;
@@ -8463,6 +8333,7 @@ impl<T: Real> Prepared<T> {
         let h_fcc8e4ecbd = h_27108d7381 + h_6e3c7a29f3;
         let h_d923e1cf18 = h_227a4bacc6 * h_fcc8e4ecbd;
         let k_1057cf78f3 = h_d923e1cf18;
+        let h_338a7ea06e = h_73f2097f18 * h_d47617c847;
         let k_105a77a89c = h_338a7ea06e;
         let k_107a612e02 = h_59ba80fc92;
         let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
@@ -8494,7 +8365,6 @@ impl<T: Real> Prepared<T> {
         let k_118374bc64 = h_04bcb67b33;
         let k_119eb0e3bd = h_3a1cf01648;
         let k_11a1a6c016 = h_8d5ead03c5;
-        let k_11b5c3737d = h_11ae435194;
         let h_30c7e18eff = T::c(0.008333333333333333) * h_4800117ab9;
         let k_11bb9f6fb7 = h_30c7e18eff;
         let k_11d55a9440 = h_2c957a004e;
@@ -8602,7 +8472,6 @@ impl<T: Real> Prepared<T> {
         let h_bccc97dcba = h_0309f9b2f3 + h_11544a8702;
         let h_d2ec550e64 = -(h_bccc97dcba);
         let k_14dfa484ea = h_d2ec550e64;
-        let k_14e170caf1 = h_b259efb012;
         let k_14e2ba1d09 = h_6cfff8329e;
         let k_14e33d3228 = h_30c7e18eff;
         let k_14f8aa42e1 = h_96747059ea;
@@ -8782,6 +8651,8 @@ impl<T: Real> Prepared<T> {
         let h_fe2c802c71 = ground_damping_a_right * h_513145bb64;
         let h_fc3f44fcdf = h_bc71db7a05 + h_fe2c802c71;
         let k_18c9141f96 = h_fc3f44fcdf;
+        let h_e500b9830c = h_56256cb73a * h_85f032b2d2;
+        let k_18e29784fb = h_e500b9830c;
         let k_1909896e12 = h_b21af19e21;
         let k_191d0de7be = h_4c0de50d04;
         let k_192813cb92 = h_2f100d3c52;
@@ -8821,8 +8692,6 @@ impl<T: Real> Prepared<T> {
         let k_198266bbb6 = h_976408dd70;
         let h_a48fef9dda = h_c7010e2ec1 * h_dfa1a5199b;
         let k_199590c44c = h_a48fef9dda;
-        let h_2e5d30fcfc = T::c(0.016666666666666666) * h_6116794c7e;
-        let k_19b61ee0ed = h_2e5d30fcfc;
         let k_19c14f116c = h_1aca25bf5c;
         let k_19c6a83237 = h_6116794c7e;
         let k_19cabb4bc4 = h_d196bb87a4;
@@ -8896,7 +8765,6 @@ impl<T: Real> Prepared<T> {
         let k_1b715fd908 = h_3a1cf01648;
         let k_1b8a69419c = h_072857ccf1;
         let k_1b8fcd9ffa = h_691b06abf6;
-        let k_1b96ee3608 = h_11ae435194;
         let k_1baf87246a = h_3e98f19761;
         let k_1bbbe70a87 = pivot_z;
         let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
@@ -8984,7 +8852,6 @@ impl<T: Real> Prepared<T> {
         let k_1e1cc2b370 = h_6806489c03;
         let h_fac5d314d2 = h_066ccc30ed * h_dfa1a5199b;
         let k_1e3b73067e = h_fac5d314d2;
-        let k_1e40248f63 = h_fc3e6c00ca;
         let k_1e539ebcf2 = h_88e7f20072;
         let k_1e6c8d715d = h_3206e17ab5;
         let k_1e756db331 = h_51d0331a2c;
@@ -9134,6 +9001,7 @@ impl<T: Real> Prepared<T> {
         let h_8c4fb4d38a = T::c(0.5) * h_582887009c;
         let h_f73e785105 = chassis_pitch_inertia * h_8c4fb4d38a;
         let k_22c2274076 = h_f73e785105;
+        let h_b0a55fd1ff = T::c(0.0011904761904761906) * h_a0223c079b;
         let k_22d647cdad = h_b0a55fd1ff;
         let k_22d707bf6b = h_9ffe4d7c86;
         let k_22d89a302d = h_9ef40c6928;
@@ -9272,7 +9140,6 @@ impl<T: Real> Prepared<T> {
         let h_b993f2de82 = h_919cbba54a * h_f95a41e4f7;
         let h_f90d963617 = T::c(-4.0) * h_b993f2de82;
         let k_25c6b1fa07 = h_f90d963617;
-        let k_25c9756fbf = h_8e5250004b;
         let h_5abbf36a6c = T::c(0.05) * h_6116794c7e;
         let k_25cba7a05a = h_5abbf36a6c;
         let k_25d60b5114 = h_8ce63b7a7c;
@@ -9418,7 +9285,6 @@ impl<T: Real> Prepared<T> {
         let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
         let k_282e0e39c0 = h_5e1dd3b93c;
         let k_283059e1fa = h_338a7ea06e;
-        let k_2831892c35 = h_0104f1ce72;
         let h_5738f990b6 = T::c(0.004761904761904762) * h_544aa7e4c7;
         let k_284a918557 = h_5738f990b6;
         let h_d4a2f056f2 = T::c(-0.1875) * h_7a402b5b5c;
@@ -9514,7 +9380,6 @@ impl<T: Real> Prepared<T> {
         let k_2b0a19427e = h_b3acc62bc6;
         let k_2b155cebce = h_df58037708;
         let k_2b294c52ce = h_6972e35221;
-        let k_2b5393d938 = h_b259efb012;
         let h_65b9f0bd6a = T::c(0.002380952380952381) * h_7a402b5b5c;
         let k_2b80d84c3d = h_65b9f0bd6a;
         let h_95679d6b9b = h_ce57e01247 + h_d1183c5748;
@@ -9623,7 +9488,6 @@ impl<T: Real> Prepared<T> {
         let h_c89544dd4d = T::c(-0.0011904761904761906) * h_a0223c079b;
         let k_2e7db4c45a = h_c89544dd4d;
         let k_2e9065f069 = h_037f143057;
-        let k_2e9a9ef87f = h_fc3e6c00ca;
         let h_d5cd08a2da = T::c(0.002380952380952381) * h_1dbe34730f;
         let k_2ea80be8c4 = h_d5cd08a2da;
         let h_c4d2d491fc = -(h_fd6cb9a94a);
@@ -9678,6 +9542,7 @@ impl<T: Real> Prepared<T> {
         let h_71d65b4e5a = girder_arm * h_838a925fd1;
         let h_cc97cce4d4 = girder_damping * h_71d65b4e5a;
         let k_3104709fac = h_cc97cce4d4;
+        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_3109c12297 = h_5043f15532;
         let k_31102ecf4a = h_daba540661;
         let h_c821649182 = T::c(0.5) * ground_stiffness_a_left;
@@ -9687,7 +9552,6 @@ impl<T: Real> Prepared<T> {
         let k_312be4bdf9 = h_3e474953be;
         let k_313bb3fdb6 = h_86e81becc8;
         let k_3156deef06 = h_2bedf4cce7;
-        let k_315e72aef5 = h_037f143057;
         let h_26ad7f5d51 = h_0ab7e72840 * h_4ac831bd9f;
         let h_0dcc7f14ce = h_130d0bbd52 + h_35f9f3e806;
         let h_2fcce43d8d = h_0dcc7f14ce * h_838a925fd1;
@@ -9793,7 +9657,6 @@ impl<T: Real> Prepared<T> {
         let k_3423a8b10f = h_88e7f20072;
         let k_3442d82aa0 = h_e121d97fec;
         let k_344b141648 = h_a0c7d825b3;
-        let k_3451698aba = h_f0e197b6d6;
         let k_34530786ba = h_8fad4fa34d;
         let k_345901a39d = h_1890ebeda5;
         let k_3461195bf4 = h_a0c7d825b3;
@@ -9808,7 +9671,6 @@ impl<T: Real> Prepared<T> {
         let k_34e79c16a2 = h_65b8d4d83e;
         let k_34f4730cec = h_a23fbe346e;
         let k_35104da636 = h_6cfff8329e;
-        let k_351131afc0 = h_7cac6400d4;
         let h_729f1b17e2 = T::c(0.6666666666666666) * h_8f95cdda4e;
         let k_3513a42bec = h_729f1b17e2;
         let h_d9edcc0730 = -(h_683176ee59);
@@ -9824,7 +9686,6 @@ impl<T: Real> Prepared<T> {
         let k_3584757b4f = h_2e86dd6936;
         let k_35858f09f0 = h_83b8a1ecd0;
         let k_358960795f = h_91f4fcda97;
-        let k_359c38ddd0 = h_159dba0731;
         let k_35ab0aceb7 = h_6d47953683;
         let k_35b36fbc0b = h_88e7f20072;
         let k_35bf8cb16d = h_3f10c1f2c4;
@@ -9839,7 +9700,6 @@ impl<T: Real> Prepared<T> {
         let k_36483f3020 = h_830205adbd;
         let k_365645b525 = h_1384f4d727;
         let k_365c29dd0e = h_729f1b17e2;
-        let k_366be7414b = h_159dba0731;
         let k_366d2373ca = h_15bfb0558f;
         let k_367142f861 = h_838a925fd1;
         let h_61e06c3ad9 = T::c(0.03333333333333333) * h_084b96851c;
@@ -9941,7 +9801,8 @@ impl<T: Real> Prepared<T> {
         let k_3a0bf918f9 = h_ccbed13ec8;
         let k_3a103d2930 = h_aa33badc80;
         let k_3a20479b0b = h_17b0f35230;
-        let k_3a2d485f5e = h_c4a2af325d;
+        let h_c266dd4f69 = h_1749f7ecef * h_43bde59b47;
+        let k_3a260d7131 = h_c266dd4f69;
         let k_3a39c4e20f = h_9ffe4d7c86;
         let k_3a548b3a9d = h_15bfb0558f;
         let k_3a73681dde = h_ae8d9da7a4;
@@ -10023,7 +9884,6 @@ impl<T: Real> Prepared<T> {
         let h_7a3cc61615 = h_0e0a93b717 * h_26dd9f17dc;
         let h_528e47a1f9 = T::c(0.002380952380952381) * h_7a3cc61615;
         let k_3bc381a5fe = h_528e47a1f9;
-        let k_3bde344c0a = h_fc3e6c00ca;
         let h_a0f737a672 = T::c(-0.03333333333333333) * h_f5e89575a8;
         let k_3c070d6f4e = h_a0f737a672;
         let h_1857b64735 = h_7bd940dc30 * h_e2033605b6;
@@ -10110,7 +9970,6 @@ impl<T: Real> Prepared<T> {
         let k_3e506e69b3 = h_7ba6443188;
         let k_3e664fc4cf = h_88e7f20072;
         let k_3e7f3045f7 = h_ec3e13eb50;
-        let k_3e82f066b3 = h_fa50c16744;
         let k_3e93ce0e91 = h_5738f990b6;
         let k_3eb89f192e = h_e60c4eaa74;
         let k_3edec4f6f9 = h_acbc9f70b9;
@@ -10134,7 +9993,6 @@ impl<T: Real> Prepared<T> {
         let h_1e02ebb32e = h_aba9b8dc41 * h_bfeae6df59;
         let h_2a66de57a5 = T::c(-0.0011904761904761906) * h_1e02ebb32e;
         let k_3f7d241076 = h_2a66de57a5;
-        let k_3f8655dafe = h_4558e3704c;
         let k_3fa483cbcf = h_8fad4fa34d;
         let k_3fc72b2655 = h_6034d232db;
         let k_3fc8dc6b22 = h_abd2ec68d8;
@@ -10203,7 +10061,6 @@ impl<T: Real> Prepared<T> {
         let k_4207acf4a1 = h_0ca49569f6;
         let h_ea73d9dd3c = T::c(-0.0015873015873015873) * h_0c4e4e8313;
         let k_4225b8d1a1 = h_ea73d9dd3c;
-        let h_e500b9830c = h_56256cb73a * h_85f032b2d2;
         let k_422c0660c4 = h_e500b9830c;
         let k_424629a60d = h_cfc552bb78;
         let k_424b439936 = h_dff8589eca;
@@ -10217,7 +10074,6 @@ impl<T: Real> Prepared<T> {
         let k_42b3dc943e = h_297b7aeb3b;
         let k_42bfc7392a = h_bccc97dcba;
         let k_42d36137c3 = h_d8a5cb378c;
-        let k_42d4d4fa92 = h_338a7ea06e;
         let h_082f7c699c = ground_damping_d_right * h_fa1a4e61e3;
         let h_15c507c707 = ground_damping_d_right * h_204ab8ae4a;
         let h_7e46d13dc5 = h_0e3c34223b * h_3e7d0c87a8;
@@ -10236,7 +10092,6 @@ impl<T: Real> Prepared<T> {
         let k_42fc97457d = h_0c6570977d;
         let h_0b412ae407 = T::c(16.34285714285714) * h_18802f8d0a;
         let k_43021da686 = h_0b412ae407;
-        let k_43118c71e6 = h_70ed121d89;
         let k_432346373a = h_210283b68d;
         let k_4327f78db0 = h_1384f4d727;
         let k_434a523a53 = h_b33d5ae260;
@@ -10261,7 +10116,6 @@ impl<T: Real> Prepared<T> {
         let k_441a3f19b9 = h_d2357d09ef;
         let k_441ab3be72 = h_11dac7b477;
         let k_4424d2a13c = h_ead1f6d8a9;
-        let h_c266dd4f69 = h_1749f7ecef * h_43bde59b47;
         let k_44260c6f0f = h_c266dd4f69;
         let h_dc8786c6da = h_251f840563 * h_a6d6f77c49;
         let k_4432dd33f3 = h_dc8786c6da;
@@ -10275,9 +10129,7 @@ impl<T: Real> Prepared<T> {
         let k_449ca49415 = h_7833f6f99f;
         let k_44bb49c21c = h_bb315bbd64;
         let k_44d07b730e = h_71fb84c7f7;
-        let k_44da1364e1 = h_691b06abf6;
         let k_44e28b71e2 = h_65b8d4d83e;
-        let k_44e93b2768 = h_2c957a004e;
         let k_44eae0ced0 = h_f674d48aca;
         let h_5141d675e4 = T::c(-0.016666666666666666) * h_fbb864bb4e;
         let k_44fe0b0697 = h_5141d675e4;
@@ -10321,7 +10173,6 @@ impl<T: Real> Prepared<T> {
         let k_465d66f506 = h_744dcdd0f8;
         let k_4666855ff4 = h_9ffe4d7c86;
         let k_46742f066f = h_21922de358;
-        let k_46745d7662 = h_5abbf36a6c;
         let k_46802e363d = h_4eb717035a;
         let k_4686c6ce4a = h_ac5e7bf45a;
         let k_46ae76f51c = h_63cf1e18a9;
@@ -10460,8 +10311,6 @@ impl<T: Real> Prepared<T> {
         let k_4c00beb676 = h_62243745ed;
         let k_4c054acfe5 = h_3ed6305940;
         let k_4c1506d877 = h_2fe29b77fe;
-        let k_4c3a277ba5 = h_b0a55fd1ff;
-        let k_4c50f0372d = h_f674d48aca;
         let h_26004f3428 = T::c(-0.05) * h_9ee70312c4;
         let k_4c5eadac5a = h_26004f3428;
         let k_4c6845d337 = h_2986915827;
@@ -10493,7 +10342,6 @@ impl<T: Real> Prepared<T> {
         let k_4d5260c526 = h_ab2bce669f;
         let h_4676314f2d = T::c(2.0) * h_f813a2e968;
         let k_4d5e9f9afa = h_4676314f2d;
-        let k_4d6c837867 = h_ccbed13ec8;
         let k_4d81e861ea = h_8ed4b0a887;
         let k_4d820c1bc4 = h_ee5d95c35f;
         let k_4d9e7ca03d = h_bb315bbd64;
@@ -10650,21 +10498,18 @@ impl<T: Real> Prepared<T> {
         let k_52264998cc = h_88e7f20072;
         let h_9ab3d9ae70 = T::c(-2.0) * h_2013b37483;
         let k_523f28b386 = h_9ab3d9ae70;
-        let k_5242f212fe = h_8c01f4abda;
         let h_a28d8e6c05 = -(chassis_pitch_inertia);
         let h_decf06a6d0 = chassis_pitch_inertia * h_582887009c;
         let h_aebb6a2629 = h_a28d8e6c05 + h_decf06a6d0;
         let h_3ba1950172 = T::c(-0.5) * h_aebb6a2629;
         let k_524c80b062 = h_3ba1950172;
-        let k_525ecb3cd2 = h_7b40b2fdf4;
         let k_526b00e74d = h_cfc552bb78;
         let h_4af31af377 = h_c7010e2ec1 * h_ed4a788427;
         let k_526d323c86 = h_4af31af377;
         let k_5273863cbb = h_faf7d380a6;
-        let h_f7c1c1fee0 = T::c(-0.002380952380952381) * h_ca5d6df6c4;
-        let k_527bdbef58 = h_f7c1c1fee0;
         let h_f57435b751 = T::c(0.5) * ground_damping_d_left;
         let k_52a28a38e7 = h_f57435b751;
+        let h_2e5d30fcfc = T::c(0.016666666666666666) * h_6116794c7e;
         let k_52a727a47b = h_2e5d30fcfc;
         let k_52b0e4e5ba = h_af317a7043;
         let k_52d0d6f222 = h_d8a5cb378c;
@@ -10817,10 +10662,10 @@ impl<T: Real> Prepared<T> {
         let h_76ed16e3d7 = T::c(-0.009523809523809525) * h_4f998bcb15;
         let k_582bf09d93 = h_76ed16e3d7;
         let k_5838b632ea = h_a92b8490bc;
-        let k_5838bed450 = h_f0e197b6d6;
         let k_585bc22247 = h_208b1ab34a;
         let k_5860e72edc = h_d59d9c371f;
         let k_587924bdf8 = h_9ffe4d7c86;
+        let k_587f87790c = h_df58037708;
         let k_5882c7c353 = h_d1359c9968;
         let k_5884d96d6d = h_691b06abf6;
         let k_589813396a = h_acbc9f70b9;
@@ -10832,7 +10677,6 @@ impl<T: Real> Prepared<T> {
         let k_58de58c37f = h_a92b8490bc;
         let k_58fbe08127 = h_8fad4fa34d;
         let k_59037443f1 = h_b21af19e21;
-        let k_59057b70f1 = h_11ae435194;
         let h_b73ccda401 = h_084b96851c * h_17699b4622;
         let h_e63d0b6ae3 = T::c(0.5) * h_b73ccda401;
         let k_590df24c54 = h_e63d0b6ae3;
@@ -10872,7 +10716,6 @@ impl<T: Real> Prepared<T> {
         let k_5a405722bc = h_a94d7be2da;
         let k_5a405a22bc = h_a1dc5b8c56;
         let k_5a4caae0f8 = h_ef4147a03d;
-        let k_5a6c73dfad = h_037f143057;
         let k_5a81461227 = h_d196bb87a4;
         let k_5a828b7146 = h_88c202e4da;
         let k_5a878e1adb = h_2bd273b30d;
@@ -10984,14 +10827,12 @@ impl<T: Real> Prepared<T> {
         let k_5e6fb11a00 = h_528e47a1f9;
         let k_5e839e3968 = h_d2cf5937f4;
         let k_5e873fcb2d = h_6cfff8329e;
-        let k_5e8f8c0b5d = h_2e8bc669e9;
         let k_5e917a091a = h_340563b2d7;
         let k_5ea51b88b0 = h_db3f4ffc83;
         let k_5ec1126970 = h_ab2bce669f;
         let k_5edd6c1434 = h_f8dc16454a;
         let k_5ee903d891 = h_2814dd111a;
         let k_5f00a78d74 = h_ead1f6d8a9;
-        let k_5f1170dd69 = h_691b06abf6;
         let k_5f151f6df7 = h_6806489c03;
         let k_5f2274b1b5 = h_665a02d4b1;
         let k_5f2aec4d65 = h_117249cd2e;
@@ -11001,7 +10842,6 @@ impl<T: Real> Prepared<T> {
         let k_5f4aab76e5 = h_63f9a29ce0;
         let h_d48c152e2b = h_55e9c689fb * h_7fb249a906;
         let k_5f5cd0a93a = h_d48c152e2b;
-        let k_5f70213448 = h_daba540661;
         let k_5f9170abb8 = h_1cf25086dc;
         let k_5f91bb349a = h_ffb513bd22;
         let k_5face2a4f8 = h_37847bcd5b;
@@ -11050,7 +10890,6 @@ impl<T: Real> Prepared<T> {
         let k_6135fca62c = h_dae6521f14;
         let k_61577a5b32 = h_2814dd111a;
         let k_6157c2a3e7 = h_7833f6f99f;
-        let k_615d51f0f0 = h_2e8bc669e9;
         let k_616c22e2fc = h_0099c43a37;
         let k_6182981a7e = h_e8fa7f0518;
         let k_6191c971a6 = h_17b0f35230;
@@ -11114,7 +10953,6 @@ impl<T: Real> Prepared<T> {
         let k_63f6c52227 = h_34553f9d74;
         let k_63fd01cd5e = h_c0d44941d0;
         let k_63fe9d5bd5 = h_c4d2d491fc;
-        let k_6409c56395 = h_64597b82ae;
         let k_640afd5cbe = h_3b515af196;
         let k_642f9426b1 = h_dceaca17ea;
         let k_6431512996 = h_10d479e91b;
@@ -11199,7 +11037,6 @@ impl<T: Real> Prepared<T> {
         let k_670375d1bb = h_0069ab1a1a;
         let k_671095504e = h_e8fa7f0518;
         let k_67142ac33d = h_3e98f19761;
-        let k_671f5cf89d = h_b0a55fd1ff;
         let k_6725ac0538 = h_fa50c16744;
         let k_6736d69731 = h_0755ca5e96;
         let h_26f684d55f = T::c(2.0) * h_1fe61274c2;
@@ -11218,7 +11055,6 @@ impl<T: Real> Prepared<T> {
         let k_6798b78cf3 = h_cd35d69cb8;
         let k_679b21231f = h_71fb84c7f7;
         let k_67cc5bc4e6 = h_7b40b2fdf4;
-        let k_67d376de82 = h_daba540661;
         let k_67d4872c3a = h_21922de358;
         let k_67db667554 = h_9c3740e1d7;
         let k_67e7aff4a3 = h_7f89914635;
@@ -11276,7 +11112,6 @@ impl<T: Real> Prepared<T> {
         let k_69df914115 = h_d1359c9968;
         let k_69f7dcb99d = h_338a7ea06e;
         let k_6a09de4456 = h_c19c48c54a;
-        let k_6a22b8c67c = h_ccbed13ec8;
         let h_8b559d6a3c = T::c(-0.5) * h_b73ccda401;
         let k_6a321548ef = h_8b559d6a3c;
         let k_6a3590282c = h_c3d3a49455;
@@ -11347,7 +11182,6 @@ impl<T: Real> Prepared<T> {
         let k_6c6e5c7dea = h_600299e788;
         let k_6c705dac5f = h_a249893082;
         let k_6c7193dde3 = h_754d895749;
-        let k_6c89c95fbd = h_338a7ea06e;
         let k_6c8dde8369 = h_59ba80fc92;
         let k_6c9d272228 = h_4558e3704c;
         let h_be8cc2cc3b = T::c(0.5) * ground_damping_a_right;
@@ -11434,7 +11268,6 @@ impl<T: Real> Prepared<T> {
         let k_70e833d9f2 = h_28b61e065d;
         let h_b7a3f9c66b = T::c(-1.5) * h_28b61e065d;
         let k_70e834d9f2 = h_b7a3f9c66b;
-        let k_70f66c0b1f = h_11ae435194;
         let k_710a5bf242 = h_2fbd36e952;
         let k_711295f7b2 = h_b9cd1964b1;
         let k_712319974a = h_e989e36147;
@@ -11481,6 +11314,7 @@ impl<T: Real> Prepared<T> {
         let k_7266749802 = h_c266dd4f69;
         let k_726ea85237 = h_57df6dbd81;
         let k_727055b5a6 = h_62243745ed;
+        let h_f7c1c1fee0 = T::c(-0.002380952380952381) * h_ca5d6df6c4;
         let k_7272b44d0a = h_f7c1c1fee0;
         let k_72b5cbfdd1 = h_1aca25bf5c;
         let k_72b954ac0f = h_2814dd111a;
@@ -11529,7 +11363,6 @@ impl<T: Real> Prepared<T> {
         let k_747b5c89d0 = h_54d6940b01;
         let k_74889b236c = h_8665c610d0;
         let k_7495748ebf = h_ab2bce669f;
-        let k_74a1e934b9 = h_312b9694bd;
         let k_74b05b86a4 = h_87c43f19ac;
         let k_74d0a5c8f8 = h_2986915827;
         let k_74dc4db159 = h_6cfff8329e;
@@ -11539,11 +11372,9 @@ impl<T: Real> Prepared<T> {
         let k_7526445bd2 = h_d8a5cb378c;
         let k_7552d9aacb = h_1aca25bf5c;
         let k_7564650770 = h_9508473988;
-        let k_7564e09143 = h_2c957a004e;
         let k_756c0fc28f = h_11ae435194;
         let k_7575af77da = h_95383a5465;
         let k_7581cdbc0e = h_443eaeeefb;
-        let k_758555117c = h_11ae435194;
         let k_759b9e96fe = h_43495390f8;
         let k_75a6e1e631 = h_784e10d453;
         let h_c4d402a322 = h_f89e6fc9b3 * h_fcb326f179;
@@ -11585,7 +11416,6 @@ impl<T: Real> Prepared<T> {
         let k_76ea05a590 = h_b76993ee8c;
         let k_76ef48d426 = h_f096561aba;
         let k_76f79035b6 = h_b24f09beb8;
-        let k_7704c2435c = h_159dba0731;
         let k_770aab3b5e = h_64597b82ae;
         let k_7713d886e9 = h_11ae435194;
         let k_77144f2182 = h_ec3e13eb50;
@@ -11595,7 +11425,6 @@ impl<T: Real> Prepared<T> {
         let k_7722f2421b = h_55aee657c9;
         let k_772e8c33d8 = h_b42cf70ab2;
         let k_773596d814 = h_dc8786c6da;
-        let k_774765180e = h_159dba0731;
         let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
         let k_775344a2e8 = h_5b5573dfce;
         let k_7757b72c32 = h_02773fd3db;
@@ -11627,7 +11456,6 @@ impl<T: Real> Prepared<T> {
         let k_77e1963ea1 = h_63cf1e18a9;
         let k_77e9b13ee3 = h_b33d5ae260;
         let k_77ee44b6b4 = h_835a26ae05;
-        let k_7825c44a55 = h_2e5d30fcfc;
         let k_782f8809df = h_ab2bce669f;
         let k_783070d4c2 = h_64597b82ae;
         let k_785f9cab86 = h_f97b91a88b;
@@ -11767,7 +11595,6 @@ impl<T: Real> Prepared<T> {
         let h_a7dd29a6e9 = T::c(6.0) * h_603c14f659 * h_919cbba54a;
         let k_7d36761c3b = h_a7dd29a6e9;
         let k_7d36791c3b = h_e6997e48ff;
-        let k_7d4c90607a = h_2c957a004e;
         let k_7d5d7111b5 = h_4eb717035a;
         let k_7d616f455d = h_1819933b4b;
         let k_7d642b55b9 = h_74061650ad;
@@ -11941,7 +11768,6 @@ impl<T: Real> Prepared<T> {
         let k_83ab5d3776 = h_c53036643c;
         let k_83aebaf72f = h_43bde59b47;
         let k_83b36ea7e4 = h_71fb84c7f7;
-        let k_83bef42970 = h_c4a2af325d;
         let k_83befb285d = h_9c3740e1d7;
         let h_8d0654a818 = T::c(0.16666666666666666) * h_25c7577e74;
         let k_83e8d07b3a = h_8d0654a818;
@@ -12008,7 +11834,6 @@ impl<T: Real> Prepared<T> {
         let k_85e09c86bb = h_36e87d9ed6;
         let k_85e35308b5 = h_b259efb012;
         let k_85e7b774bb = h_f71cf2a27d;
-        let k_85ed3cfd86 = h_11ae435194;
         let k_86069fb162 = h_51d0331a2c;
         let k_860aae7952 = h_e948a557f8;
         let h_7c55ee7d70 = h_943f5160f8 * h_c2258727ec;
@@ -12030,6 +11855,7 @@ impl<T: Real> Prepared<T> {
         let k_86a5d7e7ac = h_ae8d9da7a4;
         let k_86a7dae9cb = h_65b8d4d83e;
         let k_86cd23fb06 = h_62243745ed;
+        let k_86e5dd54e6 = h_12910abd5c;
         let h_033c978dd2 = h_a46c279bd9 * ramp_area_moment;
         let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
         let h_9fd0b682e0 = ramp_area_moment * ramp_length;
@@ -12061,7 +11887,6 @@ impl<T: Real> Prepared<T> {
         let k_8751b542e0 = h_59ba80fc92;
         let k_8757728ba9 = h_2bd273b30d;
         let k_877d6715e9 = h_3e474953be;
-        let k_878190c5dc = h_abd2ec68d8;
         let k_878c7d9134 = h_1d88cca549;
         let k_87a1f48aa7 = h_9ae9ecacbf;
         let k_87a4d3b699 = h_cba1adccbd;
@@ -12107,7 +11932,6 @@ impl<T: Real> Prepared<T> {
         let k_8958a15c76 = h_11dac7b477;
         let k_897853979c = h_0246f0dece;
         let k_897854979c = h_59ba80fc92;
-        let k_8988313ba5 = h_11ae435194;
         let k_899dcdc841 = h_d42aa3ada9;
         let k_89a96c6aca = h_62243745ed;
         let k_89cc40b463 = h_86422b7cd6;
@@ -12131,7 +11955,6 @@ impl<T: Real> Prepared<T> {
         let k_8a8a93b369 = h_b21af19e21;
         let k_8a8fac8a29 = h_49694d9b9c;
         let k_8a91ddb263 = h_8e5250004b;
-        let k_8a9f187f70 = h_11ae435194;
         let k_8aa1109b5f = h_11dac7b477;
         let k_8aafb44faa = h_e366106f47;
         let k_8ab44537c1 = h_9af4807e48;
@@ -12139,7 +11962,6 @@ impl<T: Real> Prepared<T> {
         let k_8ae18634b3 = h_bf93054f1d;
         let k_8ae1d089f4 = h_42f391e11c;
         let k_8ae3481d2e = h_27df46201f;
-        let k_8af1daf4ed = h_11ae435194;
         let k_8af5ba97f6 = h_59ba80fc92;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
@@ -12203,7 +12025,6 @@ impl<T: Real> Prepared<T> {
         let k_8b4d76b10f = h_6116794c7e;
         let k_8b4edd0052 = h_304eed208b;
         let k_8b56fb7604 = h_2814dd111a;
-        let k_8b5f9f99d4 = h_566aef4999;
         let k_8b6512c99e = h_1890ebeda5;
         let k_8b7417fa98 = h_65b8d4d83e;
         let k_8ba7a1b2d8 = h_86422b7cd6;
@@ -12242,7 +12063,6 @@ impl<T: Real> Prepared<T> {
         let k_8c36b70170 = h_91f4fcda97;
         let k_8c3a522a26 = h_8381249682;
         let k_8c4c10e8f6 = h_defaf12507;
-        let k_8c4cca5352 = h_7cac6400d4;
         let k_8c59b9dc2e = h_9ffe4d7c86;
         let k_8c5b8232a5 = h_fc3e6c00ca;
         let k_8c6ad8af37 = h_28b61e065d;
@@ -12267,6 +12087,7 @@ impl<T: Real> Prepared<T> {
         let k_8d0c004069 = h_71fb84c7f7;
         let k_8d16021c6e = h_a94d7be2da;
         let k_8d16051c6e = h_a1dc5b8c56;
+        let k_8d2b55b0b6 = h_dff8589eca;
         let k_8d2fe674bf = h_8b09c501d0;
         let k_8d382d7c32 = h_d0f1b7b5de;
         let k_8d46915059 = h_a94d7be2da;
@@ -12275,7 +12096,6 @@ impl<T: Real> Prepared<T> {
         let k_8d6fa18189 = h_ccbed13ec8;
         let k_8d92ad6834 = h_c2f70b73d0;
         let k_8daa7ec085 = h_43495390f8;
-        let k_8db160f573 = h_c4a2af325d;
         let k_8db6d36d8c = h_4558e3704c;
         let k_8dbafe34e5 = h_df58037708;
         let k_8dbba52b22 = h_6e40a09eb8;
@@ -12434,10 +12254,8 @@ impl<T: Real> Prepared<T> {
         let k_92f89d42a6 = h_f592cb402b;
         let k_92fa81913e = h_e8fa7f0518;
         let k_92fb4145a8 = h_62243745ed;
-        let k_92fdc310e0 = h_691b06abf6;
         let k_930cee6f77 = h_11ae435194;
         let k_9322ac5c7e = h_338a7ea06e;
-        let k_9338e7e612 = h_15bfb0558f;
         let k_93404d821e = h_91f4fcda97;
         let k_9363fab541 = h_297b7aeb3b;
         let k_936f1a6f33 = h_45961e1235;
@@ -12466,6 +12284,7 @@ impl<T: Real> Prepared<T> {
         let k_94acf34829 = h_65b8d4d83e;
         let k_94bc0cb14f = h_0d8027bf3c;
         let k_94c3db1c13 = h_e0dc533c25;
+        let k_94c7b59cef = h_4b8871c0d3;
         let k_94cde5f25b = h_0099c43a37;
         let k_94e735df22 = h_0069ab1a1a;
         let k_94eae586e8 = h_0069ab1a1a;
@@ -12548,7 +12367,6 @@ impl<T: Real> Prepared<T> {
         let k_9762eb7b20 = h_f096561aba;
         let h_688e25543a = T::c(-0.014285714285714285) * h_7a402b5b5c;
         let k_976c5cc5e3 = h_688e25543a;
-        let k_9778c027a9 = h_312b9694bd;
         let k_977ef420e1 = h_822b1bf777;
         let k_97804f6f30 = h_691b06abf6;
         let k_9787656cae = h_df58037708;
@@ -12686,7 +12504,6 @@ impl<T: Real> Prepared<T> {
         let k_9d1159b5f6 = h_3e98f19761;
         let k_9d118d5950 = h_88e7f20072;
         let k_9d1f43f497 = h_86422b7cd6;
-        let k_9d2a573297 = h_0104f1ce72;
         let k_9d33e15ea2 = h_09bc687d78;
         let k_9d42e4d42d = h_dea3467554;
         let k_9d461b3078 = h_e7eadaabc2;
@@ -12720,10 +12537,8 @@ impl<T: Real> Prepared<T> {
         let k_9e48f91aa4 = h_c977616985;
         let k_9e4e6def29 = h_abd2ec68d8;
         let k_9e4f7d22d2 = h_abd2ec68d8;
-        let k_9e50397fc2 = h_b0a55fd1ff;
         let k_9e610eaf41 = h_28b61e065d;
         let k_9e760391cd = h_5f9b406460;
-        let k_9e90d809e0 = h_a0c7d825b3;
         let k_9e9f22e63c = h_c19c48c54a;
         let k_9ea43f5faa = h_e500b9830c;
         let k_9eaa189f96 = h_842a1da8bb;
@@ -12744,7 +12559,6 @@ impl<T: Real> Prepared<T> {
         let k_9f76f42920 = h_a92b8490bc;
         let k_9f8d4d476f = h_a0c7d825b3;
         let k_9f93aef4d9 = h_3be02eda3e;
-        let k_9f9805e03b = h_0717cfbb1b;
         let k_9f9b9f2364 = h_bbbecf19a1;
         let k_9f9ba02364 = h_88c202e4da;
         let k_9f9ba12364 = h_730d63819f;
@@ -12769,7 +12583,6 @@ impl<T: Real> Prepared<T> {
         let k_a0778a6852 = h_aa1e184f9f;
         let k_a084f05d88 = h_aa8d9a0527;
         let k_a09343e46a = h_b96cf0865b;
-        let k_a0943a0994 = h_7cac6400d4;
         let k_a0a6a9d946 = h_bef0c92be7;
         let k_a0ad05fab3 = h_1384f4d727;
         let k_a0b04e1571 = h_dc8786c6da;
@@ -12880,14 +12693,12 @@ impl<T: Real> Prepared<T> {
         let k_a44da1078d = h_daba540661;
         let k_a44f12d975 = h_6bb6a8961f;
         let k_a453600f79 = h_338a7ea06e;
-        let k_a47740e794 = h_b259efb012;
         let k_a49950bb2b = h_7b29504937;
         let k_a49c20b0c8 = h_c266dd4f69;
         let k_a4b44afe34 = h_16d986a0b0;
         let k_a4c2c1b1a5 = h_b603917a24;
         let k_a4c70b4bd2 = h_9c9342e7ba;
         let k_a4c7e78028 = h_86e81becc8;
-        let k_a4dd23f5fc = h_c4a2af325d;
         let k_a4e9d4e794 = h_86422b7cd6;
         let k_a4f606eda5 = h_e073948109;
         let k_a4ff73b763 = h_2192bcdeb0;
@@ -12950,7 +12761,6 @@ impl<T: Real> Prepared<T> {
         let k_a7717a401e = h_6972e35221;
         let k_a774c974b6 = h_ead1f6d8a9;
         let k_a79d2981e5 = h_4558e3704c;
-        let k_a7a7a3554a = h_5abbf36a6c;
         let k_a7a99dc9c4 = h_9a66ca9b61;
         let k_a7b50788e4 = h_d1570b8c9d;
         let k_a7bf182294 = h_38cb67097e;
@@ -12974,7 +12784,6 @@ impl<T: Real> Prepared<T> {
         let k_a8a64df845 = h_ba3f23eca9;
         let k_a8c686531a = h_74061650ad;
         let k_a8ccbd680d = h_2f100d3c52;
-        let k_a90f46e5b5 = h_abd2ec68d8;
         let k_a911be875a = h_d10d0734c8;
         let k_a921d4311e = h_7b29504937;
         let k_a92a47af48 = h_28b61e065d;
@@ -12993,7 +12802,6 @@ impl<T: Real> Prepared<T> {
         let k_a99d19899b = h_2c957a004e;
         let k_a9a4b769cd = h_902a252952;
         let k_a9b3481820 = h_74b99fc5aa;
-        let k_a9b9adcbe2 = h_566aef4999;
         let k_a9bccd20a4 = h_d2cf5937f4;
         let k_a9d9c8fdb4 = h_28b61e065d;
         let k_a9e58b344c = h_d1e26f7af6;
@@ -13007,12 +12815,10 @@ impl<T: Real> Prepared<T> {
         let k_a9f8ea24f5 = h_d4f78c9940;
         let k_a9fa6d1849 = h_9ffe4d7c86;
         let k_a9fcd10bc6 = h_af785457da;
-        let k_aa02f534fd = h_2c957a004e;
         let k_aa07a2c5a2 = h_28b61e065d;
         let k_aa07a4c5a2 = h_28b61e065d;
         let k_aa07a5c5a2 = h_28b61e065d;
         let k_aa07a7c5a2 = h_b7a3f9c66b;
-        let k_aa0ef6dbd5 = h_c4a2af325d;
         let k_aa28cb5356 = h_f908471800;
         let k_aa2f0d3664 = h_bb315bbd64;
         let k_aa34ac0f00 = h_11dac7b477;
@@ -13086,7 +12892,6 @@ impl<T: Real> Prepared<T> {
         let k_ac44fd8863 = h_48aef5f482;
         let k_ac56b2c82d = h_4eb717035a;
         let k_ac88e2f363 = h_62243745ed;
-        let k_ac8fdcf053 = h_2c957a004e;
         let k_aca9b5abaf = h_fa50c16744;
         let k_acc13eb273 = h_09e604584b;
         let k_acc5b6e224 = h_9c3740e1d7;
@@ -13128,7 +12933,6 @@ impl<T: Real> Prepared<T> {
         let k_ae365f7015 = h_f9a472bec1;
         let k_ae38676db8 = h_6cfff8329e;
         let k_ae3e76c888 = h_338a7ea06e;
-        let k_ae5953b58d = h_1b42d5902f;
         let k_ae62facd60 = h_b4277b2aa0;
         let k_ae77c84707 = h_9ed0b1e0ff;
         let k_ae8ee4740f = h_c6415a8127;
@@ -13186,7 +12990,6 @@ impl<T: Real> Prepared<T> {
         let k_b11e9a3f38 = h_91f4fcda97;
         let k_b121f5fdb8 = h_b7a3f9c66b;
         let k_b12259445c = h_af0124de7d;
-        let k_b123ebc673 = h_abd2ec68d8;
         let k_b1366bd78e = h_4d4e096633;
         let k_b14a696df2 = h_3206e17ab5;
         let k_b154587153 = h_8e5250004b;
@@ -13256,8 +13059,8 @@ impl<T: Real> Prepared<T> {
         let k_b331fea450 = h_2cb079c3f1;
         let k_b332a9b933 = h_0d574c00b7;
         let k_b33a5dae06 = h_72a4a05943;
+        let k_b34c9b6a6f = h_2745120d09;
         let k_b371f68796 = h_63cf1e18a9;
-        let k_b3a131bdad = h_daba540661;
         let k_b3aa42ef41 = h_87c43f19ac;
         let k_b3b69206dc = h_b0a55fd1ff;
         let k_b3bb02e25b = h_0bae64b6f6;
@@ -13293,7 +13096,6 @@ impl<T: Real> Prepared<T> {
         let k_b510a2966b = h_a44190291d;
         let k_b51b77e003 = h_e8fa7f0518;
         let k_b51f1c50d7 = h_25dcec164d;
-        let k_b52b9c01b8 = h_159dba0731;
         let k_b52f9fc65b = h_fa38ff2752;
         let k_b54514bbf3 = h_1890ebeda5;
         let k_b545b7bd6f = h_95383a5465;
@@ -13316,7 +13118,6 @@ impl<T: Real> Prepared<T> {
         let k_b638640b4f = h_332846e9cb;
         let k_b65b7a4c97 = h_b0474310f7;
         let k_b65b7b4c97 = h_ec3e13eb50;
-        let k_b65f1776f6 = h_037f143057;
         let k_b67e3cef65 = h_b2d9cb08a6;
         let k_b69d9a18bb = h_387f31a67a;
         let k_b6b3339303 = h_acbc9f70b9;
@@ -13393,7 +13194,6 @@ impl<T: Real> Prepared<T> {
         let k_b9fa3d5220 = h_9a66ca9b61;
         let k_b9ffa16bb0 = h_defaf12507;
         let k_ba010f12ee = h_b4277b2aa0;
-        let k_ba013977cd = h_7cac6400d4;
         let k_ba0a4da792 = h_d59d9c371f;
         let k_ba0b6e048c = h_8a11bb453f;
         let k_ba49a658b2 = h_0a9708923a;
@@ -13507,7 +13307,6 @@ impl<T: Real> Prepared<T> {
         let k_bfaf70dc7e = h_eb5487e9b0;
         let k_bfea8c3227 = h_ec3e13eb50;
         let k_bfea8f3227 = h_b0474310f7;
-        let k_bfed3d40ea = h_ead1f6d8a9;
         let k_c0163b05bb = h_2e86dd6936;
         let k_c022710a12 = h_a0074114cf;
         let k_c028461f76 = h_0d7f950da8;
@@ -13622,7 +13421,6 @@ impl<T: Real> Prepared<T> {
         let k_c5c1889941 = h_5bd34de9ef;
         let k_c5c1899941 = h_21922de358;
         let k_c5c18a9941 = h_9c3740e1d7;
-        let k_c5d4c61212 = h_4558e3704c;
         let k_c5d6814e5d = h_acbc9f70b9;
         let k_c5daf2e207 = h_86d368e4f8;
         let k_c5ed6782fd = h_d196bb87a4;
@@ -13649,7 +13447,6 @@ impl<T: Real> Prepared<T> {
         let k_c6f0a8e18a = h_9a9971c73f;
         let k_c70334b8d2 = h_2986915827;
         let k_c713a34ccd = h_74061650ad;
-        let k_c725d32cc0 = h_4558e3704c;
         let k_c72fec79d8 = h_faf7d380a6;
         let k_c7671c973a = h_cb22121820;
         let k_c7678c7ccf = h_9a9971c73f;
@@ -13743,7 +13540,6 @@ impl<T: Real> Prepared<T> {
         let k_cb9ec4fef9 = h_545d61752b;
         let k_cba133ca87 = h_e366106f47;
         let k_cbb072aa35 = h_7f3ebe3c07;
-        let k_cbb9f0a404 = h_ad6d50a816;
         let k_cbba01ea6d = h_332846e9cb;
         let k_cbc8ff97ba = h_75b63b0750;
         let h_d48e27c71c = -(h_a5d215c695);
@@ -13778,7 +13574,6 @@ impl<T: Real> Prepared<T> {
         let k_ccfd082331 = h_33ef033be7;
         let k_ccfd092331 = h_4b8871c0d3;
         let k_ccfd0b2331 = h_dda6d7a030;
-        let k_ccfdf79557 = h_4558e3704c;
         let k_cd15407fdd = h_fc3e6c00ca;
         let k_cd2c800663 = h_7916895c69;
         let k_cd3b1f97bb = h_af317a7043;
@@ -13787,7 +13582,6 @@ impl<T: Real> Prepared<T> {
         let k_cd556316bf = h_23cdfdd192;
         let k_cd5db0e40e = h_8fad4fa34d;
         let k_cd5e71ca01 = h_e8fa7f0518;
-        let k_cd6fe0769d = h_037f143057;
         let k_cd750462a1 = h_2fbd36e952;
         let k_cd7602ae14 = h_ead1f6d8a9;
         let k_cd85a6a3b1 = h_848107ebd9;
@@ -13842,7 +13636,6 @@ impl<T: Real> Prepared<T> {
         let k_cfb42d4c8e = h_bb315bbd64;
         let k_cfbd087f74 = h_0099c43a37;
         let k_cfc25cd35d = h_d1359c9968;
-        let k_cfcbbab0e1 = h_691b06abf6;
         let k_cfd317ff69 = h_3e474953be;
         let k_cfda6ddb99 = h_3e98f19761;
         let k_cff566043d = h_dda6d7a030;
@@ -13855,7 +13648,6 @@ impl<T: Real> Prepared<T> {
         let h_4d6a6ba90b = T::c(-4.0) * h_37bce37eb4;
         let k_d00d350ca9 = h_4d6a6ba90b;
         let k_d00d360ca9 = h_f1d0748251;
-        let k_d031bb1536 = h_4dea65bf41;
         let k_d037191603 = h_744dcdd0f8;
         let k_d03d20806e = h_5492036a72;
         let k_d05197760d = h_d8a5cb378c;
@@ -13911,7 +13703,6 @@ impl<T: Real> Prepared<T> {
         let k_d26a44f2e6 = h_124fef32b1;
         let k_d27af361db = h_31bd353ed6;
         let k_d28b9ca329 = h_aa1e184f9f;
-        let k_d295336702 = h_b259efb012;
         let k_d2a0e60843 = h_864177875b;
         let k_d2a0e70843 = h_75b45633db;
         let k_d2a0e80843 = h_c94d981927;
@@ -14003,7 +13794,6 @@ impl<T: Real> Prepared<T> {
         let k_d6973aaeee = h_d196bb87a4;
         let k_d6a088ddc8 = h_297b7aeb3b;
         let k_d6a7f7c3fe = h_208b1ab34a;
-        let k_d6aaee8bff = h_b259efb012;
         let k_d6cec14545 = h_9759d2ac17;
         let k_d6dd3a3404 = h_f24e6966c8;
         let h_2c5ec07af2 = -(h_af785457da);
@@ -14077,7 +13867,6 @@ impl<T: Real> Prepared<T> {
         let k_da2a94624e = h_796bb1669f;
         let h_f6d8ec7d12 = chassis_roll_inertia * h_8c4fb4d38a;
         let k_da3280c7a8 = h_f6d8ec7d12;
-        let k_da54490e4f = h_fc3e6c00ca;
         let k_da548824fb = h_fc3e6c00ca;
         let k_da73d8c37a = h_59ba80fc92;
         let k_da93107645 = h_e9a6f82e69;
@@ -14110,7 +13899,6 @@ impl<T: Real> Prepared<T> {
         let k_dbd76c4e50 = h_6f6278a028;
         let k_dbd9da5455 = h_3e474953be;
         let k_dbda613b13 = h_a56c036bc8;
-        let k_dbea377950 = h_abd2ec68d8;
         let k_dbf2d0cb05 = h_2e8bc669e9;
         let k_dbfe5a7068 = h_9c9342e7ba;
         let k_dc0ad7ecc7 = h_bb5b4e51d5;
@@ -14188,7 +13976,6 @@ impl<T: Real> Prepared<T> {
         let h_a125fb4ac3 = T::c(-0.5) * h_6f62d805f9;
         let k_df5300640c = h_a125fb4ac3;
         let k_df5b1fde06 = h_7b29504937;
-        let k_df65b00497 = h_11ae435194;
         let k_df66a24c24 = h_8ef2b3bf4b;
         let k_df6b20ac1a = h_2745120d09;
         let k_df7ec04cfa = h_b50ae756a7;
@@ -14264,12 +14051,11 @@ impl<T: Real> Prepared<T> {
         let k_e2f8459927 = h_72a4a05943;
         let k_e30acfd8f7 = h_13af022ab8;
         let k_e313da44f7 = h_5738f990b6;
-        let k_e31411b559 = h_e366106f47;
         let k_e314b322b7 = h_7b29504937;
+        let k_e31555e9b7 = h_05cc097735;
         let k_e31ba8f2c5 = h_fa50c16744;
         let k_e321400b6e = h_8bd8b60508;
         let k_e35d97a2dd = h_1aca25bf5c;
-        let k_e361733358 = h_312b9694bd;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_e3652a825a = h_b69a26561a;
         let k_e3705f9a8e = h_9ffe4d7c86;
@@ -14390,7 +14176,6 @@ impl<T: Real> Prepared<T> {
         let k_e90f689ee2 = h_ccbed13ec8;
         let k_e91d6d76e6 = h_c6b1f401ab;
         let k_e93788a35e = h_c19c48c54a;
-        let k_e96a0a1a94 = h_7b40b2fdf4;
         let k_e973b51657 = h_bac0710bfd;
         let k_e97deba518 = h_88e7f20072;
         let k_e987f3cc0c = h_88e7f20072;
@@ -14453,7 +14238,6 @@ impl<T: Real> Prepared<T> {
         let k_eb8a8625c3 = h_ec3e13eb50;
         let k_eb8a8725c3 = h_b0474310f7;
         let k_eb9bc41a2a = h_b4277b2aa0;
-        let k_eb9c7dddc5 = h_7b40b2fdf4;
         let h_4cda444675 = T::c(3.0) * h_5ec9703597;
         let h_32fad6361f = T::c(6.0) * h_f3ff4245d6;
         let h_53602e30ba = T::c(-3.0) * h_582887009c;
@@ -14521,7 +14305,6 @@ impl<T: Real> Prepared<T> {
         let k_eeb2939f0e = h_c4a2af325d;
         let k_eeb39407cd = h_a6f0519dc3;
         let k_eebfee640d = h_4b8871c0d3;
-        let k_eed78a95bb = h_691b06abf6;
         let k_eef3e76b6e = h_42f391e11c;
         let k_eef67bad96 = h_0246f0dece;
         let k_eefea2f2e7 = h_11dac7b477;
@@ -14605,7 +14388,6 @@ impl<T: Real> Prepared<T> {
         let k_f1a781291e = h_d5cd08a2da;
         let k_f1a9d160fb = h_4558e3704c;
         let k_f1a9f758d6 = h_ccbed13ec8;
-        let k_f1aa9a33f9 = h_312b9694bd;
         let k_f1ab2ce7c8 = h_0755ca5e96;
         let k_f1ab2de7c8 = h_265848e8ff;
         let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
@@ -14621,6 +14403,7 @@ impl<T: Real> Prepared<T> {
         let k_f1c5188801 = h_daba540661;
         let k_f1d7aafea2 = h_b33d5ae260;
         let k_f1f04a360b = h_dd5b2cf088;
+        let k_f205fad576 = h_a772010a97;
         let k_f22ca3a94f = h_6cfff8329e;
         let k_f22d49b4fa = h_a0c7d825b3;
         let k_f233639235 = h_3b84f8bdb3;
@@ -14635,7 +14418,6 @@ impl<T: Real> Prepared<T> {
         let h_d72e8f0ba5 = T::c(18.0) * h_e26dcacbd0;
         let h_b576401d81 = h_54184a8d75 + h_d72e8f0ba5;
         let k_f298cb6260 = h_b576401d81;
-        let k_f2a3415de7 = h_c89544dd4d;
         let k_f2a97b65cf = h_b73ccda401;
         let h_650727c375 = h_10e5fcc32e + h_7bfe4ee21d;
         let h_cdbd2f02c6 = T::c(-0.25) * h_650727c375;
@@ -14691,9 +14473,7 @@ impl<T: Real> Prepared<T> {
         let k_f4a3b48265 = h_daba540661;
         let k_f4a90b43da = h_0f791111e6;
         let k_f4afe8aa55 = h_0f791111e6;
-        let k_f4b825947e = h_36be9d3df0;
         let k_f4b9750c6d = h_40b9116e54;
-        let k_f4e9ecbb7c = h_b0a55fd1ff;
         let k_f501d6c2e0 = h_4eb717035a;
         let k_f502729665 = h_9a66ca9b61;
         let k_f512b622c2 = h_e89400f551;
@@ -14736,10 +14516,8 @@ impl<T: Real> Prepared<T> {
         let k_f594ec65f9 = h_43495390f8;
         let k_f5a4d8fd81 = h_a1dc5b8c56;
         let k_f5af37182a = h_ab2bce669f;
-        let k_f5bef36f87 = h_2e8bc669e9;
         let h_55ef427941 = T::c(0.5) * turret_yaw_inertia;
         let k_f5f093b773 = h_55ef427941;
-        let k_f5fd460ada = h_312b9694bd;
         let k_f622fde97d = h_9c3740e1d7;
         let k_f625189e98 = h_9c3740e1d7;
         let k_f6318ded88 = h_eb5487e9b0;
@@ -14806,12 +14584,12 @@ impl<T: Real> Prepared<T> {
         let k_f8eca90263 = h_210283b68d;
         let k_f8fba43a36 = h_10d479e91b;
         let k_f8ff24c9b4 = h_b259efb012;
-        let k_f9027b61b5 = h_037f143057;
         let k_f9031d6ceb = h_c266dd4f69;
         let k_f91163e619 = h_5043f15532;
         let k_f94138e0f4 = h_cb22121820;
         let k_f95312a276 = h_8c01f4abda;
         let k_f9646c2d8c = h_7833f6f99f;
+        let k_f993d66e56 = h_74061650ad;
         let k_f99daf8d7b = h_c0d44941d0;
         let k_f9c7cabaa5 = h_9e355f6091;
         let k_f9d0b2299f = h_8a339215bb;
@@ -14894,7 +14672,6 @@ impl<T: Real> Prepared<T> {
         let k_fbf11a68c7 = h_b6fd064d9b;
         let k_fc162c5faf = h_30c7e18eff;
         let k_fc170a97ce = h_0c6570977d;
-        let k_fc31766ad2 = h_4a3c408296;
         let k_fc32d1cd4f = h_a0074114cf;
         let k_fc456fbac2 = h_d42aa3ada9;
         let k_fc4a11c734 = h_688ecce0a7;
@@ -14911,7 +14688,6 @@ impl<T: Real> Prepared<T> {
         let k_fc7961a3cc = h_a0074114cf;
         let k_fc7a3d8807 = h_5043f15532;
         let k_fcad41605f = h_918bad83d3;
-        let k_fcbcc200d5 = h_7cac6400d4;
         let k_fcc3524202 = h_1890ebeda5;
         let k_fcd736f20e = h_63039c64a9;
         let k_fcd738f20e = h_8c0c2a9d40;
@@ -14945,7 +14721,6 @@ impl<T: Real> Prepared<T> {
         let k_fdfbf98004 = h_10f7cac538;
         let k_fe0d7dc623 = h_c637087fbe;
         let k_fe133e8710 = h_d42aa3ada9;
-        let k_fe1f46f2b4 = h_ccbed13ec8;
         let k_fe32542c81 = h_ac66fe9a7d;
         let k_fe4195d87c = h_b42cf70ab2;
         let k_fe45c74e60 = h_822b1bf777;
@@ -14971,7 +14746,6 @@ impl<T: Real> Prepared<T> {
         let k_fea8ff7cdc = h_e89400f551;
         let k_fea9057cdc = h_e948a557f8;
         let k_febe664ad9 = h_e12c88439f;
-        let k_fec5596801 = h_4558e3704c;
         let k_fee68ce849 = h_c51fc19586;
         let k_feee1d93ea = h_d1359c9968;
         let k_ff096635ca = h_74c40c27cd;
@@ -15039,27 +14813,23 @@ impl<T: Real> Prepared<T> {
             h_060ecc5259,
             h_1140a219b9,
             h_117506d6fb,
-            h_19c3264990,
             h_1db2fcda6f,
             h_4536cdd936,
             h_4d42c120b4,
-            h_681f742784,
+            h_5905e6f35a,
             h_73de38caea,
             h_89ea1ce6da,
-            h_96ce16cf3c,
             h_a76fb9284a,
             h_aaadf66579,
             h_aee665fe08,
             h_c09d29916b,
             h_cd786b7d53,
             h_d450ae67ff,
-            h_d5e9dfb446,
             h_d6f2c94419,
             h_debe546213,
             h_dff0a30b23,
             h_ea1fb527ac,
             h_fa4f7316bd,
-            h_fd459dbde4,
             k_0001217f95,
             k_00070f2e64,
             k_00170753ea,
@@ -15095,7 +14865,6 @@ impl<T: Real> Prepared<T> {
             k_014e8f8c76,
             k_01503dd8fd,
             k_015914bdcf,
-            k_01605db95c,
             k_0165908837,
             k_016b17c484,
             k_01866c5bdb,
@@ -15103,7 +14872,6 @@ impl<T: Real> Prepared<T> {
             k_019b8862c1,
             k_01a4783abb,
             k_01befc25ab,
-            k_01c2065a0b,
             k_01c252c163,
             k_01f3ef6b21,
             k_01fbabb4f9,
@@ -15127,7 +14895,6 @@ impl<T: Real> Prepared<T> {
             k_02b5e04943,
             k_02d735f2e4,
             k_02dcc2fa99,
-            k_031729bfcb,
             k_03183d80a5,
             k_031e110afe,
             k_032574d636,
@@ -15188,7 +14955,6 @@ impl<T: Real> Prepared<T> {
             k_05ecc0b5dc,
             k_05f5b515a7,
             k_05f8574967,
-            k_060f72afde,
             k_0619431fe2,
             k_064f332638,
             k_066feab06d,
@@ -15300,7 +15066,6 @@ impl<T: Real> Prepared<T> {
             k_0aebaf86b2,
             k_0af23a9044,
             k_0b1130a750,
-            k_0b1e1c63fd,
             k_0b62654d74,
             k_0b66b3a656,
             k_0b9b4aca84,
@@ -15313,7 +15078,6 @@ impl<T: Real> Prepared<T> {
             k_0bb59620dd,
             k_0bb59720dd,
             k_0bd9ed8ac1,
-            k_0bdbcba1bf,
             k_0bebb2adf6,
             k_0c0f4a8fa2,
             k_0c0f579269,
@@ -15340,7 +15104,6 @@ impl<T: Real> Prepared<T> {
             k_0cbb1dbd23,
             k_0cbb1ebd23,
             k_0cbb20bd23,
-            k_0cbc0ebee2,
             k_0cbdd3b132,
             k_0cbf9d1eea,
             k_0cc9c12e8c,
@@ -15367,7 +15130,6 @@ impl<T: Real> Prepared<T> {
             k_0e0ce38c53,
             k_0e1d288d80,
             k_0e37ba4686,
-            k_0e5257eb47,
             k_0e5bcb7d24,
             k_0e63324061,
             k_0e63334061,
@@ -15434,7 +15196,6 @@ impl<T: Real> Prepared<T> {
             k_118374bc64,
             k_119eb0e3bd,
             k_11a1a6c016,
-            k_11b5c3737d,
             k_11bb9f6fb7,
             k_11d55a9440,
             k_11d88e0130,
@@ -15485,7 +15246,6 @@ impl<T: Real> Prepared<T> {
             k_14d0878e9f,
             k_14dd0e77e6,
             k_14dfa484ea,
-            k_14e170caf1,
             k_14e2ba1d09,
             k_14e33d3228,
             k_14f8aa42e1,
@@ -15573,6 +15333,7 @@ impl<T: Real> Prepared<T> {
             k_18a379fd98,
             k_18aae02eb3,
             k_18c9141f96,
+            k_18e29784fb,
             k_1909896e12,
             k_191d0de7be,
             k_192813cb92,
@@ -15586,7 +15347,6 @@ impl<T: Real> Prepared<T> {
             k_197ad52e94,
             k_198266bbb6,
             k_199590c44c,
-            k_19b61ee0ed,
             k_19c14f116c,
             k_19c6a83237,
             k_19cabb4bc4,
@@ -15626,7 +15386,6 @@ impl<T: Real> Prepared<T> {
             k_1b715fd908,
             k_1b8a69419c,
             k_1b8fcd9ffa,
-            k_1b96ee3608,
             k_1baf87246a,
             k_1bbbe70a87,
             k_1bd48d3204,
@@ -15680,7 +15439,6 @@ impl<T: Real> Prepared<T> {
             k_1e068ca366,
             k_1e1cc2b370,
             k_1e3b73067e,
-            k_1e40248f63,
             k_1e539ebcf2,
             k_1e6c8d715d,
             k_1e756db331,
@@ -15842,7 +15600,6 @@ impl<T: Real> Prepared<T> {
             k_25aeb28550,
             k_25ba44e8ea,
             k_25c6b1fa07,
-            k_25c9756fbf,
             k_25cba7a05a,
             k_25d60b5114,
             k_25d6525e16,
@@ -15922,7 +15679,6 @@ impl<T: Real> Prepared<T> {
             k_282e0d39c0,
             k_282e0e39c0,
             k_283059e1fa,
-            k_2831892c35,
             k_284a918557,
             k_284b2c91b3,
             k_284c7bd1c7,
@@ -15981,7 +15737,6 @@ impl<T: Real> Prepared<T> {
             k_2b0a19427e,
             k_2b155cebce,
             k_2b294c52ce,
-            k_2b5393d938,
             k_2b80d84c3d,
             k_2b85d7a2d1,
             k_2b8af19c00,
@@ -16043,7 +15798,6 @@ impl<T: Real> Prepared<T> {
             k_2e6f224370,
             k_2e7db4c45a,
             k_2e9065f069,
-            k_2e9a9ef87f,
             k_2ea80be8c4,
             k_2eae130aaf,
             k_2eaed9516a,
@@ -16089,7 +15843,6 @@ impl<T: Real> Prepared<T> {
             k_312be4bdf9,
             k_313bb3fdb6,
             k_3156deef06,
-            k_315e72aef5,
             k_3168c60e00,
             k_316c901042,
             k_317dadbb3a,
@@ -16145,7 +15898,6 @@ impl<T: Real> Prepared<T> {
             k_3423a8b10f,
             k_3442d82aa0,
             k_344b141648,
-            k_3451698aba,
             k_34530786ba,
             k_345901a39d,
             k_3461195bf4,
@@ -16159,7 +15911,6 @@ impl<T: Real> Prepared<T> {
             k_34e79c16a2,
             k_34f4730cec,
             k_35104da636,
-            k_351131afc0,
             k_3513a42bec,
             k_352556f231,
             k_353ee226e2,
@@ -16173,7 +15924,6 @@ impl<T: Real> Prepared<T> {
             k_3584757b4f,
             k_35858f09f0,
             k_358960795f,
-            k_359c38ddd0,
             k_35ab0aceb7,
             k_35b36fbc0b,
             k_35bf8cb16d,
@@ -16187,7 +15937,6 @@ impl<T: Real> Prepared<T> {
             k_36483f3020,
             k_365645b525,
             k_365c29dd0e,
-            k_366be7414b,
             k_366d2373ca,
             k_367142f861,
             k_367d4a323f,
@@ -16259,7 +16008,7 @@ impl<T: Real> Prepared<T> {
             k_3a0bf918f9,
             k_3a103d2930,
             k_3a20479b0b,
-            k_3a2d485f5e,
+            k_3a260d7131,
             k_3a39c4e20f,
             k_3a548b3a9d,
             k_3a73681dde,
@@ -16292,7 +16041,6 @@ impl<T: Real> Prepared<T> {
             k_3bb7aba5a9,
             k_3bbf8353d6,
             k_3bc381a5fe,
-            k_3bde344c0a,
             k_3c070d6f4e,
             k_3c13ea5d87,
             k_3c246cd09b,
@@ -16349,7 +16097,6 @@ impl<T: Real> Prepared<T> {
             k_3e506e69b3,
             k_3e664fc4cf,
             k_3e7f3045f7,
-            k_3e82f066b3,
             k_3e93ce0e91,
             k_3eb89f192e,
             k_3edec4f6f9,
@@ -16369,7 +16116,6 @@ impl<T: Real> Prepared<T> {
             k_3f72709930,
             k_3f77b349c3,
             k_3f7d241076,
-            k_3f8655dafe,
             k_3fa483cbcf,
             k_3fc72b2655,
             k_3fc8dc6b22,
@@ -16431,7 +16177,6 @@ impl<T: Real> Prepared<T> {
             k_42b3dc943e,
             k_42bfc7392a,
             k_42d36137c3,
-            k_42d4d4fa92,
             k_42d8b0d752,
             k_42dae0536f,
             k_42e4cfaabf,
@@ -16442,7 +16187,6 @@ impl<T: Real> Prepared<T> {
             k_42fbcacc8c,
             k_42fc97457d,
             k_43021da686,
-            k_43118c71e6,
             k_432346373a,
             k_4327f78db0,
             k_434a523a53,
@@ -16470,9 +16214,7 @@ impl<T: Real> Prepared<T> {
             k_449ca49415,
             k_44bb49c21c,
             k_44d07b730e,
-            k_44da1364e1,
             k_44e28b71e2,
-            k_44e93b2768,
             k_44eae0ced0,
             k_44fe0b0697,
             k_4523ec5c57,
@@ -16504,7 +16246,6 @@ impl<T: Real> Prepared<T> {
             k_465d66f506,
             k_4666855ff4,
             k_46742f066f,
-            k_46745d7662,
             k_46802e363d,
             k_4686c6ce4a,
             k_46ae76f51c,
@@ -16617,8 +16358,6 @@ impl<T: Real> Prepared<T> {
             k_4c00beb676,
             k_4c054acfe5,
             k_4c1506d877,
-            k_4c3a277ba5,
-            k_4c50f0372d,
             k_4c5eadac5a,
             k_4c6845d337,
             k_4c957077f9,
@@ -16639,7 +16378,6 @@ impl<T: Real> Prepared<T> {
             k_4d500b9e6d,
             k_4d5260c526,
             k_4d5e9f9afa,
-            k_4d6c837867,
             k_4d81e861ea,
             k_4d820c1bc4,
             k_4d9e7ca03d,
@@ -16743,13 +16481,10 @@ impl<T: Real> Prepared<T> {
             k_521d5d4857,
             k_52264998cc,
             k_523f28b386,
-            k_5242f212fe,
             k_524c80b062,
-            k_525ecb3cd2,
             k_526b00e74d,
             k_526d323c86,
             k_5273863cbb,
-            k_527bdbef58,
             k_52a28a38e7,
             k_52a727a47b,
             k_52b0e4e5ba,
@@ -16857,10 +16592,10 @@ impl<T: Real> Prepared<T> {
             k_5827adeffb,
             k_582bf09d93,
             k_5838b632ea,
-            k_5838bed450,
             k_585bc22247,
             k_5860e72edc,
             k_587924bdf8,
+            k_587f87790c,
             k_5882c7c353,
             k_5884d96d6d,
             k_589813396a,
@@ -16872,7 +16607,6 @@ impl<T: Real> Prepared<T> {
             k_58de58c37f,
             k_58fbe08127,
             k_59037443f1,
-            k_59057b70f1,
             k_590df24c54,
             k_5915f83497,
             k_59191c32ff,
@@ -16904,7 +16638,6 @@ impl<T: Real> Prepared<T> {
             k_5a405722bc,
             k_5a405a22bc,
             k_5a4caae0f8,
-            k_5a6c73dfad,
             k_5a81461227,
             k_5a828b7146,
             k_5a878e1adb,
@@ -16996,14 +16729,12 @@ impl<T: Real> Prepared<T> {
             k_5e6fb11a00,
             k_5e839e3968,
             k_5e873fcb2d,
-            k_5e8f8c0b5d,
             k_5e917a091a,
             k_5ea51b88b0,
             k_5ec1126970,
             k_5edd6c1434,
             k_5ee903d891,
             k_5f00a78d74,
-            k_5f1170dd69,
             k_5f151f6df7,
             k_5f2274b1b5,
             k_5f2aec4d65,
@@ -17011,7 +16742,6 @@ impl<T: Real> Prepared<T> {
             k_5f4aa876e5,
             k_5f4aab76e5,
             k_5f5cd0a93a,
-            k_5f70213448,
             k_5f9170abb8,
             k_5f91bb349a,
             k_5face2a4f8,
@@ -17055,7 +16785,6 @@ impl<T: Real> Prepared<T> {
             k_6135fca62c,
             k_61577a5b32,
             k_6157c2a3e7,
-            k_615d51f0f0,
             k_616c22e2fc,
             k_6182981a7e,
             k_6191c971a6,
@@ -17111,7 +16840,6 @@ impl<T: Real> Prepared<T> {
             k_63f6c52227,
             k_63fd01cd5e,
             k_63fe9d5bd5,
-            k_6409c56395,
             k_640afd5cbe,
             k_642f9426b1,
             k_6431512996,
@@ -17174,7 +16902,6 @@ impl<T: Real> Prepared<T> {
             k_670375d1bb,
             k_671095504e,
             k_67142ac33d,
-            k_671f5cf89d,
             k_6725ac0538,
             k_6736d69731,
             k_6736d79731,
@@ -17185,7 +16912,6 @@ impl<T: Real> Prepared<T> {
             k_6798b78cf3,
             k_679b21231f,
             k_67cc5bc4e6,
-            k_67d376de82,
             k_67d4872c3a,
             k_67db667554,
             k_67e7aff4a3,
@@ -17235,7 +16961,6 @@ impl<T: Real> Prepared<T> {
             k_69df914115,
             k_69f7dcb99d,
             k_6a09de4456,
-            k_6a22b8c67c,
             k_6a321548ef,
             k_6a3590282c,
             k_6a46bc9374,
@@ -17295,7 +17020,6 @@ impl<T: Real> Prepared<T> {
             k_6c6e5c7dea,
             k_6c705dac5f,
             k_6c7193dde3,
-            k_6c89c95fbd,
             k_6c8dde8369,
             k_6c9d272228,
             k_6ca2028287,
@@ -17364,7 +17088,6 @@ impl<T: Real> Prepared<T> {
             k_70e832d9f2,
             k_70e833d9f2,
             k_70e834d9f2,
-            k_70f66c0b1f,
             k_710a5bf242,
             k_711295f7b2,
             k_712319974a,
@@ -17440,7 +17163,6 @@ impl<T: Real> Prepared<T> {
             k_747b5c89d0,
             k_74889b236c,
             k_7495748ebf,
-            k_74a1e934b9,
             k_74b05b86a4,
             k_74d0a5c8f8,
             k_74dc4db159,
@@ -17450,11 +17172,9 @@ impl<T: Real> Prepared<T> {
             k_7526445bd2,
             k_7552d9aacb,
             k_7564650770,
-            k_7564e09143,
             k_756c0fc28f,
             k_7575af77da,
             k_7581cdbc0e,
-            k_758555117c,
             k_759b9e96fe,
             k_75a6e1e631,
             k_75b26834ae,
@@ -17490,7 +17210,6 @@ impl<T: Real> Prepared<T> {
             k_76ea05a590,
             k_76ef48d426,
             k_76f79035b6,
-            k_7704c2435c,
             k_770aab3b5e,
             k_7713d886e9,
             k_77144f2182,
@@ -17499,7 +17218,6 @@ impl<T: Real> Prepared<T> {
             k_7722f2421b,
             k_772e8c33d8,
             k_773596d814,
-            k_774765180e,
             k_775344a2e8,
             k_7757b72c32,
             k_776b0c17f6,
@@ -17519,7 +17237,6 @@ impl<T: Real> Prepared<T> {
             k_77e1963ea1,
             k_77e9b13ee3,
             k_77ee44b6b4,
-            k_7825c44a55,
             k_782f8809df,
             k_783070d4c2,
             k_785f9cab86,
@@ -17638,7 +17355,6 @@ impl<T: Real> Prepared<T> {
             k_7d3446143a,
             k_7d36761c3b,
             k_7d36791c3b,
-            k_7d4c90607a,
             k_7d5d7111b5,
             k_7d616f455d,
             k_7d642b55b9,
@@ -17787,7 +17503,6 @@ impl<T: Real> Prepared<T> {
             k_83ab5d3776,
             k_83aebaf72f,
             k_83b36ea7e4,
-            k_83bef42970,
             k_83befb285d,
             k_83e8d07b3a,
             k_83e8f9cf00,
@@ -17837,7 +17552,6 @@ impl<T: Real> Prepared<T> {
             k_85e09c86bb,
             k_85e35308b5,
             k_85e7b774bb,
-            k_85ed3cfd86,
             k_86069fb162,
             k_860aae7952,
             k_86150b2d27,
@@ -17858,6 +17572,7 @@ impl<T: Real> Prepared<T> {
             k_86a5d7e7ac,
             k_86a7dae9cb,
             k_86cd23fb06,
+            k_86e5dd54e6,
             k_86e8b019f4,
             k_86e8b119f4,
             k_86e8b219f4,
@@ -17878,7 +17593,6 @@ impl<T: Real> Prepared<T> {
             k_8751b542e0,
             k_8757728ba9,
             k_877d6715e9,
-            k_878190c5dc,
             k_878c7d9134,
             k_87a1f48aa7,
             k_87a4d3b699,
@@ -17923,7 +17637,6 @@ impl<T: Real> Prepared<T> {
             k_8958a15c76,
             k_897853979c,
             k_897854979c,
-            k_8988313ba5,
             k_899dcdc841,
             k_89a96c6aca,
             k_89cc40b463,
@@ -17944,7 +17657,6 @@ impl<T: Real> Prepared<T> {
             k_8a8a93b369,
             k_8a8fac8a29,
             k_8a91ddb263,
-            k_8a9f187f70,
             k_8aa1109b5f,
             k_8aafb44faa,
             k_8ab44537c1,
@@ -17952,7 +17664,6 @@ impl<T: Real> Prepared<T> {
             k_8ae18634b3,
             k_8ae1d089f4,
             k_8ae3481d2e,
-            k_8af1daf4ed,
             k_8af5ba97f6,
             k_8b0c54fb19,
             k_8b147e203c,
@@ -17965,7 +17676,6 @@ impl<T: Real> Prepared<T> {
             k_8b4d76b10f,
             k_8b4edd0052,
             k_8b56fb7604,
-            k_8b5f9f99d4,
             k_8b6512c99e,
             k_8b7417fa98,
             k_8ba7a1b2d8,
@@ -17991,7 +17701,6 @@ impl<T: Real> Prepared<T> {
             k_8c36b70170,
             k_8c3a522a26,
             k_8c4c10e8f6,
-            k_8c4cca5352,
             k_8c59b9dc2e,
             k_8c5b8232a5,
             k_8c6ad8af37,
@@ -18009,6 +17718,7 @@ impl<T: Real> Prepared<T> {
             k_8d0c004069,
             k_8d16021c6e,
             k_8d16051c6e,
+            k_8d2b55b0b6,
             k_8d2fe674bf,
             k_8d382d7c32,
             k_8d46915059,
@@ -18017,7 +17727,6 @@ impl<T: Real> Prepared<T> {
             k_8d6fa18189,
             k_8d92ad6834,
             k_8daa7ec085,
-            k_8db160f573,
             k_8db6d36d8c,
             k_8dbafe34e5,
             k_8dbba52b22,
@@ -18136,10 +17845,8 @@ impl<T: Real> Prepared<T> {
             k_92f89d42a6,
             k_92fa81913e,
             k_92fb4145a8,
-            k_92fdc310e0,
             k_930cee6f77,
             k_9322ac5c7e,
-            k_9338e7e612,
             k_93404d821e,
             k_9363fab541,
             k_936f1a6f33,
@@ -18167,6 +17874,7 @@ impl<T: Real> Prepared<T> {
             k_94acf34829,
             k_94bc0cb14f,
             k_94c3db1c13,
+            k_94c7b59cef,
             k_94cde5f25b,
             k_94e735df22,
             k_94eae586e8,
@@ -18248,7 +17956,6 @@ impl<T: Real> Prepared<T> {
             k_9762642f90,
             k_9762eb7b20,
             k_976c5cc5e3,
-            k_9778c027a9,
             k_977ef420e1,
             k_97804f6f30,
             k_9787656cae,
@@ -18368,7 +18075,6 @@ impl<T: Real> Prepared<T> {
             k_9d1159b5f6,
             k_9d118d5950,
             k_9d1f43f497,
-            k_9d2a573297,
             k_9d33e15ea2,
             k_9d42e4d42d,
             k_9d461b3078,
@@ -18400,10 +18106,8 @@ impl<T: Real> Prepared<T> {
             k_9e48f91aa4,
             k_9e4e6def29,
             k_9e4f7d22d2,
-            k_9e50397fc2,
             k_9e610eaf41,
             k_9e760391cd,
-            k_9e90d809e0,
             k_9e9f22e63c,
             k_9ea43f5faa,
             k_9eaa189f96,
@@ -18424,7 +18128,6 @@ impl<T: Real> Prepared<T> {
             k_9f76f42920,
             k_9f8d4d476f,
             k_9f93aef4d9,
-            k_9f9805e03b,
             k_9f9b9f2364,
             k_9f9ba02364,
             k_9f9ba12364,
@@ -18448,7 +18151,6 @@ impl<T: Real> Prepared<T> {
             k_a0778a6852,
             k_a084f05d88,
             k_a09343e46a,
-            k_a0943a0994,
             k_a0a6a9d946,
             k_a0ad05fab3,
             k_a0b04e1571,
@@ -18540,14 +18242,12 @@ impl<T: Real> Prepared<T> {
             k_a44da1078d,
             k_a44f12d975,
             k_a453600f79,
-            k_a47740e794,
             k_a49950bb2b,
             k_a49c20b0c8,
             k_a4b44afe34,
             k_a4c2c1b1a5,
             k_a4c70b4bd2,
             k_a4c7e78028,
-            k_a4dd23f5fc,
             k_a4e9d4e794,
             k_a4f606eda5,
             k_a4ff73b763,
@@ -18606,7 +18306,6 @@ impl<T: Real> Prepared<T> {
             k_a7717a401e,
             k_a774c974b6,
             k_a79d2981e5,
-            k_a7a7a3554a,
             k_a7a99dc9c4,
             k_a7b50788e4,
             k_a7bf182294,
@@ -18629,7 +18328,6 @@ impl<T: Real> Prepared<T> {
             k_a8a64df845,
             k_a8c686531a,
             k_a8ccbd680d,
-            k_a90f46e5b5,
             k_a911be875a,
             k_a921d4311e,
             k_a92a47af48,
@@ -18648,7 +18346,6 @@ impl<T: Real> Prepared<T> {
             k_a99d19899b,
             k_a9a4b769cd,
             k_a9b3481820,
-            k_a9b9adcbe2,
             k_a9bccd20a4,
             k_a9d9c8fdb4,
             k_a9e58b344c,
@@ -18662,12 +18359,10 @@ impl<T: Real> Prepared<T> {
             k_a9f8ea24f5,
             k_a9fa6d1849,
             k_a9fcd10bc6,
-            k_aa02f534fd,
             k_aa07a2c5a2,
             k_aa07a4c5a2,
             k_aa07a5c5a2,
             k_aa07a7c5a2,
-            k_aa0ef6dbd5,
             k_aa28cb5356,
             k_aa2f0d3664,
             k_aa34ac0f00,
@@ -18712,7 +18407,6 @@ impl<T: Real> Prepared<T> {
             k_ac44fd8863,
             k_ac56b2c82d,
             k_ac88e2f363,
-            k_ac8fdcf053,
             k_aca9b5abaf,
             k_acc13eb273,
             k_acc5b6e224,
@@ -18749,7 +18443,6 @@ impl<T: Real> Prepared<T> {
             k_ae365f7015,
             k_ae38676db8,
             k_ae3e76c888,
-            k_ae5953b58d,
             k_ae62facd60,
             k_ae77c84707,
             k_ae8ee4740f,
@@ -18800,7 +18493,6 @@ impl<T: Real> Prepared<T> {
             k_b11e9a3f38,
             k_b121f5fdb8,
             k_b12259445c,
-            k_b123ebc673,
             k_b1366bd78e,
             k_b14a696df2,
             k_b154587153,
@@ -18845,8 +18537,8 @@ impl<T: Real> Prepared<T> {
             k_b331fea450,
             k_b332a9b933,
             k_b33a5dae06,
+            k_b34c9b6a6f,
             k_b371f68796,
-            k_b3a131bdad,
             k_b3aa42ef41,
             k_b3b69206dc,
             k_b3bb02e25b,
@@ -18878,7 +18570,6 @@ impl<T: Real> Prepared<T> {
             k_b510a2966b,
             k_b51b77e003,
             k_b51f1c50d7,
-            k_b52b9c01b8,
             k_b52f9fc65b,
             k_b54514bbf3,
             k_b545b7bd6f,
@@ -18900,7 +18591,6 @@ impl<T: Real> Prepared<T> {
             k_b638640b4f,
             k_b65b7a4c97,
             k_b65b7b4c97,
-            k_b65f1776f6,
             k_b67e3cef65,
             k_b69d9a18bb,
             k_b6b3339303,
@@ -18974,7 +18664,6 @@ impl<T: Real> Prepared<T> {
             k_b9fa3d5220,
             k_b9ffa16bb0,
             k_ba010f12ee,
-            k_ba013977cd,
             k_ba0a4da792,
             k_ba0b6e048c,
             k_ba49a658b2,
@@ -19068,7 +18757,6 @@ impl<T: Real> Prepared<T> {
             k_bfaf70dc7e,
             k_bfea8c3227,
             k_bfea8f3227,
-            k_bfed3d40ea,
             k_c0163b05bb,
             k_c022710a12,
             k_c028461f76,
@@ -19170,7 +18858,6 @@ impl<T: Real> Prepared<T> {
             k_c5c1889941,
             k_c5c1899941,
             k_c5c18a9941,
-            k_c5d4c61212,
             k_c5d6814e5d,
             k_c5daf2e207,
             k_c5ed6782fd,
@@ -19191,7 +18878,6 @@ impl<T: Real> Prepared<T> {
             k_c6f0a8e18a,
             k_c70334b8d2,
             k_c713a34ccd,
-            k_c725d32cc0,
             k_c72fec79d8,
             k_c7671c973a,
             k_c7678c7ccf,
@@ -19275,7 +18961,6 @@ impl<T: Real> Prepared<T> {
             k_cb9ec4fef9,
             k_cba133ca87,
             k_cbb072aa35,
-            k_cbb9f0a404,
             k_cbba01ea6d,
             k_cbc8ff97ba,
             k_cbd55c470c,
@@ -19302,7 +18987,6 @@ impl<T: Real> Prepared<T> {
             k_ccfd082331,
             k_ccfd092331,
             k_ccfd0b2331,
-            k_ccfdf79557,
             k_cd15407fdd,
             k_cd2c800663,
             k_cd3b1f97bb,
@@ -19311,7 +18995,6 @@ impl<T: Real> Prepared<T> {
             k_cd556316bf,
             k_cd5db0e40e,
             k_cd5e71ca01,
-            k_cd6fe0769d,
             k_cd750462a1,
             k_cd7602ae14,
             k_cd85a6a3b1,
@@ -19361,7 +19044,6 @@ impl<T: Real> Prepared<T> {
             k_cfb42d4c8e,
             k_cfbd087f74,
             k_cfc25cd35d,
-            k_cfcbbab0e1,
             k_cfd317ff69,
             k_cfda6ddb99,
             k_cff566043d,
@@ -19373,7 +19055,6 @@ impl<T: Real> Prepared<T> {
             k_d00d340ca9,
             k_d00d350ca9,
             k_d00d360ca9,
-            k_d031bb1536,
             k_d037191603,
             k_d03d20806e,
             k_d05197760d,
@@ -19419,7 +19100,6 @@ impl<T: Real> Prepared<T> {
             k_d26a44f2e6,
             k_d27af361db,
             k_d28b9ca329,
-            k_d295336702,
             k_d2a0e60843,
             k_d2a0e70843,
             k_d2a0e80843,
@@ -19500,7 +19180,6 @@ impl<T: Real> Prepared<T> {
             k_d6973aaeee,
             k_d6a088ddc8,
             k_d6a7f7c3fe,
-            k_d6aaee8bff,
             k_d6cec14545,
             k_d6dd3a3404,
             k_d6ddc6538b,
@@ -19571,7 +19250,6 @@ impl<T: Real> Prepared<T> {
             k_da2502c4c9,
             k_da2a94624e,
             k_da3280c7a8,
-            k_da54490e4f,
             k_da548824fb,
             k_da73d8c37a,
             k_da93107645,
@@ -19602,7 +19280,6 @@ impl<T: Real> Prepared<T> {
             k_dbd76c4e50,
             k_dbd9da5455,
             k_dbda613b13,
-            k_dbea377950,
             k_dbf2d0cb05,
             k_dbfe5a7068,
             k_dc0ad7ecc7,
@@ -19669,7 +19346,6 @@ impl<T: Real> Prepared<T> {
             k_df45162bc9,
             k_df5300640c,
             k_df5b1fde06,
-            k_df65b00497,
             k_df66a24c24,
             k_df6b20ac1a,
             k_df7ec04cfa,
@@ -19743,12 +19419,11 @@ impl<T: Real> Prepared<T> {
             k_e2f8459927,
             k_e30acfd8f7,
             k_e313da44f7,
-            k_e31411b559,
             k_e314b322b7,
+            k_e31555e9b7,
             k_e31ba8f2c5,
             k_e321400b6e,
             k_e35d97a2dd,
-            k_e361733358,
             k_e3652a825a,
             k_e3705f9a8e,
             k_e374269d81,
@@ -19862,7 +19537,6 @@ impl<T: Real> Prepared<T> {
             k_e90f689ee2,
             k_e91d6d76e6,
             k_e93788a35e,
-            k_e96a0a1a94,
             k_e973b51657,
             k_e97deba518,
             k_e987f3cc0c,
@@ -19923,7 +19597,6 @@ impl<T: Real> Prepared<T> {
             k_eb8a8625c3,
             k_eb8a8725c3,
             k_eb9bc41a2a,
-            k_eb9c7dddc5,
             k_eba2e0d13f,
             k_ebae19b7dc,
             k_ebb51fc7af,
@@ -19972,7 +19645,6 @@ impl<T: Real> Prepared<T> {
             k_eeb2939f0e,
             k_eeb39407cd,
             k_eebfee640d,
-            k_eed78a95bb,
             k_eef3e76b6e,
             k_eef67bad96,
             k_eefea2f2e7,
@@ -20044,7 +19716,6 @@ impl<T: Real> Prepared<T> {
             k_f1a781291e,
             k_f1a9d160fb,
             k_f1a9f758d6,
-            k_f1aa9a33f9,
             k_f1ab2ce7c8,
             k_f1ab2de7c8,
             k_f1ab2ee7c8,
@@ -20054,6 +19725,7 @@ impl<T: Real> Prepared<T> {
             k_f1c5188801,
             k_f1d7aafea2,
             k_f1f04a360b,
+            k_f205fad576,
             k_f22ca3a94f,
             k_f22d49b4fa,
             k_f233639235,
@@ -20066,7 +19738,6 @@ impl<T: Real> Prepared<T> {
             k_f26f9cce2a,
             k_f28d3557f5,
             k_f298cb6260,
-            k_f2a3415de7,
             k_f2a97b65cf,
             k_f2b15fbfad,
             k_f2b1eb3ec4,
@@ -20111,9 +19782,7 @@ impl<T: Real> Prepared<T> {
             k_f4a3b48265,
             k_f4a90b43da,
             k_f4afe8aa55,
-            k_f4b825947e,
             k_f4b9750c6d,
-            k_f4e9ecbb7c,
             k_f501d6c2e0,
             k_f502729665,
             k_f512b622c2,
@@ -20143,9 +19812,7 @@ impl<T: Real> Prepared<T> {
             k_f594ec65f9,
             k_f5a4d8fd81,
             k_f5af37182a,
-            k_f5bef36f87,
             k_f5f093b773,
-            k_f5fd460ada,
             k_f622fde97d,
             k_f625189e98,
             k_f6318ded88,
@@ -20203,12 +19870,12 @@ impl<T: Real> Prepared<T> {
             k_f8eca90263,
             k_f8fba43a36,
             k_f8ff24c9b4,
-            k_f9027b61b5,
             k_f9031d6ceb,
             k_f91163e619,
             k_f94138e0f4,
             k_f95312a276,
             k_f9646c2d8c,
+            k_f993d66e56,
             k_f99daf8d7b,
             k_f9c7cabaa5,
             k_f9d0b2299f,
@@ -20272,7 +19939,6 @@ impl<T: Real> Prepared<T> {
             k_fbf11a68c7,
             k_fc162c5faf,
             k_fc170a97ce,
-            k_fc31766ad2,
             k_fc32d1cd4f,
             k_fc456fbac2,
             k_fc4a11c734,
@@ -20285,7 +19951,6 @@ impl<T: Real> Prepared<T> {
             k_fc7961a3cc,
             k_fc7a3d8807,
             k_fcad41605f,
-            k_fcbcc200d5,
             k_fcc3524202,
             k_fcd736f20e,
             k_fcd738f20e,
@@ -20313,7 +19978,6 @@ impl<T: Real> Prepared<T> {
             k_fdfbf98004,
             k_fe0d7dc623,
             k_fe133e8710,
-            k_fe1f46f2b4,
             k_fe32542c81,
             k_fe4195d87c,
             k_fe45c74e60,
@@ -20338,7 +20002,6 @@ impl<T: Real> Prepared<T> {
             k_fea8ff7cdc,
             k_fea9057cdc,
             k_febe664ad9,
-            k_fec5596801,
             k_fee68ce849,
             k_feee1d93ea,
             k_ff096635ca,
@@ -20456,7 +20119,7 @@ impl<T: Real> Prepared<T> {
 ///- `88`: f[10] (equation of zeta3)
 ///- `89`: f[11] (equation of zeta4)
 ///
-///Total ops: 2473 per call (1137 hoisted to `Prepared::new`; 40080 in the expression trees before elimination).
+///Total ops: 2252 per call (1162 hoisted to `Prepared::new`; 35755 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -20532,18 +20195,6 @@ pub fn dynamics<T: Real>(
     let t_fa7ac3f467 = pre.k_405638bce0 * xi6;
     let t_df0791a75c = t_ea9a9ed6a3 + t_fa7ac3f467;
     let t_18190f2849 = t_df0791a75c * xi5;
-    let t_ab2f5ccbbb = roll * t_609dea5a76;
-    let t_52b1d08fe6 = t_ab2f5ccbbb * xi6;
-    let t_7b2e926adf = t_8693a5ec29 * yaw;
-    let t_f42a43ddce = t_7b2e926adf * xi6;
-    let t_c895b876d4 = t_52b1d08fe6 + t_f42a43ddce;
-    let t_722b58b0ae = pre.k_90bc64e49d * (-t_c895b876d4);
-    let t_52b86c8fe6 = t_ab2f5ccbbb * xi4;
-    let t_f42367ddce = t_7b2e926adf * xi4;
-    let t_8c51ad3bae = t_52b86c8fe6 + t_f42367ddce;
-    let t_72815fae27 = pre.k_36a3ccd1e6 * (-t_8c51ad3bae);
-    let t_e7fb62179b = t_722b58b0ae + t_72815fae27;
-    let t_1b7a7d54af = (-t_c895b876d4) * t_e7fb62179b;
     let t_1eef21e411 = pre.h_d450ae67ff * xi6;
     let t_5dae29fdb9 = pre.h_dff0a30b23 * xi3;
     let t_b2bbc8d24d = pre.h_4536cdd936 * xi5;
@@ -20551,14 +20202,6 @@ pub fn dynamics<T: Real>(
     let t_0fcc8e1b60 = pre.k_0eb6799831 + t_1eef21e411 + t_5dae29fdb9 + t_b2bbc8d24d
         + t_ba7f945075;
     let t_24c7783012 = t_0fcc8e1b60 * t_609dea5a76;
-    let t_52b5488fe6 = t_ab2f5ccbbb * xi5;
-    let t_f42043ddce = t_7b2e926adf * xi5;
-    let t_f621ef20cd = t_52b5488fe6 + t_f42043ddce;
-    let t_22211aa37b = pre.k_1681355f3f * (-t_f621ef20cd);
-    let t_267d310b09 = pre.k_f3c2326c62 * (-t_8c51ad3bae);
-    let t_c327242b4e = pre.k_ba7c83c3e7 * (-t_c895b876d4);
-    let t_afb5fe6015 = t_22211aa37b + t_267d310b09 + t_c327242b4e;
-    let t_4023988d25 = (-t_f621ef20cd) * t_afb5fe6015;
     let t_285df59b28 = pre.k_bc0b12be1a * xi3;
     let t_3c66006bc1 = pre.k_986fdf9086 * xi4;
     let t_4e85566f11 = pre.k_3dec46ecdb * xi6;
@@ -20572,8 +20215,19 @@ pub fn dynamics<T: Real>(
     let t_d77b6d5b5c = pre.k_b202f9e11f * xi6;
     let t_d8ed270dcc = t_5e65988f8b + t_5f1a4319a3 + t_a0d1a1e4fe + t_d77b6d5b5c;
     let t_73ecac0146 = t_d8ed270dcc * xi3;
+    let t_ab2f5ccbbb = roll * t_609dea5a76;
+    let t_52b5488fe6 = t_ab2f5ccbbb * xi5;
+    let t_7b2e926adf = t_8693a5ec29 * yaw;
+    let t_f42043ddce = t_7b2e926adf * xi5;
+    let t_f621ef20cd = t_52b5488fe6 + t_f42043ddce;
     let t_309770d8d4 = pre.k_fa26be3cd2 * (-t_f621ef20cd);
+    let t_52b86c8fe6 = t_ab2f5ccbbb * xi4;
+    let t_f42367ddce = t_7b2e926adf * xi4;
+    let t_8c51ad3bae = t_52b86c8fe6 + t_f42367ddce;
     let t_7537073ddc = pre.k_4259d27e3c * (-t_8c51ad3bae);
+    let t_52b1d08fe6 = t_ab2f5ccbbb * xi6;
+    let t_f42a43ddce = t_7b2e926adf * xi6;
+    let t_c895b876d4 = t_52b1d08fe6 + t_f42a43ddce;
     let t_85c067c44d = pre.k_3d3e58a256 * (-t_c895b876d4);
     let t_3d65a07d36 = t_609dea5a76 * yaw;
     let t_6466ba2957 = roll * t_8693a5ec29;
@@ -20586,19 +20240,28 @@ pub fn dynamics<T: Real>(
     let t_93d9a36af2 = t_309770d8d4 + t_7537073ddc + t_85c067c44d + t_949c24d337
         + t_d1a66bd287;
     let t_78328c2f8c = t_93d9a36af2 * t_fd829b5eb2;
-    let t_dd449b6ab5 = (-t_8c51ad3bae) * (-t_8c51ad3bae);
-    let t_e3c955af75 = pre.k_d0ef448b6b * t_dd449b6ab5;
+    let t_777faf031b = (-t_c895b876d4) * (-t_c895b876d4);
+    let t_999397c04a = pre.k_90bc64e49d * t_777faf031b;
+    let t_282653ecaf = pre.k_d0ef448b6b * (-t_8c51ad3bae);
+    let t_487e121bee = pre.k_f3c2326c62 * (-t_f621ef20cd);
+    let t_4ada5bd7a6 = pre.k_36a3ccd1e6 * (-t_c895b876d4);
+    let t_12d788bdc1 = t_282653ecaf + t_487e121bee + t_4ada5bd7a6;
+    let t_cbeb3777a4 = t_12d788bdc1 * (-t_8c51ad3bae);
     let t_0d8bd70dc2 = xi6 * xi6;
     let t_ee5b9f967d = pre.k_a67fbbeda0 * t_0d8bd70dc2;
+    let t_22211aa37b = pre.k_1681355f3f * (-t_f621ef20cd);
+    let t_c327242b4e = pre.k_ba7c83c3e7 * (-t_c895b876d4);
+    let t_a3d9cd70da = t_22211aa37b + t_c327242b4e;
+    let t_f75c6558ed = (-t_f621ef20cd) * t_a3d9cd70da;
     let t_03044044af = pre.k_dcda33d7e6 * (-t_9c321ea454);
     let t_26f9ed6300 = pre.k_69828dc6bd * (-t_8c51ad3bae);
     let t_385750fe23 = pre.k_1a05284bed * (-t_f621ef20cd);
     let t_4bf286cb85 = pre.k_59269a9722 * (-t_c895b876d4);
     let t_4cef83e992 = t_03044044af + t_26f9ed6300 + t_385750fe23 + t_4bf286cb85;
     let t_f8dcfd8375 = t_4cef83e992 * (-t_9c321ea454);
-    let t_5998384229 = pre.h_fa4f7316bd + t_10e9743e01 + t_18190f2849 + t_1b7a7d54af
-        + t_24c7783012 + t_4023988d25 + t_70036d53e0 + t_73ecac0146 + t_78328c2f8c
-        + t_e3c955af75 + t_ee5b9f967d + t_f8dcfd8375;
+    let t_632f78aa29 = pre.h_fa4f7316bd + t_10e9743e01 + t_18190f2849 + t_24c7783012
+        + t_70036d53e0 + t_73ecac0146 + t_78328c2f8c + t_999397c04a + t_cbeb3777a4
+        + t_ee5b9f967d + t_f75c6558ed + t_f8dcfd8375;
     let t_9e776ebe40 = t_3d65a07d36 - t_6466ba2957;
     let t_75e423fce2 = pre.k_ec83126c5b * (-t_c895b876d4);
     let t_d6f6082bb3 = pre.k_d49b0af5c6 * (-t_f621ef20cd);
@@ -20615,25 +20278,23 @@ pub fn dynamics<T: Real>(
     let t_04b2cea8d6 = pre.k_16c39d90ad * t_609dea5a76;
     let t_07c64777f3 = pre.k_ff83bfbe4d * t_b47f2d1256;
     let t_3adf5cc7d2 = pre.k_a5bd4351da * t_9e776ebe40 * t_fd829b5eb2;
-    let t_30047dc222 = pre.k_f52c652d36 * (-t_8c51ad3bae);
+    let t_81bbe1f622 = pre.k_f52c652d36 * (-t_8c51ad3bae) * t_9e776ebe40;
     let t_934ff1d303 = pre.k_c3f69c67d8 * (-t_c895b876d4);
     let t_f4d4654d22 = pre.k_3c30512c62 * (-t_f621ef20cd);
-    let t_883a94c393 = t_30047dc222 + t_934ff1d303 + t_f4d4654d22;
-    let t_9eb7ac8ac5 = t_883a94c393 * t_9e776ebe40;
+    let t_69e31f60a5 = t_934ff1d303 + t_f4d4654d22;
+    let t_d8dcfeb198 = t_69e31f60a5 * t_9e776ebe40;
     let t_f3ea0033ef = pre.k_6191c971a6 * (-t_9c321ea454) * t_9e776ebe40;
-    let t_ddd5664ba3 = pre.k_9997e824c7 + t_04b2cea8d6 + t_07c64777f3 + t_3adf5cc7d2
-        + t_9eb7ac8ac5 + t_f3ea0033ef;
+    let t_8de7678af5 = pre.k_9997e824c7 + t_04b2cea8d6 + t_07c64777f3 + t_3adf5cc7d2
+        + t_81bbe1f622 + t_d8dcfeb198 + t_f3ea0033ef;
     let t_0573fdc8a2 = pre.k_d05197760d * (-t_f621ef20cd) * t_9e776ebe40;
     let t_0651fc4f66 = pre.k_10d847d443 * t_9e776ebe40 * t_fd829b5eb2;
-    let t_25967bd0ed = pre.k_7e793aaac0 * (-t_8c51ad3bae);
-    let t_78520bec51 = pre.k_6c9d272228 * (-t_c895b876d4);
-    let t_5cb7597e29 = t_25967bd0ed + t_78520bec51;
-    let t_ada5e3e4b4 = t_5cb7597e29 * t_9e776ebe40;
+    let t_76d88d9c72 = pre.k_7e793aaac0 * (-t_8c51ad3bae) * t_9e776ebe40;
     let t_dfaa10b561 = pre.k_f560e78276 * t_609dea5a76;
+    let t_e70d3af408 = pre.k_6c9d272228 * (-t_c895b876d4) * t_9e776ebe40;
     let t_f7e3ddbf4b = pre.k_91058c7764 * (-t_9c321ea454) * t_9e776ebe40;
     let t_f9780cc35f = pre.k_6beb972116 * t_b47f2d1256;
-    let t_43598a27d6 = pre.k_6ad6239f71 + t_0573fdc8a2 + t_0651fc4f66 + t_ada5e3e4b4
-        + t_dfaa10b561 + t_f7e3ddbf4b + t_f9780cc35f;
+    let t_5aeff01e11 = pre.k_6ad6239f71 + t_0573fdc8a2 + t_0651fc4f66 + t_76d88d9c72
+        + t_dfaa10b561 + t_e70d3af408 + t_f7e3ddbf4b + t_f9780cc35f;
     let t_05848ce756 = pre.k_c8a95d8232 * t_b47f2d1256;
     let t_436972636b = pre.k_2699cd38f8 * t_9e776ebe40 * t_fd829b5eb2;
     let t_93649425b7 = pre.k_6572fdcc3d * (-t_c895b876d4) * t_9e776ebe40;
@@ -20644,13 +20305,10 @@ pub fn dynamics<T: Real>(
     let t_161d8dde89 = pre.k_a6ba1d955e + t_05848ce756 + t_436972636b + t_93649425b7
         + t_9535632512 + t_9e8e1a469a + t_cc8fd14034 + t_f2f9422091;
     let t_1c45343c00 = pre.k_04d42c0c95 * t_fd829b5eb2;
-    let t_86ae08d18c = pre.k_066feab06d * t_23018eee84;
-    let t_99f4bdd086 = pre.k_d031bb1536 * zeta1;
-    let t_b75af49515 = t_86ae08d18c + t_99f4bdd086;
-    let t_245859462a = pre.k_57ee5b4902 * t_b75af49515;
     let t_6862f14b9a = pre.k_419295e044 * yaw;
     let t_70cbf106a4 = pre.h_73de38caea * zeta4;
     let t_74661e38bb = pre.h_89ea1ce6da * zeta2;
+    let t_9254dac329 = pre.h_5905e6f35a * zeta1;
     let t_04159901dd = pre.k_98588a3368 * t_fd829b5eb2;
     let t_158874dd6f = pre.k_be2af916c0 * zeta2;
     let t_2bd737fde0 = pre.k_f4a3b48265 * t_23018eee84;
@@ -20689,10 +20347,13 @@ pub fn dynamics<T: Real>(
     let t_1ee1e18a69 = t_04159901dd + t_1b376d5f9f + t_31ae7b4d5b + t_351269c3bf
         + t_6b4b5ced9b + t_76caac27d3 + t_d635ae947a + t_d8298c7cbf + t_fbbdbac5d2;
     let t_9b7af6fcc9 = t_1ee1e18a69 * t_609dea5a76;
-    let t_a45b54ed56 = pre.h_fd459dbde4 * zeta3;
     let t_b44c658c5f = pre.k_61c418d9b4 * (-t_8c51ad3bae);
     let t_b622aae717 = pre.k_aec2d3db26 * (-t_f621ef20cd);
     let t_b79b7f835e = pre.k_0cbf9d1eea * (-t_c895b876d4);
+    let t_86ae08d18c = pre.k_066feab06d * t_23018eee84;
+    let t_c6399b4e13 = pre.k_587f87790c * zeta3;
+    let t_1d42b26814 = t_86ae08d18c + t_c6399b4e13;
+    let t_d1e4e6ba4a = pre.k_57ee5b4902 * t_1d42b26814;
     let t_0c05b148dd = pre.k_b4004f4bcd * zeta4;
     let t_1453ea36e6 = pre.k_ccecb21fb4 * t_23018eee84;
     let t_43a55044ce = pre.k_8a91ddb263 * zeta3;
@@ -20734,206 +20395,108 @@ pub fn dynamics<T: Real>(
         + t_86a5d482fd + t_ac00ba9037 + t_b678772fb6 + t_b9a275bd42 + t_dc19f52ba7;
     let t_d3cb7cf020 = t_5821991b89 * t_8693a5ec29;
     let t_e883c0eab9 = pre.k_49dbf1631e * (-t_9c321ea454);
-    let t_c72e928dca = pre.k_9c8779a546 + t_1c45343c00 + t_245859462a + t_6862f14b9a
-        + t_70cbf106a4 + t_74661e38bb + t_9b7af6fcc9 + t_a45b54ed56 + t_b44c658c5f
-        + t_b622aae717 + t_b79b7f835e + t_d3cb7cf020 + t_e883c0eab9;
-    let t_3483400a5d = pre.k_fbf11a68c7 * (-t_f621ef20cd);
-    let t_60c3812cea = pre.k_b82fc7ea22 * t_fd829b5eb2;
-    let t_16bb658421 = pre.k_b82eee3576 * zeta2;
-    let t_8bb88b7b5b = pre.k_791f193fb3 * zeta1;
-    let t_c6e1ce0bfc = pre.k_5b5e1ec2e0 * zeta3;
-    let t_8d3df5c551 = t_16bb658421 + t_8bb88b7b5b + t_c6e1ce0bfc;
-    let t_8a1b61c100 = t_8d3df5c551 * xi6;
-    let t_35bdca4da3 = pre.k_fffc6c4c4c * zeta1;
-    let t_6f372a3c21 = pre.k_de751da86b * zeta3;
-    let t_73d764da35 = pre.k_36132ef80a * zeta4;
-    let t_f4fb219fd3 = pre.k_c37423037a * zeta2;
-    let t_e622d235d7 = t_35bdca4da3 + t_6f372a3c21 + t_73d764da35 + t_f4fb219fd3;
-    let t_922742f2e4 = t_e622d235d7 * xi5;
-    let t_9abc4543df = pre.k_4b19b089ea * (-t_c895b876d4);
-    let t_9fb775d356 = pre.k_d97b198f44 * (-t_8c51ad3bae);
-    let t_d5e7a2d65b = pre.k_01605db95c * t_d9fed1c1ea;
-    let t_094836fa80 = pre.k_ee0d0eaccd * zeta2;
-    let t_4cdf25d9d5 = pre.k_b077d53c59 * zeta3;
-    let t_8f268ac766 = pre.k_a732e7f1f1 * zeta4;
-    let t_b6ef89290e = pre.k_b7f87fe2bd * zeta1;
-    let t_8f2a312f4b = t_094836fa80 + t_4cdf25d9d5 + t_8f268ac766 + t_b6ef89290e;
-    let t_ee7cb855bd = t_8f2a312f4b * xi3;
-    let t_f4259961e3 = pre.k_be178be680 * (-t_9c321ea454);
+    let t_aa47b33f25 = pre.k_9c8779a546 + t_1c45343c00 + t_6862f14b9a + t_70cbf106a4
+        + t_74661e38bb + t_9254dac329 + t_9b7af6fcc9 + t_b44c658c5f + t_b622aae717
+        + t_b79b7f835e + t_d1e4e6ba4a + t_d3cb7cf020 + t_e883c0eab9;
     let t_3b505bffff = pre.k_045ba8bb47 * zeta2;
     let t_72b7bdf88e = pre.k_ae3e76c888 * zeta4;
     let t_7900010dd6 = pre.k_56e9664d86 * zeta3;
     let t_a1d8e51198 = pre.k_b8eeb33914 * zeta1;
-    let t_4946038acb = t_3b505bffff + t_72b7bdf88e + t_7900010dd6 + t_a1d8e51198;
-    let t_f5dc5d3a90 = t_4946038acb * xi4;
-    let t_df7d8f24d6 = t_3483400a5d + t_60c3812cea + t_8a1b61c100 + t_922742f2e4
-        + t_9abc4543df + t_9fb775d356 + t_d5e7a2d65b + t_ee7cb855bd + t_f4259961e3
-        + t_f5dc5d3a90;
-    let t_16fe3f3dae = t_8693a5ec29 * t_df7d8f24d6;
-    let t_03361e86df = pre.k_525ecb3cd2 * (-t_8c51ad3bae);
-    let t_270cff4a95 = pre.k_fe1f46f2b4 * (-t_c895b876d4);
-    let t_343eb761fb = pre.k_5e8f8c0b5d * (-t_f621ef20cd);
-    let t_9cfc3bf462 = pre.k_67d376de82 * (-t_9c321ea454);
-    let t_feb8748d69 = pre.k_0bdbcba1bf * t_fd829b5eb2;
-    let t_ad2029e492 = t_03361e86df + t_270cff4a95 + t_343eb761fb + t_9cfc3bf462
-        + t_feb8748d69;
-    let t_344e709c20 = pre.k_80a1c06539 * t_ad2029e492;
+    let t_b2a078f542 = pre.k_f993d66e56 * yaw;
+    let t_de7ef5253e = t_3b505bffff + t_72b7bdf88e + t_7900010dd6 + t_a1d8e51198
+        + t_b2a078f542;
+    let t_1f09477e37 = t_de7ef5253e * xi4;
+    let t_3483400a5d = pre.k_fbf11a68c7 * (-t_f621ef20cd);
+    let t_16bb658421 = pre.k_b82eee3576 * zeta2;
+    let t_8bb88b7b5b = pre.k_791f193fb3 * zeta1;
+    let t_9560dc07cd = pre.k_94c7b59cef * yaw;
+    let t_c6e1ce0bfc = pre.k_5b5e1ec2e0 * zeta3;
+    let t_8d0992e5a3 = t_16bb658421 + t_8bb88b7b5b + t_9560dc07cd + t_c6e1ce0bfc;
+    let t_52dd84b2ce = t_8d0992e5a3 * xi6;
+    let t_60c3812cea = pre.k_b82fc7ea22 * t_fd829b5eb2;
+    let t_35bdca4da3 = pre.k_fffc6c4c4c * zeta1;
+    let t_6f372a3c21 = pre.k_de751da86b * zeta3;
+    let t_73d764da35 = pre.k_36132ef80a * zeta4;
+    let t_f4fb219fd3 = pre.k_c37423037a * zeta2;
+    let t_fca639cc01 = pre.k_f205fad576 * yaw;
+    let t_7ff32bc705 = t_35bdca4da3 + t_6f372a3c21 + t_73d764da35 + t_f4fb219fd3
+        + t_fca639cc01;
+    let t_9a3f4c160d = t_7ff32bc705 * xi5;
+    let t_9abc4543df = pre.k_4b19b089ea * (-t_c895b876d4);
+    let t_9fb775d356 = pre.k_d97b198f44 * (-t_8c51ad3bae);
+    let t_094836fa80 = pre.k_ee0d0eaccd * zeta2;
+    let t_4cdf25d9d5 = pre.k_b077d53c59 * zeta3;
+    let t_8f268ac766 = pre.k_a732e7f1f1 * zeta4;
+    let t_b6ef89290e = pre.k_b7f87fe2bd * zeta1;
+    let t_c646ad8403 = pre.k_e31555e9b7 * yaw;
+    let t_fc39300e8a = t_094836fa80 + t_4cdf25d9d5 + t_8f268ac766 + t_b6ef89290e
+        + t_c646ad8403;
+    let t_b8bbdfdc04 = t_fc39300e8a * xi3;
+    let t_f4259961e3 = pre.k_be178be680 * (-t_9c321ea454);
+    let t_04ebb21a6b = t_1f09477e37 + t_3483400a5d + t_52dd84b2ce + t_60c3812cea
+        + t_9a3f4c160d + t_9abc4543df + t_9fb775d356 + t_b8bbdfdc04 + t_f4259961e3;
+    let t_0a5c967068 = t_04ebb21a6b * t_8693a5ec29;
     let t_4e58e2a4f8 = pre.k_f02ca2809f * zeta2;
     let t_6d2d7a46ee = pre.k_f02ca4809f * zeta4;
     let t_a789ca7242 = pre.k_6cf05e22f0 * roll;
     let t_10a9d3a841 = pre.k_19767e628b * zeta4;
-    let t_5753024c01 = pre.k_25cba7a05a * zeta2;
-    let t_61cd0db596 = pre.k_3e11680653 * zeta1;
-    let t_13f8d4543d = pre.k_9d02984d98 * (-t_9c321ea454);
-    let t_23619f879b = pre.k_52d0d6f222 * (-t_f621ef20cd);
-    let t_2b25c21ca9 = pre.k_c27ed51427 * (-t_c895b876d4);
-    let t_754265e4c1 = pre.k_615d51f0f0 * t_d9fed1c1ea;
-    let t_d63c65a969 = pre.k_c8173215af * t_fd829b5eb2;
-    let t_f49e08ba0b = pre.k_6010e2d351 * (-t_8c51ad3bae);
-    let t_975a7b76b9 = t_13f8d4543d + t_23619f879b + t_2b25c21ca9 + t_754265e4c1
-        + t_d63c65a969 + t_f49e08ba0b;
-    let t_71c025e1a0 = t_975a7b76b9 * xi5;
-    let t_c668cb5532 = pre.k_52a727a47b * zeta3;
-    let t_111a700171 = pre.k_f51b4d874d * (-t_f621ef20cd);
-    let t_72f493baf7 = pre.k_b3a131bdad * t_d9fed1c1ea;
-    let t_9a0a5c0463 = pre.k_8b56fb7604 * t_fd829b5eb2;
-    let t_d8810d2c92 = pre.k_cf93a334ba * (-t_9c321ea454);
-    let t_dd2e45b123 = pre.k_8958a15c76 * (-t_c895b876d4);
-    let t_e4b7825026 = pre.k_b3fe143ef1 * (-t_8c51ad3bae);
-    let t_0a980c4310 = t_111a700171 + t_72f493baf7 + t_9a0a5c0463 + t_d8810d2c92
-        + t_dd2e45b123 + t_e4b7825026;
-    let t_e93600ea26 = t_0a980c4310 * xi3;
-    let t_10e4f2925a = pre.k_59a422055e * (-t_c895b876d4);
-    let t_903472447b = pre.k_3dd8db4b30 * (-t_f621ef20cd);
-    let t_c09aae6ca9 = pre.k_1b402299f5 * (-t_8c51ad3bae);
-    let t_c3c430f634 = pre.k_6a22b8c67c * t_d9fed1c1ea;
-    let t_d65c4bdbef = pre.k_d1f7ade9b7 * t_fd829b5eb2;
-    let t_da076eae5f = pre.k_a6d6036bb9 * (-t_9c321ea454);
-    let t_acf921895c = t_10e4f2925a + t_903472447b + t_c09aae6ca9 + t_c3c430f634
-        + t_d65c4bdbef + t_da076eae5f;
-    let t_eea090a5c7 = t_acf921895c * xi6;
     let t_0ec84798b1 = pre.k_f150e76e37 * (-t_f621ef20cd);
-    let t_6eb163bb6e = pre.k_e96a0a1a94 * t_d9fed1c1ea;
     let t_79601e2f0a = pre.k_7b89183544 * (-t_c895b876d4);
     let t_a8b8acf821 = pre.k_9bc599986f * (-t_8c51ad3bae);
     let t_d5755fa76b = pre.k_5bcd07376f * (-t_9c321ea454);
     let t_e527a4f907 = pre.k_aea105a730 * t_fd829b5eb2;
-    let t_d5f2252d13 = t_0ec84798b1 + t_6eb163bb6e + t_79601e2f0a + t_a8b8acf821
-        + t_d5755fa76b + t_e527a4f907;
-    let t_eeffa499b5 = t_d5f2252d13 * xi4;
-    let t_a27f0f7d04 = t_10a9d3a841 + t_5753024c01 + t_61cd0db596 + t_71c025e1a0
-        + t_c668cb5532 + t_e93600ea26 + t_eea090a5c7 + t_eeffa499b5;
-    let t_bfe87ffc39 = t_609dea5a76 * t_a27f0f7d04;
+    let t_4d23dba030 = t_0ec84798b1 + t_79601e2f0a + t_a8b8acf821 + t_d5755fa76b
+        + t_e527a4f907;
+    let t_11fe519041 = t_4d23dba030 * xi4;
+    let t_111a700171 = pre.k_f51b4d874d * (-t_f621ef20cd);
+    let t_9a0a5c0463 = pre.k_8b56fb7604 * t_fd829b5eb2;
+    let t_d8810d2c92 = pre.k_cf93a334ba * (-t_9c321ea454);
+    let t_dd2e45b123 = pre.k_8958a15c76 * (-t_c895b876d4);
+    let t_e4b7825026 = pre.k_b3fe143ef1 * (-t_8c51ad3bae);
+    let t_a891dd53b5 = t_111a700171 + t_9a0a5c0463 + t_d8810d2c92 + t_dd2e45b123
+        + t_e4b7825026;
+    let t_3b6cc2b1b1 = t_a891dd53b5 * xi3;
+    let t_5753024c01 = pre.k_25cba7a05a * zeta2;
+    let t_61cd0db596 = pre.k_3e11680653 * zeta1;
+    let t_10e4f2925a = pre.k_59a422055e * (-t_c895b876d4);
+    let t_903472447b = pre.k_3dd8db4b30 * (-t_f621ef20cd);
+    let t_c09aae6ca9 = pre.k_1b402299f5 * (-t_8c51ad3bae);
+    let t_d65c4bdbef = pre.k_d1f7ade9b7 * t_fd829b5eb2;
+    let t_da076eae5f = pre.k_a6d6036bb9 * (-t_9c321ea454);
+    let t_52a9971c45 = t_10e4f2925a + t_903472447b + t_c09aae6ca9 + t_d65c4bdbef
+        + t_da076eae5f;
+    let t_903e5c20a4 = t_52a9971c45 * xi6;
+    let t_c668cb5532 = pre.k_52a727a47b * zeta3;
+    let t_13f8d4543d = pre.k_9d02984d98 * (-t_9c321ea454);
+    let t_23619f879b = pre.k_52d0d6f222 * (-t_f621ef20cd);
+    let t_2b25c21ca9 = pre.k_c27ed51427 * (-t_c895b876d4);
+    let t_d63c65a969 = pre.k_c8173215af * t_fd829b5eb2;
+    let t_f49e08ba0b = pre.k_6010e2d351 * (-t_8c51ad3bae);
+    let t_278fabcc53 = t_13f8d4543d + t_23619f879b + t_2b25c21ca9 + t_d63c65a969
+        + t_f49e08ba0b;
+    let t_e3487dcb41 = t_278fabcc53 * xi5;
+    let t_faf77930a1 = pre.k_3a260d7131 * yaw;
+    let t_d97ef332e2 = t_10a9d3a841 + t_11fe519041 + t_3b6cc2b1b1 + t_5753024c01
+        + t_61cd0db596 + t_903e5c20a4 + t_c668cb5532 + t_e3487dcb41 + t_faf77930a1;
+    let t_bf7e849f98 = t_609dea5a76 * t_d97ef332e2;
     let t_de51fd6563 = pre.k_f02ca1809f * zeta3;
     let t_edb7f81171 = pre.h_117506d6fb * t_d9fed1c1ea;
     let t_f9a02946db = pre.k_f02c9f809f * zeta1;
-    let t_7960eca3aa = t_16fe3f3dae + t_344e709c20 + t_4e58e2a4f8 + t_6d2d7a46ee
-        + t_a789ca7242 + t_bfe87ffc39 + t_de51fd6563 + t_edb7f81171 + t_f9a02946db;
-    let t_142bf7b8b3 = pre.k_2831892c35 * yaw;
-    let t_73a1bad332 = pre.k_d295336702 * xi6;
-    let t_798b08e593 = pre.k_2e9a9ef87f * xi3;
-    let t_80c2c41ec2 = pre.k_060f72afde * xi5;
-    let t_93b53b9eb8 = pre.k_8c4cca5352 * xi4;
-    let t_0f08f2cff6 = t_73a1bad332 + t_798b08e593 + t_80c2c41ec2 + t_93b53b9eb8;
-    let t_1e0e94d0d9 = roll * t_0f08f2cff6;
-    let t_a9c6b77cda = t_142bf7b8b3 + t_1e0e94d0d9;
-    let t_1e9cad5540 = t_609dea5a76 * t_a9c6b77cda;
-    let t_6a0a0d96c3 = pre.k_fcbcc200d5 * (-t_8c51ad3bae);
-    let t_9f8ac0065d = pre.k_3bde344c0a * (-t_9c321ea454);
+    let t_8e688455a8 = t_0a5c967068 + t_4e58e2a4f8 + t_6d2d7a46ee + t_a789ca7242
+        + t_bf7e849f98 + t_de51fd6563 + t_edb7f81171 + t_f9a02946db;
     let t_a18e508349 = pre.k_4c1506d877 * yaw;
-    let t_bc0219e529 = pre.k_9d2a573297 * t_fd829b5eb2;
-    let t_bd9e2e4d21 = pre.k_d6aaee8bff * (-t_c895b876d4);
-    let t_1c6b45cbd0 = xi5 * yaw;
-    let t_06513e6744 = pre.k_671f5cf89d * t_1c6b45cbd0;
-    let t_ab573b185a = xi6 * yaw;
-    let t_0f376a5098 = pre.k_2b5393d938 * t_ab573b185a;
-    let t_7251b95ce0 = xi3 * yaw;
-    let t_973246943d = pre.k_da54490e4f * t_7251b95ce0;
-    let t_ecae204824 = xi4 * yaw;
-    let t_c833f111cd = pre.k_ba013977cd * t_ecae204824;
-    let t_ff79ffc42b = pre.k_f4b825947e * roll;
-    let t_f4c10b785d = t_06513e6744 + t_0f376a5098 + t_973246943d + t_c833f111cd
-        + t_ff79ffc42b;
-    let t_be7fb54094 = t_8693a5ec29 * t_f4c10b785d;
-    let t_c266e46694 = pre.k_4c3a277ba5 * (-t_f621ef20cd);
     let t_b7ed3aa584 = pre.k_57ee5b4902 * roll;
     let t_c6b9041c95 = pre.k_a6a5b2b11b * t_b7ed3aa584;
-    let t_65c698540f = t_1e9cad5540 + t_6a0a0d96c3 + t_9f8ac0065d + t_a18e508349
-        + t_bc0219e529 + t_bd9e2e4d21 + t_be7fb54094 + t_c266e46694 + t_c6b9041c95;
-    let t_232f2a0a43 = pre.k_774765180e * t_1c6b45cbd0;
-    let t_792050477e = pre.k_f1aa9a33f9 * t_7251b95ce0;
-    let t_df3bd1183a = pre.k_59057b70f1 * t_ab573b185a;
-    let t_e41cb98a2f = pre.k_aa02f534fd * t_ecae204824;
-    let t_eb3dc6d9ef = pre.k_3e82f066b3 * roll;
-    let t_280e7b1fb7 = t_232f2a0a43 + t_792050477e + t_df3bd1183a + t_e41cb98a2f
-        + t_eb3dc6d9ef;
-    let t_044ba6a1cc = t_280e7b1fb7 * t_8693a5ec29;
-    let t_06af5b23cb = pre.k_74a1e934b9 * (-t_9c321ea454);
+    let t_261caf6736 = t_a18e508349 + t_c6b9041c95;
     let t_2463bef93a = pre.k_c52d6b4059 * t_b7ed3aa584;
     let t_2c91f43cbd = pre.k_49f49c2483 * yaw;
-    let t_2f8b0c9ade = pre.k_7d4c90607a * (-t_8c51ad3bae);
-    let t_48c7c53ac9 = pre.k_758555117c * (-t_c895b876d4);
-    let t_6ae956c75c = pre.k_a7a7a3554a * t_fd829b5eb2;
-    let t_3605a3066f = pre.k_46745d7662 * yaw;
-    let t_05cc6f0a47 = pre.k_8988313ba5 * xi6;
-    let t_16b69a05da = pre.k_359c38ddd0 * xi5;
-    let t_411b1817f3 = pre.k_e361733358 * xi3;
-    let t_754affc6f2 = pre.k_7564e09143 * xi4;
-    let t_901a647b1b = t_05cc6f0a47 + t_16b69a05da + t_411b1817f3 + t_754affc6f2;
-    let t_cb4ccbd875 = roll * t_901a647b1b;
-    let t_370a1c6c95 = t_3605a3066f + t_cb4ccbd875;
-    let t_901928c2f5 = t_370a1c6c95 * t_609dea5a76;
-    let t_ada67309b7 = pre.k_366be7414b * (-t_f621ef20cd);
-    let t_39f15169cb = t_044ba6a1cc + t_06af5b23cb + t_2463bef93a + t_2c91f43cbd
-        + t_2f8b0c9ade + t_48c7c53ac9 + t_6ae956c75c + t_901928c2f5 + t_ada67309b7;
-    let t_14ff713915 = pre.k_0b1e1c63fd * (-t_8c51ad3bae);
+    let t_3c26f383c8 = t_2463bef93a + t_2c91f43cbd;
     let t_519111a2c0 = pre.k_b4ab40c0f4 * yaw;
     let t_7755c1cd46 = pre.k_569de00dfc * t_b7ed3aa584;
-    let t_862e452be7 = pre.k_8af1daf4ed * (-t_f621ef20cd);
-    let t_8d4bd8a710 = pre.k_5a6c73dfad * (-t_c895b876d4);
-    let t_ae43105017 = pre.k_19b61ee0ed * t_fd829b5eb2;
-    let t_bbc3732142 = pre.k_a4dd23f5fc * (-t_9c321ea454);
-    let t_39a6e2eb49 = pre.k_25c9756fbf * roll;
-    let t_5a5578b9ea = pre.k_878190c5dc * t_ecae204824;
-    let t_7348be1b29 = pre.k_cd6fe0769d * t_ab573b185a;
-    let t_87ab32c435 = pre.k_df65b00497 * t_1c6b45cbd0;
-    let t_d2f51bc2b0 = pre.k_83bef42970 * t_7251b95ce0;
-    let t_7e2d08db28 = t_39a6e2eb49 + t_5a5578b9ea + t_7348be1b29 + t_87ab32c435
-        + t_d2f51bc2b0;
-    let t_d11c519dd9 = t_7e2d08db28 * t_8693a5ec29;
-    let t_47e5ff4c5b = pre.k_85ed3cfd86 * xi5;
-    let t_4d51e4f6a4 = pre.k_b65f1776f6 * xi6;
-    let t_67e1a30754 = pre.k_8db160f573 * xi3;
-    let t_8dd497f394 = pre.k_a90f46e5b5 * xi4;
-    let t_95489583a3 = t_47e5ff4c5b + t_4d51e4f6a4 + t_67e1a30754 + t_8dd497f394;
-    let t_2e5075e63e = roll * t_95489583a3;
-    let t_4794bd9f34 = pre.k_7825c44a55 * yaw;
-    let t_d1ec58e67e = t_2e5075e63e + t_4794bd9f34;
-    let t_e8a038ee58 = t_609dea5a76 * t_d1ec58e67e;
-    let t_da0766ce93 = t_14ff713915 + t_519111a2c0 + t_7755c1cd46 + t_862e452be7
-        + t_8d4bd8a710 + t_ae43105017 + t_bbc3732142 + t_d11c519dd9 + t_e8a038ee58;
+    let t_e0d06e7db8 = t_519111a2c0 + t_7755c1cd46;
     let t_239b2cc5b5 = pre.k_155aa02a88 * yaw;
     let t_46d2378d38 = pre.k_e90f689ee2 * t_b7ed3aa584;
-    let t_44e660dc52 = pre.k_5f1170dd69 * t_7251b95ce0;
-    let t_78153d199f = pre.k_9e90d809e0 * roll;
-    let t_a9497ca3b3 = pre.k_01c2065a0b * t_ecae204824;
-    let t_acac2690e5 = pre.k_ccfdf79557 * t_1c6b45cbd0;
-    let t_6023ca7241 = t_44e660dc52 + t_78153d199f + t_a9497ca3b3 + t_acac2690e5;
-    let t_80b972aa98 = t_6023ca7241 * t_8693a5ec29;
-    let t_14426b22c8 = pre.k_8b5f9f99d4 * yaw;
-    let t_0c23487f98 = pre.k_c725d32cc0 * xi5;
-    let t_86005b6479 = pre.k_42d4d4fa92 * xi4;
-    let t_d2f0ca7d1a = pre.k_cfcbbab0e1 * xi3;
-    let t_d6c1a8f20b = t_0c23487f98 + t_86005b6479 + t_d2f0ca7d1a;
-    let t_dfc0dbda48 = roll * t_d6c1a8f20b;
-    let t_7594bbdbc0 = t_14426b22c8 + t_dfc0dbda48;
-    let t_833f0543b9 = t_609dea5a76 * t_7594bbdbc0;
-    let t_d81f5dc847 = pre.k_a9b9adcbe2 * t_fd829b5eb2;
-    let t_da00e4e6e6 = pre.k_44da1364e1 * (-t_9c321ea454);
-    let t_e78a1172a5 = pre.k_fec5596801 * (-t_f621ef20cd);
-    let t_f10b7b0dda = pre.k_031729bfcb * (-t_8c51ad3bae);
-    let t_b29598a464 = t_239b2cc5b5 + t_46d2378d38 + t_80b972aa98 + t_833f0543b9
-        + t_d81f5dc847 + t_da00e4e6e6 + t_e78a1172a5 + t_f10b7b0dda;
+    let t_0c3e406f1f = t_239b2cc5b5 + t_46d2378d38;
     let t_bb59edb559 = t_9e776ebe40 * t_9e776ebe40;
     let t_5d1e4d2bdf = pre.k_65cafa59e2 * t_bb59edb559;
     let t_1e861767c7 = pre.k_148e07b072 + t_5d1e4d2bdf;
@@ -20968,33 +20531,14 @@ pub fn dynamics<T: Real>(
     let t_870177d610 = pre.k_07c6c1ea89 * zeta1;
     let t_b079a23392 = pre.k_6ecb6d7b69 * t_c13be46b25;
     let t_b37e894ce4 = pre.k_db13340e14 * t_c142606b25;
+    let t_e11d3aa1ae = pre.k_8d2b55b0b6 * yaw;
     let t_e48399d37a = pre.k_39eb94b4f6 * zeta3;
     let t_e721247967 = pre.k_b6c351acab * zeta2;
-    let t_de4e165a77 = t_0be630bf43 + t_4a1309ef03 + t_51e65e5c8c + t_870177d610
-        + t_b079a23392 + t_b37e894ce4 + t_e48399d37a + t_e721247967;
-    let t_4638b34575 = t_609dea5a76 * t_de4e165a77;
-    let t_8cce51e1a0 = pre.k_5f70213448 * t_d9fed1c1ea;
-    let t_c08a71fef7 = pre.k_0c3968f99a * t_9e776ebe40;
-    let t_436bb9f205 = t_8cce51e1a0 + t_c08a71fef7;
-    let t_7923436dae = t_436bb9f205 * t_8693a5ec29;
-    let t_7d25ef5d99 = pre.h_96ce16cf3c * t_9e776ebe40;
-    let t_253911a44b = t_4638b34575 + t_7923436dae + t_7d25ef5d99;
-    let t_8f8ab4b9b5 = pre.k_1e40248f63 * t_9e776ebe40;
-    let t_99a316affe = pre.k_4c50f0372d * t_3d65a07d36;
-    let t_a6f21b17e7 = pre.k_0e5257eb47 * t_6466ba2957;
-    let t_9e16ab4e65 = t_8f8ab4b9b5 + t_99a316affe + t_a6f21b17e7;
-    let t_4218e1366d = pre.k_9778c027a9 * t_9e776ebe40;
-    let t_8c6328fcfa = pre.k_fc31766ad2 * t_3d65a07d36;
-    let t_f9526f414e = pre.k_f5fd460ada * t_6466ba2957;
-    let t_92b2bed872 = t_4218e1366d + t_8c6328fcfa + t_f9526f414e;
-    let t_10aed02c4d = pre.k_6409c56395 * t_3d65a07d36;
-    let t_7971e37008 = pre.k_3a2d485f5e * t_9e776ebe40;
-    let t_97c5cd09fa = pre.k_aa0ef6dbd5 * t_6466ba2957;
-    let t_28377f32a6 = t_10aed02c4d + t_7971e37008 + t_97c5cd09fa;
-    let t_0b889d80dc = pre.k_eed78a95bb * t_9e776ebe40;
-    let t_2034ec9663 = pre.k_92fdc310e0 * t_6466ba2957;
-    let t_60d481668d = pre.k_9338e7e612 * t_3d65a07d36;
-    let t_1ae67a81b4 = t_0b889d80dc + t_2034ec9663 + t_60d481668d;
+    let t_828a9e7d0e = t_0be630bf43 + t_4a1309ef03 + t_51e65e5c8c + t_870177d610
+        + t_b079a23392 + t_b37e894ce4 + t_e11d3aa1ae + t_e48399d37a + t_e721247967;
+    let t_d0f822a204 = t_609dea5a76 * t_828a9e7d0e;
+    let t_df52061347 = pre.k_0c3968f99a * t_8693a5ec29 * t_9e776ebe40;
+    let t_05b03c1ebc = t_d0f822a204 + t_df52061347;
     let t_88d5964fd0 = pre.k_1e756db331 * t_bb59edb559;
     let t_a850cd789a = pre.k_c1710a46cf + t_88d5964fd0;
     let t_22ee22af46 = pre.k_587924bdf8 * t_9e776ebe40 * t_9e776ebe40;
@@ -21016,7 +20560,7 @@ pub fn dynamics<T: Real>(
         + t_5ab9872402 + t_72064483ca + t_87b1605967 + t_9d0a18299b + t_d7eef1baff;
     let t_c98bb99a75 = t_8693a5ec29 * t_efd1ed40c0;
     let t_ecbefc9e35 = t_07741d0b11 + t_67aa6eb5db + t_c98bb99a75;
-    let t_09d1fae667 = pre.h_d5e9dfb446 * t_9e776ebe40;
+    let t_02941edfcf = pre.k_18e29784fb * yaw;
     let t_47215f8f7a = pre.k_1ea6f1bed3 * t_c138406b25;
     let t_61e55997b6 = pre.k_e594a7df59 * t_c14ce46b25;
     let t_843b1e57ea = pre.k_1737d34322 * zeta4;
@@ -21025,30 +20569,11 @@ pub fn dynamics<T: Real>(
     let t_9d6f9c1865 = pre.k_877d6715e9 * t_c142606b25;
     let t_b9df75d12d = pre.k_fbd7552a97 * t_c13be46b25;
     let t_f2bc15fa7c = pre.k_193e13c8d3 * zeta2;
-    let t_934e34beef = t_47215f8f7a + t_61e55997b6 + t_843b1e57ea + t_90b9509ffb
-        + t_93314281e0 + t_9d6f9c1865 + t_b9df75d12d + t_f2bc15fa7c;
-    let t_97db03f1a5 = t_609dea5a76 * t_934e34beef;
-    let t_8f548a469a = pre.k_eb9c7dddc5 * t_d9fed1c1ea;
-    let t_bffa8598d2 = pre.k_5ec1126970 * t_9e776ebe40;
-    let t_8e1c7c9fb8 = t_8f548a469a + t_bffa8598d2;
-    let t_f369186403 = t_8693a5ec29 * t_8e1c7c9fb8;
-    let t_7f86706acb = t_09d1fae667 + t_97db03f1a5 + t_f369186403;
-    let t_62bdf755c4 = pre.k_351131afc0 * t_9e776ebe40;
-    let t_842ab4441c = pre.k_a0943a0994 * t_6466ba2957;
-    let t_ec23bfb0b0 = pre.k_5242f212fe * t_3d65a07d36;
-    let t_ce0c80d7e2 = t_62bdf755c4 + t_842ab4441c + t_ec23bfb0b0;
-    let t_11be5cb5a9 = pre.k_44e93b2768 * t_9e776ebe40;
-    let t_220747090d = pre.k_43118c71e6 * t_3d65a07d36;
-    let t_a172aca6e6 = pre.k_ac8fdcf053 * t_6466ba2957;
-    let t_bdab351559 = t_11be5cb5a9 + t_220747090d + t_a172aca6e6;
-    let t_81141abaa7 = pre.k_527bdbef58 * t_3d65a07d36;
-    let t_90ad531398 = pre.k_b123ebc673 * t_6466ba2957;
-    let t_a8bc0f667c = pre.k_dbea377950 * t_9e776ebe40;
-    let t_ebc2be606e = t_81141abaa7 + t_90ad531398 + t_a8bc0f667c;
-    let t_17fc26f34d = pre.k_0cbc0ebee2 * t_9e776ebe40;
-    let t_24f33d4a32 = pre.k_ae5953b58d * t_3d65a07d36;
-    let t_8bc923951d = pre.k_6c89c95fbd * t_6466ba2957;
-    let t_d6675ef0e0 = t_17fc26f34d + t_24f33d4a32 + t_8bc923951d;
+    let t_4e4c3c11fe = t_02941edfcf + t_47215f8f7a + t_61e55997b6 + t_843b1e57ea
+        + t_90b9509ffb + t_93314281e0 + t_9d6f9c1865 + t_b9df75d12d + t_f2bc15fa7c;
+    let t_27e4bf5da8 = t_4e4c3c11fe * t_609dea5a76;
+    let t_9c41690c22 = pre.k_5ec1126970 * t_8693a5ec29 * t_9e776ebe40;
+    let t_c8979527e3 = t_27e4bf5da8 + t_9c41690c22;
     let t_12035c7892 = pre.k_18aae02eb3 * t_bb59edb559;
     let t_6b775c9139 = pre.k_01c252c163 + t_12035c7892;
     let t_e156d585c7 = pre.k_e998d4b0ab * t_9e776ebe40 * t_9e776ebe40;
@@ -21068,39 +20593,20 @@ pub fn dynamics<T: Real>(
     let t_785a83fd52 = pre.k_973911eb52 * t_9e776ebe40;
     let t_ff40c904e9 = pre.k_3052ddd00f * t_609dea5a76 * t_9e776ebe40;
     let t_f5cf61ec39 = t_11906d8ca2 + t_785a83fd52 + t_ff40c904e9;
+    let t_ebb5b5c3fa = pre.k_4f70ae3a09 * t_8693a5ec29 * t_9e776ebe40;
     let t_04501f82af = pre.k_48e9aec602 * zeta1;
     let t_144db54ab5 = pre.k_6c2095d2c3 * t_c14ce46b25;
     let t_1626ea6400 = pre.k_830970ffa7 * t_c138406b25;
     let t_24fa05b4d4 = pre.k_78e177aa5c * zeta2;
     let t_25fa8fef25 = pre.k_c40c0e3cc2 * zeta3;
     let t_576eb3eae9 = pre.k_763db550f4 * t_c13be46b25;
+    let t_660df3d836 = pre.k_b34c9b6a6f * yaw;
     let t_b80c94aa37 = pre.k_7b7a18865f * t_c142606b25;
     let t_e7096045dd = pre.k_2ddb8795e8 * zeta4;
-    let t_0451303df6 = t_04501f82af + t_144db54ab5 + t_1626ea6400 + t_24fa05b4d4
-        + t_25fa8fef25 + t_576eb3eae9 + t_b80c94aa37 + t_e7096045dd;
-    let t_04a247aedf = t_0451303df6 * t_609dea5a76;
-    let t_5e1787fded = pre.k_4f70ae3a09 * t_9e776ebe40;
-    let t_abbc265776 = pre.k_f5bef36f87 * t_d9fed1c1ea;
-    let t_0ed2c4b219 = t_5e1787fded + t_abbc265776;
-    let t_4bae0efd2e = t_0ed2c4b219 * t_8693a5ec29;
-    let t_5411839a4f = pre.h_681f742784 * t_9e776ebe40;
-    let t_242eb57883 = t_04a247aedf + t_4bae0efd2e + t_5411839a4f;
-    let t_25e422a167 = pre.k_f4e9ecbb7c * t_6466ba2957;
-    let t_2a81eea94d = pre.k_f2a3415de7 * t_3d65a07d36;
-    let t_79f05b1ef4 = pre.k_9e50397fc2 * t_9e776ebe40;
-    let t_00d42f8c7f = t_25e422a167 + t_2a81eea94d + t_79f05b1ef4;
-    let t_cde677db28 = pre.k_7704c2435c * t_9e776ebe40;
-    let t_cefc352182 = pre.k_e31411b559 * t_3d65a07d36;
-    let t_dc89f03f8f = pre.k_b52b9c01b8 * t_6466ba2957;
-    let t_6babcfb9f6 = t_cde677db28 + t_cefc352182 + t_dc89f03f8f;
-    let t_4285db7c6d = pre.k_1b96ee3608 * t_6466ba2957;
-    let t_75bcc48b8a = pre.k_5838bed450 * t_3d65a07d36;
-    let t_f9caea2610 = pre.k_11b5c3737d * t_9e776ebe40;
-    let t_6fc260329f = t_4285db7c6d + t_75bcc48b8a + t_f9caea2610;
-    let t_039b9ffc05 = pre.k_bfed3d40ea * t_3d65a07d36;
-    let t_1235c12bfa = pre.k_3f8655dafe * t_9e776ebe40;
-    let t_dc7f1de618 = pre.k_c5d4c61212 * t_6466ba2957;
-    let t_80cb8daa52 = t_039b9ffc05 + t_1235c12bfa + t_dc7f1de618;
+    let t_02bc9eaa85 = t_04501f82af + t_144db54ab5 + t_1626ea6400 + t_24fa05b4d4
+        + t_25fa8fef25 + t_576eb3eae9 + t_660df3d836 + t_b80c94aa37 + t_e7096045dd;
+    let t_f50241a312 = t_02bc9eaa85 * t_609dea5a76;
+    let t_8ac3465afc = t_ebb5b5c3fa + t_f50241a312;
     let t_af3feba587 = pre.k_4de3318b69 * t_bb59edb559;
     let t_329463a95f = pre.k_08a5aa658d + t_af3feba587;
     let t_41e1d351c5 = pre.k_ea9d59bbf1 * t_9e776ebe40;
@@ -21117,51 +20623,33 @@ pub fn dynamics<T: Real>(
         + t_ba0befc170 + t_d1dd4f531b + t_e88af40fa3 + t_fa0a3b6c3a;
     let t_f4b7516c2f = t_746cdc842e * t_8693a5ec29;
     let t_3f7f02b5d4 = t_41e1d351c5 + t_7686b746b8 + t_f4b7516c2f;
-    let t_1baeb0a50d = pre.h_19c3264990 * t_9e776ebe40;
     let t_0187d70b76 = pre.k_b9d2c448a5 * zeta1;
+    let t_0661d2a520 = pre.k_86e5dd54e6 * yaw;
     let t_362cc7d828 = pre.k_083f87740d * zeta3;
     let t_4eb9842059 = pre.k_2305e6589c * t_c138406b25;
     let t_6e2f877285 = pre.k_ebb51fc7af * t_c14ce46b25;
     let t_b0365da459 = pre.k_ae38676db8 * t_c142606b25;
     let t_b3e61566e9 = pre.k_5de0246505 * zeta2;
     let t_b51982d381 = pre.k_d9c90a839a * t_c13be46b25;
-    let t_87a3072ff6 = t_0187d70b76 + t_362cc7d828 + t_4eb9842059 + t_6e2f877285
-        + t_b0365da459 + t_b3e61566e9 + t_b51982d381;
-    let t_5a4e9b94ef = t_609dea5a76 * t_87a3072ff6;
-    let t_8070d5d226 = pre.k_6da513eebd * t_9e776ebe40;
-    let t_caae85c5cd = pre.k_4d6c837867 * t_d9fed1c1ea;
-    let t_8dea503c03 = t_8070d5d226 + t_caae85c5cd;
-    let t_768363b7bf = t_8693a5ec29 * t_8dea503c03;
-    let t_1c743bddf1 = t_1baeb0a50d + t_5a4e9b94ef + t_768363b7bf;
-    let t_6a73964492 = pre.k_a47740e794 * t_9e776ebe40;
-    let t_6b89674f0e = pre.k_9f9805e03b * t_3d65a07d36;
-    let t_bad809da0a = pre.k_14e170caf1 * t_6466ba2957;
-    let t_65c8fdb0bb = t_6a73964492 + t_6b89674f0e + t_bad809da0a;
-    let t_174a1d0a67 = pre.k_8a9f187f70 * t_9e776ebe40;
-    let t_5f18ce5da0 = pre.k_3451698aba * t_3d65a07d36;
-    let t_cf4b9288dc = pre.k_70f66c0b1f * t_6466ba2957;
-    let t_39157d4739 = t_174a1d0a67 + t_5f18ce5da0 + t_cf4b9288dc;
-    let t_1e42896fef = pre.k_315e72aef5 * t_9e776ebe40;
-    let t_7df781b9d2 = pre.k_cbb9f0a404 * t_3d65a07d36;
-    let t_92175bec06 = pre.k_f9027b61b5 * t_6466ba2957;
-    let t_ae2cdbfed9 = t_1e42896fef + t_7df781b9d2 + t_92175bec06;
-    let t_9a179bc952 = zeta1 * zeta1;
-    let t_0827209226 = pre.k_8490bd7e5e * t_9a179bc952;
+    let t_ab7c9d9bd7 = t_0187d70b76 + t_0661d2a520 + t_362cc7d828 + t_4eb9842059
+        + t_6e2f877285 + t_b0365da459 + t_b3e61566e9 + t_b51982d381;
+    let t_782687ef22 = t_609dea5a76 * t_ab7c9d9bd7;
+    let t_95412a6ac2 = pre.k_6da513eebd * t_8693a5ec29 * t_9e776ebe40;
+    let t_d9861faa25 = t_782687ef22 + t_95412a6ac2;
+    let t_02b10246ff = pre.k_81ed0323f9 * zeta3;
+    let t_82cd0e880b = pre.k_8490bd7e5e * zeta1;
+    let t_e80b94dbb5 = pre.k_c3706682bf * t_23018eee84;
+    let t_fb263da532 = pre.k_81ed0a23f9 * zeta4;
+    let t_c5726757bd = t_02b10246ff + t_82cd0e880b + t_e80b94dbb5 + t_fb263da532;
+    let t_0f92ccbfbe = t_c5726757bd * zeta1;
     let t_3f07dbed95 = pre.k_96e0e57961 * xi6;
     let t_64edbde30e = pre.k_f51e094128 * xi5;
     let t_87183be0d0 = pre.k_d4661dce69 * xi4;
     let t_f2b813d9a8 = pre.k_7ebbe69912 * xi3;
     let t_77fbbf78c4 = t_3f07dbed95 + t_64edbde30e + t_87183be0d0 + t_f2b813d9a8;
     let t_11219282e9 = t_77fbbf78c4 * t_8693a5ec29;
-    let t_7f4c3e4253 = pre.k_c3706682bf * zeta1;
-    let t_c5294dbcb8 = pre.k_d0942f559c * t_23018eee84;
-    let t_b4679c75c2 = t_7f4c3e4253 + t_c5294dbcb8;
-    let t_70a9ef44f6 = t_23018eee84 * t_b4679c75c2;
-    let t_5ab1ccef53 = pre.k_9eb6367e6d * zeta4;
-    let t_9b05827a4f = pre.k_a362752428 * t_23018eee84;
-    let t_fb3729a532 = pre.k_81ed0a23f9 * zeta1;
-    let t_2df9c170f5 = t_5ab1ccef53 + t_9b05827a4f + t_fb3729a532;
-    let t_78c2ef42f8 = t_2df9c170f5 * zeta4;
+    let t_73fc18b7e7 = zeta3 * zeta3;
+    let t_4ecbc11a25 = pre.k_73666b7e55 * t_73fc18b7e7;
     let t_291c903e6c = pre.k_7f2d4ce76e * xi4;
     let t_309a2d8a81 = pre.k_497f6eb140 * xi3;
     let t_4a75cb82a6 = pre.k_7f2d4be76e * xi5;
@@ -21182,6 +20670,10 @@ pub fn dynamics<T: Real>(
         + t_e0a144256a;
     let t_910430ca1d = t_35eb773b39 * zeta2;
     let t_9932ce4594 = pre.k_74dc4db159 * t_0d8bd70dc2;
+    let t_5ab1ccef53 = pre.k_9eb6367e6d * zeta4;
+    let t_9b05827a4f = pre.k_a362752428 * t_23018eee84;
+    let t_1a93dbcf2b = t_5ab1ccef53 + t_9b05827a4f;
+    let t_a09fc436e9 = t_1a93dbcf2b * zeta4;
     let t_5d1c14ae89 = pre.k_0d808dc32f * xi6;
     let t_cda854ffed = pre.k_7c247cb15c * xi5;
     let t_ea8e189c8c = t_5d1c14ae89 + t_cda854ffed;
@@ -21213,17 +20705,16 @@ pub fn dynamics<T: Real>(
     let t_ecd43c7d50 = t_609dea5a76 * t_a7013c0c1d;
     let t_60b99d733b = pre.k_1b6d49a2c1 + t_a914cf52e2 + t_ecd43c7d50;
     let t_a936941ba6 = t_609dea5a76 * t_60b99d733b;
-    let t_02b7de46ff = pre.k_81ed0323f9 * zeta1;
-    let t_3b24f36482 = pre.k_7ae2fda761 * t_23018eee84;
-    let t_97e0b29e25 = pre.k_73666b7e55 * zeta3;
-    let t_e6cc3dfe11 = t_02b7de46ff + t_3b24f36482 + t_97e0b29e25;
-    let t_b1562e0fdb = t_e6cc3dfe11 * zeta3;
     let t_433cb81f6a = pre.k_428a6fb548 * yaw;
     let t_dcac4c57da = pre.k_0472d8f461 + t_433cb81f6a;
     let t_c2f4c7dfe8 = t_dcac4c57da * yaw;
-    let t_cdb564d23a = pre.k_3b0a23aed5 + t_0827209226 + t_11219282e9 + t_70a9ef44f6
-        + t_78c2ef42f8 + t_816d9d49df + t_8980bfeab4 + t_910430ca1d + t_9932ce4594
-        + t_a3804db6bb + t_a936941ba6 + t_b1562e0fdb + t_c2f4c7dfe8;
+    let t_c5294dbcb8 = pre.k_d0942f559c * t_23018eee84;
+    let t_e5c3bea1ef = pre.k_7ae2fda761 * zeta3;
+    let t_2f0612120b = t_c5294dbcb8 + t_e5c3bea1ef;
+    let t_c55c47d6e3 = t_23018eee84 * t_2f0612120b;
+    let t_a32358dfbc = pre.k_3b0a23aed5 + t_0f92ccbfbe + t_11219282e9 + t_4ecbc11a25
+        + t_816d9d49df + t_8980bfeab4 + t_910430ca1d + t_9932ce4594 + t_a09fc436e9
+        + t_a3804db6bb + t_a936941ba6 + t_c2f4c7dfe8 + t_c55c47d6e3;
     let t_09bb2fdbc1 = pre.k_9787656cae * t_d9fed1c1ea * zeta3;
     let t_329c98bd2b = pre.k_056957daac * xi4;
     let t_4db2fb8ccd = pre.k_056958daac * xi5;
@@ -21343,11 +20834,6 @@ pub fn dynamics<T: Real>(
     let t_d78c50235f = pre.k_9b5d80f246 + t_1e1701f822 + t_c6ccab1b5d + t_d74019c62c;
     let t_9b6162a81b = t_d9fed1c1ea * t_d9fed1c1ea;
     let t_18ad6175fa = pre.k_d117fa223a * t_9b6162a81b;
-    let t_0c5b69ccb2 = pre.k_47e5206d60 * zeta3;
-    let t_b7ac78d3db = pre.k_e505ad0b60 * zeta1;
-    let t_6960d534b3 = t_0c5b69ccb2 + t_b7ac78d3db;
-    let t_227e01d7d0 = t_6960d534b3 * zeta3;
-    let t_2de3339fbb = pre.k_5ac2726d6b * t_9a179bc952;
     let t_31b77d7498 = pre.k_4168fd6d5d * zeta2;
     let t_484874e467 = pre.k_e505ae0b60 * zeta1;
     let t_c4cda5e21e = pre.k_f0ddc1baeb * zeta4;
@@ -21355,6 +20841,7 @@ pub fn dynamics<T: Real>(
     let t_541aa757a4 = t_31b77d7498 + t_484874e467 + t_c4cda5e21e + t_f36dc5ec0a;
     let t_3571576c2d = t_541aa757a4 * zeta2;
     let t_47b949b90e = pre.h_060ecc5259 * t_8693a5ec29;
+    let t_52062e163a = pre.k_47e5206d60 * t_73fc18b7e7;
     let t_12a782b310 = pre.k_fe8981cd7b * xi5;
     let t_7df42994a4 = pre.k_27f6d55523 * xi6;
     let t_a2b818342f = pre.k_2650a3ae43 * xi3;
@@ -21387,47 +20874,52 @@ pub fn dynamics<T: Real>(
     let t_3bed1f6a4b = t_3e5fe57cb6 + t_9489473956 + t_9c576caceb + t_ae8cae37c1
         + t_bf0bf54b70 + t_c0710b2fad;
     let t_5b309c5aee = t_3bed1f6a4b * t_609dea5a76;
-    let t_953f895894 = pre.k_e505b40b60 * zeta1;
-    let t_fa6dba8683 = pre.k_73346b6d78 * zeta4;
-    let t_24e419850f = t_953f895894 + t_fa6dba8683;
-    let t_de8cfb91d4 = t_24e419850f * zeta4;
+    let t_9e7bf5d0b6 = zeta4 * zeta4;
+    let t_7e1cd8fc51 = pre.k_73346b6d78 * t_9e7bf5d0b6;
+    let t_71a838a34a = pre.k_5ac2726d6b * zeta1;
+    let t_952edd5894 = pre.k_e505b40b60 * zeta4;
+    let t_b7b2f4d3db = pre.k_e505ad0b60 * zeta3;
+    let t_f93d63890c = t_71a838a34a + t_952edd5894 + t_b7b2f4d3db;
+    let t_dd24620f80 = t_f93d63890c * zeta1;
     let t_5adcde80df = roll * roll;
     let t_eeb5a65f1e = pre.k_1f7876a27b * t_5adcde80df;
-    let t_43e7b7b4d5 = pre.h_1db2fcda6f + t_18ad6175fa + t_227e01d7d0 + t_2de3339fbb
-        + t_3571576c2d + t_47b949b90e + t_5b309c5aee + t_de8cfb91d4 + t_eeb5a65f1e;
+    let t_95810ca95f = pre.h_1db2fcda6f + t_18ad6175fa + t_3571576c2d + t_47b949b90e
+        + t_52062e163a + t_5b309c5aee + t_7e1cd8fc51 + t_dd24620f80 + t_eeb5a65f1e;
     let t_42ae8aa1ac = pre.k_95298b2798 * xi5;
     let t_458d6b0e6f = pre.k_85e35308b5 * xi6;
     let t_bd1aecc1d7 = pre.k_bc58a47d18 * xi3;
     let t_cbda2dcfb1 = pre.k_893d00a226 * xi4;
     let t_d2e15afba9 = t_42ae8aa1ac + t_458d6b0e6f + t_bd1aecc1d7 + t_cbda2dcfb1;
     let t_07f0aa09b9 = t_609dea5a76 * t_d2e15afba9;
+    let t_2990b1aa96 = yaw * zeta2;
+    let t_1eadc2ca7a = pre.k_55f1bb65cd * t_2990b1aa96;
     let t_42e76666d5 = pre.k_233eec9bd9 * t_8693a5ec29;
-    let t_05127a1cec = pre.k_55f1be65cd * zeta1;
-    let t_3d7a9dc8f5 = pre.k_55f1bb65cd * zeta2;
-    let t_81eee60f33 = pre.k_55f1c165cd * zeta4;
-    let t_daeb88d889 = pre.k_55f1bc65cd * zeta3;
-    let t_143d0bbd83 = t_05127a1cec + t_3d7a9dc8f5 + t_81eee60f33 + t_daeb88d889;
-    let t_512037be08 = t_143d0bbd83 * yaw;
+    let t_298d39aa96 = yaw * zeta1;
+    let t_963812f166 = pre.k_55f1be65cd * t_298d39aa96;
     let t_68951a4b74 = roll * t_d9fed1c1ea;
     let t_9d1328bd13 = pre.k_9a6cada75e * t_68951a4b74;
-    let t_349bb2e1cd = pre.h_debe546213 + t_07f0aa09b9 + t_42e76666d5 + t_512037be08
-        + t_9d1328bd13;
+    let t_81eee60f33 = pre.k_55f1c165cd * zeta4;
+    let t_daeb88d889 = pre.k_55f1bc65cd * zeta3;
+    let t_8e29aa2ad1 = t_81eee60f33 + t_daeb88d889;
+    let t_ecd31a8a08 = t_8e29aa2ad1 * yaw;
+    let t_21131fe5f8 = pre.h_debe546213 + t_07f0aa09b9 + t_1eadc2ca7a + t_42e76666d5
+        + t_963812f166 + t_9d1328bd13 + t_ecd31a8a08;
+    let t_a80f2b20ee = pre.k_1edabc0a7a * zeta3;
+    let t_bf30a9f993 = pre.k_1edab50a7a * zeta4;
+    let t_8127156682 = t_a80f2b20ee + t_bf30a9f993;
+    let t_79139339fd = t_8127156682 * yaw;
+    let t_7dc825a295 = pre.k_1edaba0a7a * t_298d39aa96;
+    let t_a97ee65749 = pre.k_1edabb0a7a * t_2990b1aa96;
     let t_1d201a4d3b = pre.k_ff92255d2f * xi5;
     let t_4ba5b24dda = pre.k_5fc62924e1 * xi4;
     let t_52735d7809 = pre.k_9c33c11341 * xi3;
     let t_9b9c84286a = pre.k_13d7349a8f * xi6;
     let t_79f1e71d87 = t_1d201a4d3b + t_4ba5b24dda + t_52735d7809 + t_9b9c84286a;
     let t_c3877868c9 = t_609dea5a76 * t_79f1e71d87;
-    let t_18cc1da704 = pre.k_1edabb0a7a * zeta2;
-    let t_a191da8ac9 = pre.k_1edaba0a7a * zeta1;
-    let t_a80f2b20ee = pre.k_1edabc0a7a * zeta3;
-    let t_bf30a9f993 = pre.k_1edab50a7a * zeta4;
-    let t_4d6a141a16 = t_18cc1da704 + t_a191da8ac9 + t_a80f2b20ee + t_bf30a9f993;
-    let t_ee36f0b894 = t_4d6a141a16 * yaw;
     let t_f087b9b1da = pre.k_d1aa3934e0 * t_68951a4b74;
     let t_f3326f88c1 = pre.k_aca9b5abaf * t_8693a5ec29;
-    let t_266566bd39 = pre.h_a76fb9284a + t_c3877868c9 + t_ee36f0b894 + t_f087b9b1da
-        + t_f3326f88c1;
+    let t_fcf4c01a35 = pre.h_a76fb9284a + t_79139339fd + t_7dc825a295 + t_a97ee65749
+        + t_c3877868c9 + t_f087b9b1da + t_f3326f88c1;
     let t_45608293a2 = pre.k_aad40cc3e1 * t_68951a4b74;
     let t_2b7a8d2186 = pre.k_c2481d9ee9 * xi6;
     let t_3e7da7baa2 = pre.k_b58ce59302 * xi4;
@@ -21435,28 +20927,24 @@ pub fn dynamics<T: Real>(
     let t_80667f6d27 = pre.k_92b45325c0 * xi3;
     let t_a6ac038b80 = t_2b7a8d2186 + t_3e7da7baa2 + t_477045b217 + t_80667f6d27;
     let t_5c8ec59add = t_609dea5a76 * t_a6ac038b80;
-    let t_969d8fb820 = pre.k_92b6316982 * zeta1;
-    let t_9f42c73179 = pre.k_92b62f6982 * zeta3;
-    let t_ab30729a6e = pre.k_92b6306982 * zeta2;
-    let t_2293c57eaf = t_969d8fb820 + t_9f42c73179 + t_ab30729a6e;
-    let t_6b200c674f = t_2293c57eaf * yaw;
     let t_ca025a5e3b = pre.k_05bb5d58c8 * t_8693a5ec29;
-    let t_0aa09fb50b = pre.h_cd786b7d53 + t_45608293a2 + t_5c8ec59add + t_6b200c674f
-        + t_ca025a5e3b;
+    let t_d4aadfae9c = pre.k_92b6316982 * t_298d39aa96;
+    let t_eaae3ed38e = pre.k_92b6306982 * t_2990b1aa96;
+    let t_ee68fefe15 = pre.k_92b62f6982 * yaw * zeta3;
+    let t_34003e284b = pre.h_cd786b7d53 + t_45608293a2 + t_5c8ec59add + t_ca025a5e3b
+        + t_d4aadfae9c + t_eaae3ed38e + t_ee68fefe15;
     let t_0f41f76bc6 = pre.k_f1a9f758d6 * t_68951a4b74;
+    let t_4feb6d6ed2 = pre.k_52f1eb6bd5 * t_298d39aa96;
+    let t_69147b0874 = pre.k_52f1e86bd5 * yaw * zeta4;
+    let t_a5785a2ce3 = pre.k_52f1ee6bd5 * t_2990b1aa96;
     let t_0b4b29abc0 = pre.k_13328710cd * xi5;
     let t_930e17d887 = pre.k_908326f0b7 * xi3;
     let t_ca714b7de0 = pre.k_d5d284593e * xi4;
     let t_5a049a47a4 = t_0b4b29abc0 + t_930e17d887 + t_ca714b7de0;
     let t_ac428a5de1 = t_5a049a47a4 * t_609dea5a76;
-    let t_6142c76932 = pre.k_52f1ee6bd5 * zeta2;
-    let t_61eca52e45 = pre.k_52f1eb6bd5 * zeta1;
-    let t_726560a096 = pre.k_52f1e86bd5 * zeta4;
-    let t_87e77e27b2 = t_6142c76932 + t_61eca52e45 + t_726560a096;
-    let t_b069166205 = t_87e77e27b2 * yaw;
     let t_b8e19a2aaa = pre.k_e5e726c658 * t_8693a5ec29;
-    let t_72190cda6b = pre.h_c09d29916b + t_0f41f76bc6 + t_ac428a5de1 + t_b069166205
-        + t_b8e19a2aaa;
+    let t_20124fae2b = pre.h_c09d29916b + t_0f41f76bc6 + t_4feb6d6ed2 + t_69147b0874
+        + t_a5785a2ce3 + t_ac428a5de1 + t_b8e19a2aaa;
     let t_047290bc1a = yaw * yaw;
     let t_865d3928d5 = pre.k_335387571b * t_047290bc1a;
     let t_fda352e630 = pre.k_7d616f455d * t_5adcde80df;
@@ -21485,12 +20973,16 @@ pub fn dynamics<T: Real>(
     let t_046688da91 = pre.k_29dcf47384 * t_5adcde80df;
     let t_2a8310d6a0 = pre.k_42e4cfaabf * t_047290bc1a;
     let t_5870d17d3e = pre.k_25535356c1 + t_046688da91 + t_2a8310d6a0;
-    let t_33907df43e = contact_a_left * pre.k_af76fe5423;
-    let t_7c75b2a982 = contact_a_right * pre.k_fdfbf98004;
-    let t_c52e50ac9b = contact_d_left * pre.k_78a1e4d090;
-    let t_f428ef890c = contact_d_right * pre.k_5a828b7146;
-    let t_2e305bd58c = t_33907df43e + t_7c75b2a982 + t_c52e50ac9b + t_f428ef890c;
-    let t_406bcbdc96 = dxi1 * t_2e305bd58c;
+    let t_0964cdc2bd = dxi0 * pre.k_5face2a4f8;
+    let t_14cb76d2b5 = pre.k_0c588a483b * xi0;
+    let t_9a388d9f17 = dxi1 * pre.k_fdfbf98004;
+    let t_120ec6b373 = t_0964cdc2bd + t_14cb76d2b5 + t_9a388d9f17;
+    let t_001efbf522 = contact_a_right * t_120ec6b373;
+    let t_0aa188869a = dxi1 * pre.k_5a828b7146;
+    let t_75401908fb = pre.k_35858f09f0 * xi0;
+    let t_9a489a0b06 = dxi0 * pre.k_bb47046e22;
+    let t_7972c7d99d = t_0aa188869a + t_75401908fb + t_9a489a0b06;
+    let t_36e6209165 = contact_d_right * t_7972c7d99d;
     let t_43fda7884d = dxi1 * t_8693a5ec29;
     let t_67b6aec114 = (-t_43fda7884d) * xi4;
     let t_334396b583 = T::c(2.0) * t_609dea5a76;
@@ -21526,10 +21018,6 @@ pub fn dynamics<T: Real>(
     let t_ec1176e7ba = droll * t_9ce8b04193;
     let t_b5cba833dc = t_1ac54b1c1e + t_20ae22124c + t_29d78c2257 + t_47e4289077
         + t_ab45835743 + t_d213f7983d + t_ec1176e7ba;
-    let t_75401908fb = pre.k_35858f09f0 * xi0;
-    let t_9a489a0b06 = dxi0 * pre.k_bb47046e22;
-    let t_631ba10977 = t_75401908fb + t_9a489a0b06;
-    let t_73fdb3de9f = contact_d_right * t_631ba10977;
     let t_22c912b776 = dyaw * pre.k_523f28b386;
     let t_3af661868f = contact_d_right * pre.k_ef8061fd5a;
     let t_3f8ee6faad = contact_a_right * pre.k_24c4809a6d;
@@ -21538,14 +21026,11 @@ pub fn dynamics<T: Real>(
     let t_73ac25732d = t_22c912b776 + t_3af661868f + t_3f8ee6faad + t_b5d5acae2e
         + t_f057a823aa;
     let t_7865e7de6f = droll * t_73ac25732d;
-    let t_0964cdc2bd = dxi0 * pre.k_5face2a4f8;
-    let t_14cb76d2b5 = pre.k_0c588a483b * xi0;
-    let t_5f3b3ea51d = t_0964cdc2bd + t_14cb76d2b5;
-    let t_7a4d55e0d2 = contact_a_right * t_5f3b3ea51d;
     let t_3df587d34d = pre.k_179c2cffa7 * xi0;
+    let t_40eb0a93af = dxi1 * pre.k_78a1e4d090;
     let t_97dc70e2dd = dxi0 * pre.k_f04e1e8039;
-    let t_90fcaa9a16 = t_3df587d34d + t_97dc70e2dd;
-    let t_87c0da1786 = contact_d_left * t_90fcaa9a16;
+    let t_9aa1a54cb7 = t_3df587d34d + t_40eb0a93af + t_97dc70e2dd;
+    let t_88d7327b15 = contact_d_left * t_9aa1a54cb7;
     let t_40272a3b8e = contact_d_left * pre.k_3156deef06;
     let t_517f1a5942 = contact_a_right * pre.k_ea8226b646;
     let t_a4304fc55d = contact_a_left * pre.k_1647d56a60;
@@ -21558,140 +21043,13 @@ pub fn dynamics<T: Real>(
     let t_fc27382d61 = contact_d_right * pre.k_7b8ef57007;
     let t_12ba191318 = t_66f3ba1fed + t_a19f27181e + t_cf6e0ab90f + t_fc27382d61;
     let t_c67421227c = t_12ba191318 * xi1;
+    let t_430a44d090 = dxi1 * pre.k_af76fe5423;
     let t_b6e5427c01 = pre.k_c585281b03 * xi0;
     let t_c13e57dcdf = dxi0 * pre.k_b510a2966b;
-    let t_cea54441a5 = t_b6e5427c01 + t_c13e57dcdf;
-    let t_fb05f082c6 = contact_a_left * t_cea54441a5;
-    let t_6ee3cf94d3 = pre.k_fbef89d92a + t_406bcbdc96 + t_73fdb3de9f + t_7865e7de6f
-        + t_7a4d55e0d2 + t_87c0da1786 + t_c072799c51 + t_c67421227c + t_fb05f082c6
-        - t_b5cba833dc;
-    let t_c4ef2aa7bf = dxi0 * pre.k_ba4b0c0f2a;
-    let t_e11502ae59 = pre.k_2636980f5b * xi0;
-    let t_c2d787a2f1 = t_c4ef2aa7bf + t_e11502ae59;
-    let t_0b729dd1e0 = contact_a_right * t_c2d787a2f1;
-    let t_009a952819 = pre.k_7972938114 * zeta4;
-    let t_360caf1da6 = pre.k_47c5ae0ed8 * zeta1;
-    let t_ac4fc2d9d1 = pre.k_a882ee0245 * zeta3;
-    let t_f514cb1ca0 = pre.k_814ed4b746 * zeta2;
-    let t_ce05a52e26 = t_009a952819 + t_360caf1da6 + t_ac4fc2d9d1 + t_f514cb1ca0;
-    let t_2d048cd2ee = t_ce05a52e26 * zeta2;
-    let t_5febf392dc = pre.k_1d2853a999 * zeta1;
-    let t_e6bb960133 = pre.k_b7fffac83e * zeta4;
-    let t_8da983d701 = t_5febf392dc + t_e6bb960133;
-    let t_5ed2e65ede = t_8da983d701 * zeta4;
-    let t_706111ce09 = dzeta4 * pre.k_512145e83d;
-    let t_a9d375a3b7 = dzeta1 * pre.k_51214ae83d;
-    let t_d76cbeccbf = dzeta3 * pre.k_51214ce83d;
-    let t_e379a0c63a = dzeta2 * pre.k_51214be83d;
-    let t_9a1b6bab3e = t_706111ce09 + t_a9d375a3b7 + t_d76cbeccbf + t_e379a0c63a;
-    let t_046db7de93 = dyaw * t_9a1b6bab3e;
-    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
-    let t_0808637ad8 = pre.k_ac56b2c82d * t_8480f2e73e;
-    let t_540287d026 = (-dxi1) * t_609dea5a76;
-    let t_58afe0ff98 = t_540287d026 * xi6;
-    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
-    let t_a8ff6e0a39 = dxi6 * t_7ca3b12037;
-    let t_bae0c02a65 = t_58afe0ff98 + t_a8ff6e0a39;
-    let t_086fde93ae = dxi1 * t_bae0c02a65;
-    let t_2777ff7546 = pre.k_1c2c3577ea * t_086fde93ae;
-    let t_018864d9b8 = dxi5 * t_7ca3b12037;
-    let t_58b358ff98 = t_540287d026 * xi5;
-    let t_76414c3f44 = t_018864d9b8 + t_58b358ff98;
-    let t_6c3ebf7b04 = dxi1 * t_76414c3f44;
-    let t_f4bc21662f = pre.k_14dd0e77e6 * t_6c3ebf7b04;
-    let t_21c0e9018f = dxi3 * t_7ca3b12037;
-    let t_589f34ff98 = t_540287d026 * xi3;
-    let t_d6ab806a6f = t_21c0e9018f + t_589f34ff98;
-    let t_6ce6cdb523 = dxi1 * t_d6ab806a6f;
-    let t_f9d9f1c2f0 = pre.k_01ffc077db * t_6ce6cdb523;
-    let t_58b6bcff98 = t_540287d026 * xi4;
-    let t_8b4126af75 = dxi4 * t_7ca3b12037;
-    let t_afde4d445e = t_58b6bcff98 + t_8b4126af75;
-    let t_20c186647b = dxi1 * t_afde4d445e;
-    let t_fd24adcd1e = pre.k_0cb4e777e2 * t_20c186647b;
-    let t_10680b9d6f = t_046db7de93 + t_0808637ad8 + t_2777ff7546 + t_f4bc21662f
-        + t_f9d9f1c2f0 + t_fd24adcd1e;
-    let t_803d3faba7 = pre.k_205032b956 * xi6;
-    let t_a2d5d37bf8 = pre.k_7378362581 * xi5;
-    let t_3e6f4d4635 = t_10680b9d6f + t_803d3faba7 + t_a2d5d37bf8;
-    let t_79b63e4184 = t_3e6f4d4635 * xi5;
-    let t_09afa6fd7d = pre.k_c504e0cdcb * zeta4;
-    let t_7eeab799fe = pre.k_de383fe8db * zeta3;
-    let t_a09f0f2206 = pre.k_5820d98f61 * zeta1;
-    let t_88f155d6ab = t_09afa6fd7d + t_7eeab799fe + t_a09f0f2206;
-    let t_9386d8b664 = t_88f155d6ab * zeta3;
-    let t_6e3ae799da = pre.k_c21d458fac * xi6;
-    let t_37846bf075 = pre.k_965fc21dbf * t_6c3ebf7b04;
-    let t_38518965d8 = pre.k_9daee91dc2 * t_20c186647b;
-    let t_40ff7aa38b = pre.k_1f0d9f138f * t_8480f2e73e;
-    let t_071f50620f = dzeta1 * pre.k_7e9f379e41;
-    let t_703fa29834 = dzeta3 * pre.k_7e9f399e41;
-    let t_950eb87c47 = dzeta2 * pre.k_7e9f3a9e41;
-    let t_213b8d6f76 = t_071f50620f + t_703fa29834 + t_950eb87c47;
-    let t_4437efe40e = dyaw * t_213b8d6f76;
-    let t_5849cf7525 = pre.k_8c849b1db9 * t_086fde93ae;
-    let t_e407655cab = pre.k_a5d7101dc7 * t_6ce6cdb523;
-    let t_c55fa4969e = t_37846bf075 + t_38518965d8 + t_40ff7aa38b + t_4437efe40e
-        + t_5849cf7525 + t_e407655cab;
-    let t_67942063a7 = t_6e3ae799da + t_c55fa4969e;
-    let t_cb8cf36848 = t_67942063a7 * xi6;
-    let t_0764b82bfd = pre.k_1f941fe7ed * xi5;
-    let t_4ebd6ebfec = pre.k_bc29563ea3 * xi4;
-    let t_bb1956d09c = pre.k_e6de8be0db * xi3;
-    let t_4a9b7f4c3a = pre.k_441ab3be72 * t_086fde93ae;
-    let t_5c05b70a80 = pre.k_4a8fdabe75 * t_6ce6cdb523;
-    let t_8a81ffd531 = pre.k_39658cbe6b * t_6c3ebf7b04;
-    let t_067ae9c387 = dzeta2 * pre.k_f16a5910ad;
-    let t_2dc78c86fc = dzeta4 * pre.k_f16a5710ad;
-    let t_56b6e79dcc = dzeta1 * pre.k_f16a5c10ad;
-    let t_84240e91f4 = dzeta3 * pre.k_f16a5a10ad;
-    let t_7f32aba2da = t_067ae9c387 + t_2dc78c86fc + t_56b6e79dcc + t_84240e91f4;
-    let t_e3ab2aa532 = dyaw * t_7f32aba2da;
-    let t_e4093e2ae2 = pre.k_554401be7b * t_20c186647b;
-    let t_ebf5711ebf = pre.k_cf2fc61e5a * t_8480f2e73e;
-    let t_fb3dbd9b05 = t_4a9b7f4c3a + t_5c05b70a80 + t_8a81ffd531 + t_e3ab2aa532
-        + t_e4093e2ae2 + t_ebf5711ebf;
-    let t_ff8f4bd1db = pre.k_9250be7cb2 * xi6;
-    let t_db284bd2d9 = t_0764b82bfd + t_4ebd6ebfec + t_bb1956d09c + t_fb3dbd9b05
-        + t_ff8f4bd1db;
-    let t_d82c7512b8 = t_db284bd2d9 * xi3;
-    let t_d9ed46f88d = pre.k_9dedead025 * t_9a179bc952;
-    let t_4011a41980 = pre.k_43e70b22a2 * t_eff870b737;
-    let t_226de10e7e = dzeta3 * pre.k_ad936bd5e7;
-    let t_8d572bb4ca = dzeta1 * pre.k_ad936dd5e7;
-    let t_c9fa55d748 = dzeta4 * pre.k_ad936ad5e7;
-    let t_dbea8aa733 = dzeta2 * pre.k_ad936cd5e7;
-    let t_4de4ba718f = t_226de10e7e + t_8d572bb4ca + t_c9fa55d748 + t_dbea8aa733;
-    let t_5f29af2168 = droll * t_4de4ba718f;
-    let t_6494443316 = pre.k_55115d22ac * t_d5db0d6727;
-    let t_71eeac610a = pre.k_4b363622a6 * t_81f3747a62;
-    let t_a887ea0537 = pre.k_3932e4229b * t_0d010efc6b;
-    let t_e1325c0c9a = pre.k_3109c12297 * t_b25e2fc3ff;
-    let t_ecadc3450e = pre.k_68d791505e * t_1917c7cad0;
-    let t_e9383c8352 = t_4011a41980 + t_5f29af2168 + t_6494443316 + t_71eeac610a
-        + t_a887ea0537 + t_e1325c0c9a + t_ecadc3450e;
-    let t_09f383bcfb = pre.k_a9b3481820 * xi6;
-    let t_38e3e9face = pre.k_156e5de194 * xi4;
-    let t_3383af1973 = pre.k_3b43caf1b2 * t_6c3ebf7b04;
-    let t_35267452b0 = pre.k_66999df1ca * t_20c186647b;
-    let t_9264331218 = pre.k_6ec1c4f1cf * t_6ce6cdb523;
-    let t_adb6b07b7f = pre.k_d337de32a8 * t_8480f2e73e;
-    let t_34f7e148d0 = dzeta4 * pre.k_f6aac30efd;
-    let t_7822b5792e = dzeta3 * pre.k_f6aabc0efd;
-    let t_c32cc4a39b = dzeta1 * pre.k_f6aabe0efd;
-    let t_e67ee373b8 = dzeta2 * pre.k_f6aabd0efd;
-    let t_dff9bad743 = t_34f7e148d0 + t_7822b5792e + t_c32cc4a39b + t_e67ee373b8;
-    let t_e6d6cb463e = dyaw * t_dff9bad743;
-    let t_ea8d3bda1f = pre.k_33f4a3f1ae * t_086fde93ae;
-    let t_4680e31b84 = t_3383af1973 + t_35267452b0 + t_9264331218 + t_adb6b07b7f
-        + t_e6d6cb463e + t_ea8d3bda1f;
-    let t_c253466eef = pre.k_eb9bc41a2a * xi5;
-    let t_cbd2a38b50 = t_09f383bcfb + t_38e3e9face + t_4680e31b84 + t_c253466eef;
-    let t_eb967b8ea5 = t_cbd2a38b50 * xi4;
-    let t_61087368ef = pre.k_20166b1629 + t_2d048cd2ee + t_5ed2e65ede + t_79b63e4184
-        + t_9386d8b664 + t_cb8cf36848 + t_d82c7512b8 + t_d9ed46f88d + t_e9383c8352
-        + t_eb967b8ea5;
-    let t_0e35610087 = t_61087368ef * t_8693a5ec29;
+    let t_2b6edbdb3e = t_430a44d090 + t_b6e5427c01 + t_c13e57dcdf;
+    let t_f50cbf01a0 = contact_a_left * t_2b6edbdb3e;
+    let t_ce59c8a660 = pre.k_fbef89d92a + t_001efbf522 + t_36e6209165 + t_7865e7de6f
+        + t_88d7327b15 + t_c072799c51 + t_c67421227c + t_f50cbf01a0 - t_b5cba833dc;
     let t_245e749961 = contact_d_right * pre.k_4efab51984;
     let t_36d8a56e5e = dyaw * pre.k_e3e4fa40e7;
     let t_87da6d4dd3 = contact_d_left * pre.k_a2e2bded16;
@@ -21700,10 +21058,6 @@ pub fn dynamics<T: Real>(
     let t_51f67535a9 = pre.k_dfbe24f3b4 + t_245e749961 + t_36d8a56e5e + t_87da6d4dd3
         + t_8c13f93abc + t_ba5a0116ee;
     let t_28c53e465f = droll * t_51f67535a9;
-    let t_25ea7e19e2 = dxi0 * pre.k_018bb30058;
-    let t_d43d8aa6e5 = pre.k_f1d7aafea2 * xi0;
-    let t_99d44e16b0 = t_25ea7e19e2 + t_d43d8aa6e5;
-    let t_3d835ff075 = contact_d_left * t_99d44e16b0;
     let t_1535c9782d = pre.k_57ee5b4902 * t_b5cba833dc;
     let t_30565678d1 = T::c(2.0) * droll * t_8693a5ec29;
     let t_59e8d3fdf3 = T::c(-2.0) * dyaw * t_609dea5a76;
@@ -21713,11 +21067,16 @@ pub fn dynamics<T: Real>(
     let t_f8aec737de = t_4169bae1ff * t_7b2e926adf;
     let t_beca26e8d0 = t_cecd3be568 + t_f8aec737de;
     let t_11b2da8ef2 = pre.k_607aa382c6 * t_beca26e8d0;
+    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
     let t_54a89d22be = droll * t_7ca3b12037;
     let t_4e32dea259 = dxi4 * t_54a89d22be;
     let t_e91f858a4e = dyaw * t_334396b583;
     let t_5d5d1411c7 = dxi4 * t_e91f858a4e;
     let t_7cf19b680e = dxi1 * yaw;
+    let t_540287d026 = (-dxi1) * t_609dea5a76;
+    let t_58b6bcff98 = t_540287d026 * xi4;
+    let t_8b4126af75 = dxi4 * t_7ca3b12037;
+    let t_afde4d445e = t_58b6bcff98 + t_8b4126af75;
     let t_685901724e = t_7cf19b680e * t_afde4d445e;
     let t_99485714d6 = roll * t_43fda7884d;
     let t_d418ade9cd = t_99485714d6 * xi4;
@@ -21745,10 +21104,16 @@ pub fn dynamics<T: Real>(
     let t_fd4c12e245 = t_0987641de1 + t_d4230de9cd;
     let t_b1d5ddcdce = dxi1 * t_fd4c12e245;
     let t_e564ce2056 = dxi3 * t_e91f858a4e;
+    let t_21c0e9018f = dxi3 * t_7ca3b12037;
+    let t_589f34ff98 = t_540287d026 * xi3;
+    let t_d6ab806a6f = t_21c0e9018f + t_589f34ff98;
     let t_eaddfe1666 = t_7cf19b680e * t_d6ab806a6f;
     let t_006d2b77f5 = t_47678dfcbb + t_b1d5ddcdce + t_e564ce2056 + t_eaddfe1666;
     let t_89544fe636 = pre.k_79cd2a82d4 * t_006d2b77f5;
     let t_0dd97049a0 = dxi6 * t_e91f858a4e;
+    let t_58afe0ff98 = t_540287d026 * xi6;
+    let t_a8ff6e0a39 = dxi6 * t_7ca3b12037;
+    let t_bae0c02a65 = t_58afe0ff98 + t_a8ff6e0a39;
     let t_156b7f2e75 = t_7cf19b680e * t_bae0c02a65;
     let t_d41221e9cd = t_99485714d6 * xi6;
     let t_0a6f4178dd = dxi6 * roll;
@@ -21763,6 +21128,9 @@ pub fn dynamics<T: Real>(
     let t_d14fcdbdce = dxi6 * t_54a89d22be;
     let t_e4ce915d23 = t_0dd97049a0 + t_156b7f2e75 + t_1e5ca624c5 + t_d14fcdbdce;
     let t_c328f290d5 = pre.k_3d4d0782b2 * t_e4ce915d23;
+    let t_018864d9b8 = dxi5 * t_7ca3b12037;
+    let t_58b358ff98 = t_540287d026 * xi5;
+    let t_76414c3f44 = t_018864d9b8 + t_58b358ff98;
     let t_1bc44a60e7 = t_76414c3f44 * t_7cf19b680e;
     let t_a537de3145 = dxi5 * t_e91f858a4e;
     let t_68c7ef7676 = dxi5 * roll;
@@ -21815,14 +21183,131 @@ pub fn dynamics<T: Real>(
     let t_c2a30be475 = t_1a7cb836fb * (-t_c895b876d4);
     let t_535dfd4d90 = t_1535c9782d + t_1e81b9ed8b + t_1f57aae1a5 + t_2c44131bcf
         + t_68b549cbc1 + t_c2a30be475;
-    let t_b88b54a9f4 = pre.k_fe45c74e60 * xi0;
-    let t_d0a21c947a = dxi0 * pre.k_5dc47a1de8;
-    let t_67a7306173 = t_b88b54a9f4 + t_d0a21c947a;
-    let t_598c7a2b6d = contact_d_right * t_67a7306173;
+    let t_25ea7e19e2 = dxi0 * pre.k_018bb30058;
+    let t_6a3ab9fb16 = dxi1 * pre.k_ed992f3095;
+    let t_d43d8aa6e5 = pre.k_f1d7aafea2 * xi0;
+    let t_5b519a7ce5 = t_25ea7e19e2 + t_6a3ab9fb16 + t_d43d8aa6e5;
+    let t_609238d5f8 = contact_d_left * t_5b519a7ce5;
+    let t_c4ef2aa7bf = dxi0 * pre.k_ba4b0c0f2a;
+    let t_c73ae5d044 = dxi1 * pre.k_18c9141f96;
+    let t_e11502ae59 = pre.k_2636980f5b * xi0;
+    let t_9fa0298371 = t_c4ef2aa7bf + t_c73ae5d044 + t_e11502ae59;
+    let t_79d9d77191 = contact_a_right * t_9fa0298371;
     let t_1b03ca2a5f = dxi0 * pre.k_cab6997cc5;
     let t_a0f4dcccd2 = pre.k_a5149dc3c9 * xi0;
-    let t_207868767d = t_1b03ca2a5f + t_a0f4dcccd2;
-    let t_94af3876a9 = contact_a_left * t_207868767d;
+    let t_ce6348885a = dxi1 * pre.k_7bdfddf2d0;
+    let t_c82942cf50 = t_1b03ca2a5f + t_a0f4dcccd2 + t_ce6348885a;
+    let t_7b86d90b3c = contact_a_left * t_c82942cf50;
+    let t_009a952819 = pre.k_7972938114 * zeta4;
+    let t_360caf1da6 = pre.k_47c5ae0ed8 * zeta1;
+    let t_ac4fc2d9d1 = pre.k_a882ee0245 * zeta3;
+    let t_f514cb1ca0 = pre.k_814ed4b746 * zeta2;
+    let t_ce05a52e26 = t_009a952819 + t_360caf1da6 + t_ac4fc2d9d1 + t_f514cb1ca0;
+    let t_2d048cd2ee = t_ce05a52e26 * zeta2;
+    let t_09c7aefd7e = pre.k_c504e0cdcb * zeta3;
+    let t_e6bb960133 = pre.k_b7fffac83e * zeta4;
+    let t_7988136133 = t_09c7aefd7e + t_e6bb960133;
+    let t_66be877795 = t_7988136133 * zeta4;
+    let t_706111ce09 = dzeta4 * pre.k_512145e83d;
+    let t_a9d375a3b7 = dzeta1 * pre.k_51214ae83d;
+    let t_d76cbeccbf = dzeta3 * pre.k_51214ce83d;
+    let t_e379a0c63a = dzeta2 * pre.k_51214be83d;
+    let t_9a1b6bab3e = t_706111ce09 + t_a9d375a3b7 + t_d76cbeccbf + t_e379a0c63a;
+    let t_046db7de93 = dyaw * t_9a1b6bab3e;
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_0808637ad8 = pre.k_ac56b2c82d * t_8480f2e73e;
+    let t_086fde93ae = dxi1 * t_bae0c02a65;
+    let t_2777ff7546 = pre.k_1c2c3577ea * t_086fde93ae;
+    let t_6c3ebf7b04 = dxi1 * t_76414c3f44;
+    let t_f4bc21662f = pre.k_14dd0e77e6 * t_6c3ebf7b04;
+    let t_6ce6cdb523 = dxi1 * t_d6ab806a6f;
+    let t_f9d9f1c2f0 = pre.k_01ffc077db * t_6ce6cdb523;
+    let t_20c186647b = dxi1 * t_afde4d445e;
+    let t_fd24adcd1e = pre.k_0cb4e777e2 * t_20c186647b;
+    let t_10680b9d6f = t_046db7de93 + t_0808637ad8 + t_2777ff7546 + t_f4bc21662f
+        + t_f9d9f1c2f0 + t_fd24adcd1e;
+    let t_803d3faba7 = pre.k_205032b956 * xi6;
+    let t_a2d5d37bf8 = pre.k_7378362581 * xi5;
+    let t_3e6f4d4635 = t_10680b9d6f + t_803d3faba7 + t_a2d5d37bf8;
+    let t_79b63e4184 = t_3e6f4d4635 * xi5;
+    let t_87425c4f50 = pre.k_de383fe8db * t_73fc18b7e7;
+    let t_3bc81de6c7 = pre.k_9dedead025 * zeta1;
+    let t_5fdae792dc = pre.k_1d2853a999 * zeta4;
+    let t_a0a5ab2206 = pre.k_5820d98f61 * zeta3;
+    let t_d02fd2d006 = t_3bc81de6c7 + t_5fdae792dc + t_a0a5ab2206;
+    let t_c86d7bf939 = t_d02fd2d006 * zeta1;
+    let t_6e3ae799da = pre.k_c21d458fac * xi6;
+    let t_37846bf075 = pre.k_965fc21dbf * t_6c3ebf7b04;
+    let t_38518965d8 = pre.k_9daee91dc2 * t_20c186647b;
+    let t_40ff7aa38b = pre.k_1f0d9f138f * t_8480f2e73e;
+    let t_071f50620f = dzeta1 * pre.k_7e9f379e41;
+    let t_703fa29834 = dzeta3 * pre.k_7e9f399e41;
+    let t_950eb87c47 = dzeta2 * pre.k_7e9f3a9e41;
+    let t_213b8d6f76 = t_071f50620f + t_703fa29834 + t_950eb87c47;
+    let t_4437efe40e = dyaw * t_213b8d6f76;
+    let t_5849cf7525 = pre.k_8c849b1db9 * t_086fde93ae;
+    let t_e407655cab = pre.k_a5d7101dc7 * t_6ce6cdb523;
+    let t_c55fa4969e = t_37846bf075 + t_38518965d8 + t_40ff7aa38b + t_4437efe40e
+        + t_5849cf7525 + t_e407655cab;
+    let t_67942063a7 = t_6e3ae799da + t_c55fa4969e;
+    let t_cb8cf36848 = t_67942063a7 * xi6;
+    let t_0764b82bfd = pre.k_1f941fe7ed * xi5;
+    let t_4ebd6ebfec = pre.k_bc29563ea3 * xi4;
+    let t_bb1956d09c = pre.k_e6de8be0db * xi3;
+    let t_4a9b7f4c3a = pre.k_441ab3be72 * t_086fde93ae;
+    let t_5c05b70a80 = pre.k_4a8fdabe75 * t_6ce6cdb523;
+    let t_8a81ffd531 = pre.k_39658cbe6b * t_6c3ebf7b04;
+    let t_067ae9c387 = dzeta2 * pre.k_f16a5910ad;
+    let t_2dc78c86fc = dzeta4 * pre.k_f16a5710ad;
+    let t_56b6e79dcc = dzeta1 * pre.k_f16a5c10ad;
+    let t_84240e91f4 = dzeta3 * pre.k_f16a5a10ad;
+    let t_7f32aba2da = t_067ae9c387 + t_2dc78c86fc + t_56b6e79dcc + t_84240e91f4;
+    let t_e3ab2aa532 = dyaw * t_7f32aba2da;
+    let t_e4093e2ae2 = pre.k_554401be7b * t_20c186647b;
+    let t_ebf5711ebf = pre.k_cf2fc61e5a * t_8480f2e73e;
+    let t_fb3dbd9b05 = t_4a9b7f4c3a + t_5c05b70a80 + t_8a81ffd531 + t_e3ab2aa532
+        + t_e4093e2ae2 + t_ebf5711ebf;
+    let t_ff8f4bd1db = pre.k_9250be7cb2 * xi6;
+    let t_db284bd2d9 = t_0764b82bfd + t_4ebd6ebfec + t_bb1956d09c + t_fb3dbd9b05
+        + t_ff8f4bd1db;
+    let t_d82c7512b8 = t_db284bd2d9 * xi3;
+    let t_4011a41980 = pre.k_43e70b22a2 * t_eff870b737;
+    let t_226de10e7e = dzeta3 * pre.k_ad936bd5e7;
+    let t_8d572bb4ca = dzeta1 * pre.k_ad936dd5e7;
+    let t_c9fa55d748 = dzeta4 * pre.k_ad936ad5e7;
+    let t_dbea8aa733 = dzeta2 * pre.k_ad936cd5e7;
+    let t_4de4ba718f = t_226de10e7e + t_8d572bb4ca + t_c9fa55d748 + t_dbea8aa733;
+    let t_5f29af2168 = droll * t_4de4ba718f;
+    let t_6494443316 = pre.k_55115d22ac * t_d5db0d6727;
+    let t_71eeac610a = pre.k_4b363622a6 * t_81f3747a62;
+    let t_a887ea0537 = pre.k_3932e4229b * t_0d010efc6b;
+    let t_e1325c0c9a = pre.k_3109c12297 * t_b25e2fc3ff;
+    let t_ecadc3450e = pre.k_68d791505e * t_1917c7cad0;
+    let t_e9383c8352 = t_4011a41980 + t_5f29af2168 + t_6494443316 + t_71eeac610a
+        + t_a887ea0537 + t_e1325c0c9a + t_ecadc3450e;
+    let t_09f383bcfb = pre.k_a9b3481820 * xi6;
+    let t_38e3e9face = pre.k_156e5de194 * xi4;
+    let t_3383af1973 = pre.k_3b43caf1b2 * t_6c3ebf7b04;
+    let t_35267452b0 = pre.k_66999df1ca * t_20c186647b;
+    let t_9264331218 = pre.k_6ec1c4f1cf * t_6ce6cdb523;
+    let t_adb6b07b7f = pre.k_d337de32a8 * t_8480f2e73e;
+    let t_34f7e148d0 = dzeta4 * pre.k_f6aac30efd;
+    let t_7822b5792e = dzeta3 * pre.k_f6aabc0efd;
+    let t_c32cc4a39b = dzeta1 * pre.k_f6aabe0efd;
+    let t_e67ee373b8 = dzeta2 * pre.k_f6aabd0efd;
+    let t_dff9bad743 = t_34f7e148d0 + t_7822b5792e + t_c32cc4a39b + t_e67ee373b8;
+    let t_e6d6cb463e = dyaw * t_dff9bad743;
+    let t_ea8d3bda1f = pre.k_33f4a3f1ae * t_086fde93ae;
+    let t_4680e31b84 = t_3383af1973 + t_35267452b0 + t_9264331218 + t_adb6b07b7f
+        + t_e6d6cb463e + t_ea8d3bda1f;
+    let t_c253466eef = pre.k_eb9bc41a2a * xi5;
+    let t_cbd2a38b50 = t_09f383bcfb + t_38e3e9face + t_4680e31b84 + t_c253466eef;
+    let t_eb967b8ea5 = t_cbd2a38b50 * xi4;
+    let t_b19f5e3fe0 = pre.k_20166b1629 + t_2d048cd2ee + t_66be877795 + t_79b63e4184
+        + t_87425c4f50 + t_c86d7bf939 + t_cb8cf36848 + t_d82c7512b8 + t_e9383c8352
+        + t_eb967b8ea5;
+    let t_8a6f70d278 = t_8693a5ec29 * t_b19f5e3fe0;
+    let t_9267e3e1fc = dxi1 * pre.k_b93afd5c2c;
     let t_375e4217a8 = pre.k_9943057337 * t_6c3ebf7b04;
     let t_54780851c4 = pre.k_a16b2c733c * t_086fde93ae;
     let t_2c4bb86bea = dzeta1 * pre.k_9248ba2492;
@@ -21837,13 +21322,6 @@ pub fn dynamics<T: Real>(
     let t_7b657cbc8b = t_375e4217a8 + t_54780851c4 + t_6cde57465f + t_a9a4edb8a3
         + t_b0f1133b48 + t_bce784b77b;
     let t_d1fa406bc9 = pre.k_1401bf0fbd * t_7b657cbc8b;
-    let t_1c93f433ed = contact_a_left * pre.k_7bdfddf2d0;
-    let t_50b6d03c68 = contact_d_right * pre.k_80a28c94f7;
-    let t_c58b553706 = contact_d_left * pre.k_ed992f3095;
-    let t_fe0aec09ef = contact_a_right * pre.k_18c9141f96;
-    let t_f41804531e = pre.k_b93afd5c2c + t_1c93f433ed + t_50b6d03c68 + t_c58b553706
-        + t_fe0aec09ef;
-    let t_dcadb6985f = dxi1 * t_f41804531e;
     let t_2f5b63c561 = contact_d_right * pre.k_67e7aff4a3;
     let t_b92272a837 = contact_d_left * pre.k_a1c48cc18c;
     let t_cd3e34d747 = contact_a_left * pre.k_de27187b8e;
@@ -21930,6 +21408,11 @@ pub fn dynamics<T: Real>(
     let t_3cb98271a6 = t_12b6ecce19 + t_5ebdd30f0d + t_69af2811a7 + t_a32e56dcf8
         + t_b0fba88542;
     let t_e302b0fa7e = t_3cb98271a6 * t_609dea5a76;
+    let t_0395cbe834 = dxi1 * pre.k_80a28c94f7;
+    let t_b88b54a9f4 = pre.k_fe45c74e60 * xi0;
+    let t_d0a21c947a = dxi0 * pre.k_5dc47a1de8;
+    let t_ff7d235925 = t_0395cbe834 + t_b88b54a9f4 + t_d0a21c947a;
+    let t_e67bcbc921 = contact_d_right * t_ff7d235925;
     let t_224b22bd5e = contact_a_left * pre.k_5c6e908e46;
     let t_6cd7b2ab3c = contact_d_right * pre.k_a99ab59fd8;
     let t_ca551cb46d = contact_a_right * pre.k_d2c7ba618e;
@@ -21937,9 +21420,9 @@ pub fn dynamics<T: Real>(
     let t_27ce856928 = pre.k_ce14e2a217 + t_224b22bd5e + t_6cd7b2ab3c + t_ca551cb46d
         + t_cf208cc8ea;
     let t_f3091417b2 = t_27ce856928 * xi1;
-    let t_e94b2080e0 = pre.k_e5eb0af87c + t_0b729dd1e0 + t_0e35610087 + t_28c53e465f
-        + t_3d835ff075 + t_598c7a2b6d + t_94af3876a9 + t_d1fa406bc9 + t_dcadb6985f
-        + t_de1828035e + t_e302b0fa7e + t_f3091417b2 - t_535dfd4d90;
+    let t_9f34d97bcc = pre.k_e5eb0af87c + t_28c53e465f + t_609238d5f8 + t_79d9d77191
+        + t_7b86d90b3c + t_8a6f70d278 + t_9267e3e1fc + t_d1fa406bc9 + t_de1828035e
+        + t_e302b0fa7e + t_e67bcbc921 + t_f3091417b2 - t_535dfd4d90;
     let t_a509fb9829 = pre.k_5bca342ef8 - t_20f22bdf40;
     let t_1a9e4aba51 = t_8693a5ec29 * t_a509fb9829;
     let t_1ba924e61c = pre.k_4ca08618d7 * xi4;
@@ -22024,11 +21507,12 @@ pub fn dynamics<T: Real>(
     let t_968a38dd73 = t_08f15267e2 + t_0e11992e87 + t_24a1a7c361 + t_3233e25ae4
         + t_52f1d381c0 + t_600a6d75f5 + t_66403d52fa + t_7133ffdde7 + t_a4f817372c
         + t_bfeb035f80 + t_cd35014b83;
+    let t_1390e471fa = t_609dea5a76 * t_6abf8c71f0;
     let t_3ca1547713 = pre.k_49289fe87a * xi0;
     let t_6ffccdaeb6 = dxi0 * pre.k_1b1d838652;
-    let t_5dce68d13e = t_3ca1547713 + t_6ffccdaeb6;
-    let t_009a663a6d = contact_a_right * t_5dce68d13e;
-    let t_1390e471fa = t_609dea5a76 * t_6abf8c71f0;
+    let t_e22a6869df = dxi1 * pre.k_195121b08a;
+    let t_854a686b95 = t_3ca1547713 + t_6ffccdaeb6 + t_e22a6869df;
+    let t_13c2b4d0d2 = contact_a_right * t_854a686b95;
     let t_3ade0f4b28 = contact_d_left * pre.k_7722f2421b;
     let t_7d25df83b3 = contact_a_left * pre.k_d6ddc6538b;
     let t_82f818df93 = contact_a_right * pre.k_7a2a783e16;
@@ -22037,18 +21521,6 @@ pub fn dynamics<T: Real>(
     let t_eee096ba57 = pre.k_f109e77293 + t_3ade0f4b28 + t_7d25df83b3 + t_82f818df93
         + t_a9ae7c30ad + t_b432a6c6e9;
     let t_14bc4fd372 = droll * t_eee096ba57;
-    let t_9240767053 = dxi0 * pre.k_dee6392bf1;
-    let t_fad2665f5c = pre.k_7663d4c05b * xi0;
-    let t_a6e3c94708 = t_9240767053 + t_fad2665f5c;
-    let t_15c97944c6 = contact_a_left * t_a6e3c94708;
-    let t_015e7c38e4 = dxi0 * pre.k_9997b9038a;
-    let t_b8d7a4a82d = pre.k_a4c2c1b1a5 * xi0;
-    let t_2e40b275b6 = t_015e7c38e4 + t_b8d7a4a82d;
-    let t_22ae25700b = contact_d_right * t_2e40b275b6;
-    let t_6e5ec19860 = dxi0 * pre.k_a970888006;
-    let t_d472b1e628 = pre.k_b1a150aa29 * xi0;
-    let t_ca08c095c4 = t_6e5ec19860 + t_d472b1e628;
-    let t_396bf34623 = contact_d_left * t_ca08c095c4;
     let t_17c1f7171b = contact_d_left * pre.k_39f516fa80;
     let t_3e5a8ddb61 = contact_a_left * pre.k_70ca307e14;
     let t_6916a542f8 = contact_a_right * pre.k_e777b6c387;
@@ -22063,10 +21535,25 @@ pub fn dynamics<T: Real>(
     let t_e9080b1cc1 = t_5d0bae43e8 * xi4;
     let t_fa223d6c33 = t_291a8d162c + t_505e0fe62e + t_c68eba8ebf + t_e9080b1cc1;
     let t_79056e6370 = t_8693a5ec29 * t_fa223d6c33;
+    let t_0950183295 = dxi1 * pre.k_0d59861bc2;
+    let t_6e5ec19860 = dxi0 * pre.k_a970888006;
+    let t_d472b1e628 = pre.k_b1a150aa29 * xi0;
+    let t_0dbd711fbb = t_0950183295 + t_6e5ec19860 + t_d472b1e628;
+    let t_86efacd264 = contact_d_left * t_0dbd711fbb;
     let t_23ab10167f = droll * dyaw;
     let t_db3916b7cb = pre.k_4cf47a0d8d * t_23ab10167f;
     let t_236e05e4c3 = pre.k_f7aa8d6f70 + t_db3916b7cb;
     let t_9a24739bec = t_236e05e4c3 * yaw;
+    let t_015e7c38e4 = dxi0 * pre.k_9997b9038a;
+    let t_7d8f669648 = dxi1 * pre.k_41001f06d4;
+    let t_b8d7a4a82d = pre.k_a4c2c1b1a5 * xi0;
+    let t_bc0aa1e363 = t_015e7c38e4 + t_7d8f669648 + t_b8d7a4a82d;
+    let t_9d4feba060 = contact_d_right * t_bc0aa1e363;
+    let t_9240767053 = dxi0 * pre.k_dee6392bf1;
+    let t_c3350f2183 = dxi1 * pre.k_33bccd14b9;
+    let t_fad2665f5c = pre.k_7663d4c05b * xi0;
+    let t_600c928f9e = t_9240767053 + t_c3350f2183 + t_fad2665f5c;
+    let t_a59d667d2b = contact_a_left * t_600c928f9e;
     let t_01291b2b07 = pre.k_d1a8d06a36 * t_d5db0d6727;
     let t_0bb662520f = pre.k_9c76da6a18 * t_eff870b737;
     let t_15c5db6a9a = pre.k_e31ba8f2c5 * t_1917c7cad0;
@@ -22121,13 +21608,6 @@ pub fn dynamics<T: Real>(
         + t_73822ed23d + t_ec6cff2ba7 + t_fd2e23811b;
     let t_588fc36540 = pre.k_97f9f2fbd2 - t_41ce6ffff3;
     let t_dbe9d81422 = t_588fc36540 * zeta3;
-    let t_200d004927 = contact_a_right * pre.k_195121b08a;
-    let t_d49faa349a = contact_d_right * pre.k_41001f06d4;
-    let t_dd91855d86 = contact_a_left * pre.k_33bccd14b9;
-    let t_f669e26e18 = contact_d_left * pre.k_0d59861bc2;
-    let t_10b350f997 = pre.k_9112620151 + t_200d004927 + t_d49faa349a + t_dd91855d86
-        + t_f669e26e18;
-    let t_eac8f80ec0 = dxi1 * t_10b350f997;
     let t_2fc0d24e70 = dzeta4 * pre.k_ce4a3325e4;
     let t_9b715a183e = dzeta1 * pre.k_ce4a3625e4;
     let t_ff4df2d845 = dzeta2 * pre.k_ce4a3525e4;
@@ -22150,10 +21630,11 @@ pub fn dynamics<T: Real>(
     let t_4cdbdd2fc1 = t_18b69885ff + t_a5602929d9 + t_cf8ff5773d + t_e0f8b933b4
         + t_fe9797498a;
     let t_f75bf6cef2 = pre.k_1bbbe70a87 * t_4cdbdd2fc1;
-    let t_ff2cc929c5 = pre.k_fe0d7dc623 + t_009a663a6d + t_1390e471fa + t_14bc4fd372
-        + t_15c97944c6 + t_22ae25700b + t_396bf34623 + t_5faaf07c55 + t_78ec8003a5
-        + t_79056e6370 + t_9a24739bec + t_ae99931600 + t_be1d83d929 + t_ccc4dd9136
-        + t_dbe9d81422 + t_eac8f80ec0 + t_eb0e773bac + t_f75bf6cef2;
+    let t_fea85ea189 = dxi1 * pre.k_9112620151;
+    let t_4383331e3c = pre.k_fe0d7dc623 + t_1390e471fa + t_13c2b4d0d2 + t_14bc4fd372
+        + t_5faaf07c55 + t_78ec8003a5 + t_79056e6370 + t_86efacd264 + t_9a24739bec
+        + t_9d4feba060 + t_a59d667d2b + t_ae99931600 + t_be1d83d929 + t_ccc4dd9136
+        + t_dbe9d81422 + t_eb0e773bac + t_f75bf6cef2 + t_fea85ea189;
     let t_358db8e333 = pre.k_8db6d36d8c * t_6c3ebf7b04;
     let t_51ee33db2f = dzeta1 * pre.k_858dd4ca20;
     let t_ca75835805 = dzeta2 * pre.k_858dd7ca20;
@@ -22324,62 +21805,62 @@ pub fn dynamics<T: Real>(
         t_ac45a4c666,
         t_a9fa3ef27a,
         t_b82ac8b3bb,
-        t_5998384229,
+        t_632f78aa29,
         t_e26f653f46,
-        t_ddd5664ba3,
-        t_43598a27d6,
+        t_8de7678af5,
+        t_5aeff01e11,
         t_161d8dde89,
-        t_c72e928dca,
-        t_7960eca3aa,
-        t_65c698540f,
-        t_39f15169cb,
-        t_da0766ce93,
-        t_b29598a464,
+        t_aa47b33f25,
+        t_8e688455a8,
+        t_261caf6736,
+        t_3c26f383c8,
+        t_e0d06e7db8,
+        t_0c3e406f1f,
         t_1e861767c7,
         t_32f6923f20,
         t_2a43752175,
         t_17738fcf89,
         t_e54dbd4fbf,
-        t_253911a44b,
-        t_9e16ab4e65,
-        t_92b2bed872,
-        t_28377f32a6,
-        t_1ae67a81b4,
+        t_05b03c1ebc,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
         t_a850cd789a,
         t_5dddf0ed36,
         t_64930e3514,
         t_ecbefc9e35,
-        t_7f86706acb,
-        t_ce0c80d7e2,
-        t_bdab351559,
-        t_ebc2be606e,
-        t_d6675ef0e0,
+        t_c8979527e3,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
         t_6b775c9139,
         t_135567f60c,
         t_f5cf61ec39,
-        t_242eb57883,
-        t_00d42f8c7f,
-        t_6babcfb9f6,
-        t_6fc260329f,
-        t_80cb8daa52,
+        t_8ac3465afc,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
         t_329463a95f,
         t_3f7f02b5d4,
-        t_1c743bddf1,
-        t_65c8fdb0bb,
-        t_39157d4739,
-        t_ae2cdbfed9,
+        t_d9861faa25,
         T::c(0.0),
-        t_cdb564d23a,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_a32358dfbc,
         t_d88ac6ff41,
         t_80b3792c83,
         t_6d29ca4958,
         t_6ca60293db,
         t_d78c50235f,
-        t_43e7b7b4d5,
-        t_349bb2e1cd,
-        t_266566bd39,
-        t_0aa09fb50b,
-        t_72190cda6b,
+        t_95810ca95f,
+        t_21131fe5f8,
+        t_fcf4c01a35,
+        t_34003e284b,
+        t_20124fae2b,
         t_045d4e97be,
         t_19c500fb80,
         t_a1e380fb48,
@@ -22390,13 +21871,13 @@ pub fn dynamics<T: Real>(
         t_428e650f96,
         T::c(0.0),
         t_5870d17d3e,
-        t_6ee3cf94d3,
-        t_e94b2080e0,
+        t_ce59c8a660,
+        t_9f34d97bcc,
         t_3df801629d,
         t_2c65b8639b,
         t_ec7007525d,
         t_968a38dd73,
-        t_ff2cc929c5,
+        t_4383331e3c,
         t_468e45c4ea,
         t_3abf61f557,
         t_7217143770,

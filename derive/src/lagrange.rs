@@ -488,10 +488,12 @@ fn kane_shares(model: &Model) -> Result<(Vec<Intermediate>, KaneShares), String>
     for set in &model.carried {
         let label = &model.kinetic[set.term].label;
         let mut jacobians = vec![];
+        let mut exact_jacobians: Vec<Vec<Vec<Atom>>> = vec![];
         let mut accelerations = vec![];
         for (p, point) in set.points.iter().enumerate() {
             let dims = point.len();
             let mut rows = vec![];
+            let mut exact_rows = vec![];
             let mut h = vec![];
             for (c, r) in point.iter().enumerate() {
                 let exact = (0..n)
@@ -515,7 +517,8 @@ fn kane_shares(model: &Model) -> Result<(Vec<Intermediate>, KaneShares), String>
                     ),
                 ));
                 let row = exact
-                    .into_iter()
+                    .iter()
+                    .cloned()
                     .zip(&model.coordinates)
                     .map(|(j, co)| {
                         named(
@@ -526,8 +529,10 @@ fn kane_shares(model: &Model) -> Result<(Vec<Intermediate>, KaneShares), String>
                     })
                     .collect::<Vec<_>>();
                 rows.push(row);
+                exact_rows.push(exact);
             }
             jacobians.push(rows);
+            exact_jacobians.push(exact_rows);
             accelerations.push(h);
         }
         let single = set.points.len() == 1;
@@ -552,16 +557,49 @@ fn kane_shares(model: &Model) -> Result<(Vec<Intermediate>, KaneShares), String>
                 };
                 for (k, jk) in row.iter().enumerate() {
                     shares.rhs[k] += jk * &weighted;
-                    for (j, other) in jacobians.iter().enumerate() {
-                        for (l, jl) in other[c].iter().enumerate() {
-                            shares.mass[k][l] += &set.weights[i][j] * jk * jl;
-                        }
+                }
+            }
+        }
+        // W_ij J_ik·J_jl, each product written out where that is no longer than the named
+        // entries' (unit vectors' products cancel: n·n = 1, n·w = 0).
+        let columns = |point: &[Vec<Atom>], k: usize| point.iter().any(|r| r[k] != Atom::num(0));
+        for (i, (exact_i, named_i)) in exact_jacobians.iter().zip(&jacobians).enumerate() {
+            for (j, (exact_j, named_j)) in exact_jacobians.iter().zip(&jacobians).enumerate() {
+                let w = &set.weights[i][j];
+                if *w == Atom::num(0) {
+                    continue;
+                }
+                for k in (0..n).filter(|&k| columns(exact_i, k)) {
+                    for l in (0..n).filter(|&l| columns(exact_j, l)) {
+                        let dot = |rows_i: &[Vec<Atom>], rows_j: &[Vec<Atom>]| {
+                            rows_i
+                                .iter()
+                                .zip(rows_j)
+                                .fold(Atom::num(0), |acc, (a, b)| acc + &a[k] * &b[l])
+                        };
+                        let written = simplify(&dot(exact_i, exact_j));
+                        let by_name = dot(named_i, named_j).expand();
+                        let product = if term_count(&written) <= term_count(&by_name) {
+                            written
+                        } else {
+                            by_name
+                        };
+                        shares.mass[k][l] += w * product;
                     }
                 }
             }
         }
     }
     Ok((intermediates, shares))
+}
+
+/// The number of terms of an expanded expression.
+fn term_count(e: &Atom) -> usize {
+    match e.as_view() {
+        symbolica::atom::AtomView::Add(a) => a.iter().count(),
+        _ if *e == Atom::num(0) => 0,
+        _ => 1,
+    }
 }
 
 /// A model's named quantities (outputs, observed ones, quantities of the accelerations), each
